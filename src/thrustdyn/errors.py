@@ -61,3 +61,34 @@ class FilmClosureError(ThrustdynError, ValueError):
         if detail:
             msg += f"; {detail}"
         super().__init__(msg)
+
+
+def input_error_from_validation(error, prefix: str = "") -> InputError:
+    """The first error of a pydantic ``ValidationError`` as an :class:`InputError`.
+
+    Parameters
+    ----------
+    error : pydantic.ValidationError
+        The validation failure.
+    prefix : str
+        Name of what was validated (a model name or the dotted path of a case table); the
+        field is ``prefix.loc`` (or ``prefix`` alone when the error has no location).
+
+    Returns
+    -------
+    InputError
+        Naming the field, the offending value and pydantic's reason.
+
+    >>> from pydantic import BaseModel, ValidationError
+    >>> class Spec(BaseModel):
+    ...     n: int
+    >>> try:
+    ...     Spec(n="x")
+    ... except ValidationError as e:
+    ...     print(input_error_from_validation(e, "case: spec"))
+    case: spec.n = 'x': Input should be a valid integer, unable to parse string as an integer
+    """
+    first = error.errors()[0]
+    location = ".".join(str(part) for part in first["loc"])
+    field = ".".join(part for part in (prefix, location) if part) or "<input>"
+    return InputError(field, first.get("input"), first["msg"])
