@@ -19,12 +19,12 @@ from thrustdyn.bearing import (
     reduced_impedance,
     zero_load_equilibrium,
 )
-from thrustdyn.bearing.side_curve import finite_difference_pad_coefficients
 from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.lubricant import Lubricant
 from thrustdyn.pad import (
     PadGeometry,
     PadSolverOptions,
+    finite_difference_pad_coefficients,
     pad_axial_impedance,
     pad_dynamic_coefficients,
     pad_grid,

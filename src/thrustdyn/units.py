@@ -27,6 +27,26 @@ def kelvin_to_celsius(t_K):
     return t_K - ZERO_CELSIUS_K
 
 
+def cst_to_m2_s(nu_cSt):
+    """Kinematic viscosity ν [m²/s] = 1e-6·ν [cSt] (1 cSt = 1 mm²/s)."""
+    return nu_cSt * 1e-6
+
+
+def m2_s_to_cst(nu_m2_s):
+    """Kinematic viscosity ν [cSt] = 1e6·ν [m²/s]."""
+    return nu_m2_s * 1e6
+
+
+def mm_to_m(x_mm):
+    """Length [m] = 1e-3·x [mm]."""
+    return x_mm * 1e-3
+
+
+def gpa_to_pa(e_GPa):
+    """Pressure or modulus [Pa] = 1e9·E [GPa]."""
+    return e_GPa * 1e9
+
+
 def hz_to_rad_s(f_Hz):
     """ω [rad/s] = 2π·f [Hz]."""
     return 2.0 * math.pi * f_Hz
@@ -35,3 +55,13 @@ def hz_to_rad_s(f_Hz):
 def rad_s_to_hz(omega_rad_s):
     """f [Hz] = ω/(2π)."""
     return omega_rad_s / (2.0 * math.pi)
+
+
+def m_to_um(x_m):
+    """Length [µm] = 1e6·x [m]."""
+    return x_m * 1e6
+
+
+def um_to_m(x_um):
+    """Length [m] = 1e-6·x [µm]."""
+    return x_um * 1e-6

@@ -11,22 +11,18 @@ from __future__ import annotations
 import numpy as np
 
 from thrustdyn.bearing.condensation import reduced_coefficients_from_pad
-from thrustdyn.bearing.side_curve import restoring_pad_coefficients
 from thrustdyn.errors import InputError
 
 
 def side_pad_coefficients(bearing, geometry, film_m: float):
     """(K, C) restoring 3x3 coefficients of one pad of a side at its pivot film."""
-    from thrustdyn.pad import solve_pad_film
+    from thrustdyn.pad import pad_dynamic_coefficients, solve_pad_film
 
     sol = solve_pad_film(geometry, bearing.lubricant, film_m=film_m,
                          speed_rad_s=bearing.speed_rad_s,
                          inlet_temperature_K=bearing.inlet_temperature_K,
                          options=bearing.pad_options)
-    return restoring_pad_coefficients(geometry, bearing.lubricant, sol,
-                                      speed_rad_s=bearing.speed_rad_s,
-                                      inlet_temperature_K=bearing.inlet_temperature_K,
-                                      options=bearing.pad_options)
+    return pad_dynamic_coefficients(geometry, bearing.lubricant, sol, bearing.pad_options)
 
 
 def _inertia(geometry, omega) -> float:

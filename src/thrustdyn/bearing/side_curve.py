@@ -20,63 +20,6 @@ from thrustdyn.bearing.curves import SideTable
 from thrustdyn.errors import ConvergenceError, FilmClosureError
 
 
-def generalised_forces(grid, pressure_Pa) -> np.ndarray:
-    """Q = (W, Q_pitch, Q_roll) = ∫ p·∂h/∂q dA for q = (h_p, pitch, roll) [N, N·m, N·m]."""
-    return np.array([grid.integrate(pressure_Pa), grid.integrate(pressure_Pa * grid.pitch_arm_m),
-                     grid.integrate(pressure_Pa * grid.roll_arm_m)])
-
-
-def finite_difference_pad_coefficients(geometry, lubricant, solution, *, speed_rad_s,
-                                       inlet_temperature_K, options, relative_step=1e-5):
-    """Restoring (K, C) 3x3 of one pad at a solution, by centred differences of frozen solves.
-
-    q = (h_p, pitch, roll); Q = ∫ p ∂h/∂q dA is the generalised film force on the pad (work
-    conjugate to q); K = −∂Q/∂q at frozen tilt and frozen temperature field, C = −∂Q/∂q̇ from
-    squeeze fields ∂h/∂t = q̇_j·∂h/∂q_j. Steps: relative_step of the film (and of the film
-    change across the pad for the tilts); Q is linear in the squeeze on a fixed cavitation set.
-    """
-    from thrustdyn.pad import pad_grid, solve_pad_film
-
-    grid = pad_grid(geometry, options)
-    h0 = solution.film_pivot_m
-    q0 = np.array([h0, solution.pitch_rad, solution.roll_rad])
-    steps = relative_step * h0 * np.array([1.0, 1.0 / geometry.outer_radius_m,
-                                           1.0 / geometry.outer_radius_m])
-    shapes = (np.ones(grid.shape), grid.pitch_arm_m, grid.roll_arm_m)
-    frozen = dict(speed_rad_s=speed_rad_s, inlet_temperature_K=inlet_temperature_K,
-                  options=options, temperature_field_K=solution.temperature_K,
-                  film_offset_m=solution.film_offset_m)
-
-    def Q(q, squeeze=0.0):
-        sol = solve_pad_film(geometry, lubricant, film_m=q[0], tilt=(q[1], q[2]),
-                             squeeze_velocity_m_s=squeeze, **frozen)
-        return generalised_forces(grid, sol.pressure_Pa)
-
-    K = np.empty((3, 3))
-    C = np.empty((3, 3))
-    rate = relative_step * h0 * speed_rad_s  # a squeeze velocity small against Ω·h
-    for j in range(3):
-        dq = np.zeros(3)
-        dq[j] = steps[j]
-        K[:, j] = -(Q(q0 + dq) - Q(q0 - dq)) / (2 * steps[j])
-        field = rate * shapes[j] / (steps[j] / steps[0])
-        C[:, j] = -(Q(q0, field) - Q(q0, -field)) / (2 * rate / (steps[j] / steps[0]))
-    return K, C
-
-
-def restoring_pad_coefficients(geometry, lubricant, solution, *, speed_rad_s,
-                               inlet_temperature_K, options):
-    """(K, C) 3x3 restoring coefficients of one pad: δQ = −K δq − C δq̇, q = (h, pitch, roll).
-
-    From the pad layer's exact sensitivities (pad_dynamic_coefficients, frozen temperature);
-    finite_difference_pad_coefficients is the second method the tests compare with.
-    """
-    from thrustdyn.pad import pad_dynamic_coefficients
-
-    K, C = pad_dynamic_coefficients(geometry, lubricant, solution, options)
-    return np.asarray(K, dtype=float), np.asarray(C, dtype=float)
-
-
 def solve_side_point(task) -> np.ndarray:
     """[W_pad, c_frozen_pad, c_free_pad, h_min, p_max, T_max] at one pivot film (picklable).
 
@@ -84,7 +27,7 @@ def solve_side_point(task) -> np.ndarray:
     (ConvergenceError) gives a row of NaN: side_table_from_points drops it and narrows the table
     (never extrapolated over, and reported); any other error propagates.
     """
-    from thrustdyn.pad import solve_pad_film
+    from thrustdyn.pad import pad_dynamic_coefficients, solve_pad_film
 
     geometry, lubricant, film, speed, temperature, options, with_free = task
     try:
@@ -94,8 +37,7 @@ def solve_side_point(task) -> np.ndarray:
         return np.full(6, np.nan)
     c_frozen = float(sol.squeeze_coefficient_N_s_m)  # = −∂W/∂(dh/dt) > 0
     if with_free:
-        K, C = restoring_pad_coefficients(geometry, lubricant, sol, speed_rad_s=speed,
-                                          inlet_temperature_K=temperature, options=options)
+        K, C = pad_dynamic_coefficients(geometry, lubricant, sol, options)
         c_free = free_tilt_limit(K, C)[1]
     else:
         c_free = c_frozen

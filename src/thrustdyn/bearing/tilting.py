@@ -47,7 +47,7 @@ def default_tilt_step(geometry, film_m: float) -> float:
 
 def _pad_tilt_task(task) -> tuple[float, float]:
     """(moment about the diameter [N·m], load [N]) of one pad under one collar tilt."""
-    from thrustdyn.pad import pad_grid, solve_pad_film
+    from thrustdyn.pad import generalised_forces, pad_grid, solve_pad_film
 
     geometry, lubricant, film, speed, temperature, options, phi_k, axis, gamma = task
     grid = pad_grid(geometry, options)
@@ -55,7 +55,7 @@ def _pad_tilt_task(task) -> tuple[float, float]:
     sol = solve_pad_film(geometry, lubricant, film_m=film, speed_rad_s=speed,
                          inlet_temperature_K=temperature, options=options,
                          film_offset_m=gamma * arm)
-    return grid.integrate(arm * sol.pressure_Pa), float(sol.load_N)
+    return float(generalised_forces(grid, sol.pressure_Pa, shapes=[arm])[0]), float(sol.load_N)
 
 
 def side_tilting_stiffness(bearing, geometry, film_m: float, *, axis_angle_rad: float = 0.0,

@@ -21,15 +21,19 @@ limit) raises InputError.
 """
 
 from thrustdyn.pad.design_checks import DesignLimits, design_checks
-from thrustdyn.pad.dynamics import pad_axial_impedance, pad_dynamic_coefficients
+from thrustdyn.pad.dynamics import (
+    finite_difference_pad_coefficients, pad_axial_impedance, pad_dynamic_coefficients,
+)
 from thrustdyn.pad.geometry import PadGeometry
 from thrustdyn.pad.grid import PadGrid, pad_grid
 from thrustdyn.pad.options import PadSolverOptions
+from thrustdyn.pad.perturbation import FilmLinearisation, film_shapes, generalised_forces
 from thrustdyn.pad.solution import PadSolution
 from thrustdyn.pad.solver import solve_pad_film, solve_pad_load
 
 __all__ = [
-    "DesignLimits", "PadGeometry", "PadGrid", "PadSolution", "PadSolverOptions", "design_checks",
-    "pad_axial_impedance",
-    "pad_dynamic_coefficients", "pad_grid", "solve_pad_film", "solve_pad_load",
+    "DesignLimits", "FilmLinearisation", "PadGeometry", "PadGrid", "PadSolution",
+    "PadSolverOptions", "design_checks", "film_shapes", "finite_difference_pad_coefficients",
+    "generalised_forces", "pad_axial_impedance", "pad_dynamic_coefficients", "pad_grid",
+    "solve_pad_film", "solve_pad_load",
 ]

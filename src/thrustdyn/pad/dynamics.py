@@ -3,23 +3,20 @@
 Generalised film forces Q = (W, M_pitch, M_roll) = ∫ p ∂h/∂q dA, conjugate to
 q = (h_p, pitch, roll). About the state, δQ = −K δq − C δq̇ with K = −∂Q/∂q (3×3, N/m, N, N·m/rad
 ...) and C = −∂Q/∂q̇. Reynolds is linear in p on the non-cavitated set, so both are exact
-linearisations: K through dp = A_FF⁻¹(db − dA p), C through the squeeze right-hand side alone.
+linearisations (perturbation.py): K through dp = A_FF⁻¹(db − dA p), C through the squeeze
+right-hand side alone. finite_difference_pad_coefficients is the independent second method
+(centred differences of frozen-tilt, frozen-temperature solves).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from thrustdyn.errors import InputError
 from thrustdyn.lubricant.oil import Lubricant
 from thrustdyn.pad.geometry import PadGeometry
-from thrustdyn.pad.grid import pad_grid
 from thrustdyn.pad.options import PadSolverOptions
-from thrustdyn.pad.reynolds import (
-    apply_operator, conductances, couette_rhs, solve_reynolds, squeeze_rhs,
-)
+from thrustdyn.pad.perturbation import FilmLinearisation, film_shapes, generalised_forces
 from thrustdyn.pad.solution import PadSolution
-from thrustdyn.pad.turbulence import flow_factor_film_exponents, turbulent_coefficients
 
 
 def pad_dynamic_coefficients(
@@ -28,52 +25,130 @@ def pad_dynamic_coefficients(
     solution: PadSolution,
     options: PadSolverOptions | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """(K, C), 3×3 each: stiffness −∂Q/∂q and damping −∂Q/∂q̇ of Q = (W, M_pitch, M_roll)
-    with respect to q = (film at pivot, pitch, roll), at the solution's film, viscosity and
-    cavitation set (temperature frozen). Rows: W [N], M_pitch, M_roll [N·m]; columns: h_p [m],
-    pitch, roll [rad]. ``options`` must be those of the solve (grid, turbulence)."""
-    n_r, n_t = solution.pressure_Pa.shape
-    if options is None:
-        options = PadSolverOptions(n_r=n_r, n_theta=n_t, turbulent=solution.turbulent)
-    if (options.n_r, options.n_theta) != (n_r, n_t):
-        raise InputError("options", (options.n_r, options.n_theta), f"grid must match the solution {(n_r, n_t)}")
-    g = pad_grid(geometry, options)
-    h, mu = solution.film_m, solution.viscosity_Pa_s
-    speed = solution.speed_rad_s
-    if solution.turbulent:
-        k_r, k_t, _ = turbulent_coefficients(
-            solution.reynolds, options.turbulence_onset_reynolds, options.turbulence_full_reynolds)
-    else:
-        k_r = k_t = 12.0
-    g_r, g_t = h**3 / (k_r * mu), h**3 / (k_t * mu)
-    cond = conductances(g, g_r, g_t)
-    b = couette_rhs(g, h, speed)
-    rey = solve_reynolds(g, cond, b, solution.cavitated, options.max_active_set_iterations)
-    p = rey.pressure_Pa
-    arms = [np.ones(g.shape), g.pitch_arm_m, g.roll_arm_m]
-    e_r, e_t = flow_factor_film_exponents(
-        solution.reynolds, solution.turbulent, options.turbulence_onset_reynolds,
-        options.turbulence_full_reynolds)
-    rhs = []
-    for dh in arms:
-        rel = dh / h
-        d_cond = conductances(g, g_r * e_r * rel, g_t * e_t * rel)
-        rhs.append(couette_rhs(g, dh, speed) - apply_operator(d_cond, p))
-    rhs += [squeeze_rhs(g, dh) for dh in arms]
-    stacked = np.stack([np.where(rey.free, r, 0.0).ravel() for r in rhs], axis=1)
-    dp = rey.lu.solve(stacked) * rey.free.ravel()[:, None]
-    weights = np.stack([(g.area_m2 * arm).ravel() for arm in arms])  # (3, n)
-    dq = weights @ dp  # (3, 6): column k = ∂Q/∂(q or q̇)_k
+    """Stiffness K = −∂Q/∂q and damping C = −∂Q/∂q̇ of one pad about a solution (exact).
+
+    Q = (W, M_pitch, M_roll) = ∫ p ∂h/∂q dA, q = (h_p, pitch, roll); linearised at the
+    solution's film, viscosity and cavitation set (temperature frozen): δQ = −K δq − C δq̇.
+
+    Parameters
+    ----------
+    geometry : PadGeometry
+        The pad that was solved.
+    lubricant : Lubricant
+        Its oil (unused at frozen viscosity; kept for the signature shared with
+        :func:`finite_difference_pad_coefficients`).
+    solution : PadSolution
+        The solved state (``solve_pad_film`` or ``solve_pad_load``).
+    options : PadSolverOptions, optional
+        Those of the solve (grid, turbulence); default: the default options on the solution's
+        grid with its turbulence switch.
+
+    Returns
+    -------
+    K, C : numpy.ndarray
+        3×3 each. Rows W [N], M_pitch, M_roll [N·m]; columns h_p [m], pitch, roll [rad]
+        (K in N/m, N/rad, N·m/m, N·m/rad; C the same per unit velocity, e.g. N·s/m).
+
+    Raises
+    ------
+    InputError
+        If the options' grid is not the solution's.
+    """
+    lin = FilmLinearisation.at_solution(geometry, solution, options)
+    shapes = film_shapes(lin.grid)
+    dq = lin.force_sensitivities(shapes, shapes)  # (3, 6): column k = ∂Q/∂(q or q̇)_k
     return -dq[:, :3], -dq[:, 3:]
 
 
-def pad_axial_impedance(stiffness: np.ndarray, damping: np.ndarray, pad_inertia_kg_m2, omega_rad_s):
-    """Axial dynamic stiffness Z(ω) [N/m] of a pad whose pitch and roll follow with inertia J:
+def finite_difference_pad_coefficients(geometry, lubricant, solution, *, speed_rad_s=None,
+                                       inlet_temperature_K=None, options=None,
+                                       relative_step=1e-5):
+    """Restoring (K, C) 3×3 of one pad by centred differences of frozen solves.
 
-    Z = Z_hh − Z_hα (Z_αα − ω² J I)⁻¹ Z_αh,  Z = K + iωC, δW = −Z δh_p.
+    The independent check of :func:`pad_dynamic_coefficients`: K = −∂Q/∂q at frozen tilt and
+    frozen temperature field, C = −∂Q/∂q̇ from squeeze fields ∂h/∂t = q̇_j·∂h/∂q_j (Q is linear
+    in the squeeze on a fixed cavitation set). Steps: ``relative_step`` of the film (and of the
+    film change across the pad for the tilts).
+
+    Parameters
+    ----------
+    geometry : PadGeometry
+        The pad.
+    lubricant : Lubricant
+        Its oil.
+    solution : PadSolution
+        The state to differentiate about (its temperature field is frozen).
+    speed_rad_s : float, optional
+        Collar speed Ω [rad/s]; default that of the solution.
+    inlet_temperature_K : float, optional
+        Oil inlet temperature [K]; default that of the solution.
+    options : PadSolverOptions, optional
+        Those of the solve.
+    relative_step : float
+        Step relative to the pivot film [-].
+
+    Returns
+    -------
+    K, C : numpy.ndarray
+        3×3 each, as :func:`pad_dynamic_coefficients`.
+    """
+    from thrustdyn.pad.grid import pad_grid
+    from thrustdyn.pad.solver import solve_pad_film
+
+    speed_rad_s = solution.speed_rad_s if speed_rad_s is None else speed_rad_s
+    if inlet_temperature_K is None:
+        inlet_temperature_K = solution.inlet_temperature_K
+    grid = pad_grid(geometry, options)
+    h0 = solution.film_pivot_m
+    q0 = np.array([h0, solution.pitch_rad, solution.roll_rad])
+    steps = relative_step * h0 * np.array([1.0, 1.0 / geometry.outer_radius_m,
+                                           1.0 / geometry.outer_radius_m])
+    shapes = film_shapes(grid)
+    frozen = dict(speed_rad_s=speed_rad_s, inlet_temperature_K=inlet_temperature_K,
+                  options=options, temperature_field_K=solution.temperature_K,
+                  film_offset_m=solution.film_offset_m)
+
+    def Q(q, squeeze=0.0):
+        sol = solve_pad_film(geometry, lubricant, film_m=q[0], tilt=(q[1], q[2]),
+                             squeeze_velocity_m_s=squeeze, **frozen)
+        return generalised_forces(grid, sol.pressure_Pa)
+
+    K = np.empty((3, 3))
+    C = np.empty((3, 3))
+    rate = relative_step * h0 * speed_rad_s  # a squeeze velocity small against Ω·h
+    for j in range(3):
+        dq = np.zeros(3)
+        dq[j] = steps[j]
+        K[:, j] = -(Q(q0 + dq) - Q(q0 - dq)) / (2 * steps[j])
+        field = rate * shapes[j] / (steps[j] / steps[0])
+        C[:, j] = -(Q(q0, field) - Q(q0, -field)) / (2 * rate / (steps[j] / steps[0]))
+    return K, C
+
+
+def pad_axial_impedance(stiffness: np.ndarray, damping: np.ndarray, pad_inertia_kg_m2, omega_rad_s):
+    """Axial dynamic stiffness Z(ω) of a pad whose pitch and roll follow with inertia J.
+
+    Z = Z_hh − Z_hα (Z_αα − ω² J I)⁻¹ Z_αh,  Z = K + iωC,  δW = −Z δh_p.
     Re Z is the dynamic stiffness, Im Z/ω the damping. The same J is used for pitch and roll
     (only J about the pivot is published). J = 0 or ω = 0: quasi-static tilt.
-    Vectorised over omega_rad_s (returns an array of its shape).
+
+    Parameters
+    ----------
+    stiffness, damping : numpy.ndarray
+        K and C, 3×3, of :func:`pad_dynamic_coefficients`.
+    pad_inertia_kg_m2 : float or None
+        Pad inertia J about the pivot [kg·m²]; None: massless.
+    omega_rad_s : float or array_like
+        Frequency ω [rad/s].
+
+    Returns
+    -------
+    complex or numpy.ndarray
+        Z(ω) [N/m], of the shape of ``omega_rad_s``.
+
+    See Also
+    --------
+    thrustdyn.bearing.condensation.reduced_impedance : the same condensation, with checks.
     """
     w = np.atleast_1d(np.asarray(omega_rad_s, dtype=float))
     j = 0.0 if pad_inertia_kg_m2 is None else float(pad_inertia_kg_m2)

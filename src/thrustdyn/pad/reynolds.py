@@ -115,8 +115,25 @@ class ReynoldsSolution:
     iterations: int
 
     def solve_free(self, rhs: np.ndarray) -> np.ndarray:
-        """Solve L_FF x = rhs_F, x = 0 off the free set (the linearisation at fixed active set)."""
-        x = self.lu.solve(np.where(self.free, rhs, 0.0).ravel()).reshape(rhs.shape)
+        """Solve L_FF x = rhs_F with the factorisation of the solve, x = 0 off the free set.
+
+        Parameters
+        ----------
+        rhs : numpy.ndarray
+            One right-hand side of the grid's shape, or a stack of k of them, shape
+            ``(k, n_r, n_theta)`` (solved together, one back-substitution each).
+
+        Returns
+        -------
+        numpy.ndarray
+            x, of the shape of ``rhs`` (the linearisation at fixed active set).
+        """
+        shape = self.free.shape
+        if rhs.shape == shape:
+            x = self.lu.solve(np.where(self.free, rhs, 0.0).ravel()).reshape(shape)
+            return np.where(self.free, x, 0.0)
+        stacked = np.where(self.free, rhs, 0.0).reshape(rhs.shape[0], -1).T
+        x = self.lu.solve(stacked).T.reshape(rhs.shape)
         return np.where(self.free, x, 0.0)
 
 

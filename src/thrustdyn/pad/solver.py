@@ -26,11 +26,12 @@ from thrustdyn.pad.energy import EnergySolution, collar_shear_power, solve_energ
 from thrustdyn.pad.geometry import PadGeometry
 from thrustdyn.pad.grid import PadGrid, pad_grid
 from thrustdyn.pad.options import PadSolverOptions
+from thrustdyn.pad.perturbation import FilmLinearisation, generalised_forces
 from thrustdyn.pad.reynolds import (
     ReynoldsSolution,
-    apply_operator,
     conductances,
     couette_rhs,
+    flow_factors,
     solve_reynolds,
     squeeze_rhs,
 )
@@ -38,7 +39,7 @@ from thrustdyn.pad.solution import PadSolution
 from thrustdyn.pad.turbulence import (
     LAMINAR_FLOW_COEFFICIENT, flow_factor_film_exponents, local_reynolds, turbulent_coefficients,
 )
-from thrustdyn.units import ZERO_CELSIUS_K
+from thrustdyn.units import celsius_to_kelvin, m2_s_to_cst
 
 
 @dataclass(frozen=True, eq=False)
@@ -128,7 +129,7 @@ def _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K, squ
     if not math.isfinite(mu_in) or mu_in <= 0.0:
         raise InputError("lubricant viscosity", mu_in, f"must be > 0 at {t_in} K")
     if lubricant.constant_viscosity_Pa_s is None:
-        nu_in_cSt = float(lubricant.kinematic_viscosity_m2_s(t_in)) * 1e6
+        nu_in_cSt = float(m2_s_to_cst(lubricant.kinematic_viscosity_m2_s(t_in)))
         if nu_in_cSt < WALTHER_MIN_CST:
             raise InputError(
                 "inlet_temperature_K", t_in,
@@ -169,47 +170,29 @@ def _evaluate(pb: _Problem, hp, pitch, roll, temperature_K, contact=None) -> _St
     else:
         k_r = k_t = LAMINAR_FLOW_COEFFICIENT
         shear = 1.0
-    h3_mu = h**3 / mu
-    g_r, g_t = h3_mu / k_r, h3_mu / k_t
+    g_r, g_t = flow_factors(g, h, mu, k_r, k_t)
     cond = conductances(g, g_r, g_t)
     b = couette_rhs(g, h, pb.speed_rad_s) + squeeze_rhs(g, pb.squeeze_m_s)
     rey = solve_reynolds(g, cond, b, contact, pb.options.max_active_set_iterations)
     p = rey.pressure_Pa
+    load, pitch_moment, roll_moment = generalised_forces(g, p)
     return _State(
         film_pivot_m=hp, pitch_rad=pitch, roll_rad=roll, film_m=h,
         temperature_K=np.broadcast_to(temperature_K, h.shape), viscosity_Pa_s=mu, reynolds=re,
         g_r=g_r, g_theta=g_t, shear_factor=shear, conductance=cond, reynolds_solution=rey,
-        load_N=g.integrate(p), pitch_moment_Nm=g.integrate(p * g.pitch_arm_m),
-        roll_moment_Nm=g.integrate(p * g.roll_arm_m),
+        load_N=float(load), pitch_moment_Nm=float(pitch_moment), roll_moment_Nm=float(roll_moment),
     )
 
 
-def _pressure_sensitivities(pb: _Problem, st: _State, dh_fields: list[np.ndarray]) -> list[np.ndarray]:
-    """dp for each film perturbation dh at frozen viscosity and active set (exact linearisation,
-    the turbulent coefficients' dependence on the film through Re included)."""
-    g = pb.grid
-    p = st.pressure_Pa
+def _linearisation(pb: _Problem, st: _State) -> FilmLinearisation:
+    """The state's film at frozen viscosity and active set (exact linearisation, the turbulent
+    coefficients' dependence on the film through Re included)."""
     o = pb.options
-    e_r, e_t = flow_factor_film_exponents(
+    exponents = flow_factor_film_exponents(
         st.reynolds, o.turbulent, o.turbulence_onset_reynolds, o.turbulence_full_reynolds)
-    rhs = []
-    for dh in dh_fields:
-        rel = dh / st.film_m
-        d_cond = conductances(g, st.g_r * e_r * rel, st.g_theta * e_t * rel)
-        rhs.append(couette_rhs(g, dh, pb.speed_rad_s) - apply_operator(d_cond, p))
-    return _solve_many(st.reynolds_solution, rhs)
-
-
-def _solve_many(rey: ReynoldsSolution, rhs: list[np.ndarray]) -> list[np.ndarray]:
-    shape = rhs[0].shape
-    stacked = np.stack([np.where(rey.free, r, 0.0).ravel() for r in rhs], axis=1)
-    x = rey.lu.solve(stacked)
-    return [np.where(rey.free, x[:, k].reshape(shape), 0.0) for k in range(len(rhs))]
-
-
-def _generalised_forces(g: PadGrid, dp: np.ndarray) -> np.ndarray:
-    """(∫dp dA, ∫dp·r sin(θp−θ) dA, ∫dp·(r cos(θp−θ) − r_p) dA)."""
-    return np.array([g.integrate(dp), g.integrate(dp * g.pitch_arm_m), g.integrate(dp * g.roll_arm_m)])
+    return FilmLinearisation(
+        grid=pb.grid, reynolds_solution=st.reynolds_solution, film_m=st.film_m, g_r=st.g_r,
+        g_theta=st.g_theta, film_exponents=exponents, speed_rad_s=pb.speed_rad_s)
 
 
 # ----------------------------------------------------------------------------- Newton
@@ -243,7 +226,7 @@ class _Unknowns:
         dh = [hp / L * g.pitch_arm_m, hp / L * g.roll_arm_m]
         if self.mode == "load":
             dh.insert(0, st.film_m - self.pb.offset_m)  # ∂h/∂s, s = ln h_p
-        dq = np.array([_generalised_forces(g, dp) for dp in _pressure_sensitivities(self.pb, st, dh)]).T
+        dq = _linearisation(self.pb, st).force_sensitivities(dh)
         w = st.load_N
         wl = w * L
         rp, rr = st.pitch_moment_Nm / wl, st.roll_moment_Nm / wl
@@ -340,7 +323,7 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
     # no film temperature can fall below the coldest oil or wall (maximum principle)
     t_floor = pb.inlet_temperature_K
     if o.wall_heat_transfer_W_m2K > 0.0 and o.wall_temperature_C is not None:
-        t_floor = min(t_floor, o.wall_temperature_C + ZERO_CELSIUS_K)
+        t_floor = min(t_floor, celsius_to_kelvin(o.wall_temperature_C))
     d_temp = np.inf
     for _ in range(o.max_coupling_iterations):
         state, z, n = _newton(pb, unk, z, temperature, contact)
@@ -433,7 +416,7 @@ def _energy(pb: _Problem, st: _State, tolerance_K: float | None = None) -> Energ
         tolerance_K=1e-2 * o.temperature_tolerance_K if tolerance_K is None else tolerance_K,
         initial_temperature_K=st.temperature_K if pb.thermal else None,
         wall_heat_transfer_W_m2K=o.wall_heat_transfer_W_m2K,
-        wall_temperature_K=None if o.wall_temperature_C is None else o.wall_temperature_C + ZERO_CELSIUS_K,
+        wall_temperature_K=None if o.wall_temperature_C is None else celsius_to_kelvin(o.wall_temperature_C),
     )
 
 
@@ -448,8 +431,7 @@ def _raise_closure(pb: _Problem, st: _State, load_N: float):
 # ----------------------------------------------------------------------------- results
 def _squeeze_coefficient(pb: _Problem, st: _State) -> float:
     """−∂W/∂(∂h/∂t) for a uniform ∂h/∂t at frozen tilt, temperature and active set [N·s/m]."""
-    dp = st.reynolds_solution.solve_free(squeeze_rhs(pb.grid, 1.0))
-    return -pb.grid.integrate(dp)
+    return -float(_linearisation(pb, st).force_sensitivities(squeeze_rates=[1.0])[0, 0])
 
 
 def _result(pb: _Problem, st: _State, en: EnergySolution, iterations: int, free_tilt: bool) -> PadSolution:
