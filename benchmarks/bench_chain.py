@@ -13,15 +13,19 @@ Target: chain cost per point ≤ 2× the one-mass model's.
 
 from __future__ import annotations
 
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))  # test support laws
 
 CL = 260e-6
 
 
 def _laws():
-    from thrustdyn.bearing.analytic import InverseSquareBearing
+    from _analytic_bearing import InverseSquareBearing
 
     return {"bearing-1": InverseSquareBearing.from_centred_stiffness(CL, 1.2e9, 6e4),
             "bearing-2": InverseSquareBearing.from_centred_stiffness(CL, 1.4e9, 6e4)}

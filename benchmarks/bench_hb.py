@@ -42,7 +42,7 @@ def run() -> list[dict]:
     from scipy.special import ellipk
 
     from _hb_systems import Duffing
-    from thrustdyn.bearing.analytic import InverseSquareBearing
+    from _analytic_bearing import InverseSquareBearing
     from thrustdyn.models.axial.one_mass import OneMassAxialModel
     from thrustdyn.solvers.backbone import backbone
     from thrustdyn.solvers.continuation import frequency_response

@@ -13,16 +13,20 @@ well under a minute on one core.
 
 from __future__ import annotations
 
+import sys
 import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))  # test support laws
 
 BAND = (2 * np.pi * 60.0, 2 * np.pi * 270.0)
 
 
 def _analytic_rig(load_kN):
-    from thrustdyn.bearing.analytic import InverseSquareBearing
+    from _analytic_bearing import InverseSquareBearing
     from thrustdyn.models.axial.one_mass import OneMassAxialModel
 
     law = InverseSquareBearing.from_centred_stiffness(260e-6, 5e7, 7.3e3)

@@ -8,7 +8,7 @@ import math
 import pytest
 from typer.testing import CliRunner
 
-from thrustdyn.bearing.analytic import InverseSquareBearing
+from _analytic_bearing import InverseSquareBearing
 from thrustdyn.cli.main import app
 
 CL = 260e-6

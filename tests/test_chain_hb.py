@@ -167,7 +167,7 @@ def test_nlvib_two_mass_chain_coexisting_stable_orbits_by_the_project_integrator
 
 
 def _rig(loader_k, damping=1e6):
-    from thrustdyn.bearing.analytic import InverseSquareBearing
+    from _analytic_bearing import InverseSquareBearing
     from thrustdyn.models.axial.chain_spec import ChainSpec, build_chain
 
     cl = 260e-6

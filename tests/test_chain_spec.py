@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from test_chain_support import PowerLawBearing
-from thrustdyn.bearing.analytic import InverseSquareBearing
+from _analytic_bearing import InverseSquareBearing
 from thrustdyn.errors import InputError
 from thrustdyn.models.axial.chain_modes import chain_modes
 from thrustdyn.models.axial.chain_spec import build_chain, one_mass_chain, parse_chain_spec

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from thrustdyn.bearing.analytic import InverseSquareBearing
+from _analytic_bearing import InverseSquareBearing
 from thrustdyn.errors import InputError
 from thrustdyn.parameter_sets.rig_chain import RIG_CHAIN, get_rig_chain
 from thrustdyn.studies.chain_stiffness import (

@@ -5,7 +5,7 @@ import pytest
 from scipy.optimize import brentq, minimize_scalar
 
 from _hb_systems import Duffing
-from thrustdyn.bearing.analytic import InverseSquareBearing
+from _analytic_bearing import InverseSquareBearing
 from thrustdyn.errors import InputError
 from thrustdyn.models.axial.one_mass import OneMassAxialModel
 from thrustdyn.solvers.continuation import frequency_response

@@ -73,7 +73,7 @@ def test_fold_curve_figure_marks_the_cusp():
 
 
 def test_time_series_and_envelope_figures():
-    from thrustdyn.bearing.analytic import InverseSquareBearing
+    from _analytic_bearing import InverseSquareBearing
     from thrustdyn.models.axial.one_mass import OneMassAxialModel
 
     law = InverseSquareBearing.from_centred_stiffness(260e-6, 5e7, 7.3e3)

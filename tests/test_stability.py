@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from _hb_systems import Duffing
-from thrustdyn.bearing.analytic import InverseSquareBearing
+from _analytic_bearing import InverseSquareBearing
 from thrustdyn.models.axial.one_mass import OneMassAxialModel
 from thrustdyn.solvers.continuation import frequency_response
 from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance, solve_hb

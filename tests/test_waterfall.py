@@ -8,7 +8,7 @@ import pytest
 from scipy.optimize import brentq
 
 from _hb_systems import Duffing
-from thrustdyn.bearing.analytic import InverseSquareBearing
+from _analytic_bearing import InverseSquareBearing
 from thrustdyn.errors import InputError
 from thrustdyn.io.netcdf import load_dataset, save_dataset
 from thrustdyn.models.axial.one_mass import OneMassAxialModel

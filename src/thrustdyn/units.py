@@ -17,6 +17,11 @@ def rad_s_to_rpm(omega_rad_s):
     return omega_rad_s * 60.0 / (2.0 * math.pi)
 
 
+def rpm_to_hz(speed_rpm):
+    """Rotation frequency f [Hz] = n [rpm]/60 (the 1X line of a Campbell diagram)."""
+    return speed_rpm / 60.0
+
+
 def celsius_to_kelvin(t_C):
     """T [K] = T [°C] + 273.15."""
     return t_C + ZERO_CELSIUS_K

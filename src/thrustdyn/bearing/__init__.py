@@ -17,8 +17,9 @@ c(x, ω) in between with the pads' inertia J_pad. Pivot compliance (bearing.pivo
 side position s = h − δ(W_pad); the film's damping (at h) is seen as C·(dh/ds)².
 equilibrium_position(curves, load_N): load_N > 0 is carried by the direct side.
 
-Imports go downward only (lubricant, pad); analytic.py (a closed-form inverse-square bearing for
-solver tests) and pivot.py (Hertz / linear / rigid pivots) are leaves the pivot hook receives.
+Imports go downward only (lubricant, pad); pivot.py (Hertz / linear / rigid pivots) is a leaf
+the pivot hook receives. The pad layer's linearisation (thrustdyn.pad.perturbation) gives the
+pad coefficients the side curves, the reduced coefficients and the collar tilt build on.
 """
 
 from thrustdyn.bearing.cache import ResultCache, cache_key, default_cache_dir

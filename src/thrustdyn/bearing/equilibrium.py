@@ -14,6 +14,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from thrustdyn.errors import FilmClosureError, InputError
+from thrustdyn.units import m_to_um
 
 
 @dataclasses.dataclass(frozen=True)
@@ -32,7 +33,7 @@ class EquilibriumPoint:
 
     @property
     def x_um(self) -> float:
-        return self.x_m * 1e6
+        return m_to_um(self.x_m)
 
 
 def equilibrium_position(curves, load_N: float, *, xtol_m: float | None = None) -> EquilibriumPoint:

@@ -21,7 +21,8 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from thrustdyn.errors import ConvergenceError, InputError
+from thrustdyn.errors import ConvergenceError, InputError, input_error_from_validation
+from thrustdyn.units import gpa_to_pa, mm_to_m
 
 
 @runtime_checkable
@@ -82,19 +83,19 @@ class HertzPivot(_Strict):
     @property
     def contact_modulus_Pa(self) -> float:
         """E* = 1/[(1 − ν1²)/E1 + (1 − ν2²)/E2] [Pa]."""
-        e1, e2 = self.pivot_modulus_GPa * 1e9, self.seat_modulus_GPa * 1e9
+        e1, e2 = gpa_to_pa(self.pivot_modulus_GPa), gpa_to_pa(self.seat_modulus_GPa)
         return 1.0 / ((1 - self.pivot_poisson**2) / e1 + (1 - self.seat_poisson**2) / e2)
 
     def deflection_m(self, pad_load_N):
         """δ = (9W²/(16·R·E*²))^(1/3) [m]."""
         w = _loads(pad_load_N)
-        r = self.radius_mm * 1e-3
+        r = mm_to_m(self.radius_mm)
         return np.cbrt(9.0 * w**2 / (16.0 * r * self.contact_modulus_Pa**2))
 
     def stiffness_N_m(self, pad_load_N):
         """k = dW/dδ = (6·W·R·E*²)^(1/3) [N/m] (zero at zero load)."""
         w = _loads(pad_load_N)
-        r = self.radius_mm * 1e-3
+        r = mm_to_m(self.radius_mm)
         return np.cbrt(6.0 * w * r * self.contact_modulus_Pa**2)
 
 
@@ -111,9 +112,7 @@ def make_pivot(spec: dict | None) -> PivotModel:
     try:
         return classes[kind].model_validate(spec)
     except ValidationError as error:
-        first = error.errors()[0]
-        field = "pivot." + ".".join(str(p) for p in first["loc"])
-        raise InputError(field, first.get("input"), first["msg"]) from None
+        raise input_error_from_validation(error, "pivot") from None
 
 
 def series_stiffness(*stiffnesses):

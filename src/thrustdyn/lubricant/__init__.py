@@ -1,7 +1,8 @@
 """Lubricant properties vs temperature (Walther / ASTM D341 viscosity).
 
+>>> from thrustdyn.units import m2_s_to_cst
 >>> oil = get_lubricant("ISO VG32")
->>> round(float(oil.kinematic_viscosity_m2_s(328.15)) * 1e6, 1)
+>>> round(float(m2_s_to_cst(oil.kinematic_viscosity_m2_s(328.15))), 1)
 18.0
 """
 

@@ -6,22 +6,15 @@ from __future__ import annotations
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from thrustdyn.errors import InputError
+from thrustdyn.errors import InputError, input_error_from_validation
 from thrustdyn.lubricant.walther import (
     walther_coefficients,
     walther_dlog_nu_dT,
     walther_kinematic_viscosity_cSt,
 )
-from thrustdyn.units import ZERO_CELSIUS_K
+from thrustdyn.units import celsius_to_kelvin, cst_to_m2_s
 
-REFERENCE_DENSITY_TEMPERATURE_K = 15.0 + ZERO_CELSIUS_K
-
-
-def pydantic_to_input_error(error: ValidationError, model: str) -> InputError:
-    """First pydantic validation error as an InputError naming the field and value."""
-    first = error.errors()[0]
-    field = ".".join(str(p) for p in first["loc"]) or model
-    return InputError(f"{model}.{field}", first.get("input"), first["msg"])
+REFERENCE_DENSITY_TEMPERATURE_K = celsius_to_kelvin(15.0)
 
 
 class _Validated(BaseModel):
@@ -33,7 +26,7 @@ class _Validated(BaseModel):
         try:
             super().__init__(**data)
         except ValidationError as error:
-            raise pydantic_to_input_error(error, type(self).__name__) from None
+            raise input_error_from_validation(error, type(self).__name__) from None
 
 
 class Lubricant(_Validated):
@@ -71,7 +64,7 @@ class Lubricant(_Validated):
     def walther_AB(self) -> tuple[float, float]:
         """Walther constants (A, B) with nu in cSt and T in K."""
         return walther_coefficients(
-            self.t1_C + ZERO_CELSIUS_K, self.nu1_cSt, self.t2_C + ZERO_CELSIUS_K, self.nu2_cSt
+            celsius_to_kelvin(self.t1_C), self.nu1_cSt, celsius_to_kelvin(self.t2_C), self.nu2_cSt
         )
 
     def density_kg_m3(self, temperature_K):
@@ -86,7 +79,7 @@ class Lubricant(_Validated):
         if self.constant_viscosity_Pa_s is not None:
             return self.constant_viscosity_Pa_s / self.density_kg_m3(temperature_K)
         a, b = self.walther_AB
-        return walther_kinematic_viscosity_cSt(temperature_K, a, b) * 1e-6
+        return cst_to_m2_s(walther_kinematic_viscosity_cSt(temperature_K, a, b))
 
     def dynamic_viscosity_Pa_s(self, temperature_K):
         """mu(T) = nu(T)·rho(T) [Pa·s], or the constant viscosity if one is set."""

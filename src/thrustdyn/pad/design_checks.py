@@ -13,6 +13,7 @@ from pydantic import Field
 
 from thrustdyn.lubricant.oil import _Validated
 from thrustdyn.pad.solution import PadSolution
+from thrustdyn.units import kelvin_to_celsius, m_to_um
 
 
 class DesignLimits(_Validated):
@@ -34,12 +35,13 @@ def design_checks(solution: PadSolution, limits: DesignLimits | None = None,
     """Findings (one sentence each, with value and limit) of solution against limits; []: none."""
     lim = limits if limits is not None else DesignLimits()
     found = []
-    t_max_C = solution.T_max_K - 273.15
+    t_max_C = kelvin_to_celsius(solution.T_max_K)
+    h_min_um = m_to_um(solution.h_min_m)
     if t_max_C > lim.max_temperature_C:
         found.append(f"T_max = {t_max_C:.1f} °C exceeds the pad temperature limit "
                      f"{lim.max_temperature_C:g} °C")
-    if solution.h_min_m * 1e6 < lim.min_film_um:
-        found.append(f"h_min = {solution.h_min_m * 1e6:.2f} µm is below the minimum film "
+    if h_min_um < lim.min_film_um:
+        found.append(f"h_min = {h_min_um:.2f} µm is below the minimum film "
                      f"{lim.min_film_um:g} µm")
     if lim.check_flow_regime and not solution.turbulent and \
             solution.Re_max > turbulence_onset_reynolds:

@@ -7,6 +7,7 @@ import math
 from pydantic import Field, model_validator
 
 from thrustdyn.lubricant.oil import _Validated
+from thrustdyn.units import mm_to_m
 
 
 class PadGeometry(_Validated):
@@ -46,7 +47,8 @@ class PadGeometry(_Validated):
     @classmethod
     def from_diameters_mm(cls, *, outer_diameter_mm: float, inner_diameter_mm: float, **kw):
         """Build from OD/ID in mm (catalogue form)."""
-        return cls(inner_radius_m=inner_diameter_mm * 5e-4, outer_radius_m=outer_diameter_mm * 5e-4, **kw)
+        return cls(inner_radius_m=0.5 * mm_to_m(inner_diameter_mm),
+                   outer_radius_m=0.5 * mm_to_m(outer_diameter_mm), **kw)
 
     @property
     def pad_angle_rad(self) -> float:

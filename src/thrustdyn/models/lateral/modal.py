@@ -22,7 +22,7 @@ import xarray as xr
 
 from thrustdyn.errors import InputError
 from thrustdyn.models.lateral.rotor import Rotor
-from thrustdyn.units import rad_s_to_hz, rpm_to_rad_s
+from thrustdyn.units import rad_s_to_hz, rpm_to_hz, rpm_to_rad_s
 
 # Eigenvalues with |Im λ| below this fraction of |λ| are treated as overdamped (not a mode).
 _OSCILLATORY = 1e-9
@@ -173,7 +173,7 @@ class CampbellResult:
     @property
     def one_x_Hz(self) -> np.ndarray:
         """Synchronous (1X) excitation line f = n/60 [Hz]."""
-        return self.speed_rpm / 60.0
+        return rpm_to_hz(self.speed_rpm)
 
     def to_dataset(self) -> xr.Dataset:
         mode = np.arange(self.frequency_Hz.shape[1])

@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from thrustdyn.errors import InputError
+from thrustdyn.errors import InputError, input_error_from_validation
 from thrustdyn.models.lateral.beam import DOFS_PER_NODE, element_matrices
 
 
@@ -26,9 +26,7 @@ class _Frozen(BaseModel):
         try:
             return cls(**data)
         except ValidationError as error:
-            first = error.errors()[0]
-            field = ".".join(str(p) for p in first["loc"]) or cls.__name__
-            raise InputError(f"{cls.__name__}.{field}", first.get("input"), first["msg"]) from None
+            raise input_error_from_validation(error, cls.__name__) from None
 
 
 class Material(_Frozen):
@@ -172,13 +170,11 @@ class Rotor(_Frozen):
             return cls(**data)
         except ValidationError as error:
             first = error.errors()[0]
-            loc = ".".join(str(p) for p in first["loc"])
             msg = first["msg"]
-            value = first.get("input")
-            if not loc and "outside the rotor" in msg:  # node index check
+            if not first["loc"] and "outside the rotor" in msg:  # node index check: name the item
                 loc = msg.split(" = ")[0].replace("Value error, ", "")
-                value = int(msg.split(" = ")[1].split()[0])
-            raise InputError(f"Rotor.{loc}" if loc else "Rotor", value, msg) from None
+                raise InputError(f"Rotor.{loc}", int(msg.split(" = ")[1].split()[0]), msg) from None
+            raise input_error_from_validation(error, "Rotor") from None
 
     def with_tilt_springs(self, springs) -> "Rotor":
         """Copy with these tilting springs replacing the existing ones."""

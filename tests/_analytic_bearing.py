@@ -1,4 +1,4 @@
-"""An analytic double-sided bearing law: the isoviscous free-tilt pad scalings on both sides.
+"""Test support: an analytic double-sided bearing law, the isoviscous free-tilt pad scalings.
 
 For an isoviscous rigid tilting pad in free-tilt equilibrium the load scales exactly as 1/h²
 and the squeeze damping as 1/h³ (guide §3, §5). Per side, with a reference film h0:
@@ -9,8 +9,9 @@ and on the collar (direct film x, reverse film cl − x; bearing/force_law.py co
 
     F(x) = W(x) − W(cl − x),   C(x) = C(x) + C(cl − x).
 
-Stiffening without bound and singular at both films, like the real curves: useful to test the
-dynamic solvers against exact results, and as a quick model for users.
+Stiffening without bound and singular at both films, like the real curves: the dynamic solvers
+and the axial models are tested on it against exact results (and the benchmarks time them on
+it). It is an AxialForceLaw (thrustdyn.bearing.force_law), so it stands in for BearingCurves.
 """
 
 from __future__ import annotations
