@@ -11,7 +11,22 @@ from thrustdyn.lubricant.walther import walther_coefficients, walther_kinematic_
 
 
 def get_lubricant(name: str) -> Lubricant:
-    """A named lubricant of thrustdyn.parameter_sets (ISO VG32, VG46, VG68)."""
+    """A named lubricant of :mod:`thrustdyn.parameter_sets` (ISO VG32, VG46, VG68).
+
+    Parameters
+    ----------
+    name : str
+        Its name, e.g. ``"ISO VG32"``.
+
+    Returns
+    -------
+    Lubricant
+
+    Raises
+    ------
+    InputError
+        If no lubricant has that name.
+    """
     from thrustdyn.parameter_sets.lubricants import get_lubricant as _get
 
     return _get(name)

@@ -30,11 +30,43 @@ class _Validated(BaseModel):
 
 
 class Lubricant(_Validated):
-    """Oil properties vs temperature.
+    """Oil properties versus temperature, as validated data.
 
-    Viscosity: Walther/ASTM D341 through (T1, nu1), (T2, nu2); dynamic viscosity mu = nu·rho(T).
-    Density: rho(T) = rho_15·(1 - alpha·(T - 15 °C)). Specific heat and conductivity constant.
-    ``constant_viscosity_Pa_s`` replaces the Walther law by a constant (isoviscous studies/tests).
+    Viscosity: Walther / ASTM D341 through the catalogue points (T1, ν1) and (T2, ν2); dynamic
+    viscosity μ = ν·ρ(T). Density: ρ(T) = ρ_15·(1 − α·(T − 15 °C)). Specific heat and
+    conductivity constant. ``constant_viscosity_Pa_s`` replaces the Walther law by a constant
+    (isoviscous studies and tests).
+
+    Parameters
+    ----------
+    name : str
+        Name of the oil.
+    t1_C, t2_C : float
+        Catalogue temperatures [°C] (default 40 and 100 °C), t2_C > t1_C.
+    nu1_cSt, nu2_cSt : float
+        Kinematic viscosities there [cSt], nu2_cSt < nu1_cSt, both > 2 cSt.
+    density_15C_kg_m3 : float
+        ρ at 15 °C [kg/m³].
+    density_coefficient_per_K : float
+        Thermal expansion coefficient α [1/K].
+    specific_heat_J_kgK : float
+        c_p [J/(kg·K)].
+    thermal_conductivity_W_mK : float
+        k [W/(m·K)].
+    constant_viscosity_Pa_s : float, optional
+        A constant dynamic viscosity [Pa·s] replacing the Walther law.
+    source : str
+        Where the data come from.
+
+    Raises
+    ------
+    InputError
+        On a value out of range or catalogue points out of order.
+
+    References
+    ----------
+    ASTM D341, Standard practice for viscosity-temperature equations for liquid petroleum
+    products.
     """
 
     name: str
@@ -62,27 +94,65 @@ class Lubricant(_Validated):
 
     @property
     def walther_AB(self) -> tuple[float, float]:
-        """Walther constants (A, B) with nu in cSt and T in K."""
+        """Walther constants (A, B) of log10 log10(ν + 0.7) = A − B·log10 T, ν in cSt, T in K."""
         return walther_coefficients(
             celsius_to_kelvin(self.t1_C), self.nu1_cSt, celsius_to_kelvin(self.t2_C), self.nu2_cSt
         )
 
     def density_kg_m3(self, temperature_K):
-        """rho(T) [kg/m³]."""
+        """Density ρ(T) = ρ_15·(1 − α·(T − 288.15 K)).
+
+        Parameters
+        ----------
+        temperature_K : float or array_like
+            Temperature T [K].
+
+        Returns
+        -------
+        numpy.ndarray
+            ρ [kg/m³], of the shape of ``temperature_K``.
+        """
         t = np.asarray(temperature_K, dtype=float)
         return self.density_15C_kg_m3 * (
             1.0 - self.density_coefficient_per_K * (t - REFERENCE_DENSITY_TEMPERATURE_K)
         )
 
     def kinematic_viscosity_m2_s(self, temperature_K):
-        """nu(T) [m²/s] (Walther)."""
+        """Kinematic viscosity ν(T) (Walther), or μ_const/ρ(T) for a constant-viscosity oil.
+
+        Parameters
+        ----------
+        temperature_K : float or array_like
+            Temperature T [K].
+
+        Returns
+        -------
+        numpy.ndarray
+            ν [m²/s], of the shape of ``temperature_K``.
+        """
         if self.constant_viscosity_Pa_s is not None:
             return self.constant_viscosity_Pa_s / self.density_kg_m3(temperature_K)
         a, b = self.walther_AB
         return cst_to_m2_s(walther_kinematic_viscosity_cSt(temperature_K, a, b))
 
     def dynamic_viscosity_Pa_s(self, temperature_K):
-        """mu(T) = nu(T)·rho(T) [Pa·s], or the constant viscosity if one is set."""
+        """Dynamic viscosity μ(T) = ν(T)·ρ(T), or the constant viscosity if one is set.
+
+        Parameters
+        ----------
+        temperature_K : float or array_like
+            Temperature T [K], finite and > 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            μ [Pa·s], of the shape of ``temperature_K``.
+
+        Raises
+        ------
+        InputError
+            For a non-finite or non-positive temperature, or one beyond the density law (ρ <= 0).
+        """
         t = _checked_temperature(temperature_K)
         if self.constant_viscosity_Pa_s is not None:
             return np.full_like(t, self.constant_viscosity_Pa_s) if t.ndim else np.float64(
@@ -94,7 +164,18 @@ class Lubricant(_Validated):
         return self.kinematic_viscosity_m2_s(t) * rho
 
     def viscosity_temperature_slope(self, temperature_K):
-        """d ln(mu)/dT [1/K] (0 for a constant-viscosity oil)."""
+        """Viscosity-temperature slope d ln μ/dT = d ln ν/dT + d ln ρ/dT (0 at constant viscosity).
+
+        Parameters
+        ----------
+        temperature_K : float or array_like
+            Temperature T [K].
+
+        Returns
+        -------
+        numpy.ndarray
+            d ln μ/dT [1/K].
+        """
         t = _checked_temperature(temperature_K)
         if self.constant_viscosity_Pa_s is not None:
             return np.zeros_like(t)
@@ -103,11 +184,33 @@ class Lubricant(_Validated):
         return walther_dlog_nu_dT(t, a, b) + rho_slope
 
     def specific_heat(self, temperature_K=None) -> float:
-        """c_p [J/(kg·K)] (constant)."""
+        """Specific heat c_p (constant).
+
+        Parameters
+        ----------
+        temperature_K : float, optional
+            Temperature [K] (unused: the property is constant).
+
+        Returns
+        -------
+        float
+            c_p [J/(kg·K)].
+        """
         return self.specific_heat_J_kgK
 
     def thermal_conductivity(self, temperature_K=None) -> float:
-        """k [W/(m·K)] (constant)."""
+        """Thermal conductivity k (constant).
+
+        Parameters
+        ----------
+        temperature_K : float, optional
+            Temperature [K] (unused: the property is constant).
+
+        Returns
+        -------
+        float
+            k [W/(m·K)].
+        """
         return self.thermal_conductivity_W_mK
 
 

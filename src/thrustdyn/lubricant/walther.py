@@ -15,7 +15,23 @@ WALTHER_MIN_CST = 2.0  # lower end of the simple form's validity
 def walther_coefficients(
     t1_K: float, nu1_cSt: float, t2_K: float, nu2_cSt: float
 ) -> tuple[float, float]:
-    """(A, B) of the Walther line through two catalogue points (T1, nu1) and (T2, nu2)."""
+    """Constants (A, B) of the Walther line through two catalogue points.
+
+    log10 log10(ν + 0.7) = A − B·log10 T (ASTM D341), so
+    B = (z1 − z2)/(log10 T2 − log10 T1), A = z1 + B·log10 T1 with z = log10 log10(ν + 0.7).
+
+    Parameters
+    ----------
+    t1_K, t2_K : float
+        Catalogue temperatures [K].
+    nu1_cSt, nu2_cSt : float
+        Kinematic viscosities at them [cSt].
+
+    Returns
+    -------
+    a, b : float
+        A and B [-] (ν in cSt, T in K).
+    """
     z1 = np.log10(np.log10(nu1_cSt + WALTHER_SHIFT_CST))
     z2 = np.log10(np.log10(nu2_cSt + WALTHER_SHIFT_CST))
     b = (z1 - z2) / (np.log10(t2_K) - np.log10(t1_K))
@@ -24,13 +40,42 @@ def walther_coefficients(
 
 
 def walther_kinematic_viscosity_cSt(temperature_K, a: float, b: float):
-    """nu [cSt] = 10**(10**(A - B·log10 T)) - 0.7."""
+    """Kinematic viscosity of the Walther law, ν = 10^(10^(A − B·log10 T)) − 0.7.
+
+    Parameters
+    ----------
+    temperature_K : float or array_like
+        Temperature T [K].
+    a, b : float
+        Walther constants (:func:`walther_coefficients`).
+
+    Returns
+    -------
+    numpy.ndarray
+        ν [cSt].
+    """
     t = np.asarray(temperature_K, dtype=float)
     return 10.0 ** (10.0 ** (a - b * np.log10(t))) - WALTHER_SHIFT_CST
 
 
 def walther_dlog_nu_dT(temperature_K, a: float, b: float):
-    """d ln(nu)/dT [1/K] of the Walther law (used for the viscosity-temperature sensitivity)."""
+    """Slope d ln ν/dT of the Walther law.
+
+    With z = log10(ν + 0.7) = 10^(A − B·log10 T): dz/dT = −B·z/T and
+    d ln ν/dT = (ν + 0.7)·ln 10·(dz/dT)/ν.
+
+    Parameters
+    ----------
+    temperature_K : float or array_like
+        Temperature T [K].
+    a, b : float
+        Walther constants.
+
+    Returns
+    -------
+    numpy.ndarray
+        d ln ν/dT [1/K] (negative).
+    """
     t = np.asarray(temperature_K, dtype=float)
     z = 10.0 ** (a - b * np.log10(t))  # log10(nu + 0.7)
     nu_shift = 10.0**z

@@ -17,7 +17,17 @@ from thrustdyn.units import kelvin_to_celsius, m_to_um
 
 
 class DesignLimits(_Validated):
-    """Limits a pad solution is checked against (set your own for your pad and oil)."""
+    """Limits a pad solution is checked against (set your own for your pad and oil).
+
+    Parameters
+    ----------
+    max_temperature_C : float
+        Film temperature limit [°C] (default 130 °C, usual for tin-based white metal).
+    min_film_um : float
+        Smallest minimum film [µm] the surfaces allow (default 10 µm).
+    check_flow_regime : bool
+        Warn when a laminar solution has Re_max above the turbulence onset.
+    """
 
     max_temperature_C: float = Field(
         130.0, gt=0.0, description="Film temperature limit [°C]: 130 °C is a usual limit for "
@@ -32,7 +42,22 @@ class DesignLimits(_Validated):
 
 def design_checks(solution: PadSolution, limits: DesignLimits | None = None,
                   turbulence_onset_reynolds: float = 1000.0) -> list[str]:
-    """Findings (one sentence each, with value and limit) of solution against limits; []: none."""
+    """Findings of a pad solution against design limits (warnings, never errors).
+
+    Parameters
+    ----------
+    solution : PadSolution
+        A converged pad solution.
+    limits : DesignLimits, optional
+        The limits; default ``DesignLimits()``.
+    turbulence_onset_reynolds : float
+        Local Reynolds number Re = ρΩrh/μ above which a laminar film is out of its regime [-].
+
+    Returns
+    -------
+    list of str
+        One sentence per finding, with its value and its limit; empty when none.
+    """
     lim = limits if limits is not None else DesignLimits()
     found = []
     t_max_C = kelvin_to_celsius(solution.T_max_K)

@@ -34,6 +34,27 @@ from thrustdyn.pad.reynolds import Conductances, face_fluxes
 
 @dataclass(frozen=True, eq=False)
 class EnergySolution:
+    """Temperature field of the film and its heat balance (:func:`solve_energy`).
+
+    Attributes
+    ----------
+    temperature_K : numpy.ndarray
+        Film-averaged temperature T [K], (n_r, n_θ).
+    fill_fraction : numpy.ndarray
+        Oil fill fraction φ [-] (1 on the full film, <= 1 in cavities).
+    dissipation_W_m2 : numpy.ndarray
+        φ·Φ, viscous dissipation per unit area [W/m²].
+    power_loss_W : float
+        ∫ φΦ dA [W].
+    heat_carried_W : float
+        ρc_p (Σ_out F T − Σ_in F T) [W]: enthalpy carried out minus in.
+    leading_edge_inflow_m3_s, side_outflow_m3_s, trailing_outflow_m3_s : float
+        Oil flows through the pad edges [m³/s].
+    leading_edge_temperature_K, trailing_temperature_K : float
+        Inflow temperature at the leading edge and mixed trailing-edge outflow temperature [K].
+    wall_heat_W : float
+        Heat given to pad and collar, Σ α A (T − T_wall) [W] (0 when adiabatic).
+    """
     temperature_K: np.ndarray
     fill_fraction: np.ndarray
     dissipation_W_m2: np.ndarray
@@ -48,20 +69,84 @@ class EnergySolution:
 
 
 def pressure_gradient(grid: PadGrid, p: np.ndarray):
-    """(∂p/∂r, (1/r)∂p/∂θ) at the nodes, second order (one-sided second order on edges)."""
+    """Pressure gradient (∂p/∂r, (1/r)∂p/∂θ) at the nodes.
+
+    Second-order central differences, one-sided second order on the edges (numpy.gradient).
+
+    Parameters
+    ----------
+    grid : PadGrid
+        The pad grid.
+    p : numpy.ndarray
+        Pressure [Pa], (n_r, n_θ).
+
+    Returns
+    -------
+    dpdr, dpdt : numpy.ndarray
+        ∂p/∂r and (1/r)∂p/∂θ [Pa/m].
+    """
     dpdr, dpdt = np.gradient(p, grid.dr_m, grid.dtheta_rad, edge_order=2)
     return dpdr, dpdt / grid.r2d
 
 
 def dissipation(grid, p, film_m, viscosity_Pa_s, speed_rad_s, g_r, g_theta, shear_factor=1.0):
-    """Φ [W/m²]: Couette shear C_f μ U²/h plus Poiseuille G_r p_r² + G_θ p_θ²."""
+    """Viscous dissipation per unit area Φ = C_f μ U²/h + G_r (∂p/∂r)² + G_θ ((1/r)∂p/∂θ)², U = Ωr.
+
+    Parameters
+    ----------
+    grid : PadGrid
+        The pad grid.
+    p : numpy.ndarray
+        Pressure [Pa].
+    film_m : numpy.ndarray
+        Film thickness h [m].
+    viscosity_Pa_s : numpy.ndarray
+        Dynamic viscosity μ [Pa·s].
+    speed_rad_s : float
+        Collar speed Ω [rad/s].
+    g_r, g_theta : numpy.ndarray
+        Flow factors G = h³/(kμ) [m³/(Pa·s)].
+    shear_factor : float or numpy.ndarray
+        Couette shear factor C_f [-] (1 laminar).
+
+    Returns
+    -------
+    numpy.ndarray
+        Φ [W/m²].
+    """
     dpdr, dpdt = pressure_gradient(grid, p)
     u = speed_rad_s * grid.r2d
     return shear_factor * viscosity_Pa_s * u**2 / film_m + g_r * dpdr**2 + g_theta * dpdt**2
 
 
 def collar_shear_power(grid, p, film_m, viscosity_Pa_s, speed_rad_s, fill, shear_factor=1.0):
-    """Shear power on the collar ∫ φ (C_f μU²/h + (hU/2)(1/r)∂p/∂θ) dA [W] (independent of Φ)."""
+    """Shear power on the collar, ∫ φ (C_f μU²/h + (hU/2)(1/r)∂p/∂θ) dA, U = Ωr.
+
+    An integrand independent of Φ: equal to ∫Φ dA up to discretisation (a check of the energy
+    balance).
+
+    Parameters
+    ----------
+    grid : PadGrid
+        The pad grid.
+    p : numpy.ndarray
+        Pressure [Pa].
+    film_m : numpy.ndarray
+        Film thickness h [m].
+    viscosity_Pa_s : numpy.ndarray
+        μ [Pa·s].
+    speed_rad_s : float
+        Ω [rad/s].
+    fill : numpy.ndarray
+        Fill fraction φ [-].
+    shear_factor : float or numpy.ndarray
+        C_f [-].
+
+    Returns
+    -------
+    float
+        Power [W].
+    """
     _, dpdt = pressure_gradient(grid, p)
     u = speed_rad_s * grid.r2d
     tau_u = shear_factor * viscosity_Pa_s * u**2 / film_m + 0.5 * film_m * u * dpdt
@@ -100,7 +185,23 @@ def _upwind_split(q):
 
 
 def fill_fractions(grid: PadGrid, q_r, q_t, cavitated: np.ndarray) -> np.ndarray:
-    """φ = 1 on the full film; on cavitated nodes φ_c·(outflow) = Σ φ_up·(inflow)."""
+    """Oil fill fraction φ of each node: 1 on the full film; on cavitated nodes φ_c·(outflow) =
+    Σ φ_up·(inflow), the oil carried in is carried on.
+
+    Parameters
+    ----------
+    grid : PadGrid
+        The pad grid.
+    q_r, q_t : numpy.ndarray
+        Face volume fluxes [m³/s] (:func:`thrustdyn.pad.reynolds.face_fluxes`).
+    cavitated : numpy.ndarray
+        Boolean cavitated set, (n_r, n_θ).
+
+    Returns
+    -------
+    numpy.ndarray
+        φ in [0, 1], (n_r, n_θ).
+    """
     fill = np.ones(grid.shape)
     if not cavitated.any():
         return fill
@@ -157,14 +258,57 @@ def solve_energy(
     wall_heat_transfer_W_m2K: float = 0.0,
     wall_temperature_K: float | None = None,
 ) -> EnergySolution:
-    """Temperature field of the adiabatic film and its heat balance (see module docstring).
+    """Temperature field of the film and its heat balance (see the module docstring).
 
-    second_order: face temperatures get the TVD (minmod) upwind correction, iterated as a
-    deferred correction on the first-order upwind factorisation until max|ΔT| <= tolerance_K
-    (the carry-over leading-edge temperature is updated in the same loop), starting from
-    the correction of initial_temperature_K if given (warm start inside the THD coupling).
-    wall_heat_transfer_W_m2K: α of a heat flux α·(T − T_wall) from the film to pad and collar
-    (both together; 0 = adiabatic), T_wall = wall_temperature_K (default: inlet temperature).
+    ρc_p ∇·(qT) = Φ on the Reynolds control volumes, upwind face temperatures; with
+    ``second_order`` the faces get the TVD (minmod) correction, iterated as a deferred correction
+    on the first-order upwind factorisation (Anderson-accelerated) until max|ΔT| <= tolerance_K,
+    the carry-over leading-edge temperature T_LE = T_in + κ(T_trailing − T_in) updated in the
+    same loop.
+
+    Parameters
+    ----------
+    grid : PadGrid
+        The pad grid.
+    conductance : Conductances
+        Face conductances of the Reynolds solve.
+    pressure_Pa, film_m, viscosity_Pa_s : numpy.ndarray
+        p [Pa], h [m], μ [Pa·s].
+    g_r, g_theta : numpy.ndarray
+        Flow factors [m³/(Pa·s)].
+    speed_rad_s : float
+        Ω [rad/s].
+    cavitated : numpy.ndarray
+        Boolean cavitated set.
+    inlet_temperature_K : float
+        Oil supply temperature T_in [K].
+    rho_cp_J_m3K : float
+        Volumetric heat capacity ρc_p [J/(m³·K)].
+    shear_factor : float or numpy.ndarray
+        Couette shear factor C_f [-].
+    carry_over : float
+        Hot-oil carry-over κ in [0, 1) [-].
+    second_order : bool
+        TVD second-order face temperatures (else first-order upwind).
+    tolerance_K : float
+        max|ΔT| between deferred-correction sweeps [K].
+    max_iterations : int
+        Sweeps allowed.
+    initial_temperature_K : numpy.ndarray, optional
+        Warm start of the correction (inside the THD coupling).
+    wall_heat_transfer_W_m2K : float
+        α of a heat flux α(T − T_wall) to pad and collar together [W/(m²·K)]; 0 adiabatic.
+    wall_temperature_K : float, optional
+        T_wall [K]; default the inlet temperature.
+
+    Returns
+    -------
+    EnergySolution
+
+    Raises
+    ------
+    ConvergenceError
+        If the deferred correction does not settle in max_iterations sweeps.
     """
     q_r, q_t = face_fluxes(grid, conductance, pressure_Pa, film_m, speed_rad_s)
     fill = fill_fractions(grid, q_r, q_t, cavitated)

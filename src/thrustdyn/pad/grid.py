@@ -14,11 +14,30 @@ from thrustdyn.pad.geometry import PadGeometry
 
 @dataclass(frozen=True, eq=False)
 class PadGrid:
-    """Node coordinates, control-volume areas, moment arms and the operator pattern.
+    """Node coordinates, control-volume areas, moment arms and the operator pattern of a pad.
 
     Node (i, j) sits at (r_i, θ_j); its control volume is [r_i ± Δr/2] × [θ_j ± Δθ/2] clipped
     to the pad (half cells on the edges), of area ``area_m2`` = c_i c_j r_i Δr Δθ (c = ½ on an
     edge): these are also the trapezoidal weights of ∫·dA.
+
+    Attributes
+    ----------
+    r_m, theta_rad : numpy.ndarray
+        Node radii (n_r,) [m] and angles from the leading edge (n_θ,) [rad].
+    dr_m, dtheta_rad : float
+        Spacings Δr [m], Δθ [rad].
+    r2d, theta2d : numpy.ndarray
+        Node coordinates on the (n_r, n_θ) grid.
+    area_m2 : numpy.ndarray
+        Control-volume areas [m²].
+    pitch_arm_m, roll_arm_m : numpy.ndarray
+        ∂h/∂pitch = r·sin(θ_p − θ) and ∂h/∂roll = r·cos(θ_p − θ) − r_p [m].
+    interior : numpy.ndarray
+        Boolean, True off the edges (where p is unknown).
+    c_r, c_theta : numpy.ndarray
+        1 inside, ½ on the edges.
+    pattern : OperatorPattern
+        Sparsity pattern of the 5-point operators.
     """
 
     r_m: np.ndarray
@@ -37,16 +56,42 @@ class PadGrid:
 
     @property
     def shape(self) -> tuple[int, int]:
+        """(n_r, n_θ)."""
         return self.r2d.shape
 
     def integrate(self, field) -> float:
-        """∫ field dA over the pad (trapezoidal, second order)."""
+        """∫ field dA over the pad (trapezoidal, second order).
+
+        Parameters
+        ----------
+        field : float or numpy.ndarray
+            Values at the nodes, (n_r, n_θ) or broadcastable.
+
+        Returns
+        -------
+        float
+            The integral [unit of the field × m²].
+        """
         return float(np.sum(self.area_m2 * field))
 
 
 @dataclass(frozen=True, eq=False)
 class OperatorPattern:
-    """COO entries of a 5-point operator over all nodes, and their order in CSC storage."""
+    """COO entries of a 5-point operator over all nodes, and their order in CSC storage.
+
+    Attributes
+    ----------
+    n : int
+        Number of nodes.
+    rows, cols : numpy.ndarray
+        COO indices, in the order [diag | radial (a,b) | radial (b,a) | theta (a,b) | theta (b,a)].
+    csc_indices, csc_indptr : numpy.ndarray
+        CSC structure of the assembled matrix.
+    coo_to_csc : numpy.ndarray
+        csc.data = coo_data[coo_to_csc].
+    n_radial, n_theta_faces : int
+        Numbers of radial and circumferential faces.
+    """
 
     n: int
     rows: np.ndarray
@@ -59,6 +104,18 @@ class OperatorPattern:
     n_theta_faces: int
 
     def assemble(self, coo_data: np.ndarray) -> sp.csc_matrix:
+        """The CSC matrix with these COO values.
+
+        Parameters
+        ----------
+        coo_data : numpy.ndarray
+            Values in the order of ``rows``/``cols``.
+
+        Returns
+        -------
+        scipy.sparse.csc_matrix
+            (n, n).
+        """
         data = coo_data[self.coo_to_csc]
         return sp.csc_matrix((data, self.csc_indices, self.csc_indptr), shape=(self.n, self.n))
 
@@ -110,7 +167,20 @@ def _grid(r_in, r_out, beta, theta_p, r_p, n_r, n_t) -> PadGrid:
 
 
 def pad_grid(geometry: PadGeometry, options=None) -> PadGrid:
-    """The solver's grid for this pad (cached): node coordinates r_m (n_r,), theta_rad (n_theta,)."""
+    """The solver's grid of a pad (cached).
+
+    Parameters
+    ----------
+    geometry : PadGeometry
+        The pad.
+    options : PadSolverOptions, optional
+        Gives n_r and n_θ; default ``PadSolverOptions()``.
+
+    Returns
+    -------
+    PadGrid
+        Read-only arrays; build a collar tilt plane (``film_offset_m``) on its ``r2d``/``theta2d``.
+    """
     from thrustdyn.pad.options import PadSolverOptions
 
     options = options or PadSolverOptions()

@@ -13,6 +13,33 @@ class PadSolverOptions(_Validated):
     ``min_film_m`` is the smallest film the user accepts anywhere on the pad (an engineering
     limit — surface finish, pad flatness — not a model constant): a load that needs a thinner
     film raises FilmClosureError.
+
+    Parameters
+    ----------
+    n_r, n_theta : int
+        Nodes in r and θ, edges included (default 21 × 31).
+    thermal : bool
+        Adiabatic energy equation (THD); False: isothermal at the inlet temperature.
+    turbulent : bool
+        Ng–Pan turbulent film coefficients (:mod:`thrustdyn.pad.turbulence`).
+    turbulence_onset_reynolds, turbulence_full_reynolds : float
+        Laminar below, fully turbulent above these local Reynolds numbers [-].
+    carry_over : float
+        Hot-oil carry-over κ: T_LE = T_in + κ(T_trailing − T_in) [-].
+    wall_heat_transfer_W_m2K : float
+        α of the film-to-walls heat flux α(T − T_wall) [W/(m²·K)]; 0 adiabatic.
+    wall_temperature_C : float, optional
+        T_wall [°C]; None: the oil inlet temperature.
+    min_film_m : float
+        Smallest admissible film [m].
+    moment_tolerance, load_tolerance : float
+        |M|/(W·L) and |W − W*|/W* at convergence [-].
+    temperature_tolerance_K : float
+        max|ΔT| between THD sweeps [K].
+    max_temperature_step_K : float
+        Largest temperature change per THD sweep [K] (a safeguard only).
+    max_iterations, max_coupling_iterations, max_active_set_iterations : int
+        Newton iterations, THD sweeps, Reynolds active-set iterations.
     """
 
     n_r: int = Field(21, ge=5, le=401, description="Nodes in r, edges included")

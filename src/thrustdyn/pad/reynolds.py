@@ -25,28 +25,91 @@ ROUNDOFF = 1e-12  # relative level below which p and λ count as zero in the act
 
 @dataclass(frozen=True, eq=False)
 class Conductances:
-    """Face conductances K_r (n_r−1, n_θ) and K_θ (n_r, n_θ−1) [m³/(Pa·s)]."""
+    """Face conductances of the discrete Reynolds operator.
+
+    Attributes
+    ----------
+    radial : numpy.ndarray
+        K_r = r_{i+½} G Δθ/Δr on the radial faces, (n_r − 1, n_θ) [m³/(Pa·s)].
+    theta : numpy.ndarray
+        K_θ = G Δr/(r_i Δθ) on the circumferential faces, (n_r, n_θ − 1) [m³/(Pa·s)].
+    """
 
     radial: np.ndarray
     theta: np.ndarray
 
 
 def face_mean_r(field: np.ndarray) -> np.ndarray:
+    """Mean of a nodal field on the radial faces, (f_i + f_{i+1})/2.
+
+    Parameters
+    ----------
+    field : numpy.ndarray
+        (n_r, n_θ).
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_r − 1, n_θ).
+    """
     return 0.5 * (field[1:, :] + field[:-1, :])
 
 
 def face_mean_theta(field: np.ndarray) -> np.ndarray:
+    """Mean of a nodal field on the circumferential faces, (f_j + f_{j+1})/2.
+
+    Parameters
+    ----------
+    field : numpy.ndarray
+        (n_r, n_θ).
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_r, n_θ − 1).
+    """
     return 0.5 * (field[:, 1:] + field[:, :-1])
 
 
 def flow_factors(grid: PadGrid, film_m, viscosity_Pa_s, k_r=12.0, k_theta=12.0):
-    """Nodal G_r = h³/(k_r μ), G_θ = h³/(k_θ μ) [m³/(Pa·s)]."""
+    """Nodal flow factors G_r = h³/(k_r μ), G_θ = h³/(k_θ μ).
+
+    Parameters
+    ----------
+    grid : PadGrid
+        The pad grid.
+    film_m : numpy.ndarray
+        Film thickness h [m].
+    viscosity_Pa_s : numpy.ndarray
+        μ [Pa·s].
+    k_r, k_theta : float or numpy.ndarray
+        Flow coefficients [-] (12 laminar; :func:`thrustdyn.pad.turbulence.turbulent_coefficients`).
+
+    Returns
+    -------
+    g_r, g_theta : numpy.ndarray
+        [m³/(Pa·s)].
+    """
     h3_mu = film_m**3 / viscosity_Pa_s
     return h3_mu / k_r, h3_mu / k_theta
 
 
 def conductances(grid: PadGrid, g_r: np.ndarray, g_theta: np.ndarray) -> Conductances:
-    """Face conductances from nodal flow factors (face value = mean of its two nodes)."""
+    """Face conductances from nodal flow factors (face value = mean of its two nodes).
+
+    K_r = r_{i+½} G_{r,face} Δθ/Δr, K_θ = G_{θ,face} Δr/(r_i Δθ).
+
+    Parameters
+    ----------
+    grid : PadGrid
+        The pad grid.
+    g_r, g_theta : numpy.ndarray
+        Nodal flow factors [m³/(Pa·s)].
+
+    Returns
+    -------
+    Conductances
+    """
     r_face = 0.5 * (grid.r_m[1:] + grid.r_m[:-1])
     kr = face_mean_r(g_r) * (r_face[:, None] * grid.dtheta_rad / grid.dr_m)
     kt = face_mean_theta(g_theta) * (grid.dr_m / (grid.r_m[:, None] * grid.dtheta_rad))
@@ -54,7 +117,20 @@ def conductances(grid: PadGrid, g_r: np.ndarray, g_theta: np.ndarray) -> Conduct
 
 
 def apply_operator(c: Conductances, p: np.ndarray) -> np.ndarray:
-    """(L p)_ij = Σ_f K_f (p_ij − p_nb), on every node (rows of edge nodes included)."""
+    """(L p)_ij = Σ_f K_f (p_ij − p_nb), on every node (rows of edge nodes included).
+
+    Parameters
+    ----------
+    c : Conductances
+        Face conductances.
+    p : numpy.ndarray
+        Nodal field (n_r, n_θ) [Pa].
+
+    Returns
+    -------
+    numpy.ndarray
+        L p [m³/s].
+    """
     out = np.zeros_like(p)
     fr = c.radial * (p[1:, :] - p[:-1, :])
     out[:-1, :] -= fr
@@ -66,7 +142,24 @@ def apply_operator(c: Conductances, p: np.ndarray) -> np.ndarray:
 
 
 def couette_rhs(grid: PadGrid, film_m: np.ndarray, speed_rad_s: float) -> np.ndarray:
-    """b_ij = −Ω r_i Δr (h_{j+½} − h_{j−½})/2 with node-mean face films, on interior nodes."""
+    """Couette right-hand side b_ij = −Ω r_i Δr (h_{j+½} − h_{j−½})/2 (node-mean face films).
+
+    Zero on the edge nodes. Linear in h: also the right-hand side of a film perturbation δh.
+
+    Parameters
+    ----------
+    grid : PadGrid
+        The pad grid.
+    film_m : numpy.ndarray
+        Film h (or film change δh) [m].
+    speed_rad_s : float
+        Ω [rad/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        b [m³/s].
+    """
     b = np.zeros_like(film_m)
     b[:, 1:-1] = -0.25 * speed_rad_s * grid.r2d[:, 1:-1] * grid.dr_m * (
         film_m[:, 2:] - film_m[:, :-2]
@@ -76,7 +169,20 @@ def couette_rhs(grid: PadGrid, film_m: np.ndarray, speed_rad_s: float) -> np.nda
 
 
 def squeeze_rhs(grid: PadGrid, squeeze_m_s) -> np.ndarray:
-    """b_ij = −(∂h/∂t)_ij r_i Δr Δθ on interior nodes (scalar or field ∂h/∂t [m/s])."""
+    """Squeeze right-hand side b_ij = −(∂h/∂t)_ij r_i Δr Δθ on the interior nodes.
+
+    Parameters
+    ----------
+    grid : PadGrid
+        The pad grid.
+    squeeze_m_s : float or numpy.ndarray
+        ∂h/∂t [m/s], scalar or (n_r, n_θ).
+
+    Returns
+    -------
+    numpy.ndarray
+        b [m³/s].
+    """
     b = -np.broadcast_to(np.asarray(squeeze_m_s, dtype=float), grid.shape) * (
         grid.r2d * grid.dr_m * grid.dtheta_rad
     )
@@ -84,7 +190,22 @@ def squeeze_rhs(grid: PadGrid, squeeze_m_s) -> np.ndarray:
 
 
 def assemble(grid: PadGrid, c: Conductances, free: np.ndarray):
-    """CSC matrix of L restricted to the free nodes, identity rows/columns elsewhere."""
+    """CSC matrix of L restricted to the free nodes, identity rows and columns elsewhere.
+
+    Parameters
+    ----------
+    grid : PadGrid
+        The pad grid.
+    c : Conductances
+        Face conductances.
+    free : numpy.ndarray
+        Boolean free set (interior, not cavitated).
+
+    Returns
+    -------
+    scipy.sparse.csc_matrix
+        (n, n), symmetric positive definite.
+    """
     pat = grid.pattern
     f = free.ravel().astype(float)
     kr, kt = c.radial.ravel(), c.theta.ravel()
@@ -105,7 +226,23 @@ def assemble(grid: PadGrid, c: Conductances, free: np.ndarray):
 
 @dataclass(frozen=True, eq=False)
 class ReynoldsSolution:
-    """Pressure, contact (cavitated) set, multiplier λ = L p − b and the factorisation of L_FF."""
+    """Solution of the cavitating Reynolds problem, with the factorisation of L_FF.
+
+    Attributes
+    ----------
+    pressure_Pa : numpy.ndarray
+        p >= 0 [Pa].
+    contact : numpy.ndarray
+        Boolean cavitated set (p = 0, λ >= 0).
+    multiplier : numpy.ndarray
+        λ = L p − b >= 0 on the cavitated set [m³/s].
+    free : numpy.ndarray
+        Boolean free set (interior, not cavitated).
+    lu : scipy.sparse.linalg.SuperLU
+        Factorisation of L on the free set.
+    iterations : int
+        Active-set iterations.
+    """
 
     pressure_Pa: np.ndarray
     contact: np.ndarray
@@ -144,9 +281,32 @@ def solve_reynolds(
     contact: np.ndarray | None = None,
     max_iterations: int = 200,
 ) -> ReynoldsSolution:
-    """p >= 0, λ = L p − b >= 0, p·λ = 0 by the primal–dual active set (finite for M-matrices).
+    """Cavitating Reynolds problem p >= 0, λ = L p − b >= 0, p·λ = 0 (Swift–Stieber).
 
-    ``contact`` warm-starts the cavitated set. Raises ConvergenceError if the sets keep changing.
+    Primal–dual active set on the linear complementarity problem, finite for an M-matrix
+    (Hintermüller, Ito & Kunisch, SIAM J. Optim. 13 (2002) 865-888).
+
+    Parameters
+    ----------
+    grid : PadGrid
+        The pad grid.
+    c : Conductances
+        Face conductances.
+    b : numpy.ndarray
+        Right-hand side (Couette + squeeze) [m³/s].
+    contact : numpy.ndarray, optional
+        Warm start of the cavitated set.
+    max_iterations : int
+        Active-set iterations allowed.
+
+    Returns
+    -------
+    ReynoldsSolution
+
+    Raises
+    ------
+    ConvergenceError
+        If the sets keep changing.
     """
     interior = grid.interior
     contact = np.zeros(grid.shape, dtype=bool) if contact is None else (contact & interior)
@@ -173,11 +333,27 @@ def solve_reynolds(
 
 
 def face_fluxes(grid: PadGrid, c: Conductances, pressure_Pa, film_m, speed_rad_s):
-    """Volume fluxes [m³/s] through the control-volume faces of every node.
+    """Volume fluxes through the control-volume faces of every node.
 
     Q_r (n_r−1, n_θ) from (i, j) to (i+1, j); Q_θ (n_r, n_θ−1) from (i, j) to (i, j+1): Couette
     Ω r h Δr/2 plus Poiseuille −K Δp, with the half widths (c = ½) of edge-node faces. On free
     interior nodes these are exactly the fluxes whose balance is the discrete Reynolds equation.
+
+    Parameters
+    ----------
+    grid : PadGrid
+        The pad grid.
+    c : Conductances
+        Face conductances.
+    pressure_Pa, film_m : numpy.ndarray
+        p [Pa], h [m].
+    speed_rad_s : float
+        Ω [rad/s].
+
+    Returns
+    -------
+    q_r, q_t : numpy.ndarray
+        Fluxes [m³/s].
     """
     q_r = -c.radial * (pressure_Pa[1:, :] - pressure_Pa[:-1, :]) * grid.c_theta[None, :]
     q_t = (
@@ -188,7 +364,18 @@ def face_fluxes(grid: PadGrid, c: Conductances, pressure_Pa, film_m, speed_rad_s
 
 
 def net_outflow(q_r: np.ndarray, q_t: np.ndarray) -> np.ndarray:
-    """Σ of the fluxes leaving each node's control volume through its inner faces [m³/s]."""
+    """Net outflow of each node's control volume through its inner faces.
+
+    Parameters
+    ----------
+    q_r, q_t : numpy.ndarray
+        Face fluxes of :func:`face_fluxes` [m³/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_r, n_θ) [m³/s].
+    """
     out = np.zeros((q_t.shape[0], q_r.shape[1]))
     out[:-1, :] += q_r
     out[1:, :] -= q_r

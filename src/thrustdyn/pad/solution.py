@@ -10,16 +10,53 @@ import xarray as xr
 
 @dataclass(frozen=True)
 class PadSolution:
-    """One pad at one operating point (SI units; fields (n_r, n_theta) on the solver grid).
+    """One pad at one operating point (SI units; fields (n_r, n_θ) on the solver grid).
 
     Tilts follow h = h_p + pitch·r·sin(θ_p − θ) + roll·(r·cos(θ_p − θ) − r_p) + offset.
-    ``squeeze_coefficient_N_s_m`` = −∂W/∂(∂h/∂t) > 0 for a uniform squeeze velocity, at frozen
-    tilt and temperature (the pad's squeeze-film damping coefficient). power_loss_W = ∫Φ dA
-    (dissipation), collar_shear_power_W = ∫τU dA (independent integrand, equal up to
-    discretisation), heat_carried_W = enthalpy out − in of the oil (= power_loss_W by
-    construction, adiabatic; with wall heat transfer heat_carried_W + wall_heat_W =
-    power_loss_W). flow_m3_s: leading-edge inflow; side/trailing: outflows. iterations: total
-    Newton iterations (over all THD sweeps).
+
+    Attributes
+    ----------
+    load_N : float
+        Film load W = ∫p dA [N].
+    film_pivot_m, pitch_rad, roll_rad : float
+        h_p [m] and the tilts [rad].
+    pitch_moment_Nm, roll_moment_Nm, moment_residual_Nm : float
+        Film moments about the pivot and the larger of their magnitudes [N·m] (≈ 0 when free).
+    h_min_m, h_max_m : float
+        Smallest and largest film [m].
+    p_max_Pa : float
+        Largest pressure [Pa].
+    T_max_K, T_mean_outlet_K : float
+        Largest film temperature and mean trailing-edge temperature [K].
+    Re_max : float
+        Largest local Reynolds number ρΩrh/μ [-].
+    power_loss_W : float
+        ∫Φ dA, viscous dissipation [W].
+    collar_shear_power_W : float
+        ∫τU dA [W], an independent integrand equal to power_loss_W up to discretisation.
+    heat_carried_W, wall_heat_W : float
+        Enthalpy out − in of the oil, and heat given to the walls [W];
+        heat_carried_W + wall_heat_W = power_loss_W.
+    flow_m3_s, side_flow_m3_s, trailing_flow_m3_s : float
+        Leading-edge inflow; side and trailing outflows [m³/s].
+    squeeze_coefficient_N_s_m : float
+        −∂W/∂(∂h/∂t) > 0 for a uniform squeeze velocity, at frozen tilt and temperature [N·s/m].
+    center_of_pressure_r_m, center_of_pressure_theta_rad : float
+        ∫p r dA/W [m] and ∫p θ dA/W [rad].
+    speed_rad_s, inlet_temperature_K : float
+        Operating point.
+    thermal, turbulent, free_tilt : bool
+        Energy equation, turbulent coefficients, free tilt (else frozen).
+    iterations : int
+        Newton iterations over all THD sweeps.
+    r_m, theta_rad : numpy.ndarray
+        Grid coordinates [m], [rad].
+    pressure_Pa, film_m, temperature_K, viscosity_Pa_s, reynolds : numpy.ndarray
+        Fields [Pa], [m], [K], [Pa·s], [-].
+    cavitated : numpy.ndarray
+        Boolean cavitated set.
+    film_offset_m : numpy.ndarray
+        The additive film field of the solve [m].
     """
 
     load_N: float
@@ -62,13 +99,24 @@ class PadSolution:
     film_offset_m: np.ndarray = field(repr=False)
 
     def scalars(self) -> dict:
-        """The scalar results as a plain dict (for JSON / tables)."""
+        """The scalar results as a plain dict (for JSON and tables).
+
+        Returns
+        -------
+        dict
+            Field name -> value, in the units of the names.
+        """
         skip = {"r_m", "theta_rad", "pressure_Pa", "film_m", "temperature_K", "viscosity_Pa_s",
                 "reynolds", "cavitated", "film_offset_m"}
         return {k: v for k, v in self.__dict__.items() if k not in skip}
 
     def to_dataset(self) -> xr.Dataset:
-        """Fields on (r, theta) and scalars as 0-d variables, each with a ``units`` attribute."""
+        """Fields on (r, theta) and scalars as 0-d variables, each with a ``units`` attribute.
+
+        Returns
+        -------
+        xarray.Dataset
+        """
         dims = ("r", "theta")
         fields = {
             "pressure": (self.pressure_Pa, "Pa", "film pressure"),

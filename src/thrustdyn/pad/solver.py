@@ -485,14 +485,52 @@ def solve_pad_film(
     temperature_field_K=None,
     initial_guess: PadSolution | None = None,
 ) -> PadSolution:
-    """Film-driven pad: pivot film h_p = film_m [m] given; load, tilts and fields returned.
+    """Film-driven pad: the pivot film h_p is given; load, tilts and fields are returned.
 
-    tilt None: free pad, (pitch, roll) [rad] found by Newton so that the pivot moments vanish;
-    (pitch_rad, roll_rad): frozen tilt. film_offset_m: additive film field (n_r, n_theta) [m]
-    (e.g. a collar tilt plane). temperature_field_K: frozen temperature field (no energy eq.).
-    initial_guess: a solution at a neighbouring point on the same grid (warm start of tilt,
-    temperature and cavitation set; the converged result does not depend on it).
-    Raises InputError, FilmClosureError (h_min below options.min_film_m), ConvergenceError.
+    Reynolds (finite volumes, Swift–Stieber cavitation) with, by default, the adiabatic energy
+    equation (a fixed point on the temperature); free tilt by Newton on the pivot moments with
+    the exact Jacobian at frozen viscosity (:mod:`thrustdyn.pad.perturbation`).
+
+    Parameters
+    ----------
+    geometry : PadGeometry
+        The pad.
+    lubricant : Lubricant
+        The oil.
+    film_m : float
+        Pivot film h_p [m].
+    speed_rad_s : float
+        Collar speed Ω [rad/s].
+    inlet_temperature_K : float
+        Oil supply temperature [K].
+    options : PadSolverOptions, optional
+        Grid, physics switches, tolerances; default ``PadSolverOptions()``.
+    tilt : (float, float), optional
+        None: free pad, (pitch, roll) found so that the pivot moments vanish;
+        (pitch_rad, roll_rad): frozen tilt [rad].
+    squeeze_velocity_m_s : float or numpy.ndarray
+        ∂h/∂t [m/s], scalar or (n_r, n_θ).
+    film_offset_m : numpy.ndarray, optional
+        Additive film field (n_r, n_θ) [m], e.g. a collar tilt plane built on
+        :func:`thrustdyn.pad.pad_grid`.
+    temperature_field_K : numpy.ndarray, optional
+        Frozen temperature field [K] (no energy equation).
+    initial_guess : PadSolution, optional
+        A solution at a neighbouring point on the same grid (warm start of tilt, temperature
+        and cavitation set; the converged result does not depend on it).
+
+    Returns
+    -------
+    PadSolution
+
+    Raises
+    ------
+    InputError
+        Bad input, or a THD temperature beyond the lubricant's laws.
+    FilmClosureError
+        If h_min falls below ``options.min_film_m``.
+    ConvergenceError
+        If Newton, the active set or the THD coupling does not converge.
     """
     pb = _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K,
                   squeeze_velocity_m_s, film_offset_m, temperature_field_K)
@@ -532,10 +570,42 @@ def solve_pad_load(
     film_offset_m=None,
     initial_guess: PadSolution | None = None,
 ) -> PadSolution:
-    """Load-driven free pad: the pivot film h_p and tilts that carry load_N [N] on this pad.
+    """Load-driven free pad: the pivot film h_p and the tilts that carry load_N on this pad.
 
-    Raises FilmClosureError if that load needs a film below options.min_film_m.
-    initial_guess: a solution at a neighbouring point on the same grid (warm start).
+    Newton on (ln h_p, pitch, roll) for ln(W/W*) = 0 and zero pivot moments, exact Jacobian at
+    frozen viscosity.
+
+    Parameters
+    ----------
+    geometry : PadGeometry
+        The pad.
+    lubricant : Lubricant
+        The oil.
+    load_N : float
+        Load W* of the pad [N].
+    speed_rad_s : float
+        Collar speed Ω [rad/s].
+    inlet_temperature_K : float
+        Oil supply temperature [K].
+    options : PadSolverOptions, optional
+        Grid, physics switches, tolerances.
+    film_offset_m : numpy.ndarray, optional
+        Additive film field [m].
+    initial_guess : PadSolution, optional
+        A solution at a neighbouring point on the same grid (warm start).
+
+    Returns
+    -------
+    PadSolution
+
+    Raises
+    ------
+    InputError
+        Bad input.
+    FilmClosureError
+        If that load needs a film below ``options.min_film_m``.
+    ConvergenceError
+        If the solve does not converge.
     """
     pb = _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K, 0.0,
                   film_offset_m, None)
