@@ -39,7 +39,31 @@ def _points_dataset(films, points) -> xr.Dataset:
 
 def compute_side_points(bearing, sides, *, workers=None, progress=False, cache_dir=None,
                         use_cache=True, with_free=True) -> list[np.ndarray]:
-    """Raw pad outputs (n_films, 6) for each (geometry, films) of sides, from cache or solved."""
+    """Raw pad outputs of each side at its films, from the cache or solved in parallel.
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        Lubricant, operating point and pad options.
+    sides : list of (PadGeometry, numpy.ndarray)
+        Pad set and ascending pivot films [m] of each side to compute.
+    workers : int, optional
+        Processes (None: all cores, 1: serial).
+    progress : bool
+        A progress bar on stderr.
+    cache_dir : path, optional
+        Folder of the on-disk cache (None: $THRUSTDYN_CACHE_DIR or ~/.cache/thrustdyn).
+    use_cache : bool
+        Read and write the cache.
+    with_free : bool
+        Also compute the free-tilt damping (the pad's 3×3 coefficients).
+
+    Returns
+    -------
+    list of numpy.ndarray
+        Per side, (n_films, 6): the columns of ``POINT_COLUMNS`` (:func:`solve_side_point`);
+        rows of NaN where the pad solver could not carry the film.
+    """
     cache = ResultCache(cache_dir) if use_cache else None
     results: list = [None] * len(sides)
     keys = [_side_key(bearing, g, f, with_free) for g, f in sides]
@@ -79,12 +103,43 @@ def compute_curves(
     edge_fraction: float = DEFAULT_EDGE_FRACTION,
     use_cache: bool = True,
 ) -> BearingCurves:
-    """F(x), C(x) of bearing on n_positions collar positions over [e·cl, (1 − e)·cl].
+    """F(x), C(x) of a bearing on n_positions collar positions over [e·cl, (1 − e)·cl].
 
-    edge_fraction e sets the smallest film of the table (e·cl); tilt_mode "free" or "frozen"
-    selects the damping the curves carry (both are stored); workers: processes (None: all
-    cores, 1: serial); cache_dir: folder of the on-disk cache (None: $THRUSTDYN_CACHE_DIR or
-    ~/.cache/thrustdyn); use_cache=False computes without reading or writing it.
+    Per side and film, the free-tilt pad equilibrium (THD by default), its load and squeeze
+    damping summed over the pads; F(x) = W_dir(x) − W_rev(cl − x), C(x) = C_dir(x) + C_rev(cl − x)
+    (paper eq. 2-7).
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        The bearing and its operating point.
+    n_positions : int
+        Collar positions (>= 5), refined towards both ends (:func:`position_grid`).
+    workers : int, optional
+        Processes (None: all cores, 1: serial).
+    cache_dir : path, optional
+        Folder of the on-disk cache (None: $THRUSTDYN_CACHE_DIR or ~/.cache/thrustdyn).
+    progress : bool
+        A progress bar on stderr.
+    tilt_mode : {"free", "frozen"}
+        Damping the curves carry (both are stored): massless pads following the squeeze, or tilts
+        held.
+    edge_fraction : float
+        e in (0, 0.5): the smallest film of the table is e·cl.
+    use_cache : bool
+        False computes without reading or writing the cache.
+
+    Returns
+    -------
+    BearingCurves
+        Narrowed to the positions where both sides' pads were solved.
+
+    Raises
+    ------
+    InputError
+        Bad tilt_mode, edge_fraction or n_positions.
+    FilmClosureError
+        If the pad solver fails at mid-float or leaves fewer than 4 films.
     """
     if tilt_mode not in TILT_MODES:
         raise InputError("tilt_mode", tilt_mode, f"must be one of {TILT_MODES}")

@@ -31,7 +31,29 @@ def _check(K, C):
 
 
 def reduced_impedance(K, C, pad_inertia_kg_m2: float, frequency_rad_s) -> np.ndarray:
-    """Z_red(ω) [N/m, complex] of one pad for ω [rad/s] (scalar or array)."""
+    """Axial impedance of one pad with its tilts condensed out, Z_red = Z_hh − Z_ht Z_tt⁻¹ Z_th.
+
+    Z(ω) = K + iωC − ω²·diag(0, J, J) over q = (h, pitch, roll).
+
+    Parameters
+    ----------
+    K, C : array_like
+        3×3 restoring stiffness and damping of the pad (:func:`thrustdyn.pad.pad_dynamic_coefficients`).
+    pad_inertia_kg_m2 : float
+        Pad inertia J about the pivot [kg·m²], >= 0.
+    frequency_rad_s : float or array_like
+        ω [rad/s], >= 0.
+
+    Returns
+    -------
+    complex numpy.ndarray
+        Z_red [N/m], of the shape of ``frequency_rad_s``.
+
+    Raises
+    ------
+    InputError
+        For matrices not 3×3, J < 0 or ω < 0.
+    """
     K, C = _check(K, C)
     if pad_inertia_kg_m2 < 0:
         raise InputError("pad_inertia_kg_m2", pad_inertia_kg_m2, "must be >= 0")
@@ -49,7 +71,22 @@ def reduced_impedance(K, C, pad_inertia_kg_m2: float, frequency_rad_s) -> np.nda
 
 
 def reduced_coefficients_from_pad(K, C, pad_inertia_kg_m2: float, frequency_rad_s):
-    """(k(ω) [N/m], c(ω) [N·s/m]) of one pad; at ω = 0, c is the limit c0 (free tilt)."""
+    """Reduced stiffness and damping of one pad, k(ω) = Re Z_red, c(ω) = Im Z_red/ω.
+
+    Parameters
+    ----------
+    K, C : array_like
+        3×3 pad coefficients.
+    pad_inertia_kg_m2 : float
+        Pad inertia J [kg·m²].
+    frequency_rad_s : float or array_like
+        ω [rad/s]; at ω = 0, c is the limit c0 of :func:`free_tilt_limit`.
+
+    Returns
+    -------
+    k, c : numpy.ndarray
+        [N/m] and [N·s/m].
+    """
     omega = np.asarray(frequency_rad_s, dtype=float)
     z = reduced_impedance(K, C, pad_inertia_kg_m2, omega)
     k = np.real(z)
@@ -61,7 +98,21 @@ def reduced_coefficients_from_pad(K, C, pad_inertia_kg_m2: float, frequency_rad_
 
 
 def free_tilt_limit(K, C) -> tuple[float, float]:
-    """(k0, c0): ω → 0, massless pads following the axial motion (free tilt)."""
+    """The ω → 0 limit: massless pads following the axial motion (free tilt).
+
+    k0 = K_hh − K_ht K_tt⁻¹ K_th,
+    c0 = C_hh − C_ht K_tt⁻¹ K_th − K_ht K_tt⁻¹ C_th + K_ht K_tt⁻¹ C_tt K_tt⁻¹ K_th.
+
+    Parameters
+    ----------
+    K, C : array_like
+        3×3 pad coefficients.
+
+    Returns
+    -------
+    k0, c0 : float
+        [N/m] and [N·s/m].
+    """
     K, C = _check(K, C)
     Ktt_inv = np.linalg.inv(K[1:, 1:])
     Kht, Kth = K[:1, 1:], K[1:, :1]
@@ -73,7 +124,25 @@ def free_tilt_limit(K, C) -> tuple[float, float]:
 
 
 def frozen_tilt_limit(K, C, pad_inertia_kg_m2: float) -> tuple[float, float]:
-    """(k∞, c∞): ω → ∞, pads held by their inertia: c∞ = C_hh, k∞ = K_hh − C_ht·C_th/J."""
+    """The ω → ∞ limit: pads held by their inertia, c∞ = C_hh, k∞ = K_hh − C_ht·C_th/J.
+
+    Parameters
+    ----------
+    K, C : array_like
+        3×3 pad coefficients.
+    pad_inertia_kg_m2 : float
+        Pad inertia J [kg·m²], > 0.
+
+    Returns
+    -------
+    k_inf, c_inf : float
+        [N/m] and [N·s/m].
+
+    Raises
+    ------
+    InputError
+        If J <= 0.
+    """
     K, C = _check(K, C)
     if pad_inertia_kg_m2 <= 0:
         raise InputError("pad_inertia_kg_m2", pad_inertia_kg_m2, "the frozen limit needs J > 0")

@@ -43,7 +43,29 @@ SIDE_COLUMNS = {
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class SideTable:
-    """One side's tabulated curve, ascending in position; every column a 1-D array."""
+    """One side's tabulated curve, ascending in position; every column a 1-D array.
+
+    Attributes
+    ----------
+    position_m : numpy.ndarray
+        Collar position seen by the side, s = h − δ_pivot [m].
+    film_m : numpy.ndarray
+        Film at the pivot h [m].
+    load_N : numpy.ndarray
+        Load of the side (all its pads) [N].
+    damping_N_s_m : numpy.ndarray
+        Squeeze damping of the side in the table's tilt mode [N·s/m].
+    damping_frozen_N_s_m, damping_free_N_s_m : numpy.ndarray
+        Squeeze damping at frozen tilt and with free massless pads [N·s/m].
+    h_min_m : numpy.ndarray
+        Smallest film on a pad [m].
+    p_max_Pa : numpy.ndarray
+        Largest pressure on a pad [Pa].
+    T_max_K : numpy.ndarray
+        Largest film temperature on a pad [K].
+    n_pads : int
+        Pads of the side.
+    """
 
     position_m: np.ndarray
     film_m: np.ndarray
@@ -58,22 +80,47 @@ class SideTable:
 
     @functools.cached_property
     def load_curve(self) -> LogLogCurve:
+        """Log-log interpolant s -> (W_side [N], dW/ds [N/m])."""
         return LogLogCurve(self.position_m, self.load_N)
 
     @functools.cached_property
     def film_curve(self) -> LogLogCurve:
-        """Film at the pivot vs the side's position (they differ by the pivot deflection)."""
+        """Log-log interpolant s -> (h [m], dh/ds [-]): film at the pivot vs the side's position."""
         return LogLogCurve(self.position_m, self.film_m)
 
     @functools.cached_property
     def damping_curve(self) -> LogLogCurve:
+        """Log-log interpolant s -> (C_side [N·s/m], dC/ds [N·s/m²])."""
         return LogLogCurve(self.position_m, self.damping_N_s_m)
 
     def with_damping(self, tilt_mode: str) -> "SideTable":
+        """The table carrying the damping of a tilt mode.
+
+        Parameters
+        ----------
+        tilt_mode : {"free", "frozen"}
+            Which damping column becomes ``damping_N_s_m``.
+
+        Returns
+        -------
+        SideTable
+        """
         column = self.damping_free_N_s_m if tilt_mode == "free" else self.damping_frozen_N_s_m
         return dataclasses.replace(self, damping_N_s_m=column)
 
     def to_dataset(self, prefix: str) -> xr.Dataset:
+        """The table as a Dataset with units, variables named ``{prefix}_{column}``.
+
+        Parameters
+        ----------
+        prefix : str
+            "direct" or "reverse".
+
+        Returns
+        -------
+        xarray.Dataset
+            Dimension ``{prefix}_point``; attribute ``{prefix}_n_pads``.
+        """
         dim = f"{prefix}_point"
         data = {
             f"{prefix}_{name}": xr.Variable(dim, getattr(self, name),
@@ -86,6 +133,19 @@ class SideTable:
 
     @classmethod
     def from_dataset(cls, ds: xr.Dataset, prefix: str) -> "SideTable":
+        """Inverse of :meth:`to_dataset`.
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            A dataset holding the columns.
+        prefix : str
+            "direct" or "reverse".
+
+        Returns
+        -------
+        SideTable
+        """
         columns = {name: np.asarray(ds[f"{prefix}_{name}"].values, dtype=float)
                    for name in SIDE_COLUMNS}
         return cls(**columns, n_pads=int(ds.attrs[f"{prefix}_n_pads"]))
@@ -93,10 +153,22 @@ class SideTable:
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class BearingCurves:
-    """Force law of a double-sided bearing from its two per-side tables (AxialForceLaw).
+    """Force law of a double-sided bearing from its two per-side tables (an AxialForceLaw).
 
-    position_m: the collar positions at which the curves were computed (for plots and tables);
-    inputs: JSON-able description of every input (bearing, options, tilt_mode, code).
+    F(x) = W_dir(x) − W_rev(cl − x), C(x) = C_dir(x) + C_rev(cl − x), x from the direct side.
+
+    Attributes
+    ----------
+    clearance_m : float
+        Total axial float cl [m].
+    direct, reverse : SideTable
+        The side tables (positions x and cl − x).
+    position_m : numpy.ndarray
+        Collar positions at which the curves were computed [m] (for plots and tables).
+    tilt_mode : {"free", "frozen"}
+        Damping the tables carry.
+    inputs : dict
+        JSON-able description of every input (bearing, options, tilt_mode, code).
     """
 
     clearance_m: float
@@ -148,29 +220,94 @@ class BearingCurves:
 
     # -- force law ------------------------------------------------------------------------------
     def side_load(self, x_m) -> tuple[np.ndarray, np.ndarray]:
-        """(W_dir(x), W_rev(cl − x)) [N], each the load of a whole side."""
+        """Loads of the two sides, each of a whole side.
+
+        Parameters
+        ----------
+        x_m : float or array_like
+            Collar positions in [x_min_m, x_max_m] [m].
+
+        Returns
+        -------
+        w_dir, w_rev : numpy.ndarray
+            W_dir(x) and W_rev(cl − x) [N].
+
+        Raises
+        ------
+        InputError
+            For positions outside the table or the float.
+        """
         x = self._checked(x_m)
         return self.direct.load_curve(x)[0], self.reverse.load_curve(self.clearance_m - x)[0]
 
     def side_damping(self, x_m) -> tuple[np.ndarray, np.ndarray]:
-        """(C_dir(x), C_rev(cl − x)) [N·s/m]."""
+        """Squeeze damping of the two sides.
+
+        Parameters
+        ----------
+        x_m : float or array_like
+            Collar positions [m].
+
+        Returns
+        -------
+        c_dir, c_rev : numpy.ndarray
+            C_dir(x) and C_rev(cl − x) [N·s/m].
+        """
         x = self._checked(x_m)
         return (self.direct.damping_curve(x)[0],
                 self.reverse.damping_curve(self.clearance_m - x)[0])
 
     def force(self, x_m) -> tuple[np.ndarray, np.ndarray]:
-        """F(x) = W_dir(x) − W_rev(cl − x) [N] and dF/dx [N/m]."""
+        """Net film force on the collar, F(x) = W_dir(x) − W_rev(cl − x) (positive towards +x).
+
+        Parameters
+        ----------
+        x_m : float or array_like
+            Collar positions [m].
+
+        Returns
+        -------
+        f, df_dx : numpy.ndarray
+            F [N] and dF/dx [N/m] (< 0).
+
+        Raises
+        ------
+        InputError
+            For positions outside the table or the float.
+        """
         x = self._checked(x_m)
         w_d, dw_d = self.direct.load_curve(x)
         w_r, dw_r = self.reverse.load_curve(self.clearance_m - x)
         return w_d - w_r, dw_d + dw_r
 
     def stiffness(self, x_m) -> np.ndarray:
-        """k(x) = −dF/dx [N/m]."""
+        """Axial stiffness k(x) = −dF/dx.
+
+        Parameters
+        ----------
+        x_m : float or array_like
+            Collar positions [m].
+
+        Returns
+        -------
+        numpy.ndarray
+            k [N/m].
+        """
         return -self.force(x_m)[1]
 
     def damping(self, x_m) -> tuple[np.ndarray, np.ndarray]:
-        """C(x) = C_dir(x) + C_rev(cl − x) [N·s/m] and dC/dx [N·s/m²]."""
+        """Squeeze damping C(x) = C_dir(x) + C_rev(cl − x) (damping force −C(x)·x').
+
+        Parameters
+        ----------
+        x_m : float or array_like
+            Collar positions [m].
+
+        Returns
+        -------
+        c, dc_dx : numpy.ndarray
+            C [N·s/m] and dC/dx [N·s/m²].
+        """
         x = self._checked(x_m)
         c_d, dc_d = self.direct.damping_curve(x)
         c_r, dc_r = self.reverse.damping_curve(self.clearance_m - x)
@@ -178,7 +315,12 @@ class BearingCurves:
 
     # -- data ------------------------------------------------------------------------------------
     def to_dataset(self) -> xr.Dataset:
-        """Curves at the computed positions plus both side tables, with units and inputs."""
+        """Curves at the computed positions plus both side tables, with units and the inputs.
+
+        Returns
+        -------
+        xarray.Dataset
+        """
         x = np.clip(self.position_m, self.x_min_m, self.x_max_m)
         f, df = self.force(x)
         c, dc = self.damping(x)
@@ -226,7 +368,16 @@ class BearingCurves:
 
     @classmethod
     def from_dataset(cls, ds: xr.Dataset) -> "BearingCurves":
-        """Inverse of to_dataset (e.g. after load_dataset)."""
+        """Inverse of :meth:`to_dataset` (e.g. after ``load_dataset``).
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+
+        Returns
+        -------
+        BearingCurves
+        """
         inputs = ds.attrs.get("inputs", "{}")
         return cls(
             clearance_m=float(ds.attrs["clearance_m"]),

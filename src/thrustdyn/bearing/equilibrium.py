@@ -19,7 +19,25 @@ from thrustdyn.units import m_to_um
 
 @dataclasses.dataclass(frozen=True)
 class EquilibriumPoint:
-    """Collar position carrying load_N, with the linearised coefficients there."""
+    """Collar position carrying a static load, with the linearised coefficients there.
+
+    Attributes
+    ----------
+    x_m : float
+        Collar position from the direct side [m].
+    load_N : float
+        Net static load F(x) [N] (> 0 carried by the direct side).
+    stiffness_N_m : float
+        k = −dF/dx [N/m].
+    damping_N_s_m : float
+        C(x) [N·s/m].
+    direct_load_N, reverse_load_N : float
+        Loads of the two sides [N].
+    direct_film_m, reverse_film_m : float
+        Pivot films of the two sides [m].
+    clearance_m : float
+        Total float cl [m].
+    """
 
     x_m: float
     load_N: float
@@ -33,11 +51,33 @@ class EquilibriumPoint:
 
     @property
     def x_um(self) -> float:
+        """Collar position [µm]."""
         return m_to_um(self.x_m)
 
 
 def equilibrium_position(curves, load_N: float, *, xtol_m: float | None = None) -> EquilibriumPoint:
-    """Position x [m] where the net film force F(x) of BearingCurves equals load_N [N]."""
+    """Position where the net film force equals the static load, F(x) = load_N (Brent's method).
+
+    Parameters
+    ----------
+    curves : BearingCurves
+        The bearing's force law.
+    load_N : float
+        Net static load [N]; > 0 is carried by the direct side.
+    xtol_m : float, optional
+        Tolerance on x [m]; default 1e-12·cl.
+
+    Returns
+    -------
+    EquilibriumPoint
+
+    Raises
+    ------
+    InputError
+        For a non-finite load.
+    FilmClosureError
+        If the load exceeds what the table's thinnest film of either side carries.
+    """
     load = float(load_N)
     if not np.isfinite(load):
         raise InputError("load_N", load_N, "must be finite")
@@ -73,7 +113,16 @@ def equilibrium_position(curves, load_N: float, *, xtol_m: float | None = None) 
 
 
 def zero_load_equilibrium(curves) -> EquilibriumPoint:
-    """Position where both sides balance, F(x) = 0."""
+    """Position where both sides balance, F(x) = 0.
+
+    Parameters
+    ----------
+    curves : BearingCurves
+
+    Returns
+    -------
+    EquilibriumPoint
+    """
     return equilibrium_position(curves, 0.0)
 
 

@@ -16,15 +16,46 @@ import numpy as np
 
 @runtime_checkable
 class AxialForceLaw(Protocol):
-    """Net axial stiffness force F(x) and squeeze damping C(x) of one double-sided bearing."""
+    """Net axial stiffness force F(x) and squeeze damping C(x) of one double-sided bearing.
+
+    x from the direct side; F(x) = F_dir(x) − F_rev(cl − x) strictly decreasing, the damping
+    force −C(x)·x' with C(x) = C_dir(x) + C_rev(cl − x) > 0 (paper eq. 2-7).
+
+    Attributes
+    ----------
+    clearance_m : float
+        Total axial float cl [m]; the law is defined on the open interval (0, cl).
+    """
 
     clearance_m: float
     """Total axial float cl [m]; the law is defined on the open interval (0, cl)."""
 
     def force(self, x_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """F(x) [N] and dF/dx [N/m] at collar positions x_m [m] (any shape)."""
+        """Net film force and its slope.
+
+        Parameters
+        ----------
+        x_m : numpy.ndarray
+            Collar positions [m] (any shape).
+
+        Returns
+        -------
+        f, df_dx : numpy.ndarray
+            F [N] and dF/dx [N/m].
+        """
         ...
 
     def damping(self, x_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """C(x) [N·s/m] and dC/dx [N·s/m²] at collar positions x_m [m] (any shape)."""
+        """Squeeze damping and its slope.
+
+        Parameters
+        ----------
+        x_m : numpy.ndarray
+            Collar positions [m] (any shape).
+
+        Returns
+        -------
+        c, dc_dx : numpy.ndarray
+            C [N·s/m] and dC/dx [N·s/m²].
+        """
         ...

@@ -18,7 +18,25 @@ from thrustdyn.errors import InputError
 
 
 class LogLogCurve:
-    """y(s) > 0 tabulated at ascending s > 0; ``__call__(s) -> (y, dy/ds)``."""
+    """Interpolant of y(s) > 0 tabulated at ascending s > 0, as log y vs log s.
+
+    C² cubic spline (not-a-knot) in log-log form, replaced by PCHIP if it is not monotone on a
+    dense sample; dy/ds = (y/s)·d(log y)/d(log s).
+
+    Parameters
+    ----------
+    s : numpy.ndarray
+        Ascending positions > 0 (1-D, at least 2).
+    y : numpy.ndarray
+        Values > 0, of the shape of ``s``.
+    name : str
+        Name of the position in error messages.
+
+    Raises
+    ------
+    InputError
+        For mismatched, non-ascending or non-positive tables.
+    """
 
     def __init__(self, s: np.ndarray, y: np.ndarray, name: str = "position_m"):
         s = np.asarray(s, dtype=float)
@@ -44,6 +62,22 @@ class LogLogCurve:
         self._coef = np.asarray(spline.c, dtype=float)  # (4, n_intervals), highest power first
 
     def __call__(self, s) -> tuple[np.ndarray, np.ndarray]:
+        """Value and slope at positions inside the table.
+
+        Parameters
+        ----------
+        s : float or array_like
+            Positions [unit of the table's s].
+
+        Returns
+        -------
+        y, dy_ds : numpy.ndarray
+
+        Raises
+        ------
+        InputError
+            For a position outside [s_min, s_max].
+        """
         s = np.asarray(s, dtype=float)
         slack = 1e-12 * self.s_max
         if s.size and not (s.min() >= self.s_min - slack and s.max() <= self.s_max + slack):

@@ -44,7 +44,24 @@ def _unwrap(outcome):
 
 
 def resolve_workers(workers: int | None, n_tasks: int) -> int:
-    """Number of processes to use: None -> all cores; capped by the number of tasks."""
+    """Number of processes to use.
+
+    Parameters
+    ----------
+    workers : int or None
+        Requested processes (>= 1); None: all cores.
+    n_tasks : int
+        Number of tasks (the count is capped by it).
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    InputError
+        For a non-integer or < 1 count.
+    """
     if workers is None:
         workers = os.cpu_count() or 1
     if int(workers) != workers or workers < 1:
@@ -60,7 +77,26 @@ def parallel_map(
     progress: bool = False,
     description: str = "",
 ) -> list:
-    """[fn(t) for t in tasks], in processes when workers > 1; a tqdm bar on stderr if progress."""
+    """[fn(t) for t in tasks], in worker processes when workers > 1, in the order of the tasks.
+
+    Parameters
+    ----------
+    fn : callable
+        A picklable function of one task.
+    tasks : sequence
+        Its arguments.
+    workers : int, optional
+        Processes (None: all cores, 1: serial in this process).
+    progress : bool
+        A tqdm bar on stderr.
+    description : str
+        Label of the bar.
+
+    Returns
+    -------
+    list
+        The results; an exception in a worker is re-raised here with its own type.
+    """
     tasks = list(tasks)
     n_workers = resolve_workers(workers, len(tasks))
     bar = tqdm(total=len(tasks), desc=description, disable=not progress, leave=False)

@@ -27,11 +27,15 @@ from thrustdyn.units import gpa_to_pa, mm_to_m
 
 @runtime_checkable
 class PivotModel(Protocol):
-    """Compliance of one pad's pivot: deflection and tangent stiffness vs pad load."""
+    """Compliance of one pad's pivot: deflection and tangent stiffness versus pad load."""
 
-    def deflection_m(self, pad_load_N): ...
+    def deflection_m(self, pad_load_N):
+        """Pivot deflection δ(W) [m] at pad loads W [N] (array_like, >= 0)."""
+        ...
 
-    def stiffness_N_m(self, pad_load_N): ...
+    def stiffness_N_m(self, pad_load_N):
+        """Tangent stiffness dW/dδ [N/m] at pad loads W [N] (array_like, >= 0)."""
+        ...
 
 
 def _loads(pad_load_N) -> np.ndarray:
@@ -46,32 +50,107 @@ class _Strict(BaseModel):
 
 
 class RigidPivot(_Strict):
-    """Rigid pivot: no deflection, infinite stiffness."""
+    """Rigid pivot: δ = 0, infinite stiffness (the paper's assumption).
+
+    Parameters
+    ----------
+    kind : str
+        "rigid".
+    """
 
     kind: str = Field("rigid", pattern="^rigid$")
 
     def deflection_m(self, pad_load_N):
+        """δ = 0.
+
+        Parameters
+        ----------
+        pad_load_N : array_like
+            Pad loads W [N], >= 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            Zeros [m].
+        """
         return np.zeros_like(_loads(pad_load_N))
 
     def stiffness_N_m(self, pad_load_N):
+        """k = ∞.
+
+        Parameters
+        ----------
+        pad_load_N : array_like
+            Pad loads W [N], >= 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            inf [N/m].
+        """
         return np.full_like(_loads(pad_load_N), np.inf)
 
 
 class LinearPivot(_Strict):
-    """Linear pivot: δ = W/k_p [m], constant stiffness k_p [N/m] per pad."""
+    """Linear pivot: δ = W/k_p, constant stiffness k_p per pad.
+
+    Parameters
+    ----------
+    kind : str
+        "linear".
+    pad_stiffness_N_m : float
+        k_p [N/m], > 0.
+    """
 
     kind: str = Field("linear", pattern="^linear$")
     pad_stiffness_N_m: float = Field(gt=0, description="Per-pad pivot stiffness k_p [N/m]")
 
     def deflection_m(self, pad_load_N):
+        """δ = W/k_p.
+
+        Parameters
+        ----------
+        pad_load_N : array_like
+            Pad loads W [N], >= 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            δ [m].
+        """
         return _loads(pad_load_N) / self.pad_stiffness_N_m
 
     def stiffness_N_m(self, pad_load_N):
+        """k = k_p.
+
+        Parameters
+        ----------
+        pad_load_N : array_like
+            Pad loads W [N], >= 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            k [N/m].
+        """
         return np.full_like(_loads(pad_load_N), self.pad_stiffness_N_m)
 
 
 class HertzPivot(_Strict):
-    """Spherical pivot of radius R on a flat seat; Hertz point contact (Johnson §4.2)."""
+    """Spherical pivot of radius R on a flat seat: Hertz point contact (Johnson, Contact Mechanics,
+    §4.2), W = (4/3)·E*·√R·δ^(3/2).
+
+    Parameters
+    ----------
+    kind : str
+        "hertz".
+    radius_mm : float
+        Sphere radius R [mm].
+    pivot_modulus_GPa, seat_modulus_GPa : float
+        Young's moduli E1, E2 [GPa].
+    pivot_poisson, seat_poisson : float
+        Poisson ratios ν1, ν2 [-].
+    """
 
     kind: str = Field("hertz", pattern="^hertz$")
     radius_mm: float = Field(gt=0, description="Pivot sphere radius R [mm]")
@@ -87,20 +166,58 @@ class HertzPivot(_Strict):
         return 1.0 / ((1 - self.pivot_poisson**2) / e1 + (1 - self.seat_poisson**2) / e2)
 
     def deflection_m(self, pad_load_N):
-        """δ = (9W²/(16·R·E*²))^(1/3) [m]."""
+        """δ = (9W²/(16·R·E*²))^(1/3).
+
+        Parameters
+        ----------
+        pad_load_N : array_like
+            Pad loads W [N], >= 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            δ [m].
+        """
         w = _loads(pad_load_N)
         r = mm_to_m(self.radius_mm)
         return np.cbrt(9.0 * w**2 / (16.0 * r * self.contact_modulus_Pa**2))
 
     def stiffness_N_m(self, pad_load_N):
-        """k = dW/dδ = (6·W·R·E*²)^(1/3) [N/m] (zero at zero load)."""
+        """k = dW/dδ = (6·W·R·E*²)^(1/3) (zero at zero load).
+
+        Parameters
+        ----------
+        pad_load_N : array_like
+            Pad loads W [N], >= 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            k [N/m].
+        """
         w = _loads(pad_load_N)
         r = mm_to_m(self.radius_mm)
         return np.cbrt(6.0 * w * r * self.contact_modulus_Pa**2)
 
 
 def make_pivot(spec: dict | None) -> PivotModel:
-    """Pivot model from a plain dict ({"kind": "rigid"|"linear"|"hertz", ...}); None -> rigid."""
+    """Pivot model from a plain dict, as in a case file.
+
+    Parameters
+    ----------
+    spec : dict or pivot model or None
+        ``{"kind": "rigid" | "linear" | "hertz", ...}`` with the fields of that model; a model is
+        returned as it is; None gives a rigid pivot.
+
+    Returns
+    -------
+    RigidPivot, LinearPivot or HertzPivot
+
+    Raises
+    ------
+    InputError
+        For an unknown kind or a bad field (named ``pivot.<field>``).
+    """
     if spec is None:
         return RigidPivot()
     if isinstance(spec, (RigidPivot, LinearPivot, HertzPivot)):
@@ -116,7 +233,19 @@ def make_pivot(spec: dict | None) -> PivotModel:
 
 
 def series_stiffness(*stiffnesses):
-    """1/k = Σ 1/k_i [N/m]; an infinite stiffness is rigid, a zero one makes the series zero."""
+    """Stiffness of springs in series, 1/k = Σ 1/k_i (an infinite one is rigid, a zero one makes
+    the series zero).
+
+    Parameters
+    ----------
+    *stiffnesses : array_like
+        k_i [N/m], broadcast together.
+
+    Returns
+    -------
+    numpy.ndarray
+        k [N/m].
+    """
     k = np.array(np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in stiffnesses]))
     with np.errstate(divide="ignore"):
         compliance = np.sum(np.where(np.isinf(k), 0.0, 1.0 / k), axis=0)
@@ -125,7 +254,24 @@ def series_stiffness(*stiffnesses):
 
 
 def pivot_shifted_gap(film_m, side_load_N, n_pads: int, pivot: PivotModel):
-    """Collar-to-undeformed-pad distance s = h − δ(W/N_pads) [m] for the film h at side load W."""
+    """Collar-to-undeformed-pad distance s = h − δ(W/N_pads).
+
+    Parameters
+    ----------
+    film_m : array_like
+        Pivot film h [m].
+    side_load_N : array_like
+        Load of the side W [N].
+    n_pads : int
+        Pads of the side (>= 1).
+    pivot : PivotModel
+        The pivot compliance.
+
+    Returns
+    -------
+    numpy.ndarray
+        s [m].
+    """
     if n_pads < 1:
         raise InputError("n_pads", n_pads, "must be >= 1")
     return np.asarray(film_m, dtype=float) - pivot.deflection_m(np.asarray(side_load_N) / n_pads)
@@ -134,12 +280,27 @@ def pivot_shifted_gap(film_m, side_load_N, n_pads: int, pivot: PivotModel):
 class PivotedSide:
     """One bearing side seen through its pivots: W(s), C(s) from the rigid-pad W(h), C(h).
 
-    side_force(h) -> (W [N], dW/dh [N/m]), side_damping(h) -> (C [N·s/m], dC/dh); both for the
-    whole side (all N pads). The film h at a gap s solves h − δ(W(h)/N) = s (Newton, monotone:
-    dh/ds = k_p/(k_p + k_f) ∈ (0, 1]). W(s) = W(h(s)), dW/ds = k_f·k_p/(k_f + k_p) (series).
-    The squeeze damping through the series pivot is the low-frequency limit of
-    Z = k_p·(k_f + iωC)/(k_p + k_f + iωC): C_eff = C·(dh/ds)² (first order in ω; a pad node
-    with its own inertia would be needed beyond that).
+    The film h at a gap s solves h − δ(W(h)/N) = s (Newton, monotone: dh/ds = k_p/(k_p + k_f)
+    ∈ (0, 1]). W(s) = W(h(s)), dW/ds = k_f·k_p/(k_f + k_p) (series). The squeeze damping through
+    the series pivot is the low-frequency limit of Z = k_p·(k_f + iωC)/(k_p + k_f + iωC):
+    C_eff = C·(dh/ds)² (first order in ω).
+
+    Parameters
+    ----------
+    side_force : callable
+        h -> (W [N], dW/dh [N/m]) of the whole side.
+    side_damping : callable
+        h -> (C [N·s/m], dC/dh [N·s/m²]) of the whole side.
+    n_pads : int
+        Pads of the side.
+    pivot : PivotModel
+        Compliance of one pad's pivot.
+    tolerance_m : float
+        Newton tolerance on h [m].
+    max_iterations : int
+        Newton iterations allowed.
+    film_range_m : (float, float), optional
+        (h_min, h_max) [m] where side_force is defined (a table); None: any h > 0.
     """
 
     def __init__(self, side_force, side_damping, n_pads: int, pivot: PivotModel,
@@ -155,7 +316,18 @@ class PivotedSide:
         """(h_min, h_max) [m] where side_force is defined (a table), or None (any h > 0)."""
 
     def gap_range_m(self) -> tuple[float, float]:
-        """(s_min, s_max) [m]: the gaps whose film lies in film_range_m (s(h) is increasing)."""
+        """The gaps whose film lies in film_range_m (s(h) is increasing).
+
+        Returns
+        -------
+        s_min, s_max : float
+            [m].
+
+        Raises
+        ------
+        InputError
+            If the side has no film range.
+        """
         if self.film_range_m is None:
             raise InputError("film_range_m", None, "the side has no film range to map")
         h = np.asarray(self.film_range_m, dtype=float)
@@ -164,7 +336,25 @@ class PivotedSide:
         return float(s[0]), float(s[1])
 
     def film_m(self, gap_m) -> tuple[np.ndarray, np.ndarray]:
-        """Film h(s) [m] and dh/ds at gaps s [m]."""
+        """Film at given gaps and its slope.
+
+        Parameters
+        ----------
+        gap_m : array_like
+            Gaps s [m].
+
+        Returns
+        -------
+        h, dh_ds : numpy.ndarray
+            h [m] and dh/ds [-].
+
+        Raises
+        ------
+        InputError
+            If the film of a gap lies outside the side's table.
+        ConvergenceError
+            If Newton does not converge.
+        """
         s = np.asarray(gap_m, dtype=float)
         h = s.copy()
         if isinstance(self.pivot, RigidPivot):
@@ -197,7 +387,18 @@ class PivotedSide:
         return h, dh_ds
 
     def force(self, gap_m):
-        """W(s) [N] and dW/ds [N/m]."""
+        """Load of the side seen through the pivots.
+
+        Parameters
+        ----------
+        gap_m : array_like
+            Gaps s [m].
+
+        Returns
+        -------
+        w, dw_ds : numpy.ndarray
+            W(s) [N] and dW/ds [N/m].
+        """
         h, dh_ds = self.film_m(gap_m)
         w, dw = self.side_force(h)
         return w, dw * dh_ds
@@ -208,11 +409,21 @@ class PivotedSide:
         return c * dh_ds**2, dc * dh_ds**3
 
     def damping(self, gap_m):
-        """C_eff(s) = C(h)·(dh/ds)² [N·s/m] and dC_eff/ds.
+        """Effective squeeze damping C_eff(s) = C(h)·(dh/ds)² and its slope.
 
-        With a rigid pivot both are exact (C(s), dC/ds); otherwise dC_eff/ds also needs d²W/dh²,
-        which the side curve does not give, so it is a central difference in s (relative error
-        ~1e-8; it only enters the Jacobian of the damping force, not the force).
+        With a rigid pivot both are exact; otherwise dC_eff/ds also needs d²W/dh², which the side
+        curve does not give, so it is a central difference in s (relative error ~1e-8; it only enters
+        the Jacobian of the damping force, not the force).
+
+        Parameters
+        ----------
+        gap_m : array_like
+            Gaps s [m].
+
+        Returns
+        -------
+        c, dc_ds : numpy.ndarray
+            [N·s/m] and [N·s/m²].
         """
         c, dc_rigid_part = self._damping_value(gap_m)
         if isinstance(self.pivot, RigidPivot):
@@ -228,7 +439,14 @@ class PivotedForceLaw:
     """AxialForceLaw of a double-sided bearing whose two sides sit on compliant pivots.
 
     F(x) = W_dir(x) − W_rev(cl − x), C(x) = C_dir(x) + C_rev(cl − x) (force_law.py convention),
-    with each side a PivotedSide, so x and cl − x are collar-to-undeformed-pad gaps.
+    each side a PivotedSide, so x and cl − x are collar-to-undeformed-pad gaps.
+
+    Parameters
+    ----------
+    direct, reverse : PivotedSide
+        The two sides.
+    clearance_m : float
+        Total float cl [m], > 0.
     """
 
     def __init__(self, direct: PivotedSide, reverse: PivotedSide, clearance_m: float):
@@ -239,12 +457,36 @@ class PivotedForceLaw:
         self.clearance_m = float(clearance_m)
 
     def force(self, x_m):
+        """F(x) and dF/dx.
+
+        Parameters
+        ----------
+        x_m : array_like
+            Collar positions [m].
+
+        Returns
+        -------
+        f, df_dx : numpy.ndarray
+            [N] and [N/m].
+        """
         x = np.asarray(x_m, dtype=float)
         wd, dwd = self.direct.force(x)
         wr, dwr = self.reverse.force(self.clearance_m - x)
         return wd - wr, dwd + dwr
 
     def damping(self, x_m):
+        """C(x) and dC/dx.
+
+        Parameters
+        ----------
+        x_m : array_like
+            Collar positions [m].
+
+        Returns
+        -------
+        c, dc_dx : numpy.ndarray
+            [N·s/m] and [N·s/m²].
+        """
         x = np.asarray(x_m, dtype=float)
         cd, dcd = self.direct.damping(x)
         cr, dcr = self.reverse.damping(self.clearance_m - x)

@@ -14,7 +14,30 @@ from thrustdyn.errors import InputError
 
 
 def position_grid(clearance_m: float, n_positions: int, edge_m: float) -> np.ndarray:
-    """Collar positions x [m] on [edge_m, cl − edge_m], symmetric about cl/2, ascending."""
+    """Collar positions across the float, refined towards both ends and symmetric about cl/2.
+
+    x(u) = cl/2 + (cl/2 − x_edge)·sin(πu/2), u uniform on [−1, 1], mirrored so that
+    x_{n−1−i} = cl − x_i exactly.
+
+    Parameters
+    ----------
+    clearance_m : float
+        Total float cl [m].
+    n_positions : int
+        Number of positions (>= 5).
+    edge_m : float
+        Smallest position x_edge in (0, cl/2) [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Ascending positions on [edge_m, cl − edge_m] [m].
+
+    Raises
+    ------
+    InputError
+        On a bad argument.
+    """
     if not np.isfinite(clearance_m) or clearance_m <= 0:
         raise InputError("clearance_m", clearance_m, "the axial clearance must be > 0")
     if int(n_positions) != n_positions or n_positions < 5:

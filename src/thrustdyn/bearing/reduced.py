@@ -15,7 +15,22 @@ from thrustdyn.errors import InputError
 
 
 def side_pad_coefficients(bearing, geometry, film_m: float):
-    """(K, C) restoring 3x3 coefficients of one pad of a side at its pivot film."""
+    """Restoring 3×3 coefficients of one pad of a side at its pivot film (free-tilt equilibrium).
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        Lubricant, operating point and pad options.
+    geometry : PadGeometry
+        The side's pads.
+    film_m : float
+        Pivot film [m].
+
+    Returns
+    -------
+    K, C : numpy.ndarray
+        3×3 (:func:`thrustdyn.pad.pad_dynamic_coefficients`).
+    """
     from thrustdyn.pad import pad_dynamic_coefficients, solve_pad_film
 
     sol = solve_pad_film(geometry, bearing.lubricant, film_m=film_m,
@@ -35,7 +50,30 @@ def _inertia(geometry, omega) -> float:
 
 
 def reduced_coefficients(bearing, x_m: float, frequency_rad_s):
-    """(k [N/m], c [N·s/m]) of the whole bearing at collar position x_m and frequency ω [rad/s]."""
+    """Frequency-dependent axial stiffness and damping of the whole bearing with pad inertia.
+
+    k(x, ω) = N_dir·k_pad,dir(x, ω) + N_rev·k_pad,rev(cl − x, ω), likewise c, each pad's tilts
+    condensed out with its inertia J (:func:`reduced_coefficients_from_pad`).
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        The bearing.
+    x_m : float
+        Collar position in (0, cl) [m].
+    frequency_rad_s : float or array_like
+        ω [rad/s] (ω > 0 needs the pads' inertia).
+
+    Returns
+    -------
+    k, c : float or numpy.ndarray
+        [N/m] and [N·s/m], of the shape of ``frequency_rad_s``.
+
+    Raises
+    ------
+    InputError
+        For x outside the float, or ω > 0 without pad inertia.
+    """
     x = float(x_m)
     cl = bearing.clearance_m
     if not (np.isfinite(x) and 0 < x < cl):

@@ -21,11 +21,23 @@ from thrustdyn.errors import ConvergenceError, FilmClosureError
 
 
 def solve_side_point(task) -> np.ndarray:
-    """[W_pad, c_frozen_pad, c_free_pad, h_min, p_max, T_max] at one pivot film (picklable).
+    """Pad outputs at one pivot film (picklable task of :func:`parallel_map`).
 
-    A film the pad cannot carry (FilmClosureError) or where its solver does not converge
-    (ConvergenceError) gives a row of NaN: side_table_from_points drops it and narrows the table
-    (never extrapolated over, and reported); any other error propagates.
+    Parameters
+    ----------
+    task : tuple
+        (geometry, lubricant, film_m, speed_rad_s, inlet_temperature_K, options, with_free), see
+        :func:`side_tasks`.
+
+    Returns
+    -------
+    numpy.ndarray
+        [W_pad [N], c_frozen_pad [N·s/m], c_free_pad [N·s/m], h_min [m], p_max [Pa], T_max [K]];
+        c_frozen = −∂W/∂(dh/dt) at frozen tilt, c_free the free-tilt limit c0 of the pad's 3×3
+        coefficients (c_frozen when ``with_free`` is False). A film the pad cannot carry
+        (FilmClosureError) or where its solver does not converge (ConvergenceError) gives a row of
+        NaN, which :func:`side_table_from_points` drops (the table is narrowed, never extrapolated
+        over, and the film reported); any other error propagates.
     """
     from thrustdyn.pad import pad_dynamic_coefficients, solve_pad_film
 
@@ -45,7 +57,25 @@ def solve_side_point(task) -> np.ndarray:
 
 
 def solved_run(films: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The longest run of consecutive solved films (rows without NaN) around the middle film."""
+    """The longest run of consecutive solved films around the middle film.
+
+    Parameters
+    ----------
+    films : numpy.ndarray
+        Ascending films [m].
+    points : numpy.ndarray
+        Rows of :func:`solve_side_point`, NaN where unsolved.
+
+    Returns
+    -------
+    films, points : numpy.ndarray
+        The run.
+
+    Raises
+    ------
+    FilmClosureError
+        If the middle film is unsolved, or fewer than 4 films are solved in a row.
+    """
     ok = np.all(np.isfinite(points), axis=1)
     mid = films.size // 2
     if not ok[mid]:
@@ -63,13 +93,57 @@ def solved_run(films: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.nd
 
 
 def side_tasks(bearing, geometry, films_m, with_free: bool) -> list:
+    """Tasks of :func:`solve_side_point` for one side at the given films.
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        Lubricant, operating point and pad options.
+    geometry : PadGeometry
+        The side's pads.
+    films_m : array_like
+        Pivot films [m].
+    with_free : bool
+        Also compute the free-tilt damping.
+
+    Returns
+    -------
+    list of tuple
+    """
     return [(geometry, bearing.lubricant, float(h), bearing.speed_rad_s,
              bearing.inlet_temperature_K, bearing.pad_options, with_free) for h in films_m]
 
 
 def side_table_from_points(geometry, films_m, points: np.ndarray, pivot=None,
                            tilt_mode: str = "free") -> SideTable:
-    """SideTable from the stacked outputs of solve_side_point at ascending films."""
+    """SideTable from the stacked outputs of :func:`solve_side_point` at ascending films.
+
+    Loads and dampings are summed over the side's N pads. With a compliant pivot the side's
+    position is s = h − δ(W_pad) and the damping is seen as C·(dh/ds)², dh/ds = k_p/(k_p + k_f),
+    k_f = −dW/dh from the table's log-log slope.
+
+    Parameters
+    ----------
+    geometry : PadGeometry
+        The side's pads.
+    films_m : array_like
+        Ascending pivot films [m].
+    points : numpy.ndarray
+        (n_films, 6) rows of :func:`solve_side_point`.
+    pivot : PivotModel, optional
+        Pivot compliance (None: rigid).
+    tilt_mode : {"free", "frozen"}
+        Damping the table carries.
+
+    Returns
+    -------
+    SideTable
+
+    Raises
+    ------
+    FilmClosureError
+        If too few films are solved, or the pivots deflect more than the films.
+    """
     films = np.asarray(films_m, dtype=float)
     points = np.asarray(points, dtype=float)
     n = geometry.n_pads

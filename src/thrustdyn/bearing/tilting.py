@@ -26,7 +26,23 @@ from thrustdyn.errors import InputError
 
 @dataclasses.dataclass(frozen=True)
 class TiltingStiffness:
-    """Linearised collar tilting stiffness [N·m/rad] at collar position x_m about axis_angle_rad."""
+    """Linearised collar tilting stiffness about a collar diameter at a collar position.
+
+    Attributes
+    ----------
+    direct_Nm_rad, reverse_Nm_rad, total_Nm_rad : float
+        K = −dM/dγ of each side and their sum [N·m/rad].
+    x_m : float
+        Collar position [m].
+    direct_film_m, reverse_film_m : float
+        Pivot films of the two sides [m].
+    axis_angle_rad : float
+        Angle ψ of the tilt axis [rad].
+    tilt_step_rad : float
+        Step γ of the centred difference [rad].
+    direct_force_per_tilt_N_rad, reverse_force_per_tilt_N_rad : float
+        First-order net axial force Σ_k dW_k/dγ of each side [N/rad] (0 for N >= 2).
+    """
 
     direct_Nm_rad: float
     reverse_Nm_rad: float
@@ -41,7 +57,20 @@ class TiltingStiffness:
 
 
 def default_tilt_step(geometry, film_m: float) -> float:
-    """γ that changes the film at the outer radius by 1 % of the pivot film [rad]."""
+    """Tilt step γ that changes the film at the outer radius by 1 % of the pivot film.
+
+    Parameters
+    ----------
+    geometry : PadGeometry
+        The pads.
+    film_m : float
+        Pivot film [m].
+
+    Returns
+    -------
+    float
+        γ = 0.01·h/R_o [rad].
+    """
     return 0.01 * film_m / geometry.outer_radius_m
 
 
@@ -62,7 +91,42 @@ def side_tilting_stiffness(bearing, geometry, film_m: float, *, axis_angle_rad: 
                            tilt_step_rad: float | None = None, workers: int | None = 1,
                            progress: bool = False, cache_dir=None,
                            use_cache: bool = True) -> tuple[float, float]:
-    """(K_side [N·m/rad], dW_side/dγ [N/rad]) of one side's pad set at its pivot film (cached)."""
+    """Tilting stiffness of one side's pad set at its pivot film (cached).
+
+    K_side = −dM/dγ, M = Σ_pads ∫ y·p dA with y = r·sin(φ_k + θ − ψ) the distance from the tilt
+    axis, each pad re-equilibrating its tilt at Δh = ±γ·y (centred difference).
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        Lubricant, operating point and pad options.
+    geometry : PadGeometry
+        The side's pads.
+    film_m : float
+        Pivot film [m].
+    axis_angle_rad : float
+        Angle ψ of the tilt axis [rad].
+    tilt_step_rad : float, optional
+        γ [rad]; default :func:`default_tilt_step`.
+    workers : int, optional
+        Processes (None: all cores, 1: serial).
+    progress : bool
+        A progress bar.
+    cache_dir : path, optional
+        Folder of the on-disk cache.
+    use_cache : bool
+        Read and write the cache.
+
+    Returns
+    -------
+    k_side, dw_dgamma : float
+        [N·m/rad] and [N/rad].
+
+    Raises
+    ------
+    InputError
+        For a step <= 0 or one closing more than half the film.
+    """
     import xarray as xr
 
     from thrustdyn.bearing.cache import ResultCache, cache_key
@@ -110,12 +174,43 @@ def collar_tilting_stiffness(bearing, x_m: float, *, axis_angle_rad: float = 0.0
                              tilt_step_rad: float | None = None, workers: int | None = 1,
                              progress: bool = False, curves=None, cache_dir=None,
                              use_cache: bool = True) -> TiltingStiffness:
-    """Tilting stiffness of both sides at collar position x_m (direct film x, reverse cl − x).
+    """Collar tilting stiffness of both sides at collar position x_m (paper §3.1, Table 5).
 
-    With compliant pivots (bearing.pivot) pass the bearing's BearingCurves: the films at x_m are
-    read from its tables and each side's film result is scaled by k_series/k_film = 1 − k_s/k_p
-    (k_s = −dW_side/ds of the table, k_p = N·pivot stiffness): a free-tilt pad's force acts at
-    its pivot, so the pivot spring is in series with the film for the tilt as for the thrust.
+    Direct film x, reverse film cl − x; both sides add stiffness. With compliant pivots
+    (bearing.pivot) the films at x_m are read from the curves' tables and each side's film result
+    is scaled by k_series/k_film = 1 − k_s/k_p (k_s = −dW_side/ds of the table, k_p = N·pivot
+    stiffness): a free-tilt pad's force acts at its pivot, so the pivot spring is in series with
+    the film for the tilt as for the thrust.
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        The bearing.
+    x_m : float
+        Collar position in (0, cl) [m].
+    axis_angle_rad : float
+        Angle ψ of the tilt axis [rad].
+    tilt_step_rad : float, optional
+        γ [rad]; default 1 % of the thinner film at the outer radius.
+    workers : int, optional
+        Processes (None: all cores, 1: serial).
+    progress : bool
+        A progress bar.
+    curves : BearingCurves, optional
+        The bearing's curves (needed with compliant pivots).
+    cache_dir : path, optional
+        Folder of the on-disk cache.
+    use_cache : bool
+        Read and write the cache.
+
+    Returns
+    -------
+    TiltingStiffness
+
+    Raises
+    ------
+    InputError
+        For x outside the float, or compliant pivots without curves.
     """
     x = float(x_m)
     cl = bearing.clearance_m
