@@ -11,6 +11,9 @@ squeeze_velocity_m_s (scalar or field), frozen temperature_field_K. Default grid
 ~9 ms isothermal, ~50–150 ms THD per equilibrium. `PadSolution.squeeze_coefficient_N_s_m`
 = −∂W/∂(∂h/∂t) > 0 (uniform squeeze, frozen tilt and temperature). `pad_dynamic_coefficients`
 gives K = −∂Q/∂q and C = −∂Q/∂q̇ (3×3) for Q = (W, M_pitch, M_roll), q = (h_p, pitch, roll);
+(both, the Newton Jacobian and the squeeze coefficient come from the one linearisation of
+Reynolds in `perturbation.py`: `FilmLinearisation`, `generalised_forces`, `film_shapes`;
+`finite_difference_pad_coefficients` is the independent check by frozen solves);
 `pad_axial_impedance(K, C, J_pad, ω)` reduces them with the pad inertia (frequency-dependent
 axial stiffness/damping; at ω = 0 it is the free-tilt stiffness −dW/dh_p). Turbulent option
 (Ng–Pan, options.turbulent, laminar below Re 1000, fully turbulent above 2000) available,

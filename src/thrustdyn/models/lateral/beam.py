@@ -26,10 +26,22 @@ _FLIP = np.array([1.0, -1.0, 1.0, -1.0])  # T = diag(1, −1, 1, −1) maps (v, 
 
 
 def shear_coefficient(poisson_ratio: float, inner_to_outer: float = 0.0) -> float:
-    """Shear coefficient κ of a hollow circular section (Cowper 1966).
+    """Shear coefficient κ of a hollow circular section (Cowper, J. Appl. Mech. 33 (1966) 335-340).
 
-    κ = 6(1+ν)(1+m²)² / [(7+6ν)(1+m²)² + (20+12ν)m²],  m = d_i/d_o;
-    for a solid section (m = 0) κ = 6(1+ν)/(7+6ν) (≈ 0.886 for ν = 0.3).
+    κ = 6(1+ν)(1+m²)² / [(7+6ν)(1+m²)² + (20+12ν)m²], m = d_i/d_o; for a solid section
+    κ = 6(1+ν)/(7+6ν) (≈ 0.886 for ν = 0.3).
+
+    Parameters
+    ----------
+    poisson_ratio : float
+        ν [-].
+    inner_to_outer : float
+        m = d_i/d_o [-].
+
+    Returns
+    -------
+    float
+        κ [-].
     """
     nu = poisson_ratio
     m2 = inner_to_outer**2
@@ -37,7 +49,20 @@ def shear_coefficient(poisson_ratio: float, inner_to_outer: float = 0.0) -> floa
 
 
 def section_properties(outer_diameter_m: float, inner_diameter_m: float = 0.0):
-    """Area A [m²], diametral second moment I [m⁴] and polar moment J = 2I [m⁴] of an annulus."""
+    """Area, diametral and polar second moments of an annulus.
+
+    A = π(d_o² − d_i²)/4, I = π(d_o⁴ − d_i⁴)/64, J = 2I.
+
+    Parameters
+    ----------
+    outer_diameter_m, inner_diameter_m : float
+        d_o, d_i [m].
+
+    Returns
+    -------
+    area, inertia, polar : float
+        A [m²], I [m⁴], J [m⁴].
+    """
     do, di = outer_diameter_m, inner_diameter_m
     area = np.pi * (do**2 - di**2) / 4.0
     inertia = np.pi * (do**4 - di**4) / 64.0
@@ -45,7 +70,23 @@ def section_properties(outer_diameter_m: float, inner_diameter_m: float = 0.0):
 
 
 def planar_stiffness(EI: float, length: float, phi: float) -> np.ndarray:
-    """Planar Timoshenko stiffness [N/m, N, N·m] for (w1, s1, w2, s2) (Przemieniecki)."""
+    """Planar Timoshenko stiffness matrix for (w1, s1, w2, s2) (Przemieniecki; Friswell et al. 2010,
+    §5.4).
+
+    Parameters
+    ----------
+    EI : float
+        Bending stiffness E·I [N·m²].
+    length : float
+        Element length L [m].
+    phi : float
+        Shear parameter Φ = 12EI/(κGAL²) [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        4×4 [N/m, N/rad, N·m/rad].
+    """
     L = length
     k = EI / (L**3 * (1 + phi))
     return k * np.array(
@@ -59,7 +100,22 @@ def planar_stiffness(EI: float, length: float, phi: float) -> np.ndarray:
 
 
 def planar_translational_mass(rho_A: float, length: float, phi: float) -> np.ndarray:
-    """Consistent translational mass ∫ρA NwᵀNw dz with Timoshenko shape functions [kg...]."""
+    """Consistent translational mass ∫ρA N_wᵀN_w dz with Timoshenko shape functions.
+
+    Parameters
+    ----------
+    rho_A : float
+        Mass per length ρA [kg/m].
+    length : float
+        L [m].
+    phi : float
+        Shear parameter Φ [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        4×4 [kg, kg·m, kg·m²].
+    """
     L, p = length, phi
     m1 = 312 + 588 * p + 280 * p**2
     m2 = (44 + 77 * p + 35 * p**2) * L
@@ -73,7 +129,22 @@ def planar_translational_mass(rho_A: float, length: float, phi: float) -> np.nda
 
 
 def planar_rotary_mass(rho_I: float, length: float, phi: float) -> np.ndarray:
-    """Rotary inertia ∫ρI NsᵀNs dz with Timoshenko rotation shape functions [kg·m²...]."""
+    """Rotary inertia ∫ρI N_sᵀN_s dz with Timoshenko rotation shape functions.
+
+    Parameters
+    ----------
+    rho_I : float
+        Rotary inertia per length ρI [kg·m].
+    length : float
+        L [m].
+    phi : float
+        Shear parameter Φ [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        4×4 [kg, kg·m, kg·m²].
+    """
     L, p = length, phi
     m7 = 36.0
     m8 = (3 - 15 * p) * L
@@ -105,11 +176,35 @@ def element_matrices(
     shear_deformation: bool = True,
     rotary_inertia: bool = True,
 ):
-    """Mass M, stiffness K and gyroscopic G (per unit Ω) 8×8 matrices of one shaft element.
+    """Mass M, stiffness K and gyroscopic G (per unit Ω) matrices of one shaft element.
 
     The stiffness diameters give E·I and the shear parameter Φ; the mass diameters give ρA, ρI
-    and ρJ (paper Fig. 7: separate mass and stiffness diameters). Equation of motion of the
-    element: M q̈ + Ω G q̇ + K q = f, with G skew-symmetric.
+    and ρJ (paper Fig. 7: separate mass and stiffness diameters). Element equation of motion
+    M q̈ + Ω G q̇ + K q = f, G skew-symmetric; DOFs [u1 v1 θx1 θy1 u2 v2 θx2 θy2].
+
+    Parameters
+    ----------
+    length_m : float
+        L [m].
+    mass_outer_m, mass_inner_m : float
+        Mass diameters [m].
+    stiff_outer_m, stiff_inner_m : float
+        Stiffness diameters [m].
+    young_Pa, shear_Pa : float
+        E and G [Pa].
+    density_kg_m3 : float
+        ρ [kg/m³].
+    poisson_ratio : float
+        ν [-] (for κ).
+    shear_deformation : bool
+        Timoshenko shear (else Euler–Bernoulli, Φ = 0).
+    rotary_inertia : bool
+        Include the rotary inertia ρI.
+
+    Returns
+    -------
+    M, K, G : numpy.ndarray
+        8×8 each [kg...], [N/m...], [kg·m²...].
     """
     A_k, I_k, _ = section_properties(stiff_outer_m, stiff_inner_m)
     A_m, I_m, J_m = section_properties(mass_outer_m, mass_inner_m)

@@ -21,7 +21,23 @@ from thrustdyn.models.lateral.rotor import Rotor
 
 @dataclass(frozen=True)
 class StiffnessCalibration:
-    """Result of :func:`calibrate_support_stiffness`."""
+    """Result of :func:`calibrate_support_stiffness`.
+
+    Attributes
+    ----------
+    stiffness_N_m : float
+        Calibrated support stiffness k [N/m].
+    speed_rpm : float
+        Speed of the modal analysis [rpm].
+    mode_indices : tuple of int
+        Indices of the target modes in the frequency-sorted modes.
+    target_Hz, model_Hz : tuple of float
+        Target and model natural frequencies [Hz].
+    relative_residual : tuple of float
+        (f − f*)/f* [-].
+    rms_relative_residual : float
+        Root mean square of the relative residuals [-].
+    """
 
     stiffness_N_m: float
     speed_rpm: float
@@ -39,7 +55,34 @@ def calibrate_support_stiffness(
     speed_rpm: float,
     bounds_N_m: tuple[float, float] = (1e6, 1e11),
 ) -> StiffnessCalibration:
-    """Least-squares support stiffness k [N/m] so modes[mode_indices] match target_Hz."""
+    """Least-squares isotropic support stiffness so that modes match target frequencies.
+
+    Minimises Σ_i ((f_i(k) − f_i*)/f_i*)² over log k, bounded (scipy.optimize.minimize_scalar).
+
+    Parameters
+    ----------
+    rotor_for_stiffness : callable
+        k [N/m] -> Rotor with that support stiffness.
+    target_Hz : sequence of float
+        Target natural frequencies f* [Hz], > 0.
+    mode_indices : sequence of int
+        Their indices in the frequency-sorted modes.
+    speed_rpm : float
+        Speed of the modal analysis [rpm].
+    bounds_N_m : (float, float)
+        Search bounds on k [N/m].
+
+    Returns
+    -------
+    StiffnessCalibration
+
+    Raises
+    ------
+    InputError
+        For mismatched targets or bad bounds.
+    ConvergenceError
+        If the minimisation fails.
+    """
     target = np.asarray(target_Hz, dtype=float)
     idx = tuple(int(i) for i in mode_indices)
     if target.size != len(idx) or target.size == 0 or np.any(target <= 0):

@@ -62,10 +62,24 @@ class _StateOperator:
 
 
 def whirl_ratio(shapes: np.ndarray, length_scale_m: float = 1.0) -> np.ndarray:
-    """Whirl ratio in [−1, 1] of complex shapes (n_dof, n_modes); > 0 forward, < 0 backward.
+    """Whirl ratio in [−1, 1] of complex mode shapes; > 0 forward, < 0 backward.
 
-    Forward/backward orbit energy of the displacements (U ± iV) and of the section tilts
-    (Θy ∓ iΘx, since θy = ∂u/∂z and θx = −∂v/∂z), the tilts weighted by length_scale_m²."""
+    (E_f − E_b)/(E_f + E_b) of the forward and backward orbit energies of the displacements
+    (U ± iV) and of the section tilts (Θy ∓ iΘx, since θy = ∂u/∂z and θx = −∂v/∂z), the tilts
+    weighted by length_scale_m².
+
+    Parameters
+    ----------
+    shapes : numpy.ndarray
+        Complex shapes (n_dof, n_modes), DOFs (u, v, θx, θy) per node.
+    length_scale_m : float
+        Length weighting the tilts [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_modes,) [-].
+    """
     U, V, TX, TY = (shapes[k::4] for k in range(4))
     ell2 = length_scale_m**2
     fwd = np.sum(np.abs(U + 1j * V) ** 2 + ell2 * np.abs(TY - 1j * TX) ** 2, axis=0)
@@ -95,7 +109,27 @@ def _modes_from_operator(op: _StateOperator, omega: float, n_modes: int):
 
 @dataclass(frozen=True)
 class ModalResult:
-    """Modes of the rotor at one speed, sorted by damped natural frequency."""
+    """Modes of the rotor at one speed, sorted by damped natural frequency.
+
+    Attributes
+    ----------
+    speed_rpm : float
+        Spin speed [rpm].
+    eigenvalues : numpy.ndarray
+        Complex λ = −ζω_n ± iω_d [1/s].
+    frequency_Hz : numpy.ndarray
+        Damped natural frequency Im λ/2π [Hz].
+    damping_ratio : numpy.ndarray
+        ζ = −Re λ/|λ| [-].
+    log_decrement : numpy.ndarray
+        δ = −2π Re λ/Im λ [-].
+    whirl_ratio : numpy.ndarray
+        +1 forward ... −1 backward (:func:`whirl_ratio`).
+    node_positions_m : numpy.ndarray
+        Node positions z [m].
+    shapes : numpy.ndarray
+        Complex (n_dof, n_modes), DOFs (u, v, θx, θy) per node, largest displacement 1.
+    """
 
     speed_rpm: float
     eigenvalues: np.ndarray  # complex λ [1/s]
@@ -112,11 +146,30 @@ class ModalResult:
         return tuple("forward" if w > 0 else "backward" for w in self.whirl_ratio)
 
     def shape(self, mode: int, dof: str = "v") -> np.ndarray:
-        """Complex shape of one DOF (u, v, theta_x, theta_y) along the rotor for a mode."""
+        """Complex shape of one DOF along the rotor for a mode.
+
+        Parameters
+        ----------
+        mode : int
+            Mode index.
+        dof : {"u", "v", "theta_x", "theta_y"}
+            The node DOF.
+
+        Returns
+        -------
+        numpy.ndarray
+            (n_nodes,) complex [m or rad, normalised].
+        """
         k = {"u": 0, "v": 1, "theta_x": 2, "theta_y": 3}[dof]
         return self.shapes[k::4, mode]
 
     def to_dataset(self) -> xr.Dataset:
+        """Frequencies, damping, whirl and shapes on (mode, z), with units.
+
+        Returns
+        -------
+        xarray.Dataset
+        """
         mode = np.arange(self.frequency_Hz.size)
         node_z = self.node_positions_m
         ds = xr.Dataset(
@@ -140,7 +193,29 @@ class ModalResult:
 
 
 def modal_analysis(rotor: Rotor, speed_rpm: float, n_modes: int = 12) -> ModalResult:
-    """The n_modes lowest oscillatory modes of the rotor spinning at speed_rpm."""
+    """The lowest oscillatory modes of the rotor spinning at a speed.
+
+    Eigenvalues of the state matrix A = [[0, I], [−M⁻¹K, −M⁻¹(C + ΩG)]] (scipy.linalg.eig), those
+    with ω_d > 0 sorted by ω_d.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The FE rotor.
+    speed_rpm : float
+        Spin speed [rpm], >= 0.
+    n_modes : int
+        Number of modes.
+
+    Returns
+    -------
+    ModalResult
+
+    Raises
+    ------
+    InputError
+        For a negative speed or a bad mode count.
+    """
     speed_rpm = _check_speed(speed_rpm)
     n_modes = _check_n_modes(n_modes, rotor)
     return _modal(_StateOperator(rotor), rotor, speed_rpm, n_modes)
@@ -162,7 +237,15 @@ def _modal(op: _StateOperator, rotor: Rotor, speed_rpm: float, n_modes: int) -> 
 
 @dataclass(frozen=True)
 class CampbellResult:
-    """Natural frequencies against speed (modes sorted by frequency at each speed)."""
+    """Natural frequencies against speed (modes sorted by frequency at each speed).
+
+    Attributes
+    ----------
+    speed_rpm : numpy.ndarray
+        Speeds (n_speeds,) [rpm].
+    frequency_Hz, damping_ratio, log_decrement, whirl_ratio : numpy.ndarray
+        (n_speeds, n_modes), as in :class:`ModalResult`.
+    """
 
     speed_rpm: np.ndarray  # (n_speeds,)
     frequency_Hz: np.ndarray  # (n_speeds, n_modes)
@@ -176,6 +259,12 @@ class CampbellResult:
         return rpm_to_hz(self.speed_rpm)
 
     def to_dataset(self) -> xr.Dataset:
+        """The diagram on (speed, mode), with the 1X line, with units.
+
+        Returns
+        -------
+        xarray.Dataset
+        """
         mode = np.arange(self.frequency_Hz.shape[1])
         dims = ("speed", "mode")
         return xr.Dataset(
@@ -199,7 +288,28 @@ def campbell_diagram(
     n_speeds: int = 31,
     n_modes: int = 12,
 ) -> CampbellResult:
-    """Modes over an evenly spaced speed range (paper Fig. 21: 6000–15000 rpm)."""
+    """Modes over an evenly spaced speed range (paper Fig. 21: 6000–15000 rpm).
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The FE rotor.
+    speed_min_rpm, speed_max_rpm : float
+        Speed range [rpm].
+    n_speeds : int
+        Number of speeds.
+    n_modes : int
+        Modes per speed.
+
+    Returns
+    -------
+    CampbellResult
+
+    Raises
+    ------
+    InputError
+        For a bad range or count.
+    """
     lo, hi = _check_speed(speed_min_rpm), _check_speed(speed_max_rpm)
     if hi < lo:
         raise InputError("speed_max_rpm", speed_max_rpm, f"must be >= speed_min_rpm = {lo}")

@@ -30,7 +30,17 @@ class _Frozen(BaseModel):
 
 
 class Material(_Frozen):
-    """Isotropic shaft material (SI). Default: steel."""
+    """Isotropic shaft material (SI). Default: steel.
+
+    Parameters
+    ----------
+    young_Pa : float
+        Young's modulus E [Pa].
+    shear_Pa : float
+        Shear modulus G [Pa].
+    density_kg_m3 : float
+        ρ [kg/m³].
+    """
 
     young_Pa: float = Field(211e9, gt=0)
     shear_Pa: float = Field(81.2e9, gt=0)
@@ -38,12 +48,22 @@ class Material(_Frozen):
 
     @property
     def poisson_ratio(self) -> float:
-        """ν = E/(2G) − 1."""
+        """ν = E/(2G) − 1 [-]."""
         return self.young_Pa / (2.0 * self.shear_Pa) - 1.0
 
 
 class ShaftElement(_Frozen):
-    """One beam element; mass and stiffness diameters may differ (paper Fig. 7)."""
+    """One beam element; mass and stiffness diameters may differ (paper Fig. 7).
+
+    Parameters
+    ----------
+    length_m : float
+        Element length [m].
+    outer_diameter_m, inner_diameter_m : float
+        Mass diameters [m].
+    stiffness_outer_diameter_m, stiffness_inner_diameter_m : float, optional
+        Stiffness diameters [m]; default the mass ones.
+    """
 
     length_m: float = Field(gt=0)
     outer_diameter_m: float = Field(gt=0, description="mass outer diameter [m]")
@@ -61,21 +81,46 @@ class ShaftElement(_Frozen):
 
     @property
     def stiff_outer(self) -> float:
+        """Stiffness outer diameter [m]."""
         return self.stiffness_outer_diameter_m or self.outer_diameter_m
 
     @property
     def stiff_inner(self) -> float:
+        """Stiffness inner diameter [m]."""
         s = self.stiffness_inner_diameter_m
         return self.inner_diameter_m if s is None else s
 
     def mass_kg(self, material: Material) -> float:
+        """Element mass ρπ(d_o² − d_i²)L/4 (mass diameters).
+
+        Parameters
+        ----------
+        material : Material
+
+        Returns
+        -------
+        float
+            [kg].
+        """
         return material.density_kg_m3 * np.pi / 4 * (
             self.outer_diameter_m**2 - self.inner_diameter_m**2
         ) * self.length_m
 
 
 class Disk(_Frozen):
-    """Rigid disk at a node: mass [kg], polar and diametral inertia [kg·m²]."""
+    """Rigid disk at a node.
+
+    Parameters
+    ----------
+    node : int
+        Node index.
+    mass_kg : float
+        Mass [kg].
+    polar_inertia_kg_m2, diametral_inertia_kg_m2 : float
+        I_p and I_d [kg·m²].
+    name : str
+        Label.
+    """
 
     node: int = Field(ge=0)
     mass_kg: float = Field(gt=0)
@@ -93,7 +138,30 @@ class Disk(_Frozen):
         density_kg_m3: float,
         name: str = "",
     ) -> "Disk":
-        """Annular disk: m = ρπ(Do²−Di²)w/4, Ip = m(Do²+Di²)/8, Id = Ip/2 + m w²/12."""
+        """Annular disk: m = ρπ(Do² − Di²)w/4, I_p = m(Do² + Di²)/8, I_d = I_p/2 + m w²/12.
+
+        Parameters
+        ----------
+        node : int
+            Node index.
+        outer_diameter_m, inner_diameter_m : float
+            Do > Di >= 0 [m].
+        width_m : float
+            Axial width w [m].
+        density_kg_m3 : float
+            ρ [kg/m³].
+        name : str
+            Label.
+
+        Returns
+        -------
+        Disk
+
+        Raises
+        ------
+        InputError
+            On a non-positive dimension or density.
+        """
         for field, value in (("outer_diameter_m", outer_diameter_m), ("width_m", width_m),
                              ("density_kg_m3", density_kg_m3)):
             if not value > 0:
@@ -108,7 +176,19 @@ class Disk(_Frozen):
 
 
 class BearingSupport(_Frozen):
-    """Linear support to ground at a node: F = −K·(u, v) − C·(u̇, v̇), cross terms allowed."""
+    """Linear support to ground at a node: F = −K·(u, v) − C·(u̇, v̇), cross terms allowed.
+
+    Parameters
+    ----------
+    node : int
+        Node index.
+    kxx_N_m, kyy_N_m, kxy_N_m, kyx_N_m : float
+        Stiffness coefficients [N/m].
+    cxx_Ns_m, cyy_Ns_m, cxy_Ns_m, cyx_Ns_m : float
+        Damping coefficients [N·s/m].
+    name : str
+        Label.
+    """
 
     node: int = Field(ge=0)
     kxx_N_m: float = Field(ge=0)
@@ -123,6 +203,23 @@ class BearingSupport(_Frozen):
 
     @classmethod
     def isotropic(cls, node: int, stiffness_N_m: float, damping_Ns_m: float = 0.0, name=""):
+        """Isotropic support, K = k·I and C = c·I.
+
+        Parameters
+        ----------
+        node : int
+            Node index.
+        stiffness_N_m : float
+            k [N/m], > 0.
+        damping_Ns_m : float
+            c [N·s/m].
+        name : str
+            Label.
+
+        Returns
+        -------
+        BearingSupport
+        """
         if not stiffness_N_m > 0:
             raise InputError("BearingSupport.stiffness_N_m", stiffness_N_m, "must be > 0")
         return cls.build(node=node, kxx_N_m=stiffness_N_m, kyy_N_m=stiffness_N_m,
@@ -130,7 +227,17 @@ class BearingSupport(_Frozen):
 
 
 class TiltSpring(_Frozen):
-    """Rotational spring to ground at a node, same about x and y [N·m/rad] (collar tilting)."""
+    """Rotational spring to ground at a node, the same about x and y (collar tilting).
+
+    Parameters
+    ----------
+    node : int
+        Node index.
+    stiffness_Nm_rad : float
+        [N·m/rad], > 0.
+    name : str
+        Label.
+    """
 
     node: int = Field(ge=0)
     stiffness_Nm_rad: float = Field(gt=0)
@@ -138,7 +245,23 @@ class TiltSpring(_Frozen):
 
 
 class Rotor(_Frozen):
-    """Shaft elements in a row (node i to i+1), with disks, supports and tilting springs."""
+    """Shaft elements in a row (node i to i+1), with disks, supports and tilting springs.
+
+    Global M q̈ + (C + ΩG) q̇ + K q = f over the node DOFs (u, v, θx, θy).
+
+    Parameters
+    ----------
+    elements : tuple of ShaftElement
+        At least one.
+    material : Material
+        Shaft material.
+    disks, bearings, tilt_springs : tuple
+        Rigid disks, linear supports and tilting springs, at nodes of the rotor.
+    shear_deformation, rotary_inertia : bool
+        Timoshenko shear and rotary inertia of the elements.
+    name : str
+        Label.
+    """
 
     elements: tuple[ShaftElement, ...] = Field(min_length=1)
     material: Material = Material()
@@ -166,6 +289,22 @@ class Rotor(_Frozen):
 
     @classmethod
     def build(cls, **data: Any) -> "Rotor":
+        """Construct, turning validation errors into InputError naming the field (or the item whose
+        node lies outside the rotor).
+
+        Parameters
+        ----------
+        **data
+            The fields of :class:`Rotor`.
+
+        Returns
+        -------
+        Rotor
+
+        Raises
+        ------
+        InputError
+        """
         try:
             return cls(**data)
         except ValidationError as error:
@@ -177,11 +316,29 @@ class Rotor(_Frozen):
             raise input_error_from_validation(error, "Rotor") from None
 
     def with_tilt_springs(self, springs) -> "Rotor":
-        """Copy with these tilting springs replacing the existing ones."""
+        """Copy with these tilting springs replacing the existing ones.
+
+        Parameters
+        ----------
+        springs : iterable of TiltSpring
+
+        Returns
+        -------
+        Rotor
+        """
         return Rotor.build(**{**self._fields(), "tilt_springs": tuple(springs)})
 
     def with_bearings(self, bearings) -> "Rotor":
-        """Copy with these bearing supports replacing the existing ones."""
+        """Copy with these bearing supports replacing the existing ones.
+
+        Parameters
+        ----------
+        bearings : iterable of BearingSupport
+
+        Returns
+        -------
+        Rotor
+        """
         return Rotor.build(**{**self._fields(), "bearings": tuple(bearings)})
 
     def _fields(self) -> dict:
@@ -190,10 +347,12 @@ class Rotor(_Frozen):
     # --- geometry ---------------------------------------------------------------------------
     @property
     def n_nodes(self) -> int:
+        """Number of nodes, n_elements + 1."""
         return len(self.elements) + 1
 
     @property
     def n_dof(self) -> int:
+        """Number of DOFs, 4 per node."""
         return DOFS_PER_NODE * self.n_nodes
 
     @cached_property
@@ -203,6 +362,7 @@ class Rotor(_Frozen):
 
     @property
     def length_m(self) -> float:
+        """Rotor length [m]."""
         return float(self.node_positions_m[-1])
 
     @cached_property
@@ -240,6 +400,7 @@ class Rotor(_Frozen):
 
     @property
     def mass_matrix(self) -> np.ndarray:
+        """Global mass matrix M (shaft and disks) [kg, kg·m²]."""
         return self._shaft_matrices[0]
 
     @property
@@ -270,13 +431,39 @@ class Rotor(_Frozen):
         return C
 
     def node_at(self, z_m: float) -> int:
-        """Index of the node nearest to axial position z [m]."""
+        """Index of the node nearest to an axial position.
+
+        Parameters
+        ----------
+        z_m : float
+            Axial position z [m].
+
+        Returns
+        -------
+        int
+        """
         return int(np.argmin(np.abs(self.node_positions_m - z_m)))
 
 
 def uniform_shaft_elements(length_m: float, diameter_m: float, n_elements: int,
                            inner_diameter_m: float = 0.0) -> tuple[ShaftElement, ...]:
-    """n equal elements of a uniform shaft."""
+    """n equal elements of a uniform shaft.
+
+    Parameters
+    ----------
+    length_m : float
+        Shaft length [m].
+    diameter_m : float
+        Outer diameter [m].
+    n_elements : int
+        Number of elements (>= 1).
+    inner_diameter_m : float
+        Bore [m].
+
+    Returns
+    -------
+    tuple of ShaftElement
+    """
     if not (isinstance(n_elements, (int, np.integer)) and n_elements >= 1):
         raise InputError("n_elements", n_elements, "must be an integer >= 1")
     if not length_m > 0:
@@ -287,7 +474,20 @@ def uniform_shaft_elements(length_m: float, diameter_m: float, n_elements: int,
 
 
 def mesh_nodes(stations_m, max_element_m: float) -> np.ndarray:
-    """Node positions [m] including every station, no element longer than max_element_m."""
+    """Node positions including every station, no element longer than max_element_m.
+
+    Parameters
+    ----------
+    stations_m : array_like
+        Positions that must be nodes [m] (>= 2 distinct, >= 0).
+    max_element_m : float
+        Longest element [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Ascending node positions [m].
+    """
     stations = np.unique(np.asarray(stations_m, dtype=float))
     if not max_element_m > 0:
         raise InputError("max_element_m", max_element_m, "must be > 0")
