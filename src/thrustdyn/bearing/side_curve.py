@@ -20,71 +20,26 @@ from thrustdyn.bearing.curves import SideTable
 from thrustdyn.errors import ConvergenceError, FilmClosureError
 
 
-def generalised_forces(grid, pressure_Pa) -> np.ndarray:
-    """Q = (W, Q_pitch, Q_roll) = ∫ p·∂h/∂q dA for q = (h_p, pitch, roll) [N, N·m, N·m]."""
-    return np.array([grid.integrate(pressure_Pa), grid.integrate(pressure_Pa * grid.pitch_arm_m),
-                     grid.integrate(pressure_Pa * grid.roll_arm_m)])
-
-
-def finite_difference_pad_coefficients(geometry, lubricant, solution, *, speed_rad_s,
-                                       inlet_temperature_K, options, relative_step=1e-5):
-    """Restoring (K, C) 3x3 of one pad at a solution, by centred differences of frozen solves.
-
-    q = (h_p, pitch, roll); Q = ∫ p ∂h/∂q dA is the generalised film force on the pad (work
-    conjugate to q); K = −∂Q/∂q at frozen tilt and frozen temperature field, C = −∂Q/∂q̇ from
-    squeeze fields ∂h/∂t = q̇_j·∂h/∂q_j. Steps: relative_step of the film (and of the film
-    change across the pad for the tilts); Q is linear in the squeeze on a fixed cavitation set.
-    """
-    from thrustdyn.pad import pad_grid, solve_pad_film
-
-    grid = pad_grid(geometry, options)
-    h0 = solution.film_pivot_m
-    q0 = np.array([h0, solution.pitch_rad, solution.roll_rad])
-    steps = relative_step * h0 * np.array([1.0, 1.0 / geometry.outer_radius_m,
-                                           1.0 / geometry.outer_radius_m])
-    shapes = (np.ones(grid.shape), grid.pitch_arm_m, grid.roll_arm_m)
-    frozen = dict(speed_rad_s=speed_rad_s, inlet_temperature_K=inlet_temperature_K,
-                  options=options, temperature_field_K=solution.temperature_K,
-                  film_offset_m=solution.film_offset_m)
-
-    def Q(q, squeeze=0.0):
-        sol = solve_pad_film(geometry, lubricant, film_m=q[0], tilt=(q[1], q[2]),
-                             squeeze_velocity_m_s=squeeze, **frozen)
-        return generalised_forces(grid, sol.pressure_Pa)
-
-    K = np.empty((3, 3))
-    C = np.empty((3, 3))
-    rate = relative_step * h0 * speed_rad_s  # a squeeze velocity small against Ω·h
-    for j in range(3):
-        dq = np.zeros(3)
-        dq[j] = steps[j]
-        K[:, j] = -(Q(q0 + dq) - Q(q0 - dq)) / (2 * steps[j])
-        field = rate * shapes[j] / (steps[j] / steps[0])
-        C[:, j] = -(Q(q0, field) - Q(q0, -field)) / (2 * rate / (steps[j] / steps[0]))
-    return K, C
-
-
-def restoring_pad_coefficients(geometry, lubricant, solution, *, speed_rad_s,
-                               inlet_temperature_K, options):
-    """(K, C) 3x3 restoring coefficients of one pad: δQ = −K δq − C δq̇, q = (h, pitch, roll).
-
-    From the pad layer's exact sensitivities (pad_dynamic_coefficients, frozen temperature);
-    finite_difference_pad_coefficients is the second method the tests compare with.
-    """
-    from thrustdyn.pad import pad_dynamic_coefficients
-
-    K, C = pad_dynamic_coefficients(geometry, lubricant, solution, options)
-    return np.asarray(K, dtype=float), np.asarray(C, dtype=float)
-
-
 def solve_side_point(task) -> np.ndarray:
-    """[W_pad, c_frozen_pad, c_free_pad, h_min, p_max, T_max] at one pivot film (picklable).
+    """Pad outputs at one pivot film (picklable task of :func:`parallel_map`).
 
-    A film the pad cannot carry (FilmClosureError) or where its solver does not converge
-    (ConvergenceError) gives a row of NaN: side_table_from_points drops it and narrows the table
-    (never extrapolated over, and reported); any other error propagates.
+    Parameters
+    ----------
+    task : tuple
+        (geometry, lubricant, film_m, speed_rad_s, inlet_temperature_K, options, with_free), see
+        :func:`side_tasks`.
+
+    Returns
+    -------
+    numpy.ndarray
+        [W_pad [N], c_frozen_pad [N·s/m], c_free_pad [N·s/m], h_min [m], p_max [Pa], T_max [K]];
+        c_frozen = −∂W/∂(dh/dt) at frozen tilt, c_free the free-tilt limit c0 of the pad's 3×3
+        coefficients (c_frozen when ``with_free`` is False). A film the pad cannot carry
+        (FilmClosureError) or where its solver does not converge (ConvergenceError) gives a row of
+        NaN, which :func:`side_table_from_points` drops (the table is narrowed, never extrapolated
+        over, and the film reported); any other error propagates.
     """
-    from thrustdyn.pad import solve_pad_film
+    from thrustdyn.pad import pad_dynamic_coefficients, solve_pad_film
 
     geometry, lubricant, film, speed, temperature, options, with_free = task
     try:
@@ -94,8 +49,7 @@ def solve_side_point(task) -> np.ndarray:
         return np.full(6, np.nan)
     c_frozen = float(sol.squeeze_coefficient_N_s_m)  # = −∂W/∂(dh/dt) > 0
     if with_free:
-        K, C = restoring_pad_coefficients(geometry, lubricant, sol, speed_rad_s=speed,
-                                          inlet_temperature_K=temperature, options=options)
+        K, C = pad_dynamic_coefficients(geometry, lubricant, sol, options)
         c_free = free_tilt_limit(K, C)[1]
     else:
         c_free = c_frozen
@@ -103,7 +57,25 @@ def solve_side_point(task) -> np.ndarray:
 
 
 def solved_run(films: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The longest run of consecutive solved films (rows without NaN) around the middle film."""
+    """The longest run of consecutive solved films around the middle film.
+
+    Parameters
+    ----------
+    films : numpy.ndarray
+        Ascending films [m].
+    points : numpy.ndarray
+        Rows of :func:`solve_side_point`, NaN where unsolved.
+
+    Returns
+    -------
+    films, points : numpy.ndarray
+        The run.
+
+    Raises
+    ------
+    FilmClosureError
+        If the middle film is unsolved, or fewer than 4 films are solved in a row.
+    """
     ok = np.all(np.isfinite(points), axis=1)
     mid = films.size // 2
     if not ok[mid]:
@@ -121,13 +93,57 @@ def solved_run(films: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.nd
 
 
 def side_tasks(bearing, geometry, films_m, with_free: bool) -> list:
+    """Tasks of :func:`solve_side_point` for one side at the given films.
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        Lubricant, operating point and pad options.
+    geometry : PadGeometry
+        The side's pads.
+    films_m : array_like
+        Pivot films [m].
+    with_free : bool
+        Also compute the free-tilt damping.
+
+    Returns
+    -------
+    list of tuple
+    """
     return [(geometry, bearing.lubricant, float(h), bearing.speed_rad_s,
              bearing.inlet_temperature_K, bearing.pad_options, with_free) for h in films_m]
 
 
 def side_table_from_points(geometry, films_m, points: np.ndarray, pivot=None,
                            tilt_mode: str = "free") -> SideTable:
-    """SideTable from the stacked outputs of solve_side_point at ascending films."""
+    """SideTable from the stacked outputs of :func:`solve_side_point` at ascending films.
+
+    Loads and dampings are summed over the side's N pads. With a compliant pivot the side's
+    position is s = h − δ(W_pad) and the damping is seen as C·(dh/ds)², dh/ds = k_p/(k_p + k_f),
+    k_f = −dW/dh from the table's log-log slope.
+
+    Parameters
+    ----------
+    geometry : PadGeometry
+        The side's pads.
+    films_m : array_like
+        Ascending pivot films [m].
+    points : numpy.ndarray
+        (n_films, 6) rows of :func:`solve_side_point`.
+    pivot : PivotModel, optional
+        Pivot compliance (None: rigid).
+    tilt_mode : {"free", "frozen"}
+        Damping the table carries.
+
+    Returns
+    -------
+    SideTable
+
+    Raises
+    ------
+    FilmClosureError
+        If too few films are solved, or the pivots deflect more than the films.
+    """
     films = np.asarray(films_m, dtype=float)
     points = np.asarray(points, dtype=float)
     n = geometry.n_pads

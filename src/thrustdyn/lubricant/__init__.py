@@ -1,7 +1,8 @@
 """Lubricant properties vs temperature (Walther / ASTM D341 viscosity).
 
+>>> from thrustdyn.units import m2_s_to_cst
 >>> oil = get_lubricant("ISO VG32")
->>> round(float(oil.kinematic_viscosity_m2_s(328.15)) * 1e6, 1)
+>>> round(float(m2_s_to_cst(oil.kinematic_viscosity_m2_s(328.15))), 1)
 18.0
 """
 
@@ -10,7 +11,22 @@ from thrustdyn.lubricant.walther import walther_coefficients, walther_kinematic_
 
 
 def get_lubricant(name: str) -> Lubricant:
-    """A named lubricant of thrustdyn.parameter_sets (ISO VG32, VG46, VG68)."""
+    """A named lubricant of :mod:`thrustdyn.parameter_sets` (ISO VG32, VG46, VG68).
+
+    Parameters
+    ----------
+    name : str
+        Its name, e.g. ``"ISO VG32"``.
+
+    Returns
+    -------
+    Lubricant
+
+    Raises
+    ------
+    InputError
+        If no lubricant has that name.
+    """
     from thrustdyn.parameter_sets.lubricants import get_lubricant as _get
 
     return _get(name)

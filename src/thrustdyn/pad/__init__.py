@@ -11,6 +11,9 @@ squeeze_velocity_m_s (scalar or field), frozen temperature_field_K. Default grid
 ~9 ms isothermal, ~50–150 ms THD per equilibrium. `PadSolution.squeeze_coefficient_N_s_m`
 = −∂W/∂(∂h/∂t) > 0 (uniform squeeze, frozen tilt and temperature). `pad_dynamic_coefficients`
 gives K = −∂Q/∂q and C = −∂Q/∂q̇ (3×3) for Q = (W, M_pitch, M_roll), q = (h_p, pitch, roll);
+(both, the Newton Jacobian and the squeeze coefficient come from the one linearisation of
+Reynolds in `perturbation.py`: `FilmLinearisation`, `generalised_forces`, `film_shapes`;
+`finite_difference_pad_coefficients` is the independent check by frozen solves);
 `pad_axial_impedance(K, C, J_pad, ω)` reduces them with the pad inertia (frequency-dependent
 axial stiffness/damping; at ω = 0 it is the free-tilt stiffness −dW/dh_p). Turbulent option
 (Ng–Pan, options.turbulent, laminar below Re 1000, fully turbulent above 2000) available,
@@ -21,15 +24,19 @@ limit) raises InputError.
 """
 
 from thrustdyn.pad.design_checks import DesignLimits, design_checks
-from thrustdyn.pad.dynamics import pad_axial_impedance, pad_dynamic_coefficients
+from thrustdyn.pad.dynamics import (
+    finite_difference_pad_coefficients, pad_axial_impedance, pad_dynamic_coefficients,
+)
 from thrustdyn.pad.geometry import PadGeometry
 from thrustdyn.pad.grid import PadGrid, pad_grid
 from thrustdyn.pad.options import PadSolverOptions
+from thrustdyn.pad.perturbation import FilmLinearisation, film_shapes, generalised_forces
 from thrustdyn.pad.solution import PadSolution
 from thrustdyn.pad.solver import solve_pad_film, solve_pad_load
 
 __all__ = [
-    "DesignLimits", "PadGeometry", "PadGrid", "PadSolution", "PadSolverOptions", "design_checks",
-    "pad_axial_impedance",
-    "pad_dynamic_coefficients", "pad_grid", "solve_pad_film", "solve_pad_load",
+    "DesignLimits", "FilmLinearisation", "PadGeometry", "PadGrid", "PadSolution",
+    "PadSolverOptions", "design_checks", "film_shapes", "finite_difference_pad_coefficients",
+    "generalised_forces", "pad_axial_impedance", "pad_dynamic_coefficients", "pad_grid",
+    "solve_pad_film", "solve_pad_load",
 ]
