@@ -15,7 +15,7 @@ from pathlib import Path
 
 
 def _timed_run(out: Path, cache: Path, quick: bool, workers: int | None):
-    from thrustdyn.io.case import load_case
+    from thrustdyn.case import load_case
     from thrustdyn.studies.rig import RigSimulation
 
     t0 = time.perf_counter()

@@ -39,7 +39,7 @@ def _timed(fn, repeat=1):
 
 
 def run() -> list[dict]:
-    from thrustdyn.io.case import load_case
+    from thrustdyn.case import load_case
     from thrustdyn.studies.waterfall import sensitivity_map
     from thrustdyn.studies.waterfall_case import study_sensitivity_map
 

@@ -144,7 +144,7 @@ def test_dataset_round_trip(tmp_path):
     inputs they carry are the same."""
     import dataclasses
 
-    from thrustdyn.io.netcdf import load_dataset, save_dataset
+    from thrustdyn.netcdf import load_dataset, save_dataset
 
     inputs = {"clearance_m": 260e-6, "speed_rad_s": 1466.08, "inlet_temperature_K": 328.15,
               "direct": {"name": "synthetic", "n_pads": 8}, "pad_options": {"thermal": False},

@@ -248,7 +248,7 @@ def test_bad_chains_raise_named_input_errors():
 
 
 def test_modes_dataset_round_trips(tmp_path):
-    from thrustdyn.io.netcdf import load_dataset, save_dataset
+    from thrustdyn.netcdf import load_dataset, save_dataset
 
     ds = chain_modes(rig_chain(support_k=3e8)).to_dataset()
     back = load_dataset(save_dataset(ds, tmp_path / "modes.nc"))

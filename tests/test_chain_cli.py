@@ -66,7 +66,7 @@ def test_modes_stiffness_study(analytic_laws, tmp_path):
 
 def test_modes_bad_case_is_a_clean_error(analytic_laws, tmp_path):
     bad = tmp_path / "bad.toml"
-    from thrustdyn.io.case import load_case
+    from thrustdyn.case import load_case
 
     base = load_case("decamillo-rig")
     bad.write_text(
@@ -154,7 +154,7 @@ def chain_case(tmp_path, monkeypatch, analytic_laws):
 
 
 def _case_chain(path, laws):
-    from thrustdyn.io.case import load_case
+    from thrustdyn.case import load_case
     from thrustdyn.models.axial.chain_spec import build_chain, parse_chain_spec
 
     case = load_case(str(path))
@@ -189,7 +189,7 @@ def test_frf_takes_the_chain_of_the_case_file(chain_case, analytic_laws, tmp_pat
     assert rs["peak"]["frequency_Hz"] == pytest.approx(r.peak.omega_rad_s / (2 * math.pi),
                                                        rel=1e-9)
     assert rs["peak"]["amplitude_um"] == pytest.approx(r.peak.amplitude * 1e6, rel=1e-9)
-    from thrustdyn.io.netcdf import load_dataset
+    from thrustdyn.netcdf import load_dataset
 
     assert load_dataset(tmp_path / "out" / "frf.nc").attrs["model"] == "chain"
 

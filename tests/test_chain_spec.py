@@ -127,7 +127,7 @@ def test_chain_built_from_bad_references_is_a_named_error():
 
 
 def test_case_file_takes_a_chain_table():
-    from thrustdyn.io.case import load_case, parse_case
+    from thrustdyn.case import load_case, parse_case
 
     base = load_case("decamillo-rig").model_dump()
     base["chain"] = {"preset": "decamillo-rig", "support_stiffness_N_m": 2e8}
@@ -181,7 +181,7 @@ def test_chain_on_tabulated_curves_stays_inside_the_tables():
 
 
 def test_case_system_builds_the_chain_from_the_case_table():
-    from thrustdyn.io.case import load_case, parse_case
+    from thrustdyn.case import load_case, parse_case
     from thrustdyn.models.axial.chain import AxialChain
     from thrustdyn.studies.case_system import case_axial_system
 

@@ -5,7 +5,7 @@ import pytest
 
 from _hb_systems import Duffing, LinearWithStop
 from thrustdyn.errors import FilmClosureError, InputError
-from thrustdyn.io.netcdf import load_dataset, save_dataset
+from thrustdyn.netcdf import load_dataset, save_dataset
 from thrustdyn.solvers.continuation import bistable_intervals, frequency_response
 from thrustdyn.solvers.harmonic_balance import solve_hb
 

@@ -5,8 +5,8 @@ import pytest
 import xarray as xr
 
 from thrustdyn.errors import ConvergenceError, InputError
-from thrustdyn.io.case import load_case, parse_case
-from thrustdyn.io.netcdf import load_dataset, save_dataset
+from thrustdyn.case import load_case, parse_case
+from thrustdyn.netcdf import load_dataset, save_dataset
 from thrustdyn.units import celsius_to_kelvin, rpm_to_rad_s
 
 

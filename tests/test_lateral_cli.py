@@ -6,7 +6,7 @@ import numpy as np
 from typer.testing import CliRunner
 
 from thrustdyn.cli.main import app
-from thrustdyn.io.netcdf import load_dataset
+from thrustdyn.netcdf import load_dataset
 
 runner = CliRunner()
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from thrustdyn.io.netcdf import load_dataset, save_dataset
+from thrustdyn.netcdf import load_dataset, save_dataset
 from thrustdyn.lubricant import Lubricant
 from thrustdyn.pad import PadSolverOptions, pad_grid, solve_pad_film, solve_pad_load
 from thrustdyn.parameter_sets import get_bearing_geometry, get_lubricant

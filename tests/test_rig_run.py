@@ -18,7 +18,7 @@ import pytest
 from typer.testing import CliRunner
 
 from thrustdyn.cli.main import app
-from thrustdyn.io.netcdf import load_dataset
+from thrustdyn.netcdf import load_dataset
 from thrustdyn.studies.rig import STAGES
 
 runner = CliRunner()

@@ -10,7 +10,7 @@ from scipy.optimize import brentq
 from _hb_systems import Duffing
 from thrustdyn.bearing.analytic import InverseSquareBearing
 from thrustdyn.errors import InputError
-from thrustdyn.io.netcdf import load_dataset, save_dataset
+from thrustdyn.netcdf import load_dataset, save_dataset
 from thrustdyn.models.axial.one_mass import OneMassAxialModel
 from thrustdyn.solvers.continuation import frequency_response
 from thrustdyn.studies.waterfall import SensitivityMap, branch_pieces, sensitivity_map

@@ -10,8 +10,8 @@ from typer.testing import CliRunner
 from thrustdyn.bearing import zero_load_equilibrium
 from thrustdyn.cli.main import app
 from thrustdyn.errors import InputError
-from thrustdyn.io.case import load_case, parse_case
-from thrustdyn.io.netcdf import load_dataset
+from thrustdyn.case import load_case, parse_case
+from thrustdyn.netcdf import load_dataset
 from thrustdyn.studies.case_system import case_bearing_laws
 from thrustdyn.studies.waterfall_case import (
     WATERFALL_STUDIES,

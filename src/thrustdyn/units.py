@@ -35,3 +35,13 @@ def hz_to_rad_s(f_Hz):
 def rad_s_to_hz(omega_rad_s):
     """f [Hz] = ω/(2π)."""
     return omega_rad_s / (2.0 * math.pi)
+
+
+def mm_to_m(length_mm):
+    """L [m] = L [mm] / 1000 (correctly rounded: 150 mm -> 0.15 m exactly as the literal)."""
+    return length_mm / 1e3
+
+
+def um_to_m(length_um):
+    """L [m] = L [µm]·1e-6."""
+    return length_um * 1e-6

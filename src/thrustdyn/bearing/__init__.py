@@ -1,9 +1,10 @@
 """Double-sided thrust bearing: per-side curves, F(x), C(x), reduced coefficients, collar
 tilting stiffness, equilibria, on-disk cache.
 
->>> from thrustdyn.bearing import DoubleSidedBearing, compute_curves, zero_load_equilibrium
->>> bearing = DoubleSidedBearing.from_names("decamillo-2", clearance_um=600, speed_rpm=14000,
-...                                         inlet_temperature_C=55)     # doctest: +SKIP
+>>> from thrustdyn.bearing import compute_curves, zero_load_equilibrium
+>>> from thrustdyn.case import build_bearing    # named parameter sets -> DoubleSidedBearing
+>>> bearing = build_bearing("decamillo-2", clearance_um=600, speed_rpm=14000,
+...                         inlet_temperature_C=55)                      # doctest: +SKIP
 >>> curves = compute_curves(bearing, n_positions=41)                    # doctest: +SKIP
 >>> zero_load_equilibrium(curves).stiffness_N_m                         # doctest: +SKIP
 

@@ -2,8 +2,9 @@
 
 Key = SHA-256 of a canonical JSON of the inputs (geometry, lubricant, operating point, solver
 options, the films asked for, what is computed) plus a fingerprint of the source files of the
-layers the result depends on (lubricant, pad, bearing): editing the physics invalidates the
-cache, a new study asking for the same operating point pays nothing.
+layers the result depends on (:data:`BEARING_SOURCES`: units, lubricant, pad, bearing):
+editing the physics invalidates the cache, a new study asking for the same operating point
+pays nothing.
 
 Default folder: $THRUSTDYN_CACHE_DIR, else ~/.cache/thrustdyn. Entries are NetCDF files written
 atomically (a unique temporary file renamed into place), so concurrent writers never leave a
@@ -14,7 +15,6 @@ from __future__ import annotations
 
 import dataclasses
 import enum
-import functools
 import hashlib
 import json
 import os
@@ -25,11 +25,12 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-import thrustdyn
-from thrustdyn.io.netcdf import load_dataset, save_dataset
+from thrustdyn.fingerprint import code_fingerprint
+from thrustdyn.netcdf import load_dataset, save_dataset
 
 CACHE_ENV = "THRUSTDYN_CACHE_DIR"
-_FINGERPRINT_PACKAGES = ("lubricant", "pad", "bearing")
+BEARING_SOURCES = ("units", "lubricant", "pad", "bearing")
+"""The parts of thrustdyn a bearing result depends on (hashed into every cache key)."""
 
 
 def default_cache_dir() -> Path:
@@ -38,16 +39,15 @@ def default_cache_dir() -> Path:
     return Path(env) if env else Path.home() / ".cache" / "thrustdyn"
 
 
-@functools.lru_cache(maxsize=1)
-def code_fingerprint() -> str:
-    """Hash of the package version and of the sources of the layers a bearing result uses."""
-    root = Path(thrustdyn.__file__).parent
-    digest = hashlib.sha256(thrustdyn.__version__.encode())
-    for package in _FINGERPRINT_PACKAGES:
-        for path in sorted((root / package).glob("*.py")):
-            digest.update(path.name.encode())
-            digest.update(path.read_bytes())
-    return digest.hexdigest()[:16]
+def bearing_code_fingerprint() -> str:
+    """Fingerprint of the sources a bearing result depends on.
+
+    Returns
+    -------
+    str
+        ``thrustdyn.fingerprint.code_fingerprint(BEARING_SOURCES)``.
+    """
+    return code_fingerprint(BEARING_SOURCES)
 
 
 LABEL_FIELDS = frozenset({"name", "source"})
@@ -90,7 +90,7 @@ def canonical(obj: Any) -> Any:
 
 def cache_key(kind: str, inputs: dict) -> str:
     """Hex key of a result of the given kind computed from inputs by the current code."""
-    payload = {"kind": kind, "code": code_fingerprint(), "inputs": canonical(inputs)}
+    payload = {"kind": kind, "code": bearing_code_fingerprint(), "inputs": canonical(inputs)}
     text = json.dumps(payload, sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(text.encode()).hexdigest()
 

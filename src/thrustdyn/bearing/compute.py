@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from thrustdyn.bearing.cache import ResultCache, cache_key, code_fingerprint
+from thrustdyn.bearing.cache import ResultCache, bearing_code_fingerprint, cache_key
 from thrustdyn.bearing.curves import TILT_MODES, BearingCurves
 from thrustdyn.bearing.parallel import parallel_map
 from thrustdyn.bearing.positions import position_grid
@@ -107,7 +107,7 @@ def compute_curves(
                        for h, row in zip(films_i, pts) if not np.all(np.isfinite(row))})
     inputs = {**bearing.describe(), "n_positions": int(n_positions),
               "edge_fraction": float(edge_fraction), "tilt_mode": tilt_mode,
-              "code": code_fingerprint(), "unsolved_films_m": unsolved}
+              "code": bearing_code_fingerprint(), "unsolved_films_m": unsolved}
     curves = BearingCurves(clearance_m=cl, direct=direct, reverse=reverse, position_m=x,
                            tilt_mode=tilt_mode, inputs=inputs)
     inside = (x >= curves.x_min_m) & (x <= curves.x_max_m)

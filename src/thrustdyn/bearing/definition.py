@@ -2,6 +2,9 @@
 
 Collar position x [m] from the direct side: the direct pivot film is x, the reverse one cl − x
 (paper eq. 3-4). Both sides share the speed, the oil and its inlet temperature.
+
+Built in SI; ``thrustdyn.case.build_bearing`` builds one from named parameter sets and user
+units (µm, rpm, °C).
 """
 
 from __future__ import annotations
@@ -14,7 +17,6 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 from thrustdyn.errors import InputError
 from thrustdyn.lubricant import Lubricant
 from thrustdyn.pad import PadGeometry, PadSolverOptions
-from thrustdyn.units import celsius_to_kelvin, rpm_to_rad_s
 
 
 class DoubleSidedBearing(BaseModel):
@@ -59,36 +61,6 @@ class DoubleSidedBearing(BaseModel):
         if value is not None and not callable(getattr(value, "deflection_m", None)):
             raise ValueError("a pivot model needs a deflection_m(pad_load_N) method")
         return value
-
-    @classmethod
-    def from_names(
-        cls,
-        bearing: str,
-        *,
-        clearance_um: float,
-        speed_rpm: float,
-        inlet_temperature_C: float,
-        lubricant: str = "ISO VG32",
-        reverse: str | None = None,
-        pad_options: PadSolverOptions | None = None,
-        pivot: Any = None,
-    ) -> "DoubleSidedBearing":
-        """Build from named parameter sets and user units (µm, rpm, °C)."""
-        from thrustdyn.parameter_sets import get_bearing_geometry, get_lubricant
-
-        for name, value in (("clearance_um", clearance_um), ("speed_rpm", speed_rpm)):
-            if not math.isfinite(value) or value <= 0:
-                raise InputError(name, value, "must be > 0")
-        return cls(
-            direct=get_bearing_geometry(bearing),
-            reverse=None if reverse is None else get_bearing_geometry(reverse),
-            clearance_m=clearance_um * 1e-6,
-            lubricant=get_lubricant(lubricant),
-            speed_rad_s=rpm_to_rad_s(speed_rpm),
-            inlet_temperature_K=celsius_to_kelvin(inlet_temperature_C),
-            pad_options=pad_options,
-            pivot=pivot,
-        )
 
     @property
     def reverse_geometry(self) -> PadGeometry:

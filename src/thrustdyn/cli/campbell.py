@@ -1,9 +1,10 @@
 """`thrustdyn campbell`: Campbell diagram and bending modes of the rig rotor (paper §5.5).
 
-Mirrors thrustdyn.models.lateral.campbell_diagram / modal_analysis / tilting_effect on the rig
-rotor of thrustdyn.parameter_sets.rig_rotor. The collar tilting stiffness is either given
-(--tilting-stiffness-Nm-rad K1,K2; 0 = bearing absent) or computed by the bearing layer for the
-Table 4 case (--from-bearings); with neither, the rotor has no tilting stiffness.
+Mirrors thrustdyn.models.lateral.campbell_diagram / modal_analysis and
+thrustdyn.studies.table4_tilting.tilting_effect on the rig rotor (thrustdyn.case.build_rig_rotor).
+The collar tilting stiffness is either given (--tilting-stiffness-Nm-rad K1,K2; 0 = bearing
+absent) or computed by the bearing layer for the Table 4 study chosen by --case
+(--from-bearings); with neither, the rotor has no tilting stiffness.
 """
 
 from __future__ import annotations
@@ -29,23 +30,23 @@ def parse_pair(field: str, raw: str) -> tuple[float, float]:
 
 def run_all_cases(isothermal, workers, json_output, out):
     """Tables 5 and 6 over the four Table 4 cases, tilting stiffness from the bearing layer."""
-    from thrustdyn.models.lateral import table4_tilting_study
+    from thrustdyn.studies.table4_tilting import table4_tilting_study
     from thrustdyn.pad.options import PadSolverOptions
 
     study = table4_tilting_study(pad_options=PadSolverOptions(thermal=not isothermal),
                                  workers=workers)
     rows = []
-    for case, pair, effect in zip(study.cases, study.stiffness, study.effects):
+    for entry, pair, effect in zip(study.studies, study.stiffness, study.effects):
         rows.append({
-            "case": case.name, "paper_section": case.paper_section,
-            "speed_rpm": case.speed_rpm, "clearance_um": case.clearance_um,
+            "case": entry.title, "paper_section": entry.paper_section,
+            "speed_rpm": entry.speed_rpm, "clearance_um": entry.clearance_um,
             "tilting_stiffness_Nm_rad": [None if s is None else s.total_Nm_rad for s in pair],
             "frequency_without_tilting_Hz": effect.frequency_without_Hz,
             "frequency_with_tilting_Hz": effect.frequency_with_Hz,
             "whirl": list(effect.with_tilting.whirl)})
     result = {"thermal": not isothermal, "cases": rows}
     if out is not None:
-        from thrustdyn.io.netcdf import save_dataset
+        from thrustdyn.netcdf import save_dataset
 
         out = prepare_out(out)
         result["files"] = [str(save_dataset(study.to_dataset(), out / "tilting_study.nc"))]
@@ -62,14 +63,12 @@ def run_all_cases(isothermal, workers, json_output, out):
 
 def run_campbell(case_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, tilting_raw,
                  from_bearings, isothermal, workers, json_output, out):
-    from thrustdyn.models.lateral import (
-        campbell_diagram, case_tilting_stiffness, get_case, tilting_effect,
-    )
-    from thrustdyn.parameter_sets.rig_rotor import (
-        CALIBRATED_JOURNAL_STIFFNESS_N_m, rig_nodes_for, rig_rotor,
-    )
+    from thrustdyn.case import build_rig_rotor, rig_nodes_for
+    from thrustdyn.models.lateral import campbell_diagram
+    from thrustdyn.parameter_sets import RIG_ROTOR, get_table4_study
+    from thrustdyn.studies.table4_tilting import study_tilting_stiffness, tilting_effect
 
-    case = get_case(case_name)
+    study = get_table4_study(case_name)
     if tilting_raw is not None and from_bearings:
         raise InputError("--from-bearings", True, "give either it or --tilting-stiffness-Nm-rad")
     stiffness_detail = None
@@ -79,7 +78,7 @@ def run_campbell(case_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, til
     elif from_bearings:
         from thrustdyn.pad.options import PadSolverOptions
 
-        pair = case_tilting_stiffness(case, PadSolverOptions(thermal=not isothermal), workers)
+        pair = study_tilting_stiffness(study, PadSolverOptions(thermal=not isothermal), workers)
         tilting = tuple(0.0 if s is None else s.total_Nm_rad for s in pair)
         stiffness_detail = [None if s is None else {
             "direct_Nm_rad": s.direct_Nm_rad, "reverse_Nm_rad": s.reverse_Nm_rad,
@@ -89,17 +88,17 @@ def run_campbell(case_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, til
         tilting = (0.0, 0.0)
         source = "none"
 
-    rotor = rig_rotor(tilting_stiffness_Nm_rad=tilting)
+    rotor = build_rig_rotor(tilting_stiffness_Nm_rad=tilting)
     campbell = campbell_diagram(rotor, speed_min_rpm, speed_max_rpm, n_speeds, n_modes)
-    effect = tilting_effect(tilting, case.speed_rpm, n_modes=max(4, min(n_modes, 8)))
+    effect = tilting_effect(tilting, study.speed_rpm, n_modes=max(4, min(n_modes, 8)))
     modes = effect.with_tilting
     nodes = rig_nodes_for(rotor.node_positions_m)
 
     result = {
-        "case": {"name": case.name, "paper_section": case.paper_section,
-                 "bearings_installed": list(case.bearings), "clearance_um": case.clearance_um,
-                 "speed_rpm": case.speed_rpm, "inlet_temperature_C": case.inlet_temperature_C},
-        "journal_stiffness_N_m": CALIBRATED_JOURNAL_STIFFNESS_N_m,
+        "case": {"name": study.title, "paper_section": study.paper_section,
+                 "bearings_installed": list(study.installed), "clearance_um": study.clearance_um,
+                 "speed_rpm": study.speed_rpm, "inlet_temperature_C": study.inlet_temperature_C},
+        "journal_stiffness_N_m": RIG_ROTOR["calibrated_journal_stiffness_N_m"],
         "tilting_stiffness_Nm_rad": list(tilting),
         "tilting_stiffness_source": source,
         "tilting_stiffness_detail": stiffness_detail,
@@ -107,7 +106,7 @@ def run_campbell(case_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, til
         "campbell": {"speed_rpm": campbell.speed_rpm, "frequency_Hz": campbell.frequency_Hz,
                      "whirl_ratio": campbell.whirl_ratio, "damping_ratio": campbell.damping_ratio},
         "modes_at_case_speed": {
-            "speed_rpm": case.speed_rpm, "frequency_Hz": modes.frequency_Hz,
+            "speed_rpm": study.speed_rpm, "frequency_Hz": modes.frequency_Hz,
             "whirl": list(modes.whirl), "damping_ratio": modes.damping_ratio},
         "bending_table": {
             "frequency_without_tilting_Hz": effect.frequency_without_Hz,
@@ -115,13 +114,13 @@ def run_campbell(case_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, til
             "increase_percent": effect.increase_percent},
     }
     if out is not None:
-        _write_outputs(prepare_out(out), rotor, campbell, effect, nodes, case, tilting, result)
+        _write_outputs(prepare_out(out), rotor, campbell, effect, nodes, study, tilting, result)
     if json_output:
         emit_json(result)
     else:
-        typer.echo(f"case '{case.name}' (§{case.paper_section}), tilting stiffness "
+        typer.echo(f"study '{study.title}' (§{study.paper_section}), tilting stiffness "
                    f"{tilting[0]:.4g}, {tilting[1]:.4g} N·m/rad ({source})")
-        typer.echo(f"bending modes at {case.speed_rpm:g} rpm (without -> with tilting):")
+        typer.echo(f"bending modes at {study.speed_rpm:g} rpm (without -> with tilting):")
         for i in range(effect.frequency_without_Hz.size):
             typer.echo(f"  {i + 1}: {effect.frequency_without_Hz[i]:8.2f} -> "
                        f"{effect.frequency_with_Hz[i]:8.2f} Hz  ({modes.whirl[i]})")
@@ -130,13 +129,13 @@ def run_campbell(case_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, til
     return result
 
 
-def _write_outputs(out: Path, rotor, campbell, effect, nodes, case, tilting, result):
+def _write_outputs(out: Path, rotor, campbell, effect, nodes, study, tilting, result):
     import matplotlib.pyplot as plt
 
-    from thrustdyn.io.netcdf import save_dataset
+    from thrustdyn.netcdf import save_dataset
     from thrustdyn.plots.lateral import plot_campbell, plot_mode_shapes, plot_rotor_model
 
-    attrs = {"case": case.name, "tilting_stiffness_Nm_rad_1": tilting[0],
+    attrs = {"case": study.title, "tilting_stiffness_Nm_rad_1": tilting[0],
              "tilting_stiffness_Nm_rad_2": tilting[1]}
     for name, ds in (("campbell.nc", campbell.to_dataset()),
                      ("modes.nc", effect.with_tilting.to_dataset()),
@@ -146,7 +145,7 @@ def _write_outputs(out: Path, rotor, campbell, effect, nodes, case, tilting, res
     label = f"K_tilt = {tilting[0]:.3g}, {tilting[1]:.3g} N·m/rad"
     figures = {
         "campbell.png": plot_campbell(campbell, f"Campbell diagram, {label}",
-                                      highlight_speed_rpm=case.speed_rpm),
+                                      highlight_speed_rpm=study.speed_rpm),
         "mode_shapes.png": plot_mode_shapes(effect.with_tilting, (0, 1), nodes.collars,
                                             nodes.journals, f"first bending modes, {label}"),
         "rotor_model.png": plot_rotor_model(rotor, "rig rotor FE model"),
@@ -162,7 +161,7 @@ def register(app: typer.Typer) -> None:
     @app.command("campbell")
     def campbell_command(
         case: str = typer.Option("axial load", "--case",
-                                 help="Table 4 case: 'axial load', 'axial clearance', "
+                                 help="Table 4 study: 'axial load', 'axial clearance', "
                                       "'oil temperature', 'shaft speed' (or 1-4)"),
         speed_min_rpm: float = typer.Option(6000.0, "--speed-min-rpm"),
         speed_max_rpm: float = typer.Option(15000.0, "--speed-max-rpm"),
@@ -173,7 +172,7 @@ def register(app: typer.Typer) -> None:
             help="Collar tilting stiffness 'K1,K2' of bearings #1, #2 [N·m/rad]"),
         from_bearings: bool = typer.Option(
             False, "--from-bearings",
-            help="Tilting stiffness from the bearing layer at the case's zero-load equilibrium"),
+            help="Tilting stiffness from the bearing layer at the study's zero-load equilibrium"),
         isothermal: bool = typer.Option(False, "--isothermal",
                                         help="With --from-bearings: no energy equation"),
         workers: Optional[int] = typer.Option(1, "--workers", help="Processes for the pads"),

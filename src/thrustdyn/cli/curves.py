@@ -1,6 +1,6 @@
 """`thrustdyn curves`: force and damping of a double-sided thrust bearing vs collar position.
 
-Mirrors thrustdyn.bearing.compute_curves / zero_load_equilibrium / collar_tilting_stiffness.
+Mirrors thrustdyn.case.build_bearing + thrustdyn.bearing.compute_curves / zero_load_equilibrium / collar_tilting_stiffness.
 Several values of clearance, inlet temperature or speed (repeated options or comma lists) make a
 family: one curve per combination, drawn together (paper Figs. 15, 17, 19).
 """
@@ -36,12 +36,8 @@ def _file_tag(case: dict) -> str:
 
 def run_curves(bearing_name, reverse_name, clearances, speeds, inlets, lubricant, isothermal,
                positions, workers, tilt_mode, edge_fraction, tilting, use_cache, json_output, out):
-    from thrustdyn.bearing import (
-        DoubleSidedBearing,
-        collar_tilting_stiffness,
-        compute_curves,
-        zero_load_equilibrium,
-    )
+    from thrustdyn.bearing import collar_tilting_stiffness, compute_curves, zero_load_equilibrium
+    from thrustdyn.case import build_bearing
     from thrustdyn.io.jsonable import to_jsonable
     from thrustdyn.pad.options import PadSolverOptions
 
@@ -53,7 +49,7 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlets, lubricant
     varied = [name for name, values in (("clearance_um", clearances), ("speed_rpm", speeds),
                                         ("inlet_C", inlets)) if len(values) > 1]
     for clearance_um, speed_rpm, inlet_C in grid:
-        bearing = DoubleSidedBearing.from_names(
+        bearing = build_bearing(
             bearing_name, clearance_um=clearance_um, speed_rpm=speed_rpm,
             inlet_temperature_C=inlet_C, lubricant=lubricant, reverse=reverse_name,
             pad_options=options)
@@ -76,7 +72,7 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlets, lubricant
                 "total_Nm_rad": tilt.total_Nm_rad, "x_um": tilt.x_m * 1e6}
         label = _label(case, varied) if varied else ""
         if out is not None:
-            from thrustdyn.io.netcdf import save_dataset
+            from thrustdyn.netcdf import save_dataset
 
             path = save_dataset(curves.to_dataset(), out / f"curves_{_file_tag(case)}.nc")
             case["netcdf"] = str(path)

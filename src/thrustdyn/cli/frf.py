@@ -1,6 +1,6 @@
 """`thrustdyn frf`: nonlinear frequency response of a case's axial model by harmonic balance.
 
-Mirrors thrustdyn.studies.case_system.case_axial_system + thrustdyn.solvers.continuation.
+Mirrors thrustdyn.case.case_axial_system + thrustdyn.solvers.continuation.
 frequency_response: static equilibrium, linearised natural frequency, the response curve through
 its folds with Floquet stability, the peak, the folds and the bi-stable intervals.
 """
@@ -115,9 +115,9 @@ def bistable_boundary(cs, r, load_max_kN, omega_range):
 def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, positions, isothermal,
             workers, json_output, out, bistable_load_max_kN=None):
     from thrustdyn.errors import InputError
-    from thrustdyn.io.case import load_case
+    from thrustdyn.case import load_case
     from thrustdyn.solvers.continuation import frequency_response
-    from thrustdyn.studies.case_system import case_axial_system
+    from thrustdyn.case import case_axial_system
 
     case = load_case(case_name)
     f_lo = case.excitation.frequency_min_Hz if f_min_Hz is None else f_min_Hz
@@ -137,7 +137,7 @@ def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, posi
         fold_curves, summary["bistable_boundary"] = bistable_boundary(
             cs, r, bistable_load_max_kN, (2 * np.pi * f_lo, 2 * np.pi * f_hi))
     if out is not None:
-        from thrustdyn.io.netcdf import save_dataset
+        from thrustdyn.netcdf import save_dataset
         from thrustdyn.plots.response import plot_frequency_response, plot_min_film
         import matplotlib.pyplot as plt
 

@@ -17,7 +17,7 @@ from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out
 
 def _laws(case, spec, progress: bool, **curve_options):
     """Bearing laws of the case (BearingCurves, cached by the bearing layer)."""
-    from thrustdyn.models.axial.chain_spec import film_pivots
+    from thrustdyn.case import film_pivots
     from thrustdyn.studies.chain_stiffness import case_bearing_laws
 
     pivots = film_pivots(spec, [b.name for b in case.bearings]) if spec is not None else None
@@ -45,7 +45,7 @@ def run_stiffness_study(case, laws, load, out, result):
         "rigid_damping_ratio": study.rigid_damping_ratio,
     }
     if out is not None:
-        from thrustdyn.io.netcdf import save_dataset
+        from thrustdyn.netcdf import save_dataset
         from thrustdyn.plots.chain import plot_chain_stiffness
 
         save_dataset(study.to_dataset(), out / "chain_stiffness.nc")
@@ -59,7 +59,7 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
               out: Path | None, stiffness_study: bool = False, positions: int = 41,
               workers: int | None = None, resonate_at_Hz: list[float] | None = None) -> dict:
     from thrustdyn.cli.common import progress_enabled
-    from thrustdyn.io.case import load_case
+    from thrustdyn.case import load_case
     from thrustdyn.models.axial.chain_modes import chain_modes
     from thrustdyn.studies.chain_stiffness import case_chain, case_chain_spec
 
@@ -88,7 +88,7 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
     }
     out = prepare_out(out)
     if out is not None:
-        from thrustdyn.io.netcdf import save_dataset
+        from thrustdyn.netcdf import save_dataset
         from thrustdyn.plots.chain import plot_chain_modes
 
         save_dataset(modes.to_dataset(), out / "modes.nc")

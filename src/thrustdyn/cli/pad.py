@@ -13,13 +13,13 @@ def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_C, isothermal,
            n_r, n_theta, carry_over, min_film_um, wall_htc):
     from thrustdyn.errors import InputError
     from thrustdyn.pad import PadSolverOptions, solve_pad_film, solve_pad_load
-    from thrustdyn.parameter_sets import get_bearing_geometry, get_lubricant
+    from thrustdyn.case import build_lubricant, build_pad_geometry
     from thrustdyn.units import celsius_to_kelvin, rpm_to_rad_s
 
     if (load_kN is None) == (film_um is None):
         raise InputError("--load-kN/--film-um", (load_kN, film_um), "give exactly one of them")
-    geometry = get_bearing_geometry(bearing)
-    oil = get_lubricant(lubricant)
+    geometry = build_pad_geometry(bearing)
+    oil = build_lubricant(lubricant)
     options = PadSolverOptions(
         n_r=n_r, n_theta=n_theta, thermal=not isothermal, turbulent=turbulent,
         carry_over=carry_over, min_film_m=min_film_um * 1e-6, wall_heat_transfer_W_m2K=wall_htc,
@@ -110,7 +110,7 @@ def register(app: typer.Typer) -> None:
         summary = _summary(geometry, sol, inputs, limits, options)
         folder = prepare_out(out)
         if folder is not None:
-            from thrustdyn.io.netcdf import save_dataset
+            from thrustdyn.netcdf import save_dataset
             from thrustdyn.plots.pad_maps import plot_pad_maps, plot_pad_profiles
 
             ds = sol.to_dataset()

@@ -33,7 +33,7 @@ def run_main(case_name: str, out: Path, quick: bool, stages_raw: str | None,
              workers: int | None, json_output: bool) -> dict:
     import time
 
-    from thrustdyn.io.case import load_case
+    from thrustdyn.case import load_case
     from thrustdyn.studies.rig import RigSimulation, check_stages
 
     t0 = time.perf_counter()

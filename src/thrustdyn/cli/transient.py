@@ -21,11 +21,11 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
                   amplitude_N, duration_s, method, points_per_cycle, positions, isothermal,
                   workers, json_output, out):
     from thrustdyn.errors import InputError
-    from thrustdyn.io.case import load_case
+    from thrustdyn.case import load_case
     from thrustdyn.solvers.harmonic_balance import static_equilibrium
     from thrustdyn.solvers.linear import linearised_modes
     from thrustdyn.solvers.time_integration import SineExcitation, TrapezoidLoad, integrate
-    from thrustdyn.studies.case_system import case_axial_system
+    from thrustdyn.case import case_axial_system
 
     case = load_case(case_name)
     base = 0.0 if base_load_kN is None else base_load_kN
@@ -65,7 +65,7 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
     if out is not None:
         import matplotlib.pyplot as plt
 
-        from thrustdyn.io.netcdf import save_dataset
+        from thrustdyn.netcdf import save_dataset
         from thrustdyn.plots.response import plot_envelope_vs_load, plot_time_response
 
         ds = res.to_dataset()

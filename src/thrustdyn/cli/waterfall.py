@@ -30,7 +30,7 @@ def _parse_values(raw: str | None) -> list[float] | None:
 def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_max_Hz, harmonics,
                   positions, isothermal, workers, store, json_output, out):
     from thrustdyn.errors import InputError
-    from thrustdyn.io.case import load_case, parse_case
+    from thrustdyn.case import load_case, parse_case
     from thrustdyn.studies.waterfall_case import get_study, study_case, study_sensitivity_map
 
     out = prepare_out(out)
@@ -61,7 +61,7 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
     if out is not None:
         import matplotlib.pyplot as plt
 
-        from thrustdyn.io.netcdf import save_dataset
+        from thrustdyn.netcdf import save_dataset
         from thrustdyn.plots.waterfall import (
             plot_amplitude_at_frequency,
             plot_top_view,

@@ -1,19 +1,10 @@
 """Lubricant properties vs temperature (Walther / ASTM D341 viscosity).
 
->>> oil = get_lubricant("ISO VG32")
->>> round(float(oil.kinematic_viscosity_m2_s(328.15)) * 1e6, 1)
-18.0
+Named lubricants (ISO VG32, VG46, VG68) are parameter sets (thrustdyn.parameter_sets.lubricants),
+built by ``thrustdyn.case.build_lubricant``.
 """
 
 from thrustdyn.lubricant.oil import Lubricant
 from thrustdyn.lubricant.walther import walther_coefficients, walther_kinematic_viscosity_cSt
 
-
-def get_lubricant(name: str) -> Lubricant:
-    """A named lubricant of thrustdyn.parameter_sets (ISO VG32, VG46, VG68)."""
-    from thrustdyn.parameter_sets.lubricants import get_lubricant as _get
-
-    return _get(name)
-
-
-__all__ = ["Lubricant", "get_lubricant", "walther_coefficients", "walther_kinematic_viscosity_cSt"]
+__all__ = ["Lubricant", "walther_coefficients", "walther_kinematic_viscosity_cSt"]

@@ -1,15 +1,19 @@
-"""Named parameter sets from the literature, each documented with its source.
+"""Named parameter sets from the literature: data only (values in the units of their names,
+each set with its ``source``), no physics. ``thrustdyn.case`` builds the objects from them.
 
-Other layers append their imports below (rig rotor, rig chain ...).
+- bearings.py: pad sets of the DeCamillo rig (paper Table 3)
+- lubricants.py: ISO VG32 / 46 / 68
+- rig_rotor.py: the rig rotor (paper Table 2, assumptions A1-A6)
+- rig_chain.py: the rig's axial chain (assumptions C1-C6)
+- table4.py: the paper's four studies (Table 4)
 """
 
-from thrustdyn.parameter_sets.bearings import BEARINGS, get_bearing_geometry
-from thrustdyn.parameter_sets.lubricants import LUBRICANTS, get_lubricant
-from thrustdyn.parameter_sets.rig_chain import RIG_CHAIN, RigChainParameters, get_rig_chain
-from thrustdyn.parameter_sets.rig_rotor import (
-    CALIBRATED_JOURNAL_STIFFNESS_N_m, calibrate_rig_journal_stiffness, get_rig_rotor,
-)
+from thrustdyn.parameter_sets.bearings import BEARINGS, bearing_parameters
+from thrustdyn.parameter_sets.lubricants import LUBRICANTS, lubricant_key, lubricant_parameters
+from thrustdyn.parameter_sets.rig_chain import CHAIN_PRESETS, HERTZ_PIVOT_EXAMPLE, RIG_CHAIN
+from thrustdyn.parameter_sets.rig_rotor import RIG_ROTOR
+from thrustdyn.parameter_sets.table4 import RIG_BEARINGS, TABLE4, Table4Study, get_table4_study
 
-__all__ = ["BEARINGS", "LUBRICANTS", "get_bearing_geometry", "get_lubricant",
-           "RIG_CHAIN", "RigChainParameters", "get_rig_chain",
-           "CALIBRATED_JOURNAL_STIFFNESS_N_m", "calibrate_rig_journal_stiffness", "get_rig_rotor"]
+__all__ = ["BEARINGS", "CHAIN_PRESETS", "HERTZ_PIVOT_EXAMPLE", "LUBRICANTS", "RIG_BEARINGS",
+           "RIG_CHAIN", "RIG_ROTOR", "TABLE4", "Table4Study", "bearing_parameters",
+           "get_table4_study", "lubricant_key", "lubricant_parameters"]

@@ -21,57 +21,35 @@ the two that matter most, so read its figure before trusting any single value:
 - C6 pivot: rigid (the paper). A plausible compliant alternative, for the study: a spherical
   steel pivot of 25 mm radius on a hardened steel seat (HERTZ_PIVOT_EXAMPLE), or a linear
   pivot stiffness per pad.
+
+Each preset holds the fields of ``thrustdyn.case.RigChainParameters`` in SI (+ ``source``);
+``thrustdyn.case.rig_chain_parameters`` validates a preset with overrides.
 """
 
 from __future__ import annotations
 
-import math
+from typing import Any, Mapping
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from thrustdyn.parameter_sets._frozen import frozen
 
-from thrustdyn.errors import InputError
+_ASSUMED = "assumptions C1-C6 of this module (neither the paper nor DeCamillo's report gives them)"
 
+RIG_CHAIN: Mapping[str, Any] = frozen(dict(
+    housing_1_mass_kg=25.0,       # C1: bearing #1 carrier + loader piston
+    loader_stiffness_N_m=0.0,     # C2: 0 constant force, inf rigid
+    housing_2_mass_kg=40.0,       # C3: bearing #2 carrier
+    support_stiffness_N_m=5e8,    # C4: bearing #2 support (inf rigid)
+    support_damping_N_s_m=0.0,    # C5: support damping
+    pivot=frozen({"kind": "rigid"}),  # C6: pad pivots
+    source=_ASSUMED,
+))
+"""The default rig chain (assumptions C1–C6; SI units)."""
 
-class RigChainParameters(BaseModel):
-    """Assumed structural parameters of the rig's axial chain (SI; see the module docstring)."""
-
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-    housing_1_mass_kg: float = Field(25.0, gt=0, description="C1: bearing #1 carrier + piston")
-    loader_stiffness_N_m: float = Field(0.0, ge=0, description="C2: 0 constant force, inf rigid")
-    housing_2_mass_kg: float = Field(40.0, gt=0, description="C3: bearing #2 carrier")
-    support_stiffness_N_m: float = Field(5e8, gt=0, description="C4: bearing #2 support (inf rigid)")
-    support_damping_N_s_m: float = Field(0.0, ge=0, description="C5: support damping")
-    pivot: dict = Field(default_factory=lambda: {"kind": "rigid"}, description="C6: pad pivots")
-
-    @property
-    def rigid_support(self) -> bool:
-        return math.isinf(self.support_stiffness_N_m)
-
-    @property
-    def rigid_loader(self) -> bool:
-        return math.isinf(self.loader_stiffness_N_m)
-
-
-RIG_CHAIN = RigChainParameters()
-"""The default rig chain (assumptions C1–C6)."""
-
-HERTZ_PIVOT_EXAMPLE = {"kind": "hertz", "radius_mm": 25.0, "pivot_modulus_GPa": 210.0,
-                       "pivot_poisson": 0.3, "seat_modulus_GPa": 210.0, "seat_poisson": 0.3}
+HERTZ_PIVOT_EXAMPLE: Mapping[str, Any] = frozen(
+    {"kind": "hertz", "radius_mm": 25.0, "pivot_modulus_GPa": 210.0, "pivot_poisson": 0.3,
+     "seat_modulus_GPa": 210.0, "seat_poisson": 0.3})
 """C6 alternative: 25 mm steel sphere on a steel seat (an assumption, not a published value)."""
 
-CHAIN_PRESETS = {"decamillo-rig": RIG_CHAIN}
+CHAIN_PRESETS: Mapping[str, Mapping[str, Any]] = frozen({"decamillo-rig": RIG_CHAIN})
+"""Chain preset name (the [chain] table's ``preset``) -> parameter set."""
 
-
-def get_rig_chain(name: str = "decamillo-rig", **overrides) -> RigChainParameters:
-    """A named chain parameter set, with some fields replaced (validated; InputError if bad)."""
-    if name not in CHAIN_PRESETS:
-        raise InputError("chain.preset", name, f"must be one of {sorted(CHAIN_PRESETS)}")
-    data = CHAIN_PRESETS[name].model_dump()
-    data.update({k: v for k, v in overrides.items() if v is not None})
-    try:
-        return RigChainParameters.model_validate(data)
-    except ValidationError as error:
-        first = error.errors()[0]
-        field = "chain." + ".".join(str(p) for p in first["loc"])
-        raise InputError(field, first.get("input"), first["msg"]) from None

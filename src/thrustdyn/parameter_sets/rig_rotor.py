@@ -24,7 +24,7 @@ ends, 6000–15000 rpm. Everything else below is an ASSUMPTION (the paper gives 
   added (the turbine drives through a fully flexible coupling, whose rotor-side hub is
   unknown and taken as included in the 213 kg via the collar width).
 - A6 journal bearings: linear, isotropic, undamped, one stiffness k for both, calibrated
-  (see :data:`CALIBRATED_JOURNAL_STIFFNESS_N_m`) so the first bending mode pair without collar
+  (``calibrated_journal_stiffness_N_m``) so the first bending mode pair without collar
   tilting stiffness is 103.5 Hz / 118.6 Hz at 14000 rpm (paper Table 6), the nominal speed of
   the Table 4 cases 1–3. Interpretation: the two Table 6 values are the backward and forward
   whirl of the first bending mode (the paper: "due to the gyroscopic effect, the first bending
@@ -35,110 +35,33 @@ ends, 6000–15000 rpm. Everything else below is an ASSUMPTION (the paper gives 
   mode near 100 Hz (k ≳ 10⁸ N/m) the second pair is ≥ 2× higher. Result: k = 3.856·10⁸ N/m
   (a usual value for a tilting-pad journal on a 122 mm shaft), model 105.9 / 116.5 Hz,
   relative residuals +2.3 % / −1.8 %, rms 2.1 %.
+
+The values below are data only: ``thrustdyn.case.build_rig_rotor`` builds the FE rotor from
+them and ``thrustdyn.studies.rig_calibration.calibrate_rig_journal_stiffness`` re-runs the
+A6 calibration (the tests check that it returns ``calibrated_journal_stiffness_N_m``).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import Any, Mapping
 
-import numpy as np
+from thrustdyn.parameter_sets._frozen import frozen
 
-from thrustdyn.errors import InputError
-from thrustdyn.models.lateral.rotor import (
-    BearingSupport, Disk, Material, Rotor, ShaftElement, TiltSpring, mesh_nodes,
-)
-
-SHAFT_LENGTH_M = 1.700  # Table 2
-SHAFT_DIAMETER_M = 0.122  # Table 2
-COLLAR_DIAMETER_M = 0.292  # Table 2
-ROTOR_MASS_KG = 213.0  # Table 2
-RIG_MATERIAL = Material(young_Pa=206e9, shear_Pa=206e9 / 2.6, density_kg_m3=7850.0)  # A1
-JOURNAL_POSITIONS_M = (0.150, SHAFT_LENGTH_M - 0.150)  # A3
-COLLAR_POSITIONS_M = (0.300, SHAFT_LENGTH_M - 0.300)  # A4
-TABLE6_TARGETS_HZ = (103.5, 118.6)  # paper Table 6, without tilting stiffness
-CALIBRATION_SPEED_RPM = 14000.0
-CALIBRATION_MODES = (0, 1)  # backward and forward whirl of the first bending mode (A6)
-
-# Result of calibrate_rig_journal_stiffness() (A6); tests re-run the calibration and check it.
-CALIBRATED_JOURNAL_STIFFNESS_N_m = 3.856e8
-
-
-def collar_width_m() -> float:
-    """Collar width closing the mass balance (A5): (M − m_shaft)/(2ρπ(D²−d²)/4) [m]."""
-    rho = RIG_MATERIAL.density_kg_m3
-    shaft = rho * np.pi / 4 * SHAFT_DIAMETER_M**2 * SHAFT_LENGTH_M
-    annulus = rho * np.pi / 4 * (COLLAR_DIAMETER_M**2 - SHAFT_DIAMETER_M**2)
-    return (ROTOR_MASS_KG - shaft) / (2 * annulus)
-
-
-@dataclass(frozen=True)
-class RigNodes:
-    """Node indices of the rig's journals and collars in a rotor built by :func:`rig_rotor`."""
-
-    journals: tuple[int, int]
-    collars: tuple[int, int]
-
-
-def rig_rotor(
-    journal_stiffness_N_m: float | None = None,
-    tilting_stiffness_Nm_rad: tuple[float, float] = (0.0, 0.0),
-    journal_damping_Ns_m: float = 0.0,
-    max_element_m: float = 0.1,
-) -> Rotor:
-    """The rig rotor: 122 mm shaft, two collar disks, two isotropic journal supports.
-
-    tilting_stiffness_Nm_rad: collar tilting stiffness of thrust bearings #1 and #2 (0 = not
-    installed / neglected), added as rotational springs at the collar nodes.
-    """
-    k = CALIBRATED_JOURNAL_STIFFNESS_N_m if journal_stiffness_N_m is None else journal_stiffness_N_m
-    if not k > 0:
-        raise InputError("journal_stiffness_N_m", k, "must be > 0")
-    if len(tilting_stiffness_Nm_rad) != 2 or any(
-        not (np.isfinite(t) and t >= 0) for t in tilting_stiffness_Nm_rad
-    ):
-        raise InputError("tilting_stiffness_Nm_rad", tilting_stiffness_Nm_rad,
-                         "two finite values >= 0 (bearing #1, bearing #2)")
-    z = mesh_nodes((0.0, *JOURNAL_POSITIONS_M, *COLLAR_POSITIONS_M, SHAFT_LENGTH_M),
-                   max_element_m)
-    elements = tuple(
-        ShaftElement.build(length_m=float(L), outer_diameter_m=SHAFT_DIAMETER_M)
-        for L in np.diff(z)
-    )
-    nodes = rig_nodes_for(z)
-    w = collar_width_m()
-    disks = tuple(
-        Disk.from_geometry(n, COLLAR_DIAMETER_M, SHAFT_DIAMETER_M, w,
-                           RIG_MATERIAL.density_kg_m3, name=f"collar {i + 1}")
-        for i, n in enumerate(nodes.collars)
-    )
-    bearings = tuple(
-        BearingSupport.isotropic(n, k, journal_damping_Ns_m, name=f"journal {i + 1}")
-        for i, n in enumerate(nodes.journals)
-    )
-    springs = tuple(
-        TiltSpring.build(node=n, stiffness_Nm_rad=float(t), name=f"thrust bearing #{i + 1}")
-        for i, (n, t) in enumerate(zip(nodes.collars, tilting_stiffness_Nm_rad)) if t > 0
-    )
-    return Rotor.build(elements=elements, material=RIG_MATERIAL, disks=disks,
-                       bearings=bearings, tilt_springs=springs, name="decamillo-rig rotor")
-
-
-get_rig_rotor = rig_rotor  # exported name in thrustdyn.parameter_sets (like get_rig_chain)
-
-
-def rig_nodes_for(node_positions_m) -> RigNodes:
-    """Indices of the journal and collar nodes among node positions [m]."""
-    z = np.asarray(node_positions_m)
-    at = lambda p: int(np.argmin(np.abs(z - p)))  # noqa: E731
-    return RigNodes(journals=tuple(at(p) for p in JOURNAL_POSITIONS_M),
-                    collars=tuple(at(p) for p in COLLAR_POSITIONS_M))
-
-
-def calibrate_rig_journal_stiffness(max_element_m: float = 0.1):
-    """Least squares on Table 6 (103.5, 118.6 Hz) at 14000 rpm, no tilting stiffness (A6)."""
-    from thrustdyn.models.lateral.calibration import calibrate_support_stiffness
-
-    return calibrate_support_stiffness(
-        lambda k: rig_rotor(k, max_element_m=max_element_m),
-        TABLE6_TARGETS_HZ, CALIBRATION_MODES, CALIBRATION_SPEED_RPM,
-    )
+RIG_ROTOR: Mapping[str, Any] = frozen(dict(
+    shaft_length_mm=1700.0,                  # Table 2
+    shaft_diameter_mm=122.0,                 # Table 2
+    collar_diameter_mm=292.0,                # Table 2
+    rotor_mass_kg=213.0,                     # Table 2
+    young_modulus_GPa=206.0,                 # A1
+    poisson_ratio=0.3,                       # A1
+    density_kg_m3=7850.0,                    # A1
+    journal_inset_mm=150.0,                  # A3: journal centres from each shaft end
+    collar_inset_mm=300.0,                   # A4: collar centres from each shaft end
+    calibrated_journal_stiffness_N_m=3.856e8,  # A6: result of the calibration study
+    table6_targets_Hz=(103.5, 118.6),        # paper Table 6, without tilting stiffness
+    calibration_speed_rpm=14000.0,           # A6
+    calibration_modes=(0, 1),                # A6: backward and forward whirl, first bending
+    source="reference paper Table 2 (shaft, collars, mass), Table 6 (calibration targets); "
+           "assumptions A1-A6 of this module",
+))
+"""The DeCamillo rig rotor (lengths in mm, modulus in GPa, SI otherwise)."""

@@ -1,8 +1,9 @@
-"""The paper's four case studies of the DeCamillo rig (reference paper, Table 4: "Operating
-conditions for the considered case studies from [6]", and sections 5.1-5.4).
+"""The paper's four studies of the DeCamillo rig (reference paper, Table 4: "Operating
+conditions for the considered case studies from [6]", and sections 5.1-5.4), as data.
 
-The one definition used by the lateral model (tilting stiffness per case, Tables 5-6), the
-sensitivity maps (Figs. 12-20) and the rig report. Bearings are numbered as on the rig:
+The one definition used by the collar tilting study (tilting stiffness per study, Tables 5-6),
+the sensitivity maps (Figs. 12-20) and the rig report. A Table 4 entry is a *study* (an
+operating point and a swept parameter), not a case file. Bearings are numbered as on the rig:
 #1 = ``decamillo-1`` (6 pads, on the loader), #2 = ``decamillo-2`` (8 pads, fixed). The nominal
 load is 0 kN and the inlet temperature 55 °C in all four. Table 4 gives 40-75 °C for the
 temperature study (section 5.3 says 45-75 °C): Table 4's range is taken. The swept values are
@@ -19,8 +20,36 @@ from thrustdyn.errors import InputError
 
 
 @dataclass(frozen=True)
-class CaseStudy:
-    """One case study of Table 4: installed bearings, nominal point, swept parameter."""
+class Table4Study:
+    """One study of the paper's Table 4: installed bearings, nominal point, swept parameter.
+
+    Parameters
+    ----------
+    name : str
+        Short key: 'load', 'clearance', 'temperature' or 'speed'.
+    title : str
+        Table 4 name: 'axial load', 'axial clearance', 'oil temperature', 'shaft speed'.
+    paper_section : str
+        Section of the paper ('5.1' ... '5.4').
+    bearings : tuple of int
+        Installed bearings by rig number (1 = ``decamillo-1``, 2 = ``decamillo-2``).
+    clearance_um : float
+        Nominal total axial float [µm].
+    speed_rpm : float
+        Nominal shaft speed [rpm].
+    inlet_temperature_C : float
+        Nominal oil inlet temperature [°C].
+    static_load_kN : float
+        Nominal static axial load [kN].
+    parameter : str
+        Case field swept: static_load_kN, clearance_um, inlet_temperature_C or speed_rpm.
+    paper_range : tuple of float
+        The published range of the swept parameter (its unit).
+    values : tuple of float
+        Our default sampling of that range.
+    figures : str
+        The paper's figures of the study.
+    """
 
     name: str
     """Short key: 'load', 'clearance', 'temperature' or 'speed'."""
@@ -40,32 +69,60 @@ class CaseStudy:
     figures: str
 
     @property
+    def source(self) -> str:
+        """Where the study is defined in the paper."""
+        return f"{TABLE4_SOURCE}; section {self.paper_section}, {self.figures}"
+
+    @property
     def installed(self) -> tuple[bool, bool]:
         """(bearing #1 installed, bearing #2 installed)."""
         return (1 in self.bearings, 2 in self.bearings)
+
+
+TABLE4_SOURCE = ("reference paper, Table 4 (operating conditions of the case studies from "
+                 "DeCamillo)")
+
+RIG_BEARINGS = ("decamillo-1", "decamillo-2")
+"""Bearing parameter sets by rig number: #1 at collar 1 (loader side), #2 at collar 2."""
 
 
 def _grid(start: float, stop: float, step: float) -> tuple[float, ...]:
     return tuple(float(v) for v in np.arange(start, stop + 0.5 * step, step))
 
 
-TABLE4: dict[str, CaseStudy] = {
-    "load": CaseStudy("load", "axial load", "5.1", (1, 2), 260.0, 14000.0, 55.0, 0.0,
+TABLE4: dict[str, Table4Study] = {
+    "load": Table4Study("load", "axial load", "5.1", (1, 2), 260.0, 14000.0, 55.0, 0.0,
                       "static_load_kN", (0.0, 10.0), _grid(0.0, 10.0, 1.0), "Figs. 12-14"),
-    "clearance": CaseStudy("clearance", "axial clearance", "5.2", (2,), 600.0, 14000.0, 55.0,
+    "clearance": Table4Study("clearance", "axial clearance", "5.2", (2,), 600.0, 14000.0, 55.0,
                            0.0, "clearance_um", (260.0, 600.0),
                            tuple(float(v) for v in np.linspace(260.0, 600.0, 9)), "Figs. 15-16"),
-    "temperature": CaseStudy("temperature", "oil temperature", "5.3", (2,), 600.0, 14000.0,
+    "temperature": Table4Study("temperature", "oil temperature", "5.3", (2,), 600.0, 14000.0,
                              55.0, 0.0, "inlet_temperature_C", (40.0, 75.0),
                              _grid(40.0, 75.0, 5.0), "Figs. 17-18"),
-    "speed": CaseStudy("speed", "shaft speed", "5.4", (1,), 600.0, 9000.0, 55.0, 0.0,
+    "speed": Table4Study("speed", "shaft speed", "5.4", (1,), 600.0, 9000.0, 55.0, 0.0,
                        "speed_rpm", (6000.0, 15000.0), _grid(6000.0, 15000.0, 1000.0),
                        "Figs. 19-20"),
 }
 
 
-def get_case_study(key: str) -> CaseStudy:
-    """A Table 4 case study by key ('load'), title ('axial load'), section ('5.1') or number."""
+def get_table4_study(key: str) -> Table4Study:
+    """A Table 4 study by key, title, section or number.
+
+    Parameters
+    ----------
+    key : str
+        'load', 'axial load', 'axial-load', '5.1' or '1' (and likewise for the other three).
+
+    Returns
+    -------
+    Table4Study
+        The study (the same object as in :data:`TABLE4`).
+
+    Raises
+    ------
+    InputError
+        If no study matches (field ``study``).
+    """
     text = str(key).strip().lower().replace("_", " ").replace("-", " ")
     for number, study in enumerate(TABLE4.values(), start=1):
         if text in (study.name, study.title, study.paper_section, str(number)):

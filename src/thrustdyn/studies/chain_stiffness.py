@@ -2,7 +2,7 @@
 
 For each per-pad pivot stiffness k_p (linear pivots in series with every pad's film, folded into
 each side's curve: bearing/pivot.py) and each support stiffness k_s of bearing #2 (the rig
-chain of parameter_sets/rig_chain.py: shaft + bearing #1 housing on the loader + bearing #2
+chain of the parameter set parameter_sets/rig_chain.py: shaft + bearing #1 housing on the loader + bearing #2
 housing on its support), the chain is put in static equilibrium and linearised; the shaft mode
 is the mode with the largest share of its kinetic energy in the shaft, m_s|φ_s|²/(φᴴMφ).
 Reported: its natural frequency and damping ratio, and the effective stiffness the shaft sees,
@@ -24,8 +24,8 @@ from thrustdyn.bearing.force_law import AxialForceLaw
 from thrustdyn.bearing.pivot import LinearPivot, PivotedForceLaw, PivotedSide
 from thrustdyn.errors import InputError
 from thrustdyn.models.axial.chain_modes import chain_modes
-from thrustdyn.models.axial.chain_spec import ChainSpec, build_chain, one_mass_chain
-from thrustdyn.parameter_sets.rig_chain import RIG_CHAIN, RigChainParameters
+from thrustdyn.case import ChainSpec, RigChainParameters, build_chain, one_mass_chain
+from thrustdyn.case import parse_chain_spec, rig_chain_parameters
 
 PADS_PER_BEARING = {"bearing-1": 6, "bearing-2": 8}
 """Pads per side of the rig bearings (paper Table 3); used when a law does not carry n_pads."""
@@ -200,14 +200,16 @@ def chain_stiffness_study(
     static_load_N: float = 0.0,
     support_stiffness_N_m=np.geomspace(1e7, 1e11, 17),
     pivot_stiffness_N_m=(math.inf, 1e9, 3e8, 1e8),
-    parameters: RigChainParameters = RIG_CHAIN,
+    parameters: RigChainParameters | None = None,
     n_pads: Mapping[str, int] | None = None,
 ) -> ChainStiffnessStudy:
     """Shaft mode of the rig chain over support and per-pad pivot stiffness (module docstring).
 
     laws: the two rig bearings by name (bearing #1 on the loader first). The other chain values
-    (housing masses, loader stiffness, support damping) come from ``parameters``.
+    (housing masses, loader stiffness, support damping) come from ``parameters`` (None: the
+    rig preset, thrustdyn.case.rig_chain_parameters()).
     """
+    parameters = rig_chain_parameters() if parameters is None else parameters
     names = list(laws)
     if len(names) != 2:
         raise InputError("laws", names, "the rig chain needs two bearings (#1 loader side first)")
@@ -269,8 +271,8 @@ def shaft_mode_index_undamped(modes, mass_matrix: np.ndarray, shaft_index: int =
 def case_bearing_laws(case, pivots: Mapping[str, dict | None] | None = None, *,
                       progress: bool = False, **curve_options) -> dict[str, AxialForceLaw]:
     """BearingCurves of every [[bearings]] entry of a case, with the chain's pad pivots
-    (studies/case_system.case_bearing_laws; the bearing layer's cache is used)."""
-    from thrustdyn.studies.case_system import case_bearing_laws as laws_of_case
+    (thrustdyn.case.case_bearing_laws; the bearing layer's cache is used)."""
+    from thrustdyn.case import case_bearing_laws as laws_of_case
 
     return laws_of_case(case, pivots=dict(pivots) if pivots else None, progress=progress,
                         **curve_options)
@@ -278,8 +280,6 @@ def case_bearing_laws(case, pivots: Mapping[str, dict | None] | None = None, *,
 
 def case_chain_spec(case, rig_chain: bool = False) -> ChainSpec | None:
     """The case's [chain] table; with rig_chain and no table, the rig preset (defaults C1–C6)."""
-    from thrustdyn.models.axial.chain_spec import parse_chain_spec
-
     spec = parse_chain_spec(case.chain)
     if spec is None and rig_chain:
         spec = ChainSpec(preset="decamillo-rig")

@@ -21,7 +21,7 @@ import xarray as xr
 from tqdm.auto import tqdm
 
 from thrustdyn.errors import InputError
-from thrustdyn.io.netcdf import load_dataset, save_dataset
+from thrustdyn.netcdf import load_dataset, save_dataset
 
 
 def point_key(point: dict[str, Any], fixed: dict[str, Any] | None = None) -> str:

@@ -1,8 +1,8 @@
 """Sensitivity maps of a case: one operating parameter swept; each value's system built by
-studies/case_system.py (bearing curves from the bearing layer, cached on disk; the paper's
+thrustdyn.case.case_axial_system (bearing curves from the bearing layer, cached on disk; the paper's
 one-mass axial model, or the axial chain when the case has one).
 
-The paper's four case studies (reference paper, section 5 and Table 4, "Operating conditions for
+The paper's four studies (reference paper, section 5 and Table 4, "Operating conditions for
 the considered case studies from [6]", DeCamillo's test rig) are the presets of WATERFALL_STUDIES:
 
 =========== ======= ====================== ================ ============ ========================
@@ -25,15 +25,14 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from thrustdyn.case import Case, parse_case
 from thrustdyn.errors import InputError
-from thrustdyn.io.case import Case, parse_case
-from thrustdyn.parameter_sets.table4 import TABLE4
+from thrustdyn.parameter_sets.table4 import TABLE4, Table4Study
 from thrustdyn.studies.waterfall import SensitivityMap, sensitivity_map
 
 CASE_PARAMETERS = {
@@ -44,33 +43,11 @@ CASE_PARAMETERS = {
 }
 
 
-@dataclass(frozen=True)
-class WaterfallStudy:
-    """A named case study: which bearings are installed, the nominal point, the swept range."""
-
-    name: str
-    parameter: str
-    bearings: tuple[int, ...]
-    """Installed bearings, by their number in the case (1 = the first)."""
-    clearance_um: float
-    speed_rpm: float
-    inlet_temperature_C: float
-    static_load_kN: float
-    values: tuple[float, ...]
-    source: str
+WATERFALL_STUDIES: dict[str, Table4Study] = TABLE4
+"""The preset studies of a case map: the paper's Table 4 (thrustdyn.parameter_sets.table4)."""
 
 
-_TABLE4 = "reference paper, Table 4 (operating conditions of the case studies from DeCamillo)"
-
-WATERFALL_STUDIES: dict[str, WaterfallStudy] = {
-    key: WaterfallStudy(s.name, s.parameter, s.bearings, s.clearance_um, s.speed_rpm,
-                        s.inlet_temperature_C, s.static_load_kN, s.values,
-                        f"{_TABLE4}; section {s.paper_section}, {s.figures}")
-    for key, s in TABLE4.items()
-}
-
-
-def get_study(name: str) -> WaterfallStudy:
+def get_study(name: str) -> Table4Study:
     """A preset of WATERFALL_STUDIES by name."""
     try:
         return WATERFALL_STUDIES[name]
@@ -89,7 +66,7 @@ def _replaced(case: Case, changes: dict[str, Any], source: str) -> Case:
     return parse_case(data, source)
 
 
-def study_case(case: Case, study: WaterfallStudy | str) -> Case:
+def study_case(case: Case, study: Table4Study | str) -> Case:
     """The case with the study's bearings installed and its nominal point (Table 4)."""
     study = get_study(study) if isinstance(study, str) else study
     n = len(case.bearings)
@@ -126,8 +103,8 @@ def check_parameter(parameter: str) -> str:
 def case_value_system(value: float, *, case: Case, parameter: str, n_positions: int,
                       cache_dir: str | None):
     """make_system of a case map (module level, so it pickles into worker processes): the
-    case's axial system (studies/case_system.py) with the parameter set to value."""
-    from thrustdyn.studies.case_system import case_axial_system
+    case's axial system (thrustdyn.case.case_axial_system) with the parameter set to value."""
+    from thrustdyn.case import case_axial_system
 
     return case_axial_system(case_at(case, parameter, value), n_positions=n_positions,
                              cache_dir=cache_dir, workers=1).system
@@ -136,7 +113,7 @@ def case_value_system(value: float, *, case: Case, parameter: str, n_positions: 
 def _warm_curves(values, *, case, parameter, n_positions, cache_dir, workers, progress=False):
     """Compute (and cache on disk) the bearing curves of the values about to be computed, with
     the pad solutions in parallel; curves shared by several values are read back."""
-    from thrustdyn.studies.case_system import case_axial_system
+    from thrustdyn.case import case_axial_system
 
     for value in values:
         case_axial_system(case_at(case, parameter, value), n_positions=n_positions,
@@ -163,17 +140,17 @@ def case_sensitivity_map(
     """Sensitivity map of a case over one of CASE_PARAMETERS (values in its unit).
 
     frequency_range_Hz and harmonics default to the case's excitation section. The system of
-    each value is studies/case_system.case_axial_system (one-mass model, or the chain when the
+    each value is thrustdyn.case.case_axial_system (one-mass model, or the chain when the
     case has one); its bearing curves (n_positions) come from bearing.compute_curves, cached
     under cache_dir (None: the default cache), so a repeated study pays only file reads; the
     per-value responses are kept in store. executor: e.g. a Dask client's executor, in place of
     local worker processes (studies/sweep.run_sweep).
     """
-    from thrustdyn.bearing.cache import canonical, code_fingerprint
+    from thrustdyn.bearing.cache import bearing_code_fingerprint, canonical
 
     check_parameter(parameter)
     if not isinstance(case, Case):
-        raise InputError("case", type(case).__name__, "must be a thrustdyn.io.case.Case")
+        raise InputError("case", type(case).__name__, "must be a thrustdyn.case.Case")
     exc = case.excitation
     f_lo, f_hi = frequency_range_Hz or (exc.frequency_min_Hz, exc.frequency_max_Hz)
     harmonics = exc.harmonics if harmonics is None else harmonics
@@ -181,7 +158,7 @@ def case_sensitivity_map(
     common = dict(case=case, parameter=parameter, n_positions=int(n_positions), cache_dir=cache)
     make_system = functools.partial(case_value_system, **common)
     key_inputs = {"case": canonical(case), "parameter": parameter,
-                  "n_positions": int(n_positions), "bearing_code": code_fingerprint()}
+                  "n_positions": int(n_positions), "bearing_code": bearing_code_fingerprint()}
     warm = functools.partial(_warm_curves, workers=workers, progress=progress, **common)
     return sensitivity_map(
         make_system, parameter, values, CASE_PARAMETERS[parameter],
@@ -191,7 +168,7 @@ def case_sensitivity_map(
         executor=executor, progress=progress)
 
 
-def study_sensitivity_map(case: Case, study: WaterfallStudy | str,
+def study_sensitivity_map(case: Case, study: Table4Study | str,
                           values: Sequence[float] | None = None, **kwargs) -> SensitivityMap:
     """A preset case study (WATERFALL_STUDIES) on a case; values default to its range."""
     study = get_study(study) if isinstance(study, str) else study

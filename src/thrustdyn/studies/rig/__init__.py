@@ -38,17 +38,17 @@ Settings come from the case's ``[studies]`` table (RigSettings below, every fiel
 look. The paper's numerical results are withheld: everything here is a blind prediction.
 
 Layout: settings.py (RigSettings, the --quick overlay), manifest.py (stage records, code
-fingerprint), report.py (report sections, report.md/html), case_objects.py and points.py
-(helpers on a case, the stored points and their views), simulation.py (RigSimulation) and
+fingerprint), report.py (report sections, report.md/html), case_objects.py (the least
+damped mode of a case's system) and points.py (the stored points and their views), simulation.py (RigSimulation) and
 stages/ (one module per stage: ``compute(sim, folder)``).
 """
 
-from thrustdyn.studies.rig.case_objects import case_bearing_objects, linear_mode
+from thrustdyn.fingerprint import code_fingerprint
+from thrustdyn.studies.rig.case_objects import linear_mode
 from thrustdyn.studies.rig.manifest import (
     MANIFEST,
     StageResult,
     check_stages,
-    code_fingerprint,
     read_manifest,
     stage_records,
 )
@@ -85,7 +85,7 @@ __all__ = [
     "STAGES", "STAGE_SETTINGS", "STUDIES", "STUDY_TITLES", "ChainSettings", "CurveSettings",
     "LateralSettings", "PadMapSettings", "ResponseSettings", "RigSettings", "RigSimulation",
     "StageResult", "StudyValues", "TransientSettings", "WaterfallSettings",
-    "case_bearing_objects", "check_stages", "code_fingerprint", "effective_case",
+    "check_stages", "code_fingerprint", "effective_case",
     "linear_mode", "read_manifest", "response_view", "rig_settings", "stage_records",
     "time_response_from_dataset", "transient_point", "trapezoid", "write_rig_report",
 ]

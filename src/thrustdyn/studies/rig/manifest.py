@@ -1,18 +1,16 @@
 """Stage records of the main job: what a stage left in the out folder (StageResult), the
-manifest it writes last (stage.nc) and the code fingerprint its input hash holds."""
+manifest it writes last (stage.nc). The code fingerprint its input hash holds is
+thrustdyn.fingerprint.code_fingerprint() (every source file but the command line)."""
 
 from __future__ import annotations
 
 import dataclasses
-import functools
-import hashlib
 import json
 from pathlib import Path
 
-
-import thrustdyn
 from thrustdyn.errors import InputError
-from thrustdyn.io.netcdf import load_dataset
+from thrustdyn.fingerprint import code_fingerprint  # noqa: F401  (the stages' input hashes)
+from thrustdyn.netcdf import load_dataset
 from thrustdyn.studies.rig.settings import STAGES
 
 MANIFEST = "stage.nc"
@@ -38,20 +36,6 @@ class StageResult:
         return {"computed": self.computed, "seconds": self.seconds,
                 "compute_seconds": self.compute_seconds, "summary": self.summary,
                 "files": list(self.files)}
-
-
-@functools.lru_cache(maxsize=1)
-def code_fingerprint() -> str:
-    """Hash of the package version and of every source file the results depend on (not cli)."""
-    root = Path(thrustdyn.__file__).parent
-    digest = hashlib.sha256(thrustdyn.__version__.encode())
-    for path in sorted(root.rglob("*.py")):
-        rel = path.relative_to(root)
-        if rel.parts[0] == "cli":
-            continue
-        digest.update(str(rel).encode())
-        digest.update(path.read_bytes())
-    return digest.hexdigest()[:16]
 
 
 def read_manifest(path: Path) -> dict | None:

@@ -8,7 +8,7 @@ import math
 import numpy as np
 import xarray as xr
 
-from thrustdyn.io.case import Case
+from thrustdyn.case import Case
 from thrustdyn.studies.rig.settings import TransientSettings
 
 def response_view(ds: xr.Dataset):
@@ -39,7 +39,7 @@ def transient_point(frequency_Hz: float, *, case: Case, n_positions: int, cache_
     peak-to-peak envelope per excitation cycle is stored with the series.
     """
     from thrustdyn.solvers.time_integration import SineExcitation, integrate
-    from thrustdyn.studies.case_system import case_axial_system
+    from thrustdyn.case import case_axial_system
 
     s = settings
     system = case_axial_system(case, static_load_kN=0.0, n_positions=n_positions,

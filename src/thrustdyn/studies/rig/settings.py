@@ -10,7 +10,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from thrustdyn.errors import InputError
-from thrustdyn.io.case import Case, parse_case
+from thrustdyn.case import Case, parse_case
 from thrustdyn.parameter_sets.table4 import TABLE4
 
 STAGES = ("pad_maps", "bearing_curves", "frequency_response", "waterfalls", "lateral", "chain",

@@ -16,16 +16,15 @@ import xarray as xr
 
 import thrustdyn
 from thrustdyn.errors import InputError, ThrustdynError
-from thrustdyn.io.case import Case
+from thrustdyn.case import Case, pad_solver_options
 from thrustdyn.io.jsonable import to_jsonable
-from thrustdyn.io.netcdf import save_dataset
+from thrustdyn.fingerprint import code_fingerprint
+from thrustdyn.netcdf import save_dataset
 from thrustdyn.studies.rig import stages
-from thrustdyn.studies.rig.case_objects import _pad_options
 from thrustdyn.studies.rig.manifest import (
     MANIFEST,
     StageResult,
     check_stages,
-    code_fingerprint,
     read_manifest,
 )
 from thrustdyn.studies.rig.report import write_rig_report
@@ -48,7 +47,7 @@ class RigSimulation:
                  workers: int | None = None, cache_dir: str | Path | None = None,
                  progress: bool = False, log: Callable[[str], None] | None = None):
         if not isinstance(case, Case):
-            raise InputError("case", type(case).__name__, "must be a thrustdyn.io.case.Case")
+            raise InputError("case", type(case).__name__, "must be a thrustdyn.case.Case")
         if workers is not None and (int(workers) != workers or workers < 1):
             raise InputError("workers", workers, "must be an integer >= 1 (or None: all cores)")
         self.source_case = case
@@ -65,7 +64,7 @@ class RigSimulation:
         self.computed: list[str] = []
         self.reused: list[str] = []
         self._laws: dict[str, dict] = {}
-        _pad_options(self.case)  # a bad [pad_solver] table fails now, naming its field
+        pad_solver_options(self.case)  # a bad [pad_solver] table fails now, naming its field
 
     # -- infrastructure -------------------------------------------------------------------------
     def log(self, message: str) -> None:
@@ -148,7 +147,7 @@ class RigSimulation:
     def laws(self, case: Case) -> dict:
         """BearingCurves of every bearing of a case (bearing layer's disk cache; memoised)."""
         from thrustdyn.bearing.cache import canonical
-        from thrustdyn.studies.case_system import case_bearing_laws
+        from thrustdyn.case import case_bearing_laws
 
         key = json.dumps(canonical(case), sort_keys=True)
         if key not in self._laws:

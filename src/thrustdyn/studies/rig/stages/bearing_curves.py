@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from thrustdyn.io.case import Case
+from thrustdyn.case import Case
 from thrustdyn.studies.rig.report import _fig_section, _table_section, _tag
 from thrustdyn.studies.rig.settings import STUDIES
 

@@ -11,9 +11,9 @@ from thrustdyn.studies.rig.report import _fig_section, _table_section
 def compute(sim, folder: Path):
     from thrustdyn.bearing.pivot import RigidPivot, make_pivot
     from thrustdyn.models.axial.chain_modes import chain_modes
-    from thrustdyn.models.axial.chain_spec import film_pivots
+    from thrustdyn.case import film_pivots
     from thrustdyn.plots.chain import plot_chain_modes, plot_chain_stiffness
-    from thrustdyn.studies.case_system import case_bearing_laws
+    from thrustdyn.case import case_bearing_laws
     from thrustdyn.studies.chain_stiffness import (
         case_chain,
         case_chain_spec,

@@ -18,7 +18,7 @@ def compute(sim, folder: Path):
     from thrustdyn.plots.rig import plot_backbones
     from thrustdyn.solvers.backbone import backbone
     from thrustdyn.solvers.harmonic_balance import static_equilibrium
-    from thrustdyn.studies.case_system import case_axial_system
+    from thrustdyn.case import case_axial_system
 
     s = sim.settings.frequency_response
     nominal_load = sim.case.operating.static_load_kN

@@ -10,15 +10,17 @@ import xarray as xr
 
 from thrustdyn.errors import InputError
 from thrustdyn.parameter_sets.table4 import TABLE4
-from thrustdyn.studies.rig.case_objects import case_bearing_objects
+from thrustdyn.case import case_bearings as case_bearing_objects
 from thrustdyn.studies.rig.report import _fig_section, _table_section
 from thrustdyn.studies.rig.settings import STUDIES
 
 
 def compute(sim, folder: Path):
     from thrustdyn.bearing import collar_tilting_stiffness, zero_load_equilibrium
-    from thrustdyn.models.lateral import campbell_diagram, tilting_effect
-    from thrustdyn.parameter_sets.rig_rotor import rig_nodes_for, rig_rotor
+    from thrustdyn.models.lateral import campbell_diagram
+    from thrustdyn.studies.table4_tilting import tilting_effect
+    from thrustdyn.case import build_rig_rotor as rig_rotor
+    from thrustdyn.case import rig_nodes_for
     from thrustdyn.plots.lateral import (
         plot_campbell,
         plot_mode_shapes,

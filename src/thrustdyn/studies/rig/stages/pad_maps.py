@@ -5,13 +5,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from thrustdyn.studies.rig.case_objects import _pad_options
+from thrustdyn.case import pad_solver_options as _pad_options
 from thrustdyn.studies.rig.report import _fig_section, _table_section
 
 
 def compute(sim, folder: Path):
     from thrustdyn.pad import design_checks, solve_pad_load
-    from thrustdyn.parameter_sets import get_bearing_geometry, get_lubricant
+    from thrustdyn.case import build_lubricant as get_lubricant
+    from thrustdyn.case import build_pad_geometry as get_bearing_geometry
     from thrustdyn.plots.pad_maps import plot_pad_maps
     from thrustdyn.units import celsius_to_kelvin, rpm_to_rad_s
 

@@ -1,0 +1,40 @@
+"""Case files and the objects built from them or from parameter sets.
+
+- schema.py: the pydantic schema of a case file (incl. the [chain] table) and its loading
+  (:func:`load_case`, :func:`parse_case`, built-in cases in ``builtin/``)
+- builders.py: lubricant, pad geometry, pad solver options, double-sided bearings and their
+  force laws from names / a case
+- axial.py: the axial system of a case (one-mass model or chain) and the chain of a [chain]
+  table
+- rotor.py: the rig's lateral FE rotor from its parameter set
+
+>>> from thrustdyn.case import build_bearing
+>>> bearing = build_bearing("decamillo-2", clearance_um=600, speed_rpm=14000,
+...                         inlet_temperature_C=55)
+>>> round(bearing.inlet_temperature_K, 2), bearing.direct.n_pads
+(328.15, 8)
+"""
+
+from thrustdyn.case.axial import (
+    CaseSystem, build_chain, case_axial_system, expand_preset, film_pivots, one_mass_chain,
+)
+from thrustdyn.case.builders import (
+    build_bearing, build_lubricant, build_pad_geometry, case_bearing_laws, case_bearings,
+    pad_solver_options,
+)
+from thrustdyn.case.rotor import RigNodes, build_rig_rotor, collar_width_m, rig_nodes_for
+from thrustdyn.case.schema import (
+    BUILTIN_CASES, SHAFT, BearingSpec, Case, ChainLinkSpec, ChainMassSpec, ChainSpec,
+    ExcitationSpec, FilmLinkSpec, LoaderLinkSpec, OperatingSpec, RigChainParameters, RotorSpec,
+    SpringLinkSpec, load_case, parse_case, parse_chain_spec, rig_chain_parameters,
+)
+
+__all__ = [
+    "BUILTIN_CASES", "BearingSpec", "Case", "CaseSystem", "ChainLinkSpec", "ChainMassSpec",
+    "ChainSpec", "ExcitationSpec", "FilmLinkSpec", "LoaderLinkSpec", "OperatingSpec",
+    "RigChainParameters", "RigNodes", "RotorSpec", "SHAFT", "SpringLinkSpec", "build_bearing",
+    "build_chain", "build_lubricant", "build_pad_geometry", "build_rig_rotor",
+    "case_axial_system", "case_bearing_laws", "case_bearings", "collar_width_m",
+    "expand_preset", "film_pivots", "load_case", "one_mass_chain", "pad_solver_options",
+    "parse_case", "parse_chain_spec", "rig_chain_parameters", "rig_nodes_for",
+]

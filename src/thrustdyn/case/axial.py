@@ -1,0 +1,284 @@
+"""The axial system of a case: the chain of its [chain] table, or the paper's one-mass model.
+
+One-mass model of the paper (models/axial/one_mass.py) by default; the axial chain
+(models/axial) when the case has a [chain] table. Static load from [operating]
+static_load_kN and [rotor] static_load_mode; excitation amplitude from [excitation]
+amplitude_N. Bearing laws from :func:`thrustdyn.case.case_bearing_laws`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping
+
+from thrustdyn.bearing import AxialForceLaw
+from thrustdyn.case.builders import case_bearing_laws
+from thrustdyn.case.schema import (
+    SHAFT, ChainMassSpec, ChainSpec, FilmLinkSpec, LoaderLinkSpec, SpringLinkSpec,
+    parse_chain_spec, rig_chain_parameters,
+)
+from thrustdyn.errors import InputError
+from thrustdyn.models.axial import (
+    GROUND, AxialChain, FilmLink, InstalledBearing, LoaderLink, Mass, OneMassAxialModel,
+    SpringLink,
+)
+from thrustdyn.models.axial.one_mass import position_for_force
+
+
+def expand_preset(spec: ChainSpec, bearing_names: list[str]) -> ChainSpec:
+    """The explicit masses and links of a preset (parameter set parameter_sets/rig_chain.py).
+
+    Parameters
+    ----------
+    spec : ChainSpec
+        A [chain] table (returned as is when it has no preset).
+    bearing_names : list of str
+        The case's two bearings, bearing #1 (on the loader) first.
+
+    Returns
+    -------
+    ChainSpec
+        Shaft + housing-1 on the loader + bearing #2 on ground (rigid support) or on housing-2
+        with a support spring.
+    """
+    if spec.preset is None:
+        return spec
+    p = rig_chain_parameters(spec.preset, housing_1_mass_kg=spec.housing_1_mass_kg,
+                      loader_stiffness_N_m=spec.loader_stiffness_N_m,
+                      housing_2_mass_kg=spec.housing_2_mass_kg,
+                      support_stiffness_N_m=spec.support_stiffness_N_m,
+                      support_damping_N_s_m=spec.support_damping_N_s_m,
+                      **({"pivot": spec.pivot} if spec.pivot is not None else {}))
+    if len(bearing_names) != 2:
+        raise InputError("chain.preset", spec.preset,
+                         f"the rig chain needs two bearings, the case has {bearing_names}")
+    b1, b2 = bearing_names
+    masses = [ChainMassSpec(name="housing-1", mass_kg=p.housing_1_mass_kg)]
+    links: list = [
+        FilmLinkSpec(bearing=b1, pads="housing-1", pivot=p.pivot),
+        LoaderLinkSpec(node="housing-1", stiffness_N_m=p.loader_stiffness_N_m),
+    ]
+    if p.rigid_support:
+        links.append(FilmLinkSpec(bearing=b2, pads=GROUND, pivot=p.pivot))
+    else:
+        masses.append(ChainMassSpec(name="housing-2", mass_kg=p.housing_2_mass_kg))
+        links += [
+            FilmLinkSpec(bearing=b2, pads="housing-2", pivot=p.pivot),
+            SpringLinkSpec(name="support-2", a="housing-2", stiffness_N_m=p.support_stiffness_N_m,
+                           damping_N_s_m=p.support_damping_N_s_m),
+        ]
+    return ChainSpec(masses=masses, links=links, excitation_node=spec.excitation_node)
+
+
+def film_pivots(spec: ChainSpec, bearing_names: list[str]) -> dict[str, dict | None]:
+    """Pivot model of each bearing named by a film link.
+
+    Parameters
+    ----------
+    spec : ChainSpec
+        A [chain] table (a preset is expanded first).
+    bearing_names : list of str
+        The case's bearing names, in order.
+
+    Returns
+    -------
+    dict[str, dict or None]
+        Bearing name -> pivot table for ``bearing.pivot.make_pivot`` (None: rigid).
+    """
+    spec = expand_preset(spec, bearing_names)
+    return {link.bearing: link.pivot for link in spec.links if isinstance(link, FilmLinkSpec)}
+
+
+def _zero_load_position(law: AxialForceLaw) -> float:
+    return position_for_force(law, 0.0)
+
+
+def build_chain(
+    spec: ChainSpec,
+    laws: Mapping[str, AxialForceLaw],
+    *,
+    shaft_mass_kg: float,
+    static_load_N: float = 0.0,
+    load_mode: str = "loader",
+    excitation_N: float = 0.0,
+    bearing_names: list[str] | None = None,
+) -> AxialChain:
+    """The AxialChain of a [chain] table with the case's bearing laws.
+
+    Default film orientations follow the one-mass model (models/axial/one_mass.py): loader
+    mode, the first case bearing +1 and the others −1; shaft mode, all −1; the collar
+    reference position defaults to each law's zero-load position. "loader" mode gives the
+    static load to the chain's single loader link (the load passes from bearing #1 into the
+    other bearings); "shaft" applies it to the shaft as a thrust.
+
+    Parameters
+    ----------
+    spec : ChainSpec
+        The [chain] table (a preset is expanded).
+    laws : Mapping[str, AxialForceLaw]
+        Bearing name -> force law.
+    shaft_mass_kg : float
+        Shaft mass [kg].
+    static_load_N : float
+        Static axial load [N].
+    load_mode : str
+        'loader' or 'shaft' (the case's [rotor] static_load_mode).
+    excitation_N : float
+        Amplitude of the harmonic force on the excitation node [N].
+    bearing_names : list of str, optional
+        The case's bearing order (default: the order of ``laws``).
+
+    Returns
+    -------
+    AxialChain
+    """
+    names = list(bearing_names if bearing_names is not None else laws)
+    spec = expand_preset(spec, names)
+    if load_mode not in ("loader", "shaft"):
+        raise InputError("rotor.static_load_mode", load_mode, "must be 'loader' or 'shaft'")
+    masses = [Mass(SHAFT, shaft_mass_kg)] + [Mass(m.name, m.mass_kg) for m in spec.masses]
+    loaders = [link for link in spec.links if isinstance(link, LoaderLinkSpec)]
+    if len(loaders) > 1:
+        raise InputError("chain.links", [l.name for l in loaders], "at most one loader link")
+    if load_mode == "loader" and static_load_N != 0 and not loaders:
+        raise InputError("rotor.static_load_mode", load_mode,
+                         "the chain has no loader link to apply the static load")
+    links = []
+    for i, link in enumerate(spec.links):
+        if isinstance(link, FilmLinkSpec):
+            if link.bearing not in laws:
+                raise InputError(f"chain.links[{i}].bearing", link.bearing,
+                                 f"not a bearing of the case: {sorted(laws)}")
+            law = laws[link.bearing]
+            orientation = link.orientation
+            if orientation is None:
+                first = names.index(link.bearing) == 0 if link.bearing in names else False
+                orientation = 1 if (load_mode == "loader" and first and len(names) > 1) else -1
+            x_ref = link.x_ref_um * 1e-6 if link.x_ref_um is not None else _zero_load_position(law)
+            links.append(FilmLink(link.name or link.bearing, link.pads, link.collar, law,
+                                  x_ref, orientation))
+        elif isinstance(link, SpringLinkSpec):
+            links.append(SpringLink(link.name, link.a, link.b, link.stiffness_N_m,
+                                    link.damping_N_s_m))
+        else:
+            load = link.direction * static_load_N if load_mode == "loader" else 0.0
+            links.append(LoaderLink(link.name, link.node, load, link.stiffness_N_m,
+                                    link.reference))
+    thrust = {SHAFT: static_load_N} if load_mode == "shaft" and static_load_N else {}
+    return AxialChain(
+        masses=tuple(masses),
+        links=tuple(links),
+        thrust_N=thrust,
+        excitation_N={spec.excitation_node: excitation_N} if excitation_N else {},
+    )
+
+
+def one_mass_chain(laws: Mapping[str, AxialForceLaw], *, shaft_mass_kg: float,
+                   static_load_N: float = 0.0, load_mode: str = "loader",
+                   excitation_N: float = 0.0) -> AxialChain:
+    """The paper's one-mass model as a chain: bearings on ground, bearing #1 on a rigid loader.
+
+    Parameters
+    ----------
+    laws : Mapping[str, AxialForceLaw]
+        Bearing name -> force law (bearing #1 first).
+    shaft_mass_kg : float
+        Shaft mass [kg].
+    static_load_N : float
+        Static axial load [N].
+    load_mode : str
+        'loader' or 'shaft'.
+    excitation_N : float
+        Harmonic force amplitude on the shaft [N].
+
+    Returns
+    -------
+    AxialChain
+    """
+    names = list(laws)
+    links: list = []
+    masses: list = []
+    for i, name in enumerate(names):
+        if load_mode == "loader" and i == 0 and len(names) > 1:
+            masses.append(ChainMassSpec(name=f"housing-{name}", mass_kg=1.0))
+            links += [FilmLinkSpec(bearing=name, pads=f"housing-{name}"),
+                      LoaderLinkSpec(node=f"housing-{name}", stiffness_N_m=math.inf)]
+        else:
+            links.append(FilmLinkSpec(bearing=name))
+    spec = ChainSpec(masses=masses, links=links)
+    return build_chain(spec, laws, shaft_mass_kg=shaft_mass_kg, static_load_N=static_load_N,
+                       load_mode=load_mode, excitation_N=excitation_N, bearing_names=names)
+
+
+@dataclass(frozen=True)
+class CaseSystem:
+    """A case's axial MechanicalSystem with what it was built from.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        OneMassAxialModel or AxialChain.
+    laws : dict
+        Bearing name -> AxialForceLaw (BearingCurves).
+    static_load_N : float
+        Static axial load [N].
+    excitation_N : float
+        Excitation amplitude [N].
+    load_mode : str
+        'loader' or 'shaft'.
+    kind : str
+        'one-mass' or 'chain'.
+    """
+
+    system: Any
+    laws: dict
+    """bearing name -> AxialForceLaw (BearingCurves)."""
+    static_load_N: float
+    excitation_N: float
+    load_mode: str
+    kind: str
+    """'one-mass' or 'chain'."""
+
+
+def case_axial_system(case, *, static_load_kN: float | None = None,
+                      excitation_N: float | None = None, laws: dict | None = None,
+                      **curve_options) -> CaseSystem:
+    """The axial system of a case (one-mass, or the chain if [chain] is given).
+
+    Parameters
+    ----------
+    case : Case
+        The case.
+    static_load_kN : float, optional
+        Overrides [operating] static_load_kN [kN].
+    excitation_N : float, optional
+        Overrides [excitation] amplitude_N [N].
+    laws : dict, optional
+        Precomputed bearing laws (else computed by case_bearing_laws with curve_options,
+        with the pad pivots of the [chain] table).
+    **curve_options
+        Passed to :func:`thrustdyn.case.case_bearing_laws`.
+
+    Returns
+    -------
+    CaseSystem
+    """
+    load_N = 1e3 * (case.operating.static_load_kN if static_load_kN is None else static_load_kN)
+    exc = case.excitation.amplitude_N if excitation_N is None else excitation_N
+    if laws is None:
+        pivots = None
+        if case.chain is not None:
+            pivots = film_pivots(parse_chain_spec(case.chain), [b.name for b in case.bearings])
+        laws = case_bearing_laws(case, pivots=pivots, **curve_options)
+    mode = case.rotor.static_load_mode
+    if case.chain is not None:
+        spec = parse_chain_spec(case.chain)
+        system = build_chain(spec, laws, shaft_mass_kg=case.rotor.mass_kg, static_load_N=load_N,
+                             load_mode=mode, excitation_N=exc,
+                             bearing_names=[b.name for b in case.bearings])
+        return CaseSystem(system, laws, load_N, exc, mode, "chain")
+    bearings = tuple(InstalledBearing(laws[b.name], b.name) for b in case.bearings)
+    system = OneMassAxialModel(case.rotor.mass_kg, bearings, static_load_N=load_N, load_mode=mode,
+                               excitation_N=exc)
+    return CaseSystem(system, laws, load_N, exc, mode, "one-mass")

@@ -1,0 +1,222 @@
+"""Objects of the physics layers from names and case files: lubricant, pad geometry, pad solver
+options, double-sided bearings and their force laws (BearingCurves).
+
+Named lubricants and bearing sides are parameter sets (``thrustdyn.parameter_sets``); this
+module is the one place that turns them into ``Lubricant`` and ``PadGeometry`` objects, so the
+bearing layer's cache keys are the same whoever builds a bearing.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Mapping
+
+from thrustdyn.bearing import DoubleSidedBearing, compute_curves
+from thrustdyn.errors import InputError
+from thrustdyn.lubricant import Lubricant
+from thrustdyn.pad import PadGeometry, PadSolverOptions
+from thrustdyn.parameter_sets import bearing_parameters, lubricant_parameters
+from thrustdyn.units import celsius_to_kelvin, rpm_to_rad_s, um_to_m
+
+
+def build_lubricant(name: str) -> Lubricant:
+    """A named lubricant of ``thrustdyn.parameter_sets.lubricants``.
+
+    Parameters
+    ----------
+    name : str
+        'ISO VG32', 'VG32', 'iso vg 46' ... (ISO VG32, VG46, VG68).
+
+    Returns
+    -------
+    Lubricant
+
+    Raises
+    ------
+    InputError
+        If the name is unknown (field ``lubricant``).
+
+    >>> oil = build_lubricant("ISO VG32")
+    >>> round(float(oil.kinematic_viscosity_m2_s(328.15)) * 1e6, 1)
+    18.0
+    """
+    return Lubricant(**lubricant_parameters(name))
+
+
+def build_pad_geometry(name: str) -> PadGeometry:
+    """The pads of a named bearing side of ``thrustdyn.parameter_sets.bearings``.
+
+    Parameters
+    ----------
+    name : str
+        'decamillo-1' (6 pads) or 'decamillo-2' (8 pads).
+
+    Returns
+    -------
+    PadGeometry
+        Named after the parameter set, with its source.
+
+    Raises
+    ------
+    InputError
+        If the name is unknown (field ``bearing``).
+    """
+    key = str(name).strip().lower()
+    return PadGeometry.from_diameters_mm(name=key, **bearing_parameters(key))
+
+
+def build_bearing(
+    bearing: str,
+    *,
+    clearance_um: float,
+    speed_rpm: float,
+    inlet_temperature_C: float,
+    lubricant: str | Lubricant = "ISO VG32",
+    reverse: str | None = None,
+    pad_options: PadSolverOptions | None = None,
+    pivot: Any = None,
+) -> DoubleSidedBearing:
+    """A double-sided bearing from named parameter sets and user units.
+
+    Parameters
+    ----------
+    bearing : str
+        Pad set of the direct side (and of the reverse side unless ``reverse``).
+    clearance_um : float
+        Total axial float cl [µm], > 0.
+    speed_rpm : float
+        Shaft speed [rpm], > 0.
+    inlet_temperature_C : float
+        Oil inlet temperature [°C].
+    lubricant : str or Lubricant
+        A named lubricant or a Lubricant.
+    reverse : str, optional
+        Pad set of the reverse side if different.
+    pad_options : PadSolverOptions, optional
+        Pad solver options (default options if None).
+    pivot : optional
+        Per-pad pivot compliance (``thrustdyn.bearing.pivot``); None: rigid pivots.
+
+    Returns
+    -------
+    DoubleSidedBearing
+        In SI: clearance_m = clearance_um·1e-6, speed_rad_s = 2π·n/60,
+        inlet_temperature_K = inlet_temperature_C + 273.15.
+
+    Raises
+    ------
+    InputError
+        Unknown names, or a clearance or speed that is not finite and > 0.
+    """
+    for name, value in (("clearance_um", clearance_um), ("speed_rpm", speed_rpm)):
+        if not math.isfinite(value) or value <= 0:
+            raise InputError(name, value, "must be > 0")
+    oil = lubricant if isinstance(lubricant, Lubricant) else build_lubricant(lubricant)
+    return DoubleSidedBearing(
+        direct=build_pad_geometry(bearing),
+        reverse=None if reverse is None else build_pad_geometry(reverse),
+        clearance_m=um_to_m(clearance_um),
+        lubricant=oil,
+        speed_rad_s=rpm_to_rad_s(speed_rpm),
+        inlet_temperature_K=celsius_to_kelvin(inlet_temperature_C),
+        pad_options=pad_options,
+        pivot=pivot,
+    )
+
+
+def pad_solver_options(case, isothermal: bool | None = None) -> PadSolverOptions:
+    """The pad solver options of a case's [pad_solver] table.
+
+    Parameters
+    ----------
+    case : Case
+        A case (``thrustdyn.case.Case``).
+    isothermal : bool, optional
+        Overrides the table's ``thermal`` switch (True: ``thermal = false``).
+
+    Returns
+    -------
+    PadSolverOptions
+
+    Raises
+    ------
+    InputError
+        Naming ``pad_solver.<field>`` and the value.
+    """
+    table = dict(case.pad_solver)
+    if isothermal is not None:
+        table["thermal"] = not isothermal
+    try:
+        return PadSolverOptions(**table)
+    except InputError as error:  # field 'PadSolverOptions.n_r' -> 'pad_solver.n_r'
+        field = error.field.replace("PadSolverOptions.", "pad_solver.", 1)
+        raise InputError(field, error.value, error.reason) from None
+    except TypeError as error:
+        raise InputError("pad_solver", table, str(error)) from None
+
+
+def case_bearings(case, *, isothermal: bool | None = None,
+                  pivots: Mapping[str, dict | None] | None = None) -> dict[str, DoubleSidedBearing]:
+    """The DoubleSidedBearing of each [[bearings]] entry at the case's operating point.
+
+    Parameters
+    ----------
+    case : Case
+        The case.
+    isothermal : bool, optional
+        Overrides [pad_solver] thermal (see :func:`pad_solver_options`).
+    pivots : Mapping[str, dict or None], optional
+        Bearing name -> pad pivot table (``bearing.pivot.make_pivot``; None or rigid: rigid
+        pivots), e.g. from the case's [chain] table (:func:`thrustdyn.case.film_pivots`).
+
+    Returns
+    -------
+    dict[str, DoubleSidedBearing]
+        By bearing name, in the case's order.
+    """
+    from thrustdyn.bearing.pivot import RigidPivot, make_pivot
+
+    options = pad_solver_options(case, isothermal)
+    op = case.operating
+    bearings = {}
+    for b in case.bearings:
+        pivot = make_pivot((pivots or {}).get(b.name))
+        bearings[b.name] = build_bearing(
+            b.parameter_set, clearance_um=b.clearance_um, speed_rpm=op.speed_rpm,
+            inlet_temperature_C=op.inlet_temperature_C, lubricant=case.lubricant,
+            reverse=b.reverse_parameter_set, pad_options=options,
+            pivot=None if isinstance(pivot, RigidPivot) else pivot)
+    return bearings
+
+
+def case_bearing_laws(case, *, n_positions: int = 41, isothermal: bool | None = None,
+                      workers: int | None = None, cache_dir=None, progress: bool = False,
+                      pivots: Mapping[str, dict | None] | None = None) -> dict:
+    """BearingCurves of every [[bearings]] entry at the case's operating point.
+
+    Parameters
+    ----------
+    case : Case
+        The case.
+    n_positions : int
+        Collar positions per curve (``bearing.compute_curves``).
+    isothermal : bool, optional
+        Overrides [pad_solver] thermal.
+    workers : int, optional
+        Worker processes of compute_curves.
+    cache_dir : str or Path, optional
+        Cache folder of the bearing layer (None: the default one).
+    progress : bool
+        Show a progress bar.
+    pivots : Mapping[str, dict or None], optional
+        Bearing name -> pad pivot table (see :func:`case_bearings`).
+
+    Returns
+    -------
+    dict[str, BearingCurves]
+        Bearing name -> its AxialForceLaw, in the case's order.
+    """
+    return {name: compute_curves(bearing, n_positions=n_positions, workers=workers,
+                                 cache_dir=cache_dir, progress=progress)
+            for name, bearing in case_bearings(case, isothermal=isothermal,
+                                               pivots=pivots).items()}

@@ -1,0 +1,384 @@
+"""The schema of a case file: a whole study input (bearings, oil, operating point, rotor,
+excitation, optional axial chain, study settings) in TOML, and its loading.
+
+A case is loaded by path or by the name of a built-in case (:data:`BUILTIN_CASES`, the TOML
+files of ``thrustdyn/case/builtin``). A malformed file raises InputError naming the offending
+field and value, never a pydantic or TOML traceback.
+
+The [chain] table (:class:`ChainSpec`) is either a preset (``preset = "decamillo-rig"``: shaft +
+bearing #1 housing on the loader + bearing #2 housing on a support, parameter set
+``thrustdyn.parameter_sets.rig_chain``, each value overridable) or an explicit list of masses
+and links. The shaft node is always ``"shaft"`` (mass from [rotor]); ``"ground"`` is the fixed
+node. Example::
+
+    [chain]
+    preset = "decamillo-rig"
+    support_stiffness_N_m = 3e8
+
+    # or explicitly:
+    [[chain.masses]]
+    name = "housing-1"
+    mass_kg = 25.0
+    [[chain.links]]
+    kind = "film"
+    bearing = "bearing-1"        # a [[bearings]] name
+    pads = "housing-1"
+    [[chain.links]]
+    kind = "loader"
+    node = "housing-1"
+    stiffness_N_m = 0.0          # 0: constant force; inf: rigid
+    [[chain.links]]
+    kind = "film"
+    bearing = "bearing-2"
+    pads = "ground"
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from importlib import resources
+from pathlib import Path
+from typing import Annotated, Any, Literal, Union
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from thrustdyn.errors import InputError, input_error_from_validation
+from thrustdyn.models.axial import GROUND
+
+BUILTIN_CASES = ("decamillo-rig", "decamillo-rig-chain")
+"""Names of the built-in case files (``thrustdyn/case/builtin/<name>.toml``)."""
+
+SHAFT = "shaft"
+"""Name of the shaft node of a chain (its mass is the case's [rotor] mass_kg)."""
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+# -- [chain] -----------------------------------------------------------------------------------
+def _checked_pivot(value):
+    """A pivot table must build a pivot model (bearing/pivot.make_pivot)."""
+    if value is not None:
+        from thrustdyn.bearing.pivot import make_pivot
+
+        try:
+            make_pivot(value)
+        except InputError as error:
+            raise ValueError(str(error)) from None
+    return value
+
+
+class ChainMassSpec(_Strict):
+    """A housing or carrier mass of the [chain] table (name, mass_kg [kg])."""
+
+    name: str
+    mass_kg: float = Field(gt=0)
+
+
+class FilmLinkSpec(_Strict):
+    """A case bearing between its pads' node and the collar's node."""
+
+    kind: Literal["film"] = "film"
+    bearing: str = Field(description="Name of a [[bearings]] entry")
+    name: str | None = None
+    pads: str = GROUND
+    collar: str = SHAFT
+    orientation: Literal[1, -1] | None = None
+    x_ref_um: float | None = Field(None, gt=0, description="Collar position at u = 0 [µm]")
+    pivot: dict | None = Field(None, description="Pad pivot model (bearing/pivot.py); rigid if None")
+
+    @field_validator("pivot")
+    @classmethod
+    def _valid_pivot(cls, value):
+        return _checked_pivot(value)
+
+
+class SpringLinkSpec(_Strict):
+    """A linear spring and dashpot (support, base)."""
+
+    kind: Literal["spring"] = "spring"
+    name: str
+    a: str
+    b: str = GROUND
+    stiffness_N_m: float = Field(ge=0)
+    damping_N_s_m: float = Field(0.0, ge=0)
+
+
+class LoaderLinkSpec(_Strict):
+    """The static-load source (its load is the case's static load in loader mode)."""
+
+    kind: Literal["loader"] = "loader"
+    name: str = "loader"
+    node: str
+    reference: str = GROUND
+    stiffness_N_m: float = Field(0.0, ge=0, description="0: constant force, inf: rigid")
+    direction: Literal[1, -1] = 1
+
+
+ChainLinkSpec = Annotated[Union[FilmLinkSpec, SpringLinkSpec, LoaderLinkSpec],
+                          Field(discriminator="kind")]
+
+
+class ChainSpec(_Strict):
+    """The [chain] table: a preset with overrides, or explicit masses and links."""
+
+    preset: Literal["decamillo-rig"] | None = None
+    housing_1_mass_kg: float | None = Field(None, gt=0)
+    loader_stiffness_N_m: float | None = Field(None, ge=0)
+    housing_2_mass_kg: float | None = Field(None, gt=0)
+    support_stiffness_N_m: float | None = Field(None, gt=0)
+    support_damping_N_s_m: float | None = Field(None, ge=0)
+    pivot: dict | None = Field(None, description="Pad pivot model of every bearing (preset)")
+
+    @field_validator("pivot")
+    @classmethod
+    def _valid_pivot(cls, value):
+        return _checked_pivot(value)
+    masses: list[ChainMassSpec] = Field(default_factory=list)
+    links: list[ChainLinkSpec] = Field(default_factory=list)
+    excitation_node: str = SHAFT
+
+    @model_validator(mode="after")
+    def _preset_or_links(self):
+        overrides = ("housing_1_mass_kg", "loader_stiffness_N_m", "housing_2_mass_kg",
+                     "support_stiffness_N_m", "support_damping_N_s_m")
+        if self.preset is None:
+            used = [k for k in overrides if getattr(self, k) is not None]
+            if used:
+                raise ValueError(f"{used[0]} only applies with a preset")
+            if not self.links:
+                raise ValueError("give a preset or a list of links")
+        elif self.masses or self.links:
+            raise ValueError("a preset cannot be combined with explicit masses/links")
+        return self
+
+
+def parse_chain_spec(data: dict | ChainSpec | None, source: str = "chain") -> ChainSpec | None:
+    """Validate a [chain] table.
+
+    Parameters
+    ----------
+    data : dict, ChainSpec or None
+        The table as read from TOML (a ChainSpec or None is returned as is).
+    source : str
+        Prefix of the field named in errors.
+
+    Returns
+    -------
+    ChainSpec or None
+
+    Raises
+    ------
+    InputError
+        Naming ``<source>.<field>`` and the value.
+    """
+    if data is None or isinstance(data, ChainSpec):
+        return data
+    try:
+        return ChainSpec.model_validate(data)
+    except ValidationError as error:
+        raise input_error_from_validation(error, source) from None
+
+
+class RigChainParameters(_Strict):
+    """Structural parameters of the rig's axial chain (SI; parameter set
+    ``thrustdyn.parameter_sets.rig_chain``, assumptions C1-C6)."""
+
+    housing_1_mass_kg: float = Field(gt=0, description="C1: bearing #1 carrier + piston [kg]")
+    loader_stiffness_N_m: float = Field(ge=0, description="C2: 0 constant force, inf rigid [N/m]")
+    housing_2_mass_kg: float = Field(gt=0, description="C3: bearing #2 carrier [kg]")
+    support_stiffness_N_m: float = Field(gt=0, description="C4: bearing #2 support (inf rigid) [N/m]")
+    support_damping_N_s_m: float = Field(ge=0, description="C5: support damping [N·s/m]")
+    pivot: dict = Field(description="C6: pad pivots (bearing/pivot.make_pivot table)")
+
+    @property
+    def rigid_support(self) -> bool:
+        """True when bearing #2's support is rigid (infinite stiffness)."""
+        return math.isinf(self.support_stiffness_N_m)
+
+    @property
+    def rigid_loader(self) -> bool:
+        """True when the loader is rigid (infinite stiffness: the one-mass model)."""
+        return math.isinf(self.loader_stiffness_N_m)
+
+
+def rig_chain_parameters(preset: str = "decamillo-rig", **overrides) -> RigChainParameters:
+    """A chain preset's parameters with some fields replaced (None values are ignored).
+
+    Parameters
+    ----------
+    preset : str
+        A key of ``thrustdyn.parameter_sets.rig_chain.CHAIN_PRESETS``.
+    **overrides
+        Fields of :class:`RigChainParameters` (SI).
+
+    Returns
+    -------
+    RigChainParameters
+
+    Raises
+    ------
+    InputError
+        Unknown preset (field ``chain.preset``) or invalid value (``chain.<field>``).
+    """
+    from thrustdyn.parameter_sets.rig_chain import CHAIN_PRESETS
+
+    if preset not in CHAIN_PRESETS:
+        raise InputError("chain.preset", preset, f"must be one of {sorted(CHAIN_PRESETS)}")
+    data = {k: (dict(v) if k == "pivot" else v) for k, v in CHAIN_PRESETS[preset].items()
+            if k != "source"}
+    data.update({k: v for k, v in overrides.items() if v is not None})
+    try:
+        return RigChainParameters.model_validate(data)
+    except ValidationError as error:
+        raise input_error_from_validation(error, "chain") from None
+
+
+# -- the case file ------------------------------------------------------------------------------
+class OperatingSpec(_Strict):
+    """The [operating] table: the operating point shared by every bearing of the case."""
+
+    speed_rpm: float = Field(gt=0, description="Shaft speed [rpm]")
+    inlet_temperature_C: float = Field(gt=-40, lt=250, description="Oil inlet temperature [°C]")
+    static_load_kN: float = Field(0.0, ge=0, description="Static axial load [kN]")
+
+
+class BearingSpec(_Strict):
+    """One installed double-sided bearing: a named pad set and its axial clearance."""
+
+    name: str
+    parameter_set: str = Field(description="Named bearing geometry, e.g. 'decamillo-1'")
+    reverse_parameter_set: str | None = Field(None, description="Reverse side geometry if different")
+    clearance_um: float = Field(gt=0, description="Total axial float cl [µm]")
+
+
+class RotorSpec(_Strict):
+    """Axial rotor: lumped mass and where the static load is applied."""
+
+    mass_kg: float = Field(gt=0)
+    static_load_mode: Literal["loader", "shaft"] = Field(
+        "loader",
+        description="'loader': offset of bearing #1 housing transmits the load through both "
+        "bearings (the rig); 'shaft': thrust applied on the shaft (machines in service)",
+    )
+
+
+class ExcitationSpec(_Strict):
+    """Harmonic excitation A0·sin(ωt) on the shaft and the swept frequency band."""
+
+    amplitude_N: float = Field(gt=0)
+    frequency_min_Hz: float = Field(gt=0)
+    frequency_max_Hz: float = Field(gt=0)
+    harmonics: int = Field(7, ge=1, le=40, description="Harmonic order H")
+
+
+class Case(_Strict):
+    """The content of a case file (the one meaning of "case" in thrustdyn)."""
+
+    name: str
+    description: str = ""
+    lubricant: str = Field("ISO VG32", description="Named lubricant")
+    operating: OperatingSpec
+    bearings: list[BearingSpec] = Field(min_length=1)
+    rotor: RotorSpec
+    excitation: ExcitationSpec
+    pad_solver: dict[str, Any] = Field(default_factory=dict, description="Pad solver options")
+    chain: ChainSpec | None = Field(None, description="Axial chain (housings, supports, loader)")
+    studies: dict[str, Any] = Field(default_factory=dict, description="Named study settings")
+
+
+def parse_case(data: dict[str, Any], source: str = "case") -> Case:
+    """Validate a case from a dictionary (as read from TOML).
+
+    Named oil and bearing sets must exist and [pad_solver] must be valid when the case is
+    read (not at the first solve).
+
+    Parameters
+    ----------
+    data : dict
+        The case tables.
+    source : str
+        The file or built-in name, the prefix of the field in errors (``"<source>: <field>"``).
+
+    Returns
+    -------
+    Case
+
+    Raises
+    ------
+    InputError
+        Naming ``<source>: <field>`` and the value.
+    """
+    try:
+        case = Case.model_validate(data)
+    except ValidationError as error:
+        bad = input_error_from_validation(error)
+        raise InputError(f"{source}: {bad.field}", bad.value, bad.reason) from None
+    if case.excitation.frequency_max_Hz <= case.excitation.frequency_min_Hz:
+        raise InputError(
+            f"{source}: excitation.frequency_max_Hz",
+            case.excitation.frequency_max_Hz,
+            f"must exceed frequency_min_Hz = {case.excitation.frequency_min_Hz}",
+        )
+    _check_names_and_pad_options(case, source)
+    return case
+
+
+def _check_names_and_pad_options(case: Case, source: str) -> None:
+    from thrustdyn.case.builders import pad_solver_options
+    from thrustdyn.parameter_sets import bearing_parameters, lubricant_parameters
+
+    def named(field, fn, value):
+        try:
+            fn(value)
+        except InputError as error:
+            raise InputError(f"{source}: {field}", value, error.reason) from None
+
+    named("lubricant", lubricant_parameters, case.lubricant)
+    for i, b in enumerate(case.bearings):
+        named(f"bearings.{i}.parameter_set", bearing_parameters, b.parameter_set)
+        if b.reverse_parameter_set is not None:
+            named(f"bearings.{i}.reverse_parameter_set", bearing_parameters,
+                  b.reverse_parameter_set)
+    try:
+        pad_solver_options(case)
+    except InputError as error:
+        raise InputError(f"{source}: {error.field}", error.value, error.reason) from None
+
+
+def load_case(path_or_name: str | Path) -> Case:
+    """Read a case from a TOML file, or a built-in case by name.
+
+    Parameters
+    ----------
+    path_or_name : str or Path
+        A TOML file, or one of :data:`BUILTIN_CASES`.
+
+    Returns
+    -------
+    Case
+
+    Raises
+    ------
+    InputError
+        No such file (field ``case``), invalid TOML, or an invalid table (see parse_case).
+    """
+    name = str(path_or_name)
+    if name in BUILTIN_CASES:
+        text = resources.files("thrustdyn.case").joinpath("builtin", f"{name}.toml").read_text()
+        source = name
+    else:
+        path = Path(name)
+        if not path.is_file():
+            raise InputError(
+                "case", name, f"no such file, and not a built-in case {list(BUILTIN_CASES)}"
+            )
+        text = path.read_text()
+        source = str(path)
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as error:
+        raise InputError("case", source, f"not valid TOML: {error}") from None
+    return parse_case(data, source)

@@ -1,0 +1,229 @@
+"""Effect of the thrust-bearing collar tilting stiffness on the rig's bending modes (paper §5.5).
+
+For each study of the paper's Table 4 (installed bearings, clearance, zero load, 55 °C, speed:
+``thrustdyn.parameter_sets.table4``), the tilting stiffness of each installed bearing at its
+zero-load equilibrium (Table 5 form) is added as a rotational spring at its collar node of the
+rig rotor (``thrustdyn.case.build_rig_rotor``), and the first bending modes are computed with
+and without it at the study's speed (Table 6 form).
+
+:func:`tilting_effect` takes the stiffness values as inputs (no bearing layer involved);
+:func:`table4_tilting_study` gets them from the bearing layer
+(``thrustdyn.bearing.collar_tilting_stiffness`` at ``zero_load_equilibrium``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+import xarray as xr
+
+from thrustdyn.case import build_bearing, build_rig_rotor
+from thrustdyn.errors import InputError
+from thrustdyn.models.lateral import ModalResult, modal_analysis
+from thrustdyn.parameter_sets.table4 import RIG_BEARINGS, TABLE4, Table4Study
+
+
+@dataclass(frozen=True)
+class TiltingEffect:
+    """First modes with and without the collar tilting stiffness (Table 6 form).
+
+    Parameters
+    ----------
+    speed_rpm : float
+        Shaft speed of the modal analyses [rpm].
+    tilting_stiffness_Nm_rad : tuple of float
+        Collar tilting stiffness of bearings #1, #2 [N·m/rad] (0: not installed).
+    without, with_tilting : ModalResult
+        Modes of the rotor without and with the collar springs.
+    """
+
+    speed_rpm: float
+    tilting_stiffness_Nm_rad: tuple[float, float]  # bearings #1, #2 (0: not installed)
+    without: ModalResult
+    with_tilting: ModalResult
+
+    @property
+    def frequency_without_Hz(self) -> np.ndarray:
+        return self.without.frequency_Hz
+
+    @property
+    def frequency_with_Hz(self) -> np.ndarray:
+        return self.with_tilting.frequency_Hz
+
+    @property
+    def increase_percent(self) -> np.ndarray:
+        return 100.0 * (self.frequency_with_Hz / self.frequency_without_Hz - 1.0)
+
+    def to_dataset(self) -> xr.Dataset:
+        mode = np.arange(self.frequency_without_Hz.size)
+        return xr.Dataset(
+            {
+                "frequency_without_tilting": ("mode", self.frequency_without_Hz, {"units": "Hz"}),
+                "frequency_with_tilting": ("mode", self.frequency_with_Hz, {"units": "Hz"}),
+                "whirl_ratio_with_tilting": ("mode", self.with_tilting.whirl_ratio, {"units": "1"}),
+                "tilting_stiffness": ("bearing", np.array(self.tilting_stiffness_Nm_rad),
+                                      {"units": "N*m/rad"}),
+            },
+            coords={"mode": mode, "bearing": np.array([1, 2])},
+            attrs={"speed_rpm": self.speed_rpm},
+        )
+
+
+def _check_tilting(values: Sequence[float]) -> tuple[float, float]:
+    vals = tuple(float(v) for v in values)
+    if len(vals) != 2 or any(not (np.isfinite(v) and v >= 0) for v in vals):
+        raise InputError("tilting_stiffness_Nm_rad", values,
+                         "two finite values >= 0 (bearing #1, bearing #2; 0 = not installed)")
+    return vals
+
+
+def tilting_effect(
+    tilting_stiffness_Nm_rad: Sequence[float],
+    speed_rpm: float = 14000.0,
+    n_modes: int = 4,
+    journal_stiffness_N_m: float | None = None,
+    max_element_m: float = 0.1,
+) -> TiltingEffect:
+    """Rig bending modes without and with collar springs.
+
+    Parameters
+    ----------
+    tilting_stiffness_Nm_rad : sequence of float
+        (K1, K2) of bearings #1 and #2 [N·m/rad], finite and >= 0.
+    speed_rpm : float
+        Shaft speed [rpm].
+    n_modes : int
+        Modes kept.
+    journal_stiffness_N_m : float, optional
+        Journal support stiffness [N/m] (None: the calibrated one).
+    max_element_m : float
+        Longest shaft element [m].
+
+    Returns
+    -------
+    TiltingEffect
+    """
+    k = _check_tilting(tilting_stiffness_Nm_rad)
+    bare = build_rig_rotor(journal_stiffness_N_m, max_element_m=max_element_m)
+    tilted = build_rig_rotor(journal_stiffness_N_m, k, max_element_m=max_element_m)
+    return TiltingEffect(
+        speed_rpm=float(speed_rpm), tilting_stiffness_Nm_rad=k,
+        without=modal_analysis(bare, speed_rpm, n_modes),
+        with_tilting=modal_analysis(tilted, speed_rpm, n_modes),
+    )
+
+
+def study_tilting_stiffness(study: Table4Study, pad_options=None, workers: int | None = 1):
+    """TiltingStiffness of each installed bearing of a Table 4 study at its zero-load equilibrium.
+
+    With identical pad sets on both sides and zero load the equilibrium is x = cl/2 by symmetry
+    (no curve needed); otherwise it is found from the bearing curves (zero_load_equilibrium).
+
+    Parameters
+    ----------
+    study : Table4Study
+        The study (installed bearings, clearance, speed, inlet temperature, load).
+    pad_options : PadSolverOptions, optional
+        Pad solver options.
+    workers : int, optional
+        Worker processes of collar_tilting_stiffness.
+
+    Returns
+    -------
+    tuple
+        (TiltingStiffness or None, TiltingStiffness or None) of bearings #1, #2 (None: absent).
+    """
+    from thrustdyn.bearing import collar_tilting_stiffness, compute_curves, zero_load_equilibrium
+
+    out = []
+    for installed, name in zip(study.installed, RIG_BEARINGS):
+        if not installed:
+            out.append(None)
+            continue
+        bearing = build_bearing(
+            name, clearance_um=study.clearance_um, speed_rpm=study.speed_rpm,
+            inlet_temperature_C=study.inlet_temperature_C, lubricant="ISO VG32",
+            pad_options=pad_options,
+        )
+        if bearing.identical_sides and bearing.pivot is None and study.static_load_kN == 0.0:
+            x = 0.5 * bearing.clearance_m
+        else:
+            x = zero_load_equilibrium(compute_curves(bearing)).x_m
+        out.append(collar_tilting_stiffness(bearing, x, workers=workers))
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class TiltingStudy:
+    """Tables 5 and 6 over the Table 4 studies.
+
+    Parameters
+    ----------
+    studies : tuple of Table4Study
+        The Table 4 studies.
+    stiffness : tuple
+        Per study: (TiltingStiffness or None, TiltingStiffness or None) of bearings #1, #2.
+    effects : tuple of TiltingEffect
+        Per study: the bending modes without and with tilting stiffness.
+    """
+
+    studies: tuple[Table4Study, ...]
+    stiffness: tuple[tuple, ...]
+    effects: tuple[TiltingEffect, ...]
+
+    def to_dataset(self) -> xr.Dataset:
+        n_modes = self.effects[0].frequency_without_Hz.size
+        k = np.zeros((len(self.studies), 2, 3))
+        for i, pair in enumerate(self.stiffness):
+            for j, s in enumerate(pair):
+                if s is not None:
+                    k[i, j] = (s.direct_Nm_rad, s.reverse_Nm_rad, s.total_Nm_rad)
+        return xr.Dataset(
+            {
+                "tilting_stiffness_direct": (("study", "bearing"), k[:, :, 0], {"units": "N*m/rad"}),
+                "tilting_stiffness_reverse": (("study", "bearing"), k[:, :, 1], {"units": "N*m/rad"}),
+                "tilting_stiffness": (("study", "bearing"), k[:, :, 2], {"units": "N*m/rad",
+                                      "description": "total, 0 = bearing not installed"}),
+                "frequency_without_tilting": (("study", "mode"), np.array(
+                    [e.frequency_without_Hz for e in self.effects]), {"units": "Hz"}),
+                "frequency_with_tilting": (("study", "mode"), np.array(
+                    [e.frequency_with_Hz for e in self.effects]), {"units": "Hz"}),
+                "speed": ("study", np.array([s.speed_rpm for s in self.studies]), {"units": "rpm"}),
+                "clearance": ("study", np.array([s.clearance_um for s in self.studies]),
+                              {"units": "um"}),
+            },
+            coords={"study": [s.title for s in self.studies], "bearing": [1, 2],
+                    "mode": np.arange(n_modes)},
+        )
+
+
+def table4_tilting_study(studies: Sequence[Table4Study] = tuple(TABLE4.values()),
+                         pad_options=None, n_modes: int = 4,
+                         workers: int | None = 1) -> TiltingStudy:
+    """Tilting stiffness from the bearing layer and bending frequencies, for each study.
+
+    Parameters
+    ----------
+    studies : sequence of Table4Study
+        Default: the four studies of Table 4.
+    pad_options : PadSolverOptions, optional
+        Pad solver options.
+    n_modes : int
+        Modes kept per study.
+    workers : int, optional
+        Worker processes of collar_tilting_stiffness.
+
+    Returns
+    -------
+    TiltingStudy
+    """
+    stiffness, effects = [], []
+    for study in studies:
+        pair = study_tilting_stiffness(study, pad_options=pad_options, workers=workers)
+        k = tuple(0.0 if s is None else s.total_Nm_rad for s in pair)
+        stiffness.append(pair)
+        effects.append(tilting_effect(k, study.speed_rpm, n_modes))
+    return TiltingStudy(studies=tuple(studies), stiffness=tuple(stiffness),
+                        effects=tuple(effects))
