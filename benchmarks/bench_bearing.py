@@ -11,16 +11,12 @@ import time
 
 
 def run() -> list[dict]:
-    from thrustdyn.bearing import (
-        DoubleSidedBearing,
-        collar_tilting_stiffness,
-        compute_curves,
-        zero_load_equilibrium,
-    )
+    from thrustdyn.bearing import collar_tilting_stiffness, compute_curves, zero_load_equilibrium
+    from thrustdyn.case import build_bearing
     from thrustdyn.pad import solve_pad_film
 
-    bearing = DoubleSidedBearing.from_names("decamillo-2", clearance_um=260, speed_rpm=14000,
-                                            inlet_temperature_C=55)
+    bearing = build_bearing("decamillo-2", clearance_um=260, speed_rpm=14000,
+                            inlet_temperature_C=55)
     rows = []
     with tempfile.TemporaryDirectory() as cache_dir:
         t0 = time.perf_counter()
@@ -35,8 +31,8 @@ def run() -> list[dict]:
     rows.append(dict(name="same curve from cache", value=warm, unit="s", target="<= 0.1",
                      note="one NetCDF read + spline construction"))
     # unequal sides: no per-side reuse, both pad sets really solved (41 films each)
-    mixed = DoubleSidedBearing.from_names("decamillo-1", reverse="decamillo-2", clearance_um=260,
-                                          speed_rpm=14000, inlet_temperature_C=55)
+    mixed = build_bearing("decamillo-1", reverse="decamillo-2", clearance_um=260,
+                          speed_rpm=14000, inlet_temperature_C=55)
     with tempfile.TemporaryDirectory() as cache_dir:
         t0 = time.perf_counter()
         compute_curves(mixed, n_positions=41, workers=2, cache_dir=cache_dir)

@@ -28,7 +28,7 @@ def _laws():
 
 
 def _systems(load_N=2e3, a0=700.0):
-    from thrustdyn.models.axial.chain_spec import ChainSpec, build_chain, one_mass_chain
+    from thrustdyn.case import ChainSpec, build_chain, one_mass_chain
     from thrustdyn.models.axial.one_mass import InstalledBearing, OneMassAxialModel
 
     laws = _laws()

@@ -22,7 +22,8 @@ def run() -> list[dict]:
         BearingSupport, Disk, Material, Rotor, campbell_diagram, modal_analysis,
         uniform_shaft_elements,
     )
-    from thrustdyn.parameter_sets.rig_rotor import calibrate_rig_journal_stiffness, rig_rotor
+    from thrustdyn.case import build_rig_rotor as rig_rotor
+    from thrustdyn.studies.rig_calibration import calibrate_rig_journal_stiffness
 
     rows = []
     rotor = rig_rotor(tilting_stiffness_Nm_rad=(1e6, 1e6))

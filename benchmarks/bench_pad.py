@@ -10,11 +10,11 @@ import math
 import time
 
 from thrustdyn.pad import PadSolverOptions, solve_pad_film, solve_pad_load
-from thrustdyn.parameter_sets import get_bearing_geometry, get_lubricant
+from thrustdyn.case import build_lubricant, build_pad_geometry
 from thrustdyn.units import celsius_to_kelvin, rpm_to_rad_s
 
-GEO = get_bearing_geometry("decamillo-1")
-OIL = get_lubricant("ISO VG32")
+GEO = build_pad_geometry("decamillo-1")
+OIL = build_lubricant("ISO VG32")
 RUN = dict(speed_rad_s=rpm_to_rad_s(14000.0), inlet_temperature_K=celsius_to_kelvin(55.0))
 LOAD_N = 10e3 / GEO.n_pads  # the paper's Fig. 8 point: side load 10 kN
 

@@ -5,6 +5,7 @@ import pytest
 from scipy.special import ellipk
 
 from _hb_systems import Duffing
+from thrustdyn.case import build_bearing
 from thrustdyn.bearing.analytic import InverseSquareBearing
 from thrustdyn.errors import InputError
 from thrustdyn.models.axial.one_mass import OneMassAxialModel
@@ -112,7 +113,7 @@ def test_tabulated_bearing_curves_backbone_matches_period_integral(tmp_path):
 
     opt = PadSolverOptions(thermal=False, n_r=9, n_theta=11)
     laws = tuple(
-        compute_curves(DoubleSidedBearing.from_names(name, clearance_um=600, speed_rpm=14000,
+        compute_curves(build_bearing(name, clearance_um=600, speed_rpm=14000,
                                                      inlet_temperature_C=55, pad_options=opt),
                        n_positions=13, workers=1, cache_dir=tmp_path)
         for name in ("decamillo-1", "decamillo-2"))

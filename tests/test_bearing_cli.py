@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
+from thrustdyn.case import build_bearing
 from thrustdyn.cli.main import app
 from thrustdyn.netcdf import load_dataset
 
@@ -36,7 +37,7 @@ def test_curves_json_reports_equilibrium_and_tilting_stiffness():
     assert eq["direct_load_N"] == pytest.approx(eq["reverse_load_N"], rel=1e-9)
     h = 300e-6
     assert eq["stiffness_N_m"] == pytest.approx(4 * eq["direct_load_N"] / h, rel=1e-4)
-    bearing = DoubleSidedBearing.from_names("decamillo-2", clearance_um=600, speed_rpm=14000,
+    bearing = build_bearing("decamillo-2", clearance_um=600, speed_rpm=14000,
                                             inlet_temperature_C=55,
                                             pad_options=PadSolverOptions(thermal=False))
     (task,) = side_tasks(bearing, bearing.direct, [h], True)

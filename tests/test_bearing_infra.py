@@ -4,6 +4,7 @@ condensation, log-log interpolants, force-law assembly, equilibria, cache keys, 
 import numpy as np
 import pytest
 
+from thrustdyn.case import build_bearing
 from thrustdyn.bearing import (
     BearingCurves,
     SideTable,
@@ -242,7 +243,7 @@ def test_side_cache_key_changes_with_every_input_of_a_side():
     from thrustdyn.bearing import DoubleSidedBearing
     from thrustdyn.bearing.compute import _side_key
 
-    bearing = DoubleSidedBearing.from_names("decamillo-2", clearance_um=260, speed_rpm=14000,
+    bearing = build_bearing("decamillo-2", clearance_um=260, speed_rpm=14000,
                                             inlet_temperature_C=55)
     g, films = bearing.direct, position_grid(bearing.clearance_m, 11, 7.8e-6)
     k0 = _side_key(bearing, g, films, True)
@@ -280,7 +281,7 @@ def test_tilting_stiffness_cached_by_every_input(tmp_path, monkeypatch):
         return 1e6 * film_m, 0.0
 
     monkeypatch.setattr(tilting, "_side_tilt_solves", fake)
-    bearing = DoubleSidedBearing.from_names("decamillo-2", clearance_um=260, speed_rpm=14000,
+    bearing = build_bearing("decamillo-2", clearance_um=260, speed_rpm=14000,
                                             inlet_temperature_C=55)
     kw = dict(cache_dir=tmp_path)
     first = tilting.side_tilting_stiffness(bearing, bearing.direct, 100e-6, **kw)

@@ -9,6 +9,7 @@ import math
 import numpy as np
 import pytest
 
+from thrustdyn.case import build_bearing
 from thrustdyn.bearing import (
     DoubleSidedBearing,
     collar_tilting_stiffness,
@@ -35,7 +36,7 @@ ISO = PadSolverOptions(thermal=False)
 
 
 def _bearing(clearance_um=260.0, speed_rpm=14000.0, inlet_C=55.0, options=ISO, **kw):
-    return DoubleSidedBearing.from_names("decamillo-2", clearance_um=clearance_um,
+    return build_bearing("decamillo-2", clearance_um=clearance_um,
                                          speed_rpm=speed_rpm, inlet_temperature_C=inlet_C,
                                          pad_options=options, **kw)
 
@@ -129,14 +130,14 @@ def test_stiffness_from_interpolant_matches_direct_perturbation(thd):
 
 def test_different_sides_add_their_own_pads(cache_dir):
     """Direct: bearing #1's 6 pads, reverse: bearing #2's 8 pads; F and C from pad solves."""
-    from thrustdyn.parameter_sets import get_bearing_geometry
+    from thrustdyn.case import build_pad_geometry
 
-    bearing = DoubleSidedBearing.from_names("decamillo-1", reverse="decamillo-2",
+    bearing = build_bearing("decamillo-1", reverse="decamillo-2",
                                             clearance_um=260, speed_rpm=14000,
                                             inlet_temperature_C=55, pad_options=ISO)
     assert not bearing.identical_sides
     curves = compute_curves(bearing, n_positions=11, workers=2, cache_dir=cache_dir)
-    cl, g1, g2 = bearing.clearance_m, bearing.direct, get_bearing_geometry("decamillo-2")
+    cl, g1, g2 = bearing.clearance_m, bearing.direct, build_pad_geometry("decamillo-2")
     x = 0.37 * cl
     f = g1.n_pads * _pad_load(bearing, g1, x) - g2.n_pads * _pad_load(bearing, g2, cl - x)
     w_mid = g2.n_pads * _pad_load(bearing, g2, cl / 2)

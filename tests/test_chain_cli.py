@@ -144,9 +144,9 @@ damping_N_s_m = 2e5
 @pytest.fixture
 def chain_case(tmp_path, monkeypatch, analytic_laws):
     """A case file with an explicit [chain] table; analytic laws stand in for the curves."""
-    import thrustdyn.studies.case_system as case_system
+    import thrustdyn.case.axial as case_axial
 
-    monkeypatch.setattr(case_system, "case_bearing_laws",
+    monkeypatch.setattr(case_axial, "case_bearing_laws",
                         lambda case, **options: dict(analytic_laws))
     path = tmp_path / "chain.toml"
     path.write_text(CHAIN_CASE)
@@ -154,8 +154,7 @@ def chain_case(tmp_path, monkeypatch, analytic_laws):
 
 
 def _case_chain(path, laws):
-    from thrustdyn.case import load_case
-    from thrustdyn.models.axial.chain_spec import build_chain, parse_chain_spec
+    from thrustdyn.case import build_chain, load_case, parse_chain_spec
 
     case = load_case(str(path))
     return build_chain(parse_chain_spec(case.chain), laws, shaft_mass_kg=213.0,

@@ -168,7 +168,7 @@ def test_nlvib_two_mass_chain_coexisting_stable_orbits_by_the_project_integrator
 
 def _rig(loader_k, damping=1e6):
     from thrustdyn.bearing.analytic import InverseSquareBearing
-    from thrustdyn.models.axial.chain_spec import ChainSpec, build_chain
+    from thrustdyn.case import ChainSpec, build_chain
 
     cl = 260e-6
     laws = {"bearing-1": InverseSquareBearing.from_centred_stiffness(cl, 1.2e9, damping),

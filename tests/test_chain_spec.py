@@ -11,7 +11,7 @@ from test_chain_support import PowerLawBearing
 from thrustdyn.bearing.analytic import InverseSquareBearing
 from thrustdyn.errors import InputError
 from thrustdyn.models.axial.chain_modes import chain_modes
-from thrustdyn.models.axial.chain_spec import build_chain, one_mass_chain, parse_chain_spec
+from thrustdyn.case import build_chain, one_mass_chain, parse_chain_spec
 from thrustdyn.models.axial.one_mass import InstalledBearing, OneMassAxialModel
 from thrustdyn.solvers.harmonic_balance import solve_hb
 
@@ -144,9 +144,9 @@ def tabulated_law(clearance_m=CL, edge=0.05):
     from thrustdyn.bearing.curves import BearingCurves
     from thrustdyn.bearing.positions import position_grid
     from thrustdyn.bearing.side_curve import side_table_from_points
-    from thrustdyn.parameter_sets import get_bearing_geometry
+    from thrustdyn.case import build_pad_geometry
 
-    geometry = get_bearing_geometry("decamillo-1")
+    geometry = build_pad_geometry("decamillo-1")
     films = position_grid(clearance_m, 41, edge * clearance_m)
     side = PowerLawBearing(clearance_m).direct
     w, _ = side.force(films)
@@ -183,7 +183,7 @@ def test_chain_on_tabulated_curves_stays_inside_the_tables():
 def test_case_system_builds_the_chain_from_the_case_table():
     from thrustdyn.case import load_case, parse_case
     from thrustdyn.models.axial.chain import AxialChain
-    from thrustdyn.studies.case_system import case_axial_system
+    from thrustdyn.case import case_axial_system
 
     data = load_case("decamillo-rig").model_dump()
     data["chain"] = {"preset": "decamillo-rig", "support_stiffness_N_m": 4e8}

@@ -10,7 +10,8 @@ from scipy.optimize import brentq
 
 from thrustdyn.bearing.analytic import InverseSquareBearing
 from thrustdyn.errors import InputError
-from thrustdyn.parameter_sets.rig_chain import RIG_CHAIN, get_rig_chain
+from thrustdyn.case import rig_chain_parameters
+from thrustdyn.parameter_sets.rig_chain import RIG_CHAIN
 from thrustdyn.studies.chain_stiffness import (
     chain_stiffness_study,
     resonance_stiffness_N_m,
@@ -35,7 +36,7 @@ def test_resonance_stiffness_is_m_omega_squared():
 
 
 def test_stiff_support_and_rigid_loader_recover_the_one_mass_model():
-    params = get_rig_chain(loader_stiffness_N_m=math.inf)
+    params = rig_chain_parameters(loader_stiffness_N_m=math.inf)
     study = chain_stiffness_study(laws(), shaft_mass_kg=213.0, static_load_N=3e3,
                                   support_stiffness_N_m=[1e8, 1e9, 1e14],
                                   pivot_stiffness_N_m=[math.inf], parameters=params)
@@ -57,7 +58,7 @@ def test_linear_pivots_add_in_series_with_every_side():
     """Rigid support and loader, zero load: m·ω² = Σ_sides series(k_film(h), N·k_p), with the
     film h solving h − W(h)/(N·k_p) = s at the zero-load gap s = cl/2 (independent brentq)."""
     k_p, n_pads = 2e8, {"bearing-1": 6, "bearing-2": 8}
-    params = get_rig_chain(loader_stiffness_N_m=math.inf)
+    params = rig_chain_parameters(loader_stiffness_N_m=math.inf)
     study = chain_stiffness_study(laws(), shaft_mass_kg=213.0, static_load_N=0.0,
                                   support_stiffness_N_m=[1e15], pivot_stiffness_N_m=[k_p],
                                   parameters=params, n_pads=n_pads)
@@ -74,7 +75,7 @@ def test_linear_pivots_add_in_series_with_every_side():
 
 def test_softer_pivots_lower_the_frequency_on_the_default_rig_chain():
     study = chain_stiffness_study(laws(), shaft_mass_kg=213.0, static_load_N=2e3,
-                                  support_stiffness_N_m=[RIG_CHAIN.support_stiffness_N_m],
+                                  support_stiffness_N_m=[RIG_CHAIN["support_stiffness_N_m"]],
                                   pivot_stiffness_N_m=[math.inf, 1e9, 1e8])
     assert np.all(np.diff(study.undamped_frequency_Hz[:, 0]) < 0)
     assert np.all(study.effective_stiffness_N_m > 0)

@@ -118,7 +118,7 @@ def test_bistable_boundary_of_a_lightly_damped_model():
     from thrustdyn.cli.frf import bistable_boundary
     from thrustdyn.models.axial.one_mass import OneMassAxialModel
     from thrustdyn.solvers.continuation import frequency_response
-    from thrustdyn.studies.case_system import CaseSystem
+    from thrustdyn.case import CaseSystem
 
     law = InverseSquareBearing.from_centred_stiffness(260e-6, 5e7, 3e3)
     model = OneMassAxialModel(213.0, (law, law), static_load_N=2000.0, excitation_N=700.0)

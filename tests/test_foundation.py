@@ -36,7 +36,7 @@ def _rig_dict():
     import tomllib
     from importlib import resources
 
-    return tomllib.loads(resources.files("thrustdyn.cases").joinpath("decamillo-rig.toml").read_text())
+    return tomllib.loads(resources.files("thrustdyn.case").joinpath("builtin", "decamillo-rig.toml").read_text())
 
 
 def test_malformed_case_names_field():

@@ -3,7 +3,9 @@
 import numpy as np
 import pytest
 
-from thrustdyn.models.lateral import TABLE4_CASES, case_tilting_stiffness, table4_tilting_study
+from thrustdyn.case import build_bearing
+from thrustdyn.parameter_sets import TABLE4
+from thrustdyn.studies.table4_tilting import study_tilting_stiffness, table4_tilting_study
 
 bearing = pytest.importorskip("thrustdyn.bearing")
 from thrustdyn.pad.options import PadSolverOptions  # noqa: E402
@@ -12,8 +14,8 @@ from thrustdyn.pad.options import PadSolverOptions  # noqa: E402
 FAST = PadSolverOptions(n_r=9, n_theta=11, thermal=False)
 
 
-def test_case_stiffness_follows_installed_bearings():
-    both, only2, _, only1 = (case_tilting_stiffness(c, FAST) for c in TABLE4_CASES)
+def test_study_stiffness_follows_installed_bearings():
+    both, only2, _, only1 = (study_tilting_stiffness(s, FAST) for s in TABLE4.values())
     assert all(s is not None for s in both)
     assert only2[0] is None and only2[1] is not None
     assert only1[0] is not None and only1[1] is None
@@ -30,17 +32,17 @@ def test_case_stiffness_follows_installed_bearings():
 def test_table4_study_raises_bending_frequencies():
     study = table4_tilting_study(pad_options=FAST)
     ds = study.to_dataset()
-    assert ds.sizes["case"] == 4 and ds["tilting_stiffness"].attrs["units"] == "N*m/rad"
+    assert ds.sizes["study"] == 4 and ds["tilting_stiffness"].attrs["units"] == "N*m/rad"
     with_k, without = ds["frequency_with_tilting"].values, ds["frequency_without_tilting"].values
     assert np.all(with_k[:, :2] > without[:, :2])
-    # case 4 runs at 9000 rpm: less gyroscopic split of the first pair than at 14000 rpm
+    # study 4 runs at 9000 rpm: less gyroscopic split of the first pair than at 14000 rpm
     split = without[:, 1] - without[:, 0]
     assert split[3] < split[0]
 
 
 def test_mid_float_shortcut_matches_zero_load_equilibrium():
     """x = cl/2 used for identical sides at zero load equals the curve-based equilibrium."""
-    b = bearing.DoubleSidedBearing.from_names("decamillo-2", clearance_um=600, speed_rpm=14000,
+    b = build_bearing("decamillo-2", clearance_um=600, speed_rpm=14000,
                                               inlet_temperature_C=55, pad_options=FAST)
     eq = bearing.zero_load_equilibrium(bearing.compute_curves(b, n_positions=21, workers=1, use_cache=False))
     assert eq.x_m == pytest.approx(0.5 * b.clearance_m, rel=1e-4)

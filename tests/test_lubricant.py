@@ -4,14 +4,14 @@ import numpy as np
 import pytest
 
 from thrustdyn.errors import InputError
-from thrustdyn.lubricant import Lubricant, get_lubricant
-from thrustdyn.parameter_sets import get_lubricant as get_lubricant_ps
+from thrustdyn.case import build_lubricant
+from thrustdyn.lubricant import Lubricant
 from thrustdyn.units import celsius_to_kelvin
 
 
 def test_vg32_walther_constants_match_guide():
     # guide §1: A ≈ 9.5308, B ≈ 3.7466 (4 decimals given -> 1e-4 tolerance)
-    a, b = get_lubricant("ISO VG32").walther_AB
+    a, b = build_lubricant("ISO VG32").walther_AB
     assert a == pytest.approx(9.5308, abs=1e-4)
     assert b == pytest.approx(3.7466, abs=1e-4)
 
@@ -19,19 +19,19 @@ def test_vg32_walther_constants_match_guide():
 @pytest.mark.parametrize("t_C, nu_cSt", [(45.0, 26.1), (55.0, 18.0), (75.0, 9.7)])
 def test_vg32_viscosity_at_guide_temperatures(t_C, nu_cSt):
     # guide values are rounded to 0.1 cSt
-    nu = float(get_lubricant("ISO VG32").kinematic_viscosity_m2_s(celsius_to_kelvin(t_C))) * 1e6
+    nu = float(build_lubricant("ISO VG32").kinematic_viscosity_m2_s(celsius_to_kelvin(t_C))) * 1e6
     assert nu == pytest.approx(nu_cSt, abs=0.06)
 
 
 @pytest.mark.parametrize("name, nu40, nu100", [("ISO VG32", 32.0, 5.4), ("ISO VG46", 46.0, 6.8), ("ISO VG68", 68.0, 8.7)])
 def test_catalogue_points_are_reproduced(name, nu40, nu100):
-    oil = get_lubricant(name)
+    oil = build_lubricant(name)
     nu = oil.kinematic_viscosity_m2_s(celsius_to_kelvin(np.array([40.0, 100.0]))) * 1e6
     np.testing.assert_allclose(nu, [nu40, nu100], rtol=1e-10)
 
 
 def test_dynamic_viscosity_density_and_slope():
-    oil = get_lubricant("VG32")
+    oil = build_lubricant("VG32")
     t = celsius_to_kelvin(55.0)
     rho = float(oil.density_kg_m3(t))
     assert rho == pytest.approx(870.0 * (1 - 6.4e-4 * 40.0))
@@ -44,7 +44,7 @@ def test_dynamic_viscosity_density_and_slope():
 
 def test_exponential_fit_is_not_walther():
     # guide §1: an exponential through 45 and 75 °C misses the 55 °C value by >= several %
-    oil = get_lubricant("ISO VG32")
+    oil = build_lubricant("ISO VG32")
     t = celsius_to_kelvin(np.array([45.0, 55.0, 75.0]))
     nu = oil.kinematic_viscosity_m2_s(t)
     b = np.log(nu[2] / nu[0]) / (t[2] - t[0])
@@ -53,12 +53,12 @@ def test_exponential_fit_is_not_walther():
 
 
 def test_names_and_errors():
-    assert get_lubricant_ps("iso vg 46").name == "ISO VG46"
+    assert build_lubricant("iso vg 46").name == "ISO VG46"
     with pytest.raises(InputError, match="lubricant"):
-        get_lubricant("VG1000")
+        build_lubricant("VG1000")
     with pytest.raises(InputError, match="nu2_cSt"):
         Lubricant(name="bad", nu1_cSt=10.0, nu2_cSt=20.0)
     with pytest.raises(InputError, match="constant_viscosity_Pa_s"):
         Lubricant(name="bad", nu1_cSt=32.0, nu2_cSt=5.4, constant_viscosity_Pa_s=0.0)
     with pytest.raises(InputError, match="temperature_K"):
-        get_lubricant("VG32").dynamic_viscosity_Pa_s(-1.0)
+        build_lubricant("VG32").dynamic_viscosity_Pa_s(-1.0)

@@ -90,10 +90,10 @@ def test_pad_bad_input_is_a_clean_error(args, words):
 
 def test_pad_maps_figure():
     from thrustdyn.pad import PadSolverOptions, solve_pad_film
-    from thrustdyn.parameter_sets import get_bearing_geometry, get_lubricant
+    from thrustdyn.case import build_lubricant, build_pad_geometry
     from thrustdyn.plots.pad_maps import plot_pad_maps
 
-    sol = solve_pad_film(get_bearing_geometry("decamillo-1"), get_lubricant("ISO VG32"), film_m=80e-6,
+    sol = solve_pad_film(build_pad_geometry("decamillo-1"), build_lubricant("ISO VG32"), film_m=80e-6,
                          speed_rad_s=1466.1, inlet_temperature_K=328.15,
                          options=PadSolverOptions(n_r=11, n_theta=15))
     fig = plot_pad_maps(sol)

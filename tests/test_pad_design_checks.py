@@ -8,7 +8,7 @@ from typer.testing import CliRunner
 from thrustdyn.cli.main import app
 from thrustdyn.errors import InputError
 from thrustdyn.pad import DesignLimits, PadSolverOptions, design_checks, solve_pad_film
-from thrustdyn.parameter_sets import get_bearing_geometry, get_lubricant
+from thrustdyn.case import build_lubricant, build_pad_geometry
 
 RUN = dict(speed_rad_s=1466.1, inlet_temperature_K=328.15)
 
@@ -16,7 +16,7 @@ RUN = dict(speed_rad_s=1466.1, inlet_temperature_K=328.15)
 @pytest.fixture(scope="module")
 def nominal():
     """THD pad of bearing #1 at a 100 µm pivot film (laminar model)."""
-    return solve_pad_film(get_bearing_geometry("decamillo-1"), get_lubricant("ISO VG32"),
+    return solve_pad_film(build_pad_geometry("decamillo-1"), build_lubricant("ISO VG32"),
                           film_m=100e-6, **RUN)
 
 
@@ -36,7 +36,7 @@ def test_flow_regime_warning_follows_the_onset_and_the_model(nominal):
     assert nominal.Re_max > 1000.0  # the rig's pad at 14000 rpm
     assert any("Re_max" in w for w in design_checks(nominal, limits, 1000.0))
     assert design_checks(nominal, limits, nominal.Re_max * 1.01) == []
-    turbulent = solve_pad_film(get_bearing_geometry("decamillo-1"), get_lubricant("ISO VG32"),
+    turbulent = solve_pad_film(build_pad_geometry("decamillo-1"), build_lubricant("ISO VG32"),
                                film_m=100e-6, options=PadSolverOptions(turbulent=True), **RUN)
     assert design_checks(turbulent, limits, 1000.0) == []  # the turbulent model is in regime
 

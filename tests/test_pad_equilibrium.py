@@ -10,10 +10,10 @@ from thrustdyn.pad import (
     PadSolverOptions, pad_axial_impedance, pad_dynamic_coefficients, pad_grid, solve_pad_film,
     solve_pad_load,
 )
-from thrustdyn.parameter_sets import get_bearing_geometry, get_lubricant
+from thrustdyn.case import build_lubricant, build_pad_geometry
 
-GEO = get_bearing_geometry("decamillo-1")
-VG32 = get_lubricant("ISO VG32")
+GEO = build_pad_geometry("decamillo-1")
+VG32 = build_lubricant("ISO VG32")
 ISO = Lubricant(name="isoviscous", nu1_cSt=32.0, nu2_cSt=5.4, constant_viscosity_Pa_s=0.0155)
 OMEGA, T_IN = 1466.1, 328.15
 ISOTHERMAL = PadSolverOptions(thermal=False)

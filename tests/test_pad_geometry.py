@@ -6,11 +6,11 @@ import pytest
 
 from thrustdyn.errors import InputError
 from thrustdyn.pad import PadGeometry, PadSolverOptions, pad_grid
-from thrustdyn.parameter_sets import get_bearing_geometry
+from thrustdyn.case import build_pad_geometry
 
 
 def test_table3_parameter_sets():
-    b1, b2 = get_bearing_geometry("decamillo-1"), get_bearing_geometry("decamillo-2")
+    b1, b2 = build_pad_geometry("decamillo-1"), build_pad_geometry("decamillo-2")
     assert (b1.n_pads, b2.n_pads) == (6, 8)
     assert b1.outer_radius_m == pytest.approx(0.1335) and b1.inner_radius_m == pytest.approx(0.067)
     assert b1.radial_width_m == pytest.approx(0.0665)  # Table 3 pad width 66.5 mm
@@ -22,7 +22,7 @@ def test_table3_parameter_sets():
 
 def test_unknown_bearing():
     with pytest.raises(InputError, match="bearing"):
-        get_bearing_geometry("nope")
+        build_pad_geometry("nope")
 
 
 BASE = dict(n_pads=6, inner_radius_m=0.067, outer_radius_m=0.1335, pad_angle_deg=50.88)
@@ -59,7 +59,7 @@ def test_extra_field_and_options_rejected():
 
 
 def test_grid_nodes_on_edges_and_area():
-    g = get_bearing_geometry("decamillo-1")
+    g = build_pad_geometry("decamillo-1")
     grid = pad_grid(g, PadSolverOptions(n_r=11, n_theta=13))
     assert grid.r_m[0] == g.inner_radius_m and grid.r_m[-1] == g.outer_radius_m
     assert grid.theta_rad[0] == 0.0 and grid.theta_rad[-1] == pytest.approx(g.pad_angle_rad)

@@ -8,7 +8,7 @@ import pytest
 from thrustdyn.lubricant import Lubricant
 from thrustdyn.pad import PadGeometry, PadSolverOptions, pad_grid, solve_pad_film
 from thrustdyn.pad.reynolds import conductances, couette_rhs, face_fluxes, net_outflow
-from thrustdyn.parameter_sets import get_bearing_geometry, get_lubricant
+from thrustdyn.case import build_lubricant, build_pad_geometry
 
 MU = 0.02
 ISO = Lubricant(name="isoviscous", nu1_cSt=32.0, nu2_cSt=5.4, constant_viscosity_Pa_s=MU)
@@ -61,7 +61,7 @@ def test_wide_pad_total_load_extrapolates_to_infinite_slider():
 
 
 def test_observed_order_of_the_load_is_two():
-    geo, oil = get_bearing_geometry("decamillo-1"), get_lubricant("ISO VG32")
+    geo, oil = build_pad_geometry("decamillo-1"), build_lubricant("ISO VG32")
     loads = []
     for m in (1, 2, 4):
         opts = PadSolverOptions(n_r=10 * m + 1, n_theta=12 * m + 1, **ISOTHERMAL)
@@ -74,7 +74,7 @@ def test_observed_order_of_the_load_is_two():
 @pytest.fixture(scope="module")
 def cavitating():
     """A wavy collar (3 half waves) on a tilted pad: diverging zones cavitate."""
-    geo, oil = get_bearing_geometry("decamillo-1"), get_lubricant("ISO VG32")
+    geo, oil = build_pad_geometry("decamillo-1"), build_lubricant("ISO VG32")
     opts = PadSolverOptions(**ISOTHERMAL)
     grid = pad_grid(geo, opts)
     wave = 10e-6 * np.sin(3 * np.pi * grid.theta2d / geo.pad_angle_rad)
@@ -122,7 +122,7 @@ def test_viscosity_varying_over_the_pad_matches_the_exact_one_dimensional_slider
     # frozen temperature rises 40 K from leading to trailing edge (Walther VG32: μ falls ~3x),
     # the mid-section must match the 1-D solution by quadrature: q = (U/2)∫μ/h² / ∫μ/h³,
     # p' = 12μ(Uh/2 − q)/h³. Its centre of pressure moves far from the isoviscous 0.5687 L.
-    oil = get_lubricant("ISO VG32")
+    oil = build_lubricant("ISO VG32")
     r_mid, length, h2, k, omega = 100.0, 0.05, 50e-6, 2.0, 10.0
     beta, width = length / r_mid, 10.0 * length
     geo = PadGeometry(n_pads=1, inner_radius_m=r_mid - width / 2, outer_radius_m=r_mid + width / 2,

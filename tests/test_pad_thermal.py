@@ -6,10 +6,10 @@ import pytest
 from thrustdyn.netcdf import load_dataset, save_dataset
 from thrustdyn.lubricant import Lubricant
 from thrustdyn.pad import PadSolverOptions, pad_grid, solve_pad_film, solve_pad_load
-from thrustdyn.parameter_sets import get_bearing_geometry, get_lubricant
+from thrustdyn.case import build_lubricant, build_pad_geometry
 
-GEO = get_bearing_geometry("decamillo-1")
-VG32 = get_lubricant("ISO VG32")
+GEO = build_pad_geometry("decamillo-1")
+VG32 = build_lubricant("ISO VG32")
 OMEGA, T_IN = 1466.1, 328.15
 RUN = dict(speed_rad_s=OMEGA, inlet_temperature_K=T_IN)
 

@@ -111,9 +111,9 @@ def test_bearing_layer_pivot_hook_agrees_with_the_pivoted_side():
     """The bearing layer shifts each side's table by δ(W_pad) (side_curve.side_table_from_points):
     at its nodes s_i = h_i − δ(W_i/N) it must carry the load our PivotedSide gives at s_i."""
     from thrustdyn.bearing.side_curve import side_table_from_points
-    from thrustdyn.parameter_sets import get_bearing_geometry
+    from thrustdyn.case import build_pad_geometry
 
-    geometry = get_bearing_geometry("decamillo-1")
+    geometry = build_pad_geometry("decamillo-1")
     n = geometry.n_pads
     side = PowerSide(A=6.6e-4, B=1e-7)
     films = np.geomspace(20e-6, 240e-6, 25)

@@ -150,7 +150,7 @@ def test_magnus_handles_stiff_fast_modes_of_a_rig_chain():
     """A 3-DOF rig chain (housing modes near 1.2 kHz) forced at 15–600 Hz: H·ω is far below the
     fast modes, yet the Magnus monodromy (exact for frozen coefficients) matches DOP853."""
     from thrustdyn.bearing.analytic import InverseSquareBearing
-    from thrustdyn.models.axial.chain_spec import ChainSpec, build_chain
+    from thrustdyn.case import ChainSpec, build_chain
 
     cl = 260e-6
     laws = {"bearing-1": InverseSquareBearing.from_centred_stiffness(cl, 1.2e9, 6e4),
@@ -199,7 +199,7 @@ def test_batch_hill_and_magnus_agree_on_the_duffing_branches():
 def _rig_chains():
     from thrustdyn.bearing.analytic import InverseSquareBearing
     from thrustdyn.models.axial.chain import AxialChain, Mass, SpringLink
-    from thrustdyn.models.axial.chain_spec import ChainSpec, build_chain, one_mass_chain
+    from thrustdyn.case import ChainSpec, build_chain, one_mass_chain
 
     cl = 260e-6
     laws = {"bearing-1": InverseSquareBearing.from_centred_stiffness(cl, 1.2e9, 6e4),

@@ -12,7 +12,7 @@ from thrustdyn.cli.main import app
 from thrustdyn.errors import InputError
 from thrustdyn.case import load_case, parse_case
 from thrustdyn.netcdf import load_dataset
-from thrustdyn.studies.case_system import case_bearing_laws
+from thrustdyn.case import case_bearing_laws
 from thrustdyn.studies.waterfall_case import (
     WATERFALL_STUDIES,
     case_at,
@@ -115,7 +115,7 @@ def case_file(tmp_path, monkeypatch, cache):
     monkeypatch.setenv("THRUSTDYN_CACHE_DIR", str(cache))
     from importlib import resources
 
-    text = resources.files("thrustdyn.cases").joinpath("decamillo-rig.toml").read_text()
+    text = resources.files("thrustdyn.case").joinpath("builtin", "decamillo-rig.toml").read_text()
     text += "\n[pad_solver]\nthermal = false\nn_r = 7\nn_theta = 9\n"
     path = tmp_path / "tiny.toml"
     path.write_text(text)
