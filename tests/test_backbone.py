@@ -108,13 +108,13 @@ def test_bad_amplitudes(bearing_model):
 def test_tabulated_bearing_curves_backbone_matches_period_integral(tmp_path):
     """The rig's two bearings as computed by the bearing layer (coarse isothermal pads,
     13 tabulated positions, log-log interpolation), loaded 5 kN through the loader."""
-    from thrustdyn.bearing import DoubleSidedBearing, compute_curves
+    from thrustdyn.bearing import compute_curves
     from thrustdyn.pad.options import PadSolverOptions
 
     opt = PadSolverOptions(thermal=False, n_r=9, n_theta=11)
     laws = tuple(
         compute_curves(build_bearing(name, clearance_um=600, speed_rpm=14000,
-                                                     inlet_temperature_C=55, pad_options=opt),
+                                     inlet_temperature_C=55, pad_options=opt),
                        n_positions=13, workers=1, cache_dir=tmp_path)
         for name in ("decamillo-1", "decamillo-2"))
     model = OneMassAxialModel(213.0, laws, static_load_N=5000.0, excitation_N=700.0)

@@ -22,7 +22,6 @@ def test_curves_json_reports_equilibrium_and_tilting_stiffness():
     """Isoviscous free-tilt pads: W ∝ 1/h² exactly, so at the centre k = 2·(2W_side/h); the
     tilting stiffness of free pads is K = ½·r_p²·k (sum over the pivots, both sides); the
     damping is that of the pads solved at h = cl/2."""
-    from thrustdyn.bearing import DoubleSidedBearing
     from thrustdyn.bearing.side_curve import side_tasks, solve_side_point
     from thrustdyn.pad import PadSolverOptions
 
@@ -38,8 +37,8 @@ def test_curves_json_reports_equilibrium_and_tilting_stiffness():
     h = 300e-6
     assert eq["stiffness_N_m"] == pytest.approx(4 * eq["direct_load_N"] / h, rel=1e-4)
     bearing = build_bearing("decamillo-2", clearance_um=600, speed_rpm=14000,
-                                            inlet_temperature_C=55,
-                                            pad_options=PadSolverOptions(thermal=False))
+                            inlet_temperature_C=55,
+                            pad_options=PadSolverOptions(thermal=False))
     (task,) = side_tasks(bearing, bearing.direct, [h], True)
     w_pad, _, c_free_pad = solve_side_point(task)[:3]
     n = bearing.direct.n_pads

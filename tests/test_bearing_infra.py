@@ -240,11 +240,10 @@ def _perturbed(model):
 def test_side_cache_key_changes_with_every_input_of_a_side():
     """Every field of the geometry, the oil and the solver options, the speed, the inlet
     temperature, the films and the damping asked for enter the key of a side's points."""
-    from thrustdyn.bearing import DoubleSidedBearing
     from thrustdyn.bearing.compute import _side_key
 
     bearing = build_bearing("decamillo-2", clearance_um=260, speed_rpm=14000,
-                                            inlet_temperature_C=55)
+                            inlet_temperature_C=55)
     g, films = bearing.direct, position_grid(bearing.clearance_m, 11, 7.8e-6)
     k0 = _side_key(bearing, g, films, True)
     assert _side_key(bearing.with_changes(), g, films.copy(), True) == k0
@@ -272,7 +271,6 @@ def test_side_cache_key_changes_with_every_input_of_a_side():
 def test_tilting_stiffness_cached_by_every_input(tmp_path, monkeypatch):
     """A second ask costs no pad solve; another film, axis, step or oil temperature does."""
     from thrustdyn.bearing import tilting
-    from thrustdyn.bearing import DoubleSidedBearing
 
     calls = []
 
@@ -282,7 +280,7 @@ def test_tilting_stiffness_cached_by_every_input(tmp_path, monkeypatch):
 
     monkeypatch.setattr(tilting, "_side_tilt_solves", fake)
     bearing = build_bearing("decamillo-2", clearance_um=260, speed_rpm=14000,
-                                            inlet_temperature_C=55)
+                            inlet_temperature_C=55)
     kw = dict(cache_dir=tmp_path)
     first = tilting.side_tilting_stiffness(bearing, bearing.direct, 100e-6, **kw)
     assert tilting.side_tilting_stiffness(bearing, bearing.direct, 100e-6, **kw) == first

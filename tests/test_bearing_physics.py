@@ -11,7 +11,6 @@ import pytest
 
 from thrustdyn.case import build_bearing
 from thrustdyn.bearing import (
-    DoubleSidedBearing,
     collar_tilting_stiffness,
     compute_curves,
     equilibrium_position,
@@ -37,8 +36,8 @@ ISO = PadSolverOptions(thermal=False)
 
 def _bearing(clearance_um=260.0, speed_rpm=14000.0, inlet_C=55.0, options=ISO, **kw):
     return build_bearing("decamillo-2", clearance_um=clearance_um,
-                                         speed_rpm=speed_rpm, inlet_temperature_C=inlet_C,
-                                         pad_options=options, **kw)
+                         speed_rpm=speed_rpm, inlet_temperature_C=inlet_C,
+                         pad_options=options, **kw)
 
 
 @pytest.fixture(scope="module")
@@ -133,8 +132,8 @@ def test_different_sides_add_their_own_pads(cache_dir):
     from thrustdyn.case import build_pad_geometry
 
     bearing = build_bearing("decamillo-1", reverse="decamillo-2",
-                                            clearance_um=260, speed_rpm=14000,
-                                            inlet_temperature_C=55, pad_options=ISO)
+                            clearance_um=260, speed_rpm=14000,
+                            inlet_temperature_C=55, pad_options=ISO)
     assert not bearing.identical_sides
     curves = compute_curves(bearing, n_positions=11, workers=2, cache_dir=cache_dir)
     cl, g1, g2 = bearing.clearance_m, bearing.direct, build_pad_geometry("decamillo-2")

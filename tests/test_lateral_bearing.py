@@ -43,6 +43,6 @@ def test_table4_study_raises_bending_frequencies():
 def test_mid_float_shortcut_matches_zero_load_equilibrium():
     """x = cl/2 used for identical sides at zero load equals the curve-based equilibrium."""
     b = build_bearing("decamillo-2", clearance_um=600, speed_rpm=14000,
-                                              inlet_temperature_C=55, pad_options=FAST)
+                      inlet_temperature_C=55, pad_options=FAST)
     eq = bearing.zero_load_equilibrium(bearing.compute_curves(b, n_positions=21, workers=1, use_cache=False))
     assert eq.x_m == pytest.approx(0.5 * b.clearance_m, rel=1e-4)
