@@ -4,6 +4,7 @@ condensation, log-log interpolants, force-law assembly, equilibria, cache keys, 
 import numpy as np
 import pytest
 
+from thrustdyn.case import build_bearing
 from thrustdyn.bearing import (
     BearingCurves,
     SideTable,
@@ -144,7 +145,7 @@ def test_dataset_round_trip(tmp_path):
     inputs they carry are the same."""
     import dataclasses
 
-    from thrustdyn.io.netcdf import load_dataset, save_dataset
+    from thrustdyn.netcdf import load_dataset, save_dataset
 
     inputs = {"clearance_m": 260e-6, "speed_rad_s": 1466.08, "inlet_temperature_K": 328.15,
               "direct": {"name": "synthetic", "n_pads": 8}, "pad_options": {"thermal": False},
@@ -239,11 +240,10 @@ def _perturbed(model):
 def test_side_cache_key_changes_with_every_input_of_a_side():
     """Every field of the geometry, the oil and the solver options, the speed, the inlet
     temperature, the films and the damping asked for enter the key of a side's points."""
-    from thrustdyn.bearing import DoubleSidedBearing
     from thrustdyn.bearing.compute import _side_key
 
-    bearing = DoubleSidedBearing.from_names("decamillo-2", clearance_um=260, speed_rpm=14000,
-                                            inlet_temperature_C=55)
+    bearing = build_bearing("decamillo-2", clearance_um=260, speed_rpm=14000,
+                            inlet_temperature_C=55)
     g, films = bearing.direct, position_grid(bearing.clearance_m, 11, 7.8e-6)
     k0 = _side_key(bearing, g, films, True)
     assert _side_key(bearing.with_changes(), g, films.copy(), True) == k0
@@ -271,7 +271,6 @@ def test_side_cache_key_changes_with_every_input_of_a_side():
 def test_tilting_stiffness_cached_by_every_input(tmp_path, monkeypatch):
     """A second ask costs no pad solve; another film, axis, step or oil temperature does."""
     from thrustdyn.bearing import tilting
-    from thrustdyn.bearing import DoubleSidedBearing
 
     calls = []
 
@@ -280,8 +279,8 @@ def test_tilting_stiffness_cached_by_every_input(tmp_path, monkeypatch):
         return 1e6 * film_m, 0.0
 
     monkeypatch.setattr(tilting, "_side_tilt_solves", fake)
-    bearing = DoubleSidedBearing.from_names("decamillo-2", clearance_um=260, speed_rpm=14000,
-                                            inlet_temperature_C=55)
+    bearing = build_bearing("decamillo-2", clearance_um=260, speed_rpm=14000,
+                            inlet_temperature_C=55)
     kw = dict(cache_dir=tmp_path)
     first = tilting.side_tilting_stiffness(bearing, bearing.direct, 100e-6, **kw)
     assert tilting.side_tilting_stiffness(bearing, bearing.direct, 100e-6, **kw) == first

@@ -43,8 +43,8 @@ def m2_s_to_cst(nu_m2_s):
 
 
 def mm_to_m(x_mm):
-    """Length [m] = 1e-3·x [mm]."""
-    return x_mm * 1e-3
+    """Length [m] = x [mm] / 1000 (correctly rounded: 150 mm gives the literal 0.15 m)."""
+    return x_mm / 1e3
 
 
 def gpa_to_pa(e_GPa):
