@@ -1,0 +1,28 @@
+"""Linear stability of the pads, the films and the collar of a double-sided thrust bearing.
+
+``pad_stability(bearing, rotor_mass_kg=..., load_N=...)`` solves the static state of both
+sides' pads (operating_point.py), assembles the collar with every pad as a linear system on
+the films' 3×3 perturbation coefficients (linear.py), and returns its modes, classified
+(collar axial, pad pitch / roll / axial; side; circumferential wave number), with the least
+damped one and the stability verdict. ``stability_map`` evaluates the least damped mode over
+two parameters (maps.py); ``free_response`` integrates the nonlinear pads and collar with the
+film re-solved from Reynolds at every step (nonlinear.py), the check of the linear growth
+rates. Assumptions: analysis.py.
+"""
+
+from thrustdyn.models.pad_stability.analysis import (
+    STEEL_DENSITY_KG_M3, PadStabilityResult, pad_mass_from_thickness, pad_sets, pad_stability,
+)
+from thrustdyn.models.pad_stability.linear import (
+    Dof, LinearSystem, Mode, PadSet, assemble, eigenvalues, least_damped, modes,
+)
+from thrustdyn.models.pad_stability.operating_point import (
+    OperatingPoint, SideState, solve_operating_point, thermal_stiffness,
+)
+
+__all__ = [
+    "Dof", "LinearSystem", "Mode", "OperatingPoint", "PadSet", "PadStabilityResult",
+    "STEEL_DENSITY_KG_M3", "SideState", "assemble", "eigenvalues", "least_damped", "modes",
+    "pad_mass_from_thickness", "pad_sets", "pad_stability", "solve_operating_point",
+    "thermal_stiffness",
+]

@@ -1,0 +1,251 @@
+"""pad_stability: linear stability of the collar and every pad of a double-sided bearing.
+
+Assumptions (each one a choice the result depends on):
+
+A1. Each pad is a rigid body on its pivot with pitch and roll inertia J about the pivot
+    (``PadGeometry.pad_inertia_kg_m2``, the paper's Table 3 value, used for both axes unless
+    given) and, on a compliant pivot, mass m_p = ρ·A_pad·t (steel, ρ = 7850 kg/m³, the sector
+    area A_pad and a stated thickness t; the babbitt layer and the pivot insert are ignored).
+    The pad's centre of mass lies on the pivot normal (no inertial coupling of translation and
+    tilt).
+A2. Rigid pivot (default): the pad's pivot point moves with the housing, held fixed; pitch and
+    roll are free. Linear or Hertz pivot: an axial pad DOF on the pivot's tangent stiffness at
+    the static pad load (Hertz: (6·W·R·E*²)^(1/3)), with optional viscous pivot damping.
+    Pivot friction is not a linear effect: a sticking pivot is the frozen-tilt limit (J → ∞),
+    a sliding one is represented, if at all, by a stated rotational damping c_t.
+A3. Film forces linearised about the static state, frequency-independent, at the settled THD
+    temperature field frozen (the oil's thermal response is neither instantaneous nor
+    absent; ``thermal_perturbation=True`` uses the quasi-static THD stiffness instead, the other
+    bound). Fluid inertia is neglected (Reynolds), as in the pad layer.
+A4. The housing of each side is rigid; the collar is a rigid disk on the rotor, whose axial
+    mass m_r is lumped at the collar (the paper's one-mass model). The collar's tilts are
+    not DOFs (no coupled axial–lateral model exists in thrustdyn): pad patterns with one wave
+    (n = 1), which would couple to them, are reported with the collar's tilt held.
+A5. All pads of a side are identical and equally spaced; they carry equal loads.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Sequence
+
+import numpy as np
+import xarray as xr
+
+from thrustdyn.errors import InputError
+from thrustdyn.models.pad_stability.linear import (
+    LinearSystem, Mode, PadSet, assemble, least_damped, modes,
+)
+from thrustdyn.models.pad_stability.operating_point import OperatingPoint, solve_operating_point
+
+STEEL_DENSITY_KG_M3 = 7850.0
+"""Density of the pad body (carbon steel) [kg/m³], assumption A1."""
+
+
+def pad_mass_from_thickness(geometry, thickness_m: float,
+                            density_kg_m3: float = STEEL_DENSITY_KG_M3) -> float:
+    """Mass of a sector pad m = ρ·A·t [kg], A = β(R_o² − R_i²)/2 (``PadGeometry.pad_area_m2``).
+
+    Parameters
+    ----------
+    geometry : PadGeometry
+    thickness_m : float
+        Pad thickness t [m] (> 0).
+    density_kg_m3 : float
+        Pad material density ρ [kg/m³].
+    """
+    for name, value in (("pad_thickness_m", thickness_m), ("pad_density_kg_m3", density_kg_m3)):
+        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+            raise InputError(name, value, "must be finite and > 0")
+    return float(density_kg_m3 * geometry.pad_area_m2 * thickness_m)
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class PadStabilityResult:
+    """Modes of the collar with every pad of both sides at one operating point.
+
+    modes: every mode, sorted by frequency; least_damped: the mode of smallest damping ratio;
+    stable: every growth rate < 0. operating_point: films, loads and 3×3 film coefficients of
+    each side; system: the assembled M, C, K.
+    """
+
+    modes: tuple[Mode, ...]
+    operating_point: OperatingPoint
+    system: LinearSystem
+    rotor_mass_kg: float
+    inputs: dict
+
+    @property
+    def least_damped(self) -> Mode:
+        return least_damped(self.modes)
+
+    @property
+    def stable(self) -> bool:
+        return all(m.growth_rate_1_s < 0.0 for m in self.modes)
+
+    def to_dict(self) -> dict:
+        """{"modes": [...], "least_damped": {...}, "stable": bool, "operating_point": {...}}."""
+        op = self.operating_point
+        return {
+            "modes": [m.to_dict() for m in self.modes],
+            "least_damped": self.least_damped.to_dict(),
+            "stable": bool(self.stable),
+            "operating_point": {
+                "x_m": op.x_m, "load_N": op.load_N, "clearance_m": op.clearance_m,
+                **{f"{s.side}_film_m": s.film_m for s in op.sides},
+                **{f"{s.side}_pad_load_N": s.pad_load_N for s in op.sides},
+            },
+            "rotor_mass_kg": self.rotor_mass_kg,
+        }
+
+    def to_dataset(self) -> xr.Dataset:
+        """Modes along dim ``mode`` and the operating point as scalars, with units."""
+        m = self.modes
+        op = self.operating_point
+        data = {
+            "frequency": ("mode", [x.frequency_Hz for x in m], {"units": "Hz"}),
+            "damping_ratio": ("mode", [x.damping_ratio for x in m], {"units": "1"}),
+            "growth_rate": ("mode", [x.growth_rate_1_s for x in m], {"units": "s-1",
+                            "long_name": "real part of the eigenvalue"}),
+            "kind": ("mode", [x.kind for x in m], {"units": "1"}),
+            "side": ("mode", [x.side for x in m], {"units": "1"}),
+            "wave_number": ("mode", [x.wave_number for x in m], {"units": "1",
+                            "long_name": "circumferential waves of the pad pattern (0: in phase)"}),
+        }
+        for group in ("collar axial", "pad axial", "pad pitch", "pad roll", "direct side",
+                      "reverse side", "in-phase pads"):
+            data[f"energy_{group.replace(' ', '_').replace('-', '_')}"] = (
+                "mode", [x.energy_fractions[group] for x in m],
+                {"units": "1", "long_name": f"share of the modal kinetic energy: {group}"})
+        data["pattern"] = ("mode", [x.pattern for x in m], {"units": "1"})
+        ds = xr.Dataset(data, coords={"mode": ("mode", np.arange(len(m)), {"units": "1"})})
+        ds["x"] = ((), op.x_m, {"units": "m", "long_name": "collar position from the direct side"})
+        ds["load"] = ((), op.load_N, {"units": "N"})
+        for s in op.sides:
+            ds[f"{s.side}_film"] = ((), s.film_m, {"units": "m", "long_name": "film at the pivot"})
+            ds[f"{s.side}_pad_load"] = ((), s.pad_load_N, {"units": "N"})
+        ld = self.least_damped
+        ds.attrs.update({"stable": int(self.stable), "least_damped_mode": int(m.index(ld)),
+                         "rotor_mass_kg": self.rotor_mass_kg,
+                         "thermal_perturbation": int(op.thermal_perturbation)})
+        return ds
+
+
+def _inertias(geometry, value, side):
+    if value is None:
+        value = geometry.pad_inertia_kg_m2
+        if value is None:
+            raise InputError("pad_inertia_kg_m2", None,
+                             f"the pads of {geometry.name!r} ({side}) have no inertia J_pad: give one")
+    pair = tuple(value) if isinstance(value, (tuple, list)) else (value, value)
+    if len(pair) != 2:
+        raise InputError("pad_inertia_kg_m2", value, "a number or (pitch, roll) [kg·m²]")
+    for v in pair:
+        if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+            raise InputError("pad_inertia_kg_m2", value, "pad inertias must be finite and > 0")
+    return float(pair[0]), float(pair[1])
+
+
+def _nonneg(name, value):
+    if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
+        raise InputError(name, value, "must be finite and >= 0")
+    return float(value)
+
+
+def pad_sets(operating_point: OperatingPoint, *, pad_inertia_kg_m2=None, pad_mass_kg=None,
+             pad_thickness_m=None, pivot_damping_N_s_m: float = 0.0,
+             tilt_damping_N_m_s_rad: float = 0.0) -> tuple[PadSet, PadSet]:
+    """The linear pad sets of both sides at an operating point (see :func:`pad_stability`)."""
+    out = []
+    for state in operating_point.sides:
+        j_pitch, j_roll = _inertias(state.geometry, pad_inertia_kg_m2, state.side)
+        mass = None
+        if math.isfinite(state.pivot_stiffness_N_m):
+            if pad_mass_kg is not None:
+                if not (isinstance(pad_mass_kg, (int, float)) and math.isfinite(pad_mass_kg)
+                        and pad_mass_kg > 0):
+                    raise InputError("pad_mass_kg", pad_mass_kg, "must be finite and > 0")
+                mass = float(pad_mass_kg)
+            elif pad_thickness_m is not None:
+                mass = pad_mass_from_thickness(state.geometry, pad_thickness_m)
+            else:
+                raise InputError("pad_mass_kg", None, "a compliant pivot needs the pad mass: "
+                                 "give pad_mass_kg or pad_thickness_m")
+        out.append(PadSet(side=state.side, n_pads=state.n_pads, sign=state.sign, K=state.K,
+                          C=state.C, pitch_inertia_kg_m2=j_pitch, roll_inertia_kg_m2=j_roll,
+                          pivot_stiffness_N_m=state.pivot_stiffness_N_m, pad_mass_kg=mass,
+                          pivot_damping_N_s_m=_nonneg("pivot_damping_N_s_m", pivot_damping_N_s_m),
+                          tilt_damping_N_m_s_rad=_nonneg("tilt_damping_N_m_s_rad",
+                                                         tilt_damping_N_m_s_rad)))
+    return out[0], out[1]
+
+
+def pad_stability(bearing, *, rotor_mass_kg: float, load_N: float = 0.0,
+                  pad_inertia_kg_m2=None, pad_mass_kg: float | None = None,
+                  pad_thickness_m: float | None = None, pivot=None,
+                  pivot_damping_N_s_m: float = 0.0, tilt_damping_N_m_s_rad: float = 0.0,
+                  thermal_perturbation: bool = False, _guesses=None) -> PadStabilityResult:
+    """Eigenvalues of the collar with every pad of both sides of ``bearing`` at a static thrust.
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        Pads, clearance, oil, speed and inlet temperature (THD pad solutions of its options).
+    rotor_mass_kg : float
+        Axial mass m_r of the rotor lumped at the collar [kg] (> 0).
+    load_N : float
+        Net static thrust [N]; > 0 carried by the direct side (0: both sides on their preload).
+    pad_inertia_kg_m2 : float or (float, float), optional
+        Pitch (and roll) inertia of a pad about its pivot [kg·m²]; default: the geometry's
+        J_pad for both axes. Must be > 0.
+    pad_mass_kg, pad_thickness_m : float, optional
+        Pad mass [kg], or its thickness [m] (m = ρ·A·t, :func:`pad_mass_from_thickness`);
+        needed only with a compliant pivot.
+    pivot : RigidPivot, LinearPivot, HertzPivot or dict, optional
+        Overrides ``bearing.pivot`` (default rigid).
+    pivot_damping_N_s_m, tilt_damping_N_m_s_rad : float
+        Viscous damping of the pivot in translation [N·s/m] and rotation [N·m·s/rad] (≥ 0).
+    thermal_perturbation : bool
+        Quasi-static THD film stiffness instead of the frozen-temperature one (assumption A3).
+
+    Returns
+    -------
+    PadStabilityResult
+        ``modes`` (frequency_Hz, damping_ratio, growth_rate_1_s, kind, side, wave_number),
+        ``least_damped``, ``stable``, ``to_dataset()``, ``to_dict()``.
+
+    Raises
+    ------
+    InputError (naming the field), FilmClosureError, ConvergenceError.
+
+    Notes
+    -----
+    M·ü + C·u̇ + K·u = 0 assembled in ``linear.assemble``; eigenvalues of the generalised
+    state-space pencil (module ``linear``). Assumptions A1–A5 in this module's docstring.
+    """
+    if not (isinstance(rotor_mass_kg, (int, float)) and math.isfinite(rotor_mass_kg)
+            and rotor_mass_kg > 0):
+        raise InputError("rotor_mass_kg", rotor_mass_kg, "must be finite and > 0")
+    if pad_mass_kg is not None and not (isinstance(pad_mass_kg, (int, float))
+                                        and math.isfinite(pad_mass_kg) and pad_mass_kg > 0):
+        raise InputError("pad_mass_kg", pad_mass_kg, "must be finite and > 0")
+    if pad_thickness_m is not None:
+        pad_mass_from_thickness(bearing.direct, pad_thickness_m)
+    for geometry, side in ((bearing.direct, "direct"), (bearing.reverse_geometry, "reverse")):
+        _inertias(geometry, pad_inertia_kg_m2, side)
+    op = solve_operating_point(bearing, load_N=load_N, pivot=pivot,
+                               thermal_perturbation=thermal_perturbation, guesses=_guesses)
+    sets = pad_sets(op, pad_inertia_kg_m2=pad_inertia_kg_m2, pad_mass_kg=pad_mass_kg,
+                    pad_thickness_m=pad_thickness_m, pivot_damping_N_s_m=pivot_damping_N_s_m,
+                    tilt_damping_N_m_s_rad=tilt_damping_N_m_s_rad)
+    system = assemble(sets, float(rotor_mass_kg))
+    inputs = {"bearing": bearing.describe(), "load_N": float(load_N),
+              "rotor_mass_kg": float(rotor_mass_kg),
+              "pad_inertia_kg_m2": [s.pitch_inertia_kg_m2 for s in sets],
+              "pad_mass_kg": [s.pad_mass_kg for s in sets],
+              "pivot_damping_N_s_m": float(pivot_damping_N_s_m),
+              "tilt_damping_N_m_s_rad": float(tilt_damping_N_m_s_rad),
+              "thermal_perturbation": bool(thermal_perturbation)}
+    return PadStabilityResult(modes=modes(system), operating_point=op, system=system,
+                              rotor_mass_kg=float(rotor_mass_kg), inputs=inputs)

@@ -1,0 +1,283 @@
+"""Linear model of the collar with every pad of both sides: assembly, eigenvalues, modes.
+
+Degrees of freedom (perturbations about the static state, SI):
+- ξ: collar (and rotor) axial displacement [m], +x towards the reverse side, mass m_r;
+- per pad k of each side: pitch α_k and roll β_k [rad] about the pivot (inertias J_p, J_r);
+  with a compliant pivot also the pad's axial displacement w_k [m] towards the collar (pad
+  mass m_p, tangent pivot stiffness k_p, optional pivot damping c_p).
+
+The film at pad k's pivot changes by δh = s·ξ − w_k (s = +1 direct, −1 reverse), so the film
+coordinates are q_k = T·u_k with u_k = (ξ, w_k, α_k, β_k) and
+T = [[s, −1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]. The film's generalised forces
+δQ = −K·q − C·q̇ do the virtual work δQ·δq, so they enter the equations as Tᵀ·K·T and
+Tᵀ·C·T (restoring, M·ü + C·u̇ + K·u = 0). An optional rotational pivot damping c_t
+[N·m·s/rad] (a linearised pivot friction) acts on α_k, β_k.
+
+Eigenvalues λ of the quadratic pencil λ²M + λC + K, from the generalised state-space problem
+
+    [[0, I], [−K, −C]]·z = λ·[[I, 0], [0, M]]·z,   z = (u, λu)      (scipy.linalg.eig),
+
+give each mode's frequency f = |Im λ|/2π [Hz], damping ratio ζ = −Re λ/|λ| and growth rate
+σ = Re λ [1/s]; the system is stable when every σ < 0.
+
+Classification: the modal kinetic energy ½·m_i·|λ·u_i|² of each coordinate, summed over the
+collar, the pads' axial, pitch and roll coordinates, names the kind ("collar axial",
+"pad axial", "pad pitch", "pad roll", or "pad pitch-roll" when neither tilt holds 2/3 of the
+tilt energy: the film's cross-coupled tilt stiffness then makes the pad wobble); the side
+holding most of the pads' energy ("both" between 10 % and 90 %); and
+the circumferential pattern: the discrete Fourier transform of the pad amplitudes over the
+pad index gives the wave number n (0: every pad in phase; n ≥ 1: a travelling — or, for a
+degenerate pair, standing — pattern of n waves around the bearing). Only the n = 0 pattern
+moves the collar (Σ_k e^{2πink/N} = 0 otherwise): pad patterns with n ≥ 1 are the modes of one
+pad with the collar held.
+
+References: Lund, J. W., "Spring and damping coefficients for the tilting-pad journal
+bearing", ASLE Trans. 7 (1964) 342–352 (pad assembly); Meirovitch, *Principles and Techniques
+of Vibrations* (1997), §4 (state-space eigenproblem of non-symmetric systems).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import scipy.linalg
+
+from thrustdyn.errors import InputError
+
+KINDS = ("collar axial", "pad axial", "pad pitch", "pad roll", "pad pitch-roll")
+"""Mode kinds: the coordinate group holding most of the modal kinetic energy."""
+MIXED_TILT_SHARE = 2.0 / 3.0
+"""A tilt mode is 'pad pitch' ('pad roll') when pitch (roll) holds this share of its tilt energy."""
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class PadSet:
+    """The pads of one side as linear bodies: N identical pads at angles 2πk/N.
+
+    K, C: one pad's restoring film coefficients (3×3, q = (h_p, pitch, roll));
+    pad_mass_kg is used only with a finite pivot stiffness (None with a rigid pivot).
+    """
+
+    side: str
+    n_pads: int
+    sign: float
+    K: np.ndarray
+    C: np.ndarray
+    pitch_inertia_kg_m2: float
+    roll_inertia_kg_m2: float
+    pivot_stiffness_N_m: float = np.inf
+    pad_mass_kg: float | None = None
+    pivot_damping_N_s_m: float = 0.0
+    tilt_damping_N_m_s_rad: float = 0.0
+
+    @property
+    def axial_dof(self) -> bool:
+        """True when the pads translate on a compliant pivot (an axial DOF per pad)."""
+        return bool(np.isfinite(self.pivot_stiffness_N_m))
+
+
+@dataclasses.dataclass(frozen=True)
+class Dof:
+    """One coordinate of the assembled system."""
+
+    body: str          # "collar" or "pad"
+    side: str          # "collar", "direct", "reverse"
+    pad: int           # pad index on its side (−1 for the collar)
+    coordinate: str    # "axial", "pitch", "roll"
+    mass: float        # kg or kg·m²
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class LinearSystem:
+    """M·ü + C·u̇ + K·u = 0 of the collar and its pads, with the meaning of each DOF."""
+
+    mass: np.ndarray
+    damping: np.ndarray
+    stiffness: np.ndarray
+    dofs: tuple[Dof, ...]
+    pad_sets: tuple[PadSet, ...]
+
+
+def _check_set(ps: PadSet) -> None:
+    for name in ("pitch_inertia_kg_m2", "roll_inertia_kg_m2"):
+        value = getattr(ps, name)
+        if not (np.isfinite(value) and value > 0):
+            raise InputError(name, value, "a pad inertia must be finite and > 0")
+    if ps.axial_dof:
+        if ps.pad_mass_kg is None or not (np.isfinite(ps.pad_mass_kg) and ps.pad_mass_kg > 0):
+            raise InputError("pad_mass_kg", ps.pad_mass_kg,
+                             "a compliant pivot needs a finite pad mass > 0")
+        if not ps.pivot_stiffness_N_m >= 0:
+            raise InputError("pivot_stiffness_N_m", ps.pivot_stiffness_N_m, "must be >= 0")
+    for name in ("pivot_damping_N_s_m", "tilt_damping_N_m_s_rad"):
+        value = getattr(ps, name)
+        if not (np.isfinite(value) and value >= 0):
+            raise InputError(name, value, "must be finite and >= 0")
+    for name in ("K", "C"):
+        a = np.asarray(getattr(ps, name), float)
+        if a.shape != (3, 3) or not np.all(np.isfinite(a)):
+            raise InputError(name, a.shape, "pad film coefficients must be finite 3x3")
+
+
+def assemble(pad_sets, rotor_mass_kg: float | None) -> LinearSystem:
+    """Assemble M, C, K of the collar (mass rotor_mass_kg) and every pad of pad_sets.
+
+    rotor_mass_kg None: the collar is held (ξ ≡ 0, no collar DOF): the pads alone.
+    """
+    dofs: list[Dof] = []
+    if rotor_mass_kg is not None:
+        if not (np.isfinite(rotor_mass_kg) and rotor_mass_kg > 0):
+            raise InputError("rotor_mass_kg", rotor_mass_kg, "must be finite and > 0")
+        dofs.append(Dof("collar", "collar", -1, "axial", float(rotor_mass_kg)))
+    blocks = []  # (pad set, indices of (ξ or None, w or None, α, β))
+    for ps in pad_sets:
+        _check_set(ps)
+        for k in range(ps.n_pads):
+            idx = []
+            if ps.axial_dof:
+                idx.append(len(dofs))
+                dofs.append(Dof("pad", ps.side, k, "axial", float(ps.pad_mass_kg)))
+            else:
+                idx.append(None)
+            for coordinate, inertia in (("pitch", ps.pitch_inertia_kg_m2),
+                                        ("roll", ps.roll_inertia_kg_m2)):
+                idx.append(len(dofs))
+                dofs.append(Dof("pad", ps.side, k, coordinate, float(inertia)))
+            blocks.append((ps, idx))
+    n = len(dofs)
+    M = np.diag([d.mass for d in dofs])
+    K = np.zeros((n, n))
+    C = np.zeros((n, n))
+    collar = 0 if rotor_mass_kg is not None else None
+    for ps, (w, a, b) in blocks:
+        local = [collar, w, a, b]
+        keep = [i for i, j in enumerate(local) if j is not None]
+        T = np.array([[ps.sign, -1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]])[:, keep]
+        rows = [local[i] for i in keep]
+        K[np.ix_(rows, rows)] += T.T @ np.asarray(ps.K, float) @ T
+        C[np.ix_(rows, rows)] += T.T @ np.asarray(ps.C, float) @ T
+        if w is not None:
+            K[w, w] += ps.pivot_stiffness_N_m
+            C[w, w] += ps.pivot_damping_N_s_m
+        C[a, a] += ps.tilt_damping_N_m_s_rad
+        C[b, b] += ps.tilt_damping_N_m_s_rad
+    return LinearSystem(mass=M, damping=C, stiffness=K, dofs=tuple(dofs), pad_sets=tuple(pad_sets))
+
+
+@dataclasses.dataclass(frozen=True)
+class Mode:
+    """One eigenvalue λ of the linear system and what moves in it."""
+
+    eigenvalue: complex
+    frequency_Hz: float
+    damping_ratio: float
+    growth_rate_1_s: float
+    kind: str
+    side: str
+    wave_number: int
+    energy_fractions: dict
+    shape: np.ndarray = dataclasses.field(repr=False, compare=False)
+
+    @property
+    def pattern(self) -> str:
+        """'in phase' (n = 0) or the circumferential wave pattern of the pads."""
+        if self.energy_fractions.get("in-phase pads", 1.0) >= 0.5:
+            return "in phase"
+        return f"travelling, {self.wave_number} waves"
+
+    def to_dict(self) -> dict:
+        """Plain-Python summary (JSON-able)."""
+        return {"frequency_Hz": self.frequency_Hz, "damping_ratio": self.damping_ratio,
+                "growth_rate_1_s": self.growth_rate_1_s, "kind": self.kind, "side": self.side,
+                "wave_number": self.wave_number, "pattern": self.pattern,
+                "eigenvalue_real_1_s": float(self.eigenvalue.real),
+                "eigenvalue_imag_rad_s": float(self.eigenvalue.imag),
+                "energy_fractions": dict(self.energy_fractions)}
+
+
+def eigenvalues(system: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
+    """(λ, u): every finite eigenvalue of the pencil and its displacement eigenvector (columns)."""
+    n = system.mass.shape[0]
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-system.stiffness, -system.damping]])
+    B = np.block([[np.eye(n), np.zeros((n, n))], [np.zeros((n, n)), system.mass]])
+    lam, z = scipy.linalg.eig(A, B)
+    finite = np.isfinite(lam)
+    return lam[finite], z[:n, finite]
+
+
+def _classify(system: LinearSystem, lam: complex, u: np.ndarray) -> Mode:
+    dofs = system.dofs
+    energy = np.array([d.mass for d in dofs]) * np.abs(u) ** 2
+    total = float(energy.sum()) or 1.0
+    groups = {kind: 0.0 for kind in ("collar axial", "pad axial", "pad pitch", "pad roll")}
+    sides = {"direct": 0.0, "reverse": 0.0}
+    for d, e in zip(dofs, energy):
+        groups["collar axial" if d.body == "collar" else f"pad {d.coordinate}"] += e / total
+        if d.body == "pad":
+            sides[d.side] += e / total
+    tilt = groups["pad pitch"] + groups["pad roll"]
+    ranked = {"collar axial": groups["collar axial"], "pad axial": groups["pad axial"],
+              "pad tilt": tilt}
+    kind = max(ranked, key=ranked.get)
+    if kind == "pad tilt":
+        share = groups["pad pitch"] / tilt
+        kind = "pad pitch" if share >= MIXED_TILT_SHARE else (
+            "pad roll" if share <= 1.0 - MIXED_TILT_SHARE else "pad pitch-roll")
+    side = _side_label(sides)
+    wave, in_phase = _pattern(dofs, u, energy)
+    mag = abs(lam)
+    zeta = float(-lam.real / mag) if mag > 0 else 0.0
+    fractions = {**{k: float(v) for k, v in groups.items()},
+                 **{f"{k} side": float(v) for k, v in sides.items()},
+                 "in-phase pads": in_phase}
+    return Mode(eigenvalue=complex(lam), frequency_Hz=float(abs(lam.imag) / (2 * np.pi)),
+                damping_ratio=zeta, growth_rate_1_s=float(lam.real), kind=kind, side=side,
+                wave_number=wave, energy_fractions=fractions, shape=u.copy())
+
+
+def _pattern(dofs, u, energy) -> tuple[int, float]:
+    """(wave number, share of the pads' kinetic energy in the in-phase pattern n = 0).
+
+    Per side and coordinate, the DFT over the pad index of the amplitudes; Parseval splits the
+    energy by |n| (n and N − n merged). The wave number is the dominant one; patterns n ≥ 1
+    are degenerate when only the collar couples the pads, so it is then one representative.
+    """
+    by_n: dict[int, float] = {}
+    for side in ("direct", "reverse"):
+        for coordinate in ("axial", "pitch", "roll"):
+            idx = [i for i, d in enumerate(dofs)
+                   if d.body == "pad" and d.side == side and d.coordinate == coordinate]
+            if not idx:
+                continue
+            amps = u[idx]
+            n = amps.size
+            power = np.abs(np.fft.fft(amps)) ** 2 / n * dofs[idx[0]].mass
+            for j, p in enumerate(power):
+                by_n[min(j, n - j)] = by_n.get(min(j, n - j), 0.0) + float(p)
+    pads = sum(by_n.values())
+    if pads <= 0.0:
+        return 0, 1.0
+    return int(max(by_n, key=by_n.get)), by_n.get(0, 0.0) / pads
+
+
+def _side_label(sides: dict) -> str:
+    total = sides["direct"] + sides["reverse"]
+    if total == 0:
+        return "collar"
+    share = sides["reverse"] / total
+    return "reverse" if share >= 0.9 else "direct" if share <= 0.1 else "both"
+
+
+def modes(system: LinearSystem) -> tuple[Mode, ...]:
+    """Every mode (one per conjugate pair, Im λ ≥ 0; real λ all kept), sorted by frequency."""
+    lam, u = eigenvalues(system)
+    scale = np.max(np.abs(lam)) if lam.size else 1.0
+    keep = lam.imag >= -1e-12 * scale
+    out = [_classify(system, l, u[:, i]) for i, l in zip(np.flatnonzero(keep), lam[keep])]
+    return tuple(sorted(out, key=lambda m: (m.frequency_Hz, m.growth_rate_1_s)))
+
+
+def least_damped(mode_list) -> Mode:
+    """The mode of smallest damping ratio (it loses stability first: ζ < 0 ⇔ σ > 0)."""
+    return min(mode_list, key=lambda m: m.damping_ratio)

@@ -1,0 +1,222 @@
+"""Static state of every pad of a double-sided bearing at a net thrust, and its film coefficients.
+
+The collar carries the static thrust L = load_N (> 0: carried by the direct side, as in
+``bearing.equilibrium``). With the films at the pivots h_d (direct) and h_r (reverse), the pad
+loads W_d(h_d), W_r(h_r) (free-tilt THD equilibria of the pad layer) and per-pad pivot
+deflections δ(W) (``bearing.pivot``; the pad retreats from the collar), the two conditions
+
+    (h_d − δ_d(W_d)) + (h_r − δ_r(W_r)) = cl,        N_d·W_d − N_r·W_r = L
+
+fix (h_d, h_r); they are solved by Newton with the frozen-temperature free-tilt stiffness
+k0 = −dW/dh of each pad (``bearing.condensation.free_tilt_limit``) as derivative (the THD
+derivative differs slightly, so the convergence is linear with a small ratio; the residuals,
+not the derivative, decide convergence).
+
+At the solved state each side's pads get the 3×3 restoring coefficients of the pad layer
+(``pad_dynamic_coefficients``: δQ = −K·δq − C·δq̇, Q = (W, M_pitch, M_roll),
+q = (h_p, pitch, roll), viscosity frozen at the settled THD temperature field). Optionally
+(``thermal_perturbation=True``) K is replaced by the quasi-static THD stiffness: centred
+differences of frozen-tilt solves whose temperature field re-settles at each perturbed film
+(C stays at frozen temperature); it bounds the frozen-temperature assumption.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from thrustdyn.bearing.condensation import free_tilt_limit
+from thrustdyn.bearing.pivot import RigidPivot, make_pivot
+from thrustdyn.errors import ConvergenceError, InputError
+from thrustdyn.pad import PadGeometry, PadSolution, pad_dynamic_coefficients, pad_grid, solve_pad_film
+
+SIDES = ("direct", "reverse")
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class SideState:
+    """One side of the bearing at the static state: every pad alike (SI units).
+
+    K, C: restoring film coefficients of one pad, rows (W [N], M_pitch, M_roll [N·m]),
+    columns (h_p [m], pitch, roll [rad]); pivot_stiffness_N_m: tangent stiffness of one pad's
+    pivot at its load (inf: rigid).
+    """
+
+    side: str
+    geometry: PadGeometry
+    film_m: float
+    pad_load_N: float
+    pivot_deflection_m: float
+    pivot_stiffness_N_m: float
+    K: np.ndarray
+    C: np.ndarray
+    solution: PadSolution
+
+    @property
+    def n_pads(self) -> int:
+        return self.geometry.n_pads
+
+    @property
+    def sign(self) -> float:
+        """dh/dx of this side's films: +1 direct (film x), −1 reverse (film cl − x)."""
+        return 1.0 if self.side == "direct" else -1.0
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class OperatingPoint:
+    """The collar position x_m [m] carrying load_N [N] and the state of both sides' pads."""
+
+    x_m: float
+    load_N: float
+    clearance_m: float
+    direct: SideState
+    reverse: SideState
+    thermal_perturbation: bool
+    newton_iterations: int
+
+    @property
+    def sides(self) -> tuple[SideState, SideState]:
+        return (self.direct, self.reverse)
+
+
+def check_pad_geometry(geometry: PadGeometry, side: str) -> None:
+    """InputError if the pivot lies outside the pad (0 < θ_p/β < 1, 0 < radial fraction < 1)."""
+    for name in ("pivot_offset", "pivot_radial_fraction"):
+        value = getattr(geometry, name)
+        if not (math.isfinite(value) and 0.0 < value < 1.0):
+            raise InputError(f"{side}.{name}", value, "the pivot must lie inside the pad (0 < value < 1)")
+
+
+def effective_pivot(bearing, pivot):
+    """The pivot model used: the argument, else the bearing's, else rigid."""
+    chosen = pivot if pivot is not None else bearing.pivot
+    if chosen is None:
+        return RigidPivot()
+    if isinstance(chosen, dict):
+        return make_pivot(chosen)
+    if not callable(getattr(chosen, "stiffness_N_m", None)):
+        raise InputError("pivot", type(chosen).__name__,
+                         "a pivot model needs deflection_m and stiffness_N_m methods")
+    return chosen
+
+
+def _solve_side(bearing, geometry, film_m, guess):
+    return solve_pad_film(geometry, bearing.lubricant, film_m=film_m,
+                          speed_rad_s=bearing.speed_rad_s,
+                          inlet_temperature_K=bearing.inlet_temperature_K,
+                          options=bearing.pad_options, initial_guess=guess)
+
+
+def thermal_stiffness(bearing, geometry, solution: PadSolution, relative_step: float = 1e-4) -> np.ndarray:
+    """Quasi-static THD restoring stiffness K_T = −∂Q/∂q [3×3] of one pad.
+
+    Centred differences of frozen-tilt solves of the pad layer at q ± Δq_j, each with its own
+    settled THD temperature field (the film's thermal response taken as instantaneous, the
+    opposite bound to the frozen-temperature K). Steps: relative_step·h_p for the film and
+    relative_step·h_p/R_o for the tilts.
+    """
+    grid = pad_grid(geometry, bearing.pad_options)
+    arms = (np.ones(grid.shape), grid.pitch_arm_m, grid.roll_arm_m)
+    q0 = np.array([solution.film_pivot_m, solution.pitch_rad, solution.roll_rad])
+    steps = relative_step * solution.film_pivot_m * np.array(
+        [1.0, 1.0 / geometry.outer_radius_m, 1.0 / geometry.outer_radius_m])
+
+    def forces(q):
+        sol = solve_pad_film(geometry, bearing.lubricant, film_m=q[0], tilt=(q[1], q[2]),
+                             speed_rad_s=bearing.speed_rad_s,
+                             inlet_temperature_K=bearing.inlet_temperature_K,
+                             options=bearing.pad_options, initial_guess=solution)
+        return np.array([grid.integrate(sol.pressure_Pa * arm) for arm in arms])
+
+    K = np.empty((3, 3))
+    for j in range(3):
+        dq = np.zeros(3)
+        dq[j] = steps[j]
+        K[:, j] = -(forces(q0 + dq) - forces(q0 - dq)) / (2.0 * steps[j])
+    return K
+
+
+def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
+                          thermal_perturbation: bool = False, guesses=None,
+                          max_iterations: int = 60) -> OperatingPoint:
+    """Films, pad loads and film coefficients of both sides at the net thrust load_N [N].
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+    load_N : float
+        Net static thrust [N]; > 0 is carried by the direct side.
+    pivot : pivot model or dict, optional
+        Overrides ``bearing.pivot`` (RigidPivot, LinearPivot, HertzPivot of ``bearing.pivot``).
+    thermal_perturbation : bool
+        K from quasi-static THD differences (:func:`thermal_stiffness`) instead of frozen
+        temperature.
+    guesses : (PadSolution, PadSolution), optional
+        Neighbouring direct/reverse solutions on the same grid (warm start only).
+
+    Returns
+    -------
+    OperatingPoint
+
+    Raises
+    ------
+    InputError, FilmClosureError (the load needs a film the pads cannot carry),
+    ConvergenceError.
+    """
+    load = float(load_N)
+    if not math.isfinite(load):
+        raise InputError("load_N", load_N, "must be finite")
+    model = effective_pivot(bearing, pivot)
+    geometries = (bearing.direct, bearing.reverse_geometry)
+    for side, geometry in zip(SIDES, geometries):
+        check_pad_geometry(geometry, side)
+    cl = bearing.clearance_m
+    n = np.array([g.n_pads for g in geometries], dtype=float)
+    films = np.array([0.5 * cl, 0.5 * cl])
+    sols = list(guesses) if guesses is not None else [None, None]
+    if guesses is not None:
+        films = np.array([s.film_pivot_m for s in guesses])
+    identical = bearing.identical_sides
+    for iteration in range(1, max_iterations + 1):
+        if identical and load == 0.0 and films[0] == films[1]:
+            sol = _solve_side(bearing, geometries[0], films[0], sols[0])
+            sols = [sol, sol]
+        else:
+            sols = [_solve_side(bearing, g, h, s) for g, h, s in zip(geometries, films, sols)]
+        w = np.array([s.load_N for s in sols])
+        delta = np.array([float(np.asarray(model.deflection_m(x))) for x in w])
+        kp = np.array([float(np.asarray(model.stiffness_N_m(x))) for x in w])
+        coefficients = [pad_dynamic_coefficients(g, bearing.lubricant, s, bearing.pad_options)
+                        for g, s in zip(geometries, sols)]
+        k0 = np.array([free_tilt_limit(K, C)[0] for K, C in coefficients])
+        r = np.array([np.sum(films - delta) - cl, n[0] * w[0] - n[1] * w[1] - load])
+        scale = max(n[0] * w[0], n[1] * w[1], 1.0)
+        if abs(r[0]) <= 1e-10 * cl and abs(r[1]) <= 1e-9 * scale:
+            break
+        with np.errstate(divide="ignore"):
+            compliance = np.where(np.isinf(kp), 0.0, k0 / kp)
+        jac = np.array([[1.0 + compliance[0], 1.0 + compliance[1]],
+                        [-n[0] * k0[0], n[1] * k0[1]]])
+        step = np.linalg.solve(jac, -r)
+        limit = float(np.max(np.abs(step) / (0.5 * films)))
+        if limit > 1.0:
+            step /= limit
+        films = films + step
+    else:
+        raise ConvergenceError("pad stability operating point", float(abs(r[1]) / scale), 1e-9,
+                               max_iterations, "net thrust residual / side load")
+    states = []
+    for side, geometry, h, sol, (K, C), d, k in zip(SIDES, geometries, films, sols, coefficients,
+                                                   delta, kp):
+        if thermal_perturbation:
+            K = thermal_stiffness(bearing, geometry, sol)
+        states.append(SideState(side=side, geometry=geometry, film_m=float(h),
+                                pad_load_N=float(sol.load_N), pivot_deflection_m=float(d),
+                                pivot_stiffness_N_m=float(k), K=np.asarray(K, float),
+                                C=np.asarray(C, float), solution=sol))
+    x = states[0].film_m - states[0].pivot_deflection_m
+    return OperatingPoint(x_m=float(x), load_N=load, clearance_m=cl, direct=states[0],
+                          reverse=states[1], thermal_perturbation=bool(thermal_perturbation),
+                          newton_iterations=iteration)
