@@ -26,3 +26,11 @@ __all__ = [
     "pad_mass_from_thickness", "pad_sets", "pad_stability", "solve_operating_point",
     "thermal_stiffness",
 ]
+
+from thrustdyn.models.pad_stability.maps import StabilityMap, stability_map  # noqa: E402
+from thrustdyn.models.pad_stability.nonlinear import (  # noqa: E402
+    FreeResponse, fit_damped_oscillation, free_response, mode_initial_state,
+)
+
+__all__ += ["FreeResponse", "StabilityMap", "fit_damped_oscillation", "free_response",
+            "mode_initial_state", "stability_map"]

@@ -8,9 +8,9 @@ deflections δ(W) (``bearing.pivot``; the pad retreats from the collar), the two
     (h_d − δ_d(W_d)) + (h_r − δ_r(W_r)) = cl,        N_d·W_d − N_r·W_r = L
 
 fix (h_d, h_r); they are solved by Newton with the frozen-temperature free-tilt stiffness
-k0 = −dW/dh of each pad (``bearing.condensation.free_tilt_limit``) as derivative (the THD
-derivative differs slightly, so the convergence is linear with a small ratio; the residuals,
-not the derivative, decide convergence).
+k0 = −dW/dh of each pad (``bearing.condensation.free_tilt_limit``) as the first derivative
+and the secant slope of each side's THD load afterwards (the residuals, not the derivative,
+decide convergence).
 
 At the solved state each side's pads get the 3×3 restoring coefficients of the pad layer
 (``pad_dynamic_coefficients``: δQ = −K·δq − C·δq̇, Q = (W, M_pitch, M_roll),
@@ -179,6 +179,7 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
     if guesses is not None:
         films = np.array([s.film_pivot_m for s in guesses])
     identical = bearing.identical_sides
+    previous = None
     for iteration in range(1, max_iterations + 1):
         if identical and load == 0.0 and films[0] == films[1]:
             sol = _solve_side(bearing, geometries[0], films[0], sols[0])
@@ -191,9 +192,15 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
         coefficients = [pad_dynamic_coefficients(g, bearing.lubricant, s, bearing.pad_options)
                         for g, s in zip(geometries, sols)]
         k0 = np.array([free_tilt_limit(K, C)[0] for K, C in coefficients])
+        if previous is not None:  # secant slope of the THD curves once two iterates exist
+            dh, dw = films - previous[0], w - previous[1]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                secant = -dw / dh
+            k0 = np.where((np.abs(dh) > 1e-9 * films) & (secant > 0), secant, k0)
+        previous = (films.copy(), w.copy())
         r = np.array([np.sum(films - delta) - cl, n[0] * w[0] - n[1] * w[1] - load])
         scale = max(n[0] * w[0], n[1] * w[1], 1.0)
-        if abs(r[0]) <= 1e-10 * cl and abs(r[1]) <= 1e-9 * scale:
+        if abs(r[0]) <= 1e-10 * cl and abs(r[1]) <= 1e-7 * scale:
             break
         with np.errstate(divide="ignore"):
             compliance = np.where(np.isinf(kp), 0.0, k0 / kp)
@@ -205,7 +212,7 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
             step /= limit
         films = films + step
     else:
-        raise ConvergenceError("pad stability operating point", float(abs(r[1]) / scale), 1e-9,
+        raise ConvergenceError("pad stability operating point", float(abs(r[1]) / scale), 1e-7,
                                max_iterations, "net thrust residual / side load")
     states = []
     for side, geometry, h, sol, (K, C), d, k in zip(SIDES, geometries, films, sols, coefficients,

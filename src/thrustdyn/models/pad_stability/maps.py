@@ -1,0 +1,145 @@
+"""Stability maps: the least damped mode of :func:`pad_stability` over two parameters.
+
+A parameter is either a field of the bearing (``clearance_m``, ``speed_rad_s``,
+``inlet_temperature_K``; replaced with ``DoubleSidedBearing.with_changes``) or a keyword of
+:func:`pad_stability` (``load_N``, ``rotor_mass_kg``, ``pad_inertia_kg_m2``,
+``tilt_damping_N_m_s_rad``, ``pivot_damping_N_s_m``). Each row of the map (one value of the
+first parameter) is one task: its points run in order with the pad solutions of the previous
+point as the warm start (the result does not depend on it), rows run in worker processes
+(``bearing.parallel.parallel_map``). A point the pads cannot carry (FilmClosureError) is
+recorded as not solved (``solved`` = 0; its values are then not defined and are stored as
+NaN in the dataset only there).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Sequence
+
+import numpy as np
+import xarray as xr
+
+from thrustdyn.bearing.parallel import parallel_map
+from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
+from thrustdyn.models.pad_stability.analysis import pad_stability
+from thrustdyn.models.pad_stability.linear import KINDS
+
+BEARING_PARAMETERS = {"clearance_m": "m", "speed_rad_s": "rad/s", "inlet_temperature_K": "K"}
+MODEL_PARAMETERS = {"load_N": "N", "rotor_mass_kg": "kg", "pad_inertia_kg_m2": "kg m2",
+                    "tilt_damping_N_m_s_rad": "N m s rad-1", "pivot_damping_N_s_m": "N s m-1"}
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class StabilityMap:
+    """Least damped mode over (first, second): arrays of shape (n_first, n_second)."""
+
+    first: str
+    first_values: np.ndarray
+    second: str
+    second_values: np.ndarray
+    frequency_Hz: np.ndarray
+    damping_ratio: np.ndarray
+    growth_rate_1_s: np.ndarray
+    kind: np.ndarray
+    solved: np.ndarray
+    inputs: dict
+
+    @property
+    def stable(self) -> np.ndarray:
+        """True where solved and every mode decays."""
+        return self.solved & (np.where(self.solved, self.growth_rate_1_s, 0.0) < 0.0)
+
+    def to_dataset(self) -> xr.Dataset:
+        dims = (self.first, self.second)
+        units = {**BEARING_PARAMETERS, **MODEL_PARAMETERS}
+        nan = np.where(self.solved, 1.0, np.nan)
+        ds = xr.Dataset(
+            {"frequency": (dims, self.frequency_Hz * nan, {"units": "Hz",
+                           "long_name": "frequency of the least damped mode"}),
+             "damping_ratio": (dims, self.damping_ratio * nan, {"units": "1",
+                               "long_name": "damping ratio of the least damped mode"}),
+             "growth_rate": (dims, self.growth_rate_1_s * nan, {"units": "s-1"}),
+             "kind": (dims, self.kind, {"units": "1", "long_name": "kind of the least damped "
+                      "mode: index into the attribute kinds (-1: not solved)"}),
+             "stable": (dims, self.stable.astype(np.int8), {"units": "1"}),
+             "solved": (dims, self.solved.astype(np.int8), {"units": "1"})},
+            coords={self.first: (self.first, self.first_values, {"units": units[self.first]}),
+                    self.second: (self.second, self.second_values, {"units": units[self.second]})})
+        ds.attrs["kinds"] = ", ".join(KINDS)
+        return ds
+
+
+def _row(task):
+    bearing, first, a, second, values, kwargs = task
+    out = np.zeros((len(values), 4))
+    solved = np.zeros(len(values), dtype=bool)
+    guesses = None
+    for j, b in enumerate(values):
+        settings = dict(kwargs)
+        changes = {}
+        for name, value in ((first, a), (second, b)):
+            (changes if name in BEARING_PARAMETERS else settings)[name] = float(value)
+        point_bearing = bearing.with_changes(**changes) if changes else bearing
+        if guesses is not None and "clearance_m" in changes:
+            guesses = None  # the films move with the clearance: start from the middle
+        try:
+            result = pad_stability(point_bearing, _guesses=guesses, **settings)
+        except (FilmClosureError, ConvergenceError):
+            guesses = None
+            continue
+        ld = result.least_damped
+        out[j] = (ld.frequency_Hz, ld.damping_ratio, ld.growth_rate_1_s, KINDS.index(ld.kind))
+        solved[j] = True
+        guesses = tuple(s.solution for s in result.operating_point.sides)
+    return out, solved
+
+
+def stability_map(bearing, first: tuple[str, Sequence[float]], second: tuple[str, Sequence[float]],
+                  *, workers: int | None = None, progress: bool = False,
+                  **pad_stability_kwargs) -> StabilityMap:
+    """The least damped mode of :func:`pad_stability` over a grid of two parameters.
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+    first, second : (name, values)
+        A parameter name (module docstring; SI, unit in the name) and its values.
+    workers : int, optional
+        Processes (None: every core; 1: serial).
+    **pad_stability_kwargs
+        Everything else :func:`pad_stability` takes (rotor_mass_kg is required there).
+
+    Returns
+    -------
+    StabilityMap
+    """
+    names = {**BEARING_PARAMETERS, **MODEL_PARAMETERS}
+    parsed = []
+    for label, spec in (("first", first), ("second", second)):
+        try:
+            name, values = spec
+        except (TypeError, ValueError):
+            raise InputError(label, spec, "must be (parameter name, values)") from None
+        if name not in names:
+            raise InputError(label, name, f"must be one of {sorted(names)}")
+        values = np.asarray(values, dtype=float).ravel()
+        if values.size == 0 or not np.all(np.isfinite(values)):
+            raise InputError(f"{label} values", values, "must be a non-empty list of finite numbers")
+        if name in pad_stability_kwargs:
+            raise InputError(name, pad_stability_kwargs[name], "is a map parameter: do not also pass it")
+        parsed.append((name, values))
+    (n1, v1), (n2, v2) = parsed
+    if n1 == n2:
+        raise InputError("second", n2, "must differ from the first parameter")
+    tasks = [(bearing, n1, a, n2, v2, pad_stability_kwargs) for a in v1]
+    rows = parallel_map(_row, tasks, workers=workers, progress=progress,
+                        description="stability map")
+    values = np.array([r[0] for r in rows])
+    solved = np.array([r[1] for r in rows])
+    return StabilityMap(first=n1, first_values=v1, second=n2, second_values=v2,
+                        frequency_Hz=values[..., 0], damping_ratio=values[..., 1],
+                        growth_rate_1_s=values[..., 2],
+                        kind=np.where(solved, values[..., 3], -1).astype(int), solved=solved,
+                        inputs={"bearing": bearing.describe(), **{
+                            k: v for k, v in pad_stability_kwargs.items()
+                            if isinstance(v, (int, float, str, bool))}})
