@@ -1,0 +1,275 @@
+"""Linear stability of the pads and the collar (models/pad_stability): limits, closed forms,
+energy balance, the nonlinear film check, bad input."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from thrustdyn.bearing import DoubleSidedBearing, free_tilt_limit, frozen_tilt_limit
+from thrustdyn.bearing.pivot import LinearPivot
+from thrustdyn.errors import InputError
+from thrustdyn.models.pad_stability import (
+    PadSet, assemble, fit_damped_oscillation, free_response, least_damped, mode_initial_state,
+    modes, pad_mass_from_thickness, pad_stability, stability_map,
+)
+from thrustdyn.pad import PadSolverOptions
+
+COARSE = PadSolverOptions(n_r=11, n_theta=15)
+
+
+def make_bearing(name="decamillo-2", clearance_um=600.0, speed_rpm=14000.0, inlet_C=55.0,
+                 options=COARSE, **kw):
+    """The one place the tests build a DoubleSidedBearing from named parameter sets."""
+    return DoubleSidedBearing.from_names(name, clearance_um=clearance_um, speed_rpm=speed_rpm,
+                                         inlet_temperature_C=inlet_C, pad_options=options, **kw)
+
+
+@pytest.fixture(scope="module")
+def loaded():
+    """Bearing #2 at 600 µm, 2 kN: the sides differ (the reverse side lightly loaded)."""
+    bearing = make_bearing()
+    return bearing, pad_stability(bearing, rotor_mass_kg=213.0, load_N=2000.0)
+
+
+def _collar_mode(result):
+    return max(result.modes, key=lambda m: m.energy_fractions["collar axial"])
+
+
+def _one_dof_roots(m, c, k):
+    """Roots of m λ² + c λ + k = 0 (closed form)."""
+    disc = complex(c * c - 4 * m * k)
+    return (-c + np.sqrt(disc)) / (2 * m), (-c - np.sqrt(disc)) / (2 * m)
+
+
+def _sum_sides(result, fn):
+    return sum(np.array(fn(s)) * s.n_pads for s in result.operating_point.sides)
+
+
+def test_result_contract(loaded):
+    bearing, r = loaded
+    d = r.to_dict()
+    assert set(d) >= {"modes", "least_damped", "stable"}
+    assert {"frequency_Hz", "damping_ratio", "kind"} <= set(d["modes"][0])
+    assert d["stable"] is True and r.stable
+    assert r.least_damped.damping_ratio == min(m.damping_ratio for m in r.modes)
+    # every DOF gives one mode (underdamped pairs and real ones)
+    n_dof = 1 + 2 * (bearing.direct.n_pads + bearing.reverse_geometry.n_pads)
+    assert len(r.modes) == n_dof
+    ds = r.to_dataset()
+    for name in ("frequency", "damping_ratio", "growth_rate", "x", "load", "direct_film"):
+        assert "units" in ds[name].attrs
+    # the static state carries the load
+    op = r.operating_point
+    net = op.direct.n_pads * op.direct.pad_load_N - op.reverse.n_pads * op.reverse.pad_load_N
+    assert net == pytest.approx(2000.0, rel=1e-6)
+    assert op.direct.film_m + op.reverse.film_m == pytest.approx(bearing.clearance_m, rel=1e-12)
+
+
+def test_pad_patterns_with_waves_are_the_single_pad_modes(loaded):
+    """Only the in-phase pattern moves the collar: every other pad mode is a mode of one pad
+    with the collar held (its eigenvalue repeated N − 1 times per side)."""
+    _, r = loaded
+    for ps in r.system.pad_sets:
+        single = modes(assemble([dataclasses.replace(ps, n_pads=1)], None))
+        for m in single:
+            matches = [x for x in r.modes if abs(x.eigenvalue - m.eigenvalue) < 1e-7 * abs(m.eigenvalue)]
+            assert len(matches) == ps.n_pads - 1
+            assert all(x.side == ps.side and x.pattern != "in phase" for x in matches)
+
+
+def test_tiny_pad_inertia_recovers_free_tilt_coefficients(loaded):
+    """J → 0 with a slow collar (ω·C_tt/K_tt ≪ 1): the collar mode is that of one mass on the
+    free-tilt coefficients k0, c0 of bearing.condensation (today's free-tilt damping)."""
+    _, r = loaded
+    mass = 2.0e5  # kg: ω ≈ 30 rad/s, far below the pads' tilt relaxation K_tt/C_tt ≈ 3e3 rad/s
+    j = 1e-9 * r.system.pad_sets[0].pitch_inertia_kg_m2
+    sets = [dataclasses.replace(ps, pitch_inertia_kg_m2=j, roll_inertia_kg_m2=j)
+            for ps in r.system.pad_sets]
+    lam = _collar_mode_of(assemble(sets, mass))
+    k0, c0 = _sum_sides(r, lambda s: free_tilt_limit(s.K, s.C))
+    expected = _one_dof_roots(mass, c0, k0)[0]
+    assert lam.real == pytest.approx(expected.real, rel=2e-3)
+    assert lam.imag == pytest.approx(expected.imag, rel=2e-3)
+    # ... and it is not the frozen-tilt one (the test can tell them apart)
+    kf, cf = _sum_sides(r, lambda s: (s.K[0, 0], s.C[0, 0]))
+    frozen = _one_dof_roots(mass, cf, kf)[0]
+    assert abs(lam - frozen) > 20 * abs(lam - expected)
+
+
+def _collar_mode_of(system):
+    ms = modes(system)
+    return max(ms, key=lambda m: m.energy_fractions["collar axial"]).eigenvalue
+
+
+def test_huge_pad_inertia_recovers_frozen_tilt_coefficients(loaded):
+    """J → ∞: the pads cannot follow, the collar sees K_hh, C_hh (bearing.frozen_tilt_limit)."""
+    _, r = loaded
+    j = 1e6 * r.system.pad_sets[0].pitch_inertia_kg_m2
+    sets = [dataclasses.replace(ps, pitch_inertia_kg_m2=j, roll_inertia_kg_m2=j)
+            for ps in r.system.pad_sets]
+    lam = _collar_mode_of(assemble(sets, 213.0))
+    k, c = _sum_sides(r, lambda s: frozen_tilt_limit(s.K, s.C, j))
+    expected = _one_dof_roots(213.0, c, k)[0]
+    assert lam.real == pytest.approx(expected.real, rel=1e-4)
+    assert lam.imag == pytest.approx(expected.imag, rel=1e-4)
+
+
+def _cardano_cubic(a, b, c, d):
+    """The three real roots of a x³ + b x² + c x + d (trigonometric form, Δ > 0)."""
+    p = (3 * a * c - b * b) / (3 * a * a)
+    q = (2 * b**3 - 9 * a * b * c + 27 * a * a * d) / (27 * a**3)
+    r = 2 * math.sqrt(-p / 3)
+    phi = math.acos(3 * q / (p * r))
+    return sorted(r * math.cos((phi - 2 * math.pi * k) / 3) - b / (3 * a) for k in range(3))
+
+
+@pytest.mark.parametrize("sign", [1.0, -1.0])
+def test_single_pad_on_a_linear_film_matches_the_closed_form_3dof(sign):
+    """Collar + one pad (pitch, roll) on a symmetric linear film with Rayleigh damping
+    C = a·M + b·K: ω² from the characteristic cubic det(K − ω²M) = 0 (Cardano), then
+    λ = −ζω ± iω√(1 − ζ²) with ζ = a/(2ω) + bω/2 (exact for proportional damping)."""
+    m, jp, jr = 50.0, 2e-3, 3e-3
+    K = np.array([[2.0e8, 4.0e5, -1.0e5], [4.0e5, 5.0e3, 2.0e2], [-1.0e5, 2.0e2, 4.0e3]])
+    a, b = 30.0, 2.0e-5
+    M = np.diag([m, jp, jr])
+    # sign = −1 (reverse side): the film opens with −ξ; the damping must follow the same T
+    T = np.diag([sign, 1.0, 1.0])
+    Kf, Cf = T @ K @ T, T @ (a * M + b * K) @ T
+    pad = PadSet(side="direct", n_pads=1, sign=sign, K=Kf, C=Cf, pitch_inertia_kg_m2=jp,
+                 roll_inertia_kg_m2=jr)
+    lam = np.array(sorted((x.eigenvalue for x in modes(assemble([pad], m))), key=abs))
+    # det(K − s M), s = ω²: coefficients of −m jp jr s³ + ... expanded by hand
+    k11, k12, k13, k22, k23, k33 = K[0, 0], K[0, 1], K[0, 2], K[1, 1], K[1, 2], K[2, 2]
+    c3 = -m * jp * jr
+    c2 = m * jp * k33 + m * jr * k22 + jp * jr * k11
+    c1 = -(m * (k22 * k33 - k23**2) + jp * (k11 * k33 - k13**2) + jr * (k11 * k22 - k12**2))
+    c0 = np.linalg.det(K)
+    omegas = np.sqrt(_cardano_cubic(c3, c2, c1, c0))
+    zetas = a / (2 * omegas) + b * omegas / 2
+    expected = -zetas * omegas + 1j * omegas * np.sqrt(1 - zetas**2)
+    np.testing.assert_allclose(lam, sorted(expected, key=abs), rtol=1e-9)
+
+
+def test_free_decay_dissipates_what_the_damping_matrix_predicts(loaded):
+    """One reverse pad (collar held), nonlinear film: the loss of the pad's mechanical energy
+    E = ½q̇ᵀMq̇ + ½qᵀK_s q over a free decay equals ∫(q̇ᵀC q̇ + q̇ᵀK_a q)dt of the linear
+    C and the skew part K_a of K, evaluated along the simulated (Reynolds) trajectory."""
+    bearing, r = loaded
+    ps = next(p for p in r.system.pad_sets if p.side == "reverse")
+    one = assemble([dataclasses.replace(ps, n_pads=1)], None)
+    mode = least_damped(modes(one))
+    tilt = 1e-3 * r.operating_point.reverse.film_m / bearing.reverse_geometry.outer_radius_m
+    u0, v0 = mode_initial_state(mode, tilt)
+    period = 2 * np.pi / abs(mode.eigenvalue.imag)
+    resp = free_response(r.operating_point, one, u0, v0, 3 * period, bearing=bearing,
+                         n_samples=3000)
+    q = resp.u
+    qd = np.gradient(q, resp.t_s, axis=1, edge_order=2)
+    M, K, C = one.mass, one.stiffness, one.damping
+    Ks, Ka = 0.5 * (K + K.T), 0.5 * (K - K.T)
+    energy = 0.5 * np.einsum("it,ij,jt->t", qd, M, qd) + 0.5 * np.einsum("it,ij,jt->t", q, Ks, q)
+    power = np.einsum("it,ij,jt->t", qd, C, qd) + np.einsum("it,ij,jt->t", qd, Ka, q)
+    predicted = np.trapezoid(power, resp.t_s)
+    lost = energy[0] - energy[-1]
+    assert lost > 0.9 * energy[0]  # it does decay
+    assert lost == pytest.approx(predicted, rel=1e-2)
+
+
+def test_frozen_temperature_assumption_bounded_by_the_thermal_perturbation():
+    """The quasi-static THD stiffness (temperature re-settled) in place of the frozen one moves
+    the least damped mode by little at the Table 4 nominal point: the bound stated in the
+    module (frequency within 5 %, damping ratio within 0.03)."""
+    bearing = make_bearing()
+    frozen = pad_stability(bearing, rotor_mass_kg=213.0, load_N=2000.0)
+    thermal = pad_stability(bearing, rotor_mass_kg=213.0, load_N=2000.0, thermal_perturbation=True)
+    a, b = frozen.least_damped, thermal.least_damped
+    assert b.frequency_Hz == pytest.approx(a.frequency_Hz, rel=0.05)
+    assert abs(b.damping_ratio - a.damping_ratio) < 0.03
+    # the two stiffnesses differ (the option does something)
+    assert not np.allclose(frozen.operating_point.direct.K, thermal.operating_point.direct.K,
+                           rtol=1e-3)
+
+
+def test_stiff_linear_pivot_recovers_the_rigid_pivot(loaded):
+    bearing, rigid = loaded
+    stiff = pad_stability(bearing, rotor_mass_kg=213.0, load_N=2000.0,
+                          pivot=LinearPivot(pad_stiffness_N_m=1e12), pad_thickness_m=0.04)
+    kept = sorted((m.eigenvalue for m in stiff.modes if m.kind != "pad axial"), key=abs)
+    np.testing.assert_allclose(kept, sorted((m.eigenvalue for m in rigid.modes), key=abs),
+                               rtol=1e-3)  # k_film/k_pivot ~ 1e-5; degenerate clusters ~1e-4
+    soft = pad_stability(bearing, rotor_mass_kg=213.0, load_N=2000.0,
+                         pivot=LinearPivot(pad_stiffness_N_m=2e8), pad_thickness_m=0.04)
+    assert any(m.kind == "pad axial" for m in soft.modes)
+    assert _collar_mode(soft).frequency_Hz < _collar_mode(rigid).frequency_Hz  # series spring
+
+
+def test_pad_mass_from_thickness():
+    g = make_bearing().direct
+    assert pad_mass_from_thickness(g, 0.02) == pytest.approx(7850 * g.pad_area_m2 * 0.02)
+
+
+def test_stability_map_matches_single_points():
+    bearing = make_bearing()
+    loads = [0.0, 3000.0]
+    m = stability_map(bearing, ("clearance_m", [400e-6, 600e-6]), ("load_N", loads),
+                      rotor_mass_kg=213.0, workers=1)
+    one = pad_stability(bearing.with_changes(clearance_m=400e-6), rotor_mass_kg=213.0,
+                        load_N=3000.0)
+    assert m.damping_ratio[0, 1] == pytest.approx(one.least_damped.damping_ratio, rel=1e-6)
+    assert m.frequency_Hz[0, 1] == pytest.approx(one.least_damped.frequency_Hz, rel=1e-6)
+    ds = m.to_dataset()
+    assert ds["clearance_m"].attrs["units"] == "m" and ds["frequency"].attrs["units"] == "Hz"
+    assert m.solved.all() and m.stable.all()
+
+
+@pytest.mark.parametrize("kwargs, field", [
+    ({"pad_inertia_kg_m2": 0.0}, "pad_inertia_kg_m2"),
+    ({"pad_inertia_kg_m2": -1e-3}, "pad_inertia_kg_m2"),
+    ({"pad_mass_kg": 0.0}, "pad_mass_kg"),
+    ({"pad_thickness_m": -0.01}, "pad_thickness_m"),
+    ({"rotor_mass_kg": 0.0}, "rotor_mass_kg"),
+    ({"pivot": LinearPivot(pad_stiffness_N_m=1e9)}, "pad_mass_kg"),
+    ({"tilt_damping_N_m_s_rad": -1.0}, "tilt_damping_N_m_s_rad"),
+])
+def test_bad_input_names_the_field(kwargs, field):
+    bearing = make_bearing()
+    settings = {"rotor_mass_kg": 213.0, **kwargs}
+    with pytest.raises(InputError) as info:
+        pad_stability(bearing, **settings)
+    assert info.value.field == field
+
+
+def test_pivot_outside_the_pad_is_bad_input():
+    bearing = make_bearing()
+    outside = bearing.direct.model_copy(update={"pivot_offset": 1.2})
+    with pytest.raises(InputError) as info:
+        pad_stability(bearing.with_changes(direct=outside), rotor_mass_kg=213.0)
+    assert "pivot_offset" in info.value.field
+
+
+@pytest.mark.slow
+def test_nonlinear_growth_rates_agree_with_the_linear_eigenvalues():
+    """Film re-solved from Reynolds at every step (isothermal at the settled field), started
+    along a linear mode at 0.1 % of the film: the fitted decay rate and frequency agree with
+    the eigenvalue within 5 % — one pad with the collar held, and the collar with all pads."""
+    bearing = make_bearing("decamillo-1", options=PadSolverOptions())
+    r = pad_stability(bearing, rotor_mass_kg=213.0, load_N=2000.0)
+    op = r.operating_point
+    ps = next(p for p in r.system.pad_sets if p.side == "reverse")
+    one = assemble([dataclasses.replace(ps, n_pads=1)], None)
+    mode = least_damped(modes(one))
+    u0, v0 = mode_initial_state(mode, 1e-3 * op.reverse.film_m / bearing.direct.outer_radius_m)
+    resp = free_response(op, one, u0, v0, 4 * 2 * np.pi / abs(mode.eigenvalue), bearing=bearing)
+    i = int(np.argmax(np.abs(u0)))
+    sigma, omega = fit_damped_oscillation(resp.t_s, resp.u[i])
+    assert sigma == pytest.approx(mode.eigenvalue.real, rel=0.05)
+    assert omega == pytest.approx(mode.eigenvalue.imag, rel=0.05)
+    collar = _collar_mode(r)
+    u0, v0 = mode_initial_state(collar, 1e-3 * op.reverse.film_m, coordinate=0)
+    resp = free_response(op, r.system, u0, v0, 4 * 2 * np.pi / abs(collar.eigenvalue),
+                         bearing=bearing)
+    sigma, omega = fit_damped_oscillation(resp.t_s, resp.u[0])
+    assert sigma == pytest.approx(collar.eigenvalue.real, rel=0.05)
+    assert omega == pytest.approx(collar.eigenvalue.imag, rel=0.05)
