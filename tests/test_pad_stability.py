@@ -273,3 +273,18 @@ def test_nonlinear_growth_rates_agree_with_the_linear_eigenvalues():
     sigma, omega = fit_damped_oscillation(resp.t_s, resp.u[0])
     assert sigma == pytest.approx(collar.eigenvalue.real, rel=0.05)
     assert omega == pytest.approx(collar.eigenvalue.imag, rel=0.05)
+
+
+def test_stability_map_figure():
+    from thrustdyn.models.pad_stability.maps import StabilityMap
+    from thrustdyn.plots.pad_stability import plot_stability_map
+
+    f = np.array([[100.0, 120.0, 150.0], [90.0, 110.0, 140.0]])
+    z = np.array([[0.2, 0.05, -0.02], [0.3, 0.1, 0.01]])
+    m = StabilityMap(first="clearance_m", first_values=np.array([4e-4, 6e-4]),
+                     second="load_N", second_values=np.array([0.0, 5e3, 1e4]),
+                     frequency_Hz=f, damping_ratio=z, growth_rate_1_s=-z * f,
+                     kind=np.array([[0, 4, 4], [0, 0, 2]]), solved=np.ones((2, 3), bool), inputs={})
+    fig = plot_stability_map(m, title="test")
+    assert len(fig.axes) == 4  # two panels, two colour bars
+    assert m.stable.tolist() == [[True, True, False], [True, True, True]]

@@ -1,0 +1,59 @@
+"""Stability maps of the pads and the collar: frequency and damping ratio of the least damped
+mode over two parameters, with the stability boundary (ζ = 0) and the mode kind."""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.figure import Figure
+
+# SI coordinate -> (label, factor, offset) for the axes (display units only)
+_AXES = {
+    "load_N": ("static load [kN]", 1e-3, 0.0),
+    "clearance_m": ("axial clearance [µm]", 1e6, 0.0),
+    "inlet_temperature_K": ("oil inlet temperature [°C]", 1.0, -273.15),
+    "speed_rad_s": ("shaft speed [rpm]", 60.0 / (2 * np.pi), 0.0),
+    "rotor_mass_kg": ("rotor mass [kg]", 1.0, 0.0),
+    "pad_inertia_kg_m2": ("pad inertia [kg·m²]", 1.0, 0.0),
+    "tilt_damping_N_m_s_rad": ("pivot tilt damping [N·m·s/rad]", 1.0, 0.0),
+    "pivot_damping_N_s_m": ("pivot damping [N·s/m]", 1.0, 0.0),
+}
+
+
+def _axis(name, values):
+    label, factor, offset = _AXES.get(name, (name, 1.0, 0.0))
+    return label, np.asarray(values, float) * factor + offset
+
+
+def plot_stability_map(stability_map, title: str | None = None) -> Figure:
+    """Two panels over (first, second): the least damped mode's frequency [Hz] and damping
+    ratio, the ζ = 0 contour (stability threshold) where it is crossed, and the points where
+    the least damped mode is a pad mode marked."""
+    m = stability_map
+    ylabel, y = _axis(m.first, m.first_values)
+    xlabel, x = _axis(m.second, m.second_values)
+    fig = Figure(figsize=(11.0, 4.4), layout="constrained")
+    solved = m.solved
+    panels = [("frequency of the least damped mode [Hz]", m.frequency_Hz, "viridis"),
+              ("damping ratio of the least damped mode", m.damping_ratio, "coolwarm_r")]
+    for k, (label, data, cmap) in enumerate(panels):
+        ax = fig.add_subplot(1, 2, k + 1)
+        shown = np.ma.masked_where(~solved, data)
+        if len(x) > 1 and len(y) > 1:
+            mesh = ax.pcolormesh(x, y, shown, shading="nearest", cmap=cmap)
+        else:
+            mesh = ax.scatter(np.repeat(x[None], len(y), 0), np.repeat(y[:, None], len(x), 1),
+                              c=shown, cmap=cmap)
+        fig.colorbar(mesh, ax=ax, label=label)
+        if k == 1 and len(x) > 1 and len(y) > 1 and np.nanmin(np.where(solved, data, np.nan)) < 0 < \
+                np.nanmax(np.where(solved, data, np.nan)):
+            ax.contour(x, y, np.where(solved, data, np.nan), levels=[0.0], colors="k")
+        pad = solved & (m.kind > 0)
+        if np.any(pad):
+            yy, xx = np.nonzero(pad)
+            ax.plot(x[xx], y[yy], "k.", ms=3, label="least damped: a pad mode")
+            ax.legend(loc="upper right", fontsize=7)
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+    if title:
+        fig.suptitle(title)
+    return fig
