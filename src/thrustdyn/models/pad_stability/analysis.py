@@ -185,7 +185,7 @@ def pad_stability(bearing, *, rotor_mass_kg: float, load_N: float = 0.0,
                   pad_inertia_kg_m2=None, pad_mass_kg: float | None = None,
                   pad_thickness_m: float | None = None, pivot=None,
                   pivot_damping_N_s_m: float = 0.0, tilt_damping_N_m_s_rad: float = 0.0,
-                  thermal_perturbation: bool = False, _guesses=None) -> PadStabilityResult:
+                  thermal_perturbation: bool = False, initial=None) -> PadStabilityResult:
     """Eigenvalues of the collar with every pad of both sides of ``bearing`` at a static thrust.
 
     Parameters
@@ -208,6 +208,8 @@ def pad_stability(bearing, *, rotor_mass_kg: float, load_N: float = 0.0,
         Viscous damping of the pivot in translation [N·s/m] and rotation [N·m·s/rad] (≥ 0).
     thermal_perturbation : bool
         Quasi-static THD film stiffness instead of the frozen-temperature one (assumption A3).
+    initial : OperatingPoint, optional
+        A neighbouring point's ``result.operating_point`` (warm start only).
 
     Returns
     -------
@@ -235,7 +237,7 @@ def pad_stability(bearing, *, rotor_mass_kg: float, load_N: float = 0.0,
     for geometry, side in ((bearing.direct, "direct"), (bearing.reverse_geometry, "reverse")):
         _inertias(geometry, pad_inertia_kg_m2, side)
     op = solve_operating_point(bearing, load_N=load_N, pivot=pivot,
-                               thermal_perturbation=thermal_perturbation, guesses=_guesses)
+                               thermal_perturbation=thermal_perturbation, initial=initial)
     sets = pad_sets(op, pad_inertia_kg_m2=pad_inertia_kg_m2, pad_mass_kg=pad_mass_kg,
                     pad_thickness_m=pad_thickness_m, pivot_damping_N_s_m=pivot_damping_N_s_m,
                     tilt_damping_N_m_s_rad=tilt_damping_N_m_s_rad)

@@ -80,17 +80,15 @@ def _row(task):
         for name, value in ((first, a), (second, b)):
             (changes if name in BEARING_PARAMETERS else settings)[name] = float(value)
         point_bearing = bearing.with_changes(**changes) if changes else bearing
-        if guesses is not None and "clearance_m" in changes:
-            guesses = None  # the films move with the clearance: start from the middle
         try:
-            result = pad_stability(point_bearing, _guesses=guesses, **settings)
+            result = pad_stability(point_bearing, initial=guesses, **settings)
         except (FilmClosureError, ConvergenceError):
             guesses = None
             continue
         ld = result.least_damped
         out[j] = (ld.frequency_Hz, ld.damping_ratio, ld.growth_rate_1_s, KINDS.index(ld.kind))
         solved[j] = True
-        guesses = tuple(s.solution for s in result.operating_point.sides)
+        guesses = result.operating_point
     return out, solved
 
 

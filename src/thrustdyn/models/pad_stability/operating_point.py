@@ -53,6 +53,8 @@ class SideState:
     K: np.ndarray
     C: np.ndarray
     solution: PadSolution
+    load_slope_N_m: float
+    """−dW/dh of one pad used by the last Newton step (THD secant, else frozen free tilt)."""
 
     @property
     def n_pads(self) -> int:
@@ -138,8 +140,21 @@ def thermal_stiffness(bearing, geometry, solution: PadSolution, relative_step: f
     return K
 
 
+def _newton_step(films, residual, slope, kp, n) -> np.ndarray:
+    """Step of (h_d, h_r) for the residuals (gap [m], net thrust [N]) with pad slopes
+    k = −dW/dh and pivot stiffnesses k_p: d(h − δ)/dh = 1 + k/k_p, d(N_d W_d − N_r W_r)/dh.
+    Capped at half of each film."""
+    with np.errstate(divide="ignore"):
+        compliance = np.where(np.isinf(kp), 0.0, slope / kp)
+    jac = np.array([[1.0 + compliance[0], 1.0 + compliance[1]],
+                    [-n[0] * slope[0], n[1] * slope[1]]])
+    step = np.linalg.solve(jac, -residual)
+    limit = float(np.max(np.abs(step) / (0.5 * films)))
+    return step / limit if limit > 1.0 else step
+
+
 def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
-                          thermal_perturbation: bool = False, guesses=None,
+                          thermal_perturbation: bool = False, initial=None,
                           max_iterations: int = 60) -> OperatingPoint:
     """Films, pad loads and film coefficients of both sides at the net thrust load_N [N].
 
@@ -153,8 +168,10 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
     thermal_perturbation : bool
         K from quasi-static THD differences (:func:`thermal_stiffness`) instead of frozen
         temperature.
-    guesses : (PadSolution, PadSolution), optional
-        Neighbouring direct/reverse solutions on the same grid (warm start only).
+    initial : OperatingPoint, optional
+        A neighbouring operating point of the same bearing layout and grid (warm start: its
+        films, pad solutions and load slopes give the first Newton step; the converged result
+        does not depend on it).
 
     Returns
     -------
@@ -175,11 +192,18 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
     cl = bearing.clearance_m
     n = np.array([g.n_pads for g in geometries], dtype=float)
     films = np.array([0.5 * cl, 0.5 * cl])
-    sols = list(guesses) if guesses is not None else [None, None]
-    if guesses is not None:
-        films = np.array([s.film_pivot_m for s in guesses])
-    identical = bearing.identical_sides
+    sols = [None, None]
     previous = None
+    if initial is not None:
+        old = initial.sides
+        sols = [s.solution for s in old]
+        films = np.array([s.film_m for s in old])
+        w = np.array([s.pad_load_N for s in old])
+        delta = np.array([float(np.asarray(model.deflection_m(x))) for x in w])
+        kp = np.array([float(np.asarray(model.stiffness_N_m(x))) for x in w])
+        r = np.array([np.sum(films - delta) - cl, n[0] * w[0] - n[1] * w[1] - load])
+        films = films + _newton_step(films, r, np.array([s.load_slope_N_m for s in old]), kp, n)
+    identical = bearing.identical_sides
     for iteration in range(1, max_iterations + 1):
         if identical and load == 0.0 and films[0] == films[1]:
             sol = _solve_side(bearing, geometries[0], films[0], sols[0])
@@ -202,27 +226,20 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
         scale = max(n[0] * w[0], n[1] * w[1], 1.0)
         if abs(r[0]) <= 1e-10 * cl and abs(r[1]) <= 1e-7 * scale:
             break
-        with np.errstate(divide="ignore"):
-            compliance = np.where(np.isinf(kp), 0.0, k0 / kp)
-        jac = np.array([[1.0 + compliance[0], 1.0 + compliance[1]],
-                        [-n[0] * k0[0], n[1] * k0[1]]])
-        step = np.linalg.solve(jac, -r)
-        limit = float(np.max(np.abs(step) / (0.5 * films)))
-        if limit > 1.0:
-            step /= limit
-        films = films + step
+        films = films + _newton_step(films, r, k0, kp, n)
     else:
         raise ConvergenceError("pad stability operating point", float(abs(r[1]) / scale), 1e-7,
                                max_iterations, "net thrust residual / side load")
     states = []
-    for side, geometry, h, sol, (K, C), d, k in zip(SIDES, geometries, films, sols, coefficients,
-                                                   delta, kp):
+    for side, geometry, h, sol, (K, C), d, k, slope in zip(SIDES, geometries, films, sols,
+                                                          coefficients, delta, kp, k0):
         if thermal_perturbation:
             K = thermal_stiffness(bearing, geometry, sol)
         states.append(SideState(side=side, geometry=geometry, film_m=float(h),
                                 pad_load_N=float(sol.load_N), pivot_deflection_m=float(d),
                                 pivot_stiffness_N_m=float(k), K=np.asarray(K, float),
-                                C=np.asarray(C, float), solution=sol))
+                                C=np.asarray(C, float), solution=sol,
+                                load_slope_N_m=float(slope)))
     x = states[0].film_m - states[0].pivot_deflection_m
     return OperatingPoint(x_m=float(x), load_N=load, clearance_m=cl, direct=states[0],
                           reverse=states[1], thermal_perturbation=bool(thermal_perturbation),

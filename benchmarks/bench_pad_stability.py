@@ -1,0 +1,48 @@
+"""Benchmarks of the pad stability analysis (issue 13): one operating point with every pad of
+both sides, and a 20 × 20 stability map over (clearance, load) on 2 processes."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+
+def _best_of(fn, repeats=3):
+    best = np.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = fn()
+        best = min(best, time.perf_counter() - t0)
+    return best, out
+
+
+def run() -> list[dict]:
+    from thrustdyn.bearing import DoubleSidedBearing
+    from thrustdyn.models.pad_stability import pad_stability, stability_map
+
+    rows = []
+    bearing = DoubleSidedBearing.from_names("decamillo-2", clearance_um=600, speed_rpm=14000,
+                                            inlet_temperature_C=55)
+    for load in (0.0, 5000.0):
+        t, r = _best_of(lambda: pad_stability(bearing, rotor_mass_kg=213.0, load_N=load))
+        ld = r.least_damped
+        rows.append({"name": f"one operating point, bearing #2, 600 um, {load / 1e3:g} kN",
+                     "value": t, "unit": "s", "target": "<= 0.5",
+                     "note": f"{len(r.system.dofs)} DOF, THD pads, {r.operating_point.newton_iterations} "
+                             f"Newton steps; least damped {ld.kind} {ld.frequency_Hz:.1f} Hz "
+                             f"zeta {ld.damping_ratio:.3f}"})
+    t0 = time.perf_counter()
+    m = stability_map(bearing, ("clearance_m", np.linspace(260e-6, 600e-6, 20)),
+                      ("load_N", np.linspace(0.0, 10e3, 20)), rotor_mass_kg=213.0, workers=2)
+    t = time.perf_counter() - t0
+    rows.append({"name": "stability map 20 x 20 (clearance, load), bearing #2, 2 processes",
+                 "value": t, "unit": "s", "target": "<= 120",
+                 "note": f"{int(m.solved.sum())} points solved; least damping ratio "
+                         f"{float(np.min(m.damping_ratio[m.solved])):.3f}"})
+    return rows
+
+
+if __name__ == "__main__":
+    for row in run():
+        print(row)
