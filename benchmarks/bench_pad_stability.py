@@ -18,12 +18,12 @@ def _best_of(fn, repeats=3):
 
 
 def run() -> list[dict]:
-    from thrustdyn.bearing import DoubleSidedBearing
+    from thrustdyn.case import build_bearing
     from thrustdyn.models.pad_stability import pad_stability, stability_map
 
     rows = []
-    bearing = DoubleSidedBearing.from_names("decamillo-2", clearance_um=600, speed_rpm=14000,
-                                            inlet_temperature_C=55)
+    bearing = build_bearing("decamillo-2", clearance_um=600, speed_rpm=14000,
+                            inlet_temperature_C=55)
     for load in (0.0, 5000.0):
         t, r = _best_of(lambda: pad_stability(bearing, rotor_mass_kg=213.0, load_N=load))
         ld = r.least_damped

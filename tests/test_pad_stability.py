@@ -7,8 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from thrustdyn.bearing import DoubleSidedBearing, free_tilt_limit, frozen_tilt_limit
+from thrustdyn.bearing import free_tilt_limit, frozen_tilt_limit
 from thrustdyn.bearing.pivot import LinearPivot
+from thrustdyn.case import build_bearing
 from thrustdyn.errors import InputError
 from thrustdyn.models.pad_stability import (
     PadSet, assemble, fit_damped_oscillation, free_response, least_damped, mode_initial_state,
@@ -22,8 +23,8 @@ COARSE = PadSolverOptions(n_r=11, n_theta=15)
 def make_bearing(name="decamillo-2", clearance_um=600.0, speed_rpm=14000.0, inlet_C=55.0,
                  options=COARSE, **kw):
     """The one place the tests build a DoubleSidedBearing from named parameter sets."""
-    return DoubleSidedBearing.from_names(name, clearance_um=clearance_um, speed_rpm=speed_rpm,
-                                         inlet_temperature_C=inlet_C, pad_options=options, **kw)
+    return build_bearing(name, clearance_um=clearance_um, speed_rpm=speed_rpm,
+                         inlet_temperature_C=inlet_C, pad_options=options, **kw)
 
 
 @pytest.fixture(scope="module")
