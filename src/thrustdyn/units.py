@@ -35,3 +35,28 @@ def hz_to_rad_s(f_Hz):
 def rad_s_to_hz(omega_rad_s):
     """f [Hz] = ω/(2π)."""
     return omega_rad_s / (2.0 * math.pi)
+
+
+def m_to_um(x_m):
+    """Length [µm] = 1e6·x [m]."""
+    return x_m * 1e6
+
+
+def um_to_m(x_um):
+    """Length [m] = 1e-6·x [µm]."""
+    return x_um * 1e-6
+
+
+def pa_to_mpa(p_Pa):
+    """Pressure [MPa] = 1e-6·p [Pa]."""
+    return p_Pa * 1e-6
+
+
+def n_to_kn(f_N):
+    """Force [kN] = 1e-3·F [N]."""
+    return f_N * 1e-3
+
+
+def kn_to_n(f_kN):
+    """Force [N] = 1e3·F [kN]."""
+    return f_kN * 1e3

@@ -38,9 +38,15 @@ Settings come from the case's ``[studies]`` table (RigSettings below, every fiel
 look. The paper's numerical results are withheld: everything here is a blind prediction.
 
 Layout: settings.py (RigSettings, the --quick overlay), manifest.py (stage records, code
-fingerprint), report.py (report sections, report.md/html), case_objects.py and points.py
-(helpers on a case, the stored points and their views), simulation.py (RigSimulation) and
-stages/ (one module per stage: ``compute(sim, folder)``).
+fingerprint), case_objects.py and points.py (helpers on a case, the files a stage writes, the
+stored points and their views), simulation.py (RigSimulation: runs a stage's three parts and
+records them), and per stage three parts, each from the stage's data:
+
+- stages/<stage>.py: the computation, ``compute(sim)`` -> the stage's data object
+  (``datasets()``, ``summary()``);
+- thrustdyn.plots.rig_stages: its figures, ``<stage>_figures(data)``;
+- sections.py: its report prose and tables, ``<stage>_sections(data, figures)``; report.py
+  writes report.md/html from the stored sections of the stages in a folder.
 """
 
 from thrustdyn.studies.rig.case_objects import case_bearing_objects, linear_mode
@@ -53,12 +59,14 @@ from thrustdyn.studies.rig.manifest import (
     stage_records,
 )
 from thrustdyn.studies.rig.points import (
+    DataFile,
+    file_tag,
     response_view,
     time_response_from_dataset,
     transient_point,
     trapezoid,
 )
-from thrustdyn.studies.rig.report import write_rig_report
+from thrustdyn.studies.rig.report import fig_section, format_cell, table_section, write_rig_report
 from thrustdyn.studies.rig.settings import (
     QUICK_PAD_SOLVER,
     QUICK_SETTINGS,
@@ -81,11 +89,12 @@ from thrustdyn.studies.rig.settings import (
 from thrustdyn.studies.rig.simulation import FIGURE_DPI, QUICK_FIGURE_DPI, RigSimulation
 
 __all__ = [
-    "FIGURE_DPI", "MANIFEST", "QUICK_FIGURE_DPI", "QUICK_PAD_SOLVER", "QUICK_SETTINGS",
-    "STAGES", "STAGE_SETTINGS", "STUDIES", "STUDY_TITLES", "ChainSettings", "CurveSettings",
-    "LateralSettings", "PadMapSettings", "ResponseSettings", "RigSettings", "RigSimulation",
-    "StageResult", "StudyValues", "TransientSettings", "WaterfallSettings",
+    "DataFile", "FIGURE_DPI", "MANIFEST", "QUICK_FIGURE_DPI", "QUICK_PAD_SOLVER",
+    "QUICK_SETTINGS", "STAGES", "STAGE_SETTINGS", "STUDIES", "STUDY_TITLES", "ChainSettings",
+    "CurveSettings", "LateralSettings", "PadMapSettings", "ResponseSettings", "RigSettings",
+    "RigSimulation", "StageResult", "StudyValues", "TransientSettings", "WaterfallSettings",
     "case_bearing_objects", "check_stages", "code_fingerprint", "effective_case",
-    "linear_mode", "read_manifest", "response_view", "rig_settings", "stage_records",
-    "time_response_from_dataset", "transient_point", "trapezoid", "write_rig_report",
+    "fig_section", "file_tag", "format_cell", "linear_mode", "read_manifest", "response_view",
+    "rig_settings", "stage_records", "table_section", "time_response_from_dataset",
+    "transient_point", "trapezoid", "write_rig_report",
 ]

@@ -1,29 +1,83 @@
-"""Stored points of the stages and their views: the Table 8 time integration (module level,
-so it runs in worker processes), its load law, and views of stored responses and transients."""
+"""Stored points of the stages and their views: the files a stage writes (DataFile, file_tag),
+the Table 8 time integration (module level, so it runs in worker processes), its load law, and
+views of stored responses and transients."""
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 import xarray as xr
 
 from thrustdyn.io.case import Case
 from thrustdyn.studies.rig.settings import TransientSettings
+from thrustdyn.units import hz_to_rad_s, kn_to_n, rad_s_to_hz
+
+
+class DataFile(NamedTuple):
+    """One NetCDF file of a stage: its name in the stage folder, the data, extra attributes.
+
+    Attributes
+    ----------
+    name : str
+        File name inside ``out_dir/<stage>/`` (e.g. ``"pad_bearing-1.nc"``).
+    dataset : xarray.Dataset
+        The data, every numeric variable with its ``units`` attribute (SI or named unit).
+    attrs : dict
+        Attributes added on writing (after the run's ``case`` attribute), e.g. the static
+        load of the point.
+    """
+
+    name: str
+    dataset: xr.Dataset
+    attrs: dict
+
+
+def file_tag(value: float) -> str:
+    """A number as it appears in a file name: ``%g`` with '.' -> 'p' and '-' -> 'm'.
+
+    Parameters
+    ----------
+    value : float
+        Any number (in the unit the file name states next to it).
+
+    Returns
+    -------
+    str
+        E.g. ``file_tag(2.5) == "2p5"``, ``file_tag(-1) == "m1"``.
+    """
+    return f"{value:g}".replace(".", "p").replace("-", "m")
+
 
 def response_view(ds: xr.Dataset):
-    """A FrequencyResponse-like view of a stored response Dataset (map_point form), for
-    thrustdyn.plots.response.plot_frequency_response."""
+    """A FrequencyResponse-like view of a stored response Dataset (map_point form).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A stored harmonic-balance response: ``omega`` [rad/s], ``amplitude`` and
+        ``peak_to_peak`` [m] per (point, dof), ``stable``, ``is_fold``, ``bistable_low`` /
+        ``bistable_high`` [Hz].
+
+    Returns
+    -------
+    types.SimpleNamespace
+        ``omega_rad_s``, ``frequency_Hz``, ``amplitude`` [m], ``peak_to_peak`` [m],
+        ``stable``, ``is_fold``, ``folds`` (``omega_rad_s``, ``index``) and
+        ``bistable_intervals`` [rad/s], as thrustdyn.plots.response.plot_frequency_response
+        reads them.
+    """
     import types
 
     is_fold = np.asarray(ds["is_fold"].values, dtype=bool)
     omega = np.asarray(ds["omega"].values, dtype=float)
     folds = tuple(types.SimpleNamespace(omega_rad_s=float(omega[j]), index=int(j))
                   for j in np.flatnonzero(is_fold))
-    intervals = tuple((2 * np.pi * float(lo), 2 * np.pi * float(hi)) for lo, hi in
+    intervals = tuple((hz_to_rad_s(float(lo)), hz_to_rad_s(float(hi))) for lo, hi in
                       zip(ds["bistable_low"].values, ds["bistable_high"].values))
     return types.SimpleNamespace(
-        omega_rad_s=omega, frequency_Hz=omega / (2 * np.pi),
+        omega_rad_s=omega, frequency_Hz=rad_s_to_hz(omega),
         amplitude=np.asarray(ds["amplitude"].values), peak_to_peak=np.asarray(
             ds["peak_to_peak"].values), stable=np.asarray(ds["stable"].values, dtype=bool),
         is_fold=is_fold, folds=folds, bistable_intervals=intervals)
@@ -37,6 +91,27 @@ def transient_point(frequency_Hz: float, *, case: Case, n_positions: int, cache_
     The static load follows the trapezoid 0 -> level -> 0 kN (TrapezoidLoad through the
     loader) and the shaft carries A0·sin(2πft), A0 from the case's [excitation]; the
     peak-to-peak envelope per excitation cycle is stored with the series.
+
+    Parameters
+    ----------
+    frequency_Hz : float
+        Excitation frequency f [Hz].
+    case : Case
+        The case integrated (its static load is replaced by the trapezoid).
+    n_positions : int
+        Collar positions per bearing curve.
+    cache_dir : str or None
+        Bearing-curve disk cache (None: the default one).
+    settings : TransientSettings
+        The load law (times [s], level [kN]) and the integrator's method, rtol and samples
+        per excitation cycle.
+
+    Returns
+    -------
+    xarray.Dataset
+        TimeResponse.to_dataset() (time [s], x [m], v [m/s], static load [N], ...) with
+        ``envelope_time`` [s] and ``peak_to_peak`` [m] per excitation cycle, attributes
+        ``excitation_frequency_Hz`` and ``excitation_N``.
     """
     from thrustdyn.solvers.time_integration import SineExcitation, integrate
     from thrustdyn.studies.case_system import case_axial_system
@@ -48,7 +123,7 @@ def transient_point(frequency_Hz: float, *, case: Case, n_positions: int, cache_
     period = 1.0 / frequency_Hz
     t_end = law.end_s + s.tail_s
     n_t = math.ceil(t_end / period * s.points_per_cycle) + 1
-    res = integrate(system, (0.0, t_end), SineExcitation(2 * np.pi * frequency_Hz),
+    res = integrate(system, (0.0, t_end), SineExcitation(hz_to_rad_s(frequency_Hz)),
                     load_law=law, t_eval=np.linspace(0.0, t_end, n_t), method=s.method,
                     rtol=s.rtol, max_step=period / 8)
     mids, p2p = res.envelope(period)
@@ -62,7 +137,18 @@ def transient_point(frequency_Hz: float, *, case: Case, n_positions: int, cache_
 
 
 def time_response_from_dataset(ds: xr.Dataset):
-    """The TimeResponse of a stored transient (TimeResponse.to_dataset() form)."""
+    """The TimeResponse of a stored transient.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        TimeResponse.to_dataset() form (time [s], x [m], v [m/s], static_load [N],
+        excitation_factor, min_gap [m], optionally min_film [m]; attributes n_rhs, method).
+
+    Returns
+    -------
+    thrustdyn.solvers.time_integration.TimeResponse
+    """
     from thrustdyn.solvers.time_integration import TimeResponse
 
     film = ds["min_film"].values if "min_film" in ds else None
@@ -74,7 +160,19 @@ def time_response_from_dataset(ds: xr.Dataset):
 
 
 def trapezoid(s: TransientSettings):
+    """The trapezoidal static-load law of the transient stage (paper Fig. 23).
+
+    Parameters
+    ----------
+    s : TransientSettings
+        level_kN [kN], lead_s, ramp_up_s, hold_s, ramp_down_s [s].
+
+    Returns
+    -------
+    thrustdyn.solvers.time_integration.TrapezoidLoad
+        0 N for lead_s, up to level (in N) over ramp_up_s, held hold_s, down over ramp_down_s.
+    """
     from thrustdyn.solvers.time_integration import TrapezoidLoad
 
-    return TrapezoidLoad(level_N=s.level_kN * 1e3, t_start_s=s.lead_s, ramp_up_s=s.ramp_up_s,
+    return TrapezoidLoad(level_N=kn_to_n(s.level_kN), t_start_s=s.lead_s, ramp_up_s=s.ramp_up_s,
                          hold_s=s.hold_s, ramp_down_s=s.ramp_down_s)

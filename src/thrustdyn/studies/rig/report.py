@@ -1,5 +1,6 @@
-"""Report of the main job: the sections a stage records (figure, table) and report.md /
-report.html of an out folder, written from the stages' records."""
+"""Report of the main job: the section records a stage stores (fig_section, table_section;
+the stages' own sections are written by studies/rig/sections.py from their results) and
+report.md / report.html of an out folder, written from the stages' records alone."""
 
 from __future__ import annotations
 
@@ -13,16 +14,61 @@ from thrustdyn.errors import InputError
 from thrustdyn.studies.rig.manifest import stage_records
 from thrustdyn.studies.rig.settings import STAGES
 
-def _fig_section(title: str, caption: str, figure: str) -> dict:
+
+def fig_section(title: str, caption: str, figure: str) -> dict:
+    """A report section showing one figure.
+
+    Parameters
+    ----------
+    title : str
+        Section title.
+    caption : str
+        Caption (numbered 'Figure n.' when the report is written).
+    figure : str
+        PNG path relative to the out folder.
+
+    Returns
+    -------
+    dict
+        Section record: title, text, figures, table (None).
+    """
     return {"title": title, "text": caption, "figures": [figure], "table": None}
 
 
-def _table_section(title: str, text: str, rows: list[list]) -> dict:
+def table_section(title: str, text: str, rows: list[list]) -> dict:
+    """A report section showing one table.
+
+    Parameters
+    ----------
+    title : str
+        Section title.
+    text : str
+        Text above the table.
+    rows : list of list
+        Header row, then data rows; numbers are formatted by format_cell.
+
+    Returns
+    -------
+    dict
+        Section record: title, text, figures (none), table (rows of str).
+    """
     return {"title": title, "text": text, "figures": [],
-            "table": [[_cell(c) for c in row] for row in rows]}
+            "table": [[format_cell(c) for c in row] for row in rows]}
 
 
-def _cell(value) -> str:
+def format_cell(value) -> str:
+    """A table cell as text: integral floats without decimals, others with 4 significant
+    digits, non-finite as '–', anything else through str().
+
+    Parameters
+    ----------
+    value : object
+        The cell (a number in the unit its column header states, or text).
+
+    Returns
+    -------
+    str
+    """
     if isinstance(value, (float, np.floating)):
         v = float(value)
         if not math.isfinite(v):
@@ -33,14 +79,27 @@ def _cell(value) -> str:
     return str(value)
 
 
-def _tag(value: float) -> str:
-    return f"{value:g}".replace(".", "p").replace("-", "m")
-
-
 def write_rig_report(out_dir: str | Path, results: dict | None = None) -> Path:
-    """Write out_dir/report.md and report.html from the stages' records (the results of this
-    run, else the manifests on disk). A stage absent from the folder is listed as missing;
-    a referenced figure that is absent raises InputError naming it."""
+    """Write out_dir/report.md and report.html from the stages' records.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        A folder written by ``thrustdyn run``.
+    results : dict of str to StageResult, optional
+        The stages of this run; the others are read from their manifests on disk.
+
+    Returns
+    -------
+    Path
+        The HTML report.
+
+    Raises
+    ------
+    InputError
+        If the folder holds no stage, or a referenced figure is missing (naming it). A stage
+        absent from the folder is listed as missing in the report.
+    """
     from thrustdyn.io.report import ReportSection, write_report
 
     out_dir = Path(out_dir)

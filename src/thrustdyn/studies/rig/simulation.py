@@ -1,9 +1,15 @@
-"""RigSimulation: the main job on a case, stage by stage (the stages' computations in
-studies/rig/stages), each result recorded in a manifest and read back when up to date."""
+"""RigSimulation: the main job on a case, stage by stage, each result recorded in a manifest
+and read back when up to date.
+
+A stage is three parts: its computation (studies/rig/stages/<stage>.py, ``compute(sim)``
+returning the stage's data object with ``datasets()`` and ``summary()``), its figures
+(thrustdyn.plots.rig_stages, drawn from that data) and its report sections
+(studies/rig/sections.py, written from that data). RigSimulation._stage runs them in that
+order, writes the NetCDF files and figures, then the manifest (stage.nc) last.
+"""
 
 from __future__ import annotations
 
-import functools
 import hashlib
 import json
 import sys
@@ -38,10 +44,27 @@ QUICK_FIGURE_DPI = 60
 class RigSimulation:
     """The main job on a case: one method per stage (each returns a StageResult), run_all().
 
-    out_dir: results folder; quick: small grids (QUICK_SETTINGS); workers: processes for pad
-    points, tilting solves, maps and transients (None: all cores); cache_dir: bearing cache
-    (None: $THRUSTDYN_CACHE_DIR or ~/.cache/thrustdyn); progress: stage lines and bars on
-    stderr.
+    Parameters
+    ----------
+    case : Case
+        The case (its [studies] table read into RigSettings).
+    out_dir : str or Path
+        Results folder (one sub-folder per stage, sweep stores in ``sweeps/``).
+    quick : bool
+        Small grids (QUICK_SETTINGS) and a coarse pad grid.
+    workers : int or None
+        Processes for pad points, tilting solves, maps and transients (None: all cores).
+    cache_dir : str or Path or None
+        Bearing-curve disk cache (None: $THRUSTDYN_CACHE_DIR or ~/.cache/thrustdyn).
+    progress : bool
+        Stage lines and progress bars on stderr.
+    log : callable or None
+        Receives the stage lines instead of stderr.
+
+    Raises
+    ------
+    InputError
+        For a case that is not a Case, bad workers, or a bad [pad_solver] / [studies] table.
     """
 
     def __init__(self, case: Case, out_dir: str | Path, quick: bool = False,
@@ -69,14 +92,32 @@ class RigSimulation:
 
     # -- infrastructure -------------------------------------------------------------------------
     def log(self, message: str) -> None:
+        """Send one progress line to the run's log (stderr with progress, else nowhere).
+
+        Parameters
+        ----------
+        message : str
+        """
         self._log_fn(message)
 
     @property
     def n_positions(self) -> int:
+        """Collar positions per bearing curve ([studies.bearing_curves])."""
         return self.settings.bearing_curves.n_positions
 
     def input_hash(self, stage: str) -> str:
-        """Hash of what a stage's result depends on: the case, the settings, the code."""
+        """Hash of what a stage's result depends on: the case, the settings, the code.
+
+        Parameters
+        ----------
+        stage : str
+            A stage name (STAGES).
+
+        Returns
+        -------
+        str
+            24 hex digits.
+        """
         from thrustdyn.bearing.cache import canonical
 
         used = {k: getattr(self.settings, k) for k in STAGE_SETTINGS[stage]}
@@ -86,9 +127,36 @@ class RigSimulation:
         return hashlib.sha256(text.encode()).hexdigest()[:24]
 
     def rel(self, path: Path) -> str:
+        """A path inside the out folder, relative to it (POSIX form).
+
+        Parameters
+        ----------
+        path : Path
+
+        Returns
+        -------
+        str
+        """
         return Path(path).resolve().relative_to(self.out_dir.resolve()).as_posix()
 
     def save(self, ds: xr.Dataset, folder: Path, name: str, **attrs) -> str:
+        """Write a Dataset as NetCDF with the run's case name and the given attributes.
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+        folder : Path
+            The stage folder.
+        name : str
+            File name.
+        **attrs
+            Attributes added after ``case``.
+
+        Returns
+        -------
+        str
+            The file's path relative to the out folder.
+        """
         ds = ds.copy().assign_attrs(case=self.case.name, **attrs)
         ds.encoding = {}  # a dataset read back from a store keeps its file's layout otherwise
         for var in ds.variables.values():
@@ -96,6 +164,21 @@ class RigSimulation:
         return self.rel(save_dataset(ds, folder / name))
 
     def figure(self, fig, folder: Path, name: str) -> str:
+        """Save a figure as PNG (FIGURE_DPI, QUICK_FIGURE_DPI with quick) and close it.
+
+        Parameters
+        ----------
+        fig : matplotlib.figure.Figure
+        folder : Path
+            The stage folder.
+        name : str
+            File name.
+
+        Returns
+        -------
+        str
+            The file's path relative to the out folder.
+        """
         import matplotlib.pyplot as plt
 
         path = folder / name
@@ -103,7 +186,21 @@ class RigSimulation:
         plt.close(fig)
         return self.rel(path)
 
-    def _stage(self, name: str, compute: Callable[[Path], tuple[dict, list, list]]) -> StageResult:
+    def _write_stage(self, name: str, folder: Path) -> tuple[dict, list[str], list[dict]]:
+        """Compute a stage, write its NetCDF files and figures into folder; returns its
+        (summary, files, sections) for the manifest."""
+        from thrustdyn.plots.rig_stages import STAGE_FIGURES
+        from thrustdyn.studies.rig.sections import STAGE_SECTIONS
+
+        data = getattr(stages, name).compute(self)
+        files = [self.save(f.dataset, folder, f.name, **f.attrs) for f in data.datasets()]
+        figures: dict[str, str] = {}
+        for fig_name, fig in STAGE_FIGURES[name](data):
+            figures[fig_name] = self.figure(fig, folder, fig_name)
+        files += list(figures.values())
+        return data.summary(), files, STAGE_SECTIONS[name](data, figures)
+
+    def _stage(self, name: str) -> StageResult:
         if name in self.results:
             return self.results[name]
         folder = self.out_dir / name
@@ -125,7 +222,7 @@ class RigSimulation:
             folder.mkdir(parents=True, exist_ok=True)
             manifest.unlink(missing_ok=True)
             try:
-                summary, files, sections = compute(folder)
+                summary, files, sections = self._write_stage(name, folder)
             except ThrustdynError as error:
                 self.log(f"[{name}] FAILED: {error}")
                 error.add_note(f"in stage '{name}' of the rig run (out folder {self.out_dir})")
@@ -146,7 +243,17 @@ class RigSimulation:
         return result
 
     def laws(self, case: Case) -> dict:
-        """BearingCurves of every bearing of a case (bearing layer's disk cache; memoised)."""
+        """BearingCurves of every bearing of a case (bearing layer's disk cache; memoised).
+
+        Parameters
+        ----------
+        case : Case
+
+        Returns
+        -------
+        dict of str to BearingCurves
+            By bearing name, the run's n_positions.
+        """
         from thrustdyn.bearing.cache import canonical
         from thrustdyn.studies.case_system import case_bearing_laws
 
@@ -158,17 +265,57 @@ class RigSimulation:
         return self._laws[key]
 
     def study_case(self, study: str) -> Case:
+        """The case at the Table 4 nominal point of a study (installed bearings, speed, ...).
+
+        Parameters
+        ----------
+        study : str
+            'load', 'clearance', 'temperature' or 'speed'.
+
+        Returns
+        -------
+        Case
+        """
         from thrustdyn.studies.waterfall_case import study_case
 
         return study_case(self.case, study)
 
     def study_variant(self, study: str, value: float) -> Case:
+        """The study's case with its parameter set to one value.
+
+        Parameters
+        ----------
+        study : str
+            A Table 4 study.
+        value : float
+            In the study parameter's unit (kN, µm, °C, rpm).
+
+        Returns
+        -------
+        Case
+        """
         from thrustdyn.studies.waterfall_case import case_at, get_study
 
         return case_at(self.study_case(study), get_study(study).parameter, value)
 
     def sensitivity_map(self, case: Case, study: str, values, at_frequency_Hz=None):
-        """case_sensitivity_map with the run's grid and the store of the study in the out dir."""
+        """case_sensitivity_map with the run's grid and the store of the study in the out dir.
+
+        Parameters
+        ----------
+        case : Case
+            The case swept.
+        study : str
+            A Table 4 study (its parameter is swept; store ``out_dir/sweeps/<study>``).
+        values : sequence of float
+            Parameter values, in its unit.
+        at_frequency_Hz : float or None
+            Fixed excitation frequency of the extraction [Hz] (None: none).
+
+        Returns
+        -------
+        thrustdyn.studies.waterfall.SensitivityMap
+        """
         from thrustdyn.studies.waterfall_case import case_sensitivity_map, get_study
 
         s = self.settings.frequency_response
@@ -183,48 +330,57 @@ class RigSimulation:
     # -- stages ---------------------------------------------------------------------------------
     def pad_maps(self) -> StageResult:
         """Pressure, temperature and flow regime over one pad of each bearing (Figs. 8-9)."""
-        return self._stage("pad_maps", functools.partial(stages.pad_maps.compute, self))
+        return self._stage("pad_maps")
 
     def bearing_curves(self) -> StageResult:
         """F(x), C(x) of every operating point of the run (Figs. 10, 11, 15, 17, 19); the maps
         reuse them from the bearing layer's disk cache."""
-        return self._stage("bearing_curves", functools.partial(stages.bearing_curves.compute, self))
+        return self._stage("bearing_curves")
 
     def frequency_response(self) -> StageResult:
         """HB frequency response at the nominal point and over the Fig. 12 load family, with
         the backbones of the conservative part."""
-        return self._stage("frequency_response",
-                           functools.partial(stages.frequency_response.compute, self))
+        return self._stage("frequency_response")
 
     def waterfalls(self) -> StageResult:
         """The four Table 4 sensitivity maps (Figs. 13, 14, 16, 18, 20)."""
-        return self._stage("waterfalls", functools.partial(stages.waterfalls.compute, self))
+        return self._stage("waterfalls")
 
     def lateral(self) -> StageResult:
         """Collar tilting stiffness per Table 4 case (Table 5), bending modes with and without it
         (Table 6), Campbell diagram and mode shapes of case 1 (Figs. 7, 21, 22)."""
-        return self._stage("lateral", functools.partial(stages.lateral.compute, self))
+        return self._stage("lateral")
 
     def chain(self) -> StageResult:
         """Linearised modes of the axial chain (case [chain] or the rig preset) and the
         support/pivot stiffness study (issue 6; beyond the paper's one-mass model)."""
-        return self._stage("chain", functools.partial(stages.chain.compute, self))
+        return self._stage("chain")
 
     table8_frequencies = stages.transient.table8_frequencies
 
     def transient(self) -> StageResult:
         """Time integration under the trapezoidal load law at the Table 8 frequencies
         (Figs. 23-25, Table 8)."""
-        return self._stage("transient", functools.partial(stages.transient.compute, self))
+        return self._stage("transient")
 
     def summary(self) -> StageResult:
         """Table 7 form: axial natural frequency per case study vs the bending frequencies."""
-        return self._stage("summary", functools.partial(stages.summary.compute, self))
+        return self._stage("summary")
 
     # -- whole run ------------------------------------------------------------------------------
     def run_all(self, stages=None) -> dict[str, StageResult]:
-        """Run (or read back) the given stages (default: all, in STAGES order), then write the
-        report; returns the StageResults by name."""
+        """Run (or read back) the given stages, then write the report.
+
+        Parameters
+        ----------
+        stages : iterable of str or None
+            Stage names (None: all, in STAGES order).
+
+        Returns
+        -------
+        dict of str to StageResult
+            In STAGES order.
+        """
         chosen = check_stages(stages)
         for stale in ("report.md", "report.html"):  # never leave a report of another run
             (self.out_dir / stale).unlink(missing_ok=True)
@@ -234,5 +390,11 @@ class RigSimulation:
         return {name: self.results[name] for name in STAGES if name in self.results}
 
     def write_report(self) -> Path:
-        """report.md and report.html of every stage available in the out folder."""
+        """report.md and report.html of every stage available in the out folder.
+
+        Returns
+        -------
+        Path
+            The HTML report.
+        """
         return write_rig_report(self.out_dir, self.results)

@@ -1,14 +1,120 @@
 """Stage bearing_curves: F(x), C(x) of every operating point of the run (Figs. 10, 11, 15,
-17, 19); the maps reuse them from the bearing layer's disk cache."""
+17, 19); the maps reuse them from the bearing layer's disk cache. compute() returns
+BearingCurvesData; figures: thrustdyn.plots.rig_stages.bearing_curves_figures; report:
+thrustdyn.studies.rig.sections.bearing_curves_sections."""
 
 from __future__ import annotations
 
 import math
-from pathlib import Path
+from dataclasses import dataclass
 
 from thrustdyn.io.case import Case
-from thrustdyn.studies.rig.report import _fig_section, _table_section, _tag
+from thrustdyn.studies.rig.points import DataFile, file_tag
 from thrustdyn.studies.rig.settings import STUDIES
+from thrustdyn.units import m_to_um, rad_s_to_hz
+
+STAGE = "bearing_curves"
+
+
+@dataclass(frozen=True)
+class CurvePoint:
+    """The curves of one bearing at one operating point, and their zero-load equilibrium.
+
+    Attributes
+    ----------
+    bearing : str
+        Bearing name.
+    clearance_um : float
+        Its axial clearance [µm].
+    speed_rpm : float
+        Shaft speed [rpm].
+    inlet_temperature_C : float
+        Oil inlet temperature [°C].
+    curves : thrustdyn.bearing.BearingCurves
+        F(x), C(x) tables (SI).
+    x0_m : float
+        Zero-load collar position [m].
+    stiffness_N_m : float
+        Film stiffness there [N/m].
+    damping_N_s_m : float
+        Squeeze damping there [N·s/m].
+    one_mass_frequency_Hz : float
+        √(k0/m)/2π with m the rotor mass [Hz] (this bearing alone).
+    file : str
+        Its NetCDF file name in the stage folder.
+    """
+
+    bearing: str
+    clearance_um: float
+    speed_rpm: float
+    inlet_temperature_C: float
+    curves: object
+    x0_m: float
+    stiffness_N_m: float
+    damping_N_s_m: float
+    one_mass_frequency_Hz: float
+    file: str
+
+
+@dataclass(frozen=True)
+class CurveFamily:
+    """A family of curves drawn together.
+
+    Attributes
+    ----------
+    name : str
+        'nominal' or the Table 4 study ('clearance', 'temperature', 'speed').
+    paper_figure : str or None
+        The paper figure whose form it takes.
+    title : str
+        What the family shows.
+    speed_rpm, inlet_temperature_C : float
+        Operating point of its first member [rpm], [°C].
+    curves : tuple of BearingCurves
+        Its members.
+    labels : tuple of str
+        One per member ('bearing-1', or 'bearing-1, cl = 260 µm').
+    """
+
+    name: str
+    paper_figure: str | None
+    title: str
+    speed_rpm: float
+    inlet_temperature_C: float
+    curves: tuple
+    labels: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class BearingCurvesData:
+    """The bearing_curves stage's result.
+
+    Attributes
+    ----------
+    rotor_mass_kg : float
+        Rotor mass m of the one-mass frequencies [kg].
+    points : tuple of CurvePoint
+        Every distinct curve drawn, in the order first met.
+    families : tuple of CurveFamily
+        nominal, clearance, temperature, speed.
+    """
+
+    rotor_mass_kg: float
+    points: tuple[CurvePoint, ...]
+    families: tuple[CurveFamily, ...]
+
+    def datasets(self) -> list[DataFile]:
+        """One ``curves_<bearing>_cl<µm>um_<rpm>rpm_<°C>C.nc`` per point (BearingCurves)."""
+        return [DataFile(p.file, p.curves.to_dataset(), {"bearing": p.bearing})
+                for p in self.points]
+
+    def summary(self) -> dict:
+        """Per curve: operating point, x0 [µm], stiffness [N/m], damping [N·s/m], file."""
+        return {"curves": [{
+            "bearing": p.bearing, "clearance_um": p.clearance_um, "speed_rpm": p.speed_rpm,
+            "inlet_temperature_C": p.inlet_temperature_C, "x0_um": m_to_um(p.x0_m),
+            "stiffness_N_m": p.stiffness_N_m, "damping_N_s_m": p.damping_N_s_m,
+            "file": f"{STAGE}/{p.file}"} for p in self.points]}
 
 
 def _curve_families(sim) -> list[tuple[str, str | None, str, list[tuple[str, Case]]]]:
@@ -18,8 +124,9 @@ def _curve_families(sim) -> list[tuple[str, str | None, str, list[tuple[str, Cas
     fams = [("nominal", "Figs. 10-11", "both bearings at the case's operating point",
              [("nominal", sim.case)])]
     fams.append(("clearance", "Fig. 15",
-                 "clearance study (Table 4), lowest and highest clearance", [(f"cl = {v:g} µm", sim.study_variant("clearance", v))
-                               for v in sorted({cl[0], cl[-1]})]))
+                 "clearance study (Table 4), lowest and highest clearance",
+                 [(f"cl = {v:g} µm", sim.study_variant("clearance", v))
+                  for v in sorted({cl[0], cl[-1]})]))
     fams.append(("temperature", "Fig. 17", "oil temperature study (Table 4)",
                  [(f"T_in = {v:g} °C", sim.study_variant("temperature", v))
                   for v in sorted(w.temperature.values)]))
@@ -29,48 +136,45 @@ def _curve_families(sim) -> list[tuple[str, str | None, str, list[tuple[str, Cas
     return fams
 
 
-def compute(sim, folder: Path):
-    from thrustdyn.bearing import zero_load_equilibrium
-    from thrustdyn.plots.bearing_curves import (
-        plot_damping,
-        plot_forces,
-        plot_stiffness,
-    )
+def compute(sim) -> BearingCurvesData:
+    """The curves of every distinct operating point of the maps (computed here once, parallel
+    pad points, into the bearing layer's disk cache) and the families drawn.
 
-    # every distinct operating point of the maps, computed here once (parallel pad points)
+    Parameters
+    ----------
+    sim : RigSimulation
+        The run (its case, settings, workers and cache).
+
+    Returns
+    -------
+    BearingCurvesData
+    """
+    from thrustdyn.bearing import zero_load_equilibrium
+
     variants = [sim.case]
     for study in STUDIES:
         values = getattr(sim.settings.waterfalls, study).values
         variants += [sim.study_variant(study, v) for v in values]
     for variant in variants:
         sim.laws(variant)
-    files, sections, saved = [], [], {}
-    rows = [["bearing", "clearance [µm]", "speed [rpm]", "inlet [°C]", "x0 [µm]",
-             "k0 [N/m]", "C0 [N·s/m]", "f = √(k0/m)/2π [Hz]", "table [µm]"]]
-    summary = {"curves": []}
     mass = sim.case.rotor.mass_kg
+    points: dict[str, CurvePoint] = {}
 
     def record(variant: Case, name: str):
         curves = sim.laws(variant)[name]
         spec = next(b for b in variant.bearings if b.name == name)
         op = variant.operating
-        tag = (f"curves_{name}_cl{_tag(spec.clearance_um)}um_{_tag(op.speed_rpm)}rpm_"
-               f"{_tag(op.inlet_temperature_C)}C.nc")
-        if tag not in saved:
-            saved[tag] = sim.save(curves.to_dataset(), folder, tag, bearing=name)
-            files.append(saved[tag])
+        tag = (f"curves_{name}_cl{file_tag(spec.clearance_um)}um_{file_tag(op.speed_rpm)}rpm_"
+               f"{file_tag(op.inlet_temperature_C)}C.nc")
+        if tag not in points:
             eq = zero_load_equilibrium(curves)
-            f0 = math.sqrt(eq.stiffness_N_m / mass) / (2 * math.pi)
-            rows.append([name, spec.clearance_um, op.speed_rpm, op.inlet_temperature_C,
-                         eq.x_m * 1e6, eq.stiffness_N_m, eq.damping_N_s_m, f0,
-                         f"{curves.x_min_m * 1e6:.1f}-{curves.x_max_m * 1e6:.1f}"])
-            summary["curves"].append({
-                "bearing": name, "clearance_um": spec.clearance_um, "speed_rpm": op.speed_rpm,
-                "inlet_temperature_C": op.inlet_temperature_C, "x0_um": eq.x_m * 1e6,
-                "stiffness_N_m": eq.stiffness_N_m, "damping_N_s_m": eq.damping_N_s_m,
-                "file": saved[tag]})
+            f0 = rad_s_to_hz(math.sqrt(eq.stiffness_N_m / mass))
+            points[tag] = CurvePoint(name, spec.clearance_um, op.speed_rpm,
+                                     op.inlet_temperature_C, curves, eq.x_m, eq.stiffness_N_m,
+                                     eq.damping_N_s_m, f0, tag)
         return curves
 
+    families = []
     for name, paper, title, members in _curve_families(sim):
         family, labels = [], []
         for label, variant in members:
@@ -78,32 +182,6 @@ def compute(sim, folder: Path):
                 family.append(record(variant, spec.name))
                 labels.append(spec.name if name == "nominal" else f"{spec.name}, {label}")
         op = members[0][1].operating
-        point = (f"{op.speed_rpm:g} rpm, {op.inlet_temperature_C:g} °C" if name == "nominal"
-                 else title)
-        fig = sim.figure(plot_forces(family, labels, f"Film forces: {point}"), folder,
-                          f"forces_{name}.png")
-        files.append(fig)
-        fig_no = "Fig. 10" if name == "nominal" else paper
-        sections.append(_fig_section(
-            f"Bearing forces, {name}",
-            f"(a) Load of each side and (b) net stiffness force F(x) vs collar position, "
-            f"{title} (paper {fig_no} form).", fig))
-        if name == "nominal":
-            fig = sim.figure(plot_damping(family, labels, f"Squeeze damping: {point}"),
-                              folder, "damping_nominal.png")
-            files.append(fig)
-            sections.append(_fig_section(
-                "Bearing damping, nominal", "Squeeze-film damping coefficient C(x) of both "
-                "bearings vs collar position, total and per side (paper Fig. 11 form).", fig))
-            fig = sim.figure(plot_stiffness(family, labels, f"Film stiffness: {point}"),
-                              folder, "stiffness_nominal.png")
-            files.append(fig)
-            sections.append(_fig_section(
-                "Bearing stiffness, nominal", "Linearised film stiffness k(x) = −dF/dx vs "
-                "collar position (no paper figure; the slope of Fig. 10b).", fig))
-    sections.append(_table_section(
-        "Zero-load equilibria of the computed curves",
-        f"Per curve: the collar position where both sides balance, the stiffness and damping "
-        f"there, and the one-mass frequency √(k0/m)/2π with m = {mass:g} kg (that bearing "
-        f"alone).", rows))
-    return summary, files, sections
+        families.append(CurveFamily(name, paper, title, op.speed_rpm, op.inlet_temperature_C,
+                                    tuple(family), tuple(labels)))
+    return BearingCurvesData(mass, tuple(points.values()), tuple(families))

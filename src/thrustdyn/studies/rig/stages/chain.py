@@ -1,18 +1,76 @@
 """Stage chain: linearised modes of the axial chain (case [chain] or the rig preset) and the
-support/pivot stiffness study (issue 6; beyond the paper's one-mass model)."""
+support/pivot stiffness study (issue 6; beyond the paper's one-mass model). compute() returns
+ChainData; figures: thrustdyn.plots.rig_stages.chain_figures; report:
+thrustdyn.studies.rig.sections.chain_sections."""
 
 from __future__ import annotations
 
-from pathlib import Path
+from dataclasses import dataclass
 
-from thrustdyn.studies.rig.report import _fig_section, _table_section
+from thrustdyn.studies.rig.points import DataFile
+from thrustdyn.units import kn_to_n
 
 
-def compute(sim, folder: Path):
+@dataclass(frozen=True)
+class ChainData:
+    """The chain stage's result.
+
+    Attributes
+    ----------
+    from_case : bool
+        True when the chain is the case's [chain] table, False for the rig chain preset.
+    modes : thrustdyn.models.axial.chain_modes.ChainModes
+        Linearised modes of the chain at the static equilibrium (frequencies [Hz], ζ, shapes).
+    one_mass : ChainModes
+        The same for the one-mass model (rigid housings and support).
+    study : thrustdyn.studies.chain_stiffness.ChainStiffnessStudy
+        Shaft mode vs support stiffness [N/m], per pad pivot stiffness [N/m].
+    """
+
+    from_case: bool
+    modes: object
+    one_mass: object
+    study: object
+
+    @property
+    def kind(self) -> str:
+        """Where the chain comes from, as the report names it."""
+        return ("case [chain] table" if self.from_case
+                else "rig chain preset (assumed values C1-C6)")
+
+    def datasets(self) -> list[DataFile]:
+        """chain_modes.nc, one_mass_modes.nc, chain_stiffness.nc."""
+        return [DataFile("chain_modes.nc", self.modes.to_dataset(), {}),
+                DataFile("one_mass_modes.nc", self.one_mass.to_dataset(), {}),
+                DataFile("chain_stiffness.nc", self.study.to_dataset(), {})]
+
+    def summary(self) -> dict:
+        """DOFs, natural frequencies [Hz] and damping ratios of both models, rigid frequency
+        of the study [Hz]."""
+        return {"chain": self.kind, "dof": list(self.modes.dof_names),
+                "natural_frequency_Hz": self.modes.natural_frequency_Hz,
+                "damping_ratio": self.modes.damping_ratio,
+                "one_mass_natural_frequency_Hz": self.one_mass.natural_frequency_Hz,
+                "one_mass_damping_ratio": self.one_mass.damping_ratio,
+                "rigid_frequency_Hz": self.study.rigid_frequency_Hz}
+
+
+def compute(sim) -> ChainData:
+    """Chain and one-mass modes at the case's operating point, and the support/pivot
+    stiffness study on the rigid-pivot curves.
+
+    Parameters
+    ----------
+    sim : RigSimulation
+        The run.
+
+    Returns
+    -------
+    ChainData
+    """
     from thrustdyn.bearing.pivot import RigidPivot, make_pivot
     from thrustdyn.models.axial.chain_modes import chain_modes
     from thrustdyn.models.axial.chain_spec import film_pivots
-    from thrustdyn.plots.chain import plot_chain_modes, plot_chain_stiffness
     from thrustdyn.studies.case_system import case_bearing_laws
     from thrustdyn.studies.chain_stiffness import (
         case_chain,
@@ -36,39 +94,7 @@ def compute(sim, folder: Path):
     c = sim.settings.chain
     study = chain_stiffness_study({n: rigid_laws[n] for n in names},
                                   shaft_mass_kg=case.rotor.mass_kg,
-                                  static_load_N=case.operating.static_load_kN * 1e3,
+                                  static_load_N=kn_to_n(case.operating.static_load_kN),
                                   support_stiffness_N_m=c.support_stiffness_N_m,
                                   pivot_stiffness_N_m=c.pivot_stiffness_N_m)
-    files = [sim.save(modes.to_dataset(), folder, "chain_modes.nc"),
-             sim.save(one.to_dataset(), folder, "one_mass_modes.nc"),
-             sim.save(study.to_dataset(), folder, "chain_stiffness.nc")]
-    kind = "case [chain] table" if case.chain is not None else "rig chain preset (assumed values C1-C6)"
-    fig = sim.figure(plot_chain_modes(modes, f"Axial modes of the chain ({kind})"), folder,
-                      "chain_modes.png")
-    files.append(fig)
-    sections = [_fig_section(
-        "Axial chain modes", f"Linearised axial modes of the chain (shaft, housings, loader, "
-        f"support: {kind}) at the static equilibrium: frequency, damping ratio and shape "
-        f"(no paper figure: the paper's model is the one-mass case).", fig)]
-    fig = sim.figure(plot_chain_stiffness(study), folder, "chain_stiffness.png")
-    files.append(fig)
-    sections.append(_fig_section(
-        "Which stiffness does the shaft see?", "Shaft-mode natural frequency (and the "
-        "stiffness m·ω² it means) and damping ratio vs the support stiffness of bearing #2, "
-        "one curve per pad pivot stiffness; the rigid one-mass model dashed (no paper "
-        "figure).", fig))
-    rows = [["model", "mode", "f_n [Hz]", "ζ", "overdamped", "shape"]]
-    for label, m in (("chain", modes), ("one-mass", one)):
-        for j, rec in enumerate(m.as_records()):
-            shape = ", ".join(f"{k} {v:+.3f}" for k, v in rec["shape"].items())
-            rows.append([label, j + 1, rec["natural_frequency_Hz"], rec["damping_ratio"],
-                         "yes" if rec["overdamped"] else "no", shape])
-    sections.append(_table_section("Axial modes", "Chain and one-mass model (computed).",
-                                   rows))
-    summary = {"chain": kind, "dof": list(modes.dof_names),
-               "natural_frequency_Hz": modes.natural_frequency_Hz,
-               "damping_ratio": modes.damping_ratio,
-               "one_mass_natural_frequency_Hz": one.natural_frequency_Hz,
-               "one_mass_damping_ratio": one.damping_ratio,
-               "rigid_frequency_Hz": study.rigid_frequency_Hz}
-    return summary, files, sections
+    return ChainData(case.chain is not None, modes, one, study)

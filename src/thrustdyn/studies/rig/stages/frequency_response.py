@@ -1,21 +1,157 @@
 """Stage frequency_response: HB frequency response at the nominal point and over the Fig. 12
-load family, with the backbones of the conservative part."""
+load family, with the backbones of the conservative part. compute() returns
+FrequencyResponseData; figures: thrustdyn.plots.rig_stages.frequency_response_figures;
+report: thrustdyn.studies.rig.sections.frequency_response_sections."""
 
 from __future__ import annotations
 
-from pathlib import Path
+from dataclasses import dataclass
 
 import numpy as np
 
 from thrustdyn.errors import ThrustdynError
 from thrustdyn.studies.rig.case_objects import linear_mode
-from thrustdyn.studies.rig.points import response_view
-from thrustdyn.studies.rig.report import _fig_section, _tag, _table_section
+from thrustdyn.studies.rig.points import DataFile, file_tag
+from thrustdyn.units import hz_to_rad_s, m_to_um, rad_s_to_hz
 
 
-def compute(sim, folder: Path):
-    from thrustdyn.plots.response import plot_frequency_response
-    from thrustdyn.plots.rig import plot_backbones
+@dataclass(frozen=True)
+class LoadPoint:
+    """One static load of the family.
+
+    Attributes
+    ----------
+    static_load_kN : float
+        Static load on the loader [kN].
+    response : xarray.Dataset
+        Its harmonic-balance response (map_point form: omega [rad/s], amplitude [m], ...).
+    natural_frequency_Hz : float
+        Linearised axial natural frequency [Hz].
+    damping_ratio : float
+        Its damping ratio ζ [-].
+    backbone : thrustdyn.solvers.backbone.Backbone
+        Free conservative oscillation: frequency [rad/s] vs amplitude [m].
+    """
+
+    static_load_kN: float
+    response: object
+    natural_frequency_Hz: float
+    damping_ratio: float
+    backbone: object
+
+
+@dataclass(frozen=True)
+class FrequencyResponseData:
+    """The frequency_response stage's result.
+
+    Attributes
+    ----------
+    case_name : str
+        The run's case.
+    excitation_N : float
+        Excitation amplitude A0 [N].
+    harmonics : int
+        Harmonics of the balance.
+    band_Hz : tuple of float
+        Swept excitation band [Hz].
+    nominal_load_kN : float
+        The case's static load [kN].
+    nominal : thrustdyn.studies.waterfall.SensitivityMap
+        One-value map at the nominal point (its response, crest).
+    natural_frequency_Hz, damping_ratio : float
+        Linearised axial mode at the nominal point [Hz], [-].
+    overdamped : bool
+        Whether that mode is overdamped.
+    wide : FrequencyResponse or None
+        Response over a band widened to 1.5·f_n when f_n lies outside band_Hz, else None.
+    wide_top_Hz : float or None
+        Top of that widened band [Hz].
+    family : thrustdyn.studies.waterfall.SensitivityMap
+        Map over the static loads of the family.
+    loads : tuple of LoadPoint
+        Per static load of the family (sorted).
+    """
+
+    case_name: str
+    excitation_N: float
+    harmonics: int
+    band_Hz: tuple[float, float]
+    nominal_load_kN: float
+    nominal: object
+    natural_frequency_Hz: float
+    damping_ratio: float
+    overdamped: bool
+    wide: object
+    wide_top_Hz: float | None
+    family: object
+    loads: tuple[LoadPoint, ...]
+
+    @property
+    def family_kN(self) -> list[float]:
+        """Static loads of the family [kN]."""
+        return [p.static_load_kN for p in self.loads]
+
+    def datasets(self) -> list[DataFile]:
+        """frf_nominal.nc, frf_nominal_wide.nc (if widened), then per load
+        frf_load_<kN>kN.nc and backbone_load_<kN>kN.nc."""
+        files = [DataFile("frf_nominal.nc", self.nominal.responses[0],
+                          {"static_load_kN": self.nominal_load_kN})]
+        if self.wide is not None:
+            files.append(DataFile("frf_nominal_wide.nc", self.wide.to_dataset(),
+                                  {"static_load_kN": self.nominal_load_kN}))
+        for p in self.loads:
+            v = p.static_load_kN
+            files.append(DataFile(f"frf_load_{file_tag(v)}kN.nc", p.response,
+                                  {"static_load_kN": v}))
+            files.append(DataFile(f"backbone_load_{file_tag(v)}kN.nc", p.backbone.to_dataset(),
+                                  {"static_load_kN": v}))
+        return files
+
+    def summary(self) -> dict:
+        """Nominal mode and crest, and per load: f_n [Hz], crest [Hz, µm], backbone range."""
+        wide = None
+        if self.wide is not None:
+            crest = int(np.argmax(self.wide.amplitude[:, 0]))
+            wide = {"band_Hz": [self.band_Hz[0], self.wide_top_Hz],
+                    "folds": len(self.wide.folds),
+                    "crest_Hz": float(rad_s_to_hz(self.wide.omega_rad_s[crest])),
+                    "crest_amplitude_um": float(m_to_um(self.wide.amplitude[crest, 0]))}
+        return {
+            "nominal": {"static_load_kN": self.nominal_load_kN,
+                        "natural_frequency_Hz": self.natural_frequency_Hz,
+                        "damping_ratio": self.damping_ratio, "overdamped": self.overdamped,
+                        "peak_frequency_Hz": self.nominal.peak_frequency_Hz[0],
+                        "peak_amplitude_um": m_to_um(self.nominal.peak_amplitude_m[0]),
+                        "peak_inside_band": bool(self.nominal.peak_interior[0]),
+                        "wide_band": wide},
+            "load_family_kN": self.family_kN,
+            "natural_frequency_Hz": [p.natural_frequency_Hz for p in self.loads],
+            "peak_frequency_Hz": self.family.peak_frequency_Hz,
+            "peak_amplitude_um": m_to_um(self.family.peak_amplitude_m),
+            "backbone_frequency_range_Hz": [[float(rad_s_to_hz(p.backbone.omega_rad_s.min())),
+                                             float(rad_s_to_hz(p.backbone.omega_rad_s.max()))]
+                                            for p in self.loads],
+        }
+
+
+def compute(sim) -> FrequencyResponseData:
+    """Responses at the nominal point and over the load family, their linearised modes and
+    the backbones (amplitudes up to backbone_max_fraction of the smallest film margin).
+
+    Parameters
+    ----------
+    sim : RigSimulation
+        The run (maps through its resumable stores).
+
+    Returns
+    -------
+    FrequencyResponseData
+
+    Raises
+    ------
+    ThrustdynError
+        If the widened-band continuation fails.
+    """
     from thrustdyn.solvers.backbone import backbone
     from thrustdyn.solvers.harmonic_balance import static_equilibrium
     from thrustdyn.studies.case_system import case_axial_system
@@ -29,56 +165,21 @@ def compute(sim, folder: Path):
     exc = sim.case.excitation
     band = (exc.frequency_min_Hz, exc.frequency_max_Hz)
     harmonics = s.harmonics or exc.harmonics
-    files, sections = [], []
-    files.append(sim.save(nominal.responses[0], folder, "frf_nominal.nc",
-                           static_load_kN=nominal_load))
     sys_nom = case_axial_system(sim.case, n_positions=sim.n_positions,
                                 cache_dir=sim.cache_dir, laws=sim.laws(sim.case)).system
     fn, zeta, over = linear_mode(sys_nom)
-    fig = sim.figure(plot_frequency_response(
-        [response_view(nominal.responses[0])], [f"{nominal_load:g} kN"],
-        title=f"{sim.case.name}: A0 = {exc.amplitude_N:g} N, H = {harmonics}"),
-        folder, "frf_nominal.png")
-    files.append(fig)
-    sections.append(_fig_section(
-        "Frequency response, nominal point",
-        f"Harmonic-balance response (zero-to-peak) of the shaft over {band[0]:g}-{band[1]:g} "
-        f"Hz at the case's operating point, stable branches solid, unstable dashed, folds "
-        f"marked (paper Fig. 12 form). Linearised axial mode there: {fn:.1f} Hz, "
-        f"ζ = {zeta:.3g}{' (overdamped)' if over else ''}.", fig))
-    summary_wide = None
+    wide, top = None, None
     if not band[0] <= fn <= band[1]:
         # the mode lies outside the paper's band: show it too, on a band reaching 1.5·f_n
         from thrustdyn.solvers.continuation import frequency_response
 
         top = max(band[1], 1.5 * fn)
-        wide = frequency_response(sys_nom, (2 * np.pi * band[0], 2 * np.pi * top),
+        wide = frequency_response(sys_nom, (hz_to_rad_s(band[0]), hz_to_rad_s(top)),
                                   harmonics=harmonics)
         if not wide.success:
             raise ThrustdynError(f"wide-band response at the nominal point: {wide.message}")
-        files.append(sim.save(wide.to_dataset(), folder, "frf_nominal_wide.nc",
-                               static_load_kN=nominal_load))
-        fig = sim.figure(plot_frequency_response(
-            [wide], [f"{nominal_load:g} kN"],
-            title=f"{sim.case.name}: A0 = {exc.amplitude_N:g} N, H = {harmonics}, "
-                  f"{band[0]:g}-{top:.0f} Hz"), folder, "frf_nominal_wide.png")
-        files.append(fig)
-        sections.append(_fig_section(
-            "Frequency response, nominal point, band widened to the axial mode",
-            f"The same response over {band[0]:g}-{top:.0f} Hz, since the linearised axial "
-            f"mode ({fn:.1f} Hz) lies outside the {band[0]:g}-{band[1]:g} Hz band of the "
-            f"paper (no paper figure).", fig))
-        crest = int(np.argmax(wide.amplitude[:, 0]))
-        summary_wide = {"band_Hz": [band[0], top], "folds": len(wide.folds),
-                        "crest_Hz": float(wide.omega_rad_s[crest] / (2 * np.pi)),
-                        "crest_amplitude_um": float(wide.amplitude[crest, 0] * 1e6)}
-    views, labels, backbones, rows = [], [], [], []
-    rows.append(["static load [kN]", "f_n linear [Hz]", "ζ", "crest [Hz]",
-                 "crest amplitude [µm]", "crest inside band", "folds", "bi-stable [Hz]"])
-    for i, (v, ds) in enumerate(zip(family, fmap.responses)):
-        files.append(sim.save(ds, folder, f"frf_load_{_tag(v)}kN.nc", static_load_kN=v))
-        views.append(response_view(ds))
-        labels.append(f"{v:g} kN")
+    loads = []
+    for v, ds in zip(family, fmap.responses):
         system = case_axial_system(load_case, static_load_kN=v, n_positions=sim.n_positions,
                                    cache_dir=sim.cache_dir,
                                    laws=sim.laws(load_case)).system
@@ -88,49 +189,6 @@ def compute(sim, folder: Path):
         margin = float(np.min(system.gaps(x_eq)))
         amps = np.linspace(1.0 / s.backbone_points, 1.0, s.backbone_points) * (
             s.backbone_max_fraction * margin)
-        bb = backbone(system, amps, harmonics=harmonics)
-        backbones.append(bb)
-        files.append(sim.save(bb.to_dataset(), folder, f"backbone_load_{_tag(v)}kN.nc",
-                               static_load_kN=v))
-        intervals = "; ".join(f"{a:.1f}-{b:.1f}" for a, b in fmap.bistable_intervals_Hz[i])
-        rows.append([v, f_v, z_v, fmap.peak_frequency_Hz[i], fmap.peak_amplitude_m[i] * 1e6,
-                     "yes" if fmap.peak_interior[i] else "no (band edge)",
-                     len(fmap.fold_frequency_Hz[i]), intervals or "none"])
-    fig = sim.figure(plot_frequency_response(
-        views, labels, title=f"Frequency response vs static load, A0 = {exc.amplitude_N:g} N"),
-        folder, "frf_load_family.png")
-    files.append(fig)
-    sections.append(_fig_section(
-        "Frequency responses over the static load",
-        "Harmonic-balance frequency responses for the static loads of the family (loader on "
-        "bearing #1, both bearings installed; paper Fig. 12 form).", fig))
-    fig = sim.figure(plot_backbones(backbones, labels, band,
-                                     "Backbones vs static load (free conservative oscillation)"),
-                      folder, "backbones_load_family.png")
-    files.append(fig)
-    sections.append(_fig_section(
-        "Backbone curves over the static load",
-        "Frequency of the free undamped oscillation vs its amplitude (harmonic balance on the "
-        "conservative part), one curve per static load; the shaded band is the swept "
-        "excitation range (paper Fig. 12: the backbone bending and its shift with load).",
-        fig))
-    sections.append(_table_section(
-        "Axial response vs static load", "Linearised mode and harmonic-balance crest per "
-        "static load (computed; the crest is at a band edge when the resonance lies outside "
-        "the swept band).", rows))
-    summary = {
-        "nominal": {"static_load_kN": nominal_load, "natural_frequency_Hz": fn,
-                    "damping_ratio": zeta, "overdamped": over,
-                    "peak_frequency_Hz": nominal.peak_frequency_Hz[0],
-                    "peak_amplitude_um": nominal.peak_amplitude_m[0] * 1e6,
-                    "peak_inside_band": bool(nominal.peak_interior[0]),
-                    "wide_band": summary_wide},
-        "load_family_kN": family,
-        "natural_frequency_Hz": [r[1] for r in rows[1:]],
-        "peak_frequency_Hz": fmap.peak_frequency_Hz,
-        "peak_amplitude_um": fmap.peak_amplitude_m * 1e6,
-        "backbone_frequency_range_Hz": [[float(b.omega_rad_s.min() / (2 * np.pi)),
-                                         float(b.omega_rad_s.max() / (2 * np.pi))]
-                                        for b in backbones],
-    }
-    return summary, files, sections
+        loads.append(LoadPoint(v, ds, f_v, z_v, backbone(system, amps, harmonics=harmonics)))
+    return FrequencyResponseData(sim.case.name, exc.amplitude_N, harmonics, band, nominal_load,
+                                 nominal, fn, zeta, over, wide, top, fmap, tuple(loads))

@@ -1,9 +1,11 @@
 """Stage lateral: collar tilting stiffness per Table 4 case (Table 5), bending modes with and
-without it (Table 6), Campbell diagram and mode shapes of case 1 (Figs. 7, 21, 22)."""
+without it (Table 6), Campbell diagram and mode shapes of case 1 (Figs. 7, 21, 22). compute()
+returns LateralData; figures: thrustdyn.plots.rig_stages.lateral_figures; report:
+thrustdyn.studies.rig.sections.lateral_sections."""
 
 from __future__ import annotations
 
-from pathlib import Path
+from dataclasses import dataclass
 
 import numpy as np
 import xarray as xr
@@ -11,37 +13,183 @@ import xarray as xr
 from thrustdyn.errors import InputError
 from thrustdyn.parameter_sets.table4 import TABLE4
 from thrustdyn.studies.rig.case_objects import case_bearing_objects
-from thrustdyn.studies.rig.report import _fig_section, _table_section
+from thrustdyn.studies.rig.points import DataFile
 from thrustdyn.studies.rig.settings import STUDIES
+from thrustdyn.units import m_to_um
 
 
-def compute(sim, folder: Path):
+@dataclass(frozen=True)
+class CollarTilt:
+    """Tilting stiffness of one installed bearing's collar at its zero-load equilibrium.
+
+    Attributes
+    ----------
+    bearing : str
+        Bearing name.
+    clearance_um : float
+        Its axial clearance [µm].
+    x_m : float
+        Zero-load collar position [m].
+    direct_Nm_rad, reverse_Nm_rad, total_Nm_rad : float
+        Tilting stiffness of the direct side, the reverse side and both [N·m/rad].
+    """
+
+    bearing: str
+    clearance_um: float
+    x_m: float
+    direct_Nm_rad: float
+    reverse_Nm_rad: float
+    total_Nm_rad: float
+
+    def to_json(self) -> dict:
+        """x [µm] and the three stiffnesses [N·m/rad]."""
+        return {"x_um": m_to_um(self.x_m), "direct_Nm_rad": self.direct_Nm_rad,
+                "reverse_Nm_rad": self.reverse_Nm_rad, "total_Nm_rad": self.total_Nm_rad}
+
+
+@dataclass(frozen=True)
+class TiltCase:
+    """One Table 4 case of the lateral stage.
+
+    Attributes
+    ----------
+    study : str
+        The Table 4 study key.
+    title : str
+        Its Table 4 title.
+    speed_rpm : float
+        Shaft speed of the case [rpm].
+    tilts : tuple of CollarTilt
+        The installed bearings, in the case's order.
+    stiffness_Nm_rad : list of float
+        Total tilting stiffness per collar (bearing order of the run; 0 = not installed)
+        [N·m/rad].
+    effect : thrustdyn.models.lateral.TiltingEffect
+        Bending modes without and with it.
+    """
+
+    study: str
+    title: str
+    speed_rpm: float
+    tilts: tuple[CollarTilt, ...]
+    stiffness_Nm_rad: list[float]
+    effect: object
+
+
+@dataclass(frozen=True)
+class LateralData:
+    """The lateral stage's result.
+
+    Attributes
+    ----------
+    bearings : list of str
+        The two bearings (#1 at collar 1, #2 at collar 2).
+    cases : tuple of TiltCase
+        One per Table 4 study (STUDIES order).
+    rotor : thrustdyn.models.lateral.RotorModel
+        The rig rotor with the tilting stiffness of case 1.
+    nodes : object
+        Its collar and journal nodes (parameter_sets.rig_rotor.rig_nodes_for).
+    campbell : thrustdyn.models.lateral.CampbellDiagram
+        Of that rotor.
+    speed_range_rpm : tuple of float
+        Speed range of the Campbell diagram [rpm].
+    """
+
+    bearings: list[str]
+    cases: tuple[TiltCase, ...]
+    rotor: object
+    nodes: object
+    campbell: object
+    speed_range_rpm: tuple[float, float]
+
+    @property
+    def case1_stiffness_Nm_rad(self) -> list[float]:
+        """Collar tilting stiffness of the first Table 4 case [N·m/rad] (Fig. 21)."""
+        return self.cases[0].stiffness_Nm_rad
+
+    @property
+    def tilting_label(self) -> str:
+        """'K_tilt = a, b N·m/rad' of case 1 (figure titles and captions)."""
+        k = self.case1_stiffness_Nm_rad
+        return f"K_tilt = {k[0]:.3g}, {k[1]:.3g} N·m/rad"
+
+    def datasets(self) -> list[DataFile]:
+        """bending_<study>.nc per case, campbell.nc, modes_case1.nc, tilting_study.nc."""
+        files = [DataFile(f"bending_{c.study}.nc", c.effect.to_dataset(),
+                          {"table4_case": c.title}) for c in self.cases]
+        files.append(DataFile("campbell.nc", self.campbell.to_dataset(),
+                              {"tilting_stiffness_Nm_rad": list(self.case1_stiffness_Nm_rad)}))
+        files.append(DataFile("modes_case1.nc", self.cases[0].effect.with_tilting.to_dataset(),
+                              {}))
+        effects = [c.effect for c in self.cases]
+        tilt_ds = xr.Dataset(
+            {"tilting_stiffness": (("case", "bearing"),
+                                   np.array([c.stiffness_Nm_rad for c in self.cases]),
+                                   {"units": "N*m/rad",
+                                    "description": "total, 0 = not installed"}),
+             "frequency_without_tilting": (("case", "mode"), np.array(
+                 [e.frequency_without_Hz for e in effects]), {"units": "Hz"}),
+             "frequency_with_tilting": (("case", "mode"), np.array(
+                 [e.frequency_with_Hz for e in effects]), {"units": "Hz"}),
+             "speed": ("case", np.array([c.speed_rpm for c in self.cases]), {"units": "rpm"})},
+            coords={"case": [c.title for c in self.cases], "bearing": self.bearings,
+                    "mode": np.arange(effects[0].frequency_without_Hz.size)})
+        files.append(DataFile("tilting_study.nc", tilt_ds, {}))
+        return files
+
+    def summary(self) -> dict:
+        """Per case: stiffness [N·m/rad], bending frequencies [Hz] without/with it, whirl;
+        the Campbell speed range [rpm] and case 1's bending frequencies [Hz]."""
+        cases = []
+        for c in self.cases:
+            detail = [None] * len(self.bearings)
+            for t in c.tilts:
+                detail[self.bearings.index(t.bearing)] = t.to_json()
+            cases.append({
+                "study": c.study, "case": c.title, "speed_rpm": c.speed_rpm,
+                "tilting_stiffness_Nm_rad": c.stiffness_Nm_rad, "detail": detail,
+                "bending_without_Hz": c.effect.frequency_without_Hz[:2],
+                "bending_with_Hz": c.effect.frequency_with_Hz[:2],
+                "whirl": list(c.effect.with_tilting.whirl[:2])})
+        return {"cases": cases, "campbell_speed_rpm": list(self.speed_range_rpm),
+                "bending_case1_with_tilting_Hz": self.cases[0].effect.frequency_with_Hz[:2]}
+
+
+def compute(sim) -> LateralData:
+    """Tilting stiffness of each installed collar per Table 4 case, the bending modes with and
+    without it, and the Campbell diagram of case 1.
+
+    Parameters
+    ----------
+    sim : RigSimulation
+        The run; its case must have two bearings.
+
+    Returns
+    -------
+    LateralData
+
+    Raises
+    ------
+    InputError
+        If the case does not have exactly two bearings.
+    """
     from thrustdyn.bearing import collar_tilting_stiffness, zero_load_equilibrium
     from thrustdyn.models.lateral import campbell_diagram, tilting_effect
     from thrustdyn.parameter_sets.rig_rotor import rig_nodes_for, rig_rotor
-    from thrustdyn.plots.lateral import (
-        plot_campbell,
-        plot_mode_shapes,
-        plot_rotor_model,
-    )
 
     names = [b.name for b in sim.case.bearings]
     if len(names) != 2:
         raise InputError("bearings", names, "the lateral stage models the rig rotor: two "
                          "bearings (#1 at collar 1, #2 at collar 2)")
     s = sim.settings.lateral
-    files, sections, summary = [], [], {"cases": []}
-    effects, stiffness = [], []
-    t5 = [["case", "speed [rpm]", "clearance [µm]", "bearing", "x0 [µm]",
-           "K direct [N·m/rad]", "K reverse [N·m/rad]", "K total [N·m/rad]"]]
-    t6 = [["case", "mode", "whirl", "without tilting [Hz]", "with tilting [Hz]",
-           "increase [%]"]]
+    cases = []
     for study in STUDIES:
         rc = TABLE4[study]
         sc = sim.study_case(study)  # the Table 4 nominal point of the case study
         laws = sim.laws(sc)
         bearings = case_bearing_objects(sc)
-        pair, detail = [0.0, 0.0], [None, None]
+        pair, tilts = [0.0, 0.0], []
         for spec in sc.bearings:
             k = names.index(spec.name)
             bearing, curves = bearings[spec.name], laws[spec.name]
@@ -52,77 +200,15 @@ def compute(sim, folder: Path):
             tilt = collar_tilting_stiffness(bearing, x, workers=sim.workers, curves=curves,
                                             cache_dir=sim.cache_dir)
             pair[k] = tilt.total_Nm_rad
-            detail[k] = {"x_um": x * 1e6, "direct_Nm_rad": tilt.direct_Nm_rad,
-                         "reverse_Nm_rad": tilt.reverse_Nm_rad,
-                         "total_Nm_rad": tilt.total_Nm_rad}
-            t5.append([rc.title, sc.operating.speed_rpm, spec.clearance_um, spec.name, x * 1e6,
-                       tilt.direct_Nm_rad, tilt.reverse_Nm_rad, tilt.total_Nm_rad])
+            tilts.append(CollarTilt(spec.name, spec.clearance_um, x, tilt.direct_Nm_rad,
+                                    tilt.reverse_Nm_rad, tilt.total_Nm_rad))
         effect = tilting_effect(pair, sc.operating.speed_rpm, n_modes=s.n_modes)
-        effects.append(effect)
-        stiffness.append(pair)
-        files.append(sim.save(effect.to_dataset(), folder, f"bending_{study}.nc",
-                               table4_case=rc.title))
-        for m in range(2):
-            t6.append([rc.title, m + 1, effect.with_tilting.whirl[m],
-                       effect.frequency_without_Hz[m], effect.frequency_with_Hz[m],
-                       effect.increase_percent[m]])
-        summary["cases"].append({
-            "study": study, "case": rc.title, "speed_rpm": sc.operating.speed_rpm,
-            "tilting_stiffness_Nm_rad": pair, "detail": detail,
-            "bending_without_Hz": effect.frequency_without_Hz[:2],
-            "bending_with_Hz": effect.frequency_with_Hz[:2],
-            "whirl": list(effect.with_tilting.whirl[:2])})
+        cases.append(TiltCase(study, rc.title, sc.operating.speed_rpm, tuple(tilts), pair,
+                              effect))
     # Campbell and mode shapes of case 1 (Fig. 21: tilting stiffness of the first case)
-    rotor = rig_rotor(tilting_stiffness_Nm_rad=tuple(stiffness[0]))
-    speed_1 = summary["cases"][0]["speed_rpm"]
+    rotor = rig_rotor(tilting_stiffness_Nm_rad=tuple(cases[0].stiffness_Nm_rad))
     campbell = campbell_diagram(rotor, s.speed_min_rpm, s.speed_max_rpm, s.n_speeds,
                                 s.n_modes)
     nodes = rig_nodes_for(rotor.node_positions_m)
-    k_label = f"K_tilt = {stiffness[0][0]:.3g}, {stiffness[0][1]:.3g} N·m/rad"
-    files.append(sim.save(campbell.to_dataset(), folder, "campbell.nc",
-                           tilting_stiffness_Nm_rad=list(stiffness[0])))
-    files.append(sim.save(effects[0].with_tilting.to_dataset(), folder, "modes_case1.nc"))
-    tilt_ds = xr.Dataset(
-        {"tilting_stiffness": (("case", "bearing"), np.array(stiffness),
-                               {"units": "N*m/rad", "description": "total, 0 = not installed"}),
-         "frequency_without_tilting": (("case", "mode"), np.array(
-             [e.frequency_without_Hz for e in effects]), {"units": "Hz"}),
-         "frequency_with_tilting": (("case", "mode"), np.array(
-             [e.frequency_with_Hz for e in effects]), {"units": "Hz"}),
-         "speed": ("case", np.array([c["speed_rpm"] for c in summary["cases"]]),
-                   {"units": "rpm"})},
-        coords={"case": [TABLE4[k].title for k in STUDIES], "bearing": names,
-                "mode": np.arange(effects[0].frequency_without_Hz.size)})
-    files.append(sim.save(tilt_ds, folder, "tilting_study.nc"))
-    fig = sim.figure(plot_rotor_model(rotor, "rig rotor FE model"), folder, "rotor_model.png")
-    files.append(fig)
-    sections.append(_fig_section(
-        "Rotor model", "Mass and stiffness radii of the lateral FE model of the rig rotor, "
-        "collars and journal supports (paper Fig. 7 form; dimensions and assumptions in "
-        "parameter_sets/rig_rotor.py).", fig))
-    fig = sim.figure(plot_campbell(campbell, f"Campbell diagram, {k_label}",
-                                    highlight_speed_rpm=speed_1),
-                      folder, "campbell.png")
-    files.append(fig)
-    sections.append(_fig_section(
-        "Campbell diagram", f"Bending natural frequencies vs speed with the collar tilting "
-        f"stiffness of the first Table 4 case ({k_label}), forward solid, backward dashed, "
-        f"1X line (paper Fig. 21 form).", fig))
-    fig = sim.figure(plot_mode_shapes(effects[0].with_tilting, (0, 1), nodes.collars,
-                                       nodes.journals, f"first bending modes, {k_label}"),
-                      folder, "mode_shapes.png")
-    files.append(fig)
-    sections.append(_fig_section(
-        "Bending mode shapes", f"Vertical shapes of the first two bending modes at "
-        f"{speed_1:g} rpm with the collars drawn to show their tilt "
-        f"(paper Fig. 22 form).", fig))
-    sections.append(_table_section(
-        "Collar tilting stiffness (Table 5 form)", "Per Table 4 case and installed bearing, "
-        "at its zero-load equilibrium (computed by the bearing layer, both sides).", t5))
-    sections.append(_table_section(
-        "Bending frequencies (Table 6 form)", "First two bending modes without and with the "
-        "collar tilting stiffness, at each case's speed (computed; the 'without' values "
-        "follow from the journal stiffness calibrated on the paper's Table 6 inputs).", t6))
-    summary["campbell_speed_rpm"] = [s.speed_min_rpm, s.speed_max_rpm]
-    summary["bending_case1_with_tilting_Hz"] = effects[0].frequency_with_Hz[:2]
-    return summary, files, sections
+    return LateralData(names, tuple(cases), rotor, nodes, campbell,
+                       (s.speed_min_rpm, s.speed_max_rpm))

@@ -1,60 +1,112 @@
 """Stage pad_maps: pressure, temperature and flow regime over one pad of each bearing
-(Figs. 8-9)."""
+(Figs. 8-9). compute() returns PadMapsData; its figures are drawn by
+thrustdyn.plots.rig_stages.pad_maps_figures, its report by
+thrustdyn.studies.rig.sections.pad_maps_sections."""
 
 from __future__ import annotations
 
-from pathlib import Path
+from dataclasses import dataclass
 
 from thrustdyn.studies.rig.case_objects import _pad_options
-from thrustdyn.studies.rig.report import _fig_section, _table_section
+from thrustdyn.studies.rig.points import DataFile
+from thrustdyn.units import kelvin_to_celsius, m_to_um, pa_to_mpa
 
 
-def compute(sim, folder: Path):
+@dataclass(frozen=True)
+class PadMap:
+    """One pad of one bearing at the stage's side load.
+
+    Attributes
+    ----------
+    bearing : str
+        Bearing name in the case.
+    parameter_set : str
+        Its geometry's parameter set.
+    n_pads : int
+        Pads per side.
+    solution : thrustdyn.pad.PadSolution
+        The thermohydrodynamic pad solution (fields in SI).
+    design_checks : list of str
+        Violated design limits (thrustdyn.pad.design_checks; empty: none).
+    pad_load_N : float
+        Load of this pad [N] (side load / pads).
+    """
+
+    bearing: str
+    parameter_set: str
+    n_pads: int
+    solution: object
+    design_checks: list
+    pad_load_N: float
+
+
+@dataclass(frozen=True)
+class PadMapsData:
+    """The pad_maps stage's result.
+
+    Attributes
+    ----------
+    side_load_N : float
+        Load of one side, all pads [N].
+    speed_rpm : float
+        Shaft speed [rpm].
+    inlet_temperature_C : float
+        Oil inlet temperature [°C].
+    pads : tuple of PadMap
+        One per bearing, in the case's order.
+    """
+
+    side_load_N: float
+    speed_rpm: float
+    inlet_temperature_C: float
+    pads: tuple[PadMap, ...]
+
+    def datasets(self) -> list[DataFile]:
+        """The stage's NetCDF files: ``pad_<bearing>.nc`` (PadSolution.to_dataset())."""
+        return [DataFile(f"pad_{p.bearing}.nc", p.solution.to_dataset(),
+                         {"bearing": p.bearing, "parameter_set": p.parameter_set,
+                          "side_load_N": self.side_load_N, "n_pads": p.n_pads})
+                for p in self.pads]
+
+    def summary(self) -> dict:
+        """Key numbers per bearing: film at the pivot and minimum film [µm], p_max [MPa],
+        T_max [°C], Re_max, design checks."""
+        return {p.bearing: {"film_pivot_um": m_to_um(p.solution.film_pivot_m),
+                            "h_min_um": m_to_um(p.solution.h_min_m),
+                            "p_max_MPa": pa_to_mpa(p.solution.p_max_Pa),
+                            "T_max_C": kelvin_to_celsius(p.solution.T_max_K),
+                            "Re_max": p.solution.Re_max, "design_checks": p.design_checks}
+                for p in self.pads}
+
+
+def compute(sim) -> PadMapsData:
+    """One pad of each bearing of the case at the side load of [studies.pad_maps].
+
+    Parameters
+    ----------
+    sim : RigSimulation
+        The run (its effective case and settings).
+
+    Returns
+    -------
+    PadMapsData
+    """
     from thrustdyn.pad import design_checks, solve_pad_load
     from thrustdyn.parameter_sets import get_bearing_geometry, get_lubricant
-    from thrustdyn.plots.pad_maps import plot_pad_maps
-    from thrustdyn.units import celsius_to_kelvin, rpm_to_rad_s
+    from thrustdyn.units import celsius_to_kelvin, kn_to_n, rpm_to_rad_s
 
     case, op = sim.case, sim.case.operating
-    side_load = sim.settings.pad_maps.side_load_kN * 1e3
+    side_load = kn_to_n(sim.settings.pad_maps.side_load_kN)
     oil = get_lubricant(case.lubricant)
     options = _pad_options(case)
-    files, sections, rows, summary = [], [], [], {}
-    rows.append(["bearing", "pads", "side load [kN]", "h_pivot [µm]", "h_min [µm]",
-                 "p_max [MPa]", "T_max [°C]", "Re_max", "power loss/side [kW]",
-                 "design checks"])
-    for i, spec in enumerate(case.bearings):
+    pads = []
+    for spec in case.bearings:
         geometry = get_bearing_geometry(spec.parameter_set)
         sol = solve_pad_load(geometry, oil, load_N=side_load / geometry.n_pads,
                              speed_rad_s=rpm_to_rad_s(op.speed_rpm),
                              inlet_temperature_K=celsius_to_kelvin(op.inlet_temperature_C),
                              options=options)
         checks = design_checks(sol, turbulence_onset_reynolds=options.turbulence_onset_reynolds)
-        files.append(sim.save(sol.to_dataset(), folder, f"pad_{spec.name}.nc",
-                               bearing=spec.name, parameter_set=spec.parameter_set,
-                               side_load_N=side_load, n_pads=geometry.n_pads))
-        title = (f"{spec.name} ({spec.parameter_set}, {geometry.n_pads} pads): side load "
-                 f"{side_load / 1e3:g} kN, {op.speed_rpm:g} rpm, inlet "
-                 f"{op.inlet_temperature_C:g} °C")
-        fig = sim.figure(plot_pad_maps(sol, title=title), folder, f"pad_maps_{spec.name}.png")
-        files.append(fig)
-        paper = {0: "Fig. 8", 1: "Fig. 9"}.get(i)
-        sections.append(_fig_section(
-            f"Pad maps, {spec.name}",
-            f"Pressure, film temperature and flow regime (local Reynolds number) over one pad "
-            f"of {spec.name} carrying {side_load / geometry.n_pads:.0f} N "
-            f"({side_load / 1e3:g} kN on the side), thermohydrodynamic pad model"
-            + (f" (paper {paper} form)." if paper else "."), fig))
-        rows.append([spec.name, geometry.n_pads, side_load / 1e3, sol.film_pivot_m * 1e6,
-                     sol.h_min_m * 1e6, sol.p_max_Pa * 1e-6, sol.T_max_K - 273.15,
-                     sol.Re_max, sol.power_loss_W * geometry.n_pads * 1e-3,
-                     "; ".join(checks) or "none"])
-        summary[spec.name] = {"film_pivot_um": sol.film_pivot_m * 1e6,
-                              "h_min_um": sol.h_min_m * 1e6, "p_max_MPa": sol.p_max_Pa * 1e-6,
-                              "T_max_C": sol.T_max_K - 273.15, "Re_max": sol.Re_max,
-                              "design_checks": checks}
-    sections.append(_table_section("Pad operating point", "One pad per bearing at the stated "
-                                   "side load (computed); design checks against the default "
-                                   "limits of pad.DesignLimits (130 °C white metal, 10 µm "
-                                   "minimum film, laminar regime below Re 1000).", rows))
-    return summary, files, sections
+        pads.append(PadMap(spec.name, spec.parameter_set, geometry.n_pads, sol, checks,
+                           side_load / geometry.n_pads))
+    return PadMapsData(side_load, op.speed_rpm, op.inlet_temperature_C, tuple(pads))

@@ -1,58 +1,110 @@
 """Stage summary: Table 7 form, axial natural frequency per case study vs the bending
-frequencies."""
+frequencies. compute() returns SummaryData; figure: thrustdyn.plots.rig_stages.summary_figures;
+report: thrustdyn.studies.rig.sections.summary_sections."""
 
 from __future__ import annotations
 
-from pathlib import Path
+from dataclasses import dataclass
 
 import xarray as xr
 
-from thrustdyn.studies.rig.report import _fig_section, _table_section
+from thrustdyn.studies.rig.points import DataFile
 from thrustdyn.studies.rig.settings import STUDIES, STUDY_TITLES
 
 
-def compute(sim, folder: Path):
-    from thrustdyn.plots.rig import plot_frequency_summary
+@dataclass(frozen=True)
+class SummaryRow:
+    """One Table 4 case study in the Table 7 comparison.
 
+    Attributes
+    ----------
+    study : str
+        The study key.
+    title : str
+        Its Table 4 title.
+    installed : list of str
+        Bearings installed in the case study.
+    values : list of float
+        Swept values of the study, in units.
+    units : str
+        Unit of the swept parameter.
+    axial_nominal_Hz : float
+        Linearised axial natural frequency at the nominal point [Hz].
+    axial_min_Hz, axial_max_Hz : float
+        Its range over the swept values [Hz].
+    bending_Hz : list of float
+        First two bending frequencies with the collar tilting stiffness [Hz].
+    """
+
+    study: str
+    title: str
+    installed: list[str]
+    values: list[float]
+    units: str
+    axial_nominal_Hz: float
+    axial_min_Hz: float
+    axial_max_Hz: float
+    bending_Hz: list[float]
+
+    def record(self) -> dict:
+        """The row as thrustdyn.plots.rig.plot_frequency_summary reads it (and the summary)."""
+        return {"case": self.title, "axial_min_Hz": self.axial_min_Hz,
+                "axial_max_Hz": self.axial_max_Hz, "axial_nominal_Hz": self.axial_nominal_Hz,
+                "bending_Hz": self.bending_Hz}
+
+
+@dataclass(frozen=True)
+class SummaryData:
+    """The summary stage's result: one SummaryRow per Table 4 study (STUDIES order)."""
+
+    rows: tuple[SummaryRow, ...]
+
+    def records(self) -> list[dict]:
+        """SummaryRow.record() of every row."""
+        return [r.record() for r in self.rows]
+
+    def datasets(self) -> list[DataFile]:
+        """table7.nc: axial natural frequency (nominal, min, max) and bending frequencies
+        [Hz] per case study."""
+        records = self.records()
+        ds = xr.Dataset(
+            {"axial_natural_frequency_nominal": (
+                "case", [r["axial_nominal_Hz"] for r in records], {"units": "Hz"}),
+             "axial_natural_frequency_min": ("case", [r["axial_min_Hz"] for r in records],
+                                             {"units": "Hz"}),
+             "axial_natural_frequency_max": ("case", [r["axial_max_Hz"] for r in records],
+                                             {"units": "Hz"}),
+             "bending_frequency": (("case", "mode"), [r["bending_Hz"] for r in records],
+                                   {"units": "Hz",
+                                    "long_name": "with collar tilting stiffness"})},
+            coords={"case": [r.study for r in self.rows], "mode": [1, 2]})
+        return [DataFile("table7.nc", ds, {})]
+
+    def summary(self) -> dict:
+        """``{"table7": records}``."""
+        return {"table7": self.records()}
+
+
+def compute(sim) -> SummaryData:
+    """Gather the Table 7 comparison from the waterfalls and lateral stages' summaries.
+
+    Parameters
+    ----------
+    sim : RigSimulation
+        The run (runs or reads back waterfalls and lateral).
+
+    Returns
+    -------
+    SummaryData
+    """
     wf = sim.waterfalls().summary
     lat = sim.lateral().summary
-    rows, records = [], []
-    header = ["case study", "installed", "swept range", "axial f_n nominal [Hz]",
-              "axial f_n range [Hz]", "bending 1 [Hz]", "bending 2 [Hz]"]
+    rows = []
     for study, lcase in zip(STUDIES, lat["cases"]):
         w = wf[study]
-        installed = " + ".join(b.name for b in sim.study_case(study).bearings)
         lo, hi = w["natural_frequency_range_Hz"]
-        bend = lcase["bending_with_Hz"]
-        vals = w["values"]
-        rows.append([STUDY_TITLES[study], installed,
-                     f"{min(vals):g}-{max(vals):g} {w['units']}",
-                     w["natural_frequency_nominal_Hz"], f"{lo:.1f}-{hi:.1f}", bend[0], bend[1]])
-        records.append({"case": STUDY_TITLES[study], "axial_min_Hz": lo, "axial_max_Hz": hi,
-                        "axial_nominal_Hz": w["natural_frequency_nominal_Hz"],
-                        "bending_Hz": bend})
-    ds = xr.Dataset(
-        {"axial_natural_frequency_nominal": ("case", [r["axial_nominal_Hz"] for r in records],
-                                             {"units": "Hz"}),
-         "axial_natural_frequency_min": ("case", [r["axial_min_Hz"] for r in records],
-                                         {"units": "Hz"}),
-         "axial_natural_frequency_max": ("case", [r["axial_max_Hz"] for r in records],
-                                         {"units": "Hz"}),
-         "bending_frequency": (("case", "mode"), [r["bending_Hz"] for r in records],
-                               {"units": "Hz", "long_name": "with collar tilting stiffness"})},
-        coords={"case": list(STUDIES), "mode": [1, 2]})
-    files = [sim.save(ds, folder, "table7.nc")]
-    fig = sim.figure(plot_frequency_summary(records, "Axial vs bending natural frequencies"),
-                      folder, "table7.png")
-    files.append(fig)
-    sections = [
-        _table_section("Axial vs bending natural frequencies (Table 7 form)",
-                       "Per Table 4 case study: the linearised axial natural frequency at "
-                       "the nominal point and its range over the swept parameter, and the "
-                       "first two bending frequencies with the collar tilting stiffness "
-                       "(all computed; the paper's values and the experimental SSV "
-                       "frequencies are withheld and not used).", [header, *rows]),
-        _fig_section("Axial vs bending frequencies", "The Table 7 comparison as a figure: "
-                     "axial natural-frequency range per case study (bar), nominal (dot), "
-                     "bending modes (triangles).", fig)]
-    return {"table7": records}, files, sections
+        rows.append(SummaryRow(study, STUDY_TITLES[study],
+                               [b.name for b in sim.study_case(study).bearings], w["values"],
+                               w["units"], w["natural_frequency_nominal_Hz"], lo, hi,
+                               lcase["bending_with_Hz"]))
+    return SummaryData(tuple(rows))

@@ -1,22 +1,44 @@
 """Stage transient: time integration under the trapezoidal load law at the Table 8 frequencies
-(Figs. 23-25, Table 8)."""
+(Figs. 23-25, Table 8). compute() returns TransientData; figures:
+thrustdyn.plots.rig_stages.transient_figures; report:
+thrustdyn.studies.rig.sections.transient_sections."""
 
 from __future__ import annotations
 
 import functools
-from pathlib import Path
+from dataclasses import dataclass
 
 import numpy as np
 
-from thrustdyn.studies.rig.points import time_response_from_dataset, transient_point, trapezoid
-from thrustdyn.studies.rig.report import _fig_section, _table_section
+from thrustdyn.studies.rig.points import (
+    DataFile,
+    time_response_from_dataset,
+    transient_point,
+    trapezoid,
+)
+from thrustdyn.studies.rig.settings import TransientSettings
+from thrustdyn.units import m_to_um
+
+STAGE = "transient"
 
 
 def table8_frequencies(sim) -> list[tuple[int, str, float]]:
-    """(case, excitation phenomenon, frequency [Hz]) of Table 8, all computed: the lowest
-    and highest linearised axial natural frequency over the load family (0-10 kN, from the
-    frequency-response stage), the first two bending modes with tilting stiffness (lateral
-    stage, case 1), and the synchronous frequency n/60."""
+    """The Table 8 excitation cases, all computed.
+
+    The lowest and highest linearised axial natural frequency over the load family (0-10 kN,
+    from the frequency-response stage), the first two bending modes with tilting stiffness
+    (lateral stage, case 1), and the synchronous frequency n/60.
+
+    Parameters
+    ----------
+    sim : RigSimulation
+        The run (runs or reads back the frequency_response and lateral stages).
+
+    Returns
+    -------
+    list of (int, str, float)
+        (case number, excitation phenomenon, frequency [Hz]).
+    """
     fr = sim.frequency_response().summary
     lat = sim.lateral().summary
     nat = [float(f) for f in fr["natural_frequency_Hz"]]
@@ -29,9 +51,104 @@ def table8_frequencies(sim) -> list[tuple[int, str, float]]:
             (5, f"synchronous excitation ({speed:g} rpm / 60)", speed / 60.0)]
 
 
-def compute(sim, folder: Path):
-    from thrustdyn.plots.response import plot_time_response
-    from thrustdyn.plots.rig import plot_envelopes, plot_load_law
+@dataclass(frozen=True)
+class TransientCase:
+    """One Table 8 time integration.
+
+    Attributes
+    ----------
+    case : int
+        Table 8 case number.
+    phenomenon : str
+        The excitation phenomenon of that frequency.
+    frequency_Hz : float
+        Excitation frequency [Hz].
+    dataset : xarray.Dataset
+        The stored integration (transient_point form).
+    response : thrustdyn.solvers.time_integration.TimeResponse
+        The same as a TimeResponse.
+    peak_to_peak_zero_m : float
+        Median peak-to-peak over the cycles at 0 kN before the ramp [m] (NaN if none).
+    peak_to_peak_top_m : float
+        Median over the cycles of the hold at the top load [m] (NaN if none).
+    peak_to_peak_max_m : float
+        Largest peak-to-peak per cycle [m].
+    min_film_m : float
+        Smallest film (or gap) over the integration [m].
+    """
+
+    case: int
+    phenomenon: str
+    frequency_Hz: float
+    dataset: object
+    response: object
+    peak_to_peak_zero_m: float
+    peak_to_peak_top_m: float
+    peak_to_peak_max_m: float
+    min_film_m: float
+
+    @property
+    def file(self) -> str:
+        """NetCDF file name in the stage folder."""
+        return f"transient_case{self.case}.nc"
+
+
+@dataclass(frozen=True)
+class TransientData:
+    """The transient stage's result.
+
+    Attributes
+    ----------
+    settings : TransientSettings
+        The load law and integrator settings.
+    excitation_N : float
+        Excitation amplitude A0 [N].
+    cases : tuple of TransientCase
+        Table 8 cases 1-5.
+    computed, reused : int
+        Integrations computed by this run / read back from the sweep store.
+    """
+
+    settings: TransientSettings
+    excitation_N: float
+    cases: tuple[TransientCase, ...]
+    computed: int
+    reused: int
+
+    def datasets(self) -> list[DataFile]:
+        """``transient_case<k>.nc`` per Table 8 case."""
+        return [DataFile(c.file, c.dataset, {"table8_case": c.case}) for c in self.cases]
+
+    def summary(self) -> dict:
+        """Per case: frequency [Hz], peak-to-peak [µm], rhs evaluations, file; the load law
+        [kN, s] and the integrator."""
+        s = self.settings
+        cases = [{"case": c.case, "phenomenon": c.phenomenon, "frequency_Hz": c.frequency_Hz,
+                  "max_peak_to_peak_um": m_to_um(c.peak_to_peak_max_m),
+                  "peak_to_peak_at_zero_load_um": m_to_um(c.peak_to_peak_zero_m),
+                  "peak_to_peak_at_top_load_um": m_to_um(c.peak_to_peak_top_m),
+                  "rhs_evaluations": c.response.n_rhs, "file": f"{STAGE}/{c.file}"}
+                 for c in self.cases]
+        return {"cases": cases, "integrations_computed": self.computed,
+                "integrations_reused": self.reused, "load_law": {
+                    "level_kN": s.level_kN, "lead_s": s.lead_s, "ramp_up_s": s.ramp_up_s,
+                    "hold_s": s.hold_s, "ramp_down_s": s.ramp_down_s, "tail_s": s.tail_s,
+                    "end_s": trapezoid(s).end_s + s.tail_s}, "method": s.method, "rtol": s.rtol}
+
+
+def compute(sim) -> TransientData:
+    """The five Table 8 integrations (resumable sweep store ``out_dir/sweeps/transient``)
+    and their envelope medians at 0 kN and at the top of the load law.
+
+    Parameters
+    ----------
+    sim : RigSimulation
+        The run.
+
+    Returns
+    -------
+    TransientData
+    """
     from thrustdyn.studies.sweep import run_sweep
 
     s = sim.settings.transient
@@ -46,65 +163,18 @@ def compute(sim, folder: Path):
                       fixed={"stage": "transient", "inputs": sim.input_hash("transient")},
                       workers=sim.workers, progress=sim.progress,
                       description="transient")
-    results = [time_response_from_dataset(ds) for ds in sweep.datasets]
-    law = trapezoid(s)
-    files, sections, rows, cases = [], [], [], []
-    rows.append(["case", "excitation phenomenon", "frequency [Hz]", "p2p at 0 kN [µm]",
-                 "p2p at top load [µm]", "max p2p [µm]", "min film [µm]"])
     t_hold = s.lead_s + s.ramp_up_s + 0.5 * s.hold_s
-    fig = sim.figure(plot_load_law(results[0].t_s, results[0].load_N,
-                                    f"Static load law 0-{s.level_kN:g}-0 kN"),
-                      folder, "load_law.png")
-    files.append(fig)
-    sections.append(_fig_section(
-        "Static-load law", f"Trapezoidal static axial load applied through the loader: "
-        f"{s.lead_s:g} s at 0, ramp up {s.ramp_up_s:g} s, hold {s.hold_s:g} s at "
-        f"{s.level_kN:g} kN, ramp down {s.ramp_down_s:g} s (paper Fig. 23 form).", fig))
-    for (k, what, f), res, ds in zip(table8, results, sweep.datasets):
+    cases = []
+    for (k, what, f), ds in zip(table8, sweep.datasets):
+        res = time_response_from_dataset(ds)
         mids, p2p = ds["envelope_time"].values, ds["peak_to_peak"].values
-        files.append(sim.save(ds, folder, f"transient_case{k}.nc", table8_case=k))
-        fig = sim.figure(plot_time_response(
-            res, 1.0 / f, title=f"Table 8 case {k}: {f:.1f} Hz ({what})"), folder,
-            f"transient_case{k}.png")
-        files.append(fig)
-        sections.append(_fig_section(
-            f"Transient, Table 8 case {k}",
-            f"Shaft axial displacement and its peak-to-peak envelope under the load law, "
-            f"A0 = {load_case.excitation.amplitude_N:g} N at {f:.2f} Hz, {what} (paper "
-            f"Fig. 24 form).", fig))
         # medians over the cycles at 0 kN (before the ramp) and at the top (the hold)
         start = p2p[mids < s.lead_s]
         zero = float(np.median(start)) if start.size else float("nan")
         hold = p2p[np.abs(mids - t_hold) <= 0.5 * s.hold_s] if s.hold_s > 0 else p2p[:0]
         top = float(np.median(hold)) if hold.size else float("nan")
         min_film = res.min_film_m if res.min_film_m is not None else res.min_gap_m
-        rows.append([k, what, f, zero * 1e6, top * 1e6, float(p2p.max()) * 1e6,
-                     float(np.min(min_film)) * 1e6])
-        cases.append({"case": k, "phenomenon": what, "frequency_Hz": f,
-                      "max_peak_to_peak_um": float(p2p.max()) * 1e6,
-                      "peak_to_peak_at_zero_load_um": zero * 1e6,
-                      "peak_to_peak_at_top_load_um": top * 1e6,
-                      "rhs_evaluations": res.n_rhs, "file": files[-2]})
-    fig = sim.figure(plot_envelopes(results, [1.0 / f for _, _, f in table8],
-                                     [f"case {k}: {f:.1f} Hz" for k, _, f in table8],
-                                     "Peak-to-peak envelope per Table 8 case"),
-                      folder, "envelopes.png")
-    files.append(fig)
-    sections.append(_fig_section(
-        "Envelopes of the Table 8 cases", "Peak-to-peak vibration per excitation cycle for "
-        "every Table 8 case (left axis) with the static load law (right axis; paper Fig. 25 "
-        "form). Each cycle's drift (the static shift under the ramp) is removed, so the value "
-        "is the oscillation's peak-to-peak, as an AC-coupled probe reads it; the short "
-        "spikes sit in the cycles holding a corner of the load law, where the drift is not "
-        "a straight line and the sudden change of loader speed starts a small free "
-        "transient.", fig))
-    sections.append(_table_section(
-        "Excitation sources (Table 8 form)", "Frequencies computed by the run (axial: "
-        "linearised natural frequency over the load family; bending: lateral model with "
-        "tilting stiffness; synchronous: n/60) and the response envelope.", rows))
-    summary = {"cases": cases, "integrations_computed": sweep.computed,
-               "integrations_reused": sweep.reused, "load_law": {
-        "level_kN": s.level_kN, "lead_s": s.lead_s, "ramp_up_s": s.ramp_up_s,
-        "hold_s": s.hold_s, "ramp_down_s": s.ramp_down_s, "tail_s": s.tail_s,
-        "end_s": law.end_s + s.tail_s}, "method": s.method, "rtol": s.rtol}
-    return summary, files, sections
+        cases.append(TransientCase(k, what, f, ds, res, zero, top, float(p2p.max()),
+                                   float(np.min(min_film))))
+    return TransientData(s, load_case.excitation.amplitude_N, tuple(cases), sweep.computed,
+                         sweep.reused)

@@ -1,0 +1,221 @@
+"""Figures of the main job's stages (studies/rig/stages), drawn from each stage's result.
+
+One generator per stage, ``<stage>_figures(data)``, yields (file name, Figure) pairs in the
+order the report shows them; the run saves and closes each before the next is drawn. The file
+names are the ones the report sections (studies/rig/sections.py) reference. Figure forms
+follow the paper's (named in each stage's report captions); units in the axis labels.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from matplotlib.figure import Figure
+
+from thrustdyn.studies.rig.points import response_view
+
+FigureItem = tuple[str, Figure]
+
+
+def pad_maps_figures(data) -> Iterator[FigureItem]:
+    """``pad_maps_<bearing>.png``: pressure, temperature, flow regime of one pad (Figs. 8-9).
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.pad_maps.PadMapsData
+        Side load [N], speed [rpm], inlet temperature [°C], one pad solution per bearing.
+
+    Yields
+    ------
+    (str, matplotlib.figure.Figure)
+    """
+    from thrustdyn.plots.pad_maps import plot_pad_maps
+    from thrustdyn.units import n_to_kn
+
+    for p in data.pads:
+        title = (f"{p.bearing} ({p.parameter_set}, {p.n_pads} pads): side load "
+                 f"{n_to_kn(data.side_load_N):g} kN, {data.speed_rpm:g} rpm, inlet "
+                 f"{data.inlet_temperature_C:g} °C")
+        yield f"pad_maps_{p.bearing}.png", plot_pad_maps(p.solution, title=title)
+
+
+def bearing_curves_figures(data) -> Iterator[FigureItem]:
+    """``forces_<family>.png`` per family (Figs. 10, 15, 17, 19), and for the nominal family
+    ``damping_nominal.png`` (Fig. 11) and ``stiffness_nominal.png``.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.bearing_curves.BearingCurvesData
+
+    Yields
+    ------
+    (str, matplotlib.figure.Figure)
+    """
+    from thrustdyn.plots.bearing_curves import plot_damping, plot_forces, plot_stiffness
+
+    for fam in data.families:
+        family, labels = list(fam.curves), list(fam.labels)
+        point = (f"{fam.speed_rpm:g} rpm, {fam.inlet_temperature_C:g} °C"
+                 if fam.name == "nominal" else fam.title)
+        yield f"forces_{fam.name}.png", plot_forces(family, labels, f"Film forces: {point}")
+        if fam.name == "nominal":
+            yield "damping_nominal.png", plot_damping(family, labels,
+                                                      f"Squeeze damping: {point}")
+            yield "stiffness_nominal.png", plot_stiffness(family, labels,
+                                                          f"Film stiffness: {point}")
+
+
+def frequency_response_figures(data) -> Iterator[FigureItem]:
+    """``frf_nominal.png``, ``frf_nominal_wide.png`` (if the band was widened),
+    ``frf_load_family.png`` (Fig. 12) and ``backbones_load_family.png``.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.frequency_response.FrequencyResponseData
+
+    Yields
+    ------
+    (str, matplotlib.figure.Figure)
+    """
+    from thrustdyn.plots.response import plot_frequency_response
+    from thrustdyn.plots.rig import plot_backbones
+
+    band = data.band_Hz
+    nominal = f"{data.nominal_load_kN:g} kN"
+    head = f"{data.case_name}: A0 = {data.excitation_N:g} N, H = {data.harmonics}"
+    yield "frf_nominal.png", plot_frequency_response(
+        [response_view(data.nominal.responses[0])], [nominal], title=head)
+    if data.wide is not None:
+        yield "frf_nominal_wide.png", plot_frequency_response(
+            [data.wide], [nominal], title=f"{head}, {band[0]:g}-{data.wide_top_Hz:.0f} Hz")
+    labels = [f"{v:g} kN" for v in data.family_kN]
+    yield "frf_load_family.png", plot_frequency_response(
+        [response_view(p.response) for p in data.loads], labels,
+        title=f"Frequency response vs static load, A0 = {data.excitation_N:g} N")
+    yield "backbones_load_family.png", plot_backbones(
+        [p.backbone for p in data.loads], labels, band,
+        "Backbones vs static load (free conservative oscillation)")
+
+
+def waterfalls_figures(data) -> Iterator[FigureItem]:
+    """Per study: ``waterfall_<study>_3d.png`` (Figs. 13a, 18a, 20a), ``_top.png`` (13b),
+    ``_at_frequency.png`` (14, 18b, 20b), ``_responses.png`` (12, 16).
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.waterfalls.WaterfallsData
+
+    Yields
+    ------
+    (str, matplotlib.figure.Figure)
+    """
+    from thrustdyn.plots.response import plot_frequency_response
+    from thrustdyn.plots.waterfall import (
+        plot_amplitude_at_frequency,
+        plot_top_view,
+        plot_waterfall_3d,
+    )
+
+    for m in data.maps:
+        smap, label, name = m.smap, f"{m.title} study", f"waterfall_{m.study}"
+        yield f"{name}_3d.png", plot_waterfall_3d(smap, f"Waterfall, {label}")
+        yield f"{name}_top.png", plot_top_view(smap, title=f"Top view, {label}")
+        yield f"{name}_at_frequency.png", plot_amplitude_at_frequency(smap)
+        yield f"{name}_responses.png", plot_frequency_response(
+            [response_view(ds) for ds in smap.responses],
+            [f"{v:g} {smap.parameter_units}" for v in m.values],
+            title=f"Frequency responses, {label}")
+
+
+def lateral_figures(data) -> Iterator[FigureItem]:
+    """``rotor_model.png`` (Fig. 7), ``campbell.png`` (Fig. 21), ``mode_shapes.png``
+    (Fig. 22), all with the collar tilting stiffness of the first Table 4 case.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.lateral.LateralData
+
+    Yields
+    ------
+    (str, matplotlib.figure.Figure)
+    """
+    from thrustdyn.plots.lateral import plot_campbell, plot_mode_shapes, plot_rotor_model
+
+    k_label = data.tilting_label
+    yield "rotor_model.png", plot_rotor_model(data.rotor, "rig rotor FE model")
+    yield "campbell.png", plot_campbell(data.campbell, f"Campbell diagram, {k_label}",
+                                        highlight_speed_rpm=data.cases[0].speed_rpm)
+    yield "mode_shapes.png", plot_mode_shapes(
+        data.cases[0].effect.with_tilting, (0, 1), data.nodes.collars, data.nodes.journals,
+        f"first bending modes, {k_label}")
+
+
+def chain_figures(data) -> Iterator[FigureItem]:
+    """``chain_modes.png`` and ``chain_stiffness.png`` (no paper figures).
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.chain.ChainData
+
+    Yields
+    ------
+    (str, matplotlib.figure.Figure)
+    """
+    from thrustdyn.plots.chain import plot_chain_modes, plot_chain_stiffness
+
+    yield "chain_modes.png", plot_chain_modes(data.modes,
+                                              f"Axial modes of the chain ({data.kind})")
+    yield "chain_stiffness.png", plot_chain_stiffness(data.study)
+
+
+def transient_figures(data) -> Iterator[FigureItem]:
+    """``load_law.png`` (Fig. 23), ``transient_case<k>.png`` per Table 8 case (Fig. 24),
+    ``envelopes.png`` (Fig. 25).
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.transient.TransientData
+
+    Yields
+    ------
+    (str, matplotlib.figure.Figure)
+    """
+    from thrustdyn.plots.response import plot_time_response
+    from thrustdyn.plots.rig import plot_envelopes, plot_load_law
+
+    first = data.cases[0].response
+    yield "load_law.png", plot_load_law(first.t_s, first.load_N,
+                                        f"Static load law 0-{data.settings.level_kN:g}-0 kN")
+    for c in data.cases:
+        yield f"transient_case{c.case}.png", plot_time_response(
+            c.response, 1.0 / c.frequency_Hz,
+            title=f"Table 8 case {c.case}: {c.frequency_Hz:.1f} Hz ({c.phenomenon})")
+    yield "envelopes.png", plot_envelopes(
+        [c.response for c in data.cases], [1.0 / c.frequency_Hz for c in data.cases],
+        [f"case {c.case}: {c.frequency_Hz:.1f} Hz" for c in data.cases],
+        "Peak-to-peak envelope per Table 8 case")
+
+
+def summary_figures(data) -> Iterator[FigureItem]:
+    """``table7.png``: axial vs bending natural frequencies (Table 7 as a figure).
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.summary.SummaryData
+
+    Yields
+    ------
+    (str, matplotlib.figure.Figure)
+    """
+    from thrustdyn.plots.rig import plot_frequency_summary
+
+    yield "table7.png", plot_frequency_summary(data.records(),
+                                               "Axial vs bending natural frequencies")
+
+
+STAGE_FIGURES = {"pad_maps": pad_maps_figures, "bearing_curves": bearing_curves_figures,
+                 "frequency_response": frequency_response_figures,
+                 "waterfalls": waterfalls_figures, "lateral": lateral_figures,
+                 "chain": chain_figures, "transient": transient_figures,
+                 "summary": summary_figures}
+"""The figure generator of each stage, by stage name."""

@@ -1,0 +1,395 @@
+"""Report sections of the main job's stages: the prose (figure captions) and tables of each
+stage, written from the stage's result.
+
+One function per stage, ``<stage>_sections(data, figures)``: data is the stage's result
+(studies/rig/stages), figures maps each figure's file name (as thrustdyn.plots.rig_stages
+yields it) to its path relative to the out folder. Each returns the section records
+(title, text, figures, table) the stage's manifest stores and write_rig_report shows.
+"""
+
+from __future__ import annotations
+
+from thrustdyn.studies.rig.report import fig_section, table_section
+from thrustdyn.units import m_to_um, n_to_kn, pa_to_mpa, kelvin_to_celsius
+
+
+def pad_maps_sections(data, figures: dict[str, str]) -> list[dict]:
+    """Pad maps per bearing (Figs. 8-9) and the pad operating-point table.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.pad_maps.PadMapsData
+    figures : dict of str to str
+        Figure file name -> path relative to the out folder.
+
+    Returns
+    -------
+    list of dict
+        Section records.
+    """
+    side_kN = n_to_kn(data.side_load_N)
+    sections = []
+    rows = [["bearing", "pads", "side load [kN]", "h_pivot [µm]", "h_min [µm]",
+             "p_max [MPa]", "T_max [°C]", "Re_max", "power loss/side [kW]", "design checks"]]
+    for i, p in enumerate(data.pads):
+        sol = p.solution
+        paper = {0: "Fig. 8", 1: "Fig. 9"}.get(i)
+        sections.append(fig_section(
+            f"Pad maps, {p.bearing}",
+            f"Pressure, film temperature and flow regime (local Reynolds number) over one pad "
+            f"of {p.bearing} carrying {p.pad_load_N:.0f} N "
+            f"({side_kN:g} kN on the side), thermohydrodynamic pad model"
+            + (f" (paper {paper} form)." if paper else "."), figures[f"pad_maps_{p.bearing}.png"]))
+        rows.append([p.bearing, p.n_pads, side_kN, m_to_um(sol.film_pivot_m),
+                     m_to_um(sol.h_min_m), pa_to_mpa(sol.p_max_Pa),
+                     kelvin_to_celsius(sol.T_max_K), sol.Re_max,
+                     n_to_kn(sol.power_loss_W * p.n_pads), "; ".join(p.design_checks) or "none"])
+    sections.append(table_section("Pad operating point", "One pad per bearing at the stated "
+                                  "side load (computed); design checks against the default "
+                                  "limits of pad.DesignLimits (130 °C white metal, 10 µm "
+                                  "minimum film, laminar regime below Re 1000).", rows))
+    return sections
+
+
+def bearing_curves_sections(data, figures: dict[str, str]) -> list[dict]:
+    """Force figures per family (Figs. 10, 15, 17, 19), nominal damping (Fig. 11) and
+    stiffness, and the table of zero-load equilibria.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.bearing_curves.BearingCurvesData
+    figures : dict of str to str
+        Figure file name -> path relative to the out folder.
+
+    Returns
+    -------
+    list of dict
+    """
+    sections = []
+    for fam in data.families:
+        fig_no = "Fig. 10" if fam.name == "nominal" else fam.paper_figure
+        sections.append(fig_section(
+            f"Bearing forces, {fam.name}",
+            f"(a) Load of each side and (b) net stiffness force F(x) vs collar position, "
+            f"{fam.title} (paper {fig_no} form).", figures[f"forces_{fam.name}.png"]))
+        if fam.name == "nominal":
+            sections.append(fig_section(
+                "Bearing damping, nominal", "Squeeze-film damping coefficient C(x) of both "
+                "bearings vs collar position, total and per side (paper Fig. 11 form).",
+                figures["damping_nominal.png"]))
+            sections.append(fig_section(
+                "Bearing stiffness, nominal", "Linearised film stiffness k(x) = −dF/dx vs "
+                "collar position (no paper figure; the slope of Fig. 10b).",
+                figures["stiffness_nominal.png"]))
+    rows = [["bearing", "clearance [µm]", "speed [rpm]", "inlet [°C]", "x0 [µm]",
+             "k0 [N/m]", "C0 [N·s/m]", "f = √(k0/m)/2π [Hz]", "table [µm]"]]
+    for p in data.points:
+        rows.append([p.bearing, p.clearance_um, p.speed_rpm, p.inlet_temperature_C,
+                     m_to_um(p.x0_m), p.stiffness_N_m, p.damping_N_s_m, p.one_mass_frequency_Hz,
+                     f"{m_to_um(p.curves.x_min_m):.1f}-{m_to_um(p.curves.x_max_m):.1f}"])
+    sections.append(table_section(
+        "Zero-load equilibria of the computed curves",
+        f"Per curve: the collar position where both sides balance, the stiffness and damping "
+        f"there, and the one-mass frequency √(k0/m)/2π with m = {data.rotor_mass_kg:g} kg "
+        f"(that bearing alone).", rows))
+    return sections
+
+
+def _intervals(intervals_Hz) -> str:
+    return "; ".join(f"{a:.1f}-{b:.1f}" for a, b in intervals_Hz) or "none"
+
+
+def frequency_response_sections(data, figures: dict[str, str]) -> list[dict]:
+    """Nominal response (and its widened band), the load family (Fig. 12), the backbones and
+    the table of modes and crests per static load.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.frequency_response.FrequencyResponseData
+    figures : dict of str to str
+        Figure file name -> path relative to the out folder.
+
+    Returns
+    -------
+    list of dict
+    """
+    band, fn = data.band_Hz, data.natural_frequency_Hz
+    sections = [fig_section(
+        "Frequency response, nominal point",
+        f"Harmonic-balance response (zero-to-peak) of the shaft over {band[0]:g}-{band[1]:g} "
+        f"Hz at the case's operating point, stable branches solid, unstable dashed, folds "
+        f"marked (paper Fig. 12 form). Linearised axial mode there: {fn:.1f} Hz, "
+        f"ζ = {data.damping_ratio:.3g}{' (overdamped)' if data.overdamped else ''}.",
+        figures["frf_nominal.png"])]
+    if data.wide is not None:
+        top = data.wide_top_Hz
+        sections.append(fig_section(
+            "Frequency response, nominal point, band widened to the axial mode",
+            f"The same response over {band[0]:g}-{top:.0f} Hz, since the linearised axial "
+            f"mode ({fn:.1f} Hz) lies outside the {band[0]:g}-{band[1]:g} Hz band of the "
+            f"paper (no paper figure).", figures["frf_nominal_wide.png"]))
+    fmap = data.family
+    rows = [["static load [kN]", "f_n linear [Hz]", "ζ", "crest [Hz]",
+             "crest amplitude [µm]", "crest inside band", "folds", "bi-stable [Hz]"]]
+    for i, p in enumerate(data.loads):
+        rows.append([p.static_load_kN, p.natural_frequency_Hz, p.damping_ratio,
+                     fmap.peak_frequency_Hz[i], m_to_um(fmap.peak_amplitude_m[i]),
+                     "yes" if fmap.peak_interior[i] else "no (band edge)",
+                     len(fmap.fold_frequency_Hz[i]), _intervals(fmap.bistable_intervals_Hz[i])])
+    sections.append(fig_section(
+        "Frequency responses over the static load",
+        "Harmonic-balance frequency responses for the static loads of the family (loader on "
+        "bearing #1, both bearings installed; paper Fig. 12 form).",
+        figures["frf_load_family.png"]))
+    sections.append(fig_section(
+        "Backbone curves over the static load",
+        "Frequency of the free undamped oscillation vs its amplitude (harmonic balance on the "
+        "conservative part), one curve per static load; the shaded band is the swept "
+        "excitation range (paper Fig. 12: the backbone bending and its shift with load).",
+        figures["backbones_load_family.png"]))
+    sections.append(table_section(
+        "Axial response vs static load", "Linearised mode and harmonic-balance crest per "
+        "static load (computed; the crest is at a band edge when the resonance lies outside "
+        "the swept band).", rows))
+    return sections
+
+
+def _at_frequency_source(m) -> str:
+    """How the extraction frequency of a study map was chosen, in words."""
+    if m.at_frequency_source == "given":
+        return "given in [studies]"
+    smap, i_nom = m.smap, m.nominal_index
+    at_nominal = f"at the nominal value {m.values[i_nom]:g} {smap.parameter_units}"
+    if m.at_frequency_source == "natural":
+        return f"the linearised natural frequency {at_nominal}"
+    f_n = float(smap.natural_frequency_Hz[i_nom])
+    return (f"the crest frequency {at_nominal} (its natural frequency "
+            f"{f_n:.0f} Hz lies outside the band)")
+
+
+def _form(paper: str | None) -> str:
+    return f" (paper {paper} form)." if paper else " (no paper figure of this form)."
+
+
+def waterfalls_sections(data, figures: dict[str, str]) -> list[dict]:
+    """Per Table 4 study: waterfall, top view, amplitude at the extraction frequency and the
+    response family; then the table of modes and crests per value.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.waterfalls.WaterfallsData
+    figures : dict of str to str
+        Figure file name -> path relative to the out folder.
+
+    Returns
+    -------
+    list of dict
+    """
+    from thrustdyn.studies.rig.stages.waterfalls import PAPER_FIGURES
+
+    sections = []
+    rows = [["study", "value", "f_n linear [Hz]", "crest [Hz]", "crest amplitude [µm]",
+             "crest inside band", "folds", "bi-stable [Hz]"]]
+    for m in data.maps:
+        smap, f_at, how = m.smap, m.at_frequency_Hz, _at_frequency_source(m)
+        label, name = f"{m.title} study", f"waterfall_{m.study}"
+        p3d, ptop, pat, pfam = PAPER_FIGURES[m.study]
+        sections.append(fig_section(
+            f"Waterfall, {label}",
+            f"Zero-to-peak response vs excitation frequency, one line per "
+            f"{smap.parameter} value ({len(m.values)} values), stable solid (high and low "
+            f"solutions), unstable dashed, crest dots" + _form(p3d), figures[f"{name}_3d.png"]))
+        sections.append(fig_section(
+            f"Top view, {label}",
+            f"Largest stable amplitude over (frequency, {smap.parameter}), with the crest, "
+            f"the linearised natural frequency, the bi-stable intervals and the extraction "
+            f"frequency {f_at:.1f} Hz ({how})" + _form(ptop), figures[f"{name}_top.png"]))
+        sections.append(fig_section(
+            f"Amplitude at {f_at:.1f} Hz, {label}",
+            f"Every solution at the fixed excitation frequency {f_at:.1f} Hz vs "
+            f"{smap.parameter}: high and low stable, unstable ({how}; the paper uses the "
+            f"experimental SSV frequency, withheld)" + _form(pat),
+            figures[f"{name}_at_frequency.png"]))
+        sections.append(fig_section(
+            f"Frequency responses, {label}",
+            f"The harmonic-balance responses behind the map, one per {smap.parameter} value"
+            + _form(pfam), figures[f"{name}_responses.png"]))
+        for i, v in enumerate(m.values):
+            rows.append([m.study, f"{v:g} {smap.parameter_units}", smap.natural_frequency_Hz[i],
+                         smap.peak_frequency_Hz[i], m_to_um(smap.peak_amplitude_m[i]),
+                         "yes" if smap.peak_interior[i] else "no", len(smap.fold_frequency_Hz[i]),
+                         _intervals(smap.bistable_intervals_Hz[i])])
+    sections.append(table_section(
+        "Sensitivity maps (Table 4 case studies)",
+        "Per value: linearised natural frequency (lowest mode at the static equilibrium) and "
+        "the crest of the harmonic-balance response in the swept band (computed).", rows))
+    return sections
+
+
+def lateral_sections(data, figures: dict[str, str]) -> list[dict]:
+    """Rotor model (Fig. 7), Campbell diagram (Fig. 21), mode shapes (Fig. 22), collar tilting
+    stiffness (Table 5) and bending frequencies (Table 6).
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.lateral.LateralData
+    figures : dict of str to str
+        Figure file name -> path relative to the out folder.
+
+    Returns
+    -------
+    list of dict
+    """
+    k_label = data.tilting_label
+    t5 = [["case", "speed [rpm]", "clearance [µm]", "bearing", "x0 [µm]",
+           "K direct [N·m/rad]", "K reverse [N·m/rad]", "K total [N·m/rad]"]]
+    t6 = [["case", "mode", "whirl", "without tilting [Hz]", "with tilting [Hz]",
+           "increase [%]"]]
+    for c in data.cases:
+        for t in c.tilts:
+            t5.append([c.title, c.speed_rpm, t.clearance_um, t.bearing, m_to_um(t.x_m),
+                       t.direct_Nm_rad, t.reverse_Nm_rad, t.total_Nm_rad])
+        e = c.effect
+        for m in range(2):
+            t6.append([c.title, m + 1, e.with_tilting.whirl[m], e.frequency_without_Hz[m],
+                       e.frequency_with_Hz[m], e.increase_percent[m]])
+    return [
+        fig_section(
+            "Rotor model", "Mass and stiffness radii of the lateral FE model of the rig rotor, "
+            "collars and journal supports (paper Fig. 7 form; dimensions and assumptions in "
+            "parameter_sets/rig_rotor.py).", figures["rotor_model.png"]),
+        fig_section(
+            "Campbell diagram", f"Bending natural frequencies vs speed with the collar tilting "
+            f"stiffness of the first Table 4 case ({k_label}), forward solid, backward dashed, "
+            f"1X line (paper Fig. 21 form).", figures["campbell.png"]),
+        fig_section(
+            "Bending mode shapes", f"Vertical shapes of the first two bending modes at "
+            f"{data.cases[0].speed_rpm:g} rpm with the collars drawn to show their tilt "
+            f"(paper Fig. 22 form).", figures["mode_shapes.png"]),
+        table_section(
+            "Collar tilting stiffness (Table 5 form)", "Per Table 4 case and installed bearing, "
+            "at its zero-load equilibrium (computed by the bearing layer, both sides).", t5),
+        table_section(
+            "Bending frequencies (Table 6 form)", "First two bending modes without and with "
+            "the collar tilting stiffness, at each case's speed (computed; the 'without' "
+            "values follow from the journal stiffness calibrated on the paper's Table 6 "
+            "inputs).", t6)]
+
+
+def chain_sections(data, figures: dict[str, str]) -> list[dict]:
+    """Chain modes, the support/pivot stiffness study and the table of both models' modes.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.chain.ChainData
+    figures : dict of str to str
+        Figure file name -> path relative to the out folder.
+
+    Returns
+    -------
+    list of dict
+    """
+    rows = [["model", "mode", "f_n [Hz]", "ζ", "overdamped", "shape"]]
+    for label, m in (("chain", data.modes), ("one-mass", data.one_mass)):
+        for j, rec in enumerate(m.as_records()):
+            shape = ", ".join(f"{k} {v:+.3f}" for k, v in rec["shape"].items())
+            rows.append([label, j + 1, rec["natural_frequency_Hz"], rec["damping_ratio"],
+                         "yes" if rec["overdamped"] else "no", shape])
+    return [
+        fig_section(
+            "Axial chain modes", f"Linearised axial modes of the chain (shaft, housings, "
+            f"loader, support: {data.kind}) at the static equilibrium: frequency, damping "
+            f"ratio and shape (no paper figure: the paper's model is the one-mass case).",
+            figures["chain_modes.png"]),
+        fig_section(
+            "Which stiffness does the shaft see?", "Shaft-mode natural frequency (and the "
+            "stiffness m·ω² it means) and damping ratio vs the support stiffness of bearing "
+            "#2, one curve per pad pivot stiffness; the rigid one-mass model dashed (no paper "
+            "figure).", figures["chain_stiffness.png"]),
+        table_section("Axial modes", "Chain and one-mass model (computed).", rows)]
+
+
+def transient_sections(data, figures: dict[str, str]) -> list[dict]:
+    """Load law (Fig. 23), one time response per Table 8 case (Fig. 24), the envelopes
+    (Fig. 25) and the Table 8 table.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.transient.TransientData
+    figures : dict of str to str
+        Figure file name -> path relative to the out folder.
+
+    Returns
+    -------
+    list of dict
+    """
+    s = data.settings
+    sections = [fig_section(
+        "Static-load law", f"Trapezoidal static axial load applied through the loader: "
+        f"{s.lead_s:g} s at 0, ramp up {s.ramp_up_s:g} s, hold {s.hold_s:g} s at "
+        f"{s.level_kN:g} kN, ramp down {s.ramp_down_s:g} s (paper Fig. 23 form).",
+        figures["load_law.png"])]
+    rows = [["case", "excitation phenomenon", "frequency [Hz]", "p2p at 0 kN [µm]",
+             "p2p at top load [µm]", "max p2p [µm]", "min film [µm]"]]
+    for c in data.cases:
+        sections.append(fig_section(
+            f"Transient, Table 8 case {c.case}",
+            f"Shaft axial displacement and its peak-to-peak envelope under the load law, "
+            f"A0 = {data.excitation_N:g} N at {c.frequency_Hz:.2f} Hz, {c.phenomenon} (paper "
+            f"Fig. 24 form).", figures[f"transient_case{c.case}.png"]))
+        rows.append([c.case, c.phenomenon, c.frequency_Hz, m_to_um(c.peak_to_peak_zero_m),
+                     m_to_um(c.peak_to_peak_top_m), m_to_um(c.peak_to_peak_max_m),
+                     m_to_um(c.min_film_m)])
+    sections.append(fig_section(
+        "Envelopes of the Table 8 cases", "Peak-to-peak vibration per excitation cycle for "
+        "every Table 8 case (left axis) with the static load law (right axis; paper Fig. 25 "
+        "form). Each cycle's drift (the static shift under the ramp) is removed, so the value "
+        "is the oscillation's peak-to-peak, as an AC-coupled probe reads it; the short "
+        "spikes sit in the cycles holding a corner of the load law, where the drift is not "
+        "a straight line and the sudden change of loader speed starts a small free "
+        "transient.", figures["envelopes.png"]))
+    sections.append(table_section(
+        "Excitation sources (Table 8 form)", "Frequencies computed by the run (axial: "
+        "linearised natural frequency over the load family; bending: lateral model with "
+        "tilting stiffness; synchronous: n/60) and the response envelope.", rows))
+    return sections
+
+
+def summary_sections(data, figures: dict[str, str]) -> list[dict]:
+    """The Table 7 comparison as a table and as a figure.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.summary.SummaryData
+    figures : dict of str to str
+        Figure file name -> path relative to the out folder.
+
+    Returns
+    -------
+    list of dict
+    """
+    rows = [["case study", "installed", "swept range", "axial f_n nominal [Hz]",
+             "axial f_n range [Hz]", "bending 1 [Hz]", "bending 2 [Hz]"]]
+    for r in data.rows:
+        rows.append([r.title, " + ".join(r.installed),
+                     f"{min(r.values):g}-{max(r.values):g} {r.units}", r.axial_nominal_Hz,
+                     f"{r.axial_min_Hz:.1f}-{r.axial_max_Hz:.1f}", r.bending_Hz[0],
+                     r.bending_Hz[1]])
+    return [
+        table_section("Axial vs bending natural frequencies (Table 7 form)",
+                      "Per Table 4 case study: the linearised axial natural frequency at "
+                      "the nominal point and its range over the swept parameter, and the "
+                      "first two bending frequencies with the collar tilting stiffness "
+                      "(all computed; the paper's values and the experimental SSV "
+                      "frequencies are withheld and not used).", rows),
+        fig_section("Axial vs bending frequencies", "The Table 7 comparison as a figure: "
+                    "axial natural-frequency range per case study (bar), nominal (dot), "
+                    "bending modes (triangles).", figures["table7.png"])]
+
+
+STAGE_SECTIONS = {"pad_maps": pad_maps_sections, "bearing_curves": bearing_curves_sections,
+                  "frequency_response": frequency_response_sections,
+                  "waterfalls": waterfalls_sections, "lateral": lateral_sections,
+                  "chain": chain_sections, "transient": transient_sections,
+                  "summary": summary_sections}
+"""The section writer of each stage, by stage name."""
