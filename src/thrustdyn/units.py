@@ -47,6 +47,11 @@ def um_to_m(x_um):
     return x_um * 1e-6
 
 
+def m_to_mm(x_m):
+    """Length [mm] = 1e3·x [m]."""
+    return x_m * 1e3
+
+
 def pa_to_mpa(p_Pa):
     """Pressure [MPa] = 1e-6·p [Pa]."""
     return p_Pa * 1e-6

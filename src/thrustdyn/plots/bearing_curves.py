@@ -12,6 +12,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from thrustdyn.units import m_to_um, n_to_kn  # noqa: E402
+
 
 def _family(curves, labels):
     family = list(curves) if isinstance(curves, (list, tuple)) else [curves]
@@ -25,7 +27,23 @@ def _positions(c, n=300):
 
 
 def plot_forces(curves, labels=None, title: str | None = None):
-    """(a) both sides' loads and (b) net force F(x) vs collar position (Figs. 10, 15, 17, 19)."""
+    """(a) both sides' loads and (b) net force F(x) vs collar position (Figs. 10, 15, 17, 19).
+
+    Positions in µm from the direct side, forces in kN (log scale for the side loads).
+
+    Parameters
+    ----------
+    curves : BearingCurves or list of BearingCurves
+        One bearing's curves or a family (SI: positions [m], forces [N], damping [N·s/m]).
+    labels : list of str, optional
+        One per member of the family.
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     family, labels = _family(curves, labels)
     fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
     for i, (c, label) in enumerate(zip(family, labels)):
@@ -34,9 +52,10 @@ def plot_forces(curves, labels=None, title: str | None = None):
         w_d, w_r = c.side_load(x)
         f, _ = c.force(x)
         tag = f" ({label})" if label else ""
-        ax_a.plot(x * 1e6, w_d * 1e-3, color=color, label=f"direct{tag}")
-        ax_a.plot(x * 1e6, w_r * 1e-3, color=color, ls="--", label=f"reverse{tag}")
-        ax_b.plot(x * 1e6, f * 1e-3, color=color, label=label)
+        x_um = m_to_um(x)
+        ax_a.plot(x_um, n_to_kn(w_d), color=color, label=f"direct{tag}")
+        ax_a.plot(x_um, n_to_kn(w_r), color=color, ls="--", label=f"reverse{tag}")
+        ax_b.plot(x_um, n_to_kn(f), color=color, label=label)
     ax_a.set(xlabel="collar position x [µm]", ylabel="side load [kN]", yscale="log",
              title="(a) stiffness force of each side")
     ax_b.set(xlabel="collar position x [µm]", ylabel="net force F(x) [kN]",
@@ -53,7 +72,23 @@ def plot_forces(curves, labels=None, title: str | None = None):
 
 
 def plot_damping(curves, labels=None, title: str | None = None):
-    """Squeeze damping C(x) vs collar position, total and per side (Fig. 11)."""
+    """Squeeze damping C(x) vs collar position, total and per side (Fig. 11).
+
+    Positions in µm, damping in kN·s/mm (log scale).
+
+    Parameters
+    ----------
+    curves : BearingCurves or list of BearingCurves
+        One bearing's curves or a family (SI: positions [m], forces [N], damping [N·s/m]).
+    labels : list of str, optional
+        One per member of the family.
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     family, labels = _family(curves, labels)
     fig, ax = plt.subplots(figsize=(6.5, 4.2), constrained_layout=True)
     for i, (c, label) in enumerate(zip(family, labels)):
@@ -61,9 +96,11 @@ def plot_damping(curves, labels=None, title: str | None = None):
         total, _ = c.damping(x)
         c_d, c_r = c.side_damping(x)
         tag = f" ({label})" if label else ""
-        ax.plot(x * 1e6, total * 1e-6, color=f"C{i}", label=f"total{tag}")
-        ax.plot(x * 1e6, c_d * 1e-6, color=f"C{i}", ls=":", lw=0.8)
-        ax.plot(x * 1e6, c_r * 1e-6, color=f"C{i}", ls="--", lw=0.8)
+        x_um = m_to_um(x)
+        # N·s/m -> kN·s/mm: kN per N (1e-3) and m per mm (1e-3)
+        ax.plot(x_um, n_to_kn(total) * 1e-3, color=f"C{i}", label=f"total{tag}")
+        ax.plot(x_um, n_to_kn(c_d) * 1e-3, color=f"C{i}", ls=":", lw=0.8)
+        ax.plot(x_um, n_to_kn(c_r) * 1e-3, color=f"C{i}", ls="--", lw=0.8)
     ax.set(xlabel="collar position x [µm]", ylabel="damping C(x) [kN·s/mm]", yscale="log",
            title=f"squeeze damping ({family[0].tilt_mode} tilt); dotted direct, dashed reverse")
     ax.grid(True, alpha=0.3)
@@ -74,12 +111,29 @@ def plot_damping(curves, labels=None, title: str | None = None):
 
 
 def plot_stiffness(curves, labels=None, title: str | None = None):
-    """Linearised stiffness k(x) = −dF/dx vs collar position."""
+    """Linearised stiffness k(x) = −dF/dx vs collar position.
+
+    Positions in µm, stiffness in N/µm (log scale).
+
+    Parameters
+    ----------
+    curves : BearingCurves or list of BearingCurves
+        One bearing's curves or a family (SI: positions [m], forces [N], damping [N·s/m]).
+    labels : list of str, optional
+        One per member of the family.
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     family, labels = _family(curves, labels)
     fig, ax = plt.subplots(figsize=(6.5, 4.2), constrained_layout=True)
     for i, (c, label) in enumerate(zip(family, labels)):
         x = _positions(c)
-        ax.plot(x * 1e6, c.stiffness(x) * 1e-6, color=f"C{i}", label=label)
+        # N/m -> N/µm: m per µm
+        ax.plot(m_to_um(x), c.stiffness(x) * 1e-6, color=f"C{i}", label=label)
     ax.set(xlabel="collar position x [µm]", ylabel="stiffness k(x) [N/µm]", yscale="log")
     ax.grid(True, alpha=0.3)
     if any(labels):

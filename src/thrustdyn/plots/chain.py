@@ -7,9 +7,24 @@ import math
 import numpy as np
 from matplotlib.figure import Figure
 
+from thrustdyn.units import hz_to_rad_s, n_to_kn, rad_s_to_hz
+
 
 def plot_chain_modes(modes, title: str = "Linearised axial modes") -> Figure:
-    """Mode shapes (real part, largest entry 1) per DOF, one group of bars per mode."""
+    """Mode shapes (real part, largest entry 1) per DOF, one group of bars per mode.
+
+    Parameters
+    ----------
+    modes : thrustdyn.models.axial.chain_modes.ChainModes
+        Linearised modes: natural_frequency_Hz [Hz], damping_ratio, overdamped, shapes
+        (dof × mode), dof_names.
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     fig = Figure(figsize=(7.0, 4.0), constrained_layout=True)
     ax = fig.add_subplot()
     n_dof, n_modes = modes.shapes.shape
@@ -27,9 +42,24 @@ def plot_chain_modes(modes, title: str = "Linearised axial modes") -> Figure:
     return fig
 
 
-def plot_chain_stiffness(study, title: str = "Rig axial mode vs support and pivot stiffness") -> Figure:
+def plot_chain_stiffness(study, title: str = "Rig axial mode vs support and pivot stiffness"
+                         ) -> Figure:
     """Shaft-mode natural frequency (with the stiffness k = m·ω² it means) and damping ratio
-    vs support stiffness, one curve per pivot stiffness; the rigid one-mass model dashed."""
+    vs support stiffness, one curve per pivot stiffness; the rigid one-mass model dashed.
+
+    Parameters
+    ----------
+    study : thrustdyn.studies.chain_stiffness.ChainStiffnessStudy
+        support_stiffness_N_m [N/m], pivot_stiffness_N_m [N/m per pad], natural_frequency_Hz
+        and peak_frequency_Hz [Hz] (pivot × support), damping_ratio, resonant, the rigid
+        one-mass values, shaft_mass_kg [kg], static_load_N [N].
+    title : str
+        Figure title (the static load in kN is appended).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     fig = Figure(figsize=(10.0, 4.2), constrained_layout=True)
     ax_f, ax_z = fig.subplots(1, 2)
     ks = study.support_stiffness_N_m
@@ -46,8 +76,8 @@ def plot_chain_stiffness(study, title: str = "Rig axial mode vs support and pivo
     m = study.shaft_mass_kg
     sec = ax_f.secondary_yaxis(
         "right",
-        functions=(lambda f: m * (2 * np.pi * np.asarray(f)) ** 2 / 1e6,
-                   lambda k: np.sqrt(np.clip(np.asarray(k), 0, None) * 1e6 / m) / (2 * np.pi)),
+        functions=(lambda f: m * hz_to_rad_s(np.asarray(f)) ** 2 / 1e6,  # [MN/m]
+                   lambda k: rad_s_to_hz(np.sqrt(np.clip(np.asarray(k), 0, None) * 1e6 / m))),
     )
     sec.set_ylabel("stiffness the shaft sees m·ω² [MN/m]")
     ax_f.set_xlabel("support stiffness of bearing #2 [N/m]")
@@ -56,5 +86,5 @@ def plot_chain_stiffness(study, title: str = "Rig axial mode vs support and pivo
     ax_z.set_ylabel("damping ratio ζ")
     ax_f.legend(fontsize=8)
     ax_z.legend(fontsize=8)
-    fig.suptitle(f"{title} (static load {study.static_load_N / 1e3:.3g} kN)")
+    fig.suptitle(f"{title} (static load {n_to_kn(study.static_load_N):.3g} kN)")
     return fig

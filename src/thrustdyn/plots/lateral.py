@@ -8,9 +8,26 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from thrustdyn.units import m_to_mm  # noqa: E402
+
 
 def plot_campbell(campbell, title: str | None = None, highlight_speed_rpm: float | None = None):
-    """Natural frequencies vs speed, forward solid / backward dashed, with the 1X line (Fig. 21)."""
+    """Natural frequencies vs speed, forward solid / backward dashed, with the 1X line (Fig. 21).
+
+    Parameters
+    ----------
+    campbell : thrustdyn.models.lateral.CampbellDiagram
+        speed_rpm [rpm], frequency_Hz [Hz] (speed × mode), whirl_ratio (> 0 forward),
+        one_x_Hz [Hz].
+    title : str, optional
+        Axes title.
+    highlight_speed_rpm : float, optional
+        A speed marked by a vertical line [rpm].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     fig, ax = plt.subplots(figsize=(7.5, 5.0), constrained_layout=True)
     speed = campbell.speed_rpm
     f = campbell.frequency_Hz
@@ -34,7 +51,26 @@ def plot_campbell(campbell, title: str | None = None, highlight_speed_rpm: float
 def plot_mode_shapes(modal, modes=(0, 1), collar_nodes=(), bearing_nodes=(), title=None,
                      dof: str = "v"):
     """Vertical displacement shape of the chosen modes along the rotor, the collars drawn as
-    short bars normal to the deflected axis to show their tilt (Fig. 22)."""
+    short bars normal to the deflected axis to show their tilt (Fig. 22).
+
+    Parameters
+    ----------
+    modal : thrustdyn.models.lateral.ModalResult
+        node_positions_m [m], shape(mode, dof), frequency_Hz [Hz], whirl, speed_rpm [rpm].
+    modes : sequence of int
+        Mode indices (0-based), one panel each.
+    collar_nodes, bearing_nodes : sequence of int
+        Nodes of the collars (drawn as tilted bars) and of the journal supports (▲).
+    title : str, optional
+        Figure title.
+    dof : str
+        'v' (vertical) or 'u' (horizontal) displacement.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Positions in mm, shapes normalised to a largest entry of 1.
+    """
     modes = list(modes)
     fig, axes = plt.subplots(len(modes), 1, figsize=(8.0, 2.6 * len(modes)), squeeze=False,
                              constrained_layout=True)
@@ -48,11 +84,11 @@ def plot_mode_shapes(modal, modes=(0, 1), collar_nodes=(), bearing_nodes=(), tit
         sign = -1.0 if dof == "v" else 1.0  # ∂v/∂z = −θx, ∂u/∂z = θy
         slope = sign * (modal.shape(m, slope_dof) * phase).real
         ax.axhline(0, color="0.6", lw=0.8)
-        ax.plot(z * 1e3, w, "C0-o", ms=2.5, lw=1.5)
-        ax.set(xlim=(z[0] * 1e3 - 0.02 * length * 1e3, z[-1] * 1e3 + 0.02 * length * 1e3),
-               ylim=(-1.3, 1.3))
+        z_mm, margin_mm = m_to_mm(z), m_to_mm(0.02 * length)
+        ax.plot(z_mm, w, "C0-o", ms=2.5, lw=1.5)
+        ax.set(xlim=(z_mm[0] - margin_mm, z_mm[-1] + margin_mm), ylim=(-1.3, 1.3))
         for n in bearing_nodes:
-            ax.plot(z[n] * 1e3, -1.15, "k^", ms=8)
+            ax.plot(z_mm[n], -1.15, "k^", ms=8)
         _draw_collars(ax, z, w, slope, collar_nodes)
         ax.set(ylabel=f"{dof} (normalised)",
                title=f"mode {m + 1}: {modal.frequency_Hz[m]:.1f} Hz, {modal.whirl[m]} whirl, "
@@ -71,8 +107,9 @@ def _draw_collars(ax, z_m, w, slope_per_m, nodes, half_px=18.0):
     fig.canvas.draw()  # fixes the transform
     to_px = ax.transData
     for n in nodes:
-        p0 = to_px.transform((z_m[n] * 1e3, w[n]))
-        p1 = to_px.transform((z_m[n] * 1e3 + 1.0, w[n] + slope_per_m[n] * 1e-3))
+        z_mm = m_to_mm(z_m[n])
+        p0 = to_px.transform((z_mm, w[n]))
+        p1 = to_px.transform((z_mm + 1.0, w[n] + slope_per_m[n] / m_to_mm(1.0)))  # 1 mm along z
         t = (p1 - p0) / np.hypot(*(p1 - p0))
         normal = np.array([-t[1], t[0]]) * half_px
         ends = to_px.inverted().transform(np.array([p0 - normal, p0 + normal]))
@@ -81,17 +118,32 @@ def _draw_collars(ax, z_m, w, slope_per_m, nodes, half_px=18.0):
 
 def plot_rotor_model(rotor, title: str | None = None):
     """Mass and stiffness radii along the rotor (Fig. 7), supports (▲), disks as bars of half
-    height √(2·Ip/m) (the outer radius of a thin solid disk of that inertia)."""
+    height √(2·Ip/m) (the outer radius of a thin solid disk of that inertia).
+
+    Parameters
+    ----------
+    rotor : thrustdyn.models.lateral.RotorModel
+        node_positions_m [m], elements (outer/inner and stiffness diameters [m]), disks
+        (mass_kg, polar_inertia_kg_m2, node), bearings (node).
+    title : str, optional
+        Title of the upper panel.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Positions and radii in mm.
+    """
     fig, (ax_m, ax_k) = plt.subplots(2, 1, figsize=(8.0, 4.8), sharex=True,
                                      constrained_layout=True)
-    z = rotor.node_positions_m * 1e3
+    z = m_to_mm(rotor.node_positions_m)
     for i, e in enumerate(rotor.elements):
         for ax, do, di in ((ax_m, e.outer_diameter_m, e.inner_diameter_m),
                            (ax_k, e.stiff_outer, e.stiff_inner)):
-            ax.fill_between([z[i], z[i + 1]], di * 500, do * 500, color="0.75", ec="0.3", lw=0.5)
-            ax.fill_between([z[i], z[i + 1]], -do * 500, -di * 500, color="0.75", ec="0.3", lw=0.5)
+            ro, ri = m_to_mm(0.5 * do), m_to_mm(0.5 * di)  # radii [mm]
+            ax.fill_between([z[i], z[i + 1]], ri, ro, color="0.75", ec="0.3", lw=0.5)
+            ax.fill_between([z[i], z[i + 1]], -ro, -ri, color="0.75", ec="0.3", lw=0.5)
     for d in rotor.disks:
-        r = np.sqrt(2 * d.polar_inertia_kg_m2 / d.mass_kg) * 1e3
+        r = m_to_mm(np.sqrt(2 * d.polar_inertia_kg_m2 / d.mass_kg))
         ax_m.plot([z[d.node]] * 2, [-r, r], "C3-", lw=4, label=d.name or "disk")
     for b in rotor.bearings:
         for ax in (ax_m, ax_k):

@@ -7,14 +7,16 @@ import numpy as np
 from matplotlib.colors import BoundaryNorm, ListedColormap
 from matplotlib.figure import Figure
 
+from thrustdyn.units import kelvin_to_celsius, m_to_mm, m_to_um, pa_to_mpa, rad_s_to_rpm
+
 
 def _sector_axes(fig, position, sol):
     ax = fig.add_subplot(position, projection="polar")
     ax.set_thetamin(0.0)
     ax.set_thetamax(np.degrees(sol.theta_rad[-1]))
     ax.set_rorigin(0.0)
-    ax.set_rlim(0.0, sol.r_m[-1] * 1e3)
-    ax.set_rticks([sol.r_m[0] * 1e3, sol.r_m[-1] * 1e3])
+    ax.set_rlim(0.0, m_to_mm(sol.r_m[-1]))
+    ax.set_rticks([m_to_mm(sol.r_m[0]), m_to_mm(sol.r_m[-1])])
     ax.tick_params(labelsize=7)
     return ax
 
@@ -22,13 +24,30 @@ def _sector_axes(fig, position, sol):
 def plot_pad_maps(solution, title: str | None = None, onset_reynolds: float = 1000.0,
                   full_reynolds: float = 2000.0) -> Figure:
     """Figure with three sector maps: pressure [MPa], temperature [°C], flow regime (local
-    Re = ρΩrh/μ, banded laminar / transition / turbulent at the stated criterion)."""
+    Re = ρΩrh/μ, banded laminar / transition / turbulent at the stated criterion).
+
+    Parameters
+    ----------
+    solution : thrustdyn.pad.PadSolution
+        Fields on the (r, θ) grid: pressure_Pa [Pa], temperature_K [K], reynolds; r_m [m],
+        theta_rad [rad]; load_N, film_pivot_m, speed_rad_s, inlet_temperature_K for the
+        default title.
+    title : str, optional
+        Figure title (default: load, pivot film, speed, inlet temperature).
+    onset_reynolds, full_reynolds : float
+        Re at which transition starts and turbulence is full (band edges).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Radii in mm.
+    """
     s = solution
-    th, rr = np.meshgrid(s.theta_rad, s.r_m * 1e3)
+    th, rr = np.meshgrid(s.theta_rad, m_to_mm(s.r_m))
     fig = Figure(figsize=(13.5, 4.6), layout="constrained")
     panels = [
-        ("Pressure [MPa]", s.pressure_Pa * 1e-6, "viridis", None),
-        ("Temperature [°C]", s.temperature_K - 273.15, "inferno", None),
+        ("Pressure [MPa]", pa_to_mpa(s.pressure_Pa), "viridis", None),
+        ("Temperature [°C]", kelvin_to_celsius(s.temperature_K), "inferno", None),
     ]
     for k, (label, data, cmap, norm) in enumerate(panels):
         ax = _sector_axes(fig, 131 + k, s)
@@ -47,26 +66,37 @@ def plot_pad_maps(solution, title: str | None = None, onset_reynolds: float = 10
                            f"turbulent\nRe>{full_reynolds:.0f}"], fontsize=7)
     ax.set_title(f"Flow regime (Re max {s.Re_max:.0f})", fontsize=10)
     if title is None:
-        title = (f"W = {s.load_N:.0f} N/pad, h_p = {s.film_pivot_m * 1e6:.1f} µm, "
-                 f"{s.speed_rad_s * 30 / np.pi:.0f} rpm, inlet {s.inlet_temperature_K - 273.15:.1f} °C"
+        title = (f"W = {s.load_N:.0f} N/pad, h_p = {m_to_um(s.film_pivot_m):.1f} µm, "
+                 f"{rad_s_to_rpm(s.speed_rad_s):.0f} rpm, inlet "
+                 f"{kelvin_to_celsius(s.inlet_temperature_K):.1f} °C"
                  + (" (THD)" if s.thermal else " (isothermal)"))
     fig.suptitle(title, fontsize=11)
     return fig
 
 
 def plot_pad_profiles(solution) -> Figure:
-    """Mid-radius profiles of pressure, film and temperature along θ."""
+    """Mid-radius profiles of pressure [MPa], film [µm] and temperature [°C] along θ.
+
+    Parameters
+    ----------
+    solution : thrustdyn.pad.PadSolution
+        Fields on the (r, θ) grid (SI); the middle radius is drawn.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     s = solution
     i = s.r_m.size // 2
     fig = Figure(figsize=(6.5, 4.5), layout="constrained")
     ax = fig.add_subplot(111)
     deg = np.degrees(s.theta_rad)
-    ax.plot(deg, s.pressure_Pa[i] * 1e-6, "C0", label="pressure [MPa]")
+    ax.plot(deg, pa_to_mpa(s.pressure_Pa[i]), "C0", label="pressure [MPa]")
     ax.set_xlabel("θ from leading edge [°]")
     ax.set_ylabel("pressure [MPa]")
     ax2 = ax.twinx()
-    ax2.plot(deg, s.film_m[i] * 1e6, "C1--", label="film [µm]")
-    ax2.plot(deg, s.temperature_K[i] - 273.15, "C3:", label="temperature [°C]")
+    ax2.plot(deg, m_to_um(s.film_m[i]), "C1--", label="film [µm]")
+    ax2.plot(deg, kelvin_to_celsius(s.temperature_K[i]), "C3:", label="temperature [°C]")
     ax2.set_ylabel("film [µm] / temperature [°C]")
     fig.legend(loc="upper right", fontsize=8)
     return fig

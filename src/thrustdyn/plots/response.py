@@ -10,6 +10,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from thrustdyn.units import n_to_kn, rad_s_to_hz  # noqa: E402
+
 
 def _runs(stable, is_fold):
     """Polylines (i0, i1 inclusive, solid) over consecutive point pairs: a pair is solid when
@@ -30,7 +32,33 @@ def plot_frequency_response(responses, labels=None, dof: int = 0, title: str = "
                             unit: str = "µm", ax=None):
     """Amplitude (zero-to-peak, or 'peak_to_peak') vs frequency [Hz] of one or more
     FrequencyResponse results: stable branches solid, unstable dashed, folds marked, bi-stable
-    intervals shaded."""
+    intervals shaded.
+
+    Parameters
+    ----------
+    responses : FrequencyResponse or list of them
+        Or views with the same fields (thrustdyn.studies.rig.points.response_view):
+        frequency_Hz [Hz], amplitude / peak_to_peak [m] (point × dof), stable, is_fold,
+        folds (omega_rad_s [rad/s], index), bistable_intervals [rad/s].
+    labels : list of str, optional
+        One per response.
+    dof : int
+        Degree of freedom drawn.
+    title : str
+        Axes title ('' for none).
+    quantity : str
+        'amplitude' (zero-to-peak) or 'peak_to_peak'.
+    scale : float
+        Factor from metres to the unit drawn (1e6: µm).
+    unit : str
+        Name of that unit (axis label).
+    ax : matplotlib.axes.Axes, optional
+        Draw into these axes instead of a new figure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     if not isinstance(responses, (list, tuple)):
         responses = [responses]
     labels = labels or [None] * len(responses)
@@ -46,10 +74,10 @@ def plot_frequency_response(responses, labels=None, dof: int = 0, title: str = "
                     lw=1.6 if solid else 1.0, label=lab if (first and solid) else None)
             first = first and not solid
         for fold in r.folds:
-            ax.plot(fold.omega_rad_s / (2 * np.pi), getattr(r, quantity)[fold.index, dof] * scale,
+            ax.plot(rad_s_to_hz(fold.omega_rad_s), getattr(r, quantity)[fold.index, dof] * scale,
                     "o", color=c, ms=5, mfc="white")
         for lo, hi in r.bistable_intervals:
-            ax.axvspan(lo / (2 * np.pi), hi / (2 * np.pi), color=c, alpha=0.12, lw=0)
+            ax.axvspan(rad_s_to_hz(lo), rad_s_to_hz(hi), color=c, alpha=0.12, lw=0)
     ax.set_xlabel("Excitation frequency [Hz]")
     name = "Peak-to-peak" if quantity == "peak_to_peak" else "Amplitude (0-peak)"
     ax.set_ylabel(f"{name} [{unit}]")
@@ -65,7 +93,21 @@ def plot_frequency_response(responses, labels=None, dof: int = 0, title: str = "
 
 
 def plot_min_film(response, scale: float = 1e6, title: str = ""):
-    """Smallest film (or margin) over the period vs frequency [Hz]."""
+    """Smallest film (or margin) over the period vs frequency [Hz].
+
+    Parameters
+    ----------
+    response : FrequencyResponse
+        frequency_Hz [Hz], min_film_m [m].
+    scale : float
+        Factor from metres to the unit drawn (1e6: µm).
+    title : str
+        Axes title ('' for none).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     fig, ax = plt.subplots(figsize=(7, 3.5))
     ax.plot(response.frequency_Hz, response.min_film_m * scale, "-")
     ax.set_xlabel("Excitation frequency [Hz]")
@@ -79,11 +121,27 @@ def plot_min_film(response, scale: float = 1e6, title: str = ""):
 
 def plot_fold_curve(curve, parameter_scale: float = 1.0, parameter_label: str | None = None,
                     title: str = ""):
-    """Boundary of the bi-stable region in the (frequency, parameter) plane, cusp marked."""
+    """Boundary of the bi-stable region in the (frequency, parameter) plane, cusp marked.
+
+    Parameters
+    ----------
+    curve : thrustdyn.solvers.continuation.FoldCurve
+        omega_rad_s [rad/s], parameter (in parameter_units), parameter_name, cusp (or None).
+    parameter_scale : float
+        Factor from the parameter's unit to the one drawn.
+    parameter_label : str, optional
+        Y-axis label (default: name [units]).
+    title : str
+        Axes title ('' for none).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    ax.plot(curve.omega_rad_s / (2 * np.pi), curve.parameter * parameter_scale, "-")
+    ax.plot(rad_s_to_hz(curve.omega_rad_s), curve.parameter * parameter_scale, "-")
     if curve.cusp is not None:
-        ax.plot(curve.cusp.omega_rad_s / (2 * np.pi), curve.cusp.parameter * parameter_scale, "k*",
+        ax.plot(rad_s_to_hz(curve.cusp.omega_rad_s), curve.cusp.parameter * parameter_scale, "k*",
                 ms=10, label="cusp")
         ax.legend()
     ax.set_xlabel("Excitation frequency [Hz]")
@@ -97,7 +155,28 @@ def plot_fold_curve(curve, parameter_scale: float = 1.0, parameter_label: str | 
 
 def plot_time_response(response, period_s: float, dof: int = 0, scale: float = 1e6,
                        unit: str = "µm", title: str = ""):
-    """Displacement time series with its peak-to-peak envelope, and the static load law."""
+    """Displacement time series with its peak-to-peak envelope, and the static load law.
+
+    Parameters
+    ----------
+    response : thrustdyn.solvers.time_integration.TimeResponse
+        t_s [s], x_m [m] (dof × time), load_N [N], envelope(period_s, dof).
+    period_s : float
+        Excitation period of the envelope [s].
+    dof : int
+        Degree of freedom drawn.
+    scale : float
+        Factor from metres to the unit drawn (1e6: µm).
+    unit : str
+        Name of that unit.
+    title : str
+        Title of the upper panel ('' for none).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Load in kN.
+    """
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True,
                                    gridspec_kw={"height_ratios": [3, 1.2]})
     t = response.t_s
@@ -109,7 +188,7 @@ def plot_time_response(response, period_s: float, dof: int = 0, scale: float = 1
     ax1.set_ylabel(f"Displacement [{unit}]")
     ax1b.set_ylabel(f"Peak-to-peak [{unit}]", color="C3")
     ax1.grid(True, alpha=0.3)
-    ax2.plot(t, response.load_N * 1e-3, color="k")
+    ax2.plot(t, n_to_kn(response.load_N), color="k")
     ax2.set_ylabel("Static load [kN]")
     ax2.set_xlabel("Time [s]")
     ax2.grid(True, alpha=0.3)
@@ -121,11 +200,32 @@ def plot_time_response(response, period_s: float, dof: int = 0, scale: float = 1
 
 def plot_envelope_vs_load(response, period_s: float, dof: int = 0, scale: float = 1e6,
                           unit: str = "µm", title: str = ""):
-    """Peak-to-peak per cycle vs the static load (the hysteresis of a load ramp up and down)."""
+    """Peak-to-peak per cycle vs the static load (the hysteresis of a load ramp up and down).
+
+    Parameters
+    ----------
+    response : thrustdyn.solvers.time_integration.TimeResponse
+        t_s [s], load_N [N], envelope(period_s, dof).
+    period_s : float
+        Excitation period [s].
+    dof : int
+        Degree of freedom drawn.
+    scale : float
+        Factor from metres to the unit drawn (1e6: µm).
+    unit : str
+        Name of that unit.
+    title : str
+        Axes title ('' for none).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Load in kN.
+    """
     mids, p2p = response.envelope(period_s, dof)
     load = np.interp(mids, response.t_s, response.load_N)
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    ax.plot(load * 1e-3, p2p * scale, ".-", ms=2, lw=0.8)
+    ax.plot(n_to_kn(load), p2p * scale, ".-", ms=2, lw=0.8)
     ax.set_xlabel("Static load [kN]")
     ax.set_ylabel(f"Peak-to-peak [{unit}]")
     ax.grid(True, alpha=0.3)

@@ -14,13 +14,32 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from thrustdyn.units import m_to_um, n_to_kn, rad_s_to_hz  # noqa: E402
+
 
 def plot_backbones(backbones, labels, band_Hz=None, title: str | None = None):
-    """Free-oscillation frequency vs amplitude (solvers.backbone.Backbone), one line per label;
-    the swept excitation band shaded."""
+    """Free-oscillation frequency vs amplitude, one line per label; the swept excitation band
+    shaded.
+
+    Parameters
+    ----------
+    backbones : list of thrustdyn.solvers.backbone.Backbone
+        omega_rad_s [rad/s] vs amplitude [m] (zero-to-peak).
+    labels : list of str
+        One per backbone.
+    band_Hz : (float, float), optional
+        Excitation band [Hz].
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Frequency in Hz, amplitude in µm.
+    """
     fig, ax = plt.subplots(figsize=(7.0, 4.5), constrained_layout=True)
     for i, (b, label) in enumerate(zip(backbones, labels)):
-        ax.plot(b.omega_rad_s / (2 * np.pi), b.amplitude * 1e6, "-o", ms=3, color=f"C{i}",
+        ax.plot(rad_s_to_hz(b.omega_rad_s), m_to_um(b.amplitude), "-o", ms=3, color=f"C{i}",
                 label=label)
     if band_Hz is not None:
         ax.axvspan(band_Hz[0], band_Hz[1], color="0.85", alpha=0.6, lw=0,
@@ -33,9 +52,24 @@ def plot_backbones(backbones, labels, band_Hz=None, title: str | None = None):
 
 
 def plot_load_law(t_s, load_N, title: str | None = None):
-    """Static axial load vs time (trapezoid: up, hold, down), Fig. 23 form."""
+    """Static axial load vs time (trapezoid: up, hold, down), Fig. 23 form.
+
+    Parameters
+    ----------
+    t_s : array_like
+        Time [s].
+    load_N : array_like
+        Static load [N].
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Load in kN.
+    """
     fig, ax = plt.subplots(figsize=(6.5, 3.5), constrained_layout=True)
-    ax.plot(np.asarray(t_s), np.asarray(load_N) * 1e-3, "k-", lw=1.5)
+    ax.plot(np.asarray(t_s), n_to_kn(np.asarray(load_N)), "k-", lw=1.5)
     ax.set(xlabel="time [s]", ylabel="static axial load [kN]",
            title=title or "trapezoidal static-load law")
     ax.grid(True, alpha=0.3)
@@ -44,17 +78,34 @@ def plot_load_law(t_s, load_N, title: str | None = None):
 
 def plot_envelopes(responses, periods_s, labels, title: str | None = None):
     """Peak-to-peak envelope per excitation cycle of several TimeResponse (left axis) and the
-    static load law of the first (right axis), Fig. 25 form."""
+    static load law of the first (right axis), Fig. 25 form.
+
+    Parameters
+    ----------
+    responses : list of thrustdyn.solvers.time_integration.TimeResponse
+        t_s [s], load_N [N], envelope(period_s) -> (cycle mid-times [s], peak-to-peak [m]).
+    periods_s : list of float
+        Excitation period of each [s].
+    labels : list of str
+        One per response.
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Peak-to-peak in µm, load in kN.
+    """
     fig, ax = plt.subplots(figsize=(8.0, 4.8), constrained_layout=True)
     for i, (r, period, label) in enumerate(zip(responses, periods_s, labels)):
         mids, p2p = r.envelope(period)
-        ax.plot(mids, p2p * 1e6, "-", lw=1.2, color=f"C{i}", label=label)
+        ax.plot(mids, m_to_um(p2p), "-", lw=1.2, color=f"C{i}", label=label)
     ax.set(xlabel="time [s]", ylabel="peak-to-peak amplitude [µm]")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8, loc="upper left")
     if responses:
         ax2 = ax.twinx()
-        ax2.plot(responses[0].t_s, responses[0].load_N * 1e-3, "k--", lw=1.0)
+        ax2.plot(responses[0].t_s, n_to_kn(responses[0].load_N), "k--", lw=1.0)
         ax2.set_ylabel("static axial load [kN] (dashed)")
     ax.set_title(title or "vibration envelope per excitation case")
     return fig
@@ -65,8 +116,17 @@ def plot_frequency_summary(rows, title: str | None = None):
     the highest over the swept parameter, dot at the nominal point) and the first two bending
     frequencies (triangles).
 
-    rows: dicts with 'case', 'axial_min_Hz', 'axial_max_Hz', 'axial_nominal_Hz',
-    'bending_Hz' (sequence).
+    Parameters
+    ----------
+    rows : list of dict
+        'case' (name), 'axial_min_Hz', 'axial_max_Hz', 'axial_nominal_Hz' [Hz],
+        'bending_Hz' (sequence [Hz]).
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     fig, ax = plt.subplots(figsize=(7.5, 4.2), constrained_layout=True)
     y = np.arange(len(rows))

@@ -13,7 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
-UM = 1e6
+from thrustdyn.units import m_to_um  # noqa: E402
 
 
 def _label(smap) -> str:
@@ -28,17 +28,32 @@ def _low_branch(smap, i):
 
 def plot_waterfall_3d(smap, title: str | None = None):
     """Amplitude vs excitation frequency, one line per parameter value (Fig. 13a form):
-    stable solutions solid (high and low), unstable branch dashed."""
+    stable solutions solid (high and low), unstable branch dashed.
+
+    Parameters
+    ----------
+    smap : thrustdyn.studies.waterfall.SensitivityMap
+        The map: frequency_Hz [Hz], values (in parameter_units), amplitudes [m] on the grid,
+        crests, natural frequencies [Hz], bi-stable intervals [Hz].
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Amplitude zero-to-peak in µm.
+    """
     fig = plt.figure(figsize=(8.5, 6.0), constrained_layout=True)
     ax = fig.add_subplot(projection="3d")
     f = smap.frequency_Hz
     colors = plt.cm.viridis(np.linspace(0.0, 0.9, max(smap.n_values, 1)))
     for i, v in enumerate(smap.values):
         y = np.full_like(f, v)
-        ax.plot(f, y, smap.amplitude_max_stable_m[i] * UM, color=colors[i], lw=1.4)
-        ax.plot(f, y, _low_branch(smap, i) * UM, color=colors[i], lw=1.4)
-        ax.plot(f, y, smap.amplitude_unstable_m[i] * UM, color="crimson", lw=1.0, ls="--")
-    ax.plot(smap.peak_frequency_Hz, smap.values, smap.peak_amplitude_m * UM, "k.", ms=5)
+        ax.plot(f, y, m_to_um(smap.amplitude_max_stable_m[i]), color=colors[i], lw=1.4)
+        ax.plot(f, y, m_to_um(_low_branch(smap, i)), color=colors[i], lw=1.4)
+        ax.plot(f, y, m_to_um(smap.amplitude_unstable_m[i]), color="crimson", lw=1.0,
+                ls="--")
+    ax.plot(smap.peak_frequency_Hz, smap.values, m_to_um(smap.peak_amplitude_m), "k.", ms=5)
     ax.set(xlabel="excitation frequency [Hz]", ylabel=_label(smap),
            zlabel="amplitude (0-pk) [µm]")
     ax.view_init(elev=28, azim=-60)
@@ -55,11 +70,36 @@ def plot_top_view(smap, at_frequency_Hz: float | None = None, title: str | None 
     """Top view of the waterfall (Fig. 13b form): largest stable amplitude as colour over
     (frequency, parameter), the crest, the linearised natural frequency, the bi-stable
     intervals and, if given, the line of a fixed excitation frequency (default: the map's) and
-    a reference frequency per parameter value (reference_Hz, e.g. a measured SSV signature)."""
+    a reference frequency per parameter value (reference_Hz, e.g. a measured SSV signature).
+
+    Parameters
+    ----------
+    smap : thrustdyn.studies.waterfall.SensitivityMap
+        The map: frequency_Hz [Hz], values (in parameter_units), amplitudes [m] on the grid,
+        crests, natural frequencies [Hz], bi-stable intervals [Hz].
+    at_frequency_Hz : float, optional
+        Fixed excitation frequency drawn [Hz] (default: the map's).
+    title : str, optional
+        Axes title.
+    reference_Hz : array_like, optional
+        One frequency per parameter value [Hz].
+    reference_label : str
+        Its legend entry.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Colour: largest stable amplitude zero-to-peak in µm.
+
+    Raises
+    ------
+    InputError
+        If reference_Hz does not hold one frequency per value.
+    """
     at_frequency_Hz = smap.at_frequency_Hz if at_frequency_Hz is None else at_frequency_Hz
     fig, ax = plt.subplots(figsize=(7.5, 5.0), constrained_layout=True)
     f, v = smap.frequency_Hz, smap.values
-    z = np.ma.masked_invalid(smap.amplitude_max_stable_m * UM)
+    z = np.ma.masked_invalid(m_to_um(smap.amplitude_max_stable_m))
     if v.size > 1 and f.size > 1:
         mesh = ax.pcolormesh(f, v, z, shading="nearest", cmap="viridis")
         fig.colorbar(mesh, ax=ax, label="largest stable amplitude (0-pk) [µm]")
@@ -92,7 +132,27 @@ def plot_top_view(smap, at_frequency_Hz: float | None = None, title: str | None 
 
 def plot_amplitude_at_frequency(smap, title: str | None = None):
     """Amplitude at the fixed excitation frequency vs the parameter (Fig. 14 form): the low
-    and high stable solutions (distinct where bi-stable) and the unstable one."""
+    and high stable solutions (distinct where bi-stable) and the unstable one.
+
+    Parameters
+    ----------
+    smap : thrustdyn.studies.waterfall.SensitivityMap
+        The map: frequency_Hz [Hz], values (in parameter_units), amplitudes [m] on the grid,
+        crests, natural frequencies [Hz], bi-stable intervals [Hz].
+        It must hold a fixed excitation frequency (at_frequency_Hz).
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Amplitude zero-to-peak in µm.
+
+    Raises
+    ------
+    InputError
+        If the map has no fixed excitation frequency.
+    """
     if smap.at_frequency_Hz is None:
         from thrustdyn.errors import InputError
 
@@ -100,9 +160,10 @@ def plot_amplitude_at_frequency(smap, title: str | None = None):
                          "excitation frequency")
     fig, ax = plt.subplots(figsize=(6.5, 4.2), constrained_layout=True)
     v = smap.values
-    ax.plot(v, smap.at_frequency_high_stable_m * UM, "o-", color="C3", label="stable, high")
-    ax.plot(v, smap.at_frequency_low_stable_m * UM, "s-", color="C0", label="stable, low")
-    ax.plot(v, smap.at_frequency_unstable_m * UM, "x--", color="0.4", label="unstable")
+    ax.plot(v, m_to_um(smap.at_frequency_high_stable_m), "o-", color="C3",
+            label="stable, high")
+    ax.plot(v, m_to_um(smap.at_frequency_low_stable_m), "s-", color="C0", label="stable, low")
+    ax.plot(v, m_to_um(smap.at_frequency_unstable_m), "x--", color="0.4", label="unstable")
     ax.set(xlabel=_label(smap), ylabel="amplitude (0-pk) [µm]",
            title=title or f"response at {smap.at_frequency_Hz:g} Hz vs {smap.parameter}")
     ax.grid(True, alpha=0.3)
