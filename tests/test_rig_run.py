@@ -153,6 +153,7 @@ def test_second_run_recomputes_nothing(quick):
 def test_report_rebuilds_from_the_folder_without_recomputing(quick):
     out = quick["out"]
     stamps = {p: p.stat().st_mtime_ns for p in out.rglob("*.nc")}
+    written_by_run = (out / "report.md").read_text()
     (out / "report.md").unlink()
     (out / "report.html").unlink()
     res = runner.invoke(app, ["report", "--out", str(out), "--json"], env=quick["env"])
@@ -160,6 +161,8 @@ def test_report_rebuilds_from_the_folder_without_recomputing(quick):
     data = json.loads(res.stdout)
     assert data["missing"] == [] and data["stages"] == list(STAGES)
     assert "data:image/png;base64," in (out / "report.html").read_text()
+    # the stored sections alone give the run's report, word for word
+    assert (out / "report.md").read_text() == written_by_run
     assert {p: p.stat().st_mtime_ns for p in out.rglob("*.nc")} == stamps
 
 

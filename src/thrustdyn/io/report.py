@@ -15,7 +15,19 @@ from pathlib import Path
 
 @dataclass
 class ReportSection:
-    """One section of a report."""
+    """One section of a report.
+
+    Attributes
+    ----------
+    title : str
+        Section heading.
+    text : str
+        Paragraphs separated by blank lines.
+    figures : list of Path
+        PNG files, relative to the report folder (or absolute).
+    table : list of list of str, optional
+        Header row, then data rows.
+    """
 
     title: str
     text: str = ""
@@ -40,7 +52,21 @@ def _html_table(rows: list[list[str]]) -> str:
 
 
 def write_report(folder: str | Path, title: str, sections: list[ReportSection]) -> Path:
-    """Write folder/report.md and folder/report.html (figures embedded); returns the HTML path."""
+    """Write folder/report.md and folder/report.html (figures embedded as base64 PNG).
+
+    Parameters
+    ----------
+    folder : str or Path
+        The report folder (created if absent); figure paths are relative to it.
+    title : str
+        Report title.
+    sections : list of ReportSection
+
+    Returns
+    -------
+    Path
+        The HTML file.
+    """
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     md = [f"# {title}", ""]

@@ -22,8 +22,22 @@ MANIFEST = "stage.nc"
 class StageResult:
     """What a stage left in the out folder: key numbers, files and report sections.
 
-    files are relative to the out folder; sections are dicts (title, text, figures, table)
-    for thrustdyn.io.report.ReportSection; computed is False when read back from disk.
+    Attributes
+    ----------
+    name : str
+        Stage name.
+    summary : dict
+        Key numbers (JSON types; units in the keys).
+    files : tuple of str
+        NetCDF files and figures, relative to the out folder.
+    sections : tuple of dict
+        Report sections (title, text, figures, table) for thrustdyn.io.report.ReportSection.
+    computed : bool
+        False when read back from disk.
+    seconds : float
+        Wall time of this call [s].
+    compute_seconds : float
+        Wall time of the computation that produced it [s].
     """
 
     name: str
@@ -35,6 +49,7 @@ class StageResult:
     compute_seconds: float
 
     def to_json(self) -> dict:
+        """computed, seconds [s], compute_seconds [s], summary, files (JSON types)."""
         return {"computed": self.computed, "seconds": self.seconds,
                 "compute_seconds": self.compute_seconds, "summary": self.summary,
                 "files": list(self.files)}
@@ -42,7 +57,13 @@ class StageResult:
 
 @functools.lru_cache(maxsize=1)
 def code_fingerprint() -> str:
-    """Hash of the package version and of every source file the results depend on (not cli)."""
+    """Hash of the package version and of every source file the results depend on (not cli).
+
+    Returns
+    -------
+    str
+        16 hex digits (computed once per process).
+    """
     root = Path(thrustdyn.__file__).parent
     digest = hashlib.sha256(thrustdyn.__version__.encode())
     for path in sorted(root.rglob("*.py")):
@@ -55,7 +76,19 @@ def code_fingerprint() -> str:
 
 
 def read_manifest(path: Path) -> dict | None:
-    """The record of a finished stage (stage.nc attributes), or None if absent/unreadable."""
+    """The record of a finished stage.
+
+    Parameters
+    ----------
+    path : Path
+        A stage.nc manifest.
+
+    Returns
+    -------
+    dict or None
+        Its JSON record (summary, files, sections, compute_seconds, quick, case) with
+        ``input_hash``; None if absent or unreadable.
+    """
     if not path.is_file():
         return None
     try:
@@ -71,7 +104,23 @@ def read_manifest(path: Path) -> dict | None:
 
 
 def check_stages(stages) -> list[str]:
-    """Stage names in run order; InputError naming an unknown one."""
+    """Stage names in run order.
+
+    Parameters
+    ----------
+    stages : iterable of str or None
+        Chosen stages (None: all).
+
+    Returns
+    -------
+    list of str
+        In STAGES order.
+
+    Raises
+    ------
+    InputError
+        Naming an unknown stage, or when none is given.
+    """
     if stages is None:
         return list(STAGES)
     chosen = [s.strip() for s in stages if s and s.strip()]
@@ -84,7 +133,17 @@ def check_stages(stages) -> list[str]:
 
 
 def stage_records(out_dir: str | Path) -> dict[str, dict]:
-    """Manifests of the stages found in an out folder (no recomputation)."""
+    """Manifests of the stages found in an out folder (no recomputation).
+
+    Parameters
+    ----------
+    out_dir : str or Path
+
+    Returns
+    -------
+    dict of str to dict
+        read_manifest records by stage name, in STAGES order.
+    """
     out_dir = Path(out_dir)
     found = {}
     for name in STAGES:

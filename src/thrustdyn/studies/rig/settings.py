@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from thrustdyn.errors import InputError
+from thrustdyn.errors import InputError, input_error_from_validation
 from thrustdyn.io.case import Case, parse_case
 from thrustdyn.parameter_sets.table4 import TABLE4
 
@@ -35,14 +35,22 @@ class _Strict(BaseModel):
 
 
 class PadMapSettings(_Strict):
+    """[studies.pad_maps]: side_load_kN, the load of one side (all pads) [kN]."""
+
     side_load_kN: float = Field(10.0, gt=0, description="Load of one side (all pads), Figs. 8-9")
 
 
 class CurveSettings(_Strict):
+    """[studies.bearing_curves]: n_positions, collar positions per curve."""
+
     n_positions: int = Field(41, ge=5, le=401, description="Collar positions per curve")
 
 
 class ResponseSettings(_Strict):
+    """[studies.frequency_response]: the Fig. 12 load family [kN], the maps' frequency grid,
+    harmonics (None: the case's [excitation]) and the backbones (points, largest amplitude as
+    a fraction of the smallest film margin at rest)."""
+
     load_family_kN: list[float] = Field(
         [0.0, 2.0, 4.0, 6.0, 8.0, 10.0], min_length=1,
         description="Static loads of the Fig. 12 family (best a subset of the load map's values: "
@@ -55,6 +63,9 @@ class ResponseSettings(_Strict):
 
 
 class StudyValues(_Strict):
+    """The values of one Table 4 study (in its parameter's unit: kN, µm, °C, rpm) and the
+    fixed excitation frequency of its Fig. 14 extraction [Hz] (None: chosen by the stage)."""
+
     values: list[float] = Field(min_length=1)
     at_frequency_Hz: float | None = Field(
         None, gt=0, description="Fixed excitation frequency of the Fig. 14 extraction (None: "
@@ -67,6 +78,9 @@ def _values(start, stop, step):
 
 
 class WaterfallSettings(_Strict):
+    """[studies.waterfalls]: the values of the four Table 4 studies (load [kN], clearance
+    [µm], inlet temperature [°C], speed [rpm])."""
+
     load: StudyValues = StudyValues(values=_values(0.0, 10.0, 1.0))
     clearance: StudyValues = StudyValues(values=[260.0, 345.0, 430.0, 515.0, 600.0])
     temperature: StudyValues = StudyValues(values=_values(40.0, 75.0, 5.0))
@@ -74,6 +88,8 @@ class WaterfallSettings(_Strict):
 
 
 class LateralSettings(_Strict):
+    """[studies.lateral]: speed range [rpm] and points of the Campbell diagram, modes kept."""
+
     speed_min_rpm: float = Field(6000.0, ge=0)
     speed_max_rpm: float = Field(15000.0, gt=0)
     n_speeds: int = Field(31, ge=2)
@@ -81,6 +97,9 @@ class LateralSettings(_Strict):
 
 
 class ChainSettings(_Strict):
+    """[studies.chain]: support stiffnesses of bearing #2 [N/m] and per-pad pivot
+    stiffnesses [N/m] (inf = rigid) of the chain stiffness study."""
+
     support_stiffness_N_m: list[float] = Field(
         [float(v) for v in np.geomspace(1e7, 1e11, 9)], min_length=1)
     pivot_stiffness_N_m: list[float] = Field(
@@ -90,6 +109,9 @@ class ChainSettings(_Strict):
 
 
 class TransientSettings(_Strict):
+    """[studies.transient]: the trapezoidal load law (level [kN], phases [s]) and the time
+    integrator (method, rtol, stored samples per excitation cycle)."""
+
     level_kN: float = Field(10.0, gt=0, description="Top of the trapezoid (from 0 kN)")
     lead_s: float = Field(0.02, ge=0, description="At 0 kN before the ramp up")
     ramp_up_s: float = Field(0.15, gt=0)
@@ -140,14 +162,29 @@ def _merge(base: dict, over: dict) -> dict:
 
 
 def rig_settings(case: Case, quick: bool = False) -> RigSettings:
-    """RigSettings from the case's [studies] table, with QUICK_SETTINGS on top if quick."""
+    """RigSettings from the case's [studies] table, with QUICK_SETTINGS on top if quick.
+
+    Parameters
+    ----------
+    case : Case
+        The case (its ``studies`` table; every field optional).
+    quick : bool
+        Overlay QUICK_SETTINGS (the user's table is validated first either way).
+
+    Returns
+    -------
+    RigSettings
+
+    Raises
+    ------
+    InputError
+        Naming the first bad field (``studies.<table>.<field>``).
+    """
     def validated(data):
         try:
             return RigSettings.model_validate(data)
         except ValidationError as error:
-            first = error.errors()[0]
-            field = ".".join(str(p) for p in first["loc"])
-            raise InputError(f"studies.{field}", first.get("input"), first["msg"]) from None
+            raise input_error_from_validation(error, "studies") from None
 
     settings = validated(dict(case.studies))  # the user's table is checked even with quick
     if quick:
@@ -163,9 +200,22 @@ def rig_settings(case: Case, quick: bool = False) -> RigSettings:
 
 
 def effective_case(case: Case, quick: bool = False) -> Case:
-    """The case the run computes: without its [studies] table (read into RigSettings, so a
-    changed study setting never changes the keys of curves or stored responses) and, with
-    --quick, the coarse pad grid in [pad_solver]."""
+    """The case the run computes.
+
+    Without its [studies] table (read into RigSettings, so a changed study setting never
+    changes the keys of curves or stored responses) and, with --quick, the coarse pad grid
+    (QUICK_PAD_SOLVER) in [pad_solver].
+
+    Parameters
+    ----------
+    case : Case
+    quick : bool
+
+    Returns
+    -------
+    Case
+        Named ``<name> (quick)`` with quick.
+    """
     data = case.model_dump()
     data["studies"] = {}
     if quick:

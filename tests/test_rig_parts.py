@@ -1,0 +1,74 @@
+"""The three parts of a stage of the main job are separate: the computation returns data and
+writes nothing, the figures are drawn from that data, the report sections are written from it
+and reference exactly the figures drawn. Also the unit helpers the parts use."""
+
+from __future__ import annotations
+
+import math
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import pytest  # noqa: E402
+
+from thrustdyn import units  # noqa: E402
+from thrustdyn.io.case import load_case  # noqa: E402
+from thrustdyn.parameter_sets import get_bearing_geometry  # noqa: E402
+from thrustdyn.plots.rig_stages import STAGE_FIGURES  # noqa: E402
+from thrustdyn.studies.rig import STAGES, RigSimulation  # noqa: E402
+from thrustdyn.studies.rig.sections import STAGE_SECTIONS  # noqa: E402
+from thrustdyn.studies.rig.stages import pad_maps  # noqa: E402
+
+
+def test_unit_helpers_follow_the_si_prefixes():
+    # definitions of the prefixes: µ = 1e-6, m = 1e-3, k = 1e3, M = 1e6
+    assert units.m_to_um(2.5e-6) == pytest.approx(2.5, rel=1e-15)
+    assert units.um_to_m(260.0) == pytest.approx(2.6e-4, rel=1e-15)
+    assert units.m_to_mm(0.125) == pytest.approx(125.0, rel=1e-15)
+    assert units.pa_to_mpa(3.2e6) == pytest.approx(3.2, rel=1e-15)
+    assert units.n_to_kn(10_000.0) == pytest.approx(10.0, rel=1e-15)
+    assert units.kn_to_n(2.5) == pytest.approx(2500.0, rel=1e-15)
+    # 50 Hz is 100π rad/s; 14000 rpm is 14000/60 rev/s
+    assert units.hz_to_rad_s(50.0) == pytest.approx(100 * math.pi, rel=1e-15)
+    assert units.rad_s_to_hz(units.rpm_to_rad_s(14000.0)) == pytest.approx(14000.0 / 60.0)
+    assert units.kelvin_to_celsius(units.celsius_to_kelvin(55.0)) == pytest.approx(55.0)
+
+
+def test_every_stage_has_its_three_parts():
+    assert set(STAGE_FIGURES) == set(STAGES) == set(STAGE_SECTIONS)
+    for name in STAGES:
+        from thrustdyn.studies.rig import stages
+
+        assert callable(getattr(stages, name).compute), name
+
+
+def test_pad_maps_parts_separate(tmp_path):
+    case = load_case("decamillo-rig")
+    out = tmp_path / "out"
+    sim = RigSimulation(case, out, quick=True, workers=1, cache_dir=tmp_path / "cache")
+    data = pad_maps.compute(sim)
+    assert not out.exists()  # the computation writes nothing into the out folder
+    side_kN = sim.settings.pad_maps.side_load_kN
+    assert data.side_load_N == pytest.approx(side_kN * 1e3)
+    names = []
+    for name, fig in STAGE_FIGURES["pad_maps"](data):
+        names.append(name)
+        plt.close(fig)
+    assert names == [f"pad_maps_{b.name}.png" for b in case.bearings]
+    figures = {n: f"pad_maps/{n}" for n in names}
+    sections = STAGE_SECTIONS["pad_maps"](data, figures)
+    referenced = [f for s in sections for f in s["figures"]]
+    assert referenced == list(figures.values())
+    # each caption states the load of one pad: the side load over the geometry's pad count
+    for spec, sec in zip(case.bearings, sections):
+        n_pads = get_bearing_geometry(spec.parameter_set).n_pads
+        assert f"carrying {side_kN * 1e3 / n_pads:.0f} N" in sec["text"]
+    table = sections[-1]["table"]
+    assert table[0][0] == "bearing" and [row[0] for row in table[1:]] == [
+        b.name for b in case.bearings]
+    # the datasets are the pad solutions, one file per bearing
+    files = data.datasets()
+    assert [f.name for f in files] == [f"pad_{b.name}.nc" for b in case.bearings]
+    assert all("pressure" in " ".join(f.dataset.data_vars) for f in files)
+    assert set(data.summary()) == {b.name for b in case.bearings}
