@@ -13,22 +13,26 @@ Target: chain cost per point ≤ 2× the one-mass model's.
 
 from __future__ import annotations
 
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))  # test support laws
 
 CL = 260e-6
 
 
 def _laws():
-    from thrustdyn.bearing.analytic import InverseSquareBearing
+    from _analytic_bearing import InverseSquareBearing
 
     return {"bearing-1": InverseSquareBearing.from_centred_stiffness(CL, 1.2e9, 6e4),
             "bearing-2": InverseSquareBearing.from_centred_stiffness(CL, 1.4e9, 6e4)}
 
 
 def _systems(load_N=2e3, a0=700.0):
-    from thrustdyn.models.axial.chain_spec import ChainSpec, build_chain, one_mass_chain
+    from thrustdyn.case import ChainSpec, build_chain, one_mass_chain
     from thrustdyn.models.axial.one_mass import InstalledBearing, OneMassAxialModel
 
     laws = _laws()

@@ -8,7 +8,7 @@ import math
 import pytest
 from typer.testing import CliRunner
 
-from thrustdyn.bearing.analytic import InverseSquareBearing
+from _analytic_bearing import InverseSquareBearing
 from thrustdyn.cli.main import app
 
 CL = 260e-6
@@ -66,7 +66,7 @@ def test_modes_stiffness_study(analytic_laws, tmp_path):
 
 def test_modes_bad_case_is_a_clean_error(analytic_laws, tmp_path):
     bad = tmp_path / "bad.toml"
-    from thrustdyn.io.case import load_case
+    from thrustdyn.case import load_case
 
     base = load_case("decamillo-rig")
     bad.write_text(
@@ -144,9 +144,9 @@ damping_N_s_m = 2e5
 @pytest.fixture
 def chain_case(tmp_path, monkeypatch, analytic_laws):
     """A case file with an explicit [chain] table; analytic laws stand in for the curves."""
-    import thrustdyn.studies.case_system as case_system
+    import thrustdyn.case.axial as case_axial
 
-    monkeypatch.setattr(case_system, "case_bearing_laws",
+    monkeypatch.setattr(case_axial, "case_bearing_laws",
                         lambda case, **options: dict(analytic_laws))
     path = tmp_path / "chain.toml"
     path.write_text(CHAIN_CASE)
@@ -154,8 +154,7 @@ def chain_case(tmp_path, monkeypatch, analytic_laws):
 
 
 def _case_chain(path, laws):
-    from thrustdyn.io.case import load_case
-    from thrustdyn.models.axial.chain_spec import build_chain, parse_chain_spec
+    from thrustdyn.case import build_chain, load_case, parse_chain_spec
 
     case = load_case(str(path))
     return build_chain(parse_chain_spec(case.chain), laws, shaft_mass_kg=213.0,
@@ -189,7 +188,7 @@ def test_frf_takes_the_chain_of_the_case_file(chain_case, analytic_laws, tmp_pat
     assert rs["peak"]["frequency_Hz"] == pytest.approx(r.peak.omega_rad_s / (2 * math.pi),
                                                        rel=1e-9)
     assert rs["peak"]["amplitude_um"] == pytest.approx(r.peak.amplitude * 1e6, rel=1e-9)
-    from thrustdyn.io.netcdf import load_dataset
+    from thrustdyn.netcdf import load_dataset
 
     assert load_dataset(tmp_path / "out" / "frf.nc").attrs["model"] == "chain"
 

@@ -5,8 +5,8 @@ import pytest
 import xarray as xr
 
 from thrustdyn.errors import ConvergenceError, InputError
-from thrustdyn.io.case import load_case, parse_case
-from thrustdyn.io.netcdf import load_dataset, save_dataset
+from thrustdyn.case import load_case, parse_case
+from thrustdyn.netcdf import load_dataset, save_dataset
 from thrustdyn.units import celsius_to_kelvin, rpm_to_rad_s
 
 
@@ -36,7 +36,7 @@ def _rig_dict():
     import tomllib
     from importlib import resources
 
-    return tomllib.loads(resources.files("thrustdyn.cases").joinpath("decamillo-rig.toml").read_text())
+    return tomllib.loads(resources.files("thrustdyn.case").joinpath("builtin", "decamillo-rig.toml").read_text())
 
 
 def test_malformed_case_names_field():

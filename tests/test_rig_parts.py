@@ -13,8 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import pytest  # noqa: E402
 
 from thrustdyn import units  # noqa: E402
-from thrustdyn.io.case import load_case  # noqa: E402
-from thrustdyn.parameter_sets import get_bearing_geometry  # noqa: E402
+from thrustdyn.case import load_case  # noqa: E402
 from thrustdyn.plots.rig_stages import STAGE_FIGURES  # noqa: E402
 from thrustdyn.studies.rig import STAGES, RigSimulation  # noqa: E402
 from thrustdyn.studies.rig.sections import STAGE_SECTIONS  # noqa: E402
@@ -60,9 +59,11 @@ def test_pad_maps_parts_separate(tmp_path):
     sections = STAGE_SECTIONS["pad_maps"](data, figures)
     referenced = [f for s in sections for f in s["figures"]]
     assert referenced == list(figures.values())
-    # each caption states the load of one pad: the side load over the geometry's pad count
+    # each caption states the load of one pad: the side load over the pad count of the
+    # reference rig (6 pads on bearing #1, 8 on bearing #2)
+    pads = {"decamillo-1": 6, "decamillo-2": 8}
     for spec, sec in zip(case.bearings, sections):
-        n_pads = get_bearing_geometry(spec.parameter_set).n_pads
+        n_pads = pads[spec.parameter_set]
         assert f"carrying {side_kN * 1e3 / n_pads:.0f} N" in sec["text"]
     table = sections[-1]["table"]
     assert table[0][0] == "bearing" and [row[0] for row in table[1:]] == [

@@ -18,12 +18,12 @@ import pytest
 from typer.testing import CliRunner
 
 from thrustdyn.cli.main import app
-from thrustdyn.io.netcdf import load_dataset
+from thrustdyn.netcdf import load_dataset
 from thrustdyn.studies.rig import STAGES
 
 runner = CliRunner()
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
-CASE = Path(__file__).resolve().parents[1] / "src" / "thrustdyn" / "cases" / "decamillo-rig.toml"
+CASE = Path(__file__).resolve().parents[1] / "src" / "thrustdyn" / "case" / "builtin" / "decamillo-rig.toml"
 
 
 def _run(args, env):

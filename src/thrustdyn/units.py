@@ -17,6 +17,11 @@ def rad_s_to_rpm(omega_rad_s):
     return omega_rad_s * 60.0 / (2.0 * math.pi)
 
 
+def rpm_to_hz(speed_rpm):
+    """Rotation frequency f [Hz] = n [rpm]/60 (the 1X line of a Campbell diagram)."""
+    return speed_rpm / 60.0
+
+
 def celsius_to_kelvin(t_C):
     """T [K] = T [°C] + 273.15."""
     return t_C + ZERO_CELSIUS_K
@@ -25,6 +30,26 @@ def celsius_to_kelvin(t_C):
 def kelvin_to_celsius(t_K):
     """T [°C] = T [K] − 273.15."""
     return t_K - ZERO_CELSIUS_K
+
+
+def cst_to_m2_s(nu_cSt):
+    """Kinematic viscosity ν [m²/s] = 1e-6·ν [cSt] (1 cSt = 1 mm²/s)."""
+    return nu_cSt * 1e-6
+
+
+def m2_s_to_cst(nu_m2_s):
+    """Kinematic viscosity ν [cSt] = 1e6·ν [m²/s]."""
+    return nu_m2_s * 1e6
+
+
+def mm_to_m(x_mm):
+    """Length [m] = x [mm] / 1000 (correctly rounded: 150 mm gives the literal 0.15 m)."""
+    return x_mm / 1e3
+
+
+def gpa_to_pa(e_GPa):
+    """Pressure or modulus [Pa] = 1e9·E [GPa]."""
+    return e_GPa * 1e9
 
 
 def hz_to_rad_s(f_Hz):

@@ -13,10 +13,21 @@ from pydantic import Field
 
 from thrustdyn.lubricant.oil import _Validated
 from thrustdyn.pad.solution import PadSolution
+from thrustdyn.units import kelvin_to_celsius, m_to_um
 
 
 class DesignLimits(_Validated):
-    """Limits a pad solution is checked against (set your own for your pad and oil)."""
+    """Limits a pad solution is checked against (set your own for your pad and oil).
+
+    Parameters
+    ----------
+    max_temperature_C : float
+        Film temperature limit [°C] (default 130 °C, usual for tin-based white metal).
+    min_film_um : float
+        Smallest minimum film [µm] the surfaces allow (default 10 µm).
+    check_flow_regime : bool
+        Warn when a laminar solution has Re_max above the turbulence onset.
+    """
 
     max_temperature_C: float = Field(
         130.0, gt=0.0, description="Film temperature limit [°C]: 130 °C is a usual limit for "
@@ -31,15 +42,31 @@ class DesignLimits(_Validated):
 
 def design_checks(solution: PadSolution, limits: DesignLimits | None = None,
                   turbulence_onset_reynolds: float = 1000.0) -> list[str]:
-    """Findings (one sentence each, with value and limit) of solution against limits; []: none."""
+    """Findings of a pad solution against design limits (warnings, never errors).
+
+    Parameters
+    ----------
+    solution : PadSolution
+        A converged pad solution.
+    limits : DesignLimits, optional
+        The limits; default ``DesignLimits()``.
+    turbulence_onset_reynolds : float
+        Local Reynolds number Re = ρΩrh/μ above which a laminar film is out of its regime [-].
+
+    Returns
+    -------
+    list of str
+        One sentence per finding, with its value and its limit; empty when none.
+    """
     lim = limits if limits is not None else DesignLimits()
     found = []
-    t_max_C = solution.T_max_K - 273.15
+    t_max_C = kelvin_to_celsius(solution.T_max_K)
+    h_min_um = m_to_um(solution.h_min_m)
     if t_max_C > lim.max_temperature_C:
         found.append(f"T_max = {t_max_C:.1f} °C exceeds the pad temperature limit "
                      f"{lim.max_temperature_C:g} °C")
-    if solution.h_min_m * 1e6 < lim.min_film_um:
-        found.append(f"h_min = {solution.h_min_m * 1e6:.2f} µm is below the minimum film "
+    if h_min_um < lim.min_film_um:
+        found.append(f"h_min = {h_min_um:.2f} µm is below the minimum film "
                      f"{lim.min_film_um:g} µm")
     if lim.check_flow_regime and not solution.turbulent and \
             solution.Re_max > turbulence_onset_reynolds:

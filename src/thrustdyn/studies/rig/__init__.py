@@ -38,9 +38,10 @@ Settings come from the case's ``[studies]`` table (RigSettings below, every fiel
 look. The paper's numerical results are withheld: everything here is a blind prediction.
 
 Layout: settings.py (RigSettings, the --quick overlay), manifest.py (stage records, code
-fingerprint), case_objects.py and points.py (helpers on a case, the files a stage writes, the
-stored points and their views), simulation.py (RigSimulation: runs a stage's three parts and
-records them), and per stage three parts, each from the stage's data:
+fingerprint: thrustdyn.fingerprint), case_objects.py (the least damped mode of a case's
+system) and points.py (the files a stage writes, the stored points and their views),
+simulation.py (RigSimulation: runs a stage's three parts and records them), and per stage
+three parts, each from the stage's data:
 
 - stages/<stage>.py: the computation, ``compute(sim)`` -> the stage's data object
   (``datasets()``, ``summary()``);
@@ -49,12 +50,12 @@ records them), and per stage three parts, each from the stage's data:
   writes report.md/html from the stored sections of the stages in a folder.
 """
 
-from thrustdyn.studies.rig.case_objects import case_bearing_objects, linear_mode
+from thrustdyn.fingerprint import code_fingerprint
+from thrustdyn.studies.rig.case_objects import linear_mode
 from thrustdyn.studies.rig.manifest import (
     MANIFEST,
     StageResult,
     check_stages,
-    code_fingerprint,
     read_manifest,
     stage_records,
 )
@@ -93,7 +94,7 @@ __all__ = [
     "QUICK_SETTINGS", "STAGES", "STAGE_SETTINGS", "STUDIES", "STUDY_TITLES", "ChainSettings",
     "CurveSettings", "LateralSettings", "PadMapSettings", "ResponseSettings", "RigSettings",
     "RigSimulation", "StageResult", "StudyValues", "TransientSettings", "WaterfallSettings",
-    "case_bearing_objects", "check_stages", "code_fingerprint", "effective_case",
+    "check_stages", "code_fingerprint", "effective_case",
     "fig_section", "file_tag", "format_cell", "linear_mode", "read_manifest", "response_view",
     "rig_settings", "stage_records", "table_section", "time_response_from_dataset",
     "transient_point", "trapezoid", "write_rig_report",

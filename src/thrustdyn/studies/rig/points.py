@@ -10,7 +10,7 @@ from typing import NamedTuple
 import numpy as np
 import xarray as xr
 
-from thrustdyn.io.case import Case
+from thrustdyn.case import Case
 from thrustdyn.studies.rig.settings import TransientSettings
 from thrustdyn.units import hz_to_rad_s, kn_to_n, rad_s_to_hz
 
@@ -114,7 +114,7 @@ def transient_point(frequency_Hz: float, *, case: Case, n_positions: int, cache_
         ``excitation_frequency_Hz`` and ``excitation_N``.
     """
     from thrustdyn.solvers.time_integration import SineExcitation, integrate
-    from thrustdyn.studies.case_system import case_axial_system
+    from thrustdyn.case import case_axial_system
 
     s = settings
     system = case_axial_system(case, static_load_kN=0.0, n_positions=n_positions,

@@ -9,8 +9,8 @@ from typing import Any
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from thrustdyn.case import Case, parse_case
 from thrustdyn.errors import InputError, input_error_from_validation
-from thrustdyn.io.case import Case, parse_case
 from thrustdyn.parameter_sets.table4 import TABLE4
 
 STAGES = ("pad_maps", "bearing_curves", "frequency_response", "waterfalls", "lateral", "chain",

@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from thrustdyn.io.case import Case
+from thrustdyn.case import Case
 from thrustdyn.studies.rig.points import DataFile, file_tag
 from thrustdyn.studies.rig.settings import STUDIES
 from thrustdyn.units import m_to_um, rad_s_to_hz

@@ -70,8 +70,7 @@ def compute(sim) -> ChainData:
     """
     from thrustdyn.bearing.pivot import RigidPivot, make_pivot
     from thrustdyn.models.axial.chain_modes import chain_modes
-    from thrustdyn.models.axial.chain_spec import film_pivots
-    from thrustdyn.studies.case_system import case_bearing_laws
+    from thrustdyn.case import case_bearing_laws, film_pivots
     from thrustdyn.studies.chain_stiffness import (
         case_chain,
         case_chain_spec,

@@ -12,7 +12,7 @@ import xarray as xr
 
 from thrustdyn.errors import InputError
 from thrustdyn.parameter_sets.table4 import TABLE4
-from thrustdyn.studies.rig.case_objects import case_bearing_objects
+from thrustdyn.case import case_bearings as case_bearing_objects
 from thrustdyn.studies.rig.points import DataFile
 from thrustdyn.studies.rig.settings import STUDIES
 from thrustdyn.units import m_to_um
@@ -175,8 +175,10 @@ def compute(sim) -> LateralData:
         If the case does not have exactly two bearings.
     """
     from thrustdyn.bearing import collar_tilting_stiffness, zero_load_equilibrium
-    from thrustdyn.models.lateral import campbell_diagram, tilting_effect
-    from thrustdyn.parameter_sets.rig_rotor import rig_nodes_for, rig_rotor
+    from thrustdyn.case import build_rig_rotor as rig_rotor
+    from thrustdyn.case import rig_nodes_for
+    from thrustdyn.models.lateral import campbell_diagram
+    from thrustdyn.studies.table4_tilting import tilting_effect
 
     names = [b.name for b in sim.case.bearings]
     if len(names) != 2:

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from thrustdyn.studies.rig.case_objects import _pad_options
+from thrustdyn.case import pad_solver_options as _pad_options
 from thrustdyn.studies.rig.points import DataFile
 from thrustdyn.units import kelvin_to_celsius, m_to_um, pa_to_mpa
 
@@ -92,7 +92,8 @@ def compute(sim) -> PadMapsData:
     PadMapsData
     """
     from thrustdyn.pad import design_checks, solve_pad_load
-    from thrustdyn.parameter_sets import get_bearing_geometry, get_lubricant
+    from thrustdyn.case import build_lubricant as get_lubricant
+    from thrustdyn.case import build_pad_geometry as get_bearing_geometry
     from thrustdyn.units import celsius_to_kelvin, kn_to_n, rpm_to_rad_s
 
     case, op = sim.case, sim.case.operating
