@@ -70,3 +70,23 @@ def m_to_um(x_m):
 def um_to_m(x_um):
     """Length [m] = 1e-6·x [µm]."""
     return x_um * 1e-6
+
+
+def m_to_mm(x_m):
+    """Length [mm] = 1e3·x [m]."""
+    return x_m * 1e3
+
+
+def pa_to_mpa(p_Pa):
+    """Pressure [MPa] = 1e-6·p [Pa]."""
+    return p_Pa * 1e-6
+
+
+def n_to_kn(f_N):
+    """Force [kN] = 1e-3·F [N]."""
+    return f_N * 1e-3
+
+
+def kn_to_n(f_kN):
+    """Force [N] = 1e3·F [kN]."""
+    return f_kN * 1e3
