@@ -7,7 +7,7 @@ from thrustdyn.bearing.analytic import InverseSquareBearing
 from thrustdyn.bearing.force_law import AxialForceLaw
 from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.models.axial.one_mass import InstalledBearing, OneMassAxialModel
-from thrustdyn.solvers.harmonic_balance import static_equilibrium
+from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.system import MechanicalSystem
 
 CL = 260e-6

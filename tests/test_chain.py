@@ -11,7 +11,7 @@ from scipy.optimize import brentq
 from test_chain_support import PowerLawBearing
 from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.models.axial.chain import AxialChain, FilmLink, LoaderLink, Mass, SpringLink
-from thrustdyn.models.axial.chain_modes import chain_modes, linear_modes, receptance
+from thrustdyn.solvers.linear import linear_modes, linear_modes_at, receptance
 from thrustdyn.solvers.system import MechanicalSystem
 
 CL = 260e-6
@@ -66,7 +66,7 @@ def test_two_springs_in_series_give_the_series_stiffness():
 
 def test_undamped_linear_two_dof_modes_match_the_closed_form():
     k1, k2, m1, m2 = 3e8, 5e8, 40.0, 213.0
-    modes = chain_modes(two_spring_chain(k1, k2, m1, m2))
+    modes = linear_modes_at(two_spring_chain(k1, k2, m1, m2))
     # det(K − ω²M) = 0: m1·m2·ω⁴ − (m1·k2 + m2·(k1 + k2))·ω² + k1·k2 = 0
     b = m1 * k2 + m2 * (k1 + k2)
     disc = math.sqrt(b * b - 4 * m1 * m2 * k1 * k2)
@@ -95,7 +95,7 @@ def test_damped_two_dof_modes_are_the_eigenvalues_of_the_quadratic_problem():
                            right=False)
     lam = lam[lam.imag > 0]
     lam = lam[np.argsort(np.abs(lam))]
-    modes = chain_modes(chain)
+    modes = linear_modes_at(chain)
     assert not modes.overdamped.any()
     # two eigensolvers on a pencil spanning 1e8 (K) to 1 (M): agreement to ~1e-8
     np.testing.assert_allclose(modes.natural_frequency_Hz, np.abs(lam) / (2 * np.pi), rtol=1e-7)
@@ -156,7 +156,7 @@ def test_one_film_on_rigid_ground_equilibrium_and_frequency():
     x_eq = brentq(lambda x: float(law.force(x)[0]) + thrust, 1e-7, CL - 1e-7, xtol=1e-16)
     assert chain.equilibrium.film_position_m[0] == pytest.approx(x_eq, rel=1e-10)
     k = -float(law.force(x_eq)[1])
-    modes = chain_modes(chain)
+    modes = linear_modes_at(chain)
     assert modes.undamped_frequency_Hz[0] == pytest.approx(math.sqrt(k / 213.0) / (2 * np.pi),
                                                           rel=1e-9)
 
@@ -174,7 +174,7 @@ def test_loader_delivers_the_static_load_through_both_bearings(loader_k):
     if loader_k == math.inf:
         assert chain.dof_names == ("shaft",)
         k1, k2 = eq.film_stiffness_N_m
-        modes = chain_modes(chain)
+        modes = linear_modes_at(chain)
         assert modes.undamped_frequency_Hz[0] == pytest.approx(
             math.sqrt((k1 + k2) / 213.0) / (2 * np.pi), rel=1e-10)
     else:
@@ -185,14 +185,14 @@ def test_loader_delivers_the_static_load_through_both_bearings(loader_k):
         tr = a / ms + d / mh
         det = (a * d - b * b) / (ms * mh)
         w2 = np.array([tr - math.sqrt(tr * tr - 4 * det), tr + math.sqrt(tr * tr - 4 * det)]) / 2
-        modes = chain_modes(chain)
+        modes = linear_modes_at(chain)
         np.testing.assert_allclose(modes.undamped_frequency_Hz, np.sqrt(w2) / (2 * np.pi),
                                    rtol=1e-9)
 
 
 def test_stiff_support_tends_to_the_rigid_support():
-    rigid = chain_modes(rig_chain(support_k=None)).undamped_frequency_Hz
-    stiff = chain_modes(rig_chain(support_k=1e14)).undamped_frequency_Hz[:2]
+    rigid = linear_modes_at(rig_chain(support_k=None)).undamped_frequency_Hz
+    stiff = linear_modes_at(rig_chain(support_k=1e14)).undamped_frequency_Hz[:2]
     np.testing.assert_allclose(stiff, rigid, rtol=1e-4)
 
 
@@ -250,7 +250,7 @@ def test_bad_chains_raise_named_input_errors():
 def test_modes_dataset_round_trips(tmp_path):
     from thrustdyn.io.netcdf import load_dataset, save_dataset
 
-    ds = chain_modes(rig_chain(support_k=3e8)).to_dataset()
+    ds = linear_modes_at(rig_chain(support_k=3e8)).to_dataset()
     back = load_dataset(save_dataset(ds, tmp_path / "modes.nc"))
     assert back["natural_frequency"].attrs["units"] == "Hz"
     np.testing.assert_allclose(back["natural_frequency"].values, ds["natural_frequency"].values)

@@ -168,7 +168,7 @@ def test_frf_takes_the_chain_of_the_case_file(chain_case, analytic_laws, tmp_pat
     built from the same table by the library (same HB settings as the CLI)."""
     import numpy as np
 
-    from thrustdyn.models.axial.chain_modes import chain_modes
+    from thrustdyn.solvers.linear import linear_modes_at
     from thrustdyn.solvers.continuation import frequency_response
 
     res = runner.invoke(app, ["frf", "--case", str(chain_case), "--json", "--out",
@@ -179,7 +179,7 @@ def test_frf_takes_the_chain_of_the_case_file(chain_case, analytic_laws, tmp_pat
     assert eq["model"] == "chain"
     chain = _case_chain(chain_case, analytic_laws)
     assert chain.dof_names == ("shaft", "housing-1", "housing-2")
-    modes = chain_modes(chain)
+    modes = linear_modes_at(chain)
     np.testing.assert_allclose(eq["undamped_natural_frequency_Hz"], modes.undamped_frequency_Hz,
                                rtol=1e-9)
     assert eq["shaft_position_um"] == pytest.approx(chain.equilibrium_state[0] * 1e6, rel=1e-9)

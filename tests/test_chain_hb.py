@@ -8,7 +8,7 @@ from scipy.integrate import solve_ivp
 
 from test_chain_support import LinearLaw
 from thrustdyn.models.axial.chain import AxialChain, FilmLink, Mass, SpringLink
-from thrustdyn.models.axial.chain_modes import receptance
+from thrustdyn.solvers.linear import receptance
 from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance, solve_hb
 from thrustdyn.solvers.stability import floquet_multipliers_hill, is_stable
 

@@ -10,7 +10,7 @@ import pytest
 from test_chain_support import PowerLawBearing
 from thrustdyn.bearing.analytic import InverseSquareBearing
 from thrustdyn.errors import InputError
-from thrustdyn.models.axial.chain_modes import chain_modes
+from thrustdyn.solvers.linear import linear_modes_at
 from thrustdyn.models.axial.chain_spec import build_chain, one_mass_chain, parse_chain_spec
 from thrustdyn.models.axial.one_mass import InstalledBearing, OneMassAxialModel
 from thrustdyn.solvers.harmonic_balance import solve_hb
@@ -49,7 +49,7 @@ def test_rigid_chain_reproduces_the_one_mass_model(mode):
         np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-12 * np.abs(b).max())
     # linear frequency and damping
     lin = one.linearised()
-    modes = chain_modes(chain)
+    modes = linear_modes_at(chain)
     assert modes.undamped_frequency_Hz[0] == pytest.approx(lin.natural_frequency_Hz, rel=1e-9)
     if not modes.overdamped[0]:
         assert modes.damping_ratio[0] == pytest.approx(lin.damping_ratio, rel=1e-9)

@@ -216,9 +216,44 @@ def _rig_chains():
             build_chain(ChainSpec(preset="decamillo-rig"), laws, **kw), nlvib]
 
 
-def test_chain_internal_force_and_gaps_equal_the_extended_node_formulation():
-    """The DOF-level affine maps and incidence sums = the link-by-link assembly on the
-    extended node vector (ground and loader-held nodes included), used by the static solver."""
+def _link_by_link(chain, u_ext, v_ext, k_lin, c_lin):
+    """Reference assembly, link by link on the extended node vector (masses, then ground)."""
+    f = k_lin @ u_ext + c_lin @ v_ext
+    n_samples = u_ext.shape[1]
+    dfdu = np.repeat(k_lin[:, :, None], n_samples, axis=2)
+    dfdv = np.repeat(c_lin[:, :, None], n_samples, axis=2)
+    index = {name: i for i, name in enumerate(chain.node_names)}
+    index["ground"] = len(chain.node_names)
+    for link in chain.links:
+        if hasattr(link, "cubic_stiffness_N_m3") and link.cubic_stiffness_N_m3 > 0:
+            a, b, k3 = index[link.a], index[link.b], link.cubic_stiffness_N_m3
+            d = u_ext[a] - u_ext[b]
+            f[a] += k3 * d**3
+            f[b] -= k3 * d**3
+            for (i, j), sign in (((a, a), 1), ((b, b), 1), ((a, b), -1), ((b, a), -1)):
+                dfdu[i, j] += sign * 3.0 * k3 * d**2
+    for link in chain.film_links:
+        c, p, s = index[link.collar], index[link.pads], link.orientation
+        x = link.x_ref_m + s * (u_ext[c] - u_ext[p])
+        w = v_ext[c] - v_ext[p]
+        force, dforce = link.law.force(x)
+        damp, ddamp = link.law.damping(x)
+        g = -s * force + damp * w
+        k_e = -dforce + s * ddamp * w
+        f[c] += g
+        f[p] -= g
+        for (i, j), sign in (((c, c), 1), ((p, p), 1), ((c, p), -1), ((p, c), -1)):
+            dfdu[i, j] += sign * k_e
+            dfdv[i, j] += sign * damp
+    return f, dfdu, dfdv
+
+
+def test_chain_internal_force_and_gaps_equal_a_link_by_link_assembly():
+    """The chain's one force assembly (DOF-level affine maps and incidence sums) = the
+    link-by-link sums on the extended node vector (ground and loader-held nodes included), in
+    the dynamics and in the load-controlled dynamics (held nodes moving)."""
+    from thrustdyn.models.axial.one_mass import law_domain
+
     rng = np.random.default_rng(7)
     for chain in _rig_chains():
         n, N = chain.n_dof, 25
@@ -226,16 +261,34 @@ def test_chain_internal_force_and_gaps_equal_the_extended_node_formulation():
         x = chain.reference_position[:, None] + scale * rng.normal(size=(n, N))
         v = 1e-3 * rng.normal(size=(n, N)) if chain.film_links else rng.normal(size=(n, N))
         f, kx, cv = chain.internal_force(x, v)
-        u, w = chain._extend(x), np.zeros((len(chain.node_names) + 1, N))
-        w[chain._dof_rows] = v
-        fr, kr, cr = chain._force_ext(u, w, *chain._dynamic_linear)
         r = chain._dof_rows
+        u = np.zeros((len(chain.node_names) + 1, N))
+        u[:-1] = chain.equilibrium.displacement_m[:, None]
+        u[r] = x
+        w = np.zeros_like(u)
+        w[r] = v
+        fr, kr, cr = _link_by_link(chain, u, w, *chain._linear_matrices(loaders=True))
         for got, ref in ((f, fr[r]), (kx, kr[np.ix_(r, r)]), (cv, cr[np.ix_(r, r)])):
             assert np.max(np.abs(got - ref)) <= 1e-12 * max(np.max(np.abs(ref)), 1.0)
-        g_ref = chain._gaps_ext(u)
-        assert np.max(np.abs(chain.gaps(x) - g_ref), initial=0.0) <= 1e-15
         if chain.film_links:
-            assert np.max(np.abs(chain.film_positions(x) - chain._films(u))) <= 1e-15
+            xf = np.array([link.x_ref_m + link.orientation * (
+                u[list(chain.node_names).index(link.collar)] -
+                (u[list(chain.node_names).index(link.pads)] if link.pads != "ground" else 0.0))
+                for link in chain.film_links])
+            dom = np.array([law_domain(link.law) for link in chain.film_links])
+            g_ref = np.concatenate([xf - dom[:, :1], dom[:, 1:] - xf])
+            assert np.max(np.abs(chain.gaps(x) - g_ref)) <= 1e-15
+            assert np.max(np.abs(chain.film_positions(x) - xf)) <= 1e-15
+        if chain.frozen_nodes:  # held nodes at u_f(L) moving at u_f'(L)·L'
+            load, rate = 1.3 * chain.static_load_N, 4e5
+            spline = chain._frozen_table(load)
+            held = [chain.node_names.index(name) for name in chain.frozen_nodes]
+            u[held] = np.asarray(spline(load))[:, None]
+            w[held] = (np.asarray(spline.derivative()(load)) * rate)[:, None]
+            fl, kl, cl = chain.internal_force_at_load(x, v, load, rate)
+            fr, kr, cr = _link_by_link(chain, u, w, *chain._linear_matrices(loaders=True))
+            for got, ref in ((fl, fr[r]), (kl, kr[np.ix_(r, r)]), (cl, cr[np.ix_(r, r)])):
+                assert np.max(np.abs(got - ref)) <= 1e-12 * max(np.max(np.abs(ref)), 1.0)
         f1, k1, c1 = chain.internal_force(x[:, 0], v[:, 0])  # single-sample shapes kept
         assert f1.shape == (n,) and k1.shape == (n, n) and np.allclose(f1, f[:, 0], rtol=1e-15)
 

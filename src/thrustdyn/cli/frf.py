@@ -18,12 +18,12 @@ from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out
 
 def equilibrium_summary(cs) -> dict:
     """Equilibrium, films and linearised modes of a CaseSystem (JSON-able, user units)."""
-    from thrustdyn.solvers.harmonic_balance import static_equilibrium
-    from thrustdyn.solvers.linear import linearised_modes
+    from thrustdyn.solvers.linear import linear_modes_at
+    from thrustdyn.solvers.static import static_equilibrium
 
     system = cs.system
     x_eq = static_equilibrium(system)
-    modes = linearised_modes(system, x_eq)
+    modes = linear_modes_at(system, x_eq)
     out = {
         "model": cs.kind,
         "static_load_kN": cs.static_load_N * 1e-3,
@@ -172,8 +172,8 @@ def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, posi
         if "linear_damping_ratio" in eq:
             typer.echo(f"linearised damping ratio c/(2√(km)) = {eq['linear_damping_ratio']:.3f}")
         typer.echo("modes: " + ", ".join(
-            (f"overdamped (decay rate {2 * np.pi * m['frequency_Hz']:.4g} 1/s)" if m["overdamped"] else
-             f"{m['frequency_Hz']:.2f} Hz (ζ = {m['damping_ratio']:.3f})") for m in eq["modes"]))
+            f"{m['frequency_Hz']:.2f} Hz (ζ = {m['damping_ratio']:.3f}"
+            + (", overdamped)" if m["overdamped"] else ")") for m in eq["modes"]))
         if rs["peak"]:
             edge = " (range end)" if rs["peak"]["at_range_end"] else ""
             typer.echo(f"peak {rs['peak']['amplitude_um']:.3f} µm (0-pk) at {rs['peak']['frequency_Hz']:.3f} Hz{edge}; "

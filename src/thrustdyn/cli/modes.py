@@ -1,6 +1,6 @@
 """`thrustdyn modes`: linearised axial modes of the case's chain at its static equilibrium.
 
-Mirrors thrustdyn.models.axial.chain_modes(build_chain(...)). The chain is the case's [chain]
+Mirrors thrustdyn.solvers.linear.linear_modes_at(build_chain(...)). The chain is the case's [chain]
 table; without one, the paper's one-mass model (bearings on rigid supports and loader), or the
 rig chain preset with ``--rig-chain`` (assumed values: parameter_sets/rig_chain.py).
 """
@@ -60,7 +60,7 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
               workers: int | None = None, resonate_at_Hz: list[float] | None = None) -> dict:
     from thrustdyn.cli.common import progress_enabled
     from thrustdyn.io.case import load_case
-    from thrustdyn.models.axial.chain_modes import chain_modes
+    from thrustdyn.solvers.linear import linear_modes_at
     from thrustdyn.studies.chain_stiffness import case_chain, case_chain_spec
 
     case = load_case(case_name)
@@ -68,7 +68,7 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
     laws = _laws(case, spec, progress_enabled(json_output), n_positions=positions, workers=workers)
     load = None if load_kN is None else load_kN * 1e3
     chain = case_chain(case, laws, spec, static_load_N=load)
-    modes = chain_modes(chain)
+    modes = linear_modes_at(chain)
     eq = chain.equilibrium
     result = {
         "case": case.name,

@@ -22,8 +22,8 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
                   workers, json_output, out):
     from thrustdyn.errors import InputError
     from thrustdyn.io.case import load_case
-    from thrustdyn.solvers.harmonic_balance import static_equilibrium
-    from thrustdyn.solvers.linear import linearised_modes
+    from thrustdyn.solvers.linear import linear_modes_at
+    from thrustdyn.solvers.static import static_equilibrium
     from thrustdyn.solvers.time_integration import SineExcitation, TrapezoidLoad, integrate
     from thrustdyn.studies.case_system import case_axial_system
 
@@ -37,7 +37,7 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
                         ramp_down_s=ramp_down_s, base_N=base * 1e3)
     x0 = static_equilibrium(cs.system)
     if frequency_Hz is None:  # default: the first undamped natural frequency at the base load
-        frequency_Hz = float(linearised_modes(cs.system, x0).undamped_frequency_Hz[0])
+        frequency_Hz = float(linear_modes_at(cs.system, x0).undamped_frequency_Hz[0])
     if not frequency_Hz > 0:
         raise InputError("frequency_Hz", frequency_Hz, "must be > 0")
     T_end = law.end_s if duration_s is None else duration_s

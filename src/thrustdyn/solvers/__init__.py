@@ -1,6 +1,6 @@
-"""Dynamic solvers on a MechanicalSystem: harmonic balance (AFT) with pseudo-arclength
-continuation, Floquet stability (Hill, Magnus monodromy, DOP853 monodromy), fold and two-parameter
-fold continuation, backbones, and time integration (scipy solve_ivp).
+"""Solvers on a MechanicalSystem: static equilibrium, linear modes, harmonic balance (AFT) with
+pseudo-arclength continuation, Floquet stability (Hill, Magnus monodromy, DOP853 monodromy), fold
+and two-parameter fold continuation, backbones, and time integration (scipy solve_ivp).
 
 Import from the submodules, e.g. ``from thrustdyn.solvers.continuation import
 frequency_response``; the names below are the main entry points.
@@ -9,9 +9,10 @@ frequency_response``; the names below are the main entry points.
 from thrustdyn.solvers.backbone import Backbone, backbone, exact_period  # noqa: F401
 from thrustdyn.solvers.continuation import FoldPoint, FrequencyResponse, frequency_response  # noqa: F401
 from thrustdyn.solvers.fold_continuation import FoldCurve, fold_curve  # noqa: F401
-from thrustdyn.solvers.harmonic_balance import (  # noqa: F401
-    FourierBasis, HarmonicBalance, HBSolution, solve_hb, static_equilibrium,
-)
+from thrustdyn.solvers.fourier import FourierBasis  # noqa: F401
+from thrustdyn.solvers.harmonic_balance import HarmonicBalance, HBSolution, solve_hb  # noqa: F401
+from thrustdyn.solvers.linear import LinearModes, linear_modes, linear_modes_at, receptance  # noqa: F401
+from thrustdyn.solvers.static import StaticEquilibrium, solve_static, static_equilibrium  # noqa: F401
 from thrustdyn.solvers.stability import (  # noqa: F401
     floquet_multipliers_hill, floquet_multipliers_magnus, floquet_multipliers_monodromy, is_stable,
     stability_method_for,

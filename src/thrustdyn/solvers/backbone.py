@@ -32,11 +32,12 @@ import xarray as xr
 from scipy.optimize import brentq
 
 from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
-from thrustdyn.solvers.harmonic_balance import (
-    FourierBasis, HarmonicBalance, default_n_samples, feasible_step, orbit_min_gap, series_extrema,
-    static_equilibrium,
-)
+from thrustdyn.solvers.fourier import FourierBasis, default_n_samples, orbit_min_gap, series_extrema
+from thrustdyn.solvers.harmonic_balance import HarmonicBalance, feasible_step
+from thrustdyn.solvers.linear import linear_modes_at
+from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.system import MechanicalSystem
+from thrustdyn.units import hz_to_rad_s
 
 
 _MAX_SUBDIVISION = 64
@@ -86,11 +87,8 @@ def backbone(system: MechanicalSystem, amplitudes, harmonics: int = 7, n_samples
     n, K = system.n_dof, basis.size
     m = n * K
     x_eq = static_equilibrium(system)
-    M = np.asarray(system.mass_matrix, float).reshape(n, n)
-    if omega_guess is None:
-        _, kx, _ = system.internal_force(x_eq.reshape(n, 1), np.zeros((n, 1)))
-        w2 = np.linalg.eigvals(np.linalg.solve(M, kx[:, :, 0]))
-        omega_guess = float(np.sqrt(np.min(w2.real)))
+    if omega_guess is None:  # the lowest undamped linearised natural frequency
+        omega_guess = float(hz_to_rad_s(linear_modes_at(system, x_eq).undamped_frequency_Hz[0]))
     orders = basis.orders
     phase = np.zeros(m)
     ampl = np.zeros(m)

@@ -16,10 +16,11 @@ import xarray as xr
 
 from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.solvers.arclength import Arclength, ArclengthOptions
-from thrustdyn.solvers.harmonic_balance import (
-    FourierBasis, HarmonicBalance, default_n_samples, extremal_states, feasible_step, linear_guess,
-    newton_hb, orbit_min_gap, series_extrema, static_equilibrium,
+from thrustdyn.solvers.fourier import (
+    FourierBasis, default_n_samples, extremal_states, orbit_min_gap, series_extrema,
 )
+from thrustdyn.solvers.harmonic_balance import HarmonicBalance, feasible_step, linear_guess, newton_hb
+from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.stability import floquet_multipliers_batch, stability_method_for
 from thrustdyn.solvers.system import MechanicalSystem
 

@@ -25,9 +25,8 @@ import xarray as xr
 
 from thrustdyn.errors import InputError
 from thrustdyn.solvers.arclength import Arclength, ArclengthOptions
-from thrustdyn.solvers.harmonic_balance import (
-    FourierBasis, HarmonicBalance, default_n_samples, feasible_step, orbit_min_gap, series_extrema,
-)
+from thrustdyn.solvers.fourier import FourierBasis, default_n_samples, orbit_min_gap, series_extrema
+from thrustdyn.solvers.harmonic_balance import HarmonicBalance, feasible_step
 from thrustdyn.solvers.system import MechanicalSystem
 
 

@@ -20,8 +20,8 @@ import xarray as xr
 from scipy.integrate import solve_ivp
 
 from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
-from thrustdyn.solvers.harmonic_balance import static_equilibrium
-from thrustdyn.solvers.linear import linearised_modes
+from thrustdyn.solvers.linear import linear_modes_at
+from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.system import MechanicalSystem
 
 METHODS = ("DOP853", "RK45")
@@ -237,7 +237,7 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
     gap_event.direction = -1
     if gap_event(t0, np.concatenate([x0, v0])) <= 0:
         raise FilmClosureError("initial min film [m]", gap_event(t0, np.concatenate([x0, v0])), 0.0)
-    lam = np.abs(linearised_modes(system, x0).eigenvalues)
+    lam = np.abs(linear_modes_at(system, x0).eigenvalues)
     first_step = min(2 * np.pi / (8 * lam.max()), t1 - t0) if lam.max() > 0 else None
     if first_step is not None and max_step < first_step:
         first_step = max_step

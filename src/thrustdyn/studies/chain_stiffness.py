@@ -23,7 +23,7 @@ import xarray as xr
 from thrustdyn.bearing.force_law import AxialForceLaw
 from thrustdyn.bearing.pivot import LinearPivot, PivotedForceLaw, PivotedSide
 from thrustdyn.errors import InputError
-from thrustdyn.models.axial.chain_modes import chain_modes
+from thrustdyn.solvers.linear import linear_modes_at
 from thrustdyn.models.axial.chain_spec import ChainSpec, build_chain, one_mass_chain
 from thrustdyn.parameter_sets.rig_chain import RIG_CHAIN, RigChainParameters
 
@@ -119,7 +119,7 @@ def shaft_receptance_peak(mass, stiffness, damping, shaft_index: int = 0,
     |H_ss(ω)|, H = (K − ω²M + iωC)⁻¹, on a log grid refined by a parabola in log f, and
     whether it is a resonance (an interior maximum; else the static end of the band).
     """
-    from thrustdyn.models.axial.chain_modes import receptance
+    from thrustdyn.solvers.linear import receptance
 
     f = np.geomspace(band_Hz[0], band_Hz[1], n_grid)
     h = np.abs(receptance(mass, stiffness, damping, 2 * np.pi * f)[:, shaft_index, shaft_index])
@@ -234,7 +234,7 @@ def chain_stiffness_study(
             )
             chain = build_chain(spec, pivoted, shaft_mass_kg=shaft_mass_kg,
                                 static_load_N=static_load_N, bearing_names=names)
-            modes = chain_modes(chain)
+            modes = linear_modes_at(chain)
             m = shaft_mode_index(modes, chain.mass_matrix)
             fn[i, j] = modes.natural_frequency_Hz[m]
             zeta[i, j] = modes.damping_ratio[m]
@@ -244,7 +244,7 @@ def chain_stiffness_study(
             keff[i, j] = shaft_mass_kg * (2 * np.pi * fn[i, j]) ** 2
             fpk[i, j], hpk[i, j], resonant[i, j] = shaft_receptance_peak(*chain.linear_matrices())
     rigid = one_mass_chain(dict(laws), shaft_mass_kg=shaft_mass_kg, static_load_N=static_load_N)
-    rigid_modes = chain_modes(rigid)
+    rigid_modes = linear_modes_at(rigid)
     return ChainStiffnessStudy(
         support_stiffness_N_m=ks, pivot_stiffness_N_m=kp, natural_frequency_Hz=fn,
         damping_ratio=zeta, undamped_frequency_Hz=fu, effective_stiffness_N_m=keff,

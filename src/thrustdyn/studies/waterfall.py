@@ -144,22 +144,30 @@ def solutions_at(pieces: Sequence[BranchPiece], omega: float) -> list[tuple[floa
 # one value of the parameter
 # --------------------------------------------------------------------------------------------
 def natural_frequencies_Hz(system: MechanicalSystem) -> np.ndarray:
-    """Undamped natural frequencies of the system linearised at its static equilibrium [Hz].
+    """Undamped natural frequencies of the system linearised at its static equilibrium.
 
-    K = ∂f/∂x at (x_eq, 0), M the mass matrix; ω_i² the eigenvalues of M⁻¹K (sorted).
+    Parameters
+    ----------
+    system : MechanicalSystem
+
+    Returns
+    -------
+    ndarray, shape (n_dof,)
+        √eig(K_s, M)/(2π) [Hz], sorted (solvers.linear.linear_modes_at).
+
+    Raises
+    ------
+    InputError
+        If the linearised stiffness is not positive definite.
     """
-    from thrustdyn.solvers.harmonic_balance import static_equilibrium
+    from thrustdyn.solvers.linear import linear_modes_at
 
-    n = system.n_dof
-    x_eq = np.asarray(static_equilibrium(system), dtype=float).reshape(n, 1)
-    _, kx, _ = system.internal_force(x_eq, np.zeros((n, 1)))
-    K = np.asarray(kx, dtype=float)[:, :, 0]
-    M = np.asarray(system.mass_matrix, dtype=float).reshape(n, n)
-    lam = np.sort(np.linalg.eigvals(np.linalg.solve(M, K)).real)
-    if lam[0] <= 0:
-        raise InputError("make_system(value)", float(lam[0]),
-                         "the linearised stiffness is not positive definite at the equilibrium")
-    return np.sqrt(lam) / (2 * np.pi)
+    frequencies = linear_modes_at(system).undamped_frequency_Hz
+    if not frequencies[0] > 0:
+        raise InputError("make_system(value)", float(frequencies[0]),
+                         "the linearised stiffness is not positive definite at the equilibrium "
+                         "(a zero undamped natural frequency)")
+    return frequencies
 
 
 def map_point(value: float, *, make_system: Callable[[float], MechanicalSystem],

@@ -1,9 +1,15 @@
-"""Axial rotor models: the paper's one mass, and the chain with housings, supports and loader."""
+"""Axial rotor models: the paper's one mass, and the chain with housings, supports and loader.
 
-from thrustdyn.models.axial.chain import (  # noqa: F401
-    AxialChain, ChainEquilibrium, FilmLink, LoaderLink, Mass, SpringLink,
+Modules: one_mass.py (OneMassAxialModel), chain_elements.py (Mass, FilmLink, SpringLink,
+LoaderLink and their validation), chain.py (AxialChain, its force assembly and static
+equilibrium), chain_load.py (the chain's time-varying static load), chain_spec.py (chains from
+case tables). Linear modes of any of them: thrustdyn.solvers.linear.linear_modes_at.
+"""
+
+from thrustdyn.models.axial.chain import AxialChain, ChainEquilibrium  # noqa: F401
+from thrustdyn.models.axial.chain_elements import (  # noqa: F401
+    GROUND, FilmLink, Link, LoaderLink, Mass, SpringLink, validate_chain,
 )
-from thrustdyn.models.axial.chain_modes import ChainModes, chain_modes, linear_modes, receptance  # noqa: F401
 from thrustdyn.models.axial.chain_spec import ChainSpec, build_chain, one_mass_chain, parse_chain_spec  # noqa: F401
 from thrustdyn.models.axial.one_mass import (  # noqa: F401
     InstalledBearing, LinearisedAxial, OneMassAxialModel,

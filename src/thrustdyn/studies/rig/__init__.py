@@ -43,7 +43,7 @@ fingerprint), report.py (report sections, report.md/html), case_objects.py and p
 stages/ (one module per stage: ``compute(sim, folder)``).
 """
 
-from thrustdyn.studies.rig.case_objects import case_bearing_objects, linear_mode
+from thrustdyn.studies.rig.case_objects import case_bearing_objects
 from thrustdyn.studies.rig.manifest import (
     MANIFEST,
     StageResult,
@@ -86,6 +86,6 @@ __all__ = [
     "LateralSettings", "PadMapSettings", "ResponseSettings", "RigSettings", "RigSimulation",
     "StageResult", "StudyValues", "TransientSettings", "WaterfallSettings",
     "case_bearing_objects", "check_stages", "code_fingerprint", "effective_case",
-    "linear_mode", "read_manifest", "response_view", "rig_settings", "stage_records",
+    "read_manifest", "response_view", "rig_settings", "stage_records",
     "time_response_from_dataset", "transient_point", "trapezoid", "write_rig_report",
 ]

@@ -1,9 +1,8 @@
 """Helpers on a case (reusing the layers' own builders, so cache keys match theirs): the pad
-solver options, the bearings at the operating point, the least damped linearised mode."""
+solver options and the bearings at the operating point."""
 
 from __future__ import annotations
 
-import numpy as np
 from pydantic import ValidationError
 
 from thrustdyn.errors import InputError
@@ -33,19 +32,3 @@ def case_bearing_objects(case: Case) -> dict:
         b.parameter_set, clearance_um=b.clearance_um, speed_rpm=op.speed_rpm,
         inlet_temperature_C=op.inlet_temperature_C, lubricant=case.lubricant,
         reverse=b.reverse_parameter_set, pad_options=options) for b in case.bearings}
-
-
-def linear_mode(system) -> tuple[float, float, bool]:
-    """(natural frequency [Hz], damping ratio, overdamped) of the least damped linearised mode
-    of a MechanicalSystem at its static equilibrium."""
-    from thrustdyn.models.axial.chain_modes import linear_modes
-    from thrustdyn.solvers.harmonic_balance import static_equilibrium
-
-    n = system.n_dof
-    x_eq = np.asarray(static_equilibrium(system), dtype=float).reshape(n, 1)
-    _, K, C = system.internal_force(x_eq, np.zeros((n, 1)))
-    M = np.asarray(system.mass_matrix, dtype=float).reshape(n, n)
-    modes = linear_modes(M, np.asarray(K)[:, :, 0], np.asarray(C)[:, :, 0])
-    j = int(np.argmin(modes.damping_ratio))
-    return (float(modes.natural_frequency_Hz[j]), float(modes.damping_ratio[j]),
-            bool(modes.overdamped[j]))

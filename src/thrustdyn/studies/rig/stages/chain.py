@@ -10,7 +10,7 @@ from thrustdyn.studies.rig.report import _fig_section, _table_section
 
 def compute(sim, folder: Path):
     from thrustdyn.bearing.pivot import RigidPivot, make_pivot
-    from thrustdyn.models.axial.chain_modes import chain_modes
+    from thrustdyn.solvers.linear import linear_modes_at
     from thrustdyn.models.axial.chain_spec import film_pivots
     from thrustdyn.plots.chain import plot_chain_modes, plot_chain_stiffness
     from thrustdyn.studies.case_system import case_bearing_laws
@@ -31,8 +31,8 @@ def compute(sim, folder: Path):
     else:
         laws = rigid_laws
     chain = case_chain(case, laws, spec)
-    modes = chain_modes(chain)
-    one = chain_modes(case_chain(case, rigid_laws, None))
+    modes = linear_modes_at(chain)
+    one = linear_modes_at(case_chain(case, rigid_laws, None))
     c = sim.settings.chain
     study = chain_stiffness_study({n: rigid_laws[n] for n in names},
                                   shaft_mass_kg=case.rotor.mass_kg,

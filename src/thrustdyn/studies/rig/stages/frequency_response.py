@@ -8,7 +8,6 @@ from pathlib import Path
 import numpy as np
 
 from thrustdyn.errors import ThrustdynError
-from thrustdyn.studies.rig.case_objects import linear_mode
 from thrustdyn.studies.rig.points import response_view
 from thrustdyn.studies.rig.report import _fig_section, _tag, _table_section
 
@@ -17,7 +16,8 @@ def compute(sim, folder: Path):
     from thrustdyn.plots.response import plot_frequency_response
     from thrustdyn.plots.rig import plot_backbones
     from thrustdyn.solvers.backbone import backbone
-    from thrustdyn.solvers.harmonic_balance import static_equilibrium
+    from thrustdyn.solvers.linear import linear_modes_at
+    from thrustdyn.solvers.static import static_equilibrium
     from thrustdyn.studies.case_system import case_axial_system
 
     s = sim.settings.frequency_response
@@ -34,7 +34,10 @@ def compute(sim, folder: Path):
                            static_load_kN=nominal_load))
     sys_nom = case_axial_system(sim.case, n_positions=sim.n_positions,
                                 cache_dir=sim.cache_dir, laws=sim.laws(sim.case)).system
-    fn, zeta, over = linear_mode(sys_nom)
+    modes = linear_modes_at(sys_nom)
+    j = modes.least_damped
+    fn, zeta, over = (float(modes.natural_frequency_Hz[j]), float(modes.damping_ratio[j]),
+                      bool(modes.overdamped[j]))
     fig = sim.figure(plot_frequency_response(
         [response_view(nominal.responses[0])], [f"{nominal_load:g} kN"],
         title=f"{sim.case.name}: A0 = {exc.amplitude_N:g} N, H = {harmonics}"),
@@ -82,7 +85,9 @@ def compute(sim, folder: Path):
         system = case_axial_system(load_case, static_load_kN=v, n_positions=sim.n_positions,
                                    cache_dir=sim.cache_dir,
                                    laws=sim.laws(load_case)).system
-        f_v, z_v, _ = linear_mode(system)
+        modes = linear_modes_at(system)
+        f_v, z_v = (float(modes.natural_frequency_Hz[modes.least_damped]),
+                    float(modes.damping_ratio[modes.least_damped]))
         n = system.n_dof
         x_eq = np.asarray(static_equilibrium(system), dtype=float).reshape(n, 1)
         margin = float(np.min(system.gaps(x_eq)))
