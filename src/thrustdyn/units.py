@@ -35,3 +35,23 @@ def hz_to_rad_s(f_Hz):
 def rad_s_to_hz(omega_rad_s):
     """f [Hz] = ω/(2π)."""
     return omega_rad_s / (2.0 * math.pi)
+
+
+def m_to_um(length_m):
+    """Length [µm] = 10⁶·length [m]."""
+    return length_m * 1e6
+
+
+def um_to_m(length_um):
+    """Length [m] = 10⁻⁶·length [µm]."""
+    return length_um * 1e-6
+
+
+def N_to_kN(force_N):
+    """Force [kN] = 10⁻³·force [N]."""
+    return force_N * 1e-3
+
+
+def kN_to_N(force_kN):
+    """Force [N] = 10³·force [kN]."""
+    return force_kN * 1e3

@@ -14,6 +14,7 @@ import numpy as np
 import typer
 
 from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out, progress_enabled, run_guarded
+from thrustdyn.units import N_to_kN, hz_to_rad_s, kN_to_N, m_to_um, rad_s_to_hz
 
 
 def equilibrium_summary(cs) -> dict:
@@ -26,10 +27,10 @@ def equilibrium_summary(cs) -> dict:
     modes = linear_modes_at(system, x_eq)
     out = {
         "model": cs.kind,
-        "static_load_kN": cs.static_load_N * 1e-3,
+        "static_load_kN": N_to_kN(cs.static_load_N),
         "load_mode": cs.load_mode,
         "excitation_amplitude_N": cs.excitation_N,
-        "shaft_position_um": float(x_eq[0] * 1e6),
+        "shaft_position_um": float(m_to_um(x_eq[0])),
         "undamped_natural_frequency_Hz": [float(v) for v in modes.undamped_frequency_Hz],
         "modes": [{"frequency_Hz": float(f), "damping_ratio": float(z), "overdamped": bool(o)}
                   for f, z, o in zip(modes.natural_frequency_Hz, modes.damping_ratio,
@@ -38,8 +39,8 @@ def equilibrium_summary(cs) -> dict:
     if hasattr(system, "films"):
         films = system.films(x_eq.reshape(-1, 1))[:, 0]
         nb = films.size // 2
-        out["films_um"] = {name: {"direct": float(films[i] * 1e6),
-                                  "reverse": float(films[nb + i] * 1e6)}
+        out["films_um"] = {name: {"direct": float(m_to_um(films[i])),
+                                  "reverse": float(m_to_um(films[nb + i]))}
                            for i, name in enumerate(cs.laws)} if nb == len(cs.laws) else None
     if hasattr(system, "linearised"):
         lin = system.linearised()
@@ -48,7 +49,7 @@ def equilibrium_summary(cs) -> dict:
         out["linear_natural_frequency_Hz"] = lin.natural_frequency_Hz
         out["linear_damping_ratio"] = lin.damping_ratio
     if hasattr(system, "housing_offsets_m"):
-        out["housing_offsets_um"] = [float(h * 1e6) for h in system.housing_offsets_m]
+        out["housing_offsets_um"] = [float(m_to_um(h)) for h in system.housing_offsets_m]
     return out
 
 
@@ -61,18 +62,18 @@ def response_summary(r, dof: int = 0) -> dict:
         "harmonics": r.harmonics,
         "n_samples": r.n_samples,
         "peak": None if r.peak is None else {
-            "frequency_Hz": r.peak.omega_rad_s / (2 * np.pi),
-            "amplitude_um": r.peak.amplitude * 1e6,
+            "frequency_Hz": rad_s_to_hz(r.peak.omega_rad_s),
+            "amplitude_um": m_to_um(r.peak.amplitude),
             # the largest amplitude sits at an end of the range: no resonance peak inside it
             "at_range_end": bool(np.any(np.isclose(r.peak.omega_rad_s, r.omega_rad_s[[0, -1]],
                                                    rtol=1e-9, atol=0.0))),
         },
-        "max_peak_to_peak_um": float(r.peak_to_peak[:, dof].max() * 1e6),
-        "min_film_um": float(r.min_film_m.min() * 1e6),
-        "min_margin_to_table_um": float(r.min_gap_m.min() * 1e6),
-        "folds": [{"frequency_Hz": f.omega_rad_s / (2 * np.pi), "amplitude_um": float(f.amplitude[dof] * 1e6),
+        "max_peak_to_peak_um": float(m_to_um(r.peak_to_peak[:, dof].max())),
+        "min_film_um": float(m_to_um(r.min_film_m.min())),
+        "min_margin_to_table_um": float(m_to_um(r.min_gap_m.min())),
+        "folds": [{"frequency_Hz": rad_s_to_hz(f.omega_rad_s), "amplitude_um": float(m_to_um(f.amplitude[dof])),
                    "kind": f.kind} for f in r.folds],
-        "bistable_intervals_Hz": [[lo / (2 * np.pi), hi / (2 * np.pi)] for lo, hi in r.bistable_intervals],
+        "bistable_intervals_Hz": [[rad_s_to_hz(lo), rad_s_to_hz(hi)] for lo, hi in r.bistable_intervals],
         "all_stable": bool(np.all(r.stable | r.is_fold)),
         # convergence with H: the largest share of the highest harmonic along the curve
         "max_highest_harmonic_ratio": float(np.max(r.highest_harmonic_ratio)),
@@ -80,36 +81,31 @@ def response_summary(r, dof: int = 0) -> dict:
 
 
 def bistable_boundary(cs, r, load_max_kN, omega_range):
-    """Fold curves in the static load from the folds of r: the bi-stable region's boundary in
-    the (frequency, load) plane, up to load_max_kN (and down to 0), with its cusp."""
+    """Fold curves in the static load from the folds of r (solvers.fold_continuation.
+    bistable_boundary): the bi-stable region's boundary in the (frequency, load) plane, up to
+    load_max_kN (and down to 0), with its cusp, summarised in kN and Hz."""
     from thrustdyn.errors import InputError
-    from thrustdyn.solvers.fold_continuation import fold_curve
+    from thrustdyn.solvers.fold_continuation import bistable_boundary as fold_boundary
 
     if not hasattr(cs.system, "with_static_load"):
         raise InputError("bistable_load_max_kN", load_max_kN,
                          f"the {cs.kind} model cannot change its static load")
     if not r.folds:
         return None, {"computed": False, "reason": "no fold at this load"}
-    if not load_max_kN * 1e3 > cs.static_load_N:
+    if not kN_to_N(load_max_kN) > cs.static_load_N:
         raise InputError("bistable_load_max_kN", load_max_kN, "must exceed the static load")
-    f = r.folds[-1]
-    curves = []
-    for direction in (1, -1):
-        if direction == -1 and cs.static_load_N <= 0:
-            continue
-        curves.append(fold_curve(cs.system.with_static_load, cs.static_load_N, f.omega_rad_s,
-                                 f.coefficients, (0.0, load_max_kN * 1e3), omega_range=omega_range,
-                                 direction=direction, harmonics=r.harmonics, n_samples=r.n_samples,
-                                 parameter_name="static load", parameter_units="N"))
+    curves = fold_boundary(cs.system.with_static_load, cs.static_load_N, r,
+                           (0.0, kN_to_N(load_max_kN)), omega_range=omega_range,
+                           parameter_name="static load", parameter_units="N")
     cusps = [c.cusp for c in curves if c.cusp is not None]
     info = {"computed": True,
-            "cusp": None if not cusps else {"static_load_kN": cusps[0].parameter * 1e-3,
-                                            "frequency_Hz": cusps[0].omega_rad_s / (2 * np.pi)},
-            "load_range_kN": [float(min(c.parameter.min() for c in curves)) * 1e-3,
-                              float(max(c.parameter.max() for c in curves)) * 1e-3],
+            "cusp": None if not cusps else {"static_load_kN": N_to_kN(cusps[0].parameter),
+                                            "frequency_Hz": rad_s_to_hz(cusps[0].omega_rad_s)},
+            "load_range_kN": [N_to_kN(float(min(c.parameter.min() for c in curves))),
+                              N_to_kN(float(max(c.parameter.max() for c in curves)))],
             "success": all(c.success for c in curves),
             "message": "; ".join(c.message for c in curves if c.message)}
-    return curves, info
+    return list(curves), info
 
 
 def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, positions, isothermal,
@@ -130,12 +126,12 @@ def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, posi
                            n_positions=positions, isothermal=isothermal, workers=workers,
                            progress=progress_enabled(json_output))
     summary = {"case": case.name, "equilibrium": equilibrium_summary(cs)}
-    r = frequency_response(cs.system, (2 * np.pi * f_lo, 2 * np.pi * f_hi), harmonics=H, ds_max=0.1)
+    r = frequency_response(cs.system, (hz_to_rad_s(f_lo), hz_to_rad_s(f_hi)), harmonics=H, ds_max=0.1)
     summary["response"] = response_summary(r)
     fold_curves = None
     if bistable_load_max_kN is not None:
         fold_curves, summary["bistable_boundary"] = bistable_boundary(
-            cs, r, bistable_load_max_kN, (2 * np.pi * f_lo, 2 * np.pi * f_hi))
+            cs, r, bistable_load_max_kN, (hz_to_rad_s(f_lo), hz_to_rad_s(f_hi)))
     if out is not None:
         from thrustdyn.io.netcdf import save_dataset
         from thrustdyn.plots.response import plot_frequency_response, plot_min_film
@@ -145,7 +141,7 @@ def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, posi
         ds.attrs.update(case=case.name, static_load_N=cs.static_load_N,
                         excitation_N=cs.excitation_N, load_mode=cs.load_mode, model=cs.kind)
         summary["netcdf"] = str(save_dataset(ds, out / "frf.nc"))
-        title = f"{case.name}: {cs.static_load_N * 1e-3:g} kN, A0 = {cs.excitation_N:g} N, H = {H}"
+        title = f"{case.name}: {N_to_kN(cs.static_load_N):g} kN, A0 = {cs.excitation_N:g} N, H = {H}"
         for name, fig in {"frf_amplitude.png": plot_frequency_response(r, title=title),
                           "frf_peak_to_peak.png": plot_frequency_response(r, title=title,
                                                                            quantity="peak_to_peak"),

@@ -13,6 +13,7 @@ from typing import List, Optional
 import typer
 
 from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out, run_guarded
+from thrustdyn.units import kN_to_N, m_to_um
 
 
 def _laws(case, spec, progress: bool, **curve_options):
@@ -32,7 +33,7 @@ def run_stiffness_study(case, laws, load, out, result):
 
     study = chain_stiffness_study(
         {b.name: laws[b.name] for b in case.bearings}, shaft_mass_kg=case.rotor.mass_kg,
-        static_load_N=case.operating.static_load_kN * 1e3 if load is None else load,
+        static_load_N=kN_to_N(case.operating.static_load_kN) if load is None else load,
         support_stiffness_N_m=np.geomspace(1e7, 1e11, 17))
     result["stiffness_study"] = {
         "support_stiffness_N_m": study.support_stiffness_N_m,
@@ -66,7 +67,7 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
     case = load_case(case_name)
     spec = case_chain_spec(case, rig_chain)
     laws = _laws(case, spec, progress_enabled(json_output), n_positions=positions, workers=workers)
-    load = None if load_kN is None else load_kN * 1e3
+    load = None if load_kN is None else kN_to_N(load_kN)
     chain = case_chain(case, laws, spec, static_load_N=load)
     modes = linear_modes_at(chain)
     eq = chain.equilibrium
@@ -74,7 +75,7 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
         "case": case.name,
         "chain": "one-mass (rigid supports and loader)" if spec is None else
                  (spec.preset or "explicit"),
-        "static_load_N": float(case.operating.static_load_kN * 1e3 if load is None else load),
+        "static_load_N": float(kN_to_N(case.operating.static_load_kN) if load is None else load),
         "dof": list(chain.dof_names),
         "equilibrium": {
             "displacement_m": dict(zip(eq.node_names, eq.displacement_m.tolist())),
@@ -107,7 +108,7 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
         typer.echo(f"{case.name}: {result['chain']}, static load {result['static_load_N']:.0f} N")
         for name, f in result["equilibrium"]["film_stiffness_N_m"].items():
             typer.echo(f"  {name}: film stiffness {f:.4g} N/m at x = "
-                       f"{result['equilibrium']['film_position_m'][name] * 1e6:.2f} µm")
+                       f"{m_to_um(result['equilibrium']['film_position_m'][name]):.2f} µm")
         typer.echo(f"  {'mode':>4} {'f_n [Hz]':>10} {'zeta':>8}  shape")
         for j, rec in enumerate(result["modes"]):
             shape = ", ".join(f"{k} {v:+.3f}" for k, v in rec["shape"].items())

@@ -16,6 +16,7 @@ import xarray as xr
 
 from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.solvers.arclength import Arclength, ArclengthOptions
+from thrustdyn.solvers.branches import bistable_intervals  # noqa: F401  (re-exported)
 from thrustdyn.solvers.fourier import (
     FourierBasis, default_n_samples, extremal_states, orbit_min_gap, series_extrema,
 )
@@ -144,38 +145,6 @@ def harmonic_ratio(coefficients: np.ndarray) -> np.ndarray:
     dyn = np.sqrt(np.sum(C[:, 1:, :] ** 2, axis=(1, 2)))
     top = np.sqrt(np.sum(C[:, -2:, :] ** 2, axis=(1, 2)))
     return np.divide(top, dyn, out=np.zeros_like(dyn), where=dyn > 0)
-
-
-def bistable_intervals(omega, stable, is_fold) -> tuple[tuple[float, float], ...]:
-    """ω intervals covered by at least two stable pieces of the branch.
-
-    A piece is a pair of consecutive points, both stable or a fold next to a stable point.
-    """
-    ok = np.asarray(stable) | np.asarray(is_fold)
-    pieces = [(min(omega[i], omega[i + 1]), max(omega[i], omega[i + 1]))
-              for i in range(len(omega) - 1)
-              if ok[i] and ok[i + 1] and not (is_fold[i] and is_fold[i + 1])
-              and (stable[i] or stable[i + 1]) and omega[i] != omega[i + 1]]
-    if not pieces:
-        return ()
-    events = sorted([(lo, 1) for lo, _ in pieces] + [(hi, -1) for _, hi in pieces],
-                    key=lambda e: (e[0], e[1]))
-    out, count, start = [], 0, None
-    for w, d in events:
-        count += d
-        if count >= 2 and start is None:
-            start = w
-        elif count < 2 and start is not None:
-            if w > start:
-                out.append((float(start), float(w)))
-            start = None
-    merged: list[list[float]] = []
-    for lo, hi in out:
-        if merged and lo <= merged[-1][1] * (1 + 1e-12):
-            merged[-1][1] = max(merged[-1][1], hi)
-        else:
-            merged.append([lo, hi])
-    return tuple((lo, hi) for lo, hi in merged)
 
 
 def _check_range(omega_range):

@@ -250,3 +250,60 @@ def fold_curve(make_system: Callable[[float], MechanicalSystem], parameter: floa
                      coefficients=Cs, cusp=cusp, harmonics=harmonics, success=br.success,
                      message=br.message, parameter_name=parameter_name,
                      parameter_units=parameter_units, hits=tuple(hits))
+
+
+def bistable_boundary(make_system: Callable[[float], MechanicalSystem], parameter: float,
+                      response, parameter_range: tuple[float, float],
+                      omega_range: tuple[float, float] | None = None,
+                      parameter_name: str = "p", parameter_units: str = "1",
+                      **options) -> tuple[FoldCurve, ...]:
+    """The boundary of the bi-stable region in the (ω, parameter) plane: the fold curves
+    continued from the last fold of a frequency response, both ways in the parameter.
+
+    Parameters
+    ----------
+    make_system : callable
+        Parameter value -> MechanicalSystem (e.g. ``system.with_static_load``).
+    parameter : float
+        The value at which ``response`` was computed (in parameter_units).
+    response : FrequencyResponse
+        Its last fold (highest along the branch) starts the fold curves.
+    parameter_range : (float, float)
+        Bounds of the parameter; the curve towards a bound at or beyond ``parameter`` on one
+        side is not traced (e.g. no load below zero from a zero load).
+    omega_range : (float, float), optional
+        Bounds of ω [rad/s].
+    parameter_name, parameter_units : str
+        Labels of the parameter.
+    **options
+        Further keywords of ``fold_curve`` (ds, ds_max, max_points, tol, …).
+
+    Returns
+    -------
+    tuple of FoldCurve
+        The curve towards higher parameter values, then (if any) towards lower ones; empty
+        when the response has no fold. A cusp met on a curve (FoldCurve.cusp) closes the
+        bi-stable region.
+
+    Raises
+    ------
+    InputError
+        If parameter lies outside parameter_range.
+    """
+    p_lo, p_hi = (float(v) for v in parameter_range)
+    if not p_lo <= parameter < p_hi:
+        raise InputError("parameter", parameter,
+                         f"must lie in [{p_lo:g}, {p_hi:g}) to trace the folds upwards")
+    if not response.folds:
+        return ()
+    fold = response.folds[-1]
+    curves = []
+    for direction in (1, -1):
+        if direction == -1 and parameter <= p_lo:
+            continue
+        curves.append(fold_curve(make_system, parameter, fold.omega_rad_s, fold.coefficients,
+                                 (p_lo, p_hi), omega_range=omega_range, direction=direction,
+                                 harmonics=response.harmonics, n_samples=response.n_samples,
+                                 parameter_name=parameter_name, parameter_units=parameter_units,
+                                 **options))
+    return tuple(curves)
