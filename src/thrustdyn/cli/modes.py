@@ -69,7 +69,7 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
     laws = _laws(case, spec, progress_enabled(json_output), n_positions=positions, workers=workers)
     load = None if load_kN is None else kN_to_N(load_kN)
     chain = case_chain(case, laws, spec, static_load_N=load)
-    modes = linear_modes_at(chain)
+    modes = linear_modes_at(chain, chain.equilibrium_state)
     eq = chain.equilibrium
     result = {
         "case": case.name,

@@ -64,7 +64,21 @@ def bistable_intervals(omega, stable, is_fold) -> tuple[tuple[float, float], ...
 
 @dataclass(frozen=True)
 class BranchPiece:
-    """A run of the continuation branch, monotonic in ω and of one stability."""
+    """A run of the continuation branch, monotonic in ω and of one stability.
+
+    Attributes
+    ----------
+    omega_rad_s : ndarray
+        Increasing frequencies [rad/s] (the run is reversed if traced downward).
+    amplitude_m : ndarray
+        Zero-to-peak amplitude of the response DOF at those frequencies [m].
+    stable : bool
+        Stability of the run.
+    start, stop : int
+        Indices of its first and last (inclusive) branch points, in arclength order.
+    upward : bool
+        True when traced with ω increasing.
+    """
 
     omega_rad_s: np.ndarray
     """Increasing frequencies [rad/s] (the run is reversed if traced downward)."""
@@ -88,9 +102,23 @@ def branch_pieces(omega, amplitude, stable, is_fold) -> list[BranchPiece]:
     """Cut a branch into pieces monotonic in ω and of one stability.
 
     A step between consecutive points is stable when both ends are stable or one is a fold
-    next to a stable point (the convention of bistable_intervals);
-    consecutive steps with the same stability and the same direction in ω form a piece.
-    Neighbouring pieces share their end point (a fold, or a change of stability).
+    next to a stable point (the convention of bistable_intervals); consecutive steps with the
+    same stability and the same direction in ω form a piece. Neighbouring pieces share their
+    end point (a fold, or a change of stability).
+
+    Parameters
+    ----------
+    omega : array_like, shape (n_points,)
+        ω along the branch, arclength order [rad/s].
+    amplitude : array_like, shape (n_points,)
+        Amplitude of the response DOF [m].
+    stable, is_fold : array_like of bool, shape (n_points,)
+        Floquet stability, and the folds.
+
+    Returns
+    -------
+    list of BranchPiece
+        In arclength order (empty for fewer than two points).
     """
     omega = np.asarray(omega, dtype=float)
     amplitude = np.asarray(amplitude, dtype=float)
@@ -119,8 +147,19 @@ def branch_pieces(omega, amplitude, stable, is_fold) -> list[BranchPiece]:
 
 
 def pieces_on_grid(pieces: Sequence[BranchPiece], omega_grid) -> tuple[np.ndarray, ...]:
-    """(max stable, min stable, max unstable) amplitude at each grid frequency [m]; NaN where
-    no piece of that kind covers the frequency."""
+    """The pieces interpolated (linearly, inside each piece's span) onto a frequency grid.
+
+    Parameters
+    ----------
+    pieces : sequence of BranchPiece
+    omega_grid : array_like, shape (n_grid,)
+        Grid frequencies [rad/s].
+
+    Returns
+    -------
+    max_stable, min_stable, max_unstable : ndarray, shape (n_grid,)
+        Amplitudes [m]; NaN where no piece of that kind covers the frequency.
+    """
     omega_grid = np.asarray(omega_grid, dtype=float)
     n = omega_grid.size
     stable_vals = [np.full(n, np.nan)]
@@ -144,10 +183,21 @@ def _reduce(op, rows):
 
 
 def solutions_at(pieces: Sequence[BranchPiece], omega: float) -> list[tuple[float, bool]]:
-    """Every solution (amplitude [m], stable) of the branch at one frequency, by amplitude.
+    """Every solution of the branch at one frequency, by amplitude.
 
     Linear interpolation inside each piece covering ω; a point shared by two pieces (ω exactly
     at a fold or a stability change) is counted once, as the later piece.
+
+    Parameters
+    ----------
+    pieces : sequence of BranchPiece
+    omega : float
+        Excitation frequency [rad/s].
+
+    Returns
+    -------
+    list of (float, bool)
+        (amplitude [m], stable), sorted by amplitude.
     """
     found = []
     for k, p in enumerate(pieces):

@@ -35,7 +35,17 @@ from thrustdyn.solvers.system import MechanicalSystem
 
 @dataclass(frozen=True)
 class HarmonicBalance:
-    """The HB residual of a system with a given basis; everything reused is precomputed."""
+    """The HB residual of a system with a given basis; everything reused is precomputed.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+    basis : FourierBasis
+    velocity_dependent : bool
+        False evaluates f(x, 0) (the conservative part, for backbones).
+    forced : bool
+        False drops the harmonic excitation (free oscillations).
+    """
 
     system: MechanicalSystem
     basis: FourierBasis
@@ -201,6 +211,10 @@ def feasible_step(hb: HarmonicBalance, q: np.ndarray, dq: np.ndarray, omega: flo
                   X0: np.ndarray | None = None):
     """Largest α ∈ (0, 1], halving, such that every sampled gap stays ≥ fraction × its old value.
 
+    Parameters: hb (HarmonicBalance), q and dq (coefficients and Newton step [m]), omega
+    [rad/s], omega_step, fraction, max_halvings, X0 (positions at q, (n, N) [m]).
+    Returns: α (float), 0.0 if none found.
+
     A fraction-to-the-boundary rule (as in interior-point methods): a Newton step is shortened,
     never accepted if it would close (or nearly close) a film. Returns α, or 0.0 if none found.
     The positions do not depend on ω (omega_step is accepted for the callers' symmetry) and are
@@ -222,7 +236,25 @@ def feasible_step(hb: HarmonicBalance, q: np.ndarray, dq: np.ndarray, omega: flo
 
 @dataclass(frozen=True)
 class HBSolution:
-    """A periodic solution found by harmonic balance at a fixed excitation frequency."""
+    """A periodic solution found by harmonic balance at a fixed excitation frequency.
+
+    Attributes
+    ----------
+    omega_rad_s : float
+        Excitation frequency ω [rad/s].
+    coefficients : ndarray, shape (2H+1, n)
+        Fourier coefficients [m] (rows constant, cos ωt, sin ωt, cos 2ωt, …).
+    harmonics, n_samples : int
+        H and the AFT samples N.
+    residual : float
+        ‖R‖/force scale at the solution.
+    iterations : int
+        Newton iterations.
+    amplitude, mean : ndarray, shape (n,)
+        Zero-to-peak (max − min)/2 and mean of each DOF [m].
+    min_gap_m : float
+        Smallest gap over the orbit [m].
+    """
 
     omega_rad_s: float
     coefficients: np.ndarray
@@ -265,6 +297,9 @@ def newton_hb(hb: HarmonicBalance, q0: np.ndarray, omega: float, tol: float = 1e
               max_iter: int = 50) -> tuple[np.ndarray, int, float]:
     """Newton at fixed ω with film-keeping step control; returns (q, iterations, |R|/scale).
 
+    Parameters: hb (HarmonicBalance), q0 (start coefficients [m]), omega [rad/s], tol
+    (relative residual), max_iter.
+
     Raises ConvergenceError if |R| ≤ tol·scale is not reached, FilmClosureError if the start
     closes a film or no step keeping the films open exists.
     """
@@ -298,7 +333,22 @@ def newton_hb(hb: HarmonicBalance, q0: np.ndarray, omega: float, tol: float = 1e
 
 def linear_guess(system: MechanicalSystem, basis: FourierBasis, omega: float,
                  x_eq: np.ndarray) -> np.ndarray:
-    """First-harmonic response of the system linearised at x_eq: (K − ω²M + iωC)·z = f_e."""
+    """First-harmonic response of the system linearised at x_eq: (K − ω²M + iωC)·z = f_e.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+    basis : FourierBasis
+    omega : float
+        ω [rad/s].
+    x_eq : ndarray, shape (n,)
+        Static equilibrium [m].
+
+    Returns
+    -------
+    ndarray, shape (n·(2H+1),)
+        Harmonic-major coefficients [m]: x_eq, then Im z (cos), Re z (sin), zeros above.
+    """
     n = system.n_dof
     f, kx, cv = system.internal_force(x_eq.reshape(n, 1), np.zeros((n, 1)))
     K, C = kx[:, :, 0], cv[:, :, 0]
@@ -316,11 +366,33 @@ def linear_guess(system: MechanicalSystem, basis: FourierBasis, omega: float,
 def solve_hb(system: MechanicalSystem, omega_rad_s: float, harmonics: int = 7,
              n_samples: int | None = None, q0: np.ndarray | None = None,
              tol: float = 1e-10, max_iter: int = 50) -> HBSolution:
-    """Periodic response at one excitation frequency ω [rad/s] by AFT harmonic balance.
+    """Periodic response at one excitation frequency by AFT harmonic balance.
 
-    q0: initial coefficients (harmonic-major, n·(2H+1)); default: the linearised response at
-    the static equilibrium. Raises ConvergenceError / FilmClosureError rather than returning an
-    unconverged or film-closing point.
+    Parameters
+    ----------
+    system : MechanicalSystem
+    omega_rad_s : float
+        ω [rad/s], > 0.
+    harmonics : int
+        H.
+    n_samples : int, optional
+        AFT samples N (default default_n_samples(H)).
+    q0 : ndarray, optional
+        Initial coefficients (harmonic-major, n·(2H+1)) [m]; default the linearised response
+        at the static equilibrium.
+    tol : float
+        Relative residual tolerance.
+    max_iter : int
+        Newton iterations.
+
+    Returns
+    -------
+    HBSolution
+
+    Raises
+    ------
+    ConvergenceError, FilmClosureError
+        Rather than returning an unconverged or film-closing point.
     """
     if not np.isfinite(omega_rad_s) or omega_rad_s <= 0:
         raise InputError("omega_rad_s", omega_rad_s, "must be a finite positive frequency")
@@ -334,6 +406,8 @@ def solve_hb(system: MechanicalSystem, omega_rad_s: float, harmonics: int = 7,
 
 
 def make_solution(hb: HarmonicBalance, q, omega, residual, iterations) -> HBSolution:
+    """The HBSolution of converged coefficients q at ω [rad/s] (extrema refined, orbit gap
+    checked: FilmClosureError if the orbit closes a film between its samples)."""
     C = q.reshape(hb.basis.size, hb.n_dof)
     xmax, xmin = series_extrema(hb.basis, C)
     g = orbit_min_gap(hb, q)

@@ -234,7 +234,7 @@ def chain_stiffness_study(
             )
             chain = build_chain(spec, pivoted, shaft_mass_kg=shaft_mass_kg,
                                 static_load_N=static_load_N, bearing_names=names)
-            modes = linear_modes_at(chain)
+            modes = linear_modes_at(chain, chain.equilibrium_state)
             m = shaft_mode_index(modes, chain.mass_matrix)
             fn[i, j] = modes.natural_frequency_Hz[m]
             zeta[i, j] = modes.damping_ratio[m]
@@ -244,7 +244,7 @@ def chain_stiffness_study(
             keff[i, j] = shaft_mass_kg * (2 * np.pi * fn[i, j]) ** 2
             fpk[i, j], hpk[i, j], resonant[i, j] = shaft_receptance_peak(*chain.linear_matrices())
     rigid = one_mass_chain(dict(laws), shaft_mass_kg=shaft_mass_kg, static_load_N=static_load_N)
-    rigid_modes = linear_modes_at(rigid)
+    rigid_modes = linear_modes_at(rigid, rigid.equilibrium_state)
     return ChainStiffnessStudy(
         support_stiffness_N_m=ks, pivot_stiffness_N_m=kp, natural_frequency_Hz=fn,
         damping_ratio=zeta, undamped_frequency_Hz=fu, effective_stiffness_N_m=keff,

@@ -130,7 +130,17 @@ Link = Union[FilmLink, SpringLink, LoaderLink]
 
 
 def check_number(field_name, value, *, allow_inf=False, positive=False):
-    """Raise InputError unless value is a number ≥ 0 (> 0 if positive; inf only if allow_inf)."""
+    """Raise InputError unless value is a number ≥ 0 (> 0 if positive; inf only if allow_inf).
+
+    Parameters
+    ----------
+    field_name : str
+        Name reported in the error.
+    value : float
+        The value to check.
+    allow_inf, positive : bool
+        Accept +inf; require > 0.
+    """
     if not isinstance(value, (int, float, np.floating, np.integer)) or math.isnan(value):
         raise InputError(field_name, value, "must be a number")
     if math.isinf(value) and not allow_inf:

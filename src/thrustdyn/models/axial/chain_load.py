@@ -22,7 +22,13 @@ from thrustdyn.models.axial.chain_elements import LoaderLink
 
 
 class LoadControlledChain:
-    """The time-varying static load of AxialChain (mixed into it; see the module docstring)."""
+    """The time-varying static load of AxialChain (mixed into it; see the module docstring).
+
+    Attributes
+    ----------
+    static_load_N : float
+        Reference static load L_ref [N].
+    """
 
     @cached_property
     def _load_pattern(self):

@@ -37,10 +37,19 @@ LOAD_MODES = ("loader", "shaft")
 
 
 def law_domain(law: AxialForceLaw) -> tuple[float, float]:
-    """Open interval of collar positions where the law may be evaluated [m].
+    """Open interval of collar positions where the law may be evaluated.
 
     A tabulated law exposes x_min_m/x_max_m (never extrapolated); an analytic one is defined on
     (0, cl), of which we keep (1e-6·cl, (1 − 1e-6)·cl).
+
+    Parameters
+    ----------
+    law : AxialForceLaw
+
+    Returns
+    -------
+    (float, float)
+        (lo, hi) [m].
     """
     cl = float(law.clearance_m)
     lo = float(getattr(law, "x_min_m", 1e-6 * cl))
@@ -49,7 +58,26 @@ def law_domain(law: AxialForceLaw) -> tuple[float, float]:
 
 
 def position_for_force(law: AxialForceLaw, force_N: float, name: str = "bearing") -> float:
-    """x with F(x) = force_N on a decreasing law; FilmClosureError beyond its capacity."""
+    """Collar position x with F(x) = force_N on a decreasing law (Brent's method).
+
+    Parameters
+    ----------
+    law : AxialForceLaw
+    force_N : float
+        F [N].
+    name : str
+        Bearing name for the error.
+
+    Returns
+    -------
+    float
+        x [m] inside law_domain(law).
+
+    Raises
+    ------
+    FilmClosureError
+        If force_N is beyond what the films carry within the law's positions.
+    """
     lo, hi = law_domain(law)
     f_lo, f_hi = float(law.force(lo)[0]), float(law.force(hi)[0])
     if force_N > f_lo or force_N < f_hi:
@@ -66,7 +94,17 @@ def position_for_force(law: AxialForceLaw, force_N: float, name: str = "bearing"
 
 @dataclass(frozen=True)
 class InstalledBearing:
-    """A bearing acting on the shaft: its law, orientation and position datum."""
+    """A bearing acting on the shaft: its law, orientation and position datum.
+
+    Parameters
+    ----------
+    law : AxialForceLaw
+    name : str
+    orientation : int, optional
+        s_i = ±1; None: the default of the load mode (module docstring).
+    reference_position_m : float, optional
+        Collar position at u = 0 with the housing at rest [m]; None: the zero-load position.
+    """
 
     law: AxialForceLaw
     name: str = "bearing"
@@ -78,7 +116,21 @@ class InstalledBearing:
 
 @dataclass(frozen=True)
 class LinearisedAxial:
-    """Linearised shaft mode at the static equilibrium: ω_n = √(k/m), ζ = c/(2√(k·m))."""
+    """Linearised shaft mode at the static equilibrium: ω_n = √(k/m), ζ = c/(2√(k·m)).
+
+    The same values as solvers.linear.linear_modes for one DOF, on both sides of ζ = 1.
+
+    Attributes
+    ----------
+    stiffness_N_m : float
+        k = ∂f/∂u [N/m].
+    damping_N_s_m : float
+        c = ∂f/∂u' [N·s/m].
+    natural_frequency_Hz : float
+        √(k/m)/(2π) [Hz].
+    damping_ratio : float
+        ζ = c/(2√(km)) [-].
+    """
 
     stiffness_N_m: float
     damping_N_s_m: float
@@ -88,7 +140,21 @@ class LinearisedAxial:
 
 @dataclass(frozen=True)
 class OneMassAxialModel:
-    """Lumped shaft mass on any number of bearings in parallel: a MechanicalSystem (1 DOF)."""
+    """Lumped shaft mass on any number of bearings in parallel: a MechanicalSystem (1 DOF).
+
+    Parameters
+    ----------
+    mass_kg : float
+        Shaft mass m [kg].
+    bearings : sequence of InstalledBearing or AxialForceLaw
+        The bearings (bearing #1 first: it is on the loader in loader mode).
+    static_load_N : float
+        F_stat [N] (module docstring for the two load modes).
+    load_mode : str
+        "loader" or "shaft".
+    excitation_N : float
+        A0 [N] of A0·sin(ωt) on the shaft.
+    """
 
     mass_kg: float
     bearings: tuple[InstalledBearing, ...]
@@ -257,11 +323,19 @@ class OneMassAxialModel:
         return self._h.copy()
 
     def linearised(self) -> LinearisedAxial:
-        """Stiffness, damping, natural frequency [Hz] and damping ratio at the equilibrium."""
-        _, k, c = self.internal_force(np.array([[self._u_eq]]), np.zeros((1, 1)))
-        k, c = float(k[0, 0, 0]), float(c[0, 0, 0])
-        return LinearisedAxial(k, c, float(np.sqrt(k / self.mass_kg) / (2 * np.pi)),
-                               float(c / (2 * np.sqrt(k * self.mass_kg))))
+        """Stiffness, damping, natural frequency [Hz] and damping ratio at the equilibrium
+        (solvers.linear.linear_modes_at, one DOF).
+
+        Returns
+        -------
+        LinearisedAxial
+        """
+        from thrustdyn.solvers.linear import linear_modes_at
+
+        modes = linear_modes_at(self, np.array([self._u_eq]))
+        return LinearisedAxial(float(modes.stiffness_N_m[0, 0]), float(modes.damping_N_s_m[0, 0]),
+                               float(modes.natural_frequency_Hz[0]),
+                               float(modes.damping_ratio[0]))
 
     def with_static_load(self, load_N: float) -> "OneMassAxialModel":
         """The same model at another static load (datums kept)."""

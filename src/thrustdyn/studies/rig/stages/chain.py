@@ -31,8 +31,9 @@ def compute(sim, folder: Path):
     else:
         laws = rigid_laws
     chain = case_chain(case, laws, spec)
-    modes = linear_modes_at(chain)
-    one = linear_modes_at(case_chain(case, rigid_laws, None))
+    modes = linear_modes_at(chain, chain.equilibrium_state)
+    one_chain = case_chain(case, rigid_laws, None)
+    one = linear_modes_at(one_chain, one_chain.equilibrium_state)
     c = sim.settings.chain
     study = chain_stiffness_study({n: rigid_laws[n] for n in names},
                                   shaft_mass_kg=case.rotor.mass_kg,
