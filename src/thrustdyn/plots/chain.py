@@ -15,7 +15,7 @@ def plot_chain_modes(modes, title: str = "Linearised axial modes") -> Figure:
 
     Parameters
     ----------
-    modes : thrustdyn.models.axial.chain_modes.ChainModes
+    modes : thrustdyn.solvers.linear.LinearModes
         Linearised modes: natural_frequency_Hz [Hz], damping_ratio, overdamped, shapes
         (dof × mode), dof_names.
     title : str

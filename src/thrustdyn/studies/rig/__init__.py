@@ -38,8 +38,7 @@ Settings come from the case's ``[studies]`` table (RigSettings below, every fiel
 look. The paper's numerical results are withheld: everything here is a blind prediction.
 
 Layout: settings.py (RigSettings, the --quick overlay), manifest.py (stage records, code
-fingerprint: thrustdyn.fingerprint), case_objects.py (the least damped mode of a case's
-system) and points.py (the files a stage writes, the stored points and their views),
+fingerprint: thrustdyn.fingerprint) and points.py (the files a stage writes, the stored points and their views),
 simulation.py (RigSimulation: runs a stage's three parts and records them), and per stage
 three parts, each from the stage's data:
 
@@ -51,7 +50,6 @@ three parts, each from the stage's data:
 """
 
 from thrustdyn.fingerprint import code_fingerprint
-from thrustdyn.studies.rig.case_objects import linear_mode
 from thrustdyn.studies.rig.manifest import (
     MANIFEST,
     StageResult,
@@ -95,7 +93,7 @@ __all__ = [
     "CurveSettings", "LateralSettings", "PadMapSettings", "ResponseSettings", "RigSettings",
     "RigSimulation", "StageResult", "StudyValues", "TransientSettings", "WaterfallSettings",
     "check_stages", "code_fingerprint", "effective_case",
-    "fig_section", "file_tag", "format_cell", "linear_mode", "read_manifest", "response_view",
+    "fig_section", "file_tag", "format_cell", "read_manifest", "response_view",
     "rig_settings", "stage_records", "table_section", "time_response_from_dataset",
     "transient_point", "trapezoid", "write_rig_report",
 ]

@@ -19,9 +19,9 @@ class ChainData:
     ----------
     from_case : bool
         True when the chain is the case's [chain] table, False for the rig chain preset.
-    modes : thrustdyn.models.axial.chain_modes.ChainModes
+    modes : thrustdyn.solvers.linear.LinearModes
         Linearised modes of the chain at the static equilibrium (frequencies [Hz], ζ, shapes).
-    one_mass : ChainModes
+    one_mass : LinearModes
         The same for the one-mass model (rigid housings and support).
     study : thrustdyn.studies.chain_stiffness.ChainStiffnessStudy
         Shaft mode vs support stiffness [N/m], per pad pivot stiffness [N/m].
@@ -69,7 +69,7 @@ def compute(sim) -> ChainData:
     ChainData
     """
     from thrustdyn.bearing.pivot import RigidPivot, make_pivot
-    from thrustdyn.models.axial.chain_modes import chain_modes
+    from thrustdyn.solvers.linear import linear_modes_at
     from thrustdyn.case import case_bearing_laws, film_pivots
     from thrustdyn.studies.chain_stiffness import (
         case_chain,
@@ -88,8 +88,9 @@ def compute(sim) -> ChainData:
     else:
         laws = rigid_laws
     chain = case_chain(case, laws, spec)
-    modes = chain_modes(chain)
-    one = chain_modes(case_chain(case, rigid_laws, None))
+    modes = linear_modes_at(chain, chain.equilibrium_state)
+    one_chain = case_chain(case, rigid_laws, None)
+    one = linear_modes_at(one_chain, one_chain.equilibrium_state)
     c = sim.settings.chain
     study = chain_stiffness_study({n: rigid_laws[n] for n in names},
                                   shaft_mass_kg=case.rotor.mass_kg,

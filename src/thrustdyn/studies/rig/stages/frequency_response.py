@@ -10,7 +10,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from thrustdyn.errors import ThrustdynError
-from thrustdyn.studies.rig.case_objects import linear_mode
 from thrustdyn.studies.rig.points import DataFile, file_tag
 from thrustdyn.units import hz_to_rad_s, m_to_um, rad_s_to_hz
 
@@ -153,7 +152,8 @@ def compute(sim) -> FrequencyResponseData:
         If the widened-band continuation fails.
     """
     from thrustdyn.solvers.backbone import backbone
-    from thrustdyn.solvers.harmonic_balance import static_equilibrium
+    from thrustdyn.solvers.linear import linear_modes_at
+    from thrustdyn.solvers.static import static_equilibrium
     from thrustdyn.case import case_axial_system
 
     s = sim.settings.frequency_response
@@ -167,7 +167,10 @@ def compute(sim) -> FrequencyResponseData:
     harmonics = s.harmonics or exc.harmonics
     sys_nom = case_axial_system(sim.case, n_positions=sim.n_positions,
                                 cache_dir=sim.cache_dir, laws=sim.laws(sim.case)).system
-    fn, zeta, over = linear_mode(sys_nom)
+    modes = linear_modes_at(sys_nom)
+    j = modes.least_damped
+    fn, zeta, over = (float(modes.natural_frequency_Hz[j]), float(modes.damping_ratio[j]),
+                      bool(modes.overdamped[j]))
     wide, top = None, None
     if not band[0] <= fn <= band[1]:
         # the mode lies outside the paper's band: show it too, on a band reaching 1.5·f_n
@@ -183,7 +186,9 @@ def compute(sim) -> FrequencyResponseData:
         system = case_axial_system(load_case, static_load_kN=v, n_positions=sim.n_positions,
                                    cache_dir=sim.cache_dir,
                                    laws=sim.laws(load_case)).system
-        f_v, z_v, _ = linear_mode(system)
+        modes = linear_modes_at(system)
+        f_v, z_v = (float(modes.natural_frequency_Hz[modes.least_damped]),
+                    float(modes.damping_ratio[modes.least_damped]))
         n = system.n_dof
         x_eq = np.asarray(static_equilibrium(system), dtype=float).reshape(n, 1)
         margin = float(np.min(system.gaps(x_eq)))
