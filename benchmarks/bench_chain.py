@@ -25,7 +25,7 @@ CL = 260e-6
 
 
 def _laws():
-    from _analytic_bearing import InverseSquareBearing
+    from support.analytic_bearing import InverseSquareBearing
 
     return {"bearing-1": InverseSquareBearing.from_centred_stiffness(CL, 1.2e9, 6e4),
             "bearing-2": InverseSquareBearing.from_centred_stiffness(CL, 1.4e9, 6e4)}

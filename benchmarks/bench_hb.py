@@ -41,8 +41,8 @@ def _spread(n_points):
 def run() -> list[dict]:
     from scipy.special import ellipk
 
-    from _hb_systems import Duffing
-    from _analytic_bearing import InverseSquareBearing
+    from support.hb_systems import Duffing
+    from support.analytic_bearing import InverseSquareBearing
     from thrustdyn.models.axial.one_mass import OneMassAxialModel
     from thrustdyn.solvers.backbone import backbone
     from thrustdyn.solvers.continuation import frequency_response

@@ -26,7 +26,7 @@ BAND = (2 * np.pi * 60.0, 2 * np.pi * 270.0)
 
 
 def _analytic_rig(load_kN):
-    from _analytic_bearing import InverseSquareBearing
+    from support.analytic_bearing import InverseSquareBearing
     from thrustdyn.models.axial.one_mass import OneMassAxialModel
 
     law = InverseSquareBearing.from_centred_stiffness(260e-6, 5e7, 7.3e3)

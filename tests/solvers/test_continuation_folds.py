@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq, minimize_scalar
 
-from _hb_systems import Duffing
-from _analytic_bearing import InverseSquareBearing
+from support.hb_systems import Duffing
+from support.analytic_bearing import InverseSquareBearing
 from thrustdyn.errors import InputError
 from thrustdyn.models.axial.one_mass import OneMassAxialModel
 from thrustdyn.solvers.continuation import frequency_response

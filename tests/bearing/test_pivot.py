@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from test_chain_support import PowerLawBearing, PowerSide
+from support.power_law_bearing import PowerLawBearing, PowerSide
 from thrustdyn.bearing.pivot import (
     HertzPivot,
     LinearPivot,

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from _analytic_bearing import InverseSquareBearing
+from support.analytic_bearing import InverseSquareBearing
 from thrustdyn.bearing.force_law import AxialForceLaw
 from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.models.axial.one_mass import InstalledBearing, OneMassAxialModel

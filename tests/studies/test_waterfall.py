@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from _hb_systems import Duffing
-from _analytic_bearing import InverseSquareBearing
+from support.hb_systems import Duffing
+from support.analytic_bearing import InverseSquareBearing
 from thrustdyn.errors import InputError
 from thrustdyn.netcdf import load_dataset, save_dataset
 from thrustdyn.models.axial.one_mass import OneMassAxialModel

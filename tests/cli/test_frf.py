@@ -114,7 +114,7 @@ def test_frf_bistable_boundary_option_without_folds(case_file):
 
 
 def test_bistable_boundary_of_a_lightly_damped_model():
-    from _analytic_bearing import InverseSquareBearing
+    from support.analytic_bearing import InverseSquareBearing
     from thrustdyn.cli.frf import bistable_boundary
     from thrustdyn.models.axial.one_mass import OneMassAxialModel
     from thrustdyn.solvers.continuation import frequency_response

@@ -23,7 +23,7 @@ from thrustdyn.studies.rig import STAGES
 
 runner = CliRunner()
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
-CASE = Path(__file__).resolve().parents[1] / "src" / "thrustdyn" / "case" / "builtin" / "decamillo-rig.toml"
+CASE = Path(__file__).resolve().parents[3] / "src" / "thrustdyn" / "case" / "builtin" / "decamillo-rig.toml"
 
 
 def _run(args, env):

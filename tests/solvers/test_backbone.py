@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 from scipy.special import ellipk
 
-from _hb_systems import Duffing
+from support.hb_systems import Duffing
 from thrustdyn.case import build_bearing
-from _analytic_bearing import InverseSquareBearing
+from support.analytic_bearing import InverseSquareBearing
 from thrustdyn.errors import InputError
 from thrustdyn.models.axial.one_mass import OneMassAxialModel
 from thrustdyn.solvers.backbone import backbone, exact_period

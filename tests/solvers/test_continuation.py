@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from _hb_systems import Duffing, LinearWithStop
+from support.hb_systems import Duffing, LinearWithStop
 from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.netcdf import load_dataset, save_dataset
 from thrustdyn.solvers.continuation import bistable_intervals, frequency_response
@@ -141,7 +141,7 @@ def test_a_step_that_would_close_a_gap_is_shortened():
 def test_result_fields_on_a_bearing_law():
     """Frequency, harmonics, amplitude 0-pk and p-p, mean position, min film, stability, folds:
     in the result and its Dataset, each against an independent evaluation of the series."""
-    from _analytic_bearing import InverseSquareBearing
+    from support.analytic_bearing import InverseSquareBearing
     from thrustdyn.models.axial.one_mass import OneMassAxialModel
     from thrustdyn.solvers.harmonic_balance import FourierBasis
 

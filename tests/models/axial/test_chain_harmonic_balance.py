@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from test_chain_support import LinearLaw
+from support.power_law_bearing import LinearLaw
 from thrustdyn.models.axial.chain import AxialChain, FilmLink, Mass, SpringLink
 from thrustdyn.solvers.linear import receptance
 from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance, solve_hb
@@ -167,7 +167,7 @@ def test_nlvib_two_mass_chain_coexisting_stable_orbits_by_the_project_integrator
 
 
 def _rig(loader_k, damping=1e6):
-    from _analytic_bearing import InverseSquareBearing
+    from support.analytic_bearing import InverseSquareBearing
     from thrustdyn.case import ChainSpec, build_chain
 
     cl = 260e-6

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from _hb_systems import Duffing, LinearWithStop, branch_solutions_at
-from _analytic_bearing import InverseSquareBearing
+from support.hb_systems import Duffing, LinearWithStop, branch_solutions_at
+from support.analytic_bearing import InverseSquareBearing
 from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.models.axial.one_mass import OneMassAxialModel
 from thrustdyn.solvers.continuation import frequency_response

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from test_chain_support import PowerLawBearing
+from support.power_law_bearing import PowerLawBearing
 from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.models.axial.chain import AxialChain, FilmLink, LoaderLink, Mass, SpringLink
 from thrustdyn.solvers.linear import linear_modes, linear_modes_at, receptance

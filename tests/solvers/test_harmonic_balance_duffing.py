@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq, minimize_scalar
 
-from _hb_systems import Duffing, branch_solutions_at
+from support.hb_systems import Duffing, branch_solutions_at
 from thrustdyn.errors import ConvergenceError, InputError
 from thrustdyn.solvers.continuation import frequency_response
 from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance, solve_hb
@@ -167,7 +167,7 @@ def test_bad_inputs():
 
 def test_two_dof_jacobians_against_finite_differences():
     """The n-DOF (einsum) path of the residual and of Hill's pencil."""
-    from _hb_systems import TwoMassDuffing
+    from support.hb_systems import TwoMassDuffing
 
     hb = HarmonicBalance(TwoMassDuffing(), FourierBasis(3, 28))
     rng = np.random.default_rng(2)

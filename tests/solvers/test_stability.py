@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from _hb_systems import Duffing
-from _analytic_bearing import InverseSquareBearing
+from support.hb_systems import Duffing
+from support.analytic_bearing import InverseSquareBearing
 from thrustdyn.models.axial.one_mass import OneMassAxialModel
 from thrustdyn.solvers.continuation import frequency_response
 from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance, solve_hb
@@ -65,7 +65,7 @@ def test_hill_agrees_with_monodromy_on_a_bearing_law():
 
 
 def test_two_dof_chain_hill_agrees_with_monodromy():
-    from _hb_systems import TwoMassDuffing
+    from support.hb_systems import TwoMassDuffing
 
     sys2 = TwoMassDuffing()
     r = frequency_response(sys2, (0.8, 1.3), harmonics=7)

@@ -5,7 +5,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from _hb_systems import Duffing
+from support.hb_systems import Duffing
 from thrustdyn.plots.response import (
     plot_envelope_vs_load, plot_fold_curve, plot_frequency_response, plot_time_response,
 )
@@ -73,7 +73,7 @@ def test_fold_curve_figure_marks_the_cusp():
 
 
 def test_time_series_and_envelope_figures():
-    from _analytic_bearing import InverseSquareBearing
+    from support.analytic_bearing import InverseSquareBearing
     from thrustdyn.models.axial.one_mass import OneMassAxialModel
 
     law = InverseSquareBearing.from_centred_stiffness(260e-6, 5e7, 7.3e3)

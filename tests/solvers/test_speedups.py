@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from scipy.linalg import expm
 
-from _hb_systems import Duffing, TwoMassDuffing
+from support.hb_systems import Duffing, TwoMassDuffing
 from thrustdyn.errors import InputError
 from thrustdyn.solvers.continuation import frequency_response
 from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance
@@ -149,7 +149,7 @@ def test_magnus_monodromy_converges_at_sixth_order():
 def test_magnus_handles_stiff_fast_modes_of_a_rig_chain():
     """A 3-DOF rig chain (housing modes near 1.2 kHz) forced at 15–600 Hz: H·ω is far below the
     fast modes, yet the Magnus monodromy (exact for frozen coefficients) matches DOP853."""
-    from _analytic_bearing import InverseSquareBearing
+    from support.analytic_bearing import InverseSquareBearing
     from thrustdyn.case import ChainSpec, build_chain
 
     cl = 260e-6
@@ -197,7 +197,7 @@ def test_batch_hill_and_magnus_agree_on_the_duffing_branches():
 
 
 def _rig_chains():
-    from _analytic_bearing import InverseSquareBearing
+    from support.analytic_bearing import InverseSquareBearing
     from thrustdyn.models.axial.chain import AxialChain, Mass, SpringLink
     from thrustdyn.case import ChainSpec, build_chain, one_mass_chain
 
@@ -294,7 +294,7 @@ def test_chain_internal_force_and_gaps_equal_a_link_by_link_assembly():
 
 
 def test_one_mass_gaps_affine_map_equals_the_collar_positions():
-    from _analytic_bearing import InverseSquareBearing
+    from support.analytic_bearing import InverseSquareBearing
     from thrustdyn.models.axial.one_mass import OneMassAxialModel
 
     law1 = InverseSquareBearing.from_centred_stiffness(260e-6, 1.2e9, 6e4)

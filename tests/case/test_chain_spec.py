@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from test_chain_support import PowerLawBearing
-from _analytic_bearing import InverseSquareBearing
+from support.power_law_bearing import PowerLawBearing
+from support.analytic_bearing import InverseSquareBearing
 from thrustdyn.errors import InputError
 from thrustdyn.solvers.linear import linear_modes_at
 from thrustdyn.case import build_chain, one_mass_chain, parse_chain_spec

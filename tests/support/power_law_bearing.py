@@ -1,4 +1,4 @@
-"""Helpers for the chain tests (no tests here): closed-form bearing laws with exact derivatives.
+"""Closed-form bearing laws with exact derivatives.
 
 Side law of an isoviscous free-tilt pad set (guide §5: W ∝ 1/h² exactly), optionally offset by a
 so that the side carries at most W(0) = A/a² (a finite capacity, for the film-closure tests):

@@ -8,7 +8,7 @@ import math
 import pytest
 from typer.testing import CliRunner
 
-from _analytic_bearing import InverseSquareBearing
+from support.analytic_bearing import InverseSquareBearing
 from thrustdyn.cli.main import app
 
 CL = 260e-6

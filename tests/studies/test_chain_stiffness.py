@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from _analytic_bearing import InverseSquareBearing
+from support.analytic_bearing import InverseSquareBearing
 from thrustdyn.errors import InputError
 from thrustdyn.case import rig_chain_parameters
 from thrustdyn.parameter_sets.rig_chain import RIG_CHAIN

@@ -1,0 +1,12 @@
+"""Shared test support: systems with known answers, used by the tests and the benchmarks.
+
+- :mod:`support.hb_systems`: Duffing, NLvib's 2-DOF cubic chain and other systems with closed
+  forms or published values, as ``MechanicalSystem`` objects for the solvers.
+- :mod:`support.analytic_bearing`: ``InverseSquareBearing``, a closed-form axial force law
+  with the shape of a film (a test double for ``BearingCurves``).
+- :mod:`support.power_law_bearing`: ``PowerSide``, ``PowerLawBearing``, ``LinearLaw``:
+  isoviscous free-tilt side laws W ∝ 1/(h + a)² with exact derivatives (chain and pivot tests).
+
+Import as ``from support.hb_systems import ...`` (``tests/`` is put on ``sys.path`` by
+``tests/conftest.py``; benchmarks insert it themselves).
+"""
