@@ -1,0 +1,472 @@
+"""Collar film law with three DOFs: axial position and the two collar tilts (both sides).
+
+Coordinates (the bearing's own frame, as in force_law.py): x [m] the collar position from the
+direct pads (direct film x, reverse film cl − x); a = (a_x, a_y) [rad] the collar tilt about the
+bearing's x and y axes (right-handed rotations, the lateral rotor's θx, θy). A point of the
+collar face at (X, Y) = r·(cos φ, sin φ) moves towards the reverse pads (opening the direct film)
+by
+
+    Δ(X, Y) = (x − x_0) + a_x·Y − a_y·X,
+
+so a tilt γ about the diameter at angle ψ is a = γ·(cos ψ, sin ψ) (bearing.tilting's convention:
+Δ = γ·r·sin(φ − ψ)). Pad k of a side (N pads, pad k from φ_k = 2πk/N + φ_0 in the direction of
+rotation, pivot at angle ψ_k = φ_k + θ_p, radius r_p) sees the collar plane as a film offset:
+direct pads +Δ, reverse pads −Δ. That plane is exactly a combination of the pad's own film
+shapes (guide §2: 1, r·sin(θ_p − θ), r·cos(θ_p − θ) − r_p):
+
+    Δ = [x + r_p(a_x sin ψ_k − a_y cos ψ_k)] + pitch-shape·(−a_x cos ψ_k − a_y sin ψ_k)
+        + roll-shape·(a_x sin ψ_k − a_y cos ψ_k),
+
+so a pad free to tilt on its pivot (massless, moment equilibrium about the pivot) absorbs the
+collar tilt into its own pitch and roll, and its film, pressure and THD temperature are those of
+the aligned pad at the pivot film
+
+    s_k = x + e_k·a   (direct),   s'_k = cl − x − e'_k·a   (reverse),   e_k = (Y_k, −X_k),
+
+(X_k, Y_k) = r_p(cos ψ_k, sin ψ_k) the pivot. This holds nonlinearly (not only to first order),
+with compliant pivots too (the pivot spring carries the pad load W at its own point). The
+generalised film forces on the collar, conjugate to q = (x, a_x, a_y) (virtual work of the
+pressure on the face), are then sums of point loads at the pivots:
+
+    Q = Σ_dir ê_k·[w(s_k) − c(s_k)·ṡ_k] − Σ_rev ê'_k·[w'(s'_k) − c'(s'_k)·ṡ'_k],
+    ê_k = (1, Y_k, −X_k),  ṡ_k = ê_k·q̇,  ṡ'_k = −ê'_k·q̇,
+
+with w = W_side/N and c = C_side/N the per-pad load and squeeze damping of the side tables
+(BearingCurves, the quasi-static THD convention of the axial curves, free tilt). Q_0 = F is the
+axial force (+x), (Q_1, Q_2) = (M_x, M_y) the moments about the bearing axes. The law is
+therefore tabulated in z and tilt exactly as the axial curves are (log-log cubic per side);
+its accuracy against direct pad solves with the tilt as film_offset_m is tested.
+
+Consequences the tests check: the tilt stiffness is K_θθ = −Σ w'(s_k)·Y_k² + ... =
+collar_tilting_stiffness (bearing.tilting, finite differences of full pad solves); the
+first-order cross terms −∂F/∂a = Σ_k w'(s_k)·e_k vanish whenever all pads of a side carry the
+same load (N-fold symmetry: Σ_k e_k = 0 for N ≥ 2), i.e. for an aligned collar at any axial
+load and with unequal sides. A static misalignment a_0 makes the pad loads unequal; the first
+order cross term is then ≈ (N r_p²/2)·(w''_dir(x) − w''_rev(cl − x))·a_0 (plus the reverse
+side's own pad count): non-zero when misaligned AND the two sides' curvatures differ (axial
+load, unequal sides); for identical sides at the centred collar the two sides' changes cancel
+(even in the tilt). The axial force is quadratic in the tilt,
+F(a) − F(0) = ½·Σ_k w''(s_k)(e_k·a)² − (reverse), non-zero as soon as the two sides'
+curvatures differ (load, unequal sides).
+
+Static misalignment: the pad carrier (housing) of the bearing is tilted by γ_0 about the
+diameter at angle ψ_0 relative to the plane normal to the shaft: the relative tilt between collar
+face and pads is a + a_0, a_0 = γ_0(cos ψ_0, sin ψ_0), stationary (a rotating collar swash
+would be a 1X excitation instead; not modelled).
+
+Frequency-dependent linear coefficients with pad inertia: :func:`collar_coefficients` (per pad
+3×3 film coefficients at frozen temperature, pivot spring and pad tilt inertia condensed, then
+mapped to the collar with the same plane map E_k); their ω → 0 limit is the point law above
+(at frozen temperature).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import xarray as xr
+from scipy.optimize import brentq
+
+from thrustdyn.errors import FilmClosureError, InputError
+
+
+def pivot_points(geometry, pad_angle_offset_rad: float = 0.0) -> np.ndarray:
+    """Pivot coordinates (X_k, Y_k) [m] of a side's pads, shape (N, 2).
+
+    ψ_k = 2πk/N + φ_0 + θ_p (pad k's leading edge at 2πk/N + φ_0, as in bearing.tilting).
+    """
+    n = geometry.n_pads
+    psi = 2.0 * math.pi * np.arange(n) / n + pad_angle_offset_rad + geometry.pivot_theta_rad
+    return geometry.pivot_radius_m * np.column_stack([np.cos(psi), np.sin(psi)])
+
+
+def misalignment_vector(misalignment_rad: float, axis_angle_rad: float = 0.0) -> np.ndarray:
+    """a_0 = γ_0·(cos ψ_0, sin ψ_0) [rad]: tilt γ_0 about the diameter at angle ψ_0."""
+    for name, value in (("misalignment_rad", misalignment_rad),
+                        ("misalignment_axis_angle_rad", axis_angle_rad)):
+        if not np.isfinite(value):
+            raise InputError(name, value, "must be finite")
+    return float(misalignment_rad) * np.array([math.cos(axis_angle_rad), math.sin(axis_angle_rad)])
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class CollarFilmLaw:
+    """Nonlinear 3-DOF film law of one double-sided bearing (module docstring).
+
+    Parameters
+    ----------
+    curves : BearingCurves
+        The bearing's per-side tables (tilt_mode "free": the point law is exact for free pads).
+    direct_pivots_m, reverse_pivots_m : ndarray (N, 2)
+        Pivot coordinates (X_k, Y_k) [m] of each side (:func:`pivot_points`).
+    misalignment_rad : ndarray (2,)
+        Static relative tilt a_0 [rad] of the pads against the collar (:func:`misalignment_vector`).
+    coupling : bool
+        False removes every cross term: F from (x, ẋ) at the static tilt a_0 only (today's
+        axial law), the moments from (a, ȧ) at x = decoupled_position_m only.
+    tilt_damping : bool
+        False drops the squeeze damping of the tilts (today's lateral model has a tilting
+        stiffness only); for equivalence tests.
+    decoupled_position_m : float or None
+        Collar position at which the decoupled moments are evaluated (coupling=False).
+    """
+
+    curves: object
+    direct_pivots_m: np.ndarray
+    reverse_pivots_m: np.ndarray
+    misalignment_rad: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(2))
+    coupling: bool = True
+    tilt_damping: bool = True
+    decoupled_position_m: float | None = None
+
+    def __post_init__(self):
+        if getattr(self.curves, "tilt_mode", "free") != "free":
+            raise InputError("curves.tilt_mode", self.curves.tilt_mode,
+                             "the collar law needs free-tilt curves (pads absorbing the tilt)")
+        for name in ("direct_pivots_m", "reverse_pivots_m"):
+            p = np.asarray(getattr(self, name), dtype=float)
+            if p.ndim != 2 or p.shape[1] != 2 or p.shape[0] < 1:
+                raise InputError(name, p.shape, "must be an (N, 2) array of pivot points")
+            object.__setattr__(self, name, p)
+        a0 = np.asarray(self.misalignment_rad, dtype=float).reshape(2)
+        object.__setattr__(self, "misalignment_rad", a0)
+        if not self.coupling and self.decoupled_position_m is None:
+            raise InputError("decoupled_position_m", None, "needed when coupling is off")
+
+    # -- geometry -------------------------------------------------------------------------
+    @property
+    def clearance_m(self) -> float:
+        return float(self.curves.clearance_m)
+
+    @property
+    def n_pads(self) -> tuple[int, int]:
+        return self.direct_pivots_m.shape[0], self.reverse_pivots_m.shape[0]
+
+    @staticmethod
+    def _arms(pivots: np.ndarray) -> np.ndarray:
+        """ê_k = (1, Y_k, −X_k), shape (N, 3)."""
+        return np.column_stack([np.ones(len(pivots)), pivots[:, 1], -pivots[:, 0]])
+
+    @property
+    def direct_arms(self) -> np.ndarray:
+        return self._arms(self.direct_pivots_m)
+
+    @property
+    def reverse_arms(self) -> np.ndarray:
+        return self._arms(self.reverse_pivots_m)
+
+    def _relative(self, q: np.ndarray) -> np.ndarray:
+        r = np.array(q, dtype=float, copy=True)
+        r[1:] += self.misalignment_rad[:, None]
+        return r
+
+    def pad_positions(self, q) -> tuple[np.ndarray, np.ndarray]:
+        """(s_dir (N_dir, S), s_rev (N_rev, S)) [m]: each pad's position at poses q (3, S)."""
+        q = self._relative(np.asarray(q, dtype=float).reshape(3, -1))
+        ed, er = self.direct_arms, self.reverse_arms
+        s_dir = ed[:, :1] * q[0] + ed[:, 1:] @ q[1:]
+        s_rev = self.clearance_m - (er[:, :1] * q[0] + er[:, 1:] @ q[1:])
+        return s_dir, s_rev
+
+    def margins(self, q) -> np.ndarray:
+        """Distances of every pad's position to the ends of its side table [m], (2(N_d+N_r), S).
+
+        All must stay > 0 (the tables are never extrapolated; their ends are where the films
+        are thinnest that the pad solver carried)."""
+        s_dir, s_rev = self.pad_positions(q)
+        d, r = self.curves.direct, self.curves.reverse
+        return np.concatenate([s_dir - d.position_m[0], d.position_m[-1] - s_dir,
+                               s_rev - r.position_m[0], r.position_m[-1] - s_rev], axis=0)
+
+    def films(self, q) -> np.ndarray:
+        """Pivot films of every pad, direct then reverse [m], (N_d + N_r, S)."""
+        s_dir, s_rev = self.pad_positions(q)
+        return np.concatenate([self.curves.direct.film_curve(s_dir)[0],
+                               self.curves.reverse.film_curve(s_rev)[0]], axis=0)
+
+    # -- forces ---------------------------------------------------------------------------
+    def _side(self, table, arms, s, sign, qd):
+        """Σ sign·ê_k·[w − c·ṡ] and its Jacobians for one side (sign +1 direct, −1 reverse)."""
+        n = table.n_pads
+        w, dw = table.load_curve(s)
+        c, dc = table.damping_curve(s)
+        w, dw, c, dc = w / n, dw / n, c / n, dc / n
+        rate = sign * (arms @ qd)  # ṡ_k (N, S)
+        load = w - c * rate  # pad load (N, S)
+        dload_ds = dw - dc * rate
+        Q = sign * np.einsum("ki,ks->is", arms, load)
+        ee = arms[:, :, None] * arms[:, None, :]  # (N, 3, 3)
+        # ∂s/∂q = sign·ê, ∂ṡ/∂q̇ = sign·ê: both Jacobians carry sign² = 1
+        dQdq = np.einsum("kij,ks->ijs", ee, dload_ds)
+        dQdv = -np.einsum("kij,ks->ijs", ee, c)
+        return Q, dQdq, dQdv
+
+    def generalised_forces(self, q, qdot=None):
+        """Film forces on the collar Q = (F [N], M_x, M_y [N·m]) and their Jacobians.
+
+        Parameters
+        ----------
+        q : array (3, S) or (3,)
+            Poses (x [m], a_x [rad], a_y [rad]) in the bearing frame, S samples.
+        qdot : array like q, optional
+            Rates [m/s, rad/s] (default zero).
+
+        Returns
+        -------
+        Q : (3, S); dQ/dq : (3, 3, S); dQ/dq̇ : (3, 3, S). The restoring stiffness and
+        damping are K = −dQ/dq, C = −dQ/dq̇.
+        """
+        q = np.asarray(q, dtype=float)
+        single = q.ndim == 1
+        q2 = q.reshape(3, -1)
+        qd = np.zeros_like(q2) if qdot is None else np.asarray(qdot, dtype=float).reshape(3, -1)
+        if self.coupling:
+            Q, J, D = self._coupled(q2, qd)
+        else:
+            Q, J, D = self._decoupled(q2, qd)
+        if single:
+            return Q[:, 0], J[:, :, 0], D[:, :, 0]
+        return Q, J, D
+
+    def _coupled(self, q2, qd):
+        s_dir, s_rev = self.pad_positions(q2)
+        self._check_positions(s_dir, s_rev)
+
+        def evaluate(rates):
+            Qd, Jd, Dd = self._side(self.curves.direct, self.direct_arms, s_dir, 1.0, rates)
+            Qr, Jr, Dr = self._side(self.curves.reverse, self.reverse_arms, s_rev, -1.0, rates)
+            return Qd + Qr, Jd + Jr, Dd + Dr
+
+        if self.tilt_damping:
+            return evaluate(qd)
+        # no tilt squeeze: the axial row sees the axial rate only, the moments no rate at all
+        axial_rate = np.zeros_like(qd)
+        axial_rate[0] = qd[0]
+        Q, J, D = evaluate(axial_rate)
+        Qs, Js, _ = evaluate(np.zeros_like(qd))
+        Q[1:], J[1:] = Qs[1:], Js[1:]
+        D[1:, :] = 0.0
+        D[:, 1:] = 0.0
+        return Q, J, D
+
+    def _decoupled(self, q2, qd):
+        n = q2.shape[1]
+        axial = np.zeros_like(q2)
+        axial[0] = q2[0]
+        v_axial = np.zeros_like(qd)
+        v_axial[0] = qd[0]
+        tilt = q2.copy()
+        tilt[0] = self.decoupled_position_m
+        v_tilt = qd.copy()
+        v_tilt[0] = 0.0
+        Qa, Ja, Da = self._coupled(axial, v_axial)
+        Qt, Jt, Dt = self._coupled(tilt, v_tilt)
+        Q = np.concatenate([Qa[:1], Qt[1:]], axis=0)
+        J = np.zeros((3, 3, n))
+        D = np.zeros((3, 3, n))
+        J[0, 0], D[0, 0] = Ja[0, 0], Da[0, 0]
+        J[1:, 1:], D[1:, 1:] = Jt[1:, 1:], Dt[1:, 1:]
+        return Q, J, D
+
+    def _check_positions(self, s_dir, s_rev):
+        d, r = self.curves.direct, self.curves.reverse
+        slack = 1e-12 * self.clearance_m
+        if (s_dir.min() < d.position_m[0] - slack or s_dir.max() > d.position_m[-1] + slack
+                or s_rev.min() < r.position_m[0] - slack or s_rev.max() > r.position_m[-1] + slack):
+            lo = min(s_dir.min() - d.position_m[0], s_rev.min() - r.position_m[0])
+            hi = min(d.position_m[-1] - s_dir.max(), r.position_m[-1] - s_rev.max())
+            raise InputError("collar pose", f"pad position margin {min(lo, hi):.3e} m",
+                             "a pad of the collar law is outside its side table (the film would "
+                             "be thinner than the curves were computed for)")
+
+    def linear_coefficients(self, x_m: float, tilt_rad=(0.0, 0.0)):
+        """(K, C) 3×3 [N/m, N/rad, N·m/m, N·m/rad; and per s] at a static pose (quasi-static
+        THD, free massless pads): K = −∂Q/∂q, C = −∂Q/∂q̇."""
+        q = np.array([float(x_m), float(tilt_rad[0]), float(tilt_rad[1])])
+        _, J, D = self.generalised_forces(q)
+        return -J, -D
+
+    def with_options(self, **changes) -> "CollarFilmLaw":
+        """A copy with coupling, tilt_damping, decoupled_position_m or misalignment changed."""
+        return dataclasses.replace(self, **changes)
+
+    def zero_force_position(self) -> float:
+        """x [m] where F = 0 at zero dynamic tilt (the aligned or misaligned static pose)."""
+        lo, hi = self.position_range()
+        f = lambda x: float(self.generalised_forces(np.array([x, 0.0, 0.0]))[0][0])  # noqa: E731
+        return brentq(f, lo, hi, xtol=1e-14 * self.clearance_m, rtol=1e-15, maxiter=300)
+
+    def position_range(self) -> tuple[float, float]:
+        """Interval of x [m] where every pad stays inside its table at zero dynamic tilt.
+
+        Raises FilmClosureError naming the misalignment when it is empty (the films cannot
+        carry the misalignment within the tables)."""
+        a = self.misalignment_rad
+        ed, er = self.direct_arms[:, 1:] @ a, self.reverse_arms[:, 1:] @ a
+        d, r = self.curves.direct.position_m, self.curves.reverse.position_m
+        cl = self.clearance_m
+        lo = max(d[0] - ed.min(), cl - r[-1] - er.min())
+        hi = min(d[-1] - ed.max(), cl - r[0] - er.max())
+        eps = 1e-9 * cl
+        if not hi - lo > 2 * eps:
+            gamma = float(np.hypot(*a))
+            raise FilmClosureError(
+                "misalignment_rad", gamma, None,
+                "the pads cannot carry this collar misalignment within the bearing's films "
+                "(no collar position keeps every pad inside its curve)")
+        return lo + eps, hi - eps
+
+
+def collar_law(bearing, curves, *, misalignment_rad: float = 0.0,
+               misalignment_axis_angle_rad: float = 0.0,
+               pad_angle_offsets_rad: tuple[float, float] = (0.0, 0.0)) -> CollarFilmLaw:
+    """The 3-DOF collar law of a bearing from its free-tilt BearingCurves.
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        Gives the pad geometries (pivot radius and angle, number of pads) of both sides.
+    curves : BearingCurves
+        compute_curves(bearing, tilt_mode="free").
+    misalignment_rad, misalignment_axis_angle_rad : float
+        Static tilt γ_0 [rad] of the pads against the collar, about the diameter at ψ_0 [rad].
+    pad_angle_offsets_rad : (float, float)
+        Angle φ_0 [rad] of pad 0's leading edge on the direct and reverse sides.
+
+    Raises
+    ------
+    FilmClosureError
+        When the films cannot carry the misalignment (named ``misalignment_rad``).
+    """
+    law = CollarFilmLaw(
+        curves=curves,
+        direct_pivots_m=pivot_points(bearing.direct, pad_angle_offsets_rad[0]),
+        reverse_pivots_m=pivot_points(bearing.reverse_geometry, pad_angle_offsets_rad[1]),
+        misalignment_rad=misalignment_vector(misalignment_rad, misalignment_axis_angle_rad),
+    )
+    law.position_range()  # FilmClosureError if the misalignment cannot be carried
+    return law
+
+
+# ----------------------------------------------------------------------------- frequency domain
+def pad_plane_map(pivot_xy: np.ndarray, pivot_radius_m: float) -> np.ndarray:
+    """E_k (3×3): pad film coordinates (h_p, pitch, roll) of the collar plane per collar q.
+
+    Rows from the plane decomposition of the module docstring, ψ the pivot angle:
+    h_p: (1, r_p sin ψ, −r_p cos ψ); pitch: (0, −cos ψ, −sin ψ); roll: (0, sin ψ, −cos ψ).
+    """
+    X, Y = float(pivot_xy[0]), float(pivot_xy[1])
+    c, s = X / pivot_radius_m, Y / pivot_radius_m
+    return np.array([[1.0, Y, -X], [0.0, -c, -s], [0.0, s, -c]])
+
+
+def condensed_pad_impedance(K, C, omega_rad_s: float, pad_inertia_kg_m2: float,
+                            pivot_stiffness_N_m: float = math.inf) -> np.ndarray:
+    """Z_eff(ω) (3×3 complex) seen through the film coordinates of a pad on its pivot.
+
+    Film coordinates y = E·q + p, p = (d, t_pitch, t_roll) the pad's own motion (pivot
+    deflection d, tilts); film force on the pad −Z·y, Z = K + iωC; pad equations (massless
+    axially, tilt inertia J): (Z + D)·p = −Z·E·q with D = diag(k_p, −ω²J, −ω²J). Then the force
+    on the collar is −Eᵀ·Z_eff·E·q with Z_eff = Z − Z_{:,P}(Z + D)_{PP}⁻¹Z_{P,:}, P the pad
+    DOFs that move (the pivot deflection only for a compliant pivot).
+    """
+    Z = np.asarray(K, dtype=float) + 1j * omega_rad_s * np.asarray(C, dtype=float)
+    J = 0.0 if pad_inertia_kg_m2 is None else float(pad_inertia_kg_m2)
+    rigid = math.isinf(pivot_stiffness_N_m)
+    P = [1, 2] if rigid else [0, 1, 2]
+    D = np.diag([0.0 if rigid else pivot_stiffness_N_m, -omega_rad_s**2 * J,
+                 -omega_rad_s**2 * J]).astype(complex)
+    A = (Z + D)[np.ix_(P, P)]
+    return Z - Z[:, P] @ np.linalg.solve(A, Z[P, :])
+
+
+@dataclasses.dataclass(frozen=True)
+class CollarCoefficients:
+    """Linear 3×3 collar coefficients vs frequency (frozen temperature, pad inertia).
+
+    stiffness_N_m[i, j, f] = Re Z_c, damping_N_s_m[i, j, f] = Im Z_c / ω (at ω = 0 the
+    free-tilt limit, by a finite difference in ω); rows/columns (x, a_x, a_y), so the units
+    are N/m, N/rad, N·m/m, N·m/rad (and per s for the damping).
+    """
+
+    frequency_rad_s: np.ndarray
+    stiffness_N_m: np.ndarray
+    damping_N_s_m: np.ndarray
+    x_m: float
+    tilt_rad: tuple[float, float]
+
+    def to_dataset(self) -> xr.Dataset:
+        dof = ["x", "tilt_x", "tilt_y"]
+        dims = ("row", "column", "frequency")
+        return xr.Dataset(
+            {"stiffness": (dims, self.stiffness_N_m,
+                           {"units": "SI (N/m, N/rad, N m/m, N m/rad)"}),
+             "damping": (dims, self.damping_N_s_m,
+                         {"units": "SI (N s/m, N s/rad, N m s/m, N m s/rad)"})},
+            coords={"row": dof, "column": dof,
+                    "frequency": ("frequency", self.frequency_rad_s, {"units": "rad/s"})},
+            attrs={"x_m": self.x_m, "tilt_x_rad": self.tilt_rad[0],
+                   "tilt_y_rad": self.tilt_rad[1]})
+
+
+def collar_coefficients(bearing, law: CollarFilmLaw, x_m: float, frequency_rad_s,
+                        tilt_rad=(0.0, 0.0)) -> CollarCoefficients:
+    """Frequency-dependent 3×3 collar stiffness and damping at a pose, with pad inertia.
+
+    Each pad is solved at its own pivot film (the law's pad positions at the pose, misalignment
+    included; pads with equal films share one solve), its 3×3 film coefficients taken at frozen
+    temperature (pad.pad_dynamic_coefficients, the bearing layer's reduced-coefficient
+    convention), condensed with its pivot spring and tilt inertia J_pad
+    (:func:`condensed_pad_impedance`) and mapped to the collar: Z_c = Σ_k E_kᵀ·Z_eff,k·E_k with
+    E_k = ±pad_plane_map (+ direct, − reverse; the sign cancels in the product).
+    """
+    from thrustdyn.bearing.reduced import _inertia
+    from thrustdyn.bearing.side_curve import restoring_pad_coefficients
+    from thrustdyn.pad import solve_pad_film
+
+    omega = np.atleast_1d(np.asarray(frequency_rad_s, dtype=float))
+    if np.any(omega < 0) or not np.all(np.isfinite(omega)):
+        raise InputError("frequency_rad_s", frequency_rad_s, "must be finite and >= 0")
+    q = np.array([float(x_m), float(tilt_rad[0]), float(tilt_rad[1])])
+    s_dir, s_rev = law.pad_positions(q)
+    law._check_positions(s_dir, s_rev)
+    Z = np.zeros((omega.size, 3, 3), dtype=complex)
+    Zd = np.zeros((omega.size, 3, 3), dtype=complex)  # at ω + dω for the ω = 0 damping
+    cache: dict = {}
+    sides = ((bearing.direct, law.curves.direct, law.direct_pivots_m, s_dir[:, 0]),
+             (bearing.reverse_geometry, law.curves.reverse, law.reverse_pivots_m, s_rev[:, 0]))
+    for geometry, table, pivots, positions in sides:
+        J = _inertia(geometry, omega)
+        for xy, s in zip(pivots, positions):
+            film = float(table.film_curve(s)[0])
+            key = (id(geometry), round(film, 15))
+            if key not in cache:
+                sol = solve_pad_film(geometry, bearing.lubricant, film_m=film,
+                                     speed_rad_s=bearing.speed_rad_s,
+                                     inlet_temperature_K=bearing.inlet_temperature_K,
+                                     options=bearing.pad_options)
+                K, C = restoring_pad_coefficients(
+                    geometry, bearing.lubricant, sol, speed_rad_s=bearing.speed_rad_s,
+                    inlet_temperature_K=bearing.inlet_temperature_K, options=bearing.pad_options)
+                k_p = math.inf
+                if bearing.pivot is not None:
+                    k_p = float(np.asarray(bearing.pivot.stiffness_N_m(sol.load_N)))
+                cache[key] = (K, C, k_p)
+            K, C, k_p = cache[key]
+            E = pad_plane_map(xy, geometry.pivot_radius_m)
+            for i, w in enumerate(omega):
+                Z[i] += E.T @ condensed_pad_impedance(K, C, w, J, k_p) @ E
+                if w == 0:
+                    dw = 1e-6 * max(1.0, bearing.speed_rad_s)
+                    Zd[i] += E.T @ condensed_pad_impedance(K, C, dw, J, k_p) @ E
+    damping = np.empty((omega.size, 3, 3))
+    for i, w in enumerate(omega):
+        if w > 0:
+            damping[i] = Z[i].imag / w
+        else:
+            damping[i] = Zd[i].imag / (1e-6 * max(1.0, bearing.speed_rad_s))
+    return CollarCoefficients(frequency_rad_s=omega, stiffness_N_m=np.moveaxis(Z.real, 0, -1),
+                              damping_N_s_m=np.moveaxis(damping, 0, -1), x_m=float(x_m),
+                              tilt_rad=(float(tilt_rad[0]), float(tilt_rad[1])))
