@@ -1,0 +1,322 @@
+"""Reduced nonlinear coupled system (a MechanicalSystem) and its nonlinear responses.
+
+Reduction (Craig–Bampton): the DOFs the films act on stay physical, the boundary b = every
+collar's (w, θx, θy) and every housing; the rest of the rotor, i, is represented by its static
+constraint modes Ψ = −K_ii⁻¹K_ib and its fixed-interface normal modes Φ (K_ii φ = ω² M_ii φ,
+mass-normalised) below a cut-off frequency (or the n lowest):
+
+    z = R·y,   R = [[I, 0], [Ψ, Φ]] (b first),   y = (z_b, η).
+
+M, K, C, Ω·G are projected (RᵀAR); the collar laws act on z_b exactly, so statics under the
+films and housing loads are exact and the dynamics converge as modes are added (tested). K is
+the structure without films (shaft, journals, springs); with ``axial_shaft="rigid"`` the single
+axial DOF is a boundary DOF.
+
+Nonlinear responses: harmonic balance with continuation and stability (solvers.continuation.
+frequency_response) and time integration (solvers.time_integration.integrate) take the reduced
+system as any MechanicalSystem. Excitations f_exc·sin ωt: the paper's axial harmonic force and
+a lateral harmonic force at a node (excitation_vector). An unbalance (a force rotating at Ω,
+cosine in x and sine in y) needs a cosine excitation vector the MechanicalSystem contract does
+not have yet; its linear receptance is in linear.py.
+
+Probe output: the probe signal p = P·R·y (linear.py's convention), its harmonics from the HB
+coefficients (super-harmonics kΩ: the quadratic tilt term puts lateral motion at 2Ω into the
+axial direction) and its spectrum from a time response (sub-harmonics included).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+import scipy.linalg
+import xarray as xr
+
+from thrustdyn.errors import InputError
+from thrustdyn.models.coupled.linear import AxialProbe, probe_row
+
+
+@dataclass(frozen=True, eq=False)
+class ReducedCoupledSystem:
+    """Craig–Bampton reduction of a CoupledRotor (module docstring); a MechanicalSystem.
+
+    full: the CoupledRotor; n_modes: fixed-interface modes kept (None: those below cutoff_Hz);
+    cutoff_Hz: frequency cut-off of the kept modes [Hz]; excitation_N: f_exc on the FULL DOFs
+    (default: the full system's).
+    """
+
+    full: object
+    n_modes: int | None = None
+    cutoff_Hz: float | None = 2000.0
+    excitation_N: np.ndarray | None = None
+
+    def __post_init__(self):
+        if self.n_modes is None and self.cutoff_Hz is None:
+            raise InputError("n_modes", None, "give n_modes or cutoff_Hz")
+        if self.n_modes is not None and not (isinstance(self.n_modes, (int, np.integer))
+                                             and self.n_modes >= 0):
+            raise InputError("n_modes", self.n_modes, "must be an integer >= 0")
+        if self.cutoff_Hz is not None and not self.cutoff_Hz > 0:
+            raise InputError("cutoff_Hz", self.cutoff_Hz, "must be > 0")
+
+    # -- basis ------------------------------------------------------------------------------
+    @cached_property
+    def boundary_dofs(self) -> np.ndarray:
+        s = self.full
+        b = set()
+        for c in s.collars:
+            for d in ("w", "theta_x", "theta_y"):
+                b.add(s.node_dof(c.node, d))
+        b.update(s.housing_dof(h) for h in s.housing_names)
+        return np.array(sorted(b), dtype=int)
+
+    @cached_property
+    def _basis(self):
+        s = self.full
+        M, K = s.mass_matrix, s.stiffness_matrix
+        n = s.n_dof
+        b = self.boundary_dofs
+        i = np.setdiff1d(np.arange(n), b)
+        Kii, Kib, Mii = K[np.ix_(i, i)], K[np.ix_(i, b)], M[np.ix_(i, i)]
+        psi = -np.linalg.solve(Kii, Kib)
+        w2, phi = scipy.linalg.eigh(Kii, Mii)
+        if self.n_modes is not None:
+            keep = np.arange(min(int(self.n_modes), w2.size))
+        else:
+            keep = np.flatnonzero(np.sqrt(np.clip(w2, 0, None)) / (2 * math.pi) <= self.cutoff_Hz)
+        phi = phi[:, keep]
+        R = np.zeros((n, b.size + keep.size))
+        R[b, np.arange(b.size)] = 1.0
+        R[np.ix_(i, np.arange(b.size))] = psi
+        R[np.ix_(i, b.size + np.arange(keep.size))] = phi
+        return R, np.sqrt(np.clip(w2[keep], 0, None)) / (2 * math.pi)
+
+    @property
+    def basis(self) -> np.ndarray:
+        """R (n_full, n_reduced): z = R·y."""
+        return self._basis[0]
+
+    @property
+    def mode_frequencies_Hz(self) -> np.ndarray:
+        """Fixed-interface natural frequencies of the kept modes [Hz]."""
+        return self._basis[1]
+
+    @property
+    def n_dof(self) -> int:
+        return self.basis.shape[1]
+
+    @cached_property
+    def _matrices(self):
+        R = self.basis
+        return tuple(R.T @ A @ R for A in (self.full.mass_matrix, self.full.stiffness_matrix,
+                                           self.full.damping_matrix, self.full.gyroscopic_matrix))
+
+    @property
+    def mass_matrix(self) -> np.ndarray:
+        return self._matrices[0]
+
+    @cached_property
+    def _maps(self):
+        return [(B @ self.basis, off) for B, off in self.full.collar_maps]
+
+    @cached_property
+    def static_force(self) -> np.ndarray:
+        return self.basis.T @ self.full.static_force
+
+    @property
+    def excitation(self) -> np.ndarray:
+        e = self.full.excitation if self.excitation_N is None else np.asarray(self.excitation_N)
+        return self.basis.T @ e
+
+    def with_excitation(self, excitation_N) -> "ReducedCoupledSystem":
+        """The same reduction with another f_exc (on the full DOFs) [N]."""
+        obj = ReducedCoupledSystem(self.full, self.n_modes, self.cutoff_Hz,
+                                   np.asarray(excitation_N, dtype=float))
+        obj.__dict__.update({k: self.__dict__[k] for k in ("boundary_dofs", "_basis",
+                                                           "_matrices", "_maps")
+                             if k in self.__dict__})
+        return obj
+
+    @cached_property
+    def reference_position(self) -> np.ndarray:
+        """y at the full static equilibrium (least squares on R; exact on the boundary)."""
+        return np.linalg.lstsq(self.basis, self.full.equilibrium_state, rcond=None)[0]
+
+    @property
+    def force_scale_N(self) -> float:
+        return self.full.force_scale_N
+
+    def internal_force(self, x, v):
+        """f = K_r y + (C_r + Ω G_r) y' − Σ (B_j R)ᵀ Q_j and its Jacobians."""
+        x = np.asarray(x, dtype=float)
+        v = np.asarray(v, dtype=float)
+        single = x.ndim == 1
+        y, yd = x.reshape(self.n_dof, -1), v.reshape(self.n_dof, -1)
+        _, K, C, G = self._matrices
+        Cs = C + self.full.speed_rad_s * G
+        f, dfdy, dfdv = self.full._film_forces(self._maps, self.full.laws, y, yd)
+        f += K @ y + Cs @ yd
+        dfdy += K[:, :, None]
+        dfdv += Cs[:, :, None]
+        if single:
+            return f[:, 0], dfdy[:, :, 0], dfdv[:, :, 0]
+        return f, dfdy, dfdv
+
+    def gaps(self, x):
+        x = np.asarray(x, dtype=float)
+        single = x.ndim == 1
+        y = x.reshape(self.n_dof, -1)
+        g = np.concatenate([law.margins(off[:, None] + B @ y)
+                            for (B, off), law in zip(self._maps, self.full.laws)], axis=0)
+        return g[:, 0] if single else g
+
+    def films(self, x):
+        x = np.asarray(x, dtype=float)
+        single = x.ndim == 1
+        y = x.reshape(self.n_dof, -1)
+        g = np.concatenate([law.films(off[:, None] + B @ y)
+                            for (B, off), law in zip(self._maps, self.full.laws)], axis=0)
+        return g[:, 0] if single else g
+
+    def probe_row(self, probe: AxialProbe) -> np.ndarray:
+        """P·R: the probe signal as a row on the reduced DOFs."""
+        return probe_row(self.full, probe) @ self.basis
+
+    def dof(self, node: int, name: str) -> np.ndarray:
+        """Row on the reduced DOFs giving one full DOF (u, v, theta_x, theta_y, w) of a node."""
+        return self.basis[self.full.node_dof(node, name)]
+
+    def linear_matrices(self, x=None):
+        x0 = self.reference_position if x is None else np.asarray(x, dtype=float)
+        _, k, c = self.internal_force(x0, np.zeros_like(x0))
+        return self.mass_matrix, k, c
+
+
+def reduce(full, n_modes: int | None = None, cutoff_Hz: float | None = 2000.0,
+           excitation_N=None) -> ReducedCoupledSystem:
+    """Craig–Bampton reduction of a CoupledRotor (see ReducedCoupledSystem)."""
+    return ReducedCoupledSystem(full, n_modes, cutoff_Hz,
+                                None if excitation_N is None else np.asarray(excitation_N, float))
+
+
+def _harmonic_amplitudes(coefficients: np.ndarray) -> np.ndarray:
+    """|c_k| of each harmonic k = 0..H from (.., 2H+1) coefficients (cos, sin pairs after c_0)."""
+    c = np.asarray(coefficients)
+    H = (c.shape[-1] - 1) // 2
+    out = np.empty(c.shape[:-1] + (H + 1,))
+    out[..., 0] = c[..., 0]
+    for k in range(1, H + 1):
+        out[..., k] = np.hypot(c[..., 2 * k - 1], c[..., 2 * k])
+    return out
+
+
+@dataclass(frozen=True)
+class CoupledFrequencyResponse:
+    """A nonlinear coupled frequency response at the probe and the collars.
+
+    response: the solvers' FrequencyResponse on the reduced DOFs; probe_harmonics_m
+    (n_points, H+1): mean and |amplitude| of each harmonic kω of the probe signal [m];
+    collar_axial_harmonics_m, collar_tilt_harmonics_rad (n_points, n_collars, H+1): the same for
+    each collar's axial displacement and tilt magnitude √(θx_k² + θy_k²) in its bearing frame.
+    """
+
+    response: object
+    probe_harmonics_m: np.ndarray
+    collar_axial_harmonics_m: np.ndarray
+    collar_tilt_harmonics_rad: np.ndarray
+    probe: AxialProbe
+
+    @property
+    def frequency_Hz(self) -> np.ndarray:
+        return self.response.frequency_Hz
+
+    def to_dataset(self) -> xr.Dataset:
+        r = self.response
+        H = self.probe_harmonics_m.shape[1] - 1
+        ds = xr.Dataset(
+            {"frequency": ("point", r.frequency_Hz, {"units": "Hz"}),
+             "stable": ("point", r.stable),
+             "is_fold": ("point", r.is_fold),
+             "min_film": ("point", r.min_film_m, {"units": "m"}),
+             "probe_harmonic": (("point", "harmonic"), self.probe_harmonics_m,
+                                {"units": "m", "long_name": "probe signal: mean (k=0) and "
+                                 "amplitude of harmonic k of the excitation frequency"}),
+             "collar_axial_harmonic": (("point", "collar", "harmonic"),
+                                       self.collar_axial_harmonics_m, {"units": "m"}),
+             "collar_tilt_harmonic": (("point", "collar", "harmonic"),
+                                      self.collar_tilt_harmonics_rad, {"units": "rad"})},
+            coords={"harmonic": np.arange(H + 1)},
+            attrs={"probe_collar": int(self.probe.collar), "probe_radius_m": self.probe.radius_m,
+                   "probe_angle_rad": self.probe.angle_rad, "harmonics": int(r.harmonics),
+                   "stability_method": r.stability_method, "success": int(r.success),
+                   "message": r.message})
+        return ds
+
+
+def nonlinear_response(system: ReducedCoupledSystem, frequency_range_Hz, probe: AxialProbe,
+                       harmonics: int = 5, stability: bool = True, **options):
+    """HB frequency response (continuation, stability) of the reduced coupled system.
+
+    frequency_range_Hz: (f_min, f_max) of the excitation; options go to
+    solvers.continuation.frequency_response (ds, ds_max, stability_method, ...).
+    """
+    from thrustdyn.solvers.continuation import frequency_response
+
+    lo, hi = (2 * math.pi * float(f) for f in frequency_range_Hz)
+    P = system.probe_row(probe)
+    response_dof = int(np.argmax(np.abs(P)))
+    fr = frequency_response(system, (lo, hi), harmonics=harmonics, stability=stability,
+                            response_dof=response_dof, **options)
+    coeffs = fr.coefficients  # (points, 2H+1, n)
+    probe_c = coeffs @ P
+    axial, tilt = [], []
+    for B, off in system._maps:
+        q = np.einsum("kn,pcn->pkc", B, coeffs)  # (points, 3, 2H+1)
+        axial.append(_harmonic_amplitudes(q[:, 0]))
+        tx, ty = _harmonic_amplitudes(q[:, 1]), _harmonic_amplitudes(q[:, 2])
+        tilt.append(np.hypot(tx, ty))
+    return CoupledFrequencyResponse(response=fr, probe_harmonics_m=_harmonic_amplitudes(probe_c),
+                                    collar_axial_harmonics_m=np.stack(axial, axis=1),
+                                    collar_tilt_harmonics_rad=np.stack(tilt, axis=1), probe=probe)
+
+
+@dataclass(frozen=True)
+class ProbeSpectrum:
+    """One-sided amplitude spectrum of the probe signal over a time window (mean removed)."""
+
+    frequency_Hz: np.ndarray
+    amplitude_m: np.ndarray
+    excitation_frequency_Hz: float | None
+
+    def amplitude_at(self, f_Hz: float) -> float:
+        """Largest spectral amplitude within one bin of f_Hz [m]."""
+        df = self.frequency_Hz[1] - self.frequency_Hz[0]
+        near = np.abs(self.frequency_Hz - f_Hz) <= df
+        return float(self.amplitude_m[near].max()) if np.any(near) else 0.0
+
+    def to_dataset(self) -> xr.Dataset:
+        return xr.Dataset({"amplitude": ("frequency", self.amplitude_m, {"units": "m"})},
+                          coords={"frequency": ("frequency", self.frequency_Hz, {"units": "Hz"})},
+                          attrs={"excitation_frequency_Hz": self.excitation_frequency_Hz or 0.0})
+
+
+def probe_spectrum(time_response, system: ReducedCoupledSystem, probe: AxialProbe,
+                   t_start_s: float | None = None, excitation_frequency_Hz: float | None = None,
+                   n_samples: int = 4096) -> ProbeSpectrum:
+    """Spectrum of the probe signal of a TimeResponse on [t_start, t_end], resampled uniformly
+    (Hann window, amplitude-corrected): sub- and super-harmonics of the excitation show here."""
+    t = np.asarray(time_response.t_s)
+    x = np.asarray(time_response.x_m)
+    p = system.probe_row(probe) @ x
+    t0 = t[0] if t_start_s is None else float(t_start_s)
+    if not t[0] <= t0 < t[-1]:
+        raise InputError("t_start_s", t_start_s, f"must lie in [{t[0]}, {t[-1]})")
+    tu = np.linspace(t0, t[-1], n_samples, endpoint=False)
+    pu = np.interp(tu, t, p)
+    pu = pu - pu.mean()
+    win = np.hanning(n_samples)
+    spec = np.abs(np.fft.rfft(pu * win)) * 2.0 / win.sum()
+    freq = np.fft.rfftfreq(n_samples, tu[1] - tu[0])
+    return ProbeSpectrum(freq, spec, excitation_frequency_Hz)
