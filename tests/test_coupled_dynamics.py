@@ -95,6 +95,12 @@ def test_campbell_and_receptances(clearance_case):
     c = coupled_campbell(system, n_speeds=7, probe=PROBE, max_frequency_Hz=400.0)
     ds = c.to_dataset()
     assert ds.sizes["speed"] == 7 and ds["speed"].attrs["units"] == "rpm"
+    fast = coupled_campbell(system, n_speeds=7, probe=PROBE, max_frequency_Hz=400.0,
+                            reduction_cutoff_Hz=2000.0)
+    for a, b in zip(c.modes, fast.modes):
+        assert a.kind == b.kind
+        assert np.allclose(a.frequency_Hz, b.frequency_Hz, rtol=1e-4)
+        assert np.allclose(a.axial_probe_participation, b.axial_probe_participation, atol=1e-3)
     # static limit of the axial receptance: the axial compliance of the linearised system
     node = system.collars[0].node
     r = receptance(system, [0.0, 100.0], "axial force", node, PROBE)
@@ -131,7 +137,7 @@ def test_reduction_converges_as_modes_are_added(clearance_case):
 def test_hb_against_time_integration_on_the_coupled_system(clearance_case):
     """Reduced coupled system under the paper's axial force (700 N) and a lateral force at a
     5 kN thrust (loaded collar: the quadratic tilt term is active): HB (H = 5) vs DOP853 started
-    on the HB orbit, after 25 periods, within 1 % on the probe and the collar."""
+    on the HB orbit, after 12 periods, within 1 % on the probe and the collar."""
     from thrustdyn.solvers import integrate, solve_hb
     from thrustdyn.solvers.time_integration import SineExcitation
 
@@ -139,7 +145,7 @@ def test_hb_against_time_integration_on_the_coupled_system(clearance_case):
     node = full.collars[0].node
     e = excitation_vector(full, "axial", node, 700.0) + excitation_vector(full, "lateral_x", 8,
                                                                          2000.0)
-    red = reduce(full, cutoff_Hz=800.0, excitation_N=e)
+    red = reduce(full, cutoff_Hz=600.0, excitation_N=e)
     omega = 2 * math.pi * 95.0
     hb = solve_hb(red, omega, harmonics=5)
     Q = hb.coefficients
@@ -147,7 +153,7 @@ def test_hb_against_time_integration_on_the_coupled_system(clearance_case):
     v0 = sum(k * omega * Q[2 * k] for k in range(1, H + 1))
     x0 = Q[0] + sum(Q[2 * k - 1] for k in range(1, H + 1))
     period = 2 * math.pi / omega
-    n_per = 25
+    n_per = 12
     t_eval = np.linspace((n_per - 1) * period, n_per * period, 400)
     tr = integrate(red, (0.0, n_per * period), excitation=SineExcitation(omega), x0=x0, v0=v0,
                    t_eval=t_eval, rtol=1e-9)

@@ -194,11 +194,22 @@ def _lateral_whirl(system, shapes):
 
 
 def modes_from_matrices(system, M, K, C, speed_rpm: float, probe: AxialProbe | None = None,
-                        max_frequency_Hz: float | None = None) -> CoupledModes:
-    """Classified modes of the linear system (M, K, C) built on ``system``'s DOFs."""
+                        max_frequency_Hz: float | None = None, basis=None) -> CoupledModes:
+    """Classified modes of the linear system (M, K, C) built on ``system``'s DOFs.
+
+    basis: optional reduction R (n_full, n_red) (reduced.ReducedCoupledSystem.basis); the
+    eigenproblem is then solved on RᵀMR, RᵀKR, RᵀCR and the shapes mapped back, z = R·y.
+    """
+    if basis is not None:
+        Mf = M
+        lam, vec = scipy.linalg.eig(_state_matrix(basis.T @ M @ basis, basis.T @ K @ basis,
+                                                  basis.T @ C @ basis))
+        shapes_all = basis @ vec[:basis.shape[1]]
+        M = Mf
+    else:
+        lam, vec = scipy.linalg.eig(_state_matrix(M, K, C))
+        shapes_all = vec[:M.shape[0]]
     n = M.shape[0]
-    lam, vec = scipy.linalg.eig(_state_matrix(M, K, C))
-    shapes_all = vec[:n]
     mag = np.abs(lam)
     tiny = 1e-9 * np.maximum(mag, 1.0)
     osc = np.flatnonzero(lam.imag > tiny)
@@ -311,9 +322,15 @@ class CoupledCampbell:
 
 def coupled_campbell(system, speed_min_rpm: float = 6000.0, speed_max_rpm: float = 15000.0,
                      n_speeds: int = 31, probe: AxialProbe | None = None,
-                     max_frequency_Hz: float = 1000.0) -> CoupledCampbell:
+                     max_frequency_Hz: float = 1000.0,
+                     reduction_cutoff_Hz: float | None = None) -> CoupledCampbell:
     """Classified modes at n_speeds evenly spaced speeds (collar and journal coefficients of the
-    operating point, gyroscopics at each speed)."""
+    operating point, gyroscopics at each speed).
+
+    reduction_cutoff_Hz: solve each speed on the Craig–Bampton basis with fixed-interface
+    modes below this frequency (reduced.py; collar DOFs exact), shapes mapped back; None: the
+    full model. A cut-off of 5× max_frequency_Hz keeps the modes below max_frequency_Hz to
+    better than 1e-4 on the rig (tested)."""
     if not (np.isfinite(speed_min_rpm) and np.isfinite(speed_max_rpm)
             and 0 <= speed_min_rpm <= speed_max_rpm):
         raise InputError("speed range", (speed_min_rpm, speed_max_rpm), "need 0 <= min <= max")
@@ -322,8 +339,13 @@ def coupled_campbell(system, speed_min_rpm: float = 6000.0, speed_max_rpm: float
     speeds = np.linspace(speed_min_rpm, speed_max_rpm, int(n_speeds))
     M, K, C0 = system.linear_matrices(speed_rpm=0.0)
     G = system.gyroscopic_matrix
+    basis = None
+    if reduction_cutoff_Hz is not None:
+        from thrustdyn.models.coupled.reduced import reduce
+
+        basis = reduce(system, cutoff_Hz=reduction_cutoff_Hz).basis
     modes = tuple(modes_from_matrices(system, M, K, C0 + rpm_to_rad_s(s) * G, s, probe,
-                                      max_frequency_Hz) for s in speeds)
+                                      max_frequency_Hz, basis) for s in speeds)
     return CoupledCampbell(speed_rpm=speeds, modes=modes)
 
 
