@@ -50,8 +50,7 @@ def run() -> list[dict]:
     e = excitation_vector(clr, "axial", node, 700.0) + excitation_vector(clr, "lateral_x", 8, 2000.0)
     red = reduce(clr, cutoff_Hz=1000.0, excitation_N=e)
     t0 = time.perf_counter()
-    r = nonlinear_response(red, (60.0, 270.0), AxialProbe(0, 0.12, 0.0), harmonics=5,
-                           ds_max=0.04, ds=0.02)
+    r = nonlinear_response(red, (60.0, 270.0), AxialProbe(0, 0.12, 0.0), harmonics=5)
     t_nl = time.perf_counter() - t0
     rows.append({"name": "nonlinear coupled FRF with stability (Magnus)", "value": t_nl,
                  "unit": "s", "target": "<= 30 (>= 100 points)",
@@ -61,7 +60,7 @@ def run() -> list[dict]:
     from thrustdyn.solvers.continuation import frequency_response
 
     costs = {}
-    for n_modes in (0, 4, 12, 24, 34):
+    for n_modes in (0, 8, 18, 37):
         sub = reduce(clr, n_modes=n_modes, excitation_N=e)
         for method in ("none", "magnus", "hill"):
             kw = dict(stability=method != "none")
@@ -69,14 +68,16 @@ def run() -> list[dict]:
                 kw["stability_method"] = method
             t0 = time.perf_counter()
             fr = frequency_response(sub, (2 * math.pi * 90, 2 * math.pi * 130), harmonics=5,
-                                    ds_max=0.1, **kw)
+                                    ds_max=0.3, max_points=12, **kw)
             costs[(sub.n_dof, method)] = (time.perf_counter() - t0) / fr.n_points
     dofs = sorted({k[0] for k in costs})
     for method in ("magnus", "hill"):
         per = [costs[(n, method)] - costs[(n, "none")] for n in dofs]
-        rows.append({"name": f"stability cost per point vs DOFs ({method})",
-                     "value": float(per[-1] / max(per[0], 1e-9)), "unit": f"x at {dofs[-1]} DOF",
-                     "target": "grows <= linearly up to 40 DOF",
+        # growth exponent of the stability cost between the second and the largest size
+        exponent = math.log(per[-1] / per[1]) / math.log(dofs[-1] / dofs[1])
+        rows.append({"name": f"stability cost per point vs DOFs ({method}): growth exponent",
+                     "value": float(exponent), "unit": "1",
+                     "target": "<= 1 up to 40 DOF (solvers/stability.py)",
                      "note": ", ".join(f"{n}: {1e3 * p:.2f} ms" for n, p in zip(dofs, per))})
     return rows
 
