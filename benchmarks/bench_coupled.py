@@ -10,17 +10,17 @@ import numpy as np
 
 
 def _rig(clearance_um, bearings):
-    from thrustdyn.bearing import DoubleSidedBearing, compute_curves
+    from thrustdyn.bearing import compute_curves
+    from thrustdyn.case import build_bearing, build_rig_rotor, rig_nodes_for
     from thrustdyn.bearing.collar_law import collar_law
     from thrustdyn.models.coupled import CollarSpec, coupled_rotor
-    from thrustdyn.parameter_sets.rig_rotor import rig_nodes_for, rig_rotor
 
-    rotor = rig_rotor(None, (0.0, 0.0), 2000.0)
+    rotor = build_rig_rotor(None, (0.0, 0.0), 2000.0)
     nodes = rig_nodes_for(rotor.node_positions_m).collars
     specs, laws = {}, {}
     for name in bearings:
-        b = DoubleSidedBearing.from_names(name, clearance_um=clearance_um, speed_rpm=14000,
-                                          inlet_temperature_C=55)
+        b = build_bearing(name, clearance_um=clearance_um, speed_rpm=14000,
+                          inlet_temperature_C=55)
         laws[name] = collar_law(b, compute_curves(b, n_positions=41, workers=2))
         specs[name] = CollarSpec(nodes[int(name[-1]) - 1], (0.061, 0.146))
     return coupled_rotor(rotor, specs, laws, speed_rpm=14000.0)

@@ -1,7 +1,7 @@
 """Build a CoupledRotor from a lateral rotor, collar laws and (optionally) an axial chain.
 
 The axial chain (models/axial/chain.py, e.g. from a case's [chain] table through
-chain_spec.build_chain) is reused as it is: its masses other than the shaft become housing DOFs,
+thrustdyn.case.build_chain) is reused as it is: its masses other than the shaft become housing DOFs,
 its SpringLink and LoaderLink elements act on them unchanged, and each FilmLink (bearing name,
 pads node, orientation) becomes a collar on its 3-DOF law at the rotor node given for that
 bearing. The collar reference position is the collar law's zero-force position (equal to the

@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from _coupled_rig import ISOTHERMAL, rig_bearing
+from support.coupled_rig import ISOTHERMAL, rig_bearing
 from thrustdyn.bearing import collar_tilting_stiffness, compute_curves, reduced_coefficients
 from thrustdyn.bearing.collar_law import collar_coefficients, collar_law
 from thrustdyn.errors import FilmClosureError

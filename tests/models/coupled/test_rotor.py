@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from _coupled_rig import RIG_COLLAR_FACE_RADII_M, rig_collar_laws, rig_coupled, rig_lateral_rotor
+from support.coupled_rig import RIG_COLLAR_FACE_RADII_M, rig_collar_laws, rig_coupled, rig_lateral_rotor
 from thrustdyn.errors import InputError
 from thrustdyn.models.coupled import (
     AxialProbe, CollarSpec, bar_element_matrices, coupled_modes, coupled_rotor,
@@ -123,7 +123,7 @@ def test_cross_terms_off_split_into_todays_lateral_and_one_mass(load_case):
 
 def test_cross_terms_off_split_into_todays_chain(load_case):
     """Housings, loader and support of the rig chain on the collar axial DOFs."""
-    from thrustdyn.models.axial.chain_spec import ChainSpec, build_chain
+    from thrustdyn.case import ChainSpec, build_chain
 
     laws = {n: c for n, (_, c, _) in load_case.items()}
     chain = build_chain(ChainSpec(preset="decamillo-rig"), laws, shaft_mass_kg=213.0,

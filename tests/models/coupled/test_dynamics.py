@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from _coupled_rig import (
+from support.coupled_rig import (
     RIG_COLLAR_FACE_RADII_M, rig_collar_laws, rig_collar_nodes, rig_coupled, rig_lateral_rotor,
 )
 from thrustdyn.models.coupled import (
