@@ -55,9 +55,24 @@ def journal_positions_m() -> tuple[float, float]:
     return (inset, length - inset)
 
 
-def collar_positions_m() -> tuple[float, float]:
-    """Axial positions of the collar centres [m] (A4: the inset from each shaft end)."""
-    length, inset = mm_to_m(RIG_ROTOR["shaft_length_mm"]), mm_to_m(RIG_ROTOR["collar_inset_mm"])
+def collar_positions_m(collar_inset_mm: float | None = None) -> tuple[float, float]:
+    """Axial positions of the collar centres [m].
+
+    Parameters
+    ----------
+    collar_inset_mm : float, optional
+        Collar centres from each shaft end [mm] (None: A4, the parameter set's value).
+
+    Returns
+    -------
+    tuple of float
+        (inset, L − inset) [m].
+    """
+    inset_mm = RIG_ROTOR["collar_inset_mm"] if collar_inset_mm is None else collar_inset_mm
+    length, inset = mm_to_m(RIG_ROTOR["shaft_length_mm"]), mm_to_m(inset_mm)
+    if not 0 < inset < 0.5 * length:
+        raise InputError("collar_inset_mm", inset_mm,
+                         f"must be in (0, {0.5 * RIG_ROTOR['shaft_length_mm']:g}) mm")
     return (inset, length - inset)
 
 
@@ -76,13 +91,15 @@ def collar_width_m() -> float:
     return (RIG_ROTOR["rotor_mass_kg"] - shaft) / (2 * annulus)
 
 
-def rig_nodes_for(node_positions_m) -> RigNodes:
+def rig_nodes_for(node_positions_m, collar_inset_mm: float | None = None) -> RigNodes:
     """Indices of the journal and collar nodes among node positions.
 
     Parameters
     ----------
     node_positions_m : array_like
         Node positions along the shaft [m].
+    collar_inset_mm : float, optional
+        Collar centres from each shaft end [mm] (None: A4).
 
     Returns
     -------
@@ -92,7 +109,7 @@ def rig_nodes_for(node_positions_m) -> RigNodes:
     z = np.asarray(node_positions_m)
     at = lambda p: int(np.argmin(np.abs(z - p)))  # noqa: E731
     return RigNodes(journals=tuple(at(p) for p in journal_positions_m()),
-                    collars=tuple(at(p) for p in collar_positions_m()))
+                    collars=tuple(at(p) for p in collar_positions_m(collar_inset_mm)))
 
 
 def build_rig_rotor(
@@ -100,6 +117,7 @@ def build_rig_rotor(
     tilting_stiffness_Nm_rad: tuple[float, float] = (0.0, 0.0),
     journal_damping_Ns_m: float = 0.0,
     max_element_m: float = 0.1,
+    collar_inset_mm: float | None = None,
 ) -> Rotor:
     """The rig rotor: 122 mm shaft, two collar disks, two isotropic journal supports.
 
@@ -114,6 +132,8 @@ def build_rig_rotor(
         Damping of each journal support [N·s/m].
     max_element_m : float
         Longest shaft element [m].
+    collar_inset_mm : float, optional
+        Collar centres from each shaft end [mm] (None: A4, 300 mm).
 
     Returns
     -------
@@ -136,9 +156,10 @@ def build_rig_rotor(
     length = mm_to_m(RIG_ROTOR["shaft_length_mm"])
     d, D = mm_to_m(RIG_ROTOR["shaft_diameter_mm"]), mm_to_m(RIG_ROTOR["collar_diameter_mm"])
     material = rig_material()
-    z = mesh_nodes((0.0, *journal_positions_m(), *collar_positions_m(), length), max_element_m)
+    collars = collar_positions_m(collar_inset_mm)
+    z = mesh_nodes((0.0, *journal_positions_m(), *collars, length), max_element_m)
     elements = tuple(ShaftElement.build(length_m=float(L), outer_diameter_m=d) for L in np.diff(z))
-    nodes = rig_nodes_for(z)
+    nodes = rig_nodes_for(z, collar_inset_mm)
     w = collar_width_m()
     disks = tuple(
         Disk.from_geometry(n, D, d, w, material.density_kg_m3, name=f"collar {i + 1}")
@@ -154,3 +175,47 @@ def build_rig_rotor(
     )
     return Rotor.build(elements=elements, material=material, disks=disks,
                        bearings=bearings, tilt_springs=springs, name="decamillo-rig rotor")
+
+
+def case_journal_stiffness_N_m(rotor_spec) -> float:
+    """Journal support stiffness of a case's [rotor] table (A6).
+
+    Parameters
+    ----------
+    rotor_spec : RotorSpec
+        The case's [rotor] table: ``journal_calibration`` picks the calibrated value of one
+        reading of Table 6, ``journal_stiffness_factor`` multiplies it.
+
+    Returns
+    -------
+    float
+        k [N/m].
+    """
+    base = (RIG_ROTOR["calibrated_journal_stiffness_N_m"]
+            if rotor_spec.journal_calibration == "whirl-pair"
+            else RIG_ROTOR["calibrated_journal_stiffness_two_modes_N_m"])
+    return float(base) * float(rotor_spec.journal_stiffness_factor)
+
+
+def case_rig_rotor(case, tilting_stiffness_Nm_rad: tuple[float, float] = (0.0, 0.0),
+                   max_element_m: float = 0.1) -> Rotor:
+    """The rig rotor with the rotor assumptions of a case's [rotor] table.
+
+    Parameters
+    ----------
+    case : Case
+        The case (its [rotor] journal_calibration, journal_stiffness_factor,
+        collar_inset_mm).
+    tilting_stiffness_Nm_rad : tuple of float
+        Collar tilting stiffness of thrust bearings #1 and #2 [N·m/rad].
+    max_element_m : float
+        Longest shaft element [m].
+
+    Returns
+    -------
+    Rotor
+        :func:`build_rig_rotor` with those inputs.
+    """
+    return build_rig_rotor(case_journal_stiffness_N_m(case.rotor), tilting_stiffness_Nm_rad,
+                           max_element_m=max_element_m,
+                           collar_inset_mm=case.rotor.collar_inset_mm)

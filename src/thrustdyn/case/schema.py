@@ -255,7 +255,9 @@ class BearingSpec(_Strict):
 
 
 class RotorSpec(_Strict):
-    """Axial rotor: lumped mass and where the static load is applied."""
+    """Axial rotor: lumped mass and where the static load is applied; the lateral rig rotor's
+    unpublished assumptions (``thrustdyn.parameter_sets.rig_rotor``, A4 and A6), whose
+    defaults are the parameter set's values."""
 
     mass_kg: float = Field(gt=0)
     static_load_mode: Literal["loader", "shaft"] = Field(
@@ -263,6 +265,15 @@ class RotorSpec(_Strict):
         description="'loader': offset of bearing #1 housing transmits the load through both "
         "bearings (the rig); 'shaft': thrust applied on the shaft (machines in service)",
     )
+    journal_calibration: Literal["whirl-pair", "two-modes"] = Field(
+        "whirl-pair",
+        description="A6 reading of the paper's Table 6: 'whirl-pair' (backward/forward whirl "
+        "of the first bending mode) or 'two-modes' (first and second bending pairs)",
+    )
+    journal_stiffness_factor: float = Field(
+        1.0, gt=0, le=100, description="Journal stiffness / its calibrated value (A6) [-]")
+    collar_inset_mm: float | None = Field(
+        None, gt=0, lt=850, description="Collar centres from each shaft end [mm] (None: A4)")
 
 
 class ExcitationSpec(_Strict):

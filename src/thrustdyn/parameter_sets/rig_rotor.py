@@ -30,8 +30,9 @@ ends, 6000–15000 rpm. Everything else below is an ASSUMPTION (the paper gives 
   whirl of the first bending mode (the paper: "due to the gyroscopic effect, the first bending
   mode is associated with the eigenvalues 1,2"): the collars, close to the journals, tilt
   strongly in that mode and split it gyroscopically by about this much (10 % here). For the
-  other reading (103.5 Hz the first pair, 118.6 Hz the second pair) the best k is 4·10⁷ N/m
-  with an rms residual of 18 % (78 / 130 Hz): with supports stiff enough to put the first
+  other reading (103.5 Hz the first pair, 118.6 Hz the second pair) the best k is 4.03·10⁷ N/m
+  (``calibrated_journal_stiffness_two_modes_N_m``) with an rms residual of 18.6 %
+  (78 / 130 Hz): with supports stiff enough to put the first
   mode near 100 Hz (k ≳ 10⁸ N/m) the second pair is ≥ 2× higher. Result: k = 3.856·10⁸ N/m
   (a usual value for a tilting-pad journal on a 122 mm shaft), model 105.9 / 116.5 Hz,
   relative residuals +2.3 % / −1.8 %, rms 2.1 %.
@@ -58,9 +59,11 @@ RIG_ROTOR: Mapping[str, Any] = frozen(dict(
     journal_inset_mm=150.0,                  # A3: journal centres from each shaft end
     collar_inset_mm=300.0,                   # A4: collar centres from each shaft end
     calibrated_journal_stiffness_N_m=3.856e8,  # A6: result of the calibration study
+    calibrated_journal_stiffness_two_modes_N_m=4.028e7,  # A6, the other reading (modes 0, 2)
     table6_targets_Hz=(103.5, 118.6),        # paper Table 6, without tilting stiffness
     calibration_speed_rpm=14000.0,           # A6
     calibration_modes=(0, 1),                # A6: backward and forward whirl, first bending
+    calibration_modes_two_modes=(0, 2),      # A6, other reading: first and second bending pairs
     source="reference paper Table 2 (shaft, collars, mass), Table 6 (calibration targets); "
            "assumptions A1-A6 of this module",
 ))

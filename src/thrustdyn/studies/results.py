@@ -1,0 +1,289 @@
+"""A study's records as one xarray Dataset, its Monte Carlo statistics and sensitivity indices,
+and the whole run (:func:`run_study`).
+
+Grid: one dimension per grid field (coordinates: its values, named by the dotted field).
+Monte Carlo: dimension ``sample``, the sampled inputs as variables over it. Every output is a
+variable over those dimensions (and its own: ``bearing``, ``bending_mode``), with its units; a
+point whose output failed has NaN there and its error in ``error`` (empty string: none).
+
+Sensitivity indices (Monte Carlo): Spearman rank correlation coefficients between each sampled
+input and each scalar output, ρ = Pearson correlation of the ranks (ties get their mean rank;
+a ``choice`` input enters by the index of its value), over the samples where the output was
+computed; 0 where input or output is constant (no rank information). Probabilities of the 0/1
+outputs (``bistable``, ``axial_near_bending``, ...) are their sample means, with the binomial
+standard error sqrt(p(1 − p)/n).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from thrustdyn.studies.figures_of_merit import OUTPUTS, output_size
+
+INDICATOR_OUTPUTS = ("overdamped", "crest_interior", "bistable", "axial_near_bending")
+"""Outputs that are 0/1 events (their mean over samples is a probability)."""
+
+
+def _input_column(study, field: str) -> tuple[np.ndarray, dict]:
+    values = [p[field] for p in study.inputs]
+    if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values):
+        return np.array(values, dtype=float), {}
+    if all(isinstance(v, bool) for v in values):
+        return np.array(values, dtype=bool), {}
+    return np.array([str(v) for v in values], dtype=str), {}
+
+
+def study_dataset(study, records: list[dict]) -> xr.Dataset:
+    """The records of a study as one Dataset over its dimensions.
+
+    Parameters
+    ----------
+    study : Study
+        The study.
+    records : list of dict
+        One record per point, in point order (``RunSummary.records``).
+
+    Returns
+    -------
+    xarray.Dataset
+        Outputs (with units), ``error`` per point, the study's description in attributes;
+        Monte Carlo: the sampled inputs as variables over ``sample``.
+    """
+    shape = tuple(len(study.coords[d]) for d in study.dims)
+    n = study.n_points
+    data: dict[str, Any] = {}
+    for name in study.spec.outputs:
+        out = OUTPUTS[name]
+        size = output_size(name, study.case, study.spec.settings)
+        arr = np.full((n,) if size is None else (n, size), np.nan)
+        for i, record in enumerate(records):
+            value = record["outputs"].get(name)
+            if value is not None:
+                arr[i] = value
+        dims = study.dims if size is None else (*study.dims, out.dim)
+        attrs = {"units": out.units, "long_name": out.long_name,
+                 "note": "NaN: the output failed at this point (see error)"
+                 + (f"; {out.note}" if out.note else "")}
+        data[name] = (dims, arr.reshape(shape + arr.shape[1:]), attrs)
+    errors = np.array(["; ".join(f"{k}: {v}" for k, v in sorted(r["errors"].items()))
+                       for r in records], dtype=str)
+    data["error"] = (study.dims, errors.reshape(shape), {"long_name": "errors of failed outputs"})
+    data["seconds"] = (study.dims, np.array([r.get("seconds", 0.0) for r in records],
+                                            dtype=float).reshape(shape),
+                       {"units": "s", "long_name": "compute time of the point"})
+    coords: dict[str, Any] = {}
+    if study.kind == "grid":
+        for d in study.dims:
+            coords[d] = (d, np.asarray(study.coords[d]), {"long_name": f"case field {d}"})
+    else:
+        coords["sample"] = ("sample", np.arange(n))
+        for field in study.input_names:
+            column, _ = _input_column(study, field)
+            data[field] = ("sample", column, {"long_name": f"sampled case field {field}"})
+    if any(OUTPUTS[o].dim == "bearing" for o in study.spec.outputs):
+        coords["bearing"] = ("bearing", np.array([b.name for b in study.case.bearings], dtype=str))
+    if any(OUTPUTS[o].dim == "bending_mode" for o in study.spec.outputs):
+        coords["bending_mode"] = ("bending_mode", np.arange(study.spec.settings.n_bending_modes))
+    attrs = {"study": study.name, "source": study.source, "kind": study.kind,
+             "case": study.case.name, "outputs": list(study.spec.outputs),
+             "settings": study.spec.settings.model_dump(exclude_none=True),
+             "fixed": {k: v for k, v in study.spec.fixed.items()}}
+    if study.kind == "monte_carlo":
+        mc = study.spec.monte_carlo
+        attrs.update(samples=mc.samples, seed=mc.seed,
+                     distributions={k: v.model_dump() for k, v in mc.inputs.items()})
+    ds = xr.Dataset(data, coords=coords, attrs=attrs)
+    if study.kind == "monte_carlo":
+        ds = ds.merge(sensitivity_indices(ds, study))
+    return ds
+
+
+def _ranks(x: np.ndarray) -> np.ndarray:
+    from scipy.stats import rankdata
+
+    return rankdata(x)
+
+
+def spearman(x, y) -> float:
+    """Spearman rank correlation of two samples (0 if either is constant).
+
+    Parameters
+    ----------
+    x, y : array_like
+        Samples of equal length (numbers).
+
+    Returns
+    -------
+    float
+        Pearson correlation of the ranks, in [−1, 1].
+    """
+    rx, ry = _ranks(np.asarray(x, dtype=float)), _ranks(np.asarray(y, dtype=float))
+    rx, ry = rx - rx.mean(), ry - ry.mean()
+    den = np.sqrt(np.sum(rx**2) * np.sum(ry**2))
+    return 0.0 if den == 0 else float(np.clip(np.sum(rx * ry) / den, -1.0, 1.0))
+
+
+def _numeric_input(study, field: str) -> np.ndarray:
+    values = [p[field] for p in study.inputs]
+    if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values):
+        return np.array(values, dtype=float)
+    spec = study.spec.monte_carlo.inputs[field]
+    choices = getattr(spec, "values", sorted(set(map(str, values))))
+    return np.array([list(map(str, choices)).index(str(v)) for v in values], dtype=float)
+
+
+def sensitivity_indices(ds: xr.Dataset, study) -> xr.Dataset:
+    """Spearman rank correlations of the scalar outputs with the sampled inputs, and the
+    statistics of each scalar output (mean, std, 5/50/95 % quantiles over computed samples,
+    how many were computed).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The study dataset (over ``sample``).
+    study : Study
+        The Monte Carlo study.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``spearman`` (output, input), ``mean``, ``std``, ``q05``, ``q50``, ``q95``,
+        ``n_computed`` (output).
+    """
+    scalars = [o for o in study.spec.outputs if OUTPUTS[o].dim is None]
+    inputs = list(study.input_names)
+    rho = np.zeros((len(scalars), len(inputs)))
+    stats = {k: np.zeros(len(scalars)) for k in ("mean", "std", "q05", "q50", "q95")}
+    count = np.zeros(len(scalars), dtype=int)
+    columns = [_numeric_input(study, f) for f in inputs]
+    for i, name in enumerate(scalars):
+        y = ds[name].values.astype(float)
+        ok = np.isfinite(y)
+        count[i] = int(ok.sum())
+        if not ok.any():
+            for k in stats:
+                stats[k][i] = np.nan
+            continue
+        yv = y[ok]
+        stats["mean"][i], stats["std"][i] = yv.mean(), yv.std(ddof=1) if yv.size > 1 else 0.0
+        stats["q05"][i], stats["q50"][i], stats["q95"][i] = np.quantile(yv, [0.05, 0.5, 0.95])
+        for j, x in enumerate(columns):
+            rho[i, j] = spearman(x[ok], yv) if yv.size > 2 else 0.0
+    dims = ("output",)
+    out = {"spearman": (("output", "input"), rho, {
+        "units": "1", "long_name": "Spearman rank correlation of output with input",
+        "note": "ranks with ties averaged; choice inputs by the index of their value; "
+                "0 where input or output is constant"})}
+    for k, v in stats.items():
+        out[k] = (dims, v, {"long_name": f"{k} of the output over computed samples",
+                            "note": "in the output's units; NaN: no sample computed"})
+    out["n_computed"] = (dims, count, {"units": "1"})
+    return xr.Dataset(out, coords={"output": np.array(scalars, dtype=str),
+                                   "input": np.array(inputs, dtype=str)})
+
+
+def probabilities(ds: xr.Dataset) -> dict[str, dict[str, float]]:
+    """Probability of each 0/1 output over the samples where it was computed.
+
+    Returns
+    -------
+    dict
+        Output -> {"probability", "standard_error", "samples"}.
+    """
+    out = {}
+    for name in INDICATOR_OUTPUTS:
+        if name not in ds or "sample" not in ds[name].dims:
+            continue
+        y = ds[name].values.astype(float)
+        y = y[np.isfinite(y)]
+        if y.size == 0:
+            continue
+        p = float(y.mean())
+        out[name] = {"probability": p, "standard_error": float(np.sqrt(p * (1 - p) / y.size)),
+                     "samples": int(y.size)}
+    return out
+
+
+def study_summary(ds: xr.Dataset) -> dict[str, Any]:
+    """Statistics of a Monte Carlo dataset (or the ranges of a grid) as plain numbers.
+
+    Returns
+    -------
+    dict
+        Monte Carlo: per scalar output its mean, std, quantiles, n_computed and its three
+        strongest inputs by |ρ|; probabilities of the 0/1 outputs. Grid: per scalar output
+        its min and max over the computed points.
+    """
+    out: dict[str, Any] = {}
+    if ds.attrs.get("kind") == "monte_carlo":
+        stats = {}
+        for k, name in enumerate(ds["output"].values):
+            rho = ds["spearman"].values[k]
+            order = np.argsort(-np.abs(rho))[:3]
+            stats[str(name)] = {
+                **{s: float(ds[s].values[k]) for s in ("mean", "std", "q05", "q50", "q95")},
+                "n_computed": int(ds["n_computed"].values[k]),
+                "spearman": {str(ds["input"].values[j]): float(rho[j]) for j in order}}
+        out["statistics"] = stats
+        out["probabilities"] = probabilities(ds)
+    else:
+        ranges = {}
+        for name in ds.attrs.get("outputs", []):
+            y = ds[name].values.astype(float)
+            y = y[np.isfinite(y)]
+            if y.size:
+                ranges[name] = [float(y.min()), float(y.max())]
+        out["ranges"] = ranges
+    failed = int(np.sum(ds["error"].values != ""))
+    out["failed_points"] = failed
+    return out
+
+
+def run_study(study, out: str | Path, *, dask: str | None = None, workers: int | None = None,
+              cache_dir: str | None = None, progress: bool = False,
+              only: list[int] | None = None) -> dict[str, Any]:
+    """Run a study into a folder: records in ``OUT/points``, the Dataset in ``OUT/study.nc``.
+
+    Parameters
+    ----------
+    study : Study
+        The study.
+    out : str or Path
+        Output folder.
+    dask, workers : optional
+        Executor (:func:`thrustdyn.studies.execution.open_runner`).
+    cache_dir : str, optional
+        Bearing cache folder.
+    progress : bool
+        Progress bar on stderr.
+    only : list of int, optional
+        Compute only these points (no Dataset is written unless every point is done).
+
+    Returns
+    -------
+    dict
+        ``points``, ``computed``, ``reused``, ``tasks``, ``runner``, ``seconds``,
+        ``write_locks``, ``netcdf`` (None if points are missing), ``dataset`` (the
+        xarray.Dataset or None) and the summary of :func:`study_summary`.
+    """
+    from thrustdyn.netcdf import save_dataset
+    from thrustdyn.studies.execution import run_points
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    run = run_points(study, out / "points", dask=dask, workers=workers, cache_dir=cache_dir,
+                     progress=progress, only=only)
+    result = {"study": study.name, "kind": study.kind, "points": study.n_points,
+              "computed": run.computed, "reused": run.reused, "tasks": run.tasks,
+              "runner": run.runner, "seconds": run.seconds, "write_locks": list(run.write_locks),
+              "dims": list(study.dims), "netcdf": None, "dataset": None}
+    if len(run.records) == study.n_points:
+        ds = study_dataset(study, run.records)
+        result["netcdf"] = str(save_dataset(ds, out / "study.nc"))
+        result["dataset"] = ds
+        result.update(study_summary(ds))
+    return result

@@ -1,0 +1,479 @@
+"""The study file (TOML): a case, the outputs to compute, and a grid or Monte Carlo samples
+over case fields named by their dotted names.
+
+Example (a grid)::
+
+    case = "decamillo-rig"            # a built-in case, or a case file (relative to this file)
+    outputs = ["natural_frequency_Hz", "damping_ratio"]
+    [fixed]                           # optional: case fields set at every point
+    "pad_solver.thermal" = false
+    [grid]                            # one dimension per field, in file order
+    "operating.inlet_temperature_C" = [50.0, 60.0]
+    "bearings.clearance_um" = [500.0, 600.0]     # a field of every [[bearings]] entry
+    [settings]
+    n_positions = 41
+
+or Monte Carlo samples (one draw per sample and input, reproducible from the seed)::
+
+    [monte_carlo]
+    samples = 64
+    seed = 2024
+    [monte_carlo.inputs]
+    "bearings.bearing-1.clearance_um" = { distribution = "tolerance", plus_minus = 20.0 }
+    "operating.inlet_temperature_C" = { distribution = "uniform", low = 50.0, high = 60.0 }
+    "rotor.journal_stiffness_factor" = { distribution = "normal", mean = 1.0, std = 0.1 }
+    "rotor.journal_calibration" = { distribution = "choice", values = ["whirl-pair", "two-modes"] }
+
+Dotted names walk the case tables (:class:`thrustdyn.case.Case`): ``operating.speed_rpm``,
+``rotor.collar_inset_mm``, ``excitation.amplitude_N``, ``pad_solver.n_r``; a field of
+[[bearings]] is ``bearings.<field>`` (every entry), ``bearings.<index>.<field>`` or
+``bearings.<name>.<field>`` (one entry). Each point's case is validated by the case schema
+(:func:`thrustdyn.case.parse_case`) when the study is read, so an unknown field, a value of
+the wrong type or out of range fails before any work starts, naming the case field.
+
+Distributions: ``normal`` (mean, std; mean defaults to the case's value), ``uniform`` (low,
+high), ``tolerance`` (nominal ± plus_minus or ± plus_minus_percent of it, nominal defaulting to
+the case's value; uniform over the band, or ``shape = "normal"`` with the band as ±3σ) and
+``choice`` (equally likely values). Each input has its own random stream seeded by the seed and
+the input's name, so a larger ``samples`` extends a smaller study's samples (they are reused)
+and adding an input leaves the others' draws unchanged.
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import itertools
+import math
+import tomllib
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+from typing import Annotated, Any, Literal, Union
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from thrustdyn.case import BUILTIN_CASES, Case, load_case, parse_case
+from thrustdyn.errors import InputError, input_error_from_validation
+
+BUILTIN_STUDIES = ("rig-tolerances",)
+"""Names of the built-in study files (``thrustdyn/studies/builtin/<name>.toml``)."""
+
+FREE_TABLES = ("pad_solver", "studies")
+"""Case tables that are free dictionaries: a dotted name may add a key to them (the case schema
+then validates it, e.g. [pad_solver] through PadSolverOptions)."""
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class NormalSpec(_Strict):
+    """Normal distribution N(mean, std²) (mean None: the case's value)."""
+
+    distribution: Literal["normal"]
+    mean: float | None = None
+    std: float = Field(gt=0)
+
+
+class UniformSpec(_Strict):
+    """Uniform distribution over [low, high]."""
+
+    distribution: Literal["uniform"]
+    low: float
+    high: float
+
+    @model_validator(mode="after")
+    def _ordered(self):
+        if not self.high > self.low:
+            raise ValueError(f"high = {self.high} must exceed low = {self.low}")
+        return self
+
+
+class ToleranceSpec(_Strict):
+    """nominal ± plus_minus (or ± plus_minus_percent of nominal); uniform over the band, or
+    normal with the band as ±3σ."""
+
+    distribution: Literal["tolerance"]
+    nominal: float | None = None
+    plus_minus: float | None = Field(None, gt=0)
+    plus_minus_percent: float | None = Field(None, gt=0, lt=100)
+    shape: Literal["uniform", "normal"] = "uniform"
+
+    @model_validator(mode="after")
+    def _one_band(self):
+        if (self.plus_minus is None) == (self.plus_minus_percent is None):
+            raise ValueError("give exactly one of plus_minus, plus_minus_percent")
+        return self
+
+
+class ChoiceSpec(_Strict):
+    """Equally likely values (numbers or names)."""
+
+    distribution: Literal["choice"]
+    values: list[Union[float, str, bool]] = Field(min_length=1)
+
+
+Distribution = Annotated[Union[NormalSpec, UniformSpec, ToleranceSpec, ChoiceSpec],
+                         Field(discriminator="distribution")]
+
+
+class MonteCarloSpec(_Strict):
+    """The [monte_carlo] table: sample count, seed, and a distribution per case field."""
+
+    samples: int = Field(ge=1, le=1_000_000)
+    seed: int = Field(ge=0)
+    inputs: dict[str, Distribution] = Field(min_length=1)
+
+
+class StudySettings(_Strict):
+    """The [settings] table: how each point is computed."""
+
+    n_positions: int = Field(41, ge=5, le=401, description="Collar positions per bearing curve")
+    n_bending_modes: int = Field(4, ge=1, le=20, description="Rig bending modes kept")
+    near_bending_fraction: float = Field(
+        0.10, gt=0, lt=1, description="axial_near_bending: |f_axial/f_bending − 1| <= this")
+    batch_points: int | None = Field(
+        None, ge=1, description="Largest number of points per task (default: about a quarter "
+        "of the points per worker)")
+
+
+class StudyFile(_Strict):
+    """The content of a study file."""
+
+    name: str | None = None
+    description: str = ""
+    case: str = Field(description="Built-in case name or case file (relative to the study file)")
+    outputs: list[str] = Field(min_length=1)
+    fixed: dict[str, Any] = Field(default_factory=dict)
+    grid: dict[str, list[Any]] | None = None
+    monte_carlo: MonteCarloSpec | None = None
+    settings: StudySettings = StudySettings()
+
+    @model_validator(mode="after")
+    def _grid_or_samples(self):
+        if (self.grid is None) == (self.monte_carlo is None):
+            raise ValueError("give exactly one of [grid] and [monte_carlo]")
+        if self.grid is not None:
+            if not self.grid:
+                raise ValueError("[grid] needs at least one field")
+            for field, values in self.grid.items():
+                if not values:
+                    raise ValueError(f"grid field {field!r} has no values")
+        return self
+
+
+@dataclass(frozen=True)
+class Study:
+    """A study read and checked: every point's case is valid.
+
+    Parameters
+    ----------
+    name : str
+        The study's name (file stem unless given).
+    source : str
+        The file (or built-in name) read.
+    spec : StudyFile
+        The file's content.
+    case : Case
+        The base case, with the [fixed] fields applied.
+    kind : str
+        'grid' or 'monte_carlo'.
+    dims : tuple of str
+        Grid: the dotted field names in file order; Monte Carlo: ('sample',).
+    coords : dict
+        Grid: field -> its values; Monte Carlo: {'sample': 0..n−1}.
+    inputs : tuple of dict
+        Per point, dotted field -> value, in point order (grid: row-major over dims).
+    cases : tuple of Case
+        Per point, the validated case.
+    """
+
+    name: str
+    source: str
+    spec: StudyFile
+    case: Case
+    kind: str
+    dims: tuple[str, ...]
+    coords: dict[str, list]
+    inputs: tuple[dict[str, Any], ...]
+    cases: tuple[Case, ...]
+
+    @property
+    def n_points(self) -> int:
+        """Number of points."""
+        return len(self.inputs)
+
+    @property
+    def input_names(self) -> tuple[str, ...]:
+        """The dotted case fields the study varies."""
+        return tuple(self.spec.grid) if self.kind == "grid" else tuple(self.spec.monte_carlo.inputs)
+
+
+# -- dotted fields ------------------------------------------------------------------------------
+def _locations(data: dict, path: str, where: str) -> list[tuple[Any, Any]]:
+    """(container, key) of every place a dotted name addresses in a case's data."""
+    parts = path.split(".")
+    if not all(parts):
+        raise InputError(where, path, "not a dotted case field name")
+    found: list[tuple[Any, Any]] = []
+
+    def walk(node, i, trail):
+        part = parts[i]
+        last = i == len(parts) - 1
+        if isinstance(node, list):
+            names = [e.get("name") for e in node if isinstance(e, dict)]
+            if part.isdigit():
+                if int(part) >= len(node):
+                    raise InputError(where, path, f"{'.'.join(trail)} has {len(node)} entries")
+                targets, i_next = [node[int(part)]], i + 1
+            elif part in names:
+                targets, i_next = [node[names.index(part)]], i + 1
+            else:  # a field of every entry
+                targets, i_next = node, i
+            if i_next == len(parts):
+                raise InputError(where, path, f"name a field of the {'.'.join(trail)} entries")
+            for entry in targets:
+                walk(entry, i_next, trail + [part])
+            return
+        if not isinstance(node, dict):
+            raise InputError(where, path, f"{'.'.join(trail)} is a value, not a table")
+        free = len(trail) == 1 and trail[0] in FREE_TABLES
+        if part not in node and not free:
+            table = ".".join(trail) or "the case"
+            raise InputError(where, path, f"unknown case field: {table} has {sorted(node)}")
+        if last:
+            found.append((node, part))
+            return
+        child = node.get(part)
+        if child is None:
+            raise InputError(where, path, f"the case has no [{'.'.join(trail + [part])}] table")
+        walk(child, i + 1, trail + [part])
+
+    walk(data, 0, [])
+    return found
+
+
+def _same_kind(old: Any, new: Any) -> bool:
+    number = lambda v: isinstance(v, (int, float)) and not isinstance(v, bool)  # noqa: E731
+    if old is None:
+        return True
+    if isinstance(old, bool):
+        return isinstance(new, bool)
+    if number(old):
+        return number(new)
+    if isinstance(old, str):
+        return isinstance(new, str)
+    return True
+
+
+def apply_fields(data: dict, changes: dict[str, Any], where: str) -> dict:
+    """A copy of a case's data with dotted fields set.
+
+    Parameters
+    ----------
+    data : dict
+        A case as ``Case.model_dump()``.
+    changes : dict
+        Dotted case field -> value.
+    where : str
+        The study-file field named in errors (e.g. ``"study.toml: grid"``).
+
+    Returns
+    -------
+    dict
+        The changed data (validate it with :func:`thrustdyn.case.parse_case`).
+
+    Raises
+    ------
+    InputError
+        Unknown field, or a value of another type than the field's (a number for a number, a
+        name for a name, true/false for a switch).
+    """
+    out = copy.deepcopy(data)
+    for path, value in changes.items():
+        for node, key in _locations(out, path, where):
+            if key in node and not _same_kind(node[key], value):
+                raise InputError(f"{where}: {path}", value,
+                                 f"wrong type: the case field holds {type(node[key]).__name__} "
+                                 f"values ({node[key]!r})")
+            node[key] = float(value) if isinstance(node.get(key), float) and \
+                isinstance(value, int) and not isinstance(value, bool) else value
+    return out
+
+
+def field_value(data: dict, path: str, where: str) -> Any:
+    """The value of a dotted case field (the same at every place it addresses).
+
+    Raises
+    ------
+    InputError
+        Unknown field, or different values at its places (e.g. bearings.clearance_um with
+        bearings of different clearances).
+    """
+    values = [node.get(key) for node, key in _locations(data, path, where)]
+    if any(v != values[0] for v in values[1:]):
+        raise InputError(f"{where}: {path}", values, "differs between entries: give a nominal "
+                         "value, or name one entry (bearings.<name>.<field>)")
+    return values[0]
+
+
+# -- samples --------------------------------------------------------------------------------------
+def _stream(seed: int, name: str) -> np.random.Generator:
+    tag = int(hashlib.sha256(name.encode()).hexdigest()[:8], 16)
+    return np.random.default_rng([int(seed), tag])
+
+
+def draw(spec, n: int, seed: int, name: str, base: dict, where: str) -> list:
+    """n draws of one input (its own stream: seed and name).
+
+    Parameters
+    ----------
+    spec : NormalSpec, UniformSpec, ToleranceSpec or ChoiceSpec
+        The distribution.
+    n : int
+        Number of samples.
+    seed : int
+        The study's seed.
+    name : str
+        The dotted case field (names the stream and the nominal value).
+    base : dict
+        The base case's data (nominal values).
+    where : str
+        Field prefix of errors.
+
+    Returns
+    -------
+    list
+        The values (floats, or the choice values).
+    """
+    rng = _stream(seed, name)
+    if isinstance(spec, ChoiceSpec):
+        return [spec.values[int(k)] for k in rng.integers(0, len(spec.values), size=n)]
+
+    def nominal(value):
+        if value is not None:
+            return float(value)
+        v = field_value(base, name, where)
+        if not (isinstance(v, (int, float)) and not isinstance(v, bool)):
+            raise InputError(f"{where}: {name}", v, "no numeric nominal value in the case: "
+                             "give one")
+        return float(v)
+
+    if isinstance(spec, NormalSpec):
+        return [float(v) for v in rng.normal(nominal(spec.mean), spec.std, size=n)]
+    if isinstance(spec, UniformSpec):
+        return [float(v) for v in rng.uniform(spec.low, spec.high, size=n)]
+    mid = nominal(spec.nominal)
+    band = spec.plus_minus if spec.plus_minus is not None else abs(mid) * spec.plus_minus_percent / 100
+    if spec.shape == "normal":
+        return [float(v) for v in rng.normal(mid, band / 3.0, size=n)]
+    return [float(v) for v in rng.uniform(mid - band, mid + band, size=n)]
+
+
+# -- reading --------------------------------------------------------------------------------------
+def _read_text(path_or_name: str | Path) -> tuple[str, str, Path | None]:
+    name = str(path_or_name)
+    if name in BUILTIN_STUDIES:
+        text = resources.files("thrustdyn.studies").joinpath("builtin", f"{name}.toml").read_text()
+        return text, name, None
+    path = Path(name)
+    if not path.is_file():
+        raise InputError("study", name,
+                         f"no such file, and not a built-in study {list(BUILTIN_STUDIES)}")
+    return path.read_text(), str(path), path.parent
+
+
+def load_study(path_or_name: str | Path) -> Study:
+    """Read a study file (or a built-in study by name) and check every point.
+
+    Parameters
+    ----------
+    path_or_name : str or Path
+        A TOML study file, or one of :data:`BUILTIN_STUDIES`.
+
+    Returns
+    -------
+    Study
+
+    Raises
+    ------
+    InputError
+        One line naming ``<file>: <field>``: a malformed file, an unknown output or case
+        field, a value of the wrong type or out of range (the case schema's check of the point
+        that has it).
+    """
+    text, source, folder = _read_text(path_or_name)
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as error:
+        raise InputError("study", source, f"not valid TOML: {error}") from None
+    return parse_study(data, source, folder)
+
+
+def parse_study(data: dict, source: str = "study", folder: Path | None = None) -> Study:
+    """Validate a study from its tables (see :func:`load_study`).
+
+    Parameters
+    ----------
+    data : dict
+        The study file's tables.
+    source : str
+        Its name in errors.
+    folder : Path, optional
+        Folder a relative case file is read from (None: the working directory).
+
+    Returns
+    -------
+    Study
+    """
+    from thrustdyn.studies.figures_of_merit import check_outputs
+
+    try:
+        spec = StudyFile.model_validate(data)
+    except ValidationError as error:
+        raise input_error_from_validation(error, source) from None
+    check_outputs(spec.outputs, f"{source}: outputs")
+    case_ref = spec.case
+    if case_ref not in BUILTIN_CASES and folder is not None and not Path(case_ref).is_absolute():
+        case_ref = str(folder / case_ref)
+    try:
+        base_case = load_case(case_ref)
+    except InputError as error:
+        raise InputError(f"{source}: {error.field}", error.value, error.reason) from None
+    base = apply_fields(base_case.model_dump(), spec.fixed, f"{source}: fixed")
+    base_case = parse_case(base, f"{source}: fixed")
+    base = base_case.model_dump()
+    if spec.grid is not None:
+        dims = tuple(spec.grid)
+        for field in dims:
+            _locations(base, field, f"{source}: grid")
+            values = spec.grid[field]
+            if len(set(map(repr, values))) != len(values):
+                raise InputError(f"{source}: grid.{field}", values, "values must be distinct")
+        coords = {f: list(spec.grid[f]) for f in dims}
+        inputs = [dict(zip(dims, combo)) for combo in itertools.product(*coords.values())]
+        kind, where = "grid", f"{source}: grid"
+    else:
+        mc = spec.monte_carlo
+        columns = {}
+        for field, dist in mc.inputs.items():
+            _locations(base, field, f"{source}: monte_carlo.inputs")
+            columns[field] = draw(dist, mc.samples, mc.seed, field, base,
+                                  f"{source}: monte_carlo.inputs")
+        dims, coords = ("sample",), {"sample": list(range(mc.samples))}
+        inputs = [{f: columns[f][i] for f in columns} for i in range(mc.samples)]
+        kind, where = "monte_carlo", f"{source}: monte_carlo.inputs"
+    cases = []
+    for i, point in enumerate(inputs):
+        changed = apply_fields(base, point, where)
+        described = ", ".join(f"{k} = {v!r}" for k, v in point.items())
+        cases.append(parse_case(changed, f"{source} (point {i}: {described})"))
+    from thrustdyn.studies.figures_of_merit import check_case_outputs
+
+    check_case_outputs(spec.outputs, base_case, f"{source}: outputs")
+    name = spec.name or (Path(source).stem if source not in BUILTIN_STUDIES else source)
+    return Study(name=name, source=source, spec=spec, case=base_case, kind=kind, dims=dims,
+                 coords=coords, inputs=tuple(inputs), cases=tuple(cases))
+
