@@ -242,7 +242,8 @@ def _write_lock_name() -> str:
         from xarray.backends.locks import get_write_lock
     except ImportError:  # pragma: no cover
         return "unknown"
-    return type(get_write_lock("thrustdyn-study-probe")).__name__
+    kind = type(get_write_lock("thrustdyn-study-probe"))
+    return f"{kind.__module__}.{kind.__qualname__}"
 
 
 # -- executors --------------------------------------------------------------------------------

@@ -1,0 +1,73 @@
+"""`thrustdyn study FILE --out DIR`: a grid or Monte Carlo study over case fields, resumable,
+on local processes (default) or a Dask cluster.
+
+Mirrors thrustdyn.studies.results.run_study on thrustdyn.studies.study_file.load_study; FILE
+is a study TOML file or a built-in study (``rig-tolerances``).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from thrustdyn.cli.common import JSON_OPTION, emit_json, progress_enabled, run_guarded
+
+
+def run_study_command(file, out, dask, workers, figures, json_output):
+    from thrustdyn.studies.execution import parse_dask
+    from thrustdyn.studies.results import run_study
+    from thrustdyn.studies.study_file import load_study
+
+    parse_dask(dask)  # a bad --dask value fails before the study is read
+    study = load_study(file)
+    result = run_study(study, out, dask=dask, workers=workers,
+                       progress=progress_enabled(json_output))
+    ds = result.pop("dataset")
+    if figures and ds is not None:
+        import matplotlib.pyplot as plt
+
+        from thrustdyn.plots.study import study_figures
+
+        written = []
+        for name, fig in study_figures(ds).items():
+            fig.savefig(Path(out) / name, dpi=110)
+            plt.close(fig)
+            written.append(str(Path(out) / name))
+        result["figures"] = written
+    if json_output:
+        emit_json(result)
+    else:
+        typer.echo(f"{study.name} ({study.kind}): {result['points']} points, "
+                   f"{result['computed']} computed, {result['reused']} reused "
+                   f"({result['runner']}, {result['seconds']:.1f} s)")
+        for name, p in result.get("probabilities", {}).items():
+            typer.echo(f"  P({name}) = {p['probability']:.3f} ± {p['standard_error']:.3f}")
+        for name, s in result.get("statistics", {}).items():
+            typer.echo(f"  {name}: mean {s['mean']:.4g}, std {s['std']:.3g}, "
+                       f"5-95 % [{s['q05']:.4g}, {s['q95']:.4g}]")
+        for name, (lo, hi) in result.get("ranges", {}).items():
+            typer.echo(f"  {name}: {lo:.4g} .. {hi:.4g}")
+        if result["netcdf"]:
+            typer.echo(f"wrote {result['netcdf']}")
+    return result
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("study")
+    def study_command(
+        file: str = typer.Argument(..., help="Study file (TOML) or built-in study name"),
+        out: Path = typer.Option(..., "--out", help="Output folder (records, study.nc, figures)"),
+        dask: Optional[str] = typer.Option(
+            None, "--dask", help="local:N (a Dask LocalCluster of N workers) or a scheduler "
+                                 "address tcp://HOST:PORT; default: local processes"),
+        workers: Optional[int] = typer.Option(
+            None, "--workers", help="Local processes (default: the CPUs; 1: serial)"),
+        figures: bool = typer.Option(True, "--figures/--no-figures", help="Write PNG figures"),
+        json_output: bool = JSON_OPTION,
+    ):
+        """Grid or Monte Carlo study over case fields: one record per point in OUT/points
+        (a re-run reuses them), the results in OUT/study.nc with maps or histograms and
+        sensitivity indices."""
+        run_guarded(run_study_command, file, out, dask, workers, figures, json_output)
