@@ -1,0 +1,98 @@
+"""Benchmark of `thrustdyn study`: the same grid on one process, on two local processes and on a
+Dask LocalCluster of two single-threaded worker processes.
+
+The grid: the decamillo-rig case (both bearings, THD pad solver), clearance 400/500/600/700 µm
+× inlet temperature 50/60 °C (8 points, 16 distinct bearing curves of 11 positions), outputs
+natural frequency, damping ratio, crest frequency and amplitude (harmonic balance over
+60-270 Hz). Every run starts from an empty bearing cache and an empty store, so each computes
+all curves and responses. Wall times include starting the executor (process pool / cluster);
+the LocalCluster's start-up alone is reported too. CPU seconds are those of this process and
+its reaped children (pool workers; the cluster's worker processes once they are closed), with
+the machine's 1-minute load average before each run: on a busy 2-core machine the speed-ups
+are bounded by the free cores.
+
+Targets (issue 15): the Dask path within 10 % of local processes, both >= 1.8x serial.
+"""
+
+from __future__ import annotations
+
+import os
+import resource
+import tempfile
+import time
+from pathlib import Path
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+STUDY = '''
+case = "decamillo-rig"
+outputs = ["natural_frequency_Hz", "damping_ratio", "crest_frequency_Hz", "crest_amplitude_um"]
+[grid]
+"bearings.clearance_um" = [400.0, 500.0, 600.0, 700.0]
+"operating.inlet_temperature_C" = [50.0, 60.0]
+[settings]
+n_positions = 11
+'''
+
+
+def _cpu() -> float:
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
+
+
+def _one(study, **runner) -> tuple[float, float, float, dict]:
+    from thrustdyn.studies.results import run_study
+
+    with tempfile.TemporaryDirectory() as tmp:
+        load = os.getloadavg()[0]
+        cpu0, t0 = _cpu(), time.perf_counter()
+        result = run_study(study, Path(tmp) / "out", cache_dir=str(Path(tmp) / "cache"),
+                           **runner)
+        wall = time.perf_counter() - t0
+        return wall, _cpu() - cpu0, load, result
+
+
+def _cluster_start() -> float:
+    from thrustdyn.studies.execution import open_runner
+
+    t0 = time.perf_counter()
+    with open_runner("local:2"):
+        started = time.perf_counter() - t0
+    return started
+
+
+def run() -> list[dict]:
+    from thrustdyn.studies.study_file import parse_study
+    import tomllib
+
+    study = parse_study(tomllib.loads(STUDY), "bench-study")
+    rows = []
+    runs = {"serial (1 process)": dict(workers=1),
+            "2 local processes": dict(workers=2),
+            "Dask LocalCluster, 2 workers": dict(dask="local:2")}
+    walls = {}
+    for label, runner in runs.items():
+        wall, cpu, load, result = _one(study, **runner)
+        walls[label] = wall
+        assert result["computed"] == study.n_points and result["failed_points"] == 0
+        rows.append({"name": f"study, 8-point grid (16 THD curves + HB), {label}",
+                     "value": wall, "unit": "s", "cpu_s": cpu, "target": "-",
+                     "note": f"{result['tasks']} tasks; load before {load:.1f}; "
+                             f"locks {result['write_locks']}"})
+    serial = walls["serial (1 process)"]
+    local, dask = walls["2 local processes"], walls["Dask LocalCluster, 2 workers"]
+    rows.append({"name": "speed-up vs serial: 2 local processes / Dask 2 workers",
+                 "value": serial / local, "unit": "x", "target": ">= 1.8",
+                 "note": f"Dask: {serial / dask:.2f}x"})
+    rows.append({"name": "Dask wall / local processes wall", "value": dask / local, "unit": "",
+                 "target": "<= 1.10", "note": f"LocalCluster start-up {_cluster_start():.2f} s "
+                                              "(included in the Dask wall)"})
+    return rows
+
+
+if __name__ == "__main__":
+    for row in run():
+        cpu = f", CPU {row['cpu_s']:.1f} s" if "cpu_s" in row else ""
+        print(f"{row['name']}: {row['value']:.3g} {row['unit']}{cpu} (target {row['target']}) "
+              f"{row['note']}")
