@@ -2,7 +2,8 @@
 Dask LocalCluster of two single-threaded worker processes.
 
 The grid: the decamillo-rig case (both bearings, THD pad solver), clearance 400/500/600/700 µm
-× inlet temperature 50/60 °C (8 points, 16 distinct bearing curves of 11 positions), outputs
+× inlet temperature 45/50/55/60 °C (16 points, 32 distinct bearing curves of 11 positions,
+the size of the 16-point sweep of the issue), outputs
 natural frequency, damping ratio, crest frequency and amplitude (harmonic balance over
 60-270 Hz). Every run starts from an empty bearing cache and an empty store, so each computes
 all curves and responses. Wall times include starting the executor (process pool / cluster);
@@ -29,7 +30,7 @@ case = "decamillo-rig"
 outputs = ["natural_frequency_Hz", "damping_ratio", "crest_frequency_Hz", "crest_amplitude_um"]
 [grid]
 "bearings.clearance_um" = [400.0, 500.0, 600.0, 700.0]
-"operating.inlet_temperature_C" = [50.0, 60.0]
+"operating.inlet_temperature_C" = [45.0, 50.0, 55.0, 60.0]
 [settings]
 n_positions = 11
 '''
@@ -76,7 +77,7 @@ def run() -> list[dict]:
         wall, cpu, load, result = _one(study, **runner)
         walls[label] = wall
         assert result["computed"] == study.n_points and result["failed_points"] == 0
-        rows.append({"name": f"study, 8-point grid (16 THD curves + HB), {label}",
+        rows.append({"name": f"study, 16-point grid (32 THD curves + HB), {label}",
                      "value": wall, "unit": "s", "cpu_s": cpu, "target": "-",
                      "note": f"{result['tasks']} tasks; load before {load:.1f}; "
                              f"locks {result['write_locks']}"})
