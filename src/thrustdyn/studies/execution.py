@@ -324,7 +324,11 @@ def open_runner(dask: str | None = None, workers: int | None = None,
         raise InputError("--dask", dask, "Dask is not installed (pip install 'thrustdyn[dask]')") \
             from None
     if mode[0] == "local":
-        with LocalCluster(n_workers=mode[1], threads_per_worker=1, processes=True,
+        import dask as _dask
+
+        # the workers' statistical profiler samples every task's stack (CPU a study does not
+        # need); the nanny hands this config to the worker processes
+        with _dask.config.set({"distributed.worker.profile.enabled": False}), LocalCluster(n_workers=mode[1], threads_per_worker=1, processes=True,
                           dashboard_address=None) as cluster, Client(cluster) as client:
             yield Runner("dask", mode[1], client.get_executor(pure=False),
                          f"Dask LocalCluster, {mode[1]} workers")
