@@ -90,3 +90,38 @@ def n_to_kn(f_N):
 def kn_to_n(f_kN):
     """Force [N] = 1e3·F [kN]."""
     return f_kN * 1e3
+
+
+def rad_to_mrad(angle_rad):
+    """Angle [mrad] = 1e3·θ [rad]."""
+    return angle_rad * 1e3
+
+
+def m3_s_to_l_min(flow_m3_s):
+    """Volume flow [l/min] = 6e4·Q [m³/s] (1e3 l per m³, 60 s per min)."""
+    return flow_m3_s * 6e4
+
+
+def n_m_to_n_um(k_N_m):
+    """Stiffness [N/µm] = 1e-6·k [N/m]."""
+    return k_N_m * 1e-6
+
+
+def n_m_to_mn_m(k_N_m):
+    """Stiffness [MN/m] = 1e-6·k [N/m]."""
+    return k_N_m * 1e-6
+
+
+def mn_m_to_n_m(k_MN_m):
+    """Stiffness [N/m] = 1e6·k [MN/m]."""
+    return k_MN_m * 1e6
+
+
+def n_s_m_to_kn_s_mm(c_N_s_m):
+    """Damping coefficient [kN·s/mm] = 1e-6·c [N·s/m] (1e-3 kN per N, 1e-3 m per mm)."""
+    return c_N_s_m * 1e-6
+
+
+def w_to_kw(power_W):
+    """Power [kW] = 1e-3·P [W]."""
+    return power_W * 1e-3

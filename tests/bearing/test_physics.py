@@ -34,9 +34,9 @@ from thrustdyn.pad import (
 ISO = PadSolverOptions(thermal=False)
 
 
-def _bearing(clearance_um=260.0, speed_rpm=14000.0, inlet_C=55.0, options=ISO, **kw):
+def _bearing(clearance_um=260.0, speed_rpm=14000.0, inlet_temperature_C=55.0, options=ISO, **kw):
     return build_bearing("decamillo-2", clearance_um=clearance_um,
-                         speed_rpm=speed_rpm, inlet_temperature_C=inlet_C,
+                         speed_rpm=speed_rpm, inlet_temperature_C=inlet_temperature_C,
                          pad_options=options, **kw)
 
 
@@ -373,7 +373,7 @@ def test_cached_curve_needs_no_pad_solve(tmp_path, monkeypatch, capsys):
     x = np.linspace(first.x_min_m, first.x_max_m, 7)
     np.testing.assert_array_equal(again.force(x)[0], first.force(x)[0])
     with pytest.raises(AssertionError):  # another inlet temperature is another key
-        compute_curves(_bearing(inlet_C=56.0), n_positions=41, workers=1, cache_dir=tmp_path)
+        compute_curves(_bearing(inlet_temperature_C=56.0), n_positions=41, workers=1, cache_dir=tmp_path)
 
 
 def test_linear_pivot_in_series_softens_the_side():

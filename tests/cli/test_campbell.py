@@ -22,11 +22,11 @@ def test_campbell_json_given_tilting_stiffness():
     table = data["bending_table"]
     assert np.all(np.array(table["frequency_with_tilting_Hz"][:2])
                   > np.array(table["frequency_without_tilting_Hz"][:2]))
-    assert data["modes_at_case_speed"]["whirl"][:2] == ["backward", "forward"]
+    assert data["modes_at_study_speed"]["whirl"][:2] == ["backward", "forward"]
 
 
 def test_campbell_out_writes_netcdf_and_figures(tmp_path):
-    res = runner.invoke(app, ["campbell", "--case", "shaft speed", "--n-speeds", "4",
+    res = runner.invoke(app, ["campbell", "--study", "shaft speed", "--n-speeds", "4",
                               "--tilting-stiffness-Nm-rad", "1e6,0", "--out", str(tmp_path)])
     assert res.exit_code == 0, res.output
     for name in ("campbell.nc", "modes.nc", "bending_table.nc", "campbell.png",
@@ -35,11 +35,11 @@ def test_campbell_out_writes_netcdf_and_figures(tmp_path):
     ds = load_dataset(tmp_path / "campbell.nc")
     assert ds["frequency"].attrs["units"] == "Hz" and ds["speed"].attrs["units"] == "rpm"
     modes = load_dataset(tmp_path / "modes.nc")
-    assert modes.attrs["speed_rpm"] == 9000.0  # the case's speed (Table 4, §5.4)
+    assert modes.attrs["speed_rpm"] == 9000.0  # the study's speed (Table 4, §5.4)
 
 
 def test_campbell_bad_input_is_one_line_error():
-    for args in (["--case", "nope"], ["--tilting-stiffness-Nm-rad", "1e6"],
+    for args in (["--study", "nope"], ["--tilting-stiffness-Nm-rad", "1e6"],
                  ["--tilting-stiffness-Nm-rad", "-1,2"], ["--n-speeds", "0"],
                  ["--speed-min-rpm", "9000", "--speed-max-rpm", "6000"],
                  ["--tilting-stiffness-Nm-rad", "1,1", "--from-bearings"]):
@@ -49,21 +49,22 @@ def test_campbell_bad_input_is_one_line_error():
 
 
 def test_campbell_from_bearings_isothermal():
-    res = runner.invoke(app, ["campbell", "--json", "--case", "4", "--n-speeds", "3",
+    res = runner.invoke(app, ["campbell", "--json", "--study", "4", "--n-speeds", "3",
                               "--modes", "4", "--from-bearings", "--isothermal"])
     assert res.exit_code == 0, res.output
     data = json.loads(res.stdout)
     k1, k2 = data["tilting_stiffness_Nm_rad"]
-    assert k1 > 0 and k2 == 0.0  # case 4 (§5.4): bearing #1 only
+    assert k1 > 0 and k2 == 0.0  # study 4 (§5.4): bearing #1 only
     assert data["tilting_stiffness_detail"][1] is None
-    assert data["modes_at_case_speed"]["speed_rpm"] == 9000.0
+    assert data["study"]["paper_section"] == "5.4"
+    assert data["modes_at_study_speed"]["speed_rpm"] == 9000.0
 
 
-def test_campbell_all_cases_isothermal(tmp_path):
-    res = runner.invoke(app, ["campbell", "--all-cases", "--isothermal", "--json",
+def test_campbell_all_studies_isothermal(tmp_path):
+    res = runner.invoke(app, ["campbell", "--all-studies", "--isothermal", "--json",
                               "--out", str(tmp_path)])
     assert res.exit_code == 0, res.output
-    rows = json.loads(res.stdout)["cases"]
+    rows = json.loads(res.stdout)["studies"]
     assert [r["paper_section"] for r in rows] == ["5.1", "5.2", "5.3", "5.4"]
     for r in rows:
         assert r["frequency_with_tilting_Hz"][0] > r["frequency_without_tilting_Hz"][0]

@@ -30,8 +30,8 @@ def test_curves_json_reports_equilibrium_and_tilting_stiffness():
                                  "--positions", "11", "--workers", "1", "--json"])
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
-    (case,) = data["cases"]
-    eq = case["zero_load_equilibrium"]
+    (point,) = data["points"]
+    eq = point["zero_load_equilibrium"]
     assert eq["x_um"] == pytest.approx(300.0, rel=1e-6)  # identical sides balance mid-float
     assert eq["direct_load_N"] == pytest.approx(eq["reverse_load_N"], rel=1e-9)
     h = 300e-6
@@ -44,7 +44,7 @@ def test_curves_json_reports_equilibrium_and_tilting_stiffness():
     n = bearing.direct.n_pads
     assert eq["direct_load_N"] == pytest.approx(n * w_pad, rel=1e-9)
     assert eq["damping_N_s_m"] == pytest.approx(2 * n * c_free_pad, rel=1e-6)
-    tilt = case["tilting_stiffness"]
+    tilt = point["tilting_stiffness"]
     assert tilt["x_um"] == pytest.approx(eq["x_um"])
     assert tilt["total_Nm_rad"] == pytest.approx(tilt["direct_Nm_rad"] + tilt["reverse_Nm_rad"])
     assert tilt["direct_Nm_rad"] > 0
@@ -54,7 +54,7 @@ def test_curves_json_reports_equilibrium_and_tilting_stiffness():
 
 @pytest.mark.parametrize("option, values, varied", [
     ("--clearance-um", "260,600", "clearance_um"),   # paper Fig. 15
-    ("--inlet-C", "40,55,70", "inlet_C"),            # Fig. 17
+    ("--inlet-C", "40,55,70", "inlet_temperature_C"),            # Fig. 17
     ("--speed-rpm", "6000,15000", "speed_rpm"),      # Fig. 19
 ])
 def test_curves_family_writes_netcdf_and_figures(tmp_path, option, values, varied):
@@ -64,25 +64,25 @@ def test_curves_family_writes_netcdf_and_figures(tmp_path, option, values, varie
     result = runner.invoke(app, ["curves", option, values, "--isothermal", "--positions", "9",
                                  "--workers", "1", "--no-tilting", "--out", str(out), "--json"])
     assert result.exit_code == 0, result.output
-    cases = json.loads(result.stdout)["cases"]
+    points = json.loads(result.stdout)["points"]
     expected = [float(v) for v in values.split(",")]
-    assert [case[varied] for case in cases] == expected
+    assert [point[varied] for point in points] == expected
     files = sorted(p.name for p in out.iterdir())
     assert {"forces.png", "damping.png", "stiffness.png"} <= set(files)
     assert all((out / name).stat().st_size > 10_000 for name in ("forces.png", "damping.png"))
     nc = [f for f in files if f.endswith(".nc")]
     assert len(nc) == len(expected)
-    for case in cases:
-        ds = load_dataset(case["netcdf"])
+    for point in points:
+        ds = load_dataset(point["netcdf"])
         assert all("units" in ds[name].attrs for name in ds.variables)
         assert ds["force_N"].attrs["units"] == "N" and "inputs" in ds.attrs
         curves = BearingCurves.from_dataset(ds)
-        assert curves.inputs["clearance_m"] == pytest.approx(case["clearance_um"] * 1e-6)
-        assert curves.inputs["speed_rad_s"] == pytest.approx(case["speed_rpm"] * np.pi / 30)
-        assert curves.inputs["inlet_temperature_K"] == pytest.approx(case["inlet_C"] + 273.15)
-        x0 = case["zero_load_equilibrium"]["x_um"] * 1e-6
+        assert curves.inputs["clearance_m"] == pytest.approx(point["clearance_um"] * 1e-6)
+        assert curves.inputs["speed_rad_s"] == pytest.approx(point["speed_rpm"] * np.pi / 30)
+        assert curves.inputs["inlet_temperature_K"] == pytest.approx(point["inlet_temperature_C"] + 273.15)
+        x0 = point["zero_load_equilibrium"]["x_um"] * 1e-6
         assert float(curves.stiffness(x0)) == pytest.approx(
-            case["zero_load_equilibrium"]["stiffness_N_m"], rel=1e-9)
+            point["zero_load_equilibrium"]["stiffness_N_m"], rel=1e-9)
 
 
 def _synthetic_family():

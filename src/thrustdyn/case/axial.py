@@ -24,6 +24,7 @@ from thrustdyn.models.axial import (
     SpringLink,
 )
 from thrustdyn.models.axial.one_mass import position_for_force
+from thrustdyn.units import kn_to_n, um_to_m
 
 
 def expand_preset(spec: ChainSpec, bearing_names: list[str]) -> ChainSpec:
@@ -155,7 +156,7 @@ def build_chain(
             if orientation is None:
                 first = names.index(link.bearing) == 0 if link.bearing in names else False
                 orientation = 1 if (load_mode == "loader" and first and len(names) > 1) else -1
-            x_ref = link.x_ref_um * 1e-6 if link.x_ref_um is not None else _zero_load_position(law)
+            x_ref = um_to_m(link.x_ref_um) if link.x_ref_um is not None else _zero_load_position(law)
             links.append(FilmLink(link.name or link.bearing, link.pads, link.collar, law,
                                   x_ref, orientation))
         elif isinstance(link, SpringLinkSpec):
@@ -264,7 +265,7 @@ def case_axial_system(case, *, static_load_kN: float | None = None,
     -------
     CaseSystem
     """
-    load_N = 1e3 * (case.operating.static_load_kN if static_load_kN is None else static_load_kN)
+    load_N = kn_to_n(case.operating.static_load_kN if static_load_kN is None else static_load_kN)
     exc = case.excitation.amplitude_N if excitation_N is None else excitation_N
     if laws is None:
         pivots = None

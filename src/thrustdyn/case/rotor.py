@@ -17,7 +17,7 @@ from thrustdyn.models.lateral import (
     BearingSupport, Disk, Material, Rotor, ShaftElement, TiltSpring, mesh_nodes,
 )
 from thrustdyn.parameter_sets.rig_rotor import RIG_ROTOR
-from thrustdyn.units import mm_to_m
+from thrustdyn.units import gpa_to_pa, mm_to_m
 
 
 @dataclass(frozen=True)
@@ -44,7 +44,7 @@ def rig_material() -> Material:
     Material
         In SI (Pa, kg/m³).
     """
-    young_Pa = RIG_ROTOR["young_modulus_GPa"] * 1e9
+    young_Pa = gpa_to_pa(RIG_ROTOR["young_modulus_GPa"])
     return Material(young_Pa=young_Pa, shear_Pa=young_Pa / (2.0 * (1.0 + RIG_ROTOR["poisson_ratio"])),
                     density_kg_m3=RIG_ROTOR["density_kg_m3"])
 

@@ -3,8 +3,9 @@
 Mirrors thrustdyn.models.lateral.campbell_diagram / modal_analysis and
 thrustdyn.studies.table4_tilting.tilting_effect on the rig rotor (thrustdyn.case.build_rig_rotor).
 The collar tilting stiffness is either given (--tilting-stiffness-Nm-rad K1,K2; 0 = bearing
-absent) or computed by the bearing layer for the Table 4 study chosen by --case
-(--from-bearings); with neither, the rotor has no tilting stiffness.
+absent) or computed by the bearing layer for the Table 4 study chosen by --study
+(--from-bearings); with neither, the rotor has no tilting stiffness. --all-studies gives Tables
+5-6 over the four Table 4 studies.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from thrustdyn.cli.common import (
     JSON_OPTION, OUT_OPTION, emit_json, parse_float_list, prepare_out, run_guarded,
 )
 from thrustdyn.errors import InputError
+from thrustdyn.units import m_to_um
 
 
 def parse_pair(field: str, raw: str) -> tuple[float, float]:
@@ -28,8 +30,8 @@ def parse_pair(field: str, raw: str) -> tuple[float, float]:
     return values[0], values[1]
 
 
-def run_all_cases(isothermal, workers, json_output, out):
-    """Tables 5 and 6 over the four Table 4 cases, tilting stiffness from the bearing layer."""
+def run_all_studies(isothermal, workers, json_output, out):
+    """Tables 5 and 6 over the four Table 4 studies, tilting stiffness from the bearing layer."""
     from thrustdyn.studies.table4_tilting import table4_tilting_study
     from thrustdyn.pad.options import PadSolverOptions
 
@@ -38,13 +40,13 @@ def run_all_cases(isothermal, workers, json_output, out):
     rows = []
     for entry, pair, effect in zip(study.studies, study.stiffness, study.effects):
         rows.append({
-            "case": entry.title, "paper_section": entry.paper_section,
+            "study": entry.title, "paper_section": entry.paper_section,
             "speed_rpm": entry.speed_rpm, "clearance_um": entry.clearance_um,
             "tilting_stiffness_Nm_rad": [None if s is None else s.total_Nm_rad for s in pair],
             "frequency_without_tilting_Hz": effect.frequency_without_Hz,
             "frequency_with_tilting_Hz": effect.frequency_with_Hz,
             "whirl": list(effect.with_tilting.whirl)})
-    result = {"thermal": not isothermal, "cases": rows}
+    result = {"thermal": not isothermal, "studies": rows}
     if out is not None:
         from thrustdyn.netcdf import save_dataset
 
@@ -56,19 +58,19 @@ def run_all_cases(isothermal, workers, json_output, out):
         for r in rows:
             k = ", ".join("-" if v is None else f"{v:.4g}" for v in r["tilting_stiffness_Nm_rad"])
             f0, f1 = r["frequency_without_tilting_Hz"], r["frequency_with_tilting_Hz"]
-            typer.echo(f"{r['case']:16s} K_tilt [N·m/rad] {k:24s} modes 1-2: "
+            typer.echo(f"{r['study']:16s} K_tilt [N·m/rad] {k:24s} modes 1-2: "
                        f"{f0[0]:.1f}/{f0[1]:.1f} -> {f1[0]:.1f}/{f1[1]:.1f} Hz")
     return result
 
 
-def run_campbell(case_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, tilting_raw,
+def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, tilting_raw,
                  from_bearings, isothermal, workers, json_output, out):
     from thrustdyn.case import build_rig_rotor, rig_nodes_for
     from thrustdyn.models.lateral import campbell_diagram
     from thrustdyn.parameter_sets import RIG_ROTOR, get_table4_study
     from thrustdyn.studies.table4_tilting import study_tilting_stiffness, tilting_effect
 
-    study = get_table4_study(case_name)
+    study = get_table4_study(study_name)
     if tilting_raw is not None and from_bearings:
         raise InputError("--from-bearings", True, "give either it or --tilting-stiffness-Nm-rad")
     stiffness_detail = None
@@ -82,7 +84,7 @@ def run_campbell(case_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, til
         tilting = tuple(0.0 if s is None else s.total_Nm_rad for s in pair)
         stiffness_detail = [None if s is None else {
             "direct_Nm_rad": s.direct_Nm_rad, "reverse_Nm_rad": s.reverse_Nm_rad,
-            "total_Nm_rad": s.total_Nm_rad, "x_um": s.x_m * 1e6} for s in pair]
+            "total_Nm_rad": s.total_Nm_rad, "x_um": m_to_um(s.x_m)} for s in pair]
         source = "bearing layer" + (" (isothermal)" if isothermal else " (THD)")
     else:
         tilting = (0.0, 0.0)
@@ -95,7 +97,7 @@ def run_campbell(case_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, til
     nodes = rig_nodes_for(rotor.node_positions_m)
 
     result = {
-        "case": {"name": study.title, "paper_section": study.paper_section,
+        "study": {"name": study.title, "paper_section": study.paper_section,
                  "bearings_installed": list(study.installed), "clearance_um": study.clearance_um,
                  "speed_rpm": study.speed_rpm, "inlet_temperature_C": study.inlet_temperature_C},
         "journal_stiffness_N_m": RIG_ROTOR["calibrated_journal_stiffness_N_m"],
@@ -105,7 +107,7 @@ def run_campbell(case_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, til
         "rotor_mass_kg": rotor.mass_kg,
         "campbell": {"speed_rpm": campbell.speed_rpm, "frequency_Hz": campbell.frequency_Hz,
                      "whirl_ratio": campbell.whirl_ratio, "damping_ratio": campbell.damping_ratio},
-        "modes_at_case_speed": {
+        "modes_at_study_speed": {
             "speed_rpm": study.speed_rpm, "frequency_Hz": modes.frequency_Hz,
             "whirl": list(modes.whirl), "damping_ratio": modes.damping_ratio},
         "bending_table": {
@@ -135,7 +137,7 @@ def _write_outputs(out: Path, rotor, campbell, effect, nodes, study, tilting, re
     from thrustdyn.netcdf import save_dataset
     from thrustdyn.plots.lateral import plot_campbell, plot_mode_shapes, plot_rotor_model
 
-    attrs = {"case": study.title, "tilting_stiffness_Nm_rad_1": tilting[0],
+    attrs = {"study": study.title, "tilting_stiffness_Nm_rad_1": tilting[0],
              "tilting_stiffness_Nm_rad_2": tilting[1]}
     for name, ds in (("campbell.nc", campbell.to_dataset()),
                      ("modes.nc", effect.with_tilting.to_dataset()),
@@ -160,8 +162,8 @@ def _write_outputs(out: Path, rotor, campbell, effect, nodes, study, tilting, re
 def register(app: typer.Typer) -> None:
     @app.command("campbell")
     def campbell_command(
-        case: str = typer.Option("axial load", "--case",
-                                 help="Table 4 study: 'axial load', 'axial clearance', "
+        study: str = typer.Option("axial load", "--study",
+                                  help="Table 4 study: 'axial load', 'axial clearance', "
                                       "'oil temperature', 'shaft speed' (or 1-4)"),
         speed_min_rpm: float = typer.Option(6000.0, "--speed-min-rpm"),
         speed_max_rpm: float = typer.Option(15000.0, "--speed-max-rpm"),
@@ -176,17 +178,17 @@ def register(app: typer.Typer) -> None:
         isothermal: bool = typer.Option(False, "--isothermal",
                                         help="With --from-bearings: no energy equation"),
         workers: Optional[int] = typer.Option(1, "--workers", help="Processes for the pads"),
-        all_cases: bool = typer.Option(
-            False, "--all-cases",
+        all_studies: bool = typer.Option(
+            False, "--all-studies",
             help="Tables 5-6: tilting stiffness (bearing layer) and bending frequencies with and "
-                 "without it for the four Table 4 cases"),
+                 "without it for the four Table 4 studies"),
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
     ):
         """Campbell diagram (with the 1X line) and the first bending modes of the rig rotor,
         with and without the collar tilting stiffness (paper Figs. 21-22, Tables 5-6)."""
-        if all_cases:
-            run_guarded(run_all_cases, isothermal, workers, json_output, out)
+        if all_studies:
+            run_guarded(run_all_studies, isothermal, workers, json_output, out)
             return
-        run_guarded(run_campbell, case, speed_min_rpm, speed_max_rpm, n_speeds, modes,
+        run_guarded(run_campbell, study, speed_min_rpm, speed_max_rpm, n_speeds, modes,
                     tilting_stiffness, from_bearings, isothermal, workers, json_output, out)

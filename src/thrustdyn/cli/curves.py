@@ -22,19 +22,20 @@ from thrustdyn.cli.common import (
     parse_float_list,
     run_guarded,
 )
+from thrustdyn.units import m_to_um
 
 
-def _label(case: dict, varied: list[str]) -> str:
-    units = {"clearance_um": "µm", "inlet_C": "°C", "speed_rpm": "rpm"}
-    names = {"clearance_um": "cl", "inlet_C": "T_in", "speed_rpm": "n"}
-    return ", ".join(f"{names[k]} = {case[k]:g} {units[k]}" for k in varied)
+def _label(point: dict, varied: list[str]) -> str:
+    units = {"clearance_um": "µm", "inlet_temperature_C": "°C", "speed_rpm": "rpm"}
+    names = {"clearance_um": "cl", "inlet_temperature_C": "T_in", "speed_rpm": "n"}
+    return ", ".join(f"{names[k]} = {point[k]:g} {units[k]}" for k in varied)
 
 
-def _file_tag(case: dict) -> str:
-    return f"cl{case['clearance_um']:g}um_{case['speed_rpm']:g}rpm_{case['inlet_C']:g}C"
+def _file_tag(point: dict) -> str:
+    return f"cl{point['clearance_um']:g}um_{point['speed_rpm']:g}rpm_{point['inlet_temperature_C']:g}C"
 
 
-def run_curves(bearing_name, reverse_name, clearances, speeds, inlets, lubricant, isothermal,
+def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperatures_C, lubricant, isothermal,
                positions, workers, tilt_mode, edge_fraction, tilting, use_cache, json_output, out):
     from thrustdyn.bearing import collar_tilting_stiffness, compute_curves, zero_load_equilibrium
     from thrustdyn.case import build_bearing
@@ -44,39 +45,40 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlets, lubricant
     out = prepare_out(out)
     options = PadSolverOptions(thermal=not isothermal)
     progress = progress_enabled(json_output)
-    cases, family, labels = [], [], []
-    grid = list(itertools.product(clearances, speeds, inlets))
+    points, family, labels = [], [], []
+    grid = list(itertools.product(clearances, speeds, inlet_temperatures_C))
     varied = [name for name, values in (("clearance_um", clearances), ("speed_rpm", speeds),
-                                        ("inlet_C", inlets)) if len(values) > 1]
-    for clearance_um, speed_rpm, inlet_C in grid:
+                                        ("inlet_temperature_C", inlet_temperatures_C)) if len(values) > 1]
+    for clearance_um, speed_rpm, inlet_temperature_C in grid:
         bearing = build_bearing(
             bearing_name, clearance_um=clearance_um, speed_rpm=speed_rpm,
-            inlet_temperature_C=inlet_C, lubricant=lubricant, reverse=reverse_name,
+            inlet_temperature_C=inlet_temperature_C, lubricant=lubricant, reverse=reverse_name,
             pad_options=options)
         curves = compute_curves(bearing, n_positions=positions, workers=workers,
                                 progress=progress, tilt_mode=tilt_mode,
                                 edge_fraction=edge_fraction, use_cache=use_cache)
         eq = zero_load_equilibrium(curves)
-        case = {"bearing": bearing_name, "reverse_bearing": reverse_name or bearing_name,
-                "clearance_um": clearance_um, "speed_rpm": speed_rpm, "inlet_C": inlet_C,
+        point = {"bearing": bearing_name, "reverse_bearing": reverse_name or bearing_name,
+                "clearance_um": clearance_um, "speed_rpm": speed_rpm,
+                "inlet_temperature_C": inlet_temperature_C,
                 "lubricant": lubricant, "thermal": not isothermal, "tilt_mode": tilt_mode,
-                "table_um": [curves.x_min_m * 1e6, curves.x_max_m * 1e6],
+                "table_um": [m_to_um(curves.x_min_m), m_to_um(curves.x_max_m)],
                 "zero_load_equilibrium": {
-                    "x_um": eq.x_m * 1e6, "stiffness_N_m": eq.stiffness_N_m,
+                    "x_um": m_to_um(eq.x_m), "stiffness_N_m": eq.stiffness_N_m,
                     "damping_N_s_m": eq.damping_N_s_m, "direct_load_N": eq.direct_load_N,
                     "reverse_load_N": eq.reverse_load_N}}
         if tilting:
             tilt = collar_tilting_stiffness(bearing, eq.x_m, workers=workers, curves=curves)
-            case["tilting_stiffness"] = {
+            point["tilting_stiffness"] = {
                 "direct_Nm_rad": tilt.direct_Nm_rad, "reverse_Nm_rad": tilt.reverse_Nm_rad,
-                "total_Nm_rad": tilt.total_Nm_rad, "x_um": tilt.x_m * 1e6}
-        label = _label(case, varied) if varied else ""
+                "total_Nm_rad": tilt.total_Nm_rad, "x_um": m_to_um(tilt.x_m)}
+        label = _label(point, varied) if varied else ""
         if out is not None:
             from thrustdyn.netcdf import save_dataset
 
-            path = save_dataset(curves.to_dataset(), out / f"curves_{_file_tag(case)}.nc")
-            case["netcdf"] = str(path)
-        cases.append(case)
+            path = save_dataset(curves.to_dataset(), out / f"curves_{_file_tag(point)}.nc")
+            point["netcdf"] = str(path)
+        points.append(point)
         family.append(curves)
         labels.append(label)
     if out is not None:
@@ -84,8 +86,8 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlets, lubricant
 
         title = f"{bearing_name}: " + (", ".join(
             f"{k} {v}" for k, v in (("cl", f"{clearances[0]:g} µm"), ("n", f"{speeds[0]:g} rpm"),
-                                    ("T_in", f"{inlets[0]:g} °C"))
-            if {"cl": "clearance_um", "n": "speed_rpm", "T_in": "inlet_C"}[k] not in varied))
+                                    ("T_in", f"{inlet_temperatures_C[0]:g} °C"))
+            if {"cl": "clearance_um", "n": "speed_rpm", "T_in": "inlet_temperature_C"}[k] not in varied))
         figures = {"forces.png": plot_forces(family, labels, title),
                    "damping.png": plot_damping(family, labels, title),
                    "stiffness.png": plot_stiffness(family, labels, title)}
@@ -94,17 +96,17 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlets, lubricant
         for name, fig in figures.items():
             fig.savefig(out / name, dpi=120)
             plt.close(fig)
-    result = {"cases": cases}
+    result = {"points": points}
     if json_output:
         emit_json(to_jsonable(result))
     else:
-        for case in cases:
-            eq = case["zero_load_equilibrium"]
-            line = (f"{case['bearing']} cl {case['clearance_um']:g} µm, {case['speed_rpm']:g} rpm, "
-                    f"{case['inlet_C']:g} °C: x0 = {eq['x_um']:.2f} µm, "
+        for point in points:
+            eq = point["zero_load_equilibrium"]
+            line = (f"{point['bearing']} cl {point['clearance_um']:g} µm, {point['speed_rpm']:g} rpm, "
+                    f"{point['inlet_temperature_C']:g} °C: x0 = {eq['x_um']:.2f} µm, "
                     f"k = {eq['stiffness_N_m']:.4g} N/m, C = {eq['damping_N_s_m']:.4g} N·s/m")
-            if "tilting_stiffness" in case:
-                line += f", K_tilt = {case['tilting_stiffness']['total_Nm_rad']:.4g} N·m/rad"
+            if "tilting_stiffness" in point:
+                line += f", K_tilt = {point['tilting_stiffness']['total_Nm_rad']:.4g} N·m/rad"
             typer.echo(line)
         if out is not None:
             typer.echo(f"wrote {out}")
@@ -120,7 +122,7 @@ def register(app: typer.Typer) -> None:
         clearance_um: List[str] = typer.Option(["260"], "--clearance-um",
                                                help="Total axial float [µm]; repeat or comma list"),
         speed_rpm: List[str] = typer.Option(["14000"], "--speed-rpm", help="Speed [rpm]"),
-        inlet_C: List[str] = typer.Option(["55"], "--inlet-C", help="Oil inlet temperature [°C]"),
+        inlet_temperature_C: List[str] = typer.Option(["55"], "--inlet-C", help="Oil inlet temperature [°C]"),
         lubricant: str = typer.Option("ISO VG32", "--lubricant"),
         isothermal: bool = typer.Option(False, "--isothermal", help="No energy equation"),
         positions: int = typer.Option(41, "--positions", help="Collar positions over the float"),
@@ -140,7 +142,7 @@ def register(app: typer.Typer) -> None:
         def _run():
             return run_curves(
                 bearing, reverse_bearing, parse_float_list("clearance_um", clearance_um),
-                parse_float_list("speed_rpm", speed_rpm), parse_float_list("inlet_C", inlet_C),
+                parse_float_list("speed_rpm", speed_rpm), parse_float_list("inlet_temperature_C", inlet_temperature_C),
                 lubricant, isothermal, positions, workers, tilt_mode, edge_fraction, tilting,
                 cache, json_output, out)
 

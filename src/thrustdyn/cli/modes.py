@@ -18,11 +18,10 @@ from thrustdyn.units import kn_to_n, m_to_um
 
 def _laws(case, spec, progress: bool, **curve_options):
     """Bearing laws of the case (BearingCurves, cached by the bearing layer)."""
-    from thrustdyn.case import film_pivots
-    from thrustdyn.studies.chain_stiffness import case_bearing_laws
+    from thrustdyn.case import case_bearing_laws, film_pivots
 
     pivots = film_pivots(spec, [b.name for b in case.bearings]) if spec is not None else None
-    return case_bearing_laws(case, pivots, progress=progress, **curve_options)
+    return case_bearing_laws(case, pivots=pivots, progress=progress, **curve_options)
 
 
 def run_stiffness_study(case, laws, load, out, result):

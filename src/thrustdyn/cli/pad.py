@@ -9,12 +9,12 @@ import typer
 from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out, run_guarded
 
 
-def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_C, isothermal, turbulent,
+def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C, isothermal, turbulent,
            n_r, n_theta, carry_over, min_film_um, wall_htc):
     from thrustdyn.errors import InputError
     from thrustdyn.pad import PadSolverOptions, solve_pad_film, solve_pad_load
     from thrustdyn.case import build_lubricant, build_pad_geometry
-    from thrustdyn.units import celsius_to_kelvin, rpm_to_rad_s
+    from thrustdyn.units import celsius_to_kelvin, kn_to_n, rpm_to_rad_s, um_to_m
 
     if (load_kN is None) == (film_um is None):
         raise InputError("--load-kN/--film-um", (load_kN, film_um), "give exactly one of them")
@@ -22,18 +22,18 @@ def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_C, isothermal,
     oil = build_lubricant(lubricant)
     options = PadSolverOptions(
         n_r=n_r, n_theta=n_theta, thermal=not isothermal, turbulent=turbulent,
-        carry_over=carry_over, min_film_m=min_film_um * 1e-6, wall_heat_transfer_W_m2K=wall_htc,
+        carry_over=carry_over, min_film_m=um_to_m(min_film_um), wall_heat_transfer_W_m2K=wall_htc,
     )
-    run = dict(speed_rad_s=rpm_to_rad_s(speed_rpm), inlet_temperature_K=celsius_to_kelvin(inlet_C),
+    run = dict(speed_rad_s=rpm_to_rad_s(speed_rpm), inlet_temperature_K=celsius_to_kelvin(inlet_temperature_C),
                options=options)
     if load_kN is not None:
         if not load_kN > 0:
             raise InputError("--load-kN", load_kN, "must be > 0")
-        sol = solve_pad_load(geometry, oil, load_N=load_kN * 1e3 / geometry.n_pads, **run)
+        sol = solve_pad_load(geometry, oil, load_N=kn_to_n(load_kN) / geometry.n_pads, **run)
     else:
         if not film_um > 0:
             raise InputError("--film-um", film_um, "must be > 0")
-        sol = solve_pad_film(geometry, oil, film_m=film_um * 1e-6, **run)
+        sol = solve_pad_film(geometry, oil, film_m=um_to_m(film_um), **run)
     return geometry, oil, options, sol
 
 
@@ -45,25 +45,28 @@ def _limits(max_temperature_C, min_film_check_um):
 
 def _summary(geometry, sol, inputs, limits, options) -> dict:
     from thrustdyn.pad import design_checks
+    from thrustdyn.units import (
+        kelvin_to_celsius, m3_s_to_l_min, m_to_um, n_to_kn, pa_to_mpa, rad_to_mrad, w_to_kw,
+    )
 
     s = sol
     return {
         "inputs": inputs,
         "n_pads": geometry.n_pads,
-        "side_load_kN": s.load_N * geometry.n_pads * 1e-3,
+        "side_load_kN": n_to_kn(s.load_N * geometry.n_pads),
         "pad_load_N": s.load_N,
-        "film_pivot_um": s.film_pivot_m * 1e6,
-        "h_min_um": s.h_min_m * 1e6,
-        "h_max_um": s.h_max_m * 1e6,
-        "pitch_mrad": s.pitch_rad * 1e3,
-        "roll_mrad": s.roll_rad * 1e3,
-        "p_max_MPa": s.p_max_Pa * 1e-6,
-        "T_max_C": s.T_max_K - 273.15,
-        "T_outlet_C": s.T_mean_outlet_K - 273.15,
+        "film_pivot_um": m_to_um(s.film_pivot_m),
+        "h_min_um": m_to_um(s.h_min_m),
+        "h_max_um": m_to_um(s.h_max_m),
+        "pitch_mrad": rad_to_mrad(s.pitch_rad),
+        "roll_mrad": rad_to_mrad(s.roll_rad),
+        "p_max_MPa": pa_to_mpa(s.p_max_Pa),
+        "T_max_C": kelvin_to_celsius(s.T_max_K),
+        "T_outlet_C": kelvin_to_celsius(s.T_mean_outlet_K),
         "Re_max": s.Re_max,
         "power_loss_pad_W": s.power_loss_W,
-        "power_loss_side_kW": s.power_loss_W * geometry.n_pads * 1e-3,
-        "leading_edge_flow_pad_l_min": s.flow_m3_s * 6e4,
+        "power_loss_side_kW": w_to_kw(s.power_loss_W * geometry.n_pads),
+        "leading_edge_flow_pad_l_min": m3_s_to_l_min(s.flow_m3_s),
         "squeeze_coefficient_pad_N_s_m": s.squeeze_coefficient_N_s_m,
         "moment_residual_Nm": s.moment_residual_Nm,
         "thermal": s.thermal,
@@ -81,7 +84,7 @@ def register(app: typer.Typer) -> None:
         load_kN: float = typer.Option(None, "--load-kN", help="Load of the whole bearing side, in kN (shared equally by its pads; the paper's Figs. 8-9 use 10 kN)."),
         film_um: float = typer.Option(None, "--film-um", help="Film at the pivot [µm] instead of a load."),
         speed_rpm: float = typer.Option(14000.0, "--speed-rpm", help="Collar speed, in rpm."),
-        inlet_C: float = typer.Option(55.0, "--inlet-C", help="Oil inlet temperature [°C]."),
+        inlet_temperature_C: float = typer.Option(55.0, "--inlet-C", help="Oil inlet temperature [°C]."),
         lubricant: str = typer.Option("ISO VG32", "--lubricant", help="Named lubricant."),
         isothermal: bool = typer.Option(False, "--isothermal", help="No energy equation (viscosity at inlet temperature)."),
         turbulent: bool = typer.Option(False, "--turbulent", help="Ng–Pan turbulent film (laminar below Re 1000, full above 2000)."),
@@ -99,12 +102,12 @@ def register(app: typer.Typer) -> None:
         films, power loss. Example: thrustdyn pad --bearing decamillo-1 --load-kN 10
         --speed-rpm 14000 --inlet-C 55."""
         inputs = dict(bearing=bearing, load_kN=load_kN, film_um=film_um, speed_rpm=speed_rpm,
-                      inlet_C=inlet_C, lubricant=lubricant, isothermal=isothermal,
+                      inlet_temperature_C=inlet_temperature_C, lubricant=lubricant, isothermal=isothermal,
                       turbulent=turbulent, n_r=n_r, n_theta=n_theta, carry_over=carry_over,
                       min_film_um=min_film_um, wall_htc_W_m2K=wall_htc,
                       max_temperature_C=max_temperature_C, min_film_check_um=min_film_check_um)
         geometry, oil, options, sol = run_guarded(
-            _solve, bearing, lubricant, load_kN, film_um, speed_rpm, inlet_C, isothermal,
+            _solve, bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C, isothermal,
             turbulent, n_r, n_theta, carry_over, min_film_um, wall_htc)
         limits = run_guarded(_limits, max_temperature_C, min_film_check_um)
         summary = _summary(geometry, sol, inputs, limits, options)

@@ -14,6 +14,7 @@ from typing import Optional
 import numpy as np
 import typer
 
+from thrustdyn.units import hz_to_rad_s, kn_to_n, m_to_um
 from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out, progress_enabled, run_guarded
 
 
@@ -33,8 +34,8 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
     cs = case_axial_system(case, static_load_kN=base, excitation_N=amplitude_N,
                            n_positions=positions, isothermal=isothermal, workers=workers,
                            progress=progress_enabled(json_output))
-    law = TrapezoidLoad(level_N=level * 1e3, ramp_up_s=ramp_up_s, hold_s=hold_s,
-                        ramp_down_s=ramp_down_s, base_N=base * 1e3)
+    law = TrapezoidLoad(level_N=kn_to_n(level), ramp_up_s=ramp_up_s, hold_s=hold_s,
+                        ramp_down_s=ramp_down_s, base_N=kn_to_n(base))
     x0 = static_equilibrium(cs.system)
     if frequency_Hz is None:  # default: the first undamped natural frequency at the base load
         frequency_Hz = float(linear_modes_at(cs.system, x0).undamped_frequency_Hz[0])
@@ -48,7 +49,7 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
     if n_t > 2_000_000:
         raise InputError("duration_s", T_end, f"{n_t} output samples: shorten or lower --points-per-cycle")
     t_eval = np.linspace(0.0, T_end, n_t)
-    res = integrate(cs.system, (0.0, T_end), SineExcitation(2 * np.pi * frequency_Hz),
+    res = integrate(cs.system, (0.0, T_end), SineExcitation(hz_to_rad_s(frequency_Hz)),
                     load_law=law, x0=x0, t_eval=t_eval, method=method, max_step=period / 8)
     mids, p2p = res.envelope(period)
     summary = {
@@ -58,9 +59,9 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
                         "hold_s": hold_s, "ramp_down_s": ramp_down_s},
         "duration_s": T_end, "method": method, "n_samples": int(res.t_s.size),
         "rhs_evaluations": res.n_rhs,
-        "max_peak_to_peak_um": float(p2p.max() * 1e6) if p2p.size else None,
-        "final_peak_to_peak_um": float(p2p[-1] * 1e6) if p2p.size else None,
-        "min_film_um": float((res.min_gap_m if res.min_film_m is None else res.min_film_m).min() * 1e6),
+        "max_peak_to_peak_um": float(m_to_um(p2p.max())) if p2p.size else None,
+        "final_peak_to_peak_um": float(m_to_um(p2p[-1])) if p2p.size else None,
+        "min_film_um": float(m_to_um((res.min_gap_m if res.min_film_m is None else res.min_film_m).min())),
     }
     if out is not None:
         import matplotlib.pyplot as plt

@@ -12,7 +12,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from thrustdyn.units import m_to_um, n_to_kn  # noqa: E402
+from thrustdyn.units import m_to_um, n_m_to_n_um, n_s_m_to_kn_s_mm, n_to_kn  # noqa: E402
 
 
 def _family(curves, labels):
@@ -97,10 +97,9 @@ def plot_damping(curves, labels=None, title: str | None = None):
         c_d, c_r = c.side_damping(x)
         tag = f" ({label})" if label else ""
         x_um = m_to_um(x)
-        # N·s/m -> kN·s/mm: kN per N (1e-3) and m per mm (1e-3)
-        ax.plot(x_um, n_to_kn(total) * 1e-3, color=f"C{i}", label=f"total{tag}")
-        ax.plot(x_um, n_to_kn(c_d) * 1e-3, color=f"C{i}", ls=":", lw=0.8)
-        ax.plot(x_um, n_to_kn(c_r) * 1e-3, color=f"C{i}", ls="--", lw=0.8)
+        ax.plot(x_um, n_s_m_to_kn_s_mm(total), color=f"C{i}", label=f"total{tag}")
+        ax.plot(x_um, n_s_m_to_kn_s_mm(c_d), color=f"C{i}", ls=":", lw=0.8)
+        ax.plot(x_um, n_s_m_to_kn_s_mm(c_r), color=f"C{i}", ls="--", lw=0.8)
     ax.set(xlabel="collar position x [µm]", ylabel="damping C(x) [kN·s/mm]", yscale="log",
            title=f"squeeze damping ({family[0].tilt_mode} tilt); dotted direct, dashed reverse")
     ax.grid(True, alpha=0.3)
@@ -132,8 +131,7 @@ def plot_stiffness(curves, labels=None, title: str | None = None):
     fig, ax = plt.subplots(figsize=(6.5, 4.2), constrained_layout=True)
     for i, (c, label) in enumerate(zip(family, labels)):
         x = _positions(c)
-        # N/m -> N/µm: m per µm
-        ax.plot(m_to_um(x), c.stiffness(x) * 1e-6, color=f"C{i}", label=label)
+        ax.plot(m_to_um(x), n_m_to_n_um(c.stiffness(x)), color=f"C{i}", label=label)
     ax.set(xlabel="collar position x [µm]", ylabel="stiffness k(x) [N/µm]", yscale="log")
     ax.grid(True, alpha=0.3)
     if any(labels):

@@ -7,7 +7,7 @@ import math
 import numpy as np
 from matplotlib.figure import Figure
 
-from thrustdyn.units import hz_to_rad_s, n_to_kn, rad_s_to_hz
+from thrustdyn.units import hz_to_rad_s, mn_m_to_n_m, n_m_to_mn_m, n_to_kn, rad_s_to_hz
 
 
 def plot_chain_modes(modes, title: str = "Linearised axial modes") -> Figure:
@@ -76,8 +76,8 @@ def plot_chain_stiffness(study, title: str = "Rig axial mode vs support and pivo
     m = study.shaft_mass_kg
     sec = ax_f.secondary_yaxis(
         "right",
-        functions=(lambda f: m * hz_to_rad_s(np.asarray(f)) ** 2 / 1e6,  # [MN/m]
-                   lambda k: rad_s_to_hz(np.sqrt(np.clip(np.asarray(k), 0, None) * 1e6 / m))),
+        functions=(lambda f: n_m_to_mn_m(m * hz_to_rad_s(np.asarray(f)) ** 2),
+                   lambda k: rad_s_to_hz(np.sqrt(mn_m_to_n_m(np.clip(np.asarray(k), 0, None)) / m))),
     )
     sec.set_ylabel("stiffness the shaft sees m·ω² [MN/m]")
     ax_f.set_xlabel("support stiffness of bearing #2 [N/m]")

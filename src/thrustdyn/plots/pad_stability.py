@@ -6,22 +6,29 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-# SI coordinate -> (label, factor, offset) for the axes (display units only)
+from thrustdyn.units import kelvin_to_celsius, m_to_um, n_to_kn, rad_s_to_rpm
+
+
+def _same(values):
+    return values
+
+
+# SI coordinate -> (label, conversion to the display unit of the axis)
 _AXES = {
-    "load_N": ("static load [kN]", 1e-3, 0.0),
-    "clearance_m": ("axial clearance [µm]", 1e6, 0.0),
-    "inlet_temperature_K": ("oil inlet temperature [°C]", 1.0, -273.15),
-    "speed_rad_s": ("shaft speed [rpm]", 60.0 / (2 * np.pi), 0.0),
-    "rotor_mass_kg": ("rotor mass [kg]", 1.0, 0.0),
-    "pad_inertia_kg_m2": ("pad inertia [kg·m²]", 1.0, 0.0),
-    "tilt_damping_N_m_s_rad": ("pivot tilt damping [N·m·s/rad]", 1.0, 0.0),
-    "pivot_damping_N_s_m": ("pivot damping [N·s/m]", 1.0, 0.0),
+    "load_N": ("static load [kN]", n_to_kn),
+    "clearance_m": ("axial clearance [µm]", m_to_um),
+    "inlet_temperature_K": ("oil inlet temperature [°C]", kelvin_to_celsius),
+    "speed_rad_s": ("shaft speed [rpm]", rad_s_to_rpm),
+    "rotor_mass_kg": ("rotor mass [kg]", _same),
+    "pad_inertia_kg_m2": ("pad inertia [kg·m²]", _same),
+    "tilt_damping_N_m_s_rad": ("pivot tilt damping [N·m·s/rad]", _same),
+    "pivot_damping_N_s_m": ("pivot damping [N·s/m]", _same),
 }
 
 
 def _axis(name, values):
-    label, factor, offset = _AXES.get(name, (name, 1.0, 0.0))
-    return label, np.asarray(values, float) * factor + offset
+    label, convert = _AXES.get(name, (name, _same))
+    return label, convert(np.asarray(values, float))
 
 
 def plot_stability_map(stability_map, title: str | None = None) -> Figure:

@@ -129,7 +129,7 @@ def waterfalls_figures(data) -> Iterator[FigureItem]:
 
 def lateral_figures(data) -> Iterator[FigureItem]:
     """``rotor_model.png`` (Fig. 7), ``campbell.png`` (Fig. 21), ``mode_shapes.png``
-    (Fig. 22), all with the collar tilting stiffness of the first Table 4 case.
+    (Fig. 22), all with the collar tilting stiffness of the first Table 4 study.
 
     Parameters
     ----------
@@ -144,9 +144,9 @@ def lateral_figures(data) -> Iterator[FigureItem]:
     k_label = data.tilting_label
     yield "rotor_model.png", plot_rotor_model(data.rotor, "rig rotor FE model")
     yield "campbell.png", plot_campbell(data.campbell, f"Campbell diagram, {k_label}",
-                                        highlight_speed_rpm=data.cases[0].speed_rpm)
+                                        highlight_speed_rpm=data.studies[0].speed_rpm)
     yield "mode_shapes.png", plot_mode_shapes(
-        data.cases[0].effect.with_tilting, (0, 1), data.nodes.collars, data.nodes.journals,
+        data.studies[0].effect.with_tilting, (0, 1), data.nodes.collars, data.nodes.journals,
         f"first bending modes, {k_label}")
 
 
@@ -169,7 +169,7 @@ def chain_figures(data) -> Iterator[FigureItem]:
 
 
 def transient_figures(data) -> Iterator[FigureItem]:
-    """``load_law.png`` (Fig. 23), ``transient_case<k>.png`` per Table 8 case (Fig. 24),
+    """``load_law.png`` (Fig. 23), ``transient_case<k>.png`` per Table 8 excitation k (Fig. 24),
     ``envelopes.png`` (Fig. 25).
 
     Parameters
@@ -183,16 +183,16 @@ def transient_figures(data) -> Iterator[FigureItem]:
     from thrustdyn.plots.response import plot_time_response
     from thrustdyn.plots.rig import plot_envelopes, plot_load_law
 
-    first = data.cases[0].response
+    first = data.excitations[0].response
     yield "load_law.png", plot_load_law(first.t_s, first.load_N,
                                         f"Static load law 0-{data.settings.level_kN:g}-0 kN")
-    for c in data.cases:
-        yield f"transient_case{c.case}.png", plot_time_response(
+    for c in data.excitations:
+        yield f"transient_case{c.number}.png", plot_time_response(
             c.response, 1.0 / c.frequency_Hz,
-            title=f"Table 8 case {c.case}: {c.frequency_Hz:.1f} Hz ({c.phenomenon})")
+            title=f"Table 8 case {c.number}: {c.frequency_Hz:.1f} Hz ({c.phenomenon})")
     yield "envelopes.png", plot_envelopes(
-        [c.response for c in data.cases], [1.0 / c.frequency_Hz for c in data.cases],
-        [f"case {c.case}: {c.frequency_Hz:.1f} Hz" for c in data.cases],
+        [c.response for c in data.excitations], [1.0 / c.frequency_Hz for c in data.excitations],
+        [f"case {c.number}: {c.frequency_Hz:.1f} Hz" for c in data.excitations],
         "Peak-to-peak envelope per Table 8 case")
 
 

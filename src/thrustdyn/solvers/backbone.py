@@ -37,7 +37,7 @@ from thrustdyn.solvers.harmonic_balance import HarmonicBalance, feasible_step
 from thrustdyn.solvers.linear import linear_modes_at
 from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.system import MechanicalSystem
-from thrustdyn.units import hz_to_rad_s
+from thrustdyn.units import hz_to_rad_s, rad_s_to_hz
 
 
 _MAX_SUBDIVISION = 64
@@ -63,7 +63,7 @@ class Backbone:
     def to_dataset(self) -> xr.Dataset:
         return xr.Dataset(
             {"omega": ("point", self.omega_rad_s, {"units": "rad/s"}),
-             "frequency": ("point", self.omega_rad_s / (2 * np.pi), {"units": "Hz"}),
+             "frequency": ("point", rad_s_to_hz(self.omega_rad_s), {"units": "Hz"}),
              "amplitude": ("point", self.amplitude, {"units": "m"}),
              "x_max": ("point", self.x_max, {"units": "m"}),
              "x_min": ("point", self.x_min, {"units": "m"}),

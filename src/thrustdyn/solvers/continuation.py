@@ -24,6 +24,7 @@ from thrustdyn.solvers.harmonic_balance import HarmonicBalance, feasible_step, l
 from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.stability import floquet_multipliers_batch, stability_method_for
 from thrustdyn.solvers.system import MechanicalSystem
+from thrustdyn.units import rad_s_to_hz
 
 
 @dataclass(frozen=True)
@@ -88,7 +89,7 @@ class FrequencyResponse:
 
     @property
     def frequency_Hz(self) -> np.ndarray:
-        return self.omega_rad_s / (2 * np.pi)
+        return rad_s_to_hz(self.omega_rad_s)
 
     @property
     def n_points(self) -> int:
@@ -115,7 +116,7 @@ class FrequencyResponse:
                 "max_multiplier": ("point", mag.max(axis=1) if mag.size else mag, {"units": "1"}),
                 "stable": ("point", self.stable),
                 "is_fold": ("point", self.is_fold),
-                "fold_frequency": ("fold", np.array([f.omega_rad_s for f in self.folds]) / (2 * np.pi),
+                "fold_frequency": ("fold", rad_s_to_hz(np.array([f.omega_rad_s for f in self.folds])),
                                    {"units": "Hz"}),
                 "fold_amplitude": (("fold", "dof"),
                                    np.array([f.amplitude for f in self.folds]).reshape(-1, n),
@@ -134,7 +135,7 @@ class FrequencyResponse:
                    "stability_method": self.stability_method},
         )
         if self.peak is not None:
-            ds.attrs.update(peak_frequency_Hz=self.peak.omega_rad_s / (2 * np.pi),
+            ds.attrs.update(peak_frequency_Hz=rad_s_to_hz(self.peak.omega_rad_s),
                             peak_amplitude_m=self.peak.amplitude)
         return ds
 

@@ -28,6 +28,7 @@ from thrustdyn.solvers.arclength import Arclength, ArclengthOptions
 from thrustdyn.solvers.fourier import FourierBasis, default_n_samples, orbit_min_gap, series_extrema
 from thrustdyn.solvers.harmonic_balance import HarmonicBalance, feasible_step
 from thrustdyn.solvers.system import MechanicalSystem
+from thrustdyn.units import rad_s_to_hz
 
 
 @dataclass(frozen=True)
@@ -74,14 +75,14 @@ class FoldCurve:
             {"parameter": ("point", self.parameter, {"units": self.parameter_units,
                                                      "long_name": self.parameter_name}),
              "omega": ("point", self.omega_rad_s, {"units": "rad/s"}),
-             "frequency": ("point", self.omega_rad_s / (2 * np.pi), {"units": "Hz"}),
+             "frequency": ("point", rad_s_to_hz(self.omega_rad_s), {"units": "Hz"}),
              "amplitude": (("point", "dof"), self.amplitude, {"units": "m"})},
             coords={"point": np.arange(self.parameter.size), "dof": np.arange(n)},
             attrs={"harmonics": self.harmonics, "success": self.success, "message": self.message},
         )
         if self.cusp is not None:
             ds.attrs.update(cusp_parameter=self.cusp.parameter,
-                            cusp_frequency_Hz=self.cusp.omega_rad_s / (2 * np.pi))
+                            cusp_frequency_Hz=rad_s_to_hz(self.cusp.omega_rad_s))
         return ds
 
 

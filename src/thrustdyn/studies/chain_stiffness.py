@@ -26,6 +26,7 @@ from thrustdyn.errors import InputError
 from thrustdyn.solvers.linear import linear_modes_at
 from thrustdyn.case import ChainSpec, RigChainParameters, build_chain, one_mass_chain
 from thrustdyn.case import parse_chain_spec, rig_chain_parameters
+from thrustdyn.units import hz_to_rad_s, kn_to_n
 
 PADS_PER_BEARING = {"bearing-1": 6, "bearing-2": 8}
 """Pads per side of the rig bearings (paper Table 3); used when a law does not carry n_pads."""
@@ -36,7 +37,7 @@ def resonance_stiffness_N_m(frequency_Hz, mass_kg: float):
     f = np.asarray(frequency_Hz, dtype=float)
     if np.any(f <= 0) or not mass_kg > 0:
         raise InputError("frequency_Hz / mass_kg", (frequency_Hz, mass_kg), "must be > 0")
-    return mass_kg * (2 * np.pi * f) ** 2
+    return mass_kg * hz_to_rad_s(f) ** 2
 
 
 def side_curves(law: AxialForceLaw, n_pads: int | None = None):
@@ -122,7 +123,7 @@ def shaft_receptance_peak(mass, stiffness, damping, shaft_index: int = 0,
     from thrustdyn.solvers.linear import receptance
 
     f = np.geomspace(band_Hz[0], band_Hz[1], n_grid)
-    h = np.abs(receptance(mass, stiffness, damping, 2 * np.pi * f)[:, shaft_index, shaft_index])
+    h = np.abs(receptance(mass, stiffness, damping, hz_to_rad_s(f))[:, shaft_index, shaft_index])
     j = int(np.argmax(h))
     if 0 < j < n_grid - 1:
         y0, y1, y2 = np.log(h[j - 1: j + 2])
@@ -130,7 +131,7 @@ def shaft_receptance_peak(mass, stiffness, damping, shaft_index: int = 0,
         shift = 0.5 * (y0 - y2) / denom if denom != 0 else 0.0
         step = np.log(f[1] / f[0])
         f_peak = float(f[j] * np.exp(shift * step))
-        h_peak = float(np.abs(receptance(mass, stiffness, damping, 2 * np.pi * f_peak)
+        h_peak = float(np.abs(receptance(mass, stiffness, damping, hz_to_rad_s(f_peak))
                               [0, shaft_index, shaft_index]))
         return f_peak, max(h_peak, float(h[j])), True
     return float(f[j]), float(h[j]), False
@@ -243,7 +244,7 @@ def chain_stiffness_study(
             over[i, j] = modes.overdamped[m]
             fu[i, j] = modes.undamped_frequency_Hz[
                 shaft_mode_index_undamped(modes, chain.mass_matrix)]
-            keff[i, j] = shaft_mass_kg * (2 * np.pi * fn[i, j]) ** 2
+            keff[i, j] = shaft_mass_kg * hz_to_rad_s(fn[i, j]) ** 2
             fpk[i, j], hpk[i, j], resonant[i, j] = shaft_receptance_peak(*chain.linear_matrices())
     rigid = one_mass_chain(dict(laws), shaft_mass_kg=shaft_mass_kg, static_load_N=static_load_N)
     rigid_modes = linear_modes_at(rigid, rigid.equilibrium_state)
@@ -268,16 +269,6 @@ def shaft_mode_index_undamped(modes, mass_matrix: np.ndarray, shaft_index: int =
 
 
 # -- from a case file ---------------------------------------------------------------------------
-def case_bearing_laws(case, pivots: Mapping[str, dict | None] | None = None, *,
-                      progress: bool = False, **curve_options) -> dict[str, AxialForceLaw]:
-    """BearingCurves of every [[bearings]] entry of a case, with the chain's pad pivots
-    (thrustdyn.case.case_bearing_laws; the bearing layer's cache is used)."""
-    from thrustdyn.case import case_bearing_laws as laws_of_case
-
-    return laws_of_case(case, pivots=dict(pivots) if pivots else None, progress=progress,
-                        **curve_options)
-
-
 def case_chain_spec(case, rig_chain: bool = False) -> ChainSpec | None:
     """The case's [chain] table; with rig_chain and no table, the rig preset (defaults C1–C6)."""
     spec = parse_chain_spec(case.chain)
@@ -289,7 +280,7 @@ def case_chain_spec(case, rig_chain: bool = False) -> ChainSpec | None:
 def case_chain(case, laws: Mapping[str, AxialForceLaw], spec: ChainSpec | None = None,
                static_load_N: float | None = None, excitation: bool = True):
     """The AxialChain of a case: its [chain] (or ``spec``), else the one-mass model as a chain."""
-    load = case.operating.static_load_kN * 1e3 if static_load_N is None else static_load_N
+    load = kn_to_n(case.operating.static_load_kN) if static_load_N is None else static_load_N
     amplitude = case.excitation.amplitude_N if excitation else 0.0
     names = [b.name for b in case.bearings]
     ordered = {name: laws[name] for name in names}

@@ -36,6 +36,7 @@ from thrustdyn.solvers.branches import (  # noqa: F401  (re-exported)
 )
 from thrustdyn.solvers.system import MechanicalSystem
 from thrustdyn.studies.sweep import point_key, run_sweep
+from thrustdyn.units import hz_to_rad_s, rad_s_to_hz
 from thrustdyn.studies.waterfall_results import NAN_NOTE, SensitivityMap, assemble_map  # noqa: F401
 
 DEFAULT_N_FREQUENCIES = 201
@@ -172,7 +173,7 @@ def sensitivity_map(
     if frequency_grid_Hz is None:
         if int(n_frequencies) < 2:
             raise InputError("n_frequencies", n_frequencies, "must be >= 2")
-        grid = np.linspace(lo, hi, int(n_frequencies)) / (2 * np.pi)
+        grid = rad_s_to_hz(np.linspace(lo, hi, int(n_frequencies)))
     else:
         grid = np.asarray(frequency_grid_Hz, dtype=float).ravel()
         if grid.size < 1 or not np.all(np.isfinite(grid)) or np.any(np.diff(grid) <= 0):
@@ -180,10 +181,10 @@ def sensitivity_map(
                              "must be finite and strictly increasing")
     if at_frequency_Hz is not None:
         at_frequency_Hz = float(at_frequency_Hz)
-        if not lo <= 2 * np.pi * at_frequency_Hz <= hi:
+        if not lo <= hz_to_rad_s(at_frequency_Hz) <= hi:
             raise InputError("at_frequency_Hz", at_frequency_Hz,
-                             f"outside the swept range [{lo / (2 * np.pi):g}, "
-                             f"{hi / (2 * np.pi):g}] Hz")
+                             f"outside the swept range [{rad_s_to_hz(lo):g}, "
+                             f"{rad_s_to_hz(hi):g}] Hz")
     continuation = dict(continuation or {})
     fn = functools.partial(map_point, make_system=make_system, parameter_name=parameter_name,
                            omega_range=(lo, hi), harmonics=int(harmonics),

@@ -34,6 +34,7 @@ from thrustdyn.case import Case, parse_case
 from thrustdyn.errors import InputError
 from thrustdyn.parameter_sets.table4 import TABLE4, Table4Study
 from thrustdyn.studies.waterfall import SensitivityMap, sensitivity_map
+from thrustdyn.units import hz_to_rad_s
 
 CASE_PARAMETERS = {
     "static_load_kN": "kN",
@@ -162,7 +163,7 @@ def case_sensitivity_map(
     warm = functools.partial(_warm_curves, workers=workers, progress=progress, **common)
     return sensitivity_map(
         make_system, parameter, values, CASE_PARAMETERS[parameter],
-        (2 * np.pi * float(f_lo), 2 * np.pi * float(f_hi)), harmonics=harmonics, store=store,
+        (hz_to_rad_s(float(f_lo)), hz_to_rad_s(float(f_hi))), harmonics=harmonics, store=store,
         workers=workers, frequency_grid_Hz=frequency_grid_Hz, at_frequency_Hz=at_frequency_Hz,
         continuation=continuation, key_inputs=key_inputs, before_compute=warm,
         executor=executor, progress=progress)

@@ -18,6 +18,7 @@ import numpy as np
 import xarray as xr
 
 from thrustdyn.solvers.branches import branch_pieces, pieces_on_grid, solutions_at
+from thrustdyn.units import hz_to_rad_s, m_to_um, rad_s_to_hz
 
 NAN_NOTE = ("NaN where no branch of that kind covers the frequency (outside the traced range, "
             "or no such solution there); never extrapolated")
@@ -103,7 +104,7 @@ class SensitivityMap:
             row = {self.parameter: float(v),
                    "natural_frequency_Hz": float(self.natural_frequency_Hz[i]),
                    "peak_frequency_Hz": float(self.peak_frequency_Hz[i]),
-                   "peak_amplitude_um": float(self.peak_amplitude_m[i] * 1e6),
+                   "peak_amplitude_um": float(m_to_um(self.peak_amplitude_m[i])),
                    "peak_interior": bool(self.peak_interior[i]),
                    "folds": [{"frequency_Hz": float(f), "kind": k} for f, k in
                              zip(self.fold_frequency_Hz[i], self.fold_kind[i])],
@@ -112,7 +113,7 @@ class SensitivityMap:
             if self.at_frequency_Hz is not None:
                 row["at_frequency"] = {
                     "frequency_Hz": self.at_frequency_Hz,
-                    "amplitudes_um": [a * 1e6 for a, _ in self.at_frequency_solutions[i]],
+                    "amplitudes_um": [m_to_um(a) for a, _ in self.at_frequency_solutions[i]],
                     "stable": [bool(s) for _, s in self.at_frequency_solutions[i]]}
             rows.append(row)
         return rows
@@ -230,7 +231,7 @@ class SensitivityMap:
 def assemble_map(datasets, parameter_name, values, parameter_units, grid_Hz, at_frequency_Hz,
                  response_dof, harmonics, computed=0, reused=0, store=None) -> SensitivityMap:
     """Put each value's response Dataset (map_point form) on the common grid."""
-    grid_w = 2 * np.pi * np.asarray(grid_Hz, dtype=float)
+    grid_w = hz_to_rad_s(np.asarray(grid_Hz, dtype=float))
     nv, nf = len(datasets), grid_w.size
     amax, amin, auns = (np.full((nv, nf), np.nan) for _ in range(3))
     peak_f, peak_a, nat = np.full(nv, np.nan), np.full(nv, np.nan), np.full(nv, np.nan)
@@ -247,10 +248,10 @@ def assemble_map(datasets, parameter_name, values, parameter_units, grid_Hz, at_
             peak_a[i] = float(ds.attrs["peak_amplitude_m"])
         else:  # too short a branch for a refined peak: the largest traced amplitude
             j = int(np.argmax(amp))
-            peak_f[i], peak_a[i] = omega[j] / (2 * np.pi), amp[j]
+            peak_f[i], peak_a[i] = rad_s_to_hz(omega[j]), amp[j]
         w_lo, w_hi = omega.min(), omega.max()
         tol = 1e-9 * (w_hi - w_lo)
-        interior[i] = w_lo + tol < 2 * np.pi * peak_f[i] < w_hi - tol
+        interior[i] = w_lo + tol < hz_to_rad_s(peak_f[i]) < w_hi - tol
         nat[i] = float(ds["natural_frequency"].values[0])
         folds.append(np.asarray(ds["fold_frequency"].values, dtype=float))
         kinds.append(tuple(str(k) for k in ds["fold_kind"].values))
@@ -258,7 +259,7 @@ def assemble_map(datasets, parameter_name, values, parameter_units, grid_Hz, at_
                                zip(ds["bistable_low"].values, ds["bistable_high"].values)))
         complete[i] = bool(ds.attrs.get("success", True))
         if at_frequency_Hz is not None:
-            sols.append(tuple(solutions_at(pieces, 2 * np.pi * at_frequency_Hz)))
+            sols.append(tuple(solutions_at(pieces, hz_to_rad_s(at_frequency_Hz))))
         else:
             sols.append(())
     return SensitivityMap(

@@ -20,11 +20,11 @@ from thrustdyn.pad import PadSolverOptions
 COARSE = PadSolverOptions(n_r=11, n_theta=15)
 
 
-def make_bearing(name="decamillo-2", clearance_um=600.0, speed_rpm=14000.0, inlet_C=55.0,
+def make_bearing(name="decamillo-2", clearance_um=600.0, speed_rpm=14000.0, inlet_temperature_C=55.0,
                  options=COARSE, **kw):
     """The one place the tests build a DoubleSidedBearing from named parameter sets."""
     return build_bearing(name, clearance_um=clearance_um, speed_rpm=speed_rpm,
-                         inlet_temperature_C=inlet_C, pad_options=options, **kw)
+                         inlet_temperature_C=inlet_temperature_C, pad_options=options, **kw)
 
 
 @pytest.fixture(scope="module")

@@ -44,6 +44,7 @@ import numpy as np
 import scipy.linalg
 
 from thrustdyn.errors import InputError
+from thrustdyn.units import rad_s_to_hz
 
 KINDS = ("collar axial", "pad axial", "pad pitch", "pad roll", "pad pitch-roll")
 """Mode kinds: the coordinate group holding most of the modal kinetic energy."""
@@ -231,7 +232,7 @@ def _classify(system: LinearSystem, lam: complex, u: np.ndarray) -> Mode:
     fractions = {**{k: float(v) for k, v in groups.items()},
                  **{f"{k} side": float(v) for k, v in sides.items()},
                  "in-phase pads": in_phase}
-    return Mode(eigenvalue=complex(lam), frequency_Hz=float(abs(lam.imag) / (2 * np.pi)),
+    return Mode(eigenvalue=complex(lam), frequency_Hz=float(rad_s_to_hz(abs(lam.imag))),
                 damping_ratio=zeta, growth_rate_1_s=float(lam.real), kind=kind, side=side,
                 wave_number=wave, energy_fractions=fractions, shape=u.copy())
 

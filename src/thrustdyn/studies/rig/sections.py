@@ -245,7 +245,7 @@ def lateral_sections(data, figures: dict[str, str]) -> list[dict]:
            "K direct [N·m/rad]", "K reverse [N·m/rad]", "K total [N·m/rad]"]]
     t6 = [["case", "mode", "whirl", "without tilting [Hz]", "with tilting [Hz]",
            "increase [%]"]]
-    for c in data.cases:
+    for c in data.studies:
         for t in c.tilts:
             t5.append([c.title, c.speed_rpm, t.clearance_um, t.bearing, m_to_um(t.x_m),
                        t.direct_Nm_rad, t.reverse_Nm_rad, t.total_Nm_rad])
@@ -264,7 +264,7 @@ def lateral_sections(data, figures: dict[str, str]) -> list[dict]:
             f"1X line (paper Fig. 21 form).", figures["campbell.png"]),
         fig_section(
             "Bending mode shapes", f"Vertical shapes of the first two bending modes at "
-            f"{data.cases[0].speed_rpm:g} rpm with the collars drawn to show their tilt "
+            f"{data.studies[0].speed_rpm:g} rpm with the collars drawn to show their tilt "
             f"(paper Fig. 22 form).", figures["mode_shapes.png"]),
         table_section(
             "Collar tilting stiffness (Table 5 form)", "Per Table 4 case and installed bearing, "
@@ -331,13 +331,13 @@ def transient_sections(data, figures: dict[str, str]) -> list[dict]:
         figures["load_law.png"])]
     rows = [["case", "excitation phenomenon", "frequency [Hz]", "p2p at 0 kN [µm]",
              "p2p at top load [µm]", "max p2p [µm]", "min film [µm]"]]
-    for c in data.cases:
+    for c in data.excitations:
         sections.append(fig_section(
-            f"Transient, Table 8 case {c.case}",
+            f"Transient, Table 8 case {c.number}",
             f"Shaft axial displacement and its peak-to-peak envelope under the load law, "
             f"A0 = {data.excitation_N:g} N at {c.frequency_Hz:.2f} Hz, {c.phenomenon} (paper "
-            f"Fig. 24 form).", figures[f"transient_case{c.case}.png"]))
-        rows.append([c.case, c.phenomenon, c.frequency_Hz, m_to_um(c.peak_to_peak_zero_m),
+            f"Fig. 24 form).", figures[f"transient_case{c.number}.png"]))
+        rows.append([c.number, c.phenomenon, c.frequency_Hz, m_to_um(c.peak_to_peak_zero_m),
                      m_to_um(c.peak_to_peak_top_m), m_to_um(c.peak_to_peak_max_m),
                      m_to_um(c.min_film_m)])
     sections.append(fig_section(

@@ -1,5 +1,5 @@
-"""Stage lateral: collar tilting stiffness per Table 4 case (Table 5), bending modes with and
-without it (Table 6), Campbell diagram and mode shapes of case 1 (Figs. 7, 21, 22). compute()
+"""Stage lateral: collar tilting stiffness per Table 4 study (Table 5), bending modes with and
+without it (Table 6), Campbell diagram and mode shapes of the first study (Figs. 7, 21, 22). compute()
 returns LateralData; figures: thrustdyn.plots.rig_stages.lateral_figures; report:
 thrustdyn.studies.rig.sections.lateral_sections."""
 
@@ -48,8 +48,8 @@ class CollarTilt:
 
 
 @dataclass(frozen=True)
-class TiltCase:
-    """One Table 4 case of the lateral stage.
+class TiltStudy:
+    """One Table 4 study of the lateral stage.
 
     Attributes
     ----------
@@ -58,9 +58,9 @@ class TiltCase:
     title : str
         Its Table 4 title.
     speed_rpm : float
-        Shaft speed of the case [rpm].
+        Shaft speed of the study [rpm].
     tilts : tuple of CollarTilt
-        The installed bearings, in the case's order.
+        The installed bearings, in the order of the run's case.
     stiffness_Nm_rad : list of float
         Total tilting stiffness per collar (bearing order of the run; 0 = not installed)
         [N·m/rad].
@@ -84,10 +84,10 @@ class LateralData:
     ----------
     bearings : list of str
         The two bearings (#1 at collar 1, #2 at collar 2).
-    cases : tuple of TiltCase
+    studies : tuple of TiltStudy
         One per Table 4 study (STUDIES order).
     rotor : thrustdyn.models.lateral.RotorModel
-        The rig rotor with the tilting stiffness of case 1.
+        The rig rotor with the tilting stiffness of the first study.
     nodes : object
         Its collar and journal nodes (parameter_sets.rig_rotor.rig_nodes_for).
     campbell : thrustdyn.models.lateral.CampbellDiagram
@@ -97,52 +97,53 @@ class LateralData:
     """
 
     bearings: list[str]
-    cases: tuple[TiltCase, ...]
+    studies: tuple[TiltStudy, ...]
     rotor: object
     nodes: object
     campbell: object
     speed_range_rpm: tuple[float, float]
 
     @property
-    def case1_stiffness_Nm_rad(self) -> list[float]:
-        """Collar tilting stiffness of the first Table 4 case [N·m/rad] (Fig. 21)."""
-        return self.cases[0].stiffness_Nm_rad
+    def first_study_stiffness_Nm_rad(self) -> list[float]:
+        """Collar tilting stiffness of the first Table 4 study [N·m/rad] (Fig. 21)."""
+        return self.studies[0].stiffness_Nm_rad
 
     @property
     def tilting_label(self) -> str:
-        """'K_tilt = a, b N·m/rad' of case 1 (figure titles and captions)."""
-        k = self.case1_stiffness_Nm_rad
+        """'K_tilt = a, b N·m/rad' of the first study (figure titles and captions)."""
+        k = self.first_study_stiffness_Nm_rad
         return f"K_tilt = {k[0]:.3g}, {k[1]:.3g} N·m/rad"
 
     def datasets(self) -> list[DataFile]:
-        """bending_<study>.nc per case, campbell.nc, modes_case1.nc, tilting_study.nc."""
+        """bending_<study>.nc per study, campbell.nc, modes_case1.nc, tilting_study.nc."""
         files = [DataFile(f"bending_{c.study}.nc", c.effect.to_dataset(),
-                          {"table4_case": c.title}) for c in self.cases]
+                          {"table4_case": c.title}) for c in self.studies]
         files.append(DataFile("campbell.nc", self.campbell.to_dataset(),
-                              {"tilting_stiffness_Nm_rad": list(self.case1_stiffness_Nm_rad)}))
-        files.append(DataFile("modes_case1.nc", self.cases[0].effect.with_tilting.to_dataset(),
+                              {"tilting_stiffness_Nm_rad": list(self.first_study_stiffness_Nm_rad)}))
+        files.append(DataFile("modes_case1.nc", self.studies[0].effect.with_tilting.to_dataset(),
                               {}))
-        effects = [c.effect for c in self.cases]
+        effects = [c.effect for c in self.studies]
         tilt_ds = xr.Dataset(
             {"tilting_stiffness": (("case", "bearing"),
-                                   np.array([c.stiffness_Nm_rad for c in self.cases]),
+                                   np.array([c.stiffness_Nm_rad for c in self.studies]),
                                    {"units": "N*m/rad",
                                     "description": "total, 0 = not installed"}),
              "frequency_without_tilting": (("case", "mode"), np.array(
                  [e.frequency_without_Hz for e in effects]), {"units": "Hz"}),
              "frequency_with_tilting": (("case", "mode"), np.array(
                  [e.frequency_with_Hz for e in effects]), {"units": "Hz"}),
-             "speed": ("case", np.array([c.speed_rpm for c in self.cases]), {"units": "rpm"})},
-            coords={"case": [c.title for c in self.cases], "bearing": self.bearings,
+             "speed": ("case", np.array([c.speed_rpm for c in self.studies]), {"units": "rpm"})},
+            coords={"case": [c.title for c in self.studies], "bearing": self.bearings,
                     "mode": np.arange(effects[0].frequency_without_Hz.size)})
         files.append(DataFile("tilting_study.nc", tilt_ds, {}))
         return files
 
     def summary(self) -> dict:
-        """Per case: stiffness [N·m/rad], bending frequencies [Hz] without/with it, whirl;
-        the Campbell speed range [rpm] and case 1's bending frequencies [Hz]."""
+        """Per Table 4 study (key ``cases``): stiffness [N·m/rad], bending frequencies [Hz]
+        without/with it, whirl; the Campbell speed range [rpm] and the first study's bending
+        frequencies [Hz]."""
         cases = []
-        for c in self.cases:
+        for c in self.studies:
             detail = [None] * len(self.bearings)
             for t in c.tilts:
                 detail[self.bearings.index(t.bearing)] = t.to_json()
@@ -153,12 +154,12 @@ class LateralData:
                 "bending_with_Hz": c.effect.frequency_with_Hz[:2],
                 "whirl": list(c.effect.with_tilting.whirl[:2])})
         return {"cases": cases, "campbell_speed_rpm": list(self.speed_range_rpm),
-                "bending_case1_with_tilting_Hz": self.cases[0].effect.frequency_with_Hz[:2]}
+                "bending_case1_with_tilting_Hz": self.studies[0].effect.frequency_with_Hz[:2]}
 
 
 def compute(sim) -> LateralData:
-    """Tilting stiffness of each installed collar per Table 4 case, the bending modes with and
-    without it, and the Campbell diagram of case 1.
+    """Tilting stiffness of each installed collar per Table 4 study, the bending modes with and
+    without it, and the Campbell diagram of the first study.
 
     Parameters
     ----------
@@ -188,7 +189,7 @@ def compute(sim) -> LateralData:
     cases = []
     for study in STUDIES:
         rc = TABLE4[study]
-        sc = sim.study_case(study)  # the Table 4 nominal point of the case study
+        sc = sim.study_case(study)  # the Table 4 nominal point of the study
         laws = sim.laws(sc)
         bearings = case_bearing_objects(sc)
         pair, tilts = [0.0, 0.0], []
@@ -205,9 +206,9 @@ def compute(sim) -> LateralData:
             tilts.append(CollarTilt(spec.name, spec.clearance_um, x, tilt.direct_Nm_rad,
                                     tilt.reverse_Nm_rad, tilt.total_Nm_rad))
         effect = tilting_effect(pair, sc.operating.speed_rpm, n_modes=s.n_modes)
-        cases.append(TiltCase(study, rc.title, sc.operating.speed_rpm, tuple(tilts), pair,
+        cases.append(TiltStudy(study, rc.title, sc.operating.speed_rpm, tuple(tilts), pair,
                               effect))
-    # Campbell and mode shapes of case 1 (Fig. 21: tilting stiffness of the first case)
+    # Campbell and mode shapes of the first study (Fig. 21: its tilting stiffness)
     rotor = rig_rotor(tilting_stiffness_Nm_rad=tuple(cases[0].stiffness_Nm_rad))
     campbell = campbell_diagram(rotor, s.speed_min_rpm, s.speed_max_rpm, s.n_speeds,
                                 s.n_modes)

@@ -17,17 +17,17 @@ from thrustdyn.studies.rig.points import (
     trapezoid,
 )
 from thrustdyn.studies.rig.settings import TransientSettings
-from thrustdyn.units import m_to_um
+from thrustdyn.units import m_to_um, rpm_to_hz
 
 STAGE = "transient"
 
 
 def table8_frequencies(sim) -> list[tuple[int, str, float]]:
-    """The Table 8 excitation cases, all computed.
+    """The Table 8 excitations (numbered 1-5), all computed.
 
     The lowest and highest linearised axial natural frequency over the load family (0-10 kN,
     from the frequency-response stage), the first two bending modes with tilting stiffness
-    (lateral stage, case 1), and the synchronous frequency n/60.
+    (lateral stage, first Table 4 study), and the synchronous frequency n/60.
 
     Parameters
     ----------
@@ -37,7 +37,7 @@ def table8_frequencies(sim) -> list[tuple[int, str, float]]:
     Returns
     -------
     list of (int, str, float)
-        (case number, excitation phenomenon, frequency [Hz]).
+        (Table 8 number, excitation phenomenon, frequency [Hz]).
     """
     fr = sim.frequency_response().summary
     lat = sim.lateral().summary
@@ -48,17 +48,17 @@ def table8_frequencies(sim) -> list[tuple[int, str, float]]:
             (2, "first lateral bending mode (with tilting stiffness)", bend[0]),
             (3, "second lateral bending mode (with tilting stiffness)", bend[1]),
             (4, "upper limit of the axial natural frequency (0-10 kN)", max(nat)),
-            (5, f"synchronous excitation ({speed:g} rpm / 60)", speed / 60.0)]
+            (5, f"synchronous excitation ({speed:g} rpm / 60)", rpm_to_hz(speed))]
 
 
 @dataclass(frozen=True)
-class TransientCase:
+class Table8Excitation:
     """One Table 8 time integration.
 
     Attributes
     ----------
-    case : int
-        Table 8 case number.
+    number : int
+        Table 8 number.
     phenomenon : str
         The excitation phenomenon of that frequency.
     frequency_Hz : float
@@ -77,7 +77,7 @@ class TransientCase:
         Smallest film (or gap) over the integration [m].
     """
 
-    case: int
+    number: int
     phenomenon: str
     frequency_Hz: float
     dataset: object
@@ -90,7 +90,7 @@ class TransientCase:
     @property
     def file(self) -> str:
         """NetCDF file name in the stage folder."""
-        return f"transient_case{self.case}.nc"
+        return f"transient_case{self.number}.nc"
 
 
 @dataclass(frozen=True)
@@ -103,32 +103,32 @@ class TransientData:
         The load law and integrator settings.
     excitation_N : float
         Excitation amplitude A0 [N].
-    cases : tuple of TransientCase
-        Table 8 cases 1-5.
+    excitations : tuple of Table8Excitation
+        Table 8 excitations 1-5.
     computed, reused : int
         Integrations computed by this run / read back from the sweep store.
     """
 
     settings: TransientSettings
     excitation_N: float
-    cases: tuple[TransientCase, ...]
+    excitations: tuple[Table8Excitation, ...]
     computed: int
     reused: int
 
     def datasets(self) -> list[DataFile]:
-        """``transient_case<k>.nc`` per Table 8 case."""
-        return [DataFile(c.file, c.dataset, {"table8_case": c.case}) for c in self.cases]
+        """``transient_case<k>.nc`` per Table 8 excitation k."""
+        return [DataFile(c.file, c.dataset, {"table8_case": c.number}) for c in self.excitations]
 
     def summary(self) -> dict:
-        """Per case: frequency [Hz], peak-to-peak [µm], rhs evaluations, file; the load law
+        """Per Table 8 excitation (key ``cases``): frequency [Hz], peak-to-peak [µm], rhs evaluations, file; the load law
         [kN, s] and the integrator."""
         s = self.settings
-        cases = [{"case": c.case, "phenomenon": c.phenomenon, "frequency_Hz": c.frequency_Hz,
+        cases = [{"case": c.number, "phenomenon": c.phenomenon, "frequency_Hz": c.frequency_Hz,
                   "max_peak_to_peak_um": m_to_um(c.peak_to_peak_max_m),
                   "peak_to_peak_at_zero_load_um": m_to_um(c.peak_to_peak_zero_m),
                   "peak_to_peak_at_top_load_um": m_to_um(c.peak_to_peak_top_m),
                   "rhs_evaluations": c.response.n_rhs, "file": f"{STAGE}/{c.file}"}
-                 for c in self.cases]
+                 for c in self.excitations]
         return {"cases": cases, "integrations_computed": self.computed,
                 "integrations_reused": self.reused, "load_law": {
                     "level_kN": s.level_kN, "lead_s": s.lead_s, "ramp_up_s": s.ramp_up_s,
@@ -174,7 +174,7 @@ def compute(sim) -> TransientData:
         hold = p2p[np.abs(mids - t_hold) <= 0.5 * s.hold_s] if s.hold_s > 0 else p2p[:0]
         top = float(np.median(hold)) if hold.size else float("nan")
         min_film = res.min_film_m if res.min_film_m is not None else res.min_gap_m
-        cases.append(TransientCase(k, what, f, ds, res, zero, top, float(p2p.max()),
+        cases.append(Table8Excitation(k, what, f, ds, res, zero, top, float(p2p.max()),
                                    float(np.min(min_film))))
     return TransientData(s, load_case.excitation.amplitude_N, tuple(cases), sweep.computed,
                          sweep.reused)
