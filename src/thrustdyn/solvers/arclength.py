@@ -19,8 +19,25 @@ from scipy.linalg import lapack
 
 
 def solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """A⁻¹b by LAPACK dgesv (LU with partial pivoting) without numpy's per-call overhead;
-    LinAlgError if A is singular."""
+    """A⁻¹b by LAPACK dgesv (LU with partial pivoting) without numpy's per-call overhead.
+
+    Parameters
+    ----------
+    A : numpy.ndarray
+        Square matrix (k, k).
+    b : numpy.ndarray
+        Right-hand side (k,) or (k, r).
+
+    Returns
+    -------
+    numpy.ndarray
+        The solution x of A·x = b, shape of b.
+
+    Raises
+    ------
+    numpy.linalg.LinAlgError
+        If A is singular.
+    """
     _, _, x, info = lapack.dgesv(A, b)
     if info != 0:
         raise np.linalg.LinAlgError(f"singular matrix (dgesv info {info})")
@@ -29,6 +46,24 @@ def solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 @dataclass
 class ArclengthOptions:
+    """Step control of the pseudo-arclength continuation (Allgower & Georg, *Introduction to
+    Numerical Continuation Methods*, 2003, ch. 2), in the scaled unknowns.
+
+    Attributes
+    ----------
+    ds, ds_min, ds_max : float
+        Initial, smallest and largest arclength step (scaled units, dimensionless).
+    max_points : int
+        Largest number of accepted points.
+    tol : float
+        Newton tolerance on the dimensionless residual.
+    max_iter : int
+        Newton iterations per corrector.
+    max_angle_deg : float
+        Largest angle between consecutive tangents [deg]; a larger turn halves the step.
+    grow, shrink : float
+        Step factors after an easy step / a rejected step.
+    """
     ds: float = 0.05
     ds_min: float = 1e-7
     ds_max: float = 0.3
@@ -43,7 +78,21 @@ class ArclengthOptions:
 
 @dataclass
 class Branch:
-    """Accepted points (unscaled), unit tangents (scaled space), Newton iterations."""
+    """The points accepted along one continuation run.
+
+    Attributes
+    ----------
+    y : list of numpy.ndarray
+        Accepted points, unscaled (the unknowns in their own units, e.g. [m] and [rad/s]).
+    t : list of numpy.ndarray
+        Unit tangents in the scaled space, one per point.
+    iterations : list of int
+        Newton iterations of each point.
+    success : bool
+        False when the run stopped before a bound (step below ds_min, no admissible step).
+    message : str
+        Why the run stopped.
+    """
 
     y: list = field(default_factory=list)
     t: list = field(default_factory=list)
@@ -53,7 +102,25 @@ class Branch:
 
 
 class Arclength:
-    """Continuation engine: fun(y) -> (F (m,), J (m, m+1)), dimensionless F."""
+    """Pseudo-arclength continuation engine (predictor along the tangent, Newton corrector on
+    [F; t·(z − z_pred)] = 0; Allgower & Georg 2003, ch. 2).
+
+    Parameters
+    ----------
+    fun : callable
+        ``fun(y) -> (F, J)``: dimensionless residual F, shape (m,), and its Jacobian J,
+        shape (m, m+1), with respect to the m+1 unknowns y (e.g. HB coefficients and ω).
+    scale : numpy.ndarray
+        Scale of each unknown (m+1,) in its unit; the continuation works on z = y/scale.
+    options : ArclengthOptions, optional
+        Step control (default ``ArclengthOptions()``).
+    step_limit : callable, optional
+        ``(y, dy) -> α ∈ [0, 1]``: largest admissible fraction of a step (keeps films open).
+    admissible : callable, optional
+        ``y -> bool``, checked on every converged point (e.g. every film open).
+    prescaled : bool
+        True when fun returns J already multiplied by the column scales.
+    """
 
     def __init__(self, fun: Callable, scale: np.ndarray, options: ArclengthOptions | None = None,
                  step_limit: Callable | None = None, admissible: Callable | None = None,

@@ -47,7 +47,25 @@ _STEP_FAILURES = (ConvergenceError, FilmClosureError, np.linalg.LinAlgError)
 
 @dataclass(frozen=True)
 class Backbone:
-    """Free-oscillation frequency vs amplitude (half peak-to-peak of the chosen DOF)."""
+    """Free-oscillation frequency vs amplitude (backbone curve of the conservative system).
+
+    Attributes
+    ----------
+    amplitude : numpy.ndarray
+        Half peak-to-peak (x_max − x_min)/2 of the chosen DOF at each point [m].
+    omega_rad_s : numpy.ndarray
+        Free-oscillation angular frequency at each point [rad/s].
+    coefficients : numpy.ndarray
+        Fourier coefficients (n_points, 2H+1, n) [m].
+    x_max, x_min : numpy.ndarray
+        Turning points of the chosen DOF [m].
+    unfolding : numpy.ndarray
+        Unfolding parameter μ at each point (≈ 0 for a genuine conservative orbit) [-].
+    harmonics : int
+        Harmonic order H.
+    dof : int
+        The DOF whose amplitude is prescribed.
+    """
 
     amplitude: np.ndarray
     omega_rad_s: np.ndarray
@@ -76,7 +94,46 @@ class Backbone:
 def backbone(system: MechanicalSystem, amplitudes, harmonics: int = 7, n_samples: int | None = None,
              dof: int = 0, omega_guess: float | None = None, tol: float = 1e-11,
              max_iter: int = 40) -> Backbone:
-    """Backbone of the conservative part of system at the given amplitudes (increasing) [m]."""
+    """Backbone of the conservative part of a system at the given amplitudes.
+
+    The damping terms (df/dv) are dropped and the free periodic orbit M·x'' + f(x, 0) =
+    f_static is solved by harmonic balance with a phase and an amplitude condition and an
+    unfolding damping μ·ω·(D⊗M)·q, μ an unknown that comes out 0 (Muñoz-Almaraz et al.,
+    Physica D 181, 2003); see the module docstring.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        The system (its damping is ignored).
+    amplitudes : array_like
+        Increasing half peak-to-peak amplitudes of ``dof`` [m].
+    harmonics : int
+        Harmonic order H.
+    n_samples : int, optional
+        Time samples of the AFT (default from H).
+    dof : int
+        The DOF whose amplitude is prescribed.
+    omega_guess : float, optional
+        Start frequency [rad/s] (default: the linearised natural frequency).
+    tol : float
+        Newton tolerance (relative residual).
+    max_iter : int
+        Newton iterations per amplitude.
+
+    Returns
+    -------
+    Backbone
+        Only the requested amplitudes, each converged.
+
+    Raises
+    ------
+    InputError
+        For non-increasing or non-positive amplitudes.
+    FilmClosureError
+        When an amplitude would close a film.
+    ConvergenceError
+        When Newton does not converge at an amplitude.
+    """
     A = np.asarray(amplitudes, dtype=float).ravel()
     if A.size == 0 or np.any(~np.isfinite(A)) or np.any(A <= 0):
         raise InputError("amplitudes", amplitudes, "must be finite positive values")
@@ -192,10 +249,31 @@ def _integral(force, a, b, nodes, weights):
 
 def exact_period(restoring_force: Callable, mass: float, x_max: float, x_eq: float,
                  n_nodes: int = 400) -> tuple[float, float]:
-    """Exact period T [s] of ẍ·m + g(x) = 0 with turning point x_max > x_eq, g(x_eq) = 0.
+    """Exact period of the one-DOF conservative oscillator m·ẍ + g(x) = 0 (energy integral).
 
-    restoring_force: g(x) [N], vectorised, increasing through x_eq (g = f(x, 0) − f_static).
-    Returns (T, x_min), x_min the other turning point: ∫_{x_min}^{x_max} g dx = 0.
+    T = 2 ∫_{x_min}^{x_max} dx / √(2(V(x_max) − V(x))/m), V' = g, with x = c + r·sin θ
+    (removing the turning-point singularities) and Gauss–Legendre quadrature in θ; the other
+    turning point x_min solves ∫_{x_min}^{x_max} g dx = 0.
+
+    Parameters
+    ----------
+    restoring_force : callable
+        g(x) [N], vectorised, increasing through x_eq (g = f(x, 0) − f_static).
+    mass : float
+        m [kg].
+    x_max : float
+        Turning point above the equilibrium [m], x_max > x_eq.
+    x_eq : float
+        Equilibrium, g(x_eq) = 0 [m].
+    n_nodes : int
+        Quadrature nodes.
+
+    Returns
+    -------
+    T : float
+        Period [s].
+    x_min : float
+        The other turning point [m].
     """
     nodes, weights = _gauss(64)
     if not x_max > x_eq:

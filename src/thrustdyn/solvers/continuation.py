@@ -29,7 +29,21 @@ from thrustdyn.units import rad_s_to_hz
 
 @dataclass(frozen=True)
 class FoldPoint:
-    """A limit point of the frequency response (dω/ds = 0)."""
+    """A limit point of the frequency response (dω/ds = 0).
+
+    Attributes
+    ----------
+    omega_rad_s : float
+        Excitation frequency of the fold [rad/s].
+    amplitude : numpy.ndarray
+        Zero-to-peak amplitude per DOF [m].
+    coefficients : numpy.ndarray
+        Fourier coefficients (2H+1, n) [m].
+    kind : str
+        'jump-down' (ω turns back: a sweep up jumps down here) or 'jump-up'.
+    index : int
+        Index of the fold in the branch arrays (it is inserted as a point).
+    """
 
     omega_rad_s: float
     amplitude: np.ndarray
@@ -43,6 +57,17 @@ class FoldPoint:
 
 @dataclass(frozen=True)
 class PeakPoint:
+    """The largest response amplitude along the branch.
+
+    Attributes
+    ----------
+    omega_rad_s : float
+        Its excitation frequency [rad/s].
+    amplitude : float
+        Zero-to-peak amplitude of the response DOF [m].
+    dof : int
+        The response DOF.
+    """
     omega_rad_s: float
     amplitude: float
     dof: int
@@ -50,7 +75,51 @@ class PeakPoint:
 
 @dataclass(frozen=True)
 class FrequencyResponse:
-    """HB frequency response along the continuation branch (point order = arclength order)."""
+    """HB frequency response along the continuation branch (point order = arclength order).
+
+    Every point returned is converged and keeps every film open.
+
+    Attributes
+    ----------
+    omega_rad_s : numpy.ndarray
+        Excitation frequency of each point [rad/s].
+    coefficients : numpy.ndarray
+        (n_points, 2H+1, n) Fourier coefficients [m].
+    amplitude : numpy.ndarray
+        (n_points, n) zero-to-peak (max − min)/2 [m].
+    peak_to_peak : numpy.ndarray
+        (n_points, n) max − min [m].
+    mean : numpy.ndarray
+        (n_points, n) mean position (the zeroth harmonic) [m].
+    min_gap_m : numpy.ndarray
+        Smallest gap over the orbit at each point [m].
+    min_film_m : numpy.ndarray
+        Smallest physical film over the orbit at each point [m].
+    multipliers : numpy.ndarray
+        (n_points, 2n) Floquet multipliers (NaN where stability was not computed).
+    stable : numpy.ndarray
+        Asymptotic stability of each point (every |ρ| < 1).
+    is_fold : numpy.ndarray
+        True at the inserted fold points.
+    folds : tuple of FoldPoint
+        The limit points, in branch order.
+    peak : PeakPoint or None
+        The largest amplitude of the response DOF.
+    bistable_intervals : tuple of (float, float)
+        Frequency intervals [rad/s] with two stable solutions.
+    harmonics : int
+        Harmonic order H.
+    n_samples : int
+        Time samples of the AFT.
+    iterations : numpy.ndarray
+        Newton iterations per point.
+    success : bool
+        False when the branch could not be completed over the frequency range.
+    message : str
+        Why the continuation stopped.
+    stability_method : str
+        'hill' or 'magnus' (solvers.stability.stability_method_for).
+    """
 
     omega_rad_s: np.ndarray
     coefficients: np.ndarray
@@ -141,7 +210,18 @@ class FrequencyResponse:
 
 
 def harmonic_ratio(coefficients: np.ndarray) -> np.ndarray:
-    """‖Q_H‖/‖Q_1…H‖ of coefficients (n_points, 2H+1, n): the highest harmonic's share."""
+    """The highest harmonic's share ‖Q_H‖/‖Q_1…H‖ of each point (a truncation check of H).
+
+    Parameters
+    ----------
+    coefficients : numpy.ndarray
+        Fourier coefficients (n_points, 2H+1, n) [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_points,) ratio [-].
+    """
     C = np.asarray(coefficients, float)
     dyn = np.sqrt(np.sum(C[:, 1:, :] ** 2, axis=(1, 2)))
     top = np.sqrt(np.sum(C[:, -2:, :] ** 2, axis=(1, 2)))
@@ -176,14 +256,59 @@ def frequency_response(
     amplitude_scale: float | None = None,
     stability_method: str = "auto",
 ) -> FrequencyResponse:
-    """Frequency response over omega_range [rad/s] (swept upward from ω_min).
+    """Frequency response over omega_range by harmonic balance and pseudo-arclength continuation.
 
-    Unknowns are scaled by amplitude_scale [m] (default: the larger of the start amplitude and
-    5 % of the smallest film) and by ω_max − ω_min; ds is the arclength step in those units.
-    stability_method: "auto" (Hill for one DOF, the Magnus monodromy for more), "hill" or
-    "magnus" (solvers.stability.stability_method_for).
-    The result's ``success``/``message`` report a branch that could not be completed (e.g.
-    every step would close a film); points returned are always converged.
+    The orbit x(t) = Q₀ + Σ_k (Q_{2k−1} cos kωt + Q_{2k} sin kωt) solves the Galerkin
+    projection of M·x'' + f(x, x') = f_static + f_exc·sin ωt, the nonlinear force by the
+    alternating frequency-time method (Cameron & Griffin, J. Appl. Mech. 56, 1989); the
+    branch is swept upward from ω_min, folds are located (dω/ds = 0) and inserted, and the
+    stability of each point comes from the Floquet multipliers (solvers.stability).
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        The system.
+    omega_range : tuple of float
+        (ω_min, ω_max) [rad/s].
+    harmonics : int
+        Harmonic order H.
+    n_samples : int, optional
+        Time samples of the AFT (default from H).
+    q0 : numpy.ndarray, optional
+        Start coefficients (2H+1, n) [m] at ω_min (default: the linear response about the
+        static equilibrium).
+    stability : bool
+        Compute the Floquet multipliers.
+    response_dof : int
+        DOF of the peak and the amplitude scale.
+    tol : float
+        Newton tolerance (relative residual).
+    ds, ds_max : float
+        Initial and largest arclength step (scaled units).
+    max_points : int
+        Largest number of points.
+    max_angle_deg : float
+        Largest tangent turn per step [deg].
+    amplitude_scale : float, optional
+        Scale of the coefficients [m] (default: the larger of the start amplitude and 5 % of
+        the smallest film); ω is scaled by ω_max − ω_min.
+    stability_method : str
+        'auto' (Hill for one DOF, the Magnus monodromy for more), 'hill' or 'magnus'.
+
+    Returns
+    -------
+    FrequencyResponse
+        Its ``success``/``message`` report a branch that could not be completed (e.g. every
+        step would close a film); points returned are always converged.
+
+    Raises
+    ------
+    InputError
+        For a bad frequency range or options.
+    FilmClosureError
+        When the start point already closes a film.
+    ConvergenceError
+        When Newton does not converge at the start point ω_min.
     """
     lo, hi = _check_range(omega_range)
     if int(harmonics) != harmonics or harmonics < 1:

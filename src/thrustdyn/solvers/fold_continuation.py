@@ -33,6 +33,17 @@ from thrustdyn.units import rad_s_to_hz
 
 @dataclass(frozen=True)
 class CuspPoint:
+    """Where two fold branches meet (the bi-stable region closes).
+
+    Attributes
+    ----------
+    parameter : float
+        The continuation parameter at the cusp (in ``FoldCurve.parameter_units``).
+    omega_rad_s : float
+        Its excitation frequency [rad/s].
+    amplitude : numpy.ndarray
+        Zero-to-peak amplitude per DOF [m].
+    """
     parameter: float
     omega_rad_s: float
     amplitude: np.ndarray
@@ -40,7 +51,31 @@ class CuspPoint:
 
 @dataclass(frozen=True)
 class FoldCurve:
-    """Folds vs the parameter, in arclength order (through the cusp if one is met)."""
+    """Folds vs a parameter, in arclength order (through the cusp if one is met).
+
+    Attributes
+    ----------
+    parameter : numpy.ndarray
+        The parameter at each point (``parameter_units``).
+    omega_rad_s : numpy.ndarray
+        Fold frequency at each point [rad/s].
+    amplitude : numpy.ndarray
+        (n_points, n) zero-to-peak [m].
+    coefficients : numpy.ndarray
+        (n_points, 2H+1, n) Fourier coefficients [m].
+    cusp : CuspPoint or None
+        The cusp met on the way, if any.
+    harmonics : int
+        Harmonic order H.
+    success : bool
+        False when the curve stopped before the bounds.
+    message : str
+        Why it stopped.
+    parameter_name, parameter_units : str
+        Name and unit of the parameter (labels of ``to_dataset``).
+    hits : tuple
+        The folds located exactly at the requested parameter values.
+    """
 
     parameter: np.ndarray
     omega_rad_s: np.ndarray
@@ -163,12 +198,52 @@ def fold_curve(make_system: Callable[[float], MechanicalSystem], parameter: floa
                ds_max: float = 0.1, max_points: int = 400, tol: float = 1e-9,
                amplitude_scale: float | None = None, parameter_name: str = "p",
                parameter_units: str = "1", parameter_values=()) -> FoldCurve:
-    """Continue the fold (coefficients, ω) found at `parameter` as the parameter changes.
+    """Continue a fold of the frequency response as a parameter changes (two-parameter fold
+    continuation).
 
-    direction: initial sense of the parameter (−1: decreasing). The run stops at the bounds of
-    parameter_range / omega_range; a cusp met on the way is located and the continuation goes
-    on along the other fold branch. parameter_values: parameters at which the folds are
-    located exactly on the curve (FoldCurve.hits / folds_at).
+    The unknowns (Q, ω, p) satisfy the HB equations R(Q, ω; p) = 0 and g(Q, ω; p) = 0, g the
+    bordered-system test function of a singular ∂R/∂Q (minimally extended system, Govaerts,
+    *Numerical Methods for Bifurcations of Dynamical Equilibria*, SIAM 2000, §4.2; see the
+    module docstring); the pseudo-arclength engine traces the curve. A cusp met on the way is
+    located and the continuation goes on along the other fold branch.
+
+    Parameters
+    ----------
+    make_system : callable
+        p -> MechanicalSystem at parameter p.
+    parameter : float
+        The parameter of the start fold.
+    omega_rad_s : float
+        The start fold's frequency [rad/s].
+    coefficients : numpy.ndarray
+        The start fold's Fourier coefficients (2H+1, n) [m].
+    parameter_range : tuple of float
+        Bounds of the parameter; the run stops there.
+    omega_range : tuple of float, optional
+        Bounds of ω [rad/s].
+    direction : int
+        Initial sense of the parameter (−1: decreasing).
+    harmonics : int
+        Harmonic order H.
+    n_samples : int, optional
+        Time samples of the AFT.
+    ds, ds_max : float
+        Initial and largest arclength step (scaled units).
+    max_points : int
+        Largest number of points.
+    tol : float
+        Newton tolerance.
+    amplitude_scale : float, optional
+        Scale of the coefficients [m].
+    parameter_name, parameter_units : str
+        Labels of the parameter.
+    parameter_values : sequence of float
+        Parameters at which the folds are located exactly (FoldCurve.hits / folds_at).
+
+    Returns
+    -------
+    FoldCurve
+        With ``success``/``message``.
     """
     p_lo, p_hi = (float(v) for v in parameter_range)
     if not p_hi > p_lo:

@@ -209,16 +209,34 @@ class HarmonicBalance:
 def feasible_step(hb: HarmonicBalance, q: np.ndarray, dq: np.ndarray, omega: float,
                   omega_step: float = 0.0, fraction: float = 0.1, max_halvings: int = 40,
                   X0: np.ndarray | None = None):
-    """Largest α ∈ (0, 1], halving, such that every sampled gap stays ≥ fraction × its old value.
+    """Largest step fraction keeping every film open (fraction-to-the-boundary rule).
 
-    Parameters: hb (HarmonicBalance), q and dq (coefficients and Newton step [m]), omega
-    [rad/s], omega_step, fraction, max_halvings, X0 (positions at q, (n, N) [m]).
-    Returns: α (float), 0.0 if none found.
+    A Newton step is shortened, never accepted if it would close (or nearly close) a film, as
+    in interior-point methods: α ∈ (0, 1], halving, such that every sampled gap stays ≥
+    fraction × its old value. The positions are linear in q, x(q + α·dq) = x(q) + α·E·dq, and
+    do not depend on ω (omega_step is accepted for the callers' symmetry).
 
-    A fraction-to-the-boundary rule (as in interior-point methods): a Newton step is shortened,
-    never accepted if it would close (or nearly close) a film. Returns α, or 0.0 if none found.
-    The positions do not depend on ω (omega_step is accepted for the callers' symmetry) and are
-    linear in q: x(q + α·dq) = x(q) + α·E·dq. X0: the positions at q if the caller has them.
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system.
+    q, dq : numpy.ndarray
+        Coefficients and Newton step [m].
+    omega : float
+        Frequency [rad/s].
+    omega_step : float
+        Step of ω [rad/s] (unused).
+    fraction : float
+        Smallest admissible ratio new gap / old gap.
+    max_halvings : int
+        Halvings tried.
+    X0 : numpy.ndarray, optional
+        The positions at q, (n, N) [m], if the caller has them.
+
+    Returns
+    -------
+    float
+        α, or 0.0 if none is found.
     """
     X0 = hb.positions(q) if X0 is None else X0
     g0 = hb.gaps(X0)
@@ -295,13 +313,36 @@ class HBSolution:
 
 def newton_hb(hb: HarmonicBalance, q0: np.ndarray, omega: float, tol: float = 1e-10,
               max_iter: int = 50) -> tuple[np.ndarray, int, float]:
-    """Newton at fixed ω with film-keeping step control; returns (q, iterations, |R|/scale).
+    """Newton on the HB residual at fixed ω with film-keeping step control (feasible_step).
 
-    Parameters: hb (HarmonicBalance), q0 (start coefficients [m]), omega [rad/s], tol
-    (relative residual), max_iter.
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system.
+    q0 : numpy.ndarray
+        Start coefficients [m].
+    omega : float
+        Frequency [rad/s].
+    tol : float
+        Relative residual tolerance (|R| ≤ tol·scale).
+    max_iter : int
+        Iterations.
 
-    Raises ConvergenceError if |R| ≤ tol·scale is not reached, FilmClosureError if the start
-    closes a film or no step keeping the films open exists.
+    Returns
+    -------
+    q : numpy.ndarray
+        Converged coefficients [m].
+    iterations : int
+        Newton iterations used.
+    residual : float
+        |R|/scale at q.
+
+    Raises
+    ------
+    ConvergenceError
+        If the tolerance is not reached.
+    FilmClosureError
+        If the start closes a film or no step keeping the films open exists.
     """
     q = np.array(q0, dtype=float)
     X0, _ = hb.samples(q, omega)
@@ -406,8 +447,30 @@ def solve_hb(system: MechanicalSystem, omega_rad_s: float, harmonics: int = 7,
 
 
 def make_solution(hb: HarmonicBalance, q, omega, residual, iterations) -> HBSolution:
-    """The HBSolution of converged coefficients q at ω [rad/s] (extrema refined, orbit gap
-    checked: FilmClosureError if the orbit closes a film between its samples)."""
+    """The HBSolution of converged coefficients (orbit extrema refined, orbit gap checked).
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system.
+    q : numpy.ndarray
+        Converged coefficients [m].
+    omega : float
+        Frequency [rad/s].
+    residual : float
+        Relative residual at q.
+    iterations : int
+        Newton iterations used.
+
+    Returns
+    -------
+    HBSolution
+
+    Raises
+    ------
+    FilmClosureError
+        If the orbit closes a film between its samples.
+    """
     C = q.reshape(hb.basis.size, hb.n_dof)
     xmax, xmin = series_extrema(hb.basis, C)
     g = orbit_min_gap(hb, q)

@@ -69,7 +69,8 @@ def _select_symmetric(A, H, n):
 
 def hill_exponents(hb: HarmonicBalance, q: np.ndarray, omega: float,
                    selection: str = "auto") -> np.ndarray:
-    """The 2n Floquet exponents λ [1/s] of the HB solution q at ω by Hill's method.
+    """The 2n Floquet exponents of an HB solution by Hill's method (the eigenvalues of the
+    Hill matrix, one per class {λ + ikω}; Lazarus & Thomas, C. R. Mécanique 338, 2010).
 
     selection:
     - "symmetric": the eigenvectors with the spectral centroid closest to 0 (needs the
@@ -80,6 +81,22 @@ def hill_exponents(hb: HarmonicBalance, q: np.ndarray, omega: float,
     - "auto" (default): "imag", accepted only if every selected λ has its shifted copies
       λ ± iω in the spectrum (a converged class, not a truncation artefact), otherwise
       "symmetric".
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (its basis, samples and system).
+    q : numpy.ndarray
+        HB coefficients [m].
+    omega : float
+        Frequency [rad/s].
+    selection : str
+        'auto', 'imag' or 'symmetric'.
+
+    Returns
+    -------
+    numpy.ndarray
+        (2n,) complex Floquet exponents λ [1/s].
     """
     n, H = hb.n_dof, hb.basis.harmonics
     A = _hill_matrix(hb, q, omega)
@@ -101,9 +118,19 @@ def hill_exponents(hb: HarmonicBalance, q: np.ndarray, omega: float,
 
 
 def hill_matrices(hb: HarmonicBalance, points: np.ndarray) -> np.ndarray:
-    """First-order Hill matrices of many points y = (q, ω): (p, 2m, 2m), m = n(2H+1).
+    """First-order Hill matrices of many HB points y = (q, ω) (one internal-force call for all).
 
-    One internal-force call for all points (the protocol is vectorised over samples).
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (its basis, samples and system).
+    points : numpy.ndarray
+        (p, m+1) points, m = n(2H+1): coefficients [m] then ω [rad/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        (p, 2m, 2m) Hill matrices [1/s].
     """
     b, n = hb.basis, hb.n_dof
     K, N = b.size, b.n_samples
@@ -145,6 +172,23 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto") -> str:
     dense eigenproblem grows as (2n(2H+1))³ and, with a housing mode far above H·ω, its
     truncated spectrum has no converged copy of the fast exponents (the eigenvector fallback
     then dominates the cost); the monodromy grows as steps·(2n)³ and is exact for those modes.
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (its basis, samples and system).
+    method : str
+        'auto', 'hill' or 'magnus'.
+
+    Returns
+    -------
+    str
+        'hill' or 'magnus'.
+
+    Raises
+    ------
+    InputError
+        For another method.
     """
     if method not in STABILITY_METHODS:
         raise InputError("stability_method", method, f"must be one of {STABILITY_METHODS}")
@@ -155,11 +199,23 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto") -> str:
 
 def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
                               method: str = "auto") -> np.ndarray:
-    """Floquet multipliers of many points y = (q, ω), shape (p, m+1) -> (p, 2n).
+    """Floquet multipliers of many HB points.
 
-    method (see stability_method_for): "hill" ("auto" selection of the exponents; the Hill
-    matrices are built and their eigenvalues computed in stacked calls), "magnus" (the
-    eigenvalues of the monodromy matrices of monodromy_matrices_magnus), "auto".
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (its basis, samples and system).
+    points : numpy.ndarray
+        (p, m+1) points y = (q, ω): coefficients [m] then ω [rad/s].
+    method : str
+        'hill' (the 'auto' selection of the exponents, Hill matrices and eigenvalues in stacked
+        calls), 'magnus' (eigenvalues of monodromy_matrices_magnus) or 'auto'
+        (stability_method_for).
+
+    Returns
+    -------
+    numpy.ndarray
+        (p, 2n) complex multipliers ρ [-].
     """
     n, H = hb.n_dof, hb.basis.harmonics
     if len(points) == 0:
@@ -185,14 +241,50 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
 
 def floquet_multipliers_hill(hb: HarmonicBalance, q: np.ndarray, omega: float,
                              selection: str = "auto") -> np.ndarray:
-    """Floquet multipliers ρ = exp(λ·T), T = 2π/ω, from Hill's exponents."""
+    """Floquet multipliers ρ = exp(λ·T), T = 2π/ω, from Hill's exponents (hill_exponents).
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (its basis, samples and system).
+    q : numpy.ndarray
+        HB coefficients [m].
+    omega : float
+        Frequency [rad/s].
+    selection : str
+        See hill_exponents.
+
+    Returns
+    -------
+    numpy.ndarray
+        (2n,) complex multipliers [-].
+    """
     lam = hill_exponents(hb, q, omega, selection)
     return np.exp(lam * 2.0 * np.pi / omega)
 
 
 def monodromy_matrix(hb: HarmonicBalance, q: np.ndarray, omega: float,
                      rtol: float = 1e-11, atol: float = 1e-12) -> np.ndarray:
-    """Φ(T) of y' = A(t)·y, A = [[0, I], [−M⁻¹K(t), −M⁻¹C(t)]] along the HB solution."""
+    """Monodromy matrix Φ(T) of the variational equation y' = A(t)·y along the HB orbit,
+    A = [[0, I], [−M⁻¹K(t), −M⁻¹C(t)]], K = ∂f/∂x, C = ∂f/∂v, by scipy's DOP853 (the
+    reference of the Magnus method).
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (its basis, samples and system).
+    q : numpy.ndarray
+        HB coefficients [m].
+    omega : float
+        Frequency [rad/s].
+    rtol, atol : float
+        Integrator tolerances.
+
+    Returns
+    -------
+    numpy.ndarray
+        (2n, 2n) Φ(T) [-].
+    """
     n = hb.n_dof
     Minv = np.linalg.inv(hb._M)
     Q = q.reshape(hb.basis.size, n)
@@ -215,12 +307,39 @@ def monodromy_matrix(hb: HarmonicBalance, q: np.ndarray, omega: float,
 
 
 def floquet_multipliers_monodromy(hb: HarmonicBalance, q: np.ndarray, omega: float) -> np.ndarray:
-    """Floquet multipliers as the eigenvalues of the monodromy matrix."""
+    """Floquet multipliers as the eigenvalues of the monodromy matrix (monodromy_matrix).
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (its basis, samples and system).
+    q : numpy.ndarray
+        HB coefficients [m].
+    omega : float
+        Frequency [rad/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        (2n,) complex multipliers [-].
+    """
     return np.linalg.eigvals(monodromy_matrix(hb, q, omega))
 
 
 def is_stable(multipliers: np.ndarray, tol: float = 1e-9) -> bool:
-    """Asymptotically stable when every |ρ| < 1 (tol guards the round-off at a fold)."""
+    """Asymptotic stability: every Floquet multiplier inside the unit circle, |ρ| < 1 − tol.
+
+    Parameters
+    ----------
+    multipliers : numpy.ndarray
+        Floquet multipliers (one of them is 1 at a fold).
+    tol : float
+        Margin below 1 (a fold has a multiplier 1 up to round-off: not counted stable).
+
+    Returns
+    -------
+    bool
+    """
     return bool(np.max(np.abs(multipliers)) < 1.0 - tol)
 
 
@@ -238,10 +357,21 @@ def _commutator(a, b):
 
 
 def expm_stack(X: np.ndarray) -> np.ndarray:
-    """exp(X) of a stack of small matrices (..., d, d): scaling and squaring with Padé (7, 7).
+    """exp(X) of a stack of small matrices: scaling and squaring with Padé (7, 7).
 
     One scaling 2⁻ˢ for the whole stack (s from its largest 1-norm), so that everything is a
-    batched matmul or solve (Higham 2005, the m = 7 branch of scipy.linalg.expm).
+    batched matmul or solve (Higham, SIAM J. Matrix Anal. Appl. 26, 2005; the m = 7 branch of
+    scipy.linalg.expm).
+
+    Parameters
+    ----------
+    X : numpy.ndarray
+        (..., d, d) matrices.
+
+    Returns
+    -------
+    numpy.ndarray
+        (..., d, d) exp(X).
     """
     d = X.shape[-1]
     norm = float(np.max(np.sum(np.abs(X), axis=-2))) if X.size else 0.0
@@ -275,14 +405,23 @@ def default_magnus_steps(harmonics: int) -> int:
     """Steps per period of the Magnus monodromy: 4(2H+1) (≥ 16), 3 Gauss nodes each.
 
     Sixth order: on the Duffing curve (H = 7) the multipliers agree with an rtol-1e-11 DOP853
-    monodromy to ~1e-7, on the NLvib two-mass chain to ~1e-8 (tests/test_solver_speedups.py).
+    monodromy to ~1e-7, on the NLvib two-mass chain to ~1e-8 (tests/solvers).
+
+    Parameters
+    ----------
+    harmonics : int
+        Harmonic order H.
+
+    Returns
+    -------
+    int
     """
     return max(16, 4 * (2 * harmonics + 1))
 
 
 def monodromy_matrices_magnus(hb: HarmonicBalance, points: np.ndarray,
                               n_steps: int | None = None) -> np.ndarray:
-    """Monodromy matrices Φ(T) of many HB points y = (q, ω), shape (p, 2n, 2n).
+    """Monodromy matrices Φ(T) of many HB points by the sixth-order Magnus method.
 
     The variational equation M·y'' + C(t)·y' + K(t)·y = 0 along each HB orbit (K = ∂f/∂x,
     C = ∂f/∂v evaluated from the Fourier series at three Gauss nodes of each of n_steps equal
@@ -294,6 +433,20 @@ def monodromy_matrices_magnus(hb: HarmonicBalance, points: np.ndarray,
     exact for a constant A whatever its stiffness. State (κ·y, dy/dτ) with the constant
     κ = √max|M⁻¹K|/ω balances the blocks (a similarity: multipliers unchanged).
     All points and steps are processed together: one internal-force call, batched matmuls.
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (its basis, samples and system).
+    points : numpy.ndarray
+        (p, m+1) points y = (q, ω): coefficients [m] then ω [rad/s].
+    n_steps : int, optional
+        Steps per period (default_magnus_steps).
+
+    Returns
+    -------
+    numpy.ndarray
+        (p, 2n, 2n) Φ(T) [-].
     """
     b, n = hb.basis, hb.n_dof
     K = b.size
@@ -336,10 +489,24 @@ def monodromy_matrices_magnus(hb: HarmonicBalance, points: np.ndarray,
 
 def floquet_multipliers_magnus(hb: HarmonicBalance, points: np.ndarray,
                                n_steps: int | None = None) -> np.ndarray:
-    """Floquet multipliers (eigenvalues of Φ(T)) of many points, shape (p, 2n).
+    """Floquet multipliers (eigenvalues of the Magnus Φ(T)) of many HB points.
 
     Points are processed in chunks of ≈ _CHUNK_ENTRIES step-matrix entries (bounded memory,
     arrays that stay in cache).
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (its basis, samples and system).
+    points : numpy.ndarray
+        (p, m+1) points y = (q, ω).
+    n_steps : int, optional
+        Steps per period (default_magnus_steps).
+
+    Returns
+    -------
+    numpy.ndarray
+        (p, 2n) complex multipliers [-].
     """
     n = hb.n_dof
     Y = np.asarray(points, float)

@@ -20,7 +20,27 @@ import numpy as np
 
 @runtime_checkable
 class MechanicalSystem(Protocol):
-    """Second-order system M·x'' + f(x, x') = f_static + f_exc·sin(ωt)."""
+    """Second-order system M·x'' + f(x, x') = f_static + f_exc·sin(ωt) (the protocol every
+    solver takes).
+
+    Attributes
+    ----------
+    n_dof : int
+        Number of degrees of freedom n.
+    mass_matrix : numpy.ndarray
+        M, shape (n, n) [kg] (symmetric positive definite).
+    static_force : numpy.ndarray
+        f_static, shape (n,) [N]: constant applied force (e.g. a thrust on the shaft).
+    excitation : numpy.ndarray
+        f_exc, shape (n,) [N]: amplitude vector of the harmonic excitation f_exc·sin(ωt).
+
+    Methods
+    -------
+    internal_force(x, v)
+        f(x, v) and its Jacobians, vectorised over samples.
+    gaps(x)
+        Distances that must stay > 0 [m].
+    """
 
     n_dof: int
     """Number of degrees of freedom n."""
@@ -39,16 +59,39 @@ class MechanicalSystem(Protocol):
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """f(x, v) and its Jacobians, vectorised over samples.
 
-        x, v: positions [m] and velocities [m/s], shape (n, N) (N time samples).
-        Returns f (n, N) [N], df/dx (n, n, N) [N/m], df/dv (n, n, N) [N·s/m].
+        Parameters
+        ----------
+        x : numpy.ndarray
+            Positions, shape (n, N) [m] (N time samples).
+        v : numpy.ndarray
+            Velocities, shape (n, N) [m/s].
+
+        Returns
+        -------
+        f : numpy.ndarray
+            (n, N) internal force [N].
+        df_dx : numpy.ndarray
+            (n, n, N) [N/m].
+        df_dv : numpy.ndarray
+            (n, n, N) [N·s/m].
         """
         ...
 
     def gaps(self, x: np.ndarray) -> np.ndarray:
-        """Film thicknesses (or any distance that must stay > 0), shape (m, N) [m].
+        """Film thicknesses (or any distance that must stay > 0).
 
-        Solvers keep every gap strictly positive: a Newton or continuation step that would
-        close a film is shortened, never accepted. A system without films returns shape (0, N).
+        Solvers keep every gap strictly positive: a Newton or continuation step that would close a
+        film is shortened, never accepted. A system without films returns shape (0, N).
+
+        Parameters
+        ----------
+        x : numpy.ndarray
+            Positions, shape (n, N) [m].
+
+        Returns
+        -------
+        numpy.ndarray
+            (m, N) gaps [m].
         """
         ...
 
@@ -66,15 +109,48 @@ class LoadControlledSystem(MechanicalSystem, Protocol):
 
     The load may enter as a force (a thrust on the shaft) or kinematically (a loader offsetting
     a housing, with the housing velocity in the squeeze terms): the system decides.
+
+    Methods
+    -------
+    static_force_at_load(load_N)
+        f_static [N] at that load.
+    internal_force_at_load(x, v, load_N, load_rate_N_s)
+        internal_force with that load applied.
     """
 
     def static_force_at_load(self, load_N: float) -> np.ndarray:
-        """f_static [N], shape (n,), when the static load is load_N."""
+        """f_static when the static load is load_N.
+
+        Parameters
+        ----------
+        load_N : float
+            Static load [N].
+
+        Returns
+        -------
+        numpy.ndarray
+            (n,) [N].
+        """
         ...
 
     def internal_force_at_load(
         self, x: np.ndarray, v: np.ndarray, load_N: float, load_rate_N_s: float = 0.0
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """internal_force with the static load load_N applied, changing at load_rate_N_s."""
+        """internal_force with the static load load_N applied, changing at load_rate_N_s.
+
+        Parameters
+        ----------
+        x, v : numpy.ndarray
+            Positions [m] and velocities [m/s], shape (n, N).
+        load_N : float
+            Static load [N].
+        load_rate_N_s : float
+            Its rate of change [N/s] (a kinematic loader moves a housing at a velocity).
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            f (n, N) [N], df/dx (n, n, N) [N/m], df/dv (n, n, N) [N·s/m].
+        """
         ...
 

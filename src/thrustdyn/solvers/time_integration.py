@@ -29,7 +29,19 @@ METHODS = ("DOP853", "RK45")
 
 @dataclass(frozen=True)
 class TrapezoidLoad:
-    """Static load law: base → base + level (ramp up) → hold → ramp down to base [N]."""
+    """Static load law: base → base + level (ramp up) → hold → ramp down to base.
+
+    Attributes
+    ----------
+    level_N : float
+        Load added at the top of the trapezoid [N].
+    t_start_s : float
+        Start of the ramp up [s].
+    ramp_up_s, hold_s, ramp_down_s : float
+        Durations of the ramp up, the hold at the top and the ramp down [s] (≥ 0).
+    base_N : float
+        Load before and after [N].
+    """
 
     level_N: float
     t_start_s: float = 0.0
@@ -75,7 +87,15 @@ class TrapezoidLoad:
 
 @dataclass(frozen=True)
 class SineExcitation:
-    """e(t) = amplitude_factor·sin(ω t): the system's f_e at a fixed frequency."""
+    """e(t) = amplitude_factor·sin(ω t): the factor on the system's f_exc at a fixed frequency.
+
+    Attributes
+    ----------
+    omega_rad_s : float
+        ω [rad/s].
+    amplitude_factor : float
+        Factor on f_exc [-].
+    """
 
     omega_rad_s: float
     amplitude_factor: float = 1.0
@@ -89,7 +109,16 @@ class SineExcitation:
 
 @dataclass(frozen=True)
 class LinearSweep:
-    """e(t) = sin φ(t), ω(t) = ω0 + (ω1 − ω0)·t/T (clamped after T), φ = ∫ω dt."""
+    """Linear frequency sweep e(t) = sin φ(t), ω(t) = ω0 + (ω1 − ω0)·t/T (clamped after T),
+    φ = ∫ω dt.
+
+    Attributes
+    ----------
+    omega_start_rad_s, omega_end_rad_s : float
+        ω0 and ω1 [rad/s].
+    duration_s : float
+        T [s].
+    """
 
     omega_start_rad_s: float
     omega_end_rad_s: float
@@ -109,7 +138,29 @@ class LinearSweep:
 
 @dataclass(frozen=True)
 class TimeResponse:
-    """Time series of an integration."""
+    """Time series of an integration.
+
+    Attributes
+    ----------
+    t_s : numpy.ndarray
+        Times [s].
+    x_m : numpy.ndarray
+        (n, n_t) positions [m].
+    v_m_s : numpy.ndarray
+        (n, n_t) velocities [m/s].
+    load_N : numpy.ndarray
+        Static load at each time [N].
+    excitation : numpy.ndarray
+        e(t), the factor on f_exc [-].
+    min_gap_m : numpy.ndarray
+        Smallest gap (solver margin) at each time [m].
+    n_rhs : int
+        Right-hand-side evaluations.
+    method : str
+        scipy solve_ivp method.
+    min_film_m : numpy.ndarray or None
+        Smallest film at each time [m] (``system.films`` if any, else the gaps).
+    """
 
     t_s: np.ndarray
     x_m: np.ndarray
@@ -146,12 +197,30 @@ class TimeResponse:
 
 
 def cycle_envelope(t, x, period_s, detrend: bool = True):
-    """Peak-to-peak of x over consecutive cycles of length period_s (a number).
+    """Peak-to-peak of x over consecutive cycles of length period_s.
 
     detrend (default): remove, per cycle, the straight line through x at the cycle's two ends
     (interpolated there), i.e. the drift of a slowly moving mean (a load ramp), so the value
     is the oscillation's peak-to-peak, as an AC-coupled probe would read it; exact for a
     periodic signal plus a linear drift, to the interpolation error O((ω·Δt)²).
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Times [s], increasing.
+    x : numpy.ndarray
+        Signal at those times (e.g. a position [m]).
+    period_s : float
+        Cycle length [s].
+    detrend : bool
+        Remove each cycle's linear drift.
+
+    Returns
+    -------
+    t_mid : numpy.ndarray
+        Mid time of each complete cycle [s].
+    peak_to_peak : numpy.ndarray
+        max − min of each cycle (unit of x).
     """
     t = np.asarray(t, float)
     x = np.asarray(x, float)
@@ -183,16 +252,49 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
               v0: np.ndarray | None = None, t_eval: np.ndarray | None = None,
               method: str = "DOP853", rtol: float = 1e-8, atol: float | None = None,
               max_step: float = np.inf) -> TimeResponse:
-    """Integrate the system over t_span [s]; default start at rest at the static equilibrium.
+    """Integrate the system over t_span with scipy's solve_ivp; default start at rest at the
+    static equilibrium.
 
     The first step is 1/8 of the fastest linearised time scale 2π/|λ|max at x0 (so a start
-    from rest never leaps across a film); the integrator adapts it from there (max_step [s]).
+    from rest never leaps across a film); the integrator adapts it from there. With a load law
+    and a LoadControlledSystem the law drives ``internal_force_at_load``/
+    ``static_force_at_load``; otherwise it scales f_static by load(t)/``system.static_load_N``.
 
-    excitation: e(t) multiplying f_e (SineExcitation, LinearSweep or any callable); None: no
-    excitation. load_law: static load [N] vs t (e.g. TrapezoidLoad); with a LoadControlled
-    system it drives ``internal_force_at_load``/``static_force_at_load``, otherwise it scales
-    f_static by load(t)/``system.static_load_N`` (InputError if it cannot).
-    Raises FilmClosureError if a gap closes, ConvergenceError if the integrator fails.
+    Parameters
+    ----------
+    system : MechanicalSystem
+        The system.
+    t_span : tuple of float
+        (t0, t1) [s].
+    excitation : callable, optional
+        e(t) multiplying f_exc (SineExcitation, LinearSweep or any callable); None: none.
+    load_law : callable, optional
+        Static load [N] vs t [s] (e.g. TrapezoidLoad).
+    x0, v0 : numpy.ndarray, optional
+        Start positions [m] and velocities [m/s].
+    t_eval : numpy.ndarray, optional
+        Output times [s].
+    method : str
+        solve_ivp method ('DOP853', 'RK45', ...).
+    rtol : float
+        Relative tolerance.
+    atol : float, optional
+        Absolute tolerance [m, m/s] (default from the system's length scale).
+    max_step : float
+        Largest step [s].
+
+    Returns
+    -------
+    TimeResponse
+
+    Raises
+    ------
+    InputError
+        For a load law the system cannot take, or bad options.
+    FilmClosureError
+        If a gap closes.
+    ConvergenceError
+        If the integrator fails.
     """
     _checked_method(method)
     t0, t1 = (float(v) for v in t_span)
@@ -272,7 +374,19 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
 
 @dataclass(frozen=True)
 class SteppedSine:
-    """Steady amplitude per frequency from a stepped-sine sweep up then down."""
+    """Steady amplitude per frequency from a stepped-sine sweep up then down.
+
+    Attributes
+    ----------
+    omega_up_rad_s, omega_down_rad_s : numpy.ndarray
+        Frequencies of the sweep up and of the sweep down [rad/s].
+    amplitude_up, amplitude_down : numpy.ndarray
+        (n_steps, n) zero-to-peak amplitudes [m].
+    cycles : numpy.ndarray
+        Cycles integrated at each step.
+    n_rhs : int
+        Right-hand-side evaluations.
+    """
 
     omega_up_rad_s: np.ndarray
     amplitude_up: np.ndarray
@@ -296,8 +410,36 @@ def steady_amplitude(system, omega, x0, v0, settle_cycles=30, measure_cycles=4, 
                      max_cycles=2000, method="DOP853", rtol=1e-9, points_per_cycle=64):
     """Integrate at fixed ω until the zero-to-peak amplitude of successive blocks agrees.
 
-    Returns (amplitude (n,), x_end, v_end, cycles used, rhs calls). ConvergenceError if the
-    response is not steady after max_cycles (e.g. quasi-periodic).
+    Parameters
+    ----------
+    system : MechanicalSystem
+        The system.
+    omega : float
+        Excitation frequency [rad/s].
+    x0, v0 : numpy.ndarray
+        Start state [m], [m/s].
+    settle_cycles, measure_cycles : int
+        Cycles integrated before measuring, and per measured block.
+    rel_tol : float
+        Relative agreement of two successive blocks.
+    max_cycles : int
+        Largest number of cycles.
+    method : str
+        solve_ivp method.
+    rtol : float
+        Relative tolerance.
+    points_per_cycle : int
+        Samples per cycle of the measured blocks.
+
+    Returns
+    -------
+    tuple
+        (amplitude (n,) [m], x_end [m], v_end [m/s], cycles used, rhs calls).
+
+    Raises
+    ------
+    ConvergenceError
+        If the response is not steady after max_cycles (e.g. quasi-periodic).
     """
     T = 2 * np.pi / omega
     t = 0.0
@@ -330,6 +472,27 @@ def stepped_sine(system: MechanicalSystem, omegas, settle_cycles: int = 30, meas
 
     The amplitude is the sampled (max − min)/2 over the last measure_cycles cycles (sampling
     error ≤ 1 − cos(π/points_per_cycle) ≈ 0.12 % at 64 points per cycle).
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        The system.
+    omegas : array_like
+        Increasing frequencies [rad/s].
+    settle_cycles, measure_cycles : int
+        See steady_amplitude.
+    rel_tol : float
+        See steady_amplitude.
+    method : str
+        solve_ivp method.
+    rtol : float
+        Relative tolerance.
+    points_per_cycle : int
+        Samples per cycle.
+
+    Returns
+    -------
+    SteppedSine
     """
     w = np.sort(np.asarray(omegas, float))
     if w.size == 0 or np.any(w <= 0):
