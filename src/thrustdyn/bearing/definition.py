@@ -14,7 +14,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
-from thrustdyn.errors import InputError
+from thrustdyn.errors import InputError, input_error_from_validation
 from thrustdyn.lubricant import Lubricant
 from thrustdyn.pad import PadGeometry, PadSolverOptions
 
@@ -43,10 +43,7 @@ class DoubleSidedBearing(BaseModel):
         try:
             super().__init__(**data)
         except ValidationError as error:
-            first = error.errors()[0]
-            field = ".".join(str(p) for p in first["loc"]) or "DoubleSidedBearing"
-            raise InputError(f"DoubleSidedBearing.{field}", first.get("input"),
-                             first["msg"]) from None
+            raise input_error_from_validation(error, "DoubleSidedBearing") from None
 
     @field_validator("clearance_m", "speed_rad_s", "inlet_temperature_K")
     @classmethod
