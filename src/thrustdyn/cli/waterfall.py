@@ -1,7 +1,7 @@
 """`thrustdyn waterfall`: sensitivity map of a case over load, clearance, oil temperature or
 speed (paper Figs. 13, 14, 18, 20).
 
-Mirrors thrustdyn.studies.waterfall_case.study_sensitivity_map: the preset case studies of the
+Mirrors thrustdyn.studies.waterfall_case.study_sensitivity_map: the preset Table 4 studies of the
 paper's Table 4 (WATERFALL_STUDIES), resumable from a store folder (one NetCDF per value).
 """
 
@@ -99,7 +99,7 @@ def register(app: typer.Typer) -> None:
     def waterfall_command(
         case: str = typer.Option("decamillo-rig", "--case", help="Case file or built-in name"),
         study: str = typer.Option("load", "--study",
-                                  help="Case study of Table 4: load, clearance, temperature, speed"),
+                                  help="Table 4 study: load, clearance, temperature, speed"),
         values: Optional[str] = typer.Option(None, "--values",
                                              help="Comma list in the parameter's unit "
                                                   "(kN, µm, °C, rpm); default: the study's range"),

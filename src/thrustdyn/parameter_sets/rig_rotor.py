@@ -26,7 +26,7 @@ ends, 6000–15000 rpm. Everything else below is an ASSUMPTION (the paper gives 
 - A6 journal bearings: linear, isotropic, undamped, one stiffness k for both, calibrated
   (``calibrated_journal_stiffness_N_m``) so the first bending mode pair without collar
   tilting stiffness is 103.5 Hz / 118.6 Hz at 14000 rpm (paper Table 6), the nominal speed of
-  the Table 4 cases 1–3. Interpretation: the two Table 6 values are the backward and forward
+  the Table 4 studies 1–3. Interpretation: the two Table 6 values are the backward and forward
   whirl of the first bending mode (the paper: "due to the gyroscopic effect, the first bending
   mode is associated with the eigenvalues 1,2"): the collars, close to the journals, tilt
   strongly in that mode and split it gyroscopically by about this much (10 % here). For the

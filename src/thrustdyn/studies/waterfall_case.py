@@ -171,7 +171,7 @@ def case_sensitivity_map(
 
 def study_sensitivity_map(case: Case, study: Table4Study | str,
                           values: Sequence[float] | None = None, **kwargs) -> SensitivityMap:
-    """A preset case study (WATERFALL_STUDIES) on a case; values default to its range."""
+    """A preset Table 4 study (WATERFALL_STUDIES) on a case; values default to its range."""
     study = get_study(study) if isinstance(study, str) else study
     return case_sensitivity_map(study_case(case, study), study.parameter,
                                 study.values if values is None else values, **kwargs)

@@ -15,13 +15,13 @@ frequency_response  HB frequency response (continuation, stability) at    Fig. 1
                     backbones
 waterfalls          the four Table 4 sensitivity maps (studies/waterfall) Figs. 13, 14, 16,
                                                                           18, 20
-lateral             collar tilting stiffness per Table 4 case, bending    Figs. 7, 21, 22,
+lateral             collar tilting stiffness per Table 4 study, bending   Figs. 7, 21, 22,
                     modes with/without it, Campbell                       Tables 5, 6
 chain               axial chain modes and support/pivot stiffness study   (issue 6, beyond
                                                                           the paper)
 transient           trapezoidal static load 0–10 kN, harmonic force at    Figs. 23–25,
                     the Table 8 frequencies (time integration)            Table 8
-summary             axial natural frequency per case vs bending modes     Table 7
+summary             axial natural frequency per study vs bending modes    Table 7
 =================== ===================================================== ==================
 
 Resumable: each stage writes ``out_dir/<stage>/stage.nc`` last, holding a hash of the case,

@@ -346,8 +346,8 @@ class RigSimulation:
         return self._stage("waterfalls")
 
     def lateral(self) -> StageResult:
-        """Collar tilting stiffness per Table 4 case (Table 5), bending modes with and without it
-        (Table 6), Campbell diagram and mode shapes of case 1 (Figs. 7, 21, 22)."""
+        """Collar tilting stiffness per Table 4 study (Table 5), bending modes with and without it
+        (Table 6), Campbell diagram and mode shapes of the first study (Figs. 7, 21, 22)."""
         return self._stage("lateral")
 
     def chain(self) -> StageResult:
@@ -363,7 +363,7 @@ class RigSimulation:
         return self._stage("transient")
 
     def summary(self) -> StageResult:
-        """Table 7 form: axial natural frequency per case study vs the bending frequencies."""
+        """Table 7 form: axial natural frequency per Table 4 study vs the bending frequencies."""
         return self._stage("summary")
 
     # -- whole run ------------------------------------------------------------------------------

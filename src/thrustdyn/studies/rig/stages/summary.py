@@ -1,4 +1,4 @@
-"""Stage summary: Table 7 form, axial natural frequency per case study vs the bending
+"""Stage summary: Table 7 form, axial natural frequency per Table 4 study vs the bending
 frequencies. compute() returns SummaryData; figure: thrustdyn.plots.rig_stages.summary_figures;
 report: thrustdyn.studies.rig.sections.summary_sections."""
 
@@ -14,7 +14,7 @@ from thrustdyn.studies.rig.settings import STUDIES, STUDY_TITLES
 
 @dataclass(frozen=True)
 class SummaryRow:
-    """One Table 4 case study in the Table 7 comparison.
+    """One Table 4 study in the Table 7 comparison.
 
     Attributes
     ----------
@@ -23,7 +23,7 @@ class SummaryRow:
     title : str
         Its Table 4 title.
     installed : list of str
-        Bearings installed in the case study.
+        Bearings installed in the study.
     values : list of float
         Swept values of the study, in units.
     units : str
@@ -65,7 +65,7 @@ class SummaryData:
 
     def datasets(self) -> list[DataFile]:
         """table7.nc: axial natural frequency (nominal, min, max) and bending frequencies
-        [Hz] per case study."""
+        [Hz] per Table 4 study."""
         records = self.records()
         ds = xr.Dataset(
             {"axial_natural_frequency_nominal": (
