@@ -20,7 +20,8 @@ app = typer.Typer(
 
 # module name -> registers its subcommand(s); a module that is not written yet is skipped.
 _SUBCOMMAND_MODULES = [
-    "run", "pad", "curves", "frf", "transient", "modes", "campbell", "waterfall", "report",
+    "run", "pad", "pad_stability", "curves", "frf", "transient", "modes", "campbell", "waterfall",
+    "report",
 ]
 
 for _name in _SUBCOMMAND_MODULES:

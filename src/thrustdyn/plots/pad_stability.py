@@ -1,10 +1,13 @@
-"""Stability maps of the pads and the collar: frequency and damping ratio of the least damped
-mode over two parameters, with the stability boundary (ζ = 0) and the mode kind."""
+"""Stability of the pads and the collar: the modes of one operating point (damping ratio vs
+frequency by kind), and maps of the least damped mode's frequency and damping ratio over two
+parameters, with the stability boundary (ζ = 0) and the mode kind."""
 
 from __future__ import annotations
 
 import numpy as np
 from matplotlib.figure import Figure
+
+from thrustdyn.models.pad_stability.linear import KINDS, PAD_KINDS
 
 # SI coordinate -> (label, factor, offset) for the axes (display units only)
 _AXES = {
@@ -47,7 +50,7 @@ def plot_stability_map(stability_map, title: str | None = None) -> Figure:
         if k == 1 and len(x) > 1 and len(y) > 1 and np.nanmin(np.where(solved, data, np.nan)) < 0 < \
                 np.nanmax(np.where(solved, data, np.nan)):
             ax.contour(x, y, np.where(solved, data, np.nan), levels=[0.0], colors="k")
-        pad = solved & (m.kind > 0)
+        pad = solved & np.isin(m.kind, [KINDS.index(k) for k in PAD_KINDS])
         if np.any(pad):
             yy, xx = np.nonzero(pad)
             ax.plot(x[xx], y[yy], "k.", ms=3, label="least damped: a pad mode")
@@ -56,4 +59,42 @@ def plot_stability_map(stability_map, title: str | None = None) -> Figure:
         ax.set_ylabel(ylabel)
     if title:
         fig.suptitle(title)
+    return fig
+
+
+_KIND_MARKERS = {"collar axial": ("o", "C0"), "pad axial": ("s", "C1"), "pad pitch": ("^", "C2"),
+                 "pad roll": ("v", "C3"), "pad pitch-roll": ("D", "C4"), "coupled": ("*", "C5")}
+
+
+def plot_modes(result, title: str | None = None) -> Figure:
+    """Damping ratio vs frequency [Hz] of every mode of one operating point, by kind; the
+    least damped mode circled and ζ = 0 (the stability limit) drawn.
+
+    Parameters
+    ----------
+    result : PadStabilityResult or ShaftPadStabilityResult
+        Its ``modes`` (frequency_Hz, damping_ratio, kind) and ``least_damped``.
+    title : str, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig = Figure(figsize=(7.5, 4.6), layout="constrained")
+    ax = fig.add_subplot(1, 1, 1)
+    for kind, (marker, color) in _KIND_MARKERS.items():
+        chosen = [m for m in result.modes if m.kind == kind]
+        if chosen:
+            ax.scatter([m.frequency_Hz for m in chosen], [m.damping_ratio for m in chosen],
+                       marker=marker, color=color, label=f"{kind} ({len(chosen)})", zorder=3)
+    ld = result.least_damped
+    ax.scatter([ld.frequency_Hz], [ld.damping_ratio], s=180, facecolors="none",
+               edgecolors="k", label="least damped", zorder=4)
+    ax.axhline(0.0, color="k", lw=0.8, ls="--")
+    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylabel("damping ratio ζ")
+    ax.legend(fontsize=8, loc="best")
+    ax.grid(alpha=0.3)
+    if title:
+        ax.set_title(title)
     return fig

@@ -3,28 +3,31 @@
 ``pad_stability(bearing, rotor_mass_kg=..., load_N=...)`` solves the static state of both
 sides' pads (operating_point.py), assembles the collar with every pad as a linear system on
 the films' 3×3 perturbation coefficients (linear.py), and returns its modes, classified
-(collar axial, pad pitch / roll / axial; side; circumferential wave number), with the least
-damped one and the stability verdict. ``stability_map`` evaluates the least damped mode over
+(collar axial, pad pitch / roll / axial, coupled; side; circumferential wave number), with the least
+damped one and the stability verdict; ``shaft_pad_stability`` does the same for several
+bearings on one rigid rotor. ``stability_map`` evaluates the least damped mode over
 two parameters (maps.py); ``free_response`` integrates the nonlinear pads and collar with the
 film re-solved from Reynolds at every step (nonlinear.py), the check of the linear growth
 rates. Assumptions: analysis.py.
 """
 
 from thrustdyn.models.pad_stability.analysis import (
-    STEEL_DENSITY_KG_M3, PadStabilityResult, pad_mass_from_thickness, pad_sets, pad_stability,
+    STEEL_DENSITY_KG_M3, PadStabilityResult, ShaftPadStabilityResult, pad_mass_from_thickness,
+    pad_sets, pad_stability, shaft_pad_stability,
 )
 from thrustdyn.models.pad_stability.linear import (
-    Dof, LinearSystem, Mode, PadSet, assemble, eigenvalues, least_damped, modes,
+    KINDS, PAD_KINDS, Dof, LinearSystem, Mode, PadSet, assemble, eigenvalues, least_damped,
+    modes,
 )
 from thrustdyn.models.pad_stability.operating_point import (
     OperatingPoint, SideState, solve_operating_point, thermal_stiffness,
 )
 
 __all__ = [
-    "Dof", "LinearSystem", "Mode", "OperatingPoint", "PadSet", "PadStabilityResult",
-    "STEEL_DENSITY_KG_M3", "SideState", "assemble", "eigenvalues", "least_damped", "modes",
-    "pad_mass_from_thickness", "pad_sets", "pad_stability", "solve_operating_point",
-    "thermal_stiffness",
+    "Dof", "KINDS", "LinearSystem", "Mode", "OperatingPoint", "PAD_KINDS", "PadSet",
+    "PadStabilityResult", "STEEL_DENSITY_KG_M3", "ShaftPadStabilityResult", "SideState",
+    "assemble", "eigenvalues", "least_damped", "modes", "pad_mass_from_thickness", "pad_sets",
+    "pad_stability", "shaft_pad_stability", "solve_operating_point", "thermal_stiffness",
 ]
 
 from thrustdyn.models.pad_stability.maps import StabilityMap, stability_map  # noqa: E402

@@ -181,6 +181,35 @@ def pad_sets(operating_point: OperatingPoint, *, pad_inertia_kg_m2=None, pad_mas
     return out[0], out[1]
 
 
+def _prepare(bearing, *, rotor_mass_kg, load_N, pad_inertia_kg_m2, pad_mass_kg,
+             pad_thickness_m, pivot, pivot_damping_N_s_m, tilt_damping_N_m_s_rad,
+             thermal_perturbation, initial):
+    """Checked inputs, the static state and the two pad sets of one bearing."""
+    if not (isinstance(rotor_mass_kg, (int, float)) and math.isfinite(rotor_mass_kg)
+            and rotor_mass_kg > 0):
+        raise InputError("rotor_mass_kg", rotor_mass_kg, "must be finite and > 0")
+    if pad_mass_kg is not None and not (isinstance(pad_mass_kg, (int, float))
+                                        and math.isfinite(pad_mass_kg) and pad_mass_kg > 0):
+        raise InputError("pad_mass_kg", pad_mass_kg, "must be finite and > 0")
+    if pad_thickness_m is not None:
+        pad_mass_from_thickness(bearing.direct, pad_thickness_m)
+    for geometry, side in ((bearing.direct, "direct"), (bearing.reverse_geometry, "reverse")):
+        _inertias(geometry, pad_inertia_kg_m2, side)
+    op = solve_operating_point(bearing, load_N=load_N, pivot=pivot,
+                               thermal_perturbation=thermal_perturbation, initial=initial)
+    sets = pad_sets(op, pad_inertia_kg_m2=pad_inertia_kg_m2, pad_mass_kg=pad_mass_kg,
+                    pad_thickness_m=pad_thickness_m, pivot_damping_N_s_m=pivot_damping_N_s_m,
+                    tilt_damping_N_m_s_rad=tilt_damping_N_m_s_rad)
+    inputs = {"bearing": bearing.describe(), "load_N": float(load_N),
+              "rotor_mass_kg": float(rotor_mass_kg),
+              "pad_inertia_kg_m2": [s.pitch_inertia_kg_m2 for s in sets],
+              "pad_mass_kg": [s.pad_mass_kg for s in sets],
+              "pivot_damping_N_s_m": float(pivot_damping_N_s_m),
+              "tilt_damping_N_m_s_rad": float(tilt_damping_N_m_s_rad),
+              "thermal_perturbation": bool(thermal_perturbation)}
+    return op, sets, inputs
+
+
 def pad_stability(bearing, *, rotor_mass_kg: float, load_N: float = 0.0,
                   pad_inertia_kg_m2=None, pad_mass_kg: float | None = None,
                   pad_thickness_m: float | None = None, pivot=None,
@@ -208,8 +237,12 @@ def pad_stability(bearing, *, rotor_mass_kg: float, load_N: float = 0.0,
         Viscous damping of the pivot in translation [N·s/m] and rotation [N·m·s/rad] (≥ 0).
     thermal_perturbation : bool
         Quasi-static THD film stiffness instead of the frozen-temperature one (assumption A3).
-    initial : OperatingPoint, optional
-        A neighbouring point's ``result.operating_point`` (warm start only).
+    initial : OperatingPoint or BearingCurves, optional
+        Warm start only (the result does not depend on it within the Newton tolerances): a
+        neighbouring point's ``result.operating_point``, or the bearing's curves
+        (``thrustdyn.bearing.compute_curves(bearing)``, same clearance and pivot), whose
+        equilibrium at ``load_N`` starts the Newton of the static state one or two steps
+        from convergence (:func:`~thrustdyn.models.pad_stability.solve_operating_point`).
 
     Returns
     -------
@@ -226,28 +259,149 @@ def pad_stability(bearing, *, rotor_mass_kg: float, load_N: float = 0.0,
     M·ü + C·u̇ + K·u = 0 assembled in ``linear.assemble``; eigenvalues of the generalised
     state-space pencil (module ``linear``). Assumptions A1–A5 in this module's docstring.
     """
-    if not (isinstance(rotor_mass_kg, (int, float)) and math.isfinite(rotor_mass_kg)
-            and rotor_mass_kg > 0):
-        raise InputError("rotor_mass_kg", rotor_mass_kg, "must be finite and > 0")
-    if pad_mass_kg is not None and not (isinstance(pad_mass_kg, (int, float))
-                                        and math.isfinite(pad_mass_kg) and pad_mass_kg > 0):
-        raise InputError("pad_mass_kg", pad_mass_kg, "must be finite and > 0")
-    if pad_thickness_m is not None:
-        pad_mass_from_thickness(bearing.direct, pad_thickness_m)
-    for geometry, side in ((bearing.direct, "direct"), (bearing.reverse_geometry, "reverse")):
-        _inertias(geometry, pad_inertia_kg_m2, side)
-    op = solve_operating_point(bearing, load_N=load_N, pivot=pivot,
-                               thermal_perturbation=thermal_perturbation, initial=initial)
-    sets = pad_sets(op, pad_inertia_kg_m2=pad_inertia_kg_m2, pad_mass_kg=pad_mass_kg,
-                    pad_thickness_m=pad_thickness_m, pivot_damping_N_s_m=pivot_damping_N_s_m,
-                    tilt_damping_N_m_s_rad=tilt_damping_N_m_s_rad)
+    op, sets, inputs = _prepare(bearing, rotor_mass_kg=rotor_mass_kg, load_N=load_N,
+                                pad_inertia_kg_m2=pad_inertia_kg_m2, pad_mass_kg=pad_mass_kg,
+                                pad_thickness_m=pad_thickness_m, pivot=pivot,
+                                pivot_damping_N_s_m=pivot_damping_N_s_m,
+                                tilt_damping_N_m_s_rad=tilt_damping_N_m_s_rad,
+                                thermal_perturbation=thermal_perturbation, initial=initial)
     system = assemble(sets, float(rotor_mass_kg))
-    inputs = {"bearing": bearing.describe(), "load_N": float(load_N),
-              "rotor_mass_kg": float(rotor_mass_kg),
-              "pad_inertia_kg_m2": [s.pitch_inertia_kg_m2 for s in sets],
-              "pad_mass_kg": [s.pad_mass_kg for s in sets],
-              "pivot_damping_N_s_m": float(pivot_damping_N_s_m),
-              "tilt_damping_N_m_s_rad": float(tilt_damping_N_m_s_rad),
-              "thermal_perturbation": bool(thermal_perturbation)}
     return PadStabilityResult(modes=modes(system), operating_point=op, system=system,
                               rotor_mass_kg=float(rotor_mass_kg), inputs=inputs)
+
+
+def _modes_dataset(mode_list) -> xr.Dataset:
+    """Modes along dim ``mode`` with units (the variables of PadStabilityResult.to_dataset)."""
+    m = mode_list
+    data = {
+        "frequency": ("mode", [x.frequency_Hz for x in m], {"units": "Hz"}),
+        "damping_ratio": ("mode", [x.damping_ratio for x in m], {"units": "1"}),
+        "growth_rate": ("mode", [x.growth_rate_1_s for x in m], {"units": "s-1",
+                        "long_name": "real part of the eigenvalue"}),
+        "kind": ("mode", [x.kind for x in m], {"units": "1"}),
+        "side": ("mode", [x.side for x in m], {"units": "1"}),
+        "wave_number": ("mode", [x.wave_number for x in m], {"units": "1",
+                        "long_name": "circumferential waves of the pad pattern (0: in phase)"}),
+        "pattern": ("mode", [x.pattern for x in m], {"units": "1"}),
+    }
+    return xr.Dataset(data, coords={"mode": ("mode", np.arange(len(m)), {"units": "1"})})
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class ShaftPadStabilityResult:
+    """Modes of a rigid rotor's axial motion with every pad of every installed bearing.
+
+    Attributes
+    ----------
+    modes : tuple of Mode
+        Every mode, sorted by frequency; the pad sets are labelled ``"<bearing> direct"`` and
+        ``"<bearing> reverse"`` (``Mode.side``).
+    operating_points : dict of str to OperatingPoint
+        The static state of each bearing (each carries the whole static thrust).
+    system : LinearSystem
+        The assembled M, C, K.
+    rotor_mass_kg : float
+        Axial rotor mass [kg].
+    inputs : dict
+        JSON-able inputs.
+    """
+
+    modes: tuple[Mode, ...]
+    operating_points: dict
+    system: LinearSystem
+    rotor_mass_kg: float
+    inputs: dict
+
+    @property
+    def least_damped(self) -> Mode:
+        """The mode of smallest damping ratio."""
+        return least_damped(self.modes)
+
+    @property
+    def stable(self) -> bool:
+        """True when every growth rate is < 0."""
+        return all(m.growth_rate_1_s < 0.0 for m in self.modes)
+
+    def to_dict(self) -> dict:
+        """{"modes": [...], "least_damped": {...}, "stable": bool, "operating_points": {...}}."""
+        return {
+            "modes": [m.to_dict() for m in self.modes],
+            "least_damped": self.least_damped.to_dict(),
+            "stable": bool(self.stable),
+            "operating_points": {name: {
+                "x_m": op.x_m, "load_N": op.load_N, "clearance_m": op.clearance_m,
+                **{f"{s.side}_film_m": s.film_m for s in op.sides},
+                **{f"{s.side}_pad_load_N": s.pad_load_N for s in op.sides}}
+                for name, op in self.operating_points.items()},
+            "rotor_mass_kg": self.rotor_mass_kg,
+        }
+
+    def to_dataset(self) -> xr.Dataset:
+        """Modes along dim ``mode`` (units) and each bearing's films as scalars."""
+        ds = _modes_dataset(self.modes)
+        for name, op in self.operating_points.items():
+            for s in op.sides:
+                ds[f"{name}_{s.side}_film"] = ((), s.film_m, {"units": "m",
+                                                               "long_name": "film at the pivot"})
+        ds.attrs.update({"stable": int(self.stable),
+                         "least_damped_mode": int(self.modes.index(self.least_damped)),
+                         "rotor_mass_kg": self.rotor_mass_kg,
+                         "bearings": ", ".join(self.operating_points)})
+        return ds
+
+
+_OPTION_DEFAULTS = {"pad_inertia_kg_m2": None, "pad_mass_kg": None, "pad_thickness_m": None,
+                    "pivot": None, "pivot_damping_N_s_m": 0.0, "tilt_damping_N_m_s_rad": 0.0,
+                    "thermal_perturbation": False}
+
+
+def shaft_pad_stability(bearings, *, rotor_mass_kg: float, load_N: float = 0.0,
+                        initial=None, **options) -> ShaftPadStabilityResult:
+    """Eigenvalues of a rigid rotor's axial motion on every pad of several bearings.
+
+    The rotor (mass m_r, one axial DOF) carries the collars of all the bearings; each bearing
+    carries the whole static thrust ``load_N`` (the rig's loader: the load passes from the
+    loaded housing through every bearing, ``static_load_mode = "loader"``). Only the
+    in-phase pad patterns couple to the collar, through s²·Z = Z, so a bearing's orientation
+    does not change the modes. With one bearing this is :func:`pad_stability`.
+
+    Parameters
+    ----------
+    bearings : mapping of str to DoubleSidedBearing
+        The installed bearings by name (labels of the pad sets).
+    rotor_mass_kg : float
+        Axial rotor mass [kg] (> 0).
+    load_N : float
+        Static thrust carried by each bearing [N].
+    initial : mapping of str to (OperatingPoint or BearingCurves), optional
+        Warm start per bearing (see :func:`pad_stability`).
+    **options
+        pad_inertia_kg_m2, pad_mass_kg, pad_thickness_m, pivot, pivot_damping_N_s_m,
+        tilt_damping_N_m_s_rad, thermal_perturbation, as in :func:`pad_stability`.
+
+    Returns
+    -------
+    ShaftPadStabilityResult
+
+    Raises
+    ------
+    InputError, FilmClosureError, ConvergenceError.
+    """
+    if not bearings:
+        raise InputError("bearings", bearings, "give at least one bearing")
+    initial = initial or {}
+    sets, ops, inputs = [], {}, {}
+    for name, bearing in bearings.items():
+        settings = {**_OPTION_DEFAULTS, **options}
+        unknown = set(options) - set(_OPTION_DEFAULTS)
+        if unknown:
+            raise InputError(sorted(unknown)[0], options[sorted(unknown)[0]],
+                             f"not an option of pad_stability ({sorted(_OPTION_DEFAULTS)})")
+        op, pair, inputs[name] = _prepare(bearing, rotor_mass_kg=rotor_mass_kg, load_N=load_N,
+                                          initial=initial.get(name), **settings)
+        ops[name] = op
+        label = "" if len(bearings) == 1 else f"{name} "
+        sets += [dataclasses.replace(ps, side=f"{label}{ps.side}") for ps in pair]
+    system = assemble(sets, float(rotor_mass_kg))
+    return ShaftPadStabilityResult(modes=modes(system), operating_points=ops, system=system,
+                                   rotor_mass_kg=float(rotor_mass_kg), inputs=inputs)

@@ -20,11 +20,13 @@ Eigenvalues λ of the quadratic pencil λ²M + λC + K, from the generalised sta
 give each mode's frequency f = |Im λ|/2π [Hz], damping ratio ζ = −Re λ/|λ| and growth rate
 σ = Re λ [1/s]; the system is stable when every σ < 0.
 
-Classification: the modal kinetic energy ½·m_i·|λ·u_i|² of each coordinate, summed over the
-collar, the pads' axial, pitch and roll coordinates, names the kind ("collar axial",
-"pad axial", "pad pitch", "pad roll", or "pad pitch-roll" when neither tilt holds 2/3 of the
-tilt energy: the film's cross-coupled tilt stiffness then makes the pad wobble); the side
-holding most of the pads' energy ("both" between 10 % and 90 %); and
+Classification: the modal kinetic energy ½·m_i·|λ·u_i|² of each coordinate, summed over three
+groups (the collar; the pads' axial coordinates; the pads' tilts, pitch + roll), names the
+kind: the group holding at least 2/3 of the energy ("collar axial", "pad axial", or for the
+tilts "pad pitch", "pad roll", or "pad pitch-roll" when neither tilt holds 2/3 of the tilt
+energy: the film's cross-coupled tilt stiffness then makes the pad wobble), and "coupled"
+when no group reaches 2/3 (collar and pads move together with comparable energies); the
+side (pad-set label) holding at least 90 % of the pads' energy, else "both"; and
 the circumferential pattern: the discrete Fourier transform of the pad amplitudes over the
 pad index gives the wave number n (0: every pad in phase; n ≥ 1: a travelling — or, for a
 degenerate pair, standing — pattern of n waves around the bearing). Only the n = 0 pattern
@@ -45,8 +47,13 @@ import scipy.linalg
 
 from thrustdyn.errors import InputError
 
-KINDS = ("collar axial", "pad axial", "pad pitch", "pad roll", "pad pitch-roll")
-"""Mode kinds: the coordinate group holding most of the modal kinetic energy."""
+KINDS = ("collar axial", "pad axial", "pad pitch", "pad roll", "pad pitch-roll", "coupled")
+"""Mode kinds: the coordinate group holding at least DOMINANT_SHARE of the modal kinetic
+energy, or "coupled" when none does (the index into KINDS is what maps store)."""
+PAD_KINDS = ("pad axial", "pad pitch", "pad roll", "pad pitch-roll")
+"""The kinds of a mode of the pads (the collar nearly at rest)."""
+DOMINANT_SHARE = 2.0 / 3.0
+"""A group (collar, pad axial, pad tilt) names the kind when it holds this share of the energy."""
 MIXED_TILT_SHARE = 2.0 / 3.0
 """A tilt mode is 'pad pitch' ('pad roll') when pitch (roll) holds this share of its tilt energy."""
 
@@ -206,21 +213,28 @@ def eigenvalues(system: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
     return lam[finite], z[:n, finite]
 
 
+def _side_of(label: str) -> str:
+    """'direct' or 'reverse' of a pad-set label ('direct', 'bearing-1 reverse', ...)."""
+    return label.rsplit(" ", 1)[-1]
+
+
 def _classify(system: LinearSystem, lam: complex, u: np.ndarray) -> Mode:
     dofs = system.dofs
     energy = np.array([d.mass for d in dofs]) * np.abs(u) ** 2
     total = float(energy.sum()) or 1.0
     groups = {kind: 0.0 for kind in ("collar axial", "pad axial", "pad pitch", "pad roll")}
-    sides = {"direct": 0.0, "reverse": 0.0}
+    sides: dict[str, float] = {}
     for d, e in zip(dofs, energy):
         groups["collar axial" if d.body == "collar" else f"pad {d.coordinate}"] += e / total
         if d.body == "pad":
-            sides[d.side] += e / total
+            sides[d.side] = sides.get(d.side, 0.0) + e / total
     tilt = groups["pad pitch"] + groups["pad roll"]
     ranked = {"collar axial": groups["collar axial"], "pad axial": groups["pad axial"],
               "pad tilt": tilt}
     kind = max(ranked, key=ranked.get)
-    if kind == "pad tilt":
+    if ranked[kind] < DOMINANT_SHARE:
+        kind = "coupled"
+    elif kind == "pad tilt":
         share = groups["pad pitch"] / tilt
         kind = "pad pitch" if share >= MIXED_TILT_SHARE else (
             "pad roll" if share <= 1.0 - MIXED_TILT_SHARE else "pad pitch-roll")
@@ -228,8 +242,11 @@ def _classify(system: LinearSystem, lam: complex, u: np.ndarray) -> Mode:
     wave, in_phase = _pattern(dofs, u, energy)
     mag = abs(lam)
     zeta = float(-lam.real / mag) if mag > 0 else 0.0
+    by_side = {"direct": 0.0, "reverse": 0.0}
+    for label, e in sides.items():
+        by_side[_side_of(label)] += e
     fractions = {**{k: float(v) for k, v in groups.items()},
-                 **{f"{k} side": float(v) for k, v in sides.items()},
+                 **{f"{k} side": float(v) for k, v in by_side.items()},
                  "in-phase pads": in_phase}
     return Mode(eigenvalue=complex(lam), frequency_Hz=float(abs(lam.imag) / (2 * np.pi)),
                 damping_ratio=zeta, growth_rate_1_s=float(lam.real), kind=kind, side=side,
@@ -239,12 +256,14 @@ def _classify(system: LinearSystem, lam: complex, u: np.ndarray) -> Mode:
 def _pattern(dofs, u, energy) -> tuple[int, float]:
     """(wave number, share of the pads' kinetic energy in the in-phase pattern n = 0).
 
-    Per side and coordinate, the DFT over the pad index of the amplitudes; Parseval splits the
-    energy by |n| (n and N − n merged). The wave number is the dominant one; patterns n ≥ 1
-    are degenerate when only the collar couples the pads, so it is then one representative.
+    Per pad set (side label) and coordinate, the DFT over the pad index of the amplitudes;
+    Parseval splits the energy by |n| (n and N − n merged). The wave number is the dominant
+    one; patterns n ≥ 1 are degenerate when only the collar couples the pads, so it is then
+    one representative.
     """
     by_n: dict[int, float] = {}
-    for side in ("direct", "reverse"):
+    labels = list(dict.fromkeys(d.side for d in dofs if d.body == "pad"))
+    for side in labels:
         for coordinate in ("axial", "pitch", "roll"):
             idx = [i for i, d in enumerate(dofs)
                    if d.body == "pad" and d.side == side and d.coordinate == coordinate]
@@ -262,11 +281,12 @@ def _pattern(dofs, u, energy) -> tuple[int, float]:
 
 
 def _side_label(sides: dict) -> str:
-    total = sides["direct"] + sides["reverse"]
+    """The pad set holding at least 90 % of the pads' energy, else 'both' ('collar': none)."""
+    total = sum(sides.values())
     if total == 0:
         return "collar"
-    share = sides["reverse"] / total
-    return "reverse" if share >= 0.9 else "direct" if share <= 0.1 else "both"
+    label = max(sides, key=sides.get)
+    return label if sides[label] >= 0.9 * total else "both"
 
 
 def modes(system: LinearSystem) -> tuple[Mode, ...]:

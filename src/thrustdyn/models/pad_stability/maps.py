@@ -1,5 +1,7 @@
 """Stability maps: the least damped mode of :func:`pad_stability` over two parameters.
 
+The map is of one bearing (:func:`pad_stability`) or of several on one rigid rotor (a mapping
+name -> bearing, :func:`shaft_pad_stability`; a bearing parameter then changes every one).
 A parameter is either a field of the bearing (``clearance_m``, ``speed_rad_s``,
 ``inlet_temperature_K``; replaced with ``DoubleSidedBearing.with_changes``) or a keyword of
 :func:`pad_stability` (``load_N``, ``rotor_mass_kg``, ``pad_inertia_kg_m2``,
@@ -9,11 +11,17 @@ point as the warm start (the result does not depend on it), rows run in worker p
 (``bearing.parallel.parallel_map``). A point the pads cannot carry (FilmClosureError) is
 recorded as not solved (``solved`` = 0; its values are then not defined and are stored as
 NaN in the dataset only there).
+
+The threshold where the least damped mode loses stability (``StabilityMap.thresholds``) is the
+ζ = 0 crossing interpolated linearly in ζ between neighbouring solved points of opposite sign,
+along either parameter; ``StabilityMap.verdict()`` states it, or that the whole map is stable
+with its least ζ.
 """
 
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Mapping
 from typing import Sequence
 
 import numpy as np
@@ -21,7 +29,7 @@ import xarray as xr
 
 from thrustdyn.bearing.parallel import parallel_map
 from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
-from thrustdyn.models.pad_stability.analysis import pad_stability
+from thrustdyn.models.pad_stability.analysis import pad_stability, shaft_pad_stability
 from thrustdyn.models.pad_stability.linear import KINDS
 
 BEARING_PARAMETERS = {"clearance_m": "m", "speed_rad_s": "rad/s", "inlet_temperature_K": "K"}
@@ -49,6 +57,61 @@ class StabilityMap:
         """True where solved and every mode decays."""
         return self.solved & (np.where(self.solved, self.growth_rate_1_s, 0.0) < 0.0)
 
+    def least_damped_point(self) -> tuple[int, int]:
+        """(i, j) of the solved point of smallest damping ratio."""
+        z = np.where(self.solved, self.damping_ratio, np.inf)
+        i, j = np.unravel_index(int(np.argmin(z)), z.shape)
+        return int(i), int(j)
+
+    def thresholds(self) -> list[dict]:
+        """ζ = 0 crossings of the least damped mode between neighbouring solved points.
+
+        Returns
+        -------
+        list of dict
+            ``{"parameter": swept name, "value": crossing (SI), "fixed": other name,
+            "at": its value (SI), "frequency_Hz": interpolated frequency}``; empty when the
+            damping ratio keeps one sign over the map.
+        """
+        out = []
+        z, f, ok = self.damping_ratio, self.frequency_Hz, self.solved
+        for axis, (swept, values, fixed, others) in enumerate((
+                (self.second, self.second_values, self.first, self.first_values),
+                (self.first, self.first_values, self.second, self.second_values))):
+            zz, ff, kk = (z, f, ok) if axis == 0 else (z.T, f.T, ok.T)
+            for i, at in enumerate(others):
+                for j in range(len(values) - 1):
+                    if not (kk[i, j] and kk[i, j + 1]):
+                        continue
+                    a, b = zz[i, j], zz[i, j + 1]
+                    if (a < 0) != (b < 0):
+                        t = a / (a - b)
+                        out.append({"parameter": swept,
+                                    "value": float(values[j] + t * (values[j + 1] - values[j])),
+                                    "fixed": fixed, "at": float(at),
+                                    "frequency_Hz": float(ff[i, j] + t * (ff[i, j + 1] - ff[i, j]))})
+        return out
+
+    def verdict(self) -> str:
+        """One sentence: stable over the whole map with its least ζ, or where it is lost."""
+        solved = int(self.solved.sum())
+        total = self.solved.size
+        if solved == 0:
+            return f"no point of the {total}-point map could be solved"
+        i, j = self.least_damped_point()
+        least = (f"least ζ = {self.damping_ratio[i, j]:.4g} ({KINDS[self.kind[i, j]]}, "
+                 f"{self.frequency_Hz[i, j]:.1f} Hz) at {self.first} = "
+                 f"{self.first_values[i]:.6g}, {self.second} = {self.second_values[j]:.6g}")
+        unsolved = "" if solved == total else f"; {total - solved} point(s) not solved"
+        n_unstable = int((self.solved & ~self.stable).sum())
+        if n_unstable == 0:
+            return f"stable over the whole map ({solved} points); {least}{unsolved}"
+        crossings = self.thresholds()
+        where = "; ".join(f"ζ = 0 at {c['parameter']} = {c['value']:.6g} "
+                          f"({c['fixed']} = {c['at']:.6g}, {c['frequency_Hz']:.1f} Hz)"
+                          for c in crossings) or "no crossing between solved neighbours"
+        return f"unstable at {n_unstable} of {solved} points; {where}; {least}{unsolved}"
+
     def to_dataset(self) -> xr.Dataset:
         dims = (self.first, self.second)
         units = {**BEARING_PARAMETERS, **MODEL_PARAMETERS}
@@ -69,26 +132,38 @@ class StabilityMap:
         return ds
 
 
+def _changed(bearing, changes):
+    if not changes:
+        return bearing
+    if isinstance(bearing, Mapping):
+        return {name: b.with_changes(**changes) for name, b in bearing.items()}
+    return bearing.with_changes(**changes)
+
+
 def _row(task):
     bearing, first, a, second, values, kwargs = task
     out = np.zeros((len(values), 4))
     solved = np.zeros(len(values), dtype=bool)
     guesses = None
+    shaft = isinstance(bearing, Mapping)
     for j, b in enumerate(values):
         settings = dict(kwargs)
         changes = {}
         for name, value in ((first, a), (second, b)):
             (changes if name in BEARING_PARAMETERS else settings)[name] = float(value)
-        point_bearing = bearing.with_changes(**changes) if changes else bearing
+        point_bearing = _changed(bearing, changes)
         try:
-            result = pad_stability(point_bearing, initial=guesses, **settings)
+            if shaft:
+                result = shaft_pad_stability(point_bearing, initial=guesses, **settings)
+            else:
+                result = pad_stability(point_bearing, initial=guesses, **settings)
         except (FilmClosureError, ConvergenceError):
             guesses = None
             continue
         ld = result.least_damped
         out[j] = (ld.frequency_Hz, ld.damping_ratio, ld.growth_rate_1_s, KINDS.index(ld.kind))
         solved[j] = True
-        guesses = result.operating_point
+        guesses = result.operating_points if shaft else result.operating_point
     return out, solved
 
 
@@ -99,7 +174,8 @@ def stability_map(bearing, first: tuple[str, Sequence[float]], second: tuple[str
 
     Parameters
     ----------
-    bearing : DoubleSidedBearing
+    bearing : DoubleSidedBearing or mapping of str to DoubleSidedBearing
+        One bearing, or the bearings on one rigid rotor (:func:`shaft_pad_stability`).
     first, second : (name, values)
         A parameter name (module docstring; SI, unit in the name) and its values.
     workers : int, optional
@@ -138,6 +214,8 @@ def stability_map(bearing, first: tuple[str, Sequence[float]], second: tuple[str
                         frequency_Hz=values[..., 0], damping_ratio=values[..., 1],
                         growth_rate_1_s=values[..., 2],
                         kind=np.where(solved, values[..., 3], -1).astype(int), solved=solved,
-                        inputs={"bearing": bearing.describe(), **{
+                        inputs={"bearing": ({n: b.describe() for n, b in bearing.items()}
+                                            if isinstance(bearing, Mapping)
+                                            else bearing.describe()), **{
                             k: v for k, v in pad_stability_kwargs.items()
                             if isinstance(v, (int, float, str, bool))}})

@@ -10,7 +10,10 @@ deflections δ(W) (``bearing.pivot``; the pad retreats from the collar), the two
 fix (h_d, h_r); they are solved by Newton with the frozen-temperature free-tilt stiffness
 k0 = −dW/dh of each pad (``bearing.condensation.free_tilt_limit``) as the first derivative
 and the secant slope of each side's THD load afterwards (the residuals, not the derivative,
-decide convergence).
+decide convergence). Started from the bearing's curves (``initial=BearingCurves``), the films
+of ``equilibrium_position`` and the tables' THD slopes take the place of the first guess and
+of k0: the tables' log-log interpolation is usually within the tolerances already, so the
+first pad solves converge (one Newton iteration).
 
 At the solved state each side's pads get the 3×3 restoring coefficients of the pad layer
 (``pad_dynamic_coefficients``: δQ = −K·δq − C·δq̇, Q = (W, M_pitch, M_roll),
@@ -153,6 +156,30 @@ def _newton_step(films, residual, slope, kp, n) -> np.ndarray:
     return step / limit if limit > 1.0 else step
 
 
+def _start_from_curves(curves, bearing, load: float, n) -> tuple[np.ndarray, np.ndarray]:
+    """Films (h_d, h_r) [m] and per-pad THD load slopes −dW/dh [N/m] of both sides at the
+    net thrust ``load`` from the bearing's tabulated curves (``equilibrium_position``; the
+    slope −(dW/ds)/(dh/ds)/N_pads of each side's log-log table)."""
+    from thrustdyn.bearing import equilibrium_position
+
+    cl = bearing.clearance_m
+    if not (callable(getattr(curves, "force", None)) and hasattr(curves, "direct")):
+        raise InputError("initial", type(curves).__name__,
+                         "must be an OperatingPoint or the bearing's BearingCurves")
+    if abs(curves.clearance_m - cl) > 1e-9 * cl:
+        raise InputError("initial", curves.clearance_m,
+                         f"curves of another clearance (the bearing's is {cl!r} m)")
+    eq = equilibrium_position(curves, load)
+    films = np.array([eq.direct_film_m, eq.reverse_film_m])
+    slopes = []
+    for table, position, pads in ((curves.direct, eq.x_m, n[0]),
+                                  (curves.reverse, cl - eq.x_m, n[1])):
+        _, dw_ds = table.load_curve(position)
+        _, dh_ds = table.film_curve(position)
+        slopes.append(-float(dw_ds) / float(dh_ds) / pads)
+    return films, np.array(slopes)
+
+
 def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
                           thermal_perturbation: bool = False, initial=None,
                           max_iterations: int = 60) -> OperatingPoint:
@@ -168,10 +195,14 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
     thermal_perturbation : bool
         K from quasi-static THD differences (:func:`thermal_stiffness`) instead of frozen
         temperature.
-    initial : OperatingPoint, optional
-        A neighbouring operating point of the same bearing layout and grid (warm start: its
-        films, pad solutions and load slopes give the first Newton step; the converged result
-        does not depend on it).
+    initial : OperatingPoint or BearingCurves, optional
+        Warm start; the converged result does not depend on it (within the Newton
+        tolerances: gap 1e-10·cl, net thrust 1e-7 of the larger side load).
+        An OperatingPoint of a neighbouring point (same bearing layout and grid): its films,
+        pad solutions and load slopes give the first Newton step (a first-order predictor). The bearing's
+        BearingCurves (``bearing.compute_curves``, same clearance, best with the same pivot):
+        ``equilibrium_position(curves, load_N)`` gives both sides' films and the tables'
+        THD slopes the first Newton derivative, so one or two steps remain.
 
     Returns
     -------
@@ -194,7 +225,10 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
     films = np.array([0.5 * cl, 0.5 * cl])
     sols = [None, None]
     previous = None
-    if initial is not None:
+    start_slopes = None  # THD slopes of the curves, used until a secant exists
+    identical = bearing.identical_sides
+    symmetric = identical and load == 0.0  # h_d = h_r = cl/2 exactly: one solve
+    if isinstance(initial, OperatingPoint):
         old = initial.sides
         sols = [s.solution for s in old]
         films = np.array([s.film_m for s in old])
@@ -203,7 +237,11 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
         kp = np.array([float(np.asarray(model.stiffness_N_m(x))) for x in w])
         r = np.array([np.sum(films - delta) - cl, n[0] * w[0] - n[1] * w[1] - load])
         films = films + _newton_step(films, r, np.array([s.load_slope_N_m for s in old]), kp, n)
-    identical = bearing.identical_sides
+    elif initial is not None:
+        curve_films, start_slopes = _start_from_curves(initial, bearing, load, n)
+        if not (symmetric and isinstance(model, RigidPivot)):
+            films = curve_films
+    coefficients = None
     for iteration in range(1, max_iterations + 1):
         if identical and load == 0.0 and films[0] == films[1]:
             sol = _solve_side(bearing, geometries[0], films[0], sols[0])
@@ -213,18 +251,24 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
         w = np.array([s.load_N for s in sols])
         delta = np.array([float(np.asarray(model.deflection_m(x))) for x in w])
         kp = np.array([float(np.asarray(model.stiffness_N_m(x))) for x in w])
-        coefficients = [pad_dynamic_coefficients(g, bearing.lubricant, s, bearing.pad_options)
-                        for g, s in zip(geometries, sols)]
-        k0 = np.array([free_tilt_limit(K, C)[0] for K, C in coefficients])
+        r = np.array([np.sum(films - delta) - cl, n[0] * w[0] - n[1] * w[1] - load])
+        scale = max(n[0] * w[0], n[1] * w[1], 1.0)
+        converged = abs(r[0]) <= 1e-10 * cl and abs(r[1]) <= 1e-7 * scale
+        if converged or (previous is None and start_slopes is None):
+            coefficients = [pad_dynamic_coefficients(g, bearing.lubricant, s, bearing.pad_options)
+                            for g, s in zip(geometries, sols)]
         if previous is not None:  # secant slope of the THD curves once two iterates exist
             dh, dw = films - previous[0], w - previous[1]
             with np.errstate(divide="ignore", invalid="ignore"):
                 secant = -dw / dh
-            k0 = np.where((np.abs(dh) > 1e-9 * films) & (secant > 0), secant, k0)
+            base = start_slopes if start_slopes is not None else k0
+            k0 = np.where((np.abs(dh) > 1e-9 * films) & (secant > 0), secant, base)
+        elif start_slopes is not None:
+            k0 = start_slopes
+        else:
+            k0 = np.array([free_tilt_limit(K, C)[0] for K, C in coefficients])
         previous = (films.copy(), w.copy())
-        r = np.array([np.sum(films - delta) - cl, n[0] * w[0] - n[1] * w[1] - load])
-        scale = max(n[0] * w[0], n[1] * w[1], 1.0)
-        if abs(r[0]) <= 1e-10 * cl and abs(r[1]) <= 1e-7 * scale:
+        if converged:
             break
         films = films + _newton_step(films, r, k0, kp, n)
     else:

@@ -1,0 +1,219 @@
+"""`thrustdyn pad-stability`: linear stability of the collar with every pad of both sides.
+
+Mirrors thrustdyn.case.build_bearing + thrustdyn.models.pad_stability.pad_stability: the static
+state of both sides' pads at a net thrust, the modes of the collar (rotor mass) and of every
+pad (pitch, roll; and axial on a compliant pivot), each classified, with the least damped
+mode and the verdict. --out writes pad_stability.nc (modes with units) and modes.png.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from thrustdyn.cli.common import (
+    JSON_OPTION, OUT_OPTION, emit_json, parse_float_list, prepare_out, run_guarded,
+)
+
+PIVOTS = ("rigid", "linear", "hertz")
+
+
+def pivot_spec(kind: str, stiffness_N_m: float | None, radius_mm: float | None) -> dict:
+    """The pivot table of ``bearing.pivot.make_pivot`` from the CLI options.
+
+    Parameters
+    ----------
+    kind : {"rigid", "linear", "hertz"}
+    stiffness_N_m : float or None
+        Per-pad stiffness of a linear pivot [N/m].
+    radius_mm : float or None
+        Sphere radius of a Hertz pivot [mm] (steel on steel, the model's default moduli).
+
+    Returns
+    -------
+    dict
+
+    Raises
+    ------
+    InputError
+        Unknown kind, or the value the kind needs missing (or given to another kind).
+    """
+    from thrustdyn.errors import InputError
+
+    if kind not in PIVOTS:
+        raise InputError("--pivot", kind, f"must be one of {list(PIVOTS)}")
+    if kind == "linear":
+        if stiffness_N_m is None:
+            raise InputError("--pivot-stiffness-N-m", None, "a linear pivot needs its stiffness")
+        return {"kind": "linear", "pad_stiffness_N_m": stiffness_N_m}
+    if stiffness_N_m is not None:
+        raise InputError("--pivot-stiffness-N-m", stiffness_N_m, f"only for --pivot linear, not {kind}")
+    if kind == "hertz":
+        if radius_mm is None:
+            raise InputError("--pivot-radius-mm", None, "a Hertz pivot needs its sphere radius")
+        return {"kind": "hertz", "radius_mm": radius_mm}
+    if radius_mm is not None:
+        raise InputError("--pivot-radius-mm", radius_mm, f"only for --pivot hertz, not {kind}")
+    return {"kind": "rigid"}
+
+
+def _inertia(raw: str | None):
+    from thrustdyn.errors import InputError
+
+    if raw is None:
+        return None
+    values = parse_float_list("pad_inertia_kg_m2", raw)
+    if len(values) > 2:
+        raise InputError("pad_inertia_kg_m2", raw, "one value or 'pitch,roll' [kg·m²]")
+    return values[0] if len(values) == 1 else tuple(values)
+
+
+def _distinct(modes, rel: float = 1e-6):
+    """Modes grouped by eigenvalue (the n ≥ 1 pad patterns repeat): (mode, multiplicity)."""
+    groups: list[list] = []
+    for m in modes:
+        for g in groups:
+            ref = g[0].eigenvalue
+            if abs(m.eigenvalue - ref) <= rel * max(abs(ref), 1e-300) and m.kind == g[0].kind:
+                g.append(m)
+                break
+        else:
+            groups.append([m])
+    return [(g[0], len(g)) for g in groups]
+
+
+def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet_C, load_kN,
+                      lubricant, isothermal, n_r, n_theta, rotor_mass_kg, pad_inertia_raw,
+                      pad_thickness_mm, pad_mass_kg, pivot, pivot_stiffness_N_m,
+                      pivot_radius_mm, pivot_damping_N_s_m, tilt_damping_N_m_s_rad,
+                      thermal_perturbation, json_output, out):
+    from thrustdyn.bearing.pivot import make_pivot
+    from thrustdyn.case import build_bearing
+    from thrustdyn.errors import InputError
+    from thrustdyn.models.pad_stability import pad_stability
+    from thrustdyn.pad import PadSolverOptions
+    from thrustdyn.units import kn_to_n, m_to_um, mm_to_m, n_to_kn
+
+    import math
+
+    if not math.isfinite(load_kN):
+        raise InputError("--load-kN", load_kN, "must be finite")
+    model = make_pivot(pivot_spec(pivot, pivot_stiffness_N_m, pivot_radius_mm))
+    if pivot != "rigid" and pad_mass_kg is None and pad_thickness_mm is None:
+        raise InputError("--pad-thickness-mm", None, f"a {pivot} pivot gives the pads an axial "
+                         "DOF: give --pad-thickness-mm or --pad-mass-kg")
+    options = PadSolverOptions(n_r=n_r, n_theta=n_theta, thermal=not isothermal)
+    bearing = build_bearing(bearing_name, clearance_um=clearance_um, speed_rpm=speed_rpm,
+                            inlet_temperature_C=inlet_C, lubricant=lubricant,
+                            reverse=reverse_name, pad_options=options)
+    result = pad_stability(
+        bearing, rotor_mass_kg=rotor_mass_kg, load_N=kn_to_n(load_kN),
+        pad_inertia_kg_m2=_inertia(pad_inertia_raw), pad_mass_kg=pad_mass_kg,
+        pad_thickness_m=None if pad_thickness_mm is None else mm_to_m(pad_thickness_mm),
+        pivot=model, pivot_damping_N_s_m=pivot_damping_N_s_m,
+        tilt_damping_N_m_s_rad=tilt_damping_N_m_s_rad,
+        thermal_perturbation=thermal_perturbation)
+    summary = result.to_dict()
+    summary["inputs"] = {
+        "bearing": bearing_name, "reverse_bearing": reverse_name or bearing_name,
+        "clearance_um": clearance_um, "speed_rpm": speed_rpm, "inlet_C": inlet_C,
+        "load_kN": load_kN, "lubricant": lubricant, "thermal": not isothermal,
+        "grid": [n_r, n_theta], "rotor_mass_kg": rotor_mass_kg,
+        "pad_inertia_kg_m2": result.inputs["pad_inertia_kg_m2"],
+        "pad_mass_kg": result.inputs["pad_mass_kg"], "pivot": model.model_dump(),
+        "pivot_damping_N_s_m": pivot_damping_N_s_m,
+        "tilt_damping_N_m_s_rad": tilt_damping_N_m_s_rad,
+        "thermal_perturbation": thermal_perturbation}
+    if out is not None:
+        import matplotlib.pyplot as plt
+
+        from thrustdyn.netcdf import save_dataset
+        from thrustdyn.plots.pad_stability import plot_modes
+
+        folder = prepare_out(out)
+        ds = result.to_dataset()
+        ds.attrs.update(bearing=bearing_name, clearance_um=clearance_um, speed_rpm=speed_rpm,
+                        inlet_C=inlet_C, load_kN=load_kN, pivot=model.kind)
+        files = [save_dataset(ds, folder / "pad_stability.nc")]
+        fig = plot_modes(result, f"{bearing_name}, cl {clearance_um:g} µm, {speed_rpm:g} rpm, "
+                                 f"{inlet_C:g} °C, {load_kN:g} kN, m = {rotor_mass_kg:g} kg")
+        fig.savefig(folder / "modes.png", dpi=120)
+        plt.close(fig)
+        files.append(folder / "modes.png")
+        summary["files"] = [str(f) for f in files]
+    if json_output:
+        emit_json(summary)
+        return summary
+    op = result.operating_point
+    ld = result.least_damped
+    typer.echo(f"{bearing_name}, cl {clearance_um:g} µm, {speed_rpm:g} rpm, inlet {inlet_C:g} °C, "
+               f"load {load_kN:g} kN, rotor {rotor_mass_kg:g} kg, {model.kind} pivot: "
+               f"{'STABLE' if result.stable else 'UNSTABLE'}")
+    typer.echo(f"films: direct {m_to_um(op.direct.film_m):.2f} µm "
+               f"({n_to_kn(op.direct.pad_load_N * op.direct.n_pads):.4g} kN), reverse "
+               f"{m_to_um(op.reverse.film_m):.2f} µm "
+               f"({n_to_kn(op.reverse.pad_load_N * op.reverse.n_pads):.4g} kN)")
+    typer.echo(f"least damped: {ld.kind} ({ld.side}, {ld.pattern}) {ld.frequency_Hz:.2f} Hz, "
+               f"zeta = {ld.damping_ratio:.4g}, growth rate {ld.growth_rate_1_s:.4g} 1/s")
+    typer.echo(f"{'f [Hz]':>10} {'zeta':>9}  x  kind            side     pattern")
+    for m, count in _distinct(result.modes):
+        typer.echo(f"{m.frequency_Hz:10.2f} {m.damping_ratio:9.4f} {count:2d}  {m.kind:15s} "
+                   f"{m.side:8s} {m.pattern}")
+    for f in summary.get("files", []):
+        typer.echo(f"wrote {f}")
+    return summary
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("pad-stability")
+    def pad_stability_command(
+        bearing: str = typer.Option("decamillo-2", "--bearing", help="Named pad set (both sides)."),
+        reverse_bearing: Optional[str] = typer.Option(None, "--reverse-bearing",
+                                                      help="Named pad set of the reverse side."),
+        clearance_um: float = typer.Option(600.0, "--clearance-um", help="Total axial float [µm]."),
+        speed_rpm: float = typer.Option(14000.0, "--speed-rpm", help="Shaft speed [rpm]."),
+        inlet_C: float = typer.Option(55.0, "--inlet-C", help="Oil inlet temperature [°C]."),
+        load_kN: float = typer.Option(0.0, "--load-kN",
+                                      help="Net static thrust [kN] (> 0 carried by the direct side)."),
+        lubricant: str = typer.Option("ISO VG32", "--lubricant"),
+        isothermal: bool = typer.Option(False, "--isothermal", help="No energy equation."),
+        n_r: int = typer.Option(21, "--n-r", help="Pad grid nodes in r."),
+        n_theta: int = typer.Option(31, "--n-theta", help="Pad grid nodes in θ."),
+        rotor_mass_kg: float = typer.Option(213.0, "--rotor-mass-kg",
+                                            help="Axial rotor mass at the collar [kg] (the rig: 213)."),
+        pad_inertia: Optional[str] = typer.Option(
+            None, "--pad-inertia-kg-m2",
+            help="Pad pitch (and roll) inertia about the pivot [kg·m²], 'J' or 'Jp,Jr' "
+                 "(default: the parameter set's J_pad)."),
+        pad_thickness_mm: Optional[float] = typer.Option(
+            None, "--pad-thickness-mm",
+            help="Pad thickness [mm]: mass = steel density × pad area × thickness (compliant pivots)."),
+        pad_mass_kg: Optional[float] = typer.Option(None, "--pad-mass-kg",
+                                                    help="Pad mass [kg] (compliant pivots)."),
+        pivot: str = typer.Option("rigid", "--pivot", help="Pivot model: rigid, linear or hertz."),
+        pivot_stiffness_N_m: Optional[float] = typer.Option(
+            None, "--pivot-stiffness-N-m", help="Per-pad stiffness of a linear pivot [N/m]."),
+        pivot_radius_mm: Optional[float] = typer.Option(
+            None, "--pivot-radius-mm", help="Sphere radius of a Hertz pivot [mm] (steel on steel)."),
+        pivot_damping_N_s_m: float = typer.Option(
+            0.0, "--pivot-damping-N-s-m", help="Viscous pivot damping in translation [N·s/m]."),
+        tilt_damping_N_m_s_rad: float = typer.Option(
+            0.0, "--tilt-damping-N-m-s-rad",
+            help="Viscous pivot damping in rotation [N·m·s/rad] (a linearised pivot friction)."),
+        thermal_perturbation: bool = typer.Option(
+            False, "--thermal-perturbation",
+            help="Quasi-static THD film stiffness instead of frozen temperature (the other bound)."),
+        json_output: bool = JSON_OPTION,
+        out: Optional[Path] = OUT_OPTION,
+    ):
+        """Modes of the collar with every pad of both sides (eigenvalues, damping ratios, kinds),
+        the least damped mode and whether the operating point is stable. Example:
+        thrustdyn pad-stability --bearing decamillo-2 --clearance-um 600 --speed-rpm 14000
+        --inlet-C 55 --load-kN 0 --json."""
+        run_guarded(run_pad_stability, bearing, reverse_bearing, clearance_um, speed_rpm,
+                    inlet_C, load_kN, lubricant, isothermal, n_r, n_theta, rotor_mass_kg,
+                    pad_inertia, pad_thickness_mm, pad_mass_kg, pivot, pivot_stiffness_N_m,
+                    pivot_radius_mm, pivot_damping_N_s_m, tilt_damping_N_m_s_rad,
+                    thermal_perturbation, json_output, out)
