@@ -73,7 +73,8 @@ def register(app: typer.Typer) -> None:
                                    "(not converged)."),
         stages: str | None = typer.Option(
             None, "--stages", help="Comma list among pad_maps, bearing_curves, "
-            "frequency_response, waterfalls, lateral, chain, transient, summary (default: all; "
+            "frequency_response, waterfalls, lateral, chain, transient, summary, stability "
+            "(default: all; "
             "a stage's inputs are computed or read back as needed)."),
         workers: int | None = typer.Option(None, "--workers",
                                               help="Processes (default: all cores)."),

@@ -213,9 +213,34 @@ def summary_figures(data) -> Iterator[FigureItem]:
                                                "Axial vs bending natural frequencies")
 
 
+def stability_figures(data) -> Iterator[FigureItem]:
+    """``modes_<study>.png`` per Table 4 case (every mode at its nominal point) and
+    ``<map key>.png`` per distinct stability map (no paper figures).
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.stability.StabilityData
+
+    Yields
+    ------
+    (str, matplotlib.figure.Figure)
+    """
+    from thrustdyn.plots.pad_stability import plot_modes, plot_stability_map
+
+    for c in data.cases:
+        yield f"modes_{c.study}.png", plot_modes(
+            c.nominal, f"{c.title}: {', '.join(c.installed)}, cl {c.clearance_um:g} µm, "
+                       f"{c.speed_rpm:g} rpm, {c.inlet_temperature_C:g} °C, "
+                       f"{c.static_load_kN:g} kN")
+    for key, m in data.maps.items():
+        case = next(c for c in data.cases if key in (c.load_map, c.temperature_map))
+        yield f"{key}.png", plot_stability_map(
+            m, f"Least damped mode, {', '.join(case.installed)} ({case.title} case)")
+
+
 STAGE_FIGURES = {"pad_maps": pad_maps_figures, "bearing_curves": bearing_curves_figures,
                  "frequency_response": frequency_response_figures,
                  "waterfalls": waterfalls_figures, "lateral": lateral_figures,
                  "chain": chain_figures, "transient": transient_figures,
-                 "summary": summary_figures}
+                 "summary": summary_figures, "stability": stability_figures}
 """The figure generator of each stage, by stage name."""

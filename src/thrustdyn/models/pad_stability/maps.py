@@ -32,6 +32,23 @@ from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
 from thrustdyn.models.pad_stability.analysis import pad_stability, shaft_pad_stability
 from thrustdyn.models.pad_stability.linear import KINDS
 
+def display_value(name: str, value: float) -> str:
+    """A map parameter's value in its user unit ('600 µm', '10 kN', '55 °C', '14000 rpm')."""
+    from thrustdyn.units import kelvin_to_celsius, m_to_um, n_to_kn, rad_s_to_rpm
+
+    shown = {"clearance_m": (m_to_um, "µm"), "load_N": (n_to_kn, "kN"),
+             "inlet_temperature_K": (kelvin_to_celsius, "°C"), "speed_rad_s": (rad_s_to_rpm, "rpm")}
+    if name in shown:
+        fn, unit = shown[name]
+        return f"{float(fn(value)):.5g} {unit}"
+    units = {**BEARING_PARAMETERS, **MODEL_PARAMETERS}
+    return f"{float(value):.5g} {units.get(name, '')}".rstrip()
+
+
+DISPLAY_NAMES = {"clearance_m": "clearance", "load_N": "static load",
+                 "inlet_temperature_K": "inlet temperature", "speed_rad_s": "speed"}
+"""Words for the map parameters in verdicts."""
+
 BEARING_PARAMETERS = {"clearance_m": "m", "speed_rad_s": "rad/s", "inlet_temperature_K": "K"}
 MODEL_PARAMETERS = {"load_N": "N", "rotor_mass_kg": "kg", "pad_inertia_kg_m2": "kg m2",
                     "tilt_damping_N_m_s_rad": "N m s rad-1", "pivot_damping_N_s_m": "N s m-1"}
@@ -99,16 +116,21 @@ class StabilityMap:
         if solved == 0:
             return f"no point of the {total}-point map could be solved"
         i, j = self.least_damped_point()
+        name = DISPLAY_NAMES.get
         least = (f"least ζ = {self.damping_ratio[i, j]:.4g} ({KINDS[self.kind[i, j]]}, "
-                 f"{self.frequency_Hz[i, j]:.1f} Hz) at {self.first} = "
-                 f"{self.first_values[i]:.6g}, {self.second} = {self.second_values[j]:.6g}")
+                 f"{self.frequency_Hz[i, j]:.1f} Hz) at {name(self.first, self.first)} "
+                 f"{display_value(self.first, self.first_values[i])}, "
+                 f"{name(self.second, self.second)} "
+                 f"{display_value(self.second, self.second_values[j])}")
         unsolved = "" if solved == total else f"; {total - solved} point(s) not solved"
         n_unstable = int((self.solved & ~self.stable).sum())
         if n_unstable == 0:
             return f"stable over the whole map ({solved} points); {least}{unsolved}"
         crossings = self.thresholds()
-        where = "; ".join(f"ζ = 0 at {c['parameter']} = {c['value']:.6g} "
-                          f"({c['fixed']} = {c['at']:.6g}, {c['frequency_Hz']:.1f} Hz)"
+        where = "; ".join(f"ζ = 0 at {name(c['parameter'], c['parameter'])} "
+                          f"{display_value(c['parameter'], c['value'])} "
+                          f"({name(c['fixed'], c['fixed'])} "
+                          f"{display_value(c['fixed'], c['at'])}, {c['frequency_Hz']:.1f} Hz)"
                           for c in crossings) or "no crossing between solved neighbours"
         return f"unstable at {n_unstable} of {solved} points; {where}; {least}{unsolved}"
 

@@ -22,6 +22,9 @@ chain               axial chain modes and support/pivot stiffness study   (issue
 transient           trapezoidal static load 0–10 kN, harmonic force at    Figs. 23–25,
                     the Table 8 frequencies (time integration)            Table 8
 summary             axial natural frequency per case vs bending modes     Table 7
+stability           linear stability of the collar with every pad         (issue 13, beyond
+                    (pad inertia), maps over (load, clearance) and        the paper)
+                    (inlet temperature, speed) per Table 4 case
 =================== ===================================================== ==================
 
 Resumable: each stage writes ``out_dir/<stage>/stage.nc`` last, holding a hash of the case,
@@ -81,6 +84,7 @@ from thrustdyn.studies.rig.settings import (
     PadMapSettings,
     ResponseSettings,
     RigSettings,
+    StabilitySettings,
     StudyValues,
     TransientSettings,
     WaterfallSettings,
@@ -93,7 +97,7 @@ __all__ = [
     "DataFile", "FIGURE_DPI", "MANIFEST", "QUICK_FIGURE_DPI", "QUICK_PAD_SOLVER",
     "QUICK_SETTINGS", "STAGES", "STAGE_SETTINGS", "STUDIES", "STUDY_TITLES", "ChainSettings",
     "CurveSettings", "LateralSettings", "PadMapSettings", "ResponseSettings", "RigSettings",
-    "RigSimulation", "StageResult", "StudyValues", "TransientSettings", "WaterfallSettings",
+    "RigSimulation", "StabilitySettings", "StageResult", "StudyValues", "TransientSettings", "WaterfallSettings",
     "check_stages", "code_fingerprint", "effective_case",
     "fig_section", "file_tag", "format_cell", "linear_mode", "read_manifest", "response_view",
     "rig_settings", "stage_records", "table_section", "time_response_from_dataset",

@@ -387,9 +387,81 @@ def summary_sections(data, figures: dict[str, str]) -> list[dict]:
                     "bending modes (triangles).", figures["table7.png"])]
 
 
+def _map_axes(m) -> str:
+    from thrustdyn.models.pad_stability.maps import DISPLAY_NAMES
+
+    return (f"{DISPLAY_NAMES.get(m.first, m.first)} × "
+            f"{DISPLAY_NAMES.get(m.second, m.second)}")
+
+
+def stability_sections(data, figures: dict[str, str]) -> list[dict]:
+    """Per Table 4 case: its modes at the nominal point (figure and a table: least damped mode,
+    kind, stable?); per distinct map its figure with the verdict (stable over the whole map
+    with its least ζ, or the interpolated ζ = 0 threshold); the stated assumptions.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.stability.StabilityData
+    figures : dict of str to str
+        Figure file name -> path relative to the out folder.
+
+    Returns
+    -------
+    list of dict
+    """
+    from thrustdyn.models.pad_stability.linear import KINDS
+    from thrustdyn.studies.rig.stages.stability import ASSUMPTIONS
+
+    sections = []
+    for c in data.cases:
+        r = c.nominal
+        ld = r.least_damped
+        rows = [["where", "point / grid", "least damped: kind", "side / pattern", "f [Hz]",
+                 "ζ", "stable"],
+                ["nominal point",
+                 f"{' + '.join(c.installed)}, cl {c.clearance_um:g} µm, {c.speed_rpm:g} rpm, "
+                 f"{c.inlet_temperature_C:g} °C, {c.static_load_kN:g} kN", ld.kind,
+                 f"{ld.side} / {ld.pattern}", ld.frequency_Hz, ld.damping_ratio,
+                 "yes" if r.stable else "NO"]]
+        verdicts = []
+        for key in (c.load_map, c.temperature_map):
+            m = data.maps[key]
+            i, j = m.least_damped_point()
+            everywhere = bool(m.stable[m.solved].all())
+            rows.append([f"map {_map_axes(m)}",
+                         f"{len(m.first_values)} × {len(m.second_values)} points",
+                         KINDS[m.kind[i, j]], "", m.frequency_Hz[i, j], m.damping_ratio[i, j],
+                         "yes, over the whole map" if everywhere else "NO (threshold below)"])
+            verdicts.append(f"Map {_map_axes(m)}: {m.verdict()}.")
+        sections.append(table_section(
+            f"Pad stability, {c.title} case",
+            f"Linear stability of the rotor's axial motion ({data.rotor_mass_kg:g} kg) with "
+            f"every pad of both sides of the installed bearings (computed; issue 13, beyond "
+            f"the paper): the least damped mode at the case's nominal point and, for each "
+            f"map, at its least damped point. {' '.join(verdicts)} Kinds: the coordinate "
+            f"group (collar, pad axial, pad tilt) holding at least 2/3 of the modal kinetic "
+            f"energy, 'coupled' when none does.", rows))
+        sections.append(fig_section(
+            f"Modes, {c.title} case", f"Damping ratio vs frequency of every mode of the "
+            f"collar and the pads at the {c.title} case's nominal point, by kind; the least "
+            f"damped circled (no paper figure).", figures[f"modes_{c.study}.png"]))
+    for key, m in data.maps.items():
+        users = [c.title for c in data.cases if key in (c.load_map, c.temperature_map)]
+        sections.append(fig_section(
+            f"Stability map {_map_axes(m)}, {' / '.join(users)} case",
+            f"Frequency and damping ratio of the least damped mode over "
+            f"{_map_axes(m)} ({len(m.first_values)} × {len(m.second_values)} points; "
+            f"dots: the least damped mode is a pad mode; the black line, if any, is ζ = 0). "
+            f"{m.verdict()[0].upper()}{m.verdict()[1:]}.", figures[f"{key}.png"]))
+    sections.append(table_section(
+        "Pad stability: assumptions", "The choices the stability results depend on "
+        "(thrustdyn.models.pad_stability).", [["topic", "assumption"], *ASSUMPTIONS]))
+    return sections
+
+
 STAGE_SECTIONS = {"pad_maps": pad_maps_sections, "bearing_curves": bearing_curves_sections,
                   "frequency_response": frequency_response_sections,
                   "waterfalls": waterfalls_sections, "lateral": lateral_sections,
                   "chain": chain_sections, "transient": transient_sections,
-                  "summary": summary_sections}
+                  "summary": summary_sections, "stability": stability_sections}
 """The section writer of each stage, by stage name."""

@@ -14,7 +14,7 @@ from thrustdyn.errors import InputError, input_error_from_validation
 from thrustdyn.parameter_sets.table4 import TABLE4
 
 STAGES = ("pad_maps", "bearing_curves", "frequency_response", "waterfalls", "lateral", "chain",
-          "transient", "summary")
+          "transient", "summary", "stability")
 STUDIES = ("load", "clearance", "temperature", "speed")
 STUDY_TITLES = {key: TABLE4[key].title for key in STUDIES}
 STAGE_SETTINGS = {
@@ -26,6 +26,7 @@ STAGE_SETTINGS = {
     "chain": ("bearing_curves", "chain"),
     "transient": ("bearing_curves", "frequency_response", "lateral", "transient"),
     "summary": ("bearing_curves", "frequency_response", "waterfalls", "lateral"),
+    "stability": ("stability",),
 }
 """The [studies] sub-tables each stage's result depends on (its own and its inputs')."""
 
@@ -123,6 +124,21 @@ class TransientSettings(_Strict):
     points_per_cycle: int = Field(32, ge=8, description="Stored samples per excitation cycle")
 
 
+class StabilitySettings(_Strict):
+    """[studies.stability]: the grids of the two pad-stability maps of each Table 4 case
+    (static load [kN] × clearance [µm] at the case's speed and inlet temperature; inlet
+    temperature [°C] × speed [rpm] at its load and clearance) and the pivot's rotational
+    damping [N·m·s/rad] (0: a frictionless pivot)."""
+
+    load_kN: list[float] = Field([float(v) for v in np.linspace(0.0, 10.0, 6)], min_length=1,
+                                 description="Static load carried by each installed bearing")
+    clearance_um: list[float] = Field([260.0, 345.0, 430.0, 515.0, 600.0], min_length=1)
+    inlet_temperature_C: list[float] = Field(
+        [float(v) for v in np.linspace(40.0, 75.0, 6)], min_length=1)
+    speed_rpm: list[float] = Field([6000.0, 8250.0, 10500.0, 12750.0, 15000.0], min_length=1)
+    tilt_damping_N_m_s_rad: float = Field(0.0, ge=0, description="Pivot rotational damping")
+
+
 class RigSettings(_Strict):
     """Every choice of the main job; the case's [studies] table overrides any of them."""
 
@@ -133,6 +149,7 @@ class RigSettings(_Strict):
     lateral: LateralSettings = LateralSettings()
     chain: ChainSettings = ChainSettings()
     transient: TransientSettings = TransientSettings()
+    stability: StabilitySettings = StabilitySettings()
 
 
 QUICK_SETTINGS: dict[str, Any] = {
@@ -146,6 +163,8 @@ QUICK_SETTINGS: dict[str, Any] = {
     "chain": {"support_stiffness_N_m": [1e8, 1e10], "pivot_stiffness_N_m": [math.inf, 3e8]},
     "transient": {"lead_s": 0.001, "ramp_up_s": 0.005, "hold_s": 0.002, "ramp_down_s": 0.005,
                   "tail_s": 0.001, "method": "RK45", "rtol": 1e-5, "points_per_cycle": 16},
+    "stability": {"load_kN": [0.0, 10.0], "clearance_um": [260.0, 600.0],
+                  "inlet_temperature_C": [40.0, 75.0], "speed_rpm": [6000.0, 15000.0]},
 }
 QUICK_PAD_SOLVER = {"n_r": 9, "n_theta": 11}
 """--quick: a coarse pad grid (the case's other pad options kept)."""

@@ -366,6 +366,11 @@ class RigSimulation:
         """Table 7 form: axial natural frequency per case study vs the bending frequencies."""
         return self._stage("summary")
 
+    def stability(self) -> StageResult:
+        """Linear stability of the collar with every pad per Table 4 case, and the maps over
+        (load, clearance) and (inlet temperature, speed) (issue 13; beyond the paper)."""
+        return self._stage("stability")
+
     # -- whole run ------------------------------------------------------------------------------
     def run_all(self, stages=None) -> dict[str, StageResult]:
         """Run (or read back) the given stages, then write the report.

@@ -11,10 +11,11 @@ from thrustdyn.studies.rig.stages import (
     frequency_response,
     lateral,
     pad_maps,
+    stability,
     summary,
     transient,
     waterfalls,
 )
 
-__all__ = ["bearing_curves", "chain", "frequency_response", "lateral", "pad_maps", "summary",
+__all__ = ["bearing_curves", "chain", "frequency_response", "lateral", "pad_maps", "stability", "summary",
            "transient", "waterfalls"]

@@ -1,0 +1,180 @@
+"""Stage stability: linear stability of the collar with every pad of the installed bearings per
+Table 4 case (issue 13; beyond the paper's one-mass model), with maps of the least damped mode
+over (static load, clearance) and (inlet temperature, speed). compute() returns
+StabilityData; figures: thrustdyn.plots.rig_stages.stability_figures; report:
+thrustdyn.studies.rig.sections.stability_sections.
+
+The model (thrustdyn.models.pad_stability.shaft_pad_stability): the rotor's axial mass (the
+case's [rotor] mass_kg) on every pad of both sides of each installed bearing, each pad a rigid
+body with the parameter set's pitch and roll inertia on a rigid pivot; the static load is
+carried by every installed bearing (the rig's loader); the cases' pad solver options.
+Cases with the same installed bearings and fixed values share their maps (the clearance and
+temperature studies: bearing #2 at 600 µm, 14000 rpm, 55 °C, 0 kN).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from thrustdyn.parameter_sets.table4 import TABLE4
+from thrustdyn.studies.rig.points import DataFile
+from thrustdyn.studies.rig.settings import STUDIES
+from thrustdyn.units import celsius_to_kelvin, kn_to_n, rpm_to_rad_s, um_to_m
+
+ASSUMPTIONS = (
+    ("pads", "each pad a rigid body on its pivot with the parameter set's pitch and roll "
+     "inertia J_pad about the pivot (paper Table 3, both axes); its centre of mass on the "
+     "pivot normal"),
+    ("pivot", "rigid (the paper's): pitch and roll free, no pad translation; pivot friction "
+     "not modelled (a sticking pivot is the frozen-tilt limit, a sliding one at most a "
+     "viscous rotational damping, [studies.stability] tilt_damping_N_m_s_rad)"),
+    ("film", "linearised THD pad solutions, frequency-independent, with the temperature field "
+     "frozen at the static state (bounded by a test with the quasi-static thermal stiffness: "
+     "frequency within 5 %, damping ratio within 0.03); no fluid inertia"),
+    ("rotor", "a rigid rotor with one axial DOF, its mass at the collars; housings rigid; "
+     "the collars' tilts are not DOFs (pad patterns with one wave are reported with the "
+     "collar's tilt held)"),
+    ("load", "the static load passes through every installed bearing (the rig's loader), "
+     "each carrying all of it; orientation does not change the modes"),
+    ("pads alike", "all pads of a side identical, equally spaced, equally loaded"),
+)
+"""The stated assumptions of the stage (thrustdyn.models.pad_stability.analysis A1-A5)."""
+
+
+@dataclass(frozen=True)
+class StabilityCase:
+    """One Table 4 case of the stability stage.
+
+    Attributes
+    ----------
+    study : str
+        The Table 4 study key.
+    title : str
+        Its Table 4 title.
+    installed : tuple of str
+        The installed bearings (case names).
+    clearance_um, speed_rpm, inlet_temperature_C, static_load_kN : float
+        The nominal point [µm, rpm, °C, kN].
+    nominal : thrustdyn.models.pad_stability.ShaftPadStabilityResult
+        Every mode at the nominal point.
+    load_map, temperature_map : str
+        Keys (in StabilityData.maps) of its (load, clearance) and (temperature, speed) maps.
+    """
+
+    study: str
+    title: str
+    installed: tuple[str, ...]
+    clearance_um: float
+    speed_rpm: float
+    inlet_temperature_C: float
+    static_load_kN: float
+    nominal: object
+    load_map: str
+    temperature_map: str
+
+
+@dataclass(frozen=True)
+class StabilityData:
+    """The stability stage's result.
+
+    Attributes
+    ----------
+    cases : tuple of StabilityCase
+        One per Table 4 study (STUDIES order).
+    maps : dict of str to thrustdyn.models.pad_stability.StabilityMap
+        The distinct maps by key (``load_clearance_<study>``, ``temperature_speed_<study>``,
+        named after the first case using them).
+    rotor_mass_kg : float
+        Axial rotor mass [kg].
+    settings : thrustdyn.studies.rig.settings.StabilitySettings
+        The grids.
+    """
+
+    cases: tuple[StabilityCase, ...]
+    maps: dict
+    rotor_mass_kg: float
+    settings: object
+
+    def datasets(self) -> list[DataFile]:
+        """modes_<study>.nc (every mode at the nominal point) and <map key>.nc per map."""
+        files = [DataFile(f"modes_{c.study}.nc", c.nominal.to_dataset(),
+                          {"table4_case": c.title, "installed": ", ".join(c.installed)})
+                 for c in self.cases]
+        for key, m in self.maps.items():
+            files.append(DataFile(f"{key}.nc", m.to_dataset(), {"verdict": m.verdict()}))
+        return files
+
+    def summary(self) -> dict:
+        """Per case: the least damped mode at the nominal point (frequency [Hz], ζ, kind,
+        side, pattern), stable, and each map's verdict and ζ = 0 crossings (SI values)."""
+        cases = []
+        for c in self.cases:
+            ld = c.nominal.least_damped
+            cases.append({
+                "study": c.study, "case": c.title, "installed": list(c.installed),
+                "stable": bool(c.nominal.stable),
+                "least_damped": {"frequency_Hz": ld.frequency_Hz,
+                                 "damping_ratio": ld.damping_ratio, "kind": ld.kind,
+                                 "side": ld.side, "pattern": ld.pattern},
+                "load_map": c.load_map, "temperature_map": c.temperature_map})
+        maps = {key: {"verdict": m.verdict(), "thresholds": m.thresholds(),
+                      "stable_everywhere": bool(m.stable[m.solved].all()),
+                      "least_damping_ratio": float(m.damping_ratio[m.least_damped_point()])}
+                for key, m in self.maps.items()}
+        return {"rotor_mass_kg": self.rotor_mass_kg, "cases": cases, "maps": maps}
+
+
+def compute(sim) -> StabilityData:
+    """The nominal-point modes and the two maps of every Table 4 case.
+
+    Parameters
+    ----------
+    sim : RigSimulation
+        The run (its case, [studies.stability] settings and workers).
+
+    Returns
+    -------
+    StabilityData
+    """
+    from thrustdyn.case import case_bearings
+    from thrustdyn.models.pad_stability import shaft_pad_stability, stability_map
+
+    s = sim.settings.stability
+    mass = float(sim.case.rotor.mass_kg)
+    options = {"rotor_mass_kg": mass, "tilt_damping_N_m_s_rad": s.tilt_damping_N_m_s_rad}
+    maps: dict = {}
+    keys: dict = {}
+    cases = []
+    for study in STUDIES:
+        sc = sim.study_case(study)
+        op = sc.operating
+        bearings = case_bearings(sc)
+        installed = tuple(bearings)
+        sim.log(f"[stability] {TABLE4[study].title}: {', '.join(installed)}")
+        nominal = shaft_pad_stability(bearings, load_N=kn_to_n(op.static_load_kN), **options)
+        clearance = sc.bearings[0].clearance_um
+        specs = {
+            "load_clearance": (
+                (installed, op.speed_rpm, op.inlet_temperature_C),
+                ("clearance_m", [um_to_m(v) for v in s.clearance_um]),
+                ("load_N", [kn_to_n(v) for v in s.load_kN]), {}),
+            "temperature_speed": (
+                (installed, clearance, op.static_load_kN),
+                ("inlet_temperature_K", [celsius_to_kelvin(v) for v in s.inlet_temperature_C]),
+                ("speed_rad_s", [rpm_to_rad_s(v) for v in s.speed_rpm]),
+                {"load_N": kn_to_n(op.static_load_kN)}),
+        }
+        names = {}
+        for kind, (fixed, first, second, extra) in specs.items():
+            tag = (kind, fixed)
+            if tag not in keys:
+                key = f"{kind}_{study}"
+                keys[tag] = key
+                maps[key] = stability_map(bearings, first, second, workers=sim.workers,
+                                          progress=sim.progress, **options, **extra)
+            names[kind] = keys[tag]
+        cases.append(StabilityCase(study, TABLE4[study].title, installed, clearance,
+                                   op.speed_rpm, op.inlet_temperature_C, op.static_load_kN,
+                                   nominal, names["load_clearance"],
+                                   names["temperature_speed"]))
+    return StabilityData(tuple(cases), maps, mass, s)
