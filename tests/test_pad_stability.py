@@ -289,3 +289,93 @@ def test_stability_map_figure():
     fig = plot_stability_map(m, title="test")
     assert len(fig.axes) == 4  # two panels, two colour bars
     assert m.stable.tolist() == [[True, True, False], [True, True, True]]
+
+
+def test_newton_started_from_the_bearing_curves_gives_the_same_modes():
+    """initial=BearingCurves (equilibrium_position + the tables' THD slopes) is a warm start
+    only: the modes agree with the cold Newton within 1e-6 relative, in fewer iterations."""
+    from thrustdyn.bearing import compute_curves
+
+    bearing = make_bearing()
+    curves = compute_curves(bearing, n_positions=21, workers=1, use_cache=False)
+    for load in (4000.0, -2500.0):
+        cold = pad_stability(bearing, rotor_mass_kg=213.0, load_N=load)
+        warm = pad_stability(bearing, rotor_mass_kg=213.0, load_N=load, initial=curves)
+        assert warm.operating_point.newton_iterations < cold.operating_point.newton_iterations
+        assert warm.operating_point.newton_iterations <= 2
+        a = np.array(sorted((m.eigenvalue for m in cold.modes), key=lambda z: (abs(z), z.real)))
+        b = np.array(sorted((m.eigenvalue for m in warm.modes), key=lambda z: (abs(z), z.real)))
+        np.testing.assert_allclose(b, a, rtol=1e-6)
+    with pytest.raises(InputError) as info:
+        pad_stability(bearing.with_changes(clearance_m=500e-6), rotor_mass_kg=213.0,
+                      load_N=1000.0, initial=curves)
+    assert info.value.field == "initial"
+
+
+def test_two_copies_of_a_bearing_on_twice_the_mass_have_its_collar_modes(loaded):
+    """Only the in-phase pad patterns couple to the collar, through the condensed impedance
+    Z(λ): 2m·λ² + 2Z(λ) = 0 has the roots of m·λ² + Z(λ) = 0. So two copies of a bearing under
+    a rotor of mass 2m have the collar modes of one bearing under m; and each copy's pad
+    patterns with waves are those of the single bearing (repeated twice as often)."""
+    from thrustdyn.models.pad_stability import shaft_pad_stability
+
+    bearing, one = loaded
+    two = shaft_pad_stability({"a": bearing, "b": bearing}, rotor_mass_kg=2 * 213.0,
+                              load_N=2000.0)
+    assert len(two.modes) == 1 + 2 * (len(one.modes) - 1)
+    lam = np.array([m.eigenvalue for m in two.modes])
+    for m in one.modes:
+        assert np.min(np.abs(lam - m.eigenvalue)) < 1e-7 * abs(m.eigenvalue)
+    assert {d.side for d in two.system.dofs if d.body == "pad"} == {
+        "a direct", "a reverse", "b direct", "b reverse"}
+    assert two.stable == one.stable and set(two.to_dict()["operating_points"]) == {"a", "b"}
+    # one bearing: exactly pad_stability
+    single = shaft_pad_stability({"a": bearing}, rotor_mass_kg=213.0, load_N=2000.0)
+    np.testing.assert_allclose([m.eigenvalue for m in single.modes],
+                               [m.eigenvalue for m in one.modes], rtol=1e-12)
+    assert [m.side for m in single.modes] == [m.side for m in one.modes]
+
+
+def test_kind_is_coupled_when_no_group_holds_two_thirds_of_the_energy():
+    """A collar on one pad whose pitch has the collar's natural frequency: the modes split
+    the kinetic energy nearly in half (the 'coupled' rule); detuned, each mode is one body's."""
+    m, j = 100.0, 1e-3
+    k_h, k_a = 1e8, 1e8 * j / m  # equal uncoupled frequencies
+    coupling = 0.05 * np.sqrt(k_h * k_a)
+    K = np.array([[k_h, coupling, 0.0], [coupling, k_a, 0.0], [0.0, 0.0, 10 * k_a]])
+    pad = PadSet(side="direct", n_pads=1, sign=1.0, K=K, C=1e-5 * K, pitch_inertia_kg_m2=j,
+                 roll_inertia_kg_m2=j)
+    tuned = [x for x in modes(assemble([pad], m)) if x.frequency_Hz > 0]
+    pair = [x for x in tuned if x.energy_fractions["pad roll"] < 0.5]
+    assert len(pair) == 2 and all(x.kind == "coupled" for x in pair)
+    assert all(0.3 < x.energy_fractions["collar axial"] < 0.7 for x in pair)
+    detuned = dataclasses.replace(pad, K=np.diag([k_h, 4 * k_a, 10 * k_a]) + np.array(
+        [[0, coupling, 0], [coupling, 0, 0], [0, 0, 0]]))
+    kinds = sorted(x.kind for x in modes(assemble([detuned], m)))
+    assert kinds == ["collar axial", "pad pitch", "pad roll"]
+
+
+def test_map_threshold_is_the_interpolated_zero_crossing_and_the_verdict_says_so():
+    from thrustdyn.models.pad_stability.maps import StabilityMap
+
+    z = np.array([[0.2, 0.1, -0.1], [0.3, 0.2, 0.1]])
+    f = np.array([[100.0, 120.0, 160.0], [90.0, 110.0, 140.0]])
+    common = dict(first="clearance_m", first_values=np.array([4e-4, 6e-4]), second="load_N",
+                  second_values=np.array([0.0, 5e3, 1e4]), growth_rate_1_s=-z * 2 * np.pi * f,
+                  kind=np.zeros((2, 3), int), solved=np.ones((2, 3), bool), inputs={})
+    m = StabilityMap(frequency_Hz=f, damping_ratio=z, **common)
+    crossings = m.thresholds()  # along the load at 400 µm, along the clearance at 10 kN
+    assert len(crossings) == 2
+    c, d = crossings
+    assert c["parameter"] == "load_N" and c["value"] == pytest.approx(7500.0)
+    assert c["fixed"] == "clearance_m" and c["at"] == pytest.approx(4e-4)
+    assert c["frequency_Hz"] == pytest.approx(140.0)
+    assert d["parameter"] == "clearance_m" and d["value"] == pytest.approx(5e-4)
+    assert d["at"] == pytest.approx(1e4) and d["frequency_Hz"] == pytest.approx(150.0)
+    text = m.verdict()
+    assert text.startswith("unstable at 1 of 6 points") and "static load 7.5 kN" in text
+    assert "clearance 400 µm" in text
+    stable = StabilityMap(frequency_Hz=f, damping_ratio=np.abs(z),
+                          **{**common, "growth_rate_1_s": -np.abs(z)})
+    assert stable.thresholds() == []
+    assert stable.verdict().startswith("stable over the whole map (6 points); least ζ = 0.1 ")

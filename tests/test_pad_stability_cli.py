@@ -1,0 +1,88 @@
+"""`thrustdyn pad-stability` through typer's CliRunner: the JSON contract, the files of --out,
+the text summary, bad input as one line with exit code 2."""
+
+import json
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from thrustdyn.cli.main import app
+from thrustdyn.netcdf import load_dataset
+
+runner = CliRunner()
+BASE = ["pad-stability", "--bearing", "decamillo-2", "--clearance-um", "600", "--speed-rpm",
+        "14000", "--inlet-C", "55", "--n-r", "11", "--n-theta", "15"]
+
+
+def test_json_contract_and_files(tmp_path):
+    res = runner.invoke(app, [*BASE, "--load-kN", "2", "--json", "--out", str(tmp_path)])
+    assert res.exit_code == 0, res.output
+    data = json.loads(res.stdout)  # nothing else on stdout
+    assert set(data) >= {"modes", "least_damped", "stable", "operating_point", "inputs"}
+    assert all({"frequency_Hz", "damping_ratio", "kind"} <= set(m) for m in data["modes"])
+    assert len(data["modes"]) == 1 + 2 * (8 + 8)  # collar + pitch, roll of 16 pads
+    least = min(data["modes"], key=lambda m: m["damping_ratio"])
+    assert data["least_damped"] == least
+    assert data["stable"] is all(m["growth_rate_1_s"] < 0 for m in data["modes"])
+    op = data["operating_point"]
+    assert 8 * op["direct_pad_load_N"] - 8 * op["reverse_pad_load_N"] == pytest.approx(2e3, rel=1e-6)
+    assert data["inputs"]["rotor_mass_kg"] == 213.0 and data["inputs"]["pivot"]["kind"] == "rigid"
+    ds = load_dataset(tmp_path / "pad_stability.nc")
+    assert ds["frequency"].attrs["units"] == "Hz" and ds["direct_film"].attrs["units"] == "m"
+    np.testing.assert_allclose(ds["damping_ratio"].values,
+                               [m["damping_ratio"] for m in data["modes"]])
+    assert (tmp_path / "modes.png").stat().st_size > 10_000
+    assert sorted(data["files"]) == sorted(str(tmp_path / n) for n in ("pad_stability.nc", "modes.png"))
+
+
+def test_text_summary_groups_the_repeated_pad_patterns():
+    res = runner.invoke(app, BASE)
+    assert res.exit_code == 0, res.output
+    lines = res.stdout.splitlines()
+    assert "STABLE" in lines[0] and "rigid pivot" in lines[0]
+    assert lines[2].startswith("least damped: ")
+    counts = [int(line.split()[2]) for line in lines[4:] if line.split()[0][0].isdigit()]
+    assert sum(counts) == 33 and max(counts) > 1  # every mode listed once, repeats counted
+
+
+def test_compliant_pivot_adds_the_pad_axial_modes():
+    res = runner.invoke(app, [*BASE, "--pivot", "linear", "--pivot-stiffness-N-m", "2e8",
+                              "--pad-thickness-mm", "40", "--pivot-damping-N-s-m", "100",
+                              "--json"])
+    assert res.exit_code == 0, res.output
+    data = json.loads(res.stdout)
+    assert len(data["modes"]) == 1 + 3 * 16
+    assert any(m["kind"] == "pad axial" for m in data["modes"])
+    assert data["inputs"]["pivot"] == {"kind": "linear", "pad_stiffness_N_m": 2e8}
+    assert data["inputs"]["pad_mass_kg"][0] > 0
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--pivot", "elastic"], ["--pivot = 'elastic'"]),
+    (["--pivot", "linear"], ["--pivot-stiffness-N-m"]),
+    (["--pivot", "linear", "--pivot-stiffness-N-m", "1e9"], ["--pad-thickness-mm"]),
+    (["--pivot", "hertz", "--pad-mass-kg", "1"], ["--pivot-radius-mm"]),
+    (["--pivot-radius-mm", "20"], ["--pivot-radius-mm = 20.0", "only for --pivot hertz"]),
+    (["--pivot", "linear", "--pivot-stiffness-N-m", "-1", "--pad-mass-kg", "1"],
+     ["pivot.pad_stiffness_N_m"]),
+    (["--pivot", "linear", "--pivot-stiffness-N-m", "1e9", "--pad-mass-kg", "0"], ["pad_mass_kg"]),
+    (["--pivot", "linear", "--pivot-stiffness-N-m", "1e9", "--pad-thickness-mm", "-2"],
+     ["pad_thickness_m"]),
+    (["--pad-inertia-kg-m2", "0"], ["pad_inertia_kg_m2"]),
+    (["--pad-inertia-kg-m2", "1e-3,2e-3,3e-3"], ["pad_inertia_kg_m2", "pitch,roll"]),
+    (["--pad-inertia-kg-m2", "x"], ["pad_inertia_kg_m2 = 'x'"]),
+    (["--rotor-mass-kg", "0"], ["rotor_mass_kg = 0.0"]),
+    (["--tilt-damping-N-m-s-rad", "-1"], ["tilt_damping_N_m_s_rad"]),
+    (["--load-kN", "nan"], ["--load-kN = nan"]),
+    (["--load-kN", "1e4"], ["film would close"]),
+    (["--bearing", "nope"], ["bearing = 'nope'"]),
+    (["--clearance-um", "0"], ["clearance_um = 0.0"]),
+])
+def test_bad_input_is_one_line_exit_2(args, words):
+    res = runner.invoke(app, [*BASE, *args])
+    assert res.exit_code == 2, res.output
+    err = res.stderr.strip()
+    assert len(err.splitlines()) == 1 and err.startswith("error: "), err
+    for w in words:
+        assert w in err, err
