@@ -1,5 +1,6 @@
 """Benchmarks of the pad stability analysis (issue 13): one operating point with every pad of
-both sides, and a 20 × 20 stability map over (clearance, load) on 2 processes."""
+both sides (cold Newton, and started from the bearing's cached curves), and a 20 × 20
+stability map over (clearance, load) on 2 processes. The machine's load average is noted."""
 
 from __future__ import annotations
 
@@ -18,20 +19,29 @@ def _best_of(fn, repeats=3):
 
 
 def run() -> list[dict]:
+    import os
+
+    from thrustdyn.bearing import compute_curves
     from thrustdyn.case import build_bearing
     from thrustdyn.models.pad_stability import pad_stability, stability_map
 
     rows = []
     bearing = build_bearing("decamillo-2", clearance_um=600, speed_rpm=14000,
                             inlet_temperature_C=55)
+    curves = compute_curves(bearing, n_positions=41)  # the disk cache (as in a run)
     for load in (0.0, 5000.0):
-        t, r = _best_of(lambda: pad_stability(bearing, rotor_mass_kg=213.0, load_N=load))
-        ld = r.least_damped
-        rows.append({"name": f"one operating point, bearing #2, 600 um, {load / 1e3:g} kN",
-                     "value": t, "unit": "s", "target": "<= 0.5",
-                     "note": f"{len(r.system.dofs)} DOF, THD pads, {r.operating_point.newton_iterations} "
-                             f"Newton steps; least damped {ld.kind} {ld.frequency_Hz:.1f} Hz "
-                             f"zeta {ld.damping_ratio:.3f}"})
+        for label, initial in (("cold Newton", None), ("from the cached curves", curves)):
+            t, r = _best_of(lambda: pad_stability(bearing, rotor_mass_kg=213.0, load_N=load,
+                                                  initial=initial))
+            ld = r.least_damped
+            rows.append({"name": f"one operating point, bearing #2, 600 um, {load / 1e3:g} kN, "
+                                 f"{label}",
+                         "value": t, "unit": "s", "target": "<= 0.5",
+                         "note": f"{len(r.system.dofs)} DOF, THD pads, "
+                                 f"{r.operating_point.newton_iterations} Newton steps; least "
+                                 f"damped {ld.kind} {ld.frequency_Hz:.1f} Hz zeta "
+                                 f"{ld.damping_ratio:.3f}; load average "
+                                 f"{os.getloadavg()[0]:.1f}"})
     t0 = time.perf_counter()
     m = stability_map(bearing, ("clearance_m", np.linspace(260e-6, 600e-6, 20)),
                       ("load_N", np.linspace(0.0, 10e3, 20)), rotor_mass_kg=213.0, workers=2)
@@ -39,7 +49,8 @@ def run() -> list[dict]:
     rows.append({"name": "stability map 20 x 20 (clearance, load), bearing #2, 2 processes",
                  "value": t, "unit": "s", "target": "<= 120",
                  "note": f"{int(m.solved.sum())} points solved; least damping ratio "
-                         f"{float(np.min(m.damping_ratio[m.solved])):.3f}"})
+                         f"{float(np.min(m.damping_ratio[m.solved])):.3f}; load average "
+                         f"{os.getloadavg()[0]:.1f}"})
     return rows
 
 

@@ -73,3 +73,50 @@ def test_pad_maps_parts_separate(tmp_path):
     assert [f.name for f in files] == [f"pad_{b.name}.nc" for b in case.bearings]
     assert all("pressure" in " ".join(f.dataset.data_vars) for f in files)
     assert set(data.summary()) == {b.name for b in case.bearings}
+
+
+def test_stability_parts_separate(tmp_path):
+    """The stability stage: maps shared by cases with the same bearings and fixed values, the
+    nominal point of a map (computed along a map row) equal to the case's nominal modes, the
+    figures and sections in step, the verdict of each map in its case's table."""
+    from thrustdyn.studies.rig.settings import QUICK_SETTINGS
+    from thrustdyn.studies.rig.stages import stability
+
+    case = load_case("decamillo-rig")
+    out = tmp_path / "out"
+    sim = RigSimulation(case, out, quick=True, workers=1, cache_dir=tmp_path / "cache")
+    result = stability.compute(sim)
+    assert not out.exists()
+    by = {c.study: c for c in result.cases}
+    # clearance and temperature cases: bearing #2 at 600 µm, 14000 rpm, 55 °C -> one map each
+    assert by["clearance"].load_map == by["temperature"].load_map == "load_clearance_clearance"
+    assert len(result.maps) == 6 and len({c.load_map for c in result.cases}) == 3
+    assert by["load"].installed == ("bearing-1", "bearing-2")
+    grid = QUICK_SETTINGS["stability"]
+    i, j = grid["clearance_um"].index(600.0), grid["load_kN"].index(0.0)
+    for study in ("clearance", "speed"):  # the map point at the nominal (600 µm, 0 kN)
+        m = result.maps[by[study].load_map]
+        ld = by[study].nominal.least_damped
+        assert m.damping_ratio[i, j] == pytest.approx(ld.damping_ratio, rel=1e-9)
+        assert m.frequency_Hz[i, j] == pytest.approx(ld.frequency_Hz, rel=1e-9)
+    names = []
+    for name, fig in STAGE_FIGURES["stability"](result):
+        names.append(name)
+        plt.close(fig)
+    assert names == [f"modes_{c.study}.png" for c in result.cases] + [
+        f"{k}.png" for k in result.maps]
+    figures = {n: f"stability/{n}" for n in names}
+    sections = STAGE_SECTIONS["stability"](result, figures)
+    assert sorted(f for s in sections for f in s["figures"]) == sorted(figures.values())
+    tables = [s for s in sections if s["table"]]
+    assert len(tables) == 4 + 1 and tables[-1]["title"] == "Pad stability: assumptions"
+    for c, sec in zip(result.cases, tables):
+        assert sec["table"][1][0] == "nominal point" and sec["table"][1][-1] in ("yes", "NO")
+        for key in (c.load_map, c.temperature_map):
+            assert result.maps[key].verdict() in sec["text"]
+    files = [f.name for f in result.datasets()]
+    assert files == [f"modes_{c.study}.nc" for c in result.cases] + [f"{k}.nc" for k in result.maps]
+    summary = result.summary()
+    assert set(summary["maps"]) == set(result.maps)
+    assert all(v["verdict"].startswith(("stable over the whole map", "unstable at"))
+               for v in summary["maps"].values())
