@@ -89,6 +89,8 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
                       pad_thickness_mm, pad_mass_kg, pivot, pivot_stiffness_N_m,
                       pivot_radius_mm, pivot_damping_N_s_m, tilt_damping_N_m_s_rad,
                       thermal_perturbation, json_output, out):
+    """Build the bearing from the CLI's user units, solve its pad stability, write --out, and
+    print the JSON or the text summary; returns the JSON dict (InputError names the field)."""
     from thrustdyn.bearing.pivot import make_pivot
     from thrustdyn.case import build_bearing
     from thrustdyn.errors import InputError

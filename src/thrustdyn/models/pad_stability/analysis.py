@@ -22,6 +22,9 @@ A4. The housing of each side is rigid; the collar is a rigid disk on the rotor, 
     not DOFs (no coupled axial–lateral model exists in thrustdyn): pad patterns with one wave
     (n = 1), which would couple to them, are reported with the collar's tilt held.
 A5. All pads of a side are identical and equally spaced; they carry equal loads.
+A6. Several bearings on one rotor (``shaft_pad_stability``): the rotor is rigid axially (one
+    DOF for every collar) and each bearing carries the whole static thrust (the rig's loader
+    passes the load through every bearing).
 """
 
 from __future__ import annotations
@@ -103,23 +106,7 @@ class PadStabilityResult:
         """Modes along dim ``mode`` and the operating point as scalars, with units."""
         m = self.modes
         op = self.operating_point
-        data = {
-            "frequency": ("mode", [x.frequency_Hz for x in m], {"units": "Hz"}),
-            "damping_ratio": ("mode", [x.damping_ratio for x in m], {"units": "1"}),
-            "growth_rate": ("mode", [x.growth_rate_1_s for x in m], {"units": "s-1",
-                            "long_name": "real part of the eigenvalue"}),
-            "kind": ("mode", [x.kind for x in m], {"units": "1"}),
-            "side": ("mode", [x.side for x in m], {"units": "1"}),
-            "wave_number": ("mode", [x.wave_number for x in m], {"units": "1",
-                            "long_name": "circumferential waves of the pad pattern (0: in phase)"}),
-        }
-        for group in ("collar axial", "pad axial", "pad pitch", "pad roll", "direct side",
-                      "reverse side", "in-phase pads"):
-            data[f"energy_{group.replace(' ', '_').replace('-', '_')}"] = (
-                "mode", [x.energy_fractions[group] for x in m],
-                {"units": "1", "long_name": f"share of the modal kinetic energy: {group}"})
-        data["pattern"] = ("mode", [x.pattern for x in m], {"units": "1"})
-        ds = xr.Dataset(data, coords={"mode": ("mode", np.arange(len(m)), {"units": "1"})})
+        ds = _modes_dataset(m)
         ds["x"] = ((), op.x_m, {"units": "m", "long_name": "collar position from the direct side"})
         ds["load"] = ((), op.load_N, {"units": "N"})
         for s in op.sides:
@@ -271,7 +258,8 @@ def pad_stability(bearing, *, rotor_mass_kg: float, load_N: float = 0.0,
 
 
 def _modes_dataset(mode_list) -> xr.Dataset:
-    """Modes along dim ``mode`` with units (the variables of PadStabilityResult.to_dataset)."""
+    """Modes along dim ``mode`` with units: frequency, damping ratio, growth rate, kind, side,
+    wave number, pattern and the shares of the modal kinetic energy."""
     m = mode_list
     data = {
         "frequency": ("mode", [x.frequency_Hz for x in m], {"units": "Hz"}),
@@ -282,8 +270,13 @@ def _modes_dataset(mode_list) -> xr.Dataset:
         "side": ("mode", [x.side for x in m], {"units": "1"}),
         "wave_number": ("mode", [x.wave_number for x in m], {"units": "1",
                         "long_name": "circumferential waves of the pad pattern (0: in phase)"}),
-        "pattern": ("mode", [x.pattern for x in m], {"units": "1"}),
     }
+    for group in ("collar axial", "pad axial", "pad pitch", "pad roll", "direct side",
+                  "reverse side", "in-phase pads"):
+        data[f"energy_{group.replace(' ', '_').replace('-', '_')}"] = (
+            "mode", [x.energy_fractions[group] for x in m],
+            {"units": "1", "long_name": f"share of the modal kinetic energy: {group}"})
+    data["pattern"] = ("mode", [x.pattern for x in m], {"units": "1"})
     return xr.Dataset(data, coords={"mode": ("mode", np.arange(len(m)), {"units": "1"})})
 
 

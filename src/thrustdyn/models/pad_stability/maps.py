@@ -33,7 +33,19 @@ from thrustdyn.models.pad_stability.analysis import pad_stability, shaft_pad_sta
 from thrustdyn.models.pad_stability.linear import KINDS
 
 def display_value(name: str, value: float) -> str:
-    """A map parameter's value in its user unit ('600 µm', '10 kN', '55 °C', '14000 rpm')."""
+    """A map parameter's value in its user unit ('600 µm', '10 kN', '55 °C', '14000 rpm').
+
+    Parameters
+    ----------
+    name : str
+        A map parameter (SI, unit in the name).
+    value : float
+        Its value [SI].
+
+    Returns
+    -------
+    str
+    """
     from thrustdyn.units import kelvin_to_celsius, m_to_um, n_to_kn, rad_s_to_rpm
 
     shown = {"clearance_m": (m_to_um, "µm"), "load_N": (n_to_kn, "kN"),
