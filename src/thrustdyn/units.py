@@ -35,3 +35,13 @@ def hz_to_rad_s(f_Hz):
 def rad_s_to_hz(omega_rad_s):
     """f [Hz] = ω/(2π)."""
     return omega_rad_s / (2.0 * math.pi)
+
+
+def l_min_to_m3_s(flow_l_min):
+    """Volume flow Q [m³/s] = Q [l/min]·10⁻³/60."""
+    return flow_l_min * (1e-3 / 60.0)
+
+
+def m3_s_to_l_min(flow_m3_s):
+    """Volume flow Q [l/min] = Q [m³/s]·60·10³."""
+    return flow_m3_s * 6e4

@@ -156,6 +156,8 @@ def solve_energy(
     initial_temperature_K=None,
     wall_heat_transfer_W_m2K: float = 0.0,
     wall_temperature_K: float | None = None,
+    oil_fluxes: tuple[np.ndarray, np.ndarray] | None = None,
+    fill_fraction: np.ndarray | None = None,
 ) -> EnergySolution:
     """Temperature field of the adiabatic film and its heat balance (see module docstring).
 
@@ -165,12 +167,19 @@ def solve_energy(
     the correction of initial_temperature_K if given (warm start inside the THD coupling).
     wall_heat_transfer_W_m2K: α of a heat flux α·(T − T_wall) from the film to pad and collar
     (both together; 0 = adiabatic), T_wall = wall_temperature_K (default: inlet temperature).
+    oil_fluxes, fill_fraction: the oil fluxes (radial, θ) [m³/s] and film fraction of a
+    mass-conserving film (``pad/cavitation.py``), used as given; None: the Swift–Stieber
+    film's fluxes, with the fill fractions of its cavitated nodes built here.
     """
-    q_r, q_t = face_fluxes(grid, conductance, pressure_Pa, film_m, speed_rad_s)
-    fill = fill_fractions(grid, q_r, q_t, cavitated)
-    # oil fluxes carry the fill fraction of their upstream node
-    f_r = np.where(q_r > 0.0, fill[:-1, :], fill[1:, :]) * q_r
-    f_t = np.where(q_t > 0.0, fill[:, :-1], fill[:, 1:]) * q_t
+    if oil_fluxes is not None:
+        f_r, f_t = oil_fluxes
+        fill = fill_fraction
+    else:
+        q_r, q_t = face_fluxes(grid, conductance, pressure_Pa, film_m, speed_rad_s)
+        fill = fill_fractions(grid, q_r, q_t, cavitated)
+        # oil fluxes carry the fill fraction of their upstream node
+        f_r = np.where(q_r > 0.0, fill[:-1, :], fill[1:, :]) * q_r
+        f_t = np.where(q_t > 0.0, fill[:, :-1], fill[:, 1:]) * q_t
     pos_r, neg_r = _upwind_split(f_r)
     pos_t, neg_t = _upwind_split(f_t)
     f_out = np.zeros(grid.shape)

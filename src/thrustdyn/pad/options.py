@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Literal
+
 from pydantic import Field
 
 from thrustdyn.lubricant.oil import _Validated
@@ -30,6 +32,11 @@ class PadSolverOptions(_Validated):
         "together; 0 = adiabatic (default)",
     )
     wall_temperature_C: float | None = Field(None, description="T_wall; None: oil inlet temperature")
+    cavitation: Literal["swift_stieber", "mass_conserving"] = Field(
+        "swift_stieber", description="Film rupture: 'swift_stieber' (p >= 0 complementarity, "
+        "flooded inlet) or 'mass_conserving' (JFO p–θ complementarity, pad/cavitation.py); a "
+        "finite oil supply (solve_pad_film/solve_pad_load supply=) always uses the latter",
+    )
     min_film_m: float = Field(2e-6, gt=0.0, description="Smallest admissible film [m]")
     moment_tolerance: float = Field(1e-10, gt=0.0, lt=1e-3, description="|M|/(W·L) at equilibrium")
     load_tolerance: float = Field(1e-10, gt=0.0, lt=1e-3, description="|W − W*|/W* (load-driven)")

@@ -20,6 +20,13 @@ class PadSolution:
     construction, adiabatic; with wall heat transfer heat_carried_W + wall_heat_W =
     power_loss_W). flow_m3_s: leading-edge inflow; side/trailing: outflows. iterations: total
     Newton iterations (over all THD sweeps).
+
+    Oil supply (pad/supply.py, pad/cavitation.py): flow_demand_m3_s is the leading-edge inflow
+    the same film draws with a flooded inlet (= flow_m3_s when flooded); inlet_fill_fraction
+    θ_in (1 flooded, < 1 starved: then flow_m3_s is the oil reaching the pad, supply plus
+    carry-over); supply_flow_m3_s the fresh oil per pad (None: flooded, no supply given);
+    wetted_arc_rad the mean arc from the meniscus to the trailing edge (the pad angle when
+    the inlet is filled); film_fraction θ (n_r, n_theta), 1 on the full film.
     """
 
     load_N: float
@@ -42,6 +49,10 @@ class PadSolution:
     flow_m3_s: float
     side_flow_m3_s: float
     trailing_flow_m3_s: float
+    flow_demand_m3_s: float
+    inlet_fill_fraction: float
+    supply_flow_m3_s: float | None
+    wetted_arc_rad: float
     squeeze_coefficient_N_s_m: float
     center_of_pressure_r_m: float
     center_of_pressure_theta_rad: float
@@ -60,11 +71,12 @@ class PadSolution:
     reynolds: np.ndarray = field(repr=False)
     cavitated: np.ndarray = field(repr=False)
     film_offset_m: np.ndarray = field(repr=False)
+    film_fraction: np.ndarray = field(repr=False)
 
     def scalars(self) -> dict:
         """The scalar results as a plain dict (for JSON / tables)."""
         skip = {"r_m", "theta_rad", "pressure_Pa", "film_m", "temperature_K", "viscosity_Pa_s",
-                "reynolds", "cavitated", "film_offset_m"}
+                "reynolds", "cavitated", "film_offset_m", "film_fraction"}
         return {k: v for k, v in self.__dict__.items() if k not in skip}
 
     def to_dataset(self) -> xr.Dataset:
@@ -77,6 +89,7 @@ class PadSolution:
             "viscosity": (self.viscosity_Pa_s, "Pa s", "dynamic viscosity"),
             "reynolds": (self.reynolds, "1", "local Reynolds number rho*Omega*r*h/mu"),
             "cavitated": (self.cavitated, "1", "cavitated node (p = 0 by complementarity)"),
+            "film_fraction": (self.film_fraction, "1", "film fraction theta (oil share of the gap)"),
         }
         ds = xr.Dataset(
             {k: (dims, np.asarray(v), {"units": u, "long_name": n}) for k, (v, u, n) in fields.items()},
@@ -86,6 +99,8 @@ class PadSolution:
             },
         )
         for k, v in self.scalars().items():
+            if v is None:  # no supply given (flooded): nothing to store
+                continue
             if k in _SCALAR_UNITS:
                 ds[k] = ((), float(v), {"units": _SCALAR_UNITS[k]})
             else:
@@ -99,6 +114,8 @@ _SCALAR_UNITS = {
     "h_min_m": "m", "h_max_m": "m", "p_max_Pa": "Pa", "T_max_K": "K", "T_mean_outlet_K": "K",
     "Re_max": "1", "power_loss_W": "W", "collar_shear_power_W": "W", "heat_carried_W": "W", "wall_heat_W": "W",
     "flow_m3_s": "m3/s", "side_flow_m3_s": "m3/s", "trailing_flow_m3_s": "m3/s",
+    "flow_demand_m3_s": "m3/s", "inlet_fill_fraction": "1", "supply_flow_m3_s": "m3/s",
+    "wetted_arc_rad": "rad",
     "squeeze_coefficient_N_s_m": "N s/m", "center_of_pressure_r_m": "m",
     "center_of_pressure_theta_rad": "rad", "speed_rad_s": "rad/s", "inlet_temperature_K": "K",
 }

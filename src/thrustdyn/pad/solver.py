@@ -12,6 +12,7 @@ temperature change vanish.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from functools import lru_cache
@@ -22,6 +23,9 @@ from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
 from thrustdyn.lubricant.oil import Lubricant
 from thrustdyn.lubricant.walther import WALTHER_MIN_CST
 from thrustdyn.pad.anderson import Anderson
+from thrustdyn.pad.cavitation import (
+    MassConservingSolution, flooded_demand_m3_s, solve_mass_conserving, wetted_arc_rad,
+)
 from thrustdyn.pad.energy import EnergySolution, collar_shear_power, solve_energy
 from thrustdyn.pad.geometry import PadGeometry
 from thrustdyn.pad.grid import PadGrid, pad_grid
@@ -35,6 +39,7 @@ from thrustdyn.pad.reynolds import (
     squeeze_rhs,
 )
 from thrustdyn.pad.solution import PadSolution
+from thrustdyn.pad.supply import OilSupply, as_supply
 from thrustdyn.pad.turbulence import (
     LAMINAR_FLOW_COEFFICIENT, flow_factor_film_exponents, local_reynolds, turbulent_coefficients,
 )
@@ -55,10 +60,16 @@ class _Problem:
     length_m: float
     density_kg_m3: float
     rho_cp: float
+    supply: OilSupply | None = None
+    available_flow_m3_s: float | None = None  # oil reaching the leading edge (pad/supply.py)
 
     @property
     def thermal(self) -> bool:
         return self.options.thermal and self.frozen_temperature_K is None
+
+    @property
+    def mass_conserving(self) -> bool:
+        return self.supply is not None or self.options.cavitation == "mass_conserving"
 
 
 @dataclass(frozen=True, eq=False)
@@ -110,7 +121,8 @@ def _grid_field(name: str, value, shape, default=0.0, positive=False) -> np.ndar
     return a
 
 
-def _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K, squeeze, offset, frozen_T):
+def _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K, squeeze, offset, frozen_T,
+             supply=None):
     if not isinstance(geometry, PadGeometry):
         raise InputError("geometry", type(geometry).__name__, "must be a PadGeometry")
     if not isinstance(lubricant, Lubricant):
@@ -144,7 +156,15 @@ def _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K, squ
             "temperature_field_K", frozen_T, grid.shape, positive=True),
         length_m=geometry.pad_size_m, density_kg_m3=rho,
         rho_cp=rho * lubricant.specific_heat(t_in),
+        **_supply_fields(as_supply(supply), geometry, options),
     )
+
+
+def _supply_fields(supply: OilSupply | None, geometry: PadGeometry, options: PadSolverOptions) -> dict:
+    if supply is None:
+        return {}
+    return dict(supply=supply,
+                available_flow_m3_s=supply.available_per_pad_m3_s(geometry.n_pads, options.carry_over))
 
 
 # ----------------------------------------------------------------------------- evaluation
@@ -173,7 +193,10 @@ def _evaluate(pb: _Problem, hp, pitch, roll, temperature_K, contact=None) -> _St
     g_r, g_t = h3_mu / k_r, h3_mu / k_t
     cond = conductances(g, g_r, g_t)
     b = couette_rhs(g, h, pb.speed_rad_s) + squeeze_rhs(g, pb.squeeze_m_s)
-    rey = solve_reynolds(g, cond, b, contact, pb.options.max_active_set_iterations)
+    if pb.mass_conserving:
+        rey = _solve_mass_conserving(pb, cond, b, h, contact)
+    else:
+        rey = solve_reynolds(g, cond, b, contact, pb.options.max_active_set_iterations)
     p = rey.pressure_Pa
     return _State(
         film_pivot_m=hp, pitch_rad=pitch, roll_rad=roll, film_m=h,
@@ -184,6 +207,18 @@ def _evaluate(pb: _Problem, hp, pitch, roll, temperature_K, contact=None) -> _St
     )
 
 
+def _solve_mass_conserving(pb: _Problem, cond, b, h, contact) -> MassConservingSolution:
+    """The mass-conserving film (pad/cavitation.py); a supply that fills no part of the pad
+    is a film that cannot exist."""
+    rey = solve_mass_conserving(pb.grid, cond, b, h, pb.speed_rad_s, pb.squeeze_m_s,
+                                pb.available_flow_m3_s, contact, pb.options.max_active_set_iterations)
+    if pb.supply is not None and not rey.free.any():
+        raise FilmClosureError(
+            "supply_flow_m3_s", pb.supply.flow_m3_s, None,
+            f"the oil supply ({pb.supply.per}) fills no part of the pad: no film forms")
+    return rey
+
+
 def _pressure_sensitivities(pb: _Problem, st: _State, dh_fields: list[np.ndarray]) -> list[np.ndarray]:
     """dp for each film perturbation dh at frozen viscosity and active set (exact linearisation,
     the turbulent coefficients' dependence on the film through Re included)."""
@@ -192,11 +227,14 @@ def _pressure_sensitivities(pb: _Problem, st: _State, dh_fields: list[np.ndarray
     o = pb.options
     e_r, e_t = flow_factor_film_exponents(
         st.reynolds, o.turbulent, o.turbulence_onset_reynolds, o.turbulence_full_reynolds)
-    rhs = []
+    rhs, d_conds = [], []
     for dh in dh_fields:
         rel = dh / st.film_m
         d_cond = conductances(g, st.g_r * e_r * rel, st.g_theta * e_t * rel)
         rhs.append(couette_rhs(g, dh, pb.speed_rad_s) - apply_operator(d_cond, p))
+        d_conds.append(d_cond)
+    if isinstance(st.reynolds_solution, MassConservingSolution):  # its void and inlet terms
+        return st.reynolds_solution.pressure_sensitivities(rhs, dh_fields, d_conds)
     return _solve_many(st.reynolds_solution, rhs)
 
 
@@ -308,6 +346,8 @@ def _solve(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | N
     """_solve_coupled, with a film temperature beyond the lubricant's laws (a THD runaway on a
     film far too thin for the speed) reported against the input that caused it."""
     try:
+        if pb.supply is not None:
+            return _solve_supplied(pb, mode, hp, z0, load_N, guess)
         return _solve_coupled(pb, mode, hp, z0, load_N, guess)
     except InputError as error:
         if error.field != "temperature_K" or not pb.thermal:
@@ -318,6 +358,43 @@ def _solve(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | N
             f"the THD film temperature runs away to {error.value:.4g} K, beyond the range of "
             f"the {pb.lubricant.name} property laws (film far too thin for this speed)",
         ) from None
+
+
+def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None, steps: int = 4):
+    """A finite supply: the flooded equilibrium first (mass-conserving film, σ = 0); if the
+    oil reaching the leading edge is below what it draws, the starved equilibrium continued
+    from it (the starved pad has other, unconnected equilibria a cold start can fall into),
+    in `steps` geometric steps of the available flow when the direct step fails."""
+    flooded = dataclasses.replace(pb, available_flow_m3_s=None)
+    st, en, it = _solve_coupled(flooded, mode, hp, z0, load_N, guess)
+    demand = st.reynolds_solution.leading_edge_inflow_m3_s
+    if pb.available_flow_m3_s >= demand:
+        return st, en, it
+    targets = [pb.available_flow_m3_s]
+    for attempt in range(2):
+        total = it
+        current = (st, en)
+        try:
+            for q in targets:
+                step_pb = dataclasses.replace(pb, available_flow_m3_s=q)
+                guess_sol = _result(step_pb, *current, total, free_tilt=mode != "frozen")
+                z = _z_of(step_pb, mode, current[0])
+                s_, e_, n = _solve_coupled(step_pb, mode, current[0].film_pivot_m, z, load_N, guess_sol)
+                current, total = (s_, e_), total + n
+            return current[0], current[1], total
+        except ConvergenceError:
+            if attempt:
+                raise
+            ratio = pb.available_flow_m3_s / demand
+            targets = [demand * ratio ** ((k + 1) / steps) for k in range(steps)]
+    raise AssertionError("unreachable")
+
+
+def _z_of(pb: _Problem, mode: str, st: _State) -> np.ndarray:
+    """Scaled Newton unknowns of a state (inverse of _Unknowns.physical)."""
+    scale = pb.length_m / st.film_pivot_m
+    tilt = [st.pitch_rad * scale, st.roll_rad * scale]
+    return np.array([math.log(st.film_pivot_m)] + tilt if mode == "load" else tilt)
 
 
 def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | None, guess=None):
@@ -434,10 +511,28 @@ def _energy(pb: _Problem, st: _State, tolerance_K: float | None = None) -> Energ
         initial_temperature_K=st.temperature_K if pb.thermal else None,
         wall_heat_transfer_W_m2K=o.wall_heat_transfer_W_m2K,
         wall_temperature_K=None if o.wall_temperature_C is None else o.wall_temperature_C + ZERO_CELSIUS_K,
+        **_oil_fluxes(st.reynolds_solution),
     )
 
 
+def _oil_fluxes(rey) -> dict:
+    """The mass-conserving film's oil fluxes and film fraction for the energy equation."""
+    if not isinstance(rey, MassConservingSolution):
+        return {}
+    return dict(oil_fluxes=(rey.oil_flux_r_m3_s, rey.oil_flux_theta_m3_s),
+                fill_fraction=rey.film_fraction)
+
+
 def _raise_closure(pb: _Problem, st: _State, load_N: float):
+    rey = st.reynolds_solution
+    if pb.supply is not None and isinstance(rey, MassConservingSolution) and rey.inlet_void > 0.0:
+        raise FilmClosureError(
+            "supply_flow_m3_s", pb.supply.flow_m3_s, None,
+            f"the starved film (inlet fill fraction {rey.inlet_fill_fraction:.3g}) carries "
+            f"load_N = {load_N:.4g} only below min_film_m = {pb.options.min_film_m:.3g} m "
+            f"(at h_min = {st.film_m.min():.3g} m it carries {st.load_N:.4g} N): the supply "
+            "is too small for this load",
+        )
     raise FilmClosureError(
         "load_N", load_N, None,
         f"it needs h_min < min_film_m = {pb.options.min_film_m:.3g} m "
@@ -446,9 +541,34 @@ def _raise_closure(pb: _Problem, st: _State, load_N: float):
 
 
 # ----------------------------------------------------------------------------- results
+def _supply_results(pb: _Problem, st: _State, en: EnergySolution) -> dict:
+    """flow_demand_m3_s, inlet_fill_fraction, supply_flow_m3_s, wetted_arc_rad, film_fraction."""
+    rey = st.reynolds_solution
+    g = pb.grid
+    if isinstance(rey, MassConservingSolution):
+        fill, sigma = rey.film_fraction, rey.inlet_void
+        demand = rey.leading_edge_inflow_m3_s
+        if sigma > 0.0:  # starved: what the same film would draw flooded
+            b = couette_rhs(g, st.film_m, pb.speed_rad_s) + squeeze_rhs(g, pb.squeeze_m_s)
+            demand = flooded_demand_m3_s(g, st.conductance, b, st.film_m, pb.speed_rad_s,
+                                         pb.squeeze_m_s, rey.contact)
+    else:
+        fill, sigma, demand = en.fill_fraction, 0.0, en.leading_edge_inflow_m3_s
+    supply = None if pb.supply is None else pb.supply.flow_per_pad_m3_s(pb.geometry.n_pads)
+    return dict(
+        flow_demand_m3_s=float(demand), inlet_fill_fraction=1.0 - float(sigma),
+        supply_flow_m3_s=supply, wetted_arc_rad=wetted_arc_rad(g, fill, rey.contact),
+        film_fraction=np.array(fill, dtype=float),
+    )
+
+
 def _squeeze_coefficient(pb: _Problem, st: _State) -> float:
     """−∂W/∂(∂h/∂t) for a uniform ∂h/∂t at frozen tilt, temperature and active set [N·s/m]."""
-    dp = st.reynolds_solution.solve_free(squeeze_rhs(pb.grid, 1.0))
+    rey = st.reynolds_solution
+    if isinstance(rey, MassConservingSolution):
+        dp = rey.squeeze_response(squeeze_rhs(pb.grid, 1.0))
+    else:
+        dp = rey.solve_free(squeeze_rhs(pb.grid, 1.0))
     return -pb.grid.integrate(dp)
 
 
@@ -464,6 +584,7 @@ def _result(pb: _Problem, st: _State, en: EnergySolution, iterations: int, free_
     else:  # no load (fully cavitated / flat): report the pad centroid, never NaN
         cp_r, cp_t = g.integrate(g.r2d) / g.integrate(1.0), 0.5 * pb.geometry.pad_angle_rad
     thermal = pb.thermal
+    supply_fields = _supply_results(pb, st, en)
     return PadSolution(
         load_N=w, film_pivot_m=st.film_pivot_m, pitch_rad=st.pitch_rad, roll_rad=st.roll_rad,
         pitch_moment_Nm=st.pitch_moment_Nm, roll_moment_Nm=st.roll_moment_Nm,
@@ -476,6 +597,7 @@ def _result(pb: _Problem, st: _State, en: EnergySolution, iterations: int, free_
         wall_heat_W=en.wall_heat_W,
         flow_m3_s=en.leading_edge_inflow_m3_s, side_flow_m3_s=en.side_outflow_m3_s,
         trailing_flow_m3_s=en.trailing_outflow_m3_s,
+        **supply_fields,
         squeeze_coefficient_N_s_m=_squeeze_coefficient(pb, st),
         center_of_pressure_r_m=cp_r, center_of_pressure_theta_rad=cp_t,
         speed_rad_s=pb.speed_rad_s, inlet_temperature_K=pb.inlet_temperature_K,
@@ -502,6 +624,7 @@ def solve_pad_film(
     film_offset_m=None,
     temperature_field_K=None,
     initial_guess: PadSolution | None = None,
+    supply: OilSupply | None = None,
 ) -> PadSolution:
     """Film-driven pad: pivot film h_p = film_m [m] given; load, tilts and fields returned.
 
@@ -510,10 +633,14 @@ def solve_pad_film(
     (e.g. a collar tilt plane). temperature_field_K: frozen temperature field (no energy eq.).
     initial_guess: a solution at a neighbouring point on the same grid (warm start of tilt,
     temperature and cavitation set; the converged result does not depend on it).
-    Raises InputError, FilmClosureError (h_min below options.min_film_m), ConvergenceError.
+    supply: the oil fed to the pads (``OilSupply``, flow per pad or per bearing side [m³/s]);
+    None: flooded inlet. A supply below the flooded demand starves the inlet (mass-conserving
+    film, pad/cavitation.py); the supply temperature is inlet_temperature_K.
+    Raises InputError, FilmClosureError (h_min below options.min_film_m, or a supply that
+    fills no film), ConvergenceError.
     """
     pb = _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K,
-                  squeeze_velocity_m_s, film_offset_m, temperature_field_K)
+                  squeeze_velocity_m_s, film_offset_m, temperature_field_K, supply)
     hp = _positive("film_m", film_m)
     if hp + float(pb.offset_m.max()) < pb.options.min_film_m:
         # the planar film equals h_p at the pivot, inside the pad: h_min <= h_p + max(offset)
@@ -549,14 +676,17 @@ def solve_pad_load(
     options: PadSolverOptions | None = None,
     film_offset_m=None,
     initial_guess: PadSolution | None = None,
+    supply: OilSupply | None = None,
 ) -> PadSolution:
     """Load-driven free pad: the pivot film h_p and tilts that carry load_N [N] on this pad.
 
     Raises FilmClosureError if that load needs a film below options.min_film_m.
     initial_guess: a solution at a neighbouring point on the same grid (warm start).
+    supply: the oil fed to the pads (see solve_pad_film); a supply too small for the load
+    raises FilmClosureError naming supply_flow_m3_s.
     """
     pb = _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K, 0.0,
-                  film_offset_m, None)
+                  film_offset_m, None, supply)
     w = _positive("load_N", load_N)
     if initial_guess is not None:
         # W ∝ h⁻² scaling from the neighbouring solution

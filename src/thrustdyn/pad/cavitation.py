@@ -1,0 +1,329 @@
+"""Mass-conserving cavitation (JFO) and a starved inlet on the pad's finite volumes.
+
+Unknowns: the pressure p >= 0 in the full film and the void fraction s = 1 − θ >= 0 (θ the
+film fraction, the share of the gap filled with oil) in the cavitated or starved film, with
+the Jakobsson–Floberg–Olsson complementarity p·s = 0 (Elrod–Adams in the p–θ form of
+Giacopini et al. 2010). The oil carried by the collar through a θ-face is the Couette flux of
+the film content, (Ω r Δr/2)(h̄_{j+½} − s_j h_j) with the void of the upstream node j
+(upwind; Ω > 0), plus the Poiseuille flux −K_θ Δp, and −K_r Δp through the radial faces.
+Over each interior control volume the oil balance is
+
+    (L p)_ij − (D s)_ij + g_i σ δ_{j,1} = b_ij,
+    (D s)_ij = (Ω r_i Δr/2)(h_ij s_ij − h_{i,j−1} s_{i,j−1}) + (∂h/∂t)_ij r_i Δr Δθ s_ij,
+
+with L, b the Swift–Stieber operator and right-hand side of ``pad/reynolds.py`` (so that where
+s = 0 the balance is exactly today's flooded Reynolds equation), g_i = (Ω r_i Δr/2) h̄_{i,½},
+and σ the void of the oil layer reaching the leading edge (inlet fill fraction θ_in = 1 − σ).
+The squeeze term stores θ ∂h/∂t (quasi-static film fraction).
+
+Starved inlet: the oil reaching the leading edge is Q_avail (``pad/supply.py``). The leading
+edge void σ >= 0 is complementary to Q_avail − Q_LE >= 0, Q_LE the leading-edge inflow
+Σ_i c_i [(Ω r_i Δr/2)(1 − σ) h̄_{i,½} − K_{θ,i,½} p_{i,1}]: either the pad draws less than
+arrives (σ = 0, the flooded solution; the groove keeps the rest) or it takes all of it
+(σ > 0, Q_LE = Q_avail, and the film starts at a meniscus where s falls to 0). The
+complementarity system (p, s, σ) is solved by a primal–dual active set (semismooth Newton on
+min(p, s) = 0), each step one sparse LU of the bordered matrix.
+
+References
+----------
+Jakobsson, B., Floberg, L. (1957), The finite journal bearing considering vaporization,
+Trans. Chalmers Univ. Tech. 190. Olsson, K.-O. (1965), Cavitation in dynamically loaded
+bearings, Trans. Chalmers Univ. Tech. 308. Elrod, H.G. (1981), A cavitation algorithm,
+J. Lubr. Technol. 103, 350–354. Giacopini, M., Fowell, M.T., Dini, D., Strozzi, A. (2010),
+A mass-conserving complementarity formulation to study lubricant films in the presence of
+cavitation, J. Tribol. 132, 041702.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from thrustdyn.errors import ConvergenceError
+from thrustdyn.pad.grid import PadGrid
+from thrustdyn.pad.reynolds import ROUNDOFF, Conductances, face_mean_theta
+
+
+class _BorderedLU:
+    """LU of the bordered (n + 1) system; solve() takes and returns the n node entries
+    (border entry 0), ``raw`` is the LU of the whole system."""
+
+    def __init__(self, lu, n: int):
+        self.raw, self._n = lu, n
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        rhs = np.asarray(rhs, dtype=float)
+        pad = np.zeros((1,) + rhs.shape[1:])
+        return self.raw.solve(np.concatenate([rhs, pad]))[: self._n]
+
+
+@dataclass(frozen=True, eq=False)
+class MassConservingSolution:
+    """Pressure, void and film fraction of the mass-conserving film, its oil fluxes and LU.
+
+    Attributes
+    ----------
+    pressure_Pa : ndarray (n_r, n_θ)
+        p >= 0 (0 on the edges and in the cavity).
+    contact : ndarray of bool
+        Interior nodes of the cavitated or starved film (p = 0, unknown s).
+    void : ndarray
+        s = 1 − θ on the interior nodes (0 on the full film).
+    film_fraction : ndarray
+        θ on every node: 1 − s inside, the inlet fill fraction on the leading edge and on the
+        side edges, the upstream node's θ on the trailing edge.
+    inlet_void : float
+        σ = 1 − θ_in, void of the oil layer reaching the leading edge.
+    oil_flux_r_m3_s, oil_flux_theta_m3_s : ndarray
+        Oil fluxes through the radial faces (n_r−1, n_θ) and θ-faces (n_r, n_θ−1) [m³/s]
+        (edge strips with their half widths), conservative: their net outflow balances each
+        interior control volume with its squeeze storage θ ∂h/∂t.
+    leading_edge_inflow_m3_s : float
+        Σ of the θ-fluxes through the leading edge [m³/s].
+    """
+
+    pressure_Pa: np.ndarray
+    contact: np.ndarray
+    multiplier: np.ndarray
+    void: np.ndarray
+    film_fraction: np.ndarray
+    inlet_void: float
+    oil_flux_r_m3_s: np.ndarray
+    oil_flux_theta_m3_s: np.ndarray
+    leading_edge_inflow_m3_s: float
+    free: np.ndarray
+    lu: object
+    iterations: int
+    film_m: np.ndarray
+    inlet_starved: bool  # σ is an unknown (Q_LE = Q_avail) rather than 0
+    couette_weight: np.ndarray  # Ω r_i Δr/2 (n_r, 1)
+    cell_area_m2: np.ndarray  # r Δr Δθ (storage of the squeeze term)
+    row_widths: np.ndarray  # c_i: 1, ½ on the side edges
+
+    @property
+    def inlet_fill_fraction(self) -> float:
+        """θ_in = 1 − σ (1 when the inlet is flooded)."""
+        return 1.0 - self.inlet_void
+
+    def _solve_nodes(self, node_rhs: list[np.ndarray], border: list[float]) -> list[np.ndarray]:
+        shape = self.film_m.shape
+        interior = self.contact | self.free
+        stacked = np.stack([np.append(np.where(interior, r, 0.0).ravel(), e)
+                            for r, e in zip(node_rhs, border)], axis=1)
+        x = self.lu.raw.solve(stacked)[:-1]
+        return [np.where(self.free, x[:, k].reshape(shape), 0.0) for k in range(len(node_rhs))]
+
+    def solve_free(self, rhs: np.ndarray) -> np.ndarray:
+        """dp of a right-hand side perturbation rhs on every interior row (cavity rows
+        included), at fixed active sets and fixed film."""
+        return self._solve_nodes([rhs], [0.0])[0]
+
+    def squeeze_response(self, squeeze_rhs_unit: np.ndarray) -> np.ndarray:
+        """dp/d(∂h/∂t) for a uniform unit squeeze: right-hand side −r Δr Δθ plus the change of
+        the stored content −(∂h/∂t) A s of the cavity (d(D s) = A s)."""
+        return self._solve_nodes([squeeze_rhs_unit + self.cell_area_m2 * self.void], [0.0])[0]
+
+    def pressure_sensitivities(self, base_rhs: list[np.ndarray], dh_fields: list[np.ndarray],
+                               d_conductances: list[Conductances]) -> list[np.ndarray]:
+        """Exact dp for film perturbations dh at fixed active sets and viscosity.
+
+        A(h) x = r(h), x = (p_F, s_C, σ): A dx = dr − dA x. base_rhs is the Swift–Stieber part
+        db − dL p; added here: the void flux d(D s) = w (dh s − dh_{j−1} s_{j−1}), the inlet
+        term −w dh̄_½ σ in the rows next to the leading edge and, when the inlet is starved,
+        the border row −(1 − σ) dQ_c + Σ dK_{θ,½} p_{i,1}.
+        """
+        w, s, sigma = self.couette_weight, self.void, self.inlet_void
+        p = self.pressure_Pa
+        nodes, border = [], []
+        for base, dh, dc in zip(base_rhs, dh_fields, d_conductances):
+            ws = w * dh * s
+            extra = ws.copy()
+            extra[:, 1:] -= ws[:, :-1]
+            dh_le = 0.5 * (dh[:, 0] + dh[:, 1])
+            extra[:, 1] -= sigma * w[:, 0] * dh_le
+            nodes.append(base + extra)
+            if self.inlet_starved:
+                dq_c = float(np.sum(self.row_widths * w[:, 0] * dh_le))
+                border.append(-(1.0 - sigma) * dq_c + float(np.sum(dc.theta[1:-1, 0] * p[1:-1, 1])))
+            else:
+                border.append(0.0)
+        return self._solve_nodes(nodes, border)
+
+
+def _couette_weight(grid: PadGrid, speed_rad_s: float) -> np.ndarray:
+    """Ω r_i Δr/2 per row, shape (n_r, 1) [m²/s]."""
+    return (0.5 * speed_rad_s * grid.dr_m * grid.r_m)[:, None]
+
+
+def leading_edge_couette_m3_s(grid: PadGrid, film_m: np.ndarray, speed_rad_s: float) -> float:
+    """Q_c = Σ_i c_i (Ω r_i Δr/2) h̄_{i,½}: the Couette flow of a full film through the
+    leading edge [m³/s] (what a fully filled inlet layer carries in)."""
+    w = _couette_weight(grid, speed_rad_s)[:, 0]
+    return float(np.sum(grid.c_r * w * 0.5 * (film_m[:, 0] + film_m[:, 1])))
+
+
+def solve_mass_conserving(
+    grid: PadGrid,
+    c: Conductances,
+    b: np.ndarray,
+    film_m: np.ndarray,
+    speed_rad_s: float,
+    squeeze_m_s,
+    available_flow_m3_s: float | None = None,
+    contact: np.ndarray | None = None,
+    max_iterations: int = 200,
+) -> MassConservingSolution:
+    """p >= 0, s >= 0, p·s = 0 and the inlet condition, by a primal–dual active set.
+
+    Parameters
+    ----------
+    grid, c, b
+        Grid, face conductances and Swift–Stieber right-hand side (``pad/reynolds.py``).
+    film_m : ndarray (n_r, n_θ)
+        Film thickness h [m].
+    speed_rad_s : float
+        Ω > 0 [rad/s].
+    squeeze_m_s : float or ndarray
+        ∂h/∂t [m/s].
+    available_flow_m3_s : float or None
+        Oil reaching the leading edge Q_avail [m³/s]; None: flooded inlet (σ = 0).
+    contact : ndarray of bool, optional
+        Warm start of the cavitated set.
+
+    Returns
+    -------
+    MassConservingSolution
+
+    Raises
+    ------
+    ConvergenceError
+        If the active sets keep changing.
+    """
+    shape = grid.shape
+    n = grid.pattern.n
+    interior = grid.interior
+    squeeze = np.broadcast_to(np.asarray(squeeze_m_s, dtype=float), shape)
+    w = _couette_weight(grid, speed_rad_s) * np.ones(shape)  # Ω r Δr/2 on every node
+    store = squeeze * grid.r2d * grid.dr_m * grid.dtheta_rad  # (∂h/∂t) r Δr Δθ
+    idx = np.arange(n).reshape(shape)
+    h_le = 0.5 * (film_m[:, 0] + film_m[:, 1])
+    q_couette = leading_edge_couette_m3_s(grid, film_m, speed_rad_s)
+    starved_possible = available_flow_m3_s is not None
+    contact = np.zeros(shape, dtype=bool) if contact is None else (contact & interior)
+    sigma_active = starved_possible and available_flow_m3_s < q_couette
+    diag_l = np.zeros(shape)
+    diag_l[:-1, :] += c.radial
+    diag_l[1:, :] += c.radial
+    diag_l[:, :-1] += c.theta
+    diag_l[:, 1:] += c.theta
+    ra, rb = idx[:-1, :].ravel(), idx[1:, :].ravel()
+    ta, tb = idx[:, :-1].ravel(), idx[:, 1:].ravel()
+    kr, kt = c.radial.ravel(), c.theta.ravel()
+    inner = interior.ravel()
+    first = idx[1:-1, 1]  # interior nodes next to the leading edge
+    k_le = c.theta[1:-1, 0]
+    rhs = np.append(np.where(interior, b, 0.0).ravel(), 0.0)
+    for iteration in range(1, max_iterations + 1):
+        full = (interior & ~contact).ravel()
+        cav = contact.ravel()
+        rows, cols, vals = [], [], []
+        # diagonal: L_kk on the full film, −(Ω r Δr/2 h + ∂h/∂t A) in the cavity, 1 on the edges
+        rows.append(idx.ravel())
+        cols.append(idx.ravel())
+        vals.append(np.where(full, diag_l.ravel(),
+                             np.where(cav, -(w * film_m + store).ravel(), 1.0)))
+        # Poiseuille couplings: row of an interior node, column of a full-film node
+        for a, bb, k in ((ra, rb, kr), (ta, tb, kt)):
+            m = inner[a] & full[bb]
+            rows.append(a[m]), cols.append(bb[m]), vals.append(-k[m])
+            m = inner[bb] & full[a]
+            rows.append(bb[m]), cols.append(a[m]), vals.append(-k[m])
+        # void carried downstream: row (i, j+1), column (i, j) in the cavity
+        m = inner[tb] & cav[ta]
+        rows.append(tb[m]), cols.append(ta[m]), vals.append((w * film_m).ravel()[ta][m])
+        # border: inlet void σ in the rows next to the leading edge, and its own row
+        rows.append(first), cols.append(np.full(first.size, n)), vals.append(w[1:-1, 0] * h_le[1:-1])
+        if sigma_active:
+            m = full[first]
+            rows.append(np.full(int(m.sum()), n)), cols.append(first[m]), vals.append(-k_le[m])
+            rows.append([n]), cols.append([n]), vals.append([-q_couette])
+            rhs[n] = available_flow_m3_s - q_couette
+        else:
+            rows.append([n]), cols.append([n]), vals.append([1.0])
+            rhs[n] = 0.0
+        mat = sp.csc_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                            shape=(n + 1, n + 1))
+        lu = spla.splu(mat, permc_spec="COLAMD")
+        x = lu.solve(rhs)
+        sigma = float(x[n]) if sigma_active else 0.0
+        field = x[:n].reshape(shape)
+        p = np.where(interior & ~contact, field, 0.0)
+        s = np.where(contact, field, 0.0)
+        p_eps = ROUNDOFF * max(float(np.max(np.abs(p))), 1e-300)
+        new_contact = interior & ((~contact & (p < -p_eps)) | (contact & (s > -ROUNDOFF)))
+        new_sigma = sigma_active
+        if starved_possible:
+            if sigma_active:
+                new_sigma = sigma > -ROUNDOFF
+            else:
+                q_le = q_couette - float(np.sum(k_le * p[1:-1, 1]))
+                new_sigma = q_le > available_flow_m3_s * (1.0 + ROUNDOFF)
+        if np.array_equal(new_contact, contact) and new_sigma == sigma_active:
+            return _solution(grid, c, film_m, speed_rad_s, np.maximum(p, 0.0), s, max(sigma, 0.0),
+                             contact, _BorderedLU(lu, n), iteration, sigma_active)
+        contact, sigma_active = new_contact, new_sigma
+    raise ConvergenceError("mass-conserving cavitation active set", float(max(-p.min(initial=0.0), 0.0)),
+                           0.0, max_iterations, "cavitated set or inlet condition still changing")
+
+
+def _solution(grid, c, film_m, speed_rad_s, p, s, sigma, contact, lu, iterations, starved):
+    w = _couette_weight(grid, speed_rad_s)
+    h_face = face_mean_theta(film_m)
+    # void content carried through each θ-face by the upstream node
+    void = s * film_m
+    carried = np.empty_like(h_face)
+    carried[:, 0] = sigma * h_face[:, 0]
+    carried[:, 1:] = void[:, 1:-1]
+    carried[[0, -1], :] = sigma * h_face[[0, -1], :]  # side-edge strips keep the inlet layer
+    q_t = (w * (h_face - carried) - c.theta * (p[:, 1:] - p[:, :-1])) * grid.c_r[:, None]
+    q_r = -c.radial * (p[1:, :] - p[:-1, :]) * grid.c_theta[None, :]
+    theta = 1.0 - s
+    theta[:, 0] = 1.0 - sigma
+    theta[[0, -1], :] = 1.0 - sigma
+    theta[1:-1, -1] = theta[1:-1, -2]
+    free = grid.interior & ~contact
+    return MassConservingSolution(
+        pressure_Pa=p, contact=contact.copy(), multiplier=s, void=s, film_fraction=theta,
+        inlet_void=float(sigma), oil_flux_r_m3_s=q_r, oil_flux_theta_m3_s=q_t,
+        leading_edge_inflow_m3_s=float(np.sum(q_t[:, 0])), free=free, lu=lu,
+        iterations=iterations, film_m=film_m, inlet_starved=bool(starved), couette_weight=w,
+        cell_area_m2=grid.r2d * grid.dr_m * grid.dtheta_rad, row_widths=grid.c_r,
+    )
+
+
+def wetted_arc_rad(grid: PadGrid, film_fraction: np.ndarray, contact: np.ndarray) -> float:
+    """Mean over the interior radii of the arc from the meniscus to the trailing edge [rad].
+
+    The meniscus of a row is its first full-film node: the leading edge when the inlet is
+    filled (θ_in = 1), else the first interior node with p > 0 (a row without any is dry, 0).
+    """
+    beta = float(grid.theta_rad[-1])
+    arcs = []
+    for i in range(1, grid.shape[0] - 1):
+        if film_fraction[i, 0] >= 1.0:
+            arcs.append(beta)
+            continue
+        full = np.flatnonzero(~contact[i, 1:-1])
+        arcs.append(beta - float(grid.theta_rad[1 + full[0]]) if full.size else 0.0)
+    return float(np.mean(arcs))
+
+
+def flooded_demand_m3_s(grid: PadGrid, c: Conductances, b: np.ndarray, film_m: np.ndarray,
+                        speed_rad_s: float, squeeze_m_s, contact=None) -> float:
+    """Leading-edge inflow [m³/s] the same film (film, conductances) draws with a flooded
+    inlet: the flooded demand the supply is compared with."""
+    return solve_mass_conserving(grid, c, b, film_m, speed_rad_s, squeeze_m_s, None,
+                                 contact).leading_edge_inflow_m3_s

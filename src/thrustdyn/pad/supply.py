@@ -1,0 +1,61 @@
+"""Oil supply of a pad: the flow the groove delivers, shared over the pads it feeds.
+
+A flooded pad takes at its leading edge the flow its wedge draws (the flooded demand). A real
+bearing is fed a finite flow: when the oil reaching a pad's leading edge is less than that
+demand, the inlet is starved and the film starts at a meniscus downstream of the leading edge
+(``pad/cavitation.py``). The oil reaching the leading edge is the fresh supply per pad plus
+the hot oil carried over from the previous pad.
+
+Assumption on the carry-over (stated, and the same one the flooded model makes): the hot oil
+carried over is the fraction κ = ``PadSolverOptions.carry_over`` of the oil entering the film,
+both flooded and starved. The oil available at a starved leading edge is then
+Q_avail = Q_supply/(1 − κ) (supply plus carry-over κ·Q_avail), and its energy balance
+ρc_p Q_avail T_LE = ρc_p (Q_supply T_supply + κ Q_avail T_trailing) gives the flooded model's
+T_LE = T_supply + κ (T_trailing − T_supply) in both regimes (no jump at the onset of
+starvation). The supply temperature is the solve's ``inlet_temperature_K``.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field
+
+from thrustdyn.errors import InputError
+from thrustdyn.lubricant.oil import _Validated
+
+
+class OilSupply(_Validated):
+    """Fresh oil fed to the pads of one bearing side.
+
+    Parameters
+    ----------
+    flow_m3_s : float
+        Supply flow [m³/s], >= 0 and finite (``thrustdyn.units.l_min_to_m3_s`` converts from
+        l/min). Its temperature is the solve's ``inlet_temperature_K``.
+    per : {"pad", "side"}
+        "pad": the flow of each pad; "side": the flow of the bearing side, shared equally over
+        its ``n_pads`` pads (a double-sided bearing gives each side its own OilSupply, or
+        splits the bearing's flow between them).
+    """
+
+    flow_m3_s: float = Field(..., ge=0.0, allow_inf_nan=False,
+                             description="Supply flow [m³/s] of a pad or of a bearing side")
+    per: Literal["pad", "side"] = Field("pad", description="What flow_m3_s feeds")
+
+    def flow_per_pad_m3_s(self, n_pads: int) -> float:
+        """Fresh oil flow of one pad [m³/s]: flow_m3_s, or flow_m3_s/n_pads for a side."""
+        return self.flow_m3_s if self.per == "pad" else self.flow_m3_s / n_pads
+
+    def available_per_pad_m3_s(self, n_pads: int, carry_over: float) -> float:
+        """Oil reaching one pad's leading edge [m³/s]: Q_supply/(1 − κ) (module docstring)."""
+        return self.flow_per_pad_m3_s(n_pads) / (1.0 - carry_over)
+
+
+def as_supply(value) -> OilSupply | None:
+    """None (flooded), an OilSupply, or a dict of its fields -> OilSupply | None."""
+    if value is None or isinstance(value, OilSupply):
+        return value
+    if isinstance(value, dict):
+        return OilSupply(**value)
+    raise InputError("supply", type(value).__name__, "must be None (flooded) or an OilSupply")
