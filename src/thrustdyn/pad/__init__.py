@@ -17,7 +17,11 @@ axial stiffness/damping; at ω = 0 it is the free-tilt stiffness −dW/dh_p). Tu
 off by default; the Newton Jacobian and K include the film dependence of its coefficients
 through Re. A load needing h_min < options.min_film_m (2 µm), or a pivot film below it, raises
 FilmClosureError; an inlet temperature where the oil falls below 2 cSt (the Walther law's
-limit) raises InputError.
+limit) raises InputError. Oil supply: `supply=OilSupply(flow_m3_s, per="pad"|"side")` on
+solve_pad_film / solve_pad_load; below the flooded demand the inlet is starved and the film
+mass-conserving (JFO, pad/cavitation.py; options.cavitation="mass_conserving" selects that
+film also when flooded); PadSolution.flow_demand_m3_s, inlet_fill_fraction, wetted_arc_rad,
+film_fraction report it.
 """
 
 from thrustdyn.pad.design_checks import DesignLimits, design_checks
@@ -27,9 +31,10 @@ from thrustdyn.pad.grid import PadGrid, pad_grid
 from thrustdyn.pad.options import PadSolverOptions
 from thrustdyn.pad.solution import PadSolution
 from thrustdyn.pad.solver import solve_pad_film, solve_pad_load
+from thrustdyn.pad.supply import OilSupply
 
 __all__ = [
-    "DesignLimits", "PadGeometry", "PadGrid", "PadSolution", "PadSolverOptions", "design_checks",
+    "DesignLimits", "OilSupply", "PadGeometry", "PadGrid", "PadSolution", "PadSolverOptions", "design_checks",
     "pad_axial_impedance",
     "pad_dynamic_coefficients", "pad_grid", "solve_pad_film", "solve_pad_load",
 ]

@@ -2,7 +2,8 @@
 
 A converged film can still be one no engineer would run: a white-metal pad far above its
 temperature limit, a film thinner than the surfaces allow, or a laminar model applied where
-the local Reynolds number says the film is turbulent. design_checks names each such finding
+the local Reynolds number says the film is turbulent, or an oil supply below what the
+flooded pad draws (a starved inlet). design_checks names each such finding
 with its value and its limit; the limits are the user's (DesignLimits), the defaults are
 common design values, stated here so they are visible.
 """
@@ -13,6 +14,7 @@ from pydantic import Field
 
 from thrustdyn.lubricant.oil import _Validated
 from thrustdyn.pad.solution import PadSolution
+from thrustdyn.units import m3_s_to_l_min
 
 
 class DesignLimits(_Validated):
@@ -46,4 +48,10 @@ def design_checks(solution: PadSolution, limits: DesignLimits | None = None,
         found.append(f"Re_max = {solution.Re_max:.0f} exceeds the turbulence onset "
                      f"{turbulence_onset_reynolds:g}: the laminar film model is outside its "
                      "regime there (try the turbulent option)")
+    if solution.supply_flow_m3_s is not None and solution.inlet_fill_fraction < 1.0:
+        found.append(f"oil supply {m3_s_to_l_min(solution.supply_flow_m3_s):.4g} l/min per pad is "
+                     f"below the flooded demand {m3_s_to_l_min(solution.flow_demand_m3_s):.4g} "
+                     f"l/min: the inlet is starved (fill fraction "
+                     f"{solution.inlet_fill_fraction:.3f}, film over "
+                     f"{100.0 * solution.wetted_arc_rad / solution.theta_rad[-1]:.0f} % of the arc)")
     return found

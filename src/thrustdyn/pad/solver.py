@@ -16,6 +16,7 @@ import dataclasses
 import math
 from dataclasses import dataclass
 from functools import lru_cache
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -208,15 +209,9 @@ def _evaluate(pb: _Problem, hp, pitch, roll, temperature_K, contact=None) -> _St
 
 
 def _solve_mass_conserving(pb: _Problem, cond, b, h, contact) -> MassConservingSolution:
-    """The mass-conserving film (pad/cavitation.py); a supply that fills no part of the pad
-    is a film that cannot exist."""
-    rey = solve_mass_conserving(pb.grid, cond, b, h, pb.speed_rad_s, pb.squeeze_m_s,
-                                pb.available_flow_m3_s, contact, pb.options.max_active_set_iterations)
-    if pb.supply is not None and not rey.free.any():
-        raise FilmClosureError(
-            "supply_flow_m3_s", pb.supply.flow_m3_s, None,
-            f"the oil supply ({pb.supply.per}) fills no part of the pad: no film forms")
-    return rey
+    """The mass-conserving film (pad/cavitation.py), starved when pb.available_flow_m3_s is set."""
+    return solve_mass_conserving(pb.grid, cond, b, h, pb.speed_rad_s, pb.squeeze_m_s,
+                                 pb.available_flow_m3_s, contact, pb.options.max_active_set_iterations)
 
 
 def _pressure_sensitivities(pb: _Problem, st: _State, dh_fields: list[np.ndarray]) -> list[np.ndarray]:
@@ -360,34 +355,52 @@ def _solve(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | N
         ) from None
 
 
-def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None, steps: int = 4):
+def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
     """A finite supply: the flooded equilibrium first (mass-conserving film, σ = 0); if the
     oil reaching the leading edge is below what it draws, the starved equilibrium continued
-    from it (the starved pad has other, unconnected equilibria a cold start can fall into),
-    in `steps` geometric steps of the available flow when the direct step fails."""
+    from it in the available flow (geometric steps, halved when a step fails: the starved
+    pad has other, unconnected equilibria a cold start can fall into)."""
     flooded = dataclasses.replace(pb, available_flow_m3_s=None)
-    st, en, it = _solve_coupled(flooded, mode, hp, z0, load_N, guess)
+    st, en, total = _solve_coupled(flooded, mode, hp, z0, load_N, guess)
     demand = st.reynolds_solution.leading_edge_inflow_m3_s
-    if pb.available_flow_m3_s >= demand:
-        return st, en, it
-    targets = [pb.available_flow_m3_s]
-    for attempt in range(2):
-        total = it
-        current = (st, en)
+    target = pb.available_flow_m3_s
+    if target >= demand:
+        return st, en, total
+    if target <= 0.0:
+        _raise_dry(pb, mode, load_N, hp)
+    current, q, log_step = (st, en), demand, math.log(target / demand)
+    for _ in range(40):
+        q_next = target if abs(log_step) >= abs(math.log(target / q)) else q * math.exp(log_step)
+        # a step that converges does so in a few tens of iterations; a failing one is cut short
+        step_pb = dataclasses.replace(pb, available_flow_m3_s=q_next, options=pb.options.model_copy(
+            update={"max_iterations": min(pb.options.max_iterations, 30)}))
         try:
-            for q in targets:
-                step_pb = dataclasses.replace(pb, available_flow_m3_s=q)
-                guess_sol = _result(step_pb, *current, total, free_tilt=mode != "frozen")
-                z = _z_of(step_pb, mode, current[0])
-                s_, e_, n = _solve_coupled(step_pb, mode, current[0].film_pivot_m, z, load_N, guess_sol)
-                current, total = (s_, e_), total + n
-            return current[0], current[1], total
+            guess_sol = SimpleNamespace(  # the warm-start fields _solve_coupled reads
+                cavitated=current[0].reynolds_solution.contact, thermal=pb.thermal,
+                temperature_K=np.array(current[0].temperature_K))
+            z = _z_of(step_pb, mode, current[0])
+            s_, e_, n = _solve_coupled(step_pb, mode, current[0].film_pivot_m, z, load_N, guess_sol)
         except ConvergenceError:
-            if attempt:
-                raise
-            ratio = pb.available_flow_m3_s / demand
-            targets = [demand * ratio ** ((k + 1) / steps) for k in range(steps)]
-    raise AssertionError("unreachable")
+            log_step *= 0.5
+            if abs(log_step) < 0.02:
+                break
+            continue
+        current, q, total = (s_, e_), q_next, total + n
+        if q == target:
+            if not s_.reynolds_solution.free.any():
+                _raise_dry(pb, mode, load_N, hp)
+            return s_, e_, total
+        log_step *= 1.5
+    _raise_dry(pb, mode, load_N, hp, q)
+
+
+def _raise_dry(pb: _Problem, mode: str, load_N, hp, reached=None):
+    what = f"load_N = {load_N:.4g}" if mode == "load" else f"film_m = {hp:.4g} m"
+    extra = "" if reached is None else (
+        f" (a film exists down to {reached:.4g} m³/s of oil at the leading edge)")
+    raise FilmClosureError(
+        "supply_flow_m3_s", pb.supply.flow_m3_s, None,
+        f"the oil supply ({pb.supply.per}) is too small for a film to form at {what}{extra}")
 
 
 def _z_of(pb: _Problem, mode: str, st: _State) -> np.ndarray:
