@@ -91,15 +91,15 @@ def test_starved_wide_slider_matches_the_closed_form():
     six_mu_u = 6 * MU * c["U"]
     wet = x >= 0.3 * c["L"] + 1e-12
     exact = np.array([cf["p_over"](h) * six_mu_u if w else 0.0 for h, w in zip(sol.film_m[i], wet)])
-    assert np.max(np.abs(p - exact)) <= 0.02 * exact.max()
+    assert np.max(np.abs(p - exact)) <= 3e-3 * exact.max()
     # nothing before the meniscus, and the film fraction there is the inlet layer θh = const
     assert np.all(p[x < 0.3 * c["L"] - 1e-9] == 0.0)
     dry = (x > 0) & (x < 0.3 * c["L"] - 1e-9)
     th_h = sol.film_fraction[i][dry] * sol.film_m[i][dry]
     assert np.ptp(th_h) <= 0.02 * th_h.mean()
     load = np.trapezoid(p, x)
-    assert load == pytest.approx(cf["load_over"] * six_mu_u, rel=0.02)
-    assert np.trapezoid(p * x, x) / load == pytest.approx(cf["cp"], rel=0.01)
+    assert load == pytest.approx(cf["load_over"] * six_mu_u, rel=3e-3)
+    assert np.trapezoid(p * x, x) / load == pytest.approx(cf["cp"], rel=5e-4)
     # the starved load is well below the flooded one (the check can tell them apart)
     flooded = _slider_closed_form(2.0, 50e-6, c["L"], 0.0)
     assert cf["load_over"] < 0.8 * flooded["load_over"]
@@ -207,7 +207,8 @@ def test_flooded_limit_equals_the_swift_stieber_solver(thermal):
 
 # ----------------------------------------------------------------------------- convergence
 def test_observed_grid_convergence_order_of_the_starved_load():
-    # the meniscus moves inside a cell: first order at least, not better than second
+    # second order, like the flooded film: the meniscus falls between nodes, yet the void
+    # fraction ahead of it carries the oil conservatively
     flooded = solve_pad_film(GEO, OIL, film_m=60e-6, options=ISOTHERMAL, **RUN)
     tilt = (flooded.pitch_rad, flooded.roll_rad)
     supply = OilSupply(flow_m3_s=0.8 * flooded.flow_m3_s)
@@ -217,7 +218,7 @@ def test_observed_grid_convergence_order_of_the_starved_load():
         loads.append(solve_pad_film(GEO, OIL, film_m=60e-6, tilt=tilt, options=opts, supply=supply,
                                     **RUN).load_N)
     order = math.log2(abs(loads[1] - loads[0]) / abs(loads[2] - loads[1]))
-    assert 0.8 <= order <= 2.3
+    assert order == pytest.approx(2.0, abs=0.2)
     assert abs(loads[2] / loads[1] - 1.0) < 0.02
 
 
@@ -302,3 +303,26 @@ def test_flow_units_round_trip():
     assert l_min_to_m3_s(60.0) == pytest.approx(1e-3)
     assert m3_s_to_l_min(1e-3) == pytest.approx(60.0)
     assert m3_s_to_l_min(l_min_to_m3_s(270.0)) == pytest.approx(270.0)
+
+
+def test_starved_linearised_coefficients_match_finite_differences(starved):
+    from thrustdyn.pad import pad_dynamic_coefficients
+
+    flooded, sol, supply, tilt = starved
+    k, c = pad_dynamic_coefficients(GEO, OIL, sol, ISOTHERMAL)
+    common = dict(options=ISOTHERMAL, supply=supply, **RUN)
+    dh = 1e-6 * 60e-6  # small: a larger step moves the meniscus across a node (a kink)
+    w = [solve_pad_film(GEO, OIL, film_m=60e-6 + s * dh, tilt=tilt, **common).load_N for s in (1, -1)]
+    assert k[0, 0] == pytest.approx(-(w[0] - w[1]) / (2 * dh), rel=1e-3)
+    da = 1e-6 * tilt[0]
+    m = [solve_pad_film(GEO, OIL, film_m=60e-6, tilt=(tilt[0] + s * da, tilt[1]), **common).load_N
+         for s in (1, -1)]
+    assert k[0, 1] == pytest.approx(-(m[0] - m[1]) / (2 * da), rel=1e-3)
+    v = 1e-8  # squeeze velocity [m/s]: the stored film content θ·∂h/∂t included
+    ws = [solve_pad_film(GEO, OIL, film_m=60e-6, tilt=tilt, squeeze_velocity_m_s=s * v, **common).load_N
+          for s in (1, -1)]
+    assert c[0, 0] == pytest.approx(-(ws[0] - ws[1]) / (2 * v), rel=1e-3)
+    assert sol.squeeze_coefficient_N_s_m == pytest.approx(c[0, 0], rel=1e-9)
+    # starvation changes the coefficients (the check can fail on a flooded linearisation)
+    k_fl, _ = pad_dynamic_coefficients(GEO, OIL, flooded, ISOTHERMAL)
+    assert abs(k[0, 0] / k_fl[0, 0] - 1.0) > 0.05

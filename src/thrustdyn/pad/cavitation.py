@@ -121,10 +121,12 @@ class MassConservingSolution:
         included), at fixed active sets and fixed film."""
         return self._solve_nodes([rhs], [0.0])[0]
 
-    def squeeze_response(self, squeeze_rhs_unit: np.ndarray) -> np.ndarray:
-        """dp/d(∂h/∂t) for a uniform unit squeeze: right-hand side −r Δr Δθ plus the change of
-        the stored content −(∂h/∂t) A s of the cavity (d(D s) = A s)."""
-        return self._solve_nodes([squeeze_rhs_unit + self.cell_area_m2 * self.void], [0.0])[0]
+    def squeeze_response(self, squeeze_rhs_unit: np.ndarray, squeeze_field=1.0) -> np.ndarray:
+        """dp/dq̇ for a squeeze ∂h/∂t = squeeze_field·q̇: right-hand side squeeze_rhs_unit
+        (−squeeze_field·r Δr Δθ) plus the change of the cavity's stored content,
+        d(D s) = squeeze_field·A s."""
+        extra = self.cell_area_m2 * self.void * squeeze_field
+        return self._solve_nodes([squeeze_rhs_unit + extra], [0.0])[0]
 
     def pressure_sensitivities(self, base_rhs: list[np.ndarray], dh_fields: list[np.ndarray],
                                d_conductances: list[Conductances]) -> list[np.ndarray]:

@@ -48,6 +48,8 @@ def pad_dynamic_coefficients(
     g_r, g_t = h**3 / (k_r * mu), h**3 / (k_t * mu)
     cond = conductances(g, g_r, g_t)
     b = couette_rhs(g, h, speed)
+    if solution.supply_flow_m3_s is not None or options.cavitation == "mass_conserving":
+        return _mass_conserving_coefficients(g, solution, options, cond, b, g_r, g_t)
     rey = solve_reynolds(g, cond, b, solution.cavitated, options.max_active_set_iterations)
     p = rey.pressure_Pa
     arms = [np.ones(g.shape), g.pitch_arm_m, g.roll_arm_m]
@@ -64,6 +66,34 @@ def pad_dynamic_coefficients(
     dp = rey.lu.solve(stacked) * rey.free.ravel()[:, None]
     weights = np.stack([(g.area_m2 * arm).ravel() for arm in arms])  # (3, n)
     dq = weights @ dp  # (3, 6): column k = ∂Q/∂(q or q̇)_k
+    return -dq[:, :3], -dq[:, 3:]
+
+
+def _mass_conserving_coefficients(g, solution: PadSolution, options, cond, b, g_r, g_t):
+    """(K, C) of a mass-conserving (possibly starved) film: the same generalised forces, with
+    the linearisation of pad/cavitation.py at fixed active sets and fixed available oil
+    (supply/(1 − κ) when the inlet is starved)."""
+    from thrustdyn.pad.cavitation import solve_mass_conserving
+
+    h, speed = solution.film_m, solution.speed_rad_s
+    starved = solution.supply_flow_m3_s is not None and solution.inlet_fill_fraction < 1.0
+    available = solution.flow_m3_s if starved else None  # a starved pad takes all that arrives
+    rey = solve_mass_conserving(g, cond, b, h, speed, 0.0, available, solution.cavitated,
+                                options.max_active_set_iterations)
+    arms = [np.ones(g.shape), g.pitch_arm_m, g.roll_arm_m]
+    e_r, e_t = flow_factor_film_exponents(
+        solution.reynolds, solution.turbulent, options.turbulence_onset_reynolds,
+        options.turbulence_full_reynolds)
+    base, d_conds = [], []
+    for dh in arms:
+        rel = dh / h
+        d_cond = conductances(g, g_r * e_r * rel, g_t * e_t * rel)
+        base.append(couette_rhs(g, dh, speed) - apply_operator(d_cond, rey.pressure_Pa))
+        d_conds.append(d_cond)
+    dps = rey.pressure_sensitivities(base, arms, d_conds)
+    dps += [rey.squeeze_response(squeeze_rhs(g, dh), dh) for dh in arms]
+    weights = np.stack([(g.area_m2 * arm).ravel() for arm in arms])  # (3, n)
+    dq = weights @ np.stack([dp.ravel() for dp in dps], axis=1)
     return -dq[:, :3], -dq[:, 3:]
 
 
