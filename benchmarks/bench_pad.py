@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 import time
 
-from thrustdyn.pad import PadSolverOptions, solve_pad_film, solve_pad_load
+from thrustdyn.pad import OilSupply, PadSolverOptions, solve_pad_film, solve_pad_load
 from thrustdyn.parameter_sets import get_bearing_geometry, get_lubricant
 from thrustdyn.units import celsius_to_kelvin, rpm_to_rad_s
 
@@ -51,6 +51,12 @@ def run() -> list[dict]:
     t_thd = _best_time(lambda: solve_pad_load(GEO, OIL, load_N=LOAD_N, **RUN), repeats=5)
     t_iso_film = _best_time(lambda: solve_pad_film(GEO, OIL, film_m=60e-6, options=iso, **RUN))
     t_thd_film = _best_time(lambda: solve_pad_film(GEO, OIL, film_m=60e-6, **RUN), repeats=5)
+    flooded = solve_pad_load(GEO, OIL, load_N=LOAD_N, **RUN)
+    mass = PadSolverOptions(cavitation="mass_conserving")
+    t_mc = _best_time(lambda: solve_pad_load(GEO, OIL, load_N=LOAD_N, options=mass, **RUN), repeats=5)
+    starved = OilSupply(flow_m3_s=0.8 * flooded.flow_m3_s)
+    t_starved = _best_time(lambda: solve_pad_load(GEO, OIL, load_N=LOAD_N, supply=starved, **RUN),
+                           repeats=5)
     e_iso, o_iso = _grid_error(False, 60e-6)
     e_thd, o_thd = _grid_error(True, 60e-6)
     return [
@@ -62,6 +68,11 @@ def run() -> list[dict]:
              note=f"h_p = 60 µm, {grid}"),
         dict(name="pad THD film-driven free tilt", value=t_thd_film * 1e3, unit="ms", target=250.0,
              note=f"h_p = 60 µm, {grid}"),
+        dict(name="pad THD mass-conserving flooded / Swift-Stieber", value=t_mc / t_thd, unit="x",
+             target=3.0, note=f"load-driven, same point, {grid}"),
+        dict(name="pad THD starved (80 % supply) / flooded", value=t_starved / t_thd, unit="x",
+             target=3.0, note=f"load-driven, supply 0.8 x flooded demand "
+             f"({0.8 * flooded.flow_m3_s * 6e4:.1f} l/min per pad), {grid}"),
         dict(name="pad isothermal load error at default grid", value=e_iso * 100, unit="%", target=1.0,
              note=f"vs Richardson (2x, 4x grids), observed order {o_iso:.2f}, h_p = 60 µm"),
         dict(name="pad THD load error at default grid", value=e_thd * 100, unit="%", target=1.0,

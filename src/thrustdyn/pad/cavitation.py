@@ -160,6 +160,32 @@ def _couette_weight(grid: PadGrid, speed_rad_s: float) -> np.ndarray:
     return (0.5 * speed_rad_s * grid.dr_m * grid.r_m)[:, None]
 
 
+@dataclass(frozen=True, eq=False)
+class _Border:
+    indices: np.ndarray
+    indptr: np.ndarray
+    coo_to_csc: np.ndarray
+
+
+_BORDERS: dict = {}
+
+
+def _border_pattern(pat, first: np.ndarray) -> _Border:
+    """CSC structure of the 5-point pattern bordered by the inlet-void row and column
+    (entries (first, n), (n, first), (n, n) after the pattern's own), cached per grid shape."""
+    key = (pat.n, first.size)
+    if key not in _BORDERS:
+        n = pat.n
+        rows = np.concatenate([pat.rows, first, np.full(first.size, n), [n]])
+        cols = np.concatenate([pat.cols, np.full(first.size, n), first, [n]])
+        order = sp.coo_matrix((np.arange(1, rows.size + 1, dtype=float), (rows, cols)),
+                              shape=(n + 1, n + 1)).tocsc()
+        order.sort_indices()
+        _BORDERS[key] = _Border(order.indices.copy(), order.indptr.copy(),
+                                (order.data - 1).astype(np.int64))
+    return _BORDERS[key]
+
+
 def leading_edge_couette_m3_s(grid: PadGrid, film_m: np.ndarray, speed_rad_s: float) -> float:
     """Q_c = Σ_i c_i (Ω r_i Δr/2) h̄_{i,½}: the Couette flow of a full film through the
     leading edge [m³/s] (what a fully filled inlet layer carries in)."""
@@ -205,12 +231,13 @@ def solve_mass_conserving(
         If the active sets keep changing.
     """
     shape = grid.shape
-    n = grid.pattern.n
+    pat = grid.pattern
+    n = pat.n
     interior = grid.interior
     squeeze = np.broadcast_to(np.asarray(squeeze_m_s, dtype=float), shape)
     w = _couette_weight(grid, speed_rad_s) * np.ones(shape)  # Ω r Δr/2 on every node
-    store = squeeze * grid.r2d * grid.dr_m * grid.dtheta_rad  # (∂h/∂t) r Δr Δθ
-    idx = np.arange(n).reshape(shape)
+    wh = (w * film_m).ravel()
+    store = (squeeze * grid.r2d * grid.dr_m * grid.dtheta_rad).ravel()  # (∂h/∂t) r Δr Δθ
     h_le = 0.5 * (film_m[:, 0] + film_m[:, 1])
     q_couette = leading_edge_couette_m3_s(grid, film_m, speed_rad_s)
     starved_possible = available_flow_m3_s is not None
@@ -221,44 +248,38 @@ def solve_mass_conserving(
     diag_l[1:, :] += c.radial
     diag_l[:, :-1] += c.theta
     diag_l[:, 1:] += c.theta
-    ra, rb = idx[:-1, :].ravel(), idx[1:, :].ravel()
-    ta, tb = idx[:, :-1].ravel(), idx[:, 1:].ravel()
+    diag_l = diag_l.ravel()
+    n_r, n_t = pat.n_radial, pat.n_theta_faces
+    ra, rb = pat.rows[n:n + n_r], pat.cols[n:n + n_r]
+    ta, tb = pat.rows[n + 2 * n_r:n + 2 * n_r + n_t], pat.cols[n + 2 * n_r:n + 2 * n_r + n_t]
     kr, kt = c.radial.ravel(), c.theta.ravel()
     inner = interior.ravel()
-    first = idx[1:-1, 1]  # interior nodes next to the leading edge
+    first = np.arange(n).reshape(shape)[1:-1, 1]  # interior nodes next to the leading edge
     k_le = c.theta[1:-1, 0]
+    border = _border_pattern(pat, first)
+    g_col = w[1:-1, 0] * h_le[1:-1]
     rhs = np.append(np.where(interior, b, 0.0).ravel(), 0.0)
     for iteration in range(1, max_iterations + 1):
         full = (interior & ~contact).ravel()
         cav = contact.ravel()
-        rows, cols, vals = [], [], []
-        # diagonal: L_kk on the full film, −(Ω r Δr/2 h + ∂h/∂t A) in the cavity, 1 on the edges
-        rows.append(idx.ravel())
-        cols.append(idx.ravel())
-        vals.append(np.where(full, diag_l.ravel(),
-                             np.where(cav, -(w * film_m + store).ravel(), 1.0)))
-        # Poiseuille couplings: row of an interior node, column of a full-film node
-        for a, bb, k in ((ra, rb, kr), (ta, tb, kt)):
-            m = inner[a] & full[bb]
-            rows.append(a[m]), cols.append(bb[m]), vals.append(-k[m])
-            m = inner[bb] & full[a]
-            rows.append(bb[m]), cols.append(a[m]), vals.append(-k[m])
-        # void carried downstream: row (i, j+1), column (i, j) in the cavity
-        m = inner[tb] & cav[ta]
-        rows.append(tb[m]), cols.append(ta[m]), vals.append((w * film_m).ravel()[ta][m])
-        # border: inlet void σ in the rows next to the leading edge, and its own row
-        rows.append(first), cols.append(np.full(first.size, n)), vals.append(w[1:-1, 0] * h_le[1:-1])
-        if sigma_active:
-            m = full[first]
-            rows.append(np.full(int(m.sum()), n)), cols.append(first[m]), vals.append(-k_le[m])
-            rows.append([n]), cols.append([n]), vals.append([-q_couette])
-            rhs[n] = available_flow_m3_s - q_couette
-        else:
-            rows.append([n]), cols.append([n]), vals.append([1.0])
-            rhs[n] = 0.0
-        mat = sp.csc_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
-                            shape=(n + 1, n + 1))
-        lu = spla.splu(mat, permc_spec="COLAMD")
+        # entries in the order of the 5-point pattern: diagonal, radial (a,b), (b,a), θ (a,b), (b,a)
+        data = np.concatenate([
+            np.where(full, diag_l, np.where(cav, -(wh + store), 1.0)),
+            np.where(inner[ra] & full[rb], -kr, 0.0),
+            np.where(inner[rb] & full[ra], -kr, 0.0),
+            np.where(inner[ta] & full[tb], -kt, 0.0),
+            # row (i, j+1), column (i, j): Poiseuille if (i, j) is full film, the void carried
+            # downstream if it is cavitated
+            np.where(inner[tb] & full[ta], -kt, 0.0) + np.where(inner[tb] & cav[ta], wh[ta], 0.0),
+            # border: inlet void σ in the rows next to the leading edge, and its own row
+            g_col,
+            np.where(full[first], -k_le, 0.0) if sigma_active else np.zeros(first.size),
+            [-q_couette if sigma_active else 1.0],
+        ])
+        rhs[n] = available_flow_m3_s - q_couette if sigma_active else 0.0
+        mat = sp.csc_matrix((data[border.coo_to_csc], border.indices, border.indptr), shape=(n + 1, n + 1))
+        # nearly symmetric: the ordering of L + Lᵀ, diagonal pivots preferred
+        lu = spla.splu(mat, permc_spec="MMD_AT_PLUS_A", options=dict(SymmetricMode=True))
         x = lu.solve(rhs)
         sigma = float(x[n]) if sigma_active else 0.0
         field = x[:n].reshape(shape)

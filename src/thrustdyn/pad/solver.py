@@ -360,9 +360,15 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
     oil reaching the leading edge is below what it draws, the starved equilibrium continued
     from it in the available flow (geometric steps, halved when a step fails: the starved
     pad has other, unconnected equilibria a cold start can fall into)."""
-    flooded = dataclasses.replace(pb, available_flow_m3_s=None)
-    st, en, total = _solve_coupled(flooded, mode, hp, z0, load_N, guess)
-    demand = st.reynolds_solution.leading_edge_inflow_m3_s
+    # flooded: today's film (options.cavitation) first; with a cavitated zone inside the pad
+    # the Swift–Stieber and mass-conserving films differ, and the latter is the one supplied
+    st, en, total = _solve_coupled(
+        dataclasses.replace(pb, supply=None, available_flow_m3_s=None), mode, hp, z0, load_N, guess)
+    if not isinstance(st.reynolds_solution, MassConservingSolution) and st.reynolds_solution.contact.any():
+        st, en, n = _solve_coupled(dataclasses.replace(pb, available_flow_m3_s=None), mode,
+                                   st.film_pivot_m, _z_of(pb, mode, st), load_N, guess)
+        total += n
+    demand = en.leading_edge_inflow_m3_s  # the flooded film's leading-edge inflow
     target = pb.available_flow_m3_s
     if target >= demand:
         return st, en, total
