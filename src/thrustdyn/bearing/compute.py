@@ -29,6 +29,7 @@ def _side_key(bearing, geometry, films, with_free: bool) -> str:
         "geometry": geometry, "lubricant": bearing.lubricant, "speed_rad_s": bearing.speed_rad_s,
         "inlet_temperature_K": bearing.inlet_temperature_K, "options": bearing.pad_options,
         "films_m": np.asarray(films, dtype=float), "with_free": with_free,
+        "oil_supply": bearing.oil_supply,
     })
 
 

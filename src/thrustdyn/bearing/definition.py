@@ -13,7 +13,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from thrustdyn.errors import InputError
 from thrustdyn.lubricant import Lubricant
-from thrustdyn.pad import PadGeometry, PadSolverOptions
+from thrustdyn.pad import OilSupply, PadGeometry, PadSolverOptions
 from thrustdyn.units import celsius_to_kelvin, rpm_to_rad_s
 
 
@@ -34,6 +34,9 @@ class DoubleSidedBearing(BaseModel):
     inlet_temperature_K: float = Field(gt=0.0, description="Oil inlet temperature [K]")
     pad_options: PadSolverOptions = Field(default_factory=PadSolverOptions)
     pivot: Any = None
+    oil_supply: OilSupply | None = Field(
+        None, description="Oil fed to EACH side (OilSupply per pad or per side [m³/s]; a "
+        "bearing's flow split equally: OilSupply(flow_m3_s=Q/2, per='side')); None: flooded")
 
     def __init__(self, **data):
         if data.get("pad_options", 0) is None:
@@ -117,6 +120,7 @@ class DoubleSidedBearing(BaseModel):
             "inlet_temperature_K": self.inlet_temperature_K,
             "pad_options": self.pad_options.model_dump(),
             "pivot": None if self.pivot is None else _describe_pivot(self.pivot),
+            "oil_supply": None if self.oil_supply is None else self.oil_supply.model_dump(),
         }
 
 

@@ -22,7 +22,7 @@ def side_pad_coefficients(bearing, geometry, film_m: float):
     sol = solve_pad_film(geometry, bearing.lubricant, film_m=film_m,
                          speed_rad_s=bearing.speed_rad_s,
                          inlet_temperature_K=bearing.inlet_temperature_K,
-                         options=bearing.pad_options)
+                         options=bearing.pad_options, supply=bearing.oil_supply)
     return restoring_pad_coefficients(geometry, bearing.lubricant, sol,
                                       speed_rad_s=bearing.speed_rad_s,
                                       inlet_temperature_K=bearing.inlet_temperature_K,

@@ -86,10 +86,10 @@ def solve_side_point(task) -> np.ndarray:
     """
     from thrustdyn.pad import solve_pad_film
 
-    geometry, lubricant, film, speed, temperature, options, with_free = task
+    geometry, lubricant, film, speed, temperature, options, with_free, supply = task
     try:
         sol = solve_pad_film(geometry, lubricant, film_m=film, speed_rad_s=speed,
-                             inlet_temperature_K=temperature, options=options)
+                             inlet_temperature_K=temperature, options=options, supply=supply)
     except (FilmClosureError, ConvergenceError):
         return np.full(6, np.nan)
     c_frozen = float(sol.squeeze_coefficient_N_s_m)  # = −∂W/∂(dh/dt) > 0
@@ -122,7 +122,8 @@ def solved_run(films: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.nd
 
 def side_tasks(bearing, geometry, films_m, with_free: bool) -> list:
     return [(geometry, bearing.lubricant, float(h), bearing.speed_rad_s,
-             bearing.inlet_temperature_K, bearing.pad_options, with_free) for h in films_m]
+             bearing.inlet_temperature_K, bearing.pad_options, with_free, bearing.oil_supply)
+            for h in films_m]
 
 
 def side_table_from_points(geometry, films_m, points: np.ndarray, pivot=None,

@@ -49,12 +49,12 @@ def _pad_tilt_task(task) -> tuple[float, float]:
     """(moment about the diameter [N·m], load [N]) of one pad under one collar tilt."""
     from thrustdyn.pad import pad_grid, solve_pad_film
 
-    geometry, lubricant, film, speed, temperature, options, phi_k, axis, gamma = task
+    geometry, lubricant, film, speed, temperature, options, phi_k, axis, gamma, supply = task
     grid = pad_grid(geometry, options)
     arm = grid.r2d * np.sin(phi_k + grid.theta2d - axis)
     sol = solve_pad_film(geometry, lubricant, film_m=film, speed_rad_s=speed,
                          inlet_temperature_K=temperature, options=options,
-                         film_offset_m=gamma * arm)
+                         film_offset_m=gamma * arm, supply=supply)
     return grid.integrate(arm * sol.pressure_Pa), float(sol.load_N)
 
 
@@ -77,6 +77,7 @@ def side_tilting_stiffness(bearing, geometry, film_m: float, *, axis_angle_rad: 
         "geometry": geometry, "lubricant": bearing.lubricant, "speed_rad_s": bearing.speed_rad_s,
         "inlet_temperature_K": bearing.inlet_temperature_K, "options": bearing.pad_options,
         "film_m": float(film_m), "axis_angle_rad": float(axis_angle_rad), "tilt_step_rad": gamma,
+        "oil_supply": bearing.oil_supply,
     })
     hit = cache.get(key) if cache is not None else None
     if hit is not None:
@@ -94,7 +95,8 @@ def _side_tilt_solves(bearing, geometry, film_m, axis_angle_rad, gamma, workers,
     n = geometry.n_pads
     tasks = [
         (geometry, bearing.lubricant, film_m, bearing.speed_rad_s, bearing.inlet_temperature_K,
-         bearing.pad_options, 2.0 * math.pi * k / n, axis_angle_rad, sign * gamma)
+         bearing.pad_options, 2.0 * math.pi * k / n, axis_angle_rad, sign * gamma,
+         bearing.oil_supply)
         for k in range(n) for sign in (1.0, -1.0)
     ]
     out = np.array(parallel_map(_pad_tilt_task, tasks, workers=workers, progress=progress,
