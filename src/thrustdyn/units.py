@@ -97,6 +97,11 @@ def rad_to_mrad(angle_rad):
     return angle_rad * 1e3
 
 
+def l_min_to_m3_s(flow_l_min):
+    """Volume flow [m³/s] = Q [l/min]/6e4 (1e-3 m³ per l, 60 s per min)."""
+    return flow_l_min / 6e4
+
+
 def m3_s_to_l_min(flow_m3_s):
     """Volume flow [l/min] = 6e4·Q [m³/s] (1e3 l per m³, 60 s per min)."""
     return flow_m3_s * 6e4

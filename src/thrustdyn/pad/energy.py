@@ -257,6 +257,8 @@ def solve_energy(
     initial_temperature_K=None,
     wall_heat_transfer_W_m2K: float = 0.0,
     wall_temperature_K: float | None = None,
+    oil_fluxes: tuple[np.ndarray, np.ndarray] | None = None,
+    fill_fraction: np.ndarray | None = None,
 ) -> EnergySolution:
     """Temperature field of the film and its heat balance (see the module docstring).
 
@@ -300,6 +302,12 @@ def solve_energy(
         α of a heat flux α(T − T_wall) to pad and collar together [W/(m²·K)]; 0 adiabatic.
     wall_temperature_K : float, optional
         T_wall [K]; default the inlet temperature.
+    oil_fluxes : tuple of numpy.ndarray, optional
+        Oil fluxes (radial, θ) [m³/s] of a mass-conserving film (:mod:`thrustdyn.pad.cavitation`),
+        used as given; None: the Swift–Stieber film's fluxes, with the fill fractions of its
+        cavitated nodes built here.
+    fill_fraction : numpy.ndarray, optional
+        Film fraction θ [-] of that mass-conserving film (with ``oil_fluxes``).
 
     Returns
     -------
@@ -310,11 +318,15 @@ def solve_energy(
     ConvergenceError
         If the deferred correction does not settle in max_iterations sweeps.
     """
-    q_r, q_t = face_fluxes(grid, conductance, pressure_Pa, film_m, speed_rad_s)
-    fill = fill_fractions(grid, q_r, q_t, cavitated)
-    # oil fluxes carry the fill fraction of their upstream node
-    f_r = np.where(q_r > 0.0, fill[:-1, :], fill[1:, :]) * q_r
-    f_t = np.where(q_t > 0.0, fill[:, :-1], fill[:, 1:]) * q_t
+    if oil_fluxes is not None:
+        f_r, f_t = oil_fluxes
+        fill = fill_fraction
+    else:
+        q_r, q_t = face_fluxes(grid, conductance, pressure_Pa, film_m, speed_rad_s)
+        fill = fill_fractions(grid, q_r, q_t, cavitated)
+        # oil fluxes carry the fill fraction of their upstream node
+        f_r = np.where(q_r > 0.0, fill[:-1, :], fill[1:, :]) * q_r
+        f_t = np.where(q_t > 0.0, fill[:, :-1], fill[:, 1:]) * q_t
     pos_r, neg_r = _upwind_split(f_r)
     pos_t, neg_t = _upwind_split(f_t)
     f_out = np.zeros(grid.shape)

@@ -16,6 +16,13 @@ one back-substitution per perturbation with the factorisation of the solve. At f
 option 3 − d ln k/d ln Re, since Re ∝ h), and δb is the Couette term of δh or the squeeze term
 of δ(∂h/∂t). The Newton Jacobian of the pad solver, the pad's squeeze coefficient and its 3×3
 dynamic coefficients (dynamics.py) are all built on this one linearisation.
+
+A mass-conserving film (:mod:`thrustdyn.pad.cavitation`, also the starved inlet) is linearised
+the same way at fixed active sets: its unknowns x = (p on the full film, void s on the cavity,
+inlet void σ when starved) satisfy A(h) x = r(h), so δx = A⁻¹(δr − δA·x), the Swift–Stieber
+part δb − δL·p plus the void flux, inlet and squeeze-storage terms of
+:meth:`~thrustdyn.pad.cavitation.MassConservingSolution.pressure_sensitivities`, with the oil
+reaching a starved leading edge held fixed.
 """
 
 from __future__ import annotations
@@ -26,6 +33,7 @@ from typing import Sequence
 import numpy as np
 
 from thrustdyn.errors import InputError
+from thrustdyn.pad.cavitation import MassConservingSolution, solve_mass_conserving
 from thrustdyn.pad.geometry import PadGeometry
 from thrustdyn.pad.grid import PadGrid, pad_grid
 from thrustdyn.pad.options import PadSolverOptions
@@ -94,8 +102,9 @@ class FilmLinearisation:
     ----------
     grid : PadGrid
         The solver grid.
-    reynolds_solution : ReynoldsSolution
-        Pressure, free set and LU factorisation of A_FF at the state.
+    reynolds_solution : ReynoldsSolution or MassConservingSolution
+        Pressure, free set and LU factorisation of A_FF at the state (of the bordered
+        (p, s, σ) system for a mass-conserving film).
     film_m : numpy.ndarray
         Film thickness h [m].
     g_r, g_theta : numpy.ndarray
@@ -108,7 +117,7 @@ class FilmLinearisation:
     """
 
     grid: PadGrid
-    reynolds_solution: ReynoldsSolution
+    reynolds_solution: ReynoldsSolution | MassConservingSolution
     film_m: np.ndarray
     g_r: np.ndarray
     g_theta: np.ndarray
@@ -122,7 +131,10 @@ class FilmLinearisation:
 
         The Reynolds equation is solved again at the solution's film and viscosity without
         squeeze, its cavitation set warm-started from ``solution.cavitated``, to get the
-        factorisation.
+        factorisation. A solution with an oil supply (``solution.supply_flow_m3_s`` set) or
+        solved with ``options.cavitation = "mass_conserving"`` is linearised as a
+        mass-conserving film, a starved one at the fixed oil reaching its leading edge
+        (``solution.flow_m3_s``: a starved pad takes all that arrives).
 
         Parameters
         ----------
@@ -157,8 +169,14 @@ class FilmLinearisation:
         else:
             k_r = k_t = LAMINAR_FLOW_COEFFICIENT
         g_r, g_t = flow_factors(g, h, solution.viscosity_Pa_s, k_r, k_t)
-        rey = solve_reynolds(g, conductances(g, g_r, g_t), couette_rhs(g, h, solution.speed_rad_s),
-                             solution.cavitated, options.max_active_set_iterations)
+        cond, b = conductances(g, g_r, g_t), couette_rhs(g, h, solution.speed_rad_s)
+        if solution.supply_flow_m3_s is not None or options.cavitation == "mass_conserving":
+            starved = solution.supply_flow_m3_s is not None and solution.inlet_fill_fraction < 1.0
+            rey = solve_mass_conserving(g, cond, b, h, solution.speed_rad_s, 0.0,
+                                        solution.flow_m3_s if starved else None,
+                                        solution.cavitated, options.max_active_set_iterations)
+        else:
+            rey = solve_reynolds(g, cond, b, solution.cavitated, options.max_active_set_iterations)
         exponents = flow_factor_film_exponents(solution.reynolds, solution.turbulent, onset, full)
         return cls(grid=g, reynolds_solution=rey, film_m=h, g_r=g_r, g_theta=g_t,
                    film_exponents=exponents, speed_rad_s=solution.speed_rad_s)
@@ -184,13 +202,19 @@ class FilmLinearisation:
         g = self.grid
         p = self.reynolds_solution.pressure_Pa
         e_r, e_t = self.film_exponents
-        rhs = []
+        rhs, d_conds = [], []
         for dh in film_changes:
             rel = dh / self.film_m
             d_cond = conductances(g, self.g_r * e_r * rel, self.g_theta * e_t * rel)
             rhs.append(couette_rhs(g, dh, self.speed_rad_s) - apply_operator(d_cond, p))
+            d_conds.append(d_cond)
+        rey = self.reynolds_solution
+        if isinstance(rey, MassConservingSolution):  # its void, inlet and storage terms
+            dps = rey.pressure_sensitivities(rhs, list(film_changes), d_conds) if rhs else []
+            dps += [rey.squeeze_response(squeeze_rhs(g, rate), rate) for rate in squeeze_rates]
+            return np.stack(dps)
         rhs += [squeeze_rhs(g, rate) for rate in squeeze_rates]
-        return self.reynolds_solution.solve_free(np.stack(rhs))
+        return rey.solve_free(np.stack(rhs))
 
     def force_sensitivities(self, film_changes: Sequence[np.ndarray] = (),
                             squeeze_rates: Sequence = (),

@@ -12,9 +12,11 @@ temperature change vanish.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from functools import lru_cache
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -22,6 +24,9 @@ from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
 from thrustdyn.lubricant.oil import Lubricant
 from thrustdyn.lubricant.walther import WALTHER_MIN_CST
 from thrustdyn.pad.anderson import Anderson
+from thrustdyn.pad.cavitation import (
+    MassConservingSolution, flooded_demand_m3_s, solve_mass_conserving, wetted_arc_rad,
+)
 from thrustdyn.pad.energy import EnergySolution, collar_shear_power, solve_energy
 from thrustdyn.pad.geometry import PadGeometry
 from thrustdyn.pad.grid import PadGrid, pad_grid
@@ -36,6 +41,7 @@ from thrustdyn.pad.reynolds import (
     squeeze_rhs,
 )
 from thrustdyn.pad.solution import PadSolution
+from thrustdyn.pad.supply import OilSupply, as_supply
 from thrustdyn.pad.turbulence import (
     LAMINAR_FLOW_COEFFICIENT, flow_factor_film_exponents, local_reynolds, turbulent_coefficients,
 )
@@ -56,10 +62,16 @@ class _Problem:
     length_m: float
     density_kg_m3: float
     rho_cp: float
+    supply: OilSupply | None = None
+    available_flow_m3_s: float | None = None  # oil reaching the leading edge (pad/supply.py)
 
     @property
     def thermal(self) -> bool:
         return self.options.thermal and self.frozen_temperature_K is None
+
+    @property
+    def mass_conserving(self) -> bool:
+        return self.supply is not None or self.options.cavitation == "mass_conserving"
 
 
 @dataclass(frozen=True, eq=False)
@@ -111,7 +123,8 @@ def _grid_field(name: str, value, shape, default=0.0, positive=False) -> np.ndar
     return a
 
 
-def _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K, squeeze, offset, frozen_T):
+def _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K, squeeze, offset, frozen_T,
+             supply=None):
     if not isinstance(geometry, PadGeometry):
         raise InputError("geometry", type(geometry).__name__, "must be a PadGeometry")
     if not isinstance(lubricant, Lubricant):
@@ -145,7 +158,15 @@ def _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K, squ
             "temperature_field_K", frozen_T, grid.shape, positive=True),
         length_m=geometry.pad_size_m, density_kg_m3=rho,
         rho_cp=rho * lubricant.specific_heat(t_in),
+        **_supply_fields(as_supply(supply), geometry, options),
     )
+
+
+def _supply_fields(supply: OilSupply | None, geometry: PadGeometry, options: PadSolverOptions) -> dict:
+    if supply is None:
+        return {}
+    return dict(supply=supply,
+                available_flow_m3_s=supply.available_per_pad_m3_s(geometry.n_pads, options.carry_over))
 
 
 # ----------------------------------------------------------------------------- evaluation
@@ -173,7 +194,10 @@ def _evaluate(pb: _Problem, hp, pitch, roll, temperature_K, contact=None) -> _St
     g_r, g_t = flow_factors(g, h, mu, k_r, k_t)
     cond = conductances(g, g_r, g_t)
     b = couette_rhs(g, h, pb.speed_rad_s) + squeeze_rhs(g, pb.squeeze_m_s)
-    rey = solve_reynolds(g, cond, b, contact, pb.options.max_active_set_iterations)
+    if pb.mass_conserving:
+        rey = _solve_mass_conserving(pb, cond, b, h, contact)
+    else:
+        rey = solve_reynolds(g, cond, b, contact, pb.options.max_active_set_iterations)
     p = rey.pressure_Pa
     load, pitch_moment, roll_moment = generalised_forces(g, p)
     return _State(
@@ -182,6 +206,12 @@ def _evaluate(pb: _Problem, hp, pitch, roll, temperature_K, contact=None) -> _St
         g_r=g_r, g_theta=g_t, shear_factor=shear, conductance=cond, reynolds_solution=rey,
         load_N=float(load), pitch_moment_Nm=float(pitch_moment), roll_moment_Nm=float(roll_moment),
     )
+
+
+def _solve_mass_conserving(pb: _Problem, cond, b, h, contact) -> MassConservingSolution:
+    """The mass-conserving film (pad/cavitation.py), starved when pb.available_flow_m3_s is set."""
+    return solve_mass_conserving(pb.grid, cond, b, h, pb.speed_rad_s, pb.squeeze_m_s,
+                                 pb.available_flow_m3_s, contact, pb.options.max_active_set_iterations)
 
 
 def _linearisation(pb: _Problem, st: _State) -> FilmLinearisation:
@@ -291,6 +321,8 @@ def _solve(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | N
     """_solve_coupled, with a film temperature beyond the lubricant's laws (a THD runaway on a
     film far too thin for the speed) reported against the input that caused it."""
     try:
+        if pb.supply is not None:
+            return _solve_supplied(pb, mode, hp, z0, load_N, guess)
         return _solve_coupled(pb, mode, hp, z0, load_N, guess)
     except InputError as error:
         if error.field != "temperature_K" or not pb.thermal:
@@ -301,6 +333,67 @@ def _solve(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | N
             f"the THD film temperature runs away to {error.value:.4g} K, beyond the range of "
             f"the {pb.lubricant.name} property laws (film far too thin for this speed)",
         ) from None
+
+
+def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
+    """A finite supply: the flooded equilibrium first (mass-conserving film, σ = 0); if the
+    oil reaching the leading edge is below what it draws, the starved equilibrium continued
+    from it in the available flow (geometric steps, halved when a step fails: the starved
+    pad has other, unconnected equilibria a cold start can fall into)."""
+    # flooded: today's film (options.cavitation) first; with a cavitated zone inside the pad
+    # the Swift–Stieber and mass-conserving films differ, and the latter is the one supplied
+    st, en, total = _solve_coupled(
+        dataclasses.replace(pb, supply=None, available_flow_m3_s=None), mode, hp, z0, load_N, guess)
+    if not isinstance(st.reynolds_solution, MassConservingSolution) and st.reynolds_solution.contact.any():
+        st, en, n = _solve_coupled(dataclasses.replace(pb, available_flow_m3_s=None), mode,
+                                   st.film_pivot_m, _z_of(pb, mode, st), load_N, guess)
+        total += n
+    demand = en.leading_edge_inflow_m3_s  # the flooded film's leading-edge inflow
+    target = pb.available_flow_m3_s
+    if target >= demand:
+        return st, en, total
+    if target <= 0.0:
+        _raise_dry(pb, mode, load_N, hp)
+    current, q, log_step = (st, en), demand, math.log(target / demand)
+    for _ in range(40):
+        q_next = target if abs(log_step) >= abs(math.log(target / q)) else q * math.exp(log_step)
+        # a step that converges does so in a few tens of iterations; a failing one is cut short
+        step_pb = dataclasses.replace(pb, available_flow_m3_s=q_next, options=pb.options.model_copy(
+            update={"max_iterations": min(pb.options.max_iterations, 30)}))
+        try:
+            guess_sol = SimpleNamespace(  # the warm-start fields _solve_coupled reads
+                cavitated=current[0].reynolds_solution.contact, thermal=pb.thermal,
+                temperature_K=np.array(current[0].temperature_K))
+            z = _z_of(step_pb, mode, current[0])
+            s_, e_, n = _solve_coupled(step_pb, mode, current[0].film_pivot_m, z, load_N, guess_sol)
+        except ConvergenceError:
+            log_step *= 0.5
+            if abs(log_step) < 0.02:
+                break
+            continue
+        current, q, total = (s_, e_), q_next, total + n
+        if q == target:
+            if not s_.reynolds_solution.free.any():
+                _raise_dry(pb, mode, load_N, hp)
+            return s_, e_, total
+        log_step *= 1.5
+    _raise_dry(pb, mode, load_N, hp, q)
+
+
+def _raise_dry(pb: _Problem, mode: str, load_N, hp, reached=None):
+    what = f"load_N = {load_N:.4g}" if mode == "load" else f"film_m = {hp:.4g} m"
+    extra = "" if reached is None else (
+        f" (a film exists down to {reached:.4g} m³/s of oil at the leading edge)")
+    raise FilmClosureError(
+        "supply_flow_m3_s", pb.supply.flow_m3_s, None,
+        f"the oil supply ({pb.supply.per}) is too small for a film to form at {what}{extra}")
+
+
+def _z_of(pb: _Problem, mode: str, st: _State) -> np.ndarray:
+    """Scaled Newton unknowns of a state (inverse of _Unknowns.physical)."""
+    scale = pb.length_m / st.film_pivot_m
+    tilt = [st.pitch_rad * scale, st.roll_rad * scale]
+    return np.array([math.log(st.film_pivot_m)] + tilt if mode == "load" else tilt)
 
 
 def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | None, guess=None):
@@ -417,10 +510,28 @@ def _energy(pb: _Problem, st: _State, tolerance_K: float | None = None) -> Energ
         initial_temperature_K=st.temperature_K if pb.thermal else None,
         wall_heat_transfer_W_m2K=o.wall_heat_transfer_W_m2K,
         wall_temperature_K=None if o.wall_temperature_C is None else celsius_to_kelvin(o.wall_temperature_C),
+        **_oil_fluxes(st.reynolds_solution),
     )
 
 
+def _oil_fluxes(rey) -> dict:
+    """The mass-conserving film's oil fluxes and film fraction for the energy equation."""
+    if not isinstance(rey, MassConservingSolution):
+        return {}
+    return dict(oil_fluxes=(rey.oil_flux_r_m3_s, rey.oil_flux_theta_m3_s),
+                fill_fraction=rey.film_fraction)
+
+
 def _raise_closure(pb: _Problem, st: _State, load_N: float):
+    rey = st.reynolds_solution
+    if pb.supply is not None and isinstance(rey, MassConservingSolution) and rey.inlet_void > 0.0:
+        raise FilmClosureError(
+            "supply_flow_m3_s", pb.supply.flow_m3_s, None,
+            f"the starved film (inlet fill fraction {rey.inlet_fill_fraction:.3g}) carries "
+            f"load_N = {load_N:.4g} only below min_film_m = {pb.options.min_film_m:.3g} m "
+            f"(at h_min = {st.film_m.min():.3g} m it carries {st.load_N:.4g} N): the supply "
+            "is too small for this load",
+        )
     raise FilmClosureError(
         "load_N", load_N, None,
         f"it needs h_min < min_film_m = {pb.options.min_film_m:.3g} m "
@@ -429,6 +540,27 @@ def _raise_closure(pb: _Problem, st: _State, load_N: float):
 
 
 # ----------------------------------------------------------------------------- results
+def _supply_results(pb: _Problem, st: _State, en: EnergySolution) -> dict:
+    """flow_demand_m3_s, inlet_fill_fraction, supply_flow_m3_s, wetted_arc_rad, film_fraction."""
+    rey = st.reynolds_solution
+    g = pb.grid
+    if isinstance(rey, MassConservingSolution):
+        fill, sigma = rey.film_fraction, rey.inlet_void
+        demand = rey.leading_edge_inflow_m3_s
+        if sigma > 0.0:  # starved: what the same film would draw flooded
+            b = couette_rhs(g, st.film_m, pb.speed_rad_s) + squeeze_rhs(g, pb.squeeze_m_s)
+            demand = flooded_demand_m3_s(g, st.conductance, b, st.film_m, pb.speed_rad_s,
+                                         pb.squeeze_m_s, rey.contact)
+    else:
+        fill, sigma, demand = en.fill_fraction, 0.0, en.leading_edge_inflow_m3_s
+    supply = None if pb.supply is None else pb.supply.flow_per_pad_m3_s(pb.geometry.n_pads)
+    return dict(
+        flow_demand_m3_s=float(demand), inlet_fill_fraction=1.0 - float(sigma),
+        supply_flow_m3_s=supply, wetted_arc_rad=wetted_arc_rad(g, fill, rey.contact),
+        film_fraction=np.array(fill, dtype=float),
+    )
+
+
 def _squeeze_coefficient(pb: _Problem, st: _State) -> float:
     """−∂W/∂(∂h/∂t) for a uniform ∂h/∂t at frozen tilt, temperature and active set [N·s/m]."""
     return -float(_linearisation(pb, st).force_sensitivities(squeeze_rates=[1.0])[0, 0])
@@ -446,6 +578,7 @@ def _result(pb: _Problem, st: _State, en: EnergySolution, iterations: int, free_
     else:  # no load (fully cavitated / flat): report the pad centroid, never NaN
         cp_r, cp_t = g.integrate(g.r2d) / g.integrate(1.0), 0.5 * pb.geometry.pad_angle_rad
     thermal = pb.thermal
+    supply_fields = _supply_results(pb, st, en)
     return PadSolution(
         load_N=w, film_pivot_m=st.film_pivot_m, pitch_rad=st.pitch_rad, roll_rad=st.roll_rad,
         pitch_moment_Nm=st.pitch_moment_Nm, roll_moment_Nm=st.roll_moment_Nm,
@@ -458,6 +591,7 @@ def _result(pb: _Problem, st: _State, en: EnergySolution, iterations: int, free_
         wall_heat_W=en.wall_heat_W,
         flow_m3_s=en.leading_edge_inflow_m3_s, side_flow_m3_s=en.side_outflow_m3_s,
         trailing_flow_m3_s=en.trailing_outflow_m3_s,
+        **supply_fields,
         squeeze_coefficient_N_s_m=_squeeze_coefficient(pb, st),
         center_of_pressure_r_m=cp_r, center_of_pressure_theta_rad=cp_t,
         speed_rad_s=pb.speed_rad_s, inlet_temperature_K=pb.inlet_temperature_K,
@@ -484,6 +618,7 @@ def solve_pad_film(
     film_offset_m=None,
     temperature_field_K=None,
     initial_guess: PadSolution | None = None,
+    supply: OilSupply | None = None,
 ) -> PadSolution:
     """Film-driven pad: the pivot film h_p is given; load, tilts and fields are returned.
 
@@ -518,6 +653,11 @@ def solve_pad_film(
     initial_guess : PadSolution, optional
         A solution at a neighbouring point on the same grid (warm start of tilt, temperature
         and cavitation set; the converged result does not depend on it).
+    supply : OilSupply, optional
+        The oil fed to the pads (flow per pad or per bearing side [m³/s],
+        :class:`thrustdyn.pad.supply.OilSupply`); None: flooded inlet. A supply below the
+        flooded demand starves the inlet (mass-conserving film, :mod:`thrustdyn.pad.cavitation`);
+        the supply temperature is ``inlet_temperature_K``.
 
     Returns
     -------
@@ -528,12 +668,13 @@ def solve_pad_film(
     InputError
         Bad input, or a THD temperature beyond the lubricant's laws.
     FilmClosureError
-        If h_min falls below ``options.min_film_m``.
+        If h_min falls below ``options.min_film_m``, or if the supply fills no film
+        (field ``supply_flow_m3_s``).
     ConvergenceError
         If Newton, the active set or the THD coupling does not converge.
     """
     pb = _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K,
-                  squeeze_velocity_m_s, film_offset_m, temperature_field_K)
+                  squeeze_velocity_m_s, film_offset_m, temperature_field_K, supply)
     hp = _positive("film_m", film_m)
     if hp + float(pb.offset_m.max()) < pb.options.min_film_m:
         # the planar film equals h_p at the pivot, inside the pad: h_min <= h_p + max(offset)
@@ -569,6 +710,7 @@ def solve_pad_load(
     options: PadSolverOptions | None = None,
     film_offset_m=None,
     initial_guess: PadSolution | None = None,
+    supply: OilSupply | None = None,
 ) -> PadSolution:
     """Load-driven free pad: the pivot film h_p and the tilts that carry load_N on this pad.
 
@@ -593,6 +735,11 @@ def solve_pad_load(
         Additive film field [m].
     initial_guess : PadSolution, optional
         A solution at a neighbouring point on the same grid (warm start).
+    supply : OilSupply, optional
+        The oil fed to the pads (flow per pad or per bearing side [m³/s],
+        :class:`thrustdyn.pad.supply.OilSupply`); None: flooded inlet. A supply below the
+        flooded demand starves the inlet (mass-conserving film, :mod:`thrustdyn.pad.cavitation`);
+        the supply temperature is ``inlet_temperature_K``.
 
     Returns
     -------
@@ -603,12 +750,13 @@ def solve_pad_load(
     InputError
         Bad input.
     FilmClosureError
-        If that load needs a film below ``options.min_film_m``.
+        If that load needs a film below ``options.min_film_m``; naming ``supply_flow_m3_s``
+        when the supply is too small for the load.
     ConvergenceError
         If the solve does not converge.
     """
     pb = _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K, 0.0,
-                  film_offset_m, None)
+                  film_offset_m, None, supply)
     w = _positive("load_N", load_N)
     if initial_guess is not None:
         # W ∝ h⁻² scaling from the neighbouring solution
