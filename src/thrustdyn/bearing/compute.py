@@ -16,8 +16,11 @@ from thrustdyn.bearing.cache import ResultCache, bearing_code_fingerprint, cache
 from thrustdyn.bearing.curves import TILT_MODES, BearingCurves
 from thrustdyn.bearing.parallel import parallel_map
 from thrustdyn.bearing.positions import position_grid
-from thrustdyn.bearing.side_curve import side_table_from_points, side_tasks, solve_side_point
-from thrustdyn.errors import InputError
+from thrustdyn.bearing.side_curve import (
+    side_table_from_points, side_tasks, solve_side_point, starved_branch,
+)
+from thrustdyn.errors import FilmClosureError, InputError
+from thrustdyn.units import m3_s_to_l_min, m_to_um
 
 POINT_COLUMNS = ("load_pad_N", "damping_frozen_pad_N_s_m", "damping_free_pad_N_s_m",
                  "h_min_m", "p_max_Pa", "T_max_K")
@@ -156,16 +159,82 @@ def compute_curves(
     points = compute_side_points(bearing, sides, workers=workers, progress=progress,
                                  cache_dir=cache_dir, use_cache=use_cache,
                                  with_free=(tilt_mode == "free"))
-    direct = side_table_from_points(bearing.direct, films, points[0], bearing.pivot, tilt_mode)
+    side_films = [films] * len(sides)
+    if bearing.oil_supply is not None:
+        side_films, points = zip(*[_with_starved_branch(bearing, g, f, pts, tilt_mode == "free",
+                                                       cache_dir, use_cache)
+                                   for (g, f), pts in zip(sides, points)])
+    direct = side_table_from_points(bearing.direct, side_films[0], points[0], bearing.pivot, tilt_mode)
     reverse = direct if bearing.identical_sides else side_table_from_points(
-        bearing.reverse_geometry, films, points[1], bearing.pivot, tilt_mode)
-    unsolved = sorted({float(h) for (_, films_i), pts in zip(sides, points)
+        bearing.reverse_geometry, side_films[1], points[1], bearing.pivot, tilt_mode)
+    unsolved = sorted({float(h) for films_i, pts in zip(side_films, points)
                        for h, row in zip(films_i, pts) if not np.all(np.isfinite(row))})
+    tables = [direct, reverse]
+    # a supplied side's table ends where its starved branch ends (films past it: no equilibrium)
+    starved_beyond = sorted({float(h) for (_, films_i), table in zip(sides, tables)
+                             for h in films_i if h > table.film_m[-1]}) if bearing.oil_supply else []
     inputs = {**bearing.describe(), "n_positions": int(n_positions),
               "edge_fraction": float(edge_fraction), "tilt_mode": tilt_mode,
               "code": bearing_code_fingerprint(), "unsolved_films_m": unsolved}
+    if bearing.oil_supply is not None:
+        inputs["starved_films_m"] = starved_beyond  # grid films beyond each side's starved branch
+        inputs["side_film_limit_m"] = [float(t.film_m[-1]) for t in tables]
     curves = BearingCurves(clearance_m=cl, direct=direct, reverse=reverse, position_m=x,
                            tilt_mode=tilt_mode, inputs=inputs)
     inside = (x >= curves.x_min_m) & (x <= curves.x_max_m)
+    if bearing.oil_supply is not None and np.count_nonzero(inside) < 4:
+        _raise_no_common_film(bearing, direct, reverse)
     return BearingCurves(clearance_m=cl, direct=direct, reverse=reverse, position_m=x[inside],
                          tilt_mode=tilt_mode, inputs=inputs)
+
+
+def _with_starved_branch(bearing, geometry, films, points, with_free, cache_dir, use_cache):
+    """A supplied side's table: its flooded films from the thinnest up, then the starved
+    branch traced load-driven from the thickest of them (side_curve.starved_branch), cached."""
+    films = np.asarray(films, dtype=float)
+    ok = np.all(np.isfinite(points), axis=1)
+    if not ok.any():
+        raise FilmClosureError(
+            "flow_l_min", _bearing_flow_l_min(bearing, geometry), None,
+            "the supply starves the pads at every film of the float, even the thinnest "
+            f"({m_to_um(films[0]):.4g} µm)")
+    first = int(np.argmax(ok))
+    last = first
+    while last + 1 < films.size and ok[last + 1]:
+        last += 1
+    if last == films.size - 1:  # flooded over the whole float
+        return films, points
+    cache = ResultCache(cache_dir) if use_cache else None
+    key = cache_key("side-starved-branch", {
+        "geometry": geometry, "lubricant": bearing.lubricant, "speed_rad_s": bearing.speed_rad_s,
+        "inlet_temperature_K": bearing.inlet_temperature_K, "options": bearing.pad_options,
+        "film_m": float(films[last]), "with_free": with_free, "oil_supply": bearing.oil_supply,
+    })
+    hit = cache.get(key) if cache is not None else None
+    if hit is not None:
+        b_films = hit["film"].values
+        b_rows = np.column_stack([hit[name].values for name in POINT_COLUMNS]).reshape(-1, 6)
+    else:
+        b_films, b_rows = starved_branch(bearing, geometry, float(films[last]), with_free)
+        if cache is not None:
+            cache.put(key, _points_dataset(b_films, b_rows))
+    return (np.concatenate([films[first:last + 1], b_films]),
+            np.concatenate([points[first:last + 1], b_rows]))
+
+
+def _bearing_flow_l_min(bearing, geometry) -> float:
+    """The bearing's supply [l/min] (both sides, equal split) from its per-side OilSupply."""
+    return m3_s_to_l_min(2.0 * bearing.oil_supply.flow_per_pad_m3_s(geometry.n_pads) * geometry.n_pads)
+
+
+def _raise_no_common_film(bearing, direct, reverse):
+    cl = bearing.clearance_m
+    h_dir, h_rev = direct.film_m[-1], reverse.film_m[-1]
+    raise FilmClosureError(
+        "flow_l_min", _bearing_flow_l_min(bearing, bearing.direct), None,
+        f"at this supply the direct side carries a film only up to {m_to_um(h_dir):.4g} µm and "
+        f"the reverse side up to {m_to_um(h_rev):.4g} µm (the starved pad flattens and its film "
+        "saturates at the flat gap the supply just fills); the float "
+        f"cl = {m_to_um(cl):.4g} µm has fewer than 4 collar positions where both sides carry a "
+        f"film, so no F(x) exists: the collar floats unloaded for "
+        f"{m_to_um(h_dir):.4g} µm < x < {m_to_um(cl - h_rev):.4g} µm")

@@ -26,8 +26,10 @@ def solve_side_point(task) -> np.ndarray:
     Parameters
     ----------
     task : tuple
-        (geometry, lubricant, film_m, speed_rad_s, inlet_temperature_K, options, with_free), see
-        :func:`side_tasks`.
+        (geometry, lubricant, film_m, speed_rad_s, inlet_temperature_K, options, with_free,
+        supply), see :func:`side_tasks`. With a supply (OilSupply) only a film the supply keeps
+        flooded is solved here (flooded demand <= the oil reaching the pad); a starved film gives
+        a NaN row, its side branch being traced load-driven by :func:`starved_branch`.
 
     Returns
     -------
@@ -39,14 +41,48 @@ def solve_side_point(task) -> np.ndarray:
         NaN, which :func:`side_table_from_points` drops (the table is narrowed, never extrapolated
         over, and the film reported); any other error propagates.
     """
-    from thrustdyn.pad import pad_dynamic_coefficients, solve_pad_film
+    from thrustdyn.pad import solve_pad_film
 
     geometry, lubricant, film, speed, temperature, options, with_free, supply = task
+    run = dict(speed_rad_s=speed, inlet_temperature_K=temperature, options=options)
     try:
-        sol = solve_pad_film(geometry, lubricant, film_m=film, speed_rad_s=speed,
-                             inlet_temperature_K=temperature, options=options, supply=supply)
+        sol = solve_pad_film(geometry, lubricant, film_m=film, **run)
+        if supply is not None:
+            if sol.flow_m3_s > supply.available_per_pad_m3_s(geometry.n_pads, options.carry_over):
+                return np.full(6, np.nan)  # starved: the load-driven branch (starved_branch)
+            if sol.cavitated.any():  # a cavity inside the film: the mass-conserving film
+                sol = solve_pad_film(geometry, lubricant, film_m=film, supply=supply,
+                                     initial_guess=sol, **run)
+            # else: supply >= demand without a cavity: the flooded solution is the supplied one
     except (FilmClosureError, ConvergenceError):
         return np.full(6, np.nan)
+    return point_row(geometry, lubricant, sol, options, with_free)
+
+
+def point_row(geometry, lubricant, sol, options, with_free: bool) -> np.ndarray:
+    """The row of :func:`solve_side_point` of one solved pad.
+
+    Parameters
+    ----------
+    geometry : PadGeometry
+        The pad.
+    lubricant : Lubricant
+        Its oil.
+    sol : PadSolution
+        The free-tilt equilibrium.
+    options : PadSolverOptions
+        Those of the solve.
+    with_free : bool
+        Also the free-tilt damping.
+
+    Returns
+    -------
+    numpy.ndarray
+        [W_pad, c_frozen_pad, c_free_pad, h_min, p_max, T_max] (units as
+        :func:`solve_side_point`).
+    """
+    from thrustdyn.pad import pad_dynamic_coefficients
+
     c_frozen = float(sol.squeeze_coefficient_N_s_m)  # = −∂W/∂(dh/dt) > 0
     if with_free:
         K, C = pad_dynamic_coefficients(geometry, lubricant, sol, options)
@@ -54,6 +90,76 @@ def solve_side_point(task) -> np.ndarray:
     else:
         c_free = c_frozen
     return np.array([sol.load_N, c_frozen, c_free, sol.h_min_m, sol.p_max_Pa, sol.T_max_K])
+
+
+STARVED_LOAD_RATIO = 0.75
+"""Load ratio of successive points of the starved branch (load-driven sweep)."""
+STARVED_MIN_LOAD_FRACTION = 0.02
+"""The starved branch ends at this fraction of the load at the onset of starvation."""
+
+
+def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[np.ndarray, np.ndarray]:
+    """A side's starved branch W(h), traced load-driven beyond the thickest flooded film.
+
+    Past the film where the flooded pad's demand exceeds the oil reaching it, the film-driven
+    free pad has no equilibrium near the flooded one at larger films (continuation in the flow
+    stops at a fold): the starved pad flattens, its meniscus moving towards the point where the
+    wetted part's centre of pressure can still sit on the pivot, and its film saturates at the
+    flat film the supply just fills, h_sat ≈ 2Q/(Ω r_m B). The load-driven solve (warm-started
+    along the branch) traces W(h) there: loads W_k = W_0·r^k, r = ``STARVED_LOAD_RATIO``, from
+    the load W_0 at ``film_m`` down to ``STARVED_MIN_LOAD_FRACTION``·W_0, until a load has no
+    starved equilibrium (FilmClosureError, ConvergenceError), the film stops growing, or the
+    damping of the pad (frozen or free massless tilt) is no longer positive: near saturation
+    the free pad's tilt stiffness falls towards zero (the fold of its tilt equilibrium) and the
+    massless-pad condensation changes sign, so the table ends before it.
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        With its ``oil_supply``.
+    geometry : PadGeometry
+        The side's pads.
+    film_m : float
+        The thickest flooded pivot film [m] (start of the branch).
+    with_free : bool
+        Also the free-tilt damping.
+
+    Returns
+    -------
+    films, rows : numpy.ndarray
+        Ascending pivot films [m] (> film_m) and their rows (:func:`solve_side_point`); empty
+        if no starved point exists.
+    """
+    from thrustdyn.pad import solve_pad_film, solve_pad_load
+
+    o = bearing.pad_options
+    # a converged point does not depend on the cap; a load past the branch's end fails sooner
+    capped = o.model_copy(update={"max_coupling_iterations": min(o.max_coupling_iterations, 60)})
+    run = dict(speed_rad_s=bearing.speed_rad_s, inlet_temperature_K=bearing.inlet_temperature_K,
+               options=capped, supply=bearing.oil_supply)
+    films, rows = [], []
+    try:
+        sol = solve_pad_film(geometry, bearing.lubricant, film_m=film_m, **run)
+    except (FilmClosureError, ConvergenceError):
+        return np.empty(0), np.empty((0, 6))
+    w0, w, h = sol.load_N, sol.load_N, sol.film_pivot_m
+    while True:
+        w *= STARVED_LOAD_RATIO
+        if w < STARVED_MIN_LOAD_FRACTION * w0:
+            break
+        try:
+            sol = solve_pad_load(geometry, bearing.lubricant, load_N=w, initial_guess=sol, **run)
+        except (FilmClosureError, ConvergenceError):
+            break
+        if sol.film_pivot_m <= h * (1.0 + 1e-9):
+            break
+        row = point_row(geometry, bearing.lubricant, sol, o, with_free)
+        if not (row[1] > 0.0 and row[2] > 0.0):
+            break  # the massless free pad's damping is no longer positive (tilt near its fold)
+        h = sol.film_pivot_m
+        films.append(h)
+        rows.append(row)
+    return np.asarray(films), np.asarray(rows).reshape(-1, 6)
 
 
 def solved_run(films: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -29,7 +29,7 @@ from thrustdyn.case.rotor import (
 from thrustdyn.case.schema import (
     BUILTIN_CASES, SHAFT, BearingSpec, Case, ChainLinkSpec, ChainMassSpec, ChainSpec,
     ExcitationSpec, FilmLinkSpec, LoaderLinkSpec, OperatingSpec, RigChainParameters, RotorSpec,
-    SpringLinkSpec, load_case, parse_case, parse_chain_spec, rig_chain_parameters,
+    SpringLinkSpec, case_with_flow, load_case, parse_case, parse_chain_spec, rig_chain_parameters,
 )
 
 __all__ = [
@@ -38,6 +38,7 @@ __all__ = [
     "RigChainParameters", "RigNodes", "RotorSpec", "SHAFT", "SpringLinkSpec", "build_bearing",
     "build_chain", "build_lubricant", "build_pad_geometry", "build_rig_rotor",
     "case_axial_system", "case_bearing_laws", "case_bearings", "case_journal_stiffness_N_m",
+    "case_with_flow",
     "case_rig_rotor", "collar_width_m",
     "expand_preset", "film_pivots", "load_case", "one_mass_chain", "pad_solver_options",
     "parse_case", "parse_chain_spec", "rig_chain_parameters", "rig_nodes_for",

@@ -14,9 +14,9 @@ from typing import Any, Mapping
 from thrustdyn.bearing import DoubleSidedBearing, compute_curves
 from thrustdyn.errors import InputError
 from thrustdyn.lubricant import Lubricant
-from thrustdyn.pad import PadGeometry, PadSolverOptions
+from thrustdyn.pad import OilSupply, PadGeometry, PadSolverOptions
 from thrustdyn.parameter_sets import bearing_parameters, lubricant_parameters
-from thrustdyn.units import celsius_to_kelvin, rpm_to_rad_s, um_to_m
+from thrustdyn.units import celsius_to_kelvin, l_min_to_m3_s, rpm_to_rad_s, um_to_m
 
 
 def build_lubricant(name: str) -> Lubricant:
@@ -75,6 +75,7 @@ def build_bearing(
     reverse: str | None = None,
     pad_options: PadSolverOptions | None = None,
     pivot: Any = None,
+    flow_l_min: float | None = None,
 ) -> DoubleSidedBearing:
     """A double-sided bearing from named parameter sets and user units.
 
@@ -96,6 +97,10 @@ def build_bearing(
         Pad solver options (default options if None).
     pivot : optional
         Per-pad pivot compliance (``thrustdyn.bearing.pivot``); None: rigid pivots.
+    flow_l_min : float, optional
+        Oil supply of the whole bearing [l/min], >= 0 and finite, split equally between the two
+        sides (each side's flow shared equally over its pads, :class:`thrustdyn.pad.OilSupply`
+        per side), at the inlet temperature; None: flooded pads.
 
     Returns
     -------
@@ -112,6 +117,11 @@ def build_bearing(
         if not math.isfinite(value) or value <= 0:
             raise InputError(name, value, "must be > 0")
     oil = lubricant if isinstance(lubricant, Lubricant) else build_lubricant(lubricant)
+    supply = None
+    if flow_l_min is not None:
+        if not (isinstance(flow_l_min, (int, float)) and math.isfinite(flow_l_min) and flow_l_min >= 0):
+            raise InputError("flow_l_min", flow_l_min, "the oil supply must be finite and >= 0 l/min")
+        supply = OilSupply(flow_m3_s=l_min_to_m3_s(0.5 * float(flow_l_min)), per="side")
     return DoubleSidedBearing(
         direct=build_pad_geometry(bearing),
         reverse=None if reverse is None else build_pad_geometry(reverse),
@@ -121,6 +131,7 @@ def build_bearing(
         inlet_temperature_K=celsius_to_kelvin(inlet_temperature_C),
         pad_options=pad_options,
         pivot=pivot,
+        oil_supply=supply,
     )
 
 
@@ -185,7 +196,7 @@ def case_bearings(case, *, isothermal: bool | None = None,
             b.parameter_set, clearance_um=b.clearance_um, speed_rpm=op.speed_rpm,
             inlet_temperature_C=op.inlet_temperature_C, lubricant=case.lubricant,
             reverse=b.reverse_parameter_set, pad_options=options,
-            pivot=None if isinstance(pivot, RigidPivot) else pivot)
+            pivot=None if isinstance(pivot, RigidPivot) else pivot, flow_l_min=b.flow_l_min)
     return bearings
 
 

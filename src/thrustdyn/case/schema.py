@@ -252,6 +252,10 @@ class BearingSpec(_Strict):
     parameter_set: str = Field(description="Named bearing geometry, e.g. 'decamillo-1'")
     reverse_parameter_set: str | None = Field(None, description="Reverse side geometry if different")
     clearance_um: float = Field(gt=0, description="Total axial float cl [µm]")
+    flow_l_min: float | None = Field(
+        None, ge=0, allow_inf_nan=False,
+        description="Oil supply of the bearing [l/min], shared equally by its two sides and over "
+        "each side's pads, at the [operating] inlet temperature; omitted: flooded pads")
 
 
 class RotorSpec(_Strict):
@@ -393,3 +397,31 @@ def load_case(path_or_name: str | Path) -> Case:
     except tomllib.TOMLDecodeError as error:
         raise InputError("case", source, f"not valid TOML: {error}") from None
     return parse_case(data, source)
+
+
+def case_with_flow(case: Case, flow_l_min: float | None) -> Case:
+    """The case with every bearing's oil supply set (the CLI's ``--flow-l-min``).
+
+    Parameters
+    ----------
+    case : Case
+        A case.
+    flow_l_min : float or None
+        Oil supply of each bearing [l/min] (>= 0, finite; split equally between its sides);
+        None: the case unchanged.
+
+    Returns
+    -------
+    Case
+
+    Raises
+    ------
+    InputError
+        A negative or non-finite flow (field ``bearings.<i>.flow_l_min``).
+    """
+    if flow_l_min is None:
+        return case
+    data = case.model_dump()
+    for bearing in data["bearings"]:
+        bearing["flow_l_min"] = flow_l_min
+    return parse_case(data, f"{case.name} at {flow_l_min:g} l/min per bearing")

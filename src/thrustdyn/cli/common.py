@@ -14,6 +14,10 @@ from thrustdyn.io.jsonable import to_jsonable
 
 JSON_OPTION = typer.Option(False, "--json", help="Print the result as JSON on stdout.")
 OUT_OPTION = typer.Option(None, "--out", help="Folder for data (NetCDF) and figures (PNG).")
+FLOW_OPTION = typer.Option(
+    None, "--flow-l-min",
+    help="Oil supply of each bearing [l/min], split equally between its two sides and over each "
+         "side's pads, at the inlet temperature (default: the case's, else flooded pads).")
 
 
 def emit_json(obj: Any) -> None:

@@ -14,6 +14,7 @@ from typing import List, Optional
 import typer
 
 from thrustdyn.cli.common import (
+    FLOW_OPTION,
     JSON_OPTION,
     OUT_OPTION,
     emit_json,
@@ -36,7 +37,8 @@ def _file_tag(point: dict) -> str:
 
 
 def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperatures_C, lubricant, isothermal,
-               positions, workers, tilt_mode, edge_fraction, tilting, use_cache, json_output, out):
+               positions, workers, tilt_mode, edge_fraction, tilting, use_cache, json_output, out,
+               flow_l_min=None):
     from thrustdyn.bearing import collar_tilting_stiffness, compute_curves, zero_load_equilibrium
     from thrustdyn.case import build_bearing
     from thrustdyn.io.jsonable import to_jsonable
@@ -53,7 +55,7 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
         bearing = build_bearing(
             bearing_name, clearance_um=clearance_um, speed_rpm=speed_rpm,
             inlet_temperature_C=inlet_temperature_C, lubricant=lubricant, reverse=reverse_name,
-            pad_options=options)
+            pad_options=options, flow_l_min=flow_l_min)
         curves = compute_curves(bearing, n_positions=positions, workers=workers,
                                 progress=progress, tilt_mode=tilt_mode,
                                 edge_fraction=edge_fraction, use_cache=use_cache)
@@ -63,6 +65,8 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
                 "inlet_temperature_C": inlet_temperature_C,
                 "lubricant": lubricant, "thermal": not isothermal, "tilt_mode": tilt_mode,
                 "table_um": [m_to_um(curves.x_min_m), m_to_um(curves.x_max_m)],
+                "flow_l_min": flow_l_min,
+                "side_film_limit_um": [m_to_um(h) for h in curves.inputs.get("side_film_limit_m", [])],
                 "zero_load_equilibrium": {
                     "x_um": m_to_um(eq.x_m), "stiffness_N_m": eq.stiffness_N_m,
                     "damping_N_s_m": eq.damping_N_s_m, "direct_load_N": eq.direct_load_N,
@@ -134,6 +138,7 @@ def register(app: typer.Typer) -> None:
         tilting: bool = typer.Option(True, "--tilting/--no-tilting",
                                      help="Collar tilting stiffness at the zero-load equilibrium"),
         cache: bool = typer.Option(True, "--cache/--no-cache", help="Use the on-disk cache"),
+        flow_l_min: Optional[float] = FLOW_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
     ):
@@ -144,6 +149,6 @@ def register(app: typer.Typer) -> None:
                 bearing, reverse_bearing, parse_float_list("clearance_um", clearance_um),
                 parse_float_list("speed_rpm", speed_rpm), parse_float_list("inlet_temperature_C", inlet_temperature_C),
                 lubricant, isothermal, positions, workers, tilt_mode, edge_fraction, tilting,
-                cache, json_output, out)
+                cache, json_output, out, flow_l_min)
 
         run_guarded(_run)

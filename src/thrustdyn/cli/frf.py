@@ -13,7 +13,7 @@ from typing import Optional
 import numpy as np
 import typer
 
-from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out, progress_enabled, run_guarded
+from thrustdyn.cli.common import FLOW_OPTION, JSON_OPTION, OUT_OPTION, emit_json, prepare_out, progress_enabled, run_guarded
 from thrustdyn.units import n_to_kn, hz_to_rad_s, kn_to_n, m_to_um, rad_s_to_hz
 
 
@@ -109,13 +109,13 @@ def bistable_boundary(cs, r, load_max_kN, omega_range):
 
 
 def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, positions, isothermal,
-            workers, json_output, out, bistable_load_max_kN=None):
+            workers, json_output, out, bistable_load_max_kN=None, flow_l_min=None):
     from thrustdyn.errors import InputError
-    from thrustdyn.case import load_case
+    from thrustdyn.case import case_with_flow, load_case
     from thrustdyn.solvers.continuation import frequency_response
     from thrustdyn.case import case_axial_system
 
-    case = load_case(case_name)
+    case = case_with_flow(load_case(case_name), flow_l_min)
     f_lo = case.excitation.frequency_min_Hz if f_min_Hz is None else f_min_Hz
     f_hi = case.excitation.frequency_max_Hz if f_max_Hz is None else f_max_Hz
     if not f_hi > f_lo:
@@ -206,9 +206,11 @@ def register(app: typer.Typer) -> None:
             None, "--bistable-load-max-kN",
             help="Also trace the folds in the static load up to this value [kN]: the boundary "
                  "of the bi-stable region in the (frequency, load) plane and its cusp."),
+        flow_l_min: Optional[float] = FLOW_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
     ):
         """Frequency response (HB + continuation + stability) of the case's axial model."""
         run_guarded(run_frf, case, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, positions,
-                    isothermal or None, workers, json_output, out, bistable_load_max_kN)
+                    isothermal or None, workers, json_output, out, bistable_load_max_kN,
+                    flow_l_min=flow_l_min)

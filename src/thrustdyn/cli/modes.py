@@ -12,7 +12,7 @@ from typing import List, Optional
 
 import typer
 
-from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out, run_guarded
+from thrustdyn.cli.common import FLOW_OPTION, JSON_OPTION, OUT_OPTION, emit_json, prepare_out, run_guarded
 from thrustdyn.units import kn_to_n, m_to_um
 
 
@@ -57,13 +57,14 @@ def run_stiffness_study(case, laws, load, out, result):
 
 def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_output: bool,
               out: Path | None, stiffness_study: bool = False, positions: int = 41,
-              workers: int | None = None, resonate_at_Hz: list[float] | None = None) -> dict:
+              workers: int | None = None, resonate_at_Hz: list[float] | None = None,
+              flow_l_min: float | None = None) -> dict:
     from thrustdyn.cli.common import progress_enabled
-    from thrustdyn.case import load_case
+    from thrustdyn.case import case_with_flow, load_case
     from thrustdyn.solvers.linear import linear_modes_at
     from thrustdyn.studies.chain_stiffness import case_chain, case_chain_spec
 
-    case = load_case(case_name)
+    case = case_with_flow(load_case(case_name), flow_l_min)
     spec = case_chain_spec(case, rig_chain)
     laws = _laws(case, spec, progress_enabled(json_output), n_positions=positions, workers=workers)
     load = None if load_kN is None else kn_to_n(load_kN)
@@ -152,9 +153,10 @@ def register(app: typer.Typer) -> None:
         resonate_at_Hz: Optional[List[float]] = typer.Option(
             None, "--resonate-at-Hz",
             help="Frequency [Hz] (repeatable): print the stiffness k = m·(2πf)² the shaft must see."),
+        flow_l_min: Optional[float] = FLOW_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
     ):
         """Linearised axial modes (frequency Hz, damping ratio, shape) at the static equilibrium."""
         run_guarded(run_modes, case, rig_chain, load_kN, json_output, out, stiffness_study,
-                    positions, workers, resonate_at_Hz)
+                    positions, workers, resonate_at_Hz, flow_l_min=flow_l_min)

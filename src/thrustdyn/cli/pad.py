@@ -2,19 +2,20 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import typer
 
-from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out, run_guarded
+from thrustdyn.cli.common import FLOW_OPTION, JSON_OPTION, OUT_OPTION, emit_json, prepare_out, run_guarded
 
 
 def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C, isothermal, turbulent,
-           n_r, n_theta, carry_over, min_film_um, wall_htc):
+           n_r, n_theta, carry_over, min_film_um, wall_htc, flow_l_min=None):
     from thrustdyn.errors import InputError
-    from thrustdyn.pad import PadSolverOptions, solve_pad_film, solve_pad_load
+    from thrustdyn.pad import OilSupply, PadSolverOptions, solve_pad_film, solve_pad_load
     from thrustdyn.case import build_lubricant, build_pad_geometry
-    from thrustdyn.units import celsius_to_kelvin, kn_to_n, rpm_to_rad_s, um_to_m
+    from thrustdyn.units import celsius_to_kelvin, kn_to_n, l_min_to_m3_s, rpm_to_rad_s, um_to_m
 
     if (load_kN is None) == (film_um is None):
         raise InputError("--load-kN/--film-um", (load_kN, film_um), "give exactly one of them")
@@ -24,8 +25,14 @@ def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C,
         n_r=n_r, n_theta=n_theta, thermal=not isothermal, turbulent=turbulent,
         carry_over=carry_over, min_film_m=um_to_m(min_film_um), wall_heat_transfer_W_m2K=wall_htc,
     )
+    supply = None
+    if flow_l_min is not None:
+        if not (math.isfinite(flow_l_min) and flow_l_min >= 0):
+            raise InputError("--flow-l-min", flow_l_min, "the oil supply must be finite and >= 0 l/min")
+        # the bearing's flow, split equally between its sides: this side gets half
+        supply = OilSupply(flow_m3_s=l_min_to_m3_s(0.5 * flow_l_min), per="side")
     run = dict(speed_rad_s=rpm_to_rad_s(speed_rpm), inlet_temperature_K=celsius_to_kelvin(inlet_temperature_C),
-               options=options)
+               options=options, supply=supply)
     if load_kN is not None:
         if not load_kN > 0:
             raise InputError("--load-kN", load_kN, "must be > 0")
@@ -67,6 +74,14 @@ def _summary(geometry, sol, inputs, limits, options) -> dict:
         "power_loss_pad_W": s.power_loss_W,
         "power_loss_side_kW": w_to_kw(s.power_loss_W * geometry.n_pads),
         "leading_edge_flow_pad_l_min": m3_s_to_l_min(s.flow_m3_s),
+        "flow_demand_l_min": m3_s_to_l_min(s.flow_demand_m3_s),
+        "flow_demand_side_l_min": m3_s_to_l_min(s.flow_demand_m3_s * geometry.n_pads),
+        "supply_flow_pad_l_min": None if s.supply_flow_m3_s is None else m3_s_to_l_min(s.supply_flow_m3_s),
+        "inlet_fill_fraction": s.inlet_fill_fraction,
+        "side_leakage_pad_l_min": m3_s_to_l_min(s.side_flow_m3_s),
+        "trailing_flow_pad_l_min": m3_s_to_l_min(s.trailing_flow_m3_s),
+        "wetted_arc_deg": math.degrees(s.wetted_arc_rad),
+        "wetted_arc_fraction": s.wetted_arc_rad / geometry.pad_angle_rad,
         "squeeze_coefficient_pad_N_s_m": s.squeeze_coefficient_N_s_m,
         "moment_residual_Nm": s.moment_residual_Nm,
         "thermal": s.thermal,
@@ -95,6 +110,7 @@ def register(app: typer.Typer) -> None:
         wall_htc: float = typer.Option(0.0, "--wall-htc-W-m2K", help="Film-to-walls heat transfer coefficient, in W/(m² K) (0: adiabatic)."),
         max_temperature_C: float = typer.Option(130.0, "--max-temperature-C", help="Pad temperature limit for the design checks [°C] (130: white metal)."),
         min_film_check_um: float = typer.Option(10.0, "--min-film-check-um", help="Minimum film for the design checks [µm]."),
+        flow_l_min: float = FLOW_OPTION,
         json_output: bool = JSON_OPTION,
         out: Path = OUT_OPTION,
     ):
@@ -105,10 +121,11 @@ def register(app: typer.Typer) -> None:
                       inlet_temperature_C=inlet_temperature_C, lubricant=lubricant, isothermal=isothermal,
                       turbulent=turbulent, n_r=n_r, n_theta=n_theta, carry_over=carry_over,
                       min_film_um=min_film_um, wall_htc_W_m2K=wall_htc,
-                      max_temperature_C=max_temperature_C, min_film_check_um=min_film_check_um)
+                      max_temperature_C=max_temperature_C, min_film_check_um=min_film_check_um,
+                      flow_l_min=flow_l_min)
         geometry, oil, options, sol = run_guarded(
             _solve, bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C, isothermal,
-            turbulent, n_r, n_theta, carry_over, min_film_um, wall_htc)
+            turbulent, n_r, n_theta, carry_over, min_film_um, wall_htc, flow_l_min)
         limits = run_guarded(_limits, max_temperature_C, min_film_check_um)
         summary = _summary(geometry, sol, inputs, limits, options)
         folder = prepare_out(out)

@@ -15,20 +15,20 @@ import numpy as np
 import typer
 
 from thrustdyn.units import hz_to_rad_s, kn_to_n, m_to_um
-from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out, progress_enabled, run_guarded
+from thrustdyn.cli.common import FLOW_OPTION, JSON_OPTION, OUT_OPTION, emit_json, prepare_out, progress_enabled, run_guarded
 
 
 def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down_s, frequency_Hz,
                   amplitude_N, duration_s, method, points_per_cycle, positions, isothermal,
-                  workers, json_output, out):
+                  workers, json_output, out, flow_l_min=None):
     from thrustdyn.errors import InputError
-    from thrustdyn.case import load_case
+    from thrustdyn.case import case_with_flow, load_case
     from thrustdyn.solvers.linear import linear_modes_at
     from thrustdyn.solvers.static import static_equilibrium
     from thrustdyn.solvers.time_integration import SineExcitation, TrapezoidLoad, integrate
     from thrustdyn.case import case_axial_system
 
-    case = load_case(case_name)
+    case = case_with_flow(load_case(case_name), flow_l_min)
     base = 0.0 if base_load_kN is None else base_load_kN
     level = (case.operating.static_load_kN if load_kN is None else load_kN) - base
     cs = case_axial_system(case, static_load_kN=base, excitation_N=amplitude_N,
@@ -106,10 +106,11 @@ def register(app: typer.Typer) -> None:
         positions: int = typer.Option(41, "--positions", help="Collar positions of the bearing curves."),
         isothermal: bool = typer.Option(False, "--isothermal", help="Isothermal pad films (fast)."),
         workers: Optional[int] = typer.Option(None, "--workers", help="Processes for the bearing curves."),
+        flow_l_min: Optional[float] = FLOW_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
     ):
         """Time integration under a trapezoidal load law: time series and envelopes."""
         run_guarded(run_transient, case, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down_s,
                     frequency_Hz, amplitude_N, duration_s, method, points_per_cycle, positions,
-                    isothermal or None, workers, json_output, out)
+                    isothermal or None, workers, json_output, out, flow_l_min=flow_l_min)

@@ -13,6 +13,7 @@ from typing import Optional
 import typer
 
 from thrustdyn.cli.common import (
+    FLOW_OPTION,
     JSON_OPTION,
     OUT_OPTION,
     emit_json,
@@ -28,13 +29,13 @@ def _parse_values(raw: str | None) -> list[float] | None:
 
 
 def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_max_Hz, harmonics,
-                  positions, isothermal, workers, store, json_output, out):
+                  positions, isothermal, workers, store, json_output, out, flow_l_min=None):
     from thrustdyn.errors import InputError
-    from thrustdyn.case import load_case, parse_case
+    from thrustdyn.case import case_with_flow, load_case, parse_case
     from thrustdyn.studies.waterfall_case import get_study, study_case, study_sensitivity_map
 
     out = prepare_out(out)
-    case = load_case(case_name)
+    case = case_with_flow(load_case(case_name), flow_l_min)
     study = get_study(study_name)
     if isothermal:
         data = case.model_dump()
@@ -117,10 +118,12 @@ def register(app: typer.Typer) -> None:
         store: Optional[Path] = typer.Option(None, "--store",
                                              help="Folder of per-value results (resumable); "
                                                   "default OUT/points with --out"),
+        flow_l_min: Optional[float] = FLOW_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
     ):
         """Frequency response over one operating parameter: waterfall, crest, folds, bi-stable
         intervals, natural frequency; resumes from --store."""
         run_guarded(run_waterfall, case, study, values, at_frequency_Hz, f_min_Hz, f_max_Hz,
-                    harmonics, positions, isothermal, workers, store, json_output, out)
+                    harmonics, positions, isothermal, workers, store, json_output, out,
+                    flow_l_min=flow_l_min)

@@ -340,6 +340,11 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
     oil reaching the leading edge is below what it draws, the starved equilibrium continued
     from it in the available flow (geometric steps, halved when a step fails: the starved
     pad has other, unconnected equilibria a cold start can fall into)."""
+    if _starved_guess(guess):  # a starved neighbour: straight to the starved film, else continue
+        try:
+            return _solve_coupled(pb, mode, hp, z0, load_N, guess)
+        except (ConvergenceError, FilmClosureError):
+            pass
     # flooded: today's film (options.cavitation) first; with a cavitated zone inside the pad
     # the Swift–Stieber and mass-conserving films differ, and the latter is the one supplied
     st, en, total = _solve_coupled(
@@ -378,6 +383,11 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
             return s_, e_, total
         log_step *= 1.5
     _raise_dry(pb, mode, load_N, hp, q)
+
+
+def _starved_guess(guess) -> bool:
+    """A warm start that is itself a starved solution (its inlet not filled)."""
+    return isinstance(guess, PadSolution) and guess.inlet_fill_fraction < 1.0
 
 
 def _raise_dry(pb: _Problem, mode: str, load_N, hp, reached=None):
@@ -758,13 +768,42 @@ def solve_pad_load(
     pb = _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K, 0.0,
                   film_offset_m, None, supply)
     w = _positive("load_N", load_N)
-    if initial_guess is not None:
+    if _starved_guess(initial_guess):  # the starved film hardly moves with the load
+        h0 = initial_guess.film_pivot_m
+    elif initial_guess is not None:
         # W ∝ h⁻² scaling from the neighbouring solution
         h0 = initial_guess.film_pivot_m * math.sqrt(initial_guess.load_N / w)
     else:
         h0 = _initial_film_for_load(pb, w)
     a0, b0 = _guess_tilt(pb, initial_guess)
-    st, en, it = _solve(pb, "load", h0, np.array([math.log(h0), a0, b0]), w, initial_guess)
+    try:
+        st, en, it = _solve(pb, "load", h0, np.array([math.log(h0), a0, b0]), w, initial_guess)
+    except FilmClosureError as error:
+        if pb.supply is None or error.what != "supply_flow_m3_s" or initial_guess is not None:
+            raise
+        return _starved_load_from_above(geometry, lubricant, w, error, speed_rad_s=speed_rad_s,
+                                        inlet_temperature_K=inlet_temperature_K, options=options,
+                                        film_offset_m=film_offset_m, supply=supply)
     if st.film_m.min() < pb.options.min_film_m:
         _raise_closure(pb, st, w)
     return _result(pb, st, en, it, free_tilt=True)
+
+
+def _starved_load_from_above(geometry, lubricant, load_N, error, **run) -> PadSolution:
+    """A light load on a starved pad whose continuation in the flow (at that load) meets a
+    fold: the starved branch reached from a heavier load (a thinner, more starved film, 4ᵏ·W)
+    and followed down in the load, warm-started (loads ×0.75). Raises ``error`` if none
+    carries the load."""
+    for k in range(1, 5):
+        try:
+            sol = solve_pad_load(geometry, lubricant, load_N=load_N * 4.0**k, **run)
+        except (FilmClosureError, ConvergenceError):
+            continue
+        try:
+            while sol.load_N > load_N * (1.0 + 1e-9):
+                sol = solve_pad_load(geometry, lubricant, load_N=max(0.75 * sol.load_N, load_N),
+                                     initial_guess=sol, **run)
+        except (FilmClosureError, ConvergenceError):
+            break
+        return sol
+    raise error
