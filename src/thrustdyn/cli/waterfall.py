@@ -1,5 +1,5 @@
 """`thrustdyn waterfall`: sensitivity map of a case over load, clearance, oil temperature or
-speed (paper Figs. 13, 14, 18, 20).
+speed (paper Figs. 13, 14, 18, 20), or oil flow rate.
 
 Mirrors thrustdyn.studies.waterfall_case.study_sensitivity_map: the preset Table 4 studies of the
 paper's Table 4 (WATERFALL_STUDIES), resumable from a store folder (one NetCDF per value).
@@ -100,10 +100,12 @@ def register(app: typer.Typer) -> None:
     def waterfall_command(
         case: str = typer.Option("decamillo-rig", "--case", help="Case file or built-in name"),
         study: str = typer.Option("load", "--study",
-                                  help="Table 4 study: load, clearance, temperature, speed"),
+                                  help="Table 4 study: load, clearance, temperature, speed; or "
+                                       "flow (oil supply per bearing at the load study's nominal "
+                                       "point)"),
         values: Optional[str] = typer.Option(None, "--values",
                                              help="Comma list in the parameter's unit "
-                                                  "(kN, µm, °C, rpm); default: the study's range"),
+                                                  "(kN, µm, °C, rpm, l/min); default: the study's range"),
         at_frequency_Hz: Optional[float] = typer.Option(
             None, "--at-frequency-Hz", help="Extract every solution at this excitation frequency"),
         f_min_Hz: Optional[float] = typer.Option(None, "--f-min-Hz",

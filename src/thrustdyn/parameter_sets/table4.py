@@ -105,6 +105,32 @@ TABLE4: dict[str, Table4Study] = {
 }
 
 
+@dataclass(frozen=True)
+class FlowStudy(Table4Study):
+    """The oil flow rate study: a Table 4-style study the paper does not have.
+
+    Flow rate is the experiment's other control parameter. Nominal point: that of the axial load
+    study (section 5.1: bearings #1 and #2 installed, cl = 260 µm, 14000 rpm, 55 °C, 0 kN), the
+    supply of each bearing swept (split equally between its sides, at the inlet temperature).
+    The values lie where both bearings' curves exist at that point: below about 800 l/min per
+    bearing the starved films of the 8-pad bearing #2 saturate below half the float (the
+    bearing layer raises FilmClosureError naming the flow), and the rig's 270 l/min per bearing
+    starves both bearings far below it (README, blind prediction).
+    """
+
+    @property
+    def source(self) -> str:
+        """Not in the paper: the nominal point of its section 5.1, the supply swept."""
+        return (f"not in the reference paper: the nominal point of {TABLE4_SOURCE}, section 5.1, "
+                "with the oil supply per bearing swept")
+
+
+FLOW_STUDY = FlowStudy("flow", "oil flow rate", "-", (1, 2), 260.0, 14000.0, 55.0, 0.0,
+                       "flow_l_min", (800.0, 1500.0), (800.0, 900.0, 1000.0, 1200.0, 1500.0),
+                       "none")
+"""The oil flow rate study [l/min per bearing] (see :class:`FlowStudy`)."""
+
+
 def get_table4_study(key: str) -> Table4Study:
     """A Table 4 study by key, title, section or number.
 

@@ -32,7 +32,7 @@ import numpy as np
 
 from thrustdyn.case import Case, parse_case
 from thrustdyn.errors import InputError
-from thrustdyn.parameter_sets.table4 import TABLE4, Table4Study
+from thrustdyn.parameter_sets.table4 import FLOW_STUDY, TABLE4, Table4Study
 from thrustdyn.studies.waterfall import SensitivityMap, sensitivity_map
 from thrustdyn.units import hz_to_rad_s
 
@@ -41,11 +41,13 @@ CASE_PARAMETERS = {
     "clearance_um": "µm",
     "inlet_temperature_C": "°C",
     "speed_rpm": "rpm",
+    "flow_l_min": "l/min",
 }
 
 
-WATERFALL_STUDIES: dict[str, Table4Study] = TABLE4
-"""The preset studies of a case map: the paper's Table 4 (thrustdyn.parameter_sets.table4)."""
+WATERFALL_STUDIES: dict[str, Table4Study] = {**TABLE4, "flow": FLOW_STUDY}
+"""The preset studies of a case map: the paper's Table 4 (thrustdyn.parameter_sets.table4)
+and the oil flow rate study at the nominal point of its first (``FLOW_STUDY``)."""
 
 
 def get_study(name: str) -> Table4Study:
@@ -85,11 +87,10 @@ def study_case(case: Case, study: Table4Study | str) -> Case:
 
 
 def case_at(case: Case, parameter: str, value: float) -> Case:
-    """The case with one operating parameter replaced (clearance: of every bearing)."""
+    """The case with one operating parameter replaced (clearance, flow: of every bearing)."""
     check_parameter(parameter)
-    if parameter == "clearance_um":
-        changes = {("bearings", i, "clearance_um"): float(value)
-                   for i in range(len(case.bearings))}
+    if parameter in ("clearance_um", "flow_l_min"):
+        changes = {("bearings", i, parameter): float(value) for i in range(len(case.bearings))}
     else:
         changes = {("operating", parameter): float(value)}
     return _replaced(case, changes, f"{case.name} at {parameter} = {value:g}")

@@ -220,7 +220,7 @@ def waterfalls_sections(data, figures: dict[str, str]) -> list[dict]:
                          "yes" if smap.peak_interior[i] else "no", len(smap.fold_frequency_Hz[i]),
                          _intervals(smap.bistable_intervals_Hz[i])])
     sections.append(table_section(
-        "Sensitivity maps (Table 4 case studies)",
+        "Sensitivity maps (Table 4 case studies and the oil flow rate study)",
         "Per value: linearised natural frequency (lowest mode at the static equilibrium) and "
         "the crest of the harmonic-balance response in the swept band (computed).", rows))
     return sections

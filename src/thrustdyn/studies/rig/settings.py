@@ -17,6 +17,8 @@ STAGES = ("pad_maps", "bearing_curves", "frequency_response", "waterfalls", "lat
           "transient", "summary", "stability")
 STUDIES = ("load", "clearance", "temperature", "speed")
 STUDY_TITLES = {key: TABLE4[key].title for key in STUDIES}
+WATERFALL_MAPS = STUDIES + ("flow",)
+"""The waterfalls stage's maps: the four Table 4 studies and the oil flow rate study."""
 STAGE_SETTINGS = {
     "pad_maps": ("pad_maps",),
     "bearing_curves": ("bearing_curves", "waterfalls"),
@@ -80,12 +82,14 @@ def _values(start, stop, step):
 
 class WaterfallSettings(_Strict):
     """[studies.waterfalls]: the values of the four Table 4 studies (load [kN], clearance
-    [µm], inlet temperature [°C], speed [rpm])."""
+    [µm], inlet temperature [°C], speed [rpm]) and of the oil flow rate study [l/min per
+    bearing] (``thrustdyn.parameter_sets.table4.FLOW_STUDY``)."""
 
     load: StudyValues = StudyValues(values=_values(0.0, 10.0, 1.0))
     clearance: StudyValues = StudyValues(values=[260.0, 345.0, 430.0, 515.0, 600.0])
     temperature: StudyValues = StudyValues(values=_values(40.0, 75.0, 5.0))
     speed: StudyValues = StudyValues(values=_values(6000.0, 15000.0, 1000.0))
+    flow: StudyValues = StudyValues(values=[800.0, 900.0, 1000.0, 1200.0, 1500.0])
 
 
 class LateralSettings(_Strict):
@@ -158,7 +162,7 @@ QUICK_SETTINGS: dict[str, Any] = {
                            "backbone_points": 4},
     "waterfalls": {"load": {"values": [0.0, 10.0]}, "clearance": {"values": [260.0, 600.0]},
                    "temperature": {"values": [55.0, 75.0]},
-                   "speed": {"values": [9000.0, 14000.0]}},
+                   "speed": {"values": [9000.0, 14000.0]}, "flow": {"values": [900.0, 1500.0]}},
     "lateral": {"n_speeds": 4, "n_modes": 4},
     "chain": {"support_stiffness_N_m": [1e8, 1e10], "pivot_stiffness_N_m": [math.inf, 3e8]},
     "transient": {"lead_s": 0.001, "ramp_up_s": 0.005, "hold_s": 0.002, "ramp_down_s": 0.005,

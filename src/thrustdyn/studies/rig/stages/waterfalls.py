@@ -1,4 +1,5 @@
-"""Stage waterfalls: the four Table 4 sensitivity maps (Figs. 13, 14, 16, 18, 20). compute()
+"""Stage waterfalls: the four Table 4 sensitivity maps (Figs. 13, 14, 16, 18, 20) and the oil
+flow rate map (no paper figure). compute()
 returns WaterfallsData; figures: thrustdyn.plots.rig_stages.waterfalls_figures; report:
 thrustdyn.studies.rig.sections.waterfalls_sections."""
 
@@ -9,14 +10,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from thrustdyn.studies.rig.points import DataFile
-from thrustdyn.studies.rig.settings import STUDIES, STUDY_TITLES
+from thrustdyn.studies.rig.settings import WATERFALL_MAPS
 from thrustdyn.units import m_to_um
 
 STAGE = "waterfalls"
 PAPER_FIGURES = {"load": ("Fig. 13a", "Fig. 13b", "Fig. 14", "Fig. 12"),
                  "clearance": (None, None, None, "Fig. 16"),
                  "temperature": ("Fig. 18a", None, "Fig. 18b", None),
-                 "speed": ("Fig. 20a", None, "Fig. 20b", None)}
+                 "speed": ("Fig. 20a", None, "Fig. 20b", None),
+                 "flow": (None, None, None, None)}
 """Per study: the paper figure of the (3-D waterfall, top view, amplitude at one frequency,
 response family) form, None where the paper has none."""
 
@@ -76,7 +78,8 @@ class StudyMap:
 
 @dataclass(frozen=True)
 class WaterfallsData:
-    """The waterfalls stage's result: one StudyMap per Table 4 study (STUDIES order)."""
+    """The waterfalls stage's result: one StudyMap per map (WATERFALL_MAPS order: the Table 4
+    studies, then the oil flow rate study)."""
 
     maps: tuple[StudyMap, ...]
 
@@ -93,7 +96,9 @@ def _nominal_value(sim, study: str) -> float:
     sc = sim.study_case(study)
     return {"load": sc.operating.static_load_kN, "clearance": sc.bearings[0].clearance_um,
             "temperature": sc.operating.inlet_temperature_C,
-            "speed": sc.operating.speed_rpm}[study]
+            "speed": sc.operating.speed_rpm,
+            # the largest supply: the one nearest the flooded bearing
+            "flow": max(getattr(sim.settings.waterfalls, "flow").values)}[study]
 
 
 def compute(sim) -> WaterfallsData:
@@ -112,8 +117,10 @@ def compute(sim) -> WaterfallsData:
     """
     from thrustdyn.studies.waterfall import assemble_map
 
+    from thrustdyn.studies.waterfall_case import get_study
+
     maps = []
-    for study in STUDIES:
+    for study in WATERFALL_MAPS:
         st = getattr(sim.settings.waterfalls, study)
         values = sorted(set(st.values))
         smap = sim.sensitivity_map(sim.study_case(study), study, values)
@@ -130,5 +137,5 @@ def compute(sim) -> WaterfallsData:
         smap = assemble_map(list(smap.responses), smap.parameter, smap.values,
                             smap.parameter_units, smap.frequency_Hz, f_at, smap.response_dof,
                             smap.harmonics, smap.computed, smap.reused, smap.store)
-        maps.append(StudyMap(study, STUDY_TITLES[study], values, i_nom, smap, f_at, source))
+        maps.append(StudyMap(study, get_study(study).title, values, i_nom, smap, f_at, source))
     return WaterfallsData(tuple(maps))
