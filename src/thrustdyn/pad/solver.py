@@ -393,7 +393,10 @@ def _starved_guess(guess) -> bool:
 def _raise_dry(pb: _Problem, mode: str, load_N, hp, reached=None):
     what = f"load_N = {load_N:.4g}" if mode == "load" else f"film_m = {hp:.4g} m"
     extra = "" if reached is None else (
-        f" (a film exists down to {reached:.4g} m³/s of oil at the leading edge)")
+        f" (continued from the flooded pad, its equilibrium exists down to {reached:.4g} m³/s "
+        "of oil at the leading edge and ends there at a fold"
+        + ("; at a given pivot film the free pad flattens as it starves: a load-driven solve "
+           "gives the film a starved pad runs at)" if mode == "tilt" else ")"))
     raise FilmClosureError(
         "supply_flow_m3_s", pb.supply.flow_m3_s, None,
         f"the oil supply ({pb.supply.per}) is too small for a film to form at {what}{extra}")

@@ -1,0 +1,60 @@
+"""Bearing curves with a finite oil supply: the flooded limit, the starved side branch against
+the flat film the supply just fills, a monotone starved load, and no curves where both sides
+cannot carry a film at once (FilmClosureError naming the flow)."""
+
+import numpy as np
+import pytest
+
+from thrustdyn.bearing import compute_curves
+from thrustdyn.bearing.side_curve import starved_branch
+from thrustdyn.case import build_bearing
+from thrustdyn.errors import FilmClosureError
+from thrustdyn.pad import PadSolverOptions, pad_grid
+from thrustdyn.units import l_min_to_m3_s
+
+COARSE = PadSolverOptions(n_r=9, n_theta=13, thermal=False)
+POINT = dict(clearance_um=260.0, speed_rpm=14000.0, inlet_temperature_C=55.0, pad_options=COARSE)
+
+
+def _saturation_film_m(bearing):
+    """h_sat = Q_pad/Σ_i c_i (Ω r_i Δr/2): the uniform (flat) film a pad's supply just fills,
+    from the grid's radial strips (closed form, no pad solve)."""
+    g = pad_grid(bearing.direct, COARSE)
+    q_pad = bearing.oil_supply.available_per_pad_m3_s(bearing.direct.n_pads, COARSE.carry_over)
+    return q_pad / float(np.sum(g.c_r * 0.5 * bearing.speed_rad_s * g.dr_m * g.r_m))
+
+
+def test_a_supply_above_the_demand_gives_the_flooded_curves(tmp_path):
+    flooded = compute_curves(build_bearing("decamillo-1", **POINT), n_positions=7, workers=1,
+                             cache_dir=tmp_path)
+    fed = compute_curves(build_bearing("decamillo-1", flow_l_min=5000.0, **POINT), n_positions=7,
+                         workers=1, cache_dir=tmp_path)
+    np.testing.assert_array_equal(fed.direct.load_N, flooded.direct.load_N)
+    np.testing.assert_array_equal(fed.direct.damping_N_s_m, flooded.direct.damping_N_s_m)
+    assert fed.inputs["starved_films_m"] == []
+
+
+def test_starved_branch_saturates_at_the_film_the_supply_fills():
+    bearing = build_bearing("decamillo-1", flow_l_min=270.0, **POINT)
+    h_sat = _saturation_film_m(bearing)
+    films, rows = starved_branch(bearing, bearing.direct, 0.6 * h_sat, with_free=True)
+    assert films.size >= 4
+    assert np.all(np.diff(films) > 0) and np.all(np.diff(rows[:, 0]) < 0)  # W falls as h rises
+    # the starved film never exceeds the flat film the supply fills, and approaches it
+    assert films[-1] < h_sat and films[-1] > 0.9 * h_sat
+    assert np.all(rows[:, 1:3] > 0)
+
+
+def test_no_curves_where_both_sides_cannot_carry_a_film(tmp_path):
+    bearing = build_bearing("decamillo-1", flow_l_min=270.0, **POINT)
+    with pytest.raises(FilmClosureError) as info:
+        compute_curves(bearing, n_positions=7, workers=1, cache_dir=tmp_path)
+    assert info.value.what == "flow_l_min" and info.value.value == pytest.approx(270.0)
+    assert "unloaded" in str(info.value)
+
+
+def test_bearing_supply_is_split_equally_between_the_sides():
+    bearing = build_bearing("decamillo-2", flow_l_min=600.0, **POINT)
+    assert bearing.oil_supply.per == "side"
+    assert bearing.oil_supply.flow_m3_s == pytest.approx(l_min_to_m3_s(300.0), rel=1e-15)
+    assert bearing.oil_supply.flow_per_pad_m3_s(8) == pytest.approx(l_min_to_m3_s(37.5), rel=1e-15)

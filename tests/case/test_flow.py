@@ -1,0 +1,37 @@
+"""The oil supply of a case: [[bearings]] flow_l_min, case_with_flow and the flow study's case."""
+
+import math
+
+import pytest
+
+from thrustdyn.case import case_bearings, case_with_flow, load_case, parse_case
+from thrustdyn.errors import InputError
+from thrustdyn.studies.waterfall_case import case_at, get_study, study_case
+from thrustdyn.units import l_min_to_m3_s
+
+
+def test_flooded_by_default_and_flow_from_the_case_file():
+    case = load_case("decamillo-rig")
+    assert all(b.oil_supply is None for b in case_bearings(case).values())
+    data = case.model_dump()
+    data["bearings"][0]["flow_l_min"] = 270.0
+    fed = case_bearings(parse_case(data, "fed"))
+    supply = fed["bearing-1"].oil_supply
+    assert supply.per == "side" and supply.flow_m3_s == pytest.approx(l_min_to_m3_s(135.0), rel=1e-15)
+    assert fed["bearing-2"].oil_supply is None
+
+
+@pytest.mark.parametrize("flow", [-1.0, math.inf, math.nan])
+def test_bad_flow_is_an_input_error(flow):
+    with pytest.raises(InputError) as info:
+        case_with_flow(load_case("decamillo-rig"), flow)
+    assert "flow_l_min" in info.value.field
+
+
+def test_flow_study_sets_every_bearing_at_the_load_study_point():
+    study = get_study("flow")
+    case = study_case(load_case("decamillo-rig"), study)
+    assert [b.clearance_um for b in case.bearings] == [260.0, 260.0]
+    varied = case_at(case, study.parameter, 800.0)
+    assert [b.flow_l_min for b in varied.bearings] == [800.0, 800.0]
+    assert not study.source.startswith("reference paper")
