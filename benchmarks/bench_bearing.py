@@ -40,6 +40,18 @@ def run() -> list[dict]:
     rows.append(dict(name="THD curve, 41 positions, two different pad sets, 2 workers",
                      value=mixed_cold, unit="s", target="<= 10",
                      note="direct decamillo-1 (6 pads), reverse decamillo-2 (8 pads)"))
+    # a starved bearing (issue 11): decamillo-1 at 600 l/min per bearing starves both sides
+    # past ~110 µm; its curve = flooded films + the load-driven starved branch of each side
+    starved = build_bearing("decamillo-1", clearance_um=260, speed_rpm=14000,
+                            inlet_temperature_C=55, flow_l_min=600.0)
+    with tempfile.TemporaryDirectory() as cache_dir:
+        t0 = time.perf_counter()
+        s_curves = compute_curves(starved, n_positions=41, workers=2, cache_dir=cache_dir)
+        starved_cold = time.perf_counter() - t0
+    rows.append(dict(name="starved THD curve, 41 positions, both sides, 2 workers",
+                     value=starved_cold, unit="s", target="<= 10",
+                     note=f"decamillo-1, 600 l/min per bearing; table "
+                     f"{s_curves.x_min_m * 1e6:.1f}-{s_curves.x_max_m * 1e6:.1f} µm"))
     eq = zero_load_equilibrium(curves)
     t0 = time.perf_counter()
     tilt = collar_tilting_stiffness(bearing, eq.x_m, workers=2)

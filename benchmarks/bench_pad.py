@@ -72,7 +72,7 @@ def run() -> list[dict]:
              target=3.0, note=f"load-driven, same point, {grid}"),
         dict(name="pad THD starved (80 % supply) / flooded", value=t_starved / t_thd, unit="x",
              target=3.0, note=f"load-driven, supply 0.8 x flooded demand "
-             f"({0.8 * flooded.flow_m3_s:.1f} l/min per pad), {grid}"),
+             f"({m3_s_to_l_min(0.8 * flooded.flow_m3_s):.1f} l/min per pad), {grid}"),
         dict(name="pad isothermal load error at default grid", value=e_iso * 100, unit="%", target=1.0,
              note=f"vs Richardson (2x, 4x grids), observed order {o_iso:.2f}, h_p = 60 µm"),
         dict(name="pad THD load error at default grid", value=e_thd * 100, unit="%", target=1.0,

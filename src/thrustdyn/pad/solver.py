@@ -335,6 +335,11 @@ def _solve(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | N
         ) from None
 
 
+MAX_STEP_FILM_CHANGE = 0.25
+"""Largest |ln(h_min'/h_min)| of one step of the starved continuation: a larger change is a jump
+to another equilibrium, and the step is halved."""
+
+
 def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
     """A finite supply: the flooded equilibrium first (mass-conserving film, σ = 0); if the
     oil reaching the leading edge is below what it draws, the starved equilibrium continued
@@ -371,6 +376,10 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
                 temperature_K=np.array(current[0].temperature_K))
             z = _z_of(step_pb, mode, current[0])
             s_, e_, n = _solve_coupled(step_pb, mode, current[0].film_pivot_m, z, load_N, guess_sol)
+            if abs(math.log(s_.film_m.min() / current[0].film_m.min())) > MAX_STEP_FILM_CHANGE:
+                # a jump to another equilibrium (e.g. a hot thin THD film), not the branch
+                raise ConvergenceError("starved pad continuation", float(s_.film_m.min()),
+                                       float(current[0].film_m.min()), 1, "h_min jumped")
         except ConvergenceError:
             log_step *= 0.5
             if abs(log_step) < 0.02:
@@ -804,8 +813,12 @@ def _starved_load_from_above(geometry, lubricant, load_N, error, **run) -> PadSo
             continue
         try:
             while sol.load_N > load_N * (1.0 + 1e-9):
-                sol = solve_pad_load(geometry, lubricant, load_N=max(0.75 * sol.load_N, load_N),
-                                     initial_guess=sol, **run)
+                lighter = solve_pad_load(geometry, lubricant, load_N=max(0.75 * sol.load_N, load_N),
+                                         initial_guess=sol, **run)
+                if lighter.film_pivot_m < sol.film_pivot_m:  # not the branch W(h) falling in h
+                    raise ConvergenceError("starved pad load continuation", lighter.film_pivot_m,
+                                           sol.film_pivot_m, 1, "film fell as the load fell")
+                sol = lighter
         except (FilmClosureError, ConvergenceError):
             break
         return sol
