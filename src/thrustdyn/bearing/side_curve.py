@@ -96,9 +96,10 @@ STARVED_LOAD_RATIO = 0.75
 """Load ratio of successive points of the starved branch (load-driven sweep)."""
 STARVED_MIN_LOAD_FRACTION = 0.02
 """The starved branch ends at this fraction of the load at the onset of starvation."""
-SATURATED_FILL_FRACTION = 0.99
-"""The starved branch ends once the inlet has filled again to this fraction: the pad is then
-flat within 1 % of the gap the supply fills (saturation); lighter loads add nothing to W(h)."""
+SATURATED_FILM_STEP = 0.01
+"""The starved branch ends once a load step (×``STARVED_LOAD_RATIO``) raises the film by less
+than this fraction: the film has saturated at the gap the supply fills, and lighter loads add
+nothing to W(h) but cost (the next step may find no equilibrium)."""
 
 
 def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[np.ndarray, np.ndarray]:
@@ -111,8 +112,8 @@ def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[n
     flat film the supply just fills, h_sat ≈ 2Q/(Ω r_m B). The load-driven solve (warm-started
     along the branch) traces W(h) there: loads W_k = W_0·r^k, r = ``STARVED_LOAD_RATIO``, from
     the load W_0 at ``film_m`` down to ``STARVED_MIN_LOAD_FRACTION``·W_0, until a load has no
-    starved equilibrium (FilmClosureError, ConvergenceError), the film stops growing, the inlet
-    has filled again to ``SATURATED_FILL_FRACTION`` (saturation), or the
+    starved equilibrium (FilmClosureError, ConvergenceError), the film stops growing or grows
+    by less than ``SATURATED_FILM_STEP`` in a step (saturation), or the
     damping of the pad (frozen or free massless tilt) is no longer positive: near saturation
     the free pad's tilt stiffness falls towards zero (the fold of its tilt equilibrium) and the
     massless-pad condensation changes sign, so the table ends before it.
@@ -150,7 +151,7 @@ def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[n
     while True:
         w *= STARVED_LOAD_RATIO
         if w < STARVED_MIN_LOAD_FRACTION * w0 or (
-                films and sol.inlet_fill_fraction >= SATURATED_FILL_FRACTION):
+                len(films) > 1 and films[-1] < films[-2] * (1.0 + SATURATED_FILM_STEP)):
             break
         try:
             sol = solve_pad_load(geometry, bearing.lubricant, load_N=w, initial_guess=sol, **run)
