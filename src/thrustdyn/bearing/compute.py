@@ -182,9 +182,13 @@ def compute_curves(
     curves = BearingCurves(clearance_m=cl, direct=direct, reverse=reverse, position_m=x,
                            tilt_mode=tilt_mode, inputs=inputs)
     inside = (x >= curves.x_min_m) & (x <= curves.x_max_m)
-    if bearing.oil_supply is not None and np.count_nonzero(inside) < 4:
-        _raise_no_common_film(bearing, direct, reverse)
-    return BearingCurves(clearance_m=cl, direct=direct, reverse=reverse, position_m=x[inside],
+    position = x[inside]
+    if bearing.oil_supply is not None:
+        if not curves.x_max_m > curves.x_min_m:
+            _raise_no_common_film(bearing, direct, reverse)
+        if np.count_nonzero(inside) < 4:  # a narrow common range: its ends join the grid
+            position = np.unique(np.concatenate([position, [curves.x_min_m, curves.x_max_m]]))
+    return BearingCurves(clearance_m=cl, direct=direct, reverse=reverse, position_m=position,
                          tilt_mode=tilt_mode, inputs=inputs)
 
 
@@ -235,6 +239,6 @@ def _raise_no_common_film(bearing, direct, reverse):
         f"at this supply the direct side carries a film only up to {m_to_um(h_dir):.4g} µm and "
         f"the reverse side up to {m_to_um(h_rev):.4g} µm (the starved pad flattens and its film "
         "saturates at the flat gap the supply just fills); the float "
-        f"cl = {m_to_um(cl):.4g} µm has fewer than 4 collar positions where both sides carry a "
-        f"film, so no F(x) exists: the collar floats unloaded for "
+        f"cl = {m_to_um(cl):.4g} µm has no collar position where both sides carry a film, so "
+        f"no F(x) exists: the collar floats unloaded for "
         f"{m_to_um(h_dir):.4g} µm < x < {m_to_um(cl - h_rev):.4g} µm")
