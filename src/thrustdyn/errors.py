@@ -15,6 +15,20 @@ class InputError(ThrustdynError, ValueError):
     >>> raise InputError("clearance_um", -5.0, "must be > 0")
     Traceback (most recent call last):
     thrustdyn.errors.InputError: clearance_um = -5.0: must be > 0
+
+    Parameters
+    ----------
+    field : str
+        Name of the offending input (dotted for nested fields).
+    value : Any
+        The value given.
+    reason : str
+        Why it is rejected.
+
+    Attributes
+    ----------
+    field, value, reason
+        The arguments; the message is ``f"{field} = {value!r}: {reason}"``.
     """
 
     def __init__(self, field: str, value: Any, reason: str):
@@ -25,7 +39,26 @@ class InputError(ThrustdynError, ValueError):
 
 
 class ConvergenceError(ThrustdynError, RuntimeError):
-    """A solver did not converge; carries its residual so the caller sees how far it was."""
+    """A solver did not converge; carries its residual so the caller sees how far it was.
+
+    Parameters
+    ----------
+    solver : str
+        Name of the solver.
+    residual : float
+        Final residual (in the solver's own norm and units).
+    tolerance : float
+        Tolerance it had to reach (same units).
+    iterations : int
+        Iterations made.
+    detail : str, optional
+        Appended to the message in parentheses.
+
+    Attributes
+    ----------
+    solver, residual, tolerance, iterations
+        The arguments (residual and tolerance as float, iterations as int).
+    """
 
     def __init__(
         self,
@@ -49,7 +82,24 @@ class ConvergenceError(ThrustdynError, RuntimeError):
 
 
 class FilmClosureError(ThrustdynError, ValueError):
-    """A film would close (h <= 0), or a load exceeds what the film can carry before it closes."""
+    """A film would close (h <= 0), or a load exceeds what the film can carry before it closes.
+
+    Parameters
+    ----------
+    what : str
+        Name of the quantity (units in the name, e.g. ``load_N``).
+    value : Any
+        Its value.
+    limit : Any, optional
+        The largest admissible value, when known.
+    detail : str, optional
+        Appended to the message after a semicolon.
+
+    Attributes
+    ----------
+    what, value, limit
+        The arguments.
+    """
 
     def __init__(self, what: str, value: Any, limit: Any = None, detail: str = ""):
         self.what = what

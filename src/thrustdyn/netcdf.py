@@ -40,7 +40,23 @@ def _map_attrs(ds: xr.Dataset, fn) -> xr.Dataset:
 
 
 def save_dataset(ds: xr.Dataset, path: str | Path) -> Path:
-    """Write ds to a NetCDF file at path (folders created); returns the path."""
+    """Write ds to a NetCDF file at path (folders created); returns the path.
+
+    Attributes are encoded (see the module), boolean variables stored as int8 with
+    ``thrustdyn_dtype = "bool"``; the file is written to ``<path>.tmp`` and renamed (atomic).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The dataset.
+    path : str or Path
+        Target file.
+
+    Returns
+    -------
+    Path
+        The written file.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     encoded = _map_attrs(ds, _encode_attr)
@@ -55,7 +71,20 @@ def save_dataset(ds: xr.Dataset, path: str | Path) -> Path:
 
 
 def load_dataset(path: str | Path) -> xr.Dataset:
-    """Read a NetCDF file written by save_dataset, restoring encoded attributes and booleans."""
+    """Read a NetCDF file written by save_dataset, restoring encoded attributes and booleans.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+
+    Returns
+    -------
+    xarray.Dataset
+        The dataset, loaded in memory (the file is closed): boolean variables restored,
+        JSON-encoded attributes (dicts, lists of strings) decoded; boolean attributes stay
+        int and None attributes the string "none".
+    """
     with xr.open_dataset(Path(path), engine="scipy") as ds:
         ds = ds.load()
     for name in list(ds.variables):

@@ -61,6 +61,24 @@ def canonical(obj: Any) -> Any:
     Floats are written with repr (round-trip exact); objects without a field description are
     refused rather than hashed by their memory address; LABEL_FIELDS of pydantic models are
     left out.
+
+    Parameters
+    ----------
+    obj : Any
+        Value to describe: None, bool, str, int, float, Enum, numpy scalar or array, dict,
+        list, tuple, pydantic model, dataclass instance or object with a non-empty ``__dict__``.
+
+    Returns
+    -------
+    Any
+        Nested dicts, lists and scalars: floats as ``repr`` strings, arrays as
+        ``{"dtype", "shape", "sha"}`` (SHA-256 of the bytes), dict keys sorted, models,
+        dataclasses and objects as ``{"__type__": qualname, **fields}``.
+
+    Raises
+    ------
+    TypeError
+        For an object with no field description (e.g. a function or an empty object).
     """
     if obj is None or isinstance(obj, (bool, str, int)):
         return obj
@@ -89,14 +107,43 @@ def canonical(obj: Any) -> Any:
 
 
 def cache_key(kind: str, inputs: dict) -> str:
-    """Hex key of a result of the given kind computed from inputs by the current code."""
+    """Hex key of a result of the given kind computed from inputs by the current code.
+
+    Parameters
+    ----------
+    kind : str
+        What is computed (e.g. the name of the result type).
+    inputs : dict
+        Every input the result depends on (made deterministic by :func:`canonical`).
+
+    Returns
+    -------
+    str
+        SHA-256 hex digest of the sorted JSON of ``{"kind", "code", "inputs"}``, ``code``
+        being :func:`bearing_code_fingerprint`.
+    """
     payload = {"kind": kind, "code": bearing_code_fingerprint(), "inputs": canonical(inputs)}
     text = json.dumps(payload, sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(text.encode()).hexdigest()
 
 
 class ResultCache:
-    """NetCDF entries under a folder, one file per key: get(key) -> Dataset | None, put(key, ds)."""
+    """NetCDF entries under a folder, one file per key: get(key) -> Dataset | None, put(key, ds).
+
+    ``path(key)`` is ``directory / f"{key}.nc"``; ``get`` returns None for a missing or
+    unreadable entry (recomputed and overwritten later); ``put`` writes to a unique temporary
+    file in the folder and renames it onto the key's path, returning that path.
+
+    Parameters
+    ----------
+    directory : str or Path, optional
+        Cache folder; None gives :func:`default_cache_dir`.
+
+    Attributes
+    ----------
+    directory : Path
+        The cache folder (created by the first ``put``).
+    """
 
     def __init__(self, directory: str | Path | None = None):
         self.directory = Path(directory) if directory is not None else default_cache_dir()

@@ -75,7 +75,21 @@ from thrustdyn.errors import FilmClosureError, InputError
 def pivot_points(geometry, pad_angle_offset_rad: float = 0.0) -> np.ndarray:
     """Pivot coordinates (X_k, Y_k) [m] of a side's pads, shape (N, 2).
 
-    ψ_k = 2πk/N + φ_0 + θ_p (pad k's leading edge at 2πk/N + φ_0, as in bearing.tilting).
+    ψ_k = 2πk/N + φ_0 + θ_p (pad k's leading edge at 2πk/N + φ_0, as in bearing.tilting);
+    (X_k, Y_k) = r_p·(cos ψ_k, sin ψ_k).
+
+    Parameters
+    ----------
+    geometry : PadGeometry
+        The side's pads: ``n_pads`` N, ``pivot_radius_m`` r_p [m], ``pivot_theta_rad`` θ_p
+        [rad].
+    pad_angle_offset_rad : float, optional
+        Angle φ_0 of pad 0's leading edge [rad].
+
+    Returns
+    -------
+    numpy.ndarray
+        Pivot coordinates, shape (N, 2) [m].
     """
     n = geometry.n_pads
     psi = 2.0 * math.pi * np.arange(n) / n + pad_angle_offset_rad + geometry.pivot_theta_rad
@@ -83,7 +97,25 @@ def pivot_points(geometry, pad_angle_offset_rad: float = 0.0) -> np.ndarray:
 
 
 def misalignment_vector(misalignment_rad: float, axis_angle_rad: float = 0.0) -> np.ndarray:
-    """a_0 = γ_0·(cos ψ_0, sin ψ_0) [rad]: tilt γ_0 about the diameter at angle ψ_0."""
+    """a_0 = γ_0·(cos ψ_0, sin ψ_0) [rad]: tilt γ_0 about the diameter at angle ψ_0.
+
+    Parameters
+    ----------
+    misalignment_rad : float
+        Static misalignment γ_0 of the pad carrier [rad].
+    axis_angle_rad : float, optional
+        Angle ψ_0 of the tilt's diameter [rad].
+
+    Returns
+    -------
+    numpy.ndarray
+        a_0 = (a_x, a_y), shape (2,) [rad].
+
+    Raises
+    ------
+    InputError
+        If either angle is not finite.
+    """
     for name, value in (("misalignment_rad", misalignment_rad),
                         ("misalignment_axis_angle_rad", axis_angle_rad)):
         if not np.isfinite(value):
@@ -356,6 +388,19 @@ def pad_plane_map(pivot_xy: np.ndarray, pivot_radius_m: float) -> np.ndarray:
 
     Rows from the plane decomposition of the module docstring, ψ the pivot angle:
     h_p: (1, r_p sin ψ, −r_p cos ψ); pitch: (0, −cos ψ, −sin ψ); roll: (0, sin ψ, −cos ψ).
+
+    Parameters
+    ----------
+    pivot_xy : numpy.ndarray
+        Pivot coordinates (X, Y) = r_p·(cos ψ, sin ψ) [m], shape (2,).
+    pivot_radius_m : float
+        Pivot radius r_p [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        E, shape (3, 3): rows (h_p [m], pitch [rad], roll [rad]), columns q = (x [m],
+        a_x [rad], a_y [rad]).
     """
     X, Y = float(pivot_xy[0]), float(pivot_xy[1])
     c, s = X / pivot_radius_m, Y / pivot_radius_m
@@ -371,6 +416,26 @@ def condensed_pad_impedance(K, C, omega_rad_s: float, pad_inertia_kg_m2: float,
     axially, tilt inertia J): (Z + D)·p = −Z·E·q with D = diag(k_p, −ω²J, −ω²J). Then the force
     on the collar is −Eᵀ·Z_eff·E·q with Z_eff = Z − Z_{:,P}(Z + D)_{PP}⁻¹Z_{P,:}, P the pad
     DOFs that move (the pivot deflection only for a compliant pivot).
+
+    Parameters
+    ----------
+    K : array_like
+        Pad film stiffness, shape (3, 3), in film coordinates (h_p [m], pitch [rad],
+        roll [rad]) [N/m, N/rad, N·m/m, N·m/rad].
+    C : array_like
+        Pad film damping, shape (3, 3), same coordinates [N·s/m, N·s/rad, N·m·s/m,
+        N·m·s/rad].
+    omega_rad_s : float
+        Vibration frequency ω [rad/s].
+    pad_inertia_kg_m2 : float or None
+        Pad tilt inertia J about the pivot [kg·m²] (None: massless pad, J = 0).
+    pivot_stiffness_N_m : float, optional
+        Pivot spring stiffness k_p [N/m]; inf (default) for a rigid pivot (P = pitch, roll).
+
+    Returns
+    -------
+    numpy.ndarray
+        Z_eff(ω), complex, shape (3, 3), in the units of K.
     """
     Z = np.asarray(K, dtype=float) + 1j * omega_rad_s * np.asarray(C, dtype=float)
     J = 0.0 if pad_inertia_kg_m2 is None else float(pad_inertia_kg_m2)
@@ -389,6 +454,19 @@ class CollarCoefficients:
     stiffness_N_m[i, j, f] = Re Z_c, damping_N_s_m[i, j, f] = Im Z_c / ω (at ω = 0 the
     free-tilt limit, by a finite difference in ω); rows/columns (x, a_x, a_y), so the units
     are N/m, N/rad, N·m/m, N·m/rad (and per s for the damping).
+
+    Attributes
+    ----------
+    frequency_rad_s : numpy.ndarray
+        Vibration frequencies ω, shape (F,) [rad/s].
+    stiffness_N_m : numpy.ndarray
+        Re Z_c, shape (3, 3, F) [N/m, N/rad, N·m/m, N·m/rad].
+    damping_N_s_m : numpy.ndarray
+        Im Z_c / ω, shape (3, 3, F) [N·s/m, N·s/rad, N·m·s/m, N·m·s/rad].
+    x_m : float
+        Collar position x from the direct pads at the pose [m].
+    tilt_rad : tuple of float
+        Collar tilt (a_x, a_y) at the pose [rad].
     """
 
     frequency_rad_s: np.ndarray
@@ -421,6 +499,29 @@ def collar_coefficients(bearing, law: CollarFilmLaw, x_m: float, frequency_rad_s
     convention), condensed with its pivot spring and tilt inertia J_pad
     (:func:`condensed_pad_impedance`) and mapped to the collar: Z_c = Σ_k E_kᵀ·Z_eff,k·E_k with
     E_k = ±pad_plane_map (+ direct, − reverse; the sign cancels in the product).
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        The bearing (pads, lubricant, speed, inlet temperature, pivot model, solver options).
+    law : CollarFilmLaw
+        The bearing's collar film law (side curves, pivot points, misalignment).
+    x_m : float
+        Collar position x from the direct pads [m].
+    frequency_rad_s : float or array_like
+        Vibration frequencies ω >= 0 [rad/s].
+    tilt_rad : tuple of float, optional
+        Collar tilt (a_x, a_y) [rad].
+
+    Returns
+    -------
+    CollarCoefficients
+        Stiffness and damping per frequency at the pose.
+
+    Raises
+    ------
+    InputError
+        If a frequency is negative or not finite.
     """
     from thrustdyn.bearing.reduced import _inertia
     from thrustdyn.bearing.side_curve import restoring_pad_coefficients

@@ -24,6 +24,26 @@ class DoubleSidedBearing(BaseModel):
 
     pivot: optional per-pad pivot compliance with ``deflection_m(pad_load_N)`` (e.g. from
     thrustdyn.bearing.pivot); the pivot and the film carry the same load in series.
+    A ValidationError of the fields is raised as InputError.
+
+    Attributes
+    ----------
+    direct : PadGeometry
+        The direct side's pads.
+    reverse : PadGeometry or None
+        The reverse side's pads (None: the direct pads).
+    clearance_m : float
+        Total axial float cl [m], > 0.
+    lubricant : Lubricant
+        The oil.
+    speed_rad_s : float
+        Collar speed Ω [rad/s], > 0.
+    inlet_temperature_K : float
+        Oil inlet temperature [K], > 0.
+    pad_options : PadSolverOptions
+        Options of the pad film solver.
+    pivot : Any
+        Pivot compliance model with ``deflection_m(pad_load_N)`` [m] of [N], or None (rigid).
     """
 
     model_config = ConfigDict(extra="forbid", frozen=True, arbitrary_types_allowed=True)

@@ -27,7 +27,22 @@ from thrustdyn.units import gpa_to_pa, mm_to_m
 
 @runtime_checkable
 class PivotModel(Protocol):
-    """Compliance of one pad's pivot: deflection and tangent stiffness versus pad load."""
+    """Compliance of one pad's pivot: deflection and tangent stiffness versus pad load.
+
+    A structural protocol (``isinstance`` checks the two methods); implementations define
+    their own constructor.
+
+    Parameters
+    ----------
+    pad_load_N : array_like
+        Argument of both methods: pad loads W >= 0 [N].
+
+    Returns
+    -------
+    array_like
+        ``deflection_m``: pivot deflection δ(W) [m]; ``stiffness_N_m``: tangent stiffness
+        dW/dδ [N/m].
+    """
 
     def deflection_m(self, pad_load_N):
         """Pivot deflection δ(W) [m] at pad loads W [N] (array_like, >= 0)."""

@@ -71,14 +71,43 @@ def _checked_pivot(value):
 
 
 class ChainMassSpec(_Strict):
-    """A housing or carrier mass of the [chain] table (name, mass_kg [kg])."""
+    """A housing or carrier mass of the [chain] table (name, mass_kg [kg]).
+
+    Attributes
+    ----------
+    name : str
+        Node name (used by the links).
+    mass_kg : float
+        Mass [kg], > 0.
+    """
 
     name: str
     mass_kg: float = Field(gt=0)
 
 
 class FilmLinkSpec(_Strict):
-    """A case bearing between its pads' node and the collar's node."""
+    """A case bearing between its pads' node and the collar's node.
+
+    Attributes
+    ----------
+    kind : {"film"}
+        Link type tag.
+    bearing : str
+        Name of a [[bearings]] entry.
+    name : str or None
+        Link name (None: the bearing's name).
+    pads : str
+        Node carrying the pads (default ground).
+    collar : str
+        Node carrying the collar (default the shaft).
+    orientation : {1, -1} or None
+        s = +1 when the direct pads face +x, else −1 (x = x_ref + s·(u_collar − u_pads));
+        None: the default of ``case_axial_chain``.
+    x_ref_um : float or None
+        Collar position at u = 0 [µm], > 0 (None: the law's zero-load position).
+    pivot : dict or None
+        Pad pivot model table (bearing/pivot.make_pivot); rigid if None.
+    """
 
     kind: Literal["film"] = "film"
     bearing: str = Field(description="Name of a [[bearings]] entry")
@@ -96,7 +125,21 @@ class FilmLinkSpec(_Strict):
 
 
 class SpringLinkSpec(_Strict):
-    """A linear spring and dashpot (support, base)."""
+    """A linear spring and dashpot (support, base).
+
+    Attributes
+    ----------
+    kind : {"spring"}
+        Link type tag.
+    name : str
+        Link name.
+    a, b : str
+        The two nodes joined (b defaults to ground).
+    stiffness_N_m : float
+        Stiffness k >= 0 [N/m].
+    damping_N_s_m : float
+        Viscous damping c >= 0 [N·s/m].
+    """
 
     kind: Literal["spring"] = "spring"
     name: str
@@ -107,7 +150,23 @@ class SpringLinkSpec(_Strict):
 
 
 class LoaderLinkSpec(_Strict):
-    """The static-load source (its load is the case's static load in loader mode)."""
+    """The static-load source (its load is the case's static load in loader mode).
+
+    Attributes
+    ----------
+    kind : {"loader"}
+        Link type tag.
+    name : str
+        Link name.
+    node : str
+        Node pushed.
+    reference : str
+        Node taking the reaction (default ground).
+    stiffness_N_m : float
+        Loader stiffness >= 0 [N/m]: 0 a constant force, inf rigid.
+    direction : {1, -1}
+        Sign of the static load on ``node`` (+1: along +x).
+    """
 
     kind: Literal["loader"] = "loader"
     name: str = "loader"
@@ -122,7 +181,34 @@ ChainLinkSpec = Annotated[Union[FilmLinkSpec, SpringLinkSpec, LoaderLinkSpec],
 
 
 class ChainSpec(_Strict):
-    """The [chain] table: a preset with overrides, or explicit masses and links."""
+    """The [chain] table: a preset with overrides, or explicit masses and links.
+
+    The overrides only apply with a preset; without one, links are required; a preset cannot
+    be combined with explicit masses or links.
+
+    Attributes
+    ----------
+    preset : {"decamillo-rig"} or None
+        Chain preset (``thrustdyn.parameter_sets.rig_chain``).
+    housing_1_mass_kg : float or None
+        Override: bearing #1 carrier + piston mass [kg].
+    loader_stiffness_N_m : float or None
+        Override: loader stiffness [N/m] (0 constant force, inf rigid).
+    housing_2_mass_kg : float or None
+        Override: bearing #2 carrier mass [kg].
+    support_stiffness_N_m : float or None
+        Override: bearing #2 support stiffness [N/m].
+    support_damping_N_s_m : float or None
+        Override: support damping [N·s/m].
+    pivot : dict or None
+        Pad pivot model of every bearing (preset).
+    masses : list of ChainMassSpec
+        Explicit masses (besides the shaft).
+    links : list of FilmLinkSpec, SpringLinkSpec or LoaderLinkSpec
+        Explicit links (discriminated by ``kind``).
+    excitation_node : str
+        Node of the harmonic excitation (default the shaft).
+    """
 
     preset: Literal["decamillo-rig"] | None = None
     housing_1_mass_kg: float | None = Field(None, gt=0)
@@ -184,7 +270,23 @@ def parse_chain_spec(data: dict | ChainSpec | None, source: str = "chain") -> Ch
 
 class RigChainParameters(_Strict):
     """Structural parameters of the rig's axial chain (SI; parameter set
-    ``thrustdyn.parameter_sets.rig_chain``, assumptions C1-C6)."""
+    ``thrustdyn.parameter_sets.rig_chain``, assumptions C1-C6).
+
+    Attributes
+    ----------
+    housing_1_mass_kg : float
+        C1: bearing #1 carrier + piston [kg].
+    loader_stiffness_N_m : float
+        C2: loader stiffness [N/m] (0 constant force, inf rigid).
+    housing_2_mass_kg : float
+        C3: bearing #2 carrier [kg].
+    support_stiffness_N_m : float
+        C4: bearing #2 support stiffness [N/m] (inf rigid).
+    support_damping_N_s_m : float
+        C5: support damping [N·s/m].
+    pivot : dict
+        C6: pad pivots (bearing/pivot.make_pivot table).
+    """
 
     housing_1_mass_kg: float = Field(gt=0, description="C1: bearing #1 carrier + piston [kg]")
     loader_stiffness_N_m: float = Field(ge=0, description="C2: 0 constant force, inf rigid [N/m]")
@@ -238,7 +340,17 @@ def rig_chain_parameters(preset: str = "decamillo-rig", **overrides) -> RigChain
 
 # -- the case file ------------------------------------------------------------------------------
 class OperatingSpec(_Strict):
-    """The [operating] table: the operating point shared by every bearing of the case."""
+    """The [operating] table: the operating point shared by every bearing of the case.
+
+    Attributes
+    ----------
+    speed_rpm : float
+        Shaft speed [rpm], > 0.
+    inlet_temperature_C : float
+        Oil inlet temperature [°C], in (−40, 250).
+    static_load_kN : float
+        Static axial load [kN], >= 0.
+    """
 
     speed_rpm: float = Field(gt=0, description="Shaft speed [rpm]")
     inlet_temperature_C: float = Field(gt=-40, lt=250, description="Oil inlet temperature [°C]")
@@ -246,7 +358,19 @@ class OperatingSpec(_Strict):
 
 
 class BearingSpec(_Strict):
-    """One installed double-sided bearing: a named pad set and its axial clearance."""
+    """One installed double-sided bearing: a named pad set and its axial clearance.
+
+    Attributes
+    ----------
+    name : str
+        Bearing name (referenced by chain links).
+    parameter_set : str
+        Named bearing geometry, e.g. 'decamillo-1'.
+    reverse_parameter_set : str or None
+        Reverse side geometry if different.
+    clearance_um : float
+        Total axial float cl [µm], > 0.
+    """
 
     name: str
     parameter_set: str = Field(description="Named bearing geometry, e.g. 'decamillo-1'")
@@ -257,7 +381,23 @@ class BearingSpec(_Strict):
 class RotorSpec(_Strict):
     """Axial rotor: lumped mass and where the static load is applied; the lateral rig rotor's
     unpublished assumptions (``thrustdyn.parameter_sets.rig_rotor``, A4 and A6), whose
-    defaults are the parameter set's values."""
+    defaults are the parameter set's values.
+
+    Attributes
+    ----------
+    mass_kg : float
+        Axial rotor mass [kg], > 0.
+    static_load_mode : {"loader", "shaft"}
+        'loader': offset of bearing #1 housing transmits the load through both bearings (the
+        rig); 'shaft': thrust applied on the shaft (machines in service).
+    journal_calibration : {"whirl-pair", "two-modes"}
+        A6 reading of the paper's Table 6: backward/forward whirl of the first bending mode,
+        or the first and second bending pairs.
+    journal_stiffness_factor : float
+        Journal stiffness / its calibrated value (A6) [-], in (0, 100].
+    collar_inset_mm : float or None
+        Collar centres from each shaft end [mm], in (0, 850) (None: A4).
+    """
 
     mass_kg: float = Field(gt=0)
     static_load_mode: Literal["loader", "shaft"] = Field(
@@ -277,7 +417,17 @@ class RotorSpec(_Strict):
 
 
 class ExcitationSpec(_Strict):
-    """Harmonic excitation A0·sin(ωt) on the shaft and the swept frequency band."""
+    """Harmonic excitation A0·sin(ωt) on the shaft and the swept frequency band.
+
+    Attributes
+    ----------
+    amplitude_N : float
+        Force amplitude A0 [N], > 0.
+    frequency_min_Hz, frequency_max_Hz : float
+        Swept excitation frequency band [Hz], > 0.
+    harmonics : int
+        Harmonic order H of the harmonic balance, 1 to 40.
+    """
 
     amplitude_N: float = Field(gt=0)
     frequency_min_Hz: float = Field(gt=0)
@@ -286,7 +436,31 @@ class ExcitationSpec(_Strict):
 
 
 class Case(_Strict):
-    """The content of a case file (the one meaning of "case" in thrustdyn)."""
+    """The content of a case file (the one meaning of "case" in thrustdyn).
+
+    Attributes
+    ----------
+    name : str
+        Case name.
+    description : str
+        Free text.
+    lubricant : str
+        Named lubricant (default "ISO VG32").
+    operating : OperatingSpec
+        The [operating] table.
+    bearings : list of BearingSpec
+        The [[bearings]] entries (at least one).
+    rotor : RotorSpec
+        The [rotor] table.
+    excitation : ExcitationSpec
+        The [excitation] table.
+    pad_solver : dict
+        Pad solver options.
+    chain : ChainSpec or None
+        Axial chain (housings, supports, loader); None: no [chain] table.
+    studies : dict
+        Named study settings.
+    """
 
     name: str
     description: str = ""

@@ -12,7 +12,19 @@ import numpy as np
 
 
 def to_jsonable(obj: Any) -> Any:
-    """Convert numpy scalars/arrays, dataclasses, pydantic models and paths to JSON types."""
+    """Convert numpy scalars/arrays, dataclasses, pydantic models and paths to JSON types.
+
+    Parameters
+    ----------
+    obj : Any
+        Value to convert (recursively through dicts, lists and tuples).
+
+    Returns
+    -------
+    Any
+        Dicts (str keys), lists, bool, int, float, str or the object itself when of no
+        listed type; non-finite floats become None, paths strings.
+    """
     if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
         return {f.name: to_jsonable(getattr(obj, f.name)) for f in dataclasses.fields(obj)}
     if hasattr(obj, "model_dump"):

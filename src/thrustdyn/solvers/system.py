@@ -110,6 +110,11 @@ class LoadControlledSystem(MechanicalSystem, Protocol):
     The load may enter as a force (a thrust on the shaft) or kinematically (a loader offsetting
     a housing, with the housing velocity in the squeeze terms): the system decides.
 
+    Attributes
+    ----------
+    n_dof, mass_matrix, static_force, excitation
+        As in :class:`MechanicalSystem` (M [kg], forces [N]).
+
     Methods
     -------
     static_force_at_load(load_N)
