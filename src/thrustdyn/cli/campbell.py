@@ -23,7 +23,25 @@ from thrustdyn.units import m_to_um
 
 
 def parse_pair(field: str, raw: str) -> tuple[float, float]:
-    """'K1,K2' -> (K1, K2) floats."""
+    """'K1,K2' -> (K1, K2) floats.
+
+    Parameters
+    ----------
+    field : str
+        Option name reported by InputError.
+    raw : str
+        Comma list of exactly two numbers (in the option's unit).
+
+    Returns
+    -------
+    tuple of float
+        (K1, K2), bearings #1 and #2.
+
+    Raises
+    ------
+    InputError
+        Unless raw holds exactly two numbers.
+    """
     values = parse_float_list(field, raw)
     if len(values) != 2:
         raise InputError(field, raw, "give two values 'K1,K2' (bearing #1, bearing #2)")
@@ -31,7 +49,27 @@ def parse_pair(field: str, raw: str) -> tuple[float, float]:
 
 
 def run_all_studies(isothermal, workers, json_output, out):
-    """Tables 5 and 6 over the four Table 4 studies, tilting stiffness from the bearing layer."""
+    """Tables 5 and 6 over the four Table 4 studies, tilting stiffness from the bearing layer.
+
+    Parameters
+    ----------
+    isothermal : bool
+        Pad films without the energy equation.
+    workers : int or None
+        Processes for the pad solves.
+    json_output : bool
+        Print the result as JSON (else one text line per study).
+    out : Path or None
+        Folder for ``tilting_study.nc`` (None: nothing written).
+
+    Returns
+    -------
+    dict
+        ``thermal`` and ``studies``: per study its title, paper section, speed [rpm],
+        clearance [µm], tilting stiffness of bearings #1, #2 [N·m/rad] (None when not
+        installed), bending frequencies without and with tilting [Hz] and whirl directions;
+        ``files`` when written.
+    """
     from thrustdyn.studies.table4_tilting import table4_tilting_study
     from thrustdyn.pad.options import PadSolverOptions
 
@@ -65,6 +103,46 @@ def run_all_studies(isothermal, workers, json_output, out):
 
 def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, tilting_raw,
                  from_bearings, isothermal, workers, json_output, out):
+    """Campbell diagram and first bending modes of the rig rotor for one Table 4 study.
+
+    Parameters
+    ----------
+    study_name : str
+        Table 4 study ('axial load', 'axial clearance', 'oil temperature', 'shaft speed' or
+        1-4).
+    speed_min_rpm, speed_max_rpm : float
+        Speed range of the Campbell diagram [rpm].
+    n_speeds : int
+        Number of speeds.
+    n_modes : int
+        Modes per speed.
+    tilting_raw : str or None
+        Collar tilting stiffness 'K1,K2' of bearings #1, #2 [N·m/rad].
+    from_bearings : bool
+        Tilting stiffness from the bearing layer at the study's zero-load equilibrium
+        (exclusive with tilting_raw; neither: no tilting stiffness).
+    isothermal : bool
+        With from_bearings: pad films without the energy equation.
+    workers : int or None
+        Processes for the pad solves.
+    json_output : bool
+        Print the result as JSON (else a text summary).
+    out : Path or None
+        Folder for campbell.nc, modes.nc, bending_table.nc and the figures.
+
+    Returns
+    -------
+    dict
+        The study, journal stiffness [N/m], tilting stiffness [N·m/rad] and its source,
+        rotor mass [kg], the Campbell diagram (speeds [rpm], frequencies [Hz], whirl and
+        damping ratios), the modes at the study speed and the bending table (frequencies
+        without/with tilting [Hz], increase [%]); ``files`` when written.
+
+    Raises
+    ------
+    InputError
+        If both tilting_raw and from_bearings are given.
+    """
     from thrustdyn.case import build_rig_rotor, rig_nodes_for
     from thrustdyn.models.lateral import campbell_diagram
     from thrustdyn.parameter_sets import RIG_ROTOR, get_table4_study
@@ -160,6 +238,13 @@ def _write_outputs(out: Path, rotor, campbell, effect, nodes, study, tilting, re
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``campbell`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("campbell")
     def campbell_command(
         study: str = typer.Option("axial load", "--study",

@@ -37,6 +37,48 @@ def _file_tag(point: dict) -> str:
 
 def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperatures_C, lubricant, isothermal,
                positions, workers, tilt_mode, edge_fraction, tilting, use_cache, json_output, out):
+    """Bearing curves and zero-load equilibrium for every combination of the given values.
+
+    Parameters
+    ----------
+    bearing_name : str
+        Named pad set (both sides unless reverse_name).
+    reverse_name : str or None
+        Named pad set of the reverse side.
+    clearances : list of float
+        Total axial floats cl [µm].
+    speeds : list of float
+        Collar speeds [rpm].
+    inlet_temperatures_C : list of float
+        Oil inlet temperatures [°C].
+    lubricant : str
+        Named lubricant.
+    isothermal : bool
+        Pad films without the energy equation.
+    positions : int
+        Collar positions over the float.
+    workers : int or None
+        Processes for the pad solves.
+    tilt_mode : str
+        Damping with 'free' (massless) or 'frozen' pad tilt.
+    edge_fraction : float
+        Smallest film of the table, as a fraction of cl [-].
+    tilting : bool
+        Also the collar tilting stiffness at the zero-load equilibrium.
+    use_cache : bool
+        Use the on-disk bearing cache.
+    json_output : bool
+        Print the result as JSON (else one text line per point).
+    out : Path or None
+        Folder for one NetCDF per point and the forces, damping and stiffness figures.
+
+    Returns
+    -------
+    dict
+        ``points``: per combination its inputs, the table range [µm], the zero-load
+        equilibrium (x [µm], stiffness [N/m], damping [N·s/m], side loads [N]), the tilting
+        stiffness [N·m/rad] when asked and the NetCDF path when written.
+    """
     from thrustdyn.bearing import collar_tilting_stiffness, compute_curves, zero_load_equilibrium
     from thrustdyn.case import build_bearing
     from thrustdyn.io.jsonable import to_jsonable
@@ -114,6 +156,13 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``curves`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("curves")
     def curves_command(
         bearing: str = typer.Option("decamillo-2", "--bearing", help="Named pad set (both sides)"),

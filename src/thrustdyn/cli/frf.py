@@ -18,7 +18,21 @@ from thrustdyn.units import n_to_kn, hz_to_rad_s, kn_to_n, m_to_um, rad_s_to_hz
 
 
 def equilibrium_summary(cs) -> dict:
-    """Equilibrium, films and linearised modes of a CaseSystem (JSON-able, user units)."""
+    """Equilibrium, films and linearised modes of a CaseSystem (JSON-able, user units).
+
+    Parameters
+    ----------
+    cs : CaseSystem
+        The case's axial system (``thrustdyn.case.case_axial_system``).
+
+    Returns
+    -------
+    dict
+        Model, static load [kN], load mode, excitation amplitude [N], shaft position [µm],
+        undamped natural frequencies [Hz], modes (frequency [Hz], damping ratio, overdamped);
+        when the system has them: films per bearing [µm], the linearised stiffness [N/m],
+        damping [N·s/m], natural frequency [Hz] and damping ratio, housing offsets [µm].
+    """
     from thrustdyn.solvers.linear import linear_modes_at
     from thrustdyn.solvers.static import static_equilibrium
 
@@ -54,7 +68,24 @@ def equilibrium_summary(cs) -> dict:
 
 
 def response_summary(r, dof: int = 0) -> dict:
-    """Peak, folds and bi-stable intervals of a FrequencyResponse in Hz and µm."""
+    """Peak, folds and bi-stable intervals of a FrequencyResponse in Hz and µm.
+
+    Parameters
+    ----------
+    r : FrequencyResponse
+        Result of ``thrustdyn.solvers.continuation.frequency_response``.
+    dof : int, optional
+        Degree of freedom of the peak-to-peak and fold amplitudes.
+
+    Returns
+    -------
+    dict
+        Success and message, point, harmonic and sample counts, the peak (frequency [Hz],
+        amplitude [µm], whether at a range end), the largest peak-to-peak [µm], the smallest
+        film and margin to the table [µm], the folds (frequency [Hz], amplitude [µm], kind),
+        the bi-stable intervals [Hz], whether all points are stable or folds, and the largest
+        share of the highest harmonic [-].
+    """
     return {
         "success": r.success,
         "message": r.message,
@@ -83,7 +114,32 @@ def response_summary(r, dof: int = 0) -> dict:
 def bistable_boundary(cs, r, load_max_kN, omega_range):
     """Fold curves in the static load from the folds of r (solvers.fold_continuation.
     bistable_boundary): the bi-stable region's boundary in the (frequency, load) plane, up to
-    load_max_kN (and down to 0), with its cusp, summarised in kN and Hz."""
+    load_max_kN (and down to 0), with its cusp, summarised in kN and Hz.
+
+    Parameters
+    ----------
+    cs : CaseSystem
+        The case's axial system (its system must have ``with_static_load``).
+    r : FrequencyResponse
+        The response at the case's static load.
+    load_max_kN : float
+        Largest static load of the fold curves [kN] (above the case's).
+    omega_range : tuple of float
+        Excitation frequency range [rad/s].
+
+    Returns
+    -------
+    curves : list or None
+        The fold curves (None when r has no fold).
+    info : dict
+        ``computed``; the cusp (static load [kN], frequency [Hz]), the load range covered
+        [kN], success and message; or the reason it was not computed.
+
+    Raises
+    ------
+    InputError
+        If the model cannot change its static load or load_max_kN does not exceed it.
+    """
     from thrustdyn.errors import InputError
     from thrustdyn.solvers.fold_continuation import bistable_boundary as fold_boundary
 
@@ -110,6 +166,44 @@ def bistable_boundary(cs, r, load_max_kN, omega_range):
 
 def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, positions, isothermal,
             workers, json_output, out, bistable_load_max_kN=None):
+    """Nonlinear frequency response of a case's axial model (HB + continuation + stability).
+
+    Parameters
+    ----------
+    case_name : str
+        Built-in case name or TOML path.
+    load_kN : float or None
+        Static axial load [kN] (None: the case's).
+    f_min_Hz, f_max_Hz : float or None
+        Excitation frequency range [Hz] (None: the case's).
+    harmonics : int or None
+        Harmonic order H (None: the case's).
+    amplitude_N : float or None
+        Excitation amplitude A0 [N] (None: the case's).
+    positions : int
+        Collar positions of the bearing curves.
+    isothermal : bool or None
+        Isothermal pad films (None: the case's pad solver setting).
+    workers : int or None
+        Processes for the bearing curves.
+    json_output : bool
+        Print the summary as JSON (else text).
+    out : Path or None
+        Folder for frf.nc, the figures and the fold curves.
+    bistable_load_max_kN : float, optional
+        Also trace the folds in the static load up to this value [kN].
+
+    Returns
+    -------
+    dict
+        ``case``, ``equilibrium`` (:func:`equilibrium_summary`), ``response``
+        (:func:`response_summary`), ``bistable_boundary`` when asked, ``netcdf`` when written.
+
+    Raises
+    ------
+    InputError
+        If f_max_Hz does not exceed f_min_Hz.
+    """
     from thrustdyn.errors import InputError
     from thrustdyn.case import load_case
     from thrustdyn.solvers.continuation import frequency_response
@@ -191,6 +285,13 @@ def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, posi
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``frf`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("frf")
     def frf(
         case: str = typer.Option("decamillo-rig", "--case", help="Built-in case name or TOML path."),

@@ -25,7 +25,29 @@ def _laws(case, spec, progress: bool, **curve_options):
 
 
 def run_stiffness_study(case, laws, load, out, result):
-    """The rig chain study (studies/chain_stiffness.py) on the case's two bearings."""
+    """The rig chain study (studies/chain_stiffness.py) on the case's two bearings.
+
+    Support stiffness from 1e7 to 1e11 N/m (17 values, geometric).
+
+    Parameters
+    ----------
+    case : Case
+        The case.
+    laws : Mapping[str, AxialForceLaw]
+        Bearing name -> force law.
+    load : float or None
+        Static load [N] (None: the case's).
+    out : Path or None
+        Folder for chain_stiffness.nc and chain_stiffness.png.
+    result : dict
+        Updated in place: ``stiffness_study`` (support and pivot stiffness [N/m], natural
+        frequency [Hz], damping ratio, effective stiffness [N/m], rigid frequency [Hz] and
+        damping ratio) and ``files``.
+
+    Returns
+    -------
+    ChainStiffnessStudy
+    """
     import numpy as np
 
     from thrustdyn.studies.chain_stiffness import chain_stiffness_study
@@ -58,6 +80,37 @@ def run_stiffness_study(case, laws, load, out, result):
 def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_output: bool,
               out: Path | None, stiffness_study: bool = False, positions: int = 41,
               workers: int | None = None, resonate_at_Hz: list[float] | None = None) -> dict:
+    """Linearised axial modes of the case's chain at its static equilibrium.
+
+    Parameters
+    ----------
+    case_name : str
+        Case file or built-in case.
+    rig_chain : bool
+        Without a [chain] table, use the rig chain preset instead of the one-mass model.
+    load_kN : float or None
+        Static load [kN] (None: the case's).
+    json_output : bool
+        Print the result as JSON (else a text table).
+    out : Path or None
+        Folder for modes.nc, equilibrium.nc, modes.png (and the stiffness study).
+    stiffness_study : bool, optional
+        Also run :func:`run_stiffness_study`.
+    positions : int, optional
+        Collar positions of the bearing curves.
+    workers : int, optional
+        Processes for the bearing curves.
+    resonate_at_Hz : list of float, optional
+        Frequencies f [Hz]: report the stiffness k = m·(2πf)² [N/m] the shaft must see.
+
+    Returns
+    -------
+    dict
+        Case, chain kind, static load [N], DOF names, the equilibrium (displacements [m],
+        film positions [m], forces [N], stiffness [N/m], smallest film [m]), the mode
+        records, the undamped frequencies [Hz]; ``files``, ``stiffness_study`` and
+        ``stiffness_to_resonate_N_m`` when asked.
+    """
     from thrustdyn.cli.common import progress_enabled
     from thrustdyn.case import load_case
     from thrustdyn.solvers.linear import linear_modes_at
@@ -134,6 +187,13 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``modes`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("modes")
     def modes(
         case: str = typer.Option("decamillo-rig", "--case", help="Case file or built-in case."),

@@ -78,6 +78,13 @@ def _summary(geometry, sol, inputs, limits, options) -> dict:
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``pad`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("pad")
     def pad(
         bearing: str = typer.Option("decamillo-1", "--bearing", help="Named bearing side (decamillo-1, decamillo-2)."),

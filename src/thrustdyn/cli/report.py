@@ -15,6 +15,25 @@ from thrustdyn.cli.common import JSON_OPTION, emit_json, run_guarded
 
 
 def run_report(out: Path, json_output: bool) -> dict:
+    """Rebuild report.md and report.html from the stage results in a folder.
+
+    Parameters
+    ----------
+    out : Path
+        Folder written by ``thrustdyn run``.
+    json_output : bool
+        Print the result as JSON (else one line).
+
+    Returns
+    -------
+    dict
+        ``out``, the report paths, the stages found and the stages missing.
+
+    Raises
+    ------
+    InputError
+        If out is not a folder.
+    """
     from thrustdyn.errors import InputError
     from thrustdyn.studies.rig import STAGES, stage_records, write_rig_report
 
@@ -35,6 +54,13 @@ def run_report(out: Path, json_output: bool) -> dict:
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``report`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("report")
     def report_command(
         out: Path = typer.Option(..., "--out", help="Folder written by `thrustdyn run`."),

@@ -23,7 +23,18 @@ from thrustdyn.cli.common import (
 
 
 def parse_stages(raw: str | None) -> list[str] | None:
-    """'a,b' -> ['a', 'b'] (None: every stage)."""
+    """'a,b' -> ['a', 'b'] (None: every stage).
+
+    Parameters
+    ----------
+    raw : str or None
+        Comma list of stage names (empty items dropped).
+
+    Returns
+    -------
+    list of str or None
+        The names, or None when raw is None.
+    """
     if raw is None:
         return None
     return [part.strip() for part in raw.split(",") if part.strip()]
@@ -31,6 +42,29 @@ def parse_stages(raw: str | None) -> list[str] | None:
 
 def run_main(case_name: str, out: Path, quick: bool, stages_raw: str | None,
              workers: int | None, json_output: bool) -> dict:
+    """The main job: the rig simulation's stages on a case, data + figures + report.
+
+    Parameters
+    ----------
+    case_name : str
+        Case file (TOML) or built-in case name.
+    out : Path
+        Output folder.
+    quick : bool
+        Small grids (a fast first look, not converged).
+    stages_raw : str or None
+        Comma list of stages (None: all).
+    workers : int or None
+        Processes (None: all cores).
+    json_output : bool
+        Print the summary as JSON (else two lines); progress messages go to stderr.
+
+    Returns
+    -------
+    dict
+        Case, out, quick, per-stage results, the stages computed and read back, the report
+        paths and the elapsed time [s].
+    """
     import time
 
     from thrustdyn.case import load_case
@@ -63,6 +97,13 @@ def run_main(case_name: str, out: Path, quick: bool, stages_raw: str | None,
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``run`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("run")
     def run_command(
         case: str = typer.Option("decamillo-rig", "--case",

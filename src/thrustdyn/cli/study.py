@@ -16,6 +16,31 @@ from thrustdyn.cli.common import JSON_OPTION, emit_json, progress_enabled, run_g
 
 
 def run_study_command(file, out, dask, workers, figures, json_output):
+    """Run a grid or Monte Carlo study file and print or return its summary.
+
+    Parameters
+    ----------
+    file : str
+        Study file (TOML) or built-in study name.
+    out : Path
+        Output folder (point records, study.nc, figures).
+    dask : str or None
+        'local:N' or a scheduler address 'tcp://HOST:PORT' (checked before the study is
+        read); None: local processes.
+    workers : int or None
+        Local processes (None: the CPUs; 1: serial).
+    figures : bool
+        Write the study's PNG figures into out.
+    json_output : bool
+        Print the result as JSON (else a text summary).
+
+    Returns
+    -------
+    dict
+        The summary of ``thrustdyn.studies.results.run_study`` without its dataset (points,
+        computed, reused, runner, seconds, probabilities, statistics, ranges, netcdf), with
+        ``figures`` when written.
+    """
     from thrustdyn.studies.execution import parse_dask
     from thrustdyn.studies.results import run_study
     from thrustdyn.studies.study_file import load_study
@@ -55,6 +80,13 @@ def run_study_command(file, out, dask, workers, figures, json_output):
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``study`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("study")
     def study_command(
         file: str = typer.Argument(..., help="Study file (TOML) or built-in study name"),

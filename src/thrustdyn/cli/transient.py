@@ -21,6 +21,52 @@ from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out
 def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down_s, frequency_Hz,
                   amplitude_N, duration_s, method, points_per_cycle, positions, isothermal,
                   workers, json_output, out):
+    """Time integration of a case's axial model under a trapezoidal load law.
+
+    Parameters
+    ----------
+    case_name : str
+        Built-in case name or TOML path.
+    load_kN : float or None
+        Static load held at the top of the trapezoid [kN] (None: the case's).
+    base_load_kN : float or None
+        Static load before and after the ramps [kN] (None: 0).
+    ramp_up_s, hold_s, ramp_down_s : float
+        Durations of the ramp up, the hold and the ramp down [s].
+    frequency_Hz : float or None
+        Excitation frequency [Hz] (None: the first undamped linearised natural frequency at
+        the base load).
+    amplitude_N : float or None
+        Excitation amplitude A0 [N] (None: the case's).
+    duration_s : float or None
+        Simulated time [s] (None: the end of the load law).
+    method : str
+        Integrator, 'DOP853' or 'RK45'.
+    points_per_cycle : int
+        Output samples per excitation cycle.
+    positions : int
+        Collar positions of the bearing curves.
+    isothermal : bool or None
+        Isothermal pad films (None: the case's pad solver setting).
+    workers : int or None
+        Processes for the bearing curves.
+    json_output : bool
+        Print the summary as JSON (else one line).
+    out : Path or None
+        Folder for transient.nc and the time and envelope figures.
+
+    Returns
+    -------
+    dict
+        Case, model, load mode, excitation frequency [Hz] and amplitude [N], the load law
+        [kN, s], duration [s], method, sample and RHS evaluation counts, largest and final
+        peak-to-peak [µm], smallest film [µm]; ``netcdf`` when written.
+
+    Raises
+    ------
+    InputError
+        For a frequency or duration not > 0, or more than 2 000 000 output samples.
+    """
     from thrustdyn.errors import InputError
     from thrustdyn.case import load_case
     from thrustdyn.solvers.linear import linear_modes_at
@@ -90,6 +136,13 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``transient`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("transient")
     def transient(
         case: str = typer.Option("decamillo-rig", "--case", help="Built-in case name or TOML path."),

@@ -29,6 +29,47 @@ def _parse_values(raw: str | None) -> list[float] | None:
 
 def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_max_Hz, harmonics,
                   positions, isothermal, workers, store, json_output, out):
+    """Sensitivity map of a case over one Table 4 study parameter, resumable from a store.
+
+    Parameters
+    ----------
+    case_name : str
+        Case file or built-in name.
+    study_name : str
+        Table 4 study: load, clearance, temperature, speed.
+    values : str or None
+        Comma list in the parameter's unit (kN, µm, °C, rpm); None: the study's range.
+    at_frequency_Hz : float or None
+        Extract every solution at this excitation frequency [Hz].
+    f_min_Hz, f_max_Hz : float or None
+        Excitation frequency range [Hz] (None: the case's).
+    harmonics : int or None
+        Harmonic order H (None: the case's).
+    positions : int
+        Collar positions of the bearing curves.
+    isothermal : bool
+        Pad films without the energy equation.
+    workers : int
+        Processes (values in parallel).
+    store : Path or None
+        Folder of per-value results (default out/points when out is given).
+    json_output : bool
+        Print the result as JSON (else one line per value).
+    out : Path or None
+        Folder for the map's NetCDF and the figures.
+
+    Returns
+    -------
+    dict
+        Case, study, source, parameter and its units, installed bearings, frequency range
+        [Hz], harmonics, computed and reused counts, store, per-value summaries; ``netcdf``
+        and ``figures`` when written.
+
+    Raises
+    ------
+    InputError
+        Unless 0 < f_min_Hz < f_max_Hz.
+    """
     from thrustdyn.errors import InputError
     from thrustdyn.case import load_case, parse_case
     from thrustdyn.studies.waterfall_case import get_study, study_case, study_sensitivity_map
@@ -95,6 +136,13 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``waterfall`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("waterfall")
     def waterfall_command(
         case: str = typer.Option("decamillo-rig", "--case", help="Case file or built-in name"),
