@@ -21,7 +21,15 @@ SHAFT = "shaft"
 
 @dataclass(frozen=True)
 class CollarSpec:
-    """Where a bearing's collar sits on the rotor: node, face radii [m] (inner, outer)."""
+    """Where a bearing's collar sits on the rotor: node, face radii [m] (inner, outer).
+
+    Attributes
+    ----------
+    node : int
+        Rotor node of the collar.
+    face_radii_m : tuple of float
+        Inner and outer radius of the collar face [m].
+    """
 
     node: int
     face_radii_m: tuple[float, float]
@@ -34,6 +42,36 @@ def coupled_rotor(rotor, collars: dict, laws: dict, *, orientations: dict | None
 
     orientations: {name: ±1} (default +1 for the first bearing, −1 for the others: the one-mass
     model's loader-mode default); pads: {name: housing node} (default ground).
+
+    Parameters
+    ----------
+    rotor : Rotor
+        Lateral FE rotor with journals and disks.
+    collars : dict
+        Bearing name -> CollarSpec.
+    laws : dict
+        Bearing name -> CollarFilmLaw (the same names as collars).
+    orientations : dict, optional
+        Bearing name -> orientation s = ±1.
+    speed_rpm : float, optional
+        Spin speed Ω of the gyroscopic term [rpm].
+    axial_shaft : {"bar", "rigid"}, optional
+        Axial bar elements, or one rigid axial DOF.
+    thrust_N : dict, optional
+        Node -> constant axial thrust [N].
+    masses, links : sequence, optional
+        The axial chain's housings (Mass) and SpringLink / LoaderLink elements.
+    pads : dict, optional
+        Bearing name -> housing node of its pads.
+
+    Returns
+    -------
+    CoupledRotor
+
+    Raises
+    ------
+    InputError
+        Unless laws has one entry per collar.
     """
     names = list(collars)
     if set(names) != set(laws):
@@ -60,6 +98,31 @@ def from_chain(rotor, chain, laws: dict, collars: dict, *, speed_rpm: float = 0.
 
     The chain's thrust on the shaft (shaft load mode) goes to the first collar's node; any other
     link touching the shaft node is refused (the FE rotor replaces it).
+
+    Parameters
+    ----------
+    rotor : Rotor
+        Lateral FE rotor (replaces the chain's shaft mass).
+    chain : AxialChain
+        The axial chain (masses, links, thrust).
+    laws : dict
+        Film link name -> CollarFilmLaw.
+    collars : dict
+        Film link name -> CollarSpec.
+    speed_rpm : float, optional
+        Spin speed Ω of the gyroscopic term [rpm].
+    axial_shaft : {"bar", "rigid"}, optional
+        Axial bar elements, or one rigid axial DOF.
+
+    Returns
+    -------
+    CoupledRotor
+
+    Raises
+    ------
+    InputError
+        For a collar not on the shaft, a film link without law or position, a spring or
+        loader on the shaft, or a cubic spring.
     """
     masses = tuple(m for m in chain.masses if m.name != SHAFT)
     links, attachments = [], []

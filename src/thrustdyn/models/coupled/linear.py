@@ -53,7 +53,17 @@ AXIAL_KIND_FRACTION = 0.8
 
 @dataclass(frozen=True)
 class AxialProbe:
-    """An axial proximity probe on collar ``collar`` (index) at radius_m [m], angle_rad [rad]."""
+    """An axial proximity probe on collar ``collar`` (index) at radius_m [m], angle_rad [rad].
+
+    Attributes
+    ----------
+    collar : int
+        Index of the collar in the system's collars.
+    radius_m : float
+        Radius of the probe on the collar face [m].
+    angle_rad : float
+        Angle of the probe about the axis [rad].
+    """
 
     collar: int
     radius_m: float
@@ -61,7 +71,26 @@ class AxialProbe:
 
 
 def check_probe(system, probe: AxialProbe) -> AxialProbe:
-    """InputError unless the probe faces a collar face (inner < r ≤ outer radius)."""
+    """InputError unless the probe faces a collar face (inner < r ≤ outer radius).
+
+    Parameters
+    ----------
+    system : CoupledRotor
+        The coupled rotor (its collars with face radii).
+    probe : AxialProbe
+        The probe.
+
+    Returns
+    -------
+    AxialProbe
+        The probe, unchanged.
+
+    Raises
+    ------
+    InputError
+        For a bad collar index, a collar without face radii, a radius outside the face or a
+        non-finite angle.
+    """
     if not (isinstance(probe.collar, (int, np.integer)) and 0 <= probe.collar < len(system.collars)):
         raise InputError("probe.collar", probe.collar,
                          f"must be a collar index in [0, {len(system.collars) - 1}]")
@@ -79,7 +108,22 @@ def check_probe(system, probe: AxialProbe) -> AxialProbe:
 
 
 def probe_row(system, probe: AxialProbe) -> np.ndarray:
-    """Row vector P with p = P·z (the probe signal as a linear function of the DOFs)."""
+    """Row vector P with p = P·z (the probe signal as a linear function of the DOFs).
+
+    p = w + r·sin(φ)·θx − r·cos(φ)·θy at the collar node (r the probe radius, φ its angle).
+
+    Parameters
+    ----------
+    system : CoupledRotor
+        The coupled rotor.
+    probe : AxialProbe
+        The probe (checked with :func:`check_probe`).
+
+    Returns
+    -------
+    numpy.ndarray
+        P, shape (n_dof,) [m/m on w, m/rad on the tilts].
+    """
     check_probe(system, probe)
     node = system.collars[probe.collar].node
     P = np.zeros(system.n_dof)
@@ -121,6 +165,31 @@ class CoupledModes:
     axial_probe_participation, probe_amplitude (|p| of the shape normalised to its largest
     response quantity), eigenvalues (for an overdamped pair: the pair's ω_n·(−ζ + i·0) form
     is not a root; ``roots`` holds the one or two real roots), shapes (n_dof, n_modes).
+
+    Attributes
+    ----------
+    speed_rpm : float
+        Rotor speed [rpm].
+    frequency_Hz : numpy.ndarray
+        Mode frequencies [Hz] (damped, or ω_n/2π for overdamped modes).
+    damping_ratio : numpy.ndarray
+        Damping ratios ζ [-].
+    kind : tuple of str
+        Mode classes.
+    overdamped : numpy.ndarray
+        True for real roots.
+    axial_energy_fraction : numpy.ndarray
+        Mass-weighted share z_aᴴM_aa z_a / zᴴMz of the shape in the axial DOFs [-].
+    whirl_ratio : numpy.ndarray
+        Lateral whirl measure (> 0 forward, else backward) [-].
+    axial_probe_participation : numpy.ndarray
+        |p| / largest response quantity of the shape [-] (zeros without a probe).
+    roots : tuple
+        Per mode its eigenvalue(s) [rad/s].
+    shapes : numpy.ndarray
+        Complex mode shapes, shape (n_dof, n_modes).
+    probe : AxialProbe or None
+        The probe of the participation.
     """
 
     speed_rpm: float
@@ -199,6 +268,31 @@ def modes_from_matrices(system, M, K, C, speed_rpm: float, probe: AxialProbe | N
 
     basis: optional reduction R (n_full, n_red) (reduced.ReducedCoupledSystem.basis); the
     eigenproblem is then solved on RᵀMR, RᵀKR, RᵀCR and the shapes mapped back, z = R·y.
+
+    Complex roots λ (Im λ > 0) give f = Im λ/2π, ζ = −Re λ/|λ|; real roots are paired by shape
+    similarity (MAC ≥ 0.5): ω_n = √(λ1·λ2), ζ = −(λ1 + λ2)/(2ω_n) (ζ = 1 for roots of opposite
+    sign), an unpaired real root gives f = |λ|/2π, ζ = 1. A mode is 'axial' when its axial
+    energy fraction is ≥ AXIAL_KIND_FRACTION, 'bending' when ≤ 1 − that, else 'mixed'.
+
+    Parameters
+    ----------
+    system : CoupledRotor
+        The coupled rotor (DOF layout, collars, housings).
+    M, K, C : numpy.ndarray
+        Mass [kg], stiffness [N/m] and damping [N·s/m] matrices on the system's DOFs
+        (C including Ω·G).
+    speed_rpm : float
+        Rotor speed recorded with the modes [rpm].
+    probe : AxialProbe, optional
+        Probe of the participation.
+    max_frequency_Hz : float, optional
+        Keep the modes up to this frequency [Hz].
+    basis : numpy.ndarray, optional
+        Reduction R, shape (n_full, n_red).
+
+    Returns
+    -------
+    CoupledModes
     """
     if basis is not None:
         Mf = M
@@ -278,7 +372,24 @@ def modes_from_matrices(system, M, K, C, speed_rpm: float, probe: AxialProbe | N
 def coupled_modes(system, speed_rpm: float | None = None, probe: AxialProbe | None = None,
                   max_frequency_Hz: float | None = None) -> CoupledModes:
     """Modes of the coupled rotor linearised at its static equilibrium, at speed_rpm (default
-    the system's speed: only Ω·G changes)."""
+    the system's speed: only Ω·G changes).
+
+    Parameters
+    ----------
+    system : CoupledRotor
+        The coupled rotor.
+    speed_rpm : float, optional
+        Speed Ω of the gyroscopic term [rpm], finite and >= 0.
+    probe : AxialProbe, optional
+        Probe of the participation.
+    max_frequency_Hz : float, optional
+        Keep the modes up to this frequency [Hz].
+
+    Returns
+    -------
+    CoupledModes
+        See :func:`modes_from_matrices`.
+    """
     speed = system.speed_rpm if speed_rpm is None else float(speed_rpm)
     if not (np.isfinite(speed) and speed >= 0):
         raise InputError("speed_rpm", speed_rpm, "must be finite and >= 0")
@@ -288,7 +399,15 @@ def coupled_modes(system, speed_rpm: float | None = None, probe: AxialProbe | No
 
 @dataclass(frozen=True)
 class CoupledCampbell:
-    """Modes vs speed up to max_frequency_Hz (a ragged set: per speed a CoupledModes)."""
+    """Modes vs speed up to max_frequency_Hz (a ragged set: per speed a CoupledModes).
+
+    Attributes
+    ----------
+    speed_rpm : numpy.ndarray
+        Speeds [rpm].
+    modes : tuple of CoupledModes
+        The modes at each speed.
+    """
 
     speed_rpm: np.ndarray
     modes: tuple
@@ -330,7 +449,27 @@ def coupled_campbell(system, speed_min_rpm: float = 6000.0, speed_max_rpm: float
     reduction_cutoff_Hz: solve each speed on the Craig–Bampton basis with fixed-interface
     modes below this frequency (reduced.py; collar DOFs exact), shapes mapped back; None: the
     full model. A cut-off of 5× max_frequency_Hz keeps the modes below max_frequency_Hz to
-    better than 1e-4 on the rig (tested)."""
+    better than 1e-4 on the rig (tested).
+
+    Parameters
+    ----------
+    system : CoupledRotor
+        The coupled rotor.
+    speed_min_rpm, speed_max_rpm : float, optional
+        Speed range [rpm], 0 <= min <= max.
+    n_speeds : int, optional
+        Number of speeds, >= 1.
+    probe : AxialProbe, optional
+        Probe of the participation.
+    max_frequency_Hz : float, optional
+        Keep the modes up to this frequency [Hz].
+    reduction_cutoff_Hz : float, optional
+        Cut-off of the fixed-interface modes of the reduction [Hz].
+
+    Returns
+    -------
+    CoupledCampbell
+    """
     if not (np.isfinite(speed_min_rpm) and np.isfinite(speed_max_rpm)
             and 0 <= speed_min_rpm <= speed_max_rpm):
         raise InputError("speed range", (speed_min_rpm, speed_max_rpm), "need 0 <= min <= max")
@@ -355,6 +494,21 @@ class Receptance:
 
     input: 'axial force' [m/N], 'lateral force' [m/N] or 'unbalance' [m/(kg·m)] (response per
     unit m·e, the force m·e·Ω² rotating forward at Ω = the frequency; the speed follows it).
+
+    Attributes
+    ----------
+    frequency_Hz : numpy.ndarray
+        Frequencies [Hz], shape (n_freq,).
+    probe : numpy.ndarray
+        Complex probe receptance, shape (n_freq,) [per unit input, as above].
+    collar_axial : numpy.ndarray
+        Collar axial receptance w, shape (n_freq, n_collars) [per unit input].
+    collar_tilt_x, collar_tilt_y : numpy.ndarray
+        Collar tilt receptances θx, θy, shape (n_freq, n_collars) [rad/N or rad/(kg·m)].
+    input : str
+        'axial force', 'lateral force' or 'unbalance'.
+    node : int
+        Rotor node of the input.
     """
 
     frequency_Hz: np.ndarray
@@ -388,6 +542,28 @@ def receptance(system, frequency_Hz, input: str, node: int, probe: AxialProbe) -
     'axial force': b on w; 'lateral force': b on u; both at the system's speed.
     'unbalance': b = Ω²·(1, −i) on (u, v) (force m·e·Ω²·(cos Ωt, sin Ωt) = Re(b e^{iΩt})),
     Ω = 2πf, the gyroscopic term at Ω too.
+
+    Parameters
+    ----------
+    system : CoupledRotor
+        The coupled rotor (linearised at its static equilibrium).
+    frequency_Hz : float or array_like
+        Frequencies f >= 0 [Hz].
+    input : str
+        'axial force', 'lateral force' or 'unbalance'.
+    node : int
+        Rotor node of the input.
+    probe : AxialProbe
+        The probe of the ``probe`` output.
+
+    Returns
+    -------
+    Receptance
+
+    Raises
+    ------
+    InputError
+        For a negative or non-finite frequency, an unknown input or a node outside the rotor.
     """
     f = np.atleast_1d(np.asarray(frequency_Hz, dtype=float))
     if np.any(f < 0) or not np.all(np.isfinite(f)):

@@ -45,6 +45,22 @@ class ReducedCoupledSystem:
     full: the CoupledRotor; n_modes: fixed-interface modes kept (None: those below cutoff_Hz);
     cutoff_Hz: frequency cut-off of the kept modes [Hz]; excitation_N: f_exc on the FULL DOFs
     (default: the full system's).
+
+    Attributes
+    ----------
+    full : CoupledRotor
+        The full coupled rotor.
+    n_modes : int or None
+        Fixed-interface modes kept (>= 0).
+    cutoff_Hz : float or None
+        Cut-off frequency of the kept modes [Hz] (> 0; used when n_modes is None).
+    excitation_N : numpy.ndarray or None
+        f_exc on the full DOFs [N].
+
+    Raises
+    ------
+    InputError
+        If both n_modes and cutoff_Hz are None, or either is invalid.
     """
 
     full: object
@@ -196,7 +212,23 @@ class ReducedCoupledSystem:
 
 def reduce(full, n_modes: int | None = None, cutoff_Hz: float | None = 2000.0,
            excitation_N=None) -> ReducedCoupledSystem:
-    """Craig–Bampton reduction of a CoupledRotor (see ReducedCoupledSystem)."""
+    """Craig–Bampton reduction of a CoupledRotor (see ReducedCoupledSystem).
+
+    Parameters
+    ----------
+    full : CoupledRotor
+        The full coupled rotor.
+    n_modes : int, optional
+        Fixed-interface modes kept (None: those below cutoff_Hz).
+    cutoff_Hz : float, optional
+        Cut-off frequency of the kept modes [Hz].
+    excitation_N : array_like, optional
+        f_exc on the full DOFs [N] (None: the full system's).
+
+    Returns
+    -------
+    ReducedCoupledSystem
+    """
     return ReducedCoupledSystem(full, n_modes, cutoff_Hz,
                                 None if excitation_N is None else np.asarray(excitation_N, float))
 
@@ -220,6 +252,19 @@ class CoupledFrequencyResponse:
     (n_points, H+1): mean and |amplitude| of each harmonic kω of the probe signal [m];
     collar_axial_harmonics_m, collar_tilt_harmonics_rad (n_points, n_collars, H+1): the same for
     each collar's axial displacement and tilt magnitude √(θx_k² + θy_k²) in its bearing frame.
+
+    Attributes
+    ----------
+    response : FrequencyResponse
+        The response on the reduced DOFs.
+    probe_harmonics_m : numpy.ndarray
+        Probe signal harmonics, shape (n_points, H+1) [m].
+    collar_axial_harmonics_m : numpy.ndarray
+        Collar axial harmonics, shape (n_points, n_collars, H+1) [m].
+    collar_tilt_harmonics_rad : numpy.ndarray
+        Collar tilt harmonics, shape (n_points, n_collars, H+1) [rad].
+    probe : AxialProbe
+        The probe.
     """
 
     response: object
@@ -261,6 +306,25 @@ def nonlinear_response(system: ReducedCoupledSystem, frequency_range_Hz, probe: 
 
     frequency_range_Hz: (f_min, f_max) of the excitation; options go to
     solvers.continuation.frequency_response (ds, ds_max, stability_method, ...).
+
+    Parameters
+    ----------
+    system : ReducedCoupledSystem
+        The reduced system.
+    frequency_range_Hz : tuple of float
+        Excitation frequency range (f_min, f_max) [Hz].
+    probe : AxialProbe
+        The probe (its largest reduced-DOF entry is the response DOF of the continuation).
+    harmonics : int, optional
+        Harmonic order H.
+    stability : bool, optional
+        Compute the Floquet stability.
+    **options
+        Passed to ``frequency_response``.
+
+    Returns
+    -------
+    CoupledFrequencyResponse
     """
     from thrustdyn.solvers.continuation import frequency_response
 
@@ -284,7 +348,17 @@ def nonlinear_response(system: ReducedCoupledSystem, frequency_range_Hz, probe: 
 
 @dataclass(frozen=True)
 class ProbeSpectrum:
-    """One-sided amplitude spectrum of the probe signal over a time window (mean removed)."""
+    """One-sided amplitude spectrum of the probe signal over a time window (mean removed).
+
+    Attributes
+    ----------
+    frequency_Hz : numpy.ndarray
+        Frequencies of the bins [Hz].
+    amplitude_m : numpy.ndarray
+        Amplitudes [m].
+    excitation_frequency_Hz : float or None
+        Excitation frequency [Hz], when known.
+    """
 
     frequency_Hz: np.ndarray
     amplitude_m: np.ndarray
@@ -306,7 +380,34 @@ def probe_spectrum(time_response, system: ReducedCoupledSystem, probe: AxialProb
                    t_start_s: float | None = None, excitation_frequency_Hz: float | None = None,
                    n_samples: int = 4096) -> ProbeSpectrum:
     """Spectrum of the probe signal of a TimeResponse on [t_start, t_end], resampled uniformly
-    (Hann window, amplitude-corrected): sub- and super-harmonics of the excitation show here."""
+    (Hann window, amplitude-corrected): sub- and super-harmonics of the excitation show here.
+
+    A = 2·|FFT(p·w)| / Σw, w the Hann window, on n_samples uniform samples of p − mean(p).
+
+    Parameters
+    ----------
+    time_response : TimeResponse
+        Time integration of the reduced system (t_s [s], x_m on the reduced DOFs).
+    system : ReducedCoupledSystem
+        The reduced system.
+    probe : AxialProbe
+        The probe.
+    t_start_s : float, optional
+        Start of the window [s] (default the first time).
+    excitation_frequency_Hz : float, optional
+        Recorded with the spectrum [Hz].
+    n_samples : int, optional
+        Uniform samples of the window.
+
+    Returns
+    -------
+    ProbeSpectrum
+
+    Raises
+    ------
+    InputError
+        If t_start_s is outside [t_0, t_end).
+    """
     t = np.asarray(time_response.t_s)
     x = np.asarray(time_response.x_m)
     p = system.probe_row(probe) @ x

@@ -50,7 +50,26 @@ AXIAL_SHAFT = ("bar", "rigid")
 
 def bar_element_matrices(length_m: float, mass_area_m2: float, stiffness_area_m2: float,
                          young_Pa: float, density_kg_m3: float) -> tuple[np.ndarray, np.ndarray]:
-    """Consistent mass ρA L/6·[[2,1],[1,2]] [kg] and stiffness EA/L·[[1,−1],[−1,1]] [N/m]."""
+    """Consistent mass ρA L/6·[[2,1],[1,2]] [kg] and stiffness EA/L·[[1,−1],[−1,1]] [N/m].
+
+    Parameters
+    ----------
+    length_m : float
+        Element length L [m].
+    mass_area_m2 : float
+        Cross-section area of the mass A [m²].
+    stiffness_area_m2 : float
+        Cross-section area of the stiffness A [m²].
+    young_Pa : float
+        Young's modulus E [Pa].
+    density_kg_m3 : float
+        Density ρ [kg/m³].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (M_e [kg], K_e [N/m]), each (2, 2).
+    """
     m = density_kg_m3 * mass_area_m2 * length_m / 6.0
     k = young_Pa * stiffness_area_m2 / length_m
     return m * np.array([[2.0, 1.0], [1.0, 2.0]]), k * np.array([[1.0, -1.0], [-1.0, 1.0]])
@@ -63,6 +82,23 @@ class CollarAttachment:
     law: CollarFilmLaw (bearing/collar_law.py); orientation s = ±1; x_ref_m: collar position at
     z = 0 (default: the law's zero-force position); pads: the housing node ("ground" or a
     mass name); face_radii_m: inner and outer radius of the collar face [m] (probe checks).
+
+    Attributes
+    ----------
+    name : str
+        Bearing name.
+    node : int
+        Rotor node of the collar.
+    law : CollarFilmLaw
+        The collar's film law.
+    orientation : int
+        s = ±1.
+    x_ref_m : float or None
+        Collar position at z = 0 [m].
+    pads : str
+        Housing node of the pads.
+    face_radii_m : tuple of float or None
+        Inner and outer radius of the collar face [m].
     """
 
     name: str
@@ -423,7 +459,24 @@ class CoupledRotor:
 
 
 def excitation_vector(system: CoupledRotor, kind: str, node: int, amplitude_N: float):
-    """f_exc on the DOFs: 'axial' (w), 'lateral_x' (u) or 'lateral_y' (v) at a node [N]."""
+    """f_exc on the DOFs: 'axial' (w), 'lateral_x' (u) or 'lateral_y' (v) at a node [N].
+
+    Parameters
+    ----------
+    system : CoupledRotor
+        The coupled rotor.
+    kind : str
+        'axial', 'lateral_x' or 'lateral_y'.
+    node : int
+        Rotor node.
+    amplitude_N : float
+        Force amplitude [N], finite.
+
+    Returns
+    -------
+    numpy.ndarray
+        f_exc, shape (n_dof,) [N].
+    """
     dof = {"axial": "w", "lateral_x": "u", "lateral_y": "v"}.get(kind)
     if dof is None:
         raise InputError("kind", kind, "must be 'axial', 'lateral_x' or 'lateral_y'")
