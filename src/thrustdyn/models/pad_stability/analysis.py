@@ -68,6 +68,19 @@ class PadStabilityResult:
     modes: every mode, sorted by frequency; least_damped: the mode of smallest damping ratio;
     stable: every growth rate < 0. operating_point: films, loads and 3×3 film coefficients of
     each side; system: the assembled M, C, K.
+
+    Attributes
+    ----------
+    modes : tuple of Mode
+        Every mode, sorted by frequency.
+    operating_point : OperatingPoint
+        The static state (collar position [m], load [N], each side's pads).
+    system : LinearSystem
+        The assembled M [kg, kg·m²], C, K.
+    rotor_mass_kg : float
+        Axial rotor mass lumped at the collar [kg].
+    inputs : dict
+        The inputs of the analysis (JSON-able).
     """
 
     modes: tuple[Mode, ...]
@@ -156,7 +169,35 @@ def _nonneg(name, value):
 def pad_sets(operating_point: OperatingPoint, *, pad_inertia_kg_m2=None, pad_mass_kg=None,
              pad_thickness_m=None, pivot_damping_N_s_m: float = 0.0,
              tilt_damping_N_m_s_rad: float = 0.0) -> tuple[PadSet, PadSet]:
-    """The linear pad sets of both sides at an operating point (see :func:`pad_stability`)."""
+    """The linear pad sets of both sides at an operating point (see :func:`pad_stability`).
+
+    Parameters
+    ----------
+    operating_point : OperatingPoint
+        The static state of both sides.
+    pad_inertia_kg_m2 : float or (float, float), optional
+        Pitch (and roll) inertia of a pad about its pivot [kg·m²] (> 0); default: the
+        geometry's J_pad.
+    pad_mass_kg : float, optional
+        Pad mass [kg] (> 0); needed, or pad_thickness_m, with a compliant pivot only.
+    pad_thickness_m : float, optional
+        Pad thickness t [m]: m = ρ·A·t (:func:`pad_mass_from_thickness`).
+    pivot_damping_N_s_m : float, optional
+        Viscous damping of the pivot in translation [N·s/m] (>= 0).
+    tilt_damping_N_m_s_rad : float, optional
+        Viscous damping of the pad tilts [N·m·s/rad] (>= 0).
+
+    Returns
+    -------
+    tuple of PadSet
+        (direct, reverse).
+
+    Raises
+    ------
+    InputError
+        For a missing or invalid inertia, a compliant pivot without pad mass, a bad mass or a
+        negative damping.
+    """
     out = []
     for state in operating_point.sides:
         j_pitch, j_roll = _inertias(state.geometry, pad_inertia_kg_m2, state.side)

@@ -58,6 +58,30 @@ class PadSet:
 
     K, C: one pad's restoring film coefficients (3×3, q = (h_p, pitch, roll));
     pad_mass_kg is used only with a finite pivot stiffness (None with a rigid pivot).
+
+    Attributes
+    ----------
+    side : str
+        'direct' or 'reverse'.
+    n_pads : int
+        Number of pads N.
+    sign : float
+        dh/dx of the side's films: +1 direct, −1 reverse.
+    K : numpy.ndarray
+        Film stiffness of one pad (3×3): rows (W [N], M_pitch, M_roll [N·m]), columns
+        (h_p [m], pitch, roll [rad]).
+    C : numpy.ndarray
+        Film damping of one pad (3×3), same rows and columns [per s].
+    pitch_inertia_kg_m2, roll_inertia_kg_m2 : float
+        Pad tilt inertias about the pivot [kg·m²].
+    pivot_stiffness_N_m : float
+        Pivot stiffness [N/m] (inf: rigid, no axial pad DOF).
+    pad_mass_kg : float or None
+        Pad mass [kg].
+    pivot_damping_N_s_m : float
+        Pivot translation damping [N·s/m].
+    tilt_damping_N_m_s_rad : float
+        Pad tilt damping [N·m·s/rad].
     """
 
     side: str
@@ -80,7 +104,21 @@ class PadSet:
 
 @dataclasses.dataclass(frozen=True)
 class Dof:
-    """One coordinate of the assembled system."""
+    """One coordinate of the assembled system.
+
+    Attributes
+    ----------
+    body : str
+        "collar" or "pad".
+    side : str
+        "collar", "direct" or "reverse".
+    pad : int
+        Pad index on its side (−1 for the collar).
+    coordinate : str
+        "axial" [m], "pitch" or "roll" [rad].
+    mass : float
+        Mass [kg] (axial) or inertia [kg·m²] (tilts) on the diagonal of M.
+    """
 
     body: str          # "collar" or "pad"
     side: str          # "collar", "direct", "reverse"
@@ -91,7 +129,21 @@ class Dof:
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class LinearSystem:
-    """M·ü + C·u̇ + K·u = 0 of the collar and its pads, with the meaning of each DOF."""
+    """M·ü + C·u̇ + K·u = 0 of the collar and its pads, with the meaning of each DOF.
+
+    Attributes
+    ----------
+    mass : numpy.ndarray
+        M, diagonal (n, n) [kg, kg·m²].
+    damping : numpy.ndarray
+        C (n, n) [N·s/m, N·m·s/rad and couplings].
+    stiffness : numpy.ndarray
+        K (n, n) [N/m, N·m/rad and couplings].
+    dofs : tuple of Dof
+        Meaning of each coordinate.
+    pad_sets : tuple of PadSet
+        The pad sets assembled.
+    """
 
     mass: np.ndarray
     damping: np.ndarray
@@ -125,6 +177,21 @@ def assemble(pad_sets, rotor_mass_kg: float | None) -> LinearSystem:
     """Assemble M, C, K of the collar (mass rotor_mass_kg) and every pad of pad_sets.
 
     rotor_mass_kg None: the collar is held (ξ ≡ 0, no collar DOF): the pads alone.
+
+    Per pad, the local coordinates (ξ collar, w pad axial, α pitch, β roll) map to the film
+    coordinates by h_p = s·ξ − w, pitch = α, roll = β (s the side's sign); the pad adds
+    Tᵀ·K·T and Tᵀ·C·T, the pivot spring k_p and damping on w, the tilt damping on α, β.
+
+    Parameters
+    ----------
+    pad_sets : sequence of PadSet
+        The pads of each side.
+    rotor_mass_kg : float or None
+        Collar (rotor) axial mass [kg], finite and > 0.
+
+    Returns
+    -------
+    LinearSystem
     """
     dofs: list[Dof] = []
     if rotor_mass_kg is not None:
@@ -168,7 +235,29 @@ def assemble(pad_sets, rotor_mass_kg: float | None) -> LinearSystem:
 
 @dataclasses.dataclass(frozen=True)
 class Mode:
-    """One eigenvalue λ of the linear system and what moves in it."""
+    """One eigenvalue λ of the linear system and what moves in it.
+
+    Attributes
+    ----------
+    eigenvalue : complex
+        λ [rad/s] (real part the growth rate [1/s]).
+    frequency_Hz : float
+        |Im λ|/2π [Hz].
+    damping_ratio : float
+        ζ = −Re λ/|λ| [-].
+    growth_rate_1_s : float
+        σ = Re λ [1/s].
+    kind : str
+        One of KINDS: the coordinate group with most of the modal kinetic energy.
+    side : str
+        'direct', 'reverse', 'both' or 'collar' (the side holding the pads' energy).
+    wave_number : int
+        Dominant circumferential wave number of the pad pattern (0: in phase).
+    energy_fractions : dict
+        Shares of the modal kinetic energy per group [-].
+    shape : numpy.ndarray
+        Displacement eigenvector on the DOFs.
+    """
 
     eigenvalue: complex
     frequency_Hz: float
@@ -198,7 +287,23 @@ class Mode:
 
 
 def eigenvalues(system: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
-    """(λ, u): every finite eigenvalue of the pencil and its displacement eigenvector (columns)."""
+    """(λ, u): every finite eigenvalue of the pencil and its displacement eigenvector (columns).
+
+    Generalised eigenproblem A·z = λ·B·z with A = [[0, I], [−K, −C]], B = [[I, 0], [0, M]],
+    z = (u, λu).
+
+    Parameters
+    ----------
+    system : LinearSystem
+        The assembled system.
+
+    Returns
+    -------
+    lam : numpy.ndarray
+        Finite eigenvalues λ [rad/s].
+    u : numpy.ndarray
+        Displacement parts of the eigenvectors, shape (n, n_finite).
+    """
     n = system.mass.shape[0]
     A = np.block([[np.zeros((n, n)), np.eye(n)], [-system.stiffness, -system.damping]])
     B = np.block([[np.eye(n), np.zeros((n, n))], [np.zeros((n, n)), system.mass]])
@@ -271,7 +376,18 @@ def _side_label(sides: dict) -> str:
 
 
 def modes(system: LinearSystem) -> tuple[Mode, ...]:
-    """Every mode (one per conjugate pair, Im λ ≥ 0; real λ all kept), sorted by frequency."""
+    """Every mode (one per conjugate pair, Im λ ≥ 0; real λ all kept), sorted by frequency.
+
+    Parameters
+    ----------
+    system : LinearSystem
+        The assembled system.
+
+    Returns
+    -------
+    tuple of Mode
+        Sorted by frequency [Hz], then growth rate [1/s].
+    """
     lam, u = eigenvalues(system)
     scale = np.max(np.abs(lam)) if lam.size else 1.0
     keep = lam.imag >= -1e-12 * scale
@@ -280,5 +396,15 @@ def modes(system: LinearSystem) -> tuple[Mode, ...]:
 
 
 def least_damped(mode_list) -> Mode:
-    """The mode of smallest damping ratio (it loses stability first: ζ < 0 ⇔ σ > 0)."""
+    """The mode of smallest damping ratio (it loses stability first: ζ < 0 ⇔ σ > 0).
+
+    Parameters
+    ----------
+    mode_list : iterable of Mode
+        The modes.
+
+    Returns
+    -------
+    Mode
+    """
     return min(mode_list, key=lambda m: m.damping_ratio)

@@ -31,7 +31,27 @@ MODEL_PARAMETERS = {"load_N": "N", "rotor_mass_kg": "kg", "pad_inertia_kg_m2": "
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class StabilityMap:
-    """Least damped mode over (first, second): arrays of shape (n_first, n_second)."""
+    """Least damped mode over (first, second): arrays of shape (n_first, n_second).
+
+    Attributes
+    ----------
+    first, second : str
+        Names of the two swept parameters (units in BEARING_PARAMETERS / MODEL_PARAMETERS).
+    first_values, second_values : numpy.ndarray
+        Their values, in those units.
+    frequency_Hz : numpy.ndarray
+        Frequency of the least damped mode [Hz].
+    damping_ratio : numpy.ndarray
+        Its damping ratio [-].
+    growth_rate_1_s : numpy.ndarray
+        Its growth rate Re λ [1/s].
+    kind : numpy.ndarray
+        Its kind, an index into KINDS (−1: not solved).
+    solved : numpy.ndarray
+        True where the point was solved.
+    inputs : dict
+        The inputs of the map (JSON-able).
+    """
 
     first: str
     first_values: np.ndarray

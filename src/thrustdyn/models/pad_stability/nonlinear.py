@@ -33,7 +33,17 @@ from thrustdyn.pad import pad_grid, solve_pad_film
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class FreeResponse:
-    """Time history of the free response: t_s (n,), u (n_dof, n) in the DOFs of ``system``."""
+    """Time history of the free response: t_s (n,), u (n_dof, n) in the DOFs of ``system``.
+
+    Attributes
+    ----------
+    t_s : numpy.ndarray
+        Times [s], shape (n,).
+    u : numpy.ndarray
+        Displacements [m, rad], shape (n_dof, n).
+    system : object
+        The system whose DOFs u is on.
+    """
 
     t_s: np.ndarray
     u: np.ndarray
@@ -120,7 +130,24 @@ def free_response(operating_point, system, u0, v0, t_end_s: float, *, bearing,
 
 
 def mode_initial_state(mode, amplitude: float, coordinate: int | None = None):
-    """(u0, v0) = ε·(Re v, Re λv) of a mode, scaled so the largest |u| (or u[coordinate]) is ε."""
+    """(u0, v0) = ε·(Re v, Re λv) of a mode, scaled so the largest |u| (or u[coordinate]) is ε.
+
+    Parameters
+    ----------
+    mode : Mode
+        The mode (eigenvalue λ, shape v).
+    amplitude : float
+        ε, in the unit of the reference coordinate [m or rad].
+    coordinate : int, optional
+        Index of the reference coordinate (default the largest |v|).
+
+    Returns
+    -------
+    u0 : numpy.ndarray
+        Initial displacements [m, rad].
+    v0 : numpy.ndarray
+        Initial velocities [m/s, rad/s].
+    """
     v = mode.shape
     ref = v[int(np.argmax(np.abs(v)))] if coordinate is None else v[coordinate]
     v = v / ref * amplitude
@@ -128,7 +155,26 @@ def mode_initial_state(mode, amplitude: float, coordinate: int | None = None):
 
 
 def fit_damped_oscillation(t_s, y) -> tuple[float, float]:
-    """(σ [1/s], ω [rad/s]) of y ≈ A·e^{σt}·cos(ωt + φ) by least squares (ω = 0: A·e^{σt})."""
+    """(σ [1/s], ω [rad/s]) of y ≈ A·e^{σt}·cos(ωt + φ) by least squares (ω = 0: A·e^{σt}).
+
+    Start: ω from the zero crossings (none below three crossings: the pure exponential fit),
+    σ from a line through log|y|; the oscillating fit is tried from eight phases, the best
+    kept.
+
+    Parameters
+    ----------
+    t_s : array_like
+        Times [s].
+    y : array_like
+        Signal (any unit).
+
+    Returns
+    -------
+    sigma : float
+        Growth rate σ [1/s].
+    omega : float
+        Angular frequency ω >= 0 [rad/s].
+    """
     t = np.asarray(t_s, float)
     y = np.asarray(y, float)
     # start from zero crossings and the log-envelope of the peaks

@@ -42,6 +42,29 @@ class SideState:
     K, C: restoring film coefficients of one pad, rows (W [N], M_pitch, M_roll [N·m]),
     columns (h_p [m], pitch, roll [rad]); pivot_stiffness_N_m: tangent stiffness of one pad's
     pivot at its load (inf: rigid).
+
+    Attributes
+    ----------
+    side : str
+        'direct' or 'reverse'.
+    geometry : PadGeometry
+        The side's pads.
+    film_m : float
+        Film at the pivot [m].
+    pad_load_N : float
+        Load of one pad [N].
+    pivot_deflection_m : float
+        Pivot deflection at that load [m].
+    pivot_stiffness_N_m : float
+        Tangent pivot stiffness [N/m] (inf: rigid).
+    K : numpy.ndarray
+        Restoring film stiffness of one pad (3×3) [N/m, N/rad, N·m/m, N·m/rad].
+    C : numpy.ndarray
+        Restoring film damping of one pad (3×3) [N·s/m, N·s/rad, N·m·s/m, N·m·s/rad].
+    solution : PadSolution
+        The pad film solution.
+    load_slope_N_m : float
+        −dW/dh of one pad used by the last Newton step [N/m].
     """
 
     side: str
@@ -68,7 +91,23 @@ class SideState:
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class OperatingPoint:
-    """The collar position x_m [m] carrying load_N [N] and the state of both sides' pads."""
+    """The collar position x_m [m] carrying load_N [N] and the state of both sides' pads.
+
+    Attributes
+    ----------
+    x_m : float
+        Collar position from the direct side [m].
+    load_N : float
+        Net static thrust [N].
+    clearance_m : float
+        Total axial float cl [m].
+    direct, reverse : SideState
+        The two sides.
+    thermal_perturbation : bool
+        K is the quasi-static THD stiffness (else frozen temperature).
+    newton_iterations : int
+        Iterations of the equilibrium solve.
+    """
 
     x_m: float
     load_N: float
@@ -84,7 +123,20 @@ class OperatingPoint:
 
 
 def check_pad_geometry(geometry: PadGeometry, side: str) -> None:
-    """InputError if the pivot lies outside the pad (0 < θ_p/β < 1, 0 < radial fraction < 1)."""
+    """InputError if the pivot lies outside the pad (0 < θ_p/β < 1, 0 < radial fraction < 1).
+
+    Parameters
+    ----------
+    geometry : PadGeometry
+        The pads (pivot_offset θ_p/β [-], pivot_radial_fraction [-]).
+    side : str
+        Side name used in the error's field.
+
+    Raises
+    ------
+    InputError
+        Unless both fractions are finite and in (0, 1).
+    """
     for name in ("pivot_offset", "pivot_radial_fraction"):
         value = getattr(geometry, name)
         if not (math.isfinite(value) and 0.0 < value < 1.0):
@@ -92,7 +144,25 @@ def check_pad_geometry(geometry: PadGeometry, side: str) -> None:
 
 
 def effective_pivot(bearing, pivot):
-    """The pivot model used: the argument, else the bearing's, else rigid."""
+    """The pivot model used: the argument, else the bearing's, else rigid.
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        The bearing (its ``pivot``).
+    pivot : PivotModel, dict or None
+        Override: a pivot model, or a table for :func:`thrustdyn.bearing.pivot.make_pivot`.
+
+    Returns
+    -------
+    PivotModel
+        With ``deflection_m`` [m] and ``stiffness_N_m`` [N/m] of the pad load [N].
+
+    Raises
+    ------
+    InputError
+        For an object without a ``stiffness_N_m`` method.
+    """
     chosen = pivot if pivot is not None else bearing.pivot
     if chosen is None:
         return RigidPivot()
@@ -117,7 +187,25 @@ def thermal_stiffness(bearing, geometry, solution: PadSolution, relative_step: f
     Centred differences of frozen-tilt solves of the pad layer at q ± Δq_j, each with its own
     settled THD temperature field (the film's thermal response taken as instantaneous, the
     opposite bound to the frozen-temperature K). Steps: relative_step·h_p for the film and
-    relative_step·h_p/R_o for the tilts.
+    relative_step·h_p/R_o for the tilts:
+
+        K_T[:, j] = −(Q(q + Δq_j) − Q(q − Δq_j)) / (2Δq_j),   Q = ∫ p·(1, arm_pitch, arm_roll) dA.
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        The bearing (lubricant, speed, inlet temperature, pad options).
+    geometry : PadGeometry
+        The pad.
+    solution : PadSolution
+        The pad's static solution q = (h_p [m], pitch, roll [rad]).
+    relative_step : float, optional
+        Relative finite-difference step [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        K_T (3×3): rows (W [N], M_pitch, M_roll [N·m]), columns (h_p [m], pitch, roll [rad]).
     """
     grid = pad_grid(geometry, bearing.pad_options)
     arms = (np.ones(grid.shape), grid.pitch_arm_m, grid.roll_arm_m)
