@@ -34,7 +34,19 @@ def _axis(name, values):
 def plot_stability_map(stability_map, title: str | None = None) -> Figure:
     """Two panels over (first, second): the least damped mode's frequency [Hz] and damping
     ratio, the ζ = 0 contour (stability threshold) where it is crossed, and the points where
-    the least damped mode is a pad mode marked."""
+    the least damped mode is a pad mode marked.
+
+    Parameters
+    ----------
+    stability_map : StabilityMap
+        The map (first parameter on the y axis, second on the x axis).
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     m = stability_map
     ylabel, y = _axis(m.first, m.first_values)
     xlabel, x = _axis(m.second, m.second_values)

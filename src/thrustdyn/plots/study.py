@@ -35,7 +35,19 @@ def _point_dims(ds) -> tuple[str, ...]:
 
 
 def plot_grid_line(ds, name: str):
-    """One output vs the single grid field (NaN where it failed)."""
+    """One output vs the single grid field (NaN where it failed).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A grid study's dataset (one point dimension).
+    name : str
+        The output variable (its units from its attributes).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     (dim,) = _point_dims(ds)
     fig, ax = plt.subplots(figsize=(6.0, 4.0), constrained_layout=True)
     ax.plot(ds[dim].values, ds[name].values, "o-")
@@ -45,7 +57,19 @@ def plot_grid_line(ds, name: str):
 
 
 def plot_grid_map(ds, name: str):
-    """One output over the first two grid fields (further fields at their first value)."""
+    """One output over the first two grid fields (further fields at their first value).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A grid study's dataset (two or more point dimensions).
+    name : str
+        The output variable (its units from its attributes).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     dims = _point_dims(ds)
     da = ds[name].isel({d: 0 for d in dims[2:]})
     y, x = dims[0], dims[1]
@@ -58,7 +82,21 @@ def plot_grid_map(ds, name: str):
 
 
 def plot_histogram(ds, name: str):
-    """Histogram of one scalar output over the samples where it was computed."""
+    """Histogram of one scalar output over the samples where it was computed.
+
+    Bins: max(5, min(40, ⌊√n⌋ + 1)) for n finite samples; the mean is marked.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A Monte Carlo study's dataset.
+    name : str
+        The output variable (its units from its attributes).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     y = ds[name].values.astype(float)
     y = y[np.isfinite(y)]
     fig, ax = plt.subplots(figsize=(6.0, 4.0), constrained_layout=True)
@@ -72,7 +110,17 @@ def plot_histogram(ds, name: str):
 
 
 def plot_sensitivity(ds):
-    """Spearman rank correlation of each scalar output with each sampled input (bars)."""
+    """Spearman rank correlation of each scalar output with each sampled input (bars).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A Monte Carlo study's dataset with ``spearman`` over (output, input) [-].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     rho = ds["spearman"].values
     outputs, inputs = list(ds["output"].values), list(ds["input"].values)
     fig, ax = plt.subplots(figsize=(7.5, 0.6 + 0.45 * len(outputs) * max(1, len(inputs)) ** 0.5),
