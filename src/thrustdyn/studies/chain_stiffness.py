@@ -33,7 +33,25 @@ PADS_PER_BEARING = {"bearing-1": 6, "bearing-2": 8}
 
 
 def resonance_stiffness_N_m(frequency_Hz, mass_kg: float):
-    """Stiffness a mass must see to resonate at f: k = m·(2πf)² [N/m]."""
+    """Stiffness a mass must see to resonate at f: k = m·(2πf)² [N/m].
+
+    Parameters
+    ----------
+    frequency_Hz : float or array_like
+        Resonance frequency f > 0 [Hz].
+    mass_kg : float
+        Mass m > 0 [kg].
+
+    Returns
+    -------
+    numpy.ndarray
+        k [N/m], the shape of frequency_Hz.
+
+    Raises
+    ------
+    InputError
+        Unless f > 0 and m > 0.
+    """
     f = np.asarray(frequency_Hz, dtype=float)
     if np.any(f <= 0) or not mass_kg > 0:
         raise InputError("frequency_Hz / mass_kg", (frequency_Hz, mass_kg), "must be > 0")
@@ -45,6 +63,25 @@ def side_curves(law: AxialForceLaw, n_pads: int | None = None):
 
     Supports the bearing layer's BearingCurves (per-side tables) and the analytic
     InverseSquareBearing (W = W0·(h0/h)², C = C0·(h0/h)³).
+
+    Parameters
+    ----------
+    law : AxialForceLaw
+        BearingCurves, or a law with reference_film_m, reference_load_N and
+        reference_damping_N_s_m.
+    n_pads : int, optional
+        Pads per side (needed for an analytic law; a BearingCurves carries its own).
+
+    Returns
+    -------
+    tuple
+        ((W, C) direct, (W, C) reverse, n_pads): W(s) -> (side load [N], dW/ds [N/m]) and
+        C(s) -> (side damping [N·s/m], dC/ds [N·s/m²]) of the side's film position s [m].
+
+    Raises
+    ------
+    InputError
+        For another law, or an analytic law without n_pads.
     """
     if hasattr(law, "direct") and hasattr(law.direct, "load_curve"):
         sides = [(side.load_curve, side.damping_curve) for side in (law.direct, law.reverse)]
@@ -77,7 +114,30 @@ def _film_range(side_force) -> tuple[float, float] | None:
 
 def with_linear_pivots(law: AxialForceLaw, pad_stiffness_N_m: float,
                        n_pads: int | None = None) -> AxialForceLaw:
-    """The law with a linear pivot of stiffness k_p [N/m] under every pad (inf: the law itself)."""
+    """The law with a linear pivot of stiffness k_p [N/m] under every pad (inf: the law itself).
+
+    With a table range (x_min_m), the pivoted law's range is narrowed to the positions whose
+    films lie inside both sides' tables.
+
+    Parameters
+    ----------
+    law : AxialForceLaw
+        BearingCurves or InverseSquareBearing (see :func:`side_curves`).
+    pad_stiffness_N_m : float
+        Pivot stiffness per pad k_p [N/m] (inf: rigid).
+    n_pads : int, optional
+        Pads per side (analytic laws).
+
+    Returns
+    -------
+    AxialForceLaw
+        A PivotedForceLaw, or law itself for k_p = inf.
+
+    Raises
+    ------
+    InputError
+        If the pivots are so soft that no collar position stays inside the film tables.
+    """
     if math.isinf(pad_stiffness_N_m):
         return law
     (wd, cd), (wr, cr), n = side_curves(law, n_pads)
@@ -104,6 +164,20 @@ def shaft_mode_index(modes, mass_matrix: np.ndarray, shaft_index: int = 0) -> in
     A shaft-dominated (share ≥ 1/2) oscillating mode is preferred to overdamped ones: the
     pairing of the real roots of several overdamped modes is not unique, and an overdamped
     mode does not resonate.
+
+    Parameters
+    ----------
+    modes : LinearModes
+        Modes of the chain (shapes, overdamped).
+    mass_matrix : numpy.ndarray
+        M [kg].
+    shaft_index : int, optional
+        DOF of the shaft.
+
+    Returns
+    -------
+    int
+        Index of the shaft mode.
     """
     shares = []
     for j in range(modes.shapes.shape[1]):
@@ -119,6 +193,26 @@ def shaft_receptance_peak(mass, stiffness, damping, shaft_index: int = 0,
     """Frequency [Hz] and value [m/N] of the peak of the shaft's driving-point receptance
     |H_ss(ω)|, H = (K − ω²M + iωC)⁻¹, on a log grid refined by a parabola in log f, and
     whether it is a resonance (an interior maximum; else the static end of the band).
+
+    Parameters
+    ----------
+    mass, stiffness, damping : numpy.ndarray
+        M [kg], K [N/m], C [N·s/m].
+    shaft_index : int, optional
+        DOF of the shaft.
+    band_Hz : tuple of float, optional
+        Frequency band of the grid [Hz].
+    n_grid : int, optional
+        Points of the log grid.
+
+    Returns
+    -------
+    frequency_Hz : float
+        Peak frequency [Hz].
+    receptance_m_N : float
+        Peak |H_ss| [m/N].
+    resonant : bool
+        True for an interior maximum.
     """
     from thrustdyn.solvers.linear import receptance
 
@@ -139,7 +233,43 @@ def shaft_receptance_peak(mass, stiffness, damping, shaft_index: int = 0,
 
 @dataclass(frozen=True)
 class ChainStiffnessStudy:
-    """Shaft mode of the rig chain on a (pivot stiffness × support stiffness) grid."""
+    """Shaft mode of the rig chain on a (pivot stiffness × support stiffness) grid.
+
+    Attributes
+    ----------
+    support_stiffness_N_m : numpy.ndarray
+        Support stiffness of bearing #2 [N/m], (n_support,).
+    pivot_stiffness_N_m : numpy.ndarray
+        Per-pad pivot stiffness [N/m], (n_pivot,); inf = rigid pivots.
+    natural_frequency_Hz : numpy.ndarray
+        Shaft mode frequency [Hz], (n_pivot, n_support).
+    damping_ratio : numpy.ndarray
+        Its damping ratio [-].
+    undamped_frequency_Hz : numpy.ndarray
+        Undamped shaft mode frequency [Hz].
+    effective_stiffness_N_m : numpy.ndarray
+        k_eff = m_s·ω_n² [N/m].
+    overdamped : numpy.ndarray
+        True where the shaft mode is overdamped.
+    peak_frequency_Hz : numpy.ndarray
+        Peak of the shaft's receptance |H_ss| [Hz].
+    peak_receptance_m_N : numpy.ndarray
+        Its value [m/N].
+    resonant : numpy.ndarray
+        False where |H_ss| has no interior peak.
+    rigid_frequency_Hz : float
+        One-mass model (rigid housings, loader, pivots) at the same load [Hz].
+    rigid_damping_ratio : float
+        Its damping ratio [-].
+    rigid_stiffness_N_m : float
+        Its stiffness on the shaft, K[0, 0] of the linearised one-mass chain [N/m].
+    shaft_mass_kg : float
+        Shaft mass m_s [kg].
+    static_load_N : float
+        Static load [N].
+    parameters : dict
+        The chain parameters used (RigChainParameters, SI).
+    """
 
     support_stiffness_N_m: np.ndarray
     pivot_stiffness_N_m: np.ndarray
@@ -209,6 +339,32 @@ def chain_stiffness_study(
     laws: the two rig bearings by name (bearing #1 on the loader first). The other chain values
     (housing masses, loader stiffness, support damping) come from ``parameters`` (None: the
     rig preset, thrustdyn.case.rig_chain_parameters()).
+
+    Parameters
+    ----------
+    laws : Mapping[str, AxialForceLaw]
+        The two bearings' force laws by name.
+    shaft_mass_kg : float
+        Shaft mass m_s [kg].
+    static_load_N : float, optional
+        Static load [N].
+    support_stiffness_N_m : array_like, optional
+        Support stiffness values of bearing #2 [N/m] (> 0).
+    pivot_stiffness_N_m : array_like, optional
+        Per-pad pivot stiffness values [N/m] (> 0; inf rigid).
+    parameters : RigChainParameters, optional
+        The other chain values.
+    n_pads : Mapping[str, int], optional
+        Pads per side by bearing name (default PADS_PER_BEARING).
+
+    Returns
+    -------
+    ChainStiffnessStudy
+
+    Raises
+    ------
+    InputError
+        Unless two laws are given and every stiffness is > 0.
     """
     parameters = rig_chain_parameters() if parameters is None else parameters
     names = list(laws)
@@ -262,7 +418,24 @@ def chain_stiffness_study(
 
 
 def shaft_mode_index_undamped(modes, mass_matrix: np.ndarray, shaft_index: int = 0) -> int:
-    """Undamped mode with the largest kinetic-energy share in the shaft."""
+    """Undamped mode with the largest kinetic-energy share in the shaft.
+
+    Share m_s·φ_s² / (φᵀMφ) of each undamped shape φ.
+
+    Parameters
+    ----------
+    modes : LinearModes
+        Modes of the chain (undamped_shapes).
+    mass_matrix : numpy.ndarray
+        M [kg].
+    shaft_index : int, optional
+        DOF of the shaft.
+
+    Returns
+    -------
+    int
+        Index of the undamped shaft mode.
+    """
     phi = modes.undamped_shapes
     total = np.einsum("im,ij,jm->m", phi, mass_matrix, phi)
     return int(np.argmax(mass_matrix[shaft_index, shaft_index] * phi[shaft_index] ** 2 / total))
@@ -270,7 +443,20 @@ def shaft_mode_index_undamped(modes, mass_matrix: np.ndarray, shaft_index: int =
 
 # -- from a case file ---------------------------------------------------------------------------
 def case_chain_spec(case, rig_chain: bool = False) -> ChainSpec | None:
-    """The case's [chain] table; with rig_chain and no table, the rig preset (defaults C1–C6)."""
+    """The case's [chain] table; with rig_chain and no table, the rig preset (defaults C1–C6).
+
+    Parameters
+    ----------
+    case : Case
+        The case.
+    rig_chain : bool, optional
+        Without a [chain] table, use the rig preset.
+
+    Returns
+    -------
+    ChainSpec or None
+        None: no table and no preset (the one-mass model).
+    """
     spec = parse_chain_spec(case.chain)
     if spec is None and rig_chain:
         spec = ChainSpec(preset="decamillo-rig")
@@ -279,7 +465,25 @@ def case_chain_spec(case, rig_chain: bool = False) -> ChainSpec | None:
 
 def case_chain(case, laws: Mapping[str, AxialForceLaw], spec: ChainSpec | None = None,
                static_load_N: float | None = None, excitation: bool = True):
-    """The AxialChain of a case: its [chain] (or ``spec``), else the one-mass model as a chain."""
+    """The AxialChain of a case: its [chain] (or ``spec``), else the one-mass model as a chain.
+
+    Parameters
+    ----------
+    case : Case
+        The case (rotor mass, load mode, bearings' order, excitation).
+    laws : Mapping[str, AxialForceLaw]
+        Bearing name -> force law.
+    spec : ChainSpec, optional
+        The chain table (None: the one-mass model).
+    static_load_N : float, optional
+        Static load [N] (None: the case's).
+    excitation : bool, optional
+        Apply the case's excitation amplitude [N] (else 0).
+
+    Returns
+    -------
+    AxialChain
+    """
     load = kn_to_n(case.operating.static_load_kN) if static_load_N is None else static_load_N
     amplitude = case.excitation.amplitude_N if excitation else 0.0
     names = [b.name for b in case.bearings]

@@ -45,7 +45,18 @@ RECORD_VERSION = 1
 
 # -- keys and records -------------------------------------------------------------------------
 def point_settings(settings) -> dict:
-    """The settings that change a point's result (the batch size does not)."""
+    """The settings that change a point's result (the batch size does not).
+
+    Parameters
+    ----------
+    settings : StudySettings
+        The study's settings.
+
+    Returns
+    -------
+    dict
+        ``settings.model_dump()`` without ``batch_points``.
+    """
     return settings.model_dump(exclude={"batch_points"})
 
 
@@ -127,7 +138,19 @@ class RecordStore:
 # -- batches ----------------------------------------------------------------------------------
 def bearing_group(case) -> str:
     """Hash of the case fields that reach its bearing curves (points with equal ones share
-    their curves)."""
+    their curves).
+
+    Parameters
+    ----------
+    case : Case
+        A point's case (lubricant, speed, inlet temperature, bearings, pad solver, chain are
+        hashed).
+
+    Returns
+    -------
+    str
+        The first 16 hex digits of the SHA-256 of their canonical JSON.
+    """
     from thrustdyn.bearing.cache import canonical
 
     data = case.model_dump()
@@ -250,6 +273,16 @@ def _write_lock_name() -> str:
 def parse_dask(value: str | None) -> tuple[str, Any] | None:
     """('local', N) for 'local:N', ('address', ADDRESS) for a scheduler address, None for None.
 
+    Parameters
+    ----------
+    value : str or None
+        The --dask option.
+
+    Returns
+    -------
+    tuple or None
+        ('local', N) or ('address', ADDRESS).
+
     Raises
     ------
     InputError
@@ -274,7 +307,19 @@ def parse_dask(value: str | None) -> tuple[str, Any] | None:
 @dataclass
 class Runner:
     """An open executor: kind ('serial', 'processes', 'dask'), its worker count and the
-    concurrent.futures-style executor (None: serial in this process)."""
+    concurrent.futures-style executor (None: serial in this process).
+
+    Attributes
+    ----------
+    kind : str
+        'serial', 'processes' or 'dask'.
+    n_workers : int
+        Number of workers.
+    executor : Any
+        The executor (None: serial).
+    description : str
+        Human-readable description of the runner.
+    """
 
     kind: str
     n_workers: int

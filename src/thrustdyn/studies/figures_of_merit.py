@@ -286,6 +286,18 @@ OUTPUTS: dict[str, Output] = {o.name: o for o in (
 def check_outputs(names, field: str = "outputs") -> list[str]:
     """The output names, checked against :data:`OUTPUTS`.
 
+    Parameters
+    ----------
+    names : iterable of str
+        Output names.
+    field : str, optional
+        Field name reported by InputError.
+
+    Returns
+    -------
+    list of str
+        The names, in order.
+
     Raises
     ------
     InputError
@@ -303,6 +315,15 @@ def check_outputs(names, field: str = "outputs") -> list[str]:
 def check_case_outputs(names, case, field: str = "outputs") -> None:
     """Outputs that model the rig rotor need at most two bearings (bearing k at collar k).
 
+    Parameters
+    ----------
+    names : iterable of str
+        Output names (keys of OUTPUTS).
+    case : Case
+        The case.
+    field : str, optional
+        Field name reported by InputError.
+
     Raises
     ------
     InputError
@@ -315,7 +336,22 @@ def check_case_outputs(names, case, field: str = "outputs") -> None:
 
 
 def output_size(name: str, case, settings) -> int | None:
-    """Length of a vector output for a case (None: a scalar)."""
+    """Length of a vector output for a case (None: a scalar).
+
+    Parameters
+    ----------
+    name : str
+        Output name (a key of OUTPUTS).
+    case : Case
+        The case (its number of bearings).
+    settings : StudySettings
+        The study's settings (n_bending_modes).
+
+    Returns
+    -------
+    int or None
+        The number of bearings, of bending modes, or None for a scalar output.
+    """
     dim = OUTPUTS[name].dim
     if dim is None:
         return None
