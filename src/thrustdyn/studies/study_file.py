@@ -70,7 +70,17 @@ class _Strict(BaseModel):
 
 
 class NormalSpec(_Strict):
-    """Normal distribution N(mean, std²) (mean None: the case's value)."""
+    """Normal distribution N(mean, std²) (mean None: the case's value).
+
+    Attributes
+    ----------
+    distribution : {"normal"}
+        Tag.
+    mean : float or None
+        Mean, in the case field's unit.
+    std : float
+        Standard deviation (> 0), in the case field's unit.
+    """
 
     distribution: Literal["normal"]
     mean: float | None = None
@@ -78,7 +88,15 @@ class NormalSpec(_Strict):
 
 
 class UniformSpec(_Strict):
-    """Uniform distribution over [low, high]."""
+    """Uniform distribution over [low, high].
+
+    Attributes
+    ----------
+    distribution : {"uniform"}
+        Tag.
+    low, high : float
+        Bounds (high > low), in the case field's unit.
+    """
 
     distribution: Literal["uniform"]
     low: float
@@ -93,7 +111,21 @@ class UniformSpec(_Strict):
 
 class ToleranceSpec(_Strict):
     """nominal ± plus_minus (or ± plus_minus_percent of nominal); uniform over the band, or
-    normal with the band as ±3σ."""
+    normal with the band as ±3σ.
+
+    Attributes
+    ----------
+    distribution : {"tolerance"}
+        Tag.
+    nominal : float or None
+        Nominal value, in the case field's unit (None: the case's value).
+    plus_minus : float or None
+        Half-width of the band (> 0), in the case field's unit.
+    plus_minus_percent : float or None
+        Half-width as a percentage of nominal [%], in (0, 100); exactly one of the two.
+    shape : {"uniform", "normal"}
+        Distribution over the band.
+    """
 
     distribution: Literal["tolerance"]
     nominal: float | None = None
@@ -109,7 +141,15 @@ class ToleranceSpec(_Strict):
 
 
 class ChoiceSpec(_Strict):
-    """Equally likely values (numbers or names)."""
+    """Equally likely values (numbers or names).
+
+    Attributes
+    ----------
+    distribution : {"choice"}
+        Tag.
+    values : list of float, str or bool
+        The values (at least one), in the case field's unit.
+    """
 
     distribution: Literal["choice"]
     values: list[Union[float, str, bool]] = Field(min_length=1)
@@ -120,7 +160,17 @@ Distribution = Annotated[Union[NormalSpec, UniformSpec, ToleranceSpec, ChoiceSpe
 
 
 class MonteCarloSpec(_Strict):
-    """The [monte_carlo] table: sample count, seed, and a distribution per case field."""
+    """The [monte_carlo] table: sample count, seed, and a distribution per case field.
+
+    Attributes
+    ----------
+    samples : int
+        Number of samples, 1 to 1 000 000.
+    seed : int
+        Random seed (>= 0).
+    inputs : dict
+        Dotted case field -> NormalSpec, UniformSpec, ToleranceSpec or ChoiceSpec.
+    """
 
     samples: int = Field(ge=1, le=1_000_000)
     seed: int = Field(ge=0)
@@ -128,7 +178,19 @@ class MonteCarloSpec(_Strict):
 
 
 class StudySettings(_Strict):
-    """The [settings] table: how each point is computed."""
+    """The [settings] table: how each point is computed.
+
+    Attributes
+    ----------
+    n_positions : int
+        Collar positions per bearing curve, 5 to 401.
+    n_bending_modes : int
+        Rig bending modes kept, 1 to 20.
+    near_bending_fraction : float
+        axial_near_bending when |f_axial/f_bending − 1| <= this [-], in (0, 1).
+    batch_points : int or None
+        Largest number of points per task (None: about a quarter of the points per worker).
+    """
 
     n_positions: int = Field(41, ge=5, le=401, description="Collar positions per bearing curve")
     n_bending_modes: int = Field(4, ge=1, le=20, description="Rig bending modes kept")
@@ -140,7 +202,29 @@ class StudySettings(_Strict):
 
 
 class StudyFile(_Strict):
-    """The content of a study file."""
+    """The content of a study file.
+
+    Exactly one of ``grid`` and ``monte_carlo``; every grid field has values.
+
+    Attributes
+    ----------
+    name : str or None
+        Study name.
+    description : str
+        Free text.
+    case : str
+        Built-in case name or case file (relative to the study file).
+    outputs : list of str
+        Output names (keys of figures_of_merit.OUTPUTS).
+    fixed : dict
+        Dotted case field -> value set at every point.
+    grid : dict or None
+        Dotted case field -> values (one dimension per field, in file order).
+    monte_carlo : MonteCarloSpec or None
+        The samples.
+    settings : StudySettings
+        How each point is computed.
+    """
 
     name: str | None = None
     description: str = ""
@@ -305,6 +389,20 @@ def apply_fields(data: dict, changes: dict[str, Any], where: str) -> dict:
 
 def field_value(data: dict, path: str, where: str) -> Any:
     """The value of a dotted case field (the same at every place it addresses).
+
+    Parameters
+    ----------
+    data : dict
+        A case's data (``Case.model_dump()``).
+    path : str
+        Dotted case field name (e.g. ``bearings.clearance_um``).
+    where : str
+        Name of the study-file entry, reported by InputError.
+
+    Returns
+    -------
+    Any
+        The field's value, in the case field's unit.
 
     Raises
     ------

@@ -35,13 +35,25 @@ class _Strict(BaseModel):
 
 
 class PadMapSettings(_Strict):
-    """[studies.pad_maps]: side_load_kN, the load of one side (all pads) [kN]."""
+    """[studies.pad_maps]: side_load_kN, the load of one side (all pads) [kN].
+
+    Attributes
+    ----------
+    side_load_kN : float
+        Load of one side (all pads) of Figs. 8-9 [kN], > 0.
+    """
 
     side_load_kN: float = Field(10.0, gt=0, description="Load of one side (all pads), Figs. 8-9")
 
 
 class CurveSettings(_Strict):
-    """[studies.bearing_curves]: n_positions, collar positions per curve."""
+    """[studies.bearing_curves]: n_positions, collar positions per curve.
+
+    Attributes
+    ----------
+    n_positions : int
+        Collar positions per curve, 5 to 401.
+    """
 
     n_positions: int = Field(41, ge=5, le=401, description="Collar positions per curve")
 
@@ -49,7 +61,21 @@ class CurveSettings(_Strict):
 class ResponseSettings(_Strict):
     """[studies.frequency_response]: the Fig. 12 load family [kN], the maps' frequency grid,
     harmonics (None: the case's [excitation]) and the backbones (points, largest amplitude as
-    a fraction of the smallest film margin at rest)."""
+    a fraction of the smallest film margin at rest).
+
+    Attributes
+    ----------
+    load_family_kN : list of float
+        Static loads of the Fig. 12 family [kN].
+    n_frequencies : int
+        Points of the maps' common frequency grid.
+    harmonics : int or None
+        Harmonic order H, 1 to 40 (None: the case's [excitation]).
+    backbone_points : int
+        Points per backbone.
+    backbone_max_fraction : float
+        Largest backbone amplitude / smallest film margin at rest [-], in (0, 1).
+    """
 
     load_family_kN: list[float] = Field(
         [0.0, 2.0, 4.0, 6.0, 8.0, 10.0], min_length=1,
@@ -64,7 +90,17 @@ class ResponseSettings(_Strict):
 
 class StudyValues(_Strict):
     """The values of one Table 4 study (in its parameter's unit: kN, µm, °C, rpm) and the
-    fixed excitation frequency of its Fig. 14 extraction [Hz] (None: chosen by the stage)."""
+    fixed excitation frequency of its Fig. 14 extraction [Hz] (None: chosen by the stage).
+
+    Attributes
+    ----------
+    values : list of float
+        The study's values [kN, µm, °C or rpm].
+    at_frequency_Hz : float or None
+        Fixed excitation frequency of the Fig. 14 extraction [Hz] (None: the linearised
+        natural frequency at the nominal value if in the band, else the crest frequency
+        there).
+    """
 
     values: list[float] = Field(min_length=1)
     at_frequency_Hz: float | None = Field(
@@ -79,7 +115,19 @@ def _values(start, stop, step):
 
 class WaterfallSettings(_Strict):
     """[studies.waterfalls]: the values of the four Table 4 studies (load [kN], clearance
-    [µm], inlet temperature [°C], speed [rpm])."""
+    [µm], inlet temperature [°C], speed [rpm]).
+
+    Attributes
+    ----------
+    load : StudyValues
+        Static loads [kN].
+    clearance : StudyValues
+        Total axial floats [µm].
+    temperature : StudyValues
+        Oil inlet temperatures [°C].
+    speed : StudyValues
+        Shaft speeds [rpm].
+    """
 
     load: StudyValues = StudyValues(values=_values(0.0, 10.0, 1.0))
     clearance: StudyValues = StudyValues(values=[260.0, 345.0, 430.0, 515.0, 600.0])
@@ -88,7 +136,17 @@ class WaterfallSettings(_Strict):
 
 
 class LateralSettings(_Strict):
-    """[studies.lateral]: speed range [rpm] and points of the Campbell diagram, modes kept."""
+    """[studies.lateral]: speed range [rpm] and points of the Campbell diagram, modes kept.
+
+    Attributes
+    ----------
+    speed_min_rpm, speed_max_rpm : float
+        Speed range of the Campbell diagram [rpm].
+    n_speeds : int
+        Number of speeds (>= 2).
+    n_modes : int
+        Modes kept per speed, 2 to 40.
+    """
 
     speed_min_rpm: float = Field(6000.0, ge=0)
     speed_max_rpm: float = Field(15000.0, gt=0)
@@ -98,7 +156,15 @@ class LateralSettings(_Strict):
 
 class ChainSettings(_Strict):
     """[studies.chain]: support stiffnesses of bearing #2 [N/m] and per-pad pivot
-    stiffnesses [N/m] (inf = rigid) of the chain stiffness study."""
+    stiffnesses [N/m] (inf = rigid) of the chain stiffness study.
+
+    Attributes
+    ----------
+    support_stiffness_N_m : list of float
+        Support stiffness values of bearing #2 [N/m].
+    pivot_stiffness_N_m : list of float
+        Per-pad pivot stiffness values [N/m] (inf = rigid).
+    """
 
     support_stiffness_N_m: list[float] = Field(
         [float(v) for v in np.geomspace(1e7, 1e11, 9)], min_length=1)
@@ -110,7 +176,25 @@ class ChainSettings(_Strict):
 
 class TransientSettings(_Strict):
     """[studies.transient]: the trapezoidal load law (level [kN], phases [s]) and the time
-    integrator (method, rtol, stored samples per excitation cycle)."""
+    integrator (method, rtol, stored samples per excitation cycle).
+
+    Attributes
+    ----------
+    level_kN : float
+        Top of the trapezoid, from 0 kN [kN].
+    lead_s : float
+        Time at 0 kN before the ramp up [s].
+    ramp_up_s, hold_s, ramp_down_s : float
+        Durations of the ramp up, the hold and the ramp down [s].
+    tail_s : float
+        Time at 0 kN after the ramp down [s].
+    method : str
+        solve_ivp method (DOP853 or RK45).
+    rtol : float
+        Relative tolerance of the integrator [-].
+    points_per_cycle : int
+        Stored samples per excitation cycle (>= 8).
+    """
 
     level_kN: float = Field(10.0, gt=0, description="Top of the trapezoid (from 0 kN)")
     lead_s: float = Field(0.02, ge=0, description="At 0 kN before the ramp up")
@@ -124,7 +208,19 @@ class TransientSettings(_Strict):
 
 
 class RigSettings(_Strict):
-    """Every choice of the main job; the case's [studies] table overrides any of them."""
+    """Every choice of the main job; the case's [studies] table overrides any of them.
+
+    Attributes
+    ----------
+    pad_maps : PadMapSettings
+    bearing_curves : CurveSettings
+    frequency_response : ResponseSettings
+    waterfalls : WaterfallSettings
+    lateral : LateralSettings
+    chain : ChainSettings
+    transient : TransientSettings
+        The settings of each stage (its [studies.<stage>] table).
+    """
 
     pad_maps: PadMapSettings = PadMapSettings()
     bearing_curves: CurveSettings = CurveSettings()

@@ -55,7 +55,13 @@ class SummaryRow:
 
 @dataclass(frozen=True)
 class SummaryData:
-    """The summary stage's result: one SummaryRow per Table 4 study (STUDIES order)."""
+    """The summary stage's result: one SummaryRow per Table 4 study (STUDIES order).
+
+    Attributes
+    ----------
+    rows : tuple of SummaryRow
+        Per study: axial natural frequency (nominal, min, max) and bending frequencies [Hz].
+    """
 
     rows: tuple[SummaryRow, ...]
 

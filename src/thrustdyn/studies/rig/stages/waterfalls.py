@@ -76,7 +76,13 @@ class StudyMap:
 
 @dataclass(frozen=True)
 class WaterfallsData:
-    """The waterfalls stage's result: one StudyMap per Table 4 study (STUDIES order)."""
+    """The waterfalls stage's result: one StudyMap per Table 4 study (STUDIES order).
+
+    Attributes
+    ----------
+    maps : tuple of StudyMap
+        Per study its sensitivity map and file name.
+    """
 
     maps: tuple[StudyMap, ...]
 
