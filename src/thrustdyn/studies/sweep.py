@@ -25,14 +25,40 @@ from thrustdyn.netcdf import load_dataset, save_dataset
 
 
 def point_key(point: dict[str, Any], fixed: dict[str, Any] | None = None) -> str:
-    """Stable 16-hex-digit key of a sweep point and the study's fixed inputs."""
+    """Stable 16-hex-digit key of a sweep point and the study's fixed inputs.
+
+    Parameters
+    ----------
+    point : dict
+        The point's keyword arguments.
+    fixed : dict, optional
+        What every point shares (identifies the study).
+
+    Returns
+    -------
+    str
+        The first 16 hex digits of the SHA-256 of the sorted JSON of both (non-JSON values
+        by ``str``).
+    """
     text = json.dumps({"point": point, "fixed": fixed or {}}, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
 @dataclass(frozen=True)
 class SweepResult:
-    """Datasets of every point, in the order of the points, and how many were reused."""
+    """Datasets of every point, in the order of the points, and how many were reused.
+
+    Attributes
+    ----------
+    datasets : list of xarray.Dataset
+        One per point, in order.
+    computed : int
+        Points computed by this call.
+    reused : int
+        Points read back from the store.
+    store : Path
+        The store folder.
+    """
 
     datasets: list[xr.Dataset]
     computed: int
@@ -60,6 +86,35 @@ def run_sweep(
     fn must be picklable (a module-level function) when workers > 1 or an executor is given.
     workers=1 runs serially in this process; executor (e.g. dask.distributed.Client(...)
     .get_executor()) overrides workers. Returns the datasets in the order of points.
+
+    Parameters
+    ----------
+    fn : callable
+        fn(**point) -> xarray.Dataset.
+    points : sequence of dict
+        The points (at least one).
+    store : str or Path
+        Folder of the results, one ``<point_key>.nc`` per point (created; existing entries
+        are read back, not recomputed).
+    fixed : dict, optional
+        The study's fixed inputs (part of every key).
+    workers : int or None, optional
+        Local processes (None: a default process pool; 1: serial).
+    executor : concurrent.futures.Executor, optional
+        Executor used instead of local processes.
+    progress : bool, optional
+        Progress bar on stderr.
+    description : str, optional
+        Label of the progress bar.
+
+    Returns
+    -------
+    SweepResult
+
+    Raises
+    ------
+    InputError
+        For no points.
     """
     if not points:
         raise InputError("points", list(points), "a sweep needs at least one point")

@@ -76,7 +76,31 @@ def map_point(value: float, *, make_system: Callable[[float], MechanicalSystem],
               parameter_name: str, omega_range: tuple[float, float], harmonics: int,
               response_dof: int, continuation: dict[str, Any]) -> xr.Dataset:
     """The frequency response of make_system(value) as a Dataset (one point of the sweep):
-    FrequencyResponse.to_dataset() plus the natural frequencies ('natural_frequency', Hz)."""
+    FrequencyResponse.to_dataset() plus the natural frequencies ('natural_frequency', Hz).
+
+    Parameters
+    ----------
+    value : float
+        The parameter's value (in its unit).
+    make_system : callable
+        value -> MechanicalSystem.
+    parameter_name : str
+        Name of the parameter (attributes and error notes).
+    omega_range : tuple of float
+        Continuation range (ω_min, ω_max) [rad/s].
+    harmonics : int
+        Harmonic order H.
+    response_dof : int
+        DOF of the response amplitude.
+    continuation : dict
+        Extra keywords of ``frequency_response``.
+
+    Returns
+    -------
+    xarray.Dataset
+        With attributes parameter, parameter_value, response_dof; a ThrustdynError gets a
+        note naming the value.
+    """
     from thrustdyn.solvers.continuation import frequency_response
 
     try:
@@ -99,6 +123,21 @@ def describe_inputs(obj: Any) -> Any:
 
     Module-level functions by their qualified name; functools.partial by its function and
     arguments, described exactly (pydantic models, dataclasses, arrays by hash).
+
+    Parameters
+    ----------
+    obj : Any
+        make_system, or one of its arguments.
+
+    Returns
+    -------
+    Any
+        A JSON-able description (:func:`thrustdyn.bearing.cache.canonical` for values).
+
+    Raises
+    ------
+    InputError
+        (field ``key_inputs``) for an object that cannot be described.
     """
     from thrustdyn.bearing.cache import canonical
 
@@ -161,6 +200,53 @@ def sensitivity_map(
     i.e. its name and arguments, not its code: use a new store after editing the function);
     before_compute: called with the values the store lacks, before they are computed (e.g. to
     fill a cache shared by those values once, in parallel).
+
+    Parameters
+    ----------
+    make_system : callable
+        value -> MechanicalSystem.
+    parameter_name : str
+        Name of the parameter (non-empty).
+    values : sequence of float
+        The parameter values, in parameter_units.
+    parameter_units : str
+        Unit of the values.
+    omega_range : tuple of float
+        Continuation range (ω_min, ω_max) [rad/s].
+    harmonics : int, optional
+        Harmonic order H (>= 1).
+    store : str or Path, optional
+        Folder of the per-value results.
+    workers : int or None, optional
+        Processes (1: serial).
+    frequency_grid_Hz : sequence of float, optional
+        The map's grid [Hz], strictly increasing.
+    at_frequency_Hz : float, optional
+        Extraction frequency [Hz], inside omega_range.
+    response_dof : int, optional
+        DOF of the amplitudes.
+    n_frequencies : int, optional
+        Points of the default grid (>= 2).
+    continuation : dict, optional
+        Extra keywords of ``frequency_response``.
+    key_inputs : Any, optional
+        Identifies make_system in the store key.
+    before_compute : callable, optional
+        Called with the missing values [parameter_units].
+    executor : concurrent.futures.Executor, optional
+        Used instead of local processes.
+    progress : bool, optional
+        Progress bar on stderr.
+
+    Returns
+    -------
+    SensitivityMap
+        Amplitudes zero-to-peak [m], frequencies [Hz].
+
+    Raises
+    ------
+    InputError
+        For a bad parameter name, values, harmonics, grid or extraction frequency.
     """
     from thrustdyn.solvers.continuation import _check_range
 
@@ -214,5 +300,20 @@ def sensitivity_map(
 
 
 def stored_point_path(store, value, fixed) -> Path:
-    """Where run_sweep keeps the point of one value (to tell what a resume will reuse)."""
+    """Where run_sweep keeps the point of one value (to tell what a resume will reuse).
+
+    Parameters
+    ----------
+    store : str or Path
+        The store folder.
+    value : float
+        The parameter value (in its unit).
+    fixed : dict
+        The map's fixed inputs (as in :func:`sensitivity_map`).
+
+    Returns
+    -------
+    Path
+        ``store / f"{point_key({'value': value}, fixed)}.nc"``.
+    """
     return Path(store) / f"{point_key({'value': float(value)}, fixed)}.nc"

@@ -49,7 +49,22 @@ WATERFALL_STUDIES: dict[str, Table4Study] = TABLE4
 
 
 def get_study(name: str) -> Table4Study:
-    """A preset of WATERFALL_STUDIES by name."""
+    """A preset of WATERFALL_STUDIES by name.
+
+    Parameters
+    ----------
+    name : str
+        A key of WATERFALL_STUDIES.
+
+    Returns
+    -------
+    Table4Study
+
+    Raises
+    ------
+    InputError
+        For an unknown name.
+    """
     try:
         return WATERFALL_STUDIES[name]
     except KeyError:
@@ -68,7 +83,26 @@ def _replaced(case: Case, changes: dict[str, Any], source: str) -> Case:
 
 
 def study_case(case: Case, study: Table4Study | str) -> Case:
-    """The case with the study's bearings installed and its nominal point (Table 4)."""
+    """The case with the study's bearings installed and its nominal point (Table 4).
+
+    Parameters
+    ----------
+    case : Case
+        The case.
+    study : Table4Study or str
+        The study (or its name).
+
+    Returns
+    -------
+    Case
+        Only the study's bearings (numbers 1-based into case.bearings), at the study's
+        clearance [µm], speed [rpm], inlet temperature [°C] and static load [kN].
+
+    Raises
+    ------
+    InputError
+        If the study names a bearing the case does not have.
+    """
     study = get_study(study) if isinstance(study, str) else study
     n = len(case.bearings)
     for number in study.bearings:
@@ -85,7 +119,21 @@ def study_case(case: Case, study: Table4Study | str) -> Case:
 
 
 def case_at(case: Case, parameter: str, value: float) -> Case:
-    """The case with one operating parameter replaced (clearance: of every bearing)."""
+    """The case with one operating parameter replaced (clearance: of every bearing).
+
+    Parameters
+    ----------
+    case : Case
+        The case.
+    parameter : str
+        One of CASE_PARAMETERS.
+    value : float
+        The new value, in the parameter's unit (kN, µm, °C, rpm).
+
+    Returns
+    -------
+    Case
+    """
     check_parameter(parameter)
     if parameter == "clearance_um":
         changes = {("bearings", i, "clearance_um"): float(value)
@@ -96,6 +144,23 @@ def case_at(case: Case, parameter: str, value: float) -> Case:
 
 
 def check_parameter(parameter: str) -> str:
+    """The parameter name, checked against CASE_PARAMETERS.
+
+    Parameters
+    ----------
+    parameter : str
+        'static_load_kN', 'clearance_um', 'inlet_temperature_C' or 'speed_rpm'.
+
+    Returns
+    -------
+    str
+        parameter.
+
+    Raises
+    ------
+    InputError
+        For another name.
+    """
     if parameter not in CASE_PARAMETERS:
         raise InputError("parameter", parameter, f"must be one of {list(CASE_PARAMETERS)}")
     return parameter
@@ -104,7 +169,25 @@ def check_parameter(parameter: str) -> str:
 def case_value_system(value: float, *, case: Case, parameter: str, n_positions: int,
                       cache_dir: str | None):
     """make_system of a case map (module level, so it pickles into worker processes): the
-    case's axial system (thrustdyn.case.case_axial_system) with the parameter set to value."""
+    case's axial system (thrustdyn.case.case_axial_system) with the parameter set to value.
+
+    Parameters
+    ----------
+    value : float
+        The parameter's value, in its unit.
+    case : Case
+        The case.
+    parameter : str
+        One of CASE_PARAMETERS.
+    n_positions : int
+        Collar positions of the bearing curves.
+    cache_dir : str or None
+        Bearing cache folder (None: the default).
+
+    Returns
+    -------
+    MechanicalSystem
+    """
     from thrustdyn.case import case_axial_system
 
     return case_axial_system(case_at(case, parameter, value), n_positions=n_positions,
@@ -146,6 +229,46 @@ def case_sensitivity_map(
     under cache_dir (None: the default cache), so a repeated study pays only file reads; the
     per-value responses are kept in store. executor: e.g. a Dask client's executor, in place of
     local worker processes (studies/sweep.run_sweep).
+
+    Parameters
+    ----------
+    case : Case
+        The case.
+    parameter : str
+        One of CASE_PARAMETERS.
+    values : sequence of float
+        The values, in the parameter's unit (kN, µm, °C, rpm).
+    frequency_range_Hz : tuple of float, optional
+        Excitation frequency range [Hz].
+    harmonics : int, optional
+        Harmonic order H.
+    at_frequency_Hz : float, optional
+        Extraction frequency [Hz].
+    frequency_grid_Hz : sequence of float, optional
+        The map's grid [Hz].
+    store : str or Path, optional
+        Folder of the per-value results.
+    workers : int or None, optional
+        Processes (1: serial).
+    n_positions : int, optional
+        Collar positions of the bearing curves.
+    cache_dir : str or Path, optional
+        Bearing cache folder.
+    continuation : dict, optional
+        Extra keywords of ``frequency_response``.
+    executor : concurrent.futures.Executor, optional
+        Used instead of local processes.
+    progress : bool, optional
+        Progress bars on stderr.
+
+    Returns
+    -------
+    SensitivityMap
+
+    Raises
+    ------
+    InputError
+        For an unknown parameter or a case that is not a Case.
     """
     from thrustdyn.bearing.cache import bearing_code_fingerprint, canonical
 
@@ -171,7 +294,23 @@ def case_sensitivity_map(
 
 def study_sensitivity_map(case: Case, study: Table4Study | str,
                           values: Sequence[float] | None = None, **kwargs) -> SensitivityMap:
-    """A preset Table 4 study (WATERFALL_STUDIES) on a case; values default to its range."""
+    """A preset Table 4 study (WATERFALL_STUDIES) on a case; values default to its range.
+
+    Parameters
+    ----------
+    case : Case
+        The case (:func:`study_case` installs the study's bearings and nominal point).
+    study : Table4Study or str
+        The study (or its name).
+    values : sequence of float, optional
+        The values, in the study parameter's unit (None: the study's).
+    **kwargs
+        Passed to :func:`case_sensitivity_map`.
+
+    Returns
+    -------
+    SensitivityMap
+    """
     study = get_study(study) if isinstance(study, str) else study
     return case_sensitivity_map(study_case(case, study), study.parameter,
                                 study.values if values is None else values, **kwargs)

@@ -29,6 +29,46 @@ class SensitivityMap:
     """Frequency responses over one parameter, on a common frequency grid (paper Figs. 13-20).
 
     Amplitudes are zero-to-peak of the response DOF [m]; frequencies in Hz.
+
+    Attributes
+    ----------
+    parameter, parameter_units : str
+        The swept parameter and its unit.
+    values : numpy.ndarray
+        (n_values,) parameter values, in parameter_units.
+    frequency_Hz : numpy.ndarray
+        (n_freq,) the grid [Hz].
+    amplitude_max_stable_m, amplitude_min_stable_m, amplitude_unstable_m : numpy.ndarray
+        (n_values, n_freq) largest and smallest stable and unstable amplitudes [m] (NaN:
+        none).
+    peak_frequency_Hz, peak_amplitude_m : numpy.ndarray
+        (n_values,) crest frequency [Hz] and amplitude [m].
+    peak_interior : numpy.ndarray
+        (n_values,) False when the crest lies at an end of the swept range.
+    natural_frequency_Hz : numpy.ndarray
+        (n_values,) lowest undamped linearised natural frequency [Hz].
+    fold_frequency_Hz : tuple of numpy.ndarray
+        Per value, the fold frequencies [Hz].
+    fold_kind : tuple of tuple of str
+        Per value, 'jump-down' / 'jump-up' of each fold.
+    bistable_intervals_Hz : tuple
+        Per value, (low, high) frequency intervals with two stable solutions [Hz].
+    complete : numpy.ndarray
+        (n_values,) True when the continuation covered the whole range.
+    at_frequency_Hz : float or None
+        Extraction frequency [Hz].
+    at_frequency_solutions : tuple
+        Per value, every (amplitude [m], stable) at at_frequency_Hz.
+    responses : tuple of xarray.Dataset
+        Each value's full frequency response.
+    response_dof : int
+        DOF of the amplitudes.
+    harmonics : int
+        Harmonic order H.
+    computed, reused : int
+        Values computed and read back from the store.
+    store : Path or None
+        The store folder (None: temporary).
     """
 
     parameter: str
@@ -230,7 +270,35 @@ class SensitivityMap:
 
 def assemble_map(datasets, parameter_name, values, parameter_units, grid_Hz, at_frequency_Hz,
                  response_dof, harmonics, computed=0, reused=0, store=None) -> SensitivityMap:
-    """Put each value's response Dataset (map_point form) on the common grid."""
+    """Put each value's response Dataset (map_point form) on the common grid.
+
+    Parameters
+    ----------
+    datasets : sequence of xarray.Dataset
+        One per value (:func:`thrustdyn.studies.waterfall.map_point` form).
+    parameter_name, parameter_units : str
+        The swept parameter and its unit.
+    values : sequence of float
+        The values, in parameter_units.
+    grid_Hz : array_like
+        The common frequency grid [Hz].
+    at_frequency_Hz : float or None
+        Extraction frequency [Hz].
+    response_dof : int
+        DOF of the amplitudes.
+    harmonics : int
+        Harmonic order H.
+    computed, reused : int, optional
+        Values computed and read back.
+    store : Path, optional
+        The store folder.
+
+    Returns
+    -------
+    SensitivityMap
+        Crest from the dataset's refined peak when present, else the largest traced
+        amplitude.
+    """
     grid_w = hz_to_rad_s(np.asarray(grid_Hz, dtype=float))
     nv, nf = len(datasets), grid_w.size
     amax, amin, auns = (np.full((nv, nf), np.nan) for _ in range(3))
