@@ -90,7 +90,50 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
                       pivot_radius_mm, pivot_damping_N_s_m, tilt_damping_N_m_s_rad,
                       thermal_perturbation, json_output, out):
     """Build the bearing from the CLI's user units, solve its pad stability, write --out, and
-    print the JSON or the text summary; returns the JSON dict (InputError names the field)."""
+    print the JSON or the text summary.
+
+    Parameters
+    ----------
+    bearing_name, reverse_name : str, str or None
+        Named pad sets of the direct and reverse sides (None: the direct one).
+    clearance_um, speed_rpm, inlet_C, load_kN : float
+        Axial float [µm], shaft speed [rpm], oil inlet temperature [°C], static load [kN].
+    lubricant : str
+        Named lubricant.
+    isothermal : bool
+        Freeze the viscosity at the inlet temperature (no energy equation).
+    n_r, n_theta : int
+        Pad grid.
+    rotor_mass_kg : float
+        Rotor mass on the collar [kg].
+    pad_inertia_raw : str or None
+        Pad inertia about the pivot [kg·m²]: one value, or "pitch,roll" (None: the parameter
+        set's).
+    pad_thickness_mm, pad_mass_kg : float or None
+        Pad thickness [mm] (mass from the geometry, steel) or the pad mass [kg] directly.
+    pivot : str
+        'rigid', 'linear' or 'hertz'.
+    pivot_stiffness_N_m, pivot_radius_mm : float or None
+        Linear pivot stiffness per pad [N/m]; Hertz pivot sphere radius [mm].
+    pivot_damping_N_s_m, tilt_damping_N_m_s_rad : float
+        Axial pivot damping [N·s/m] and rotational pivot damping [N·m·s/rad].
+    thermal_perturbation : bool
+        Use the quasi-static THD stiffness instead of the frozen-temperature one.
+    json_output : bool
+        Print JSON on stdout instead of the text summary.
+    out : pathlib.Path or None
+        Folder for ``pad_stability.nc`` and ``modes.png``.
+
+    Returns
+    -------
+    dict
+        The JSON summary (modes, least_damped, stable, operating point, inputs, files).
+
+    Raises
+    ------
+    InputError
+        Naming the option and its value.
+    """
     from thrustdyn.bearing.pivot import make_pivot
     from thrustdyn.case import build_bearing
     from thrustdyn.errors import InputError
@@ -169,6 +212,13 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``pad-stability`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("pad-stability")
     def pad_stability_command(
         bearing: str = typer.Option("decamillo-2", "--bearing", help="Named pad set (both sides)."),

@@ -212,7 +212,21 @@ class StabilitySettings(_Strict):
     """[studies.stability]: the grids of the two pad-stability maps of each Table 4 case
     (static load [kN] × clearance [µm] at the case's speed and inlet temperature; inlet
     temperature [°C] × speed [rpm] at its load and clearance) and the pivot's rotational
-    damping [N·m·s/rad] (0: a frictionless pivot)."""
+    damping [N·m·s/rad] (0: a frictionless pivot).
+
+    Attributes
+    ----------
+    load_kN : list of float
+        Static loads of the (load, clearance) map [kN], carried by each installed bearing.
+    clearance_um : list of float
+        Axial clearances of that map [µm].
+    inlet_temperature_C : list of float
+        Oil inlet temperatures of the (temperature, speed) map [°C].
+    speed_rpm : list of float
+        Shaft speeds of that map [rpm].
+    tilt_damping_N_m_s_rad : float
+        Rotational damping of each pivot [N·m·s/rad].
+    """
 
     load_kN: list[float] = Field([float(v) for v in np.linspace(0.0, 10.0, 6)], min_length=1,
                                  description="Static load carried by each installed bearing")
