@@ -65,16 +65,15 @@ class LoadControlledChain:
         Returns
         -------
         AxialChain
+            A chain of the same class (the mixin builds its host class, so it imports none).
         """
-        from thrustdyn.models.axial.chain import AxialChain
-
         _, thrust, loads = self._load_pattern
         links = tuple(
             LoaderLink(link.name, link.node, load_N * loads[link.name], link.stiffness_N_m,
                        link.reference) if isinstance(link, LoaderLink) else link
             for link in self.links
         )
-        return AxialChain(self.masses, links, {k: load_N * v for k, v in thrust.items()},
+        return type(self)(self.masses, links, {k: load_N * v for k, v in thrust.items()},
                           self.excitation_N, self.static_tolerance_N)
 
     @cached_property
