@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import warnings
 from typing import Any
 
 
@@ -61,6 +62,21 @@ class FilmClosureError(ThrustdynError, ValueError):
         if detail:
             msg += f"; {detail}"
         super().__init__(msg)
+
+
+class StoreWarning(UserWarning):
+    """A stored result was set aside (to be recomputed) or a store could not be used: the work
+    goes on without it. The command line prints it as one ``warning:`` line."""
+
+
+def warn_store(message: str) -> None:
+    """Issue a :class:`StoreWarning` (one line: the path and the reason).
+
+    Parameters
+    ----------
+    message : str
+    """
+    warnings.warn(message, StoreWarning, stacklevel=2)
 
 
 def input_error_from_validation(error, prefix: str = "") -> InputError:

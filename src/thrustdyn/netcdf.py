@@ -2,15 +2,79 @@
 
 NetCDF attributes hold only numbers and strings, so attributes that are booleans, None, dicts or
 lists of strings are encoded on write (bool -> int, None -> "none", dict -> JSON string).
+
+Every file written here is verifiable: its attributes hold ``data_sha256``, a SHA-256 of its
+variables (names, shapes and values, :func:`data_checksum`), and, for a stored result, the
+``input_key`` of the inputs it answers. :func:`load_verified` checks both and raises
+:class:`StoredResultError` naming the file and what failed; :func:`set_aside` renames such a
+file to ``*.bad`` so that the result is recomputed and the evidence kept.
 """
 
 from __future__ import annotations
 
+import hashlib
 import json
+import os
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
+
+from thrustdyn.errors import ThrustdynError
+
+CHECKSUM_ATTR = "data_sha256"
+"""Attribute holding the SHA-256 of a file's variables (written by save_dataset)."""
+KEY_ATTR = "input_key"
+"""Attribute holding the key of the inputs a stored result answers."""
+
+
+class StoredResultError(ThrustdynError, ValueError):
+    """A stored file that cannot be used: unreadable, failed checksum, or another input's key.
+
+    Parameters
+    ----------
+    path : Path
+        The file.
+    reason : str
+        What failed.
+    """
+
+    def __init__(self, path, reason: str):
+        self.path = Path(path)
+        self.reason = reason
+        super().__init__(f"{self.path}: {reason}")
+
+
+def _canonical_values(values: np.ndarray) -> bytes:
+    values = np.asarray(values)
+    if values.dtype.kind in "biuf":
+        return np.ascontiguousarray(values.astype("<f8")).tobytes()
+    if values.dtype.kind == "c":
+        return np.ascontiguousarray(values.astype("<c16")).tobytes()
+    return "\x1f".join(v.decode() if isinstance(v, bytes) else str(v)
+                        for v in values.ravel()).encode()
+
+
+def data_checksum(ds: xr.Dataset) -> str:
+    """SHA-256 of a dataset's variables (coordinates included), independent of file encoding.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+
+    Returns
+    -------
+    str
+        Hex digest over each variable in sorted name order: its name, dimensions, shape and
+        values (numbers as little-endian float64, so int32 on disk and int64 in memory agree;
+        text as UTF-8).
+    """
+    digest = hashlib.sha256()
+    for name in sorted(str(n) for n in ds.variables):
+        var = ds.variables[name]
+        digest.update(json.dumps([name, list(map(str, var.dims)), list(var.shape)]).encode())
+        digest.update(_canonical_values(var.values))
+    return digest.hexdigest()
 
 
 def _encode_attr(value):
@@ -39,18 +103,41 @@ def _map_attrs(ds: xr.Dataset, fn) -> xr.Dataset:
     return ds
 
 
-def save_dataset(ds: xr.Dataset, path: str | Path) -> Path:
-    """Write ds to a NetCDF file at path (folders created); returns the path."""
+def save_dataset(ds: xr.Dataset, path: str | Path, *, input_key: str | None = None) -> Path:
+    """Write ds to a NetCDF file at path (folders created), atomically, with its checksum.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The data.
+    path : str or Path
+        The file.
+    input_key : str, optional
+        Key of the inputs the data answer, stored as the ``input_key`` attribute (checked by
+        :func:`load_verified`).
+
+    Returns
+    -------
+    Path
+        The path written.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    ds = ds.copy()
+    ds.attrs[CHECKSUM_ATTR] = data_checksum(ds)
+    if input_key is not None:
+        ds.attrs[KEY_ATTR] = str(input_key)
     encoded = _map_attrs(ds, _encode_attr)
     for name in list(encoded.variables):
         if encoded[name].dtype == bool:
             encoded[name] = encoded[name].astype(np.int8)
             encoded[name].attrs["thrustdyn_dtype"] = "bool"
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    encoded.to_netcdf(tmp, engine="scipy")
-    tmp.replace(path)  # atomic: an interrupted write never leaves a half file under the name
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")  # one per process: racing writers
+    try:
+        encoded.to_netcdf(tmp, engine="scipy")
+        tmp.replace(path)  # atomic: an interrupted write never leaves a half file under the name
+    finally:
+        tmp.unlink(missing_ok=True)
     return path
 
 
@@ -64,3 +151,67 @@ def load_dataset(path: str | Path) -> xr.Dataset:
             ds[name] = ds[name].astype(bool)
             ds[name].attrs = attrs
     return _map_attrs(ds, _decode_attr)
+
+
+def load_verified(path: str | Path, input_key: str | None = None) -> xr.Dataset:
+    """Read a file written by save_dataset and verify its checksum (and its input key).
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    input_key : str, optional
+        The key the file must answer (its ``input_key`` attribute); None: not checked.
+
+    Returns
+    -------
+    xarray.Dataset
+
+    Raises
+    ------
+    StoredResultError
+        When the file cannot be read as NetCDF, has no or a wrong checksum, or answers other
+        inputs. (A missing file raises FileNotFoundError.)
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(path)
+    try:
+        ds = load_dataset(path)
+    except Exception as error:  # noqa: BLE001 - any failure to parse is a corrupt file
+        raise StoredResultError(path, f"not a readable NetCDF file ({type(error).__name__})") \
+            from None
+    stored = ds.attrs.get(CHECKSUM_ATTR)
+    if stored is None:
+        raise StoredResultError(path, "has no data checksum (written by another program or "
+                                      "an older thrustdyn)")
+    if data_checksum(ds) != stored:
+        raise StoredResultError(path, "its data fail their checksum (changed or corrupted)")
+    if input_key is not None and ds.attrs.get(KEY_ATTR) != str(input_key):
+        raise StoredResultError(path, "answers other inputs (input key differs)")
+    return ds
+
+
+def set_aside(path: str | Path) -> Path | None:
+    """Rename a file that failed verification to ``<name>.bad`` (kept for inspection).
+
+    Parameters
+    ----------
+    path : str or Path
+
+    Returns
+    -------
+    Path or None
+        The new name; None when the file could not be renamed (then it is removed if possible).
+    """
+    path = Path(path)
+    bad = path.with_name(path.name + ".bad")
+    try:
+        path.replace(bad)
+        return bad
+    except OSError:
+        try:
+            path.unlink()
+        except OSError:
+            pass
+        return None

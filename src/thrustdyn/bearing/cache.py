@@ -8,7 +8,10 @@ pays nothing.
 
 Default folder: $THRUSTDYN_CACHE_DIR, else ~/.cache/thrustdyn. Entries are NetCDF files written
 atomically (a unique temporary file renamed into place), so concurrent writers never leave a
-half file under the key's name.
+half file under the key's name. Each entry carries the checksum of its data and its key
+(thrustdyn.netcdf.save_dataset); an entry that fails either is set aside (``*.nc.bad``) with a
+StoreWarning and recomputed. A folder that cannot be read or written is a StoreWarning too: the
+work goes on uncached.
 """
 
 from __future__ import annotations
@@ -25,8 +28,9 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from thrustdyn.errors import warn_store
 from thrustdyn.fingerprint import code_fingerprint
-from thrustdyn.netcdf import load_dataset, save_dataset
+from thrustdyn.netcdf import StoredResultError, load_verified, save_dataset, set_aside
 
 CACHE_ENV = "THRUSTDYN_CACHE_DIR"
 BEARING_SOURCES = ("units", "lubricant", "pad", "bearing")
@@ -96,31 +100,83 @@ def cache_key(kind: str, inputs: dict) -> str:
 
 
 class ResultCache:
-    """NetCDF entries under a folder, one file per key: get(key) -> Dataset | None, put(key, ds)."""
+    """NetCDF entries under a folder, one file per key: get(key) -> Dataset | None, put(key, ds).
+
+    Never fatal: an entry failing its checksum or key is set aside and reported (get returns
+    None: recompute); a folder that cannot be written is reported once and the cache is off.
+
+    Parameters
+    ----------
+    directory : str or Path, optional
+        The folder (None: :func:`default_cache_dir`).
+    """
 
     def __init__(self, directory: str | Path | None = None):
         self.directory = Path(directory) if directory is not None else default_cache_dir()
+        self.usable = True
 
     def path(self, key: str) -> Path:
+        """The entry file of a key."""
         return self.directory / f"{key}.nc"
 
-    def get(self, key: str) -> xr.Dataset | None:
-        path = self.path(key)
-        if not path.is_file():
+    def _disable(self, error: OSError) -> None:
+        if self.usable:
+            reason = error.strerror or type(error).__name__
+            warn_store(f"cache {self.directory}: {reason}; going on without the cache")
+        self.usable = False
+
+    def get(self, key: str, variables=()) -> xr.Dataset | None:
+        """The entry of a key, verified, or None.
+
+        Parameters
+        ----------
+        key : str
+        variables : iterable of str
+            Variables the entry must hold (its layout); an entry without them is set aside.
+
+        Returns
+        -------
+        xarray.Dataset or None
+            None when absent, unusable (set aside, StoreWarning) or the cache is off.
+        """
+        if not self.usable:
             return None
+        path = self.path(key)
         try:
-            return load_dataset(path)
-        except (OSError, ValueError, TypeError):  # unreadable entry: recompute, overwrite later
+            if not path.is_file():
+                return None
+            ds = load_verified(path, key)
+            missing = [v for v in variables if v not in ds.variables]
+            if missing:
+                raise StoredResultError(path, f"lacks the variables {missing}")
+            return ds
+        except StoredResultError as error:
+            set_aside(path)
+            warn_store(f"cache entry {error}: set aside, recomputing")
+            return None
+        except OSError as error:
+            self._disable(error)
             return None
 
-    def put(self, key: str, ds: xr.Dataset) -> Path:
-        self.directory.mkdir(parents=True, exist_ok=True)
-        handle, tmp_name = tempfile.mkstemp(dir=self.directory, prefix=f".{key}.", suffix=".nc")
+    def put(self, key: str, ds: xr.Dataset) -> Path | None:
+        """Store an entry under its key (atomic); None when the cache cannot be written."""
+        if not self.usable:
+            return None
+        try:
+            self.directory.mkdir(parents=True, exist_ok=True)
+            handle, tmp_name = tempfile.mkstemp(dir=self.directory, prefix=f".{key}.",
+                                                suffix=".nc")
+        except OSError as error:
+            self._disable(error)
+            return None
         os.close(handle)
         tmp = Path(tmp_name)
         try:
-            save_dataset(ds, tmp)
+            save_dataset(ds, tmp, input_key=key)
             tmp.replace(self.path(key))
+        except OSError as error:
+            self._disable(error)
+            return None
         finally:
             tmp.unlink(missing_ok=True)
         return self.path(key)

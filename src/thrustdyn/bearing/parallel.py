@@ -14,6 +14,7 @@ from typing import Callable, Sequence
 from tqdm import tqdm
 
 from thrustdyn.errors import InputError
+from thrustdyn.processes import stop_pool
 
 
 class _Guarded:
@@ -116,8 +117,7 @@ def parallel_map(
                     results.append(_unwrap(future.result()))
                     bar.update()
             except BaseException:
-                for future in futures:
-                    future.cancel()
+                stop_pool(pool, futures)  # Ctrl-C or an error: no waiting for running workers
                 raise
             return results
     finally:

@@ -3,7 +3,10 @@
 A study interrupted halfway resumes without losing work: points whose file exists are read back,
 the others computed (in parallel processes, or on a Dask cluster through its executor), each
 written atomically as soon as it is done. The stored points are keyed by a hash of the point's
-parameters and of the study's fixed inputs, so a changed input never reuses a stale point.
+parameters and of the study's fixed inputs, so a changed input never reuses a stale point; each
+file carries that key and the checksum of its data (thrustdyn.netcdf), and a file failing either
+is set aside (``*.nc.bad``) with a one-line StoreWarning and recomputed. Ctrl-C stops the
+workers at once; the interrupt carries a note of the points kept.
 """
 
 from __future__ import annotations
@@ -20,8 +23,9 @@ from typing import Any
 import xarray as xr
 from tqdm.auto import tqdm
 
-from thrustdyn.errors import InputError
-from thrustdyn.netcdf import load_dataset, save_dataset
+from thrustdyn.errors import InputError, warn_store
+from thrustdyn.netcdf import StoredResultError, load_verified, save_dataset, set_aside
+from thrustdyn.processes import stop_pool
 
 
 def point_key(point: dict[str, Any], fixed: dict[str, Any] | None = None) -> str:
@@ -38,6 +42,7 @@ class SweepResult:
     computed: int
     reused: int
     store: Path
+    set_aside: int = 0
 
 
 def _evaluate(fn, point):
@@ -54,12 +59,16 @@ def run_sweep(
     executor: cf.Executor | None = None,
     progress: bool = True,
     description: str = "sweep",
+    log: Callable[[str], None] | None = None,
 ) -> SweepResult:
     """Evaluate fn(**point) for every point, storing each result under store/<key>.nc.
 
     fn must be picklable (a module-level function) when workers > 1 or an executor is given.
     workers=1 runs serially in this process; executor (e.g. dask.distributed.Client(...)
     .get_executor()) overrides workers. Returns the datasets in the order of points.
+    A stored point is reused only when its key and data checksum verify; ``log`` (or stderr
+    with progress) receives one line saying how many points were reused. On Ctrl-C the workers
+    are stopped and the KeyboardInterrupt carries a note "kept N finished points in <store>".
     """
     if not points:
         raise InputError("points", list(points), "a sweep needs at least one point")
@@ -68,19 +77,30 @@ def run_sweep(
     keys = [point_key(p, fixed) for p in points]
     results: dict[int, xr.Dataset] = {}
     todo = []
+    n_bad = 0
     for i, key in enumerate(keys):
         path = store / f"{key}.nc"
         if path.exists():
-            results[i] = load_dataset(path)
-        else:
-            todo.append(i)
+            try:
+                results[i] = load_verified(path, key)
+                continue
+            except StoredResultError as error:
+                set_aside(path)
+                n_bad += 1
+                warn_store(f"sweep point {error}: set aside, recomputing")
+        todo.append(i)
     reused = len(results)
+    if log is None and progress:
+        log = lambda message: print(message, file=sys.stderr, flush=True)  # noqa: E731
+    if log is not None and (reused or n_bad):
+        log(f"{description}: reused {reused} of {len(points)} stored points from {store}"
+            + (f" ({n_bad} set aside)" if n_bad else ""))
     bar = tqdm(total=len(points), initial=reused, desc=description, disable=not progress,
                file=sys.stderr)
 
     def _store(i: int, ds: xr.Dataset) -> None:
         ds = ds.assign_attrs(sweep_point=json.dumps(points[i], default=str))
-        save_dataset(ds, store / f"{keys[i]}.nc")
+        save_dataset(ds, store / f"{keys[i]}.nc", input_key=keys[i])
         results[i] = ds
         bar.update(1)
 
@@ -89,16 +109,27 @@ def run_sweep(
             with cf.ProcessPoolExecutor(max_workers=workers) as pool:
                 _drain(pool, fn, points, todo, _store)
         elif executor is not None:
-            _drain(executor, fn, points, todo, _store)
+            _drain(executor, fn, points, todo, _store, owned=False)
         else:
             for i in todo:
                 _store(i, fn(**points[i]))
+    except KeyboardInterrupt as interrupt:
+        interrupt.add_note(f"kept {len(results)} finished points of {len(points)} in {store}")
+        raise
     finally:
         bar.close()
-    return SweepResult([results[i] for i in range(len(points))], len(todo), reused, store)
+    return SweepResult([results[i] for i in range(len(points))], len(todo), reused, store, n_bad)
 
 
-def _drain(pool, fn, points, todo, store_one) -> None:
+def _drain(pool, fn, points, todo, store_one, owned: bool = True) -> None:
     futures = {pool.submit(_evaluate, fn, points[i]): i for i in todo}
-    for future in cf.as_completed(futures):
-        store_one(futures[future], future.result())
+    try:
+        for future in cf.as_completed(futures):
+            store_one(futures[future], future.result())
+    except BaseException:
+        if owned:  # our own pool: stop its workers now
+            stop_pool(pool, futures)
+        else:  # the caller's executor (a cluster): only withdraw our tasks
+            for future in futures:
+                future.cancel()
+        raise
