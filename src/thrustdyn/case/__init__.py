@@ -17,6 +17,7 @@
 
 from thrustdyn.case.axial import (
     CaseSystem, build_chain, case_axial_system, expand_preset, film_pivots, one_mass_chain,
+    system_design_checks,
 )
 from thrustdyn.case.builders import (
     build_bearing, build_lubricant, build_pad_geometry, case_bearing_laws, case_bearings,
@@ -26,7 +27,7 @@ from thrustdyn.case.rotor import RigNodes, build_rig_rotor, collar_width_m, rig_
 from thrustdyn.case.schema import (
     BUILTIN_CASES, SHAFT, BearingSpec, Case, ChainLinkSpec, ChainMassSpec, ChainSpec,
     ExcitationSpec, FilmLinkSpec, LoaderLinkSpec, OperatingSpec, RigChainParameters, RotorSpec,
-    SpringLinkSpec, load_case, parse_case, parse_chain_spec, rig_chain_parameters,
+    SpringLinkSpec, case_with, load_case, parse_case, parse_chain_spec, rig_chain_parameters,
 )
 
 __all__ = [
@@ -34,7 +35,7 @@ __all__ = [
     "ChainSpec", "ExcitationSpec", "FilmLinkSpec", "LoaderLinkSpec", "OperatingSpec",
     "RigChainParameters", "RigNodes", "RotorSpec", "SHAFT", "SpringLinkSpec", "build_bearing",
     "build_chain", "build_lubricant", "build_pad_geometry", "build_rig_rotor",
-    "case_axial_system", "case_bearing_laws", "case_bearings", "collar_width_m",
+    "case_axial_system", "case_bearing_laws", "case_with", "case_bearings", "collar_width_m",
     "expand_preset", "film_pivots", "load_case", "one_mass_chain", "pad_solver_options",
-    "parse_case", "parse_chain_spec", "rig_chain_parameters", "rig_nodes_for",
+    "parse_case", "parse_chain_spec", "rig_chain_parameters", "rig_nodes_for", "system_design_checks",
 ]

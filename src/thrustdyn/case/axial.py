@@ -9,6 +9,8 @@ amplitude_N. Bearing laws from :func:`thrustdyn.case.case_bearing_laws`.
 from __future__ import annotations
 
 import math
+
+import numpy as np
 from dataclasses import dataclass
 from typing import Any, Mapping
 
@@ -282,3 +284,42 @@ def case_axial_system(case, *, static_load_kN: float | None = None,
     system = OneMassAxialModel(case.rotor.mass_kg, bearings, static_load_N=load_N, load_mode=mode,
                                excitation_N=exc)
     return CaseSystem(system, laws, load_N, exc, mode, "one-mass")
+
+
+def system_design_checks(system, laws: Mapping[str, Any], states, limits=None) -> list[str]:
+    """Design checks of every bearing of an axial system over the states it visits.
+
+    Parameters
+    ----------
+    system : OneMassAxialModel or AxialChain
+        The system (its ``films(x)``: direct then reverse film of each bearing).
+    laws : mapping of str to BearingCurves
+        Its bearing laws by name, in the order of the system's bearings.
+    states : array_like
+        System states x, shape (n_dof,) or (n_dof, N) (an equilibrium, or the samples of a
+        response); each bearing is checked at the collar positions they give.
+    limits : thrustdyn.pad.DesignLimits, optional
+        The limits (default ``DesignLimits()``).
+
+    Returns
+    -------
+    list of str
+        The findings of thrustdyn.bearing.curves_design_checks, each naming its bearing; empty
+        for a system without films or laws without side tables.
+    """
+    from thrustdyn.bearing.checks import curves_design_checks
+
+    if not hasattr(system, "films"):
+        return []
+    X = np.asarray(states, dtype=float)
+    X = X.reshape(-1, 1) if X.ndim == 1 else X
+    films = np.asarray(system.films(X))
+    names = list(laws)
+    if films.shape[0] != 2 * len(names):
+        return []
+    found: list[str] = []
+    for i, name in enumerate(names):
+        law = laws[name]
+        if hasattr(law, "direct") and hasattr(law, "inputs"):
+            found += curves_design_checks(law, films[i], limits, where=f"bearing {name}")
+    return found

@@ -348,6 +348,40 @@ def _check_names_and_pad_options(case: Case, source: str) -> None:
         raise InputError(f"{source}: {error.field}", error.value, error.reason) from None
 
 
+def case_with(case: Case, values: dict[str, Any], source: str = "command line") -> Case:
+    """The case with some fields set, validated exactly as a case file (the one validation of
+    both paths: a value the case file refuses is refused here with the same reason).
+
+    Parameters
+    ----------
+    case : Case
+    values : dict
+        Dotted field -> value, e.g. ``{"excitation.amplitude_N": 50.0}``; None values are
+        left out.
+    source : str
+        Where the values come from (in the field of errors).
+
+    Returns
+    -------
+    Case
+
+    Raises
+    ------
+    InputError
+        Naming ``<case> (<source>): <field>`` and the value.
+    """
+    data = case.model_dump()
+    for dotted, value in values.items():
+        if value is None:
+            continue
+        *parents, leaf = dotted.split(".")
+        node = data
+        for part in parents:
+            node = node[part]
+        node[leaf] = value
+    return parse_case(data, f"{case.name} ({source})")
+
+
 def load_case(path_or_name: str | Path) -> Case:
     """Read a case from a TOML file, or a built-in case by name.
 
@@ -363,7 +397,8 @@ def load_case(path_or_name: str | Path) -> Case:
     Raises
     ------
     InputError
-        No such file (field ``case``), invalid TOML, or an invalid table (see parse_case).
+        No such file, a file that cannot be read or is not UTF-8 text (field ``case``),
+        invalid TOML, or an invalid table (see parse_case).
     """
     name = str(path_or_name)
     if name in BUILTIN_CASES:
@@ -375,7 +410,13 @@ def load_case(path_or_name: str | Path) -> Case:
             raise InputError(
                 "case", name, f"no such file, and not a built-in case {list(BUILTIN_CASES)}"
             )
-        text = path.read_text()
+        try:
+            text = path.read_bytes().decode("utf-8")
+        except UnicodeDecodeError as error:
+            raise InputError("case", name, f"not UTF-8 text (byte {error.start}: "
+                             f"{error.reason})") from None
+        except OSError as error:
+            raise InputError("case", name, f"cannot be read: {error.strerror}") from None
         source = str(path)
     try:
         data = tomllib.loads(text)

@@ -1,19 +1,62 @@
-"""Shared pieces of the command line: JSON output, output folders, error reporting."""
+"""Shared pieces of the command line: JSON output, output folders, error reporting, the
+design-check warnings of every result (stderr, JSON ``warnings``, NetCDF attribute
+``warnings``, ``--strict``), file-system faults and Ctrl-C as one line."""
 
 from __future__ import annotations
 
 import json
+import os
 import sys
+import tempfile
+import warnings as _warnings
 from pathlib import Path
 from typing import Any
 
 import typer
 
-from thrustdyn.errors import InputError, ThrustdynError
+from thrustdyn.errors import InputError, StoreWarning, ThrustdynError
 from thrustdyn.io.jsonable import to_jsonable
 
 JSON_OPTION = typer.Option(False, "--json", help="Print the result as JSON on stdout.")
 OUT_OPTION = typer.Option(None, "--out", help="Folder for data (NetCDF) and figures (PNG).")
+STRICT_OPTION = typer.Option(
+    False, "--strict", help="Treat the design-check warnings of the result (temperatures "
+    "outside the oil's viscosity law or above the pad limit, films below the minimum, flow "
+    "regime) as errors: exit status 2.")
+INTERRUPTED_EXIT = 130
+"""Exit status after Ctrl-C (128 + SIGINT)."""
+
+
+def warnings_attrs(found: list[str]) -> dict:
+    """NetCDF attributes of a result's design-check warnings: ``{"warnings": [...]}`` encoded
+    as a JSON string (thrustdyn.netcdf decodes it back to a list; ``[]`` when none)."""
+    return {"warnings": "json:" + json.dumps(list(found), ensure_ascii=True)}
+
+
+def response_film_findings(min_film_m: float, where: str) -> list[str]:
+    """The minimum-film check (thrustdyn.pad.DesignLimits().min_film_um) of the smallest film a
+    response reaches [m]; empty when above the limit or unknown."""
+    import math
+
+    from thrustdyn.pad import DesignLimits
+    from thrustdyn.units import m_to_um
+
+    limit_um = DesignLimits().min_film_um
+    if min_film_m is None or not math.isfinite(min_film_m) or m_to_um(min_film_m) >= limit_um:
+        return []
+    return [f"{where}: smallest film h = {m_to_um(min_film_m):.2f} µm is below the minimum film "
+            f"{limit_um:g} µm"]
+
+
+def conclude(found: list[str], strict: bool) -> None:
+    """Print each design-check warning as one ``warning:`` line on stderr; with strict and at
+    least one warning, one ``error:`` line more and exit status 2."""
+    for line in found:
+        typer.echo(f"warning: {line}", err=True)
+    if strict and found:
+        typer.echo(f"error: --strict: {len(found)} design-check warning(s) on this result",
+                   err=True)
+        raise typer.Exit(code=2)
 
 
 def emit_json(obj: Any) -> None:
@@ -21,13 +64,67 @@ def emit_json(obj: Any) -> None:
     typer.echo(json.dumps(to_jsonable(obj), indent=2))
 
 
-def prepare_out(out: Path | None) -> Path | None:
-    """Create the output folder if one is given."""
+def check_out(out: Path | None, field: str = "--out") -> Path | None:
+    """Check that an output folder can be created and written, without creating it.
+
+    Raises
+    ------
+    InputError
+        Naming the path and the reason: an existing file, a path below a file, a folder that
+        cannot be written or created.
+    """
     if out is None:
         return None
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
+    probe = out
+    while not probe.exists():
+        if probe.parent == probe:
+            break
+        probe = probe.parent
+    if probe.exists() and not probe.is_dir():
+        reason = "is an existing file" if probe == out else f"lies below the file {probe}"
+        raise InputError(field, str(out), f"{reason}, not a folder")
+    if probe.exists() and not os.access(probe, os.W_OK | os.X_OK):
+        raise InputError(field, str(out), f"{probe} cannot be written (permission denied)")
     return out
+
+
+def prepare_out(out: Path | None, field: str = "--out") -> Path | None:
+    """Create the output folder if one is given, checking that it can be written.
+
+    Raises
+    ------
+    InputError
+        One line naming the path and the reason (see :func:`check_out`, or the system's
+        refusal: a read-only file system, a name too long ...).
+    """
+    out = check_out(out, field)
+    if out is None:
+        return None
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        handle, probe = tempfile.mkstemp(dir=out, prefix=".write-test-")
+        os.close(handle)
+        os.unlink(probe)
+    except OSError as error:
+        raise InputError(field, str(out), _os_reason(error)) from None
+    return out
+
+
+def _os_reason(error: OSError) -> str:
+    reason = error.strerror or type(error).__name__
+    where = error.filename
+    return f"{reason} ({where})" if where else reason
+
+
+def _one_line_warning(message, category, filename, lineno, file=None, line=None):
+    if issubclass(category, StoreWarning):
+        typer.echo(f"warning: {message}", err=True)
+    else:
+        _DEFAULT_SHOWWARNING(message, category, filename, lineno, file, line)
+
+
+_DEFAULT_SHOWWARNING = _warnings.showwarning
 
 
 def fail(error: Exception) -> None:
@@ -37,16 +134,65 @@ def fail(error: Exception) -> None:
 
 
 def run_guarded(fn, *args, **kwargs):
-    """Call fn, turning thrustdyn's own errors into a clean CLI failure."""
+    """Call fn, turning thrustdyn's own errors, file-system faults and Ctrl-C into one line.
+
+    ThrustdynError and OSError (naming the path and the system's reason): ``error: ...``,
+    exit 2. KeyboardInterrupt: ``interrupted: <what was kept>``, exit 130. StoreWarnings (a
+    stored result set aside, an unusable cache) print as one ``warning:`` line each.
+    """
     try:
-        return fn(*args, **kwargs)
+        with _warnings.catch_warnings():  # restores the warning filters and printer on exit
+            _warnings.simplefilter("always", StoreWarning)
+            _warnings.showwarning = _one_line_warning
+            return fn(*args, **kwargs)
     except ThrustdynError as error:
         fail(error)
+    except OSError as error:
+        typer.echo(f"error: {_os_reason(error)}", err=True)
+        raise typer.Exit(code=2) from None
+    except UnicodeDecodeError as error:
+        typer.echo(f"error: a file is not UTF-8 text ({error.reason})", err=True)
+        raise typer.Exit(code=2) from None
+    except KeyboardInterrupt as interrupt:
+        notes = getattr(interrupt, "__notes__", None) or ["nothing finished was lost"]
+        typer.echo("interrupted: " + "; ".join(notes), err=True)
+        raise typer.Exit(code=INTERRUPTED_EXIT) from None
 
 
 def progress_enabled(json_output: bool) -> bool:
     """Progress bars go to stderr, and only when stderr is a terminal or not in --json mode."""
     return not json_output or sys.stderr.isatty()
+
+
+def case_with_options(case, options: dict[str, tuple[str, Any]]):
+    """The case with the command's options applied, validated as the case file validates them.
+
+    Parameters
+    ----------
+    case : thrustdyn.case.Case
+    options : dict
+        Option name (``"--amplitude-N"``) -> (dotted case field, value); None values are not
+        applied.
+
+    Returns
+    -------
+    thrustdyn.case.Case
+
+    Raises
+    ------
+    InputError
+        Naming the option and the case file's reason (e.g. ``--amplitude-N = 0.0: Input
+        should be greater than 0``).
+    """
+    from thrustdyn.case import case_with
+
+    given = {option: fv for option, fv in options.items() if fv[1] is not None}
+    for option, (dotted, value) in given.items():
+        try:
+            case_with(case, {dotted: value})
+        except InputError as error:
+            raise InputError(option, value, f"{error.reason} (case field {dotted})") from None
+    return case_with(case, dict(given.values())) if given else case
 
 
 def parse_float_list(field: str, raw: str | list[str]) -> list[float]:

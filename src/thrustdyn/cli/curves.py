@@ -16,11 +16,15 @@ import typer
 from thrustdyn.cli.common import (
     JSON_OPTION,
     OUT_OPTION,
+    STRICT_OPTION,
+    check_out,
+    conclude,
     emit_json,
     prepare_out,
     progress_enabled,
     parse_float_list,
     run_guarded,
+    warnings_attrs,
 )
 
 
@@ -36,12 +40,17 @@ def _file_tag(case: dict) -> str:
 
 def run_curves(bearing_name, reverse_name, clearances, speeds, inlets, lubricant, isothermal,
                positions, workers, tilt_mode, edge_fraction, tilting, use_cache, json_output, out):
-    from thrustdyn.bearing import collar_tilting_stiffness, compute_curves, zero_load_equilibrium
+    from thrustdyn.bearing import (
+        collar_tilting_stiffness,
+        compute_curves,
+        curves_design_checks,
+        zero_load_equilibrium,
+    )
     from thrustdyn.case import build_bearing
     from thrustdyn.io.jsonable import to_jsonable
     from thrustdyn.pad.options import PadSolverOptions
 
-    out = prepare_out(out)
+    check_out(out)
     options = PadSolverOptions(thermal=not isothermal)
     progress = progress_enabled(json_output)
     cases, family, labels = [], [], []
@@ -71,10 +80,16 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlets, lubricant
                 "direct_Nm_rad": tilt.direct_Nm_rad, "reverse_Nm_rad": tilt.reverse_Nm_rad,
                 "total_Nm_rad": tilt.total_Nm_rad, "x_um": tilt.x_m * 1e6}
         label = _label(case, varied) if varied else ""
+        # the design checks at the operating point the result describes (zero-load equilibrium)
+        case["warnings"] = curves_design_checks(
+            curves, eq.x_m, where=f"{bearing_name} {_label(case, ['clearance_um', 'speed_rpm', 'inlet_C'])}, "
+            f"at the zero-load equilibrium")
         if out is not None:
             from thrustdyn.netcdf import save_dataset
 
-            path = save_dataset(curves.to_dataset(), out / f"curves_{_file_tag(case)}.nc")
+            out = prepare_out(out)
+            path = save_dataset(curves.to_dataset().assign_attrs(**warnings_attrs(case["warnings"])),
+                                out / f"curves_{_file_tag(case)}.nc")
             case["netcdf"] = str(path)
         cases.append(case)
         family.append(curves)
@@ -94,7 +109,7 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlets, lubricant
         for name, fig in figures.items():
             fig.savefig(out / name, dpi=120)
             plt.close(fig)
-    result = {"cases": cases}
+    result = {"cases": cases, "warnings": [w for case in cases for w in case["warnings"]]}
     if json_output:
         emit_json(to_jsonable(result))
     else:
@@ -134,6 +149,7 @@ def register(app: typer.Typer) -> None:
         cache: bool = typer.Option(True, "--cache/--no-cache", help="Use the on-disk cache"),
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Per-side loads, net force F(x), squeeze damping C(x) vs collar position; zero-load
         equilibrium with its stiffness, damping and collar tilting stiffness."""
@@ -144,4 +160,5 @@ def register(app: typer.Typer) -> None:
                 lubricant, isothermal, positions, workers, tilt_mode, edge_fraction, tilting,
                 cache, json_output, out)
 
-        run_guarded(_run)
+        result = run_guarded(_run)
+        conclude(result["warnings"], strict)

@@ -13,7 +13,20 @@ from typing import Optional
 import numpy as np
 import typer
 
-from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out, progress_enabled, run_guarded
+from thrustdyn.cli.common import (
+    JSON_OPTION,
+    OUT_OPTION,
+    STRICT_OPTION,
+    case_with_options,
+    check_out,
+    conclude,
+    emit_json,
+    prepare_out,
+    progress_enabled,
+    response_film_findings,
+    run_guarded,
+    warnings_attrs,
+)
 from thrustdyn.units import n_to_kn, hz_to_rad_s, kn_to_n, m_to_um, rad_s_to_hz
 
 
@@ -22,10 +35,13 @@ def equilibrium_summary(cs) -> dict:
     from thrustdyn.solvers.linear import linear_modes_at
     from thrustdyn.solvers.static import static_equilibrium
 
+    from thrustdyn.case import system_design_checks
+
     system = cs.system
     x_eq = static_equilibrium(system)
     modes = linear_modes_at(system, x_eq)
     out = {
+        "warnings": system_design_checks(system, cs.laws, x_eq),
         "model": cs.kind,
         "static_load_kN": n_to_kn(cs.static_load_N),
         "load_mode": cs.load_mode,
@@ -115,19 +131,26 @@ def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, posi
     from thrustdyn.solvers.continuation import frequency_response
     from thrustdyn.case import case_axial_system
 
-    case = load_case(case_name)
+    case = case_with_options(load_case(case_name), {
+        "--load-kN": ("operating.static_load_kN", load_kN),
+        "--amplitude-N": ("excitation.amplitude_N", amplitude_N),
+        "--f-min-Hz": ("excitation.frequency_min_Hz", f_min_Hz),
+        "--f-max-Hz": ("excitation.frequency_max_Hz", f_max_Hz),
+        "--harmonics": ("excitation.harmonics", harmonics)})
     f_lo = case.excitation.frequency_min_Hz if f_min_Hz is None else f_min_Hz
     f_hi = case.excitation.frequency_max_Hz if f_max_Hz is None else f_max_Hz
     if not f_hi > f_lo:
         raise InputError("f_max_Hz", f_hi, f"must exceed f_min_Hz = {f_lo}")
     H = case.excitation.harmonics if harmonics is None else harmonics
-    out = prepare_out(out)
+    check_out(out)
     cs = case_axial_system(case, static_load_kN=load_kN, excitation_N=amplitude_N,
                            n_positions=positions, isothermal=isothermal, workers=workers,
                            progress=progress_enabled(json_output))
     summary = {"case": case.name, "equilibrium": equilibrium_summary(cs)}
     r = frequency_response(cs.system, (hz_to_rad_s(f_lo), hz_to_rad_s(f_hi)), harmonics=H, ds_max=0.1)
     summary["response"] = response_summary(r)
+    summary["warnings"] = summary["equilibrium"].pop("warnings") + response_film_findings(
+        float(r.min_film_m.min()), "frequency response")
     fold_curves = None
     if bistable_load_max_kN is not None:
         fold_curves, summary["bistable_boundary"] = bistable_boundary(
@@ -137,9 +160,11 @@ def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, posi
         from thrustdyn.plots.response import plot_frequency_response, plot_min_film
         import matplotlib.pyplot as plt
 
+        out = prepare_out(out)
         ds = r.to_dataset()
         ds.attrs.update(case=case.name, static_load_N=cs.static_load_N,
-                        excitation_N=cs.excitation_N, load_mode=cs.load_mode, model=cs.kind)
+                        excitation_N=cs.excitation_N, load_mode=cs.load_mode, model=cs.kind,
+                        **warnings_attrs(summary["warnings"]))
         summary["netcdf"] = str(save_dataset(ds, out / "frf.nc"))
         title = f"{case.name}: {n_to_kn(cs.static_load_N):g} kN, A0 = {cs.excitation_N:g} N, H = {H}"
         for name, fig in {"frf_amplitude.png": plot_frequency_response(r, title=title),
@@ -208,7 +233,9 @@ def register(app: typer.Typer) -> None:
                  "of the bi-stable region in the (frequency, load) plane and its cusp."),
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Frequency response (HB + continuation + stability) of the case's axial model."""
-        run_guarded(run_frf, case, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, positions,
+        result = run_guarded(run_frf, case, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, positions,
                     isothermal or None, workers, json_output, out, bistable_load_max_kN)
+        conclude(result["warnings"], strict)

@@ -6,7 +6,17 @@ from pathlib import Path
 
 import typer
 
-from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out, run_guarded
+from thrustdyn.cli.common import (
+    JSON_OPTION,
+    OUT_OPTION,
+    STRICT_OPTION,
+    check_out,
+    conclude,
+    emit_json,
+    prepare_out,
+    run_guarded,
+    warnings_attrs,
+)
 
 
 def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_C, isothermal, turbulent,
@@ -43,7 +53,7 @@ def _limits(max_temperature_C, min_film_check_um):
     return DesignLimits(max_temperature_C=max_temperature_C, min_film_um=min_film_check_um)
 
 
-def _summary(geometry, sol, inputs, limits, options) -> dict:
+def _summary(geometry, oil, sol, inputs, limits, options) -> dict:
     from thrustdyn.pad import design_checks
 
     s = sol
@@ -70,7 +80,7 @@ def _summary(geometry, sol, inputs, limits, options) -> dict:
         "turbulent": s.turbulent,
         "iterations": s.iterations,
         "grid": list(s.pressure_Pa.shape),
-        "warnings": design_checks(s, limits, options.turbulence_onset_reynolds),
+        "warnings": design_checks(s, limits, options.turbulence_onset_reynolds, lubricant=oil),
     }
 
 
@@ -94,6 +104,7 @@ def register(app: typer.Typer) -> None:
         min_film_check_um: float = typer.Option(10.0, "--min-film-check-um", help="Minimum film for the design checks [µm]."),
         json_output: bool = JSON_OPTION,
         out: Path = OUT_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Solve one pad (THD, free tilt): pressure, temperature and flow-regime maps, load,
         films, power loss. Example: thrustdyn pad --bearing decamillo-1 --load-kN 10
@@ -103,33 +114,39 @@ def register(app: typer.Typer) -> None:
                       turbulent=turbulent, n_r=n_r, n_theta=n_theta, carry_over=carry_over,
                       min_film_um=min_film_um, wall_htc_W_m2K=wall_htc,
                       max_temperature_C=max_temperature_C, min_film_check_um=min_film_check_um)
+        run_guarded(check_out, out)
         geometry, oil, options, sol = run_guarded(
             _solve, bearing, lubricant, load_kN, film_um, speed_rpm, inlet_C, isothermal,
             turbulent, n_r, n_theta, carry_over, min_film_um, wall_htc)
         limits = run_guarded(_limits, max_temperature_C, min_film_check_um)
-        summary = _summary(geometry, sol, inputs, limits, options)
-        folder = prepare_out(out)
-        if folder is not None:
-            from thrustdyn.netcdf import save_dataset
-            from thrustdyn.plots.pad_maps import plot_pad_maps, plot_pad_profiles
-
-            ds = sol.to_dataset()
-            ds.attrs.update(bearing=geometry.name, lubricant=oil.name, n_pads=geometry.n_pads)
-            files = [save_dataset(ds, folder / "pad.nc")]
-            for name, fig in (("pad_maps.png", plot_pad_maps(sol, onset_reynolds=options.turbulence_onset_reynolds,
-                                                              full_reynolds=options.turbulence_full_reynolds)),
-                              ("pad_profiles.png", plot_pad_profiles(sol))):
-                fig.savefig(folder / name, dpi=130)
-                files.append(folder / name)
-            summary["files"] = [str(f) for f in files]
+        summary = _summary(geometry, oil, sol, inputs, limits, options)
+        run_guarded(_write, summary, geometry, oil, options, sol, out)
         if json_output:
             emit_json(summary)
-            return
-        for key, value in summary.items():
-            if key in ("inputs", "files", "warnings"):
-                continue
-            typer.echo(f"{key:32s} {value:.6g}" if isinstance(value, float) else f"{key:32s} {value}")
-        for f in summary.get("files", []):
-            typer.echo(f"wrote {f}")
-        for w in summary["warnings"]:
-            typer.echo(f"warning: {w}", err=True)
+        else:
+            for key, value in summary.items():
+                if key in ("inputs", "files", "warnings"):
+                    continue
+                typer.echo(f"{key:32s} {value:.6g}" if isinstance(value, float)
+                           else f"{key:32s} {value}")
+            for f in summary.get("files", []):
+                typer.echo(f"wrote {f}")
+        conclude(summary["warnings"], strict)
+
+
+def _write(summary, geometry, oil, options, sol, out):
+    folder = prepare_out(out)
+    if folder is not None:
+        from thrustdyn.netcdf import save_dataset
+        from thrustdyn.plots.pad_maps import plot_pad_maps, plot_pad_profiles
+
+        ds = sol.to_dataset()
+        ds.attrs.update(bearing=geometry.name, lubricant=oil.name, n_pads=geometry.n_pads,
+                        **warnings_attrs(summary["warnings"]))
+        files = [save_dataset(ds, folder / "pad.nc")]
+        for name, fig in (("pad_maps.png", plot_pad_maps(sol, onset_reynolds=options.turbulence_onset_reynolds,
+                                                          full_reynolds=options.turbulence_full_reynolds)),
+                          ("pad_profiles.png", plot_pad_profiles(sol))):
+            fig.savefig(folder / name, dpi=130)
+            files.append(folder / name)
+        summary["files"] = [str(f) for f in files]

@@ -14,7 +14,20 @@ from typing import Optional
 import numpy as np
 import typer
 
-from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out, progress_enabled, run_guarded
+from thrustdyn.cli.common import (
+    JSON_OPTION,
+    OUT_OPTION,
+    STRICT_OPTION,
+    case_with_options,
+    check_out,
+    conclude,
+    emit_json,
+    prepare_out,
+    progress_enabled,
+    response_film_findings,
+    run_guarded,
+    warnings_attrs,
+)
 
 
 def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down_s, frequency_Hz,
@@ -27,12 +40,27 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
     from thrustdyn.solvers.time_integration import SineExcitation, TrapezoidLoad, integrate
     from thrustdyn.case import case_axial_system
 
-    case = load_case(case_name)
+    from thrustdyn.case import system_design_checks
+
+    case = case_with_options(load_case(case_name), {
+        "--load-kN": ("operating.static_load_kN", load_kN),
+        "--amplitude-N": ("excitation.amplitude_N", amplitude_N)})
+    case_with_options(case, {"--base-load-kN": ("operating.static_load_kN", base_load_kN)})
+    for option, value in (("--ramp-up-s", ramp_up_s), ("--hold-s", hold_s),
+                          ("--ramp-down-s", ramp_down_s)):
+        if not (np.isfinite(value) and value >= 0):
+            raise InputError(option, value, "must be finite and >= 0")
+    if frequency_Hz is not None and not (np.isfinite(frequency_Hz) and frequency_Hz > 0):
+        raise InputError("--frequency-Hz", frequency_Hz, "must be finite and > 0")
+    if not points_per_cycle >= 4:
+        raise InputError("--points-per-cycle", points_per_cycle, "must be >= 4")
+    check_out(out)
+    progress = progress_enabled(json_output)
     base = 0.0 if base_load_kN is None else base_load_kN
     level = (case.operating.static_load_kN if load_kN is None else load_kN) - base
     cs = case_axial_system(case, static_load_kN=base, excitation_N=amplitude_N,
                            n_positions=positions, isothermal=isothermal, workers=workers,
-                           progress=progress_enabled(json_output))
+                           progress=progress)
     law = TrapezoidLoad(level_N=level * 1e3, ramp_up_s=ramp_up_s, hold_s=hold_s,
                         ramp_down_s=ramp_down_s, base_N=base * 1e3)
     x0 = static_equilibrium(cs.system)
@@ -48,6 +76,8 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
     if n_t > 2_000_000:
         raise InputError("duration_s", T_end, f"{n_t} output samples: shorten or lower --points-per-cycle")
     t_eval = np.linspace(0.0, T_end, n_t)
+    if progress:
+        typer.echo(f"integrating {T_end:g} s of response ({n_t} samples, {method}) ...", err=True)
     res = integrate(cs.system, (0.0, T_end), SineExcitation(2 * np.pi * frequency_Hz),
                     load_law=law, x0=x0, t_eval=t_eval, method=method, max_step=period / 8)
     mids, p2p = res.envelope(period)
@@ -62,6 +92,8 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
         "final_peak_to_peak_um": float(p2p[-1] * 1e6) if p2p.size else None,
         "min_film_um": float((res.min_gap_m if res.min_film_m is None else res.min_film_m).min() * 1e6),
     }
+    summary["warnings"] = system_design_checks(cs.system, cs.laws, res.x_m) + response_film_findings(
+        summary["min_film_um"] * 1e-6, "transient response")
     if out is not None:
         import matplotlib.pyplot as plt
 
@@ -72,7 +104,7 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
         ds["envelope_time"] = ("cycle", mids, {"units": "s"})
         ds["peak_to_peak"] = ("cycle", p2p, {"units": "m"})
         ds.attrs.update(case=case.name, excitation_frequency_Hz=frequency_Hz,
-                        excitation_N=cs.excitation_N)
+                        excitation_N=cs.excitation_N, **warnings_attrs(summary["warnings"]))
         summary["netcdf"] = str(save_dataset(ds, prepare_out(out) / "transient.nc"))
         title = f"{case.name}: {frequency_Hz:.2f} Hz, A0 = {cs.excitation_N:g} N"
         for name, fig in {"transient_time.png": plot_time_response(res, period, title=title),
@@ -107,8 +139,10 @@ def register(app: typer.Typer) -> None:
         workers: Optional[int] = typer.Option(None, "--workers", help="Processes for the bearing curves."),
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Time integration under a trapezoidal load law: time series and envelopes."""
-        run_guarded(run_transient, case, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down_s,
+        result = run_guarded(run_transient, case, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down_s,
                     frequency_Hz, amplitude_N, duration_s, method, points_per_cycle, positions,
                     isothermal or None, workers, json_output, out)
+        conclude(result["warnings"], strict)

@@ -8,6 +8,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 
 from thrustdyn.errors import InputError, input_error_from_validation
 from thrustdyn.lubricant.walther import (
+    WALTHER_MIN_CST,
+    WALTHER_SHIFT_CST,
     walther_coefficients,
     walther_dlog_nu_dT,
     walther_kinematic_viscosity_cSt,
@@ -15,6 +17,14 @@ from thrustdyn.lubricant.walther import (
 from thrustdyn.units import celsius_to_kelvin, cst_to_m2_s
 
 REFERENCE_DENSITY_TEMPERATURE_K = celsius_to_kelvin(15.0)
+
+WALTHER_EXTRAPOLATION_COLD_K = 20.0
+"""How far below the cold catalogue point t1 the Walther line is trusted [K]. Below it the
+viscosity of a mineral oil rises faster than the line (the oil nears its pour point, waxes
+form), so a film computed there is an extrapolation of the law, not a prediction."""
+WALTHER_EXTRAPOLATION_HOT_K = 50.0
+"""How far above the hot catalogue point t2 the Walther line is trusted [K] (also capped where
+ν falls to the 2 cSt lower end of the simple ASTM D341 form)."""
 
 
 class _Validated(BaseModel):
@@ -98,6 +108,59 @@ class Lubricant(_Validated):
         return walther_coefficients(
             celsius_to_kelvin(self.t1_C), self.nu1_cSt, celsius_to_kelvin(self.t2_C), self.nu2_cSt
         )
+
+    @property
+    def validity_range_C(self) -> tuple[float, float]:
+        """Temperatures over which the viscosity law is trusted [°C].
+
+        From t1_C − WALTHER_EXTRAPOLATION_COLD_K to the lower of t2_C + WALTHER_EXTRAPOLATION_HOT_K
+        and the temperature where the Walther ν falls to WALTHER_MIN_CST (the lower end of
+        the simple ASTM D341 form: log10 T = (A − log10 log10(2 + 0.7))/B). A constant-viscosity
+        oil is bounded only by its density law.
+
+        Returns
+        -------
+        (float, float)
+            Coldest and hottest trusted temperature [°C].
+        """
+        if self.constant_viscosity_Pa_s is not None:
+            hot_K = REFERENCE_DENSITY_TEMPERATURE_K + 1.0 / self.density_coefficient_per_K \
+                if self.density_coefficient_per_K > 0 else np.inf
+            return -273.15, float(hot_K - 273.15)
+        a, b = self.walther_AB
+        t_min_cst_K = 10.0 ** ((a - np.log10(np.log10(WALTHER_MIN_CST + WALTHER_SHIFT_CST))) / b)
+        hot_C = min(self.t2_C + WALTHER_EXTRAPOLATION_HOT_K, float(t_min_cst_K) - 273.15)
+        return self.t1_C - WALTHER_EXTRAPOLATION_COLD_K, hot_C
+
+    def validity_findings(self, coldest_K: float, hottest_K: float, where: str = "") -> list[str]:
+        """Sentences naming temperatures outside :attr:`validity_range_C` (warnings).
+
+        Parameters
+        ----------
+        coldest_K, hottest_K : float
+            Coldest and hottest temperature the oil is used at [K].
+        where : str
+            What the temperatures are of (prefix of the sentences).
+
+        Returns
+        -------
+        list of str
+            One sentence per end exceeded; empty when both lie inside.
+        """
+        lo_C, hi_C = self.validity_range_C
+        prefix = f"{where}: " if where else ""
+        found = []
+        cold_C = float(coldest_K) - 273.15
+        hot_C = float(hottest_K) - 273.15
+        if cold_C < lo_C:
+            found.append(f"{prefix}oil temperature {cold_C:.1f} °C is below the validity of "
+                         f"the {self.name} viscosity law ({lo_C:g} °C): results are an "
+                         "extrapolation, not a prediction")
+        if hot_C > hi_C:
+            found.append(f"{prefix}oil temperature {hot_C:.1f} °C is above the validity of "
+                         f"the {self.name} viscosity law ({hi_C:.4g} °C): results are an "
+                         "extrapolation, not a prediction")
+        return found
 
     def density_kg_m3(self, temperature_K):
         """Density ρ(T) = ρ_15·(1 − α·(T − 288.15 K)).

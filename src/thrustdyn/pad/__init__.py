@@ -23,7 +23,7 @@ FilmClosureError; an inlet temperature where the oil falls below 2 cSt (the Walt
 limit) raises InputError.
 """
 
-from thrustdyn.pad.design_checks import DesignLimits, design_checks
+from thrustdyn.pad.design_checks import DesignLimits, design_checks, operating_checks
 from thrustdyn.pad.dynamics import (
     finite_difference_pad_coefficients, pad_axial_impedance, pad_dynamic_coefficients,
 )
@@ -36,7 +36,7 @@ from thrustdyn.pad.solver import solve_pad_film, solve_pad_load
 
 __all__ = [
     "DesignLimits", "FilmLinearisation", "PadGeometry", "PadGrid", "PadSolution",
-    "PadSolverOptions", "design_checks", "film_shapes", "finite_difference_pad_coefficients",
+    "PadSolverOptions", "design_checks", "film_shapes", "operating_checks", "finite_difference_pad_coefficients",
     "generalised_forces", "pad_axial_impedance", "pad_dynamic_coefficients", "pad_grid",
     "solve_pad_film", "solve_pad_load",
 ]

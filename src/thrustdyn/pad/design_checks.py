@@ -1,14 +1,16 @@
 """Design checks of a pad solution against the user's limits (warnings, not errors).
 
 A converged film can still be one no engineer would run: a white-metal pad far above its
-temperature limit, a film thinner than the surfaces allow, or a laminar model applied where
-the local Reynolds number says the film is turbulent. design_checks names each such finding
+temperature limit, a film thinner than the surfaces allow, a laminar model applied where
+the local Reynolds number says the film is turbulent, or an oil temperature (at the cold
+inlet or the hot outlet) outside the range where the lubricant's viscosity law holds. design_checks names each such finding
 with its value and its limit; the limits are the user's (DesignLimits), the defaults are
 common design values, stated here so they are visible.
 """
 
 from __future__ import annotations
 
+import numpy as np
 from pydantic import Field
 
 from thrustdyn.lubricant.oil import _Validated
@@ -40,8 +42,46 @@ class DesignLimits(_Validated):
         True, description="Warn when a laminar solution has Re_max above the turbulence onset")
 
 
+def operating_checks(lubricant, coldest_K: float, hottest_K: float, h_min_m: float,
+                     limits: DesignLimits | None = None, where: str = "") -> list[str]:
+    """Findings of an operating state given by its extreme values (pad or bearing tables).
+
+    Parameters
+    ----------
+    lubricant : Lubricant or None
+        The oil (its viscosity law's validity range); None: not checked.
+    coldest_K, hottest_K : float
+        Coldest (the inlet) and hottest film temperature [K].
+    h_min_m : float
+        Smallest film [m].
+    limits : DesignLimits, optional
+        The limits; default ``DesignLimits()``.
+    where : str
+        What is checked (prefix of each sentence).
+
+    Returns
+    -------
+    list of str
+        One sentence per finding (value and limit); empty when none.
+    """
+    lim = limits if limits is not None else DesignLimits()
+    prefix = f"{where}: " if where else ""
+    found = []
+    t_max_C = kelvin_to_celsius(hottest_K)
+    h_min_um = m_to_um(h_min_m)
+    if t_max_C > lim.max_temperature_C:
+        found.append(f"{prefix}T_max = {t_max_C:.1f} °C exceeds the pad temperature limit "
+                     f"{lim.max_temperature_C:g} °C")
+    if h_min_um < lim.min_film_um:
+        found.append(f"{prefix}h_min = {h_min_um:.2f} µm is below the minimum film "
+                     f"{lim.min_film_um:g} µm")
+    if lubricant is not None:
+        found += lubricant.validity_findings(coldest_K, hottest_K, where)
+    return found
+
+
 def design_checks(solution: PadSolution, limits: DesignLimits | None = None,
-                  turbulence_onset_reynolds: float = 1000.0) -> list[str]:
+                  turbulence_onset_reynolds: float = 1000.0, lubricant=None) -> list[str]:
     """Findings of a pad solution against design limits (warnings, never errors).
 
     Parameters
@@ -52,6 +92,9 @@ def design_checks(solution: PadSolution, limits: DesignLimits | None = None,
         The limits; default ``DesignLimits()``.
     turbulence_onset_reynolds : float
         Local Reynolds number Re = ρΩrh/μ above which a laminar film is out of its regime [-].
+    lubricant : Lubricant, optional
+        The oil of the solution: its film temperatures (coldest and hottest) are checked
+        against the validity range of its viscosity law (``Lubricant.validity_range_C``).
 
     Returns
     -------
@@ -59,15 +102,10 @@ def design_checks(solution: PadSolution, limits: DesignLimits | None = None,
         One sentence per finding, with its value and its limit; empty when none.
     """
     lim = limits if limits is not None else DesignLimits()
-    found = []
-    t_max_C = kelvin_to_celsius(solution.T_max_K)
-    h_min_um = m_to_um(solution.h_min_m)
-    if t_max_C > lim.max_temperature_C:
-        found.append(f"T_max = {t_max_C:.1f} °C exceeds the pad temperature limit "
-                     f"{lim.max_temperature_C:g} °C")
-    if h_min_um < lim.min_film_um:
-        found.append(f"h_min = {h_min_um:.2f} µm is below the minimum film "
-                     f"{lim.min_film_um:g} µm")
+    temperature = np.asarray(solution.temperature_K, dtype=float)
+    coldest = min(float(np.min(temperature)), float(solution.inlet_temperature_K)) \
+        if temperature.size else float(solution.inlet_temperature_K)
+    found = operating_checks(lubricant, coldest, solution.T_max_K, solution.h_min_m, lim)
     if lim.check_flow_regime and not solution.turbulent and \
             solution.Re_max > turbulence_onset_reynolds:
         found.append(f"Re_max = {solution.Re_max:.0f} exceeds the turbulence onset "
