@@ -45,6 +45,25 @@ class StoredResultError(ThrustdynError, ValueError):
         super().__init__(f"{self.path}: {reason}")
 
 
+WARNINGS_ATTR = "warnings"
+"""Attribute holding the design-check warnings of a result (a JSON list of sentences)."""
+
+
+def warnings_attrs(found) -> dict:
+    """Attributes recording a result's design-check warnings: ``{"warnings": [...]}`` as a JSON
+    string (:func:`load_dataset` decodes it back to a list; ``[]`` when none)."""
+    return {WARNINGS_ATTR: "json:" + json.dumps(list(found), ensure_ascii=True)}
+
+
+def file_sha256(path: str | Path) -> str:
+    """SHA-256 of a file's bytes (figures and data files listed in a stage manifest)."""
+    digest = hashlib.sha256()
+    with open(path, "rb") as handle:
+        for block in iter(lambda: handle.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
 def _canonical_values(values: np.ndarray) -> bytes:
     values = np.asarray(values)
     if values.dtype.kind in "biuf":

@@ -16,6 +16,7 @@ import typer
 
 from thrustdyn.errors import InputError, StoreWarning, ThrustdynError
 from thrustdyn.io.jsonable import to_jsonable
+from thrustdyn.netcdf import warnings_attrs  # noqa: F401  (the commands' NetCDF attributes)
 
 JSON_OPTION = typer.Option(False, "--json", help="Print the result as JSON on stdout.")
 OUT_OPTION = typer.Option(None, "--out", help="Folder for data (NetCDF) and figures (PNG).")
@@ -25,12 +26,6 @@ STRICT_OPTION = typer.Option(
     "regime) as errors: exit status 2.")
 INTERRUPTED_EXIT = 130
 """Exit status after Ctrl-C (128 + SIGINT)."""
-
-
-def warnings_attrs(found: list[str]) -> dict:
-    """NetCDF attributes of a result's design-check warnings: ``{"warnings": [...]}`` encoded
-    as a JSON string (thrustdyn.netcdf decodes it back to a list; ``[]`` when none)."""
-    return {"warnings": "json:" + json.dumps(list(found), ensure_ascii=True)}
 
 
 def response_film_findings(min_film_m: float, where: str) -> list[str]:

@@ -15,6 +15,8 @@ import typer
 
 from thrustdyn.cli.common import (
     JSON_OPTION,
+    STRICT_OPTION,
+    check_out,
     emit_json,
     prepare_out,
     progress_enabled,
@@ -39,10 +41,12 @@ def run_main(case_name: str, out: Path, quick: bool, stages_raw: str | None,
     t0 = time.perf_counter()
     case = load_case(case_name)
     stages = check_stages(parse_stages(stages_raw))
-    out = prepare_out(out)
+    check_out(out)
+    # every input is validated (case, stages, workers, settings) before the folder is made
     sim = RigSimulation(case, out, quick=quick, workers=workers,
                         progress=progress_enabled(json_output),
                         log=lambda message: typer.echo(message, err=True))
+    out = prepare_out(out)
     results = sim.run_all(stages)
     report = out / "report.html"
     summary = {
@@ -51,6 +55,7 @@ def run_main(case_name: str, out: Path, quick: bool, stages_raw: str | None,
         "computed": sim.computed, "reused": sim.reused,
         "report": {"markdown": str(out / "report.md"), "html": str(report)},
         "seconds": time.perf_counter() - t0,
+        "warnings": [f"[{name}] {line}" for name, res in results.items() for line in res.warnings],
     }
     if json_output:
         emit_json(summary)
@@ -78,6 +83,11 @@ def register(app: typer.Typer) -> None:
         workers: int | None = typer.Option(None, "--workers",
                                               help="Processes (default: all cores)."),
         json_output: bool = JSON_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """The main job: every stage of the paper's chain on a case, data + figures + report."""
-        run_guarded(run_main, case, out, quick, stages, workers, json_output)
+        summary = run_guarded(run_main, case, out, quick, stages, workers, json_output)
+        if strict and summary["warnings"]:  # the stage lines already printed each warning
+            typer.echo(f"error: --strict: {len(summary['warnings'])} design-check "
+                       "warning(s) in this run (see the report)", err=True)
+            raise typer.Exit(code=2)

@@ -5,12 +5,13 @@ thrustdyn.fingerprint.code_fingerprint() (every source file but the command line
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import json
 from pathlib import Path
 
 from thrustdyn.errors import InputError
 from thrustdyn.fingerprint import code_fingerprint  # noqa: F401  (the stages' input hashes)
-from thrustdyn.netcdf import load_dataset
+from thrustdyn.netcdf import file_sha256, load_dataset
 from thrustdyn.studies.rig.settings import STAGES
 
 MANIFEST = "stage.nc"
@@ -36,6 +37,8 @@ class StageResult:
         Wall time of this call [s].
     compute_seconds : float
         Wall time of the computation that produced it [s].
+    warnings : tuple of str
+        Design-check warnings of the solutions behind the stage.
     """
 
     name: str
@@ -45,12 +48,13 @@ class StageResult:
     computed: bool
     seconds: float
     compute_seconds: float
+    warnings: tuple[str, ...] = ()
 
     def to_json(self) -> dict:
-        """computed, seconds [s], compute_seconds [s], summary, files (JSON types)."""
+        """computed, seconds [s], compute_seconds [s], summary, files, warnings (JSON types)."""
         return {"computed": self.computed, "seconds": self.seconds,
                 "compute_seconds": self.compute_seconds, "summary": self.summary,
-                "files": list(self.files)}
+                "files": list(self.files), "warnings": list(self.warnings)}
 
 
 def read_manifest(path: Path) -> dict | None:
@@ -71,14 +75,49 @@ def read_manifest(path: Path) -> dict | None:
         return None
     try:
         ds = load_dataset(path)
-    except (OSError, ValueError, TypeError):
+    except Exception:  # noqa: BLE001 - an unreadable manifest: the stage is recomputed
         return None
     try:
-        record = json.loads(ds.attrs["manifest"])
-    except (KeyError, TypeError, ValueError):
+        text = ds.attrs["manifest"]
+        if ds.attrs.get(MANIFEST_SHA_ATTR) != hashlib.sha256(text.encode()).hexdigest():
+            return None  # changed or written by an older thrustdyn: recompute
+        record = json.loads(text)
+    except (KeyError, TypeError, ValueError, AttributeError):
         return None
     record["input_hash"] = ds.attrs.get("input_hash")
     return record
+
+
+MANIFEST_SHA_ATTR = "manifest_sha256"
+"""Manifest attribute: SHA-256 of its JSON record (the record's own checksum)."""
+
+
+def stage_files_failing(out_dir: Path, record: dict) -> list[str]:
+    """Files of a stage record that are missing or fail their recorded SHA-256.
+
+    Parameters
+    ----------
+    out_dir : Path
+        The run's out folder.
+    record : dict
+        A read_manifest record (``files``, ``file_sha256``).
+
+    Returns
+    -------
+    list of str
+        One "<file>: <reason>" per failing file; a record without checksums fails whole.
+    """
+    sums = record.get("file_sha256")
+    if not isinstance(sums, dict):
+        return ["manifest: no file checksums (written by an older thrustdyn)"]
+    failing = []
+    for rel in record.get("files", []):
+        path = Path(out_dir) / rel
+        if not path.is_file():
+            failing.append(f"{rel}: missing")
+        elif sums.get(rel) != file_sha256(path):
+            failing.append(f"{rel}: fails its checksum (changed or corrupted)")
+    return failing
 
 
 def check_stages(stages) -> list[str]:

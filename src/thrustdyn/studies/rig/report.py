@@ -107,6 +107,7 @@ def write_rig_report(out_dir: str | Path, results: dict | None = None) -> Path:
     for name, res in (results or {}).items():
         records[name] = {"summary": res.summary, "files": list(res.files),
                          "sections": list(res.sections), "compute_seconds": res.compute_seconds,
+                         "warnings": list(res.warnings),
                          **{k: v for k, v in records.get(name, {}).items()
                             if k in ("case", "quick")}}
     if not records:
@@ -136,6 +137,15 @@ def write_rig_report(out_dir: str | Path, results: dict | None = None) -> Path:
         else:
             status.append([name, "missing", "0"])
     sections = [ReportSection("Run", "\n\n".join(intro), table=status)]
+    flagged = [[name, line] for name in STAGES if name in records
+               for line in records[name].get("warnings") or []]
+    if flagged:
+        sections.append(ReportSection(
+            "Design-check warnings",
+            "Findings of the design checks on the solutions behind each stage (temperatures "
+            "outside the oil's viscosity law or above the pad limit, films below the minimum): "
+            "the numbers of these stages describe states no bearing should run at.",
+            table=[["stage", "warning"], *flagged]))
     n_fig = 0
     for name in STAGES:
         if name not in records:

@@ -25,13 +25,15 @@ from thrustdyn.errors import InputError, ThrustdynError
 from thrustdyn.case import Case, pad_solver_options
 from thrustdyn.io.jsonable import to_jsonable
 from thrustdyn.fingerprint import code_fingerprint
-from thrustdyn.netcdf import save_dataset
+from thrustdyn.netcdf import file_sha256, save_dataset, set_aside, warnings_attrs
 from thrustdyn.studies.rig import stages
 from thrustdyn.studies.rig.manifest import (
     MANIFEST,
+    MANIFEST_SHA_ATTR,
     StageResult,
     check_stages,
     read_manifest,
+    stage_files_failing,
 )
 from thrustdyn.studies.rig.report import write_rig_report
 from thrustdyn.studies.rig.settings import STAGE_SETTINGS, STAGES, effective_case, rig_settings
@@ -87,6 +89,8 @@ class RigSimulation:
         self.computed: list[str] = []
         self.reused: list[str] = []
         self._laws: dict[str, dict] = {}
+        self._law_warnings: dict[str, list[str]] = {}
+        self._stage_warnings: list[str] = []
         pad_solver_options(self.case)  # a bad [pad_solver] table fails now, naming its field
 
     # -- infrastructure -------------------------------------------------------------------------
@@ -192,7 +196,9 @@ class RigSimulation:
         from thrustdyn.studies.rig.sections import STAGE_SECTIONS
 
         data = getattr(stages, name).compute(self)
-        files = [self.save(f.dataset, folder, f.name, **f.attrs) for f in data.datasets()]
+        found = warnings_attrs(self._stage_warnings)
+        files = [self.save(f.dataset, folder, f.name, **{**f.attrs, **found})
+                 for f in data.datasets()]
         figures: dict[str, str] = {}
         for fig_name, fig in STAGE_FIGURES[name](data):
             figures[fig_name] = self.figure(fig, folder, fig_name)
@@ -207,19 +213,29 @@ class RigSimulation:
         key = self.input_hash(name)
         t0 = time.perf_counter()
         record = read_manifest(manifest)
-        if (record is not None and record.get("input_hash") == key
-                and all((self.out_dir / f).is_file() for f in record["files"])):
+        failing = []
+        if record is not None and record.get("input_hash") == key:
+            failing = stage_files_failing(self.out_dir, record)
+            for line in failing:
+                rel = line.split(": ", 1)[0]
+                if (self.out_dir / rel).is_file():
+                    set_aside(self.out_dir / rel)
+                self.log(f"[{name}] {line}: set aside, recomputing the stage")
+        if record is not None and record.get("input_hash") == key and not failing:
             result = StageResult(name, record["summary"], tuple(record["files"]),
                                  tuple(record["sections"]), computed=False,
                                  seconds=time.perf_counter() - t0,
-                                 compute_seconds=float(record.get("compute_seconds", 0.0)))
+                                 compute_seconds=float(record.get("compute_seconds", 0.0)),
+                                 warnings=tuple(record.get("warnings", ())))
             self.reused.append(name)
             self.log(f"[{name}] up to date in {folder}: read back, nothing recomputed")
         else:
-            why = "no previous result" if record is None else "inputs or files changed"
+            why = ("no previous result" if record is None else
+                   "stored files failed their checks" if failing else "inputs changed")
             self.log(f"[{name}] computing ({why}) ...")
             folder.mkdir(parents=True, exist_ok=True)
             manifest.unlink(missing_ok=True)
+            self._stage_warnings = []
             try:
                 summary, files, sections = self._write_stage(name, folder)
             except ThrustdynError as error:
@@ -228,14 +244,22 @@ class RigSimulation:
                 raise
             seconds = time.perf_counter() - t0
             summary = to_jsonable(summary)
+            found = list(self._stage_warnings)
             record = {"stage": name, "summary": summary, "files": list(files),
                       "sections": to_jsonable(sections), "compute_seconds": seconds,
-                      "quick": self.quick, "case": self.case.model_dump(mode="json")}
+                      "quick": self.quick, "case": self.case.model_dump(mode="json"),
+                      "warnings": found,
+                      "file_sha256": {f: file_sha256(self.out_dir / f) for f in files}}
+            text = json.dumps(record, ensure_ascii=True)
             save_dataset(xr.Dataset(attrs={
                 "stage": name, "input_hash": key, "thrustdyn_version": thrustdyn.__version__,
-                "manifest": json.dumps(record, ensure_ascii=True)}), manifest)
+                "manifest": text, MANIFEST_SHA_ATTR: hashlib.sha256(text.encode()).hexdigest()}),
+                manifest, input_key=key)
             result = StageResult(name, summary, tuple(files), tuple(record["sections"]),
-                                 computed=True, seconds=seconds, compute_seconds=seconds)
+                                 computed=True, seconds=seconds, compute_seconds=seconds,
+                                 warnings=tuple(found))
+            for line in found:
+                self.log(f"[{name}] warning: {line}")
             self.computed.append(name)
             self.log(f"[{name}] done in {seconds:.1f} s")
         self.results[name] = result
@@ -261,7 +285,29 @@ class RigSimulation:
             self._laws[key] = case_bearing_laws(case, n_positions=self.n_positions,
                                                 workers=self.workers, cache_dir=self.cache_dir,
                                                 progress=self.progress)
+            self._law_warnings[key] = self._operating_checks(case, self._laws[key])
+        for line in self._law_warnings[key]:  # the stage using these laws carries their checks
+            if line not in self._stage_warnings:
+                self._stage_warnings.append(line)
         return self._laws[key]
+
+    @staticmethod
+    def _operating_checks(case: Case, laws: dict) -> list[str]:
+        """Design checks of a case's bearings at its static equilibrium (thrustdyn.case.
+        system_design_checks), each naming the case's operating point."""
+        from thrustdyn.case import case_axial_system, system_design_checks
+        from thrustdyn.solvers.static import static_equilibrium
+
+        try:
+            cs = case_axial_system(case, laws=laws)
+            x_eq = static_equilibrium(cs.system)
+        except ThrustdynError:  # no equilibrium: the stage's own computation will say so
+            return []
+        op = case.operating
+        where = (f"{case.name} at {op.static_load_kN:g} kN, {op.speed_rpm:g} rpm, "
+                 f"{op.inlet_temperature_C:g} °C, clearance "
+                 + "/".join(f"{b.clearance_um:g}" for b in case.bearings) + " µm")
+        return [f"{where}: {line}" for line in system_design_checks(cs.system, laws, x_eq)]
 
     def study_case(self, study: str) -> Case:
         """The case at the Table 4 nominal point of a study (installed bearings, speed, ...).
@@ -383,8 +429,15 @@ class RigSimulation:
         chosen = check_stages(stages)
         for stale in ("report.md", "report.html"):  # never leave a report of another run
             (self.out_dir / stale).unlink(missing_ok=True)
-        for name in chosen:
-            getattr(self, name)()
+        try:
+            for name in chosen:
+                getattr(self, name)()
+        except KeyboardInterrupt as interrupt:
+            kept = [n for n in STAGES if n in self.results]
+            interrupt.add_note(f"kept {len(kept)} finished stage(s)"
+                               + (f" ({', '.join(kept)})" if kept else "")
+                               + f" in {self.out_dir}; re-run the same command to resume")
+            raise
         self.write_report()
         return {name: self.results[name] for name in STAGES if name in self.results}
 
