@@ -72,10 +72,13 @@ def check_out(out: Path | None, field: str = "--out") -> Path | None:
         return None
     out = Path(out)
     probe = out
-    while not probe.exists():
-        if probe.parent == probe:
-            break
-        probe = probe.parent
+    try:
+        while not probe.exists():
+            if probe.parent == probe:
+                break
+            probe = probe.parent
+    except OSError as error:  # a path the system refuses (a name too long, ...)
+        raise InputError(field, str(out), _os_reason(error)) from None
     if probe.exists() and not probe.is_dir():
         reason = "is an existing file" if probe == out else f"lies below the file {probe}"
         raise InputError(field, str(out), f"{reason}, not a folder")

@@ -195,6 +195,31 @@ def test_interrupted_or_changed_stage_is_the_only_one_recomputed(quick):
     assert "WARNING" not in (out / "report.md").read_text()  # every stage fits these inputs
 
 
+def test_corrupt_stored_files_are_set_aside_and_recomputed(quick):
+    out, env = quick["out"], quick["env"]
+    # a stage output changed on disk (still a readable NetCDF) and a sweep point that is not
+    # NetCDF at all: neither is used, neither is fatal
+    target = out / "chain" / "chain_modes.nc"
+    data = bytearray(target.read_bytes())
+    data[-3] ^= 0xFF
+    target.write_bytes(bytes(data))
+    point = sorted((out / "sweeps" / "transient").glob("*.nc"))[0]
+    point.write_bytes(b"CDF\x01 truncated")
+    (out / "transient" / "stage.nc").unlink()
+    res, _ = _run(quick["args"], env)
+    assert res.exit_code == 0, res.output
+    data = json.loads(res.stdout)
+    assert sorted(data["computed"]) == ["chain", "transient"]
+    assert "chain/chain_modes.nc: fails its checksum (changed or corrupted): set aside" in res.stderr
+    assert f"warning: sweep point {point}" in res.stderr and "Traceback" not in res.output
+    assert "reused 4 of 5 stored points" in res.stderr  # the resume says what it reused
+    assert (out / "chain" / "chain_modes.nc.bad").is_file() and point.with_name(
+        point.name + ".bad").is_file()
+    assert data["stages"]["transient"]["summary"]["integrations_reused"] == 4
+    assert all(isinstance(s["warnings"], list) for s in data["stages"].values())
+    assert load_dataset(out / "chain" / "chain_modes.nc").attrs["warnings"] == []
+
+
 def test_bad_input_is_a_one_line_error_naming_the_field(tmp_path):
     text = CASE.read_text().replace("clearance_um = 260.0", "clearance_um = -5.0", 1)
     bad = tmp_path / "bad.toml"
@@ -202,6 +227,7 @@ def test_bad_input_is_a_one_line_error_naming_the_field(tmp_path):
     res = runner.invoke(app, ["run", "--case", str(bad), "--out", str(tmp_path / "o"), "--quick"])
     assert res.exit_code == 2
     assert "bearings.0.clearance_um" in res.output and "Traceback" not in res.output
+    assert not (tmp_path / "o").exists()  # validation comes before the folder is made
     text = CASE.read_text()
     load_values = re.search(r"^\[studies\.waterfalls\.load\]\nvalues = .*$", text, flags=re.MULTILINE)
     assert load_values
