@@ -57,6 +57,13 @@ class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
+class _Finite(_Strict):
+    """A table whose numbers must be finite (no inf or nan: an infinite speed or load is no
+    operating point; tables where inf means rigid stay _Strict)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+
+
 # -- [chain] -----------------------------------------------------------------------------------
 def _checked_pivot(value):
     """A pivot table must build a pivot model (bearing/pivot.make_pivot)."""
@@ -237,7 +244,7 @@ def rig_chain_parameters(preset: str = "decamillo-rig", **overrides) -> RigChain
 
 
 # -- the case file ------------------------------------------------------------------------------
-class OperatingSpec(_Strict):
+class OperatingSpec(_Finite):
     """The [operating] table: the operating point shared by every bearing of the case."""
 
     speed_rpm: float = Field(gt=0, description="Shaft speed [rpm]")
@@ -245,7 +252,7 @@ class OperatingSpec(_Strict):
     static_load_kN: float = Field(0.0, ge=0, description="Static axial load [kN]")
 
 
-class BearingSpec(_Strict):
+class BearingSpec(_Finite):
     """One installed double-sided bearing: a named pad set and its axial clearance."""
 
     name: str
@@ -254,7 +261,7 @@ class BearingSpec(_Strict):
     clearance_um: float = Field(gt=0, description="Total axial float cl [µm]")
 
 
-class RotorSpec(_Strict):
+class RotorSpec(_Finite):
     """Axial rotor: lumped mass and where the static load is applied."""
 
     mass_kg: float = Field(gt=0)
@@ -265,7 +272,7 @@ class RotorSpec(_Strict):
     )
 
 
-class ExcitationSpec(_Strict):
+class ExcitationSpec(_Finite):
     """Harmonic excitation A0·sin(ωt) on the shaft and the swept frequency band."""
 
     amplitude_N: float = Field(gt=0)
