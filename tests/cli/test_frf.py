@@ -80,7 +80,7 @@ def test_frf_bad_frequency_range_is_a_clean_error(case_file):
     res = _run(["frf", "--case", str(case_file), "--positions", "9", "--f-min-Hz", "100",
                 "--f-max-Hz", "100"])
     assert res.exit_code == 2
-    assert "f_max_Hz" in res.output and "Traceback" not in res.output
+    assert "--f-max-Hz" in res.output and "Traceback" not in res.output
 
 
 def test_frf_unknown_case_is_a_clean_error():

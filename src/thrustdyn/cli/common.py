@@ -190,7 +190,16 @@ def case_with_options(case, options: dict[str, tuple[str, Any]]):
             case_with(case, {dotted: value})
         except InputError as error:
             raise InputError(option, value, f"{error.reason} (case field {dotted})") from None
-    return case_with(case, dict(given.values())) if given else case
+    if not given:
+        return case
+    try:
+        return case_with(case, dict(given.values()))
+    except InputError as error:  # values refused together (f_max <= f_min): name the option
+        for option, (dotted, value) in given.items():
+            if error.field.endswith(dotted):
+                raise InputError(option, value, f"{error.reason} (case field {dotted})") \
+                    from None
+        raise
 
 
 def parse_float_list(field: str, raw: str | list[str]) -> list[float]:

@@ -12,7 +12,18 @@ from typing import List, Optional
 
 import typer
 
-from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out, run_guarded
+from thrustdyn.cli.common import (
+    JSON_OPTION,
+    OUT_OPTION,
+    STRICT_OPTION,
+    case_with_options,
+    check_out,
+    conclude,
+    emit_json,
+    prepare_out,
+    run_guarded,
+    warnings_attrs,
+)
 from thrustdyn.units import kn_to_n, m_to_um
 
 
@@ -64,7 +75,11 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
     from thrustdyn.solvers.linear import linear_modes_at
     from thrustdyn.studies.chain_stiffness import case_chain, case_chain_spec
 
-    case = load_case(case_name)
+    from thrustdyn.case import system_design_checks
+
+    case = case_with_options(load_case(case_name),
+                             {"--load-kN": ("operating.static_load_kN", load_kN)})
+    check_out(out)
     spec = case_chain_spec(case, rig_chain)
     laws = _laws(case, spec, progress_enabled(json_output), n_positions=positions, workers=workers)
     load = None if load_kN is None else kn_to_n(load_kN)
@@ -86,14 +101,16 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
         },
         "modes": modes.as_records(),
         "undamped_frequency_Hz": modes.undamped_frequency_Hz.tolist(),
+        "warnings": system_design_checks(chain, laws, chain.equilibrium_state),
     }
     out = prepare_out(out)
     if out is not None:
         from thrustdyn.netcdf import save_dataset
         from thrustdyn.plots.chain import plot_chain_modes
 
-        save_dataset(modes.to_dataset(), out / "modes.nc")
-        save_dataset(eq.to_dataset(), out / "equilibrium.nc")
+        found = warnings_attrs(result["warnings"])
+        save_dataset(modes.to_dataset().assign_attrs(**found), out / "modes.nc")
+        save_dataset(eq.to_dataset().assign_attrs(**found), out / "equilibrium.nc")
         plot_chain_modes(modes, f"Axial modes, {case.name}").savefig(out / "modes.png", dpi=120)
         result["files"] = [str(out / n) for n in ("modes.nc", "equilibrium.nc", "modes.png")]
     study = run_stiffness_study(case, laws, load, out, result) if stiffness_study else None
@@ -155,7 +172,9 @@ def register(app: typer.Typer) -> None:
             help="Frequency [Hz] (repeatable): print the stiffness k = m·(2πf)² the shaft must see."),
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Linearised axial modes (frequency Hz, damping ratio, shape) at the static equilibrium."""
-        run_guarded(run_modes, case, rig_chain, load_kN, json_output, out, stiffness_study,
-                    positions, workers, resonate_at_Hz)
+        result = run_guarded(run_modes, case, rig_chain, load_kN, json_output, out,
+                             stiffness_study, positions, workers, resonate_at_Hz)
+        conclude(result["warnings"], strict)
