@@ -162,7 +162,7 @@ def compute(sim) -> TransientData:
                       sim.out_dir / "sweeps" / "transient",
                       fixed={"stage": "transient", "inputs": sim.input_hash("transient")},
                       workers=sim.workers, progress=sim.progress,
-                      description="transient")
+                      description="[transient]", log=sim.log)
     t_hold = s.lead_s + s.ramp_up_s + 0.5 * s.hold_s
     cases = []
     for (k, what, f), ds in zip(table8, sweep.datasets):
