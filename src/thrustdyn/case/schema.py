@@ -57,6 +57,13 @@ class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
+class _Finite(_Strict):
+    """A table whose numbers must be finite (no inf or nan: an infinite speed or load is no
+    operating point; tables where inf means rigid stay _Strict)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+
+
 # -- [chain] -----------------------------------------------------------------------------------
 def _checked_pivot(value):
     """A pivot table must build a pivot model (bearing/pivot.make_pivot)."""
@@ -339,7 +346,7 @@ def rig_chain_parameters(preset: str = "decamillo-rig", **overrides) -> RigChain
 
 
 # -- the case file ------------------------------------------------------------------------------
-class OperatingSpec(_Strict):
+class OperatingSpec(_Finite):
     """The [operating] table: the operating point shared by every bearing of the case.
 
     Attributes
@@ -357,7 +364,7 @@ class OperatingSpec(_Strict):
     static_load_kN: float = Field(0.0, ge=0, description="Static axial load [kN]")
 
 
-class BearingSpec(_Strict):
+class BearingSpec(_Finite):
     """One installed double-sided bearing: a named pad set and its axial clearance.
 
     Attributes
@@ -378,7 +385,7 @@ class BearingSpec(_Strict):
     clearance_um: float = Field(gt=0, description="Total axial float cl [µm]")
 
 
-class RotorSpec(_Strict):
+class RotorSpec(_Finite):
     """Axial rotor: lumped mass and where the static load is applied; the lateral rig rotor's
     unpublished assumptions (``thrustdyn.parameter_sets.rig_rotor``, A4 and A6), whose
     defaults are the parameter set's values.
@@ -416,7 +423,7 @@ class RotorSpec(_Strict):
         None, gt=0, lt=850, description="Collar centres from each shaft end [mm] (None: A4)")
 
 
-class ExcitationSpec(_Strict):
+class ExcitationSpec(_Finite):
     """Harmonic excitation A0·sin(ωt) on the shaft and the swept frequency band.
 
     Attributes
@@ -533,6 +540,40 @@ def _check_names_and_pad_options(case: Case, source: str) -> None:
         raise InputError(f"{source}: {error.field}", error.value, error.reason) from None
 
 
+def case_with(case: Case, values: dict[str, Any], source: str = "command line") -> Case:
+    """The case with some fields set, validated exactly as a case file (the one validation of
+    both paths: a value the case file refuses is refused here with the same reason).
+
+    Parameters
+    ----------
+    case : Case
+    values : dict
+        Dotted field -> value, e.g. ``{"excitation.amplitude_N": 50.0}``; None values are
+        left out.
+    source : str
+        Where the values come from (in the field of errors).
+
+    Returns
+    -------
+    Case
+
+    Raises
+    ------
+    InputError
+        Naming ``<case> (<source>): <field>`` and the value.
+    """
+    data = case.model_dump()
+    for dotted, value in values.items():
+        if value is None:
+            continue
+        *parents, leaf = dotted.split(".")
+        node = data
+        for part in parents:
+            node = node[part]
+        node[leaf] = value
+    return parse_case(data, f"{case.name} ({source})")
+
+
 def load_case(path_or_name: str | Path) -> Case:
     """Read a case from a TOML file, or a built-in case by name.
 
@@ -548,7 +589,8 @@ def load_case(path_or_name: str | Path) -> Case:
     Raises
     ------
     InputError
-        No such file (field ``case``), invalid TOML, or an invalid table (see parse_case).
+        No such file, a file that cannot be read or is not UTF-8 text (field ``case``),
+        invalid TOML, or an invalid table (see parse_case).
     """
     name = str(path_or_name)
     if name in BUILTIN_CASES:
@@ -560,7 +602,13 @@ def load_case(path_or_name: str | Path) -> Case:
             raise InputError(
                 "case", name, f"no such file, and not a built-in case {list(BUILTIN_CASES)}"
             )
-        text = path.read_text()
+        try:
+            text = path.read_bytes().decode("utf-8")
+        except UnicodeDecodeError as error:
+            raise InputError("case", name, f"not UTF-8 text (byte {error.start}: "
+                             f"{error.reason})") from None
+        except OSError as error:
+            raise InputError("case", name, f"cannot be read: {error.strerror}") from None
         source = str(path)
     try:
         data = tomllib.loads(text)

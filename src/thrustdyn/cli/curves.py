@@ -16,11 +16,15 @@ import typer
 from thrustdyn.cli.common import (
     JSON_OPTION,
     OUT_OPTION,
+    STRICT_OPTION,
+    check_out,
+    conclude,
     emit_json,
     prepare_out,
     progress_enabled,
     parse_float_list,
     run_guarded,
+    warnings_attrs,
 )
 from thrustdyn.units import m_to_um
 
@@ -79,12 +83,17 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
         equilibrium (x [µm], stiffness [N/m], damping [N·s/m], side loads [N]), the tilting
         stiffness [N·m/rad] when asked and the NetCDF path when written.
     """
-    from thrustdyn.bearing import collar_tilting_stiffness, compute_curves, zero_load_equilibrium
+    from thrustdyn.bearing import (
+        collar_tilting_stiffness,
+        compute_curves,
+        curves_design_checks,
+        zero_load_equilibrium,
+    )
     from thrustdyn.case import build_bearing
     from thrustdyn.io.jsonable import to_jsonable
     from thrustdyn.pad.options import PadSolverOptions
 
-    out = prepare_out(out)
+    check_out(out)
     options = PadSolverOptions(thermal=not isothermal)
     progress = progress_enabled(json_output)
     points, family, labels = [], [], []
@@ -115,10 +124,16 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
                 "direct_Nm_rad": tilt.direct_Nm_rad, "reverse_Nm_rad": tilt.reverse_Nm_rad,
                 "total_Nm_rad": tilt.total_Nm_rad, "x_um": m_to_um(tilt.x_m)}
         label = _label(point, varied) if varied else ""
+        # the design checks at the operating point the result describes (zero-load equilibrium)
+        point["warnings"] = curves_design_checks(
+            curves, eq.x_m, where=f"{bearing_name} {_label(point, ['clearance_um', 'speed_rpm', 'inlet_temperature_C'])}, "
+            f"at the zero-load equilibrium")
         if out is not None:
             from thrustdyn.netcdf import save_dataset
 
-            path = save_dataset(curves.to_dataset(), out / f"curves_{_file_tag(point)}.nc")
+            out = prepare_out(out)
+            path = save_dataset(curves.to_dataset().assign_attrs(**warnings_attrs(point["warnings"])),
+                                out / f"curves_{_file_tag(point)}.nc")
             point["netcdf"] = str(path)
         points.append(point)
         family.append(curves)
@@ -138,7 +153,7 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
         for name, fig in figures.items():
             fig.savefig(out / name, dpi=120)
             plt.close(fig)
-    result = {"points": points}
+    result = {"points": points, "warnings": [w for point in points for w in point["warnings"]]}
     if json_output:
         emit_json(to_jsonable(result))
     else:
@@ -185,6 +200,7 @@ def register(app: typer.Typer) -> None:
         cache: bool = typer.Option(True, "--cache/--no-cache", help="Use the on-disk cache"),
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Per-side loads, net force F(x), squeeze damping C(x) vs collar position; zero-load
         equilibrium with its stiffness, damping and collar tilting stiffness."""
@@ -195,4 +211,5 @@ def register(app: typer.Typer) -> None:
                 lubricant, isothermal, positions, workers, tilt_mode, edge_fraction, tilting,
                 cache, json_output, out)
 
-        run_guarded(_run)
+        result = run_guarded(_run)
+        conclude(result["warnings"], strict)
