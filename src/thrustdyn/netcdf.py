@@ -50,13 +50,35 @@ WARNINGS_ATTR = "warnings"
 
 
 def warnings_attrs(found) -> dict:
-    """Attributes recording a result's design-check warnings: ``{"warnings": [...]}`` as a JSON
-    string (:func:`load_dataset` decodes it back to a list; ``[]`` when none)."""
+    """Attributes recording a result's design-check warnings.
+
+    Parameters
+    ----------
+    found : iterable of str
+        The warnings.
+
+    Returns
+    -------
+    dict
+        ``{"warnings": [...]}`` as a JSON string (:func:`load_dataset` decodes it back to a
+        list; ``[]`` when none).
+    """
     return {WARNINGS_ATTR: "json:" + json.dumps(list(found), ensure_ascii=True)}
 
 
 def file_sha256(path: str | Path) -> str:
-    """SHA-256 of a file's bytes (figures and data files listed in a stage manifest)."""
+    """SHA-256 of a file's bytes (figures and data files listed in a stage manifest).
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+
+    Returns
+    -------
+    str
+        The hexadecimal digest.
+    """
     digest = hashlib.sha256()
     with open(path, "rb") as handle:
         for block in iter(lambda: handle.read(1 << 20), b""):

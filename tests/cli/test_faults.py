@@ -98,5 +98,5 @@ def test_curves_carry_the_checks_of_their_operating_point(tmp_path):
     # a 30 µm float: the zero-load films are 15 µm at the pivots, thinner at the trailing edge
     assert any("below the minimum film" in w for w in data["warnings"]), data["warnings"]
     nc = next((tmp_path / "c").glob("curves_*.nc"))
-    assert load_dataset(nc).attrs["warnings"] == data["cases"][0]["warnings"]
+    assert load_dataset(nc).attrs["warnings"] == data["points"][0]["warnings"]
     assert runner.invoke(app, [*args, "--strict"]).exit_code == 2

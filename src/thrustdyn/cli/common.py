@@ -30,7 +30,20 @@ INTERRUPTED_EXIT = 130
 
 def response_film_findings(min_film_m: float, where: str) -> list[str]:
     """The minimum-film check (thrustdyn.pad.DesignLimits().min_film_um) of the smallest film a
-    response reaches [m]; empty when above the limit or unknown."""
+    response reaches.
+
+    Parameters
+    ----------
+    min_film_m : float or None
+        Smallest film of the response [m] (None or NaN: unknown).
+    where : str
+        What the film belongs to, for the message.
+
+    Returns
+    -------
+    list of str
+        One warning when the film is below the limit, else empty.
+    """
     import math
 
     from thrustdyn.pad import DesignLimits
@@ -45,7 +58,20 @@ def response_film_findings(min_film_m: float, where: str) -> list[str]:
 
 def conclude(found: list[str], strict: bool) -> None:
     """Print each design-check warning as one ``warning:`` line on stderr; with strict and at
-    least one warning, one ``error:`` line more and exit status 2."""
+    least one warning, one ``error:`` line more and exit status 2.
+
+    Parameters
+    ----------
+    found : list of str
+        The design-check warnings of the command's result.
+    strict : bool
+        The ``--strict`` option: warnings are errors.
+
+    Raises
+    ------
+    typer.Exit
+        With code 2 when strict and there is a warning.
+    """
     for line in found:
         typer.echo(f"warning: {line}", err=True)
     if strict and found:
@@ -107,6 +133,18 @@ def check_out(out: Path | None, field: str = "--out") -> Path | None:
 
 def prepare_out(out: Path | None, field: str = "--out") -> Path | None:
     """Create the output folder if one is given, checking that it can be written.
+
+    Parameters
+    ----------
+    out : Path or None
+        Output folder (parents created; None: nothing to do).
+    field : str
+        The option named in the error.
+
+    Returns
+    -------
+    Path or None
+        out as a Path, or None.
 
     Raises
     ------
