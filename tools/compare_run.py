@@ -16,7 +16,10 @@ sweeps produced) must exist in the other folder with the same variables, dimensi
 * Attributes: numbers compared as variables are; JSON attributes (the stage manifests) are
   decoded and compared value by value; strings equal. Attributes that record where or with
   which code a file was made (``input_hash``, ``code``, ``thrustdyn_version``, paths, times)
-  are not results and are skipped.
+  are not results and are skipped, as are the checksums and input keys that verify a stored
+  file (``data_sha256``, ``manifest_sha256``, ``input_key``).
+* Design-check ``warnings`` attributes are results: compared when the reference has them; a run
+  that adds them where the reference had none passes only when they are empty.
 
 With ``--roundoff`` a few classes of outputs whose values are not determined beyond round-off
 are compared by what is determined (each rule below; everything else stays at ``rtol``):
@@ -52,7 +55,8 @@ import numpy as np
 import xarray as xr
 
 SKIPPED_ATTRIBUTES = {"input_hash", "code", "code_fingerprint", "thrustdyn_version", "created",
-                      "path", "store", "elapsed_s", "cpu_s", "wall_s", "cache_dir"}
+                      "path", "store", "elapsed_s", "cpu_s", "wall_s", "cache_dir",
+                      "data_sha256", "manifest_sha256", "input_key", "sha256"}
 SKIPPED_KEYS = SKIPPED_ATTRIBUTES | {"hash", "key", "compute_seconds", "seconds", "elapsed",
                                      "rhs_evaluations"}  # costs, not results
 
@@ -93,6 +97,8 @@ def compare_values(a, b, where: str, rtol: float, out: list[str], worst: dict) -
             return
         for key in sorted(set(a) | set(b)):
             if key in SKIPPED_KEYS:
+                continue
+            if key == "warnings" and key not in b and not a.get(key):
                 continue
             if key not in a or key not in b:
                 out.append(f"{where}.{key}: only in {'the reference' if key in b else 'this run'}")
