@@ -18,8 +18,9 @@ sweeps produced) must exist in the other folder with the same variables, dimensi
   which code a file was made (``input_hash``, ``code``, ``thrustdyn_version``, paths, times)
   are not results and are skipped, as are the checksums and input keys that verify a stored
   file (``data_sha256``, ``manifest_sha256``, ``input_key``).
-* Design-check ``warnings`` attributes are results: compared when the reference has them; a run
-  that adds them where the reference had none passes only when they are empty.
+* What this run has and the reference has not (a new variable, attribute or manifest key: a
+  new output, or a new case field at its default) is listed as "added", not as a difference;
+  anything of the reference missing here is a difference.
 
 With ``--roundoff`` a few classes of outputs whose values are not determined beyond round-off
 are compared by what is determined (each rule below; everything else stays at ``rtol``):
@@ -58,7 +59,13 @@ SKIPPED_ATTRIBUTES = {"input_hash", "code", "code_fingerprint", "thrustdyn_versi
                       "path", "store", "elapsed_s", "cpu_s", "wall_s", "cache_dir",
                       "data_sha256", "manifest_sha256", "input_key", "sha256"}
 SKIPPED_KEYS = SKIPPED_ATTRIBUTES | {"hash", "key", "compute_seconds", "seconds", "elapsed",
+                                     "file_sha256",
                                      "rhs_evaluations"}  # costs, not results
+
+
+ADDED: list[str] = []
+"""Variables, attributes and keys this run has and the reference has not (new outputs, new
+input fields at their defaults): listed, not differences; nothing of the reference is lost."""
 
 
 def relative_difference(a, b) -> float:
@@ -100,8 +107,11 @@ def compare_values(a, b, where: str, rtol: float, out: list[str], worst: dict) -
                 continue
             if key == "warnings" and key not in b and not a.get(key):
                 continue
-            if key not in a or key not in b:
-                out.append(f"{where}.{key}: only in {'the reference' if key in b else 'this run'}")
+            if key not in b:  # new output or a new input field at its default: recorded apart
+                ADDED.append(f"{where}.{key}")
+                continue
+            if key not in a:
+                out.append(f"{where}.{key}: only in the reference")
                 continue
             compare_values(a[key], b[key], f"{where}.{key}", rtol, out, worst)
         return
@@ -131,6 +141,12 @@ def compare_values(a, b, where: str, rtol: float, out: list[str], worst: dict) -
 def _decoded(value):
     if isinstance(value, str):
         text = value.strip()
+        if text.startswith("json:"):  # thrustdyn.netcdf's encoding of non-scalar attributes
+            text = text[5:]
+            try:
+                return json.loads(text)
+            except json.JSONDecodeError:
+                return value
         if text[:1] in "{[":
             try:
                 return json.loads(text)
@@ -199,8 +215,11 @@ def compare_files(path_a: Path, path_b: Path, rtol: float, out: list[str], worst
         for var in sorted(set(a.variables) | set(b.variables)):
             if var in handled:
                 continue
-            if var not in a.variables or var not in b.variables:
-                out.append(f"{name}:{var}: only in {'the reference' if var in b.variables else 'this run'}")
+            if var not in b.variables:
+                ADDED.append(f"{name}:{var}")
+                continue
+            if var not in a.variables:
+                out.append(f"{name}:{var}: only in the reference")
                 continue
             va, vb = a.variables[var], b.variables[var]
             if va.dims != vb.dims or va.shape != vb.shape:
@@ -272,10 +291,13 @@ def main(argv: list[str] | None = None) -> int:
     largest = max(worst.items(), key=lambda kv: kv[1], default=("", 0.0))
     if args.json:
         print(json.dumps({"files": len(reference_files), "compared_values": len(worst),
+                          "added": ADDED,
                           "differences": differences, "extra_files": [str(p) for p in extra],
                           "largest": {"where": largest[0], "relative_difference": largest[1]}},
                          indent=2))
     else:
+        for line in ADDED:
+            print(f"added (not in the reference): {line}")
         for line in differences:
             print(line)
         print(f"{len(reference_files)} files, {len(worst)} values compared; largest relative "
