@@ -28,6 +28,7 @@ import scipy.sparse.linalg as spla
 
 from thrustdyn.errors import ConvergenceError
 from thrustdyn.pad.anderson import Anderson
+from thrustdyn.pad.banded import BandedLU
 from thrustdyn.pad.grid import PadGrid
 from thrustdyn.pad.reynolds import Conductances, face_fluxes
 
@@ -350,9 +351,8 @@ def solve_energy(
     diag = diag + wall
     tiny = 1e-12 * max(float(diag.max()), 1e-300)
     diag = diag + tiny
-    pat = grid.pattern
-    data = np.concatenate([diag.ravel(), -neg_r.ravel(), -pos_r.ravel(), -neg_t.ravel(), -pos_t.ravel()])
-    lu = spla.splu(pat.assemble(data))
+    # the upwind operator: diag, −F into each node from its upstream neighbours (band form)
+    lu = BandedLU(diag, -neg_r, -pos_r, -neg_t, -pos_t)
     base = source + bath_in * inlet_temperature_K + tiny * inlet_temperature_K + wall * t_wall
 
     trailing = np.zeros(grid.shape, dtype=bool)

@@ -14,9 +14,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse.linalg as spla
 
 from thrustdyn.errors import ConvergenceError
+from thrustdyn.pad.banded import BandedCholesky
 from thrustdyn.pad.grid import PadGrid
 
 
@@ -224,6 +224,34 @@ def assemble(grid: PadGrid, c: Conductances, free: np.ndarray):
     return pat.assemble(data)
 
 
+def factorise(grid: PadGrid, c: Conductances, free: np.ndarray) -> BandedCholesky:
+    """Banded Cholesky factor of :func:`assemble`'s matrix (the same matrix, in band form).
+
+    Parameters
+    ----------
+    grid : PadGrid
+        The pad grid.
+    c : Conductances
+        Face conductances.
+    free : numpy.ndarray
+        Boolean free set (interior, not cavitated).
+
+    Returns
+    -------
+    thrustdyn.pad.banded.BandedCholesky
+        With ``solve(rhs)`` for right-hand sides in the grid's C order.
+    """
+    diag = np.zeros(grid.shape)
+    diag[:-1, :] += c.radial
+    diag[1:, :] += c.radial
+    diag[:, :-1] += c.theta
+    diag[:, 1:] += c.theta
+    diag = np.where(free, diag, 1.0)
+    radial = np.where(free[:-1, :] & free[1:, :], -c.radial, 0.0)
+    theta = np.where(free[:, :-1] & free[:, 1:], -c.theta, 0.0)
+    return BandedCholesky(diag, radial, theta)
+
+
 @dataclass(frozen=True, eq=False)
 class ReynoldsSolution:
     """Solution of the cavitating Reynolds problem, with the factorisation of L_FF.
@@ -238,8 +266,8 @@ class ReynoldsSolution:
         λ = L p − b >= 0 on the cavitated set [m³/s].
     free : numpy.ndarray
         Boolean free set (interior, not cavitated).
-    lu : scipy.sparse.linalg.SuperLU
-        Factorisation of L on the free set.
+    lu : thrustdyn.pad.banded.BandedCholesky
+        Factorisation of L on the free set (:func:`factorise`).
     iterations : int
         Active-set iterations.
     """
@@ -313,8 +341,7 @@ def solve_reynolds(
     scale = float(np.max(np.abs(b))) or 1.0
     for iteration in range(1, max_iterations + 1):
         free = interior & ~contact
-        lu = spla.splu(assemble(grid, c, free), permc_spec="MMD_AT_PLUS_A",
-                       options=dict(SymmetricMode=True))  # L is symmetric positive definite
+        lu = factorise(grid, c, free)  # L is symmetric positive definite
         p = lu.solve(np.where(free, b, 0.0).ravel()).reshape(grid.shape)
         p = np.where(free, p, 0.0)
         lam = np.where(contact, apply_operator(c, p) - b, 0.0)

@@ -1,0 +1,138 @@
+"""Banded direct factorisations of the 5-point pad operators (LAPACK, no fill-in search).
+
+A 5-point operator on an (n_r, n_θ) grid numbered with the shorter direction fastest is a band
+matrix of half-bandwidth u = min(n_r, n_θ): LAPACK's banded Cholesky (dpbtrf, symmetric
+positive definite: the Reynolds operator) or banded LU with partial pivoting (dgbtrf: the
+upwind energy operator) factor it in O(n·u²) operations with a fixed storage and no symbolic
+analysis, where a general sparse LU repeats its ordering and symbolic factorisation at every
+call. The solutions are those of the same linear systems (to round-off).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.linalg import cho_solve_banded, cholesky_banded
+from scipy.linalg.lapack import dgbtrf, dgbtrs
+
+from thrustdyn.errors import ConvergenceError
+
+
+def _numbering(shape):
+    """(transpose, u): number the nodes with the shorter grid direction fastest."""
+    n_r, n_t = shape
+    return (n_r < n_t), min(n_r, n_t)
+
+
+def _to_band(a, transpose):
+    return (a.T if transpose else a).ravel()
+
+
+def _couplings(shape, radial, theta, transpose):
+    """Upper couplings of each node with its +1 and +u neighbours in the band numbering.
+
+    radial (n_r − 1, n_θ): entry between (i, j) and (i + 1, j); theta (n_r, n_θ − 1): between
+    (i, j) and (i, j + 1). Returns (near, far), each of length n, at the column of the later
+    node (LAPACK band layout)."""
+    n_r, n_t = shape
+    r_full = np.zeros(shape)
+    r_full[1:, :] = radial  # at the later node (i + 1, j)
+    t_full = np.zeros(shape)
+    t_full[:, 1:] = theta  # at the later node (i, j + 1)
+    if transpose:  # radial fastest: radial neighbours are +1 apart, circumferential +n_r
+        return r_full.T.ravel(), t_full.T.ravel()
+    return t_full.ravel(), r_full.ravel()
+
+
+class BandedCholesky:
+    """Cholesky factor of a symmetric positive definite 5-point operator in band form.
+
+    Parameters
+    ----------
+    diag : numpy.ndarray
+        Diagonal, grid shape (n_r, n_θ).
+    radial, theta : numpy.ndarray
+        Off-diagonal entries between radial neighbours (n_r − 1, n_θ) and circumferential
+        neighbours (n_r, n_θ − 1) (symmetric).
+
+    Notes
+    -----
+    ``solve`` takes right-hand sides in the grid's C order (length n_r·n_θ, or (n, k)), like
+    ``scipy.sparse.linalg.SuperLU.solve``.
+    """
+
+    def __init__(self, diag, radial, theta):
+        self.shape = diag.shape
+        self._t, u = _numbering(self.shape)
+        n = diag.size
+        ab = np.zeros((u + 1, n))
+        ab[u] = _to_band(diag, self._t)
+        near, far = _couplings(self.shape, radial, theta, self._t)
+        ab[u - 1] = near
+        ab[0] += far
+        try:
+            self._c = cholesky_banded(ab, lower=False, check_finite=False)
+        except np.linalg.LinAlgError as error:
+            raise ConvergenceError("banded Cholesky", float("nan"), 0.0, 1,
+                                   f"operator not positive definite ({error})") from None
+        self._perm = None
+        if self._t:
+            self._perm = np.arange(n).reshape(self.shape).T.ravel()  # band index -> C index
+
+    def solve(self, rhs):
+        """x with A x = rhs (rhs of length n or (n, k), grid C order)."""
+        rhs = np.asarray(rhs, dtype=float)
+        if self._perm is None:
+            return cho_solve_banded((self._c, False), rhs, check_finite=False)
+        x = cho_solve_banded((self._c, False), rhs[self._perm], check_finite=False)
+        out = np.empty_like(x)
+        out[self._perm] = x
+        return out
+
+
+class BandedLU:
+    """LU factor (partial pivoting) of a general 5-point operator in band form.
+
+    Parameters
+    ----------
+    diag : numpy.ndarray
+        Diagonal, grid shape (n_r, n_θ).
+    radial_up, radial_down : numpy.ndarray
+        Entries A[(i,j),(i+1,j)] and A[(i+1,j),(i,j)], (n_r − 1, n_θ).
+    theta_up, theta_down : numpy.ndarray
+        Entries A[(i,j),(i,j+1)] and A[(i,j+1),(i,j)], (n_r, n_θ − 1).
+    """
+
+    def __init__(self, diag, radial_up, radial_down, theta_up, theta_down):
+        self.shape = diag.shape
+        self._t, u = _numbering(self.shape)
+        n = diag.size
+        kl = ku = u
+        ab = np.zeros((2 * kl + ku + 1, n))
+        # LAPACK: A[i, j] at ab[kl + ku + i - j, j]
+        ab[kl + ku] = _to_band(diag, self._t)
+        near_up, far_up = _couplings(self.shape, radial_up, theta_up, self._t)
+        ab[kl + ku - 1] = near_up  # A[k, k+1] at column k+1
+        ab[kl] += far_up  # A[k, k+u] at column k+u
+        near_dn, far_dn = _couplings(self.shape, radial_down, theta_down, self._t)
+        # A[k+1, k] sits at column k: shift the later-node layout one column back
+        ab[kl + ku + 1, :-1] = near_dn[1:]
+        ab[kl + ku + u, :-u] += far_dn[u:]
+        lub, piv, info = dgbtrf(ab, kl, ku, overwrite_ab=True)
+        if info != 0:
+            raise ConvergenceError("banded LU", float("nan"), 0.0, 1,
+                                   f"singular operator (dgbtrf info {info})")
+        self._lub, self._piv, self._kl, self._ku = lub, piv, kl, ku
+        self._perm = np.arange(n).reshape(self.shape).T.ravel() if self._t else None
+
+    def solve(self, rhs):
+        """x with A x = rhs (rhs of length n or (n, k), grid C order)."""
+        rhs = np.asarray(rhs, dtype=float)
+        b = rhs if self._perm is None else rhs[self._perm]
+        x, info = dgbtrs(self._lub, self._kl, self._ku, b, self._piv)
+        if info != 0:
+            raise ConvergenceError("banded LU solve", float("nan"), 0.0, 1, f"info {info}")
+        if self._perm is None:
+            return x
+        out = np.empty_like(x)
+        out[self._perm] = x
+        return out
