@@ -213,13 +213,18 @@ def test_film_closure_stops_with_an_error():
         integrate(sys, (1.0, 1.0))
 
 
-def test_rk45_agrees_with_dop853():
+@pytest.mark.parametrize("method", ["LSODA", "Radau", "BDF", "RK45"])
+def test_every_method_agrees_with_dop853(method):
+    # the implicit methods take the analytic Jacobian from the system's df/dx, df/dv
     sys = Duffing()
     t_eval = np.linspace(0.0, 60.0, 7)
-    a = integrate(sys, (0.0, 60.0), SineExcitation(1.2), t_eval=t_eval, rtol=1e-10)
-    b = integrate(sys, (0.0, 60.0), SineExcitation(1.2), t_eval=t_eval, method="RK45", rtol=1e-10)
+    a = integrate(sys, (0.0, 60.0), SineExcitation(1.2), t_eval=t_eval, method="DOP853",
+                  rtol=1e-10)
+    b = integrate(sys, (0.0, 60.0), SineExcitation(1.2), t_eval=t_eval, method=method,
+                  rtol=1e-10)
     np.testing.assert_allclose(b.x_m, a.x_m, atol=1e-6)
-    assert a.method == "DOP853" and b.method == "RK45"
+    assert a.method == "DOP853" and b.method == method
+    assert integrate(sys, (0.0, 1.0)).method == "LSODA"  # the default
     with pytest.raises(InputError):
         integrate(sys, (0.0, 1.0), method="Euler")
 

@@ -219,6 +219,14 @@ class BearingCurves:
         return x  # empty: nothing to check
 
     # -- force law ------------------------------------------------------------------------------
+    @property
+    def film_curves(self) -> tuple[LogLogCurve, LogLogCurve, LogLogCurve, LogLogCurve]:
+        """(W_dir, W_rev, C_dir, C_rev) interpolants: F = W_dir(x) − W_rev(cl − x),
+        C = C_dir(x) + C_rev(cl − x), for callers that evaluate many laws together
+        (interpolation.LogLogBank)."""
+        return (self.direct.load_curve, self.reverse.load_curve, self.direct.damping_curve,
+                self.reverse.damping_curve)
+
     def side_load(self, x_m) -> tuple[np.ndarray, np.ndarray]:
         """Loads of the two sides, each of a whole side.
 

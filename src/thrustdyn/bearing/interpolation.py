@@ -99,3 +99,67 @@ def _monotone_like(spline, log_s: np.ndarray, log_y: np.ndarray) -> bool:
         return True  # not monotone data: nothing to preserve
     dense = np.linspace(log_s[0], log_s[-1], 20 * log_s.size)
     return bool(np.all(np.sign(spline(dense, 1)) == steps[0]))
+
+
+class LogLogBank:
+    """Several LogLogCurve evaluated together: one search, one polynomial pass for all.
+
+    Curve k at positions s[k] gives exactly what ``curves[k](s[k])`` gives (the same cubic in
+    log-log form), in a handful of array operations whatever the number of curves: the
+    breakpoints of curve k are shifted by k·SHIFT in one sorted key array, so a single
+    searchsorted finds every curve's interval.
+
+    Parameters
+    ----------
+    curves : sequence of LogLogCurve
+        The curves, in the order of the rows of the positions.
+    """
+
+    SHIFT = 1e3  # larger than any range of log s: the shifted breakpoints never interleave
+
+    def __init__(self, curves):
+        curves = list(curves)
+        if not curves:
+            raise InputError("curves", curves, "at least one curve")
+        keys, breaks, coef = [], [], []
+        for k, c in enumerate(curves):
+            if np.ptp(c._breaks) >= self.SHIFT:
+                raise InputError(c.name, (c.s_min, c.s_max), "log-range too wide for a bank")
+            keys.append(c._inner + k * self.SHIFT)
+            breaks.append(c._breaks[:-1])
+            coef.append(c._coef)
+        self._keys = np.concatenate(keys)
+        # the global search counts the inner breaks of the curves before k; curve k's
+        # intervals start after theirs, one more per curve: offset k
+        self._offset = np.arange(len(curves), dtype=np.intp)[:, None]
+        self._breaks = np.concatenate(breaks)
+        self._coef = np.concatenate(coef, axis=1)
+        self._shift = (np.arange(len(curves)) * self.SHIFT)[:, None]
+        self.s_min = np.array([c.s_min for c in curves])[:, None]
+        self.s_max = np.array([c.s_max for c in curves])[:, None]
+        self.curves = tuple(curves)
+
+    def inside(self, s) -> bool:
+        """True if every s[k] lies in curve k's table (to the curves' own slack)."""
+        slack = 1e-12 * self.s_max
+        return bool(np.all(s >= self.s_min - slack) and np.all(s <= self.s_max + slack))
+
+    def __call__(self, s) -> tuple[np.ndarray, np.ndarray]:
+        """Values and slopes, each of the shape of s, (n_curves, N).
+
+        Parameters
+        ----------
+        s : numpy.ndarray
+            Positions, row k for curve k, inside the tables (see :meth:`inside`).
+
+        Returns
+        -------
+        y, dy_ds : numpy.ndarray
+        """
+        s = np.minimum(np.maximum(s, self.s_min), self.s_max)
+        log_s = np.log(s)
+        i = np.searchsorted(self._keys, log_s + self._shift, side="right") + self._offset
+        t = log_s - self._breaks[i]
+        c3, c2, c1, c0 = self._coef[:, i]
+        y = np.exp(((c3 * t + c2) * t + c1) * t + c0)
+        return y, y / s * ((3.0 * c3 * t + 2.0 * c2) * t + c1)

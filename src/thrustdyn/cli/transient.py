@@ -100,7 +100,7 @@ def register(app: typer.Typer) -> None:
         frequency_Hz: Optional[float] = typer.Option(None, "--frequency-Hz", help="Excitation frequency [Hz] (default: the first undamped linearised natural frequency at the base load)."),
         amplitude_N: Optional[float] = typer.Option(None, "--amplitude-N", help="Excitation amplitude A0 [N]."),
         duration_s: Optional[float] = typer.Option(None, "--duration-s", help="Simulated time [s] (default: end of the load law)."),
-        method: str = typer.Option("DOP853", "--method", help="DOP853 or RK45."),
+        method: str = typer.Option("LSODA", "--method", help="LSODA (default), Radau, BDF, DOP853 or RK45."),
         points_per_cycle: int = typer.Option(32, "--points-per-cycle", help="Output samples per excitation cycle."),
         positions: int = typer.Option(41, "--positions", help="Collar positions of the bearing curves."),
         isothermal: bool = typer.Option(False, "--isothermal", help="Isothermal pad films (fast)."),

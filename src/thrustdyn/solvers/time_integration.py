@@ -1,8 +1,14 @@
-"""Time integration of a MechanicalSystem with scipy's adaptive Runge–Kutta (DOP853 / RK45).
+"""Time integration of a MechanicalSystem with scipy's solve_ivp: LSODA (default; Adams, switching
+to BDF where the problem is stiff), Radau IIA or BDF, all three with the analytic Jacobian, or
+the explicit Runge–Kutta DOP853 / RK45.
 
     M·x'' + f(x, x') = f_s(t) + f_e·e(t)
 
-State y = (x, x'). Time laws: the static load (a trapezoid: ramp up, hold, ramp down), applied
+State y = (x, x'). The films make the system stiff (an overdamped squeeze mode, time scale
+C/k far below the excitation period): the implicit methods step at the accuracy the excitation
+and the load law need, with the Jacobian ∂y'/∂y = [[0, I], [−M⁻¹·∂f/∂x, −M⁻¹·∂f/∂x']] that the
+system's force law returns anyway; an explicit Runge–Kutta is held to the fast film time scale
+by stability. Time laws: the static load (a trapezoid: ramp up, hold, ramp down), applied
 through the system's LoadControlled methods when it has them (solvers/system.py), else as a
 factor on f_static; the excitation e(t) = a(t)·sin φ(t) (constant sine, or a linear sweep with
 φ = ∫ω dt). A terminal event stops the run with FilmClosureError when a gap would close.
@@ -24,7 +30,11 @@ from thrustdyn.solvers.linear import linear_modes_at
 from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.system import MechanicalSystem
 
-METHODS = ("DOP853", "RK45")
+METHODS = ("LSODA", "Radau", "BDF", "DOP853", "RK45")
+"""solve_ivp methods of :func:`integrate`; LSODA (the default) switches between Adams and BDF
+as the film modes make the problem stiff."""
+IMPLICIT_METHODS = ("LSODA", "Radau", "BDF")
+"""Stiff-capable methods, given the analytic Jacobian of the state equation (df/dx, df/dv)."""
 
 
 @dataclass(frozen=True)
@@ -59,13 +69,31 @@ class TrapezoidLoad:
             rate = np.where((t > tk[2]) & (t < tk[3]), -1.0 / self.ramp_down_s, rate)
         return s, rate
 
+    def _scalar_shape(self, t: float):
+        """_shape at one time, in plain arithmetic (the integrator's per-call path)."""
+        t0 = self.t_start_s
+        t1 = t0 + self.ramp_up_s
+        t2 = t1 + self.hold_s
+        t3 = t2 + self.ramp_down_s
+        if t <= t0 or t >= t3:
+            return 0.0, 0.0
+        if t < t1:
+            return (t - t0) / self.ramp_up_s, 1.0 / self.ramp_up_s
+        if t <= t2:
+            return 1.0, 0.0
+        return (t3 - t) / self.ramp_down_s, -1.0 / self.ramp_down_s
+
     def __call__(self, t) -> float:
         """Load [N] at time t [s]."""
+        if isinstance(t, float):
+            return self.base_N + self.level_N * self._scalar_shape(t)[0]
         s, _ = self._shape(t)
         return self.base_N + self.level_N * s
 
     def rate(self, t) -> float:
         """dLoad/dt [N/s]."""
+        if isinstance(t, float):
+            return self.level_N * self._scalar_shape(t)[1]
         return self.level_N * self._shape(t)[1]
 
     @property
@@ -181,7 +209,7 @@ def _checked_method(method):
 def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation: Callable | None = None,
               load_law: Callable | None = None, x0: np.ndarray | None = None,
               v0: np.ndarray | None = None, t_eval: np.ndarray | None = None,
-              method: str = "DOP853", rtol: float = 1e-8, atol: float | None = None,
+              method: str = "LSODA", rtol: float = 1e-8, atol: float | None = None,
               max_step: float = np.inf) -> TimeResponse:
     """Integrate the system over t_span [s]; default start at rest at the static equilibrium.
 
@@ -229,6 +257,20 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
         a = Minv @ (fs + fe * float(exc(t)) - f[:, 0])
         return np.concatenate([y[n:], a])
 
+    def jac(t, y):
+        x, v = y[:n, None], y[n:, None]
+        if controlled:
+            L = float(load_law(t))
+            rate = float(load_law.rate(t)) if hasattr(load_law, "rate") else 0.0
+            _, dfdx, dfdv = system.internal_force_at_load(x, v, L, rate)
+        else:
+            _, dfdx, dfdv = system.internal_force(x, v)
+        out = np.zeros((2 * n, 2 * n))
+        out[:n, n:] = np.eye(n)
+        out[n:, :n] = -Minv @ dfdx[:, :, 0]
+        out[n:, n:] = -Minv @ dfdv[:, :, 0]
+        return out
+
     def gap_event(t, y):
         g = np.asarray(system.gaps(y[:n, None]))
         return float(g.min()) if g.size else 1.0
@@ -248,7 +290,8 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
     try:
         sol = solve_ivp(rhs, (t0, t1), np.concatenate([x0, v0]), method=method, t_eval=t_eval,
                         rtol=rtol, atol=atol, events=gap_event, max_step=max_step,
-                        first_step=first_step)
+                        first_step=first_step,
+                        **({"jac": jac} if method in IMPLICIT_METHODS else {}))
     except FilmClosureError:
         raise
     except (ValueError, ArithmeticError) as error:  # a law refused a position

@@ -23,6 +23,7 @@ bearing #1 through the shaft into the others' direct pads); shaft mode, all −1
 
 from __future__ import annotations
 
+import bisect
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -90,6 +91,78 @@ def position_for_force(law: AxialForceLaw, force_N: float, name: str = "bearing"
         return hi
     return brentq(lambda x: float(law.force(x)[0]) - force_N, lo, hi,
                   xtol=1e-14 * law.clearance_m, rtol=1e-15, maxiter=300)
+
+
+class LawInverse:
+    """x(F) of a decreasing law F(x): a cubic Hermite table in F, checked against the law.
+
+    Knots at collar positions x_k (F_k = F(x_k), slopes dx/dF = 1/F'(x_k)); the table is
+    refined (doubling the knots) until, at every interval's midpoint x_m, the table's
+    x(F(x_m)) is within ``tolerance`` of x_m. One evaluation is a search and a cubic, in
+    place of a Newton iteration on the law.
+
+    Parameters
+    ----------
+    law : AxialForceLaw
+        A decreasing law on ``domain``.
+    domain : (float, float)
+        Collar positions (lo, hi) [m] (law_domain).
+    name : str
+        Bearing name for the error.
+    tolerance_m : float, optional
+        Largest position error at the check points [m] (default 1e-10·clearance).
+    """
+
+    def __init__(self, law: AxialForceLaw, domain, name: str = "bearing",
+                 tolerance_m: float | None = None):
+        self.law, self.name = law, name
+        lo, hi = (float(v) for v in domain)
+        tol = 1e-10 * float(law.clearance_m) if tolerance_m is None else float(tolerance_m)
+        n = 257
+        while True:
+            # knots denser towards both ends, where F'' grows like the films close
+            x = lo + (hi - lo) * 0.5 * (1.0 - np.cos(np.linspace(0.0, np.pi, n)))
+            F, dF = (np.asarray(a, dtype=float) for a in law.force(x))
+            self._set(x, F, dF)
+            xm = 0.5 * (x[1:] + x[:-1])
+            err = float(np.max(np.abs(self(np.asarray(law.force(xm)[0], dtype=float))[0] - xm)))
+            if err <= tol or n > 2**16:
+                break
+            n = 2 * n - 1
+        self.max_error_m = err
+
+    def _set(self, x, F, dF):
+        # ascending in F: reverse the (decreasing) law
+        self._F = F[::-1].copy()
+        xs, slope = x[::-1], 1.0 / dF[::-1]
+        dFk = np.diff(self._F)
+        m0, m1 = slope[:-1] * dFk, slope[1:] * dFk  # slopes in t = (F − F_k)/ΔF_k
+        self._dFk = dFk
+        self._c = np.array([2 * xs[:-1] - 2 * xs[1:] + m0 + m1,
+                            -3 * xs[:-1] + 3 * xs[1:] - 2 * m0 - m1, m0, xs[:-1]])
+        self.F_min_N, self.F_max_N = float(self._F[0]), float(self._F[-1])
+        self._F_list, self._dFk_list = self._F.tolist(), dFk.tolist()
+        self._c_list = self._c.T.tolist()
+
+    def __call__(self, F):
+        """(x [m], dx/dF [m/N]) at load(s) F [N] within the table."""
+        if isinstance(F, float) and self.F_min_N <= F <= self.F_max_N:  # one load: no arrays
+            k = min(max(bisect.bisect_right(self._F_list, F) - 1, 0), len(self._F_list) - 2)
+            d = self._dFk_list[k]
+            t = (F - self._F_list[k]) / d
+            c3, c2, c1, c0 = self._c_list[k]
+            return ((c3 * t + c2) * t + c1) * t + c0, ((3.0 * c3 * t + 2.0 * c2) * t + c1) / d
+        F = np.asarray(F, dtype=float)
+        if F.size and (F.min() < self.F_min_N or F.max() > self.F_max_N):
+            bad = float(F.min() if F.min() < self.F_min_N else F.max())
+            limit = self.F_min_N if bad < self.F_min_N else self.F_max_N
+            raise FilmClosureError(f"{self.name} load [N]", bad, limit,
+                                   "beyond what the films carry within the law's positions")
+        k = np.clip(np.searchsorted(self._F, F, side="right") - 1, 0, self._F.size - 2)
+        t = (F - self._F[k]) / self._dFk[k]
+        c3, c2, c1, c0 = self._c[:, k]
+        x = ((c3 * t + c2) * t + c1) * t + c0
+        return x, ((3.0 * c3 * t + 2.0 * c2) * t + c1) / self._dFk[k]
 
 
 @dataclass(frozen=True)
@@ -228,10 +301,48 @@ class OneMassAxialModel:
         return self._xref.reshape((-1,) + (1,) * u.ndim) + self._s.reshape(
             (-1,) + (1,) * u.ndim) * (u[None] - np.reshape(h, (-1,) + (1,) * u.ndim))
 
+    @cached_property
+    def _bank(self):
+        """All bearings' side interpolants in one LogLogBank (rows W_dir, W_rev, C_dir, C_rev
+        per bearing), or None when a law is not a tabulated BearingCurves."""
+        from thrustdyn.bearing.interpolation import LogLogBank
+
+        if not all(hasattr(b.law, "film_curves") for b in self.bearings):
+            return None
+        curves = [c for b in self.bearings for c in b.law.film_curves]
+        lo, hi = self._dom[:, 0:1], self._dom[:, 1:2]
+        cl = np.array([float(b.law.clearance_m) for b in self.bearings])[:, None]
+        return LogLogBank(curves), cl, lo, hi
+
+    def _forces_bank(self, X, ud, h_rate):
+        """_forces for tabulated laws: every side curve in one vectorised pass (no per-law
+        calls); None if a position leaves a law's table (the generic path raises)."""
+        bank, cl, lo, hi = self._bank
+        nb = len(self.bearings)
+        slack = 1e-12 * cl
+        if not ((X >= lo - slack).all() and (X <= hi + slack).all()):
+            return None
+        X = np.minimum(np.maximum(X, lo), hi)
+        S = np.empty((4 * nb, X.shape[1]))
+        S[0::4], S[1::4], S[2::4], S[3::4] = X, cl - X, X, cl - X
+        y, dy = bank(S)
+        F, dF = y[0::4] - y[1::4], dy[0::4] + dy[1::4]
+        C, dC = y[2::4] + y[3::4], dy[2::4] - dy[3::4]
+        s = self._s[:, None]
+        xd = s * (ud[None] - h_rate[:, None])
+        f = (-s * (F - C * xd)).sum(axis=0)
+        dfdx = (dC * xd - dF).sum(axis=0)
+        dfdv = C.sum(axis=0)
+        return f[None], dfdx[None, None], dfdv[None, None]
+
     def _forces(self, x, v, h, h_rate):
         u, ud = x[0], v[0]
         if u.ndim == 1:  # the solvers' (1, N) samples: the same x_i without the generic reshapes
             X = self._xref[:, None] + self._s[:, None] * (u[None] - h[:, None])
+            if self._bank is not None:
+                out = self._forces_bank(X, ud, h_rate)
+                if out is not None:
+                    return out
         else:
             X = self.collar_positions(u, h)
         f = np.zeros_like(u)
@@ -368,7 +479,32 @@ class OneMassAxialModel:
         return position_for_force(law, target_N, self.bearings[i].name), float(
             np.ravel(law.force(position_for_force(law, target_N))[1])[0])
 
+    @cached_property
+    def _inverse_laws(self):
+        """Per bearing, the inverse x_i(F) of its law (LawInverse, a verified Hermite table)."""
+        return tuple(LawInverse(b.law, tuple(self._dom[i]), b.name)
+                     for i, b in enumerate(self.bearings))
+
     def _loader_state(self, load_N: float):
+        """(h_1, dh_1/dF) at load F for the loader mode.
+
+        x_1 = F_1⁻¹(s_1·F) and, with one reacting bearing, x_2 = F_2⁻¹(−s_2·F), from the
+        tabulated inverses of the laws (LawInverse: no iteration per call); u = (x_2 −
+        x_2,ref)/s_2 + h_2; h_1 = u − s_1·(x_1 − x_1,ref), dh_1/dF = du/dF − s_1·dx_1/dF.
+        Several reacting bearings: :meth:`_loader_state_newton`.
+        """
+        if len(self.bearings) != 2:
+            return self._loader_state_newton(load_N)
+        s = self._s
+        inv1, inv2 = self._inverse_laws
+        x1, dx1 = inv1(float(s[0] * load_N))
+        x2, dx2 = inv2(float(-s[1] * load_N))
+        u = (x2 - self._xref[1]) / s[1] + self._h[1]
+        du = -dx2  # d/dF of (x_2(−s_2 F) − x_2,ref)/s_2 = −dx_2/dF_2
+        h1 = u - s[0] * (x1 - self._xref[0])
+        return h1, du - dx1  # s_1·d x_1(s_1 F)/dF = s_1²·dx_1/dF_1
+
+    def _loader_state_newton(self, load_N: float):
         """(h_1, dh_1/dF) at load F for the loader mode, warm-started from the last call.
 
         x_1 solves F_1(x_1) = s_1·F; the shaft position u solves −Σ_{i≥2} s_i F_i(x_i(u)) = F

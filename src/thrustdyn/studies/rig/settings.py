@@ -118,7 +118,8 @@ class TransientSettings(_Strict):
     hold_s: float = Field(0.05, ge=0)
     ramp_down_s: float = Field(0.15, gt=0)
     tail_s: float = Field(0.02, ge=0, description="At 0 kN after the ramp down")
-    method: str = Field("DOP853", description="solve_ivp method (DOP853 or RK45)")
+    method: str = Field("LSODA", description="solve_ivp method (LSODA, Radau, BDF, DOP853 or "
+                        "RK45; thrustdyn.solvers.time_integration.METHODS)")
     rtol: float = Field(1e-6, gt=0, lt=1e-2)
     points_per_cycle: int = Field(32, ge=8, description="Stored samples per excitation cycle")
 
@@ -189,9 +190,11 @@ def rig_settings(case: Case, quick: bool = False) -> RigSettings:
     settings = validated(dict(case.studies))  # the user's table is checked even with quick
     if quick:
         settings = validated(_merge(dict(case.studies), QUICK_SETTINGS))
-    if settings.transient.method not in ("DOP853", "RK45"):
+    from thrustdyn.solvers.time_integration import METHODS
+
+    if settings.transient.method not in METHODS:
         raise InputError("studies.transient.method", settings.transient.method,
-                         "must be DOP853 or RK45")
+                         f"must be one of {METHODS}")
     lat = settings.lateral
     if lat.speed_max_rpm < lat.speed_min_rpm:
         raise InputError("studies.lateral.speed_max_rpm", lat.speed_max_rpm,
