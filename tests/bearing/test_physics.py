@@ -363,7 +363,7 @@ def test_cached_curve_needs_no_pad_solve(tmp_path, monkeypatch, capsys):
     def no_solve(task):
         raise AssertionError("the pad solver ran although the curve is cached")
 
-    monkeypatch.setattr(compute_module, "solve_side_point", no_solve)
+    monkeypatch.setattr(compute_module, "solve_side_run", no_solve)
     times = []
     for _ in range(3):  # best of 3: the machine may be busy with other work
         t0 = time.perf_counter()

@@ -24,7 +24,7 @@ pad coefficients the side curves, the reduced coefficients and the collar tilt b
 """
 
 from thrustdyn.bearing.cache import ResultCache, cache_key, default_cache_dir
-from thrustdyn.bearing.compute import compute_curves
+from thrustdyn.bearing.compute import compute_curves, compute_curves_many
 from thrustdyn.bearing.condensation import (
     free_tilt_limit,
     frozen_tilt_limit,
@@ -50,6 +50,7 @@ __all__ = [
     "cache_key",
     "collar_tilting_stiffness",
     "compute_curves",
+    "compute_curves_many",
     "default_cache_dir",
     "equilibrium_position",
     "free_tilt_limit",

@@ -2,8 +2,10 @@
 
 The direct films are the positions x_i (position_grid: symmetric, refined towards both ends), the
 reverse films cl − x_i are the same set reversed; when both sides use the same pad set one
-per-side computation serves both (half the cost). The pad solutions at each film are independent:
-they run in worker processes. Each side's raw point table is cached under a hash of every input
+per-side computation serves both (half the cost). The films are solved in runs of neighbours, each
+pad solve warm-started from the previous film's solution (side_curve.solve_side_run); the runs
+are independent and run in worker processes, those of several bearings in one pool
+(compute_curves_many). Each side's raw point table is cached under a hash of every input
 (cache.py), so asking again for the same operating point costs a file read.
 """
 
@@ -14,9 +16,9 @@ import xarray as xr
 
 from thrustdyn.bearing.cache import ResultCache, bearing_code_fingerprint, cache_key
 from thrustdyn.bearing.curves import TILT_MODES, BearingCurves
-from thrustdyn.bearing.parallel import parallel_map
+from thrustdyn.bearing.parallel import parallel_map, resolve_workers
 from thrustdyn.bearing.positions import position_grid
-from thrustdyn.bearing.side_curve import side_table_from_points, side_tasks, solve_side_point
+from thrustdyn.bearing.side_curve import run_tasks, side_table_from_points, solve_side_run
 from thrustdyn.errors import InputError
 
 POINT_COLUMNS = ("load_pad_N", "damping_frozen_pad_N_s_m", "damping_free_pad_N_s_m",
@@ -61,34 +63,60 @@ def compute_side_points(bearing, sides, *, workers=None, progress=False, cache_d
     Returns
     -------
     list of numpy.ndarray
-        Per side, (n_films, 6): the columns of ``POINT_COLUMNS`` (:func:`solve_side_point`);
-        rows of NaN where the pad solver could not carry the film.
+        Per side, (n_films, 6): the columns of ``POINT_COLUMNS`` (:func:`solve_side_point`,
+        solved along warm-started runs of neighbouring films, :func:`solve_side_run`); rows of
+        NaN where the pad solver could not carry the film.
     """
+    return _side_points([(bearing, sides)], workers=workers, progress=progress,
+                        cache_dir=cache_dir, use_cache=use_cache, with_free=with_free)[0]
+
+
+def _side_points(requests, *, workers, progress, cache_dir, use_cache, with_free):
+    """compute_side_points of several bearings at once: one pool over every run of every
+    side not in the cache (the same side asked twice is solved once)."""
     cache = ResultCache(cache_dir) if use_cache else None
-    results: list = [None] * len(sides)
-    keys = [_side_key(bearing, g, f, with_free) for g, f in sides]
-    tasks, owners = [], []
-    for i, ((geometry, films), key) in enumerate(zip(sides, keys)):
-        hit = None
-        if cache is not None:
-            hit = cache.get(key)
-            if hit is None and not with_free:  # a free-tilt entry holds the frozen column too
-                hit = cache.get(_side_key(bearing, geometry, films, True))
-        if hit is not None:
-            results[i] = np.column_stack([hit[name].values for name in POINT_COLUMNS])
-            continue
-        tasks += side_tasks(bearing, geometry, films, with_free)
-        owners += [i] * len(films)
-    if tasks:
-        rows = parallel_map(solve_side_point, tasks, workers=workers, progress=progress,
-                            description="bearing curve")
-        owners = np.asarray(owners)
-        rows = np.asarray(rows)
-        for i, ((geometry, films), key) in enumerate(zip(sides, keys)):
-            if results[i] is None:
-                results[i] = rows[owners == i]
-                if cache is not None:
-                    cache.put(key, _points_dataset(np.asarray(films), results[i]))
+    results = [[None] * len(sides) for _, sides in requests]
+    pending: dict[str, tuple] = {}  # side key -> (bearing, geometry, films, [(r, i), ...])
+    for r, (bearing, sides) in enumerate(requests):
+        for i, (geometry, films) in enumerate(sides):
+            key = _side_key(bearing, geometry, films, with_free)
+            if key in pending:
+                pending[key][3].append((r, i))
+                continue
+            hit = None
+            if cache is not None:
+                hit = cache.get(key)
+                if hit is None and not with_free:  # a free-tilt entry holds the frozen column
+                    hit = cache.get(_side_key(bearing, geometry, films, True))
+            if hit is not None:
+                results[r][i] = np.column_stack([hit[name].values for name in POINT_COLUMNS])
+                continue
+            pending[key] = (bearing, geometry, np.asarray(films, dtype=float), [(r, i)])
+    if pending:
+        # runs of neighbouring films, each warm-started along the run (solve_side_run): per
+        # side, each half of the float cut into as many runs as workers, so that every worker
+        # gets runs of both the thin-film (costly) and the thick-film ends
+        n_films = sum(p[2].size for p in pending.values())
+        n_workers = resolve_workers(workers, n_films)
+        tasks, placement = [], []
+        for key, (bearing, geometry, films, _) in pending.items():
+            side_tasks_k, order = run_tasks(bearing, geometry, films, with_free, 2 * n_workers)
+            tasks += side_tasks_k
+            placement += [(key, idx) for idx in order]
+        # the costliest runs first (thinnest films: most energy sweeps), for the pool's balance
+        first = sorted(range(len(tasks)), key=lambda k: min(tasks[k][2]))
+        runs = parallel_map(solve_side_run, [tasks[k] for k in first], workers=n_workers,
+                            progress=progress, description="bearing curve")
+        points = {key: np.full((p[2].size, len(POINT_COLUMNS)), np.nan)
+                  for key, p in pending.items()}
+        for k, rows in zip(first, runs):
+            key, idx = placement[k]
+            points[key][idx] = rows
+        for key, (_, _, films, owners) in pending.items():
+            if cache is not None:
+                cache.put(key, _points_dataset(films, points[key]))
+            for r, i in owners:
+                results[r][i] = points[key]
     return results
 
 
@@ -141,20 +169,64 @@ def compute_curves(
     FilmClosureError
         If the pad solver fails at mid-float or leaves fewer than 4 films.
     """
+    return compute_curves_many([bearing], n_positions, workers, cache_dir, progress, tilt_mode,
+                               edge_fraction=edge_fraction, use_cache=use_cache)[0]
+
+
+def compute_curves_many(
+    bearings,
+    n_positions: int = 41,
+    workers: int | None = None,
+    cache_dir=None,
+    progress: bool = False,
+    tilt_mode: str = "free",
+    *,
+    edge_fraction: float = DEFAULT_EDGE_FRACTION,
+    use_cache: bool = True,
+) -> list[BearingCurves]:
+    """:func:`compute_curves` of several bearings, every pad solution in one pool.
+
+    The runs of all the bearings' sides share the workers (no per-curve pool, no per-curve
+    tail where a worker waits for the other); a side shared by several bearings (same pads
+    and operating point) is solved once.
+
+    Parameters
+    ----------
+    bearings : sequence of DoubleSidedBearing
+        The bearings and their operating points.
+    n_positions, workers, cache_dir, progress, tilt_mode, edge_fraction, use_cache
+        As :func:`compute_curves`.
+
+    Returns
+    -------
+    list of BearingCurves
+        In the order of ``bearings``.
+    """
     if tilt_mode not in TILT_MODES:
         raise InputError("tilt_mode", tilt_mode, f"must be one of {TILT_MODES}")
     if not 0 < edge_fraction < 0.5:
         raise InputError("edge_fraction", edge_fraction, "must lie in (0, 0.5)")
+    requests = []
+    for bearing in bearings:
+        cl = bearing.clearance_m
+        films = position_grid(cl, n_positions, edge_fraction * cl)
+        # direct films x_i; reverse films cl − x_i are the same set (symmetric grid)
+        if bearing.identical_sides:
+            requests.append((bearing, [(bearing.direct, films)]))
+        else:
+            requests.append((bearing, [(bearing.direct, films),
+                                       (bearing.reverse_geometry, films)]))
+    all_points = _side_points(requests, workers=workers, progress=progress,
+                              cache_dir=cache_dir, use_cache=use_cache,
+                              with_free=(tilt_mode == "free"))
+    return [_curves_from_points(bearing, sides, points, n_positions, edge_fraction, tilt_mode)
+            for (bearing, sides), points in zip(requests, all_points)]
+
+
+def _curves_from_points(bearing, sides, points, n_positions, edge_fraction, tilt_mode):
+    """BearingCurves of one bearing from its sides' point tables."""
     cl = bearing.clearance_m
-    x = position_grid(cl, n_positions, edge_fraction * cl)
-    films = x  # direct films x_i; reverse films cl − x_i are the same set (symmetric grid)
-    if bearing.identical_sides:
-        sides = [(bearing.direct, films)]
-    else:
-        sides = [(bearing.direct, films), (bearing.reverse_geometry, films)]
-    points = compute_side_points(bearing, sides, workers=workers, progress=progress,
-                                 cache_dir=cache_dir, use_cache=use_cache,
-                                 with_free=(tilt_mode == "free"))
+    x = films = sides[0][1]
     direct = side_table_from_points(bearing.direct, films, points[0], bearing.pivot, tilt_mode)
     reverse = direct if bearing.identical_sides else side_table_from_points(
         bearing.reverse_geometry, films, points[1], bearing.pivot, tilt_mode)

@@ -56,6 +56,93 @@ def solve_side_point(task) -> np.ndarray:
     return np.array([sol.load_N, c_frozen, c_free, sol.h_min_m, sol.p_max_Pa, sol.T_max_K])
 
 
+def solve_side_run(task) -> np.ndarray:
+    """Pad outputs along a run of neighbouring pivot films, each solve warm-started from the
+    previous film's solution (picklable task of :func:`parallel_map`).
+
+    The warm start carries the tilts, the temperature field and the cavitation set
+    (``solve_pad_film(initial_guess=...)``); the converged solutions do not depend on it
+    beyond the solver's tolerances. The films are solved from the one nearest the middle of
+    the run's float outwards (towards thinner or thicker films), so each start is the
+    neighbour already solved.
+
+    Parameters
+    ----------
+    task : tuple
+        (geometry, lubricant, films_m, speed_rad_s, inlet_temperature_K, options, with_free),
+        films_m a tuple of neighbouring films [m] in the order to solve them (:func:`run_tasks`).
+
+    Returns
+    -------
+    numpy.ndarray
+        (len(films_m), 6) rows of :func:`solve_side_point`, in the order of ``films_m``;
+        a row of NaN where the pad cannot carry the film or its solver does not converge
+        (the next film then starts from the last solved one).
+    """
+    from thrustdyn.pad import pad_dynamic_coefficients, solve_pad_film
+
+    geometry, lubricant, films, speed, temperature, options, with_free = task
+    rows = np.full((len(films), 6), np.nan)
+    guess = None
+    for k, film in enumerate(films):
+        try:
+            sol = solve_pad_film(geometry, lubricant, film_m=film, speed_rad_s=speed,
+                                 inlet_temperature_K=temperature, options=options,
+                                 initial_guess=guess)
+        except (FilmClosureError, ConvergenceError):
+            continue
+        guess = sol
+        c_frozen = float(sol.squeeze_coefficient_N_s_m)
+        if with_free:
+            K, C = pad_dynamic_coefficients(geometry, lubricant, sol, options)
+            c_free = free_tilt_limit(K, C)[1]
+        else:
+            c_free = c_frozen
+        rows[k] = [sol.load_N, c_frozen, c_free, sol.h_min_m, sol.p_max_Pa, sol.T_max_K]
+    return rows
+
+
+def run_tasks(bearing, geometry, films_m, with_free: bool, n_runs: int) -> list:
+    """Tasks of :func:`solve_side_run`: the films cut into n_runs runs of neighbours.
+
+    Each run is ordered from its film nearest the middle of the table outwards, so that the
+    warm starts go from the easier (thicker, lightly loaded) film to the harder one.
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        Lubricant, operating point and pad options.
+    geometry : PadGeometry
+        The side's pads.
+    films_m : array_like
+        Ascending pivot films [m].
+    with_free : bool
+        Also compute the free-tilt damping.
+    n_runs : int
+        Number of runs (>= 1; at most one per film).
+
+    Returns
+    -------
+    tasks : list of tuple
+    order : list of numpy.ndarray
+        Per task, the indices into films_m of its films, in the task's order.
+    """
+    films = np.asarray(films_m, dtype=float)
+    n_runs = max(1, min(int(n_runs), films.size))
+    mid = 0.5 * (films[0] + films[-1])
+    tasks, order = [], []
+    for idx in np.array_split(np.arange(films.size), n_runs):
+        if idx.size == 0:
+            continue
+        if abs(films[idx[-1]] - mid) < abs(films[idx[0]] - mid):
+            idx = idx[::-1]  # start next to the middle
+        order.append(idx)
+        tasks.append((geometry, bearing.lubricant, tuple(float(h) for h in films[idx]),
+                      bearing.speed_rad_s, bearing.inlet_temperature_K, bearing.pad_options,
+                      with_free))
+    return tasks, order
+
+
 def solved_run(films: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The longest run of consecutive solved films around the middle film.
 

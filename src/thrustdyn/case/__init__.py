@@ -20,7 +20,7 @@ from thrustdyn.case.axial import (
 )
 from thrustdyn.case.builders import (
     build_bearing, build_lubricant, build_pad_geometry, case_bearing_laws, case_bearings,
-    pad_solver_options,
+    cases_bearing_laws, pad_solver_options,
 )
 from thrustdyn.case.rotor import RigNodes, build_rig_rotor, collar_width_m, rig_nodes_for
 from thrustdyn.case.schema import (
@@ -34,7 +34,8 @@ __all__ = [
     "ChainSpec", "ExcitationSpec", "FilmLinkSpec", "LoaderLinkSpec", "OperatingSpec",
     "RigChainParameters", "RigNodes", "RotorSpec", "SHAFT", "SpringLinkSpec", "build_bearing",
     "build_chain", "build_lubricant", "build_pad_geometry", "build_rig_rotor",
-    "case_axial_system", "case_bearing_laws", "case_bearings", "collar_width_m",
+    "case_axial_system", "case_bearing_laws", "case_bearings", "cases_bearing_laws",
+    "collar_width_m",
     "expand_preset", "film_pivots", "load_case", "one_mass_chain", "pad_solver_options",
     "parse_case", "parse_chain_spec", "rig_chain_parameters", "rig_nodes_for",
 ]

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from typing import Any, Mapping
 
-from thrustdyn.bearing import DoubleSidedBearing, compute_curves
+from thrustdyn.bearing import DoubleSidedBearing, compute_curves_many
 from thrustdyn.errors import InputError
 from thrustdyn.lubricant import Lubricant
 from thrustdyn.pad import PadGeometry, PadSolverOptions
@@ -216,7 +216,35 @@ def case_bearing_laws(case, *, n_positions: int = 41, isothermal: bool | None = 
     dict[str, BearingCurves]
         Bearing name -> its AxialForceLaw, in the case's order.
     """
-    return {name: compute_curves(bearing, n_positions=n_positions, workers=workers,
-                                 cache_dir=cache_dir, progress=progress)
-            for name, bearing in case_bearings(case, isothermal=isothermal,
-                                               pivots=pivots).items()}
+    return cases_bearing_laws([case], n_positions=n_positions, isothermal=isothermal,
+                              workers=workers, cache_dir=cache_dir, progress=progress,
+                              pivots=[pivots])[0]
+
+
+def cases_bearing_laws(cases, *, n_positions: int = 41, isothermal: bool | None = None,
+                       workers: int | None = None, cache_dir=None, progress: bool = False,
+                       pivots=None) -> list[dict]:
+    """:func:`case_bearing_laws` of several cases, every pad solution in one worker pool
+    (``bearing.compute_curves_many``: the workers stay busy across the curves).
+
+    Parameters
+    ----------
+    cases : sequence of Case
+        The cases.
+    n_positions, isothermal, workers, cache_dir, progress
+        As :func:`case_bearing_laws`.
+    pivots : sequence of (Mapping[str, dict or None] or None), optional
+        Per case, its pivot tables (see :func:`case_bearings`).
+
+    Returns
+    -------
+    list of dict[str, BearingCurves]
+        Per case, bearing name -> its AxialForceLaw, in the case's order.
+    """
+    cases = list(cases)
+    pivots = [None] * len(cases) if pivots is None else list(pivots)
+    per_case = [case_bearings(c, isothermal=isothermal, pivots=p) for c, p in zip(cases, pivots)]
+    flat = [b for bearings in per_case for b in bearings.values()]
+    curves = iter(compute_curves_many(flat, n_positions=n_positions, workers=workers,
+                                      cache_dir=cache_dir, progress=progress))
+    return [{name: next(curves) for name in bearings} for bearings in per_case]

@@ -113,11 +113,16 @@ def case_value_system(value: float, *, case: Case, parameter: str, n_positions: 
 def _warm_curves(values, *, case, parameter, n_positions, cache_dir, workers, progress=False):
     """Compute (and cache on disk) the bearing curves of the values about to be computed, with
     the pad solutions in parallel; curves shared by several values are read back."""
-    from thrustdyn.case import case_axial_system
+    from thrustdyn.case import cases_bearing_laws, film_pivots, parse_chain_spec
 
-    for value in values:
-        case_axial_system(case_at(case, parameter, value), n_positions=n_positions,
-                          cache_dir=cache_dir, workers=workers, progress=progress)
+    cases = [case_at(case, parameter, value) for value in values]
+    # the pivots case_axial_system gives the curves (those of a [chain] table)
+    pivots = [None if c.chain is None else
+              film_pivots(parse_chain_spec(c.chain), [b.name for b in c.bearings])
+              for c in cases]
+    # every value's curves in one worker pool: the workers stay busy across the curves
+    cases_bearing_laws(cases, n_positions=n_positions, cache_dir=cache_dir, workers=workers,
+                       progress=progress, pivots=pivots)
 
 
 def case_sensitivity_map(

@@ -263,6 +263,28 @@ class RigSimulation:
                                                 progress=self.progress)
         return self._laws[key]
 
+    def warm_laws(self, cases) -> None:
+        """The laws of several cases at once (memoised like :meth:`laws`): every pad solution
+        of the curves not yet known in one worker pool (thrustdyn.case.cases_bearing_laws).
+
+        Parameters
+        ----------
+        cases : sequence of Case
+        """
+        from thrustdyn.bearing.cache import canonical
+        from thrustdyn.case import cases_bearing_laws
+
+        todo = {}
+        for case in cases:
+            key = json.dumps(canonical(case), sort_keys=True)
+            if key not in self._laws:
+                todo.setdefault(key, case)
+        if todo:
+            laws = cases_bearing_laws(list(todo.values()), n_positions=self.n_positions,
+                                      workers=self.workers, cache_dir=self.cache_dir,
+                                      progress=self.progress)
+            self._laws.update(zip(todo, laws))
+
     def study_case(self, study: str) -> Case:
         """The case at the Table 4 nominal point of a study (installed bearings, speed, ...).
 

@@ -155,8 +155,7 @@ def compute(sim) -> BearingCurvesData:
     for study in STUDIES:
         values = getattr(sim.settings.waterfalls, study).values
         variants += [sim.study_variant(study, v) for v in values]
-    for variant in variants:
-        sim.laws(variant)
+    sim.warm_laws(variants)  # every curve's pad solutions in one worker pool
     mass = sim.case.rotor.mass_kg
     points: dict[str, CurvePoint] = {}
 
