@@ -291,3 +291,23 @@ def test_tilting_stiffness_cached_by_every_input(tmp_path, monkeypatch):
     tilting.side_tilting_stiffness(bearing.with_changes(inlet_temperature_K=330.0),
                                    bearing.direct, 100e-6, **kw)
     assert len(calls) == 5
+
+
+def test_loglog_bank_equals_each_curve():
+    """Several side curves in one vectorised pass give what each curve gives on its own."""
+    from thrustdyn.bearing.interpolation import LogLogBank, LogLogCurve
+
+    curves = _synthetic_curves()
+    bumpy = LogLogCurve(np.geomspace(2e-6, 3e-4, 9), 1e3 + np.arange(9.0) ** 2)  # not a power law
+    bank_curves = list(curves.film_curves) + [bumpy]
+    bank = LogLogBank(bank_curves)
+    rng = np.random.default_rng(5)
+    s = np.array([rng.uniform(c.s_min, c.s_max, 40) for c in bank_curves])
+    s[:, 0] = [c.s_min for c in bank_curves]  # the table ends too
+    s[:, 1] = [c.s_max for c in bank_curves]
+    y, dy = bank(s)
+    for k, c in enumerate(bank_curves):
+        y_k, dy_k = c(s[k])
+        np.testing.assert_allclose(y[k], y_k, rtol=1e-14)
+        np.testing.assert_allclose(dy[k], dy_k, rtol=1e-13)
+    assert bank.inside(s) and not bank.inside(s * 1.5)

@@ -478,3 +478,23 @@ def test_interpolated_stiffness_converges_with_the_table():
                             / k_direct - 1)) for n in (11, 21)]
     assert errors[1] < 1e-3
     assert errors[0] / errors[1] > 4.0
+
+
+def test_warm_started_runs_equal_cold_solves():
+    """Films solved along a warm-started run (tilts, temperature, cavitation set of the previous
+    film) give the cold, independent solves' outputs within 1e-4 (THD, both directions)."""
+    from thrustdyn.bearing.positions import position_grid
+    from thrustdyn.bearing.side_curve import run_tasks, side_tasks, solve_side_point, solve_side_run
+
+    bearing = build_bearing("decamillo-2", clearance_um=260.0, speed_rpm=14000.0,
+                            inlet_temperature_C=55.0)  # THD
+    films = position_grid(bearing.clearance_m, 15, 0.03 * bearing.clearance_m)[:8]
+    cold = np.array([solve_side_point(t) for t in side_tasks(bearing, bearing.direct, films, True)])
+    tasks, order = run_tasks(bearing, bearing.direct, films, True, 2)
+    assert [len(t[2]) for t in tasks] == [4, 4]
+    assert tasks[0][2][0] > tasks[0][2][-1]  # each run starts at its film nearest mid-float
+    warm = np.full_like(cold, np.nan)
+    for task, idx in zip(tasks, order):
+        warm[idx] = solve_side_run(task)
+    assert np.isfinite(cold[:, 0]).sum() >= 7  # the thinnest film may be beyond the pads
+    np.testing.assert_allclose(warm, cold, rtol=1e-4)  # NaN rows (unsolved) alike

@@ -200,3 +200,29 @@ def test_two_bearing_housing_rate_matches_finite_differences(law):
         fd = (m.with_static_load(F + e).housing_offsets_m[0]
               - m.with_static_load(F - e).housing_offsets_m[0]) / (2 * e)
         assert dh == pytest.approx(fd, rel=1e-6)
+
+
+def test_law_inverse_matches_brent_and_refuses_loads_beyond_the_table(law):
+    """The loader's housing from the tabulated inverse x(F) (no Newton per call): the same
+    positions as Brent's method on the law, to the table's checked tolerance."""
+    from thrustdyn.models.axial.one_mass import LawInverse, law_domain, position_for_force
+
+    inv = LawInverse(law, law_domain(law), "b1")
+    assert inv.max_error_m <= 1e-10 * CL
+    for F in (-2e4, -300.0, 0.0, 17.0, 4000.0, 2e4):
+        x, dx = inv(F)
+        assert abs(x - position_for_force(law, F)) <= 1e-10 * CL
+        assert dx * float(law.force(x)[1]) == pytest.approx(1.0, rel=1e-6)  # dx/dF = 1/F'
+        xa, _ = inv(np.array([F, F]))  # the array path agrees with the scalar one
+        np.testing.assert_allclose(xa, x, rtol=0, atol=1e-18)
+    with pytest.raises(FilmClosureError):
+        inv(2.0 * inv.F_max_N)
+
+
+def test_loader_state_from_the_inverse_equals_the_newton(law):
+    m = OneMassAxialModel(213.0, (law, law), static_load_N=0.0)
+    for F in (0.0, 800.0, 5000.0, 9000.0):
+        h, dh = m._loader_state(F)
+        h_n, dh_n = m._loader_state_newton(F)
+        assert abs(h - h_n) <= 1e-10 * CL
+        assert dh == pytest.approx(dh_n, rel=1e-6)

@@ -1,0 +1,57 @@
+"""Banded factorisations of the pad operators against a general sparse solve of the same
+matrices (scipy's SuperLU): the Reynolds operator (symmetric, Cholesky) of a real pad, with a
+cavitated set, and general 5-point operators (LU), on grids longer in either direction."""
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from thrustdyn.case import build_lubricant, build_pad_geometry
+from thrustdyn.pad import PadSolverOptions, pad_grid
+from thrustdyn.pad.banded import BandedCholesky, BandedLU
+from thrustdyn.pad.reynolds import assemble, conductances, factorise, flow_factors
+
+
+def _operator(shape, diag, radial_up, radial_down, theta_up, theta_down):
+    n_r, n_t = shape
+    idx = np.arange(n_r * n_t).reshape(shape)
+    rows = [idx.ravel(), idx[:-1].ravel(), idx[1:].ravel(), idx[:, :-1].ravel(), idx[:, 1:].ravel()]
+    cols = [idx.ravel(), idx[1:].ravel(), idx[:-1].ravel(), idx[:, 1:].ravel(), idx[:, :-1].ravel()]
+    data = [a.ravel() for a in (diag, radial_up, radial_down, theta_up, theta_down)]
+    return sp.csc_matrix((np.concatenate(data), (np.concatenate(rows), np.concatenate(cols))),
+                         shape=(idx.size, idx.size))
+
+
+@pytest.mark.parametrize("shape", [(21, 31), (31, 21), (6, 6)])
+def test_banded_lu_and_cholesky_solve_the_sparse_systems(shape):
+    rng = np.random.default_rng(3)
+    n_r, n_t = shape
+    r_up, r_dn = -rng.random((n_r - 1, n_t)), -rng.random((n_r - 1, n_t))
+    t_up, t_dn = -rng.random((n_r, n_t - 1)), -rng.random((n_r, n_t - 1))
+    diag = 4.5 + rng.random(shape)
+    b = rng.standard_normal((n_r * n_t, 3))
+    a = _operator(shape, diag, r_up, r_dn, t_up, t_dn)
+    lu = BandedLU(diag, r_up, r_dn, t_up, t_dn)
+    np.testing.assert_allclose(lu.solve(b), spla.spsolve(a, b), rtol=1e-10, atol=1e-12)
+    s = _operator(shape, diag, r_up, r_up, t_up, t_up)
+    chol = BandedCholesky(diag, r_up, t_up)
+    np.testing.assert_allclose(chol.solve(b), spla.spsolve(s, b), rtol=1e-10, atol=1e-12)
+    np.testing.assert_allclose(chol.solve(b[:, 0]), spla.spsolve(s, b[:, 0]), rtol=1e-10,
+                               atol=1e-12)
+
+
+def test_reynolds_factor_is_the_assembled_operator():
+    """factorise() (band form) solves the matrix assemble() builds, cavitated nodes included."""
+    geo = build_pad_geometry("decamillo-1")
+    grid = pad_grid(geo, PadSolverOptions())
+    mu = build_lubricant("ISO VG32").dynamic_viscosity_Pa_s(328.15)
+    h = 40e-6 + 30e-6 * (1 - grid.theta2d / grid.theta2d.max())
+    g_r, g_t = flow_factors(grid, h, np.broadcast_to(mu, h.shape))
+    c = conductances(grid, g_r, g_t)
+    free = grid.interior.copy()
+    free[grid.shape[0] // 2, -4:-1] = False  # a few cavitated nodes
+    b = np.random.default_rng(0).standard_normal(grid.shape).ravel()
+    x = factorise(grid, c, free).solve(b)
+    ref = spla.spsolve(assemble(grid, c, free), b)
+    np.testing.assert_allclose(x, ref, rtol=1e-9, atol=1e-12 * np.abs(ref).max())
