@@ -241,3 +241,23 @@ def test_bad_time_integration_inputs_are_errors():
                          measure_cycles=2, max_cycles=12)
     with pytest.raises(InputError):
         stepped_sine(Duffing(), [])
+
+
+def test_lsoda_transient_matches_dop853_within_the_envelope_tolerance():
+    """The load-ramp transient of a loader-loaded one-mass model on film-like laws (an
+    overdamped squeeze mode much faster than the excitation): LSODA with the analytic Jacobian
+    against the explicit DOP853, both at rtol 1e-6, within 1e-3 of the peak-to-peak envelope,
+    in fewer right-hand-side calls."""
+    law = InverseSquareBearing.from_centred_stiffness(260e-6, 1.3e9, 1.1e6)
+    model = OneMassAxialModel(213.0, (law, law), static_load_N=0.0, excitation_N=700.0)
+    load = TrapezoidLoad(8e3, t_start_s=0.005, ramp_up_s=0.02, hold_s=0.01, ramp_down_s=0.02)
+    f = 150.0
+    t = np.linspace(0.0, load.end_s + 0.005, 600)
+    runs = {m: integrate(model, (0.0, t[-1]), SineExcitation(2 * np.pi * f), load_law=load,
+                         t_eval=t, method=m, rtol=1e-6, max_step=1 / (8 * f))
+            for m in ("DOP853", "LSODA")}
+    _, p2p = runs["DOP853"].envelope(1 / f)
+    envelope = float(p2p.max())
+    assert envelope > 1e-7  # a real vibration, not a static drift
+    assert np.max(np.abs(runs["LSODA"].x_m - runs["DOP853"].x_m)) <= 1e-3 * envelope
+    assert runs["LSODA"].n_rhs < runs["DOP853"].n_rhs
