@@ -1,13 +1,54 @@
-"""Benchmark of the bearing layer (issue 3): a whole THD curve, both sides, 41 positions, on
-2 cores (target ≤ 10 s); the same curve again from the on-disk cache (target ≤ 0.1 s); the
+"""Benchmark of the bearing layer (issues 3, 14): a whole THD curve, both sides, 41 positions, on
+one worker (CPU) and on 2 cores (target ≤ 10 s); the parallel efficiency of a curve-heavy study
+(8 curves in one pool, 1 vs 2 workers); the same curve again from the on-disk cache (target ≤ 0.1 s); the
 collar tilting stiffness at the zero-load equilibrium; the accuracy of the interpolated
 stiffness against a direct perturbation of the pad solutions.
 """
 
 from __future__ import annotations
 
+import os
+import resource
 import tempfile
 import time
+
+
+def _cpu() -> float:
+    """CPU seconds of this process and its reaped children (the pool's workers)."""
+    own, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(
+        resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
+
+
+def _timed(fn):
+    """(result, wall s, CPU s incl. workers, load average before)."""
+    load = os.getloadavg()[0]
+    c0, t0 = _cpu(), time.perf_counter()
+    out = fn()
+    return out, time.perf_counter() - t0, _cpu() - c0, load
+
+
+def _parallel_rows() -> list[dict]:
+    """A curve-heavy study: the curves of 8 inlet temperatures (decamillo-2, THD, 41
+    positions), every pad solution in one pool (compute_curves_many), on 1 and on 2 workers,
+    no cache: the speed-up and the efficiency, with CPU seconds and the machine load."""
+    from thrustdyn.bearing import compute_curves_many
+    from thrustdyn.case import build_bearing
+
+    bearings = [build_bearing("decamillo-2", clearance_um=260, speed_rpm=14000,
+                              inlet_temperature_C=t) for t in range(40, 80, 5)]
+    rows, wall = [], {}
+    for workers in (1, 2):
+        _, wall[workers], cpu, load = _timed(lambda: compute_curves_many(
+            bearings, n_positions=41, workers=workers, use_cache=False))
+        rows.append(dict(name=f"8 THD curves (40-75 °C), 41 positions, {workers} worker(s)",
+                         value=wall[workers], unit="s", target="", cpu_s=cpu,
+                         note=f"CPU {cpu:.1f} s incl. workers; load average {load:.2f} before"))
+    rows.append(dict(name="parallel speed-up of the curve study, 2 workers / 1", unit="x",
+                     value=wall[1] / wall[2], target=">= 1.8",
+                     note="wall 1 worker / wall 2 workers; only meaningful with two idle cores "
+                          "(see the load averages of the rows above)"))
+    return rows
 
 
 def run() -> list[dict]:
@@ -18,16 +59,26 @@ def run() -> list[dict]:
     bearing = build_bearing("decamillo-2", clearance_um=260, speed_rpm=14000,
                             inlet_temperature_C=55)
     rows = []
+    # one worker, no pool: the CPU of the curve itself (issue 14: half of the 8.7 s it cost
+    # with cold pad solves and a sparse LU per solve, both bearings of the rig)
+    _, wall1, cpu1, load1 = _timed(lambda: compute_curves(
+        bearing, n_positions=41, workers=1, use_cache=False))
+    rows.append(dict(name="THD curve, 41 positions, both sides, 1 worker, CPU", value=cpu1,
+                     unit="s", target="<= 2.4 (half of 4.87 s before issue 14)", cpu_s=cpu1,
+                     note=f"wall {wall1:.1f} s, load average {load1:.2f} before; decamillo-2"))
     with tempfile.TemporaryDirectory() as cache_dir:
-        t0 = time.perf_counter()
+        load = os.getloadavg()[0]
+        c0, t0 = _cpu(), time.perf_counter()
         curves = compute_curves(bearing, n_positions=41, workers=2, cache_dir=cache_dir)
-        cold = time.perf_counter() - t0
+        cold, cold_cpu = time.perf_counter() - t0, _cpu() - c0
         t0 = time.perf_counter()
         compute_curves(bearing, n_positions=41, workers=2, cache_dir=cache_dir)
         warm = time.perf_counter() - t0
     rows.append(dict(name="THD curve, 41 positions, both sides, 2 workers", value=cold, unit="s",
-                     target="<= 10", note=f"decamillo-2, cl 260 µm, 14000 rpm, 55 °C, free-tilt "
-                     f"damping; table {curves.x_min_m * 1e6:.1f}-{curves.x_max_m * 1e6:.1f} µm"))
+                     target="<= 10", cpu_s=cold_cpu,
+                     note=f"decamillo-2, cl 260 µm, 14000 rpm, 55 °C, free-tilt "
+                     f"damping; table {curves.x_min_m * 1e6:.1f}-{curves.x_max_m * 1e6:.1f} µm; "
+                     f"load average {load:.2f} before"))
     rows.append(dict(name="same curve from cache", value=warm, unit="s", target="<= 0.1",
                      note="one NetCDF read + spline construction"))
     # unequal sides: no per-side reuse, both pad sets really solved (41 films each)
@@ -40,6 +91,7 @@ def run() -> list[dict]:
     rows.append(dict(name="THD curve, 41 positions, two different pad sets, 2 workers",
                      value=mixed_cold, unit="s", target="<= 10",
                      note="direct decamillo-1 (6 pads), reverse decamillo-2 (8 pads)"))
+    rows += _parallel_rows()
     eq = zero_load_equilibrium(curves)
     t0 = time.perf_counter()
     tilt = collar_tilting_stiffness(bearing, eq.x_m, workers=2)

@@ -8,7 +8,10 @@ Stability by the method frequency_response chooses by size (Hill's for one DOF, 
 monodromy for more: solvers/stability.py), and, for comparison, by the Magnus monodromy for every
 model. Wall-clock per converged point, best of several runs (shared machine; median and max in
 the notes); run with OPENBLAS_NUM_THREADS=1 for the single-core figure.
-Target: chain cost per point ≤ 2× the one-mass model's.
+Target: chain cost per point ≤ 2× the one-mass model's. The continuation places a different
+number of points on each model's curve, so per-point costs do not compare the same work: the
+fixed-grid rows solve every model at the same 41 frequencies (same grid, same output, CPU
+seconds, best of the same number of runs) and give totals.
 """
 
 from __future__ import annotations
@@ -67,6 +70,26 @@ def _cost_per_point(system, band_Hz, repeats=5, stability=True, method="auto"):
     return (float(t.min()), float(np.median(t)), float(t.max())), n_points
 
 
+def _grid_sweep_cost(system, band_Hz, n_grid=41, repeats=5):
+    """(best total CPU seconds, amplitudes) of HB solved at the same n_grid frequencies for
+    every model (each solve started from the previous frequency's solution): equal grids and
+    equal outputs, so the totals compare the same work."""
+    from thrustdyn.solvers.harmonic_balance import solve_hb
+
+    omegas = 2 * np.pi * np.linspace(band_Hz[0], band_Hz[1], n_grid)
+    best, amps = np.inf, None
+    for _ in range(repeats):
+        t = time.process_time()
+        q, out = None, []
+        for w in omegas:
+            sol = solve_hb(system, w, harmonics=7, q0=q)
+            q = sol.coefficients.ravel()
+            out.append(sol.amplitude[0])
+        best = min(best, time.process_time() - t)
+        amps = np.array(out)
+    return best, amps
+
+
 def run(repeats: int = 5) -> list[dict]:
     from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance
     from thrustdyn.solvers.stability import stability_method_for
@@ -80,14 +103,16 @@ def run(repeats: int = 5) -> list[dict]:
         method = stability_method_for(HarmonicBalance(system, FourierBasis(7, 60)))
         results.append({"name": f"frf point with stability, {name} ({system.n_dof} DOF)",
                         "value": best * 1e3, "unit": "ms/point", "target": None,
-                        "note": f"{n} points, {band[0]:g}-{band[1]:g} Hz, H = 7, stability by "
-                                f"{method}; best of {repeats}, median {med * 1e3:.3f}, "
-                                f"max {worst * 1e3:.3f}"})
+                        "note": f"{n} points (total {best * n:.3f} s), {band[0]:g}-{band[1]:g} "
+                                f"Hz, H = 7, stability by {method}; best of {repeats}, median "
+                                f"{med * 1e3:.3f}, max {worst * 1e3:.3f}"})
     base = costs["one-mass model"]
     for name in list(systems)[1:]:
-        results.append({"name": f"cost ratio {name} / one-mass model", "value": costs[name] / base,
-                        "unit": "x", "target": 2.0,
-                        "note": "per point, same settings; stability method chosen by size"})
+        results.append({"name": f"cost ratio {name} / one-mass model, per continuation point",
+                        "value": costs[name] / base, "unit": "x", "target": 2.0,
+                        "note": "per point, same settings, but each model's continuation places "
+                                "its own points (totals differ with the point counts: see the "
+                                "fixed-grid rows); stability method chosen by size"})
     # the same with one stability method for every model (Magnus monodromy): the ratio is not
     # an artefact of the one-mass model keeping Hill's method
     same = {name: _cost_per_point(system, band, repeats, method="magnus")[0][0]
@@ -104,6 +129,16 @@ def run(repeats: int = 5) -> list[dict]:
         results.append({"name": f"cost ratio {name} / one-mass model, no stability",
                         "value": plain[name] / plain["one-mass model"], "unit": "x",
                         "target": None, "note": "per point; HB Newton + continuation only"})
+    # equal grids, equal outputs: HB at the same 41 frequencies for every model (no
+    # continuation step control, no stability), totals and per point
+    grid = {name: _grid_sweep_cost(system, band, 41, repeats) for name, system in systems.items()}
+    g0 = grid["one-mass model"][0]
+    for name, (total, amps) in grid.items():
+        results.append({"name": f"HB on a fixed 41-frequency grid, {name}, total CPU",
+                        "value": total, "unit": "s", "target": None, "cpu_s": total,
+                        "note": f"{total / 41 * 1e3:.3f} ms per frequency; ratio to the one-mass "
+                                f"model {total / g0:.2f}x; peak amplitude {amps.max() * 1e6:.3f} "
+                                f"µm; best of {repeats}"})
     # the system's own share: one internal_force call on 4(2H+1) = 60 samples
     for name, system in systems.items():
         x = system.reference_position[:, None] + np.zeros((system.n_dof, 60))

@@ -1,7 +1,8 @@
-"""Benchmark of the dynamics solvers (issue 4): harmonic-balance continuation with and without
-Floquet stability on the Duffing curve (H = 7), the cost ratio of a time-integration
-stepped-sine frequency response to the HB run, a bearing-type one-mass curve, a fold curve, and
-the accuracy figures of the reference checks.
+"""Benchmark of the dynamics solvers (issues 4, 14): harmonic-balance continuation with and
+without Floquet stability on the Duffing curve (H = 7), the CPU ratio of a time-integration
+stepped-sine frequency response to HB producing the same amplitudes at the same frequencies,
+the rig case's paper transient against its nominal HB response, a bearing-type one-mass curve,
+a fold curve, and the accuracy figures of the reference checks.
 
 Wall-clock times, best of several runs (the machine is shared). With a multi-threaded OpenBLAS
 the stacked eigenvalue solves may spin a second thread: run with OPENBLAS_NUM_THREADS=1 for the
@@ -31,6 +32,58 @@ def _best(fn, repeat=5):
         times.append(time.perf_counter() - t0)
     _SPREAD["last"] = (float(np.median(times)), max(times))
     return out, min(times)
+
+
+def _best_cpu(fn, repeat=3):
+    """(result, best CPU seconds of this process) over repeat runs."""
+    out, best = None, np.inf
+    for _ in range(repeat):
+        t0 = time.process_time()
+        out = fn()
+        best = min(best, time.process_time() - t0)
+    return out, best
+
+
+def _rig_transient_rows() -> list[dict]:
+    """The paper's transient (0-10-0 kN trapezoid, 700 N at 150 Hz, Table 8 settings) against
+    the nominal HB frequency response of the same case (60-270 Hz, H = 7): CPU seconds, best of
+    3 for both; the bearing curves are computed once beforehand (not timed)."""
+    import math
+    import tempfile
+
+    from thrustdyn.case import case_axial_system, case_bearing_laws, load_case
+    from thrustdyn.solvers.continuation import frequency_response
+    from thrustdyn.solvers.time_integration import SineExcitation, integrate
+    from thrustdyn.studies.rig.points import trapezoid
+    from thrustdyn.studies.rig.settings import TransientSettings
+    from thrustdyn.units import hz_to_rad_s
+
+    case = load_case("decamillo-rig")
+    with tempfile.TemporaryDirectory() as cache:
+        laws = case_bearing_laws(case, n_positions=41, cache_dir=cache)
+    nominal = case_axial_system(case, laws=laws).system
+    band = (hz_to_rad_s(case.excitation.frequency_min_Hz),
+            hz_to_rad_s(case.excitation.frequency_max_Hz))
+    hb, hb_cpu = _best_cpu(lambda: frequency_response(nominal, band, harmonics=7), 3)
+    system = case_axial_system(case, static_load_kN=0.0, laws=laws).system
+    f = 150.0
+    rows = []
+    for method, repeat in (("LSODA", 3), ("DOP853", 1)):
+        s = TransientSettings(method=method)
+        law = trapezoid(s)
+        t_end = law.end_s + s.tail_s
+        t = np.linspace(0.0, t_end, math.ceil(t_end * f * s.points_per_cycle) + 1)
+        res, cpu = _best_cpu(lambda: integrate(system, (0.0, t_end), SineExcitation(
+            hz_to_rad_s(f)), load_law=law, t_eval=t, method=method, rtol=s.rtol,
+            max_step=1 / (8 * f)), repeat)
+        rows.append(dict(name=f"rig transient 0-10-0 kN, 700 N at 150 Hz, {method} / nominal HB "
+                              "frequency response, CPU ratio", value=cpu / hb_cpu, unit="x",
+                         target="<= 5" if method == "LSODA" else "(previous default)",
+                         cpu_s=cpu, note=f"transient {cpu:.2f} s CPU ({res.n_rhs} RHS, "
+                                         f"{t_end:g} s simulated, best of {repeat}) vs HB "
+                                         f"{hb_cpu * 1e3:.1f} ms CPU ({hb.n_points} points, "
+                                         "H = 7, 60-270 Hz, best of 3)"))
+    return rows
 
 
 def _spread(n_points):
@@ -74,14 +127,33 @@ def run() -> list[dict]:
                      value=t_fine / rf.n_points * 1e3, unit="ms", target="",
                      note=f"{rf.n_points} points"))
 
+    # TI vs HB on the same output: the steady amplitude at the same 23 frequencies (the
+    # stepped sine's up and down sweeps; HB: its continuation, then every stable branch's
+    # solution re-converged at exactly those frequencies), the same repetition policy (best
+    # CPU of 3 for both), totals beside the ratio
+    from support.hb_systems import branch_solutions_at
+
     omegas = np.linspace(band[0], band[1], 23)
-    t0 = time.perf_counter()
-    ss = stepped_sine(Duffing(), omegas, settle_cycles=30, rel_tol=1e-4)
-    t_ti = time.perf_counter() - t0
-    rows.append(dict(name="time integration (stepped sine up+down, 23 freq.) / HB run cost ratio",
-                     value=t_ti / t_stab, unit="x", target=">= 50 (paper 10)",
-                     note=f"TI {t_ti:.2f} s ({ss.n_rhs} RHS, {int(ss.cycles.sum())} cycles, DOP853 "
-                          f"rtol 1e-9) vs HB {t_stab * 1e3:.1f} ms with stability, all 3 branches"))
+
+    def hb_on_grid():
+        frf = frequency_response(Duffing(), band, harmonics=7)
+        return [[a for a, stable, _ in branch_solutions_at(frf, w, Duffing()) if stable]
+                for w in omegas]
+
+    def ti_on_grid():
+        return stepped_sine(Duffing(), omegas, settle_cycles=30, rel_tol=1e-4)
+
+    hb_grid, hb_cpu = _best_cpu(hb_on_grid, 3)
+    ss, ti_cpu = _best_cpu(ti_on_grid, 3)
+    worst = max(min((abs(a - b) / b for b in hb), default=np.inf) for up_down in (ss.amplitude_up[:, 0],
+                ss.amplitude_down[::-1, 0]) for a, hb in zip(up_down, hb_grid))
+    rows.append(dict(name="time integration / HB, the same 23-frequency amplitudes, CPU ratio",
+                     value=ti_cpu / hb_cpu, unit="x", target="(paper 10)", cpu_s=ti_cpu + hb_cpu,
+                     note=f"TI stepped sine up+down {ti_cpu:.2f} s CPU ({ss.n_rhs} RHS, "
+                          f"{int(ss.cycles.sum())} cycles, DOP853 rtol 1e-9) vs HB continuation + "
+                          f"stable solutions at the same frequencies {hb_cpu * 1e3:.0f} ms CPU; "
+                          f"best of 3 each; TI amplitudes within {worst:.1e} of an HB one"))
+    rows += _rig_transient_rows()
 
     law = InverseSquareBearing.from_centred_stiffness(260e-6, 5e7, 3e3)
     model = OneMassAxialModel(213.0, (law, law), static_load_N=2000.0, excitation_N=700.0)
