@@ -162,11 +162,13 @@ def _face_corrections(flux, d):
     """½·minmod upwind correction of the face values along one grid direction.
 
     d[k] = T[k+1] − T[k] across face k; flux > 0 flows from k to k+1."""
-    behind = np.zeros_like(d)
-    behind[1:] = d[:-1]
-    ahead = np.zeros_like(d)
-    ahead[:-1] = d[1:]
-    return np.where(flux > 0.0, 0.5 * _minmod(d, behind), 0.5 * _minmod(-d, -ahead))
+    forward = flux > 0.0
+    # the upstream neighbour's difference: behind (k − 1) for a forward flux, else ahead (k + 1)
+    upstream = np.zeros_like(d)
+    upstream[1:] = np.where(forward[1:], d[:-1], 0.0)
+    upstream[:-1] += np.where(forward[:-1], 0.0, d[1:])
+    half = _minmod(d, upstream) * 0.5  # minmod(−a, −b) = −minmod(a, b): one pass for both
+    return np.where(forward, half, -half)
 
 
 def _tvd_correction(f_r, f_t, temperature):
