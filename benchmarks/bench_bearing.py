@@ -7,6 +7,7 @@ stiffness against a direct perturbation of the pad solutions.
 
 from __future__ import annotations
 
+import math
 import os
 import resource
 import tempfile
@@ -48,7 +49,48 @@ def _parallel_rows() -> list[dict]:
                      value=wall[1] / wall[2], target=">= 1.8",
                      note="wall 1 worker / wall 2 workers; only meaningful with two idle cores "
                           "(see the load averages of the rows above)"))
+    rows.append(_schedule_row(bearings))
     return rows
+
+
+def _schedule_row(bearings) -> dict:
+    """The 2-worker speed-up the pool's schedule allows, from CPU seconds (load-independent):
+    each run task of the 2-worker study timed serially (process CPU), then the pool's greedy
+    assignment in submission order replayed on 2 workers; speed-up = the 1-worker study's CPU
+    (the same runs when there are at least as many sides as workers) / the 2-worker
+    makespan."""
+    from thrustdyn.bearing.positions import position_grid
+    from thrustdyn.bearing.side_curve import run_tasks, solve_side_run
+
+    def per_side(n_workers):
+        return 2 * max(1, math.ceil(n_workers / len(bearings)))  # as compute_curves_many
+
+    def task_costs(n_workers):
+        tasks = []
+        for b in bearings:
+            films = position_grid(b.clearance_m, 41, 0.03 * b.clearance_m)
+            tasks += run_tasks(b, b.direct, films, True, per_side(n_workers))[0]
+        tasks.sort(key=lambda t: min(t[2]))  # the pool's order: thinnest films first
+        costs = []
+        for t in tasks:
+            c0 = time.process_time()
+            solve_side_run(t)
+            costs.append(time.process_time() - c0)
+        return costs
+
+    costs = task_costs(2)
+    # the same runs on one worker when the study has as many sides as workers or more
+    serial = sum(costs) if per_side(1) == per_side(2) else sum(task_costs(1))
+    free_at = [0.0, 0.0]
+    for c in costs:
+        k = free_at.index(min(free_at))
+        free_at[k] += c
+    makespan = max(free_at)
+    return dict(name="2-worker speed-up of the curve study from its task CPU seconds",
+                value=serial / makespan, unit="x", target=">= 1.8", cpu_s=serial,
+                note=f"1-worker runs {serial:.1f} s CPU; 2-worker runs {sum(free_at):.1f} s CPU, "
+                     f"makespan {makespan:.1f} s (greedy, submission order); no pool start, "
+                     "pickling or cache writes counted")
 
 
 def run() -> list[dict]:

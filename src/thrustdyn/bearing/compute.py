@@ -11,6 +11,8 @@ are independent and run in worker processes, those of several bearings in one po
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import xarray as xr
 
@@ -93,14 +95,15 @@ def _side_points(requests, *, workers, progress, cache_dir, use_cache, with_free
                 continue
             pending[key] = (bearing, geometry, np.asarray(films, dtype=float), [(r, i)])
     if pending:
-        # runs of neighbouring films, each warm-started along the run (solve_side_run): per
-        # side, each half of the float cut into as many runs as workers, so that every worker
-        # gets runs of both the thin-film (costly) and the thick-film ends
+        # runs of neighbouring films, each warm-started along the run (solve_side_run): each
+        # side's two halves (from mid-float outwards), cut further only when there are fewer
+        # sides than workers (a cold start costs several warm ones)
         n_films = sum(p[2].size for p in pending.values())
         n_workers = resolve_workers(workers, n_films)
+        per_side = 2 * max(1, math.ceil(n_workers / len(pending)))
         tasks, placement = [], []
         for key, (bearing, geometry, films, _) in pending.items():
-            side_tasks_k, order = run_tasks(bearing, geometry, films, with_free, 2 * n_workers)
+            side_tasks_k, order = run_tasks(bearing, geometry, films, with_free, per_side)
             tasks += side_tasks_k
             placement += [(key, idx) for idx in order]
         # the costliest runs first (thinnest films: most energy sweeps), for the pool's balance
