@@ -25,7 +25,7 @@ pad coefficients the side curves, the reduced coefficients and the collar tilt b
 
 from thrustdyn.bearing.cache import ResultCache, cache_key, default_cache_dir
 from thrustdyn.bearing.checks import curves_design_checks
-from thrustdyn.bearing.compute import compute_curves
+from thrustdyn.bearing.compute import compute_curves, compute_curves_many
 from thrustdyn.bearing.condensation import (
     free_tilt_limit,
     frozen_tilt_limit,
@@ -51,7 +51,7 @@ __all__ = [
     "cache_key",
     "collar_tilting_stiffness",
     "compute_curves",
-    "curves_design_checks",
+    "compute_curves_many", "curves_design_checks",
     "default_cache_dir",
     "equilibrium_position",
     "free_tilt_limit",

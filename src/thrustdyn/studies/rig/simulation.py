@@ -285,6 +285,7 @@ class RigSimulation:
             self._laws[key] = case_bearing_laws(case, n_positions=self.n_positions,
                                                 workers=self.workers, cache_dir=self.cache_dir,
                                                 progress=self.progress)
+        if key not in self._law_warnings:  # also for laws computed together by warm_laws
             self._law_warnings[key] = self._operating_checks(case, self._laws[key])
         for line in self._law_warnings[key]:  # the stage using these laws carries their checks
             if line not in self._stage_warnings:
@@ -308,6 +309,28 @@ class RigSimulation:
                  f"{op.inlet_temperature_C:g} °C, clearance "
                  + "/".join(f"{b.clearance_um:g}" for b in case.bearings) + " µm")
         return [f"{where}: {line}" for line in system_design_checks(cs.system, laws, x_eq)]
+
+    def warm_laws(self, cases) -> None:
+        """The laws of several cases at once (memoised like :meth:`laws`): every pad solution
+        of the curves not yet known in one worker pool (thrustdyn.case.cases_bearing_laws).
+
+        Parameters
+        ----------
+        cases : sequence of Case
+        """
+        from thrustdyn.bearing.cache import canonical
+        from thrustdyn.case import cases_bearing_laws
+
+        todo = {}
+        for case in cases:
+            key = json.dumps(canonical(case), sort_keys=True)
+            if key not in self._laws:
+                todo.setdefault(key, case)
+        if todo:
+            laws = cases_bearing_laws(list(todo.values()), n_positions=self.n_positions,
+                                      workers=self.workers, cache_dir=self.cache_dir,
+                                      progress=self.progress)
+            self._laws.update(zip(todo, laws))
 
     def study_case(self, study: str) -> Case:
         """The case at the Table 4 nominal point of a study (installed bearings, speed, ...).
