@@ -24,7 +24,7 @@ pad coefficients the side curves, the reduced coefficients and the collar tilt b
 """
 
 from thrustdyn.bearing.cache import ResultCache, cache_key, default_cache_dir
-from thrustdyn.bearing.checks import curves_design_checks
+from thrustdyn.bearing.checks import bearing_films_checks, curves_design_checks, side_solutions_checks
 from thrustdyn.bearing.compute import compute_curves
 from thrustdyn.bearing.condensation import (
     free_tilt_limit,
@@ -51,7 +51,9 @@ __all__ = [
     "cache_key",
     "collar_tilting_stiffness",
     "compute_curves",
+    "bearing_films_checks",
     "curves_design_checks",
+    "side_solutions_checks",
     "default_cache_dir",
     "equilibrium_position",
     "free_tilt_limit",

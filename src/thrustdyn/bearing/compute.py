@@ -20,7 +20,7 @@ from thrustdyn.bearing.side_curve import side_table_from_points, side_tasks, sol
 from thrustdyn.errors import InputError
 
 POINT_COLUMNS = ("load_pad_N", "damping_frozen_pad_N_s_m", "damping_free_pad_N_s_m",
-                 "h_min_m", "p_max_Pa", "T_max_K")
+                 "h_min_m", "p_max_Pa", "T_max_K", "Re_max")
 DEFAULT_EDGE_FRACTION = 0.03
 
 
@@ -61,7 +61,7 @@ def compute_side_points(bearing, sides, *, workers=None, progress=False, cache_d
     Returns
     -------
     list of numpy.ndarray
-        Per side, (n_films, 6): the columns of ``POINT_COLUMNS`` (:func:`solve_side_point`);
+        Per side, (n_films, 7): the columns of ``POINT_COLUMNS`` (:func:`solve_side_point`);
         rows of NaN where the pad solver could not carry the film.
     """
     cache = ResultCache(cache_dir) if use_cache else None
@@ -71,9 +71,9 @@ def compute_side_points(bearing, sides, *, workers=None, progress=False, cache_d
     for i, ((geometry, films), key) in enumerate(zip(sides, keys)):
         hit = None
         if cache is not None:
-            hit = cache.get(key)
+            hit = cache.get(key, POINT_COLUMNS)
             if hit is None and not with_free:  # a free-tilt entry holds the frozen column too
-                hit = cache.get(_side_key(bearing, geometry, films, True))
+                hit = cache.get(_side_key(bearing, geometry, films, True), POINT_COLUMNS)
         if hit is not None:
             results[i] = np.column_stack([hit[name].values for name in POINT_COLUMNS])
             continue

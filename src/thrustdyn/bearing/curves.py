@@ -39,6 +39,10 @@ SIDE_COLUMNS = {
     "p_max_Pa": ("Pa", "largest pressure on a pad"),
     "T_max_K": ("K", "largest film temperature on a pad"),
 }
+OPTIONAL_SIDE_COLUMNS = {
+    "Re_max": ("1", "largest local Reynolds number rho Omega r h / mu on a pad"),
+}
+"""Columns a table may lack (tables built by hand, files written before the column)."""
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -65,6 +69,8 @@ class SideTable:
         Largest film temperature on a pad [K].
     n_pads : int
         Pads of the side.
+    Re_max : numpy.ndarray or None
+        Largest local Reynolds number Re = ρΩrh/μ on a pad [-] (None: not tabulated).
     """
 
     position_m: np.ndarray
@@ -77,6 +83,7 @@ class SideTable:
     p_max_Pa: np.ndarray
     T_max_K: np.ndarray
     n_pads: int
+    Re_max: np.ndarray | None = None
 
     @functools.cached_property
     def load_curve(self) -> LogLogCurve:
@@ -125,7 +132,8 @@ class SideTable:
         data = {
             f"{prefix}_{name}": xr.Variable(dim, getattr(self, name),
                                             {"units": units, "long_name": text})
-            for name, (units, text) in SIDE_COLUMNS.items()
+            for name, (units, text) in {**SIDE_COLUMNS, **OPTIONAL_SIDE_COLUMNS}.items()
+            if getattr(self, name) is not None
         }
         ds = xr.Dataset(data)
         ds.attrs[f"{prefix}_n_pads"] = int(self.n_pads)
@@ -148,6 +156,8 @@ class SideTable:
         """
         columns = {name: np.asarray(ds[f"{prefix}_{name}"].values, dtype=float)
                    for name in SIDE_COLUMNS}
+        columns.update({name: np.asarray(ds[f"{prefix}_{name}"].values, dtype=float)
+                        for name in OPTIONAL_SIDE_COLUMNS if f"{prefix}_{name}" in ds})
         return cls(**columns, n_pads=int(ds.attrs[f"{prefix}_n_pads"]))
 
 

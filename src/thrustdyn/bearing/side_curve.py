@@ -32,7 +32,8 @@ def solve_side_point(task) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
-        [W_pad [N], c_frozen_pad [N·s/m], c_free_pad [N·s/m], h_min [m], p_max [Pa], T_max [K]];
+        [W_pad [N], c_frozen_pad [N·s/m], c_free_pad [N·s/m], h_min [m], p_max [Pa], T_max [K],
+        Re_max [-]] (Re_max: the largest local Reynolds number ρΩrh/μ on the pad);
         c_frozen = −∂W/∂(dh/dt) at frozen tilt, c_free the free-tilt limit c0 of the pad's 3×3
         coefficients (c_frozen when ``with_free`` is False). A film the pad cannot carry
         (FilmClosureError) or where its solver does not converge (ConvergenceError) gives a row of
@@ -46,14 +47,15 @@ def solve_side_point(task) -> np.ndarray:
         sol = solve_pad_film(geometry, lubricant, film_m=film, speed_rad_s=speed,
                              inlet_temperature_K=temperature, options=options)
     except (FilmClosureError, ConvergenceError):
-        return np.full(6, np.nan)
+        return np.full(7, np.nan)
     c_frozen = float(sol.squeeze_coefficient_N_s_m)  # = −∂W/∂(dh/dt) > 0
     if with_free:
         K, C = pad_dynamic_coefficients(geometry, lubricant, sol, options)
         c_free = free_tilt_limit(K, C)[1]
     else:
         c_free = c_frozen
-    return np.array([sol.load_N, c_frozen, c_free, sol.h_min_m, sol.p_max_Pa, sol.T_max_K])
+    return np.array([sol.load_N, c_frozen, c_free, sol.h_min_m, sol.p_max_Pa, sol.T_max_K,
+                     sol.Re_max])
 
 
 def solved_run(films: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -129,7 +131,7 @@ def side_table_from_points(geometry, films_m, points: np.ndarray, pivot=None,
     films_m : array_like
         Ascending pivot films [m].
     points : numpy.ndarray
-        (n_films, 6) rows of :func:`solve_side_point`.
+        (n_films, 7) rows of :func:`solve_side_point`.
     pivot : PivotModel, optional
         Pivot compliance (None: rigid).
     tilt_mode : {"free", "frozen"}
@@ -171,6 +173,6 @@ def side_table_from_points(geometry, films_m, points: np.ndarray, pivot=None,
         damping_N_s_m=n * points[keep, 1] * damping_factor[keep],
         damping_frozen_N_s_m=n * points[keep, 1] * damping_factor[keep],
         damping_free_N_s_m=n * points[keep, 2] * damping_factor[keep], h_min_m=points[keep, 3],
-        p_max_Pa=points[keep, 4], T_max_K=points[keep, 5], n_pads=n,
+        p_max_Pa=points[keep, 4], T_max_K=points[keep, 5], Re_max=points[keep, 6], n_pads=n,
     )
     return table.with_damping(tilt_mode)

@@ -16,7 +16,8 @@ from typing import Optional
 import typer
 
 from thrustdyn.cli.common import (
-    JSON_OPTION, OUT_OPTION, emit_json, parse_float_list, prepare_out, run_guarded,
+    JSON_OPTION, OUT_OPTION, STRICT_OPTION, conclude, emit_json, parse_float_list, prepare_out,
+    run_guarded, warnings_attrs,
 )
 from thrustdyn.errors import InputError
 from thrustdyn.units import m_to_um
@@ -68,13 +69,16 @@ def run_all_studies(isothermal, workers, json_output, out):
         ``thermal`` and ``studies``: per study its title, paper section, speed [rpm],
         clearance [µm], tilting stiffness of bearings #1, #2 [N·m/rad] (None when not
         installed), bending frequencies without and with tilting [Hz] and whirl directions;
+        ``warnings`` (design checks of the pad solutions behind the tilting stiffness);
         ``files`` when written.
     """
-    from thrustdyn.studies.table4_tilting import table4_tilting_study
+    from thrustdyn.studies.table4_tilting import table4_tilting_study, tilting_design_checks
     from thrustdyn.pad.options import PadSolverOptions
 
-    study = table4_tilting_study(pad_options=PadSolverOptions(thermal=not isothermal),
-                                 workers=workers)
+    options = PadSolverOptions(thermal=not isothermal)
+    study = table4_tilting_study(pad_options=options, workers=workers)
+    found = [line for entry, pair in zip(study.studies, study.stiffness)
+             for line in tilting_design_checks(entry, pair, options)]
     rows = []
     for entry, pair, effect in zip(study.studies, study.stiffness, study.effects):
         rows.append({
@@ -84,12 +88,13 @@ def run_all_studies(isothermal, workers, json_output, out):
             "frequency_without_tilting_Hz": effect.frequency_without_Hz,
             "frequency_with_tilting_Hz": effect.frequency_with_Hz,
             "whirl": list(effect.with_tilting.whirl)})
-    result = {"thermal": not isothermal, "studies": rows}
+    result = {"thermal": not isothermal, "studies": rows, "warnings": found}
     if out is not None:
         from thrustdyn.netcdf import save_dataset
 
         out = prepare_out(out)
-        result["files"] = [str(save_dataset(study.to_dataset(), out / "tilting_study.nc"))]
+        ds = study.to_dataset().assign_attrs(**warnings_attrs(found))
+        result["files"] = [str(save_dataset(ds, out / "tilting_study.nc"))]
     if json_output:
         emit_json(result)
     else:
@@ -136,7 +141,8 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
         The study, journal stiffness [N/m], tilting stiffness [N·m/rad] and its source,
         rotor mass [kg], the Campbell diagram (speeds [rpm], frequencies [Hz], whirl and
         damping ratios), the modes at the study speed and the bending table (frequencies
-        without/with tilting [Hz], increase [%]); ``files`` when written.
+        without/with tilting [Hz], increase [%]), ``warnings`` (design checks of the pad
+        solutions behind a tilting stiffness from the bearings); ``files`` when written.
 
     Raises
     ------
@@ -152,13 +158,18 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
     if tilting_raw is not None and from_bearings:
         raise InputError("--from-bearings", True, "give either it or --tilting-stiffness-Nm-rad")
     stiffness_detail = None
+    found: list[str] = []
     if tilting_raw is not None:
         tilting = parse_pair("tilting_stiffness_Nm_rad", tilting_raw)
         source = "given"
     elif from_bearings:
         from thrustdyn.pad.options import PadSolverOptions
 
-        pair = study_tilting_stiffness(study, PadSolverOptions(thermal=not isothermal), workers)
+        from thrustdyn.studies.table4_tilting import tilting_design_checks
+
+        options = PadSolverOptions(thermal=not isothermal)
+        pair = study_tilting_stiffness(study, options, workers)
+        found = tilting_design_checks(study, pair, options)
         tilting = tuple(0.0 if s is None else s.total_Nm_rad for s in pair)
         stiffness_detail = [None if s is None else {
             "direct_Nm_rad": s.direct_Nm_rad, "reverse_Nm_rad": s.reverse_Nm_rad,
@@ -192,6 +203,7 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
             "frequency_without_tilting_Hz": effect.frequency_without_Hz,
             "frequency_with_tilting_Hz": effect.frequency_with_Hz,
             "increase_percent": effect.increase_percent},
+        "warnings": found,
     }
     if out is not None:
         _write_outputs(prepare_out(out), rotor, campbell, effect, nodes, study, tilting, result)
@@ -216,7 +228,7 @@ def _write_outputs(out: Path, rotor, campbell, effect, nodes, study, tilting, re
     from thrustdyn.plots.lateral import plot_campbell, plot_mode_shapes, plot_rotor_model
 
     attrs = {"study": study.title, "tilting_stiffness_Nm_rad_1": tilting[0],
-             "tilting_stiffness_Nm_rad_2": tilting[1]}
+             "tilting_stiffness_Nm_rad_2": tilting[1], **warnings_attrs(result["warnings"])}
     for name, ds in (("campbell.nc", campbell.to_dataset()),
                      ("modes.nc", effect.with_tilting.to_dataset()),
                      ("bending_table.nc", effect.to_dataset())):
@@ -269,11 +281,14 @@ def register(app: typer.Typer) -> None:
                  "without it for the four Table 4 studies"),
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Campbell diagram (with the 1X line) and the first bending modes of the rig rotor,
         with and without the collar tilting stiffness (paper Figs. 21-22, Tables 5-6)."""
         if all_studies:
-            run_guarded(run_all_studies, isothermal, workers, json_output, out)
-            return
-        run_guarded(run_campbell, study, speed_min_rpm, speed_max_rpm, n_speeds, modes,
-                    tilting_stiffness, from_bearings, isothermal, workers, json_output, out)
+            result = run_guarded(run_all_studies, isothermal, workers, json_output, out)
+        else:
+            result = run_guarded(run_campbell, study, speed_min_rpm, speed_max_rpm, n_speeds,
+                                 modes, tilting_stiffness, from_bearings, isothermal, workers,
+                                 json_output, out)
+        conclude(result["warnings"], strict)

@@ -14,7 +14,8 @@ from typing import Optional
 import typer
 
 from thrustdyn.cli.common import (
-    JSON_OPTION, OUT_OPTION, emit_json, parse_float_list, prepare_out, run_guarded,
+    JSON_OPTION, OUT_OPTION, STRICT_OPTION, conclude, emit_json, parse_float_list, prepare_out,
+    run_guarded, warnings_attrs,
 )
 
 PIVOTS = ("rigid", "linear", "hertz")
@@ -127,7 +128,8 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
     Returns
     -------
     dict
-        The JSON summary (modes, least_damped, stable, operating point, inputs, files).
+        The JSON summary (modes, least_damped, stable, operating point, inputs, files,
+        ``warnings``: the design checks of both sides' pad solutions).
 
     Raises
     ------
@@ -160,7 +162,13 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         pivot=model, pivot_damping_N_s_m=pivot_damping_N_s_m,
         tilt_damping_N_m_s_rad=tilt_damping_N_m_s_rad,
         thermal_perturbation=thermal_perturbation)
+    from thrustdyn.bearing import side_solutions_checks
+
     summary = result.to_dict()
+    op_state = result.operating_point
+    summary["warnings"] = side_solutions_checks(
+        bearing, {"direct": op_state.direct.solution, "reverse": op_state.reverse.solution},
+        where=f"{bearing_name} at {load_kN:g} kN")
     summary["inputs"] = {
         "bearing": bearing_name, "reverse_bearing": reverse_name or bearing_name,
         "clearance_um": clearance_um, "speed_rpm": speed_rpm, "inlet_C": inlet_C,
@@ -180,7 +188,8 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         folder = prepare_out(out)
         ds = result.to_dataset()
         ds.attrs.update(bearing=bearing_name, clearance_um=clearance_um, speed_rpm=speed_rpm,
-                        inlet_C=inlet_C, load_kN=load_kN, pivot=model.kind)
+                        inlet_C=inlet_C, load_kN=load_kN, pivot=model.kind,
+                        **warnings_attrs(summary["warnings"]))
         files = [save_dataset(ds, folder / "pad_stability.nc")]
         fig = plot_modes(result, f"{bearing_name}, cl {clearance_um:g} µm, {speed_rpm:g} rpm, "
                                  f"{inlet_C:g} °C, {load_kN:g} kN, m = {rotor_mass_kg:g} kg")
@@ -259,13 +268,15 @@ def register(app: typer.Typer) -> None:
             help="Quasi-static THD film stiffness instead of frozen temperature (the other bound)."),
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Modes of the collar with every pad of both sides (eigenvalues, damping ratios, kinds),
         the least damped mode and whether the operating point is stable. Example:
         thrustdyn pad-stability --bearing decamillo-2 --clearance-um 600 --speed-rpm 14000
         --inlet-C 55 --load-kN 0 --json."""
-        run_guarded(run_pad_stability, bearing, reverse_bearing, clearance_um, speed_rpm,
+        result = run_guarded(run_pad_stability, bearing, reverse_bearing, clearance_um, speed_rpm,
                     inlet_C, load_kN, lubricant, isothermal, n_r, n_theta, rotor_mass_kg,
                     pad_inertia, pad_thickness_mm, pad_mass_kg, pivot, pivot_stiffness_N_m,
                     pivot_radius_mm, pivot_damping_N_s_m, tilt_damping_N_m_s_rad,
                     thermal_perturbation, json_output, out)
+        conclude(result["warnings"], strict)

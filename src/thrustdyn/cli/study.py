@@ -12,7 +12,9 @@ from typing import Optional
 
 import typer
 
-from thrustdyn.cli.common import JSON_OPTION, emit_json, progress_enabled, run_guarded
+from thrustdyn.cli.common import (
+    JSON_OPTION, STRICT_OPTION, conclude, emit_json, progress_enabled, run_guarded,
+)
 
 
 def run_study_command(file, out, dask, workers, figures, json_output):
@@ -38,8 +40,8 @@ def run_study_command(file, out, dask, workers, figures, json_output):
     -------
     dict
         The summary of ``thrustdyn.studies.results.run_study`` without its dataset (points,
-        computed, reused, runner, seconds, probabilities, statistics, ranges, netcdf), with
-        ``figures`` when written.
+        computed, reused, runner, seconds, probabilities, statistics, ranges, netcdf,
+        warnings), with ``figures`` when written.
     """
     from thrustdyn.studies.execution import parse_dask
     from thrustdyn.studies.results import run_study
@@ -98,8 +100,10 @@ def register(app: typer.Typer) -> None:
             None, "--workers", help="Local processes (default: the CPUs; 1: serial)"),
         figures: bool = typer.Option(True, "--figures/--no-figures", help="Write PNG figures"),
         json_output: bool = JSON_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Grid or Monte Carlo study over case fields: one record per point in OUT/points
         (a re-run reuses them), the results in OUT/study.nc with maps or histograms and
         sensitivity indices."""
-        run_guarded(run_study_command, file, out, dask, workers, figures, json_output)
+        result = run_guarded(run_study_command, file, out, dask, workers, figures, json_output)
+        conclude(result["warnings"], strict)

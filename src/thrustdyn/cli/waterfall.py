@@ -15,11 +15,14 @@ import typer
 from thrustdyn.cli.common import (
     JSON_OPTION,
     OUT_OPTION,
+    STRICT_OPTION,
+    conclude,
     emit_json,
     prepare_out,
     progress_enabled,
     parse_float_list,
     run_guarded,
+    warnings_attrs,
 )
 
 
@@ -62,8 +65,9 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
     -------
     dict
         Case, study, source, parameter and its units, installed bearings, frequency range
-        [Hz], harmonics, computed and reused counts, store, per-value summaries; ``netcdf``
-        and ``figures`` when written.
+        [Hz], harmonics, computed and reused counts, store, per-value summaries,
+        ``warnings`` (design checks per value, :func:`thrustdyn.studies.waterfall_case.
+        map_design_checks`); ``netcdf`` and ``figures`` when written.
 
     Raises
     ------
@@ -72,7 +76,12 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
     """
     from thrustdyn.errors import InputError
     from thrustdyn.case import load_case, parse_case
-    from thrustdyn.studies.waterfall_case import get_study, study_case, study_sensitivity_map
+    from thrustdyn.studies.waterfall_case import (
+        get_study,
+        map_design_checks,
+        study_case,
+        study_sensitivity_map,
+    )
 
     out = prepare_out(out)
     case = load_case(case_name)
@@ -98,7 +107,8 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
               "frequency_range_Hz": [f_lo, f_hi], "harmonics": smap.harmonics,
               "computed": smap.computed, "reused": smap.reused,
               "store": None if smap.store is None else str(smap.store),
-              "values": smap.summary()}
+              "values": smap.summary(),
+              "warnings": map_design_checks(study_case(case, study), smap, positions)}
     if out is not None:
         import matplotlib.pyplot as plt
 
@@ -109,7 +119,9 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
             plot_waterfall_3d,
         )
 
-        result["netcdf"] = str(save_dataset(smap.to_dataset(), out / f"map_{study.name}.nc"))
+        result["netcdf"] = str(save_dataset(
+            smap.to_dataset().assign_attrs(**warnings_attrs(result["warnings"])),
+            out / f"map_{study.name}.nc"))
         title = f"{case.name}: {study.name} study"
         figures = {"waterfall_3d.png": plot_waterfall_3d(smap, title),
                    "top_view.png": plot_top_view(smap, title=title)}
@@ -167,8 +179,11 @@ def register(app: typer.Typer) -> None:
                                                   "default OUT/points with --out"),
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Frequency response over one operating parameter: waterfall, crest, folds, bi-stable
         intervals, natural frequency; resumes from --store."""
-        run_guarded(run_waterfall, case, study, values, at_frequency_Hz, f_min_Hz, f_max_Hz,
-                    harmonics, positions, isothermal, workers, store, json_output, out)
+        result = run_guarded(run_waterfall, case, study, values, at_frequency_Hz, f_min_Hz,
+                             f_max_Hz, harmonics, positions, isothermal, workers, store,
+                             json_output, out)
+        conclude(result["warnings"], strict)

@@ -85,7 +85,10 @@ def record_key(case, settings) -> str:
 
 
 def _checksum(record: dict) -> str:
-    body = {k: record[k] for k in ("key", "inputs", "outputs", "errors")}
+    # "warnings" (the point's design checks) is checked when the record has it (older
+    # records do not)
+    body = {k: record[k] for k in ("key", "inputs", "outputs", "errors", "warnings")
+            if k in record or k != "warnings"}
     text = json.dumps(body, sort_keys=True, separators=(",", ":"), allow_nan=True)
     return hashlib.sha256(text.encode()).hexdigest()
 
@@ -224,7 +227,8 @@ def evaluate_batch(tasks: list[dict], settings: dict, outputs: list[str],
     Returns
     -------
     dict
-        ``records`` (one per point: key, index, inputs, outputs, errors, seconds), ``pid``,
+        ``records`` (one per point: key, index, inputs, outputs, errors, warnings (the
+        point's design checks, ``PointModels.design_checks``), seconds), ``pid``,
         ``write_lock`` (type name of the lock an xarray NetCDF write takes in this task) and
         ``seconds``.
     """
@@ -241,9 +245,11 @@ def evaluate_batch(tasks: list[dict], settings: dict, outputs: list[str],
         for task in tasks:
             t0 = time.perf_counter()
             case = parse_case(task["case"], f"point {task['index']}")
-            values, errors = compute_outputs(PointModels(case, spec, memo, cache_dir), outputs)
+            models = PointModels(case, spec, memo, cache_dir)
+            values, errors = compute_outputs(models, outputs)
             records.append({"key": task["key"], "index": task["index"],
                             "inputs": task["inputs"], "outputs": values, "errors": errors,
+                            "warnings": models.design_checks(),
                             "seconds": time.perf_counter() - t0})
     return {"records": records, "pid": os.getpid(), "write_lock": lock,
             "seconds": time.perf_counter() - start}

@@ -125,6 +125,26 @@ class PointModels:
 
         return case_axial_system(self.case, laws=self.laws)
 
+    def design_checks(self) -> list[str]:
+        """Design checks of the point's bearings at its static equilibrium
+        (thrustdyn.case.system_design_checks), when the outputs built its bearing laws.
+
+        Returns
+        -------
+        list of str
+            One sentence per finding; empty when none, when no output needed the laws, or
+            when the point has no equilibrium (its outputs' errors say so).
+        """
+        from thrustdyn.case import system_design_checks
+        from thrustdyn.errors import ThrustdynError
+
+        if "laws" not in self.__dict__:
+            return []
+        try:
+            return system_design_checks(self.axial.system, self.laws, self.equilibrium)
+        except ThrustdynError:
+            return []
+
     @functools.cached_property
     def equilibrium(self) -> np.ndarray:
         """Static equilibrium of the axial system [m], (n_dof,)."""

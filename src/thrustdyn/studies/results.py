@@ -268,7 +268,9 @@ def run_study(study, out: str | Path, *, dask: str | None = None, workers: int |
     dict
         ``points``, ``computed``, ``reused``, ``tasks``, ``runner``, ``seconds``,
         ``write_locks``, ``netcdf`` (None if points are missing), ``dataset`` (the
-        xarray.Dataset or None) and the summary of :func:`study_summary`.
+        xarray.Dataset or None), ``warnings`` (the points' design checks, each naming its
+        point; also the attribute ``warnings`` of study.nc) and the summary of
+        :func:`study_summary`.
     """
     from thrustdyn.netcdf import save_dataset
     from thrustdyn.studies.execution import run_points
@@ -280,9 +282,13 @@ def run_study(study, out: str | Path, *, dask: str | None = None, workers: int |
     result = {"study": study.name, "kind": study.kind, "points": study.n_points,
               "computed": run.computed, "reused": run.reused, "tasks": run.tasks,
               "runner": run.runner, "seconds": run.seconds, "write_locks": list(run.write_locks),
-              "dims": list(study.dims), "netcdf": None, "dataset": None}
+              "dims": list(study.dims), "netcdf": None, "dataset": None,
+              "warnings": [f"point {r['index']}: {line}" for r in run.records
+                           for line in r.get("warnings", ())]}
     if len(run.records) == study.n_points:
-        ds = study_dataset(study, run.records)
+        from thrustdyn.netcdf import warnings_attrs
+
+        ds = study_dataset(study, run.records).assign_attrs(**warnings_attrs(result["warnings"]))
         result["netcdf"] = str(save_dataset(ds, out / "study.nc"))
         result["dataset"] = ds
         result.update(study_summary(ds))

@@ -115,6 +115,45 @@ def tilting_effect(
     )
 
 
+def _study_bearing(study: Table4Study, name: str, pad_options=None):
+    return build_bearing(
+        name, clearance_um=study.clearance_um, speed_rpm=study.speed_rpm,
+        inlet_temperature_C=study.inlet_temperature_C, lubricant="ISO VG32",
+        pad_options=pad_options,
+    )
+
+
+def tilting_design_checks(study: Table4Study, pair, pad_options=None) -> list[str]:
+    """Design checks of the pad solutions behind a study's tilting stiffness: each installed
+    bearing's pads at the films of its equilibrium (thrustdyn.bearing.bearing_films_checks).
+
+    Parameters
+    ----------
+    study : Table4Study
+        The study.
+    pair : tuple
+        (TiltingStiffness or None, TiltingStiffness or None) of bearings #1, #2, as
+        :func:`study_tilting_stiffness` returns them.
+    pad_options : PadSolverOptions, optional
+        The pad solver options they were computed with.
+
+    Returns
+    -------
+    list of str
+        One sentence per finding, naming the study and the bearing; empty when none.
+    """
+    from thrustdyn.bearing import bearing_films_checks
+
+    found = []
+    for stiffness, name in zip(pair, RIG_BEARINGS):
+        if stiffness is None:
+            continue
+        found += bearing_films_checks(_study_bearing(study, name, pad_options),
+                                      stiffness.direct_film_m, stiffness.reverse_film_m,
+                                      where=f"{study.title}, {name}")
+    return found
+
+
 def study_tilting_stiffness(study: Table4Study, pad_options=None, workers: int | None = 1):
     """TiltingStiffness of each installed bearing of a Table 4 study at its zero-load equilibrium.
 
@@ -142,11 +181,7 @@ def study_tilting_stiffness(study: Table4Study, pad_options=None, workers: int |
         if not installed:
             out.append(None)
             continue
-        bearing = build_bearing(
-            name, clearance_um=study.clearance_um, speed_rpm=study.speed_rpm,
-            inlet_temperature_C=study.inlet_temperature_C, lubricant="ISO VG32",
-            pad_options=pad_options,
-        )
+        bearing = _study_bearing(study, name, pad_options)
         if bearing.identical_sides and bearing.pivot is None and study.static_load_kN == 0.0:
             x = 0.5 * bearing.clearance_m
         else:

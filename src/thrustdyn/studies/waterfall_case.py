@@ -314,3 +314,53 @@ def study_sensitivity_map(case: Case, study: Table4Study | str,
     study = get_study(study) if isinstance(study, str) else study
     return case_sensitivity_map(study_case(case, study), study.parameter,
                                 study.values if values is None else values, **kwargs)
+
+
+def map_design_checks(case: Case, smap: SensitivityMap, n_positions: int = 41,
+                      cache_dir: str | Path | None = None) -> list[str]:
+    """Design checks of the solutions behind a case map: at every value, the case's bearings
+    at the static equilibrium (thrustdyn.case.system_design_checks) and the smallest film of
+    the value's frequency response against the minimum film.
+
+    Parameters
+    ----------
+    case : Case
+        The case the map was swept on (:func:`study_case` of a study).
+    smap : SensitivityMap
+        The map (its parameter, values and per-value responses).
+    n_positions : int
+        Collar positions of the bearing curves (as the map's; read from the disk cache).
+    cache_dir : str or Path, optional
+        Bearing cache folder.
+
+    Returns
+    -------
+    list of str
+        One sentence per finding, naming the value; empty when none.
+    """
+    from thrustdyn.case import case_axial_system, system_design_checks
+    from thrustdyn.errors import ThrustdynError
+    from thrustdyn.pad import DesignLimits
+    from thrustdyn.solvers.static import static_equilibrium
+    from thrustdyn.units import m_to_um
+
+    limit_um = DesignLimits().min_film_um
+    found: list[str] = []
+    for i, value in enumerate(smap.values):
+        where = f"{smap.parameter} = {float(value):g} {smap.parameter_units}"
+        try:
+            cs = case_axial_system(case_at(case, smap.parameter, float(value)),
+                                   n_positions=n_positions, workers=1,
+                                   cache_dir=None if cache_dir is None else str(cache_dir))
+            x_eq = static_equilibrium(cs.system)
+        except ThrustdynError:  # the map's own solve of this value reported it
+            continue
+        found += [f"{where}: {line}" for line in system_design_checks(cs.system, cs.laws, x_eq)]
+        if i < len(smap.responses) and "min_film" in smap.responses[i]:
+            film = np.asarray(smap.responses[i]["min_film"].values, dtype=float)
+            film = film[np.isfinite(film)]
+            if film.size and m_to_um(float(film.min())) < limit_um:
+                found.append(f"{where}: frequency response: smallest film h = "
+                             f"{m_to_um(float(film.min())):.2f} µm is below the minimum film "
+                             f"{limit_um:g} µm")
+    return found

@@ -103,6 +103,19 @@ class RigSimulation:
         """
         self._log_fn(message)
 
+    def add_warnings(self, lines) -> None:
+        """Add design-check warnings to the stage being computed (its manifest, NetCDF
+        attributes and report carry them).
+
+        Parameters
+        ----------
+        lines : iterable of str
+            One sentence per finding; repeated sentences are kept once.
+        """
+        for line in lines:
+            if line not in self._stage_warnings:
+                self._stage_warnings.append(line)
+
     @property
     def n_positions(self) -> int:
         """Collar positions per bearing curve ([studies.bearing_curves])."""
@@ -286,9 +299,7 @@ class RigSimulation:
                                                 workers=self.workers, cache_dir=self.cache_dir,
                                                 progress=self.progress)
             self._law_warnings[key] = self._operating_checks(case, self._laws[key])
-        for line in self._law_warnings[key]:  # the stage using these laws carries their checks
-            if line not in self._stage_warnings:
-                self._stage_warnings.append(line)
+        self.add_warnings(self._law_warnings[key])  # the stage using these laws carries them
         return self._laws[key]
 
     @staticmethod

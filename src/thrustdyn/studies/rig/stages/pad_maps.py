@@ -94,7 +94,7 @@ def compute(sim) -> PadMapsData:
     from thrustdyn.pad import design_checks, solve_pad_load
     from thrustdyn.case import build_lubricant as get_lubricant
     from thrustdyn.case import build_pad_geometry as get_bearing_geometry
-    from thrustdyn.units import celsius_to_kelvin, kn_to_n, rpm_to_rad_s
+    from thrustdyn.units import celsius_to_kelvin, kn_to_n, n_to_kn, rpm_to_rad_s
 
     case, op = sim.case, sim.case.operating
     side_load = kn_to_n(sim.settings.pad_maps.side_load_kN)
@@ -107,7 +107,10 @@ def compute(sim) -> PadMapsData:
                              speed_rad_s=rpm_to_rad_s(op.speed_rpm),
                              inlet_temperature_K=celsius_to_kelvin(op.inlet_temperature_C),
                              options=options)
-        checks = design_checks(sol, turbulence_onset_reynolds=options.turbulence_onset_reynolds)
+        checks = design_checks(sol, turbulence_onset_reynolds=options.turbulence_onset_reynolds,
+                               lubricant=oil)
+        sim.add_warnings(f"pad of {spec.name} at {n_to_kn(side_load):g} kN per side: {line}"
+                         for line in checks)
         pads.append(PadMap(spec.name, spec.parameter_set, geometry.n_pads, sol, checks,
                            side_load / geometry.n_pads))
     return PadMapsData(side_load, op.speed_rpm, op.inlet_temperature_C, tuple(pads))
