@@ -109,6 +109,7 @@ def test_study_records_carry_their_points_checks(tmp_path):
     assert load_dataset(tmp_path / "o" / "study.nc").attrs["warnings"] == found
     again = runner.invoke(app, [*base, "--json"])  # the reused records keep their checks
     assert json.loads(again.stdout)["warnings"] == found
+    assert "reused 2 of 2 stored points" in again.stderr
     _strict_fails(base)
 
 
@@ -126,3 +127,15 @@ def test_run_pad_maps_stage_carries_its_pad_solutions_checks(tmp_path):
     res = runner.invoke(app, ["run", "--quick", "--stages", "pad_maps", "--strict", "--out",
                               str(out)])
     assert res.exit_code == 2 and "error: --strict" in res.stderr
+
+
+def test_resume_says_how_many_points_were_reused_also_with_json(tmp_path, tiny_case_file):
+    """Issue 12, item 4: the reuse line goes to stderr, whatever stdout carries."""
+    args = ["waterfall", "--case", str(tiny_case_file(False)), "--study", "temperature",
+            "--values", "45,75", "--positions", "11", "--harmonics", "3", "--store",
+            str(tmp_path / "store"), "--json"]
+    assert runner.invoke(app, args).exit_code == 0
+    again = runner.invoke(app, args)
+    assert again.exit_code == 0, again.output
+    assert json.loads(again.stdout)["reused"] == 2
+    assert "reused 2 of 2 stored points" in again.stderr

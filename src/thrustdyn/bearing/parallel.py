@@ -11,7 +11,6 @@ import os
 from concurrent.futures import ProcessPoolExecutor
 from typing import Callable, Sequence
 
-from tqdm import tqdm
 
 from thrustdyn.errors import InputError
 from thrustdyn.processes import stop_pool
@@ -89,7 +88,7 @@ def parallel_map(
     workers : int, optional
         Processes (None: all cores, 1: serial in this process).
     progress : bool
-        A tqdm bar on stderr.
+        A bar on stderr (thrustdyn.progress.bar: the running stage's when there is one).
     description : str
         Label of the bar.
 
@@ -100,7 +99,9 @@ def parallel_map(
     """
     tasks = list(tasks)
     n_workers = resolve_workers(workers, len(tasks))
-    bar = tqdm(total=len(tasks), desc=description, disable=not progress, leave=False)
+    from thrustdyn.progress import bar as progress_bar
+
+    bar = progress_bar(len(tasks), description, progress)
     try:
         if n_workers == 1:
             results = []

@@ -51,6 +51,9 @@ def run_study_command(file, out, dask, workers, figures, json_output):
     study = load_study(file)
     result = run_study(study, out, dask=dask, workers=workers,
                        progress=progress_enabled(json_output))
+    if result["reused"]:  # on stderr, also with --json
+        typer.echo(f"{study.name}: reused {result['reused']} of {result['points']} stored "
+                   f"points from {Path(out) / 'points'}", err=True)
     ds = result.pop("dataset")
     if figures and ds is not None:
         import matplotlib.pyplot as plt

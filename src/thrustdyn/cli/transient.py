@@ -125,8 +125,12 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
     t_eval = np.linspace(0.0, T_end, n_t)
     if progress:
         typer.echo(f"integrating {T_end:g} s of response ({n_t} samples, {method}) ...", err=True)
-    res = integrate(cs.system, (0.0, T_end), SineExcitation(hz_to_rad_s(frequency_Hz)),
-                    load_law=law, x0=x0, t_eval=t_eval, method=method, max_step=period / 8)
+    from thrustdyn.progress import simulated_time
+
+    with simulated_time((0.0, T_end), "simulated time [%]", progress) as report:
+        res = integrate(cs.system, (0.0, T_end), SineExcitation(hz_to_rad_s(frequency_Hz)),
+                        load_law=law, x0=x0, t_eval=t_eval, method=method,
+                        max_step=period / 8, progress=report)
     mids, p2p = res.envelope(period)
     summary = {
         "case": case.name, "model": cs.kind, "load_mode": cs.load_mode,

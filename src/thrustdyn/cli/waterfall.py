@@ -100,7 +100,8 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
     smap = study_sensitivity_map(
         case, study, _parse_values(values), frequency_range_Hz=(f_lo, f_hi),
         harmonics=harmonics, at_frequency_Hz=at_frequency_Hz, store=store, workers=workers,
-        n_positions=positions, progress=progress_enabled(json_output))
+        n_positions=positions, progress=progress_enabled(json_output),
+        log=lambda message: typer.echo(message, err=True))  # the reuse line, also with --json
     result = {"case": case.name, "study": study.name, "source": study.source,
               "parameter": smap.parameter, "units": smap.parameter_units,
               "installed_bearings": [b.name for b in study_case(case, study).bearings],

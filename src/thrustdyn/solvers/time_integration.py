@@ -251,7 +251,8 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
               load_law: Callable | None = None, x0: np.ndarray | None = None,
               v0: np.ndarray | None = None, t_eval: np.ndarray | None = None,
               method: str = "DOP853", rtol: float = 1e-8, atol: float | None = None,
-              max_step: float = np.inf) -> TimeResponse:
+              max_step: float = np.inf, progress: Callable[[float], None] | None = None,
+              ) -> TimeResponse:
     """Integrate the system over t_span with scipy's solve_ivp; default start at rest at the
     static equilibrium.
 
@@ -282,6 +283,9 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
         Absolute tolerance [m, m/s] (default from the system's length scale).
     max_step : float
         Largest step [s].
+    progress : callable, optional
+        Called with the simulated time t [s] of each right-hand-side evaluation (e.g.
+        ``thrustdyn.progress.simulated_time``); None: nothing reported.
 
     Returns
     -------
@@ -319,6 +323,8 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
 
     def rhs(t, y):
         counter[0] += 1
+        if progress is not None:
+            progress(t)
         x, v = y[:n, None], y[n:, None]
         if controlled:
             L = float(load_law(t))

@@ -32,7 +32,6 @@ import hashlib
 import json
 import math
 import os
-import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -453,7 +452,7 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
     -------
     RunSummary
     """
-    from tqdm.auto import tqdm
+    from thrustdyn.progress import bar as progress_bar
 
     start = time.perf_counter()
     records_store = RecordStore(store)
@@ -481,8 +480,7 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
             batches = make_batches(todo, study.cases, runner.n_workers,
                                    study.spec.settings.batch_points)
             n_tasks = len(batches)
-            bar = tqdm(total=study.n_points, initial=reused, desc=study.name,
-                       disable=not progress, file=sys.stderr)
+            bar = progress_bar(study.n_points, study.name, progress, initial=reused)
             try:
                 if runner.executor is None:
                     results = (evaluate_batch([task_of(i) for i in b], settings, outputs,

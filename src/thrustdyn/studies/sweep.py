@@ -21,7 +21,6 @@ from pathlib import Path
 from typing import Any
 
 import xarray as xr
-from tqdm.auto import tqdm
 
 from thrustdyn.errors import InputError, warn_store
 from thrustdyn.netcdf import StoredResultError, load_verified, save_dataset, set_aside
@@ -156,8 +155,9 @@ def run_sweep(
     if log is not None and (reused or n_bad):
         log(f"{description}: reused {reused} of {len(points)} stored points from {store}"
             + (f" ({n_bad} set aside)" if n_bad else ""))
-    bar = tqdm(total=len(points), initial=reused, desc=description, disable=not progress,
-               file=sys.stderr)
+    from thrustdyn.progress import bar as progress_bar
+
+    bar = progress_bar(len(points), description, progress, initial=reused)
 
     def _store(i: int, ds: xr.Dataset) -> None:
         ds = ds.assign_attrs(sweep_point=json.dumps(points[i], default=str))

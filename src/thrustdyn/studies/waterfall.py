@@ -187,6 +187,7 @@ def sensitivity_map(
     before_compute: Callable[[list[float]], None] | None = None,
     executor=None,
     progress: bool = False,
+    log: Callable[[str], None] | None = None,
 ) -> SensitivityMap:
     """Frequency response of make_system(v) for every v of values, on a common grid.
 
@@ -237,6 +238,8 @@ def sensitivity_map(
         Used instead of local processes.
     progress : bool, optional
         Progress bar on stderr.
+    log : callable, optional
+        Receives the line saying how many stored values were reused (run_sweep's ``log``).
 
     Returns
     -------
@@ -288,11 +291,12 @@ def sensitivity_map(
     if store is None:
         with tempfile.TemporaryDirectory(prefix="thrustdyn-map-") as tmp:
             sweep = run_sweep(fn, points, tmp, fixed=fixed, workers=workers, executor=executor,
-                              progress=progress, description=f"map over {parameter_name}")
+                              progress=progress, description=f"map over {parameter_name}",
+                              log=log)
         store_path = None
     else:
         sweep = run_sweep(fn, points, store, fixed=fixed, workers=workers, executor=executor,
-                          progress=progress, description=f"map over {parameter_name}")
+                          progress=progress, description=f"map over {parameter_name}", log=log)
         store_path = sweep.store
     return assemble_map(sweep.datasets, parameter_name, vals, parameter_units, grid,
                         at_frequency_Hz, response_dof, int(harmonics), sweep.computed,

@@ -220,6 +220,7 @@ def case_sensitivity_map(
     continuation: dict[str, Any] | None = None,
     executor=None,
     progress: bool = False,
+    log=None,
 ) -> SensitivityMap:
     """Sensitivity map of a case over one of CASE_PARAMETERS (values in its unit).
 
@@ -260,6 +261,8 @@ def case_sensitivity_map(
         Used instead of local processes.
     progress : bool, optional
         Progress bars on stderr.
+    log : callable, optional
+        Receives the line saying how many stored values were reused.
 
     Returns
     -------
@@ -289,7 +292,7 @@ def case_sensitivity_map(
         (hz_to_rad_s(float(f_lo)), hz_to_rad_s(float(f_hi))), harmonics=harmonics, store=store,
         workers=workers, frequency_grid_Hz=frequency_grid_Hz, at_frequency_Hz=at_frequency_Hz,
         continuation=continuation, key_inputs=key_inputs, before_compute=warm,
-        executor=executor, progress=progress)
+        executor=executor, progress=progress, log=log)
 
 
 def study_sensitivity_map(case: Case, study: Table4Study | str,

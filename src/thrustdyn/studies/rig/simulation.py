@@ -208,7 +208,10 @@ class RigSimulation:
         from thrustdyn.plots.rig_stages import STAGE_FIGURES
         from thrustdyn.studies.rig.sections import STAGE_SECTIONS
 
-        data = getattr(stages, name).compute(self)
+        from thrustdyn.progress import stage as progress_stage
+
+        with progress_stage(f"[{name}]", self.progress):  # one bar for the stage's work
+            data = getattr(stages, name).compute(self)
         found = warnings_attrs(self._stage_warnings)
         files = [self.save(f.dataset, folder, f.name, **{**f.attrs, **found})
                  for f in data.datasets()]
@@ -381,7 +384,8 @@ class RigSimulation:
             case, get_study(study).parameter, values, harmonics=s.harmonics,
             frequency_grid_Hz=grid, at_frequency_Hz=at_frequency_Hz,
             store=self.out_dir / "sweeps" / study, workers=self.workers,
-            n_positions=self.n_positions, cache_dir=self.cache_dir, progress=self.progress)
+            n_positions=self.n_positions, cache_dir=self.cache_dir, progress=self.progress,
+            log=self.log)
 
     # -- stages ---------------------------------------------------------------------------------
     def pad_maps(self) -> StageResult:
