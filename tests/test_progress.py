@@ -10,8 +10,10 @@ from thrustdyn import progress
 
 
 def test_nested_bars_share_the_stage_bar_and_its_overall_count():
-    with progress.stage("[s]") as stage_bar:
+    with progress.stage("[s]") as running:
+        assert running.bar is None  # no bar before a computation starts
         first = progress.bar(4, "curve 1", enabled=True)
+        stage_bar = running.bar
         for _ in range(4):
             first.update()
         first.close()
@@ -25,16 +27,18 @@ def test_nested_bars_share_the_stage_bar_and_its_overall_count():
 
 
 def test_simulated_time_counts_per_cent_and_ignores_going_back():
-    with progress.stage("[t]") as stage_bar:
+    with progress.stage("[t]") as running:
         with progress.simulated_time((1.0, 3.0), "t", enabled=False) as report:
             report(2.0)
+            stage_bar = running.bar
             assert stage_bar.n == progress.TIME_TICKS // 2
             report(1.5)  # an earlier trial time of the integrator
             assert stage_bar.n == progress.TIME_TICKS // 2
         assert stage_bar.n == stage_bar.total == progress.TIME_TICKS  # done: the full count
     with pytest.raises(RuntimeError):
-        with progress.stage("[e]") as stage_bar:
+        with progress.stage("[e]") as running:
             with progress.simulated_time((0.0, 1.0), "t", enabled=False) as report:
                 report(0.25)
+                stage_bar = running.bar
                 raise RuntimeError("the integrator failed")
     assert stage_bar.n == progress.TIME_TICKS // 4  # a failed integration is not counted done

@@ -19,11 +19,30 @@ from collections.abc import Callable, Iterator
 
 from tqdm import tqdm
 
-_STAGES: list[tqdm] = []
-"""The running stage bars, innermost last."""
+_STAGES: list["_Stage"] = []
+"""The running stages, innermost last."""
 
 TIME_TICKS = 100
 """Steps of the bar of one time integration: per cent of its simulated time."""
+
+
+class _Stage:
+    """A stage's bar, opened when its first computation starts (a stage with nothing to
+    compute, e.g. one read back, shows no bar)."""
+
+    def __init__(self, description: str, enabled: bool):
+        self.description, self.enabled = description, enabled
+        self.bar: tqdm | None = None
+
+    def open(self) -> tqdm:
+        if self.bar is None:
+            self.bar = tqdm(total=0, desc=self.description, disable=not self.enabled,
+                            leave=False, file=sys.stderr)
+        return self.bar
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
 
 
 class _Share:
@@ -70,13 +89,13 @@ def bar(total: int, description: str, enabled: bool = True, initial: int = 0):
         With ``update(n)`` and ``close()``.
     """
     if _STAGES:
-        return _Share(_STAGES[-1], total, initial)
+        return _Share(_STAGES[-1].open(), total, initial)
     return tqdm(total=int(total), initial=int(initial), desc=description, disable=not enabled,
                 leave=False, file=sys.stderr)
 
 
 @contextlib.contextmanager
-def stage(description: str, enabled: bool = True) -> Iterator[tqdm]:
+def stage(description: str, enabled: bool = True) -> Iterator["_Stage"]:
     """One bar for everything computed inside the block, with an overall count.
 
     Parameters
@@ -88,17 +107,17 @@ def stage(description: str, enabled: bool = True) -> Iterator[tqdm]:
 
     Yields
     ------
-    tqdm
-        The stage's bar (its total grows as the nested computations start).
+    _Stage
+        The stage; its ``bar`` (a tqdm, None until a computation starts) has a total that
+        grows as the nested computations start.
     """
-    stage_bar = tqdm(total=0, desc=description, disable=not enabled, leave=False,
-                     file=sys.stderr)
-    _STAGES.append(stage_bar)
+    running = _Stage(description, enabled)
+    _STAGES.append(running)
     try:
-        yield stage_bar
+        yield running
     finally:
-        _STAGES.remove(stage_bar)
-        stage_bar.close()
+        _STAGES.remove(running)
+        running.close()
 
 
 @contextlib.contextmanager

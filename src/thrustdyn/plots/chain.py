@@ -44,8 +44,10 @@ def plot_chain_modes(modes, title: str = "Linearised axial modes") -> Figure:
 
 def plot_chain_stiffness(study, title: str = "Rig axial mode vs support and pivot stiffness"
                          ) -> Figure:
-    """Shaft-mode natural frequency (with the stiffness k = m·ω² it means) and damping ratio
-    vs support stiffness, one curve per pivot stiffness; the rigid one-mass model dashed.
+    """Three panels vs support stiffness, one curve per pivot stiffness, the rigid one-mass
+    model dashed: (a) the shaft mode's natural frequency (with the stiffness k = m·ω² it
+    means on the right axis), (b) the receptance peak frequency (absent where the response
+    has no resonance), (c) the damping ratio with critical damping ζ = 1; one legend below.
 
     Parameters
     ----------
@@ -60,31 +62,36 @@ def plot_chain_stiffness(study, title: str = "Rig axial mode vs support and pivo
     -------
     matplotlib.figure.Figure
     """
-    fig = Figure(figsize=(10.0, 4.2), constrained_layout=True)
-    ax_f, ax_z = fig.subplots(1, 2)
+    fig = Figure(figsize=(13.0, 4.6), constrained_layout=True)
+    ax_f, ax_p, ax_z = fig.subplots(1, 3, sharex=True)
     ks = study.support_stiffness_N_m
     for i, kp in enumerate(study.pivot_stiffness_N_m):
-        label = "rigid pivots" if math.isinf(kp) else f"pivot {kp:.2g} N/m per pad"
+        label = "rigid pivots" if math.isinf(kp) else f"pivots {kp:.2g} N/m per pad"
         line, = ax_f.semilogx(ks, study.natural_frequency_Hz[i], marker=".", label=label)
         peak = np.where(study.resonant[i], study.peak_frequency_Hz[i], np.nan)  # no resonance
-        ax_f.semilogx(ks, peak, ls=":", color=line.get_color())
-        ax_z.semilogx(ks, study.damping_ratio[i], marker=".", label=label)
+        ax_p.semilogx(ks, peak, marker=".", color=line.get_color())
+        ax_z.semilogx(ks, study.damping_ratio[i], marker=".", color=line.get_color())
     ax_f.axhline(study.rigid_frequency_Hz, ls="--", color="k", lw=1.0,
-                 label=f"one-mass, rigid ({study.rigid_frequency_Hz:.0f} Hz)")
-    ax_z.axhline(study.rigid_damping_ratio, ls="--", color="k", lw=1.0, label="one-mass, rigid")
-    ax_z.axhline(1.0, ls=":", color="grey", lw=1.0)
+                 label=f"one-mass model, rigid ({study.rigid_frequency_Hz:.0f} Hz, "
+                       f"ζ = {study.rigid_damping_ratio:.2g})")
+    ax_p.axhline(study.rigid_frequency_Hz, ls="--", color="k", lw=1.0)
+    ax_z.axhline(study.rigid_damping_ratio, ls="--", color="k", lw=1.0)
+    ax_z.axhline(1.0, ls=":", color="grey", lw=1.0, label="critical damping ζ = 1")
     m = study.shaft_mass_kg
     sec = ax_f.secondary_yaxis(
         "right",
         functions=(lambda f: n_m_to_mn_m(m * hz_to_rad_s(np.asarray(f)) ** 2),
                    lambda k: rad_s_to_hz(np.sqrt(mn_m_to_n_m(np.clip(np.asarray(k), 0, None)) / m))),
     )
-    sec.set_ylabel("stiffness the shaft sees m·ω² [MN/m]")
-    ax_f.set_xlabel("support stiffness of bearing #2 [N/m]")
-    ax_f.set_ylabel("shaft mode f_n (solid), receptance peak (dotted) [Hz]")
-    ax_z.set_xlabel("support stiffness of bearing #2 [N/m]")
-    ax_z.set_ylabel("damping ratio ζ")
-    ax_f.legend(fontsize=8)
-    ax_z.legend(fontsize=8)
+    sec.set_ylabel("Stiffness the shaft sees m·ω² [MN/m]")
+    for ax, letter, ylabel in ((ax_f, "a", "Shaft mode natural frequency [Hz]"),
+                               (ax_p, "b", "Receptance peak frequency [Hz]"),
+                               (ax_z, "c", "Damping ratio ζ [-]")):
+        ax.set_xlabel("Support stiffness of bearing #2 [N/m]")
+        ax.set_ylabel(ylabel)
+        ax.set_title(f"({letter})", loc="left", fontsize=10)
+        ax.grid(True, which="both", alpha=0.3)
+    handles = ax_f.get_legend_handles_labels()[0] + ax_z.get_legend_handles_labels()[0]
+    fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), fontsize=8)
     fig.suptitle(f"{title} (static load {n_to_kn(study.static_load_N):.3g} kN)")
     return fig

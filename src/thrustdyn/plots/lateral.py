@@ -28,7 +28,7 @@ def plot_campbell(campbell, title: str | None = None, highlight_speed_rpm: float
     -------
     matplotlib.figure.Figure
     """
-    fig, ax = plt.subplots(figsize=(7.5, 5.0), constrained_layout=True)
+    fig, ax = plt.subplots(figsize=(9.0, 5.0), constrained_layout=True)
     speed = campbell.speed_rpm
     f = campbell.frequency_Hz
     for m in range(f.shape[1]):
@@ -38,11 +38,13 @@ def plot_campbell(campbell, title: str | None = None, highlight_speed_rpm: float
                 label=f"eigenvalue {m + 1} ({'FW' if style == '-' else 'BW'})")
     ax.plot(speed, campbell.one_x_Hz, "k-", lw=1.0, label="1X")
     if highlight_speed_rpm is not None:
-        ax.axvline(highlight_speed_rpm, color="0.5", ls=":", lw=1.0)
-    ax.set(xlabel="rotor speed [rpm]", ylabel="natural frequency [Hz]",
+        ax.axvline(highlight_speed_rpm, color="0.5", ls=":", lw=1.0,
+                   label=f"study speed {highlight_speed_rpm:g} rpm")
+    ax.set(xlabel="Rotor speed [rpm]", ylabel="Natural frequency [Hz]",
            xlim=(speed[0], speed[-1]), ylim=(0, 1.05 * max(f.max(), campbell.one_x_Hz.max())))
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, ncol=2, loc="upper left")
+    # outside the axes, right: the legend never hides a curve
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     if title:
         ax.set_title(title)
     return fig

@@ -11,13 +11,31 @@ from thrustdyn.units import kelvin_to_celsius, m_to_mm, m_to_um, pa_to_mpa, rad_
 
 
 def _sector_axes(fig, position, sol):
+    """A polar sector of the pad: θ from its leading edge in the direction of rotation
+    (counter-clockwise here), radii labelled in mm, the rotation shown by an arrow beyond the
+    outer radius and both edges named."""
     ax = fig.add_subplot(position, projection="polar")
+    beta = float(sol.theta_rad[-1])
+    r_in, r_out = m_to_mm(sol.r_m[0]), m_to_mm(sol.r_m[-1])
     ax.set_thetamin(0.0)
-    ax.set_thetamax(np.degrees(sol.theta_rad[-1]))
+    ax.set_thetamax(np.degrees(beta))
     ax.set_rorigin(0.0)
-    ax.set_rlim(0.0, m_to_mm(sol.r_m[-1]))
-    ax.set_rticks([m_to_mm(sol.r_m[0]), m_to_mm(sol.r_m[-1])])
+    ax.set_rlim(0.0, r_out)
+    ax.set_rticks([r_in, r_out])
+    ax.set_yticklabels([f"r = {r_in:.0f} mm", f"{r_out:.0f} mm"])
     ax.tick_params(labelsize=7)
+    arc = np.linspace(0.2 * beta, 0.8 * beta, 40)
+    radius = 1.13 * r_out
+    ax.plot(arc, np.full_like(arc, radius), color="k", lw=1.0, clip_on=False)
+    ax.annotate("", xy=(arc[-1], radius), xytext=(arc[-3], radius), annotation_clip=False,
+                arrowprops={"arrowstyle": "-|>", "color": "k", "lw": 1.0})
+    ax.text(0.5 * beta, 1.24 * r_out, "rotation", ha="center", va="center", fontsize=7,
+            rotation=0.0)
+    middle = 0.5 * (r_in + r_out)
+    ax.text(-0.06, middle, "leading edge", ha="center", va="center", fontsize=7,
+            color="0.25")
+    ax.text(beta + 0.06, middle, "trailing edge", ha="center", va="center", fontsize=7,
+            color="0.25", rotation=np.degrees(beta), rotation_mode="anchor")
     return ax
 
 

@@ -64,6 +64,7 @@ def plot_frequency_response(responses, labels=None, dof: int = 0, title: str = "
     labels = labels or [None] * len(responses)
     fig, ax = (ax.figure, ax) if ax is not None else plt.subplots(figsize=(7, 4.5))
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    drawn = {"stable": False, "unstable": False, "fold": False, "bistable": False}
     for k, (r, lab) in enumerate(zip(responses, labels)):
         c = colors[k % len(colors)]
         f = r.frequency_Hz
@@ -73,19 +74,28 @@ def plot_frequency_response(responses, labels=None, dof: int = 0, title: str = "
             ax.plot(f[i0:i1 + 1], y[i0:i1 + 1], "-" if solid else "--", color=c,
                     lw=1.6 if solid else 1.0, label=lab if (first and solid) else None)
             first = first and not solid
+            drawn["stable" if solid else "unstable"] = True
         for fold in r.folds:
             ax.plot(rad_s_to_hz(fold.omega_rad_s), getattr(r, quantity)[fold.index, dof] * scale,
                     "o", color=c, ms=5, mfc="white")
+            drawn["fold"] = True
         for lo, hi in r.bistable_intervals:
             ax.axvspan(rad_s_to_hz(lo), rad_s_to_hz(hi), color=c, alpha=0.12, lw=0)
+            drawn["bistable"] = True
     ax.set_xlabel("Excitation frequency [Hz]")
     name = "Peak-to-peak" if quantity == "peak_to_peak" else "Amplitude (0-peak)"
     ax.set_ylabel(f"{name} [{unit}]")
     ax.grid(True, alpha=0.3)
-    ax.plot([], [], "k-", label="stable")
-    ax.plot([], [], "k--", label="unstable")
-    ax.plot([], [], "ko", mfc="white", label="fold")
-    ax.legend(fontsize=8)
+    # the legend lists what is drawn: the style keys only when the figure has both kinds
+    if drawn["unstable"] or drawn["fold"]:
+        ax.plot([], [], "k-", label="stable")
+        ax.plot([], [], "k--", label="unstable")
+    if drawn["fold"]:
+        ax.plot([], [], "ko", mfc="white", label="fold")
+    if drawn["bistable"]:
+        ax.fill_between([], [], color="0.5", alpha=0.25, label="bi-stable interval")
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=8)
     if title:
         ax.set_title(title)
     fig.tight_layout()
@@ -145,7 +155,9 @@ def plot_fold_curve(curve, parameter_scale: float = 1.0, parameter_label: str | 
                 ms=10, label="cusp")
         ax.legend()
     ax.set_xlabel("Excitation frequency [Hz]")
-    ax.set_ylabel(parameter_label or f"{curve.parameter_name} [{curve.parameter_units}]")
+    from thrustdyn.plots.labels import axis_label
+
+    ax.set_ylabel(parameter_label or axis_label(curve.parameter_name, curve.parameter_units))
     ax.grid(True, alpha=0.3)
     if title:
         ax.set_title(title)

@@ -76,9 +76,40 @@ def plot_load_law(t_s, load_N, title: str | None = None):
     return fig
 
 
+def load_corner_times(t_s, load_N) -> np.ndarray:
+    """Times where a piecewise-linear load law changes its slope (the ramp corners).
+
+    Parameters
+    ----------
+    t_s : numpy.ndarray
+        Sample times [s].
+    load_N : numpy.ndarray
+        The load at those times [N].
+
+    Returns
+    -------
+    numpy.ndarray
+        Corner times [s]: samples where the slope changes by more than 1e-3 of the largest
+        slope (none for a constant load).
+    """
+    t, load = np.asarray(t_s, dtype=float), np.asarray(load_N, dtype=float)
+    if t.size < 3:
+        return np.empty(0)
+    slope = np.diff(load) / np.diff(t)
+    scale = float(np.max(np.abs(slope)))
+    if scale == 0.0:
+        return np.empty(0)
+    jumps = np.flatnonzero(np.abs(np.diff(slope)) > 1e-3 * scale) + 1
+    return t[jumps]
+
+
 def plot_envelopes(responses, periods_s, labels, title: str | None = None):
     """Peak-to-peak envelope per excitation cycle of several TimeResponse (left axis) and the
     static load law of the first (right axis), Fig. 25 form.
+
+    The cycles that contain a corner of the load law (grey bands) are drawn as open markers,
+    not joined to the line: the envelope removes each cycle's drift as a straight line, which a
+    corner breaks, so their values carry a spike that is not in the vibration.
 
     Parameters
     ----------
@@ -96,17 +127,38 @@ def plot_envelopes(responses, periods_s, labels, title: str | None = None):
     matplotlib.figure.Figure
         Peak-to-peak in µm, load in kN.
     """
-    fig, ax = plt.subplots(figsize=(8.0, 4.8), constrained_layout=True)
+    fig, ax = plt.subplots(figsize=(9.0, 4.8), constrained_layout=True)
+    any_near = False
     for i, (r, period, label) in enumerate(zip(responses, periods_s, labels)):
         mids, p2p = r.envelope(period)
-        ax.plot(mids, m_to_um(p2p), "-", lw=1.2, color=f"C{i}", label=label)
-    ax.set(xlabel="time [s]", ylabel="peak-to-peak amplitude [µm]")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8, loc="upper left")
+        corners = load_corner_times(r.t_s, r.load_N)
+        near = np.zeros(mids.shape, dtype=bool)
+        for tc in corners:
+            near |= np.abs(mids - tc) <= 0.5 * period
+        ax.plot(mids, np.where(near, np.nan, m_to_um(p2p)), "-", lw=1.2, color=f"C{i}",
+                label=label, marker="." if np.count_nonzero(~near) < 8 else None)
+        if np.any(near):
+            any_near = True
+            ax.plot(mids[near], m_to_um(p2p[near]), "o", mfc="none", ms=5, color=f"C{i}",
+                    alpha=0.7)
+    if any_near:
+        ax.plot([], [], "o", mfc="none", ms=5, color="0.4",
+                label="cycle with a load-law corner (not exact)")
     if responses:
         ax2 = ax.twinx()
-        ax2.plot(responses[0].t_s, n_to_kn(responses[0].load_N), "k--", lw=1.0)
-        ax2.set_ylabel("static axial load [kN] (dashed)")
+        ax2.plot(responses[0].t_s, n_to_kn(responses[0].load_N), "k--", lw=1.0,
+                 label="static axial load (right axis)")
+        ax2.set_ylabel("Static axial load [kN]")
+        for tc in load_corner_times(responses[0].t_s, responses[0].load_N):
+            ax.axvline(tc, color="0.85", lw=3.0, zorder=0)
+        handles = ax.get_legend_handles_labels()[0] + ax2.get_legend_handles_labels()[0]
+        ax.legend(handles=handles, fontsize=8, loc="upper left", bbox_to_anchor=(1.08, 1.0),
+                  borderaxespad=0.0)
+        ax.text(0.0, -0.16, "Open markers: cycles containing a corner of the load law (grey "
+                "bands); the per-cycle drift removal is not exact there.",
+                transform=ax.transAxes, fontsize=7, color="0.3")
+    ax.set(xlabel="Time [s]", ylabel="Peak-to-peak amplitude [µm]")
+    ax.grid(True, alpha=0.3)
     ax.set_title(title or "vibration envelope per excitation case")
     return fig
 

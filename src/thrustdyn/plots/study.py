@@ -16,8 +16,9 @@ import numpy as np  # noqa: E402
 
 
 def _label(ds, name: str) -> str:
-    units = ds[name].attrs.get("units", "")
-    return f"{name} [{units}]" if units and units != "1" else name
+    from thrustdyn.plots.labels import axis_label
+
+    return axis_label(name, ds[name].attrs.get("units", ""))
 
 
 def _scalars(ds) -> list[str]:

@@ -17,7 +17,9 @@ from thrustdyn.units import m_to_um  # noqa: E402
 
 
 def _label(smap) -> str:
-    return f"{smap.parameter} [{smap.parameter_units}]" if smap.parameter_units else smap.parameter
+    from thrustdyn.plots.labels import axis_label
+
+    return axis_label(smap.parameter, smap.parameter_units)
 
 
 def _low_branch(smap, i):
@@ -54,13 +56,14 @@ def plot_waterfall_3d(smap, title: str | None = None):
         ax.plot(f, y, m_to_um(smap.amplitude_unstable_m[i]), color="crimson", lw=1.0,
                 ls="--")
     ax.plot(smap.peak_frequency_Hz, smap.values, m_to_um(smap.peak_amplitude_m), "k.", ms=5)
-    ax.set(xlabel="excitation frequency [Hz]", ylabel=_label(smap),
-           zlabel="amplitude (0-pk) [µm]")
+    ax.set(xlabel="Excitation frequency [Hz]", ylabel=_label(smap),
+           zlabel="Amplitude (0-pk) [µm]")
     ax.view_init(elev=28, azim=-60)
-    ax.legend(handles=[Line2D([], [], color=colors[0], label="stable"),
-                       Line2D([], [], color="crimson", ls="--", label="unstable"),
-                       Line2D([], [], color="k", marker=".", ls="", label="peak (crest)")],
-              loc="upper left", fontsize=8)
+    handles = [Line2D([], [], color=colors[0], label="stable")]
+    if np.any(np.isfinite(smap.amplitude_unstable_m)):  # only what is drawn
+        handles.append(Line2D([], [], color="crimson", ls="--", label="unstable"))
+    handles.append(Line2D([], [], color="k", marker=".", ls="", label="peak (crest)"))
+    ax.legend(handles=handles, loc="upper left", fontsize=8)
     ax.set_title(title or f"waterfall over {smap.parameter}")
     return fig
 

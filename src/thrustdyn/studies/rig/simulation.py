@@ -357,7 +357,8 @@ class RigSimulation:
 
         return case_at(self.study_case(study), get_study(study).parameter, value)
 
-    def sensitivity_map(self, case: Case, study: str, values, at_frequency_Hz=None):
+    def sensitivity_map(self, case: Case, study: str, values, at_frequency_Hz=None,
+                        continuation=None):
         """case_sensitivity_map with the run's grid and the store of the study in the out dir.
 
         Parameters
@@ -370,6 +371,8 @@ class RigSimulation:
             Parameter values, in its unit.
         at_frequency_Hz : float or None
             Fixed excitation frequency of the extraction [Hz] (None: none).
+        continuation : dict, optional
+            Extra keywords of ``frequency_response`` (e.g. ``ds_max``).
 
         Returns
         -------
@@ -384,6 +387,7 @@ class RigSimulation:
             case, get_study(study).parameter, values, harmonics=s.harmonics,
             frequency_grid_Hz=grid, at_frequency_Hz=at_frequency_Hz,
             store=self.out_dir / "sweeps" / study, workers=self.workers,
+            continuation=continuation,
             n_positions=self.n_positions, cache_dir=self.cache_dir, progress=self.progress,
             log=self.log)
 

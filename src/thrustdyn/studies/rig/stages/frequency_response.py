@@ -13,6 +13,11 @@ from thrustdyn.errors import ThrustdynError
 from thrustdyn.studies.rig.points import DataFile, file_tag
 from thrustdyn.units import hz_to_rad_s, m_to_um, rad_s_to_hz
 
+CURVE_DS_MAX = 0.05
+"""Largest arclength step of the stage's continuations (frequency_response's ds_max, default
+0.3): the responses are drawn point to point, and at the default step a weakly nonlinear
+response has about a dozen points over the band, a polygon; 0.05 gives about six times more."""
+
 
 @dataclass(frozen=True)
 class LoadPoint:
@@ -158,10 +163,11 @@ def compute(sim) -> FrequencyResponseData:
 
     s = sim.settings.frequency_response
     nominal_load = sim.case.operating.static_load_kN
-    nominal = sim.sensitivity_map(sim.case, "load", [nominal_load])
+    dense = {"ds_max": CURVE_DS_MAX}  # curves drawn as they are computed: enough points
+    nominal = sim.sensitivity_map(sim.case, "load", [nominal_load], continuation=dense)
     load_case = sim.study_case("load")
     family = sorted(set(s.load_family_kN))
-    fmap = sim.sensitivity_map(load_case, "load", family)
+    fmap = sim.sensitivity_map(load_case, "load", family, continuation=dense)
     exc = sim.case.excitation
     band = (exc.frequency_min_Hz, exc.frequency_max_Hz)
     harmonics = s.harmonics or exc.harmonics
@@ -178,7 +184,7 @@ def compute(sim) -> FrequencyResponseData:
 
         top = max(band[1], 1.5 * fn)
         wide = frequency_response(sys_nom, (hz_to_rad_s(band[0]), hz_to_rad_s(top)),
-                                  harmonics=harmonics)
+                                  harmonics=harmonics, ds_max=CURVE_DS_MAX)
         if not wide.success:
             raise ThrustdynError(f"wide-band response at the nominal point: {wide.message}")
     loads = []
