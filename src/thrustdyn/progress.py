@@ -42,6 +42,7 @@ class _Stage:
 
     def close(self) -> None:
         if self.bar is not None:
+            self.bar.refresh()  # the final count, whatever the refresh interval skipped
             self.bar.close()
 
 

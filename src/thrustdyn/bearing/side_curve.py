@@ -131,7 +131,7 @@ def side_table_from_points(geometry, films_m, points: np.ndarray, pivot=None,
     films_m : array_like
         Ascending pivot films [m].
     points : numpy.ndarray
-        (n_films, 7) rows of :func:`solve_side_point`.
+        (n_films, 7) rows of :func:`solve_side_point` (6 columns: no Re_max).
     pivot : PivotModel, optional
         Pivot compliance (None: rigid).
     tilt_mode : {"free", "frozen"}
@@ -173,6 +173,7 @@ def side_table_from_points(geometry, films_m, points: np.ndarray, pivot=None,
         damping_N_s_m=n * points[keep, 1] * damping_factor[keep],
         damping_frozen_N_s_m=n * points[keep, 1] * damping_factor[keep],
         damping_free_N_s_m=n * points[keep, 2] * damping_factor[keep], h_min_m=points[keep, 3],
-        p_max_Pa=points[keep, 4], T_max_K=points[keep, 5], Re_max=points[keep, 6], n_pads=n,
+        p_max_Pa=points[keep, 4], T_max_K=points[keep, 5], n_pads=n,
+        Re_max=points[keep, 6] if points.shape[1] > 6 else None,
     )
     return table.with_damping(tilt_mode)

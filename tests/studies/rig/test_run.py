@@ -218,7 +218,11 @@ def test_corrupt_stored_files_are_set_aside_and_recomputed(quick):
         point.name + ".bad").is_file()
     assert data["stages"]["transient"]["summary"]["integrations_reused"] == 4
     assert all(isinstance(s["warnings"], list) for s in data["stages"].values())
-    assert load_dataset(out / "chain" / "chain_modes.nc").attrs["warnings"] == []
+    # the chain's laminar films at the rig's 14000 rpm are beyond the turbulence onset: the
+    # recomputed file carries the stage's findings, as the manifest does
+    chain_warnings = load_dataset(out / "chain" / "chain_modes.nc").attrs["warnings"]
+    assert chain_warnings == data["stages"]["chain"]["warnings"]
+    assert all("turbulence onset" in w for w in chain_warnings)
 
 
 def test_bad_input_is_a_one_line_error_naming_the_field(tmp_path):
