@@ -32,7 +32,6 @@ import hashlib
 import json
 import math
 import os
-import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -85,7 +84,10 @@ def record_key(case, settings) -> str:
 
 
 def _checksum(record: dict) -> str:
-    body = {k: record[k] for k in ("key", "inputs", "outputs", "errors")}
+    # "warnings" (the point's design checks) is checked when the record has it (older
+    # records do not)
+    body = {k: record[k] for k in ("key", "inputs", "outputs", "errors", "warnings")
+            if k in record or k != "warnings"}
     text = json.dumps(body, sort_keys=True, separators=(",", ":"), allow_nan=True)
     return hashlib.sha256(text.encode()).hexdigest()
 
@@ -224,7 +226,8 @@ def evaluate_batch(tasks: list[dict], settings: dict, outputs: list[str],
     Returns
     -------
     dict
-        ``records`` (one per point: key, index, inputs, outputs, errors, seconds), ``pid``,
+        ``records`` (one per point: key, index, inputs, outputs, errors, warnings (the
+        point's design checks, ``PointModels.design_checks``), seconds), ``pid``,
         ``write_lock`` (type name of the lock an xarray NetCDF write takes in this task) and
         ``seconds``.
     """
@@ -241,9 +244,11 @@ def evaluate_batch(tasks: list[dict], settings: dict, outputs: list[str],
         for task in tasks:
             t0 = time.perf_counter()
             case = parse_case(task["case"], f"point {task['index']}")
-            values, errors = compute_outputs(PointModels(case, spec, memo, cache_dir), outputs)
+            models = PointModels(case, spec, memo, cache_dir)
+            values, errors = compute_outputs(models, outputs)
             records.append({"key": task["key"], "index": task["index"],
                             "inputs": task["inputs"], "outputs": values, "errors": errors,
+                            "warnings": models.design_checks(),
                             "seconds": time.perf_counter() - t0})
     return {"records": records, "pid": os.getpid(), "write_lock": lock,
             "seconds": time.perf_counter() - start}
@@ -447,7 +452,7 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
     -------
     RunSummary
     """
-    from tqdm.auto import tqdm
+    from thrustdyn.progress import bar as progress_bar
 
     start = time.perf_counter()
     records_store = RecordStore(store)
@@ -475,8 +480,7 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
             batches = make_batches(todo, study.cases, runner.n_workers,
                                    study.spec.settings.batch_points)
             n_tasks = len(batches)
-            bar = tqdm(total=study.n_points, initial=reused, desc=study.name,
-                       disable=not progress, file=sys.stderr)
+            bar = progress_bar(study.n_points, study.name, progress, initial=reused)
             try:
                 if runner.executor is None:
                     results = (evaluate_batch([task_of(i) for i in b], settings, outputs,

@@ -103,6 +103,19 @@ class RigSimulation:
         """
         self._log_fn(message)
 
+    def add_warnings(self, lines) -> None:
+        """Add design-check warnings to the stage being computed (its manifest, NetCDF
+        attributes and report carry them).
+
+        Parameters
+        ----------
+        lines : iterable of str
+            One sentence per finding; repeated sentences are kept once.
+        """
+        for line in lines:
+            if line not in self._stage_warnings:
+                self._stage_warnings.append(line)
+
     @property
     def n_positions(self) -> int:
         """Collar positions per bearing curve ([studies.bearing_curves])."""
@@ -195,7 +208,10 @@ class RigSimulation:
         from thrustdyn.plots.rig_stages import STAGE_FIGURES
         from thrustdyn.studies.rig.sections import STAGE_SECTIONS
 
-        data = getattr(stages, name).compute(self)
+        from thrustdyn.progress import stage as progress_stage
+
+        with progress_stage(f"[{name}]", self.progress):  # one bar for the stage's work
+            data = getattr(stages, name).compute(self)
         found = warnings_attrs(self._stage_warnings)
         files = [self.save(f.dataset, folder, f.name, **{**f.attrs, **found})
                  for f in data.datasets()]
@@ -287,9 +303,7 @@ class RigSimulation:
                                                 progress=self.progress)
         if key not in self._law_warnings:  # also for laws computed together by warm_laws
             self._law_warnings[key] = self._operating_checks(case, self._laws[key])
-        for line in self._law_warnings[key]:  # the stage using these laws carries their checks
-            if line not in self._stage_warnings:
-                self._stage_warnings.append(line)
+        self.add_warnings(self._law_warnings[key])  # the stage using these laws carries them
         return self._laws[key]
 
     @staticmethod
@@ -366,7 +380,8 @@ class RigSimulation:
 
         return case_at(self.study_case(study), get_study(study).parameter, value)
 
-    def sensitivity_map(self, case: Case, study: str, values, at_frequency_Hz=None):
+    def sensitivity_map(self, case: Case, study: str, values, at_frequency_Hz=None,
+                        continuation=None):
         """case_sensitivity_map with the run's grid and the store of the study in the out dir.
 
         Parameters
@@ -379,6 +394,8 @@ class RigSimulation:
             Parameter values, in its unit.
         at_frequency_Hz : float or None
             Fixed excitation frequency of the extraction [Hz] (None: none).
+        continuation : dict, optional
+            Extra keywords of ``frequency_response`` (e.g. ``ds_max``).
 
         Returns
         -------
@@ -393,7 +410,9 @@ class RigSimulation:
             case, get_study(study).parameter, values, harmonics=s.harmonics,
             frequency_grid_Hz=grid, at_frequency_Hz=at_frequency_Hz,
             store=self.out_dir / "sweeps" / study, workers=self.workers,
-            n_positions=self.n_positions, cache_dir=self.cache_dir, progress=self.progress)
+            continuation=continuation,
+            n_positions=self.n_positions, cache_dir=self.cache_dir, progress=self.progress,
+            log=self.log)
 
     # -- stages ---------------------------------------------------------------------------------
     def pad_maps(self) -> StageResult:
