@@ -21,6 +21,7 @@ with its least ζ.
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Mapping
 from typing import Sequence
 
@@ -31,6 +32,7 @@ from thrustdyn.bearing.parallel import parallel_map
 from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
 from thrustdyn.models.pad_stability.analysis import pad_stability, shaft_pad_stability
 from thrustdyn.models.pad_stability.linear import KINDS
+from thrustdyn.models.pad_stability.operating_point import OperatingPoint
 
 def display_value(name: str, value: float) -> str:
     """A map parameter's value in its user unit ('600 µm', '10 kN', '55 °C', '14000 rpm').
@@ -194,13 +196,79 @@ def _changed(bearing, changes):
     return bearing.with_changes(**changes)
 
 
+def _extrapolated_side(older, newer, s: float):
+    """SideState ``newer + s·(newer − older)``: film, pad load and the pad solution's tilts
+    and temperature field extrapolated linearly (the film coefficients, pivot values and
+    load slope of ``newer``). Only a warm start: nothing of it enters a result."""
+    def ahead(a, b):
+        return b + s * (b - a)
+
+    sol_a, sol_b = older.solution, newer.solution
+    film = ahead(older.film_m, newer.film_m)
+    if not (film > 0.0 and math.isfinite(film)):
+        return newer
+    solution = dataclasses.replace(
+        sol_b, film_pivot_m=film, pitch_rad=ahead(sol_a.pitch_rad, sol_b.pitch_rad),
+        roll_rad=ahead(sol_a.roll_rad, sol_b.roll_rad),
+        temperature_K=(ahead(sol_a.temperature_K, sol_b.temperature_K)
+                       if sol_a.thermal and sol_b.thermal else sol_b.temperature_K))
+    return dataclasses.replace(newer, film_m=film,
+                               pad_load_N=ahead(older.pad_load_N, newer.pad_load_N),
+                               solution=solution)
+
+
+def extrapolated_operating_point(older: OperatingPoint, newer: OperatingPoint,
+                                 s: float) -> OperatingPoint:
+    """Warm start for the next point of a sweep: ``newer + s·(newer − older)``.
+
+    The linear (secant) predictor along the swept parameter v, s = (v_next − v_new) /
+    (v_new − v_old): the films, pad loads, pad tilts and temperature fields of both sides
+    are extrapolated linearly from the two previous solved points, so the Newton of
+    :func:`solve_operating_point` and the pads' THD coupling start closer to the new state
+    than from ``newer`` alone. The result of the next point does not depend on it (within
+    the Newton tolerances of :func:`solve_operating_point`).
+
+    Parameters
+    ----------
+    older, newer : OperatingPoint
+        The two previous solved points of the sweep (same bearing layout and grid).
+    s : float
+        Step ratio [-] (1 for equal steps).
+
+    Returns
+    -------
+    OperatingPoint
+        ``newer`` with extrapolated sides (a side whose extrapolated film would not be
+        positive keeps ``newer``'s state).
+    """
+    sides = [_extrapolated_side(a, b, s) for a, b in zip(older.sides, newer.sides)]
+    return dataclasses.replace(newer, direct=sides[0], reverse=sides[1],
+                               load_N=newer.load_N + s * (newer.load_N - older.load_N))
+
+
+def _predictor(history, values, j, shaft):
+    """Warm start of point j from the last two solved points (consecutive: j−2, j−1), else
+    the last one, else None."""
+    if not history or history[-1][0] != j - 1:
+        return None
+    if len(history) < 2 or history[-2][0] != j - 2 or values[j - 1] == values[j - 2]:
+        return history[-1][1]
+    s = float((values[j] - values[j - 1]) / (values[j - 1] - values[j - 2]))
+    (_, older), (_, newer) = history[-2], history[-1]
+    if shaft:
+        return {name: extrapolated_operating_point(older[name], newer[name], s)
+                for name in newer}
+    return extrapolated_operating_point(older, newer, s)
+
+
 def _row(task):
     bearing, first, a, second, values, kwargs = task
     out = np.zeros((len(values), 4))
     solved = np.zeros(len(values), dtype=bool)
-    guesses = None
+    history = []  # (index, operating point(s)) of the last solved points
     shaft = isinstance(bearing, Mapping)
     for j, b in enumerate(values):
+        guesses = _predictor(history, values, j, shaft)
         settings = dict(kwargs)
         changes = {}
         for name, value in ((first, a), (second, b)):
@@ -212,12 +280,12 @@ def _row(task):
             else:
                 result = pad_stability(point_bearing, initial=guesses, **settings)
         except (FilmClosureError, ConvergenceError):
-            guesses = None
             continue
         ld = result.least_damped
         out[j] = (ld.frequency_Hz, ld.damping_ratio, ld.growth_rate_1_s, KINDS.index(ld.kind))
         solved[j] = True
-        guesses = result.operating_points if shaft else result.operating_point
+        history = (history + [(j, result.operating_points if shaft
+                               else result.operating_point)])[-2:]
     return out, solved
 
 

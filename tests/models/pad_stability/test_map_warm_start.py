@@ -1,0 +1,91 @@
+"""Speed-ups of the stability map that must not change it: the secant predictor along a row
+(``maps.extrapolated_operating_point``) and the single-threaded BLAS of the banded pad solves
+(``pad.banded.one_blas_thread``)."""
+
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from thrustdyn.case import build_bearing
+from thrustdyn.models.pad_stability import pad_stability, stability_map
+from thrustdyn.models.pad_stability.maps import extrapolated_operating_point
+from thrustdyn.pad import PadSolverOptions
+
+COARSE = PadSolverOptions(n_r=11, n_theta=15)
+
+
+def _bearing(clearance_um=500.0):
+    return build_bearing("decamillo-2", clearance_um=clearance_um, speed_rpm=14000.0,
+                         inlet_temperature_C=55.0, pad_options=COARSE)
+
+
+@pytest.fixture(scope="module")
+def three_points():
+    """Cold (no warm start) solutions at 1.5, 3 and 4.5 kN."""
+    bearing = _bearing()
+    return bearing, [pad_stability(bearing, rotor_mass_kg=213.0, load_N=load)
+                     for load in (1500.0, 3000.0, 4500.0)]
+
+
+def test_extrapolated_operating_point_is_the_secant_and_predicts_the_next_point(three_points):
+    _, (r0, r1, r2) = three_points
+    p0, p1, p2 = (r.operating_point for r in (r0, r1, r2))
+    guess = extrapolated_operating_point(p0, p1, 1.0)
+    assert guess.load_N == pytest.approx(4500.0)
+    for a, b, g, true in zip(p0.sides, p1.sides, guess.sides, p2.sides):
+        assert g.film_m == pytest.approx(2 * b.film_m - a.film_m, rel=1e-14)
+        assert g.pad_load_N == pytest.approx(2 * b.pad_load_N - a.pad_load_N, rel=1e-14)
+        assert g.solution.pitch_rad == pytest.approx(
+            2 * b.solution.pitch_rad - a.solution.pitch_rad, rel=1e-12)
+        np.testing.assert_allclose(g.solution.temperature_K,
+                                   2 * b.solution.temperature_K - a.solution.temperature_K,
+                                   rtol=1e-14)
+        # a predictor: much closer to the solved next point than the last point is
+        assert abs(g.film_m - true.film_m) < 0.2 * abs(b.film_m - true.film_m)
+        assert (np.max(np.abs(g.solution.temperature_K - true.solution.temperature_K))
+                < 0.5 * np.max(np.abs(b.solution.temperature_K - true.solution.temperature_K)))
+
+
+def test_map_row_with_the_predictor_equals_cold_single_points(three_points):
+    bearing, cold = three_points
+    loads = [0.0, 1500.0, 3000.0, 4500.0]  # the last two points start from the secant
+    m = stability_map(bearing, ("clearance_m", [bearing.clearance_m]), ("load_N", loads),
+                      rotor_mass_kg=213.0, workers=1)
+    assert m.solved.all()
+    for j, result in zip((1, 2, 3), cold):
+        ld = result.least_damped
+        assert m.damping_ratio[0, j] == pytest.approx(ld.damping_ratio, rel=1e-6)
+        assert m.frequency_Hz[0, j] == pytest.approx(ld.frequency_Hz, rel=1e-6)
+        assert m.growth_rate_1_s[0, j] == pytest.approx(ld.growth_rate_1_s, rel=1e-6)
+
+
+_PROBE = """
+import ctypes, os
+from thrustdyn.pad.banded import one_blas_thread  # sets the threads at import
+threads = []
+for line in open("/proc/self/maps"):
+    path = line.split()[-1]
+    if "openblas" in os.path.basename(path).lower() and ".so" in path:
+        lib = ctypes.CDLL(path)
+        for name in ("scipy_openblas_get_num_threads", "scipy_openblas_get_num_threads64_",
+                     "openblas_get_num_threads", "openblas_get_num_threads64_"):
+            getter = getattr(lib, name, None)
+            if getter is not None:
+                threads.append(getter())
+                break
+print(sorted(set(threads)))
+"""
+
+
+def test_banded_solves_run_on_one_blas_thread():
+    if not sys.platform.startswith("linux"):
+        pytest.skip("the OpenBLAS libraries are found through /proc/self/maps (Linux)")
+    env = {k: v for k, v in os.environ.items() if k != "OPENBLAS_NUM_THREADS"}
+    out = subprocess.run([sys.executable, "-c", _PROBE], env=env, capture_output=True,
+                         text=True, check=True).stdout.strip()
+    if out == "[]":
+        pytest.skip("no OpenBLAS library loaded (another BLAS)")
+    assert out == "[1]"
