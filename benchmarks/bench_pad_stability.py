@@ -42,16 +42,29 @@ def run() -> list[dict]:
                                  f"damped {ld.kind} {ld.frequency_Hz:.1f} Hz zeta "
                                  f"{ld.damping_ratio:.3f}; load average "
                                  f"{os.getloadavg()[0]:.1f}"})
+    load_before = os.getloadavg()[0]
+    cpu0 = _cpu_seconds()
     t0 = time.perf_counter()
     m = stability_map(bearing, ("clearance_m", np.linspace(260e-6, 600e-6, 20)),
                       ("load_N", np.linspace(0.0, 10e3, 20)), rotor_mass_kg=213.0, workers=2)
     t = time.perf_counter() - t0
+    cpu = _cpu_seconds() - cpu0
     rows.append({"name": "stability map 20 x 20 (clearance, load), bearing #2, 2 processes",
                  "value": t, "unit": "s", "target": "<= 120",
                  "note": f"{int(m.solved.sum())} points solved; least damping ratio "
-                         f"{float(np.min(m.damping_ratio[m.solved])):.3f}; load average "
-                         f"{os.getloadavg()[0]:.1f}"})
+                         f"{float(np.min(m.damping_ratio[m.solved])):.3f}; CPU {cpu:.1f} s "
+                         f"(this process and its workers; idle 2-core wall estimate "
+                         f"~{cpu / 2:.0f} s); load average {load_before:.1f} before, "
+                         f"{os.getloadavg()[0]:.1f} after"})
     return rows
+
+
+def _cpu_seconds() -> float:
+    """User + system CPU seconds of this process and its finished child processes."""
+    import resource
+
+    return sum(u.ru_utime + u.ru_stime for u in (resource.getrusage(resource.RUSAGE_SELF),
+                                                 resource.getrusage(resource.RUSAGE_CHILDREN)))
 
 
 if __name__ == "__main__":
