@@ -16,51 +16,29 @@ from scipy.linalg.lapack import dgbtrf, dgbtrs
 
 from thrustdyn.errors import ConvergenceError
 
-_SETTERS = ("scipy_openblas_set_num_threads", "scipy_openblas_set_num_threads64_",
-            "openblas_set_num_threads", "openblas_set_num_threads64_")
-
-
 def one_blas_thread() -> int:
-    """Run the loaded OpenBLAS libraries (scipy's and numpy's) on one thread; returns how many
-    libraries were set.
+    """Run the loaded BLAS libraries (scipy's and numpy's OpenBLAS) on one thread.
 
     The banded factorisations here are small (half-bandwidth of a few tens): a threaded
     dpbtrf synchronises its threads at every block, which costs far more than it gains, and on
     a loaded machine (or with one worker process per core) the waiting threads multiply the
     time of a pad solve several times over. thrustdyn parallelises over processes instead
-    (``bearing.parallel``). An explicit ``OPENBLAS_NUM_THREADS`` in the environment is left as
-    it is; where the libraries cannot be found (not Linux, another BLAS) nothing changes.
+    (``bearing.parallel``). An explicit ``OPENBLAS_NUM_THREADS`` (or ``OMP_NUM_THREADS``) in
+    the environment is left as it is. Done through threadpoolctl, for every BLAS it knows.
 
     Returns
     -------
     int
-        Number of BLAS libraries set to one thread.
+        Number of BLAS libraries set to one thread (0 when the environment chose).
     """
-    import ctypes
     import os
 
-    if "OPENBLAS_NUM_THREADS" in os.environ:
+    from threadpoolctl import threadpool_info, threadpool_limits
+
+    if "OPENBLAS_NUM_THREADS" in os.environ or "OMP_NUM_THREADS" in os.environ:
         return 0
-    try:
-        with open("/proc/self/maps", encoding="utf-8") as maps:
-            paths = {fields[-1] for fields in map(str.split, maps)
-                     if len(fields) == 6 and "openblas" in os.path.basename(fields[-1]).lower()
-                     and ".so" in fields[-1]}
-    except OSError:
-        return 0
-    count = 0
-    for path in sorted(paths):
-        try:
-            library = ctypes.CDLL(path)
-        except OSError:
-            continue
-        for name in _SETTERS:
-            setter = getattr(library, name, None)
-            if setter is not None:
-                setter(ctypes.c_int(1))
-                count += 1
-                break
-    return count
+    threadpool_limits(limits=1, user_api="blas")
+    return sum(1 for lib in threadpool_info() if lib.get("user_api") == "blas")
 
 
 one_blas_thread()

@@ -63,29 +63,17 @@ def test_map_row_with_the_predictor_equals_cold_single_points(three_points):
 
 
 _PROBE = """
-import ctypes, os
+from threadpoolctl import threadpool_info
 from thrustdyn.pad.banded import one_blas_thread  # sets the threads at import
-threads = []
-for line in open("/proc/self/maps"):
-    path = line.split()[-1]
-    if "openblas" in os.path.basename(path).lower() and ".so" in path:
-        lib = ctypes.CDLL(path)
-        for name in ("scipy_openblas_get_num_threads", "scipy_openblas_get_num_threads64_",
-                     "openblas_get_num_threads", "openblas_get_num_threads64_"):
-            getter = getattr(lib, name, None)
-            if getter is not None:
-                threads.append(getter())
-                break
-print(sorted(set(threads)))
+print(sorted({lib["num_threads"] for lib in threadpool_info() if lib["user_api"] == "blas"}))
 """
 
 
 def test_banded_solves_run_on_one_blas_thread():
-    if not sys.platform.startswith("linux"):
-        pytest.skip("the OpenBLAS libraries are found through /proc/self/maps (Linux)")
-    env = {k: v for k, v in os.environ.items() if k != "OPENBLAS_NUM_THREADS"}
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS")}
     out = subprocess.run([sys.executable, "-c", _PROBE], env=env, capture_output=True,
                          text=True, check=True).stdout.strip()
     if out == "[]":
-        pytest.skip("no OpenBLAS library loaded (another BLAS)")
+        pytest.skip("no BLAS library that threadpoolctl controls")
     assert out == "[1]"
