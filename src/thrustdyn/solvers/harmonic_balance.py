@@ -30,7 +30,7 @@ from thrustdyn.solvers.fourier import (  # noqa: F401  (re-exported: the HB's Fo
     FourierBasis, default_n_samples, extremal_states, orbit_min_gap, series_extrema,
 )
 from thrustdyn.solvers.static import static_equilibrium  # noqa: F401  (re-exported)
-from thrustdyn.solvers.system import MechanicalSystem
+from thrustdyn.solvers.system import MechanicalSystem, excitation_cos
 
 
 @dataclass(frozen=True)
@@ -65,6 +65,7 @@ class HarmonicBalance:
         fe[:n] = np.asarray(self.system.static_force, dtype=float).reshape(n)
         if self.basis.harmonics >= 1 and self.forced:
             fe[2 * n:3 * n] = np.asarray(self.system.excitation, dtype=float).reshape(n)
+            fe[n:2 * n] = excitation_cos(self.system)
         object.__setattr__(self, "_fext", fe)
         object.__setattr__(self, "_EED", np.vstack([self.basis.E, self.basis.ED]))
 
@@ -333,7 +334,7 @@ def newton_hb(hb: HarmonicBalance, q0: np.ndarray, omega: float, tol: float = 1e
 
 def linear_guess(system: MechanicalSystem, basis: FourierBasis, omega: float,
                  x_eq: np.ndarray) -> np.ndarray:
-    """First-harmonic response of the system linearised at x_eq: (K − ω²M + iωC)·z = f_e.
+    """First-harmonic response of the system linearised at x_eq: (K − ω²M + iωC)·z = f_c − i·f_e.
 
     Parameters
     ----------
@@ -347,19 +348,20 @@ def linear_guess(system: MechanicalSystem, basis: FourierBasis, omega: float,
     Returns
     -------
     ndarray, shape (n·(2H+1),)
-        Harmonic-major coefficients [m]: x_eq, then Im z (cos), Re z (sin), zeros above.
+        Harmonic-major coefficients [m]: x_eq, then Re z (cos), −Im z (sin), zeros above.
     """
     n = system.n_dof
     f, kx, cv = system.internal_force(x_eq.reshape(n, 1), np.zeros((n, 1)))
     K, C = kx[:, :, 0], cv[:, :, 0]
     M = np.asarray(system.mass_matrix, dtype=float).reshape(n, n)
-    z = np.linalg.solve(K - omega**2 * M + 1j * omega * C, np.asarray(system.excitation, float))
-    # f_e sin ωt = Re(−i f_e e^{iωt}); x = Re(−i z e^{iωt}) = Im(z) cos ωt + Re(z) sin ωt
+    # f_e sin ωt + f_c cos ωt = Re((f_c − i f_e) e^{iωt}); x = Re(z e^{iωt}) = Re z cos − Im z sin
+    b = excitation_cos(system) - 1j * np.asarray(system.excitation, float).reshape(n)
+    z = np.linalg.solve(K - omega**2 * M + 1j * omega * C, b)
     q = np.zeros((basis.size, n))
     q[0] = x_eq
     if basis.harmonics >= 1:
-        q[1] = z.imag
-        q[2] = z.real
+        q[1] = z.real
+        q[2] = -z.imag
     return q.ravel()
 
 

@@ -2,9 +2,10 @@
 
 Equation of motion (n degrees of freedom, SI units):
 
-    M·x''(t) + f(x, x') = f_static(t) + f_exc·sin(ω·t)
+    M·x''(t) + f(x, x') = f_static(t) + f_exc·sin(ω·t) + f_cos·cos(ω·t)
 
-where f is the internal force (springs, films, dampers: everything that depends on the state),
+(f_cos, the optional ``excitation_cos`` member, is zero unless the system has one: a rotating
+force such as an unbalance is f_exc and f_cos on two DOFs 90° apart), where f is the internal force (springs, films, dampers: everything that depends on the state),
 moved to the left-hand side so that a restoring force has df/dx positive definite.
 
 Any object with these attributes and methods is a system: the one-mass axial model of the paper,
@@ -58,6 +59,27 @@ class MechanicalSystem(Protocol):
 #   force_scale_N            force level for relative residual tolerances (default |f_ext|, 1 N)
 #   films(x) -> (k, N)       physical film thicknesses, reported as "min film" (default gaps)
 #   internal_force_at_load / static_force_at_load: the LoadControlledSystem extension below.
+#   excitation_cos (n,)      f_cos of the cosine excitation f_cos·cos(ωt) (default zeros)
+#   nonlinear_dofs (c,) int  the DOFs the state-dependent part of f acts on and depends on:
+#                            outside them f is linear (K x + C v, constant matrices); the
+#                            stability solver then uses the condensed method (solvers/stability)
+
+
+def excitation_cos(system) -> np.ndarray:
+    """f_cos [N], shape (n,): the system's ``excitation_cos`` or zeros (the contract's default)."""
+    n = int(system.n_dof)
+    value = getattr(system, "excitation_cos", None)
+    if value is None:
+        return np.zeros(n)
+    return np.asarray(value, dtype=float).reshape(n)
+
+
+def nonlinear_dofs(system) -> np.ndarray | None:
+    """The system's ``nonlinear_dofs`` (sorted unique int array) or None when it declares none."""
+    value = getattr(system, "nonlinear_dofs", None)
+    if value is None:
+        return None
+    return np.unique(np.asarray(value, dtype=int).ravel())
 
 
 @runtime_checkable

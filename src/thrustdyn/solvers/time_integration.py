@@ -1,11 +1,12 @@
 """Time integration of a MechanicalSystem with scipy's adaptive Runge–Kutta (DOP853 / RK45).
 
-    M·x'' + f(x, x') = f_s(t) + f_e·e(t)
+    M·x'' + f(x, x') = f_s(t) + f_e·e(t) + f_c·e_c(t)
 
 State y = (x, x'). Time laws: the static load (a trapezoid: ramp up, hold, ramp down), applied
 through the system's LoadControlled methods when it has them (solvers/system.py), else as a
 factor on f_static; the excitation e(t) = a(t)·sin φ(t) (constant sine, or a linear sweep with
-φ = ∫ω dt). A terminal event stops the run with FilmClosureError when a gap would close.
+φ = ∫ω dt), and with the system's optional cosine vector f_c (solvers/system.py) e_c(t) =
+a(t)·cos φ(t), the excitation's ``cosine(t)``. A terminal event stops the run with FilmClosureError when a gap would close.
 A stepped-sine sweep (up, then down, the state carried from step to step) gives the steady
 amplitude per frequency: an independent frequency response for the harmonic-balance results.
 """
@@ -22,7 +23,7 @@ from scipy.integrate import solve_ivp
 from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
 from thrustdyn.solvers.linear import linear_modes_at
 from thrustdyn.solvers.static import static_equilibrium
-from thrustdyn.solvers.system import MechanicalSystem
+from thrustdyn.solvers.system import MechanicalSystem, excitation_cos
 
 METHODS = ("DOP853", "RK45")
 
@@ -83,6 +84,10 @@ class SineExcitation:
     def __call__(self, t):
         return self.amplitude_factor * np.sin(self.omega_rad_s * t)
 
+    def cosine(self, t):
+        """e_c(t) = amplitude_factor·cos(ω t): the factor on the system's f_cos."""
+        return self.amplitude_factor * np.cos(self.omega_rad_s * t)
+
     def omega(self, t):
         return self.omega_rad_s + 0.0 * np.asarray(t, float)
 
@@ -99,12 +104,19 @@ class LinearSweep:
         t = np.clip(np.asarray(t, float), 0, self.duration_s)
         return self.omega_start_rad_s + (self.omega_end_rad_s - self.omega_start_rad_s) * t / self.duration_s
 
-    def __call__(self, t):
+    def phase(self, t):
+        """φ(t) = ∫ω dt [rad]."""
         t = np.asarray(t, float)
         tc = np.clip(t, 0, self.duration_s)
         w0, w1, T = self.omega_start_rad_s, self.omega_end_rad_s, self.duration_s
-        phase = w0 * tc + 0.5 * (w1 - w0) * tc**2 / T + w1 * (t - tc)
-        return np.sin(phase)
+        return w0 * tc + 0.5 * (w1 - w0) * tc**2 / T + w1 * (t - tc)
+
+    def __call__(self, t):
+        return np.sin(self.phase(t))
+
+    def cosine(self, t):
+        """cos φ(t): the factor on the system's f_cos."""
+        return np.cos(self.phase(t))
 
 
 @dataclass(frozen=True)
@@ -202,6 +214,7 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
     M = np.asarray(system.mass_matrix, float).reshape(n, n)
     Minv = np.linalg.inv(M)
     fe = np.asarray(system.excitation, float).reshape(n)
+    fc = excitation_cos(system)
     fs0 = np.asarray(system.static_force, float).reshape(n)
     controlled = load_law is not None and hasattr(system, "internal_force_at_load")
     if load_law is not None and not controlled:
@@ -210,6 +223,12 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
             raise InputError("load_law", load_law, "the system is not load-controlled (no "
                              "internal_force_at_load) and has no static force to scale")
     exc = excitation if excitation is not None else (lambda t: 0.0)
+    exc_cos = None
+    if np.any(fc) and excitation is not None:
+        exc_cos = getattr(excitation, "cosine", None)
+        if exc_cos is None:
+            raise InputError("excitation", excitation, "the system has a cosine excitation "
+                             "(excitation_cos): the excitation needs a cosine(t) method")
     if x0 is None:
         x0 = static_equilibrium(system)
     v0 = np.zeros(n) if v0 is None else np.asarray(v0, float)
@@ -226,7 +245,10 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
         else:
             f, _, _ = system.internal_force(x, v)
             fs = fs0 * (float(load_law(t)) / ref if load_law is not None else 1.0)
-        a = Minv @ (fs + fe * float(exc(t)) - f[:, 0])
+        fx = fe * float(exc(t))
+        if exc_cos is not None:
+            fx = fx + fc * float(exc_cos(t))
+        a = Minv @ (fs + fx - f[:, 0])
         return np.concatenate([y[n:], a])
 
     def gap_event(t, y):
