@@ -134,14 +134,16 @@ def hill_matrices(hb: HarmonicBalance, points: np.ndarray) -> np.ndarray:
     return A
 
 
-STABILITY_METHODS = ("auto", "hill", "magnus")
+STABILITY_METHODS = ("auto", "hill", "magnus", "condensed")
 
 
 def stability_method_for(hb: HarmonicBalance, method: str = "auto") -> str:
-    """The Floquet method used for the points of hb: "hill" or "magnus".
+    """The Floquet method used for the points of hb: "hill", "magnus" or "condensed".
 
     "auto": Hill's method for one DOF (the reference of the one-mass model: its eigenproblem
-    of size 2(2H+1) is small and converged to ~1e-9), the Magnus monodromy for n ≥ 2. Hill's
+    of size 2(2H+1) is small and converged to ~1e-9); for n ≥ 2 the condensed monodromy
+    (CondensedMonodromy) when the system declares ``nonlinear_dofs`` (fewer than n), else the
+    Magnus monodromy. Hill's
     dense eigenproblem grows as (2n(2H+1))³ and, with a housing mode far above H·ω, its
     truncated spectrum has no converged copy of the fast exponents (the eigenvector fallback
     then dominates the cost); the monodromy grows as steps·(2n)³ and is exact for those modes.
@@ -149,7 +151,12 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto") -> str:
     if method not in STABILITY_METHODS:
         raise InputError("stability_method", method, f"must be one of {STABILITY_METHODS}")
     if method == "auto":
-        return "hill" if hb.n_dof == 1 else "magnus"
+        if hb.n_dof == 1:
+            return "hill"
+        from thrustdyn.solvers.system import nonlinear_dofs
+
+        c = nonlinear_dofs(hb.system)
+        return "condensed" if c is not None and 0 < c.size < hb.n_dof else "magnus"
     return method
 
 
@@ -159,13 +166,21 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
 
     method (see stability_method_for): "hill" ("auto" selection of the exponents; the Hill
     matrices are built and their eigenvalues computed in stacked calls), "magnus" (the
-    eigenvalues of the monodromy matrices of monodromy_matrices_magnus), "auto".
+    eigenvalues of the monodromy matrices of monodromy_matrices_magnus), "condensed" (those
+    of CondensedMonodromy, built once per hb), "auto".
     """
     n, H = hb.n_dof, hb.basis.harmonics
     if len(points) == 0:
         return np.zeros((0, 2 * n), complex)
-    if stability_method_for(hb, method) == "magnus":
+    chosen = stability_method_for(hb, method)
+    if chosen == "magnus":
         return floquet_multipliers_magnus(hb, points)
+    if chosen == "condensed":
+        cm = hb.__dict__.get("_condensed_monodromy")
+        if cm is None:
+            cm = CondensedMonodromy(hb)
+            hb.__dict__["_condensed_monodromy"] = cm  # per HB object: A₀ diagonalised once
+        return floquet_multipliers_condensed(hb, points, condensed=cm)
     A = hill_matrices(hb, points)
     w = np.asarray(points, float)[:, -1]
     lam = np.linalg.eigvals(A)  # (p, 2m)
@@ -351,3 +366,170 @@ def floquet_multipliers_magnus(hb: HarmonicBalance, points: np.ndarray,
         np.linalg.eigvals(monodromy_matrices_magnus(hb, Y[i:i + chunk], ns)).astype(complex)
         for i in range(0, len(Y), chunk)
     ])
+
+
+# -- condensed monodromy: the time-varying part only on the declared nonlinear DOFs ----------
+def _phi_functions(w: np.ndarray, kmax: int = 3) -> np.ndarray:
+    """φ_k(w) = ∫₀¹ e^{(1−θ)w} θ^{k−1}/(k−1)! dθ for k = 0..kmax (φ₀ = eʷ), shape (kmax+1, …).
+
+    |w| < 1: φ_kmax by its Taylor series Σ_j w^j/(j+kmax)! (Horner, 22 terms: round-off),
+    then φ_k = w·φ_{k+1} + 1/k! downwards; |w| ≥ 1: φ_{k+1} = (φ_k − 1/k!)/w upwards (no
+    cancellation either way).
+    """
+    w = np.asarray(w, dtype=complex)
+    fact = np.cumprod(np.r_[1.0, np.arange(1, kmax + 23)])  # j! for j = 0..kmax+22
+    small = np.abs(w) < 1.0
+    ws = np.where(small, w, 0.0)
+    wl = np.where(small, 1.0, w)
+    up = np.empty((kmax + 1,) + w.shape, dtype=complex)
+    up[0] = np.exp(w)
+    for k in range(1, kmax + 1):
+        up[k] = (up[k - 1] - 1.0 / fact[k - 1]) / wl
+    down = np.empty_like(up)
+    acc = np.full(w.shape, 1.0 / fact[kmax + 21], dtype=complex)
+    for j in range(20, -1, -1):
+        acc = acc * ws + 1.0 / fact[kmax + j]
+    down[kmax] = acc
+    for k in range(kmax - 1, -1, -1):
+        down[k] = ws * down[k + 1] + 1.0 / fact[k]
+    return np.where(small, down, up)
+
+
+class CondensedMonodromy:
+    """Monodromy matrices of a system whose time variation sits in a few declared DOFs.
+
+    For a system declaring ``nonlinear_dofs`` c (solvers/system.py: outside them its internal
+    force is K x + C v with constant matrices), the variational equation along an HB orbit is
+
+        y' = (A₀ + L·Δ(t)·Sᵀ)·y,   y = (x, x'),   Δ(t) = −[K_cc(t) − K_cc⁰, C_cc(t) − C_cc⁰],
+
+    A₀ the state matrix of the system linearised at its reference position (computed and
+    diagonalised once, A₀ = V·diag(d)·V⁻¹: it depends neither on the point nor on ω), L =
+    [0; M⁻¹E_c], Sᵀ the selection of (x_c, x'_c). On each of m equal steps h of the period the
+    exponential collocation method at s Gauss nodes c_i (Hochbruck & Ostermann, Acta Numerica
+    19, 2010, §2.3: the exponential Runge–Kutta method whose stages are collocation conditions)
+    integrates A₀ exactly and the low-rank part through the Lagrange polynomials ℓ_j of the
+    nodes. In the eigenbasis (L̃ = V⁻¹L, S̃ = SᵀV) its step map is diagonal plus a rank-s·c
+    term whose outer factors are the same for every step:
+
+        P_k = E + B·Z_k·𝐒,   E = e^{hd},   B = h·[b_j(hd)·L̃]_j,   𝐒 = [S̃·e^{c_i h d}]_i,
+
+    Z_k = 𝔻_k(I − h·W·𝔻_k)⁻¹, W_ij = S̃·a_ij(hd)·L̃, 𝔻_k = blockdiag(Δ(t_k + c_j h)),
+    a_ij(z) = ∫₀^{c_i} e^{(c_i−τ)z}ℓ_j(τ)dτ, b_j(z) = ∫₀¹ e^{(1−τ)z}ℓ_j(τ)dτ (φ-functions).
+    The product Φ = P_{m−1}···P₀ follows from the small Ψ_k = 𝐒·P_{k−1}···P₀ by the discrete
+    convolution Ψ_k = 𝐒E^k + Σ_{j<k} (𝐒E^{k−1−j}B)·Z_jΨ_j and Φ = E^m + Σ_k E^{m−1−k}B·Z_kΨ_k:
+    a point costs O(m²s²c²n) + O(m s c n²) plus the eigenvalues of Φ, (2n)³, and no (2n)³ work
+    per step (the Magnus monodromy: m·(2n)³).
+    """
+
+    def __init__(self, hb: HarmonicBalance, n_nodes: int = 5):
+        from thrustdyn.solvers.system import nonlinear_dofs
+
+        system = hb.system
+        c = nonlinear_dofs(system)
+        if c is None or c.size == 0:
+            raise InputError("nonlinear_dofs", None, "the condensed stability method needs a "
+                             "system that declares its nonlinear DOFs")
+        n = hb.n_dof
+        if c.min() < 0 or c.max() >= n:
+            raise InputError("nonlinear_dofs", c.tolist(), f"must be DOF indices in [0, {n})")
+        self.hb, self.c, self.n = hb, c, n
+        x0 = np.asarray(getattr(system, "reference_position", np.zeros(n)), float).reshape(n)
+        _, k0, c0 = hb._forces(x0[:, None], np.zeros((n, 1)))
+        self.K0, self.C0 = k0[:, :, 0], c0[:, :, 0]
+        Minv = np.linalg.inv(hb._M)
+        A0 = np.zeros((2 * n, 2 * n))
+        A0[:n, n:] = np.eye(n)
+        A0[n:, :n] = -Minv @ self.K0
+        A0[n:, n:] = -Minv @ self.C0
+        d, V = np.linalg.eig(A0)
+        self.d = d
+        L = np.zeros((2 * n, c.size))
+        L[n:] = Minv[:, c]
+        self.Lt = np.linalg.solve(V, L)  # (2n, c)
+        self.St = V[np.r_[c, n + c]]  # (2c, 2n)
+        x, _ = np.polynomial.legendre.leggauss(int(n_nodes))
+        self.nodes = 0.5 * (x + 1.0)
+        Vd = np.vander(self.nodes, self.nodes.size, increasing=True)  # c_i^p
+        self.lagrange = np.linalg.inv(Vd).T  # ℓ_j(τ) = Σ_p lagrange[j, p]·τ^p
+
+    def _weights(self, h: float):
+        """b_j(hd) (s, 2n), a_ij(hd) (s, s, 2n), e^{c_i h d} (s, 2n), e^{hd} (2n,)."""
+        s = self.nodes.size
+        z = h * self.d
+        fact = np.cumprod(np.r_[1.0, np.arange(1, s)])  # p!
+
+        # ∫₀^f e^{(f−τ)z} τ^p dτ = f^{p+1} p! φ_{p+1}(f·z) for f = 1 and every node
+        fr = np.r_[1.0, self.nodes]
+        phi = _phi_functions(fr[:, None] * z[None, :], s)  # (s+1, s+1, 2n): [k, f, :]
+        powers = fr[None, :] ** (np.arange(s) + 1.0)[:, None] * fact[:, None]  # (p, f)
+        mom = powers[:, :, None] * phi[1:]  # (p, f, 2n)
+        lm = np.einsum("jp,pfn->fjn", self.lagrange, mom)  # (f, j, 2n)
+        return lm[0], lm[1:], phi[0, 1:], phi[0, 0]
+
+    def monodromy(self, points: np.ndarray, n_steps: int | None = None) -> np.ndarray:
+        """Φ(T) in the eigenbasis of A₀ (similar to the monodromy: the same multipliers),
+        shape (p, 2n, 2n), for HB points y = (q, ω)."""
+        hb, n, c = self.hb, self.n, self.c
+        b_, K = hb.basis, hb.basis.size
+        Y = np.asarray(points, float)
+        p = Y.shape[0]
+        s = self.nodes.size
+        m = int(n_steps or default_magnus_steps(b_.harmonics))
+        nc = c.size
+        tau = ((np.arange(m)[:, None] + self.nodes[None, :]) * (2.0 * np.pi / m)).ravel()
+        Eg = b_.matrix(tau)
+        EDg = Eg @ b_.D
+        Q = Y[:, :-1].reshape(p, K, n)
+        w = Y[:, -1]
+        X = (Eg @ Q).transpose(2, 0, 1).reshape(n, p * tau.size)
+        Vv = (w[:, None, None] * (EDg @ Q)).transpose(2, 0, 1).reshape(n, p * tau.size)
+        _, kx, cv = hb._forces(X, Vv)
+        dK = kx[np.ix_(c, c)] - self.K0[np.ix_(c, c)][:, :, None]
+        dC = cv[np.ix_(c, c)] - self.C0[np.ix_(c, c)][:, :, None]
+        Delta = -np.concatenate([dK, dC], axis=1)  # (c, 2c, p·s·m)
+        Delta = Delta.transpose(2, 0, 1).reshape(p, m, s, nc, 2 * nc)
+        out = np.empty((p, 2 * n, 2 * n), dtype=complex)
+        for i in range(p):
+            out[i] = self._one(Delta[i], 2.0 * np.pi / w[i] / m, m)
+        return out
+
+    def _one(self, Delta: np.ndarray, h: float, m: int) -> np.ndarray:
+        nc, N, s = self.c.size, 2 * self.n, self.nodes.size
+        r, q = s * nc, 2 * s * nc  # rank of the step term, size of the stage system
+        bw, aw, ec, E = self._weights(h)
+        Lt, St = self.Lt, self.St
+        B = h * (bw[:, :, None] * Lt[None]).transpose(1, 0, 2).reshape(N, r)  # (N, s·c)
+        S = (ec[:, None, :] * St[None]).reshape(q, N)  # (2sc, N)
+        W = ((St[None, None] * aw[:, :, None, :]) @ Lt)  # (s, s, 2c, c): [i, j]
+        Wm = W.transpose(0, 2, 1, 3).reshape(q, r)
+        D = np.zeros((m, r, q), dtype=complex)
+        for j in range(s):
+            D[:, j * nc:(j + 1) * nc, j * 2 * nc:(j + 1) * 2 * nc] = Delta[:, j]
+        # Z_k = 𝔻_k(I − hW𝔻_k)⁻¹ = (I − h𝔻_kW)⁻¹𝔻_k (push-through: an s·c system)
+        Z = np.linalg.solve(np.eye(r)[None] - h * (D @ Wm[None]), D)
+        El = E[None, :] ** np.arange(m + 1)[:, None]  # (m+1, N)
+        SE = S[None] * El[:, None, :]  # 𝐒E^l, (m+1, 2sc, N)
+        Kl = SE[:m] @ B  # 𝐒E^l B, (m, 2sc, sc)
+        # [K_{m−1}, …, K_0] in Fortran order: its trailing column blocks stay BLAS-contiguous
+        Kcat = np.asfortranarray(Kl[::-1].transpose(1, 0, 2).reshape(q, m * r))
+        Xs = np.empty((m * r, N), dtype=complex)
+        for k in range(m):
+            Psi = SE[k] if k == 0 else SE[k] + Kcat[:, (m - k) * r:] @ Xs[:k * r]
+            Xs[k * r:(k + 1) * r] = Z[k] @ Psi
+        EB = (El[m - 1::-1][:, :, None] * B[None]).transpose(1, 0, 2).reshape(N, m * r)
+        Phi = EB @ Xs
+        Phi[np.diag_indices(N)] += El[m]
+        return Phi
+
+
+def floquet_multipliers_condensed(hb: HarmonicBalance, points: np.ndarray,
+                                  n_steps: int | None = None,
+                                  condensed: CondensedMonodromy | None = None) -> np.ndarray:
+    """Floquet multipliers (p, 2n) by the condensed monodromy (CondensedMonodromy)."""
+    n = hb.n_dof
+    Y = np.asarray(points, float)
+    if len(Y) == 0:
+        return np.zeros((0, 2 * n), complex)
+    cm = condensed or CondensedMonodromy(hb)
+    return np.linalg.eigvals(cm.monodromy(Y, n_steps))

@@ -13,5 +13,5 @@ from thrustdyn.models.coupled.linear import (  # noqa: F401
 )
 from thrustdyn.models.coupled.rotor import (  # noqa: F401
     DOF_NAMES, DOFS_PER_NODE, CollarAttachment, CoupledRotor, bar_element_matrices,
-    excitation_vector,
+    excitation_vector, unbalance_vectors,
 )

@@ -14,10 +14,11 @@ axial DOF is a boundary DOF.
 
 Nonlinear responses: harmonic balance with continuation and stability (solvers.continuation.
 frequency_response) and time integration (solvers.time_integration.integrate) take the reduced
-system as any MechanicalSystem. Excitations f_exc·sin ωt: the paper's axial harmonic force and
-a lateral harmonic force at a node (excitation_vector). An unbalance (a force rotating at Ω,
-cosine in x and sine in y) needs a cosine excitation vector the MechanicalSystem contract does
-not have yet; its linear receptance is in linear.py.
+system as any MechanicalSystem. Excitations f_exc·sin ωt + f_cos·cos ωt: the paper's axial
+harmonic force and a lateral harmonic force at a node (excitation_vector), an unbalance (the
+force m·e·Ω² rotating forward, cosine on u and sine on v: rotor.unbalance_vectors). The
+system declares its nonlinear DOFs (the collar boundary DOFs and the housings their pads sit
+on: the film forces act on them only), so the stability solver uses its condensed method.
 
 Probe output: the probe signal p = P·R·y (linear.py's convention), its harmonics from the HB
 coefficients (super-harmonics kΩ: the quadratic tilt term puts lateral motion at 2Ω into the
@@ -44,13 +45,14 @@ class ReducedCoupledSystem:
 
     full: the CoupledRotor; n_modes: fixed-interface modes kept (None: those below cutoff_Hz);
     cutoff_Hz: frequency cut-off of the kept modes [Hz]; excitation_N: f_exc on the FULL DOFs
-    (default: the full system's).
+    (default: the full system's); excitation_cos_N: f_cos on the full DOFs (default zeros).
     """
 
     full: object
     n_modes: int | None = None
     cutoff_Hz: float | None = 2000.0
     excitation_N: np.ndarray | None = None
+    excitation_cos_N: np.ndarray | None = None
 
     def __post_init__(self):
         if self.n_modes is None and self.cutoff_Hz is None:
@@ -130,10 +132,27 @@ class ReducedCoupledSystem:
         e = self.full.excitation if self.excitation_N is None else np.asarray(self.excitation_N)
         return self.basis.T @ e
 
-    def with_excitation(self, excitation_N) -> "ReducedCoupledSystem":
-        """The same reduction with another f_exc (on the full DOFs) [N]."""
+    @property
+    def excitation_cos(self) -> np.ndarray:
+        """f_cos on the reduced DOFs [N] (Rᵀ·f_cos of the full DOFs)."""
+        if self.excitation_cos_N is None:
+            return np.zeros(self.n_dof)
+        return self.basis.T @ np.asarray(self.excitation_cos_N, dtype=float)
+
+    @cached_property
+    def nonlinear_dofs(self) -> np.ndarray:
+        """Reduced DOFs the film forces act on and depend on (boundary columns of B_j R)."""
+        cols = set()
+        for B, _ in self._maps:
+            cols.update(np.flatnonzero(np.any(np.abs(B) > 0, axis=0)).tolist())
+        return np.array(sorted(cols), dtype=int)
+
+    def with_excitation(self, excitation_N, excitation_cos_N=None) -> "ReducedCoupledSystem":
+        """The same reduction with another f_exc (and f_cos) on the full DOFs [N]."""
         obj = ReducedCoupledSystem(self.full, self.n_modes, self.cutoff_Hz,
-                                   np.asarray(excitation_N, dtype=float))
+                                   np.asarray(excitation_N, dtype=float),
+                                   None if excitation_cos_N is None
+                                   else np.asarray(excitation_cos_N, dtype=float))
         obj.__dict__.update({k: self.__dict__[k] for k in ("boundary_dofs", "_basis",
                                                            "_matrices", "_maps")
                              if k in self.__dict__})
@@ -195,10 +214,11 @@ class ReducedCoupledSystem:
 
 
 def reduce(full, n_modes: int | None = None, cutoff_Hz: float | None = 2000.0,
-           excitation_N=None) -> ReducedCoupledSystem:
+           excitation_N=None, excitation_cos_N=None) -> ReducedCoupledSystem:
     """Craig–Bampton reduction of a CoupledRotor (see ReducedCoupledSystem)."""
-    return ReducedCoupledSystem(full, n_modes, cutoff_Hz,
-                                None if excitation_N is None else np.asarray(excitation_N, float))
+    return ReducedCoupledSystem(
+        full, n_modes, cutoff_Hz, None if excitation_N is None else np.asarray(excitation_N, float),
+        None if excitation_cos_N is None else np.asarray(excitation_cos_N, float))
 
 
 def _harmonic_amplitudes(coefficients: np.ndarray) -> np.ndarray:

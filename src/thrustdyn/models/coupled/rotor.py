@@ -434,6 +434,29 @@ def excitation_vector(system: CoupledRotor, kind: str, node: int, amplitude_N: f
     return e
 
 
+def unbalance_vectors(system: CoupledRotor, node: int, unbalance_kg_m: float,
+                      speed_rpm: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """(f_exc, f_cos) of an unbalance m·e at a node spinning forward at Ω [N].
+
+    The centrifugal force m·e·Ω²·(cos Ωt, sin Ωt) on (u, v): f_cos on u, f_exc (the sine
+    vector) on v, both of amplitude m·e·Ω², Ω = speed_rpm (default the system's speed) in
+    rad/s. With the excitation frequency ω = Ω it is the unbalance response at that speed; a
+    sweep in ω with these vectors is a forward-rotating force of that fixed amplitude.
+    """
+    if not (np.isfinite(unbalance_kg_m) and unbalance_kg_m >= 0):
+        raise InputError("unbalance_kg_m", unbalance_kg_m, "must be finite and >= 0")
+    speed = system.speed_rpm if speed_rpm is None else float(speed_rpm)
+    if not (np.isfinite(speed) and speed >= 0):
+        raise InputError("speed_rpm", speed_rpm, "must be finite and >= 0")
+    if not 0 <= int(node) < system.rotor.n_nodes:
+        raise InputError("node", node, f"outside the rotor (0..{system.rotor.n_nodes - 1})")
+    force = unbalance_kg_m * (speed * 2.0 * math.pi / 60.0) ** 2
+    f_sin, f_cos = np.zeros(system.n_dof), np.zeros(system.n_dof)
+    f_cos[system.node_dof(node, "u")] = force
+    f_sin[system.node_dof(node, "v")] = force
+    return f_sin, f_cos
+
+
 def _static_equilibrium(system: CoupledRotor, max_iterations: int = 60):
     """Newton on every DOF (rigid-loader housings included, as constant-force DOFs) with a load
     homotopy λ: 0 → 1; then the rigid-loader housings are held."""
