@@ -21,6 +21,7 @@ app = typer.Typer(
 # module name -> registers its subcommand(s); a module that is not written yet is skipped.
 _SUBCOMMAND_MODULES = [
     "run", "pad", "curves", "frf", "transient", "modes", "campbell", "waterfall", "report",
+    "coupled",
 ]
 
 for _name in _SUBCOMMAND_MODULES:

@@ -165,7 +165,10 @@ class ReducedCoupledSystem:
 
     @property
     def force_scale_N(self) -> float:
-        return self.full.force_scale_N
+        """The full system's force scale, or the largest excitation amplitude if larger [N]."""
+        e = [np.max(np.abs(v)) for v in (self.excitation_N, self.excitation_cos_N)
+             if v is not None and np.size(v)]
+        return max([self.full.force_scale_N] + [float(v) for v in e])
 
     def internal_force(self, x, v):
         """f = K_r y + (C_r + Ω G_r) y' − Σ (B_j R)ᵀ Q_j and its Jacobians."""

@@ -1,0 +1,166 @@
+"""`thrustdyn coupled`: modes, Campbell diagram, probe receptances and nonlinear responses of the
+coupled axial–lateral rotor of a case (thrustdyn.studies.coupled).
+
+Mirrors ``coupled_study(case_coupled_rotor(case, case_bearing_laws(case), ...), options)``. The
+axial supports are the case's [chain] table, the one-mass model's (bearings on ground, #1 on the
+rigid loader), or the rig chain preset with ``--rig-chain``, as in ``thrustdyn modes``.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out, run_guarded
+from thrustdyn.errors import InputError
+from thrustdyn.units import kn_to_n, mm_to_m
+
+
+def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
+                probe_radius_mm: float, probe_angle_deg: float, collar: int | None,
+                speed_rpm: float | None, rig_chain: bool, nonlinear: bool, json_output: bool,
+                out: Path | None, positions: int = 41, workers: int | None = None) -> dict:
+    from thrustdyn.case import case_bearing_laws, load_case, parse_case
+    from thrustdyn.cli.common import progress_enabled
+    from thrustdyn.studies.chain_stiffness import case_chain_spec
+    from thrustdyn.studies.coupled import CoupledOptions, case_coupled_rotor, coupled_study
+
+    for name, value in (("--misalignment-mrad", misalignment_mrad),
+                        ("--probe-radius-mm", probe_radius_mm),
+                        ("--probe-angle-deg", probe_angle_deg)):
+        if not math.isfinite(value):
+            raise InputError(name, value, "must be finite")
+    case = load_case(case_name)
+    if speed_rpm is not None:
+        if not (math.isfinite(speed_rpm) and speed_rpm > 0):
+            raise InputError("--speed-rpm", speed_rpm, "must be finite and > 0")
+        data = case.model_dump()
+        data["operating"]["speed_rpm"] = float(speed_rpm)
+        case = parse_case(data, f"{case.name} at {speed_rpm:g} rpm")
+    n_collars = len(case.bearings)
+    if collar is not None and not 1 <= collar <= n_collars:
+        raise InputError("--collar", collar, f"must be a collar number in 1..{n_collars}")
+    spec = case_chain_spec(case, rig_chain)
+    curves = case_bearing_laws(case, n_positions=positions, workers=workers,
+                               progress=progress_enabled(json_output))
+    load = None if load_kN is None else kn_to_n(load_kN)
+    system = case_coupled_rotor(case, curves, misalignment_rad=1e-3 * misalignment_mrad,
+                                chain_spec=spec, static_load_N=load)
+    options = CoupledOptions(
+        probe_radius_m=mm_to_m(probe_radius_mm), probe_angle_rad=math.radians(probe_angle_deg),
+        probe_collar=-1 if collar is None else collar - 1,
+        misalignment_rad=1e-3 * misalignment_mrad, axial_force_N=case.excitation.amplitude_N,
+        nonlinear=nonlinear)
+    study = coupled_study(system, options)
+    result = {"case": case.name,
+              "chain": "one-mass supports" if spec is None else (spec.preset or "explicit"),
+              "static_load_N": float(kn_to_n(case.operating.static_load_kN) if load is None
+                                     else load),
+              **study.summary()}
+    out = prepare_out(out)
+    if out is not None:
+        result["files"] = _write(study, out)
+    if json_output:
+        emit_json(result)
+    else:
+        _echo(result, study)
+    return result
+
+
+def _write(study, out: Path) -> list[str]:
+    from thrustdyn.netcdf import save_dataset
+    from thrustdyn.plots.coupled import (
+        plot_coupled_campbell, plot_coupled_mode_shapes, plot_nonlinear_probe,
+        plot_probe_receptances, plot_probe_spectrum,
+    )
+    import matplotlib.pyplot as plt
+
+    files = []
+    for stem, ds in study.datasets().items():
+        save_dataset(ds, out / f"{stem}.nc")
+        files.append(str(out / f"{stem}.nc"))
+    figures = {"coupled_campbell.png": plot_coupled_campbell(study.campbell,
+                                                             band_Hz=(0.0, 600.0)),
+               "probe_receptance.png": plot_probe_receptances(study.receptances,
+                                                              study.probe.collar)}
+    idx = study.modes.select(*study.options.band_Hz)[:4]
+    if idx:
+        figures["coupled_mode_shapes.png"] = plot_coupled_mode_shapes(
+            study.modes, study.system, idx, "Coupled modes in the band (collar tilt in red)")
+    if study.nonlinear:
+        figures["nonlinear_probe.png"] = plot_nonlinear_probe(study.nonlinear)
+    if study.spectrum is not None:
+        figures["probe_spectrum.png"] = plot_probe_spectrum(study.spectrum)
+    for name, fig in figures.items():
+        fig.savefig(out / name, dpi=120)
+        plt.close(fig)
+        files.append(str(out / name))
+    return files
+
+
+def _echo(result: dict, study) -> None:
+    lo, hi = study.options.band_Hz
+    p = result["probe"]
+    typer.echo(f"{result['case']}: coupled rotor, {result['dof']} DOF ({result['chain']}), "
+               f"{result['speed_rpm']:g} rpm, static load {result['static_load_N']:.0f} N, "
+               f"misalignment {1e3 * result['misalignment_rad']:g} mrad")
+    typer.echo(f"  probe on collar {p['collar'] + 1} at r = {1e3 * p['radius_m']:g} mm, "
+               f"φ = {math.degrees(p['angle_rad']):g}°")
+    typer.echo(f"  modes {lo:g}-{hi:g} Hz:")
+    typer.echo(f"  {'f [Hz]':>9} {'zeta':>7} {'probe part.':>11}  kind")
+    for m in result["modes"]:
+        typer.echo(f"  {m['frequency_Hz']:>9.2f} {m['damping_ratio']:>7.4f} "
+                   f"{m['axial_probe_participation']:>11.3f}  {m['kind']}")
+    for name, r in result.get("nonlinear", {}).items():
+        h = r["probe_harmonics_at_peak_m"]
+        typer.echo(f"  nonlinear, {name}: {r['points']} points ({r['stability_method']}), "
+                   f"{r['unstable_points']} unstable; probe peak at "
+                   f"{r['probe_peak_frequency_Hz']:.1f} Hz: 1ω {1e6 * h[1]:.3g} µm, "
+                   f"2ω {1e6 * h[2]:.3g} µm")
+    s = result.get("probe_spectrum")
+    if s:
+        lines = ", ".join(f"{k} {1e6 * v:.3g} µm" for k, v in s["amplitude_at_m"].items())
+        typer.echo(f"  probe spectrum (time integration at {s['excitation_frequency_Hz']:.1f} "
+                   f"Hz): {lines}")
+    for f in result.get("files", []):
+        typer.echo(f"  wrote {f}")
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("coupled")
+    def coupled(
+        case: str = typer.Option("decamillo-rig", "--case", help="Case file or built-in case."),
+        load_kN: Optional[float] = typer.Option(None, "--load-kN",
+                                                help="Static load [kN] (default: the case's)."),
+        misalignment_mrad: float = typer.Option(
+            0.0, "--misalignment-mrad",
+            help="Static tilt of every bearing's pads against its collar [mrad]."),
+        probe_radius_mm: float = typer.Option(
+            120.0, "--probe-radius-mm", help="Radius of the axial probe on the collar face [mm]."),
+        probe_angle_deg: float = typer.Option(
+            0.0, "--probe-angle-deg", help="Angle of the probe from the x axis towards y [deg]."),
+        collar: Optional[int] = typer.Option(
+            None, "--collar", help="Collar the probe faces: 1 or 2 (default: the last)."),
+        speed_rpm: Optional[float] = typer.Option(
+            None, "--speed-rpm", help="Shaft speed [rpm] (default: the case's)."),
+        rig_chain: bool = typer.Option(
+            False, "--rig-chain", "--chain",
+            help="Without a [chain] table, use the rig chain preset (assumed housing masses, "
+                 "loader and support stiffness) instead of the one-mass supports."),
+        linear_only: bool = typer.Option(
+            False, "--linear-only", help="Skip the nonlinear responses and the time integration."),
+        positions: int = typer.Option(41, "--positions",
+                                      help="Collar positions of the bearing curves."),
+        workers: Optional[int] = typer.Option(None, "--workers",
+                                              help="Processes for the bearing curves."),
+        json_output: bool = JSON_OPTION,
+        out: Optional[Path] = OUT_OPTION,
+    ):
+        """Coupled axial–lateral modes (kind, axial probe participation), Campbell diagram,
+        probe receptances, nonlinear responses and probe spectrum."""
+        run_guarded(run_coupled, case, load_kN, misalignment_mrad, probe_radius_mm,
+                    probe_angle_deg, collar, speed_rpm, rig_chain, not linear_only, json_output,
+                    out, positions, workers)
