@@ -75,9 +75,14 @@ def plot_probe_receptances(receptances: dict, collar: int, title: str | None = N
     units = {"axial force": "µm/kN", "lateral force": "µm/kN", "unbalance": "µm/(kg·m)"}
     scale = {"axial force": 1e9, "lateral force": 1e9, "unbalance": 1e6}
     for ax, (name, r) in zip(axes[:, 0], receptances.items()):
-        ax.semilogy(r.frequency_Hz, scale[name] * np.abs(r.probe), "C0-", label="probe")
-        ax.semilogy(r.frequency_Hz, scale[name] * np.abs(r.collar_axial[:, collar]), "C1--",
-                    label="probe collar, axial w")
+        p = scale[name] * np.abs(r.probe)
+        w = scale[name] * np.abs(r.collar_axial[:, collar])
+        ax.semilogy(r.frequency_Hz, p, "C0-", label="probe")
+        if np.max(w) > 1e-6 * np.max(p):  # round-off of a decoupled axial motion not drawn
+            ax.semilogy(r.frequency_Hz, w, "C1--", label="probe collar, axial w")
+        else:
+            ax.text(0.02, 0.06, "collar axial w < 1e-6 × probe (decoupled)",
+                    transform=ax.transAxes, fontsize=8)
         ax.set_ylabel(f"{name}\n[{units[name]}]")
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8, loc="upper right")
@@ -179,10 +184,15 @@ def plot_nonlinear_probe(responses: dict, title: str | None = None) -> Figure:
                              sharex=True, constrained_layout=True, squeeze=False)
     for ax, (name, r) in zip(axes[:, 0], responses.items()):
         f = r.frequency_Hz
-        for k, style in ((1, "C0-"), (2, "C1--")):
-            if r.probe_harmonics_m.shape[1] > k:
-                ax.semilogy(f, np.maximum(m_to_um(r.probe_harmonics_m[:, k]), 1e-12), style,
-                            label=f"probe, harmonic {k}ω")
+        first = m_to_um(r.probe_harmonics_m[:, 1])
+        ax.semilogy(f, first, "C0-", label="probe, harmonic 1ω")
+        if r.probe_harmonics_m.shape[1] > 2:
+            second = m_to_um(r.probe_harmonics_m[:, 2])
+            if np.max(second) > 1e-8 * np.max(first):  # round-off is not drawn
+                ax.semilogy(f, second, "C1--", label="probe, harmonic 2ω")
+            else:
+                ax.text(0.02, 0.06, "2ω below 1e-8 × 1ω (none)", transform=ax.transAxes,
+                        fontsize=8)
         bad = ~r.response.stable
         if bad.any():
             ax.semilogy(f[bad], m_to_um(r.probe_harmonics_m[bad, 1]), "rx", label="unstable")

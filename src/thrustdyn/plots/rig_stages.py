@@ -168,6 +168,42 @@ def chain_figures(data) -> Iterator[FigureItem]:
     yield "chain_stiffness.png", plot_chain_stiffness(data.study)
 
 
+def coupled_figures(data) -> Iterator[FigureItem]:
+    """``coupled_campbell.png``, ``probe_receptance.png``, ``coupled_mode_shapes.png`` (first
+    Table 4 case), ``nonlinear_probe.png`` and ``probe_spectrum.png`` (loaded collar); no
+    paper figures.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.coupled.CoupledData
+
+    Yields
+    ------
+    (str, matplotlib.figure.Figure)
+    """
+    from thrustdyn.plots.coupled import (
+        plot_coupled_campbell, plot_coupled_mode_shapes, plot_nonlinear_probe,
+        plot_probe_receptances, plot_probe_spectrum,
+    )
+
+    first = data.first
+    title = data.cases[0].title
+    yield "coupled_campbell.png", plot_coupled_campbell(
+        first.campbell, f"Coupled Campbell diagram, {title} case (colour: probe participation)",
+        band_Hz=(0.0, first.options.max_frequency_Hz))
+    yield "probe_receptance.png", plot_probe_receptances(
+        first.receptances, first.probe.collar, f"Probe receptance per input, {title} case")
+    lo, hi = first.options.band_Hz
+    idx = first.modes.select(lo, hi)[:4] or list(range(min(2, first.modes.frequency_Hz.size)))
+    yield "coupled_mode_shapes.png", plot_coupled_mode_shapes(
+        first.modes, first.system, idx, f"Coupled mode shapes, {title} case (collar tilt in red)")
+    load = data.settings.nonlinear_static_load_kN
+    yield "nonlinear_probe.png", plot_nonlinear_probe(
+        data.nonlinear.nonlinear, f"Nonlinear probe response at {load:g} kN static load")
+    yield "probe_spectrum.png", plot_probe_spectrum(
+        data.nonlinear.spectrum, f"Probe spectrum, lateral force, {load:g} kN static load")
+
+
 def transient_figures(data) -> Iterator[FigureItem]:
     """``load_law.png`` (Fig. 23), ``transient_case<k>.png`` per Table 8 case (Fig. 24),
     ``envelopes.png`` (Fig. 25).
@@ -216,6 +252,7 @@ def summary_figures(data) -> Iterator[FigureItem]:
 STAGE_FIGURES = {"pad_maps": pad_maps_figures, "bearing_curves": bearing_curves_figures,
                  "frequency_response": frequency_response_figures,
                  "waterfalls": waterfalls_figures, "lateral": lateral_figures,
-                 "chain": chain_figures, "transient": transient_figures,
+                 "chain": chain_figures, "coupled": coupled_figures,
+                 "transient": transient_figures,
                  "summary": summary_figures}
 """The figure generator of each stage, by stage name."""

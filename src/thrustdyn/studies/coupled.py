@@ -69,7 +69,9 @@ class CoupledOptions:
     nonlinear : bool
         Compute the nonlinear responses and the probe spectrum.
     spectrum_periods : int
-        Excitation periods of the time integration (the first quarter discarded).
+        Excitation periods of the time integration, even and ≥ 8: the first two are
+        discarded, so the window holds an even number ≥ 6 of periods and a ½-order line
+        sits on its own bin, 3 bins from the Hann-widened 1X line.
     max_points : int
         Continuation points per nonlinear response.
     """
@@ -289,6 +291,8 @@ def coupled_study(system, options: CoupledOptions = CoupledOptions()) -> Coupled
     lo, hi = (float(v) for v in o.band_Hz)
     if not (np.isfinite(lo) and np.isfinite(hi) and 0 < lo < hi):
         raise InputError("band_Hz", o.band_Hz, "need 0 < min < max")
+    if o.spectrum_periods < 8 or o.spectrum_periods % 2:
+        raise InputError("spectrum_periods", o.spectrum_periods, "must be even and >= 8")
     collar = o.probe_collar if o.probe_collar >= 0 else len(system.collars) - 1
     probe = check_probe(system, AxialProbe(collar, float(o.probe_radius_m),
                                            float(o.probe_angle_rad)))
@@ -330,7 +334,7 @@ def coupled_study(system, options: CoupledOptions = CoupledOptions()) -> Coupled
 
 def _probe_spectrum(base, excitation, response, probe, periods: int):
     """Time integration (DOP853) from the HB orbit at the probe peak of a response; the
-    spectrum of the probe signal over the last three quarters of the run."""
+    spectrum of the probe signal after the first two periods (an even number of periods)."""
     from thrustdyn.models.coupled.reduced import probe_spectrum
     from thrustdyn.solvers import integrate
     from thrustdyn.solvers.time_integration import SineExcitation
@@ -348,5 +352,5 @@ def _probe_spectrum(base, excitation, response, probe, periods: int):
     t_eval = np.linspace(0.0, t_end, 64 * periods + 1)
     tr = integrate(red, (0.0, t_end), excitation=SineExcitation(omega), x0=x0, v0=v0,
                    t_eval=t_eval, rtol=1e-6)
-    return probe_spectrum(tr, red, probe, t_start_s=0.25 * t_end,
+    return probe_spectrum(tr, red, probe, t_start_s=2 * period,
                           excitation_frequency_Hz=omega / (2 * math.pi), n_samples=2048)

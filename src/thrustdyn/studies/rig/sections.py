@@ -309,6 +309,110 @@ def chain_sections(data, figures: dict[str, str]) -> list[dict]:
         table_section("Axial modes", "Chain and one-mass model (computed).", rows)]
 
 
+def coupled_sections(data, figures: dict[str, str]) -> list[dict]:
+    """Coupled Campbell diagram, receptances, mode shapes, nonlinear responses and spectrum,
+    the table of modes per Table 4 case, and the physics paragraph.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.coupled.CoupledData
+    figures : dict of str to str
+        Figure file name -> path relative to the out folder.
+
+    Returns
+    -------
+    list of dict
+    """
+    lo, hi = data.settings.band_Hz
+    s = data.settings
+    rows = [["case", "speed [rpm]", "bearings", "f [Hz]", "ζ", "kind",
+             "axial probe participation"]]
+    for c in data.cases:
+        modes = c.study_result.band_modes()
+        if not modes:
+            rows.append([c.title, c.speed_rpm, ", ".join(c.bearings), "-", "-",
+                         f"no mode in {lo:g}-{hi:g} Hz", "-"])
+        for m in modes:
+            rows.append([c.title, c.speed_rpm, ", ".join(c.bearings), m["frequency_Hz"],
+                         m["damping_ratio"], m["kind"], m["axial_probe_participation"]])
+    nl = data.nonlinear.summary()
+    lines = []
+    for name, r in nl.get("nonlinear", {}).items():
+        h = r["probe_harmonics_at_peak_m"]
+        lines.append(f"{name}: {r['points']} points, {r['unstable_points']} unstable, probe "
+                     f"peak {r['probe_peak_frequency_Hz']:.1f} Hz with 1ω {m_to_um(h[1]):.3g} µm "
+                     f"and 2ω {m_to_um(h[2]):.3g} µm")
+    spec = nl.get("probe_spectrum") or {}
+    spec_text = ", ".join(f"{k} {m_to_um(v):.3g} µm"
+                          for k, v in spec.get("amplitude_at_m", {}).items())
+    b = data.bending_check_Hz
+
+    def fmt(values, spec=".2f"):
+        return "/".join(format(v, spec) for v in values)
+
+    probe = (f"an axial probe at r = {s.probe_radius_mm:g} mm, φ = {s.probe_angle_deg:g}° on "
+             f"the last installed collar's face")
+    physics = (
+        "The rotor is the lateral FE model with an axial bar DOF per node (axial shaft "
+        "flexibility), each installed bearing a 3-DOF collar law (axial position and the two "
+        "tilts, quasi-static THD, free massless pads) at its collar. Free pads absorb the "
+        "collar tilt into their own pitch and roll, so the film at each pivot is the aligned "
+        "pad's at a shifted pivot film; by the pads' N-fold symmetry the first-order "
+        "axial–tilt cross terms vanish for an aligned collar at any load, and with a static "
+        f"misalignment (here {s.misalignment_mrad:g} mrad) they are non-zero only when the two "
+        "sides' curvatures differ. The axial force is quadratic in the tilt as soon as the two "
+        "sides' curvatures differ (a static load), so lateral motion reaches the collar's "
+        "axial direction at twice its frequency; a circular forward whirl (unbalance) has a "
+        "constant tilt magnitude and gives no 2ω. First two bending modes of the "
+        f"{data.cases[0].title} case: {fmt(b['coupled'])} Hz coupled, {fmt(b['decoupled'])} Hz "
+        "in the decoupled lateral model with the same tilting stiffness "
+        f"({fmt(b['tilting_stiffness_Nm_rad'], '.3g')} N·m/rad): the collar films also damp "
+        "the tilt (C_θθ·ω of the order of K_θθ near 160 Hz), which stiffens the collar; "
+        f"without that tilt damping the coupled model gives {fmt(b['coupled without tilt damping'])}"
+        " Hz. Probe participation: |p| of the "
+        "mode shape over its largest response quantity (every node's u, v, w, each collar's "
+        "tilt times its outer radius, every housing's w; docs/architecture.md). Harmonic "
+        "balance is periodic with the excitation period, so it gives the super-harmonics kω "
+        "of the probe signal; sub-harmonics would show only in the probe spectrum of the "
+        "time integration. Assumptions: journal bearings linear and undamped (the lateral "
+        "stage's rotor), no gravity, collar coefficients of the operating point at every "
+        "speed of the Campbell diagram, an unbalance of balance grade "
+        f"G {s.balance_grade_mm_s:g} mm/s at mid-span.")
+    return [
+        fig_section(
+            "Coupled Campbell diagram", f"Coupled modes vs speed ({data.cases[0].title} "
+            f"case), colour: axial probe participation of {probe}; 1X and 2X lines (no paper "
+            "figure: the paper's axial and lateral models are separate).",
+            figures["coupled_campbell.png"]),
+        fig_section(
+            "Probe receptances", "Probe signal per unit axial force (on the probe collar), "
+            "lateral force (x, mid-span) and unbalance (mid-span), and the probe collar's axial "
+            "displacement, linearised at the static equilibrium.",
+            figures["probe_receptance.png"]),
+        fig_section(
+            "Coupled mode shapes", f"Shapes of the modes in {lo:g}-{hi:g} Hz with the collar "
+            "faces drawn at their tilt.", figures["coupled_mode_shapes.png"]),
+        fig_section(
+            "Nonlinear probe response", f"Harmonic balance (H = {s.harmonics}) with "
+            "continuation and Floquet stability on the Craig–Bampton reduced system "
+            f"({nl['reduced_dof']} DOF of {nl['dof']}) at {s.nonlinear_static_load_kN:g} kN: "
+            "probe harmonics 1ω and 2ω for the axial force, the lateral force and a "
+            "forward-rotating force of the unbalance's amplitude at the case speed. "
+            + "; ".join(lines) + ".", figures["nonlinear_probe.png"]),
+        fig_section(
+            "Probe spectrum", "Time integration (DOP853) of the reduced system started on the "
+            "HB orbit of the lateral force at its probe peak; spectrum of the probe signal "
+            f"over periods 3 to {s.spectrum_periods} (Hann window), amplitudes at orders of "
+            f"the excitation: {spec_text}.",
+            figures["probe_spectrum.png"]),
+        table_section(
+            "Coupled modes per Table 4 case", f"Modes between {lo:g} and {hi:g} Hz at each "
+            f"case's nominal point: kind (axial, bending or mixed by the axial kinetic-energy "
+            f"fraction) and how strongly {probe} sees each (computed).", rows),
+        {"title": "Coupled model: physics and assumptions", "text": physics, "figures": [],
+         "table": None}]
+
+
 def transient_sections(data, figures: dict[str, str]) -> list[dict]:
     """Load law (Fig. 23), one time response per Table 8 case (Fig. 24), the envelopes
     (Fig. 25) and the Table 8 table.
@@ -390,6 +494,7 @@ def summary_sections(data, figures: dict[str, str]) -> list[dict]:
 STAGE_SECTIONS = {"pad_maps": pad_maps_sections, "bearing_curves": bearing_curves_sections,
                   "frequency_response": frequency_response_sections,
                   "waterfalls": waterfalls_sections, "lateral": lateral_sections,
-                  "chain": chain_sections, "transient": transient_sections,
+                  "chain": chain_sections, "coupled": coupled_sections,
+                  "transient": transient_sections,
                   "summary": summary_sections}
 """The section writer of each stage, by stage name."""

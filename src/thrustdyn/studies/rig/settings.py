@@ -14,7 +14,7 @@ from thrustdyn.errors import InputError, input_error_from_validation
 from thrustdyn.parameter_sets.table4 import TABLE4
 
 STAGES = ("pad_maps", "bearing_curves", "frequency_response", "waterfalls", "lateral", "chain",
-          "transient", "summary")
+          "coupled", "transient", "summary")
 STUDIES = ("load", "clearance", "temperature", "speed")
 STUDY_TITLES = {key: TABLE4[key].title for key in STUDIES}
 STAGE_SETTINGS = {
@@ -24,6 +24,7 @@ STAGE_SETTINGS = {
     "waterfalls": ("bearing_curves", "frequency_response", "waterfalls"),
     "lateral": ("bearing_curves", "lateral"),
     "chain": ("bearing_curves", "chain"),
+    "coupled": ("bearing_curves", "coupled"),
     "transient": ("bearing_curves", "frequency_response", "lateral", "transient"),
     "summary": ("bearing_curves", "frequency_response", "waterfalls", "lateral"),
 }
@@ -108,6 +109,31 @@ class ChainSettings(_Strict):
                     "curves' film range allows at 1e8 N/m: the chain layer refuses them)")
 
 
+class CoupledSettings(_Strict):
+    """[studies.coupled]: the coupled axial–lateral rotor (thrustdyn.studies.coupled): axial
+    probe (radius [mm], angle [deg]), pad misalignment [mrad], Campbell speeds [rpm], the band
+    of the mode table and responses [Hz], and the nonlinear responses (static load [kN] of
+    their operating point, harmonics, lateral force [N], balance grade [mm/s], periods of the
+    time integration)."""
+
+    probe_radius_mm: float = Field(120.0, gt=0, description="Probe radius on the collar face")
+    probe_angle_deg: float = Field(0.0, description="Probe angle from x towards y")
+    misalignment_mrad: float = Field(0.0, ge=0, description="Static tilt of the pads")
+    speed_min_rpm: float = Field(6000.0, ge=0)
+    speed_max_rpm: float = Field(15000.0, gt=0)
+    n_speeds: int = Field(31, ge=2)
+    band_Hz: list[float] = Field([50.0, 300.0], min_length=2, max_length=2)
+    n_frequencies: int = Field(251, ge=2, description="Frequencies of the receptances")
+    nonlinear_static_load_kN: float = Field(
+        5.0, ge=0, description="Static load of the nonlinear responses (a loaded collar: the "
+                               "two sides' curvatures differ, the quadratic tilt term acts)")
+    harmonics: int = Field(3, ge=2, le=12)
+    lateral_force_N: float = Field(700.0, gt=0)
+    balance_grade_mm_s: float = Field(2.5, ge=0, description="ISO 1940 balance grade G")
+    spectrum_periods: int = Field(8, ge=8, multiple_of=2,
+                                  description="Periods of the time integration (even)")
+
+
 class TransientSettings(_Strict):
     """[studies.transient]: the trapezoidal load law (level [kN], phases [s]) and the time
     integrator (method, rtol, stored samples per excitation cycle)."""
@@ -132,6 +158,7 @@ class RigSettings(_Strict):
     waterfalls: WaterfallSettings = WaterfallSettings()
     lateral: LateralSettings = LateralSettings()
     chain: ChainSettings = ChainSettings()
+    coupled: CoupledSettings = CoupledSettings()
     transient: TransientSettings = TransientSettings()
 
 
@@ -144,6 +171,7 @@ QUICK_SETTINGS: dict[str, Any] = {
                    "speed": {"values": [9000.0, 14000.0]}},
     "lateral": {"n_speeds": 4, "n_modes": 4},
     "chain": {"support_stiffness_N_m": [1e8, 1e10], "pivot_stiffness_N_m": [math.inf, 3e8]},
+    "coupled": {"n_speeds": 4, "n_frequencies": 41, "harmonics": 2},
     "transient": {"lead_s": 0.001, "ramp_up_s": 0.005, "hold_s": 0.002, "ramp_down_s": 0.005,
                   "tail_s": 0.001, "method": "RK45", "rtol": 1e-5, "points_per_cycle": 16},
 }
@@ -192,6 +220,12 @@ def rig_settings(case: Case, quick: bool = False) -> RigSettings:
     if settings.transient.method not in ("DOP853", "RK45"):
         raise InputError("studies.transient.method", settings.transient.method,
                          "must be DOP853 or RK45")
+    cs = settings.coupled
+    if cs.speed_max_rpm < cs.speed_min_rpm:
+        raise InputError("studies.coupled.speed_max_rpm", cs.speed_max_rpm,
+                         f"must be >= speed_min_rpm = {cs.speed_min_rpm}")
+    if not 0 < cs.band_Hz[0] < cs.band_Hz[1]:
+        raise InputError("studies.coupled.band_Hz", cs.band_Hz, "need 0 < min < max")
     lat = settings.lateral
     if lat.speed_max_rpm < lat.speed_min_rpm:
         raise InputError("studies.lateral.speed_max_rpm", lat.speed_max_rpm,

@@ -355,6 +355,12 @@ class RigSimulation:
         support/pivot stiffness study (issue 6; beyond the paper's one-mass model)."""
         return self._stage("chain")
 
+    def coupled(self) -> StageResult:
+        """Coupled axial–lateral rotor (issue 10): modes per Table 4 case with their kind and
+        axial probe participation, coupled Campbell diagram, probe receptances, nonlinear
+        responses and probe spectrum (beyond the paper's decoupled models)."""
+        return self._stage("coupled")
+
     table8_frequencies = stages.transient.table8_frequencies
 
     def transient(self) -> StageResult:

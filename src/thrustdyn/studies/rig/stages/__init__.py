@@ -8,6 +8,7 @@ both from that object; RigSimulation._stage writes them all."""
 from thrustdyn.studies.rig.stages import (
     bearing_curves,
     chain,
+    coupled,
     frequency_response,
     lateral,
     pad_maps,
@@ -16,5 +17,5 @@ from thrustdyn.studies.rig.stages import (
     waterfalls,
 )
 
-__all__ = ["bearing_curves", "chain", "frequency_response", "lateral", "pad_maps", "summary",
+__all__ = ["bearing_curves", "chain", "coupled", "frequency_response", "lateral", "pad_maps", "summary",
            "transient", "waterfalls"]
