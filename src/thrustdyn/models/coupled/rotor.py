@@ -90,6 +90,8 @@ class CoupledRotor:
     axial_shaft : "bar" or "rigid"
     excitation_N : ndarray or None
         f_exc on the DOFs (see excitation_vector).
+    excitation_cos_N : ndarray or None
+        f_cos of the cosine excitation f_cos·cos(ωt) on the DOFs (unbalance_vectors).
     """
 
     rotor: Rotor
@@ -100,6 +102,7 @@ class CoupledRotor:
     axial_shaft: str = "bar"
     thrust_N: dict = field(default_factory=dict)
     excitation_N: np.ndarray | None = None
+    excitation_cos_N: np.ndarray | None = None
     static_tolerance_N: float = 1e-8
 
     def __post_init__(self):
@@ -360,11 +363,31 @@ class CoupledRotor:
             raise InputError("excitation_N", e.shape, f"must have shape ({self.n_dof},)")
         return e
 
+    @property
+    def excitation_cos(self) -> np.ndarray:
+        """f_cos on the DOFs [N] (zeros without one)."""
+        if self.excitation_cos_N is None:
+            return np.zeros(self.n_dof)
+        e = np.asarray(self.excitation_cos_N, dtype=float)
+        if e.shape != (self.n_dof,):
+            raise InputError("excitation_cos_N", e.shape, f"must have shape ({self.n_dof},)")
+        return e
+
+    @cached_property
+    def nonlinear_dofs(self) -> np.ndarray:
+        """DOFs the collar films act on and depend on: each collar's w, θx, θy and the housing
+        its pads sit on."""
+        cols = set()
+        for B, _ in self.collar_maps:
+            cols.update(np.flatnonzero(np.any(B != 0, axis=0)).tolist())
+        return np.array(sorted(cols), dtype=int)
+
     @cached_property
     def force_scale_N(self) -> float:
         loads = [abs(v) for v in self.thrust_N.values()]
         loads += [abs(l.load_N) for l in self.links if isinstance(l, LoaderLink)]
         loads.append(float(np.max(np.abs(self.excitation))) if self.n_dof else 0.0)
+        loads.append(float(np.max(np.abs(self.excitation_cos))) if self.n_dof else 0.0)
         return max(loads + [1.0])
 
     # -- MechanicalSystem -------------------------------------------------------------------

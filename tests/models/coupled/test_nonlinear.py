@@ -1,0 +1,81 @@
+"""Nonlinear coupled responses (issue 10, item 4): the unbalance as a cosine-plus-sine
+excitation against the linear unbalance receptance, and the convergence of the reduced
+nonlinear response as modes are added."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from support.coupled_rig import (
+    RIG_COLLAR_FACE_RADII_M, rig_collar_laws, rig_collar_nodes, rig_lateral_rotor,
+)
+from thrustdyn.models.coupled import (
+    AxialProbe, CollarSpec, coupled_rotor, excitation_vector, receptance, unbalance_vectors,
+)
+from thrustdyn.models.coupled.linear import probe_row
+from thrustdyn.models.coupled.reduced import reduce
+from thrustdyn.solvers import solve_hb
+
+PROBE = AxialProbe(0, 0.12, 0.0)
+
+
+@pytest.fixture(scope="module")
+def system(tmp_path_factory):
+    """Bearing #2 alone at 600 µm on collar 2, 5 kN thrust (loaded collar), journals damped."""
+    laws = rig_collar_laws(600.0, cache_dir=tmp_path_factory.mktemp("nl"), n_positions=21,
+                           bearings=("decamillo-2",))
+    rotor = rig_lateral_rotor(journal_damping_Ns_m=2000.0)
+    node = rig_collar_nodes(rotor)[1]
+    return coupled_rotor(rotor, {"b2": CollarSpec(node, RIG_COLLAR_FACE_RADII_M)},
+                         {"b2": laws["decamillo-2"][2]}, speed_rpm=14000.0,
+                         thrust_N={node: -5000.0})
+
+
+def test_unbalance_is_a_forward_rotating_force(system):
+    """A small unbalance at ω = Ω: the probe's first harmonic by HB on the full coupled rotor
+    (H = 1) equals U·|H_unbalance(Ω)| of the linear receptance (1e-8), on the reduced system
+    with modes to 20 kHz (H = 3) within 1e-5; a circular forward whirl gives the probe no 2ω
+    above 1e-6 of 1ω."""
+    U = 1e-5  # kg·m
+    f_sin, f_cos = unbalance_vectors(system, 8, U)
+    assert np.count_nonzero(f_sin) == np.count_nonzero(f_cos) == 1
+    omega = system.speed_rad_s
+    assert f_cos[system.node_dof(8, "u")] == pytest.approx(U * omega**2)
+    lin = receptance(system, [omega / (2 * math.pi)], "unbalance", 8, PROBE)
+    full = system.with_changes(excitation_N=f_sin, excitation_cos_N=f_cos)
+    p_full = solve_hb(full, omega, harmonics=1).coefficients @ probe_row(system, PROBE)
+    assert math.hypot(p_full[1], p_full[2]) == pytest.approx(U * abs(lin.probe[0]), rel=1e-8)
+    red = reduce(system, cutoff_Hz=20000.0, excitation_N=f_sin, excitation_cos_N=f_cos)
+    hb = solve_hb(red, omega, harmonics=3)
+    p = hb.coefficients @ red.probe_row(PROBE)  # (2H+1,)
+    first = math.hypot(p[1], p[2])
+    assert first == pytest.approx(U * abs(lin.probe[0]), rel=1e-5)
+    assert math.hypot(p[3], p[4]) < 1e-6 * first
+    with pytest.raises(Exception, match="unbalance_kg_m"):
+        unbalance_vectors(system, 8, -1.0)
+
+
+def test_reduced_nonlinear_response_converges_with_the_modes(system):
+    """HB (H = 3) under the axial force and a lateral force at 95 Hz: the probe's 1ω and 2ω
+    and the collar's axial 2ω converge as fixed-interface modes are added, towards the
+    response with every mode below 8 kHz (cut-offs 300 Hz to 2.4 kHz)."""
+    node = system.collars[0].node
+    e = excitation_vector(system, "axial", node, 700.0) + excitation_vector(system, "lateral_x",
+                                                                           8, 1000.0)
+    omega = 2 * math.pi * 95.0
+
+    def harmonics(red):
+        hb = solve_hb(red, omega, harmonics=3)
+        p = hb.coefficients @ red.probe_row(PROBE)
+        w = hb.coefficients @ red.dof(node, "w")
+        return np.array([math.hypot(p[1], p[2]), math.hypot(p[3], p[4]),
+                         math.hypot(w[3], w[4])])
+
+    ref = harmonics(reduce(system, cutoff_Hz=8000.0, excitation_N=e))
+    errors = [np.max(np.abs(harmonics(reduce(system, cutoff_Hz=f, excitation_N=e)) - ref) / ref)
+              for f in (300.0, 600.0, 1200.0, 2400.0)]
+    # the error falls in steps (modes enter in groups: lateral pairs, axial bar modes)
+    assert max(errors[2:]) < 1e-3 < 10 * 1e-3 < min(errors[:2]), errors

@@ -1,0 +1,114 @@
+"""The condensed monodromy (solvers/stability.py, method "condensed"): for a system that
+declares its nonlinear DOFs, the Floquet multipliers against the Magnus monodromy on a fine grid
+and Hill's method, on a linear chain with one cubic spring and on the reduced coupled rotor."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance, solve_hb
+from thrustdyn.solvers.stability import (
+    CondensedMonodromy, floquet_multipliers_batch, floquet_multipliers_condensed,
+    floquet_multipliers_magnus, stability_method_for,
+)
+
+
+class CubicEndChain:
+    """n unit masses in a line, springs k between neighbours and to ground at mass 0, dampers c;
+    a cubic spring γ·x³ from the last mass to ground, the force on mass 0. Only the last DOF is
+    nonlinear (declared)."""
+
+    def __init__(self, n, k=1.0, c=0.02, gamma=0.5, force=0.05):
+        self.n_dof = n
+        self.mass_matrix = np.eye(n)
+        self.static_force = np.zeros(n)
+        self.excitation = np.zeros(n)
+        self.excitation[0] = force
+        K = np.zeros((n, n))
+        K[0, 0] += k
+        for i in range(n - 1):
+            K[np.ix_([i, i + 1], [i, i + 1])] += k * np.array([[1, -1], [-1, 1]])
+        K[n - 1, n - 1] += k
+        self.K, self.C, self.gamma = K, c * K, gamma
+        self.nonlinear_dofs = np.array([n - 1])
+
+    def internal_force(self, x, v):
+        f = self.K @ x + self.C @ v
+        f[-1] += self.gamma * x[-1] ** 3
+        S = x.shape[1]
+        kx = np.repeat(self.K[:, :, None], S, axis=2)
+        kx[-1, -1] += 3 * self.gamma * x[-1] ** 2
+        return f, kx, np.repeat(self.C[:, :, None], S, axis=2)
+
+    def gaps(self, x):
+        return np.zeros((0, x.shape[1]))
+
+
+def _match(a, b):
+    b = list(b)
+    worst = 0.0
+    for x in a:
+        j = int(np.argmin([abs(x - y) for y in b]))
+        worst = max(worst, abs(x - b.pop(j)))
+    return worst
+
+
+@pytest.mark.parametrize("n", [2, 6])
+def test_chain_against_magnus_and_hill(n):
+    sys_ = CubicEndChain(n)
+    w = 0.5
+    sol = solve_hb(sys_, w, harmonics=9)  # H = 9: Hill's truncated spectrum converged to 1e-8
+    hb = HarmonicBalance(sys_, FourierBasis(9, sol.n_samples))
+    y = np.r_[sol.q, w][None]
+    assert stability_method_for(hb, "auto") == "condensed"
+    ref = floquet_multipliers_magnus(hb, y, n_steps=600)[0]
+    rho = floquet_multipliers_condensed(hb, y)[0]
+    assert _match(rho, ref) < 1e-8
+    hill = floquet_multipliers_batch(hb, y, "hill")[0]
+    assert _match(rho, hill) < 1e-8
+    assert np.allclose(floquet_multipliers_batch(hb, y, "auto")[0], rho, atol=0)
+
+
+def test_linear_system_is_exact():
+    """With the cubic spring off, Φ = exp(A₀T) exactly whatever the steps."""
+    sys_ = CubicEndChain(4, gamma=0.0)
+    w = 0.7
+    sol = solve_hb(sys_, w, harmonics=3)
+    hb = HarmonicBalance(sys_, FourierBasis(3, sol.n_samples))
+    y = np.r_[sol.q, w][None]
+    rho = floquet_multipliers_condensed(hb, y, n_steps=16)[0]
+    A = np.zeros((8, 8))
+    A[:4, 4:] = np.eye(4)
+    A[4:, :4], A[4:, 4:] = -sys_.K, -sys_.C
+    exact = np.exp(np.linalg.eigvals(A) * 2 * math.pi / w)
+    assert _match(rho, exact) < 1e-12
+
+
+def test_reduced_coupled_rotor_against_fine_magnus(tmp_path_factory):
+    from support.coupled_rig import (
+        RIG_COLLAR_FACE_RADII_M, rig_collar_laws, rig_collar_nodes, rig_lateral_rotor,
+    )
+    from thrustdyn.models.coupled import CollarSpec, coupled_rotor, excitation_vector
+    from thrustdyn.models.coupled.reduced import reduce
+
+    laws = rig_collar_laws(600.0, cache_dir=tmp_path_factory.mktemp("cs"), n_positions=21,
+                           bearings=("decamillo-2",))
+    rotor = rig_lateral_rotor(journal_damping_Ns_m=2000.0)
+    node = rig_collar_nodes(rotor)[1]
+    full = coupled_rotor(rotor, {"b2": CollarSpec(node, RIG_COLLAR_FACE_RADII_M)},
+                         {"b2": laws["decamillo-2"][2]}, speed_rpm=14000.0,
+                         thrust_N={node: -5000.0})
+    e = (excitation_vector(full, "axial", node, 700.0)
+         + excitation_vector(full, "lateral_x", 8, 2000.0))
+    red = reduce(full, n_modes=8, excitation_N=e)
+    assert red.nonlinear_dofs.tolist() == [0, 1, 2]  # the collar's w, θx, θy
+    w = 2 * math.pi * 95.0
+    sol = solve_hb(red, w, harmonics=5)
+    hb = HarmonicBalance(red, FourierBasis(5, sol.n_samples))
+    y = np.r_[sol.q, w][None]
+    ref = floquet_multipliers_magnus(hb, y, n_steps=400)[0]
+    cm = CondensedMonodromy(hb)
+    assert _match(floquet_multipliers_condensed(hb, y, condensed=cm)[0], ref) < 1e-8
