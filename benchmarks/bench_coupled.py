@@ -26,6 +26,41 @@ def _rig(clearance_um, bearings):
     return coupled_rotor(rotor, specs, laws, speed_rpm=14000.0)
 
 
+def _timed(fn) -> float:
+    t0 = time.perf_counter()
+    fn()
+    return time.perf_counter() - t0
+
+
+class _CubicEndChain:
+    """n unit masses, unit springs between neighbours and to ground at both ends, dampers
+    0.02·K, a cubic spring on the last mass (its only nonlinear DOF, declared)."""
+
+    def __init__(self, n):
+        self.n_dof = n
+        self.mass_matrix = np.eye(n)
+        self.static_force = np.zeros(n)
+        self.excitation = np.zeros(n)
+        self.excitation[0] = 0.05
+        K = np.zeros((n, n))
+        K[0, 0] += 1.0
+        for i in range(n - 1):
+            K[np.ix_([i, i + 1], [i, i + 1])] += np.array([[1.0, -1.0], [-1.0, 1.0]])
+        K[n - 1, n - 1] += 1.0
+        self.K, self.C = K, 0.02 * K
+        self.nonlinear_dofs = np.array([n - 1])
+
+    def internal_force(self, x, v):
+        f = self.K @ x + self.C @ v
+        f[-1] += 0.5 * x[-1] ** 3
+        kx = np.repeat(self.K[:, :, None], x.shape[1], axis=2)
+        kx[-1, -1] += 1.5 * x[-1] ** 2
+        return f, kx, np.repeat(self.C[:, :, None], x.shape[1], axis=2)
+
+    def gaps(self, x):
+        return np.zeros((0, x.shape[1]))
+
+
 def run() -> list[dict]:
     from thrustdyn.models.coupled import AxialProbe, coupled_campbell, excitation_vector
     from thrustdyn.models.coupled.reduced import nonlinear_response, reduce
@@ -52,33 +87,46 @@ def run() -> list[dict]:
     t0 = time.perf_counter()
     r = nonlinear_response(red, (60.0, 270.0), AxialProbe(0, 0.12, 0.0), harmonics=5)
     t_nl = time.perf_counter() - t0
-    rows.append({"name": "nonlinear coupled FRF with stability (Magnus)", "value": t_nl,
-                 "unit": "s", "target": "<= 30 (>= 100 points)",
+    rows.append({"name": f"nonlinear coupled FRF with stability ({r.response.stability_method})",
+                 "value": t_nl, "unit": "s", "target": "<= 30 (>= 100 points)",
                  "note": f"{r.response.n_points} points, {red.n_dof} DOF, H = 5"})
 
-    # cost of stability per point vs DOFs (reduced systems with more modes), Hill and Magnus
-    from thrustdyn.solvers.continuation import frequency_response
+    # cost of stability per point vs DOFs: the Floquet multipliers of the same HB points by
+    # each method (condensed, Magnus, Hill), on reduced coupled systems with more and more
+    # modes (3 to 40 DOF: the collar's w, θx, θy are the nonlinear DOFs) at a 5 kN static
+    # load, and on a mass chain with one cubic spring (1 to 40 DOF)
+    from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance, solve_hb
+    from thrustdyn.solvers.stability import floquet_multipliers_batch
 
-    costs = {}
-    for n_modes in (0, 8, 18, 37):
-        sub = reduce(clr, n_modes=n_modes, excitation_N=e)
-        for method in ("none", "magnus", "hill"):
-            kw = dict(stability=method != "none")
-            if method != "none":
-                kw["stability_method"] = method
-            t0 = time.perf_counter()
-            fr = frequency_response(sub, (2 * math.pi * 90, 2 * math.pi * 130), harmonics=5,
-                                    ds_max=0.3, max_points=12, **kw)
-            costs[(sub.n_dof, method)] = (time.perf_counter() - t0) / fr.n_points
-    dofs = sorted({k[0] for k in costs})
-    for method in ("magnus", "hill"):
-        per = [costs[(n, method)] - costs[(n, "none")] for n in dofs]
-        # growth exponent of the stability cost between the second and the largest size
-        exponent = math.log(per[-1] / per[1]) / math.log(dofs[-1] / dofs[1])
-        rows.append({"name": f"stability cost per point vs DOFs ({method}): growth exponent",
-                     "value": float(exponent), "unit": "1",
-                     "target": "<= 1 up to 40 DOF (solvers/stability.py)",
-                     "note": ", ".join(f"{n}: {1e3 * p:.2f} ms" for n, p in zip(dofs, per))})
+    loaded = clr.with_changes(thrust_N={node: -5000.0})
+    systems = {"coupled": [reduce(loaded, n_modes=k, excitation_N=e) for k in (0, 4, 8, 18, 37)],
+               "chain": [_CubicEndChain(n) for n in (1, 2, 5, 10, 20, 40)]}
+    for family, subs in systems.items():
+        for method in ("condensed", "magnus", "hill"):
+            dofs, per = [], []
+            for sub in subs:
+                if method == "condensed" and sub.n_dof == 1:
+                    continue  # nothing to condense: Hill's method is the 1-DOF choice
+                if method == "hill" and sub.n_dof > 25:
+                    continue  # minutes per point
+                w = 2 * math.pi * (95.0 if family == "coupled" else 0.1)
+                sol = solve_hb(sub, w, harmonics=5)
+                hb = HarmonicBalance(sub, FourierBasis(5, sol.n_samples))
+                pts = np.repeat(np.r_[sol.q, w][None], 8, axis=0)
+                floquet_multipliers_batch(hb, pts[:1], method)  # one-off set-up (A0, caches)
+                best = min(_timed(lambda: floquet_multipliers_batch(hb, pts, method))
+                           for _ in range(3))
+                dofs.append(sub.n_dof)
+                per.append(best / len(pts))
+            i0 = next(i for i, n in enumerate(dofs) if n >= 10) if max(dofs) >= 10 else 0
+            exponent = math.log(per[-1] / per[i0]) / math.log(dofs[-1] / dofs[i0])
+            target = "<= 1 up to 40 DOF" if method == "condensed" else "(reported)"
+            load = "5 kN static load, bearing #2 at 600 µm" if family == "coupled" else ""
+            rows.append({"name": f"stability per point vs DOFs, {family} ({method}): growth "
+                                 f"exponent {dofs[i0]}-{dofs[-1]} DOF",
+                         "value": float(exponent), "unit": "1", "target": target,
+                         "note": (load + "; " if load else "")
+                         + ", ".join(f"{n}: {1e3 * p:.2f} ms" for n, p in zip(dofs, per))})
     return rows
 
 

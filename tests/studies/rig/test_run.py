@@ -240,3 +240,28 @@ def test_full_run_of_the_built_in_case(tmp_path):
         w = 2 * np.pi * case["frequency_Hz"]
         linear = 2 * 700.0 / abs(k - 213.0 * w**2 + 1j * c * w)
         assert case["peak_to_peak_at_zero_load_um"] * 1e-6 == pytest.approx(linear, rel=0.01)
+
+
+def test_coupled_stage_table_and_checks(quick):
+    """The coupled stage: a mode table per Table 4 case (kinds, participation in [0, 1]); its
+    decoupled bending frequencies (collar tilt springs on the lateral model) equal the lateral
+    stage's Table 6 'with tilting' values of the first case within 1 % (the two stages compute
+    the tilting stiffness independently: collar law vs finite differences of pad solves), and
+    without the tilt damping the coupled model gives those decoupled frequencies (1e-3)."""
+    data = quick["data"]["stages"]
+    coupled = data["coupled"]["summary"]
+    assert [c["study"] for c in coupled["cases"]] == ["load", "clearance", "temperature", "speed"]
+    for case in coupled["cases"]:
+        for m in case["modes"]:
+            assert m["kind"].split()[0] in ("axial", "bending", "mixed")
+            assert 0.0 <= m["axial_probe_participation"] <= 1.0
+    check = coupled["bending_check_Hz"]
+    lateral = data["lateral"]["summary"]["cases"][0]["bending_with_Hz"]
+    assert check["decoupled"] == pytest.approx(lateral, rel=1e-2)
+    assert check["coupled without tilt damping"] == pytest.approx(check["decoupled"], rel=1e-3)
+    assert min(check["coupled"]) > max(check["decoupled"][:1])  # the tilt damping stiffens
+    nl = coupled["nonlinear"]
+    assert set(nl) == {"axial force", "lateral force", "unbalance"}
+    lat = nl["lateral force"]["probe_harmonics_at_peak_m"]
+    assert lat[2] > 0 and nl["lateral force"]["stability_method"] == "condensed"
+    assert coupled["probe_spectrum"]["amplitude_at_m"]["1x"] == pytest.approx(lat[1], rel=0.05)
