@@ -423,8 +423,7 @@ def collar_coefficients(bearing, law: CollarFilmLaw, x_m: float, frequency_rad_s
     E_k = ±pad_plane_map (+ direct, − reverse; the sign cancels in the product).
     """
     from thrustdyn.bearing.reduced import _inertia
-    from thrustdyn.bearing.side_curve import restoring_pad_coefficients
-    from thrustdyn.pad import solve_pad_film
+    from thrustdyn.pad import pad_dynamic_coefficients, solve_pad_film
 
     omega = np.atleast_1d(np.asarray(frequency_rad_s, dtype=float))
     if np.any(omega < 0) or not np.all(np.isfinite(omega)):
@@ -447,9 +446,8 @@ def collar_coefficients(bearing, law: CollarFilmLaw, x_m: float, frequency_rad_s
                                      speed_rad_s=bearing.speed_rad_s,
                                      inlet_temperature_K=bearing.inlet_temperature_K,
                                      options=bearing.pad_options)
-                K, C = restoring_pad_coefficients(
-                    geometry, bearing.lubricant, sol, speed_rad_s=bearing.speed_rad_s,
-                    inlet_temperature_K=bearing.inlet_temperature_K, options=bearing.pad_options)
+                K, C = pad_dynamic_coefficients(geometry, bearing.lubricant, sol,
+                                                bearing.pad_options)
                 k_p = math.inf
                 if bearing.pivot is not None:
                     k_p = float(np.asarray(bearing.pivot.stiffness_N_m(sol.load_N)))

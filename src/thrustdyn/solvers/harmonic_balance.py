@@ -354,14 +354,21 @@ def linear_guess(system: MechanicalSystem, basis: FourierBasis, omega: float,
     f, kx, cv = system.internal_force(x_eq.reshape(n, 1), np.zeros((n, 1)))
     K, C = kx[:, :, 0], cv[:, :, 0]
     M = np.asarray(system.mass_matrix, dtype=float).reshape(n, n)
-    # f_e sin ωt + f_c cos ωt = Re((f_c − i f_e) e^{iωt}); x = Re(z e^{iωt}) = Re z cos − Im z sin
-    b = excitation_cos(system) - 1j * np.asarray(system.excitation, float).reshape(n)
-    z = np.linalg.solve(K - omega**2 * M + 1j * omega * C, b)
+    Z = K - omega**2 * M + 1j * omega * C
+    f_e, f_c = np.asarray(system.excitation, float).reshape(n), excitation_cos(system)
     q = np.zeros((basis.size, n))
     q[0] = x_eq
+    if not np.any(f_c):
+        # f_e sin ωt = Re(−i f_e e^{iωt}); z = Z⁻¹f_e, x = Im(z) cos ωt + Re(z) sin ωt
+        z = np.linalg.solve(Z, f_e)
+        cos, sin = z.imag, z.real
+    else:
+        # f_e sin ωt + f_c cos ωt = Re((f_c − i f_e) e^{iωt}); x = Re z cos ωt − Im z sin ωt
+        z = np.linalg.solve(Z, f_c - 1j * f_e)
+        cos, sin = z.real, -z.imag
     if basis.harmonics >= 1:
-        q[1] = z.real
-        q[2] = -z.imag
+        q[1] = cos
+        q[2] = sin
     return q.ravel()
 
 
