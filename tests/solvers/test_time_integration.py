@@ -213,13 +213,18 @@ def test_film_closure_stops_with_an_error():
         integrate(sys, (1.0, 1.0))
 
 
-def test_rk45_agrees_with_dop853():
+@pytest.mark.parametrize("method", ["LSODA", "Radau", "BDF", "RK45"])
+def test_every_method_agrees_with_dop853(method):
+    # the implicit methods take the analytic Jacobian from the system's df/dx, df/dv
     sys = Duffing()
     t_eval = np.linspace(0.0, 60.0, 7)
-    a = integrate(sys, (0.0, 60.0), SineExcitation(1.2), t_eval=t_eval, rtol=1e-10)
-    b = integrate(sys, (0.0, 60.0), SineExcitation(1.2), t_eval=t_eval, method="RK45", rtol=1e-10)
+    a = integrate(sys, (0.0, 60.0), SineExcitation(1.2), t_eval=t_eval, method="DOP853",
+                  rtol=1e-10)
+    b = integrate(sys, (0.0, 60.0), SineExcitation(1.2), t_eval=t_eval, method=method,
+                  rtol=1e-10)
     np.testing.assert_allclose(b.x_m, a.x_m, atol=1e-6)
-    assert a.method == "DOP853" and b.method == "RK45"
+    assert a.method == "DOP853" and b.method == method
+    assert integrate(sys, (0.0, 1.0)).method == "LSODA"  # the default
     with pytest.raises(InputError):
         integrate(sys, (0.0, 1.0), method="Euler")
 
@@ -236,3 +241,23 @@ def test_bad_time_integration_inputs_are_errors():
                          measure_cycles=2, max_cycles=12)
     with pytest.raises(InputError):
         stepped_sine(Duffing(), [])
+
+
+def test_lsoda_transient_matches_dop853_within_the_envelope_tolerance():
+    """The load-ramp transient of a loader-loaded one-mass model on film-like laws (an
+    overdamped squeeze mode much faster than the excitation): LSODA with the analytic Jacobian
+    against the explicit DOP853, both at rtol 1e-6, within 1e-3 of the peak-to-peak envelope,
+    in fewer right-hand-side calls."""
+    law = InverseSquareBearing.from_centred_stiffness(260e-6, 1.3e9, 1.1e6)
+    model = OneMassAxialModel(213.0, (law, law), static_load_N=0.0, excitation_N=700.0)
+    load = TrapezoidLoad(8e3, t_start_s=0.005, ramp_up_s=0.02, hold_s=0.01, ramp_down_s=0.02)
+    f = 150.0
+    t = np.linspace(0.0, load.end_s + 0.005, 600)
+    runs = {m: integrate(model, (0.0, t[-1]), SineExcitation(2 * np.pi * f), load_law=load,
+                         t_eval=t, method=m, rtol=1e-6, max_step=1 / (8 * f))
+            for m in ("DOP853", "LSODA")}
+    _, p2p = runs["DOP853"].envelope(1 / f)
+    envelope = float(p2p.max())
+    assert envelope > 1e-7  # a real vibration, not a static drift
+    assert np.max(np.abs(runs["LSODA"].x_m - runs["DOP853"].x_m)) <= 1e-3 * envelope
+    assert runs["LSODA"].n_rhs < runs["DOP853"].n_rhs

@@ -24,7 +24,8 @@ pad coefficients the side curves, the reduced coefficients and the collar tilt b
 """
 
 from thrustdyn.bearing.cache import ResultCache, cache_key, default_cache_dir
-from thrustdyn.bearing.compute import compute_curves
+from thrustdyn.bearing.checks import bearing_films_checks, curves_design_checks, side_solutions_checks
+from thrustdyn.bearing.compute import compute_curves, compute_curves_many
 from thrustdyn.bearing.condensation import (
     free_tilt_limit,
     frozen_tilt_limit,
@@ -50,6 +51,10 @@ __all__ = [
     "cache_key",
     "collar_tilting_stiffness",
     "compute_curves",
+    "bearing_films_checks",
+    "compute_curves_many",
+    "curves_design_checks",
+    "side_solutions_checks",
     "default_cache_dir",
     "equilibrium_position",
     "free_tilt_limit",

@@ -34,29 +34,17 @@ def solve_side_point(task) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
-        [W_pad [N], c_frozen_pad [N·s/m], c_free_pad [N·s/m], h_min [m], p_max [Pa], T_max [K]];
+        [W_pad [N], c_frozen_pad [N·s/m], c_free_pad [N·s/m], h_min [m], p_max [Pa], T_max [K],
+        Re_max [-]] (Re_max: the largest local Reynolds number ρΩrh/μ on the pad);
         c_frozen = −∂W/∂(dh/dt) at frozen tilt, c_free the free-tilt limit c0 of the pad's 3×3
         coefficients (c_frozen when ``with_free`` is False). A film the pad cannot carry
         (FilmClosureError) or where its solver does not converge (ConvergenceError) gives a row of
         NaN, which :func:`side_table_from_points` drops (the table is narrowed, never extrapolated
         over, and the film reported); any other error propagates.
     """
-    from thrustdyn.pad import solve_pad_film
-
     geometry, lubricant, film, speed, temperature, options, with_free, supply = task
-    run = dict(speed_rad_s=speed, inlet_temperature_K=temperature, options=options)
-    try:
-        sol = solve_pad_film(geometry, lubricant, film_m=film, **run)
-        if supply is not None:
-            if sol.flow_m3_s > supply.available_per_pad_m3_s(geometry.n_pads, options.carry_over):
-                return np.full(6, np.nan)  # starved: the load-driven branch (starved_branch)
-            if sol.cavitated.any():  # a cavity inside the film: the mass-conserving film
-                sol = solve_pad_film(geometry, lubricant, film_m=film, supply=supply,
-                                     initial_guess=sol, **run)
-            # else: supply >= demand without a cavity: the flooded solution is the supplied one
-    except (FilmClosureError, ConvergenceError):
-        return np.full(6, np.nan)
-    return point_row(geometry, lubricant, sol, options, with_free)
+    return solve_side_run((geometry, lubricant, (film,), speed, temperature, options, with_free,
+                           supply))[0]
 
 
 def point_row(geometry, lubricant, sol, options, with_free: bool) -> np.ndarray:
@@ -78,7 +66,7 @@ def point_row(geometry, lubricant, sol, options, with_free: bool) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
-        [W_pad, c_frozen_pad, c_free_pad, h_min, p_max, T_max] (units as
+        [W_pad, c_frozen_pad, c_free_pad, h_min, p_max, T_max, Re_max] (units as
         :func:`solve_side_point`).
     """
     from thrustdyn.pad import pad_dynamic_coefficients
@@ -89,7 +77,99 @@ def point_row(geometry, lubricant, sol, options, with_free: bool) -> np.ndarray:
         c_free = free_tilt_limit(K, C)[1]
     else:
         c_free = c_frozen
-    return np.array([sol.load_N, c_frozen, c_free, sol.h_min_m, sol.p_max_Pa, sol.T_max_K])
+    return np.array([sol.load_N, c_frozen, c_free, sol.h_min_m, sol.p_max_Pa, sol.T_max_K,
+                     sol.Re_max])
+
+
+def solve_side_run(task) -> np.ndarray:
+    """Pad outputs along a run of neighbouring pivot films, each solve warm-started from the
+    previous film's solution (picklable task of :func:`parallel_map`).
+
+    The warm start carries the tilts, the temperature field and the cavitation set
+    (``solve_pad_film(initial_guess=...)``); the converged solutions do not depend on it
+    beyond the solver's tolerances. The films are solved from the one nearest the middle of
+    the run's float outwards (towards thinner or thicker films), so each start is the
+    neighbour already solved. With a supply, each film's flooded solution (the warm start of
+    the next film) decides as in :func:`solve_side_point`: a NaN row where its demand exceeds
+    the oil reaching the pad, the mass-conserving film where it has a cavity.
+
+    Parameters
+    ----------
+    task : tuple
+        (geometry, lubricant, films_m, speed_rad_s, inlet_temperature_K, options, with_free,
+        supply), films_m a tuple of neighbouring films [m] in the order to solve them
+        (:func:`run_tasks`), supply an OilSupply or None (flooded).
+
+    Returns
+    -------
+    numpy.ndarray
+        (len(films_m), 7) rows of :func:`solve_side_point`, in the order of ``films_m``;
+        a row of NaN where the pad cannot carry the film or its solver does not converge
+        (the next film then starts from the last solved one).
+    """
+    from thrustdyn.pad import solve_pad_film
+
+    geometry, lubricant, films, speed, temperature, options, with_free, supply = task
+    run = dict(speed_rad_s=speed, inlet_temperature_K=temperature, options=options)
+    rows = np.full((len(films), 7), np.nan)
+    guess = None
+    for k, film in enumerate(films):
+        try:
+            sol = solve_pad_film(geometry, lubricant, film_m=film, initial_guess=guess, **run)
+            guess = sol
+            if supply is not None:
+                if sol.flow_m3_s > supply.available_per_pad_m3_s(geometry.n_pads,
+                                                                 options.carry_over):
+                    continue  # starved: the load-driven branch (starved_branch)
+                if sol.cavitated.any():  # a cavity inside the film: the mass-conserving film
+                    sol = solve_pad_film(geometry, lubricant, film_m=film, supply=supply,
+                                         initial_guess=sol, **run)
+                # else: supply >= demand without a cavity: the flooded solution is the supplied one
+        except (FilmClosureError, ConvergenceError):
+            continue
+        rows[k] = point_row(geometry, lubricant, sol, options, with_free)
+    return rows
+
+
+def run_tasks(bearing, geometry, films_m, with_free: bool, n_runs: int) -> list:
+    """Tasks of :func:`solve_side_run`: the films cut into n_runs runs of neighbours.
+
+    Each run is ordered from its film nearest the middle of the table outwards, so that the
+    warm starts go from the easier (thicker, lightly loaded) film to the harder one.
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        Lubricant, operating point, pad options and oil supply.
+    geometry : PadGeometry
+        The side's pads.
+    films_m : array_like
+        Ascending pivot films [m].
+    with_free : bool
+        Also compute the free-tilt damping.
+    n_runs : int
+        Number of runs (>= 1; at most one per film).
+
+    Returns
+    -------
+    tasks : list of tuple
+    order : list of numpy.ndarray
+        Per task, the indices into films_m of its films, in the task's order.
+    """
+    films = np.asarray(films_m, dtype=float)
+    n_runs = max(1, min(int(n_runs), films.size))
+    mid = 0.5 * (films[0] + films[-1])
+    tasks, order = [], []
+    for idx in np.array_split(np.arange(films.size), n_runs):
+        if idx.size == 0:
+            continue
+        if abs(films[idx[-1]] - mid) < abs(films[idx[0]] - mid):
+            idx = idx[::-1]  # start next to the middle
+        order.append(idx)
+        tasks.append((geometry, bearing.lubricant, tuple(float(h) for h in films[idx]),
+                      bearing.speed_rad_s, bearing.inlet_temperature_K, bearing.pad_options,
+                      with_free, bearing.oil_supply))
+    return tasks, order
 
 
 STARVED_LOAD_RATIO = 0.75
@@ -146,7 +226,7 @@ def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[n
     try:
         sol = solve_pad_film(geometry, bearing.lubricant, film_m=film_m, **run)
     except (FilmClosureError, ConvergenceError):
-        return np.empty(0), np.empty((0, 6))
+        return np.empty(0), np.empty((0, 7))
     w0, w, h = sol.load_N, sol.load_N, sol.film_pivot_m
     while True:
         w *= STARVED_LOAD_RATIO
@@ -165,7 +245,7 @@ def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[n
         h = sol.film_pivot_m
         films.append(h)
         rows.append(row)
-    return np.asarray(films), np.asarray(rows).reshape(-1, 6)
+    return np.asarray(films), np.asarray(rows).reshape(-1, 7)
 
 
 def solved_run(films: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -242,7 +322,7 @@ def side_table_from_points(geometry, films_m, points: np.ndarray, pivot=None,
     films_m : array_like
         Ascending pivot films [m].
     points : numpy.ndarray
-        (n_films, 6) rows of :func:`solve_side_point`.
+        (n_films, 7) rows of :func:`solve_side_point` (6 columns: no Re_max).
     pivot : PivotModel, optional
         Pivot compliance (None: rigid).
     tilt_mode : {"free", "frozen"}
@@ -285,5 +365,6 @@ def side_table_from_points(geometry, films_m, points: np.ndarray, pivot=None,
         damping_frozen_N_s_m=n * points[keep, 1] * damping_factor[keep],
         damping_free_N_s_m=n * points[keep, 2] * damping_factor[keep], h_min_m=points[keep, 3],
         p_max_Pa=points[keep, 4], T_max_K=points[keep, 5], n_pads=n,
+        Re_max=points[keep, 6] if points.shape[1] > 6 else None,
     )
     return table.with_damping(tilt_mode)

@@ -16,14 +16,33 @@ from typing import Optional
 import typer
 
 from thrustdyn.cli.common import (
-    JSON_OPTION, OUT_OPTION, emit_json, parse_float_list, prepare_out, run_guarded,
+    JSON_OPTION, OUT_OPTION, STRICT_OPTION, conclude, emit_json, parse_float_list, prepare_out,
+    run_guarded, warnings_attrs,
 )
 from thrustdyn.errors import InputError
 from thrustdyn.units import m_to_um
 
 
 def parse_pair(field: str, raw: str) -> tuple[float, float]:
-    """'K1,K2' -> (K1, K2) floats."""
+    """'K1,K2' -> (K1, K2) floats.
+
+    Parameters
+    ----------
+    field : str
+        Option name reported by InputError.
+    raw : str
+        Comma list of exactly two numbers (in the option's unit).
+
+    Returns
+    -------
+    tuple of float
+        (K1, K2), bearings #1 and #2.
+
+    Raises
+    ------
+    InputError
+        Unless raw holds exactly two numbers.
+    """
     values = parse_float_list(field, raw)
     if len(values) != 2:
         raise InputError(field, raw, "give two values 'K1,K2' (bearing #1, bearing #2)")
@@ -31,12 +50,35 @@ def parse_pair(field: str, raw: str) -> tuple[float, float]:
 
 
 def run_all_studies(isothermal, workers, json_output, out):
-    """Tables 5 and 6 over the four Table 4 studies, tilting stiffness from the bearing layer."""
-    from thrustdyn.studies.table4_tilting import table4_tilting_study
+    """Tables 5 and 6 over the four Table 4 studies, tilting stiffness from the bearing layer.
+
+    Parameters
+    ----------
+    isothermal : bool
+        Pad films without the energy equation.
+    workers : int or None
+        Processes for the pad solves.
+    json_output : bool
+        Print the result as JSON (else one text line per study).
+    out : Path or None
+        Folder for ``tilting_study.nc`` (None: nothing written).
+
+    Returns
+    -------
+    dict
+        ``thermal`` and ``studies``: per study its title, paper section, speed [rpm],
+        clearance [µm], tilting stiffness of bearings #1, #2 [N·m/rad] (None when not
+        installed), bending frequencies without and with tilting [Hz] and whirl directions;
+        ``warnings`` (design checks of the pad solutions behind the tilting stiffness);
+        ``files`` when written.
+    """
+    from thrustdyn.studies.table4_tilting import table4_tilting_study, tilting_design_checks
     from thrustdyn.pad.options import PadSolverOptions
 
-    study = table4_tilting_study(pad_options=PadSolverOptions(thermal=not isothermal),
-                                 workers=workers)
+    options = PadSolverOptions(thermal=not isothermal)
+    study = table4_tilting_study(pad_options=options, workers=workers)
+    found = [line for entry, pair in zip(study.studies, study.stiffness)
+             for line in tilting_design_checks(entry, pair, options)]
     rows = []
     for entry, pair, effect in zip(study.studies, study.stiffness, study.effects):
         rows.append({
@@ -46,12 +88,13 @@ def run_all_studies(isothermal, workers, json_output, out):
             "frequency_without_tilting_Hz": effect.frequency_without_Hz,
             "frequency_with_tilting_Hz": effect.frequency_with_Hz,
             "whirl": list(effect.with_tilting.whirl)})
-    result = {"thermal": not isothermal, "studies": rows}
+    result = {"thermal": not isothermal, "studies": rows, "warnings": found}
     if out is not None:
         from thrustdyn.netcdf import save_dataset
 
         out = prepare_out(out)
-        result["files"] = [str(save_dataset(study.to_dataset(), out / "tilting_study.nc"))]
+        ds = study.to_dataset().assign_attrs(**warnings_attrs(found))
+        result["files"] = [str(save_dataset(ds, out / "tilting_study.nc"))]
     if json_output:
         emit_json(result)
     else:
@@ -65,6 +108,47 @@ def run_all_studies(isothermal, workers, json_output, out):
 
 def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, tilting_raw,
                  from_bearings, isothermal, workers, json_output, out):
+    """Campbell diagram and first bending modes of the rig rotor for one Table 4 study.
+
+    Parameters
+    ----------
+    study_name : str
+        Table 4 study ('axial load', 'axial clearance', 'oil temperature', 'shaft speed' or
+        1-4).
+    speed_min_rpm, speed_max_rpm : float
+        Speed range of the Campbell diagram [rpm].
+    n_speeds : int
+        Number of speeds.
+    n_modes : int
+        Modes per speed.
+    tilting_raw : str or None
+        Collar tilting stiffness 'K1,K2' of bearings #1, #2 [N·m/rad].
+    from_bearings : bool
+        Tilting stiffness from the bearing layer at the study's zero-load equilibrium
+        (exclusive with tilting_raw; neither: no tilting stiffness).
+    isothermal : bool
+        With from_bearings: pad films without the energy equation.
+    workers : int or None
+        Processes for the pad solves.
+    json_output : bool
+        Print the result as JSON (else a text summary).
+    out : Path or None
+        Folder for campbell.nc, modes.nc, bending_table.nc and the figures.
+
+    Returns
+    -------
+    dict
+        The study, journal stiffness [N/m], tilting stiffness [N·m/rad] and its source,
+        rotor mass [kg], the Campbell diagram (speeds [rpm], frequencies [Hz], whirl and
+        damping ratios), the modes at the study speed and the bending table (frequencies
+        without/with tilting [Hz], increase [%]), ``warnings`` (design checks of the pad
+        solutions behind a tilting stiffness from the bearings); ``files`` when written.
+
+    Raises
+    ------
+    InputError
+        If both tilting_raw and from_bearings are given.
+    """
     from thrustdyn.case import build_rig_rotor, rig_nodes_for
     from thrustdyn.models.lateral import campbell_diagram
     from thrustdyn.parameter_sets import RIG_ROTOR, get_table4_study
@@ -74,13 +158,18 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
     if tilting_raw is not None and from_bearings:
         raise InputError("--from-bearings", True, "give either it or --tilting-stiffness-Nm-rad")
     stiffness_detail = None
+    found: list[str] = []
     if tilting_raw is not None:
         tilting = parse_pair("tilting_stiffness_Nm_rad", tilting_raw)
         source = "given"
     elif from_bearings:
         from thrustdyn.pad.options import PadSolverOptions
 
-        pair = study_tilting_stiffness(study, PadSolverOptions(thermal=not isothermal), workers)
+        from thrustdyn.studies.table4_tilting import tilting_design_checks
+
+        options = PadSolverOptions(thermal=not isothermal)
+        pair = study_tilting_stiffness(study, options, workers)
+        found = tilting_design_checks(study, pair, options)
         tilting = tuple(0.0 if s is None else s.total_Nm_rad for s in pair)
         stiffness_detail = [None if s is None else {
             "direct_Nm_rad": s.direct_Nm_rad, "reverse_Nm_rad": s.reverse_Nm_rad,
@@ -114,6 +203,7 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
             "frequency_without_tilting_Hz": effect.frequency_without_Hz,
             "frequency_with_tilting_Hz": effect.frequency_with_Hz,
             "increase_percent": effect.increase_percent},
+        "warnings": found,
     }
     if out is not None:
         _write_outputs(prepare_out(out), rotor, campbell, effect, nodes, study, tilting, result)
@@ -138,7 +228,7 @@ def _write_outputs(out: Path, rotor, campbell, effect, nodes, study, tilting, re
     from thrustdyn.plots.lateral import plot_campbell, plot_mode_shapes, plot_rotor_model
 
     attrs = {"study": study.title, "tilting_stiffness_Nm_rad_1": tilting[0],
-             "tilting_stiffness_Nm_rad_2": tilting[1]}
+             "tilting_stiffness_Nm_rad_2": tilting[1], **warnings_attrs(result["warnings"])}
     for name, ds in (("campbell.nc", campbell.to_dataset()),
                      ("modes.nc", effect.with_tilting.to_dataset()),
                      ("bending_table.nc", effect.to_dataset())):
@@ -160,6 +250,13 @@ def _write_outputs(out: Path, rotor, campbell, effect, nodes, study, tilting, re
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``campbell`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("campbell")
     def campbell_command(
         study: str = typer.Option("axial load", "--study",
@@ -184,11 +281,14 @@ def register(app: typer.Typer) -> None:
                  "without it for the four Table 4 studies"),
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Campbell diagram (with the 1X line) and the first bending modes of the rig rotor,
         with and without the collar tilting stiffness (paper Figs. 21-22, Tables 5-6)."""
         if all_studies:
-            run_guarded(run_all_studies, isothermal, workers, json_output, out)
-            return
-        run_guarded(run_campbell, study, speed_min_rpm, speed_max_rpm, n_speeds, modes,
-                    tilting_stiffness, from_bearings, isothermal, workers, json_output, out)
+            result = run_guarded(run_all_studies, isothermal, workers, json_output, out)
+        else:
+            result = run_guarded(run_campbell, study, speed_min_rpm, speed_max_rpm, n_speeds,
+                                 modes, tilting_stiffness, from_bearings, isothermal, workers,
+                                 json_output, out)
+        conclude(result["warnings"], strict)

@@ -17,11 +17,15 @@ from thrustdyn.cli.common import (
     FLOW_OPTION,
     JSON_OPTION,
     OUT_OPTION,
+    STRICT_OPTION,
+    check_out,
+    conclude,
     emit_json,
     prepare_out,
     progress_enabled,
     parse_float_list,
     run_guarded,
+    warnings_attrs,
 )
 from thrustdyn.units import m_to_um
 
@@ -39,12 +43,61 @@ def _file_tag(point: dict) -> str:
 def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperatures_C, lubricant, isothermal,
                positions, workers, tilt_mode, edge_fraction, tilting, use_cache, json_output, out,
                flow_l_min=None):
-    from thrustdyn.bearing import collar_tilting_stiffness, compute_curves, zero_load_equilibrium
+    """Bearing curves and zero-load equilibrium for every combination of the given values.
+
+    Parameters
+    ----------
+    bearing_name : str
+        Named pad set (both sides unless reverse_name).
+    reverse_name : str or None
+        Named pad set of the reverse side.
+    clearances : list of float
+        Total axial floats cl [µm].
+    speeds : list of float
+        Collar speeds [rpm].
+    inlet_temperatures_C : list of float
+        Oil inlet temperatures [°C].
+    lubricant : str
+        Named lubricant.
+    isothermal : bool
+        Pad films without the energy equation.
+    positions : int
+        Collar positions over the float.
+    workers : int or None
+        Processes for the pad solves.
+    tilt_mode : str
+        Damping with 'free' (massless) or 'frozen' pad tilt.
+    edge_fraction : float
+        Smallest film of the table, as a fraction of cl [-].
+    tilting : bool
+        Also the collar tilting stiffness at the zero-load equilibrium.
+    use_cache : bool
+        Use the on-disk bearing cache.
+    json_output : bool
+        Print the result as JSON (else one text line per point).
+    out : Path or None
+        Folder for one NetCDF per point and the forces, damping and stiffness figures.
+    flow_l_min : float or None
+        Oil supply of each bearing [l/min], split equally between its sides (None: flooded).
+
+    Returns
+    -------
+    dict
+        ``points``: per combination its inputs, the table range [µm], the zero-load
+        equilibrium (x [µm], stiffness [N/m], damping [N·s/m], side loads [N]), the tilting
+        stiffness [N·m/rad] when asked and the NetCDF path when written.
+    """
+    from thrustdyn.bearing import (
+        collar_tilting_stiffness,
+        compute_curves,
+        curves_design_checks,
+        zero_load_equilibrium,
+    )
     from thrustdyn.case import build_bearing
     from thrustdyn.io.jsonable import to_jsonable
     from thrustdyn.pad.options import PadSolverOptions
 
-    out = prepare_out(out)
+    check_out(out)
     options = PadSolverOptions(thermal=not isothermal)
     progress = progress_enabled(json_output)
     points, family, labels = [], [], []
@@ -77,10 +130,16 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
                 "direct_Nm_rad": tilt.direct_Nm_rad, "reverse_Nm_rad": tilt.reverse_Nm_rad,
                 "total_Nm_rad": tilt.total_Nm_rad, "x_um": m_to_um(tilt.x_m)}
         label = _label(point, varied) if varied else ""
+        # the design checks at the operating point the result describes (zero-load equilibrium)
+        point["warnings"] = curves_design_checks(
+            curves, eq.x_m, where=f"{bearing_name} {_label(point, ['clearance_um', 'speed_rpm', 'inlet_temperature_C'])}, "
+            f"at the zero-load equilibrium")
         if out is not None:
             from thrustdyn.netcdf import save_dataset
 
-            path = save_dataset(curves.to_dataset(), out / f"curves_{_file_tag(point)}.nc")
+            out = prepare_out(out)
+            path = save_dataset(curves.to_dataset().assign_attrs(**warnings_attrs(point["warnings"])),
+                                out / f"curves_{_file_tag(point)}.nc")
             point["netcdf"] = str(path)
         points.append(point)
         family.append(curves)
@@ -100,7 +159,7 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
         for name, fig in figures.items():
             fig.savefig(out / name, dpi=120)
             plt.close(fig)
-    result = {"points": points}
+    result = {"points": points, "warnings": [w for point in points for w in point["warnings"]]}
     if json_output:
         emit_json(to_jsonable(result))
     else:
@@ -118,6 +177,13 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``curves`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("curves")
     def curves_command(
         bearing: str = typer.Option("decamillo-2", "--bearing", help="Named pad set (both sides)"),
@@ -141,6 +207,7 @@ def register(app: typer.Typer) -> None:
         flow_l_min: Optional[float] = FLOW_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Per-side loads, net force F(x), squeeze damping C(x) vs collar position; zero-load
         equilibrium with its stiffness, damping and collar tilting stiffness."""
@@ -151,4 +218,5 @@ def register(app: typer.Typer) -> None:
                 lubricant, isothermal, positions, workers, tilt_mode, edge_fraction, tilting,
                 cache, json_output, out, flow_l_min)
 
-        run_guarded(_run)
+        result = run_guarded(_run)
+        conclude(result["warnings"], strict)

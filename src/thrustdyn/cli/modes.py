@@ -12,7 +12,19 @@ from typing import List, Optional
 
 import typer
 
-from thrustdyn.cli.common import FLOW_OPTION, JSON_OPTION, OUT_OPTION, emit_json, prepare_out, run_guarded
+from thrustdyn.cli.common import (
+    FLOW_OPTION,
+    JSON_OPTION,
+    OUT_OPTION,
+    STRICT_OPTION,
+    case_with_options,
+    check_out,
+    conclude,
+    emit_json,
+    prepare_out,
+    run_guarded,
+    warnings_attrs,
+)
 from thrustdyn.units import kn_to_n, m_to_um
 
 
@@ -25,7 +37,29 @@ def _laws(case, spec, progress: bool, **curve_options):
 
 
 def run_stiffness_study(case, laws, load, out, result):
-    """The rig chain study (studies/chain_stiffness.py) on the case's two bearings."""
+    """The rig chain study (studies/chain_stiffness.py) on the case's two bearings.
+
+    Support stiffness from 1e7 to 1e11 N/m (17 values, geometric).
+
+    Parameters
+    ----------
+    case : Case
+        The case.
+    laws : Mapping[str, AxialForceLaw]
+        Bearing name -> force law.
+    load : float or None
+        Static load [N] (None: the case's).
+    out : Path or None
+        Folder for chain_stiffness.nc and chain_stiffness.png.
+    result : dict
+        Updated in place: ``stiffness_study`` (support and pivot stiffness [N/m], natural
+        frequency [Hz], damping ratio, effective stiffness [N/m], rigid frequency [Hz] and
+        damping ratio) and ``files``.
+
+    Returns
+    -------
+    ChainStiffnessStudy
+    """
     import numpy as np
 
     from thrustdyn.studies.chain_stiffness import chain_stiffness_study
@@ -59,12 +93,49 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
               out: Path | None, stiffness_study: bool = False, positions: int = 41,
               workers: int | None = None, resonate_at_Hz: list[float] | None = None,
               flow_l_min: float | None = None) -> dict:
+    """Linearised axial modes of the case's chain at its static equilibrium.
+
+    Parameters
+    ----------
+    case_name : str
+        Case file or built-in case.
+    rig_chain : bool
+        Without a [chain] table, use the rig chain preset instead of the one-mass model.
+    load_kN : float or None
+        Static load [kN] (None: the case's).
+    json_output : bool
+        Print the result as JSON (else a text table).
+    out : Path or None
+        Folder for modes.nc, equilibrium.nc, modes.png (and the stiffness study).
+    stiffness_study : bool, optional
+        Also run :func:`run_stiffness_study`.
+    positions : int, optional
+        Collar positions of the bearing curves.
+    workers : int, optional
+        Processes for the bearing curves.
+    resonate_at_Hz : list of float, optional
+        Frequencies f [Hz]: report the stiffness k = m·(2πf)² [N/m] the shaft must see.
+    flow_l_min : float, optional
+        Oil supply of each bearing [l/min], split equally between its sides (None: the case's).
+
+    Returns
+    -------
+    dict
+        Case, chain kind, static load [N], DOF names, the equilibrium (displacements [m],
+        film positions [m], forces [N], stiffness [N/m], smallest film [m]), the mode
+        records, the undamped frequencies [Hz]; ``files``, ``stiffness_study`` and
+        ``stiffness_to_resonate_N_m`` when asked.
+    """
     from thrustdyn.cli.common import progress_enabled
     from thrustdyn.case import case_with_flow, load_case
     from thrustdyn.solvers.linear import linear_modes_at
     from thrustdyn.studies.chain_stiffness import case_chain, case_chain_spec
 
-    case = case_with_flow(load_case(case_name), flow_l_min)
+    from thrustdyn.case import system_design_checks
+
+    case = case_with_options(case_with_flow(load_case(case_name), flow_l_min),
+                             {"--load-kN": ("operating.static_load_kN", load_kN)})
+    check_out(out)
     spec = case_chain_spec(case, rig_chain)
     laws = _laws(case, spec, progress_enabled(json_output), n_positions=positions, workers=workers)
     load = None if load_kN is None else kn_to_n(load_kN)
@@ -86,14 +157,16 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
         },
         "modes": modes.as_records(),
         "undamped_frequency_Hz": modes.undamped_frequency_Hz.tolist(),
+        "warnings": system_design_checks(chain, laws, chain.equilibrium_state),
     }
     out = prepare_out(out)
     if out is not None:
         from thrustdyn.netcdf import save_dataset
         from thrustdyn.plots.chain import plot_chain_modes
 
-        save_dataset(modes.to_dataset(), out / "modes.nc")
-        save_dataset(eq.to_dataset(), out / "equilibrium.nc")
+        found = warnings_attrs(result["warnings"])
+        save_dataset(modes.to_dataset().assign_attrs(**found), out / "modes.nc")
+        save_dataset(eq.to_dataset().assign_attrs(**found), out / "equilibrium.nc")
         plot_chain_modes(modes, f"Axial modes, {case.name}").savefig(out / "modes.png", dpi=120)
         result["files"] = [str(out / n) for n in ("modes.nc", "equilibrium.nc", "modes.png")]
     study = run_stiffness_study(case, laws, load, out, result) if stiffness_study else None
@@ -135,6 +208,13 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``modes`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("modes")
     def modes(
         case: str = typer.Option("decamillo-rig", "--case", help="Case file or built-in case."),
@@ -156,7 +236,10 @@ def register(app: typer.Typer) -> None:
         flow_l_min: Optional[float] = FLOW_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Linearised axial modes (frequency Hz, damping ratio, shape) at the static equilibrium."""
-        run_guarded(run_modes, case, rig_chain, load_kN, json_output, out, stiffness_study,
-                    positions, workers, resonate_at_Hz, flow_l_min=flow_l_min)
+        result = run_guarded(run_modes, case, rig_chain, load_kN, json_output, out,
+                             stiffness_study, positions, workers, resonate_at_Hz,
+                             flow_l_min=flow_l_min)
+        conclude(result["warnings"], strict)

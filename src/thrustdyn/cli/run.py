@@ -15,6 +15,8 @@ import typer
 
 from thrustdyn.cli.common import (
     JSON_OPTION,
+    STRICT_OPTION,
+    check_out,
     emit_json,
     prepare_out,
     progress_enabled,
@@ -23,7 +25,18 @@ from thrustdyn.cli.common import (
 
 
 def parse_stages(raw: str | None) -> list[str] | None:
-    """'a,b' -> ['a', 'b'] (None: every stage)."""
+    """'a,b' -> ['a', 'b'] (None: every stage).
+
+    Parameters
+    ----------
+    raw : str or None
+        Comma list of stage names (empty items dropped).
+
+    Returns
+    -------
+    list of str or None
+        The names, or None when raw is None.
+    """
     if raw is None:
         return None
     return [part.strip() for part in raw.split(",") if part.strip()]
@@ -31,6 +44,29 @@ def parse_stages(raw: str | None) -> list[str] | None:
 
 def run_main(case_name: str, out: Path, quick: bool, stages_raw: str | None,
              workers: int | None, json_output: bool) -> dict:
+    """The main job: the rig simulation's stages on a case, data + figures + report.
+
+    Parameters
+    ----------
+    case_name : str
+        Case file (TOML) or built-in case name.
+    out : Path
+        Output folder.
+    quick : bool
+        Small grids (a fast first look, not converged).
+    stages_raw : str or None
+        Comma list of stages (None: all).
+    workers : int or None
+        Processes (None: all cores).
+    json_output : bool
+        Print the summary as JSON (else two lines); progress messages go to stderr.
+
+    Returns
+    -------
+    dict
+        Case, out, quick, per-stage results, the stages computed and read back, the report
+        paths and the elapsed time [s].
+    """
     import time
 
     from thrustdyn.case import load_case
@@ -39,10 +75,12 @@ def run_main(case_name: str, out: Path, quick: bool, stages_raw: str | None,
     t0 = time.perf_counter()
     case = load_case(case_name)
     stages = check_stages(parse_stages(stages_raw))
-    out = prepare_out(out)
+    check_out(out)
+    # every input is validated (case, stages, workers, settings) before the folder is made
     sim = RigSimulation(case, out, quick=quick, workers=workers,
                         progress=progress_enabled(json_output),
                         log=lambda message: typer.echo(message, err=True))
+    out = prepare_out(out)
     results = sim.run_all(stages)
     report = out / "report.html"
     summary = {
@@ -51,6 +89,7 @@ def run_main(case_name: str, out: Path, quick: bool, stages_raw: str | None,
         "computed": sim.computed, "reused": sim.reused,
         "report": {"markdown": str(out / "report.md"), "html": str(report)},
         "seconds": time.perf_counter() - t0,
+        "warnings": [f"[{name}] {line}" for name, res in results.items() for line in res.warnings],
     }
     if json_output:
         emit_json(summary)
@@ -63,6 +102,13 @@ def run_main(case_name: str, out: Path, quick: bool, stages_raw: str | None,
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``run`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("run")
     def run_command(
         case: str = typer.Option("decamillo-rig", "--case",
@@ -79,6 +125,11 @@ def register(app: typer.Typer) -> None:
         workers: int | None = typer.Option(None, "--workers",
                                               help="Processes (default: all cores)."),
         json_output: bool = JSON_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """The main job: every stage of the paper's chain on a case, data + figures + report."""
-        run_guarded(run_main, case, out, quick, stages, workers, json_output)
+        summary = run_guarded(run_main, case, out, quick, stages, workers, json_output)
+        if strict and summary["warnings"]:  # the stage lines already printed each warning
+            typer.echo(f"error: --strict: {len(summary['warnings'])} design-check "
+                       "warning(s) in this run (see the report)", err=True)
+            raise typer.Exit(code=2)

@@ -12,10 +12,37 @@ from typing import Optional
 
 import typer
 
-from thrustdyn.cli.common import JSON_OPTION, emit_json, progress_enabled, run_guarded
+from thrustdyn.cli.common import (
+    JSON_OPTION, STRICT_OPTION, conclude, emit_json, progress_enabled, run_guarded,
+)
 
 
 def run_study_command(file, out, dask, workers, figures, json_output):
+    """Run a grid or Monte Carlo study file and print or return its summary.
+
+    Parameters
+    ----------
+    file : str
+        Study file (TOML) or built-in study name.
+    out : Path
+        Output folder (point records, study.nc, figures).
+    dask : str or None
+        'local:N' or a scheduler address 'tcp://HOST:PORT' (checked before the study is
+        read); None: local processes.
+    workers : int or None
+        Local processes (None: the CPUs; 1: serial).
+    figures : bool
+        Write the study's PNG figures into out.
+    json_output : bool
+        Print the result as JSON (else a text summary).
+
+    Returns
+    -------
+    dict
+        The summary of ``thrustdyn.studies.results.run_study`` without its dataset (points,
+        computed, reused, runner, seconds, probabilities, statistics, ranges, netcdf,
+        warnings), with ``figures`` when written.
+    """
     from thrustdyn.studies.execution import parse_dask
     from thrustdyn.studies.results import run_study
     from thrustdyn.studies.study_file import load_study
@@ -24,6 +51,9 @@ def run_study_command(file, out, dask, workers, figures, json_output):
     study = load_study(file)
     result = run_study(study, out, dask=dask, workers=workers,
                        progress=progress_enabled(json_output))
+    if result["reused"]:  # on stderr, also with --json
+        typer.echo(f"{study.name}: reused {result['reused']} of {result['points']} stored "
+                   f"points from {Path(out) / 'points'}", err=True)
     ds = result.pop("dataset")
     if figures and ds is not None:
         import matplotlib.pyplot as plt
@@ -55,6 +85,13 @@ def run_study_command(file, out, dask, workers, figures, json_output):
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``study`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("study")
     def study_command(
         file: str = typer.Argument(..., help="Study file (TOML) or built-in study name"),
@@ -66,8 +103,10 @@ def register(app: typer.Typer) -> None:
             None, "--workers", help="Local processes (default: the CPUs; 1: serial)"),
         figures: bool = typer.Option(True, "--figures/--no-figures", help="Write PNG figures"),
         json_output: bool = JSON_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Grid or Monte Carlo study over case fields: one record per point in OUT/points
         (a re-run reuses them), the results in OUT/study.nc with maps or histograms and
         sensitivity indices."""
-        run_guarded(run_study_command, file, out, dask, workers, figures, json_output)
+        result = run_guarded(run_study_command, file, out, dask, workers, figures, json_output)
+        conclude(result["warnings"], strict)

@@ -15,12 +15,74 @@ import numpy as np
 import typer
 
 from thrustdyn.units import hz_to_rad_s, kn_to_n, m_to_um
-from thrustdyn.cli.common import FLOW_OPTION, JSON_OPTION, OUT_OPTION, emit_json, prepare_out, progress_enabled, run_guarded
+from thrustdyn.cli.common import (
+    FLOW_OPTION,
+    JSON_OPTION,
+    OUT_OPTION,
+    STRICT_OPTION,
+    case_with_options,
+    check_out,
+    conclude,
+    emit_json,
+    prepare_out,
+    progress_enabled,
+    response_film_findings,
+    run_guarded,
+    warnings_attrs,
+)
 
 
 def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down_s, frequency_Hz,
                   amplitude_N, duration_s, method, points_per_cycle, positions, isothermal,
                   workers, json_output, out, flow_l_min=None):
+    """Time integration of a case's axial model under a trapezoidal load law.
+
+    Parameters
+    ----------
+    case_name : str
+        Built-in case name or TOML path.
+    load_kN : float or None
+        Static load held at the top of the trapezoid [kN] (None: the case's).
+    base_load_kN : float or None
+        Static load before and after the ramps [kN] (None: 0).
+    ramp_up_s, hold_s, ramp_down_s : float
+        Durations of the ramp up, the hold and the ramp down [s].
+    frequency_Hz : float or None
+        Excitation frequency [Hz] (None: the first undamped linearised natural frequency at
+        the base load).
+    amplitude_N : float or None
+        Excitation amplitude A0 [N] (None: the case's).
+    duration_s : float or None
+        Simulated time [s] (None: the end of the load law).
+    method : str
+        Integrator, 'DOP853' or 'RK45'.
+    points_per_cycle : int
+        Output samples per excitation cycle.
+    positions : int
+        Collar positions of the bearing curves.
+    isothermal : bool or None
+        Isothermal pad films (None: the case's pad solver setting).
+    workers : int or None
+        Processes for the bearing curves.
+    json_output : bool
+        Print the summary as JSON (else one line).
+    out : Path or None
+        Folder for transient.nc and the time and envelope figures.
+    flow_l_min : float, optional
+        Oil supply of each bearing [l/min], split equally between its sides (None: the case's).
+
+    Returns
+    -------
+    dict
+        Case, model, load mode, excitation frequency [Hz] and amplitude [N], the load law
+        [kN, s], duration [s], method, sample and RHS evaluation counts, largest and final
+        peak-to-peak [µm], smallest film [µm]; ``netcdf`` when written.
+
+    Raises
+    ------
+    InputError
+        For a frequency or duration not > 0, or more than 2 000 000 output samples.
+    """
     from thrustdyn.errors import InputError
     from thrustdyn.case import case_with_flow, load_case
     from thrustdyn.solvers.linear import linear_modes_at
@@ -28,12 +90,27 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
     from thrustdyn.solvers.time_integration import SineExcitation, TrapezoidLoad, integrate
     from thrustdyn.case import case_axial_system
 
-    case = case_with_flow(load_case(case_name), flow_l_min)
+    from thrustdyn.case import system_design_checks
+
+    case = case_with_options(case_with_flow(load_case(case_name), flow_l_min), {
+        "--load-kN": ("operating.static_load_kN", load_kN),
+        "--amplitude-N": ("excitation.amplitude_N", amplitude_N)})
+    case_with_options(case, {"--base-load-kN": ("operating.static_load_kN", base_load_kN)})
+    for option, value in (("--ramp-up-s", ramp_up_s), ("--hold-s", hold_s),
+                          ("--ramp-down-s", ramp_down_s)):
+        if not (np.isfinite(value) and value >= 0):
+            raise InputError(option, value, "must be finite and >= 0")
+    if frequency_Hz is not None and not (np.isfinite(frequency_Hz) and frequency_Hz > 0):
+        raise InputError("--frequency-Hz", frequency_Hz, "must be finite and > 0")
+    if not points_per_cycle >= 4:
+        raise InputError("--points-per-cycle", points_per_cycle, "must be >= 4")
+    check_out(out)
+    progress = progress_enabled(json_output)
     base = 0.0 if base_load_kN is None else base_load_kN
     level = (case.operating.static_load_kN if load_kN is None else load_kN) - base
     cs = case_axial_system(case, static_load_kN=base, excitation_N=amplitude_N,
                            n_positions=positions, isothermal=isothermal, workers=workers,
-                           progress=progress_enabled(json_output))
+                           progress=progress)
     law = TrapezoidLoad(level_N=kn_to_n(level), ramp_up_s=ramp_up_s, hold_s=hold_s,
                         ramp_down_s=ramp_down_s, base_N=kn_to_n(base))
     x0 = static_equilibrium(cs.system)
@@ -49,8 +126,14 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
     if n_t > 2_000_000:
         raise InputError("duration_s", T_end, f"{n_t} output samples: shorten or lower --points-per-cycle")
     t_eval = np.linspace(0.0, T_end, n_t)
-    res = integrate(cs.system, (0.0, T_end), SineExcitation(hz_to_rad_s(frequency_Hz)),
-                    load_law=law, x0=x0, t_eval=t_eval, method=method, max_step=period / 8)
+    if progress:
+        typer.echo(f"integrating {T_end:g} s of response ({n_t} samples, {method}) ...", err=True)
+    from thrustdyn.progress import simulated_time
+
+    with simulated_time((0.0, T_end), "simulated time [%]", progress) as report:
+        res = integrate(cs.system, (0.0, T_end), SineExcitation(hz_to_rad_s(frequency_Hz)),
+                        load_law=law, x0=x0, t_eval=t_eval, method=method,
+                        max_step=period / 8, progress=report)
     mids, p2p = res.envelope(period)
     summary = {
         "case": case.name, "model": cs.kind, "load_mode": cs.load_mode,
@@ -63,6 +146,8 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
         "final_peak_to_peak_um": float(m_to_um(p2p[-1])) if p2p.size else None,
         "min_film_um": float(m_to_um((res.min_gap_m if res.min_film_m is None else res.min_film_m).min())),
     }
+    summary["warnings"] = system_design_checks(cs.system, cs.laws, res.x_m) + response_film_findings(
+        summary["min_film_um"] * 1e-6, "transient response")
     if out is not None:
         import matplotlib.pyplot as plt
 
@@ -73,7 +158,7 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
         ds["envelope_time"] = ("cycle", mids, {"units": "s"})
         ds["peak_to_peak"] = ("cycle", p2p, {"units": "m"})
         ds.attrs.update(case=case.name, excitation_frequency_Hz=frequency_Hz,
-                        excitation_N=cs.excitation_N)
+                        excitation_N=cs.excitation_N, **warnings_attrs(summary["warnings"]))
         summary["netcdf"] = str(save_dataset(ds, prepare_out(out) / "transient.nc"))
         title = f"{case.name}: {frequency_Hz:.2f} Hz, A0 = {cs.excitation_N:g} N"
         for name, fig in {"transient_time.png": plot_time_response(res, period, title=title),
@@ -90,6 +175,13 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``transient`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("transient")
     def transient(
         case: str = typer.Option("decamillo-rig", "--case", help="Built-in case name or TOML path."),
@@ -101,7 +193,7 @@ def register(app: typer.Typer) -> None:
         frequency_Hz: Optional[float] = typer.Option(None, "--frequency-Hz", help="Excitation frequency [Hz] (default: the first undamped linearised natural frequency at the base load)."),
         amplitude_N: Optional[float] = typer.Option(None, "--amplitude-N", help="Excitation amplitude A0 [N]."),
         duration_s: Optional[float] = typer.Option(None, "--duration-s", help="Simulated time [s] (default: end of the load law)."),
-        method: str = typer.Option("DOP853", "--method", help="DOP853 or RK45."),
+        method: str = typer.Option("LSODA", "--method", help="LSODA (default), Radau, BDF, DOP853 or RK45."),
         points_per_cycle: int = typer.Option(32, "--points-per-cycle", help="Output samples per excitation cycle."),
         positions: int = typer.Option(41, "--positions", help="Collar positions of the bearing curves."),
         isothermal: bool = typer.Option(False, "--isothermal", help="Isothermal pad films (fast)."),
@@ -109,8 +201,10 @@ def register(app: typer.Typer) -> None:
         flow_l_min: Optional[float] = FLOW_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Time integration under a trapezoidal load law: time series and envelopes."""
-        run_guarded(run_transient, case, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down_s,
+        result = run_guarded(run_transient, case, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down_s,
                     frequency_Hz, amplitude_N, duration_s, method, points_per_cycle, positions,
                     isothermal or None, workers, json_output, out, flow_l_min=flow_l_min)
+        conclude(result["warnings"], strict)

@@ -16,11 +16,14 @@ from thrustdyn.cli.common import (
     FLOW_OPTION,
     JSON_OPTION,
     OUT_OPTION,
+    STRICT_OPTION,
+    conclude,
     emit_json,
     prepare_out,
     progress_enabled,
     parse_float_list,
     run_guarded,
+    warnings_attrs,
 )
 
 
@@ -30,9 +33,58 @@ def _parse_values(raw: str | None) -> list[float] | None:
 
 def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_max_Hz, harmonics,
                   positions, isothermal, workers, store, json_output, out, flow_l_min=None):
+    """Sensitivity map of a case over one Table 4 study parameter, resumable from a store.
+
+    Parameters
+    ----------
+    case_name : str
+        Case file or built-in name.
+    study_name : str
+        Table 4 study: load, clearance, temperature, speed, or the oil supply study flow.
+    values : str or None
+        Comma list in the parameter's unit (kN, µm, °C, rpm, l/min); None: the study's range.
+    at_frequency_Hz : float or None
+        Extract every solution at this excitation frequency [Hz].
+    f_min_Hz, f_max_Hz : float or None
+        Excitation frequency range [Hz] (None: the case's).
+    harmonics : int or None
+        Harmonic order H (None: the case's).
+    positions : int
+        Collar positions of the bearing curves.
+    isothermal : bool
+        Pad films without the energy equation.
+    workers : int
+        Processes (values in parallel).
+    store : Path or None
+        Folder of per-value results (default out/points when out is given).
+    json_output : bool
+        Print the result as JSON (else one line per value).
+    out : Path or None
+        Folder for the map's NetCDF and the figures.
+    flow_l_min : float, optional
+        Oil supply of each bearing [l/min], split equally between its sides (None: the case's).
+
+    Returns
+    -------
+    dict
+        Case, study, source, parameter and its units, installed bearings, frequency range
+        [Hz], harmonics, computed and reused counts, store, per-value summaries,
+        ``warnings`` (design checks per value, :func:`thrustdyn.studies.waterfall_case.
+        map_design_checks`); ``netcdf`` and ``figures`` when written.
+
+    Raises
+    ------
+    InputError
+        Unless 0 < f_min_Hz < f_max_Hz.
+    """
     from thrustdyn.errors import InputError
     from thrustdyn.case import case_with_flow, load_case, parse_case
-    from thrustdyn.studies.waterfall_case import get_study, study_case, study_sensitivity_map
+    from thrustdyn.studies.waterfall_case import (
+        get_study,
+        map_design_checks,
+        study_case,
+        study_sensitivity_map,
+    )
 
     out = prepare_out(out)
     case = case_with_flow(load_case(case_name), flow_l_min)
@@ -51,14 +103,16 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
     smap = study_sensitivity_map(
         case, study, _parse_values(values), frequency_range_Hz=(f_lo, f_hi),
         harmonics=harmonics, at_frequency_Hz=at_frequency_Hz, store=store, workers=workers,
-        n_positions=positions, progress=progress_enabled(json_output))
+        n_positions=positions, progress=progress_enabled(json_output),
+        log=lambda message: typer.echo(message, err=True))  # the reuse line, also with --json
     result = {"case": case.name, "study": study.name, "source": study.source,
               "parameter": smap.parameter, "units": smap.parameter_units,
               "installed_bearings": [b.name for b in study_case(case, study).bearings],
               "frequency_range_Hz": [f_lo, f_hi], "harmonics": smap.harmonics,
               "computed": smap.computed, "reused": smap.reused,
               "store": None if smap.store is None else str(smap.store),
-              "values": smap.summary()}
+              "values": smap.summary(),
+              "warnings": map_design_checks(study_case(case, study), smap, positions)}
     if out is not None:
         import matplotlib.pyplot as plt
 
@@ -69,7 +123,9 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
             plot_waterfall_3d,
         )
 
-        result["netcdf"] = str(save_dataset(smap.to_dataset(), out / f"map_{study.name}.nc"))
+        result["netcdf"] = str(save_dataset(
+            smap.to_dataset().assign_attrs(**warnings_attrs(result["warnings"])),
+            out / f"map_{study.name}.nc"))
         title = f"{case.name}: {study.name} study"
         figures = {"waterfall_3d.png": plot_waterfall_3d(smap, title),
                    "top_view.png": plot_top_view(smap, title=title)}
@@ -96,6 +152,13 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``waterfall`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("waterfall")
     def waterfall_command(
         case: str = typer.Option("decamillo-rig", "--case", help="Case file or built-in name"),
@@ -123,9 +186,11 @@ def register(app: typer.Typer) -> None:
         flow_l_min: Optional[float] = FLOW_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Frequency response over one operating parameter: waterfall, crest, folds, bi-stable
         intervals, natural frequency; resumes from --store."""
-        run_guarded(run_waterfall, case, study, values, at_frequency_Hz, f_min_Hz, f_max_Hz,
-                    harmonics, positions, isothermal, workers, store, json_output, out,
-                    flow_l_min=flow_l_min)
+        result = run_guarded(run_waterfall, case, study, values, at_frequency_Hz, f_min_Hz,
+                             f_max_Hz, harmonics, positions, isothermal, workers, store,
+                             json_output, out, flow_l_min=flow_l_min)
+        conclude(result["warnings"], strict)

@@ -27,7 +27,7 @@ film also when flooded); PadSolution.flow_demand_m3_s, inlet_fill_fraction, wett
 film_fraction report it.
 """
 
-from thrustdyn.pad.design_checks import DesignLimits, design_checks
+from thrustdyn.pad.design_checks import DesignLimits, design_checks, operating_checks
 from thrustdyn.pad.dynamics import (
     finite_difference_pad_coefficients, pad_axial_impedance, pad_dynamic_coefficients,
 )
@@ -42,6 +42,7 @@ from thrustdyn.pad.supply import OilSupply
 __all__ = [
     "DesignLimits", "FilmLinearisation", "OilSupply", "PadGeometry", "PadGrid", "PadSolution",
     "PadSolverOptions", "design_checks", "film_shapes", "finite_difference_pad_coefficients",
+    "operating_checks",
     "generalised_forces", "pad_axial_impedance", "pad_dynamic_coefficients", "pad_grid",
     "solve_pad_film", "solve_pad_load",
 ]

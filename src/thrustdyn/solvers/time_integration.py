@@ -1,11 +1,18 @@
-"""Time integration of a MechanicalSystem with scipy's adaptive Runge–Kutta (DOP853 / RK45).
+"""Time integration of a MechanicalSystem with scipy's solve_ivp: LSODA (default; Adams, switching
+to BDF where the problem is stiff), Radau IIA or BDF, all three with the analytic Jacobian, or
+the explicit Runge–Kutta DOP853 / RK45.
 
-    M·x'' + f(x, x') = f_s(t) + f_e·e(t)
+    M·x'' + f(x, x') = f_s(t) + f_e·e(t) + f_c·e_c(t)
 
-State y = (x, x'). Time laws: the static load (a trapezoid: ramp up, hold, ramp down), applied
+State y = (x, x'). The films make the system stiff (an overdamped squeeze mode, time scale
+C/k far below the excitation period): the implicit methods step at the accuracy the excitation
+and the load law need, with the Jacobian ∂y'/∂y = [[0, I], [−M⁻¹·∂f/∂x, −M⁻¹·∂f/∂x']] that the
+system's force law returns anyway; an explicit Runge–Kutta is held to the fast film time scale
+by stability. Time laws: the static load (a trapezoid: ramp up, hold, ramp down), applied
 through the system's LoadControlled methods when it has them (solvers/system.py), else as a
 factor on f_static; the excitation e(t) = a(t)·sin φ(t) (constant sine, or a linear sweep with
-φ = ∫ω dt). A terminal event stops the run with FilmClosureError when a gap would close.
+φ = ∫ω dt), and with the system's optional cosine vector f_c (solvers/system.py) e_c(t) =
+a(t)·cos φ(t), the excitation's ``cosine(t)``. A terminal event stops the run with FilmClosureError when a gap would close.
 A stepped-sine sweep (up, then down, the state carried from step to step) gives the steady
 amplitude per frequency: an independent frequency response for the harmonic-balance results.
 """
@@ -22,9 +29,13 @@ from scipy.integrate import solve_ivp
 from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
 from thrustdyn.solvers.linear import linear_modes_at
 from thrustdyn.solvers.static import static_equilibrium
-from thrustdyn.solvers.system import MechanicalSystem
+from thrustdyn.solvers.system import MechanicalSystem, excitation_cos
 
-METHODS = ("DOP853", "RK45")
+METHODS = ("LSODA", "Radau", "BDF", "DOP853", "RK45")
+"""solve_ivp methods of :func:`integrate`; LSODA (the default) switches between Adams and BDF
+as the film modes make the problem stiff."""
+IMPLICIT_METHODS = ("LSODA", "Radau", "BDF")
+"""Stiff-capable methods, given the analytic Jacobian of the state equation (df/dx, df/dv)."""
 
 
 @dataclass(frozen=True)
@@ -71,13 +82,31 @@ class TrapezoidLoad:
             rate = np.where((t > tk[2]) & (t < tk[3]), -1.0 / self.ramp_down_s, rate)
         return s, rate
 
+    def _scalar_shape(self, t: float):
+        """_shape at one time, in plain arithmetic (the integrator's per-call path)."""
+        t0 = self.t_start_s
+        t1 = t0 + self.ramp_up_s
+        t2 = t1 + self.hold_s
+        t3 = t2 + self.ramp_down_s
+        if t <= t0 or t >= t3:
+            return 0.0, 0.0
+        if t < t1:
+            return (t - t0) / self.ramp_up_s, 1.0 / self.ramp_up_s
+        if t <= t2:
+            return 1.0, 0.0
+        return (t3 - t) / self.ramp_down_s, -1.0 / self.ramp_down_s
+
     def __call__(self, t) -> float:
         """Load [N] at time t [s]."""
+        if isinstance(t, float):
+            return self.base_N + self.level_N * self._scalar_shape(t)[0]
         s, _ = self._shape(t)
         return self.base_N + self.level_N * s
 
     def rate(self, t) -> float:
         """dLoad/dt [N/s]."""
+        if isinstance(t, float):
+            return self.level_N * self._scalar_shape(t)[1]
         return self.level_N * self._shape(t)[1]
 
     @property
@@ -102,6 +131,10 @@ class SineExcitation:
 
     def __call__(self, t):
         return self.amplitude_factor * np.sin(self.omega_rad_s * t)
+
+    def cosine(self, t):
+        """e_c(t) = amplitude_factor·cos(ω t): the factor on the system's f_cos."""
+        return self.amplitude_factor * np.cos(self.omega_rad_s * t)
 
     def omega(self, t):
         return self.omega_rad_s + 0.0 * np.asarray(t, float)
@@ -128,12 +161,19 @@ class LinearSweep:
         t = np.clip(np.asarray(t, float), 0, self.duration_s)
         return self.omega_start_rad_s + (self.omega_end_rad_s - self.omega_start_rad_s) * t / self.duration_s
 
-    def __call__(self, t):
+    def phase(self, t):
+        """φ(t) = ∫ω dt [rad]."""
         t = np.asarray(t, float)
         tc = np.clip(t, 0, self.duration_s)
         w0, w1, T = self.omega_start_rad_s, self.omega_end_rad_s, self.duration_s
-        phase = w0 * tc + 0.5 * (w1 - w0) * tc**2 / T + w1 * (t - tc)
-        return np.sin(phase)
+        return w0 * tc + 0.5 * (w1 - w0) * tc**2 / T + w1 * (t - tc)
+
+    def __call__(self, t):
+        return np.sin(self.phase(t))
+
+    def cosine(self, t):
+        """cos φ(t): the factor on the system's f_cos."""
+        return np.cos(self.phase(t))
 
 
 @dataclass(frozen=True)
@@ -250,8 +290,9 @@ def _checked_method(method):
 def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation: Callable | None = None,
               load_law: Callable | None = None, x0: np.ndarray | None = None,
               v0: np.ndarray | None = None, t_eval: np.ndarray | None = None,
-              method: str = "DOP853", rtol: float = 1e-8, atol: float | None = None,
-              max_step: float = np.inf) -> TimeResponse:
+              method: str = "LSODA", rtol: float = 1e-8, atol: float | None = None,
+              max_step: float = np.inf, progress: Callable[[float], None] | None = None,
+              ) -> TimeResponse:
     """Integrate the system over t_span with scipy's solve_ivp; default start at rest at the
     static equilibrium.
 
@@ -282,6 +323,9 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
         Absolute tolerance [m, m/s] (default from the system's length scale).
     max_step : float
         Largest step [s].
+    progress : callable, optional
+        Called with the simulated time t [s] of each right-hand-side evaluation (e.g.
+        ``thrustdyn.progress.simulated_time``); None: nothing reported.
 
     Returns
     -------
@@ -304,6 +348,7 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
     M = np.asarray(system.mass_matrix, float).reshape(n, n)
     Minv = np.linalg.inv(M)
     fe = np.asarray(system.excitation, float).reshape(n)
+    fc = excitation_cos(system)
     fs0 = np.asarray(system.static_force, float).reshape(n)
     controlled = load_law is not None and hasattr(system, "internal_force_at_load")
     if load_law is not None and not controlled:
@@ -312,6 +357,12 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
             raise InputError("load_law", load_law, "the system is not load-controlled (no "
                              "internal_force_at_load) and has no static force to scale")
     exc = excitation if excitation is not None else (lambda t: 0.0)
+    exc_cos = None
+    if np.any(fc) and excitation is not None:
+        exc_cos = getattr(excitation, "cosine", None)
+        if exc_cos is None:
+            raise InputError("excitation", excitation, "the system has a cosine excitation "
+                             "(excitation_cos): the excitation needs a cosine(t) method")
     if x0 is None:
         x0 = static_equilibrium(system)
     v0 = np.zeros(n) if v0 is None else np.asarray(v0, float)
@@ -319,6 +370,8 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
 
     def rhs(t, y):
         counter[0] += 1
+        if progress is not None:
+            progress(t)
         x, v = y[:n, None], y[n:, None]
         if controlled:
             L = float(load_law(t))
@@ -328,8 +381,25 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
         else:
             f, _, _ = system.internal_force(x, v)
             fs = fs0 * (float(load_law(t)) / ref if load_law is not None else 1.0)
-        a = Minv @ (fs + fe * float(exc(t)) - f[:, 0])
+        fx = fe * float(exc(t))
+        if exc_cos is not None:
+            fx = fx + fc * float(exc_cos(t))
+        a = Minv @ (fs + fx - f[:, 0])
         return np.concatenate([y[n:], a])
+
+    def jac(t, y):
+        x, v = y[:n, None], y[n:, None]
+        if controlled:
+            L = float(load_law(t))
+            rate = float(load_law.rate(t)) if hasattr(load_law, "rate") else 0.0
+            _, dfdx, dfdv = system.internal_force_at_load(x, v, L, rate)
+        else:
+            _, dfdx, dfdv = system.internal_force(x, v)
+        out = np.zeros((2 * n, 2 * n))
+        out[:n, n:] = np.eye(n)
+        out[n:, :n] = -Minv @ dfdx[:, :, 0]
+        out[n:, n:] = -Minv @ dfdv[:, :, 0]
+        return out
 
     def gap_event(t, y):
         g = np.asarray(system.gaps(y[:n, None]))
@@ -350,7 +420,8 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
     try:
         sol = solve_ivp(rhs, (t0, t1), np.concatenate([x0, v0]), method=method, t_eval=t_eval,
                         rtol=rtol, atol=atol, events=gap_event, max_step=max_step,
-                        first_step=first_step)
+                        first_step=first_step,
+                        **({"jac": jac} if method in IMPLICIT_METHODS else {}))
     except FilmClosureError:
         raise
     except (ValueError, ArithmeticError) as error:  # a law refused a position

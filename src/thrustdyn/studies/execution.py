@@ -32,7 +32,6 @@ import hashlib
 import json
 import math
 import os
-import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -45,7 +44,18 @@ RECORD_VERSION = 1
 
 # -- keys and records -------------------------------------------------------------------------
 def point_settings(settings) -> dict:
-    """The settings that change a point's result (the batch size does not)."""
+    """The settings that change a point's result (the batch size does not).
+
+    Parameters
+    ----------
+    settings : StudySettings
+        The study's settings.
+
+    Returns
+    -------
+    dict
+        ``settings.model_dump()`` without ``batch_points``.
+    """
     return settings.model_dump(exclude={"batch_points"})
 
 
@@ -74,7 +84,10 @@ def record_key(case, settings) -> str:
 
 
 def _checksum(record: dict) -> str:
-    body = {k: record[k] for k in ("key", "inputs", "outputs", "errors")}
+    # "warnings" (the point's design checks) is checked when the record has it (older
+    # records do not)
+    body = {k: record[k] for k in ("key", "inputs", "outputs", "errors", "warnings")
+            if k in record or k != "warnings"}
     text = json.dumps(body, sort_keys=True, separators=(",", ":"), allow_nan=True)
     return hashlib.sha256(text.encode()).hexdigest()
 
@@ -127,7 +140,19 @@ class RecordStore:
 # -- batches ----------------------------------------------------------------------------------
 def bearing_group(case) -> str:
     """Hash of the case fields that reach its bearing curves (points with equal ones share
-    their curves)."""
+    their curves).
+
+    Parameters
+    ----------
+    case : Case
+        A point's case (lubricant, speed, inlet temperature, bearings, pad solver, chain are
+        hashed).
+
+    Returns
+    -------
+    str
+        The first 16 hex digits of the SHA-256 of their canonical JSON.
+    """
     from thrustdyn.bearing.cache import canonical
 
     data = case.model_dump()
@@ -201,7 +226,8 @@ def evaluate_batch(tasks: list[dict], settings: dict, outputs: list[str],
     Returns
     -------
     dict
-        ``records`` (one per point: key, index, inputs, outputs, errors, seconds), ``pid``,
+        ``records`` (one per point: key, index, inputs, outputs, errors, warnings (the
+        point's design checks, ``PointModels.design_checks``), seconds), ``pid``,
         ``write_lock`` (type name of the lock an xarray NetCDF write takes in this task) and
         ``seconds``.
     """
@@ -218,9 +244,11 @@ def evaluate_batch(tasks: list[dict], settings: dict, outputs: list[str],
         for task in tasks:
             t0 = time.perf_counter()
             case = parse_case(task["case"], f"point {task['index']}")
-            values, errors = compute_outputs(PointModels(case, spec, memo, cache_dir), outputs)
+            models = PointModels(case, spec, memo, cache_dir)
+            values, errors = compute_outputs(models, outputs)
             records.append({"key": task["key"], "index": task["index"],
                             "inputs": task["inputs"], "outputs": values, "errors": errors,
+                            "warnings": models.design_checks(),
                             "seconds": time.perf_counter() - t0})
     return {"records": records, "pid": os.getpid(), "write_lock": lock,
             "seconds": time.perf_counter() - start}
@@ -250,6 +278,16 @@ def _write_lock_name() -> str:
 def parse_dask(value: str | None) -> tuple[str, Any] | None:
     """('local', N) for 'local:N', ('address', ADDRESS) for a scheduler address, None for None.
 
+    Parameters
+    ----------
+    value : str or None
+        The --dask option.
+
+    Returns
+    -------
+    tuple or None
+        ('local', N) or ('address', ADDRESS).
+
     Raises
     ------
     InputError
@@ -274,7 +312,19 @@ def parse_dask(value: str | None) -> tuple[str, Any] | None:
 @dataclass
 class Runner:
     """An open executor: kind ('serial', 'processes', 'dask'), its worker count and the
-    concurrent.futures-style executor (None: serial in this process)."""
+    concurrent.futures-style executor (None: serial in this process).
+
+    Attributes
+    ----------
+    kind : str
+        'serial', 'processes' or 'dask'.
+    n_workers : int
+        Number of workers.
+    executor : Any
+        The executor (None: serial).
+    description : str
+        Human-readable description of the runner.
+    """
 
     kind: str
     n_workers: int
@@ -402,7 +452,7 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
     -------
     RunSummary
     """
-    from tqdm.auto import tqdm
+    from thrustdyn.progress import bar as progress_bar
 
     start = time.perf_counter()
     records_store = RecordStore(store)
@@ -430,8 +480,7 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
             batches = make_batches(todo, study.cases, runner.n_workers,
                                    study.spec.settings.batch_points)
             n_tasks = len(batches)
-            bar = tqdm(total=study.n_points, initial=reused, desc=study.name,
-                       disable=not progress, file=sys.stderr)
+            bar = progress_bar(study.n_points, study.name, progress, initial=reused)
             try:
                 if runner.executor is None:
                     results = (evaluate_batch([task_of(i) for i in b], settings, outputs,

@@ -125,6 +125,26 @@ class PointModels:
 
         return case_axial_system(self.case, laws=self.laws)
 
+    def design_checks(self) -> list[str]:
+        """Design checks of the point's bearings at its static equilibrium
+        (thrustdyn.case.system_design_checks), when the outputs built its bearing laws.
+
+        Returns
+        -------
+        list of str
+            One sentence per finding; empty when none, when no output needed the laws, or
+            when the point has no equilibrium (its outputs' errors say so).
+        """
+        from thrustdyn.case import system_design_checks
+        from thrustdyn.errors import ThrustdynError
+
+        if "laws" not in self.__dict__:
+            return []
+        try:
+            return system_design_checks(self.axial.system, self.laws, self.equilibrium)
+        except ThrustdynError:
+            return []
+
     @functools.cached_property
     def equilibrium(self) -> np.ndarray:
         """Static equilibrium of the axial system [m], (n_dof,)."""
@@ -286,6 +306,18 @@ OUTPUTS: dict[str, Output] = {o.name: o for o in (
 def check_outputs(names, field: str = "outputs") -> list[str]:
     """The output names, checked against :data:`OUTPUTS`.
 
+    Parameters
+    ----------
+    names : iterable of str
+        Output names.
+    field : str, optional
+        Field name reported by InputError.
+
+    Returns
+    -------
+    list of str
+        The names, in order.
+
     Raises
     ------
     InputError
@@ -303,6 +335,15 @@ def check_outputs(names, field: str = "outputs") -> list[str]:
 def check_case_outputs(names, case, field: str = "outputs") -> None:
     """Outputs that model the rig rotor need at most two bearings (bearing k at collar k).
 
+    Parameters
+    ----------
+    names : iterable of str
+        Output names (keys of OUTPUTS).
+    case : Case
+        The case.
+    field : str, optional
+        Field name reported by InputError.
+
     Raises
     ------
     InputError
@@ -315,7 +356,22 @@ def check_case_outputs(names, case, field: str = "outputs") -> None:
 
 
 def output_size(name: str, case, settings) -> int | None:
-    """Length of a vector output for a case (None: a scalar)."""
+    """Length of a vector output for a case (None: a scalar).
+
+    Parameters
+    ----------
+    name : str
+        Output name (a key of OUTPUTS).
+    case : Case
+        The case (its number of bearings).
+    settings : StudySettings
+        The study's settings (n_bending_modes).
+
+    Returns
+    -------
+    int or None
+        The number of bearings, of bending modes, or None for a scalar output.
+    """
     dim = OUTPUTS[name].dim
     if dim is None:
         return None

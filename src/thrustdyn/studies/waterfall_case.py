@@ -51,7 +51,22 @@ and the oil flow rate study at the nominal point of its first (``FLOW_STUDY``)."
 
 
 def get_study(name: str) -> Table4Study:
-    """A preset of WATERFALL_STUDIES by name."""
+    """A preset of WATERFALL_STUDIES by name.
+
+    Parameters
+    ----------
+    name : str
+        A key of WATERFALL_STUDIES.
+
+    Returns
+    -------
+    Table4Study
+
+    Raises
+    ------
+    InputError
+        For an unknown name.
+    """
     try:
         return WATERFALL_STUDIES[name]
     except KeyError:
@@ -70,7 +85,26 @@ def _replaced(case: Case, changes: dict[str, Any], source: str) -> Case:
 
 
 def study_case(case: Case, study: Table4Study | str) -> Case:
-    """The case with the study's bearings installed and its nominal point (Table 4)."""
+    """The case with the study's bearings installed and its nominal point (Table 4).
+
+    Parameters
+    ----------
+    case : Case
+        The case.
+    study : Table4Study or str
+        The study (or its name).
+
+    Returns
+    -------
+    Case
+        Only the study's bearings (numbers 1-based into case.bearings), at the study's
+        clearance [µm], speed [rpm], inlet temperature [°C] and static load [kN].
+
+    Raises
+    ------
+    InputError
+        If the study names a bearing the case does not have.
+    """
     study = get_study(study) if isinstance(study, str) else study
     n = len(case.bearings)
     for number in study.bearings:
@@ -87,7 +121,21 @@ def study_case(case: Case, study: Table4Study | str) -> Case:
 
 
 def case_at(case: Case, parameter: str, value: float) -> Case:
-    """The case with one operating parameter replaced (clearance, flow: of every bearing)."""
+    """The case with one operating parameter replaced (clearance, flow: of every bearing).
+
+    Parameters
+    ----------
+    case : Case
+        The case.
+    parameter : str
+        One of CASE_PARAMETERS.
+    value : float
+        The new value, in the parameter's unit (kN, µm, °C, rpm, l/min).
+
+    Returns
+    -------
+    Case
+    """
     check_parameter(parameter)
     if parameter in ("clearance_um", "flow_l_min"):
         changes = {("bearings", i, parameter): float(value) for i in range(len(case.bearings))}
@@ -97,6 +145,23 @@ def case_at(case: Case, parameter: str, value: float) -> Case:
 
 
 def check_parameter(parameter: str) -> str:
+    """The parameter name, checked against CASE_PARAMETERS.
+
+    Parameters
+    ----------
+    parameter : str
+        'static_load_kN', 'clearance_um', 'inlet_temperature_C' or 'speed_rpm'.
+
+    Returns
+    -------
+    str
+        parameter.
+
+    Raises
+    ------
+    InputError
+        For another name.
+    """
     if parameter not in CASE_PARAMETERS:
         raise InputError("parameter", parameter, f"must be one of {list(CASE_PARAMETERS)}")
     return parameter
@@ -105,7 +170,25 @@ def check_parameter(parameter: str) -> str:
 def case_value_system(value: float, *, case: Case, parameter: str, n_positions: int,
                       cache_dir: str | None):
     """make_system of a case map (module level, so it pickles into worker processes): the
-    case's axial system (thrustdyn.case.case_axial_system) with the parameter set to value."""
+    case's axial system (thrustdyn.case.case_axial_system) with the parameter set to value.
+
+    Parameters
+    ----------
+    value : float
+        The parameter's value, in its unit.
+    case : Case
+        The case.
+    parameter : str
+        One of CASE_PARAMETERS.
+    n_positions : int
+        Collar positions of the bearing curves.
+    cache_dir : str or None
+        Bearing cache folder (None: the default).
+
+    Returns
+    -------
+    MechanicalSystem
+    """
     from thrustdyn.case import case_axial_system
 
     return case_axial_system(case_at(case, parameter, value), n_positions=n_positions,
@@ -115,11 +198,16 @@ def case_value_system(value: float, *, case: Case, parameter: str, n_positions: 
 def _warm_curves(values, *, case, parameter, n_positions, cache_dir, workers, progress=False):
     """Compute (and cache on disk) the bearing curves of the values about to be computed, with
     the pad solutions in parallel; curves shared by several values are read back."""
-    from thrustdyn.case import case_axial_system
+    from thrustdyn.case import cases_bearing_laws, film_pivots, parse_chain_spec
 
-    for value in values:
-        case_axial_system(case_at(case, parameter, value), n_positions=n_positions,
-                          cache_dir=cache_dir, workers=workers, progress=progress)
+    cases = [case_at(case, parameter, value) for value in values]
+    # the pivots case_axial_system gives the curves (those of a [chain] table)
+    pivots = [None if c.chain is None else
+              film_pivots(parse_chain_spec(c.chain), [b.name for b in c.bearings])
+              for c in cases]
+    # every value's curves in one worker pool: the workers stay busy across the curves
+    cases_bearing_laws(cases, n_positions=n_positions, cache_dir=cache_dir, workers=workers,
+                       progress=progress, pivots=pivots)
 
 
 def case_sensitivity_map(
@@ -138,6 +226,7 @@ def case_sensitivity_map(
     continuation: dict[str, Any] | None = None,
     executor=None,
     progress: bool = False,
+    log=None,
 ) -> SensitivityMap:
     """Sensitivity map of a case over one of CASE_PARAMETERS (values in its unit).
 
@@ -147,6 +236,48 @@ def case_sensitivity_map(
     under cache_dir (None: the default cache), so a repeated study pays only file reads; the
     per-value responses are kept in store. executor: e.g. a Dask client's executor, in place of
     local worker processes (studies/sweep.run_sweep).
+
+    Parameters
+    ----------
+    case : Case
+        The case.
+    parameter : str
+        One of CASE_PARAMETERS.
+    values : sequence of float
+        The values, in the parameter's unit (kN, µm, °C, rpm).
+    frequency_range_Hz : tuple of float, optional
+        Excitation frequency range [Hz].
+    harmonics : int, optional
+        Harmonic order H.
+    at_frequency_Hz : float, optional
+        Extraction frequency [Hz].
+    frequency_grid_Hz : sequence of float, optional
+        The map's grid [Hz].
+    store : str or Path, optional
+        Folder of the per-value results.
+    workers : int or None, optional
+        Processes (1: serial).
+    n_positions : int, optional
+        Collar positions of the bearing curves.
+    cache_dir : str or Path, optional
+        Bearing cache folder.
+    continuation : dict, optional
+        Extra keywords of ``frequency_response``.
+    executor : concurrent.futures.Executor, optional
+        Used instead of local processes.
+    progress : bool, optional
+        Progress bars on stderr.
+    log : callable, optional
+        Receives the line saying how many stored values were reused.
+
+    Returns
+    -------
+    SensitivityMap
+
+    Raises
+    ------
+    InputError
+        For an unknown parameter or a case that is not a Case.
     """
     from thrustdyn.bearing.cache import bearing_code_fingerprint, canonical
 
@@ -167,12 +298,78 @@ def case_sensitivity_map(
         (hz_to_rad_s(float(f_lo)), hz_to_rad_s(float(f_hi))), harmonics=harmonics, store=store,
         workers=workers, frequency_grid_Hz=frequency_grid_Hz, at_frequency_Hz=at_frequency_Hz,
         continuation=continuation, key_inputs=key_inputs, before_compute=warm,
-        executor=executor, progress=progress)
+        executor=executor, progress=progress, log=log)
 
 
 def study_sensitivity_map(case: Case, study: Table4Study | str,
                           values: Sequence[float] | None = None, **kwargs) -> SensitivityMap:
-    """A preset Table 4 study (WATERFALL_STUDIES) on a case; values default to its range."""
+    """A preset Table 4 study (WATERFALL_STUDIES) on a case; values default to its range.
+
+    Parameters
+    ----------
+    case : Case
+        The case (:func:`study_case` installs the study's bearings and nominal point).
+    study : Table4Study or str
+        The study (or its name).
+    values : sequence of float, optional
+        The values, in the study parameter's unit (None: the study's).
+    **kwargs
+        Passed to :func:`case_sensitivity_map`.
+
+    Returns
+    -------
+    SensitivityMap
+    """
     study = get_study(study) if isinstance(study, str) else study
     return case_sensitivity_map(study_case(case, study), study.parameter,
                                 study.values if values is None else values, **kwargs)
+
+
+def map_design_checks(case: Case, smap: SensitivityMap, n_positions: int = 41,
+                      cache_dir: str | Path | None = None) -> list[str]:
+    """Design checks of the solutions behind a case map: at every value, the case's bearings
+    at the static equilibrium (thrustdyn.case.system_design_checks) and the smallest film of
+    the value's frequency response against the minimum film.
+
+    Parameters
+    ----------
+    case : Case
+        The case the map was swept on (:func:`study_case` of a study).
+    smap : SensitivityMap
+        The map (its parameter, values and per-value responses).
+    n_positions : int
+        Collar positions of the bearing curves (as the map's; read from the disk cache).
+    cache_dir : str or Path, optional
+        Bearing cache folder.
+
+    Returns
+    -------
+    list of str
+        One sentence per finding, naming the value; empty when none.
+    """
+    from thrustdyn.case import case_axial_system, system_design_checks
+    from thrustdyn.errors import ThrustdynError
+    from thrustdyn.pad import DesignLimits
+    from thrustdyn.solvers.static import static_equilibrium
+    from thrustdyn.units import m_to_um
+
+    limit_um = DesignLimits().min_film_um
+    found: list[str] = []
+    for i, value in enumerate(smap.values):
+        where = f"{smap.parameter} = {float(value):g} {smap.parameter_units}"
+        try:
+            cs = case_axial_system(case_at(case, smap.parameter, float(value)),
+                                   n_positions=n_positions, workers=1,
+                                   cache_dir=None if cache_dir is None else str(cache_dir))
+            x_eq = static_equilibrium(cs.system)
+        except ThrustdynError:  # the map's own solve of this value reported it
+            continue
+        found += [f"{where}: {line}" for line in system_design_checks(cs.system, cs.laws, x_eq)]
+        if i < len(smap.responses) and "min_film" in smap.responses[i]:
+            film = np.asarray(smap.responses[i]["min_film"].values, dtype=float)
+            film = film[np.isfinite(film)]
+            if film.size and m_to_um(float(film.min())) < limit_um:
+                found.append(f"{where}: frequency response: smallest film h = "
+                             f"{m_to_um(float(film.min())):.2f} µm is below the minimum film "
+                             f"{limit_um:g} µm")
+    return found

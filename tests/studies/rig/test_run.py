@@ -195,6 +195,36 @@ def test_interrupted_or_changed_stage_is_the_only_one_recomputed(quick):
     assert "WARNING" not in (out / "report.md").read_text()  # every stage fits these inputs
 
 
+def test_corrupt_stored_files_are_set_aside_and_recomputed(quick):
+    out, env = quick["out"], quick["env"]
+    # a stage output changed on disk (still a readable NetCDF) and a sweep point that is not
+    # NetCDF at all: neither is used, neither is fatal
+    target = out / "chain" / "chain_modes.nc"
+    data = bytearray(target.read_bytes())
+    data[-3] ^= 0xFF
+    target.write_bytes(bytes(data))
+    point = sorted((out / "sweeps" / "transient").glob("*.nc"))[0]
+    point.write_bytes(b"CDF\x01 truncated")
+    (out / "transient" / "stage.nc").unlink()
+    res, _ = _run(quick["args"], env)
+    assert res.exit_code == 0, res.output
+    data = json.loads(res.stdout)
+    # (pad_maps too when the test before left the folder with another case's pad maps)
+    assert {"chain", "transient"} <= set(data["computed"]) <= {"chain", "transient", "pad_maps"}
+    assert "chain/chain_modes.nc: fails its checksum (changed or corrupted): set aside" in res.stderr
+    assert f"warning: sweep point {point}" in res.stderr and "Traceback" not in res.output
+    assert "reused 4 of 5 stored points" in res.stderr  # the resume says what it reused
+    assert (out / "chain" / "chain_modes.nc.bad").is_file() and point.with_name(
+        point.name + ".bad").is_file()
+    assert data["stages"]["transient"]["summary"]["integrations_reused"] == 4
+    assert all(isinstance(s["warnings"], list) for s in data["stages"].values())
+    # the chain's laminar films at the rig's 14000 rpm are beyond the turbulence onset: the
+    # recomputed file carries the stage's findings, as the manifest does
+    chain_warnings = load_dataset(out / "chain" / "chain_modes.nc").attrs["warnings"]
+    assert chain_warnings == data["stages"]["chain"]["warnings"]
+    assert all("turbulence onset" in w for w in chain_warnings)
+
+
 def test_bad_input_is_a_one_line_error_naming_the_field(tmp_path):
     text = CASE.read_text().replace("clearance_um = 260.0", "clearance_um = -5.0", 1)
     bad = tmp_path / "bad.toml"
@@ -202,6 +232,7 @@ def test_bad_input_is_a_one_line_error_naming_the_field(tmp_path):
     res = runner.invoke(app, ["run", "--case", str(bad), "--out", str(tmp_path / "o"), "--quick"])
     assert res.exit_code == 2
     assert "bearings.0.clearance_um" in res.output and "Traceback" not in res.output
+    assert not (tmp_path / "o").exists()  # validation comes before the folder is made
     text = CASE.read_text()
     load_values = re.search(r"^\[studies\.waterfalls\.load\]\nvalues = .*$", text, flags=re.MULTILINE)
     assert load_values
@@ -240,3 +271,28 @@ def test_full_run_of_the_built_in_case(tmp_path):
         w = 2 * np.pi * case["frequency_Hz"]
         linear = 2 * 700.0 / abs(k - 213.0 * w**2 + 1j * c * w)
         assert case["peak_to_peak_at_zero_load_um"] * 1e-6 == pytest.approx(linear, rel=0.01)
+
+
+def test_coupled_stage_table_and_checks(quick):
+    """The coupled stage: a mode table per Table 4 case (kinds, participation in [0, 1]); its
+    decoupled bending frequencies (collar tilt springs on the lateral model) equal the lateral
+    stage's Table 6 'with tilting' values of the first case within 1 % (the two stages compute
+    the tilting stiffness independently: collar law vs finite differences of pad solves), and
+    without the tilt damping the coupled model gives those decoupled frequencies (1e-3)."""
+    data = quick["data"]["stages"]
+    coupled = data["coupled"]["summary"]
+    assert [c["study"] for c in coupled["cases"]] == ["load", "clearance", "temperature", "speed"]
+    for case in coupled["cases"]:
+        for m in case["modes"]:
+            assert m["kind"].split()[0] in ("axial", "bending", "mixed")
+            assert 0.0 <= m["axial_probe_participation"] <= 1.0
+    check = coupled["bending_check_Hz"]
+    lateral = data["lateral"]["summary"]["cases"][0]["bending_with_Hz"]
+    assert check["decoupled"] == pytest.approx(lateral, rel=1e-2)
+    assert check["coupled without tilt damping"] == pytest.approx(check["decoupled"], rel=1e-3)
+    assert min(check["coupled"]) > max(check["decoupled"][:1])  # the tilt damping stiffens
+    nl = coupled["nonlinear"]
+    assert set(nl) == {"axial force", "lateral force", "unbalance"}
+    lat = nl["lateral force"]["probe_harmonics_at_peak_m"]
+    assert lat[2] > 0 and nl["lateral force"]["stability_method"] == "condensed"
+    assert coupled["probe_spectrum"]["amplitude_at_m"]["1x"] == pytest.approx(lat[1], rel=0.05)

@@ -14,10 +14,11 @@ axial DOF is a boundary DOF.
 
 Nonlinear responses: harmonic balance with continuation and stability (solvers.continuation.
 frequency_response) and time integration (solvers.time_integration.integrate) take the reduced
-system as any MechanicalSystem. Excitations f_exc·sin ωt: the paper's axial harmonic force and
-a lateral harmonic force at a node (excitation_vector). An unbalance (a force rotating at Ω,
-cosine in x and sine in y) needs a cosine excitation vector the MechanicalSystem contract does
-not have yet; its linear receptance is in linear.py.
+system as any MechanicalSystem. Excitations f_exc·sin ωt + f_cos·cos ωt: the paper's axial
+harmonic force and a lateral harmonic force at a node (excitation_vector), an unbalance (the
+force m·e·Ω² rotating forward, cosine on u and sine on v: rotor.unbalance_vectors). The
+system declares its nonlinear DOFs (the collar boundary DOFs and the housings their pads sit
+on: the film forces act on them only), so the stability solver uses its condensed method.
 
 Probe output: the probe signal p = P·R·y (linear.py's convention), its harmonics from the HB
 coefficients (super-harmonics kΩ: the quadratic tilt term puts lateral motion at 2Ω into the
@@ -45,12 +46,31 @@ class ReducedCoupledSystem:
     full: the CoupledRotor; n_modes: fixed-interface modes kept (None: those below cutoff_Hz);
     cutoff_Hz: frequency cut-off of the kept modes [Hz]; excitation_N: f_exc on the FULL DOFs
     (default: the full system's).
+
+    Attributes
+    ----------
+    full : CoupledRotor
+        The full coupled rotor.
+    n_modes : int or None
+        Fixed-interface modes kept (>= 0).
+    cutoff_Hz : float or None
+        Cut-off frequency of the kept modes [Hz] (> 0; used when n_modes is None).
+    excitation_N : numpy.ndarray or None
+        f_exc on the full DOFs [N].
+    excitation_cos_N : numpy.ndarray or None
+        f_cos (the cosine excitation) on the full DOFs [N] (default zeros).
+
+    Raises
+    ------
+    InputError
+        If both n_modes and cutoff_Hz are None, or either is invalid.
     """
 
     full: object
     n_modes: int | None = None
     cutoff_Hz: float | None = 2000.0
     excitation_N: np.ndarray | None = None
+    excitation_cos_N: np.ndarray | None = None
 
     def __post_init__(self):
         if self.n_modes is None and self.cutoff_Hz is None:
@@ -130,10 +150,27 @@ class ReducedCoupledSystem:
         e = self.full.excitation if self.excitation_N is None else np.asarray(self.excitation_N)
         return self.basis.T @ e
 
-    def with_excitation(self, excitation_N) -> "ReducedCoupledSystem":
-        """The same reduction with another f_exc (on the full DOFs) [N]."""
+    @property
+    def excitation_cos(self) -> np.ndarray:
+        """f_cos on the reduced DOFs [N] (Rᵀ·f_cos of the full DOFs)."""
+        if self.excitation_cos_N is None:
+            return np.zeros(self.n_dof)
+        return self.basis.T @ np.asarray(self.excitation_cos_N, dtype=float)
+
+    @cached_property
+    def nonlinear_dofs(self) -> np.ndarray:
+        """Reduced DOFs the film forces act on and depend on (boundary columns of B_j R)."""
+        cols = set()
+        for B, _ in self._maps:
+            cols.update(np.flatnonzero(np.any(np.abs(B) > 0, axis=0)).tolist())
+        return np.array(sorted(cols), dtype=int)
+
+    def with_excitation(self, excitation_N, excitation_cos_N=None) -> "ReducedCoupledSystem":
+        """The same reduction with another f_exc (and f_cos) on the full DOFs [N]."""
         obj = ReducedCoupledSystem(self.full, self.n_modes, self.cutoff_Hz,
-                                   np.asarray(excitation_N, dtype=float))
+                                   np.asarray(excitation_N, dtype=float),
+                                   None if excitation_cos_N is None
+                                   else np.asarray(excitation_cos_N, dtype=float))
         obj.__dict__.update({k: self.__dict__[k] for k in ("boundary_dofs", "_basis",
                                                            "_matrices", "_maps")
                              if k in self.__dict__})
@@ -146,7 +183,10 @@ class ReducedCoupledSystem:
 
     @property
     def force_scale_N(self) -> float:
-        return self.full.force_scale_N
+        """The full system's force scale, or the largest excitation amplitude if larger [N]."""
+        e = [np.max(np.abs(v)) for v in (self.excitation_N, self.excitation_cos_N)
+             if v is not None and np.size(v)]
+        return max([self.full.force_scale_N] + [float(v) for v in e])
 
     def internal_force(self, x, v):
         """f = K_r y + (C_r + Ω G_r) y' − Σ (B_j R)ᵀ Q_j and its Jacobians."""
@@ -195,10 +235,29 @@ class ReducedCoupledSystem:
 
 
 def reduce(full, n_modes: int | None = None, cutoff_Hz: float | None = 2000.0,
-           excitation_N=None) -> ReducedCoupledSystem:
-    """Craig–Bampton reduction of a CoupledRotor (see ReducedCoupledSystem)."""
-    return ReducedCoupledSystem(full, n_modes, cutoff_Hz,
-                                None if excitation_N is None else np.asarray(excitation_N, float))
+           excitation_N=None, excitation_cos_N=None) -> ReducedCoupledSystem:
+    """Craig–Bampton reduction of a CoupledRotor (see ReducedCoupledSystem).
+
+    Parameters
+    ----------
+    full : CoupledRotor
+        The full coupled rotor.
+    n_modes : int, optional
+        Fixed-interface modes kept (None: those below cutoff_Hz).
+    cutoff_Hz : float, optional
+        Cut-off frequency of the kept modes [Hz].
+    excitation_N : array_like, optional
+        f_exc (sine) on the full DOFs [N] (None: the full system's).
+    excitation_cos_N : array_like, optional
+        f_cos (cosine) on the full DOFs [N] (None: the full system's).
+
+    Returns
+    -------
+    ReducedCoupledSystem
+    """
+    return ReducedCoupledSystem(
+        full, n_modes, cutoff_Hz, None if excitation_N is None else np.asarray(excitation_N, float),
+        None if excitation_cos_N is None else np.asarray(excitation_cos_N, float))
 
 
 def _harmonic_amplitudes(coefficients: np.ndarray) -> np.ndarray:
@@ -220,6 +279,19 @@ class CoupledFrequencyResponse:
     (n_points, H+1): mean and |amplitude| of each harmonic kω of the probe signal [m];
     collar_axial_harmonics_m, collar_tilt_harmonics_rad (n_points, n_collars, H+1): the same for
     each collar's axial displacement and tilt magnitude √(θx_k² + θy_k²) in its bearing frame.
+
+    Attributes
+    ----------
+    response : FrequencyResponse
+        The response on the reduced DOFs.
+    probe_harmonics_m : numpy.ndarray
+        Probe signal harmonics, shape (n_points, H+1) [m].
+    collar_axial_harmonics_m : numpy.ndarray
+        Collar axial harmonics, shape (n_points, n_collars, H+1) [m].
+    collar_tilt_harmonics_rad : numpy.ndarray
+        Collar tilt harmonics, shape (n_points, n_collars, H+1) [rad].
+    probe : AxialProbe
+        The probe.
     """
 
     response: object
@@ -261,6 +333,25 @@ def nonlinear_response(system: ReducedCoupledSystem, frequency_range_Hz, probe: 
 
     frequency_range_Hz: (f_min, f_max) of the excitation; options go to
     solvers.continuation.frequency_response (ds, ds_max, stability_method, ...).
+
+    Parameters
+    ----------
+    system : ReducedCoupledSystem
+        The reduced system.
+    frequency_range_Hz : tuple of float
+        Excitation frequency range (f_min, f_max) [Hz].
+    probe : AxialProbe
+        The probe (its largest reduced-DOF entry is the response DOF of the continuation).
+    harmonics : int, optional
+        Harmonic order H.
+    stability : bool, optional
+        Compute the Floquet stability.
+    **options
+        Passed to ``frequency_response``.
+
+    Returns
+    -------
+    CoupledFrequencyResponse
     """
     from thrustdyn.solvers.continuation import frequency_response
 
@@ -284,7 +375,17 @@ def nonlinear_response(system: ReducedCoupledSystem, frequency_range_Hz, probe: 
 
 @dataclass(frozen=True)
 class ProbeSpectrum:
-    """One-sided amplitude spectrum of the probe signal over a time window (mean removed)."""
+    """One-sided amplitude spectrum of the probe signal over a time window (mean removed).
+
+    Attributes
+    ----------
+    frequency_Hz : numpy.ndarray
+        Frequencies of the bins [Hz].
+    amplitude_m : numpy.ndarray
+        Amplitudes [m].
+    excitation_frequency_Hz : float or None
+        Excitation frequency [Hz], when known.
+    """
 
     frequency_Hz: np.ndarray
     amplitude_m: np.ndarray
@@ -306,7 +407,34 @@ def probe_spectrum(time_response, system: ReducedCoupledSystem, probe: AxialProb
                    t_start_s: float | None = None, excitation_frequency_Hz: float | None = None,
                    n_samples: int = 4096) -> ProbeSpectrum:
     """Spectrum of the probe signal of a TimeResponse on [t_start, t_end], resampled uniformly
-    (Hann window, amplitude-corrected): sub- and super-harmonics of the excitation show here."""
+    (Hann window, amplitude-corrected): sub- and super-harmonics of the excitation show here.
+
+    A = 2·|FFT(p·w)| / Σw, w the Hann window, on n_samples uniform samples of p − mean(p).
+
+    Parameters
+    ----------
+    time_response : TimeResponse
+        Time integration of the reduced system (t_s [s], x_m on the reduced DOFs).
+    system : ReducedCoupledSystem
+        The reduced system.
+    probe : AxialProbe
+        The probe.
+    t_start_s : float, optional
+        Start of the window [s] (default the first time).
+    excitation_frequency_Hz : float, optional
+        Recorded with the spectrum [Hz].
+    n_samples : int, optional
+        Uniform samples of the window.
+
+    Returns
+    -------
+    ProbeSpectrum
+
+    Raises
+    ------
+    InputError
+        If t_start_s is outside [t_0, t_end).
+    """
     t = np.asarray(time_response.t_s)
     x = np.asarray(time_response.x_m)
     p = system.probe_row(probe) @ x

@@ -50,7 +50,26 @@ AXIAL_SHAFT = ("bar", "rigid")
 
 def bar_element_matrices(length_m: float, mass_area_m2: float, stiffness_area_m2: float,
                          young_Pa: float, density_kg_m3: float) -> tuple[np.ndarray, np.ndarray]:
-    """Consistent mass ρA L/6·[[2,1],[1,2]] [kg] and stiffness EA/L·[[1,−1],[−1,1]] [N/m]."""
+    """Consistent mass ρA L/6·[[2,1],[1,2]] [kg] and stiffness EA/L·[[1,−1],[−1,1]] [N/m].
+
+    Parameters
+    ----------
+    length_m : float
+        Element length L [m].
+    mass_area_m2 : float
+        Cross-section area of the mass A [m²].
+    stiffness_area_m2 : float
+        Cross-section area of the stiffness A [m²].
+    young_Pa : float
+        Young's modulus E [Pa].
+    density_kg_m3 : float
+        Density ρ [kg/m³].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (M_e [kg], K_e [N/m]), each (2, 2).
+    """
     m = density_kg_m3 * mass_area_m2 * length_m / 6.0
     k = young_Pa * stiffness_area_m2 / length_m
     return m * np.array([[2.0, 1.0], [1.0, 2.0]]), k * np.array([[1.0, -1.0], [-1.0, 1.0]])
@@ -63,6 +82,23 @@ class CollarAttachment:
     law: CollarFilmLaw (bearing/collar_law.py); orientation s = ±1; x_ref_m: collar position at
     z = 0 (default: the law's zero-force position); pads: the housing node ("ground" or a
     mass name); face_radii_m: inner and outer radius of the collar face [m] (probe checks).
+
+    Attributes
+    ----------
+    name : str
+        Bearing name.
+    node : int
+        Rotor node of the collar.
+    law : CollarFilmLaw
+        The collar's film law.
+    orientation : int
+        s = ±1.
+    x_ref_m : float or None
+        Collar position at z = 0 [m].
+    pads : str
+        Housing node of the pads.
+    face_radii_m : tuple of float or None
+        Inner and outer radius of the collar face [m].
     """
 
     name: str
@@ -90,6 +126,8 @@ class CoupledRotor:
     axial_shaft : "bar" or "rigid"
     excitation_N : ndarray or None
         f_exc on the DOFs (see excitation_vector).
+    excitation_cos_N : ndarray or None
+        f_cos of the cosine excitation f_cos·cos(ωt) on the DOFs (unbalance_vectors).
     """
 
     rotor: Rotor
@@ -100,6 +138,7 @@ class CoupledRotor:
     axial_shaft: str = "bar"
     thrust_N: dict = field(default_factory=dict)
     excitation_N: np.ndarray | None = None
+    excitation_cos_N: np.ndarray | None = None
     static_tolerance_N: float = 1e-8
 
     def __post_init__(self):
@@ -360,11 +399,31 @@ class CoupledRotor:
             raise InputError("excitation_N", e.shape, f"must have shape ({self.n_dof},)")
         return e
 
+    @property
+    def excitation_cos(self) -> np.ndarray:
+        """f_cos on the DOFs [N] (zeros without one)."""
+        if self.excitation_cos_N is None:
+            return np.zeros(self.n_dof)
+        e = np.asarray(self.excitation_cos_N, dtype=float)
+        if e.shape != (self.n_dof,):
+            raise InputError("excitation_cos_N", e.shape, f"must have shape ({self.n_dof},)")
+        return e
+
+    @cached_property
+    def nonlinear_dofs(self) -> np.ndarray:
+        """DOFs the collar films act on and depend on: each collar's w, θx, θy and the housing
+        its pads sit on."""
+        cols = set()
+        for B, _ in self.collar_maps:
+            cols.update(np.flatnonzero(np.any(B != 0, axis=0)).tolist())
+        return np.array(sorted(cols), dtype=int)
+
     @cached_property
     def force_scale_N(self) -> float:
         loads = [abs(v) for v in self.thrust_N.values()]
         loads += [abs(l.load_N) for l in self.links if isinstance(l, LoaderLink)]
         loads.append(float(np.max(np.abs(self.excitation))) if self.n_dof else 0.0)
+        loads.append(float(np.max(np.abs(self.excitation_cos))) if self.n_dof else 0.0)
         return max(loads + [1.0])
 
     # -- MechanicalSystem -------------------------------------------------------------------
@@ -423,7 +482,24 @@ class CoupledRotor:
 
 
 def excitation_vector(system: CoupledRotor, kind: str, node: int, amplitude_N: float):
-    """f_exc on the DOFs: 'axial' (w), 'lateral_x' (u) or 'lateral_y' (v) at a node [N]."""
+    """f_exc on the DOFs: 'axial' (w), 'lateral_x' (u) or 'lateral_y' (v) at a node [N].
+
+    Parameters
+    ----------
+    system : CoupledRotor
+        The coupled rotor.
+    kind : str
+        'axial', 'lateral_x' or 'lateral_y'.
+    node : int
+        Rotor node.
+    amplitude_N : float
+        Force amplitude [N], finite.
+
+    Returns
+    -------
+    numpy.ndarray
+        f_exc, shape (n_dof,) [N].
+    """
     dof = {"axial": "w", "lateral_x": "u", "lateral_y": "v"}.get(kind)
     if dof is None:
         raise InputError("kind", kind, "must be 'axial', 'lateral_x' or 'lateral_y'")
@@ -432,6 +508,29 @@ def excitation_vector(system: CoupledRotor, kind: str, node: int, amplitude_N: f
     e = np.zeros(system.n_dof)
     e[system.node_dof(node, dof)] = amplitude_N
     return e
+
+
+def unbalance_vectors(system: CoupledRotor, node: int, unbalance_kg_m: float,
+                      speed_rpm: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """(f_exc, f_cos) of an unbalance m·e at a node spinning forward at Ω [N].
+
+    The centrifugal force m·e·Ω²·(cos Ωt, sin Ωt) on (u, v): f_cos on u, f_exc (the sine
+    vector) on v, both of amplitude m·e·Ω², Ω = speed_rpm (default the system's speed) in
+    rad/s. With the excitation frequency ω = Ω it is the unbalance response at that speed; a
+    sweep in ω with these vectors is a forward-rotating force of that fixed amplitude.
+    """
+    if not (np.isfinite(unbalance_kg_m) and unbalance_kg_m >= 0):
+        raise InputError("unbalance_kg_m", unbalance_kg_m, "must be finite and >= 0")
+    speed = system.speed_rpm if speed_rpm is None else float(speed_rpm)
+    if not (np.isfinite(speed) and speed >= 0):
+        raise InputError("speed_rpm", speed_rpm, "must be finite and >= 0")
+    if not 0 <= int(node) < system.rotor.n_nodes:
+        raise InputError("node", node, f"outside the rotor (0..{system.rotor.n_nodes - 1})")
+    force = unbalance_kg_m * (speed * 2.0 * math.pi / 60.0) ** 2
+    f_sin, f_cos = np.zeros(system.n_dof), np.zeros(system.n_dof)
+    f_cos[system.node_dof(node, "u")] = force
+    f_sin[system.node_dof(node, "v")] = force
+    return f_sin, f_cos
 
 
 def _static_equilibrium(system: CoupledRotor, max_iterations: int = 60):

@@ -14,7 +14,7 @@ from thrustdyn.errors import InputError, input_error_from_validation
 from thrustdyn.parameter_sets.table4 import TABLE4
 
 STAGES = ("pad_maps", "bearing_curves", "frequency_response", "waterfalls", "lateral", "chain",
-          "transient", "summary", "stability")
+          "coupled", "transient", "summary", "stability")
 STUDIES = ("load", "clearance", "temperature", "speed")
 STUDY_TITLES = {key: TABLE4[key].title for key in STUDIES}
 WATERFALL_MAPS = STUDIES + ("flow",)
@@ -26,6 +26,7 @@ STAGE_SETTINGS = {
     "waterfalls": ("bearing_curves", "frequency_response", "waterfalls"),
     "lateral": ("bearing_curves", "lateral"),
     "chain": ("bearing_curves", "chain"),
+    "coupled": ("bearing_curves", "coupled"),
     "transient": ("bearing_curves", "frequency_response", "lateral", "transient"),
     "summary": ("bearing_curves", "frequency_response", "waterfalls", "lateral"),
     "stability": ("stability",),
@@ -38,13 +39,25 @@ class _Strict(BaseModel):
 
 
 class PadMapSettings(_Strict):
-    """[studies.pad_maps]: side_load_kN, the load of one side (all pads) [kN]."""
+    """[studies.pad_maps]: side_load_kN, the load of one side (all pads) [kN].
+
+    Attributes
+    ----------
+    side_load_kN : float
+        Load of one side (all pads) of Figs. 8-9 [kN], > 0.
+    """
 
     side_load_kN: float = Field(10.0, gt=0, description="Load of one side (all pads), Figs. 8-9")
 
 
 class CurveSettings(_Strict):
-    """[studies.bearing_curves]: n_positions, collar positions per curve."""
+    """[studies.bearing_curves]: n_positions, collar positions per curve.
+
+    Attributes
+    ----------
+    n_positions : int
+        Collar positions per curve, 5 to 401.
+    """
 
     n_positions: int = Field(41, ge=5, le=401, description="Collar positions per curve")
 
@@ -52,7 +65,21 @@ class CurveSettings(_Strict):
 class ResponseSettings(_Strict):
     """[studies.frequency_response]: the Fig. 12 load family [kN], the maps' frequency grid,
     harmonics (None: the case's [excitation]) and the backbones (points, largest amplitude as
-    a fraction of the smallest film margin at rest)."""
+    a fraction of the smallest film margin at rest).
+
+    Attributes
+    ----------
+    load_family_kN : list of float
+        Static loads of the Fig. 12 family [kN].
+    n_frequencies : int
+        Points of the maps' common frequency grid.
+    harmonics : int or None
+        Harmonic order H, 1 to 40 (None: the case's [excitation]).
+    backbone_points : int
+        Points per backbone.
+    backbone_max_fraction : float
+        Largest backbone amplitude / smallest film margin at rest [-], in (0, 1).
+    """
 
     load_family_kN: list[float] = Field(
         [0.0, 2.0, 4.0, 6.0, 8.0, 10.0], min_length=1,
@@ -67,7 +94,17 @@ class ResponseSettings(_Strict):
 
 class StudyValues(_Strict):
     """The values of one Table 4 study (in its parameter's unit: kN, µm, °C, rpm) and the
-    fixed excitation frequency of its Fig. 14 extraction [Hz] (None: chosen by the stage)."""
+    fixed excitation frequency of its Fig. 14 extraction [Hz] (None: chosen by the stage).
+
+    Attributes
+    ----------
+    values : list of float
+        The study's values [kN, µm, °C or rpm].
+    at_frequency_Hz : float or None
+        Fixed excitation frequency of the Fig. 14 extraction [Hz] (None: the linearised
+        natural frequency at the nominal value if in the band, else the crest frequency
+        there).
+    """
 
     values: list[float] = Field(min_length=1)
     at_frequency_Hz: float | None = Field(
@@ -83,7 +120,21 @@ def _values(start, stop, step):
 class WaterfallSettings(_Strict):
     """[studies.waterfalls]: the values of the four Table 4 studies (load [kN], clearance
     [µm], inlet temperature [°C], speed [rpm]) and of the oil flow rate study [l/min per
-    bearing] (``thrustdyn.parameter_sets.table4.FLOW_STUDY``)."""
+    bearing] (``thrustdyn.parameter_sets.table4.FLOW_STUDY``).
+
+    Attributes
+    ----------
+    load : StudyValues
+        Static loads [kN].
+    clearance : StudyValues
+        Total axial floats [µm].
+    temperature : StudyValues
+        Oil inlet temperatures [°C].
+    speed : StudyValues
+        Shaft speeds [rpm].
+    flow : StudyValues
+        Oil supplies of each bearing [l/min].
+    """
 
     load: StudyValues = StudyValues(values=_values(0.0, 10.0, 1.0))
     clearance: StudyValues = StudyValues(values=[260.0, 345.0, 430.0, 515.0, 600.0])
@@ -93,7 +144,17 @@ class WaterfallSettings(_Strict):
 
 
 class LateralSettings(_Strict):
-    """[studies.lateral]: speed range [rpm] and points of the Campbell diagram, modes kept."""
+    """[studies.lateral]: speed range [rpm] and points of the Campbell diagram, modes kept.
+
+    Attributes
+    ----------
+    speed_min_rpm, speed_max_rpm : float
+        Speed range of the Campbell diagram [rpm].
+    n_speeds : int
+        Number of speeds (>= 2).
+    n_modes : int
+        Modes kept per speed, 2 to 40.
+    """
 
     speed_min_rpm: float = Field(6000.0, ge=0)
     speed_max_rpm: float = Field(15000.0, gt=0)
@@ -103,7 +164,15 @@ class LateralSettings(_Strict):
 
 class ChainSettings(_Strict):
     """[studies.chain]: support stiffnesses of bearing #2 [N/m] and per-pad pivot
-    stiffnesses [N/m] (inf = rigid) of the chain stiffness study."""
+    stiffnesses [N/m] (inf = rigid) of the chain stiffness study.
+
+    Attributes
+    ----------
+    support_stiffness_N_m : list of float
+        Support stiffness values of bearing #2 [N/m].
+    pivot_stiffness_N_m : list of float
+        Per-pad pivot stiffness values [N/m] (inf = rigid).
+    """
 
     support_stiffness_N_m: list[float] = Field(
         [float(v) for v in np.geomspace(1e7, 1e11, 9)], min_length=1)
@@ -113,9 +182,52 @@ class ChainSettings(_Strict):
                     "curves' film range allows at 1e8 N/m: the chain layer refuses them)")
 
 
+class CoupledSettings(_Strict):
+    """[studies.coupled]: the coupled axial–lateral rotor (thrustdyn.studies.coupled): axial
+    probe (radius [mm], angle [deg]), pad misalignment [mrad], Campbell speeds [rpm], the band
+    of the mode table and responses [Hz], and the nonlinear responses (static load [kN] of
+    their operating point, harmonics, lateral force [N], balance grade [mm/s], periods of the
+    time integration)."""
+
+    probe_radius_mm: float = Field(120.0, gt=0, description="Probe radius on the collar face")
+    probe_angle_deg: float = Field(0.0, description="Probe angle from x towards y")
+    misalignment_mrad: float = Field(0.0, ge=0, description="Static tilt of the pads")
+    speed_min_rpm: float = Field(6000.0, ge=0)
+    speed_max_rpm: float = Field(15000.0, gt=0)
+    n_speeds: int = Field(31, ge=2)
+    band_Hz: list[float] = Field([50.0, 300.0], min_length=2, max_length=2)
+    n_frequencies: int = Field(251, ge=2, description="Frequencies of the receptances")
+    nonlinear_static_load_kN: float = Field(
+        5.0, ge=0, description="Static load of the nonlinear responses (a loaded collar: the "
+                               "two sides' curvatures differ, the quadratic tilt term acts)")
+    harmonics: int = Field(3, ge=2, le=12)
+    lateral_force_N: float = Field(700.0, gt=0)
+    balance_grade_mm_s: float = Field(2.5, ge=0, description="ISO 1940 balance grade G")
+    spectrum_periods: int = Field(8, ge=8, multiple_of=2,
+                                  description="Periods of the time integration (even)")
+
+
 class TransientSettings(_Strict):
     """[studies.transient]: the trapezoidal load law (level [kN], phases [s]) and the time
-    integrator (method, rtol, stored samples per excitation cycle)."""
+    integrator (method, rtol, stored samples per excitation cycle).
+
+    Attributes
+    ----------
+    level_kN : float
+        Top of the trapezoid, from 0 kN [kN].
+    lead_s : float
+        Time at 0 kN before the ramp up [s].
+    ramp_up_s, hold_s, ramp_down_s : float
+        Durations of the ramp up, the hold and the ramp down [s].
+    tail_s : float
+        Time at 0 kN after the ramp down [s].
+    method : str
+        solve_ivp method (DOP853 or RK45).
+    rtol : float
+        Relative tolerance of the integrator [-].
+    points_per_cycle : int
+        Stored samples per excitation cycle (>= 8).
+    """
 
     level_kN: float = Field(10.0, gt=0, description="Top of the trapezoid (from 0 kN)")
     lead_s: float = Field(0.02, ge=0, description="At 0 kN before the ramp up")
@@ -123,7 +235,8 @@ class TransientSettings(_Strict):
     hold_s: float = Field(0.05, ge=0)
     ramp_down_s: float = Field(0.15, gt=0)
     tail_s: float = Field(0.02, ge=0, description="At 0 kN after the ramp down")
-    method: str = Field("DOP853", description="solve_ivp method (DOP853 or RK45)")
+    method: str = Field("LSODA", description="solve_ivp method (LSODA, Radau, BDF, DOP853 or "
+                        "RK45; thrustdyn.solvers.time_integration.METHODS)")
     rtol: float = Field(1e-6, gt=0, lt=1e-2)
     points_per_cycle: int = Field(32, ge=8, description="Stored samples per excitation cycle")
 
@@ -132,7 +245,21 @@ class StabilitySettings(_Strict):
     """[studies.stability]: the grids of the two pad-stability maps of each Table 4 case
     (static load [kN] × clearance [µm] at the case's speed and inlet temperature; inlet
     temperature [°C] × speed [rpm] at its load and clearance) and the pivot's rotational
-    damping [N·m·s/rad] (0: a frictionless pivot)."""
+    damping [N·m·s/rad] (0: a frictionless pivot).
+
+    Attributes
+    ----------
+    load_kN : list of float
+        Static loads of the (load, clearance) map [kN], carried by each installed bearing.
+    clearance_um : list of float
+        Axial clearances of that map [µm].
+    inlet_temperature_C : list of float
+        Oil inlet temperatures of the (temperature, speed) map [°C].
+    speed_rpm : list of float
+        Shaft speeds of that map [rpm].
+    tilt_damping_N_m_s_rad : float
+        Rotational damping of each pivot [N·m·s/rad].
+    """
 
     load_kN: list[float] = Field([float(v) for v in np.linspace(0.0, 10.0, 6)], min_length=1,
                                  description="Static load carried by each installed bearing")
@@ -144,7 +271,19 @@ class StabilitySettings(_Strict):
 
 
 class RigSettings(_Strict):
-    """Every choice of the main job; the case's [studies] table overrides any of them."""
+    """Every choice of the main job; the case's [studies] table overrides any of them.
+
+    Attributes
+    ----------
+    pad_maps : PadMapSettings
+    bearing_curves : CurveSettings
+    frequency_response : ResponseSettings
+    waterfalls : WaterfallSettings
+    lateral : LateralSettings
+    chain : ChainSettings
+    transient : TransientSettings
+        The settings of each stage (its [studies.<stage>] table).
+    """
 
     pad_maps: PadMapSettings = PadMapSettings()
     bearing_curves: CurveSettings = CurveSettings()
@@ -152,6 +291,7 @@ class RigSettings(_Strict):
     waterfalls: WaterfallSettings = WaterfallSettings()
     lateral: LateralSettings = LateralSettings()
     chain: ChainSettings = ChainSettings()
+    coupled: CoupledSettings = CoupledSettings()
     transient: TransientSettings = TransientSettings()
     stability: StabilitySettings = StabilitySettings()
 
@@ -165,6 +305,7 @@ QUICK_SETTINGS: dict[str, Any] = {
                    "speed": {"values": [9000.0, 14000.0]}, "flow": {"values": [900.0, 1500.0]}},
     "lateral": {"n_speeds": 4, "n_modes": 4},
     "chain": {"support_stiffness_N_m": [1e8, 1e10], "pivot_stiffness_N_m": [math.inf, 3e8]},
+    "coupled": {"n_speeds": 4, "n_frequencies": 41, "harmonics": 2},
     "transient": {"lead_s": 0.001, "ramp_up_s": 0.005, "hold_s": 0.002, "ramp_down_s": 0.005,
                   "tail_s": 0.001, "method": "RK45", "rtol": 1e-5, "points_per_cycle": 16},
     "stability": {"load_kN": [0.0, 10.0], "clearance_um": [260.0, 600.0],
@@ -212,9 +353,17 @@ def rig_settings(case: Case, quick: bool = False) -> RigSettings:
     settings = validated(dict(case.studies))  # the user's table is checked even with quick
     if quick:
         settings = validated(_merge(dict(case.studies), QUICK_SETTINGS))
-    if settings.transient.method not in ("DOP853", "RK45"):
+    from thrustdyn.solvers.time_integration import METHODS
+
+    if settings.transient.method not in METHODS:
         raise InputError("studies.transient.method", settings.transient.method,
-                         "must be DOP853 or RK45")
+                         f"must be one of {METHODS}")
+    cs = settings.coupled
+    if cs.speed_max_rpm < cs.speed_min_rpm:
+        raise InputError("studies.coupled.speed_max_rpm", cs.speed_max_rpm,
+                         f"must be >= speed_min_rpm = {cs.speed_min_rpm}")
+    if not 0 < cs.band_Hz[0] < cs.band_Hz[1]:
+        raise InputError("studies.coupled.band_Hz", cs.band_Hz, "need 0 < min < max")
     lat = settings.lateral
     if lat.speed_max_rpm < lat.speed_min_rpm:
         raise InputError("studies.lateral.speed_max_rpm", lat.speed_max_rpm,

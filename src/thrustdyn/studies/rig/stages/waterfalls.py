@@ -30,7 +30,7 @@ class StudyMap:
     Attributes
     ----------
     study : str
-        'load', 'clearance', 'temperature' or 'speed'.
+        'load', 'clearance', 'temperature', 'speed' or 'flow'.
     title : str
         Its Table 4 title.
     values : list of float
@@ -79,7 +79,13 @@ class StudyMap:
 @dataclass(frozen=True)
 class WaterfallsData:
     """The waterfalls stage's result: one StudyMap per map (WATERFALL_MAPS order: the Table 4
-    studies, then the oil flow rate study)."""
+    studies, then the oil flow rate study).
+
+    Attributes
+    ----------
+    maps : tuple of StudyMap
+        Per map its sensitivity map and file name.
+    """
 
     maps: tuple[StudyMap, ...]
 
