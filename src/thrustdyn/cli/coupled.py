@@ -23,6 +23,43 @@ def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
                 probe_radius_mm: float, probe_angle_deg: float, collar: int | None,
                 speed_rpm: float | None, rig_chain: bool, nonlinear: bool, json_output: bool,
                 out: Path | None, positions: int = 41, workers: int | None = None) -> dict:
+    """The coupled axial–lateral study of a case from the CLI's user units: modes, probe,
+    receptances and (unless linear only) the nonlinear responses; writes --out, prints JSON
+    or the text summary.
+
+    Parameters
+    ----------
+    case_name : str
+        Case file or built-in case.
+    load_kN : float or None
+        Static load [kN] (None: the case's).
+    misalignment_mrad : float
+        Static collar misalignment [mrad] (both collars).
+    probe_radius_mm, probe_angle_deg : float
+        Axial probe position on the collar face: radius [mm] and angle [°].
+    collar : int or None
+        Collar the probe faces (1 or 2; None: the default of the study).
+    speed_rpm : float or None
+        Shaft speed [rpm] (None: the case's).
+    rig_chain : bool
+        Put the films on the rig's axial chain (housings, loader, support).
+    nonlinear : bool
+        Also the nonlinear responses (harmonic balance, stability, probe spectrum).
+    json_output : bool
+        Print JSON on stdout instead of the text summary.
+    out : Path or None
+        Folder for the NetCDF files and figures.
+    positions : int
+        Collar positions of the bearing curves.
+    workers : int or None
+        Processes for the pad solves.
+
+    Returns
+    -------
+    dict
+        The JSON summary: ``modes`` (frequency_Hz, damping_ratio, kind,
+        axial_probe_participation, ...), the probe, the nonlinear peaks and spectrum lines.
+    """
     from thrustdyn.case import case_bearing_laws, load_case, parse_case
     from thrustdyn.cli.common import progress_enabled
     from thrustdyn.studies.chain_stiffness import case_chain_spec
@@ -130,6 +167,13 @@ def _echo(result: dict, study) -> None:
 
 
 def register(app: typer.Typer) -> None:
+    """Add the ``coupled`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The thrustdyn CLI application.
+    """
     @app.command("coupled")
     def coupled(
         case: str = typer.Option("decamillo-rig", "--case", help="Case file or built-in case."),

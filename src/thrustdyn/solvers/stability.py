@@ -586,6 +586,18 @@ class CondensedMonodromy:
     convolution Ψ_k = 𝐒E^k + Σ_{j<k} (𝐒E^{k−1−j}B)·Z_jΨ_j and Φ = E^m + Σ_k E^{m−1−k}B·Z_kΨ_k:
     a point costs O(m²s²c²n) + O(m s c n²) plus the eigenvalues of Φ, (2n)³, and no (2n)³ work
     per step (the Magnus monodromy: m·(2n)³).
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system; its system must declare ``nonlinear_dofs``.
+    n_nodes : int
+        Gauss nodes s of the exponential collocation per step.
+
+    Raises
+    ------
+    InputError
+        When the system declares no (or invalid) nonlinear DOFs.
     """
 
     def __init__(self, hb: HarmonicBalance, n_nodes: int = 5):
@@ -692,7 +704,24 @@ class CondensedMonodromy:
 def floquet_multipliers_condensed(hb: HarmonicBalance, points: np.ndarray,
                                   n_steps: int | None = None,
                                   condensed: CondensedMonodromy | None = None) -> np.ndarray:
-    """Floquet multipliers (p, 2n) by the condensed monodromy (CondensedMonodromy)."""
+    """Floquet multipliers by the condensed monodromy (:class:`CondensedMonodromy`).
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (declaring ``nonlinear_dofs``).
+    points : numpy.ndarray
+        (p, m+1) points y = (q, ω): coefficients [m] then ω [rad/s].
+    n_steps : int, optional
+        Steps of the period (None: the method's default).
+    condensed : CondensedMonodromy, optional
+        A precomputed operator for hb (built when None).
+
+    Returns
+    -------
+    numpy.ndarray
+        (p, 2n) complex multipliers ρ [-].
+    """
     n = hb.n_dof
     Y = np.asarray(points, float)
     if len(Y) == 0:

@@ -109,7 +109,19 @@ class MechanicalSystem(Protocol):
 
 
 def excitation_cos(system) -> np.ndarray:
-    """f_cos [N], shape (n,): the system's ``excitation_cos`` or zeros (the contract's default)."""
+    """The cosine excitation vector of a system.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Any system of the contract.
+
+    Returns
+    -------
+    numpy.ndarray
+        f_cos [N], shape (n,): the system's ``excitation_cos`` or zeros (the contract's
+        default), so f_ext(t) = f_static + f_exc·sin ωt + f_cos·cos ωt.
+    """
     n = int(system.n_dof)
     value = getattr(system, "excitation_cos", None)
     if value is None:
@@ -118,7 +130,19 @@ def excitation_cos(system) -> np.ndarray:
 
 
 def nonlinear_dofs(system) -> np.ndarray | None:
-    """The system's ``nonlinear_dofs`` (sorted unique int array) or None when it declares none."""
+    """The DOFs on which a system's internal force is nonlinear, if it declares them.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Any system of the contract.
+
+    Returns
+    -------
+    numpy.ndarray or None
+        Sorted unique indices of ``nonlinear_dofs``, or None when the system declares none
+        (every DOF may then be nonlinear).
+    """
     value = getattr(system, "nonlinear_dofs", None)
     if value is None:
         return None

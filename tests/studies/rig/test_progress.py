@@ -18,11 +18,10 @@ def test_curve_stage_shows_one_bar_with_the_overall_count(tmp_path, capsys):
     counts = [(int(n), int(total)) for n, total in
               re.findall(r"\[bearing_curves\]:\s*\d+%\|[^|]*\|\s*(\d+)/(\d+)", err)]
     assert counts, err[-2000:]
-    n_positions = sim.n_positions
     done, total = counts[-1]
-    # every curve of the stage solved cold: its pad solves all count in the one bar, more
-    # than one curve's worth, and the bar ends full
-    assert done == total and total > n_positions, counts[-3:]
-    assert total % n_positions == 0
+    # every curve of the stage solved cold: all its pad-solve tasks (warm-started runs of
+    # neighbouring films, bearing.side_curve.solve_side_run, several per curve) count in the
+    # one bar, which ends full
+    assert done == total and total > len(sim.case.bearings), counts[-3:]
     bars = set(re.findall(r"\r?([^\r\n:]+):\s*\d+%\|", err))
     assert bars == {"[bearing_curves]"}, bars

@@ -518,6 +518,22 @@ def unbalance_vectors(system: CoupledRotor, node: int, unbalance_kg_m: float,
     vector) on v, both of amplitude m·e·Ω², Ω = speed_rpm (default the system's speed) in
     rad/s. With the excitation frequency ω = Ω it is the unbalance response at that speed; a
     sweep in ω with these vectors is a forward-rotating force of that fixed amplitude.
+
+    Parameters
+    ----------
+    system : CoupledRotor
+        The rotor.
+    node : int
+        Node of the unbalance.
+    unbalance_kg_m : float
+        Unbalance m·e [kg·m], >= 0.
+    speed_rpm : float, optional
+        Spin speed [rpm] (None: the system's).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (f_exc, f_cos) on the system's DOFs [N].
     """
     if not (np.isfinite(unbalance_kg_m) and unbalance_kg_m >= 0):
         raise InputError("unbalance_kg_m", unbalance_kg_m, "must be finite and >= 0")

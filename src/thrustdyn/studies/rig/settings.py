@@ -181,7 +181,33 @@ class CoupledSettings(_Strict):
     probe (radius [mm], angle [deg]), pad misalignment [mrad], Campbell speeds [rpm], the band
     of the mode table and responses [Hz], and the nonlinear responses (static load [kN] of
     their operating point, harmonics, lateral force [N], balance grade [mm/s], periods of the
-    time integration)."""
+    time integration).
+
+    Attributes
+    ----------
+    probe_radius_mm, probe_angle_deg : float
+        Axial probe on the collar face: radius [mm], angle from x towards y [°].
+    misalignment_mrad : float
+        Static tilt of the pads [mrad].
+    speed_min_rpm, speed_max_rpm : float
+        Campbell speed range [rpm].
+    n_speeds : int
+        Campbell speeds.
+    band_Hz : list of float
+        Band of the mode table and the responses [Hz].
+    n_frequencies : int
+        Frequencies of the receptances.
+    nonlinear_static_load_kN : float
+        Static load of the nonlinear responses [kN].
+    harmonics : int
+        Harmonic order of the nonlinear responses.
+    lateral_force_N : float
+        Amplitude of the lateral harmonic force [N].
+    balance_grade_mm_s : float
+        ISO 1940 balance grade G [mm/s] of the unbalance response.
+    spectrum_periods : int
+        Excitation periods of the time integration behind the probe spectrum (even).
+    """
 
     probe_radius_mm: float = Field(120.0, gt=0, description="Probe radius on the collar face")
     probe_angle_deg: float = Field(0.0, description="Probe angle from x towards y")
