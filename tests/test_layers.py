@@ -134,3 +134,53 @@ def test_the_checker_finds_upward_imports(tmp_path):
         "thrustdyn/parameter_sets/__init__.py:1: parameter_sets imports thrustdyn.netcdf",
         "thrustdyn/solvers/newton.py:1: solvers imports thrustdyn.models.axial",
     ]
+
+
+def module_cycles(root: Path) -> list[list[str]]:
+    """Groups of modules of the package that import each other in a loop (strongly connected
+    components of the import graph, function-level imports included). Imports of a package's
+    ``__init__`` are left out: a package face re-exports its modules by design."""
+    modules = {module_name(p, root): p for p in root.rglob("*.py") if p.name != "__init__.py"}
+    graph = {m: {t for _, t in imported_modules(p, root) if t in modules and t != m}
+             for m, p in modules.items()}
+    index, low, stack, on_stack, groups = {}, {}, [], set(), []
+
+    def visit(v):  # Tarjan's algorithm
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            group = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                group.append(w)
+                if w == v:
+                    break
+            if len(group) > 1:
+                groups.append(sorted(group))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return sorted(groups)
+
+
+def test_no_module_imports_itself_through_others():
+    assert module_cycles(Path(thrustdyn.__file__).parent) == []
+
+
+def test_the_cycle_checker_finds_a_loop(tmp_path):
+    root = tmp_path / "thrustdyn"
+    _write(root, "__init__.py", "")
+    _write(root, "models/__init__.py", "from .a import x\nfrom .b import y\n")
+    _write(root, "models/a.py", "from thrustdyn.models.b import y\n")
+    _write(root, "models/b.py", "def f():\n    from thrustdyn.models.a import x\n")
+    _write(root, "models/c.py", "from thrustdyn.models.a import x\n")
+    assert module_cycles(root) == [["thrustdyn.models.a", "thrustdyn.models.b"]]

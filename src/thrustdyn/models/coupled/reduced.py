@@ -36,7 +36,7 @@ import scipy.linalg
 import xarray as xr
 
 from thrustdyn.errors import InputError
-from thrustdyn.models.coupled.linear import AxialProbe, probe_row
+from thrustdyn.models.coupled.probe import AxialProbe, probe_row
 
 
 @dataclass(frozen=True, eq=False)
