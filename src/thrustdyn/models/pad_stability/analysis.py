@@ -64,8 +64,30 @@ def pad_mass_from_thickness(geometry, thickness_m: float,
     return float(density_kg_m3 * geometry.pad_area_m2 * thickness_m)
 
 
+class _ModesOfAnOperatingPoint:
+    """What every stability result derives from its ``modes``."""
+
+    @property
+    def least_damped(self) -> Mode:
+        """The mode of smallest damping ratio."""
+        return least_damped(self.modes)
+
+    @property
+    def stable(self) -> bool:
+        """True when every growth rate is < 0."""
+        return all(m.growth_rate_1_s < 0.0 for m in self.modes)
+
+
+def _operating_point_summary(op) -> dict:
+    """JSON-able static state of one bearing: collar position [m], load [N], clearance [m],
+    each side's pivot film [m] and pad load [N]."""
+    return {"x_m": op.x_m, "load_N": op.load_N, "clearance_m": op.clearance_m,
+            **{f"{s.side}_film_m": s.film_m for s in op.sides},
+            **{f"{s.side}_pad_load_N": s.pad_load_N for s in op.sides}}
+
+
 @dataclasses.dataclass(frozen=True, eq=False)
-class PadStabilityResult:
+class PadStabilityResult(_ModesOfAnOperatingPoint):
     """Modes of the collar with every pad of both sides at one operating point.
 
     modes: every mode, sorted by frequency; least_damped: the mode of smallest damping ratio;
@@ -92,26 +114,13 @@ class PadStabilityResult:
     rotor_mass_kg: float
     inputs: dict
 
-    @property
-    def least_damped(self) -> Mode:
-        return least_damped(self.modes)
-
-    @property
-    def stable(self) -> bool:
-        return all(m.growth_rate_1_s < 0.0 for m in self.modes)
-
     def to_dict(self) -> dict:
         """{"modes": [...], "least_damped": {...}, "stable": bool, "operating_point": {...}}."""
-        op = self.operating_point
         return {
             "modes": [m.to_dict() for m in self.modes],
             "least_damped": self.least_damped.to_dict(),
             "stable": bool(self.stable),
-            "operating_point": {
-                "x_m": op.x_m, "load_N": op.load_N, "clearance_m": op.clearance_m,
-                **{f"{s.side}_film_m": s.film_m for s in op.sides},
-                **{f"{s.side}_pad_load_N": s.pad_load_N for s in op.sides},
-            },
+            "operating_point": _operating_point_summary(self.operating_point),
             "rotor_mass_kg": self.rotor_mass_kg,
         }
 
@@ -322,7 +331,7 @@ def _modes_dataset(mode_list) -> xr.Dataset:
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
-class ShaftPadStabilityResult:
+class ShaftPadStabilityResult(_ModesOfAnOperatingPoint):
     """Modes of a rigid rotor's axial motion with every pad of every installed bearing.
 
     Attributes
@@ -346,27 +355,14 @@ class ShaftPadStabilityResult:
     rotor_mass_kg: float
     inputs: dict
 
-    @property
-    def least_damped(self) -> Mode:
-        """The mode of smallest damping ratio."""
-        return least_damped(self.modes)
-
-    @property
-    def stable(self) -> bool:
-        """True when every growth rate is < 0."""
-        return all(m.growth_rate_1_s < 0.0 for m in self.modes)
-
     def to_dict(self) -> dict:
         """{"modes": [...], "least_damped": {...}, "stable": bool, "operating_points": {...}}."""
         return {
             "modes": [m.to_dict() for m in self.modes],
             "least_damped": self.least_damped.to_dict(),
             "stable": bool(self.stable),
-            "operating_points": {name: {
-                "x_m": op.x_m, "load_N": op.load_N, "clearance_m": op.clearance_m,
-                **{f"{s.side}_film_m": s.film_m for s in op.sides},
-                **{f"{s.side}_pad_load_N": s.pad_load_N for s in op.sides}}
-                for name, op in self.operating_points.items()},
+            "operating_points": {name: _operating_point_summary(op)
+                                 for name, op in self.operating_points.items()},
             "rotor_mass_kg": self.rotor_mass_kg,
         }
 
