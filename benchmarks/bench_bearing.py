@@ -49,7 +49,8 @@ def _parallel_rows() -> list[dict]:
     from thrustdyn.bearing import compute_curves_many
     from thrustdyn.bearing.parallel import parallel_scope
     from thrustdyn.case import build_bearing
-    from thrustdyn.studies.execution import open_runner, warm_imports
+    from thrustdyn.processes import open_pool
+    from thrustdyn.studies.execution import warm_imports
 
     warm_imports()  # a pool forks a warm parent; the first NetCDF write imports dask
     bearings = [build_bearing("decamillo-2", clearance_um=260, speed_rpm=14000,
@@ -65,10 +66,10 @@ def _parallel_rows() -> list[dict]:
             with parallel_scope() as scope:
                 _, wall, cpu, load = _timed(lambda: curves(workers))
         else:
-            with open_runner(dask) as runner:
-                client = runner.executor._client
+            with open_pool(dask=dask) as pool:
+                client = pool.executor._client
                 before = sum(client.run(time.process_time).values())
-                with parallel_scope(runner.executor) as scope:
+                with parallel_scope(pool) as scope:
                     _, wall, cpu, load = _timed(lambda: curves(workers))
                 cpu += sum(client.run(time.process_time).values()) - before
         task_cpu = sum(scope.task_cpu_s)

@@ -63,10 +63,10 @@ def _one(study, **runner) -> dict:
 
 
 def _cluster_start() -> float:
-    from thrustdyn.studies.execution import open_runner
+    from thrustdyn.processes import open_pool
 
     t0 = time.perf_counter()
-    with open_runner("local:2"):
+    with open_pool(dask="local:2"):
         started = time.perf_counter() - t0
     return started
 

@@ -1,13 +1,86 @@
-"""Worker-process pools: forked where possible (warm workers, :func:`process_pool`), stopped at
-once on Ctrl-C or any error (the queued tasks cancelled and the running workers terminated
-instead of waited for, :func:`stop_pool`), and the CPU seconds of a process and its children
-(:func:`cpu_seconds`)."""
+"""The one pool path: independent tasks run serially, on local worker processes or on a Dask
+cluster, behind one interface (:class:`WorkerPool`, opened by :func:`open_pool`).
+
+Every front end that runs tasks in parallel (the bearing curves through
+``bearing.parallel.parallel_map``, the point engine of the sweeps, waterfalls and studies,
+``studies.point_engine``) goes through it:
+
+- **Pools.** ``open_pool(workers)``: 1 is serial in this process (no pickling, errors raised
+  as they are), N > 1 a pool of N local processes, forked where possible so that they inherit
+  the modules the parent imported (:func:`process_pool`); ``open_pool(dask="local:N")`` a
+  ``distributed.LocalCluster`` of N single-threaded worker processes (each with a nanny, which
+  restarts a dead worker), ``open_pool(dask="tcp://HOST:PORT")`` a running scheduler;
+  :func:`pool_of` wraps an executor the caller owns (not shut down).
+- **Tasks.** :meth:`WorkerPool.run` calls ``fn(task)`` for every task and hands each result
+  to the caller in this process as it returns, with its report (worker, start and end, wall
+  and CPU seconds: :func:`thrustdyn.studies.point_engine.schedule_summary` turns them into
+  busy and idle time). A worker's exception is raised here with its own type (thrustdyn's
+  errors take several constructor arguments, which the default exception pickling cannot
+  replay: their pieces travel and the error is rebuilt).
+- **Lost workers.** A local pool broken by a dead worker is replaced and the tasks that did not
+  return are resubmitted, at most :data:`MAX_POOL_RESTARTS` times, then
+  :class:`WorkerLostError`; Dask resubmits a lost task itself (a task that killed
+  ``distributed.scheduler.allowed-failures`` workers is a :class:`WorkerLostError`).
+- **Stops.** Ctrl-C or an error: the tasks not started are cancelled and the pool's own
+  workers terminated at once, not waited for (:func:`stop_pool`).
+- **No Dask lock.** Inside a Dask worker, xarray takes a distributed lock (a scheduler round
+  trip) for each NetCDF write as soon as a client is reachable; every task therefore runs under
+  ``dask.config.set(scheduler="synchronous")`` where Dask is imported, so the bearing cache's
+  writes take a local lock; the report names the lock type it got (``write_lock``).
+
+Also here: :func:`cpu_seconds` of a process and its children.
+"""
 
 from __future__ import annotations
 
 import concurrent.futures as cf
+import contextlib
+import os
+import sys
+import time
+from dataclasses import dataclass
+from typing import Any, Callable, Iterator, Sequence
+
+from thrustdyn.errors import InputError, ThrustdynError
+
+MAX_POOL_RESTARTS = 3
+"""Local processes: a pool broken by a dead worker is replaced this many times (the unfinished
+tasks resubmitted) before :class:`WorkerLostError`."""
 
 
+class WorkerLostError(ThrustdynError, RuntimeError):
+    """Workers kept dying on the tasks: what failed, and (from a point store) what was kept.
+
+    Parameters
+    ----------
+    reason : str
+        What failed (the pool's or the scheduler's message).
+    kept : int, optional
+        Points whose records are in the store.
+    points : int, optional
+        Points of the run.
+    store : str, optional
+        The store folder (a re-run resumes from it).
+    label : str
+        What ran (the message's first word: a study's or a sweep's name).
+
+    Attributes
+    ----------
+    reason, kept, points, store
+        The arguments.
+    """
+
+    def __init__(self, reason: str, kept: int | None = None, points: int | None = None,
+                 store: str | None = None, label: str = "tasks"):
+        self.reason, self.kept, self.points, self.store = reason, kept, points, store
+        message = f"{label}: workers died on its tasks ({reason})"
+        if store is not None:
+            message += (f"; {kept} of {points} points kept in {store}: run again to compute "
+                        f"the rest")
+        super().__init__(message)
+
+
+# -- local process pools ----------------------------------------------------------------------
 def stop_pool(pool: cf.Executor, futures=()) -> None:
     """Cancel the futures not started, shut the pool down without waiting, end its workers.
 
@@ -51,7 +124,6 @@ def fork_context():
     multiprocessing.context.BaseContext or None
     """
     import multiprocessing
-    import sys
 
     if sys.platform.startswith("linux") and "fork" in multiprocessing.get_all_start_methods():
         return multiprocessing.get_context("fork")
@@ -72,6 +144,412 @@ def process_pool(max_workers: int) -> cf.ProcessPoolExecutor:
     concurrent.futures.ProcessPoolExecutor
     """
     return cf.ProcessPoolExecutor(max_workers=max_workers, mp_context=fork_context())
+
+
+def resolve_workers(workers: int | None, n_tasks: int | None = None) -> int:
+    """Number of local processes to use.
+
+    Parameters
+    ----------
+    workers : int or None
+        Requested processes (>= 1); None: all cores.
+    n_tasks : int, optional
+        Number of tasks (the count is capped by it).
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    InputError
+        For a non-integer or < 1 count.
+    """
+    if workers is None:
+        workers = os.cpu_count() or 1
+    if isinstance(workers, bool) or int(workers) != workers or workers < 1:
+        raise InputError("workers", workers, "must be an integer >= 1 (or None for all cores)")
+    n = int(workers)
+    return n if n_tasks is None else max(1, min(n, int(n_tasks)))
+
+
+# -- Dask -------------------------------------------------------------------------------------
+def parse_dask(value: str | None) -> tuple[str, Any] | None:
+    """('local', N) for 'local:N', ('address', ADDRESS) for a scheduler address, None for None.
+
+    Parameters
+    ----------
+    value : str or None
+        The --dask option.
+
+    Returns
+    -------
+    tuple or None
+        ('local', N) or ('address', ADDRESS).
+
+    Raises
+    ------
+    InputError
+        Field ``--dask``: neither form, or N not an integer >= 1.
+    """
+    if value is None:
+        return None
+    text = str(value).strip()
+    if text.startswith("local:"):
+        try:
+            n = int(text[6:])
+        except ValueError:
+            n = 0
+        if n < 1:
+            raise InputError("--dask", value, "local:N needs an integer N >= 1 (workers)")
+        return ("local", n)
+    if "://" in text and text.split("://", 1)[1]:
+        return ("address", text)
+    raise InputError("--dask", value, "give local:N or a scheduler address (tcp://HOST:PORT)")
+
+
+START_METHOD_KEY = "distributed.worker.multiprocessing-method"
+START_METHOD_ENV = "DASK_DISTRIBUTED__WORKER__MULTIPROCESSING_METHOD"
+
+LOCAL_CLUSTER_CONFIG = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
+"""Dask settings of ``--dask local:N``: no statistical profiler (it samples every task's stack)
+and the event loops' periodic work (tick, system and memory monitors: 20 ms, 0.5 s, 0.1 s by
+default) slowed, which cut an idle 2-worker cluster's CPU from 6.6 % to 1.5 % of a core;
+workers have one thread each (``threads_per_worker=1``, processes, a nanny each, so a killed
+worker is restarted and its task resubmitted)."""
+
+
+def local_cluster_config(environ, can_fork: bool) -> dict:
+    """The Dask configuration of a ``--dask local:N`` cluster: LOCAL_CLUSTER_CONFIG and the
+    workers' start method.
+
+    Forked workers (where ``can_fork``: Linux) inherit the parent's imported modules as local
+    processes do; spawned ones import them again (about 1.5 s of CPU each). Forking a process
+    that runs threads (the cluster's event loop) can, rarely, deadlock a child, so a start
+    method the user set in the environment (``DASK_DISTRIBUTED__WORKER__MULTIPROCESSING_METHOD``,
+    e.g. ``spawn``) is kept.
+
+    Parameters
+    ----------
+    environ : Mapping[str, str]
+        The process environment.
+    can_fork : bool
+        Whether fork is available and safe to ask for here (:func:`fork_context`).
+
+    Returns
+    -------
+    dict
+        Dask configuration keys and values for ``dask.config.set``.
+    """
+    config = dict(LOCAL_CLUSTER_CONFIG)
+    if can_fork and START_METHOD_ENV not in environ:
+        config[START_METHOD_KEY] = "fork"
+    return config
+
+
+# -- tasks ------------------------------------------------------------------------------------
+def worker_name() -> str:
+    """``HOST:PID`` of this process (the worker a task ran on).
+
+    Returns
+    -------
+    str
+    """
+    import socket
+
+    return f"{socket.gethostname()}:{os.getpid()}"
+
+
+@contextlib.contextmanager
+def _local_write_locks():
+    """Dask's synchronous scheduler for the task, so xarray's NetCDF writes take a local lock
+    (only where Dask is imported: a worker of local processes has no client to reach)."""
+    if "dask" not in sys.modules:
+        yield
+        return
+    import dask
+
+    with dask.config.set(scheduler="synchronous"):
+        yield
+
+
+def write_lock_name() -> str:
+    """Type of the lock an xarray NetCDF write takes here and now (``module.Class``).
+
+    Returns
+    -------
+    str
+        "unknown" without xarray.
+    """
+    try:
+        from xarray.backends.locks import get_write_lock
+    except ImportError:  # pragma: no cover
+        return "unknown"
+    kind = type(get_write_lock("thrustdyn-task-probe"))
+    return f"{kind.__module__}.{kind.__qualname__}"
+
+
+_LOCAL_LOCK: list[str] = []
+
+
+def _task_write_lock() -> str:
+    """:func:`write_lock_name`, probed for every task only where Dask's distributed scheduler
+    is imported (without it xarray's lock is always the same local one, probed once)."""
+    if "xarray" not in sys.modules:
+        return "unknown"
+    if "distributed" in sys.modules:
+        return write_lock_name()
+    if not _LOCAL_LOCK:
+        _LOCAL_LOCK.append(write_lock_name())
+    return _LOCAL_LOCK[0]
+
+
+def _timed(fn: Callable, task) -> tuple[Any, dict]:
+    """fn(task) under local write locks, and its report (see :meth:`WorkerPool.run`)."""
+    started, t0 = time.time(), time.perf_counter()
+    c0, th0 = time.process_time(), time.thread_time()
+    with _local_write_locks():
+        value = fn(task)
+        lock = _task_write_lock()
+    cpu = time.process_time()
+    report = {"worker": worker_name(), "pid": os.getpid(), "write_lock": lock,
+              "started": started, "finished": time.time(),
+              "seconds": time.perf_counter() - t0, "cpu_s": cpu - c0,
+              "thread_cpu_s": time.thread_time() - th0, "process_cpu_s": cpu}
+    return value, report
+
+
+class _Guarded:
+    """fn wrapped for a worker: returns (("ok", result) or ("error", type, args, attributes),
+    report); the error is rebuilt in the parent (:func:`_unwrap`)."""
+
+    def __init__(self, fn: Callable):
+        self.fn = fn
+
+    def __call__(self, task):
+        try:
+            value, report = _timed(self.fn, task)
+            return ("ok", value), report
+        except Exception as error:  # noqa: BLE001 - re-raised in the parent, same type
+            return ("error", type(error), error.args, dict(vars(error))), None
+
+
+def _unwrap(outcome):
+    if outcome[0] == "ok":
+        return outcome[1]
+    _, cls, args, attributes = outcome
+    error = cls.__new__(cls)
+    error.args = args
+    error.__dict__.update(attributes)
+    raise error
+
+
+@dataclass
+class WorkerPool:
+    """An open pool: where tasks run, how many workers, and :meth:`run`.
+
+    Attributes
+    ----------
+    kind : str
+        'serial' (this process), 'processes' (local), 'dask' or 'executor' (the caller's).
+    n_workers : int
+        Number of workers.
+    executor : Any
+        The concurrent.futures-style executor (None: serial).
+    description : str
+        Human-readable description ("2 local processes", "Dask LocalCluster, 2 workers").
+    owned : bool
+        Whether the pool's processes are its own (replaced when broken, terminated on a stop).
+    restarts : int
+        Local pools replaced so far after a lost worker.
+    """
+
+    kind: str
+    n_workers: int
+    executor: Any = None
+    description: str = ""
+    owned: bool = False
+    restarts: int = 0
+
+    def run(self, fn: Callable, tasks: Sequence, on_result: Callable[[int, Any, dict], None]
+            ) -> None:
+        """Call ``fn(task)`` for every task; ``on_result(i, result, report)`` in this process
+        as each returns (in the order they return).
+
+        Parameters
+        ----------
+        fn : callable
+            A picklable function of one task (a module-level function, a functools.partial
+            of one, or an instance of a module-level class) unless the pool is serial.
+        tasks : sequence
+            Its arguments.
+        on_result : callable
+            Receives the task's index, ``fn``'s result and the report: ``worker`` (HOST:PID),
+            ``pid``, ``write_lock`` (type of the lock xarray's NetCDF writes take in the task),
+            ``started`` and ``finished`` (epoch seconds), ``seconds`` and ``cpu_s`` (wall and
+            process CPU of the task [s]), ``thread_cpu_s`` (CPU of the thread that ran it:
+            ``cpu_s`` minus it is what the worker's other threads used meanwhile, a Dask
+            worker's event loop) and ``process_cpu_s`` (the worker's CPU since it started,
+            at the task's end: its warm-up is that minus its tasks' CPU).
+
+        Raises
+        ------
+        WorkerLostError
+            A local pool broke more than :data:`MAX_POOL_RESTARTS` times in this call (or a
+            caller's executor broke); Dask: a task killed ``allowed-failures`` workers.
+        Exception
+            A task's exception, with its own type (the tasks not started are cancelled).
+        """
+        tasks = list(tasks)
+        if self.executor is None:
+            for i, task in enumerate(tasks):
+                value, report = _timed(fn, task)
+                on_result(i, value, report)
+            return
+        guarded = _Guarded(fn)
+        remaining = list(range(len(tasks)))
+        restarts = 0
+        while remaining:
+            remaining = self._submit(guarded, tasks, remaining, on_result)
+            if remaining:  # a local pool broke: replace it, resubmit what did not return
+                restarts += 1
+                if restarts > MAX_POOL_RESTARTS or not (self.owned and self.kind == "processes"):
+                    raise WorkerLostError(f"the process pool broke {restarts} times")
+                stop_pool(self.executor)
+                self.executor = process_pool(self.n_workers)
+                self.restarts += 1
+
+    def _submit(self, guarded, tasks, indices, on_result) -> list[int]:
+        """Submit the tasks, hand each result over as it returns; the indices a broken local
+        pool lost (to resubmit), none otherwise."""
+        from concurrent.futures.process import BrokenProcessPool
+
+        futures = {self.executor.submit(guarded, tasks[i]): i for i in indices}
+        lost = []
+        try:
+            for future in cf.as_completed(futures):
+                try:
+                    outcome, report = future.result()
+                except BrokenProcessPool:
+                    lost.append(futures[future])
+                    continue
+                except Exception as error:
+                    if type(error).__name__ == "KilledWorker":  # distributed: allowed-failures
+                        raise WorkerLostError(str(error).splitlines()[0]) from None
+                    raise
+                on_result(futures[future], _unwrap(outcome), report)
+        finally:
+            for future in futures:
+                future.cancel()
+        return sorted(lost)
+
+
+def pool_of(executor, n_workers: int | None = None, description: str = "") -> WorkerPool:
+    """A caller's executor (a Dask ``Client.get_executor()``, an open process pool, ...) as a
+    :class:`WorkerPool` (not shut down, its workers not terminated by a stop).
+
+    Parameters
+    ----------
+    executor : concurrent.futures.Executor
+        Anything with ``submit`` returning concurrent.futures.Future objects.
+    n_workers : int, optional
+        Its workers (default: this machine's CPUs).
+    description : str
+        Description (default "the caller's executor").
+
+    Returns
+    -------
+    WorkerPool
+    """
+    return WorkerPool("executor", int(n_workers or os.cpu_count() or 1), executor,
+                      description or "the caller's executor")
+
+
+@contextlib.contextmanager
+def open_pool(workers: int | None = None, dask: str | None = None, *,
+              n_tasks: int | None = None, warm: Callable[[], None] | None = None,
+              connect_timeout_s: float = 5.0) -> Iterator[WorkerPool]:
+    """A pool of workers, closed on exit (stopped at once on an exception or Ctrl-C).
+
+    Parameters
+    ----------
+    workers : int, optional
+        Local processes (None: the number of CPUs; 1: serial in this process). Ignored with
+        ``dask``.
+    dask : str, optional
+        'local:N' (a ``distributed.LocalCluster`` of N single-threaded worker processes) or a
+        scheduler address (connected with a timeout); None: local processes.
+    n_tasks : int, optional
+        Tasks to run: never more local processes than that (one task: serial).
+    warm : callable, optional
+        Called before forked workers start (local processes, a LocalCluster's forked
+        workers), e.g. to import what the tasks need so that the workers inherit it.
+    connect_timeout_s : float
+        Timeout of the connection to a scheduler address [s].
+
+    Yields
+    ------
+    WorkerPool
+
+    Raises
+    ------
+    InputError
+        Field ``--dask``: a bad value, Dask not installed, or no scheduler reachable at the
+        address; field ``--workers``: not an integer >= 1.
+    """
+    mode = parse_dask(dask)
+    if mode is None:
+        try:
+            n = resolve_workers(workers, n_tasks)
+        except InputError as error:
+            raise InputError("--workers", workers, error.reason) from None
+        if n == 1:
+            yield WorkerPool("serial", 1, None, "serial")
+            return
+        if warm is not None:
+            warm()  # the forked workers inherit it
+        pool = WorkerPool("processes", n, process_pool(n), f"{n} local processes", owned=True)
+        try:
+            yield pool
+        except BaseException:
+            stop_pool(pool.executor)
+            raise
+        else:
+            pool.executor.shutdown(wait=True)
+        return
+    try:
+        from distributed import Client, LocalCluster
+    except ImportError:
+        raise InputError("--dask", dask, "Dask is not installed (pip install 'thrustdyn[dask]')") \
+            from None
+    if mode[0] == "local":
+        import dask as _dask
+
+        config = local_cluster_config(os.environ, fork_context() is not None)
+        if config.get(START_METHOD_KEY) == "fork" and warm is not None:
+            warm()
+        with _dask.config.set(config), LocalCluster(
+                n_workers=mode[1], threads_per_worker=1, processes=True,
+                dashboard_address=None) as cluster, Client(cluster) as client:
+            yield WorkerPool("dask", mode[1], client.get_executor(pure=False),
+                             f"Dask LocalCluster, {mode[1]} workers")
+        return
+    try:
+        client = Client(mode[1], timeout=f"{connect_timeout_s}s")
+    except (OSError, TimeoutError, ValueError) as error:
+        reason = str(error).splitlines()[0] if str(error) else type(error).__name__
+        raise InputError("--dask", dask, f"no Dask scheduler reachable ({reason})") from None
+    try:
+        n = max(1, sum(w.get("nthreads", 1) for w in
+                       client.scheduler_info().get("workers", {}).values()))
+        yield WorkerPool("dask", n, client.get_executor(pure=False), f"Dask scheduler {mode[1]}")
+    finally:
+        client.close()
 
 
 def cpu_seconds(children: bool = True) -> float:

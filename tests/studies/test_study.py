@@ -13,7 +13,7 @@ from typer.testing import CliRunner
 
 from thrustdyn.case import case_axial_system, case_rig_rotor, load_case, parse_case
 from thrustdyn.cli.main import app
-from thrustdyn.errors import InputError
+from thrustdyn.errors import InputError, StoreWarning
 from thrustdyn.studies.execution import make_batches, run_points
 from thrustdyn.studies.figures_of_merit import least_damped_mode
 from thrustdyn.studies.results import run_study, spearman
@@ -112,7 +112,8 @@ def test_cli_json_resume_and_figures(tmp_path, cache, monkeypatch):
 
 def test_interrupted_run_resumes_and_bad_records_are_recomputed(tmp_path, cache):
     """A run that finished only some points (an interruption) is completed by the next one,
-    which computes only the rest; a record that no longer checks is recomputed."""
+    which computes only the rest; a record that no longer checks is set aside (one
+    StoreWarning) and recomputed."""
     study = load_study(write(tmp_path, ISSUE_EXAMPLE + QUICK))
     store = tmp_path / "out"
     partial = run_study(study, store, workers=1, cache_dir=cache, only=[0, 3])
@@ -124,8 +125,10 @@ def test_interrupted_run_resumes_and_bad_records_are_recomputed(tmp_path, cache)
     record = json.loads(records[0].read_text())
     record["outputs"]["natural_frequency_Hz"] = 1.0  # tampered: the checksum no longer holds
     records[0].write_text(json.dumps(record))
-    again = run_study(study, store, workers=1, cache_dir=cache)
+    with pytest.warns(StoreWarning, match="checksum.*set aside"):
+        again = run_study(study, store, workers=1, cache_dir=cache)
     assert (again["computed"], again["reused"]) == (1, 3)
+    assert records[0].with_name(records[0].name + ".bad").exists()  # kept for inspection
     assert again["ranges"] == full["ranges"]
 
 
@@ -163,7 +166,7 @@ def test_dask_local_cluster_matches_serial_and_takes_no_dask_lock(tmp_path, cach
 def test_local_cluster_forks_unless_the_user_set_a_start_method():
     """Forked LocalCluster workers (warm) by default where fork is available; a start method
     set in the environment is left to Dask; no fork where it is not available."""
-    from thrustdyn.studies.execution import START_METHOD_ENV, START_METHOD_KEY, local_cluster_config
+    from thrustdyn.processes import START_METHOD_ENV, START_METHOD_KEY, local_cluster_config
 
     assert local_cluster_config({}, can_fork=True)[START_METHOD_KEY] == "fork"
     assert START_METHOD_KEY not in local_cluster_config({START_METHOD_ENV: "spawn"}, can_fork=True)
@@ -176,7 +179,7 @@ def test_dask_local_cluster_with_spawned_workers(tmp_path, cache, monkeypatch):
     pytest.importorskip("distributed")
     import dask
 
-    from thrustdyn.studies.execution import START_METHOD_ENV, START_METHOD_KEY
+    from thrustdyn.processes import START_METHOD_ENV, START_METHOD_KEY
 
     monkeypatch.setenv(START_METHOD_ENV, "spawn")
     study = load_study(write(tmp_path, ISSUE_EXAMPLE + QUICK))

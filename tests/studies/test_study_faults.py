@@ -1,5 +1,6 @@
 """A worker lost mid-study costs only its points: a real worker process exits abruptly
-(``os._exit`` through the THRUSTDYN_STUDY_FAULT hook, as a killed or crashed process) while it
+(``os._exit`` in tests/support/faults.py, installed through the point engine's
+THRUSTDYN_POINT_HOOK, as a killed or crashed process) while it
 computes one point, on a Dask LocalCluster and on local processes; the study completes with
 every point, the lost point is recomputed elsewhere, no point is computed twice, and the
 results equal a serial run's."""
@@ -11,7 +12,9 @@ import json
 import numpy as np
 import pytest
 
-from thrustdyn.studies.execution import FAULT_ENV, WorkerLostError, run_points
+from support.faults import KILL_ENV, kill_point
+from thrustdyn.processes import WorkerLostError
+from thrustdyn.studies.execution import run_points
 from thrustdyn.studies.study_file import load_study
 
 STUDY = '''
@@ -68,7 +71,7 @@ def test_dask_worker_killed_mid_study(tmp_path, reference, cache, monkeypatch):
     the scheduler resubmits that task only, and the client keeps every other result."""
     pytest.importorskip("distributed")
     marker = tmp_path / "killed"
-    monkeypatch.setenv(FAULT_ENV, f"{KILLED}:{marker}")
+    kill_point(monkeypatch, f"{KILLED}:{marker}")
     store = tmp_path / "points"
     run = run_points(reference[0], store, dask="local:2", cache_dir=cache)
     assert run.runner.startswith("Dask LocalCluster")
@@ -79,7 +82,7 @@ def test_local_process_killed_mid_study(tmp_path, reference, cache, monkeypatch)
     """2 local processes: a child dies (BrokenProcessPool); the pool is replaced once and only
     the tasks not returned are resubmitted."""
     marker = tmp_path / "killed"
-    monkeypatch.setenv(FAULT_ENV, f"{KILLED}:{marker}")
+    kill_point(monkeypatch, f"{KILLED}:{marker}")
     store = tmp_path / "points"
     run = run_points(reference[0], store, workers=2, cache_dir=cache)
     assert run.runner == "2 local processes" and run.schedule["restarts"] == 1
@@ -91,7 +94,7 @@ def test_a_point_that_always_kills_its_worker_is_a_clear_error(tmp_path, referen
     """A point whose worker dies every time: after the pool restarts, WorkerLostError says how
     many points were kept and where; a re-run without the fault computes only that point."""
     study = reference[0]
-    monkeypatch.setenv(FAULT_ENV, str(KILLED))
+    kill_point(monkeypatch, str(KILLED))
     store = tmp_path / "points"
     with pytest.raises(WorkerLostError) as caught:
         run_points(study, store, workers=2, cache_dir=cache)
@@ -99,7 +102,7 @@ def test_a_point_that_always_kills_its_worker_is_a_clear_error(tmp_path, referen
     kept = len(list(store.glob("*.json")))
     assert error.points == study.n_points and error.kept == kept and kept < study.n_points
     assert str(store) in str(error) and "\n" not in str(error)
-    monkeypatch.delenv(FAULT_ENV)
+    monkeypatch.delenv(KILL_ENV)
     again = run_points(study, store, workers=1, cache_dir=cache)
     assert (again.computed, again.reused) == (study.n_points - kept, kept)
     record = json.loads(next(store.glob("*.json")).read_text())

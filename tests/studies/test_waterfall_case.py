@@ -148,6 +148,24 @@ def test_cli_json_resume_and_figures(case_file, tmp_path):
                                [r["natural_frequency_Hz"] for r in result["values"]])
 
 
+def test_cli_dask_runs_the_map_on_the_studies_pool_path(case_file, tmp_path):
+    """--dask local:2 (the pool path of thrustdyn study): the curves and the values on a
+    LocalCluster, the same numbers as local processes; a bad --dask value is one line."""
+    pytest.importorskip("distributed")
+    runner = CliRunner()
+    args = ["waterfall", "--case", str(case_file), "--study", "temperature", "--values", "45,75",
+            "--positions", str(POSITIONS), "--harmonics", str(H), "--json"]
+    local = runner.invoke(app, args + ["--workers", "2", "--store", str(tmp_path / "local")])
+    dask = runner.invoke(app, args + ["--dask", "local:2", "--store", str(tmp_path / "dask")])
+    assert local.exit_code == 0 and dask.exit_code == 0, (local.output, dask.output)
+    a, b = json.loads(local.stdout), json.loads(dask.stdout)
+    assert a["runner"] == "2 local processes" and b["runner"] == "Dask LocalCluster, 2 workers"
+    assert b["computed"] == 2 and a["values"] == b["values"]
+    bad = runner.invoke(app, args + ["--dask", "local:zero"])
+    assert bad.exit_code == 2 and "local:N" in bad.output
+    assert len([line for line in bad.stderr.splitlines() if line.strip()]) == 1
+
+
 def test_cli_bad_study_is_a_clean_error(case_file):
     result = CliRunner().invoke(app, ["waterfall", "--case", str(case_file), "--study", "wind"])
     assert result.exit_code == 2

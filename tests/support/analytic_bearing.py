@@ -63,17 +63,34 @@ class InverseSquareBearing:
                                    f"collar position outside (0, {self.clearance_m:g}) m")
         return h_dir, h_rev
 
+    def side_load(self, h_m):
+        """One side's load W(h) = W0·(h0/h)² [N] and dW/dh [N/m] at its film h [m]."""
+        h = np.asarray(h_m, dtype=float)
+        w = self.reference_load_N * (self.reference_film_m / h) ** 2
+        return w, -2.0 * w / h
+
+    def side_damping(self, h_m):
+        """One side's damping C(h) = C0·(h0/h)³ [N·s/m] and dC/dh [N·s/m²] at its film h [m]."""
+        h = np.asarray(h_m, dtype=float)
+        c = self.reference_damping_N_s_m * (self.reference_film_m / h) ** 3
+        return c, -3.0 * c / h
+
+    def side_laws(self):
+        """((W, C) direct, (W, C) reverse, None): both sides' laws of their own film (equal
+        sides), no pads per side carried (studies.chain_stiffness.side_curves)."""
+        return (self.side_load, self.side_damping), (self.side_load, self.side_damping), None
+
     def force(self, x_m):
         """F(x) [N] and dF/dx [N/m]."""
         h1, h2 = self._films(x_m)
-        a = self.reference_load_N * self.reference_film_m**2
-        return a / h1**2 - a / h2**2, -2 * a / h1**3 - 2 * a / h2**3
+        (w1, dw1), (w2, dw2) = self.side_load(h1), self.side_load(h2)
+        return w1 - w2, dw1 + dw2
 
     def damping(self, x_m):
         """C(x) [N·s/m] and dC/dx [N·s/m²]."""
         h1, h2 = self._films(x_m)
-        b = self.reference_damping_N_s_m * self.reference_film_m**3
-        return b / h1**3 + b / h2**3, -3 * b / h1**4 + 3 * b / h2**4
+        (c1, dc1), (c2, dc2) = self.side_damping(h1), self.side_damping(h2)
+        return c1 + c2, dc1 - dc2
 
     def side_films(self, x_m) -> np.ndarray:
         """Direct and reverse films [m], shape (2, ...)."""

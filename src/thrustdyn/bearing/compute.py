@@ -18,7 +18,8 @@ import xarray as xr
 
 from thrustdyn.bearing.cache import ResultCache, bearing_code_fingerprint, cache_key
 from thrustdyn.bearing.curves import TILT_MODES, BearingCurves
-from thrustdyn.bearing.parallel import parallel_map, resolve_workers
+from thrustdyn.bearing.parallel import parallel_map
+from thrustdyn.processes import resolve_workers
 from thrustdyn.bearing.positions import position_grid
 from thrustdyn.bearing.side_curve import (
     FLOODED_COLUMNS, run_tasks, side_table_from_points, solve_side_run, starved_side_branch,

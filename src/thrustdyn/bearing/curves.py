@@ -254,6 +254,20 @@ class BearingCurves:
         return (self.direct.load_curve, self.reverse.load_curve, self.direct.damping_curve,
                 self.reverse.damping_curve)
 
+    def side_laws(self) -> tuple[tuple, tuple, int]:
+        """Each side's load and damping as functions of its own film, and the pads per side
+        (what a pivot in series with every pad needs: bearing/pivot.py).
+
+        Returns
+        -------
+        tuple
+            ((W_dir, C_dir), (W_rev, C_rev), n_pads): W(h) -> (side load [N], dW/dh [N/m]),
+            C(h) -> (side damping [N·s/m], dC/dh [N·s/m²]) of the side's film h [m]; n_pads
+            of the direct side.
+        """
+        return ((self.direct.load_curve, self.direct.damping_curve),
+                (self.reverse.load_curve, self.reverse.damping_curve), int(self.direct.n_pads))
+
     def side_load(self, x_m) -> tuple[np.ndarray, np.ndarray]:
         """Loads of the two sides, each of a whole side.
 

@@ -43,7 +43,7 @@ def run_study_command(file, out, dask, workers, figures, json_output):
         computed, reused, runner, seconds, probabilities, statistics, ranges, netcdf,
         warnings), with ``figures`` when written.
     """
-    from thrustdyn.studies.execution import parse_dask
+    from thrustdyn.processes import parse_dask
     from thrustdyn.studies.results import run_study
     from thrustdyn.studies.study_file import load_study
 

@@ -34,7 +34,7 @@ def _parse_values(raw: str | None) -> list[float] | None:
 
 def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_max_Hz, harmonics,
                   positions, isothermal, workers, store, json_output, out, flow_l_min=None,
-                  flow_split_direct=None):
+                  flow_split_direct=None, dask=None):
     """Sensitivity map of a case over one Table 4 study parameter, resumable from a store.
 
     Parameters
@@ -68,14 +68,18 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
         ``flow_split_direct`` (None: the case's).
     flow_split_direct : float, optional
         Share of each bearing's supply fed to its direct side, in (0, 1) (None: the case's).
+    dask : str, optional
+        'local:N' or a scheduler address 'tcp://HOST:PORT': the curves and the values on that
+        cluster (checked before the case is read; ``workers`` ignored); None: local processes.
 
     Returns
     -------
     dict
         Case, study, source, parameter and its units, installed bearings, frequency range
         [Hz], harmonics, computed and reused counts, store, per-value summaries,
-        ``warnings`` (design checks per value, :func:`thrustdyn.studies.waterfall_case.
-        map_design_checks`); ``netcdf`` and ``figures`` when written.
+        ``runner`` (where the values ran), ``warnings`` (design checks per value,
+        :func:`thrustdyn.studies.waterfall_case.map_design_checks`); ``netcdf`` and
+        ``figures`` when written.
 
     Raises
     ------
@@ -84,6 +88,7 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
     """
     from thrustdyn.errors import InputError
     from thrustdyn.case import case_with_flow, load_case, parse_case
+    from thrustdyn.processes import parse_dask
     from thrustdyn.studies.waterfall_case import (
         get_study,
         map_design_checks,
@@ -91,6 +96,7 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
         study_sensitivity_map,
     )
 
+    parse_dask(dask)  # a bad --dask value fails before the case is read
     out = prepare_out(out)
     case = case_with_flow(load_case(case_name), flow_l_min, flow_split_direct)
     study = get_study(study_name)
@@ -108,7 +114,7 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
     smap = study_sensitivity_map(
         case, study, _parse_values(values), frequency_range_Hz=(f_lo, f_hi),
         harmonics=harmonics, at_frequency_Hz=at_frequency_Hz, store=store, workers=workers,
-        n_positions=positions, progress=progress_enabled(json_output),
+        dask=dask, n_positions=positions, progress=progress_enabled(json_output),
         log=lambda message: typer.echo(message, err=True))  # the reuse line, also with --json
     result = {"case": case.name, "study": study.name, "source": study.source,
               "parameter": smap.parameter, "units": smap.parameter_units,
@@ -116,6 +122,7 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
               "frequency_range_Hz": [f_lo, f_hi], "harmonics": smap.harmonics,
               "computed": smap.computed, "reused": smap.reused,
               "store": None if smap.store is None else str(smap.store),
+              "runner": smap.runner,
               "values": smap.summary(),
               "warnings": map_design_checks(study_case(case, study), smap, positions)}
     if out is not None:
@@ -185,6 +192,10 @@ def register(app: typer.Typer) -> None:
         positions: int = typer.Option(41, "--positions", help="Collar positions of the curves"),
         isothermal: bool = typer.Option(False, "--isothermal", help="No energy equation"),
         workers: int = typer.Option(1, "--workers", help="Processes (values in parallel)"),
+        dask: Optional[str] = typer.Option(
+            None, "--dask", help="local:N (a Dask LocalCluster of N workers) or a scheduler "
+                                 "address tcp://HOST:PORT for the curves and the values; "
+                                 "default: local processes (--workers)"),
         store: Optional[Path] = typer.Option(None, "--store",
                                              help="Folder of per-value results (resumable); "
                                                   "default OUT/points with --out"),
@@ -199,5 +210,5 @@ def register(app: typer.Typer) -> None:
         result = run_guarded(run_waterfall, case, study, values, at_frequency_Hz, f_min_Hz,
                              f_max_Hz, harmonics, positions, isothermal, workers, store,
                              json_output, out, flow_l_min=flow_l_min,
-                             flow_split_direct=flow_split_direct)
+                             flow_split_direct=flow_split_direct, dask=dask)
         conclude(result["warnings"], strict)

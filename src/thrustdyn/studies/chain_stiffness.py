@@ -61,16 +61,15 @@ def resonance_stiffness_N_m(frequency_Hz, mass_kg: float):
 def side_curves(law: AxialForceLaw, n_pads: int | None = None):
     """The two sides of a law as ((W(h), C(h)) direct, (W, C) reverse, n_pads).
 
-    Supports the bearing layer's BearingCurves (per-side tables) and the analytic
-    InverseSquareBearing (W = W0·(h0/h)², C = C0·(h0/h)³).
+    From the law's ``side_laws()`` (BearingCurves: its per-side tables; any law that declares
+    its sides the same way, e.g. an analytic law).
 
     Parameters
     ----------
     law : AxialForceLaw
-        BearingCurves, or a law with reference_film_m, reference_load_N and
-        reference_damping_N_s_m.
+        A law with ``side_laws() -> ((W, C) direct, (W, C) reverse, n_pads or None)``.
     n_pads : int, optional
-        Pads per side (needed for an analytic law; a BearingCurves carries its own).
+        Pads per side, for a law that does not carry them (its n_pads is None).
 
     Returns
     -------
@@ -81,29 +80,18 @@ def side_curves(law: AxialForceLaw, n_pads: int | None = None):
     Raises
     ------
     InputError
-        For another law, or an analytic law without n_pads.
+        For a law without side_laws, or without pads per side when n_pads is not given.
     """
-    if hasattr(law, "direct") and hasattr(law.direct, "load_curve"):
-        sides = [(side.load_curve, side.damping_curve) for side in (law.direct, law.reverse)]
-        return sides[0], sides[1], int(law.direct.n_pads)
-    if hasattr(law, "reference_film_m") and hasattr(law, "reference_load_N"):
-        h0, w0, c0 = law.reference_film_m, law.reference_load_N, law.reference_damping_N_s_m
-
-        def force(h):
-            h = np.asarray(h, dtype=float)
-            w = w0 * (h0 / h) ** 2
-            return w, -2.0 * w / h
-
-        def damping(h):
-            h = np.asarray(h, dtype=float)
-            c = c0 * (h0 / h) ** 3
-            return c, -3.0 * c / h
-
-        if n_pads is None:
-            raise InputError("n_pads", None, "an analytic law needs the number of pads per side")
-        return (force, damping), (force, damping), int(n_pads)
-    raise InputError("law", type(law).__name__,
-                     "pivots need the per-side curves (BearingCurves or InverseSquareBearing)")
+    sides = getattr(law, "side_laws", None)
+    if not callable(sides):
+        raise InputError("law", type(law).__name__,
+                         "pivots need the per-side curves (a law with side_laws(), e.g. "
+                         "BearingCurves)")
+    direct, reverse, carried = sides()
+    n = carried if carried is not None else n_pads
+    if n is None:
+        raise InputError("n_pads", None, "the law does not carry its pads per side: give n_pads")
+    return tuple(direct), tuple(reverse), int(n)
 
 
 def _film_range(side_force) -> tuple[float, float] | None:
@@ -122,11 +110,11 @@ def with_linear_pivots(law: AxialForceLaw, pad_stiffness_N_m: float,
     Parameters
     ----------
     law : AxialForceLaw
-        BearingCurves or InverseSquareBearing (see :func:`side_curves`).
+        A law with per-side curves (see :func:`side_curves`).
     pad_stiffness_N_m : float
         Pivot stiffness per pad k_p [N/m] (inf: rigid).
     n_pads : int, optional
-        Pads per side (analytic laws).
+        Pads per side (for a law that does not carry them).
 
     Returns
     -------

@@ -320,7 +320,8 @@ def run_study(study, out: str | Path, *, dask: str | None = None, workers: int |
     out : str or Path
         Output folder.
     dask, workers : optional
-        Executor (:func:`thrustdyn.studies.execution.open_runner`).
+        The pool (:func:`thrustdyn.processes.open_pool`: 'local:N' or a scheduler
+        address; local processes, None: the CPUs, 1: serial).
     cache_dir : str, optional
         Bearing cache folder.
     progress : bool

@@ -3,7 +3,7 @@
 For each value p of a parameter, the harmonic-balance frequency response of ``make_system(p)``
 is traced by pseudo-arclength continuation (all branches, through the folds, with Floquet
 stability: thrustdyn.solvers.continuation.frequency_response). Each value's response is one
-point of a resumable sweep (studies/sweep.py), so an interrupted map computes only the values
+point of a resumable sweep (studies/sweep.py, on the point engine), so an interrupted map computes only the values
 it lacks. The responses are then put on a common frequency grid (paper Figs. 13, 18, 20):
 
 - the largest and the smallest stable amplitude at each frequency (equal where the response is
@@ -20,6 +20,7 @@ stability, interpolated inside their own span only) in solvers/branches.py.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import tempfile
 import types
@@ -186,6 +187,7 @@ def sensitivity_map(
     key_inputs: Any = None,
     before_compute: Callable[[list[float]], None] | None = None,
     executor=None,
+    pool=None,
     progress: bool = False,
     log: Callable[[str], None] | None = None,
 ) -> SensitivityMap:
@@ -236,6 +238,9 @@ def sensitivity_map(
         Called with the missing values [parameter_units].
     executor : concurrent.futures.Executor, optional
         Used instead of local processes.
+    pool : thrustdyn.processes.WorkerPool, optional
+        An open pool (local processes or a Dask cluster, :func:`thrustdyn.processes.open_pool`)
+        used instead of workers (not closed).
     progress : bool, optional
         Progress bar on stderr.
     log : callable, optional
@@ -291,20 +296,22 @@ def sensitivity_map(
     if store is None:
         with tempfile.TemporaryDirectory(prefix="thrustdyn-map-") as tmp:
             sweep = run_sweep(fn, points, tmp, fixed=fixed, workers=workers, executor=executor,
-                              progress=progress, description=f"map over {parameter_name}",
-                              log=log)
+                              pool=pool, progress=progress,
+                              description=f"map over {parameter_name}", log=log)
         store_path = None
     else:
         sweep = run_sweep(fn, points, store, fixed=fixed, workers=workers, executor=executor,
-                          progress=progress, description=f"map over {parameter_name}", log=log)
+                          pool=pool, progress=progress, description=f"map over {parameter_name}",
+                          log=log)
         store_path = sweep.store
-    return assemble_map(sweep.datasets, parameter_name, vals, parameter_units, grid,
+    smap = assemble_map(sweep.datasets, parameter_name, vals, parameter_units, grid,
                         at_frequency_Hz, response_dof, int(harmonics), sweep.computed,
                         sweep.reused, store_path)
+    return dataclasses.replace(smap, runner=sweep.runner)
 
 
 def stored_point_path(store, value, fixed) -> Path:
-    """Where run_sweep keeps the point of one value (to tell what a resume will reuse).
+    """Where run_sweep (the point engine's NETCDF_RECORDS) keeps the point of one value (to tell what a resume will reuse).
 
     Parameters
     ----------

@@ -225,6 +225,7 @@ def case_sensitivity_map(
     cache_dir: str | Path | None = None,
     continuation: dict[str, Any] | None = None,
     executor=None,
+    dask: str | None = None,
     progress: bool = False,
     log=None,
 ) -> SensitivityMap:
@@ -235,7 +236,9 @@ def case_sensitivity_map(
     case has one); its bearing curves (n_positions) come from bearing.compute_curves, cached
     under cache_dir (None: the default cache), so a repeated study pays only file reads; the
     per-value responses are kept in store. executor: e.g. a Dask client's executor, in place of
-    local worker processes (studies/sweep.run_sweep).
+    local worker processes (studies/sweep.run_sweep); dask: a cluster opened for the map
+    ('local:N' or a scheduler address, :func:`thrustdyn.processes.open_pool`), which computes
+    both the bearing curves and the values (one pool).
 
     Parameters
     ----------
@@ -265,6 +268,9 @@ def case_sensitivity_map(
         Extra keywords of ``frequency_response``.
     executor : concurrent.futures.Executor, optional
         Used instead of local processes.
+    dask : str, optional
+        'local:N' or a scheduler address: the pool of the curves and the values (workers
+        ignored).
     progress : bool, optional
         Progress bars on stderr.
     log : callable, optional
@@ -277,7 +283,7 @@ def case_sensitivity_map(
     Raises
     ------
     InputError
-        For an unknown parameter or a case that is not a Case.
+        For an unknown parameter or a case that is not a Case, or a bad ``dask``.
     """
     from thrustdyn.bearing.cache import bearing_code_fingerprint, canonical
 
@@ -292,6 +298,21 @@ def case_sensitivity_map(
     make_system = functools.partial(case_value_system, **common)
     key_inputs = {"case": canonical(case), "parameter": parameter,
                   "n_positions": int(n_positions), "bearing_code": bearing_code_fingerprint()}
+    if dask is not None:  # one cluster for the curves (parallel_map) and the values
+        from thrustdyn.bearing.parallel import parallel_scope
+        from thrustdyn.processes import open_pool
+        from thrustdyn.studies.execution import warm_imports
+
+        with open_pool(dask=dask, warm=warm_imports) as pool, parallel_scope(pool):
+            warm = functools.partial(_warm_curves, workers=max(2, pool.n_workers),
+                                     progress=progress, **common)
+            return sensitivity_map(
+                make_system, parameter, values, CASE_PARAMETERS[parameter],
+                (hz_to_rad_s(float(f_lo)), hz_to_rad_s(float(f_hi))), harmonics=harmonics,
+                store=store, frequency_grid_Hz=frequency_grid_Hz,
+                at_frequency_Hz=at_frequency_Hz, continuation=continuation,
+                key_inputs=key_inputs, before_compute=warm, pool=pool, progress=progress,
+                log=log)
     warm = functools.partial(_warm_curves, workers=workers, progress=progress, **common)
     return sensitivity_map(
         make_system, parameter, values, CASE_PARAMETERS[parameter],

@@ -69,6 +69,8 @@ class SensitivityMap:
         Values computed and read back from the store.
     store : Path or None
         The store folder (None: temporary).
+    runner : str
+        Where the values were computed (the pool's description; "" when not known).
     """
 
     parameter: str
@@ -109,6 +111,7 @@ class SensitivityMap:
     computed: int
     reused: int
     store: Path | None
+    runner: str = ""
 
     @property
     def n_values(self) -> int:
