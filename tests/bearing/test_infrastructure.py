@@ -1,6 +1,8 @@
 """Bearing layer infrastructure that needs no pad solve: position grid, pad-impedance
 condensation, log-log interpolants, force-law assembly, equilibria, cache keys, parallel map."""
 
+import os
+
 import numpy as np
 import pytest
 
@@ -241,6 +243,27 @@ def test_parallel_map_runs_in_worker_processes_with_a_progress_bar(capsys):
     assert parallel_map(_worker_pid, range(3), workers=1) == [os.getpid()] * 3
     parallel_map(_worker_pid, range(3), workers=2, progress=False, description="quiet-bar")
     assert "quiet-bar" not in capsys.readouterr().err
+
+
+def _die_once(task):
+    """The worker of task 3 exits abruptly (as a killed process) the first time only."""
+    value, marker = task
+    if value == 3:
+        try:
+            os.close(os.open(marker, os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+        except FileExistsError:
+            return value * value
+        os._exit(70)
+    return value * value
+
+
+def test_parallel_map_survives_a_dead_worker(tmp_path):
+    """The one pool path: a pool broken by a dead worker is replaced and the lost tasks
+    resubmitted, so every result comes back, in order."""
+    marker = str(tmp_path / "died")
+    assert parallel_map(_die_once, [(v, marker) for v in range(6)], workers=2) == \
+        [v * v for v in range(6)]
+    assert os.path.exists(marker)
 
 
 def _perturbed(model):
