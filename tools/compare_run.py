@@ -25,15 +25,26 @@ sweeps produced) must exist in the other folder with the same variables, dimensi
 With ``--roundoff`` a few classes of outputs whose values are not determined beyond round-off
 are compared by what is determined (each rule below; everything else stays at ``rtol``):
 
-* quantities that are exactly zero in exact arithmetic and hold round-off: pad moment residuals
-  and pivot moments (scale: pad load × outer radius), the mean offset of a response from its
-  equilibrium (scale: the largest amplitude of the file), the highest-harmonic ratio and the
-  backbone's unfolding measure (dimensionless, scale 1), damping ratios, logarithmic
-  decrements and growth rates of an undamped rotor (scale 1, and the mode's circular frequency);
+* quantities that are zero in exact arithmetic and hold round-off (or a solver's residual of
+  an exact zero): a numeric variable whose reference values all lie within
+  ``ZERO_FRACTION`` (1e-9) of its *related scale* S is compared as max|a − b| / S ≤ rtol, so
+  round-off of S passes and any physical value (a difference of more than rtol·S) fails; a
+  variable above that threshold is compared relatively as every other. The related scales
+  (``related_scale``, first match): pad moments and moment residuals: pad load × the pad's
+  outer radius; the mean offset of a response from its equilibrium (``mean_position``): the
+  file's largest amplitude; a rate in s⁻¹ (growth rates): 2π × the file's largest frequency
+  [Hz]; dimensionless variables (damping ratios and logarithmic decrements of an undamped
+  rotor, the highest-harmonic ratio, the backbone's unfolding measure, energy shares): 1;
+  any other variable with units: the largest value of the file's other variables in the same
+  units;
 * Floquet multipliers: an unordered set per point (sorted before comparing);
-* lateral mode shapes: defined up to a complex factor, and their normalisation picks the largest
-  component, a tie for circular whirl: compared by the modal assurance criterion
-  MAC = |φₐᴴφᵦ|² / (|φₐ|²|φᵦ|²) ≥ 1 − rtol;
+* mode shapes (every variable whose name holds ``shape`` along a ``*mode*`` dimension, in
+  every stage: lateral, chain, one-mass, coupled; ``*_real``/``*_imag`` pairs are complex,
+  ``undamped_shape`` real, and the shapes sharing a mode dimension are parts of one vector
+  per mode, such as the lateral u, v, θx, θy): a shape is defined up to a complex factor
+  (its normalisation picks the largest component, a tie for circular whirl), so each mode is
+  compared by the modal assurance criterion MAC = |φₐᴴφᵦ|² / (|φₐ|²|φᵦ|²) ≥ 1 − rtol (two zero
+  shapes agree; NaN patterns must match);
 * time integrations (``transient/``): an adaptive Runge–Kutta's step sequence follows the last
   bit of its right-hand side, so the result is defined to the integrator's tolerance: compared
   to ``--transient-rtol`` (default 1e-3 of each variable's scale, the envelope criterion of the
@@ -160,35 +171,121 @@ def _decoded(value):
     return value
 
 
-ROUNDOFF_UNIT_SCALE = {"highest_harmonic_ratio", "unfolding", "damping_ratio", "log_decrement"}
-MODE_SHAPE_PARTS = ("shape_u", "shape_v", "shape_theta_x", "shape_theta_y")
+ZERO_FRACTION = 1e-9
+"""A variable whose reference values are all within ZERO_FRACTION of its related scale is a
+quantity that is zero in exact arithmetic (round-off or a solver's residual of an exact zero)."""
+
+PAD_MOMENTS = ("moment_residual_Nm", "pitch_moment_Nm", "roll_moment_Nm")
+DIMENSIONLESS = ("1", "", "-")
 
 
-def _roundoff_scale(var: str, b: xr.Dataset) -> float | None:
-    """Physical scale of an output that holds round-off of an exact zero (None: not one)."""
-    if var in ("moment_residual_Nm", "pitch_moment_Nm", "roll_moment_Nm") and "load_N" in b:
-        return float(abs(b["load_N"].values)) * 0.2
-    if var == "mean_position" and "amplitude" in b:
-        return float(np.nanmax(np.abs(b["amplitude"].values)))
-    if var in ROUNDOFF_UNIT_SCALE and "frequency" in b and "whirl_ratio" in b or \
-            var in ("highest_harmonic_ratio", "unfolding"):
+def _largest(ds: xr.Dataset, names, exclude: str = "") -> float | None:
+    """Largest finite |value| over the numeric variables ``names`` of ``ds`` (None: none)."""
+    values = [np.abs(np.asarray(ds[n].values, dtype=float)) for n in names
+              if n != exclude and n in ds.variables and _is_numeric(ds[n].values) and ds[n].size]
+    finite = [v[np.isfinite(v)] for v in values]
+    finite = [v for v in finite if v.size]
+    return float(max(np.max(v) for v in finite)) if finite else None
+
+
+def related_scale(var: str, b: xr.Dataset) -> float | None:
+    """The physical scale a variable of the reference file ``b`` is measured against when it is
+    zero in exact arithmetic (None: no stated scale). The relations, first match:
+
+    * pad moments (``moment_residual_Nm``, ``pitch_moment_Nm``, ``roll_moment_Nm``): the pad
+      load times the pad's outer radius (``load_N`` × max ``r``);
+    * ``mean_position`` (offset of a periodic response from its equilibrium): the file's
+      largest ``amplitude``;
+    * a rate (``growth_rate``, units s⁻¹): the circular frequency 2π × the file's largest
+      ``frequency`` [Hz];
+    * dimensionless (units ``1`` or none: damping ratios, logarithmic decrements, the
+      highest-harmonic ratio, the backbone's unfolding measure, energy shares): 1;
+    * any other variable with a ``units`` attribute: the largest |value| of the file's other
+      variables in the same units (a harmonic beside the fundamental, a tilt beside a tilt).
+    """
+    units = str(b[var].attrs.get("units", ""))
+    if var in PAD_MOMENTS and "load_N" in b.variables:
+        radius = _largest(b, ["r"]) or 0.2
+        return float(np.max(np.abs(b["load_N"].values))) * radius
+    if var == "mean_position" and "amplitude" in b.variables:
+        return _largest(b, ["amplitude"])
+    if units in ("s-1", "1/s") and "frequency" in b.variables \
+            and b["frequency"].attrs.get("units") == "Hz":
+        largest = _largest(b, ["frequency"])
+        return None if largest is None else 2 * math.pi * largest
+    if units in DIMENSIONLESS:
         return 1.0
-    if var == "growth_rate" and "frequency" in b:
-        return float(np.nanmax(np.abs(b["frequency"].values))) * 2 * math.pi
-    return None
+    same = [n for n in b.variables if str(b[n].attrs.get("units", "")) == units]
+    return _largest(b, same, exclude=var)
 
 
-def _mode_shape_mac(a: xr.Dataset, b: xr.Dataset) -> float:
-    """Smallest modal assurance criterion over the modes of two lateral mode-shape sets."""
-    def shapes(ds):
-        parts = [ds[f"{p}_real"].values + 1j * ds[f"{p}_imag"].values for p in MODE_SHAPE_PARTS]
-        return np.concatenate(parts, axis=0)  # (4·n_z, mode)
-    pa, pb = shapes(a), shapes(b)
+def zero_quantity_scale(var: str, b: xr.Dataset) -> float | None:
+    """The related scale of ``var`` if the reference holds it at round-off of that scale
+    (``max|b| <= ZERO_FRACTION · scale``), else None (the variable is compared relatively)."""
+    if np.asarray(b[var].values).dtype.kind != "f" or b[var].size == 0:
+        return None  # integers and flags are exact
+    scale = related_scale(var, b)
+    if not scale or not math.isfinite(scale):
+        return None
+    values = np.asarray(b[var].values, dtype=float)
+    finite = values[np.isfinite(values)]
+    if finite.size == 0 or np.max(np.abs(finite)) > ZERO_FRACTION * scale:
+        return None
+    return scale
+
+
+def mode_shape_sets(ds: xr.Dataset) -> dict[str, list[str]]:
+    """Mode dimension -> the mode-shape variables along it: every variable whose name holds
+    ``shape`` and that has a dimension named ``*mode*`` (``shape_real``/``shape_imag`` pairs
+    are one complex shape; a variable without the pair is a real shape, ``undamped_shape``).
+    The shapes of one dimension are parts of one vector per mode (the lateral u, v, θx, θy)."""
+    sets: dict[str, list[str]] = {}
+    for name in sorted(ds.variables):
+        dims = [d for d in ds[name].dims if "mode" in d]
+        if "shape" in name and len(dims) == 1 and _is_numeric(ds[name].values):
+            sets.setdefault(dims[0], []).append(name)
+    return sets
+
+
+def mode_shapes(ds: xr.Dataset, names: list[str], mode_dim: str) -> np.ndarray:
+    """The complex shapes (component, mode) of the variables ``names`` along ``mode_dim``."""
+    parts = []
+    for name in names:
+        if name.endswith("_imag") and name[:-5] + "_real" in names:
+            continue
+        values = np.asarray(ds[name].transpose(..., mode_dim).values, dtype=float)
+        if name.endswith("_real") and name[:-5] + "_imag" in names:
+            values = values + 1j * np.asarray(ds[name[:-5] + "_imag"].transpose(..., mode_dim).values,
+                                              dtype=float)
+        parts.append(values.reshape(-1, values.shape[-1]))
+    return np.concatenate(parts, axis=0).astype(complex)
+
+
+def modal_assurance(pa: np.ndarray, pb: np.ndarray) -> np.ndarray:
+    """MAC = |φₐᴴφᵦ|² / (|φₐ|²|φᵦ|²) per mode (column): 1 for shapes equal up to a complex
+    factor; 1 for two zero shapes, 0 for one; 0 when the shapes or NaN patterns differ."""
     if pa.shape != pb.shape:
-        return 0.0
+        return np.zeros(pb.shape[-1] if pb.ndim == 2 else 0)
+    nan_a, nan_b = np.isnan(pa), np.isnan(pb)
+    if np.any(nan_a != nan_b):
+        return np.zeros(pb.shape[1])
+    pa, pb = np.where(nan_a, 0.0, pa), np.where(nan_b, 0.0, pb)
     num = np.abs(np.sum(np.conj(pa) * pb, axis=0)) ** 2
-    den = np.sum(np.abs(pa) ** 2, axis=0) * np.sum(np.abs(pb) ** 2, axis=0)
-    return float(np.min(num / den))
+    na, nb = np.sum(np.abs(pa) ** 2, axis=0), np.sum(np.abs(pb) ** 2, axis=0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mac = np.where(na * nb > 0, num / np.where(na * nb > 0, na * nb, 1.0), 0.0)
+    return np.where((na == 0) & (nb == 0), 1.0, mac)
+
+
+def _zero_quantity_difference(a, b, scale: float) -> float:
+    """max|a − b| / scale over the finite elements; inf if shapes or NaN patterns differ."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if a.shape != b.shape or np.any(np.isnan(a) != np.isnan(b)):
+        return math.inf
+    finite = np.isfinite(b)
+    if np.any(np.isfinite(a) != finite) or np.any(a[~finite & ~np.isnan(b)] != b[~finite & ~np.isnan(b)]):
+        return math.inf
+    return float(np.max(np.abs(a[finite] - b[finite]), initial=0.0)) / scale
 
 
 def compare_files(path_a: Path, path_b: Path, rtol: float, out: list[str], worst: dict,
@@ -198,12 +295,22 @@ def compare_files(path_a: Path, path_b: Path, rtol: float, out: list[str], worst
     is_transient = roundoff and "transient" in Path(path_b).parts
     with xr.open_dataset(path_a, decode_cf=False) as a, xr.open_dataset(path_b, decode_cf=False) as b:
         handled = set()
-        if roundoff and all(f"{p}_real" in b.variables for p in MODE_SHAPE_PARTS):
-            mac = _mode_shape_mac(a, b)
-            worst[f"{name}:mode shapes (1 - MAC)"] = 1.0 - mac
-            if 1.0 - mac > rtol:
-                out.append(f"{name}:mode shapes: MAC {mac:.12f} < 1 - {rtol:.1e}")
-            handled |= {f"{p}_{c}" for p in MODE_SHAPE_PARTS for c in ("real", "imag")}
+        if roundoff:
+            for mode_dim, names in mode_shape_sets(b).items():
+                where = f"{name}:mode shapes along {mode_dim} ({', '.join(names)})"
+                if any(n not in a.variables or a[n].dims != b[n].dims for n in names):
+                    continue  # compared variable by variable below (reports what is missing)
+                mac = modal_assurance(mode_shapes(a, names, mode_dim), mode_shapes(b, names, mode_dim))
+                least = float(np.min(mac)) if mac.size else 1.0
+                worst[f"{where} (1 - MAC)"] = 1.0 - least
+                if 1.0 - least > rtol:
+                    out.append(f"{where}: MAC {least:.12f} < 1 - {rtol:.1e} "
+                               f"(mode {int(np.argmin(mac))})")
+                handled |= set(names)
+                for n in names:  # attributes still compared
+                    compare_values({k: _decoded(v) for k, v in a[n].attrs.items() if k not in SKIPPED_ATTRIBUTES},
+                                   {k: _decoded(v) for k, v in b[n].attrs.items() if k not in SKIPPED_ATTRIBUTES},
+                                   f"{name}:{n}@", rtol, out, worst)
         if roundoff and "multiplier_real" in b.variables and "multiplier_imag" in b.variables:
             ma = np.sort_complex(a["multiplier_real"].values + 1j * a["multiplier_imag"].values)
             mb = np.sort_complex(b["multiplier_real"].values + 1j * b["multiplier_imag"].values)
@@ -226,11 +333,11 @@ def compare_files(path_a: Path, path_b: Path, rtol: float, out: list[str], worst
                 out.append(f"{name}:{var}: dims {va.dims}{va.shape} here, {vb.dims}{vb.shape} in the reference")
                 continue
             if _is_numeric(vb.values) and _is_numeric(va.values):
-                scale = _roundoff_scale(var, b) if roundoff else None
+                scale = zero_quantity_scale(var, b) if roundoff else None
                 tol = transient_rtol if is_transient else rtol
                 if scale is not None:
-                    d = float(np.nanmax(np.abs(va.values - vb.values), initial=0.0)) / scale
-                    where = f"{name}:{var} (round-off, scale {scale:.3g})"
+                    d = _zero_quantity_difference(va.values, vb.values, scale)
+                    where = f"{name}:{var} (zero quantity, scale {scale:.3g})"
                 else:
                     d, where = relative_difference(va.values, vb.values), f"{name}:{var}"
                 worst[where] = d
@@ -278,6 +385,7 @@ def main(argv: list[str] | None = None) -> int:
     if not (args.rtol >= 0 and math.isfinite(args.rtol)):
         print(f"rtol = {args.rtol!r}: must be finite and >= 0", file=sys.stderr)
         return 2
+    ADDED.clear()
     differences: list[str] = []
     worst: dict[str, float] = {}
     reference_files = stage_files(args.reference)

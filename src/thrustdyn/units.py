@@ -97,6 +97,26 @@ def rad_to_mrad(angle_rad):
     return angle_rad * 1e3
 
 
+def mrad_to_rad(angle_mrad):
+    """Angle [rad] = 1e-3·θ [mrad]."""
+    return angle_mrad * 1e-3
+
+
+def deg_to_rad(angle_deg):
+    """Angle [rad] = π/180·θ [°] (the same bits as ``math.radians`` and ``numpy.deg2rad``)."""
+    return angle_deg * (math.pi / 180.0)
+
+
+def rad_to_deg(angle_rad):
+    """Angle [°] = 180/π·θ [rad] (the same bits as ``math.degrees`` and ``numpy.rad2deg``)."""
+    return angle_rad * (180.0 / math.pi)
+
+
+def mm_s_to_m_s(v_mm_s):
+    """Velocity [m/s] = 1e-3·v [mm/s] (balance grades, ISO 21940-11, are in mm/s)."""
+    return v_mm_s * 1e-3
+
+
 def l_min_to_m3_s(flow_l_min):
     """Volume flow [m³/s] = Q [l/min]/6e4 (1e-3 m³ per l, 60 s per min)."""
     return flow_l_min / 6e4

@@ -16,7 +16,8 @@ import typer
 
 from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out, run_guarded
 from thrustdyn.errors import InputError
-from thrustdyn.units import kn_to_n, mm_to_m
+from thrustdyn.units import (deg_to_rad, kn_to_n, m_to_mm, m_to_um, mm_to_m, mrad_to_rad,
+                             rad_to_deg, rad_to_mrad)
 
 
 def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
@@ -84,12 +85,12 @@ def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
     curves = case_bearing_laws(case, n_positions=positions, workers=workers,
                                progress=progress_enabled(json_output))
     load = None if load_kN is None else kn_to_n(load_kN)
-    system = case_coupled_rotor(case, curves, misalignment_rad=1e-3 * misalignment_mrad,
+    system = case_coupled_rotor(case, curves, misalignment_rad=mrad_to_rad(misalignment_mrad),
                                 chain_spec=spec, static_load_N=load)
     options = CoupledOptions(
-        probe_radius_m=mm_to_m(probe_radius_mm), probe_angle_rad=math.radians(probe_angle_deg),
+        probe_radius_m=mm_to_m(probe_radius_mm), probe_angle_rad=deg_to_rad(probe_angle_deg),
         probe_collar=-1 if collar is None else collar - 1,
-        misalignment_rad=1e-3 * misalignment_mrad, axial_force_N=case.excitation.amplitude_N,
+        misalignment_rad=mrad_to_rad(misalignment_mrad), axial_force_N=case.excitation.amplitude_N,
         nonlinear=nonlinear)
     study = coupled_study(system, options)
     result = {"case": case.name,
@@ -143,9 +144,9 @@ def _echo(result: dict, study) -> None:
     p = result["probe"]
     typer.echo(f"{result['case']}: coupled rotor, {result['dof']} DOF ({result['chain']}), "
                f"{result['speed_rpm']:g} rpm, static load {result['static_load_N']:.0f} N, "
-               f"misalignment {1e3 * result['misalignment_rad']:g} mrad")
-    typer.echo(f"  probe on collar {p['collar'] + 1} at r = {1e3 * p['radius_m']:g} mm, "
-               f"φ = {math.degrees(p['angle_rad']):g}°")
+               f"misalignment {rad_to_mrad(result['misalignment_rad']):g} mrad")
+    typer.echo(f"  probe on collar {p['collar'] + 1} at r = {m_to_mm(p['radius_m']):g} mm, "
+               f"φ = {rad_to_deg(p['angle_rad']):g}°")
     typer.echo(f"  modes {lo:g}-{hi:g} Hz:")
     typer.echo(f"  {'f [Hz]':>9} {'zeta':>7} {'probe part.':>11}  kind")
     for m in result["modes"]:
@@ -155,11 +156,11 @@ def _echo(result: dict, study) -> None:
         h = r["probe_harmonics_at_peak_m"]
         typer.echo(f"  nonlinear, {name}: {r['points']} points ({r['stability_method']}), "
                    f"{r['unstable_points']} unstable; probe peak at "
-                   f"{r['probe_peak_frequency_Hz']:.1f} Hz: 1ω {1e6 * h[1]:.3g} µm, "
-                   f"2ω {1e6 * h[2]:.3g} µm")
+                   f"{r['probe_peak_frequency_Hz']:.1f} Hz: 1ω {m_to_um(h[1]):.3g} µm, "
+                   f"2ω {m_to_um(h[2]):.3g} µm")
     s = result.get("probe_spectrum")
     if s:
-        lines = ", ".join(f"{k} {1e6 * v:.3g} µm" for k, v in s["amplitude_at_m"].items())
+        lines = ", ".join(f"{k} {m_to_um(v):.3g} µm" for k, v in s["amplitude_at_m"].items())
         typer.echo(f"  probe spectrum (time integration at {s['excitation_frequency_Hz']:.1f} "
                    f"Hz): {lines}")
     for f in result.get("files", []):

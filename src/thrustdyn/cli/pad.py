@@ -20,6 +20,7 @@ from thrustdyn.cli.common import (
     run_guarded,
     warnings_attrs,
 )
+from thrustdyn.units import rad_to_deg
 
 
 def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C, isothermal, turbulent,
@@ -99,7 +100,7 @@ def _summary(geometry, oil, sol, inputs, limits, options) -> dict:
         "inlet_fill_fraction": s.inlet_fill_fraction,
         "side_leakage_pad_l_min": m3_s_to_l_min(s.side_flow_m3_s),
         "trailing_flow_pad_l_min": m3_s_to_l_min(s.trailing_flow_m3_s),
-        "wetted_arc_deg": math.degrees(s.wetted_arc_rad),
+        "wetted_arc_deg": rad_to_deg(s.wetted_arc_rad),
         "wetted_arc_fraction": s.wetted_arc_rad / geometry.pad_angle_rad,
         "squeeze_coefficient_pad_N_s_m": s.squeeze_coefficient_N_s_m,
         "moment_residual_Nm": s.moment_residual_Nm,

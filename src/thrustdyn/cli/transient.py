@@ -15,7 +15,7 @@ import numpy as np
 import typer
 from typer.core import TyperCommand
 
-from thrustdyn.units import hz_to_rad_s, kn_to_n, m_to_um
+from thrustdyn.units import hz_to_rad_s, kn_to_n, m_to_um, um_to_m
 from thrustdyn.cli.common import (
     FLOW_OPTION,
     FLOW_SPLIT_OPTION,
@@ -200,7 +200,7 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
         "min_film_um": float(m_to_um((res.min_gap_m if res.min_film_m is None else res.min_film_m).min())),
     }
     summary["warnings"] = system_design_checks(cs.system, cs.laws, res.x_m, load_N=res.load_N) + response_film_findings(
-        summary["min_film_um"] * 1e-6, "transient response")
+        um_to_m(summary["min_film_um"]), "transient response")
     if out is not None:
         import matplotlib.pyplot as plt
 

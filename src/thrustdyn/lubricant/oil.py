@@ -14,7 +14,7 @@ from thrustdyn.lubricant.walther import (
     walther_dlog_nu_dT,
     walther_kinematic_viscosity_cSt,
 )
-from thrustdyn.units import celsius_to_kelvin, cst_to_m2_s
+from thrustdyn.units import celsius_to_kelvin, cst_to_m2_s, kelvin_to_celsius
 
 REFERENCE_DENSITY_TEMPERATURE_K = celsius_to_kelvin(15.0)
 
@@ -126,10 +126,10 @@ class Lubricant(_Validated):
         if self.constant_viscosity_Pa_s is not None:
             hot_K = REFERENCE_DENSITY_TEMPERATURE_K + 1.0 / self.density_coefficient_per_K \
                 if self.density_coefficient_per_K > 0 else np.inf
-            return -273.15, float(hot_K - 273.15)
+            return kelvin_to_celsius(0.0), float(kelvin_to_celsius(hot_K))
         a, b = self.walther_AB
         t_min_cst_K = 10.0 ** ((a - np.log10(np.log10(WALTHER_MIN_CST + WALTHER_SHIFT_CST))) / b)
-        hot_C = min(self.t2_C + WALTHER_EXTRAPOLATION_HOT_K, float(t_min_cst_K) - 273.15)
+        hot_C = min(self.t2_C + WALTHER_EXTRAPOLATION_HOT_K, kelvin_to_celsius(float(t_min_cst_K)))
         return self.t1_C - WALTHER_EXTRAPOLATION_COLD_K, hot_C
 
     def validity_findings(self, coldest_K: float, hottest_K: float, where: str = "") -> list[str]:
@@ -150,8 +150,8 @@ class Lubricant(_Validated):
         lo_C, hi_C = self.validity_range_C
         prefix = f"{where}: " if where else ""
         found = []
-        cold_C = float(coldest_K) - 273.15
-        hot_C = float(hottest_K) - 273.15
+        cold_C = kelvin_to_celsius(float(coldest_K))
+        hot_C = kelvin_to_celsius(float(hottest_K))
         if cold_C < lo_C:
             found.append(f"{prefix}oil temperature {cold_C:.1f} °C is below the validity of "
                          f"the {self.name} viscosity law ({lo_C:g} °C): results are an "

@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-import math
-
 from pydantic import Field, model_validator
 
 from thrustdyn.lubricant.oil import _Validated
-from thrustdyn.units import mm_to_m
+from thrustdyn.units import deg_to_rad, mm_to_m
 
 
 class PadGeometry(_Validated):
@@ -92,7 +90,7 @@ class PadGeometry(_Validated):
     @property
     def pad_angle_rad(self) -> float:
         """Pad angle β [rad]."""
-        return math.radians(self.pad_angle_deg)
+        return deg_to_rad(self.pad_angle_deg)
 
     @property
     def pivot_theta_rad(self) -> float:

@@ -8,7 +8,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from thrustdyn.units import m_to_um
+from thrustdyn.units import m_to_um, rpm_to_hz
 
 
 def plot_coupled_campbell(campbell, title: str | None = None,
@@ -42,7 +42,7 @@ def plot_coupled_campbell(campbell, title: str | None = None,
         if sel.any():
             sc = ax.scatter(speeds[sel], f[sel], c=part[sel], cmap="viridis", vmin=0, vmax=1,
                             marker=marker, s=16, label=f"{word} modes")
-    ax.plot(campbell.speed_rpm, campbell.speed_rpm / 60.0, "k-", lw=1.0, label="1X")
+    ax.plot(campbell.speed_rpm, rpm_to_hz(campbell.speed_rpm), "k-", lw=1.0, label="1X")
     ax.plot(campbell.speed_rpm, campbell.speed_rpm / 30.0, "k--", lw=1.0, label="2X")
     if sc is not None:
         fig.colorbar(sc, ax=ax, label="axial probe participation [-]")

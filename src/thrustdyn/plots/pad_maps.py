@@ -7,7 +7,8 @@ import numpy as np
 from matplotlib.colors import BoundaryNorm, ListedColormap
 from matplotlib.figure import Figure
 
-from thrustdyn.units import kelvin_to_celsius, m_to_mm, m_to_um, pa_to_mpa, rad_s_to_rpm
+from thrustdyn.units import (kelvin_to_celsius, m_to_mm, m_to_um, pa_to_mpa, rad_s_to_rpm,
+                             rad_to_deg)
 
 
 def _sector_axes(fig, position, sol):
@@ -18,7 +19,7 @@ def _sector_axes(fig, position, sol):
     beta = float(sol.theta_rad[-1])
     r_in, r_out = m_to_mm(sol.r_m[0]), m_to_mm(sol.r_m[-1])
     ax.set_thetamin(0.0)
-    ax.set_thetamax(np.degrees(beta))
+    ax.set_thetamax(rad_to_deg(beta))
     ax.set_rorigin(0.0)
     ax.set_rlim(0.0, r_out)
     ax.set_rticks([r_in, r_out])
@@ -35,7 +36,7 @@ def _sector_axes(fig, position, sol):
     ax.text(-0.06, middle, "leading edge", ha="center", va="center", fontsize=7,
             color="0.25")
     ax.text(beta + 0.06, middle, "trailing edge", ha="center", va="center", fontsize=7,
-            color="0.25", rotation=np.degrees(beta), rotation_mode="anchor")
+            color="0.25", rotation=rad_to_deg(beta), rotation_mode="anchor")
     return ax
 
 
@@ -108,7 +109,7 @@ def plot_pad_profiles(solution) -> Figure:
     i = s.r_m.size // 2
     fig = Figure(figsize=(6.5, 4.5), layout="constrained")
     ax = fig.add_subplot(111)
-    deg = np.degrees(s.theta_rad)
+    deg = rad_to_deg(s.theta_rad)
     ax.plot(deg, pa_to_mpa(s.pressure_Pa[i]), "C0", label="pressure [MPa]")
     ax.set_xlabel("θ from leading edge [°]")
     ax.set_ylabel("pressure [MPa]")

@@ -17,6 +17,8 @@ from typing import Callable
 import numpy as np
 from scipy.linalg import lapack
 
+from thrustdyn.units import deg_to_rad
+
 
 def solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
     """A⁻¹b by LAPACK dgesv (LU with partial pivoting) without numpy's per-call overhead.
@@ -206,7 +208,7 @@ class Arclength:
         t = self.tangent(z, np.asarray(t0, float) / np.linalg.norm(t0))
         br = Branch([z * self.scale], [t], [0])
         ds = o.ds
-        cos_max = np.cos(np.deg2rad(o.max_angle_deg))
+        cos_max = np.cos(deg_to_rad(o.max_angle_deg))
         while len(br.y) < o.max_points:
             z_pred = z + ds * t
             ok, z_new, it, J = self.correct(z_pred, t)

@@ -191,10 +191,8 @@ class FrequencyResponse:
                                    np.array([f.amplitude for f in self.folds]).reshape(-1, n),
                                    {"units": "m"}),
                 "fold_kind": ("fold", np.array([f.kind for f in self.folds], dtype=str)),
-                "bistable_low": ("interval", np.array([b[0] for b in self.bistable_intervals]) /
-                                 (2 * np.pi), {"units": "Hz"}),
-                "bistable_high": ("interval", np.array([b[1] for b in self.bistable_intervals]) /
-                                  (2 * np.pi), {"units": "Hz"}),
+                "bistable_low": ("interval", rad_s_to_hz(np.array([b[0] for b in self.bistable_intervals])), {"units": "Hz"}),
+                "bistable_high": ("interval", rad_s_to_hz(np.array([b[1] for b in self.bistable_intervals])), {"units": "Hz"}),
                 "highest_harmonic_ratio": ("point", self.highest_harmonic_ratio, {"units": "1"}),
             },
             coords={"point": np.arange(self.n_points), "coefficient": np.arange(K),

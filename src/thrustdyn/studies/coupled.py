@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from thrustdyn.errors import InputError
-from thrustdyn.units import rpm_to_rad_s
+from thrustdyn.units import mm_s_to_m_s, rad_s_to_hz, rpm_to_rad_s
 
 
 @dataclass(frozen=True)
@@ -309,7 +309,7 @@ def coupled_study(system, options: CoupledOptions = CoupledOptions()) -> Coupled
     omega = rpm_to_rad_s(system.speed_rpm)
     u = np.arange(0, system.rotor.mass_matrix.shape[0], 4)  # rigid translation in x: 1ᵀM_uu1
     mass = float(np.sum(system.rotor.mass_matrix[np.ix_(u, u)]))
-    U = mass * o.balance_grade_mm_s * 1e-3 / omega if omega > 0 else 0.0
+    U = mass * mm_s_to_m_s(o.balance_grade_mm_s) / omega if omega > 0 else 0.0
     study = CoupledStudy(system, probe, modes, campbell, rec, unbalance_kg_m=U, options=o)
     if not o.nonlinear:
         return study
@@ -353,4 +353,4 @@ def _probe_spectrum(base, excitation, response, probe, periods: int):
     tr = integrate(red, (0.0, t_end), excitation=SineExcitation(omega), x0=x0, v0=v0,
                    t_eval=t_eval, rtol=1e-6)
     return probe_spectrum(tr, red, probe, t_start_s=2 * period,
-                          excitation_frequency_Hz=omega / (2 * math.pi), n_samples=2048)
+                          excitation_frequency_Hz=rad_s_to_hz(omega), n_samples=2048)
