@@ -5,22 +5,29 @@
 
   - the literal ``273.15`` (°C ↔ K; ``units.celsius_to_kelvin`` / ``kelvin_to_celsius``);
   - a product or quotient by a power-of-ten or time factor, :data:`CONVERSION_FACTORS`
-    (1e±3, 1e±5, 1e±6, 1e±9, 60, 3600 and their inverses) - m ↔ mm/µm, N ↔ kN, Pa ↔ bar/MPa,
-    s ↔ min;
-  - 2π times a quantity (Hz → rad/s) and a quotient by 2π (rad/s → Hz), with 2π written
-    ``2 * np.pi``, ``2.0 * math.pi``, ``np.pi * 2``, ``math.tau``, or a quotient by 2 then by
-    π; π/30 and 30/π (rpm ↔ rad/s) and π/180, 180/π (degrees).
+    (1e±3, 1e±5, 1e±6, 1e±9, 60, 3600 and their inverses: m ↔ mm/µm, N ↔ kN, Pa ↔ bar/MPa,
+    s ↔ min, rpm ↔ Hz), applied to a quantity whose name carries a unit (:func:`unit_of`:
+    ``1e-3 * misalignment_mrad``, ``summary["min_film_um"] * 1e-6``, ``speed_rpm / 60``) or
+    to a value formatted as it is (``f"{1e6 * h:.3g} µm"``);
+  - 2π times a quantity (Hz → rad/s; the whole product chain, ``2 * np.pi * f``,
+    ``speed * 2.0 * math.pi / 60``, ``math.tau * f``) and a quotient by 2π or by 2 then π
+    (rad/s → Hz); π/30, 30/π (rpm ↔ rad/s) and π/180, 180/π (degrees);
+  - the library's degree conversions (``math.radians``, ``np.degrees``, ``np.deg2rad`` ...):
+    ``units.deg_to_rad`` / ``rad_to_deg`` give the same bits.
 
-  Not flagged, because they are maths, not a change of unit: 2π·k/N (a fraction of a turn:
-  the product by 2π is itself divided, the Fourier and pad-pitch angles), 2π alone
-  (``np.linspace(0, 2 * np.pi, n)``), factors that are keyword values (``rtol=1e-6``) or
-  compared (``x < 1e-6``) or added (``x + 1e-9``), and exponents (``10 ** 6``). A product that
-  is not a conversion although it matches (a tolerance scaled to a quantity, ``1e-6 * scale``)
-  carries the marker comment :data:`MARKER` on its line, followed by the reason.
-* **Temperatures inside are kelvin**: no ``*_C`` name in the physics and solver layers
-  (lubricant, pad, bearing, models, solvers), except where the lubricant's data sheet is
-  given in °C (:data:`CELSIUS_DATA`: the ASTM D341 reference temperatures are the oil's
-  catalogue values, converted once through ``thrustdyn.units``).
+  Not flagged, because they are maths, not a change of unit: 2π·k/N (a product by 2π that is
+  then divided by anything but 60: a fraction of a turn, the Fourier and pad-pitch angles),
+  2π alone (``np.linspace(0, 2 * np.pi, n)``), a factor inside a comparison (a tolerance,
+  ``abs(dx) <= 1e-6 * clearance_m``), keyword values (``rtol=1e-6``), sums (``x + 1e-9``),
+  exponents (``10 ** 6``) and factors on a value whose name carries no unit (``1e-9 * cl``, a
+  step): the last is also how a conversion of an unnamed value escapes, which syntax cannot
+  see; review keeps that rule. A product that matches but is maths carries the marker comment
+  :data:`MARKER` on its line, followed by the reason (none does today).
+* **Temperatures inside are kelvin**: the only Celsius names (``*_C``) of the physics and
+  solver layers (lubricant, pad, bearing, models, solvers) are inputs that their source states
+  in °C and the messages that quote them (:data:`CELSIUS_DATA`: the oil's data-sheet
+  temperatures, the pad options' wall temperature, the design limit), each converted by
+  ``thrustdyn.units`` where it is used; none in bearing, models and solvers.
 * **No upward imports**: tests/test_layers.py; here in addition, plots never import studies
   or cli.
 * **One modal engine**: no module but ``solvers/linear.py`` calls an eigenvalue solver
