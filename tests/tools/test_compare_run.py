@@ -141,3 +141,9 @@ def test_a_zero_quantity_in_the_units_of_its_neighbours(compare_run):
     assert compare_run.zero_quantity_scale("collar_axial_magnitude", ds) == pytest.approx(3e-8)
     assert compare_run.zero_quantity_scale("probe_magnitude", ds) is None
     assert compare_run.zero_quantity_scale("stable", ds) is None  # integers are exact
+
+
+def test_the_reference_run_agrees_with_itself(compare_run, capsys):
+    reference = TOOL.parent / "reference-run"
+    assert compare_run.main([str(reference), str(reference), "--roundoff"]) == 0
+    assert "0 differences" in capsys.readouterr().out
