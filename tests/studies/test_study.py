@@ -17,7 +17,7 @@ from thrustdyn.errors import InputError
 from thrustdyn.studies.execution import make_batches, run_points
 from thrustdyn.studies.figures_of_merit import least_damped_mode
 from thrustdyn.studies.results import run_study, spearman
-from thrustdyn.studies.study_file import apply_fields, load_study, parse_study
+from thrustdyn.studies.study_file import load_study, parse_study
 
 ISSUE_EXAMPLE = '''
 case = "decamillo-rig"
@@ -57,19 +57,6 @@ def test_issue_example_reads_as_written(tmp_path):
     last = study.cases[-1]
     assert last.operating.inlet_temperature_C == 60.0
     assert [b.clearance_um for b in last.bearings] == [600.0, 600.0]
-
-
-def test_dotted_fields_every_entry_one_entry_by_name_or_index():
-    data = load_case("decamillo-rig").model_dump()
-    every = apply_fields(data, {"bearings.clearance_um": 500.0}, "t")
-    assert [b["clearance_um"] for b in every["bearings"]] == [500.0, 500.0]
-    named = apply_fields(data, {"bearings.bearing-2.clearance_um": 410.0}, "t")
-    assert [b["clearance_um"] for b in named["bearings"]] == [260.0, 410.0]
-    indexed = apply_fields(data, {"bearings.0.clearance_um": 300, "rotor.collar_inset_mm": 280.0},
-                           "t")
-    case = parse_case(indexed)
-    assert case.bearings[0].clearance_um == 300.0 and case.rotor.collar_inset_mm == 280.0
-    assert data["bearings"][0]["clearance_um"] == 260.0  # the input is not modified
 
 
 def test_grid_points_reach_the_physics(tmp_path, cache):

@@ -2,6 +2,8 @@
 
 - schema.py: the pydantic schema of a case file (incl. the [chain] table) and its loading
   (:func:`load_case`, :func:`parse_case`, built-in cases in ``builtin/``)
+- fields.py: dotted case field names (``bearings.bearing-2.clearance_um``) and setting them,
+  the one override of a case (:meth:`Case.with_fields`)
 - builders.py: lubricant, pad geometry, pad solver options, double-sided bearings and their
   force laws from names / a case
 - axial.py: the axial system of a case (one-mass model or chain) and the chain of a [chain]
@@ -30,7 +32,7 @@ from thrustdyn.case.rotor import (
 from thrustdyn.case.schema import (
     BUILTIN_CASES, SHAFT, BearingSpec, Case, ChainLinkSpec, ChainMassSpec, ChainSpec,
     ExcitationSpec, FilmLinkSpec, LoaderLinkSpec, OperatingSpec, RigChainParameters, RotorSpec,
-    SpringLinkSpec, case_with, case_with_flow, load_case, parse_case, parse_chain_spec,
+    SpringLinkSpec, case_with_flow, load_case, parse_case, parse_chain_spec,
     rig_chain_parameters,
 )
 
@@ -40,7 +42,7 @@ __all__ = [
     "RigChainParameters", "RigNodes", "RotorSpec", "SHAFT", "SpringLinkSpec", "build_bearing",
     "build_chain", "build_lubricant", "build_pad_geometry", "build_rig_rotor",
     "case_axial_system", "case_bearing_laws", "case_bearings", "case_journal_stiffness_N_m",
-    "case_rig_rotor", "case_with", "case_with_flow", "cases_bearing_laws", "collar_width_m",
+    "case_rig_rotor", "case_with_flow", "cases_bearing_laws", "collar_width_m",
     "expand_preset", "film_pivots", "load_case", "one_mass_chain", "pad_solver_options",
     "parse_case", "parse_chain_spec", "rig_chain_parameters", "rig_nodes_for", "system_design_checks",
 ]

@@ -39,7 +39,7 @@ import math
 import tomllib
 from importlib import resources
 from pathlib import Path
-from typing import Annotated, Any, Literal, Union
+from typing import Annotated, Any, Literal, Mapping, Union
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
@@ -497,6 +497,47 @@ class Case(_Strict):
     chain: ChainSpec | None = Field(None, description="Axial chain (housings, supports, loader)")
     studies: dict[str, Any] = Field(default_factory=dict, description="Named study settings")
 
+    def with_fields(self, changes: Mapping[str, Any], source: str | None = None) -> Case:
+        """The case with some fields set, validated once, exactly as a case file (a value the
+        case file refuses is refused here with the same reason).
+
+        Parameters
+        ----------
+        changes : mapping
+            Dotted case field name -> value, applied in order (names as in study files,
+            :mod:`thrustdyn.case.fields`): ``{"operating.inlet_temperature_C": 60.0,
+            "bearings.bearing-2.clearance_um": 600.0}``; ``bearings.<field>`` sets the field of
+            every bearing, ``bearings.<index or name>.<field>`` that of one. None sets a field
+            to None (e.g. ``bearings.flow_l_min``: flooded pads).
+        source : str, optional
+            Where the changes come from: the prefix of the field of errors (default
+            ``"<name> (changed <fields>)"``).
+
+        Returns
+        -------
+        Case
+            A new case (this one when ``changes`` is empty).
+
+        Raises
+        ------
+        InputError
+            An unknown field (naming it), a value of the wrong type or refused by the schema
+            (naming ``<source>: <field>`` and the value).
+
+        Examples
+        --------
+        >>> case = load_case("decamillo-rig").with_fields(
+        ...     {"operating.inlet_temperature_C": 60.0, "bearings.bearing-2.clearance_um": 600.0})
+        >>> case.operating.inlet_temperature_C, [b.clearance_um for b in case.bearings]
+        (60.0, [260.0, 600.0])
+        """
+        from thrustdyn.case.fields import set_fields
+
+        if not changes:
+            return self
+        label = f"{self.name} (changed {', '.join(changes)})" if source is None else source
+        return parse_case(set_fields(self.model_dump(), dict(changes), label), label)
+
 
 def parse_case(data: dict[str, Any], source: str = "case") -> Case:
     """Validate a case from a dictionary (as read from TOML).
@@ -555,40 +596,6 @@ def _check_names_and_pad_options(case: Case, source: str) -> None:
         pad_solver_options(case)
     except InputError as error:
         raise InputError(f"{source}: {error.field}", error.value, error.reason) from None
-
-
-def case_with(case: Case, values: dict[str, Any], source: str = "command line") -> Case:
-    """The case with some fields set, validated exactly as a case file (the one validation of
-    both paths: a value the case file refuses is refused here with the same reason).
-
-    Parameters
-    ----------
-    case : Case
-    values : dict
-        Dotted field -> value, e.g. ``{"excitation.amplitude_N": 50.0}``; None values are
-        left out.
-    source : str
-        Where the values come from (in the field of errors).
-
-    Returns
-    -------
-    Case
-
-    Raises
-    ------
-    InputError
-        Naming ``<case> (<source>): <field>`` and the value.
-    """
-    data = case.model_dump()
-    for dotted, value in values.items():
-        if value is None:
-            continue
-        *parents, leaf = dotted.split(".")
-        node = data
-        for part in parents:
-            node = node[part]
-        node[leaf] = value
-    return parse_case(data, f"{case.name} ({source})")
 
 
 def load_case(path_or_name: str | Path) -> Case:
@@ -659,14 +666,8 @@ def case_with_flow(case: Case, flow_l_min: float | None,
         A negative or non-finite flow (field ``bearings.<i>.flow_l_min``), a split outside
         (0, 1) (``bearings.<i>.flow_split_direct``).
     """
-    if flow_l_min is None and flow_split_direct is None:
-        return case
-    data = case.model_dump()
-    for bearing in data["bearings"]:
-        if flow_l_min is not None:
-            bearing["flow_l_min"] = flow_l_min
-        if flow_split_direct is not None:
-            bearing["flow_split_direct"] = flow_split_direct
+    changes = {"bearings.flow_l_min": flow_l_min, "bearings.flow_split_direct": flow_split_direct}
+    changes = {field: value for field, value in changes.items() if value is not None}
     label = [] if flow_l_min is None else [f"{flow_l_min:g} l/min per bearing"]
     label += [] if flow_split_direct is None else [f"{flow_split_direct:g} of it to the direct side"]
-    return parse_case(data, f"{case.name} at {', '.join(label)}")
+    return case.with_fields(changes, f"{case.name} at {', '.join(label)}")

@@ -281,18 +281,17 @@ def case_with_options(case, options: dict[str, tuple[str, Any]]):
         Naming the option and the case file's reason (e.g. ``--amplitude-N = 0.0: Input
         should be greater than 0``).
     """
-    from thrustdyn.case import case_with
-
+    source = f"{case.name} (command line)"
     given = {option: fv for option, fv in options.items() if fv[1] is not None}
     for option, (dotted, value) in given.items():
         try:
-            case_with(case, {dotted: value})
+            case.with_fields({dotted: value}, source)
         except InputError as error:
             raise InputError(option, value, f"{error.reason} (case field {dotted})") from None
     if not given:
         return case
     try:
-        return case_with(case, dict(given.values()))
+        return case.with_fields(dict(given.values()), source)
     except InputError as error:  # values refused together (f_max <= f_min): name the option
         for option, (dotted, value) in given.items():
             if error.field.endswith(dotted):

@@ -60,7 +60,7 @@ def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
         The JSON summary: ``modes`` (frequency_Hz, damping_ratio, kind,
         axial_probe_participation, ...), the probe, the nonlinear peaks and spectrum lines.
     """
-    from thrustdyn.case import case_bearing_laws, load_case, parse_case
+    from thrustdyn.case import case_bearing_laws, load_case
     from thrustdyn.cli.common import progress_enabled
     from thrustdyn.studies.chain_stiffness import case_chain_spec
     from thrustdyn.studies.coupled import CoupledOptions, case_coupled_rotor, coupled_study
@@ -74,9 +74,8 @@ def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
     if speed_rpm is not None:
         if not (math.isfinite(speed_rpm) and speed_rpm > 0):
             raise InputError("--speed-rpm", speed_rpm, "must be finite and > 0")
-        data = case.model_dump()
-        data["operating"]["speed_rpm"] = float(speed_rpm)
-        case = parse_case(data, f"{case.name} at {speed_rpm:g} rpm")
+        case = case.with_fields({"operating.speed_rpm": float(speed_rpm)},
+                                f"{case.name} at {speed_rpm:g} rpm")
     n_collars = len(case.bearings)
     if collar is not None and not 1 <= collar <= n_collars:
         raise InputError("--collar", collar, f"must be a collar number in 1..{n_collars}")

@@ -83,7 +83,7 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
         Unless 0 < f_min_Hz < f_max_Hz.
     """
     from thrustdyn.errors import InputError
-    from thrustdyn.case import case_with_flow, load_case, parse_case
+    from thrustdyn.case import case_with_flow, load_case
     from thrustdyn.studies.waterfall_case import (
         get_study,
         map_design_checks,
@@ -95,9 +95,7 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
     case = case_with_flow(load_case(case_name), flow_l_min, flow_split_direct)
     study = get_study(study_name)
     if isothermal:
-        data = case.model_dump()
-        data["pad_solver"] = {**data["pad_solver"], "thermal": False}
-        case = parse_case(data, f"{case_name} (isothermal)")
+        case = case.with_fields({"pad_solver.thermal": False}, f"{case_name} (isothermal)")
     exc = case.excitation
     f_lo = exc.frequency_min_Hz if f_min_Hz is None else f_min_Hz
     f_hi = exc.frequency_max_Hz if f_max_Hz is None else f_max_Hz

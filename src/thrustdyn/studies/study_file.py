@@ -28,7 +28,7 @@ Dotted names walk the case tables (:class:`thrustdyn.case.Case`): ``operating.sp
 ``rotor.collar_inset_mm``, ``excitation.amplitude_N``, ``pad_solver.n_r``; a field of
 [[bearings]] is ``bearings.<field>`` (every entry), ``bearings.<index>.<field>`` or
 ``bearings.<name>.<field>`` (one entry). Each point's case is validated by the case schema
-(:func:`thrustdyn.case.parse_case`) when the study is read, so an unknown field, a value of
+(:meth:`thrustdyn.case.Case.with_fields`) when the study is read, so an unknown field, a value of
 the wrong type or out of range fails before any work starts, naming the case field.
 
 Distributions: ``normal`` (mean, std; mean defaults to the case's value), ``uniform`` (low,
@@ -41,7 +41,6 @@ and adding an input leaves the others' draws unchanged.
 
 from __future__ import annotations
 
-import copy
 import hashlib
 import itertools
 import math
@@ -54,16 +53,12 @@ from typing import Annotated, Any, Literal, Union
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from thrustdyn.case import BUILTIN_CASES, Case, load_case, parse_case
+from thrustdyn.case import BUILTIN_CASES, Case, load_case
+from thrustdyn.case.fields import field_locations
 from thrustdyn.errors import InputError, input_error_from_validation
 
 BUILTIN_STUDIES = ("rig-tolerances",)
 """Names of the built-in study files (``thrustdyn/studies/builtin/<name>.toml``)."""
-
-FREE_TABLES = ("pad_solver", "studies")
-"""Case tables that are free dictionaries: a dotted name may add a key to them (the case schema
-then validates it, e.g. [pad_solver] through PadSolverOptions)."""
-
 
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
@@ -296,97 +291,6 @@ class Study:
 
 
 # -- dotted fields ------------------------------------------------------------------------------
-def _locations(data: dict, path: str, where: str) -> list[tuple[Any, Any]]:
-    """(container, key) of every place a dotted name addresses in a case's data."""
-    parts = path.split(".")
-    if not all(parts):
-        raise InputError(where, path, "not a dotted case field name")
-    found: list[tuple[Any, Any]] = []
-
-    def walk(node, i, trail):
-        part = parts[i]
-        last = i == len(parts) - 1
-        if isinstance(node, list):
-            names = [e.get("name") for e in node if isinstance(e, dict)]
-            if part.isdigit():
-                if int(part) >= len(node):
-                    raise InputError(where, path, f"{'.'.join(trail)} has {len(node)} entries")
-                targets, i_next = [node[int(part)]], i + 1
-            elif part in names:
-                targets, i_next = [node[names.index(part)]], i + 1
-            else:  # a field of every entry
-                targets, i_next = node, i
-            if i_next == len(parts):
-                raise InputError(where, path, f"name a field of the {'.'.join(trail)} entries")
-            for entry in targets:
-                walk(entry, i_next, trail + [part])
-            return
-        if not isinstance(node, dict):
-            raise InputError(where, path, f"{'.'.join(trail)} is a value, not a table")
-        free = len(trail) == 1 and trail[0] in FREE_TABLES
-        if part not in node and not free:
-            table = ".".join(trail) or "the case"
-            raise InputError(where, path, f"unknown case field: {table} has {sorted(node)}")
-        if last:
-            found.append((node, part))
-            return
-        child = node.get(part)
-        if child is None:
-            raise InputError(where, path, f"the case has no [{'.'.join(trail + [part])}] table")
-        walk(child, i + 1, trail + [part])
-
-    walk(data, 0, [])
-    return found
-
-
-def _same_kind(old: Any, new: Any) -> bool:
-    number = lambda v: isinstance(v, (int, float)) and not isinstance(v, bool)  # noqa: E731
-    if old is None:
-        return True
-    if isinstance(old, bool):
-        return isinstance(new, bool)
-    if number(old):
-        return number(new)
-    if isinstance(old, str):
-        return isinstance(new, str)
-    return True
-
-
-def apply_fields(data: dict, changes: dict[str, Any], where: str) -> dict:
-    """A copy of a case's data with dotted fields set.
-
-    Parameters
-    ----------
-    data : dict
-        A case as ``Case.model_dump()``.
-    changes : dict
-        Dotted case field -> value.
-    where : str
-        The study-file field named in errors (e.g. ``"study.toml: grid"``).
-
-    Returns
-    -------
-    dict
-        The changed data (validate it with :func:`thrustdyn.case.parse_case`).
-
-    Raises
-    ------
-    InputError
-        Unknown field, or a value of another type than the field's (a number for a number, a
-        name for a name, true/false for a switch).
-    """
-    out = copy.deepcopy(data)
-    for path, value in changes.items():
-        for node, key in _locations(out, path, where):
-            if key in node and not _same_kind(node[key], value):
-                raise InputError(f"{where}: {path}", value,
-                                 f"wrong type: the case field holds {type(node[key]).__name__} "
-                                 f"values ({node[key]!r})")
-            node[key] = float(value) if isinstance(node.get(key), float) and \
-                isinstance(value, int) and not isinstance(value, bool) else value
-    return out
-
-
 def _words_of(info, name: str) -> str:
     """A case field's quantity in words: its schema title, else the head of its description
     (before a unit bracket or a clause), else its name without the unit suffix."""
@@ -487,7 +391,7 @@ def field_value(data: dict, path: str, where: str) -> Any:
         Unknown field, or different values at its places (e.g. bearings.clearance_um with
         bearings of different clearances).
     """
-    values = [node.get(key) for node, key in _locations(data, path, where)]
+    values = [node.get(key) for node, key in field_locations(data, path, where)]
     if any(v != values[0] for v in values[1:]):
         raise InputError(f"{where}: {path}", values, "differs between entries: give a nominal "
                          "value, or name one entry (bearings.<name>.<field>)")
@@ -617,34 +521,32 @@ def parse_study(data: dict, source: str = "study", folder: Path | None = None) -
         base_case = load_case(case_ref)
     except InputError as error:
         raise InputError(f"{source}: {error.field}", error.value, error.reason) from None
-    base = apply_fields(base_case.model_dump(), spec.fixed, f"{source}: fixed")
-    base_case = parse_case(base, f"{source}: fixed")
+    base_case = base_case.with_fields(spec.fixed, f"{source}: fixed")
     base = base_case.model_dump()
     if spec.grid is not None:
         dims = tuple(spec.grid)
         for field in dims:
-            _locations(base, field, f"{source}: grid")
+            field_locations(base, field, f"{source}: grid")
             values = spec.grid[field]
             if len(set(map(repr, values))) != len(values):
                 raise InputError(f"{source}: grid.{field}", values, "values must be distinct")
         coords = {f: list(spec.grid[f]) for f in dims}
         inputs = [dict(zip(dims, combo)) for combo in itertools.product(*coords.values())]
-        kind, where = "grid", f"{source}: grid"
+        kind = "grid"
     else:
         mc = spec.monte_carlo
         columns = {}
         for field, dist in mc.inputs.items():
-            _locations(base, field, f"{source}: monte_carlo.inputs")
+            field_locations(base, field, f"{source}: monte_carlo.inputs")
             columns[field] = draw(dist, mc.samples, mc.seed, field, base,
                                   f"{source}: monte_carlo.inputs")
         dims, coords = ("sample",), {"sample": list(range(mc.samples))}
         inputs = [{f: columns[f][i] for f in columns} for i in range(mc.samples)]
-        kind, where = "monte_carlo", f"{source}: monte_carlo.inputs"
+        kind = "monte_carlo"
     cases = []
     for i, point in enumerate(inputs):
-        changed = apply_fields(base, point, where)
         described = ", ".join(f"{k} = {v!r}" for k, v in point.items())
-        cases.append(parse_case(changed, f"{source} (point {i}: {described})"))
+        cases.append(base_case.with_fields(point, f"{source} (point {i}: {described})"))
     from thrustdyn.studies.figures_of_merit import check_case_outputs
 
     check_case_outputs(spec.outputs, base_case, f"{source}: outputs")

@@ -30,7 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from thrustdyn.case import Case, parse_case
+from thrustdyn.case import Case
 from thrustdyn.errors import InputError
 from thrustdyn.parameter_sets.table4 import FLOW_STUDY, TABLE4, Table4Study
 from thrustdyn.studies.waterfall import SensitivityMap, sensitivity_map
@@ -73,17 +73,6 @@ def get_study(name: str) -> Table4Study:
         raise InputError("study", name, f"must be one of {sorted(WATERFALL_STUDIES)}") from None
 
 
-def _replaced(case: Case, changes: dict[str, Any], source: str) -> Case:
-    data = case.model_dump()
-    for path, value in changes.items():
-        node = data
-        *head, last = path
-        for key in head:
-            node = node[key]
-        node[last] = value
-    return parse_case(data, source)
-
-
 def study_case(case: Case, study: Table4Study | str) -> Case:
     """The case with the study's bearings installed and its nominal point (Table 4).
 
@@ -111,13 +100,13 @@ def study_case(case: Case, study: Table4Study | str) -> Case:
         if not 1 <= number <= n:
             raise InputError("study.bearings", list(study.bearings),
                              f"the case '{case.name}' has {n} bearing(s)")
-    data = case.model_dump()
-    data["bearings"] = [{**data["bearings"][k - 1], "clearance_um": study.clearance_um}
-                        for k in study.bearings]
-    data["operating"].update(speed_rpm=study.speed_rpm,
-                             inlet_temperature_C=study.inlet_temperature_C,
-                             static_load_kN=study.static_load_kN)
-    return parse_case(data, f"{case.name} ({study.name} study)")
+    return case.with_fields({
+        "bearings": [case.bearings[k - 1] for k in study.bearings],
+        "bearings.clearance_um": study.clearance_um,
+        "operating.speed_rpm": study.speed_rpm,
+        "operating.inlet_temperature_C": study.inlet_temperature_C,
+        "operating.static_load_kN": study.static_load_kN,
+    }, f"{case.name} ({study.name} study)")
 
 
 def case_at(case: Case, parameter: str, value: float) -> Case:
@@ -137,11 +126,9 @@ def case_at(case: Case, parameter: str, value: float) -> Case:
     Case
     """
     check_parameter(parameter)
-    if parameter in ("clearance_um", "flow_l_min"):
-        changes = {("bearings", i, parameter): float(value) for i in range(len(case.bearings))}
-    else:
-        changes = {("operating", parameter): float(value)}
-    return _replaced(case, changes, f"{case.name} at {parameter} = {value:g}")
+    table = "bearings" if parameter in ("clearance_um", "flow_l_min") else "operating"
+    return case.with_fields({f"{table}.{parameter}": float(value)},
+                            f"{case.name} at {parameter} = {value:g}")
 
 
 def check_parameter(parameter: str) -> str:

@@ -9,7 +9,7 @@ from typing import Any, ClassVar
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from thrustdyn.case import Case, parse_case
+from thrustdyn.case import Case
 from thrustdyn.errors import InputError, input_error_from_validation
 from thrustdyn.parameter_sets.table4 import TABLE4
 
@@ -432,8 +432,7 @@ def effective_case(case: Case, quick: bool = False) -> Case:
     Case
         Named ``<name> (quick)`` with quick.
     """
-    data = case.model_dump()
-    data["studies"] = {}
+    changes = {"studies": {}}
     if quick:
-        data["pad_solver"] = {**data["pad_solver"], **QUICK_PAD_SOLVER}
-    return parse_case(data, f"{case.name} (quick)" if quick else case.name)
+        changes |= {f"pad_solver.{key}": value for key, value in QUICK_PAD_SOLVER.items()}
+    return case.with_fields(changes, f"{case.name} (quick)" if quick else case.name)
