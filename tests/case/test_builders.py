@@ -78,3 +78,16 @@ def test_case_errors_name_the_field():
     assert info.value.field == "my.toml: operating.speed_rpm"
     case = load_case("decamillo-rig")
     assert pad_solver_options(case, isothermal=True).thermal is False
+
+
+def test_duplicate_bearing_names_are_an_input_error():
+    """Two [[bearings]] entries of one name were accepted and one was dropped from the bearing
+    laws (bearings by name): the load case's axial mode went from 555.3 to 404.1 Hz."""
+    data = load_case("decamillo-rig").model_dump()
+    data["bearings"][1]["name"] = data["bearings"][0]["name"]
+    with pytest.raises(InputError) as info:
+        parse_case(data, "my.toml")
+    assert info.value.field == "my.toml: bearings.1.name" and info.value.value == "bearing-1"
+    assert "duplicate" in info.value.reason
+    with pytest.raises(InputError, match="bearings.1.name"):
+        load_case("decamillo-rig").with_fields({"bearings.1.name": "bearing-1"})

@@ -559,7 +559,8 @@ def parse_case(data: dict[str, Any], source: str = "case") -> Case:
     Raises
     ------
     InputError
-        Naming ``<source>: <field>`` and the value.
+        Naming ``<source>: <field>`` and the value (also two [[bearings]] entries of one name,
+        field ``bearings.<i>.name``).
     """
     try:
         case = Case.model_validate(data)
@@ -572,6 +573,12 @@ def parse_case(data: dict[str, Any], source: str = "case") -> Case:
             case.excitation.frequency_max_Hz,
             f"must exceed frequency_min_Hz = {case.excitation.frequency_min_Hz}",
         )
+    names = [b.name for b in case.bearings]
+    for i, name in enumerate(names):
+        if name in names[:i]:
+            raise InputError(f"{source}: bearings.{i}.name", name,
+                             f"duplicate bearing name (bearings.{names.index(name)} has it): "
+                             "each [[bearings]] entry needs its own name")
     _check_names_and_pad_options(case, source)
     return case
 
