@@ -75,6 +75,23 @@ def test_pad_maps_parts_separate(tmp_path):
     assert set(data.summary()) == {b.name for b in case.bearings}
 
 
+def test_pad_maps_of_a_starved_case_are_starved(tmp_path):
+    """The stage feeds each pad its share of the case's flow_l_min (the bearing's direct side:
+    flow_split_direct of it, over its pads); it used to solve flooded pads whatever the case."""
+    flooded = load_case("decamillo-rig")
+    starved = flooded.with_fields({"bearings.bearing-2.flow_l_min": 1200.0,
+                                   "bearings.bearing-2.flow_split_direct": 0.4})
+    maps = [pad_maps.compute(RigSimulation(c, tmp_path / "out", quick=True, workers=1,
+                                           cache_dir=tmp_path / "cache")).pads
+            for c in (flooded, starved)]
+    (flooded_1, flooded_2), (starved_1, starved_2) = maps
+    assert flooded_2.solution.supply_flow_m3_s is None
+    assert starved_2.solution.supply_flow_m3_s == pytest.approx(
+        units.l_min_to_m3_s(0.4 * 1200.0) / 8, rel=1e-12)
+    assert starved_2.solution.film_pivot_m < 0.9 * flooded_2.solution.film_pivot_m
+    assert starved_1.solution.film_pivot_m == flooded_1.solution.film_pivot_m  # still flooded
+
+
 def test_stability_parts_separate(tmp_path):
     """The stability stage: maps shared by cases with the same bearings and fixed values, the
     nominal point of a map (computed along a map row) equal to the case's nominal modes, the

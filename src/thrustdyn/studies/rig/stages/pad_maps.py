@@ -7,7 +7,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from thrustdyn.case import pad_solver_options as _pad_options
 from thrustdyn.studies.rig.points import DataFile
 from thrustdyn.units import kelvin_to_celsius, m_to_um, pa_to_mpa
 
@@ -80,7 +79,9 @@ class PadMapsData:
 
 
 def compute(sim) -> PadMapsData:
-    """One pad of each bearing of the case at the side load of [studies.pad_maps].
+    """One pad of each bearing of the case (its direct side, with the case's oil supply
+``flow_l_min`` split by ``flow_split_direct``; flooded without one) at the side load of
+    [studies.pad_maps].
 
     Parameters
     ----------
@@ -91,24 +92,22 @@ def compute(sim) -> PadMapsData:
     -------
     PadMapsData
     """
+    from thrustdyn.case import case_bearings
     from thrustdyn.pad import design_checks, solve_pad_load
-    from thrustdyn.case import build_lubricant as get_lubricant
-    from thrustdyn.case import build_pad_geometry as get_bearing_geometry
-    from thrustdyn.units import celsius_to_kelvin, kn_to_n, n_to_kn, rpm_to_rad_s
+    from thrustdyn.units import kn_to_n, n_to_kn
 
     case, op = sim.case, sim.case.operating
     side_load = kn_to_n(sim.settings.pad_maps.side_load_kN)
-    oil = get_lubricant(case.lubricant)
-    options = _pad_options(case)
     pads = []
-    for spec in case.bearings:
-        geometry = get_bearing_geometry(spec.parameter_set)
-        sol = solve_pad_load(geometry, oil, load_N=side_load / geometry.n_pads,
-                             speed_rad_s=rpm_to_rad_s(op.speed_rpm),
-                             inlet_temperature_K=celsius_to_kelvin(op.inlet_temperature_C),
-                             options=options)
+    for spec, bearing in zip(case.bearings, case_bearings(case).values()):
+        # the direct (thrust-loaded) side, fed its share of the bearing's oil supply
+        geometry, options = bearing.direct, bearing.pad_options
+        sol = solve_pad_load(geometry, bearing.lubricant, load_N=side_load / geometry.n_pads,
+                             speed_rad_s=bearing.speed_rad_s,
+                             inlet_temperature_K=bearing.inlet_temperature_K,
+                             options=options, supply=bearing.side_supply("direct"))
         checks = design_checks(sol, turbulence_onset_reynolds=options.turbulence_onset_reynolds,
-                               lubricant=oil)
+                               lubricant=bearing.lubricant)
         sim.add_warnings(f"pad of {spec.name} at {n_to_kn(side_load):g} kN per side: {line}"
                          for line in checks)
         pads.append(PadMap(spec.name, spec.parameter_set, geometry.n_pads, sol, checks,
