@@ -4,6 +4,8 @@
   forms or published values, as ``MechanicalSystem`` objects for the solvers.
 - :mod:`support.analytic_bearing`: ``InverseSquareBearing``, a closed-form axial force law
   with the shape of a film (a test double for ``BearingCurves``).
+- :mod:`support.inverse_square_kind`: that law as a bearing kind of the case schema
+  (``kind = "inverse-square"``, registered on import): the bearing-kind seam's test kind.
 - :mod:`support.power_law_bearing`: ``PowerSide``, ``PowerLawBearing``, ``LinearLaw``:
   isoviscous free-tilt side laws W ∝ 1/(h + a)² with exact derivatives (chain and pivot tests).
 - :mod:`support.wide_slider`: the exact infinitely wide pivoted plane slider (1-D Reynolds by

@@ -12,6 +12,9 @@ import math
 from typing import Any, Mapping
 
 from thrustdyn.bearing import DoubleSidedBearing, compute_curves_many
+from thrustdyn.case.bearing_kinds import (
+    TILTING_PAD, BearingLawRequest, LawOptions, bearing_kind,
+)
 from thrustdyn.errors import InputError
 from thrustdyn.lubricant import Lubricant
 from thrustdyn.pad import OilSupply, PadGeometry, PadSolverOptions
@@ -179,6 +182,37 @@ def pad_solver_options(case, isothermal: bool | None = None) -> PadSolverOptions
         raise InputError("pad_solver", table, str(error)) from None
 
 
+def tilting_pad_bearing(case, entry, options: PadSolverOptions,
+                        pivot: dict | None = None) -> DoubleSidedBearing:
+    """The DoubleSidedBearing of a tilting-pad [[bearings]] entry at the case's operating point.
+
+    Parameters
+    ----------
+    case : Case
+        The case (operating point, lubricant).
+    entry : BearingSpec
+        The entry (kind ``"tilting-pad"``).
+    options : PadSolverOptions
+        The pad solver options (:func:`pad_solver_options`).
+    pivot : dict, optional
+        Pad pivot table (``bearing.pivot.make_pivot``; None or rigid: rigid pivots).
+
+    Returns
+    -------
+    DoubleSidedBearing
+    """
+    from thrustdyn.bearing.pivot import RigidPivot, make_pivot
+
+    model = make_pivot(pivot)
+    op = case.operating
+    return build_bearing(
+        entry.parameter_set, clearance_um=entry.clearance_um, speed_rpm=op.speed_rpm,
+        inlet_temperature_C=op.inlet_temperature_C, lubricant=case.lubricant,
+        reverse=entry.reverse_parameter_set, pad_options=options,
+        pivot=None if isinstance(model, RigidPivot) else model, flow_l_min=entry.flow_l_min,
+        flow_split_direct=entry.flow_split_direct)
+
+
 def case_bearings(case, *, isothermal: bool | None = None,
                   pivots: Mapping[str, dict | None] | None = None) -> dict[str, DoubleSidedBearing]:
     """The DoubleSidedBearing of each [[bearings]] entry at the case's operating point.
@@ -186,7 +220,7 @@ def case_bearings(case, *, isothermal: bool | None = None,
     Parameters
     ----------
     case : Case
-        The case.
+        The case (tilting-pad bearings only).
     isothermal : bool, optional
         Overrides [pad_solver] thermal (see :func:`pad_solver_options`).
     pivots : Mapping[str, dict or None], optional
@@ -197,27 +231,52 @@ def case_bearings(case, *, isothermal: bool | None = None,
     -------
     dict[str, DoubleSidedBearing]
         By bearing name, in the case's order.
-    """
-    from thrustdyn.bearing.pivot import RigidPivot, make_pivot
 
+    Raises
+    ------
+    InputError
+        A bearing of another kind (field ``bearings.<i>.kind``): it has no pads.
+    """
     options = pad_solver_options(case, isothermal)
-    op = case.operating
     bearings = {}
-    for b in case.bearings:
-        pivot = make_pivot((pivots or {}).get(b.name))
-        bearings[b.name] = build_bearing(
-            b.parameter_set, clearance_um=b.clearance_um, speed_rpm=op.speed_rpm,
-            inlet_temperature_C=op.inlet_temperature_C, lubricant=case.lubricant,
-            reverse=b.reverse_parameter_set, pad_options=options,
-            pivot=None if isinstance(pivot, RigidPivot) else pivot, flow_l_min=b.flow_l_min,
-            flow_split_direct=b.flow_split_direct)
+    for i, b in enumerate(case.bearings):
+        if b.kind != TILTING_PAD:
+            raise InputError(f"bearings.{i}.kind", b.kind,
+                             f"bearing {b.name!r} has no tilting pads (not a {TILTING_PAD} "
+                             "bearing)")
+        bearings[b.name] = tilting_pad_bearing(case, b, options, (pivots or {}).get(b.name))
     return bearings
+
+
+def tilting_pad_laws(requests, options) -> list:
+    """The force-law builder of the tilting-pad bearing kind: the BearingCurves of each
+    request, every pad solution in one worker pool (``bearing.compute_curves_many``).
+
+    Parameters
+    ----------
+    requests : sequence of BearingLawRequest
+        Tilting-pad entries of cases (``thrustdyn.case.bearing_kinds``).
+    options : LawOptions
+        Curve options (n_positions, isothermal, workers, cache_dir, progress).
+
+    Returns
+    -------
+    list of BearingCurves
+        One per request, in order.
+    """
+    bearings = [tilting_pad_bearing(r.case, r.entry, pad_solver_options(r.case, options.isothermal),
+                                    r.pivot) for r in requests]
+    return list(compute_curves_many(bearings, n_positions=options.n_positions,
+                                    workers=options.workers, cache_dir=options.cache_dir,
+                                    progress=options.progress))
 
 
 def case_bearing_laws(case, *, n_positions: int = 41, isothermal: bool | None = None,
                       workers: int | None = None, cache_dir=None, progress: bool = False,
                       pivots: Mapping[str, dict | None] | None = None) -> dict:
-    """BearingCurves of every [[bearings]] entry at the case's operating point.
+    """The force law of every [[bearings]] entry at the case's operating point, built by the
+    builder of its kind (``thrustdyn.case.bearing_kinds.BEARING_KINDS``; BearingCurves for
+    tilting pads).
 
     Parameters
     ----------
@@ -238,8 +297,8 @@ def case_bearing_laws(case, *, n_positions: int = 41, isothermal: bool | None = 
 
     Returns
     -------
-    dict[str, BearingCurves]
-        Bearing name -> its AxialForceLaw, in the case's order.
+    dict[str, AxialForceLaw]
+        Bearing name -> its force law, in the case's order.
     """
     return cases_bearing_laws([case], n_positions=n_positions, isothermal=isothermal,
                               workers=workers, cache_dir=cache_dir, progress=progress,
@@ -249,8 +308,9 @@ def case_bearing_laws(case, *, n_positions: int = 41, isothermal: bool | None = 
 def cases_bearing_laws(cases, *, n_positions: int = 41, isothermal: bool | None = None,
                        workers: int | None = None, cache_dir=None, progress: bool = False,
                        pivots=None) -> list[dict]:
-    """:func:`case_bearing_laws` of several cases, every pad solution in one worker pool
-    (``bearing.compute_curves_many``: the workers stay busy across the curves).
+    """:func:`case_bearing_laws` of several cases, each bearing kind's laws built in one call
+    of its builder (for tilting pads, every pad solution in one worker pool:
+    ``bearing.compute_curves_many`` keeps the workers busy across the curves).
 
     Parameters
     ----------
@@ -263,13 +323,21 @@ def cases_bearing_laws(cases, *, n_positions: int = 41, isothermal: bool | None 
 
     Returns
     -------
-    list of dict[str, BearingCurves]
-        Per case, bearing name -> its AxialForceLaw, in the case's order.
+    list of dict[str, AxialForceLaw]
+        Per case, bearing name -> its force law, in the case's order.
     """
     cases = list(cases)
     pivots = [None] * len(cases) if pivots is None else list(pivots)
-    per_case = [case_bearings(c, isothermal=isothermal, pivots=p) for c, p in zip(cases, pivots)]
-    flat = [b for bearings in per_case for b in bearings.values()]
-    curves = iter(compute_curves_many(flat, n_positions=n_positions, workers=workers,
-                                      cache_dir=cache_dir, progress=progress))
-    return [{name: next(curves) for name in bearings} for bearings in per_case]
+    options = LawOptions(n_positions=n_positions, isothermal=isothermal, workers=workers,
+                         cache_dir=cache_dir, progress=progress)
+    by_kind: dict[str, list[tuple[int, str, BearingLawRequest]]] = {}
+    for k, (case, table) in enumerate(zip(cases, pivots)):
+        for entry in case.bearings:
+            request = BearingLawRequest(case, entry, (table or {}).get(entry.name))
+            by_kind.setdefault(entry.kind, []).append((k, entry.name, request))
+    laws: list[dict] = [{} for _ in cases]
+    for kind, asked in by_kind.items():
+        built = bearing_kind(kind).laws([request for _, _, request in asked], options)
+        for (k, name, _), law in zip(asked, built, strict=True):
+            laws[k][name] = law
+    return [{b.name: laws[k][b.name] for b in case.bearings} for k, case in enumerate(cases)]

@@ -41,8 +41,17 @@ from importlib import resources
 from pathlib import Path
 from typing import Annotated, Any, Literal, Mapping, Union
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import (
+    BaseModel, ConfigDict, Field, SerializeAsAny, ValidationError, WrapValidator, field_validator,
+    model_validator,
+)
 
+from pydantic_core import PydanticCustomError
+
+from thrustdyn.case.bearing_kinds import (
+    BEARING_KINDS, TILTING_PAD, BearingKind, register_bearing_kind,
+)
+from thrustdyn.case.builders import pad_solver_options, tilting_pad_laws
 from thrustdyn.errors import InputError, input_error_from_validation
 from thrustdyn.models.axial import GROUND
 
@@ -364,13 +373,47 @@ class OperatingSpec(_Finite):
     static_load_kN: float = Field(0.0, ge=0, description="Static axial load [kN]")
 
 
-class BearingSpec(_Finite):
-    """One installed double-sided bearing: a named pad set and its axial clearance.
+class BearingEntry(_Finite):
+    """The fields every [[bearings]] entry has, whatever its kind; each bearing kind
+    (:data:`thrustdyn.case.bearing_kinds.BEARING_KINDS`) declares its entry as a subclass with
+    ``kind: Literal["<its name>"]`` and its own fields.
+
+    Attributes
+    ----------
+    name : str
+        Bearing name (referenced by chain links), unique in a case.
+    kind : str
+        The bearing kind (default :data:`TILTING_PAD`).
+    """
+
+    name: str
+    kind: str = TILTING_PAD
+
+
+def _bearing_entry(value: Any, handler):
+    """A [[bearings]] table validated by the entry model of its kind (unknown kind: an error at
+    ``bearings.<i>.kind`` naming it)."""
+    if not isinstance(value, dict):
+        return handler(value)
+    kind = value.get("kind", TILTING_PAD)
+    if kind not in BEARING_KINDS:
+        raise ValidationError.from_exception_data("BearingEntry", [{
+            "type": PydanticCustomError("bearing_kind", "unknown bearing kind: must be one of "
+                                        "{kinds}", {"kinds": sorted(BEARING_KINDS)}),
+            "loc": ("kind",), "input": kind}])
+    return BEARING_KINDS[kind].entry.model_validate(value)
+
+
+class BearingSpec(BearingEntry):
+    """One installed double-sided tilting-pad bearing (kind :data:`TILTING_PAD`): a named pad
+    set and its axial clearance.
 
     Attributes
     ----------
     name : str
         Bearing name (referenced by chain links).
+    kind : {"tilting-pad"}
+        The bearing kind.
     parameter_set : str
         Named bearing geometry, e.g. 'decamillo-1'.
     reverse_parameter_set : str or None
@@ -384,7 +427,7 @@ class BearingSpec(_Finite):
         loads: the active side), in (0, 1); the reverse side gets the rest. 0.5: equal split.
     """
 
-    name: str
+    kind: Literal["tilting-pad"] = TILTING_PAD
     parameter_set: str = Field(description="Named bearing geometry, e.g. 'decamillo-1'")
     reverse_parameter_set: str | None = Field(None, description="Reverse side geometry if different")
     clearance_um: float = Field(gt=0, title="Axial clearance",
@@ -398,6 +441,9 @@ class BearingSpec(_Finite):
         0.5, gt=0, lt=1, title="Share of the oil supply to the direct side",
         description="Share of flow_l_min fed to the direct (active, thrust-loaded) side; the "
         "reverse side gets 1 − flow_split_direct (0.5: equal split)")
+
+
+register_bearing_kind(BearingKind(TILTING_PAD, BearingSpec, tilting_pad_laws))
 
 
 class RotorSpec(_Finite):
@@ -472,8 +518,9 @@ class Case(_Strict):
         Named lubricant (default "ISO VG32").
     operating : OperatingSpec
         The [operating] table.
-    bearings : list of BearingSpec
-        The [[bearings]] entries (at least one).
+    bearings : list of BearingEntry
+        The [[bearings]] entries (at least one; each validated by the entry model of its
+        ``kind``, :class:`BearingSpec` for tilting pads).
     rotor : RotorSpec
         The [rotor] table.
     excitation : ExcitationSpec
@@ -490,7 +537,8 @@ class Case(_Strict):
     description: str = ""
     lubricant: str = Field("ISO VG32", description="Named lubricant")
     operating: OperatingSpec
-    bearings: list[BearingSpec] = Field(min_length=1)
+    bearings: list[SerializeAsAny[Annotated[BearingEntry, WrapValidator(_bearing_entry)]]] = Field(
+        min_length=1)
     rotor: RotorSpec
     excitation: ExcitationSpec
     pad_solver: dict[str, Any] = Field(default_factory=dict, description="Pad solver options")
@@ -584,7 +632,6 @@ def parse_case(data: dict[str, Any], source: str = "case") -> Case:
 
 
 def _check_names_and_pad_options(case: Case, source: str) -> None:
-    from thrustdyn.case.builders import pad_solver_options
     from thrustdyn.parameter_sets import bearing_parameters, lubricant_parameters
 
     def named(field, fn, value):
@@ -595,6 +642,8 @@ def _check_names_and_pad_options(case: Case, source: str) -> None:
 
     named("lubricant", lubricant_parameters, case.lubricant)
     for i, b in enumerate(case.bearings):
+        if not isinstance(b, BearingSpec):
+            continue
         named(f"bearings.{i}.parameter_set", bearing_parameters, b.parameter_set)
         if b.reverse_parameter_set is not None:
             named(f"bearings.{i}.reverse_parameter_set", bearing_parameters,

@@ -340,7 +340,7 @@ def field_label(path: str) -> tuple[str, str]:
         #2`` for the entry of index 1, ``Oil inlet temperature``, ``Pad solver options:
         thermal``) and the printed unit (``µm``; "" for none).
     """
-    from thrustdyn.case.schema import Case
+    from thrustdyn.case import BEARING_KINDS, TILTING_PAD, BearingEntry, Case
     from thrustdyn.units import split_unit_suffix
 
     parts = str(path).split(".")
@@ -349,6 +349,8 @@ def field_label(path: str) -> tuple[str, str]:
         key = parts[i]
         info = model.model_fields[key]
         sub, is_list = _model_in(info.annotation)
+        if sub is BearingEntry:  # the fields of the default kind's entries (tilting pads)
+            sub = BEARING_KINDS[TILTING_PAD].entry
         i += 1
         if sub is not None and is_list:
             entry = key[:-1] if key.endswith("s") else key
