@@ -396,7 +396,7 @@ def _bearing_entry(value: Any, handler):
     if not isinstance(value, dict):
         return handler(value)
     kind = value.get("kind", TILTING_PAD)
-    if kind not in BEARING_KINDS:
+    if not (isinstance(kind, str) and kind in BEARING_KINDS):
         raise ValidationError.from_exception_data("BearingEntry", [{
             "type": PydanticCustomError("bearing_kind", "unknown bearing kind: must be one of "
                                         "{kinds}", {"kinds": sorted(BEARING_KINDS)}),
