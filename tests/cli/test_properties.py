@@ -107,10 +107,10 @@ def test_comma_lists_parse_or_name_the_field(text):
 @settings(max_examples=6, deadline=None)
 @given(load_kN=st.one_of(st.sampled_from([0.0, -1.0, math.nan, math.inf, 1e9]),
                          st.floats(0.5, 40.0)),
-       inlet_C=st.one_of(st.sampled_from([-273.15, -300.0, math.nan]), st.floats(-30, 150)),
+       inlet_temperature_C=st.one_of(st.sampled_from([-273.15, -300.0, math.nan]), st.floats(-30, 150)),
        speed_rpm=st.one_of(st.sampled_from([0.0, -5.0]), st.floats(2000, 20000)))
-def test_pad_gives_a_result_or_one_error_line(load_kN, inlet_C, speed_rpm):
-    res = runner.invoke(app, ["pad", "--load-kN", repr(load_kN), "--inlet-C", repr(inlet_C),
+def test_pad_gives_a_result_or_one_error_line(load_kN, inlet_temperature_C, speed_rpm):
+    res = runner.invoke(app, ["pad", "--load-kN", repr(load_kN), "--inlet-C", repr(inlet_temperature_C),
                               "--speed-rpm", repr(speed_rpm), "--isothermal", "--n-r", "5",
                               "--n-theta", "7", "--json"])
     assert "Traceback" not in res.output

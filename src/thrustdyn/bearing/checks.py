@@ -87,9 +87,9 @@ def curves_design_checks(curves, x_m, limits: DesignLimits | None = None,
         return []
     t_dir, h_dir = _side_extremes(curves.direct, x)
     t_rev, h_rev = _side_extremes(curves.reverse, curves.clearance_m - x)
-    inlet_K = curves.inputs.get("inlet_temperature_K")
+    inlet_temperature_K = curves.inputs.get("inlet_temperature_K")
     hottest = max(t_dir, t_rev)
-    coldest = float(inlet_K) if isinstance(inlet_K, (int, float)) else hottest
+    coldest = float(inlet_temperature_K) if isinstance(inlet_temperature_K, (int, float)) else hottest
     lim = limits if limits is not None else DesignLimits()
     return operating_checks(_lubricant_of(curves), coldest, hottest, min(h_dir, h_rev),
                             lim, where) + _flow_regime_findings(curves, x, lim, where)

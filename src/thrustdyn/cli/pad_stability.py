@@ -85,8 +85,8 @@ def _distinct(modes, rel: float = 1e-6):
     return [(g[0], len(g)) for g in groups]
 
 
-def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet_C, load_kN,
-                      lubricant, isothermal, n_r, n_theta, rotor_mass_kg, pad_inertia_raw,
+def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet_temperature_C,
+                      load_kN, lubricant, isothermal, n_r, n_theta, rotor_mass_kg, pad_inertia_raw,
                       pad_thickness_mm, pad_mass_kg, pivot, pivot_stiffness_N_m,
                       pivot_radius_mm, pivot_damping_N_s_m, tilt_damping_N_m_s_rad,
                       thermal_perturbation, json_output, out, flow_l_min=None,
@@ -99,7 +99,7 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
     ----------
     bearing_name, reverse_name : str, str or None
         Named pad sets of the direct and reverse sides (None: the direct one).
-    clearance_um, speed_rpm, inlet_C, load_kN : float
+    clearance_um, speed_rpm, inlet_temperature_C, load_kN : float
         Axial float [µm], shaft speed [rpm], oil inlet temperature [°C], static load [kN].
     lubricant : str
         Named lubricant.
@@ -177,7 +177,7 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
                           damping_N_m_s_rad=collar_tilt_damping_N_m_s_rad)
     options = PadSolverOptions(n_r=n_r, n_theta=n_theta, thermal=not isothermal)
     bearing = build_bearing(bearing_name, clearance_um=clearance_um, speed_rpm=speed_rpm,
-                            inlet_temperature_C=inlet_C, lubricant=lubricant,
+                            inlet_temperature_C=inlet_temperature_C, lubricant=lubricant,
                             reverse=reverse_name, pad_options=options, flow_l_min=flow_l_min,
                             flow_split_direct=0.5 if flow_split_direct is None else flow_split_direct)
     result = pad_stability(
@@ -196,7 +196,8 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         where=f"{bearing_name} at {load_kN:g} kN")
     summary["inputs"] = {
         "bearing": bearing_name, "reverse_bearing": reverse_name or bearing_name,
-        "clearance_um": clearance_um, "speed_rpm": speed_rpm, "inlet_C": inlet_C,
+        "clearance_um": clearance_um, "speed_rpm": speed_rpm,
+        "inlet_temperature_C": inlet_temperature_C,
         "load_kN": load_kN, "lubricant": lubricant, "thermal": not isothermal,
         "grid": [n_r, n_theta], "rotor_mass_kg": rotor_mass_kg,
         "pad_inertia_kg_m2": result.inputs["pad_inertia_kg_m2"],
@@ -218,12 +219,13 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         folder = prepare_out(out)
         ds = result.to_dataset()
         ds.attrs.update(bearing=bearing_name, clearance_um=clearance_um, speed_rpm=speed_rpm,
-                        inlet_C=inlet_C, load_kN=load_kN, pivot=model.kind,
+                        inlet_temperature_C=inlet_temperature_C, load_kN=load_kN, pivot=model.kind,
                         **({} if flow_l_min is None else {"flow_l_min": flow_l_min}),
                         **warnings_attrs(summary["warnings"]))
         files = [save_dataset(ds, folder / "pad_stability.nc")]
         fig = plot_modes(result, f"{bearing_name}, cl {clearance_um:g} µm, {speed_rpm:g} rpm, "
-                                 f"{inlet_C:g} °C, {load_kN:g} kN, m = {rotor_mass_kg:g} kg")
+                                 f"{inlet_temperature_C:g} °C, {load_kN:g} kN, "
+                                 f"m = {rotor_mass_kg:g} kg")
         fig.savefig(folder / "modes.png", dpi=120)
         plt.close(fig)
         files.append(folder / "modes.png")
@@ -233,7 +235,8 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         return summary
     op = result.operating_point
     ld = result.least_damped
-    typer.echo(f"{bearing_name}, cl {clearance_um:g} µm, {speed_rpm:g} rpm, inlet {inlet_C:g} °C, "
+    typer.echo(f"{bearing_name}, cl {clearance_um:g} µm, {speed_rpm:g} rpm, "
+               f"inlet {inlet_temperature_C:g} °C, "
                f"load {load_kN:g} kN, rotor {rotor_mass_kg:g} kg, {model.kind} pivot: "
                f"{'STABLE' if result.stable else 'UNSTABLE'}")
     typer.echo(f"films: direct {m_to_um(op.direct.film_m):.2f} µm "
@@ -266,7 +269,7 @@ def register(app: typer.Typer) -> None:
                                                       help="Named pad set of the reverse side."),
         clearance_um: float = typer.Option(600.0, "--clearance-um", help="Total axial float [µm]."),
         speed_rpm: float = typer.Option(14000.0, "--speed-rpm", help="Shaft speed [rpm]."),
-        inlet_C: float = typer.Option(55.0, "--inlet-C", help="Oil inlet temperature [°C]."),
+        inlet_temperature_C: float = typer.Option(55.0, "--inlet-C", help="Oil inlet temperature [°C]."),
         load_kN: float = typer.Option(0.0, "--load-kN",
                                       help="Net static thrust [kN] (> 0 carried by the direct side)."),
         lubricant: str = typer.Option("ISO VG32", "--lubricant"),
@@ -318,7 +321,7 @@ def register(app: typer.Typer) -> None:
         thrustdyn pad-stability --bearing decamillo-2 --clearance-um 600 --speed-rpm 14000
         --inlet-C 55 --load-kN 0 --json."""
         result = run_guarded(run_pad_stability, bearing, reverse_bearing, clearance_um, speed_rpm,
-                    inlet_C, load_kN, lubricant, isothermal, n_r, n_theta, rotor_mass_kg,
+                    inlet_temperature_C, load_kN, lubricant, isothermal, n_r, n_theta, rotor_mass_kg,
                     pad_inertia, pad_thickness_mm, pad_mass_kg, pivot, pivot_stiffness_N_m,
                     pivot_radius_mm, pivot_damping_N_s_m, tilt_damping_N_m_s_rad,
                     thermal_perturbation, json_output, out, flow_l_min=flow_l_min,
