@@ -19,7 +19,7 @@ from thrustdyn.units import m_to_um
 
 
 @dataclass(frozen=True)
-class CollarTilt:
+class CollarTiltStiffness:
     """Tilting stiffness of one installed bearing's collar at its zero-load equilibrium.
 
     Attributes
@@ -59,7 +59,7 @@ class TiltStudy:
         Its Table 4 title.
     speed_rpm : float
         Shaft speed of the study [rpm].
-    tilts : tuple of CollarTilt
+    tilts : tuple of CollarTiltStiffness
         The installed bearings, in the order of the run's case.
     stiffness_Nm_rad : list of float
         Total tilting stiffness per collar (bearing order of the run; 0 = not installed)
@@ -71,7 +71,7 @@ class TiltStudy:
     study: str
     title: str
     speed_rpm: float
-    tilts: tuple[CollarTilt, ...]
+    tilts: tuple[CollarTiltStiffness, ...]
     stiffness_Nm_rad: list[float]
     effect: object
 
@@ -203,8 +203,8 @@ def compute(sim) -> LateralData:
             tilt = collar_tilting_stiffness(bearing, x, workers=sim.workers, curves=curves,
                                             cache_dir=sim.cache_dir)
             pair[k] = tilt.total_Nm_rad
-            tilts.append(CollarTilt(spec.name, spec.clearance_um, x, tilt.direct_Nm_rad,
-                                    tilt.reverse_Nm_rad, tilt.total_Nm_rad))
+            tilts.append(CollarTiltStiffness(spec.name, spec.clearance_um, x, tilt.direct_Nm_rad,
+                                             tilt.reverse_Nm_rad, tilt.total_Nm_rad))
         effect = tilting_effect(pair, sc.operating.speed_rpm, n_modes=s.n_modes)
         cases.append(TiltStudy(study, rc.title, sc.operating.speed_rpm, tuple(tilts), pair,
                               effect))
