@@ -14,7 +14,7 @@ from thrustdyn.case import load_case, parse_case
 from thrustdyn.netcdf import load_dataset
 from thrustdyn.case import case_bearing_laws
 from thrustdyn.studies.waterfall_case import (
-    WATERFALL_STUDIES,
+    WATERFALL_SWEEPS,
     case_at,
     case_sensitivity_map,
     study_case,
@@ -42,7 +42,7 @@ def test_presets_follow_table_4(tiny_case):
     load = study_case(tiny_case, "load")
     assert [b.parameter_set for b in load.bearings] == ["decamillo-1", "decamillo-2"]
     assert {b.clearance_um for b in load.bearings} == {260.0}
-    assert WATERFALL_STUDIES["load"].values[0] == 0 and WATERFALL_STUDIES["load"].values[-1] == 10
+    assert WATERFALL_SWEEPS["load"].values[0] == 0 and WATERFALL_SWEEPS["load"].values[-1] == 10
     clearance = study_case(tiny_case, "clearance")
     assert [b.parameter_set for b in clearance.bearings] == ["decamillo-2"]
     temperature = study_case(tiny_case, "temperature")

@@ -2,7 +2,7 @@
 speed (paper Figs. 13, 14, 18, 20), or oil flow rate.
 
 Mirrors thrustdyn.studies.waterfall_case.study_sensitivity_map: the preset Table 4 studies of the
-paper's Table 4 (WATERFALL_STUDIES), resumable from a store folder (one NetCDF per value).
+paper's Table 4 (WATERFALL_SWEEPS), resumable from a store folder (one NetCDF per value).
 """
 
 from __future__ import annotations

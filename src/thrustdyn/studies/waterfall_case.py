@@ -3,7 +3,7 @@ thrustdyn.case.case_axial_system (bearing curves from the bearing layer, cached 
 one-mass axial model, or the axial chain when the case has one).
 
 The paper's four studies (reference paper, section 5 and Table 4, "Operating conditions for
-the considered case studies from [6]", DeCamillo's test rig) are the presets of WATERFALL_STUDIES:
+the considered case studies from [6]", DeCamillo's test rig) are the presets of WATERFALL_SWEEPS:
 
 =========== ======= ====================== ================ ============ ========================
 study       section installed bearings     clearance        swept        nominal point
@@ -45,18 +45,18 @@ CASE_PARAMETERS = {
 }
 
 
-WATERFALL_STUDIES: dict[str, Table4Study] = {**TABLE4, "flow": FLOW_STUDY}
+WATERFALL_SWEEPS: dict[str, Table4Study] = {**TABLE4, "flow": FLOW_STUDY}
 """The preset studies of a case map: the paper's Table 4 (thrustdyn.parameter_sets.table4)
 and the oil flow rate study at the nominal point of its first (``FLOW_STUDY``)."""
 
 
 def get_study(name: str) -> Table4Study:
-    """A preset of WATERFALL_STUDIES by name.
+    """A preset of WATERFALL_SWEEPS by name.
 
     Parameters
     ----------
     name : str
-        A key of WATERFALL_STUDIES.
+        A key of WATERFALL_SWEEPS.
 
     Returns
     -------
@@ -68,9 +68,9 @@ def get_study(name: str) -> Table4Study:
         For an unknown name.
     """
     try:
-        return WATERFALL_STUDIES[name]
+        return WATERFALL_SWEEPS[name]
     except KeyError:
-        raise InputError("study", name, f"must be one of {sorted(WATERFALL_STUDIES)}") from None
+        raise InputError("study", name, f"must be one of {sorted(WATERFALL_SWEEPS)}") from None
 
 
 def study_case(case: Case, study: Table4Study | str) -> Case:
@@ -290,7 +290,7 @@ def case_sensitivity_map(
 
 def study_sensitivity_map(case: Case, study: Table4Study | str,
                           values: Sequence[float] | None = None, **kwargs) -> SensitivityMap:
-    """A preset Table 4 study (WATERFALL_STUDIES) on a case; values default to its range.
+    """A preset Table 4 study (WATERFALL_SWEEPS) on a case; values default to its range.
 
     Parameters
     ----------
