@@ -85,7 +85,7 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
     from thrustdyn.errors import InputError
     from thrustdyn.case import case_with_flow, load_case
     from thrustdyn.studies.waterfall_case import (
-        get_study,
+        get_sweep,
         map_design_checks,
         study_case,
         study_sensitivity_map,
@@ -93,7 +93,7 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
 
     out = prepare_out(out)
     case = case_with_flow(load_case(case_name), flow_l_min, flow_split_direct)
-    study = get_study(study_name)
+    study = get_sweep(study_name)
     if isothermal:
         case = case.with_fields({"pad_solver.thermal": False}, f"{case_name} (isothermal)")
     exc = case.excitation

@@ -50,7 +50,7 @@ WATERFALL_SWEEPS: dict[str, Table4Study] = {**TABLE4, "flow": FLOW_STUDY}
 and the oil flow rate study at the nominal point of its first (``FLOW_STUDY``)."""
 
 
-def get_study(name: str) -> Table4Study:
+def get_sweep(name: str) -> Table4Study:
     """A preset of WATERFALL_SWEEPS by name.
 
     Parameters
@@ -94,7 +94,7 @@ def study_case(case: Case, study: Table4Study | str) -> Case:
     InputError
         If the study names a bearing the case does not have.
     """
-    study = get_study(study) if isinstance(study, str) else study
+    study = get_sweep(study) if isinstance(study, str) else study
     n = len(case.bearings)
     for number in study.bearings:
         if not 1 <= number <= n:
@@ -307,7 +307,7 @@ def study_sensitivity_map(case: Case, study: Table4Study | str,
     -------
     SensitivityMap
     """
-    study = get_study(study) if isinstance(study, str) else study
+    study = get_sweep(study) if isinstance(study, str) else study
     return case_sensitivity_map(study_case(case, study), study.parameter,
                                 study.values if values is None else values, **kwargs)
 

@@ -375,9 +375,9 @@ class RigSimulation:
         -------
         Case
         """
-        from thrustdyn.studies.waterfall_case import case_at, get_study
+        from thrustdyn.studies.waterfall_case import case_at, get_sweep
 
-        return case_at(self.study_case(study), get_study(study).parameter, value)
+        return case_at(self.study_case(study), get_sweep(study).parameter, value)
 
     def sensitivity_map(self, case: Case, study: str, values, at_frequency_Hz=None,
                         continuation=None):
@@ -400,13 +400,13 @@ class RigSimulation:
         -------
         thrustdyn.studies.waterfall.SensitivityMap
         """
-        from thrustdyn.studies.waterfall_case import case_sensitivity_map, get_study
+        from thrustdyn.studies.waterfall_case import case_sensitivity_map, get_sweep
 
         s = self.settings.frequency_response
         exc = case.excitation
         grid = np.linspace(exc.frequency_min_Hz, exc.frequency_max_Hz, s.n_frequencies)
         return case_sensitivity_map(
-            case, get_study(study).parameter, values, harmonics=s.harmonics,
+            case, get_sweep(study).parameter, values, harmonics=s.harmonics,
             frequency_grid_Hz=grid, at_frequency_Hz=at_frequency_Hz,
             store=self.out_dir / "sweeps" / study, workers=self.workers,
             continuation=continuation,

@@ -123,7 +123,7 @@ def compute(sim) -> WaterfallsData:
     """
     from thrustdyn.studies.waterfall import assemble_map
 
-    from thrustdyn.studies.waterfall_case import get_study
+    from thrustdyn.studies.waterfall_case import get_sweep
 
     maps = []
     for study in WATERFALL_MAPS:
@@ -143,5 +143,5 @@ def compute(sim) -> WaterfallsData:
         smap = assemble_map(list(smap.responses), smap.parameter, smap.values,
                             smap.parameter_units, smap.frequency_Hz, f_at, smap.response_dof,
                             smap.harmonics, smap.computed, smap.reused, smap.store)
-        maps.append(StudyMap(study, get_study(study).title, values, i_nom, smap, f_at, source))
+        maps.append(StudyMap(study, get_sweep(study).title, values, i_nom, smap, f_at, source))
     return WaterfallsData(tuple(maps))
