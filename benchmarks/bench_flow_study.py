@@ -25,9 +25,9 @@ def main() -> None:
     from thrustdyn.case import load_case
     from thrustdyn.parameter_sets.table4 import FLOW_STUDY
     from thrustdyn.studies.waterfall import natural_frequencies_Hz
-    from thrustdyn.studies.waterfall_case import case_value_system, study_case
+    from thrustdyn.studies.waterfall_case import case_value_system, sweep_case
 
-    case = study_case(load_case("decamillo-rig"), FLOW_STUDY)
+    case = sweep_case(load_case("decamillo-rig"), FLOW_STUDY)
     with tempfile.TemporaryDirectory() as cache_dir:
         # warm-up: a flow above every film's demand, whose rows are the flooded run's
         case_value_system(1e6, case=case, parameter="flow_l_min", n_positions=41,

@@ -6,7 +6,7 @@ import pytest
 
 from thrustdyn.case import case_bearings, case_with_flow, load_case, parse_case
 from thrustdyn.errors import InputError
-from thrustdyn.studies.waterfall_case import case_at, get_sweep, study_case
+from thrustdyn.studies.waterfall_case import case_at, get_sweep, sweep_case
 from thrustdyn.units import l_min_to_m3_s
 
 
@@ -30,7 +30,7 @@ def test_bad_flow_is_an_input_error(flow):
 
 def test_flow_study_sets_every_bearing_at_the_load_study_point():
     study = get_sweep("flow")
-    case = study_case(load_case("decamillo-rig"), study)
+    case = sweep_case(load_case("decamillo-rig"), study)
     assert [b.clearance_um for b in case.bearings] == [260.0, 260.0]
     varied = case_at(case, study.parameter, 800.0)
     assert [b.flow_l_min for b in varied.bearings] == [800.0, 800.0]

@@ -17,7 +17,7 @@ from thrustdyn.studies.waterfall_case import (
     WATERFALL_SWEEPS,
     case_at,
     case_sensitivity_map,
-    study_case,
+    sweep_case,
     study_sensitivity_map,
 )
 
@@ -39,16 +39,16 @@ def cache(tmp_path_factory):
 
 
 def test_presets_follow_table_4(tiny_case):
-    load = study_case(tiny_case, "load")
+    load = sweep_case(tiny_case, "load")
     assert [b.parameter_set for b in load.bearings] == ["decamillo-1", "decamillo-2"]
     assert {b.clearance_um for b in load.bearings} == {260.0}
     assert WATERFALL_SWEEPS["load"].values[0] == 0 and WATERFALL_SWEEPS["load"].values[-1] == 10
-    clearance = study_case(tiny_case, "clearance")
+    clearance = sweep_case(tiny_case, "clearance")
     assert [b.parameter_set for b in clearance.bearings] == ["decamillo-2"]
-    temperature = study_case(tiny_case, "temperature")
+    temperature = sweep_case(tiny_case, "temperature")
     assert [b.parameter_set for b in temperature.bearings] == ["decamillo-2"]
     assert temperature.bearings[0].clearance_um == 600.0
-    speed = study_case(tiny_case, "speed")
+    speed = sweep_case(tiny_case, "speed")
     assert [b.parameter_set for b in speed.bearings] == ["decamillo-1"]
     assert speed.bearings[0].clearance_um == 600.0
     for case, nominal_rpm in ((load, 14000), (clearance, 14000), (temperature, 14000),
@@ -66,7 +66,7 @@ def test_clearance_map_trend_and_natural_frequency_from_the_bearing_layer(tiny_c
     assert m.parameter == "clearance_um" and m.parameter_units == "µm"
     # independent: √(k/m) from the bearing layer's own zero-load equilibrium of each curve
     for i, cl in enumerate([260.0, 600.0]):
-        law, = case_bearing_laws(case_at(study_case(tiny_case, "clearance"), "clearance_um", cl),
+        law, = case_bearing_laws(case_at(sweep_case(tiny_case, "clearance"), "clearance_um", cl),
                                  n_positions=POSITIONS, workers=1, cache_dir=cache).values()
         k = zero_load_equilibrium(law).stiffness_N_m
         assert m.natural_frequency_Hz[i] == pytest.approx(np.sqrt(k / 213.0) / (2 * np.pi),

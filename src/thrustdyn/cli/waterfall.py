@@ -87,7 +87,7 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
     from thrustdyn.studies.waterfall_case import (
         get_sweep,
         map_design_checks,
-        study_case,
+        sweep_case,
         study_sensitivity_map,
     )
 
@@ -110,12 +110,12 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
         log=lambda message: typer.echo(message, err=True))  # the reuse line, also with --json
     result = {"case": case.name, "study": study.name, "source": study.source,
               "parameter": smap.parameter, "units": smap.parameter_units,
-              "installed_bearings": [b.name for b in study_case(case, study).bearings],
+              "installed_bearings": [b.name for b in sweep_case(case, study).bearings],
               "frequency_range_Hz": [f_lo, f_hi], "harmonics": smap.harmonics,
               "computed": smap.computed, "reused": smap.reused,
               "store": None if smap.store is None else str(smap.store),
               "values": smap.summary(),
-              "warnings": map_design_checks(study_case(case, study), smap, positions)}
+              "warnings": map_design_checks(sweep_case(case, study), smap, positions)}
     if out is not None:
         import matplotlib.pyplot as plt
 

@@ -73,7 +73,7 @@ def get_sweep(name: str) -> Table4Study:
         raise InputError("study", name, f"must be one of {sorted(WATERFALL_SWEEPS)}") from None
 
 
-def study_case(case: Case, study: Table4Study | str) -> Case:
+def sweep_case(case: Case, study: Table4Study | str) -> Case:
     """The case with the study's bearings installed and its nominal point (Table 4).
 
     Parameters
@@ -295,7 +295,7 @@ def study_sensitivity_map(case: Case, study: Table4Study | str,
     Parameters
     ----------
     case : Case
-        The case (:func:`study_case` installs the study's bearings and nominal point).
+        The case (:func:`sweep_case` installs the study's bearings and nominal point).
     study : Table4Study or str
         The study (or its name).
     values : sequence of float, optional
@@ -308,7 +308,7 @@ def study_sensitivity_map(case: Case, study: Table4Study | str,
     SensitivityMap
     """
     study = get_sweep(study) if isinstance(study, str) else study
-    return case_sensitivity_map(study_case(case, study), study.parameter,
+    return case_sensitivity_map(sweep_case(case, study), study.parameter,
                                 study.values if values is None else values, **kwargs)
 
 
@@ -321,7 +321,7 @@ def map_design_checks(case: Case, smap: SensitivityMap, n_positions: int = 41,
     Parameters
     ----------
     case : Case
-        The case the map was swept on (:func:`study_case` of a study).
+        The case the map was swept on (:func:`sweep_case` of a study).
     smap : SensitivityMap
         The map (its parameter, values and per-value responses).
     n_positions : int

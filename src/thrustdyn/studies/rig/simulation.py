@@ -345,7 +345,7 @@ class RigSimulation:
                                       progress=self.progress)
             self._laws.update(zip(todo, laws))
 
-    def study_case(self, study: str) -> Case:
+    def sweep_case(self, study: str) -> Case:
         """The case at the Table 4 nominal point of a study (installed bearings, speed, ...).
 
         Parameters
@@ -357,9 +357,9 @@ class RigSimulation:
         -------
         Case
         """
-        from thrustdyn.studies.waterfall_case import study_case
+        from thrustdyn.studies.waterfall_case import sweep_case
 
-        return study_case(self.case, study)
+        return sweep_case(self.case, study)
 
     def study_variant(self, study: str, value: float) -> Case:
         """The study's case with its parameter set to one value.
@@ -377,7 +377,7 @@ class RigSimulation:
         """
         from thrustdyn.studies.waterfall_case import case_at, get_sweep
 
-        return case_at(self.study_case(study), get_sweep(study).parameter, value)
+        return case_at(self.sweep_case(study), get_sweep(study).parameter, value)
 
     def sensitivity_map(self, case: Case, study: str, values, at_frequency_Hz=None,
                         continuation=None):

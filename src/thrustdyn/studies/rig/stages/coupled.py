@@ -123,7 +123,7 @@ def compute(sim) -> CoupledData:
                 axial_force_N=sim.case.excitation.amplitude_N)
     cases = []
     for i, study in enumerate(STUDIES):
-        sc = sim.study_case(study)
+        sc = sim.sweep_case(study)
         system = case_coupled_rotor(sc, sim.laws(sc), misalignment_rad=1e-3 * s.misalignment_mrad,
                                     collar_order=names)
         # only the first case's Campbell diagram and receptances are kept (datasets,
@@ -133,7 +133,7 @@ def compute(sim) -> CoupledData:
                               n_speeds=s.n_speeds if first_case else 2, nonlinear=False)
         cases.append(CoupledCase(study, TABLE4[study].title, [b.name for b in sc.bearings],
                                  sc.operating.speed_rpm, coupled_study(system, opts)))
-    first = sim.study_case(STUDIES[0])
+    first = sim.sweep_case(STUDIES[0])
     check = _bending_check(cases[0].study_result, len(names), names, cases[0].bearings)
     loaded = case_at(first, "static_load_kN", s.nonlinear_static_load_kN)
     system = case_coupled_rotor(loaded, sim.laws(loaded),

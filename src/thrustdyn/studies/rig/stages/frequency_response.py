@@ -165,7 +165,7 @@ def compute(sim) -> FrequencyResponseData:
     nominal_load = sim.case.operating.static_load_kN
     dense = {"ds_max": CURVE_DS_MAX}  # curves drawn as they are computed: enough points
     nominal = sim.sensitivity_map(sim.case, "load", [nominal_load], continuation=dense)
-    load_case = sim.study_case("load")
+    load_case = sim.sweep_case("load")
     family = sorted(set(s.load_family_kN))
     fmap = sim.sensitivity_map(load_case, "load", family, continuation=dense)
     exc = sim.case.excitation

@@ -189,7 +189,7 @@ def compute(sim) -> LateralData:
     cases = []
     for study in STUDIES:
         rc = TABLE4[study]
-        sc = sim.study_case(study)  # the Table 4 nominal point of the study
+        sc = sim.sweep_case(study)  # the Table 4 nominal point of the study
         laws = sim.laws(sc)
         bearings = case_bearing_objects(sc)
         pair, tilts = [0.0, 0.0], []

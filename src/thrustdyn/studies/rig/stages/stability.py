@@ -146,7 +146,7 @@ def compute(sim) -> StabilityData:
     keys: dict = {}
     cases = []
     for study in STUDIES:
-        sc = sim.study_case(study)
+        sc = sim.sweep_case(study)
         op = sc.operating
         bearings = case_bearings(sc)
         installed = tuple(bearings)

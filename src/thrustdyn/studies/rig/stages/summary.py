@@ -110,7 +110,7 @@ def compute(sim) -> SummaryData:
         w = wf[study]
         lo, hi = w["natural_frequency_range_Hz"]
         rows.append(SummaryRow(study, STUDY_TITLES[study],
-                               [b.name for b in sim.study_case(study).bearings], w["values"],
+                               [b.name for b in sim.sweep_case(study).bearings], w["values"],
                                w["units"], w["natural_frequency_nominal_Hz"], lo, hi,
                                lcase["bending_with_Hz"]))
     return SummaryData(tuple(rows))

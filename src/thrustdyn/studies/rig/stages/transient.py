@@ -43,7 +43,7 @@ def table8_frequencies(sim) -> list[tuple[int, str, float]]:
     lat = sim.lateral().summary
     nat = [float(f) for f in fr["natural_frequency_Hz"]]
     bend = [float(f) for f in lat["bending_case1_with_tilting_Hz"]]
-    speed = sim.study_case("load").operating.speed_rpm
+    speed = sim.sweep_case("load").operating.speed_rpm
     return [(1, "lower limit of the axial natural frequency (0-10 kN)", min(nat)),
             (2, "first lateral bending mode (with tilting stiffness)", bend[0]),
             (3, "second lateral bending mode (with tilting stiffness)", bend[1]),
@@ -153,7 +153,7 @@ def compute(sim) -> TransientData:
 
     s = sim.settings.transient
     table8 = table8_frequencies(sim)
-    load_case = sim.study_case("load")
+    load_case = sim.sweep_case("load")
     sim.laws(load_case)  # in the disk cache before the workers read it
     # each integration is stored as soon as it is done: an interrupted stage resumes
     fn = functools.partial(transient_point, case=load_case, n_positions=sim.n_positions,

@@ -99,7 +99,7 @@ class WaterfallsData:
 
 
 def _nominal_value(sim, study: str) -> float:
-    sc = sim.study_case(study)
+    sc = sim.sweep_case(study)
     return {"load": sc.operating.static_load_kN, "clearance": sc.bearings[0].clearance_um,
             "temperature": sc.operating.inlet_temperature_C,
             "speed": sc.operating.speed_rpm,
@@ -129,7 +129,7 @@ def compute(sim) -> WaterfallsData:
     for study in WATERFALL_MAPS:
         st = getattr(sim.settings.waterfalls, study)
         values = sorted(set(st.values))
-        smap = sim.sensitivity_map(sim.study_case(study), study, values)
+        smap = sim.sensitivity_map(sim.sweep_case(study), study, values)
         nominal = _nominal_value(sim, study)
         i_nom = int(np.argmin(np.abs(np.asarray(values) - nominal)))
         f_at, source = st.at_frequency_Hz, "given"
