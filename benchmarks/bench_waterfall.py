@@ -45,7 +45,7 @@ def _timed(fn, repeat=1):
 def run() -> list[dict]:
     from thrustdyn.case import load_case
     from thrustdyn.studies.waterfall import sensitivity_map
-    from thrustdyn.studies.waterfall_case import study_sensitivity_map
+    from thrustdyn.studies.waterfall_case import sweep_sensitivity_map
 
     rows = []
     t, m = _timed(lambda: sensitivity_map(_analytic_rig, "static_load_kN", [2.0], "kN", BAND,
@@ -56,8 +56,8 @@ def run() -> list[dict]:
     case = load_case("decamillo-rig")
     with tempfile.TemporaryDirectory() as cache:
         kw = dict(n_positions=41, cache_dir=cache, harmonics=7, workers=1)
-        t_cold, m = _timed(lambda: study_sensitivity_map(case, "clearance", [600.0], **kw))
-        t_warm, m = _timed(lambda: study_sensitivity_map(case, "clearance", [600.0], **kw),
+        t_cold, m = _timed(lambda: sweep_sensitivity_map(case, "clearance", [600.0], **kw))
+        t_warm, m = _timed(lambda: sweep_sensitivity_map(case, "clearance", [600.0], **kw),
                            repeat=2)
     rows.append({"name": "map point, real curves, cold cache (curves + response)",
                  "value": t_cold, "unit": "s", "target": "-",

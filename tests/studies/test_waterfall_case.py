@@ -18,7 +18,7 @@ from thrustdyn.studies.waterfall_case import (
     case_at,
     case_sensitivity_map,
     sweep_case,
-    study_sensitivity_map,
+    sweep_sensitivity_map,
 )
 
 TINY = {"thermal": False, "n_r": 7, "n_theta": 9}
@@ -61,7 +61,7 @@ def test_presets_follow_table_4(tiny_case):
 
 def test_clearance_map_trend_and_natural_frequency_from_the_bearing_layer(tiny_case, cache,
                                                                           tmp_path):
-    m = study_sensitivity_map(tiny_case, "clearance", [260.0, 600.0], n_positions=POSITIONS,
+    m = sweep_sensitivity_map(tiny_case, "clearance", [260.0, 600.0], n_positions=POSITIONS,
                               harmonics=H, cache_dir=cache, store=tmp_path, at_frequency_Hz=150)
     assert m.parameter == "clearance_um" and m.parameter_units == "µm"
     # independent: √(k/m) from the bearing layer's own zero-load equilibrium of each curve
@@ -77,7 +77,7 @@ def test_clearance_map_trend_and_natural_frequency_from_the_bearing_layer(tiny_c
     assert m.peak_amplitude_m[1] > m.peak_amplitude_m[0]
     # a repeated study pays nothing: every value read back, no new curve in the cache
     n_cached = len(list(cache.iterdir()))
-    again = study_sensitivity_map(tiny_case, "clearance", [260.0, 600.0], n_positions=POSITIONS,
+    again = sweep_sensitivity_map(tiny_case, "clearance", [260.0, 600.0], n_positions=POSITIONS,
                                   harmonics=H, cache_dir=cache, store=tmp_path,
                                   at_frequency_Hz=150)
     assert (again.computed, again.reused) == (0, 2)
@@ -85,16 +85,16 @@ def test_clearance_map_trend_and_natural_frequency_from_the_bearing_layer(tiny_c
 
 
 def test_hotter_oil_softens_and_faster_collar_stiffens(tiny_case, cache):
-    hot = study_sensitivity_map(tiny_case, "temperature", [45.0, 75.0], n_positions=POSITIONS,
+    hot = sweep_sensitivity_map(tiny_case, "temperature", [45.0, 75.0], n_positions=POSITIONS,
                                 harmonics=H, cache_dir=cache)
     assert hot.natural_frequency_Hz[1] < hot.natural_frequency_Hz[0]  # section 5.3
-    fast = study_sensitivity_map(tiny_case, "speed", [8000.0, 14000.0], n_positions=POSITIONS,
+    fast = sweep_sensitivity_map(tiny_case, "speed", [8000.0, 14000.0], n_positions=POSITIONS,
                                  harmonics=H, cache_dir=cache)
     assert fast.natural_frequency_Hz[1] > fast.natural_frequency_Hz[0]  # section 5.4
 
 
 def test_load_map_with_both_bearings(tiny_case, cache):
-    m = study_sensitivity_map(tiny_case, "load", [0.0, 5.0], n_positions=POSITIONS, harmonics=H,
+    m = sweep_sensitivity_map(tiny_case, "load", [0.0, 5.0], n_positions=POSITIONS, harmonics=H,
                               cache_dir=cache, frequency_range_Hz=(60.0, 120.0))
     assert m.natural_frequency_Hz[1] > m.natural_frequency_Hz[0]  # hardening films, section 5.1
 
@@ -105,7 +105,7 @@ def test_bad_case_input(tiny_case):
     with pytest.raises(InputError, match="values"):
         case_sensitivity_map(tiny_case, "speed_rpm", [])
     with pytest.raises(InputError, match="study"):
-        study_sensitivity_map(tiny_case, "humidity")
+        sweep_sensitivity_map(tiny_case, "humidity")
     with pytest.raises(InputError, match="clearance_um"):
         case_at(tiny_case, "clearance_um", -5.0)
 
@@ -157,7 +157,7 @@ def test_cli_bad_study_is_a_clean_error(case_file):
 @pytest.mark.slow
 def test_temperature_study_on_real_thd_curves(tmp_path):
     """The paper's temperature study (BRG2, 600 µm) with the default THD pad solver."""
-    m = study_sensitivity_map(load_case("decamillo-rig"), "temperature", [45.0, 75.0],
+    m = sweep_sensitivity_map(load_case("decamillo-rig"), "temperature", [45.0, 75.0],
                               cache_dir=tmp_path, at_frequency_Hz=100.0)
     assert m.natural_frequency_Hz[1] < m.natural_frequency_Hz[0]
     assert m.peak_interior.all() and m.complete.all()

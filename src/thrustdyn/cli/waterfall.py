@@ -1,7 +1,7 @@
 """`thrustdyn waterfall`: sensitivity map of a case over load, clearance, oil temperature or
 speed (paper Figs. 13, 14, 18, 20), or oil flow rate.
 
-Mirrors thrustdyn.studies.waterfall_case.study_sensitivity_map: the preset Table 4 studies of the
+Mirrors thrustdyn.studies.waterfall_case.sweep_sensitivity_map: the preset Table 4 studies of the
 paper's Table 4 (WATERFALL_SWEEPS), resumable from a store folder (one NetCDF per value).
 """
 
@@ -88,7 +88,7 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
         get_sweep,
         map_design_checks,
         sweep_case,
-        study_sensitivity_map,
+        sweep_sensitivity_map,
     )
 
     out = prepare_out(out)
@@ -103,7 +103,7 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
         raise InputError("f_max_Hz", f_hi, f"must exceed f_min_Hz = {f_lo} > 0")
     if store is None and out is not None:
         store = out / "points"
-    smap = study_sensitivity_map(
+    smap = sweep_sensitivity_map(
         case, study, _parse_values(values), frequency_range_Hz=(f_lo, f_hi),
         harmonics=harmonics, at_frequency_Hz=at_frequency_Hz, store=store, workers=workers,
         n_positions=positions, progress=progress_enabled(json_output),

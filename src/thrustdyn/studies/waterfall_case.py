@@ -288,7 +288,7 @@ def case_sensitivity_map(
         executor=executor, progress=progress, log=log)
 
 
-def study_sensitivity_map(case: Case, study: Table4Study | str,
+def sweep_sensitivity_map(case: Case, study: Table4Study | str,
                           values: Sequence[float] | None = None, **kwargs) -> SensitivityMap:
     """A preset Table 4 study (WATERFALL_SWEEPS) on a case; values default to its range.
 
