@@ -361,7 +361,7 @@ class RigSimulation:
 
         return sweep_case(self.case, study)
 
-    def study_variant(self, study: str, value: float) -> Case:
+    def sweep_variant(self, study: str, value: float) -> Case:
         """The study's case with its parameter set to one value.
 
         Parameters

@@ -125,13 +125,13 @@ def _curve_families(sim) -> list[tuple[str, str | None, str, list[tuple[str, Cas
              [("nominal", sim.case)])]
     fams.append(("clearance", "Fig. 15",
                  "clearance study (Table 4), lowest and highest clearance",
-                 [(f"cl = {v:g} µm", sim.study_variant("clearance", v))
+                 [(f"cl = {v:g} µm", sim.sweep_variant("clearance", v))
                   for v in sorted({cl[0], cl[-1]})]))
     fams.append(("temperature", "Fig. 17", "oil temperature study (Table 4)",
-                 [(f"T_in = {v:g} °C", sim.study_variant("temperature", v))
+                 [(f"T_in = {v:g} °C", sim.sweep_variant("temperature", v))
                   for v in sorted(w.temperature.values)]))
     fams.append(("speed", "Fig. 19", "shaft speed study (Table 4)",
-                 [(f"n = {v:g} rpm", sim.study_variant("speed", v))
+                 [(f"n = {v:g} rpm", sim.sweep_variant("speed", v))
                   for v in sorted(w.speed.values)]))
     return fams
 
@@ -154,7 +154,7 @@ def compute(sim) -> BearingCurvesData:
     variants = [sim.case]
     for study in STUDIES:
         values = getattr(sim.settings.waterfalls, study).values
-        variants += [sim.study_variant(study, v) for v in values]
+        variants += [sim.sweep_variant(study, v) for v in values]
     sim.warm_laws(variants)  # every curve's pad solutions in one worker pool
     mass = sim.case.rotor.mass_kg
     points: dict[str, CurvePoint] = {}
