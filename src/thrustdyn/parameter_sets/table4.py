@@ -106,7 +106,7 @@ TABLE4: dict[str, Table4Study] = {
 
 
 @dataclass(frozen=True)
-class FlowStudy(Table4Study):
+class FlowSweep(Table4Study):
     """The oil flow rate study: a Table 4-style study the paper does not have.
 
     Flow rate is the experiment's other control parameter. Nominal point: that of the axial load
@@ -131,10 +131,10 @@ class FlowStudy(Table4Study):
                 "with the oil supply per bearing swept")
 
 
-FLOW_STUDY = FlowStudy("flow", "oil flow rate", "-", (1, 2), 260.0, 14000.0, 55.0, 0.0,
+FLOW_STUDY = FlowSweep("flow", "oil flow rate", "-", (1, 2), 260.0, 14000.0, 55.0, 0.0,
                        "flow_l_min", (800.0, 1500.0), (800.0, 900.0, 1000.0, 1200.0, 1500.0),
                        "none")
-"""The oil flow rate study [l/min per bearing] (see :class:`FlowStudy`)."""
+"""The oil flow rate study [l/min per bearing] (see :class:`FlowSweep`)."""
 
 
 def get_table4_study(key: str) -> Table4Study:
