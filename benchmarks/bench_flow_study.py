@@ -23,17 +23,17 @@ def _cpu_s() -> float:
 
 def main() -> None:
     from thrustdyn.case import load_case
-    from thrustdyn.parameter_sets.table4 import FLOW_STUDY
+    from thrustdyn.parameter_sets.table4 import FLOW_SWEEP
     from thrustdyn.studies.waterfall import natural_frequencies_Hz
     from thrustdyn.studies.waterfall_case import case_value_system, sweep_case
 
-    case = sweep_case(load_case("decamillo-rig"), FLOW_STUDY)
+    case = sweep_case(load_case("decamillo-rig"), FLOW_SWEEP)
     with tempfile.TemporaryDirectory() as cache_dir:
         # warm-up: a flow above every film's demand, whose rows are the flooded run's
         case_value_system(1e6, case=case, parameter="flow_l_min", n_positions=41,
                           cache_dir=cache_dir)
         cpu0, wall0 = _cpu_s(), time.perf_counter()
-        for flow in FLOW_STUDY.values:
+        for flow in FLOW_SWEEP.values:
             system = case_value_system(flow, case=case, parameter="flow_l_min", n_positions=41,
                                        cache_dir=cache_dir)
             print(f"{flow:7.0f} l/min  {natural_frequencies_Hz(system)[0]:.4f} Hz")

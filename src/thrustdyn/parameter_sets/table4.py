@@ -131,7 +131,7 @@ class FlowSweep(Table4Study):
                 "with the oil supply per bearing swept")
 
 
-FLOW_STUDY = FlowSweep("flow", "oil flow rate", "-", (1, 2), 260.0, 14000.0, 55.0, 0.0,
+FLOW_SWEEP = FlowSweep("flow", "oil flow rate", "-", (1, 2), 260.0, 14000.0, 55.0, 0.0,
                        "flow_l_min", (800.0, 1500.0), (800.0, 900.0, 1000.0, 1200.0, 1500.0),
                        "none")
 """The oil flow rate study [l/min per bearing] (see :class:`FlowSweep`)."""

@@ -32,7 +32,7 @@ import numpy as np
 
 from thrustdyn.case import Case
 from thrustdyn.errors import InputError
-from thrustdyn.parameter_sets.table4 import FLOW_STUDY, TABLE4, Table4Study
+from thrustdyn.parameter_sets.table4 import FLOW_SWEEP, TABLE4, Table4Study
 from thrustdyn.studies.waterfall import SensitivityMap, sensitivity_map
 from thrustdyn.units import hz_to_rad_s
 
@@ -45,9 +45,9 @@ CASE_PARAMETERS = {
 }
 
 
-WATERFALL_SWEEPS: dict[str, Table4Study] = {**TABLE4, "flow": FLOW_STUDY}
+WATERFALL_SWEEPS: dict[str, Table4Study] = {**TABLE4, "flow": FLOW_SWEEP}
 """The preset studies of a case map: the paper's Table 4 (thrustdyn.parameter_sets.table4)
-and the oil flow rate study at the nominal point of its first (``FLOW_STUDY``)."""
+and the oil flow rate study at the nominal point of its first (``FLOW_SWEEP``)."""
 
 
 def get_sweep(name: str) -> Table4Study:

@@ -120,7 +120,7 @@ def _values(start, stop, step):
 class WaterfallSettings(_Strict):
     """[studies.waterfalls]: the values of the four Table 4 studies (load [kN], clearance
     [µm], inlet temperature [°C], speed [rpm]) and of the oil flow rate study [l/min per
-    bearing] (``thrustdyn.parameter_sets.table4.FLOW_STUDY``).
+    bearing] (``thrustdyn.parameter_sets.table4.FLOW_SWEEP``).
 
     Attributes
     ----------
