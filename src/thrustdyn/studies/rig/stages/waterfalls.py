@@ -24,7 +24,7 @@ response family) form, None where the paper has none."""
 
 
 @dataclass(frozen=True)
-class StudyMap:
+class SweepMap:
     """The sensitivity map of one Table 4 study.
 
     Attributes
@@ -78,23 +78,23 @@ class StudyMap:
 
 @dataclass(frozen=True)
 class WaterfallsData:
-    """The waterfalls stage's result: one StudyMap per map (WATERFALL_MAPS order: the Table 4
+    """The waterfalls stage's result: one SweepMap per map (WATERFALL_MAPS order: the Table 4
     studies, then the oil flow rate study).
 
     Attributes
     ----------
-    maps : tuple of StudyMap
+    maps : tuple of SweepMap
         Per map its sensitivity map and file name.
     """
 
-    maps: tuple[StudyMap, ...]
+    maps: tuple[SweepMap, ...]
 
     def datasets(self) -> list[DataFile]:
         """``waterfall_<study>.nc`` (SensitivityMap.to_dataset()) per study."""
         return [DataFile(m.file, m.smap.to_dataset(), {"study": m.study}) for m in self.maps]
 
     def summary(self) -> dict:
-        """StudyMap.summary() by study."""
+        """SweepMap.summary() by study."""
         return {m.study: m.summary() for m in self.maps}
 
 
@@ -143,5 +143,5 @@ def compute(sim) -> WaterfallsData:
         smap = assemble_map(list(smap.responses), smap.parameter, smap.values,
                             smap.parameter_units, smap.frequency_Hz, f_at, smap.response_dof,
                             smap.harmonics, smap.computed, smap.reused, smap.store)
-        maps.append(StudyMap(study, get_sweep(study).title, values, i_nom, smap, f_at, source))
+        maps.append(SweepMap(study, get_sweep(study).title, values, i_nom, smap, f_at, source))
     return WaterfallsData(tuple(maps))
