@@ -92,7 +92,7 @@ class ResponseSettings(_Strict):
         0.45, gt=0, lt=1, description="Largest backbone amplitude / smallest margin at rest")
 
 
-class StudyValues(_Strict):
+class SweepValues(_Strict):
     """The values of one Table 4 study (in its parameter's unit: kN, µm, °C, rpm) and the
     fixed excitation frequency of its Fig. 14 extraction [Hz] (None: chosen by the stage).
 
@@ -124,23 +124,23 @@ class WaterfallSettings(_Strict):
 
     Attributes
     ----------
-    load : StudyValues
+    load : SweepValues
         Static loads [kN].
-    clearance : StudyValues
+    clearance : SweepValues
         Total axial floats [µm].
-    temperature : StudyValues
+    temperature : SweepValues
         Oil inlet temperatures [°C].
-    speed : StudyValues
+    speed : SweepValues
         Shaft speeds [rpm].
-    flow : StudyValues
+    flow : SweepValues
         Oil supplies of each bearing [l/min].
     """
 
-    load: StudyValues = StudyValues(values=_values(0.0, 10.0, 1.0))
-    clearance: StudyValues = StudyValues(values=[260.0, 345.0, 430.0, 515.0, 600.0])
-    temperature: StudyValues = StudyValues(values=_values(40.0, 75.0, 5.0))
-    speed: StudyValues = StudyValues(values=_values(6000.0, 15000.0, 1000.0))
-    flow: StudyValues = StudyValues(values=[800.0, 900.0, 1000.0, 1200.0, 1500.0])
+    load: SweepValues = SweepValues(values=_values(0.0, 10.0, 1.0))
+    clearance: SweepValues = SweepValues(values=[260.0, 345.0, 430.0, 515.0, 600.0])
+    temperature: SweepValues = SweepValues(values=_values(40.0, 75.0, 5.0))
+    speed: SweepValues = SweepValues(values=_values(6000.0, 15000.0, 1000.0))
+    flow: SweepValues = SweepValues(values=[800.0, 900.0, 1000.0, 1200.0, 1500.0])
 
 
 class LateralSettings(_Strict):
