@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 from thrustdyn.case import Case
 from thrustdyn.studies.rig.points import DataFile, file_tag
-from thrustdyn.studies.rig.settings import STUDIES
+from thrustdyn.studies.rig.settings import TABLE4_STUDIES
 from thrustdyn.units import m_to_um, rad_s_to_hz
 
 STAGE = "bearing_curves"
@@ -152,7 +152,7 @@ def compute(sim) -> BearingCurvesData:
     from thrustdyn.bearing import zero_load_equilibrium
 
     variants = [sim.case]
-    for study in STUDIES:
+    for study in TABLE4_STUDIES:
         values = getattr(sim.settings.waterfalls, study).values
         variants += [sim.sweep_variant(study, v) for v in values]
     sim.warm_laws(variants)  # every curve's pad solutions in one worker pool

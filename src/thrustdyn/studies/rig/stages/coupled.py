@@ -13,7 +13,7 @@ from dataclasses import dataclass, replace
 
 from thrustdyn.parameter_sets.table4 import TABLE4
 from thrustdyn.studies.rig.points import DataFile
-from thrustdyn.studies.rig.settings import STUDIES
+from thrustdyn.studies.rig.settings import TABLE4_STUDIES
 
 
 @dataclass(frozen=True)
@@ -47,7 +47,7 @@ class CoupledData:
     Attributes
     ----------
     cases : tuple of CoupledCase
-        One per Table 4 study (STUDIES order).
+        One per Table 4 study (TABLE4_STUDIES order).
     nonlinear : thrustdyn.studies.coupled.CoupledStudy
         At the first case's operating point with settings.nonlinear_static_load_kN.
     settings : thrustdyn.studies.rig.settings.CoupledSettings
@@ -122,7 +122,7 @@ def compute(sim) -> CoupledData:
                 balance_grade_mm_s=s.balance_grade_mm_s, spectrum_periods=s.spectrum_periods,
                 axial_force_N=sim.case.excitation.amplitude_N)
     cases = []
-    for i, study in enumerate(STUDIES):
+    for i, study in enumerate(TABLE4_STUDIES):
         sc = sim.sweep_case(study)
         system = case_coupled_rotor(sc, sim.laws(sc), misalignment_rad=1e-3 * s.misalignment_mrad,
                                     collar_order=names)
@@ -133,7 +133,7 @@ def compute(sim) -> CoupledData:
                               n_speeds=s.n_speeds if first_case else 2, nonlinear=False)
         cases.append(CoupledCase(study, TABLE4[study].title, [b.name for b in sc.bearings],
                                  sc.operating.speed_rpm, coupled_study(system, opts)))
-    first = sim.sweep_case(STUDIES[0])
+    first = sim.sweep_case(TABLE4_STUDIES[0])
     check = _bending_check(cases[0].study_result, len(names), names, cases[0].bearings)
     loaded = case_at(first, "static_load_kN", s.nonlinear_static_load_kN)
     system = case_coupled_rotor(loaded, sim.laws(loaded),

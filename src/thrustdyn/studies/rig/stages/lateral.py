@@ -14,7 +14,7 @@ from thrustdyn.errors import InputError
 from thrustdyn.parameter_sets.table4 import TABLE4
 from thrustdyn.case import case_bearings as case_bearing_objects
 from thrustdyn.studies.rig.points import DataFile
-from thrustdyn.studies.rig.settings import STUDIES
+from thrustdyn.studies.rig.settings import TABLE4_STUDIES
 from thrustdyn.units import m_to_um
 
 
@@ -85,7 +85,7 @@ class LateralData:
     bearings : list of str
         The two bearings (#1 at collar 1, #2 at collar 2).
     studies : tuple of TiltStudy
-        One per Table 4 study (STUDIES order).
+        One per Table 4 study (TABLE4_STUDIES order).
     rotor : thrustdyn.models.lateral.RotorModel
         The rig rotor with the tilting stiffness of the first study.
     nodes : object
@@ -187,7 +187,7 @@ def compute(sim) -> LateralData:
                          "bearings (#1 at collar 1, #2 at collar 2)")
     s = sim.settings.lateral
     cases = []
-    for study in STUDIES:
+    for study in TABLE4_STUDIES:
         rc = TABLE4[study]
         sc = sim.sweep_case(study)  # the Table 4 nominal point of the study
         laws = sim.laws(sc)

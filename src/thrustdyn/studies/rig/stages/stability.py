@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 from thrustdyn.parameter_sets.table4 import TABLE4
 from thrustdyn.studies.rig.points import DataFile
-from thrustdyn.studies.rig.settings import STUDIES
+from thrustdyn.studies.rig.settings import TABLE4_STUDIES
 from thrustdyn.units import celsius_to_kelvin, kn_to_n, rpm_to_rad_s, um_to_m
 
 ASSUMPTIONS = (
@@ -80,7 +80,7 @@ class StabilityData:
     Attributes
     ----------
     cases : tuple of StabilityCase
-        One per Table 4 study (STUDIES order).
+        One per Table 4 study (TABLE4_STUDIES order).
     maps : dict of str to thrustdyn.models.pad_stability.StabilityMap
         The distinct maps by key (``load_clearance_<study>``, ``temperature_speed_<study>``,
         named after the first case using them).
@@ -145,7 +145,7 @@ def compute(sim) -> StabilityData:
     maps: dict = {}
     keys: dict = {}
     cases = []
-    for study in STUDIES:
+    for study in TABLE4_STUDIES:
         sc = sim.sweep_case(study)
         op = sc.operating
         bearings = case_bearings(sc)

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import xarray as xr
 
 from thrustdyn.studies.rig.points import DataFile
-from thrustdyn.studies.rig.settings import STUDIES, STUDY_TITLES
+from thrustdyn.studies.rig.settings import TABLE4_STUDIES, STUDY_TITLES
 
 
 @dataclass(frozen=True)
@@ -55,7 +55,7 @@ class SummaryRow:
 
 @dataclass(frozen=True)
 class SummaryData:
-    """The summary stage's result: one SummaryRow per Table 4 study (STUDIES order).
+    """The summary stage's result: one SummaryRow per Table 4 study (TABLE4_STUDIES order).
 
     Attributes
     ----------
@@ -106,7 +106,7 @@ def compute(sim) -> SummaryData:
     wf = sim.waterfalls().summary
     lat = sim.lateral().summary
     rows = []
-    for study, lcase in zip(STUDIES, lat["cases"]):
+    for study, lcase in zip(TABLE4_STUDIES, lat["cases"]):
         w = wf[study]
         lo, hi = w["natural_frequency_range_Hz"]
         rows.append(SummaryRow(study, STUDY_TITLES[study],
