@@ -75,7 +75,7 @@ from thrustdyn.studies.rig.settings import (
     STAGE_SETTINGS,
     STAGES,
     TABLE4_STUDIES,
-    STUDY_TITLES,
+    TABLE4_TITLES,
     ChainSettings,
     CurveSettings,
     LateralSettings,
@@ -93,7 +93,7 @@ from thrustdyn.studies.rig.simulation import FIGURE_DPI, QUICK_FIGURE_DPI, RigSi
 
 __all__ = [
     "DataFile", "FIGURE_DPI", "MANIFEST", "QUICK_FIGURE_DPI", "QUICK_PAD_SOLVER",
-    "QUICK_SETTINGS", "STAGES", "STAGE_SETTINGS", "TABLE4_STUDIES", "STUDY_TITLES", "ChainSettings",
+    "QUICK_SETTINGS", "STAGES", "STAGE_SETTINGS", "TABLE4_STUDIES", "TABLE4_TITLES", "ChainSettings",
     "CurveSettings", "LateralSettings", "PadMapSettings", "ResponseSettings", "RigSettings",
     "RigSimulation", "StabilitySettings", "StageResult", "SweepValues", "TransientSettings", "WaterfallSettings",
     "check_stages", "code_fingerprint", "effective_case",

@@ -16,7 +16,7 @@ from thrustdyn.parameter_sets.table4 import TABLE4
 STAGES = ("pad_maps", "bearing_curves", "frequency_response", "waterfalls", "lateral", "chain",
           "coupled", "transient", "summary", "stability")
 TABLE4_STUDIES = ("load", "clearance", "temperature", "speed")
-STUDY_TITLES = {key: TABLE4[key].title for key in TABLE4_STUDIES}
+TABLE4_TITLES = {key: TABLE4[key].title for key in TABLE4_STUDIES}
 WATERFALL_MAPS = TABLE4_STUDIES + ("flow",)
 """The waterfalls stage's maps: the four Table 4 studies and the oil flow rate study."""
 STAGE_SETTINGS = {

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import xarray as xr
 
 from thrustdyn.studies.rig.points import DataFile
-from thrustdyn.studies.rig.settings import TABLE4_STUDIES, STUDY_TITLES
+from thrustdyn.studies.rig.settings import TABLE4_STUDIES, TABLE4_TITLES
 
 
 @dataclass(frozen=True)
@@ -109,7 +109,7 @@ def compute(sim) -> SummaryData:
     for study, lcase in zip(TABLE4_STUDIES, lat["cases"]):
         w = wf[study]
         lo, hi = w["natural_frequency_range_Hz"]
-        rows.append(SummaryRow(study, STUDY_TITLES[study],
+        rows.append(SummaryRow(study, TABLE4_TITLES[study],
                                [b.name for b in sim.sweep_case(study).bearings], w["values"],
                                w["units"], w["natural_frequency_nominal_Hz"], lo, hi,
                                lcase["bending_with_Hz"]))
