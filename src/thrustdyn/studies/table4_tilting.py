@@ -204,7 +204,7 @@ def study_tilting_stiffness(study: Table4Study, pad_options=None, workers: int |
 
 
 @dataclass(frozen=True)
-class TiltingStudy:
+class Table4TiltingEffects:
     """Tables 5 and 6 over the Table 4 studies.
 
     Parameters
@@ -249,7 +249,7 @@ class TiltingStudy:
 
 def table4_tilting_study(studies: Sequence[Table4Study] = tuple(TABLE4.values()),
                          pad_options=None, n_modes: int = 4,
-                         workers: int | None = 1) -> TiltingStudy:
+                         workers: int | None = 1) -> Table4TiltingEffects:
     """Tilting stiffness from the bearing layer and bending frequencies, for each study.
 
     Parameters
@@ -265,7 +265,7 @@ def table4_tilting_study(studies: Sequence[Table4Study] = tuple(TABLE4.values())
 
     Returns
     -------
-    TiltingStudy
+    Table4TiltingEffects
     """
     stiffness, effects = [], []
     for study in studies:
@@ -273,5 +273,5 @@ def table4_tilting_study(studies: Sequence[Table4Study] = tuple(TABLE4.values())
         k = tuple(0.0 if s is None else s.total_Nm_rad for s in pair)
         stiffness.append(pair)
         effects.append(tilting_effect(k, study.speed_rpm, n_modes))
-    return TiltingStudy(studies=tuple(studies), stiffness=tuple(stiffness),
+    return Table4TiltingEffects(studies=tuple(studies), stiffness=tuple(stiffness),
                         effects=tuple(effects))
