@@ -5,7 +5,7 @@ import pytest
 
 from thrustdyn.case import build_bearing
 from thrustdyn.parameter_sets import TABLE4
-from thrustdyn.studies.table4_tilting import study_tilting_stiffness, table4_tilting_study
+from thrustdyn.studies.table4_tilting import study_tilting_stiffness, table4_tilting_effects
 
 bearing = pytest.importorskip("thrustdyn.bearing")
 from thrustdyn.pad.options import PadSolverOptions  # noqa: E402
@@ -30,7 +30,7 @@ def test_study_stiffness_follows_installed_bearings():
 
 
 def test_table4_study_raises_bending_frequencies():
-    study = table4_tilting_study(pad_options=FAST)
+    study = table4_tilting_effects(pad_options=FAST)
     ds = study.to_dataset()
     assert ds.sizes["study"] == 4 and ds["tilting_stiffness"].attrs["units"] == "N*m/rad"
     with_k, without = ds["frequency_with_tilting"].values, ds["frequency_without_tilting"].values

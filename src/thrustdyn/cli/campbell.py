@@ -72,11 +72,11 @@ def run_all_studies(isothermal, workers, json_output, out):
         ``warnings`` (design checks of the pad solutions behind the tilting stiffness);
         ``files`` when written.
     """
-    from thrustdyn.studies.table4_tilting import table4_tilting_study, tilting_design_checks
+    from thrustdyn.studies.table4_tilting import table4_tilting_effects, tilting_design_checks
     from thrustdyn.pad.options import PadSolverOptions
 
     options = PadSolverOptions(thermal=not isothermal)
-    study = table4_tilting_study(pad_options=options, workers=workers)
+    study = table4_tilting_effects(pad_options=options, workers=workers)
     found = [line for entry, pair in zip(study.studies, study.stiffness)
              for line in tilting_design_checks(entry, pair, options)]
     rows = []

@@ -7,7 +7,7 @@ rig rotor (``thrustdyn.case.build_rig_rotor``), and the first bending modes are 
 and without it at the study's speed (Table 6 form).
 
 :func:`tilting_effect` takes the stiffness values as inputs (no bearing layer involved);
-:func:`table4_tilting_study` gets them from the bearing layer
+:func:`table4_tilting_effects` gets them from the bearing layer
 (``thrustdyn.bearing.collar_tilting_stiffness`` at ``zero_load_equilibrium``).
 """
 
@@ -247,7 +247,7 @@ class Table4TiltingEffects:
         )
 
 
-def table4_tilting_study(studies: Sequence[Table4Study] = tuple(TABLE4.values()),
+def table4_tilting_effects(studies: Sequence[Table4Study] = tuple(TABLE4.values()),
                          pad_options=None, n_modes: int = 4,
                          workers: int | None = 1) -> Table4TiltingEffects:
     """Tilting stiffness from the bearing layer and bending frequencies, for each study.
