@@ -5,7 +5,7 @@ import pytest
 
 from thrustdyn.case import build_bearing
 from thrustdyn.parameter_sets import TABLE4
-from thrustdyn.studies.table4_tilting import study_tilting_stiffness, table4_tilting_effects
+from thrustdyn.studies.table4_tilting import table4_study_tilting_stiffness, table4_tilting_effects
 
 bearing = pytest.importorskip("thrustdyn.bearing")
 from thrustdyn.pad.options import PadSolverOptions  # noqa: E402
@@ -15,7 +15,7 @@ FAST = PadSolverOptions(n_r=9, n_theta=11, thermal=False)
 
 
 def test_study_stiffness_follows_installed_bearings():
-    both, only2, _, only1 = (study_tilting_stiffness(s, FAST) for s in TABLE4.values())
+    both, only2, _, only1 = (table4_study_tilting_stiffness(s, FAST) for s in TABLE4.values())
     assert all(s is not None for s in both)
     assert only2[0] is None and only2[1] is not None
     assert only1[0] is not None and only1[1] is None

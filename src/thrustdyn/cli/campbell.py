@@ -158,7 +158,7 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
     from thrustdyn.case import build_rig_rotor, rig_nodes_for
     from thrustdyn.models.lateral import campbell_diagram
     from thrustdyn.parameter_sets import RIG_ROTOR, get_table4_study
-    from thrustdyn.studies.table4_tilting import study_tilting_stiffness, tilting_effect
+    from thrustdyn.studies.table4_tilting import table4_study_tilting_stiffness, tilting_effect
 
     study = get_table4_study(study_name)
     if tilting_raw is not None and from_bearings:
@@ -179,7 +179,7 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
         from thrustdyn.studies.table4_tilting import tilting_design_checks
 
         options = PadSolverOptions(thermal=not isothermal)
-        pair = study_tilting_stiffness(study, options, workers, flow_l_min, split)
+        pair = table4_study_tilting_stiffness(study, options, workers, flow_l_min, split)
         found = tilting_design_checks(study, pair, options, flow_l_min, split)
         tilting = tuple(0.0 if s is None else s.total_Nm_rad for s in pair)
         stiffness_detail = [None if s is None else {

@@ -135,7 +135,7 @@ def tilting_design_checks(study: Table4Study, pair, pad_options=None, flow_l_min
         The study.
     pair : tuple
         (TiltingStiffness or None, TiltingStiffness or None) of bearings #1, #2, as
-        :func:`study_tilting_stiffness` returns them.
+        :func:`table4_study_tilting_stiffness` returns them.
     pad_options : PadSolverOptions, optional
         The pad solver options they were computed with.
     flow_l_min, flow_split_direct : float or None, float
@@ -160,7 +160,7 @@ def tilting_design_checks(study: Table4Study, pair, pad_options=None, flow_l_min
     return found
 
 
-def study_tilting_stiffness(study: Table4Study, pad_options=None, workers: int | None = 1,
+def table4_study_tilting_stiffness(study: Table4Study, pad_options=None, workers: int | None = 1,
                             flow_l_min: float | None = None, flow_split_direct: float = 0.5):
     """TiltingStiffness of each installed bearing of a Table 4 study at its zero-load equilibrium.
 
@@ -269,7 +269,7 @@ def table4_tilting_effects(studies: Sequence[Table4Study] = tuple(TABLE4.values(
     """
     stiffness, effects = [], []
     for study in studies:
-        pair = study_tilting_stiffness(study, pad_options=pad_options, workers=workers)
+        pair = table4_study_tilting_stiffness(study, pad_options=pad_options, workers=workers)
         k = tuple(0.0 if s is None else s.total_Nm_rad for s in pair)
         stiffness.append(pair)
         effects.append(tilting_effect(k, study.speed_rpm, n_modes))
