@@ -115,7 +115,7 @@ def tilting_effect(
     )
 
 
-def _study_bearing(study: Table4Study, name: str, pad_options=None, flow_l_min=None,
+def _table4_study_bearing(study: Table4Study, name: str, pad_options=None, flow_l_min=None,
                    flow_split_direct=0.5):
     return build_bearing(
         name, clearance_um=study.clearance_um, speed_rpm=study.speed_rpm,
@@ -153,7 +153,7 @@ def tilting_design_checks(study: Table4Study, pair, pad_options=None, flow_l_min
     for stiffness, name in zip(pair, RIG_BEARINGS):
         if stiffness is None:
             continue
-        found += bearing_films_checks(_study_bearing(study, name, pad_options, flow_l_min,
+        found += bearing_films_checks(_table4_study_bearing(study, name, pad_options, flow_l_min,
                                                      flow_split_direct),
                                       stiffness.direct_film_m, stiffness.reverse_film_m,
                                       where=f"{study.title}, {name}")
@@ -194,7 +194,7 @@ def table4_study_tilting_stiffness(study: Table4Study, pad_options=None, workers
         if not installed:
             out.append(None)
             continue
-        bearing = _study_bearing(study, name, pad_options, flow_l_min, flow_split_direct)
+        bearing = _table4_study_bearing(study, name, pad_options, flow_l_min, flow_split_direct)
         if bearing.identical_sides and bearing.pivot is None and study.static_load_kN == 0.0:
             x = 0.5 * bearing.clearance_m
         else:
