@@ -48,7 +48,7 @@ class CollarTiltStiffness:
 
 
 @dataclass(frozen=True)
-class TiltStudy:
+class Table4StudyTilting:
     """One Table 4 study of the lateral stage.
 
     Attributes
@@ -84,7 +84,7 @@ class LateralData:
     ----------
     bearings : list of str
         The two bearings (#1 at collar 1, #2 at collar 2).
-    studies : tuple of TiltStudy
+    studies : tuple of Table4StudyTilting
         One per Table 4 study (TABLE4_STUDIES order).
     rotor : thrustdyn.models.lateral.RotorModel
         The rig rotor with the tilting stiffness of the first study.
@@ -97,7 +97,7 @@ class LateralData:
     """
 
     bearings: list[str]
-    studies: tuple[TiltStudy, ...]
+    studies: tuple[Table4StudyTilting, ...]
     rotor: object
     nodes: object
     campbell: object
@@ -206,7 +206,7 @@ def compute(sim) -> LateralData:
             tilts.append(CollarTiltStiffness(spec.name, spec.clearance_um, x, tilt.direct_Nm_rad,
                                              tilt.reverse_Nm_rad, tilt.total_Nm_rad))
         effect = tilting_effect(pair, sc.operating.speed_rpm, n_modes=s.n_modes)
-        cases.append(TiltStudy(study, rc.title, sc.operating.speed_rpm, tuple(tilts), pair,
+        cases.append(Table4StudyTilting(study, rc.title, sc.operating.speed_rpm, tuple(tilts), pair,
                               effect))
     # Campbell and mode shapes of the first study (Fig. 21: its tilting stiffness)
     rotor = rig_rotor(tilting_stiffness_Nm_rad=tuple(cases[0].stiffness_Nm_rad))
