@@ -49,7 +49,7 @@ def parse_pair(field: str, raw: str) -> tuple[float, float]:
     return values[0], values[1]
 
 
-def run_all_studies(isothermal, workers, json_output, out):
+def run_all_table4_studies(isothermal, workers, json_output, out):
     """Tables 5 and 6 over the four Table 4 studies, tilting stiffness from the bearing layer.
 
     Parameters
@@ -310,7 +310,7 @@ def register(app: typer.Typer) -> None:
         if all_studies:
             if flow_l_min is not None or flow_split_direct is not None:
                 run_guarded(_no_supply_for_all_studies, flow_l_min, flow_split_direct)
-            result = run_guarded(run_all_studies, isothermal, workers, json_output, out)
+            result = run_guarded(run_all_table4_studies, isothermal, workers, json_output, out)
         else:
             result = run_guarded(run_campbell, study, speed_min_rpm, speed_max_rpm, n_speeds,
                                  modes, tilting_stiffness, from_bearings, isothermal, workers,
