@@ -262,7 +262,7 @@ def _write_outputs(out: Path, rotor, campbell, effect, nodes, study, tilting, re
                              ("campbell.nc", "modes.nc", "bending_table.nc", *figures))
 
 
-def _no_supply_for_all_studies(flow_l_min, flow_split_direct):
+def _no_supply_for_all_table4_studies(flow_l_min, flow_split_direct):
     option, value = (("--flow-l-min", flow_l_min) if flow_l_min is not None
                      else ("--flow-split-direct", flow_split_direct))
     raise InputError(option, value, "not with --all-studies (Tables 5-6 are the flooded "
@@ -309,7 +309,7 @@ def register(app: typer.Typer) -> None:
         with and without the collar tilting stiffness (paper Figs. 21-22, Tables 5-6)."""
         if all_studies:
             if flow_l_min is not None or flow_split_direct is not None:
-                run_guarded(_no_supply_for_all_studies, flow_l_min, flow_split_direct)
+                run_guarded(_no_supply_for_all_table4_studies, flow_l_min, flow_split_direct)
             result = run_guarded(run_all_table4_studies, isothermal, workers, json_output, out)
         else:
             result = run_guarded(run_campbell, study, speed_min_rpm, speed_max_rpm, n_speeds,
