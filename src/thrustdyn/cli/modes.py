@@ -59,7 +59,7 @@ def run_stiffness_study(case, laws, load, out, result):
 
     Returns
     -------
-    ChainStiffnessStudy
+    ChainStiffnessSweep
     """
     import numpy as np
 

@@ -51,7 +51,7 @@ def plot_chain_stiffness(study, title: str = "Rig axial mode vs support and pivo
 
     Parameters
     ----------
-    study : thrustdyn.studies.chain_stiffness.ChainStiffnessStudy
+    study : thrustdyn.studies.chain_stiffness.ChainStiffnessSweep
         support_stiffness_N_m [N/m], pivot_stiffness_N_m [N/m per pad], natural_frequency_Hz
         and peak_frequency_Hz [Hz] (pivot × support), damping_ratio, resonant, the rigid
         one-mass values, shaft_mass_kg [kg], static_load_N [N].

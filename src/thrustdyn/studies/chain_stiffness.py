@@ -232,7 +232,7 @@ def shaft_receptance_peak(mass, stiffness, damping, shaft_index: int = 0,
 
 
 @dataclass(frozen=True)
-class ChainStiffnessStudy:
+class ChainStiffnessSweep:
     """Shaft mode of the rig chain on a (pivot stiffness × support stiffness) grid.
 
     Attributes
@@ -333,7 +333,7 @@ def chain_stiffness_study(
     pivot_stiffness_N_m=(math.inf, 1e9, 3e8, 1e8),
     parameters: RigChainParameters | None = None,
     n_pads: Mapping[str, int] | None = None,
-) -> ChainStiffnessStudy:
+) -> ChainStiffnessSweep:
     """Shaft mode of the rig chain over support and per-pad pivot stiffness (module docstring).
 
     laws: the two rig bearings by name (bearing #1 on the loader first). The other chain values
@@ -359,7 +359,7 @@ def chain_stiffness_study(
 
     Returns
     -------
-    ChainStiffnessStudy
+    ChainStiffnessSweep
 
     Raises
     ------
@@ -404,7 +404,7 @@ def chain_stiffness_study(
             fpk[i, j], hpk[i, j], resonant[i, j] = shaft_receptance_peak(*chain.linear_matrices())
     rigid = one_mass_chain(dict(laws), shaft_mass_kg=shaft_mass_kg, static_load_N=static_load_N)
     rigid_modes = linear_modes_at(rigid, rigid.equilibrium_state)
-    return ChainStiffnessStudy(
+    return ChainStiffnessSweep(
         support_stiffness_N_m=ks, pivot_stiffness_N_m=kp, natural_frequency_Hz=fn,
         damping_ratio=zeta, undamped_frequency_Hz=fu, effective_stiffness_N_m=keff,
         overdamped=over, peak_frequency_Hz=fpk, peak_receptance_m_N=hpk,

@@ -23,7 +23,7 @@ class ChainData:
         Linearised modes of the chain at the static equilibrium (frequencies [Hz], ζ, shapes).
     one_mass : LinearModes
         The same for the one-mass model (rigid housings and support).
-    study : thrustdyn.studies.chain_stiffness.ChainStiffnessStudy
+    study : thrustdyn.studies.chain_stiffness.ChainStiffnessSweep
         Shaft mode vs support stiffness [N/m], per pad pivot stiffness [N/m].
     """
 
