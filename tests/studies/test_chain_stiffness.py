@@ -13,7 +13,7 @@ from thrustdyn.errors import InputError
 from thrustdyn.case import rig_chain_parameters
 from thrustdyn.parameter_sets.rig_chain import RIG_CHAIN
 from thrustdyn.studies.chain_stiffness import (
-    chain_stiffness_study,
+    chain_stiffness_sweep,
     resonance_stiffness_N_m,
     with_linear_pivots,
 )
@@ -37,7 +37,7 @@ def test_resonance_stiffness_is_m_omega_squared():
 
 def test_stiff_support_and_rigid_loader_recover_the_one_mass_model():
     params = rig_chain_parameters(loader_stiffness_N_m=math.inf)
-    study = chain_stiffness_study(laws(), shaft_mass_kg=213.0, static_load_N=3e3,
+    study = chain_stiffness_sweep(laws(), shaft_mass_kg=213.0, static_load_N=3e3,
                                   support_stiffness_N_m=[1e8, 1e9, 1e14],
                                   pivot_stiffness_N_m=[math.inf], parameters=params)
     assert study.undamped_frequency_Hz[0, -1] == pytest.approx(
@@ -59,7 +59,7 @@ def test_linear_pivots_add_in_series_with_every_side():
     film h solving h − W(h)/(N·k_p) = s at the zero-load gap s = cl/2 (independent brentq)."""
     k_p, n_pads = 2e8, {"bearing-1": 6, "bearing-2": 8}
     params = rig_chain_parameters(loader_stiffness_N_m=math.inf)
-    study = chain_stiffness_study(laws(), shaft_mass_kg=213.0, static_load_N=0.0,
+    study = chain_stiffness_sweep(laws(), shaft_mass_kg=213.0, static_load_N=0.0,
                                   support_stiffness_N_m=[1e15], pivot_stiffness_N_m=[k_p],
                                   parameters=params, n_pads=n_pads)
     expected = 0.0
@@ -74,7 +74,7 @@ def test_linear_pivots_add_in_series_with_every_side():
 
 
 def test_softer_pivots_lower_the_frequency_on_the_default_rig_chain():
-    study = chain_stiffness_study(laws(), shaft_mass_kg=213.0, static_load_N=2e3,
+    study = chain_stiffness_sweep(laws(), shaft_mass_kg=213.0, static_load_N=2e3,
                                   support_stiffness_N_m=[RIG_CHAIN["support_stiffness_N_m"]],
                                   pivot_stiffness_N_m=[math.inf, 1e9, 1e8])
     assert np.all(np.diff(study.undamped_frequency_Hz[:, 0]) < 0)
@@ -119,7 +119,7 @@ def test_soft_pivots_on_tabulated_curves_stay_inside_the_tables():
     xs = np.linspace(lo, hi, 201)
     f, df = soft.force(xs)
     assert np.all(np.isfinite(f)) and np.all(df < 0) and np.all(soft.damping(xs)[0] > 0)
-    study = chain_stiffness_study({"bearing-1": law, "bearing-2": law}, shaft_mass_kg=213.0,
+    study = chain_stiffness_sweep({"bearing-1": law, "bearing-2": law}, shaft_mass_kg=213.0,
                                   support_stiffness_N_m=[1e9], pivot_stiffness_N_m=[1e8],
                                   n_pads={"bearing-1": 6, "bearing-2": 6})
     assert np.all(np.isfinite(study.natural_frequency_Hz))

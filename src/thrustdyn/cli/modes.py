@@ -63,9 +63,9 @@ def run_stiffness_study(case, laws, load, out, result):
     """
     import numpy as np
 
-    from thrustdyn.studies.chain_stiffness import chain_stiffness_study
+    from thrustdyn.studies.chain_stiffness import chain_stiffness_sweep
 
-    study = chain_stiffness_study(
+    study = chain_stiffness_sweep(
         {b.name: laws[b.name] for b in case.bearings}, shaft_mass_kg=case.rotor.mass_kg,
         static_load_N=kn_to_n(case.operating.static_load_kN) if load is None else load,
         support_stiffness_N_m=np.geomspace(1e7, 1e11, 17))

@@ -324,7 +324,7 @@ class ChainStiffnessSweep:
         )
 
 
-def chain_stiffness_study(
+def chain_stiffness_sweep(
     laws: Mapping[str, AxialForceLaw],
     *,
     shaft_mass_kg: float,

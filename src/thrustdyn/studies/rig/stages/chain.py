@@ -74,7 +74,7 @@ def compute(sim) -> ChainData:
     from thrustdyn.studies.chain_stiffness import (
         case_chain,
         case_chain_spec,
-        chain_stiffness_study,
+        chain_stiffness_sweep,
     )
 
     case = sim.case
@@ -92,7 +92,7 @@ def compute(sim) -> ChainData:
     one_chain = case_chain(case, rigid_laws, None)
     one = linear_modes_at(one_chain, one_chain.equilibrium_state)
     c = sim.settings.chain
-    study = chain_stiffness_study({n: rigid_laws[n] for n in names},
+    study = chain_stiffness_sweep({n: rigid_laws[n] for n in names},
                                   shaft_mass_kg=case.rotor.mass_kg,
                                   static_load_N=kn_to_n(case.operating.static_load_kN),
                                   support_stiffness_N_m=c.support_stiffness_N_m,
