@@ -37,7 +37,7 @@ def _laws(case, spec, progress: bool, **curve_options):
     return case_bearing_laws(case, pivots=pivots, progress=progress, **curve_options)
 
 
-def run_stiffness_study(case, laws, load, out, result):
+def run_stiffness_sweep(case, laws, load, out, result):
     """The rig chain study (studies/chain_stiffness.py) on the case's two bearings.
 
     Support stiffness from 1e7 to 1e11 N/m (17 values, geometric).
@@ -110,7 +110,7 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
     out : Path or None
         Folder for modes.nc, equilibrium.nc, modes.png (and the stiffness study).
     stiffness_study : bool, optional
-        Also run :func:`run_stiffness_study`.
+        Also run :func:`run_stiffness_sweep`.
     positions : int, optional
         Collar positions of the bearing curves.
     workers : int, optional
@@ -174,7 +174,7 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
         save_dataset(eq.to_dataset().assign_attrs(**found), out / "equilibrium.nc")
         plot_chain_modes(modes, f"Axial modes, {case.name}").savefig(out / "modes.png", dpi=120)
         result["files"] = [str(out / n) for n in ("modes.nc", "equilibrium.nc", "modes.png")]
-    study = run_stiffness_study(case, laws, load, out, result) if stiffness_study else None
+    study = run_stiffness_sweep(case, laws, load, out, result) if stiffness_study else None
     if resonate_at_Hz:
         from thrustdyn.studies.chain_stiffness import resonance_stiffness_N_m
 
