@@ -177,7 +177,7 @@ def _mid_node(system) -> int:
 
 
 @dataclass(frozen=True)
-class CoupledStudy:
+class CoupledAnalysis:
     """Results of :func:`coupled_study` (linear always; nonlinear ones None if not asked).
 
     Attributes
@@ -263,7 +263,7 @@ class CoupledStudy:
         return out
 
 
-def coupled_study(system, options: CoupledOptions = CoupledOptions()) -> CoupledStudy:
+def coupled_study(system, options: CoupledOptions = CoupledOptions()) -> CoupledAnalysis:
     """Linear and nonlinear analyses of a coupled rotor (module docstring).
 
     Parameters
@@ -274,7 +274,7 @@ def coupled_study(system, options: CoupledOptions = CoupledOptions()) -> Coupled
 
     Returns
     -------
-    CoupledStudy
+    CoupledAnalysis
 
     Raises
     ------
@@ -310,7 +310,7 @@ def coupled_study(system, options: CoupledOptions = CoupledOptions()) -> Coupled
     u = np.arange(0, system.rotor.mass_matrix.shape[0], 4)  # rigid translation in x: 1ᵀM_uu1
     mass = float(np.sum(system.rotor.mass_matrix[np.ix_(u, u)]))
     U = mass * o.balance_grade_mm_s * 1e-3 / omega if omega > 0 else 0.0
-    study = CoupledStudy(system, probe, modes, campbell, rec, unbalance_kg_m=U, options=o)
+    study = CoupledAnalysis(system, probe, modes, campbell, rec, unbalance_kg_m=U, options=o)
     if not o.nonlinear:
         return study
     from thrustdyn.models.coupled.reduced import nonlinear_response, reduce
@@ -328,7 +328,7 @@ def coupled_study(system, options: CoupledOptions = CoupledOptions()) -> Coupled
                                              max_points=o.max_points)
     spectrum = _probe_spectrum(base, exc["lateral force"], responses["lateral force"], probe,
                                o.spectrum_periods)
-    return CoupledStudy(system, probe, modes, campbell, rec, responses, spectrum, base.n_dof,
+    return CoupledAnalysis(system, probe, modes, campbell, rec, responses, spectrum, base.n_dof,
                         U, o)
 
 

@@ -28,7 +28,7 @@ class CoupledCase:
         Installed bearings (collar order).
     speed_rpm : float
         Shaft speed [rpm].
-    study_result : thrustdyn.studies.coupled.CoupledStudy
+    study_result : thrustdyn.studies.coupled.CoupledAnalysis
         Its linear analyses (modes, Campbell for the first case only: the others' Campbell
         diagrams have two speeds).
     """
@@ -48,7 +48,7 @@ class CoupledData:
     ----------
     cases : tuple of CoupledCase
         One per Table 4 study (TABLE4_STUDIES order).
-    nonlinear : thrustdyn.studies.coupled.CoupledStudy
+    nonlinear : thrustdyn.studies.coupled.CoupledAnalysis
         At the first case's operating point with settings.nonlinear_static_load_kN.
     settings : thrustdyn.studies.rig.settings.CoupledSettings
     bending_check_Hz : dict of str to list of float
@@ -64,7 +64,7 @@ class CoupledData:
 
     @property
     def first(self):
-        """The first Table 4 case's CoupledStudy."""
+        """The first Table 4 case's CoupledAnalysis."""
         return self.cases[0].study_result
 
     def datasets(self) -> list[DataFile]:
