@@ -1,7 +1,7 @@
 """`thrustdyn coupled`: modes, Campbell diagram, probe receptances and nonlinear responses of the
 coupled axial–lateral rotor of a case (thrustdyn.studies.coupled).
 
-Mirrors ``coupled_study(case_coupled_rotor(case, case_bearing_laws(case), ...), options)``. The
+Mirrors ``coupled_analysis(case_coupled_rotor(case, case_bearing_laws(case), ...), options)``. The
 axial supports are the case's [chain] table, the one-mass model's (bearings on ground, #1 on the
 rigid loader), or the rig chain preset with ``--rig-chain``, as in ``thrustdyn modes``.
 """
@@ -63,7 +63,7 @@ def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
     from thrustdyn.case import case_bearing_laws, load_case
     from thrustdyn.cli.common import progress_enabled
     from thrustdyn.studies.chain_stiffness import case_chain_spec
-    from thrustdyn.studies.coupled import CoupledOptions, case_coupled_rotor, coupled_study
+    from thrustdyn.studies.coupled import CoupledOptions, case_coupled_rotor, coupled_analysis
 
     for name, value in (("--misalignment-mrad", misalignment_mrad),
                         ("--probe-radius-mm", probe_radius_mm),
@@ -90,7 +90,7 @@ def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
         probe_collar=-1 if collar is None else collar - 1,
         misalignment_rad=1e-3 * misalignment_mrad, axial_force_N=case.excitation.amplitude_N,
         nonlinear=nonlinear)
-    study = coupled_study(system, options)
+    study = coupled_analysis(system, options)
     result = {"case": case.name,
               "chain": "one-mass supports" if spec is None else (spec.preset or "explicit"),
               "static_load_N": float(kn_to_n(case.operating.static_load_kN) if load is None

@@ -2,7 +2,7 @@
 
 One function builds the coupled rotor of a case (:func:`case_coupled_rotor`: the rig's FE rotor,
 one 3-DOF collar law per installed bearing at its collar, the case's axial chain or the one-mass
-model's rigid loader); :func:`coupled_study` runs what ``thrustdyn coupled`` and the ``coupled``
+model's rigid loader); :func:`coupled_analysis` runs what ``thrustdyn coupled`` and the ``coupled``
 stage of ``thrustdyn run`` report:
 
 - classified modes at the case speed with the axial probe participation
@@ -178,7 +178,7 @@ def _mid_node(system) -> int:
 
 @dataclass(frozen=True)
 class CoupledAnalysis:
-    """Results of :func:`coupled_study` (linear always; nonlinear ones None if not asked).
+    """Results of :func:`coupled_analysis` (linear always; nonlinear ones None if not asked).
 
     Attributes
     ----------
@@ -263,7 +263,7 @@ class CoupledAnalysis:
         return out
 
 
-def coupled_study(system, options: CoupledOptions = CoupledOptions()) -> CoupledAnalysis:
+def coupled_analysis(system, options: CoupledOptions = CoupledOptions()) -> CoupledAnalysis:
     """Linear and nonlinear analyses of a coupled rotor (module docstring).
 
     Parameters

@@ -108,7 +108,7 @@ def compute(sim) -> CoupledData:
     -------
     CoupledData
     """
-    from thrustdyn.studies.coupled import CoupledOptions, case_coupled_rotor, coupled_study
+    from thrustdyn.studies.coupled import CoupledOptions, case_coupled_rotor, coupled_analysis
     from thrustdyn.studies.waterfall_case import case_at
 
     s = sim.settings.coupled
@@ -132,14 +132,14 @@ def compute(sim) -> CoupledData:
         opts = CoupledOptions(**{**base, "n_frequencies": s.n_frequencies if first_case else 2},
                               n_speeds=s.n_speeds if first_case else 2, nonlinear=False)
         cases.append(CoupledCase(study, TABLE4[study].title, [b.name for b in sc.bearings],
-                                 sc.operating.speed_rpm, coupled_study(system, opts)))
+                                 sc.operating.speed_rpm, coupled_analysis(system, opts)))
     first = sim.sweep_case(TABLE4_STUDIES[0])
     check = _bending_check(cases[0].study_result, len(names), names, cases[0].bearings)
     loaded = case_at(first, "static_load_kN", s.nonlinear_static_load_kN)
     system = case_coupled_rotor(loaded, sim.laws(loaded),
                                 misalignment_rad=1e-3 * s.misalignment_mrad, collar_order=names)
     # of this study only the nonlinear responses and the probe spectrum are kept
-    nonlinear = coupled_study(system, CoupledOptions(**{**base, "n_frequencies": 2},
+    nonlinear = coupled_analysis(system, CoupledOptions(**{**base, "n_frequencies": 2},
                                                      n_speeds=2, nonlinear=True))
     return CoupledData(tuple(cases), nonlinear, s, check)
 
