@@ -23,7 +23,7 @@ def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
                 probe_radius_mm: float, probe_angle_deg: float, collar: int | None,
                 speed_rpm: float | None, rig_chain: bool, nonlinear: bool, json_output: bool,
                 out: Path | None, positions: int = 41, workers: int | None = None) -> dict:
-    """The coupled axial–lateral study of a case from the CLI's user units: modes, probe,
+    """The coupled axial–lateral analysis of a case from the CLI's user units: modes, probe,
     receptances and (unless linear only) the nonlinear responses; writes --out, prints JSON
     or the text summary.
 
@@ -38,7 +38,7 @@ def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
     probe_radius_mm, probe_angle_deg : float
         Axial probe position on the collar face: radius [mm] and angle [°].
     collar : int or None
-        Collar the probe faces (1 or 2; None: the default of the study).
+        Collar the probe faces (1 or 2; None: the default of the analysis).
     speed_rpm : float or None
         Shaft speed [rpm] (None: the case's).
     rig_chain : bool
@@ -90,23 +90,23 @@ def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
         probe_collar=-1 if collar is None else collar - 1,
         misalignment_rad=1e-3 * misalignment_mrad, axial_force_N=case.excitation.amplitude_N,
         nonlinear=nonlinear)
-    study = coupled_analysis(system, options)
+    analysis = coupled_analysis(system, options)
     result = {"case": case.name,
               "chain": "one-mass supports" if spec is None else (spec.preset or "explicit"),
               "static_load_N": float(kn_to_n(case.operating.static_load_kN) if load is None
                                      else load),
-              **study.summary()}
+              **analysis.summary()}
     out = prepare_out(out)
     if out is not None:
-        result["files"] = _write(study, out)
+        result["files"] = _write(analysis, out)
     if json_output:
         emit_json(result)
     else:
-        _echo(result, study)
+        _echo(result, analysis)
     return result
 
 
-def _write(study, out: Path) -> list[str]:
+def _write(analysis, out: Path) -> list[str]:
     from thrustdyn.netcdf import save_dataset
     from thrustdyn.plots.coupled import (
         plot_coupled_campbell, plot_coupled_mode_shapes, plot_nonlinear_probe,
@@ -115,21 +115,21 @@ def _write(study, out: Path) -> list[str]:
     import matplotlib.pyplot as plt
 
     files = []
-    for stem, ds in study.datasets().items():
+    for stem, ds in analysis.datasets().items():
         save_dataset(ds, out / f"{stem}.nc")
         files.append(str(out / f"{stem}.nc"))
-    figures = {"coupled_campbell.png": plot_coupled_campbell(study.campbell,
+    figures = {"coupled_campbell.png": plot_coupled_campbell(analysis.campbell,
                                                              band_Hz=(0.0, 600.0)),
-               "probe_receptance.png": plot_probe_receptances(study.receptances,
-                                                              study.probe.collar)}
-    idx = study.modes.select(*study.options.band_Hz)[:4]
+               "probe_receptance.png": plot_probe_receptances(analysis.receptances,
+                                                              analysis.probe.collar)}
+    idx = analysis.modes.select(*analysis.options.band_Hz)[:4]
     if idx:
         figures["coupled_mode_shapes.png"] = plot_coupled_mode_shapes(
-            study.modes, study.system, idx, "Coupled modes in the band (collar tilt in red)")
-    if study.nonlinear:
-        figures["nonlinear_probe.png"] = plot_nonlinear_probe(study.nonlinear)
-    if study.spectrum is not None:
-        figures["probe_spectrum.png"] = plot_probe_spectrum(study.spectrum)
+            analysis.modes, analysis.system, idx, "Coupled modes in the band (collar tilt in red)")
+    if analysis.nonlinear:
+        figures["nonlinear_probe.png"] = plot_nonlinear_probe(analysis.nonlinear)
+    if analysis.spectrum is not None:
+        figures["probe_spectrum.png"] = plot_probe_spectrum(analysis.spectrum)
     for name, fig in figures.items():
         fig.savefig(out / name, dpi=120)
         plt.close(fig)
@@ -137,8 +137,8 @@ def _write(study, out: Path) -> list[str]:
     return files
 
 
-def _echo(result: dict, study) -> None:
-    lo, hi = study.options.band_Hz
+def _echo(result: dict, analysis) -> None:
+    lo, hi = analysis.options.band_Hz
     p = result["probe"]
     typer.echo(f"{result['case']}: coupled rotor, {result['dof']} DOF ({result['chain']}), "
                f"{result['speed_rpm']:g} rpm, static load {result['static_load_N']:.0f} N, "

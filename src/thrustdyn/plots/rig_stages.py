@@ -165,7 +165,7 @@ def chain_figures(data) -> Iterator[FigureItem]:
 
     yield "chain_modes.png", plot_chain_modes(data.modes,
                                               f"Axial modes of the chain ({data.kind})")
-    yield "chain_stiffness.png", plot_chain_stiffness(data.study)
+    yield "chain_stiffness.png", plot_chain_stiffness(data.sweep)
 
 
 def coupled_figures(data) -> Iterator[FigureItem]:

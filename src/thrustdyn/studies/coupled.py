@@ -35,7 +35,7 @@ from thrustdyn.units import rpm_to_rad_s
 
 @dataclass(frozen=True)
 class CoupledOptions:
-    """Choices of the coupled study (every field has a documented default).
+    """Choices of the coupled analysis (every field has a documented default).
 
     Parameters
     ----------
@@ -310,9 +310,9 @@ def coupled_analysis(system, options: CoupledOptions = CoupledOptions()) -> Coup
     u = np.arange(0, system.rotor.mass_matrix.shape[0], 4)  # rigid translation in x: 1ᵀM_uu1
     mass = float(np.sum(system.rotor.mass_matrix[np.ix_(u, u)]))
     U = mass * o.balance_grade_mm_s * 1e-3 / omega if omega > 0 else 0.0
-    study = CoupledAnalysis(system, probe, modes, campbell, rec, unbalance_kg_m=U, options=o)
+    analysis = CoupledAnalysis(system, probe, modes, campbell, rec, unbalance_kg_m=U, options=o)
     if not o.nonlinear:
-        return study
+        return analysis
     from thrustdyn.models.coupled.reduced import nonlinear_response, reduce
 
     exc = {"axial force": (excitation_vector(system, "axial", node, o.axial_force_N), None),

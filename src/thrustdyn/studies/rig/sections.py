@@ -328,7 +328,7 @@ def coupled_sections(data, figures: dict[str, str]) -> list[dict]:
     rows = [["case", "speed [rpm]", "bearings", "f [Hz]", "ζ", "kind",
              "axial probe participation"]]
     for c in data.cases:
-        modes = c.study_result.band_modes()
+        modes = c.analysis.band_modes()
         if not modes:
             rows.append([c.title, c.speed_rpm, ", ".join(c.bearings), "-", "-",
                          f"no mode in {lo:g}-{hi:g} Hz", "-"])

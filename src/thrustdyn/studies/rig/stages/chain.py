@@ -1,5 +1,5 @@
 """Stage chain: linearised modes of the axial chain (case [chain] or the rig preset) and the
-support/pivot stiffness study (issue 6; beyond the paper's one-mass model). compute() returns
+support/pivot stiffness sweep (issue 6; beyond the paper's one-mass model). compute() returns
 ChainData; figures: thrustdyn.plots.rig_stages.chain_figures; report:
 thrustdyn.studies.rig.sections.chain_sections."""
 
@@ -23,14 +23,14 @@ class ChainData:
         Linearised modes of the chain at the static equilibrium (frequencies [Hz], ζ, shapes).
     one_mass : LinearModes
         The same for the one-mass model (rigid housings and support).
-    study : thrustdyn.studies.chain_stiffness.ChainStiffnessSweep
+    sweep : thrustdyn.studies.chain_stiffness.ChainStiffnessSweep
         Shaft mode vs support stiffness [N/m], per pad pivot stiffness [N/m].
     """
 
     from_case: bool
     modes: object
     one_mass: object
-    study: object
+    sweep: object
 
     @property
     def kind(self) -> str:
@@ -42,22 +42,22 @@ class ChainData:
         """chain_modes.nc, one_mass_modes.nc, chain_stiffness.nc."""
         return [DataFile("chain_modes.nc", self.modes.to_dataset(), {}),
                 DataFile("one_mass_modes.nc", self.one_mass.to_dataset(), {}),
-                DataFile("chain_stiffness.nc", self.study.to_dataset(), {})]
+                DataFile("chain_stiffness.nc", self.sweep.to_dataset(), {})]
 
     def summary(self) -> dict:
         """DOFs, natural frequencies [Hz] and damping ratios of both models, rigid frequency
-        of the study [Hz]."""
+        of the sweep [Hz]."""
         return {"chain": self.kind, "dof": list(self.modes.dof_names),
                 "natural_frequency_Hz": self.modes.natural_frequency_Hz,
                 "damping_ratio": self.modes.damping_ratio,
                 "one_mass_natural_frequency_Hz": self.one_mass.natural_frequency_Hz,
                 "one_mass_damping_ratio": self.one_mass.damping_ratio,
-                "rigid_frequency_Hz": self.study.rigid_frequency_Hz}
+                "rigid_frequency_Hz": self.sweep.rigid_frequency_Hz}
 
 
 def compute(sim) -> ChainData:
     """Chain and one-mass modes at the case's operating point, and the support/pivot
-    stiffness study on the rigid-pivot curves.
+    stiffness sweep on the rigid-pivot curves.
 
     Parameters
     ----------
@@ -92,9 +92,9 @@ def compute(sim) -> ChainData:
     one_chain = case_chain(case, rigid_laws, None)
     one = linear_modes_at(one_chain, one_chain.equilibrium_state)
     c = sim.settings.chain
-    study = chain_stiffness_sweep({n: rigid_laws[n] for n in names},
+    sweep = chain_stiffness_sweep({n: rigid_laws[n] for n in names},
                                   shaft_mass_kg=case.rotor.mass_kg,
                                   static_load_N=kn_to_n(case.operating.static_load_kN),
                                   support_stiffness_N_m=c.support_stiffness_N_m,
                                   pivot_stiffness_N_m=c.pivot_stiffness_N_m)
-    return ChainData(case.chain is not None, modes, one, study)
+    return ChainData(case.chain is not None, modes, one, sweep)

@@ -28,7 +28,7 @@ class CoupledCase:
         Installed bearings (collar order).
     speed_rpm : float
         Shaft speed [rpm].
-    study_result : thrustdyn.studies.coupled.CoupledAnalysis
+    analysis : thrustdyn.studies.coupled.CoupledAnalysis
         Its linear analyses (modes, Campbell for the first case only: the others' Campbell
         diagrams have two speeds).
     """
@@ -37,7 +37,7 @@ class CoupledCase:
     title: str
     bearings: list
     speed_rpm: float
-    study_result: object
+    analysis: object
 
 
 @dataclass(frozen=True)
@@ -65,12 +65,12 @@ class CoupledData:
     @property
     def first(self):
         """The first Table 4 case's CoupledAnalysis."""
-        return self.cases[0].study_result
+        return self.cases[0].analysis
 
     def datasets(self) -> list[DataFile]:
         """modes_<study>.nc per case; campbell, receptances of the first case; the nonlinear
         responses and probe spectrum (nonlinear_*.nc, probe_spectrum.nc)."""
-        files = [DataFile(f"modes_{c.study}.nc", c.study_result.modes.to_dataset(),
+        files = [DataFile(f"modes_{c.study}.nc", c.analysis.modes.to_dataset(),
                           {"table4_case": c.title}) for c in self.cases]
         for stem, ds in self.first.datasets().items():
             if stem != "coupled_modes":
@@ -85,7 +85,7 @@ class CoupledData:
         """Per case: the modes in the band (frequency [Hz], ζ, kind, probe participation); the
         nonlinear responses' peaks and the probe spectrum lines."""
         cases = [{"study": c.study, "case": c.title, "speed_rpm": c.speed_rpm,
-                  "bearings": c.bearings, "modes": c.study_result.band_modes()}
+                  "bearings": c.bearings, "modes": c.analysis.band_modes()}
                  for c in self.cases]
         s = self.nonlinear.summary()
         return {"cases": cases, "band_Hz": list(self.settings.band_Hz),
@@ -134,7 +134,7 @@ def compute(sim) -> CoupledData:
         cases.append(CoupledCase(study, TABLE4[study].title, [b.name for b in sc.bearings],
                                  sc.operating.speed_rpm, coupled_analysis(system, opts)))
     first = sim.sweep_case(TABLE4_STUDIES[0])
-    check = _bending_check(cases[0].study_result, len(names), names, cases[0].bearings)
+    check = _bending_check(cases[0].analysis, len(names), names, cases[0].bearings)
     loaded = case_at(first, "static_load_kN", s.nonlinear_static_load_kN)
     system = case_coupled_rotor(loaded, sim.laws(loaded),
                                 misalignment_rad=1e-3 * s.misalignment_mrad, collar_order=names)
