@@ -107,7 +107,8 @@ TABLE4: dict[str, Table4Study] = {
 
 @dataclass(frozen=True)
 class FlowSweep(Table4Study):
-    """The oil flow rate study: a Table 4-style study the paper does not have.
+    """The oil flow rate sweep: a Table 4-style study the paper does not have (the fields of a
+    Table 4 study: installed bearings, nominal point, swept parameter and values).
 
     Flow rate is the experiment's other control parameter. Nominal point: that of the axial load
     study (section 5.1: bearings #1 and #2 installed, cl = 260 µm, 14000 rpm, 55 °C, 0 kN), the
@@ -134,7 +135,7 @@ class FlowSweep(Table4Study):
 FLOW_SWEEP = FlowSweep("flow", "oil flow rate", "-", (1, 2), 260.0, 14000.0, 55.0, 0.0,
                        "flow_l_min", (800.0, 1500.0), (800.0, 900.0, 1000.0, 1200.0, 1500.0),
                        "none")
-"""The oil flow rate study [l/min per bearing] (see :class:`FlowSweep`)."""
+"""The oil flow rate sweep [l/min per bearing] (see :class:`FlowSweep`)."""
 
 
 def get_table4_study(key: str) -> Table4Study:

@@ -46,12 +46,13 @@ CASE_PARAMETERS = {
 
 
 WATERFALL_SWEEPS: dict[str, Table4Study] = {**TABLE4, "flow": FLOW_SWEEP}
-"""The preset studies of a case map: the paper's Table 4 (thrustdyn.parameter_sets.table4)
-and the oil flow rate study at the nominal point of its first (``FLOW_SWEEP``)."""
+"""The preset sweeps of a case map (the waterfall's ``--study``): the four Table 4 studies
+(thrustdyn.parameter_sets.table4) and the oil flow rate sweep at the nominal point of the
+first (``FLOW_SWEEP``)."""
 
 
 def get_sweep(name: str) -> Table4Study:
-    """A preset of WATERFALL_SWEEPS by name.
+    """A preset sweep of WATERFALL_SWEEPS by name (a Table 4 study or ``"flow"``).
 
     Parameters
     ----------
@@ -74,7 +75,8 @@ def get_sweep(name: str) -> Table4Study:
 
 
 def sweep_case(case: Case, study: Table4Study | str) -> Case:
-    """The case with the study's bearings installed and its nominal point (Table 4).
+    """The case at a sweep's nominal point: its bearings installed, its nominal clearance,
+    speed, inlet temperature and static load (a Table 4 study's, or the flow sweep's).
 
     Parameters
     ----------
@@ -290,7 +292,7 @@ def case_sensitivity_map(
 
 def sweep_sensitivity_map(case: Case, study: Table4Study | str,
                           values: Sequence[float] | None = None, **kwargs) -> SensitivityMap:
-    """A preset Table 4 study (WATERFALL_SWEEPS) on a case; values default to its range.
+    """A preset sweep (WATERFALL_SWEEPS) on a case; values default to its range.
 
     Parameters
     ----------

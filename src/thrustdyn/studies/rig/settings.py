@@ -93,7 +93,7 @@ class ResponseSettings(_Strict):
 
 
 class SweepValues(_Strict):
-    """The values of one Table 4 study (in its parameter's unit: kN, µm, °C, rpm) and the
+    """The swept values of one sweep (in its parameter's unit: kN, µm, °C, rpm, l/min) and the
     fixed excitation frequency of its Fig. 14 extraction [Hz] (None: chosen by the stage).
 
     Attributes

@@ -25,7 +25,7 @@ response family) form, None where the paper has none."""
 
 @dataclass(frozen=True)
 class SweepMap:
-    """The sensitivity map of one Table 4 study.
+    """The sensitivity map of one sweep (a Table 4 study's, or the flow sweep).
 
     Attributes
     ----------
