@@ -104,14 +104,14 @@ class LateralData:
     speed_range_rpm: tuple[float, float]
 
     @property
-    def first_study_stiffness_Nm_rad(self) -> list[float]:
+    def first_table4_study_stiffness_Nm_rad(self) -> list[float]:
         """Collar tilting stiffness of the first Table 4 study [N·m/rad] (Fig. 21)."""
         return self.studies[0].stiffness_Nm_rad
 
     @property
     def tilting_label(self) -> str:
         """'K_tilt = a, b N·m/rad' of the first study (figure titles and captions)."""
-        k = self.first_study_stiffness_Nm_rad
+        k = self.first_table4_study_stiffness_Nm_rad
         return f"K_tilt = {k[0]:.3g}, {k[1]:.3g} N·m/rad"
 
     def datasets(self) -> list[DataFile]:
@@ -119,7 +119,7 @@ class LateralData:
         files = [DataFile(f"bending_{c.study}.nc", c.effect.to_dataset(),
                           {"table4_case": c.title}) for c in self.studies]
         files.append(DataFile("campbell.nc", self.campbell.to_dataset(),
-                              {"tilting_stiffness_Nm_rad": list(self.first_study_stiffness_Nm_rad)}))
+                              {"tilting_stiffness_Nm_rad": list(self.first_table4_study_stiffness_Nm_rad)}))
         files.append(DataFile("modes_case1.nc", self.studies[0].effect.with_tilting.to_dataset(),
                               {}))
         effects = [c.effect for c in self.studies]
