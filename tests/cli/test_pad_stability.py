@@ -29,6 +29,9 @@ def test_json_contract_and_files(tmp_path):
     assert 8 * op["direct_pad_load_N"] - 8 * op["reverse_pad_load_N"] == pytest.approx(2e3, rel=1e-6)
     assert data["inputs"]["rotor_mass_kg"] == 213.0 and data["inputs"]["pivot"]["kind"] == "rigid"
     ds = load_dataset(tmp_path / "pad_stability.nc")
+    # one spelling of the inlet temperature: inlet_temperature_C in the inputs and the dataset
+    assert "inlet_C" not in data["inputs"] and "inlet_C" not in ds.attrs
+    assert data["inputs"]["inlet_temperature_C"] == ds.attrs["inlet_temperature_C"] == 55.0
     assert ds["frequency"].attrs["units"] == "Hz" and ds["direct_film"].attrs["units"] == "m"
     np.testing.assert_allclose(ds["damping_ratio"].values,
                                [m["damping_ratio"] for m in data["modes"]])
