@@ -12,6 +12,8 @@ from __future__ import annotations
 import copy
 from typing import Any
 
+from pydantic import BaseModel
+
 from thrustdyn.errors import InputError
 
 FREE_TABLES = ("pad_solver", "studies")
@@ -97,7 +99,7 @@ def _same_kind(old: Any, new: Any) -> bool:
 
 def _plain(value: Any) -> Any:
     """A value with the case's tables (pydantic models) as their data."""
-    if hasattr(value, "model_dump"):
+    if isinstance(value, BaseModel):
         return value.model_dump()
     if isinstance(value, (list, tuple)):
         return [_plain(v) for v in value]
