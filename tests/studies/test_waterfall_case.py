@@ -14,11 +14,11 @@ from thrustdyn.case import load_case, parse_case
 from thrustdyn.netcdf import load_dataset
 from thrustdyn.case import case_bearing_laws
 from thrustdyn.studies.waterfall_case import (
-    WATERFALL_STUDIES,
+    WATERFALL_SWEEPS,
     case_at,
     case_sensitivity_map,
-    study_case,
-    study_sensitivity_map,
+    sweep_case,
+    sweep_sensitivity_map,
 )
 
 TINY = {"thermal": False, "n_r": 7, "n_theta": 9}
@@ -39,16 +39,16 @@ def cache(tmp_path_factory):
 
 
 def test_presets_follow_table_4(tiny_case):
-    load = study_case(tiny_case, "load")
+    load = sweep_case(tiny_case, "load")
     assert [b.parameter_set for b in load.bearings] == ["decamillo-1", "decamillo-2"]
     assert {b.clearance_um for b in load.bearings} == {260.0}
-    assert WATERFALL_STUDIES["load"].values[0] == 0 and WATERFALL_STUDIES["load"].values[-1] == 10
-    clearance = study_case(tiny_case, "clearance")
+    assert WATERFALL_SWEEPS["load"].values[0] == 0 and WATERFALL_SWEEPS["load"].values[-1] == 10
+    clearance = sweep_case(tiny_case, "clearance")
     assert [b.parameter_set for b in clearance.bearings] == ["decamillo-2"]
-    temperature = study_case(tiny_case, "temperature")
+    temperature = sweep_case(tiny_case, "temperature")
     assert [b.parameter_set for b in temperature.bearings] == ["decamillo-2"]
     assert temperature.bearings[0].clearance_um == 600.0
-    speed = study_case(tiny_case, "speed")
+    speed = sweep_case(tiny_case, "speed")
     assert [b.parameter_set for b in speed.bearings] == ["decamillo-1"]
     assert speed.bearings[0].clearance_um == 600.0
     for case, nominal_rpm in ((load, 14000), (clearance, 14000), (temperature, 14000),
@@ -61,12 +61,12 @@ def test_presets_follow_table_4(tiny_case):
 
 def test_clearance_map_trend_and_natural_frequency_from_the_bearing_layer(tiny_case, cache,
                                                                           tmp_path):
-    m = study_sensitivity_map(tiny_case, "clearance", [260.0, 600.0], n_positions=POSITIONS,
+    m = sweep_sensitivity_map(tiny_case, "clearance", [260.0, 600.0], n_positions=POSITIONS,
                               harmonics=H, cache_dir=cache, store=tmp_path, at_frequency_Hz=150)
     assert m.parameter == "clearance_um" and m.parameter_units == "µm"
     # independent: √(k/m) from the bearing layer's own zero-load equilibrium of each curve
     for i, cl in enumerate([260.0, 600.0]):
-        law, = case_bearing_laws(case_at(study_case(tiny_case, "clearance"), "clearance_um", cl),
+        law, = case_bearing_laws(case_at(sweep_case(tiny_case, "clearance"), "clearance_um", cl),
                                  n_positions=POSITIONS, workers=1, cache_dir=cache).values()
         k = zero_load_equilibrium(law).stiffness_N_m
         assert m.natural_frequency_Hz[i] == pytest.approx(np.sqrt(k / 213.0) / (2 * np.pi),
@@ -77,7 +77,7 @@ def test_clearance_map_trend_and_natural_frequency_from_the_bearing_layer(tiny_c
     assert m.peak_amplitude_m[1] > m.peak_amplitude_m[0]
     # a repeated study pays nothing: every value read back, no new curve in the cache
     n_cached = len(list(cache.iterdir()))
-    again = study_sensitivity_map(tiny_case, "clearance", [260.0, 600.0], n_positions=POSITIONS,
+    again = sweep_sensitivity_map(tiny_case, "clearance", [260.0, 600.0], n_positions=POSITIONS,
                                   harmonics=H, cache_dir=cache, store=tmp_path,
                                   at_frequency_Hz=150)
     assert (again.computed, again.reused) == (0, 2)
@@ -85,16 +85,16 @@ def test_clearance_map_trend_and_natural_frequency_from_the_bearing_layer(tiny_c
 
 
 def test_hotter_oil_softens_and_faster_collar_stiffens(tiny_case, cache):
-    hot = study_sensitivity_map(tiny_case, "temperature", [45.0, 75.0], n_positions=POSITIONS,
+    hot = sweep_sensitivity_map(tiny_case, "temperature", [45.0, 75.0], n_positions=POSITIONS,
                                 harmonics=H, cache_dir=cache)
     assert hot.natural_frequency_Hz[1] < hot.natural_frequency_Hz[0]  # section 5.3
-    fast = study_sensitivity_map(tiny_case, "speed", [8000.0, 14000.0], n_positions=POSITIONS,
+    fast = sweep_sensitivity_map(tiny_case, "speed", [8000.0, 14000.0], n_positions=POSITIONS,
                                  harmonics=H, cache_dir=cache)
     assert fast.natural_frequency_Hz[1] > fast.natural_frequency_Hz[0]  # section 5.4
 
 
 def test_load_map_with_both_bearings(tiny_case, cache):
-    m = study_sensitivity_map(tiny_case, "load", [0.0, 5.0], n_positions=POSITIONS, harmonics=H,
+    m = sweep_sensitivity_map(tiny_case, "load", [0.0, 5.0], n_positions=POSITIONS, harmonics=H,
                               cache_dir=cache, frequency_range_Hz=(60.0, 120.0))
     assert m.natural_frequency_Hz[1] > m.natural_frequency_Hz[0]  # hardening films, section 5.1
 
@@ -105,7 +105,7 @@ def test_bad_case_input(tiny_case):
     with pytest.raises(InputError, match="values"):
         case_sensitivity_map(tiny_case, "speed_rpm", [])
     with pytest.raises(InputError, match="study"):
-        study_sensitivity_map(tiny_case, "humidity")
+        sweep_sensitivity_map(tiny_case, "humidity")
     with pytest.raises(InputError, match="clearance_um"):
         case_at(tiny_case, "clearance_um", -5.0)
 
@@ -175,7 +175,7 @@ def test_cli_bad_study_is_a_clean_error(case_file):
 @pytest.mark.slow
 def test_temperature_study_on_real_thd_curves(tmp_path):
     """The paper's temperature study (BRG2, 600 µm) with the default THD pad solver."""
-    m = study_sensitivity_map(load_case("decamillo-rig"), "temperature", [45.0, 75.0],
+    m = sweep_sensitivity_map(load_case("decamillo-rig"), "temperature", [45.0, 75.0],
                               cache_dir=tmp_path, at_frequency_Hz=100.0)
     assert m.natural_frequency_Hz[1] < m.natural_frequency_Hz[0]
     assert m.peak_interior.all() and m.complete.all()

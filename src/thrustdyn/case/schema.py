@@ -39,10 +39,19 @@ import math
 import tomllib
 from importlib import resources
 from pathlib import Path
-from typing import Annotated, Any, Literal, Union
+from typing import Annotated, Any, Literal, Mapping, Union
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import (
+    BaseModel, ConfigDict, Field, SerializeAsAny, ValidationError, WrapValidator, field_validator,
+    model_validator,
+)
 
+from pydantic_core import PydanticCustomError
+
+from thrustdyn.case.bearing_kinds import (
+    BEARING_KINDS, TILTING_PAD, BearingKind, register_bearing_kind,
+)
+from thrustdyn.case.builders import pad_solver_options, tilting_pad_laws
 from thrustdyn.errors import InputError, input_error_from_validation
 from thrustdyn.models.axial import GROUND
 
@@ -364,13 +373,47 @@ class OperatingSpec(_Finite):
     static_load_kN: float = Field(0.0, ge=0, description="Static axial load [kN]")
 
 
-class BearingSpec(_Finite):
-    """One installed double-sided bearing: a named pad set and its axial clearance.
+class BearingEntry(_Finite):
+    """The fields every [[bearings]] entry has, whatever its kind; each bearing kind
+    (:data:`thrustdyn.case.bearing_kinds.BEARING_KINDS`) declares its entry as a subclass with
+    ``kind: Literal["<its name>"]`` and its own fields.
+
+    Attributes
+    ----------
+    name : str
+        Bearing name (referenced by chain links), unique in a case.
+    kind : str
+        The bearing kind (default :data:`TILTING_PAD`).
+    """
+
+    name: str
+    kind: str = TILTING_PAD
+
+
+def _bearing_entry(value: Any, handler):
+    """A [[bearings]] table validated by the entry model of its kind (unknown kind: an error at
+    ``bearings.<i>.kind`` naming it)."""
+    if not isinstance(value, dict):
+        return handler(value)
+    kind = value.get("kind", TILTING_PAD)
+    if not (isinstance(kind, str) and kind in BEARING_KINDS):
+        raise ValidationError.from_exception_data("BearingEntry", [{
+            "type": PydanticCustomError("bearing_kind", "unknown bearing kind: must be one of "
+                                        "{kinds}", {"kinds": sorted(BEARING_KINDS)}),
+            "loc": ("kind",), "input": kind}])
+    return BEARING_KINDS[kind].entry.model_validate(value)
+
+
+class BearingSpec(BearingEntry):
+    """One installed double-sided tilting-pad bearing (kind :data:`TILTING_PAD`): a named pad
+    set and its axial clearance.
 
     Attributes
     ----------
     name : str
         Bearing name (referenced by chain links).
+    kind : {"tilting-pad"}
+        The bearing kind.
     parameter_set : str
         Named bearing geometry, e.g. 'decamillo-1'.
     reverse_parameter_set : str or None
@@ -384,7 +427,7 @@ class BearingSpec(_Finite):
         loads: the active side), in (0, 1); the reverse side gets the rest. 0.5: equal split.
     """
 
-    name: str
+    kind: Literal["tilting-pad"] = TILTING_PAD
     parameter_set: str = Field(description="Named bearing geometry, e.g. 'decamillo-1'")
     reverse_parameter_set: str | None = Field(None, description="Reverse side geometry if different")
     clearance_um: float = Field(gt=0, title="Axial clearance",
@@ -398,6 +441,9 @@ class BearingSpec(_Finite):
         0.5, gt=0, lt=1, title="Share of the oil supply to the direct side",
         description="Share of flow_l_min fed to the direct (active, thrust-loaded) side; the "
         "reverse side gets 1 − flow_split_direct (0.5: equal split)")
+
+
+register_bearing_kind(BearingKind(TILTING_PAD, BearingSpec, tilting_pad_laws))
 
 
 class RotorSpec(_Finite):
@@ -472,8 +518,9 @@ class Case(_Strict):
         Named lubricant (default "ISO VG32").
     operating : OperatingSpec
         The [operating] table.
-    bearings : list of BearingSpec
-        The [[bearings]] entries (at least one).
+    bearings : list of BearingEntry
+        The [[bearings]] entries (at least one; each validated by the entry model of its
+        ``kind``, :class:`BearingSpec` for tilting pads).
     rotor : RotorSpec
         The [rotor] table.
     excitation : ExcitationSpec
@@ -490,12 +537,54 @@ class Case(_Strict):
     description: str = ""
     lubricant: str = Field("ISO VG32", description="Named lubricant")
     operating: OperatingSpec
-    bearings: list[BearingSpec] = Field(min_length=1)
+    bearings: list[SerializeAsAny[Annotated[BearingEntry, WrapValidator(_bearing_entry)]]] = Field(
+        min_length=1)
     rotor: RotorSpec
     excitation: ExcitationSpec
     pad_solver: dict[str, Any] = Field(default_factory=dict, description="Pad solver options")
     chain: ChainSpec | None = Field(None, description="Axial chain (housings, supports, loader)")
     studies: dict[str, Any] = Field(default_factory=dict, description="Named study settings")
+
+    def with_fields(self, changes: Mapping[str, Any], source: str | None = None) -> Case:
+        """The case with some fields set, validated once, exactly as a case file (a value the
+        case file refuses is refused here with the same reason).
+
+        Parameters
+        ----------
+        changes : mapping
+            Dotted case field name -> value, applied in order (names as in study files,
+            :mod:`thrustdyn.case.fields`): ``{"operating.inlet_temperature_C": 60.0,
+            "bearings.bearing-2.clearance_um": 600.0}``; ``bearings.<field>`` sets the field of
+            every bearing, ``bearings.<index or name>.<field>`` that of one. None sets a field
+            to None (e.g. ``bearings.flow_l_min``: flooded pads).
+        source : str, optional
+            Where the changes come from: the prefix of the field of errors (default
+            ``"<name> (changed <fields>)"``).
+
+        Returns
+        -------
+        Case
+            A new case (this one when ``changes`` is empty).
+
+        Raises
+        ------
+        InputError
+            An unknown field (naming it), a value of the wrong type or refused by the schema
+            (naming ``<source>: <field>`` and the value).
+
+        Examples
+        --------
+        >>> case = load_case("decamillo-rig").with_fields(
+        ...     {"operating.inlet_temperature_C": 60.0, "bearings.bearing-2.clearance_um": 600.0})
+        >>> case.operating.inlet_temperature_C, [b.clearance_um for b in case.bearings]
+        (60.0, [260.0, 600.0])
+        """
+        from thrustdyn.case.fields import set_fields
+
+        if not changes:
+            return self
+        label = f"{self.name} (changed {', '.join(changes)})" if source is None else source
+        return parse_case(set_fields(self.model_dump(), dict(changes), label), label)
 
 
 def parse_case(data: dict[str, Any], source: str = "case") -> Case:
@@ -518,7 +607,8 @@ def parse_case(data: dict[str, Any], source: str = "case") -> Case:
     Raises
     ------
     InputError
-        Naming ``<source>: <field>`` and the value.
+        Naming ``<source>: <field>`` and the value (also two [[bearings]] entries of one name,
+        field ``bearings.<i>.name``).
     """
     try:
         case = Case.model_validate(data)
@@ -531,12 +621,17 @@ def parse_case(data: dict[str, Any], source: str = "case") -> Case:
             case.excitation.frequency_max_Hz,
             f"must exceed frequency_min_Hz = {case.excitation.frequency_min_Hz}",
         )
+    names = [b.name for b in case.bearings]
+    for i, name in enumerate(names):
+        if name in names[:i]:
+            raise InputError(f"{source}: bearings.{i}.name", name,
+                             f"duplicate bearing name (bearings.{names.index(name)} has it): "
+                             "each [[bearings]] entry needs its own name")
     _check_names_and_pad_options(case, source)
     return case
 
 
 def _check_names_and_pad_options(case: Case, source: str) -> None:
-    from thrustdyn.case.builders import pad_solver_options
     from thrustdyn.parameter_sets import bearing_parameters, lubricant_parameters
 
     def named(field, fn, value):
@@ -547,6 +642,8 @@ def _check_names_and_pad_options(case: Case, source: str) -> None:
 
     named("lubricant", lubricant_parameters, case.lubricant)
     for i, b in enumerate(case.bearings):
+        if not isinstance(b, BearingSpec):
+            continue
         named(f"bearings.{i}.parameter_set", bearing_parameters, b.parameter_set)
         if b.reverse_parameter_set is not None:
             named(f"bearings.{i}.reverse_parameter_set", bearing_parameters,
@@ -555,40 +652,6 @@ def _check_names_and_pad_options(case: Case, source: str) -> None:
         pad_solver_options(case)
     except InputError as error:
         raise InputError(f"{source}: {error.field}", error.value, error.reason) from None
-
-
-def case_with(case: Case, values: dict[str, Any], source: str = "command line") -> Case:
-    """The case with some fields set, validated exactly as a case file (the one validation of
-    both paths: a value the case file refuses is refused here with the same reason).
-
-    Parameters
-    ----------
-    case : Case
-    values : dict
-        Dotted field -> value, e.g. ``{"excitation.amplitude_N": 50.0}``; None values are
-        left out.
-    source : str
-        Where the values come from (in the field of errors).
-
-    Returns
-    -------
-    Case
-
-    Raises
-    ------
-    InputError
-        Naming ``<case> (<source>): <field>`` and the value.
-    """
-    data = case.model_dump()
-    for dotted, value in values.items():
-        if value is None:
-            continue
-        *parents, leaf = dotted.split(".")
-        node = data
-        for part in parents:
-            node = node[part]
-        node[leaf] = value
-    return parse_case(data, f"{case.name} ({source})")
 
 
 def load_case(path_or_name: str | Path) -> Case:
@@ -659,14 +722,8 @@ def case_with_flow(case: Case, flow_l_min: float | None,
         A negative or non-finite flow (field ``bearings.<i>.flow_l_min``), a split outside
         (0, 1) (``bearings.<i>.flow_split_direct``).
     """
-    if flow_l_min is None and flow_split_direct is None:
-        return case
-    data = case.model_dump()
-    for bearing in data["bearings"]:
-        if flow_l_min is not None:
-            bearing["flow_l_min"] = flow_l_min
-        if flow_split_direct is not None:
-            bearing["flow_split_direct"] = flow_split_direct
+    changes = {"bearings.flow_l_min": flow_l_min, "bearings.flow_split_direct": flow_split_direct}
+    changes = {field: value for field, value in changes.items() if value is not None}
     label = [] if flow_l_min is None else [f"{flow_l_min:g} l/min per bearing"]
     label += [] if flow_split_direct is None else [f"{flow_split_direct:g} of it to the direct side"]
-    return parse_case(data, f"{case.name} at {', '.join(label)}")
+    return case.with_fields(changes, f"{case.name} at {', '.join(label)}")

@@ -49,7 +49,7 @@ def parse_pair(field: str, raw: str) -> tuple[float, float]:
     return values[0], values[1]
 
 
-def run_all_studies(isothermal, workers, json_output, out):
+def run_all_table4_studies(isothermal, workers, json_output, out):
     """Tables 5 and 6 over the four Table 4 studies, tilting stiffness from the bearing layer.
 
     Parameters
@@ -72,11 +72,11 @@ def run_all_studies(isothermal, workers, json_output, out):
         ``warnings`` (design checks of the pad solutions behind the tilting stiffness);
         ``files`` when written.
     """
-    from thrustdyn.studies.table4_tilting import table4_tilting_study, tilting_design_checks
+    from thrustdyn.studies.table4_tilting import table4_tilting_effects, tilting_design_checks
     from thrustdyn.pad.options import PadSolverOptions
 
     options = PadSolverOptions(thermal=not isothermal)
-    study = table4_tilting_study(pad_options=options, workers=workers)
+    study = table4_tilting_effects(pad_options=options, workers=workers)
     found = [line for entry, pair in zip(study.studies, study.stiffness)
              for line in tilting_design_checks(entry, pair, options)]
     rows = []
@@ -158,7 +158,7 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
     from thrustdyn.case import build_rig_rotor, rig_nodes_for
     from thrustdyn.models.lateral import campbell_diagram
     from thrustdyn.parameter_sets import RIG_ROTOR, get_table4_study
-    from thrustdyn.studies.table4_tilting import study_tilting_stiffness, tilting_effect
+    from thrustdyn.studies.table4_tilting import table4_study_tilting_stiffness, tilting_effect
 
     study = get_table4_study(study_name)
     if tilting_raw is not None and from_bearings:
@@ -179,7 +179,7 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
         from thrustdyn.studies.table4_tilting import tilting_design_checks
 
         options = PadSolverOptions(thermal=not isothermal)
-        pair = study_tilting_stiffness(study, options, workers, flow_l_min, split)
+        pair = table4_study_tilting_stiffness(study, options, workers, flow_l_min, split)
         found = tilting_design_checks(study, pair, options, flow_l_min, split)
         tilting = tuple(0.0 if s is None else s.total_Nm_rad for s in pair)
         stiffness_detail = [None if s is None else {
@@ -262,7 +262,7 @@ def _write_outputs(out: Path, rotor, campbell, effect, nodes, study, tilting, re
                              ("campbell.nc", "modes.nc", "bending_table.nc", *figures))
 
 
-def _no_supply_for_all_studies(flow_l_min, flow_split_direct):
+def _no_supply_for_all_table4_studies(flow_l_min, flow_split_direct):
     option, value = (("--flow-l-min", flow_l_min) if flow_l_min is not None
                      else ("--flow-split-direct", flow_split_direct))
     raise InputError(option, value, "not with --all-studies (Tables 5-6 are the flooded "
@@ -309,8 +309,8 @@ def register(app: typer.Typer) -> None:
         with and without the collar tilting stiffness (paper Figs. 21-22, Tables 5-6)."""
         if all_studies:
             if flow_l_min is not None or flow_split_direct is not None:
-                run_guarded(_no_supply_for_all_studies, flow_l_min, flow_split_direct)
-            result = run_guarded(run_all_studies, isothermal, workers, json_output, out)
+                run_guarded(_no_supply_for_all_table4_studies, flow_l_min, flow_split_direct)
+            result = run_guarded(run_all_table4_studies, isothermal, workers, json_output, out)
         else:
             result = run_guarded(run_campbell, study, speed_min_rpm, speed_max_rpm, n_speeds,
                                  modes, tilting_stiffness, from_bearings, isothermal, workers,

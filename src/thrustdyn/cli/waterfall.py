@@ -1,8 +1,8 @@
 """`thrustdyn waterfall`: sensitivity map of a case over load, clearance, oil temperature or
 speed (paper Figs. 13, 14, 18, 20), or oil flow rate.
 
-Mirrors thrustdyn.studies.waterfall_case.study_sensitivity_map: the preset Table 4 studies of the
-paper's Table 4 (WATERFALL_STUDIES), resumable from a store folder (one NetCDF per value).
+Mirrors thrustdyn.studies.waterfall_case.sweep_sensitivity_map: the preset Table 4 studies of the
+paper's Table 4 (WATERFALL_SWEEPS), resumable from a store folder (one NetCDF per value).
 """
 
 from __future__ import annotations
@@ -87,23 +87,21 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
         Unless 0 < f_min_Hz < f_max_Hz.
     """
     from thrustdyn.errors import InputError
-    from thrustdyn.case import case_with_flow, load_case, parse_case
+    from thrustdyn.case import case_with_flow, load_case
     from thrustdyn.processes import parse_dask
     from thrustdyn.studies.waterfall_case import (
-        get_study,
+        get_sweep,
         map_design_checks,
-        study_case,
-        study_sensitivity_map,
+        sweep_case,
+        sweep_sensitivity_map,
     )
 
     parse_dask(dask)  # a bad --dask value fails before the case is read
     out = prepare_out(out)
     case = case_with_flow(load_case(case_name), flow_l_min, flow_split_direct)
-    study = get_study(study_name)
+    study = get_sweep(study_name)
     if isothermal:
-        data = case.model_dump()
-        data["pad_solver"] = {**data["pad_solver"], "thermal": False}
-        case = parse_case(data, f"{case_name} (isothermal)")
+        case = case.with_fields({"pad_solver.thermal": False}, f"{case_name} (isothermal)")
     exc = case.excitation
     f_lo = exc.frequency_min_Hz if f_min_Hz is None else f_min_Hz
     f_hi = exc.frequency_max_Hz if f_max_Hz is None else f_max_Hz
@@ -111,20 +109,20 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
         raise InputError("f_max_Hz", f_hi, f"must exceed f_min_Hz = {f_lo} > 0")
     if store is None and out is not None:
         store = out / "points"
-    smap = study_sensitivity_map(
+    smap = sweep_sensitivity_map(
         case, study, _parse_values(values), frequency_range_Hz=(f_lo, f_hi),
         harmonics=harmonics, at_frequency_Hz=at_frequency_Hz, store=store, workers=workers,
         dask=dask, n_positions=positions, progress=progress_enabled(json_output),
         log=lambda message: typer.echo(message, err=True))  # the reuse line, also with --json
     result = {"case": case.name, "study": study.name, "source": study.source,
               "parameter": smap.parameter, "units": smap.parameter_units,
-              "installed_bearings": [b.name for b in study_case(case, study).bearings],
+              "installed_bearings": [b.name for b in sweep_case(case, study).bearings],
               "frequency_range_Hz": [f_lo, f_hi], "harmonics": smap.harmonics,
               "computed": smap.computed, "reused": smap.reused,
               "store": None if smap.store is None else str(smap.store),
               "runner": smap.runner,
               "values": smap.summary(),
-              "warnings": map_design_checks(study_case(case, study), smap, positions)}
+              "warnings": map_design_checks(sweep_case(case, study), smap, positions)}
     if out is not None:
         import matplotlib.pyplot as plt
 

@@ -2,7 +2,7 @@
 
 One function builds the coupled rotor of a case (:func:`case_coupled_rotor`: the rig's FE rotor,
 one 3-DOF collar law per installed bearing at its collar, the case's axial chain or the one-mass
-model's rigid loader); :func:`coupled_study` runs what ``thrustdyn coupled`` and the ``coupled``
+model's rigid loader); :func:`coupled_analysis` runs what ``thrustdyn coupled`` and the ``coupled``
 stage of ``thrustdyn run`` report:
 
 - classified modes at the case speed with the axial probe participation
@@ -35,7 +35,7 @@ from thrustdyn.units import mm_s_to_m_s, rad_s_to_hz, rpm_to_rad_s
 
 @dataclass(frozen=True)
 class CoupledOptions:
-    """Choices of the coupled study (every field has a documented default).
+    """Choices of the coupled analysis (every field has a documented default).
 
     Parameters
     ----------
@@ -177,8 +177,8 @@ def _mid_node(system) -> int:
 
 
 @dataclass(frozen=True)
-class CoupledStudy:
-    """Results of :func:`coupled_study` (linear always; nonlinear ones None if not asked).
+class CoupledAnalysis:
+    """Results of :func:`coupled_analysis` (linear always; nonlinear ones None if not asked).
 
     Attributes
     ----------
@@ -263,7 +263,7 @@ class CoupledStudy:
         return out
 
 
-def coupled_study(system, options: CoupledOptions = CoupledOptions()) -> CoupledStudy:
+def coupled_analysis(system, options: CoupledOptions = CoupledOptions()) -> CoupledAnalysis:
     """Linear and nonlinear analyses of a coupled rotor (module docstring).
 
     Parameters
@@ -274,7 +274,7 @@ def coupled_study(system, options: CoupledOptions = CoupledOptions()) -> Coupled
 
     Returns
     -------
-    CoupledStudy
+    CoupledAnalysis
 
     Raises
     ------
@@ -310,9 +310,9 @@ def coupled_study(system, options: CoupledOptions = CoupledOptions()) -> Coupled
     u = np.arange(0, system.rotor.mass_matrix.shape[0], 4)  # rigid translation in x: 1ᵀM_uu1
     mass = float(np.sum(system.rotor.mass_matrix[np.ix_(u, u)]))
     U = mass * mm_s_to_m_s(o.balance_grade_mm_s) / omega if omega > 0 else 0.0
-    study = CoupledStudy(system, probe, modes, campbell, rec, unbalance_kg_m=U, options=o)
+    analysis = CoupledAnalysis(system, probe, modes, campbell, rec, unbalance_kg_m=U, options=o)
     if not o.nonlinear:
-        return study
+        return analysis
     from thrustdyn.models.coupled.reduced import nonlinear_response, reduce
 
     exc = {"axial force": (excitation_vector(system, "axial", node, o.axial_force_N), None),
@@ -328,7 +328,7 @@ def coupled_study(system, options: CoupledOptions = CoupledOptions()) -> Coupled
                                              max_points=o.max_points)
     spectrum = _probe_spectrum(base, exc["lateral force"], responses["lateral force"], probe,
                                o.spectrum_periods)
-    return CoupledStudy(system, probe, modes, campbell, rec, responses, spectrum, base.n_dof,
+    return CoupledAnalysis(system, probe, modes, campbell, rec, responses, spectrum, base.n_dof,
                         U, o)
 
 

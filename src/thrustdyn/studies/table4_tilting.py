@@ -7,7 +7,7 @@ rig rotor (``thrustdyn.case.build_rig_rotor``), and the first bending modes are 
 and without it at the study's speed (Table 6 form).
 
 :func:`tilting_effect` takes the stiffness values as inputs (no bearing layer involved);
-:func:`table4_tilting_study` gets them from the bearing layer
+:func:`table4_tilting_effects` gets them from the bearing layer
 (``thrustdyn.bearing.collar_tilting_stiffness`` at ``zero_load_equilibrium``).
 """
 
@@ -115,7 +115,7 @@ def tilting_effect(
     )
 
 
-def _study_bearing(study: Table4Study, name: str, pad_options=None, flow_l_min=None,
+def _table4_study_bearing(study: Table4Study, name: str, pad_options=None, flow_l_min=None,
                    flow_split_direct=0.5):
     return build_bearing(
         name, clearance_um=study.clearance_um, speed_rpm=study.speed_rpm,
@@ -135,7 +135,7 @@ def tilting_design_checks(study: Table4Study, pair, pad_options=None, flow_l_min
         The study.
     pair : tuple
         (TiltingStiffness or None, TiltingStiffness or None) of bearings #1, #2, as
-        :func:`study_tilting_stiffness` returns them.
+        :func:`table4_study_tilting_stiffness` returns them.
     pad_options : PadSolverOptions, optional
         The pad solver options they were computed with.
     flow_l_min, flow_split_direct : float or None, float
@@ -153,14 +153,14 @@ def tilting_design_checks(study: Table4Study, pair, pad_options=None, flow_l_min
     for stiffness, name in zip(pair, RIG_BEARINGS):
         if stiffness is None:
             continue
-        found += bearing_films_checks(_study_bearing(study, name, pad_options, flow_l_min,
+        found += bearing_films_checks(_table4_study_bearing(study, name, pad_options, flow_l_min,
                                                      flow_split_direct),
                                       stiffness.direct_film_m, stiffness.reverse_film_m,
                                       where=f"{study.title}, {name}")
     return found
 
 
-def study_tilting_stiffness(study: Table4Study, pad_options=None, workers: int | None = 1,
+def table4_study_tilting_stiffness(study: Table4Study, pad_options=None, workers: int | None = 1,
                             flow_l_min: float | None = None, flow_split_direct: float = 0.5):
     """TiltingStiffness of each installed bearing of a Table 4 study at its zero-load equilibrium.
 
@@ -194,7 +194,7 @@ def study_tilting_stiffness(study: Table4Study, pad_options=None, workers: int |
         if not installed:
             out.append(None)
             continue
-        bearing = _study_bearing(study, name, pad_options, flow_l_min, flow_split_direct)
+        bearing = _table4_study_bearing(study, name, pad_options, flow_l_min, flow_split_direct)
         if bearing.identical_sides and bearing.pivot is None and study.static_load_kN == 0.0:
             x = 0.5 * bearing.clearance_m
         else:
@@ -204,7 +204,7 @@ def study_tilting_stiffness(study: Table4Study, pad_options=None, workers: int |
 
 
 @dataclass(frozen=True)
-class TiltingStudy:
+class Table4TiltingEffects:
     """Tables 5 and 6 over the Table 4 studies.
 
     Parameters
@@ -247,9 +247,9 @@ class TiltingStudy:
         )
 
 
-def table4_tilting_study(studies: Sequence[Table4Study] = tuple(TABLE4.values()),
+def table4_tilting_effects(studies: Sequence[Table4Study] = tuple(TABLE4.values()),
                          pad_options=None, n_modes: int = 4,
-                         workers: int | None = 1) -> TiltingStudy:
+                         workers: int | None = 1) -> Table4TiltingEffects:
     """Tilting stiffness from the bearing layer and bending frequencies, for each study.
 
     Parameters
@@ -265,13 +265,13 @@ def table4_tilting_study(studies: Sequence[Table4Study] = tuple(TABLE4.values())
 
     Returns
     -------
-    TiltingStudy
+    Table4TiltingEffects
     """
     stiffness, effects = [], []
     for study in studies:
-        pair = study_tilting_stiffness(study, pad_options=pad_options, workers=workers)
+        pair = table4_study_tilting_stiffness(study, pad_options=pad_options, workers=workers)
         k = tuple(0.0 if s is None else s.total_Nm_rad for s in pair)
         stiffness.append(pair)
         effects.append(tilting_effect(k, study.speed_rpm, n_modes))
-    return TiltingStudy(studies=tuple(studies), stiffness=tuple(stiffness),
+    return Table4TiltingEffects(studies=tuple(studies), stiffness=tuple(stiffness),
                         effects=tuple(effects))

@@ -3,7 +3,7 @@ thrustdyn.case.case_axial_system (bearing curves from the bearing layer, cached 
 one-mass axial model, or the axial chain when the case has one).
 
 The paper's four studies (reference paper, section 5 and Table 4, "Operating conditions for
-the considered case studies from [6]", DeCamillo's test rig) are the presets of WATERFALL_STUDIES:
+the considered case studies from [6]", DeCamillo's test rig) are the presets of WATERFALL_SWEEPS:
 
 =========== ======= ====================== ================ ============ ========================
 study       section installed bearings     clearance        swept        nominal point
@@ -30,9 +30,9 @@ from typing import Any
 
 import numpy as np
 
-from thrustdyn.case import Case, parse_case
+from thrustdyn.case import Case
 from thrustdyn.errors import InputError
-from thrustdyn.parameter_sets.table4 import FLOW_STUDY, TABLE4, Table4Study
+from thrustdyn.parameter_sets.table4 import FLOW_SWEEP, TABLE4, Table4Study
 from thrustdyn.studies.waterfall import SensitivityMap, sensitivity_map
 from thrustdyn.units import hz_to_rad_s
 
@@ -45,18 +45,19 @@ CASE_PARAMETERS = {
 }
 
 
-WATERFALL_STUDIES: dict[str, Table4Study] = {**TABLE4, "flow": FLOW_STUDY}
-"""The preset studies of a case map: the paper's Table 4 (thrustdyn.parameter_sets.table4)
-and the oil flow rate study at the nominal point of its first (``FLOW_STUDY``)."""
+WATERFALL_SWEEPS: dict[str, Table4Study] = {**TABLE4, "flow": FLOW_SWEEP}
+"""The preset sweeps of a case map (the waterfall's ``--study``): the four Table 4 studies
+(thrustdyn.parameter_sets.table4) and the oil flow rate sweep at the nominal point of the
+first (``FLOW_SWEEP``)."""
 
 
-def get_study(name: str) -> Table4Study:
-    """A preset of WATERFALL_STUDIES by name.
+def get_sweep(name: str) -> Table4Study:
+    """A preset sweep of WATERFALL_SWEEPS by name (a Table 4 study or ``"flow"``).
 
     Parameters
     ----------
     name : str
-        A key of WATERFALL_STUDIES.
+        A key of WATERFALL_SWEEPS.
 
     Returns
     -------
@@ -68,24 +69,14 @@ def get_study(name: str) -> Table4Study:
         For an unknown name.
     """
     try:
-        return WATERFALL_STUDIES[name]
+        return WATERFALL_SWEEPS[name]
     except KeyError:
-        raise InputError("study", name, f"must be one of {sorted(WATERFALL_STUDIES)}") from None
+        raise InputError("study", name, f"must be one of {sorted(WATERFALL_SWEEPS)}") from None
 
 
-def _replaced(case: Case, changes: dict[str, Any], source: str) -> Case:
-    data = case.model_dump()
-    for path, value in changes.items():
-        node = data
-        *head, last = path
-        for key in head:
-            node = node[key]
-        node[last] = value
-    return parse_case(data, source)
-
-
-def study_case(case: Case, study: Table4Study | str) -> Case:
-    """The case with the study's bearings installed and its nominal point (Table 4).
+def sweep_case(case: Case, study: Table4Study | str) -> Case:
+    """The case at a sweep's nominal point: its bearings installed, its nominal clearance,
+    speed, inlet temperature and static load (a Table 4 study's, or the flow sweep's).
 
     Parameters
     ----------
@@ -105,19 +96,19 @@ def study_case(case: Case, study: Table4Study | str) -> Case:
     InputError
         If the study names a bearing the case does not have.
     """
-    study = get_study(study) if isinstance(study, str) else study
+    study = get_sweep(study) if isinstance(study, str) else study
     n = len(case.bearings)
     for number in study.bearings:
         if not 1 <= number <= n:
             raise InputError("study.bearings", list(study.bearings),
                              f"the case '{case.name}' has {n} bearing(s)")
-    data = case.model_dump()
-    data["bearings"] = [{**data["bearings"][k - 1], "clearance_um": study.clearance_um}
-                        for k in study.bearings]
-    data["operating"].update(speed_rpm=study.speed_rpm,
-                             inlet_temperature_C=study.inlet_temperature_C,
-                             static_load_kN=study.static_load_kN)
-    return parse_case(data, f"{case.name} ({study.name} study)")
+    return case.with_fields({
+        "bearings": [case.bearings[k - 1] for k in study.bearings],
+        "bearings.clearance_um": study.clearance_um,
+        "operating.speed_rpm": study.speed_rpm,
+        "operating.inlet_temperature_C": study.inlet_temperature_C,
+        "operating.static_load_kN": study.static_load_kN,
+    }, f"{case.name} ({study.name} study)")
 
 
 def case_at(case: Case, parameter: str, value: float) -> Case:
@@ -137,11 +128,9 @@ def case_at(case: Case, parameter: str, value: float) -> Case:
     Case
     """
     check_parameter(parameter)
-    if parameter in ("clearance_um", "flow_l_min"):
-        changes = {("bearings", i, parameter): float(value) for i in range(len(case.bearings))}
-    else:
-        changes = {("operating", parameter): float(value)}
-    return _replaced(case, changes, f"{case.name} at {parameter} = {value:g}")
+    table = "bearings" if parameter in ("clearance_um", "flow_l_min") else "operating"
+    return case.with_fields({f"{table}.{parameter}": float(value)},
+                            f"{case.name} at {parameter} = {value:g}")
 
 
 def check_parameter(parameter: str) -> str:
@@ -322,14 +311,14 @@ def case_sensitivity_map(
         executor=executor, progress=progress, log=log)
 
 
-def study_sensitivity_map(case: Case, study: Table4Study | str,
+def sweep_sensitivity_map(case: Case, study: Table4Study | str,
                           values: Sequence[float] | None = None, **kwargs) -> SensitivityMap:
-    """A preset Table 4 study (WATERFALL_STUDIES) on a case; values default to its range.
+    """A preset sweep (WATERFALL_SWEEPS) on a case; values default to its range.
 
     Parameters
     ----------
     case : Case
-        The case (:func:`study_case` installs the study's bearings and nominal point).
+        The case (:func:`sweep_case` installs the study's bearings and nominal point).
     study : Table4Study or str
         The study (or its name).
     values : sequence of float, optional
@@ -341,8 +330,8 @@ def study_sensitivity_map(case: Case, study: Table4Study | str,
     -------
     SensitivityMap
     """
-    study = get_study(study) if isinstance(study, str) else study
-    return case_sensitivity_map(study_case(case, study), study.parameter,
+    study = get_sweep(study) if isinstance(study, str) else study
+    return case_sensitivity_map(sweep_case(case, study), study.parameter,
                                 study.values if values is None else values, **kwargs)
 
 
@@ -355,7 +344,7 @@ def map_design_checks(case: Case, smap: SensitivityMap, n_positions: int = 41,
     Parameters
     ----------
     case : Case
-        The case the map was swept on (:func:`study_case` of a study).
+        The case the map was swept on (:func:`sweep_case` of a study).
     smap : SensitivityMap
         The map (its parameter, values and per-value responses).
     n_positions : int

@@ -9,15 +9,15 @@ from typing import Any, ClassVar
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from thrustdyn.case import Case, parse_case
+from thrustdyn.case import Case
 from thrustdyn.errors import InputError, input_error_from_validation
 from thrustdyn.parameter_sets.table4 import TABLE4
 
 STAGES = ("pad_maps", "bearing_curves", "frequency_response", "waterfalls", "lateral", "chain",
           "coupled", "transient", "summary", "stability")
-STUDIES = ("load", "clearance", "temperature", "speed")
-STUDY_TITLES = {key: TABLE4[key].title for key in STUDIES}
-WATERFALL_MAPS = STUDIES + ("flow",)
+TABLE4_STUDIES = ("load", "clearance", "temperature", "speed")
+TABLE4_TITLES = {key: TABLE4[key].title for key in TABLE4_STUDIES}
+WATERFALL_MAPS = TABLE4_STUDIES + ("flow",)
 """The waterfalls stage's maps: the four Table 4 studies and the oil flow rate study."""
 STAGE_SETTINGS = {
     "pad_maps": ("pad_maps",),
@@ -92,8 +92,8 @@ class ResponseSettings(_Strict):
         0.45, gt=0, lt=1, description="Largest backbone amplitude / smallest margin at rest")
 
 
-class StudyValues(_Strict):
-    """The values of one Table 4 study (in its parameter's unit: kN, µm, °C, rpm) and the
+class SweepValues(_Strict):
+    """The swept values of one sweep (in its parameter's unit: kN, µm, °C, rpm, l/min) and the
     fixed excitation frequency of its Fig. 14 extraction [Hz] (None: chosen by the stage).
 
     Attributes
@@ -120,27 +120,27 @@ def _values(start, stop, step):
 class WaterfallSettings(_Strict):
     """[studies.waterfalls]: the values of the four Table 4 studies (load [kN], clearance
     [µm], inlet temperature [°C], speed [rpm]) and of the oil flow rate study [l/min per
-    bearing] (``thrustdyn.parameter_sets.table4.FLOW_STUDY``).
+    bearing] (``thrustdyn.parameter_sets.table4.FLOW_SWEEP``).
 
     Attributes
     ----------
-    load : StudyValues
+    load : SweepValues
         Static loads [kN].
-    clearance : StudyValues
+    clearance : SweepValues
         Total axial floats [µm].
-    temperature : StudyValues
+    temperature : SweepValues
         Oil inlet temperatures [°C].
-    speed : StudyValues
+    speed : SweepValues
         Shaft speeds [rpm].
-    flow : StudyValues
+    flow : SweepValues
         Oil supplies of each bearing [l/min].
     """
 
-    load: StudyValues = StudyValues(values=_values(0.0, 10.0, 1.0))
-    clearance: StudyValues = StudyValues(values=[260.0, 345.0, 430.0, 515.0, 600.0])
-    temperature: StudyValues = StudyValues(values=_values(40.0, 75.0, 5.0))
-    speed: StudyValues = StudyValues(values=_values(6000.0, 15000.0, 1000.0))
-    flow: StudyValues = StudyValues(values=[800.0, 900.0, 1000.0, 1200.0, 1500.0])
+    load: SweepValues = SweepValues(values=_values(0.0, 10.0, 1.0))
+    clearance: SweepValues = SweepValues(values=[260.0, 345.0, 430.0, 515.0, 600.0])
+    temperature: SweepValues = SweepValues(values=_values(40.0, 75.0, 5.0))
+    speed: SweepValues = SweepValues(values=_values(6000.0, 15000.0, 1000.0))
+    flow: SweepValues = SweepValues(values=[800.0, 900.0, 1000.0, 1200.0, 1500.0])
 
 
 class LateralSettings(_Strict):
@@ -432,8 +432,7 @@ def effective_case(case: Case, quick: bool = False) -> Case:
     Case
         Named ``<name> (quick)`` with quick.
     """
-    data = case.model_dump()
-    data["studies"] = {}
+    changes = {"studies": {}}
     if quick:
-        data["pad_solver"] = {**data["pad_solver"], **QUICK_PAD_SOLVER}
-    return parse_case(data, f"{case.name} (quick)" if quick else case.name)
+        changes |= {f"pad_solver.{key}": value for key, value in QUICK_PAD_SOLVER.items()}
+    return case.with_fields(changes, f"{case.name} (quick)" if quick else case.name)

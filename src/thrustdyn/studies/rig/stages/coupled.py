@@ -12,7 +12,7 @@ from dataclasses import dataclass, replace
 
 from thrustdyn.parameter_sets.table4 import TABLE4
 from thrustdyn.studies.rig.points import DataFile
-from thrustdyn.studies.rig.settings import STUDIES
+from thrustdyn.studies.rig.settings import TABLE4_STUDIES
 from thrustdyn.units import deg_to_rad, mm_to_m, mrad_to_rad
 
 
@@ -28,7 +28,7 @@ class CoupledCase:
         Installed bearings (collar order).
     speed_rpm : float
         Shaft speed [rpm].
-    study_result : thrustdyn.studies.coupled.CoupledStudy
+    analysis : thrustdyn.studies.coupled.CoupledAnalysis
         Its linear analyses (modes, Campbell for the first case only: the others' Campbell
         diagrams have two speeds).
     """
@@ -37,7 +37,7 @@ class CoupledCase:
     title: str
     bearings: list
     speed_rpm: float
-    study_result: object
+    analysis: object
 
 
 @dataclass(frozen=True)
@@ -47,8 +47,8 @@ class CoupledData:
     Attributes
     ----------
     cases : tuple of CoupledCase
-        One per Table 4 study (STUDIES order).
-    nonlinear : thrustdyn.studies.coupled.CoupledStudy
+        One per Table 4 study (TABLE4_STUDIES order).
+    nonlinear : thrustdyn.studies.coupled.CoupledAnalysis
         At the first case's operating point with settings.nonlinear_static_load_kN.
     settings : thrustdyn.studies.rig.settings.CoupledSettings
     bending_check_Hz : dict of str to list of float
@@ -64,13 +64,13 @@ class CoupledData:
 
     @property
     def first(self):
-        """The first Table 4 case's CoupledStudy."""
-        return self.cases[0].study_result
+        """The first Table 4 case's CoupledAnalysis."""
+        return self.cases[0].analysis
 
     def datasets(self) -> list[DataFile]:
         """modes_<study>.nc per case; campbell, receptances of the first case; the nonlinear
         responses and probe spectrum (nonlinear_*.nc, probe_spectrum.nc)."""
-        files = [DataFile(f"modes_{c.study}.nc", c.study_result.modes.to_dataset(),
+        files = [DataFile(f"modes_{c.study}.nc", c.analysis.modes.to_dataset(),
                           {"table4_case": c.title}) for c in self.cases]
         for stem, ds in self.first.datasets().items():
             if stem != "coupled_modes":
@@ -85,7 +85,7 @@ class CoupledData:
         """Per case: the modes in the band (frequency [Hz], ζ, kind, probe participation); the
         nonlinear responses' peaks and the probe spectrum lines."""
         cases = [{"study": c.study, "case": c.title, "speed_rpm": c.speed_rpm,
-                  "bearings": c.bearings, "modes": c.study_result.band_modes()}
+                  "bearings": c.bearings, "modes": c.analysis.band_modes()}
                  for c in self.cases]
         s = self.nonlinear.summary()
         return {"cases": cases, "band_Hz": list(self.settings.band_Hz),
@@ -108,7 +108,7 @@ def compute(sim) -> CoupledData:
     -------
     CoupledData
     """
-    from thrustdyn.studies.coupled import CoupledOptions, case_coupled_rotor, coupled_study
+    from thrustdyn.studies.coupled import CoupledOptions, case_coupled_rotor, coupled_analysis
     from thrustdyn.studies.waterfall_case import case_at
 
     s = sim.settings.coupled
@@ -122,8 +122,8 @@ def compute(sim) -> CoupledData:
                 balance_grade_mm_s=s.balance_grade_mm_s, spectrum_periods=s.spectrum_periods,
                 axial_force_N=sim.case.excitation.amplitude_N)
     cases = []
-    for i, study in enumerate(STUDIES):
-        sc = sim.study_case(study)
+    for i, study in enumerate(TABLE4_STUDIES):
+        sc = sim.sweep_case(study)
         system = case_coupled_rotor(sc, sim.laws(sc), misalignment_rad=mrad_to_rad(s.misalignment_mrad),
                                     collar_order=names)
         # only the first case's Campbell diagram and receptances are kept (datasets,
@@ -132,14 +132,14 @@ def compute(sim) -> CoupledData:
         opts = CoupledOptions(**{**base, "n_frequencies": s.n_frequencies if first_case else 2},
                               n_speeds=s.n_speeds if first_case else 2, nonlinear=False)
         cases.append(CoupledCase(study, TABLE4[study].title, [b.name for b in sc.bearings],
-                                 sc.operating.speed_rpm, coupled_study(system, opts)))
-    first = sim.study_case(STUDIES[0])
-    check = _bending_check(cases[0].study_result, len(names), names, cases[0].bearings)
+                                 sc.operating.speed_rpm, coupled_analysis(system, opts)))
+    first = sim.sweep_case(TABLE4_STUDIES[0])
+    check = _bending_check(cases[0].analysis, len(names), names, cases[0].bearings)
     loaded = case_at(first, "static_load_kN", s.nonlinear_static_load_kN)
     system = case_coupled_rotor(loaded, sim.laws(loaded),
                                 misalignment_rad=mrad_to_rad(s.misalignment_mrad), collar_order=names)
     # of this study only the nonlinear responses and the probe spectrum are kept
-    nonlinear = coupled_study(system, CoupledOptions(**{**base, "n_frequencies": 2},
+    nonlinear = coupled_analysis(system, CoupledOptions(**{**base, "n_frequencies": 2},
                                                      n_speeds=2, nonlinear=True))
     return CoupledData(tuple(cases), nonlinear, s, check)
 

@@ -14,12 +14,12 @@ from thrustdyn.errors import InputError
 from thrustdyn.parameter_sets.table4 import TABLE4
 from thrustdyn.case import case_bearings as case_bearing_objects
 from thrustdyn.studies.rig.points import DataFile
-from thrustdyn.studies.rig.settings import STUDIES
+from thrustdyn.studies.rig.settings import TABLE4_STUDIES
 from thrustdyn.units import m_to_um
 
 
 @dataclass(frozen=True)
-class CollarTilt:
+class CollarTiltStiffness:
     """Tilting stiffness of one installed bearing's collar at its zero-load equilibrium.
 
     Attributes
@@ -48,7 +48,7 @@ class CollarTilt:
 
 
 @dataclass(frozen=True)
-class TiltStudy:
+class Table4StudyTilting:
     """One Table 4 study of the lateral stage.
 
     Attributes
@@ -59,7 +59,7 @@ class TiltStudy:
         Its Table 4 title.
     speed_rpm : float
         Shaft speed of the study [rpm].
-    tilts : tuple of CollarTilt
+    tilts : tuple of CollarTiltStiffness
         The installed bearings, in the order of the run's case.
     stiffness_Nm_rad : list of float
         Total tilting stiffness per collar (bearing order of the run; 0 = not installed)
@@ -71,7 +71,7 @@ class TiltStudy:
     study: str
     title: str
     speed_rpm: float
-    tilts: tuple[CollarTilt, ...]
+    tilts: tuple[CollarTiltStiffness, ...]
     stiffness_Nm_rad: list[float]
     effect: object
 
@@ -84,8 +84,8 @@ class LateralData:
     ----------
     bearings : list of str
         The two bearings (#1 at collar 1, #2 at collar 2).
-    studies : tuple of TiltStudy
-        One per Table 4 study (STUDIES order).
+    studies : tuple of Table4StudyTilting
+        One per Table 4 study (TABLE4_STUDIES order).
     rotor : thrustdyn.models.lateral.RotorModel
         The rig rotor with the tilting stiffness of the first study.
     nodes : object
@@ -97,21 +97,21 @@ class LateralData:
     """
 
     bearings: list[str]
-    studies: tuple[TiltStudy, ...]
+    studies: tuple[Table4StudyTilting, ...]
     rotor: object
     nodes: object
     campbell: object
     speed_range_rpm: tuple[float, float]
 
     @property
-    def first_study_stiffness_Nm_rad(self) -> list[float]:
+    def first_table4_study_stiffness_Nm_rad(self) -> list[float]:
         """Collar tilting stiffness of the first Table 4 study [N·m/rad] (Fig. 21)."""
         return self.studies[0].stiffness_Nm_rad
 
     @property
     def tilting_label(self) -> str:
         """'K_tilt = a, b N·m/rad' of the first study (figure titles and captions)."""
-        k = self.first_study_stiffness_Nm_rad
+        k = self.first_table4_study_stiffness_Nm_rad
         return f"K_tilt = {k[0]:.3g}, {k[1]:.3g} N·m/rad"
 
     def datasets(self) -> list[DataFile]:
@@ -119,7 +119,7 @@ class LateralData:
         files = [DataFile(f"bending_{c.study}.nc", c.effect.to_dataset(),
                           {"table4_case": c.title}) for c in self.studies]
         files.append(DataFile("campbell.nc", self.campbell.to_dataset(),
-                              {"tilting_stiffness_Nm_rad": list(self.first_study_stiffness_Nm_rad)}))
+                              {"tilting_stiffness_Nm_rad": list(self.first_table4_study_stiffness_Nm_rad)}))
         files.append(DataFile("modes_case1.nc", self.studies[0].effect.with_tilting.to_dataset(),
                               {}))
         effects = [c.effect for c in self.studies]
@@ -187,9 +187,9 @@ def compute(sim) -> LateralData:
                          "bearings (#1 at collar 1, #2 at collar 2)")
     s = sim.settings.lateral
     cases = []
-    for study in STUDIES:
+    for study in TABLE4_STUDIES:
         rc = TABLE4[study]
-        sc = sim.study_case(study)  # the Table 4 nominal point of the study
+        sc = sim.sweep_case(study)  # the Table 4 nominal point of the study
         laws = sim.laws(sc)
         bearings = case_bearing_objects(sc)
         pair, tilts = [0.0, 0.0], []
@@ -203,10 +203,10 @@ def compute(sim) -> LateralData:
             tilt = collar_tilting_stiffness(bearing, x, workers=sim.workers, curves=curves,
                                             cache_dir=sim.cache_dir)
             pair[k] = tilt.total_Nm_rad
-            tilts.append(CollarTilt(spec.name, spec.clearance_um, x, tilt.direct_Nm_rad,
-                                    tilt.reverse_Nm_rad, tilt.total_Nm_rad))
+            tilts.append(CollarTiltStiffness(spec.name, spec.clearance_um, x, tilt.direct_Nm_rad,
+                                             tilt.reverse_Nm_rad, tilt.total_Nm_rad))
         effect = tilting_effect(pair, sc.operating.speed_rpm, n_modes=s.n_modes)
-        cases.append(TiltStudy(study, rc.title, sc.operating.speed_rpm, tuple(tilts), pair,
+        cases.append(Table4StudyTilting(study, rc.title, sc.operating.speed_rpm, tuple(tilts), pair,
                               effect))
     # Campbell and mode shapes of the first study (Fig. 21: its tilting stiffness)
     rotor = rig_rotor(tilting_stiffness_Nm_rad=tuple(cases[0].stiffness_Nm_rad))

@@ -24,8 +24,8 @@ response family) form, None where the paper has none."""
 
 
 @dataclass(frozen=True)
-class StudyMap:
-    """The sensitivity map of one Table 4 study.
+class SweepMap:
+    """The sensitivity map of one sweep (a Table 4 study's, or the flow sweep).
 
     Attributes
     ----------
@@ -78,28 +78,28 @@ class StudyMap:
 
 @dataclass(frozen=True)
 class WaterfallsData:
-    """The waterfalls stage's result: one StudyMap per map (WATERFALL_MAPS order: the Table 4
+    """The waterfalls stage's result: one SweepMap per map (WATERFALL_MAPS order: the Table 4
     studies, then the oil flow rate study).
 
     Attributes
     ----------
-    maps : tuple of StudyMap
+    maps : tuple of SweepMap
         Per map its sensitivity map and file name.
     """
 
-    maps: tuple[StudyMap, ...]
+    maps: tuple[SweepMap, ...]
 
     def datasets(self) -> list[DataFile]:
         """``waterfall_<study>.nc`` (SensitivityMap.to_dataset()) per study."""
         return [DataFile(m.file, m.smap.to_dataset(), {"study": m.study}) for m in self.maps]
 
     def summary(self) -> dict:
-        """StudyMap.summary() by study."""
+        """SweepMap.summary() by study."""
         return {m.study: m.summary() for m in self.maps}
 
 
 def _nominal_value(sim, study: str) -> float:
-    sc = sim.study_case(study)
+    sc = sim.sweep_case(study)
     return {"load": sc.operating.static_load_kN, "clearance": sc.bearings[0].clearance_um,
             "temperature": sc.operating.inlet_temperature_C,
             "speed": sc.operating.speed_rpm,
@@ -123,13 +123,13 @@ def compute(sim) -> WaterfallsData:
     """
     from thrustdyn.studies.waterfall import assemble_map
 
-    from thrustdyn.studies.waterfall_case import get_study
+    from thrustdyn.studies.waterfall_case import get_sweep
 
     maps = []
     for study in WATERFALL_MAPS:
         st = getattr(sim.settings.waterfalls, study)
         values = sorted(set(st.values))
-        smap = sim.sensitivity_map(sim.study_case(study), study, values)
+        smap = sim.sensitivity_map(sim.sweep_case(study), study, values)
         nominal = _nominal_value(sim, study)
         i_nom = int(np.argmin(np.abs(np.asarray(values) - nominal)))
         f_at, source = st.at_frequency_Hz, "given"
@@ -143,5 +143,5 @@ def compute(sim) -> WaterfallsData:
         smap = assemble_map(list(smap.responses), smap.parameter, smap.values,
                             smap.parameter_units, smap.frequency_Hz, f_at, smap.response_dof,
                             smap.harmonics, smap.computed, smap.reused, smap.store)
-        maps.append(StudyMap(study, get_study(study).title, values, i_nom, smap, f_at, source))
+        maps.append(SweepMap(study, get_sweep(study).title, values, i_nom, smap, f_at, source))
     return WaterfallsData(tuple(maps))
