@@ -10,7 +10,7 @@ import pytest
 
 from support.coupled_rig import ISOTHERMAL, rig_bearing
 from thrustdyn.bearing import collar_tilting_stiffness, compute_curves, reduced_coefficients
-from thrustdyn.bearing.collar_law import collar_coefficients, collar_law
+from thrustdyn.bearing.collar_law import CollarFilmLaw, CollarLaw, collar_coefficients, collar_law
 from thrustdyn.errors import FilmClosureError
 
 
@@ -172,3 +172,21 @@ def test_frequency_coefficients_limits(iso):
     assert abs(cc.stiffness_N_m[1, 1, 2] / cc.stiffness_N_m[1, 1, 0] - 1) > 1e-3
     ds = cc.to_dataset()
     assert ds["stiffness"].attrs["units"] and ds["frequency"].attrs["units"] == "rad/s"
+
+
+def test_collar_film_law_is_a_collar_law(iso):
+    """The implementation conforms to the protocol the models name (and an object with only
+    part of the members does not): the contract the coupled rotor relies on."""
+    bearing, curves = iso
+    law = collar_law(bearing, curves)
+    assert isinstance(law, CollarFilmLaw) and isinstance(law, CollarLaw)
+
+    class _ForcesOnly:
+        clearance_m = 1e-4
+
+        def generalised_forces(self, q, qdot=None):
+            return np.zeros(3), np.zeros((3, 3)), np.zeros((3, 3))
+
+    assert not isinstance(_ForcesOnly(), CollarLaw)
+    K, C = law.linear_coefficients(law.zero_force_position())
+    assert K.shape == C.shape == (3, 3)

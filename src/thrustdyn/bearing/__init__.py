@@ -24,6 +24,7 @@ pad coefficients the side curves, the reduced coefficients and the collar tilt b
 """
 
 from thrustdyn.bearing.cache import ResultCache, cache_key, default_cache_dir
+from thrustdyn.bearing.collar_law import CollarFilmLaw, CollarLaw
 from thrustdyn.bearing.checks import bearing_films_checks, curves_design_checks, side_solutions_checks
 from thrustdyn.bearing.compute import compute_curves, compute_curves_many
 from thrustdyn.bearing.condensation import (
@@ -43,6 +44,8 @@ from thrustdyn.bearing.tilting import TiltingStiffness, collar_tilting_stiffness
 __all__ = [
     "AxialForceLaw",
     "BearingCurves",
+    "CollarFilmLaw",
+    "CollarLaw",
     "DoubleSidedBearing",
     "EquilibriumPoint",
     "ResultCache",

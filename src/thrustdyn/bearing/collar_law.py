@@ -64,12 +64,90 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 import xarray as xr
 from scipy.optimize import brentq
 
 from thrustdyn.errors import FilmClosureError, InputError
+
+
+@runtime_checkable
+class CollarLaw(Protocol):
+    """What a model takes as the film law of a collar with three DOFs (x, a_x, a_y).
+
+    The coupled rotor (models.coupled) and every other model that puts a collar on a
+    double-sided bearing use a law only through these members; :class:`CollarFilmLaw` is the
+    implementation (free-tilt pads, tabulated side curves). The protocol lives here, in the
+    bearing layer, because its users are models (which may import bearing); the solvers never
+    see a law, only the :class:`thrustdyn.solvers.system.MechanicalSystem` a model builds.
+
+    Frame: the bearing's own (module docstring): q = (x [m] from the direct pads, a_x, a_y
+    [rad] the tilts about the bearing's x and y axes); the direct film is x, the reverse
+    cl − x at zero tilt.
+
+    Attributes
+    ----------
+    clearance_m : float
+        Total clearance cl [m] (sum of both films at zero tilt).
+
+    Methods
+    -------
+    generalised_forces(q, qdot=None)
+        Q = (F [N], M_x [N·m], M_y [N·m]) and the Jacobians dQ/dq, dQ/dq̇.
+    linear_coefficients(x_m, tilt_rad=(0, 0))
+        (K, C) = (−dQ/dq, −dQ/dq̇) at a static pose.
+    margins(q)
+        Distances [m] that must stay > 0 for the law to be defined (the models' gaps).
+    films(q)
+        Physical film thicknesses [m] (reported as "min film").
+    zero_force_position()
+        x [m] where F = 0 at zero dynamic tilt.
+    """
+
+    @property
+    def clearance_m(self) -> float:
+        """Total clearance cl [m]."""
+        ...
+
+    def generalised_forces(self, q, qdot=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Film forces on the collar and their Jacobians.
+
+        Parameters
+        ----------
+        q : numpy.ndarray
+            Poses (x [m], a_x [rad], a_y [rad]), shape (3,) or (3, S) (S samples).
+        qdot : numpy.ndarray, optional
+            Rates [m/s, rad/s, rad/s] of the shape of q (default zero).
+
+        Returns
+        -------
+        Q : numpy.ndarray
+            (F [N], M_x [N·m], M_y [N·m]), shape (3,) or (3, S).
+        dQ_dq : numpy.ndarray
+            (3, 3) or (3, 3, S) [N/m, N/rad; N·m/m, N·m/rad].
+        dQ_dqdot : numpy.ndarray
+            (3, 3) or (3, 3, S) [N·s/m, N·s/rad; N·m·s/m, N·m·s/rad].
+        """
+        ...
+
+    def linear_coefficients(self, x_m: float, tilt_rad=(0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:
+        """(K, C), each 3×3, at the static pose (x_m [m], tilt_rad [rad]): K = −∂Q/∂q,
+        C = −∂Q/∂q̇ (units as the Jacobians of :meth:`generalised_forces`)."""
+        ...
+
+    def margins(self, q) -> np.ndarray:
+        """Distances [m], shape (m, S), that must stay > 0 at poses q (3, S)."""
+        ...
+
+    def films(self, q) -> np.ndarray:
+        """Film thicknesses [m], shape (k, S), at poses q (3, S)."""
+        ...
+
+    def zero_force_position(self) -> float:
+        """Collar position x [m] where the axial force F vanishes at zero dynamic tilt."""
+        ...
 
 
 def pivot_points(geometry, pad_angle_offset_rad: float = 0.0) -> np.ndarray:

@@ -38,7 +38,7 @@ class CollarSpec:
 def coupled_rotor(rotor, collars: dict, laws: dict, *, orientations: dict | None = None,
                   speed_rpm: float = 0.0, axial_shaft: str = "bar", thrust_N: dict | None = None,
                   masses=(), links=(), pads: dict | None = None) -> CoupledRotor:
-    """A CoupledRotor with collars {bearing name: CollarSpec} on laws {name: CollarFilmLaw}.
+    """A CoupledRotor with collars {bearing name: CollarSpec} on laws {name: CollarLaw}.
 
     orientations: {name: ±1} (default +1 for the first bearing, −1 for the others: the one-mass
     model's loader-mode default); pads: {name: housing node} (default ground).
@@ -50,7 +50,7 @@ def coupled_rotor(rotor, collars: dict, laws: dict, *, orientations: dict | None
     collars : dict
         Bearing name -> CollarSpec.
     laws : dict
-        Bearing name -> CollarFilmLaw (the same names as collars).
+        Bearing name -> CollarLaw (the same names as collars).
     orientations : dict, optional
         Bearing name -> orientation s = ±1.
     speed_rpm : float, optional
@@ -94,7 +94,7 @@ def coupled_rotor(rotor, collars: dict, laws: dict, *, orientations: dict | None
 def from_chain(rotor, chain, laws: dict, collars: dict, *, speed_rpm: float = 0.0,
                axial_shaft: str = "bar") -> CoupledRotor:
     """The coupled rotor of an AxialChain: its housings, springs and loaders, its film links as
-    collars (laws: {film link name: CollarFilmLaw}, collars: {film link name: CollarSpec}).
+    collars (laws: {film link name: CollarLaw}, collars: {film link name: CollarSpec}).
 
     The chain's thrust on the shaft (shaft load mode) goes to the first collar's node; any other
     link touching the shaft node is refused (the FE rotor replaces it).
@@ -106,7 +106,7 @@ def from_chain(rotor, chain, laws: dict, collars: dict, *, speed_rpm: float = 0.
     chain : AxialChain
         The axial chain (masses, links, thrust).
     laws : dict
-        Film link name -> CollarFilmLaw.
+        Film link name -> CollarLaw.
     collars : dict
         Film link name -> CollarSpec.
     speed_rpm : float, optional

@@ -38,6 +38,7 @@ from functools import cached_property
 
 import numpy as np
 
+from thrustdyn.bearing.collar_law import CollarLaw
 from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError, ThrustdynError
 from thrustdyn.models.axial.chain import GROUND, LoaderLink, Mass, SpringLink
 from thrustdyn.models.lateral.beam import section_properties
@@ -79,7 +80,7 @@ def bar_element_matrices(length_m: float, mass_area_m2: float, stiffness_area_m2
 class CollarAttachment:
     """A thrust collar at a rotor node on its 3-DOF film law.
 
-    law: CollarFilmLaw (bearing/collar_law.py); orientation s = ±1; x_ref_m: collar position at
+    law: a CollarLaw (bearing/collar_law.py, e.g. CollarFilmLaw); orientation s = ±1; x_ref_m: collar position at
     z = 0 (default: the law's zero-force position); pads: the housing node ("ground" or a
     mass name); face_radii_m: inner and outer radius of the collar face [m] (probe checks).
 
@@ -89,8 +90,8 @@ class CollarAttachment:
         Bearing name.
     node : int
         Rotor node of the collar.
-    law : CollarFilmLaw
-        The collar's film law.
+    law : CollarLaw
+        The collar's film law (the protocol of bearing/collar_law.py).
     orientation : int
         s = ±1.
     x_ref_m : float or None
@@ -103,7 +104,7 @@ class CollarAttachment:
 
     name: str
     node: int
-    law: object
+    law: CollarLaw
     orientation: int = 1
     x_ref_m: float | None = None
     pads: str = GROUND
