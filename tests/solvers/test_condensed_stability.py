@@ -112,3 +112,33 @@ def test_reduced_coupled_rotor_against_fine_magnus(tmp_path_factory):
     ref = floquet_multipliers_magnus(hb, y, n_steps=400)[0]
     cm = CondensedMonodromy(hb)
     assert _match(floquet_multipliers_condensed(hb, y, condensed=cm)[0], ref) < 1e-8
+
+
+def test_axial_chain_declares_its_film_dofs_and_condensed_equals_hill():
+    """The public AxialChain declares its nonlinear DOFs (the film's collar and pads, not a
+    mass on a linear spring), so the condensed method runs on it (it raised InputError before
+    the chain declared them): its multipliers equal Hill's (H = 9) to 1e-8."""
+    from support.power_law_bearing import PowerLawBearing
+    from thrustdyn.models.axial.chain import AxialChain, FilmLink, Mass, SpringLink
+    from thrustdyn.solvers.system import declared_capabilities
+
+    cl = 260e-6
+    chain = AxialChain(
+        masses=(Mass("shaft", 213.0), Mass("coupling", 50.0)),
+        links=(FilmLink("bearing", pads="ground", collar="shaft", law=PowerLawBearing(cl),
+                        x_ref_m=cl / 2),
+               SpringLink("spline", "coupling", "shaft", 2e8, 4e3)),
+        thrust_N={"shaft": 3e3}, excitation_N={"shaft": 1.5e4})  # ~25 µm: nonlinear film
+    shaft = chain.dof_names.index("shaft")
+    assert chain.nonlinear_dofs.tolist() == [shaft]
+    assert "nonlinear_dofs" in declared_capabilities(chain)
+    w = 2 * math.pi * 200.0
+    q0 = np.concatenate([chain.equilibrium_state, np.zeros(2 * 9 * chain.n_dof)])
+    sol = solve_hb(chain, w, harmonics=9, q0=q0)
+    hb = HarmonicBalance(chain, FourierBasis(9, sol.n_samples))
+    y = np.r_[sol.q, w][None]
+    assert stability_method_for(hb, "auto") == "condensed"
+    rho = floquet_multipliers_batch(hb, y, "condensed")[0]
+    hill = floquet_multipliers_batch(hb, y, "hill")[0]
+    assert np.max(np.abs(rho)) < 1.0  # a damped, stable orbit: not a trivially equal pair
+    assert _match(rho, hill) < 1e-8

@@ -315,7 +315,9 @@ def system_design_checks(system, laws: Mapping[str, Any], states, limits=None,
     """
     from thrustdyn.bearing.checks import curves_design_checks
 
-    if not hasattr(system, "films"):
+    from thrustdyn.solvers.system import has_films
+
+    if not has_films(system):
         return []
     X = np.asarray(states, dtype=float)
     X = X.reshape(-1, 1) if X.ndim == 1 else X

@@ -50,6 +50,7 @@ def equilibrium_summary(cs) -> dict:
     """
     from thrustdyn.solvers.linear import linear_modes_at
     from thrustdyn.solvers.static import static_equilibrium
+    from thrustdyn.solvers.system import film_thicknesses, has_films
 
     from thrustdyn.case import system_design_checks
 
@@ -68,8 +69,8 @@ def equilibrium_summary(cs) -> dict:
                   for f, z, o in zip(modes.natural_frequency_Hz, modes.damping_ratio,
                                      modes.overdamped)],
     }
-    if hasattr(system, "films"):
-        films = system.films(x_eq.reshape(-1, 1))[:, 0]
+    if has_films(system):
+        films = film_thicknesses(system, x_eq.reshape(-1, 1))[:, 0]
         nb = films.size // 2
         out["films_um"] = {name: {"direct": float(m_to_um(films[i])),
                                   "reverse": float(m_to_um(films[nb + i]))}

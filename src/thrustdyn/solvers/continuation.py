@@ -23,7 +23,7 @@ from thrustdyn.solvers.fourier import (
 from thrustdyn.solvers.harmonic_balance import HarmonicBalance, feasible_step, linear_guess, newton_hb
 from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.stability import floquet_multipliers_batch, stability_method_for
-from thrustdyn.solvers.system import MechanicalSystem
+from thrustdyn.solvers.system import MechanicalSystem, film_thicknesses, has_films
 from thrustdyn.units import rad_s_to_hz
 
 
@@ -434,8 +434,8 @@ def frequency_response(
                            axis=2).reshape(n, p * N)
     g_all = np.asarray(system.gaps(X_all))
     mins = g_all.reshape(-1, p, N).min(axis=(0, 2)) if g_all.size else np.full(p, np.inf)
-    if hasattr(system, "films"):
-        films = np.asarray(system.films(X_all)).reshape(-1, p, N).min(axis=(0, 2))
+    if has_films(system):
+        films = film_thicknesses(system, X_all).reshape(-1, p, N).min(axis=(0, 2))
     else:
         films = mins
     if stability:

@@ -30,7 +30,7 @@ from thrustdyn.solvers.fourier import (  # noqa: F401  (re-exported: the HB's Fo
     FourierBasis, default_n_samples, extremal_states, orbit_min_gap, series_extrema,
 )
 from thrustdyn.solvers.static import static_equilibrium  # noqa: F401  (re-exported)
-from thrustdyn.solvers.system import MechanicalSystem, excitation_cos
+from thrustdyn.solvers.system import MechanicalSystem, excitation_cos, force_scale_N
 
 
 @dataclass(frozen=True)
@@ -203,7 +203,7 @@ class HarmonicBalance:
         max(|f_ext|, |ω²·D²M·q|, ``system.force_scale_N`` if the system defines one, else 1 N).
         """
         s = max(np.linalg.norm(self._fext), np.linalg.norm(omega**2 * (self._D2M @ q)),
-                float(getattr(self.system, "force_scale_N", 0.0)))
+                force_scale_N(self.system))
         return s if s > 0 else 1.0
 
 

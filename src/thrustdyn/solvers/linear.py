@@ -27,6 +27,7 @@ import scipy.linalg
 
 from thrustdyn.errors import InputError
 from thrustdyn.solvers.system import MechanicalSystem
+from thrustdyn.solvers.system import dof_names as declared_dof_names
 from thrustdyn.units import rad_s_to_hz
 
 
@@ -244,7 +245,7 @@ def linear_modes_at(system: MechanicalSystem, x=None) -> LinearModes:
     _, kx, cv = system.internal_force(x, np.zeros((n, 1)))
     M = np.asarray(system.mass_matrix, dtype=float).reshape(n, n)
     return linear_modes(M, np.asarray(kx)[:, :, 0], np.asarray(cv)[:, :, 0],
-                        getattr(system, "dof_names", None))
+                        declared_dof_names(system))
 
 
 def receptance(mass, stiffness, damping, omega_rad_s) -> np.ndarray:

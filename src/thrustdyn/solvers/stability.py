@@ -601,7 +601,7 @@ class CondensedMonodromy:
     """
 
     def __init__(self, hb: HarmonicBalance, n_nodes: int = 5):
-        from thrustdyn.solvers.system import nonlinear_dofs
+        from thrustdyn.solvers.system import nonlinear_dofs, reference_position
 
         system = hb.system
         c = nonlinear_dofs(system)
@@ -609,10 +609,8 @@ class CondensedMonodromy:
             raise InputError("nonlinear_dofs", None, "the condensed stability method needs a "
                              "system that declares its nonlinear DOFs")
         n = hb.n_dof
-        if c.min() < 0 or c.max() >= n:
-            raise InputError("nonlinear_dofs", c.tolist(), f"must be DOF indices in [0, {n})")
         self.hb, self.c, self.n = hb, c, n
-        x0 = np.asarray(getattr(system, "reference_position", np.zeros(n)), float).reshape(n)
+        x0 = reference_position(system)
         _, k0, c0 = hb._forces(x0[:, None], np.zeros((n, 1)))
         self.K0, self.C0 = k0[:, :, 0], c0[:, :, 0]
         Minv = np.linalg.inv(hb._M)

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from thrustdyn.errors import ConvergenceError, FilmClosureError, ThrustdynError
-from thrustdyn.solvers.system import MechanicalSystem
+from thrustdyn.solvers.system import MechanicalSystem, force_scale_N, reference_position
 
 FRACTION_TO_BOUNDARY = 0.1
 """Share of each gap a Newton step must leave open."""
@@ -156,10 +156,10 @@ def solve_static(system: MechanicalSystem, x0=None, *, tol: float = 1e-12,
     """
     n = system.n_dof
     if x0 is None:
-        x0 = getattr(system, "reference_position", np.zeros(n))
+        x0 = reference_position(system)
     x = np.array(x0, dtype=float).reshape(n)
     load = np.asarray(system.static_force, dtype=float).reshape(n)
-    scale = max(float(np.linalg.norm(load)), float(getattr(system, "force_scale_N", 0.0)))
+    scale = max(float(np.linalg.norm(load)), force_scale_N(system))
     scale = scale if scale > 0 else 1.0
     g0 = _gaps(system, x)
     if g0.size and not np.all(g0 > 0):

@@ -18,6 +18,8 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
+from thrustdyn.errors import InputError
+
 
 @runtime_checkable
 class MechanicalSystem(Protocol):
@@ -97,15 +99,221 @@ class MechanicalSystem(Protocol):
         ...
 
 
-# Optional members a system may add (the solvers use them when present, never require them):
-#   reference_position (n,)  start of the static-equilibrium Newton (default zeros)
-#   force_scale_N            force level for relative residual tolerances (default |f_ext|, 1 N)
-#   films(x) -> (k, N)       physical film thicknesses, reported as "min film" (default gaps)
-#   internal_force_at_load / static_force_at_load: the LoadControlledSystem extension below.
-#   excitation_cos (n,)      f_cos of the cosine excitation f_cos·cos(ωt) (default zeros)
-#   nonlinear_dofs (c,) int  the DOFs the state-dependent part of f acts on and depends on:
-#                            outside them f is linear (K x + C v, constant matrices); the
-#                            stability solver then uses the condensed method (solvers/stability)
+# -- declared capabilities: the optional members, read in one place ----------------------------
+OPTIONAL_MEMBERS: dict[str, str] = {
+    "reference_position": "(n,) [m]: start of the static-equilibrium Newton (default zeros)",
+    "force_scale_N": "float [N]: force level of relative residual tolerances (default 0: the "
+                     "solvers then take |f_ext|, else 1 N)",
+    "excitation_cos": "(n,) [N]: f_cos of the cosine excitation f_cos·cos(ωt) (default zeros)",
+    "nonlinear_dofs": "(c,) int: the DOFs the state-dependent part of f acts on and depends "
+                      "on; outside them f = K x + C v with constant K, C (default: none "
+                      "declared, every DOF may be nonlinear); lets the stability solver use "
+                      "the condensed method",
+    "films": "films(x) -> (k, N) [m]: physical film thicknesses, reported as 'min film' "
+             "(default: none, the gaps stand in)",
+    "dof_names": "(n,) str: names of the DOFs for outputs (default none)",
+    "static_load_N": "float [N]: the static load that static_force carries, the scale of a "
+                     "load law on a system that is not load-controlled (default 0)",
+    "static_force_at_load": "LoadControlledSystem (below)",
+    "internal_force_at_load": "LoadControlledSystem (below)",
+    "at_load": "LoadControlledSystem (below)",
+}
+"""The optional members of the system contract: name -> meaning, units and default.
+
+A system declares a capability by having the member; the solvers never probe a system
+themselves but read these members through :func:`declared` and the accessors below (one place
+that applies the defaults and checks the values)."""
+
+LOAD_CONTROL_MEMBERS = ("static_force_at_load", "internal_force_at_load", "at_load")
+"""The members of :class:`LoadControlledSystem` beyond :class:`MechanicalSystem`."""
+
+
+def declared(system, name: str):
+    """The optional member ``name`` of a system, or None when the system does not declare it.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Any system of the contract.
+    name : str
+        A key of :data:`OPTIONAL_MEMBERS`.
+
+    Returns
+    -------
+    object or None
+        The member (a bound method for the methods), None if not declared.
+
+    Raises
+    ------
+    KeyError
+        For a name that is not an optional member of the contract (a typo, not a capability).
+    """
+    if name not in OPTIONAL_MEMBERS:
+        raise KeyError(f"{name!r} is not an optional member of the system contract "
+                       f"(solvers/system.py OPTIONAL_MEMBERS)")
+    return getattr(system, name, None)
+
+
+def declared_capabilities(system) -> frozenset[str]:
+    """The optional members (:data:`OPTIONAL_MEMBERS`) a system declares.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Any system of the contract.
+
+    Returns
+    -------
+    frozenset of str
+    """
+    return frozenset(name for name in OPTIONAL_MEMBERS if declared(system, name) is not None)
+
+
+def reference_position(system) -> np.ndarray:
+    """Start of the static Newton [m], shape (n,): ``reference_position`` or zeros.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Any system of the contract.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n,) [m].
+
+    Raises
+    ------
+    InputError
+        If the declared value does not have n entries.
+    """
+    n = int(system.n_dof)
+    value = declared(system, "reference_position")
+    if value is None:
+        return np.zeros(n)
+    x = np.asarray(value, dtype=float)
+    if x.size != n:
+        raise InputError("reference_position", x.shape, f"must have {n} entries (n_dof)")
+    return x.reshape(n)
+
+
+def force_scale_N(system) -> float:
+    """The declared force level of a system [N] (``force_scale_N``), 0 when none.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Any system of the contract.
+
+    Returns
+    -------
+    float
+        [N]; the solvers take max(this, |f_ext|, ...) and 1 N if that is zero.
+    """
+    value = declared(system, "force_scale_N")
+    return 0.0 if value is None else float(value)
+
+
+def static_load_N(system) -> float:
+    """The static load the system's static force carries [N] (``static_load_N``), 0 when none.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Any system of the contract.
+
+    Returns
+    -------
+    float
+        [N].
+    """
+    value = declared(system, "static_load_N")
+    return 0.0 if value is None else float(value)
+
+
+def dof_names(system) -> tuple[str, ...] | None:
+    """The DOF names of a system (``dof_names``), None when it declares none.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Any system of the contract.
+
+    Returns
+    -------
+    tuple of str or None
+        n names.
+
+    Raises
+    ------
+    InputError
+        If the declared names are not n.
+    """
+    value = declared(system, "dof_names")
+    if value is None:
+        return None
+    names = tuple(str(v) for v in value)
+    if len(names) != int(system.n_dof):
+        raise InputError("dof_names", names, f"must name the {system.n_dof} DOFs")
+    return names
+
+
+def has_films(system) -> bool:
+    """Whether a system (or an at-load view) declares ``films(x)``."""
+    return declared(system, "films") is not None
+
+
+def film_thicknesses(system, x: np.ndarray) -> np.ndarray:
+    """Film thicknesses [m] of states x (n, N): ``films(x)``, else the gaps (the default).
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Any system of the contract (or an at-load view of one).
+    x : numpy.ndarray
+        Positions, shape (n, N) [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        (k, N) [m].
+    """
+    films = declared(system, "films")
+    return np.asarray(films(x) if films is not None else system.gaps(x))
+
+
+def is_load_controlled(system) -> bool:
+    """Whether a system is a :class:`LoadControlledSystem` (declares all its members).
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Any system of the contract.
+
+    Returns
+    -------
+    bool
+        True when the system declares every member of :data:`LOAD_CONTROL_MEMBERS`, False when
+        it declares none.
+
+    Raises
+    ------
+    InputError
+        When it declares only some of them (an incomplete load-controlled system).
+    """
+    present = [name for name in LOAD_CONTROL_MEMBERS if declared(system, name) is not None]
+    if present and len(present) != len(LOAD_CONTROL_MEMBERS):
+        missing = [name for name in LOAD_CONTROL_MEMBERS if name not in present]
+        raise InputError("system", type(system).__name__,
+                         f"a load-controlled system needs {', '.join(missing)} as well "
+                         f"(solvers/system.py LoadControlledSystem)")
+    return bool(present)
+
+
+def excitation_sin(system) -> np.ndarray:
+    """The sine excitation vector f_exc [N], shape (n,) (the required ``excitation``)."""
+    n = int(system.n_dof)
+    return np.asarray(system.excitation, dtype=float).reshape(n)
 
 
 def excitation_cos(system) -> np.ndarray:
@@ -123,7 +331,7 @@ def excitation_cos(system) -> np.ndarray:
         default), so f_ext(t) = f_static + f_exc·sin ωt + f_cos·cos ωt.
     """
     n = int(system.n_dof)
-    value = getattr(system, "excitation_cos", None)
+    value = declared(system, "excitation_cos")
     if value is None:
         return np.zeros(n)
     return np.asarray(value, dtype=float).reshape(n)
@@ -142,11 +350,20 @@ def nonlinear_dofs(system) -> np.ndarray | None:
     numpy.ndarray or None
         Sorted unique indices of ``nonlinear_dofs``, or None when the system declares none
         (every DOF may then be nonlinear).
+
+    Raises
+    ------
+    InputError
+        If a declared index is outside [0, n).
     """
-    value = getattr(system, "nonlinear_dofs", None)
+    value = declared(system, "nonlinear_dofs")
     if value is None:
         return None
-    return np.unique(np.asarray(value, dtype=int).ravel())
+    c = np.unique(np.asarray(value, dtype=int).ravel())
+    n = int(system.n_dof)
+    if c.size and (c.min() < 0 or c.max() >= n):
+        raise InputError("nonlinear_dofs", c.tolist(), f"must be DOF indices in [0, {n})")
+    return c
 
 
 @runtime_checkable

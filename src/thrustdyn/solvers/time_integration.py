@@ -31,7 +31,9 @@ from scipy.integrate import solve_ivp
 from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
 from thrustdyn.solvers.linear import linear_modes_at
 from thrustdyn.solvers.static import static_equilibrium
-from thrustdyn.solvers.system import MechanicalSystem, excitation_cos
+from thrustdyn.solvers.system import (
+    MechanicalSystem, excitation_cos, film_thicknesses, has_films, is_load_controlled, static_load_N,
+)
 from thrustdyn.solvers.trapezoidal import trapezoidal_windows
 
 METHODS = ("LSODA", "Radau", "BDF", "DOP853", "RK45", "Trapezoidal")
@@ -380,12 +382,9 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
     fe = np.asarray(system.excitation, float).reshape(n)
     fc = excitation_cos(system)
     fs0 = np.asarray(system.static_force, float).reshape(n)
-    controlled = load_law is not None and hasattr(system, "internal_force_at_load")
-    if controlled and not hasattr(system, "at_load"):
-        raise InputError("system", type(system).__name__, "a load-controlled system needs "
-                         "at_load (its gaps and films at the load: solvers/system.py)")
+    controlled = load_law is not None and is_load_controlled(system)
     if load_law is not None and not controlled:
-        ref = float(getattr(system, "static_load_N", 0.0))
+        ref = static_load_N(system)
         if ref == 0.0 or not np.any(fs0):
             raise InputError("load_law", load_law, "the system is not load-controlled (no "
                              "internal_force_at_load) and has no static force to scale")
@@ -489,7 +488,7 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
         raise ConvergenceError(f"solve_ivp {method}", np.nan, rtol, counter[0], sol.message)
     X, V = sol.y[:n], sol.y[n:]
     loads = (np.array([float(load_law(t)) for t in sol.t]) if load_law is not None
-             else np.full(sol.t.size, float(getattr(system, "static_load_N", 0.0))))
+             else np.full(sol.t.size, static_load_N(system)))
     g, films = _gaps_and_films(system, X, loads if controlled else None)
     return TimeResponse(t_s=sol.t, x_m=X, v_m_s=V, load_N=loads,
                         excitation=np.array([float(exc(t)) for t in sol.t]),
@@ -502,7 +501,7 @@ def _gaps_and_films(system, X, loads=None):
     per sample (loads (N,) [N], a load-controlled system's at_load) or at the system's own."""
     view = system if loads is None else system.at_load(np.asarray(loads, float))
     g = np.asarray(view.gaps(X))
-    films = np.min(view.films(X), axis=0) if hasattr(view, "films") else None
+    films = np.min(film_thicknesses(view, X), axis=0) if has_films(view) else None
     return g, films
 
 
@@ -606,7 +605,7 @@ def _integrate_trapezoidal(system, t_span, y0, exc, exc_cos, load_law, controlle
         Y = sol(t_out)
     X, V = Y[:n], Y[n:]
     loads = (_on_times(load_law, t_out) if load_law is not None
-             else np.full(t_out.size, float(getattr(system, "static_load_N", 0.0))))
+             else np.full(t_out.size, static_load_N(system)))
     g, films = _gaps_and_films(system, X, loads if controlled else None)
     if g.size and not np.all(g > 0):
         k = int(np.argmin(g.min(axis=0)))

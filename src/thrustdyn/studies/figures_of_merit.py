@@ -45,6 +45,7 @@ from typing import Any, Callable
 import numpy as np
 
 from thrustdyn.errors import InputError
+from thrustdyn.solvers.system import film_thicknesses
 from thrustdyn.units import hz_to_rad_s, m_to_um, rad_s_to_hz
 
 
@@ -253,7 +254,7 @@ def _widest(m: PointModels) -> tuple[float, float] | None:
 def _static_min_film_um(m: PointModels) -> float:
     system = m.axial.system
     x = m.equilibrium.reshape(-1, 1)
-    films = system.films(x) if hasattr(system, "films") else system.gaps(x)
+    films = film_thicknesses(system, x)
     return float(m_to_um(np.min(films)))
 
 

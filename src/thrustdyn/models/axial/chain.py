@@ -428,6 +428,17 @@ class AxialChain(LoadControlledChain):
         return self.equilibrium_state
 
     @cached_property
+    def nonlinear_dofs(self) -> np.ndarray:
+        """DOFs the films and cubic springs act on and depend on (solvers/system.py): the
+        collar and pads of every film link and both ends of every cubic spring; outside them
+        the internal force is K·x + C·v (springs, dampers, loaders)."""
+        a = self._assembly
+        cols = set(np.flatnonzero(np.any(a.d != 0, axis=0)).tolist())
+        for ia, _, ib, _, _ in a.cubic:
+            cols.update(i for i in (ia, ib) if i >= 0)
+        return np.array(sorted(cols), dtype=int)
+
+    @cached_property
     def force_scale_N(self) -> float:
         """Force level of the chain [N] (relative tolerances of the solvers)."""
         loads = [abs(v) for v in self.thrust_N.values()] + [abs(v) for v in self.excitation_N.values()]
@@ -471,8 +482,8 @@ class AxialChain(LoadControlledChain):
     def films(self):
         """films(x): all films [m], shape (2·n_films, N): direct x_j, then reverse cl_j − x_j.
 
-        A chain without oil films has no ``films`` attribute (AttributeError), so that callers
-        testing ``hasattr(system, "films")`` treat it like any film-less system.
+        A chain without oil films does not declare ``films`` (AttributeError), so that
+        solvers.system.has_films treats it like any film-less system.
         """
         if not self.film_links:
             raise AttributeError("this chain has no oil-film links")
