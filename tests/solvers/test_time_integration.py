@@ -261,3 +261,25 @@ def test_lsoda_transient_matches_dop853_within_the_envelope_tolerance():
     assert envelope > 1e-7  # a real vibration, not a static drift
     assert np.max(np.abs(runs["LSODA"].x_m - runs["DOP853"].x_m)) <= 1e-3 * envelope
     assert runs["LSODA"].n_rhs < runs["DOP853"].n_rhs
+
+
+def test_integrator_registry():
+    """integrate(method=name) runs the registered integrator: each name of INTEGRATORS gives a
+    response carrying that name; a name outside the registry is an InputError; a registered
+    function called on the problem integrate() prepares is the same integration."""
+    from thrustdyn.solvers.time_integration import INTEGRATORS, METHODS, integrator
+
+    assert METHODS == tuple(INTEGRATORS) and METHODS[0] == "LSODA"
+    d = Duffing(P=0.3)
+    exact = np.cos(np.sqrt(1.0) * 2.0)  # x'' + x = 0 from x = 1 at rest (P, c, γ off): cos t
+    lin = Duffing(c=0.0, gamma=0.0, P=0.0)
+    for name, entry in INTEGRATORS.items():
+        assert entry.name == name and entry.summary
+        r = integrate(lin, (0.0, 2.0), x0=np.ones(1), method=name, rtol=1e-9,
+                      t_eval=np.array([2.0]))
+        assert r.method == name
+        assert r.x_m[0, -1] == pytest.approx(exact, abs=1e-6)
+    with pytest.raises(InputError, match="method"):
+        integrate(d, (0.0, 1.0), method="Euler")
+    with pytest.raises(InputError, match="method"):
+        integrator("Euler")

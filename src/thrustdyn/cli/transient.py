@@ -40,7 +40,7 @@ def transient_method(method: str | None = None) -> tuple[str, float]:
     Parameters
     ----------
     method : str or None
-        One of thrustdyn.solvers.time_integration.METHODS; None: TransientSettings' method.
+        One of thrustdyn.solvers.time_integration.INTEGRATORS; None: TransientSettings' method.
 
     Returns
     -------
@@ -51,29 +51,31 @@ def transient_method(method: str | None = None) -> tuple[str, float]:
     Raises
     ------
     InputError
-        For a method not in METHODS (``--method``).
+        For a method not in INTEGRATORS (``--method``).
     """
     from thrustdyn.errors import InputError
-    from thrustdyn.solvers.time_integration import METHODS
+    from thrustdyn.solvers.time_integration import INTEGRATORS
     from thrustdyn.studies.rig.settings import TransientSettings
 
-    if method is not None and method not in METHODS:
-        raise InputError("--method", method, f"must be one of {', '.join(METHODS)}")
+    if method is not None and method not in INTEGRATORS:
+        raise InputError("--method", method, f"must be one of {', '.join(INTEGRATORS)}")
     settings = TransientSettings() if method is None else TransientSettings(method=method)
     return settings.method, settings.rtol
 
 
 class _TransientCommand(TyperCommand):
-    """The ``transient`` command: its ``--method`` help lists METHODS and the default when
+    """The ``transient`` command: its ``--method`` help lists the integrator registry
+    (INTEGRATORS) and the default when
     the help is shown (the physics is not imported when the CLI starts)."""
 
     def format_help(self, ctx, formatter):
-        from thrustdyn.solvers.time_integration import METHODS
+        from thrustdyn.solvers.time_integration import INTEGRATORS
 
         method, rtol = transient_method()
         for param in self.params:
             if param.name == "method":
-                param.help = (f"Integrator: {', '.join(METHODS)} (default {method}, rtol "
+                param.help = (f"Integrator (the registry): {', '.join(INTEGRATORS)} "
+                              f"(default {method}, rtol "
                               f"{rtol:g}: the rig transient stage's, TransientSettings).")
         return super().format_help(ctx, formatter)
 
@@ -102,7 +104,7 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
     duration_s : float or None
         Simulated time [s] (None: the end of the load law).
     method : str or None
-        Integrator, one of thrustdyn.solvers.time_integration.METHODS (None: the rig
+        Integrator, one of thrustdyn.solvers.time_integration.INTEGRATORS (None: the rig
         transient stage's default, TransientSettings.method); its rtol is the stage's
         default for that method (TransientSettings.RTOL_BY_METHOD).
     points_per_cycle : int
@@ -246,7 +248,7 @@ def register(app: typer.Typer) -> None:
         frequency_Hz: Optional[float] = typer.Option(None, "--frequency-Hz", help="Excitation frequency [Hz] (default: the first undamped linearised natural frequency at the base load)."),
         amplitude_N: Optional[float] = typer.Option(None, "--amplitude-N", help="Excitation amplitude A0 [N]."),
         duration_s: Optional[float] = typer.Option(None, "--duration-s", help="Simulated time [s] (default: end of the load law)."),
-        method: Optional[str] = typer.Option(None, "--method", help="Integrator (thrustdyn.solvers.time_integration.METHODS; default: the rig transient stage's)."),
+        method: Optional[str] = typer.Option(None, "--method", help="Integrator (thrustdyn.solvers.time_integration.INTEGRATORS; default: the rig transient stage's)."),
         points_per_cycle: int = typer.Option(32, "--points-per-cycle", help="Output samples per excitation cycle."),
         positions: int = typer.Option(41, "--positions", help="Collar positions of the bearing curves."),
         isothermal: bool = typer.Option(False, "--isothermal", help="Isothermal pad films (fast)."),

@@ -15,6 +15,8 @@ through the system's LoadControlled methods when it has them (solvers/system.py)
 factor on f_static; the excitation e(t) = a(t)·sin φ(t) (constant sine, or a linear sweep with
 φ = ∫ω dt), and with the system's optional cosine vector f_c (solvers/system.py) e_c(t) =
 a(t)·cos φ(t), the excitation's ``cosine(t)``. A terminal event stops the run with FilmClosureError when a gap would close.
+The integrators are a registry, INTEGRATORS (name -> Integrator, each a function of one
+IntegrationProblem that integrate() prepares); METHODS is its tuple of names.
 A stepped-sine sweep (up, then down, the state carried from step to step) gives the steady
 amplitude per frequency: an independent frequency response for the harmonic-balance results.
 """
@@ -36,13 +38,7 @@ from thrustdyn.solvers.system import (
 )
 from thrustdyn.solvers.trapezoidal import trapezoidal_windows
 
-METHODS = ("LSODA", "Radau", "BDF", "DOP853", "RK45", "Trapezoidal")
-"""Methods of :func:`integrate`: solve_ivp's LSODA (the default; Adams switching to BDF as the
-film modes make the problem stiff), Radau, BDF, DOP853 and RK45, and "Trapezoidal" (the
-trapezoidal rule over windows of steps, each solved at once by Newton on the vectorised force
-laws, with Richardson error control and extrapolation: solvers/trapezoidal.py)."""
-IMPLICIT_METHODS = ("LSODA", "Radau", "BDF", "Trapezoidal")
-"""Stiff-capable methods, given the analytic Jacobian of the state equation (df/dx, df/dv)."""
+# METHODS, IMPLICIT_METHODS: defined after the registry INTEGRATORS (end of the module).
 
 
 @dataclass(frozen=True)
@@ -227,7 +223,7 @@ class TimeResponse:
         Right-hand-side evaluations (Trapezoidal: samples evaluated, a window's in one
         vectorised call).
     method : str
-        The method (METHODS).
+        The integrator's name (a key of INTEGRATORS).
     min_film_m : numpy.ndarray or None
         Smallest film at each time [m] (``system.films`` if any, else the gaps).
     """
@@ -311,12 +307,6 @@ def cycle_envelope(t, x, period_s, detrend: bool = True):
     return np.array(mids), np.array(p2p)
 
 
-def _checked_method(method):
-    if method not in METHODS:
-        raise InputError("method", method, f"must be one of {METHODS}")
-    return method
-
-
 def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation: Callable | None = None,
               load_law: Callable | None = None, x0: np.ndarray | None = None,
               v0: np.ndarray | None = None, t_eval: np.ndarray | None = None,
@@ -346,7 +336,7 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
     t_eval : numpy.ndarray, optional
         Output times [s].
     method : str
-        One of METHODS ('LSODA', 'DOP853', 'Trapezoidal', ...).
+        A registered integrator (:data:`INTEGRATORS`: 'LSODA', 'DOP853', 'Trapezoidal', ...).
     rtol : float
         Relative tolerance (solve_ivp: of the local error per step; Trapezoidal: of the
         estimated error of its order-2 solution over a window, against each component's
@@ -372,7 +362,7 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
     ConvergenceError
         If the integrator fails.
     """
-    _checked_method(method)
+    chosen = integrator(method)
     t0, t1 = (float(v) for v in t_span)
     if not t1 > t0:
         raise InputError("t_span", t_span, "end must exceed start")
@@ -383,6 +373,7 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
     fc = excitation_cos(system)
     fs0 = np.asarray(system.static_force, float).reshape(n)
     controlled = load_law is not None and is_load_controlled(system)
+    ref = 1.0
     if load_law is not None and not controlled:
         ref = static_load_N(system)
         if ref == 0.0 or not np.any(fs0):
@@ -398,102 +389,234 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
     if x0 is None:
         x0 = static_equilibrium(system)
     v0 = np.zeros(n) if v0 is None else np.asarray(v0, float)
-    counter = [0]
-
-    def rhs(t, y):
-        counter[0] += 1
-        if progress is not None:
-            progress(t)
-        x, v = y[:n, None], y[n:, None]
-        if controlled:
-            L = float(load_law(t))
-            rate = float(load_law.rate(t)) if hasattr(load_law, "rate") else 0.0
-            f, _, _ = system.internal_force_at_load(x, v, L, rate)
-            fs = system.static_force_at_load(L)
-        else:
-            f, _, _ = system.internal_force(x, v)
-            fs = fs0 * (float(load_law(t)) / ref if load_law is not None else 1.0)
-        fx = fe * float(exc(t))
-        if exc_cos is not None:
-            fx = fx + fc * float(exc_cos(t))
-        a = Minv @ (fs + fx - f[:, 0])
-        return np.concatenate([y[n:], a])
-
-    def jac(t, y):
-        x, v = y[:n, None], y[n:, None]
-        if controlled:
-            L = float(load_law(t))
-            rate = float(load_law.rate(t)) if hasattr(load_law, "rate") else 0.0
-            _, dfdx, dfdv = system.internal_force_at_load(x, v, L, rate)
-        else:
-            _, dfdx, dfdv = system.internal_force(x, v)
-        out = np.zeros((2 * n, 2 * n))
-        out[:n, n:] = np.eye(n)
-        out[n:, :n] = -Minv @ dfdx[:, :, 0]
-        out[n:, n:] = -Minv @ dfdv[:, :, 0]
-        return out
-
-    held_at = {}  # the last load's view: a hold or a constant stretch reuses it
-
-    def gaps_at(t, x):
-        """The gaps at states x (n, N) at time t [s]: at the load then (a loader moves a
-        housing), else the system's."""
-        if controlled:
-            L = float(load_law(t))
-            if held_at.get("load") != L:
-                held_at.update(load=L, view=system.at_load(L))
-            return np.asarray(held_at["view"].gaps(x))
-        return np.asarray(system.gaps(x))
-
-    def gap_event(t, y):
-        g = gaps_at(t, y[:n, None])
-        return float(g.min()) if g.size else 1.0
-
-    gap_event.terminal = True
-    gap_event.direction = -1
-    if gap_event(t0, np.concatenate([x0, v0])) <= 0:
-        raise FilmClosureError("initial min film [m]", gap_event(t0, np.concatenate([x0, v0])), 0.0)
+    y0 = np.concatenate([np.asarray(x0, float).reshape(n), v0.reshape(n)])
+    gap0 = _min_gap_at(system, load_law, controlled, t0, y0[:n, None])
+    if gap0 <= 0:
+        raise FilmClosureError("initial min film [m]", gap0, 0.0)
     lam = np.abs(linear_modes_at(system, x0).eigenvalues)
     first_step = min(2 * np.pi / (8 * lam.max()), t1 - t0) if lam.max() > 0 else None
     if first_step is not None and max_step < first_step:
         first_step = max_step
     if atol is None:
-        g = gaps_at(t0, np.asarray(x0, float).reshape(n, 1))
-        length = float(g.min()) if g.size else max(1.0, float(np.abs(x0).max()))
+        length = gap0 if np.isfinite(gap0) else max(1.0, float(np.abs(x0).max()))
         atol = 1e-9 * length
-    if method == "Trapezoidal":
-        if t_eval is not None and np.size(t_eval) and not (
-                np.min(t_eval) >= t0 and np.max(t_eval) <= t1):
-            raise InputError("t_eval", (float(np.min(t_eval)), float(np.max(t_eval))),
-                             f"must lie within t_span ({t0:g}, {t1:g})")
-        return _integrate_trapezoidal(
-            system, (t0, t1), np.concatenate([x0, v0]), exc, exc_cos, load_law, controlled,
-            fs0 / ref if load_law is not None and not controlled else fs0, Minv, fe, fc, t_eval,
-            rtol, atol, first_step if first_step is not None else (t1 - t0) / 64, max_step,
-            progress)
-    try:
-        sol = solve_ivp(rhs, (t0, t1), np.concatenate([x0, v0]), method=method, t_eval=t_eval,
-                        rtol=rtol, atol=atol, events=gap_event, max_step=max_step,
-                        first_step=first_step,
-                        **({"jac": jac} if method in IMPLICIT_METHODS else {}))
-    except FilmClosureError:
-        raise
-    except (ValueError, ArithmeticError) as error:  # a law refused a position
-        raise FilmClosureError("time integration", str(error), None,
-                               "a film left the law's range during the integration") from None
-    if sol.status == 1:
-        raise FilmClosureError("min film [m]", 0.0, 0.0,
-                               f"a film closes at t = {sol.t_events[0][0]:.6g} s")
-    if sol.status != 0:
-        raise ConvergenceError(f"solve_ivp {method}", np.nan, rtol, counter[0], sol.message)
-    X, V = sol.y[:n], sol.y[n:]
-    loads = (np.array([float(load_law(t)) for t in sol.t]) if load_law is not None
-             else np.full(sol.t.size, static_load_N(system)))
-    g, films = _gaps_and_films(system, X, loads if controlled else None)
-    return TimeResponse(t_s=sol.t, x_m=X, v_m_s=V, load_N=loads,
-                        excitation=np.array([float(exc(t)) for t in sol.t]),
-                        min_gap_m=g.min(axis=0) if g.size else np.full(sol.t.size, np.inf),
-                        n_rhs=counter[0], method=method, min_film_m=films)
+    problem = IntegrationProblem(
+        system=system, t_span=(t0, t1), y0=y0, excitation=exc, excitation_cos=exc_cos,
+        load_law=load_law, load_controlled=controlled,
+        static_force_N=fs0, static_load_scale_N=ref,
+        mass_inverse=Minv, excitation_N=fe, excitation_cos_N=fc,
+        t_eval=None if t_eval is None else np.asarray(t_eval, float), rtol=rtol, atol=atol,
+        first_step=first_step, max_step=max_step, progress=progress)
+    return chosen.function(problem)
+
+
+@dataclass(frozen=True)
+class IntegrationProblem:
+    """What every integrator of :data:`INTEGRATORS` takes: the state equation
+    M·x'' + f(x, x') = f_s(t) + f_e·e(t) + f_c·e_c(t) prepared by :func:`integrate`.
+
+    Attributes
+    ----------
+    system : MechanicalSystem
+        The system (a LoadControlledSystem when ``load_controlled``).
+    t_span : tuple of float
+        (t0, t1) [s].
+    y0 : numpy.ndarray
+        Start state (x [m], v [m/s]), shape (2n,).
+    excitation : callable
+        e(t) [-], the factor on f_e.
+    excitation_cos : callable or None
+        e_c(t) [-], the factor on f_c (None: no cosine excitation).
+    load_law : callable or None
+        Static load [N] vs t [s].
+    load_controlled : bool
+        The load law drives the system's ``*_at_load`` members.
+    static_force_N : numpy.ndarray
+        f_s [N] (n,).
+    static_load_scale_N : float
+        The static load f_s carries [N] when a load law scales it (f_s·load(t)/this, a
+        system that is not load-controlled), else 1.
+    mass_inverse : numpy.ndarray
+        M⁻¹ [1/kg], (n, n).
+    excitation_N, excitation_cos_N : numpy.ndarray
+        f_e, f_c [N], (n,).
+    t_eval : numpy.ndarray or None
+        Output times [s] (None: the integrator's own steps).
+    rtol : float
+        Relative tolerance [-].
+    atol : float
+        Absolute tolerance [m, m/s].
+    first_step : float or None
+        First step [s] (None: the integrator's choice).
+    max_step : float
+        Largest step [s].
+    progress : callable or None
+        Called with the simulated time [s].
+    """
+
+    system: object
+    t_span: tuple[float, float]
+    y0: np.ndarray
+    excitation: Callable
+    excitation_cos: Callable | None
+    load_law: Callable | None
+    load_controlled: bool
+    static_force_N: np.ndarray
+    static_load_scale_N: float
+    mass_inverse: np.ndarray
+    excitation_N: np.ndarray
+    excitation_cos_N: np.ndarray
+    t_eval: np.ndarray | None
+    rtol: float
+    atol: float
+    first_step: float | None
+    max_step: float
+    progress: Callable[[float], None] | None
+
+
+@dataclass(frozen=True)
+class Integrator:
+    """An entry of the integrator registry :data:`INTEGRATORS`.
+
+    Attributes
+    ----------
+    name : str
+        The ``method`` of :func:`integrate` (and of the CLI's ``--method``).
+    function : callable
+        function(problem: IntegrationProblem) -> TimeResponse.
+    uses_jacobian : bool
+        Whether it takes the analytic Jacobian of the state equation (stiff-capable).
+    summary : str
+        One line for the help texts.
+    """
+
+    name: str
+    function: Callable[[IntegrationProblem], "TimeResponse"]
+    uses_jacobian: bool
+    summary: str
+
+
+def integrator(method: str) -> Integrator:
+    """The registered integrator of that name.
+
+    Parameters
+    ----------
+    method : str
+        A key of :data:`INTEGRATORS`.
+
+    Returns
+    -------
+    Integrator
+
+    Raises
+    ------
+    InputError
+        For a name that is not registered (field ``method``).
+    """
+    if method not in INTEGRATORS:
+        raise InputError("method", method, f"must be one of {METHODS}")
+    return INTEGRATORS[method]
+
+
+def _min_gap_at(system, load_law, controlled, t, x, held_at=None) -> float:
+    """The smallest gap of states x (n, N) at time t [s]: at the load then (a loader moves a
+    housing), else the system's; inf without gaps. held_at caches the last load's view."""
+    if controlled:
+        L = float(load_law(t))
+        if held_at is None:
+            view = system.at_load(L)
+        else:
+            if held_at.get("load") != L:
+                held_at.update(load=L, view=system.at_load(L))
+            view = held_at["view"]
+        g = np.asarray(view.gaps(x))
+    else:
+        g = np.asarray(system.gaps(x))
+    return float(g.min()) if g.size else np.inf
+
+
+def _solve_ivp_integrator(name: str) -> Callable[[IntegrationProblem], "TimeResponse"]:
+    """The integrator running scipy's solve_ivp with that method (the analytic Jacobian for the
+    implicit ones), a terminal event where a gap closes."""
+    implicit = name in ("LSODA", "Radau", "BDF")
+
+    def run(problem: IntegrationProblem) -> "TimeResponse":
+        p = problem
+        system, load_law, controlled = p.system, p.load_law, p.load_controlled
+        n = system.n_dof
+        Minv, fe, fc, fs0 = p.mass_inverse, p.excitation_N, p.excitation_cos_N, p.static_force_N
+        ref = p.static_load_scale_N
+        exc, exc_cos, progress = p.excitation, p.excitation_cos, p.progress
+        counter = [0]
+
+        def rhs(t, y):
+            counter[0] += 1
+            if progress is not None:
+                progress(t)
+            x, v = y[:n, None], y[n:, None]
+            if controlled:
+                L = float(load_law(t))
+                rate = float(load_law.rate(t)) if hasattr(load_law, "rate") else 0.0
+                f, _, _ = system.internal_force_at_load(x, v, L, rate)
+                fs = system.static_force_at_load(L)
+            else:
+                f, _, _ = system.internal_force(x, v)
+                fs = fs0 * (float(load_law(t)) / ref if load_law is not None else 1.0)
+            fx = fe * float(exc(t))
+            if exc_cos is not None:
+                fx = fx + fc * float(exc_cos(t))
+            a = Minv @ (fs + fx - f[:, 0])
+            return np.concatenate([y[n:], a])
+
+        def jac(t, y):
+            x, v = y[:n, None], y[n:, None]
+            if controlled:
+                L = float(load_law(t))
+                rate = float(load_law.rate(t)) if hasattr(load_law, "rate") else 0.0
+                _, dfdx, dfdv = system.internal_force_at_load(x, v, L, rate)
+            else:
+                _, dfdx, dfdv = system.internal_force(x, v)
+            out = np.zeros((2 * n, 2 * n))
+            out[:n, n:] = np.eye(n)
+            out[n:, :n] = -Minv @ dfdx[:, :, 0]
+            out[n:, n:] = -Minv @ dfdv[:, :, 0]
+            return out
+
+        held_at = {}  # the last load's view: a hold or a constant stretch reuses it
+
+        def gap_event(t, y):
+            g = _min_gap_at(system, load_law, controlled, t, y[:n, None], held_at)
+            return g if np.isfinite(g) else 1.0
+
+        gap_event.terminal = True
+        gap_event.direction = -1
+        rtol = p.rtol
+        try:
+            sol = solve_ivp(rhs, p.t_span, p.y0, method=name, t_eval=p.t_eval,
+                            rtol=rtol, atol=p.atol, events=gap_event, max_step=p.max_step,
+                            first_step=p.first_step, **({"jac": jac} if implicit else {}))
+        except FilmClosureError:
+            raise
+        except (ValueError, ArithmeticError) as error:  # a law refused a position
+            raise FilmClosureError("time integration", str(error), None,
+                                   "a film left the law's range during the integration") from None
+        if sol.status == 1:
+            raise FilmClosureError("min film [m]", 0.0, 0.0,
+                                   f"a film closes at t = {sol.t_events[0][0]:.6g} s")
+        if sol.status != 0:
+            raise ConvergenceError(f"solve_ivp {name}", np.nan, rtol, counter[0], sol.message)
+        X, V = sol.y[:n], sol.y[n:]
+        loads = (np.array([float(load_law(t)) for t in sol.t]) if load_law is not None
+                 else np.full(sol.t.size, static_load_N(system)))
+        g, films = _gaps_and_films(system, X, loads if controlled else None)
+        return TimeResponse(t_s=sol.t, x_m=X, v_m_s=V, load_N=loads,
+                            excitation=np.array([float(exc(t)) for t in sol.t]),
+                            min_gap_m=g.min(axis=0) if g.size else np.full(sol.t.size, np.inf),
+                            n_rhs=counter[0], method=name, min_film_m=films)
+
+    run.__name__ = run.__qualname__ = f"integrate_{name.lower()}"
+    run.__doc__ = f"solve_ivp method {name!r} on an IntegrationProblem -> TimeResponse."
+    return run
 
 
 def _gaps_and_films(system, X, loads=None):
@@ -552,11 +675,23 @@ def _margin(view):
     return margin
 
 
-def _integrate_trapezoidal(system, t_span, y0, exc, exc_cos, load_law, controlled, fs0, Minv, fe,
-                           fc, t_eval, rtol, atol, first_step, max_step, progress):
-    """integrate() with method "Trapezoidal": the state equation on windows of samples
-    (solvers/trapezoidal.py), the time laws evaluated once per window grid; fs0 is f_static
-    per newton of load [N/N] when the load law scales it."""
+def _integrate_trapezoidal(problem: IntegrationProblem) -> TimeResponse:
+    """The integrator "Trapezoidal": the state equation on windows of samples
+    (solvers/trapezoidal.py), the time laws evaluated once per window grid."""
+    p = problem
+    system, t_span, y0 = p.system, p.t_span, p.y0
+    exc, exc_cos, load_law, controlled = p.excitation, p.excitation_cos, p.load_law, p.load_controlled
+    Minv, fe, fc, t_eval = p.mass_inverse, p.excitation_N, p.excitation_cos_N, p.t_eval
+    rtol, atol, max_step, progress = p.rtol, p.atol, p.max_step, p.progress
+    t0, t1 = t_span
+    first_step = p.first_step if p.first_step is not None else (t1 - t0) / 64
+    if t_eval is not None and np.size(t_eval) and not (
+            np.min(t_eval) >= t0 and np.max(t_eval) <= t1):
+        raise InputError("t_eval", (float(np.min(t_eval)), float(np.max(t_eval))),
+                         f"must lie within t_span ({t0:g}, {t1:g})")
+    # f_static per newton of load [N/N] when the load law scales it
+    fs0 = (p.static_force_N / p.static_load_scale_N if load_law is not None and not controlled
+           else p.static_force_N)
     n = system.n_dof
     eye = np.eye(n)[:, :, None]
 
@@ -754,3 +889,30 @@ def stepped_sine(system: MechanicalSystem, omegas, settle_cycles: int = 30, meas
         down.append(a), cycles.append(c)
         n_rhs += nr
     return SteppedSine(w, np.array(up), w[::-1].copy(), np.array(down), np.array(cycles), n_rhs)
+
+
+INTEGRATORS: dict[str, Integrator] = {
+    entry.name: entry for entry in (
+        Integrator("LSODA", _solve_ivp_integrator("LSODA"), True,
+                   "solve_ivp LSODA: Adams switching to BDF where the film modes make it stiff"),
+        Integrator("Radau", _solve_ivp_integrator("Radau"), True, "solve_ivp Radau IIA (order 5)"),
+        Integrator("BDF", _solve_ivp_integrator("BDF"), True, "solve_ivp BDF (orders 1-5)"),
+        Integrator("DOP853", _solve_ivp_integrator("DOP853"), False,
+                   "solve_ivp explicit Runge-Kutta 8(5,3)"),
+        Integrator("RK45", _solve_ivp_integrator("RK45"), False,
+                   "solve_ivp explicit Runge-Kutta 5(4)"),
+        Integrator("Trapezoidal", _integrate_trapezoidal, True,
+                   "trapezoidal rule over windows of steps, one Newton per window on the "
+                   "vectorised force laws, Richardson error control (solvers/trapezoidal.py)"),
+    )
+}
+"""The integrator registry: name (the ``method`` of :func:`integrate`, the CLI's ``--method``)
+-> :class:`Integrator`, each a function of one :class:`IntegrationProblem` giving a
+:class:`TimeResponse`. The implicit ones take the analytic Jacobian of the state equation
+(df/dx, df/dv); the explicit Runge-Kutta ones are held to the fast film time scale."""
+
+METHODS = tuple(INTEGRATORS)
+"""The registered integrator names (:data:`INTEGRATORS`), LSODA the default."""
+
+IMPLICIT_METHODS = tuple(name for name, entry in INTEGRATORS.items() if entry.uses_jacobian)
+"""Stiff-capable integrators, given the analytic Jacobian of the state equation."""

@@ -248,7 +248,7 @@ class TransientSettings(_Strict):
     tail_s : float
         Time at 0 kN after the ramp down [s].
     method : str
-        Integrator (thrustdyn.solvers.time_integration.METHODS): "Trapezoidal" (default;
+        Integrator (thrustdyn.solvers.time_integration.INTEGRATORS): "Trapezoidal" (default;
         trapezoidal rule over windows solved at once on the vectorised force laws, Richardson
         error control) or a solve_ivp method (LSODA, Radau, BDF, DOP853, RK45).
     rtol : float
@@ -270,7 +270,7 @@ class TransientSettings(_Strict):
     ramp_down_s: float = Field(0.15, gt=0)
     tail_s: float = Field(0.02, ge=0, description="At 0 kN after the ramp down")
     method: str = Field("Trapezoidal", description="Trapezoidal, LSODA, Radau, BDF, DOP853 or "
-                        "RK45 (thrustdyn.solvers.time_integration.METHODS)")
+                        "RK45 (thrustdyn.solvers.time_integration.INTEGRATORS)")
     rtol: float = Field(1e-6, gt=0, lt=1e-2, description="Relative tolerance; default per "
                         "method (RTOL_BY_METHOD)")
     points_per_cycle: int = Field(32, ge=8, description="Stored samples per excitation cycle")
@@ -397,11 +397,11 @@ def rig_settings(case: Case, quick: bool = False) -> RigSettings:
     settings = validated(dict(case.studies))  # the user's table is checked even with quick
     if quick:
         settings = validated(_merge(dict(case.studies), QUICK_SETTINGS))
-    from thrustdyn.solvers.time_integration import METHODS
+    from thrustdyn.solvers.time_integration import INTEGRATORS
 
-    if settings.transient.method not in METHODS:
+    if settings.transient.method not in INTEGRATORS:
         raise InputError("studies.transient.method", settings.transient.method,
-                         f"must be one of {METHODS}")
+                         f"must be one of {tuple(INTEGRATORS)}")
     cs = settings.coupled
     if cs.speed_max_rpm < cs.speed_min_rpm:
         raise InputError("studies.coupled.speed_max_rpm", cs.speed_max_rpm,
