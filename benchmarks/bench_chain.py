@@ -83,8 +83,8 @@ def _grid_sweep_cost(system, band_Hz, n_grid=41, repeats=5):
         q, out = None, []
         for w in omegas:
             sol = solve_hb(system, w, harmonics=7, q0=q)
-            q = sol.coefficients.ravel()
-            out.append(sol.amplitude[0])
+            q = sol.coefficients_m.ravel()
+            out.append(sol.amplitude_m[0])
         best = min(best, time.process_time() - t)
         amps = np.array(out)
     return best, amps

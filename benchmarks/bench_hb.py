@@ -69,7 +69,7 @@ def hb_on_load_grid(system, omega, loads, harmonics=7):
         _, Jq, _, _ = hb.residual(q, omega)
         signs.append(np.linalg.slogdet(Jq)[0])
         stable.append(is_stable(floquet_multipliers_hill(hb, q, omega)))
-        p2p.append(2.0 * float(make_solution(hb, q, omega, rel, it).amplitude[0]))
+        p2p.append(2.0 * float(make_solution(hb, q, omega, rel, it).amplitude_m[0]))
     folds = int(np.sum(np.diff(np.sign(signs)) != 0))
     return np.array(p2p), np.array(stable), folds
 
@@ -219,8 +219,8 @@ def run() -> list[dict]:
 
     hb_grid, hb_cpu = _best_cpu(hb_on_grid, 3)
     ss, ti_cpu = _best_cpu(ti_on_grid, 3)
-    worst = max(min((abs(a - b) / b for b in hb), default=np.inf) for up_down in (ss.amplitude_up[:, 0],
-                ss.amplitude_down[::-1, 0]) for a, hb in zip(up_down, hb_grid))
+    worst = max(min((abs(a - b) / b for b in hb), default=np.inf) for up_down in (ss.amplitude_up_m[:, 0],
+                ss.amplitude_down_m[::-1, 0]) for a, hb in zip(up_down, hb_grid))
     rows.append(dict(name="time integration / HB, the same 23-frequency amplitudes, CPU ratio",
                      value=ti_cpu / hb_cpu, unit="x", target="(paper 10)", cpu_s=ti_cpu + hb_cpu,
                      note=f"TI stepped sine up+down {ti_cpu:.2f} s CPU ({ss.n_rhs} RHS, "
@@ -238,7 +238,7 @@ def run() -> list[dict]:
                      note=f"{rb.n_points} points, {len(rb.folds)} folds; Python force law"))
     f = rb.folds[1]
     t0 = time.perf_counter()
-    fc = fold_curve(model.with_static_load, 2000.0, f.omega_rad_s, f.coefficients, (0.0, 2e4),
+    fc = fold_curve(model.with_static_load, 2000.0, f.omega_rad_s, f.coefficients_m, (0.0, 2e4),
                     harmonics=7, n_samples=rb.n_samples, direction=1)
     t_fc = time.perf_counter() - t0
     rows.append(dict(name="fold curve in the static load (to the cusp and back), per point",
@@ -248,11 +248,11 @@ def run() -> list[dict]:
 
     r1 = frequency_response(Duffing(), band, harmonics=1)
     rows.append(dict(name="H=1 peak amplitude error vs closed form 2.841625",
-                     value=abs(r1.peak.amplitude - 2.841625), unit="", target="<= 1e-6",
+                     value=abs(r1.peak.amplitude_m - 2.841625), unit="", target="<= 1e-6",
                      note=f"peak at {r1.peak.omega_rad_s:.7f} (1.266634); jump-up fold "
                           f"{r1.folds[1].omega_rad_s:.7f} (1.115586)"))
     rh = {H: frequency_response(Duffing(), band, harmonics=H, stability=False) for H in (5, 7, 9)}
-    pk = {H: r.peak.amplitude for H, r in rh.items()}
+    pk = {H: r.peak.amplitude_m for H, r in rh.items()}
     rows.append(dict(name="H-convergence of the Duffing peak, |a(9) − a(7)|",
                      value=abs(pk[9] - pk[7]), unit="", target="<< |a(7) − a(5)|",
                      note=f"a(5) = {pk[5]:.8f}, a(7) = {pk[7]:.8f}, a(9) = {pk[9]:.8f}; largest "

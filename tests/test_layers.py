@@ -37,9 +37,11 @@ ALLOWED: dict[str, frozenset[str]] = {
     "solvers": FLOOR,
     "parameter_sets": frozenset({"errors", "units"}),
     "case": FLOOR | {"lubricant", "pad", "bearing", "models", "solvers", "parameter_sets"},
+    "plots": FLOOR | {"lubricant", "pad", "bearing", "models", "solvers"},
 }
-"""Layer -> the layers its modules may import (besides their own). Layers not listed (io,
-studies, plots, cli) may import anything."""
+"""Layer -> the layers its modules may import (besides their own). The plots draw results (the
+physics' and the solvers' result classes, read back with their from_dataset), never the
+studies or the CLI. Layers not listed (io, studies, cli) may import anything."""
 
 
 def layer_of(module: str) -> str:
@@ -108,6 +110,10 @@ def test_physics_and_solvers_never_import_the_upper_layers():
     assert ALLOWED["parameter_sets"] == {"errors", "units"}
 
 
+def test_plots_never_import_the_studies_or_the_cli():
+    assert not ALLOWED["plots"] & {"studies", "cli", "io", "case", "parameter_sets"}
+
+
 def _write(root: Path, rel: str, text: str) -> None:
     path = root / rel
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -127,11 +133,13 @@ def test_the_checker_finds_upward_imports(tmp_path):
     _write(root, "solvers/newton.py", "import thrustdyn.models.axial\n")
     _write(root, "parameter_sets/__init__.py", "from thrustdyn.netcdf import save_dataset\n")
     _write(root, "studies/x.py", "from thrustdyn.cli import main\n")  # on top: unrestricted
+    _write(root, "plots/x.py", "from thrustdyn.studies.rig import points\n")
     bad = layer_violations(root)
     assert bad == [
         "thrustdyn/bearing/__init__.py:1: bearing imports thrustdyn.parameter_sets",
         "thrustdyn/pad/solver.py:5: pad imports thrustdyn.bearing",
         "thrustdyn/parameter_sets/__init__.py:1: parameter_sets imports thrustdyn.netcdf",
+        "thrustdyn/plots/x.py:1: plots imports thrustdyn.studies.rig",
         "thrustdyn/solvers/newton.py:1: solvers imports thrustdyn.models.axial",
     ]
 

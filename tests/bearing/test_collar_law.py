@@ -190,3 +190,15 @@ def test_collar_film_law_is_a_collar_law(iso):
     assert not isinstance(_ForcesOnly(), CollarLaw)
     K, C = law.linear_coefficients(law.zero_force_position())
     assert K.shape == C.shape == (3, 3)
+
+
+def test_collar_coefficients_read_back_from_netcdf(tmp_path):
+    from support.round_trip import assert_same_result, round_trip
+    from thrustdyn.bearing.collar_law import CollarCoefficients
+
+    rng = np.random.default_rng(3)
+    c = CollarCoefficients(frequency_rad_s=np.array([0.0, 100.0, 900.0]),
+                           stiffness_N_m=rng.normal(size=(3, 3, 3)) * 1e9,
+                           damping_N_s_m=rng.normal(size=(3, 3, 3)) * 1e5,
+                           x_m=1.3e-4, tilt_rad=(1e-4, -2e-4))
+    assert_same_result(c, round_trip(c, tmp_path))

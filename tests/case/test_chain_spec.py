@@ -57,8 +57,8 @@ def test_rigid_chain_reproduces_the_one_mass_model(mode):
     for f_hz in (120.0, 200.0):
         w = 2 * np.pi * f_hz
         s1, s2 = solve_hb(chain, w, harmonics=5), solve_hb(one, w, harmonics=5)
-        np.testing.assert_allclose(s1.coefficients, s2.coefficients, rtol=1e-8,
-                                   atol=1e-9 * np.abs(s2.coefficients[1:]).max())
+        np.testing.assert_allclose(s1.coefficients_m, s2.coefficients_m, rtol=1e-8,
+                                   atol=1e-9 * np.abs(s2.coefficients_m[1:]).max())
 
 
 def test_preset_rig_chain_is_three_dof_and_the_loader_carries_the_load():
@@ -213,7 +213,7 @@ def test_one_film_on_rigid_ground_reproduces_the_one_mass_frequency_response_and
     assert r2.n_points == r1.n_points
     np.testing.assert_array_equal(r2.stable, r1.stable)
     np.testing.assert_allclose(r2.omega_rad_s, r1.omega_rad_s, rtol=1e-7)
-    np.testing.assert_allclose(r2.amplitude, r1.amplitude, rtol=0, atol=1e-7 * r1.amplitude.max())
+    np.testing.assert_allclose(r2.amplitude_m, r1.amplitude_m, rtol=0, atol=1e-7 * r1.amplitude_m.max())
     np.testing.assert_allclose([f.omega_rad_s for f in r2.folds],
                                [f.omega_rad_s for f in r1.folds], rtol=1e-9)
     np.testing.assert_allclose(r2.bistable_intervals, r1.bistable_intervals, rtol=1e-9)

@@ -109,13 +109,13 @@ def test_bistable_boundary_of_a_lightly_damped_model():
     f_down, f_up = r.folds
     assert [f["kind"] for f in rs["folds"]] == ["jump-down", "jump-up"]
     assert rs["folds"][0]["frequency_Hz"] == pytest.approx(f_down.omega_rad_s / (2 * np.pi), rel=1e-12)
-    assert rs["folds"][1]["amplitude_um"] == pytest.approx(f_up.amplitude[0] * 1e6, rel=1e-12)
+    assert rs["folds"][1]["amplitude_um"] == pytest.approx(f_up.amplitude_m[0] * 1e6, rel=1e-12)
     (lo, hi), = rs["bistable_intervals_Hz"]
     assert lo == pytest.approx(f_up.omega_rad_s / (2 * np.pi), rel=1e-12)
     assert hi == pytest.approx(f_down.omega_rad_s / (2 * np.pi), rel=1e-12)
     assert not rs["peak"]["at_range_end"] and not rs["all_stable"]
     # the peak is refined between points: at least the largest point, close to it
-    assert 0 <= rs["peak"]["amplitude_um"] - r.amplitude.max() * 1e6 < 1e-3 * rs["peak"]["amplitude_um"]
+    assert 0 <= rs["peak"]["amplitude_um"] - r.amplitude_m.max() * 1e6 < 1e-3 * rs["peak"]["amplitude_um"]
     assert json.loads(json.dumps(rs)) == rs  # JSON-able as it is
     curves, info = bistable_boundary(cs, r, 20.0, band)
     assert info["computed"] and info["success"]

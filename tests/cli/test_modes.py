@@ -187,7 +187,7 @@ def test_frf_takes_the_chain_of_the_case_file(chain_case, analytic_laws, tmp_pat
     assert rs["success"] and rs["n_points"] == r.n_points
     assert rs["peak"]["frequency_Hz"] == pytest.approx(r.peak.omega_rad_s / (2 * math.pi),
                                                        rel=1e-9)
-    assert rs["peak"]["amplitude_um"] == pytest.approx(r.peak.amplitude * 1e6, rel=1e-9)
+    assert rs["peak"]["amplitude_um"] == pytest.approx(r.peak.amplitude_m * 1e6, rel=1e-9)
     from thrustdyn.netcdf import load_dataset
 
     assert load_dataset(tmp_path / "out" / "frf.nc").attrs["model"] == "chain"
@@ -209,7 +209,7 @@ def test_transient_takes_the_chain_of_the_case_file(chain_case, analytic_laws):
     assert data["model"] == "chain" and data["load_law_kN"]["level"] == 6.0
     chain = _case_chain(chain_case, analytic_laws)
     sol = solve_hb(chain, 2 * math.pi * 250.0, harmonics=5)
-    p2p = 2 * sol.amplitude[0] * 1e6
+    p2p = 2 * sol.amplitude_m[0] * 1e6
     assert data["final_peak_to_peak_um"] == pytest.approx(p2p, rel=5e-3)
     assert data["max_peak_to_peak_um"] > data["final_peak_to_peak_um"]
     assert np.isfinite(data["min_film_um"]) and data["min_film_um"] > 0

@@ -28,7 +28,7 @@ def test_branches_folds_and_bistable_interval_are_marked(frf):
     fig = plot_frequency_response(r, scale=1.0, unit="m")
     ax = fig.axes[0]
     lines = _data_lines(ax)
-    f, a = r.frequency_Hz, r.amplitude[:, 0]
+    f, a = r.frequency_Hz, r.amplitude_m[:, 0]
     solid = [ln for ln in lines if ln.get_linestyle() == "-"]
     dashed = [ln for ln in lines if ln.get_linestyle() == "--"]
     marks = [ln for ln in lines if ln.get_marker() == "o"]
@@ -44,7 +44,7 @@ def test_branches_folds_and_bistable_interval_are_marked(frf):
     # the folds: one marker each at (ω_fold, a_fold)
     np.testing.assert_allclose(
         sorted((ln.get_xdata()[0], ln.get_ydata()[0]) for ln in marks),
-        sorted((fo.omega_rad_s / (2 * np.pi), fo.amplitude[0]) for fo in r.folds), rtol=1e-12)
+        sorted((fo.omega_rad_s / (2 * np.pi), fo.amplitude_m[0]) for fo in r.folds), rtol=1e-12)
     # the bi-stable interval is shaded between the folds
     (lo, hi), = r.bistable_intervals
     spans = [p.get_extents().transformed(ax.transData.inverted()) for p in ax.patches]
@@ -63,7 +63,7 @@ def test_branches_folds_and_bistable_interval_are_marked(frf):
 def test_fold_curve_figure_marks_the_cusp():
     r = frequency_response(Duffing(), (0.5, 1.6), harmonics=1, stability=False)
     f = r.folds[1]
-    fc = fold_curve(lambda P: Duffing(P=P), 0.18, f.omega_rad_s, f.coefficients, (0.005, 0.3),
+    fc = fold_curve(lambda P: Duffing(P=P), 0.18, f.omega_rad_s, f.coefficients_m, (0.005, 0.3),
                     omega_range=(0.5, 2.0), harmonics=1, n_samples=r.n_samples)
     fig = plot_fold_curve(fc)
     (star,) = [ln for ln in fig.axes[0].lines if ln.get_marker() == "*"]

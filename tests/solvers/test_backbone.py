@@ -29,8 +29,8 @@ def test_duffing_backbone_h7_matches_elliptic_integral():
     A = np.array([0.5, 1.0, 2.0, 3.0])
     b = backbone(Duffing(c=0.0, P=0.0), A, harmonics=7)
     np.testing.assert_allclose(b.omega_rad_s, duffing_exact(A), atol=1e-5)
-    np.testing.assert_allclose(b.x_max, A, atol=1e-12)   # symmetric: turning points ±A
-    np.testing.assert_allclose(b.x_min, -A, atol=1e-12)
+    np.testing.assert_allclose(b.x_max_m, A, atol=1e-12)   # symmetric: turning points ±A
+    np.testing.assert_allclose(b.x_min_m, -A, atol=1e-12)
     assert np.all(np.abs(b.unfolding) < 1e-10)
 
 
@@ -68,9 +68,9 @@ def test_bearing_law_backbone_matches_period_integral(bearing_model, harmonics, 
     """Asymmetric, singular at both films (loaded 3 kN, margin ≈ 1.2e-5 m left at 6e-5)."""
     b = backbone(bearing_model, amplitudes, harmonics=harmonics)
     for i in range(len(amplitudes)):
-        w, x_min = _exact_omega(bearing_model, b.x_max[i])
+        w, x_min = _exact_omega(bearing_model, b.x_max_m[i])
         assert b.omega_rad_s[i] == pytest.approx(w, rel=1e-5)
-        assert b.x_min[i] == pytest.approx(x_min, abs=1e-9 * 260e-6 * 1e3)
+        assert b.x_min_m[i] == pytest.approx(x_min, abs=1e-9 * 260e-6 * 1e3)
     # stiffening: the frequency rises with amplitude
     assert np.all(np.diff(b.omega_rad_s) > 0)
 
@@ -80,13 +80,13 @@ def test_bearing_law_backbone_large_jump_is_subdivided(bearing_model, harmonics,
     """A coarse grid up to ≈ 85 % of the 84 µm film margin: a single Newton from the previous
     point does not converge there; the step is subdivided and only the requested points kept."""
     b = backbone(bearing_model, amplitudes, harmonics=harmonics)
-    np.testing.assert_array_equal(b.amplitude, amplitudes)
-    assert b.omega_rad_s.shape == (len(amplitudes),) and b.coefficients.shape[0] == len(amplitudes)
+    np.testing.assert_array_equal(b.amplitude_m, amplitudes)
+    assert b.omega_rad_s.shape == (len(amplitudes),) and b.coefficients_m.shape[0] == len(amplitudes)
     for i in range(len(amplitudes)):
-        w, x_min = _exact_omega(bearing_model, b.x_max[i])
+        w, x_min = _exact_omega(bearing_model, b.x_max_m[i])
         assert b.omega_rad_s[i] == pytest.approx(w, rel=1e-5)
-        assert b.x_min[i] == pytest.approx(x_min, abs=1e-9 * 260e-6 * 1e3)
-        assert (b.x_max[i] - b.x_min[i]) / 2 == pytest.approx(amplitudes[i], rel=1e-9)
+        assert b.x_min_m[i] == pytest.approx(x_min, abs=1e-9 * 260e-6 * 1e3)
+        assert (b.x_max_m[i] - b.x_min_m[i]) / 2 == pytest.approx(amplitudes[i], rel=1e-9)
     assert np.all(np.abs(b.unfolding) < 1e-6)
     assert np.all(np.diff(b.omega_rad_s) > 0)
 
@@ -121,7 +121,7 @@ def test_tabulated_bearing_curves_backbone_matches_period_integral(tmp_path):
     A = np.array([1e-5, 5e-5, 1.5e-4])
     b = backbone(model, A, harmonics=15)
     for i in range(A.size):
-        w, x_min = _exact_omega(model, b.x_max[i])
+        w, x_min = _exact_omega(model, b.x_max_m[i])
         assert b.omega_rad_s[i] == pytest.approx(w, rel=1e-6)
-        assert b.x_min[i] == pytest.approx(x_min, abs=1e-10)
+        assert b.x_min_m[i] == pytest.approx(x_min, abs=1e-10)
     assert b.omega_rad_s[-1] > 1.2 * b.omega_rad_s[0]  # clearly nonlinear at 150 µm

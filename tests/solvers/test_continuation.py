@@ -59,7 +59,7 @@ def test_dataset_round_trip(frf7, tmp_path):
     ds = frf7.to_dataset()
     assert ds["amplitude"].attrs["units"] == "m" and ds["frequency"].attrs["units"] == "Hz"
     back = load_dataset(save_dataset(ds, tmp_path / "frf.nc"))
-    np.testing.assert_allclose(back["amplitude"].values, frf7.amplitude)
+    np.testing.assert_allclose(back["amplitude"].values, frf7.amplitude_m)
     assert back["stable"].dtype == bool
 
 
@@ -80,7 +80,7 @@ def test_film_closing_branch_is_reported_never_silently_returned():
     # checked on a fine grid, independently of the solver's samples and extrema
     from thrustdyn.solvers.harmonic_balance import FourierBasis
 
-    X = np.einsum("jk,pk->pj", FourierBasis(3, 2000).E, r.coefficients[:, :, 0])
+    X = np.einsum("jk,pk->pj", FourierBasis(3, 2000).E, r.coefficients_m[:, :, 0])
     assert np.abs(X).max() < 1.0
     assert r.omega_rad_s[-1] < 1.0  # it stopped before the resonance
     with pytest.raises(FilmClosureError):
@@ -95,7 +95,7 @@ def test_every_returned_point_is_a_converged_solution(frf7):
     r = frf7
     hb = HarmonicBalance(Duffing(), FourierBasis(r.harmonics, r.n_samples))
     for i in range(r.n_points):
-        q, w = r.coefficients[i].ravel(), r.omega_rad_s[i]
+        q, w = r.coefficients_m[i].ravel(), r.omega_rad_s[i]
         R, Jq, _, _ = hb.residual(q, w)
         assert np.linalg.norm(R) <= 1e-9 * hb.force_scale(q, w)
         sv = np.linalg.svd(Jq, compute_uv=False)
@@ -150,10 +150,10 @@ def test_result_fields_on_a_bearing_law():
     w0 = 2 * np.pi * model.linearised().natural_frequency_Hz
     r = frequency_response(model, (0.6 * w0, 1.6 * w0), harmonics=5)
     dense = FourierBasis(5, 4000)
-    X = np.einsum("jk,pk->pj", dense.E, r.coefficients[:, :, 0])  # x(τ) on a fine grid
-    np.testing.assert_allclose(r.peak_to_peak[:, 0], np.ptp(X, axis=1), rtol=1e-6)
-    np.testing.assert_allclose(r.amplitude[:, 0], np.ptp(X, axis=1) / 2, rtol=1e-6)
-    np.testing.assert_allclose(r.mean[:, 0], X.mean(axis=1), rtol=1e-12)
+    X = np.einsum("jk,pk->pj", dense.E, r.coefficients_m[:, :, 0])  # x(τ) on a fine grid
+    np.testing.assert_allclose(r.peak_to_peak_m[:, 0], np.ptp(X, axis=1), rtol=1e-6)
+    np.testing.assert_allclose(r.amplitude_m[:, 0], np.ptp(X, axis=1) / 2, rtol=1e-6)
+    np.testing.assert_allclose(r.mean_m[:, 0], X.mean(axis=1), rtol=1e-12)
     films = np.array([model.films(x[None]).min() for x in X])
     # exact extrema: at most the fine grid's value, and within its O(Δτ²) error of it
     assert np.all(r.min_film_m <= films + 1e-18)

@@ -34,7 +34,7 @@ def closed_form_cusp_forcing():
 def duffing_folds():
     r = frequency_response(Duffing(), (0.5, 1.6), harmonics=1)
     f = r.folds[1]
-    return fold_curve(lambda P: Duffing(P=P), 0.18, f.omega_rad_s, f.coefficients, (0.005, 0.3),
+    return fold_curve(lambda P: Duffing(P=P), 0.18, f.omega_rad_s, f.coefficients_m, (0.005, 0.3),
                       omega_range=(0.5, 2.0), harmonics=1, n_samples=r.n_samples,
                       parameter_values=(0.08, 0.12, 0.25))
 
@@ -71,7 +71,7 @@ def test_bearing_fold_curve_in_the_static_load():
     r = frequency_response(model, (0.6 * w0, 1.6 * w0), harmonics=H)
     f = r.folds[1]
     L = 3500.0
-    fc = fold_curve(model.with_static_load, 2000.0, f.omega_rad_s, f.coefficients,
+    fc = fold_curve(model.with_static_load, 2000.0, f.omega_rad_s, f.coefficients_m,
                     (0.0, 20000.0), harmonics=H, n_samples=r.n_samples, direction=1, ds_max=0.2,
                     parameter_values=(L,), parameter_name="static load", parameter_units="N")
     assert fc.success and fc.cusp is not None
@@ -92,8 +92,8 @@ def test_fold_curve_bad_inputs():
     r = frequency_response(Duffing(), (0.5, 1.6), harmonics=1, stability=False)
     f = r.folds[1]
     with pytest.raises(InputError):
-        fold_curve(lambda P: Duffing(P=P), 0.18, f.omega_rad_s, f.coefficients, (0.3, 0.3),
+        fold_curve(lambda P: Duffing(P=P), 0.18, f.omega_rad_s, f.coefficients_m, (0.3, 0.3),
                    harmonics=1)
     with pytest.raises(InputError):  # a regular point is not a fold
-        fold_curve(lambda P: Duffing(P=P), 0.18, r.omega_rad_s[3], r.coefficients[3], (0.01, 0.3),
+        fold_curve(lambda P: Duffing(P=P), 0.18, r.omega_rad_s[3], r.coefficients_m[3], (0.01, 0.3),
                    harmonics=1, n_samples=r.n_samples)

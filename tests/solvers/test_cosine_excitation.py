@@ -33,7 +33,7 @@ def test_cosine_drive_is_the_sine_response_a_quarter_period_earlier():
     w, H = 1.2, 5
     s = solve_hb(Duffing(), w, harmonics=H)
     c = solve_hb(CosineDuffing(), w, harmonics=H, q0=None)
-    assert c.amplitude[0] == pytest.approx(s.amplitude[0], rel=1e-9)
+    assert c.amplitude_m[0] == pytest.approx(s.amplitude_m[0], rel=1e-9)
     t = np.linspace(0.0, 2 * math.pi / w, 50, endpoint=False)
     T = 2 * math.pi / w
     assert np.allclose(c.evaluate(t), s.evaluate(t + T / 4), atol=1e-9)
@@ -53,8 +53,8 @@ def test_linear_rotating_force_matches_the_complex_receptance():
     K = np.array([[1.0453, -0.0453], [-0.0453, 0.0453]])
     C = np.array([[0.015, -0.013], [-0.013, 0.013]])
     z = np.linalg.solve(K - w**2 * M + 1j * w * C, F * np.array([1.0, -1j]))
-    assert hb.coefficients[1] == pytest.approx(z.real, rel=1e-9, abs=1e-14)
-    assert hb.coefficients[2] == pytest.approx(-z.imag, rel=1e-9, abs=1e-14)
+    assert hb.coefficients_m[1] == pytest.approx(z.real, rel=1e-9, abs=1e-14)
+    assert hb.coefficients_m[2] == pytest.approx(-z.imag, rel=1e-9, abs=1e-14)
 
 
 def test_time_integration_drives_the_cosine_term():
@@ -62,13 +62,13 @@ def test_time_integration_drives_the_cosine_term():
     sys_ = CosineDuffing()
     w = 1.2
     hb = solve_hb(sys_, w, harmonics=9)
-    Q = hb.coefficients
+    Q = hb.coefficients_m
     x0 = Q[0] + sum(Q[2 * k - 1] for k in range(1, 10))
     v0 = sum(k * w * Q[2 * k] for k in range(1, 10))
     T = 2 * math.pi / w
     t_eval = np.linspace(4 * T, 5 * T, 40)
     tr = integrate(sys_, (0.0, 5 * T), excitation=SineExcitation(w), x0=x0, v0=v0,
                    t_eval=t_eval, rtol=1e-11, atol=1e-13)
-    assert np.allclose(tr.x_m[0], hb.evaluate(t_eval)[0], atol=1e-5 * hb.amplitude[0])
+    assert np.allclose(tr.x_m[0], hb.evaluate(t_eval)[0], atol=1e-5 * hb.amplitude_m[0])
     with pytest.raises(Exception, match="cosine"):
         integrate(sys_, (0.0, T), excitation=lambda t: math.sin(w * t), x0=x0, v0=v0)

@@ -45,7 +45,7 @@ def test_h1_peak_and_folds_match_closed_form(frf_h1):
     a_pk, w_pk = closed_form_peak()
     r = frf_h1
     assert r.success
-    assert r.peak.amplitude == pytest.approx(a_pk, abs=1e-6)
+    assert r.peak.amplitude_m == pytest.approx(a_pk, abs=1e-6)
     assert r.peak.omega_rad_s == pytest.approx(w_pk, abs=1e-6)
     kinds = [f.kind for f in r.folds]
     assert kinds == ["jump-down", "jump-up"]
@@ -58,14 +58,14 @@ def test_h1_peak_and_folds_match_closed_form(frf_h1):
     assert up.fun == pytest.approx(1.115586, abs=1e-6)
     f_down, f_up = r.folds
     assert f_up.omega_rad_s == pytest.approx(up.fun, abs=1e-6)
-    assert f_up.amplitude[0] == pytest.approx(up.x, abs=1e-4)  # flat in a at a fold
+    assert f_up.amplitude_m[0] == pytest.approx(up.x, abs=1e-4)  # flat in a at a fold
     assert f_down.omega_rad_s == pytest.approx(-down.fun, abs=1e-6)
 
 
 def test_h1_every_point_on_the_closed_form_curve(frf_h1):
     """Each continuation point satisfies P² = a²[(1 + ¾γa² − Ω²)² + c²Ω²] (relative 1e-9)."""
     r = frf_h1
-    a, w = r.amplitude[:, 0], r.omega_rad_s
+    a, w = r.amplitude_m[:, 0], r.omega_rad_s
     lhs = a**2 * ((1 + 0.75 * GAMMA * a**2 - w**2) ** 2 + C**2 * w**2)
     np.testing.assert_allclose(lhs, P**2, rtol=1e-9)
 
@@ -93,13 +93,13 @@ def test_h_convergence_of_the_whole_curve(frf_by_order):
     for H in (3, 5, 7):
         r = res[H]
         e = [np.max(np.abs(_amplitudes_at(r, w) - a_ref[w]) / a_ref[w]) for w in omegas]
-        e.append(abs(r.peak.amplitude - ref.peak.amplitude) / ref.peak.amplitude)
+        e.append(abs(r.peak.amplitude_m - ref.peak.amplitude_m) / ref.peak.amplitude_m)
         e += [abs(f.omega_rad_s - g.omega_rad_s) / g.omega_rad_s for f, g in zip(r.folds, ref.folds)]
         err[H] = max(e)
     assert err[7] < err[5] < err[3]
     assert err[7] < 1e-6
     # the cubic term makes H = 1 differ visibly from the converged curve (the test can fail)
-    assert abs(res[7].peak.amplitude - closed_form_peak()[0]) > 1e-3
+    assert abs(res[7].peak.amplitude_m - closed_form_peak()[0]) > 1e-3
 
 
 def test_h_convergence_is_reported_per_point(frf_by_order):
@@ -110,7 +110,7 @@ def test_h_convergence_is_reported_per_point(frf_by_order):
     assert top[7] < 0.1 * top[5] < 0.01 * top[3]  # geometric decay (≈ 60× per two orders)
     assert top[7] < 1e-5
     for H in (3, 5, 7):
-        peak_err = abs(res[H].peak.amplitude - res[15].peak.amplitude) / res[15].peak.amplitude
+        peak_err = abs(res[H].peak.amplitude_m - res[15].peak.amplitude_m) / res[15].peak.amplitude_m
         assert peak_err < top[H]
     ds = res[7].to_dataset()
     np.testing.assert_array_equal(ds["highest_harmonic_ratio"].values, res[7].highest_harmonic_ratio)
@@ -149,7 +149,7 @@ def test_residual_jacobians_against_finite_differences():
 def test_linear_oscillator_is_exact_at_h1():
     """γ = 0: the HB gives the exact steady amplitude P/√((k − Ω²)² + (cΩ)²)."""
     sol = solve_hb(Duffing(gamma=0.0), 0.9, harmonics=3)
-    assert sol.amplitude[0] == pytest.approx(P / np.hypot(1 - 0.81, 0.05 * 0.9), rel=1e-12)
+    assert sol.amplitude_m[0] == pytest.approx(P / np.hypot(1 - 0.81, 0.05 * 0.9), rel=1e-12)
 
 
 def test_non_converged_newton_raises():

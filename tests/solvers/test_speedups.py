@@ -109,7 +109,7 @@ def test_batched_pade_exponential_equals_scipy_expm():
 
 
 def _points(r, idx):
-    return np.column_stack([r.coefficients.reshape(r.n_points, -1), r.omega_rad_s])[idx]
+    return np.column_stack([r.coefficients_m.reshape(r.n_points, -1), r.omega_rad_s])[idx]
 
 
 @pytest.fixture(scope="module")
@@ -137,7 +137,7 @@ def test_magnus_monodromy_converges_at_sixth_order():
     """Error vs DOP853 falls by ≈ 2⁶ = 64 when the steps double (Duffing, near the peak)."""
     r = frequency_response(Duffing(), (0.5, 1.6), harmonics=7, stability=False)
     hb = HarmonicBalance(Duffing(), FourierBasis(7, r.n_samples))
-    i = int(np.argmax(r.amplitude[:, 0]))
+    i = int(np.argmax(r.amplitude_m[:, 0]))
     Y = _points(r, [i - 2])
     ref = np.linalg.eigvals(monodromy_matrix(hb, Y[0, :-1], Y[0, -1]))
     e1 = _match(floquet_multipliers_magnus(hb, Y, 20)[0], ref)

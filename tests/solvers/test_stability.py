@@ -43,7 +43,7 @@ def test_hill_agrees_with_monodromy_on_the_duffing_branches(selection):
     idx = np.r_[idx, (f1 + f2) // 2]  # one surely on the unstable branch
     n_unstable = 0
     for i in idx:
-        q, w = r.coefficients[i].ravel(), r.omega_rad_s[i]
+        q, w = r.coefficients_m[i].ravel(), r.omega_rad_s[i]
         rho_h = floquet_multipliers_hill(hb, q, w, selection=selection)
         rho_m = floquet_multipliers_monodromy(hb, q, w)
         assert _match(rho_h, rho_m) < 1e-6 * max(1.0, np.abs(rho_m).max())
@@ -72,7 +72,7 @@ def test_two_dof_chain_hill_agrees_with_monodromy():
     assert r.success and len(r.folds) == 2
     hb = HarmonicBalance(sys2, FourierBasis(7, r.n_samples))
     for i in np.linspace(0, r.n_points - 1, 6).astype(int):
-        q, w = r.coefficients[i].ravel(), r.omega_rad_s[i]
+        q, w = r.coefficients_m[i].ravel(), r.omega_rad_s[i]
         rho_m = floquet_multipliers_monodromy(hb, q, w)
         # Hill sees the variational equation of the truncated HB orbit: agreement limited by
         # the H = 7 truncation of this strongly nonlinear chain (≈ 2e-6 at H = 5)

@@ -65,7 +65,7 @@ def test_bearing_law_hb_agrees_with_integration():
     w0 = 2 * np.pi * model.linearised().natural_frequency_Hz
     r = frequency_response(model, (0.6 * w0, 1.6 * w0), harmonics=7)
     assert r.success and len(r.folds) == 2
-    assert r.amplitude.max() > 0.3 * 130e-6  # a good part of the half float
+    assert r.amplitude_m.max() > 0.3 * 130e-6  # a good part of the half float
     i1, i2 = (f.index for f in r.folds)
     assert not r.stable[i1 + 1:i2].any() and i2 - i1 > 3  # between the folds: unstable
     assert r.stable[:i1].all() and r.stable[i2 + 1:].all()  # the others stable
@@ -123,7 +123,7 @@ def test_exponential_bearing_law_hb_agrees_with_integration():
     w0 = 2 * np.pi * model.linearised().natural_frequency_Hz
     r = frequency_response(model, (0.6 * w0, 1.6 * w0), harmonics=7)
     assert r.success and len(r.folds) == 2
-    assert r.amplitude.max() > 0.3 * 130e-6
+    assert r.amplitude_m.max() > 0.3 * 130e-6
     basis = FourierBasis(7, r.n_samples)
     w_mid = np.mean([f.omega_rad_s for f in r.folds])
     n_checked = 0
@@ -148,8 +148,8 @@ def test_exponential_bearing_law_hb_agrees_with_integration():
 def test_stepped_sine_shows_the_hysteresis(duffing_frf):
     r = duffing_frf
     res = stepped_sine(Duffing(), [1.1, 1.15, 1.2, 1.3], settle_cycles=30, rel_tol=3e-4, rtol=1e-7)
-    up = dict(zip(res.omega_up_rad_s, res.amplitude_up[:, 0]))
-    down = dict(zip(res.omega_down_rad_s, res.amplitude_down[:, 0]))
+    up = dict(zip(res.omega_up_rad_s, res.amplitude_up_m[:, 0]))
+    down = dict(zip(res.omega_down_rad_s, res.amplitude_down_m[:, 0]))
     for w in res.omega_up_rad_s:  # every step against the stable HB solutions at that ω
         stable = sorted(a for a, st, _ in branch_solutions_at(r, w, Duffing()) if st)
         assert len(stable) == (2 if 1.1157 < w < 1.2696 else 1)  # between the folds: two

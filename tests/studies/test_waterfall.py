@@ -38,7 +38,7 @@ def test_crest_equals_each_frequency_response_peak(duffing_map):
     for i, P in enumerate(FORCING):
         fr = frequency_response(Duffing(P=P), RANGE, harmonics=H)
         assert m.peak_frequency_Hz[i] == pytest.approx(fr.peak.omega_rad_s / (2 * np.pi), rel=1e-9)
-        assert m.peak_amplitude_m[i] == pytest.approx(fr.peak.amplitude, rel=1e-9)
+        assert m.peak_amplitude_m[i] == pytest.approx(fr.peak.amplitude_m, rel=1e-9)
         # the map's own crest (grid maximum) sits within one grid step of the refined peak and
         # never exceeds it (linear interpolation of a concave crest stays below it)
         j = int(np.nanargmax(m.amplitude_max_stable_m[i]))

@@ -74,9 +74,9 @@ def branch_solutions_at(r, w, system, tol=1e-10):
         w0, w1 = r.omega_rad_s[i], r.omega_rad_s[i + 1]
         if (w0 - w) * (w1 - w) <= 0 and w0 != w1:
             s = (w - w0) / (w1 - w0)
-            C = (1 - s) * r.coefficients[i] + s * r.coefficients[i + 1]
+            C = (1 - s) * r.coefficients_m[i] + s * r.coefficients_m[i + 1]
             sol = solve_hb(system, w, harmonics=r.harmonics, n_samples=r.n_samples,
                            q0=C.ravel(), tol=tol)
-            out.append((sol.amplitude[0], bool(r.stable[i] and r.stable[i + 1]),
-                        sol.coefficients))
+            out.append((sol.amplitude_m[0], bool(r.stable[i] and r.stable[i + 1]),
+                        sol.coefficients_m))
     return out

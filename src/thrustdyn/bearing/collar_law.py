@@ -566,6 +566,25 @@ class CollarCoefficients:
             attrs={"x_m": self.x_m, "tilt_x_rad": self.tilt_rad[0],
                    "tilt_y_rad": self.tilt_rad[1]})
 
+    @classmethod
+    def from_dataset(cls, ds: xr.Dataset) -> "CollarCoefficients":
+        """The coefficients a :meth:`to_dataset` Dataset holds (read back from NetCDF).
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            CollarCoefficients.to_dataset() form.
+
+        Returns
+        -------
+        CollarCoefficients
+        """
+        a = ds.attrs
+        return cls(frequency_rad_s=np.asarray(ds["frequency"].values, dtype=float),
+                   stiffness_N_m=np.asarray(ds["stiffness"].values, dtype=float),
+                   damping_N_s_m=np.asarray(ds["damping"].values, dtype=float),
+                   x_m=float(a["x_m"]), tilt_rad=(float(a["tilt_x_rad"]), float(a["tilt_y_rad"])))
+
 
 def collar_coefficients(bearing, law: CollarFilmLaw, x_m: float, frequency_rad_s,
                         tilt_rad=(0.0, 0.0)) -> CollarCoefficients:

@@ -113,15 +113,15 @@ def response_summary(r, dof: int = 0) -> dict:
         "n_samples": r.n_samples,
         "peak": None if r.peak is None else {
             "frequency_Hz": rad_s_to_hz(r.peak.omega_rad_s),
-            "amplitude_um": m_to_um(r.peak.amplitude),
+            "amplitude_um": m_to_um(r.peak.amplitude_m),
             # the largest amplitude sits at an end of the range: no resonance peak inside it
             "at_range_end": bool(np.any(np.isclose(r.peak.omega_rad_s, r.omega_rad_s[[0, -1]],
                                                    rtol=1e-9, atol=0.0))),
         },
-        "max_peak_to_peak_um": float(m_to_um(r.peak_to_peak[:, dof].max())),
+        "max_peak_to_peak_um": float(m_to_um(r.peak_to_peak_m[:, dof].max())),
         "min_film_um": float(m_to_um(r.min_film_m.min())),
         "min_margin_to_table_um": float(m_to_um(r.min_gap_m.min())),
-        "folds": [{"frequency_Hz": rad_s_to_hz(f.omega_rad_s), "amplitude_um": float(m_to_um(f.amplitude[dof])),
+        "folds": [{"frequency_Hz": rad_s_to_hz(f.omega_rad_s), "amplitude_um": float(m_to_um(f.amplitude_m[dof])),
                    "kind": f.kind} for f in r.folds],
         "bistable_intervals_Hz": [[rad_s_to_hz(lo), rad_s_to_hz(hi)] for lo, hi in r.bistable_intervals],
         "all_stable": bool(np.all(r.stable | r.is_fold)),

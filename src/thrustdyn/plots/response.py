@@ -10,6 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from thrustdyn.errors import InputError  # noqa: E402
 from thrustdyn.units import n_to_kn, rad_s_to_hz  # noqa: E402
 
 
@@ -27,6 +28,10 @@ def _runs(stable, is_fold):
     return runs
 
 
+RESPONSE_QUANTITIES = {"amplitude": "amplitude_m", "peak_to_peak": "peak_to_peak_m"}
+"""The ``quantity`` of :func:`plot_frequency_response` -> the FrequencyResponse field [m]."""
+
+
 def plot_frequency_response(responses, labels=None, dof: int = 0, title: str = "",
                             quantity: str = "amplitude", scale: float = 1e6,
                             unit: str = "µm", ax=None):
@@ -37,9 +42,10 @@ def plot_frequency_response(responses, labels=None, dof: int = 0, title: str = "
     Parameters
     ----------
     responses : FrequencyResponse or list of them
-        Or views with the same fields (thrustdyn.studies.rig.points.response_view):
-        frequency_Hz [Hz], amplitude / peak_to_peak [m] (point × dof), stable, is_fold,
-        folds (omega_rad_s [rad/s], index), bistable_intervals [rad/s].
+        thrustdyn.solvers.continuation.FrequencyResponse (a stored one through
+        ``FrequencyResponse.from_dataset``): frequency_Hz [Hz], amplitude_m / peak_to_peak_m
+        [m] (point × dof), stable, is_fold, folds (omega_rad_s [rad/s], index),
+        bistable_intervals [rad/s].
     labels : list of str, optional
         One per response.
     dof : int
@@ -47,7 +53,7 @@ def plot_frequency_response(responses, labels=None, dof: int = 0, title: str = "
     title : str
         Axes title ('' for none).
     quantity : str
-        'amplitude' (zero-to-peak) or 'peak_to_peak'.
+        'amplitude' (zero-to-peak, ``amplitude_m``) or 'peak_to_peak' (``peak_to_peak_m``).
     scale : float
         Factor from metres to the unit drawn (1e6: µm).
     unit : str
@@ -59,6 +65,9 @@ def plot_frequency_response(responses, labels=None, dof: int = 0, title: str = "
     -------
     matplotlib.figure.Figure
     """
+    if quantity not in RESPONSE_QUANTITIES:
+        raise InputError("quantity", quantity, f"must be one of {tuple(RESPONSE_QUANTITIES)}")
+    field = RESPONSE_QUANTITIES[quantity]
     if not isinstance(responses, (list, tuple)):
         responses = [responses]
     labels = labels or [None] * len(responses)
@@ -69,7 +78,7 @@ def plot_frequency_response(responses, labels=None, dof: int = 0, title: str = "
     for k, (r, lab) in enumerate(zip(responses, labels)):
         c = colors[k % len(colors)]
         f = r.frequency_Hz
-        y = getattr(r, quantity)[:, dof] * scale
+        y = getattr(r, field)[:, dof] * scale
         first = True
         for i0, i1, solid in _runs(r.stable, r.is_fold):
             ax.plot(f[i0:i1 + 1], y[i0:i1 + 1], "-" if solid else "--", color=c,
@@ -77,7 +86,7 @@ def plot_frequency_response(responses, labels=None, dof: int = 0, title: str = "
             first = first and not solid
             drawn["stable" if solid else "unstable"] = True
         for fold in r.folds:
-            ax.plot(rad_s_to_hz(fold.omega_rad_s), getattr(r, quantity)[fold.index, dof] * scale,
+            ax.plot(rad_s_to_hz(fold.omega_rad_s), getattr(r, field)[fold.index, dof] * scale,
                     "o", color=c, ms=5, mfc="white")
             drawn["fold"] = True
         for lo, hi in r.bistable_intervals:

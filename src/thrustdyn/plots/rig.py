@@ -39,7 +39,7 @@ def plot_backbones(backbones, labels, band_Hz=None, title: str | None = None):
     """
     fig, ax = plt.subplots(figsize=(7.0, 4.5), constrained_layout=True)
     for i, (b, label) in enumerate(zip(backbones, labels)):
-        ax.plot(rad_s_to_hz(b.omega_rad_s), m_to_um(b.amplitude), "-o", ms=3, color=f"C{i}",
+        ax.plot(rad_s_to_hz(b.omega_rad_s), m_to_um(b.amplitude_m), "-o", ms=3, color=f"C{i}",
                 label=label)
     if band_Hz is not None:
         ax.axvspan(band_Hz[0], band_Hz[1], color="0.85", alpha=0.6, lw=0,

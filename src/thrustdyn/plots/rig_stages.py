@@ -12,7 +12,7 @@ from collections.abc import Iterator
 
 from matplotlib.figure import Figure
 
-from thrustdyn.studies.rig.points import response_view
+from thrustdyn.solvers.continuation import FrequencyResponse
 
 FigureItem = tuple[str, Figure]
 
@@ -84,13 +84,13 @@ def frequency_response_figures(data) -> Iterator[FigureItem]:
     nominal = f"{data.nominal_load_kN:g} kN"
     head = f"{data.case_name}: A0 = {data.excitation_N:g} N, H = {data.harmonics}"
     yield "frf_nominal.png", plot_frequency_response(
-        [response_view(data.nominal.responses[0])], [nominal], title=head)
+        [FrequencyResponse.from_dataset(data.nominal.responses[0])], [nominal], title=head)
     if data.wide is not None:
         yield "frf_nominal_wide.png", plot_frequency_response(
             [data.wide], [nominal], title=f"{head}, {band[0]:g}-{data.wide_top_Hz:.0f} Hz")
     labels = [f"{v:g} kN" for v in data.family_kN]
     yield "frf_load_family.png", plot_frequency_response(
-        [response_view(p.response) for p in data.loads], labels,
+        [FrequencyResponse.from_dataset(p.response) for p in data.loads], labels,
         title=f"Frequency response vs static load, A0 = {data.excitation_N:g} N")
     yield "backbones_load_family.png", plot_backbones(
         [p.backbone for p in data.loads], labels, band,
@@ -122,7 +122,7 @@ def waterfalls_figures(data) -> Iterator[FigureItem]:
         yield f"{name}_top.png", plot_top_view(smap, title=f"Top view, {label}")
         yield f"{name}_at_frequency.png", plot_amplitude_at_frequency(smap)
         yield f"{name}_responses.png", plot_frequency_response(
-            [response_view(ds) for ds in smap.responses],
+            [FrequencyResponse.from_dataset(ds) for ds in smap.responses],
             [f"{v:g} {smap.parameter_units}" for v in m.values],
             title=f"Frequency responses, {label}")
 

@@ -51,13 +51,13 @@ class Backbone:
 
     Attributes
     ----------
-    amplitude : numpy.ndarray
+    amplitude_m : numpy.ndarray
         Half peak-to-peak (x_max − x_min)/2 of the chosen DOF at each point [m].
     omega_rad_s : numpy.ndarray
         Free-oscillation angular frequency at each point [rad/s].
-    coefficients : numpy.ndarray
+    coefficients_m : numpy.ndarray
         Fourier coefficients (n_points, 2H+1, n) [m].
-    x_max, x_min : numpy.ndarray
+    x_max_m, x_min_m : numpy.ndarray
         Turning points of the chosen DOF [m].
     unfolding : numpy.ndarray
         Unfolding parameter μ at each point (≈ 0 for a genuine conservative orbit) [-].
@@ -67,12 +67,12 @@ class Backbone:
         The DOF whose amplitude is prescribed.
     """
 
-    amplitude: np.ndarray
+    amplitude_m: np.ndarray
     omega_rad_s: np.ndarray
-    coefficients: np.ndarray
+    coefficients_m: np.ndarray
     """(n_points, 2H+1, n)"""
-    x_max: np.ndarray
-    x_min: np.ndarray
+    x_max_m: np.ndarray
+    x_min_m: np.ndarray
     unfolding: np.ndarray
     """μ at each point (≈ 0 for a genuine conservative orbit)."""
     harmonics: int
@@ -82,13 +82,34 @@ class Backbone:
         return xr.Dataset(
             {"omega": ("point", self.omega_rad_s, {"units": "rad/s"}),
              "frequency": ("point", rad_s_to_hz(self.omega_rad_s), {"units": "Hz"}),
-             "amplitude": ("point", self.amplitude, {"units": "m"}),
-             "x_max": ("point", self.x_max, {"units": "m"}),
-             "x_min": ("point", self.x_min, {"units": "m"}),
-             "coefficients": (("point", "coefficient", "dof"), self.coefficients, {"units": "m"}),
+             "amplitude": ("point", self.amplitude_m, {"units": "m"}),
+             "x_max": ("point", self.x_max_m, {"units": "m"}),
+             "x_min": ("point", self.x_min_m, {"units": "m"}),
+             "coefficients": (("point", "coefficient", "dof"), self.coefficients_m, {"units": "m"}),
              "unfolding": ("point", self.unfolding, {"units": "1"})},
             attrs={"harmonics": self.harmonics, "dof": self.dof},
         )
+
+    @classmethod
+    def from_dataset(cls, ds: xr.Dataset) -> "Backbone":
+        """The backbone a :meth:`to_dataset` Dataset holds (read back from NetCDF).
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            Backbone.to_dataset() form.
+
+        Returns
+        -------
+        Backbone
+        """
+        def values(name):
+            return np.asarray(ds[name].values, dtype=float)
+
+        return cls(amplitude_m=values("amplitude"), omega_rad_s=values("omega"),
+                   coefficients_m=values("coefficients"), x_max_m=values("x_max"),
+                   x_min_m=values("x_min"), unfolding=values("unfolding"),
+                   harmonics=int(ds.attrs["harmonics"]), dof=int(ds.attrs["dof"]))
 
 
 def backbone(system: MechanicalSystem, amplitudes, harmonics: int = 7, n_samples: int | None = None,
@@ -230,8 +251,8 @@ def backbone(system: MechanicalSystem, amplitudes, harmonics: int = 7, n_samples
         out_mu.append(state[3])
     C = np.array(out_q).reshape(-1, K, n)
     xmax, xmin = series_extrema(basis, C)
-    return Backbone(amplitude=A, omega_rad_s=np.array(out_w), coefficients=C,
-                    x_max=xmax[:, dof], x_min=xmin[:, dof], unfolding=np.array(out_mu),
+    return Backbone(amplitude_m=A, omega_rad_s=np.array(out_w), coefficients_m=C,
+                    x_max_m=xmax[:, dof], x_min_m=xmin[:, dof], unfolding=np.array(out_mu),
                     harmonics=harmonics, dof=dof)
 
 

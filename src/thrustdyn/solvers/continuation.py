@@ -24,7 +24,7 @@ from thrustdyn.solvers.harmonic_balance import HarmonicBalance, feasible_step, l
 from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.stability import floquet_multipliers_batch, stability_method_for
 from thrustdyn.solvers.system import MechanicalSystem, film_thicknesses, has_films
-from thrustdyn.units import rad_s_to_hz
+from thrustdyn.units import hz_to_rad_s, rad_s_to_hz
 
 
 @dataclass(frozen=True)
@@ -35,9 +35,9 @@ class FoldPoint:
     ----------
     omega_rad_s : float
         Excitation frequency of the fold [rad/s].
-    amplitude : numpy.ndarray
+    amplitude_m : numpy.ndarray
         Zero-to-peak amplitude per DOF [m].
-    coefficients : numpy.ndarray
+    coefficients_m : numpy.ndarray
         Fourier coefficients (2H+1, n) [m].
     kind : str
         'jump-down' (ω turns back: a sweep up jumps down here) or 'jump-up'.
@@ -46,9 +46,9 @@ class FoldPoint:
     """
 
     omega_rad_s: float
-    amplitude: np.ndarray
+    amplitude_m: np.ndarray
     """Zero-to-peak amplitude per DOF [m]."""
-    coefficients: np.ndarray
+    coefficients_m: np.ndarray
     kind: str
     """'jump-down' (ω turns back: a sweep up jumps down here) or 'jump-up'."""
     index: int
@@ -63,13 +63,13 @@ class PeakPoint:
     ----------
     omega_rad_s : float
         Its excitation frequency [rad/s].
-    amplitude : float
+    amplitude_m : float
         Zero-to-peak amplitude of the response DOF [m].
     dof : int
         The response DOF.
     """
     omega_rad_s: float
-    amplitude: float
+    amplitude_m: float
     dof: int
 
 
@@ -122,12 +122,12 @@ class FrequencyResponse:
     """
 
     omega_rad_s: np.ndarray
-    coefficients: np.ndarray
+    coefficients_m: np.ndarray
     """(n_points, 2H+1, n) Fourier coefficients [m]."""
-    amplitude: np.ndarray
+    amplitude_m: np.ndarray
     """(n_points, n) zero-to-peak (max − min)/2 [m]."""
-    peak_to_peak: np.ndarray
-    mean: np.ndarray
+    peak_to_peak_m: np.ndarray
+    mean_m: np.ndarray
     min_gap_m: np.ndarray
     """Smallest gap (the margin the solver keeps > 0) per point [m], over the AFT samples and
     the refined extrema of each DOF."""
@@ -154,7 +154,7 @@ class FrequencyResponse:
     def highest_harmonic_ratio(self) -> np.ndarray:
         """Per point, ‖Q_H‖/‖Q_1…H‖ (all DOFs): the share of the highest harmonic kept, an
         a-posteriori indicator of the convergence with H (1 at H = 1 by definition)."""
-        return harmonic_ratio(self.coefficients)
+        return harmonic_ratio(self.coefficients_m)
 
     @property
     def frequency_Hz(self) -> np.ndarray:
@@ -165,18 +165,18 @@ class FrequencyResponse:
         return self.omega_rad_s.size
 
     def to_dataset(self) -> xr.Dataset:
-        K, n = self.coefficients.shape[1:]
+        K, n = self.coefficients_m.shape[1:]
         orders = FourierBasis(self.harmonics, self.n_samples).orders
         mag = np.abs(self.multipliers)
         ds = xr.Dataset(
             {
                 "omega": ("point", self.omega_rad_s, {"units": "rad/s"}),
                 "frequency": ("point", self.frequency_Hz, {"units": "Hz"}),
-                "coefficients": (("point", "coefficient", "dof"), self.coefficients, {"units": "m"}),
-                "amplitude": (("point", "dof"), self.amplitude,
+                "coefficients": (("point", "coefficient", "dof"), self.coefficients_m, {"units": "m"}),
+                "amplitude": (("point", "dof"), self.amplitude_m,
                               {"units": "m", "long_name": "zero-to-peak amplitude"}),
-                "peak_to_peak": (("point", "dof"), self.peak_to_peak, {"units": "m"}),
-                "mean_position": (("point", "dof"), self.mean, {"units": "m"}),
+                "peak_to_peak": (("point", "dof"), self.peak_to_peak_m, {"units": "m"}),
+                "mean_position": (("point", "dof"), self.mean_m, {"units": "m"}),
                 "min_film": ("point", self.min_film_m, {"units": "m"}),
                 "min_gap": ("point", self.min_gap_m, {"units": "m",
                                                       "long_name": "margin kept by the solver"}),
@@ -188,7 +188,7 @@ class FrequencyResponse:
                 "fold_frequency": ("fold", rad_s_to_hz(np.array([f.omega_rad_s for f in self.folds])),
                                    {"units": "Hz"}),
                 "fold_amplitude": (("fold", "dof"),
-                                   np.array([f.amplitude for f in self.folds]).reshape(-1, n),
+                                   np.array([f.amplitude_m for f in self.folds]).reshape(-1, n),
                                    {"units": "m"}),
                 "fold_kind": ("fold", np.array([f.kind for f in self.folds], dtype=str)),
                 "bistable_low": ("interval", np.array([b[0] for b in self.bistable_intervals]) /
@@ -196,6 +196,8 @@ class FrequencyResponse:
                 "bistable_high": ("interval", np.array([b[1] for b in self.bistable_intervals]) /
                                   (2 * np.pi), {"units": "Hz"}),
                 "highest_harmonic_ratio": ("point", self.highest_harmonic_ratio, {"units": "1"}),
+                "newton_iterations": ("point", np.asarray(self.iterations, dtype=int),
+                                      {"units": "1"}),
             },
             coords={"point": np.arange(self.n_points), "coefficient": np.arange(K),
                     "order": ("coefficient", orders), "dof": np.arange(n)},
@@ -205,8 +207,62 @@ class FrequencyResponse:
         )
         if self.peak is not None:
             ds.attrs.update(peak_frequency_Hz=rad_s_to_hz(self.peak.omega_rad_s),
-                            peak_amplitude_m=self.peak.amplitude)
+                            peak_amplitude_m=self.peak.amplitude_m,
+                            peak_omega_rad_s=self.peak.omega_rad_s, peak_dof=self.peak.dof)
         return ds
+
+    @classmethod
+    def from_dataset(cls, ds: xr.Dataset) -> "FrequencyResponse":
+        """The response a :meth:`to_dataset` Dataset holds (read back from NetCDF).
+
+        The folds are the points flagged ``is_fold`` (each FoldPoint is its point's
+        frequency, amplitude and coefficients, as the continuation inserts it), the
+        bi-stable intervals come back from Hz. A Dataset written before ``newton_iterations``
+        and ``peak_omega_rad_s`` / ``peak_dof`` were stored gives zero iterations and the peak
+        from ``peak_frequency_Hz`` on DOF 0. Extra variables (a sweep point's natural
+        frequencies) are ignored.
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            FrequencyResponse.to_dataset() form.
+
+        Returns
+        -------
+        FrequencyResponse
+        """
+        omega = np.asarray(ds["omega"].values, dtype=float)
+        C = np.asarray(ds["coefficients"].values, dtype=float)
+        amplitude = np.asarray(ds["amplitude"].values, dtype=float)
+        is_fold = np.asarray(ds["is_fold"].values, dtype=bool)
+        kinds = [str(k) for k in np.asarray(ds["fold_kind"].values).ravel()]
+        folds = tuple(FoldPoint(omega_rad_s=float(omega[j]), amplitude_m=amplitude[j].copy(),
+                                coefficients_m=C[j].copy(), kind=kind, index=int(j))
+                      for j, kind in zip(np.flatnonzero(is_fold), kinds))
+        attrs = ds.attrs
+        peak = None
+        if "peak_amplitude_m" in attrs:
+            w_peak = (float(attrs["peak_omega_rad_s"]) if "peak_omega_rad_s" in attrs
+                      else hz_to_rad_s(float(attrs["peak_frequency_Hz"])))
+            peak = PeakPoint(omega_rad_s=w_peak, amplitude_m=float(attrs["peak_amplitude_m"]),
+                             dof=int(attrs.get("peak_dof", 0)))
+        intervals = tuple((hz_to_rad_s(float(lo)), hz_to_rad_s(float(hi))) for lo, hi in
+                          zip(ds["bistable_low"].values, ds["bistable_high"].values))
+        iterations = (np.asarray(ds["newton_iterations"].values, dtype=int)
+                      if "newton_iterations" in ds else np.zeros(omega.size, dtype=int))
+        return cls(
+            omega_rad_s=omega, coefficients_m=C, amplitude_m=amplitude,
+            peak_to_peak_m=np.asarray(ds["peak_to_peak"].values, dtype=float),
+            mean_m=np.asarray(ds["mean_position"].values, dtype=float),
+            min_gap_m=np.asarray(ds["min_gap"].values, dtype=float),
+            min_film_m=np.asarray(ds["min_film"].values, dtype=float),
+            multipliers=(np.asarray(ds["multiplier_real"].values, dtype=float)
+                         + 1j * np.asarray(ds["multiplier_imag"].values, dtype=float)),
+            stable=np.asarray(ds["stable"].values, dtype=bool), is_fold=is_fold, folds=folds,
+            peak=peak, bistable_intervals=intervals, harmonics=int(attrs["harmonics"]),
+            n_samples=int(attrs["n_samples"]), iterations=iterations,
+            success=bool(attrs["success"]), message=str(attrs["message"]),
+            stability_method=str(attrs.get("stability_method", "hill")))
 
 
 def harmonic_ratio(coefficients: np.ndarray) -> np.ndarray:
@@ -423,7 +479,7 @@ def frequency_response(
                 a = float((mx - mn)[response_dof] / 2)
                 if a > best[0]:
                     best = (a, float(yp[-1]))
-        peak = PeakPoint(omega_rad_s=best[1], amplitude=best[0], dof=response_dof)
+        peak = PeakPoint(omega_rad_s=best[1], amplitude_m=best[0], dof=response_dof)
 
     # gaps and films at the AFT samples and at the refined extrema of every DOF (the states
     # x(τ*) there): exact for a 1-DOF model, whose gaps are affine in x
@@ -447,14 +503,14 @@ def frequency_response(
     is_fold = np.array([bool(f) for f in flags])
     stable = stable & ~is_fold
     folds = tuple(
-        FoldPoint(omega_rad_s=float(omega[j]), amplitude=amplitude[j].copy(),
-                  coefficients=C[j].copy(), kind=flags[j], index=j)
+        FoldPoint(omega_rad_s=float(omega[j]), amplitude_m=amplitude[j].copy(),
+                  coefficients_m=C[j].copy(), kind=flags[j], index=j)
         for j in range(len(ys)) if flags[j]
     )
     intervals = bistable_intervals(omega, stable, is_fold) if stability else ()
     return FrequencyResponse(
-        omega_rad_s=omega, coefficients=C, amplitude=amplitude, peak_to_peak=xmax - xmin,
-        mean=C[:, 0, :].copy(), min_gap_m=mins, min_film_m=films, multipliers=mult, stable=stable, is_fold=is_fold,
+        omega_rad_s=omega, coefficients_m=C, amplitude_m=amplitude, peak_to_peak_m=xmax - xmin,
+        mean_m=C[:, 0, :].copy(), min_gap_m=mins, min_film_m=films, multipliers=mult, stable=stable, is_fold=is_fold,
         folds=folds, peak=peak, bistable_intervals=intervals, harmonics=basis.harmonics,
         n_samples=basis.n_samples, iterations=np.array(its), success=branch.success,
         message="; ".join(notes), stability_method=method if stability else "none",

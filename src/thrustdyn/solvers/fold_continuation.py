@@ -41,12 +41,12 @@ class CuspPoint:
         The continuation parameter at the cusp (in ``FoldCurve.parameter_units``).
     omega_rad_s : float
         Its excitation frequency [rad/s].
-    amplitude : numpy.ndarray
+    amplitude_m : numpy.ndarray
         Zero-to-peak amplitude per DOF [m].
     """
     parameter: float
     omega_rad_s: float
-    amplitude: np.ndarray
+    amplitude_m: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -59,9 +59,9 @@ class FoldCurve:
         The parameter at each point (``parameter_units``).
     omega_rad_s : numpy.ndarray
         Fold frequency at each point [rad/s].
-    amplitude : numpy.ndarray
+    amplitude_m : numpy.ndarray
         (n_points, n) zero-to-peak [m].
-    coefficients : numpy.ndarray
+    coefficients_m : numpy.ndarray
         (n_points, 2H+1, n) Fourier coefficients [m].
     cusp : CuspPoint or None
         The cusp met on the way, if any.
@@ -79,9 +79,9 @@ class FoldCurve:
 
     parameter: np.ndarray
     omega_rad_s: np.ndarray
-    amplitude: np.ndarray
+    amplitude_m: np.ndarray
     """(n_points, n) zero-to-peak [m]."""
-    coefficients: np.ndarray
+    coefficients_m: np.ndarray
     cusp: CuspPoint | None
     harmonics: int
     success: bool
@@ -105,20 +105,64 @@ class FoldCurve:
         return np.arange(0, k + 1), np.arange(k, self.parameter.size)
 
     def to_dataset(self) -> xr.Dataset:
-        n = self.amplitude.shape[1]
+        n = self.amplitude_m.shape[1]
         ds = xr.Dataset(
             {"parameter": ("point", self.parameter, {"units": self.parameter_units,
                                                      "long_name": self.parameter_name}),
              "omega": ("point", self.omega_rad_s, {"units": "rad/s"}),
              "frequency": ("point", rad_s_to_hz(self.omega_rad_s), {"units": "Hz"}),
-             "amplitude": (("point", "dof"), self.amplitude, {"units": "m"})},
+             "amplitude": (("point", "dof"), self.amplitude_m, {"units": "m"}),
+             "coefficients": (("point", "coefficient", "dof"), self.coefficients_m,
+                              {"units": "m"}),
+             "hit_parameter": ("hit", np.array([h[0] for h in self.hits], dtype=float),
+                               {"units": self.parameter_units}),
+             "hit_omega": ("hit", np.array([h[1] for h in self.hits], dtype=float),
+                           {"units": "rad/s"}),
+             "hit_amplitude": (("hit", "dof"),
+                               np.array([h[2] for h in self.hits], dtype=float).reshape(-1, n),
+                               {"units": "m"}),
+             "hit_index": ("hit", np.array([h[3] for h in self.hits], dtype=int), {"units": "1"})},
             coords={"point": np.arange(self.parameter.size), "dof": np.arange(n)},
-            attrs={"harmonics": self.harmonics, "success": self.success, "message": self.message},
+            attrs={"harmonics": self.harmonics, "success": self.success, "message": self.message,
+                   "parameter_name": self.parameter_name},
         )
         if self.cusp is not None:
             ds.attrs.update(cusp_parameter=self.cusp.parameter,
-                            cusp_frequency_Hz=rad_s_to_hz(self.cusp.omega_rad_s))
+                            cusp_frequency_Hz=rad_s_to_hz(self.cusp.omega_rad_s),
+                            cusp_omega_rad_s=self.cusp.omega_rad_s)
+            ds["cusp_amplitude"] = ("dof", np.asarray(self.cusp.amplitude_m, float),
+                                    {"units": "m"})
         return ds
+
+    @classmethod
+    def from_dataset(cls, ds: xr.Dataset) -> "FoldCurve":
+        """The fold curve a :meth:`to_dataset` Dataset holds (read back from NetCDF).
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            FoldCurve.to_dataset() form.
+
+        Returns
+        -------
+        FoldCurve
+        """
+        a = ds.attrs
+        cusp = None
+        if "cusp_parameter" in a:
+            cusp = CuspPoint(float(a["cusp_parameter"]), float(a["cusp_omega_rad_s"]),
+                             np.asarray(ds["cusp_amplitude"].values, dtype=float))
+        hits = tuple((float(p), float(w), np.asarray(amp, dtype=float), int(i)) for p, w, amp, i
+                     in zip(ds["hit_parameter"].values, ds["hit_omega"].values,
+                            ds["hit_amplitude"].values, ds["hit_index"].values))
+        return cls(parameter=np.asarray(ds["parameter"].values, dtype=float),
+                   omega_rad_s=np.asarray(ds["omega"].values, dtype=float),
+                   amplitude_m=np.asarray(ds["amplitude"].values, dtype=float),
+                   coefficients_m=np.asarray(ds["coefficients"].values, dtype=float),
+                   cusp=cusp, harmonics=int(a["harmonics"]), success=bool(a["success"]),
+                   message=str(a["message"]),
+                   parameter_name=str(a.get("parameter_name", ds["parameter"].attrs["long_name"])),
+                   parameter_units=str(ds["parameter"].attrs["units"]), hits=hits)
 
 
 class _FoldSystem:
@@ -322,8 +366,8 @@ def fold_curve(make_system: Callable[[float], MechanicalSystem], parameter: floa
     hits.sort(key=lambda h: h[3])
     Cs = Y[:, :-2].reshape(-1, basis.size, n)
     mx, mn = series_extrema(basis, Cs)
-    return FoldCurve(parameter=Y[:, -1], omega_rad_s=Y[:, -2], amplitude=(mx - mn) / 2,
-                     coefficients=Cs, cusp=cusp, harmonics=harmonics, success=br.success,
+    return FoldCurve(parameter=Y[:, -1], omega_rad_s=Y[:, -2], amplitude_m=(mx - mn) / 2,
+                     coefficients_m=Cs, cusp=cusp, harmonics=harmonics, success=br.success,
                      message=br.message, parameter_name=parameter_name,
                      parameter_units=parameter_units, hits=tuple(hits))
 
@@ -377,7 +421,7 @@ def bistable_boundary(make_system: Callable[[float], MechanicalSystem], paramete
     for direction in (1, -1):
         if direction == -1 and parameter <= p_lo:
             continue
-        curves.append(fold_curve(make_system, parameter, fold.omega_rad_s, fold.coefficients,
+        curves.append(fold_curve(make_system, parameter, fold.omega_rad_s, fold.coefficients_m,
                                  (p_lo, p_hi), omega_range=omega_range, direction=direction,
                                  harmonics=response.harmonics, n_samples=response.n_samples,
                                  parameter_name=parameter_name, parameter_units=parameter_units,

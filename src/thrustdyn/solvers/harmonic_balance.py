@@ -261,7 +261,7 @@ class HBSolution:
     ----------
     omega_rad_s : float
         Excitation frequency ω [rad/s].
-    coefficients : ndarray, shape (2H+1, n)
+    coefficients_m : ndarray, shape (2H+1, n)
         Fourier coefficients [m] (rows constant, cos ωt, sin ωt, cos 2ωt, …).
     harmonics, n_samples : int
         H and the AFT samples N.
@@ -269,47 +269,70 @@ class HBSolution:
         ‖R‖/force scale at the solution.
     iterations : int
         Newton iterations.
-    amplitude, mean : ndarray, shape (n,)
+    amplitude_m, mean_m : ndarray, shape (n,)
         Zero-to-peak (max − min)/2 and mean of each DOF [m].
     min_gap_m : float
         Smallest gap over the orbit [m].
     """
 
     omega_rad_s: float
-    coefficients: np.ndarray
+    coefficients_m: np.ndarray
     """Q, shape (2H+1, n): rows constant, cos ωt, sin ωt, cos 2ωt, …"""
     harmonics: int
     n_samples: int
     residual: float
     iterations: int
-    amplitude: np.ndarray = field(repr=False)
+    amplitude_m: np.ndarray = field(repr=False)
     """Zero-to-peak (max − min)/2 of each DOF over a period, shape (n,)."""
-    mean: np.ndarray = field(repr=False)
+    mean_m: np.ndarray = field(repr=False)
     min_gap_m: float = np.inf
     """Smallest gap over the orbit (AFT samples and the refined extrema) [m]."""
 
     @property
     def q(self) -> np.ndarray:
-        return self.coefficients.ravel()
+        return self.coefficients_m.ravel()
 
     def evaluate(self, t: np.ndarray) -> np.ndarray:
         """x(t), shape (n, len t)."""
         b = FourierBasis(self.harmonics, self.n_samples)
-        return (b.matrix(self.omega_rad_s * np.atleast_1d(t)) @ self.coefficients).T
+        return (b.matrix(self.omega_rad_s * np.atleast_1d(t)) @ self.coefficients_m).T
 
     def to_dataset(self) -> xr.Dataset:
         b = FourierBasis(self.harmonics, self.n_samples)
         ds = xr.Dataset(
             {
-                "coefficients": (("coefficient", "dof"), self.coefficients, {"units": "m"}),
-                "amplitude": ("dof", self.amplitude, {"units": "m", "long_name": "zero-to-peak"}),
-                "mean": ("dof", self.mean, {"units": "m"}),
+                "coefficients": (("coefficient", "dof"), self.coefficients_m, {"units": "m"}),
+                "amplitude": ("dof", self.amplitude_m, {"units": "m", "long_name": "zero-to-peak"}),
+                "mean": ("dof", self.mean_m, {"units": "m"}),
             },
             coords={"coefficient": np.arange(b.size), "order": ("coefficient", b.orders)},
             attrs={"omega_rad_s": self.omega_rad_s, "harmonics": self.harmonics,
-                   "residual": self.residual, "iterations": self.iterations},
+                   "residual": self.residual, "iterations": self.iterations,
+                   "n_samples": self.n_samples, "min_gap_m": self.min_gap_m},
         )
         return ds
+
+    @classmethod
+    def from_dataset(cls, ds: xr.Dataset) -> "HBSolution":
+        """The solution a :meth:`to_dataset` Dataset holds (read back from NetCDF).
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            HBSolution.to_dataset() form.
+
+        Returns
+        -------
+        HBSolution
+        """
+        a = ds.attrs
+        return cls(omega_rad_s=float(a["omega_rad_s"]),
+                   coefficients_m=np.asarray(ds["coefficients"].values, dtype=float),
+                   harmonics=int(a["harmonics"]), n_samples=int(a["n_samples"]),
+                   residual=float(a["residual"]), iterations=int(a["iterations"]),
+                   amplitude_m=np.asarray(ds["amplitude"].values, dtype=float),
+                   mean_m=np.asarray(ds["mean"].values, dtype=float),
+                   min_gap_m=float(a["min_gap_m"]))
 
 
 def newton_hb(hb: HarmonicBalance, q0: np.ndarray, omega: float, tol: float = 1e-10,
@@ -488,7 +511,7 @@ def make_solution(hb: HarmonicBalance, q, omega, residual, iterations) -> HBSolu
                                f"the periodic solution at omega = {omega:g} rad/s closes a film "
                                "between its samples")
     return HBSolution(
-        omega_rad_s=float(omega), coefficients=C.copy(), harmonics=hb.basis.harmonics,
+        omega_rad_s=float(omega), coefficients_m=C.copy(), harmonics=hb.basis.harmonics,
         n_samples=hb.basis.n_samples, residual=float(residual), iterations=int(iterations),
-        amplitude=(xmax - xmin) / 2, mean=C[0].copy(), min_gap_m=g,
+        amplitude_m=(xmax - xmin) / 2, mean_m=C[0].copy(), min_gap_m=g,
     )

@@ -258,8 +258,36 @@ class TimeResponse:
              "min_film": ("time", self.min_gap_m if self.min_film_m is None else self.min_film_m,
                           {"units": "m"})},
             coords={"time": ("time", self.t_s, {"units": "s"}), "dof": np.arange(n)},
-            attrs={"method": self.method, "n_rhs": self.n_rhs},
+            attrs={"method": self.method, "n_rhs": self.n_rhs,
+                   "min_film_is_min_gap": self.min_film_m is None},
         )
+
+    @classmethod
+    def from_dataset(cls, ds: xr.Dataset) -> "TimeResponse":
+        """The response a :meth:`to_dataset` Dataset holds (read back from NetCDF).
+
+        ``min_film_m`` is None when the Dataset says its ``min_film`` is the gaps
+        (``min_film_is_min_gap``: a system without films).
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            TimeResponse.to_dataset() form (extra variables, such as a stage's envelope, are
+            ignored).
+
+        Returns
+        -------
+        TimeResponse
+        """
+        def values(name):
+            return np.asarray(ds[name].values, dtype=float)
+
+        films_are_gaps = bool(ds.attrs.get("min_film_is_min_gap", False))
+        return cls(t_s=values("time"), x_m=values("x"), v_m_s=values("v"),
+                   load_N=values("static_load"), excitation=values("excitation_factor"),
+                   min_gap_m=values("min_gap"), n_rhs=int(ds.attrs["n_rhs"]),
+                   method=str(ds.attrs["method"]),
+                   min_film_m=None if films_are_gaps else values("min_film"))
 
 
 def cycle_envelope(t, x, period_s, detrend: bool = True):
@@ -758,7 +786,7 @@ class SteppedSine:
     ----------
     omega_up_rad_s, omega_down_rad_s : numpy.ndarray
         Frequencies of the sweep up and of the sweep down [rad/s].
-    amplitude_up, amplitude_down : numpy.ndarray
+    amplitude_up_m, amplitude_down_m : numpy.ndarray
         (n_steps, n) zero-to-peak amplitudes [m].
     cycles : numpy.ndarray
         Cycles integrated at each step.
@@ -767,21 +795,42 @@ class SteppedSine:
     """
 
     omega_up_rad_s: np.ndarray
-    amplitude_up: np.ndarray
+    amplitude_up_m: np.ndarray
     """(n_steps, n) zero-to-peak, sweep up."""
     omega_down_rad_s: np.ndarray
-    amplitude_down: np.ndarray
+    amplitude_down_m: np.ndarray
     cycles: np.ndarray
     n_rhs: int
 
     def to_dataset(self) -> xr.Dataset:
         return xr.Dataset(
-            {"amplitude_up": (("step_up", "dof"), self.amplitude_up, {"units": "m"}),
-             "amplitude_down": (("step_down", "dof"), self.amplitude_down, {"units": "m"})},
+            {"amplitude_up": (("step_up", "dof"), self.amplitude_up_m, {"units": "m"}),
+             "amplitude_down": (("step_down", "dof"), self.amplitude_down_m, {"units": "m"}),
+             "cycles": ("step", np.asarray(self.cycles), {"units": "1",
+                                                         "long_name": "cycles per step"})},
             coords={"omega_up": ("step_up", self.omega_up_rad_s, {"units": "rad/s"}),
                     "omega_down": ("step_down", self.omega_down_rad_s, {"units": "rad/s"})},
             attrs={"n_rhs": self.n_rhs},
         )
+
+    @classmethod
+    def from_dataset(cls, ds: xr.Dataset) -> "SteppedSine":
+        """The sweep a :meth:`to_dataset` Dataset holds (read back from NetCDF).
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            SteppedSine.to_dataset() form.
+
+        Returns
+        -------
+        SteppedSine
+        """
+        return cls(omega_up_rad_s=np.asarray(ds["omega_up"].values, dtype=float),
+                   amplitude_up_m=np.asarray(ds["amplitude_up"].values, dtype=float),
+                   omega_down_rad_s=np.asarray(ds["omega_down"].values, dtype=float),
+                   amplitude_down_m=np.asarray(ds["amplitude_down"].values, dtype=float),
+                   cycles=np.asarray(ds["cycles"].values), n_rhs=int(ds.attrs["n_rhs"]))
 
 
 def steady_amplitude(system, omega, x0, v0, settle_cycles=30, measure_cycles=4, rel_tol=1e-4,

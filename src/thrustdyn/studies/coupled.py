@@ -342,7 +342,7 @@ def _probe_spectrum(base, excitation, response, probe, periods: int):
     r = response.response
     i = int(np.argmax(response.probe_harmonics_m[:, 1]))
     omega = float(r.omega_rad_s[i])
-    Q = r.coefficients[i]
+    Q = r.coefficients_m[i]
     H = (Q.shape[0] - 1) // 2
     x0 = Q[0] + sum(Q[2 * k - 1] for k in range(1, H + 1))
     v0 = sum(k * omega * Q[2 * k] for k in range(1, H + 1))

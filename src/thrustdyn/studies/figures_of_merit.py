@@ -230,9 +230,9 @@ class Output:
 def _crest(m: PointModels) -> tuple[float, float]:
     r = m.response
     if r.peak is not None:
-        return rad_s_to_hz(r.peak.omega_rad_s), float(r.peak.amplitude)
-    j = int(np.argmax(r.amplitude[:, 0]))
-    return rad_s_to_hz(r.omega_rad_s[j]), float(r.amplitude[j, 0])
+        return rad_s_to_hz(r.peak.omega_rad_s), float(r.peak.amplitude_m)
+    j = int(np.argmax(r.amplitude_m[:, 0]))
+    return rad_s_to_hz(r.omega_rad_s[j]), float(r.amplitude_m[j, 0])
 
 
 def _crest_interior(m: PointModels) -> float:

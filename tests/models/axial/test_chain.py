@@ -254,3 +254,11 @@ def test_modes_dataset_round_trips(tmp_path):
     back = load_dataset(save_dataset(ds, tmp_path / "modes.nc"))
     assert back["natural_frequency"].attrs["units"] == "Hz"
     np.testing.assert_allclose(back["natural_frequency"].values, ds["natural_frequency"].values)
+
+
+def test_equilibrium_read_back_from_netcdf(tmp_path):
+    from support.round_trip import assert_same_result, round_trip
+
+    eq = rig_chain(support_k=5e8).equilibrium
+    assert eq.film_names and eq.iterations > 0
+    assert_same_result(eq, round_trip(eq, tmp_path))

@@ -46,9 +46,9 @@ def test_hb_with_one_harmonic_equals_the_exact_linear_response():
         q0 = np.concatenate([x_eq, np.zeros(2 * n)])
         sol = solve_hb(chain, w, harmonics=1, q0=q0, tol=1e-12)
         z = receptance(m, k, c, w)[0] @ chain.excitation  # f_e·sin ωt = Re(−i f_e e^{iωt})
-        np.testing.assert_allclose(sol.coefficients[0], x_eq, rtol=1e-12)
-        np.testing.assert_allclose(sol.coefficients[1], z.imag, rtol=1e-9, atol=1e-9 * abs(z).max())
-        np.testing.assert_allclose(sol.coefficients[2], z.real, rtol=1e-9, atol=1e-9 * abs(z).max())
+        np.testing.assert_allclose(sol.coefficients_m[0], x_eq, rtol=1e-12)
+        np.testing.assert_allclose(sol.coefficients_m[1], z.imag, rtol=1e-9, atol=1e-9 * abs(z).max())
+        np.testing.assert_allclose(sol.coefficients_m[2], z.real, rtol=1e-9, atol=1e-9 * abs(z).max())
 
 
 def shoot_periodic_orbit(system, omega, y0, rtol=1e-11, iterations=12):
@@ -88,8 +88,8 @@ def shoot_periodic_orbit(system, omega, y0, rtol=1e-11, iterations=12):
 def hb_start_state(sol):
     basis = FourierBasis(sol.harmonics, sol.n_samples)
     e0 = basis.matrix(np.array([0.0]))
-    x0 = (e0 @ sol.coefficients)[0]
-    v0 = sol.omega_rad_s * (e0 @ (basis.D @ sol.coefficients))[0]
+    x0 = (e0 @ sol.coefficients_m)[0]
+    v0 = sol.omega_rad_s * (e0 @ (basis.D @ sol.coefficients_m))[0]
     return np.concatenate([x0, v0])
 
 
@@ -101,7 +101,7 @@ def test_nlvib_two_mass_chain_hb_matches_time_integration_at_a_stable_point():
     rho = floquet_multipliers_hill(hb, sol.q, omega)
     assert is_stable(rho)
     amp_td, rho_td = shoot_periodic_orbit(chain, omega, hb_start_state(sol))
-    np.testing.assert_allclose(sol.amplitude, amp_td, rtol=1e-2)
+    np.testing.assert_allclose(sol.amplitude_m, amp_td, rtol=1e-2)
     assert np.max(np.abs(rho_td)) < 1.0
 
 
@@ -119,19 +119,19 @@ def test_nlvib_two_mass_chain_frequency_response_matches_time_integration():
     for i in picks:
         omega = float(frf.omega_rad_s[i])
         e0 = basis.matrix(np.array([0.0]))
-        c = frf.coefficients[i]
+        c = frf.coefficients_m[i]
         y0 = np.concatenate([(e0 @ c)[0], omega * (e0 @ (basis.D @ c))[0]])
         amp_td, rho_td = shoot_periodic_orbit(chain, omega, y0)
-        np.testing.assert_allclose(frf.amplitude[i], amp_td, rtol=1e-2)
+        np.testing.assert_allclose(frf.amplitude_m[i], amp_td, rtol=1e-2)
         assert np.max(np.abs(rho_td)) < 1.0 + 1e-6
     assert frf.bistable_intervals  # the bent first peak has two folds
     unstable = np.flatnonzero(~frf.stable & ~frf.is_fold)
     i = unstable[unstable.size // 2]
-    omega, c = float(frf.omega_rad_s[i]), frf.coefficients[i]
+    omega, c = float(frf.omega_rad_s[i]), frf.coefficients_m[i]
     e0 = basis.matrix(np.array([0.0]))
     y0 = np.concatenate([(e0 @ c)[0], omega * (e0 @ (basis.D @ c))[0]])
     amp_td, rho_td = shoot_periodic_orbit(chain, omega, y0)
-    np.testing.assert_allclose(frf.amplitude[i], amp_td, rtol=1e-2)
+    np.testing.assert_allclose(frf.amplitude_m[i], amp_td, rtol=1e-2)
     assert np.max(np.abs(rho_td)) > 1.0
 
 
@@ -146,24 +146,24 @@ def test_nlvib_two_mass_chain_coexisting_stable_orbits_by_the_project_integrator
     frf = frequency_response(chain, (0.8, 1.4), harmonics=7, n_samples=2**7)
     (lo, hi), = frf.bistable_intervals
     inside = np.flatnonzero(frf.stable & (frf.omega_rad_s > lo) & (frf.omega_rad_s < hi))
-    a1 = frf.amplitude[inside, 0]
+    a1 = frf.amplitude_m[inside, 0]
     upper = inside[a1 > a1.mean()]
     lower = inside[a1 < a1.mean()]
     assert upper.size and lower.size
     mid = 0.5 * (lo + hi)
     picks = [upper[np.argmin(abs(frf.omega_rad_s[upper] - mid))],
              lower[np.argmin(abs(frf.omega_rad_s[lower] - mid))]]
-    assert frf.amplitude[picks[0], 0] > 1.3 * frf.amplitude[picks[1], 0]  # two distinct orbits
+    assert frf.amplitude_m[picks[0], 0] > 1.3 * frf.amplitude_m[picks[1], 0]  # two distinct orbits
     basis = FourierBasis(7, 2**7)
     e0 = basis.matrix(np.array([0.0]))
     for i in picks:
-        omega, c = float(frf.omega_rad_s[i]), frf.coefficients[i]
+        omega, c = float(frf.omega_rad_s[i]), frf.coefficients_m[i]
         period = 2 * np.pi / omega
         res = integrate(chain, (0.0, 20 * period), SineExcitation(omega), x0=(e0 @ c)[0],
                         v0=omega * (e0 @ (basis.D @ c))[0], rtol=1e-10, max_step=period / 50,
                         t_eval=np.linspace(19 * period, 20 * period, 801))
         amp = (res.x_m.max(axis=1) - res.x_m.min(axis=1)) / 2
-        np.testing.assert_allclose(amp, frf.amplitude[i], rtol=1e-2)
+        np.testing.assert_allclose(amp, frf.amplitude_m[i], rtol=1e-2)
 
 
 def _rig(loader_k, damping=1e6):
@@ -223,7 +223,7 @@ def test_two_parameter_folds_of_the_nlvib_chain_pass_through_one_parameter_folds
     fold = frf.folds[0]
     p_check = 0.10
     check = frequency_response(make(p_check), (0.8, 1.4), harmonics=5, n_samples=64)
-    curve = fold_curve(make, 0.11, fold.omega_rad_s, fold.coefficients, (0.05, 0.11),
+    curve = fold_curve(make, 0.11, fold.omega_rad_s, fold.coefficients_m, (0.05, 0.11),
                        omega_range=(0.9, 1.4), harmonics=5, n_samples=64,
                        parameter_values=(p_check,))
     assert curve.success, curve.message

@@ -148,7 +148,7 @@ def test_hb_against_time_integration_on_the_coupled_system(clearance_case):
     red = reduce(full, cutoff_Hz=600.0, excitation_N=e)
     omega = 2 * math.pi * 95.0
     hb = solve_hb(red, omega, harmonics=5)
-    Q = hb.coefficients
+    Q = hb.coefficients_m
     H = hb.harmonics
     v0 = sum(k * omega * Q[2 * k] for k in range(1, H + 1))
     x0 = Q[0] + sum(Q[2 * k - 1] for k in range(1, H + 1))

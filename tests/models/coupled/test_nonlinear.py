@@ -46,11 +46,11 @@ def test_unbalance_is_a_forward_rotating_force(system):
     assert f_cos[system.node_dof(8, "u")] == pytest.approx(U * omega**2)
     lin = receptance(system, [omega / (2 * math.pi)], "unbalance", 8, PROBE)
     full = system.with_changes(excitation_N=f_sin, excitation_cos_N=f_cos)
-    p_full = solve_hb(full, omega, harmonics=1).coefficients @ probe_row(system, PROBE)
+    p_full = solve_hb(full, omega, harmonics=1).coefficients_m @ probe_row(system, PROBE)
     assert math.hypot(p_full[1], p_full[2]) == pytest.approx(U * abs(lin.probe[0]), rel=1e-8)
     red = reduce(system, cutoff_Hz=20000.0, excitation_N=f_sin, excitation_cos_N=f_cos)
     hb = solve_hb(red, omega, harmonics=3)
-    p = hb.coefficients @ red.probe_row(PROBE)  # (2H+1,)
+    p = hb.coefficients_m @ red.probe_row(PROBE)  # (2H+1,)
     first = math.hypot(p[1], p[2])
     assert first == pytest.approx(U * abs(lin.probe[0]), rel=1e-5)
     assert math.hypot(p[3], p[4]) < 1e-6 * first
@@ -69,8 +69,8 @@ def test_reduced_nonlinear_response_converges_with_the_modes(system):
 
     def harmonics(red):
         hb = solve_hb(red, omega, harmonics=3)
-        p = hb.coefficients @ red.probe_row(PROBE)
-        w = hb.coefficients @ red.dof(node, "w")
+        p = hb.coefficients_m @ red.probe_row(PROBE)
+        w = hb.coefficients_m @ red.dof(node, "w")
         return np.array([math.hypot(p[1], p[2]), math.hypot(p[3], p[4]),
                          math.hypot(w[3], w[4])])
 
@@ -79,3 +79,14 @@ def test_reduced_nonlinear_response_converges_with_the_modes(system):
               for f in (300.0, 600.0, 1200.0, 2400.0)]
     # the error falls in steps (modes enter in groups: lateral pairs, axial bar modes)
     assert max(errors[2:]) < 1e-3 < 10 * 1e-3 < min(errors[:2]), errors
+
+
+def test_probe_spectrum_read_back_from_netcdf(tmp_path):
+    from support.round_trip import assert_same_result, round_trip
+    from thrustdyn.models.coupled.reduced import ProbeSpectrum
+
+    for f_exc in (None, 95.0):
+        s = ProbeSpectrum(frequency_Hz=np.linspace(0.0, 500.0, 6),
+                          amplitude_m=np.array([0.0, 1e-6, 3e-6, 2e-7, 0.0, 1e-8]),
+                          excitation_frequency_Hz=f_exc)
+        assert_same_result(s, round_trip(s, tmp_path, f"{f_exc}.nc"))

@@ -84,6 +84,29 @@ class ChainEquilibrium:
                    "residual_N": self.residual_N},
         )
 
+    @classmethod
+    def from_dataset(cls, ds) -> "ChainEquilibrium":
+        """The equilibrium a :meth:`to_dataset` Dataset holds (read back from NetCDF).
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            ChainEquilibrium.to_dataset() form.
+
+        Returns
+        -------
+        ChainEquilibrium
+        """
+        a = ds.attrs
+        return cls(node_names=tuple(str(v) for v in ds["node"].values),
+                   displacement_m=np.asarray(ds["displacement"].values, dtype=float),
+                   film_names=tuple(str(v) for v in ds["film"].values),
+                   film_position_m=np.asarray(ds["film_position"].values, dtype=float),
+                   film_force_N=np.asarray(ds["film_force"].values, dtype=float),
+                   film_stiffness_N_m=np.asarray(ds["film_stiffness"].values, dtype=float),
+                   min_gap_m=float(a["min_gap_m"]), iterations=int(a["iterations"]),
+                   residual_N=float(a["residual_N"]))
+
 
 class _Assembly:
     """f(u, v), ∂f/∂u, ∂f/∂v on the unknown rows of the extended node vector (masses, then

@@ -360,7 +360,7 @@ def nonlinear_response(system: ReducedCoupledSystem, frequency_range_Hz, probe: 
     response_dof = int(np.argmax(np.abs(P)))
     fr = frequency_response(system, (lo, hi), harmonics=harmonics, stability=stability,
                             response_dof=response_dof, **options)
-    coeffs = fr.coefficients  # (points, 2H+1, n)
+    coeffs = fr.coefficients_m  # (points, 2H+1, n)
     probe_c = coeffs @ P
     axial, tilt = [], []
     for B, off in system._maps:
@@ -401,6 +401,25 @@ class ProbeSpectrum:
         return xr.Dataset({"amplitude": ("frequency", self.amplitude_m, {"units": "m"})},
                           coords={"frequency": ("frequency", self.frequency_Hz, {"units": "Hz"})},
                           attrs={"excitation_frequency_Hz": self.excitation_frequency_Hz or 0.0})
+
+    @classmethod
+    def from_dataset(cls, ds: xr.Dataset) -> "ProbeSpectrum":
+        """The spectrum a :meth:`to_dataset` Dataset holds (read back from NetCDF); a stored
+        excitation frequency of 0 Hz is "none given" (None).
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            ProbeSpectrum.to_dataset() form.
+
+        Returns
+        -------
+        ProbeSpectrum
+        """
+        f_exc = float(ds.attrs["excitation_frequency_Hz"])
+        return cls(frequency_Hz=np.asarray(ds["frequency"].values, dtype=float),
+                   amplitude_m=np.asarray(ds["amplitude"].values, dtype=float),
+                   excitation_frequency_Hz=f_exc if f_exc != 0.0 else None)
 
 
 def probe_spectrum(time_response, system: ReducedCoupledSystem, probe: AxialProbe,

@@ -63,8 +63,6 @@ from thrustdyn.studies.rig.manifest import (
 from thrustdyn.studies.rig.points import (
     DataFile,
     file_tag,
-    response_view,
-    time_response_from_dataset,
     transient_point,
     trapezoid,
 )
@@ -97,7 +95,7 @@ __all__ = [
     "CurveSettings", "LateralSettings", "PadMapSettings", "ResponseSettings", "RigSettings",
     "RigSimulation", "StabilitySettings", "StageResult", "StudyValues", "TransientSettings", "WaterfallSettings",
     "check_stages", "code_fingerprint", "effective_case",
-    "fig_section", "file_tag", "format_cell", "read_manifest", "response_view",
-    "rig_settings", "stage_records", "table_section", "time_response_from_dataset",
+    "fig_section", "file_tag", "format_cell", "read_manifest",
+    "rig_settings", "stage_records", "table_section",
     "transient_point", "trapezoid", "write_rig_report",
 ]

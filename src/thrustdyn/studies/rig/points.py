@@ -12,7 +12,7 @@ import xarray as xr
 
 from thrustdyn.case import Case
 from thrustdyn.studies.rig.settings import TransientSettings
-from thrustdyn.units import hz_to_rad_s, kn_to_n, rad_s_to_hz
+from thrustdyn.units import hz_to_rad_s, kn_to_n
 
 
 class DataFile(NamedTuple):
@@ -48,39 +48,6 @@ def file_tag(value: float) -> str:
         E.g. ``file_tag(2.5) == "2p5"``, ``file_tag(-1) == "m1"``.
     """
     return f"{value:g}".replace(".", "p").replace("-", "m")
-
-
-def response_view(ds: xr.Dataset):
-    """A FrequencyResponse-like view of a stored response Dataset (map_point form).
-
-    Parameters
-    ----------
-    ds : xarray.Dataset
-        A stored harmonic-balance response: ``omega`` [rad/s], ``amplitude`` and
-        ``peak_to_peak`` [m] per (point, dof), ``stable``, ``is_fold``, ``bistable_low`` /
-        ``bistable_high`` [Hz].
-
-    Returns
-    -------
-    types.SimpleNamespace
-        ``omega_rad_s``, ``frequency_Hz``, ``amplitude`` [m], ``peak_to_peak`` [m],
-        ``stable``, ``is_fold``, ``folds`` (``omega_rad_s``, ``index``) and
-        ``bistable_intervals`` [rad/s], as thrustdyn.plots.response.plot_frequency_response
-        reads them.
-    """
-    import types
-
-    is_fold = np.asarray(ds["is_fold"].values, dtype=bool)
-    omega = np.asarray(ds["omega"].values, dtype=float)
-    folds = tuple(types.SimpleNamespace(omega_rad_s=float(omega[j]), index=int(j))
-                  for j in np.flatnonzero(is_fold))
-    intervals = tuple((hz_to_rad_s(float(lo)), hz_to_rad_s(float(hi))) for lo, hi in
-                      zip(ds["bistable_low"].values, ds["bistable_high"].values))
-    return types.SimpleNamespace(
-        omega_rad_s=omega, frequency_Hz=rad_s_to_hz(omega),
-        amplitude=np.asarray(ds["amplitude"].values), peak_to_peak=np.asarray(
-            ds["peak_to_peak"].values), stable=np.asarray(ds["stable"].values, dtype=bool),
-        is_fold=is_fold, folds=folds, bistable_intervals=intervals)
 
 
 def transient_point(frequency_Hz: float, *, case: Case, n_positions: int, cache_dir,
@@ -134,29 +101,6 @@ def transient_point(frequency_Hz: float, *, case: Case, n_positions: int, cache_
                                          "the cycle's drift removed"})
     return ds.assign_attrs(excitation_frequency_Hz=float(frequency_Hz),
                            excitation_N=case.excitation.amplitude_N)
-
-
-def time_response_from_dataset(ds: xr.Dataset):
-    """The TimeResponse of a stored transient.
-
-    Parameters
-    ----------
-    ds : xarray.Dataset
-        TimeResponse.to_dataset() form (time [s], x [m], v [m/s], static_load [N],
-        excitation_factor, min_gap [m], optionally min_film [m]; attributes n_rhs, method).
-
-    Returns
-    -------
-    thrustdyn.solvers.time_integration.TimeResponse
-    """
-    from thrustdyn.solvers.time_integration import TimeResponse
-
-    film = ds["min_film"].values if "min_film" in ds else None
-    return TimeResponse(t_s=ds["time"].values, x_m=ds["x"].values, v_m_s=ds["v"].values,
-                        load_N=ds["static_load"].values,
-                        excitation=ds["excitation_factor"].values,
-                        min_gap_m=ds["min_gap"].values, n_rhs=int(ds.attrs["n_rhs"]),
-                        method=str(ds.attrs["method"]), min_film_m=film)
 
 
 def trapezoid(s: TransientSettings):

@@ -115,11 +115,11 @@ class FrequencyResponseData:
         """Nominal mode and crest, and per load: f_n [Hz], crest [Hz, µm], backbone range."""
         wide = None
         if self.wide is not None:
-            crest = int(np.argmax(self.wide.amplitude[:, 0]))
+            crest = int(np.argmax(self.wide.amplitude_m[:, 0]))
             wide = {"band_Hz": [self.band_Hz[0], self.wide_top_Hz],
                     "folds": len(self.wide.folds),
                     "crest_Hz": float(rad_s_to_hz(self.wide.omega_rad_s[crest])),
-                    "crest_amplitude_um": float(m_to_um(self.wide.amplitude[crest, 0]))}
+                    "crest_amplitude_um": float(m_to_um(self.wide.amplitude_m[crest, 0]))}
         return {
             "nominal": {"static_load_kN": self.nominal_load_kN,
                         "natural_frequency_Hz": self.natural_frequency_Hz,

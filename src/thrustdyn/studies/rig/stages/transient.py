@@ -10,9 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from thrustdyn.solvers.time_integration import TimeResponse
 from thrustdyn.studies.rig.points import (
     DataFile,
-    time_response_from_dataset,
     transient_point,
     trapezoid,
 )
@@ -166,7 +166,7 @@ def compute(sim) -> TransientData:
     t_hold = s.lead_s + s.ramp_up_s + 0.5 * s.hold_s
     cases = []
     for (k, what, f), ds in zip(table8, sweep.datasets):
-        res = time_response_from_dataset(ds)
+        res = TimeResponse.from_dataset(ds)
         mids, p2p = ds["envelope_time"].values, ds["peak_to_peak"].values
         # medians over the cycles at 0 kN (before the ramp) and at the top (the hold)
         start = p2p[mids < s.lead_s]
