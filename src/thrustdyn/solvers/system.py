@@ -259,7 +259,17 @@ def dof_names(system) -> tuple[str, ...] | None:
 
 
 def has_films(system) -> bool:
-    """Whether a system (or an at-load view) declares ``films(x)``."""
+    """Whether a system (or an at-load view) declares ``films(x)``.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Any system of the contract, or an at-load view of one.
+
+    Returns
+    -------
+    bool
+    """
     return declared(system, "films") is not None
 
 
@@ -311,7 +321,18 @@ def is_load_controlled(system) -> bool:
 
 
 def excitation_sin(system) -> np.ndarray:
-    """The sine excitation vector f_exc [N], shape (n,) (the required ``excitation``)."""
+    """The sine excitation vector of a system (the required ``excitation``).
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Any system of the contract.
+
+    Returns
+    -------
+    numpy.ndarray
+        f_exc [N], shape (n,), of f_exc·sin ωt.
+    """
     n = int(system.n_dof)
     return np.asarray(system.excitation, dtype=float).reshape(n)
 
