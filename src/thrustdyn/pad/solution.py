@@ -144,6 +144,7 @@ class PadSolution:
             "reynolds": (self.reynolds, "1", "local Reynolds number rho*Omega*r*h/mu"),
             "cavitated": (self.cavitated, "1", "cavitated node (p = 0 by complementarity)"),
             "film_fraction": (self.film_fraction, "1", "film fraction theta (oil share of the gap)"),
+            "film_offset": (self.film_offset_m, "m", "additive film field of the solve"),
         }
         ds = xr.Dataset(
             {k: (dims, np.asarray(v), {"units": u, "long_name": n}) for k, (v, u, n) in fields.items()},
@@ -160,6 +161,42 @@ class PadSolution:
             else:
                 ds.attrs[k] = int(v) if isinstance(v, (bool, np.bool_)) else v
         return ds
+
+    @classmethod
+    def from_dataset(cls, ds: xr.Dataset) -> "PadSolution":
+        """The solution a :meth:`to_dataset` Dataset holds (read back from NetCDF).
+
+        A Dataset without ``supply_flow_m3_s`` is a flooded solve (None); one written before
+        ``film_offset`` was stored gives a zero offset.
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            PadSolution.to_dataset() form.
+
+        Returns
+        -------
+        PadSolution
+        """
+        def field_values(name):
+            return np.asarray(ds[name].values, dtype=float)
+
+        scalars = {k: float(ds[k].values) for k in _SCALAR_UNITS if k in ds}
+        scalars.setdefault("supply_flow_m3_s", None)
+        pressure = field_values("pressure")
+        return cls(
+            **scalars,
+            thermal=bool(ds.attrs["thermal"]), turbulent=bool(ds.attrs["turbulent"]),
+            free_tilt=bool(ds.attrs["free_tilt"]), iterations=int(ds.attrs["iterations"]),
+            r_m=np.asarray(ds["r"].values, dtype=float),
+            theta_rad=np.asarray(ds["theta"].values, dtype=float),
+            pressure_Pa=pressure, film_m=field_values("film"),
+            temperature_K=field_values("temperature"), viscosity_Pa_s=field_values("viscosity"),
+            reynolds=field_values("reynolds"),
+            cavitated=np.asarray(ds["cavitated"].values, dtype=bool),
+            film_offset_m=(field_values("film_offset") if "film_offset" in ds
+                           else np.zeros_like(pressure)),
+            film_fraction=field_values("film_fraction"))
 
 
 _SCALAR_UNITS = {
