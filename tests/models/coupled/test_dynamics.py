@@ -190,3 +190,18 @@ def test_quadratic_tilt_term_puts_lateral_motion_into_the_probe_at_twice_its_fre
     assert np.max(r_off.collar_axial_harmonics_m[:, 0, 1:]) < 1e-3 * axial[2]
     ds = r.to_dataset()
     assert ds["probe_harmonic"].attrs["units"] == "m"
+
+
+def test_receptance_read_back_from_netcdf(tmp_path):
+    """Receptance.to_dataset stores magnitude and phase: read back to round-off."""
+    from support.round_trip import assert_same_result, round_trip
+    from thrustdyn.models.coupled.linear import Receptance
+
+    rng = np.random.default_rng(5)
+
+    def z(*shape):
+        return (rng.normal(size=shape) + 1j * rng.normal(size=shape)) * 1e-8
+
+    r = Receptance(frequency_Hz=np.array([0.0, 50.0, 120.0]), probe=z(3), collar_axial=z(3, 2),
+                   collar_tilt_x=z(3, 2), collar_tilt_y=z(3, 2), input="unbalance", node=5)
+    assert_same_result(r, round_trip(r, tmp_path), rtol=1e-14)

@@ -454,6 +454,30 @@ class Receptance:
             ds[f"{name}_phase"] = (d, np.angle(data), {"units": "rad"})
         return ds
 
+    @classmethod
+    def from_dataset(cls, ds: xr.Dataset) -> "Receptance":
+        """The receptance a :meth:`to_dataset` Dataset holds (read back from NetCDF): each
+        complex value from its stored magnitude and phase (to round-off).
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            Receptance.to_dataset() form.
+
+        Returns
+        -------
+        Receptance
+        """
+        def complex_values(name):
+            magnitude = np.asarray(ds[f"{name}_magnitude"].values, dtype=float)
+            return magnitude * np.exp(1j * np.asarray(ds[f"{name}_phase"].values, dtype=float))
+
+        return cls(frequency_Hz=np.asarray(ds["frequency"].values, dtype=float),
+                   probe=complex_values("probe"), collar_axial=complex_values("collar_axial"),
+                   collar_tilt_x=complex_values("collar_tilt_x"),
+                   collar_tilt_y=complex_values("collar_tilt_y"), input=str(ds.attrs["input"]),
+                   node=int(ds.attrs["input_node"]))
+
 
 def receptance(system, frequency_Hz, input: str, node: int, probe: AxialProbe) -> Receptance:
     """H(ω) = (K − ω²M + iω(C + ΩG))⁻¹·b for an input b at a node.
