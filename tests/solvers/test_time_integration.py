@@ -283,3 +283,16 @@ def test_integrator_registry():
         integrate(d, (0.0, 1.0), method="Euler")
     with pytest.raises(InputError, match="method"):
         integrator("Euler")
+
+
+def test_time_law_members_are_declared():
+    """The optional members of the time laws are read through one table: a plain callable has
+    none, TrapezoidLoad has its rate and knots, a misspelt member is a KeyError."""
+    from thrustdyn.solvers.time_integration import TrapezoidLoad, time_law_member
+
+    law = TrapezoidLoad(level_N=1e3, ramp_up_s=0.1, hold_s=0.2, ramp_down_s=0.1)
+    assert time_law_member(law, "knots_s") == law.knots_s
+    assert time_law_member(law, "rate") is not None
+    assert time_law_member(lambda t: 1.0, "rate") is None
+    with pytest.raises(KeyError, match="not an optional time-law member"):
+        time_law_member(law, "knots")

@@ -40,6 +40,45 @@ from thrustdyn.solvers.trapezoidal import trapezoidal_windows
 
 # METHODS, IMPLICIT_METHODS: defined after the registry INTEGRATORS (end of the module).
 
+TIME_LAW_MEMBERS: dict[str, str] = {
+    "rate": "load law: rate(t) -> dL/dt [N/s] (default 0)",
+    "load_and_rate": "load law: load_and_rate(t) -> (L [N], dL/dt [N/s]) on an array of times "
+                     "in one pass (default: the law and its rate called apart)",
+    "knots_s": "load law: times [s] where the law has a kink; the Trapezoidal windows end "
+               "there (default none)",
+    "cosine": "excitation: cosine(t) -> e_c(t) [-], the factor on f_c (needed when the system "
+              "declares excitation_cos)",
+    "samples": "at-load view: samples(columns) -> the view on those of its samples (default: "
+               "the system's at_load on them)",
+}
+"""The optional members of the time laws (a load law is any callable L(t) [N], an excitation
+any callable e(t) [-]) and of a LoadControlledSystem's at-load views, read through
+:func:`time_law_member` (one place, as solvers.system reads a system's)."""
+
+
+def time_law_member(law, name: str):
+    """The optional member ``name`` of a time law or at-load view, None when it has none.
+
+    Parameters
+    ----------
+    law : object
+        A load law, an excitation or an at-load view.
+    name : str
+        A key of :data:`TIME_LAW_MEMBERS`.
+
+    Returns
+    -------
+    object or None
+
+    Raises
+    ------
+    KeyError
+        For a name that is not an optional member (a typo).
+    """
+    if name not in TIME_LAW_MEMBERS:
+        raise KeyError(f"{name!r} is not an optional time-law member (TIME_LAW_MEMBERS)")
+    return getattr(law, name, None)
+
 
 @dataclass(frozen=True)
 class TrapezoidLoad:
@@ -410,7 +449,7 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
     exc = excitation if excitation is not None else (lambda t: 0.0)
     exc_cos = None
     if np.any(fc) and excitation is not None:
-        exc_cos = getattr(excitation, "cosine", None)
+        exc_cos = time_law_member(excitation, "cosine")
         if exc_cos is None:
             raise InputError("excitation", excitation, "the system has a cosine excitation "
                              "(excitation_cos): the excitation needs a cosine(t) method")
@@ -575,6 +614,7 @@ def _solve_ivp_integrator(name: str) -> Callable[[IntegrationProblem], "TimeResp
         Minv, fe, fc, fs0 = p.mass_inverse, p.excitation_N, p.excitation_cos_N, p.static_force_N
         ref = p.static_load_scale_N
         exc, exc_cos, progress = p.excitation, p.excitation_cos, p.progress
+        law_rate = time_law_member(load_law, "rate") if load_law is not None else None
         counter = [0]
 
         def rhs(t, y):
@@ -584,7 +624,7 @@ def _solve_ivp_integrator(name: str) -> Callable[[IntegrationProblem], "TimeResp
             x, v = y[:n, None], y[n:, None]
             if controlled:
                 L = float(load_law(t))
-                rate = float(load_law.rate(t)) if hasattr(load_law, "rate") else 0.0
+                rate = float(law_rate(t)) if law_rate is not None else 0.0
                 f, _, _ = system.internal_force_at_load(x, v, L, rate)
                 fs = system.static_force_at_load(L)
             else:
@@ -600,7 +640,7 @@ def _solve_ivp_integrator(name: str) -> Callable[[IntegrationProblem], "TimeResp
             x, v = y[:n, None], y[n:, None]
             if controlled:
                 L = float(load_law(t))
-                rate = float(load_law.rate(t)) if hasattr(load_law, "rate") else 0.0
+                rate = float(law_rate(t)) if law_rate is not None else 0.0
                 _, dfdx, dfdv = system.internal_force_at_load(x, v, L, rate)
             else:
                 _, dfdx, dfdv = system.internal_force(x, v)
@@ -732,12 +772,13 @@ def _integrate_trapezoidal(problem: IntegrationProblem) -> TimeResponse:
             forcing = forcing + fc[:, None] * _on_times(exc_cos, t)
         held = None
         if controlled:
-            if hasattr(load_law, "load_and_rate"):
-                load, rate = load_law.load_and_rate(t)
+            load_and_rate = time_law_member(load_law, "load_and_rate")
+            if load_and_rate is not None:
+                load, rate = load_and_rate(t)
             else:
                 load = _on_times(load_law, t)
-                rate = (_on_times(load_law.rate, t) if hasattr(load_law, "rate")
-                        else np.zeros_like(t))
+                law_rate = time_law_member(load_law, "rate")
+                rate = _on_times(law_rate, t) if law_rate is not None else np.zeros_like(t)
             forcing = forcing + np.asarray(system.static_force_at_load(load), float).reshape(
                 n, t.size)
             held = system.at_load(load, rate)
@@ -748,7 +789,7 @@ def _integrate_trapezoidal(problem: IntegrationProblem) -> TimeResponse:
         def window(columns):
             if held is None:
                 view = system
-            elif hasattr(held, "samples"):
+            elif time_law_member(held, "samples") is not None:
                 view = held.samples(columns)
             else:
                 view = system.at_load(load[columns], rate[columns])
@@ -757,7 +798,8 @@ def _integrate_trapezoidal(problem: IntegrationProblem) -> TimeResponse:
 
         return window
 
-    knots = getattr(load_law, "knots_s", ()) if load_law is not None else ()
+    knots = time_law_member(load_law, "knots_s") if load_law is not None else None
+    knots = () if knots is None else knots
     sol = trapezoidal_windows(evaluator, t_span, y0, rtol, atol, first_step, max_step,
                               breakpoints=knots, progress=progress)
     if t_eval is None:
