@@ -323,12 +323,6 @@ def test_temperatures_inside_are_kelvin():
 
 
 # -- imports -------------------------------------------------------------------------------------
-PLOTS_IMPORTING_STUDIES_PENDING = {"plots/rig_stages.py"}
-"""TEMPORARY (issue 19, contracts): ``plots.rig_stages`` still imports
-``studies.rig.points.response_view``; the work on ``from_dataset`` removes it. The lead
-empties this set after the merge."""
-
-
 def _imports(path: Path) -> list[tuple[int, str]]:
     found = []
     for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
@@ -355,8 +349,7 @@ def plots_importing_the_top(root: Path) -> dict[str, list[str]]:
 
 def test_plots_never_import_studies_or_cli():
     found = plots_importing_the_top(ROOT)
-    assert set(found) <= PLOTS_IMPORTING_STUDIES_PENDING, found
-    assert set(found) == PLOTS_IMPORTING_STUDIES_PENDING, "emptied: update the pending set"
+    assert not found, found
 
 
 # -- one modal engine ----------------------------------------------------------------------------

@@ -10,7 +10,7 @@ import pytest
 
 from support.coupled_rig import ISOTHERMAL, rig_bearing
 from thrustdyn.bearing import collar_tilting_stiffness, compute_curves, reduced_coefficients
-from thrustdyn.bearing.collar_law import collar_coefficients, collar_law
+from thrustdyn.bearing.collar_law import CollarFilmLaw, CollarLaw, collar_coefficients, collar_law
 from thrustdyn.errors import FilmClosureError
 
 
@@ -172,3 +172,33 @@ def test_frequency_coefficients_limits(iso):
     assert abs(cc.stiffness_N_m[1, 1, 2] / cc.stiffness_N_m[1, 1, 0] - 1) > 1e-3
     ds = cc.to_dataset()
     assert ds["stiffness"].attrs["units"] and ds["frequency"].attrs["units"] == "rad/s"
+
+
+def test_collar_film_law_is_a_collar_law(iso):
+    """The implementation conforms to the protocol the models name (and an object with only
+    part of the members does not): the contract the coupled rotor relies on."""
+    bearing, curves = iso
+    law = collar_law(bearing, curves)
+    assert isinstance(law, CollarFilmLaw) and isinstance(law, CollarLaw)
+
+    class _ForcesOnly:
+        clearance_m = 1e-4
+
+        def generalised_forces(self, q, qdot=None):
+            return np.zeros(3), np.zeros((3, 3)), np.zeros((3, 3))
+
+    assert not isinstance(_ForcesOnly(), CollarLaw)
+    K, C = law.linear_coefficients(law.zero_force_position())
+    assert K.shape == C.shape == (3, 3)
+
+
+def test_collar_coefficients_read_back_from_netcdf(tmp_path):
+    from support.round_trip import assert_same_result, round_trip
+    from thrustdyn.bearing.collar_law import CollarCoefficients
+
+    rng = np.random.default_rng(3)
+    c = CollarCoefficients(frequency_rad_s=np.array([0.0, 100.0, 900.0]),
+                           stiffness_N_m=rng.normal(size=(3, 3, 3)) * 1e9,
+                           damping_N_s_m=rng.normal(size=(3, 3, 3)) * 1e5,
+                           x_m=1.3e-4, tilt_rad=(1e-4, -2e-4))
+    assert_same_result(c, round_trip(c, tmp_path))

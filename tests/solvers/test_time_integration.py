@@ -65,7 +65,7 @@ def test_bearing_law_hb_agrees_with_integration():
     w0 = 2 * np.pi * model.linearised().natural_frequency_Hz
     r = frequency_response(model, (0.6 * w0, 1.6 * w0), harmonics=7)
     assert r.success and len(r.folds) == 2
-    assert r.amplitude.max() > 0.3 * 130e-6  # a good part of the half float
+    assert r.amplitude_m.max() > 0.3 * 130e-6  # a good part of the half float
     i1, i2 = (f.index for f in r.folds)
     assert not r.stable[i1 + 1:i2].any() and i2 - i1 > 3  # between the folds: unstable
     assert r.stable[:i1].all() and r.stable[i2 + 1:].all()  # the others stable
@@ -123,7 +123,7 @@ def test_exponential_bearing_law_hb_agrees_with_integration():
     w0 = 2 * np.pi * model.linearised().natural_frequency_Hz
     r = frequency_response(model, (0.6 * w0, 1.6 * w0), harmonics=7)
     assert r.success and len(r.folds) == 2
-    assert r.amplitude.max() > 0.3 * 130e-6
+    assert r.amplitude_m.max() > 0.3 * 130e-6
     basis = FourierBasis(7, r.n_samples)
     w_mid = np.mean([f.omega_rad_s for f in r.folds])
     n_checked = 0
@@ -148,8 +148,8 @@ def test_exponential_bearing_law_hb_agrees_with_integration():
 def test_stepped_sine_shows_the_hysteresis(duffing_frf):
     r = duffing_frf
     res = stepped_sine(Duffing(), [1.1, 1.15, 1.2, 1.3], settle_cycles=30, rel_tol=3e-4, rtol=1e-7)
-    up = dict(zip(res.omega_up_rad_s, res.amplitude_up[:, 0]))
-    down = dict(zip(res.omega_down_rad_s, res.amplitude_down[:, 0]))
+    up = dict(zip(res.omega_up_rad_s, res.amplitude_up_m[:, 0]))
+    down = dict(zip(res.omega_down_rad_s, res.amplitude_down_m[:, 0]))
     for w in res.omega_up_rad_s:  # every step against the stable HB solutions at that ω
         stable = sorted(a for a, st, _ in branch_solutions_at(r, w, Duffing()) if st)
         assert len(stable) == (2 if 1.1157 < w < 1.2696 else 1)  # between the folds: two
@@ -261,3 +261,38 @@ def test_lsoda_transient_matches_dop853_within_the_envelope_tolerance():
     assert envelope > 1e-7  # a real vibration, not a static drift
     assert np.max(np.abs(runs["LSODA"].x_m - runs["DOP853"].x_m)) <= 1e-3 * envelope
     assert runs["LSODA"].n_rhs < runs["DOP853"].n_rhs
+
+
+def test_integrator_registry():
+    """integrate(method=name) runs the registered integrator: each name of INTEGRATORS gives a
+    response carrying that name; a name outside the registry is an InputError; a registered
+    function called on the problem integrate() prepares is the same integration."""
+    from thrustdyn.solvers.time_integration import INTEGRATORS, METHODS, integrator
+
+    assert METHODS == tuple(INTEGRATORS) and METHODS[0] == "LSODA"
+    d = Duffing(P=0.3)
+    exact = np.cos(np.sqrt(1.0) * 2.0)  # x'' + x = 0 from x = 1 at rest (P, c, γ off): cos t
+    lin = Duffing(c=0.0, gamma=0.0, P=0.0)
+    for name, entry in INTEGRATORS.items():
+        assert entry.name == name and entry.summary
+        r = integrate(lin, (0.0, 2.0), x0=np.ones(1), method=name, rtol=1e-9,
+                      t_eval=np.array([2.0]))
+        assert r.method == name
+        assert r.x_m[0, -1] == pytest.approx(exact, abs=1e-6)
+    with pytest.raises(InputError, match="method"):
+        integrate(d, (0.0, 1.0), method="Euler")
+    with pytest.raises(InputError, match="method"):
+        integrator("Euler")
+
+
+def test_time_law_members_are_declared():
+    """The optional members of the time laws are read through one table: a plain callable has
+    none, TrapezoidLoad has its rate and knots, a misspelt member is a KeyError."""
+    from thrustdyn.solvers.time_integration import TrapezoidLoad, time_law_member
+
+    law = TrapezoidLoad(level_N=1e3, ramp_up_s=0.1, hold_s=0.2, ramp_down_s=0.1)
+    assert time_law_member(law, "knots_s") == law.knots_s
+    assert time_law_member(law, "rate") is not None
+    assert time_law_member(lambda t: 1.0, "rate") is None
+    with pytest.raises(KeyError, match="not an optional time-law member"):
+        time_law_member(law, "knots")

@@ -148,7 +148,7 @@ def test_hb_against_time_integration_on_the_coupled_system(clearance_case):
     red = reduce(full, cutoff_Hz=600.0, excitation_N=e)
     omega = 2 * math.pi * 95.0
     hb = solve_hb(red, omega, harmonics=5)
-    Q = hb.coefficients
+    Q = hb.coefficients_m
     H = hb.harmonics
     v0 = sum(k * omega * Q[2 * k] for k in range(1, H + 1))
     x0 = Q[0] + sum(Q[2 * k - 1] for k in range(1, H + 1))
@@ -190,3 +190,18 @@ def test_quadratic_tilt_term_puts_lateral_motion_into_the_probe_at_twice_its_fre
     assert np.max(r_off.collar_axial_harmonics_m[:, 0, 1:]) < 1e-3 * axial[2]
     ds = r.to_dataset()
     assert ds["probe_harmonic"].attrs["units"] == "m"
+
+
+def test_receptance_read_back_from_netcdf(tmp_path):
+    """Receptance.to_dataset stores magnitude and phase: read back to round-off."""
+    from support.round_trip import assert_same_result, round_trip
+    from thrustdyn.models.coupled.linear import Receptance
+
+    rng = np.random.default_rng(5)
+
+    def z(*shape):
+        return (rng.normal(size=shape) + 1j * rng.normal(size=shape)) * 1e-8
+
+    r = Receptance(frequency_Hz=np.array([0.0, 50.0, 120.0]), probe=z(3), collar_axial=z(3, 2),
+                   collar_tilt_x=z(3, 2), collar_tilt_y=z(3, 2), input="unbalance", node=5)
+    assert_same_result(r, round_trip(r, tmp_path), rtol=1e-14)
