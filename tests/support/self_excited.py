@@ -37,17 +37,18 @@ def van_der_pol(mu):
 
 class TwoMassSelfExcited:
     """Two masses, a destabilising damper on the first, quadratic and cubic springs, a static
-    load (so the static state moves with p and the quadratic terms enter ℓ₁):
+    load (so the static state moves with p and the quadratic terms enter ℓ₁); ε > 0 makes the
+Hopf point subcritical, ζ > 0 restabilises the large cycles (a fold of cycles):
 
-        m₁x₁'' + (c₀ − p)x₁' + k₁x₁ + k_c(x₁ − x₂) + βx₁² + γx₁³ − εx₁²x₁' = F
+        m₁x₁'' + (c₀ − p − εx₁² + ζx₁⁴)x₁' + k₁x₁ + k_c(x₁ − x₂) + βx₁² + γx₁³ = F
         m₂x₂'' + c₂x₂' + k₂x₂ + k_c(x₂ − x₁) + δ(x₂ − x₁)³ = 0
     """
 
     def __init__(self, p, m1=1.0, m2=2.0, c0=0.05, c2=0.3, k1=1.0, k2=3.0, kc=0.5,
-                 beta=0.4, gamma=0.3, eps=0.2, delta=0.5, load=0.2):
+                 beta=0.4, gamma=0.3, eps=0.2, delta=0.5, load=0.2, zeta=0.0):
         self.p = float(p)
         self.c0, self.c2, self.k1, self.k2, self.kc = c0, c2, k1, k2, kc
-        self.beta, self.gamma, self.eps, self.delta = beta, gamma, eps, delta
+        self.beta, self.gamma, self.eps, self.delta, self.zeta = beta, gamma, eps, delta, zeta
         self.n_dof = 2
         self.mass_matrix = np.diag([m1, m2]).astype(float)
         self.static_force = np.array([load, 0.0])
@@ -57,12 +58,12 @@ class TwoMassSelfExcited:
         x1, x2 = x
         v1, v2 = v
         d = x2 - x1
-        c1 = self.c0 - self.p - self.eps * x1**2
+        c1 = self.c0 - self.p - self.eps * x1**2 + self.zeta * x1**4
         f1 = c1 * v1 + self.k1 * x1 - self.kc * d + self.beta * x1**2 + self.gamma * x1**3
         f2 = self.c2 * v2 + self.k2 * x2 + self.kc * d + self.delta * d**3
         N = x.shape[1]
         kx = np.zeros((2, 2, N))
-        kx[0, 0] = -2 * self.eps * x1 * v1 + self.k1 + self.kc + 2 * self.beta * x1 \
+        kx[0, 0] = (-2 * self.eps * x1 + 4 * self.zeta * x1**3) * v1 + self.k1 + self.kc + 2 * self.beta * x1 \
             + 3 * self.gamma * x1**2
         kx[0, 1] = -self.kc
         kx[1, 0] = -self.kc - 3 * self.delta * d**2
