@@ -85,3 +85,13 @@ def test_a_sign_change_that_is_not_a_crossing_is_a_convergence_error():
         hopf_points(RealPairTurningComplex, (0.0, 2.0), n_steps=5)
     assert err.value.residual >= 0.09
     assert "Hopf point in p" in str(err.value)
+
+
+def test_van_der_pol_hopf_point_is_degenerate():
+    """At μ = 0 van der Pol is linear: ℓ₁ = 0, never labelled by the sign of round-off."""
+    from support.self_excited import van_der_pol
+
+    (h,) = hopf_points(van_der_pol, (-0.5, 0.5), n_steps=5).points
+    assert abs(h.value) <= 1e-9
+    assert h.criticality == "degenerate"
+    assert np.all(np.isnan(h.amplitude_estimate_m(0.1)))

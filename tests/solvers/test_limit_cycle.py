@@ -181,3 +181,20 @@ def test_bad_starts_are_input_errors():
         limit_cycle_branch(van_der_pol, (0.5, 2.0), (1.0, 1.0, _circle(4)), harmonics=5)
     with pytest.raises(InputError, match="start"):
         limit_cycle_branch(van_der_pol, (0.5, 2.0), 1.0, harmonics=5)
+
+
+class _LienardBetweenWalls(Lienard):
+    """The supercritical Liénard oscillator with gaps 1.5 ∓ x that must stay open."""
+
+    def gaps(self, x):
+        return np.vstack([1.5 - x[0], 1.5 + x[0]])
+
+
+def test_a_branch_never_returns_a_cycle_that_closes_a_gap():
+    """A = 2√p reaches the walls at p = 0.5625: the branch stops before, every orbit open."""
+    system_at = lambda p: _LienardBetweenWalls(p, -1.0)  # noqa: E731
+    (h,) = hopf_points(system_at, (-0.5, 1.0), n_steps=6, length_scale_m=1.0).points
+    br = limit_cycle_branch(system_at, (-0.5, 1.0), h, harmonics=7, amplitude_scale_m=1.0)
+    assert not br.success and br.message
+    assert np.all(br.amplitude_m[:, 0] < 1.5)
+    assert br.value.max() > 0.4 and br.amplitude_m[:, 0].max() > 1.3

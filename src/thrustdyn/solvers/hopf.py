@@ -46,7 +46,10 @@ from thrustdyn.solvers.system import MechanicalSystem
 from thrustdyn.units import hz_to_rad_s, rad_s_to_hz
 
 CRITICALITIES = ("supercritical", "subcritical", "degenerate")
-"""Labels of a Hopf point: ℓ₁ < 0, ℓ₁ > 0, or |ℓ₁| within its error estimate."""
+"""Labels of a Hopf point: ℓ₁ < 0, ℓ₁ > 0, or ℓ₁ indistinguishable from 0."""
+
+DEGENERACY = 1e-8
+"""|ℓ₁|·L²/ω₀ below which a Hopf point is degenerate (a sign of round-off never labels it)."""
 
 
 @dataclass(frozen=True)
@@ -67,7 +70,8 @@ class HopfPoint:
     lyapunov_error : float
         Estimate of the finite-difference error of ℓ₁ (same units).
     criticality : str
-        'supercritical' (ℓ₁ < 0), 'subcritical' (ℓ₁ > 0) or 'degenerate' (|ℓ₁| ≤ its error).
+        'supercritical' (ℓ₁ < 0), 'subcritical' (ℓ₁ > 0) or 'degenerate' (|ℓ₁| within its
+        error, or |ℓ₁|·L² ≤ DEGENERACY·ω₀: no cubic saturation at the length scale L).
     crossing_rate : float
         d(Re λ)/dp at p_c [1/s per parameter unit] (central difference, step ``tolerance``·10³).
     state_m : numpy.ndarray
@@ -349,7 +353,8 @@ def first_lyapunov_coefficient(system: MechanicalSystem, x_m: np.ndarray, eigenv
     l1 : float
         ℓ₁ [1/(s·m²)] for ‖φ‖₂ = 1.
     error : float
-        |ℓ₁(h) − ℓ₁(2h)|/3: the extrapolation's correction.
+        max(|ℓ₁(h) − ℓ₁(2h)|/3, 10⁻¹⁰·Σ|terms|/(2ω₀)): the extrapolation's correction, or the
+        round-off of the three terms of the formula if larger.
     phi : numpy.ndarray
         φ, ‖φ‖₂ = 1, its largest entry real positive.
     """
@@ -411,10 +416,12 @@ def first_lyapunov_coefficient(system: MechanicalSystem, x_m: np.ndarray, eigenv
         (dA_s, dA_rr, dA_ri), _ = first([s, r.real, r.imag])
         B_qs = lift(dA_s) @ q
         B_qbar_r = lift(dA_rr) @ np.conj(q) + 1j * (lift(dA_ri) @ np.conj(q))
-        return float(np.real(psi @ C_qqq - 2.0 * (psi @ B_qs) + psi @ B_qbar_r) / (2.0 * w0))
+        terms = np.array([psi @ C_qqq, -2.0 * (psi @ B_qs), psi @ B_qbar_r])
+        return float(np.real(terms.sum()) / (2.0 * w0)), float(np.abs(terms).sum() / (2.0 * w0))
 
-    l_h, l_2h = l1_with(step), l1_with(2 * step)
-    return (4 * l_h - l_2h) / 3, abs(l_h - l_2h) / 3, phi
+    (l_h, size), (l_2h, _) = l1_with(step), l1_with(2 * step)
+    error = max(abs(l_h - l_2h) / 3, 1e-10 * size)  # the correction, or the terms' round-off
+    return (4 * l_h - l_2h) / 3, error, phi
 
 
 def _length_scale(system: MechanicalSystem, x: np.ndarray) -> float:
@@ -543,7 +550,7 @@ def _hopf_point(system_at, parameter, p, s, width, length_scale, lyapunov_step) 
     dp = max(1e3 * width, 1e-7 * max(1.0, abs(p)))
     g_plus = _linearise(system_at(p + dp), s.x).growth
     g_minus = _linearise(system_at(p - dp), s.x).growth
-    if abs(l1) <= err:
+    if abs(l1) <= max(err, DEGENERACY * s.lam.imag / L**2):
         kind = "degenerate"
     else:
         kind = "supercritical" if l1 < 0 else "subcritical"
