@@ -63,8 +63,8 @@ Hopf point subcritical, ζ > 0 restabilises the large cycles (a fold of cycles):
         f2 = self.c2 * v2 + self.k2 * x2 + self.kc * d + self.delta * d**3
         N = x.shape[1]
         kx = np.zeros((2, 2, N))
-        kx[0, 0] = (-2 * self.eps * x1 + 4 * self.zeta * x1**3) * v1 + self.k1 + self.kc + 2 * self.beta * x1 \
-            + 3 * self.gamma * x1**2
+        kx[0, 0] = ((-2 * self.eps * x1 + 4 * self.zeta * x1**3) * v1 + self.k1 + self.kc
+                    + 2 * self.beta * x1 + 3 * self.gamma * x1**2)
         kx[0, 1] = -self.kc
         kx[1, 0] = -self.kc - 3 * self.delta * d**2
         kx[1, 1] = self.k2 + self.kc + 3 * self.delta * d**2

@@ -73,7 +73,8 @@ class HopfPoint:
         'supercritical' (ℓ₁ < 0), 'subcritical' (ℓ₁ > 0) or 'degenerate' (|ℓ₁| within its
         error, or |ℓ₁|·L² ≤ DEGENERACY·ω₀: no cubic saturation at the length scale L).
     crossing_rate : float
-        d(Re λ)/dp at p_c [1/s per parameter unit] (central difference, step ``tolerance``·10³).
+        d(Re λ)/dp at p_c [1/s per parameter unit] (central difference, step 10³ × the
+        requested tolerance on p).
     state_m : numpy.ndarray
         Static state x*(p_c), shape (n,) [m].
     shape : numpy.ndarray
@@ -512,6 +513,7 @@ def _locate(system_at, parameter, p_a, p_b, s_a, s_b, tol, growth_tol, length_sc
     p_best = p_a if best is s_a else p_b
     p_prev, g_prev = p_b, g_hi
     limit = None
+    it = 0
     for it in range(1, max_iter + 1):
         p = hi - g_hi * (hi - lo) / (g_hi - g_lo)
         if not min(lo, hi) < p < max(lo, hi):
@@ -526,7 +528,7 @@ def _locate(system_at, parameter, p_a, p_b, s_a, s_b, tol, growth_tol, length_sc
         slope = (s.growth - g_prev) / (p - p_prev) if p != p_prev else np.inf
         error = min(abs(hi - lo), abs(s.growth / slope) if slope else np.inf)
         if abs(s.growth) <= limit and error <= tol:
-            return _hopf_point(system_at, parameter, float(p), s, error, length_scale,
+            return _hopf_point(system_at, parameter, float(p), s, error, tol, length_scale,
                                lyapunov_step)
         p_prev, g_prev = p, s.growth
         if (s.growth >= 0) != (g_hi >= 0):
@@ -538,16 +540,16 @@ def _locate(system_at, parameter, p_a, p_b, s_a, s_b, tol, growth_tol, length_sc
             break
     raise ConvergenceError(
         f"Hopf point in {parameter}", abs(best.growth), limit if limit is not None else np.nan,
-        max_iter, f"max Re λ = {best.growth:.3e} 1/s at {parameter} = {p_best:.9g}, bracket "
+        it, f"max Re λ = {best.growth:.3e} 1/s at {parameter} = {p_best:.9g}, bracket "
         f"[{min(lo, hi):.9g}, {max(lo, hi):.9g}]: a complex pair changes the sign of its real "
         "part there but no crossing could be located")
 
 
-def _hopf_point(system_at, parameter, p, s, width, length_scale, lyapunov_step) -> HopfPoint:
+def _hopf_point(system_at, parameter, p, s, width, tol, length_scale, lyapunov_step) -> HopfPoint:
     system = system_at(p)
     L = _length_scale(system, s.x) if length_scale is None else float(length_scale)
     l1, err, phi = first_lyapunov_coefficient(system, s.x, s.lam, s.shape, L, lyapunov_step)
-    dp = max(1e3 * width, 1e-7 * max(1.0, abs(p)))
+    dp = 1e3 * tol
     g_plus = _linearise(system_at(p + dp), s.x).growth
     g_minus = _linearise(system_at(p - dp), s.x).growth
     if abs(l1) <= max(err, DEGENERACY * s.lam.imag / L**2):
@@ -557,4 +559,5 @@ def _hopf_point(system_at, parameter, p, s, width, length_scale, lyapunov_step) 
     return HopfPoint(parameter=parameter, value=p, frequency_Hz=float(rad_s_to_hz(s.lam.imag)),
                      first_lyapunov_coefficient=float(l1), lyapunov_error=float(err),
                      criticality=kind, crossing_rate=float((g_plus - g_minus) / (2 * dp)),
-                     state_m=s.x.copy(), shape=phi, residual_1_s=float(abs(s.growth)), tolerance=float(width))
+                     state_m=s.x.copy(), shape=phi, residual_1_s=float(abs(s.growth)),
+                     tolerance=float(width))
