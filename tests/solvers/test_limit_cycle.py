@@ -198,3 +198,14 @@ def test_a_branch_never_returns_a_cycle_that_closes_a_gap():
     assert not br.success and br.message
     assert np.all(br.amplitude_m[:, 0] < 1.5)
     assert br.value.max() > 0.4 and br.amplitude_m[:, 0].max() > 1.3
+
+
+def test_a_parameter_in_small_units_gives_the_same_branch():
+    """p in micro-units (a clearance in metres, say): the steps follow the range, not 1."""
+    system_at = lambda p: Lienard(p * 1e6, 0.2, 0.1)  # noqa: E731
+    (h,) = hopf_points(system_at, (-5e-7, 5e-7), n_steps=5).points
+    assert abs(h.value) <= 1e-15
+    assert h.crossing_rate == pytest.approx(0.5e6, rel=1e-6)
+    br = limit_cycle_branch(system_at, (-5e-7, 5e-7), h, harmonics=9)
+    (fold,) = br.folds
+    assert fold.value == pytest.approx(-0.05e-6, rel=2e-3)

@@ -11,7 +11,7 @@ n(2H+1) + 1 equations for the coefficients q, ω (and p on a branch). Any time s
 is a cycle; the phase condition picks one (Krack & Gross, *Harmonic Balance for Nonlinear
 Vibration Problems*, 2019, §5.1; Seydel, *Practical Bifurcation and Stability Analysis*,
 2010, §7.1). ∂R/∂p is a central finite difference of the residual in p (step
-``parameter_step``·max(1, |p|)); ∂R/∂q and ∂R/∂ω are exact.
+``parameter_step``·max(|p|, hi − lo)); ∂R/∂q and ∂R/∂ω are exact.
 
 From a Hopf point (solvers.hopf) the first cycle is solved with its first-harmonic amplitude
 fixed (the eigenvector-scaled guess x* + 2r·Re(φ e^{iωt}), r from the normal form), so the
@@ -261,15 +261,19 @@ class AutonomousHarmonicBalance:
     phase_dof : int
         DOF a of the phase condition Q_s1,a = 0.
     parameter_step : float
-        Relative step of the central difference ∂R/∂p.
+        Relative step of the central difference ∂R/∂p: h = parameter_step·max(|p|,
+        parameter_scale).
+    parameter_scale : float
+        Size of p's range [parameter units] (a p near 0 still gets a step of its scale).
     """
 
     def __init__(self, system_at: Callable[[float], MechanicalSystem], basis: FourierBasis,
-                 phase_dof: int, parameter_step: float = 1e-6):
+                 phase_dof: int, parameter_step: float = 1e-6, parameter_scale: float = 1.0):
         self.system_at = system_at
         self.basis = basis
         self.phase_dof = int(phase_dof)
         self.parameter_step = float(parameter_step)
+        self.parameter_scale = float(parameter_scale)
         self._systems: dict[float, MechanicalSystem] = {}
         self._hbs: dict[float, HarmonicBalance] = {}
 
@@ -303,7 +307,7 @@ class AutonomousHarmonicBalance:
         R, Jq, Jw, X = hb.residual(q, omega)
         if not with_parameter:
             return R, Jq, Jw, None, X
-        h = self.parameter_step * max(1.0, abs(p))
+        h = self.parameter_step * max(abs(p), self.parameter_scale)
         b, n = self.basis, hb.n_dof
         Q = q.reshape(b.size, n)
         V = omega * (b.ED @ Q).T
@@ -389,7 +393,7 @@ def limit_cycle_branch(system_at: Callable[[float], MechanicalSystem], parameter
         Step control (solvers.arclength.ArclengthOptions), in units scaled by
         amplitude_scale_m, ω₀ and hi − lo.
     parameter_step : float
-        Relative step of ∂R/∂p.
+        Relative step of ∂R/∂p (times max(|p|, hi − lo)).
 
     Returns
     -------
@@ -461,7 +465,7 @@ def limit_cycle_branch(system_at: Callable[[float], MechanicalSystem], parameter
         w_start = float(w0)
         y_guess = np.concatenate([Q.ravel(), [w_start, p0]])
 
-    ahb = AutonomousHarmonicBalance(system_at, basis, a, parameter_step)
+    ahb = AutonomousHarmonicBalance(system_at, basis, a, parameter_step, hi - lo)
     i_phase, i_amp, i_w, i_p = 2 * n + a, n + a, m, m + 1
     fscale = max(ahb.hb(p0).force_scale(y_guess[:m], w_start),
                  float(np.linalg.norm(np.asarray(system0.mass_matrix, float)) * w_start**2
