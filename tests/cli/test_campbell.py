@@ -17,8 +17,11 @@ def test_campbell_json_given_tilting_stiffness():
     assert res.exit_code == 0, res.output
     data = json.loads(res.stdout)  # nothing else on stdout
     assert data["tilting_stiffness_Nm_rad"] == [2e5, 3e5]
-    f = np.array(data["campbell"]["frequency_Hz"])
+    f = np.array(data["campbell"]["damped_frequency_Hz"])
     assert f.shape == (5, 6)
+    fn = np.array(data["campbell"]["natural_frequency_Hz"])
+    zeta = np.array(data["campbell"]["damping_ratio"])
+    np.testing.assert_allclose(f, fn * np.sqrt(1 - zeta**2), rtol=1e-9)
     table = data["bending_table"]
     assert np.all(np.array(table["frequency_with_tilting_Hz"][:2])
                   > np.array(table["frequency_without_tilting_Hz"][:2]))
@@ -33,7 +36,7 @@ def test_campbell_out_writes_netcdf_and_figures(tmp_path):
                  "mode_shapes.png", "rotor_model.png"):
         assert (tmp_path / name).stat().st_size > 0, name
     ds = load_dataset(tmp_path / "campbell.nc")
-    assert ds["frequency"].attrs["units"] == "Hz" and ds["speed"].attrs["units"] == "rpm"
+    assert ds["damped_frequency"].attrs["units"] == "Hz" and ds["natural_frequency"].attrs["units"] == "Hz" and ds["speed"].attrs["units"] == "rpm"
     modes = load_dataset(tmp_path / "modes.nc")
     assert modes.attrs["speed_rpm"] == 9000.0  # the study's speed (Table 4, §5.4)
 

@@ -29,10 +29,15 @@ def test_json_modes_have_the_documented_keys():
     data = json.loads(result.stdout)
     assert data["modes"], "the rig has bending modes in 50-300 Hz"
     for m in data["modes"]:
-        assert {"frequency_Hz", "damping_ratio", "kind", "axial_probe_participation"} <= set(m)
+        assert {"natural_frequency_Hz", "damped_frequency_Hz", "damping_ratio", "kind",
+                "axial_probe_participation"} <= set(m)
         assert m["kind"].split()[0] in ("axial", "bending", "mixed")
         assert 0.0 <= m["axial_probe_participation"] <= 1.0
-        assert 50.0 <= m["frequency_Hz"] <= 300.0
+        assert 50.0 <= m["damped_frequency_Hz"] <= 300.0
+        assert m["natural_frequency_Hz"] >= m["damped_frequency_Hz"]
+    # real roots are never modes of the band: they are listed apart by their decay rate
+    assert data["non_oscillating"]
+    assert {"decay_rate_1_s", "kind"} == set(data["non_oscillating"][0])
     assert data["static_load_N"] == pytest.approx(2000.0)
     assert data["probe"]["radius_m"] == pytest.approx(0.12)
 
@@ -41,7 +46,7 @@ def test_text_and_out_folder(tmp_path):
     result = runner.invoke(app, ["coupled", "--collar", "1", "--probe-angle-deg", "90",
                                  "--out", str(tmp_path), *FAST])
     assert result.exit_code == 0, result.output
-    assert "probe on collar 1" in result.stdout and "modes 50-300 Hz" in result.stdout
+    assert "probe on collar 1" in result.stdout and "damped frequency in 50-300 Hz" in result.stdout
     for name in ("coupled_modes.nc", "coupled_campbell.nc", "receptance_unbalance.nc",
                  "coupled_campbell.png", "probe_receptance.png"):
         assert (tmp_path / name).stat().st_size > 0

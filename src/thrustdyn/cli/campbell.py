@@ -101,7 +101,7 @@ def run_all_studies(isothermal, workers, json_output, out):
         for r in rows:
             k = ", ".join("-" if v is None else f"{v:.4g}" for v in r["tilting_stiffness_Nm_rad"])
             f0, f1 = r["frequency_without_tilting_Hz"], r["frequency_with_tilting_Hz"]
-            typer.echo(f"{r['study']:16s} K_tilt [N·m/rad] {k:24s} modes 1-2: "
+            typer.echo(f"{r['study']:16s} K_tilt [N·m/rad] {k:24s} modes 1-2 (f_d): "
                        f"{f0[0]:.1f}/{f0[1]:.1f} -> {f1[0]:.1f}/{f1[1]:.1f} Hz")
     return result
 
@@ -145,9 +145,9 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
     -------
     dict
         The study, journal stiffness [N/m], tilting stiffness [N·m/rad] and its source,
-        rotor mass [kg], the Campbell diagram (speeds [rpm], frequencies [Hz], whirl and
-        damping ratios), the modes at the study speed and the bending table (frequencies
-        without/with tilting [Hz], increase [%]), ``warnings`` (design checks of the pad
+        rotor mass [kg], the Campbell diagram (speeds [rpm], natural and damped frequencies
+        [Hz], whirl and damping ratios), the modes at the study speed and the bending table
+        (damped frequencies without/with tilting [Hz], their natural frequencies, increase [%]), ``warnings`` (design checks of the pad
         solutions behind a tilting stiffness from the bearings); ``files`` when written.
 
     Raises
@@ -207,14 +207,20 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
         "tilting_stiffness_detail": stiffness_detail,
         "flow_l_min": flow_l_min,
         "rotor_mass_kg": rotor.mass_kg,
-        "campbell": {"speed_rpm": campbell.speed_rpm, "frequency_Hz": campbell.frequency_Hz,
+        "campbell": {"speed_rpm": campbell.speed_rpm,
+                     "natural_frequency_Hz": campbell.natural_frequency_Hz,
+                     "damped_frequency_Hz": campbell.damped_frequency_Hz,
                      "whirl_ratio": campbell.whirl_ratio, "damping_ratio": campbell.damping_ratio},
         "modes_at_study_speed": {
-            "speed_rpm": study.speed_rpm, "frequency_Hz": modes.frequency_Hz,
+            "speed_rpm": study.speed_rpm, "natural_frequency_Hz": modes.natural_frequency_Hz,
+            "damped_frequency_Hz": modes.damped_frequency_Hz,
             "whirl": list(modes.whirl), "damping_ratio": modes.damping_ratio},
         "bending_table": {
+            "frequency": "damped frequency Im λ/2π",
             "frequency_without_tilting_Hz": effect.frequency_without_Hz,
             "frequency_with_tilting_Hz": effect.frequency_with_Hz,
+            "natural_frequency_without_tilting_Hz": effect.without.natural_frequency_Hz,
+            "natural_frequency_with_tilting_Hz": effect.with_tilting.natural_frequency_Hz,
             "increase_percent": effect.increase_percent},
         "warnings": found,
     }
@@ -225,7 +231,8 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
     else:
         typer.echo(f"study '{study.title}' (§{study.paper_section}), tilting stiffness "
                    f"{tilting[0]:.4g}, {tilting[1]:.4g} N·m/rad ({source})")
-        typer.echo(f"bending modes at {study.speed_rpm:g} rpm (without -> with tilting):")
+        typer.echo(f"bending modes at {study.speed_rpm:g} rpm, damped frequency f_d = Im λ/2π "
+                   "(without -> with tilting):")
         for i in range(effect.frequency_without_Hz.size):
             typer.echo(f"  {i + 1}: {effect.frequency_without_Hz[i]:8.2f} -> "
                        f"{effect.frequency_with_Hz[i]:8.2f} Hz  ({modes.whirl[i]})")

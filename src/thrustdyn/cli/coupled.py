@@ -57,8 +57,9 @@ def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
     Returns
     -------
     dict
-        The JSON summary: ``modes`` (frequency_Hz, damping_ratio, kind,
-        axial_probe_participation, ...), the probe, the nonlinear peaks and spectrum lines.
+        The JSON summary: ``modes`` of the band (natural_frequency_Hz, damped_frequency_Hz,
+        damping_ratio, kind, axial_probe_participation, ...), ``non_oscillating`` (real roots:
+        decay_rate_1_s, kind), the probe, the nonlinear peaks and spectrum lines.
     """
     from thrustdyn.case import case_bearing_laws, load_case, parse_case
     from thrustdyn.cli.common import progress_enabled
@@ -146,11 +147,17 @@ def _echo(result: dict, study) -> None:
                f"misalignment {1e3 * result['misalignment_rad']:g} mrad")
     typer.echo(f"  probe on collar {p['collar'] + 1} at r = {1e3 * p['radius_m']:g} mm, "
                f"φ = {math.degrees(p['angle_rad']):g}°")
-    typer.echo(f"  modes {lo:g}-{hi:g} Hz:")
-    typer.echo(f"  {'f [Hz]':>9} {'zeta':>7} {'probe part.':>11}  kind")
+    typer.echo(f"  modes with a damped frequency in {lo:g}-{hi:g} Hz "
+               "(f_n = |λ|/2π natural, f_d = Im λ/2π damped):")
+    typer.echo(f"  {'f_n [Hz]':>9} {'f_d [Hz]':>9} {'zeta':>7} {'probe part.':>11}  kind")
     for m in result["modes"]:
-        typer.echo(f"  {m['frequency_Hz']:>9.2f} {m['damping_ratio']:>7.4f} "
-                   f"{m['axial_probe_participation']:>11.3f}  {m['kind']}")
+        typer.echo(f"  {m['natural_frequency_Hz']:>9.2f} {m['damped_frequency_Hz']:>9.2f} "
+                   f"{m['damping_ratio']:>7.4f} {m['axial_probe_participation']:>11.3f}  "
+                   f"{m['kind']}")
+    roots = result.get("non_oscillating", [])
+    if roots:
+        rates = ", ".join(f"{r['decay_rate_1_s']:.4g} ({r['kind']})" for r in roots)
+        typer.echo(f"  non-oscillating roots (not modes), decay rate −λ [1/s]: {rates}")
     for name, r in result.get("nonlinear", {}).items():
         h = r["probe_harmonics_at_peak_m"]
         typer.echo(f"  nonlinear, {name}: {r['points']} points ({r['stability_method']}), "

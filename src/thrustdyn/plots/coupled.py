@@ -29,11 +29,10 @@ def plot_coupled_campbell(campbell, title: str | None = None,
     fig, ax = plt.subplots(figsize=(7.5, 5.0), constrained_layout=True)
     speeds, f, part, kinds = [], [], [], []
     for s, m in zip(campbell.speed_rpm, campbell.modes):
-        keep = ~m.overdamped
-        speeds += [s] * int(keep.sum())
-        f += list(m.frequency_Hz[keep])
-        part += list(m.axial_probe_participation[keep])
-        kinds += [k for k, o in zip(m.kind, m.overdamped) if not o]
+        speeds += [s] * m.damped_frequency_Hz.size
+        f += list(m.damped_frequency_Hz)
+        part += list(m.axial_probe_participation)
+        kinds += list(m.kind)
     speeds, f, part = np.array(speeds), np.array(f), np.array(part)
     markers = {"axial": "s", "bending": "o", "mixed": "D"}
     sc = None
@@ -47,7 +46,7 @@ def plot_coupled_campbell(campbell, title: str | None = None,
     if sc is not None:
         fig.colorbar(sc, ax=ax, label="axial probe participation [-]")
     top = band_Hz[1] if band_Hz else (f.max() if f.size else 1.0) * 1.05
-    ax.set(xlabel="rotor speed [rpm]", ylabel="natural frequency [Hz]",
+    ax.set(xlabel="rotor speed [rpm]", ylabel="damped frequency Im λ/2π [Hz]",
            xlim=(campbell.speed_rpm[0], campbell.speed_rpm[-1]),
            ylim=(band_Hz[0] if band_Hz else 0.0, top))
     ax.grid(alpha=0.3)
@@ -156,7 +155,7 @@ def plot_coupled_mode_shapes(modes, system, indices, title: str | None = None) -
                     "C3-", lw=3, alpha=0.7)
         ax.axhline(0, color="0.6", lw=0.8)
         ax.set_ylabel("normalised\ndisplacement [-]")
-        ax.set_title(f"{modes.frequency_Hz[i]:.1f} Hz, {modes.kind[i]}, probe participation "
+        ax.set_title(f"f_d {modes.damped_frequency_Hz[i]:.1f} Hz, {modes.kind[i]}, probe participation "
                      f"{modes.axial_probe_participation[i]:.2f}", fontsize=9)
         ax.grid(alpha=0.3)
     axes[0, 0].plot([], [], "C3-", lw=3, alpha=0.7, label="collar (tilt θy)")

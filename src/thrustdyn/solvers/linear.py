@@ -1,18 +1,35 @@
-"""Linear modes of M·q'' + C·q' + K·q = 0, and the exact linear receptance.
+"""Linear modes of M·q'' + C·q' + K·q = 0: the one modal engine, and the exact receptance.
 
-The one computation of linearised modes in thrustdyn (the axial chain, the one-mass model, the
-CLI's ``frf`` and ``modes``, the rig stages and the studies all use it).
+Every model's modes come from here (the axial chain and one-mass model, the coupled rotor, the
+pad-stability model, the lateral rotor and its Campbell diagram): the model builds its matrices
+(M, C, K, or a state matrix with a speed-dependent gyroscopic term) and labels the modes this
+engine returns (kind, energy shares, probe participation). This module is the only place that
+calls an eigensolver for modes (:func:`modes_of_state_matrix`).
 
 State space z = (q, q'):  A = [[0, I], [−M⁻¹K, −M⁻¹C]],  eigenvalues λ (2n of them).
 
-- An underdamped mode is a complex pair λ = −ζω_n ± iω_n√(1 − ζ²):
-  ω_n = |λ|, ζ = −Re λ/|λ|, damped frequency ω_d = Im λ.
-- An overdamped mode is a pair of real roots λ1, λ2 (paired by the similarity of their
-  shapes, most similar first): ω_n = √(λ1·λ2), ζ = −(λ1 + λ2)/(2ω_n) ≥ 1, ω_d = 0; its shape
-  is that of the slower root. For one DOF this is the textbook ω_n = √(k/m),
+Convention (every modal output of thrustdyn):
+
+- An oscillating mode is a complex pair λ = −ζω_n ± iω_d, reported once (Im λ > 0) with
+  ``natural_frequency_Hz`` f_n = |λ|/2π, ``damped_frequency_Hz`` f_d = Im λ/2π and
+  ``damping_ratio`` ζ = −Re λ/|λ| (so f_d = f_n·√(1 − ζ²)). Modes are sorted by f_d (a band of
+  frequencies selects on f_d, the frequency at which the mode rings), ties by f_n, then by Re λ.
+- A non-oscillating root is a real eigenvalue (|Im λ| ≤ 1e-9·max(|λ|, 1)): it is never a mode
+  of a band; it is reported separately by its decay rate −λ [1/s] (``non_oscillating``; a
+  negative decay rate is a divergence).
+- The axial chain's ``LinearModes`` (the one-mass model's figure of merit) additionally
+  pairs its real roots into overdamped modes, as the physics of one DOF needs: a pair of real
+  roots λ1, λ2 (paired by the similarity of their shapes, most similar first) is the
+  overdamped continuation of a complex pair, with ω_n = √(λ1·λ2), ζ = −(λ1 + λ2)/(2ω_n) ≥ 1,
+  ω_d = 0 and the shape of the slower root; for one DOF this is the textbook ω_n = √(k/m),
   ζ = c/(2√(km)) on both sides of ζ = 1, so the damping ratio is continuous through critical
-  damping (a real pair is the limit of a complex one).
+  damping. These pairs are flagged ``overdamped`` and have f_d = 0; every real root is also
+  in ``non_oscillating_decay_rate_1_s``.
 - The undamped modes solve K_s·φ = ω²·M·φ with K_s = (K + Kᵀ)/2.
+
+Selections (the least damped mode, the mode a test or a study picks by a share) go through
+:func:`select_mode`: candidates within a tolerance of the best key are ties, decided by a
+physical tie-breaker, never by the round-off of the eigensolver.
 
 Reference: D. J. Inman, *Engineering Vibration*, 4th ed., 2014, §1.3 (one DOF) and §4.6
 (state-space form of damped systems).
@@ -20,7 +37,7 @@ Reference: D. J. Inman, *Engineering Vibration*, 4th ed., 2014, §1.3 (one DOF) 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg
@@ -28,6 +45,230 @@ import scipy.linalg
 from thrustdyn.errors import InputError
 from thrustdyn.solvers.system import MechanicalSystem
 from thrustdyn.units import rad_s_to_hz
+
+
+REAL_ROOT_RTOL = 1e-9
+"""A root λ is non-oscillating (real) when |Im λ| ≤ REAL_ROOT_RTOL·max(|λ|, 1 rad/s)."""
+TIE_RTOL = 1e-9
+"""Keys of a selection within TIE_RTOL·max(|best key|, 1) of the best one are ties."""
+
+
+def select_mode(key, tie_break, *, largest: bool = False, rtol: float = TIE_RTOL) -> int:
+    """Index of the mode with the best key, ties (at round-off) decided by a second key.
+
+    The candidates are every mode whose key lies within rtol·max(|best|, 1) of the best one;
+    among them the one with the smallest ``tie_break`` wins (the first index only when the
+    tie-breaker ties exactly too, i.e. for equivalent modes).
+
+    Parameters
+    ----------
+    key : array_like, shape (n_modes,)
+        The selection key (e.g. ζ, or an energy share).
+    tie_break : array_like, shape (n_modes,)
+        Smaller wins among ties; a physical quantity (e.g. |λ|, or the distance to an expected
+        root).
+    largest : bool, optional
+        Select the largest key instead of the smallest.
+    rtol : float, optional
+        Tie tolerance (relative, floored at an absolute rtol).
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    InputError
+        With no mode to choose from.
+    """
+    k = np.asarray(key, dtype=float).ravel()
+    t = np.asarray(tie_break, dtype=float).ravel()
+    if k.size == 0:
+        raise InputError("modes", 0, "no mode to choose from")
+    if t.shape != k.shape:
+        raise InputError("tie_break", t.shape, f"needs one value per mode ({k.size})")
+    signed = -k if largest else k
+    best = float(np.min(signed))
+    candidates = np.flatnonzero(signed <= best + rtol * max(abs(best), 1.0))
+    return int(candidates[np.argmin(t[candidates])])
+
+
+def least_damped_index(damping_ratio, natural_frequency_Hz) -> int:
+    """The mode that loses stability first: the smallest ζ; among ties the lowest f_n.
+
+    At equal ζ the lower mode decays slowest (growth rate −ζ·ω_n closest to 0), so it is the
+    least damped one in time as well. The one choice of the least damped mode in thrustdyn.
+
+    Parameters
+    ----------
+    damping_ratio : array_like, shape (n_modes,)
+        ζ [-].
+    natural_frequency_Hz : array_like, shape (n_modes,)
+        f_n [Hz].
+
+    Returns
+    -------
+    int
+    """
+    return select_mode(damping_ratio, natural_frequency_Hz)
+
+
+@dataclass(frozen=True)
+class ModalDecomposition:
+    """Eigen-solution of a linear system: oscillating modes and non-oscillating roots.
+
+    Conventions: module docstring. Shapes are the displacement parts of the eigenvectors, as
+    the eigensolver scales them (the models normalise them as they need).
+
+    Attributes
+    ----------
+    eigenvalues : ndarray, shape (n_modes,), complex
+        λ of the oscillating modes [rad/s], Im λ > 0, sorted by Im λ, then |λ|, then Re λ.
+    shapes : ndarray, shape (n_dof, n_modes), complex
+        Their mode shapes.
+    decay_rate_1_s : ndarray, shape (n_real,)
+        −λ of every real root [1/s] (< 0: a divergence), sorted ascending.
+    decay_shapes : ndarray, shape (n_dof, n_real)
+        Their shapes (real up to the solver's phase).
+    all_eigenvalues : ndarray, shape (2·n_state,), complex
+        Every eigenvalue as the solver returned it.
+    all_shapes : ndarray, shape (n_dof, 2·n_state), complex
+        Their shapes.
+    labels, decay_labels : dict of str to ndarray
+        What the model's labelling callback said of each mode and of each real root (kind,
+        energy shares, probe participation, ...); empty without a callback.
+    """
+
+    eigenvalues: np.ndarray
+    shapes: np.ndarray
+    decay_rate_1_s: np.ndarray
+    decay_shapes: np.ndarray
+    all_eigenvalues: np.ndarray
+    all_shapes: np.ndarray
+    labels: dict = field(default_factory=dict)
+    decay_labels: dict = field(default_factory=dict)
+
+    @property
+    def n_modes(self) -> int:
+        """Number of oscillating modes."""
+        return int(self.eigenvalues.size)
+
+    @property
+    def natural_frequency_Hz(self) -> np.ndarray:
+        """f_n = |λ|/2π [Hz]."""
+        return rad_s_to_hz(np.abs(self.eigenvalues))
+
+    @property
+    def damped_frequency_Hz(self) -> np.ndarray:
+        """f_d = Im λ/2π [Hz]."""
+        return rad_s_to_hz(self.eigenvalues.imag)
+
+    @property
+    def damping_ratio(self) -> np.ndarray:
+        """ζ = −Re λ/|λ| [-]."""
+        return -self.eigenvalues.real / np.abs(self.eigenvalues)
+
+    @property
+    def growth_rate_1_s(self) -> np.ndarray:
+        """σ = Re λ [1/s]."""
+        return self.eigenvalues.real
+
+    @property
+    def least_damped(self) -> int:
+        """Index of the least damped oscillating mode (:func:`least_damped_index`)."""
+        return least_damped_index(self.damping_ratio, self.natural_frequency_Hz)
+
+    @property
+    def stable(self) -> bool:
+        """True when every root decays (Re λ < 0 and every decay rate > 0)."""
+        return bool(np.all(self.eigenvalues.real < 0) and np.all(self.decay_rate_1_s > 0))
+
+
+def state_matrix(mass, stiffness, damping) -> np.ndarray:
+    """A = [[0, I], [−M⁻¹K, −M⁻¹C]] of M·q'' + C·q' + K·q = 0 (M by an LU factorisation).
+
+    Parameters
+    ----------
+    mass, stiffness, damping : array_like, shape (n, n)
+        M [kg], K [N/m], C [N·s/m] (or their generalised units), M invertible.
+
+    Returns
+    -------
+    ndarray, shape (2n, 2n)
+    """
+    m, k, c = (np.atleast_2d(np.asarray(a, dtype=float)) for a in (mass, stiffness, damping))
+    n = m.shape[0]
+    if m.shape != (n, n) or k.shape != (n, n) or c.shape != (n, n):
+        raise InputError("mass/stiffness/damping", (m.shape, k.shape, c.shape),
+                         f"must all be ({n}, {n})")
+    lu = scipy.linalg.lu_factor(m)
+    a = np.zeros((2 * n, 2 * n))
+    a[:n, n:] = np.eye(n)
+    a[n:, :n] = -scipy.linalg.lu_solve(lu, k)
+    a[n:, n:] = -scipy.linalg.lu_solve(lu, c)
+    return a
+
+
+def modes_of_state_matrix(a, n_dof: int, basis=None, label=None) -> ModalDecomposition:
+    """Modes of z' = A·z, z = (q, q'): the one eigen computation of modes in thrustdyn.
+
+    Parameters
+    ----------
+    a : array_like, shape (2m, 2m)
+        State matrix (:func:`state_matrix`), on the reduced coordinates y when ``basis``.
+    n_dof : int
+        m, the number of coordinates (the displacement part of z is its first m entries).
+    basis : array_like, shape (n_full, m), optional
+        Reduction q = R·y: the shapes are mapped back to the full coordinates.
+    label : callable, optional
+        The model's labelling callback ``label(eigenvalues, shapes) -> dict`` of per-mode
+        arrays (kind, energy shares, participation), called on the oscillating modes and on
+        the real roots (``labels``, ``decay_labels``).
+
+    Returns
+    -------
+    ModalDecomposition
+    """
+    lam, vec = scipy.linalg.eig(np.asarray(a, dtype=float))
+    shapes = vec[:n_dof]
+    if basis is not None:
+        shapes = np.asarray(basis) @ shapes
+    mag = np.abs(lam)
+    real = np.abs(lam.imag) <= REAL_ROOT_RTOL * np.maximum(mag, 1.0)
+    osc = np.flatnonzero(~real & (lam.imag > 0))
+    osc = osc[np.lexsort((lam[osc].real, mag[osc], lam[osc].imag))]
+    roots = np.flatnonzero(real)
+    roots = roots[np.argsort(-lam[roots].real, kind="stable")]
+    labels = {} if label is None else dict(label(lam[osc], shapes[:, osc]))
+    decay_labels = {} if label is None else dict(label(lam[roots], shapes[:, roots]))
+    return ModalDecomposition(
+        eigenvalues=lam[osc], shapes=shapes[:, osc],
+        decay_rate_1_s=-lam[roots].real, decay_shapes=shapes[:, roots],
+        all_eigenvalues=lam, all_shapes=shapes, labels=labels, decay_labels=decay_labels)
+
+
+def modal_decomposition(mass, stiffness, damping, basis=None, label=None) -> ModalDecomposition:
+    """Modes of M·q'' + C·q' + K·q = 0 (on RᵀMR, RᵀCR, RᵀKR with a reduction basis R).
+
+    Parameters
+    ----------
+    mass, stiffness, damping : array_like, shape (n, n)
+        M, K, C.
+    basis : array_like, shape (n, m), optional
+        Reduction q = R·y; the shapes are returned on the n full coordinates.
+    label : callable, optional
+        Labelling callback (:func:`modes_of_state_matrix`).
+
+    Returns
+    -------
+    ModalDecomposition
+    """
+    if basis is not None:
+        r = np.asarray(basis, dtype=float)
+        mass, stiffness, damping = (r.T @ np.asarray(x, dtype=float) @ r
+                                    for x in (mass, stiffness, damping))
+    a = state_matrix(mass, stiffness, damping)
+    return modes_of_state_matrix(a, a.shape[0] // 2, basis, label)
 
 
 @dataclass(frozen=True)
@@ -54,6 +295,9 @@ class LinearModes:
         Undamped mode shapes (columns), real.
     eigenvalues : ndarray, shape (2·n_dof,), complex
         All state-space eigenvalues λ [1/s], unsorted.
+    non_oscillating_decay_rate_1_s : ndarray, shape (n_real,)
+        −λ of every real root [1/s], ascending (the roots the overdamped modes pair, and any
+        left unpaired).
     mass_kg, stiffness_N_m, damping_N_s_m : ndarray, shape (n_dof, n_dof)
         M [kg], K [N/m], C [N·s/m] the modes were computed from.
     """
@@ -70,6 +314,7 @@ class LinearModes:
     mass_kg: np.ndarray
     stiffness_N_m: np.ndarray
     damping_N_s_m: np.ndarray
+    non_oscillating_decay_rate_1_s: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     @property
     def n_modes(self) -> int:
@@ -78,10 +323,9 @@ class LinearModes:
 
     @property
     def least_damped(self) -> int:
-        """Index of the mode with the smallest damping ratio ζ (the first of equals)."""
-        if self.n_modes == 0:
-            raise InputError("modes", 0, "no mode to choose from")
-        return int(np.argmin(self.damping_ratio))
+        """Index of the mode with the smallest damping ratio ζ, overdamped modes included
+        (:func:`least_damped_index`: ties at round-off go to the lowest natural frequency)."""
+        return least_damped_index(self.damping_ratio, self.natural_frequency_Hz)
 
     def to_dataset(self):
         """The modes as an xarray.Dataset (dims ``mode``, ``dof``, ``undamped_mode``)."""
@@ -103,7 +347,9 @@ class LinearModes:
             },
             coords={"mode": modes, "dof": list(self.dof_names),
                     "undamped_mode": np.arange(len(self.undamped_frequency_Hz))},
-        )
+        ).assign(non_oscillating_decay_rate=(
+            "non_oscillating", self.non_oscillating_decay_rate_1_s,
+            {"units": "1/s", "long_name": "decay rate -lambda of each real root"}))
 
     def as_records(self) -> list[dict]:
         """One dict per mode (natural and damped frequency [Hz], ζ, overdamped, real shape)."""
@@ -167,27 +413,24 @@ def linear_modes(mass, stiffness, damping, dof_names=None) -> LinearModes:
     names = tuple(dof_names) if dof_names is not None else tuple(f"q{i}" for i in range(n))
     if len(names) != n:
         raise InputError("dof_names", list(names), f"needs {n} names")
-    minv = np.linalg.inv(m)
-    a = np.block([[np.zeros((n, n)), np.eye(n)], [-minv @ k, -minv @ c]])
-    lam, vec = np.linalg.eig(a)
-    shapes_all = vec[:n]
-
-    omega, zeta, omega_d, over, shapes = [], [], [], [], []
-    tol = 1e-9 * max(float(np.max(np.abs(lam))), 1.0)
-    complex_idx = [i for i in range(2 * n) if lam[i].imag > tol]
-    real_idx = [i for i in range(2 * n) if abs(lam[i].imag) <= tol]
-    for i in complex_idx:
-        w = abs(lam[i])
-        omega.append(w)
-        zeta.append(-lam[i].real / w if w > 0 else 0.0)
-        omega_d.append(lam[i].imag)
-        over.append(False)
-        shapes.append(_normalise(shapes_all[:, i]))
+    dec = modal_decomposition(m, k, c)
+    lam = dec.all_eigenvalues
+    shapes_all = dec.all_shapes
+    omega = list(np.abs(dec.eigenvalues))
+    zeta = list(dec.damping_ratio)
+    omega_d = list(dec.eigenvalues.imag)
+    over = [False] * dec.n_modes
+    shapes = [_normalise(v) for v in dec.shapes.T]
+    real_idx = [i for i in range(lam.size)
+                if abs(lam[i].imag) <= REAL_ROOT_RTOL * max(abs(lam[i]), 1.0)]
     # pair the real roots: greedily, most similar shapes first
     remaining = sorted(real_idx, key=lambda i: lam[i].real)
     while len(remaining) >= 2:
         i = remaining.pop(0)
-        j = max(remaining, key=lambda r: _mac(shapes_all[:, i], shapes_all[:, r]))
+        # the most similar shape; at a round-off tie the nearest root
+        j = remaining[select_mode([_mac(shapes_all[:, i], shapes_all[:, r]) for r in remaining],
+                                  [abs(lam[r].real - lam[i].real) for r in remaining],
+                                  largest=True)]
         remaining.remove(j)
         l1, l2 = lam[i].real, lam[j].real
         product = l1 * l2
@@ -200,7 +443,7 @@ def linear_modes(mass, stiffness, damping, dof_names=None) -> LinearModes:
         slow = i if abs(l1) < abs(l2) else j
         shapes.append(_normalise(shapes_all[:, slow]))
 
-    order = np.argsort(omega)
+    order = np.argsort(omega, kind="stable")
     ks = 0.5 * (k + k.T)
     w2, phi = scipy.linalg.eigh(ks, m)
     phi = np.array([_normalise(p).real for p in phi.T]).T
@@ -215,6 +458,7 @@ def linear_modes(mass, stiffness, damping, dof_names=None) -> LinearModes:
         undamped_shapes=phi,
         eigenvalues=lam,
         mass_kg=m, stiffness_N_m=k, damping_N_s_m=c,
+        non_oscillating_decay_rate_1_s=dec.decay_rate_1_s,
     )
 
 

@@ -213,8 +213,9 @@ class CoupledStudy:
     options: CoupledOptions = CoupledOptions()
 
     def band_modes(self) -> list[dict]:
-        """Mode records (frequency_Hz, damping_ratio, kind, axial_probe_participation, ...)
-        of the modes inside options.band_Hz."""
+        """Mode records (natural_frequency_Hz, damped_frequency_Hz, damping_ratio, kind,
+        axial_probe_participation, ...) of the oscillating modes whose damped frequency lies
+        inside options.band_Hz (real roots are never modes: ``summary()["non_oscillating"]``)."""
         lo, hi = self.options.band_Hz
         records = self.modes.as_records()
         return [records[i] for i in self.modes.select(lo, hi)]
@@ -227,7 +228,8 @@ class CoupledStudy:
                          "angle_rad": self.probe.angle_rad},
                "misalignment_rad": self.options.misalignment_rad,
                "unbalance_kg_m": self.unbalance_kg_m,
-               "modes": self.band_modes()}
+               "modes": self.band_modes(),
+               "non_oscillating": self.modes.non_oscillating_records()}
         nl = {}
         for name, r in self.nonlinear.items():
             i = int(np.argmax(r.probe_harmonics_m[:, 1]))

@@ -60,8 +60,10 @@ class TiltingEffect:
         mode = np.arange(self.frequency_without_Hz.size)
         return xr.Dataset(
             {
-                "frequency_without_tilting": ("mode", self.frequency_without_Hz, {"units": "Hz"}),
-                "frequency_with_tilting": ("mode", self.frequency_with_Hz, {"units": "Hz"}),
+                "frequency_without_tilting": ("mode", self.frequency_without_Hz, {
+                    "units": "Hz", "long_name": "damped frequency Im lambda/2pi"}),
+                "frequency_with_tilting": ("mode", self.frequency_with_Hz, {
+                    "units": "Hz", "long_name": "damped frequency Im lambda/2pi"}),
                 "whirl_ratio_with_tilting": ("mode", self.with_tilting.whirl_ratio, {"units": "1"}),
                 "tilting_stiffness": ("bearing", np.array(self.tilting_stiffness_Nm_rad),
                                       {"units": "N*m/rad"}),

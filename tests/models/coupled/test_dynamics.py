@@ -14,7 +14,7 @@ from thrustdyn.models.coupled import (
     AxialProbe, CollarSpec, coupled_campbell, coupled_modes, coupled_rotor, excitation_vector,
     receptance,
 )
-from thrustdyn.models.coupled.linear import _state_matrix
+from thrustdyn.solvers.linear import state_matrix as _state_matrix
 from thrustdyn.models.coupled.reduced import nonlinear_response, probe_spectrum, reduce
 
 
@@ -50,7 +50,13 @@ def test_modes_classified_with_probe_participation(cache_dir):
     kinds = m.kind
     assert all(k.split()[0] in ("axial", "bending", "mixed") for k in kinds)
     assert any(k.startswith("axial") for k in kinds)
-    assert any("overdamped" in k for k in kinds)  # the stiff films' overdamped axial root pair
+    # the stiff films' overdamped axial roots are real: apart from the modes, with their kind
+    assert "axial" in m.non_oscillating_kind
+    assert np.all(m.non_oscillating_decay_rate_1_s > 0)
+    assert np.all(m.damped_frequency_Hz > 0)
+    assert m.natural_frequency_Hz == pytest.approx(np.abs(m.eigenvalues) / (2 * math.pi),
+                                                   rel=1e-12)
+    assert m.damped_frequency_Hz == pytest.approx(m.eigenvalues.imag / (2 * math.pi), rel=1e-12)
     for rec in m.as_records():
         assert 0.0 <= rec["axial_probe_participation"] <= 1.0
         if rec["kind"].startswith("bending"):
@@ -68,11 +74,14 @@ def test_modes_classified_with_probe_participation(cache_dir):
     assert m.axial_probe_participation[i] == pytest.approx(
         p / max(p, np.max(np.abs(R @ m.shapes[:, i]))))
     ds = m.to_dataset()
-    assert ds["frequency"].attrs["units"] == "Hz"
+    assert ds["natural_frequency"].attrs["units"] == "Hz"
+    assert ds["damped_frequency"].attrs["units"] == "Hz"
+    assert ds["non_oscillating_decay_rate"].attrs["units"] == "1/s"
 
 
-def test_overdamped_one_dof_pair_is_exact(clearance_case):
-    """A real-root pair of a 1-DOF overdamped oscillator gives back ω_n and ζ exactly."""
+def test_overdamped_one_dof_roots_are_non_oscillating_and_exact(clearance_case):
+    """The real roots λ = ω_n(−ζ ± √(ζ² − 1)) of a 1-DOF overdamped oscillator are not modes:
+    they are the non-oscillating decay rates −λ, exactly, with their kind."""
     from thrustdyn.models.coupled.linear import modes_from_matrices
 
     system = _system(clearance_case)
@@ -83,11 +92,11 @@ def test_overdamped_one_dof_pair_is_exact(clearance_case):
     j = system.node_dof(rig_collar_nodes(clearance_case[0])[1], "w")
     K[j, j], C[j, j] = 4e6, 3.0 * 2 * math.sqrt(4e6)  # ζ = 3
     m = modes_from_matrices(system, M, K, C, 0.0)
-    k = [i for i, z in enumerate(m.damping_ratio) if z > 2.5]
-    assert len(k) == 1 and m.overdamped[k[0]]
-    assert m.damping_ratio[k[0]] == pytest.approx(3.0, rel=1e-9)
-    assert m.frequency_Hz[k[0]] == pytest.approx(math.sqrt(4e6) / (2 * math.pi), rel=1e-9)
-    assert m.kind[k[0]] == "axial overdamped"
+    assert m.damping_ratio.max() < 1.0
+    wn = math.sqrt(4e6)
+    expected = sorted([wn * (3.0 - math.sqrt(8.0)), wn * (3.0 + math.sqrt(8.0))])
+    assert m.non_oscillating_decay_rate_1_s == pytest.approx(expected, rel=1e-9)
+    assert m.non_oscillating_kind == ("axial", "axial")
 
 
 def test_campbell_and_receptances(clearance_case):

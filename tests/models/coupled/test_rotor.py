@@ -14,7 +14,7 @@ from thrustdyn.errors import InputError
 from thrustdyn.models.coupled import (
     AxialProbe, CollarSpec, bar_element_matrices, coupled_modes, coupled_rotor,
 )
-from thrustdyn.models.coupled.linear import _state_matrix
+from thrustdyn.solvers.linear import state_matrix as _state_matrix
 
 
 @pytest.fixture(scope="module")

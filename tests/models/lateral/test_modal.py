@@ -74,7 +74,7 @@ def test_gyroscopic_splitting():
     assert np.all(np.diff(f[:, 1::2], axis=0) > 0)  # forward rises
     assert np.all(np.diff(f[:, 0::2], axis=0) < 0)  # backward falls
     ds = camp.to_dataset()
-    assert ds["frequency"].attrs["units"] == "Hz" and ds["speed"].attrs["units"] == "rpm"
+    assert ds["damped_frequency"].attrs["units"] == "Hz" and ds["natural_frequency"].attrs["units"] == "Hz" and ds["speed"].attrs["units"] == "rpm"
     np.testing.assert_allclose(ds["one_x"].values, camp.speed_rpm / 60.0)
 
 
@@ -121,7 +121,7 @@ def test_mode_shapes_normalised_and_dataset():
     disp = np.concatenate([modes.shapes[0::4], modes.shapes[1::4]])
     np.testing.assert_allclose(np.abs(disp).max(axis=0), 1.0, rtol=1e-12)
     ds = modes.to_dataset()
-    assert ds["frequency"].attrs["units"] == "Hz" and ds["z"].attrs["units"] == "m"
+    assert ds["damped_frequency"].attrs["units"] == "Hz" and ds["natural_frequency"].attrs["units"] == "Hz" and ds["z"].attrs["units"] == "m"
     assert ds["shape_v_real"].shape == (7, 4)
 
 

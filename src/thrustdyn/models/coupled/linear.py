@@ -8,12 +8,11 @@ in state space A = [[0, I], [−M⁻¹K, −M⁻¹C(Ω)]]. The collar coefficien
 operating point when Ω changes in a Campbell diagram (only the gyroscopic term follows Ω, as in
 today's lateral Campbell with fixed tilting springs).
 
-Modes. Complex eigenvalues (Im λ > 0) are oscillatory modes: f = Im λ/2π, ζ = −Re λ/|λ|.
-Real eigenvalues come from overdamped motions (the stiff, heavily damped axial films); they are
-reported, not dropped: two real roots λ₁, λ₂ whose shapes agree (MAC ≥ 0.5, greedy pairing by
-MAC) are one overdamped mode with ω_n = √(λ₁λ₂), ζ = −(λ₁ + λ₂)/(2ω_n) ≥ 1 (the exact values of
-a one-DOF oscillator); a real root left unpaired is a relaxation with frequency |λ|/2π, ζ = 1.
-Their kind ends with " overdamped".
+Modes (the convention of thrustdyn.solvers.linear, whose engine computes them): each
+oscillating mode reports its natural frequency |λ|/2π, its damped frequency Im λ/2π and
+ζ = −Re λ/|λ|; a band of frequencies and the Campbell diagram use the damped frequency. Real
+eigenvalues (the stiff, heavily damped axial films relaxing) are not modes: they are listed
+apart, as ``non_oscillating_decay_rate_1_s`` (−λ [1/s]) with their kind.
 
 Kind, from the kinetic-energy fractions of the shape φ (M is block-diagonal between the axial
 DOFs, rotor w and housings, and the lateral ones): e_ax = φ_aᴴM_aaφ_a / φᴴMφ. "axial" when
@@ -41,12 +40,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 import xarray as xr
 
 from thrustdyn.errors import InputError
 from thrustdyn.models.coupled.probe import AxialProbe, check_probe, probe_row  # noqa: F401
 from thrustdyn.models.lateral.modal import whirl_ratio
+from thrustdyn.solvers.linear import least_damped_index, modal_decomposition
 from thrustdyn.units import rad_s_to_hz, rpm_to_rad_s
 
 AXIAL_KIND_FRACTION = 0.8
@@ -76,101 +75,114 @@ def _response_rows(system) -> np.ndarray:
 
 @dataclass(frozen=True)
 class CoupledModes:
-    """Modes of the coupled rotor at one speed, sorted by frequency (overdamped ones included).
-
-    frequency_Hz (damped for oscillatory modes, ω_n/2π for overdamped pairs), damping_ratio,
-    kind ('axial', 'bending forward', 'bending backward', 'mixed forward', ..., with
-    ' overdamped' appended for real roots), axial_energy_fraction, whirl_ratio,
-    axial_probe_participation, probe_amplitude (|p| of the shape normalised to its largest
-    response quantity), eigenvalues (for an overdamped pair: the pair's ω_n·(−ζ + i·0) form
-    is not a root; ``roots`` holds the one or two real roots), shapes (n_dof, n_modes).
+    """Oscillating modes of the coupled rotor at one speed, sorted by damped frequency, and
+    its non-oscillating roots apart (module docstring).
 
     Attributes
     ----------
     speed_rpm : float
         Rotor speed [rpm].
-    frequency_Hz : numpy.ndarray
-        Mode frequencies [Hz] (damped, or ω_n/2π for overdamped modes).
+    natural_frequency_Hz : numpy.ndarray
+        |λ|/2π [Hz].
+    damped_frequency_Hz : numpy.ndarray
+        Im λ/2π [Hz] (the frequency of a band and of the Campbell diagram).
     damping_ratio : numpy.ndarray
-        Damping ratios ζ [-].
+        ζ = −Re λ/|λ| [-].
     kind : tuple of str
-        Mode classes.
-    overdamped : numpy.ndarray
-        True for real roots.
+        'axial', 'bending forward', 'bending backward', 'mixed forward', 'mixed backward'.
     axial_energy_fraction : numpy.ndarray
         Mass-weighted share z_aᴴM_aa z_a / zᴴMz of the shape in the axial DOFs [-].
     whirl_ratio : numpy.ndarray
         Lateral whirl measure (> 0 forward, else backward) [-].
     axial_probe_participation : numpy.ndarray
         |p| / largest response quantity of the shape [-] (zeros without a probe).
-    roots : tuple
-        Per mode its eigenvalue(s) [rad/s].
+    eigenvalues : numpy.ndarray
+        λ of each mode [rad/s] (Im λ > 0).
     shapes : numpy.ndarray
         Complex mode shapes, shape (n_dof, n_modes).
     probe : AxialProbe or None
         The probe of the participation.
+    non_oscillating_decay_rate_1_s : numpy.ndarray
+        −λ of each real root up to the frequency limit (|λ|/2π ≤ max_frequency_Hz) [1/s].
+    non_oscillating_kind : tuple of str
+        The kind of each real root (as for the modes).
     """
 
     speed_rpm: float
-    frequency_Hz: np.ndarray
+    natural_frequency_Hz: np.ndarray
+    damped_frequency_Hz: np.ndarray
     damping_ratio: np.ndarray
     kind: tuple
-    overdamped: np.ndarray
     axial_energy_fraction: np.ndarray
     whirl_ratio: np.ndarray
     axial_probe_participation: np.ndarray
-    roots: tuple
+    eigenvalues: np.ndarray
     shapes: np.ndarray
     probe: AxialProbe | None
+    non_oscillating_decay_rate_1_s: np.ndarray
+    non_oscillating_kind: tuple
+
+    @property
+    def frequency_Hz(self) -> np.ndarray:
+        """The damped frequency Im λ/2π [Hz] (``damped_frequency_Hz``), the frequency at which
+        a mode rings: that of a band and of the Campbell diagram."""
+        return self.damped_frequency_Hz
+
+    @property
+    def least_damped(self) -> int:
+        """Index of the least damped mode (thrustdyn.solvers.linear.least_damped_index)."""
+        return least_damped_index(self.damping_ratio, self.natural_frequency_Hz)
 
     def select(self, f_min_Hz: float, f_max_Hz: float) -> list[int]:
-        """Indices of the modes with f_min ≤ f ≤ f_max."""
-        return [i for i, f in enumerate(self.frequency_Hz) if f_min_Hz <= f <= f_max_Hz]
+        """Indices of the (oscillating) modes with f_min ≤ damped frequency ≤ f_max."""
+        return [i for i, f in enumerate(self.damped_frequency_Hz) if f_min_Hz <= f <= f_max_Hz]
 
     def as_records(self) -> list[dict]:
-        """JSON-able list of {frequency_Hz, damping_ratio, kind, axial_probe_participation, ...}."""
-        return [{"frequency_Hz": float(f), "damping_ratio": float(z), "kind": k,
-                 "axial_probe_participation": float(p), "axial_energy_fraction": float(e),
-                 "overdamped": bool(o)}
-                for f, z, k, p, e, o in zip(self.frequency_Hz, self.damping_ratio, self.kind,
-                                            self.axial_probe_participation,
-                                            self.axial_energy_fraction, self.overdamped)]
+        """JSON-able list of {natural_frequency_Hz, damped_frequency_Hz, damping_ratio, kind,
+        axial_probe_participation, axial_energy_fraction} per mode."""
+        return [{"natural_frequency_Hz": float(fn), "damped_frequency_Hz": float(fd),
+                 "damping_ratio": float(z), "kind": k, "axial_probe_participation": float(p),
+                 "axial_energy_fraction": float(e)}
+                for fn, fd, z, k, p, e in zip(self.natural_frequency_Hz,
+                                              self.damped_frequency_Hz, self.damping_ratio,
+                                              self.kind, self.axial_probe_participation,
+                                              self.axial_energy_fraction)]
+
+    def non_oscillating_records(self) -> list[dict]:
+        """JSON-able list of {decay_rate_1_s, kind} per real root."""
+        return [{"decay_rate_1_s": float(d), "kind": k}
+                for d, k in zip(self.non_oscillating_decay_rate_1_s, self.non_oscillating_kind)]
 
     def to_dataset(self) -> xr.Dataset:
-        mode = np.arange(self.frequency_Hz.size)
+        mode = np.arange(self.damped_frequency_Hz.size)
         ds = xr.Dataset(
-            {"frequency": ("mode", self.frequency_Hz, {"units": "Hz"}),
+            {"natural_frequency": ("mode", self.natural_frequency_Hz, {"units": "Hz",
+                                   "long_name": "|lambda|/2pi"}),
+             "damped_frequency": ("mode", self.damped_frequency_Hz, {"units": "Hz",
+                                  "long_name": "Im lambda/2pi"}),
              "damping_ratio": ("mode", self.damping_ratio, {"units": "1"}),
              "kind": ("mode", np.array(self.kind, dtype=str)),
-             "overdamped": ("mode", self.overdamped),
              "axial_energy_fraction": ("mode", self.axial_energy_fraction, {"units": "1"}),
              "whirl_ratio": ("mode", self.whirl_ratio, {"units": "1"}),
              "axial_probe_participation": ("mode", self.axial_probe_participation,
                                            {"units": "1", "description": "|p| / largest "
                                             "response quantity of the mode shape"}),
              "shape_real": (("dof", "mode"), self.shapes.real, {"units": "1"}),
-             "shape_imag": (("dof", "mode"), self.shapes.imag, {"units": "1"})},
-            coords={"mode": mode, "dof": np.arange(self.shapes.shape[0])},
+             "shape_imag": (("dof", "mode"), self.shapes.imag, {"units": "1"}),
+             "non_oscillating_decay_rate": ("non_oscillating",
+                                            self.non_oscillating_decay_rate_1_s,
+                                            {"units": "1/s",
+                                             "long_name": "decay rate -lambda of a real root"}),
+             "non_oscillating_kind": ("non_oscillating",
+                                      np.array(self.non_oscillating_kind, dtype=str))},
+            coords={"mode": mode, "dof": np.arange(self.shapes.shape[0]),
+                    "non_oscillating": np.arange(self.non_oscillating_decay_rate_1_s.size)},
             attrs={"speed_rpm": self.speed_rpm})
         if self.probe is not None:
             ds.attrs.update({"probe_collar": int(self.probe.collar),
                              "probe_radius_m": float(self.probe.radius_m),
                              "probe_angle_rad": float(self.probe.angle_rad)})
         return ds
-
-
-def _state_matrix(M, K, C):
-    n = M.shape[0]
-    lu = scipy.linalg.lu_factor(M)
-    A = np.zeros((2 * n, 2 * n))
-    A[:n, n:] = np.eye(n)
-    A[n:, :n] = -scipy.linalg.lu_solve(lu, K)
-    A[n:, n:] = -scipy.linalg.lu_solve(lu, C)
-    return A
-
-
-def _mac(a, b):
-    return abs(np.vdot(a, b)) ** 2 / max((np.vdot(a, a).real * np.vdot(b, b).real), 1e-300)
 
 
 def _lateral_whirl(system, shapes):
@@ -181,17 +193,64 @@ def _lateral_whirl(system, shapes):
     return whirl_ratio(lat, system.rotor.length_m)
 
 
+def mode_labeller(system, M, probe: AxialProbe | None = None):
+    """The labelling callback of the coupled rotor for thrustdyn.solvers.linear.
+
+    Parameters
+    ----------
+    system : CoupledRotor
+        DOF layout, collars, housings.
+    M : numpy.ndarray
+        Mass matrix on the full DOFs [kg].
+    probe : AxialProbe, optional
+        Probe of the participation.
+
+    Returns
+    -------
+    callable
+        ``label(eigenvalues, shapes) -> {"kind", "axial_energy_fraction", "whirl_ratio",
+        "axial_probe_participation"}`` (module docstring: kind and participation).
+    """
+    ax = system.axial_dofs
+    Maa = M[np.ix_(ax, ax)]
+    P = probe_row(system, probe) if probe is not None else None
+    R = _response_rows(system) if probe is not None else None
+
+    def label(eigenvalues, shapes):
+        total = np.einsum("im,ij,jm->m", shapes.conj(), M, shapes).real
+        axial = np.einsum("im,ij,jm->m", shapes[ax].conj(), Maa, shapes[ax]).real
+        e_ax = axial / np.maximum(total, 1e-300)
+        whirl = _lateral_whirl(system, shapes)
+        kinds = []
+        for e, wr in zip(e_ax, whirl):
+            sense = "forward" if wr > 0 else "backward"
+            if e >= AXIAL_KIND_FRACTION:
+                kinds.append("axial")
+            elif e <= 1 - AXIAL_KIND_FRACTION:
+                kinds.append(f"bending {sense}")
+            else:
+                kinds.append(f"mixed {sense}")
+        if P is not None:
+            p = np.abs(P @ shapes)
+            largest = np.maximum(np.max(np.abs(R @ shapes), axis=0, initial=0.0), p)
+            part = p / np.maximum(largest, 1e-300)
+        else:
+            part = np.zeros(shapes.shape[1])
+        return {"kind": tuple(kinds), "axial_energy_fraction": e_ax, "whirl_ratio": whirl,
+                "axial_probe_participation": part}
+
+    return label
+
+
 def modes_from_matrices(system, M, K, C, speed_rpm: float, probe: AxialProbe | None = None,
                         max_frequency_Hz: float | None = None, basis=None) -> CoupledModes:
-    """Classified modes of the linear system (M, K, C) built on ``system``'s DOFs.
+    """Labelled modes of the linear system (M, K, C) built on ``system``'s DOFs.
 
-    basis: optional reduction R (n_full, n_red) (reduced.ReducedCoupledSystem.basis); the
-    eigenproblem is then solved on RᵀMR, RᵀKR, RᵀCR and the shapes mapped back, z = R·y.
-
-    Complex roots λ (Im λ > 0) give f = Im λ/2π, ζ = −Re λ/|λ|; real roots are paired by shape
-    similarity (MAC ≥ 0.5): ω_n = √(λ1·λ2), ζ = −(λ1 + λ2)/(2ω_n) (ζ = 1 for roots of opposite
-    sign), an unpaired real root gives f = |λ|/2π, ζ = 1. A mode is 'axial' when its axial
-    energy fraction is ≥ AXIAL_KIND_FRACTION, 'bending' when ≤ 1 − that, else 'mixed'.
+    The modes come from thrustdyn.solvers.linear.modal_decomposition (basis: optional
+    reduction R (n_full, n_red), reduced.ReducedCoupledSystem.basis; the eigenproblem is then
+    solved on RᵀMR, RᵀKR, RᵀCR and the shapes mapped back, z = R·y), labelled by
+    :func:`mode_labeller`: 'axial' when the axial energy fraction is ≥ AXIAL_KIND_FRACTION,
+    'bending' when ≤ 1 − that, else 'mixed'. Real roots go to the non-oscillating list.
 
     Parameters
     ----------
@@ -205,7 +264,8 @@ def modes_from_matrices(system, M, K, C, speed_rpm: float, probe: AxialProbe | N
     probe : AxialProbe, optional
         Probe of the participation.
     max_frequency_Hz : float, optional
-        Keep the modes up to this frequency [Hz].
+        Keep the modes of damped frequency up to this frequency, and the real roots of
+        |λ|/2π up to it [Hz].
     basis : numpy.ndarray, optional
         Reduction R, shape (n_full, n_red).
 
@@ -213,79 +273,24 @@ def modes_from_matrices(system, M, K, C, speed_rpm: float, probe: AxialProbe | N
     -------
     CoupledModes
     """
-    if basis is not None:
-        Mf = M
-        lam, vec = scipy.linalg.eig(_state_matrix(basis.T @ M @ basis, basis.T @ K @ basis,
-                                                  basis.T @ C @ basis))
-        shapes_all = basis @ vec[:basis.shape[1]]
-        M = Mf
-    else:
-        lam, vec = scipy.linalg.eig(_state_matrix(M, K, C))
-        shapes_all = vec[:M.shape[0]]
-    n = M.shape[0]
-    mag = np.abs(lam)
-    tiny = 1e-9 * np.maximum(mag, 1.0)
-    osc = np.flatnonzero(lam.imag > tiny)
-    real = np.flatnonzero(np.abs(lam.imag) <= tiny)
-    entries = []  # (frequency_Hz, zeta, roots, shape, overdamped)
-    for i in osc:
-        entries.append((rad_s_to_hz(lam[i].imag), -lam[i].real / mag[i], (lam[i],),
-                        shapes_all[:, i], False))
-    # pair the real roots by shape similarity (MAC), greedily
-    left = list(real)
-    used = set()
-    pairs = sorted(((_mac(shapes_all[:, i], shapes_all[:, j]), i, j)
-                    for a, i in enumerate(left) for j in left[a + 1:]), reverse=True)
-    for mac, i, j in pairs:
-        if mac < 0.5 or i in used or j in used:
-            continue
-        used.update((i, j))
-        l1, l2 = lam[i].real, lam[j].real
-        if l1 * l2 <= 0:
-            wn = np.sqrt(abs(l1 * l2))
-            zeta = 1.0
-        else:
-            wn = np.sqrt(l1 * l2)
-            zeta = -(l1 + l2) / (2 * wn)
-        shape = shapes_all[:, i] if abs(l1) < abs(l2) else shapes_all[:, j]
-        entries.append((rad_s_to_hz(wn), zeta, (lam[i], lam[j]), shape, True))
-    for i in left:
-        if i not in used:
-            entries.append((rad_s_to_hz(mag[i]), 1.0, (lam[i],), shapes_all[:, i], True))
-    entries.sort(key=lambda e: e[0])
+    dec = modal_decomposition(M, K, C, basis=basis, label=mode_labeller(system, M, probe))
+    keep = np.ones(dec.n_modes, dtype=bool)
+    keep_roots = np.ones(dec.decay_rate_1_s.size, dtype=bool)
     if max_frequency_Hz is not None:
-        entries = [e for e in entries if e[0] <= max_frequency_Hz]
-    shapes = np.array([e[3] for e in entries]).T.reshape(n, len(entries))
-    ax = system.axial_dofs
-    Maa = M[np.ix_(ax, ax)]
-    total = np.einsum("im,ij,jm->m", shapes.conj(), M, shapes).real
-    axial = np.einsum("im,ij,jm->m", shapes[ax].conj(), Maa, shapes[ax]).real
-    e_ax = axial / np.maximum(total, 1e-300)
-    whirl = _lateral_whirl(system, shapes)
-    kinds = []
-    for e, wr, entry in zip(e_ax, whirl, entries):
-        sense = "forward" if wr > 0 else "backward"
-        if e >= AXIAL_KIND_FRACTION:
-            kind = "axial"
-        elif e <= 1 - AXIAL_KIND_FRACTION:
-            kind = f"bending {sense}"
-        else:
-            kind = f"mixed {sense}"
-        kinds.append(kind + (" overdamped" if entry[4] else ""))
-    if probe is not None:
-        P = probe_row(system, probe)
-        R = _response_rows(system)
-        p = np.abs(P @ shapes)
-        largest = np.maximum(np.max(np.abs(R @ shapes), axis=0), p)
-        part = p / np.maximum(largest, 1e-300)
-    else:
-        part = np.zeros(len(entries))
+        keep = dec.damped_frequency_Hz <= max_frequency_Hz
+        keep_roots = rad_s_to_hz(np.abs(dec.decay_rate_1_s)) <= max_frequency_Hz
+    lab, dlab = dec.labels, dec.decay_labels
     return CoupledModes(
-        speed_rpm=float(speed_rpm), frequency_Hz=np.array([e[0] for e in entries]),
-        damping_ratio=np.array([e[1] for e in entries]), kind=tuple(kinds),
-        overdamped=np.array([e[4] for e in entries], dtype=bool), axial_energy_fraction=e_ax,
-        whirl_ratio=whirl, axial_probe_participation=part,
-        roots=tuple(e[2] for e in entries), shapes=shapes, probe=probe)
+        speed_rpm=float(speed_rpm), natural_frequency_Hz=dec.natural_frequency_Hz[keep],
+        damped_frequency_Hz=dec.damped_frequency_Hz[keep],
+        damping_ratio=dec.damping_ratio[keep],
+        kind=tuple(k for k, o in zip(lab["kind"], keep) if o),
+        axial_energy_fraction=lab["axial_energy_fraction"][keep],
+        whirl_ratio=lab["whirl_ratio"][keep],
+        axial_probe_participation=lab["axial_probe_participation"][keep],
+        eigenvalues=dec.eigenvalues[keep], shapes=dec.shapes[:, keep], probe=probe,
+        non_oscillating_decay_rate_1_s=dec.decay_rate_1_s[keep_roots],
+        non_oscillating_kind=tuple(k for k, o in zip(dlab["kind"], keep_roots) if o))
 
 
 def coupled_modes(system, speed_rpm: float | None = None, probe: AxialProbe | None = None,
@@ -318,7 +323,8 @@ def coupled_modes(system, speed_rpm: float | None = None, probe: AxialProbe | No
 
 @dataclass(frozen=True)
 class CoupledCampbell:
-    """Modes vs speed up to max_frequency_Hz (a ragged set: per speed a CoupledModes).
+    """Modes vs speed up to max_frequency_Hz (a ragged set: per speed a CoupledModes), on the
+    damped frequency.
 
     Attributes
     ----------
@@ -332,7 +338,7 @@ class CoupledCampbell:
     modes: tuple
 
     def to_dataset(self) -> xr.Dataset:
-        n = max(m.frequency_Hz.size for m in self.modes)
+        n = max(m.damped_frequency_Hz.size for m in self.modes)
 
         def pad(attr, fill=np.nan):
             out = np.full((len(self.modes), n), fill, dtype=float)
@@ -346,7 +352,10 @@ class CoupledCampbell:
             kinds[i, :len(m.kind)] = m.kind
         dims = ("speed", "mode")
         return xr.Dataset(
-            {"frequency": (dims, pad("frequency_Hz"), {"units": "Hz"}),
+            {"natural_frequency": (dims, pad("natural_frequency_Hz"), {"units": "Hz",
+                                   "long_name": "|lambda|/2pi"}),
+             "damped_frequency": (dims, pad("damped_frequency_Hz"), {"units": "Hz",
+                                  "long_name": "Im lambda/2pi"}),
              "damping_ratio": (dims, pad("damping_ratio"), {"units": "1"}),
              "axial_energy_fraction": (dims, pad("axial_energy_fraction"), {"units": "1"}),
              "axial_probe_participation": (dims, pad("axial_probe_participation"),
@@ -355,7 +364,8 @@ class CoupledCampbell:
              "one_x": ("speed", self.speed_rpm / 60.0, {"units": "Hz"})},
             coords={"speed": ("speed", self.speed_rpm, {"units": "rpm"}),
                     "mode": np.arange(n)},
-            attrs={"note": "frequency is NaN beyond a speed's number of modes"})
+            attrs={"note": "the frequencies are NaN beyond a speed's number of modes "
+                           "(oscillating modes only; real roots are not modes)"})
 
 
 def coupled_campbell(system, speed_min_rpm: float = 6000.0, speed_max_rpm: float = 15000.0,

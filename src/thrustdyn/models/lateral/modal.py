@@ -2,8 +2,10 @@
 
 State-space form of M q̈ + (C + ΩG) q̇ + K q = 0 with z = (q, q̇):
     ż = A z,   A = [[0, I], [−M⁻¹K, −M⁻¹(C + ΩG)]],
-solved densely (scipy.linalg.eig); eigenvalues λ = −ζω_n ± iω_d. Modes are the eigenvalues with
-ω_d > 0, sorted by ω_d; damping ratio ζ = −Re λ/|λ|, log decrement δ = −2π Re λ / Im λ.
+built once per rotor (M⁻¹K, M⁻¹C, M⁻¹G) and per speed, its modes computed by the engine of
+thrustdyn.solvers.linear (its convention: natural frequency |λ|/2π, damped frequency Im λ/2π,
+ζ = −Re λ/|λ|; real roots are not modes). The modes are the oscillating ones sorted by damped
+frequency (the lowest n_modes kept); log decrement δ = −2π Re λ / Im λ.
 
 Whirl: with u + iv = a_f e^{iωt} + a_b e^{−iωt} at a node, the forward and backward orbit
 amplitudes are |U + iV|/2 and |U − iV|/2 for the complex shape (U, V) (and |Θy ∓ iΘx|/2 for the
@@ -22,11 +24,8 @@ import xarray as xr
 
 from thrustdyn.errors import InputError
 from thrustdyn.models.lateral.rotor import Rotor
+from thrustdyn.solvers.linear import modes_of_state_matrix
 from thrustdyn.units import rad_s_to_hz, rpm_to_hz, rpm_to_rad_s
-
-# Eigenvalues with |Im λ| below this fraction of |λ| are treated as overdamped (not a mode).
-_OSCILLATORY = 1e-9
-
 
 def _check_speed(speed_rpm: float) -> float:
     if not np.isfinite(speed_rpm) or speed_rpm < 0:
@@ -97,11 +96,8 @@ def _normalise(shapes: np.ndarray) -> np.ndarray:
 
 
 def _modes_from_operator(op: _StateOperator, omega: float, n_modes: int):
-    lam, vec = scipy.linalg.eig(op.matrix(omega))
-    keep = lam.imag > _OSCILLATORY * np.maximum(np.abs(lam), 1.0)
-    lam, vec = lam[keep], vec[:, keep]
-    order = np.argsort(lam.imag)[:n_modes]
-    lam, shapes = lam[order], vec[: op.n, order]
+    dec = modes_of_state_matrix(op.matrix(omega), op.n)
+    lam, shapes = dec.eigenvalues[:n_modes], dec.shapes[:, :n_modes]
     if lam.size < n_modes:
         raise InputError("n_modes", n_modes, f"only {lam.size} oscillatory modes exist")
     return lam, _normalise(shapes)
@@ -109,16 +105,18 @@ def _modes_from_operator(op: _StateOperator, omega: float, n_modes: int):
 
 @dataclass(frozen=True)
 class ModalResult:
-    """Modes of the rotor at one speed, sorted by damped natural frequency.
+    """Modes of the rotor at one speed, sorted by damped frequency.
 
     Attributes
     ----------
     speed_rpm : float
         Spin speed [rpm].
     eigenvalues : numpy.ndarray
-        Complex λ = −ζω_n ± iω_d [1/s].
-    frequency_Hz : numpy.ndarray
-        Damped natural frequency Im λ/2π [Hz].
+        Complex λ = −ζω_n + iω_d [1/s].
+    natural_frequency_Hz : numpy.ndarray
+        Natural frequency |λ|/2π [Hz].
+    damped_frequency_Hz : numpy.ndarray
+        Damped frequency Im λ/2π [Hz] (``frequency_Hz``).
     damping_ratio : numpy.ndarray
         ζ = −Re λ/|λ| [-].
     log_decrement : numpy.ndarray
@@ -133,12 +131,19 @@ class ModalResult:
 
     speed_rpm: float
     eigenvalues: np.ndarray  # complex λ [1/s]
-    frequency_Hz: np.ndarray  # damped natural frequency Im λ / 2π
+    natural_frequency_Hz: np.ndarray  # |λ| / 2π
+    damped_frequency_Hz: np.ndarray  # Im λ / 2π
     damping_ratio: np.ndarray  # ζ = −Re λ / |λ|
     log_decrement: np.ndarray  # δ = −2π Re λ / Im λ
     whirl_ratio: np.ndarray  # +1 forward ... −1 backward
     node_positions_m: np.ndarray
     shapes: np.ndarray  # complex (n_dof, n_modes), DOFs (u, v, θx, θy) per node
+
+    @property
+    def frequency_Hz(self) -> np.ndarray:
+        """The damped frequency Im λ/2π [Hz] (``damped_frequency_Hz``), the frequency of the
+        Campbell diagram and of the bending tables."""
+        return self.damped_frequency_Hz
 
     @property
     def whirl(self) -> tuple[str, ...]:
@@ -170,11 +175,14 @@ class ModalResult:
         -------
         xarray.Dataset
         """
-        mode = np.arange(self.frequency_Hz.size)
+        mode = np.arange(self.damped_frequency_Hz.size)
         node_z = self.node_positions_m
         ds = xr.Dataset(
             {
-                "frequency": ("mode", self.frequency_Hz, {"units": "Hz"}),
+                "natural_frequency": ("mode", self.natural_frequency_Hz,
+                                      {"units": "Hz", "long_name": "|lambda|/2pi"}),
+                "damped_frequency": ("mode", self.damped_frequency_Hz,
+                                     {"units": "Hz", "long_name": "Im lambda/2pi"}),
                 "damping_ratio": ("mode", self.damping_ratio, {"units": "1"}),
                 "log_decrement": ("mode", self.log_decrement, {"units": "1"}),
                 "whirl_ratio": ("mode", self.whirl_ratio,
@@ -195,8 +203,8 @@ class ModalResult:
 def modal_analysis(rotor: Rotor, speed_rpm: float, n_modes: int = 12) -> ModalResult:
     """The lowest oscillatory modes of the rotor spinning at a speed.
 
-    Eigenvalues of the state matrix A = [[0, I], [−M⁻¹K, −M⁻¹(C + ΩG)]] (scipy.linalg.eig), those
-    with ω_d > 0 sorted by ω_d.
+    Modes of the state matrix A = [[0, I], [−M⁻¹K, −M⁻¹(C + ΩG)]]
+    (thrustdyn.solvers.linear.modes_of_state_matrix), the oscillating ones sorted by ω_d.
 
     Parameters
     ----------
@@ -226,7 +234,8 @@ def _modal(op: _StateOperator, rotor: Rotor, speed_rpm: float, n_modes: int) -> 
     return ModalResult(
         speed_rpm=speed_rpm,
         eigenvalues=lam,
-        frequency_Hz=rad_s_to_hz(lam.imag),
+        natural_frequency_Hz=rad_s_to_hz(np.abs(lam)),
+        damped_frequency_Hz=rad_s_to_hz(lam.imag),
         damping_ratio=-lam.real / np.abs(lam),
         log_decrement=-2 * np.pi * lam.real / lam.imag,
         whirl_ratio=whirl_ratio(shapes, rotor.length_m),
@@ -243,15 +252,21 @@ class CampbellResult:
     ----------
     speed_rpm : numpy.ndarray
         Speeds (n_speeds,) [rpm].
-    frequency_Hz, damping_ratio, log_decrement, whirl_ratio : numpy.ndarray
-        (n_speeds, n_modes), as in :class:`ModalResult`.
+    natural_frequency_Hz, damped_frequency_Hz, damping_ratio, log_decrement, whirl_ratio
+        (n_speeds, n_modes) numpy.ndarray, as in :class:`ModalResult`.
     """
 
     speed_rpm: np.ndarray  # (n_speeds,)
-    frequency_Hz: np.ndarray  # (n_speeds, n_modes)
+    natural_frequency_Hz: np.ndarray  # (n_speeds, n_modes)
+    damped_frequency_Hz: np.ndarray  # (n_speeds, n_modes)
     damping_ratio: np.ndarray
     log_decrement: np.ndarray
     whirl_ratio: np.ndarray
+
+    @property
+    def frequency_Hz(self) -> np.ndarray:
+        """The damped frequency Im λ/2π [Hz] (``damped_frequency_Hz``) the diagram plots."""
+        return self.damped_frequency_Hz
 
     @property
     def one_x_Hz(self) -> np.ndarray:
@@ -265,11 +280,14 @@ class CampbellResult:
         -------
         xarray.Dataset
         """
-        mode = np.arange(self.frequency_Hz.shape[1])
+        mode = np.arange(self.damped_frequency_Hz.shape[1])
         dims = ("speed", "mode")
         return xr.Dataset(
             {
-                "frequency": (dims, self.frequency_Hz, {"units": "Hz"}),
+                "natural_frequency": (dims, self.natural_frequency_Hz,
+                                      {"units": "Hz", "long_name": "|lambda|/2pi"}),
+                "damped_frequency": (dims, self.damped_frequency_Hz,
+                                     {"units": "Hz", "long_name": "Im lambda/2pi"}),
                 "damping_ratio": (dims, self.damping_ratio, {"units": "1"}),
                 "log_decrement": (dims, self.log_decrement, {"units": "1"}),
                 "whirl_ratio": (dims, self.whirl_ratio,
@@ -321,7 +339,8 @@ def campbell_diagram(
     results = [_modal(op, rotor, s, n_modes) for s in speeds]
     return CampbellResult(
         speed_rpm=speeds,
-        frequency_Hz=np.array([r.frequency_Hz for r in results]),
+        natural_frequency_Hz=np.array([r.natural_frequency_Hz for r in results]),
+        damped_frequency_Hz=np.array([r.damped_frequency_Hz for r in results]),
         damping_ratio=np.array([r.damping_ratio for r in results]),
         log_decrement=np.array([r.log_decrement for r in results]),
         whirl_ratio=np.array([r.whirl_ratio for r in results]),
