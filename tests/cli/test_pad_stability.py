@@ -20,7 +20,9 @@ def test_json_contract_and_files(tmp_path):
     assert res.exit_code == 0, res.output
     data = json.loads(res.stdout)  # nothing else on stdout
     assert set(data) >= {"modes", "least_damped", "stable", "operating_point", "inputs"}
-    assert all({"frequency_Hz", "damping_ratio", "kind"} <= set(m) for m in data["modes"])
+    assert all({"natural_frequency_Hz", "damped_frequency_Hz", "damping_ratio", "kind"} <= set(m)
+               for m in data["modes"])
+    assert data["non_oscillating"] == []  # no real root at this state
     assert len(data["modes"]) == 1 + 2 * (8 + 8)  # collar + pitch, roll of 16 pads
     least = min(data["modes"], key=lambda m: m["damping_ratio"])
     assert data["least_damped"] == least
@@ -29,7 +31,8 @@ def test_json_contract_and_files(tmp_path):
     assert 8 * op["direct_pad_load_N"] - 8 * op["reverse_pad_load_N"] == pytest.approx(2e3, rel=1e-6)
     assert data["inputs"]["rotor_mass_kg"] == 213.0 and data["inputs"]["pivot"]["kind"] == "rigid"
     ds = load_dataset(tmp_path / "pad_stability.nc")
-    assert ds["frequency"].attrs["units"] == "Hz" and ds["direct_film"].attrs["units"] == "m"
+    assert ds["natural_frequency"].attrs["units"] == "Hz"
+    assert ds["damped_frequency"].attrs["units"] == "Hz" and ds["direct_film"].attrs["units"] == "m"
     np.testing.assert_allclose(ds["damping_ratio"].values,
                                [m["damping_ratio"] for m in data["modes"]])
     assert (tmp_path / "modes.png").stat().st_size > 10_000
@@ -42,7 +45,9 @@ def test_text_summary_groups_the_repeated_pad_patterns():
     lines = res.stdout.splitlines()
     assert "STABLE" in lines[0] and "rigid pivot" in lines[0]
     assert lines[2].startswith("least damped: ")
-    counts = [int(line.split()[2]) for line in lines[4:] if line.split()[0][0].isdigit()]
+    assert "natural" in lines[2] and "damped frequency" in lines[2]
+    assert "f_n [Hz]" in lines[4] and "f_d [Hz]" in lines[4]
+    counts = [int(line.split()[3]) for line in lines[5:] if line.split()[0][0].isdigit()]
     assert sum(counts) == 33 and max(counts) > 1  # every mode listed once, repeats counted
 
 
@@ -94,7 +99,7 @@ def test_flow_above_the_demand_is_the_flooded_result_and_a_starved_one_moves_it(
     assert fed.exit_code == 0, fed.output
     fed = json.loads(fed.stdout)
     # supply >= demand: today's pads (linearised as a mass-conserving film: to round-off)
-    for key in ("frequency_Hz", "damping_ratio"):
+    for key in ("natural_frequency_Hz", "damped_frequency_Hz", "damping_ratio"):
         np.testing.assert_allclose([m[key] for m in fed["modes"]],
                                    [m[key] for m in flooded["modes"]], rtol=1e-6)
     assert fed["inputs"]["flow_l_min"] == 100000 and fed["inputs"]["flow_split_direct"] == 0.5

@@ -240,12 +240,20 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
                f"({n_to_kn(op.direct.pad_load_N * op.direct.n_pads):.4g} kN), reverse "
                f"{m_to_um(op.reverse.film_m):.2f} µm "
                f"({n_to_kn(op.reverse.pad_load_N * op.reverse.n_pads):.4g} kN)")
-    typer.echo(f"least damped: {ld.kind} ({ld.side}, {ld.pattern}) {ld.frequency_Hz:.2f} Hz, "
-               f"zeta = {ld.damping_ratio:.4g}, growth rate {ld.growth_rate_1_s:.4g} 1/s")
-    typer.echo(f"{'f [Hz]':>10} {'zeta':>9}  x  kind            side     pattern")
+    typer.echo(f"least damped: {ld.kind} ({ld.side}, {ld.pattern}) natural frequency "
+               f"{ld.natural_frequency_Hz:.2f} Hz, damped frequency {ld.damped_frequency_Hz:.2f} "
+               f"Hz, zeta = {ld.damping_ratio:.4g}, growth rate {ld.growth_rate_1_s:.4g} 1/s")
+    typer.echo("modes (f_n = |λ|/2π natural, f_d = Im λ/2π damped frequency):")
+    typer.echo(f"{'f_n [Hz]':>10} {'f_d [Hz]':>10} {'zeta':>9}  x  kind            side     "
+               "pattern")
     for m, count in _distinct(result.modes):
-        typer.echo(f"{m.frequency_Hz:10.2f} {m.damping_ratio:9.4f} {count:2d}  {m.kind:15s} "
-                   f"{m.side:8s} {m.pattern}")
+        typer.echo(f"{m.natural_frequency_Hz:10.2f} {m.damped_frequency_Hz:10.2f} "
+                   f"{m.damping_ratio:9.4f} {count:2d}  {m.kind:15s} {m.side:8s} {m.pattern}")
+    if result.non_oscillating:
+        rates = ", ".join(f"{r.decay_rate_1_s:.4g}" for r in result.non_oscillating[:6])
+        more = len(result.non_oscillating) - 6
+        typer.echo(f"non-oscillating roots (not modes): {len(result.non_oscillating)}, decay "
+                   f"rates −λ [1/s] {rates}{f' ... (+{more})' if more > 0 else ''}")
     for f in summary.get("files", []):
         typer.echo(f"wrote {f}")
     return summary

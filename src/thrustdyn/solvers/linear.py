@@ -14,7 +14,8 @@ Convention (every modal output of thrustdyn):
   ``natural_frequency_Hz`` f_n = |λ|/2π, ``damped_frequency_Hz`` f_d = Im λ/2π and
   ``damping_ratio`` ζ = −Re λ/|λ| (so f_d = f_n·√(1 − ζ²)). Modes are sorted by f_d (a band of
   frequencies selects on f_d, the frequency at which the mode rings), ties by f_n, then by Re λ.
-- A non-oscillating root is a real eigenvalue (|Im λ| ≤ 1e-9·max(|λ|, 1)): it is never a mode
+- A non-oscillating root is a real eigenvalue (|Im λ| ≤ 1e-6·max(|λ|, 1), REAL_ROOT_RTOL): it is
+  never a mode
   of a band; it is reported separately by its decay rate −λ [1/s] (``non_oscillating``; a
   negative decay rate is a divergence).
 - The axial chain's ``LinearModes`` (the one-mass model's figure of merit) additionally
@@ -47,8 +48,13 @@ from thrustdyn.solvers.system import MechanicalSystem
 from thrustdyn.units import rad_s_to_hz
 
 
-REAL_ROOT_RTOL = 1e-9
-"""A root λ is non-oscillating (real) when |Im λ| ≤ REAL_ROOT_RTOL·max(|λ|, 1 rad/s)."""
+REAL_ROOT_RTOL = 1e-6
+"""A root λ is non-oscillating (real) when |Im λ| ≤ REAL_ROOT_RTOL·max(|λ|, 1 rad/s).
+
+A repeated real root (two pads, or the collar's two tilts, relaxing alike) is split by the
+eigensolver's round-off into a pair up to √ε·|λ| ≈ 1.5e-8·|λ| off the real axis; 1e-6 keeps it
+real. A root inside the band would need more than 10⁵ decay times per period (ζ > 1 − 5e-13):
+critically damped, not an oscillation."""
 TIE_RTOL = 1e-9
 """Keys of a selection within TIE_RTOL·max(|best key|, 1) of the best one are ties."""
 
@@ -130,8 +136,8 @@ class ModalDecomposition:
         −λ of every real root [1/s] (< 0: a divergence), sorted ascending.
     decay_shapes : ndarray, shape (n_dof, n_real)
         Their shapes (real up to the solver's phase).
-    all_eigenvalues : ndarray, shape (2·n_state,), complex
-        Every eigenvalue as the solver returned it.
+    all_eigenvalues : ndarray, shape (≤ 2·n_state,), complex
+        Every finite eigenvalue as the solver returned it.
     all_shapes : ndarray, shape (n_dof, 2·n_state), complex
         Their shapes.
     labels, decay_labels : dict of str to ndarray
@@ -209,7 +215,33 @@ def state_matrix(mass, stiffness, damping) -> np.ndarray:
     return a
 
 
-def modes_of_state_matrix(a, n_dof: int, basis=None, label=None) -> ModalDecomposition:
+def state_pencil(mass, stiffness, damping) -> tuple[np.ndarray, np.ndarray]:
+    """(A, B) of the generalised state-space problem A·z = λ·B·z, z = (q, q'):
+
+        A = [[0, I], [−K, −C]],   B = [[I, 0], [0, M]].
+
+    The same eigenvalues as :func:`state_matrix` without forming M⁻¹K: accurate for roots
+    far apart in scale (light pads on stiff films next to a heavy collar).
+
+    Parameters
+    ----------
+    mass, stiffness, damping : array_like, shape (n, n)
+        M, K, C.
+
+    Returns
+    -------
+    (ndarray, ndarray), each shape (2n, 2n)
+    """
+    m, k, c = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (mass, stiffness, damping))
+    n = m.shape[0]
+    if m.shape != (n, n) or k.shape != (n, n) or c.shape != (n, n):
+        raise InputError("mass/stiffness/damping", (m.shape, k.shape, c.shape),
+                         f"must all be ({n}, {n})")
+    z, i = np.zeros((n, n)), np.eye(n)
+    return np.block([[z, i], [-k, -c]]), np.block([[i, z], [z, m]])
+
+
+def modes_of_state_matrix(a, n_dof: int, basis=None, label=None, b=None) -> ModalDecomposition:
     """Modes of z' = A·z, z = (q, q'): the one eigen computation of modes in thrustdyn.
 
     Parameters
@@ -224,12 +256,19 @@ def modes_of_state_matrix(a, n_dof: int, basis=None, label=None) -> ModalDecompo
         The model's labelling callback ``label(eigenvalues, shapes) -> dict`` of per-mode
         arrays (kind, energy shares, participation), called on the oscillating modes and on
         the real roots (``labels``, ``decay_labels``).
+    b : array_like, shape (2m, 2m), optional
+        Right-hand matrix of the generalised problem A·z = λ·B·z (:func:`state_pencil`).
 
     Returns
     -------
     ModalDecomposition
     """
-    lam, vec = scipy.linalg.eig(np.asarray(a, dtype=float))
+    if b is None:
+        lam, vec = scipy.linalg.eig(np.asarray(a, dtype=float))
+    else:
+        lam, vec = scipy.linalg.eig(np.asarray(a, dtype=float), np.asarray(b, dtype=float))
+        finite = np.isfinite(lam)  # an infinite root of a (numerically) singular M
+        lam, vec = lam[finite], vec[:, finite]
     shapes = vec[:n_dof]
     if basis is not None:
         shapes = np.asarray(basis) @ shapes
@@ -247,8 +286,15 @@ def modes_of_state_matrix(a, n_dof: int, basis=None, label=None) -> ModalDecompo
         all_eigenvalues=lam, all_shapes=shapes, labels=labels, decay_labels=decay_labels)
 
 
-def modal_decomposition(mass, stiffness, damping, basis=None, label=None) -> ModalDecomposition:
+def modal_decomposition(mass, stiffness, damping, basis=None, label=None,
+                        generalised: bool = False) -> ModalDecomposition:
     """Modes of M·q'' + C·q' + K·q = 0 (on RᵀMR, RᵀCR, RᵀKR with a reduction basis R).
+
+    By default from the state matrix (:func:`state_matrix`; the solver balances it, which keeps
+    the shapes accurate when K and M differ by many decades); ``generalised=True`` solves the
+    pencil of :func:`state_pencil` instead, without M⁻¹, for masses spanning many decades
+    (light pads next to a heavy collar: M⁻¹K then mixes 1e14 with 1 and the slow roots lose
+    digits).
 
     Parameters
     ----------
@@ -258,6 +304,8 @@ def modal_decomposition(mass, stiffness, damping, basis=None, label=None) -> Mod
         Reduction q = R·y; the shapes are returned on the n full coordinates.
     label : callable, optional
         Labelling callback (:func:`modes_of_state_matrix`).
+    generalised : bool, optional
+        Solve the pencil A·z = λ·B·z (:func:`state_pencil`) instead of the state matrix.
 
     Returns
     -------
@@ -267,8 +315,11 @@ def modal_decomposition(mass, stiffness, damping, basis=None, label=None) -> Mod
         r = np.asarray(basis, dtype=float)
         mass, stiffness, damping = (r.T @ np.asarray(x, dtype=float) @ r
                                     for x in (mass, stiffness, damping))
-    a = state_matrix(mass, stiffness, damping)
-    return modes_of_state_matrix(a, a.shape[0] // 2, basis, label)
+    if generalised:
+        a, b = state_pencil(mass, stiffness, damping)
+    else:
+        a, b = state_matrix(mass, stiffness, damping), None
+    return modes_of_state_matrix(a, a.shape[0] // 2, basis, label, b)
 
 
 @dataclass(frozen=True)

@@ -18,6 +18,7 @@ from thrustdyn.bearing.collar_law import condensed_pad_impedance, pad_plane_map
 from thrustdyn.errors import InputError
 from thrustdyn.models.pad_stability.linear import (
     KINDS, CollarTilt, PadSet, assemble, collar_impedance, collar_impedance_matrix, modes,
+    modes_and_roots,
 )
 
 ROTOR_KG = 213.0
@@ -146,7 +147,9 @@ def test_collar_tilt_eigenvalue_closed_form_massless_pads():
     sets = _sets(aligned=True, light=True, J=J)
     tilt = CollarTilt(inertia_kg_m2=0.5, stiffness_N_m_rad=1e6)
     system = assemble(sets, ROTOR_KG, tilt)
-    tilt_modes = [m for m in modes(system) if m.kind == "collar tilt"]
+    found, non_oscillating = modes_and_roots(system)
+    tilt_modes = [m for m in found if m.kind == "collar tilt"]
+    tilt_roots = [-r.decay_rate_1_s for r in non_oscillating if r.kind == "collar tilt"]
     # closed form: (I s² + k_t)·det Z_PP(s) + a·num(s) = 0, z = num/det, a = Σ N r_p²/2
     K, C = np.asarray(sets[0].K), np.asarray(sets[0].C)
     Zp = [[Polynomial([K[i, j], C[i, j]]) for j in range(3)] for i in range(3)]
@@ -159,11 +162,16 @@ def test_collar_tilt_eigenvalue_closed_form_massless_pads():
     assert char.degree() == 4
     # each root (one of a conjugate pair) is a collar tilt mode twice (a_x and a_y), and the
     # massless pads' relaxation (the real roots) carries the collar tilt too
-    kept = roots[roots.imag >= -1e-9 * np.abs(roots)]
+    real = np.abs(roots.imag) <= 1e-9 * np.abs(roots)
+    kept = roots[(roots.imag > 0) & ~real]
     assert len(tilt_modes) == 2 * kept.size
     for r in kept:
         close = [m for m in tilt_modes if abs(m.eigenvalue - r) < 1e-5 * abs(r)]
         assert len(close) == 2
+    # the real roots are non-oscillating roots, not modes (each twice, too)
+    assert len(tilt_roots) == 2 * int(real.sum())
+    for r in roots[real].real:
+        assert len([x for x in tilt_roots if abs(x - r) < 1e-5 * abs(r)]) == 2
     oscillatory = [m for m in tilt_modes if m.frequency_Hz > 10.0]
     assert len(oscillatory) == 2
     for m in oscillatory:

@@ -16,6 +16,7 @@ from thrustdyn.models.pad_stability import (
     modes, pad_mass_from_thickness, pad_stability, stability_map,
 )
 from thrustdyn.pad import PadSolverOptions
+from thrustdyn.solvers.linear import select_mode
 
 COARSE = PadSolverOptions(n_r=11, n_theta=15)
 
@@ -52,14 +53,24 @@ def test_result_contract(loaded):
     bearing, r = loaded
     d = r.to_dict()
     assert set(d) >= {"modes", "least_damped", "stable"}
-    assert {"frequency_Hz", "damping_ratio", "kind"} <= set(d["modes"][0])
+    assert {"natural_frequency_Hz", "damped_frequency_Hz", "damping_ratio", "kind"} <= set(
+        d["modes"][0])
+    for m in r.modes:  # the one convention: f_n = |λ|/2π, f_d = Im λ/2π, f_d = f_n·√(1 − ζ²)
+        assert m.natural_frequency_Hz == pytest.approx(abs(m.eigenvalue) / (2 * math.pi),
+                                                       rel=1e-12)
+        assert m.damped_frequency_Hz == pytest.approx(m.eigenvalue.imag / (2 * math.pi),
+                                                      rel=1e-12)
+        assert m.damped_frequency_Hz == pytest.approx(
+            m.natural_frequency_Hz * math.sqrt(1 - m.damping_ratio**2), rel=1e-9)
+    assert d["non_oscillating"] == [x.to_dict() for x in r.non_oscillating]
     assert d["stable"] is True and r.stable
     assert r.least_damped.damping_ratio == min(m.damping_ratio for m in r.modes)
-    # every DOF gives one mode (underdamped pairs and real ones)
+    # every DOF gives one oscillating mode here (no real root at this state)
     n_dof = 1 + 2 * (bearing.direct.n_pads + bearing.reverse_geometry.n_pads)
-    assert len(r.modes) == n_dof
+    assert len(r.modes) == n_dof and r.non_oscillating == ()
     ds = r.to_dataset()
-    for name in ("frequency", "damping_ratio", "growth_rate", "x", "load", "direct_film"):
+    for name in ("natural_frequency", "damped_frequency", "damping_ratio", "growth_rate", "x",
+                 "load", "direct_film", "non_oscillating_decay_rate"):
         assert "units" in ds[name].attrs
     # the static state carries the load
     op = r.operating_point
@@ -88,9 +99,9 @@ def test_tiny_pad_inertia_recovers_free_tilt_coefficients(loaded):
     j = 1e-9 * r.system.pad_sets[0].pitch_inertia_kg_m2
     sets = [dataclasses.replace(ps, pitch_inertia_kg_m2=j, roll_inertia_kg_m2=j)
             for ps in r.system.pad_sets]
-    lam = _collar_mode_of(assemble(sets, mass))
     k0, c0 = _sum_sides(r, lambda s: free_tilt_limit(s.K, s.C))
     expected = _one_dof_roots(mass, c0, k0)[0]
+    lam = _collar_mode_of(assemble(sets, mass), expected)
     assert lam.real == pytest.approx(expected.real, rel=2e-3)
     assert lam.imag == pytest.approx(expected.imag, rel=2e-3)
     # ... and it is not the frozen-tilt one (the test can tell them apart)
@@ -99,9 +110,15 @@ def test_tiny_pad_inertia_recovers_free_tilt_coefficients(loaded):
     assert abs(lam - frozen) > 20 * abs(lam - expected)
 
 
-def _collar_mode_of(system):
+def _collar_mode_of(system, expected=None):
+    """The mode with the largest collar-axial energy share; shares tied at round-off (light
+    pads make several modes all collar) go to the root nearest the expected one (or the
+    smallest |λ|): thrustdyn.solvers.linear.select_mode."""
     ms = modes(system)
-    return max(ms, key=lambda m: m.energy_fractions["collar axial"]).eigenvalue
+    near = [abs(m.eigenvalue - expected) if expected is not None else abs(m.eigenvalue)
+            for m in ms]
+    return ms[select_mode([m.energy_fractions["collar axial"] for m in ms], near,
+                          largest=True)].eigenvalue
 
 
 def test_huge_pad_inertia_recovers_frozen_tilt_coefficients(loaded):

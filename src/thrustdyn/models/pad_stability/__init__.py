@@ -17,7 +17,8 @@ from thrustdyn.models.pad_stability.analysis import (
 )
 from thrustdyn.models.pad_stability.linear import (
     KINDS, PAD_KINDS, CollarTilt, Dof, LinearSystem, Mode, PadSet, assemble, collar_impedance,
-    collar_impedance_matrix, eigenvalues, least_damped, modes,
+    NonOscillatingRoot, collar_impedance_matrix, eigenvalues, least_damped, modes,
+    modes_and_roots,
 )
 from thrustdyn.models.pad_stability.operating_point import (
     OperatingPoint, SideState, solve_operating_point, thermal_stiffness,
@@ -27,6 +28,7 @@ __all__ = [
     "CollarTilt", "Dof", "KINDS", "LinearSystem", "Mode", "OperatingPoint", "PAD_KINDS", "PadSet",
     "PadStabilityResult", "STEEL_DENSITY_KG_M3", "ShaftPadStabilityResult", "SideState",
     "assemble", "collar_impedance", "collar_impedance_matrix", "eigenvalues", "least_damped", "modes",
+    "modes_and_roots", "NonOscillatingRoot",
     "pad_mass_from_thickness", "pad_sets", "pad_stability", "shaft_pad_stability",
     "solve_operating_point", "thermal_stiffness",
 ]

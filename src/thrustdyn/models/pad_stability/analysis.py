@@ -38,7 +38,7 @@ import xarray as xr
 
 from thrustdyn.errors import InputError
 from thrustdyn.models.pad_stability.linear import (
-    LinearSystem, Mode, PadSet, assemble, least_damped, modes,
+    LinearSystem, Mode, PadSet, assemble, least_damped, modes_and_roots,
 )
 from thrustdyn.models.pad_stability.operating_point import OperatingPoint, solve_operating_point
 
@@ -74,8 +74,9 @@ class _ModesOfAnOperatingPoint:
 
     @property
     def stable(self) -> bool:
-        """True when every growth rate is < 0."""
-        return all(m.growth_rate_1_s < 0.0 for m in self.modes)
+        """True when every growth rate is < 0 and every real root decays (decay rate > 0)."""
+        return (all(m.growth_rate_1_s < 0.0 for m in self.modes)
+                and all(r.decay_rate_1_s > 0.0 for r in self.non_oscillating))
 
 
 def _operating_point_summary(op) -> dict:
@@ -97,7 +98,7 @@ class PadStabilityResult(_ModesOfAnOperatingPoint):
     Attributes
     ----------
     modes : tuple of Mode
-        Every mode, sorted by frequency.
+        Every oscillating mode, sorted by damped frequency.
     operating_point : OperatingPoint
         The static state (collar position [m], load [N], each side's pads).
     system : LinearSystem
@@ -106,6 +107,8 @@ class PadStabilityResult(_ModesOfAnOperatingPoint):
         Axial rotor mass lumped at the collar [kg].
     inputs : dict
         The inputs of the analysis (JSON-able).
+    non_oscillating : tuple of NonOscillatingRoot
+        The real roots (not modes), by decay rate [1/s].
     """
 
     modes: tuple[Mode, ...]
@@ -113,11 +116,13 @@ class PadStabilityResult(_ModesOfAnOperatingPoint):
     system: LinearSystem
     rotor_mass_kg: float
     inputs: dict
+    non_oscillating: tuple = ()
 
     def to_dict(self) -> dict:
         """{"modes": [...], "least_damped": {...}, "stable": bool, "operating_point": {...}}."""
         return {
             "modes": [m.to_dict() for m in self.modes],
+            "non_oscillating": [r.to_dict() for r in self.non_oscillating],
             "least_damped": self.least_damped.to_dict(),
             "stable": bool(self.stable),
             "operating_point": _operating_point_summary(self.operating_point),
@@ -128,7 +133,7 @@ class PadStabilityResult(_ModesOfAnOperatingPoint):
         """Modes along dim ``mode`` and the operating point as scalars, with units."""
         m = self.modes
         op = self.operating_point
-        ds = _modes_dataset(m)
+        ds = _modes_dataset(m, self.non_oscillating)
         ds["x"] = ((), op.x_m, {"units": "m", "long_name": "collar position from the direct side"})
         ds["load"] = ((), op.load_N, {"units": "N"})
         for s in op.sides:
@@ -310,16 +315,22 @@ def pad_stability(bearing, *, rotor_mass_kg: float, load_N: float = 0.0,
                                 tilt_damping_N_m_s_rad=tilt_damping_N_m_s_rad,
                                 thermal_perturbation=thermal_perturbation, initial=initial)
     system = assemble(sets, float(rotor_mass_kg), collar_tilt=collar_tilt)
-    return PadStabilityResult(modes=modes(system), operating_point=op, system=system,
-                              rotor_mass_kg=float(rotor_mass_kg), inputs=inputs)
+    found, roots = modes_and_roots(system)
+    return PadStabilityResult(modes=found, operating_point=op, system=system,
+                              rotor_mass_kg=float(rotor_mass_kg), inputs=inputs,
+                              non_oscillating=roots)
 
 
-def _modes_dataset(mode_list) -> xr.Dataset:
-    """Modes along dim ``mode`` with units: frequency, damping ratio, growth rate, kind, side,
-    wave number, pattern and the shares of the modal kinetic energy."""
+def _modes_dataset(mode_list, roots=()) -> xr.Dataset:
+    """Modes along dim ``mode`` with units: natural and damped frequency, damping ratio,
+    growth rate, kind, side, wave number, pattern and the shares of the modal kinetic energy;
+    the real roots along ``non_oscillating`` (decay rate, kind)."""
     m = mode_list
     data = {
-        "frequency": ("mode", [x.frequency_Hz for x in m], {"units": "Hz"}),
+        "natural_frequency": ("mode", [x.natural_frequency_Hz for x in m],
+                              {"units": "Hz", "long_name": "|lambda|/2pi"}),
+        "damped_frequency": ("mode", [x.damped_frequency_Hz for x in m],
+                             {"units": "Hz", "long_name": "Im lambda/2pi"}),
         "damping_ratio": ("mode", [x.damping_ratio for x in m], {"units": "1"}),
         "growth_rate": ("mode", [x.growth_rate_1_s for x in m], {"units": "s-1",
                         "long_name": "real part of the eigenvalue"}),
@@ -337,7 +348,13 @@ def _modes_dataset(mode_list) -> xr.Dataset:
             "mode", [x.energy_fractions[group] for x in m],
             {"units": "1", "long_name": f"share of the modal kinetic energy: {group}"})
     data["pattern"] = ("mode", [x.pattern for x in m], {"units": "1"})
-    return xr.Dataset(data, coords={"mode": ("mode", np.arange(len(m)), {"units": "1"})})
+    data["non_oscillating_decay_rate"] = (
+        "non_oscillating", np.array([r.decay_rate_1_s for r in roots], dtype=float),
+        {"units": "s-1", "long_name": "decay rate -lambda of a real root (not a mode)"})
+    data["non_oscillating_kind"] = ("non_oscillating", np.array([r.kind for r in roots],
+                                                                dtype=str), {"units": "1"})
+    return xr.Dataset(data, coords={"mode": ("mode", np.arange(len(m)), {"units": "1"}),
+                                    "non_oscillating": np.arange(len(roots))})
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -357,6 +374,8 @@ class ShaftPadStabilityResult(_ModesOfAnOperatingPoint):
         Axial rotor mass [kg].
     inputs : dict
         JSON-able inputs.
+    non_oscillating : tuple of NonOscillatingRoot
+        The real roots (not modes), by decay rate [1/s].
     """
 
     modes: tuple[Mode, ...]
@@ -364,11 +383,13 @@ class ShaftPadStabilityResult(_ModesOfAnOperatingPoint):
     system: LinearSystem
     rotor_mass_kg: float
     inputs: dict
+    non_oscillating: tuple = ()
 
     def to_dict(self) -> dict:
         """{"modes": [...], "least_damped": {...}, "stable": bool, "operating_points": {...}}."""
         return {
             "modes": [m.to_dict() for m in self.modes],
+            "non_oscillating": [r.to_dict() for r in self.non_oscillating],
             "least_damped": self.least_damped.to_dict(),
             "stable": bool(self.stable),
             "operating_points": {name: _operating_point_summary(op)
@@ -378,7 +399,7 @@ class ShaftPadStabilityResult(_ModesOfAnOperatingPoint):
 
     def to_dataset(self) -> xr.Dataset:
         """Modes along dim ``mode`` (units) and each bearing's films as scalars."""
-        ds = _modes_dataset(self.modes)
+        ds = _modes_dataset(self.modes, self.non_oscillating)
         for name, op in self.operating_points.items():
             for s in op.sides:
                 ds[f"{name}_{s.side}_film"] = ((), s.film_m, {"units": "m",
@@ -443,5 +464,7 @@ def shaft_pad_stability(bearings, *, rotor_mass_kg: float, load_N: float = 0.0,
         label = "" if len(bearings) == 1 else f"{name} "
         sets += [dataclasses.replace(ps, side=f"{label}{ps.side}") for ps in pair]
     system = assemble(sets, float(rotor_mass_kg))
-    return ShaftPadStabilityResult(modes=modes(system), operating_points=ops, system=system,
-                                   rotor_mass_kg=float(rotor_mass_kg), inputs=inputs)
+    found, roots = modes_and_roots(system)
+    return ShaftPadStabilityResult(modes=found, operating_points=ops, system=system,
+                                   rotor_mass_kg=float(rotor_mass_kg), inputs=inputs,
+                                   non_oscillating=roots)

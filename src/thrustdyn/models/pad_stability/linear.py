@@ -13,12 +13,14 @@ T = [[s, −1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]. The film's generalised forces
 Tᵀ·C·T (restoring, M·ü + C·u̇ + K·u = 0). An optional rotational pivot damping c_t
 [N·m·s/rad] (a linearised pivot friction) acts on α_k, β_k.
 
-Eigenvalues λ of the quadratic pencil λ²M + λC + K, from the generalised state-space problem
-
-    [[0, I], [−K, −C]]·z = λ·[[I, 0], [0, M]]·z,   z = (u, λu)      (scipy.linalg.eig),
-
-give each mode's frequency f = |Im λ|/2π [Hz], damping ratio ζ = −Re λ/|λ| and growth rate
-σ = Re λ [1/s]; the system is stable when every σ < 0.
+Eigenvalues λ of M·ü + C·u̇ + K·u = 0 come from the one modal engine,
+thrustdyn.solvers.linear, on the generalised pencil [[0, I], [−K, −C]]·z = λ·[[I, 0], [0, M]]·z,
+z = (u, λu) (no M⁻¹: the pads' inertias are decades below the collar's mass), with its convention: each oscillating mode
+(Im λ > 0) reports its natural frequency |λ|/2π, its damped frequency Im λ/2π [Hz], its damping
+ratio ζ = −Re λ/|λ| and growth rate σ = Re λ [1/s]; a real root (a pad's tilt relaxing on its
+film, a collar creeping on free pads) is not a mode: it is a :class:`NonOscillatingRoot` with
+its decay rate −λ [1/s], classified as the modes are. The system is stable when every σ < 0 and
+every decay rate > 0.
 
 Classification: the modal kinetic energy ½·m_i·|λ·u_i|² of each coordinate, summed over three
 groups (the collar; the pads' axial coordinates; the pads' tilts, pitch + roll), names the
@@ -53,9 +55,9 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
-import scipy.linalg
 
 from thrustdyn.errors import InputError
+from thrustdyn.solvers.linear import least_damped_index, modal_decomposition
 from thrustdyn.units import rad_s_to_hz
 
 KINDS = ("collar axial", "pad axial", "pad pitch", "pad roll", "pad pitch-roll", "coupled",
@@ -363,14 +365,16 @@ def assemble(pad_sets, rotor_mass_kg: float | None,
 
 @dataclasses.dataclass(frozen=True)
 class Mode:
-    """One eigenvalue λ of the linear system and what moves in it.
+    """One oscillating mode (eigenvalue λ, Im λ > 0) of the linear system and what moves in it.
 
     Attributes
     ----------
     eigenvalue : complex
         λ [rad/s] (real part the growth rate [1/s]).
-    frequency_Hz : float
-        |Im λ|/2π [Hz].
+    natural_frequency_Hz : float
+        |λ|/2π [Hz].
+    damped_frequency_Hz : float
+        Im λ/2π [Hz] (``frequency_Hz``).
     damping_ratio : float
         ζ = −Re λ/|λ| [-].
     growth_rate_1_s : float
@@ -388,7 +392,8 @@ class Mode:
     """
 
     eigenvalue: complex
-    frequency_Hz: float
+    natural_frequency_Hz: float
+    damped_frequency_Hz: float
     damping_ratio: float
     growth_rate_1_s: float
     kind: str
@@ -396,6 +401,11 @@ class Mode:
     wave_number: int
     energy_fractions: dict
     shape: np.ndarray = dataclasses.field(repr=False, compare=False)
+
+    @property
+    def frequency_Hz(self) -> float:
+        """The damped frequency Im λ/2π [Hz] (``damped_frequency_Hz``): that of the maps."""
+        return self.damped_frequency_Hz
 
     @property
     def pattern(self) -> str:
@@ -406,7 +416,9 @@ class Mode:
 
     def to_dict(self) -> dict:
         """Plain-Python summary (JSON-able)."""
-        return {"frequency_Hz": self.frequency_Hz, "damping_ratio": self.damping_ratio,
+        return {"natural_frequency_Hz": self.natural_frequency_Hz,
+                "damped_frequency_Hz": self.damped_frequency_Hz,
+                "damping_ratio": self.damping_ratio,
                 "growth_rate_1_s": self.growth_rate_1_s, "kind": self.kind, "side": self.side,
                 "wave_number": self.wave_number, "pattern": self.pattern,
                 "eigenvalue_real_1_s": float(self.eigenvalue.real),
@@ -414,11 +426,35 @@ class Mode:
                 "energy_fractions": dict(self.energy_fractions)}
 
 
-def eigenvalues(system: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
-    """(λ, u): every finite eigenvalue of the pencil and its displacement eigenvector (columns).
+@dataclasses.dataclass(frozen=True)
+class NonOscillatingRoot:
+    """A real eigenvalue λ of the linear system (not a mode) and what moves in it.
 
-    Generalised eigenproblem A·z = λ·B·z with A = [[0, I], [−K, −C]], B = [[I, 0], [0, M]],
-    z = (u, λu).
+    Attributes
+    ----------
+    decay_rate_1_s : float
+        −λ [1/s] (< 0: a divergence).
+    kind, side : str
+        As for :class:`Mode`.
+    energy_fractions : dict
+        Shares of the root's kinetic energy per group [-].
+    """
+
+    decay_rate_1_s: float
+    kind: str
+    side: str
+    energy_fractions: dict
+
+    def to_dict(self) -> dict:
+        """Plain-Python summary (JSON-able)."""
+        return {"decay_rate_1_s": self.decay_rate_1_s, "kind": self.kind, "side": self.side}
+
+
+def eigenvalues(system: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
+    """(λ, u): every eigenvalue of the system and its displacement eigenvector (columns).
+
+    Of thrustdyn.solvers.linear.modal_decomposition (z = (u, u̇)), on the generalised pencil
+    (the pads' inertias are decades below the collar's mass).
 
     Parameters
     ----------
@@ -428,16 +464,12 @@ def eigenvalues(system: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
     Returns
     -------
     lam : numpy.ndarray
-        Finite eigenvalues λ [rad/s].
+        Eigenvalues λ [rad/s].
     u : numpy.ndarray
-        Displacement parts of the eigenvectors, shape (n, n_finite).
+        Displacement parts of the eigenvectors, shape (n, 2n).
     """
-    n = system.mass.shape[0]
-    A = np.block([[np.zeros((n, n)), np.eye(n)], [-system.stiffness, -system.damping]])
-    B = np.block([[np.eye(n), np.zeros((n, n))], [np.zeros((n, n)), system.mass]])
-    lam, z = scipy.linalg.eig(A, B)
-    finite = np.isfinite(lam)
-    return lam[finite], z[:n, finite]
+    dec = modal_decomposition(system.mass, system.stiffness, system.damping, generalised=True)
+    return dec.all_eigenvalues, dec.all_shapes
 
 
 def _side_of(label: str) -> str:
@@ -495,7 +527,9 @@ def _classify(system: LinearSystem, lam: np.ndarray, u: np.ndarray) -> list[Mode
         fractions = {**g, **{f"{k} side": float(v) for k, v in by_side.items()},
                      "in-phase pads": float(in_phase[j])}
         out.append(Mode(eigenvalue=complex(value),
-                        frequency_Hz=float(rad_s_to_hz(abs(value.imag))), damping_ratio=zeta,
+                        natural_frequency_Hz=float(rad_s_to_hz(mag)),
+                        damped_frequency_Hz=float(rad_s_to_hz(abs(value.imag))),
+                        damping_ratio=zeta,
                         growth_rate_1_s=float(value.real), kind=kind, side=_side_label(s),
                         wave_number=int(waves[j]), energy_fractions=fractions,
                         shape=u[:, j].copy()))
@@ -546,8 +580,36 @@ def _side_label(sides: dict) -> str:
     return label if sides[label] >= 0.9 * total else "both"
 
 
+def modes_and_roots(system: LinearSystem) -> tuple[tuple[Mode, ...],
+                                                   tuple[NonOscillatingRoot, ...]]:
+    """The oscillating modes (sorted by damped frequency, then growth rate) and the
+    non-oscillating roots (by decay rate) of the system, labelled by their kinetic energy.
+
+    Parameters
+    ----------
+    system : LinearSystem
+        The assembled system.
+
+    Returns
+    -------
+    modes : tuple of Mode
+    roots : tuple of NonOscillatingRoot
+    """
+    dec = modal_decomposition(system.mass, system.stiffness, system.damping, generalised=True,
+                              label=lambda lam, u: {"modes": _classify(system, lam, u)})
+    ordered = sorted(range(dec.n_modes), key=lambda j: (dec.labels["modes"][j].frequency_Hz,
+                                                       dec.labels["modes"][j].growth_rate_1_s))
+    found = tuple(dec.labels["modes"][j] for j in ordered)
+    roots = tuple(NonOscillatingRoot(decay_rate_1_s=float(d), kind=m.kind, side=m.side,
+                                     energy_fractions=m.energy_fractions)
+                  for d, m in zip(dec.decay_rate_1_s, dec.decay_labels["modes"]))
+    return found, roots
+
+
 def modes(system: LinearSystem) -> tuple[Mode, ...]:
-    """Every mode (one per conjugate pair, Im λ ≥ 0; real λ all kept), sorted by frequency.
+    """Every oscillating mode (one per conjugate pair, Im λ > 0), sorted by damped frequency.
+
+    Real roots are not modes (:func:`modes_and_roots`).
 
     Parameters
     ----------
@@ -557,13 +619,9 @@ def modes(system: LinearSystem) -> tuple[Mode, ...]:
     Returns
     -------
     tuple of Mode
-        Sorted by frequency [Hz], then growth rate [1/s].
+        Sorted by damped frequency [Hz], then growth rate [1/s].
     """
-    lam, u = eigenvalues(system)
-    scale = np.max(np.abs(lam)) if lam.size else 1.0
-    keep = lam.imag >= -1e-12 * scale
-    out = _classify(system, lam[keep], u[:, keep])
-    return tuple(sorted(out, key=lambda m: (m.frequency_Hz, m.growth_rate_1_s)))
+    return modes_and_roots(system)[0]
 
 
 def collar_impedance(system: LinearSystem, frequency_rad_s) -> np.ndarray:
@@ -671,7 +729,8 @@ def collar_impedance_matrix(system: LinearSystem, frequency_rad_s) -> np.ndarray
 
 
 def least_damped(mode_list) -> Mode:
-    """The mode of smallest damping ratio (it loses stability first: ζ < 0 ⇔ σ > 0).
+    """The mode of smallest damping ratio (it loses stability first: ζ < 0 ⇔ σ > 0); ties at
+    round-off go to the lowest natural frequency (thrustdyn.solvers.linear.least_damped_index).
 
     Parameters
     ----------
@@ -682,4 +741,6 @@ def least_damped(mode_list) -> Mode:
     -------
     Mode
     """
-    return min(mode_list, key=lambda m: m.damping_ratio)
+    found = list(mode_list)
+    return found[least_damped_index([m.damping_ratio for m in found],
+                                    [m.natural_frequency_Hz for m in found])]

@@ -109,9 +109,15 @@ class StabilityMap:
         return self.solved & (np.where(self.solved, self.growth_rate_1_s, 0.0) < 0.0)
 
     def least_damped_point(self) -> tuple[int, int]:
-        """(i, j) of the solved point of smallest damping ratio."""
-        z = np.where(self.solved, self.damping_ratio, np.inf)
-        i, j = np.unravel_index(int(np.argmin(z)), z.shape)
+        """(i, j) of the solved point of smallest damping ratio (ties at round-off: the lowest
+        frequency, thrustdyn.solvers.linear.least_damped_index; (0, 0) when none is solved)."""
+        from thrustdyn.solvers.linear import least_damped_index
+
+        ok = np.flatnonzero(self.solved.ravel())
+        if ok.size == 0:
+            return 0, 0
+        k = ok[least_damped_index(self.damping_ratio.ravel()[ok], self.frequency_Hz.ravel()[ok])]
+        i, j = np.unravel_index(int(k), self.damping_ratio.shape)
         return int(i), int(j)
 
     def thresholds(self) -> list[dict]:
