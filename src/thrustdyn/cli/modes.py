@@ -128,7 +128,8 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
     dict
         Case, chain kind, static load [N], DOF names, the equilibrium (displacements [m],
         film positions [m], forces [N], stiffness [N/m], smallest film [m]), the mode
-        records, the undamped frequencies [Hz]; ``files``, ``stiffness_study`` and
+        records (natural and damped frequency [Hz], ζ, overdamped, shape), the decay rates of
+        the real roots [1/s], the undamped frequencies [Hz]; ``files``, ``stiffness_study`` and
         ``stiffness_to_resonate_N_m`` when asked.
     """
     from thrustdyn.cli.common import progress_enabled
@@ -161,6 +162,7 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
             "min_film_m": eq.min_gap_m,
         },
         "modes": modes.as_records(),
+        "non_oscillating_decay_rate_1_s": modes.non_oscillating_decay_rate_1_s.tolist(),
         "undamped_frequency_Hz": modes.undamped_frequency_Hz.tolist(),
         "warnings": system_design_checks(chain, laws, chain.equilibrium_state),
     }
@@ -187,12 +189,18 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
         for name, f in result["equilibrium"]["film_stiffness_N_m"].items():
             typer.echo(f"  {name}: film stiffness {f:.4g} N/m at x = "
                        f"{m_to_um(result['equilibrium']['film_position_m'][name]):.2f} µm")
-        typer.echo(f"  {'mode':>4} {'f_n [Hz]':>10} {'zeta':>8}  shape")
+        typer.echo("  modes (f_n = |λ|/2π natural frequency, f_d = Im λ/2π damped frequency; "
+                   "an overdamped mode: f_n = √(λ1λ2)/2π of its two real roots, f_d = 0):")
+        typer.echo(f"  {'mode':>4} {'f_n [Hz]':>10} {'f_d [Hz]':>10} {'zeta':>8}  shape")
         for j, rec in enumerate(result["modes"]):
             shape = ", ".join(f"{k} {v:+.3f}" for k, v in rec["shape"].items())
             tag = " (overdamped)" if rec["overdamped"] else ""
             typer.echo(f"  {j:>4} {rec['natural_frequency_Hz']:>10.2f} "
+                       f"{rec['damped_frequency_Hz']:>10.2f} "
                        f"{rec['damping_ratio']:>8.4f}  {shape}{tag}")
+        if result["non_oscillating_decay_rate_1_s"]:
+            rates = ", ".join(f"{d:.4g}" for d in result["non_oscillating_decay_rate_1_s"])
+            typer.echo(f"  non-oscillating roots, decay rate −λ [1/s]: {rates}")
         undamped = ", ".join(f"{f:.2f}" for f in result["undamped_frequency_Hz"])
         typer.echo(f"  undamped natural frequencies [Hz]: {undamped}")
         for f, k in result.get("stiffness_to_resonate_N_m", {}).items():

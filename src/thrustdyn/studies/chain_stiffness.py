@@ -23,7 +23,7 @@ import xarray as xr
 from thrustdyn.bearing.force_law import AxialForceLaw
 from thrustdyn.bearing.pivot import LinearPivot, PivotedForceLaw, PivotedSide
 from thrustdyn.errors import InputError
-from thrustdyn.solvers.linear import linear_modes_at
+from thrustdyn.solvers.linear import TIE_RTOL, linear_modes_at, select_mode
 from thrustdyn.case import ChainSpec, RigChainParameters, build_chain, one_mass_chain
 from thrustdyn.case import parse_chain_spec, rig_chain_parameters
 from thrustdyn.units import hz_to_rad_s, kn_to_n
@@ -184,8 +184,10 @@ def shaft_mode_index(modes, mass_matrix: np.ndarray, shaft_index: int = 0) -> in
         phi = modes.shapes[:, j]
         total = float(np.real(np.conj(phi) @ mass_matrix @ phi))
         share = mass_matrix[shaft_index, shaft_index] * abs(phi[shaft_index]) ** 2 / total
-        shares.append(share + (1.0 if share >= 0.5 and not modes.overdamped[j] else 0.0))
-    return int(np.argmax(shares))
+        dominated = share >= 0.5 - TIE_RTOL  # a share of 1/2 at round-off is 1/2
+        shares.append(share + (1.0 if dominated and not modes.overdamped[j] else 0.0))
+    # shares tied at round-off: the lowest natural frequency
+    return select_mode(shares, modes.natural_frequency_Hz, largest=True)
 
 
 def shaft_receptance_peak(mass, stiffness, damping, shaft_index: int = 0,

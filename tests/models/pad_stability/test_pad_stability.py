@@ -121,6 +121,35 @@ def _collar_mode_of(system, expected=None):
                           largest=True)].eigenvalue
 
 
+def _perturbed_system(system, rng, rel=1e-12):
+    """The system with M, C, K times (1 + rel·N(0, 1)) entry by entry."""
+    return dataclasses.replace(system, **{
+        name: getattr(system, name) * (1.0 + rel * rng.standard_normal(system.mass.shape))
+        for name in ("mass", "damping", "stiffness")})
+
+
+def test_mode_selections_are_the_same_under_1e_12_perturbations(loaded):
+    """The selections of this file and of the package (the collar mode by its energy share,
+    the least damped mode) give the same root whatever round-off the matrices carry."""
+    _, r = loaded
+    mass = 2.0e5
+    j = 1e-9 * r.system.pad_sets[0].pitch_inertia_kg_m2
+    light = assemble([dataclasses.replace(ps, pitch_inertia_kg_m2=j, roll_inertia_kg_m2=j)
+                      for ps in r.system.pad_sets], mass)
+    k0, c0 = _sum_sides(r, lambda s: free_tilt_limit(s.K, s.C))
+    expected = _one_dof_roots(mass, c0, k0)[0]
+    collar = _collar_mode_of(light, expected)
+    ld = least_damped(modes(r.system))
+    rng = np.random.default_rng(20261223)
+    for _ in range(6):
+        assert _collar_mode_of(_perturbed_system(light, rng), expected) == pytest.approx(
+            collar, rel=1e-6)
+        other = least_damped(modes(_perturbed_system(r.system, rng)))
+        assert (other.kind, other.side, other.wave_number) == (ld.kind, ld.side, ld.wave_number)
+        assert other.natural_frequency_Hz == pytest.approx(ld.natural_frequency_Hz, rel=1e-8)
+        assert other.damping_ratio == pytest.approx(ld.damping_ratio, rel=1e-8)
+
+
 def test_huge_pad_inertia_recovers_frozen_tilt_coefficients(loaded):
     """J → ∞: the pads cannot follow, the collar sees K_hh, C_hh (bearing.frozen_tilt_limit)."""
     _, r = loaded
