@@ -24,8 +24,8 @@ from thrustdyn.lubricant import Lubricant
 from thrustdyn.pad import (
     PadGeometry,
     PadSolverOptions,
+    condensed_pad_impedance,
     finite_difference_pad_coefficients,
-    pad_axial_impedance,
     pad_dynamic_coefficients,
     pad_grid,
     solve_pad_film,
@@ -202,8 +202,10 @@ def test_pad_coefficients_two_methods_and_free_tilt_damping_by_quasi_static_sque
     np.testing.assert_allclose(K / scale_K, K_fd / scale_K, atol=1e-4)
     np.testing.assert_allclose(C / np.abs(C).max(axis=0), C_fd / np.abs(C).max(axis=0), atol=1e-6)
     w = np.array([0.0, 50.0, 5e3, 5e5])
+    # the bearing layer's reduced impedance is the pad layer's one condensation's axial entry
     np.testing.assert_allclose(reduced_impedance(K, C, g.pad_inertia_kg_m2, w),
-                               pad_axial_impedance(K, C, g.pad_inertia_kg_m2, w), rtol=1e-10)
+                               condensed_pad_impedance(K, C, w, g.pad_inertia_kg_m2)[:, 0, 0],
+                               rtol=1e-14)
     # c0 independently: massless pads follow the motion, tilt rates α' = dα/dh·ḣ squeeze too
     dh = 1e-4 * h
     up, down = (solve_pad_film(g, lub, film_m=h + s, **kw) for s in (dh, -dh))

@@ -7,7 +7,8 @@ import pytest
 from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
 from thrustdyn.lubricant import Lubricant
 from thrustdyn.pad import (
-    PadSolverOptions, pad_axial_impedance, pad_dynamic_coefficients, pad_grid, solve_pad_film,
+    condensed_pad_impedance,
+    PadSolverOptions, pad_dynamic_coefficients, pad_grid, solve_pad_film,
     solve_pad_load,
 )
 from thrustdyn.case import build_lubricant, build_pad_geometry
@@ -32,7 +33,7 @@ def test_free_tilt_stiffness_is_two_w_over_h():
     # quasi-static reduction of the linearised 3x3 K (an independent route) gives 2W/h_p exactly
     sol = solve_pad_film(GEO, ISO, film_m=60e-6, options=ISOTHERMAL, **RUN)
     k, c = pad_dynamic_coefficients(GEO, ISO, sol, ISOTHERMAL)
-    k_axial = pad_axial_impedance(k, c, None, 0.0).real
+    k_axial = condensed_pad_impedance(k, c, 0.0, None)[0, 0].real
     assert k_axial == pytest.approx(2.0 * sol.load_N / sol.film_pivot_m, rel=1e-6)
 
 
@@ -169,13 +170,14 @@ def test_turbulent_linearised_stiffness_matches_finite_differences():
 def test_pad_inertia_makes_the_coefficients_frequency_dependent():
     sol = solve_pad_film(GEO, VG32, film_m=50e-6, options=ISOTHERMAL, **RUN)
     k, c = pad_dynamic_coefficients(GEO, VG32, sol, ISOTHERMAL)
-    z = pad_axial_impedance(k, c, GEO.pad_inertia_kg_m2, np.array([0.0, 2 * np.pi * 100, 2 * np.pi * 1000]))
+    z = condensed_pad_impedance(k, c, np.array([0.0, 2 * np.pi * 100, 2 * np.pi * 1000]),
+                                GEO.pad_inertia_kg_m2)[:, 0, 0]
     assert z.shape == (3,) and np.all(z.real > 0)
     assert abs(z[2] - z[0]) > 1e-3 * abs(z[0])
     # far above the pitch/roll resonance the pad stays put: Z -> K_hh − C_hα·C_αh/J + iωC_hh
     big = 2 * np.pi * 1e7
     j = GEO.pad_inertia_kg_m2
-    zf = pad_axial_impedance(k, c, j, big)
+    zf = condensed_pad_impedance(k, c, big, j)[0, 0]
     assert zf.real == pytest.approx(k[0, 0] - (c[0, 1] * c[1, 0] + c[0, 2] * c[2, 0]) / j, rel=1e-3)
     assert zf.imag / big == pytest.approx(c[0, 0], rel=1e-3)
     # and with no inertia, in the quasi-static limit, the free-tilt stiffness −dW/dh_p is recovered

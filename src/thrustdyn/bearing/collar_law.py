@@ -70,6 +70,7 @@ import xarray as xr
 from scipy.optimize import brentq
 
 from thrustdyn.errors import FilmClosureError, InputError
+from thrustdyn.pad.condensation import condensed_pad_impedance  # the one pad condensation
 
 
 def pivot_points(geometry, pad_angle_offset_rad: float = 0.0) -> np.ndarray:
@@ -405,46 +406,6 @@ def pad_plane_map(pivot_xy: np.ndarray, pivot_radius_m: float) -> np.ndarray:
     X, Y = float(pivot_xy[0]), float(pivot_xy[1])
     c, s = X / pivot_radius_m, Y / pivot_radius_m
     return np.array([[1.0, Y, -X], [0.0, -c, -s], [0.0, s, -c]])
-
-
-def condensed_pad_impedance(K, C, omega_rad_s: float, pad_inertia_kg_m2: float,
-                            pivot_stiffness_N_m: float = math.inf) -> np.ndarray:
-    """Z_eff(ω) (3×3 complex) seen through the film coordinates of a pad on its pivot.
-
-    Film coordinates y = E·q + p, p = (d, t_pitch, t_roll) the pad's own motion (pivot
-    deflection d, tilts); film force on the pad −Z·y, Z = K + iωC; pad equations (massless
-    axially, tilt inertia J): (Z + D)·p = −Z·E·q with D = diag(k_p, −ω²J, −ω²J). Then the force
-    on the collar is −Eᵀ·Z_eff·E·q with Z_eff = Z − Z_{:,P}(Z + D)_{PP}⁻¹Z_{P,:}, P the pad
-    DOFs that move (the pivot deflection only for a compliant pivot).
-
-    Parameters
-    ----------
-    K : array_like
-        Pad film stiffness, shape (3, 3), in film coordinates (h_p [m], pitch [rad],
-        roll [rad]) [N/m, N/rad, N·m/m, N·m/rad].
-    C : array_like
-        Pad film damping, shape (3, 3), same coordinates [N·s/m, N·s/rad, N·m·s/m,
-        N·m·s/rad].
-    omega_rad_s : float
-        Vibration frequency ω [rad/s].
-    pad_inertia_kg_m2 : float or None
-        Pad tilt inertia J about the pivot [kg·m²] (None: massless pad, J = 0).
-    pivot_stiffness_N_m : float, optional
-        Pivot spring stiffness k_p [N/m]; inf (default) for a rigid pivot (P = pitch, roll).
-
-    Returns
-    -------
-    numpy.ndarray
-        Z_eff(ω), complex, shape (3, 3), in the units of K.
-    """
-    Z = np.asarray(K, dtype=float) + 1j * omega_rad_s * np.asarray(C, dtype=float)
-    J = 0.0 if pad_inertia_kg_m2 is None else float(pad_inertia_kg_m2)
-    rigid = math.isinf(pivot_stiffness_N_m)
-    P = [1, 2] if rigid else [0, 1, 2]
-    D = np.diag([0.0 if rigid else pivot_stiffness_N_m, -omega_rad_s**2 * J,
-                 -omega_rad_s**2 * J]).astype(complex)
-    A = (Z + D)[np.ix_(P, P)]
-    return Z - Z[:, P] @ np.linalg.solve(A, Z[P, :])
 
 
 @dataclasses.dataclass(frozen=True)

@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from thrustdyn.errors import InputError
+from thrustdyn.pad.condensation import condensed_pad_impedance
 
 
 def _check(K, C):
@@ -33,7 +34,8 @@ def _check(K, C):
 def reduced_impedance(K, C, pad_inertia_kg_m2: float, frequency_rad_s) -> np.ndarray:
     """Axial impedance of one pad with its tilts condensed out, Z_red = Z_hh − Z_ht Z_tt⁻¹ Z_th.
 
-    Z(ω) = K + iωC − ω²·diag(0, J, J) over q = (h, pitch, roll).
+    Z(ω) = K + iωC − ω²·diag(0, J, J) over q = (h, pitch, roll): the axial entry of the one
+    condensation, :func:`thrustdyn.pad.condensed_pad_impedance` (rigid pivot), with checks.
 
     Parameters
     ----------
@@ -57,17 +59,10 @@ def reduced_impedance(K, C, pad_inertia_kg_m2: float, frequency_rad_s) -> np.nda
     K, C = _check(K, C)
     if pad_inertia_kg_m2 < 0:
         raise InputError("pad_inertia_kg_m2", pad_inertia_kg_m2, "must be >= 0")
-    omega = np.atleast_1d(np.asarray(frequency_rad_s, dtype=float))
+    omega = np.asarray(frequency_rad_s, dtype=float)
     if np.any(omega < 0) or not np.all(np.isfinite(omega)):
         raise InputError("frequency_rad_s", frequency_rad_s, "must be finite and >= 0")
-    Z = K[None] + 1j * omega[:, None, None] * C[None]
-    Z[:, 1, 1] -= omega**2 * pad_inertia_kg_m2
-    Z[:, 2, 2] -= omega**2 * pad_inertia_kg_m2
-    Ztt = Z[:, 1:, 1:]
-    Zth = Z[:, 1:, :1]
-    Zht = Z[:, :1, 1:]
-    z = Z[:, 0, 0] - (Zht @ np.linalg.solve(Ztt, Zth))[:, 0, 0]
-    return z.reshape(np.shape(frequency_rad_s))
+    return condensed_pad_impedance(K, C, omega, pad_inertia_kg_m2)[..., 0, 0]
 
 
 def reduced_coefficients_from_pad(K, C, pad_inertia_kg_m2: float, frequency_rad_s):

@@ -14,8 +14,9 @@ gives K = −∂Q/∂q and C = −∂Q/∂q̇ (3×3) for Q = (W, M_pitch, M_roll
 (both, the Newton Jacobian and the squeeze coefficient come from the one linearisation of
 Reynolds in `perturbation.py`: `FilmLinearisation`, `generalised_forces`, `film_shapes`;
 `finite_difference_pad_coefficients` is the independent check by frozen solves);
-`pad_axial_impedance(K, C, J_pad, ω)` reduces them with the pad inertia (frequency-dependent
-axial stiffness/damping; at ω = 0 it is the free-tilt stiffness −dW/dh_p). Turbulent option
+`condensed_pad_impedance(K, C, ω, J_pad, k_p)` condenses the pad's own motion out of them
+(pad/condensation.py, the one pad-tilt condensation: its axial entry is the frequency-dependent
+axial stiffness/damping, at ω = 0 the free-tilt stiffness −dW/dh_p). Turbulent option
 (Ng–Pan, options.turbulent, laminar below Re 1000, fully turbulent above 2000) available,
 off by default; the Newton Jacobian and K include the film dependence of its coefficients
 through Re. A load needing h_min < options.min_film_m (2 µm), or a pivot film below it, raises
@@ -27,10 +28,9 @@ film also when flooded); PadSolution.flow_demand_m3_s, inlet_fill_fraction, wett
 film_fraction report it.
 """
 
+from thrustdyn.pad.condensation import condensed_pad_impedance
 from thrustdyn.pad.design_checks import DesignLimits, design_checks, operating_checks
-from thrustdyn.pad.dynamics import (
-    finite_difference_pad_coefficients, pad_axial_impedance, pad_dynamic_coefficients,
-)
+from thrustdyn.pad.dynamics import finite_difference_pad_coefficients, pad_dynamic_coefficients
 from thrustdyn.pad.geometry import PadGeometry
 from thrustdyn.pad.grid import PadGrid, pad_grid
 from thrustdyn.pad.options import PadSolverOptions
@@ -41,8 +41,8 @@ from thrustdyn.pad.supply import OilSupply
 
 __all__ = [
     "DesignLimits", "FilmLinearisation", "OilSupply", "PadGeometry", "PadGrid", "PadSolution",
-    "PadSolverOptions", "design_checks", "film_shapes", "finite_difference_pad_coefficients",
+    "PadSolverOptions", "condensed_pad_impedance", "design_checks", "film_shapes", "finite_difference_pad_coefficients",
     "operating_checks",
-    "generalised_forces", "pad_axial_impedance", "pad_dynamic_coefficients", "pad_grid",
+    "generalised_forces", "pad_dynamic_coefficients", "pad_grid",
     "solve_pad_film", "solve_pad_load",
 ]

@@ -123,37 +123,3 @@ def finite_difference_pad_coefficients(geometry, lubricant, solution, *, speed_r
         field = rate * shapes[j] / (steps[j] / steps[0])
         C[:, j] = -(Q(q0, field) - Q(q0, -field)) / (2 * rate / (steps[j] / steps[0]))
     return K, C
-
-
-def pad_axial_impedance(stiffness: np.ndarray, damping: np.ndarray, pad_inertia_kg_m2, omega_rad_s):
-    """Axial dynamic stiffness Z(ω) of a pad whose pitch and roll follow with inertia J.
-
-    Z = Z_hh − Z_hα (Z_αα − ω² J I)⁻¹ Z_αh,  Z = K + iωC,  δW = −Z δh_p.
-    Re Z is the dynamic stiffness, Im Z/ω the damping. The same J is used for pitch and roll
-    (only J about the pivot is published). J = 0 or ω = 0: quasi-static tilt.
-
-    Parameters
-    ----------
-    stiffness, damping : numpy.ndarray
-        K and C, 3×3, of :func:`pad_dynamic_coefficients`.
-    pad_inertia_kg_m2 : float or None
-        Pad inertia J about the pivot [kg·m²]; None: massless.
-    omega_rad_s : float or array_like
-        Frequency ω [rad/s].
-
-    Returns
-    -------
-    complex or numpy.ndarray
-        Z(ω) [N/m], of the shape of ``omega_rad_s``.
-
-    See Also
-    --------
-    thrustdyn.bearing.condensation.reduced_impedance : the same condensation, with checks.
-    """
-    w = np.atleast_1d(np.asarray(omega_rad_s, dtype=float))
-    j = 0.0 if pad_inertia_kg_m2 is None else float(pad_inertia_kg_m2)
-    z = stiffness[None, :, :] + 1j * w[:, None, None] * damping[None, :, :]
-    z_aa = z[:, 1:, 1:] - (w**2 * j)[:, None, None] * np.eye(2)[None]
-    sol = np.linalg.solve(z_aa, z[:, 1:, :1])
-    out = z[:, 0, 0] - (z[:, :1, 1:] @ sol)[:, 0, 0]
-    return out.reshape(np.shape(omega_rad_s)) if np.ndim(omega_rad_s) else complex(out[0])

@@ -57,6 +57,7 @@ import dataclasses
 import numpy as np
 
 from thrustdyn.errors import InputError
+from thrustdyn.pad.condensation import condensed_pad_impedance
 from thrustdyn.solvers.linear import least_damped_index, modal_decomposition
 from thrustdyn.units import rad_s_to_hz
 
@@ -638,8 +639,11 @@ def collar_impedance(system: LinearSystem, frequency_rad_s) -> np.ndarray:
     oppose to a harmonic collar motion ξ·e^{iωt} (force −Z·ξ). ω → 0 gives the free-tilt
     stiffness of massless pads, ω → ∞ the frozen tilt (pads held by their inertia). The
     eigenvalues λ of the system are the roots of m_r·λ² + Z(λ/i) = 0 (Z continued to complex
-    frequency): only the in-phase pad pattern enters D_cp. For one side with rigid pivots this
-    is N times :func:`thrustdyn.bearing.condensation.reduced_impedance` of one pad.
+    frequency): only the in-phase pad pattern enters D_cp. Each pad couples only to the
+    collar, so the Schur complement is the sum over the pads of the one pad condensation,
+    Z = Σ_k s²·Z_eff,k[0, 0] (:func:`thrustdyn.pad.condensed_pad_impedance` with the pad's
+    inertias, pivot and dampings), which is how it is computed; for one side with rigid pivots
+    it is N times :func:`thrustdyn.bearing.condensation.reduced_impedance` of one pad.
 
     Parameters
     ----------
@@ -661,16 +665,7 @@ def collar_impedance(system: LinearSystem, frequency_rad_s) -> np.ndarray:
     InputError
         For a system without the collar DOF or a negative or non-finite frequency.
     """
-    omega = _collar_frequencies(system, frequency_rad_s)
-    if system.collar_tilt is not None:
-        return collar_impedance_matrix(system, frequency_rad_s)[..., 0, 0]
-    M, C, K = system.mass, system.damping, system.stiffness
-    out = np.empty(omega.shape, dtype=complex)
-    for i, w in enumerate(omega):
-        D = K + 1j * w * C - w**2 * M
-        out[i] = (D[0, 0] - D[0, 1:] @ np.linalg.solve(D[1:, 1:], D[1:, 0])
-                  + w**2 * M[0, 0])
-    return out.reshape(np.shape(frequency_rad_s))
+    return collar_impedance_matrix(system, frequency_rad_s)[..., 0, 0]
 
 
 def _collar_frequencies(system: LinearSystem, frequency_rad_s) -> np.ndarray:
@@ -693,8 +688,9 @@ def collar_impedance_matrix(system: LinearSystem, frequency_rad_s) -> np.ndarray
     D_own the collar's own terms (−ω²·m_r axially; k_t + iω·c_t − ω²·I_c on each tilt), so Z
     is what the films, pads and pivots oppose to a harmonic collar motion q·e^{iωt}
     (generalised forces −Z·q, rows and columns (x [m], a_x, a_y [rad]); units N/m, N/rad,
-    N·m/m, N·m/rad). It equals Σ_k E_kᵀ·Z_eff,k(ω)·E_k of the bearing layer
-    (:func:`thrustdyn.bearing.collar_law.condensed_pad_impedance` per pad).
+    N·m/m, N·m/rad). It is computed as Σ_k (s·E_k)ᵀ·Z_eff,k(ω)·(s·E_k), the one pad
+    condensation :func:`thrustdyn.pad.condensed_pad_impedance` per pad (each pad couples only
+    to the collar), as the bearing layer's collar coefficients are.
 
     Parameters
     ----------
@@ -715,16 +711,21 @@ def collar_impedance_matrix(system: LinearSystem, frequency_rad_s) -> np.ndarray
     """
     omega = _collar_frequencies(system, frequency_rad_s)
     nc = system.n_collar
-    M, C, K = system.mass, system.damping.copy(), system.stiffness.copy()
-    if system.collar_tilt is not None:
-        for i in (1, 2):
-            K[i, i] -= system.collar_tilt.stiffness_N_m_rad
-            C[i, i] -= system.collar_tilt.damping_N_m_s_rad
-    out = np.empty(omega.shape + (nc, nc), dtype=complex)
-    for i, w in enumerate(omega):
-        D = K + 1j * w * C - w**2 * M
-        out[i] = (D[:nc, :nc] - D[:nc, nc:] @ np.linalg.solve(D[nc:, nc:], D[nc:, :nc])
-                  + w**2 * M[:nc, :nc])
+    out = np.zeros(omega.shape + (nc, nc), dtype=complex)
+    for ps in system.pad_sets:
+        if system.collar_tilt is not None:
+            from thrustdyn.bearing.collar_law import pad_plane_map
+
+            maps = [ps.sign * pad_plane_map(xy, ps.pivot_radius_m) for xy in ps.pivot_points_m()]
+        else:
+            maps = [np.array([[ps.sign], [0.0], [0.0]])] * ps.n_pads
+        z_eff = condensed_pad_impedance(
+            ps.K, ps.C, omega, (ps.pitch_inertia_kg_m2, ps.roll_inertia_kg_m2),
+            ps.pivot_stiffness_N_m,
+            pad_mass_kg=ps.pad_mass_kg or 0.0, pivot_damping_N_s_m=ps.pivot_damping_N_s_m,
+            tilt_damping_N_m_s_rad=ps.tilt_damping_N_m_s_rad)
+        for E in maps:
+            out += np.einsum("ia,fij,jb->fab", E, z_eff, E)
     return out.reshape(np.shape(frequency_rad_s) + (nc, nc))
 
 
