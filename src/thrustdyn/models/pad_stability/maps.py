@@ -79,7 +79,7 @@ class StabilityMap:
     first_values, second_values : numpy.ndarray
         Their values, in those units.
     frequency_Hz : numpy.ndarray
-        Frequency of the least damped mode [Hz].
+        Damped frequency Im λ/2π of the least damped mode [Hz].
     damping_ratio : numpy.ndarray
         Its damping ratio [-].
     growth_rate_1_s : numpy.ndarray
@@ -180,7 +180,8 @@ class StabilityMap:
         nan = np.where(self.solved, 1.0, np.nan)
         ds = xr.Dataset(
             {"frequency": (dims, self.frequency_Hz * nan, {"units": "Hz",
-                           "long_name": "frequency of the least damped mode"}),
+                           "long_name": "damped frequency Im lambda/2pi of the least damped "
+                                        "mode"}),
              "damping_ratio": (dims, self.damping_ratio * nan, {"units": "1",
                                "long_name": "damping ratio of the least damped mode"}),
              "growth_rate": (dims, self.growth_rate_1_s * nan, {"units": "s-1"}),

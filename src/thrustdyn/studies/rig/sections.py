@@ -289,12 +289,13 @@ def chain_sections(data, figures: dict[str, str]) -> list[dict]:
     -------
     list of dict
     """
-    rows = [["model", "mode", "f_n [Hz]", "ζ", "overdamped", "shape"]]
+    rows = [["model", "mode", "f_n = |λ|/2π [Hz]", "f_d = Im λ/2π [Hz]", "ζ", "overdamped",
+             "shape"]]
     for label, m in (("chain", data.modes), ("one-mass", data.one_mass)):
         for j, rec in enumerate(m.as_records()):
             shape = ", ".join(f"{k} {v:+.3f}" for k, v in rec["shape"].items())
-            rows.append([label, j + 1, rec["natural_frequency_Hz"], rec["damping_ratio"],
-                         "yes" if rec["overdamped"] else "no", shape])
+            rows.append([label, j + 1, rec["natural_frequency_Hz"], rec["damped_frequency_Hz"],
+                         rec["damping_ratio"], "yes" if rec["overdamped"] else "no", shape])
     return [
         fig_section(
             "Axial chain modes", f"Linearised axial modes of the chain (shaft, housings, "
@@ -325,16 +326,17 @@ def coupled_sections(data, figures: dict[str, str]) -> list[dict]:
     """
     lo, hi = data.settings.band_Hz
     s = data.settings
-    rows = [["case", "speed [rpm]", "bearings", "f [Hz]", "ζ", "kind",
-             "axial probe participation"]]
+    rows = [["case", "speed [rpm]", "bearings", "f_n = |λ|/2π [Hz]", "f_d = Im λ/2π [Hz]", "ζ",
+             "kind", "axial probe participation"]]
     for c in data.cases:
         modes = c.study_result.band_modes()
         if not modes:
-            rows.append([c.title, c.speed_rpm, ", ".join(c.bearings), "-", "-",
+            rows.append([c.title, c.speed_rpm, ", ".join(c.bearings), "-", "-", "-",
                          f"no mode in {lo:g}-{hi:g} Hz", "-"])
         for m in modes:
-            rows.append([c.title, c.speed_rpm, ", ".join(c.bearings), m["frequency_Hz"],
-                         m["damping_ratio"], m["kind"], m["axial_probe_participation"]])
+            rows.append([c.title, c.speed_rpm, ", ".join(c.bearings), m["natural_frequency_Hz"],
+                         m["damped_frequency_Hz"], m["damping_ratio"], m["kind"],
+                         m["axial_probe_participation"]])
     nl = data.nonlinear.summary()
     lines = []
     for name, r in nl.get("nonlinear", {}).items():
@@ -520,8 +522,8 @@ def stability_sections(data, figures: dict[str, str]) -> list[dict]:
     for c in data.cases:
         r = c.nominal
         ld = r.least_damped
-        rows = [["where", "point / grid", "least damped: kind", "side / pattern", "f [Hz]",
-                 "ζ", "stable"],
+        rows = [["where", "point / grid", "least damped: kind", "side / pattern",
+                 "f_d = Im λ/2π [Hz]", "ζ", "stable"],
                 ["nominal point",
                  f"{' + '.join(c.installed)}, cl {c.clearance_um:g} µm, {c.speed_rpm:g} rpm, "
                  f"{c.inlet_temperature_C:g} °C, {c.static_load_kN:g} kN", ld.kind,

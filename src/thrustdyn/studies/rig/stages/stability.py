@@ -105,7 +105,8 @@ class StabilityData:
         return files
 
     def summary(self) -> dict:
-        """Per case: the least damped mode at the nominal point (frequency [Hz], ζ, kind,
+        """Per case: the least damped mode at the nominal point (natural and damped frequency
+        [Hz], ζ, kind,
         side, pattern), stable, and each map's verdict and ζ = 0 crossings (SI values)."""
         cases = []
         for c in self.cases:
@@ -113,7 +114,8 @@ class StabilityData:
             cases.append({
                 "study": c.study, "case": c.title, "installed": list(c.installed),
                 "stable": bool(c.nominal.stable),
-                "least_damped": {"frequency_Hz": ld.frequency_Hz,
+                "least_damped": {"natural_frequency_Hz": ld.natural_frequency_Hz,
+                                 "damped_frequency_Hz": ld.damped_frequency_Hz,
                                  "damping_ratio": ld.damping_ratio, "kind": ld.kind,
                                  "side": ld.side, "pattern": ld.pattern},
                 "load_map": c.load_map, "temperature_map": c.temperature_map})
