@@ -64,9 +64,10 @@ def equilibrium_summary(cs) -> dict:
         "excitation_amplitude_N": cs.excitation_N,
         "shaft_position_um": float(m_to_um(x_eq[0])),
         "undamped_natural_frequency_Hz": [float(v) for v in modes.undamped_frequency_Hz],
-        "modes": [{"frequency_Hz": float(f), "damping_ratio": float(z), "overdamped": bool(o)}
-                  for f, z, o in zip(modes.natural_frequency_Hz, modes.damping_ratio,
-                                     modes.overdamped)],
+        "modes": [{"natural_frequency_Hz": float(f), "damped_frequency_Hz": float(fd),
+                   "damping_ratio": float(z), "overdamped": bool(o)}
+                  for f, fd, z, o in zip(modes.natural_frequency_Hz, modes.damped_frequency_Hz,
+                                         modes.damping_ratio, modes.overdamped)],
     }
     if hasattr(system, "films"):
         films = system.films(x_eq.reshape(-1, 1))[:, 0]
@@ -294,8 +295,9 @@ def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, posi
             f"{f:.2f} Hz" for f in eq["undamped_natural_frequency_Hz"]))
         if "linear_damping_ratio" in eq:
             typer.echo(f"linearised damping ratio c/(2√(km)) = {eq['linear_damping_ratio']:.3f}")
-        typer.echo("modes: " + ", ".join(
-            f"{m['frequency_Hz']:.2f} Hz (ζ = {m['damping_ratio']:.3f}"
+        typer.echo("modes (natural frequency f_n = |λ|/2π, damped f_d = Im λ/2π): " + ", ".join(
+            f"f_n {m['natural_frequency_Hz']:.2f} Hz, f_d {m['damped_frequency_Hz']:.2f} Hz "
+            f"(ζ = {m['damping_ratio']:.3f}"
             + (", overdamped)" if m["overdamped"] else ")") for m in eq["modes"]))
         if rs["peak"]:
             edge = " (range end)" if rs["peak"]["at_range_end"] else ""
