@@ -50,8 +50,15 @@ def test_modes_rig_chain_out_folder(analytic_laws, tmp_path):
     assert data["equilibrium"]["film_force_N"]["bearing-1"] == pytest.approx(5e3, rel=1e-9)
     for name in ("modes.nc", "equilibrium.nc", "modes.png"):
         assert (tmp_path / name).stat().st_size > 0
+    for rec in data["modes"]:  # the one convention: both frequencies and ζ
+        assert rec["damped_frequency_Hz"] == pytest.approx(
+            rec["natural_frequency_Hz"] * math.sqrt(max(0.0, 1 - rec["damping_ratio"] ** 2)),
+            rel=1e-9) or rec["overdamped"]
+    assert isinstance(data["non_oscillating_decay_rate_1_s"], list)
     text = runner.invoke(app, ["modes", "--rig-chain"])
     assert text.exit_code == 0 and "undamped natural frequencies" in text.stdout
+    assert "f_n [Hz]" in text.stdout and "f_d [Hz]" in text.stdout
+    assert "natural frequency" in text.stdout and "damped frequency" in text.stdout
 
 
 def test_modes_stiffness_study(analytic_laws, tmp_path):

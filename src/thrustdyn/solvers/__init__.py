@@ -11,7 +11,10 @@ from thrustdyn.solvers.continuation import FoldPoint, FrequencyResponse, frequen
 from thrustdyn.solvers.fold_continuation import FoldCurve, fold_curve  # noqa: F401
 from thrustdyn.solvers.fourier import FourierBasis  # noqa: F401
 from thrustdyn.solvers.harmonic_balance import HarmonicBalance, HBSolution, solve_hb  # noqa: F401
-from thrustdyn.solvers.linear import LinearModes, linear_modes, linear_modes_at, receptance  # noqa: F401
+from thrustdyn.solvers.linear import (  # noqa: F401
+    LinearModes, ModalDecomposition, least_damped_index, linear_modes, linear_modes_at,
+    modal_decomposition, modes_of_state_matrix, receptance, select_mode,
+)
 from thrustdyn.solvers.static import StaticEquilibrium, solve_static, static_equilibrium  # noqa: F401
 from thrustdyn.solvers.stability import (  # noqa: F401
     floquet_multipliers_hill, floquet_multipliers_magnus, floquet_multipliers_monodromy, is_stable,

@@ -70,7 +70,8 @@ MODEL_PARAMETERS = {"load_N": "N", "rotor_mass_kg": "kg", "pad_inertia_kg_m2": "
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class StabilityMap:
-    """Least damped mode over (first, second): arrays of shape (n_first, n_second).
+    """Least damped mode over (first, second): arrays of shape (n_first, n_second); where a real
+    root grows (a divergence, not a mode) it stands in, with f = 0 and ζ = −1.
 
     Attributes
     ----------
@@ -290,6 +291,10 @@ def _row(task):
             continue
         ld = result.least_damped
         out[j] = (ld.frequency_Hz, ld.damping_ratio, ld.growth_rate_1_s, KINDS.index(ld.kind))
+        diverging = [r for r in result.non_oscillating if r.decay_rate_1_s < 0.0]
+        if diverging:  # a real root growing: less damped than any mode (ζ = −1, f = 0)
+            r = min(diverging, key=lambda x: (x.decay_rate_1_s, KINDS.index(x.kind)))
+            out[j] = (0.0, -1.0, -r.decay_rate_1_s, KINDS.index(r.kind))
         solved[j] = True
         history = (history + [(j, result.operating_points if shaft
                                else result.operating_point)])[-2:]
