@@ -215,6 +215,30 @@ def state_matrix(mass, stiffness, damping) -> np.ndarray:
     return a
 
 
+def undamped_modes(stiffness, mass) -> tuple[np.ndarray, np.ndarray]:
+    """Undamped modes K·φ = ω²·M·φ of a symmetric K (scipy.linalg.eigh), ω² ascending.
+
+    The chain's undamped modes (on K_s = (K + Kᵀ)/2) and the fixed-interface modes of a
+    Craig–Bampton reduction (models.coupled.reduced).
+
+    Parameters
+    ----------
+    stiffness : array_like, shape (n, n)
+        K [N/m], symmetric (the solver reads its lower triangle).
+    mass : array_like, shape (n, n)
+        M [kg], symmetric positive definite.
+
+    Returns
+    -------
+    omega2 : ndarray, shape (n,)
+        ω² [rad²/s²], ascending (negative for an unstable K_s).
+    shapes : ndarray, shape (n, n)
+        M-orthonormal shapes (columns).
+    """
+    return scipy.linalg.eigh(np.atleast_2d(np.asarray(stiffness, dtype=float)),
+                             np.atleast_2d(np.asarray(mass, dtype=float)))
+
+
 def state_pencil(mass, stiffness, damping) -> tuple[np.ndarray, np.ndarray]:
     """(A, B) of the generalised state-space problem A·z = λ·B·z, z = (q, q'):
 
@@ -495,8 +519,7 @@ def linear_modes(mass, stiffness, damping, dof_names=None) -> LinearModes:
         shapes.append(_normalise(shapes_all[:, slow]))
 
     order = np.argsort(omega, kind="stable")
-    ks = 0.5 * (k + k.T)
-    w2, phi = scipy.linalg.eigh(ks, m)
+    w2, phi = undamped_modes(0.5 * (k + k.T), m)
     phi = np.array([_normalise(p).real for p in phi.T]).T
     return LinearModes(
         dof_names=names,

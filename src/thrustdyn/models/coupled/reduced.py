@@ -32,11 +32,11 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-import scipy.linalg
 import xarray as xr
 
 from thrustdyn.errors import InputError
 from thrustdyn.models.coupled.probe import AxialProbe, probe_row
+from thrustdyn.solvers.linear import undamped_modes
 
 
 @dataclass(frozen=True, eq=False)
@@ -101,7 +101,7 @@ class ReducedCoupledSystem:
         i = np.setdiff1d(np.arange(n), b)
         Kii, Kib, Mii = K[np.ix_(i, i)], K[np.ix_(i, b)], M[np.ix_(i, i)]
         psi = -np.linalg.solve(Kii, Kib)
-        w2, phi = scipy.linalg.eigh(Kii, Mii)
+        w2, phi = undamped_modes(Kii, Mii)  # fixed-interface modes
         if self.n_modes is not None:
             keep = np.arange(min(int(self.n_modes), w2.size))
         else:

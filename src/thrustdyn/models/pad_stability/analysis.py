@@ -91,8 +91,9 @@ def _operating_point_summary(op) -> dict:
 class PadStabilityResult(_ModesOfAnOperatingPoint):
     """Modes of the collar with every pad of both sides at one operating point.
 
-    modes: every mode, sorted by frequency; least_damped: the mode of smallest damping ratio;
-    stable: every growth rate < 0. operating_point: films, loads and 3×3 film coefficients of
+    modes: every oscillating mode, sorted by damped frequency; non_oscillating: the real roots
+    (decay rates); least_damped: the mode of smallest damping ratio; stable: every growth rate
+    < 0 and every decay rate > 0. operating_point: films, loads and 3×3 film coefficients of
     each side; system: the assembled M, C, K.
 
     Attributes
@@ -364,7 +365,7 @@ class ShaftPadStabilityResult(_ModesOfAnOperatingPoint):
     Attributes
     ----------
     modes : tuple of Mode
-        Every mode, sorted by frequency; the pad sets are labelled ``"<bearing> direct"`` and
+        Every oscillating mode, sorted by damped frequency; the pad sets are labelled ``"<bearing> direct"`` and
         ``"<bearing> reverse"`` (``Mode.side``).
     operating_points : dict of str to OperatingPoint
         The static state of each bearing (each carries the whole static thrust).
