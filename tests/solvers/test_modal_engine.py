@@ -148,3 +148,17 @@ def test_the_least_damped_point_of_a_map_is_the_same_under_1e_12_perturbations()
         zp = z * (1 + 1e-12 * rng.standard_normal(z.shape))
         m = StabilityMap(frequency_Hz=f, damping_ratio=zp, **common)
         assert m.least_damped_point() == (1, 0)  # ζ = 0.1 twice: the lower frequency
+
+
+def test_overdamped_pairs_are_the_same_under_1e_12_perturbations():
+    """Two identical overdamped DOFs (ζ = 5, repeated real roots): the chain's pairing of its
+    real roots gives the two textbook overdamped modes whatever the round-off."""
+    m, k, zeta = 1.0, 1e6, 5.0
+    M, K, C = np.eye(2) * m, np.eye(2) * k, np.eye(2) * 2 * zeta * math.sqrt(k * m)
+    rng = np.random.default_rng(SEED)
+    for _ in range(N_PERTURBATIONS):
+        modes = linear_modes(*_perturbed([M, K, C], rng))
+        assert modes.overdamped.tolist() == [True, True]
+        np.testing.assert_allclose(modes.natural_frequency_Hz,
+                                   math.sqrt(k / m) / (2 * np.pi), rtol=1e-9)
+        np.testing.assert_allclose(modes.damping_ratio, zeta, rtol=1e-9)

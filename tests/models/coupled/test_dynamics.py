@@ -99,6 +99,28 @@ def test_overdamped_one_dof_roots_are_non_oscillating_and_exact(clearance_case):
     assert m.non_oscillating_kind == ("axial", "axial")
 
 
+def test_coupled_selections_are_the_same_under_1e_12_perturbations(clearance_case):
+    """The axial mode (largest axial energy share) and the least damped mode of the coupled
+    rotor are the same roots whatever round-off the matrices carry."""
+    from thrustdyn.models.coupled.linear import modes_from_matrices
+    from thrustdyn.solvers.linear import select_mode
+
+    system = _system(clearance_case)
+    M, K, C = system.linear_matrices()
+    rng = np.random.default_rng(20261223)
+
+    def picks(m):
+        j = select_mode(m.axial_energy_fraction, m.natural_frequency_Hz, largest=True)
+        return m.eigenvalues[j], m.eigenvalues[m.least_damped]
+
+    ref = picks(modes_from_matrices(system, M, K, C, 14000.0, max_frequency_Hz=1000.0))
+    for _ in range(4):
+        Mp, Kp, Cp = (a * (1 + 1e-12 * rng.standard_normal(a.shape)) for a in (M, K, C))
+        got = picks(modes_from_matrices(system, Mp, Kp, Cp, 14000.0, max_frequency_Hz=1000.0))
+        for a, b in zip(got, ref):
+            assert a == pytest.approx(b, rel=1e-6)
+
+
 def test_campbell_and_receptances(clearance_case):
     system = _system(clearance_case)
     c = coupled_campbell(system, n_speeds=7, probe=PROBE, max_frequency_Hz=400.0)
