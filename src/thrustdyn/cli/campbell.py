@@ -147,8 +147,9 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
         The study, journal stiffness [N/m], tilting stiffness [N·m/rad] and its source,
         rotor mass [kg], the Campbell diagram (speeds [rpm], natural and damped frequencies
         [Hz], whirl and damping ratios), the modes at the study speed and the bending table
-        (damped frequencies without/with tilting [Hz], their natural frequencies, increase [%]), ``warnings`` (design checks of the pad
-        solutions behind a tilting stiffness from the bearings); ``files`` when written.
+        (damped frequencies without/with tilting [Hz], their natural frequencies, increase
+        [%]), ``warnings`` (design checks of the pad solutions behind a tilting stiffness from
+        the bearings); ``files`` when written.
 
     Raises
     ------

@@ -41,7 +41,8 @@ from thrustdyn.pad.supply import OilSupply
 
 __all__ = [
     "DesignLimits", "FilmLinearisation", "OilSupply", "PadGeometry", "PadGrid", "PadSolution",
-    "PadSolverOptions", "condensed_pad_impedance", "design_checks", "film_shapes", "finite_difference_pad_coefficients",
+    "PadSolverOptions", "condensed_pad_impedance", "design_checks", "film_shapes",
+    "finite_difference_pad_coefficients",
     "operating_checks",
     "generalised_forces", "pad_dynamic_coefficients", "pad_grid",
     "solve_pad_film", "solve_pad_load",

@@ -1,24 +1,24 @@
 """The pad's own motion condensed out of its film: the one pad-tilt condensation of thrustdyn.
 
-Film coordinates of a pad y = (h_p [m], pitch, roll [rad]) = E·q + p: q the motion of the collar
-(mapped by E, bearing.collar_law.pad_plane_map, or the axial entry alone) and p = (d, t_pitch,
-t_roll) the pad's own motion (its pivot deflection d on a compliant pivot, its two tilts). With the
-film's restoring force −Z·y, Z(ω) = K + iωC (K, C of :func:`thrustdyn.pad.pad_dynamic_coefficients`)
-and the pad's own dynamic stiffness
+Film coordinates of a pad y = (h_p [m], pitch, roll [rad]) = E·q + p: q the motion of the
+collar (mapped by E, bearing.collar_law.pad_plane_map, or the axial entry alone) and
+p = (d, t_pitch, t_roll) the pad's own motion (its pivot deflection d on a compliant pivot, its
+two tilts). With the film's restoring force −Z·y, Z(ω) = K + iωC (K, C of
+:func:`thrustdyn.pad.pad_dynamic_coefficients`) and the pad's own dynamic stiffness
 
     D(ω) = diag(k_p + iω·c_p − ω²·m_p,  iω·c_t − ω²·J_p,  iω·c_t − ω²·J_r)
 
 (pivot spring k_p, pivot damping c_p, pad mass m_p; tilt damping c_t, pitch and roll inertias
-J_p, J_r about the pivot), harmonic motion at ω gives the pad's equations (Z + D)_PP·p_P = −Z_P,:·E·q for the pad
-DOFs P that move (the tilts; the pivot deflection too on a compliant pivot), so the film force on
-the collar is −Eᵀ·Z_eff·E·q with the Schur complement
+J_p, J_r about the pivot), harmonic motion at ω gives the pad's equations
+(Z + D)_PP·p_P = −Z_P,:·E·q for the pad DOFs P that move (the tilts; the pivot deflection too on
+a compliant pivot), so the film force on the collar is −Eᵀ·Z_eff·E·q with the Schur complement
 
     Z_eff(ω) = Z − Z_:,P·(Z + D)_PP⁻¹·Z_P,:.
 
 Its axial entry Z_eff[0, 0] is the reduced axial impedance of one pad on a rigid pivot
-(bearing.condensation.reduced_impedance): ω → 0 the free-tilt stiffness −dW/dh_p, ω → ∞ the
-frozen tilt. Reference: Lund, J. W., "Spring and damping coefficients for the tilting-pad journal
-bearing", ASLE Trans. 7 (1964) 342–352 (the pad assembly).
+(bearing.condensation.reduced_impedance): ω → 0 the free-tilt stiffness −dW/dh_p, ω → ∞
+the frozen tilt. Reference: Lund, J. W., "Spring and damping coefficients for the tilting-pad
+journal bearing", ASLE Trans. 7 (1964) 342–352 (the pad assembly).
 """
 
 from __future__ import annotations

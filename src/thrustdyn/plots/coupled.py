@@ -155,7 +155,8 @@ def plot_coupled_mode_shapes(modes, system, indices, title: str | None = None) -
                     "C3-", lw=3, alpha=0.7)
         ax.axhline(0, color="0.6", lw=0.8)
         ax.set_ylabel("normalised\ndisplacement [-]")
-        ax.set_title(f"f_d {modes.damped_frequency_Hz[i]:.1f} Hz, {modes.kind[i]}, probe participation "
+        ax.set_title(f"f_d {modes.damped_frequency_Hz[i]:.1f} Hz, {modes.kind[i]}, "
+                     "probe participation "
                      f"{modes.axial_probe_participation[i]:.2f}", fontsize=9)
         ax.grid(alpha=0.3)
     axes[0, 0].plot([], [], "C3-", lw=3, alpha=0.7, label="collar (tilt θy)")

@@ -42,7 +42,7 @@ def plot_campbell(campbell, title: str | None = None, highlight_speed_rpm: float
     if highlight_speed_rpm is not None:
         ax.axvline(highlight_speed_rpm, color="0.5", ls=":", lw=1.0,
                    label=f"study speed {highlight_speed_rpm:g} rpm")
-    ax.set(xlabel="Rotor speed [rpm]", ylabel="Natural frequency [Hz]",
+    ax.set(xlabel="Rotor speed [rpm]", ylabel="Damped frequency Im λ/2π [Hz]",
            xlim=(speed[0], speed[-1]), ylim=(0, 1.05 * max(f.max(), campbell.one_x_Hz.max())))
     ax.grid(alpha=0.3)
     # outside the axes, right: the legend never hides a curve
@@ -95,7 +95,8 @@ def plot_mode_shapes(modal, modes=(0, 1), collar_nodes=(), bearing_nodes=(), tit
             ax.plot(z_mm[n], -1.15, "k^", ms=8)
         _draw_collars(ax, z, w, slope, collar_nodes)
         ax.set(ylabel=f"{dof} (normalised)",
-               title=f"mode {m + 1}: {modal.frequency_Hz[m]:.1f} Hz, {modal.whirl[m]} whirl, "
+               title=f"mode {m + 1}: f_d {modal.damped_frequency_Hz[m]:.1f} Hz, "
+                     f"{modal.whirl[m]} whirl, "
                      f"{modal.speed_rpm:g} rpm")
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("axial position z [mm]")

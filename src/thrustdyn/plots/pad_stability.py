@@ -109,7 +109,7 @@ def plot_modes(result, title: str | None = None) -> Figure:
     ax.scatter([ld.frequency_Hz], [ld.damping_ratio], s=180, facecolors="none",
                edgecolors="k", label="least damped", zorder=4)
     ax.axhline(0.0, color="k", lw=0.8, ls="--")
-    ax.set_xlabel("frequency [Hz]")
+    ax.set_xlabel("damped frequency Im λ/2π [Hz]")
     ax.set_ylabel("damping ratio ζ")
     ax.legend(fontsize=8, loc="best")
     ax.grid(alpha=0.3)

@@ -4,9 +4,12 @@ Every model's modes come from here (the axial chain and one-mass model, the coup
 pad-stability model, the lateral rotor and its Campbell diagram): the model builds its matrices
 (M, C, K, or a state matrix with a speed-dependent gyroscopic term) and labels the modes this
 engine returns (kind, energy shares, probe participation). This module is the only place that
-calls an eigensolver for modes (:func:`modes_of_state_matrix`).
+calls an eigensolver for modes (:func:`modes_of_state_matrix`; :func:`undamped_modes` for the
+undamped ones).
 
-State space z = (q, q'):  A = [[0, I], [−M⁻¹K, −M⁻¹C]],  eigenvalues λ (2n of them).
+State space z = (q, q'):  A = [[0, I], [−M⁻¹K, −M⁻¹C]],  eigenvalues λ (2n of them); or, for
+masses spanning many decades (light pads on a heavy collar), the generalised pencil
+[[0, I], [−K, −C]]·z = λ·[[I, 0], [0, M]]·z without M⁻¹ (:func:`state_pencil`).
 
 Convention (every modal output of thrustdyn):
 
@@ -14,10 +17,9 @@ Convention (every modal output of thrustdyn):
   ``natural_frequency_Hz`` f_n = |λ|/2π, ``damped_frequency_Hz`` f_d = Im λ/2π and
   ``damping_ratio`` ζ = −Re λ/|λ| (so f_d = f_n·√(1 − ζ²)). Modes are sorted by f_d (a band of
   frequencies selects on f_d, the frequency at which the mode rings), ties by f_n, then by Re λ.
-- A non-oscillating root is a real eigenvalue (|Im λ| ≤ 1e-6·max(|λ|, 1), REAL_ROOT_RTOL): it is
-  never a mode
-  of a band; it is reported separately by its decay rate −λ [1/s] (``non_oscillating``; a
-  negative decay rate is a divergence).
+- A non-oscillating root is a real eigenvalue (|Im λ| ≤ 1e-6·max(|λ|, 1), REAL_ROOT_RTOL): it
+  is never a mode of a band; it is reported separately by its decay rate −λ [1/s]
+  (``non_oscillating``; a negative decay rate is a divergence).
 - The axial chain's ``LinearModes`` (the one-mass model's figure of merit) additionally
   pairs its real roots into overdamped modes, as the physics of one DOF needs: a pair of real
   roots λ1, λ2 (paired by the similarity of their shapes, most similar first) is the

@@ -365,7 +365,8 @@ class ShaftPadStabilityResult(_ModesOfAnOperatingPoint):
     Attributes
     ----------
     modes : tuple of Mode
-        Every oscillating mode, sorted by damped frequency; the pad sets are labelled ``"<bearing> direct"`` and
+        Every oscillating mode, sorted by damped frequency; the pad sets are labelled
+        ``"<bearing> direct"`` and
         ``"<bearing> reverse"`` (``Mode.side``).
     operating_points : dict of str to OperatingPoint
         The static state of each bearing (each carries the whole static thrust).

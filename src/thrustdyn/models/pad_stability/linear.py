@@ -13,14 +13,14 @@ T = [[s, −1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]. The film's generalised forces
 Tᵀ·C·T (restoring, M·ü + C·u̇ + K·u = 0). An optional rotational pivot damping c_t
 [N·m·s/rad] (a linearised pivot friction) acts on α_k, β_k.
 
-Eigenvalues λ of M·ü + C·u̇ + K·u = 0 come from the one modal engine,
-thrustdyn.solvers.linear, on the generalised pencil [[0, I], [−K, −C]]·z = λ·[[I, 0], [0, M]]·z,
-z = (u, λu) (no M⁻¹: the pads' inertias are decades below the collar's mass), with its convention: each oscillating mode
-(Im λ > 0) reports its natural frequency |λ|/2π, its damped frequency Im λ/2π [Hz], its damping
-ratio ζ = −Re λ/|λ| and growth rate σ = Re λ [1/s]; a real root (a pad's tilt relaxing on its
-film, a collar creeping on free pads) is not a mode: it is a :class:`NonOscillatingRoot` with
-its decay rate −λ [1/s], classified as the modes are. The system is stable when every σ < 0 and
-every decay rate > 0.
+Eigenvalues λ of M·ü + C·u̇ + K·u = 0 come from the one modal engine, thrustdyn.solvers.linear,
+on the generalised pencil [[0, I], [−K, −C]]·z = λ·[[I, 0], [0, M]]·z, z = (u, λu) (no M⁻¹: the
+pads' inertias are decades below the collar's mass), with its convention: each oscillating
+mode (Im λ > 0) reports its natural frequency |λ|/2π, its damped frequency Im λ/2π [Hz], its
+damping ratio ζ = −Re λ/|λ| and growth rate σ = Re λ [1/s]; a real root (a pad's tilt relaxing
+on its film, a collar creeping on free pads) is not a mode: it is a :class:`NonOscillatingRoot`
+with its decay rate −λ [1/s], classified as the modes are. The system is stable when every
+σ < 0 and every decay rate > 0.
 
 Classification: the modal kinetic energy ½·m_i·|λ·u_i|² of each coordinate, summed over three
 groups (the collar; the pads' axial coordinates; the pads' tilts, pitch + roll), names the
