@@ -95,7 +95,7 @@ def plot_mode_shapes(modal, modes=(0, 1), collar_nodes=(), bearing_nodes=(), tit
             ax.plot(z_mm[n], -1.15, "k^", ms=8)
         _draw_collars(ax, z, w, slope, collar_nodes)
         ax.set(ylabel=f"{dof} (normalised)",
-               title=f"mode {m + 1}: f_d {modal.damped_frequency_Hz[m]:.1f} Hz, "
+               title=f"mode {m + 1}: f_d {modal.frequency_Hz[m]:.1f} Hz, "
                      f"{modal.whirl[m]} whirl, "
                      f"{modal.speed_rpm:g} rpm")
         ax.grid(alpha=0.3)
