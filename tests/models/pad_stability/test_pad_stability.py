@@ -12,7 +12,8 @@ from thrustdyn.bearing.pivot import LinearPivot
 from thrustdyn.case import build_bearing
 from thrustdyn.errors import InputError
 from thrustdyn.models.pad_stability import (
-    PadSet, assemble, fit_damped_oscillation, free_response, least_damped, mode_initial_state,
+    KINDS, PadSet, assemble, fit_damped_oscillation, free_response, least_damped,
+    mode_initial_state,
     modes, pad_mass_from_thickness, pad_stability, stability_map,
 )
 from thrustdyn.pad import PadSolverOptions
@@ -425,3 +426,22 @@ def test_map_threshold_is_the_interpolated_zero_crossing_and_the_verdict_says_so
                           **{**common, "growth_rate_1_s": -np.abs(z)})
     assert stable.thresholds() == []
     assert stable.verdict().startswith("stable over the whole map (6 points); least ζ = 0.1 ")
+
+
+def test_a_growing_real_root_stands_in_for_the_least_damped_mode_of_a_map():
+    """Real roots are not modes, but a growing one (a divergence) is what a map must show."""
+    from types import SimpleNamespace
+
+    from thrustdyn.models.pad_stability.linear import NonOscillatingRoot
+    from thrustdyn.models.pad_stability.maps import least_damped_values
+
+    mode = SimpleNamespace(frequency_Hz=120.0, damping_ratio=0.2, growth_rate_1_s=-150.0,
+                           kind="collar axial")
+    decaying = NonOscillatingRoot(decay_rate_1_s=30.0, kind="pad pitch", side="direct",
+                                  energy_fractions={})
+    growing = NonOscillatingRoot(decay_rate_1_s=-4.0, kind="collar axial", side="both",
+                                 energy_fractions={})
+    calm = SimpleNamespace(least_damped=mode, non_oscillating=(decaying,))
+    assert least_damped_values(calm) == (120.0, 0.2, -150.0, KINDS.index("collar axial"))
+    diverging = SimpleNamespace(least_damped=mode, non_oscillating=(decaying, growing))
+    assert least_damped_values(diverging) == (0.0, -1.0, 4.0, KINDS.index("collar axial"))

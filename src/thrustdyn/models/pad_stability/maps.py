@@ -269,6 +269,30 @@ def _predictor(history, values, j, shaft):
     return extrapolated_operating_point(older, newer, s)
 
 
+def least_damped_values(result) -> tuple[float, float, float, int]:
+    """(frequency [Hz], ζ, growth rate [1/s], kind index) a map stores for one point.
+
+    The least damped mode (its damped frequency), unless a real root grows (a divergence, not
+    a mode): that root is less damped than any mode and stands in with f = 0, ζ = −1 and its
+    growth rate −decay rate (the fastest one).
+
+    Parameters
+    ----------
+    result : PadStabilityResult or ShaftPadStabilityResult
+        The point's modes and non-oscillating roots.
+
+    Returns
+    -------
+    tuple of (float, float, float, int)
+    """
+    diverging = [r for r in result.non_oscillating if r.decay_rate_1_s < 0.0]
+    if diverging:
+        r = min(diverging, key=lambda x: (x.decay_rate_1_s, KINDS.index(x.kind)))
+        return 0.0, -1.0, -r.decay_rate_1_s, KINDS.index(r.kind)
+    ld = result.least_damped
+    return ld.frequency_Hz, ld.damping_ratio, ld.growth_rate_1_s, KINDS.index(ld.kind)
+
+
 def _row(task):
     bearing, first, a, second, values, kwargs = task
     out = np.zeros((len(values), 4))
@@ -289,12 +313,7 @@ def _row(task):
                 result = pad_stability(point_bearing, initial=guesses, **settings)
         except (FilmClosureError, ConvergenceError):
             continue
-        ld = result.least_damped
-        out[j] = (ld.frequency_Hz, ld.damping_ratio, ld.growth_rate_1_s, KINDS.index(ld.kind))
-        diverging = [r for r in result.non_oscillating if r.decay_rate_1_s < 0.0]
-        if diverging:  # a real root growing: less damped than any mode (ζ = −1, f = 0)
-            r = min(diverging, key=lambda x: (x.decay_rate_1_s, KINDS.index(x.kind)))
-            out[j] = (0.0, -1.0, -r.decay_rate_1_s, KINDS.index(r.kind))
+        out[j] = least_damped_values(result)
         solved[j] = True
         history = (history + [(j, result.operating_points if shaft
                                else result.operating_point)])[-2:]
