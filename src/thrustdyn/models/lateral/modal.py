@@ -27,6 +27,7 @@ from thrustdyn.models.lateral.rotor import Rotor
 from thrustdyn.solvers.linear import modes_of_state_matrix
 from thrustdyn.units import rad_s_to_hz, rpm_to_hz, rpm_to_rad_s
 
+
 def _check_speed(speed_rpm: float) -> float:
     if not np.isfinite(speed_rpm) or speed_rpm < 0:
         raise InputError("speed_rpm", speed_rpm, "must be finite and >= 0")
