@@ -369,16 +369,6 @@ NOT_MODES = {
 }
 """Eigenvalue problems that are not the linear modes of a system."""
 
-EIGENVALUES_PENDING = {
-    "models/coupled/linear.py",          # issue 19, modal: the coupled rotor's modes
-    "models/coupled/reduced.py",         # issue 19, assembly/modal: Craig-Bampton modes
-    "models/lateral/modal.py",           # issue 19, modal: the lateral rotor's modes
-    "models/pad_stability/linear.py",    # issue 19, modal: the pad-stability modes
-}
-"""TEMPORARY (issue 19): modules that still solve their own eigenvalue problem; the modal
-engine work moves them onto solvers/linear.py. The lead empties this set after the merge."""
-
-
 def eigenvalue_calls(root: Path) -> dict[str, list[int]]:
     """Module (relative path) -> lines calling or importing an eigenvalue solver."""
     found: dict[str, list[int]] = {}
@@ -402,8 +392,7 @@ def test_one_modal_engine():
     found = eigenvalue_calls(ROOT)
     assert MODAL_ENGINE in found  # the checker sees the engine's own call
     others = set(found) - {MODAL_ENGINE} - set(NOT_MODES)
-    assert others <= EIGENVALUES_PENDING, sorted(others - EIGENVALUES_PENDING)
-    assert others == EIGENVALUES_PENDING, f"emptied: {sorted(EIGENVALUES_PENDING - others)}"
+    assert not others, {path: found[path] for path in sorted(others)}
 
 
 def test_the_eigenvalue_checker_finds_calls(tmp_path):

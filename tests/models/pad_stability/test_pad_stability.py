@@ -12,10 +12,12 @@ from thrustdyn.bearing.pivot import LinearPivot
 from thrustdyn.case import build_bearing
 from thrustdyn.errors import InputError
 from thrustdyn.models.pad_stability import (
-    PadSet, assemble, fit_damped_oscillation, free_response, least_damped, mode_initial_state,
+    KINDS, PadSet, assemble, fit_damped_oscillation, free_response, least_damped,
+    mode_initial_state,
     modes, pad_mass_from_thickness, pad_stability, stability_map,
 )
 from thrustdyn.pad import PadSolverOptions
+from thrustdyn.solvers.linear import select_mode
 
 COARSE = PadSolverOptions(n_r=11, n_theta=15)
 
@@ -52,14 +54,24 @@ def test_result_contract(loaded):
     bearing, r = loaded
     d = r.to_dict()
     assert set(d) >= {"modes", "least_damped", "stable"}
-    assert {"frequency_Hz", "damping_ratio", "kind"} <= set(d["modes"][0])
+    assert {"natural_frequency_Hz", "damped_frequency_Hz", "damping_ratio", "kind"} <= set(
+        d["modes"][0])
+    for m in r.modes:  # the one convention: f_n = |λ|/2π, f_d = Im λ/2π, f_d = f_n·√(1 − ζ²)
+        assert m.natural_frequency_Hz == pytest.approx(abs(m.eigenvalue) / (2 * math.pi),
+                                                       rel=1e-12)
+        assert m.damped_frequency_Hz == pytest.approx(m.eigenvalue.imag / (2 * math.pi),
+                                                      rel=1e-12)
+        assert m.damped_frequency_Hz == pytest.approx(
+            m.natural_frequency_Hz * math.sqrt(1 - m.damping_ratio**2), rel=1e-9)
+    assert d["non_oscillating"] == [x.to_dict() for x in r.non_oscillating]
     assert d["stable"] is True and r.stable
     assert r.least_damped.damping_ratio == min(m.damping_ratio for m in r.modes)
-    # every DOF gives one mode (underdamped pairs and real ones)
+    # every DOF gives one oscillating mode here (no real root at this state)
     n_dof = 1 + 2 * (bearing.direct.n_pads + bearing.reverse_geometry.n_pads)
-    assert len(r.modes) == n_dof
+    assert len(r.modes) == n_dof and r.non_oscillating == ()
     ds = r.to_dataset()
-    for name in ("frequency", "damping_ratio", "growth_rate", "x", "load", "direct_film"):
+    for name in ("natural_frequency", "damped_frequency", "damping_ratio", "growth_rate", "x",
+                 "load", "direct_film", "non_oscillating_decay_rate"):
         assert "units" in ds[name].attrs
     # the static state carries the load
     op = r.operating_point
@@ -88,9 +100,9 @@ def test_tiny_pad_inertia_recovers_free_tilt_coefficients(loaded):
     j = 1e-9 * r.system.pad_sets[0].pitch_inertia_kg_m2
     sets = [dataclasses.replace(ps, pitch_inertia_kg_m2=j, roll_inertia_kg_m2=j)
             for ps in r.system.pad_sets]
-    lam = _collar_mode_of(assemble(sets, mass))
     k0, c0 = _sum_sides(r, lambda s: free_tilt_limit(s.K, s.C))
     expected = _one_dof_roots(mass, c0, k0)[0]
+    lam = _collar_mode_of(assemble(sets, mass), expected)
     assert lam.real == pytest.approx(expected.real, rel=2e-3)
     assert lam.imag == pytest.approx(expected.imag, rel=2e-3)
     # ... and it is not the frozen-tilt one (the test can tell them apart)
@@ -99,9 +111,44 @@ def test_tiny_pad_inertia_recovers_free_tilt_coefficients(loaded):
     assert abs(lam - frozen) > 20 * abs(lam - expected)
 
 
-def _collar_mode_of(system):
+def _collar_mode_of(system, expected=None):
+    """The mode with the largest collar-axial energy share; shares tied at round-off (light
+    pads make several modes all collar) go to the root nearest the expected one (or the
+    smallest |λ|): thrustdyn.solvers.linear.select_mode."""
     ms = modes(system)
-    return max(ms, key=lambda m: m.energy_fractions["collar axial"]).eigenvalue
+    near = [abs(m.eigenvalue - expected) if expected is not None else abs(m.eigenvalue)
+            for m in ms]
+    return ms[select_mode([m.energy_fractions["collar axial"] for m in ms], near,
+                          largest=True)].eigenvalue
+
+
+def _perturbed_system(system, rng, rel=1e-12):
+    """The system with M, C, K times (1 + rel·N(0, 1)) entry by entry."""
+    return dataclasses.replace(system, **{
+        name: getattr(system, name) * (1.0 + rel * rng.standard_normal(system.mass.shape))
+        for name in ("mass", "damping", "stiffness")})
+
+
+def test_mode_selections_are_the_same_under_1e_12_perturbations(loaded):
+    """The selections of this file and of the package (the collar mode by its energy share,
+    the least damped mode) give the same root whatever round-off the matrices carry."""
+    _, r = loaded
+    mass = 2.0e5
+    j = 1e-9 * r.system.pad_sets[0].pitch_inertia_kg_m2
+    light = assemble([dataclasses.replace(ps, pitch_inertia_kg_m2=j, roll_inertia_kg_m2=j)
+                      for ps in r.system.pad_sets], mass)
+    k0, c0 = _sum_sides(r, lambda s: free_tilt_limit(s.K, s.C))
+    expected = _one_dof_roots(mass, c0, k0)[0]
+    collar = _collar_mode_of(light, expected)
+    ld = least_damped(modes(r.system))
+    rng = np.random.default_rng(20261223)
+    for _ in range(6):
+        assert _collar_mode_of(_perturbed_system(light, rng), expected) == pytest.approx(
+            collar, rel=1e-6)
+        other = least_damped(modes(_perturbed_system(r.system, rng)))
+        assert (other.kind, other.side, other.wave_number) == (ld.kind, ld.side, ld.wave_number)
+        assert other.natural_frequency_Hz == pytest.approx(ld.natural_frequency_Hz, rel=1e-8)
+        assert other.damping_ratio == pytest.approx(ld.damping_ratio, rel=1e-8)
 
 
 def test_huge_pad_inertia_recovers_frozen_tilt_coefficients(loaded):
@@ -379,3 +426,22 @@ def test_map_threshold_is_the_interpolated_zero_crossing_and_the_verdict_says_so
                           **{**common, "growth_rate_1_s": -np.abs(z)})
     assert stable.thresholds() == []
     assert stable.verdict().startswith("stable over the whole map (6 points); least ζ = 0.1 ")
+
+
+def test_a_growing_real_root_stands_in_for_the_least_damped_mode_of_a_map():
+    """Real roots are not modes, but a growing one (a divergence) is what a map must show."""
+    from types import SimpleNamespace
+
+    from thrustdyn.models.pad_stability.linear import NonOscillatingRoot
+    from thrustdyn.models.pad_stability.maps import least_damped_values
+
+    mode = SimpleNamespace(frequency_Hz=120.0, damping_ratio=0.2, growth_rate_1_s=-150.0,
+                           kind="collar axial")
+    decaying = NonOscillatingRoot(decay_rate_1_s=30.0, kind="pad pitch", side="direct",
+                                  energy_fractions={})
+    growing = NonOscillatingRoot(decay_rate_1_s=-4.0, kind="collar axial", side="both",
+                                 energy_fractions={})
+    calm = SimpleNamespace(least_damped=mode, non_oscillating=(decaying,))
+    assert least_damped_values(calm) == (120.0, 0.2, -150.0, KINDS.index("collar axial"))
+    diverging = SimpleNamespace(least_damped=mode, non_oscillating=(decaying, growing))
+    assert least_damped_values(diverging) == (0.0, -1.0, 4.0, KINDS.index("collar axial"))

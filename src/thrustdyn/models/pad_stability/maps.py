@@ -70,7 +70,8 @@ MODEL_PARAMETERS = {"load_N": "N", "rotor_mass_kg": "kg", "pad_inertia_kg_m2": "
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class StabilityMap:
-    """Least damped mode over (first, second): arrays of shape (n_first, n_second).
+    """Least damped mode over (first, second): arrays of shape (n_first, n_second); where a real
+    root grows (a divergence, not a mode) it stands in, with f = 0 and ζ = −1.
 
     Attributes
     ----------
@@ -79,7 +80,7 @@ class StabilityMap:
     first_values, second_values : numpy.ndarray
         Their values, in those units.
     frequency_Hz : numpy.ndarray
-        Frequency of the least damped mode [Hz].
+        Damped frequency Im λ/2π of the least damped mode [Hz].
     damping_ratio : numpy.ndarray
         Its damping ratio [-].
     growth_rate_1_s : numpy.ndarray
@@ -109,9 +110,15 @@ class StabilityMap:
         return self.solved & (np.where(self.solved, self.growth_rate_1_s, 0.0) < 0.0)
 
     def least_damped_point(self) -> tuple[int, int]:
-        """(i, j) of the solved point of smallest damping ratio."""
-        z = np.where(self.solved, self.damping_ratio, np.inf)
-        i, j = np.unravel_index(int(np.argmin(z)), z.shape)
+        """(i, j) of the solved point of smallest damping ratio (ties at round-off: the lowest
+        frequency, thrustdyn.solvers.linear.least_damped_index; (0, 0) when none is solved)."""
+        from thrustdyn.solvers.linear import least_damped_index
+
+        ok = np.flatnonzero(self.solved.ravel())
+        if ok.size == 0:
+            return 0, 0
+        k = ok[least_damped_index(self.damping_ratio.ravel()[ok], self.frequency_Hz.ravel()[ok])]
+        i, j = np.unravel_index(int(k), self.damping_ratio.shape)
         return int(i), int(j)
 
     def thresholds(self) -> list[dict]:
@@ -174,7 +181,8 @@ class StabilityMap:
         nan = np.where(self.solved, 1.0, np.nan)
         ds = xr.Dataset(
             {"frequency": (dims, self.frequency_Hz * nan, {"units": "Hz",
-                           "long_name": "frequency of the least damped mode"}),
+                           "long_name": "damped frequency Im lambda/2pi of the least damped "
+                                        "mode"}),
              "damping_ratio": (dims, self.damping_ratio * nan, {"units": "1",
                                "long_name": "damping ratio of the least damped mode"}),
              "growth_rate": (dims, self.growth_rate_1_s * nan, {"units": "s-1"}),
@@ -261,6 +269,30 @@ def _predictor(history, values, j, shaft):
     return extrapolated_operating_point(older, newer, s)
 
 
+def least_damped_values(result) -> tuple[float, float, float, int]:
+    """(frequency [Hz], ζ, growth rate [1/s], kind index) a map stores for one point.
+
+    The least damped mode (its damped frequency), unless a real root grows (a divergence, not
+    a mode): that root is less damped than any mode and stands in with f = 0, ζ = −1 and its
+    growth rate −decay rate (the fastest one).
+
+    Parameters
+    ----------
+    result : PadStabilityResult or ShaftPadStabilityResult
+        The point's modes and non-oscillating roots.
+
+    Returns
+    -------
+    tuple of (float, float, float, int)
+    """
+    diverging = [r for r in result.non_oscillating if r.decay_rate_1_s < 0.0]
+    if diverging:
+        r = min(diverging, key=lambda x: (x.decay_rate_1_s, KINDS.index(x.kind)))
+        return 0.0, -1.0, -r.decay_rate_1_s, KINDS.index(r.kind)
+    ld = result.least_damped
+    return ld.frequency_Hz, ld.damping_ratio, ld.growth_rate_1_s, KINDS.index(ld.kind)
+
+
 def _row(task):
     bearing, first, a, second, values, kwargs = task
     out = np.zeros((len(values), 4))
@@ -281,8 +313,7 @@ def _row(task):
                 result = pad_stability(point_bearing, initial=guesses, **settings)
         except (FilmClosureError, ConvergenceError):
             continue
-        ld = result.least_damped
-        out[j] = (ld.frequency_Hz, ld.damping_ratio, ld.growth_rate_1_s, KINDS.index(ld.kind))
+        out[j] = least_damped_values(result)
         solved[j] = True
         history = (history + [(j, result.operating_points if shaft
                                else result.operating_point)])[-2:]
