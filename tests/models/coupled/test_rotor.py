@@ -47,18 +47,11 @@ def test_bar_element_closed_form():
     L, n = 2.0, 40
     e = ShaftElement.build(length_m=L / n, outer_diameter_m=0.1)
     rotor = Rotor.build(elements=(e,) * n)
-    from thrustdyn.models.coupled.rotor import CoupledRotor
+    from thrustdyn.models.assembly import Assembly
+    from thrustdyn.models.lateral.rotor import AXIAL_DOF_NAMES, node_dof_name
 
-    class _Null:  # a collar law that carries nothing (only for the structure)
-        def zero_force_position(self):
-            return 1.0
-
-    c = CoupledRotor.__new__(CoupledRotor)
-    object.__setattr__(c, "rotor", rotor)
-    object.__setattr__(c, "axial_shaft", "bar")
-    object.__setattr__(c, "masses", ())
-    object.__setattr__(c, "links", ())
-    Mp, Kp, _, _ = c._physical_matrices
+    dofs = [node_dof_name(i, d) for i in range(n + 1) for d in AXIAL_DOF_NAMES]
+    Mp, Kp, _, _ = Assembly(dofs, rotor.assembly_elements(axial=True)).matrices
     w = np.arange(4, 5 * (n + 1), 5)[1:]  # fix node 0
     lam = np.sort(np.linalg.eigvals(np.linalg.solve(Mp[np.ix_(w, w)], Kp[np.ix_(w, w)])).real)
     c_wave = math.sqrt(rotor.material.young_Pa / rotor.material.density_kg_m3)

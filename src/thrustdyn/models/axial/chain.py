@@ -10,10 +10,11 @@ nodes and the loader preloads P = load_N + k·(u_node − u_ref)_eq, so that eac
 exactly load_N at the equilibrium (found with the loaders as constant forces, which needs every
 node to reach ground through films or springs: a loader never holds a node statically).
 
-One force assembly (``_Assembly``) evaluates f, ∂f/∂u, ∂f/∂v for a set of unknown nodes with
-the others (ground, nodes held by a rigid loader) at given positions and velocities: the
-dynamics (the DOFs), the static equilibrium (every mass, loaders as constant forces, solved by
-solvers.static.solve_static) and the load-controlled dynamics use it.
+The chain is a list of elements of the one assembly (models/assembly.py: point masses, springs,
+loaders, 1-DOF films) on the masses, with the others (ground, nodes held by a rigid loader) held
+at given positions and velocities: the dynamics (the DOFs), the static equilibrium (every
+mass, loaders as constant forces, solved by solvers.static.solve_static) and the
+load-controlled dynamics use it.
 """
 
 from __future__ import annotations
@@ -29,6 +30,9 @@ from thrustdyn.models.axial.chain_elements import (  # noqa: F401  (re-exported)
     GROUND, FilmLink, Link, LoaderLink, Mass, SpringLink, validate_chain,
 )
 from thrustdyn.models.axial.chain_load import LoadControlledChain
+from thrustdyn.models.assembly import (
+    Assembly, AxialFilm, CubicSpring, Loader, law_domain, point_mass, spring,
+)
 from thrustdyn.solvers.static import solve_static
 
 STATIC_MAX_ITERATIONS = 60
@@ -85,144 +89,31 @@ class ChainEquilibrium:
         )
 
 
-class _Assembly:
-    """f(u, v), ∂f/∂u, ∂f/∂v on the unknown rows of the extended node vector (masses, then
-    ground), the other rows held at positions u_ext and velocities w_ext.
-
-    Film j (collar force g_j = −s_j·F(x_j) + C(x_j)·w_j, x_j = (s_j·d_j)·u + a_j, w_j = d_j·v
-    + e_j·w_fixed) adds d_j·g_j to f, d_j·d_jᵀ·∂g_j/∂u_collar to ∂f/∂u and d_j·d_jᵀ·C(x_j) to
-    ∂f/∂v, with d_j (e_j) the incidence row (+1 collar, −1 pads) on the unknown (held) rows;
-    springs, dampers and loader stiffnesses enter through the constant matrices K_lin, C_lin.
-    """
-
-    def __init__(self, chain: "AxialChain", rows, k_lin, c_lin, u_ext):
-        rows = np.asarray(rows, dtype=int)
-        self.rows = rows
-        self.fixed = np.setdiff1d(np.arange(k_lin.shape[0]), rows)
-        self._chain = chain
-        n, nf = rows.size, len(chain.film_links)
-        dof_of = {int(r): i for i, r in enumerate(rows)}
-        fixed_of = {int(r): i for i, r in enumerate(self.fixed)}
-        d = np.zeros((nf, n))
-        e = np.zeros((nf, self.fixed.size))
-        for j, link in enumerate(chain.film_links):
-            for node, sign in ((link.collar, 1.0), (link.pads, -1.0)):
-                row = chain._index[node]
-                if row in dof_of:
-                    d[j, dof_of[row]] += sign
-                else:
-                    e[j, fixed_of[row]] += sign
-        s = np.array([float(link.orientation) for link in chain.film_links])
-        self.d, self.sd, self.e = d, s[:, None] * d, e
-        self.laws = tuple((link.law, float(link.orientation)) for link in chain.film_links)
-        self.ddt = (d[:, :, None] * d[:, None, :]).reshape(nf, n * n).T  # columns d_j·d_jᵀ
-        self.k_uu, self.c_uu = k_lin[np.ix_(rows, rows)], c_lin[np.ix_(rows, rows)]
-        self.k_uf, self.c_uf = k_lin[np.ix_(rows, self.fixed)], c_lin[np.ix_(rows, self.fixed)]
-        self.cubic = tuple((dof_of.get(ia, -1), ia, dof_of.get(ib, -1), ib, k3)
-                           for ia, ib, k3 in chain._cubic_links)
-        self.held = self.held_state(u_ext)
-
-    def offsets(self, u_ext) -> np.ndarray:
-        """a_j = x_ref,j + s_j·(held part of u_collar − u_pads) [m], shape (n_films,)."""
-        chain = self._chain
-        rows = set(int(r) for r in self.rows)
-        a = np.empty(len(chain.film_links))
-        for j, link in enumerate(chain.film_links):
-            a[j] = link.x_ref_m
-            for node, sign in ((link.collar, 1.0), (link.pads, -1.0)):
-                row = chain._index[node]
-                if row not in rows:
-                    a[j] += link.orientation * sign * u_ext[row]
-        return a
-
-    def held_state(self, u_ext, w_ext=None):
-        """What the held rows contribute: (K_uf·u_f (+ C_uf·w_f), a, e·w_f or None, u_ext)."""
-        u_ext = np.asarray(u_ext, dtype=float)
-        f_fixed = self.k_uf @ u_ext[self.fixed]
-        w_film = None
-        if w_ext is not None:
-            w_ext = np.asarray(w_ext, dtype=float)
-            f_fixed = f_fixed + self.c_uf @ w_ext[self.fixed]
-            w_film = self.e @ w_ext[self.fixed]
-        return f_fixed, self.offsets(u_ext), w_film, u_ext
-
-    def gap_map(self, domains):
-        """gaps(u) = G·u + g0: margins x_j − lo_j and hi_j − x_j as one affine map."""
-        a = self.held[1]
-        lo, hi = domains[:, 0], domains[:, 1]
-        return np.vstack([self.sd, -self.sd]), np.concatenate([a - lo, hi - a])[:, None]
-
-    def __call__(self, x2, v2, held=None):
-        """f (n, N), ∂f/∂u (n, n, N), ∂f/∂v (n, n, N) at x2, v2 (n, N)."""
-        f_fixed, a, w_film, u_ext = self.held if held is None else held
-        n, n_samples = x2.shape
-        k_uu, c_uu = self.k_uu, self.c_uu
-        f = k_uu @ x2 + c_uu @ v2 + f_fixed[:, None]
-        if self.laws:
-            d = self.d
-            xf = self.sd @ x2 + a[:, None]  # film positions (n_films, N)
-            w = d @ v2  # collar − pads velocities
-            if w_film is not None:
-                w = w + w_film[:, None]
-            g = np.empty_like(xf)
-            kc = np.empty((len(self.laws), 2 * n_samples))  # [∂g/∂u_collar | C] per film
-            for j, (law, s) in enumerate(self.laws):
-                force, dforce = law.force(xf[j])
-                c, dc = law.damping(xf[j])
-                g[j] = -s * force + c * w[j]
-                kc[j, :n_samples] = -dforce + s * dc * w[j]
-                kc[j, n_samples:] = c
-            f += d.T @ g
-            jac = self.ddt @ kc  # (n², 2N): Σ_j d_j·d_jᵀ·[∂g_j/∂u_collar | C_j]
-            dfdx = (jac[:, :n_samples] + k_uu.reshape(-1, 1)).reshape(n, n, n_samples)
-            dfdv = (jac[:, n_samples:] + c_uu.reshape(-1, 1)).reshape(n, n, n_samples)
-        else:
-            dfdx = np.empty((n, n, n_samples))
-            dfdx[:] = k_uu[:, :, None]
-            dfdv = np.empty((n, n, n_samples))
-            dfdv[:] = c_uu[:, :, None]
-        for ia, ra, ib, rb, k3 in self.cubic:
-            dd = (x2[ia] if ia >= 0 else u_ext[ra]) - (x2[ib] if ib >= 0 else u_ext[rb])
-            gc, k_e = k3 * dd**3, 3.0 * k3 * dd**2
-            for i, sign in ((ia, 1.0), (ib, -1.0)):
-                if i >= 0:
-                    f[i] += sign * gc
-            for i, j, sign in ((ia, ia, 1.0), (ib, ib, 1.0), (ia, ib, -1.0), (ib, ia, -1.0)):
-                if i >= 0 and j >= 0:
-                    dfdx[i, j] += sign * k_e
-        return f, dfdx, dfdv
-
-
 class _ChainStatics:
     """The chain's static problem as a MechanicalSystem for solvers.static: every mass a DOF,
     ground at rest, loaders as constant forces load_N (their stiffness left out)."""
 
     def __init__(self, chain: "AxialChain"):
         n = len(chain.node_names)
-        k_lin, c_lin = chain._linear_matrices(loaders=False)
         self.n_dof = n
-        self._assembly = _Assembly(chain, np.arange(n), k_lin, c_lin, np.zeros(n + 1))
-        loads = chain._node_vector(chain.thrust_N)
-        for link in chain.links:
-            if isinstance(link, LoaderLink):
-                loads[chain._index[link.node]] += link.load_N
-                loads[chain._index[link.reference]] -= link.load_N
-        self.static_force = loads[:n]
+        self._assembly = chain._assembly_on(chain.node_names, loader_stiffness=False,
+                                            held_positions=np.zeros(n + 1))
+        self.static_force = chain._node_vector(chain.thrust_N)[:n] + self._assembly.load_vector()
         self.excitation = np.zeros(n)
-        self.mass_matrix = np.diag([float(m.mass_kg) for m in chain.masses])
+        self.mass_matrix = self._assembly.matrices[0]
         self.force_scale_N = max(float(np.max(np.abs(self.static_force))), 1.0)
-        self._gap_map = self._assembly.gap_map(chain._domains)
+        self._gap_map = self._assembly.gap_map()
 
     def internal_force(self, x, v):
-        return self._assembly(np.asarray(x, float).reshape(self.n_dof, -1),
-                              np.asarray(v, float).reshape(self.n_dof, -1))
+        return self._assembly.internal_force(np.asarray(x, float).reshape(self.n_dof, -1),
+                                             np.asarray(v, float).reshape(self.n_dof, -1))
 
     def gaps(self, x):
         G, g0 = self._gap_map
         return G @ np.asarray(x, float).reshape(self.n_dof, -1) + g0
 
     def film_positions(self, u):
-        return self._assembly.sd @ u + self._assembly.held[1][:, None]
+        return self._assembly.film_positions(u)
 
 
 @dataclass(frozen=True)
@@ -279,14 +170,6 @@ class AxialChain(LoadControlledChain):
         return tuple(link for link in self.links if isinstance(link, FilmLink))
 
     @cached_property
-    def _cubic_links(self) -> tuple[tuple[int, int, float], ...]:
-        return tuple(
-            (self._index[link.a], self._index[link.b], float(link.cubic_stiffness_N_m3))
-            for link in self.links
-            if isinstance(link, SpringLink) and link.cubic_stiffness_N_m3 > 0
-        )
-
-    @cached_property
     def frozen_nodes(self) -> tuple[str, ...]:
         """Masses held by a rigid loader (not DOFs of the dynamics)."""
         return tuple(
@@ -320,25 +203,32 @@ class AxialChain(LoadControlledChain):
             vec[self._index[key]] += value
         return vec
 
-    def _linear_matrices(self, *, loaders: bool) -> tuple[np.ndarray, np.ndarray]:
-        """K_lin, C_lin on the extended node vector (springs, dampers, loader stiffnesses)."""
-        n = len(self.node_names) + 1
-        k_lin, c_lin = np.zeros((n, n)), np.zeros((n, n))
+    def _elements(self, *, loader_stiffness: bool) -> tuple:
+        """The chain as assembly elements (models/assembly.py): masses, springs (their
+        cubic parts), loaders (their stiffness only with ``loader_stiffness``), films."""
+        elements = [point_mass(m.name, m.mass_kg, m.name) for m in self.masses]
         for link in self.links:
             if isinstance(link, SpringLink):
-                pairs = ((k_lin, link.stiffness_N_m), (c_lin, link.damping_N_s_m))
-                a, b = self._index[link.a], self._index[link.b]
-            elif isinstance(link, LoaderLink) and loaders and math.isfinite(link.stiffness_N_m):
-                pairs = ((k_lin, link.stiffness_N_m),)
-                a, b = self._index[link.node], self._index[link.reference]
+                elements.append(spring(link.a, link.b, link.stiffness_N_m, link.damping_N_s_m,
+                                       link.name))
+                if link.cubic_stiffness_N_m3 > 0:
+                    elements.append(CubicSpring(link.a, link.b, link.cubic_stiffness_N_m3))
+            elif isinstance(link, LoaderLink):
+                elements.append(Loader(link.node, link.reference, link.load_N,
+                                       link.stiffness_N_m if loader_stiffness else 0.0,
+                                       link.name))
             else:
-                continue
-            for mat, value in pairs:
-                mat[a, a] += value
-                mat[b, b] += value
-                mat[a, b] -= value
-                mat[b, a] -= value
-        return k_lin, c_lin
+                elements.append(AxialFilm(link.pads, link.collar, link.law, link.x_ref_m,
+                                          link.orientation, link.name))
+        return tuple(elements)
+
+    def _assembly_on(self, free_nodes, *, loader_stiffness: bool, held_positions) -> Assembly:
+        """The chain's assembly with these masses free, the others (and ground) held at
+        held_positions (the extended node vector: masses, then ground)."""
+        assembly = Assembly(self.node_names, self._elements(loader_stiffness=loader_stiffness),
+                            coordinates=[(n,) for n in free_nodes])
+        assembly.held = assembly.held_state(held_positions)
+        return assembly
 
 
     # -- static equilibrium ----------------------------------------------------------------
@@ -389,14 +279,10 @@ class AxialChain(LoadControlledChain):
         return u
 
     @cached_property
-    def _dynamic_linear(self):
-        return self._linear_matrices(loaders=True)
-
-    @cached_property
-    def _assembly(self) -> _Assembly:
-        """The force assembly on the DOFs, held nodes at their equilibrium."""
-        k_lin, c_lin = self._dynamic_linear
-        return _Assembly(self, self._dof_rows, k_lin, c_lin, self._frozen_ext)
+    def _assembly(self) -> Assembly:
+        """The assembly on the DOFs, held nodes at their equilibrium, loader stiffnesses in."""
+        return self._assembly_on(self.dof_names, loader_stiffness=True,
+                                 held_positions=self._frozen_ext)
 
     @cached_property
     def static_force(self) -> np.ndarray:
@@ -441,7 +327,7 @@ class AxialChain(LoadControlledChain):
 
     @cached_property
     def _gap_map(self):
-        return self._assembly.gap_map(self._domains)
+        return self._assembly.gap_map()
 
     def internal_force(self, x, v):
         """f(x, v), ∂f/∂x, ∂f/∂v on the DOFs (the assembly of the module docstring).
@@ -462,7 +348,7 @@ class AxialChain(LoadControlledChain):
         v = np.asarray(v, dtype=float)
         single = x.ndim == 1
         n = self.n_dof
-        f, dfdx, dfdv = self._assembly(x.reshape(n, -1), v.reshape(n, -1))
+        f, dfdx, dfdv = self._assembly.internal_force(x.reshape(n, -1), v.reshape(n, -1))
         if single:
             return f[:, 0], dfdx[:, :, 0], dfdv[:, :, 0]
         return f, dfdx, dfdv
@@ -488,8 +374,6 @@ class AxialChain(LoadControlledChain):
 
     @cached_property
     def _domains(self) -> np.ndarray:
-        from thrustdyn.models.axial.one_mass import law_domain
-
         return np.array([law_domain(link.law) for link in self.film_links]).reshape(-1, 2)
 
     def gaps(self, x):
@@ -508,7 +392,7 @@ class AxialChain(LoadControlledChain):
     def film_positions(self, x):
         """Collar positions x_j [m] in each bearing law's coordinate, shape (n_films, N)."""
         x = np.asarray(x, dtype=float)
-        return self._assembly.sd @ x.reshape(self.n_dof, -1) + self._assembly.held[1][:, None]
+        return self._assembly.film_positions(x.reshape(self.n_dof, -1))
 
     def linear_matrices(self, x=None):
         """(M, K, C) at x (default: the static equilibrium)."""

@@ -25,8 +25,8 @@ import numpy as np
 
 from thrustdyn.bearing.force_law import AxialForceLaw
 from thrustdyn.errors import InputError
+from thrustdyn.models.assembly import GROUND
 
-GROUND = "ground"
 
 
 @dataclass(frozen=True)

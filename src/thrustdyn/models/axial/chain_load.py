@@ -182,7 +182,7 @@ class LoadControlledChain:
         v = np.asarray(v, dtype=float)
         single = x.ndim == 1
         x2, v2 = x.reshape(self.n_dof, -1), v.reshape(self.n_dof, -1)
-        f, dfdu, dfdv = self._assembly(x2, v2, self._held_at(load_N, load_rate_N_s))
+        f, dfdu, dfdv = self._assembly.internal_force(x2, v2, self._held_at(load_N, load_rate_N_s))
         if single:
             return f[:, 0], dfdu[:, :, 0], dfdv[:, :, 0]
         return f, dfdu, dfdv
@@ -221,7 +221,7 @@ class ChainAtLoad:
             self._held = [chain._held_at(float(L), float(r)) for L, r in zip(loads, rates)]
         else:
             self._held = [chain._assembly.held]
-        offsets = np.stack([held[1] for held in self._held], axis=1)  # (n_films, N or 1)
+        offsets = np.stack([held.film_offsets for held in self._held], axis=1)  # (n_films, N or 1)
         lo, hi = chain._domains[:, 0:1], chain._domains[:, 1:2]
         self._offsets = offsets
         self._gap_offset = np.concatenate([offsets - lo, hi - offsets], axis=0)
@@ -270,9 +270,9 @@ class ChainAtLoad:
         x2, v2 = x.reshape(self.n_dof, -1), v.reshape(self.n_dof, -1)
         assembly = self.chain._assembly
         if len(self._held) == 1:
-            out = assembly(x2, v2, self._held[0])
+            out = assembly.internal_force(x2, v2, self._held[0])
         else:
-            parts = [assembly(x2[:, k:k + 1], v2[:, k:k + 1], held)
+            parts = [assembly.internal_force(x2[:, k:k + 1], v2[:, k:k + 1], held)
                      for k, held in enumerate(self._held)]
             out = tuple(np.concatenate(a, axis=-1) for a in zip(*parts))
         if single:

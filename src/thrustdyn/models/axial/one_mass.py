@@ -33,29 +33,9 @@ from scipy.optimize import brentq
 
 from thrustdyn.bearing.force_law import AxialForceLaw
 from thrustdyn.errors import FilmClosureError, InputError
+from thrustdyn.models.assembly import law_domain
 
 LOAD_MODES = ("loader", "shaft")
-
-
-def law_domain(law: AxialForceLaw) -> tuple[float, float]:
-    """Open interval of collar positions where the law may be evaluated.
-
-    A tabulated law exposes x_min_m/x_max_m (never extrapolated); an analytic one is defined on
-    (0, cl), of which we keep (1e-6·cl, (1 − 1e-6)·cl).
-
-    Parameters
-    ----------
-    law : AxialForceLaw
-
-    Returns
-    -------
-    (float, float)
-        (lo, hi) [m].
-    """
-    cl = float(law.clearance_m)
-    lo = float(getattr(law, "x_min_m", 1e-6 * cl))
-    hi = float(getattr(law, "x_max_m", (1 - 1e-6) * cl))
-    return lo, hi
 
 
 def position_for_force(law: AxialForceLaw, force_N: float, name: str = "bearing") -> float:

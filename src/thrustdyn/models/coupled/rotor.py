@@ -38,41 +38,21 @@ from functools import cached_property
 
 import numpy as np
 
-from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError, ThrustdynError
+from thrustdyn.errors import FilmClosureError, InputError
+from thrustdyn.models.assembly import (  # noqa: F401  (bar_element_matrices re-exported)
+    AssembledSystem, Assembly, CollarFilm, Loader, bar_element_matrices, collar_film_forces,
+    point_mass, spring,
+)
 from thrustdyn.models.axial.chain import GROUND, LoaderLink, Mass, SpringLink
-from thrustdyn.models.lateral.beam import section_properties
-from thrustdyn.models.lateral.rotor import Rotor
+from thrustdyn.models.lateral.rotor import AXIAL_DOF_NAMES, Rotor, node_dof_name
+from thrustdyn.solvers.static import solve_static
+from thrustdyn.units import rpm_to_rad_s
 
-DOFS_PER_NODE = 5
-DOF_NAMES = ("u", "v", "theta_x", "theta_y", "w")
+DOF_NAMES = AXIAL_DOF_NAMES
+DOFS_PER_NODE = len(DOF_NAMES)
+STATIC_MAX_ITERATIONS = 60
+"""Newton iterations per load step of the coupled rotor's static equilibrium."""
 AXIAL_SHAFT = ("bar", "rigid")
-
-
-def bar_element_matrices(length_m: float, mass_area_m2: float, stiffness_area_m2: float,
-                         young_Pa: float, density_kg_m3: float) -> tuple[np.ndarray, np.ndarray]:
-    """Consistent mass ρA L/6·[[2,1],[1,2]] [kg] and stiffness EA/L·[[1,−1],[−1,1]] [N/m].
-
-    Parameters
-    ----------
-    length_m : float
-        Element length L [m].
-    mass_area_m2 : float
-        Cross-section area of the mass A [m²].
-    stiffness_area_m2 : float
-        Cross-section area of the stiffness A [m²].
-    young_Pa : float
-        Young's modulus E [Pa].
-    density_kg_m3 : float
-        Density ρ [kg/m³].
-
-    Returns
-    -------
-    tuple of numpy.ndarray
-        (M_e [kg], K_e [N/m]), each (2, 2).
-    """
-    m = density_kg_m3 * mass_area_m2 * length_m / 6.0
-    k = young_Pa * stiffness_area_m2 / length_m
-    return m * np.array([[2.0, 1.0], [1.0, 2.0]]), k * np.array([[1.0, -1.0], [-1.0, 1.0]])
 
 
 @dataclass(frozen=True)
@@ -190,21 +170,65 @@ class CoupledRotor:
         return tuple(m.name for m in self.masses if m.name not in self._frozen)
 
     @cached_property
-    def _transform(self) -> np.ndarray:
-        """T: physical rotor DOFs (5 per node) from the rotor's independent DOFs."""
+    def _physical_dofs(self) -> tuple[str, ...]:
+        """The assembly's physical DOFs: 5 per rotor node, then every housing mass."""
+        rotor = tuple(node_dof_name(i, d) for i in range(self.rotor.n_nodes) for d in DOF_NAMES)
+        return rotor + tuple(m.name for m in self.masses)
+
+    def _coordinates(self, housings) -> list[tuple[str, ...]]:
+        """The free coordinates: the rotor's (one per DOF, or the lateral four of every node
+        and one rigid w tying them), then these housings."""
         n = self.rotor.n_nodes
         if self.axial_shaft == "bar":
-            return np.eye(DOFS_PER_NODE * n)
-        T = np.zeros((DOFS_PER_NODE * n, 4 * n + 1))
-        for i in range(n):
-            for k in range(4):
-                T[5 * i + k, 4 * i + k] = 1.0
-            T[5 * i + 4, 4 * n] = 1.0
-        return T
+            rotor = [(node_dof_name(i, d),) for i in range(n) for d in DOF_NAMES]
+        else:
+            rotor = [(node_dof_name(i, d),) for i in range(n) for d in DOF_NAMES[:4]]
+            rotor.append(tuple(node_dof_name(i, "w") for i in range(n)))
+        return rotor + [(h,) for h in housings]
+
+    def _elements(self, *, loaders_as_forces: bool = False) -> tuple:
+        """The rotor's elements (Rotor.assembly_elements with the axial DOFs), the housings'
+        masses, springs and loaders, and the collars' 3-DOF films."""
+        elements = list(self.rotor.assembly_elements(axial=True))
+        elements += [point_mass(m.name, m.mass_kg, m.name) for m in self.masses]
+        for link in self.links:
+            if isinstance(link, SpringLink):
+                elements.append(spring(link.a, link.b, link.stiffness_N_m, link.damping_N_s_m,
+                                       link.name))
+            else:
+                elements.append(Loader(link.node, link.reference, link.load_N,
+                                       0.0 if loaders_as_forces else link.stiffness_N_m,
+                                       link.name))
+        for c in self.collars:
+            x_ref = c.law.zero_force_position() if c.x_ref_m is None else float(c.x_ref_m)
+            elements.append(CollarFilm(node_dof_name(c.node, "w"),
+                                       node_dof_name(c.node, "theta_x"),
+                                       node_dof_name(c.node, "theta_y"), c.pads, c.law, x_ref,
+                                       c.orientation, c.name))
+        return tuple(elements)
+
+    @cached_property
+    def _structure(self) -> Assembly:
+        """The assembly on the DOFs (rigid-loader housings held at the origin; see _assembly)."""
+        return Assembly(self._physical_dofs, self._elements(),
+                        self._coordinates(self.housing_names), speed_rad_s=self.speed_rad_s)
+
+    @cached_property
+    def _assembly(self) -> Assembly:
+        """The assembly on the DOFs, rigid-loader housings held at their equilibrium."""
+        assembly = Assembly(self._physical_dofs, self._elements(),
+                            self._coordinates(self.housing_names), speed_rad_s=self.speed_rad_s)
+        h = np.zeros(len(assembly.dof_names))
+        for name, position in self.equilibrium[1].items():
+            h[assembly.index[name]] = position
+        assembly.held = assembly.held_state(h)
+        return assembly
 
     @property
     def n_rotor_dof(self) -> int:
-        return self._transform.shape[1]
+        """Number of rotor coordinates (5 per node, or 4 per node + 1 for a rigid shaft)."""
+        n = self.rotor.n_nodes
+        return DOFS_PER_NODE * n if self.axial_shaft == "bar" else 4 * n + 1
 
     @property
     def n_dof(self) -> int:
@@ -212,8 +236,8 @@ class CoupledRotor:
 
     def node_dof(self, node: int, dof: str) -> int:
         """Index of one rotor node DOF ('u', 'v', 'theta_x', 'theta_y', 'w') in the state."""
-        row = DOFS_PER_NODE * int(node) + DOF_NAMES.index(dof)
-        cols = np.flatnonzero(self._transform[row])
+        T = self._structure.T
+        cols = np.flatnonzero(T[self._structure.index[node_dof_name(node, dof)]])
         return int(cols[0])
 
     def housing_dof(self, name: str) -> int:
@@ -233,56 +257,13 @@ class CoupledRotor:
     @cached_property
     def _physical_matrices(self):
         """(M, K, C, G) on the 5-DOF-per-node rotor (lateral blocks + bars)."""
-        r = self.rotor
-        n = r.n_nodes
-        N = DOFS_PER_NODE * n
-        lat = np.array([5 * i + k for i in range(n) for k in range(4)])
-        M, K, C, G = (np.zeros((N, N)) for _ in range(4))
-        M[np.ix_(lat, lat)] = r.mass_matrix
-        K[np.ix_(lat, lat)] = r.stiffness_matrix
-        C[np.ix_(lat, lat)] = r.damping_matrix
-        G[np.ix_(lat, lat)] = r.gyroscopic_matrix
-        mat = r.material
-        for i, e in enumerate(r.elements):
-            a_m = section_properties(e.outer_diameter_m, e.inner_diameter_m)[0]
-            a_k = section_properties(e.stiff_outer, e.stiff_inner)[0]
-            me, ke = bar_element_matrices(e.length_m, a_m, a_k, mat.young_Pa, mat.density_kg_m3)
-            idx = np.array([5 * i + 4, 5 * (i + 1) + 4])
-            M[np.ix_(idx, idx)] += me
-            K[np.ix_(idx, idx)] += ke
-        for d in r.disks:
-            M[5 * d.node + 4, 5 * d.node + 4] += d.mass_kg
-        return M, K, C, G
+        n = DOFS_PER_NODE * self.rotor.n_nodes
+        return tuple(A[:n, :n] for A in self._structure.physical_matrices)
 
-    @cached_property
+    @property
     def _linear(self):
-        """(M, K, C, G) on the DOFs (rotor through T, housings, springs and loader springs)."""
-        T = self._transform
-        nr, n = self.n_rotor_dof, self.n_dof
-        out = []
-        for A in self._physical_matrices:
-            B = np.zeros((n, n))
-            B[:nr, :nr] = T.T @ A @ T
-            out.append(B)
-        M, K, C, G = out
-        masses = {m.name: m.mass_kg for m in self.masses}
-        for h in self.housing_names:
-            j = self.housing_dof(h)
-            M[j, j] = masses[h]
-        for link in self.links:
-            if isinstance(link, SpringLink):
-                ends, pairs = (link.a, link.b), ((K, link.stiffness_N_m), (C, link.damping_N_s_m))
-            elif math.isfinite(link.stiffness_N_m):
-                ends, pairs = (link.node, link.reference), ((K, link.stiffness_N_m),)
-            else:
-                continue
-            idx = [self.housing_dof(e) if e in self.housing_names else None for e in ends]
-            for mat, value in pairs:
-                for i, si in zip(idx, (1, -1)):
-                    for j, sj in zip(idx, (1, -1)):
-                        if i is not None and j is not None:
-                            mat[i, j] += si * sj * value
-        return M, K, C, G
+        """(M, K, C, G) on the DOFs (rotor, housings, springs and loader springs)."""
+        return self._structure.matrices
 
     @property
     def mass_matrix(self) -> np.ndarray:
@@ -304,48 +285,19 @@ class CoupledRotor:
 
     @property
     def speed_rad_s(self) -> float:
-        return self.speed_rpm * 2.0 * math.pi / 60.0
+        """Ω [rad/s]."""
+        return rpm_to_rad_s(self.speed_rpm)
 
     # -- collars ---------------------------------------------------------------------------
-    def _collar_map(self, j: int, frozen_positions: dict) -> tuple[np.ndarray, np.ndarray]:
-        """(B_j (3, n_dof), offset (3,)): q_j = offset + B_j z."""
-        c = self.collars[j]
-        s = float(c.orientation)
-        B = np.zeros((3, self.n_dof))
-        B[0, self.node_dof(c.node, "w")] += s
-        B[1, self.node_dof(c.node, "theta_x")] += s
-        B[2, self.node_dof(c.node, "theta_y")] += s
-        x_ref = c.law.zero_force_position() if c.x_ref_m is None else float(c.x_ref_m)
-        offset = np.array([x_ref, 0.0, 0.0])
-        if c.pads in self.housing_names:
-            B[0, self.housing_dof(c.pads)] -= s
-        elif c.pads != GROUND:
-            offset[0] -= s * frozen_positions[c.pads]
-        return B, offset
-
-    def _collar_maps(self, frozen_positions: dict):
-        return [self._collar_map(j, frozen_positions) for j in range(len(self.collars))]
-
     @cached_property
     def collar_maps(self):
-        """Per collar (B_j, offset_j) at the static equilibrium (rigid loaders held there)."""
-        return self._collar_maps(self.equilibrium[1])
+        """Per collar (B_j, offset_j) at the static equilibrium (rigid loaders held there):
+        q_j = offset_j + B_j z."""
+        return self._assembly.collar_maps()
 
     def _film_forces(self, maps, laws, z, zd):
-        n, S = z.shape
-        f = np.zeros((n, S))
-        dfdz = np.zeros((n, n, S))
-        dfdv = np.zeros((n, n, S))
-        for (B, off), law in zip(maps, laws):
-            q = off[:, None] + B @ z
-            qd = B @ zd
-            Q, J, D = law.generalised_forces(q, qd)
-            idx = np.flatnonzero(np.any(B != 0, axis=0))
-            Bs = B[:, idx]
-            f[idx] -= Bs.T @ Q
-            dfdz[np.ix_(idx, idx)] -= np.einsum("ai,abs,bj->ijs", Bs, J, Bs)
-            dfdv[np.ix_(idx, idx)] -= np.einsum("ai,abs,bj->ijs", Bs, D, Bs)
-        return f, dfdz, dfdv
+        """−Σ B_jᵀQ_j and its Jacobians for collar maps (B_j, offset_j) (models/assembly.py)."""
+        return collar_film_forces(maps, laws, z, zd)
 
     @property
     def laws(self) -> tuple:
@@ -354,7 +306,11 @@ class CoupledRotor:
     # -- static equilibrium ------------------------------------------------------------------
     @cached_property
     def equilibrium(self):
-        """(z_eq on the DOFs, rigid-loader housing positions {name: m}) by Newton + homotopy."""
+        """(z_eq on the DOFs, rigid-loader housing positions {name: m}).
+
+        solvers.static.solve_static with the load homotopy on every DOF, every housing free
+        and every loader a constant force load_N; then the rigid-loader housings are held.
+        """
         return _static_equilibrium(self)
 
     @property
@@ -365,30 +321,29 @@ class CoupledRotor:
     def reference_position(self) -> np.ndarray:
         return self.equilibrium_state
 
+    def _thrust_vector(self, assembly: Assembly) -> np.ndarray:
+        """The thrusts on an assembly's coordinates [N] (on a rotor node's w or a housing)."""
+        p = np.zeros(len(assembly.dof_names))
+        for key, value in self.thrust_N.items():
+            p[assembly.index[node_dof_name(key, "w") if isinstance(key, int) else key]] += value
+        return assembly.T.T @ p
+
     @cached_property
     def static_force(self) -> np.ndarray:
-        """Thrusts and loader loads on the DOFs [N] (rigid loaders' loads are reactions)."""
-        f = np.zeros(self.n_dof)
-        for key, value in self.thrust_N.items():
-            f[self.node_dof(key, "w") if isinstance(key, int) else self.housing_dof(key)] += value
-        z_eq, _ = self.equilibrium
+        """Thrusts and loader loads on the DOFs [N] (rigid loaders' loads are reactions),
+        with each stiff loader's preload k·Δu_eq so that it delivers load_N at the
+        equilibrium."""
+        assembly = self._assembly
+        f = self._thrust_vector(assembly) + assembly.load_vector()
+        u = assembly.T @ self.equilibrium[0] + assembly.held.positions
         for link in self.links:
-            if isinstance(link, LoaderLink) and math.isfinite(link.stiffness_N_m):
-                for end, sign in ((link.node, 1.0), (link.reference, -1.0)):
-                    if end in self.housing_names:
-                        f[self.housing_dof(end)] += sign * link.load_N
-                # preload of a stiff loader: it delivers load_N at the equilibrium
-                if link.stiffness_N_m > 0:
-                    d = self._link_extension(link, z_eq)
-                    for end, sign in ((link.node, 1.0), (link.reference, -1.0)):
-                        if end in self.housing_names:
-                            f[self.housing_dof(end)] += sign * link.stiffness_N_m * d
+            if isinstance(link, LoaderLink) and 0 < link.stiffness_N_m < math.inf:
+                p = np.zeros(len(assembly.dof_names))
+                d = u[assembly.index[link.node]] - u[assembly.index[link.reference]]
+                p[assembly.index[link.node]] += link.stiffness_N_m * d
+                p[assembly.index[link.reference]] -= link.stiffness_N_m * d
+                f += assembly.T.T @ p
         return f
-
-    def _link_extension(self, link, z):
-        def pos(name):
-            return z[self.housing_dof(name)] if name in self.housing_names else 0.0
-        return pos(link.node) - pos(link.reference)
 
     @property
     def excitation(self) -> np.ndarray:
@@ -413,10 +368,7 @@ class CoupledRotor:
     def nonlinear_dofs(self) -> np.ndarray:
         """DOFs the collar films act on and depend on: each collar's w, θx, θy and the housing
         its pads sit on."""
-        cols = set()
-        for B, _ in self.collar_maps:
-            cols.update(np.flatnonzero(np.any(B != 0, axis=0)).tolist())
-        return np.array(sorted(cols), dtype=int)
+        return self._assembly.nonlinear_dofs
 
     @cached_property
     def force_scale_N(self) -> float:
@@ -432,13 +384,8 @@ class CoupledRotor:
         x = np.asarray(x, dtype=float)
         v = np.asarray(v, dtype=float)
         single = x.ndim == 1
-        z, zd = x.reshape(self.n_dof, -1), v.reshape(self.n_dof, -1)
-        _, K, C, G = self._linear
-        Cs = C + self.speed_rad_s * G
-        f, dfdz, dfdv = self._film_forces(self.collar_maps, self.laws, z, zd)
-        f += K @ z + Cs @ zd
-        dfdz += K[:, :, None]
-        dfdv += Cs[:, :, None]
+        f, dfdz, dfdv = self._assembly.internal_force(x.reshape(self.n_dof, -1),
+                                                      v.reshape(self.n_dof, -1))
         if single:
             return f[:, 0], dfdz[:, :, 0], dfdv[:, :, 0]
         return f, dfdz, dfdv
@@ -446,27 +393,21 @@ class CoupledRotor:
     def gaps(self, x):
         """Margins of every pad of every collar to its side table [m]."""
         x = np.asarray(x, dtype=float)
-        single = x.ndim == 1
-        z = x.reshape(self.n_dof, -1)
-        g = np.concatenate([law.margins(off[:, None] + B @ z)
-                            for (B, off), law in zip(self.collar_maps, self.laws)], axis=0)
-        return g[:, 0] if single else g
+        g = self._assembly.gaps(x.reshape(self.n_dof, -1))
+        return g[:, 0] if x.ndim == 1 else g
 
     def films(self, x):
         """Pivot films of every pad of every collar [m]."""
         x = np.asarray(x, dtype=float)
-        single = x.ndim == 1
-        z = x.reshape(self.n_dof, -1)
-        g = np.concatenate([law.films(off[:, None] + B @ z)
-                            for (B, off), law in zip(self.collar_maps, self.laws)], axis=0)
-        return g[:, 0] if single else g
+        g = self._assembly.film_thicknesses(x.reshape(self.n_dof, -1))
+        return g[:, 0] if x.ndim == 1 else g
 
     def linear_matrices(self, x=None, speed_rpm: float | None = None):
         """(M, K, C) linearised at x (default the equilibrium); C includes Ω·G."""
         x0 = self.equilibrium_state if x is None else np.asarray(x, dtype=float)
         _, k, c = self.internal_force(x0, np.zeros_like(x0))
         if speed_rpm is not None:
-            c = c + (speed_rpm - self.speed_rpm) * 2 * math.pi / 60 * self.gyroscopic_matrix
+            c = c + rpm_to_rad_s(speed_rpm - self.speed_rpm) * self.gyroscopic_matrix
         return self.mass_matrix, k, c
 
     def collar_pose(self, j: int, x) -> np.ndarray:
@@ -542,92 +483,34 @@ def unbalance_vectors(system: CoupledRotor, node: int, unbalance_kg_m: float,
         raise InputError("speed_rpm", speed_rpm, "must be finite and >= 0")
     if not 0 <= int(node) < system.rotor.n_nodes:
         raise InputError("node", node, f"outside the rotor (0..{system.rotor.n_nodes - 1})")
-    force = unbalance_kg_m * (speed * 2.0 * math.pi / 60.0) ** 2
+    force = unbalance_kg_m * rpm_to_rad_s(speed) ** 2
     f_sin, f_cos = np.zeros(system.n_dof), np.zeros(system.n_dof)
     f_cos[system.node_dof(node, "u")] = force
     f_sin[system.node_dof(node, "v")] = force
     return f_sin, f_cos
 
 
-def _static_equilibrium(system: CoupledRotor, max_iterations: int = 60):
-    """Newton on every DOF (rigid-loader housings included, as constant-force DOFs) with a load
-    homotopy λ: 0 → 1; then the rigid-loader housings are held."""
-    # An auxiliary system where every housing is a DOF and every loader a constant force
-    free = CoupledRotor(
-        rotor=system.rotor, collars=system.collars, masses=system.masses,
-        links=tuple(LoaderLink(l.name, l.node, l.load_N, 0.0, l.reference)
-                    if isinstance(l, LoaderLink) else l for l in system.links),
-        speed_rpm=system.speed_rpm, axial_shaft=system.axial_shaft, thrust_N=system.thrust_N)
-    n = free.n_dof
-    _, K, _, _ = free._linear
-    maps = free._collar_maps({})
-    laws = free.laws
-    loads = np.zeros(n)
-    for key, value in free.thrust_N.items():
-        loads[free.node_dof(key, "w") if isinstance(key, int) else free.housing_dof(key)] += value
-    for link in free.links:
-        if isinstance(link, LoaderLink):
-            for end, sign in ((link.node, 1.0), (link.reference, -1.0)):
-                if end in free.housing_names:
-                    loads[free.housing_dof(end)] += sign * link.load_N
+def _static_equilibrium(system: CoupledRotor):
+    """solvers.static.solve_static on every DOF (rigid-loader housings included, loaders as
+    constant forces) with the load homotopy; then the rigid-loader housings are held."""
+    every = [m.name for m in system.masses]
+    assembly = Assembly(system._physical_dofs, system._elements(loaders_as_forces=True),
+                        system._coordinates(every), speed_rad_s=system.speed_rad_s)
+    loads = system._thrust_vector(assembly) + assembly.load_vector()
     scale = max(float(np.max(np.abs(loads))), 1.0)
-    tol = system.static_tolerance_N * max(scale, 1e3)
-
-    def residual(z):
-        f, J, _ = free._film_forces(maps, laws, z[:, None], np.zeros((n, 1)))
-        return f[:, 0] + K @ z, J[:, :, 0] + K
-
-    def feasible(z):
-        try:
-            for (B, off), law in zip(maps, laws):
-                if np.any(law.margins((off + B @ z)[:, None]) <= 0):
-                    return False
-        except ThrustdynError:
-            return False
-        return True
-
-    def newton(z, lam):
-        r, J = residual(z)
-        r = r - lam * loads
-        norm = np.max(np.abs(r))
-        for it in range(max_iterations):
-            if norm <= tol:
-                return z, norm
-            step = np.linalg.solve(J, -r)
-            t = 1.0
-            while t > 1e-10:
-                trial = z + t * step
-                if feasible(trial):
-                    r_t, J_t = residual(trial)
-                    r_t = r_t - lam * loads
-                    n_t = np.max(np.abs(r_t))
-                    if n_t < norm or n_t <= tol:
-                        break
-                t *= 0.5
-            else:
-                return None, norm
-            z, r, J, norm = trial, r_t, J_t, n_t
-        return (z if norm <= tol else None), norm
-
-    z = np.zeros(n)
-    if not feasible(z):
+    statics = AssembledSystem(assembly, loads, force_scale_N=max(scale, 1e3))
+    n = statics.n_dof
+    if not np.all(statics.gaps(np.zeros(n)) > 0):
         raise InputError("collars.x_ref_m", None, "a pad is outside its table at z = 0")
-    lam, dlam, norm = 0.0, 1.0, 0.0
-    while lam < 1.0:
-        target = min(1.0, lam + dlam)
-        z_new, norm = newton(z, target)
-        if z_new is None:
-            dlam *= 0.25
-            if dlam < 1e-7:
-                raise FilmClosureError("static load", float(scale), float(lam * scale),
-                                       detail="the collar films cannot carry the static loads")
-            continue
-        z, lam = z_new, target
-        dlam = min(1.0, 2.0 * dlam)
-    frozen = {name: float(z[free.housing_dof(name)]) for name in system._frozen}
-    keep = [i for i in range(free.n_rotor_dof)] + [free.housing_dof(h) for h in
-                                                   system.housing_names]
-    z_eq = z[keep]
-    if not np.all(np.isfinite(z_eq)):
-        raise ConvergenceError("coupled static equilibrium", norm, tol, max_iterations)
-    return z_eq, frozen
+    try:
+        z = solve_static(statics, np.zeros(n), tol=system.static_tolerance_N,
+                         max_iter=STATIC_MAX_ITERATIONS, load_homotopy=True,
+                         closing_gap_m=math.inf).x
+    except FilmClosureError as error:
+        raise FilmClosureError("static load", scale, None,
+                               detail="the collar films cannot carry the static loads: "
+                               f"{error}") from None
+    n_rotor = system.n_rotor_dof
+    frozen = {name: float(z[n_rotor + every.index(name)]) for name in system._frozen}
+    keep = list(range(n_rotor)) + [n_rotor + every.index(h) for h in system.housing_names]
+    return z[keep], frozen

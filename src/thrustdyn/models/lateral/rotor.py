@@ -14,7 +14,32 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from thrustdyn.errors import InputError, input_error_from_validation
-from thrustdyn.models.lateral.beam import DOFS_PER_NODE, element_matrices
+from thrustdyn.models.assembly import (
+    Assembly, axial_bar, journal_support, rigid_disk, tilt_spring, timoshenko_beam,
+)
+from thrustdyn.models.lateral.beam import (
+    DOF_NAMES, DOFS_PER_NODE, element_matrices, section_properties,
+)
+
+AXIAL_DOF_NAMES = DOF_NAMES + ("w",)
+"""The five DOFs of a node of the coupled rotor: the lateral four and the axial w."""
+
+
+def node_dof_name(node: int, dof: str) -> str:
+    """Name of a rotor node's DOF in the assembly, e.g. ``"theta_x[3]"``.
+
+    Parameters
+    ----------
+    node : int
+        Node index.
+    dof : str
+        'u', 'v', 'theta_x', 'theta_y' or 'w'.
+
+    Returns
+    -------
+    str
+    """
+    return f"{dof}[{int(node)}]"
 
 
 class _Frozen(BaseModel):
@@ -372,63 +397,78 @@ class Rotor(_Frozen):
                      + sum(d.mass_kg for d in self.disks))
 
     # --- matrices ---------------------------------------------------------------------------
-    @cached_property
-    def _shaft_matrices(self):
-        n = self.n_dof
-        M, K, G = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))
+    def assembly_elements(self, *, axial: bool = False) -> tuple:
+        """The rotor as elements of the one assembly (models/assembly.py), on the DOFs named
+        by :func:`node_dof_name`: Timoshenko shaft elements, rigid disks, journal supports and
+        tilting springs (in this order).
+
+        Parameters
+        ----------
+        axial : bool
+            Also the axial DOF w of every node: two-node bar elements (consistent mass from
+            the mass diameters, EA from the stiffness diameters) and the disks' mass on w
+            (the coupled rotor, models/coupled/rotor.py).
+
+        Returns
+        -------
+        tuple of LinearElement
+        """
         mat = self.material
+        names = AXIAL_DOF_NAMES if axial else DOF_NAMES
+        elements = []
         for i, e in enumerate(self.elements):
             me, ke, ge = element_matrices(
                 e.length_m, e.outer_diameter_m, e.inner_diameter_m, e.stiff_outer, e.stiff_inner,
                 mat.young_Pa, mat.shear_Pa, mat.density_kg_m3, mat.poisson_ratio,
                 self.shear_deformation, self.rotary_inertia,
             )
-            s = slice(4 * i, 4 * i + 8)
-            M[s, s] += me
-            K[s, s] += ke
-            G[s, s] += ge
+            dofs = [node_dof_name(n, d) for n in (i, i + 1) for d in DOF_NAMES]
+            elements.append(timoshenko_beam(dofs, me, ke, ge, name=f"shaft element {i}"))
+        if axial:
+            for i, e in enumerate(self.elements):
+                a_m = section_properties(e.outer_diameter_m, e.inner_diameter_m)[0]
+                a_k = section_properties(e.stiff_outer, e.stiff_inner)[0]
+                elements.append(axial_bar(node_dof_name(i, "w"), node_dof_name(i + 1, "w"),
+                                          e.length_m, a_m, a_k, mat.young_Pa, mat.density_kg_m3,
+                                          name=f"axial bar {i}"))
         for d in self.disks:
-            j = 4 * d.node
-            M[j, j] += d.mass_kg
-            M[j + 1, j + 1] += d.mass_kg
-            M[j + 2, j + 2] += d.diametral_inertia_kg_m2
-            M[j + 3, j + 3] += d.diametral_inertia_kg_m2
-            # Id θ̈x + IpΩ θ̇y = Mx ;  Id θ̈y − IpΩ θ̇x = My
-            G[j + 2, j + 3] += d.polar_inertia_kg_m2
-            G[j + 3, j + 2] -= d.polar_inertia_kg_m2
-        return M, K, G
+            elements.append(rigid_disk([node_dof_name(d.node, n) for n in names], d.mass_kg,
+                                       d.diametral_inertia_kg_m2, d.polar_inertia_kg_m2, d.name))
+        for b in self.bearings:
+            elements.append(journal_support(
+                [node_dof_name(b.node, "u"), node_dof_name(b.node, "v")],
+                [[b.kxx_N_m, b.kxy_N_m], [b.kyx_N_m, b.kyy_N_m]],
+                [[b.cxx_Ns_m, b.cxy_Ns_m], [b.cyx_Ns_m, b.cyy_Ns_m]]))
+        for t in self.tilt_springs:
+            elements.append(tilt_spring([node_dof_name(t.node, "theta_x"),
+                                         node_dof_name(t.node, "theta_y")], t.stiffness_Nm_rad))
+        return tuple(elements)
+
+    @cached_property
+    def _matrices(self):
+        """(M, K, C, G) of the assembly of :meth:`assembly_elements` (4 DOFs per node)."""
+        dofs = [node_dof_name(i, d) for i in range(self.n_nodes) for d in DOF_NAMES]
+        return Assembly(dofs, self.assembly_elements()).matrices
 
     @property
     def mass_matrix(self) -> np.ndarray:
         """Global mass matrix M (shaft and disks) [kg, kg·m²]."""
-        return self._shaft_matrices[0]
+        return self._matrices[0]
 
     @property
     def gyroscopic_matrix(self) -> np.ndarray:
         """G per unit spin speed [kg·m²]: the term is Ω·G·q̇ (skew-symmetric)."""
-        return self._shaft_matrices[2]
+        return self._matrices[3]
 
-    @cached_property
+    @property
     def stiffness_matrix(self) -> np.ndarray:
         """Shaft + bearing supports + tilting springs [N/m, N·m/rad]."""
-        K = self._shaft_matrices[1].copy()
-        for b in self.bearings:
-            j = 4 * b.node
-            K[j:j + 2, j:j + 2] += [[b.kxx_N_m, b.kxy_N_m], [b.kyx_N_m, b.kyy_N_m]]
-        for t in self.tilt_springs:
-            j = 4 * t.node
-            K[j + 2, j + 2] += t.stiffness_Nm_rad
-            K[j + 3, j + 3] += t.stiffness_Nm_rad
-        return K
+        return self._matrices[1]
 
-    @cached_property
+    @property
     def damping_matrix(self) -> np.ndarray:
         """Bearing support damping [N·s/m]."""
-        C = np.zeros((self.n_dof, self.n_dof))
-        for b in self.bearings:
-            j = 4 * b.node
-            C[j:j + 2, j:j + 2] += [[b.cxx_Ns_m, b.cxy_Ns_m], [b.cyx_Ns_m, b.cyy_Ns_m]]
-        return C
+        return self._matrices[2]
 
     def node_at(self, z_m: float) -> int:
         """Index of the node nearest to an axial position.
