@@ -252,7 +252,7 @@ def test_chain_internal_force_and_gaps_equal_a_link_by_link_assembly():
     """The chain's one force assembly (DOF-level affine maps and incidence sums) = the
     link-by-link sums on the extended node vector (ground and loader-held nodes included), in
     the dynamics and in the load-controlled dynamics (held nodes moving)."""
-    from thrustdyn.models.axial.one_mass import law_domain
+    from thrustdyn.models.assembly import law_domain
 
     rng = np.random.default_rng(7)
     for chain in _rig_chains():
@@ -267,7 +267,7 @@ def test_chain_internal_force_and_gaps_equal_a_link_by_link_assembly():
         u[r] = x
         w = np.zeros_like(u)
         w[r] = v
-        fr, kr, cr = _link_by_link(chain, u, w, *chain._linear_matrices(loaders=True))
+        fr, kr, cr = _link_by_link(chain, u, w, *chain._assembly.physical_matrices[1:3])
         for got, ref in ((f, fr[r]), (kx, kr[np.ix_(r, r)]), (cv, cr[np.ix_(r, r)])):
             assert np.max(np.abs(got - ref)) <= 1e-12 * max(np.max(np.abs(ref)), 1.0)
         if chain.film_links:
@@ -286,7 +286,7 @@ def test_chain_internal_force_and_gaps_equal_a_link_by_link_assembly():
             u[held] = np.asarray(spline(load))[:, None]
             w[held] = (np.asarray(spline.derivative()(load)) * rate)[:, None]
             fl, kl, cl = chain.internal_force_at_load(x, v, load, rate)
-            fr, kr, cr = _link_by_link(chain, u, w, *chain._linear_matrices(loaders=True))
+            fr, kr, cr = _link_by_link(chain, u, w, *chain._assembly.physical_matrices[1:3])
             for got, ref in ((fl, fr[r]), (kl, kr[np.ix_(r, r)]), (cl, cr[np.ix_(r, r)])):
                 assert np.max(np.abs(got - ref)) <= 1e-12 * max(np.max(np.abs(ref)), 1.0)
         f1, k1, c1 = chain.internal_force(x[:, 0], v[:, 0])  # single-sample shapes kept

@@ -56,6 +56,7 @@ import numpy as np
 import scipy.linalg
 
 from thrustdyn.errors import InputError
+from thrustdyn.models.assembly import GROUND, Assembly, LinearElement, point_mass, spring
 from thrustdyn.units import rad_s_to_hz
 
 KINDS = ("collar axial", "pad axial", "pad pitch", "pad roll", "pad pitch-roll", "coupled",
@@ -209,6 +210,17 @@ class Dof:
     mass: float        # kg or kg·m²
 
 
+COLLAR_DOFS = ("collar.axial", "collar.tilt_x", "collar.tilt_y")
+"""The collar's DOF names in the assembly (held when not assembled)."""
+
+
+def _dof_name(dof: Dof) -> str:
+    """The assembly's name of a DOF: ``collar.axial``, ``direct[3].pitch``, ..."""
+    if dof.body == "collar":
+        return f"collar.{dof.coordinate}"
+    return f"{dof.side}[{dof.pad}].{dof.coordinate}"
+
+
 @dataclasses.dataclass(frozen=True, eq=False)
 class LinearSystem:
     """M·ü + C·u̇ + K·u = 0 of the collar and its pads, with the meaning of each DOF.
@@ -325,10 +337,13 @@ def assemble(pad_sets, rotor_mass_kg: float | None,
                 idx.append(len(dofs))
                 dofs.append(Dof("pad", ps.side, k, coordinate, float(inertia)))
             blocks.append((ps, k, idx))
-    n = len(dofs)
-    M = np.diag([d.mass for d in dofs])
-    K = np.zeros((n, n))
-    C = np.zeros((n, n))
+    # The collar and its pads as elements of the one assembly (models/assembly.py): a point
+    # mass (inertia) per DOF, per pad its film coefficients on (collar, pad) coordinates,
+    # its pivot spring and damper and its tilt dampers to ground; the collar's tilt restraint.
+    names = [_dof_name(d) for d in dofs]
+    collar_names = [COLLAR_DOFS[i] for i in range(3)]
+    physical = list(dict.fromkeys(collar_names + names))
+    elements = [point_mass(name, d.mass) for name, d in zip(names, dofs)]
     collar = 0 if rotor_mass_kg is not None else None
     if collar_tilt is not None:
         from thrustdyn.bearing.collar_law import pad_plane_map
@@ -345,18 +360,21 @@ def assemble(pad_sets, rotor_mass_kg: float | None,
             E = ps.sign * pad_plane_map(pivots[id(ps)][k], ps.pivot_radius_m)
             T = np.hstack([E, np.array([[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0],
                                         [0.0, 0.0, 1.0]])])[:, keep]
-        rows = [local[i] for i in keep]
-        K[np.ix_(rows, rows)] += T.T @ np.asarray(ps.K, float) @ T
-        C[np.ix_(rows, rows)] += T.T @ np.asarray(ps.C, float) @ T
+        rows = [names[local[i]] for i in keep]
+        elements.append(LinearElement(tuple(rows),
+                                      stiffness=T.T @ np.asarray(ps.K, float) @ T,
+                                      damping=T.T @ np.asarray(ps.C, float) @ T,
+                                      name=f"{ps.side} pad {k} film"))
         if w is not None:
-            K[w, w] += ps.pivot_stiffness_N_m
-            C[w, w] += ps.pivot_damping_N_s_m
-        C[a, a] += ps.tilt_damping_N_m_s_rad
-        C[b, b] += ps.tilt_damping_N_m_s_rad
+            elements.append(spring(names[w], GROUND, ps.pivot_stiffness_N_m,
+                                   ps.pivot_damping_N_s_m, f"{ps.side} pad {k} pivot"))
+        for tilt in (a, b):
+            elements.append(spring(names[tilt], GROUND, 0.0, ps.tilt_damping_N_m_s_rad))
     if collar_tilt is not None:
         for i in (1, 2):
-            K[i, i] += collar_tilt.stiffness_N_m_rad
-            C[i, i] += collar_tilt.damping_N_m_s_rad
+            elements.append(spring(names[i], GROUND, collar_tilt.stiffness_N_m_rad,
+                                   collar_tilt.damping_N_m_s_rad, "collar tilt restraint"))
+    M, K, C, _ = Assembly(physical, elements, coordinates=[(name,) for name in names]).matrices
     return LinearSystem(mass=M, damping=C, stiffness=K, dofs=tuple(dofs), pad_sets=tuple(pad_sets),
                         collar_tilt=collar_tilt)
 
