@@ -24,6 +24,7 @@ bearing #1 through the shaft into the others' direct pads); shaft mode, all −1
 from __future__ import annotations
 
 import bisect
+import math
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -482,6 +483,52 @@ class OneMassAxialModel:
     def _fixed_bearings(self):
         return tuple(InstalledBearing(b.law, b.name, int(self._s[i]), float(self._xref[i]))
                      for i, b in enumerate(self.bearings))
+
+    def as_chain(self, housing_mass_kg: float = 1.0, static_tolerance_N: float = 1e-12):
+        """The model as a preset of the axial chain (models/axial/chain.py): one shaft mass
+        and the bearing films; in loader mode with two bearings or more, bearing #1's pads on
+        a housing held by a rigid loader delivering F_stat, the others on ground; in shaft
+        mode, every bearing on ground and the thrust F_stat on the shaft.
+
+        The same orientations and reference positions, so the chain has the model's static
+        equilibrium, films and forces (to the tolerance of its static solver).
+
+        Parameters
+        ----------
+        housing_mass_kg : float
+            Mass of bearing #1's housing [kg] (held by the rigid loader: not a DOF, so it
+            does not enter the dynamics).
+        static_tolerance_N : float
+            The chain's relative static tolerance (AxialChain.static_tolerance_N; tight by
+            default, as the model's own equilibrium is found to round-off).
+
+        Returns
+        -------
+        AxialChain
+            Node names ``"shaft"`` and ``"housing-<bearing #1>"``; film links named after
+            the bearings (numbered ``-1``, ``-2``, ... when two share a name).
+        """
+        from thrustdyn.models.axial.chain import (
+            GROUND, AxialChain, FilmLink, LoaderLink, Mass,
+        )
+
+        loader = self.load_mode == "loader" and len(self.bearings) >= 2
+        names = [b.name for b in self.bearings]
+        if len(set(names)) < len(names):  # link names must be unique
+            names = [f"{name}-{i + 1}" for i, name in enumerate(names)]
+        masses = [Mass("shaft", self.mass_kg)]
+        links = []
+        for i, (name, b) in enumerate(zip(names, self.bearings)):
+            pads = GROUND
+            if loader and i == 0:
+                pads = f"housing-{name}"
+                masses.append(Mass(pads, housing_mass_kg))
+                links.append(LoaderLink("loader", pads, self.static_load_N, math.inf))
+            links.append(FilmLink(name, pads, "shaft", b.law, float(self._xref[i]),
+                                  int(self._s[i])))
+        thrust = {"shaft": self.static_load_N} if self.load_mode == "shaft" else {}
+        excitation = {"shaft": self.excitation_N} if self.excitation_N else {}
+        return AxialChain(tuple(masses), tuple(links), thrust, excitation, static_tolerance_N)
 
     # -- time-varying static load (LoadControlled protocol of solvers/system.py) ----------------
     def _newton_position(self, i, target_N, x_start):

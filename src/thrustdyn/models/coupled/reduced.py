@@ -27,7 +27,6 @@ axial direction) and its spectrum from a time response (sub-harmonics included).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -36,7 +35,9 @@ import scipy.linalg
 import xarray as xr
 
 from thrustdyn.errors import InputError
+from thrustdyn.models.assembly import collar_film_forces
 from thrustdyn.models.coupled.probe import AxialProbe, probe_row
+from thrustdyn.units import hz_to_rad_s, rad_s_to_hz
 
 
 @dataclass(frozen=True, eq=False)
@@ -105,13 +106,13 @@ class ReducedCoupledSystem:
         if self.n_modes is not None:
             keep = np.arange(min(int(self.n_modes), w2.size))
         else:
-            keep = np.flatnonzero(np.sqrt(np.clip(w2, 0, None)) / (2 * math.pi) <= self.cutoff_Hz)
+            keep = np.flatnonzero(rad_s_to_hz(np.sqrt(np.clip(w2, 0, None))) <= self.cutoff_Hz)
         phi = phi[:, keep]
         R = np.zeros((n, b.size + keep.size))
         R[b, np.arange(b.size)] = 1.0
         R[np.ix_(i, np.arange(b.size))] = psi
         R[np.ix_(i, b.size + np.arange(keep.size))] = phi
-        return R, np.sqrt(np.clip(w2[keep], 0, None)) / (2 * math.pi)
+        return R, rad_s_to_hz(np.sqrt(np.clip(w2[keep], 0, None)))
 
     @property
     def basis(self) -> np.ndarray:
@@ -196,7 +197,7 @@ class ReducedCoupledSystem:
         y, yd = x.reshape(self.n_dof, -1), v.reshape(self.n_dof, -1)
         _, K, C, G = self._matrices
         Cs = C + self.full.speed_rad_s * G
-        f, dfdy, dfdv = self.full._film_forces(self._maps, self.full.laws, y, yd)
+        f, dfdy, dfdv = collar_film_forces(self._maps, self.full.laws, y, yd)
         f += K @ y + Cs @ yd
         dfdy += K[:, :, None]
         dfdv += Cs[:, :, None]
@@ -355,7 +356,7 @@ def nonlinear_response(system: ReducedCoupledSystem, frequency_range_Hz, probe: 
     """
     from thrustdyn.solvers.continuation import frequency_response
 
-    lo, hi = (2 * math.pi * float(f) for f in frequency_range_Hz)
+    lo, hi = (hz_to_rad_s(float(f)) for f in frequency_range_Hz)
     P = system.probe_row(probe)
     response_dof = int(np.argmax(np.abs(P)))
     fr = frequency_response(system, (lo, hi), harmonics=harmonics, stability=stability,

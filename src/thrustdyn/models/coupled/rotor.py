@@ -40,8 +40,7 @@ import numpy as np
 
 from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.models.assembly import (  # noqa: F401  (bar_element_matrices re-exported)
-    AssembledSystem, Assembly, CollarFilm, Loader, bar_element_matrices, collar_film_forces,
-    point_mass, spring,
+    AssembledSystem, Assembly, CollarFilm, Loader, bar_element_matrices, point_mass, spring,
 )
 from thrustdyn.models.axial.chain import GROUND, LoaderLink, Mass, SpringLink
 from thrustdyn.models.lateral.rotor import AXIAL_DOF_NAMES, Rotor, node_dof_name
@@ -294,10 +293,6 @@ class CoupledRotor:
         """Per collar (B_j, offset_j) at the static equilibrium (rigid loaders held there):
         q_j = offset_j + B_j z."""
         return self._assembly.collar_maps()
-
-    def _film_forces(self, maps, laws, z, zd):
-        """−Σ B_jᵀQ_j and its Jacobians for collar maps (B_j, offset_j) (models/assembly.py)."""
-        return collar_film_forces(maps, laws, z, zd)
 
     @property
     def laws(self) -> tuple:
