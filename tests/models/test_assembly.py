@@ -271,3 +271,24 @@ def test_loader_loads_and_springs():
                                 Loader("a", "b", 50.0, 1e4, "l1"), Loader("b", GROUND, -20.0)])
     np.testing.assert_allclose(asm.load_vector(), [50.0, -70.0])
     np.testing.assert_allclose(asm.matrices[1], [[1e4, -1e4], [-1e4, 1e4]])
+
+
+def test_hertz_pivot_tangent_is_the_pad_stability_pivot_stiffness():
+    """HertzPivot: W = (4/3)E*√R δ^(3/2); its exact tangent at the deflection carrying W is
+    bearing/pivot.py's (6·W·R·E*²)^(1/3), and an open contact carries nothing."""
+    from thrustdyn.bearing.pivot import HertzPivot as PivotSpec
+    from thrustdyn.models.assembly import HertzPivot
+
+    spec = PivotSpec(radius_mm=40.0)
+    W = 3.5e3
+    delta = float(spec.deflection_m(W))
+    element = HertzPivot("pad", GROUND, 40e-3, spec.contact_modulus_Pa, preload_deflection_m=delta)
+    asm = Assembly(["pad"], [point_mass("pad", 0.4), element])
+    f, k, _ = asm.internal_force(np.array([[0.0, -2 * delta]]), np.zeros((1, 2)))
+    assert f[0, 0] == pytest.approx(W, rel=1e-12)
+    assert k[0, 0, 0] == pytest.approx(float(spec.stiffness_N_m(W)), rel=1e-12)
+    assert f[0, 1] == 0.0 and k[0, 0, 1] == 0.0
+    system = AssembledSystem(asm, np.zeros(1))
+    jx, _ = _fd_jacobians(system, np.array([0.1 * delta]), np.zeros(1), h=1e-4 * delta)
+    assert system.internal_force(np.array([0.1 * delta]), np.zeros(1))[1][0, 0] == pytest.approx(
+        jx[0, 0], rel=1e-7)

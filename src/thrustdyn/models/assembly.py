@@ -23,7 +23,8 @@ Elements
 Linear (constant matrices, :class:`LinearElement`): :func:`point_mass`, :func:`spring`
 (spring and dashpot, also a loader's stiffness), :func:`axial_bar`, :func:`timoshenko_beam`,
 :func:`rigid_disk`, :func:`journal_support`, :func:`tilt_spring`.
-Nonlinear: :class:`CubicSpring`, :class:`AxialFilm` (a double-sided bearing on a 1-DOF law
+Nonlinear: :class:`CubicSpring`, :class:`HertzPivot` (a pivot's point contact),
+:class:`AxialFilm` (a double-sided bearing on a 1-DOF law
 F(x), C(x): bearing/force_law.py), :class:`CollarFilm` (a collar on a 3-DOF law Q(q, q'):
 bearing/collar_law.py).
 Loads: :class:`Loader` (a force on a DOF reacting on another, with its stiffness as a spring).
@@ -323,6 +324,47 @@ class CubicSpring:
     b: str
     cubic_stiffness_N_m3: float
 
+    def law(self, d):
+        """Force g(d) = k3·d³ [N] and stiffness dg/dd = 3·k3·d² [N/m] at extensions d [m]."""
+        k3 = float(self.cubic_stiffness_N_m3)
+        return k3 * d**3, 3.0 * k3 * d**2
+
+
+@dataclass(frozen=True)
+class HertzPivot:
+    """A spherical pivot of radius R pressed on a flat seat: Hertz point contact between DOFs
+    a (the pad) and b (the seat), W = (4/3)·E*·√R·δ^(3/2) for a compression δ > 0, no force
+    once the contact opens (Johnson, *Contact Mechanics*, 1985, §4.2).
+
+    The compression is δ = δ0 + (u_a − u_b): moving a towards +u presses it on b; the contact
+    pushes a back with W and b forward. Its tangent stiffness dW/dδ = (6·W·R·E*²)^(1/3) is
+    the linear pivot of the pad-stability model (bearing/pivot.py, ``HertzPivot``).
+
+    Attributes
+    ----------
+    a, b : str
+        The pad's and the seat's DOFs.
+    radius_m : float
+        R [m].
+    contact_modulus_Pa : float
+        E* = 1/[(1 − ν1²)/E1 + (1 − ν2²)/E2] [Pa].
+    preload_deflection_m : float
+        δ0, the compression at u_a = u_b [m].
+    """
+
+    a: str
+    b: str
+    radius_m: float
+    contact_modulus_Pa: float
+    preload_deflection_m: float = 0.0
+
+    def law(self, d):
+        """Contact force W(δ0 + d) [N] and dW/dd [N/m] at extensions d = u_a − u_b [m]."""
+        delta = np.maximum(self.preload_deflection_m + d, 0.0)
+        c = 4.0 / 3.0 * self.contact_modulus_Pa * math.sqrt(self.radius_m)
+        root = np.sqrt(delta)
+        return c * delta * root, 1.5 * c * root
+
 
 @dataclass(frozen=True)
 class AxialFilm:
@@ -412,10 +454,10 @@ def collar_film_forces(maps, laws, z, zd, out=None, rates=None):
         out = (np.zeros((n, S)), np.zeros((n, n, S)), np.zeros((n, n, S)))
     f, dfdz, dfdv = out
     for j, ((B, off), law) in enumerate(zip(maps, laws)):
-        q = off[:, None] + B @ z
+        q = _columns(off) + B @ z
         qd = B @ zd
         if rates is not None:
-            qd = qd + rates[j][:, None]
+            qd = qd + _columns(rates[j])
         Q, J, D = law.generalised_forces(q, qd)
         idx = np.flatnonzero(np.any(B != 0, axis=0))
         Bs = B[:, idx]
@@ -452,6 +494,11 @@ class HeldState(NamedTuple):
     collar_rates: tuple | None
 
 
+def _columns(a: np.ndarray) -> np.ndarray:
+    """A held contribution as columns: (k,) -> (k, 1); (k, N), one per sample, as it is."""
+    return a[:, None] if a.ndim == 1 else a
+
+
 def _scatter(index: dict, elements, attr: str, n: int) -> np.ndarray:
     out = np.zeros((n, n))
     for e in elements:
@@ -471,7 +518,7 @@ class Assembly:
     dofs : sequence of str
         The physical DOFs (``GROUND`` is appended as the last one).
     elements : sequence
-        LinearElement, Loader, CubicSpring, AxialFilm and CollarFilm elements.
+        LinearElement, Loader, CubicSpring, HertzPivot, AxialFilm and CollarFilm elements.
     coordinates : sequence of sequence of str, optional
         The free coordinates, each the physical DOFs it moves together (default: one per
         physical DOF other than ground). Physical DOFs in none are held.
@@ -502,7 +549,7 @@ class Assembly:
         self.loaders = tuple(e for e in elements if isinstance(e, Loader))
         self.films = tuple(e for e in elements if isinstance(e, AxialFilm))
         self.collars = tuple(e for e in elements if isinstance(e, CollarFilm))
-        self.cubic = tuple(e for e in elements if isinstance(e, CubicSpring))
+        self.cubic = tuple(e for e in elements if isinstance(e, (CubicSpring, HertzPivot)))
         self._build_films()
         self.held = self.held_state(np.zeros(len(names)))
 
@@ -524,6 +571,13 @@ class Assembly:
         """(M, K, C, G) = Tᵀ(M_p, K_p, C_p, G_p)T on the free coordinates."""
         T = self.T
         return tuple(T.T @ A @ T for A in self.physical_matrices)
+
+    @cached_property
+    def _has_linear(self) -> bool:
+        """Whether any constant stiffness, damping or gyroscopic term acts on the free
+        coordinates or couples them to the held DOFs."""
+        return bool(any(A.any() for A in self.matrices[1:]) or any(
+            A.any() for A in self._held_coupling))
 
     @cached_property
     def _held_coupling(self):
@@ -560,28 +614,33 @@ class Assembly:
         Parameters
         ----------
         positions : numpy.ndarray
-            h on every physical DOF [m] (only the held rows are read).
+            h on every physical DOF [m], (n_p,) or (n_p, N) for one held state per sample
+            (only the held rows are read).
         rates : numpy.ndarray, optional
-            h' [m/s] (default at rest).
+            h' [m/s] (default at rest), of the shape of positions.
 
         Returns
         -------
         HeldState
         """
-        h = np.zeros(len(self.dof_names))
+        positions = np.asarray(positions, dtype=float)
+        samples = positions.shape[1:]  # () or (N,): one held state per sample
+        h = np.zeros((len(self.dof_names),) + samples)
         rows = self.held_rows
-        h[rows] = np.asarray(positions, dtype=float)[rows]
+        h[rows] = positions[rows]
         k_h, c_h = self._held_coupling
         force = k_h @ h[rows]
         film_rates = collar_rates = None
         if rates is not None:
-            hd = np.zeros(len(self.dof_names))
-            hd[rows] = np.asarray(rates, dtype=float)[rows]
+            hd = np.zeros_like(h)
+            hd[rows] = np.broadcast_to(np.asarray(rates, dtype=float), h.shape)[rows]
             force = force + c_h @ hd[rows]
             film_rates = self._film_held @ hd
             collar_rates = tuple(Bp @ hd for Bp in self._collar_held)
-        offsets = self._film_ref + self._s * (self._film_held @ h)
-        collar_offsets = tuple(off + Bp @ h for off, Bp in zip(self._collar_ref, self._collar_held))
+        shape = (-1,) + (1,) * len(samples)
+        offsets = self._film_ref.reshape(shape) + self._s.reshape(shape) * (self._film_held @ h)
+        collar_offsets = tuple(off.reshape(shape) + Bp @ h
+                               for off, Bp in zip(self._collar_ref, self._collar_held))
         return HeldState(force, offsets, film_rates, h, collar_offsets, collar_rates)
 
     def _build_films(self):
@@ -620,7 +679,7 @@ class Assembly:
         self._collar_held = tuple(held_maps)
         self._collar_ref = tuple(refs)
         self._cubic = tuple(((self.T[self.index[c.a]] - self.T[self.index[c.b]]),
-                             self.index[c.a], self.index[c.b], float(c.cubic_stiffness_N_m3))
+                             self.index[c.a], self.index[c.b], c.law)
                             for c in self.cubic)
 
     def collar_maps(self, held: HeldState | None = None) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -650,31 +709,32 @@ class Assembly:
         """
         held = self.held if held is None else held
         n, n_samples = z.shape
-        if linear:
-            _, K, C, G = self.matrices
-            Cs = C + self.speed_rad_s * G if self.speed_rad_s else C
-            f = K @ z + Cs @ zd + held.force[:, None]
+        _, K, C, G = self.matrices
+        Cs = C + self.speed_rad_s * G if self.speed_rad_s else C
+        if linear and self._has_linear:
+            f = K @ z + Cs @ zd + _columns(held.force)
         else:
             K = Cs = np.zeros((n, n))
             f = np.zeros((n, n_samples))
         if self._laws:
             d = self.d
-            xf = self.sd @ z + held.film_offsets[:, None]
+            xf = self.sd @ z + _columns(held.film_offsets)
             w = d @ zd
             if held.film_rates is not None:
-                w = w + held.film_rates[:, None]
-            g = np.empty_like(xf)
+                w = w + _columns(held.film_rates)
+            F, dF, C_f, dC = self._film_laws(xf)
+            s = self._s[:, None]
+            g = -s * F + C_f * w
             kc = np.empty((len(self._laws), 2 * n_samples))  # [∂g/∂u_collar | C] per film
-            for j, (law, s) in enumerate(self._laws):
-                force, dforce = law.force(xf[j])
-                c, dc = law.damping(xf[j])
-                g[j] = -s * force + c * w[j]
-                kc[j, :n_samples] = -dforce + s * dc * w[j]
-                kc[j, n_samples:] = c
+            kc[:, :n_samples] = -dF + s * dC * w
+            kc[:, n_samples:] = C_f
             f += d.T @ g
             jac = self._ddt @ kc  # (n², 2N): Σ_j d_j·d_jᵀ·[∂g_j/∂u_collar | C_j]
-            dfdz = (jac[:, :n_samples] + K.reshape(-1, 1)).reshape(n, n, n_samples)
-            dfdv = (jac[:, n_samples:] + Cs.reshape(-1, 1)).reshape(n, n, n_samples)
+            if self._has_linear:
+                jac[:, :n_samples] += K.reshape(-1, 1)
+                jac[:, n_samples:] += Cs.reshape(-1, 1)
+            dfdz = jac[:, :n_samples].reshape(n, n, n_samples)
+            dfdv = jac[:, n_samples:].reshape(n, n, n_samples)
         else:
             dfdz = np.empty((n, n, n_samples))
             dfdz[:] = K[:, :, None]
@@ -685,14 +745,47 @@ class Assembly:
             collar_film_forces(maps, [c.law for c in self.collars], z, zd, (f, dfdz, dfdv),
                                held.collar_rates)
         h = held.positions
-        for t, ra, rb, k3 in self._cubic:
-            dd = t @ z + (h[ra] - h[rb])
-            gc, k_e = k3 * dd**3, 3.0 * k3 * dd**2
+        for t, ra, rb, law in self._cubic:  # two-DOF nonlinear springs g(u_a − u_b)
+            gc, k_e = law(t @ z + (h[ra] - h[rb]))
             idx = np.flatnonzero(t)
             ts = t[idx]
             f[idx] += ts[:, None] * gc[None, :]
             dfdz[np.ix_(idx, idx)] += (ts[:, None] * ts[None, :])[:, :, None] * k_e[None, None, :]
         return f, dfdz, dfdv
+
+    @cached_property
+    def _film_bank(self):
+        """Every 1-DOF film's side interpolants in one LogLogBank (rows W_dir, W_rev, C_dir,
+        C_rev per film), or None unless every law is a tabulated BearingCurves."""
+        if not self.films or not all(hasattr(f.law, "film_curves") for f in self.films):
+            return None
+        from thrustdyn.bearing.interpolation import LogLogBank
+
+        cl = np.array([float(f.law.clearance_m) for f in self.films])[:, None]
+        return LogLogBank([c for f in self.films for c in f.law.film_curves]), cl
+
+    def _film_laws(self, xf):
+        """F, dF/dx, C, dC/dx of every 1-DOF film at positions xf (n_films, N).
+
+        Tabulated laws are evaluated together (the LogLogBank gives exactly what each law's
+        ``force`` and ``damping`` give, F = W_dir(x) − W_rev(cl − x), C = C_dir + C_rev);
+        a position outside a table takes the per-law path, which raises.
+        """
+        if self._film_bank is not None:
+            bank, cl = self._film_bank
+            lo, hi = self._domains[:, 0:1], self._domains[:, 1:2]
+            slack = 1e-12 * cl
+            if (xf >= lo - slack).all() and (xf <= hi + slack).all():
+                X = np.minimum(np.maximum(xf, lo), hi)
+                S = np.empty((4 * len(self.films), X.shape[1]))
+                S[0::4], S[1::4], S[2::4], S[3::4] = X, cl - X, X, cl - X
+                y, dy = bank(S)
+                return y[0::4] - y[1::4], dy[0::4] + dy[1::4], y[2::4] + y[3::4], dy[2::4] - dy[3::4]
+        out = np.empty((4,) + xf.shape)
+        for j, (law, _) in enumerate(self._laws):
+            out[0, j], out[1, j] = law.force(xf[j])
+            out[2, j], out[3, j] = law.damping(xf[j])
+        return out[0], out[1], out[2], out[3]
 
     @cached_property
     def nonlinear_dofs(self) -> np.ndarray:

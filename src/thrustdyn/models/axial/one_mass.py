@@ -34,7 +34,7 @@ from scipy.optimize import brentq
 
 from thrustdyn.bearing.force_law import AxialForceLaw
 from thrustdyn.errors import FilmClosureError, InputError
-from thrustdyn.models.assembly import law_domain
+from thrustdyn.models.assembly import Assembly, AxialFilm, law_domain, point_mass
 
 LOAD_MODES = ("loader", "shaft")
 
@@ -289,66 +289,47 @@ class OneMassAxialModel:
             (-1,) + (1,) * u.ndim) * (u[None] - np.reshape(h, (-1,) + (1,) * u.ndim))
 
     @cached_property
-    def _bank(self):
-        """All bearings' side interpolants in one LogLogBank (rows W_dir, W_rev, C_dir, C_rev
-        per bearing), or None when a law is not a tabulated BearingCurves."""
-        from thrustdyn.bearing.interpolation import LogLogBank
+    def _assembly(self) -> Assembly:
+        """The model in the one assembly (models/assembly.py), the elements of its chain
+        preset (:meth:`as_chain`): the shaft mass and each bearing's film between the shaft
+        and that bearing's housing, a held DOF at h_i (the loader's offset, else at rest)."""
+        housings = [f"housing {i}" for i in range(len(self.bearings))]
+        elements = [point_mass("shaft", self.mass_kg)]
+        elements += [AxialFilm(h, "shaft", b.law, float(self._xref[i]), int(self._s[i]), b.name)
+                     for i, (h, b) in enumerate(zip(housings, self.bearings))]
+        return Assembly(["shaft"] + housings, elements, coordinates=[("shaft",)])
 
-        if not all(hasattr(b.law, "film_curves") for b in self.bearings):
-            return None
-        curves = [c for b in self.bearings for c in b.law.film_curves]
-        lo, hi = self._dom[:, 0:1], self._dom[:, 1:2]
-        cl = np.array([float(b.law.clearance_m) for b in self.bearings])[:, None]
-        return LogLogBank(curves), cl, lo, hi
+    def _held(self, h, h_rate):
+        """The assembly's held state with the housings at h, moving at h_rate ((n_b,), or
+        (n_b, N) one per sample)."""
+        n_p = len(self._assembly.dof_names)
+        positions = np.zeros((n_p,) + np.shape(h)[1:])
+        positions[1:-1] = h
+        rates = np.zeros((n_p,) + np.shape(h)[1:])
+        rates[1:-1] = np.reshape(h_rate, np.shape(h_rate) + (1,) * (np.ndim(h) - np.ndim(h_rate)))
+        return self._assembly.held_state(positions, rates)
 
-    def _forces_bank(self, X, ud, h_rate):
-        """_forces for tabulated laws: every side curve in one vectorised pass (no per-law
-        calls); None if a position leaves a law's table (the generic path raises)."""
-        bank, cl, lo, hi = self._bank
-        nb = len(self.bearings)
-        slack = 1e-12 * cl
-        if not ((X >= lo - slack).all() and (X <= hi + slack).all()):
-            return None
-        X = np.minimum(np.maximum(X, lo), hi)
-        S = np.empty((4 * nb, X.shape[1]))
-        S[0::4], S[1::4], S[2::4], S[3::4] = X, cl - X, X, cl - X
-        y, dy = bank(S)
-        F, dF = y[0::4] - y[1::4], dy[0::4] + dy[1::4]
-        C, dC = y[2::4] + y[3::4], dy[2::4] - dy[3::4]
-        s = self._s[:, None]
-        xd = s * (ud[None] - (h_rate if h_rate.ndim == 2 else h_rate[:, None]))
-        f = (-s * (F - C * xd)).sum(axis=0)
-        dfdx = (dC * xd - dF).sum(axis=0)
-        dfdv = C.sum(axis=0)
-        return f[None], dfdx[None, None], dfdv[None, None]
+    @cached_property
+    def _held_rest(self):
+        return self._held(self._h, np.zeros(len(self.bearings)))
 
     def _forces(self, x, v, h, h_rate):
+        """f, ∂f/∂u, ∂f/∂u' at shaft states x, v (1, ...) with the housings at h, moving at
+        h_rate ((n_b,), or (n_b, N) one per sample)."""
+        return self._forces_held(x, v, self._held(h, h_rate))
+
+    def _forces_held(self, x, v, held):
+        """f, ∂f/∂u, ∂f/∂u' (protocol shapes, of the shape of x[0]) at a held state."""
         u, ud = x[0], v[0]
-        if u.ndim == 1:  # the solvers' (1, N) samples: the same x_i without the generic reshapes
-            X = self._xref[:, None] + self._s[:, None] * (u[None] - (h if h.ndim == 2 else h[:, None]))
-            if self._bank is not None:
-                out = self._forces_bank(X, ud, h_rate)
-                if out is not None:
-                    return out
-        else:
-            X = self.collar_positions(u, h)
-        f = np.zeros_like(u)
-        dfdx = np.zeros_like(u)
-        dfdv = np.zeros_like(u)
-        for i, b in enumerate(self.bearings):
-            s = self._s[i]
-            xd = s * (ud - h_rate[i])
-            F, dF = b.law.force(X[i])
-            C, dC = b.law.damping(X[i])
-            f += -s * (F - C * xd)
-            dfdx += -dF + dC * xd
-            dfdv += C
-        return f[None], dfdx[None, None], dfdv[None, None]
+        shape = np.shape(u)
+        f, dfdx, dfdv = self._assembly.internal_force(np.reshape(u, (1, -1)),
+                                                      np.reshape(ud, (1, -1)), held)
+        return (f.reshape((1,) + shape), dfdx.reshape((1, 1) + shape),
+                dfdv.reshape((1, 1) + shape))
 
     def internal_force(self, x, v):
         """f = −Σ s_i·[F_i(x_i) − C_i(x_i)·x_i'] and its Jacobians (protocol shapes)."""
-        return self._forces(np.asarray(x, float), np.asarray(v, float), self._h,
-                            np.zeros(len(self.bearings)))
+        return self._forces_held(np.asarray(x, float), np.asarray(v, float), self._held_rest)
 
     def gaps(self, x) -> np.ndarray:
         """Margins to the edge of each law's positions [m]: 2 per bearing (films if analytic).
@@ -735,6 +716,7 @@ class OneMassAtLoad:
         self.reference_position = model.reference_position
         self._rate = housing_rate_m_s if np.ndim(load_N) else housing_rate_m_s[:, 0]
         self._offset = model._gap_offset(housing_m)
+        self._held_state = model._held(housing_m, self._rate)
         self._slope = model._gap_map[0]
 
     def samples(self, columns) -> "OneMassAtLoad":
@@ -757,6 +739,7 @@ class OneMassAtLoad:
         view.housing_m, view._rate = self.housing_m[:, columns], self._rate[:, columns]
         view.housing_rate_m_s = view._rate
         view._offset = self._offset[:, columns]
+        view._held_state = self.model._held(view.housing_m, view._rate)
         view.static_force = self.static_force[:, columns]
         return view
 
@@ -773,8 +756,8 @@ class OneMassAtLoad:
         tuple of numpy.ndarray
             f (1, N) [N], df/dx (1, 1, N) [N/m], df/dv (1, 1, N) [N·s/m].
         """
-        return self.model._forces(np.asarray(x, float), np.asarray(v, float), self.housing_m,
-                                  self._rate)
+        return self.model._forces_held(np.asarray(x, float), np.asarray(v, float),
+                                       self._held_state)
 
     def gaps(self, x) -> np.ndarray:
         """Margins to the edge of each law's positions [m], (2·n_b, N), at the held load.
