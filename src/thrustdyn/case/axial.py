@@ -25,7 +25,7 @@ from thrustdyn.models.axial import (
     GROUND, AxialChain, FilmLink, InstalledBearing, LoaderLink, Mass, OneMassAxialModel,
     SpringLink,
 )
-from thrustdyn.models.axial.one_mass import position_for_force
+from thrustdyn.models.axial.one_mass import one_mass_chain_preset, position_for_force
 from thrustdyn.units import kn_to_n, um_to_m
 
 
@@ -180,7 +180,8 @@ def build_chain(
 def one_mass_chain(laws: Mapping[str, AxialForceLaw], *, shaft_mass_kg: float,
                    static_load_N: float = 0.0, load_mode: str = "loader",
                    excitation_N: float = 0.0) -> AxialChain:
-    """The paper's one-mass model as a chain: bearings on ground, bearing #1 on a rigid loader.
+    """The paper's one-mass model as a chain: bearings on ground, bearing #1 on a rigid loader
+    (models.axial.one_mass.one_mass_chain_preset).
 
     Parameters
     ----------
@@ -199,19 +200,13 @@ def one_mass_chain(laws: Mapping[str, AxialForceLaw], *, shaft_mass_kg: float,
     -------
     AxialChain
     """
-    names = list(laws)
-    links: list = []
-    masses: list = []
-    for i, name in enumerate(names):
-        if load_mode == "loader" and i == 0 and len(names) > 1:
-            masses.append(ChainMassSpec(name=f"housing-{name}", mass_kg=1.0))
-            links += [FilmLinkSpec(bearing=name, pads=f"housing-{name}"),
-                      LoaderLinkSpec(node=f"housing-{name}", stiffness_N_m=math.inf)]
-        else:
-            links.append(FilmLinkSpec(bearing=name))
-    spec = ChainSpec(masses=masses, links=links)
-    return build_chain(spec, laws, shaft_mass_kg=shaft_mass_kg, static_load_N=static_load_N,
-                       load_mode=load_mode, excitation_N=excitation_N, bearing_names=names)
+    if load_mode not in ("loader", "shaft"):
+        raise InputError("rotor.static_load_mode", load_mode, "must be 'loader' or 'shaft'")
+    if load_mode == "loader" and static_load_N != 0 and len(laws) < 2:
+        raise InputError("rotor.static_load_mode", load_mode,
+                         "the chain has no loader link to apply the static load")
+    bearings = [InstalledBearing(law, name) for name, law in laws.items()]
+    return one_mass_chain_preset(shaft_mass_kg, bearings, static_load_N, load_mode, excitation_N)
 
 
 @dataclass(frozen=True)

@@ -466,19 +466,14 @@ class OneMassAxialModel:
                      for i, b in enumerate(self.bearings))
 
     def as_chain(self, housing_mass_kg: float = 1.0, static_tolerance_N: float = 1e-12):
-        """The model as a preset of the axial chain (models/axial/chain.py): one shaft mass
-        and the bearing films; in loader mode with two bearings or more, bearing #1's pads on
-        a housing held by a rigid loader delivering F_stat, the others on ground; in shaft
-        mode, every bearing on ground and the thrust F_stat on the shaft.
-
-        The same orientations and reference positions, so the chain has the model's static
-        equilibrium, films and forces (to the tolerance of its static solver).
+        """The model as a preset of the axial chain: :func:`one_mass_chain_preset` with the
+        model's bearings, orientations and reference positions, so the chain has the model's
+        static equilibrium, films and forces (to the tolerance of its static solver).
 
         Parameters
         ----------
         housing_mass_kg : float
-            Mass of bearing #1's housing [kg] (held by the rigid loader: not a DOF, so it
-            does not enter the dynamics).
+            Mass of bearing #1's housing [kg] (held by the rigid loader: not a DOF).
         static_tolerance_N : float
             The chain's relative static tolerance (AxialChain.static_tolerance_N; tight by
             default, as the model's own equilibrium is found to round-off).
@@ -486,30 +481,11 @@ class OneMassAxialModel:
         Returns
         -------
         AxialChain
-            Node names ``"shaft"`` and ``"housing-<bearing #1>"``; film links named after
-            the bearings (numbered ``-1``, ``-2``, ... when two share a name).
         """
-        from thrustdyn.models.axial.chain import (
-            GROUND, AxialChain, FilmLink, LoaderLink, Mass,
-        )
-
-        loader = self.load_mode == "loader" and len(self.bearings) >= 2
-        names = [b.name for b in self.bearings]
-        if len(set(names)) < len(names):  # link names must be unique
-            names = [f"{name}-{i + 1}" for i, name in enumerate(names)]
-        masses = [Mass("shaft", self.mass_kg)]
-        links = []
-        for i, (name, b) in enumerate(zip(names, self.bearings)):
-            pads = GROUND
-            if loader and i == 0:
-                pads = f"housing-{name}"
-                masses.append(Mass(pads, housing_mass_kg))
-                links.append(LoaderLink("loader", pads, self.static_load_N, math.inf))
-            links.append(FilmLink(name, pads, "shaft", b.law, float(self._xref[i]),
-                                  int(self._s[i])))
-        thrust = {"shaft": self.static_load_N} if self.load_mode == "shaft" else {}
-        excitation = {"shaft": self.excitation_N} if self.excitation_N else {}
-        return AxialChain(tuple(masses), tuple(links), thrust, excitation, static_tolerance_N)
+        return one_mass_chain_preset(self.mass_kg, self._fixed_bearings(), self.static_load_N,
+                                     self.load_mode, self.excitation_N,
+                                     housing_mass_kg=housing_mass_kg,
+                                     static_tolerance_N=static_tolerance_N)
 
     # -- time-varying static load (LoadControlled protocol of solvers/system.py) ----------------
     def _newton_position(self, i, target_N, x_start):
@@ -682,6 +658,68 @@ class OneMassAxialModel:
                    "natural_frequency_Hz": lin.natural_frequency_Hz,
                    "damping_ratio": lin.damping_ratio, "stiffness_N_m": lin.stiffness_N_m},
         )
+
+
+def one_mass_chain_preset(mass_kg: float, bearings, static_load_N: float = 0.0,
+                          load_mode: str = "loader", excitation_N: float = 0.0, *,
+                          housing_mass_kg: float = 1.0, static_tolerance_N: float = 1e-9):
+    """The paper's one-mass model as a preset of the axial chain (models/axial/chain.py).
+
+    One shaft mass ``"shaft"`` and the bearing films; in loader mode with two bearings or
+    more, bearing #1's pads on a housing ``"housing-<name>"`` held by a rigid loader
+    ``"loader"`` delivering F_stat, the others on ground; in shaft mode (or with one bearing)
+    every bearing on ground, and in shaft mode the thrust F_stat on the shaft. Orientations
+    and reference positions as :class:`OneMassAxialModel` (module docstring).
+
+    Parameters
+    ----------
+    mass_kg : float
+        Shaft mass m [kg].
+    bearings : sequence of InstalledBearing or AxialForceLaw
+        The bearings (bearing #1 first).
+    static_load_N : float
+        F_stat [N].
+    load_mode : {"loader", "shaft"}
+        Where the static load acts.
+    excitation_N : float
+        A0 [N] of A0·sin(ωt) on the shaft.
+    housing_mass_kg : float
+        Mass of bearing #1's housing [kg] (held by the rigid loader: not a DOF).
+    static_tolerance_N : float
+        AxialChain.static_tolerance_N.
+
+    Returns
+    -------
+    AxialChain
+        Film links named after the bearings (numbered ``-1``, ``-2``, ... when two share a
+        name).
+    """
+    from thrustdyn.models.axial.chain import GROUND, AxialChain, FilmLink, LoaderLink, Mass
+
+    if load_mode not in LOAD_MODES:
+        raise InputError("load_mode", load_mode, f"must be one of {LOAD_MODES}")
+    bearings = [b if isinstance(b, InstalledBearing) else InstalledBearing(b) for b in bearings]
+    loader = load_mode == "loader" and len(bearings) >= 2
+    names = [b.name for b in bearings]
+    if len(set(names)) < len(names):  # link names must be unique
+        names = [f"{name}-{i + 1}" for i, name in enumerate(names)]
+    masses = [Mass("shaft", mass_kg)]
+    links = []
+    for i, (name, b) in enumerate(zip(names, bearings)):
+        s = b.orientation
+        if s is None:
+            s = 1 if (loader and i == 0) else -1
+        x_ref = (position_for_force(b.law, 0.0, b.name) if b.reference_position_m is None
+                 else float(b.reference_position_m))
+        pads = f"housing-{name}" if (loader and i == 0) else GROUND
+        if pads != GROUND:
+            masses.append(Mass(pads, housing_mass_kg))
+        links.append(FilmLink(name, pads, "shaft", b.law, x_ref, int(s)))
+        if pads != GROUND:
+            links.append(LoaderLink("loader", pads, static_load_N, math.inf))
+    thrust = {"shaft": static_load_N} if load_mode == "shaft" and static_load_N else {}
+    excitation = {"shaft": excitation_N} if excitation_N else {}
+    return AxialChain(tuple(masses), tuple(links), thrust, excitation, static_tolerance_N)
 
 
 class OneMassAtLoad:
