@@ -22,8 +22,9 @@ def _fd_jacobians(system, x, v, h=1e-9):
     for j in range(n):
         e = np.zeros(n)
         e[j] = h
-        jx[:, j] = (system.internal_force(x + e, v)[0] - system.internal_force(x - e, v)[0]) / (2 * h)
-        jv[:, j] = (system.internal_force(x, v + e)[0] - system.internal_force(x, v - e)[0]) / (2 * h)
+        f = system.internal_force
+        jx[:, j] = (f(x + e, v)[0] - f(x - e, v)[0]) / (2 * h)
+        jv[:, j] = (f(x, v + e)[0] - f(x, v - e)[0]) / (2 * h)
     return jx, jv
 
 
@@ -127,7 +128,8 @@ def test_film_and_cubic_spring_jacobians_are_exact():
     law = InverseSquareBearing.from_centred_stiffness(cl, 1.2e9, 6e4)
     asm = Assembly(["shaft", "housing"], [
         point_mass("shaft", 200.0), point_mass("housing", 30.0),
-        AxialFilm("housing", "shaft", law, 0.5 * cl, 1), AxialFilm(GROUND, "shaft", law, 0.4 * cl, -1),
+        AxialFilm("housing", "shaft", law, 0.5 * cl, 1),
+        AxialFilm(GROUND, "shaft", law, 0.4 * cl, -1),
         spring("housing", GROUND, 5e8, 1e3), CubicSpring("housing", GROUND, 1e18)])
     system = AssembledSystem(asm, np.zeros(2))
     x, v = np.array([3e-6, -2e-6]), np.array([1e-3, -4e-3])

@@ -780,7 +780,8 @@ class Assembly:
                 S = np.empty((4 * len(self.films), X.shape[1]))
                 S[0::4], S[1::4], S[2::4], S[3::4] = X, cl - X, X, cl - X
                 y, dy = bank(S)
-                return y[0::4] - y[1::4], dy[0::4] + dy[1::4], y[2::4] + y[3::4], dy[2::4] - dy[3::4]
+                return (y[0::4] - y[1::4], dy[0::4] + dy[1::4], y[2::4] + y[3::4],
+                        dy[2::4] - dy[3::4])
         out = np.empty((4,) + xf.shape)
         for j, (law, _) in enumerate(self._laws):
             out[0, j], out[1, j] = law.force(xf[j])

@@ -139,3 +139,30 @@ def test_probe_outside_the_collar_face_is_an_input_error(load_case):
         coupled_modes(system, probe=AxialProbe(0, 0.2))
     with pytest.raises(InputError, match="probe.radius_m"):
         coupled_modes(system, probe=AxialProbe(0, 0.05))
+
+
+@pytest.mark.parametrize("rig_chain", [False, True], ids=["one-mass supports", "rig chain"])
+def test_static_equilibrium_of_the_rig_is_the_former_newtons(cache_dir, monkeypatch, rig_chain):
+    """The rig at 2 kN, 1 mrad misalignment (11-position laws): solvers.static gives the
+    collar poses and the loader housing of the coupled rotor's former own Newton with load
+    ramp (values of that code, before the one static solver)."""
+    from thrustdyn.case import case_bearing_laws, load_case
+    from thrustdyn.studies.chain_stiffness import case_chain_spec
+    from thrustdyn.studies.coupled import case_coupled_rotor
+
+    monkeypatch.setenv("THRUSTDYN_CACHE_DIR", str(cache_dir))
+    case = load_case("decamillo-rig")
+    system = case_coupled_rotor(case, case_bearing_laws(case, n_positions=11),
+                                misalignment_rad=1e-3, chain_spec=case_chain_spec(case, rig_chain),
+                                static_load_N=2000.0)
+    z, held = system.equilibrium
+    former = [(1.2867836682891944e-04, -6.341836092710895e-04, -7.665280935819592e-09),
+              (1.2881687655595848e-04, -6.463854809119921e-04, -2.58194855472671e-09)]
+    for j, pose in enumerate(former):
+        np.testing.assert_allclose(system.collar_pose(j, z), pose, rtol=1e-7)
+    if rig_chain:
+        assert held == {}
+    else:
+        assert held["housing-bearing-1"] == pytest.approx(3.418335214679495e-06, rel=1e-7)
+    f = system.internal_force(z, np.zeros_like(z))[0]
+    assert np.max(np.abs(f - system.static_force)) <= 1e-6 * 2000.0

@@ -19,6 +19,13 @@ Static load F_stat, two modes (guide §4; the paper's eq. 8 is ambiguous):
 
 Default orientations: loader mode, bearing #1 +1 and the others −1 (the load passes from
 bearing #1 through the shaft into the others' direct pads); shaft mode, all −1.
+
+The model is a preset of the axial chain (:func:`one_mass_chain_preset`, its
+``as_chain``): its forces are those of the chain's elements in the one assembly
+(models/assembly.py: the shaft mass and the bearing films, the housings held where the load
+puts them). What it adds is the one-DOF statics: the shaft position by Brent's method and the
+loader's housing offset by inverting bearing #1's law (tabulated inverses, LawInverse, for a
+load that varies in time).
 """
 
 from __future__ import annotations

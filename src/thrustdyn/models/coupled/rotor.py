@@ -2,8 +2,10 @@
 
 Node DOFs, in this order (five per node): u, v (lateral displacements [m]), θx, θy (section
 rotations [rad], the lateral model's convention: θy = ∂u/∂z, θx = −∂v/∂z) and w (axial
-displacement [m], +z). The lateral blocks are today's Timoshenko elements, disks, journal
-supports and gyroscopics (models/lateral); the axial DOFs are two-node bar elements
+displacement [m], +z). The rotor is one list of elements of the one assembly
+(models/assembly.py): the lateral rotor's own (``Rotor.assembly_elements``: Timoshenko
+elements, disks, journal supports, tilt springs, gyroscopics) with its axial DOFs, two-node
+bar elements
 
     M_e = ρA L/6·[[2, 1], [1, 2]],   K_e = E A/L·[[1, −1], [−1, 1]]
 
@@ -27,7 +29,8 @@ act on the DOFs as B_jᵀ·Q_j (virtual work), B_j = ∂q_j/∂z. Equation of mo
 Static load: loaders deliver their load_N at the equilibrium (found with loaders as constant
 forces); a rigid loader's housing is then held at its equilibrium position and is not a DOF
 (the axial chain's rule, so the one-mass "loader" mode is a rigid loader on bearing #1's
-housing). Journal bearings are today's linear supports; gravity is not modelled.
+housing); the equilibrium is solvers.static.solve_static with its load homotopy. Journal
+bearings are today's linear supports; gravity is not modelled.
 """
 
 from __future__ import annotations

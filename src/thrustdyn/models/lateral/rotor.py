@@ -1,7 +1,9 @@
 """Finite-element rotor: shaft elements, rigid disks, linear bearing supports, tilting springs.
 
 A :class:`Rotor` assembles the global matrices of M q̈ + (C + Ω G) q̇ + K q = f over the node
-DOFs (u, v, θx, θy) of :mod:`thrustdyn.models.lateral.beam`. Sizes are small (a few hundred DOFs),
+DOFs (u, v, θx, θy) of :mod:`thrustdyn.models.lateral.beam`, as elements of the one assembly
+(models/assembly.py, ``Rotor.assembly_elements``); the coupled rotor (models/coupled) is the
+same element list with the axial DOFs added. Sizes are small (a few hundred DOFs),
 so the matrices are dense numpy arrays, built once per rotor and cached.
 """
 
