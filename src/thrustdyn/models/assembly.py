@@ -524,9 +524,24 @@ class Assembly:
         physical DOF other than ground). Physical DOFs in none are held.
     speed_rad_s : float
         Spin speed Ω of the gyroscopic terms [rad/s].
+    held_positions : numpy.ndarray, optional
+        Positions of every physical DOF [m] (ground last), of which the held ones are read:
+        the default held state ``held`` (default: every held DOF at rest at 0).
+
+    Attributes
+    ----------
+    dof_names : tuple of str
+        The physical DOFs, ground last.
+    index : dict
+        Physical DOF name -> row.
+    T : numpy.ndarray
+        (n_p, n) incidence of the free coordinates.
+    held : HeldState
+        The default held state of the calls.
     """
 
-    def __init__(self, dofs: Sequence[str], elements, coordinates=None, speed_rad_s: float = 0.0):
+    def __init__(self, dofs: Sequence[str], elements, coordinates=None, speed_rad_s: float = 0.0,
+                 held_positions=None):
         names = tuple(dofs) + (GROUND,)
         if len(set(names)) != len(names):
             raise ValueError("the DOF names of an assembly must be unique (ground is implicit)")
@@ -551,7 +566,8 @@ class Assembly:
         self.collars = tuple(e for e in elements if isinstance(e, CollarFilm))
         self.cubic = tuple(e for e in elements if isinstance(e, (CubicSpring, HertzPivot)))
         self._build_films()
-        self.held = self.held_state(np.zeros(len(names)))
+        self.held = self.held_state(np.zeros(len(names)) if held_positions is None
+                                    else held_positions)
 
     @property
     def n_dof(self) -> int:

@@ -225,10 +225,8 @@ class AxialChain(LoadControlledChain):
     def _assembly_on(self, free_nodes, *, loader_stiffness: bool, held_positions) -> Assembly:
         """The chain's assembly with these masses free, the others (and ground) held at
         held_positions (the extended node vector: masses, then ground)."""
-        assembly = Assembly(self.node_names, self._elements(loader_stiffness=loader_stiffness),
-                            coordinates=[(n,) for n in free_nodes])
-        assembly.held = assembly.held_state(held_positions)
-        return assembly
+        return Assembly(self.node_names, self._elements(loader_stiffness=loader_stiffness),
+                        coordinates=[(n,) for n in free_nodes], held_positions=held_positions)
 
 
     # -- static equilibrium ----------------------------------------------------------------

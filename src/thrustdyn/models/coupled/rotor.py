@@ -210,21 +210,20 @@ class CoupledRotor:
         return tuple(elements)
 
     @cached_property
-    def _structure(self) -> Assembly:
-        """The assembly on the DOFs (rigid-loader housings held at the origin; see _assembly)."""
+    def _assembly(self) -> Assembly:
+        """The elements on the DOFs (rigid-loader housings held: at the origin by default, at
+        their equilibrium in ``_held``)."""
         return Assembly(self._physical_dofs, self._elements(),
                         self._coordinates(self.housing_names), speed_rad_s=self.speed_rad_s)
 
     @cached_property
-    def _assembly(self) -> Assembly:
-        """The assembly on the DOFs, rigid-loader housings held at their equilibrium."""
-        assembly = Assembly(self._physical_dofs, self._elements(),
-                            self._coordinates(self.housing_names), speed_rad_s=self.speed_rad_s)
+    def _held(self):
+        """The held state of the dynamics: rigid-loader housings at their equilibrium."""
+        assembly = self._assembly
         h = np.zeros(len(assembly.dof_names))
         for name, position in self.equilibrium[1].items():
             h[assembly.index[name]] = position
-        assembly.held = assembly.held_state(h)
-        return assembly
+        return assembly.held_state(h)
 
     @property
     def n_rotor_dof(self) -> int:
@@ -238,8 +237,8 @@ class CoupledRotor:
 
     def node_dof(self, node: int, dof: str) -> int:
         """Index of one rotor node DOF ('u', 'v', 'theta_x', 'theta_y', 'w') in the state."""
-        T = self._structure.T
-        cols = np.flatnonzero(T[self._structure.index[node_dof_name(node, dof)]])
+        T = self._assembly.T
+        cols = np.flatnonzero(T[self._assembly.index[node_dof_name(node, dof)]])
         return int(cols[0])
 
     def housing_dof(self, name: str) -> int:
@@ -260,12 +259,12 @@ class CoupledRotor:
     def _physical_matrices(self):
         """(M, K, C, G) on the 5-DOF-per-node rotor (lateral blocks + bars)."""
         n = DOFS_PER_NODE * self.rotor.n_nodes
-        return tuple(A[:n, :n] for A in self._structure.physical_matrices)
+        return tuple(A[:n, :n] for A in self._assembly.physical_matrices)
 
     @property
     def _linear(self):
         """(M, K, C, G) on the DOFs (rotor, housings, springs and loader springs)."""
-        return self._structure.matrices
+        return self._assembly.matrices
 
     @property
     def mass_matrix(self) -> np.ndarray:
@@ -295,7 +294,7 @@ class CoupledRotor:
     def collar_maps(self):
         """Per collar (B_j, offset_j) at the static equilibrium (rigid loaders held there):
         q_j = offset_j + B_j z."""
-        return self._assembly.collar_maps()
+        return self._assembly.collar_maps(self._held)
 
     @property
     def laws(self) -> tuple:
@@ -333,7 +332,7 @@ class CoupledRotor:
         equilibrium."""
         assembly = self._assembly
         f = self._thrust_vector(assembly) + assembly.load_vector()
-        u = assembly.T @ self.equilibrium[0] + assembly.held.positions
+        u = assembly.T @ self.equilibrium[0] + self._held.positions
         for link in self.links:
             if isinstance(link, LoaderLink) and 0 < link.stiffness_N_m < math.inf:
                 p = np.zeros(len(assembly.dof_names))
@@ -383,7 +382,7 @@ class CoupledRotor:
         v = np.asarray(v, dtype=float)
         single = x.ndim == 1
         f, dfdz, dfdv = self._assembly.internal_force(x.reshape(self.n_dof, -1),
-                                                      v.reshape(self.n_dof, -1))
+                                                      v.reshape(self.n_dof, -1), self._held)
         if single:
             return f[:, 0], dfdz[:, :, 0], dfdv[:, :, 0]
         return f, dfdz, dfdv
@@ -391,13 +390,13 @@ class CoupledRotor:
     def gaps(self, x):
         """Margins of every pad of every collar to its side table [m]."""
         x = np.asarray(x, dtype=float)
-        g = self._assembly.gaps(x.reshape(self.n_dof, -1))
+        g = self._assembly.gaps(x.reshape(self.n_dof, -1), self._held)
         return g[:, 0] if x.ndim == 1 else g
 
     def films(self, x):
         """Pivot films of every pad of every collar [m]."""
         x = np.asarray(x, dtype=float)
-        g = self._assembly.film_thicknesses(x.reshape(self.n_dof, -1))
+        g = self._assembly.film_thicknesses(x.reshape(self.n_dof, -1), self._held)
         return g[:, 0] if x.ndim == 1 else g
 
     def linear_matrices(self, x=None, speed_rpm: float | None = None):
