@@ -11,9 +11,8 @@ import pytest
 
 from support.coupled_rig import RIG_COLLAR_FACE_RADII_M, rig_collar_laws, rig_coupled, rig_lateral_rotor
 from thrustdyn.errors import InputError
-from thrustdyn.models.coupled import (
-    AxialProbe, CollarSpec, bar_element_matrices, coupled_modes, coupled_rotor,
-)
+from thrustdyn.models.assembly import bar_element_matrices
+from thrustdyn.models.coupled import AxialProbe, CollarSpec, coupled_modes, coupled_rotor
 from thrustdyn.models.coupled.linear import _state_matrix
 
 

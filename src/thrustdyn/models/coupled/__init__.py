@@ -12,6 +12,6 @@ from thrustdyn.models.coupled.linear import (  # noqa: F401
     probe_row, receptance,
 )
 from thrustdyn.models.coupled.rotor import (  # noqa: F401
-    DOF_NAMES, DOFS_PER_NODE, CollarAttachment, CoupledRotor, bar_element_matrices,
-    excitation_vector, unbalance_vectors,
+    DOF_NAMES, DOFS_PER_NODE, CollarAttachment, CoupledRotor, excitation_vector,
+    unbalance_vectors,
 )

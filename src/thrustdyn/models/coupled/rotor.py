@@ -42,8 +42,8 @@ from functools import cached_property
 import numpy as np
 
 from thrustdyn.errors import FilmClosureError, InputError
-from thrustdyn.models.assembly import (  # noqa: F401  (bar_element_matrices re-exported)
-    AssembledSystem, Assembly, CollarFilm, Loader, bar_element_matrices, point_mass, spring,
+from thrustdyn.models.assembly import (
+    AssembledSystem, Assembly, CollarFilm, Loader, point_mass, spring,
 )
 from thrustdyn.models.axial.chain import GROUND, LoaderLink, Mass, SpringLink
 from thrustdyn.models.lateral.rotor import AXIAL_DOF_NAMES, Rotor, node_dof_name
