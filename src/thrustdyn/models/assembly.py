@@ -15,8 +15,10 @@ of the free coordinates (solvers/system.py) is
     M z'' + (C + Ω G) z' + K z + Tᵀ(K_p h + C_p h') + f_nl(u, u') = f_static + f_exc sin ωt,
 
 with M = Tᵀ M_p T (and K, C, G alike) from the constant element matrices and f_nl the
-state-dependent elements (oil films on 1-DOF and 3-DOF laws, cubic springs), each with its
-exact Jacobian, evaluated for N samples at once.
+state-dependent elements (oil films on 1-DOF and 3-DOF laws, cubic springs, Hertz pivots),
+each with its exact Jacobian, evaluated for N samples at once (and, for a load varying in
+time, one held state per sample). :class:`Assembly` does this; :class:`AssembledSystem` adds
+the loads and is a MechanicalSystem for the solvers (static states: solvers.static).
 
 Elements
 --------
@@ -24,9 +26,8 @@ Linear (constant matrices, :class:`LinearElement`): :func:`point_mass`, :func:`s
 (spring and dashpot, also a loader's stiffness), :func:`axial_bar`, :func:`timoshenko_beam`,
 :func:`rigid_disk`, :func:`journal_support`, :func:`tilt_spring`.
 Nonlinear: :class:`CubicSpring`, :class:`HertzPivot` (a pivot's point contact),
-:class:`AxialFilm` (a double-sided bearing on a 1-DOF law
-F(x), C(x): bearing/force_law.py), :class:`CollarFilm` (a collar on a 3-DOF law Q(q, q'):
-bearing/collar_law.py).
+:class:`AxialFilm` (a double-sided bearing on a 1-DOF law F(x), C(x): bearing/force_law.py),
+:class:`CollarFilm` (a collar on a 3-DOF law Q(q, q'): bearing/collar_law.py).
 Loads: :class:`Loader` (a force on a DOF reacting on another, with its stiffness as a spring).
 """
 
