@@ -184,8 +184,3 @@ def unit_text(units: str | None) -> str:
         return ""
     text = str(units).replace("*", "·")
     return "µm" if text == "um" else text
-
-
-def mrad_to_rad(angle_mrad):
-    """Angle θ [rad] = θ [mrad] / 1000 (correctly rounded: 0.3 mrad gives the literal 3e-4)."""
-    return angle_mrad / 1e3

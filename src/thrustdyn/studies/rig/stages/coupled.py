@@ -14,7 +14,6 @@ from dataclasses import dataclass, replace
 from thrustdyn.parameter_sets.table4 import TABLE4
 from thrustdyn.studies.rig.points import DataFile
 from thrustdyn.studies.rig.settings import STUDIES
-from thrustdyn.units import mm_to_m, mrad_to_rad
 
 
 @dataclass(frozen=True)
@@ -114,9 +113,9 @@ def compute(sim) -> CoupledData:
 
     s = sim.settings.coupled
     names = [b.name for b in sim.case.bearings]
-    base = dict(probe_radius_m=mm_to_m(s.probe_radius_mm),
+    base = dict(probe_radius_m=1e-3 * s.probe_radius_mm,
                 probe_angle_rad=math.radians(s.probe_angle_deg),
-                misalignment_rad=mrad_to_rad(s.misalignment_mrad),
+                misalignment_rad=1e-3 * s.misalignment_mrad,
                 campbell_speeds_rpm=(s.speed_min_rpm, s.speed_max_rpm),
                 band_Hz=tuple(s.band_Hz), n_frequencies=s.n_frequencies,
                 harmonics=s.harmonics, lateral_force_N=s.lateral_force_N,
@@ -125,8 +124,7 @@ def compute(sim) -> CoupledData:
     cases = []
     for i, study in enumerate(STUDIES):
         sc = sim.study_case(study)
-        system = case_coupled_rotor(sc, sim.laws(sc),
-                                    misalignment_rad=mrad_to_rad(s.misalignment_mrad),
+        system = case_coupled_rotor(sc, sim.laws(sc), misalignment_rad=1e-3 * s.misalignment_mrad,
                                     collar_order=names)
         # only the first case's Campbell diagram and receptances are kept (datasets,
         # figures): the other cases compute the least of them (2 speeds, 2 frequencies)
@@ -139,8 +137,7 @@ def compute(sim) -> CoupledData:
     check = _bending_check(cases[0].study_result, len(names), names, cases[0].bearings)
     loaded = case_at(first, "static_load_kN", s.nonlinear_static_load_kN)
     system = case_coupled_rotor(loaded, sim.laws(loaded),
-                                misalignment_rad=mrad_to_rad(s.misalignment_mrad),
-                                collar_order=names)
+                                misalignment_rad=1e-3 * s.misalignment_mrad, collar_order=names)
     # of this study only the nonlinear responses and the probe spectrum are kept
     nonlinear = coupled_study(system, CoupledOptions(**{**base, "n_frequencies": 2},
                                                      n_speeds=2, nonlinear=True))
