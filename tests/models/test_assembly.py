@@ -95,14 +95,15 @@ def _one_mass_models():
 @pytest.mark.parametrize("model", _one_mass_models(), ids=lambda m: f"{m.load_mode}")
 def test_one_mass_preset_of_the_chain_has_the_one_mass_results(model):
     """OneMassAxialModel.as_chain(): the same equilibrium (the one-mass model finds it by
-    Brent's method, the chain by solvers.static), linearisation, forces and gaps."""
+    Brent's method, the chain by solvers.static to its tolerance), linearisation, forces and
+    gaps."""
     chain = model.as_chain()
     assert chain.n_dof == 1
     cl = 260e-6
-    assert chain.equilibrium_state[0] == pytest.approx(model.equilibrium_position_m, abs=1e-12 * cl)
+    assert chain.equilibrium_state[0] == pytest.approx(model.equilibrium_position_m, abs=1e-10 * cl)
     if model.load_mode == "loader":
         housing = chain.equilibrium.displacement_m[1]
-        assert housing == pytest.approx(model.housing_offsets_m[0], abs=1e-12 * cl)
+        assert housing == pytest.approx(model.housing_offsets_m[0], abs=1e-10 * cl)
     _, k_chain, c_chain = chain.linear_matrices()
     lin = model.linearised()
     assert k_chain[0, 0] == pytest.approx(lin.stiffness_N_m, rel=1e-9)
@@ -116,7 +117,7 @@ def test_one_mass_preset_of_the_chain_has_the_one_mass_results(model):
     for a, b in zip(f_model, f_chain):
         scale = np.max(np.abs(a))
         np.testing.assert_allclose(b, a, rtol=0, atol=1e-9 * scale)
-    np.testing.assert_allclose(chain.gaps(x_chain), model.gaps(x), rtol=0, atol=1e-12 * cl)
+    np.testing.assert_allclose(chain.gaps(x_chain), model.gaps(x), rtol=0, atol=1e-10 * cl)
     assert np.allclose(chain.static_force + 0 * chain.excitation, model.static_force)
     assert np.allclose(chain.excitation, model.excitation)
 

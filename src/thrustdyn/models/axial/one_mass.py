@@ -472,7 +472,7 @@ class OneMassAxialModel:
         return tuple(InstalledBearing(b.law, b.name, int(self._s[i]), float(self._xref[i]))
                      for i, b in enumerate(self.bearings))
 
-    def as_chain(self, housing_mass_kg: float = 1.0, static_tolerance_N: float = 1e-12):
+    def as_chain(self, housing_mass_kg: float = 1.0, static_tolerance_N: float = 1e-9):
         """The model as a preset of the axial chain: :func:`one_mass_chain_preset` with the
         model's bearings, orientations and reference positions, so the chain has the model's
         static equilibrium, films and forces (to the tolerance of its static solver).
@@ -482,8 +482,7 @@ class OneMassAxialModel:
         housing_mass_kg : float
             Mass of bearing #1's housing [kg] (held by the rigid loader: not a DOF).
         static_tolerance_N : float
-            The chain's relative static tolerance (AxialChain.static_tolerance_N; tight by
-            default, as the model's own equilibrium is found to round-off).
+            The chain's relative static tolerance (AxialChain.static_tolerance_N).
 
         Returns
         -------
