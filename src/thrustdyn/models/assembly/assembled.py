@@ -364,7 +364,10 @@ class Assembly:
         from thrustdyn.bearing.interpolation import LogLogBank
 
         cl = np.array([float(f.law.clearance_m) for f in self.films])[:, None]
-        return LogLogBank([c for f in self.films for c in f.law.film_curves]), cl
+        lo, hi = self._domains[:, 0:1], self._domains[:, 1:2]
+        slack = 1e-12 * cl
+        return (LogLogBank([c for f in self.films for c in f.law.film_curves]), cl, lo, hi,
+                lo - slack, hi + slack)
 
     def _film_laws(self, xf):
         """F, dF/dx, C, dC/dx of every 1-DOF film at positions xf (n_films, N).
@@ -374,10 +377,8 @@ class Assembly:
         a position outside a table takes the per-law path, which raises.
         """
         if self._film_bank is not None:
-            bank, cl = self._film_bank
-            lo, hi = self._domains[:, 0:1], self._domains[:, 1:2]
-            slack = 1e-12 * cl
-            if (xf >= lo - slack).all() and (xf <= hi + slack).all():
+            bank, cl, lo, hi, lo_slack, hi_slack = self._film_bank
+            if (xf >= lo_slack).all() and (xf <= hi_slack).all():
                 X = np.minimum(np.maximum(xf, lo), hi)
                 S = np.empty((4 * len(self.films), X.shape[1]))
                 S[0::4], S[1::4], S[2::4], S[3::4] = X, cl - X, X, cl - X
