@@ -35,9 +35,7 @@
   ...), except the eigenvalue problems that are not a system's linear modes, declared with
   their reason in :data:`NOT_MODES` (Floquet multipliers, a static tilt-stability check).
 
-Expected violations of other work in progress are listed explicitly in ``*_PENDING`` sets
-below (file relative to the package): each set may only shrink, and a listed file that no
-longer violates fails the test, so that the list is emptied as the work lands.
+There is no list of exceptions: a violation anywhere in the package fails its test.
 """
 
 from __future__ import annotations
@@ -70,14 +68,7 @@ ANGLE_FUNCTIONS = {("math", "radians"), ("math", "degrees"), ("np", "radians"),
 PI_NAMES = {("np", "pi"), ("numpy", "pi"), ("math", "pi"), ("scipy", "pi")}
 TAU_NAMES = {("np", "tau"), ("math", "tau")}
 
-UNIT_CONVERSION_PENDING: frozenset[str] = frozenset({
-    "models/coupled/linear.py",   # issue 19, modal: one_x = speed_rpm / 60, w = 2π·f
-    "models/coupled/reduced.py",  # issue 19, assembly: √w2 / 2π, 2π·f of a frequency range
-    "models/coupled/rotor.py",    # issue 19, assembly: speed_rpm·2π/60 (three times)
-})
-"""TEMPORARY (issue 19): files of the parallel work on the assembly and the modal engine,
-which remove their inline conversions. The lead empties this set after the merge; a file
-listed here that no longer violates fails the test (the set only shrinks)."""
+
 
 
 def _number(node) -> float | None:
@@ -237,11 +228,7 @@ def unit_conversion_violations(root: Path) -> list[str]:
 
 
 def test_no_inline_unit_conversions():
-    bad = unit_conversion_violations(ROOT)
-    files = {line.split(":")[0] for line in bad}
-    outside = [line for line in bad if line.split(":")[0] not in UNIT_CONVERSION_PENDING]
-    assert outside == []
-    assert not (UNIT_CONVERSION_PENDING - files), "emptied: remove from UNIT_CONVERSION_PENDING"
+    assert unit_conversion_violations(ROOT) == []
 
 
 def _write(root: Path, rel: str, text: str) -> None:

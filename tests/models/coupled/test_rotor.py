@@ -11,9 +11,8 @@ import pytest
 
 from support.coupled_rig import RIG_COLLAR_FACE_RADII_M, rig_collar_laws, rig_coupled, rig_lateral_rotor
 from thrustdyn.errors import InputError
-from thrustdyn.models.coupled import (
-    AxialProbe, CollarSpec, bar_element_matrices, coupled_modes, coupled_rotor,
-)
+from thrustdyn.models.assembly import bar_element_matrices
+from thrustdyn.models.coupled import AxialProbe, CollarSpec, coupled_modes, coupled_rotor
 from thrustdyn.solvers.linear import state_matrix as _state_matrix
 
 
@@ -47,18 +46,11 @@ def test_bar_element_closed_form():
     L, n = 2.0, 40
     e = ShaftElement.build(length_m=L / n, outer_diameter_m=0.1)
     rotor = Rotor.build(elements=(e,) * n)
-    from thrustdyn.models.coupled.rotor import CoupledRotor
+    from thrustdyn.models.assembly import Assembly
+    from thrustdyn.models.lateral.rotor import AXIAL_DOF_NAMES, node_dof_name
 
-    class _Null:  # a collar law that carries nothing (only for the structure)
-        def zero_force_position(self):
-            return 1.0
-
-    c = CoupledRotor.__new__(CoupledRotor)
-    object.__setattr__(c, "rotor", rotor)
-    object.__setattr__(c, "axial_shaft", "bar")
-    object.__setattr__(c, "masses", ())
-    object.__setattr__(c, "links", ())
-    Mp, Kp, _, _ = c._physical_matrices
+    dofs = [node_dof_name(i, d) for i in range(n + 1) for d in AXIAL_DOF_NAMES]
+    Mp, Kp, _, _ = Assembly(dofs, rotor.assembly_elements(axial=True)).matrices
     w = np.arange(4, 5 * (n + 1), 5)[1:]  # fix node 0
     lam = np.sort(np.linalg.eigvals(np.linalg.solve(Mp[np.ix_(w, w)], Kp[np.ix_(w, w)])).real)
     c_wave = math.sqrt(rotor.material.young_Pa / rotor.material.density_kg_m3)
@@ -146,3 +138,30 @@ def test_probe_outside_the_collar_face_is_an_input_error(load_case):
         coupled_modes(system, probe=AxialProbe(0, 0.2))
     with pytest.raises(InputError, match="probe.radius_m"):
         coupled_modes(system, probe=AxialProbe(0, 0.05))
+
+
+@pytest.mark.parametrize("rig_chain", [False, True], ids=["one-mass supports", "rig chain"])
+def test_static_equilibrium_of_the_rig_is_the_former_newtons(cache_dir, monkeypatch, rig_chain):
+    """The rig at 2 kN, 1 mrad misalignment (11-position laws): solvers.static gives the
+    collar poses and the loader housing of the coupled rotor's former own Newton with load
+    ramp (values of that code, before the one static solver)."""
+    from thrustdyn.case import case_bearing_laws, load_case
+    from thrustdyn.studies.chain_stiffness import case_chain_spec
+    from thrustdyn.studies.coupled import case_coupled_rotor
+
+    monkeypatch.setenv("THRUSTDYN_CACHE_DIR", str(cache_dir))
+    case = load_case("decamillo-rig")
+    system = case_coupled_rotor(case, case_bearing_laws(case, n_positions=11),
+                                misalignment_rad=1e-3, chain_spec=case_chain_spec(case, rig_chain),
+                                static_load_N=2000.0)
+    z, held = system.equilibrium
+    former = [(1.2867836682891944e-04, -6.341836092710895e-04, -7.665280935819592e-09),
+              (1.2881687655595848e-04, -6.463854809119921e-04, -2.58194855472671e-09)]
+    for j, pose in enumerate(former):
+        np.testing.assert_allclose(system.collar_pose(j, z), pose, rtol=1e-7)
+    if rig_chain:
+        assert held == {}
+    else:
+        assert held["housing-bearing-1"] == pytest.approx(3.418335214679495e-06, rel=1e-7)
+    f = system.internal_force(z, np.zeros_like(z))[0]
+    assert np.max(np.abs(f - system.static_force)) <= 1e-6 * 2000.0

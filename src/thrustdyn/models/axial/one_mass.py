@@ -19,11 +19,19 @@ Static load F_stat, two modes (guide §4; the paper's eq. 8 is ambiguous):
 
 Default orientations: loader mode, bearing #1 +1 and the others −1 (the load passes from
 bearing #1 through the shaft into the others' direct pads); shaft mode, all −1.
+
+The model is a preset of the axial chain (:func:`one_mass_chain_preset`, its
+``as_chain``): its forces are those of the chain's elements in the one assembly
+(models/assembly.py: the shaft mass and the bearing films, the housings held where the load
+puts them). What it adds is the one-DOF statics: the shaft position by Brent's method and the
+loader's housing offset by inverting bearing #1's law (tabulated inverses, LawInverse, for a
+load that varies in time).
 """
 
 from __future__ import annotations
 
 import bisect
+import math
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -33,29 +41,9 @@ from scipy.optimize import brentq
 
 from thrustdyn.bearing.force_law import AxialForceLaw
 from thrustdyn.errors import FilmClosureError, InputError
+from thrustdyn.models.assembly import Assembly, AxialFilm, law_domain, point_mass
 
 LOAD_MODES = ("loader", "shaft")
-
-
-def law_domain(law: AxialForceLaw) -> tuple[float, float]:
-    """Open interval of collar positions where the law may be evaluated.
-
-    A tabulated law exposes x_min_m/x_max_m (never extrapolated); an analytic one is defined on
-    (0, cl), of which we keep (1e-6·cl, (1 − 1e-6)·cl).
-
-    Parameters
-    ----------
-    law : AxialForceLaw
-
-    Returns
-    -------
-    (float, float)
-        (lo, hi) [m].
-    """
-    cl = float(law.clearance_m)
-    lo = float(getattr(law, "x_min_m", 1e-6 * cl))
-    hi = float(getattr(law, "x_max_m", (1 - 1e-6) * cl))
-    return lo, hi
 
 
 def position_for_force(law: AxialForceLaw, force_N: float, name: str = "bearing") -> float:
@@ -308,66 +296,47 @@ class OneMassAxialModel:
             (-1,) + (1,) * u.ndim) * (u[None] - np.reshape(h, (-1,) + (1,) * u.ndim))
 
     @cached_property
-    def _bank(self):
-        """All bearings' side interpolants in one LogLogBank (rows W_dir, W_rev, C_dir, C_rev
-        per bearing), or None when a law is not a tabulated BearingCurves."""
-        from thrustdyn.bearing.interpolation import LogLogBank
+    def _assembly(self) -> Assembly:
+        """The model in the one assembly (models/assembly.py), the elements of its chain
+        preset (:meth:`as_chain`): the shaft mass and each bearing's film between the shaft
+        and that bearing's housing, a held DOF at h_i (the loader's offset, else at rest)."""
+        housings = [f"housing {i}" for i in range(len(self.bearings))]
+        elements = [point_mass("shaft", self.mass_kg)]
+        elements += [AxialFilm(h, "shaft", b.law, float(self._xref[i]), int(self._s[i]), b.name)
+                     for i, (h, b) in enumerate(zip(housings, self.bearings))]
+        return Assembly(["shaft"] + housings, elements, coordinates=[("shaft",)])
 
-        if not all(hasattr(b.law, "film_curves") for b in self.bearings):
-            return None
-        curves = [c for b in self.bearings for c in b.law.film_curves]
-        lo, hi = self._dom[:, 0:1], self._dom[:, 1:2]
-        cl = np.array([float(b.law.clearance_m) for b in self.bearings])[:, None]
-        return LogLogBank(curves), cl, lo, hi
+    def _held(self, h, h_rate):
+        """The assembly's held state with the housings at h, moving at h_rate ((n_b,), or
+        (n_b, N) one per sample)."""
+        n_p = len(self._assembly.dof_names)
+        positions = np.zeros((n_p,) + np.shape(h)[1:])
+        positions[1:-1] = h
+        rates = np.zeros((n_p,) + np.shape(h)[1:])
+        rates[1:-1] = np.reshape(h_rate, np.shape(h_rate) + (1,) * (np.ndim(h) - np.ndim(h_rate)))
+        return self._assembly.held_state(positions, rates)
 
-    def _forces_bank(self, X, ud, h_rate):
-        """_forces for tabulated laws: every side curve in one vectorised pass (no per-law
-        calls); None if a position leaves a law's table (the generic path raises)."""
-        bank, cl, lo, hi = self._bank
-        nb = len(self.bearings)
-        slack = 1e-12 * cl
-        if not ((X >= lo - slack).all() and (X <= hi + slack).all()):
-            return None
-        X = np.minimum(np.maximum(X, lo), hi)
-        S = np.empty((4 * nb, X.shape[1]))
-        S[0::4], S[1::4], S[2::4], S[3::4] = X, cl - X, X, cl - X
-        y, dy = bank(S)
-        F, dF = y[0::4] - y[1::4], dy[0::4] + dy[1::4]
-        C, dC = y[2::4] + y[3::4], dy[2::4] - dy[3::4]
-        s = self._s[:, None]
-        xd = s * (ud[None] - (h_rate if h_rate.ndim == 2 else h_rate[:, None]))
-        f = (-s * (F - C * xd)).sum(axis=0)
-        dfdx = (dC * xd - dF).sum(axis=0)
-        dfdv = C.sum(axis=0)
-        return f[None], dfdx[None, None], dfdv[None, None]
+    @cached_property
+    def _held_rest(self):
+        return self._held(self._h, np.zeros(len(self.bearings)))
 
     def _forces(self, x, v, h, h_rate):
+        """f, ∂f/∂u, ∂f/∂u' at shaft states x, v (1, ...) with the housings at h, moving at
+        h_rate ((n_b,), or (n_b, N) one per sample)."""
+        return self._forces_held(x, v, self._held(h, h_rate))
+
+    def _forces_held(self, x, v, held):
+        """f, ∂f/∂u, ∂f/∂u' (protocol shapes, of the shape of x[0]) at a held state."""
         u, ud = x[0], v[0]
-        if u.ndim == 1:  # the solvers' (1, N) samples: the same x_i without the generic reshapes
-            X = self._xref[:, None] + self._s[:, None] * (u[None] - (h if h.ndim == 2 else h[:, None]))
-            if self._bank is not None:
-                out = self._forces_bank(X, ud, h_rate)
-                if out is not None:
-                    return out
-        else:
-            X = self.collar_positions(u, h)
-        f = np.zeros_like(u)
-        dfdx = np.zeros_like(u)
-        dfdv = np.zeros_like(u)
-        for i, b in enumerate(self.bearings):
-            s = self._s[i]
-            xd = s * (ud - h_rate[i])
-            F, dF = b.law.force(X[i])
-            C, dC = b.law.damping(X[i])
-            f += -s * (F - C * xd)
-            dfdx += -dF + dC * xd
-            dfdv += C
-        return f[None], dfdx[None, None], dfdv[None, None]
+        shape = np.shape(u)
+        f, dfdx, dfdv = self._assembly.internal_force(np.reshape(u, (1, -1)),
+                                                      np.reshape(ud, (1, -1)), held)
+        return (f.reshape((1,) + shape), dfdx.reshape((1, 1) + shape),
+                dfdv.reshape((1, 1) + shape))
 
     def internal_force(self, x, v):
         """f = −Σ s_i·[F_i(x_i) − C_i(x_i)·x_i'] and its Jacobians (protocol shapes)."""
-        return self._forces(np.asarray(x, float), np.asarray(v, float), self._h,
-                            np.zeros(len(self.bearings)))
+        return self._forces_held(np.asarray(x, float), np.asarray(v, float), self._held_rest)
 
     def gaps(self, x) -> np.ndarray:
         """Margins to the edge of each law's positions [m]: 2 per bearing (films if analytic).
@@ -502,6 +471,27 @@ class OneMassAxialModel:
     def _fixed_bearings(self):
         return tuple(InstalledBearing(b.law, b.name, int(self._s[i]), float(self._xref[i]))
                      for i, b in enumerate(self.bearings))
+
+    def as_chain(self, housing_mass_kg: float = 1.0, static_tolerance_N: float = 1e-9):
+        """The model as a preset of the axial chain: :func:`one_mass_chain_preset` with the
+        model's bearings, orientations and reference positions, so the chain has the model's
+        static equilibrium, films and forces (to the tolerance of its static solver).
+
+        Parameters
+        ----------
+        housing_mass_kg : float
+            Mass of bearing #1's housing [kg] (held by the rigid loader: not a DOF).
+        static_tolerance_N : float
+            The chain's relative static tolerance (AxialChain.static_tolerance_N).
+
+        Returns
+        -------
+        AxialChain
+        """
+        return one_mass_chain_preset(self.mass_kg, self._fixed_bearings(), self.static_load_N,
+                                     self.load_mode, self.excitation_N,
+                                     housing_mass_kg=housing_mass_kg,
+                                     static_tolerance_N=static_tolerance_N)
 
     # -- time-varying static load (LoadControlled protocol of solvers/system.py) ----------------
     def _newton_position(self, i, target_N, x_start):
@@ -676,6 +666,68 @@ class OneMassAxialModel:
         )
 
 
+def one_mass_chain_preset(mass_kg: float, bearings, static_load_N: float = 0.0,
+                          load_mode: str = "loader", excitation_N: float = 0.0, *,
+                          housing_mass_kg: float = 1.0, static_tolerance_N: float = 1e-9):
+    """The paper's one-mass model as a preset of the axial chain (models/axial/chain.py).
+
+    One shaft mass ``"shaft"`` and the bearing films; in loader mode with two bearings or
+    more, bearing #1's pads on a housing ``"housing-<name>"`` held by a rigid loader
+    ``"loader"`` delivering F_stat, the others on ground; in shaft mode (or with one bearing)
+    every bearing on ground, and in shaft mode the thrust F_stat on the shaft. Orientations
+    and reference positions as :class:`OneMassAxialModel` (module docstring).
+
+    Parameters
+    ----------
+    mass_kg : float
+        Shaft mass m [kg].
+    bearings : sequence of InstalledBearing or AxialForceLaw
+        The bearings (bearing #1 first).
+    static_load_N : float
+        F_stat [N].
+    load_mode : {"loader", "shaft"}
+        Where the static load acts.
+    excitation_N : float
+        A0 [N] of A0·sin(ωt) on the shaft.
+    housing_mass_kg : float
+        Mass of bearing #1's housing [kg] (held by the rigid loader: not a DOF).
+    static_tolerance_N : float
+        AxialChain.static_tolerance_N.
+
+    Returns
+    -------
+    AxialChain
+        Film links named after the bearings (numbered ``-1``, ``-2``, ... when two share a
+        name).
+    """
+    from thrustdyn.models.axial.chain import GROUND, AxialChain, FilmLink, LoaderLink, Mass
+
+    if load_mode not in LOAD_MODES:
+        raise InputError("load_mode", load_mode, f"must be one of {LOAD_MODES}")
+    bearings = [b if isinstance(b, InstalledBearing) else InstalledBearing(b) for b in bearings]
+    loader = load_mode == "loader" and len(bearings) >= 2
+    names = [b.name for b in bearings]
+    if len(set(names)) < len(names):  # link names must be unique
+        names = [f"{name}-{i + 1}" for i, name in enumerate(names)]
+    masses = [Mass("shaft", mass_kg)]
+    links = []
+    for i, (name, b) in enumerate(zip(names, bearings)):
+        s = b.orientation
+        if s is None:
+            s = 1 if (loader and i == 0) else -1
+        x_ref = (position_for_force(b.law, 0.0, b.name) if b.reference_position_m is None
+                 else float(b.reference_position_m))
+        pads = f"housing-{name}" if (loader and i == 0) else GROUND
+        if pads != GROUND:
+            masses.append(Mass(pads, housing_mass_kg))
+        links.append(FilmLink(name, pads, "shaft", b.law, x_ref, int(s)))
+        if pads != GROUND:
+            links.append(LoaderLink("loader", pads, static_load_N, math.inf))
+    thrust = {"shaft": static_load_N} if load_mode == "shaft" and static_load_N else {}
+    excitation = {"shaft": excitation_N} if excitation_N else {}
+    return AxialChain(tuple(masses), tuple(links), thrust, excitation, static_tolerance_N)
+
+
 class OneMassAtLoad:
     """A OneMassAxialModel held at static load(s): its housings where the load puts them.
 
@@ -708,6 +760,7 @@ class OneMassAtLoad:
         self.reference_position = model.reference_position
         self._rate = housing_rate_m_s if np.ndim(load_N) else housing_rate_m_s[:, 0]
         self._offset = model._gap_offset(housing_m)
+        self._held_state = model._held(housing_m, self._rate)
         self._slope = model._gap_map[0]
 
     def samples(self, columns) -> "OneMassAtLoad":
@@ -730,6 +783,7 @@ class OneMassAtLoad:
         view.housing_m, view._rate = self.housing_m[:, columns], self._rate[:, columns]
         view.housing_rate_m_s = view._rate
         view._offset = self._offset[:, columns]
+        view._held_state = self.model._held(view.housing_m, view._rate)
         view.static_force = self.static_force[:, columns]
         return view
 
@@ -746,8 +800,8 @@ class OneMassAtLoad:
         tuple of numpy.ndarray
             f (1, N) [N], df/dx (1, 1, N) [N/m], df/dv (1, 1, N) [N·s/m].
         """
-        return self.model._forces(np.asarray(x, float), np.asarray(v, float), self.housing_m,
-                                  self._rate)
+        return self.model._forces_held(np.asarray(x, float), np.asarray(v, float),
+                                       self._held_state)
 
     def gaps(self, x) -> np.ndarray:
         """Margins to the edge of each law's positions [m], (2·n_b, N), at the held load.

@@ -46,7 +46,7 @@ from thrustdyn.errors import InputError
 from thrustdyn.models.coupled.probe import AxialProbe, check_probe, probe_row  # noqa: F401
 from thrustdyn.models.lateral.modal import whirl_ratio
 from thrustdyn.solvers.linear import least_damped_index, modal_decomposition
-from thrustdyn.units import rad_s_to_hz, rpm_to_rad_s
+from thrustdyn.units import hz_to_rad_s, rad_s_to_hz, rpm_to_hz, rpm_to_rad_s
 
 AXIAL_KIND_FRACTION = 0.8
 
@@ -361,7 +361,7 @@ class CoupledCampbell:
              "axial_probe_participation": (dims, pad("axial_probe_participation"),
                                            {"units": "1"}),
              "kind": (dims, kinds.astype(str)),
-             "one_x": ("speed", self.speed_rpm / 60.0, {"units": "Hz"})},
+             "one_x": ("speed", rpm_to_hz(self.speed_rpm), {"units": "Hz"})},
             coords={"speed": ("speed", self.speed_rpm, {"units": "rpm"}),
                     "mode": np.arange(n)},
             attrs={"note": "the frequencies are NaN beyond a speed's number of modes "
@@ -531,7 +531,7 @@ def receptance(system, frequency_Hz, input: str, node: int, probe: AxialProbe) -
     omega_spin = system.speed_rad_s
     out = np.zeros((f.size, system.n_dof), dtype=complex)
     for i, fi in enumerate(f):
-        w = 2 * np.pi * fi
+        w = hz_to_rad_s(fi)
         b = np.zeros(system.n_dof, dtype=complex)
         spin = omega_spin
         if input == "axial force":

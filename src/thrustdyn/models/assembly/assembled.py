@@ -1,0 +1,443 @@
+"""The assembly of elements on free coordinates: matrices, held DOFs, forces and exact
+Jacobians for N samples, gaps and films (the equations: package docstring).
+"""
+
+from __future__ import annotations
+
+from functools import cached_property
+from typing import NamedTuple, Sequence
+
+import numpy as np
+
+from thrustdyn.models.assembly.elements import (
+    GROUND, AxialFilm, CollarFilm, CubicSpring, HertzPivot, LinearElement, Loader, law_domain,
+)
+
+
+def collar_film_forces(maps, laws, z, zd, out=None, rates=None):
+    """Σ_j of −B_jᵀQ_j(q_j, q_j') and its Jacobians, q_j = offset_j + B_j z (CollarFilm).
+
+    Parameters
+    ----------
+    maps : sequence of (numpy.ndarray, numpy.ndarray)
+        Per collar (B_j (3, n), offset_j (3,)).
+    laws : sequence of CollarFilmLaw
+        The collars' laws.
+    z, zd : numpy.ndarray
+        (n, N) coordinates [m, rad] and their rates.
+    out : tuple of numpy.ndarray, optional
+        (f (n, N), ∂f/∂z, ∂f/∂z' (n, n, N)) to add to (default zeros).
+    rates : sequence of numpy.ndarray, optional
+        q_j' at z' = 0 (held DOFs moving).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (f [N], ∂f/∂z, ∂f/∂z').
+    """
+    n, S = z.shape
+    if out is None:
+        out = (np.zeros((n, S)), np.zeros((n, n, S)), np.zeros((n, n, S)))
+    f, dfdz, dfdv = out
+    for j, ((B, off), law) in enumerate(zip(maps, laws)):
+        q = _columns(off) + B @ z
+        qd = B @ zd
+        if rates is not None:
+            qd = qd + _columns(rates[j])
+        Q, J, D = law.generalised_forces(q, qd)
+        idx = np.flatnonzero(np.any(B != 0, axis=0))
+        Bs = B[:, idx]
+        f[idx] -= Bs.T @ Q
+        dfdz[np.ix_(idx, idx)] -= np.einsum("ai,abs,bj->ijs", Bs, J, Bs)
+        dfdv[np.ix_(idx, idx)] -= np.einsum("ai,abs,bj->ijs", Bs, D, Bs)
+    return f, dfdz, dfdv
+
+
+class HeldState(NamedTuple):
+    """What the held DOFs contribute to the free coordinates' forces.
+
+    Attributes
+    ----------
+    force : numpy.ndarray
+        Tᵀ(K_p h + C_p h') on the free coordinates [N], (n,).
+    film_offsets : numpy.ndarray
+        a_j = x_ref,j + s_j·(h_collar − h_pads) of the 1-DOF films [m], (n_films,).
+    film_rates : numpy.ndarray or None
+        h'_collar − h'_pads of the 1-DOF films [m/s] (None: at rest).
+    positions : numpy.ndarray
+        h, every physical DOF [m] (zero on the free rows).
+    collar_offsets : tuple of numpy.ndarray
+        q at z = 0 of each collar, (3,) each.
+    collar_rates : tuple of numpy.ndarray or None
+        q' at z' = 0 of each collar (None: at rest).
+    """
+
+    force: np.ndarray
+    film_offsets: np.ndarray
+    film_rates: np.ndarray | None
+    positions: np.ndarray
+    collar_offsets: tuple
+    collar_rates: tuple | None
+
+
+def _columns(a: np.ndarray) -> np.ndarray:
+    """A held contribution as columns: (k,) -> (k, 1); (k, N), one per sample, as it is."""
+    return a[:, None] if a.ndim == 1 else a
+
+
+def _scatter(index: dict, elements, attr: str, n: int) -> np.ndarray:
+    out = np.zeros((n, n))
+    for e in elements:
+        mat = getattr(e, attr)
+        if mat is None:
+            continue
+        idx = np.array([index[d] for d in e.dofs])
+        out[np.ix_(idx, idx)] += mat
+    return out
+
+
+class Assembly:
+    """Elements on named physical DOFs, assembled on free coordinates (module docstring).
+
+    Parameters
+    ----------
+    dofs : sequence of str
+        The physical DOFs (``GROUND`` is appended as the last one).
+    elements : sequence
+        LinearElement, Loader, CubicSpring, HertzPivot, AxialFilm and CollarFilm elements.
+    coordinates : sequence of sequence of str, optional
+        The free coordinates, each the physical DOFs it moves together (default: one per
+        physical DOF other than ground). Physical DOFs in none are held.
+    speed_rad_s : float
+        Spin speed Ω of the gyroscopic terms [rad/s].
+    held_positions : numpy.ndarray, optional
+        Positions of every physical DOF [m] (ground last), of which the held ones are read:
+        the default held state ``held`` (default: every held DOF at rest at 0).
+
+    Attributes
+    ----------
+    dof_names : tuple of str
+        The physical DOFs, ground last.
+    index : dict
+        Physical DOF name -> row.
+    T : numpy.ndarray
+        (n_p, n) incidence of the free coordinates.
+    held : HeldState
+        The default held state of the calls.
+    """
+
+    def __init__(self, dofs: Sequence[str], elements, coordinates=None, speed_rad_s: float = 0.0,
+                 held_positions=None):
+        names = tuple(dofs) + (GROUND,)
+        if len(set(names)) != len(names):
+            raise ValueError("the DOF names of an assembly must be unique (ground is implicit)")
+        self.dof_names = names
+        self.index = {name: i for i, name in enumerate(names)}
+        if coordinates is None:
+            coordinates = [(d,) for d in dofs]
+        T = np.zeros((len(names), len(coordinates)))
+        for j, group in enumerate(coordinates):
+            for d in group:
+                T[self.index[d], j] = 1.0
+        self.T = T
+        self.held_rows = np.flatnonzero(~np.any(T != 0, axis=1))
+        self.speed_rad_s = float(speed_rad_s)
+        elements = tuple(elements)
+        self.elements = elements
+        linear = [e for e in elements if isinstance(e, LinearElement)]
+        linear += [s for s in (e.spring() for e in elements if isinstance(e, Loader)) if s]
+        self._linear_elements = tuple(linear)
+        self.loaders = tuple(e for e in elements if isinstance(e, Loader))
+        self.films = tuple(e for e in elements if isinstance(e, AxialFilm))
+        self.collars = tuple(e for e in elements if isinstance(e, CollarFilm))
+        self.cubic = tuple(e for e in elements if isinstance(e, (CubicSpring, HertzPivot)))
+        self._build_films()
+        self.held = self.held_state(np.zeros(len(names)) if held_positions is None
+                                    else held_positions)
+
+    @property
+    def n_dof(self) -> int:
+        """Number of free coordinates n."""
+        return self.T.shape[1]
+
+    # -- linear part ---------------------------------------------------------------------------
+    @cached_property
+    def physical_matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(M_p, K_p, C_p, G_p) on the physical DOFs (ground last)."""
+        n = len(self.dof_names)
+        return tuple(_scatter(self.index, self._linear_elements, attr, n)
+                     for attr in ("mass", "stiffness", "damping", "gyroscopic"))
+
+    @cached_property
+    def matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(M, K, C, G) = Tᵀ(M_p, K_p, C_p, G_p)T on the free coordinates."""
+        T = self.T
+        return tuple(T.T @ A @ T for A in self.physical_matrices)
+
+    @cached_property
+    def _has_linear(self) -> bool:
+        """Whether any constant stiffness, damping or gyroscopic term acts on the free
+        coordinates or couples them to the held DOFs."""
+        return bool(any(A.any() for A in self.matrices[1:]) or any(
+            A.any() for A in self._held_coupling))
+
+    @cached_property
+    def _held_coupling(self):
+        """(Tᵀ K_p[:, held], Tᵀ C_p[:, held])."""
+        _, K, C, _ = self.physical_matrices
+        h = self.held_rows
+        return self.T.T @ K[:, h], self.T.T @ C[:, h]
+
+    def load_vector(self, scale: dict | None = None) -> np.ndarray:
+        """Tᵀ·p: the loaders' loads on the free coordinates [N] (reactions on held DOFs
+        dropped).
+
+        Parameters
+        ----------
+        scale : dict, optional
+            Loader name -> factor on its load (default 1).
+
+        Returns
+        -------
+        numpy.ndarray
+            (n,) [N].
+        """
+        p = np.zeros(len(self.dof_names))
+        for e in self.loaders:
+            load = e.load_N * (1.0 if scale is None else scale.get(e.name, 1.0))
+            p[self.index[e.node]] += load
+            p[self.index[e.reference]] -= load
+        return self.T.T @ p
+
+    # -- held DOFs ---------------------------------------------------------------------------------
+    def held_state(self, positions, rates=None) -> HeldState:
+        """The held DOFs' contribution at positions h (and velocities h').
+
+        Parameters
+        ----------
+        positions : numpy.ndarray
+            h on every physical DOF [m], (n_p,) or (n_p, N) for one held state per sample
+            (only the held rows are read).
+        rates : numpy.ndarray, optional
+            h' [m/s] (default at rest), of the shape of positions.
+
+        Returns
+        -------
+        HeldState
+        """
+        positions = np.asarray(positions, dtype=float)
+        samples = positions.shape[1:]  # () or (N,): one held state per sample
+        h = np.zeros((len(self.dof_names),) + samples)
+        rows = self.held_rows
+        h[rows] = positions[rows]
+        k_h, c_h = self._held_coupling
+        force = k_h @ h[rows]
+        film_rates = collar_rates = None
+        if rates is not None:
+            hd = np.zeros_like(h)
+            hd[rows] = np.broadcast_to(np.asarray(rates, dtype=float), h.shape)[rows]
+            force = force + c_h @ hd[rows]
+            film_rates = self._film_held @ hd
+            collar_rates = tuple(Bp @ hd for Bp in self._collar_held)
+        shape = (-1,) + (1,) * len(samples)
+        offsets = self._film_ref.reshape(shape) + self._s.reshape(shape) * (self._film_held @ h)
+        collar_offsets = tuple(off.reshape(shape) + Bp @ h
+                               for off, Bp in zip(self._collar_ref, self._collar_held))
+        return HeldState(force, offsets, film_rates, h, collar_offsets, collar_rates)
+
+    def _build_films(self):
+        n_phys = len(self.dof_names)
+        held = np.zeros(n_phys)
+        held[self.held_rows] = 1.0
+        # 1-DOF films: incidence rows (+1 collar, −1 pads), free part d = D_p T, held part
+        nf = len(self.films)
+        D = np.zeros((nf, n_phys))
+        for j, film in enumerate(self.films):
+            D[j, self.index[film.collar]] += 1.0
+            D[j, self.index[film.pads]] -= 1.0
+        d = D @ self.T
+        s = np.array([float(f.orientation) for f in self.films])
+        self.d, self._s, self.sd = d, s, s[:, None] * d
+        self._film_held = D * held[None, :]
+        self._film_ref = np.array([float(f.x_ref_m) for f in self.films])
+        self._laws = tuple((f.law, float(f.orientation)) for f in self.films)
+        n = self.n_dof
+        self._ddt = (d[:, :, None] * d[:, None, :]).reshape(nf, n * n).T  # columns d_j·d_jᵀ
+        # 3-DOF collars: q = q_ref + B_p u
+        maps, held_maps, refs = [], [], []
+        for c in self.collars:
+            s_c = float(c.orientation)
+            Bp = np.zeros((3, n_phys))
+            Bp[0, self.index[c.axial]] += s_c
+            Bp[0, self.index[c.pads]] -= s_c
+            Bp[1, self.index[c.theta_x]] += s_c
+            Bp[2, self.index[c.theta_y]] += s_c
+            B = Bp @ self.T
+            idx = np.flatnonzero(np.any(B != 0, axis=0))
+            maps.append((B, idx, B[:, idx]))
+            held_maps.append(Bp * held[None, :])
+            refs.append(np.array([float(c.x_ref_m), 0.0, 0.0]))
+        self._collar_maps = tuple(maps)
+        self._collar_held = tuple(held_maps)
+        self._collar_ref = tuple(refs)
+        self._cubic = tuple(((self.T[self.index[c.a]] - self.T[self.index[c.b]]),
+                             self.index[c.a], self.index[c.b], c.law)
+                            for c in self.cubic)
+
+    def collar_maps(self, held: HeldState | None = None) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Per collar (B_j (3, n), offset_j (3,)): q_j = offset_j + B_j z."""
+        held = self.held if held is None else held
+        return [(B, off) for (B, _, _), off in zip(self._collar_maps, held.collar_offsets)]
+
+    # -- state-dependent part ----------------------------------------------------------------------
+    def internal_force(self, z, zd, held: HeldState | None = None, *, linear: bool = True):
+        """f, ∂f/∂z, ∂f/∂z' on the free coordinates for N samples.
+
+        Parameters
+        ----------
+        z, zd : numpy.ndarray
+            (n, N) positions [m] and velocities [m/s].
+        held : HeldState, optional
+            The held DOFs (default: at their positions given at construction, at rest).
+        linear : bool
+            Include the linear part K z + (C + ΩG) z' + Tᵀ(K_p h + C_p h').
+
+        Returns
+        -------
+        f : numpy.ndarray
+            (n, N) [N].
+        dfdz, dfdv : numpy.ndarray
+            (n, n, N) [N/m], [N·s/m].
+        """
+        held = self.held if held is None else held
+        n, n_samples = z.shape
+        _, K, C, G = self.matrices
+        Cs = C + self.speed_rad_s * G if self.speed_rad_s else C
+        if linear and self._has_linear:
+            f = K @ z + Cs @ zd + _columns(held.force)
+        else:
+            K = Cs = np.zeros((n, n))
+            f = np.zeros((n, n_samples))
+        if self._laws:
+            d = self.d
+            xf = self.sd @ z + _columns(held.film_offsets)
+            w = d @ zd
+            if held.film_rates is not None:
+                w = w + _columns(held.film_rates)
+            F, dF, C_f, dC = self._film_laws(xf)
+            s = self._s[:, None]
+            g = -s * F + C_f * w
+            kc = np.empty((len(self._laws), 2 * n_samples))  # [∂g/∂u_collar | C] per film
+            kc[:, :n_samples] = -dF + s * dC * w
+            kc[:, n_samples:] = C_f
+            f += d.T @ g
+            jac = self._ddt @ kc  # (n², 2N): Σ_j d_j·d_jᵀ·[∂g_j/∂u_collar | C_j]
+            if self._has_linear:
+                jac[:, :n_samples] += K.reshape(-1, 1)
+                jac[:, n_samples:] += Cs.reshape(-1, 1)
+            dfdz = jac[:, :n_samples].reshape(n, n, n_samples)
+            dfdv = jac[:, n_samples:].reshape(n, n, n_samples)
+        else:
+            dfdz = np.empty((n, n, n_samples))
+            dfdz[:] = K[:, :, None]
+            dfdv = np.empty((n, n, n_samples))
+            dfdv[:] = Cs[:, :, None]
+        if self.collars:
+            maps = [(B, off) for (B, _, _), off in zip(self._collar_maps, held.collar_offsets)]
+            collar_film_forces(maps, [c.law for c in self.collars], z, zd, (f, dfdz, dfdv),
+                               held.collar_rates)
+        h = held.positions
+        for t, ra, rb, law in self._cubic:  # two-DOF nonlinear springs g(u_a − u_b)
+            gc, k_e = law(t @ z + (h[ra] - h[rb]))
+            idx = np.flatnonzero(t)
+            ts = t[idx]
+            f[idx] += ts[:, None] * gc[None, :]
+            dfdz[np.ix_(idx, idx)] += (ts[:, None] * ts[None, :])[:, :, None] * k_e[None, None, :]
+        return f, dfdz, dfdv
+
+    @cached_property
+    def _film_bank(self):
+        """Every 1-DOF film's side interpolants in one LogLogBank (rows W_dir, W_rev, C_dir,
+        C_rev per film), or None unless every law is a tabulated BearingCurves."""
+        if not self.films or not all(hasattr(f.law, "film_curves") for f in self.films):
+            return None
+        from thrustdyn.bearing.interpolation import LogLogBank
+
+        cl = np.array([float(f.law.clearance_m) for f in self.films])[:, None]
+        lo, hi = self._domains[:, 0:1], self._domains[:, 1:2]
+        slack = 1e-12 * cl
+        return (LogLogBank([c for f in self.films for c in f.law.film_curves]), cl, lo, hi,
+                lo - slack, hi + slack)
+
+    def _film_laws(self, xf):
+        """F, dF/dx, C, dC/dx of every 1-DOF film at positions xf (n_films, N).
+
+        Tabulated laws are evaluated together (the LogLogBank gives exactly what each law's
+        ``force`` and ``damping`` give, F = W_dir(x) − W_rev(cl − x), C = C_dir + C_rev);
+        a position outside a table takes the per-law path, which raises.
+        """
+        if self._film_bank is not None:
+            bank, cl, lo, hi, lo_slack, hi_slack = self._film_bank
+            if (xf >= lo_slack).all() and (xf <= hi_slack).all():
+                X = np.minimum(np.maximum(xf, lo), hi)
+                S = np.empty((4 * len(self.films), X.shape[1]))
+                S[0::4], S[1::4], S[2::4], S[3::4] = X, cl - X, X, cl - X
+                y, dy = bank(S)
+                return (y[0::4] - y[1::4], dy[0::4] + dy[1::4], y[2::4] + y[3::4],
+                        dy[2::4] - dy[3::4])
+        out = np.empty((4,) + xf.shape)
+        for j, (law, _) in enumerate(self._laws):
+            out[0, j], out[1, j] = law.force(xf[j])
+            out[2, j], out[3, j] = law.damping(xf[j])
+        return out[0], out[1], out[2], out[3]
+
+    @cached_property
+    def nonlinear_dofs(self) -> np.ndarray:
+        """The free coordinates the films and cubic springs act on and depend on."""
+        cols = set(np.flatnonzero(np.any(self.d != 0, axis=0)).tolist())
+        for _, idx, _ in self._collar_maps:
+            cols.update(idx.tolist())
+        for t, _, _, _ in self._cubic:
+            cols.update(np.flatnonzero(t).tolist())
+        return np.array(sorted(cols), dtype=int)
+
+    # -- films and gaps ----------------------------------------------------------------------------
+    def film_positions(self, z, held: HeldState | None = None) -> np.ndarray:
+        """x_j of the 1-DOF films [m], (n_films, N)."""
+        held = self.held if held is None else held
+        return self.sd @ z + held.film_offsets[:, None]
+
+    @cached_property
+    def _domains(self) -> np.ndarray:
+        return np.array([law_domain(f.law) for f in self.films]).reshape(-1, 2)
+
+    def gap_map(self, held: HeldState | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """The 1-DOF films' margins x_j − lo_j, hi_j − x_j as one affine map G·z + g0."""
+        a = (self.held if held is None else held).film_offsets
+        lo, hi = self._domains[:, 0], self._domains[:, 1]
+        return np.vstack([self.sd, -self.sd]), np.concatenate([a - lo, hi - a])[:, None]
+
+    def gaps(self, z, held: HeldState | None = None) -> np.ndarray:
+        """Margins to the ends of every film law's positions [m], (m, N): the 1-DOF films'
+        lower then upper margins, then each collar's ``margins``."""
+        held = self.held if held is None else held
+        parts = []
+        if self.films:
+            G, g0 = self.gap_map(held)
+            parts.append(G @ z + g0)
+        for (B, off), c in zip(self.collar_maps(held), self.collars):
+            parts.append(c.law.margins(off[:, None] + B @ z))
+        return np.concatenate(parts, axis=0) if parts else np.zeros((0, z.shape[1]))
+
+    def film_thicknesses(self, z, held: HeldState | None = None) -> np.ndarray:
+        """Films [m], (k, N): the 1-DOF films' direct x_j then reverse cl_j − x_j, then each
+        collar's ``films`` (pivot films of its pads)."""
+        held = self.held if held is None else held
+        parts = []
+        if self.films:
+            xf = self.film_positions(z, held)
+            cl = np.array([float(f.law.clearance_m) for f in self.films])[:, None]
+            parts += [xf, cl - xf]
+        for (B, off), c in zip(self.collar_maps(held), self.collars):
+            parts.append(c.law.films(off[:, None] + B @ z))
+        return np.concatenate(parts, axis=0) if parts else np.zeros((0, z.shape[1]))
