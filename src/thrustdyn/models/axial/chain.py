@@ -339,11 +339,7 @@ class AxialChain(LoadControlledChain):
         """DOFs the films and cubic springs act on and depend on (solvers/system.py): the
         collar and pads of every film link and both ends of every cubic spring; outside them
         the internal force is K·x + C·v (springs, dampers, loaders)."""
-        a = self._assembly
-        cols = set(np.flatnonzero(np.any(a.d != 0, axis=0)).tolist())
-        for ia, _, ib, _, _ in a.cubic:
-            cols.update(i for i in (ia, ib) if i >= 0)
-        return np.array(sorted(cols), dtype=int)
+        return self._assembly.nonlinear_dofs
 
     @cached_property
     def force_scale_N(self) -> float:
