@@ -4,7 +4,8 @@ The direct films are the positions x_i (position_grid: symmetric, refined toward
 reverse films cl − x_i are the same set reversed; when both sides use the same pad set one
 per-side computation serves both (half the cost). The films are solved in runs of neighbours, each
 pad solve warm-started from the previous film's solution (side_curve.solve_side_run); the runs
-are independent and run in worker processes, those of several bearings in one pool
+(cut by the films alone, side_runs, so the curves have the same bits from any number of
+workers) are independent and run in worker processes, those of several bearings in one pool
 (compute_curves_many). Each side's raw point table is cached under a hash of every input
 (cache.py), so asking again for the same operating point costs a file read.
 """
@@ -157,20 +158,46 @@ def _side_points(requests, *, workers, progress, cache_dir, use_cache, with_free
     return results
 
 
+RUN_FILMS = 11
+"""Most films in one warm-started run of a side (:func:`side_runs`)."""
+
+
+def side_runs(n_films: int) -> int:
+    """Number of warm-started runs a side's films are cut into: an even number (the two halves
+    of the float, from mid-float outwards, cut further) of at most :data:`RUN_FILMS` films
+    each, 2 · ceil(n_films / (2 · RUN_FILMS)).
+
+    It depends on the films only, never on the number of workers: a film's solve starts from
+    the same neighbour however many workers share the runs, so the curves have the same bits
+    from 1 or N workers (the converged solutions depend on the warm start within the solver's
+    tolerances). 41 positions are 4 runs (2 on each side of mid-float), enough for 2 workers
+    on one side; a cold start costs several warm ones, so runs are not cut finer.
+
+    Parameters
+    ----------
+    n_films : int
+        Films of the side.
+
+    Returns
+    -------
+    int
+    """
+    return 2 * max(1, math.ceil(n_films / (2 * RUN_FILMS)))
+
+
 def _solve_pending(pending, workers, progress, cache, with_free):
     """The rows of every pending side ({key: (bearing, geometry, films, owners)}), solved in
     one pool and cached: {key: (n_films, 9) rows of side_curve.solve_side_run}."""
     if not pending:
         return {}
-    # runs of neighbouring films, each warm-started along the run (solve_side_run): each
-    # side's two halves (from mid-float outwards), cut further only when there are fewer
-    # sides than workers (a cold start costs several warm ones)
+    # runs of neighbouring films, each warm-started along the run (solve_side_run), cut by
+    # side_runs: the same runs whatever the number of workers, so the same bits
     n_films = sum(p[2].size for p in pending.values())
     n_workers = resolve_workers(workers, n_films)
-    per_side = 2 * max(1, math.ceil(n_workers / len(pending)))
     tasks, placement = [], []
     for key, (bearing, geometry, films, _) in pending.items():
-        side_tasks_k, order = run_tasks(bearing, geometry, films, with_free, per_side)
+        side_tasks_k, order = run_tasks(bearing, geometry, films, with_free,
+                                        side_runs(films.size))
         tasks += side_tasks_k
         placement += [(key, idx) for idx in order]
     # the costliest runs first (thinnest films: most energy sweeps), for the pool's balance

@@ -16,6 +16,9 @@ from thrustdyn.cli.common import (
     JSON_OPTION, STRICT_OPTION, conclude, emit_json, progress_enabled, run_guarded,
 )
 
+FAILED_POINTS_EXIT = 3
+"""Exit status of a study in which a point failed (without ``--allow-failures``)."""
+
 
 def run_study_command(file, out, dask, workers, figures, json_output):
     """Run a grid or Monte Carlo study file and print or return its summary.
@@ -70,18 +73,69 @@ def run_study_command(file, out, dask, workers, figures, json_output):
         emit_json(result)
     else:
         typer.echo(f"{study.name} ({study.kind}): {result['points']} points, "
-                   f"{result['computed']} computed, {result['reused']} reused "
+                   f"{result['computed']} computed, {result['reused']} reused, "
+                   f"{result['failed_points']} failed "
                    f"({result['runner']}, {result['seconds']:.1f} s)")
+        n = result["points"]
         for name, p in result.get("probabilities", {}).items():
-            typer.echo(f"  P({name}) = {p['probability']:.3f} ± {p['standard_error']:.3f}")
+            typer.echo(f"  P({name}) = {p['probability']:.3f} ± {p['standard_error']:.3f} "
+                       f"(over {p['samples']} of {n} samples)")
         for name, s in result.get("statistics", {}).items():
+            if s["n_computed"] == 0:
+                typer.echo(f"  {name}: no sample computed")
+                continue
             typer.echo(f"  {name}: mean {s['mean']:.4g}, std {s['std']:.3g}, "
-                       f"5-95 % [{s['q05']:.4g}, {s['q95']:.4g}]")
-        for name, (lo, hi) in result.get("ranges", {}).items():
-            typer.echo(f"  {name}: {lo:.4g} .. {hi:.4g}")
+                       f"5-95 % [{s['q05']:.4g}, {s['q95']:.4g}] "
+                       f"(over {s['n_computed']} of {n} samples)")
+        import numpy as np
+
+        ranges = result.get("ranges", {})
+        for name in ([] if ds is None or study.kind != "grid" else study.spec.outputs):
+            computed = int(np.isfinite(ds[name].values.astype(float)).any(
+                axis=tuple(range(len(study.dims), ds[name].ndim))).sum())
+            if name not in ranges:
+                typer.echo(f"  {name}: no point computed")
+                continue
+            lo, hi = ranges[name]
+            typer.echo(f"  {name}: {lo:.4g} .. {hi:.4g} (over {computed} of {n} points)")
         if result["netcdf"]:
             typer.echo(f"wrote {result['netcdf']}")
     return result
+
+
+def conclude_failures(result: dict, strict: bool, allow_failures: bool) -> None:
+    """Print every failed point's error as one ``failed:`` line on stderr (one per distinct
+    error, naming its points); with failures, exit status 3, or 2 with ``--strict``, unless
+    ``--allow-failures`` (and not ``--strict``).
+
+    Parameters
+    ----------
+    result : dict
+        The study's summary (``failures``, ``failed_points``, ``points``).
+    strict : bool
+        The ``--strict`` option: a failed point is an error (exit 2).
+    allow_failures : bool
+        The ``--allow-failures`` option: failed points leave the exit status 0.
+
+    Raises
+    ------
+    typer.Exit
+        Code 2 (strict) or FAILED_POINTS_EXIT (3) when a point failed.
+    """
+    from thrustdyn.studies.results import failure_lines
+
+    n_failed = result["failed_points"]
+    if not n_failed:
+        return
+    for line in failure_lines(result["failures"], result["points"]):
+        typer.echo(f"failed: {line}", err=True)
+    what = f"{n_failed} of {result['points']} points failed"
+    if strict:
+        typer.echo(f"error: --strict: {what}", err=True)
+        raise typer.Exit(code=2)
+    if not allow_failures:
+        typer.echo(f"error: {what} (--allow-failures accepts them)", err=True)
+        raise typer.Exit(code=FAILED_POINTS_EXIT)
 
 
 def register(app: typer.Typer) -> None:
@@ -102,11 +156,17 @@ def register(app: typer.Typer) -> None:
         workers: Optional[int] = typer.Option(
             None, "--workers", help="Local processes (default: the CPUs; 1: serial)"),
         figures: bool = typer.Option(True, "--figures/--no-figures", help="Write PNG figures"),
+        allow_failures: bool = typer.Option(
+            False, "--allow-failures", help="Exit status 0 even when points failed (they are "
+                                            "still reported); without it, exit status 3"),
         json_output: bool = JSON_OPTION,
         strict: bool = STRICT_OPTION,
     ):
         """Grid or Monte Carlo study over case fields: one record per point in OUT/points
         (a re-run reuses them), the results in OUT/study.nc with maps or histograms and
-        sensitivity indices."""
+        sensitivity indices. A point where an output failed is reported (text, --json
+        failures, study.nc failed) and makes the exit status 3 (--strict: 2) unless
+        --allow-failures."""
         result = run_guarded(run_study_command, file, out, dask, workers, figures, json_output)
         conclude(result["warnings"], strict)
+        conclude_failures(result, strict, allow_failures)

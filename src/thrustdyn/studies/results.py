@@ -63,7 +63,9 @@ def study_dataset(study, records: list[dict]) -> xr.Dataset:
     Returns
     -------
     xarray.Dataset
-        Outputs (with units), ``error`` per point, the study's description in attributes;
+        Outputs (with units), ``error`` and ``failed`` (1 where an output failed) per point,
+        the study's description in attributes (with ``failed_points`` and
+        ``succeeded_points``);
         Monte Carlo: the sampled inputs as variables over ``sample``. Case fields (grid
         coordinates, sampled inputs) carry ``long_name`` in words and ``units``
         (:func:`thrustdyn.studies.study_file.field_label`) and ``case_field``.
@@ -87,6 +89,10 @@ def study_dataset(study, records: list[dict]) -> xr.Dataset:
     errors = np.array(["; ".join(f"{k}: {v}" for k, v in sorted(r["errors"].items()))
                        for r in records], dtype=str)
     data["error"] = (study.dims, errors.reshape(shape), {"long_name": "errors of failed outputs"})
+    failed = np.array([bool(r["errors"]) for r in records], dtype=np.int8)
+    data["failed"] = (study.dims, failed.reshape(shape),
+                      {"units": "1", "long_name": "1 where an output failed at the point (see "
+                                                  "error), else 0"})
     data["seconds"] = (study.dims, np.array([r.get("seconds", 0.0) for r in records],
                                             dtype=float).reshape(shape),
                        {"units": "s", "long_name": "compute time of the point"})
@@ -106,7 +112,8 @@ def study_dataset(study, records: list[dict]) -> xr.Dataset:
     attrs = {"study": study.name, "source": study.source, "kind": study.kind,
              "case": study.case.name, "outputs": list(study.spec.outputs),
              "settings": study.spec.settings.model_dump(exclude_none=True),
-             "fixed": {k: v for k, v in study.spec.fixed.items()}}
+             "fixed": {k: v for k, v in study.spec.fixed.items()},
+             "failed_points": int(failed.sum()), "succeeded_points": int(n - failed.sum())}
     if study.kind == "monte_carlo":
         mc = study.spec.monte_carlo
         attrs.update(samples=mc.samples, seed=mc.seed,
@@ -255,7 +262,49 @@ def study_summary(ds: xr.Dataset) -> dict[str, Any]:
         out["ranges"] = ranges
     failed = int(np.sum(ds["error"].values != ""))
     out["failed_points"] = failed
+    out["succeeded_points"] = int(ds["error"].size) - failed
     return out
+
+
+def point_failures(records: list[dict]) -> list[dict]:
+    """The points where an output failed, in point order.
+
+    Parameters
+    ----------
+    records : list of dict
+        The points' records (``index``, ``inputs``, ``errors``).
+
+    Returns
+    -------
+    list of dict
+        Per failed point: ``point`` (its index), ``inputs`` (dotted field -> value) and
+        ``errors`` (output -> its one-line error).
+    """
+    return [{"point": r["index"], "inputs": r["inputs"],
+             "errors": dict(sorted(r["errors"].items()))}
+            for r in sorted(records, key=lambda r: r["index"]) if r.get("errors")]
+
+
+def failure_lines(failures: list[dict], n_points: int) -> list[str]:
+    """The failed points in words, one line per distinct error (the points that have it).
+
+    Parameters
+    ----------
+    failures : list of dict
+        :func:`point_failures`.
+    n_points : int
+        The study's number of points.
+
+    Returns
+    -------
+    list of str
+        E.g. ``points 0–1 (2 of 3): natural_frequency_Hz: FilmClosureError: ...``.
+    """
+    groups: dict[str, list[int]] = {}
+    for failure in failures:
+        for name, text in failure["errors"].items():
+            groups.setdefault(f"{name}: {text}", []).append(failure["point"])
+    return [f"{_points_text(indices, n_points)}: {text}" for text, indices in groups.items()]
 
 
 _NUMBER = re.compile(r"(?<![\w.-])-?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?")
@@ -336,8 +385,11 @@ def run_study(study, out: str | Path, *, dask: str | None = None, workers: int |
         ``write_locks``, ``schedule`` (``RunSummary.schedule``: task CPU, per-worker busy
         and idle time, critical path, ideal speed-up), ``netcdf`` (None if points are missing), ``dataset`` (the
         xarray.Dataset or None), ``warnings`` (the points' design checks, each naming its
-        point; also the attribute ``warnings`` of study.nc) and the summary of
-        :func:`study_summary`.
+        point; also the attribute ``warnings`` of study.nc), ``failed_points`` and
+        ``succeeded_points`` (points where an output failed / where every output was
+        computed), ``failures`` (:func:`point_failures`) and the summary of
+        :func:`study_summary` (its statistics over the points where each output was
+        computed, with their count).
     """
     from thrustdyn.netcdf import save_dataset
     from thrustdyn.studies.execution import run_points
@@ -352,6 +404,9 @@ def run_study(study, out: str | Path, *, dask: str | None = None, workers: int |
               "schedule": run.schedule,
               "dims": list(study.dims), "netcdf": None, "dataset": None,
               "warnings": group_point_warnings(run.records, study.n_points)}
+    failures = point_failures(run.records)
+    result.update(failed_points=len(failures), succeeded_points=len(run.records) - len(failures),
+                  failures=failures)
     if len(run.records) == study.n_points:
         from thrustdyn.netcdf import warnings_attrs
 
