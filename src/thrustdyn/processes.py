@@ -111,6 +111,139 @@ def stop_pool(pool: cf.Executor, futures=()) -> None:
             pass
 
 
+PARENT_POLL_S = 0.5
+"""A worker checks this often that its parent is alive [s] (:func:`die_with_parent`)."""
+
+_PR_SET_PDEATHSIG = 1  # linux/prctl.h
+
+
+def _parent_death_signal(signum: int) -> bool:
+    """Ask Linux to send signum to this process when the thread that forked it ends
+    (prctl PR_SET_PDEATHSIG); False where that is not available."""
+    if not sys.platform.startswith("linux"):
+        return False
+    import ctypes
+
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        return libc.prctl(_PR_SET_PDEATHSIG, int(signum), 0, 0, 0) == 0
+    except (OSError, AttributeError):
+        return False
+
+
+def _watch_parent(parent_pid: int) -> None:
+    while True:
+        time.sleep(PARENT_POLL_S)
+        if os.getppid() != parent_pid:  # reparented: the parent is gone
+            os._exit(1)
+
+
+def die_with_parent(parent_pid: int, death_signal: bool = True) -> None:
+    """In a worker process: end it when its parent ends, however the parent ends (SIGKILL
+    included), and leave the stopping to the parent.
+
+    - The parent-death signal (Linux, ``prctl(PR_SET_PDEATHSIG, SIGKILL)``, if
+      ``death_signal``): the kernel kills this process the moment the thread that forked it
+      ends. Only for workers forked by a thread that lives as long as their parent wants them
+      (the main thread, a cluster's event loop).
+    - A watchdog thread: every :data:`PARENT_POLL_S` seconds it checks that this process's
+      parent is still ``parent_pid`` (a dead parent's children are re-parented) and exits at
+      once otherwise; it covers every platform and a parent that died before this call.
+    - Signals: Ctrl-C (SIGINT, sent to the whole terminal process group) is ignored here, the
+      parent stops its workers itself (no worker traceback); SIGTERM ends the process (the
+      default, in case the parent's handler was inherited through fork).
+
+    Parameters
+    ----------
+    parent_pid : int
+        The parent's pid.
+    death_signal : bool
+        Also ask for the parent-death signal.
+    """
+    import signal
+    import threading
+
+    if death_signal:
+        _parent_death_signal(signal.SIGKILL)
+    if os.getppid() != parent_pid:
+        os._exit(1)
+    threading.Thread(target=_watch_parent, args=(parent_pid,), daemon=True,
+                     name="thrustdyn-parent-watch").start()
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+def dask_setup(worker=None) -> None:
+    """Dask preload hook (``distributed.worker.preload = ["thrustdyn.processes"]``, set for
+    ``--dask local:N`` clusters): the worker process dies with the process that runs the
+    cluster and its nannies (:func:`die_with_parent`).
+
+    Parameters
+    ----------
+    worker : distributed.Worker, optional
+        The worker (unused).
+    """
+    import multiprocessing
+
+    parent = multiprocessing.parent_process()
+    die_with_parent(parent.pid if parent is not None else os.getppid())
+
+
+def stop_cluster_workers(cluster) -> None:
+    """End a LocalCluster's worker processes at once (SIGKILL): after Ctrl-C or an error the
+    tasks in flight are not wanted, and a worker busy in one would hold the cluster's close for
+    4 s of warnings (with Dask's logs silenced meanwhile, :func:`_dask_logs_silenced`).
+
+    Parameters
+    ----------
+    cluster : distributed.LocalCluster
+        The cluster (its nannies run in this process).
+    """
+    import signal
+
+    for nanny in list(getattr(cluster, "workers", {}).values()):
+        pid = getattr(nanny, "pid", None)
+        if pid:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except OSError:
+                pass
+
+
+@contextlib.contextmanager
+def _removed_when_empty(folder: str):
+    """Nothing on entry; on exit the folder is removed if it holds nothing but Dask's lock
+    files (``global.lock``, ``purge.lock``: the workers' folders are gone)."""
+    try:
+        yield
+    finally:
+        try:
+            names = os.listdir(folder)
+            if all(name.endswith(".lock") for name in names):
+                for name in names:
+                    os.unlink(os.path.join(folder, name))
+                os.rmdir(folder)
+        except OSError:
+            pass
+
+
+@contextlib.contextmanager
+def _dask_logs_silenced():
+    """Dask's (and its event loop's) loggers off, restored on exit."""
+    import logging
+
+    loggers = [logging.getLogger(name) for name in ("distributed", "tornado", "asyncio")]
+    levels = [logger.level for logger in loggers]
+    for logger in loggers:
+        logger.setLevel(logging.CRITICAL + 1)
+    try:
+        yield
+    finally:
+        for logger, level in zip(loggers, levels):
+            logger.setLevel(level)
+
+
 def fork_context():
     """The ``fork`` multiprocessing context where it is safe and the default (Linux), else None.
 
@@ -132,7 +265,9 @@ def fork_context():
 
 def process_pool(max_workers: int) -> cf.ProcessPoolExecutor:
     """A ProcessPoolExecutor of ``max_workers`` forked workers where fork is available
-    (:func:`fork_context`), the platform's default start method elsewhere.
+    (:func:`fork_context`), the platform's default start method elsewhere; each worker dies
+    with this process (:func:`die_with_parent`; the parent-death signal when the pool is made
+    in the main thread, which forks its workers).
 
     Parameters
     ----------
@@ -143,7 +278,11 @@ def process_pool(max_workers: int) -> cf.ProcessPoolExecutor:
     -------
     concurrent.futures.ProcessPoolExecutor
     """
-    return cf.ProcessPoolExecutor(max_workers=max_workers, mp_context=fork_context())
+    import threading
+
+    main = threading.current_thread() is threading.main_thread()
+    return cf.ProcessPoolExecutor(max_workers=max_workers, mp_context=fork_context(),
+                                  initializer=die_with_parent, initargs=(os.getpid(), main))
 
 
 def resolve_workers(workers: int | None, n_tasks: int | None = None) -> int:
@@ -247,9 +386,92 @@ def local_cluster_config(environ, can_fork: bool) -> dict:
         Dask configuration keys and values for ``dask.config.set``.
     """
     config = dict(LOCAL_CLUSTER_CONFIG)
+    config["distributed.worker.preload"] = [__name__]  # dask_setup: die with the parent
     if can_fork and START_METHOD_ENV not in environ:
         config[START_METHOD_KEY] = "fork"
     return config
+
+
+HANDSHAKE_MAX_BYTES = 65536
+"""Largest first message a scheduler may send when :func:`probe_scheduler` connects (its
+handshake is about 60 bytes)."""
+
+
+def _read_exactly(sock, n: int, deadline: float) -> bytes:
+    data = b""
+    while len(data) < n:
+        left = deadline - time.monotonic()
+        if left <= 0:
+            raise TimeoutError("no answer")
+        sock.settimeout(left)
+        chunk = sock.recv(n - len(data))
+        if not chunk:
+            raise ConnectionError("the server closed the connection")
+        data += chunk
+    return data
+
+
+def probe_scheduler(address: str, timeout_s: float = 5.0) -> None:
+    """Check, within ``timeout_s`` in all, that a ``tcp://HOST:PORT`` address answers as a Dask
+    scheduler does, before a client connects to it (a client pointed at another server can
+    wait for ever, or read its bytes as a frame length and ask for exabytes of memory).
+
+    A Dask server speaks first on a new connection: its handshake, an 8-byte little-endian
+    length n, then n bytes holding an 8-byte frame count k (1 <= k <= 16), k 8-byte frame
+    lengths and the frames. Anything else (silence, a closed connection, other bytes) is not a
+    scheduler. Other protocols (``tls://``, ``ucx://``, ...) are left to the client.
+
+    Parameters
+    ----------
+    address : str
+        The scheduler address.
+    timeout_s : float
+        Bound on the connection and the handshake together [s].
+
+    Raises
+    ------
+    InputError
+        Field ``--dask``: nothing listens there, or what listens is not a Dask scheduler.
+    """
+    import socket
+    import struct
+
+    scheme, _, rest = address.partition("://")
+    if scheme != "tcp":
+        return
+    host, _, port = rest.rpartition(":")
+    host = host.strip("[]")
+    try:
+        port_number = int(port.split("/")[0])
+    except ValueError:
+        raise InputError("--dask", address, "give the scheduler as tcp://HOST:PORT") from None
+    deadline = time.monotonic() + timeout_s
+    try:
+        sock = socket.create_connection((host, port_number), timeout=timeout_s)
+    except (OSError, OverflowError, ValueError) as error:
+        raise InputError("--dask", address, f"no Dask scheduler reachable ({_reason(error)})") \
+            from None
+    try:
+        with sock:
+            n = struct.unpack("<Q", _read_exactly(sock, 8, deadline))[0]
+            if not 16 <= n <= HANDSHAKE_MAX_BYTES:
+                raise ValueError("its first bytes are not a Dask handshake")
+            body = _read_exactly(sock, n, deadline)
+            k = struct.unpack("<Q", body[:8])[0]
+            if not 1 <= k <= 16 or 8 + 8 * k > n or \
+                    8 + 8 * k + sum(struct.unpack(f"<{k}Q", body[8:8 + 8 * k])) != n:
+                raise ValueError("its first message is not a Dask handshake")
+    except TimeoutError:
+        raise InputError("--dask", address, f"not a Dask scheduler (no handshake within "
+                                            f"{timeout_s:g} s)") from None
+    except (OSError, ValueError) as error:
+        raise InputError("--dask", address, f"not a Dask scheduler ({_reason(error)})") \
+            from None
+
+
+def _reason(error: BaseException) -> str:
+    text = str(error).splitlines()[0] if str(error) else ""
+    return text or type(error).__name__
 
 
 # -- tasks ------------------------------------------------------------------------------------
@@ -473,7 +695,8 @@ def pool_of(executor, n_workers: int | None = None, description: str = "") -> Wo
 @contextlib.contextmanager
 def open_pool(workers: int | None = None, dask: str | None = None, *,
               n_tasks: int | None = None, warm: Callable[[], None] | None = None,
-              connect_timeout_s: float = 5.0) -> Iterator[WorkerPool]:
+              connect_timeout_s: float = 5.0, scratch_dir: str | os.PathLike | None = None
+              ) -> Iterator[WorkerPool]:
     """A pool of workers, closed on exit (stopped at once on an exception or Ctrl-C).
 
     Parameters
@@ -491,6 +714,10 @@ def open_pool(workers: int | None = None, dask: str | None = None, *,
         workers), e.g. to import what the tasks need so that the workers inherit it.
     connect_timeout_s : float
         Timeout of the connection to a scheduler address [s].
+    scratch_dir : path, optional
+        Folder of a LocalCluster's scratch space (its workers' folders, in
+        ``dask-scratch-space``, removed when empty at the close); None: Dask's default (the
+        system's temporary folder).
 
     Yields
     ------
@@ -499,8 +726,9 @@ def open_pool(workers: int | None = None, dask: str | None = None, *,
     Raises
     ------
     InputError
-        Field ``--dask``: a bad value, Dask not installed, or no scheduler reachable at the
-        address; field ``--workers``: not an integer >= 1.
+        Field ``--dask``: a bad value, Dask not installed, no scheduler reachable at the
+        address or something else listening there (:func:`probe_scheduler`, bounded by
+        ``connect_timeout_s``); field ``--workers``: not an integer >= 1.
     """
     mode = parse_dask(dask)
     if mode is None:
@@ -531,19 +759,35 @@ def open_pool(workers: int | None = None, dask: str | None = None, *,
         import dask as _dask
 
         config = local_cluster_config(os.environ, fork_context() is not None)
+        scratch = None if scratch_dir is None else os.fspath(scratch_dir)
+        if scratch is not None:  # the scheduler's and the nannies' scratch too
+            config["temporary-directory"] = scratch
+        scratch_space = contextlib.nullcontext() if scratch is None else \
+            _removed_when_empty(os.path.join(scratch, "dask-scratch-space"))
         if config.get(START_METHOD_KEY) == "fork" and warm is not None:
             warm()
-        with _dask.config.set(config), LocalCluster(
-                n_workers=mode[1], threads_per_worker=1, processes=True,
-                dashboard_address=None) as cluster, Client(cluster) as client:
-            yield WorkerPool("dask", mode[1], client.get_executor(pure=False),
-                             f"Dask LocalCluster, {mode[1]} workers")
+        with scratch_space, contextlib.ExitStack() as quiet:
+            with _dask.config.set(config), LocalCluster(
+                    n_workers=mode[1], threads_per_worker=1, processes=True,
+                    dashboard_address=None, local_directory=scratch) as cluster, \
+                    Client(cluster) as client:
+                try:
+                    yield WorkerPool("dask", mode[1], client.get_executor(pure=False),
+                                     f"Dask LocalCluster, {mode[1]} workers")
+                except BaseException:
+                    quiet.enter_context(_dask_logs_silenced())
+                    stop_cluster_workers(cluster)
+                    raise
         return
+    probe_scheduler(mode[1], connect_timeout_s)
     try:
         client = Client(mode[1], timeout=f"{connect_timeout_s}s")
     except (OSError, TimeoutError, ValueError) as error:
-        reason = str(error).splitlines()[0] if str(error) else type(error).__name__
-        raise InputError("--dask", dask, f"no Dask scheduler reachable ({reason})") from None
+        raise InputError("--dask", dask, f"no Dask scheduler reachable ({_reason(error)})") \
+            from None
+    except Exception as error:  # noqa: BLE001 - a server that is not Dask's (MemoryError...)
+        raise InputError("--dask", dask, f"not a Dask scheduler ({type(error).__name__}: "
+                                         f"{_reason(error)})") from None
     try:
         n = max(1, sum(w.get("nthreads", 1) for w in
                        client.scheduler_info().get("workers", {}).values()))

@@ -113,3 +113,54 @@ def test_statistics_give_the_samples_they_are_over(tmp_path, failing_output):
     assert got["statistics"]["static_min_film_um"]["n_computed"] == n
     text = study(tmp_path, MONTE_CARLO, "--allow-failures")
     assert f"(over {n} of 3 samples)" in text.stdout
+
+
+@pytest.mark.parametrize("option", [["--workers", "0"], ["--dask", "tcp://127.0.0.1:1"]])
+def test_a_refused_pool_creates_no_folder(tmp_path, option):
+    if option[0] == "--dask":
+        pytest.importorskip("distributed")
+    path = tmp_path / "study.toml"
+    path.write_text(GRID)
+    result = CliRunner().invoke(app, ["study", str(path), "--out", str(tmp_path / "out"),
+                                      *option])
+    assert result.exit_code == 2, result.output
+    assert option[0] in result.stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_workers_are_never_more_than_tasks(tmp_path, failing_output, monkeypatch):
+    """Three points of equal bearings are one task: --workers 4 runs it serially (no pool)."""
+    from thrustdyn import processes
+
+    failing_output(lambda speed: False)
+    opened = []
+    real = processes.process_pool
+    monkeypatch.setattr(processes, "process_pool", lambda n: opened.append(n) or real(n))
+    text = GRID.replace('"operating.speed_rpm" = [9000.0, 9100.0, 9200.0]',
+                        '"excitation.amplitude_N" = [100.0, 200.0, 300.0]')
+    path = tmp_path / "s.toml"
+    path.write_text(text)
+    result = CliRunner().invoke(app, ["study", str(path), "--out", str(tmp_path / "out"),
+                                      "--workers", "4", "--json", "--no-figures"])
+    assert result.exit_code == 0, result.output
+    got = json.loads(result.stdout)
+    assert (got["tasks"], got["runner"]) == (1, "serial") and opened == []
+
+
+def test_dask_scratch_goes_under_the_out_folder(tmp_path, failing_output, monkeypatch):
+    pytest.importorskip("distributed")
+    import tempfile
+
+    from thrustdyn.studies.results import run_study
+    from thrustdyn.studies.study_file import load_study
+
+    failing_output(lambda speed: False)
+    system_tmp = tmp_path / "system-tmp"
+    system_tmp.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(system_tmp))
+    path = tmp_path / "study.toml"
+    path.write_text(GRID)
+    result = run_study(load_study(path), tmp_path / "out", dask="local:2")
+    assert result["computed"] == 3
+    assert list(system_tmp.iterdir()) == []
+    assert not (tmp_path / "out" / "points" / "dask-scratch-space").exists()  # removed, empty

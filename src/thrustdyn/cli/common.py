@@ -4,6 +4,7 @@ design-check warnings of every result (stderr, JSON ``warnings``, NetCDF attribu
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import sys
@@ -35,6 +36,39 @@ STRICT_OPTION = typer.Option(
     "regime) as errors: exit status 2.")
 INTERRUPTED_EXIT = 130
 """Exit status after Ctrl-C (128 + SIGINT)."""
+TERMINATED_EXIT = 143
+"""Exit status after SIGTERM (128 + SIGTERM), handled as Ctrl-C."""
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised in the main thread as Ctrl-C is (the pools stop, the kept points are
+    named)."""
+
+
+@contextlib.contextmanager
+def _sigterm_as_interrupt():
+    """SIGTERM raises :class:`Terminated` in this process while the command runs (main thread
+    only; a forked child that inherited the handler gets the default action)."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    owner = os.getpid()
+
+    def handler(signum, frame):
+        if os.getpid() != owner:  # a forked child: die as SIGTERM would have it die
+            signal.signal(signum, signal.SIG_DFL)
+            os.kill(os.getpid(), signum)
+            return
+        raise Terminated()
+
+    previous = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 def response_film_findings(min_film_m: float, where: str) -> list[str]:
@@ -211,7 +245,8 @@ def run_guarded(fn, *args, **kwargs):
     """Call fn, turning thrustdyn's own errors, file-system faults and Ctrl-C into one line.
 
     ThrustdynError and OSError (naming the path and the system's reason): ``error: ...``,
-    exit 2. KeyboardInterrupt: ``interrupted: <what was kept>``, exit 130. StoreWarnings (a
+    exit 2. KeyboardInterrupt: ``interrupted: <what was kept>``, exit 130; SIGTERM the same
+    (``interrupted: terminated (SIGTERM); ...``), exit 143. StoreWarnings (a
     stored result set aside, an unusable cache) print as one ``warning:`` line each.
 
     Parameters
@@ -227,7 +262,7 @@ def run_guarded(fn, *args, **kwargs):
         fn's result.
     """
     try:
-        with _warnings.catch_warnings():  # restores the warning filters and printer on exit
+        with _sigterm_as_interrupt(), _warnings.catch_warnings():  # restored on exit
             _warnings.simplefilter("always", StoreWarning)
             _warnings.showwarning = _one_line_warning
             return fn(*args, **kwargs)
@@ -241,8 +276,11 @@ def run_guarded(fn, *args, **kwargs):
         raise typer.Exit(code=2) from None
     except KeyboardInterrupt as interrupt:
         notes = getattr(interrupt, "__notes__", None) or ["nothing finished was lost"]
+        if isinstance(interrupt, Terminated):
+            notes = ["terminated (SIGTERM)", *notes]
         typer.echo("interrupted: " + "; ".join(notes), err=True)
-        raise typer.Exit(code=INTERRUPTED_EXIT) from None
+        raise typer.Exit(code=TERMINATED_EXIT if isinstance(interrupt, Terminated)
+                         else INTERRUPTED_EXIT) from None
 
 
 def progress_enabled(json_output: bool) -> bool:

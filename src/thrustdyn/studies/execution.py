@@ -298,7 +298,7 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
     dask : str, optional
         'local:N' or a scheduler address (:func:`thrustdyn.processes.open_pool`).
     workers : int, optional
-        Local processes (None: the CPUs; 1: serial; never more than the points to compute).
+        Local processes (None: the CPUs; 1: serial; never more than the tasks to run).
     cache_dir : str, optional
         Bearing cache folder of the workers (None: their default).
     progress : bool

@@ -43,7 +43,7 @@ from typing import Any, Callable, Sequence
 
 from thrustdyn.errors import InputError, warn_store
 from thrustdyn.netcdf import StoredResultError, set_aside
-from thrustdyn.processes import WorkerLostError, WorkerPool, open_pool
+from thrustdyn.processes import WorkerLostError, WorkerPool, open_pool, resolve_workers
 
 POINT_HOOK_ENV = "THRUSTDYN_POINT_HOOK"
 """Environment variable naming a callable ``module:function`` (importable where the points
@@ -188,7 +188,7 @@ class PointStore:
     Parameters
     ----------
     folder : str or Path
-        The store folder (created).
+        The store folder (created by the first :meth:`save`).
     record_format : JsonRecordFormat or NetcdfRecordFormat
         How a record is written and verified (``suffix``, ``write(path, key, value)``,
         ``read(path, key)`` raising StoredResultError).
@@ -197,8 +197,7 @@ class PointStore:
     """
 
     def __init__(self, folder: str | Path, record_format=JSON_RECORDS, label: str = "point"):
-        self.folder = Path(folder)
-        self.folder.mkdir(parents=True, exist_ok=True)
+        self.folder = Path(folder)  # made by the first save: a refused run leaves no folder
         self.format = record_format
         self.label = label
 
@@ -253,6 +252,7 @@ class PointStore:
         Path
         """
         path = self.path(key)
+        self.folder.mkdir(parents=True, exist_ok=True)
         self.format.write(path, key, value)
         return path
 
@@ -406,7 +406,7 @@ def evaluate_points(
     store : PointStore
         Where the records are.
     workers : int or None, optional
-        Local processes (None: the CPUs; 1: serial; never more than the points to compute).
+        Local processes (None: the CPUs; 1: serial; never more than the tasks to run).
     dask : str, optional
         'local:N' or a scheduler address (:func:`thrustdyn.processes.open_pool`).
     pool : WorkerPool, optional
@@ -466,13 +466,22 @@ def evaluate_points(
     runner, n_tasks, locks, schedule = "nothing to compute", 0, set(), {}
     if todo:
         timings: list[dict] = []
+        tasks, n_local = None, None
+        if pool is None and dask is None:  # never more local processes than tasks
+            try:
+                n_local = resolve_workers(workers, len(todo))
+            except InputError:
+                n_local = 1  # open_pool refuses it, naming --workers
+            tasks = batches(todo, n_local)
         with contextlib.ExitStack() as stack:
             if pool is None:
-                pool = stack.enter_context(open_pool(workers, dask, n_tasks=len(todo),
-                                                     warm=warm))
+                pool = stack.enter_context(open_pool(
+                    workers, dask, n_tasks=len(todo) if tasks is None else len(tasks),
+                    warm=warm, scratch_dir=store.folder))
             runner = pool.description
             restarts0 = pool.restarts
-            tasks = batches(todo, pool.n_workers)
+            if tasks is None or pool.n_workers != n_local:
+                tasks = batches(todo, pool.n_workers)
             n_tasks = len(tasks)
             bar = stack.enter_context(contextlib.closing(
                 progress_bar(n, description, progress, initial=reused)))

@@ -395,9 +395,8 @@ def run_study(study, out: str | Path, *, dask: str | None = None, workers: int |
     from thrustdyn.studies.execution import run_points
 
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
     run = run_points(study, out / "points", dask=dask, workers=workers, cache_dir=cache_dir,
-                     progress=progress, only=only)
+                     progress=progress, only=only)  # a refused pool leaves no folder
     result = {"study": study.name, "kind": study.kind, "points": study.n_points,
               "computed": run.computed, "reused": run.reused, "tasks": run.tasks,
               "runner": run.runner, "seconds": run.seconds, "write_locks": list(run.write_locks),
@@ -411,6 +410,7 @@ def run_study(study, out: str | Path, *, dask: str | None = None, workers: int |
         from thrustdyn.netcdf import warnings_attrs
 
         ds = study_dataset(study, run.records).assign_attrs(**warnings_attrs(result["warnings"]))
+        out.mkdir(parents=True, exist_ok=True)
         result["netcdf"] = str(save_dataset(ds, out / "study.nc"))
         result["dataset"] = ds
         result.update(study_summary(ds))

@@ -1,0 +1,87 @@
+"""The pool path's edges: a --dask address where something other than a Dask scheduler
+listens is a bounded one-line error; a real scheduler passes the probe."""
+
+from __future__ import annotations
+
+import socket
+import threading
+
+import pytest
+from typer.testing import CliRunner
+
+from thrustdyn.cli.main import app
+from thrustdyn.errors import InputError
+from thrustdyn.processes import open_pool, probe_scheduler
+
+pytest.importorskip("distributed")
+
+
+class PlainServer:
+    """A TCP server on 127.0.0.1 that is not a scheduler: it says nothing, or sends an HTTP
+    reply (whose first 8 bytes read as a frame length of 3.07 EiB), or hangs up."""
+
+    def __init__(self, behaviour: str):
+        self.behaviour = behaviour
+        self.socket = socket.socket()
+        self.socket.bind(("127.0.0.1", 0))
+        self.socket.listen(8)
+        self.address = f"tcp://127.0.0.1:{self.socket.getsockname()[1]}"
+        self.held = []
+        threading.Thread(target=self._serve, daemon=True).start()
+
+    def _serve(self):
+        while True:
+            try:
+                conn, _ = self.socket.accept()
+            except OSError:
+                return
+            if self.behaviour == "http":
+                conn.sendall(b"HTTP/1.1 400 Bad Request\r\n\r\n" * 4)
+            if self.behaviour == "hang-up":
+                conn.close()
+            else:
+                self.held.append(conn)
+
+    def close(self):
+        for conn in self.held:
+            conn.close()
+        self.socket.close()
+
+
+@pytest.fixture
+def server(request):
+    s = PlainServer(request.param)
+    yield s
+    s.close()
+
+
+@pytest.mark.parametrize("server", ["silent", "http", "hang-up"], indirect=True)
+def test_a_server_that_is_not_a_scheduler_is_an_input_error(server):
+    with pytest.raises(InputError, match="not a Dask scheduler") as caught:
+        with open_pool(dask=server.address, connect_timeout_s=1.0):
+            pass
+    assert caught.value.field == "--dask"
+
+
+@pytest.mark.parametrize("server", ["http"], indirect=True)
+def test_the_study_command_says_it_in_one_line(tmp_path, server):
+    path = tmp_path / "study.toml"
+    path.write_text('case = "decamillo-rig"\noutputs = ["static_min_film_um"]\n[grid]\n'
+                    '"operating.speed_rpm" = [9000.0]\n')
+    result = CliRunner().invoke(app, ["study", str(path), "--out", str(tmp_path / "out"),
+                                      "--dask", server.address])
+    assert result.exit_code == 2
+    lines = [line for line in result.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1 and "not a Dask scheduler" in lines[0] and server.address in lines[0]
+
+
+def test_a_scheduler_passes_the_probe():
+    from distributed import LocalCluster
+
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
+                      dashboard_address=None) as cluster:
+        probe_scheduler(cluster.scheduler_address, 5.0)
+        with open_pool(dask=cluster.scheduler_address) as pool:
+            got = []
+            pool.run(abs, [-2, 3], lambda i, value, report: got.append((i, value)))
+        assert sorted(got) == [(0, 2), (1, 3)]
