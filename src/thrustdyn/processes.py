@@ -109,6 +109,11 @@ def stop_pool(pool: cf.Executor, futures=()) -> None:
             process.join(timeout=1.0)
         except (OSError, AttributeError, AssertionError):
             pass
+    # the pool's manager thread closes its wake-up pipe as it ends; ended here, it cannot race
+    # the interpreter's exit writing to that pipe (a traceback at exit, Python < 3.12)
+    manager = getattr(pool, "_executor_manager_thread", None)
+    if manager is not None:
+        manager.join(timeout=2.0)
 
 
 PARENT_POLL_S = 0.5

@@ -143,3 +143,21 @@ def test_collar_bars_are_normal_to_the_saved_curve(tmp_path):
             along_bar = (ends[1] - ends[0]) / np.linalg.norm(ends[1] - ends[0])
             tangent = (p1 - p0) / np.linalg.norm(p1 - p0)
             assert abs(along_bar @ tangent) < 1e-9
+
+
+def test_a_full_disk_leaves_no_file(tmp_path, monkeypatch):
+    """The write fails after some bytes (a full disk): neither the PNG nor a temporary file
+    is left."""
+    import errno
+
+    def full_disk(self, fname, **kwargs):
+        with open(fname, "wb") as f:
+            f.write(b"\x89PNG")
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    fig, ax = plt.subplots()
+    ax.plot([0, 1], [0, 1])
+    monkeypatch.setattr(Figure, "savefig", full_disk)
+    with pytest.raises(OSError):
+        save_figure(fig, tmp_path / "line.png", dpi=50)
+    assert list(tmp_path.iterdir()) == []

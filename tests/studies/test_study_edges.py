@@ -5,14 +5,16 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import tomllib
 
 import pytest
 import xarray as xr
 from typer.testing import CliRunner
 
 from thrustdyn.cli.main import app
-from thrustdyn.errors import ConvergenceError
+from thrustdyn.errors import ConvergenceError, InputError
 from thrustdyn.studies import figures_of_merit
+from thrustdyn.studies.study_file import parse_study
 
 GRID = '''
 case = "decamillo-rig"
@@ -164,3 +166,15 @@ def test_dask_scratch_goes_under_the_out_folder(tmp_path, failing_output, monkey
     assert result["computed"] == 3
     assert list(system_tmp.iterdir()) == []
     assert not (tmp_path / "out" / "points" / "dask-scratch-space").exists()  # removed, empty
+
+
+@pytest.mark.parametrize("values, distinct", [("[50, 50.0]", False), ("[50, 60.0]", True),
+                                              ("[1e2, 100]", False)])
+def test_grid_values_equal_as_numbers_are_duplicates(values, distinct):
+    data = tomllib.loads(f'case = "decamillo-rig"\noutputs = ["static_min_film_um"]\n[grid]\n'
+                         f'"operating.inlet_temperature_C" = {values}\n')
+    if distinct:
+        assert parse_study(data).n_points == 2
+    else:
+        with pytest.raises(InputError, match="distinct"):
+            parse_study(data)

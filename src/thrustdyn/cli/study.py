@@ -59,15 +59,12 @@ def run_study_command(file, out, dask, workers, figures, json_output):
                    f"points from {Path(out) / 'points'}", err=True)
     ds = result.pop("dataset")
     if figures and ds is not None:
-        import matplotlib.pyplot as plt
-
+        from thrustdyn.plots.save import save_figure
         from thrustdyn.plots.study import study_figures
 
         written = []
         for name, fig in study_figures(ds).items():
-            fig.savefig(Path(out) / name, dpi=110)
-            plt.close(fig)
-            written.append(str(Path(out) / name))
+            written.append(str(save_figure(fig, Path(out) / name, dpi=110)))
         result["figures"] = written
     if json_output:
         emit_json(result)

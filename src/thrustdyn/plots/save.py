@@ -14,6 +14,7 @@ moves; if one would, the layout is run again as matplotlib does.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 from matplotlib.backend_bases import FigureCanvasBase
@@ -22,7 +23,8 @@ from matplotlib.figure import Figure
 
 
 def save_figure(fig: Figure, path: str | Path, dpi: float) -> Path:
-    """Write a figure as PNG at the given resolution, laid out once, and close it.
+    """Write a figure as PNG at the given resolution, laid out once, and close it; the file
+    appears whole or not at all (a temporary file renamed).
 
     Parameters
     ----------
@@ -60,8 +62,13 @@ def save_figure(fig: Figure, path: str | Path, dpi: float) -> Path:
             engine.execute(fig)
     if engine is not None:
         fig.set_layout_engine(None)
-    fig.savefig(path, dpi=dpi)
-    plt.close(fig)  # a figure made by pyplot leaves its registry; a bare Figure: nothing
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")  # atomic: a full disk leaves no
+    try:  # empty or half PNG under the name
+        fig.savefig(tmp, dpi=dpi, format="png")
+        tmp.replace(path)
+    finally:
+        tmp.unlink(missing_ok=True)
+        plt.close(fig)  # a figure made by pyplot leaves its registry; a bare Figure: nothing
     return path
 
 

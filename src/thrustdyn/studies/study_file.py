@@ -352,6 +352,14 @@ def _same_kind(old: Any, new: Any) -> bool:
     return True
 
 
+def _grid_value_key(value: Any) -> tuple:
+    """What makes two grid values the same point: a number by its value (50 and 50.0 alike),
+    a switch or a name by itself (true is not 1)."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return ("number", float(value))
+    return (type(value).__name__, repr(value))
+
+
 def apply_fields(data: dict, changes: dict[str, Any], where: str) -> dict:
     """A copy of a case's data with dotted fields set.
 
@@ -625,8 +633,9 @@ def parse_study(data: dict, source: str = "study", folder: Path | None = None) -
         for field in dims:
             _locations(base, field, f"{source}: grid")
             values = spec.grid[field]
-            if len(set(map(repr, values))) != len(values):
-                raise InputError(f"{source}: grid.{field}", values, "values must be distinct")
+            if len(set(map(_grid_value_key, values))) != len(values):
+                raise InputError(f"{source}: grid.{field}", values, "values must be distinct "
+                                 "(50 and 50.0 are the same value)")
         coords = {f: list(spec.grid[f]) for f in dims}
         inputs = [dict(zip(dims, combo)) for combo in itertools.product(*coords.values())]
         kind, where = "grid", f"{source}: grid"
