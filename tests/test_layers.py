@@ -1,8 +1,8 @@
 """Import rules between thrustdyn's layers, checked on the source with ``ast`` (every import
 statement, including those inside functions).
 
-Layers, bottom up: the floor (errors, units, netcdf, fingerprint, processes, progress and the
-package root);
+Layers, bottom up: the floor (errors, units, netcdf, fingerprint, processes, progress, limits
+and the package root);
 lubricant -> pad -> bearing -> models (axial, lateral); solvers beside the physics (numerics on
 MechanicalSystem / AxialForceLaw contracts: they import no physics). The models may use the
 solvers (generic numerics, which import nothing above the floor, so no cycle can form).
@@ -19,7 +19,8 @@ from pathlib import Path
 
 import thrustdyn
 
-FLOOR = frozenset({"", "errors", "units", "netcdf", "fingerprint", "processes", "progress"})
+FLOOR = frozenset({"", "errors", "units", "netcdf", "fingerprint", "processes", "progress",
+                   "limits"})
 """Modules below every layer ("" is the package root, thrustdyn/__init__.py)."""
 
 ALLOWED: dict[str, frozenset[str]] = {
@@ -30,6 +31,7 @@ ALLOWED: dict[str, frozenset[str]] = {
     "fingerprint": FLOOR,
     "processes": FLOOR,
     "progress": FLOOR,
+    "limits": FLOOR,
     "lubricant": FLOOR,
     "pad": FLOOR | {"lubricant"},
     "bearing": FLOOR | {"pad", "lubricant"},

@@ -14,7 +14,7 @@ from typer.testing import CliRunner
 from thrustdyn.case import case_axial_system, case_rig_rotor, load_case, parse_case
 from thrustdyn.cli.main import app
 from thrustdyn.errors import InputError, StoreWarning
-from thrustdyn.studies.execution import make_batches, run_points
+from thrustdyn.studies.execution import bearing_group, make_batches, run_points
 from thrustdyn.studies.figures_of_merit import least_damped_mode
 from thrustdyn.studies.results import run_study, spearman
 from thrustdyn.studies.study_file import apply_fields, load_study, parse_study
@@ -141,12 +141,13 @@ outputs = ["natural_frequency_Hz"]
 "excitation.amplitude_N" = [100.0, 200.0, 300.0, 400.0]
 '''
     study = load_study(write(tmp_path, text))
-    batches = make_batches(range(study.n_points), study.cases, n_workers=2)
+    groups = [bearing_group(c) for c in study.cases]
+    batches = make_batches(range(study.n_points), groups, n_workers=2)
     for batch in batches:  # each batch: one clearance (one pair of bearing curves)
         assert len({study.inputs[i]["bearings.clearance_um"] for i in batch}) == 1
     assert sorted(i for b in batches for i in b) == list(range(12))
     # groups of 4 points packed up to 8 points per task, never split
-    assert [len(b) for b in make_batches(range(12), study.cases, n_workers=2,
+    assert [len(b) for b in make_batches(range(12), groups, n_workers=2,
                                          batch_points=8)] == [8, 4]
 
 

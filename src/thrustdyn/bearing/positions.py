@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from thrustdyn.errors import InputError
+from thrustdyn.limits import POSITIONS
 
 
 def position_grid(clearance_m: float, n_positions: int, edge_m: float) -> np.ndarray:
@@ -36,12 +37,13 @@ def position_grid(clearance_m: float, n_positions: int, edge_m: float) -> np.nda
     Raises
     ------
     InputError
-        On a bad argument.
+        On a bad argument, or more positions than :data:`thrustdyn.limits.POSITIONS` allows.
     """
     if not np.isfinite(clearance_m) or clearance_m <= 0:
         raise InputError("clearance_m", clearance_m, "the axial clearance must be > 0")
     if int(n_positions) != n_positions or n_positions < 5:
         raise InputError("n_positions", n_positions, "need an integer >= 5")
+    POSITIONS.check("n_positions", n_positions)
     if not 0 < edge_m < clearance_m / 2:
         raise InputError("edge_m", edge_m, f"must lie in (0, cl/2 = {clearance_m / 2!r})")
     n = int(n_positions)

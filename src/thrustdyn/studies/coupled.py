@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from thrustdyn.errors import InputError
+from thrustdyn.limits import FREQUENCIES
 from thrustdyn.units import rpm_to_rad_s
 
 
@@ -293,6 +294,7 @@ def coupled_study(system, options: CoupledOptions = CoupledOptions()) -> Coupled
         raise InputError("band_Hz", o.band_Hz, "need 0 < min < max")
     if o.spectrum_periods < 8 or o.spectrum_periods % 2:
         raise InputError("spectrum_periods", o.spectrum_periods, "must be even and >= 8")
+    FREQUENCIES.check("n_frequencies", o.n_frequencies)
     collar = o.probe_collar if o.probe_collar >= 0 else len(system.collars) - 1
     probe = check_probe(system, AxialProbe(collar, float(o.probe_radius_m),
                                            float(o.probe_angle_rad)))

@@ -112,15 +112,16 @@ def bearing_group(case) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def make_batches(indices, cases, n_workers: int, batch_points: int | None = None) -> list[list[int]]:
+def make_batches(indices, groups, n_workers: int, batch_points: int | None = None
+                 ) -> list[list[int]]:
     """Point indices packed into tasks, whole bearing groups together, the costliest first.
 
     Parameters
     ----------
     indices : sequence of int
         The points to compute.
-    cases : sequence of Case
-        Every point's case (indexed by point).
+    groups : sequence of str
+        Every point's bearing group (:func:`bearing_group` of its case, indexed by point).
     n_workers : int
         Workers of the executor.
     batch_points : int, optional
@@ -140,14 +141,14 @@ def make_batches(indices, cases, n_workers: int, batch_points: int | None = None
     if not indices:
         return []
     cap = batch_points or max(1, math.ceil(len(indices) / (16 * max(1, n_workers))))
-    groups: dict[str, list[int]] = {}
+    members_of: dict[str, list[int]] = {}
     for i in indices:
-        groups.setdefault(bearing_group(cases[i]), []).append(i)
+        members_of.setdefault(groups[i], []).append(i)
     batches: list[list[int]] = []
     sizes: list[int] = []  # bearing groups per batch
     current: list[int] = []
     count = 0
-    for members in groups.values():
+    for members in members_of.values():
         if current and len(current) + len(members) > cap:
             batches.append(current)
             sizes.append(count)
@@ -201,10 +202,15 @@ class StudyPoint:
         Output names.
     cache_dir : str, optional
         Bearing cache folder (None: the default one).
+    cases : thrustdyn.studies.study_file.StudyCases
+        The study's cases: the base case a point's inputs are applied to (each worker builds
+        its points' cases, so no list of every case is held or sent).
     """
 
-    def __init__(self, settings: dict, outputs: list[str], cache_dir: str | None = None):
+    def __init__(self, settings: dict, outputs: list[str], cache_dir: str | None = None, *,
+                 cases):
         self.settings, self.outputs, self.cache_dir = settings, list(outputs), cache_dir
+        self.base, self.source, self.where = cases.base, cases.source, cases.where
 
     def __call__(self, point: dict, shared: dict) -> dict:
         """The record of one point.
@@ -212,8 +218,7 @@ class StudyPoint:
         Parameters
         ----------
         point : dict
-            ``index``, ``key``, ``inputs`` (dotted field -> value) and ``case`` (the case's
-            data, ``Case.model_dump()``).
+            ``index``, ``key`` and ``inputs`` (dotted field -> value).
         shared : dict
             Common to the points of one task: the bearing curves they share (memo).
 
@@ -224,17 +229,16 @@ class StudyPoint:
             (the point's design checks, ``PointModels.design_checks``), ``seconds`` and
             ``cpu_s`` (wall and CPU of the point [s]).
         """
-        from thrustdyn.case import parse_case
         from thrustdyn.processes import worker_name
         from thrustdyn.studies.figures_of_merit import PointModels, compute_outputs
-        from thrustdyn.studies.study_file import StudySettings
+        from thrustdyn.studies.study_file import StudySettings, point_case
 
         spec = shared.get("settings")
         if spec is None:
             spec = shared["settings"] = StudySettings.model_validate(self.settings)
         memo = shared.setdefault("memo", {})
         t0, c0 = time.perf_counter(), time.process_time()
-        case = parse_case(point["case"], f"point {point['index']}")
+        case = point_case(self.base, point["inputs"], point["index"], self.source, self.where)
         models = PointModels(case, spec, memo, self.cache_dir)
         values, errors = compute_outputs(models, self.outputs)
         return {"key": point["key"], "worker": worker_name(), "inputs": point["inputs"],
@@ -322,19 +326,24 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
     from thrustdyn.studies.point_engine import JSON_RECORDS, PointStore, evaluate_points
 
     outputs = list(study.spec.outputs)
-    keys = [record_key(c, study.spec.settings) for c in study.cases]
-    payloads = [{"index": i, "key": keys[i], "inputs": study.inputs[i],
-                 "case": study.cases[i].model_dump()} for i in range(study.n_points)]
+    keys, groups = [], []
+    for i in range(study.n_points):  # one case at a time (a case is about 10 kB)
+        case = study.cases[i]
+        keys.append(record_key(case, study.spec.settings))
+        groups.append(bearing_group(case))
+    payloads = [{"index": i, "key": keys[i], "inputs": study.inputs[i]}
+                for i in range(study.n_points)]
 
     def batches(indices, n_workers):
-        return make_batches(indices, study.cases, n_workers, study.spec.settings.batch_points)
+        return make_batches(indices, groups, n_workers, study.spec.settings.batch_points)
 
     def complete(record):
         done = set(record.get("outputs", ())) | set(record.get("errors", ()))
         return all(name in done for name in outputs)
 
     run = evaluate_points(
-        StudyPoint(study.spec.settings.model_dump(), outputs, cache_dir), payloads, keys,
+        StudyPoint(study.spec.settings.model_dump(), outputs, cache_dir, cases=study.cases),
+        payloads, keys,
         PointStore(store, JSON_RECORDS, "study record"), workers=workers, dask=dask,
         pool=pool, warm=warm_imports, batches=batches, accept=complete, only=only,
         progress=progress, description=study.name)

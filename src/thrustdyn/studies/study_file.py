@@ -46,6 +46,7 @@ import hashlib
 import itertools
 import math
 import tomllib
+from collections.abc import Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -56,6 +57,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 
 from thrustdyn.case import BUILTIN_CASES, Case, load_case, parse_case
 from thrustdyn.errors import InputError, input_error_from_validation
+from thrustdyn.limits import STUDY_POINTS
 
 BUILTIN_STUDIES = ("rig-tolerances",)
 """Names of the built-in study files (``thrustdyn/studies/builtin/<name>.toml``)."""
@@ -172,7 +174,7 @@ class MonteCarloSpec(_Strict):
         Dotted case field -> NormalSpec, UniformSpec, ToleranceSpec or ChoiceSpec.
     """
 
-    samples: int = Field(ge=1, le=1_000_000)
+    samples: int = Field(ge=1, le=STUDY_POINTS.limit)
     seed: int = Field(ge=0)
     inputs: dict[str, Distribution] = Field(min_length=1)
 
@@ -248,6 +250,64 @@ class StudyFile(_Strict):
         return self
 
 
+class StudyCases(Sequence):
+    """Every point's validated case, built on access from the base case and the point's
+    inputs (never all held at once: a point's case takes about 10 kB, a million samples
+    would take 10 GB).
+
+    Parameters
+    ----------
+    base : dict
+        The base case's data (``Case.model_dump()``, the [fixed] fields applied).
+    inputs : tuple of dict
+        Per point, dotted field -> value.
+    source : str
+        The study file (named by errors).
+    where : str
+        The study-file table of the inputs (``<file>: grid``, ``<file>: monte_carlo.inputs``).
+    """
+
+    def __init__(self, base: dict, inputs: tuple, source: str, where: str):
+        self.base, self.inputs, self.source, self.where = base, inputs, source, where
+
+    def __len__(self) -> int:
+        return len(self.inputs)
+
+    def __getitem__(self, i):
+        if isinstance(i, slice):
+            return [self[k] for k in range(*i.indices(len(self)))]
+        i = range(len(self))[i]
+        return point_case(self.base, self.inputs[i], i, self.source, self.where)
+
+
+def point_case(base: dict, point: dict, index: int, source: str, where: str) -> Case:
+    """The validated case of one point: the base case with the point's fields set.
+
+    Parameters
+    ----------
+    base : dict
+        The base case's data.
+    point : dict
+        Dotted field -> value.
+    index : int
+        The point's index (named by errors).
+    source, where : str
+        The study file and its table (named by errors).
+
+    Returns
+    -------
+    Case
+
+    Raises
+    ------
+    InputError
+        Naming the point, its inputs and the case field (the case schema's check).
+    """
+    changed = apply_fields(base, point, where)
+    described = ", ".join(f"{k} = {v!r}" for k, v in point.items())
+    return parse_case(changed, f"{source} (point {index}: {described})")
+
+
 @dataclass(frozen=True)
 class Study:
     """A study read and checked: every point's case is valid.
@@ -270,8 +330,9 @@ class Study:
         Grid: field -> its values; Monte Carlo: {'sample': 0..n−1}.
     inputs : tuple of dict
         Per point, dotted field -> value, in point order (grid: row-major over dims).
-    cases : tuple of Case
-        Per point, the validated case.
+    cases : StudyCases
+        Per point, the validated case (each checked when the study was read, built again on
+        access).
     """
 
     name: str
@@ -282,7 +343,7 @@ class Study:
     dims: tuple[str, ...]
     coords: dict[str, list]
     inputs: tuple[dict[str, Any], ...]
-    cases: tuple[Case, ...]
+    cases: StudyCases
 
     @property
     def n_points(self) -> int:
@@ -629,6 +690,8 @@ def parse_study(data: dict, source: str = "study", folder: Path | None = None) -
     base_case = parse_case(base, f"{source}: fixed")
     base = base_case.model_dump()
     if spec.grid is not None:
+        STUDY_POINTS.check(f"{source}: grid", math.prod(len(v) for v in spec.grid.values()),
+                           per_item_factor=len(base_case.bearings) / 2)
         dims = tuple(spec.grid)
         for field in dims:
             _locations(base, field, f"{source}: grid")
@@ -641,6 +704,8 @@ def parse_study(data: dict, source: str = "study", folder: Path | None = None) -
         kind, where = "grid", f"{source}: grid"
     else:
         mc = spec.monte_carlo
+        STUDY_POINTS.check(f"{source}: monte_carlo.samples", mc.samples,
+                           per_item_factor=len(base_case.bearings) / 2)
         columns = {}
         for field, dist in mc.inputs.items():
             _locations(base, field, f"{source}: monte_carlo.inputs")
@@ -649,15 +714,14 @@ def parse_study(data: dict, source: str = "study", folder: Path | None = None) -
         dims, coords = ("sample",), {"sample": list(range(mc.samples))}
         inputs = [{f: columns[f][i] for f in columns} for i in range(mc.samples)]
         kind, where = "monte_carlo", f"{source}: monte_carlo.inputs"
-    cases = []
-    for i, point in enumerate(inputs):
-        changed = apply_fields(base, point, where)
-        described = ", ".join(f"{k} = {v!r}" for k, v in point.items())
-        cases.append(parse_case(changed, f"{source} (point {i}: {described})"))
+    inputs = tuple(inputs)
+    cases = StudyCases(base, inputs, source, where)
+    for i in range(len(cases)):  # every point checked now, none kept
+        cases[i]
     from thrustdyn.studies.figures_of_merit import check_case_outputs
 
     check_case_outputs(spec.outputs, base_case, f"{source}: outputs")
     name = spec.name or (Path(source).stem if source not in BUILTIN_STUDIES else source)
     return Study(name=name, source=source, spec=spec, case=base_case, kind=kind, dims=dims,
-                 coords=coords, inputs=tuple(inputs), cases=tuple(cases))
+                 coords=coords, inputs=inputs, cases=cases)
 

@@ -32,6 +32,7 @@ import numpy as np
 import xarray as xr
 
 from thrustdyn.errors import InputError, ThrustdynError
+from thrustdyn.limits import FREQUENCIES
 from thrustdyn.solvers.branches import (  # noqa: F401  (re-exported)
     BranchPiece, branch_pieces, pieces_on_grid, solutions_at,
 )
@@ -267,6 +268,7 @@ def sensitivity_map(
     if frequency_grid_Hz is None:
         if int(n_frequencies) < 2:
             raise InputError("n_frequencies", n_frequencies, "must be >= 2")
+        FREQUENCIES.check("n_frequencies", n_frequencies)
         grid = rad_s_to_hz(np.linspace(lo, hi, int(n_frequencies)))
     else:
         grid = np.asarray(frequency_grid_Hz, dtype=float).ravel()

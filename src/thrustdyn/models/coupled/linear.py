@@ -45,6 +45,7 @@ import scipy.linalg
 import xarray as xr
 
 from thrustdyn.errors import InputError
+from thrustdyn.limits import SPEEDS
 from thrustdyn.models.coupled.probe import AxialProbe, check_probe, probe_row  # noqa: F401
 from thrustdyn.models.lateral.modal import whirl_ratio
 from thrustdyn.units import rad_s_to_hz, rpm_to_rad_s
@@ -394,6 +395,7 @@ def coupled_campbell(system, speed_min_rpm: float = 6000.0, speed_max_rpm: float
         raise InputError("speed range", (speed_min_rpm, speed_max_rpm), "need 0 <= min <= max")
     if not (isinstance(n_speeds, (int, np.integer)) and n_speeds >= 1):
         raise InputError("n_speeds", n_speeds, "must be an integer >= 1")
+    SPEEDS.check("n_speeds", n_speeds)
     speeds = np.linspace(speed_min_rpm, speed_max_rpm, int(n_speeds))
     M, K, C0 = system.linear_matrices(speed_rpm=0.0)
     G = system.gyroscopic_matrix

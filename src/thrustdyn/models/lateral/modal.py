@@ -21,6 +21,7 @@ import scipy.linalg
 import xarray as xr
 
 from thrustdyn.errors import InputError
+from thrustdyn.limits import SPEEDS
 from thrustdyn.models.lateral.rotor import Rotor
 from thrustdyn.units import rad_s_to_hz, rpm_to_hz, rpm_to_rad_s
 
@@ -315,6 +316,7 @@ def campbell_diagram(
         raise InputError("speed_max_rpm", speed_max_rpm, f"must be >= speed_min_rpm = {lo}")
     if not (isinstance(n_speeds, (int, np.integer)) and n_speeds >= 1):
         raise InputError("n_speeds", n_speeds, "must be an integer >= 1")
+    SPEEDS.check("n_speeds", n_speeds)
     n_modes = _check_n_modes(n_modes, rotor)
     speeds = np.linspace(lo, hi, int(n_speeds))
     op = _StateOperator(rotor)

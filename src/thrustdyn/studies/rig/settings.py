@@ -4,13 +4,15 @@ optional), the --quick overlay, and the stages and Table 4 studies they are keye
 from __future__ import annotations
 
 import math
-from typing import Any, ClassVar
+from typing import Annotated, Any, ClassVar
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError, \
+    model_validator
 
 from thrustdyn.case import Case, parse_case
 from thrustdyn.errors import InputError, input_error_from_validation
+from thrustdyn.limits import FREQUENCIES, SPEEDS, SizeLimit
 from thrustdyn.parameter_sets.table4 import TABLE4
 
 STAGES = ("pad_maps", "bearing_curves", "frequency_response", "waterfalls", "lateral", "chain",
@@ -32,6 +34,22 @@ STAGE_SETTINGS = {
     "stability": ("stability",),
 }
 """The [studies] sub-tables each stage's result depends on (its own and its inputs')."""
+
+
+def _within(limit: SizeLimit):
+    """A pydantic check of a count against a size limit (its estimate in the error)."""
+    def check(n: int) -> int:
+        reason = limit.excess(n)
+        if reason is not None:
+            raise ValueError(reason)
+        return n
+    return AfterValidator(check)
+
+
+FrequencyCount = Annotated[int, _within(FREQUENCIES)]
+"""A number of frequencies, at most :data:`thrustdyn.limits.FREQUENCIES`."""
+SpeedCount = Annotated[int, _within(SPEEDS)]
+"""A number of speeds, at most :data:`thrustdyn.limits.SPEEDS`."""
 
 
 class _Strict(BaseModel):
@@ -85,7 +103,7 @@ class ResponseSettings(_Strict):
         [0.0, 2.0, 4.0, 6.0, 8.0, 10.0], min_length=1,
         description="Static loads of the Fig. 12 family (best a subset of the load map's values: "
                     "the responses are then shared)")
-    n_frequencies: int = Field(201, ge=2, description="Common frequency grid of the maps")
+    n_frequencies: FrequencyCount = Field(201, ge=2, description="Common frequency grid of the maps")
     harmonics: int | None = Field(None, ge=1, le=40, description="None: the case's [excitation]")
     backbone_points: int = Field(12, ge=2)
     backbone_max_fraction: float = Field(
@@ -158,7 +176,7 @@ class LateralSettings(_Strict):
 
     speed_min_rpm: float = Field(6000.0, ge=0)
     speed_max_rpm: float = Field(15000.0, gt=0)
-    n_speeds: int = Field(31, ge=2)
+    n_speeds: SpeedCount = Field(31, ge=2)
     n_modes: int = Field(8, ge=2, le=40)
 
 
@@ -220,9 +238,9 @@ class CoupledSettings(_Strict):
     misalignment_mrad: float = Field(0.0, ge=0, description="Static tilt of the pads")
     speed_min_rpm: float = Field(6000.0, ge=0)
     speed_max_rpm: float = Field(15000.0, gt=0)
-    n_speeds: int = Field(31, ge=2)
+    n_speeds: SpeedCount = Field(31, ge=2)
     band_Hz: list[float] = Field([50.0, 300.0], min_length=2, max_length=2)
-    n_frequencies: int = Field(251, ge=2, description="Frequencies of the receptances")
+    n_frequencies: FrequencyCount = Field(251, ge=2, description="Frequencies of the receptances")
     nonlinear_static_load_kN: float = Field(
         5.0, ge=0, description="Static load of the nonlinear responses (a loaded collar: the "
                                "two sides' curvatures differ, the quadratic tilt term acts)")
