@@ -22,7 +22,14 @@ Every front end that runs tasks in parallel (the bearing curves through
   :class:`WorkerLostError`; Dask resubmits a lost task itself (a task that killed
   ``distributed.scheduler.allowed-failures`` workers is a :class:`WorkerLostError`).
 - **Stops.** Ctrl-C or an error: the tasks not started are cancelled and the pool's own
-  workers terminated at once, not waited for (:func:`stop_pool`).
+  workers terminated at once, not waited for (:func:`stop_pool`; a LocalCluster's workers
+  killed, :func:`stop_cluster_workers`).
+- **No orphans.** Every worker (local processes, a LocalCluster's through a Dask preload)
+  dies with its parent however the parent ends, SIGKILL included (:func:`die_with_parent`:
+  the parent-death signal and a watchdog thread), and ignores Ctrl-C, which the parent
+  handles.
+- **Scheduler addresses.** ``tcp://HOST:PORT`` is checked, within the connection timeout, to
+  answer with a Dask handshake before a client connects (:func:`probe_scheduler`).
 - **No Dask lock.** Inside a Dask worker, xarray takes a distributed lock (a scheduler round
   trip) for each NetCDF write as soon as a client is reachable; every task therefore runs under
   ``dask.config.set(scheduler="synchronous")`` where Dask is imported, so the bearing cache's
