@@ -45,6 +45,7 @@ import hashlib
 import itertools
 import math
 import tomllib
+from collections.abc import Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -56,6 +57,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 from thrustdyn.case import BUILTIN_CASES, Case, load_case
 from thrustdyn.case.fields import field_locations
 from thrustdyn.errors import InputError, input_error_from_validation
+from thrustdyn.limits import STUDY_POINTS
 
 BUILTIN_STUDIES = ("rig-tolerances",)
 """Names of the built-in study files (``thrustdyn/studies/builtin/<name>.toml``)."""
@@ -167,7 +169,7 @@ class MonteCarloSpec(_Strict):
         Dotted case field -> NormalSpec, UniformSpec, ToleranceSpec or ChoiceSpec.
     """
 
-    samples: int = Field(ge=1, le=1_000_000)
+    samples: int = Field(ge=1, le=STUDY_POINTS.limit)
     seed: int = Field(ge=0)
     inputs: dict[str, Distribution] = Field(min_length=1)
 
@@ -243,6 +245,62 @@ class StudyFile(_Strict):
         return self
 
 
+class StudyCases(Sequence):
+    """Every point's validated case, built on access from the base case and the point's
+    inputs (never all held at once: a point's case takes about 10 kB, a million samples
+    would take 10 GB).
+
+    Parameters
+    ----------
+    base : Case
+        The base case (the [fixed] fields applied).
+    inputs : tuple of dict
+        Per point, dotted field -> value.
+    source : str
+        The study file (named by errors).
+    """
+
+    def __init__(self, base: Case, inputs: tuple, source: str):
+        self.base, self.inputs, self.source = base, inputs, source
+
+    def __len__(self) -> int:
+        return len(self.inputs)
+
+    def __getitem__(self, i):
+        if isinstance(i, slice):
+            return [self[k] for k in range(*i.indices(len(self)))]
+        i = range(len(self))[i]
+        return point_case(self.base, self.inputs[i], i, self.source)
+
+
+def point_case(base: Case, point: dict, index: int, source: str) -> Case:
+    """The validated case of one point: the base case with the point's fields set
+    (``Case.with_fields``).
+
+    Parameters
+    ----------
+    base : Case
+        The base case.
+    point : dict
+        Dotted field -> value.
+    index : int
+        The point's index (named by errors).
+    source : str
+        The study file (named by errors).
+
+    Returns
+    -------
+    Case
+
+    Raises
+    ------
+    InputError
+        Naming the point, its inputs and the case field (the case schema's check).
+    """
+    described = ", ".join(f"{k} = {v!r}" for k, v in point.items())
+    return base.with_fields(point, f"{source} (point {index}: {described})")
+
+
 @dataclass(frozen=True)
 class Study:
     """A study read and checked: every point's case is valid.
@@ -265,8 +323,9 @@ class Study:
         Grid: field -> its values; Monte Carlo: {'sample': 0..n−1}.
     inputs : tuple of dict
         Per point, dotted field -> value, in point order (grid: row-major over dims).
-    cases : tuple of Case
-        Per point, the validated case.
+    cases : StudyCases
+        Per point, the validated case (each checked when the study was read, built again on
+        access).
     """
 
     name: str
@@ -277,7 +336,7 @@ class Study:
     dims: tuple[str, ...]
     coords: dict[str, list]
     inputs: tuple[dict[str, Any], ...]
-    cases: tuple[Case, ...]
+    cases: StudyCases
 
     @property
     def n_points(self) -> int:
@@ -291,6 +350,14 @@ class Study:
 
 
 # -- dotted fields ------------------------------------------------------------------------------
+def _grid_value_key(value: Any) -> tuple:
+    """What makes two grid values the same point: a number by its value (50 and 50.0 alike),
+    a switch or a name by itself (true is not 1)."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return ("number", float(value))
+    return (type(value).__name__, repr(value))
+
+
 def _words_of(info, name: str) -> str:
     """A case field's quantity in words: its schema title, else the head of its description
     (before a unit bracket or a clause), else its name without the unit suffix."""
@@ -526,17 +593,22 @@ def parse_study(data: dict, source: str = "study", folder: Path | None = None) -
     base_case = base_case.with_fields(spec.fixed, f"{source}: fixed")
     base = base_case.model_dump()
     if spec.grid is not None:
+        STUDY_POINTS.check(f"{source}: grid", math.prod(len(v) for v in spec.grid.values()),
+                           per_item_factor=len(base_case.bearings) / 2)
         dims = tuple(spec.grid)
         for field in dims:
             field_locations(base, field, f"{source}: grid")
             values = spec.grid[field]
-            if len(set(map(repr, values))) != len(values):
-                raise InputError(f"{source}: grid.{field}", values, "values must be distinct")
+            if len(set(map(_grid_value_key, values))) != len(values):
+                raise InputError(f"{source}: grid.{field}", values, "values must be distinct "
+                                 "(50 and 50.0 are the same value)")
         coords = {f: list(spec.grid[f]) for f in dims}
         inputs = [dict(zip(dims, combo)) for combo in itertools.product(*coords.values())]
         kind = "grid"
     else:
         mc = spec.monte_carlo
+        STUDY_POINTS.check(f"{source}: monte_carlo.samples", mc.samples,
+                           per_item_factor=len(base_case.bearings) / 2)
         columns = {}
         for field, dist in mc.inputs.items():
             field_locations(base, field, f"{source}: monte_carlo.inputs")
@@ -545,14 +617,14 @@ def parse_study(data: dict, source: str = "study", folder: Path | None = None) -
         dims, coords = ("sample",), {"sample": list(range(mc.samples))}
         inputs = [{f: columns[f][i] for f in columns} for i in range(mc.samples)]
         kind = "monte_carlo"
-    cases = []
-    for i, point in enumerate(inputs):
-        described = ", ".join(f"{k} = {v!r}" for k, v in point.items())
-        cases.append(base_case.with_fields(point, f"{source} (point {i}: {described})"))
+    inputs = tuple(inputs)
+    cases = StudyCases(base_case, inputs, source)
+    for i in range(len(cases)):  # every point checked now, none kept
+        cases[i]
     from thrustdyn.studies.figures_of_merit import check_case_outputs
 
     check_case_outputs(spec.outputs, base_case, f"{source}: outputs")
     name = spec.name or (Path(source).stem if source not in BUILTIN_STUDIES else source)
     return Study(name=name, source=source, spec=spec, case=base_case, kind=kind, dims=dims,
-                 coords=coords, inputs=tuple(inputs), cases=tuple(cases))
+                 coords=coords, inputs=inputs, cases=cases)
 
