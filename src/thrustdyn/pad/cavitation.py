@@ -242,6 +242,7 @@ def solve_mass_conserving(
     available_flow_m3_s: float | None = None,
     contact: np.ndarray | None = None,
     max_iterations: int = 200,
+    inlet_starved: bool = False,
 ) -> MassConservingSolution:
     """p >= 0, s >= 0, p·s = 0 and the inlet condition, by a primal–dual active set.
 
@@ -259,6 +260,15 @@ def solve_mass_conserving(
         Oil reaching the leading edge Q_avail [m³/s]; None: flooded inlet (σ = 0).
     contact : ndarray of bool, optional
         Warm start of the cavitated set.
+    max_iterations : int
+        Active-set iterations.
+    inlet_starved : bool
+        Hold the inlet starved: σ an unknown of Q_LE = Q_avail whatever its sign, instead of
+        complementary to Q_avail − Q_LE. A starved pad close to its flat limit has σ → 0⁺
+        (the layer nearly fills the gap), where the complementarity's switch between the
+        starved and the fed inlet is a kink of the pad's moments; a Newton on the tilts holding
+        the inlet starved is smooth there, and its converged state is the complementarity's
+        solution when σ >= 0 (the caller checks it). Needs ``available_flow_m3_s``.
 
     Returns
     -------
@@ -281,7 +291,7 @@ def solve_mass_conserving(
     q_couette = leading_edge_couette_m3_s(grid, film_m, speed_rad_s)
     starved_possible = available_flow_m3_s is not None
     contact = np.zeros(shape, dtype=bool) if contact is None else (contact & interior)
-    sigma_active = starved_possible and available_flow_m3_s < q_couette
+    sigma_active = starved_possible and (inlet_starved or available_flow_m3_s < q_couette)
     diag_l = np.zeros(shape)
     diag_l[:-1, :] += c.radial
     diag_l[1:, :] += c.radial
@@ -328,15 +338,16 @@ def solve_mass_conserving(
         p_eps = ROUNDOFF * max(float(np.max(np.abs(p))), 1e-300)
         new_contact = interior & ((~contact & (p < -p_eps)) | (contact & (s > -ROUNDOFF)))
         new_sigma = sigma_active
-        if starved_possible:
+        if starved_possible and not inlet_starved:
             if sigma_active:
                 new_sigma = sigma > -ROUNDOFF
             else:
                 q_le = q_couette - float(np.sum(k_le * p[1:-1, 1]))
                 new_sigma = q_le > available_flow_m3_s * (1.0 + ROUNDOFF)
         if np.array_equal(new_contact, contact) and new_sigma == sigma_active:
-            return _solution(grid, c, film_m, speed_rad_s, np.maximum(p, 0.0), s, max(sigma, 0.0),
-                             contact, _BorderedLU(lu, n), iteration, sigma_active)
+            return _solution(grid, c, film_m, speed_rad_s, np.maximum(p, 0.0), s,
+                             sigma if inlet_starved else max(sigma, 0.0), contact,
+                             _BorderedLU(lu, n), iteration, sigma_active)
         contact, sigma_active = new_contact, new_sigma
     raise ConvergenceError("mass-conserving cavitation active set", float(max(-p.min(initial=0.0), 0.0)),
                            0.0, max_iterations, "cavitated set or inlet condition still changing")

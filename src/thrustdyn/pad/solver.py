@@ -65,6 +65,7 @@ class _Problem:
     rho_cp: float
     supply: OilSupply | None = None
     available_flow_m3_s: float | None = None  # oil reaching the leading edge (pad/supply.py)
+    inlet_starved: bool = False  # hold σ an unknown (cavitation.solve_mass_conserving)
 
     @property
     def thermal(self) -> bool:
@@ -212,7 +213,8 @@ def _evaluate(pb: _Problem, hp, pitch, roll, temperature_K, contact=None) -> _St
 def _solve_mass_conserving(pb: _Problem, cond, b, h, contact) -> MassConservingSolution:
     """The mass-conserving film (pad/cavitation.py), starved when pb.available_flow_m3_s is set."""
     return solve_mass_conserving(pb.grid, cond, b, h, pb.speed_rad_s, pb.squeeze_m_s,
-                                 pb.available_flow_m3_s, contact, pb.options.max_active_set_iterations)
+                                 pb.available_flow_m3_s, contact, pb.options.max_active_set_iterations,
+                                 inlet_starved=pb.inlet_starved and pb.available_flow_m3_s is not None)
 
 
 def _linearisation(pb: _Problem, st: _State) -> FilmLinearisation:
@@ -412,9 +414,17 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
 
 def _solve_starved_directly(pb: _Problem, mode: str, hp: float, z0, load_N, guess):
     """The starved equilibrium straight from z0 (with σ free), or None when that solve fails
-    or ends with a filled inlet."""
-    direct_pb = dataclasses.replace(pb, options=pb.options.model_copy(
-        update={"max_iterations": min(pb.options.max_iterations, DIRECT_STARVED_ITERATIONS)}))
+    or ends with a filled inlet.
+
+    From a starved warm start (a neighbour on the starved branch) the inlet is held starved
+    during the solve (``inlet_starved``: σ an unknown of sign free, no switch to a fed inlet):
+    towards the branch's flat end σ → 0⁺ and the complementarity's switch is a kink on which
+    the Newton stalls. The state is kept only if it ends with σ > 0, where it is the
+    complementarity's solution."""
+    direct_pb = dataclasses.replace(pb, inlet_starved=_starved_guess(guess),
+                                    options=pb.options.model_copy(update={
+                                        "max_iterations": min(pb.options.max_iterations,
+                                                              DIRECT_STARVED_ITERATIONS)}))
     try:
         st, en, n = _solve_coupled(direct_pb, mode, hp, z0, load_N, guess)
     except (ConvergenceError, FilmClosureError):
