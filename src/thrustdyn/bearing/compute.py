@@ -79,6 +79,12 @@ def compute_side_points(bearing, sides, *, workers=None, progress=False, cache_d
                         with_free=with_free)[0]
 
 
+def _directed(bearing) -> bool:
+    """True when the bearing has a directed supply (its pads may starve); a flooded housing's
+    pads are always full (their films solved at the bath temperature)."""
+    return bearing.oil_supply is not None and bearing.oil_supply.directed
+
+
 def _flooded(bearing):
     """The bearing without its oil supply (flooded pads)."""
     return bearing.with_changes(oil_supply=None, reverse_oil_supply=None)
@@ -120,7 +126,7 @@ def _side_points(requests, *, workers, progress, cache_dir, use_cache, with_free
                 results[r][i] = np.column_stack([hit[name].values for name in POINT_COLUMNS])
                 continue
             films = np.asarray(films, dtype=float)
-            if bearing.oil_supply is not None:
+            if _directed(bearing):
                 flooded = _flooded(bearing)
                 f_key = _side_key(flooded, geometry, films, with_free)
                 derived[key] = (f_key, bearing, geometry, films, [(r, i)])
@@ -312,11 +318,11 @@ def _curves_from_points(bearing, sides, points, n_positions, edge_fraction, tilt
     tables = [direct, reverse]
     # a supplied side's table ends where its starved branch ends (films past it: no equilibrium)
     starved_beyond = sorted({float(h) for (_, films_i, _), table in zip(sides, tables)
-                             for h in films_i if h > table.film_m[-1]}) if bearing.oil_supply else []
+                             for h in films_i if h > table.film_m[-1]}) if _directed(bearing) else []
     inputs = {**bearing.describe(), "n_positions": int(n_positions),
               "edge_fraction": float(edge_fraction), "tilt_mode": tilt_mode,
               "code": bearing_code_fingerprint(), "unsolved_films_m": unsolved}
-    if bearing.oil_supply is not None:
+    if _directed(bearing):
         inputs["starved_films_m"] = starved_beyond  # grid films beyond each side's starved branch
         inputs["side_film_limit_m"] = [float(t.film_m[-1]) for t in tables]
         # per side (direct, reverse): the film at the onset of starvation, None if not starved
@@ -326,7 +332,7 @@ def _curves_from_points(bearing, sides, points, n_positions, edge_fraction, tilt
                            tilt_mode=tilt_mode, inputs=inputs)
     inside = (x >= curves.x_min_m) & (x <= curves.x_max_m)
     position = x[inside]
-    if bearing.oil_supply is not None:
+    if _directed(bearing):
         if not curves.x_max_m > curves.x_min_m:
             _raise_no_common_film(bearing, direct, reverse)
         if np.count_nonzero(inside) < 4:  # a narrow common range: its ends join the grid
@@ -354,7 +360,7 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
         for i, ((geometry, films, side), pts) in enumerate(zip(sides, points)):
             films = np.asarray(films, dtype=float)
             out[r].append((films, pts, None))
-            if bearing.oil_supply is None:
+            if not _directed(side):
                 continue
             ok = np.all(np.isfinite(pts), axis=1)
             if not ok.any():

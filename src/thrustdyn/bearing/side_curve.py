@@ -98,7 +98,8 @@ def solve_side_run(task) -> np.ndarray:
     task : tuple
         (geometry, lubricant, films_m, speed_rad_s, inlet_temperature_K, options, with_free,
         supply), films_m a tuple of neighbouring films [m] in the order to solve them
-        (:func:`run_tasks`), supply an OilSupply or None (flooded).
+        (:func:`run_tasks`), supply an OilSupply or None (flooded). A flooded-housing supply
+        solves every film flooded at its bath temperature (``pad/housing.py``).
 
     Returns
     -------
@@ -116,11 +117,15 @@ def solve_side_run(task) -> np.ndarray:
 
     geometry, lubricant, films, speed, temperature, options, with_free, supply = task
     run = dict(speed_rad_s=speed, inlet_temperature_K=temperature, options=options)
+    # a flooded housing: every film full, at its bath temperature (no starved rows)
+    bath = None if supply is None or supply.directed else supply
+    supply = None if bath is not None else supply
     rows = np.full((len(films), 9), np.nan)
     guess = None
     for k, film in enumerate(films):
         try:
-            sol = solve_pad_film(geometry, lubricant, film_m=film, initial_guess=guess, **run)
+            sol = solve_pad_film(geometry, lubricant, film_m=film, initial_guess=guess,
+                                 supply=bath, **run)
             guess = sol
             rows[k, 7:] = sol.flow_demand_m3_s, float(sol.cavitated.any())
             if supply is not None:

@@ -14,7 +14,7 @@ from typing import Any, Mapping
 from thrustdyn.bearing import DoubleSidedBearing, compute_curves_many
 from thrustdyn.errors import InputError
 from thrustdyn.lubricant import Lubricant
-from thrustdyn.pad import OilSupply, PadGeometry, PadSolverOptions
+from thrustdyn.pad import LUBRICATIONS, OilSupply, PadGeometry, PadSolverOptions
 from thrustdyn.parameter_sets import bearing_parameters, lubricant_parameters
 from thrustdyn.units import celsius_to_kelvin, l_min_to_m3_s, rpm_to_rad_s, um_to_m
 
@@ -77,6 +77,7 @@ def build_bearing(
     pivot: Any = None,
     flow_l_min: float | None = None,
     flow_split_direct: float = 0.5,
+    lubrication: str = "directed",
 ) -> DoubleSidedBearing:
     """A double-sided bearing from named parameter sets and user units.
 
@@ -106,6 +107,9 @@ def build_bearing(
     flow_split_direct : float
         Share of ``flow_l_min`` fed to the direct side, in (0, 1) (the reverse side gets
         the rest); 0.5: the equal split.
+    lubrication : {"directed", "flooded-housing"}
+        How the supply reaches the pads (:class:`thrustdyn.pad.OilSupply`); used only with
+        ``flow_l_min``.
 
     Returns
     -------
@@ -123,6 +127,8 @@ def build_bearing(
             raise InputError(name, value, "must be > 0")
     oil = lubricant if isinstance(lubricant, Lubricant) else build_lubricant(lubricant)
     supply = reverse_supply = None
+    if lubrication not in LUBRICATIONS:
+        raise InputError("lubrication", lubrication, f"unknown arrangement; one of {LUBRICATIONS}")
     if not (isinstance(flow_split_direct, (int, float)) and 0.0 < flow_split_direct < 1.0):
         raise InputError("flow_split_direct", flow_split_direct,
                          "the share of the flow fed to the direct side must lie in (0, 1)")
@@ -130,10 +136,11 @@ def build_bearing(
         if not (isinstance(flow_l_min, (int, float)) and math.isfinite(flow_l_min) and flow_l_min >= 0):
             raise InputError("flow_l_min", flow_l_min, "the oil supply must be finite and >= 0 l/min")
         split = float(flow_split_direct)
-        supply = OilSupply(flow_m3_s=l_min_to_m3_s(split * float(flow_l_min)), per="side")
+        supply = OilSupply(flow_m3_s=l_min_to_m3_s(split * float(flow_l_min)), per="side",
+                           lubrication=lubrication)
         if split != 0.5:  # a stated split: the reverse side's own supply
             reverse_supply = OilSupply(flow_m3_s=l_min_to_m3_s((1.0 - split) * float(flow_l_min)),
-                                       per="side")
+                                       per="side", lubrication=lubrication)
     return DoubleSidedBearing(
         direct=build_pad_geometry(bearing),
         reverse=None if reverse is None else build_pad_geometry(reverse),
@@ -210,7 +217,7 @@ def case_bearings(case, *, isothermal: bool | None = None,
             inlet_temperature_C=op.inlet_temperature_C, lubricant=case.lubricant,
             reverse=b.reverse_parameter_set, pad_options=options,
             pivot=None if isinstance(pivot, RigidPivot) else pivot, flow_l_min=b.flow_l_min,
-            flow_split_direct=b.flow_split_direct)
+            flow_split_direct=b.flow_split_direct, lubrication=b.lubrication)
     return bearings
 
 

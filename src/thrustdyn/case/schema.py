@@ -382,6 +382,10 @@ class BearingSpec(_Finite):
     flow_split_direct : float
         Share of ``flow_l_min`` fed to the direct side (the side a positive static thrust
         loads: the active side), in (0, 1); the reverse side gets the rest. 0.5: equal split.
+    lubrication : {"directed", "flooded-housing"}
+        How the supply reaches the pads (``thrustdyn.pad.supply``): "directed" (each pad its
+        share, starved below the demand; default) or "flooded-housing" (every leading edge
+        full, the supply setting the bath temperature). Used only with ``flow_l_min``.
     """
 
     name: str
@@ -398,6 +402,11 @@ class BearingSpec(_Finite):
         0.5, gt=0, lt=1, title="Share of the oil supply to the direct side",
         description="Share of flow_l_min fed to the direct (active, thrust-loaded) side; the "
         "reverse side gets 1 − flow_split_direct (0.5: equal split)")
+    lubrication: Literal["directed", "flooded-housing"] = Field(
+        "directed", title="How the oil reaches the pads",
+        description="'directed' (each pad its share of flow_l_min, starved below the demand) "
+        "or 'flooded-housing' (every leading edge full, flow_l_min setting the bath "
+        "temperature); used only with flow_l_min")
 
 
 class RotorSpec(_Finite):

@@ -28,6 +28,7 @@ from thrustdyn.cli.common import (
     run_guarded,
     warnings_attrs,
 )
+from thrustdyn.cli.pad import LUBRICATION_OPTION
 from thrustdyn.units import m_to_um
 
 
@@ -43,7 +44,7 @@ def _file_tag(point: dict) -> str:
 
 def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperatures_C, lubricant, isothermal,
                positions, workers, tilt_mode, edge_fraction, tilting, use_cache, json_output, out,
-               flow_l_min=None, flow_split_direct=None):
+               flow_l_min=None, flow_split_direct=None, lubrication="directed"):
     """Bearing curves and zero-load equilibrium for every combination of the given values.
 
     Parameters
@@ -83,6 +84,8 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
         ``flow_split_direct`` (None: flooded).
     flow_split_direct : float or None
         Share of the supply fed to the direct side, in (0, 1) (None: 0.5).
+    lubrication : {"directed", "flooded-housing"}
+        How the supply reaches the pads (``thrustdyn.pad.supply``).
 
     Returns
     -------
@@ -112,7 +115,7 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
         bearing = build_bearing(
             bearing_name, clearance_um=clearance_um, speed_rpm=speed_rpm,
             inlet_temperature_C=inlet_temperature_C, lubricant=lubricant, reverse=reverse_name,
-            pad_options=options, flow_l_min=flow_l_min,
+            pad_options=options, flow_l_min=flow_l_min, lubrication=lubrication,
             **({} if flow_split_direct is None else {"flow_split_direct": flow_split_direct}))
         curves = compute_curves(bearing, n_positions=positions, workers=workers,
                                 progress=progress, tilt_mode=tilt_mode,
@@ -124,6 +127,8 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
                 "lubricant": lubricant, "thermal": not isothermal, "tilt_mode": tilt_mode,
                 "table_um": [m_to_um(curves.x_min_m), m_to_um(curves.x_max_m)],
                 "flow_l_min": flow_l_min, "flow_split_direct": flow_split_direct,
+                "lubrication": lubrication if flow_l_min is not None else None,
+                "carry_over": options.carry_over,
                 "side_film_limit_um": [m_to_um(h) for h in curves.inputs.get("side_film_limit_m", [])],
                 "zero_load_equilibrium": {
                     "x_um": m_to_um(eq.x_m), "stiffness_N_m": eq.stiffness_N_m,
@@ -211,6 +216,7 @@ def register(app: typer.Typer) -> None:
         cache: bool = typer.Option(True, "--cache/--no-cache", help="Use the on-disk cache"),
         flow_l_min: Optional[float] = FLOW_OPTION,
         flow_split_direct: Optional[float] = FLOW_SPLIT_OPTION,
+        lubrication: str = LUBRICATION_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
         strict: bool = STRICT_OPTION,
@@ -222,7 +228,7 @@ def register(app: typer.Typer) -> None:
                 bearing, reverse_bearing, parse_float_list("clearance_um", clearance_um),
                 parse_float_list("speed_rpm", speed_rpm), parse_float_list("inlet_temperature_C", inlet_temperature_C),
                 lubricant, isothermal, positions, workers, tilt_mode, edge_fraction, tilting,
-                cache, json_output, out, flow_l_min, flow_split_direct)
+                cache, json_output, out, flow_l_min, flow_split_direct, lubrication)
 
         result = run_guarded(_run)
         conclude(result["warnings"], strict)

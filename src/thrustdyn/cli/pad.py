@@ -21,9 +21,19 @@ from thrustdyn.cli.common import (
     warnings_attrs,
 )
 
+LUBRICATION_OPTION = typer.Option(
+    "directed", "--lubrication",
+    help="How the oil of --flow-l-min reaches the pads: 'directed' (each pad its share, "
+    "starved below the demand) or 'flooded-housing' (every leading edge full; the supply sets "
+    "the bath temperature by the housing's energy balance).")
+HOUSING_LOSS_OPTION = typer.Option(
+    0.0, "--housing-heat-loss-W",
+    help="Heat a flooded housing loses to its surroundings, per bearing side [W] (0: insulated).")
+
 
 def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C, isothermal, turbulent,
-           n_r, n_theta, carry_over, min_film_um, wall_htc, flow_l_min=None, flow_split_direct=None):
+           n_r, n_theta, carry_over, min_film_um, wall_htc, flow_l_min=None, flow_split_direct=None,
+           lubrication="directed", housing_heat_loss_W=0.0):
     from thrustdyn.errors import InputError
     from thrustdyn.pad import PadSolverOptions, solve_pad_film, solve_pad_load
     from thrustdyn.case import build_bearing, build_lubricant, build_pad_geometry
@@ -37,7 +47,11 @@ def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C,
         n_r=n_r, n_theta=n_theta, thermal=not isothermal, turbulent=turbulent,
         carry_over=carry_over, min_film_m=um_to_m(min_film_um), wall_heat_transfer_W_m2K=wall_htc,
     )
+    from thrustdyn.pad import LUBRICATIONS, OilSupply
+
     supply = None
+    if lubrication not in LUBRICATIONS:
+        raise InputError("--lubrication", lubrication, f"unknown arrangement; one of {LUBRICATIONS}")
     if flow_split_direct is not None and flow_l_min is None:
         raise InputError("--flow-split-direct", flow_split_direct,
                          "splits an oil supply: give --flow-l-min too (without it the pads are flooded)")
@@ -49,7 +63,10 @@ def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C,
         split = dict(flow_split_direct=flow_split_direct) if flow_split_direct is not None else {}
         supply = build_bearing(bearing, clearance_um=1.0, speed_rpm=speed_rpm,
                                inlet_temperature_C=inlet_temperature_C, lubricant=oil,
-                               flow_l_min=flow_l_min, **split).side_supply("direct")
+                               flow_l_min=flow_l_min, lubrication=lubrication,
+                               **split).side_supply("direct")
+        if housing_heat_loss_W:
+            supply = OilSupply(**{**supply.model_dump(), "housing_heat_loss_W": housing_heat_loss_W})
     run = dict(speed_rad_s=rpm_to_rad_s(speed_rpm), inlet_temperature_K=celsius_to_kelvin(inlet_temperature_C),
                options=options, supply=supply)
     if load_kN is not None:
@@ -89,6 +106,13 @@ def _summary(geometry, oil, sol, inputs, limits, options) -> dict:
         "p_max_MPa": pa_to_mpa(s.p_max_Pa),
         "T_max_C": kelvin_to_celsius(s.T_max_K),
         "T_outlet_C": kelvin_to_celsius(s.T_mean_outlet_K),
+        # what the pads breathe: the bath of a flooded housing (else the supply), and the
+        # leading-edge mix with the carry-over
+        "pad_inlet_temperature_C": kelvin_to_celsius(s.inlet_temperature_K),
+        "leading_edge_temperature_C": kelvin_to_celsius(s.leading_edge_temperature_K),
+        "supply_temperature_C": kelvin_to_celsius(s.inlet_temperature_K if s.supply_temperature_K is None
+                                                  else s.supply_temperature_K),
+        "carry_over": options.carry_over,
         "Re_max": s.Re_max,
         "power_loss_pad_W": s.power_loss_W,
         "power_loss_side_kW": w_to_kw(s.power_loss_W * geometry.n_pads),
@@ -138,6 +162,8 @@ def register(app: typer.Typer) -> None:
         min_film_check_um: float = typer.Option(10.0, "--min-film-check-um", help="Minimum film for the design checks [µm]."),
         flow_l_min: float = FLOW_OPTION,
         flow_split_direct: float = FLOW_SPLIT_OPTION,
+        lubrication: str = LUBRICATION_OPTION,
+        housing_heat_loss_W: float = HOUSING_LOSS_OPTION,
         json_output: bool = JSON_OPTION,
         out: Path = OUT_OPTION,
         strict: bool = STRICT_OPTION,
@@ -150,12 +176,13 @@ def register(app: typer.Typer) -> None:
                       turbulent=turbulent, n_r=n_r, n_theta=n_theta, carry_over=carry_over,
                       min_film_um=min_film_um, wall_htc_W_m2K=wall_htc,
                       max_temperature_C=max_temperature_C, min_film_check_um=min_film_check_um,
-                      flow_l_min=flow_l_min, flow_split_direct=flow_split_direct)
+                      flow_l_min=flow_l_min, flow_split_direct=flow_split_direct,
+                      lubrication=lubrication, housing_heat_loss_W=housing_heat_loss_W)
         run_guarded(check_out, out)
         geometry, oil, options, sol = run_guarded(
             _solve, bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C, isothermal,
             turbulent, n_r, n_theta, carry_over, min_film_um, wall_htc, flow_l_min,
-            flow_split_direct)
+            flow_split_direct, lubrication, housing_heat_loss_W)
         limits = run_guarded(_limits, max_temperature_C, min_film_check_um)
         summary = _summary(geometry, oil, sol, inputs, limits, options)
         run_guarded(_write, summary, geometry, oil, options, sol, out)

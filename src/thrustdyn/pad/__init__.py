@@ -37,10 +37,10 @@ from thrustdyn.pad.options import PadSolverOptions
 from thrustdyn.pad.perturbation import FilmLinearisation, film_shapes, generalised_forces
 from thrustdyn.pad.solution import PadSolution
 from thrustdyn.pad.solver import solve_pad_film, solve_pad_load
-from thrustdyn.pad.supply import OilSupply
+from thrustdyn.pad.supply import LUBRICATIONS, OilSupply
 
 __all__ = [
-    "DesignLimits", "FilmLinearisation", "OilSupply", "PadGeometry", "PadGrid", "PadSolution",
+    "DesignLimits", "FilmLinearisation", "LUBRICATIONS", "OilSupply", "PadGeometry", "PadGrid", "PadSolution",
     "PadSolverOptions", "design_checks", "film_shapes", "finite_difference_pad_coefficients",
     "operating_checks",
     "generalised_forces", "pad_axial_impedance", "pad_dynamic_coefficients", "pad_grid",

@@ -70,6 +70,13 @@ class PadSolution:
         The additive film field of the solve [m].
     film_fraction : numpy.ndarray
         Film fraction θ [-] (the oil share of the gap), 1 on the full film.
+    leading_edge_temperature_K : float or None
+        Temperature of the oil entering the film, T_LE = T_in + κ(T_trailing − T_in) [K]: what
+        the pad breathes (``inlet_temperature_K`` when there is no carry-over).
+    supply_temperature_K : float or None
+        Temperature of the fresh oil fed to a flooded housing [K], whose bath is then
+        ``inlet_temperature_K`` (:mod:`thrustdyn.pad.housing`); None: the pads draw at the
+        supply temperature (``inlet_temperature_K``).
     """
 
     load_N: float
@@ -115,6 +122,8 @@ class PadSolution:
     cavitated: np.ndarray = field(repr=False)
     film_offset_m: np.ndarray = field(repr=False)
     film_fraction: np.ndarray = field(repr=False)
+    leading_edge_temperature_K: float | None = None
+    supply_temperature_K: float | None = None
 
     def scalars(self) -> dict:
         """The scalar results as a plain dict (for JSON and tables).
@@ -172,4 +181,5 @@ _SCALAR_UNITS = {
     "wetted_arc_rad": "rad",
     "squeeze_coefficient_N_s_m": "N s/m", "center_of_pressure_r_m": "m",
     "center_of_pressure_theta_rad": "rad", "speed_rad_s": "rad/s", "inlet_temperature_K": "K",
+    "leading_edge_temperature_K": "K", "supply_temperature_K": "K",
 }

@@ -31,6 +31,7 @@ from thrustdyn.pad.cavitation import (
 from thrustdyn.pad.energy import EnergySolution, collar_shear_power, solve_energy
 from thrustdyn.pad.geometry import PadGeometry
 from thrustdyn.pad.grid import PadGrid, pad_grid
+from thrustdyn.pad.housing import solve_in_flooded_housing
 from thrustdyn.pad.options import PadSolverOptions
 from thrustdyn.pad.perturbation import FilmLinearisation, generalised_forces
 from thrustdyn.pad.reynolds import (
@@ -676,6 +677,7 @@ def _result(pb: _Problem, st: _State, en: EnergySolution, iterations: int, free_
         viscosity_Pa_s=np.array(st.viscosity_Pa_s, dtype=float),
         reynolds=np.array(st.reynolds, dtype=float),
         cavitated=st.reynolds_solution.contact.copy(), film_offset_m=pb.offset_m.copy(),
+        leading_edge_temperature_K=float(en.leading_edge_temperature_K),
     )
 
 
@@ -730,9 +732,11 @@ def solve_pad_film(
         and cavitation set; the converged result does not depend on it).
     supply : OilSupply, optional
         The oil fed to the pads (flow per pad or per bearing side [m³/s],
-        :class:`thrustdyn.pad.supply.OilSupply`); None: flooded inlet. A supply below the
-        flooded demand starves the inlet (mass-conserving film, :mod:`thrustdyn.pad.cavitation`);
-        the supply temperature is ``inlet_temperature_K``.
+        :class:`thrustdyn.pad.supply.OilSupply`); None: flooded inlet. Directed: a supply below
+        the flooded demand starves the inlet (mass-conserving film,
+        :mod:`thrustdyn.pad.cavitation`). Flooded housing: the flooded pad at the bath
+        temperature of the housing's energy balance (:mod:`thrustdyn.pad.housing`). The supply
+        temperature is ``inlet_temperature_K``.
 
     Returns
     -------
@@ -748,6 +752,16 @@ def solve_pad_film(
     ConvergenceError
         If Newton, the active set or the THD coupling does not converge.
     """
+    supply = as_supply(supply)
+    if supply is not None and not supply.directed:  # a flooded housing: the pad in its bath
+        def in_bath(bath_K, guess):
+            return solve_pad_film(geometry, lubricant, film_m=film_m, speed_rad_s=speed_rad_s,
+                                  inlet_temperature_K=bath_K, options=options, tilt=tilt,
+                                  squeeze_velocity_m_s=squeeze_velocity_m_s,
+                                  film_offset_m=film_offset_m,
+                                  temperature_field_K=temperature_field_K, initial_guess=guess)
+        return solve_in_flooded_housing(in_bath, supply, geometry.n_pads, lubricant,
+                                        inlet_temperature_K, initial_guess)
     pb = _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K,
                   squeeze_velocity_m_s, film_offset_m, temperature_field_K, supply)
     hp = _positive("film_m", film_m)
@@ -812,9 +826,11 @@ def solve_pad_load(
         A solution at a neighbouring point on the same grid (warm start).
     supply : OilSupply, optional
         The oil fed to the pads (flow per pad or per bearing side [m³/s],
-        :class:`thrustdyn.pad.supply.OilSupply`); None: flooded inlet. A supply below the
-        flooded demand starves the inlet (mass-conserving film, :mod:`thrustdyn.pad.cavitation`);
-        the supply temperature is ``inlet_temperature_K``.
+        :class:`thrustdyn.pad.supply.OilSupply`); None: flooded inlet. Directed: a supply below
+        the flooded demand starves the inlet (mass-conserving film,
+        :mod:`thrustdyn.pad.cavitation`). Flooded housing: the flooded pad at the bath
+        temperature of the housing's energy balance (:mod:`thrustdyn.pad.housing`). The supply
+        temperature is ``inlet_temperature_K``.
 
     Returns
     -------
@@ -830,6 +846,14 @@ def solve_pad_load(
     ConvergenceError
         If the solve does not converge.
     """
+    supply = as_supply(supply)
+    if supply is not None and not supply.directed:  # a flooded housing: the pad in its bath
+        def in_bath(bath_K, guess):
+            return solve_pad_load(geometry, lubricant, load_N=load_N, speed_rad_s=speed_rad_s,
+                                  inlet_temperature_K=bath_K, options=options,
+                                  film_offset_m=film_offset_m, initial_guess=guess)
+        return solve_in_flooded_housing(in_bath, supply, geometry.n_pads, lubricant,
+                                        inlet_temperature_K, initial_guess)
     pb = _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K, 0.0,
                   film_offset_m, None, supply)
     w = _positive("load_N", load_N)

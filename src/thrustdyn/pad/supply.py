@@ -1,5 +1,13 @@
 """Oil supply of a pad: the flow the groove delivers, shared over the pads it feeds.
 
+How the oil reaches the pads (``OilSupply.lubrication``, the user states it):
+- "directed" (leading-edge grooves or spray bars, drained housing): each pad gets its share
+  of the supply plus the carry-over; the film starves where that is below what the wedge
+  draws (below).
+- "flooded-housing" (the pads in a bath behind a throttled drain): every leading edge is full
+  whatever the supply; the supply sets the bath temperature the pads draw from
+  (``pad/housing.py``, the housing's steady energy balance).
+
 A flooded pad takes at its leading edge the flow its wedge draws (the flooded demand). A real
 bearing is fed a finite flow: when the oil reaching a pad's leading edge is less than that
 demand, the inlet is starved and the film starts at a meniscus downstream of the leading edge
@@ -8,7 +16,13 @@ the hot oil carried over from the previous pad.
 
 Assumption on the carry-over (stated, and the same one the flooded model makes): the hot oil
 carried over is the fraction κ = ``PadSolverOptions.carry_over`` of the oil entering the film,
-both flooded and starved. The oil available at a starved leading edge is then
+both flooded and starved, in both arrangements. Its default is κ = 0 for both: the inlet
+condition of the reference model (Dassi, Chatterton & Pennacchi take the film's inlet at the
+supply temperature); in a flooded housing κ is the share of a pad's hot outflow entering the
+next film before it mixes with the bath, with a directed supply the share of the film's inflow
+that is hot oil carried past the groove. Real pads carry hot oil over (Ettles' carry-over
+model, Proc. IMechE 184, 1969-70, measures it; leading-edge grooves are designed to lower it):
+give κ when it is known (``--carry-over``). The oil available at a starved leading edge is then
 Q_avail = Q_supply/(1 − κ) (supply plus carry-over κ·Q_avail), and its energy balance
 ρc_p Q_avail T_LE = ρc_p (Q_supply T_supply + κ Q_avail T_trailing) gives the flooded model's
 T_LE = T_supply + κ (T_trailing − T_supply) in both regimes (no jump at the onset of
@@ -25,6 +39,10 @@ from thrustdyn.errors import InputError
 from thrustdyn.lubricant.oil import _Validated
 
 
+LUBRICATIONS = ("directed", "flooded-housing")
+"""The arrangements by which the oil reaches the pads (``OilSupply.lubrication``)."""
+
+
 class OilSupply(_Validated):
     """Fresh oil fed to the pads of one bearing side.
 
@@ -37,11 +55,28 @@ class OilSupply(_Validated):
         "pad": the flow of each pad; "side": the flow of the bearing side, shared equally over
         its ``n_pads`` pads (a double-sided bearing gives each side its own OilSupply, or
         splits the bearing's flow between them).
+    lubrication : {"directed", "flooded-housing"}
+        How the oil reaches the pads (module docstring); default "directed".
+    housing_heat_loss_W : float
+        Heat a flooded housing loses to its surroundings [W], >= 0 (default 0).
     """
 
     flow_m3_s: float = Field(..., ge=0.0, allow_inf_nan=False,
                              description="Supply flow [m³/s] of a pad or of a bearing side")
     per: Literal["pad", "side"] = Field("pad", description="What flow_m3_s feeds")
+    lubrication: Literal["directed", "flooded-housing"] = Field(
+        "directed", description="How the oil reaches the pads: 'directed' (each pad its share "
+        "plus the carry-over; starved below the demand) or 'flooded-housing' (every leading "
+        "edge full; the supply sets the bath temperature, pad/housing.py)")
+    housing_heat_loss_W: float = Field(
+        0.0, ge=0.0, allow_inf_nan=False, description="Heat the flooded housing loses to its "
+        "surroundings [W] (0: insulated); only with lubrication='flooded-housing'")
+
+    @property
+    def directed(self) -> bool:
+        """True when the pads take only their share (they may starve); False in a flooded
+        housing (always full)."""
+        return self.lubrication == "directed"
 
     def flow_per_pad_m3_s(self, n_pads: int) -> float:
         """Fresh oil flow of one pad [m³/s]: flow_m3_s, or flow_m3_s/n_pads for a side."""

@@ -1,0 +1,38 @@
+"""`--lubrication` on `pad` and `curves`: a flooded housing keeps every leading edge full and
+reports the bath the pads draw from; an unknown arrangement exits 2 naming it."""
+
+import json
+
+import pytest
+from typer.testing import CliRunner
+
+from thrustdyn.cli.main import app
+
+runner = CliRunner()
+PAD = ["pad", "--bearing", "decamillo-2", "--load-kN", "2", "--n-r", "11", "--n-theta", "15",
+       "--json"]
+
+
+def test_flooded_housing_pad_solves_at_a_light_load_and_a_rig_flow():
+    res = runner.invoke(app, [*PAD, "--flow-l-min", "270", "--lubrication", "flooded-housing"])
+    assert res.exit_code == 0, res.output
+    data = json.loads(res.stdout)
+    assert data["inlet_fill_fraction"] == 1.0
+    assert data["supply_temperature_C"] == pytest.approx(55.0)
+    # 135 l/min to this side: its pads' dissipation warms the bath by P/(ρ c_p Q)
+    assert data["pad_inlet_temperature_C"] > 56.0
+    assert data["leading_edge_temperature_C"] == pytest.approx(data["pad_inlet_temperature_C"])
+    assert data["inputs"]["lubrication"] == "flooded-housing"
+
+
+def test_flooded_pad_reports_the_supply_temperature_as_its_inlet():
+    data = json.loads(runner.invoke(app, PAD).stdout)
+    assert data["pad_inlet_temperature_C"] == pytest.approx(55.0)
+    assert data["supply_temperature_C"] == pytest.approx(55.0) and data["carry_over"] == 0.0
+
+
+@pytest.mark.parametrize("command", [PAD, ["curves", "--positions", "5", "--json"]])
+def test_unknown_lubrication_exits_2_naming_it(command):
+    res = runner.invoke(app, [*command, "--flow-l-min", "270", "--lubrication", "bath"])
+    assert res.exit_code == 2
+    assert "lubrication" in res.output and "'bath'" in res.output
