@@ -1,14 +1,14 @@
 """Bearing curves with a finite oil supply: the flooded limit, the starved side branch against
-the flat film the supply just fills, a monotone starved load, and no curves where both sides
-cannot carry a film at once (FilmClosureError naming the flow)."""
+the flat film the supply just fills, a monotone starved load, and the dead band where neither
+side carries a film."""
 
 import numpy as np
 import pytest
 
-from thrustdyn.bearing import compute_curves
+from thrustdyn.bearing import compute_curves, zero_load_equilibrium
 from thrustdyn.bearing.side_curve import starved_branch
 from thrustdyn.case import build_bearing
-from thrustdyn.errors import FilmClosureError
+from thrustdyn.errors import InputError
 from thrustdyn.pad import PadSolverOptions, pad_grid
 from thrustdyn.units import l_min_to_m3_s
 
@@ -45,12 +45,26 @@ def test_starved_branch_saturates_at_the_film_the_supply_fills():
     assert np.all(rows[:, 1:3] > 0)
 
 
-def test_no_curves_where_both_sides_cannot_carry_a_film(tmp_path):
+def test_where_neither_side_carries_a_film_the_collar_floats_in_a_dead_band(tmp_path):
     bearing = build_bearing("decamillo-1", flow_l_min=270.0, **POINT)
-    with pytest.raises(FilmClosureError) as info:
-        compute_curves(bearing, n_positions=7, workers=1, cache_dir=tmp_path)
-    assert info.value.what == "flow_l_min" and info.value.value == pytest.approx(270.0)
-    assert "unloaded" in str(info.value)
+    curves = compute_curves(bearing, n_positions=7, workers=1, cache_dir=tmp_path)
+    low, high = curves.dead_band_m
+    cl = curves.clearance_m
+    assert low == curves.direct.position_m[-1] and high == cl - curves.reverse.position_m[-1]
+    assert curves.direct.dry_beyond and curves.reverse.dry_beyond
+    # the law covers the whole table range, F = C = 0 inside the band
+    assert curves.x_min_m == curves.direct.position_m[0]
+    assert curves.x_max_m == cl - curves.reverse.position_m[0]
+    inside = np.linspace(low, high, 7)[1:-1]
+    f, df = curves.force(inside)
+    c, dc = curves.damping(inside)
+    assert np.all(f == 0.0) and np.all(df == 0.0) and np.all(c == 0.0) and np.all(dc == 0.0)
+    assert curves.force(low)[0] > 0.0 > curves.force(high)[0]  # the films' ends: jumps
+    assert curves.inputs["dead_band_m"] == [low, high]
+    assert list(curves.to_dataset().attrs["dead_band_um"]) == pytest.approx(
+        [1e6 * low, 1e6 * high], rel=1e-12)
+    with pytest.raises(InputError, match="dead band"):
+        zero_load_equilibrium(curves)
 
 
 def test_bearing_supply_is_split_equally_between_the_sides():

@@ -36,3 +36,16 @@ def test_unknown_lubrication_exits_2_naming_it(command):
     res = runner.invoke(app, [*command, "--flow-l-min", "270", "--lubrication", "bath"])
     assert res.exit_code == 2
     assert "lubrication" in res.output and "'bath'" in res.output
+
+
+def test_curves_report_the_dead_band_of_a_small_directed_supply(tmp_path):
+    res = runner.invoke(app, ["curves", "--bearing", "decamillo-1", "--positions", "7",
+                              "--isothermal", "--workers", "1", "--flow-l-min", "270",
+                              "--out", str(tmp_path), "--json"],
+                        env={"THRUSTDYN_CACHE_DIR": str(tmp_path / "cache")})
+    assert res.exit_code == 0, res.output
+    point = json.loads(res.stdout)["points"][0]
+    low, high = point["dead_band_um"]
+    assert 0.0 < low < 130.0 < high < 260.0 and high == pytest.approx(260.0 - low)
+    assert point["zero_load_equilibrium"] is None and "dead band" in point["warnings"][0]
+    assert point["lubrication"] == "directed"

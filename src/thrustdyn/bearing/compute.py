@@ -308,11 +308,14 @@ def _curves_from_points(bearing, sides, points, n_positions, edge_fraction, tilt
     cl = bearing.clearance_m
     x = sides[0][1]
     side_films, points, onsets = zip(*points)
+    # a directed side whose film ends inside the grid (its starved branch's fold) is dry beyond
+    dry = [_directed(side) and bool(np.all(np.isfinite(pts[-1]))) and films_i[-1] < grid[-1]
+           for (_, grid, side), films_i, pts in zip(sides, side_films, points)]
     direct = side_table_from_points(bearing.direct, side_films[0], points[0], bearing.pivot,
-                                    tilt_mode, onset_film_m=onsets[0])
+                                    tilt_mode, onset_film_m=onsets[0], dry_beyond=dry[0])
     reverse = direct if bearing.identical_sides else side_table_from_points(
         bearing.reverse_geometry, side_films[1], points[1], bearing.pivot, tilt_mode,
-        onset_film_m=onsets[1])
+        onset_film_m=onsets[1], dry_beyond=dry[1])
     unsolved = sorted({float(h) for films_i, pts in zip(side_films, points)
                        for h, row in zip(films_i, pts) if not np.all(np.isfinite(row))})
     tables = [direct, reverse]
@@ -333,10 +336,13 @@ def _curves_from_points(bearing, sides, points, n_positions, edge_fraction, tilt
     inside = (x >= curves.x_min_m) & (x <= curves.x_max_m)
     position = x[inside]
     if _directed(bearing):
-        if not curves.x_max_m > curves.x_min_m:
-            _raise_no_common_film(bearing, direct, reverse)
-        if np.count_nonzero(inside) < 4:  # a narrow common range: its ends join the grid
-            position = np.unique(np.concatenate([position, [curves.x_min_m, curves.x_max_m]]))
+        inputs["dead_band_m"] = curves.dead_band_m and list(curves.dead_band_m)
+        # the films' ends (the jumps of F) and the force law's ends are positions of the curves
+        ends = [curves.x_min_m, curves.x_max_m] + [
+            t.position_m[-1] if k == 0 else cl - t.position_m[-1]
+            for k, t in enumerate(tables) if t.dry_beyond]
+        position = np.unique(np.concatenate([position, [e for e in ends
+                                                         if curves.x_min_m <= e <= curves.x_max_m]]))
     return BearingCurves(clearance_m=cl, direct=direct, reverse=reverse, position_m=position,
                          tilt_mode=tilt_mode, inputs=inputs)
 
@@ -436,16 +442,3 @@ def _bearing_flow_l_min(bearing) -> float:
         supply = bearing.side_supply(side)
         total += m3_s_to_l_min(supply.flow_per_pad_m3_s(geometry.n_pads) * geometry.n_pads)
     return total
-
-
-def _raise_no_common_film(bearing, direct, reverse):
-    cl = bearing.clearance_m
-    h_dir, h_rev = direct.film_m[-1], reverse.film_m[-1]
-    raise FilmClosureError(
-        "flow_l_min", _bearing_flow_l_min(bearing), None,
-        f"at this supply the direct side carries a film only up to {m_to_um(h_dir):.4g} µm and "
-        f"the reverse side up to {m_to_um(h_rev):.4g} µm (the starved pad flattens and its film "
-        "saturates at the flat gap the supply just fills); the float "
-        f"cl = {m_to_um(cl):.4g} µm has no collar position where both sides carry a film, so "
-        f"no F(x) exists: the collar floats unloaded for "
-        f"{m_to_um(h_dir):.4g} µm < x < {m_to_um(cl - h_rev):.4g} µm")

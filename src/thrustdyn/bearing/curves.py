@@ -14,6 +14,13 @@ outside (0, cl) raise InputError. A supplied side starving inside its table has 
 onset of starvation (the film where the flooded demand equals the supply: W(h) flooded below,
 the starved branch above, with different slopes); it is a table node
 (``SideTable.onset_position_m``) and each column is interpolated in two pieces joined there.
+
+A directed supply's side carries a film only up to the end of its starved branch, where the
+free pad's film equilibrium ends at a fold (README "Oil supply"): beyond its last position such
+a side (``SideTable.dry_beyond``) gives zero load and zero squeeze damping, so F(x), C(x) and
+k(x) cover the whole float. Where neither side carries a film the collar floats in a dead band
+(``BearingCurves.dead_band_m``) with F = 0; at a side's last node F(x) jumps by that side's
+load there (no smoothing). Loads between the jump's two values have no static position.
 """
 
 from __future__ import annotations
@@ -27,6 +34,7 @@ import xarray as xr
 
 from thrustdyn.bearing.interpolation import LogLogCurve
 from thrustdyn.errors import InputError
+from thrustdyn.units import m_to_um
 
 TILT_MODES = ("free", "frozen")
 
@@ -78,6 +86,10 @@ class SideTable:
         Position of the node at the onset of starvation [m] (one of ``position_m``), where the
         curves have a kink: each column is interpolated in two pieces joined there. None: no
         kink (flooded over the table).
+    dry_beyond : bool
+        True when the side carries no film beyond its last position (a directed supply's
+        starved branch ends there): zero load and damping there. False: positions beyond the
+        table are refused (never extrapolated).
     """
 
     position_m: np.ndarray
@@ -92,6 +104,34 @@ class SideTable:
     n_pads: int
     Re_max: np.ndarray | None = None
     onset_position_m: float | None = None
+    dry_beyond: bool = False
+
+    def values(self, curve: str, s) -> tuple[np.ndarray, np.ndarray]:
+        """Value and slope of one interpolant, zero beyond a dry end.
+
+        Parameters
+        ----------
+        curve : {"load_curve", "damping_curve"}
+            The interpolant.
+        s : float or array_like
+            Positions of the side [m].
+
+        Returns
+        -------
+        y, dy_ds : numpy.ndarray
+        """
+        law = getattr(self, curve)
+        if not self.dry_beyond:
+            return law(s)
+        s = np.asarray(s, dtype=float)
+        flat = np.atleast_1d(s)
+        wet = flat <= self.position_m[-1] * (1.0 + 1e-12)
+        if np.all(wet):
+            return law(s)
+        y, dy = np.zeros_like(flat), np.zeros_like(flat)
+        if np.any(wet):
+            y[wet], dy[wet] = law(flat[wet])
+        return y.reshape(s.shape), dy.reshape(s.shape)
 
     @property
     def kinks(self) -> tuple:
@@ -152,6 +192,8 @@ class SideTable:
         ds.attrs[f"{prefix}_n_pads"] = int(self.n_pads)
         if self.onset_position_m is not None:
             ds.attrs[f"{prefix}_onset_position_m"] = float(self.onset_position_m)
+        if self.dry_beyond:
+            ds.attrs[f"{prefix}_dry_beyond"] = 1
         return ds
 
     @classmethod
@@ -175,7 +217,8 @@ class SideTable:
                         for name in OPTIONAL_SIDE_COLUMNS if f"{prefix}_{name}" in ds})
         onset = ds.attrs.get(f"{prefix}_onset_position_m")
         return cls(**columns, n_pads=int(ds.attrs[f"{prefix}_n_pads"]),
-                   onset_position_m=None if onset is None else float(onset))
+                   onset_position_m=None if onset is None else float(onset),
+                   dry_beyond=bool(ds.attrs.get(f"{prefix}_dry_beyond", 0)))
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -218,13 +261,37 @@ class BearingCurves:
 
     @property
     def x_min_m(self) -> float:
-        """Smallest tabulated collar position [m]."""
-        return max(self.direct.position_m[0], self.clearance_m - self.reverse.position_m[-1])
+        """Smallest collar position of the force law [m]: the direct table's first, and the
+        reverse table's last unless the reverse side is dry beyond it."""
+        lo = self.direct.position_m[0]
+        if self.reverse.dry_beyond:
+            return float(lo)
+        return max(lo, self.clearance_m - self.reverse.position_m[-1])
 
     @property
     def x_max_m(self) -> float:
-        """Largest tabulated collar position [m]."""
-        return min(self.direct.position_m[-1], self.clearance_m - self.reverse.position_m[0])
+        """Largest collar position of the force law [m] (as :attr:`x_min_m`, mirrored)."""
+        hi = self.clearance_m - self.reverse.position_m[0]
+        if self.direct.dry_beyond:
+            return float(hi)
+        return min(self.direct.position_m[-1], hi)
+
+    @property
+    def dead_band_m(self) -> tuple[float, float] | None:
+        """The collar positions where neither side carries a film, (low, high) [m]: beyond the
+        direct side's dry end and the reverse side's; None if the films overlap (or a side is
+        never dry). F = 0 and C = 0 inside."""
+        if not (self.direct.dry_beyond and self.reverse.dry_beyond):
+            return None
+        lo = float(self.direct.position_m[-1])
+        hi = float(self.clearance_m - self.reverse.position_m[-1])
+        return (lo, hi) if lo < hi else None
+
+    @property
+    def dead_band_um(self) -> list[float] | None:
+        """:attr:`dead_band_m` in µm, [low, high], or None."""
+        band = self.dead_band_m
+        return None if band is None else [m_to_um(band[0]), m_to_um(band[1])]
 
     def _checked(self, x_m) -> np.ndarray:
         x = np.asarray(x_m, dtype=float)
@@ -250,7 +317,16 @@ class BearingCurves:
     def film_curves(self) -> tuple[LogLogCurve, LogLogCurve, LogLogCurve, LogLogCurve]:
         """(W_dir, W_rev, C_dir, C_rev) interpolants: F = W_dir(x) − W_rev(cl − x),
         C = C_dir(x) + C_rev(cl − x), for callers that evaluate many laws together
-        (interpolation.LogLogBank)."""
+        (interpolation.LogLogBank).
+
+        Raises
+        ------
+        AttributeError
+            When a side is dry beyond its table (the interpolants alone do not give the law
+            there: evaluate :meth:`force` and :meth:`damping`).
+        """
+        if self.direct.dry_beyond or self.reverse.dry_beyond:
+            raise AttributeError("film_curves: a side is dry beyond its table (use force/damping)")
         return (self.direct.load_curve, self.reverse.load_curve, self.direct.damping_curve,
                 self.reverse.damping_curve)
 
@@ -273,7 +349,8 @@ class BearingCurves:
             For positions outside the table or the float.
         """
         x = self._checked(x_m)
-        return self.direct.load_curve(x)[0], self.reverse.load_curve(self.clearance_m - x)[0]
+        return (self.direct.values("load_curve", x)[0],
+                self.reverse.values("load_curve", self.clearance_m - x)[0])
 
     def side_damping(self, x_m) -> tuple[np.ndarray, np.ndarray]:
         """Squeeze damping of the two sides.
@@ -289,8 +366,8 @@ class BearingCurves:
             C_dir(x) and C_rev(cl − x) [N·s/m].
         """
         x = self._checked(x_m)
-        return (self.direct.damping_curve(x)[0],
-                self.reverse.damping_curve(self.clearance_m - x)[0])
+        return (self.direct.values("damping_curve", x)[0],
+                self.reverse.values("damping_curve", self.clearance_m - x)[0])
 
     def force(self, x_m) -> tuple[np.ndarray, np.ndarray]:
         """Net film force on the collar, F(x) = W_dir(x) − W_rev(cl − x) (positive towards +x).
@@ -311,8 +388,8 @@ class BearingCurves:
             For positions outside the table or the float.
         """
         x = self._checked(x_m)
-        w_d, dw_d = self.direct.load_curve(x)
-        w_r, dw_r = self.reverse.load_curve(self.clearance_m - x)
+        w_d, dw_d = self.direct.values("load_curve", x)
+        w_r, dw_r = self.reverse.values("load_curve", self.clearance_m - x)
         return w_d - w_r, dw_d + dw_r
 
     def stiffness(self, x_m) -> np.ndarray:
@@ -344,8 +421,8 @@ class BearingCurves:
             C [N·s/m] and dC/dx [N·s/m²].
         """
         x = self._checked(x_m)
-        c_d, dc_d = self.direct.damping_curve(x)
-        c_r, dc_r = self.reverse.damping_curve(self.clearance_m - x)
+        c_d, dc_d = self.direct.values("damping_curve", x)
+        c_r, dc_r = self.reverse.values("damping_curve", self.clearance_m - x)
         return c_d + c_r, dc_d - dc_r
 
     # -- data ------------------------------------------------------------------------------------
@@ -386,6 +463,8 @@ class BearingCurves:
             "reverse_n_pads": int(self.reverse.n_pads),
             "inputs": json.dumps(self.inputs, default=str),
         })
+        if self.dead_band_m is not None:  # absent: no dead band
+            ds.attrs["dead_band_um"] = np.asarray(self.dead_band_um, dtype=float)
         for key in ("speed_rad_s", "inlet_temperature_K", "n_positions", "edge_fraction"):
             if isinstance(self.inputs.get(key), (int, float)):
                 ds.attrs[key] = self.inputs[key]

@@ -4,6 +4,10 @@ The bearing carries a net static load L [N] (positive when the direct side carri
 external thrust pushing the collar towards the direct pads) at the position where F(x) = L.
 F is strictly decreasing, so the root is unique and bracketed by the table; a load beyond
 F(x_min) (or below F(x_max)) needs a film thinner than the table's smallest one: FilmClosureError.
+With a directed supply a side's film ends at its starved branch's fold and F jumps there by
+that side's load (``bearing/curves.py``): a load inside the jump has no static position, and
+a zero load inside a dead band has a set of them (the band), not a point: both are InputError
+naming the band or the jump (the static state there is not one position).
 """
 
 from __future__ import annotations
@@ -92,6 +96,12 @@ def equilibrium_position(curves, load_N: float, *, xtol_m: float | None = None) 
         raise FilmClosureError("load_N", load, limit=f_hi, detail=(
             f"the reverse side carries at most {-f_hi:.6g} N up to the table's largest position "
             f"x = {hi:.6g} m"))
+    band = getattr(curves, "dead_band_m", None)
+    if band is not None and load == 0.0:
+        raise InputError("load_N", load, (
+            f"the collar floats in a dead band {m_to_um(band[0]):.4g} µm < x < "
+            f"{m_to_um(band[1]):.4g} µm where neither side carries a film (F = 0): the static "
+            "state is that band, not a position"))
     tol = xtol_m if xtol_m is not None else 1e-12 * curves.clearance_m
     if load == f_lo:
         x = lo
@@ -100,7 +110,11 @@ def equilibrium_position(curves, load_N: float, *, xtol_m: float | None = None) 
     else:
         x = brentq(lambda s: float(curves.force(s)[0]) - load, lo, hi, xtol=tol, rtol=1e-14,
                    maxiter=200)
-    _, dF = curves.force(x)
+    f, dF = curves.force(x)
+    if abs(float(f) - load) > 1e-6 * max(abs(load), abs(f_lo), abs(f_hi)):  # inside a jump
+        raise InputError("load_N", load, (
+            f"the force law jumps at x = {m_to_um(x):.4g} µm (a starved side's film ends at its "
+            f"fold, F from {float(curves.force(x)[0]):.4g} N) and no position carries this load"))
     c, _ = curves.damping(x)
     w_d, w_r = curves.side_load(x)
     return EquilibriumPoint(
@@ -129,6 +143,6 @@ def zero_load_equilibrium(curves) -> EquilibriumPoint:
 def _film(curves, side: str, position_m: float) -> float:
     """Film at the pivot of a side at its position (they differ by the pivot deflection)."""
     table = getattr(curves, side, None)
-    if table is None:
-        return float(position_m)
+    if table is None or (getattr(table, "dry_beyond", False) and position_m > table.position_m[-1]):
+        return float(position_m)  # no film there: the pivot carries nothing, the film is the gap
     return float(table.film_curve(position_m)[0])

@@ -296,12 +296,9 @@ STARVED_LOAD_RATIO = 0.85
 STARVED_FIRST_STEPS = (0.25, 0.5)
 """The first load steps of the starved branch, as fractions of the full step 1 − r: the branch
 bends most right after the onset of starvation, where its interpolant starts."""
-STARVED_MIN_LOAD_FRACTION = 0.02
-"""The starved branch ends at this fraction of the load at the onset of starvation."""
-SATURATED_FILM_STEP = 0.005
-"""The starved branch ends once a load step (×``STARVED_LOAD_RATIO``) raises the film by less
-than this fraction: the film has saturated at the gap the supply fills, and lighter loads add
-nothing to W(h) but cost (the next step may find no equilibrium)."""
+STARVED_MIN_LOAD_FRACTION = 1e-3
+"""The starved branch ends at this fraction of the load at the onset of starvation (a safeguard:
+it ends sooner at its fold)."""
 
 
 def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[np.ndarray, np.ndarray]:
@@ -310,16 +307,28 @@ def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[n
     Past the film where the flooded pad's demand exceeds the oil reaching it, the film-driven
     free pad has no equilibrium near the flooded one at larger films (continuation in the flow
     stops at a fold): the starved pad flattens, its meniscus moving towards the point where the
-    wetted part's centre of pressure can still sit on the pivot, and its film saturates at the
-    flat film the supply just fills, h_sat ≈ 2Q/(Ω r_m B). The load-driven solve (warm-started
-    along the branch) traces W(h) there: loads W_k = W_{k−1}·r_k, r_k = ``STARVED_LOAD_RATIO``
-    (the first steps shorter, ``STARVED_FIRST_STEPS``), from
-    the load W_0 at ``film_m`` down to ``STARVED_MIN_LOAD_FRACTION``·W_0, until a load has no
-    starved equilibrium (FilmClosureError, ConvergenceError), the film stops growing or grows
-    by less than ``SATURATED_FILM_STEP`` in a step (saturation), or the
-    damping of the pad (frozen or free massless tilt) is no longer positive: near saturation
-    the free pad's tilt stiffness falls towards zero (the fold of its tilt equilibrium) and the
-    massless-pad condensation changes sign, so the table ends before it.
+    wetted part's centre of pressure can still sit on the pivot, and its film rises towards
+    the flat film the supply just fills, h_sat = 2Q_avail/(Ω r_m B) (exact for a sector pad,
+    ``pad.cavitation.saturated_film_m``). The load-driven solve (warm-started along the
+    branch) traces W(h) there: loads W_k = W_{k−1}·r_k, r_k = ``STARVED_LOAD_RATIO`` (the first
+    steps shorter, ``STARVED_FIRST_STEPS``), from the load W_0 at ``film_m`` down to
+    ``STARVED_MIN_LOAD_FRACTION``·W_0, until a load has no starved equilibrium
+    (FilmClosureError, ConvergenceError), the film stops growing, or the damping of the pad
+    (frozen or free massless tilt) is no longer positive.
+
+    Where the branch ends (physics, README "Oil supply"): with the pivot at mid-radius the
+    starved pad cannot flatten completely. The centre of pressure of a near-flat starved film
+    lies outward of mid-radius (the Couette speed and the arc grow with r), so the pad keeps a
+    radial tilt (roll ≈ 0.2-0.3 mrad on the rig's bearing #2) while its pitch vanishes; the
+    leading-edge gap then varies along the radius and the oil layer, of one fill fraction
+    over the edge, fills it (σ → 0) at a finite load: the branch ends there at a fold (its
+    load-driven solve finds no equilibrium at lighter loads; continued in the tilt, the family
+    turns back to heavier loads with a filled inlet). Bearing #2, 135 l/min per side,
+    14000 rpm, 55 °C: the fold at about 6.5-7 kN per side (THD; 28 kN isothermal), at
+    0.98 h_sat. With the pivot where the near-flat film's centre of pressure sits (58 % of the
+    radial width there) pitch and roll vanish together and the branch runs to zero load at
+    h_sat (tests/pad/test_starved_branch.py). The side's film ends at the fold: beyond it the
+    pad carries no film (``SideTable.dry_beyond``) and the side's load jumps to zero.
 
     Parameters
     ----------
@@ -355,9 +364,7 @@ def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[n
         short = len(films) < len(STARVED_FIRST_STEPS)
         w *= (1.0 - STARVED_FIRST_STEPS[len(films)] * (1.0 - STARVED_LOAD_RATIO) if short
               else STARVED_LOAD_RATIO)
-        if w < STARVED_MIN_LOAD_FRACTION * w0 or (
-                len(films) > len(STARVED_FIRST_STEPS)
-                and films[-1] < films[-2] * (1.0 + SATURATED_FILM_STEP)):
+        if w < STARVED_MIN_LOAD_FRACTION * w0:
             break
         try:
             sol = solve_pad_load(geometry, bearing.lubricant, load_N=w, initial_guess=sol, **run)
@@ -475,7 +482,8 @@ def _log_slope(films: np.ndarray, w: np.ndarray, kink_film_m) -> np.ndarray:
 
 
 def side_table_from_points(geometry, films_m, points: np.ndarray, pivot=None,
-                           tilt_mode: str = "free", onset_film_m: float | None = None) -> SideTable:
+                           tilt_mode: str = "free", onset_film_m: float | None = None,
+                           dry_beyond: bool = False) -> SideTable:
     """SideTable from the stacked outputs of :func:`solve_side_point` at ascending films.
 
     Loads and dampings are summed over the side's N pads. With a compliant pivot the side's
@@ -498,6 +506,8 @@ def side_table_from_points(geometry, films_m, points: np.ndarray, pivot=None,
         The film of ``films_m`` at the onset of starvation (:func:`starvation_onset`): the
         table's kink, where its interpolants are joined (``SideTable.onset_position_m``) and the
         film stiffness of the pivot correction is differenced one-sidedly. None: no kink.
+    dry_beyond : bool
+        The side carries no film beyond the table's last film (``SideTable.dry_beyond``).
 
     Returns
     -------
@@ -542,6 +552,6 @@ def side_table_from_points(geometry, films_m, points: np.ndarray, pivot=None,
         damping_free_N_s_m=n * points[keep, 2] * damping_factor[keep], h_min_m=points[keep, 3],
         p_max_Pa=points[keep, 4], T_max_K=points[keep, 5], n_pads=n,
         Re_max=points[keep, 6] if points.shape[1] > 6 else None,
-        onset_position_m=onset_position,
+        onset_position_m=onset_position, dry_beyond=bool(dry_beyond),
     )
     return table.with_damping(tilt_mode)

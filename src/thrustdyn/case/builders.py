@@ -279,4 +279,14 @@ def cases_bearing_laws(cases, *, n_positions: int = 41, isothermal: bool | None 
     flat = [b for bearings in per_case for b in bearings.values()]
     curves = iter(compute_curves_many(flat, n_positions=n_positions, workers=workers,
                                       cache_dir=cache_dir, progress=progress))
-    return [{name: next(curves) for name in bearings} for bearings in per_case]
+    laws = [{name: next(curves) for name in bearings} for bearings in per_case]
+    for case_laws in laws:
+        for name, law in case_laws.items():
+            band = getattr(law, "dead_band_um", None)
+            if band is not None:  # the models take a force law with a static position
+                raise InputError(f"bearings.{name}.flow_l_min", law.inputs.get("oil_supply"), (
+                    f"at this supply {name} has a dead band {band[0]:.4g} µm < x < {band[1]:.4g} µm "
+                    "where neither side carries a film (thrustdyn curves reports it); the models "
+                    "do not take a dead band yet (a flooded housing keeps the films: lubrication "
+                    "= 'flooded-housing')"))
+    return laws

@@ -90,9 +90,11 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
     Returns
     -------
     dict
-        ``points``: per combination its inputs, the table range [µm], the zero-load
-        equilibrium (x [µm], stiffness [N/m], damping [N·s/m], side loads [N]), the tilting
-        stiffness [N·m/rad] when asked and the NetCDF path when written.
+        ``points``: per combination its inputs, the table range [µm], the dead band
+        ``dead_band_um`` ([low, high] collar positions where neither side carries a film, or
+        None), the zero-load equilibrium (x [µm], stiffness [N/m], damping [N·s/m], side loads
+        [N]; None inside a dead band), the tilting stiffness [N·m/rad] when asked and the
+        NetCDF path when written.
     """
     from thrustdyn.bearing import (
         collar_tilting_stiffness,
@@ -120,7 +122,8 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
         curves = compute_curves(bearing, n_positions=positions, workers=workers,
                                 progress=progress, tilt_mode=tilt_mode,
                                 edge_fraction=edge_fraction, use_cache=use_cache)
-        eq = zero_load_equilibrium(curves)
+        band = curves.dead_band_m  # the zero-load state is then that band, not a position
+        eq = None if band is not None else zero_load_equilibrium(curves)
         point = {"bearing": bearing_name, "reverse_bearing": reverse_name or bearing_name,
                 "clearance_um": clearance_um, "speed_rpm": speed_rpm,
                 "inlet_temperature_C": inlet_temperature_C,
@@ -130,20 +133,24 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
                 "lubrication": lubrication if flow_l_min is not None else None,
                 "carry_over": options.carry_over,
                 "side_film_limit_um": [m_to_um(h) for h in curves.inputs.get("side_film_limit_m", [])],
-                "zero_load_equilibrium": {
+                "dead_band_um": curves.dead_band_um,
+                "zero_load_equilibrium": None if eq is None else {
                     "x_um": m_to_um(eq.x_m), "stiffness_N_m": eq.stiffness_N_m,
                     "damping_N_s_m": eq.damping_N_s_m, "direct_load_N": eq.direct_load_N,
                     "reverse_load_N": eq.reverse_load_N}}
-        if tilting:
+        if tilting and eq is not None:
             tilt = collar_tilting_stiffness(bearing, eq.x_m, workers=workers, curves=curves)
             point["tilting_stiffness"] = {
                 "direct_Nm_rad": tilt.direct_Nm_rad, "reverse_Nm_rad": tilt.reverse_Nm_rad,
                 "total_Nm_rad": tilt.total_Nm_rad, "x_um": m_to_um(tilt.x_m)}
         label = _label(point, varied) if varied else ""
         # the design checks at the operating point the result describes (zero-load equilibrium)
-        point["warnings"] = curves_design_checks(
-            curves, eq.x_m, where=f"{bearing_name} {_label(point, ['clearance_um', 'speed_rpm', 'inlet_temperature_C'])}, "
-            f"at the zero-load equilibrium")
+        where = f"{bearing_name} {_label(point, ['clearance_um', 'speed_rpm', 'inlet_temperature_C'])}"
+        point["warnings"] = [
+            f"{where}: the collar floats in a dead band {point['dead_band_um'][0]:.4g} µm < x < "
+            f"{point['dead_band_um'][1]:.4g} µm where neither side carries a film (no zero-load "
+            "position)"] if eq is None else curves_design_checks(
+            curves, eq.x_m, where=f"{where}, at the zero-load equilibrium")
         if out is not None:
             from thrustdyn.netcdf import save_dataset
 
@@ -175,6 +182,11 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
     else:
         for point in points:
             eq = point["zero_load_equilibrium"]
+            if eq is None:
+                band = point["dead_band_um"]
+                typer.echo(f"{point['bearing']} cl {point['clearance_um']:g} µm: dead band "
+                           f"{band[0]:.2f} µm < x < {band[1]:.2f} µm (no film on either side)")
+                continue
             line = (f"{point['bearing']} cl {point['clearance_um']:g} µm, {point['speed_rpm']:g} rpm, "
                     f"{point['inlet_temperature_C']:g} °C: x0 = {eq['x_um']:.2f} µm, "
                     f"k = {eq['stiffness_N_m']:.4g} N/m, C = {eq['damping_N_s_m']:.4g} N·s/m")
