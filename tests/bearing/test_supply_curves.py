@@ -115,3 +115,23 @@ def test_bad_split_is_an_input_error_naming_the_field(split):
     with pytest.raises(InputError) as info:
         build_bearing("decamillo-1", flow_l_min=700.0, flow_split_direct=split, **POINT)
     assert info.value.field == "flow_split_direct"
+
+
+@pytest.mark.parametrize("flow_l_min, side", [(0.0, "direct"), (0.05, "direct")])
+def test_a_supply_too_small_for_any_film_is_refused_before_the_pad_solves(tmp_path, flow_l_min, side):
+    bearing = build_bearing("decamillo-2", flow_l_min=flow_l_min, **POINT)
+    with pytest.raises(InputError) as info:
+        compute_curves(bearing, n_positions=7, workers=1, cache_dir=tmp_path)
+    assert info.value.field == "flow_l_min"
+    text = str(info.value)
+    assert f"too small for a film on the {side} side of decamillo-2" in text and "l/min" in text
+    assert "µm" in text
+    assert not any(tmp_path.iterdir())  # no pad solve was cached
+
+
+def test_the_reverse_side_of_a_stated_split_is_named():
+    from thrustdyn.bearing.compute import check_supply_fills_a_film
+
+    bearing = build_bearing("decamillo-2", flow_l_min=100.0, flow_split_direct=0.99, **POINT)
+    with pytest.raises(InputError, match="reverse side of decamillo-2: 1 l/min"):
+        check_supply_fills_a_film(bearing)

@@ -47,6 +47,8 @@ def test_bad_flow_exits_2(flow):
     assert res.exit_code == 2 and "--flow-l-min" in res.output
 
 
-def test_no_oil_is_a_film_closure_naming_the_flow():
+def test_no_oil_is_a_supply_too_small_for_a_film_in_the_users_units():
     res = runner.invoke(app, [*BASE, "--flow-l-min", "0"])
-    assert res.exit_code == 2 and "supply_flow_m3_s" in res.output
+    assert res.exit_code == 2 and "--flow-l-min" in res.output
+    assert "too small for a film on the direct side of decamillo-1 at a 60 µm pivot film" in res.output
+    assert "0 l/min to that side" in res.output

@@ -282,6 +282,7 @@ def compute_curves_many(
         raise InputError("edge_fraction", edge_fraction, "must lie in (0, 0.5)")
     requests = []
     for bearing in bearings:
+        check_supply_fills_a_film(bearing)
         cl = bearing.clearance_m
         films = position_grid(cl, n_positions, edge_fraction * cl)
         # direct films x_i; reverse films cl − x_i are the same set (symmetric grid); each side
@@ -370,10 +371,10 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
                 continue
             ok = np.all(np.isfinite(pts), axis=1)
             if not ok.any():
-                raise FilmClosureError(
-                    "flow_l_min", _bearing_flow_l_min(bearing), None,
-                    "the supply starves the pads at every film of the float, even the thinnest "
-                    f"({m_to_um(films[0]):.4g} µm)")
+                raise InputError("flow_l_min", _bearing_flow_l_min(bearing), (
+                    f"the supply is too small for a film on the {_side_name(bearing, i)}: "
+                    f"{_side_flow_l_min(side, geometry):.4g} l/min to that side starves its pads "
+                    f"at every film of the float, even the thinnest ({m_to_um(films[0]):.4g} µm)"))
             first = int(np.argmax(ok))
             last = first
             while last + 1 < films.size and ok[last + 1]:
@@ -433,6 +434,57 @@ def _join_branch(out, owner, branch):
     out[r][i] = (np.concatenate([films[flooded], b_films]),
                  np.concatenate([points[flooded], b_rows]),
                  float(b_films[0]) if has_onset else None)
+
+
+def _side_name(bearing, index: int) -> str:
+    """'direct side of decamillo-2' (index 0), 'reverse side of ...' (1); 'both sides' when one
+    table serves both."""
+    if bearing.identical_sides:
+        return f"sides of {bearing.direct.name} (each)"
+    side, geometry = (("direct", bearing.direct), ("reverse", bearing.reverse_geometry))[index]
+    return f"{side} side of {geometry.name}"
+
+
+def _side_flow_l_min(side_bearing, geometry) -> float:
+    """The fresh oil of one side [l/min]."""
+    return m3_s_to_l_min(side_bearing.oil_supply.flow_per_pad_m3_s(geometry.n_pads) * geometry.n_pads)
+
+
+def check_supply_fills_a_film(bearing) -> None:
+    """Refuse, before any pad solve, a directed supply too small for a film on a side.
+
+    A starved pad's film is thinnest downstream of its pressure peak, where the film is the
+    flat gap the supply fills, h_sat = Q_avail/Σ_i c_i (Ω r_i Δr/2) = 2Q_avail/(Ω r_m B)
+    (``pad.cavitation.saturated_film_m``): if h_sat is below ``min_film_m`` no film of that side
+    is admissible.
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        With its supply (nothing to check when flooded or in a flooded housing).
+
+    Raises
+    ------
+    InputError
+        Naming the side and its flow [l/min] and h_sat [µm].
+    """
+    from thrustdyn.pad import pad_grid
+    from thrustdyn.pad.cavitation import saturated_film_m
+
+    for index, name in enumerate(("direct", "reverse")):
+        side = bearing.side_bearing(name)
+        if not _directed(side):
+            continue
+        geometry = bearing.direct if index == 0 else bearing.reverse_geometry
+        options = bearing.pad_options
+        q = side.oil_supply.available_per_pad_m3_s(geometry.n_pads, options.carry_over)
+        h_sat = saturated_film_m(pad_grid(geometry, options), q, bearing.speed_rad_s)
+        if h_sat < options.min_film_m:
+            raise InputError("flow_l_min", _bearing_flow_l_min(bearing), (
+                f"the supply is too small for a film on the {name} side of {geometry.name}: "
+                f"{_side_flow_l_min(side, geometry):.4g} l/min to that side fills a flat gap of "
+                f"{m_to_um(h_sat):.4g} µm, below the smallest admissible film "
+                f"{m_to_um(options.min_film_m):.4g} µm"))
 
 
 def _bearing_flow_l_min(bearing) -> float:

@@ -34,10 +34,10 @@ HOUSING_LOSS_OPTION = typer.Option(
 def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C, isothermal, turbulent,
            n_r, n_theta, carry_over, min_film_um, wall_htc, flow_l_min=None, flow_split_direct=None,
            lubrication="directed", housing_heat_loss_W=0.0):
-    from thrustdyn.errors import InputError
+    from thrustdyn.errors import FilmClosureError, InputError
     from thrustdyn.pad import PadSolverOptions, solve_pad_film, solve_pad_load
     from thrustdyn.case import build_bearing, build_lubricant, build_pad_geometry
-    from thrustdyn.units import celsius_to_kelvin, kn_to_n, rpm_to_rad_s, um_to_m
+    from thrustdyn.units import celsius_to_kelvin, kn_to_n, m3_s_to_l_min, rpm_to_rad_s, um_to_m
 
     if (load_kN is None) == (film_um is None):
         raise InputError("--load-kN/--film-um", (load_kN, film_um), "give exactly one of them")
@@ -69,14 +69,26 @@ def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C,
             supply = OilSupply(**{**supply.model_dump(), "housing_heat_loss_W": housing_heat_loss_W})
     run = dict(speed_rad_s=rpm_to_rad_s(speed_rpm), inlet_temperature_K=celsius_to_kelvin(inlet_temperature_C),
                options=options, supply=supply)
-    if load_kN is not None:
-        if not load_kN > 0:
-            raise InputError("--load-kN", load_kN, "must be > 0")
-        sol = solve_pad_load(geometry, oil, load_N=kn_to_n(load_kN) / geometry.n_pads, **run)
-    else:
-        if not film_um > 0:
-            raise InputError("--film-um", film_um, "must be > 0")
-        sol = solve_pad_film(geometry, oil, film_m=um_to_m(film_um), **run)
+    if load_kN is not None and not load_kN > 0:
+        raise InputError("--load-kN", load_kN, "must be > 0")
+    if film_um is not None and not film_um > 0:
+        raise InputError("--film-um", film_um, "must be > 0")
+    try:
+        if load_kN is not None:
+            sol = solve_pad_load(geometry, oil, load_N=kn_to_n(load_kN) / geometry.n_pads, **run)
+        else:
+            sol = solve_pad_film(geometry, oil, film_m=um_to_m(film_um), **run)
+    except FilmClosureError as error:
+        if error.what != "supply_flow_m3_s" or supply is None:
+            raise
+        # the user's units: the side's flow, the load or film asked (README "Oil supply": the
+        # starved branch ends at a fold where the inlet layer fills the leading-edge gap)
+        side_l_min = m3_s_to_l_min(supply.flow_per_pad_m3_s(geometry.n_pads) * geometry.n_pads)
+        at = f"{load_kN:g} kN" if load_kN is not None else f"a {film_um:g} µm pivot film"
+        raise InputError("--flow-l-min", flow_l_min, (
+            f"the supply is too small for a film on the direct side of {geometry.name} at {at}: "
+            f"{side_l_min:.4g} l/min to that side (no starved film equilibrium carries it; "
+            f"{str(error).split('; ', 1)[-1]})")) from None
     return geometry, oil, options, sol
 
 
