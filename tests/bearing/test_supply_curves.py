@@ -8,7 +8,7 @@ import pytest
 from thrustdyn.bearing import compute_curves, zero_load_equilibrium
 from thrustdyn.bearing.side_curve import starved_branch
 from thrustdyn.case import build_bearing
-from thrustdyn.errors import InputError
+from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.pad import PadSolverOptions, pad_grid
 from thrustdyn.units import l_min_to_m3_s
 
@@ -37,7 +37,7 @@ def test_a_supply_above_the_demand_gives_the_flooded_curves(tmp_path):
 def test_starved_branch_saturates_at_the_film_the_supply_fills():
     bearing = build_bearing("decamillo-1", flow_l_min=270.0, **POINT)
     h_sat = _saturation_film_m(bearing)
-    films, rows = starved_branch(bearing, bearing.direct, 0.6 * h_sat, with_free=True)
+    films, rows, _ = starved_branch(bearing, bearing.direct, 0.6 * h_sat, with_free=True)
     assert films.size >= 4
     assert np.all(np.diff(films) > 0) and np.all(np.diff(rows[:, 0]) < 0)  # W falls as h rises
     # the starved film never exceeds the flat film the supply fills, and approaches it
@@ -46,8 +46,11 @@ def test_starved_branch_saturates_at_the_film_the_supply_fills():
 
 
 def test_where_neither_side_carries_a_film_the_collar_floats_in_a_dead_band(tmp_path):
+    # frozen tilt: the branch runs to its fold (the massless free pad's condensed damping
+    # changes sign first, at 29-30 kN here, and ends the free-tilt table there)
     bearing = build_bearing("decamillo-1", flow_l_min=270.0, **POINT)
-    curves = compute_curves(bearing, n_positions=7, workers=1, cache_dir=tmp_path)
+    curves = compute_curves(bearing, n_positions=7, workers=1, cache_dir=tmp_path,
+                            tilt_mode="frozen")
     low, high = curves.dead_band_m
     cl = curves.clearance_m
     assert low == curves.direct.position_m[-1] and high == cl - curves.reverse.position_m[-1]
@@ -111,7 +114,7 @@ def test_less_oil_on_a_side_starves_that_side_earlier(tmp_path):
 
 @pytest.mark.parametrize("split", [0.0, 1.0, -0.2, 1.5, float("nan")])
 def test_bad_split_is_an_input_error_naming_the_field(split):
-    from thrustdyn.errors import InputError
+    from thrustdyn.errors import FilmClosureError, InputError
     with pytest.raises(InputError) as info:
         build_bearing("decamillo-1", flow_l_min=700.0, flow_split_direct=split, **POINT)
     assert info.value.field == "flow_split_direct"
@@ -135,3 +138,11 @@ def test_the_reverse_side_of_a_stated_split_is_named():
     bearing = build_bearing("decamillo-2", flow_l_min=100.0, flow_split_direct=0.99, **POINT)
     with pytest.raises(InputError, match="reverse side of decamillo-2: 1 l/min"):
         check_supply_fills_a_film(bearing)
+
+
+def test_free_tilt_table_ending_at_a_damping_sign_change_names_the_flow(tmp_path):
+    bearing = build_bearing("decamillo-1", flow_l_min=270.0, **POINT)
+    with pytest.raises(FilmClosureError) as info:
+        compute_curves(bearing, n_positions=7, workers=1, cache_dir=tmp_path)
+    assert info.value.what == "flow_l_min" and info.value.value == pytest.approx(270.0)
+    assert "damping stops being positive" in str(info.value)

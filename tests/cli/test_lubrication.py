@@ -41,6 +41,7 @@ def test_unknown_lubrication_exits_2_naming_it(command):
 def test_curves_report_the_dead_band_of_a_small_directed_supply(tmp_path):
     res = runner.invoke(app, ["curves", "--bearing", "decamillo-1", "--positions", "7",
                               "--isothermal", "--workers", "1", "--flow-l-min", "270",
+                              "--tilt-mode", "frozen", "--no-tilting",
                               "--out", str(tmp_path), "--json"],
                         env={"THRUSTDYN_CACHE_DIR": str(tmp_path / "cache")})
     assert res.exit_code == 0, res.output

@@ -308,10 +308,10 @@ def _curves_from_points(bearing, sides, points, n_positions, edge_fraction, tilt
     :func:`_with_starved_branches`)."""
     cl = bearing.clearance_m
     x = sides[0][1]
-    side_films, points, onsets = zip(*points)
-    # a directed side whose film ends inside the grid (its starved branch's fold) is dry beyond
-    dry = [_directed(side) and bool(np.all(np.isfinite(pts[-1]))) and films_i[-1] < grid[-1]
-           for (_, grid, side), films_i, pts in zip(sides, side_films, points)]
+    side_films, points, onsets, folds = zip(*points)
+    # a directed side whose film ends inside the grid at its starved branch's fold is dry beyond
+    dry = [bool(fold) and _directed(side) and films_i[-1] < grid[-1]
+           for (_, grid, side), films_i, fold in zip(sides, side_films, folds)]
     direct = side_table_from_points(bearing.direct, side_films[0], points[0], bearing.pivot,
                                     tilt_mode, onset_film_m=onsets[0], dry_beyond=dry[0])
     reverse = direct if bearing.identical_sides else side_table_from_points(
@@ -337,6 +337,8 @@ def _curves_from_points(bearing, sides, points, n_positions, edge_fraction, tilt
     inside = (x >= curves.x_min_m) & (x <= curves.x_max_m)
     position = x[inside]
     if _directed(bearing):
+        if not curves.x_max_m > curves.x_min_m:  # the films end before meeting, not at folds
+            _raise_no_common_film(bearing, direct, reverse)
         inputs["dead_band_m"] = curves.dead_band_m and list(curves.dead_band_m)
         # the films' ends (the jumps of F) and the force law's ends are positions of the curves
         ends = [curves.x_min_m, curves.x_max_m] + [
@@ -366,7 +368,7 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
         out.append([])
         for i, ((geometry, films, side), pts) in enumerate(zip(sides, points)):
             films = np.asarray(films, dtype=float)
-            out[r].append((films, pts, None))
+            out[r].append((films, pts, None, False))
             if not _directed(side):
                 continue
             ok = np.all(np.isfinite(pts), axis=1)
@@ -395,7 +397,8 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
             if hit is not None:
                 branch = (hit["film"].values, np.column_stack(
                     [hit[name].values for name in POINT_COLUMNS]).reshape(-1, len(POINT_COLUMNS)),
-                    bool(hit["onset"].values.any()) if hit["film"].size else False)
+                    bool(hit["onset"].values.any()) if hit["film"].size else False,
+                    bool(hit.attrs.get("ends_at_fold", 0)))
                 _join_branch(out, owner, branch)
                 continue
             pending[key] = ((side, geometry, float(films[last]), float(films[last + 1]),
@@ -407,9 +410,10 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
                                 description="starved branch")
         for (key, (_, owners)), branch in zip(pending.items(), branches):
             if cache is not None:
-                b_films, b_rows, has_onset = branch
+                b_films, b_rows, has_onset, at_fold = branch
                 ds = _points_dataset(b_films, b_rows)
                 ds["onset"] = ("film", ((np.arange(b_films.size) == 0) & has_onset).astype(np.int8))
+                ds.attrs["ends_at_fold"] = int(at_fold)
                 cache.put(key, ds)
             for owner in owners:
                 _join_branch(out, owner, branch)
@@ -425,15 +429,15 @@ piece's end slope a difference of solver noise)."""
 def _join_branch(out, owner, branch):
     """Side (r, i) of ``out``: its flooded films (indices) then the starved branch."""
     r, i, flooded = owner
-    films, points, _ = out[r][i]
-    b_films, b_rows, has_onset = branch
+    films, points, _, _ = out[r][i]
+    b_films, b_rows, has_onset, at_fold = branch
     last = flooded[-1]
     if has_onset and flooded.size > 1 and (
             b_films[0] - films[last] < ONSET_MERGE_FRACTION * (films[last] - films[last - 1])):
         flooded = flooded[:-1]
     out[r][i] = (np.concatenate([films[flooded], b_films]),
                  np.concatenate([points[flooded], b_rows]),
-                 float(b_films[0]) if has_onset else None)
+                 float(b_films[0]) if has_onset else None, at_fold)
 
 
 def _side_name(bearing, index: int) -> str:
@@ -494,3 +498,15 @@ def _bearing_flow_l_min(bearing) -> float:
         supply = bearing.side_supply(side)
         total += m3_s_to_l_min(supply.flow_per_pad_m3_s(geometry.n_pads) * geometry.n_pads)
     return total
+
+
+def _raise_no_common_film(bearing, direct, reverse):
+    cl = bearing.clearance_m
+    h_dir, h_rev = direct.film_m[-1], reverse.film_m[-1]
+    raise FilmClosureError(
+        "flow_l_min", _bearing_flow_l_min(bearing), None,
+        f"at this supply the direct side's table ends at {m_to_um(h_dir):.4g} µm and the "
+        f"reverse side's at {m_to_um(h_rev):.4g} µm, where the massless free pad's squeeze "
+        "damping stops being positive (the films go on beyond, but a log-log table holds "
+        f"positive damping only): the float cl = {m_to_um(cl):.4g} µm has no tabulated "
+        f"position for {m_to_um(h_dir):.4g} µm < x < {m_to_um(cl - h_rev):.4g} µm")

@@ -301,7 +301,8 @@ STARVED_MIN_LOAD_FRACTION = 1e-3
 it ends sooner at its fold)."""
 
 
-def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[np.ndarray, np.ndarray]:
+def starved_branch(bearing, geometry, film_m: float,
+                   with_free: bool) -> tuple[np.ndarray, np.ndarray, bool]:
     """A side's starved branch W(h), traced load-driven beyond the thickest flooded film.
 
     Past the film where the flooded pad's demand exceeds the oil reaching it, the film-driven
@@ -346,6 +347,12 @@ def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[n
     films, rows : numpy.ndarray
         Ascending pivot films [m] (> film_m) and their rows (:func:`solve_side_point`); empty
         if no starved point exists.
+    ends_at_fold : bool
+        True when the branch ends because the film equilibrium does (no starved equilibrium
+        at the next load, a film turning back, or the load nearly gone): the side carries no
+        film beyond. False when it ends where the massless free pad's damping stops being
+        positive (a log-log table holds positive damping only): equilibria go on beyond, and
+        the side's table is not extended.
     """
     from thrustdyn.pad import solve_pad_film, solve_pad_load
 
@@ -358,8 +365,9 @@ def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[n
     try:
         sol = solve_pad_film(geometry, bearing.lubricant, film_m=film_m, **run)
     except (FilmClosureError, ConvergenceError):
-        return np.empty(0), np.empty((0, 7))
+        return np.empty(0), np.empty((0, 7)), False
     w0, w, h = sol.load_N, sol.load_N, sol.film_pivot_m
+    at_fold = True
     while True:
         short = len(films) < len(STARVED_FIRST_STEPS)
         w *= (1.0 - STARVED_FIRST_STEPS[len(films)] * (1.0 - STARVED_LOAD_RATIO) if short
@@ -374,14 +382,15 @@ def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[n
             break
         row = point_row(geometry, bearing.lubricant, sol, o, with_free)
         if not (row[1] > 0.0 and row[2] > 0.0):
-            break  # the massless free pad's damping is no longer positive (tilt near its fold)
+            at_fold = False  # the massless free pad's damping is no longer positive
+            break
         h = sol.film_pivot_m
         films.append(h)
         rows.append(row)
-    return np.asarray(films), np.asarray(rows).reshape(-1, 7)
+    return np.asarray(films), np.asarray(rows).reshape(-1, 7), at_fold
 
 
-def starved_side_branch(task) -> tuple[np.ndarray, np.ndarray, bool]:
+def starved_side_branch(task) -> tuple[np.ndarray, np.ndarray, bool, bool]:
     """A supplied side's onset of starvation and starved branch (picklable task of
     :func:`parallel_map`).
 
@@ -400,15 +409,18 @@ def starved_side_branch(task) -> tuple[np.ndarray, np.ndarray, bool]:
         Their rows (:func:`solve_side_point`).
     has_onset : bool
         True if films[0] is the onset.
+    ends_at_fold : bool
+        The branch's end is the end of the side's film (:func:`starved_branch`).
     """
     bearing, geometry, film_lo, film_hi, with_free = task
     try:
         onset, onset_row = starvation_onset(bearing, geometry, film_lo, film_hi, with_free)
     except (FilmClosureError, ConvergenceError):
-        films, rows = starved_branch(bearing, geometry, film_lo, with_free)
-        return films, rows, False
-    films, rows = starved_branch(bearing, geometry, onset, with_free)
-    return np.concatenate([[onset], films]), np.concatenate([onset_row[None, :], rows]), True
+        films, rows, at_fold = starved_branch(bearing, geometry, film_lo, with_free)
+        return films, rows, False, at_fold
+    films, rows, at_fold = starved_branch(bearing, geometry, onset, with_free)
+    return (np.concatenate([[onset], films]), np.concatenate([onset_row[None, :], rows]), True,
+            at_fold)
 
 
 def solved_run(films: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
