@@ -50,3 +50,18 @@ def test_curves_report_the_dead_band_of_a_small_directed_supply(tmp_path):
     assert 0.0 < low < 130.0 < high < 260.0 and high == pytest.approx(260.0 - low)
     assert point["zero_load_equilibrium"] is None and "dead band" in point["warnings"][0]
     assert point["lubrication"] == "directed"
+
+
+def test_curves_report_the_bath_the_pads_breathe_in_a_flooded_housing(tmp_path):
+    res = runner.invoke(app, ["curves", "--bearing", "decamillo-1", "--positions", "5",
+                              "--isothermal", "--workers", "1", "--flow-l-min", "600",
+                              "--lubrication", "flooded-housing", "--no-tilting", "--json"],
+                        env={"THRUSTDYN_CACHE_DIR": str(tmp_path / "cache")})
+    assert res.exit_code == 0, res.output
+    point = json.loads(res.stdout)["points"][0]
+    assert point["dead_band_um"] is None and point["lubrication"] == "flooded-housing"
+    temps = point["pad_inlet_temperature_C"]
+    for side in ("direct", "reverse"):
+        assert temps[side]["inlet_C"] > 55.5  # 300 l/min to the side: the bath warms
+        assert temps[side]["leading_edge_C"] == pytest.approx(temps[side]["inlet_C"])  # κ = 0
+    assert temps["direct"]["inlet_C"] == pytest.approx(temps["reverse"]["inlet_C"], rel=1e-9)

@@ -42,6 +42,30 @@ def _file_tag(point: dict) -> str:
     return f"cl{point['clearance_um']:g}um_{point['speed_rpm']:g}rpm_{point['inlet_temperature_C']:g}C"
 
 
+def _pad_inlet_temperatures_C(bearing, eq) -> dict:
+    """What each side's pads breathe at the zero-load equilibrium (one pad solve per side at
+    its film): {side: {"inlet_C": bath (flooded housing) or supply, "leading_edge_C": the mix
+    with the carry-over}}, None for a side whose solve fails there."""
+    from thrustdyn.errors import ConvergenceError, FilmClosureError
+    from thrustdyn.pad import solve_pad_film
+    from thrustdyn.units import kelvin_to_celsius
+
+    out = {}
+    for side, geometry, film in (("direct", bearing.direct, eq.direct_film_m),
+                                 ("reverse", bearing.reverse_geometry, eq.reverse_film_m)):
+        sb = bearing.side_bearing(side)
+        try:
+            sol = solve_pad_film(geometry, sb.lubricant, film_m=film, speed_rad_s=sb.speed_rad_s,
+                                 inlet_temperature_K=sb.inlet_temperature_K,
+                                 options=sb.pad_options, supply=sb.oil_supply)
+        except (FilmClosureError, ConvergenceError):
+            out[side] = None
+            continue
+        out[side] = {"inlet_C": kelvin_to_celsius(sol.inlet_temperature_K),
+                     "leading_edge_C": kelvin_to_celsius(sol.leading_edge_temperature_K)}
+    return out
+
+
 def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperatures_C, lubricant, isothermal,
                positions, workers, tilt_mode, edge_fraction, tilting, use_cache, json_output, out,
                flow_l_min=None, flow_split_direct=None, lubrication="directed"):
@@ -93,8 +117,10 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
         ``points``: per combination its inputs, the table range [µm], the dead band
         ``dead_band_um`` ([low, high] collar positions where neither side carries a film, or
         None), the zero-load equilibrium (x [µm], stiffness [N/m], damping [N·s/m], side loads
-        [N]; None inside a dead band), the tilting stiffness [N·m/rad] when asked and the
-        NetCDF path when written.
+        [N]; None inside a dead band), with a supply the temperatures the pads breathe there
+        (``pad_inlet_temperature_C`` per side: the bath of a flooded housing or the supply,
+        and the leading-edge mix with the carry-over), the tilting stiffness [N·m/rad] when
+        asked and the NetCDF path when written.
     """
     from thrustdyn.bearing import (
         collar_tilting_stiffness,
@@ -138,6 +164,8 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
                     "x_um": m_to_um(eq.x_m), "stiffness_N_m": eq.stiffness_N_m,
                     "damping_N_s_m": eq.damping_N_s_m, "direct_load_N": eq.direct_load_N,
                     "reverse_load_N": eq.reverse_load_N}}
+        if flow_l_min is not None and eq is not None:
+            point["pad_inlet_temperature_C"] = _pad_inlet_temperatures_C(bearing, eq)
         if tilting and eq is not None:
             tilt = collar_tilting_stiffness(bearing, eq.x_m, workers=workers, curves=curves)
             point["tilting_stiffness"] = {
