@@ -80,6 +80,12 @@ def compute_side_points(bearing, sides, *, workers=None, progress=False, cache_d
                         with_free=with_free)[0]
 
 
+def _directed(bearing) -> bool:
+    """True when the bearing has a directed supply (its pads may starve); a flooded housing's
+    pads are always full (their films solved at the bath temperature)."""
+    return bearing.oil_supply is not None and bearing.oil_supply.directed
+
+
 def _flooded(bearing):
     """The bearing without its oil supply (flooded pads)."""
     return bearing.with_changes(oil_supply=None, reverse_oil_supply=None)
@@ -121,7 +127,7 @@ def _side_points(requests, *, workers, progress, cache_dir, use_cache, with_free
                 results[r][i] = np.column_stack([hit[name].values for name in POINT_COLUMNS])
                 continue
             films = np.asarray(films, dtype=float)
-            if bearing.oil_supply is not None:
+            if _directed(bearing):
                 flooded = _flooded(bearing)
                 f_key = _side_key(flooded, geometry, films, with_free)
                 derived[key] = (f_key, bearing, geometry, films, [(r, i)])
@@ -277,6 +283,7 @@ def compute_curves_many(
         raise InputError("edge_fraction", edge_fraction, "must lie in (0, 0.5)")
     requests = []
     for bearing in bearings:
+        check_supply_fills_a_film(bearing)
         cl = bearing.clearance_m
         films = position_grid(cl, n_positions, edge_fraction * cl)
         # direct films x_i; reverse films cl − x_i are the same set (symmetric grid); each side
@@ -302,22 +309,25 @@ def _curves_from_points(bearing, sides, points, n_positions, edge_fraction, tilt
     :func:`_with_starved_branches`)."""
     cl = bearing.clearance_m
     x = sides[0][1]
-    side_films, points, onsets = zip(*points)
+    side_films, points, onsets, folds = zip(*points)
+    # a directed side whose film ends inside the grid at its starved branch's fold is dry beyond
+    dry = [bool(fold) and _directed(side) and films_i[-1] < grid[-1]
+           for (_, grid, side), films_i, fold in zip(sides, side_films, folds)]
     direct = side_table_from_points(bearing.direct, side_films[0], points[0], bearing.pivot,
-                                    tilt_mode, onset_film_m=onsets[0])
+                                    tilt_mode, onset_film_m=onsets[0], dry_beyond=dry[0])
     reverse = direct if bearing.identical_sides else side_table_from_points(
         bearing.reverse_geometry, side_films[1], points[1], bearing.pivot, tilt_mode,
-        onset_film_m=onsets[1])
+        onset_film_m=onsets[1], dry_beyond=dry[1])
     unsolved = sorted({float(h) for films_i, pts in zip(side_films, points)
                        for h, row in zip(films_i, pts) if not np.all(np.isfinite(row))})
     tables = [direct, reverse]
     # a supplied side's table ends where its starved branch ends (films past it: no equilibrium)
     starved_beyond = sorted({float(h) for (_, films_i, _), table in zip(sides, tables)
-                             for h in films_i if h > table.film_m[-1]}) if bearing.oil_supply else []
+                             for h in films_i if h > table.film_m[-1]}) if _directed(bearing) else []
     inputs = {**bearing.describe(), "n_positions": int(n_positions),
               "edge_fraction": float(edge_fraction), "tilt_mode": tilt_mode,
               "code": bearing_code_fingerprint(), "unsolved_films_m": unsolved}
-    if bearing.oil_supply is not None:
+    if _directed(bearing):
         inputs["starved_films_m"] = starved_beyond  # grid films beyond each side's starved branch
         inputs["side_film_limit_m"] = [float(t.film_m[-1]) for t in tables]
         # per side (direct, reverse): the film at the onset of starvation, None if not starved
@@ -327,11 +337,16 @@ def _curves_from_points(bearing, sides, points, n_positions, edge_fraction, tilt
                            tilt_mode=tilt_mode, inputs=inputs)
     inside = (x >= curves.x_min_m) & (x <= curves.x_max_m)
     position = x[inside]
-    if bearing.oil_supply is not None:
-        if not curves.x_max_m > curves.x_min_m:
+    if _directed(bearing):
+        if not curves.x_max_m > curves.x_min_m:  # the films end before meeting, not at folds
             _raise_no_common_film(bearing, direct, reverse)
-        if np.count_nonzero(inside) < 4:  # a narrow common range: its ends join the grid
-            position = np.unique(np.concatenate([position, [curves.x_min_m, curves.x_max_m]]))
+        inputs["dead_band_m"] = curves.dead_band_m and list(curves.dead_band_m)
+        # the films' ends (the jumps of F) and the force law's ends are positions of the curves
+        ends = [curves.x_min_m, curves.x_max_m] + [
+            t.position_m[-1] if k == 0 else cl - t.position_m[-1]
+            for k, t in enumerate(tables) if t.dry_beyond]
+        position = np.unique(np.concatenate([position, [e for e in ends
+                                                         if curves.x_min_m <= e <= curves.x_max_m]]))
     return BearingCurves(clearance_m=cl, direct=direct, reverse=reverse, position_m=position,
                          tilt_mode=tilt_mode, inputs=inputs)
 
@@ -354,15 +369,15 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
         out.append([])
         for i, ((geometry, films, side), pts) in enumerate(zip(sides, points)):
             films = np.asarray(films, dtype=float)
-            out[r].append((films, pts, None))
-            if bearing.oil_supply is None:
+            out[r].append((films, pts, None, False))
+            if not _directed(side):
                 continue
             ok = np.all(np.isfinite(pts), axis=1)
             if not ok.any():
-                raise FilmClosureError(
-                    "flow_l_min", _bearing_flow_l_min(bearing), None,
-                    "the supply starves the pads at every film of the float, even the thinnest "
-                    f"({m_to_um(films[0]):.4g} µm)")
+                raise InputError("flow_l_min", _bearing_flow_l_min(bearing), (
+                    f"the supply is too small for a film on the {_side_name(bearing, i)}: "
+                    f"{_side_flow_l_min(side, geometry):.4g} l/min to that side starves its pads "
+                    f"at every film of the float, even the thinnest ({m_to_um(films[0]):.4g} µm)"))
             first = int(np.argmax(ok))
             last = first
             while last + 1 < films.size and ok[last + 1]:
@@ -383,7 +398,8 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
             if hit is not None:
                 branch = (hit["film"].values, np.column_stack(
                     [hit[name].values for name in POINT_COLUMNS]).reshape(-1, len(POINT_COLUMNS)),
-                    bool(hit["onset"].values.any()) if hit["film"].size else False)
+                    bool(hit["onset"].values.any()) if hit["film"].size else False,
+                    bool(hit.attrs.get("ends_at_fold", 0)))
                 _join_branch(out, owner, branch)
                 continue
             pending[key] = ((side, geometry, float(films[last]), float(films[last + 1]),
@@ -395,9 +411,10 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
                                 description="starved branch")
         for (key, (_, owners)), branch in zip(pending.items(), branches):
             if cache is not None:
-                b_films, b_rows, has_onset = branch
+                b_films, b_rows, has_onset, at_fold = branch
                 ds = _points_dataset(b_films, b_rows)
                 ds["onset"] = ("film", ((np.arange(b_films.size) == 0) & has_onset).astype(np.int8))
+                ds.attrs["ends_at_fold"] = int(at_fold)
                 cache.put(key, ds)
             for owner in owners:
                 _join_branch(out, owner, branch)
@@ -413,15 +430,66 @@ piece's end slope a difference of solver noise)."""
 def _join_branch(out, owner, branch):
     """Side (r, i) of ``out``: its flooded films (indices) then the starved branch."""
     r, i, flooded = owner
-    films, points, _ = out[r][i]
-    b_films, b_rows, has_onset = branch
+    films, points, _, _ = out[r][i]
+    b_films, b_rows, has_onset, at_fold = branch
     last = flooded[-1]
     if has_onset and flooded.size > 1 and (
             b_films[0] - films[last] < ONSET_MERGE_FRACTION * (films[last] - films[last - 1])):
         flooded = flooded[:-1]
     out[r][i] = (np.concatenate([films[flooded], b_films]),
                  np.concatenate([points[flooded], b_rows]),
-                 float(b_films[0]) if has_onset else None)
+                 float(b_films[0]) if has_onset else None, at_fold)
+
+
+def _side_name(bearing, index: int) -> str:
+    """'direct side of decamillo-2' (index 0), 'reverse side of ...' (1); 'both sides' when one
+    table serves both."""
+    if bearing.identical_sides:
+        return f"sides of {bearing.direct.name} (each)"
+    side, geometry = (("direct", bearing.direct), ("reverse", bearing.reverse_geometry))[index]
+    return f"{side} side of {geometry.name}"
+
+
+def _side_flow_l_min(side_bearing, geometry) -> float:
+    """The fresh oil of one side [l/min]."""
+    return m3_s_to_l_min(side_bearing.oil_supply.flow_per_pad_m3_s(geometry.n_pads) * geometry.n_pads)
+
+
+def check_supply_fills_a_film(bearing) -> None:
+    """Refuse, before any pad solve, a directed supply too small for a film on a side.
+
+    A starved pad's film is thinnest downstream of its pressure peak, where the film is the
+    flat gap the supply fills, h_sat = Q_avail/Σ_i c_i (Ω r_i Δr/2) = 2Q_avail/(Ω r_m B)
+    (``pad.cavitation.saturated_film_m``): if h_sat is below ``min_film_m`` no film of that side
+    is admissible.
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        With its supply (nothing to check when flooded or in a flooded housing).
+
+    Raises
+    ------
+    InputError
+        Naming the side and its flow [l/min] and h_sat [µm].
+    """
+    from thrustdyn.pad import pad_grid
+    from thrustdyn.pad.cavitation import saturated_film_m
+
+    for index, name in enumerate(("direct", "reverse")):
+        side = bearing.side_bearing(name)
+        if not _directed(side):
+            continue
+        geometry = bearing.direct if index == 0 else bearing.reverse_geometry
+        options = bearing.pad_options
+        q = side.oil_supply.available_per_pad_m3_s(geometry.n_pads, options.carry_over)
+        h_sat = saturated_film_m(pad_grid(geometry, options), q, bearing.speed_rad_s)
+        if h_sat < options.min_film_m:
+            raise InputError("flow_l_min", _bearing_flow_l_min(bearing), (
+                f"the supply is too small for a film on the {name} side of {geometry.name}: "
+                f"{_side_flow_l_min(side, geometry):.4g} l/min to that side fills a flat gap of "
+                f"{m_to_um(h_sat):.4g} µm, below the smallest admissible film "
+                f"{m_to_um(options.min_film_m):.4g} µm"))
 
 
 def _bearing_flow_l_min(bearing) -> float:
@@ -438,9 +506,8 @@ def _raise_no_common_film(bearing, direct, reverse):
     h_dir, h_rev = direct.film_m[-1], reverse.film_m[-1]
     raise FilmClosureError(
         "flow_l_min", _bearing_flow_l_min(bearing), None,
-        f"at this supply the direct side carries a film only up to {m_to_um(h_dir):.4g} µm and "
-        f"the reverse side up to {m_to_um(h_rev):.4g} µm (the starved pad flattens and its film "
-        "saturates at the flat gap the supply just fills); the float "
-        f"cl = {m_to_um(cl):.4g} µm has no collar position where both sides carry a film, so "
-        f"no F(x) exists: the collar floats unloaded for "
-        f"{m_to_um(h_dir):.4g} µm < x < {m_to_um(cl - h_rev):.4g} µm")
+        f"at this supply the direct side's table ends at {m_to_um(h_dir):.4g} µm and the "
+        f"reverse side's at {m_to_um(h_rev):.4g} µm, where the massless free pad's squeeze "
+        "damping stops being positive (the films go on beyond, but a log-log table holds "
+        f"positive damping only): the float cl = {m_to_um(cl):.4g} µm has no tabulated "
+        f"position for {m_to_um(h_dir):.4g} µm < x < {m_to_um(cl - h_rev):.4g} µm")

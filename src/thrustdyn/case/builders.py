@@ -17,7 +17,7 @@ from thrustdyn.case.bearing_kinds import (
 )
 from thrustdyn.errors import InputError
 from thrustdyn.lubricant import Lubricant
-from thrustdyn.pad import OilSupply, PadGeometry, PadSolverOptions
+from thrustdyn.pad import LUBRICATIONS, OilSupply, PadGeometry, PadSolverOptions
 from thrustdyn.parameter_sets import bearing_parameters, lubricant_parameters
 from thrustdyn.units import celsius_to_kelvin, l_min_to_m3_s, rpm_to_rad_s, um_to_m
 
@@ -80,6 +80,7 @@ def build_bearing(
     pivot: Any = None,
     flow_l_min: float | None = None,
     flow_split_direct: float = 0.5,
+    lubrication: str = "directed",
 ) -> DoubleSidedBearing:
     """A double-sided bearing from named parameter sets and user units.
 
@@ -109,6 +110,9 @@ def build_bearing(
     flow_split_direct : float
         Share of ``flow_l_min`` fed to the direct side, in (0, 1) (the reverse side gets
         the rest); 0.5: the equal split.
+    lubrication : {"directed", "flooded-housing"}
+        How the supply reaches the pads (:class:`thrustdyn.pad.OilSupply`); used only with
+        ``flow_l_min``.
 
     Returns
     -------
@@ -126,6 +130,8 @@ def build_bearing(
             raise InputError(name, value, "must be > 0")
     oil = lubricant if isinstance(lubricant, Lubricant) else build_lubricant(lubricant)
     supply = reverse_supply = None
+    if lubrication not in LUBRICATIONS:
+        raise InputError("lubrication", lubrication, f"unknown arrangement; one of {LUBRICATIONS}")
     if not (isinstance(flow_split_direct, (int, float)) and 0.0 < flow_split_direct < 1.0):
         raise InputError("flow_split_direct", flow_split_direct,
                          "the share of the flow fed to the direct side must lie in (0, 1)")
@@ -133,10 +139,11 @@ def build_bearing(
         if not (isinstance(flow_l_min, (int, float)) and math.isfinite(flow_l_min) and flow_l_min >= 0):
             raise InputError("flow_l_min", flow_l_min, "the oil supply must be finite and >= 0 l/min")
         split = float(flow_split_direct)
-        supply = OilSupply(flow_m3_s=l_min_to_m3_s(split * float(flow_l_min)), per="side")
+        supply = OilSupply(flow_m3_s=l_min_to_m3_s(split * float(flow_l_min)), per="side",
+                           lubrication=lubrication)
         if split != 0.5:  # a stated split: the reverse side's own supply
             reverse_supply = OilSupply(flow_m3_s=l_min_to_m3_s((1.0 - split) * float(flow_l_min)),
-                                       per="side")
+                                       per="side", lubrication=lubrication)
     return DoubleSidedBearing(
         direct=build_pad_geometry(bearing),
         reverse=None if reverse is None else build_pad_geometry(reverse),
@@ -210,7 +217,7 @@ def tilting_pad_bearing(case, entry, options: PadSolverOptions,
         inlet_temperature_C=op.inlet_temperature_C, lubricant=case.lubricant,
         reverse=entry.reverse_parameter_set, pad_options=options,
         pivot=None if isinstance(model, RigidPivot) else model, flow_l_min=entry.flow_l_min,
-        flow_split_direct=entry.flow_split_direct)
+        flow_split_direct=entry.flow_split_direct, lubrication=entry.lubrication)
 
 
 def case_bearings(case, *, isothermal: bool | None = None,
@@ -340,4 +347,13 @@ def cases_bearing_laws(cases, *, n_positions: int = 41, isothermal: bool | None 
         built = bearing_kind(kind).laws([request for _, _, request in asked], options)
         for (k, name, _), law in zip(asked, built, strict=True):
             laws[k][name] = law
+    for case_laws in laws:
+        for name, law in case_laws.items():
+            band = getattr(law, "dead_band_um", None)
+            if band is not None:  # the models take a force law with a static position
+                raise InputError(f"bearings.{name}.flow_l_min", law.inputs.get("oil_supply"), (
+                    f"at this supply {name} has a dead band {band[0]:.4g} µm < x < {band[1]:.4g} µm "
+                    "where neither side carries a film (thrustdyn curves reports it); the models "
+                    "do not take a dead band yet (a flooded housing keeps the films: lubrication "
+                    "= 'flooded-housing')"))
     return [{b.name: laws[k][b.name] for b in case.bearings} for k, case in enumerate(cases)]
