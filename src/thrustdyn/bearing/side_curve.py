@@ -98,7 +98,8 @@ def solve_side_run(task) -> np.ndarray:
     task : tuple
         (geometry, lubricant, films_m, speed_rad_s, inlet_temperature_K, options, with_free,
         supply), films_m a tuple of neighbouring films [m] in the order to solve them
-        (:func:`run_tasks`), supply an OilSupply or None (flooded).
+        (:func:`run_tasks`), supply an OilSupply or None (flooded). A flooded-housing supply
+        solves every film flooded at its bath temperature (``pad/housing.py``).
 
     Returns
     -------
@@ -116,11 +117,15 @@ def solve_side_run(task) -> np.ndarray:
 
     geometry, lubricant, films, speed, temperature, options, with_free, supply = task
     run = dict(speed_rad_s=speed, inlet_temperature_K=temperature, options=options)
+    # a flooded housing: every film full, at its bath temperature (no starved rows)
+    bath = None if supply is None or supply.directed else supply
+    supply = None if bath is not None else supply
     rows = np.full((len(films), 9), np.nan)
     guess = None
     for k, film in enumerate(films):
         try:
-            sol = solve_pad_film(geometry, lubricant, film_m=film, initial_guess=guess, **run)
+            sol = solve_pad_film(geometry, lubricant, film_m=film, initial_guess=guess,
+                                 supply=bath, **run)
             guess = sol
             rows[k, 7:] = sol.flow_demand_m3_s, float(sol.cavitated.any())
             if supply is not None:
@@ -291,30 +296,40 @@ STARVED_LOAD_RATIO = 0.85
 STARVED_FIRST_STEPS = (0.25, 0.5)
 """The first load steps of the starved branch, as fractions of the full step 1 − r: the branch
 bends most right after the onset of starvation, where its interpolant starts."""
-STARVED_MIN_LOAD_FRACTION = 0.02
-"""The starved branch ends at this fraction of the load at the onset of starvation."""
-SATURATED_FILM_STEP = 0.005
-"""The starved branch ends once a load step (×``STARVED_LOAD_RATIO``) raises the film by less
-than this fraction: the film has saturated at the gap the supply fills, and lighter loads add
-nothing to W(h) but cost (the next step may find no equilibrium)."""
+STARVED_MIN_LOAD_FRACTION = 1e-3
+"""The starved branch ends at this fraction of the load at the onset of starvation (a safeguard:
+it ends sooner at its fold)."""
 
 
-def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[np.ndarray, np.ndarray]:
+def starved_branch(bearing, geometry, film_m: float,
+                   with_free: bool) -> tuple[np.ndarray, np.ndarray, bool]:
     """A side's starved branch W(h), traced load-driven beyond the thickest flooded film.
 
     Past the film where the flooded pad's demand exceeds the oil reaching it, the film-driven
     free pad has no equilibrium near the flooded one at larger films (continuation in the flow
     stops at a fold): the starved pad flattens, its meniscus moving towards the point where the
-    wetted part's centre of pressure can still sit on the pivot, and its film saturates at the
-    flat film the supply just fills, h_sat ≈ 2Q/(Ω r_m B). The load-driven solve (warm-started
-    along the branch) traces W(h) there: loads W_k = W_{k−1}·r_k, r_k = ``STARVED_LOAD_RATIO``
-    (the first steps shorter, ``STARVED_FIRST_STEPS``), from
-    the load W_0 at ``film_m`` down to ``STARVED_MIN_LOAD_FRACTION``·W_0, until a load has no
-    starved equilibrium (FilmClosureError, ConvergenceError), the film stops growing or grows
-    by less than ``SATURATED_FILM_STEP`` in a step (saturation), or the
-    damping of the pad (frozen or free massless tilt) is no longer positive: near saturation
-    the free pad's tilt stiffness falls towards zero (the fold of its tilt equilibrium) and the
-    massless-pad condensation changes sign, so the table ends before it.
+    wetted part's centre of pressure can still sit on the pivot, and its film rises towards
+    the flat film the supply just fills, h_sat = 2Q_avail/(Ω r_m B) (exact for a sector pad,
+    ``pad.cavitation.saturated_film_m``). The load-driven solve (warm-started along the
+    branch) traces W(h) there: loads W_k = W_{k−1}·r_k, r_k = ``STARVED_LOAD_RATIO`` (the first
+    steps shorter, ``STARVED_FIRST_STEPS``), from the load W_0 at ``film_m`` down to
+    ``STARVED_MIN_LOAD_FRACTION``·W_0, until a load has no starved equilibrium
+    (FilmClosureError, ConvergenceError), the film stops growing, or the damping of the pad
+    (frozen or free massless tilt) is no longer positive.
+
+    Where the branch ends (physics, README "Oil supply"): with the pivot at mid-radius the
+    starved pad cannot flatten completely. The centre of pressure of a near-flat starved film
+    lies outward of mid-radius (the Couette speed and the arc grow with r), so the pad keeps a
+    radial tilt (roll ≈ 0.2-0.3 mrad on the rig's bearing #2) while its pitch vanishes; the
+    leading-edge gap then varies along the radius and the oil layer, of one fill fraction
+    over the edge, fills it (σ → 0) at a finite load: the branch ends there at a fold (its
+    load-driven solve finds no equilibrium at lighter loads; continued in the tilt, the family
+    turns back to heavier loads with a filled inlet). Bearing #2, 135 l/min per side,
+    14000 rpm, 55 °C: the fold at about 6.5-7 kN per side (THD; 28 kN isothermal), at
+    0.98 h_sat. With the pivot where the near-flat film's centre of pressure sits (58 % of the
+    radial width there) pitch and roll vanish together and the branch runs to zero load at
+    h_sat (tests/pad/test_starved_branch.py). The side's film ends at the fold: beyond it the
+    pad carries no film (``SideTable.dry_beyond``) and the side's load jumps to zero.
 
     Parameters
     ----------
@@ -332,6 +347,12 @@ def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[n
     films, rows : numpy.ndarray
         Ascending pivot films [m] (> film_m) and their rows (:func:`solve_side_point`); empty
         if no starved point exists.
+    ends_at_fold : bool
+        True when the branch ends because the film equilibrium does (no starved equilibrium
+        at the next load, a film turning back, or the load nearly gone): the side carries no
+        film beyond. False when it ends where the massless free pad's damping stops being
+        positive (a log-log table holds positive damping only): equilibria go on beyond, and
+        the side's table is not extended.
     """
     from thrustdyn.pad import solve_pad_film, solve_pad_load
 
@@ -344,15 +365,14 @@ def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[n
     try:
         sol = solve_pad_film(geometry, bearing.lubricant, film_m=film_m, **run)
     except (FilmClosureError, ConvergenceError):
-        return np.empty(0), np.empty((0, 7))
+        return np.empty(0), np.empty((0, 7)), False
     w0, w, h = sol.load_N, sol.load_N, sol.film_pivot_m
+    at_fold = True
     while True:
         short = len(films) < len(STARVED_FIRST_STEPS)
         w *= (1.0 - STARVED_FIRST_STEPS[len(films)] * (1.0 - STARVED_LOAD_RATIO) if short
               else STARVED_LOAD_RATIO)
-        if w < STARVED_MIN_LOAD_FRACTION * w0 or (
-                len(films) > len(STARVED_FIRST_STEPS)
-                and films[-1] < films[-2] * (1.0 + SATURATED_FILM_STEP)):
+        if w < STARVED_MIN_LOAD_FRACTION * w0:
             break
         try:
             sol = solve_pad_load(geometry, bearing.lubricant, load_N=w, initial_guess=sol, **run)
@@ -362,14 +382,15 @@ def starved_branch(bearing, geometry, film_m: float, with_free: bool) -> tuple[n
             break
         row = point_row(geometry, bearing.lubricant, sol, o, with_free)
         if not (row[1] > 0.0 and row[2] > 0.0):
-            break  # the massless free pad's damping is no longer positive (tilt near its fold)
+            at_fold = False  # the massless free pad's damping is no longer positive
+            break
         h = sol.film_pivot_m
         films.append(h)
         rows.append(row)
-    return np.asarray(films), np.asarray(rows).reshape(-1, 7)
+    return np.asarray(films), np.asarray(rows).reshape(-1, 7), at_fold
 
 
-def starved_side_branch(task) -> tuple[np.ndarray, np.ndarray, bool]:
+def starved_side_branch(task) -> tuple[np.ndarray, np.ndarray, bool, bool]:
     """A supplied side's onset of starvation and starved branch (picklable task of
     :func:`parallel_map`).
 
@@ -388,15 +409,18 @@ def starved_side_branch(task) -> tuple[np.ndarray, np.ndarray, bool]:
         Their rows (:func:`solve_side_point`).
     has_onset : bool
         True if films[0] is the onset.
+    ends_at_fold : bool
+        The branch's end is the end of the side's film (:func:`starved_branch`).
     """
     bearing, geometry, film_lo, film_hi, with_free = task
     try:
         onset, onset_row = starvation_onset(bearing, geometry, film_lo, film_hi, with_free)
     except (FilmClosureError, ConvergenceError):
-        films, rows = starved_branch(bearing, geometry, film_lo, with_free)
-        return films, rows, False
-    films, rows = starved_branch(bearing, geometry, onset, with_free)
-    return np.concatenate([[onset], films]), np.concatenate([onset_row[None, :], rows]), True
+        films, rows, at_fold = starved_branch(bearing, geometry, film_lo, with_free)
+        return films, rows, False, at_fold
+    films, rows, at_fold = starved_branch(bearing, geometry, onset, with_free)
+    return (np.concatenate([[onset], films]), np.concatenate([onset_row[None, :], rows]), True,
+            at_fold)
 
 
 def solved_run(films: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -470,7 +494,8 @@ def _log_slope(films: np.ndarray, w: np.ndarray, kink_film_m) -> np.ndarray:
 
 
 def side_table_from_points(geometry, films_m, points: np.ndarray, pivot=None,
-                           tilt_mode: str = "free", onset_film_m: float | None = None) -> SideTable:
+                           tilt_mode: str = "free", onset_film_m: float | None = None,
+                           dry_beyond: bool = False) -> SideTable:
     """SideTable from the stacked outputs of :func:`solve_side_point` at ascending films.
 
     Loads and dampings are summed over the side's N pads. With a compliant pivot the side's
@@ -493,6 +518,8 @@ def side_table_from_points(geometry, films_m, points: np.ndarray, pivot=None,
         The film of ``films_m`` at the onset of starvation (:func:`starvation_onset`): the
         table's kink, where its interpolants are joined (``SideTable.onset_position_m``) and the
         film stiffness of the pivot correction is differenced one-sidedly. None: no kink.
+    dry_beyond : bool
+        The side carries no film beyond the table's last film (``SideTable.dry_beyond``).
 
     Returns
     -------
@@ -537,6 +564,6 @@ def side_table_from_points(geometry, films_m, points: np.ndarray, pivot=None,
         damping_free_N_s_m=n * points[keep, 2] * damping_factor[keep], h_min_m=points[keep, 3],
         p_max_Pa=points[keep, 4], T_max_K=points[keep, 5], n_pads=n,
         Re_max=points[keep, 6] if points.shape[1] > 6 else None,
-        onset_position_m=onset_position,
+        onset_position_m=onset_position, dry_beyond=bool(dry_beyond),
     )
     return table.with_damping(tilt_mode)

@@ -28,6 +28,7 @@ from thrustdyn.cli.common import (
     run_guarded,
     warnings_attrs,
 )
+from thrustdyn.cli.pad import LUBRICATION_OPTION
 from thrustdyn.units import m_to_um
 
 
@@ -41,9 +42,33 @@ def _file_tag(point: dict) -> str:
     return f"cl{point['clearance_um']:g}um_{point['speed_rpm']:g}rpm_{point['inlet_temperature_C']:g}C"
 
 
+def _pad_inlet_temperatures_C(bearing, eq) -> dict:
+    """What each side's pads breathe at the zero-load equilibrium (one pad solve per side at
+    its film): {side: {"inlet_C": bath (flooded housing) or supply, "leading_edge_C": the mix
+    with the carry-over}}, None for a side whose solve fails there."""
+    from thrustdyn.errors import ConvergenceError, FilmClosureError
+    from thrustdyn.pad import solve_pad_film
+    from thrustdyn.units import kelvin_to_celsius
+
+    out = {}
+    for side, geometry, film in (("direct", bearing.direct, eq.direct_film_m),
+                                 ("reverse", bearing.reverse_geometry, eq.reverse_film_m)):
+        sb = bearing.side_bearing(side)
+        try:
+            sol = solve_pad_film(geometry, sb.lubricant, film_m=film, speed_rad_s=sb.speed_rad_s,
+                                 inlet_temperature_K=sb.inlet_temperature_K,
+                                 options=sb.pad_options, supply=sb.oil_supply)
+        except (FilmClosureError, ConvergenceError):
+            out[side] = None
+            continue
+        out[side] = {"inlet_C": kelvin_to_celsius(sol.inlet_temperature_K),
+                     "leading_edge_C": kelvin_to_celsius(sol.leading_edge_temperature_K)}
+    return out
+
+
 def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperatures_C, lubricant, isothermal,
                positions, workers, tilt_mode, edge_fraction, tilting, use_cache, json_output, out,
-               flow_l_min=None, flow_split_direct=None):
+               flow_l_min=None, flow_split_direct=None, lubrication="directed"):
     """Bearing curves and zero-load equilibrium for every combination of the given values.
 
     Parameters
@@ -83,13 +108,19 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
         ``flow_split_direct`` (None: flooded).
     flow_split_direct : float or None
         Share of the supply fed to the direct side, in (0, 1) (None: 0.5).
+    lubrication : {"directed", "flooded-housing"}
+        How the supply reaches the pads (``thrustdyn.pad.supply``).
 
     Returns
     -------
     dict
-        ``points``: per combination its inputs, the table range [µm], the zero-load
-        equilibrium (x [µm], stiffness [N/m], damping [N·s/m], side loads [N]), the tilting
-        stiffness [N·m/rad] when asked and the NetCDF path when written.
+        ``points``: per combination its inputs, the table range [µm], the dead band
+        ``dead_band_um`` ([low, high] collar positions where neither side carries a film, or
+        None), the zero-load equilibrium (x [µm], stiffness [N/m], damping [N·s/m], side loads
+        [N]; None inside a dead band), with a supply the temperatures the pads breathe there
+        (``pad_inlet_temperature_C`` per side: the bath of a flooded housing or the supply,
+        and the leading-edge mix with the carry-over), the tilting stiffness [N·m/rad] when
+        asked and the NetCDF path when written.
     """
     from thrustdyn.bearing import (
         collar_tilting_stiffness,
@@ -112,33 +143,42 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
         bearing = build_bearing(
             bearing_name, clearance_um=clearance_um, speed_rpm=speed_rpm,
             inlet_temperature_C=inlet_temperature_C, lubricant=lubricant, reverse=reverse_name,
-            pad_options=options, flow_l_min=flow_l_min,
+            pad_options=options, flow_l_min=flow_l_min, lubrication=lubrication,
             **({} if flow_split_direct is None else {"flow_split_direct": flow_split_direct}))
         curves = compute_curves(bearing, n_positions=positions, workers=workers,
                                 progress=progress, tilt_mode=tilt_mode,
                                 edge_fraction=edge_fraction, use_cache=use_cache)
-        eq = zero_load_equilibrium(curves)
+        band = curves.dead_band_m  # the zero-load state is then that band, not a position
+        eq = None if band is not None else zero_load_equilibrium(curves)
         point = {"bearing": bearing_name, "reverse_bearing": reverse_name or bearing_name,
                 "clearance_um": clearance_um, "speed_rpm": speed_rpm,
                 "inlet_temperature_C": inlet_temperature_C,
                 "lubricant": lubricant, "thermal": not isothermal, "tilt_mode": tilt_mode,
                 "table_um": [m_to_um(curves.x_min_m), m_to_um(curves.x_max_m)],
                 "flow_l_min": flow_l_min, "flow_split_direct": flow_split_direct,
+                "lubrication": lubrication if flow_l_min is not None else None,
+                "carry_over": options.carry_over,
                 "side_film_limit_um": [m_to_um(h) for h in curves.inputs.get("side_film_limit_m", [])],
-                "zero_load_equilibrium": {
+                "dead_band_um": curves.dead_band_um,
+                "zero_load_equilibrium": None if eq is None else {
                     "x_um": m_to_um(eq.x_m), "stiffness_N_m": eq.stiffness_N_m,
                     "damping_N_s_m": eq.damping_N_s_m, "direct_load_N": eq.direct_load_N,
                     "reverse_load_N": eq.reverse_load_N}}
-        if tilting:
+        if flow_l_min is not None and eq is not None:
+            point["pad_inlet_temperature_C"] = _pad_inlet_temperatures_C(bearing, eq)
+        if tilting and eq is not None:
             tilt = collar_tilting_stiffness(bearing, eq.x_m, workers=workers, curves=curves)
             point["tilting_stiffness"] = {
                 "direct_Nm_rad": tilt.direct_Nm_rad, "reverse_Nm_rad": tilt.reverse_Nm_rad,
                 "total_Nm_rad": tilt.total_Nm_rad, "x_um": m_to_um(tilt.x_m)}
         label = _label(point, varied) if varied else ""
         # the design checks at the operating point the result describes (zero-load equilibrium)
-        point["warnings"] = curves_design_checks(
-            curves, eq.x_m, where=f"{bearing_name} {_label(point, ['clearance_um', 'speed_rpm', 'inlet_temperature_C'])}, "
-            f"at the zero-load equilibrium")
+        where = f"{bearing_name} {_label(point, ['clearance_um', 'speed_rpm', 'inlet_temperature_C'])}"
+        point["warnings"] = [
+            f"{where}: the collar floats in a dead band {point['dead_band_um'][0]:.4g} µm < x < "
+            f"{point['dead_band_um'][1]:.4g} µm where neither side carries a film (no zero-load "
+            "position)"] if eq is None else curves_design_checks(
+            curves, eq.x_m, where=f"{where}, at the zero-load equilibrium")
         if out is not None:
             from thrustdyn.netcdf import save_dataset
 
@@ -170,6 +210,11 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
     else:
         for point in points:
             eq = point["zero_load_equilibrium"]
+            if eq is None:
+                band = point["dead_band_um"]
+                typer.echo(f"{point['bearing']} cl {point['clearance_um']:g} µm: dead band "
+                           f"{band[0]:.2f} µm < x < {band[1]:.2f} µm (no film on either side)")
+                continue
             line = (f"{point['bearing']} cl {point['clearance_um']:g} µm, {point['speed_rpm']:g} rpm, "
                     f"{point['inlet_temperature_C']:g} °C: x0 = {eq['x_um']:.2f} µm, "
                     f"k = {eq['stiffness_N_m']:.4g} N/m, C = {eq['damping_N_s_m']:.4g} N·s/m")
@@ -211,6 +256,7 @@ def register(app: typer.Typer) -> None:
         cache: bool = typer.Option(True, "--cache/--no-cache", help="Use the on-disk cache"),
         flow_l_min: Optional[float] = FLOW_OPTION,
         flow_split_direct: Optional[float] = FLOW_SPLIT_OPTION,
+        lubrication: str = LUBRICATION_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
         strict: bool = STRICT_OPTION,
@@ -222,7 +268,7 @@ def register(app: typer.Typer) -> None:
                 bearing, reverse_bearing, parse_float_list("clearance_um", clearance_um),
                 parse_float_list("speed_rpm", speed_rpm), parse_float_list("inlet_temperature_C", inlet_temperature_C),
                 lubricant, isothermal, positions, workers, tilt_mode, edge_fraction, tilting,
-                cache, json_output, out, flow_l_min, flow_split_direct)
+                cache, json_output, out, flow_l_min, flow_split_direct, lubrication)
 
         result = run_guarded(_run)
         conclude(result["warnings"], strict)

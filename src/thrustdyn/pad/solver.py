@@ -31,6 +31,7 @@ from thrustdyn.pad.cavitation import (
 from thrustdyn.pad.energy import EnergySolution, collar_shear_power, solve_energy
 from thrustdyn.pad.geometry import PadGeometry
 from thrustdyn.pad.grid import PadGrid, pad_grid
+from thrustdyn.pad.housing import solve_in_flooded_housing
 from thrustdyn.pad.options import PadSolverOptions
 from thrustdyn.pad.perturbation import FilmLinearisation, generalised_forces
 from thrustdyn.pad.reynolds import (
@@ -65,6 +66,7 @@ class _Problem:
     rho_cp: float
     supply: OilSupply | None = None
     available_flow_m3_s: float | None = None  # oil reaching the leading edge (pad/supply.py)
+    inlet_starved: bool = False  # hold σ an unknown (cavitation.solve_mass_conserving)
 
     @property
     def thermal(self) -> bool:
@@ -212,7 +214,8 @@ def _evaluate(pb: _Problem, hp, pitch, roll, temperature_K, contact=None) -> _St
 def _solve_mass_conserving(pb: _Problem, cond, b, h, contact) -> MassConservingSolution:
     """The mass-conserving film (pad/cavitation.py), starved when pb.available_flow_m3_s is set."""
     return solve_mass_conserving(pb.grid, cond, b, h, pb.speed_rad_s, pb.squeeze_m_s,
-                                 pb.available_flow_m3_s, contact, pb.options.max_active_set_iterations)
+                                 pb.available_flow_m3_s, contact, pb.options.max_active_set_iterations,
+                                 inlet_starved=pb.inlet_starved and pb.available_flow_m3_s is not None)
 
 
 def _linearisation(pb: _Problem, st: _State) -> FilmLinearisation:
@@ -412,9 +415,17 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
 
 def _solve_starved_directly(pb: _Problem, mode: str, hp: float, z0, load_N, guess):
     """The starved equilibrium straight from z0 (with σ free), or None when that solve fails
-    or ends with a filled inlet."""
-    direct_pb = dataclasses.replace(pb, options=pb.options.model_copy(
-        update={"max_iterations": min(pb.options.max_iterations, DIRECT_STARVED_ITERATIONS)}))
+    or ends with a filled inlet.
+
+    From a starved warm start (a neighbour on the starved branch) the inlet is held starved
+    during the solve (``inlet_starved``: σ an unknown of sign free, no switch to a fed inlet):
+    towards the branch's flat end σ → 0⁺ and the complementarity's switch is a kink on which
+    the Newton stalls. The state is kept only if it ends with σ > 0, where it is the
+    complementarity's solution."""
+    direct_pb = dataclasses.replace(pb, inlet_starved=_starved_guess(guess),
+                                    options=pb.options.model_copy(update={
+                                        "max_iterations": min(pb.options.max_iterations,
+                                                              DIRECT_STARVED_ITERATIONS)}))
     try:
         st, en, n = _solve_coupled(direct_pb, mode, hp, z0, load_N, guess)
     except (ConvergenceError, FilmClosureError):
@@ -666,6 +677,7 @@ def _result(pb: _Problem, st: _State, en: EnergySolution, iterations: int, free_
         viscosity_Pa_s=np.array(st.viscosity_Pa_s, dtype=float),
         reynolds=np.array(st.reynolds, dtype=float),
         cavitated=st.reynolds_solution.contact.copy(), film_offset_m=pb.offset_m.copy(),
+        leading_edge_temperature_K=float(en.leading_edge_temperature_K),
     )
 
 
@@ -720,9 +732,11 @@ def solve_pad_film(
         and cavitation set; the converged result does not depend on it).
     supply : OilSupply, optional
         The oil fed to the pads (flow per pad or per bearing side [m³/s],
-        :class:`thrustdyn.pad.supply.OilSupply`); None: flooded inlet. A supply below the
-        flooded demand starves the inlet (mass-conserving film, :mod:`thrustdyn.pad.cavitation`);
-        the supply temperature is ``inlet_temperature_K``.
+        :class:`thrustdyn.pad.supply.OilSupply`); None: flooded inlet. Directed: a supply below
+        the flooded demand starves the inlet (mass-conserving film,
+        :mod:`thrustdyn.pad.cavitation`). Flooded housing: the flooded pad at the bath
+        temperature of the housing's energy balance (:mod:`thrustdyn.pad.housing`). The supply
+        temperature is ``inlet_temperature_K``.
 
     Returns
     -------
@@ -738,6 +752,16 @@ def solve_pad_film(
     ConvergenceError
         If Newton, the active set or the THD coupling does not converge.
     """
+    supply = as_supply(supply)
+    if supply is not None and not supply.directed:  # a flooded housing: the pad in its bath
+        def in_bath(bath_K, guess):
+            return solve_pad_film(geometry, lubricant, film_m=film_m, speed_rad_s=speed_rad_s,
+                                  inlet_temperature_K=bath_K, options=options, tilt=tilt,
+                                  squeeze_velocity_m_s=squeeze_velocity_m_s,
+                                  film_offset_m=film_offset_m,
+                                  temperature_field_K=temperature_field_K, initial_guess=guess)
+        return solve_in_flooded_housing(in_bath, supply, geometry.n_pads, lubricant,
+                                        inlet_temperature_K, initial_guess)
     pb = _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K,
                   squeeze_velocity_m_s, film_offset_m, temperature_field_K, supply)
     hp = _positive("film_m", film_m)
@@ -802,9 +826,11 @@ def solve_pad_load(
         A solution at a neighbouring point on the same grid (warm start).
     supply : OilSupply, optional
         The oil fed to the pads (flow per pad or per bearing side [m³/s],
-        :class:`thrustdyn.pad.supply.OilSupply`); None: flooded inlet. A supply below the
-        flooded demand starves the inlet (mass-conserving film, :mod:`thrustdyn.pad.cavitation`);
-        the supply temperature is ``inlet_temperature_K``.
+        :class:`thrustdyn.pad.supply.OilSupply`); None: flooded inlet. Directed: a supply below
+        the flooded demand starves the inlet (mass-conserving film,
+        :mod:`thrustdyn.pad.cavitation`). Flooded housing: the flooded pad at the bath
+        temperature of the housing's energy balance (:mod:`thrustdyn.pad.housing`). The supply
+        temperature is ``inlet_temperature_K``.
 
     Returns
     -------
@@ -820,6 +846,14 @@ def solve_pad_load(
     ConvergenceError
         If the solve does not converge.
     """
+    supply = as_supply(supply)
+    if supply is not None and not supply.directed:  # a flooded housing: the pad in its bath
+        def in_bath(bath_K, guess):
+            return solve_pad_load(geometry, lubricant, load_N=load_N, speed_rad_s=speed_rad_s,
+                                  inlet_temperature_K=bath_K, options=options,
+                                  film_offset_m=film_offset_m, initial_guess=guess)
+        return solve_in_flooded_housing(in_bath, supply, geometry.n_pads, lubricant,
+                                        inlet_temperature_K, initial_guess)
     pb = _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K, 0.0,
                   film_offset_m, None, supply)
     w = _positive("load_N", load_N)
