@@ -60,14 +60,25 @@ real. A root inside the band would need more than 10⁵ decay times per period (
 critically damped, not an oscillation."""
 TIE_RTOL = 1e-9
 """Keys of a selection within TIE_RTOL·max(|best key|, 1) of the best one are ties."""
+CLUSTER_RTOL = 1e-8
+"""Eigenvalues within CLUSTER_RTOL·max(|λ_i|, |λ_j|) of each other form one cluster (linked
+pairwise): a degenerate eigenvalue (identical pads, the x/y pair of an isotropic rotor) whose
+eigenvectors the solver picks at round-off inside the cluster's eigenspace. The eigensolver
+separates a semisimple cluster by ~1e-14 relative; distinct modes this close are treated as one
+cluster (their labels averaged). A real root is compared by its real part."""
+CLUSTER_RANK_RTOL = 1e-6
+"""A cluster's eigenspace keeps the directions of singular value above CLUSTER_RANK_RTOL times
+the largest one of its (weight-scaled) shapes: a defective cluster's nearly parallel
+eigenvectors span one direction, not a round-off one."""
 
 
 def select_mode(key, tie_break, *, largest: bool = False, rtol: float = TIE_RTOL) -> int:
     """Index of the mode with the best key, ties (at round-off) decided by a second key.
 
     The candidates are every mode whose key lies within rtol·max(|best|, 1) of the best one;
-    among them the one with the smallest ``tie_break`` wins (the first index only when the
-    tie-breaker ties exactly too, i.e. for equivalent modes).
+    among them the first index whose ``tie_break`` lies within rtol·max(|smallest|, 1) of the
+    smallest one wins (the tie-breaker's ties are equivalent modes, e.g. the members of a
+    degenerate cluster, which the engine orders deterministically and labels alike).
 
     Parameters
     ----------
@@ -99,7 +110,116 @@ def select_mode(key, tie_break, *, largest: bool = False, rtol: float = TIE_RTOL
     signed = -k if largest else k
     best = float(np.min(signed))
     candidates = np.flatnonzero(signed <= best + rtol * max(abs(best), 1.0))
-    return int(candidates[np.argmin(t[candidates])])
+    smallest = float(np.min(t[candidates]))
+    return int(candidates[np.flatnonzero(
+        t[candidates] <= smallest + rtol * max(abs(smallest), 1.0))[0]])
+
+
+def eigenvalue_clusters(eigenvalues, rtol: float = CLUSTER_RTOL) -> np.ndarray:
+    """Cluster number of each eigenvalue: equal within rtol·max(|λ_i|, |λ_j|) (CLUSTER_RTOL),
+    linked pairwise (single linkage).
+
+    Parameters
+    ----------
+    eigenvalues : array_like, shape (n,), complex
+        λ [rad/s]; for real roots the real parts.
+    rtol : float, optional
+        Relative tolerance.
+
+    Returns
+    -------
+    ndarray of int, shape (n,)
+        Cluster numbers 0, 1, ... in the order of each cluster's first member.
+    """
+    lam = np.asarray(eigenvalues).ravel()
+    scale = np.maximum.outer(np.abs(lam), np.abs(lam))
+    close = np.abs(lam[:, None] - lam[None, :]) <= rtol * scale
+    cluster = np.full(lam.size, -1, dtype=int)
+    count = 0
+    for i in range(lam.size):
+        if cluster[i] >= 0:
+            continue
+        members = np.zeros(lam.size, dtype=bool)
+        members[i] = True
+        while True:
+            grown = members | close[members].any(axis=0)
+            if np.array_equal(grown, members):
+                break
+            members = grown
+        cluster[members] = count
+        count += 1
+    return cluster
+
+
+def _weighted_basis(shapes: np.ndarray, weight) -> np.ndarray:
+    """A weight-orthonormal basis (Q^H·W·Q = I) of the span of ``shapes`` (columns), by the SVD
+    of W^½-scaled shapes (directions above CLUSTER_RANK_RTOL of the largest)."""
+    w = np.asarray(weight)
+    if w.ndim == 1:
+        root = np.sqrt(w)
+        scaled = root[:, None] * shapes
+    else:
+        factor = np.linalg.cholesky(w)                  # W = L·Lᵀ, ‖q‖_W = ‖Lᵀq‖
+        scaled = factor.T @ shapes
+    left, sv, _ = np.linalg.svd(scaled, full_matrices=False)
+    left = left[:, sv > CLUSTER_RANK_RTOL * sv[0]]
+    if w.ndim == 1:
+        return left / root[:, None]
+    return scipy.linalg.solve_triangular(factor.T, left, lower=False)
+
+
+def cluster_averaged(eigenvalues, shapes, quadratic, weight, rtol: float = CLUSTER_RTOL) -> dict:
+    """Quadratic quantities of the modes, averaged over each eigenvalue cluster's eigenspace:
+    invariant under the solver's choice of basis inside a degenerate cluster.
+
+    For a cluster (:func:`eigenvalue_clusters`) of eigenspace S with a W-orthonormal basis
+    q_1..q_r (W the weight, e.g. the mass matrix), each member reports
+    (1/r)·Σ_k q_kᴴ·A·q_k = tr(Π_S·A)/r for every quadratic form A of ``quadratic``: the same
+    for any basis of S. A ratio of two such averages (an energy share) is the cluster's share;
+    a mode alone in its cluster reports its own quadratic forms, on its shape as given.
+
+    Parameters
+    ----------
+    eigenvalues : array_like, shape (n_modes,), complex
+        λ of the modes [rad/s] (of real roots: their real parts decide).
+    shapes : ndarray, shape (n_dof, n_modes), complex
+        Their shapes.
+    quadratic : callable
+        ``quadratic(shapes) -> dict of ndarray, shape (..., n_columns)``: per column of any
+        (n_dof, n_columns) array, quantities quadratic in the column (|x·q|², qᴴ·A·q, ...).
+    weight : array_like, shape (n_dof,) or (n_dof, n_dof)
+        W, diagonal or Hermitian positive definite: the inner product of the eigenspace basis.
+    rtol : float, optional
+        Cluster tolerance (CLUSTER_RTOL).
+
+    Returns
+    -------
+    dict of ndarray, shape (..., n_modes)
+        The keys of ``quadratic``, averaged per cluster.
+    """
+    lam = np.asarray(eigenvalues).ravel()
+    u = np.asarray(shapes)
+    if lam.size == 0:
+        return {k: np.asarray(v) for k, v in quadratic(u).items()}
+    real = np.abs(lam.imag) <= REAL_ROOT_RTOL * np.maximum(np.abs(lam), 1.0)
+    clusters = eigenvalue_clusters(np.where(real, lam.real, lam), rtol)
+    columns, spans = [], []
+    start = 0
+    for c in range(int(clusters.max()) + 1):
+        members = np.flatnonzero(clusters == c)
+        basis = u[:, members] if members.size == 1 else _weighted_basis(u[:, members], weight)
+        columns.append(basis)
+        spans.append((members, start, start + basis.shape[1]))
+        start += basis.shape[1]
+    values = quadratic(np.concatenate(columns, axis=1))
+    out = {}
+    for key, v in values.items():
+        v = np.asarray(v)
+        avg = np.empty(v.shape[:-1] + (lam.size,), dtype=v.dtype)
+        for members, lo, hi in spans:
+            avg[..., members] = v[..., lo:hi].mean(axis=-1, keepdims=True)
+        out[key] = avg
+    return out
 
 
 def least_damped_index(damping_ratio, natural_frequency_Hz) -> int:
@@ -282,7 +402,9 @@ def modes_of_state_matrix(a, n_dof: int, basis=None, label=None, b=None) -> Moda
     label : callable, optional
         The model's labelling callback ``label(eigenvalues, shapes) -> dict`` of per-mode
         arrays (kind, energy shares, participation), called on the oscillating modes and on
-        the real roots (``labels``, ``decay_labels``).
+        the real roots (``labels``, ``decay_labels``). Its labels must not depend on the
+        basis the solver picks inside a degenerate cluster (:func:`cluster_averaged`); the
+        members of a cluster are adjacent in the sorted order.
     b : array_like, shape (2m, 2m), optional
         Right-hand matrix of the generalised problem A·z = λ·B·z (:func:`state_pencil`).
 
@@ -303,8 +425,10 @@ def modes_of_state_matrix(a, n_dof: int, basis=None, label=None, b=None) -> Moda
     real = np.abs(lam.imag) <= REAL_ROOT_RTOL * np.maximum(mag, 1.0)
     osc = np.flatnonzero(~real & (lam.imag > 0))
     osc = osc[np.lexsort((lam[osc].real, mag[osc], lam[osc].imag))]
+    osc = osc[np.argsort(eigenvalue_clusters(lam[osc]), kind="stable")]
     roots = np.flatnonzero(real)
     roots = roots[np.argsort(-lam[roots].real, kind="stable")]
+    roots = roots[np.argsort(eigenvalue_clusters(lam[roots].real), kind="stable")]
     labels = {} if label is None else dict(label(lam[osc], shapes[:, osc]))
     decay_labels = {} if label is None else dict(label(lam[roots], shapes[:, roots]))
     return ModalDecomposition(

@@ -19,6 +19,17 @@ DOFs, rotor w and housings, and the lateral ones): e_ax = φ_aᴴM_aaφ_a / φ�
 e_ax ≥ 0.8, "bending forward"/"bending backward" when e_ax ≤ 0.2 (whirl sense of the lateral
 part, models.lateral.modal.whirl_ratio), else "mixed" (with its dominant sense).
 
+Degenerate modes (the x/y pair of an isotropic rotor at zero speed, identical collars): every
+label is of the cluster of equal eigenvalues, not of the basis the eigensolver picked inside
+it (thrustdyn.solvers.linear.cluster_averaged, M-weighted): the energies, the whirl energies
+E_f, E_b and the squared probe and response readings are averaged over the cluster's
+eigenspace; e_ax and the whirl ratio (E_f − E_b)/(E_f + E_b) are ratios of those averages, the
+participation the ratio of their square roots. A planar pair (whirl ratio 0 at round-off,
+|ratio| ≤ WHIRL_SENSE_TOL) is "backward", as a ratio of 0 always was. The whirl ratio is NaN
+(undefined) when the mode's lateral kinetic energy is at most LATERAL_ROUNDOFF_SHARE of its
+total (a purely axial mode: its lateral part is round-off); e_ax of a lateral mode is then a
+round-off of 0 (~1e-25), to be compared in an absolute sense.
+
 Axial probe (AxialProbe): a proximity probe facing a collar face at radius r and angle φ
 (from the x axis, towards y) reads the face's axial displacement there,
 
@@ -44,11 +55,16 @@ import xarray as xr
 
 from thrustdyn.errors import InputError
 from thrustdyn.models.coupled.probe import AxialProbe, check_probe, probe_row  # noqa: F401
-from thrustdyn.models.lateral.modal import whirl_ratio
-from thrustdyn.solvers.linear import least_damped_index, modal_decomposition
+from thrustdyn.models.lateral.modal import whirl_energies
+from thrustdyn.solvers.linear import cluster_averaged, least_damped_index, modal_decomposition
 from thrustdyn.units import hz_to_rad_s, rad_s_to_hz, rpm_to_hz, rpm_to_rad_s
 
 AXIAL_KIND_FRACTION = 0.8
+LATERAL_ROUNDOFF_SHARE = 1e-12
+"""A mode whose lateral kinetic energy is at most this share of its total has no whirl sense
+(whirl ratio NaN): its lateral part is round-off."""
+WHIRL_SENSE_TOL = 1e-9
+"""|whirl ratio| ≤ this is planar (a degenerate pair's round-off of 0): "backward"."""
 
 
 def _response_rows(system) -> np.ndarray:
@@ -93,7 +109,8 @@ class CoupledModes:
     axial_energy_fraction : numpy.ndarray
         Mass-weighted share z_aᴴM_aa z_a / zᴴMz of the shape in the axial DOFs [-].
     whirl_ratio : numpy.ndarray
-        Lateral whirl measure (> 0 forward, else backward) [-].
+        Lateral whirl measure (> WHIRL_SENSE_TOL forward, else backward) [-]; NaN where the
+        mode's lateral energy is round-off (≤ LATERAL_ROUNDOFF_SHARE of its total).
     axial_probe_participation : numpy.ndarray
         |p| / largest response quantity of the shape [-] (zeros without a probe).
     eigenvalues : numpy.ndarray
@@ -163,7 +180,9 @@ class CoupledModes:
              "damping_ratio": ("mode", self.damping_ratio, {"units": "1"}),
              "kind": ("mode", np.array(self.kind, dtype=str)),
              "axial_energy_fraction": ("mode", self.axial_energy_fraction, {"units": "1"}),
-             "whirl_ratio": ("mode", self.whirl_ratio, {"units": "1"}),
+             "whirl_ratio": ("mode", self.whirl_ratio, {
+                 "units": "1", "note": "NaN: no lateral motion (lateral kinetic energy at most "
+                 f"{LATERAL_ROUNDOFF_SHARE:g} of the mode's total, round-off)"}),
              "axial_probe_participation": ("mode", self.axial_probe_participation,
                                            {"units": "1", "description": "|p| / largest "
                                             "response quantity of the mode shape"}),
@@ -185,12 +204,13 @@ class CoupledModes:
         return ds
 
 
-def _lateral_whirl(system, shapes):
+def _lateral(system, shapes):
+    """The lateral DOFs (u, v, θx, θy per node) of the shapes, in models.lateral's order."""
     lat = np.zeros((4 * system.rotor.n_nodes, shapes.shape[1]), dtype=complex)
     for i in range(system.rotor.n_nodes):
         for k, dof in enumerate(("u", "v", "theta_x", "theta_y")):
             lat[4 * i + k] = shapes[system.node_dof(i, dof)]
-    return whirl_ratio(lat, system.rotor.length_m)
+    return lat
 
 
 def mode_labeller(system, M, probe: AxialProbe | None = None):
@@ -212,27 +232,43 @@ def mode_labeller(system, M, probe: AxialProbe | None = None):
         "axial_probe_participation"}`` (module docstring: kind and participation).
     """
     ax = system.axial_dofs
+    lateral = np.setdiff1d(np.arange(M.shape[0]), ax)
     Maa = M[np.ix_(ax, ax)]
+    Mll = M[np.ix_(lateral, lateral)]
     P = probe_row(system, probe) if probe is not None else None
     R = _response_rows(system) if probe is not None else None
+    length = system.rotor.length_m
+
+    def quadratic(q):
+        fwd, bwd = whirl_energies(_lateral(system, q), length)
+        out = {"total": np.einsum("im,ij,jm->m", q.conj(), M, q).real,
+               "axial": np.einsum("im,ij,jm->m", q[ax].conj(), Maa, q[ax]).real,
+               "lateral": np.einsum("im,ij,jm->m", q[lateral].conj(), Mll, q[lateral]).real,
+               "forward": fwd, "backward": bwd}
+        if P is not None:
+            out["probe"] = np.abs(P @ q) ** 2
+            out["response"] = np.abs(R @ q) ** 2
+        return out
 
     def label(eigenvalues, shapes):
-        total = np.einsum("im,ij,jm->m", shapes.conj(), M, shapes).real
-        axial = np.einsum("im,ij,jm->m", shapes[ax].conj(), Maa, shapes[ax]).real
-        e_ax = axial / np.maximum(total, 1e-300)
-        whirl = _lateral_whirl(system, shapes)
+        e = cluster_averaged(eigenvalues, shapes, quadratic, M)
+        total = np.maximum(e["total"], 1e-300)
+        e_ax = e["axial"] / total
+        whirl = (e["forward"] - e["backward"]) / np.maximum(e["forward"] + e["backward"],
+                                                            np.finfo(float).tiny)
+        whirl = np.where(e["lateral"] <= LATERAL_ROUNDOFF_SHARE * total, np.nan, whirl)
         kinds = []
-        for e, wr in zip(e_ax, whirl):
-            sense = "forward" if wr > 0 else "backward"
-            if e >= AXIAL_KIND_FRACTION:
+        for ea, wr in zip(e_ax, whirl):
+            sense = "forward" if wr > WHIRL_SENSE_TOL else "backward"
+            if ea >= AXIAL_KIND_FRACTION:
                 kinds.append("axial")
-            elif e <= 1 - AXIAL_KIND_FRACTION:
+            elif ea <= 1 - AXIAL_KIND_FRACTION:
                 kinds.append(f"bending {sense}")
             else:
                 kinds.append(f"mixed {sense}")
         if P is not None:
-            p = np.abs(P @ shapes)
-            largest = np.maximum(np.max(np.abs(R @ shapes), axis=0, initial=0.0), p)
+            p = np.sqrt(e["probe"])
+            largest = np.maximum(np.sqrt(np.max(e["response"], axis=0, initial=0.0)), p)
             part = p / np.maximum(largest, 1e-300)
         else:
             part = np.zeros(shapes.shape[1])

@@ -61,12 +61,39 @@ class _StateOperator:
         return A
 
 
+def whirl_energies(shapes: np.ndarray, length_scale_m: float = 1.0) -> tuple[np.ndarray,
+                                                                             np.ndarray]:
+    """Forward and backward orbit energies (E_f, E_b) of complex mode shapes (quadratic in
+    each shape).
+
+    E_f = Σ |U + iV|² + ℓ²·|Θy − iΘx|², E_b = Σ |U − iV|² + ℓ²·|Θy + iΘx|² over the nodes
+    (θy = ∂u/∂z and θx = −∂v/∂z), ℓ = length_scale_m.
+
+    Parameters
+    ----------
+    shapes : numpy.ndarray
+        Complex shapes (n_dof, n_modes), DOFs (u, v, θx, θy) per node.
+    length_scale_m : float
+        Length weighting the tilts [m].
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray)
+        E_f, E_b, each (n_modes,) [m²].
+    """
+    U, V, TX, TY = (shapes[k::4] for k in range(4))
+    ell2 = length_scale_m**2
+    fwd = np.sum(np.abs(U + 1j * V) ** 2 + ell2 * np.abs(TY - 1j * TX) ** 2, axis=0)
+    bwd = np.sum(np.abs(U - 1j * V) ** 2 + ell2 * np.abs(TY + 1j * TX) ** 2, axis=0)
+    return fwd, bwd
+
+
 def whirl_ratio(shapes: np.ndarray, length_scale_m: float = 1.0) -> np.ndarray:
     """Whirl ratio in [−1, 1] of complex mode shapes; > 0 forward, < 0 backward.
 
     (E_f − E_b)/(E_f + E_b) of the forward and backward orbit energies of the displacements
-    (U ± iV) and of the section tilts (Θy ∓ iΘx, since θy = ∂u/∂z and θx = −∂v/∂z), the tilts
-    weighted by length_scale_m².
+    (U ± iV) and of the section tilts (Θy ∓ iΘx), the tilts weighted by length_scale_m²
+    (:func:`whirl_energies`).
 
     Parameters
     ----------
@@ -80,10 +107,7 @@ def whirl_ratio(shapes: np.ndarray, length_scale_m: float = 1.0) -> np.ndarray:
     numpy.ndarray
         (n_modes,) [-].
     """
-    U, V, TX, TY = (shapes[k::4] for k in range(4))
-    ell2 = length_scale_m**2
-    fwd = np.sum(np.abs(U + 1j * V) ** 2 + ell2 * np.abs(TY - 1j * TX) ** 2, axis=0)
-    bwd = np.sum(np.abs(U - 1j * V) ** 2 + ell2 * np.abs(TY + 1j * TX) ** 2, axis=0)
+    fwd, bwd = whirl_energies(shapes, length_scale_m)
     return (fwd - bwd) / np.maximum(fwd + bwd, np.finfo(float).tiny)
 
 

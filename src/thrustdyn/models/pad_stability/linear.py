@@ -58,7 +58,8 @@ import numpy as np
 
 from thrustdyn.errors import InputError
 from thrustdyn.pad.condensation import condensed_pad_impedance
-from thrustdyn.solvers.linear import least_damped_index, modal_decomposition
+from thrustdyn.solvers.linear import (
+    cluster_averaged, least_damped_index, modal_decomposition, select_mode)
 from thrustdyn.models.assembly import GROUND, Assembly, LinearElement, point_mass, spring
 from thrustdyn.units import rad_s_to_hz
 
@@ -498,12 +499,16 @@ def _side_of(label: str) -> str:
 
 def _classify(system: LinearSystem, lam: np.ndarray, u: np.ndarray) -> list[Mode]:
     """The Mode of each eigenpair (λ_j, u[:, j]), classified by its modal kinetic energy
-    (module docstring). The shares are summed coordinate by coordinate in the order of
-    ``system.dofs``, every mode at once (one array operation per coordinate, one DFT per
-    pad set and coordinate)."""
+    (module docstring). The energies per coordinate and per wave number are averaged over each
+    degenerate cluster's eigenspace (thrustdyn.solvers.linear.cluster_averaged, weighted by the
+    masses): identical pads give clusters of equal eigenvalues, whose every member then reports
+    the cluster's shares, whatever basis the eigensolver picked."""
     dofs = system.dofs
     mass = np.array([d.mass for d in dofs])
-    energy = mass[:, None] * np.abs(u) ** 2                      # (n_dof, n_modes)
+    keys, _ = _pattern_power(dofs, u[:, :0])
+    averaged = cluster_averaged(lam, u, lambda q: {
+        "energy": mass[:, None] * np.abs(q) ** 2, "by_n": _pattern_power(dofs, q)[1]}, mass)
+    energy = averaged["energy"]                                  # (n_dof, n_modes)
     total = np.ascontiguousarray(energy.T).sum(axis=1)           # per mode, as energy[:, j].sum()
     total = np.where(total == 0.0, 1.0, total)
     share = energy / total
@@ -521,7 +526,7 @@ def _classify(system: LinearSystem, lam: np.ndarray, u: np.ndarray) -> list[Mode
         groups[key] = groups[key] + e
         if d.body == "pad":
             sides[d.side] = sides.get(d.side, zero) + e
-    waves, in_phase = _pattern(dofs, u)
+    waves, in_phase = _dominant_pattern(keys, averaged["by_n"])
     out = []
     for j, value in enumerate(lam):
         g = {k: float(v[j]) for k, v in groups.items()}
@@ -555,14 +560,12 @@ def _classify(system: LinearSystem, lam: np.ndarray, u: np.ndarray) -> list[Mode
     return out
 
 
-def _pattern(dofs, u) -> tuple[np.ndarray, np.ndarray]:
-    """(wave number, share of the pads' kinetic energy in the in-phase pattern n = 0) of each
-    mode (column of u).
+def _pattern_power(dofs, u) -> tuple[list[int], np.ndarray]:
+    """(wave numbers |n|, the pads' kinetic energy in each, shape (n_keys, n_columns)) of each
+    column of u (quadratic in the column).
 
     Per pad set (side label) and coordinate, the DFT over the pad index of the amplitudes;
-    Parseval splits the energy by |n| (n and N − n merged). The wave number is the dominant
-    one; patterns n ≥ 1 are degenerate when only the collar couples the pads, so it is then
-    one representative.
+    Parseval splits the energy by |n| (n and N − n merged).
     """
     by_n: dict[int, np.ndarray] = {}
     n_modes = u.shape[1]
@@ -579,13 +582,29 @@ def _pattern(dofs, u) -> tuple[np.ndarray, np.ndarray]:
             for j, p in enumerate(power):
                 key = min(j, n - j)
                 by_n[key] = by_n.get(key, np.zeros(n_modes)) + p
-    if not by_n:
+    keys = sorted(by_n)
+    return keys, np.array([by_n[k] for k in keys]).reshape(len(keys), n_modes)
+
+
+def _dominant_pattern(keys, power) -> tuple[np.ndarray, np.ndarray]:
+    """(wave number, share of the pads' kinetic energy in the in-phase pattern n = 0) of each
+    mode from its energy per wave number (:func:`_pattern_power`, cluster-averaged).
+
+    The wave number is the dominant one, ties at round-off to the lowest |n| (a degenerate
+    cluster of patterns n ≥ 1, when only the collar couples the pads, spreads its energy
+    evenly over them).
+    """
+    n_modes = power.shape[1]
+    if not keys:
         return np.zeros(n_modes, dtype=int), np.ones(n_modes)
-    pads = sum(by_n.values())
-    keys = list(by_n)
-    waves = np.array(keys)[np.argmax(np.array([by_n[k] for k in keys]), axis=0)]
+    pads = power.sum(axis=0)
+    order = np.array(keys, dtype=float)
     with np.errstate(divide="ignore", invalid="ignore"):
-        share = by_n.get(0, np.zeros(n_modes)) / pads
+        shares = power / np.where(pads > 0.0, pads, 1.0)
+    waves = np.array([keys[select_mode(shares[:, j], order, largest=True)]
+                      for j in range(n_modes)], dtype=int)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        share = power[keys.index(0)] / pads if 0 in keys else np.zeros(n_modes)
     none = pads <= 0.0
     return np.where(none, 0, waves), np.where(none, 1.0, share)
 
@@ -601,7 +620,8 @@ def _side_label(sides: dict) -> str:
 
 def modes_and_roots(system: LinearSystem) -> tuple[tuple[Mode, ...],
                                                    tuple[NonOscillatingRoot, ...]]:
-    """The oscillating modes (sorted by damped frequency, then growth rate) and the
+    """The oscillating modes (in the engine's order: by damped frequency, the members of a
+    degenerate cluster adjacent) and the
     non-oscillating roots (by decay rate) of the system, labelled by their kinetic energy.
 
     Parameters
@@ -616,9 +636,7 @@ def modes_and_roots(system: LinearSystem) -> tuple[tuple[Mode, ...],
     """
     dec = modal_decomposition(system.mass, system.stiffness, system.damping, generalised=True,
                               label=lambda lam, u: {"modes": _classify(system, lam, u)})
-    ordered = sorted(range(dec.n_modes), key=lambda j: (dec.labels["modes"][j].frequency_Hz,
-                                                       dec.labels["modes"][j].growth_rate_1_s))
-    found = tuple(dec.labels["modes"][j] for j in ordered)
+    found = tuple(dec.labels["modes"])
     roots = tuple(NonOscillatingRoot(decay_rate_1_s=float(d), kind=m.kind, side=m.side,
                                      energy_fractions=m.energy_fractions)
                   for d, m in zip(dec.decay_rate_1_s, dec.decay_labels["modes"]))
@@ -638,7 +656,7 @@ def modes(system: LinearSystem) -> tuple[Mode, ...]:
     Returns
     -------
     tuple of Mode
-        Sorted by damped frequency [Hz], then growth rate [1/s].
+        Sorted by damped frequency [Hz] (thrustdyn.solvers.linear's order).
     """
     return modes_and_roots(system)[0]
 
