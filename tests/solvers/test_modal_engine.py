@@ -10,8 +10,8 @@ import pytest
 
 from thrustdyn.errors import InputError
 from thrustdyn.solvers.linear import (
-    least_damped_index, linear_modes, modal_decomposition, select_mode, state_matrix,
-    state_pencil,
+    cluster_averaged, eigenvalue_clusters, least_damped_index, linear_modes,
+    modal_decomposition, select_mode, state_matrix, state_pencil,
 )
 
 SEED = 20261223
@@ -162,3 +162,51 @@ def test_overdamped_pairs_are_the_same_under_1e_12_perturbations():
         np.testing.assert_allclose(modes.natural_frequency_Hz,
                                    math.sqrt(k / m) / (2 * np.pi), rtol=1e-9)
         np.testing.assert_allclose(modes.damping_ratio, zeta, rtol=1e-9)
+
+
+def test_eigenvalue_clusters_link_equal_roots_only():
+    lam = np.array([1 + 10j, 1 + 10j + 1e-12, 2 + 20j, 1 + 10j + 2e-12, 2 + 20j * (1 + 1e-7)])
+    assert eigenvalue_clusters(lam).tolist() == [0, 0, 1, 0, 2]
+
+
+def _three_equal_oscillators():
+    """Three identical masses on identical springs and dampers, coupled by nothing: one
+    eigenvalue, three times repeated, with any basis of R³ for its shapes."""
+    n = 3
+    masses = np.array([2.0, 2.0, 2.0])
+    return np.diag(masses), np.eye(n) * 8e5, np.eye(n) * 40.0, masses
+
+
+def test_cluster_averages_do_not_depend_on_the_basis_and_are_the_projector_trace():
+    """Each mode of a threefold root reports a third of the cluster's energy on each mass
+    (tr(Π·A)/3), whatever basis the shapes come in."""
+    M, K, C, masses = _three_equal_oscillators()
+    dec = modal_decomposition(M, K, C)
+    assert dec.n_modes == 3 and eigenvalue_clusters(dec.eigenvalues).tolist() == [0, 0, 0]
+    energy = lambda q: {"e": masses[:, None] * np.abs(q) ** 2}  # noqa: E731
+    rng = np.random.default_rng(SEED)
+    for _ in range(3):
+        mix = rng.standard_normal((3, 3)) + 1j * rng.standard_normal((3, 3))
+        got = cluster_averaged(dec.eigenvalues, dec.shapes @ mix, energy, masses)["e"]
+        np.testing.assert_allclose(got / got.sum(axis=0), np.full((3, 3), 1 / 3), atol=1e-12)
+    # a mode alone keeps its own quadratic forms, on its shape as given
+    single = cluster_averaged(dec.eigenvalues[:1], dec.shapes[:, :1], energy, masses)["e"]
+    np.testing.assert_array_equal(single, masses[:, None] * np.abs(dec.shapes[:, :1]) ** 2)
+
+
+def test_members_of_a_cluster_are_adjacent_and_the_first_is_selected():
+    """A threefold root between two other modes: its members are adjacent in the engine's
+    order and the least damped one is the first of them under any 1e-12 perturbation."""
+    masses = np.array([2.0, 2.0, 2.0, 1.0, 4.0])
+    M = np.diag(masses)
+    K = np.diag([8e5, 8e5, 8e5, 2e5, 9e6])
+    C = np.diag([1.0, 1.0, 1.0, 40.0, 400.0])  # the threefold root the least damped
+    ref = modal_decomposition(M, K, C)
+    groups = eigenvalue_clusters(ref.eigenvalues)
+    assert groups.tolist() == sorted(groups.tolist())
+    first = int(np.flatnonzero(groups == groups[ref.least_damped])[0])
+    assert np.sum(groups == groups[first]) == 3
+    rng = np.random.default_rng(SEED)
+    for _ in range(N_PERTURBATIONS):
+        got = modal_decomposition(*_perturbed([M, K, C], rng))
+        assert got.least_damped == first
