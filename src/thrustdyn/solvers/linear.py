@@ -16,7 +16,12 @@ Convention (every modal output of thrustdyn):
 - An oscillating mode is a complex pair λ = −ζω_n ± iω_d, reported once (Im λ > 0) with
   ``natural_frequency_Hz`` f_n = |λ|/2π, ``damped_frequency_Hz`` f_d = Im λ/2π and
   ``damping_ratio`` ζ = −Re λ/|λ| (so f_d = f_n·√(1 − ζ²)). Modes are sorted by f_d (a band of
-  frequencies selects on f_d, the frequency at which the mode rings), ties by f_n, then by Re λ.
+  frequencies selects on f_d, the frequency at which the mode rings), ties by f_n, then by Re λ,
+  the members of a degenerate cluster (:func:`eigenvalue_clusters`) kept adjacent.
+- Labels are of a degenerate cluster, not of the basis the solver picks inside it: a labelling
+  callback evaluates its quadratic forms (energies, squared readings) with
+  :func:`cluster_averaged`, the mean over a weight-orthonormal basis of the cluster's
+  eigenspace (tr(Π·A)/r), and reports ratios of those means.
 - A non-oscillating root is a real eigenvalue (|Im λ| ≤ 1e-6·max(|λ|, 1), REAL_ROOT_RTOL): it
   is never a mode of a band; it is reported separately by its decay rate −λ [1/s]
   (``non_oscillating``; a negative decay rate is a divergence).
@@ -252,7 +257,8 @@ class ModalDecomposition:
     Attributes
     ----------
     eigenvalues : ndarray, shape (n_modes,), complex
-        λ of the oscillating modes [rad/s], Im λ > 0, sorted by Im λ, then |λ|, then Re λ.
+        λ of the oscillating modes [rad/s], Im λ > 0, sorted by Im λ, then |λ|, then Re λ, the
+        members of a cluster of equal eigenvalues adjacent (:func:`eigenvalue_clusters`).
     shapes : ndarray, shape (n_dof, n_modes), complex
         Their mode shapes.
     decay_rate_1_s : ndarray, shape (n_real,)

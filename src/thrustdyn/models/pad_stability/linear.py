@@ -35,6 +35,14 @@ degenerate pair, standing — pattern of n waves around the bearing). Only the n
 moves the collar (Σ_k e^{2πink/N} = 0 otherwise): pad patterns with n ≥ 1 are the modes of one
 pad with the collar held.
 
+Identical pads make clusters of equal eigenvalues (the patterns n ≥ 1 of a side, and with
+both sides alike their in-phase patterns moving against each other: 2N − 1 equal roots), in
+which the eigensolver picks any basis at round-off. The energies per coordinate and per wave
+number are therefore averaged over each cluster's eigenspace (mass-weighted,
+thrustdyn.solvers.linear.cluster_averaged): every member of a cluster reports the cluster's
+shares (for 2N − 1 alike pads, half on each side and 1/(2N − 1) in phase), and its dominant
+wave number, ties at 1e-9 going to the lowest |n|.
+
 Collar tilts (optional, ``assemble(..., collar_tilt=CollarTilt(...))``): two more collar DOFs,
 the tilts a = (a_x, a_y) [rad] about the bearing's x and y axes (bearing.collar_law's frame and
 convention), with the collar's diametral moment of inertia I_c [kg·m²], the rotor's tilt restraint
