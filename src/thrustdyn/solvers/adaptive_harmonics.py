@@ -1,0 +1,295 @@
+"""Harmonic balance for non-smooth force laws: a sub-harmonic base frequency and harmonics chosen
+adaptively per point.
+
+Sub-harmonic base. A period-k response of M·x'' + f(x, x') = f_s + f_e·sin Ωt + f_c·cos Ωt is a
+Fourier series in τ = ω_b·t with the base ω_b = Ω/k (k = 1, 2, 3, …); the excitation then sits on
+harmonic k of the base:
+
+    R(q, ω_b) = ω_b²·(D²⊗M)·q + P·f(E q, ω_b E D q) − f_s·e_0 − f_e·e_sk − f_c·e_ck.
+
+Everything else (AFT, Jacobians, Hill matrices, monodromy) is the residual of
+solvers/harmonic_balance.py at the base frequency, so the stability solvers apply unchanged with
+ω = ω_b and the period T = 2πk/Ω.
+
+Adaptive order. A piecewise law (a dead band, a unilateral contact) makes the orbit only finitely
+smooth, its harmonics decay algebraically, and a fixed H is either wasteful or wrong. H starts at
+``harmonics_min`` and rises (×``growth``, at most ``harmonics_max``) until the energy in the top
+quarter of the harmonics (at least one) is below ``tail_tol`` times the energy of all harmonics
+k ≥ 1, summed over the DOFs:
+
+    ε_H = Σ_{j > H − ⌈H/4⌉} Σ_a (Q_cj,a² + Q_sj,a²) / Σ_{j ≥ 1} Σ_a (Q_cj,a² + Q_sj,a²) ≤ tail_tol.
+
+The AFT uses N = ``samples_per_harmonic``·H samples per base period (a stated multiple of H). For
+a piecewise law with exact piece derivatives, the AFT Jacobian is the exact derivative of the
+discrete residual on each piece (the kinks fall between samples for almost every q), so Newton
+converges quadratically (Krack & Gross, *Harmonic Balance for Nonlinear Vibration Problems*, 2019,
+§3.2 on non-smooth AFT).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from thrustdyn.errors import ConvergenceError, InputError
+from thrustdyn.solvers.fourier import FourierBasis
+from thrustdyn.solvers.harmonic_balance import (
+    HarmonicBalance, HBSolution, linear_guess, make_solution, newton_hb,
+)
+from thrustdyn.solvers.static import static_equilibrium
+from thrustdyn.solvers.system import MechanicalSystem, excitation_cos
+
+
+def check_subharmonic(k) -> int:
+    """The sub-harmonic order k as an int, or an InputError (k must be an integer ≥ 1)."""
+    if int(k) != k or k < 1:
+        raise InputError("subharmonic", k, "must be an integer >= 1 (period-k response)")
+    return int(k)
+
+
+@dataclass(frozen=True)
+class SubharmonicBalance(HarmonicBalance):
+    """The HB residual with base frequency ω_b = Ω/k: the excitation on harmonic k of the base.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+    basis : FourierBasis
+        Order H in the base (H ≥ k for a forced response).
+    velocity_dependent, forced : bool
+        As in HarmonicBalance.
+    subharmonic : int
+        k ≥ 1; k = 1 is HarmonicBalance itself.
+    """
+
+    subharmonic: int = 1
+    """k: the excitation frequency is k times the base frequency."""
+
+    def __post_init__(self):
+        k = check_subharmonic(self.subharmonic)
+        super().__post_init__()
+        n = self.system.n_dof
+        fe = np.zeros(n * self.basis.size)
+        fe[:n] = np.asarray(self.system.static_force, dtype=float).reshape(n)
+        if self.forced:
+            if self.basis.harmonics < k:
+                raise InputError("harmonics", self.basis.harmonics,
+                                 f"must be >= the sub-harmonic order k = {k} of a forced response")
+            fe[2 * k * n:(2 * k + 1) * n] = np.asarray(self.system.excitation, float).reshape(n)
+            fe[(2 * k - 1) * n:2 * k * n] = excitation_cos(self.system)
+        object.__setattr__(self, "_fext", fe)
+
+
+def resample_coefficients(q: np.ndarray, n_dof: int, harmonics_to: int,
+                          stride: int = 1) -> np.ndarray:
+    """Harmonic-major coefficients carried to another order, harmonic j moved to j·stride.
+
+    stride = 1 truncates or pads with zeros (raising H); stride = k writes a period-1 series in
+    the base Ω/k (harmonic j of Ω is harmonic j·k of Ω/k).
+
+    Parameters
+    ----------
+    q : numpy.ndarray
+        (n·(2H+1),) coefficients [m].
+    n_dof : int
+        n.
+    harmonics_to : int
+        Order of the result.
+    stride : int
+        Order multiplier.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n·(2H_to+1),) coefficients [m].
+    """
+    Q = np.asarray(q, float).reshape(-1, n_dof)
+    H_from = (Q.shape[0] - 1) // 2
+    out = np.zeros((2 * harmonics_to + 1, n_dof))
+    out[0] = Q[0]
+    for j in range(1, H_from + 1):
+        jj = j * stride
+        if jj <= harmonics_to:
+            out[2 * jj - 1] = Q[2 * j - 1]
+            out[2 * jj] = Q[2 * j]
+    return out.ravel()
+
+
+def tail_energy_ratio(coefficients: np.ndarray) -> float:
+    """ε_H: energy of the top ⌈H/4⌉ harmonics over the energy of all harmonics ≥ 1 (module doc).
+
+    Parameters
+    ----------
+    coefficients : numpy.ndarray
+        (2H+1, n) Fourier coefficients [m].
+
+    Returns
+    -------
+    float
+        ε_H [-] (0 for a static orbit, 1 for H = 0).
+    """
+    C = np.asarray(coefficients, float)
+    H = (C.shape[0] - 1) // 2
+    if H == 0:
+        return 1.0
+    e = C[1::2] ** 2 + C[2::2] ** 2  # (H, n)
+    per_order = e.sum(axis=1)
+    total = per_order.sum()
+    if total == 0.0:
+        return 0.0
+    top = max(1, -(-H // 4))
+    return float(per_order[H - top:].sum() / total)
+
+
+@dataclass(frozen=True)
+class AdaptiveHBSolution:
+    """A periodic response of period k·2π/Ω at the harmonic order the tail test chose.
+
+    Attributes
+    ----------
+    excitation_frequency_rad_s : float
+        Ω [rad/s].
+    subharmonic : int
+        k: the base frequency of the series is Ω/k.
+    solution : HBSolution
+        The HB solution in the base (its omega_rad_s is Ω/k, its harmonics the chosen H).
+    tail_energy_ratio : float
+        ε_H at the chosen order [-].
+    harmonics_tried : tuple of int
+        The orders solved, last = chosen.
+    """
+
+    excitation_frequency_rad_s: float
+    subharmonic: int
+    solution: HBSolution
+    tail_energy_ratio: float
+    harmonics_tried: tuple = field(default=())
+
+    @property
+    def base_frequency_rad_s(self) -> float:
+        """ω_b = Ω/k [rad/s]."""
+        return self.solution.omega_rad_s
+
+    @property
+    def period_s(self) -> float:
+        """T = 2πk/Ω [s]."""
+        return 2.0 * np.pi / self.solution.omega_rad_s
+
+    def evaluate(self, t: np.ndarray) -> np.ndarray:
+        """x(t), shape (n, len t) [m]."""
+        return self.solution.evaluate(t)
+
+
+def aft_samples(harmonics: int, samples_per_harmonic: int) -> int:
+    """AFT samples N = samples_per_harmonic·H (at least 2(2H+1), the exactness bound)."""
+    return max(int(samples_per_harmonic) * int(harmonics), 2 * (2 * int(harmonics) + 1))
+
+
+def solve_hb_adaptive(system: MechanicalSystem, excitation_frequency_rad_s: float,
+                      subharmonic: int = 1, q0: np.ndarray | None = None,
+                      harmonics_min: int = 5, harmonics_max: int = 80, tail_tol: float = 1e-8,
+                      samples_per_harmonic: int = 16, growth: float = 1.5, tol: float = 1e-10,
+                      max_iter: int = 60) -> AdaptiveHBSolution:
+    """Periodic response of period k·2π/Ω with H raised until the harmonic tail is below tail_tol.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+    excitation_frequency_rad_s : float
+        Ω [rad/s], > 0.
+    subharmonic : int
+        k ≥ 1: the base frequency Ω/k.
+    q0 : numpy.ndarray, optional
+        Start coefficients in the base Ω/k (any order: resampled to harmonics_min) [m]; default
+        the linearised period-1 response at the static equilibrium.
+    harmonics_min, harmonics_max : int
+        First and largest order H (≥ 1, harmonics_max ≥ harmonics_min).
+    tail_tol : float
+        Tolerance on ε_H (module docstring), > 0.
+    samples_per_harmonic : int
+        N/H of the AFT (≥ 5).
+    growth : float
+        Factor on H between tries (> 1; H rises by at least 1).
+    tol, max_iter
+        Newton tolerance (relative residual) and iterations per order.
+
+    Returns
+    -------
+    AdaptiveHBSolution
+
+    Raises
+    ------
+    InputError
+        For k < 1, an H limit below 1 (or below k), a tail tolerance ≤ 0, samples_per_harmonic
+        < 5, growth ≤ 1.
+    ConvergenceError
+        When Newton fails, or when ε_H is still above tail_tol at harmonics_max.
+    """
+    k = check_subharmonic(subharmonic)
+    Omega = float(excitation_frequency_rad_s)
+    if not np.isfinite(Omega) or Omega <= 0:
+        raise InputError("excitation_frequency_rad_s", excitation_frequency_rad_s,
+                         "must be a finite positive frequency")
+    for name, value in (("harmonics_min", harmonics_min), ("harmonics_max", harmonics_max)):
+        if int(value) != value or value < 1:
+            raise InputError(name, value, "an H limit must be an integer >= 1")
+        if value < k:
+            raise InputError(name, value, f"must be >= the sub-harmonic order k = {k}")
+    if harmonics_max < harmonics_min:
+        raise InputError("harmonics_max", harmonics_max, f"must be >= harmonics_min = {harmonics_min}")
+    if not tail_tol > 0:
+        raise InputError("tail_tol", tail_tol, "must be > 0")
+    if int(samples_per_harmonic) != samples_per_harmonic or samples_per_harmonic < 5:
+        raise InputError("samples_per_harmonic", samples_per_harmonic, "must be an integer >= 5")
+    if not growth > 1:
+        raise InputError("growth", growth, "must be > 1")
+    n = system.n_dof
+    omega_b = Omega / k
+    H = int(harmonics_min)
+    if q0 is None:
+        basis1 = FourierBasis(1, 16)
+        q1 = linear_guess(system, basis1, Omega, static_equilibrium(system))
+        q = resample_coefficients(q1, n, H, stride=k)
+    else:
+        q = resample_coefficients(q0, n, H)
+    tried = []
+    while True:
+        basis = FourierBasis(H, aft_samples(H, samples_per_harmonic))
+        hb = SubharmonicBalance(system, basis, subharmonic=k)
+        q, it, rel = newton_hb(hb, q, omega_b, tol=tol, max_iter=max_iter)
+        tried.append(H)
+        eps = tail_energy_ratio(q.reshape(basis.size, n))
+        if eps <= tail_tol:
+            return AdaptiveHBSolution(Omega, k, make_solution(hb, q, omega_b, rel, it), eps,
+                                      tuple(tried))
+        if H >= harmonics_max:
+            raise ConvergenceError("harmonic tail energy", eps, tail_tol, len(tried),
+                                   f"at the H limit {harmonics_max}, Omega = {Omega:g} rad/s")
+        H_new = min(int(harmonics_max), max(H + 1, int(np.ceil(growth * H))))
+        q = resample_coefficients(q, n, H_new)
+        H = H_new
+
+
+def subharmonic_balance(system: MechanicalSystem, harmonics: int, subharmonic: int = 1,
+                        samples_per_harmonic: int = 16) -> SubharmonicBalance:
+    """The residual of order H in the base Ω/k with N = samples_per_harmonic·H AFT samples.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+    harmonics : int
+        H ≥ max(1, k).
+    subharmonic : int
+        k ≥ 1.
+    samples_per_harmonic : int
+        N/H.
+
+    Returns
+    -------
+    SubharmonicBalance
+    """
+    if int(harmonics) != harmonics or harmonics < 1:
+        raise InputError("harmonics", harmonics, "an H limit must be an integer >= 1")
+    basis = FourierBasis(int(harmonics), aft_samples(harmonics, samples_per_harmonic))
+    return SubharmonicBalance(system, basis, subharmonic=check_subharmonic(subharmonic))
