@@ -1,0 +1,420 @@
+"""What a steady state is: periodic of period k, quasi-periodic or chaotic, and its spectral lines.
+
+Poincaré set. For a forced system the section is stroboscopic, P_j = y(t_0 + j·T), T = 2π/Ω; for
+a map, its iterates. With the set's size s = max over coordinates of max|P| (absolute, so that a
+fixed point is recognised):
+- periodic of period k: the smallest k ≤ k_max with max_j |P_{j+k} − P_j| ≤ tol·s;
+- chaotic: not periodic and the largest Lyapunov exponent λ₁ > lyapunov_tol (per second for a
+  flow, per iterate for a map), the set spread;
+- quasi-periodic: not periodic, λ₁ ≤ lyapunov_tol and the set is a closed curve: the polygon
+  through the points ordered by angle about their centroid has the same length through every
+  other point (a curve's length converges as it is sampled more densely; a spread set's
+  polygon lengthens as √m), within ``curve_tol``.
+A window of fewer than ``min_repeats``·k_max section points cannot resolve period k_max: an
+InputError.
+
+Largest Lyapunov exponent (Benettin et al., Meccanica 15, 1980): two nearby trajectories, the
+separation renormalised to d_0 after each interval Δ; λ₁ = Σ ln(d_j/d_0)/(N·Δ). For a map with a
+known derivative, the tangent vector is iterated and renormalised instead.
+
+Spectral lines. The Hann-windowed DFT of a signal sampled over a whole number of forcing periods;
+a local maximum above ``floor``·(largest) is a line, its frequency and amplitude refined by
+the quadratic interpolation of the log magnitude (Grandke, IEEE Trans. IM 32, 1983) and the
+Hann amplitude factor 2. Kind: harmonic when f ≈ j·Ω/2π, sub-harmonic when f ≈ (j/k)·Ω/2π with
+k ≤ k_max (j not a multiple of k), other otherwise (a quasi-periodic or chaotic line); ≈ within
+``resolution_bins`` DFT bins.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+from thrustdyn.errors import InputError
+from thrustdyn.units import rad_s_to_hz
+
+STEADY_STATE_KINDS = ("periodic", "quasi-periodic", "chaotic")
+LINE_KINDS = ("harmonic", "sub-harmonic", "other")
+
+
+@dataclass(frozen=True)
+class SpectralLine:
+    """One line of a spectrum.
+
+    Attributes
+    ----------
+    frequency_Hz : float
+        Line frequency [Hz].
+    amplitude : float
+        Zero-to-peak amplitude, in the signal's unit.
+    kind : str
+        "harmonic", "sub-harmonic" or "other".
+    order : tuple of int
+        (j, k) with f ≈ (j/k)·Ω/2π for a harmonic (k = 1) or sub-harmonic line, (0, 0) for other.
+    """
+
+    frequency_Hz: float
+    amplitude: float
+    kind: str
+    order: tuple = (0, 0)
+
+
+@dataclass(frozen=True)
+class SteadyState:
+    """The classification of a steady state.
+
+    Attributes
+    ----------
+    kind : str
+        "periodic", "quasi-periodic" or "chaotic".
+    period : int
+        k for a periodic state (in forcing periods or map iterates), 0 otherwise.
+    lyapunov_exponent : float
+        Largest Lyapunov exponent as given (1/s for a flow, 1/iterate for a map; nan if not
+        estimated).
+    spread : float
+        Largest extent of the Poincaré set over its size [-].
+    curve_length_ratio : float
+        Polygon length through all points over the length through every other point [-]
+        (nan for a one-dimensional set).
+    lines : tuple of SpectralLine
+        The spectrum's lines, if a signal was given.
+    """
+
+    kind: str
+    period: int
+    lyapunov_exponent: float = float("nan")
+    spread: float = 0.0
+    curve_length_ratio: float = float("nan")
+    lines: tuple = field(default=())
+
+
+def _check_window(n_points: int, max_period: int, min_repeats: int):
+    if int(max_period) != max_period or max_period < 1:
+        raise InputError("max_period", max_period, "must be an integer >= 1")
+    if n_points < min_repeats * max_period:
+        raise InputError("n_points", n_points,
+                         f"a classification window must hold at least {min_repeats}·k_max = "
+                         f"{min_repeats * max_period} section points to resolve period "
+                         f"{max_period}")
+
+
+def periodic_order(points: np.ndarray, max_period: int, tol: float = 1e-6) -> int:
+    """The smallest k ≤ max_period with P_{j+k} ≈ P_j over the whole set, or 0.
+
+    Parameters
+    ----------
+    points : numpy.ndarray
+        (m,) or (m, d) Poincaré points.
+    max_period : int
+        k_max.
+    tol : float
+        Relative tolerance on max_j |P_{j+k} − P_j| over the set's size.
+
+    Returns
+    -------
+    int
+        k, or 0 when no period up to max_period fits.
+    """
+    P = np.asarray(points, float)
+    P = P[:, None] if P.ndim == 1 else P
+    size = float(np.max(np.abs(P))) or 1.0
+    for k in range(1, int(max_period) + 1):
+        if P.shape[0] > k and np.max(np.abs(P[k:] - P[:-k])) <= tol * size:
+            return k
+    return 0
+
+
+def curve_length_ratio(points: np.ndarray) -> float:
+    """Length of the angle-ordered polygon through all points over that through every other one.
+
+    Near 1 for points on a closed curve star-shaped about the centroid; ≈ √2 for a spread set.
+
+    Parameters
+    ----------
+    points : numpy.ndarray
+        (m, 2) section points (the first two coordinates are used; each scaled by its extent).
+
+    Returns
+    -------
+    float
+        The ratio [-].
+    """
+    P = np.asarray(points, float)[:, :2]
+    P = (P - P.mean(axis=0)) / np.where(np.ptp(P, axis=0) > 0, np.ptp(P, axis=0), 1.0)
+    order = np.argsort(np.arctan2(P[:, 1], P[:, 0]), kind="stable")
+    Q = P[order]
+
+    def length(R):
+        return float(np.sum(np.linalg.norm(np.diff(np.vstack([R, R[:1]]), axis=0), axis=1)))
+
+    return length(Q) / length(Q[::2])
+
+
+def classify_poincare_set(points: np.ndarray, max_period: int = 8,
+                          lyapunov_exponent: float = float("nan"), tol: float = 1e-6,
+                          lyapunov_tol: float = 0.01, curve_tol: float = 0.05,
+                          min_repeats: int = 4, lines: tuple = ()) -> SteadyState:
+    """Periodic of period k, quasi-periodic or chaotic, from a Poincaré set (module docstring).
+
+    Parameters
+    ----------
+    points : numpy.ndarray
+        (m,) or (m, d) section points, after the transient.
+    max_period : int
+        k_max ≥ 1.
+    lyapunov_exponent : float
+        λ₁ in the caller's unit (1/s, or 1/iterate for a map; nan: not known, a spread set is
+        then chaotic unless it is a closed curve).
+    tol : float
+        Relative periodicity tolerance.
+    lyapunov_tol : float
+        λ₁ above this is chaos (the unit of lyapunov_exponent).
+    curve_tol : float
+        A closed curve has curve_length_ratio ≤ 1 + curve_tol.
+    min_repeats : int
+        The window must hold min_repeats·k_max points.
+    lines : tuple of SpectralLine
+        Passed through to the result.
+
+    Returns
+    -------
+    SteadyState
+
+    Raises
+    ------
+    InputError
+        For k_max < 1 or a window shorter than min_repeats·k_max points.
+    """
+    P = np.asarray(points, float)
+    P = P[:, None] if P.ndim == 1 else P
+    _check_window(P.shape[0], max_period, min_repeats)
+    size = float(np.max(np.abs(P))) or 1.0
+    spread = float(np.max(np.ptp(P, axis=0)) / size)
+    k = periodic_order(P, max_period, tol)
+    if k:
+        return SteadyState("periodic", k, lyapunov_exponent, spread, lines=tuple(lines))
+    ratio = curve_length_ratio(P) if P.shape[1] >= 2 else float("nan")
+    if np.isfinite(lyapunov_exponent) and lyapunov_exponent > lyapunov_tol:
+        return SteadyState("chaotic", 0, lyapunov_exponent, spread, ratio, tuple(lines))
+    if np.isfinite(ratio) and ratio <= 1.0 + curve_tol:
+        return SteadyState("quasi-periodic", 0, lyapunov_exponent, spread, ratio, tuple(lines))
+    return SteadyState("chaotic", 0, lyapunov_exponent, spread, ratio, tuple(lines))
+
+
+def largest_lyapunov_exponent(step: Callable, y0: np.ndarray, interval: float, n_intervals: int,
+                              separation: float = 1e-8, t0: float = 0.0,
+                              scale: np.ndarray | None = None) -> float:
+    """λ₁ by two nearby trajectories renormalised after each interval (Benettin et al. 1980).
+
+    Parameters
+    ----------
+    step : callable
+        step(t, y, duration) -> y at t + duration (a flow), shape of y0.
+    y0 : numpy.ndarray
+        A point on (or near) the attractor.
+    interval : float
+        Renormalisation interval Δ (e.g. the forcing period [s]).
+    n_intervals : int
+        N ≥ 1.
+    separation : float
+        d_0, relative to the scale of each coordinate.
+    t0 : float
+        Start time (the phase of the forcing).
+    scale : numpy.ndarray, optional
+        Scale of each coordinate (default max(|y0|, 1e-300)): distances are measured in y/scale.
+
+    Returns
+    -------
+    float
+        λ₁ per unit of interval's time [1/s for a flow in seconds].
+    """
+    y = np.asarray(y0, float).copy()
+    s = np.maximum(np.abs(y), 1e-300) if scale is None else np.asarray(scale, float)
+    d = np.zeros_like(y)
+    d[0] = 1.0
+    d *= separation
+    z = y + d * s
+    total = 0.0
+    t = float(t0)
+    for _ in range(int(n_intervals)):
+        y = step(t, y, interval)
+        z = step(t, z, interval)
+        t += interval
+        dz = (z - y) / s
+        dist = float(np.linalg.norm(dz))
+        total += np.log(dist / separation)
+        z = y + dz * (separation / dist) * s
+    return total / (int(n_intervals) * interval)
+
+
+def largest_lyapunov_exponent_map(f: Callable, jacobian: Callable, x0, n_iterations: int,
+                                  n_transient: int = 0) -> float:
+    """λ₁ of a map x ↦ f(x) from its derivative: the mean log growth of a renormalised tangent
+    vector (for a 1-D map, the mean of ln|f'(x_j)|).
+
+    Parameters
+    ----------
+    f : callable
+        The map.
+    jacobian : callable
+        Its derivative (a scalar for a 1-D map, a (d, d) matrix otherwise).
+    x0 : float or numpy.ndarray
+        Start.
+    n_iterations, n_transient : int
+        Iterations averaged, after n_transient discarded.
+
+    Returns
+    -------
+    float
+        λ₁ per iterate.
+    """
+    x = np.atleast_1d(np.asarray(x0, float))
+    for _ in range(int(n_transient)):
+        x = np.atleast_1d(f(x))
+    u = np.ones_like(x) / np.sqrt(x.size)
+    total = 0.0
+    for _ in range(int(n_iterations)):
+        J = np.atleast_2d(jacobian(x))
+        u = J @ u
+        g = float(np.linalg.norm(u))
+        total += np.log(g)
+        u /= g
+        x = np.atleast_1d(f(x))
+    return total / int(n_iterations)
+
+
+def iterate_map(f: Callable, x0, n_iterations: int, n_transient: int = 0) -> np.ndarray:
+    """The iterates of a map after a transient: its Poincaré set.
+
+    Parameters
+    ----------
+    f : callable
+        The map.
+    x0 : float or numpy.ndarray
+        Start.
+    n_iterations, n_transient : int
+        Iterates kept, after n_transient discarded.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_iterations, d) iterates.
+    """
+    x = np.atleast_1d(np.asarray(x0, float))
+    for _ in range(int(n_transient)):
+        x = np.atleast_1d(f(x))
+    out = np.empty((int(n_iterations), x.size))
+    for j in range(int(n_iterations)):
+        out[j] = x
+        x = np.atleast_1d(f(x))
+    return out
+
+
+def _line_kind(f_Hz: float, f_exc_Hz: float, max_period: int, tol_Hz: float):
+    if f_exc_Hz <= 0:
+        return "other", (0, 0)
+    for k in range(1, int(max_period) + 1):
+        j = int(round(f_Hz * k / f_exc_Hz))
+        if j >= 1 and abs(f_Hz - j * f_exc_Hz / k) <= tol_Hz:
+            if k == 1:
+                return "harmonic", (j, 1)
+            g = np.gcd(j, k)
+            if g == 1:
+                return "sub-harmonic", (j, k)
+    return "other", (0, 0)
+
+
+def spectral_lines(t_s: np.ndarray, signal: np.ndarray, excitation_frequency_rad_s: float,
+                   max_period: int = 8, floor: float = 1e-3, max_lines: int = 20,
+                   resolution_bins: float = 1.0) -> tuple:
+    """The lines of a steady signal, each with its kind (module docstring).
+
+    Parameters
+    ----------
+    t_s : numpy.ndarray
+        (N,) equispaced times [s].
+    signal : numpy.ndarray
+        (N,) values (any unit).
+    excitation_frequency_rad_s : float
+        Ω [rad/s] (0: every line is "other").
+    max_period : int
+        Largest k of a sub-harmonic Ω/k.
+    floor : float
+        Lines below floor × the largest are dropped.
+    max_lines : int
+        At most this many lines, largest first.
+    resolution_bins : float
+        Tolerance of the kind test in DFT bins.
+
+    Returns
+    -------
+    tuple of SpectralLine
+        By decreasing amplitude (ties by frequency).
+
+    Raises
+    ------
+    InputError
+        When the window is shorter than 2·k_max forcing periods (a line at Ω/k_max could not be
+        told from its neighbours), or the samples are not equispaced.
+    """
+    t = np.asarray(t_s, float)
+    x = np.asarray(signal, float) - np.mean(signal)
+    if int(max_period) != max_period or max_period < 1:
+        raise InputError("max_period", max_period, "must be an integer >= 1")
+    dt = np.diff(t)
+    if t.size < 8 or np.ptp(dt) > 1e-6 * dt.mean():
+        raise InputError("t_s", t.size, "must be at least 8 equispaced samples")
+    duration = t.size * dt.mean()
+    f_exc = float(rad_s_to_hz(excitation_frequency_rad_s)) if excitation_frequency_rad_s else 0.0
+    if f_exc > 0 and duration < 2 * max_period / f_exc * (1 - 1e-9):
+        raise InputError("t_s", duration, f"the window [s] must span at least 2·k_max = "
+                         f"{2 * max_period} forcing periods to resolve the sub-harmonic Ω/{max_period}")
+    w = np.hanning(t.size)
+    X = np.abs(np.fft.rfft(x * w)) * 2.0 / w.sum()
+    freqs = np.fft.rfftfreq(t.size, dt.mean())
+    df = freqs[1]
+    peaks = [i for i in range(1, X.size - 1) if X[i] >= X[i - 1] and X[i] > X[i + 1]]
+    if not peaks:
+        return ()
+    top = max(X[i] for i in peaks)
+    lines = []
+    for i in peaks:
+        if X[i] < floor * top:
+            continue
+        a, b, c = np.log(X[i - 1] + 1e-300), np.log(X[i]), np.log(X[i + 1] + 1e-300)
+        den = a - 2 * b + c
+        p = 0.5 * (a - c) / den if den != 0 else 0.0
+        f_line = (i + p) * df
+        amp = float(np.exp(b - 0.25 * (a - c) * p))
+        kind, order = _line_kind(f_line, f_exc, max_period, resolution_bins * df)
+        lines.append(SpectralLine(float(f_line), amp, kind, order))
+    lines.sort(key=lambda L: (-L.amplitude, L.frequency_Hz))
+    return tuple(lines[:max_lines])
+
+
+def incommensurate(f1_Hz: float, f2_Hz: float, max_denominator: int = 8,
+                   tol: float = 1e-3) -> bool:
+    """True when f2/f1 is no ratio p/q with q ≤ max_denominator within tol (relative).
+
+    Parameters
+    ----------
+    f1_Hz, f2_Hz : float
+        Two line frequencies [Hz].
+    max_denominator : int
+        Largest q tried.
+    tol : float
+        Relative tolerance on the ratio.
+
+    Returns
+    -------
+    bool
+    """
+    r = f2_Hz / f1_Hz
+    for q in range(1, int(max_denominator) + 1):
+        p = round(r * q)
+        if p >= 1 and abs(r - p / q) <= tol * r:
+            return False
+    return True
