@@ -35,7 +35,7 @@ import numpy as np
 from thrustdyn.errors import ConvergenceError, InputError
 from thrustdyn.solvers.fourier import FourierBasis
 from thrustdyn.solvers.harmonic_balance import (
-    HarmonicBalance, HBSolution, linear_guess, make_solution, newton_hb,
+    HarmonicBalance, HBSolution, feasible_step, linear_guess, make_solution,
 )
 from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.system import MechanicalSystem, excitation_cos
@@ -181,6 +181,63 @@ class AdaptiveHBSolution:
         return self.solution.evaluate(t)
 
 
+def newton_damped(hb: HarmonicBalance, q0: np.ndarray, omega: float, tol: float = 1e-10,
+                  max_iter: int = 60) -> tuple[np.ndarray, int, float]:
+    """Newton on the HB residual at fixed ω with backtracking on |R| (Armijo, halving).
+
+    A piecewise law's residual is only piecewise smooth; a full Newton step that moves a kink
+    across many samples can cycle, the backtracking on |R| cannot. Film-keeping steps as in
+    newton_hb (feasible_step).
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+    q0 : numpy.ndarray
+        Start coefficients [m].
+    omega : float
+        Base frequency [rad/s].
+    tol : float
+        Relative residual tolerance.
+    max_iter : int
+        Iterations.
+
+    Returns
+    -------
+    q, iterations, residual
+        As newton_hb.
+
+    Raises
+    ------
+    ConvergenceError
+        If the tolerance is not reached.
+    """
+    q = np.array(q0, dtype=float)
+    R, J, _, _ = hb.residual(q, omega)
+    scale = hb.force_scale(q, omega)
+    rel = np.linalg.norm(R) / scale
+    for it in range(1, max_iter + 1):
+        if rel <= tol:
+            return q, it - 1, rel
+        try:
+            dq = -np.linalg.solve(J, R)
+        except np.linalg.LinAlgError:
+            raise ConvergenceError("harmonic balance Newton", rel, tol, it, "singular Jacobian")
+        alpha = feasible_step(hb, q, dq, omega)
+        while alpha > 1e-6:
+            R_new, J_new, _, _ = hb.residual(q + alpha * dq, omega)
+            rel_new = np.linalg.norm(R_new) / scale
+            if rel_new <= (1.0 - 1e-4 * alpha) * rel:
+                break
+            alpha *= 0.5
+        else:
+            raise ConvergenceError("harmonic balance Newton", rel, tol, it,
+                                   f"no descent step at omega = {omega:g} rad/s")
+        q, R, J, rel = q + alpha * dq, R_new, J_new, rel_new
+    if rel <= tol:
+        return q, max_iter, rel
+    raise ConvergenceError("harmonic balance Newton", rel, tol, max_iter, f"omega = {omega:g} rad/s")
+
+
 def aft_samples(harmonics: int, samples_per_harmonic: int) -> int:
     """AFT samples N = samples_per_harmonic·H (at least 2(2H+1), the exactness bound)."""
     return max(int(samples_per_harmonic) * int(harmonics), 2 * (2 * int(harmonics) + 1))
@@ -257,7 +314,7 @@ def solve_hb_adaptive(system: MechanicalSystem, excitation_frequency_rad_s: floa
     while True:
         basis = FourierBasis(H, aft_samples(H, samples_per_harmonic))
         hb = SubharmonicBalance(system, basis, subharmonic=k)
-        q, it, rel = newton_hb(hb, q, omega_b, tol=tol, max_iter=max_iter)
+        q, it, rel = newton_damped(hb, q, omega_b, tol=tol, max_iter=max_iter)
         tried.append(H)
         eps = tail_energy_ratio(q.reshape(basis.size, n))
         if eps <= tail_tol:

@@ -170,12 +170,14 @@ def integrate_with_events(system: MechanicalSystem, t_span_s: tuple[float, float
                         max_step=max_step_s, events=[event(i) for i in range(m)] or None)
         if sol.status == -1:
             raise ConvergenceError("event integration", t, t1, len(ev_t), sol.message)
-        if sol.t.size:
-            keep = np.ones(sol.t.size, bool)
-            if ts and ts[-1].size and sol.t[0] == ts[-1][-1]:
+        st = np.asarray(sol.t, float).ravel()
+        if st.size:
+            sy = np.asarray(sol.y, float).reshape(2 * n, -1)
+            keep = np.ones(st.size, bool)
+            if ts and ts[-1].size and st[0] == ts[-1][-1]:
                 keep[0] = False  # the restart point is already stored
-            ts.append(sol.t[keep])
-            ys.append(sol.y[:, keep])
+            ts.append(st[keep])
+            ys.append(sy[:, keep])
         if sol.status == 0:
             break
         hits = [(sol.t_events[i][0], i) for i in range(m) if sol.t_events[i].size]

@@ -1,0 +1,349 @@
+"""How a periodic branch loses (or gains) stability: folds, period doublings, Neimark–Sacker
+points, located along the branch, and the switch onto the period-doubled branch.
+
+Floquet multipliers μ of an orbit of period T (Kuznetsov, *Elements of Applied Bifurcation
+Theory*, ch. 7; Seydel, *Practical Bifurcation and Stability Analysis*, ch. 7):
+- a real μ through +1: fold (turning point of the branch, the response jumps);
+- a real μ through −1: period doubling, a branch of period 2T is born (a line at half the base
+  frequency);
+- a complex pair e^{±iθ} through |μ| = 1: Neimark–Sacker, a torus with the second frequency
+  f₂ = θ/(2π·T) (defined modulo the base frequency 1/T, and up to its sign).
+
+Detection: the number of multipliers outside the unit circle changes between two consecutive
+points. Location: bisection on the chord between them, each trial a branch point re-solved by
+harmonic balance on the hyperplane normal to the chord (PeriodicContinuation.point_between),
+until the bracket is shorter than ``tol`` in the scaled unknowns (coefficients over the branch's
+amplitude scale, ω_b over its frequency scale). The kind is that of the multiplier nearest the
+unit circle at the located point: complex (|arg μ| > ``angle_tol``, and away from π) is
+Neimark–Sacker, else by the sign of Re μ.
+
+Branch switching at a period doubling of a period-k branch: the orbit, written in the base
+Ω/(2k) (harmonic j → 2j), solves the period-2k HB exactly; there its Jacobian splits into the
+even harmonics (the period-k problem, regular) and the odd ones, singular at the doubling with
+the null vector p, the Fourier coefficients of the critical Floquet solution (multiplier −1:
+y(t + T) = −y(t)). The first period-2k point is corrected on the hyperplane p·(z − z*) = ε
+(a step ε off the period-k branch along p), then continued with its stability.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from thrustdyn.errors import ConvergenceError, InputError
+from thrustdyn.solvers.adaptive_harmonics import resample_coefficients, subharmonic_balance
+from thrustdyn.solvers.arclength import ArclengthOptions
+from thrustdyn.solvers.fourier import series_extrema
+from thrustdyn.solvers.periodic_branch import (
+    PeriodicBranch, PeriodicContinuation, branch_from_points, floquet_multipliers,
+)
+from thrustdyn.solvers.stability import monodromy_matrix
+
+BIFURCATION_KINDS = ("fold", "period-doubling", "neimark-sacker")
+
+
+@dataclass(frozen=True)
+class Bifurcation:
+    """A located change of stability along a branch of period-k responses.
+
+    Attributes
+    ----------
+    kind : str
+        "fold", "period-doubling" or "neimark-sacker".
+    excitation_frequency_rad_s : float
+        Ω at the point [rad/s].
+    subharmonic : int
+        k of the branch it lies on.
+    amplitude_m : numpy.ndarray
+        (n,) zero-to-peak amplitude [m].
+    multiplier : complex
+        The critical multiplier (the one nearest the unit circle; for a pair, Im ≥ 0).
+    second_frequency_Hz : float
+        Neimark–Sacker: f₂ = |arg μ|/(2π·T) [Hz]; nan otherwise.
+    coefficients : numpy.ndarray
+        (2H+1, n) coefficients in the base Ω/k [m].
+    bracket : float
+        Length of the final bracket in the scaled unknowns (≤ the stated tol when located).
+    segment : int
+        i: between points i and i+1 of the branch.
+    """
+
+    kind: str
+    excitation_frequency_rad_s: float
+    subharmonic: int
+    amplitude_m: np.ndarray = field(repr=False)
+    multiplier: complex
+    second_frequency_Hz: float
+    coefficients: np.ndarray = field(repr=False)
+    bracket: float
+    segment: int
+
+    @property
+    def base_frequency_rad_s(self) -> float:
+        """Ω/k [rad/s]."""
+        return self.excitation_frequency_rad_s / self.subharmonic
+
+
+def unstable_count(multipliers: np.ndarray) -> int:
+    """Number of multipliers outside the unit circle (|μ| > 1)."""
+    return int(np.sum(np.abs(np.asarray(multipliers)) > 1.0))
+
+
+def crossing_kind(multiplier: complex, angle_tol: float = 1e-3) -> str:
+    """The kind of bifurcation a multiplier on the unit circle signals (module docstring).
+
+    Parameters
+    ----------
+    multiplier : complex
+        μ with |μ| ≈ 1.
+    angle_tol : float
+        |arg μ| below it is +1 (fold), above π − angle_tol is −1 (period doubling) [rad].
+
+    Returns
+    -------
+    str
+        One of BIFURCATION_KINDS.
+    """
+    theta = abs(float(np.angle(multiplier)))
+    if theta <= angle_tol:
+        return "fold"
+    if theta >= np.pi - angle_tol:
+        return "period-doubling"
+    return "neimark-sacker"
+
+
+def _scaled_distance(problem: PeriodicContinuation, ya, yb) -> float:
+    return float(np.linalg.norm((yb - ya) / problem.scale))
+
+
+def _critical(mu_a: np.ndarray, mu_b: np.ndarray, mu_star: np.ndarray) -> complex:
+    """The multiplier of mu_star nearest the unit circle (Im ≥ 0 of a pair)."""
+    i = int(np.argmin(np.abs(np.abs(mu_star) - 1.0)))
+    m = complex(mu_star[i])
+    return m.conjugate() if m.imag < 0 else m
+
+
+def locate_bifurcations(branch: PeriodicBranch, problem: PeriodicContinuation, tol: float = 1e-6,
+                        angle_tol: float = 1e-3, max_bisections: int = 60) -> tuple:
+    """Every change of the unstable count along a branch, located and classified.
+
+    Parameters
+    ----------
+    branch : PeriodicBranch
+    problem : PeriodicContinuation
+        The branch's continuation problem (periodic_branch returns both).
+    tol : float
+        Bracket length in the scaled unknowns (> 0).
+    angle_tol : float
+        Of crossing_kind [rad].
+    max_bisections : int
+        Largest number of bisections per change.
+
+    Returns
+    -------
+    tuple of Bifurcation
+        In order along the branch. A change the bisection cannot locate (a re-solve fails)
+        raises, rather than returning an unlocated point.
+
+    Raises
+    ------
+    InputError
+        For tol ≤ 0.
+    ConvergenceError
+        When a bisection point cannot be re-solved.
+    """
+    if not tol > 0:
+        raise InputError("tol", tol, "must be > 0")
+    hb = problem.hb
+    k = branch.subharmonic
+    Y = np.concatenate([branch.coefficients.reshape(len(branch.coefficients), -1),
+                        (branch.excitation_frequency_rad_s / k)[:, None]], axis=1)
+    counts = [unstable_count(m) for m in branch.multipliers]
+    found = []
+    for i in range(len(Y) - 1):
+        if counts[i] == counts[i + 1]:
+            continue
+        ya, yb = Y[i], Y[i + 1]
+        mu_a, mu_b = branch.multipliers[i], branch.multipliers[i + 1]
+        lo, hi = 0.0, 1.0
+        y_lo, y_hi = ya, yb
+        length = _scaled_distance(problem, ya, yb)
+        for _ in range(max_bisections):
+            if (hi - lo) * length <= tol:
+                break
+            mid = 0.5 * (lo + hi)
+            y = problem.point_between(ya, yb, mid)
+            if y is None:
+                raise ConvergenceError("bifurcation bisection", mid, tol, i,
+                                       f"no branch point between Omega = {k * ya[-1]:g} and "
+                                       f"{k * yb[-1]:g} rad/s")
+            mu = floquet_multipliers(hb, y[:-1], y[-1])
+            if unstable_count(mu) == counts[i]:
+                lo, y_lo, mu_a = mid, y, mu
+            else:
+                hi, y_hi, mu_b = mid, y, mu
+        y_star = problem.point_between(ya, yb, 0.5 * (lo + hi))
+        if y_star is None:
+            y_star = y_lo
+        mu_star = floquet_multipliers(hb, y_star[:-1], y_star[-1])
+        mu_c = _critical(mu_a, mu_b, mu_star)
+        kind = crossing_kind(mu_c, angle_tol)
+        C = y_star[:-1].reshape(hb.basis.size, hb.n_dof)
+        xmax, xmin = series_extrema(hb.basis, C)
+        f2 = (abs(np.angle(mu_c)) / (2 * np.pi) * y_star[-1] / (2 * np.pi)
+              if kind == "neimark-sacker" else float("nan"))
+        found.append(Bifurcation(kind, float(k * y_star[-1]), k, (xmax - xmin) / 2, mu_c,
+                                 float(f2), C.copy(), float((hi - lo) * length), i))
+    return tuple(found)
+
+
+def _odd_indices(n_dof: int, harmonics: int) -> np.ndarray:
+    """Indices of the odd-order coefficients in the harmonic-major layout."""
+    rows = [r for r in range(1, 2 * harmonics + 1) if ((r + 1) // 2) % 2 == 1]
+    return np.array([r * n_dof + a for r in rows for a in range(n_dof)], dtype=int)
+
+
+def doubling_direction(bifurcation: Bifurcation, system, harmonics: int,
+                       samples_per_harmonic: int = 16):
+    """The period-2k HB at a period doubling: its residual, the embedded orbit and the null
+    direction p of the odd harmonics (module docstring).
+
+    Parameters
+    ----------
+    bifurcation : Bifurcation
+        A period doubling of a period-k branch with H harmonics.
+    system : MechanicalSystem
+    harmonics : int
+        H of the period-k branch (the period-2k problem has 2H).
+    samples_per_harmonic : int
+        AFT samples per harmonic (the same instants as the period-k AFT).
+
+    Returns
+    -------
+    hb2 : SubharmonicBalance
+        Order 2H, k' = 2k.
+    y_star : numpy.ndarray
+        [q*, ω_b/2]: the period-k orbit in the base Ω/(2k).
+    p : numpy.ndarray
+        Unit null vector of the odd block of dR/dq (odd coefficients only, zeros elsewhere).
+    sigma_min : float
+        Smallest singular value of the odd block over its largest (≈ 0 at the doubling).
+    """
+    if bifurcation.kind != "period-doubling":
+        raise InputError("bifurcation.kind", bifurcation.kind, "must be period-doubling")
+    n = system.n_dof
+    k2 = 2 * bifurcation.subharmonic
+    hb2 = subharmonic_balance(system, 2 * harmonics, k2, samples_per_harmonic)
+    q2 = resample_coefficients(bifurcation.coefficients.ravel(), n, 2 * harmonics, stride=2)
+    w2 = bifurcation.excitation_frequency_rad_s / k2
+    _, J, _, _ = hb2.residual(q2, w2)
+    odd = _odd_indices(n, 2 * harmonics)
+    _, s, Vt = np.linalg.svd(J[np.ix_(odd, odd)])
+    p = np.zeros(hb2.size)
+    p[odd] = Vt[-1]
+    i = int(np.argmax(np.abs(p)))
+    p *= np.sign(p[i])  # a sign convention independent of the SVD's
+    return hb2, np.append(q2, w2), p, float(s[-1] / s[0])
+
+
+def floquet_vector_at_start(hb, q: np.ndarray, omega_b: float, multiplier: complex) -> np.ndarray:
+    """The eigenvector of the monodromy matrix for the multiplier nearest ``multiplier``,
+    normalised, real part (for a real multiplier), sign fixed by its largest entry.
+
+    The monodromy is solvers.stability.monodromy_matrix (DOP853 in the physical state [x; v]:
+    the Magnus one works in a rescaled state, which changes eigenvectors, not eigenvalues).
+
+    Parameters
+    ----------
+    hb : SubharmonicBalance
+    q : numpy.ndarray
+        Coefficients [m].
+    omega_b : float
+        Base frequency [rad/s].
+    multiplier : complex
+        The target μ.
+
+    Returns
+    -------
+    numpy.ndarray
+        (2n,) [x; v] of the Floquet solution at t = 0 (unit norm in the state scaled by
+        [1, 1/ω_b]).
+    """
+    lam, V = np.linalg.eig(monodromy_matrix(hb, q, omega_b))
+    v = V[:, int(np.argmin(np.abs(lam - multiplier)))]
+    v = v * np.exp(-1j * np.angle(v[int(np.argmax(np.abs(v)))]))
+    v = v.real
+    n = hb.n_dof
+    v = v / np.linalg.norm(np.concatenate([v[:n], v[n:] / omega_b]))
+    return v * np.sign(v[int(np.argmax(np.abs(v)))])
+
+
+def period_doubled_branch(system, bifurcation: Bifurcation, harmonics: int,
+                          frequency_range_rad_s: tuple[float, float],
+                          amplitude_scale_m: float, offset: float = 0.05,
+                          samples_per_harmonic: int = 16, ds: float = 0.02,
+                          ds_max: float = 0.1, max_points: int = 2000, tol: float = 1e-10,
+                          merge_tol: float = 1e-6) -> PeriodicBranch:
+    """Switch onto the period-2k branch at a period doubling and continue it with its stability.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+    bifurcation : Bifurcation
+        A located period doubling of a period-k branch of order H.
+    harmonics : int
+        H of that branch.
+    frequency_range_rad_s : tuple of float
+        (Ω_lo, Ω_hi) [rad/s]: the period-2k branch stops at either.
+    amplitude_scale_m : float
+        Scale of the coefficients [m] (that of the period-k branch).
+    offset : float
+        ε, the first step off the period-k branch along p, in scaled units (> 0).
+    samples_per_harmonic, ds, ds_max, max_points, tol
+        AFT and continuation controls.
+    merge_tol : float
+        The branch stops when its odd harmonics fall below merge_tol of its dynamic part (it
+        has rejoined the period-k branch at another doubling).
+
+    Returns
+    -------
+    PeriodicBranch
+        Period-2k points (k' = 2k), from the first point off the period-k branch; its
+        multipliers are over the period 2T.
+
+    Raises
+    ------
+    InputError
+        For offset ≤ 0 or a bifurcation that is no period doubling.
+    ConvergenceError
+        When the first period-2k point cannot be solved.
+    """
+    if not offset > 0:
+        raise InputError("offset", offset, "must be > 0")
+    hb2, y_star, p, _ = doubling_direction(bifurcation, system, harmonics, samples_per_harmonic)
+    k2 = 2 * bifurcation.subharmonic
+    lo, hi = sorted(float(v) / k2 for v in frequency_range_rad_s)
+    problem = PeriodicContinuation(hb2, amplitude_scale_m, hi - lo,
+                                   ArclengthOptions(ds=ds, ds_max=ds_max, max_points=max_points,
+                                                    tol=tol))
+    n = system.n_dof
+    odd = _odd_indices(n, 2 * harmonics)
+    z_star = y_star / problem.scale
+    c = np.append(p, 0.0)
+    z0 = z_star + offset * c
+    ok, z1, _, _ = problem.engine.correct(z0, c, constraint=(c, z0))
+    if not ok:
+        raise ConvergenceError("period-doubling branch switch", offset, tol, 0,
+                               f"no period-{k2} point at offset {offset:g} from Omega = "
+                               f"{bifurcation.excitation_frequency_rad_s:g} rad/s")
+    y1 = z1 * problem.scale
+
+    def merged(y, t):
+        q = y[:-1]
+        if np.linalg.norm(q[odd]) <= merge_tol * np.linalg.norm(q[n:]):
+            return f"rejoined the period-{bifurcation.subharmonic} branch"
+        return None
+
+    br = problem.engine.run(y1, c, bounds={hb2.size: (lo, hi)}, on_point=merged)
+    return branch_from_points(hb2, br.y, br.message)

@@ -1,0 +1,128 @@
+"""How stability is lost: a period doubling of a piecewise-linear oscillator, located by HB with
+Floquet multipliers, and its period-2 branch, against the exact piecewise solution and against
+time integration through the contact.
+
+System (tests/support/piecewise_linear.py): x'' + 0.05 x' + x + 20 (x − 0.1)₊ = 1.5 sin Ωt. The
+period-1 branch loses stability by period doubling at Ω ≈ 2.328 rad/s (orbit well inside the
+contact, amplitude ≈ 0.47) and the period-2 branch born there is stable at Ω ≈ 2.7 and 2.9.
+"""
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+
+from thrustdyn.errors import InputError
+from thrustdyn.solvers.bifurcations import (
+    crossing_kind, doubling_direction, floquet_vector_at_start, locate_bifurcations,
+    period_doubled_branch,
+)
+from thrustdyn.solvers.event_integration import integrate_with_events
+from thrustdyn.solvers.fourier import FourierBasis
+from thrustdyn.solvers.periodic_branch import periodic_branch
+from thrustdyn.solvers.steady_state import classify_poincare_set
+
+from support.piecewise_linear import UnilateralSpring1DOF
+
+H = 16
+
+
+@pytest.fixture(scope="module")
+def doubling():
+    s = UnilateralSpring1DOF(k_contact=20.0, gap=0.1, P=1.5, c=0.05)
+    br, problem = periodic_branch(s, (3.0, 2.0), harmonics=H, amplitude_scale_m=0.5)
+    bifs = locate_bifurcations(br, problem, tol=1e-7)
+    return s, br, problem, bifs
+
+
+def exact_period_map_multiplier(s, W, guess):
+    """The most negative eigenvalue of the exact period-1 map's Jacobian (central differences)."""
+    z = s.periodic_orbit(W, 1, guess)
+    h = 1e-6
+    J = np.empty((2, 2))
+    for j in range(2):
+        d = np.zeros(2)
+        d[j] = h
+        J[:, j] = (np.array(s.flow(*(z + d), 0.0, 2 * np.pi / W, W))
+                   - np.array(s.flow(*(z - d), 0.0, 2 * np.pi / W, W))) / (2 * h)
+    return np.min(np.linalg.eigvals(J).real), z
+
+
+def start_state(C, W, k):
+    Hc = (C.shape[0] - 1) // 2
+    b = FourierBasis(Hc, 4 * Hc + 2)
+    E0 = b.matrix(np.array([0.0]))
+    return float((E0 @ C)[0, 0]), float(W / k * (E0 @ (b.D @ C))[0, 0])
+
+
+def test_period_doubling_located_where_the_exact_multiplier_is_minus_one(doubling):
+    s, br, problem, bifs = doubling
+    assert [b.kind for b in bifs] == ["period-doubling"]
+    pd = bifs[0]
+    assert abs(pd.multiplier + 1) < 1e-4 and pd.bracket <= 1e-7
+    assert pd.amplitude_m[0] > 4 * s.g  # a doubling deep in the contact, not a grazing
+    # the exact period map: its multiplier passes −1 at the same Ω
+    guess = start_state(pd.coefficients, pd.excitation_frequency_rad_s, 1)
+    W_exact = brentq(lambda W: exact_period_map_multiplier(s, W, guess)[0] + 1.0,
+                     pd.excitation_frequency_rad_s - 0.01, pd.excitation_frequency_rad_s + 0.01,
+                     xtol=1e-7)
+    assert pd.excitation_frequency_rad_s == pytest.approx(W_exact, abs=3e-4)  # 2.5e-4 at H = 16
+    # stable below (Ω decreasing from 3 to 2 along the branch: unstable first), unstable above
+    W = br.excitation_frequency_rad_s
+    assert np.all(br.stable[W < pd.excitation_frequency_rad_s - 1e-3])
+    assert not np.any(br.stable[(W > pd.excitation_frequency_rad_s + 1e-3) & (W < 2.9)])
+
+
+def test_switch_direction_is_the_critical_floquet_vector(doubling):
+    s, br, problem, bifs = doubling
+    pd = bifs[0]
+    hb2, y_star, p, sigma = doubling_direction(pd, s, H)
+    assert sigma < 1e-4
+    x0, v0 = start_state(p.reshape(-1, 1), y_star[-1], 1)  # p in the base Ω/2
+    v = floquet_vector_at_start(problem.hb, pd.coefficients.ravel(), pd.base_frequency_rad_s, -1.0)
+    a = np.array([x0, v0 / pd.base_frequency_rad_s])
+    b = np.array([v[0], v[1] / pd.base_frequency_rad_s])
+    assert abs(a @ b) / (np.linalg.norm(a) * np.linalg.norm(b)) > 0.999
+
+
+@pytest.fixture(scope="module")
+def period_two(doubling):
+    s, br, problem, bifs = doubling
+    return period_doubled_branch(s, bifs[0], H, (2.0, 2.95), 0.5)
+
+
+@pytest.mark.parametrize("W_target", [2.7, 2.9])
+def test_period_two_branch_against_exact_piecewise_orbit_and_time_integration(
+        doubling, period_two, W_target):
+    s = doubling[0]
+    br2 = period_two
+    assert br2.subharmonic == 2
+    i = int(np.argmin(np.abs(br2.excitation_frequency_rad_s - W_target)))
+    W, C = br2.excitation_frequency_rad_s[i], br2.coefficients[i]
+    assert abs(W - W_target) < 0.05 and br2.stable[i]
+    b2 = FourierBasis(2 * H, 16 * 2 * H)
+    assert np.linalg.norm(C[1:3]) > 0.05  # a real line at Ω/2
+    x0, v0 = start_state(C, W, 2)
+    z = s.periodic_orbit(W, 2, [x0, v0])
+    t = np.linspace(0.0, 4 * np.pi / W, 301)
+    np.testing.assert_allclose((b2.matrix(W / 2 * t) @ C)[:, 0], s.evaluate(z, W, 2, t),
+                               atol=1e-4)
+    # long time integration from near the orbit settles on period 2, on the same orbit
+    T = 2 * np.pi / W
+    r = integrate_with_events(s, (0.0, 200 * T), [x0 + 1e-3], [v0], s.band_edges, W,
+                              t_eval_s=np.arange(150, 200) * T)
+    section = np.c_[r.x_m[0], r.v_m_s[0]]
+    state = classify_poincare_set(section, 6, tol=1e-5)
+    assert (state.kind, state.period) == ("periodic", 2)
+    assert np.min(np.linalg.norm(section[-2:] - z, axis=1)) < 1e-4
+
+
+def test_crossing_kinds():
+    assert crossing_kind(1.0 + 0j) == "fold"
+    assert crossing_kind(-1.0 + 1e-6j) == "period-doubling"
+    assert crossing_kind(np.exp(0.7j)) == "neimark-sacker"
+
+
+def test_bad_location_tolerance_is_an_input_error(doubling):
+    s, br, problem, _ = doubling
+    with pytest.raises(InputError):
+        locate_bifurcations(br, problem, tol=0.0)
