@@ -108,3 +108,34 @@ class UnilateralSpring1DOF:
                     out[i] = (expm(self._B(contact, Omega) * (ti - ta)) @ Ya)[0]
                     break
         return out
+
+
+class MassBetweenWalls:
+    """m x'' + c x' + k (x − g)₊ + k (x + g)₋ = P sin Ωt: a mass in a clearance ±g between two
+    linear walls of stiffness k (a MechanicalSystem; no films)."""
+
+    n_dof = 1
+
+    def __init__(self, m=1.0, k=1.0, gap=0.5, c=0.0, P=0.0):
+        self.m, self.k, self.g, self.c = m, k, gap, c
+        self.mass_matrix = np.array([[m]])
+        self.static_force = np.zeros(1)
+        self.excitation = np.array([P])
+
+    def internal_force(self, x, v):
+        upper, lower = x > self.g, x < -self.g
+        f = self.k * (np.where(upper, x - self.g, 0.0) + np.where(lower, x + self.g, 0.0))
+        kx = (self.k * (upper | lower))[None].astype(float)
+        return f + self.c * v, kx, np.full((1, 1, x.shape[1]), self.c)
+
+    def gaps(self, x):
+        return np.zeros((0, x.shape[1]))
+
+    def band_edges(self, x):
+        """x − g (upper wall) and −g − x (lower wall), shape (2, N)."""
+        return np.concatenate([x - self.g, -self.g - x], axis=0)
+
+    def exact_period(self, amplitude):
+        """T = (2π/ω_w)·[1 + (2/π)·g/(A − g)], ω_w = √(k/m) (physics guide §8)."""
+        w = np.sqrt(self.k / self.m)
+        return 2 * np.pi / w * (1 + 2 / np.pi * self.g / (amplitude - self.g))
