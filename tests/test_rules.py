@@ -371,6 +371,8 @@ NOT_MODES = {
     "solvers/stability.py": "Floquet multipliers (eigenvalues of monodromy matrices) and "
                             "Hill's exponents of a periodic solution, and the one "
                             "diagonalisation of the condensed monodromy's linear part",
+    "solvers/periodic_branch.py": "Floquet multipliers and vectors of period-k orbits "
+                                  "(eigenvalues of monodromy matrices, issue 21)",
     "models/pad_stability/operating_point.py": "tilt_stable: the signs of the eigenvalues of "
                                                "a pad's 2×2 tilt stiffness (static stability)",
 }

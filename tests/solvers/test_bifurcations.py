@@ -58,7 +58,7 @@ def test_period_doubling_located_where_the_exact_multiplier_is_minus_one(doublin
     s, br, problem, bifs = doubling
     assert [b.kind for b in bifs] == ["period-doubling"]
     pd = bifs[0]
-    assert abs(pd.multiplier + 1) < 1e-4 and pd.bracket <= 1e-7
+    assert abs(pd.multiplier + 1) < 1e-4 and pd.bracket <= 1e-7 and pd.smooth
     assert pd.amplitude_m[0] > 4 * s.g  # a doubling deep in the contact, not a grazing
     # the exact period map: its multiplier passes −1 at the same Ω
     guess = start_state(pd.coefficients, pd.excitation_frequency_rad_s, 1)

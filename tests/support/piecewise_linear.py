@@ -139,3 +139,41 @@ class MassBetweenWalls:
         """T = (2π/ω_w)·[1 + (2/π)·g/(A − g)], ω_w = √(k/m) (physics guide §8)."""
         w = np.sqrt(self.k / self.m)
         return 2 * np.pi / w * (1 + 2 / np.pi * self.g / (amplitude - self.g))
+
+
+class TwoMassUnilateral:
+    """Two masses on a chain, a contact spring that only pushes on mass 1 past a gap:
+
+    m1 x1'' + c1 x1' + c2 (x1' − x2') + k1 x1 + k2 (x1 − x2) + k_c (x1 − g)₊ = P sin Ωt,
+    m2 x2'' + c2 (x2' − x1') + k2 (x2 − x1) = 0   (a MechanicalSystem; no films).
+    """
+
+    n_dof = 2
+
+    def __init__(self, m=(1.0, 0.5), k=(1.0, 1.0), c=(0.02, 0.02), k_contact=10.0, gap=0.1,
+                 P=0.1):
+        self.m, self.k, self.c, self.kc, self.g = m, k, c, k_contact, gap
+        self.mass_matrix = np.diag(m).astype(float)
+        self.static_force = np.zeros(2)
+        self.excitation = np.array([P, 0.0])
+        k1, k2 = k
+        c1, c2 = c
+        self.K = np.array([[k1 + k2, -k2], [-k2, k2]])
+        self.C = np.array([[c1 + c2, -c2], [-c2, c2]])
+
+    def internal_force(self, x, v):
+        pen = x[0] - self.g
+        on = pen > 0
+        f = self.K @ x + self.C @ v
+        f[0] += self.kc * np.where(on, pen, 0.0)
+        N = x.shape[1]
+        kx = np.repeat(self.K[:, :, None], N, axis=2)
+        kx[0, 0] += self.kc * on
+        return f, kx, np.repeat(self.C[:, :, None], N, axis=2)
+
+    def gaps(self, x):
+        return np.zeros((0, x.shape[1]))
+
+    def band_edges(self, x):
+        """x1 − g, shape (1, N)."""
+        return np.atleast_2d(x[0] - self.g)

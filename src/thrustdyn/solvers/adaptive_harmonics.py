@@ -42,7 +42,18 @@ from thrustdyn.solvers.system import MechanicalSystem, excitation_cos
 
 
 def check_subharmonic(k) -> int:
-    """The sub-harmonic order k as an int, or an InputError (k must be an integer ≥ 1)."""
+    """The sub-harmonic order k as an int, or an InputError (k must be an integer ≥ 1).
+
+    Parameters
+    ----------
+    k : int
+        Sub-harmonic order (period-k response).
+
+    Returns
+    -------
+    int
+        k.
+    """
     if int(k) != k or k < 1:
         raise InputError("subharmonic", k, "must be an integer >= 1 (period-k response)")
     return int(k)
@@ -239,7 +250,20 @@ def newton_damped(hb: HarmonicBalance, q0: np.ndarray, omega: float, tol: float 
 
 
 def aft_samples(harmonics: int, samples_per_harmonic: int) -> int:
-    """AFT samples N = samples_per_harmonic·H (at least 2(2H+1), the exactness bound)."""
+    """AFT samples N = samples_per_harmonic·H (at least 2(2H+1), the exactness bound).
+
+    Parameters
+    ----------
+    harmonics : int
+        H.
+    samples_per_harmonic : int
+        N/H.
+
+    Returns
+    -------
+    int
+        N.
+    """
     return max(int(samples_per_harmonic) * int(harmonics), 2 * (2 * int(harmonics) + 1))
 
 

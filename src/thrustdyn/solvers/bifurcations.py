@@ -37,8 +37,9 @@ from thrustdyn.solvers.arclength import ArclengthOptions
 from thrustdyn.solvers.fourier import series_extrema
 from thrustdyn.solvers.periodic_branch import (
     PeriodicBranch, PeriodicContinuation, branch_from_points, floquet_multipliers,
+    floquet_vector_at_start,  # noqa: F401  (re-exported: the critical Floquet vector)
 )
-from thrustdyn.solvers.stability import monodromy_matrix
+from thrustdyn.units import rad_s_to_hz
 
 BIFURCATION_KINDS = ("fold", "period-doubling", "neimark-sacker")
 
@@ -67,6 +68,10 @@ class Bifurcation:
         Length of the final bracket in the scaled unknowns (≤ the stated tol when located).
     segment : int
         i: between points i and i+1 of the branch.
+    smooth : bool
+        True when the critical multiplier is on the unit circle within ``circle_tol`` at the
+        located point; False when it jumps across it inside the final bracket (a grazing of
+        the contact, where the multipliers of a piecewise law change as a square root).
     """
 
     kind: str
@@ -78,6 +83,7 @@ class Bifurcation:
     coefficients: np.ndarray = field(repr=False)
     bracket: float
     segment: int
+    smooth: bool = True
 
     @property
     def base_frequency_rad_s(self) -> float:
@@ -86,7 +92,17 @@ class Bifurcation:
 
 
 def unstable_count(multipliers: np.ndarray) -> int:
-    """Number of multipliers outside the unit circle (|μ| > 1)."""
+    """Number of multipliers outside the unit circle (|μ| > 1).
+
+    Parameters
+    ----------
+    multipliers : numpy.ndarray
+        Floquet multipliers [-].
+
+    Returns
+    -------
+    int
+    """
     return int(np.sum(np.abs(np.asarray(multipliers)) > 1.0))
 
 
@@ -125,7 +141,8 @@ def _critical(mu_a: np.ndarray, mu_b: np.ndarray, mu_star: np.ndarray) -> comple
 
 
 def locate_bifurcations(branch: PeriodicBranch, problem: PeriodicContinuation, tol: float = 1e-6,
-                        angle_tol: float = 1e-3, max_bisections: int = 60) -> tuple:
+                        angle_tol: float = 1e-3, max_bisections: int = 60,
+                        circle_tol: float = 1e-3) -> tuple:
     """Every change of the unstable count along a branch, located and classified.
 
     Parameters
@@ -139,6 +156,8 @@ def locate_bifurcations(branch: PeriodicBranch, problem: PeriodicContinuation, t
         Of crossing_kind [rad].
     max_bisections : int
         Largest number of bisections per change.
+    circle_tol : float
+        ||μ| − 1| of a smooth crossing at the located point.
 
     Returns
     -------
@@ -191,10 +210,12 @@ def locate_bifurcations(branch: PeriodicBranch, problem: PeriodicContinuation, t
         kind = crossing_kind(mu_c, angle_tol)
         C = y_star[:-1].reshape(hb.basis.size, hb.n_dof)
         xmax, xmin = series_extrema(hb.basis, C)
-        f2 = (abs(np.angle(mu_c)) / (2 * np.pi) * y_star[-1] / (2 * np.pi)
+        period_s = 2 * np.pi / y_star[-1]
+        f2 = (float(rad_s_to_hz(abs(np.angle(mu_c)) / period_s))  # θ per period, rad/s
               if kind == "neimark-sacker" else float("nan"))
         found.append(Bifurcation(kind, float(k * y_star[-1]), k, (xmax - xmin) / 2, mu_c,
-                                 float(f2), C.copy(), float((hi - lo) * length), i))
+                                 float(f2), C.copy(), float((hi - lo) * length), i,
+                                 bool(abs(abs(mu_c) - 1.0) <= circle_tol)))
     return tuple(found)
 
 
@@ -245,38 +266,6 @@ def doubling_direction(bifurcation: Bifurcation, system, harmonics: int,
     i = int(np.argmax(np.abs(p)))
     p *= np.sign(p[i])  # a sign convention independent of the SVD's
     return hb2, np.append(q2, w2), p, float(s[-1] / s[0])
-
-
-def floquet_vector_at_start(hb, q: np.ndarray, omega_b: float, multiplier: complex) -> np.ndarray:
-    """The eigenvector of the monodromy matrix for the multiplier nearest ``multiplier``,
-    normalised, real part (for a real multiplier), sign fixed by its largest entry.
-
-    The monodromy is solvers.stability.monodromy_matrix (DOP853 in the physical state [x; v]:
-    the Magnus one works in a rescaled state, which changes eigenvectors, not eigenvalues).
-
-    Parameters
-    ----------
-    hb : SubharmonicBalance
-    q : numpy.ndarray
-        Coefficients [m].
-    omega_b : float
-        Base frequency [rad/s].
-    multiplier : complex
-        The target μ.
-
-    Returns
-    -------
-    numpy.ndarray
-        (2n,) [x; v] of the Floquet solution at t = 0 (unit norm in the state scaled by
-        [1, 1/ω_b]).
-    """
-    lam, V = np.linalg.eig(monodromy_matrix(hb, q, omega_b))
-    v = V[:, int(np.argmin(np.abs(lam - multiplier)))]
-    v = v * np.exp(-1j * np.angle(v[int(np.argmax(np.abs(v)))]))
-    v = v.real
-    n = hb.n_dof
-    v = v / np.linalg.norm(np.concatenate([v[:n], v[n:] / omega_b]))
-    return v * np.sign(v[int(np.argmax(np.abs(v)))])
 
 
 def period_doubled_branch(system, bifurcation: Bifurcation, harmonics: int,

@@ -23,7 +23,7 @@ from thrustdyn.solvers.adaptive_harmonics import (
 )
 from thrustdyn.solvers.arclength import Arclength, ArclengthOptions
 from thrustdyn.solvers.fourier import series_extrema
-from thrustdyn.solvers.stability import monodromy_matrices_magnus
+from thrustdyn.solvers.stability import monodromy_matrices_magnus, monodromy_matrix
 from thrustdyn.solvers.system import MechanicalSystem
 
 
@@ -64,7 +64,18 @@ class PeriodicBranch:
 
 def sorted_multipliers(multipliers: np.ndarray) -> np.ndarray:
     """Multipliers by decreasing modulus, ties by decreasing real part then imaginary part
-    rounded (a stable order independent of round-off within a conjugate pair)."""
+    rounded (a stable order independent of round-off within a conjugate pair).
+
+    Parameters
+    ----------
+    multipliers : numpy.ndarray
+        (2n,) complex multipliers [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        The same, sorted.
+    """
     mu = np.asarray(multipliers)
     key = np.lexsort((-np.round(mu.imag, 12), -np.round(mu.real, 12), -np.round(np.abs(mu), 12)))
     return mu[key]
@@ -79,12 +90,35 @@ def monodromy_steps(harmonics: int) -> int:
     (stiffness ratio 21, H = 16) the period doubling moves by 1e-3 rad/s from 32(2H+1) steps to
     this and by 5e-5 rad/s more with 512(2H+1); it is then 2e-4 rad/s from the exact one, the
     truncation in H (4e-5 rad/s at H = 32 with 512(2H+1) steps).
+
+    Parameters
+    ----------
+    harmonics : int
+        H of the base.
+
+    Returns
+    -------
+    int
+        Steps per period.
     """
     return max(256, 128 * (2 * int(harmonics) + 1))
 
 
 def monodromy(hb: SubharmonicBalance, points: np.ndarray) -> np.ndarray:
-    """Monodromy matrices of points y = [q, ω_b] (p, m+1) by the Magnus method, (p, 2n, 2n)."""
+    """Monodromy matrices of points y = [q, ω_b] by the Magnus method (monodromy_steps).
+
+    Parameters
+    ----------
+    hb : SubharmonicBalance
+    points : numpy.ndarray
+        (p, m+1) or (m+1,) points: coefficients [m] then ω_b [rad/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        (p, 2n, 2n) Φ(T) in the Magnus integrator's balanced state (same eigenvalues as the
+        physical one, not the same eigenvectors).
+    """
     return monodromy_matrices_magnus(hb, np.atleast_2d(points), monodromy_steps(hb.basis.harmonics))
 
 
@@ -105,6 +139,38 @@ def floquet_multipliers(hb: SubharmonicBalance, q: np.ndarray, omega_b: float) -
         (2n,) complex multipliers [-].
     """
     return sorted_multipliers(np.linalg.eigvals(monodromy(hb, np.append(q, omega_b))[0]))
+
+
+def floquet_vector_at_start(hb, q: np.ndarray, omega_b: float, multiplier: complex) -> np.ndarray:
+    """The eigenvector of the monodromy matrix for the multiplier nearest ``multiplier``,
+    normalised, real part (for a real multiplier), sign fixed by its largest entry.
+
+    The monodromy is solvers.stability.monodromy_matrix (DOP853 in the physical state [x; v]:
+    the Magnus one works in a rescaled state, which changes eigenvectors, not eigenvalues).
+
+    Parameters
+    ----------
+    hb : SubharmonicBalance
+    q : numpy.ndarray
+        Coefficients [m].
+    omega_b : float
+        Base frequency [rad/s].
+    multiplier : complex
+        The target μ.
+
+    Returns
+    -------
+    numpy.ndarray
+        (2n,) [x; v] of the Floquet solution at t = 0 (unit norm in the state scaled by
+        [1, 1/ω_b]).
+    """
+    lam, V = np.linalg.eig(monodromy_matrix(hb, q, omega_b))
+    v = V[:, int(np.argmin(np.abs(lam - multiplier)))]
+    v = v * np.exp(-1j * np.angle(v[int(np.argmax(np.abs(v)))]))
+    v = v.real
+    n = hb.n_dof
+    v = v / np.linalg.norm(np.concatenate([v[:n], v[n:] / omega_b]))
+    return v * np.sign(v[int(np.argmax(np.abs(v)))])
 
 
 class PeriodicContinuation:
@@ -148,7 +214,20 @@ class PeriodicContinuation:
 
 
 def branch_from_points(hb: SubharmonicBalance, ys: list, message: str = "") -> PeriodicBranch:
-    """The PeriodicBranch of converged points y = [q, ω_b] (multipliers computed here)."""
+    """The PeriodicBranch of converged points y = [q, ω_b] (multipliers computed here).
+
+    Parameters
+    ----------
+    hb : SubharmonicBalance
+    ys : list of numpy.ndarray
+        Points [q, ω_b] ([m], [rad/s]).
+    message : str
+        Why the continuation stopped.
+
+    Returns
+    -------
+    PeriodicBranch
+    """
     n, K = hb.n_dof, hb.basis.size
     Y = np.array(ys)
     C = Y[:, :-1].reshape(-1, K, n)
