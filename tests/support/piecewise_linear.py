@@ -11,6 +11,8 @@ import numpy as np
 from scipy.linalg import expm
 from scipy.optimize import brentq, fsolve
 
+from thrustdyn.solvers.regularisation import regularised_ramp
+
 
 class UnilateralSpring1DOF:
     """m x'' + c x' + k x + k_c (x − g)₊ = P sin Ωt (a MechanicalSystem; no films)."""
@@ -151,8 +153,9 @@ class TwoMassUnilateral:
     n_dof = 2
 
     def __init__(self, m=(1.0, 0.5), k=(1.0, 1.0), c=(0.02, 0.02), k_contact=10.0, gap=0.1,
-                 P=0.1):
+                 P=0.1, contact_width=None):
         self.m, self.k, self.c, self.kc, self.g = m, k, c, k_contact, gap
+        self.width = contact_width  # None: the hard kink; else the regularised ramp
         self.mass_matrix = np.diag(m).astype(float)
         self.static_force = np.zeros(2)
         self.excitation = np.array([P, 0.0])
@@ -163,12 +166,15 @@ class TwoMassUnilateral:
 
     def internal_force(self, x, v):
         pen = x[0] - self.g
-        on = pen > 0
+        if self.width is None:
+            ramp, slope = np.where(pen > 0, pen, 0.0), (pen > 0).astype(float)
+        else:
+            ramp, slope = regularised_ramp(pen, self.width)
         f = self.K @ x + self.C @ v
-        f[0] += self.kc * np.where(on, pen, 0.0)
+        f[0] += self.kc * ramp
         N = x.shape[1]
         kx = np.repeat(self.K[:, :, None], N, axis=2)
-        kx[0, 0] += self.kc * on
+        kx[0, 0] += self.kc * slope
         return f, kx, np.repeat(self.C[:, :, None], N, axis=2)
 
     def gaps(self, x):
