@@ -26,7 +26,7 @@ def contact_orbit():
 
 def test_error_against_exact_piecewise_orbit_falls_with_H(contact_orbit):
     s, sol, t, x_exact = contact_orbit
-    assert sol.solution.amplitude[0] > s.g  # the orbit does enter the contact
+    assert np.max(x_exact) > s.g  # the orbit does enter the contact
     errors = {}
     for H in (3, 8, 20, 45):
         hb = subharmonic_balance(s, H)
