@@ -46,7 +46,7 @@ def test_adaptive_order_meets_its_tail_tolerance(contact_orbit):
     assert np.max(np.abs(sol.evaluate(t)[0] - x_exact)) < 1e-4
     loose = solve_hb_adaptive(s, 1.0, tail_tol=1e-4)
     assert loose.solution.harmonics < sol.solution.harmonics
-    assert tail_energy_ratio(loose.solution.coefficients) <= 1e-4
+    assert tail_energy_ratio(loose.solution.q.reshape(-1, 1)) <= 1e-4
 
 
 def test_aft_jacobian_is_exact_on_each_piece(contact_orbit):
@@ -66,7 +66,7 @@ def test_subharmonic_base_puts_the_excitation_on_harmonic_k():
     s = UnilateralSpring1DOF(k_contact=0.0)  # linear: the period-2 series is the period-1 one
     sol1 = solve_hb_adaptive(s, 1.3, harmonics_min=3, harmonics_max=3)
     sol2 = solve_hb_adaptive(s, 1.3, subharmonic=2, harmonics_min=6, harmonics_max=6)
-    C1, C2 = sol1.solution.coefficients, sol2.solution.coefficients
+    C1, C2 = sol1.solution.q.reshape(-1, 1), sol2.solution.q.reshape(-1, 1)
     np.testing.assert_allclose(C2[3:5], C1[1:3], rtol=1e-10)
     np.testing.assert_allclose(C2[1:3], 0.0, atol=1e-12)
     assert sol2.period_s == pytest.approx(2 * 2 * np.pi / 1.3)
