@@ -16,11 +16,13 @@ import hashlib
 import json
 import os
 from pathlib import Path
-
-import numpy as np
-import xarray as xr
+from typing import TYPE_CHECKING
 
 from thrustdyn.errors import ThrustdynError
+
+if TYPE_CHECKING:  # numpy and xarray are imported where used: `thrustdyn --help` stays light
+    import numpy as np
+    import xarray as xr
 
 CHECKSUM_ATTR = "data_sha256"
 """Attribute holding the SHA-256 of a file's variables (written by save_dataset)."""
@@ -87,6 +89,8 @@ def file_sha256(path: str | Path) -> str:
 
 
 def _canonical_values(values: np.ndarray) -> bytes:
+    import numpy as np
+
     values = np.asarray(values)
     if values.dtype.kind in "biuf":
         return np.ascontiguousarray(values.astype("<f8")).tobytes()
@@ -119,6 +123,8 @@ def data_checksum(ds: xr.Dataset) -> str:
 
 
 def _encode_attr(value):
+    import numpy as np
+
     if isinstance(value, (bool, np.bool_)):
         return int(value)
     if value is None:
@@ -165,6 +171,8 @@ def save_dataset(ds: xr.Dataset, path: str | Path, *, input_key: str | None = No
     Path
         The path written.
     """
+    import numpy as np
+
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     ds = ds.copy()
@@ -200,6 +208,8 @@ def load_dataset(path: str | Path) -> xr.Dataset:
         JSON-encoded attributes (dicts, lists of strings) decoded; boolean attributes stay
         int and None attributes the string "none".
     """
+    import xarray as xr
+
     with xr.open_dataset(Path(path), engine="scipy") as ds:
         ds = ds.load()
     for name in list(ds.variables):

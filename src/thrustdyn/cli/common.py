@@ -16,7 +16,6 @@ from typing import Any
 import typer
 
 from thrustdyn.errors import InputError, StoreWarning, ThrustdynError
-from thrustdyn.io.jsonable import to_jsonable
 from thrustdyn.netcdf import warnings_attrs  # noqa: F401  (the commands' NetCDF attributes)
 
 JSON_OPTION = typer.Option(False, "--json", help="Print the result as JSON on stdout.")
@@ -131,6 +130,8 @@ def emit_json(obj: Any) -> None:
     obj : Any
         Converted with :func:`thrustdyn.io.jsonable.to_jsonable` first.
     """
+    from thrustdyn.io.jsonable import to_jsonable
+
     typer.echo(json.dumps(to_jsonable(obj), indent=2))
 
 

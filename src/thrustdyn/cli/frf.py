@@ -10,7 +10,6 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Optional
 
-import numpy as np
 import typer
 
 from thrustdyn.cli.common import (
@@ -106,6 +105,8 @@ def response_summary(r, dof: int = 0) -> dict:
         the bi-stable intervals [Hz], whether all points are stable or folds, and the largest
         share of the highest harmonic [-].
     """
+    import numpy as np
+
     return {
         "success": r.success,
         "message": r.message,

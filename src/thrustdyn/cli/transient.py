@@ -11,7 +11,6 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Optional
 
-import numpy as np
 import typer
 from typer.core import TyperCommand
 
@@ -137,6 +136,8 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
     InputError
         For a frequency or duration not > 0, or more than 2 000 000 output samples.
     """
+    import numpy as np
+
     from thrustdyn.errors import InputError
     from thrustdyn.case import case_with_flow, load_case
     from thrustdyn.solvers.linear import linear_modes_at

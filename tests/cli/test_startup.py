@@ -1,0 +1,62 @@
+"""Start-up of the command line stays light: ``import thrustdyn.cli.main``, ``thrustdyn --help``
+and ``thrustdyn <command> --help`` load typer and the CLI modules, not the numerical stack
+(issue 25: a cached command within 0.4 s of CPU, ``--help`` within 0.25 s). Each check runs in a
+fresh interpreter, so a heavy module-level import anywhere on the start-up path fails it."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+SRC = Path(__file__).resolve().parents[2] / "src"
+HEAVY = ("numpy", "scipy", "xarray", "pandas", "matplotlib", "dask")
+"""Top-level packages that must not be imported when the command line starts."""
+
+_PROBE = """
+import json, sys
+from thrustdyn.cli.main import app
+argv = json.loads(sys.argv[1])
+if argv:
+    try:
+        app(argv)
+    except SystemExit:
+        pass
+heavy = json.loads(sys.argv[2])
+print(json.dumps(sorted({m.split('.')[0] for m in sys.modules} & set(heavy))), file=sys.stderr)
+"""
+
+
+def heavy_modules_loaded(argv: list[str]) -> list[str]:
+    """The heavy packages a fresh interpreter holds after importing the CLI and running argv."""
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
+        [str(SRC), *filter(None, [os.environ.get("PYTHONPATH")])]))
+    done = subprocess.run([sys.executable, "-c", _PROBE, json.dumps(argv), json.dumps(HEAVY)],
+                          capture_output=True, text=True, env=env, check=True)
+    return json.loads(done.stderr.strip().splitlines()[-1])
+
+
+def test_the_probe_sees_a_heavy_import():
+    # the probe can fail: `transient --help` lists the integrator registry, so it imports the
+    # solvers (and numpy) on purpose
+    assert "numpy" in heavy_modules_loaded(["transient", "--help"])
+
+
+def test_importing_the_cli_loads_no_heavy_module():
+    assert heavy_modules_loaded([]) == []
+
+
+def test_help_loads_no_heavy_module():
+    assert heavy_modules_loaded(["--help"]) == []
+
+
+@pytest.mark.parametrize("command", [
+    "run", "pad", "pad-stability", "curves", "frf", "modes", "campbell", "waterfall", "report",
+    "study", "coupled",
+])
+def test_command_help_loads_no_heavy_module(command):
+    assert heavy_modules_loaded([command, "--help"]) == []
