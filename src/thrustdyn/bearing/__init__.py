@@ -23,23 +23,52 @@ the pivot hook receives. The pad layer's linearisation (thrustdyn.pad.perturbati
 pad coefficients the side curves, the reduced coefficients and the collar tilt build on.
 """
 
-from thrustdyn.bearing.cache import ResultCache, cache_key, default_cache_dir
-from thrustdyn.bearing.collar_law import CollarFilmLaw, CollarLaw
-from thrustdyn.bearing.checks import bearing_films_checks, curves_design_checks, side_solutions_checks
-from thrustdyn.bearing.compute import compute_curves, compute_curves_many
-from thrustdyn.bearing.condensation import (
-    free_tilt_limit,
-    frozen_tilt_limit,
-    reduced_coefficients_from_pad,
-    reduced_impedance,
-)
-from thrustdyn.bearing.curves import BearingCurves, SideTable
-from thrustdyn.bearing.definition import DoubleSidedBearing
-from thrustdyn.bearing.equilibrium import EquilibriumPoint, equilibrium_position, zero_load_equilibrium
-from thrustdyn.bearing.force_law import AxialForceLaw
-from thrustdyn.bearing.positions import position_grid
-from thrustdyn.bearing.reduced import reduced_coefficients
-from thrustdyn.bearing.tilting import TiltingStiffness, collar_tilting_stiffness
+import importlib
+
+# name -> submodule defining it, imported on first use (PEP 562): importing the package
+# stays light, so the command line starts fast (tests/cli/test_startup.py).
+_EXPORTS = {
+    "ResultCache": "cache",
+    "cache_key": "cache",
+    "default_cache_dir": "cache",
+    "CollarFilmLaw": "collar_law",
+    "CollarLaw": "collar_law",
+    "bearing_films_checks": "checks",
+    "curves_design_checks": "checks",
+    "side_solutions_checks": "checks",
+    "compute_curves": "compute",
+    "compute_curves_many": "compute",
+    "free_tilt_limit": "condensation",
+    "frozen_tilt_limit": "condensation",
+    "reduced_coefficients_from_pad": "condensation",
+    "reduced_impedance": "condensation",
+    "BearingCurves": "curves",
+    "SideTable": "curves",
+    "DoubleSidedBearing": "definition",
+    "EquilibriumPoint": "equilibrium",
+    "equilibrium_position": "equilibrium",
+    "zero_load_equilibrium": "equilibrium",
+    "AxialForceLaw": "force_law",
+    "position_grid": "positions",
+    "reduced_coefficients": "reduced",
+    "TiltingStiffness": "tilting",
+    "collar_tilting_stiffness": "tilting",
+}
+
+
+def __getattr__(name):
+    try:
+        module = _EXPORTS[name]
+    except KeyError:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted({*globals(), *_EXPORTS})
+
 
 __all__ = [
     "AxialForceLaw",
