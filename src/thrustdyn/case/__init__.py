@@ -19,28 +19,76 @@
 (328.15, 8)
 """
 
-from thrustdyn.case.axial import (
-    CaseSystem, build_chain, case_axial_system, expand_preset, film_pivots, one_mass_chain,
-    system_design_checks,
-)
-from thrustdyn.case.bearing_kinds import (
-    BEARING_KINDS, TILTING_PAD, BearingKind, BearingLawRequest, LawOptions, bearing_kind,
-    register_bearing_kind,
-)
-from thrustdyn.case.builders import (
-    build_bearing, build_lubricant, build_pad_geometry, case_bearing_laws, case_bearings,
-    cases_bearing_laws, pad_solver_options, tilting_pad_bearing, tilting_pad_laws,
-)
-from thrustdyn.case.rotor import (
-    RigNodes, build_rig_rotor, case_journal_stiffness_N_m, case_rig_rotor, collar_width_m,
-    rig_nodes_for,
-)
-from thrustdyn.case.schema import (
-    BUILTIN_CASES, SHAFT, BearingEntry, BearingSpec, Case, ChainLinkSpec,
-    ChainMassSpec, ChainSpec, ExcitationSpec, FilmLinkSpec, LoaderLinkSpec, OperatingSpec,
-    RigChainParameters, RotorSpec, SpringLinkSpec, case_with_flow, load_case, parse_case,
-    parse_chain_spec, rig_chain_parameters,
-)
+import importlib
+
+# name -> submodule defining it, imported on first use (PEP 562): importing the package
+# stays light, so the command line starts fast (tests/cli/test_startup.py).
+_EXPORTS = {
+    "CaseSystem": "axial",
+    "build_chain": "axial",
+    "case_axial_system": "axial",
+    "expand_preset": "axial",
+    "film_pivots": "axial",
+    "one_mass_chain": "axial",
+    "system_design_checks": "axial",
+    "BEARING_KINDS": "bearing_kinds",
+    "TILTING_PAD": "bearing_kinds",
+    "BearingKind": "bearing_kinds",
+    "BearingLawRequest": "bearing_kinds",
+    "LawOptions": "bearing_kinds",
+    "bearing_kind": "bearing_kinds",
+    "register_bearing_kind": "bearing_kinds",
+    "build_bearing": "builders",
+    "build_lubricant": "builders",
+    "build_pad_geometry": "builders",
+    "case_bearing_laws": "builders",
+    "case_bearings": "builders",
+    "cases_bearing_laws": "builders",
+    "pad_solver_options": "builders",
+    "tilting_pad_bearing": "builders",
+    "tilting_pad_laws": "builders",
+    "RigNodes": "rotor",
+    "build_rig_rotor": "rotor",
+    "case_journal_stiffness_N_m": "rotor",
+    "case_rig_rotor": "rotor",
+    "collar_width_m": "rotor",
+    "rig_nodes_for": "rotor",
+    "BUILTIN_CASES": "schema",
+    "SHAFT": "schema",
+    "BearingEntry": "schema",
+    "BearingSpec": "schema",
+    "Case": "schema",
+    "ChainLinkSpec": "schema",
+    "ChainMassSpec": "schema",
+    "ChainSpec": "schema",
+    "ExcitationSpec": "schema",
+    "FilmLinkSpec": "schema",
+    "LoaderLinkSpec": "schema",
+    "OperatingSpec": "schema",
+    "RigChainParameters": "schema",
+    "RotorSpec": "schema",
+    "SpringLinkSpec": "schema",
+    "case_with_flow": "schema",
+    "load_case": "schema",
+    "parse_case": "schema",
+    "parse_chain_spec": "schema",
+    "rig_chain_parameters": "schema",
+}
+
+
+def __getattr__(name):
+    try:
+        module = _EXPORTS[name]
+    except KeyError:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted({*globals(), *_EXPORTS})
+
 
 __all__ = [
     "BEARING_KINDS", "BUILTIN_CASES", "BearingEntry", "BearingKind", "BearingLawRequest",
