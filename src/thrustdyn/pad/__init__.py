@@ -28,16 +28,45 @@ film also when flooded); PadSolution.flow_demand_m3_s, inlet_fill_fraction, wett
 film_fraction report it.
 """
 
-from thrustdyn.pad.condensation import condensed_pad_impedance
+import importlib
+
+# eager: the function design_checks has its module's name, which a lazy import would rebind
 from thrustdyn.pad.design_checks import DesignLimits, design_checks, operating_checks
-from thrustdyn.pad.dynamics import finite_difference_pad_coefficients, pad_dynamic_coefficients
-from thrustdyn.pad.geometry import PadGeometry
-from thrustdyn.pad.grid import PadGrid, pad_grid
-from thrustdyn.pad.options import PadSolverOptions
-from thrustdyn.pad.perturbation import FilmLinearisation, film_shapes, generalised_forces
-from thrustdyn.pad.solution import PadSolution
-from thrustdyn.pad.solver import solve_pad_film, solve_pad_load
-from thrustdyn.pad.supply import LUBRICATIONS, OilSupply
+
+# name -> submodule defining it, imported on first use (PEP 562): importing the package
+# stays light, so the command line starts fast (tests/cli/test_startup.py).
+_EXPORTS = {
+    "condensed_pad_impedance": "condensation",
+    "finite_difference_pad_coefficients": "dynamics",
+    "pad_dynamic_coefficients": "dynamics",
+    "PadGeometry": "geometry",
+    "PadGrid": "grid",
+    "pad_grid": "grid",
+    "PadSolverOptions": "options",
+    "FilmLinearisation": "perturbation",
+    "film_shapes": "perturbation",
+    "generalised_forces": "perturbation",
+    "PadSolution": "solution",
+    "solve_pad_film": "solver",
+    "solve_pad_load": "solver",
+    "LUBRICATIONS": "supply",
+    "OilSupply": "supply",
+}
+
+
+def __getattr__(name):
+    try:
+        module = _EXPORTS[name]
+    except KeyError:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted({*globals(), *_EXPORTS})
+
 
 __all__ = [
     "DesignLimits", "FilmLinearisation", "LUBRICATIONS", "OilSupply", "PadGeometry", "PadGrid",
