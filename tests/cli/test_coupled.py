@@ -64,3 +64,23 @@ def test_bad_input_is_one_line_and_exit_2(args, field):
     assert result.exit_code == 2, result.output
     lines = [line for line in result.stderr.splitlines() if line.strip()]
     assert len(lines) == 1 and field in lines[0], result.stderr
+
+
+def test_design_checks_are_those_of_modes_at_the_same_point():
+    """At 900 kN the rig's films are hot and thin (the modes command warns of T_max above the
+    pad limit and h_min below the minimum film): coupled warns the same findings, in the
+    JSON, as ``warning:`` lines and, with --strict, as exit status 2 (issue 24, defect 1)."""
+    point = ["--load-kN", "900", "--positions", "11"]
+    modes = runner.invoke(app, ["modes", *point, "--json"])
+    assert modes.exit_code == 0, modes.output
+    expected = json.loads(modes.stdout)["warnings"]
+    assert any("T_max" in w for w in expected) and any("h_min" in w for w in expected)
+    coupled = runner.invoke(app, ["coupled", *point, "--linear-only", "--json"])
+    assert coupled.exit_code == 0, coupled.output
+    assert json.loads(coupled.stdout)["warnings"] == expected
+    text = runner.invoke(app, ["coupled", *point, "--linear-only"])
+    assert text.exit_code == 0, text.output
+    assert f"warning: {expected[0]}" in text.stderr
+    strict = runner.invoke(app, ["coupled", *point, "--linear-only", "--strict"])
+    assert strict.exit_code == 2, strict.output
+    assert "error: --strict" in strict.stderr

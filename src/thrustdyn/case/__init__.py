@@ -20,8 +20,8 @@
 """
 
 from thrustdyn.case.axial import (
-    CaseSystem, build_chain, case_axial_system, expand_preset, film_pivots, one_mass_chain,
-    system_design_checks,
+    CaseSystem, build_chain, case_axial_system, collar_design_checks, expand_preset, film_pivots,
+    one_mass_chain, system_design_checks,
 )
 from thrustdyn.case.bearing_kinds import (
     BEARING_KINDS, TILTING_PAD, BearingKind, BearingLawRequest, LawOptions, bearing_kind,
@@ -50,7 +50,8 @@ __all__ = [
     "OperatingSpec", "RigChainParameters", "RigNodes", "RotorSpec", "SHAFT", "SpringLinkSpec", "build_bearing",
     "build_chain", "build_lubricant", "build_pad_geometry", "build_rig_rotor",
     "case_axial_system", "case_bearing_laws", "case_bearings", "case_journal_stiffness_N_m",
-    "case_rig_rotor", "case_with_flow", "cases_bearing_laws", "collar_width_m",
+    "case_rig_rotor", "case_with_flow", "cases_bearing_laws", "collar_design_checks",
+    "collar_width_m",
     "expand_preset", "film_pivots", "load_case", "one_mass_chain", "pad_solver_options",
     "parse_case", "parse_chain_spec", "rig_chain_parameters", "rig_nodes_for", "system_design_checks",
 ]

@@ -308,8 +308,6 @@ def system_design_checks(system, laws: Mapping[str, Any], states, limits=None,
         The findings of thrustdyn.bearing.curves_design_checks, each naming its bearing; empty
         for a system without films or laws without side tables.
     """
-    from thrustdyn.bearing.checks import curves_design_checks
-
     from thrustdyn.solvers.system import has_films
 
     if not has_films(system):
@@ -321,9 +319,44 @@ def system_design_checks(system, laws: Mapping[str, Any], states, limits=None,
     names = list(laws)
     if films.shape[0] != 2 * len(names):
         return []
+    return _bearing_checks(laws, {name: films[i] for i, name in enumerate(names)}, limits)
+
+
+def collar_design_checks(system, laws: Mapping[str, Any], states, limits=None) -> list[str]:
+    """Design checks of every collar's bearing of a coupled rotor over the states it visits.
+
+    Parameters
+    ----------
+    system : thrustdyn.models.coupled.CoupledRotor
+        The rotor (its ``collars`` by bearing name, ``collar_pose(j, x)``: the collar position
+        x_j in its bearing's frame, the direct side's film).
+    laws : mapping of str to BearingCurves
+        The bearing laws by name (case_bearing_laws).
+    states : array_like
+        Rotor states, shape (n_dof,) or (n_dof, N) (the equilibrium, or a response's samples).
+    limits : thrustdyn.pad.DesignLimits, optional
+        The limits (default ``DesignLimits()``).
+
+    Returns
+    -------
+    list of str
+        The findings of thrustdyn.bearing.curves_design_checks at the collar positions, each
+        naming its bearing (as system_design_checks does for an axial system).
+    """
+    positions = {c.name: np.atleast_1d(system.collar_pose(j, np.asarray(states, dtype=float))[0])
+                 for j, c in enumerate(system.collars) if c.name in laws}
+    return _bearing_checks(laws, positions, limits)
+
+
+def _bearing_checks(laws: Mapping[str, Any], positions_m: Mapping[str, Any],
+                    limits) -> list[str]:
+    """curves_design_checks of each bearing at its collar positions [m] (direct-side films),
+    in the order of ``positions_m``; laws without side tables are not checked."""
+    from thrustdyn.bearing.checks import curves_design_checks
+
     found: list[str] = []
-    for i, name in enumerate(names):
+    for name, x in positions_m.items():
         law = laws[name]
         if hasattr(law, "direct") and hasattr(law, "inputs"):
-            found += curves_design_checks(law, films[i], limits, where=f"bearing {name}")
+            found += curves_design_checks(law, x, limits, where=f"bearing {name}")
     return found

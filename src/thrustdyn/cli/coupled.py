@@ -14,7 +14,8 @@ from typing import Optional
 
 import typer
 
-from thrustdyn.cli.common import JSON_OPTION, OUT_OPTION, emit_json, prepare_out, run_guarded
+from thrustdyn.cli.common import (JSON_OPTION, OUT_OPTION, STRICT_OPTION, conclude, emit_json,
+                                  prepare_out, run_guarded)
 from thrustdyn.errors import InputError
 from thrustdyn.units import (deg_to_rad, kn_to_n, m_to_mm, m_to_um, mm_to_m, mrad_to_rad,
                              rad_to_deg, rad_to_mrad)
@@ -60,9 +61,10 @@ def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
     dict
         The JSON summary: ``modes`` of the band (natural_frequency_Hz, damped_frequency_Hz,
         damping_ratio, kind, axial_probe_participation, ...), ``non_oscillating`` (real roots:
-        decay_rate_1_s, kind), the probe, the nonlinear peaks and spectrum lines.
+        decay_rate_1_s, kind), the probe, the nonlinear peaks and spectrum lines, the
+        design-check ``warnings`` of every bearing at the static equilibrium.
     """
-    from thrustdyn.case import case_bearing_laws, load_case
+    from thrustdyn.case import case_bearing_laws, collar_design_checks, load_case
     from thrustdyn.cli.common import progress_enabled
     from thrustdyn.studies.chain_stiffness import case_chain_spec
     from thrustdyn.studies.coupled import CoupledOptions, case_coupled_rotor, coupled_analysis
@@ -97,10 +99,11 @@ def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
               "chain": "one-mass supports" if spec is None else (spec.preset or "explicit"),
               "static_load_N": float(kn_to_n(case.operating.static_load_kN) if load is None
                                      else load),
-              **analysis.summary()}
+              **analysis.summary(),
+              "warnings": collar_design_checks(system, curves, system.equilibrium_state)}
     out = prepare_out(out)
     if out is not None:
-        result["files"] = _write(analysis, out)
+        result["files"] = _write(analysis, out, result["warnings"])
     if json_output:
         emit_json(result)
     else:
@@ -108,8 +111,8 @@ def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
     return result
 
 
-def _write(analysis, out: Path) -> list[str]:
-    from thrustdyn.netcdf import save_dataset
+def _write(analysis, out: Path, found: list[str]) -> list[str]:
+    from thrustdyn.netcdf import save_dataset, warnings_attrs
     from thrustdyn.plots.coupled import (
         plot_coupled_campbell, plot_coupled_mode_shapes, plot_nonlinear_probe,
         plot_probe_receptances, plot_probe_spectrum,
@@ -118,7 +121,7 @@ def _write(analysis, out: Path) -> list[str]:
 
     files = []
     for stem, ds in analysis.datasets().items():
-        save_dataset(ds, out / f"{stem}.nc")
+        save_dataset(ds.assign_attrs(**warnings_attrs(found)), out / f"{stem}.nc")
         files.append(str(out / f"{stem}.nc"))
     figures = {"coupled_campbell.png": plot_coupled_campbell(analysis.campbell,
                                                              band_Hz=(0.0, 600.0)),
@@ -209,9 +212,11 @@ def register(app: typer.Typer) -> None:
                                               help="Processes for the bearing curves."),
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
+        strict: bool = STRICT_OPTION,
     ):
         """Coupled axial–lateral modes (kind, axial probe participation), Campbell diagram,
         probe receptances, nonlinear responses and probe spectrum."""
-        run_guarded(run_coupled, case, load_kN, misalignment_mrad, probe_radius_mm,
-                    probe_angle_deg, collar, speed_rpm, rig_chain, not linear_only, json_output,
-                    out, positions, workers)
+        result = run_guarded(run_coupled, case, load_kN, misalignment_mrad, probe_radius_mm,
+                             probe_angle_deg, collar, speed_rpm, rig_chain, not linear_only,
+                             json_output, out, positions, workers)
+        conclude(result["warnings"], strict)
