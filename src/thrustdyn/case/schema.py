@@ -63,14 +63,14 @@ SHAFT = "shaft"
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
 
 
 class _Finite(_Strict):
     """A table whose numbers must be finite (no inf or nan: an infinite speed or load is no
     operating point; tables where inf means rigid stay _Strict)."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True, allow_inf_nan=False)
 
 
 # -- [chain] -----------------------------------------------------------------------------------

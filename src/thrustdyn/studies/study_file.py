@@ -63,7 +63,7 @@ BUILTIN_STUDIES = ("rig-tolerances",)
 """Names of the built-in study files (``thrustdyn/studies/builtin/<name>.toml``)."""
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
 
 
 class NormalSpec(_Strict):
