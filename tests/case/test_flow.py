@@ -56,3 +56,27 @@ def test_bad_split_is_an_input_error_naming_the_field(split):
     with pytest.raises(InputError) as info:
         case_with_flow(load_case("decamillo-rig"), 1000.0, split)
     assert "flow_split_direct" in info.value.field
+
+
+def test_a_split_without_a_supply_is_refused_where_it_is_given():
+    """flow_split_direct (other than the equal split) in a [[bearings]] entry without
+    flow_l_min has no effect: an error naming the entry's field; a flooded case's data (the
+    default split) still reads back; the CLI helper refuses any split without a supply,
+    naming the option (issue 24, defect 8)."""
+    rig = load_case("decamillo-rig")
+    data = rig.model_dump()
+    assert parse_case(data, "round trip") == rig
+    data["bearings"][1]["flow_split_direct"] = 0.4
+    with pytest.raises(InputError) as info:
+        parse_case(data, "my.toml")
+    assert info.value.field == "my.toml: bearings.1.flow_split_direct"
+    assert info.value.value == 0.4 and "flow_l_min" in info.value.reason
+    fed = case_with_flow(rig, 1000.0, 0.3)
+    with pytest.raises(InputError, match="flow_split_direct"):
+        fed.with_fields({"bearings.flow_l_min": None})
+    for split in (0.3, 0.5):
+        with pytest.raises(InputError) as option:
+            case_with_flow(rig, None, split)
+        assert option.value.field == "--flow-split-direct" and "--flow-l-min" in str(option.value)
+    # on a case with a supply, the split alone splits that supply
+    assert [b.flow_split_direct for b in case_with_flow(fed, None, 0.4).bearings] == [0.4, 0.4]

@@ -62,6 +62,14 @@ SHAFT = "shaft"
 """Name of the shaft node of a chain (its mass is the case's [rotor] mass_kg)."""
 
 
+EQUAL_SPLIT = 0.5
+"""The default flow split of a bearing: half of its supply to each side."""
+SPLIT_WITHOUT_SUPPLY = ("splits an oil supply: give flow_l_min too (without it the pads are "
+                        "flooded and the split has no effect)")
+"""Why a flow split without a supply is refused (a case's bearing, the CLI's
+``--flow-split-direct``)."""
+
+
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
 
@@ -442,7 +450,7 @@ class BearingSpec(BearingEntry):
         "flow_split_direct and shared equally over each side's pads, at the [operating] inlet "
         "temperature; omitted: flooded pads")
     flow_split_direct: float = Field(
-        0.5, gt=0, lt=1, title="Share of the oil supply to the direct side",
+        EQUAL_SPLIT, gt=0, lt=1, title="Share of the oil supply to the direct side",
         description="Share of flow_l_min fed to the direct (active, thrust-loaded) side; the "
         "reverse side gets 1 − flow_split_direct (0.5: equal split)")
     lubrication: Literal["directed", "flooded-housing"] = Field(
@@ -450,6 +458,15 @@ class BearingSpec(BearingEntry):
         description="'directed' (each pad its share of flow_l_min, starved below the demand) "
         "or 'flooded-housing' (every leading edge full, flow_l_min setting the bath "
         "temperature); used only with flow_l_min")
+
+    @field_validator("flow_split_direct")
+    @classmethod
+    def _split_needs_a_supply(cls, value, info):
+        # a split of no supply has no effect; the equal split stays valid without one, as the
+        # default every flooded bearing's data holds (Case.model_dump, with_fields)
+        if value != EQUAL_SPLIT and "flow_l_min" in info.data and info.data["flow_l_min"] is None:
+            raise ValueError(SPLIT_WITHOUT_SUPPLY)
+        return value
 
 
 register_bearing_kind(BearingKind(TILTING_PAD, BearingSpec, tilting_pad_laws))
@@ -729,10 +746,16 @@ def case_with_flow(case: Case, flow_l_min: float | None,
     ------
     InputError
         A negative or non-finite flow (field ``bearings.<i>.flow_l_min``), a split outside
-        (0, 1) (``bearings.<i>.flow_split_direct``).
+        (0, 1) (``bearings.<i>.flow_split_direct``), a split without a supply (neither
+        ``flow_l_min`` nor the bearing's: ``--flow-split-direct``).
     """
     changes = {"bearings.flow_l_min": flow_l_min, "bearings.flow_split_direct": flow_split_direct}
     changes = {field: value for field, value in changes.items() if value is not None}
     label = [] if flow_l_min is None else [f"{flow_l_min:g} l/min per bearing"]
     label += [] if flow_split_direct is None else [f"{flow_split_direct:g} of it to the direct side"]
+    flooded = [b.name for b in case.bearings if getattr(b, "flow_l_min", None) is None]
+    if flow_split_direct is not None and flow_l_min is None and flooded:
+        raise InputError("--flow-split-direct", flow_split_direct,
+                         SPLIT_WITHOUT_SUPPLY.replace("flow_l_min", "--flow-l-min")
+                         + f" ({', '.join(flooded)} of {case.name} have no supply)")
     return case.with_fields(changes, f"{case.name} at {', '.join(label)}")

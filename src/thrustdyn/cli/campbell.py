@@ -16,8 +16,8 @@ from typing import Optional
 import typer
 
 from thrustdyn.cli.common import (
-    FLOW_OPTION, FLOW_SPLIT_OPTION, JSON_OPTION, OUT_OPTION, STRICT_OPTION, conclude, emit_json,
-    parse_float_list, prepare_out, run_guarded, warnings_attrs,
+    FLOW_OPTION, FLOW_SPLIT_OPTION, JSON_OPTION, OUT_OPTION, STRICT_OPTION, check_flow_split,
+    conclude, emit_json, parse_float_list, prepare_out, run_guarded, warnings_attrs,
 )
 from thrustdyn.errors import InputError
 from thrustdyn.units import m_to_um
@@ -168,6 +168,7 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
         if value is not None and not from_bearings:
             raise InputError(option, value, "the oil supply acts through the bearing layer: "
                              "give --from-bearings")
+    check_flow_split(flow_l_min, flow_split_direct)
     split = 0.5 if flow_split_direct is None else flow_split_direct
     stiffness_detail = None
     found: list[str] = []

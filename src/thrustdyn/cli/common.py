@@ -34,6 +34,31 @@ STRICT_OPTION = typer.Option(
     False, "--strict", help="Treat the design-check warnings of the result (temperatures "
     "outside the oil's viscosity law or above the pad limit, films below the minimum, flow "
     "regime) as errors: exit status 2.")
+def check_flow_split(flow_l_min: float | None, flow_split_direct: float | None) -> None:
+    """Refuse ``--flow-split-direct`` without ``--flow-l-min`` on the commands that build a
+    bearing without a case (``pad``, ``curves``, ``pad-stability``, ``campbell``): the split
+    of no supply has no effect (the case commands refuse it in thrustdyn.case.case_with_flow,
+    unless every bearing of the case has a supply).
+
+    Parameters
+    ----------
+    flow_l_min : float or None
+        The ``--flow-l-min`` option [l/min].
+    flow_split_direct : float or None
+        The ``--flow-split-direct`` option.
+
+    Raises
+    ------
+    InputError
+        Naming ``--flow-split-direct`` when it is given without ``--flow-l-min``.
+    """
+    from thrustdyn.case.schema import SPLIT_WITHOUT_SUPPLY
+
+    if flow_split_direct is not None and flow_l_min is None:
+        raise InputError("--flow-split-direct", flow_split_direct,
+                         SPLIT_WITHOUT_SUPPLY.replace("flow_l_min", "--flow-l-min"))
+
+
 INTERRUPTED_EXIT = 130
 """Exit status after Ctrl-C (128 + SIGINT)."""
 TERMINATED_EXIT = 143

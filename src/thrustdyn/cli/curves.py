@@ -19,6 +19,7 @@ from thrustdyn.cli.common import (
     JSON_OPTION,
     OUT_OPTION,
     STRICT_OPTION,
+    check_flow_split,
     check_out,
     conclude,
     emit_json,
@@ -132,6 +133,7 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
     from thrustdyn.io.jsonable import to_jsonable
     from thrustdyn.pad.options import PadSolverOptions
 
+    check_flow_split(flow_l_min, flow_split_direct)
     check_out(out)
     options = PadSolverOptions(thermal=not isothermal)
     progress = progress_enabled(json_output)

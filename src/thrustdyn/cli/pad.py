@@ -13,6 +13,7 @@ from thrustdyn.cli.common import (
     JSON_OPTION,
     OUT_OPTION,
     STRICT_OPTION,
+    check_flow_split,
     check_out,
     conclude,
     emit_json,
@@ -53,9 +54,7 @@ def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C,
     supply = None
     if lubrication not in LUBRICATIONS:
         raise InputError("--lubrication", lubrication, f"unknown arrangement; one of {LUBRICATIONS}")
-    if flow_split_direct is not None and flow_l_min is None:
-        raise InputError("--flow-split-direct", flow_split_direct,
-                         "splits an oil supply: give --flow-l-min too (without it the pads are flooded)")
+    check_flow_split(flow_l_min, flow_split_direct)
     if flow_l_min is not None:
         if not (math.isfinite(flow_l_min) and flow_l_min >= 0):
             raise InputError("--flow-l-min", flow_l_min, "the oil supply must be finite and >= 0 l/min")

@@ -14,8 +14,8 @@ from typing import Optional
 import typer
 
 from thrustdyn.cli.common import (
-    FLOW_OPTION, FLOW_SPLIT_OPTION, JSON_OPTION, OUT_OPTION, STRICT_OPTION, conclude, emit_json,
-    parse_float_list, prepare_out, run_guarded, warnings_attrs,
+    FLOW_OPTION, FLOW_SPLIT_OPTION, JSON_OPTION, OUT_OPTION, STRICT_OPTION, check_flow_split,
+    conclude, emit_json, parse_float_list, prepare_out, run_guarded, warnings_attrs,
 )
 
 PIVOTS = ("rigid", "linear", "hertz")
@@ -159,6 +159,7 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
 
     if not math.isfinite(load_kN):
         raise InputError("--load-kN", load_kN, "must be finite")
+    check_flow_split(flow_l_min, flow_split_direct)
     model = make_pivot(pivot_spec(pivot, pivot_stiffness_N_m, pivot_radius_mm))
     if pivot != "rigid" and pad_mass_kg is None and pad_thickness_mm is None:
         raise InputError("--pad-thickness-mm", None, f"a {pivot} pivot gives the pads an axial "
