@@ -44,3 +44,14 @@ def test_an_integer_is_still_a_float():
     case = parse_case(_with("rotor", "mass_kg", 50), "rig.toml")
     assert case.rotor.mass_kg == 50.0 and isinstance(case.rotor.mass_kg, float)
     assert RIG["rotor"]["mass_kg"] != 50
+
+
+@pytest.mark.parametrize("key, value", [("n_r", True), ("n_r", "9"), ("thermal", 1),
+                                        ("carry_over", "0.8")])
+def test_the_pad_solver_table_is_strict_too(key, value):
+    data = tomllib.loads(_RIG_TEXT)
+    data.setdefault("pad_solver", {})[key] = value
+    with pytest.raises(InputError) as info:
+        parse_case(data, "rig.toml")
+    assert f"pad_solver.{key}" in str(info.value) and repr(value) in str(info.value)
+    assert len(str(info.value).splitlines()) == 1

@@ -177,9 +177,16 @@ def pad_solver_options(case, isothermal: bool | None = None) -> PadSolverOptions
     InputError
         Naming ``pad_solver.<field>`` and the value.
     """
+    from thrustdyn.case.fields import _same_kind
+
     table = dict(case.pad_solver)
     if isothermal is not None:
         table["thermal"] = not isothermal
+    for key, value in table.items():  # strict as the case tables: true is no number, 1 no switch
+        field = PadSolverOptions.model_fields.get(key)
+        if field is not None and not _same_kind(field.default, value):
+            raise InputError(f"pad_solver.{key}", value, "wrong type: the option holds "
+                             f"{type(field.default).__name__} values ({field.default!r})")
     try:
         return PadSolverOptions(**table)
     except InputError as error:  # field 'PadSolverOptions.n_r' -> 'pad_solver.n_r'
