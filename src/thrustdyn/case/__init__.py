@@ -27,6 +27,7 @@ _EXPORTS = {
     "CaseSystem": "axial",
     "build_chain": "axial",
     "case_axial_system": "axial",
+    "collar_design_checks": "axial",
     "expand_preset": "axial",
     "film_pivots": "axial",
     "one_mass_chain": "axial",
@@ -98,7 +99,8 @@ __all__ = [
     "OperatingSpec", "RigChainParameters", "RigNodes", "RotorSpec", "SHAFT", "SpringLinkSpec", "build_bearing",
     "build_chain", "build_lubricant", "build_pad_geometry", "build_rig_rotor",
     "case_axial_system", "case_bearing_laws", "case_bearings", "case_journal_stiffness_N_m",
-    "case_rig_rotor", "case_with_flow", "cases_bearing_laws", "collar_width_m",
+    "case_rig_rotor", "case_with_flow", "cases_bearing_laws", "collar_design_checks",
+    "collar_width_m",
     "expand_preset", "film_pivots", "load_case", "one_mass_chain", "pad_solver_options",
     "parse_case", "parse_chain_spec", "rig_chain_parameters", "rig_nodes_for", "system_design_checks",
 ]
