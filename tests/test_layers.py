@@ -1,7 +1,7 @@
 """Import rules between thrustdyn's layers, checked on the source with ``ast`` (every import
 statement, including those inside functions).
 
-Layers, bottom up: the floor (errors, units, netcdf, fingerprint, processes, progress, limits
+Layers, bottom up: the floor (errors, units, netcdf, fingerprint, processes, progress, limits, lazy
 and the package root);
 lubricant -> pad -> bearing -> models (axial, lateral); solvers beside the physics (numerics on
 MechanicalSystem / AxialForceLaw contracts: they import no physics). The models may use the
@@ -20,7 +20,7 @@ from pathlib import Path
 import thrustdyn
 
 FLOOR = frozenset({"", "errors", "units", "netcdf", "fingerprint", "processes", "progress",
-                   "limits"})
+                   "limits", "lazy"})
 """Modules below every layer ("" is the package root, thrustdyn/__init__.py)."""
 
 ALLOWED: dict[str, frozenset[str]] = {
@@ -32,6 +32,7 @@ ALLOWED: dict[str, frozenset[str]] = {
     "processes": FLOOR,
     "progress": FLOOR,
     "limits": FLOOR,
+    "lazy": FLOOR,
     "lubricant": FLOOR,
     "pad": FLOOR | {"lubricant"},
     "bearing": FLOOR | {"pad", "lubricant"},

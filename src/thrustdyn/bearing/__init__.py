@@ -23,7 +23,7 @@ the pivot hook receives. The pad layer's linearisation (thrustdyn.pad.perturbati
 pad coefficients the side curves, the reduced coefficients and the collar tilt build on.
 """
 
-import importlib
+from thrustdyn.lazy import lazy_exports
 
 # name -> submodule defining it, imported on first use (PEP 562): importing the package
 # stays light, so the command line starts fast (tests/cli/test_startup.py).
@@ -56,18 +56,7 @@ _EXPORTS = {
 }
 
 
-def __getattr__(name):
-    try:
-        module = _EXPORTS[name]
-    except KeyError:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
-    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__():
-    return sorted({*globals(), *_EXPORTS})
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS, globals())
 
 
 __all__ = [

@@ -28,7 +28,7 @@ film also when flooded); PadSolution.flow_demand_m3_s, inlet_fill_fraction, wett
 film_fraction report it.
 """
 
-import importlib
+from thrustdyn.lazy import lazy_exports
 
 # eager: the function design_checks has its module's name, which a lazy import would rebind
 from thrustdyn.pad.design_checks import DesignLimits, design_checks, operating_checks
@@ -54,18 +54,7 @@ _EXPORTS = {
 }
 
 
-def __getattr__(name):
-    try:
-        module = _EXPORTS[name]
-    except KeyError:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
-    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__():
-    return sorted({*globals(), *_EXPORTS})
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS, globals())
 
 
 __all__ = [
