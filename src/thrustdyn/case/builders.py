@@ -277,12 +277,27 @@ def tilting_pad_laws(requests, options) -> list:
     -------
     list of BearingCurves
         One per request, in order.
+
+    Raises
+    ------
+    InputError
+        A curve with a dead band (field ``bearings.<name>.flow_l_min``): the models take a
+        force law with a static position.
     """
     bearings = [tilting_pad_bearing(r.case, r.entry, pad_solver_options(r.case, options.isothermal),
                                     r.pivot) for r in requests]
-    return list(compute_curves_many(bearings, n_positions=options.n_positions,
-                                    workers=options.workers, cache_dir=options.cache_dir,
-                                    progress=options.progress))
+    curves = list(compute_curves_many(bearings, n_positions=options.n_positions,
+                                      workers=options.workers, cache_dir=options.cache_dir,
+                                      progress=options.progress))
+    for request, law in zip(requests, curves, strict=True):
+        band, name = law.dead_band_um, request.entry.name
+        if band is not None:  # the models take a force law with a static position
+            raise InputError(f"bearings.{name}.flow_l_min", law.inputs.get("oil_supply"), (
+                f"at this supply {name} has a dead band {band[0]:.4g} µm < x < {band[1]:.4g} µm "
+                "where neither side carries a film (thrustdyn curves reports it); the models "
+                "do not take a dead band yet (a flooded housing keeps the films: lubrication "
+                "= 'flooded-housing')"))
+    return curves
 
 
 def case_bearing_laws(case, *, n_positions: int = 41, isothermal: bool | None = None,
@@ -354,13 +369,4 @@ def cases_bearing_laws(cases, *, n_positions: int = 41, isothermal: bool | None 
         built = bearing_kind(kind).laws([request for _, _, request in asked], options)
         for (k, name, _), law in zip(asked, built, strict=True):
             laws[k][name] = law
-    for case_laws in laws:
-        for name, law in case_laws.items():
-            band = getattr(law, "dead_band_um", None)
-            if band is not None:  # the models take a force law with a static position
-                raise InputError(f"bearings.{name}.flow_l_min", law.inputs.get("oil_supply"), (
-                    f"at this supply {name} has a dead band {band[0]:.4g} µm < x < {band[1]:.4g} µm "
-                    "where neither side carries a film (thrustdyn curves reports it); the models "
-                    "do not take a dead band yet (a flooded housing keeps the films: lubrication "
-                    "= 'flooded-housing')"))
     return [{b.name: laws[k][b.name] for b in case.bearings} for k, case in enumerate(cases)]
