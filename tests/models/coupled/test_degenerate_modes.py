@@ -7,6 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from support.eigen_groups import equal_eigenvalue_groups
 from support.coupled_rig import (
     RIG_COLLAR_FACE_RADII_M, rig_collar_laws, rig_collar_nodes, rig_lateral_rotor,
 )
@@ -30,16 +31,8 @@ def at_rest(tmp_path_factory):
 
 
 def _pairs(lam, rtol=1e-8):
-    """Groups of indices of equal eigenvalues (the test's own grouping)."""
-    groups = []
-    for j in range(lam.size):
-        for g in groups:
-            if any(abs(lam[j] - lam[i]) <= rtol * abs(lam[i]) for i in g):
-                g.append(j)
-                break
-        else:
-            groups.append([j])
-    return [g for g in groups if len(g) > 1]
+    """Groups of two or more equal eigenvalues."""
+    return [g for g in equal_eigenvalue_groups(lam, rtol) if len(g) > 1]
 
 
 def _assert_same(got, ref, tol=1e-9):

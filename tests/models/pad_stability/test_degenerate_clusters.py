@@ -6,6 +6,7 @@ import dataclasses
 import numpy as np
 import pytest
 
+from support.eigen_groups import equal_eigenvalue_groups
 from thrustdyn.models.pad_stability import PadSet, assemble, least_damped, modes
 from thrustdyn.models.pad_stability.linear import _classify
 from thrustdyn.solvers.linear import modal_decomposition
@@ -29,24 +30,11 @@ def _decomposition(system):
     return modal_decomposition(system.mass, system.stiffness, system.damping, generalised=True)
 
 
-def _clusters(lam, rtol=1e-8):
-    """Groups of indices of equal eigenvalues (the test's own grouping, pairwise linked)."""
-    groups = []
-    for j in range(lam.size):
-        for g in groups:
-            if any(abs(lam[j] - lam[i]) <= rtol * abs(lam[i]) for i in g):
-                g.append(j)
-                break
-        else:
-            groups.append([j])
-    return groups
-
-
 def _rotated(lam, u, rng):
     """The same eigenpairs with each cluster's shapes mixed by a random unitary, rescaled by
     random complex factors and permuted."""
     lam, u = lam.copy(), u.copy()
-    for g in _clusters(lam):
+    for g in equal_eigenvalue_groups(lam):
         if len(g) < 2:
             continue
         q, _ = np.linalg.qr(rng.standard_normal((len(g), len(g)))
@@ -73,7 +61,7 @@ def _assert_same(got, ref, tol=1e-9):
 
 def test_the_system_has_degenerate_clusters(system):
     lam = _decomposition(system).eigenvalues
-    sizes = sorted(len(g) for g in _clusters(lam))
+    sizes = sorted(len(g) for g in equal_eigenvalue_groups(lam))
     assert sizes[-1] == 2 * N_PADS - 1
 
 
@@ -92,7 +80,7 @@ def test_cluster_shares_are_the_averages_over_the_cluster(system):
     the tied 1 and 2."""
     found = modes(system)
     lam = np.array([m.eigenvalue for m in found])
-    big = max(_clusters(lam), key=len)
+    big = max(equal_eigenvalue_groups(lam), key=len)
     for j in big:
         f = found[j].energy_fractions
         assert f["direct side"] == pytest.approx(0.5, abs=1e-9)
