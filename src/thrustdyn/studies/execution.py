@@ -31,8 +31,6 @@ keys and batches, and what a worker computes for one point.
 
 from __future__ import annotations
 
-import hashlib
-import json
 import math
 import time
 from dataclasses import dataclass, field
@@ -40,78 +38,7 @@ from pathlib import Path
 
 from thrustdyn.errors import InputError
 
-RECORD_VERSION = 1
-
-
-# -- keys and records -------------------------------------------------------------------------
-def point_settings(settings) -> dict:
-    """The settings that change a point's result (the batch size does not).
-
-    Parameters
-    ----------
-    settings : StudySettings
-        The study's settings.
-
-    Returns
-    -------
-    dict
-        ``settings.model_dump()`` without ``batch_points``.
-    """
-    return settings.model_dump(exclude={"batch_points"})
-
-
-def record_key(case, settings) -> str:
-    """Key of a point: hash of its case, the result-changing settings and the code.
-
-    Parameters
-    ----------
-    case : Case
-        The point's validated case.
-    settings : StudySettings
-        The study's [settings].
-
-    Returns
-    -------
-    str
-        24 hex digits of SHA-256.
-    """
-    from thrustdyn.bearing.cache import canonical
-    from thrustdyn.fingerprint import code_fingerprint
-
-    payload = {"case": canonical(case), "settings": canonical(point_settings(settings)),
-               "code": code_fingerprint(), "version": RECORD_VERSION}
-    text = json.dumps(payload, sort_keys=True, separators=(",", ":"))
-    return hashlib.sha256(text.encode()).hexdigest()[:24]
-
-
 # -- batches ----------------------------------------------------------------------------------
-def bearing_group(case) -> str:
-    """Hash of the case fields that reach its bearing curves (points with equal ones share
-    their curves).
-
-    Parameters
-    ----------
-    case : Case
-        A point's case (lubricant, speed, inlet temperature, bearings, pad solver, chain are
-        hashed).
-
-    Returns
-    -------
-    str
-        The first 16 hex digits of the SHA-256 of their canonical JSON.
-    """
-    from thrustdyn.bearing.cache import canonical
-
-    data = case.model_dump()
-    inputs = {"lubricant": data["lubricant"],
-              "speed_rpm": data["operating"]["speed_rpm"],
-              "inlet_temperature_C": data["operating"]["inlet_temperature_C"],
-              "bearings": data["bearings"], "pad_solver": data["pad_solver"],
-              "chain": data["chain"]}
-    text = json.dumps(canonical(inputs), sort_keys=True)
-    return hashlib.sha256(text.encode()).hexdigest()[:16]
-
-
 def make_batches(indices, groups, n_workers: int, batch_points: int | None = None
                  ) -> list[list[int]]:
     """Point indices packed into tasks, whole bearing groups together, the costliest first.
@@ -121,7 +48,7 @@ def make_batches(indices, groups, n_workers: int, batch_points: int | None = Non
     indices : sequence of int
         The points to compute.
     groups : sequence of str
-        Every point's bearing group (:func:`bearing_group` of its case, indexed by point).
+        Every point's bearing group (``study_file.bearing_group`` of its case, indexed by point).
     n_workers : int
         Workers of the executor.
     batch_points : int, optional
@@ -326,11 +253,7 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
     from thrustdyn.studies.point_engine import JSON_RECORDS, PointStore, evaluate_points
 
     outputs = list(study.spec.outputs)
-    keys, groups = [], []
-    for i in range(study.n_points):  # one case at a time (a case is about 10 kB)
-        case = study.cases[i]
-        keys.append(record_key(case, study.spec.settings))
-        groups.append(bearing_group(case))
+    keys, groups = study.keys, study.groups
     payloads = [{"index": i, "key": keys[i], "inputs": study.inputs[i]}
                 for i in range(study.n_points)]
 

@@ -43,6 +43,7 @@ from __future__ import annotations
 
 import hashlib
 import itertools
+import json
 import math
 import tomllib
 from collections.abc import Sequence
@@ -245,6 +246,78 @@ class StudyFile(_Strict):
         return self
 
 
+RECORD_VERSION = 1
+
+
+# -- a point's keys -------------------------------------------------------------------------
+def point_settings(settings) -> dict:
+    """The settings that change a point's result (the batch size does not).
+
+    Parameters
+    ----------
+    settings : StudySettings
+        The study's settings.
+
+    Returns
+    -------
+    dict
+        ``settings.model_dump()`` without ``batch_points``.
+    """
+    return settings.model_dump(exclude={"batch_points"})
+
+
+def record_key(case, settings) -> str:
+    """Key of a point: hash of its case, the result-changing settings and the code.
+
+    Parameters
+    ----------
+    case : Case
+        The point's validated case.
+    settings : StudySettings
+        The study's [settings].
+
+    Returns
+    -------
+    str
+        24 hex digits of SHA-256.
+    """
+    from thrustdyn.bearing.cache import canonical
+    from thrustdyn.fingerprint import code_fingerprint
+
+    payload = {"case": canonical(case), "settings": canonical(point_settings(settings)),
+               "code": code_fingerprint(), "version": RECORD_VERSION}
+    text = json.dumps(payload, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode()).hexdigest()[:24]
+
+
+def bearing_group(case) -> str:
+    """Hash of the case fields that reach its bearing curves (points with equal ones share
+    their curves).
+
+    Parameters
+    ----------
+    case : Case
+        A point's case (lubricant, speed, inlet temperature, bearings, pad solver, chain are
+        hashed).
+
+    Returns
+    -------
+    str
+        The first 16 hex digits of the SHA-256 of their canonical JSON.
+    """
+    from thrustdyn.bearing.cache import canonical
+
+    data = case.model_dump()
+    inputs = {"lubricant": data["lubricant"],
+              "speed_rpm": data["operating"]["speed_rpm"],
+              "inlet_temperature_C": data["operating"]["inlet_temperature_C"],
+              "bearings": data["bearings"], "pad_solver": data["pad_solver"],
+              "chain": data["chain"]}
+    text = json.dumps(canonical(inputs), sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+
 class StudyCases(Sequence):
     """Every point's validated case, built on access from the base case and the point's
     inputs (never all held at once: a point's case takes about 10 kB, a million samples
@@ -326,6 +399,11 @@ class Study:
     cases : StudyCases
         Per point, the validated case (each checked when the study was read, built again on
         access).
+    keys : tuple of str
+        Per point, its record key (:func:`record_key`), taken when the case was checked.
+    groups : tuple of str
+        Per point, the hash of the fields that reach its bearing curves
+        (:func:`bearing_group`).
     """
 
     name: str
@@ -337,6 +415,8 @@ class Study:
     coords: dict[str, list]
     inputs: tuple[dict[str, Any], ...]
     cases: StudyCases
+    keys: tuple[str, ...]
+    groups: tuple[str, ...]
 
     @property
     def n_points(self) -> int:
@@ -619,12 +699,15 @@ def parse_study(data: dict, source: str = "study", folder: Path | None = None) -
         kind = "monte_carlo"
     inputs = tuple(inputs)
     cases = StudyCases(base_case, inputs, source)
-    for i in range(len(cases)):  # every point checked now, none kept
-        cases[i]
+    keys, groups = [], []
+    for i in range(len(cases)):  # every point checked now; only its key and curve group kept
+        case = cases[i]
+        keys.append(record_key(case, spec.settings))
+        groups.append(bearing_group(case))
     from thrustdyn.studies.figures_of_merit import check_case_outputs
 
     check_case_outputs(spec.outputs, base_case, f"{source}: outputs")
     name = spec.name or (Path(source).stem if source not in BUILTIN_STUDIES else source)
     return Study(name=name, source=source, spec=spec, case=base_case, kind=kind, dims=dims,
-                 coords=coords, inputs=inputs, cases=cases)
+                 coords=coords, inputs=inputs, cases=cases, keys=tuple(keys), groups=tuple(groups))
 
