@@ -260,9 +260,6 @@ def study_summary(ds: xr.Dataset) -> dict[str, Any]:
             if y.size:
                 ranges[name] = [float(y.min()), float(y.max())]
         out["ranges"] = ranges
-    failed = int(np.sum(ds["error"].values != ""))
-    out["failed_points"] = failed
-    out["succeeded_points"] = int(ds["error"].size) - failed
     return out
 
 
