@@ -38,7 +38,7 @@ from thrustdyn.solvers.harmonic_balance import (
     HarmonicBalance, HBSolution, feasible_step, linear_guess, make_solution,
 )
 from thrustdyn.solvers.static import static_equilibrium
-from thrustdyn.solvers.system import MechanicalSystem, excitation_cos
+from thrustdyn.solvers.system import MechanicalSystem, excitation_cos, excitation_sin
 
 
 def check_subharmonic(k) -> int:
@@ -87,7 +87,7 @@ class SubharmonicBalance(HarmonicBalance):
             if self.basis.harmonics < k:
                 raise InputError("harmonics", self.basis.harmonics,
                                  f"must be >= the sub-harmonic order k = {k} of a forced response")
-            fe[2 * k * n:(2 * k + 1) * n] = np.asarray(self.system.excitation, float).reshape(n)
+            fe[2 * k * n:(2 * k + 1) * n] = excitation_sin(self.system)
             fe[(2 * k - 1) * n:2 * k * n] = excitation_cos(self.system)
         object.__setattr__(self, "_fext", fe)
 

@@ -20,7 +20,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from thrustdyn.errors import ConvergenceError, InputError
-from thrustdyn.solvers.system import MechanicalSystem, excitation_cos
+from thrustdyn.solvers.system import MechanicalSystem, excitation_cos, excitation_sin
 
 
 @dataclass(frozen=True)
@@ -133,7 +133,7 @@ def integrate_with_events(system: MechanicalSystem, t_span_s: tuple[float, float
         raise InputError("x0_m", x0_m, f"initial positions and velocities must have {n} entries")
     Minv = np.linalg.inv(np.asarray(system.mass_matrix, float).reshape(n, n))
     fs = np.asarray(system.static_force, float).reshape(n)
-    fe = np.asarray(system.excitation, float).reshape(n)
+    fe = excitation_sin(system)
     fc = excitation_cos(system)
     w = float(omega_rad_s)
 

@@ -30,7 +30,9 @@ from thrustdyn.solvers.fourier import (  # noqa: F401  (re-exported: the HB's Fo
     FourierBasis, default_n_samples, extremal_states, orbit_min_gap, series_extrema,
 )
 from thrustdyn.solvers.static import static_equilibrium  # noqa: F401  (re-exported)
-from thrustdyn.solvers.system import MechanicalSystem, excitation_cos, force_scale_N
+from thrustdyn.solvers.system import (
+    MechanicalSystem, excitation_cos, excitation_sin, force_scale_N,
+)
 
 
 @dataclass(frozen=True)
@@ -64,7 +66,7 @@ class HarmonicBalance:
         fe = np.zeros(n * K)
         fe[:n] = np.asarray(self.system.static_force, dtype=float).reshape(n)
         if self.basis.harmonics >= 1 and self.forced:
-            fe[2 * n:3 * n] = np.asarray(self.system.excitation, dtype=float).reshape(n)
+            fe[2 * n:3 * n] = excitation_sin(self.system)
             fe[n:2 * n] = excitation_cos(self.system)
         object.__setattr__(self, "_fext", fe)
         object.__setattr__(self, "_EED", np.vstack([self.basis.E, self.basis.ED]))

@@ -34,7 +34,8 @@ from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
 from thrustdyn.solvers.linear import linear_modes_at
 from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.system import (
-    MechanicalSystem, excitation_cos, film_thicknesses, has_films, is_load_controlled, static_load_N,
+    MechanicalSystem, excitation_cos, excitation_sin, film_thicknesses, has_films,
+    is_load_controlled, static_load_N,
 )
 from thrustdyn.solvers.trapezoidal import trapezoidal_windows
 
@@ -436,7 +437,7 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
     n = system.n_dof
     M = np.asarray(system.mass_matrix, float).reshape(n, n)
     Minv = np.linalg.inv(M)
-    fe = np.asarray(system.excitation, float).reshape(n)
+    fe = excitation_sin(system)
     fc = excitation_cos(system)
     fs0 = np.asarray(system.static_force, float).reshape(n)
     controlled = load_law is not None and is_load_controlled(system)
