@@ -30,8 +30,9 @@ def run_report(out: Path, json_output: bool) -> dict:
     -------
     dict
         ``out``, the report paths, the stages found and the stages missing,
-        ``failing_files`` (stage -> files that fail verification) and ``warnings`` (the
-        stages' design-check warnings).
+        ``failing_files`` (stage -> files that fail verification), ``warnings`` (the
+        stages' design-check warnings, every one) and ``warning_groups`` (one line per kind:
+        count, each number's range, the stages).
 
     Raises
     ------
@@ -40,7 +41,7 @@ def run_report(out: Path, json_output: bool) -> dict:
     """
     from thrustdyn.errors import InputError
     from thrustdyn.studies.rig import STAGES, stage_records, write_rig_report
-    from thrustdyn.studies.rig.report import failing_stage_files
+    from thrustdyn.studies.rig.report import failing_stage_files, warning_group_lines
 
     check_out(out)
     out = Path(out)
@@ -54,7 +55,10 @@ def run_report(out: Path, json_output: bool) -> dict:
               "missing": [s for s in STAGES if s not in found],
               "failing_files": failing,
               "warnings": [f"[{name}] {line}" for name in STAGES if name in found
-                           for line in found[name].get("warnings") or []]}
+                           for line in found[name].get("warnings") or []],
+              "warning_groups": warning_group_lines(
+                  (name, line) for name in STAGES if name in found
+                  for line in found[name].get("warnings") or [])}
 
     if json_output:
         emit_json(result)
@@ -87,4 +91,4 @@ def register(app: typer.Typer) -> None:
         result = run_guarded(run_report, out, json_output)
         conclude([f"stage {name}: {line} (re-run `thrustdyn run` to recompute it)"
                   for name, lines in result["failing_files"].items() for line in lines]
-                 + result["warnings"], strict)
+                 + result["warning_groups"], strict)

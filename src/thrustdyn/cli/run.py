@@ -65,14 +65,16 @@ def run_main(case_name: str, out: Path, quick: bool, stages_raw: str | None,
     Returns
     -------
     dict
-        Case, out, quick, per-stage results, the stages computed and read back, the report
-        paths and the elapsed time [s].
+        Case, out, quick, per-stage results (with their findings), the stages computed and
+        read back, the report paths, the elapsed time [s], the design-check warnings (every
+        one, ``[stage] warning``) and their groups (one line per kind).
     """
     import time
 
     from thrustdyn.case import load_case
     from thrustdyn.progress import message as progress_message
     from thrustdyn.studies.rig import RigSimulation, check_stages
+    from thrustdyn.studies.rig.report import warning_group_lines
 
     t0 = time.perf_counter()
     case = load_case(case_name)
@@ -92,6 +94,8 @@ def run_main(case_name: str, out: Path, quick: bool, stages_raw: str | None,
         "report": {"markdown": str(out / "report.md"), "html": str(report)},
         "seconds": time.perf_counter() - t0,
         "warnings": [f"[{name}] {line}" for name, res in results.items() for line in res.warnings],
+        "warning_groups": warning_group_lines((name, line) for name, res in results.items()
+                                              for line in res.warnings),
     }
     if json_output:
         emit_json(summary)

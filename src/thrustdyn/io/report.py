@@ -1,7 +1,9 @@
 """A report of a study: Markdown and a self-contained HTML page showing every figure.
 
-Sections are (title, text, figures, table) records; figures are PNG paths inside the report
-folder; tables are lists of rows (first row = header). Nothing here computes physics.
+Sections are (title, text, figures, table, links, group) records; figures are PNG paths inside
+the report folder; tables are lists of rows (first row = header); links name files beside the
+report. A table of contents (HTML: links to the sections; Markdown: a list) can follow the
+first sections. Nothing here computes physics.
 """
 
 from __future__ import annotations
@@ -27,12 +29,18 @@ class ReportSection:
         PNG files, relative to the report folder (or absolute).
     table : list of list of str, optional
         Header row, then data rows.
+    links : list of (str, str)
+        (label, path relative to the report folder) of files the section points to.
+    group : str
+        Heading the table of contents lists the section under ("": at the top level).
     """
 
     title: str
     text: str = ""
     figures: list[Path] = field(default_factory=list)
     table: list[list[str]] | None = None
+    links: list[tuple[str, str]] = field(default_factory=list)
+    group: str = ""
 
 
 def _markdown_table(rows: list[list[str]]) -> str:
@@ -58,7 +66,36 @@ def _figure_name(section: ReportSection, k: int) -> str:
     return section.title if n == 1 else f"{section.title} ({k + 1} of {n})"
 
 
-def write_report(folder: str | Path, title: str, sections: list[ReportSection]) -> Path:
+def _contents(sections: list[ReportSection], first: int) -> tuple[list[str], str]:
+    """The table of contents of sections[first:] as Markdown lines and HTML (links to the
+    sections' anchors ``section-<index>``), grouped under each section's ``group``."""
+    md = ["## Contents", ""]
+    items: list[str] = []
+    group, sub = None, []
+
+    def close():
+        if group:
+            items.append(f"<li>{html.escape(group)}<ul>{''.join(sub)}</ul></li>")
+
+    for k, section in enumerate(sections[first:], start=first):
+        link = f"<li><a href='#section-{k}'>{html.escape(section.title)}</a></li>"
+        if section.group != group:
+            close()
+            group, sub = section.group, []
+            if group:
+                md.append(f"- {group}")
+        if group:
+            sub.append(link)
+            md.append(f"  - {section.title}")
+        else:
+            items.append(link)
+            md.append(f"- {section.title}")
+    close()
+    return md + [""], f"<nav><h2>Contents</h2><ul>{''.join(items)}</ul></nav>"
+
+
+def write_report(folder: str | Path, title: str, sections: list[ReportSection],
+                 contents_after: int | None = None) -> Path:
     """Write folder/report.md and folder/report.html (figures embedded as base64 PNG).
 
     Parameters
@@ -68,6 +105,9 @@ def write_report(folder: str | Path, title: str, sections: list[ReportSection]) 
     title : str
         Report title.
     sections : list of ReportSection
+    contents_after : int, optional
+        Place a table of contents of every section after this many sections (0: before the
+        first; None: no table of contents).
 
     Returns
     -------
@@ -85,14 +125,23 @@ def write_report(folder: str | Path, title: str, sections: list[ReportSection]) 
         "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 8px}</style>",
         f"</head><body><h1>{html.escape(title)}</h1>",
     ]
-    for section in sections:
+    for k, section in enumerate(sections):
+        if k == contents_after:
+            toc_md, toc_html = _contents(sections, 0)
+            md += toc_md
+            page.append(toc_html)
         md += [f"## {section.title}", "", section.text, ""]
-        page.append(f"<h2>{html.escape(section.title)}</h2>")
+        page.append(f"<h2 id='section-{k}'>{html.escape(section.title)}</h2>")
         if section.text:
             page.append("".join(f"<p>{html.escape(p)}</p>" for p in section.text.split("\n\n")))
         if section.table:
             md += [_markdown_table(section.table), ""]
             page.append(_html_table(section.table))
+        if section.links:
+            md += [" · ".join(f"[{label}]({path})" for label, path in section.links), ""]
+            page.append("<p>" + " · ".join(
+                f"<a href='{html.escape(path, quote=True)}'>{html.escape(label)}</a>"
+                for label, path in section.links) + "</p>")
         for k, fig in enumerate(section.figures):
             path = folder / fig  # an absolute fig stays as it is
             rel = Path(os.path.relpath(path, folder)).as_posix()
@@ -101,6 +150,10 @@ def write_report(folder: str | Path, title: str, sections: list[ReportSection]) 
             data = base64.b64encode(path.read_bytes()).decode()
             page.append(f"<figure><img alt='{name}' src='data:image/png;base64,{data}'>"
                         f"<figcaption>{name}</figcaption></figure>")
+    if contents_after is not None and contents_after >= len(sections):
+        toc_md, toc_html = _contents(sections, 0)
+        md += toc_md
+        page.append(toc_html)
     page.append("</body></html>")
     (folder / "report.md").write_text("\n".join(md))
     out = folder / "report.html"

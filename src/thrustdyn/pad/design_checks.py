@@ -119,3 +119,39 @@ def design_checks(solution: PadSolution, limits: DesignLimits | None = None,
                      f"{solution.inlet_fill_fraction:.3f}, film over "
                      f"{100.0 * solution.wetted_arc_rad / solution.theta_rad[-1]:.0f} % of the arc)")
     return found
+
+
+FINDING_KINDS = (
+    ("validity", ("outside its regime", "viscosity law")),
+    ("limit", ("pad temperature limit", "below the minimum film", "the inlet is starved",
+               "too small for a film")),
+)
+"""What a design-check sentence is about, by the words the checks write: "validity" (a number
+beyond the model's validity range: the laminar film in turbulence, the oil's viscosity law
+beyond its range; results there are extrapolations) or "limit" (a state a bearing should not
+run at: pad temperature, minimum film, a starved or dry inlet)."""
+
+FINDING_KIND_TITLES = {"validity": "beyond the model's validity range",
+                       "limit": "beyond limits a bearing should not run at",
+                       "other": "other findings"}
+"""The kinds of :data:`FINDING_KINDS` in words (how reports head them)."""
+
+
+def finding_kind(sentence: str) -> str:
+    """What a design-check sentence is about (:data:`FINDING_KINDS`).
+
+    Parameters
+    ----------
+    sentence : str
+        One finding of :func:`design_checks`, :func:`operating_checks`, the bearing checks or
+        the lubricant's validity findings.
+
+    Returns
+    -------
+    str
+        "validity", "limit", or "other" for a sentence naming neither.
+    """
+    for kind, phrases in FINDING_KINDS:
+        if any(phrase in sentence for phrase in phrases):
+            return kind
+    return "other"

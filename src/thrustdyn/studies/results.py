@@ -16,7 +16,6 @@ standard error sqrt(p(1 − p)/n).
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 from typing import Any
 
@@ -301,10 +300,6 @@ def failure_lines(failures: list[dict], n_points: int) -> list[str]:
     return [f"{_points_text(indices, n_points)}: {text}" for text, indices in groups.items()]
 
 
-_NUMBER = re.compile(r"(?<![\w.-])-?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?")
-"""A number in a warning's text (not a digit inside a name such as ``bearing-1``)."""
-
-
 def _points_text(indices: list[int], n_points: int) -> str:
     """``point 3``, ``points 0–3 (4 of 16)`` or ``5 of 16 points (0, 2, 5, 7, …)``."""
     if len(indices) == 1:
@@ -334,21 +329,12 @@ def group_point_warnings(records: list[dict], n_points: int) -> list[str]:
     list of str
         One line per kind of warning, in the order they first occur.
     """
-    groups: dict[str, tuple[list[int], list[list[str]]]] = {}
-    for record in sorted(records, key=lambda r: r["index"]):
-        for line in record.get("warnings", ()):
-            template = _NUMBER.sub("\x00", line)
-            indices, numbers = groups.setdefault(template, ([], []))
-            if not indices or indices[-1] != record["index"]:
-                indices.append(record["index"])
-            numbers.append(_NUMBER.findall(line))
-    lines = []
-    for template, (indices, numbers) in groups.items():
-        parts = iter(v[0] if len(v) == 1 else f"{v[0]}–{v[-1]}"
-                     for v in (sorted(set(col), key=float) for col in zip(*numbers)))
-        text = re.sub("\x00", lambda _: next(parts), template)
-        lines.append(f"{_points_text(indices, n_points)}: {text}")
-    return lines
+    from thrustdyn.studies.warning_groups import group_warnings
+
+    found = group_warnings((record["index"], line)
+                           for record in sorted(records, key=lambda r: r["index"])
+                           for line in record.get("warnings", ()))
+    return [f"{_points_text(list(g.sources), n_points)}: {g.text}" for g in found]
 
 
 def run_study(study, out: str | Path, *, dask: str | None = None, workers: int | None = None,

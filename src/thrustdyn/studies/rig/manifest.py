@@ -39,6 +39,9 @@ class StageResult:
         Wall time of the computation that produced it [s].
     warnings : tuple of str
         Design-check warnings of the solutions behind the stage.
+    findings : tuple of dict
+        The stage's predicted axial lines and conclusions (its data's ``findings()``: case,
+        line_Hz, mechanism, amplitude_um, where, text); empty for a record written without.
     """
 
     name: str
@@ -49,12 +52,15 @@ class StageResult:
     seconds: float
     compute_seconds: float
     warnings: tuple[str, ...] = ()
+    findings: tuple[dict, ...] = ()
 
     def to_json(self) -> dict:
-        """computed, seconds [s], compute_seconds [s], summary, files, warnings (JSON types)."""
+        """computed, seconds [s], compute_seconds [s], summary, files, warnings, findings
+        (JSON types)."""
         return {"computed": self.computed, "seconds": self.seconds,
                 "compute_seconds": self.compute_seconds, "summary": self.summary,
-                "files": list(self.files), "warnings": list(self.warnings)}
+                "files": list(self.files), "warnings": list(self.warnings),
+                "findings": [dict(f) for f in self.findings]}
 
 
 def read_manifest(path: Path) -> dict | None:

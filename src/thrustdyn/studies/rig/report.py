@@ -1,6 +1,12 @@
 """Report of the main job: the section records a stage stores (fig_section, table_section;
 the stages' own sections are written by studies/rig/sections.py from their results) and
-report.md / report.html of an out folder, written from the stages' records alone."""
+report.md / report.html of an out folder, written from the stages' records alone.
+
+The report opens with the answer: "Findings" (every stage's predicted axial lines and
+conclusions per Table 4 case, studies/rig/findings.py), then a table of contents, the run's
+status and the design-check warnings grouped one line per kind (studies.warning_groups),
+framed as the model's validity range or limits a bearing should not run at; the full list of
+warnings is the data file DESIGN_CHECKS_FILE beside the report."""
 
 from __future__ import annotations
 
@@ -23,6 +29,141 @@ STAGE_TITLES = {"pad_maps": "Pad maps", "bearing_curves": "Bearing curves",
                 "flow": "Oil supply"}
 """A stage's name in words, as the report's headings say it (the tables of the run keep the
 names ``--stages`` takes)."""
+
+
+DESIGN_CHECKS_FILE = "design_checks.json"
+"""Every design-check warning of the report's stages (``warnings``: stage, warning, kind) and
+their groups (``groups``: text, count, stages, kind), beside report.md."""
+
+FINDINGS_TITLE = "Findings"
+"""The report's first section."""
+
+
+def _case_label(case: str) -> str:
+    """A finding's case in words: a Table 4 key's title, else the name as given."""
+    from thrustdyn.studies.rig.settings import TABLE4_TITLES
+
+    title = TABLE4_TITLES.get(case, case)
+    return title[:1].upper() + title[1:]
+
+
+def _case_order(case: str) -> tuple:
+    from thrustdyn.studies.rig.settings import TABLE4_STUDIES, TABLE4_TITLES
+
+    keys = {title: key for key, title in TABLE4_TITLES.items()}
+    key = keys.get(case, case)
+    return (TABLE4_STUDIES.index(key),) if key in TABLE4_STUDIES else (len(TABLE4_STUDIES),)
+
+
+def findings_section(records: dict):
+    """The report's first section: per Table 4 case, the predicted axial lines (frequency,
+    mechanism, amplitude, where in (load, flow), stage) as a table, and one short paragraph
+    per case (its lines, and the mechanisms that put no line there).
+
+    Parameters
+    ----------
+    records : dict of str to dict
+        Stage records by name (``findings``: studies/rig/findings.py records; a record
+        written without the key has none).
+
+    Returns
+    -------
+    thrustdyn.io.report.ReportSection
+    """
+    from thrustdyn.io.report import ReportSection
+
+    found = [(name, f) for name in STAGES if name in records
+             for f in records[name].get("findings") or []]
+    without = [name for name in STAGES if name in records and "findings" not in records[name]]
+    cases: dict[str, list] = {}
+    for name, f in found:
+        cases.setdefault(_case_label(f["case"]), []).append((name, f))
+    order = sorted(cases, key=lambda c: (_case_order(cases[c][0][1]["case"]),
+                                         list(cases).index(c)))
+    rows = [["case", "line [Hz]", "mechanism", "amplitude at the probe [µm]",
+             "where in (load, flow)", "stage", "finding"]]
+    paragraphs = [
+        "What the run predicts on an axial probe, per Table 4 case: every line a stage "
+        "predicts (its frequency, mechanism, the amplitude where the stage computes one, and "
+        "where in static load and oil flow it appears), and the mechanisms that put no line "
+        "there (line –). Each row is one stage's own result; the stage's section below has "
+        "its figures and assumptions."]
+    for case in order:
+        items = cases[case]
+        lines = sorted((f for _, f in items if f["line_Hz"] is not None),
+                       key=lambda f: f["line_Hz"])
+        for name, f in sorted(items, key=lambda item: (item[1]["line_Hz"] is None,
+                                                       item[1]["line_Hz"] or 0.0)):
+            rows.append([case, "–" if f["line_Hz"] is None else f"{f['line_Hz']:.1f}",
+                         f["mechanism"],
+                         "–" if f["amplitude_um"] is None else format_cell(f["amplitude_um"]),
+                         f["where"], STAGE_TITLES.get(name, name), f["text"]])
+        said = ", ".join(f"{f['line_Hz']:.1f} Hz ({f['mechanism']})" for f in lines)
+        silent = list(dict.fromkeys(f"{f['mechanism']} ({STAGE_TITLES.get(name, name)})"
+                                    for name, f in items if f["line_Hz"] is None))
+        text = f"{case}: " + (f"predicted axial lines at {said}." if lines
+                              else "no axial line predicted.")
+        if silent:
+            text += " No line from: " + ", ".join(silent) + "."
+        paragraphs.append(text)
+    if not found:
+        paragraphs.append("No stage of this folder recorded a finding.")
+    if without:
+        paragraphs.append("Stages computed by a thrustdyn that did not record findings (re-run "
+                          "`thrustdyn run` to add theirs): " + ", ".join(without) + ".")
+    return ReportSection(FINDINGS_TITLE, "\n\n".join(paragraphs),
+                         table=rows if len(rows) > 1 else None)
+
+
+def design_checks_section(out_dir: Path, records: dict):
+    """The design-check warnings of the stages grouped one line per kind (its count, each
+    number's range, the stages it covers), framed by kind: beyond the model's validity range,
+    or beyond limits a bearing should not run at; writes every warning to DESIGN_CHECKS_FILE.
+
+    Parameters
+    ----------
+    out_dir : Path
+        The run's out folder (DESIGN_CHECKS_FILE is written there).
+    records : dict of str to dict
+        Stage records by name (``warnings``).
+
+    Returns
+    -------
+    thrustdyn.io.report.ReportSection or None
+        None when no stage has a warning.
+    """
+    from thrustdyn.io.report import ReportSection
+    from thrustdyn.pad.design_checks import FINDING_KIND_TITLES, finding_kind
+    from thrustdyn.studies.warning_groups import group_warnings
+
+    items = [(name, line) for name in STAGES if name in records
+             for line in records[name].get("warnings") or []]
+    groups = group_warnings(items)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    (out_dir / DESIGN_CHECKS_FILE).write_text(json.dumps({
+        "warnings": [{"stage": n, "warning": w, "kind": finding_kind(w)} for n, w in items],
+        "groups": [{"text": g.text, "count": g.count, "stages": list(g.sources),
+                    "kind": g.kind} for g in groups]}, indent=1, ensure_ascii=False) + "\n")
+    if not groups:
+        return None
+    order = list(FINDING_KIND_TITLES)
+    rows = [["kind", "warning (each number: its value or range)", "count", "stages"]]
+    for g in sorted(groups, key=lambda g: order.index(g.kind)):
+        rows.append([FINDING_KIND_TITLES[g.kind], g.text, str(g.count),
+                     ", ".join(map(str, g.sources))])
+    counts = {k: sum(g.count for g in groups if g.kind == k) for k in order}
+    text = (f"{len(items)} design-check warnings of {len(groups)} kinds on the solutions behind "
+            "the stages, one line per kind (warnings equal up to their numbers). "
+            f"Beyond the model's validity range ({counts['validity']}): a laminar film where "
+            "the local Reynolds number says turbulent, an oil temperature outside its "
+            "viscosity law's range; the numbers there are extrapolations of the model, not "
+            f"predictions. Beyond limits a bearing should not run at ({counts['limit']}): pad "
+            "temperature, minimum film, a starved or dry inlet; the numbers are the model's, "
+            "for a state no bearing should run at.")
+    if counts["other"]:
+        text += f" Other findings: {counts['other']}."
+    return ReportSection("Design checks", text, table=rows,
+                         links=[("every warning (JSON)", DESIGN_CHECKS_FILE)])
 
 
 def fig_section(title: str, caption: str, figure: str) -> dict:
@@ -148,7 +289,7 @@ def write_rig_report(out_dir: str | Path, results: dict | None = None,
     for name, res in (results or {}).items():
         records[name] = {"summary": res.summary, "files": list(res.files),
                          "sections": list(res.sections), "compute_seconds": res.compute_seconds,
-                         "warnings": list(res.warnings),
+                         "warnings": list(res.warnings), "findings": list(res.findings),
                          **{k: v for k, v in records.get(name, {}).items()
                             if k in ("case", "quick")}}
     if not records:
@@ -182,16 +323,11 @@ def write_rig_report(out_dir: str | Path, results: dict | None = None,
                            str(len(records[name]["files"]))])
         else:
             status.append([name, "missing", "0"])
-    sections = [ReportSection("Run", "\n\n".join(intro), table=status)]
-    flagged = [[name, line] for name in STAGES if name in records
-               for line in records[name].get("warnings") or []]
-    if flagged:
-        sections.append(ReportSection(
-            "Design-check warnings",
-            "Findings of the design checks on the solutions behind each stage (temperatures "
-            "outside the oil's viscosity law or above the pad limit, films below the minimum): "
-            "the numbers of these stages describe states no bearing should run at.",
-            table=[["stage", "warning"], *flagged]))
+    sections = [findings_section(records),
+                ReportSection("Run", "\n\n".join(intro), table=status)]
+    checks = design_checks_section(out_dir, records)
+    if checks is not None:
+        sections.append(checks)
     named_bad = {line.split(": ", 1)[0] for lines in failing.values() for line in lines}
     n_fig = 0
     for name in STAGES:
@@ -212,5 +348,51 @@ def write_rig_report(out_dir: str | Path, results: dict | None = None,
                 text = f"Figure {n_fig}. {text}"
             sections.append(ReportSection(f"{STAGE_TITLES.get(name, name)}: {sec['title']}",
                                           text, figures,
-                                          sec.get("table")))
-    return write_report(out_dir, f"thrustdyn report: {case.get('name', 'run')}", sections)
+                                          sec.get("table"),
+                                          group=STAGE_TITLES.get(name, name)))
+    return write_report(out_dir, f"thrustdyn report: {case.get('name', 'run')}", sections,
+                        contents_after=1)
+
+
+def warning_sources_text(group) -> str:
+    """The stages a group of warnings comes from, in words (``stage flow``, ``stages a, b``).
+
+    Parameters
+    ----------
+    group : thrustdyn.studies.warning_groups.WarningGroup
+        Warnings grouped with stage names as their sources.
+
+    Returns
+    -------
+    str
+    """
+    names = ", ".join(map(str, group.sources))
+    return f"stage {names}" if len(group.sources) == 1 else f"stages {names}"
+
+
+def warning_group_lines(items, sources: bool = True) -> list[str]:
+    """Design-check warnings of stages in one line per kind: what the kind is (the model's
+    validity range or a bearing limit), the count, the warning with each number's value or
+    range, and the stages (studies.warning_groups.group_warnings).
+
+    Parameters
+    ----------
+    items : iterable of (str, str)
+        (stage name, warning) pairs.
+    sources : bool
+        Name the stages of each line (False: the lines of one stage).
+
+    Returns
+    -------
+    list of str
+        E.g. ``beyond the model's validity range: 7 × ... Re_max = 2333–2400 exceeds ...
+        (stages bearing_curves, chain)``, in the order each kind first occurs.
+    """
+    from thrustdyn.pad.design_checks import FINDING_KIND_TITLES
+    from thrustdyn.studies.warning_groups import group_warnings
+
+    out = []
+    for g in group_warnings(items):
+        line = g.line(warning_sources_text(g) if sources else "")
+        out.append(f"{FINDING_KIND_TITLES[g.kind]}: {line}")
+    return out

@@ -2,7 +2,8 @@
 and read back when up to date.
 
 A stage is three parts: its computation (studies/rig/stages/<stage>.py, ``compute(sim)``
-returning the stage's data object with ``datasets()`` and ``summary()``), its figures
+returning the stage's data object with ``datasets()``, ``summary()`` and, where it predicts
+an axial line or a conclusion, ``findings()``: studies/rig/findings.py), its figures
 (thrustdyn.plots.rig_stages, drawn from that data) and its report sections
 (studies/rig/sections.py, written from that data). RigSimulation._stage runs them in that
 order, writes the NetCDF files and figures, then the manifest (stage.nc) last.
@@ -35,7 +36,8 @@ from thrustdyn.studies.rig.manifest import (
     read_manifest,
     stage_files_failing,
 )
-from thrustdyn.studies.rig.report import write_rig_report
+from thrustdyn.studies.rig.findings import stage_findings
+from thrustdyn.studies.rig.report import DESIGN_CHECKS_FILE, warning_group_lines, write_rig_report
 from thrustdyn.studies.rig.settings import STAGE_SETTINGS, STAGES, effective_case, rig_settings
 
 FIGURE_DPI = 110
@@ -201,9 +203,10 @@ class RigSimulation:
         return self.rel(save_figure(fig, folder / name,
                                     QUICK_FIGURE_DPI if self.quick else FIGURE_DPI))
 
-    def _write_stage(self, name: str, folder: Path) -> tuple[dict, list[str], list[dict]]:
+    def _write_stage(self, name: str,
+                     folder: Path) -> tuple[dict, list[str], list[dict], list[dict]]:
         """Compute a stage, write its NetCDF files and figures into folder; returns its
-        (summary, files, sections) for the manifest."""
+        (summary, files, sections, findings) for the manifest."""
         from thrustdyn.plots.rig_stages import STAGE_FIGURES
         from thrustdyn.studies.rig.sections import STAGE_SECTIONS
 
@@ -218,7 +221,8 @@ class RigSimulation:
         for fig_name, fig in STAGE_FIGURES[name](data):
             figures[fig_name] = self.figure(fig, folder, fig_name)
         files += list(figures.values())
-        return data.summary(), files, STAGE_SECTIONS[name](data, figures)
+        return (data.summary(), files, STAGE_SECTIONS[name](data, figures),
+                stage_findings(data))
 
     def _stage(self, name: str) -> StageResult:
         if name in self.results:
@@ -241,7 +245,8 @@ class RigSimulation:
                                  tuple(record["sections"]), computed=False,
                                  seconds=time.perf_counter() - t0,
                                  compute_seconds=float(record.get("compute_seconds", 0.0)),
-                                 warnings=tuple(record.get("warnings", ())))
+                                 warnings=tuple(record.get("warnings", ())),
+                                 findings=tuple(record.get("findings", ())))
             self.reused.append(name)
             self.log(f"[{name}] up to date in {folder}: read back, nothing recomputed")
         else:
@@ -252,7 +257,7 @@ class RigSimulation:
             manifest.unlink(missing_ok=True)
             self._stage_warnings = []
             try:
-                summary, files, sections = self._write_stage(name, folder)
+                summary, files, sections, findings = self._write_stage(name, folder)
             except ThrustdynError as error:
                 self.log(f"[{name}] FAILED: {error}")
                 error.add_note(f"in stage '{name}' of the rig run (out folder {self.out_dir})")
@@ -263,7 +268,7 @@ class RigSimulation:
             record = {"stage": name, "summary": summary, "files": list(files),
                       "sections": to_jsonable(sections), "compute_seconds": seconds,
                       "quick": self.quick, "case": self.case.model_dump(mode="json"),
-                      "warnings": found,
+                      "warnings": found, "findings": to_jsonable(findings),
                       "file_sha256": {f: file_sha256(self.out_dir / f) for f in files}}
             text = json.dumps(record, ensure_ascii=True)
             save_dataset(xr.Dataset(attrs={
@@ -272,8 +277,8 @@ class RigSimulation:
                 manifest, input_key=key)
             result = StageResult(name, summary, tuple(files), tuple(record["sections"]),
                                  computed=True, seconds=seconds, compute_seconds=seconds,
-                                 warnings=tuple(found))
-            for line in found:
+                                 warnings=tuple(found), findings=tuple(record["findings"]))
+            for line in warning_group_lines(((name, line) for line in found), sources=False):
                 self.log(f"[{name}] warning: {line}")
             self.computed.append(name)
             self.log(f"[{name}] done in {seconds:.1f} s")
@@ -497,7 +502,15 @@ class RigSimulation:
                                + f" in {self.out_dir}; re-run the same command to resume")
             raise
         self.write_report()
-        return {name: self.results[name] for name in STAGES if name in self.results}
+        done = {name: self.results[name] for name in STAGES if name in self.results}
+        found = [(name, line) for name, res in done.items() for line in res.warnings]
+        if found:
+            lines = warning_group_lines(found)
+            self.log(f"[run] {len(found)} design-check warning(s), {len(lines)} kind(s) (the "
+                     f"report's Design checks; every one in {DESIGN_CHECKS_FILE}):")
+            for line in lines:
+                self.log(f"[run] warning: {line}")
+        return done
 
     def write_report(self) -> Path:
         """report.md and report.html of every stage available in the out folder.

@@ -7,6 +7,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
+
+from thrustdyn.studies.rig.findings import mode_finding, operating_where
 from thrustdyn.studies.rig.points import DataFile
 from thrustdyn.units import kn_to_n
 
@@ -25,12 +28,18 @@ class ChainData:
         The same for the one-mass model (rigid housings and support).
     sweep : thrustdyn.studies.chain_stiffness.ChainStiffnessSweep
         Shaft mode vs support stiffness [N/m], per pad pivot stiffness [N/m].
+    case_name : str
+        The run's case.
+    where : str
+        Its operating point in (load, flow), in words (studies.rig.findings.operating_where).
     """
 
     from_case: bool
     modes: object
     one_mass: object
     sweep: object
+    case_name: str = ""
+    where: str = ""
 
     @property
     def kind(self) -> str:
@@ -53,6 +62,23 @@ class ChainData:
                 "one_mass_natural_frequency_Hz": self.one_mass.natural_frequency_Hz,
                 "one_mass_damping_ratio": self.one_mass.damping_ratio,
                 "rigid_frequency_Hz": self.sweep.rigid_frequency_Hz}
+
+    def findings(self) -> list[dict]:
+        """The one-mass mode and every chain mode at the case's operating point: a line at
+        its damped frequency, or "no resonant line" where it is overdamped (each chain mode
+        named by the DOF its shape moves most)."""
+        out = []
+        for model, modes in (("one-mass model", self.one_mass), (f"chain ({self.kind})",
+                                                                  self.modes)):
+            names = list(modes.dof_names)
+            for k in range(len(modes.natural_frequency_Hz)):
+                dof = names[int(np.argmax(np.abs(modes.shapes[:, k])))]
+                out.append(mode_finding(
+                    self.case_name, "axial resonance", modes.natural_frequency_Hz[k],
+                    modes.damped_frequency_Hz[k], modes.damping_ratio[k],
+                    bool(modes.overdamped[k]), self.where,
+                    f"Axial mode of the {model}, mostly {dof}"))
+        return out
 
 
 def compute(sim) -> ChainData:
@@ -97,4 +123,5 @@ def compute(sim) -> ChainData:
                                   static_load_N=kn_to_n(case.operating.static_load_kN),
                                   support_stiffness_N_m=c.support_stiffness_N_m,
                                   pivot_stiffness_N_m=c.pivot_stiffness_N_m)
-    return ChainData(case.chain is not None, modes, one, sweep)
+    return ChainData(case.chain is not None, modes, one, sweep, case.name,
+                     operating_where(case))

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 from thrustdyn.parameter_sets.table4 import TABLE4
+from thrustdyn.studies.rig.findings import finding, operating_where
 from thrustdyn.studies.rig.points import DataFile
 from thrustdyn.studies.rig.settings import TABLE4_STUDIES
 from thrustdyn.units import deg_to_rad, mm_to_m, mrad_to_rad
@@ -31,6 +32,8 @@ class CoupledCase:
     analysis : thrustdyn.studies.coupled.CoupledAnalysis
         Its linear analyses (modes, Campbell for the first case only: the others' Campbell
         diagrams have two speeds).
+    where : str
+        Its operating point in (load, flow), in words (studies.rig.findings.operating_where).
     """
 
     study: str
@@ -38,6 +41,24 @@ class CoupledCase:
     bearings: list
     speed_rpm: float
     analysis: object
+    where: str = ""
+
+    def findings(self) -> list[dict]:
+        """Every oscillating mode in the band: a bending mode (seen on the axial probe through
+        the collar tilt) or an axial one, at its damped frequency with its probe
+        participation."""
+        out = []
+        for m in self.analysis.band_modes():
+            bending = str(m["kind"]).startswith("bending")
+            mechanism = "bending mode via collar tilt" if bending else "axial resonance"
+            out.append(finding(
+                self.study, m["damped_frequency_Hz"], mechanism, None,
+                f"{self.where}, {self.speed_rpm:g} rpm" if self.where else
+                f"{self.speed_rpm:g} rpm",
+                f"Coupled-model {m['kind']} mode at {m['damped_frequency_Hz']:.1f} Hz "
+                f"(ζ = {m['damping_ratio']:.3g}), axial probe participation "
+                f"{m['axial_probe_participation']:.3g}."))
+        return out
 
 
 @dataclass(frozen=True)
@@ -61,6 +82,10 @@ class CoupledData:
     nonlinear: object
     settings: object
     bending_check_Hz: dict
+
+    def findings(self) -> list[dict]:
+        """CoupledCase.findings() of every Table 4 case."""
+        return [f for c in self.cases for f in c.findings()]
 
     @property
     def first(self):
@@ -132,7 +157,8 @@ def compute(sim) -> CoupledData:
         opts = CoupledOptions(**{**base, "n_frequencies": s.n_frequencies if first_case else 2},
                               n_speeds=s.n_speeds if first_case else 2, nonlinear=False)
         cases.append(CoupledCase(study, TABLE4[study].title, [b.name for b in sc.bearings],
-                                 sc.operating.speed_rpm, coupled_analysis(system, opts)))
+                                 sc.operating.speed_rpm, coupled_analysis(system, opts),
+                                 operating_where(sc)))
     first = sim.sweep_case(TABLE4_STUDIES[0])
     check = _bending_check(cases[0].analysis, len(names), names, cases[0].bearings)
     loaded = case_at(first, "static_load_kN", s.nonlinear_static_load_kN)

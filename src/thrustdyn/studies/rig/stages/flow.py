@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
+from thrustdyn.studies.rig.findings import finding, value_range_text
 from thrustdyn.studies.rig.points import DataFile
 from thrustdyn.studies.rig.settings import TABLE4_STUDIES, TABLE4_TITLES
 from thrustdyn.units import kn_to_n, m_to_um
@@ -133,6 +134,44 @@ class FlowData:
                          for j, arr in enumerate(ARRANGEMENTS)}
         return {"flows_l_min": list(self.flows_l_min), "dead_band_um": out,
                 "failures": list(self.failures), "cpu_seconds": self.cpu_seconds}
+
+    def findings(self) -> list[dict]:
+        """Per bearing case and arrangement: where in flow a dead band appears (its edges
+        [µm] per flow, the face modes [Hz]), or the conclusion that none does."""
+        return _flow_findings(self)
+
+
+def _flow_findings(data: FlowData) -> list[dict]:
+    """FlowData.findings (one per bearing case and arrangement)."""
+    keys = {title: key for key, title in TABLE4_TITLES.items()}
+    out = []
+    for i, label in enumerate(data.cases):
+        title, _, bearing = label.partition(": ")
+        case = keys.get(title, title)
+        for j, arrangement in enumerate(data.arrangements):
+            name = arrangement.replace("-", " ")
+            band = data.dead_band_um[i, j]
+            with_band = [k for k in range(len(data.flows_l_min)) if np.isfinite(band[k, 0])]
+            flows = value_range_text(data.flows_l_min, "g")
+            if not with_band:
+                out.append(finding(case, None, "dead band", None,
+                                   f"{bearing}, {name}, {flows} l/min per bearing",
+                                   f"No dead band on {bearing} ({name} supply) at any flow: "
+                                   f"a film on both faces at {flows} l/min."))
+                continue
+            bands = "; ".join(f"{band[k, 0]:.0f}–{band[k, 1]:.0f} µm at "
+                              f"{data.flows_l_min[k]:g} l/min" for k in with_band)
+            faces = data.face_frequency_Hz[i, j][with_band]
+            out.append(finding(
+                case, None, "dead band", None,
+                f"{bearing}, {name}, "
+                f"{value_range_text([data.flows_l_min[k] for k in with_band], 'g')} l/min "
+                "per bearing, no load",
+                f"The unloaded collar floats in a dead band on {bearing} ({name} supply): "
+                f"{bands} (float {data.clearance_um[i]:g} µm); resting on a face its axial "
+                f"mode is {value_range_text(faces.ravel())} Hz (a rattle between the faces "
+                "has an amplitude-dependent line)."))
+    return out
 
 
 def _face_mode(mass_kg: float, stiffness_N_m: float, damping_N_s_m: float) -> tuple[float, float]:

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from thrustdyn.errors import ThrustdynError
+from thrustdyn.studies.rig.findings import finding, mode_finding, supply_text, value_range_text
 from thrustdyn.studies.rig.points import DataFile, file_tag
 from thrustdyn.units import hz_to_rad_s, m_to_um, rad_s_to_hz
 
@@ -74,6 +75,9 @@ class FrequencyResponseData:
         Map over the static loads of the family.
     loads : tuple of LoadPoint
         Per static load of the family (sorted).
+    supply : str
+        The oil supply of the nominal point and of the family, in words
+        (studies.rig.findings.supply_text).
     """
 
     case_name: str
@@ -89,6 +93,7 @@ class FrequencyResponseData:
     wide_top_Hz: float | None
     family: object
     loads: tuple[LoadPoint, ...]
+    supply: str = ""
 
     @property
     def family_kN(self) -> list[float]:
@@ -110,6 +115,45 @@ class FrequencyResponseData:
             files.append(DataFile(f"backbone_load_{file_tag(v)}kN.nc", p.backbone.to_dataset(),
                                   {"static_load_kN": v}))
         return files
+
+    def findings(self) -> list[dict]:
+        """The nominal point's one-mass mode (a line, or none where overdamped) with its
+        forced crest where it lies inside the band; over the load family (the Table 4 load
+        case) each load's mode and interior crest, or one conclusion when every load's mode is
+        overdamped."""
+        supply = f"; {self.supply}" if self.supply else ""
+        nominal_where = f"{self.nominal_load_kN:g} kN (the case's operating point){supply}"
+        crest = bool(self.nominal.peak_interior[0]) and not self.overdamped
+        f_d = self.natural_frequency_Hz * np.sqrt(max(0.0, 1.0 - self.damping_ratio ** 2))
+        out = [mode_finding(self.case_name, "axial resonance", self.natural_frequency_Hz, f_d,
+                            self.damping_ratio, self.overdamped, nominal_where,
+                            "One-mass axial mode",
+                            m_to_um(self.nominal.peak_amplitude_m[0]) if crest else None)]
+        family = self.family_kN
+        zetas = [p.damping_ratio for p in self.loads]
+        family_where = f"static load {value_range_text(family, 'g')} kN{supply}"
+        if zetas and all(z >= 1.0 for z in zetas):
+            out.append(finding(
+                "load", None, "axial resonance", None, family_where,
+                f"One-mass axial mode overdamped at every load of the family (ζ = "
+                f"{value_range_text(zetas, '.3g')}, f_n = "
+                f"{value_range_text([p.natural_frequency_Hz for p in self.loads])} Hz): "
+                "no resonant line."))
+        else:
+            for p in self.loads:
+                z = p.damping_ratio
+                out.append(mode_finding(
+                    "load", "axial resonance", p.natural_frequency_Hz,
+                    p.natural_frequency_Hz * np.sqrt(max(0.0, 1.0 - z ** 2)), z, z >= 1.0,
+                    f"{p.static_load_kN:g} kN{supply}", "One-mass axial mode"))
+        for k, v in enumerate(family):
+            if bool(self.family.peak_interior[k]):
+                f, a = self.family.peak_frequency_Hz[k], m_to_um(self.family.peak_amplitude_m[k])
+                out.append(finding(
+                    "load", f, "forced axial response", a, f"{v:g} kN{supply}",
+                    f"Forced response crest at {f:.1f} Hz, {a:.3g} µm under "
+                    f"A0 = {self.excitation_N:g} N."))
+        return out
 
     def summary(self) -> dict:
         """Nominal mode and crest, and per load: f_n [Hz], crest [Hz, µm], backbone range."""
@@ -202,4 +246,5 @@ def compute(sim) -> FrequencyResponseData:
             s.backbone_max_fraction * margin)
         loads.append(LoadPoint(v, ds, f_v, z_v, backbone(system, amps, harmonics=harmonics)))
     return FrequencyResponseData(sim.case.name, exc.amplitude_N, harmonics, band, nominal_load,
-                                 nominal, fn, zeta, over, wide, top, fmap, tuple(loads))
+                                 nominal, fn, zeta, over, wide, top, fmap, tuple(loads),
+                                 supply_text(sim.case))

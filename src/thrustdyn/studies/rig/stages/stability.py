@@ -17,6 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from thrustdyn.parameter_sets.table4 import TABLE4
+from thrustdyn.studies.rig.findings import finding, supply_text
 from thrustdyn.studies.rig.points import DataFile
 from thrustdyn.studies.rig.settings import TABLE4_STUDIES
 from thrustdyn.units import celsius_to_kelvin, kn_to_n, rpm_to_rad_s, um_to_m
@@ -59,6 +60,8 @@ class StabilityCase:
         Every mode at the nominal point.
     load_map, temperature_map : str
         Keys (in StabilityData.maps) of its (load, clearance) and (temperature, speed) maps.
+    supply : str
+        Its oil supply in words (studies.rig.findings.supply_text).
     """
 
     study: str
@@ -71,6 +74,7 @@ class StabilityCase:
     nominal: object
     load_map: str
     temperature_map: str
+    supply: str = ""
 
 
 @dataclass(frozen=True)
@@ -103,6 +107,48 @@ class StabilityData:
         for key, m in self.maps.items():
             files.append(DataFile(f"{key}.nc", m.to_dataset(), {"verdict": m.verdict()}))
         return files
+
+    def findings(self) -> list[dict]:
+        """Per Table 4 case: an unstable mode at the nominal point, and each of its maps with
+        unstable points (the least damped point's frequency, the ζ = 0 crossings); or the
+        conclusion that none was found (no line), with the least damping ratio."""
+        from thrustdyn.models.pad_stability.maps import DISPLAY_NAMES
+
+        out = []
+        for c in self.cases:
+            supply = f", {c.supply}" if c.supply else ""
+            nominal = (f"{c.static_load_kN:g} kN{supply}, {c.speed_rpm:g} rpm, "
+                       f"{c.inlet_temperature_C:g} °C, clearance {c.clearance_um:g} µm")
+            ld = c.nominal.least_damped
+            found = []
+            if not c.nominal.stable:
+                found.append(finding(
+                    c.study, ld.damped_frequency_Hz, "pad instability", None, nominal,
+                    f"Unstable {ld.kind} mode ({ld.side}, {ld.pattern}) at "
+                    f"{ld.damped_frequency_Hz:.1f} Hz, ζ = {ld.damping_ratio:.3g}, at the "
+                    "nominal point."))
+            least = [float(ld.damping_ratio)]
+            for key in (c.load_map, c.temperature_map):
+                m = self.maps[key]
+                if not m.solved.any():
+                    continue
+                i, j = m.least_damped_point()
+                least.append(float(m.damping_ratio[i, j]))
+                if not bool(m.stable[m.solved].all()):
+                    found.append(finding(
+                        c.study, m.frequency_Hz[i, j], "pad instability", None,
+                        f"map over {DISPLAY_NAMES.get(m.first, m.first)} × "
+                        f"{DISPLAY_NAMES.get(m.second, m.second)}{supply}",
+                        f"Unstable over part of the map: {m.verdict()}."))
+            if not found:
+                found.append(finding(
+                    c.study, None, "pad instability", None,
+                    f"{nominal}; and its (load, clearance) and (temperature, speed) maps",
+                    f"None found: every pad and collar mode decays (least ζ = "
+                    f"{min(least):.3g}; at the nominal point {ld.kind}, "
+                    f"{ld.damped_frequency_Hz:.1f} Hz)."))
+            out += found
+        return out
 
     def summary(self) -> dict:
         """Per case: the least damped mode at the nominal point (natural and damped frequency
@@ -178,5 +224,5 @@ def compute(sim) -> StabilityData:
         cases.append(StabilityCase(study, TABLE4[study].title, installed, clearance,
                                    op.speed_rpm, op.inlet_temperature_C, op.static_load_kN,
                                    nominal, names["load_clearance"],
-                                   names["temperature_speed"]))
+                                   names["temperature_speed"], supply_text(sc)))
     return StabilityData(tuple(cases), maps, mass, s)

@@ -4,10 +4,12 @@ report: thrustdyn.studies.rig.sections.summary_sections."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import xarray as xr
 
+from thrustdyn.studies.rig.findings import finding, supply_text, value_range_text
 from thrustdyn.studies.rig.points import DataFile
 from thrustdyn.studies.rig.settings import TABLE4_STUDIES, TABLE4_TITLES
 
@@ -34,6 +36,8 @@ class SummaryRow:
         Its range over the swept values [Hz].
     bending_Hz : list of float
         First two bending frequencies with the collar tilting stiffness [Hz].
+    supply : str
+        The study's oil supply in words (studies.rig.findings.supply_text).
     """
 
     study: str
@@ -45,6 +49,7 @@ class SummaryRow:
     axial_min_Hz: float
     axial_max_Hz: float
     bending_Hz: list[float]
+    supply: str = ""
 
     def record(self) -> dict:
         """The row as thrustdyn.plots.rig.plot_frequency_summary reads it (and the summary)."""
@@ -90,6 +95,24 @@ class SummaryData:
         """``{"table7": records}``."""
         return {"table7": self.records()}
 
+    def findings(self) -> list[dict]:
+        """Per Table 4 study: the one-mass axial natural frequency (its nominal value, its range
+        over the sweep) and its distance to the nearest bending frequency."""
+        out = []
+        for r in self.rows:
+            sweep = f"{r.title} {value_range_text(r.values, 'g')} {r.units}"
+            where = f"{sweep}; {r.supply}" if r.supply else sweep
+            text = (f"One-mass axial mode at {r.axial_nominal_Hz:.1f} Hz at the nominal point, "
+                    f"{value_range_text([r.axial_min_Hz, r.axial_max_Hz])} Hz over the sweep")
+            bending = [b for b in r.bending_Hz if b is not None and math.isfinite(b)]
+            if bending:
+                near = min(bending, key=lambda b: abs(b - r.axial_nominal_Hz))
+                text += (f"; nearest bending mode {near:.1f} Hz "
+                         f"({abs(near - r.axial_nominal_Hz):.1f} Hz away)")
+            out.append(finding(r.study, r.axial_nominal_Hz, "axial resonance", None, where,
+                               text + "."))
+        return out
+
 
 def compute(sim) -> SummaryData:
     """Gather the Table 7 comparison from the waterfalls and lateral stages' summaries.
@@ -109,8 +132,9 @@ def compute(sim) -> SummaryData:
     for study, lcase in zip(TABLE4_STUDIES, lat["cases"]):
         w = wf[study]
         lo, hi = w["natural_frequency_range_Hz"]
+        sc = sim.sweep_case(study)
         rows.append(SummaryRow(study, TABLE4_TITLES[study],
-                               [b.name for b in sim.sweep_case(study).bearings], w["values"],
+                               [b.name for b in sc.bearings], w["values"],
                                w["units"], w["natural_frequency_nominal_Hz"], lo, hi,
-                               lcase["bending_with_Hz"]))
+                               lcase["bending_with_Hz"], supply_text(sc)))
     return SummaryData(tuple(rows))

@@ -9,8 +9,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from thrustdyn.studies.rig.findings import finding, supply_text, value_range_text
 from thrustdyn.studies.rig.points import DataFile
-from thrustdyn.studies.rig.settings import WATERFALL_MAPS
+from thrustdyn.studies.rig.settings import TABLE4_TITLES, WATERFALL_MAPS
 from thrustdyn.units import m_to_um
 
 STAGE = "waterfalls"
@@ -44,6 +45,8 @@ class SweepMap:
     at_frequency_source : str
         'given' ([studies]), 'natural' (linearised natural frequency at the nominal value) or
         'crest' (crest frequency there, the natural frequency lying outside the band).
+    supply : str
+        The swept case's oil supply in words (studies.rig.findings.supply_text).
     """
 
     study: str
@@ -53,11 +56,42 @@ class SweepMap:
     smap: object
     at_frequency_Hz: float
     at_frequency_source: str
+    supply: str = ""
 
     @property
     def file(self) -> str:
         """NetCDF file name of the map in the stage folder."""
         return f"waterfall_{self.study}.nc"
+
+    def finding(self) -> dict:
+        """Where the response peaks in the sweep: the largest crest inside the band (its
+        frequency, amplitude and parameter value, the crest frequencies over the values with
+        an interior crest), or, without one, the conclusion that the response peaks at the
+        band's edge (no line)."""
+        smap = self.smap
+        unit = smap.parameter_units
+        supply = f"; {self.supply}" if self.supply and self.study != "flow" else ""
+        sweep = f"{self.title} {value_range_text(self.values, 'g')} {unit}{supply}"
+        inside = [k for k in range(len(self.values)) if bool(smap.peak_interior[k])]
+        case = self.study if self.study in TABLE4_TITLES else self.title
+        if not inside:
+            return finding(case, None, "forced axial response", None, sweep,
+                           f"No crest inside the {smap.frequency_Hz[0]:.1f}–"
+                           f"{smap.frequency_Hz[-1]:.1f} Hz band at any value: the response "
+                           "peaks at the band's edge (no resonant line in the band).")
+        amps = m_to_um(np.asarray(smap.peak_amplitude_m, dtype=float))
+        k = max(inside, key=lambda i: amps[i])
+        bistable = [self.values[i] for i in inside if len(smap.bistable_intervals_Hz[i]) > 0]
+        text = (f"Largest crest {smap.peak_frequency_Hz[k]:.1f} Hz, {amps[k]:.3g} µm at "
+                f"{self.values[k]:g} {unit}; crests at "
+                f"{value_range_text([smap.peak_frequency_Hz[i] for i in inside])} Hz over "
+                f"{value_range_text([self.values[i] for i in inside], 'g')} {unit}")
+        if bistable:
+            text += f"; two stable responses (jumps) at {value_range_text(bistable, 'g')} {unit}"
+        where = (f"{self.title} {value_range_text([self.values[i] for i in inside], 'g')} "
+                 f"{unit}{supply}")
+        return finding(case, smap.peak_frequency_Hz[k], "forced axial response", amps[k],
+                       where, text + ".")
 
     def summary(self) -> dict:
         """Values, natural frequencies [Hz], crests [Hz, µm], completeness, file."""
@@ -96,6 +130,10 @@ class WaterfallsData:
     def summary(self) -> dict:
         """SweepMap.summary() by study."""
         return {m.study: m.summary() for m in self.maps}
+
+    def findings(self) -> list[dict]:
+        """SweepMap.finding() of every map: where the response peaks in each sweep."""
+        return [m.finding() for m in self.maps]
 
 
 def _nominal_value(sim, study: str) -> float:
@@ -143,5 +181,6 @@ def compute(sim) -> WaterfallsData:
         smap = assemble_map(list(smap.responses), smap.parameter, smap.values,
                             smap.parameter_units, smap.frequency_Hz, f_at, smap.response_dof,
                             smap.harmonics, smap.computed, smap.reused, smap.store)
-        maps.append(SweepMap(study, get_sweep(study).title, values, i_nom, smap, f_at, source))
+        maps.append(SweepMap(study, get_sweep(study).title, values, i_nom, smap, f_at, source,
+                             supply_text(sim.sweep_case(study))))
     return WaterfallsData(tuple(maps))
