@@ -34,13 +34,16 @@ def test_every_finding_has_the_contract_keys_and_a_stage_without_findings_has_no
 
 
 def test_summary_findings_are_the_axial_mode_per_case_and_its_distance_to_bending():
-    row = SummaryRow("load", "axial load", ["bearing-1"], [0.0, 5.0, 10.0], "kN", 250.0, 230.0,
-                     370.0, [159.0, 166.5], "270 l/min per bearing, flooded housing")
-    (f,) = stage_findings(SummaryData((row,)))
+    args = ("load", "axial load", ["bearing-1"], [0.0, 5.0, 10.0], "kN", 250.0, 230.0, 370.0,
+            [159.0, 166.5], "270 l/min per bearing, flooded housing")
+    rows = (SummaryRow(*args, (250.0, 245.0, 0.2, False)),
+            SummaryRow(*args, (250.0, 0.0, 1.4, True)))
+    f, over = stage_findings(SummaryData(rows))
     assert set(f) == set(FINDING_KEYS)
-    assert f["case"] == "load" and f["line_Hz"] == 250.0 and f["mechanism"] == "axial resonance"
+    assert f["case"] == "load" and f["line_Hz"] == 245.0 and f["mechanism"] == "axial resonance"
     assert "230.0–370.0 Hz" in f["text"] and f"{250.0 - 166.5:.1f} Hz away" in f["text"]
     assert "0–10 kN" in f["where"] and "270 l/min" in f["where"]
+    assert over["line_Hz"] is None and "no resonant line" in over["text"]
 
 
 def test_chain_findings_give_a_line_at_the_damped_frequency_and_none_when_overdamped():

@@ -97,13 +97,13 @@ def supply_text(case) -> str:
     Returns
     -------
     str
-        E.g. ``270 l/min per bearing, flooded housing``, or ``flooded pads (no supply
-        given)``.
+        E.g. ``270 l/min per bearing, flooded housing``, or ``pads flooded at the inlet
+        temperature (no flow given)``.
     """
     parts = []
     for b in case.bearings:
         if b.flow_l_min is None:
-            parts.append("flooded pads (no supply given)")
+            parts.append("pads flooded at the inlet temperature (no flow given)")
         else:
             parts.append(f"{b.flow_l_min:g} l/min per bearing, "
                          f"{b.lubrication.replace('-', ' ')}")

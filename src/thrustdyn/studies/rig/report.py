@@ -43,7 +43,9 @@ def _case_label(case: str) -> str:
     """A finding's case in words: a Table 4 key's title, else the name as given."""
     from thrustdyn.studies.rig.settings import TABLE4_TITLES
 
-    title = TABLE4_TITLES.get(case, case)
+    if case not in TABLE4_TITLES:
+        return case
+    title = TABLE4_TITLES[case]
     return title[:1].upper() + title[1:]
 
 

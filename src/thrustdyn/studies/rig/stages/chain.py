@@ -68,16 +68,16 @@ class ChainData:
         its damped frequency, or "no resonant line" where it is overdamped (each chain mode
         named by the DOF its shape moves most)."""
         out = []
-        for model, modes in (("one-mass model", self.one_mass), (f"chain ({self.kind})",
-                                                                  self.modes)):
+        source = "case [chain] table" if self.from_case else "rig chain preset, assumed values"
+        for model, modes in (("One-mass axial mode", self.one_mass),
+                             (f"Chain axial mode ({source})", self.modes)):
             names = list(modes.dof_names)
             for k in range(len(modes.natural_frequency_Hz)):
                 dof = names[int(np.argmax(np.abs(modes.shapes[:, k])))]
                 out.append(mode_finding(
                     self.case_name, "axial resonance", modes.natural_frequency_Hz[k],
                     modes.damped_frequency_Hz[k], modes.damping_ratio[k],
-                    bool(modes.overdamped[k]), self.where,
-                    f"Axial mode of the {model}, mostly {dof}"))
+                    bool(modes.overdamped[k]), self.where, f"{model} moving {dof} most"))
         return out
 
 

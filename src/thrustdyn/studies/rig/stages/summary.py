@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import xarray as xr
 
-from thrustdyn.studies.rig.findings import finding, supply_text, value_range_text
+from thrustdyn.studies.rig.findings import finding, mode_finding, supply_text, value_range_text
 from thrustdyn.studies.rig.points import DataFile
 from thrustdyn.studies.rig.settings import TABLE4_STUDIES, TABLE4_TITLES
 
@@ -38,6 +38,9 @@ class SummaryRow:
         First two bending frequencies with the collar tilting stiffness [Hz].
     supply : str
         The study's oil supply in words (studies.rig.findings.supply_text).
+    axial_mode : tuple of (float, float, float, bool) or None
+        The one-mass axial mode at the study's nominal point: natural and damped frequency
+        [Hz], damping ratio, overdamped (None: not computed).
     """
 
     study: str
@@ -50,6 +53,7 @@ class SummaryRow:
     axial_max_Hz: float
     bending_Hz: list[float]
     supply: str = ""
+    axial_mode: tuple | None = None
 
     def record(self) -> dict:
         """The row as thrustdyn.plots.rig.plot_frequency_summary reads it (and the summary)."""
@@ -102,15 +106,23 @@ class SummaryData:
         for r in self.rows:
             sweep = f"{r.title} {value_range_text(r.values, 'g')} {r.units}"
             where = f"{sweep}; {r.supply}" if r.supply else sweep
-            text = (f"One-mass axial mode at {r.axial_nominal_Hz:.1f} Hz at the nominal point, "
-                    f"{value_range_text([r.axial_min_Hz, r.axial_max_Hz])} Hz over the sweep")
+            text = (f"undamped natural frequency {r.axial_nominal_Hz:.1f} Hz at the nominal "
+                    f"point, {value_range_text([r.axial_min_Hz, r.axial_max_Hz])} Hz over the "
+                    "sweep")
             bending = [b for b in r.bending_Hz if b is not None and math.isfinite(b)]
             if bending:
                 near = min(bending, key=lambda b: abs(b - r.axial_nominal_Hz))
                 text += (f"; nearest bending mode {near:.1f} Hz "
                          f"({abs(near - r.axial_nominal_Hz):.1f} Hz away)")
-            out.append(finding(r.study, r.axial_nominal_Hz, "axial resonance", None, where,
-                               text + "."))
+            if r.axial_mode is None:
+                out.append(finding(r.study, r.axial_nominal_Hz, "axial resonance", None, where,
+                                   f"One-mass axial mode: {text}."))
+                continue
+            f_n, f_d, zeta, over = r.axial_mode
+            one = mode_finding(r.study, "axial resonance", f_n, f_d, zeta, over, where,
+                               "One-mass axial mode")
+            one["text"] = one["text"][:-1] + f"; {text}."
+            out.append(one)
         return out
 
 
@@ -126,6 +138,9 @@ def compute(sim) -> SummaryData:
     -------
     SummaryData
     """
+    from thrustdyn.case import case_axial_system
+    from thrustdyn.solvers.linear import linear_modes_at
+
     wf = sim.waterfalls().summary
     lat = sim.lateral().summary
     rows = []
@@ -133,8 +148,14 @@ def compute(sim) -> SummaryData:
         w = wf[study]
         lo, hi = w["natural_frequency_range_Hz"]
         sc = sim.sweep_case(study)
+        modes = linear_modes_at(case_axial_system(sc, n_positions=sim.n_positions,
+                                                  cache_dir=sim.cache_dir,
+                                                  laws=sim.laws(sc)).system)
+        j = modes.least_damped
+        mode = (float(modes.natural_frequency_Hz[j]), float(modes.damped_frequency_Hz[j]),
+                float(modes.damping_ratio[j]), bool(modes.overdamped[j]))
         rows.append(SummaryRow(study, TABLE4_TITLES[study],
                                [b.name for b in sc.bearings], w["values"],
                                w["units"], w["natural_frequency_nominal_Hz"], lo, hi,
-                               lcase["bending_with_Hz"], supply_text(sc)))
+                               lcase["bending_with_Hz"], supply_text(sc), mode))
     return SummaryData(tuple(rows))

@@ -47,6 +47,8 @@ class SweepMap:
         'crest' (crest frequency there, the natural frequency lying outside the band).
     supply : str
         The swept case's oil supply in words (studies.rig.findings.supply_text).
+    excitation_N : float or None
+        The swept case's axial excitation amplitude [N] (None: not given).
     """
 
     study: str
@@ -57,6 +59,7 @@ class SweepMap:
     at_frequency_Hz: float
     at_frequency_source: str
     supply: str = ""
+    excitation_N: float | None = None
 
     @property
     def file(self) -> str:
@@ -82,7 +85,8 @@ class SweepMap:
         amps = m_to_um(np.asarray(smap.peak_amplitude_m, dtype=float))
         k = max(inside, key=lambda i: amps[i])
         bistable = [self.values[i] for i in inside if len(smap.bistable_intervals_Hz[i]) > 0]
-        text = (f"Largest crest {smap.peak_frequency_Hz[k]:.1f} Hz, {amps[k]:.3g} µm at "
+        under = "" if self.excitation_N is None else f" under A0 = {self.excitation_N:g} N"
+        text = (f"Largest crest {smap.peak_frequency_Hz[k]:.1f} Hz, {amps[k]:.3g} µm{under} at "
                 f"{self.values[k]:g} {unit}; crests at "
                 f"{value_range_text([smap.peak_frequency_Hz[i] for i in inside])} Hz over "
                 f"{value_range_text([self.values[i] for i in inside], 'g')} {unit}")
@@ -182,5 +186,6 @@ def compute(sim) -> WaterfallsData:
                             smap.parameter_units, smap.frequency_Hz, f_at, smap.response_dof,
                             smap.harmonics, smap.computed, smap.reused, smap.store)
         maps.append(SweepMap(study, get_sweep(study).title, values, i_nom, smap, f_at, source,
-                             supply_text(sim.sweep_case(study))))
+                             supply_text(sim.sweep_case(study)),
+                             sim.sweep_case(study).excitation.amplitude_N))
     return WaterfallsData(tuple(maps))
