@@ -162,3 +162,25 @@ def test_a_record_written_without_findings_has_none(tmp_path, monkeypatch):
     findings = md.split("## Contents")[0]
     assert "No stage of this folder recorded a finding." in findings
     assert "did not record findings (re-run `thrustdyn run` to add theirs): chain." in findings
+
+
+def test_a_stage_computed_inside_another_keeps_its_own_warnings(tmp_path, monkeypatch):
+    from thrustdyn.plots.rig_stages import STAGE_FIGURES
+    from thrustdyn.studies.rig import stages
+    from thrustdyn.studies.rig.sections import STAGE_SECTIONS
+
+    _fake_chain_stage(monkeypatch)
+
+    def summary(sim):
+        sim.add_warnings(["before its input: " + HOT.format(t=140.0)])
+        sim.chain()  # its input, computed inside it
+        sim.add_warnings(["after its input: " + HOT.format(t=145.0)])
+        return _FakeChain()
+
+    monkeypatch.setattr(stages.summary, "compute", summary)
+    monkeypatch.setitem(STAGE_FIGURES, "summary", lambda data: [])
+    monkeypatch.setitem(STAGE_SECTIONS, "summary", lambda data, figures: [])
+    done = RigSimulation(load_case("decamillo-rig"), tmp_path).run_all(["summary"])
+    assert [w.split(":")[0] for w in done["summary"].warnings] == ["before its input",
+                                                                    "after its input"]
+    assert len(done["chain"].warnings) == 4 and all("Re_max" in w for w in done["chain"].warnings)

@@ -255,16 +255,18 @@ class RigSimulation:
             self.log(f"[{name}] computing ({why}) ...")
             folder.mkdir(parents=True, exist_ok=True)
             manifest.unlink(missing_ok=True)
-            self._stage_warnings = []
+            outer, self._stage_warnings = self._stage_warnings, []
             try:
                 summary, files, sections, findings = self._write_stage(name, folder)
             except ThrustdynError as error:
                 self.log(f"[{name}] FAILED: {error}")
                 error.add_note(f"in stage '{name}' of the rig run (out folder {self.out_dir})")
                 raise
+            finally:  # a stage computed inside another (its input) keeps the outer's list
+                found, self._stage_warnings = self._stage_warnings, outer
             seconds = time.perf_counter() - t0
             summary = to_jsonable(summary)
-            found = list(self._stage_warnings)
+            found = list(found)
             record = {"stage": name, "summary": summary, "files": list(files),
                       "sections": to_jsonable(sections), "compute_seconds": seconds,
                       "quick": self.quick, "case": self.case.model_dump(mode="json"),
