@@ -47,3 +47,15 @@ def test_each_design_check_sentence_is_framed_by_what_it_is():
         wetted_arc_rad=0.3, theta_rad=[0.0, 0.6])
     found = design_checks(solution)
     assert [finding_kind(line) for line in found] == ["validity", "limit"]  # Re, starved
+
+
+def test_warnings_differing_only_in_part_names_are_one_kind_when_asked():
+    other = RE.replace("bearing bearing-1: direct", "bearing bearing-2: reverse")
+    items = [("chain", RE.format(load=0, re=2400)), ("chain", other.format(load=0, re=2700)),
+             ("chain", "oil temperature 20.0 °C is below the validity of the VG32 viscosity law"),
+             ("chain", "oil temperature 150.0 °C is above the validity of the VG32 viscosity law")]
+    assert len(group_warnings(items)) == 4  # as `thrustdyn study` groups: per bearing and side
+    merged = group_warnings(items, merge_names=True)
+    assert len(merged) == 3  # below and above the law's range stay apart (not names)
+    assert merged[0].count == 2 and "bearing bearing-1/bearing-2: direct/reverse side Re_max = " \
+        "2400–2700 exceeds" in merged[0].text

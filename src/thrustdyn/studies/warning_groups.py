@@ -62,13 +62,39 @@ class WarningGroup:
         return f"{times}{self.text}" + (f" ({where})" if where else "")
 
 
-def group_warnings(items: Iterable[tuple[Hashable, str]]) -> list[WarningGroup]:
+NAME = re.compile(r"^(?:[A-Za-z][\w.]*-\w+|direct|reverse)[,:;]?$")
+"""A word that names a part rather than says what is found (``bearing-1``, ``decamillo-2``,
+a side ``direct`` / ``reverse``): warnings that differ only in such words and in their numbers
+are one kind when ``merge_names`` is given."""
+
+
+def _template_key(template: str, merge_names: bool) -> tuple:
+    words = template.split(" ")
+    if not merge_names:
+        return (template,)
+    return tuple("\x01" if NAME.match(w) else w for w in words)
+
+
+def _alternatives(words) -> str:
+    """The words found at one place of a group's warnings: ``bearing-1/bearing-2:``."""
+    found = list(dict.fromkeys(words))
+    if len(found) == 1:
+        return found[0]
+    tail = found[0][-1] if all(w[-1] == found[0][-1] and w[-1] in ",:;" for w in found) else ""
+    return "/".join(w[:len(w) - len(tail)] for w in found) + tail
+
+
+def group_warnings(items: Iterable[tuple[Hashable, str]],
+                   merge_names: bool = False) -> list[WarningGroup]:
     """Group (source, warning) pairs by kind: warnings equal up to their numbers are one group.
 
     Parameters
     ----------
     items : iterable of (hashable, str)
         Each warning with where it comes from (a stage name, a point index).
+    merge_names : bool
+        Also group warnings that differ only in the names of parts (:data:`NAME`: the
+        bearing, the side); the group names each alternative, ``bearing-1/bearing-2``.
 
     Returns
     -------
@@ -78,16 +104,19 @@ def group_warnings(items: Iterable[tuple[Hashable, str]]) -> list[WarningGroup]:
     """
     from thrustdyn.pad.design_checks import finding_kind
 
-    groups: dict[str, tuple[list, list[list[str]], list[int]]] = {}
+    groups: dict[tuple, tuple[list, list[list[str]], list[int], list[list[str]]]] = {}
     for source, line in items:
         template = NUMBER.sub("\x00", line)
-        sources, numbers, count = groups.setdefault(template, ([], [], [0]))
+        sources, numbers, count, words = groups.setdefault(
+            _template_key(template, merge_names), ([], [], [0], []))
         if source not in sources:
             sources.append(source)
         numbers.append(NUMBER.findall(line))
+        words.append(template.split(" "))
         count[0] += 1
     out = []
-    for template, (sources, numbers, count) in groups.items():
+    for sources, numbers, count, words in groups.values():
+        template = " ".join(_alternatives(col) for col in zip(*words))
         parts = iter(v[0] if len(v) == 1 else f"{v[0]}–{v[-1]}"
                      for v in (sorted(set(col), key=float) for col in zip(*numbers)))
         text = re.sub("\x00", lambda _: next(parts), template)

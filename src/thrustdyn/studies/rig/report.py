@@ -140,7 +140,7 @@ def design_checks_section(out_dir: Path, records: dict):
 
     items = [(name, line) for name in STAGES if name in records
              for line in records[name].get("warnings") or []]
-    groups = group_warnings(items)
+    groups = group_warnings(items, merge_names=True)
     out_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / DESIGN_CHECKS_FILE).write_text(json.dumps({
         "warnings": [{"stage": n, "warning": w, "kind": finding_kind(w)} for n, w in items],
@@ -394,7 +394,7 @@ def warning_group_lines(items, sources: bool = True) -> list[str]:
     from thrustdyn.studies.warning_groups import group_warnings
 
     out = []
-    for g in group_warnings(items):
+    for g in group_warnings(items, merge_names=True):
         line = g.line(warning_sources_text(g) if sources else "")
         out.append(f"{FINDING_KIND_TITLES[g.kind]}: {line}")
     return out
