@@ -154,16 +154,21 @@ def design_checks_section(out_dir: Path, records: dict):
         rows.append([FINDING_KIND_TITLES[g.kind], g.text, str(g.count),
                      ", ".join(map(str, g.sources))])
     counts = {k: sum(g.count for g in groups if g.kind == k) for k in order}
-    text = (f"{len(items)} design-check warnings of {len(groups)} kinds on the solutions behind "
-            "the stages, one line per kind (warnings equal up to their numbers). "
-            f"Beyond the model's validity range ({counts['validity']}): a laminar film where "
-            "the local Reynolds number says turbulent, an oil temperature outside its "
-            "viscosity law's range; the numbers there are extrapolations of the model, not "
-            f"predictions. Beyond limits a bearing should not run at ({counts['limit']}): pad "
-            "temperature, minimum film, a starved or dry inlet; the numbers are the model's, "
-            "for a state no bearing should run at.")
+    what = {"validity": ("a laminar film where the local Reynolds number says turbulent, an "
+                         "oil temperature outside its viscosity law's range: the numbers there "
+                         "are extrapolations of the model, not predictions"),
+            "limit": ("pad temperature, minimum film, a starved or dry inlet: the numbers are "
+                      "the model's, for a state no bearing should run at")}
+    text = [f"{len(items)} design-check warnings of {len(groups)} kinds on the solutions behind "
+            "the stages, one line per kind (warnings equal up to their numbers and the bearing "
+            "or side they name)."]
+    for kind, words in what.items():
+        title = FINDING_KIND_TITLES[kind]
+        text.append(f"{title[:1].upper()}{title[1:]}: {counts[kind]} warnings ({words})."
+                    if counts[kind] else f"None {title} ({words.split(':')[0]}).")
     if counts["other"]:
-        text += f" Other findings: {counts['other']}."
+        text.append(f"Other findings: {counts['other']}.")
+    text = " ".join(text)
     return ReportSection("Design checks", text, table=rows,
                          links=[("every warning (JSON)", DESIGN_CHECKS_FILE)])
 
