@@ -90,6 +90,9 @@ def findings_section(records: dict):
         "where in static load and oil flow it appears), and the mechanisms that put no line "
         "there (line –). Each row is one stage's own result; the stage's section below has "
         "its figures and assumptions."]
+    if any(r.get("quick") for r in records.values()):
+        paragraphs.append("QUICK RUN (--quick): small grids; these findings are a first look, "
+                          "not converged results.")
     for case in order:
         items = cases[case]
         lines = sorted((f for _, f in items if f["line_Hz"] is not None),

@@ -76,7 +76,8 @@ class SweepMap:
         supply = f"; {self.supply}" if self.supply and self.study != "flow" else ""
         sweep = f"{self.title} {value_range_text(self.values, 'g')} {unit}{supply}"
         inside = [k for k in range(len(self.values)) if bool(smap.peak_interior[k])]
-        case = self.study if self.study in TABLE4_TITLES else self.title
+        case = (self.study if self.study in TABLE4_TITLES
+                else self.title[:1].upper() + self.title[1:])
         if not inside:
             return finding(case, None, "forced axial response", None, sweep,
                            f"No crest inside the {smap.frequency_Hz[0]:.1f}–"
