@@ -78,15 +78,17 @@ def _contents(sections: list[ReportSection], first: int) -> tuple[list[str], str
             items.append(f"<li>{html.escape(group)}<ul>{''.join(sub)}</ul></li>")
 
     for k, section in enumerate(sections[first:], start=first):
-        link = f"<li><a href='#section-{k}'>{html.escape(section.title)}</a></li>"
         if section.group != group:
             close()
             group, sub = section.group, []
             if group:
                 md.append(f"- {group}")
+        # under its group, a section is named without the group's name in front
+        name = section.title.removeprefix(f"{group}: ") if group else section.title
+        link = f"<li><a href='#section-{k}'>{html.escape(name)}</a></li>"
         if group:
             sub.append(link)
-            md.append(f"  - {section.title}")
+            md.append(f"  - {name}")
         else:
             items.append(link)
             md.append(f"- {section.title}")

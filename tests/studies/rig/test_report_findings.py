@@ -72,9 +72,16 @@ def test_the_report_opens_with_findings_then_contents(report):
 def test_the_table_of_contents_lists_every_section(report):
     sections = [h for h in _headings(report.md) if h != "Contents"]
     contents = report.md.split("## Contents")[1].split("\n## ")[0]
-    listed = [line.strip()[2:] for line in contents.splitlines() if line.strip().startswith("- ")]
-    assert [item for item in listed if item not in STAGE_TITLES.values()] == sections
-    assert f"- {STAGE_TITLES['coupled']}" in contents  # each stage's sections under its name
+    listed, group = [], None
+    for line in contents.splitlines():
+        if line.startswith("- "):
+            group = line[2:] if line[2:] in STAGE_TITLES.values() else None
+            if group is None:
+                listed.append(line[2:])
+        elif line.startswith("  - "):  # a stage's section under the stage's name
+            listed.append(f"{group}: {line[4:]}")
+    assert listed == sections
+    assert f"- {STAGE_TITLES['coupled']}\n  - Modes" in contents
     anchors = re.findall(r"<h2 id='(section-\d+)'>", report.html)
     links = re.findall(r"<a href='#(section-\d+)'>", report.html)
     assert anchors and sorted(links) == sorted(anchors)
