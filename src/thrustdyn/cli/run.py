@@ -136,7 +136,7 @@ def register(app: typer.Typer) -> None:
     ):
         """The main job: every stage of the paper's chain on a case, data + figures + report."""
         summary = run_guarded(run_main, case, out, quick, stages, workers, json_output)
-        if strict and summary["warnings"]:  # the stage lines already printed each warning
+        if strict and summary["warnings"]:  # the stage lines already printed them, grouped
             typer.echo(f"error: --strict: {len(summary['warnings'])} design-check "
                        "warning(s) in this run (see the report)", err=True)
             raise typer.Exit(code=2)
