@@ -64,10 +64,14 @@ def test_every_command_has_cheap_arguments(tmp_path):
 def test_every_command_reports_the_design_checks_and_strict_makes_them_errors(inputs, name):
     res = runner.invoke(app, [name, *_arguments(inputs, name), "--json"])
     assert res.exit_code == 0, res.output
-    warnings = json.loads(res.stdout)["warnings"]
+    data = json.loads(res.stdout)
+    warnings = data["warnings"]
     assert warnings and all("turbulence onset" in w for w in warnings), warnings
-    assert sum("warning:" in line for line in res.stderr.splitlines()) >= len(warnings) or \
-        name == "run", res.stderr  # run prints each stage's warnings as its stage ends
+    if name in ("run", "report"):  # the stages' warnings, one line per kind
+        assert data["warning_groups"] and all(g in res.stderr for g in data["warning_groups"])
+    else:
+        assert sum("warning:" in line for line in res.stderr.splitlines()) >= len(warnings), \
+            res.stderr
     strict = runner.invoke(app, [name, *_arguments(inputs, name), "--json", "--strict"])
     assert strict.exit_code == 2, strict.output
     errors = [line for line in strict.stderr.splitlines() if line.startswith("error:")]
