@@ -65,8 +65,12 @@ def test_campbell_from_bearings_in_a_band_has_zero_tilting_stiffness():
 
 
 @pytest.mark.slow
-def test_pad_stability_in_a_band_names_it_in_one_line():
-    res = runner.invoke(app, ["pad-stability", "--flow-l-min", "166.6", "--load-kN", "0",
-                              "--n-r", "7", "--n-theta", "9"])
-    assert res.exit_code == 2
-    assert "dead band" in res.output and "--flow-l-min = 166.6" in res.output
+def test_pad_stability_in_a_band_gives_the_modes_on_each_face():
+    data = _json(["pad-stability", "--flow-l-min", "166.6", "--load-kN", "0", "--n-r", "7",
+                  "--n-theta", "9", "--isothermal", "--json"])
+    low, high = data["dead_band_um"]
+    assert [f["face"] for f in data["faces"]] == ["direct", "reverse"]
+    assert [f["position_um"] for f in data["faces"]] == [pytest.approx(low), pytest.approx(high)]
+    for face in data["faces"]:
+        assert face["modes"] and face["modes"][0]["kind"] == "collar axial"
+    assert any("dead band" in w for w in data["warnings"])

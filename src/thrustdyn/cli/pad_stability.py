@@ -87,26 +87,37 @@ def _distinct(modes, rel: float = 1e-6):
 
 
 DEAD_BAND_POSITIONS = 9
-"""Collar positions of the coarse curves that tell why a directed supply has no operating
-point (a dead band), cached by the bearing layer."""
+"""Collar positions of the coarse curves that tell whether a directed supply leaves a dead
+band (its edges are the ends of the sides' starved branches, table nodes), cached by the
+bearing layer."""
 
 
-def _refuse_a_dry_side(bearing, flow_l_min, load_kN, error):
-    """Re-raise a failed operating point of a directed supply as the dead band it meets, if
-    its (coarse, cached) bearing curves have one: a side without a film has no pads for the
-    model, which couples the collar to the pads of both sides."""
+def _faces_in_dead_band(bearing, flow_l_min, load_kN, error, solve):
+    """The modes with the collar resting on each face of a directed supply's dead band.
+
+    Where the (coarse, cached) bearing curves have a dead band, a side without a film has no
+    pads in the model: a thrust towards a face is carried by that face alone (resting at the
+    band edge while it is lighter than the face's load there), and at zero load the static
+    state is the band, a set whose ends are the two faces; ``solve(face)`` gives the pad
+    stability with the collar on that face. Without a band ``error`` is re-raised."""
     from thrustdyn.bearing import compute_curves
-    from thrustdyn.errors import InputError
 
-    band = compute_curves(bearing, n_positions=DEAD_BAND_POSITIONS, workers=1).dead_band_um
+    curves = compute_curves(bearing, n_positions=DEAD_BAND_POSITIONS, workers=1)
+    band = curves.dead_band_um
     if band is None:
         raise error
-    raise InputError("--flow-l-min", flow_l_min, (
-        f"at this supply the bearing has a dead band {band[0]:.4g} µm < x < {band[1]:.4g} µm "
-        f"(curves of {DEAD_BAND_POSITIONS} positions) and at {load_kN:g} kN a side carries no "
-        "film: the pad-stability model couples the collar to the pads of both sides and takes "
-        "no dry side (`thrustdyn modes` gives the modes with the collar on each face; "
-        "--lubrication flooded-housing keeps every film)")) from error
+    faces = ("direct", "reverse") if load_kN == 0.0 else (
+        ("direct",) if load_kN > 0.0 else ("reverse",))
+    results = [solve(face, curves) for face in faces]
+    where = ("the zero-load static state is a set: the collar floats in the dead band "
+             f"{band[0]:.4g} µm < x < {band[1]:.4g} µm where neither side carries a film; "
+             "'faces' gives the modes with the collar resting on each face (the dry side has "
+             "no pads in the model), the top level those on the direct face"
+             if load_kN == 0.0 else
+             f"the {faces[0]} side carries the {abs(load_kN):g} kN alone: the other side is "
+             f"dry (dead band {band[0]:.4g} µm < x < {band[1]:.4g} µm), so it has no pads in "
+             "the model")
+    return band, results, where
 
 
 def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet_temperature_C,
@@ -210,25 +221,48 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
                             reverse=reverse_name, pad_options=options, flow_l_min=flow_l_min,
                             flow_split_direct=0.5 if flow_split_direct is None else flow_split_direct,
                             lubrication=lubrication)
-    try:
-        result = pad_stability(
+    def solve(face=None, curves=None):
+        return pad_stability(
             bearing, rotor_mass_kg=rotor_mass_kg, load_N=kn_to_n(load_kN),
             pad_inertia_kg_m2=_inertia(pad_inertia_raw), pad_mass_kg=pad_mass_kg,
             pad_thickness_m=None if pad_thickness_mm is None else mm_to_m(pad_thickness_mm),
             pivot=model, pivot_damping_N_s_m=pivot_damping_N_s_m,
             tilt_damping_N_m_s_rad=tilt_damping_N_m_s_rad,
-            thermal_perturbation=thermal_perturbation, collar_tilt=tilt)
+            thermal_perturbation=thermal_perturbation, collar_tilt=tilt, face=face,
+            initial=curves)
+
+    band, faces, band_warning = None, None, None
+    try:
+        result = solve()
     except FilmClosureError as error:
         if flow_l_min is None or lubrication != "directed":
             raise
-        _refuse_a_dry_side(bearing, flow_l_min, load_kN, error)
+        band, faces, band_warning = _faces_in_dead_band(bearing, flow_l_min, load_kN, error,
+                                                        solve)
+        result = faces[0]
     from thrustdyn.bearing import side_solutions_checks
 
+    def checks(res):
+        return side_solutions_checks(
+            bearing, {s.side: s.solution for s in res.operating_point.sides},
+            where=f"{bearing_name} at {load_kN:g} kN")
+
     summary = result.to_dict()
-    op_state = result.operating_point
-    summary["warnings"] = side_solutions_checks(
-        bearing, {"direct": op_state.direct.solution, "reverse": op_state.reverse.solution},
-        where=f"{bearing_name} at {load_kN:g} kN")
+    summary["warnings"] = checks(result)
+    summary["dead_band_um"] = band
+    summary["faces"] = None
+    if faces is not None:
+        summary["faces"] = []
+        for res in faces:
+            side = res.operating_point.sides[0]
+            summary["faces"].append({
+                "face": side.side, "position_um": m_to_um(res.operating_point.x_m),
+                "film_um": m_to_um(side.film_m),
+                "face_load_kN": n_to_kn(side.pad_load_N * side.n_pads), **res.to_dict()})
+        summary["stable"] = all(res.stable for res in faces)
+        for res in faces[1:]:
+            summary["warnings"] += [w for w in checks(res) if w not in summary["warnings"]]
+        summary["warnings"].append(band_warning)
     summary["inputs"] = {
         "bearing": bearing_name, "reverse_bearing": reverse_name or bearing_name,
         "clearance_um": clearance_um, "speed_rpm": speed_rpm,
@@ -256,6 +290,7 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         ds.attrs.update(bearing=bearing_name, clearance_um=clearance_um, speed_rpm=speed_rpm,
                         inlet_temperature_C=inlet_temperature_C, load_kN=load_kN, pivot=model.kind,
                         **({} if flow_l_min is None else {"flow_l_min": flow_l_min}),
+                        **({} if band is None else {"dead_band_um": band}),
                         **warnings_attrs(summary["warnings"]))
         files = [save_dataset(ds, folder / "pad_stability.nc")]
         fig = plot_modes(result, f"{bearing_name}, cl {clearance_um:g} µm, {speed_rpm:g} rpm, "
@@ -267,16 +302,32 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
     if json_output:
         emit_json(summary)
         return summary
-    op = result.operating_point
-    ld = result.least_damped
     typer.echo(f"{bearing_name}, cl {clearance_um:g} µm, {speed_rpm:g} rpm, "
                f"inlet {inlet_temperature_C:g} °C, "
                f"load {load_kN:g} kN, rotor {rotor_mass_kg:g} kg, {model.kind} pivot: "
-               f"{'STABLE' if result.stable else 'UNSTABLE'}")
-    typer.echo(f"films: direct {m_to_um(op.direct.film_m):.2f} µm "
-               f"({n_to_kn(op.direct.pad_load_N * op.direct.n_pads):.4g} kN), reverse "
-               f"{m_to_um(op.reverse.film_m):.2f} µm "
-               f"({n_to_kn(op.reverse.pad_load_N * op.reverse.n_pads):.4g} kN)")
+               f"{'STABLE' if summary['stable'] else 'UNSTABLE'}")
+    if band is not None:
+        typer.echo(f"dead band {band[0]:.4g} µm < x < {band[1]:.4g} µm (no film on either side)")
+    for res in faces or [result]:
+        _echo_result(res, faces is not None)
+    for f in summary.get("files", []):
+        typer.echo(f"wrote {f}")
+    return summary
+
+
+def _echo_result(result, on_face: bool) -> None:
+    """Text summary of one operating point's modes (films, least damped, the mode table)."""
+    from thrustdyn.units import m_to_um, n_to_kn
+
+    op = result.operating_point
+    ld = result.least_damped
+    films = ", ".join(f"{s.side} {m_to_um(s.film_m):.2f} µm "
+                      f"({n_to_kn(s.pad_load_N * s.n_pads):.4g} kN)" for s in op.sides)
+    if on_face:
+        typer.echo(f"collar resting on the {op.sides[0].side} face (x = {m_to_um(op.x_m):.2f} "
+                   f"µm, the {op.dry_side} side dry): "
+                   f"{'STABLE' if result.stable else 'UNSTABLE'}")
+    typer.echo(f"films: {films}" + (f", {op.dry_side} dry" if op.dry_side else ""))
     typer.echo(f"least damped: {ld.kind} ({ld.side}, {ld.pattern}) natural frequency "
                f"{ld.natural_frequency_Hz:.2f} Hz, damped frequency {ld.damped_frequency_Hz:.2f} "
                f"Hz, zeta = {ld.damping_ratio:.4g}, growth rate {ld.growth_rate_1_s:.4g} 1/s")
@@ -292,9 +343,6 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         more = len(result.non_oscillating) - 6
         typer.echo(f"non-oscillating roots (not modes): {len(result.non_oscillating)}, decay "
                    f"rates −λ [1/s] {rates}{f' ... (+{more})' if more > 0 else ''}")
-    for f in summary.get("files", []):
-        typer.echo(f"wrote {f}")
-    return summary
 
 
 def register(app: typer.Typer) -> None:

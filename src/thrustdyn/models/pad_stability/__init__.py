@@ -21,7 +21,7 @@ from thrustdyn.models.pad_stability.linear import (
     modes_and_roots,
 )
 from thrustdyn.models.pad_stability.operating_point import (
-    OperatingPoint, SideState, solve_operating_point, thermal_stiffness,
+    OperatingPoint, SideState, face_operating_point, solve_operating_point, thermal_stiffness,
 )
 
 __all__ = [
@@ -29,7 +29,7 @@ __all__ = [
     "PadStabilityResult", "STEEL_DENSITY_KG_M3", "ShaftPadStabilityResult", "SideState",
     "assemble", "collar_impedance", "collar_impedance_matrix", "eigenvalues", "least_damped", "modes",
     "modes_and_roots", "NonOscillatingRoot",
-    "pad_mass_from_thickness", "pad_sets", "pad_stability", "shaft_pad_stability",
+    "face_operating_point", "pad_mass_from_thickness", "pad_sets", "pad_stability", "shaft_pad_stability",
     "solve_operating_point", "thermal_stiffness",
 ]
 

@@ -45,7 +45,9 @@ from thrustdyn.errors import InputError
 from thrustdyn.models.pad_stability.linear import (
     LinearSystem, Mode, PadSet, assemble, least_damped, modes_and_roots,
 )
-from thrustdyn.models.pad_stability.operating_point import OperatingPoint, solve_operating_point
+from thrustdyn.models.pad_stability.operating_point import (
+    OperatingPoint, face_operating_point, solve_operating_point,
+)
 
 STEEL_DENSITY_KG_M3 = 7850.0
 """Density of the pad body (carbon steel) [kg/m³], assumption A1."""
@@ -197,7 +199,7 @@ def pad_sets(operating_point: OperatingPoint, *, pad_inertia_kg_m2=None, pad_mas
     Returns
     -------
     tuple of PadSet
-        (direct, reverse).
+        (direct, reverse), or the one side carrying a film beside a dry side.
 
     Raises
     ------
@@ -228,13 +230,13 @@ def pad_sets(operating_point: OperatingPoint, *, pad_inertia_kg_m2=None, pad_mas
                                                          tilt_damping_N_m_s_rad),
                           pivot_radius_m=float(state.geometry.pivot_radius_m),
                           pivot_angle_rad=float(state.geometry.pivot_theta_rad)))
-    return out[0], out[1]
+    return tuple(out)
 
 
 def _prepare(bearing, *, rotor_mass_kg, load_N, pad_inertia_kg_m2, pad_mass_kg,
              pad_thickness_m, pivot, pivot_damping_N_s_m, tilt_damping_N_m_s_rad,
-             thermal_perturbation, initial):
-    """Checked inputs, the static state and the two pad sets of one bearing."""
+             thermal_perturbation, initial, face=None):
+    """Checked inputs, the static state and the pad sets of one bearing."""
     if not (isinstance(rotor_mass_kg, (int, float)) and math.isfinite(rotor_mass_kg)
             and rotor_mass_kg > 0):
         raise InputError("rotor_mass_kg", rotor_mass_kg, "must be finite and > 0")
@@ -245,8 +247,12 @@ def _prepare(bearing, *, rotor_mass_kg, load_N, pad_inertia_kg_m2, pad_mass_kg,
         pad_mass_from_thickness(bearing.direct, pad_thickness_m)
     for geometry, side in ((bearing.direct, "direct"), (bearing.reverse_geometry, "reverse")):
         _inertias(geometry, pad_inertia_kg_m2, side)
-    op = solve_operating_point(bearing, load_N=load_N, pivot=pivot,
-                               thermal_perturbation=thermal_perturbation, initial=initial)
+    if face is None:
+        op = solve_operating_point(bearing, load_N=load_N, pivot=pivot,
+                                   thermal_perturbation=thermal_perturbation, initial=initial)
+    else:
+        op = face_operating_point(bearing, face, initial, load_N=load_N, pivot=pivot,
+                                  thermal_perturbation=thermal_perturbation)
     sets = pad_sets(op, pad_inertia_kg_m2=pad_inertia_kg_m2, pad_mass_kg=pad_mass_kg,
                     pad_thickness_m=pad_thickness_m, pivot_damping_N_s_m=pivot_damping_N_s_m,
                     tilt_damping_N_m_s_rad=tilt_damping_N_m_s_rad)
@@ -265,7 +271,7 @@ def pad_stability(bearing, *, rotor_mass_kg: float, load_N: float = 0.0,
                   pad_thickness_m: float | None = None, pivot=None,
                   pivot_damping_N_s_m: float = 0.0, tilt_damping_N_m_s_rad: float = 0.0,
                   thermal_perturbation: bool = False, initial=None,
-                  collar_tilt=None) -> PadStabilityResult:
+                  collar_tilt=None, face: str | None = None) -> PadStabilityResult:
     """Eigenvalues of the collar with every pad of both sides of ``bearing`` at a static thrust.
 
     Parameters
@@ -298,6 +304,11 @@ def pad_stability(bearing, *, rotor_mass_kg: float, load_N: float = 0.0,
         The collar's two tilts as DOFs, with its diametral inertia and the rotor's tilt
         restraint at the collar (:class:`~thrustdyn.models.pad_stability.linear.CollarTilt`);
         None: the collar moves axially only.
+    face : {"direct", "reverse"}, optional
+        The collar on that face of a dead band, the other side dry (a directed supply's side
+        beyond its starved branch: no film, so no pads in the model):
+        :func:`~thrustdyn.models.pad_stability.operating_point.face_operating_point`, with
+        ``initial`` the bearing's BearingCurves (required). None: both sides carry.
 
     Returns
     -------
@@ -319,7 +330,8 @@ def pad_stability(bearing, *, rotor_mass_kg: float, load_N: float = 0.0,
                                 pad_thickness_m=pad_thickness_m, pivot=pivot,
                                 pivot_damping_N_s_m=pivot_damping_N_s_m,
                                 tilt_damping_N_m_s_rad=tilt_damping_N_m_s_rad,
-                                thermal_perturbation=thermal_perturbation, initial=initial)
+                                thermal_perturbation=thermal_perturbation, initial=initial,
+                                face=face)
     system = assemble(sets, float(rotor_mass_kg), collar_tilt=collar_tilt)
     found, roots = modes_and_roots(system)
     return PadStabilityResult(modes=found, operating_point=op, system=system,

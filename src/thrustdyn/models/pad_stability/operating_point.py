@@ -108,8 +108,9 @@ class OperatingPoint:
         Net static thrust [N].
     clearance_m : float
         Total axial float cl [m].
-    direct, reverse : SideState
-        The two sides.
+    direct, reverse : SideState or None
+        The two sides; None for a side that carries no film (a directed supply's side dry
+        beyond the end of its starved branch: :func:`face_operating_point`).
     thermal_perturbation : bool
         K is the quasi-static THD stiffness (else frozen temperature).
     newton_iterations : int
@@ -119,14 +120,21 @@ class OperatingPoint:
     x_m: float
     load_N: float
     clearance_m: float
-    direct: SideState
-    reverse: SideState
+    direct: SideState | None
+    reverse: SideState | None
     thermal_perturbation: bool
     newton_iterations: int
 
     @property
-    def sides(self) -> tuple[SideState, SideState]:
-        return (self.direct, self.reverse)
+    def sides(self) -> tuple[SideState, ...]:
+        """The sides that carry a film (both, or the loaded one beside a dry side)."""
+        return tuple(s for s in (self.direct, self.reverse) if s is not None)
+
+    @property
+    def dry_side(self) -> str | None:
+        """The side without a film ("direct" or "reverse"), or None."""
+        return next((side for side, s in zip(SIDES, (self.direct, self.reverse)) if s is None),
+                    None)
 
 
 def check_pad_geometry(geometry: PadGeometry, side: str) -> None:
@@ -416,3 +424,113 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
     return OperatingPoint(x_m=float(x), load_N=load, clearance_m=cl, direct=states[0],
                           reverse=states[1], thermal_perturbation=bool(thermal_perturbation),
                           newton_iterations=iteration)
+
+
+def _side_state_on_branch(bearing, side, geometry, table, thrust_N, model,
+                          thermal_perturbation):
+    """One side's pads carrying max(thrust, W_e), W_e its table's last load, on the table's
+    own starved branch: the pad solved at the film of the table's onset node (the last
+    flooded one; the first node without an onset), then load-driven at each later node's
+    load, each warm-started from the one before (the path the table's branch was built on,
+    so its end is reached as it was), and at the thrust itself when it lies inside the
+    branch; its pivot and its 3×3 film coefficients (frozen temperature, or quasi-static
+    THD)."""
+    from thrustdyn.pad import solve_pad_film, solve_pad_load
+
+    one = bearing.side_bearing(side)
+    run = dict(speed_rad_s=one.speed_rad_s, inlet_temperature_K=one.inlet_temperature_K,
+               options=one.pad_options, supply=one.oil_supply)
+    n = geometry.n_pads
+    p = table.position_m
+    first = 0 if table.onset_position_m is None else int(np.argmin(np.abs(p - table.onset_position_m)))
+    sol = solve_pad_film(geometry, bearing.lubricant, film_m=float(table.film_m[first]), **run)
+    for load in table.load_N[first + 1:]:
+        target = max(float(load), thrust_N)
+        sol = solve_pad_load(geometry, bearing.lubricant, load_N=target / n, initial_guess=sol,
+                             **run)
+        if target > load:
+            break
+    K, C = pad_dynamic_coefficients(geometry, bearing.lubricant, sol, bearing.pad_options)
+    if thermal_perturbation:
+        K = thermal_stiffness(one, geometry, sol)
+    w = float(sol.load_N)
+    return sol, np.asarray(K, float), np.asarray(C, float), w, \
+        float(np.asarray(model.deflection_m(w))), float(np.asarray(model.stiffness_N_m(w)))
+
+
+def face_operating_point(bearing, side: str, curves, *, load_N: float = 0.0, pivot=None,
+                         thermal_perturbation: bool = False) -> OperatingPoint:
+    """The collar on one face of a dead band: ``side`` carries the thrust, the other side dry.
+
+    A directed supply's side carries a film only up to the end of its starved branch (its
+    table's last node, ``SideTable.dry_beyond``); beyond it the side has no film, no load and
+    no squeeze damping (``bearing.curves``). With a dead band (``curves.dead_band_m``) a
+    thrust L ≥ 0 towards ``side`` (L = load_N for the direct side, −load_N for the reverse)
+    is carried by that side alone, N·W(h) = L, the other side dry. Below the side's load at
+    its last node W_e (where the film ends and F(x) jumps from W_e to 0), no film of that side
+    carries L: the collar rests at the band edge, the side's film its last node's h_e (the
+    face's state; a zero-load static state inside the band is a set whose two ends are these
+    faces, ``models.axial.dead_band``). Each is a load-driven free-tilt pad solve at the pad
+    load max(L, W_e)/N (the film a starved pad runs at; a film-driven solve at h_e finds no
+    starved equilibrium, the free pad flattening as it starves), followed along the table's
+    own branch so that its end W_e is the table's (:func:`_side_state_on_branch`).
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        A bearing with a directed supply.
+    side : {"direct", "reverse"}
+        The face that carries.
+    curves : BearingCurves
+        The bearing's curves (same clearance): the table of ``side`` (its last node, its
+        interpolated film at L) and the dead band.
+    load_N : float
+        Net static thrust [N] (> 0 towards the direct face); its sign must not push the
+        collar off ``side`` (0 is either face).
+    pivot, thermal_perturbation
+        As :func:`solve_operating_point`.
+
+    Returns
+    -------
+    OperatingPoint
+        With the dry side None and ``x_m`` the collar position at that state.
+
+    Raises
+    ------
+    InputError
+        Unknown side, curves of another clearance or without a dead band, a thrust pushing
+        the collar off that face.
+    ConvergenceError, FilmClosureError
+        From the pad solve.
+    """
+    if side not in SIDES:
+        raise InputError("side", side, f"must be one of {list(SIDES)}")
+    cl = bearing.clearance_m
+    if abs(curves.clearance_m - cl) > 1e-9 * cl:
+        raise InputError("curves", curves.clearance_m,
+                         f"curves of another clearance (the bearing's is {cl!r} m)")
+    if curves.dead_band_m is None:
+        raise InputError("curves", "no dead band", "a face operating point needs a dry side "
+                         "(use solve_operating_point)")
+    load = float(load_N)
+    thrust = load if side == "direct" else -load
+    if not (math.isfinite(load) and thrust >= 0.0):
+        raise InputError("load_N", load_N, f"must push the collar onto the {side} face")
+    model = effective_pivot(bearing, pivot)
+    geometry = bearing.direct if side == "direct" else bearing.reverse_geometry
+    check_pad_geometry(geometry, side)
+    table = curves.direct if side == "direct" else curves.reverse
+    sol, K, C, w, d, kp = _side_state_on_branch(bearing, side, geometry, table, thrust, model,
+                                                thermal_perturbation)
+    h = float(sol.film_pivot_m)
+    slope = float(free_tilt_limit(K, C)[0])
+    state = SideState(side=side, geometry=geometry, film_m=float(h), pad_load_N=float(w),
+                      pivot_deflection_m=d, pivot_stiffness_N_m=kp, K=K, C=C, solution=sol,
+                      load_slope_N_m=float(slope))
+    position = state.film_m - d
+    return OperatingPoint(x_m=float(position if side == "direct" else cl - position),
+                          load_N=load, clearance_m=cl,
+                          direct=state if side == "direct" else None,
+                          reverse=state if side == "reverse" else None,
+                          thermal_perturbation=bool(thermal_perturbation),
+                          newton_iterations=1)
