@@ -74,3 +74,32 @@ def test_pad_stability_in_a_band_gives_the_modes_on_each_face():
     for face in data["faces"]:
         assert face["modes"] and face["modes"][0]["kind"] == "collar axial"
     assert any("dead band" in w for w in data["warnings"])
+
+
+def _directed_case(tmp_path, flow):
+    """The built-in rig case with a directed supply of ``flow`` l/min per bearing."""
+    from importlib.resources import files
+
+    text = files("thrustdyn.case").joinpath("builtin/decamillo-rig.toml").read_text()
+    text = text.replace('lubrication = "flooded-housing"',
+                        f'lubrication = "directed"\nflow_l_min = {flow}')
+    path = tmp_path / "directed.toml"
+    path.write_text(text)
+    return str(path)
+
+
+def test_coupled_reports_the_band_and_the_modes_on_each_face(tmp_path):
+    case = _directed_case(tmp_path, 166.6)
+    data = _json(["coupled", "--case", case, "--linear-only", "--positions", "9", "--workers",
+                  "1", "--json"])
+    modes = _json(["modes", "--case", case, "--positions", "9", "--workers", "1", "--json"])
+    # the same set as the axial chain's (second model: the one-mass chain of `modes`)
+    assert set(data["dead_band_um"]) == set(modes["dead_band_um"])
+    for name, band in data["dead_band_um"].items():
+        assert band == pytest.approx(modes["dead_band_um"][name], rel=1e-12)
+    assert [(f["face"], f["bearing"]) for f in data["faces"]] == [
+        (f["face"], f["bearing"]) for f in modes["faces"]]
+    for face, axial in zip(data["faces"], modes["faces"]):
+        assert face["position_um"] == pytest.approx(axial["position_um"], rel=1e-9)
+        assert face["modes"]
+    assert any("dead band" in w for w in data["warnings"])

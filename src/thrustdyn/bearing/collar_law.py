@@ -285,24 +285,28 @@ class CollarFilmLaw:
         """Distances of every pad's position to the ends of its side table [m], (2(N_d+N_r), S).
 
         All must stay > 0 (the tables are never extrapolated; their ends are where the films
-        are thinnest that the pad solver carried)."""
+        are thinnest that the pad solver carried). A side dry beyond its table's end (a directed
+        supply's, ``SideTable.dry_beyond``) has no far limit there: its pads then see the
+        collar's gap with no film, and that margin is the gap to the other side's table
+        start (the pads' films of both sides add up to the float)."""
         s_dir, s_rev = self.pad_positions(q)
         d, r = self.curves.direct, self.curves.reverse
-        return np.concatenate([s_dir - d.position_m[0], d.position_m[-1] - s_dir,
-                               s_rev - r.position_m[0], r.position_m[-1] - s_rev], axis=0)
+        return np.concatenate([s_dir - d.position_m[0], _far_margin(d, s_dir),
+                               s_rev - r.position_m[0], _far_margin(r, s_rev)], axis=0)
 
     def films(self, q) -> np.ndarray:
-        """Pivot films of every pad, direct then reverse [m], (N_d + N_r, S)."""
+        """Pivot films of every pad, direct then reverse [m], (N_d + N_r, S); a pad of a side
+        dry beyond its table sees the gap s itself (no film, no load on its pivot)."""
         s_dir, s_rev = self.pad_positions(q)
-        return np.concatenate([self.curves.direct.film_curve(s_dir)[0],
-                               self.curves.reverse.film_curve(s_rev)[0]], axis=0)
+        return np.concatenate([_pad_films(self.curves.direct, s_dir),
+                               _pad_films(self.curves.reverse, s_rev)], axis=0)
 
     # -- forces ---------------------------------------------------------------------------
     def _side(self, table, arms, s, sign, qd):
         """Σ sign·ê_k·[w − c·ṡ] and its Jacobians for one side (sign +1 direct, −1 reverse)."""
         n = table.n_pads
-        w, dw = table.load_curve(s)
-        c, dc = table.damping_curve(s)
+        w, dw = table.values("load_curve", s)  # zero load and damping beyond a dry end
+        c, dc = table.values("damping_curve", s)
         w, dw, c, dc = w / n, dw / n, c / n, dc / n
         rate = sign * (arms @ qd)  # ṡ_k (N, S)
         load = w - c * rate  # pad load (N, S)
@@ -384,10 +388,11 @@ class CollarFilmLaw:
     def _check_positions(self, s_dir, s_rev):
         d, r = self.curves.direct, self.curves.reverse
         slack = 1e-12 * self.clearance_m
-        if (s_dir.min() < d.position_m[0] - slack or s_dir.max() > d.position_m[-1] + slack
-                or s_rev.min() < r.position_m[0] - slack or s_rev.max() > r.position_m[-1] + slack):
+        d_end, r_end = _table_end(d), _table_end(r)
+        if (s_dir.min() < d.position_m[0] - slack or s_dir.max() > d_end + slack
+                or s_rev.min() < r.position_m[0] - slack or s_rev.max() > r_end + slack):
             lo = min(s_dir.min() - d.position_m[0], s_rev.min() - r.position_m[0])
-            hi = min(d.position_m[-1] - s_dir.max(), r.position_m[-1] - s_rev.max())
+            hi = min(d_end - s_dir.max(), r_end - s_rev.max())
             raise InputError("collar pose", f"pad position margin {min(lo, hi):.3e} m",
                              "a pad of the collar law is outside its side table (the film would "
                              "be thinner than the curves were computed for)")
@@ -417,9 +422,10 @@ class CollarFilmLaw:
         a = self.misalignment_rad
         ed, er = self.direct_arms[:, 1:] @ a, self.reverse_arms[:, 1:] @ a
         d, r = self.curves.direct.position_m, self.curves.reverse.position_m
+        d_end, r_end = _table_end(self.curves.direct), _table_end(self.curves.reverse)
         cl = self.clearance_m
-        lo = max(d[0] - ed.min(), cl - r[-1] - er.min())
-        hi = min(d[-1] - ed.max(), cl - r[0] - er.max())
+        lo = max(d[0] - ed.min(), cl - r_end - er.min())
+        hi = min(d_end - ed.max(), cl - r[0] - er.max())
         eps = 1e-9 * cl
         if not hi - lo > 2 * eps:
             gamma = float(np.hypot(*a))
@@ -428,6 +434,29 @@ class CollarFilmLaw:
                 "the pads cannot carry this collar misalignment within the bearing's films "
                 "(no collar position keeps every pad inside its curve)")
         return lo + eps, hi - eps
+
+
+def _table_end(table) -> float:
+    """The largest position a side's pads may take [m]: its table's last, or +inf when the
+    side is dry beyond it (no film there, zero load and damping)."""
+    return math.inf if table.dry_beyond else float(table.position_m[-1])
+
+
+def _far_margin(table, s) -> np.ndarray:
+    """Distance of positions s to a side's far table end [m] (+inf beyond a dry end)."""
+    return np.full_like(s, np.inf) if table.dry_beyond else table.position_m[-1] - s
+
+
+def _pad_films(table, s) -> np.ndarray:
+    """Pivot films of a side's pads at positions s [m]: the table's film, or the gap s itself
+    beyond a dry end."""
+    if not table.dry_beyond:
+        return table.film_curve(s)[0]
+    wet = s <= table.position_m[-1] * (1.0 + 1e-12)
+    films = np.array(s, dtype=float, copy=True)
+    if np.any(wet):
+        films[wet] = table.film_curve(s[wet])[0]
+    return films
 
 
 def collar_law(bearing, curves, *, misalignment_rad: float = 0.0,

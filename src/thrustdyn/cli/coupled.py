@@ -101,6 +101,15 @@ def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
                                      else load),
               **analysis.summary(),
               "warnings": collar_design_checks(system, curves, system.equilibrium_state)}
+    band = analysis.dead_band
+    if band is not None:
+        result["warnings"].append(
+            "the zero-load static state is a set: the collars float in the dead bands "
+            + ", ".join(f"{k} {a:.4g} µm < x < {b:.4g} µm" for k, (a, b) in band.bands_um.items())
+            + " where no film carries (the modes at the solved point have no axial film "
+            + ("stiffness; 'faces' gives the modes with the collar resting on each face)"
+               if band.faces else
+               "stiffness; the free motion there is not one DOF: no faces computed)"))
     out = prepare_out(out)
     if out is not None:
         result["files"] = _write(analysis, out, result["warnings"])
@@ -156,6 +165,13 @@ def _echo(result: dict, analysis) -> None:
         typer.echo(f"  {m['natural_frequency_Hz']:>9.2f} {m['damped_frequency_Hz']:>9.2f} "
                    f"{m['damping_ratio']:>7.4f} {m['axial_probe_participation']:>11.3f}  "
                    f"{m['kind']}")
+    for face in result.get("faces") or []:
+        typer.echo(f"  collar resting on the {face['face']} face of {face['bearing']} "
+                   f"(x = {face['position_um']:.2f} µm):")
+        for m in face["modes"]:
+            typer.echo(f"  {m['natural_frequency_Hz']:>9.2f} {m['damped_frequency_Hz']:>9.2f} "
+                       f"{m['damping_ratio']:>7.4f} {m['axial_probe_participation']:>11.3f}  "
+                       f"{m['kind']}")
     roots = result.get("non_oscillating", [])
     if roots:
         rates = ", ".join(f"{r['decay_rate_1_s']:.4g} ({r['kind']})" for r in roots)

@@ -172,6 +172,54 @@ def case_coupled_rotor(case, curves: dict, *, misalignment_rad: float = 0.0,
     return from_chain(rotor, chain, film_laws, specs, speed_rpm=case.operating.speed_rpm)
 
 
+@dataclass(frozen=True)
+class _CollarFilm:
+    """A collar seen by ``models.axial.dead_band``: its bearing name and its bearing curves
+    (their ``dead_band_m``)."""
+
+    name: str
+    law: object
+
+
+@dataclass(frozen=True)
+class _CollarPositions:
+    """The coupled rotor seen by ``models.axial.dead_band.band_faces``: its internal force and
+    each collar's axial position in its bearing frame."""
+
+    system: object
+
+    def internal_force(self, x, v):
+        return self.system.internal_force(x, v)
+
+    def film_positions(self, u):
+        return np.stack([self.system.collar_pose(j, u)[0]
+                         for j in range(len(self.system.collars))])
+
+
+def collar_dead_band(system):
+    """The dead-band set of a coupled rotor's static equilibrium, or None when it is a point.
+
+    Where every collar floats in its bearing's dead band (a directed supply, no film on either
+    side: zero film force, stiffness and damping) a zero-load static state is a set; its ends,
+    the collar resting on a face, are found as for the axial chain
+    (:func:`thrustdyn.models.axial.dead_band.band_faces`, on the collars' axial positions;
+    same assumption: the free motion is one-dimensional, else no faces).
+
+    Parameters
+    ----------
+    system : CoupledRotor
+        With its collars' laws (``law.curves``: BearingCurves).
+
+    Returns
+    -------
+    DeadBandState or None
+    """
+    from thrustdyn.models.axial.dead_band import band_faces
+
+    films = [_CollarFilm(c.name, getattr(c.law, "curves", None)) for c in system.collars]
+    return band_faces(_CollarPositions(system), films, system.equilibrium_state)
+
+
 def _mid_node(system) -> int:
     z = np.asarray(system.rotor.node_positions_m)
     return int(np.argmin(np.abs(z - 0.5 * (z[0] + z[-1]))))
@@ -195,6 +243,11 @@ class CoupledAnalysis:
         amplitude m·e·Ω² at the case speed, swept in frequency).
     spectrum : ProbeSpectrum or None
         Probe spectrum of the time integration (lateral force at its probe peak).
+    dead_band : DeadBandState or None
+        The dead-band set of a zero-load static state where every collar floats in its
+        bearing's dead band (:func:`collar_dead_band`), else None.
+    face_modes : tuple of CoupledModes
+        The modes with the collar resting on each face of that set (``dead_band.faces``).
     reduced_dofs : int
         DOFs of the reduced nonlinear system.
     unbalance_kg_m : float
@@ -212,14 +265,17 @@ class CoupledAnalysis:
     reduced_dofs: int = 0
     unbalance_kg_m: float = 0.0
     options: CoupledOptions = CoupledOptions()
+    dead_band: object = None
+    face_modes: tuple = ()
 
-    def band_modes(self) -> list[dict]:
+    def band_modes(self, modes=None) -> list[dict]:
         """Mode records (natural_frequency_Hz, damped_frequency_Hz, damping_ratio, kind,
         axial_probe_participation, ...) of the oscillating modes whose damped frequency lies
         inside options.band_Hz (real roots are never modes: ``summary()["non_oscillating"]``)."""
         lo, hi = self.options.band_Hz
-        records = self.modes.as_records()
-        return [records[i] for i in self.modes.select(lo, hi)]
+        modes = self.modes if modes is None else modes
+        records = modes.as_records()
+        return [records[i] for i in modes.select(lo, hi)]
 
     def summary(self) -> dict:
         """JSON-able key numbers: modes in the band, nonlinear response peaks, spectrum lines."""
@@ -230,7 +286,13 @@ class CoupledAnalysis:
                "misalignment_rad": self.options.misalignment_rad,
                "unbalance_kg_m": self.unbalance_kg_m,
                "modes": self.band_modes(),
-               "non_oscillating": self.modes.non_oscillating_records()}
+               "non_oscillating": self.modes.non_oscillating_records(),
+               "dead_band_um": None if self.dead_band is None else self.dead_band.bands_um,
+               "faces": None if self.dead_band is None else [
+                   {"face": face.face, "bearing": face.bearing, "position_um": face.position_um,
+                    "modes": self.band_modes(modes),
+                    "non_oscillating": modes.non_oscillating_records()}
+                   for face, modes in zip(self.dead_band.faces, self.face_modes)]}
         nl = {}
         for name, r in self.nonlinear.items():
             i = int(np.argmax(r.probe_harmonics_m[:, 1]))
@@ -301,6 +363,10 @@ def coupled_analysis(system, options: CoupledOptions = CoupledOptions()) -> Coup
     probe = check_probe(system, AxialProbe(collar, float(o.probe_radius_m),
                                            float(o.probe_angle_rad)))
     modes = coupled_modes(system, probe=probe, max_frequency_Hz=o.max_frequency_Hz)
+    band = collar_dead_band(system)
+    faces = () if band is None else tuple(
+        coupled_modes(system, probe=probe, max_frequency_Hz=o.max_frequency_Hz,
+                      state=face.state_m) for face in band.faces)
     campbell = coupled_campbell(system, *o.campbell_speeds_rpm, o.n_speeds, probe=probe,
                                 max_frequency_Hz=o.max_frequency_Hz,
                                 reduction_cutoff_Hz=5 * o.max_frequency_Hz)
@@ -314,7 +380,8 @@ def coupled_analysis(system, options: CoupledOptions = CoupledOptions()) -> Coup
     u = np.arange(0, system.rotor.mass_matrix.shape[0], 4)  # rigid translation in x: 1ᵀM_uu1
     mass = float(np.sum(system.rotor.mass_matrix[np.ix_(u, u)]))
     U = mass * mm_s_to_m_s(o.balance_grade_mm_s) / omega if omega > 0 else 0.0
-    analysis = CoupledAnalysis(system, probe, modes, campbell, rec, unbalance_kg_m=U, options=o)
+    analysis = CoupledAnalysis(system, probe, modes, campbell, rec, unbalance_kg_m=U, options=o,
+                               dead_band=band, face_modes=faces)
     if not o.nonlinear:
         return analysis
     from thrustdyn.models.coupled.reduced import nonlinear_response, reduce
@@ -333,7 +400,7 @@ def coupled_analysis(system, options: CoupledOptions = CoupledOptions()) -> Coup
     spectrum = _probe_spectrum(base, exc["lateral force"], responses["lateral force"], probe,
                                o.spectrum_periods)
     return CoupledAnalysis(system, probe, modes, campbell, rec, responses, spectrum, base.n_dof,
-                        U, o)
+                           U, o, band, faces)
 
 
 def _probe_spectrum(base, excitation, response, probe, periods: int):

@@ -331,9 +331,9 @@ def modes_from_matrices(system, M, K, C, speed_rpm: float, probe: AxialProbe | N
 
 
 def coupled_modes(system, speed_rpm: float | None = None, probe: AxialProbe | None = None,
-                  max_frequency_Hz: float | None = None) -> CoupledModes:
-    """Modes of the coupled rotor linearised at its static equilibrium, at speed_rpm (default
-    the system's speed: only Ω·G changes).
+                  max_frequency_Hz: float | None = None, state=None) -> CoupledModes:
+    """Modes of the coupled rotor linearised at its static equilibrium (or at ``state``), at
+    speed_rpm (default the system's speed: only Ω·G changes).
 
     Parameters
     ----------
@@ -345,6 +345,9 @@ def coupled_modes(system, speed_rpm: float | None = None, probe: AxialProbe | No
         Probe of the participation.
     max_frequency_Hz : float, optional
         Keep the modes up to this frequency [Hz].
+    state : numpy.ndarray, optional
+        The state to linearise at [m, rad] (default the static equilibrium), e.g. an end of
+        a dead-band set (the collar resting on a face).
 
     Returns
     -------
@@ -354,7 +357,7 @@ def coupled_modes(system, speed_rpm: float | None = None, probe: AxialProbe | No
     speed = system.speed_rpm if speed_rpm is None else float(speed_rpm)
     if not (np.isfinite(speed) and speed >= 0):
         raise InputError("speed_rpm", speed_rpm, "must be finite and >= 0")
-    M, K, C = system.linear_matrices(speed_rpm=speed)
+    M, K, C = system.linear_matrices(state, speed_rpm=speed)
     return modes_from_matrices(system, M, K, C, speed, probe, max_frequency_Hz)
 
 
