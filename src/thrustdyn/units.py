@@ -77,6 +77,11 @@ def m_to_mm(x_m):
     return x_m * 1e3
 
 
+def s_to_ms(t_s):
+    """Time [ms] = 1e3·t [s]."""
+    return t_s * 1e3
+
+
 def pa_to_mpa(p_Pa):
     """Pressure [MPa] = 1e-6·p [Pa]."""
     return p_Pa * 1e-6

@@ -140,3 +140,32 @@ def test_collar_tilts_join_the_model_and_need_both_inputs(tmp_path):
     res = runner.invoke(app, [*BASE, "--isothermal", *tilt[:2]])
     assert res.exit_code == 2
     assert "--collar-tilt-stiffness-N-m-rad" in res.output and "Traceback" not in res.output
+
+
+def test_fill_lag_option_gives_the_lagged_collar_mode_beside_the_assembled_one():
+    res = runner.invoke(app, [*BASE, "--load-kN", "2", "--flow-l-min", "1500", "--isothermal",
+                              "--fill-lag", "--json"])
+    assert res.exit_code == 0, res.output
+    data = json.loads(res.stdout)
+    lag = data["fill_lag"]
+    assert data["inputs"]["fill_lag"] is True
+    # the quasi-static root (Newton on m λ² + Z(λ/i) = 0) is the assembled system's collar mode
+    collar = min((m for m in data["modes"] if m["kind"] == "collar axial"),
+                 key=lambda m: m["damping_ratio"])
+    assert lag["damping_ratio_quasi_static"] == pytest.approx(collar["damping_ratio"], abs=1e-9)
+    assert lag["damped_frequency_quasi_static_Hz"] == pytest.approx(
+        collar["damped_frequency_Hz"], rel=1e-9)
+    # τ = 2(2π/N − φ_w)/Ω of a starved pad, below one pad passage 2π/(NΩ)·2
+    omega = 14000 * 2 * np.pi / 60
+    for tau in lag["time_constants_s"].values():
+        assert 0.0 < tau < 2 * (2 * np.pi / 8) / omega
+    assert lag["damping_changes_sign"] is ((lag["damping_ratio_quasi_static"] < 0)
+                                           != (lag["damping_ratio_lagged"] < 0))
+
+
+def test_fill_lag_without_the_option_is_null_and_refused_on_a_compliant_pivot():
+    res = runner.invoke(app, [*BASE, "--load-kN", "2", "--isothermal", "--json"])
+    assert json.loads(res.stdout)["fill_lag"] is None
+    res = runner.invoke(app, [*BASE, "--load-kN", "2", "--isothermal", "--fill-lag", "--pivot",
+                              "linear", "--pivot-stiffness-N-m", "1e9", "--pad-mass-kg", "1"])
+    assert res.exit_code == 2 and "--fill-lag" in res.output

@@ -127,7 +127,7 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
                       thermal_perturbation, json_output, out, flow_l_min=None,
                       flow_split_direct=None, collar_tilt_inertia_kg_m2=None,
                       collar_tilt_stiffness_N_m_rad=None, collar_tilt_damping_N_m_s_rad=0.0,
-                      lubrication="directed"):
+                      lubrication="directed", fill_lag=False):
     """Build the bearing from the CLI's user units, solve its pad stability, write --out, and
     print the JSON or the text summary.
 
@@ -174,6 +174,10 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         Viscous damping of the collar tilts [N·m·s/rad] (with the tilts).
     lubrication : {"directed", "flooded-housing"}
         How the supply reaches the pads (``thrustdyn.pad.supply``).
+    fill_lag : bool
+        Also the collar axial mode with each starved pad's inlet fill lagged
+        (``thrustdyn.models.pad_stability.collar_mode_with_fill_lag``, τ = 2(2π/N − φ_w)/Ω;
+        rigid pivots, no collar tilt): the JSON key ``fill_lag`` (null without it).
 
     Returns
     -------
@@ -215,6 +219,9 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         tilt = CollarTilt(inertia_kg_m2=collar_tilt_inertia_kg_m2,
                           stiffness_N_m_rad=collar_tilt_stiffness_N_m_rad,
                           damping_N_m_s_rad=collar_tilt_damping_N_m_s_rad)
+    if fill_lag and (tilt is not None or pivot != "rigid"):
+        raise InputError("--fill-lag", True, "the fill lag is evaluated on rigid pivots "
+                         "without the collar tilts (--pivot rigid, no --collar-tilt-*)")
     options = PadSolverOptions(n_r=n_r, n_theta=n_theta, thermal=not isothermal)
     bearing = build_bearing(bearing_name, clearance_um=clearance_um, speed_rpm=speed_rpm,
                             inlet_temperature_C=inlet_temperature_C, lubricant=lubricant,
@@ -247,7 +254,15 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
             bearing, {s.side: s.solution for s in res.operating_point.sides},
             where=f"{bearing_name} at {load_kN:g} kN")
 
+    def lagged(res):
+        if not fill_lag:
+            return None
+        from thrustdyn.models.pad_stability import collar_mode_with_fill_lag
+
+        return collar_mode_with_fill_lag(res, bearing).to_dict()
+
     summary = result.to_dict()
+    summary["fill_lag"] = lagged(result)
     summary["warnings"] = checks(result)
     summary["dead_band_um"] = band
     summary["faces"] = None
@@ -258,7 +273,8 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
             summary["faces"].append({
                 "face": side.side, "position_um": m_to_um(res.operating_point.x_m),
                 "film_um": m_to_um(side.film_m),
-                "face_load_kN": n_to_kn(side.pad_load_N * side.n_pads), **res.to_dict()})
+                "face_load_kN": n_to_kn(side.pad_load_N * side.n_pads), **res.to_dict(),
+                "fill_lag": summary["fill_lag"] if res is result else lagged(res)})
         summary["stable"] = all(res.stable for res in faces)
         for res in faces[1:]:
             summary["warnings"] += [w for w in checks(res) if w not in summary["warnings"]]
@@ -278,7 +294,8 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
             0.5 if flow_split_direct is None else flow_split_direct),
         "collar_tilt_inertia_kg_m2": collar_tilt_inertia_kg_m2,
         "collar_tilt_stiffness_N_m_rad": collar_tilt_stiffness_N_m_rad,
-        "collar_tilt_damping_N_m_s_rad": None if tilt is None else collar_tilt_damping_N_m_s_rad}
+        "collar_tilt_damping_N_m_s_rad": None if tilt is None else collar_tilt_damping_N_m_s_rad,
+        "fill_lag": bool(fill_lag)}
     if out is not None:
         from thrustdyn.plots.save import save_figure
 
@@ -308,8 +325,18 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
                f"{'STABLE' if summary['stable'] else 'UNSTABLE'}")
     if band is not None:
         typer.echo(f"dead band {band[0]:.4g} µm < x < {band[1]:.4g} µm (no film on either side)")
-    for res in faces or [result]:
+    for k, res in enumerate(faces or [result]):
         _echo_result(res, faces is not None)
+        lag = (summary["faces"][k] if faces else summary)["fill_lag"]
+        if lag is not None:
+            from thrustdyn.units import s_to_ms
+
+            taus = ", ".join(f"{side} {s_to_ms(tau):.3g} ms"
+                             for side, tau in lag["time_constants_s"].items()) or "no starved side"
+            typer.echo(f"collar axial mode with the fill lagged (τ: {taus}): zeta "
+                       f"{lag['damping_ratio_quasi_static']:.4g} -> {lag['damping_ratio_lagged']:.4g}, "
+                       f"damped frequency {lag['damped_frequency_quasi_static_Hz']:.2f} -> "
+                       f"{lag['damped_frequency_lagged_Hz']:.2f} Hz")
     for f in summary.get("files", []):
         typer.echo(f"wrote {f}")
     return summary
@@ -404,6 +431,10 @@ def register(app: typer.Typer) -> None:
         collar_tilt_damping_N_m_s_rad: float = typer.Option(
             0.0, "--collar-tilt-damping-N-m-s-rad",
             help="Viscous damping of the collar tilts [N·m·s/rad]."),
+        fill_lag: bool = typer.Option(
+            False, "--fill-lag",
+            help="Also the collar axial mode with each starved pad's inlet fill lagged "
+                 "(τ = 2(2π/N − φ_w)/Ω; rigid pivots, no collar tilts): JSON key fill_lag."),
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
         strict: bool = STRICT_OPTION,
@@ -429,5 +460,5 @@ def register(app: typer.Typer) -> None:
                     collar_tilt_inertia_kg_m2=collar_tilt_inertia_kg_m2,
                     collar_tilt_stiffness_N_m_rad=collar_tilt_stiffness_N_m_rad,
                     collar_tilt_damping_N_m_s_rad=collar_tilt_damping_N_m_s_rad,
-                    lubrication=lubrication)
+                    lubrication=lubrication, fill_lag=fill_lag)
         conclude(result["warnings"], strict)

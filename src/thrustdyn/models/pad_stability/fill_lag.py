@@ -82,6 +82,18 @@ class FillLagMode:
         """True when the lag moves the mode across the imaginary axis."""
         return (self.eigenvalue_quasi_static.real < 0.0) != (self.eigenvalue_lagged.real < 0.0)
 
+    def to_dict(self) -> dict:
+        """JSON-able record: damping ratios [-] and damped frequencies [Hz] of both roots,
+        the growth rate Re λ of the lagged one [1/s], whether the sign of the damping changes,
+        and the time constants τ [s] per starved side."""
+        return {"damping_ratio_quasi_static": self.damping_ratio_quasi_static,
+                "damping_ratio_lagged": self.damping_ratio_lagged,
+                "damped_frequency_quasi_static_Hz": self.damped_frequency_quasi_static_Hz,
+                "damped_frequency_lagged_Hz": self.damped_frequency_lagged_Hz,
+                "growth_rate_lagged_1_s": float(self.eigenvalue_lagged.real),
+                "damping_changes_sign": bool(self.damping_changes_sign),
+                "time_constants_s": dict(self.time_constants_s)}
+
 
 def _characteristic(system, m_r: float, lags):
 
@@ -145,7 +157,7 @@ def collar_mode_with_fill_lag(result, bearing, time_constant_scale: float = 1.0)
         raise InputError("result", "no collar axial mode", "nothing to follow")
     lam0 = min(collar, key=lambda m: m.damping_ratio).eigenvalue
     op = result.operating_point
-    states = {op.direct.side: op.direct, op.reverse.side: op.reverse}
+    states = {s.side: s for s in op.sides}
     lags, taus = [], {}
     for ps in system.pad_sets:
         state = states[ps.side]
