@@ -4,6 +4,8 @@ commands answer (coarse curves to stay fast)."""
 
 import json
 
+import numpy as np
+
 import pytest
 from typer.testing import CliRunner
 
@@ -103,3 +105,26 @@ def test_coupled_reports_the_band_and_the_modes_on_each_face(tmp_path):
         assert face["position_um"] == pytest.approx(axial["position_um"], rel=1e-9)
         assert face["modes"]
     assert any("dead band" in w for w in data["warnings"])
+
+
+def test_rig_chain_faces_in_a_band_of_several_free_dofs():
+    """The rig chain at zero load in a directed band: the shaft and the housing on the
+    constant-force loader both float (two free DOFs); every face is reported, and with the
+    collar on bearing #1's face the undamped frequencies are the closed forms of the chain
+    left: housing 2 on its support √(k_s/m_2), shaft and housing 1 on that face's film
+    √(k_1(1/m_s + 1/m_1)), and the pair's free motion (0)."""
+    from thrustdyn.parameter_sets.rig_chain import RIG_CHAIN
+
+    data = _json(["modes", "--flow-l-min", "166.6", "--rig-chain", "--json", *COARSE])
+    faces = {(f["bearing"], f["face"]): f for f in data["faces"]}
+    assert set(faces) == {(b, s) for b in ("bearing-1", "bearing-2")
+                          for s in ("direct", "reverse")}
+    for (name, side), face in faces.items():
+        low, high = data["dead_band_um"][name]
+        assert face["position_um"] == pytest.approx(low if side == "direct" else high)
+    face = faces[("bearing-1", "direct")]
+    k1, m_s = face["film_stiffness_N_m"], 213.0
+    expected = sorted([0.0, np.sqrt(RIG_CHAIN["support_stiffness_N_m"] / RIG_CHAIN["housing_2_mass_kg"]),
+                       np.sqrt(k1 * (1 / m_s + 1 / RIG_CHAIN["housing_1_mass_kg"]))])
+    got = sorted(2 * np.pi * f for f in face["undamped_frequency_Hz"])
+    assert got == pytest.approx(expected, rel=1e-6, abs=1e-2)

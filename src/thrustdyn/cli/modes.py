@@ -72,9 +72,14 @@ def _echo_modes(records) -> None:
     for j, rec in enumerate(records):
         shape = ", ".join(f"{k} {v:+.3f}" for k, v in rec["shape"].items())
         tag = " (overdamped)" if rec["overdamped"] else ""
+        zeta = rec["damping_ratio"]
+        if zeta is None:  # a free motion left at a face of a dead-band set: λ = 0 twice
+            zeta, tag = "-", " (free motion, λ = 0)"
+        else:
+            zeta = f"{zeta:.4f}"
         typer.echo(f"  {j:>4} {rec['natural_frequency_Hz']:>10.2f} "
                    f"{rec['damped_frequency_Hz']:>10.2f} "
-                   f"{rec['damping_ratio']:>8.4f}  {shape}{tag}")
+                   f"{zeta:>8}  {shape}{tag}")
 
 
 def run_stiffness_sweep(case, laws, load, out, result):
@@ -224,7 +229,7 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
             + ", ".join(f"{k} {a:.4g} µm < x < {b:.4g} µm" for k, (a, b) in band.bands_um.items())
             + " where no film carries (the modes at the solved point have zero film stiffness; "
             + ("'faces' gives the modes with the collar resting on each face)" if band.faces
-               else "the free motion there is not one DOF: no faces computed)"))
+               else "no face of the set is reachable: none computed)"))
     out = prepare_out(out)
     if out is not None:
         from thrustdyn.netcdf import save_dataset

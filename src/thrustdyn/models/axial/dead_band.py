@@ -12,9 +12,16 @@ the chain linearised at that end, with the face's law at its band edge: its side
 stiffness and damping there (``SideTable.values`` counts the edge node as wet), the other
 films still dry.
 
-Assumption (stated): the free motion is one-dimensional (a single null vector of K); a chain
-whose band leaves several DOFs free (e.g. two collars on free housings) is reported with its
-band and no faces.
+Where several DOFs are free (K has a null space N of dimension k > 1, e.g. the rig chain's
+housing on a constant-force loader floating with its film dry), the set is k-dimensional and
+each face is reached separately: for each film and each edge of its band, a move in the null
+space N that brings that film to the edge while holding the other films' positions (∇x_i·d = 0
+for i ≠ j, when the free motions allow it; else the smallest move, d ∝ N Nᵀ ∇x_j, with ∇x_j the
+film's position gradient); the face counts when every other film is still strictly inside its
+band there.
+The modes at a face depend only on which face carries (the laws are zero inside the bands and
+the structure is linear), not on where in the set it is reached; the free motions left (k − 1
+of them) are zero-frequency modes of that face's linearisation.
 """
 
 from __future__ import annotations
@@ -65,9 +72,10 @@ class DeadBandState:
     bands_m : dict
         Bearing name -> its dead band (low, high) [m].
     faces : tuple of BandFace
-        The two ends of the set: first with the free motion's largest DOF (the shaft) moving
-        towards −u, then towards +u (each bearing's film moves with its orientation); empty
-        when the free motion is not one-dimensional.
+        One free DOF: the two ends of the set, first with the free motion's largest DOF (the
+        shaft) moving towards −u, then towards +u (each bearing's film moves with its
+        orientation). Several: every face reachable in the set (film by film in the links'
+        order, its direct face first; module docstring).
     """
 
     bands_m: dict
@@ -133,7 +141,8 @@ def band_faces(system, film_links, u_m) -> DeadBandState | None:
     if not null.any():
         return None
     if np.count_nonzero(null) != 1:
-        return DeadBandState(bands_m=bands, faces=())
+        return DeadBandState(bands_m=bands,
+                             faces=_faces_of_a_set(system, links, u, x, bands, vt[null]))
     direction = vt[np.flatnonzero(null)[0]]
     dx = np.asarray(system.film_positions((u + direction)[:, None]), dtype=float)[:, 0] - x
     if direction[np.argmax(np.abs(direction))] < 0:  # its largest DOF moving towards +u
@@ -154,6 +163,34 @@ def band_faces(system, film_links, u_m) -> DeadBandState | None:
         ends.append(BandFace(face=side, bearing=name, position_m=float(position),
                              state_m=u + t * direction))
     return DeadBandState(bands_m=bands, faces=tuple(ends))
+
+
+def _faces_of_a_set(system, links, u, x, bands, null) -> tuple:
+    """The faces of a dead-band set with several free DOFs (module docstring): (k, n) rows of
+    ``null`` span the free motions."""
+    # film positions are linear in u: their gradients, (n_films, n) and in null coordinates
+    grads = np.array([np.asarray(system.film_positions((u + e)[:, None]), dtype=float)[:, 0] - x
+                      for e in np.eye(u.size)]).T
+    A = grads @ null.T
+    faces = []
+    for j, link in enumerate(links):
+        target = np.zeros(len(links))
+        target[j] = 1.0
+        c = np.linalg.lstsq(A, target, rcond=None)[0]  # film j moves, the others held if they can
+        if not np.allclose(A @ c, target, atol=1e-9):
+            c = A[j]  # else the smallest move of film j: its gradient in the null space
+        d = null.T @ c
+        rate = float(grads[j] @ d)
+        if not rate > 0.0:
+            continue
+        for k, side in ((0, "direct"), (1, "reverse")):
+            state = u + (bands[link.name][k] - x[j]) / rate * d
+            xs = np.asarray(system.film_positions(state[:, None]), dtype=float)[:, 0]
+            if all(bands[other.name][0] < xo < bands[other.name][1]
+                   for i, (other, xo) in enumerate(zip(links, xs)) if i != j):
+                faces.append(BandFace(face=side, bearing=link.name,
+                                      position_m=float(bands[link.name][k]), state_m=state))
+    return tuple(faces)
 
 
 def loaded_face_start(system, film_links, u_m, static_force_N) -> np.ndarray | None:
