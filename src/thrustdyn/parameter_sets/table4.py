@@ -114,11 +114,14 @@ class FlowSweep(Table4Study):
     study (section 5.1: bearings #1 and #2 installed, cl = 260 µm, 14000 rpm, 55 °C, 0 kN), the
     supply of each bearing swept (split equally between its sides, at the inlet temperature),
     in the arrangement the case states (the built-in rig: flooded housings,
-    ``parameter_sets/rig_supply.py``, where the flow sets the bath temperature). The values lie
-    where both bearings' curves exist at that point in either arrangement: with a directed
-    supply, below about 800 l/min per bearing the starved films of the 8-pad bearing #2 saturate
-    below half the float, and the rig's 270 l/min per bearing starves both bearings far below
-    it (README, blind prediction).
+    ``parameter_sets/rig_supply.py``, where the flow sets the bath temperature). The values run
+    from 100 l/min per bearing (the rig's own 166.6 and 270 l/min among them) to 1500 l/min;
+    in a flooded housing every film exists there. With a directed supply, below about
+    800 l/min per bearing the starved films of the 8-pad bearing #2 saturate below half the
+    float and at this zero-load point the collar floats in a dead band, which the one-mass
+    response model refuses (one line naming the band; ``modes``, ``coupled`` and
+    ``pad-stability`` answer there), and at 100 l/min bearing #2 has no film at all (README,
+    blind prediction).
 
     Attributes
     ----------
@@ -137,7 +140,7 @@ class FlowSweep(Table4Study):
 
 
 FLOW_SWEEP = FlowSweep("flow", "oil flow rate", "-", (1, 2), 260.0, 14000.0, 55.0, 0.0,
-                       "flow_l_min", (800.0, 1500.0), (800.0, 900.0, 1000.0, 1200.0, 1500.0),
+                       "flow_l_min", (100.0, 1500.0), (100.0, 166.6, 270.0, 600.0, 1000.0, 1500.0),
                        "none")
 """The oil flow rate sweep [l/min per bearing] (see :class:`FlowSweep`)."""
 

@@ -159,7 +159,7 @@ class WaterfallSettings(_Strict):
     clearance: SweepValues = SweepValues(values=[260.0, 345.0, 430.0, 515.0, 600.0])
     temperature: SweepValues = SweepValues(values=_values(40.0, 75.0, 5.0))
     speed: SweepValues = SweepValues(values=_values(6000.0, 15000.0, 1000.0))
-    flow: SweepValues = SweepValues(values=[800.0, 900.0, 1000.0, 1200.0, 1500.0])
+    flow: SweepValues = SweepValues(values=[100.0, 166.6, 270.0, 600.0, 1000.0, 1500.0])
 
 
 class LateralSettings(_Strict):
