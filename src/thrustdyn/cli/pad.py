@@ -9,6 +9,7 @@ import typer
 
 from thrustdyn.cli.common import (
     FLOW_OPTION,
+    errors_as_typed,
     FLOW_SPLIT_OPTION,
     JSON_OPTION,
     OUT_OPTION,
@@ -81,15 +82,18 @@ def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C,
             cold = oil.too_viscous(run["inlet_temperature_K"], f"the pad solver failed ({error})")
             if cold is not None and not isinstance(error, InputError):
                 raise InputError("--inlet-C", inlet_temperature_C, cold.reason) from None
-            # the option as given (the side's load in kN, not the pad's in N; °C, rpm, µm)
-            given = {"load_N": ("--load-kN", load_kN), "film_m": ("--film-um", film_um),
-                     "inlet_temperature_K": ("--inlet-C", inlet_temperature_C),
-                     "speed_rad_s": ("--speed-rpm", speed_rpm)}
-            if isinstance(error, InputError) and error.field in given:
-                reason = error.reason
+            # the option as given (the side's load in kN, not the pad's in N; °C, rpm, µm),
+            # the internal SI value after it (cli.common.errors_as_typed, as every command)
+            typed = {"load_N": ("--load-kN", load_kN, "per pad"),
+                     "film_m": ("--film-um", film_um, ""),
+                     "inlet_temperature_K": ("--inlet-C", inlet_temperature_C, ""),
+                     "speed_rad_s": ("--speed-rpm", speed_rpm, "")}
+            if isinstance(error, InputError) and error.field in typed:
                 if error.field == "inlet_temperature_K" and not error.value > 0:
-                    reason = "must be finite and above absolute zero (-273.15 °C)"
-                raise InputError(*given[error.field], reason) from None
+                    error = InputError(error.field, error.value,
+                                       "must be finite and above absolute zero (-273.15 °C)")
+                with errors_as_typed(typed):
+                    raise error
             if cold is not None:
                 raise InputError("--inlet-C", inlet_temperature_C, cold.reason) from None
             if isinstance(error, FilmClosureError) and error.what == "load_N":
