@@ -99,6 +99,7 @@ def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
               "chain": "one-mass supports" if spec is None else (spec.preset or "explicit"),
               "static_load_N": float(kn_to_n(case.operating.static_load_kN) if load is None
                                      else load),
+              "dead_band_um": None, "faces": None,
               **analysis.summary(),
               "warnings": collar_design_checks(system, curves, system.equilibrium_state)}
     band = analysis.dead_band

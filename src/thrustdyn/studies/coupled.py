@@ -278,7 +278,8 @@ class CoupledAnalysis:
         return [records[i] for i in modes.select(lo, hi)]
 
     def summary(self) -> dict:
-        """JSON-able key numbers: modes in the band, nonlinear response peaks, spectrum lines."""
+        """JSON-able key numbers: modes in the band, nonlinear response peaks, spectrum lines;
+        in a dead-band set also ``dead_band_um`` and ``faces``."""
         out = {"dof": int(self.system.n_dof), "reduced_dof": int(self.reduced_dofs),
                "speed_rpm": float(self.system.speed_rpm),
                "probe": {"collar": int(self.probe.collar), "radius_m": self.probe.radius_m,
@@ -286,13 +287,14 @@ class CoupledAnalysis:
                "misalignment_rad": self.options.misalignment_rad,
                "unbalance_kg_m": self.unbalance_kg_m,
                "modes": self.band_modes(),
-               "non_oscillating": self.modes.non_oscillating_records(),
-               "dead_band_um": None if self.dead_band is None else self.dead_band.bands_um,
-               "faces": None if self.dead_band is None else [
-                   {"face": face.face, "bearing": face.bearing, "position_um": face.position_um,
-                    "modes": self.band_modes(modes),
-                    "non_oscillating": modes.non_oscillating_records()}
-                   for face, modes in zip(self.dead_band.faces, self.face_modes)]}
+               "non_oscillating": self.modes.non_oscillating_records()}
+        if self.dead_band is not None:  # a zero-load state in the collars' dead bands: a set
+            out["dead_band_um"] = self.dead_band.bands_um
+            out["faces"] = [
+                {"face": face.face, "bearing": face.bearing, "position_um": face.position_um,
+                 "modes": self.band_modes(modes),
+                 "non_oscillating": modes.non_oscillating_records()}
+                for face, modes in zip(self.dead_band.faces, self.face_modes)]
         nl = {}
         for name, r in self.nonlinear.items():
             i = int(np.argmax(r.probe_harmonics_m[:, 1]))
