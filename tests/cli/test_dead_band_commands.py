@@ -4,6 +4,8 @@ commands answer (coarse curves to stay fast)."""
 
 import json
 
+import numpy as np
+
 import pytest
 from typer.testing import CliRunner
 
@@ -65,8 +67,64 @@ def test_campbell_from_bearings_in_a_band_has_zero_tilting_stiffness():
 
 
 @pytest.mark.slow
-def test_pad_stability_in_a_band_names_it_in_one_line():
-    res = runner.invoke(app, ["pad-stability", "--flow-l-min", "166.6", "--load-kN", "0",
-                              "--n-r", "7", "--n-theta", "9"])
-    assert res.exit_code == 2
-    assert "dead band" in res.output and "--flow-l-min = 166.6" in res.output
+def test_pad_stability_in_a_band_gives_the_modes_on_each_face():
+    data = _json(["pad-stability", "--flow-l-min", "166.6", "--load-kN", "0", "--n-r", "7",
+                  "--n-theta", "9", "--isothermal", "--json"])
+    low, high = data["dead_band_um"]
+    assert [f["face"] for f in data["faces"]] == ["direct", "reverse"]
+    assert [f["position_um"] for f in data["faces"]] == [pytest.approx(low), pytest.approx(high)]
+    for face in data["faces"]:
+        assert face["modes"] and face["modes"][0]["kind"] == "collar axial"
+    assert any("dead band" in w for w in data["warnings"])
+
+
+def _directed_case(tmp_path, flow):
+    """The built-in rig case with a directed supply of ``flow`` l/min per bearing."""
+    from importlib.resources import files
+
+    text = files("thrustdyn.case").joinpath("builtin/decamillo-rig.toml").read_text()
+    text = text.replace('lubrication = "flooded-housing"',
+                        f'lubrication = "directed"\nflow_l_min = {flow}')
+    path = tmp_path / "directed.toml"
+    path.write_text(text)
+    return str(path)
+
+
+def test_coupled_reports_the_band_and_the_modes_on_each_face(tmp_path):
+    case = _directed_case(tmp_path, 166.6)
+    data = _json(["coupled", "--case", case, "--linear-only", "--positions", "9", "--workers",
+                  "1", "--json"])
+    modes = _json(["modes", "--case", case, "--positions", "9", "--workers", "1", "--json"])
+    # the same set as the axial chain's (second model: the one-mass chain of `modes`)
+    assert set(data["dead_band_um"]) == set(modes["dead_band_um"])
+    for name, band in data["dead_band_um"].items():
+        assert band == pytest.approx(modes["dead_band_um"][name], rel=1e-12)
+    assert [(f["face"], f["bearing"]) for f in data["faces"]] == [
+        (f["face"], f["bearing"]) for f in modes["faces"]]
+    for face, axial in zip(data["faces"], modes["faces"]):
+        assert face["position_um"] == pytest.approx(axial["position_um"], rel=1e-9)
+        assert face["modes"]
+    assert any("dead band" in w for w in data["warnings"])
+
+
+def test_rig_chain_faces_in_a_band_of_several_free_dofs():
+    """The rig chain at zero load in a directed band: the shaft and the housing on the
+    constant-force loader both float (two free DOFs); every face is reported, and with the
+    collar on bearing #1's face the undamped frequencies are the closed forms of the chain
+    left: housing 2 on its support √(k_s/m_2), shaft and housing 1 on that face's film
+    √(k_1(1/m_s + 1/m_1)), and the pair's free motion (0)."""
+    from thrustdyn.parameter_sets.rig_chain import RIG_CHAIN
+
+    data = _json(["modes", "--flow-l-min", "166.6", "--rig-chain", "--json", *COARSE])
+    faces = {(f["bearing"], f["face"]): f for f in data["faces"]}
+    assert set(faces) == {(b, s) for b in ("bearing-1", "bearing-2")
+                          for s in ("direct", "reverse")}
+    for (name, side), face in faces.items():
+        low, high = data["dead_band_um"][name]
+        assert face["position_um"] == pytest.approx(low if side == "direct" else high)
+    face = faces[("bearing-1", "direct")]
+    k1, m_s = face["film_stiffness_N_m"], 213.0
+    expected = sorted([0.0, np.sqrt(RIG_CHAIN["support_stiffness_N_m"] / RIG_CHAIN["housing_2_mass_kg"]),
+                       np.sqrt(k1 * (1 / m_s + 1 / RIG_CHAIN["housing_1_mass_kg"]))])
+    got = sorted(2 * np.pi * f for f in face["undamped_frequency_Hz"])
+    assert got == pytest.approx(expected, rel=1e-6, abs=1e-2)
