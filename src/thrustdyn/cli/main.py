@@ -21,7 +21,7 @@ app = typer.Typer(
 # module name -> registers its subcommand(s); a module that is not written yet is skipped.
 _SUBCOMMAND_MODULES = [
     "run", "pad", "pad_stability", "curves", "frf", "transient", "modes", "campbell", "waterfall",
-    "report", "study", "coupled", "limit_cycle",
+    "report", "study", "coupled", "limit_cycle", "diagnose", "ssv",
 ]
 
 for _name in _SUBCOMMAND_MODULES:
