@@ -66,14 +66,14 @@ def pad_instability(results: dict, evidence=()) -> Mechanism:
                             "model")
 
 
-def _at(values, data, p):
-    """Linear interpolation of data (rows per branch point) at p on a segment holding it."""
+def _crossings(values, p):
+    """(i, t) of every branch segment [i, i + 1] holding p, t its interpolation weight."""
+    out = []
     for i in range(len(values) - 1):
         a, b = values[i], values[i + 1]
-        if min(a, b) <= p <= max(a, b) and a != b:
-            t = (p - a) / (b - a)
-            return i, (1 - t) * data[i] + t * data[i + 1]
-    return None, None
+        if a != b and min(a, b) <= p <= max(a, b):
+            out.append((i, (p - a) / (b - a)))
+    return out
 
 
 def limit_cycle(system_at, parameter: str, value: float, window, probe_dof: int, *,
@@ -128,12 +128,11 @@ def limit_cycle(system_at, parameter: str, value: float, window, probe_dof: int,
         hysteresis = (min(ends), max(ends)) if branch.folds else None
         amp = np.asarray(branch.amplitude_m, float)[:, probe_dof]
         freq = rad_s_to_hz(np.asarray(branch.omega_rad_s, float))
-        i, a = _at(v, amp, value)
-        if i is None:
-            continue
-        _, f = _at(v, freq, value)
-        stable = bool(branch.stable[i] and branch.stable[i + 1])
-        found.append((not stable, float(a), float(f), stable, hysteresis))
+        for i, t in _crossings(v, value):
+            a = (1 - t) * amp[i] + t * amp[i + 1]
+            f = (1 - t) * freq[i] + t * freq[i + 1]
+            stable = bool(branch.stable[i] and branch.stable[i + 1])
+            found.append((not stable, float(a), float(f), stable, hysteresis))
     if not found:
         return absent(CYCLE, f"no limit cycle at {parameter} = {value:g} (Hopf point"
                       f"{'s' if len(hopfs) > 1 else ''} at "
