@@ -61,4 +61,9 @@ def cheap_arguments(inputs: dict) -> dict[str, list[str]]:
         "coupled": case + ["--positions", "5", "--workers", "1", "--linear-only"],
         "limit-cycle": ["--n-r", "5", "--n-theta", "7", "--vary", "load-kN:1:3", "--n-steps", "2",
                         "--harmonics", "2", "--max-points", "5"],
+        "diagnose": case + ["--line-Hz", "140", "--load-kN", "5", "--positions", "5",
+                            "--workers", "1"],
+        "ssv": case + ["--vary", "operating.static_load_kN:5:5:1", "--vary",
+                       "operating.speed_rpm:14000:14000:1", "--positions", "5", "--workers", "1",
+                       "--out", out, "--no-pad-stability"],
     }

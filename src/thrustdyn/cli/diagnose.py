@@ -40,32 +40,9 @@ def point_case(case_name: str, load_kN: float | None, flow_l_min: float | None,
                                     "--speed-rpm": ("operating.speed_rpm", speed_rpm)})
 
 
-def point_warnings(case, laws) -> list[str]:
-    """Design checks of the point's bearings at its static state (none without one).
-
-    Parameters
-    ----------
-    case : Case
-    laws : dict of str to BearingCurves
-
-    Returns
-    -------
-    list of str
-    """
-    from thrustdyn.case import system_design_checks
-    from thrustdyn.errors import ThrustdynError
-    from thrustdyn.studies.chain_stiffness import case_chain, case_chain_spec
-
-    try:
-        chain = case_chain(case, laws, case_chain_spec(case), None)
-        return system_design_checks(chain, laws, chain.equilibrium_state)
-    except ThrustdynError:
-        return []
-
-
 def run_diagnose(case_name: str, line_Hz: float, load_kN: float, flow_l_min: float | None,
                  amplitude_um: float | None, speed_rpm: float | None, lubrication: str | None,
-                 workers: int | None, json_output: bool) -> dict:
+                 workers: int | None, json_output: bool, positions: int = 41) -> dict:
     """Rank the mechanisms that could put a line at F on the axial probe at one point.
 
     Ranking (thrustdyn.studies.ssv.diagnosis): the distance from F to each present
@@ -91,6 +68,8 @@ def run_diagnose(case_name: str, line_Hz: float, load_kN: float, flow_l_min: flo
         Processes of the bearing curves.
     json_output : bool
         Print JSON.
+    positions : int
+        Collar positions of the bearing curves.
 
     Returns
     -------
@@ -105,14 +84,14 @@ def run_diagnose(case_name: str, line_Hz: float, load_kN: float, flow_l_min: flo
     from thrustdyn.cli.common import progress_enabled
     from thrustdyn.errors import InputError
     from thrustdyn.studies.ssv.diagnosis import rank_mechanisms
-    from thrustdyn.studies.ssv.point import SsvOptions, case_point_mechanisms
+    from thrustdyn.studies.ssv.point import SsvOptions, case_point_mechanisms, point_design_checks
 
     if not (math.isfinite(line_Hz) and line_Hz > 0):
         raise InputError("--line-Hz", line_Hz, "must be a finite frequency > 0")
     if amplitude_um is not None and not (math.isfinite(amplitude_um) and amplitude_um > 0):
         raise InputError("--amplitude-um", amplitude_um, "must be a finite amplitude > 0")
     case = point_case(case_name, load_kN, flow_l_min, speed_rpm, lubrication)
-    options = SsvOptions()
+    options = SsvOptions(n_positions=positions)
     laws = case_bearing_laws(case, n_positions=options.n_positions, workers=workers,
                              progress=progress_enabled(json_output))
     mechanisms = case_point_mechanisms(case, laws, options)
@@ -130,7 +109,7 @@ def run_diagnose(case_name: str, line_Hz: float, load_kN: float, flow_l_min: flo
                   "uncertainty_Hz": "Hz", "band_Hz": "Hz",
                   "probe_per_axial_force_um_N": "µm/N", "probe_per_lateral_force_um_N": "µm/N",
                   "probe_per_unbalance_um_kg_m": "µm/(kg m)"},
-        "warnings": point_warnings(case, laws),
+        "warnings": point_design_checks(case, laws),
     }
     if json_output:
         emit_json(result)
@@ -183,6 +162,8 @@ def register(app: typer.Typer) -> None:
         lubrication: Optional[str] = CASE_LUBRICATION_OPTION,
         workers: Optional[int] = typer.Option(None, "--workers",
                                               help="Processes for the bearing curves."),
+        positions: int = typer.Option(41, "--positions",
+                                      help="Collar positions of the bearing curves."),
         json_output: bool = JSON_OPTION,
         strict: bool = STRICT_OPTION,
     ):
@@ -193,5 +174,5 @@ def register(app: typer.Typer) -> None:
         frequency uncertainty, then the amplitude against --amplitude-um.
         Example: thrustdyn diagnose --line-Hz 140 --load-kN 2 --json."""
         result = run_guarded(run_diagnose, case, line_Hz, load_kN, flow_l_min, amplitude_um,
-                             speed_rpm, lubrication, workers, json_output)
+                             speed_rpm, lubrication, workers, json_output, positions)
         conclude(result["warnings"], strict)

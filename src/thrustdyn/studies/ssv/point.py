@@ -96,9 +96,10 @@ def case_point_mechanisms(case, laws: dict, options: SsvOptions = SsvOptions()
     base = (f"case {case.name}", f"static load {load_kN:g} kN",
             f"speed {case.operating.speed_rpm:g} rpm",
             f"inlet {case.operating.inlet_temperature_C:g} °C") + tuple(
-        f"{b.name}: {getattr(b, 'lubrication', None) or 'flooded'}, "
-        + (f"{b.flow_l_min:g} l/min" if getattr(b, "flow_l_min", None) is not None
-           else "pads flooded at the inlet temperature") for b in case.bearings)
+        f"{b.name}: {b.flow_l_min:g} l/min, {getattr(b, 'lubrication', None) or 'directed'}"
+        if getattr(b, "flow_l_min", None) is not None
+        else f"{b.name}: no oil flow given, pads flooded at the inlet temperature"
+        for b in case.bearings)
     found: dict[str, Mechanism] = {}
     F_stat = kn_to_n(load_kN)
     loads = None
@@ -195,3 +196,28 @@ def _bending(case, laws, options: SsvOptions, base):
                         max_frequency_Hz=options.max_frequency_Hz,
                         min_participation=options.min_participation,
                         evidence=base + ("rig rotor (Table 2) with the case's collars",))
+
+
+def point_design_checks(case, laws: dict) -> list[str]:
+    """Design checks of the point's bearings at its static state (none without one).
+
+    Parameters
+    ----------
+    case : Case
+        The point's case.
+    laws : dict of str to BearingCurves
+        Its bearings' curves.
+
+    Returns
+    -------
+    list of str
+        :func:`thrustdyn.case.system_design_checks` at the axial chain's static state.
+    """
+    from thrustdyn.case import system_design_checks
+    from thrustdyn.studies.chain_stiffness import case_chain, case_chain_spec
+
+    try:
+        chain = case_chain(case, laws, case_chain_spec(case), None)
+        return system_design_checks(chain, laws, chain.equilibrium_state)
+    except ThrustdynError:
+        return []

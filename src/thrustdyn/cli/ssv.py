@@ -1,0 +1,163 @@
+"""`thrustdyn ssv`: the SSV map, every mechanism that would put a line on the axial probe at
+every point of a grid over two case fields (thrustdyn.studies.ssv.map, on the study engine:
+resumable, local processes or Dask)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import List, Optional
+
+import typer
+
+from thrustdyn.cli.common import (
+    JSON_OPTION, STRICT_OPTION, conclude, emit_json, folder_option, run_guarded,
+)
+
+
+def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool,
+            workers: int | None, dask: str | None, pad_stability: bool,
+            positions: int = 41) -> dict:
+    """Compute (or read back) the map, write its NetCDF and figures, print JSON or text.
+
+    Parameters
+    ----------
+    case_name : str
+        Case file or built-in case.
+    vary : list of str or None
+        Two ``FIELD:LOW:HIGH:N`` (None or empty: static load 0-10 kN x 6 by oil flow
+        200-1500 l/min x 4).
+    out : Path
+        Folder: ``points/`` (the records), ``ssv_map.nc``, ``ssv_dominant.png``,
+        ``ssv_line_frequency.png``, ``ssv_line_amplitude.png``.
+    json_output : bool
+        Print JSON.
+    workers : int or None
+        Local processes (None: the CPUs; 1: serial).
+    dask : str or None
+        'local:N' or a scheduler address.
+    pad_stability : bool
+        Evaluate the linear collar + pads model at each point.
+    positions : int
+        Collar positions of the bearing curves.
+
+    Returns
+    -------
+    dict
+        ``case``, ``fields``, ``values`` (field -> grid), ``units`` (field -> unit),
+        ``points`` (per point: ``inputs``, ``dominant`` (mechanism name or None),
+        ``line_Hz``, ``amplitude_um``, ``mechanisms`` (every mechanism's record: name,
+        present, frequency_Hz, amplitude_um, uncertainty_Hz, band_Hz, hysteresis,
+        hysteresis_parameter, gains, details, evidence, discriminating_test, reason),
+        ``error``), ``run`` (computed, reused, set_aside, tasks, runner, seconds),
+        ``warnings`` (grouped, one line per kind), ``files``.
+    """
+    from thrustdyn.case import load_case
+    from thrustdyn.cli.common import check_out, prepare_out, progress_enabled
+    from thrustdyn.netcdf import save_dataset
+    from thrustdyn.plots.save import save_figure
+    from thrustdyn.plots.ssv import plot_dominant_mechanism, plot_predicted_line
+    from thrustdyn.processes import parse_dask
+    from thrustdyn.studies.results import group_point_warnings
+    from thrustdyn.studies.ssv.map import DEFAULT_VARY, dominant, ssv_map
+    from thrustdyn.studies.ssv.point import SsvOptions
+
+    parse_dask(dask)
+    check_out(out)
+    case = load_case(case_name)
+    specs = list(vary) if vary else list(DEFAULT_VARY)
+    from thrustdyn.studies.ssv.map import parse_vary
+
+    for spec in specs:
+        parse_vary(spec)
+    folder = prepare_out(out)
+    result_map = ssv_map(case, specs, folder / "points",
+                         options=SsvOptions(pad_stability=pad_stability, n_positions=positions), workers=workers,
+                         dask=dask, progress=progress_enabled(json_output))
+    ds = result_map.to_dataset()
+    files = [save_dataset(ds, folder / "ssv_map.nc")]
+    where = f"{case.name}"
+    for name, fig in (
+            ("ssv_dominant.png", plot_dominant_mechanism(ds, f"Dominant axial line mechanism, {where}")),
+            ("ssv_line_frequency.png", plot_predicted_line(
+                ds, "line_frequency", f"Predicted axial line frequency, {where}")),
+            ("ssv_line_amplitude.png", plot_predicted_line(
+                ds, "line_amplitude", f"Predicted axial line amplitude, {where}"))):
+        files.append(save_figure(fig, folder / name, dpi=120))
+    points = []
+    for rec in result_map.records:
+        d = dominant(rec["mechanisms"])
+        points.append({"inputs": rec["inputs"], "dominant": None if d is None else d["name"],
+                       "line_Hz": None if d is None else d["frequency_Hz"],
+                       "amplitude_um": None if d is None else d["amplitude_um"],
+                       "mechanisms": rec["mechanisms"], "error": rec["error"]})
+    warnings = group_point_warnings(
+        [{"index": i, "warnings": r["warnings"]} for i, r in enumerate(result_map.records)],
+        len(result_map.records))
+    result = {"case": case.name, "fields": list(result_map.fields),
+              "values": {f: [float(v) for v in vals]
+                         for f, vals in zip(result_map.fields, result_map.values)},
+              "units": {f: ds[f].attrs.get("units", "") for f in result_map.fields},
+              "points": points,
+              "run": {k: v for k, v in result_map.run.items() if k != "schedule"},
+              "warnings": warnings, "files": [str(f) for f in files]}
+    if json_output:
+        emit_json(result)
+        return result
+    run = result["run"]
+    typer.echo(f"{case.name}: {len(points)} points over {', '.join(result_map.fields)} "
+               f"({run['computed']} computed, {run['reused']} read back"
+               + (f", {run['set_aside']} set aside and recomputed" if run["set_aside"] else "")
+               + f", {run['seconds']:.1f} s)")
+    for p in points:
+        at = ", ".join(f"{k} {v:g}" for k, v in p["inputs"].items())
+        if p["error"]:
+            typer.echo(f"  {at}: failed: {p['error']}")
+        elif p["dominant"] is None:
+            typer.echo(f"  {at}: no line predicted")
+        else:
+            amp = "" if p["amplitude_um"] is None else f", {p['amplitude_um']:.3g} µm"
+            typer.echo(f"  {at}: {p['dominant']} at {p['line_Hz']:.1f} Hz{amp}")
+    for f in result["files"]:
+        typer.echo(f"wrote {f}")
+    return result
+
+
+def register(app: typer.Typer) -> None:
+    """Add the ``ssv`` command to the application.
+
+    Parameters
+    ----------
+    app : typer.Typer
+        The command-line application.
+    """
+    @app.command("ssv")
+    def ssv_command(
+        case: str = typer.Option("decamillo-rig", "--case", help="Case file or built-in case."),
+        vary: Optional[List[str]] = typer.Option(
+            None, "--vary",
+            help="FIELD:LOW:HIGH:N, a dotted case field and N values (give two; default "
+                 "operating.static_load_kN:0:10:6 and bearings.flow_l_min:200:1500:4)."),
+        out: Path = folder_option(..., "--out", "Folder for the point records (resumable), "
+                                  "the map's NetCDF and its figures."),
+        json_output: bool = JSON_OPTION,
+        workers: Optional[int] = typer.Option(
+            None, "--workers", help="Local processes (default: the CPUs; 1: serial)."),
+        dask: Optional[str] = typer.Option(
+            None, "--dask", help="local:N (a Dask LocalCluster of N workers) or a scheduler "
+                                 "address."),
+        pad_stability: bool = typer.Option(
+            True, "--pad-stability/--no-pad-stability",
+            help="Evaluate the linear collar + pads model at each point (0.5 s per bearing)."),
+        positions: int = typer.Option(41, "--positions",
+                                      help="Collar positions of the bearing curves."),
+        strict: bool = STRICT_OPTION,
+    ):
+        """The SSV map: at every point of a grid over two case fields, every mechanism that
+        would put a line on the axial probe (axial resonance, bending mode via collar tilt,
+        dead-band rattling, pad instability; limit cycles and sub-harmonic windows reported
+        as not evaluated per point), the dominant one, and the predicted line's frequency
+        and amplitude. Resumable (re-running reads back verified records).
+        Example: thrustdyn ssv --out ssv-map --json."""
+        result = run_guarded(run_ssv, case, vary, out, json_output, workers, dask,
+                             pad_stability, positions)
+        conclude(result["warnings"], strict)

@@ -1,0 +1,116 @@
+"""Figures of the SSV map (thrustdyn.studies.ssv.map): the dominant mechanism per point
+(categorical colours, a legend listing only what is drawn) and the predicted line's frequency
+and amplitude. They read the map's Dataset only (plots never import studies)."""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.colors import BoundaryNorm, ListedColormap
+from matplotlib.figure import Figure
+from matplotlib.patches import Patch
+from matplotlib.patheffects import withStroke
+
+MECHANISM_COLOURS = {
+    "axial resonance": "#1f77b4",
+    "bending mode via collar tilt": "#2ca02c",
+    "dead-band rattling": "#ff7f0e",
+    "pad instability": "#d62728",
+    "limit cycle": "#9467bd",
+    "sub-harmonic response": "#8c564b",
+}
+NONE_COLOUR = "#d9d9d9"
+
+
+def _axes_labels(ds, ax):
+    x_name, y_name = ds.attrs["fields"].split(",")
+    for name, setter in ((x_name, ax.set_xlabel), (y_name, ax.set_ylabel)):
+        c = ds[name]
+        unit = c.attrs.get("units", "")
+        setter(f"{c.attrs.get('long_name', name)}" + (f" [{unit}]" if unit else ""))
+    return x_name, y_name
+
+
+def _grid(ds, ax):
+    """Cells on the grid's indices, ticks labelled with the grid values (no cell reaches
+    values outside the grid, such as a negative load)."""
+    x_name, y_name = _axes_labels(ds, ax)
+    xv, yv = np.asarray(ds[x_name].values, float), np.asarray(ds[y_name].values, float)
+    ax.set_xticks(np.arange(xv.size), [f"{v:g}" for v in xv])
+    ax.set_yticks(np.arange(yv.size), [f"{v:g}" for v in yv])
+    ax.set_xlim(-0.5, xv.size - 0.5)
+    ax.set_ylim(-0.5, yv.size - 0.5)
+    return np.arange(xv.size + 1) - 0.5, np.arange(yv.size + 1) - 0.5
+
+
+def plot_dominant_mechanism(ds, title: str) -> Figure:
+    """Map of the dominant mechanism (one colour per mechanism drawn, grey for none).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        ``SsvMap.to_dataset()``.
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    names = [str(n) for n in ds["mechanism"].values]
+    dom = np.asarray(ds["dominant"].values, int)
+    drawn = sorted(set(dom.ravel().tolist()))
+    colours = [NONE_COLOUR if k < 0 else MECHANISM_COLOURS.get(names[k], "black") for k in drawn]
+    code = np.searchsorted(drawn, dom)
+    fig = Figure(figsize=(7.5, 5.0), constrained_layout=True)
+    ax = fig.add_subplot()
+    x_edges, y_edges = _grid(ds, ax)
+    cmap = ListedColormap(colours)
+    ax.pcolormesh(x_edges, y_edges, code.T, cmap=cmap,
+                  norm=BoundaryNorm(np.arange(len(drawn) + 1) - 0.5, len(drawn)),
+                  edgecolors="white", linewidth=0.5)
+    handles = [Patch(facecolor=c, label="no line predicted" if k < 0 else names[k])
+               for k, c in zip(drawn, colours)]
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8,
+              title="dominant mechanism", title_fontsize=8)
+    ax.set_title(title)
+    return fig
+
+
+def plot_predicted_line(ds, variable: str, title: str) -> Figure:
+    """Map of the predicted line's frequency [Hz] or amplitude [µm] (blank: none predicted).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        ``SsvMap.to_dataset()``.
+    variable : {"line_frequency", "line_amplitude"}
+        Which.
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    data = np.asarray(ds[variable].values, float)
+    fig = Figure(figsize=(7.0, 5.0), constrained_layout=True)
+    ax = fig.add_subplot()
+    x_edges, y_edges = _grid(ds, ax)
+    label = {"line_frequency": "Predicted line frequency [Hz]",
+             "line_amplitude": "Predicted line amplitude at the axial probe [µm]"}[variable]
+    if np.any(np.isfinite(data)):
+        mesh = ax.pcolormesh(x_edges, y_edges, np.ma.masked_invalid(data).T, cmap="viridis",
+                             edgecolors="white", linewidth=0.5)
+        fig.colorbar(mesh, ax=ax, label=label)
+        for (i, j), v in np.ndenumerate(data):
+            if np.isfinite(v):
+                ax.text(i, j, f"{v:.1f}" if variable == "line_frequency" else f"{v:.3g}", ha="center", va="center", fontsize=8, color="black",
+                        path_effects=[withStroke(linewidth=2.5, foreground="white")])
+    blank = ~np.isfinite(data)
+    if blank.any():
+        ax.text(0.5, -0.16, "blank cells: no predicted "
+                + ("line" if variable == "line_frequency" else "amplitude (none predicted, or "
+                   "the dominant mechanism predicts no amplitude: rattling, an instability)"),
+                transform=ax.transAxes, ha="center", va="top", fontsize=8)
+    ax.set_title(title)
+    return fig
