@@ -5,7 +5,7 @@ and amplitude. They read the map's Dataset only (plots never import studies)."""
 from __future__ import annotations
 
 import numpy as np
-from matplotlib.colors import BoundaryNorm, ListedColormap
+from matplotlib.colors import ListedColormap
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 from matplotlib.patheffects import withStroke
@@ -60,16 +60,16 @@ def plot_dominant_mechanism(ds, title: str) -> Figure:
     dom = np.asarray(ds["dominant"].values, int)
     drawn = sorted(set(dom.ravel().tolist()))
     colours = [NONE_COLOUR if k < 0 else MECHANISM_COLOURS.get(names[k], "black") for k in drawn]
-    code = np.searchsorted(drawn, dom)
     fig = Figure(figsize=(7.5, 5.0), constrained_layout=True)
     ax = fig.add_subplot()
     x_edges, y_edges = _grid(ds, ax)
-    cmap = ListedColormap(colours)
-    ax.pcolormesh(x_edges, y_edges, code.T, cmap=cmap,
-                  norm=BoundaryNorm(np.arange(len(drawn) + 1) - 0.5, len(drawn)),
-                  edgecolors="white", linewidth=0.5)
-    handles = [Patch(facecolor=c, label="no line predicted" if k < 0 else names[k])
-               for k, c in zip(drawn, colours)]
+    handles = []
+    for k, colour in zip(drawn, colours):  # one labelled mesh per mechanism drawn
+        label = "no line predicted" if k < 0 else names[k]
+        ax.pcolormesh(x_edges, y_edges, np.ma.masked_where(dom != k, np.ones(dom.shape)).T,
+                      cmap=ListedColormap([colour]), vmin=0.0, vmax=2.0, edgecolors="white",
+                      linewidth=0.5, label=label)
+        handles.append(Patch(facecolor=colour, label=label))
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8,
               title="dominant mechanism", title_fontsize=8)
     ax.set_title(title)
@@ -108,9 +108,9 @@ def plot_predicted_line(ds, variable: str, title: str) -> Figure:
                         path_effects=[withStroke(linewidth=2.5, foreground="white")])
     blank = ~np.isfinite(data)
     if blank.any():
-        ax.text(0.5, -0.16, "blank cells: no predicted "
-                + ("line" if variable == "line_frequency" else "amplitude (none predicted, or "
-                   "the dominant mechanism predicts no amplitude: rattling, an instability)"),
+        ax.text(0.5, -0.14, "blank cells: no line predicted" if variable == "line_frequency"
+                else "blank cells: no amplitude predicted\n(no line, or rattling or an "
+                     "instability: their amplitude is not predicted)",
                 transform=ax.transAxes, ha="center", va="top", fontsize=8)
     ax.set_title(title)
     return fig

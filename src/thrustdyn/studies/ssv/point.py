@@ -59,6 +59,10 @@ class SsvOptions:
     n_positions: int = 41
 
 
+NOT_PADS = ("not computed: a bearing law of the case is not a tilting-pad bearing's curves "
+            "(the coupled rotor and the collar + pads model need its pads)")
+
+
 def _guard(name, compute):
     try:
         return compute()
@@ -92,6 +96,9 @@ def case_point_mechanisms(case, laws: dict, options: SsvOptions = SsvOptions()
     from .rattling import NAME as RATTLING, dead_band_rattling
     from .self_excited import CYCLE, PAD, pad_instability
 
+    from thrustdyn.bearing.curves import BearingCurves
+
+    pads = all(isinstance(law, BearingCurves) for law in laws.values())
     load_kN = case.operating.static_load_kN
     base = (f"case {case.name}", f"static load {load_kN:g} kN",
             f"speed {case.operating.speed_rpm:g} rpm",
@@ -149,21 +156,25 @@ def case_point_mechanisms(case, laws: dict, options: SsvOptions = SsvOptions()
         else:
             found[RATTLING] = absent(RATTLING, "; ".join(
                 f"{n}: {m.reason}" for n, m in zip(loads, rattles)), base)
-        if options.pad_stability:
+        if not pads:
+            found[PAD] = absent(PAD, NOT_PADS, base)
+        elif options.pad_stability:
             found[PAD] = _guard(PAD, lambda: pad_instability(_pad_results(case, laws, loads),
                                                              base + (load_note,)))
         else:
             found[PAD] = absent(PAD, "not evaluated (pad_stability off)", base)
-    found[BENDING] = _guard(BENDING, lambda: _bending(case, laws, options, base))
+    found[BENDING] = (_guard(BENDING, lambda: _bending(case, laws, options, base)) if pads
+                      else absent(BENDING, NOT_PADS, base))
     if found[PAD].present:
         found[CYCLE] = absent(CYCLE, "not evaluated per map point (the nonlinear collar + pads "
                               "tables cost ~7 s per point): the pad instability at "
                               f"{found[PAD].frequency_Hz:.1f} Hz grows into one; "
                               "`thrustdyn limit-cycle` traces it with its hysteresis", base)
+    elif (found[PAD].reason or "").startswith("stable"):
+        found[CYCLE] = absent(CYCLE, "the linear collar + pads model is stable here, so no "
+                              f"cycle grows from the static state ({found[PAD].reason})", base)
     else:
-        found[CYCLE] = absent(CYCLE, "the linear collar + pads model is stable here (no Hopf "
-                              "point at this point); "
-                              + (found[PAD].reason or ""), base)
+        found[CYCLE] = absent(CYCLE, f"not evaluated: {found[PAD].reason}", base)
     found["sub-harmonic response"] = absent(
         "sub-harmonic response", "not evaluated per point (a harmonic-balance continuation "
         "with Floquet stability under the case's excitation and a 1X runout per point: the "
