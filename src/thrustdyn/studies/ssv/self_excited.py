@@ -58,7 +58,7 @@ def pad_instability(results: dict, evidence=()) -> Mechanism:
         return absent(PAD, f"stable: least damped mode ζ = {m.damping_ratio:.3g} at "
                       f"{m.damped_frequency_Hz:.1f} Hz ({name})", why)
     return Mechanism(PAD, True, frequency_Hz=float(m.damped_frequency_Hz), amplitude_um=None,
-                     uncertainty_Hz=abs(float(m.growth_rate_1_s)) / (2 * np.pi),
+                     uncertainty_Hz=float(rad_s_to_hz(abs(float(m.growth_rate_1_s)))),
                      details={**details, "bearing": name},
                      evidence=why, discriminating_test=DISCRIMINATING_TESTS[PAD],
                      reason="a linear instability: its amplitude is that of the limit cycle it "
