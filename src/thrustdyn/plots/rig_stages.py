@@ -406,11 +406,36 @@ def flow_figures(data) -> Iterator[FigureItem]:
     yield "flow_face_stiffness.png", fig
 
 
+def ssv_figures(data) -> Iterator[FigureItem]:
+    """The ssv stage's figures, per distinct Table 4 case: ``ssv_dominant_<case>.png``,
+    ``ssv_line_frequency_<case>.png`` and ``ssv_line_amplitude_<case>.png``
+    (thrustdyn.plots.ssv).
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.ssv.SsvStageData
+
+    Yields
+    ------
+    (str, matplotlib.figure.Figure)
+    """
+    from thrustdyn.plots.ssv import plot_dominant_mechanism, plot_predicted_line
+
+    for key, label, m in zip(data.case_keys, data.cases, data.maps):
+        ds = m.to_dataset()
+        yield (f"ssv_dominant_{key}.png",
+               plot_dominant_mechanism(ds, f"Dominant axial line mechanism: {label}"))
+        yield (f"ssv_line_frequency_{key}.png",
+               plot_predicted_line(ds, "line_frequency", f"Predicted axial line: {label}"))
+        yield (f"ssv_line_amplitude_{key}.png",
+               plot_predicted_line(ds, "line_amplitude", f"Predicted line amplitude: {label}"))
+
+
 STAGE_FIGURES = {"pad_maps": pad_maps_figures, "bearing_curves": bearing_curves_figures,
                  "frequency_response": frequency_response_figures,
                  "waterfalls": waterfalls_figures, "lateral": lateral_figures,
                  "chain": chain_figures, "coupled": coupled_figures,
                  "transient": transient_figures,
                  "summary": summary_figures, "stability": stability_figures,
-                 "flow": flow_figures}
+                 "flow": flow_figures, "ssv": ssv_figures}
 """The figure generator of each stage, by stage name."""

@@ -646,11 +646,66 @@ def flow_sections(data, figures: dict[str, str]) -> list[dict]:
     return sections
 
 
+def ssv_sections(data, figures: dict[str, str]) -> list[dict]:
+    """The ssv stage: a table of the predicted lines (the findings) and, per case, the maps of
+    the dominant mechanism and of the predicted line.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.ssv.SsvStageData
+    figures : dict of str to str
+        Figure file name -> path relative to the out folder.
+
+    Returns
+    -------
+    list of dict
+    """
+    rows = [["case", "mechanism", "line [Hz]", "amplitude [µm]", "where"]]
+    for f in data.findings():
+        rows.append([f["case"], f["mechanism"],
+                     "-" if f["line_Hz"] is None else f"{f['line_Hz']:.1f}",
+                     "not predicted" if f["amplitude_um"] is None else f"{f['amplitude_um']:.3g}",
+                     f["where"]])
+    failed = (f" Points without a result: {'; '.join(data.failures)}." if data.failures
+              else "")
+    loads = ", ".join(f"{v:g}" for v in data.loads_kN)
+    flows = ", ".join(f"{v:g}" for v in data.flows_l_min)
+    sections = [table_section(
+        "Axial lines: predicted lines", "Every mechanism that puts a line on the axial probe "
+        f"somewhere on each Table 4 case's map over static load ({loads} kN) and oil supply per "
+        f"bearing ({flows} l/min, the case's own arrangement): axial resonance (the axial "
+        "chain linearised at its static state, under the case's excitation amplitude), bending "
+        "mode via collar tilt (coupled rotor, probe on the last collar at r = 0.12 m, under an "
+        "assumed 700 N of lateral force), dead-band rattling (the band over the amplitudes the "
+        "dead band allows), pad instability (linear collar + pads model). Limit cycles and "
+        "sub-harmonic windows are not evaluated per point (their cost: see `thrustdyn "
+        "limit-cycle` and the nonsmooth stage). A case with one installed bearing carries the "
+        "load on that bearing's direct face, the thrust on the shaft. Computed with the flow stage's 9-position "
+        f"curves (from the cache); CPU of the stage's main process: {data.cpu_seconds:.0f} s "
+        f"(issue 23, beyond the paper).{failed}", rows)]
+    for key, label in zip(data.case_keys, data.cases):
+        for stem, title, caption in (
+                ("ssv_dominant", "dominant mechanism", "The mechanism whose line dominates at "
+                 "each point: a self-excited line first (limit cycle, pad instability), then "
+                 "dead-band rattling, then the forced line of largest predicted amplitude; grey "
+                 "where no mechanism puts a line on the probe."),
+                ("ssv_line_frequency", "predicted line frequency", "Frequency of the dominant "
+                 "mechanism's line (a rattling band's geometric centre)."),
+                ("ssv_line_amplitude", "predicted line amplitude", "Zero-to-peak amplitude at "
+                 "the axial probe of the dominant mechanism's line (blank where it predicts "
+                 "none).")):
+            name = f"{stem}_{key}.png"
+            if name in figures:
+                sections.append(fig_section(f"Axial lines, {label}: {title}", caption,
+                                            figures[name]))
+    return sections
+
+
 STAGE_SECTIONS = {"pad_maps": pad_maps_sections, "bearing_curves": bearing_curves_sections,
                   "frequency_response": frequency_response_sections,
                   "waterfalls": waterfalls_sections, "lateral": lateral_sections,
                   "chain": chain_sections, "coupled": coupled_sections,
                   "transient": transient_sections,
                   "summary": summary_sections, "stability": stability_sections,
-                  "flow": flow_sections}
+                  "flow": flow_sections, "ssv": ssv_sections}
 """The section writer of each stage, by stage name."""

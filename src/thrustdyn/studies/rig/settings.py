@@ -16,7 +16,7 @@ from thrustdyn.limits import FREQUENCIES, SPEEDS, SizeLimit
 from thrustdyn.parameter_sets.table4 import TABLE4
 
 STAGES = ("pad_maps", "bearing_curves", "frequency_response", "waterfalls", "lateral", "chain",
-          "coupled", "transient", "summary", "stability", "flow")
+          "coupled", "transient", "summary", "stability", "flow", "ssv")
 TABLE4_STUDIES = ("load", "clearance", "temperature", "speed")
 TABLE4_TITLES = {key: TABLE4[key].title for key in TABLE4_STUDIES}
 WATERFALL_MAPS = TABLE4_STUDIES + ("flow",)
@@ -33,6 +33,7 @@ STAGE_SETTINGS = {
     "summary": ("bearing_curves", "frequency_response", "waterfalls", "lateral"),
     "stability": ("stability",),
     "flow": (),
+    "ssv": ("ssv",),
 }
 """The [studies] sub-tables each stage's result depends on (its own and its inputs')."""
 
@@ -333,6 +334,28 @@ class StabilitySettings(_Strict):
     tilt_damping_N_m_s_rad: float = Field(0.0, ge=0, description="Pivot rotational damping")
 
 
+class SsvSettings(_Strict):
+    """[studies.ssv]: the coarse SSV map of each Table 4 case (thrustdyn.studies.ssv): its
+    static loads [kN], oil supplies per bearing [l/min] (default the flow stage's, whose
+    curves the cache then holds) and whether the linear collar + pads model runs per point.
+
+    Attributes
+    ----------
+    load_kN : list of float
+        Static loads of the map [kN].
+    flow_l_min : list of float
+        Oil supply per bearing [l/min], in the case's own arrangement.
+    pad_stability : bool
+        Evaluate the pad instability per point (0.5 s per bearing).
+    """
+
+    load_kN: list[float] = Field([0.0, 2.0, 5.0, 10.0], min_length=1,
+                                 description="Static axial load of the map")
+    flow_l_min: list[float] = Field([100.0, 166.6, 270.0, 600.0, 1500.0], min_length=1,
+                                    description="Oil supply per bearing of the map")
+    pad_stability: bool = True
+
+
 class RigSettings(_Strict):
     """Every choice of the main job; the case's [studies] table overrides any of them.
 
@@ -345,6 +368,8 @@ class RigSettings(_Strict):
     lateral : LateralSettings
     chain : ChainSettings
     transient : TransientSettings
+    stability : StabilitySettings
+    ssv : SsvSettings
         The settings of each stage (its [studies.<stage>] table).
     """
 
@@ -357,6 +382,7 @@ class RigSettings(_Strict):
     coupled: CoupledSettings = CoupledSettings()
     transient: TransientSettings = TransientSettings()
     stability: StabilitySettings = StabilitySettings()
+    ssv: SsvSettings = SsvSettings()
 
 
 QUICK_SETTINGS: dict[str, Any] = {
@@ -373,6 +399,7 @@ QUICK_SETTINGS: dict[str, Any] = {
                   "tail_s": 0.001, "points_per_cycle": 16},
     "stability": {"load_kN": [0.0, 10.0], "clearance_um": [260.0, 600.0],
                   "inlet_temperature_C": [40.0, 75.0], "speed_rpm": [6000.0, 15000.0]},
+    "ssv": {"load_kN": [0.0, 10.0], "flow_l_min": [166.6, 1500.0], "pad_stability": False},
 }
 QUICK_PAD_SOLVER = {"n_r": 9, "n_theta": 11}
 """--quick: a coarse pad grid (the case's other pad options kept)."""

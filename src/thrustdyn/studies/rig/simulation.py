@@ -470,6 +470,12 @@ class RigSimulation:
         (issue 20; beyond the paper)."""
         return self._stage("flow")
 
+    def ssv(self) -> StageResult:
+        """Coarse (static load × oil flow) SSV map per Table 4 case: every mechanism that
+        would put a line on the axial probe, the dominant one, the predicted line (issue 23;
+        beyond the paper)."""
+        return self._stage("ssv")
+
     # -- whole run ------------------------------------------------------------------------------
     def run_all(self, stages=None) -> dict[str, StageResult]:
         """Run (or read back) the given stages, then write the report.

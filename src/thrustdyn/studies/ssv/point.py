@@ -174,7 +174,8 @@ def case_point_mechanisms(case, laws: dict, options: SsvOptions = SsvOptions()
         found[CYCLE] = absent(CYCLE, "the linear collar + pads model is stable here, so no "
                               f"cycle grows from the static state ({found[PAD].reason})", base)
     else:
-        found[CYCLE] = absent(CYCLE, f"not evaluated: {found[PAD].reason}", base)
+        found[CYCLE] = absent(CYCLE, "not evaluated, as the pad instability it grows from "
+                              f"was not ({found[PAD].reason})", base)
     found["sub-harmonic response"] = absent(
         "sub-harmonic response", "not evaluated per point (a harmonic-balance continuation "
         "with Floquet stability under the case's excitation and a 1X runout per point: the "

@@ -14,10 +14,11 @@ from thrustdyn.studies.rig.stages import (
     lateral,
     pad_maps,
     stability,
+    ssv,
     summary,
     transient,
     waterfalls,
 )
 
-__all__ = ["bearing_curves", "chain", "coupled", "flow", "frequency_response", "lateral", "pad_maps", "stability", "summary",
+__all__ = ["bearing_curves", "chain", "coupled", "flow", "frequency_response", "lateral", "pad_maps", "stability", "ssv", "summary",
            "transient", "waterfalls"]
