@@ -423,12 +423,13 @@ def ssv_figures(data) -> Iterator[FigureItem]:
 
     for key, label, m in zip(data.case_keys, data.cases, data.maps):
         ds = m.to_dataset()
+        case = f"Table 4 {label} case"
         yield (f"ssv_dominant_{key}.png",
-               plot_dominant_mechanism(ds, f"Dominant axial line mechanism: {label}"))
+               plot_dominant_mechanism(ds, f"Dominant axial line mechanism, {case}"))
         yield (f"ssv_line_frequency_{key}.png",
-               plot_predicted_line(ds, "line_frequency", f"Predicted axial line: {label}"))
+               plot_predicted_line(ds, "line_frequency", f"Predicted axial line frequency, {case}"))
         yield (f"ssv_line_amplitude_{key}.png",
-               plot_predicted_line(ds, "line_amplitude", f"Predicted line amplitude: {label}"))
+               plot_predicted_line(ds, "line_amplitude", f"Predicted axial line amplitude, {case}"))
 
 
 STAGE_FIGURES = {"pad_maps": pad_maps_figures, "bearing_curves": bearing_curves_figures,

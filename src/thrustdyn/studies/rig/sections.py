@@ -693,7 +693,9 @@ def ssv_sections(data, figures: dict[str, str]) -> list[dict]:
                  "mechanism's line (a rattling band's geometric centre)."),
                 ("ssv_line_amplitude", "predicted line amplitude", "Zero-to-peak amplitude at "
                  "the axial probe of the dominant mechanism's line (blank where it predicts "
-                 "none).")):
+                 "none): linear gains times a force, for a bending mode an assumed 700 N of "
+                 "lateral force, for an axial resonance the case's excitation amplitude, so it "
+                 "scales with that force and is an order of magnitude, not a bound.")):
             name = f"{stem}_{key}.png"
             if name in figures:
                 sections.append(fig_section(f"Axial lines, {label}: {title}", caption,

@@ -349,7 +349,7 @@ class SsvSettings(_Strict):
         Evaluate the pad instability per point (0.5 s per bearing).
     """
 
-    load_kN: list[float] = Field([0.0, 2.0, 5.0, 10.0], min_length=1,
+    load_kN: list[float] = Field([0.0, 5.0, 10.0], min_length=1,
                                  description="Static axial load of the map")
     flow_l_min: list[float] = Field([100.0, 166.6, 270.0, 600.0, 1500.0], min_length=1,
                                     description="Oil supply per bearing of the map")
