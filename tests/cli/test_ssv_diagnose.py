@@ -142,3 +142,4 @@ def test_ssv_bad_vary_names_the_option(planted_case, tmp_path, vary, word):
     result = runner.invoke(app, args)
     assert result.exit_code == 2, result.output
     assert word in result.output and "Traceback" not in result.output
+    assert not (tmp_path / "m").exists()  # refused before any work

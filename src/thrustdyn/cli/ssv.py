@@ -58,17 +58,14 @@ def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool
     from thrustdyn.plots.ssv import plot_dominant_mechanism, plot_predicted_line
     from thrustdyn.processes import parse_dask
     from thrustdyn.studies.results import group_point_warnings
-    from thrustdyn.studies.ssv.map import DEFAULT_VARY, dominant, ssv_map
+    from thrustdyn.studies.ssv.map import DEFAULT_VARY, check_vary, dominant, ssv_map
     from thrustdyn.studies.ssv.point import SsvOptions
 
     parse_dask(dask)
     check_out(out)
     case = load_case(case_name)
     specs = list(vary) if vary else list(DEFAULT_VARY)
-    from thrustdyn.studies.ssv.map import parse_vary
-
-    for spec in specs:
-        parse_vary(spec)
+    check_vary(case, specs)  # a bad --vary fails before the folder is made
     folder = prepare_out(out)
     result_map = ssv_map(case, specs, folder / "points",
                          options=SsvOptions(pad_stability=pad_stability, n_positions=positions), workers=workers,

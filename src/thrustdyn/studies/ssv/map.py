@@ -76,6 +76,37 @@ def parse_vary(spec: str) -> tuple[str, np.ndarray]:
     return name, np.linspace(lo, hi, n)
 
 
+def check_vary(base, vary) -> list[tuple[str, np.ndarray]]:
+    """The two (field, values) of the map, checked before any work: two distinct fields the
+    case takes (its first values applied once).
+
+    Parameters
+    ----------
+    base : Case
+        The base case.
+    vary : sequence of str
+        ``FIELD:LOW:HIGH:N`` specs.
+
+    Returns
+    -------
+    list of (str, numpy.ndarray)
+
+    Raises
+    ------
+    InputError
+        Naming ``--vary`` (a bad spec, not two fields, the same field twice) or the case field
+        the case refuses.
+    """
+    specs = [parse_vary(v) for v in vary]
+    if len(specs) != 2:
+        raise InputError("--vary", list(vary), "give exactly two fields (or none: load x flow)")
+    if specs[0][0] == specs[1][0]:
+        raise InputError("--vary", list(vary), "the two fields must differ")
+    base.with_fields({name: float(vals[0]) for name, vals in specs},
+                     f"{base.name} (--vary)")
+    return specs
+
+
 def dominant(mechanisms: list[dict]) -> dict | None:
     """The dominant present mechanism of a point (module docstring), or None.
 
@@ -315,11 +346,7 @@ def ssv_map(base, vary=DEFAULT_VARY, store=None, *, options: SsvOptions = SsvOpt
     from thrustdyn.studies.point_engine import JSON_RECORDS, PointStore, evaluate_points
     from thrustdyn.studies.study_file import bearing_group
 
-    specs = [parse_vary(v) for v in vary]
-    if len(specs) != 2:
-        raise InputError("--vary", list(vary), "give exactly two fields (or none: load x flow)")
-    if specs[0][0] == specs[1][0]:
-        raise InputError("--vary", list(vary), "the two fields must differ")
+    specs = check_vary(base, vary)
     if store is None:
         raise InputError("store", store, "a folder for the point records is needed")
     fields = tuple(name for name, _ in specs)

@@ -92,7 +92,7 @@ def case_point_mechanisms(case, laws: dict, options: SsvOptions = SsvOptions()
     from thrustdyn.studies.chain_stiffness import case_chain, case_chain_spec
 
     from .axial_resonance import NAME as AXIAL, axial_resonance
-    from .bending import NAME as BENDING, bending_mode
+    from .bending import NAME as BENDING
     from .rattling import NAME as RATTLING, dead_band_rattling
     from .self_excited import CYCLE, PAD, pad_instability
 
