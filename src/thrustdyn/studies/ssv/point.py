@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from thrustdyn.errors import ThrustdynError
+from thrustdyn.studies.coupled import CoupledOptions
 from thrustdyn.units import kn_to_n
 
 from .mechanism import MECHANISMS, Mechanism, absent
@@ -35,11 +36,13 @@ class SsvOptions:
     Parameters
     ----------
     probe_radius_m : float
-        Radius of the axial probe on the last collar's face [m] (the coupled analysis's).
+        Radius of the axial probe on the last collar's face [m] (default: the coupled
+        analysis's, :class:`thrustdyn.studies.coupled.CoupledOptions`).
     probe_angle_rad : float
-        Its angle [rad].
+        Its angle [rad] (default: the coupled analysis's).
     lateral_force_N : float
-        Assumed amplitude of the lateral force exciting the bending modes [N].
+        Assumed amplitude of the lateral force exciting the bending modes [N] (default: the
+        coupled analysis's, the paper's axial force level applied laterally: an assumption).
     max_frequency_Hz : float
         Highest bending mode considered [Hz].
     min_participation : float
@@ -50,9 +53,9 @@ class SsvOptions:
         Collar positions of the bearing curves.
     """
 
-    probe_radius_m: float = 0.12
-    probe_angle_rad: float = 0.0
-    lateral_force_N: float = 700.0
+    probe_radius_m: float = CoupledOptions.probe_radius_m
+    probe_angle_rad: float = CoupledOptions.probe_angle_rad
+    lateral_force_N: float = CoupledOptions.lateral_force_N
     max_frequency_Hz: float = 300.0
     min_participation: float = 0.01
     pad_stability: bool = True
