@@ -95,3 +95,65 @@ def test_van_der_pol_hopf_point_is_degenerate():
     assert abs(h.value) <= 1e-9
     assert h.criticality == "degenerate"
     assert np.all(np.isnan(h.amplitude_estimate_m(0.1)))
+
+
+def test_a_scan_ends_where_the_static_state_cannot_be_followed():
+    """A system that cannot be built beyond p = 0.7 (its films close there): the scan ends at
+    the last value it followed, says so, and still locates the Hopf point inside; the values
+    beyond are not in the scan (never reported as stable or as without a Hopf point)."""
+    from thrustdyn.errors import FilmClosureError
+
+    def system_at(p):
+        if p > 0.75:
+            raise FilmClosureError("film", p, "closes")
+        return Lienard(p - 0.3, -0.5, 0.0, 1.0, 1.0)
+
+    scan = hopf_points(system_at, (0.0, 1.0), parameter="mu", start=0.5, n_steps=10)
+    (h,) = scan.points
+    assert h.value == pytest.approx(0.3, abs=1e-8)
+    assert scan.scanned_range == (0.0, pytest.approx(0.7))
+    (end,) = scan.ends
+    # the last step halved four times: the end is located to 0.1/16
+    assert 0.75 - 0.1 / 16 <= end.last_value <= 0.75
+    assert end.failed_value == pytest.approx(0.8)
+    assert "closes" in end.text
+    back = type(scan).from_dataset(scan.to_dataset())
+    assert back.ends == scan.ends
+
+
+def test_no_static_state_at_the_start_is_raised():
+    from thrustdyn.errors import FilmClosureError
+
+    def system_at(p):
+        raise FilmClosureError("film", p, "closes")
+
+    with pytest.raises(FilmClosureError):
+        hopf_points(system_at, (0.0, 1.0), start=0.5)
+
+
+def test_a_failing_scan_step_is_halved(monkeypatch):
+    """A static Newton that fails when started from a state solved farther than 0.06 away in
+    p (a small basin; the static state x* = p under a static force p on a unit spring): the
+    scan halves its 0.1 steps and covers the whole range, finding the Hopf point; without the
+    halvings it would end at the start."""
+    import thrustdyn.solvers.hopf as hopf
+
+    real = hopf.solve_static
+
+    def system_at(p):
+        system = Lienard(p - 0.3, -0.5, 0.0, 1.0, 1.0)
+        system.static_force = np.array([float(p)])
+        return system
+
+    def small_basin(system, x0=None):
+        if x0 is not None and abs(system.static_force[0] - float(np.ravel(x0)[0])) > 0.06:
+            raise ConvergenceError("static equilibrium", 1.0, 1e-12, 0, "outside the basin")
+        return real(system, x0)
+
+    monkeypatch.setattr(hopf, "solve_static", small_basin)
+    scan = hopf_points(system_at, (0.0, 1.0), parameter="mu", start=0.5, n_steps=10)
+    assert scan.ends == () and scan.scanned_range == (0.0, 1.0)
+    np.testing.assert_allclose(scan.states_m[:, 0], scan.values, atol=1e-9)
+    # Re λ ∝ (p − 0.3) + σ·x*² with x* = p, σ = −0.5: zero at p = 1 − √0.4
+    (h,) = scan.points
+    assert h.value == pytest.approx(1 - np.sqrt(0.4), abs=1e-8)

@@ -212,6 +212,31 @@ def response_film_findings(min_film_m: float, where: str) -> list[str]:
             f"{limit_um:g} µm"]
 
 
+def operating_point_checks(bearing, operating_point, where: str) -> list[str]:
+    """The design checks of both sides' pad solutions at a pad-stability static state (the
+    warnings ``pad-stability`` and ``limit-cycle`` print and ``--strict`` turns into errors).
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        The bearing (its design limits).
+    operating_point : OperatingPoint
+        The static state (``result.operating_point`` of pad_stability).
+    where : str
+        What the state is, for the messages (bearing and load).
+
+    Returns
+    -------
+    list of str
+        One line per warning (thrustdyn.bearing.side_solutions_checks).
+    """
+    from thrustdyn.bearing import side_solutions_checks
+
+    return side_solutions_checks(
+        bearing, {"direct": operating_point.direct.solution,
+                  "reverse": operating_point.reverse.solution}, where=where)
+
+
 def conclude(found: list[str], strict: bool) -> None:
     """Print each design-check warning as one ``warning:`` line on stderr; with strict and at
     least one warning, one ``error:`` line more and exit status 2.

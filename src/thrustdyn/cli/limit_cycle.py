@@ -9,8 +9,8 @@ from typing import Optional
 import typer
 
 from thrustdyn.cli.common import (
-    FLOW_OPTION, JSON_OPTION, OUT_OPTION, STRICT_OPTION, conclude, emit_json, prepare_out,
-    run_guarded, warnings_attrs,
+    FLOW_OPTION, JSON_OPTION, OUT_OPTION, STRICT_OPTION, conclude, emit_json,
+    operating_point_checks, prepare_out, run_guarded, warnings_attrs,
 )
 from thrustdyn.cli.pad import LUBRICATION_OPTION
 
@@ -26,7 +26,6 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
         The JSON summary (``hopf``, ``branch``, ``folds``, ``hysteresis``, ``linear``,
         ``model_linear``, ``warnings``, ``inputs``, ``files``).
     """
-    from thrustdyn.bearing import side_solutions_checks
     from thrustdyn.studies.self_excited import (
         PARAMETERS, BaseInputs, build, parse_vary, self_excited_analysis,
     )
@@ -43,12 +42,11 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
     result = self_excited_analysis(inputs, parameter, lo, hi, n_steps=n_steps,
                                    harmonics=harmonics, max_points=max_points)
     b, linear = build(inputs)
-    op = linear.operating_point
     summary = result.to_dict()
     flow_text = "flooded" if flow_l_min is None else f"{flow_l_min:g} l/min"
-    summary["warnings"] = side_solutions_checks(
-        b, {"direct": op.direct.solution, "reverse": op.reverse.solution},
-        where=f"{bearing} at {load_kN:g} kN") + list(result.warnings)
+    summary["warnings"] = (operating_point_checks(b, linear.operating_point,
+                                                  f"{bearing} at {load_kN:g} kN")
+                           + list(result.warnings))
     summary["inputs"] = {"bearing": bearing, "clearance_um": clearance_um,
                          "flow_l_min": flow_l_min, "lubrication": lubrication,
                          "load_kN": load_kN, "speed_rpm": speed_rpm, "inlet_C": inlet_C,
@@ -74,7 +72,10 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
             growth = result.scan.critical_growth_rate_1_s
             state = ("stable throughout" if np.all(growth < 0) else "unstable throughout"
                      if np.all(growth > 0) else "not followed over all of it")
-            note = f"no Hopf point in this range: the static state is {state}"
+            a, b = result.scan.scanned_range
+            where = ("this range" if not result.scan.ends else
+                     f"{a:g}..{b:g} (the static state was not followed beyond)")
+            note = f"no Hopf point in {where}: the static state is {state}"
         fig = plot_limit_cycles(result.branches, result.scan.points, PARAMETERS[parameter],
                                 f"Limit cycles of the collar and pads: {bearing}, "
                                 f"{clearance_um:g} µm, {flow_text}, "
@@ -92,8 +93,11 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
                f"{summary['linear']['damping_ratio']:.4g} (nonlinear model's Jacobian "
                f"{summary['model_linear']['frequency_Hz']:.2f} Hz, "
                f"{summary['model_linear']['damping_ratio']:.4g})")
+    scanned = result.scan.scanned_range
     if not summary["hopf"]:
-        typer.echo(f"no Hopf point in {parameter} {lo:g}..{hi:g}")
+        typer.echo(f"no Hopf point in {parameter} {scanned[0]:g}..{scanned[1]:g}"
+                   + (f" (asked {lo:g}..{hi:g}: the static state ends)" if result.scan.ends
+                      else ""))
     for h in summary["hopf"]:
         typer.echo(f"Hopf point: {parameter} = {h['value']:.6g}, {h['frequency_Hz']:.2f} Hz, "
                    f"{h['criticality']}")

@@ -15,7 +15,8 @@ import typer
 
 from thrustdyn.cli.common import (
     FLOW_OPTION, FLOW_SPLIT_OPTION, JSON_OPTION, LUBRICATION_OPTION, OUT_OPTION, STRICT_OPTION,
-    check_flow_split, check_lubrication, conclude, emit_json, errors_as_typed, parse_float_list,
+    check_flow_split, check_lubrication, conclude, emit_json, errors_as_typed,
+    operating_point_checks, parse_float_list,
     prepare_out, run_guarded, warnings_attrs,
 )
 
@@ -222,13 +223,9 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         if flow_l_min is None or lubrication != "directed":
             raise
         _refuse_a_dry_side(bearing, flow_l_min, load_kN, error)
-    from thrustdyn.bearing import side_solutions_checks
-
     summary = result.to_dict()
-    op_state = result.operating_point
-    summary["warnings"] = side_solutions_checks(
-        bearing, {"direct": op_state.direct.solution, "reverse": op_state.reverse.solution},
-        where=f"{bearing_name} at {load_kN:g} kN")
+    summary["warnings"] = operating_point_checks(bearing, result.operating_point,
+                                                 f"{bearing_name} at {load_kN:g} kN")
     summary["inputs"] = {
         "bearing": bearing_name, "reverse_bearing": reverse_name or bearing_name,
         "clearance_um": clearance_um, "speed_rpm": speed_rpm,

@@ -7,6 +7,11 @@ K = ∂f/∂x, C = ∂f/∂v (the system's exact Jacobians).
 
 1. The static state x*(p) is followed along a grid of p (solvers.static, each solve started
    from its neighbour's) and the linear modes of its linearisation computed (solvers.linear).
+   A step whose Newton fails is halved (up to MAX_STEP_HALVINGS times). Where the state
+   cannot be followed any further (its Newton fails, or the system at p cannot be built
+   because its films close: ConvergenceError, FilmClosureError) the scan ends there in
+   that direction and says so (``HopfScan.ends``): the values beyond are not scanned, and no
+   Hopf point is claimed absent there. At the start value such a failure is raised.
    The monitor g(p) = max Re λ over the underdamped modes (complex pairs) changes sign where
    a pair crosses the imaginary axis; real eigenvalues (static folds) are not Hopf points.
 2. Each sign change is located by Illinois regula falsi on g(p) until the bracket is below the
@@ -39,7 +44,7 @@ from typing import Callable
 import numpy as np
 import xarray as xr
 
-from thrustdyn.errors import ConvergenceError, InputError
+from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
 from thrustdyn.solvers.linear import linear_modes_at
 from thrustdyn.solvers.static import solve_static
 from thrustdyn.solvers.system import MechanicalSystem
@@ -151,6 +156,9 @@ class HopfScan:
         Im λ/2π of that pair [Hz].
     points : tuple of HopfPoint
         In increasing p.
+    ends : tuple of ScanEnd
+        Where the static state could not be followed (at most one per direction); empty when
+        the whole range was scanned.
     """
 
     parameter: str
@@ -159,6 +167,12 @@ class HopfScan:
     critical_growth_rate_1_s: np.ndarray
     critical_frequency_Hz: np.ndarray
     points: tuple[HopfPoint, ...]
+    ends: tuple = ()
+
+    @property
+    def scanned_range(self) -> tuple[float, float]:
+        """(first, last) value of p at which the static state was followed."""
+        return float(self.values[0]), float(self.values[-1])
 
     def to_dataset(self) -> xr.Dataset:
         """The scan as an xarray.Dataset (dims ``value``, ``dof``, ``hopf``)."""
@@ -167,7 +181,9 @@ class HopfScan:
             state=(("value", "dof"), self.states_m, {"units": "m"}),
             critical_growth_rate=("value", self.critical_growth_rate_1_s, {"units": "1/s"}),
             critical_frequency=("value", self.critical_frequency_Hz, {"units": "Hz"}),
-        ).assign_coords(value=self.values).assign_attrs(parameter=self.parameter)
+        ).assign_coords(value=self.values).assign_attrs(
+            parameter=self.parameter,
+            scan_ends=[f"{e.last_value!r}|{e.failed_value!r}|{e.reason}" for e in self.ends])
 
     @classmethod
     def from_dataset(cls, ds: xr.Dataset) -> "HopfScan":
@@ -176,7 +192,36 @@ class HopfScan:
                    states_m=np.asarray(ds["state"], float),
                    critical_growth_rate_1_s=np.asarray(ds["critical_growth_rate"], float),
                    critical_frequency_Hz=np.asarray(ds["critical_frequency"], float),
-                   points=hopf_points_from_dataset(ds))
+                   points=hopf_points_from_dataset(ds),
+                   ends=tuple(ScanEnd(float(a), float(b), reason) for a, b, reason in
+                              (str(e).split("|", 2) for e in np.atleast_1d(
+                                  ds.attrs.get("scan_ends", [])) if str(e))))
+
+
+@dataclass(frozen=True)
+class ScanEnd:
+    """Where a Hopf scan stopped following the static state in one direction.
+
+    Attributes
+    ----------
+    last_value : float
+        The last value of p with a static state [parameter units].
+    failed_value : float
+        The next grid value, where it could not be followed.
+    reason : str
+        The error there (its message).
+    """
+
+    last_value: float
+    failed_value: float
+    reason: str
+
+    @property
+    def text(self) -> str:
+        """One sentence for warnings and reports."""
+        return (f"the static state was followed to {self.last_value:.6g} and not to "
+                f"{self.failed_value:.6g} ({self.reason}): the scan ends there, Hopf points "
+                "beyond are not sought")
 
 
 def hopf_points_dataset(points, n_dof: int) -> xr.Dataset:
@@ -432,6 +477,32 @@ def first_lyapunov_coefficient(system: MechanicalSystem, x_m: np.ndarray, eigenv
     return (4 * l_h - l_2h) / 3, error, phi
 
 
+MAX_STEP_HALVINGS = 4
+"""Halvings of a scan step whose static Newton fails (from the last state followed) before
+the scan ends there."""
+
+
+class _NotFollowed(Exception):
+    def __init__(self, last_value: float, error: Exception):
+        super().__init__(str(error))
+        self.last_value, self.error = last_value, error
+
+
+def _follow(system_at, p_from: float, lin_from: _Linearisation, p_to: float,
+            depth: int = 0) -> _Linearisation:
+    """The linearisation at p_to, the static Newton started from the state at p_from; where it
+    fails the step is halved (up to MAX_STEP_HALVINGS times, the intermediate states only as
+    starts), else _NotFollowed with the last value reached and the error."""
+    try:
+        return _linearise(system_at(p_to), lin_from.x)
+    except (ConvergenceError, FilmClosureError) as error:
+        if depth >= MAX_STEP_HALVINGS:
+            raise _NotFollowed(p_from, error) from error
+    mid = 0.5 * (p_from + p_to)
+    lin_mid = _follow(system_at, p_from, lin_from, mid, depth + 1)
+    return _follow(system_at, mid, lin_mid, p_to, depth + 1)
+
+
 def _length_scale(system: MechanicalSystem, x: np.ndarray) -> float:
     g = np.asarray(system.gaps(x.reshape(-1, 1)), float).ravel()
     if g.size and np.all(np.isfinite(g)) and g.min() > 0:
@@ -482,7 +553,7 @@ def hopf_points(system_at: Callable[[float], MechanicalSystem], parameter_range,
         For a range that does not bracket the start, or n_steps < 1.
     ConvergenceError
         When a bracketed crossing cannot be located (with |Re λ| as the residual), or the
-        static state cannot be followed.
+        static state does not exist at the start (elsewhere the scan ends: ``ends``).
     """
     lo, hi, p0 = check_parameter_range(parameter, parameter_range, start)
     if int(n_steps) != n_steps or n_steps < 1:
@@ -492,10 +563,20 @@ def hopf_points(system_at: Callable[[float], MechanicalSystem], parameter_range,
     i0 = int(np.searchsorted(grid, p0))
     lin: list[_Linearisation | None] = [None] * grid.size
     lin[i0] = _linearise(system_at(p0), None)
+    ends = []
     for order in (range(i0 + 1, grid.size), range(i0 - 1, -1, -1)):
         prev = lin[i0]
+        last = p0
         for i in order:
-            lin[i] = prev = _linearise(system_at(float(grid[i])), prev.x)
+            try:
+                lin[i] = prev = _follow(system_at, float(last), prev, float(grid[i]))
+            except _NotFollowed as stop:
+                ends.append(ScanEnd(stop.last_value, float(grid[i]), str(stop.error)))
+                break
+            last = grid[i]
+    kept = [i for i, s in enumerate(lin) if s is not None]
+    grid = grid[kept]
+    lin = [lin[i] for i in kept]
 
     growth = np.array([s.growth for s in lin])
     points = []
@@ -508,7 +589,7 @@ def hopf_points(system_at: Callable[[float], MechanicalSystem], parameter_range,
     freq = np.array([rad_s_to_hz(s.lam.imag) for s in lin])
     return HopfScan(parameter=parameter, values=grid, states_m=np.array([s.x for s in lin]),
                     critical_growth_rate_1_s=growth, critical_frequency_Hz=freq,
-                    points=tuple(points))
+                    points=tuple(points), ends=tuple(sorted(ends, key=lambda e: e.last_value)))
 
 
 def _locate(system_at, parameter, p_a, p_b, s_a, s_b, tol, growth_tol, length_scale,
@@ -525,8 +606,11 @@ def _locate(system_at, parameter, p_a, p_b, s_a, s_b, tol, growth_tol, length_sc
         p = hi - g_hi * (hi - lo) / (g_hi - g_lo)
         if not min(lo, hi) < p < max(lo, hi):
             p = 0.5 * (lo + hi)
-        near = s_lo if abs(p - lo) < abs(p - hi) else s_hi
-        s = _linearise(system_at(float(p)), near.x)
+        p_near, near = (lo, s_lo) if abs(p - lo) < abs(p - hi) else (hi, s_hi)
+        try:
+            s = _follow(system_at, float(p_near), near, float(p))
+        except _NotFollowed as stop:
+            raise stop.error from None
         if not np.isfinite(s.growth):
             break
         if abs(s.growth) < abs(best.growth):

@@ -314,6 +314,9 @@ class SelfExcitedResult:
                                "table_use": float(self.table_use[i][j])
                                if i < len(self.table_use) else None})
         return {"parameter": self.parameter,
+                "scanned_range": list(self.scan.scanned_range),
+                "scan_ends": [{"last_value": e.last_value, "failed_value": e.failed_value,
+                               "reason": e.reason} for e in self.scan.ends],
                 "hopf": [{**h.as_record(), "tolerance": float(h.tolerance),
                           "lyapunov_error": float(h.lyapunov_error),
                           "residual_1_s": float(h.residual_1_s)} for h in self.scan.points],
@@ -397,8 +400,9 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
     InputError
         For a range that does not bracket the start value (naming the parameter).
     ConvergenceError
-        A Hopf point that cannot be located (with its residual |Re λ|), or a static state
-        that cannot be followed.
+        A Hopf point that cannot be located (with its residual |Re λ|), or no static state at
+        the start value. Where the static state cannot be followed further the scan ends
+        (``scan.ends``, one warning each) and the cycles are continued only inside it.
     """
     from thrustdyn.solvers.hopf import check_parameter_range, hopf_points
     from thrustdyn.solvers.limit_cycle import limit_cycle_branch
@@ -420,14 +424,16 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
     # pivot film, not the system's gaps (which include the tables' margins)
     scan = hopf_points(system_at, (lo, hi), parameter=parameter, start=start, n_steps=n_steps,
                        tol=tol, length_scale_m=float(np.min(films)))
-    branches = tuple(limit_cycle_branch(system_at, (lo, hi), h, harmonics=harmonics,
+    # the cycles are continued where the static state was followed (past a scan end the
+    # system may not exist: films closed, no supply for a film)
+    branches = tuple(limit_cycle_branch(system_at, scan.scanned_range, h, harmonics=harmonics,
                                         max_points=max_points, stability=stability,
                                         phase_dof=0, start_amplitude_m=START_AMPLITUDE_M,
                                         amplitude_scale_m=AMPLITUDE_SCALE_M, ds=ds,
                                         ds_max=ds_max)
                      for h in scan.points)
     use = tuple(branch_table_use(system_at, b) for b in branches)
-    notes = []
+    notes = [f"{parameter}: {end.text}" for end in scan.ends]
     for b, u in zip(branches, use):
         if u.size and np.max(u) > 1.0:
             first = int(np.argmax(u > 1.0))
