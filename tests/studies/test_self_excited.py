@@ -102,3 +102,24 @@ def test_cli_json_keys():
     out = json.loads(ok.stdout)
     assert set(out["hopf"][0]) >= {"value", "frequency_Hz", "criticality"}
     assert set(out["branch"][0]) >= {"value", "frequency_Hz", "amplitude_um", "stable"}
+
+
+@pytest.mark.slow
+def test_the_meniscus_lag_moves_the_hopf_point_linearly_in_its_time_constant():
+    """The linear model with the starved pads' lagged fill: with τ → 0 its Hopf point along the
+    pivot damping tends to the lag-free one (scale 0: the same; the shift is O(τ), halving τ
+    halves it) at the lag-free frequency, which is the nonlinear model's Hopf point within
+    the tables' accuracy (2.2421 N·m·s/rad there, 159.76 Hz)."""
+    from thrustdyn.studies.self_excited import fill_lag_hopf_points
+
+    shifts = []
+    near = BaseInputs(flow_l_min=1500.0, pivot_damping_N_m_s_rad=2.3)
+    for scale in (0.0, 0.005, 0.01):
+        (h,) = fill_lag_hopf_points(near, PARAMETER, 2.0, 2.6, time_constant_scale=scale,
+                                    n_steps=1, tol=1e-6)
+        shifts.append(h.value_lagged - h.value_quasi_static)
+        assert h.value_quasi_static == pytest.approx(2.2421, rel=1e-2)
+        assert h.frequency_quasi_static_Hz == pytest.approx(159.76, rel=3e-3)
+    assert abs(shifts[0]) <= 2e-6
+    assert shifts[2] > 0 and shifts[2] / shifts[1] == pytest.approx(2.0, rel=0.05)
+    assert h.frequency_lagged_Hz == pytest.approx(h.frequency_quasi_static_Hz, rel=2e-3)

@@ -17,14 +17,16 @@ from thrustdyn.cli.pad import LUBRICATION_OPTION
 
 def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, speed_rpm,
                     inlet_C, pivot_damping, friction_arm_m, friction_rate, rotor_mass_kg, vary,
-                    n_steps, harmonics, max_points, n_r, n_theta, json_output, out):
+                    n_steps, harmonics, max_points, n_r, n_theta, json_output, out,
+                    meniscus_lag_scale=None):
     """Run the analysis of the CLI's options, write --out and print JSON or text.
 
     Returns
     -------
     dict
         The JSON summary (``hopf``, ``branch``, ``folds``, ``hysteresis``, ``linear``,
-        ``model_linear``, ``warnings``, ``inputs``, ``files``).
+        ``model_linear``, ``scanned_range``, ``scan_ends``, ``hopf_meniscus_lag`` with
+        ``--meniscus-lag-scale``, ``warnings``, ``inputs``, ``files``).
     """
     from thrustdyn.studies.self_excited import (
         PARAMETERS, BaseInputs, build, parse_vary, self_excited_analysis,
@@ -41,19 +43,27 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
     _dissipation(inputs)  # negative damping or friction: InputError before any solve
     result = self_excited_analysis(inputs, parameter, lo, hi, n_steps=n_steps,
                                    harmonics=harmonics, max_points=max_points)
+    if meniscus_lag_scale is not None:
+        from thrustdyn.studies.self_excited import fill_lag_hopf_points
+
+        lagged = fill_lag_hopf_points(inputs, parameter, lo, hi,
+                                      time_constant_scale=meniscus_lag_scale, n_steps=n_steps)
     b, linear = build(inputs)
     summary = result.to_dict()
     flow_text = "flooded" if flow_l_min is None else f"{flow_l_min:g} l/min"
     summary["warnings"] = (operating_point_checks(b, linear.operating_point,
                                                   f"{bearing} at {load_kN:g} kN")
                            + list(result.warnings))
+    if meniscus_lag_scale is not None:
+        summary["hopf_meniscus_lag"] = [h.as_record() for h in lagged]
     summary["inputs"] = {"bearing": bearing, "clearance_um": clearance_um,
                          "flow_l_min": flow_l_min, "lubrication": lubrication,
                          "load_kN": load_kN, "speed_rpm": speed_rpm, "inlet_C": inlet_C,
                          "pivot_damping_N_m_s_rad": pivot_damping,
                          "pivot_friction_arm_m": friction_arm_m,
                          "friction_rate_rad_s": friction_rate, "rotor_mass_kg": rotor_mass_kg,
-                         "vary": vary, "harmonics": harmonics}
+                         "vary": vary, "harmonics": harmonics,
+                         "meniscus_lag_scale": meniscus_lag_scale}
     if out is not None:
         import matplotlib.pyplot as plt
         import numpy as np
@@ -101,6 +111,11 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
     for h in summary["hopf"]:
         typer.echo(f"Hopf point: {parameter} = {h['value']:.6g}, {h['frequency_Hz']:.2f} Hz, "
                    f"{h['criticality']}")
+    for h in summary.get("hopf_meniscus_lag", []):
+        typer.echo(f"linear model with the meniscus lag (tau x {h['time_constant_scale']:g}): "
+                   f"Hopf point {parameter} = {h['value_lagged']:.6g}, "
+                   f"{h['frequency_lagged_Hz']:.2f} Hz (without the lag "
+                   f"{h['value_quasi_static']:.6g}, {h['frequency_quasi_static_Hz']:.2f} Hz)")
     for f in summary["folds"]:
         typer.echo(f"fold of cycles: {parameter} = {f['value']:.6g}, {f['frequency_Hz']:.2f} Hz, "
                    f"amplitude {f['amplitude_um']:.3g} µm")
@@ -151,6 +166,11 @@ def register(app: typer.Typer) -> None:
         max_points: int = typer.Option(60, "--max-points", help="Points per branch."),
         n_r: int = typer.Option(21, "--n-r", help="Pad grid nodes in r."),
         n_theta: int = typer.Option(31, "--n-theta", help="Pad grid nodes in θ."),
+        meniscus_lag_scale: Optional[float] = typer.Option(
+            None, "--meniscus-lag-scale",
+            help="Also locate the Hopf points of the linear model with the starved pads' "
+                 "lagged inlet fill, its time constant times this factor (1: the meniscus's "
+                 "transport time); JSON key hopf_meniscus_lag."),
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
         strict: bool = STRICT_OPTION,
@@ -162,5 +182,6 @@ def register(app: typer.Typer) -> None:
         result = run_guarded(run_limit_cycle, bearing, clearance_um, flow_l_min, lubrication,
                              load_kN, speed_rpm, inlet_C, pivot_damping, friction_arm_m,
                              friction_rate, rotor_mass_kg, vary, n_steps, harmonics, max_points,
-                             n_r, n_theta, json_output, out)
+                             n_r, n_theta, json_output, out,
+                             meniscus_lag_scale=meniscus_lag_scale)
         conclude(result["warnings"], strict)

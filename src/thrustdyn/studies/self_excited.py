@@ -562,3 +562,128 @@ def time_integration_check(system, branch, index: int, periods: int = 40,
                                 hb_amplitude_m=float(branch.amplitude_m[index, 0]),
                                 time_amplitude_m=float(0.5 * (y.max() - y.min())),
                                 hb_period_s=float(T), time_period_s=period, periods=int(periods))
+
+
+@dataclasses.dataclass(frozen=True)
+class FillLagHopf:
+    """A Hopf point of the collar axial mode of the linear model with and without the starved
+    pads' lagged inlet fill (models/pad_stability/fill_lag.py).
+
+    A Hopf point is where the linearisation has a pair on the imaginary axis, so its location
+    and frequency follow from the linear model alone; the lag enters the linearisation
+    exactly (the characteristic equation of fill_lag.py). Its criticality and cycles need the
+    fill as a state of the nonlinear model (not built: the nonlinear model is quasi-static in
+    the fill, its tables at the side's supply).
+
+    Attributes
+    ----------
+    parameter : str
+        The parameter varied.
+    time_constant_scale : float
+        τ/τ₀ of the lag (1: the meniscus's transport time τ₀ = 2(2π/N − φ_w)/Ω).
+    value_quasi_static, value_lagged : float
+        The Hopf value of p without the lag and with it [parameter units].
+    frequency_quasi_static_Hz, frequency_lagged_Hz : float
+        Im λ/2π there [Hz].
+    time_constants_s : dict
+        τ per starved side [s] at the lagged Hopf point.
+    tolerance : float
+        Bracket width of each value [parameter units].
+    """
+
+    parameter: str
+    time_constant_scale: float
+    value_quasi_static: float
+    value_lagged: float
+    frequency_quasi_static_Hz: float
+    frequency_lagged_Hz: float
+    time_constants_s: dict
+    tolerance: float
+
+    def as_record(self) -> dict:
+        """The JSON record (the fields)."""
+        return dataclasses.asdict(self)
+
+
+def fill_lag_hopf_points(inputs: BaseInputs, parameter: str, lo: float, hi: float, *,
+                         time_constant_scale: float = 1.0, n_steps: int = 8,
+                         tol: float | None = None) -> tuple[FillLagHopf, ...]:
+    """Hopf points of the collar axial mode along p with the meniscus lag and without it, on
+    the linear pad-stability model (:class:`FillLagHopf`).
+
+    Along p the sign of Re λ of the collar mode is scanned on ``n_steps`` intervals, each
+    with the lagged and the quasi-static fill; every sign change is located by Brent's method
+    to ``tol``, and each lagged point is paired with the nearest quasi-static one.
+
+    Parameters
+    ----------
+    inputs : BaseInputs
+        Base operating point (its value of ``parameter`` must lie in [lo, hi]).
+    parameter : str
+        A key of :data:`PARAMETERS`.
+    lo, hi : float
+        Range [user units].
+    time_constant_scale : float
+        τ/τ₀ (>= 0; 0: the lag-free model, the two values equal).
+    n_steps : int
+        Scan intervals.
+    tol : float, optional
+        Tolerance on p (default 10⁻⁶·(hi − lo)).
+
+    Returns
+    -------
+    tuple of FillLagHopf
+        One per lagged crossing (empty: the lagged collar mode does not cross in [lo, hi]).
+
+    Raises
+    ------
+    InputError
+        For a range that does not bracket the start value, or a bad scale.
+    ConvergenceError, FilmClosureError
+        Where the linear model has no state or its collar root is not found (never a
+        crossing reported absent).
+    """
+    from scipy.optimize import brentq
+
+    from thrustdyn.models.pad_stability.fill_lag import collar_mode_with_fill_lag
+    from thrustdyn.solvers.hopf import check_parameter_range
+
+    check_parameter_range(parameter, (lo, hi), inputs.value(parameter))
+    if parameter in NONNEGATIVE and lo < 0:
+        raise InputError(f"{parameter} range", (lo, hi), "must not go below 0")
+    if not (math.isfinite(time_constant_scale) and time_constant_scale >= 0):
+        raise InputError("time_constant_scale", time_constant_scale, "must be finite and >= 0")
+    tol = 1e-6 * (hi - lo) if tol is None else float(tol)
+    cache: dict[float, object] = {}
+
+    def mode(p):
+        p = float(p)
+        if p not in cache:
+            bearing, result = build(inputs.with_value(parameter, p))
+            cache[p] = collar_mode_with_fill_lag(result, bearing, time_constant_scale)
+        return cache[p]
+
+    grid = np.linspace(lo, hi, int(n_steps) + 1)
+    lagged = [mode(p).eigenvalue_lagged.real for p in grid]
+    quasi = [mode(p).eigenvalue_quasi_static.real for p in grid]
+
+    def crossings(values, growth):
+        out = []
+        for i in range(grid.size - 1):
+            if (values[i] >= 0) != (values[i + 1] >= 0):
+                out.append(brentq(lambda p: growth(mode(p)), grid[i], grid[i + 1], xtol=tol))
+        return out
+
+    at_lag = crossings(lagged, lambda m: m.eigenvalue_lagged.real)
+    at_qs = crossings(quasi, lambda m: m.eigenvalue_quasi_static.real)
+    points = []
+    for p in at_lag:
+        q = min(at_qs, key=lambda v: abs(v - p)) if at_qs else math.nan
+        points.append(FillLagHopf(
+            parameter=parameter, time_constant_scale=float(time_constant_scale),
+            value_quasi_static=float(q), value_lagged=float(p),
+            frequency_quasi_static_Hz=float(mode(q).damped_frequency_quasi_static_Hz)
+            if at_qs else math.nan,
+            frequency_lagged_Hz=float(mode(p).damped_frequency_lagged_Hz),
+            time_constants_s=dict(mode(p).time_constants_s), tolerance=float(tol)))
+    return tuple(points)

@@ -160,3 +160,70 @@ def test_the_meniscus_lag_hook_refuses_until_it_exists(starved_case):
         collar_pads_system(bearing, linear.operating_point, rotor_mass_kg=213.0,
                            pad_sets=linear.system.pad_sets,
                            tables=tuple(s.table for s in system.sides), meniscus_lag=1e-3)
+
+
+def _compliant(bearing, system, stiffness_N_m):
+    """The model on linear pivots of stiffness k_p (pads 40 mm thick), the rigid model's
+    tables (the films, hence the tables, do not depend on the pivot: the same pad load gives
+    the same film, the collar moves by the deflection)."""
+    from thrustdyn.bearing.pivot import LinearPivot
+
+    linear = pad_stability(bearing, rotor_mass_kg=213.0, load_N=kn_to_n(2.0),
+                           pivot=LinearPivot(pad_stiffness_N_m=stiffness_N_m),
+                           pad_thickness_m=0.04)
+    model = collar_pads_system(bearing, linear.operating_point, rotor_mass_kg=213.0,
+                               pad_sets=linear.system.pad_sets,
+                               tables=tuple(s.table for s in system.sides))
+    return linear, model
+
+
+def _collar_stiffness(model, x):
+    """The collar's static axial stiffness with every pad DOF free: the Schur complement of
+    the Jacobian ∂f/∂x onto the collar's axial DOF."""
+    _, K, _ = model.internal_force(x.reshape(-1, 1), np.zeros((model.n_dof, 1)))
+    K = K[:, :, 0]
+    return K[0, 0] - K[0, 1:] @ np.linalg.solve(K[1:, 1:], K[1:, 0])
+
+
+def test_compliant_pivots_are_springs_in_series_with_the_films(starved_case):
+    """Closed forms on linear pivots (k_p = 3·10⁸ N/m): (1) each pivot spring sits under its
+    pad's film, tilts free, so the collar's static axial stiffness is
+    Σ_sides N·k_f·k_p/(k_f + k_p), k_f each pad's film stiffness condensed on its pivot film
+    at that state (from the table's own derivatives); (2) the pivots deflect by W/k_p, so the
+    two films share the float plus both deflections, h_d + h_r = cl + W_d/k_p + W_r/k_p."""
+    bearing, linear, system = starved_case
+    k_p = 3e8
+    _, model = _compliant(bearing, system, k_p)
+    assert model.n_dof == system.n_dof + sum(s.n_pads for s in system.sides)
+    x = solve_static(model, model.reference_position).x
+    coords = model.film_coordinates(x.reshape(-1, 1), np.zeros((model.n_dof, 1)))
+    expected, loads, films = 0.0, [], []
+    for ps, _, _, q, _ in coords:
+        Q, dQ, _ = ps.table.evaluate(q[:, 0, :], np.zeros((3, 1)))
+        k = -dQ[:, :, 0]
+        k_f = k[0, 0] - k[0, 1:] @ np.linalg.solve(k[1:, 1:], k[1:, 0])
+        expected += ps.n_pads * k_f * k_p / (k_f + k_p)
+        loads.append(Q[0, 0])
+        films.append(q[0, 0, 0])
+        np.testing.assert_allclose(q[0], q[0, 0, 0], rtol=1e-12)  # identical pads
+    assert _collar_stiffness(model, x) == pytest.approx(expected, rel=1e-6)
+    rigid = _collar_stiffness(system, solve_static(system, system.reference_position).x)
+    assert expected < 0.97 * rigid  # the compliance matters at this k_p
+    assert sum(films) == pytest.approx(system.clearance_m + sum(loads) / k_p, rel=1e-9)
+
+
+def test_stiff_pivots_tend_to_the_rigid_model(starved_case):
+    """k_p → ∞: the least damped mode of the Jacobian (modal engine) tends to the rigid-pivot
+    model's (185.5 Hz, ζ = −0.12), the difference falling as 1/k_p (×10 stiffer, ÷10; 1e-4 of
+    the frequency at 10¹¹ N/m)."""
+    from thrustdyn.studies.self_excited import least_damped_of
+
+    bearing, _, system = starved_case
+    f0, z0 = least_damped_of(system)
+    gaps = []
+    for k_p in (1e10, 1e11):
+        _, model = _compliant(bearing, system, k_p)
+        f, z = least_damped_of(model)
+        gaps.append((abs(f - f0) / f0, abs(z - z0)))
+    assert gaps[1][0] <= 3e-4 and gaps[1][1] <= 3e-4
+    assert gaps[0][0] / gaps[1][0] == pytest.approx(10.0, rel=0.1)

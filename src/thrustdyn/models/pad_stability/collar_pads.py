@@ -36,9 +36,13 @@ deflection δ = −w (a Hertz pivot linearised: stated) and c_p·ẇ damps it.
 Defaults (assumptions, no measured value for the rig's pivots): c_t = 0, μ_a = 0 (the film's
 own damping alone, the linear model's default), ω_ε = 10⁻³ rad/s.
 
-Meniscus lag (issue 20, built by the oil-supply work): not in this model. The hook is the
-``meniscus_lag`` argument of :func:`collar_pads_system`, which refuses any value until a
-dynamic fill state exists; the supply enters through each node solve's ``supply``.
+Meniscus lag (pad.dynamics.FillLag, τσ̇ + σ = σ_qs): not a state of this model. The fill is a
+first-order state and this model is a MechanicalSystem M·x'' + f(x, x') = f_static with M
+invertible, which every solver it feeds (static, modal, HB, Floquet, time integration)
+assumes; the tables hold the quasi-static fill at each side's supply (the limit τ → 0). The
+``meniscus_lag`` argument of :func:`collar_pads_system` refuses any value. Where the lag
+moves a Hopf point is a linear question, answered on the linear model with the lag
+(studies.self_excited.fill_lag_hopf_points).
 """
 
 from __future__ import annotations
@@ -401,8 +405,7 @@ def collar_pads_system(bearing, operating_point, *, rotor_mass_kg: float, pad_se
     added_tilt_damping_N_m_s_rad : float
         See :class:`CollarPadsSystem` (the pivot damping as a continuation parameter).
     meniscus_lag : None
-        Hook for the inlet meniscus's lag (a dynamic fill state of the oil-supply work); only
-        None is accepted in this version.
+        The inlet meniscus's lag: only None (module docstring).
 
     Returns
     -------
@@ -411,7 +414,9 @@ def collar_pads_system(bearing, operating_point, *, rotor_mass_kg: float, pad_se
     if meniscus_lag is not None:
         raise InputError("meniscus_lag", meniscus_lag,
                          "the meniscus lag is not a state of the nonlinear collar + pads model "
-                         "yet (the oil-supply work adds it)")
+                         "(a first-order state; this model is second order): its effect on the "
+                         "Hopf points is on the linear model, "
+                         "studies.self_excited.fill_lag_hopf_points")
     sets = {ps.side: ps for ps in pad_sets}
     if tables is None:
         built = []
