@@ -406,11 +406,79 @@ def flow_figures(data) -> Iterator[FigureItem]:
     yield "flow_face_stiffness.png", fig
 
 
+def limit_cycles_figures(data) -> Iterator[FigureItem]:
+    """``limit_cycles_map.png``: per case (cases with identical maps drawn once), the linear
+    model's least damped ζ against the load, one line per supply, the Hopf points located on
+    the nonlinear model marked; and ``limit_cycles_branches.png`` (amplitude at the axial
+    probe against the load, stable cycles solid, unstable dashed) when there are any.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.limit_cycles.LimitCyclesData
+
+    Yields
+    ------
+    (str, matplotlib.figure.Figure)
+    """
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    groups: list[list[int]] = []
+    for i in range(len(data.cases)):
+        for group in groups:
+            if np.array_equal(data.damping_ratio[i], data.damping_ratio[group[0]], equal_nan=True):
+                group.append(i)
+                break
+        else:
+            groups.append([i])
+    fig, axes = plt.subplots(1, len(groups), figsize=(4.2 * len(groups), 3.8), squeeze=False,
+                             sharey=True, sharex=True)
+    span = max(data.loads_kN) - min(data.loads_kN)
+    axes[0, 0].set_xlim(min(data.loads_kN) - 0.05 * span, max(data.loads_kN) + 0.05 * span)
+    for ax, group in zip(axes[0], groups):
+        i = group[0]
+        for k, flow in enumerate(data.flows_l_min):
+            z = data.damping_ratio[i, k]
+            if np.any(np.isfinite(z)):
+                ax.plot(data.loads_kN, z, "o-", label=f"{flow:g} l/min")
+        names = {data.cases[j] for j in group}
+        points = [r for r in data.hopf if r.case in names]
+        if points:
+            ax.plot([r.load_kN for r in points], np.zeros(len(points)), "k*", ms=11,
+                    label="Hopf point (nonlinear model)")
+        ax.axhline(0.0, color="0.5", lw=0.8)
+        ax.set_title("\n".join(data.cases[j] for j in group), fontsize=9)
+        ax.set_xlabel("static load [kN]")
+        ax.legend(fontsize=8)
+    axes[0, 0].set_ylabel("least damped mode's damping ratio ζ [-]")
+    fig.suptitle("Self-excited vibration: stability of the collar and pads over load and supply")
+    fig.tight_layout()
+    yield "limit_cycles_map.png", fig
+    if not data.hopf:
+        return
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for r in data.hopf:
+        load = np.asarray(r.branch_load_kN)
+        amp = np.asarray(r.branch_amplitude_um)
+        stable = np.asarray(r.branch_stable, bool)
+        line, = ax.plot(load, np.where(stable, amp, np.nan), "-",
+                        label=f"{r.case}, {r.flow_l_min:g} l/min ({r.frequency_Hz:.0f} Hz, "
+                              f"{r.criticality})")
+        ax.plot(load, np.where(~stable, amp, np.nan), "--", color=line.get_color())
+        ax.plot([r.load_kN], [0.0], "*", color=line.get_color(), ms=10)
+    ax.set_xlabel("static load [kN]")
+    ax.set_ylabel("collar axial amplitude, zero to peak [µm]")
+    ax.set_title("Limit cycles from the Hopf points (solid stable, dashed unstable)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    yield "limit_cycles_branches.png", fig
+
+
 STAGE_FIGURES = {"pad_maps": pad_maps_figures, "bearing_curves": bearing_curves_figures,
                  "frequency_response": frequency_response_figures,
                  "waterfalls": waterfalls_figures, "lateral": lateral_figures,
                  "chain": chain_figures, "coupled": coupled_figures,
                  "transient": transient_figures,
                  "summary": summary_figures, "stability": stability_figures,
-                 "flow": flow_figures}
+                 "flow": flow_figures, "limit_cycles": limit_cycles_figures}
 """The figure generator of each stage, by stage name."""

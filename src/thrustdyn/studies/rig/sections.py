@@ -646,11 +646,70 @@ def flow_sections(data, figures: dict[str, str]) -> list[dict]:
     return sections
 
 
+def limit_cycles_sections(data, figures: dict[str, str]) -> list[dict]:
+    """The limit_cycles stage: a table of the Hopf points (frequency, criticality, largest
+    stable amplitude, hysteresis), the flow crossings and the stage's figures.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.limit_cycles.LimitCyclesData
+    figures : dict of str to str
+        Figure file name -> path relative to the out folder.
+
+    Returns
+    -------
+    list of dict
+    """
+    rows = [["case", "supply", "load [kN]", "frequency [Hz]", "criticality",
+             "largest stable cycle [µm]", "hysteresis [kN]"]]
+    for r in data.hopf:
+        rows.append([r.case, f"{r.flow_l_min:g} l/min", f"{r.load_kN:.4g}",
+                     f"{r.frequency_Hz:.2f}", r.criticality,
+                     "none" if r.max_stable_amplitude_um is None
+                     else f"{r.max_stable_amplitude_um:.3g}",
+                     "none" if r.hysteresis_kN is None
+                     else f"{r.hysteresis_kN[0]:.4g}-{r.hysteresis_kN[1]:.4g}"])
+    crossings = "; ".join(f"{c} at {w:g} kN between {a:g} and {b:g} l/min"
+                          for c, w, a, b in data.flow_crossings)
+    unstable = int((data.damping_ratio < 0).sum())
+    failed = (f" Points without a result: {'; '.join(data.failures)}." if data.failures
+              else "")
+    text = (f"Hopf points of the collar with every pad on the nonlinear collar + pads model, "
+            f"located along the load between neighbouring loads of the map where the linear "
+            f"pad-stability model's least damped mode changes stability, at each directed "
+            f"supply (split equally between the sides), per Table 4 case (installed bearing at "
+            f"the case's nominal clearance, speed and inlet temperature; frictionless pivots: "
+            f"an assumption). Amplitudes are the collar's axial displacement, zero to peak "
+            f"(the axial probe). {unstable} of {data.damping_ratio.size} map points are "
+            f"linearly unstable. "
+            + ("No Hopf point along the load on the map. " if not data.hopf else "")
+            + (f"Stability changes along the supply (linear model, not located): {crossings}. "
+               if crossings else "")
+            + f"CPU of the stage in this run: {data.cpu_seconds:.0f} s.{failed}")
+    sections = [table_section("Hopf points", text, rows) if data.hopf else
+                {"title": "Hopf points", "text": text, "figures": []}]
+    captions = {
+        "limit_cycles_map.png": ("stability map", "Damping ratio of "
+                                 "the least damped mode of the linear model against the load, "
+                                 "one line per supply (below zero: the static state is "
+                                 "unstable); stars: the Hopf points located on the nonlinear "
+                                 "model."),
+        "limit_cycles_branches.png": ("limit cycles", "Zero-to-peak "
+                                      "axial amplitude of the collar on each branch of cycles "
+                                      "against the load (Floquet stability: solid stable, "
+                                      "dashed unstable)."),
+    }
+    for name, (title, caption) in captions.items():
+        if name in figures:
+            sections.append(fig_section(title, caption, figures[name]))
+    return sections
+
+
 STAGE_SECTIONS = {"pad_maps": pad_maps_sections, "bearing_curves": bearing_curves_sections,
                   "frequency_response": frequency_response_sections,
                   "waterfalls": waterfalls_sections, "lateral": lateral_sections,
                   "chain": chain_sections, "coupled": coupled_sections,
                   "transient": transient_sections,
                   "summary": summary_sections, "stability": stability_sections,
-                  "flow": flow_sections}
+                  "flow": flow_sections, "limit_cycles": limit_cycles_sections}
 """The section writer of each stage, by stage name."""

@@ -16,7 +16,7 @@ from thrustdyn.limits import FREQUENCIES, SPEEDS, SizeLimit
 from thrustdyn.parameter_sets.table4 import TABLE4
 
 STAGES = ("pad_maps", "bearing_curves", "frequency_response", "waterfalls", "lateral", "chain",
-          "coupled", "transient", "summary", "stability", "flow")
+          "coupled", "transient", "summary", "stability", "flow", "limit_cycles")
 TABLE4_STUDIES = ("load", "clearance", "temperature", "speed")
 TABLE4_TITLES = {key: TABLE4[key].title for key in TABLE4_STUDIES}
 WATERFALL_MAPS = TABLE4_STUDIES + ("flow",)
@@ -33,6 +33,7 @@ STAGE_SETTINGS = {
     "summary": ("bearing_curves", "frequency_response", "waterfalls", "lateral"),
     "stability": ("stability",),
     "flow": (),
+    "limit_cycles": ("limit_cycles",),
 }
 """The [studies] sub-tables each stage's result depends on (its own and its inputs')."""
 
@@ -333,6 +334,35 @@ class StabilitySettings(_Strict):
     tilt_damping_N_m_s_rad: float = Field(0.0, ge=0, description="Pivot rotational damping")
 
 
+class LimitCycleSettings(_Strict):
+    """[studies.limit_cycles]: the (load × flow) map of each Table 4 case's Hopf points and
+    limit cycles (stages/limit_cycles.py).
+
+    Attributes
+    ----------
+    load_kN : list of float
+        Static loads of the map [kN] (a Hopf point is sought between neighbours).
+    flows_l_min : list of float
+        Directed oil supplies per bearing [l/min].
+    n_steps : int
+        Scan intervals of each Hopf search between two loads.
+    harmonics : int
+        Harmonics of the cycles.
+    max_points : int
+        Points per limit-cycle branch.
+    n_film, n_tilt : int
+        Film table nodes of the nonlinear model.
+    """
+
+    load_kN: list[float] = Field([0.0, 1.0, 2.0, 3.0, 5.0], min_length=2)
+    flows_l_min: list[float] = Field([1500.0, 1700.0], min_length=1)
+    n_steps: int = Field(2, ge=1)
+    harmonics: int = Field(3, ge=1)
+    max_points: int = Field(20, ge=2)
+    n_film: int = Field(9, ge=5)
+    n_tilt: int = Field(7, ge=5)
+
+
 class RigSettings(_Strict):
     """Every choice of the main job; the case's [studies] table overrides any of them.
 
@@ -357,6 +387,7 @@ class RigSettings(_Strict):
     coupled: CoupledSettings = CoupledSettings()
     transient: TransientSettings = TransientSettings()
     stability: StabilitySettings = StabilitySettings()
+    limit_cycles: LimitCycleSettings = LimitCycleSettings()
 
 
 QUICK_SETTINGS: dict[str, Any] = {
@@ -373,6 +404,8 @@ QUICK_SETTINGS: dict[str, Any] = {
                   "tail_s": 0.001, "points_per_cycle": 16},
     "stability": {"load_kN": [0.0, 10.0], "clearance_um": [260.0, 600.0],
                   "inlet_temperature_C": [40.0, 75.0], "speed_rpm": [6000.0, 15000.0]},
+    "limit_cycles": {"load_kN": [0.0, 5.0], "flows_l_min": [1500.0], "max_points": 4,
+                     "n_film": 7, "n_tilt": 5},
 }
 QUICK_PAD_SOLVER = {"n_r": 9, "n_theta": 11}
 """--quick: a coarse pad grid (the case's other pad options kept)."""

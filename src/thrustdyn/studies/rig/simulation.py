@@ -470,6 +470,11 @@ class RigSimulation:
         (issue 20; beyond the paper)."""
         return self._stage("flow")
 
+    def limit_cycles(self) -> StageResult:
+        """Hopf points and limit cycles of the collar with its pads over a (load × flow) map
+        per Table 4 case (issue 22; beyond the paper)."""
+        return self._stage("limit_cycles")
+
     # -- whole run ------------------------------------------------------------------------------
     def run_all(self, stages=None) -> dict[str, StageResult]:
         """Run (or read back) the given stages, then write the report.
