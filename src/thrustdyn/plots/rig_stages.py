@@ -439,8 +439,9 @@ def limit_cycles_figures(data) -> Iterator[FigureItem]:
         i = group[0]
         for k, flow in enumerate(data.flows_l_min):
             z = data.damping_ratio[i, k]
-            if np.any(np.isfinite(z)):
-                ax.plot(data.loads_kN, z, "o-", label=f"{flow:g} l/min")
+            if np.any(np.isfinite(z)):  # shrinking markers: coinciding supplies stay visible
+                ax.plot(data.loads_kN, z, "os^vD"[k % 5] + "-", ms=max(9 - 2 * k, 3),
+                        label=f"{flow:g} l/min")
         names = {data.cases[j] for j in group}
         points = [r for r in data.hopf if r.case in names]
         if points:

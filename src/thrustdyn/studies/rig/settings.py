@@ -355,7 +355,7 @@ class LimitCycleSettings(_Strict):
     """
 
     load_kN: list[float] = Field([0.0, 1.0, 2.0, 3.0, 5.0], min_length=2)
-    flows_l_min: list[float] = Field([1500.0, 1700.0], min_length=1)
+    flows_l_min: list[float] = Field([1500.0, 1600.0, 1700.0], min_length=1)
     n_steps: int = Field(2, ge=1)
     harmonics: int = Field(3, ge=1)
     max_points: int = Field(20, ge=2)
