@@ -123,3 +123,14 @@ def test_the_meniscus_lag_moves_the_hopf_point_linearly_in_its_time_constant():
     assert abs(shifts[0]) <= 2e-6
     assert shifts[2] > 0 and shifts[2] / shifts[1] == pytest.approx(2.0, rel=0.05)
     assert h.frequency_lagged_Hz == pytest.approx(h.frequency_quasi_static_Hz, rel=2e-3)
+
+
+@pytest.mark.slow
+def test_cli_meniscus_lag_key():
+    runner = CliRunner()
+    ok = runner.invoke(app, ["limit-cycle", "--flow-l-min", "1500", "--vary",
+                             f"{PARAMETER}:0:8", "--n-steps", "2", "--harmonics", "2",
+                             "--max-points", "3", "--meniscus-lag-scale", "1", "--json"])
+    assert ok.exit_code == 0, ok.output
+    (lagged,) = json.loads(ok.stdout)["hopf_meniscus_lag"]
+    assert lagged["value_lagged"] > lagged["value_quasi_static"] > 0

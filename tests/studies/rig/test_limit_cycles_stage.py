@@ -70,6 +70,7 @@ def test_findings_follow_the_stage_contract():
     assert by_case["shaft speed: bearing-1"]["amplitude_um"] == 0.9
     assert by_case["axial clearance: bearing-2"]["mechanism"] == "pad instability"
     assert by_case["axial clearance: bearing-2"]["line_Hz"] == 180.0
+    assert "between 1500 and 1700 l/min" in by_case["axial clearance: bearing-2"]["text"]
     assert by_case["axial load: bearing-1"]["line_Hz"] is None
 
 

@@ -176,8 +176,11 @@ class LimitCyclesData:
                              f"least damped at {self.loads_kN[m]:g} kN, "
                              f"{self.flows_l_min[k]:g} l/min",
                     "text": "the static state is linearly unstable there with no Hopf point "
-                            "along the load on the map: the cycle's amplitude is not known "
-                            "from this map."})
+                            "along the load on the map"
+                            + "".join(f"; stability returns between {a:g} and {b:g} l/min at "
+                                      f"{w:g} kN" for c, w, a, b in self.flow_crossings
+                                      if c == case and w == self.loads_kN[m])
+                            + ": the cycle's amplitude is not known from this map."})
             else:
                 out.append({"case": case, "line_Hz": None, "mechanism": "limit cycle",
                             "amplitude_um": None,
