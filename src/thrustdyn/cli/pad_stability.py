@@ -15,7 +15,8 @@ import typer
 
 from thrustdyn.cli.common import (
     FLOW_OPTION, FLOW_SPLIT_OPTION, JSON_OPTION, LUBRICATION_OPTION, OUT_OPTION, STRICT_OPTION,
-    check_flow_split, check_lubrication, conclude, emit_json, errors_as_typed, parse_float_list,
+    check_flow_split, check_lubrication, conclude, emit_json, errors_as_typed,
+    operating_point_checks, parse_float_list,
     prepare_out, run_guarded, warnings_attrs,
 )
 
@@ -247,12 +248,9 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         band, faces, band_warning = _faces_in_dead_band(bearing, flow_l_min, load_kN, error,
                                                         solve)
         result = faces[0]
-    from thrustdyn.bearing import side_solutions_checks
-
     def checks(res):
-        return side_solutions_checks(
-            bearing, {s.side: s.solution for s in res.operating_point.sides},
-            where=f"{bearing_name} at {load_kN:g} kN")
+        return operating_point_checks(bearing, res.operating_point,
+                                      f"{bearing_name} at {load_kN:g} kN")
 
     def lagged(res):
         if not fill_lag:

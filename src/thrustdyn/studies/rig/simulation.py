@@ -477,6 +477,11 @@ class RigSimulation:
         (issue 20; beyond the paper)."""
         return self._stage("flow")
 
+    def limit_cycles(self) -> StageResult:
+        """Hopf points and limit cycles of the collar with its pads over a (load × flow) map
+        per Table 4 case (issue 22; beyond the paper)."""
+        return self._stage("limit_cycles")
+
     def ssv(self) -> StageResult:
         """Coarse (static load × oil flow) SSV map per Table 4 case: every mechanism that
         would put a line on the axial probe, the dominant one, the predicted line (issue 23;
