@@ -702,6 +702,7 @@ def limit_cycles_sections(data, figures: dict[str, str]) -> list[dict]:
     for name, (title, caption) in captions.items():
         if name in figures:
             sections.append(fig_section(title, caption, figures[name]))
+    return sections
 
 
 def ssv_sections(data, figures: dict[str, str]) -> list[dict]:
