@@ -719,6 +719,9 @@ def ssv_sections(data, figures: dict[str, str]) -> list[dict]:
     -------
     list of dict
     """
+    from thrustdyn.studies.ssv.point import SsvOptions
+
+    options = SsvOptions()  # the stage's probe and lateral force are the defaults
     rows = [["case", "mechanism", "line [Hz]", "amplitude [µm]", "where"]]
     for f in data.findings():
         rows.append([f["case"], f["mechanism"],
@@ -734,8 +737,9 @@ def ssv_sections(data, figures: dict[str, str]) -> list[dict]:
         f"somewhere on each Table 4 case's map over static load ({loads} kN) and oil supply per "
         f"bearing ({flows} l/min, the case's own arrangement): axial resonance (the axial "
         "chain linearised at its static state, under the case's excitation amplitude), bending "
-        "mode via collar tilt (coupled rotor, probe on the last collar at r = 0.12 m, under an "
-        "assumed 700 N of lateral force), dead-band rattling (the band over the amplitudes the "
+        f"mode via collar tilt (coupled rotor, probe on the last collar at r = "
+        f"{options.probe_radius_m:g} m, under an assumed {options.lateral_force_N:g} N of lateral "
+        "force), dead-band rattling (the band over the amplitudes the "
         "dead band allows), pad instability (linear collar + pads model). Limit cycles and "
         "sub-harmonic windows are not evaluated per point (their cost: see `thrustdyn "
         "limit-cycle` and the nonsmooth stage). A case with one installed bearing carries the "
@@ -752,7 +756,8 @@ def ssv_sections(data, figures: dict[str, str]) -> list[dict]:
                  "mechanism's line (a rattling band's geometric centre)."),
                 ("ssv_line_amplitude", "predicted line amplitude", "Zero-to-peak amplitude at "
                  "the axial probe of the dominant mechanism's line (blank where it predicts "
-                 "none): linear gains times a force, for a bending mode an assumed 700 N of "
+                 f"none): linear gains times a force, for a bending mode an assumed "
+                 f"{options.lateral_force_N:g} N of "
                  "lateral force, for an axial resonance the case's excitation amplitude, so it "
                  "scales with that force and is an order of magnitude, not a bound.")):
             name = f"{stem}_{key}.png"
