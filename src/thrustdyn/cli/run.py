@@ -122,7 +122,7 @@ def register(app: typer.Typer) -> None:
         stages: str | None = typer.Option(
             None, "--stages", help="Comma list among pad_maps, bearing_curves, "
             "frequency_response, waterfalls, lateral, chain, coupled, transient, summary, "
-            "stability, flow "
+            "stability, flow, nonsmooth "
             "(default: all; "
             "a stage's inputs are computed or read back as needed)."),
         workers: int | None = typer.Option(None, "--workers",

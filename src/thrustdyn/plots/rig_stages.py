@@ -406,11 +406,161 @@ def flow_figures(data) -> Iterator[FigureItem]:
     yield "flow_face_stiffness.png", fig
 
 
+def nonsmooth_figures(data) -> Iterator[FigureItem]:
+    """The nonsmooth stage's figures: ``nonsmooth_backbones.png`` (frequency against
+    amplitude per bearing, arrangement, load and supply), ``nonsmooth_regimes.png`` (the
+    response regime over (supply, load)), ``nonsmooth_responses.png`` (the forced-response
+    envelopes at the supply nearest the rig's 166.6 l/min) and ``nonsmooth_runout.png`` (the
+    runout's 1X moment and pad-passing axial response against load).
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.nonsmooth.NonsmoothData
+
+    Yields
+    ------
+    (str, matplotlib.figure.Figure)
+    """
+    import matplotlib.pyplot as plt
+    import numpy as np
+    REGIMES = data.regimes
+
+    flows = np.asarray(data.flows_l_min)
+    k_rig = int(np.argmin(np.abs(flows - 166.6)))
+    n_arr = len(data.arrangements)
+    styles = ["-", "--", ":", "-.", (0, (5, 1, 1, 1))]
+
+    nb = len(data.bearings)
+    shown_flows = sorted({k_rig, len(flows) - 1})  # the rig's supply and the largest
+    fig, axes = plt.subplots(nb, n_arr, figsize=(11, 2.7 * nb + 0.8), sharex=True,
+                             squeeze=False, constrained_layout=True)
+    for b, label in enumerate(data.bearings):
+        for j, arrangement in enumerate(data.arrangements):
+            ax = axes[b, j]
+            drawn_styles = []
+            for n_style, k in enumerate(shown_flows):
+                for m, load in enumerate(data.loads_kN):
+                    f = data.backbone_frequency_Hz[b, j, k, m]
+                    if np.isfinite(f).sum() < 2:
+                        continue
+                    first = not any(line.get_label() == f"{load:g} kN" for line in ax.lines)
+                    ax.plot(data.backbone_amplitude_um[b, j, k, m], f, marker="o", ms=2.5,
+                            ls=styles[n_style], color=f"C{m}",
+                            label=f"{load:g} kN" if first else "_nolegend_")
+                    if n_style not in drawn_styles:
+                        drawn_styles.append(n_style)
+            for n_style in drawn_styles:  # a key of the line style, drawn in every colour
+                ax.plot([], [], color="k", marker="o", ms=2.5, ls=styles[n_style],
+                        label=f"{flows[shown_flows[n_style]]:g} l/min")
+            ax.set(xscale="log", title=f"{label}, {arrangement}", ylabel="frequency [Hz]")
+            ax.title.set_fontsize(9)
+            ax.grid(True, which="both", alpha=0.3)
+            if ax.get_legend_handles_labels()[0]:
+                ax.legend(fontsize=6, ncol=2)
+            else:
+                ax.text(0.5, 0.5, "no backbone (no static position)", transform=ax.transAxes,
+                        ha="center", va="center")
+    for j in range(n_arr):
+        axes[-1, j].set_xlabel("amplitude, half peak-to-peak [µm]")
+    fig.suptitle("Backbones of the collar on each bearing's law (colour: static load; line "
+                 "style: supply per bearing)", fontsize=10)
+    yield "nonsmooth_backbones.png", fig
+
+    nc = len(data.cases)
+    colours = ["0.85", "C2", "C3", "C4", "C0", "C1", "0.4"]
+    fig, axes = plt.subplots(nc, n_arr, figsize=(11, 2.4 * nc + 1.2), squeeze=False,
+                             constrained_layout=True)
+    handles, shown = [], set()
+    for i, case in enumerate(data.cases):
+        for j, arrangement in enumerate(data.arrangements):
+            ax = axes[i, j]
+            for code in np.unique(data.regime[i, j]):
+                kk, mm = np.nonzero(data.regime[i, j] == code)
+                first = int(code) not in shown
+                h = ax.scatter(kk, mm, s=260, marker="s", color=colours[int(code)],
+                               edgecolors="0.3",
+                               label=REGIMES[int(code)] if first else "_nolegend_")
+                if first:
+                    shown.add(int(code))
+                    handles.append(h)
+            ax.set_xticks(range(len(flows)), [f"{f:g}" for f in flows])
+            ax.set_yticks(range(len(data.loads_kN)), [f"{w:g}" for w in data.loads_kN])
+            ax.set(title=f"{case}, {arrangement}", xlabel="oil supply per bearing [l/min]",
+                   ylabel="static load [kN]", xlim=(-0.6, len(flows) - 0.4),
+                   ylim=(-0.6, len(data.loads_kN) - 0.4))
+            ax.title.set_fontsize(9)
+    handles.sort(key=lambda h: REGIMES.index(h.get_label()))
+    fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=8)
+    fig.suptitle(f"Response regime to the axial excitation ({data.excitation_N:g} N, "
+                 f"{data.frequency_Hz[0]:g}-{data.frequency_Hz[-1]:g} Hz) over (supply, load)",
+                 fontsize=10)
+    yield "nonsmooth_regimes.png", fig
+
+    fig, axes = plt.subplots(nc, n_arr, figsize=(11, 2.6 * nc + 0.8), sharex=True,
+                             squeeze=False, constrained_layout=True)
+    for i, case in enumerate(data.cases):
+        for j, arrangement in enumerate(data.arrangements):
+            ax = axes[i, j]
+            for m, load in enumerate(data.loads_kN):
+                env = data.stable_um[i, j, k_rig, m]
+                unstable = data.unstable_um[i, j, k_rig, m]
+                if np.isfinite(env).any():
+                    ax.plot(data.frequency_Hz, env, "-", color=f"C{m}",
+                            label=f"{load:g} kN, period-1, stable")
+                if np.isfinite(unstable).any():
+                    ax.plot(data.frequency_Hz, unstable, "--", color=f"C{m}",
+                            label=f"{load:g} kN, period-1, unstable")
+                f2 = data.doubling_Hz[i, j, k_rig, m]
+                if np.isfinite(f2):
+                    ax.axvline(f2, color=f"C{m}", ls=":", lw=1,
+                               label=f"{load:g} kN, period doubling (line at {f2 / 2:.0f} Hz)")
+            ax.set(yscale="log", title=f"{case}, {arrangement}, {flows[k_rig]:g} l/min")
+            ax.title.set_fontsize(9)
+            ax.grid(True, which="both", alpha=0.3)
+            if ax.get_legend_handles_labels()[0]:
+                ax.legend(fontsize=6)
+            else:
+                ax.text(0.5, 0.5, "no response computed (no static position)",
+                        transform=ax.transAxes, ha="center", va="center")
+            ax.set_ylabel("collar amplitude 0-pk [µm]")
+    for j in range(n_arr):
+        axes[-1, j].set_xlabel("excitation frequency [Hz]")
+    fig.suptitle(f"Forced responses to the axial excitation ({data.excitation_N:g} N): the "
+                 "largest amplitude of the period-1 branch at each frequency", fontsize=10)
+    yield "nonsmooth_responses.png", fig
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), constrained_layout=True)
+    for b, label in enumerate(data.bearings):
+        for j, arrangement in enumerate(data.arrangements):
+            M = data.runout_moment_Nm[b, j, k_rig, :, 0]
+            x = data.runout_response_um[b, j, k_rig, :, 1]
+            x = np.where(x > 0, x, np.nan)  # 0: no line above the pad sum's round-off
+            style = dict(color=f"C{b}", ls=styles[j], marker="o", ms=3,
+                         label=f"{label}, {arrangement}")
+            if np.isfinite(M).any():
+                axes[0].plot(data.loads_kN, M, **style)
+            if np.isfinite(x).any():
+                axes[1].plot(data.loads_kN, x, **style)
+    axes[0].set(ylabel="1X moment on the collar, 0-pk [N·m]",
+                title="moment at 1X (tilts the collar)")
+    axes[1].set(ylabel="axial collar response, 0-pk [µm]", yscale="log",
+                title="axial response at the pad-passing frequency")
+    for ax in axes:
+        ax.set(xscale="log", xlabel="static load [kN]")
+        ax.grid(True, which="both", alpha=0.3)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
+    fig.suptitle(f"Collar face runout {data.runout_um:g} µm (0-pk at the pivot radius) at "
+                 f"{flows[k_rig]:g} l/min (missing: in a dead band, where the collar law's "
+                 "tables end, or no line above round-off)", fontsize=10)
+    yield "nonsmooth_runout.png", fig
+
+
 STAGE_FIGURES = {"pad_maps": pad_maps_figures, "bearing_curves": bearing_curves_figures,
                  "frequency_response": frequency_response_figures,
                  "waterfalls": waterfalls_figures, "lateral": lateral_figures,
                  "chain": chain_figures, "coupled": coupled_figures,
                  "transient": transient_figures,
                  "summary": summary_figures, "stability": stability_figures,
-                 "flow": flow_figures}
+                 "flow": flow_figures, "nonsmooth": nonsmooth_figures}
 """The figure generator of each stage, by stage name."""

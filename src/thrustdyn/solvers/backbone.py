@@ -26,6 +26,7 @@ square-root singularities at both turning points, and Gauss–Legendre quadratur
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Callable
 
@@ -258,8 +259,14 @@ def backbone(system: MechanicalSystem, amplitudes, harmonics: int = 7, n_samples
                     harmonics=harmonics, dof=dof)
 
 
+@functools.lru_cache(maxsize=8)
 def _gauss(n):
-    return np.polynomial.legendre.leggauss(n)
+    """Gauss–Legendre nodes and weights of order n, computed once per n (leggauss solves an
+    n×n eigenproblem: most of a backbone's cost when recomputed per period); read-only."""
+    nodes, weights = np.polynomial.legendre.leggauss(n)
+    nodes.flags.writeable = False
+    weights.flags.writeable = False
+    return nodes, weights
 
 
 def _integral(force, a, b, nodes, weights, breakpoints=()):

@@ -20,7 +20,7 @@ STAGE_TITLES = {"pad_maps": "Pad maps", "bearing_curves": "Bearing curves",
                 "lateral": "Lateral modes", "chain": "Axial chain",
                 "coupled": "Coupled axial-lateral model", "transient": "Transients",
                 "summary": "Summary", "stability": "Pad and collar stability",
-                "flow": "Oil supply"}
+                "flow": "Oil supply", "nonsmooth": "Rattling collar"}
 """A stage's name in words, as the report's headings say it (the tables of the run keep the
 names ``--stages`` takes)."""
 

@@ -646,11 +646,107 @@ def flow_sections(data, figures: dict[str, str]) -> list[dict]:
     return sections
 
 
+def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
+    """The nonsmooth stage: the (load, flow) windows of each regime, what would confirm or
+    refute each prediction, and the stage's figures with their captions.
+
+    Parameters
+    ----------
+    data : thrustdyn.studies.rig.stages.nonsmooth.NonsmoothData
+    figures : dict of str to str
+        Figure file name -> path relative to the out folder.
+
+    Returns
+    -------
+    list of dict
+    """
+    rows = [["case", "lubrication", "regime", "(load kN, supply l/min) points"]]
+    for case, by_arr in data.windows().items():
+        for arrangement, by_regime in by_arr.items():
+            for regime, points in by_regime.items():
+                rows.append([case, arrangement, regime,
+                             ", ".join(f"({w:g}, {f:g})" for w, f in points)])
+    if len(rows) == 1:
+        rows.append(["every case", "both", "period-1 or no curves", "all"])
+    failed = (f" Points without a result: {'; '.join(data.failures)}." if data.failures
+              else "")
+    sections = [table_section(
+        "Rattling collar: response regimes", "Regime of the collar's forced response to the "
+        f"paper's axial excitation ({data.excitation_N:g} N over {data.frequency_Hz[0]:g}-"
+        f"{data.frequency_Hz[-1]:g} Hz) at each static load and oil supply (computed; issue 21, "
+        "beyond the paper), on each Table 4 case's one-mass model with the flow stage's "
+        "curves: harmonic balance with continuation and Floquet stability where the load has "
+        "a static position on a film (period-doubling: a sub-harmonic line at half the forcing; "
+        "neimark-sacker: a quasi-periodic window); where the load lies inside the jump at a "
+        "starved film's end the film's end acts as a stop, and the contact criterion of a mass "
+        "on a stop decides: held (excitation below the load) or lifting off every cycle "
+        "(an impacting oscillator; its steady state, possibly sub-harmonic or chaotic, is not "
+        "classified here). Rows list only regimes other than period-1. "
+        f"CPU of the stage in this run: {data.cpu_seconds:.0f} s (curves from the cache)."
+        + failed, rows)]
+    sections.append(table_section(
+        "Rattling collar: what would confirm or refute", "Each prediction and the measurement "
+        "that decides it (no experimental target is given).", [
+            ["prediction", "measurement", "confirms", "refutes"],
+            ["backbone: frequency against amplitude and load",
+             "axial probe spectrum of free decays or taps at several static loads and "
+             "supplies", "the ringing frequency falls with amplitude as drawn, rises with load",
+             "a frequency independent of amplitude, or away from the backbone by more than "
+             "the curves' resolution"],
+            ["period doubling in the forced response",
+             "probe spectrum during a slow sweep of the axial shaker through the band",
+             "a line at half the forcing appearing and vanishing at the located frequencies",
+             "no line at f/2 at those loads and supplies"],
+            ["Neimark-Sacker (quasi-periodic) window",
+             "probe spectrum and a once-per-cycle Poincare plot of the probe",
+             "a line locked neither to the forcing nor to its sub-harmonics, a closed curve",
+             "only harmonics of the forcing"],
+            ["lift-off from the film's end",
+             "probe displacement against the band edge, pad-load or film-thickness sensors",
+             "film loss once per cycle when the excitation exceeds the load",
+             "a film held through the cycle"],
+            ["runout: no axial 1X, a 1X moment, a pad-passing axial line",
+             "collar face runout (dial indicator), probe spectrum at speed",
+             "an axial 1X line only as large as pad-to-pad differences explain; moments seen "
+             "as a 1X tilt of the collar",
+             "an axial 1X line growing with the runout"]]))
+    captions = {
+        "nonsmooth_backbones.png": ("Rattling collar: backbones", "Frequency of the free "
+                                    "conservative oscillation of the rotor on each bearing's "
+                                    "law against its amplitude (studies.rattling: the exact "
+                                    "piecewise period; assumed: that bearing alone holds the "
+                                    "shaft, no squeeze damping), per static load and supply. "
+                                    "In a dead band the collar leaves the film and flies "
+                                    "against the load: the frequency falls with amplitude."),
+        "nonsmooth_regimes.png": ("Rattling collar: regime map", "The regime of the table "
+                                  "above over (supply, load), per case and arrangement."),
+        "nonsmooth_responses.png": ("Rattling collar: forced responses", "Largest collar "
+                                    "amplitude of the period-1 branch's stable (solid) and "
+                                    "unstable (dashed) pieces at each frequency (harmonic "
+                                    "balance with continuation and Floquet stability), per "
+                                    "load, at the supply nearest the rig's 166.6 l/min; "
+                                    "dotted: a period doubling located on that branch (its "
+                                    "line at half the forcing). The responses at every supply "
+                                    "are in nonsmooth.nc."),
+        "nonsmooth_runout.png": ("Rattling collar: 1X collar runout", "A face runout of "
+                                 f"{data.runout_um:g} µm (zero-to-peak at the pivot radius, "
+                                 "assumed) turning with the shaft (studies.collar_runout: the "
+                                 "collar film law over one revolution, pads quasi-static, "
+                                 "identical and equally spaced): the moment at 1X, and the "
+                                 "axial response (the rotor on the loaded face, linearised) to "
+                                 "the axial force at the pad-passing frequency N·Ω, the only "
+                                 "axial line identical pads give (none at 1X)."),
+    }
+    for name, (title, caption) in captions.items():
+        sections.append(fig_section(title, caption, figures[name]))
+    return sections
+
+
 STAGE_SECTIONS = {"pad_maps": pad_maps_sections, "bearing_curves": bearing_curves_sections,
                   "frequency_response": frequency_response_sections,
                   "waterfalls": waterfalls_sections, "lateral": lateral_sections,
                   "chain": chain_sections, "coupled": coupled_sections,
                   "transient": transient_sections,
                   "summary": summary_sections, "stability": stability_sections,
-                  "flow": flow_sections}
+                  "flow": flow_sections, "nonsmooth": nonsmooth_sections}
 """The section writer of each stage, by stage name."""

@@ -16,7 +16,7 @@ from thrustdyn.limits import FREQUENCIES, SPEEDS, SizeLimit
 from thrustdyn.parameter_sets.table4 import TABLE4
 
 STAGES = ("pad_maps", "bearing_curves", "frequency_response", "waterfalls", "lateral", "chain",
-          "coupled", "transient", "summary", "stability", "flow")
+          "coupled", "transient", "summary", "stability", "flow", "nonsmooth")
 TABLE4_STUDIES = ("load", "clearance", "temperature", "speed")
 TABLE4_TITLES = {key: TABLE4[key].title for key in TABLE4_STUDIES}
 WATERFALL_MAPS = TABLE4_STUDIES + ("flow",)
@@ -33,6 +33,7 @@ STAGE_SETTINGS = {
     "summary": ("bearing_curves", "frequency_response", "waterfalls", "lateral"),
     "stability": ("stability",),
     "flow": (),
+    "nonsmooth": ("nonsmooth",),
 }
 """The [studies] sub-tables each stage's result depends on (its own and its inputs')."""
 
@@ -333,6 +334,43 @@ class StabilitySettings(_Strict):
     tilt_damping_N_m_s_rad: float = Field(0.0, ge=0, description="Pivot rotational damping")
 
 
+class NonsmoothSettings(_Strict):
+    """[studies.nonsmooth]: the static loads of the (load, flow) grid [kN], the backbones'
+    release heights [µm], the face runout [µm] and the frequency bins of the response
+    envelopes.
+
+    Attributes
+    ----------
+    loads_kN : list of float
+        Static loads on the direct face [kN], > 0.
+    backbone_heights_um : list of float
+        Release heights above the static position [µm], increasing, > 0.
+    runout_um : float
+        Axial runout of the collar face at the pivot radius, zero-to-peak [µm] (an assumed
+        input: no runout is measured in the paper).
+    n_frequencies : int
+        Bins of the forced-response envelopes over the case's band.
+    """
+
+    loads_kN: list[float] = Field([0.2, 0.5, 1.0, 2.0, 5.0, 10.0], min_length=1,
+                                  description="Static loads of the (load, flow) grid")
+    backbone_heights_um: list[float] = Field(
+        [0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0], min_length=2,
+        description="Backbone release heights above the static position")
+    runout_um: float = Field(5.0, ge=0, description="Collar face runout at the pivot radius, "
+                                                     "0-pk (assumed)")
+    n_frequencies: FrequencyCount = Field(43, ge=2, description="Bins of the envelopes")
+
+    @model_validator(mode="after")
+    def _positive_increasing(self):
+        if any(not v > 0 for v in self.loads_kN):
+            raise ValueError("loads_kN must be > 0")
+        h = self.backbone_heights_um
+        if any(not v > 0 for v in h) or any(b <= a for a, b in zip(h, h[1:])):
+            raise ValueError("backbone_heights_um must be increasing and > 0")
+        return self
+
+
 class RigSettings(_Strict):
     """Every choice of the main job; the case's [studies] table overrides any of them.
 
@@ -357,6 +395,7 @@ class RigSettings(_Strict):
     coupled: CoupledSettings = CoupledSettings()
     transient: TransientSettings = TransientSettings()
     stability: StabilitySettings = StabilitySettings()
+    nonsmooth: NonsmoothSettings = NonsmoothSettings()
 
 
 QUICK_SETTINGS: dict[str, Any] = {
@@ -373,6 +412,8 @@ QUICK_SETTINGS: dict[str, Any] = {
                   "tail_s": 0.001, "points_per_cycle": 16},
     "stability": {"load_kN": [0.0, 10.0], "clearance_um": [260.0, 600.0],
                   "inlet_temperature_C": [40.0, 75.0], "speed_rpm": [6000.0, 15000.0]},
+    "nonsmooth": {"loads_kN": [0.5, 10.0], "backbone_heights_um": [1.0, 10.0],
+                  "n_frequencies": 11},
 }
 QUICK_PAD_SOLVER = {"n_r": 9, "n_theta": 11}
 """--quick: a coarse pad grid (the case's other pad options kept)."""

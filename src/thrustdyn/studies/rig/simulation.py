@@ -470,6 +470,13 @@ class RigSimulation:
         (issue 20; beyond the paper)."""
         return self._stage("flow")
 
+    def nonsmooth(self) -> StageResult:
+        """The collar through a dead band at the flow stage's supplies: backbones against
+        load, forced responses over the band with their bifurcations, a 1X collar runout, the
+        (load, flow) windows of sub-harmonic or quasi-periodic response (issue 21; beyond the
+        paper)."""
+        return self._stage("nonsmooth")
+
     # -- whole run ------------------------------------------------------------------------------
     def run_all(self, stages=None) -> dict[str, StageResult]:
         """Run (or read back) the given stages, then write the report.

@@ -12,6 +12,7 @@ from thrustdyn.studies.rig.stages import (
     flow,
     frequency_response,
     lateral,
+    nonsmooth,
     pad_maps,
     stability,
     summary,
@@ -19,5 +20,5 @@ from thrustdyn.studies.rig.stages import (
     waterfalls,
 )
 
-__all__ = ["bearing_curves", "chain", "coupled", "flow", "frequency_response", "lateral", "pad_maps", "stability", "summary",
+__all__ = ["bearing_curves", "chain", "coupled", "flow", "frequency_response", "lateral", "nonsmooth", "pad_maps", "stability", "summary",
            "transient", "waterfalls"]

@@ -1,0 +1,424 @@
+"""Stage nonsmooth: the collar through a dead band at the rig's oil supplies (issue 21, item 7;
+beyond the paper). compute() returns NonsmoothData; figures:
+thrustdyn.plots.rig_stages.nonsmooth_figures; report:
+thrustdyn.studies.rig.sections.nonsmooth_sections.
+
+Cases: the Table 4 nominal points of the axial load study (bearings #1 and #2, 260 µm) and of
+the 600 µm studies (``STUDIES``; the oil temperature study's nominal point is the clearance
+study's, computed once), at the flow stage's supplies and arrangements, from the flow stage's
+curves (``flow.FLOW_POSITIONS`` positions, read from the bearing layer's cache once that stage
+has run). On the grid ``[studies.nonsmooth] loads_kN`` of static loads:
+
+- backbones (studies.rattling): the free conservative oscillation of the rotor mass on each
+  bearing's law under the load, frequency against amplitude (released at rest
+  ``backbone_heights_um`` above its static position; the exact piecewise period, no
+  harmonic truncation). Assumed: that bearing alone holds the shaft (as the flow stage);
+- forced responses over the case's band (60-270 Hz) to the paper's axial excitation (the
+  case's [excitation] amplitude on the shaft): harmonic balance with continuation and
+  Floquet stability on the case's one-mass model (bearing #1 on the loader with two
+  bearings; the thrust on the shaft for the one-bearing 600 µm cases), the folds, period
+  doublings and Neimark-Sacker points located along each response;
+- the response regime at each (load, flow): period-1, period-doubling (a sub-harmonic line at
+  half the forcing somewhere in the band), Neimark-Sacker (a quasi-periodic window), or,
+  where the load lies inside the dead band's edge jump (the one-mass model has no static
+  position there: a starved film ending at its fold acts as a stop), the contact criterion
+  of a mass on a stop: held (A0 < W: the stop's reaction W − A0·sin ωt never vanishes) or
+  lifting off every cycle (A0 > W: an impacting oscillator, classified by time integration
+  in issue 21's tests but not here);
+- a 1X collar runout (studies.collar_runout): the axial force and moment lines at 1X and at
+  the pad-passing frequency N·Ω of a face runout ``runout_um`` (zero-to-peak at the pivot
+  radius, an assumed input) at the static position under each load, and the axial response
+  to each axial line (the rotor mass on the loaded face, linearised there).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import xarray as xr
+
+from thrustdyn.studies.rig.points import DataFile
+from thrustdyn.studies.rig.settings import TABLE4_TITLES
+from thrustdyn.units import hz_to_rad_s, kn_to_n, m_to_um, n_to_kn, rad_s_to_hz, rpm_to_rad_s, \
+    um_to_m
+
+STUDIES = ("load", "clearance", "speed")
+"""Table 4 studies whose nominal points are computed (temperature = clearance's point)."""
+REGIMES = ("no curves", "period-1", "period-doubling", "neimark-sacker", "held on the stop",
+           "lifts off the stop", "no response")
+"""Response regime codes (the ``regime`` variable indexes this tuple)."""
+LINES = ("1X", "pad passing")
+
+
+@dataclass(frozen=True)
+class NonsmoothData:
+    """The nonsmooth stage's result.
+
+    Attributes
+    ----------
+    cases : tuple of str
+        Table 4 case labels (study titles) of the forced responses and regimes.
+    bearings : tuple of str
+        "<case>: <bearing>" labels of the backbones and runout lines.
+    flows_l_min, arrangements, loads_kN : tuple
+        The grid (supply per bearing [l/min], oil-supply arrangement, static load [kN]).
+    heights_um : tuple of float
+        Backbone release heights above the static position [µm].
+    frequency_Hz : numpy.ndarray
+        Frequency grid of the forced responses [Hz].
+    excitation_N : float
+        A0 [N].
+    runout_um : float
+        e_r [µm].
+    regime : numpy.ndarray
+        (case, arrangement, flow, load) int, index into ``REGIMES``.
+    stable_um, unstable_um : numpy.ndarray
+        (case, arrangement, flow, load, frequency) largest zero-to-peak collar amplitude of
+        the period-1 response's stable / unstable pieces at each grid frequency [µm] (NaN:
+        none; solvers.branches.pieces_on_grid).
+    peak_um, peak_frequency_Hz, min_film_um : numpy.ndarray
+        (case, arrangement, flow, load) the response's largest amplitude [µm], where [Hz], the
+        smallest film along it [µm].
+    doubling_Hz, neimark_sacker_Hz : numpy.ndarray
+        (case, arrangement, flow, load) excitation frequency of the first period doubling /
+        Neimark-Sacker point located (NaN: none) [Hz].
+    band_edge_load_kN : numpy.ndarray
+        (bearing, arrangement, flow) the load at which the loaded film ends (the band's low
+        edge; NaN without a band) [kN].
+    backbone_frequency_Hz, backbone_amplitude_um : numpy.ndarray
+        (bearing, arrangement, flow, load, height) [Hz], [µm].
+    runout_force_N, runout_moment_Nm, runout_response_um : numpy.ndarray
+        (bearing, arrangement, flow, load, line) zero-to-peak axial force [N], moment [N·m]
+        and axial collar response [µm] at 1X and at the pad-passing frequency.
+    runout_frequency_Hz : numpy.ndarray
+        (bearing, line) [Hz].
+    failures : tuple of str
+    cpu_seconds : float
+        Process CPU time of the stage [s].
+    regimes : tuple of str
+        The names of the regime codes (``REGIMES``).
+    """
+
+    cases: tuple
+    bearings: tuple
+    flows_l_min: tuple
+    arrangements: tuple
+    loads_kN: tuple
+    heights_um: tuple
+    frequency_Hz: np.ndarray
+    excitation_N: float
+    runout_um: float
+    regime: np.ndarray
+    stable_um: np.ndarray
+    unstable_um: np.ndarray
+    peak_um: np.ndarray
+    peak_frequency_Hz: np.ndarray
+    min_film_um: np.ndarray
+    doubling_Hz: np.ndarray
+    neimark_sacker_Hz: np.ndarray
+    band_edge_load_kN: np.ndarray
+    backbone_frequency_Hz: np.ndarray
+    backbone_amplitude_um: np.ndarray
+    runout_force_N: np.ndarray
+    runout_moment_Nm: np.ndarray
+    runout_response_um: np.ndarray
+    runout_frequency_Hz: np.ndarray
+    failures: tuple
+    cpu_seconds: float
+    regimes: tuple = REGIMES
+
+    def to_dataset(self) -> xr.Dataset:
+        """The arrays with their coordinates and units."""
+        grid = ("case", "arrangement", "flow", "load")
+        bgrid = ("bearing", "arrangement", "flow", "load")
+        return xr.Dataset(
+            {
+                "regime": (grid, self.regime, {"flag_values": list(range(len(REGIMES))),
+                                               "flag_meanings": " ".join(
+                                                   r.replace(" ", "_") for r in REGIMES)}),
+                "amplitude_max_stable": (grid + ("frequency",), self.stable_um, {
+                    "units": "um", "long_name": "largest stable 0-pk collar amplitude"}),
+                "amplitude_unstable": (grid + ("frequency",), self.unstable_um, {
+                    "units": "um", "long_name": "largest unstable 0-pk collar amplitude"}),
+                "peak": (grid, self.peak_um, {"units": "um"}),
+                "peak_frequency": (grid, self.peak_frequency_Hz, {"units": "Hz"}),
+                "min_film": (grid, self.min_film_um, {"units": "um"}),
+                "period_doubling_frequency": (grid, self.doubling_Hz, {"units": "Hz"}),
+                "neimark_sacker_frequency": (grid, self.neimark_sacker_Hz, {"units": "Hz"}),
+                "band_edge_load": (bgrid[:3], self.band_edge_load_kN, {"units": "kN"}),
+                "backbone_frequency": (bgrid + ("height",), self.backbone_frequency_Hz,
+                                       {"units": "Hz"}),
+                "backbone_amplitude": (bgrid + ("height",), self.backbone_amplitude_um,
+                                       {"units": "um", "long_name": "half peak-to-peak"}),
+                "runout_axial_force": (bgrid + ("line",), self.runout_force_N, {"units": "N"}),
+                "runout_moment": (bgrid + ("line",), self.runout_moment_Nm, {"units": "N m"}),
+                "runout_response": (bgrid + ("line",), self.runout_response_um,
+                                    {"units": "um"}),
+                "runout_frequency": (("bearing", "line"), self.runout_frequency_Hz,
+                                     {"units": "Hz"}),
+            },
+            coords={"case": list(self.cases), "bearing": list(self.bearings),
+                    "arrangement": list(self.arrangements),
+                    "flow": ("flow", list(self.flows_l_min), {"units": "l/min"}),
+                    "load": ("load", list(self.loads_kN), {"units": "kN"}),
+                    "height": ("height", list(self.heights_um), {"units": "um"}),
+                    "frequency": ("frequency", self.frequency_Hz, {"units": "Hz"}),
+                    "line": list(LINES)},
+            attrs={"excitation_N": self.excitation_N, "runout_um": self.runout_um,
+                   "cpu_seconds": self.cpu_seconds},
+        )
+
+    def datasets(self) -> list[DataFile]:
+        """nonsmooth.nc."""
+        return [DataFile("nonsmooth.nc", self.to_dataset(), {})]
+
+    def windows(self) -> dict:
+        """Per case and arrangement, the (load [kN], flow [l/min]) points of each regime
+        other than period-1 and no curves."""
+        out = {}
+        for i, case in enumerate(self.cases):
+            for j, arr in enumerate(self.arrangements):
+                for code in (2, 3, 4, 5, 6):
+                    pts = [[float(self.loads_kN[m]), float(self.flows_l_min[k])]
+                           for k in range(len(self.flows_l_min))
+                           for m in range(len(self.loads_kN)) if self.regime[i, j, k, m] == code]
+                    if pts:
+                        out.setdefault(case, {}).setdefault(arr, {})[REGIMES[code]] = pts
+        return out
+
+    def summary(self) -> dict:
+        """The windows, the failures and the CPU time [s]."""
+        return {"windows": self.windows(), "excitation_N": self.excitation_N,
+                "runout_um": self.runout_um, "failures": list(self.failures),
+                "cpu_seconds": self.cpu_seconds}
+
+    def findings(self) -> list[dict]:
+        """One finding per case and kind of prediction: the backbone's frequency range at the
+        lowest load, the sub-harmonic and quasi-periodic windows, lift-off, the runout's
+        strongest axial line."""
+        out = []
+        loads = np.asarray(self.loads_kN)
+        for b, label in enumerate(self.bearings):
+            case = label.split(": ")[0]
+            f = self.backbone_frequency_Hz[b]
+            pick = next(((j, k, m) for m in range(len(loads)) for j in range(len(self.arrangements))
+                         for k in range(len(self.flows_l_min))
+                         if np.isfinite(f[j, k, m]).sum() >= 2), None)
+            if pick is not None:
+                j, k, m = pick
+                fb, a = f[j, k, m], self.backbone_amplitude_um[b, j, k, m]
+                ok = np.isfinite(fb)
+                out.append({"case": case, "line_Hz": float(fb[ok][-1]),
+                            "mechanism": "dead-band rattling", "amplitude_um": float(a[ok][-1]),
+                            "where": f"{label}, {self.arrangements[j]}, "
+                                     f"{self.flows_l_min[k]:g} l/min, {loads[m]:g} kN",
+                            "text": f"{label}: the free axial oscillation's frequency goes "
+                                    f"from {fb[ok][0]:.0f} Hz at {a[ok][0]:.2g} µm to "
+                                    f"{fb[ok][-1]:.0f} Hz at {a[ok][-1]:.3g} µm (the backbone "
+                                    "at the grid's lowest load)."})
+            moment = self.runout_moment_Nm[b, ..., 0]
+            if np.isfinite(moment).any():
+                idx = np.unravel_index(np.nanargmax(moment), moment.shape)
+                axial = self.runout_response_um[b, ..., 1]
+                pp = (f"at most {np.nanmax(axial):.2g} µm of axial response at the pad-passing "
+                      f"frequency {self.runout_frequency_Hz[b, 1]:.0f} Hz"
+                      if np.nanmax(axial) > 0 else "no axial line at the pad-passing "
+                      "frequency above the pad sum's round-off")
+                out.append({"case": case, "line_Hz": float(self.runout_frequency_Hz[b, 0]),
+                            "mechanism": "collar runout", "amplitude_um": None,
+                            "where": f"{label}, {self.arrangements[idx[0]]}, "
+                                     f"{self.flows_l_min[idx[1]]:g} l/min, "
+                                     f"{loads[idx[2]]:g} kN",
+                            "text": f"{label}: a {self.runout_um:g} µm face runout gives a 1X "
+                                    f"moment on the collar of up to {moment[idx]:.3g} N·m (a "
+                                    "tilt excitation of the bending modes), no axial force at "
+                                    f"1X, and {pp}."})
+        for i, case in enumerate(self.cases):
+            for code, mech, line in ((2, "sub-harmonic response", self.doubling_Hz),
+                                     (3, "quasi-periodic response", self.neimark_sacker_Hz),
+                                     (5, "dead-band rattling", None)):
+                hit = np.argwhere(self.regime[i] == code)
+                if hit.size == 0:
+                    continue
+                where = "; ".join(f"{self.arrangements[j]} {self.flows_l_min[k]:g} l/min "
+                                  f"{loads[m]:g} kN" for j, k, m in hit)
+                f0 = None if line is None else float(np.nanmin(line[i][self.regime[i] == code]))
+                text = {2: f"period doubling located in the 60-270 Hz responses: a line at "
+                           f"half the forcing ({f0 / 2:.1f} Hz for forcing at {f0:.1f} Hz)"
+                        if f0 is not None else "",
+                        3: f"a Neimark-Sacker point (forcing at {f0:.1f} Hz): a line not "
+                           "locked to the forcing" if f0 is not None else "",
+                        5: f"the load is below the excitation's {self.excitation_N:g} N: the "
+                           "collar leaves the film's end every cycle and impacts it"}[code]
+                out.append({"case": case, "line_Hz": None if f0 is None else
+                            (f0 / 2 if code == 2 else f0), "mechanism": mech,
+                            "amplitude_um": None, "where": where,
+                            "text": f"{case}: {text}."})
+        return out
+
+
+def _regime_of(bifurcations) -> tuple[int, float, float]:
+    """Regime code and the first period-doubling / Neimark-Sacker frequency [Hz]."""
+    pd = [b.excitation_frequency_rad_s for b in bifurcations if b.kind == "period-doubling"]
+    ns = [b.excitation_frequency_rad_s for b in bifurcations if b.kind == "neimark-sacker"]
+    code = 3 if ns else 2 if pd else 1
+    return (code, float(rad_s_to_hz(min(pd))) if pd else np.nan,
+            float(rad_s_to_hz(min(ns))) if ns else np.nan)
+
+
+def _short(error, limit: int = 160) -> str:
+    """The error's first line, cut at ``limit`` characters (an array in it can be long)."""
+    text = str(error).splitlines()[0]
+    return text if len(text) <= limit else text[:limit] + " ..."
+
+
+def compute(sim) -> NonsmoothData:
+    """The nonsmooth stage at the run's Table 4 nominal points.
+
+    Parameters
+    ----------
+    sim : RigSimulation
+
+    Returns
+    -------
+    NonsmoothData
+    """
+    from thrustdyn.bearing import equilibrium_position, zero_load_equilibrium
+    from thrustdyn.bearing.collar_law import collar_law
+    from thrustdyn.case import case_axial_system, case_bearings, case_with_flow, \
+        cases_bearing_laws
+    from thrustdyn.errors import ThrustdynError
+    from thrustdyn.solvers.bifurcations import response_bifurcations
+    from thrustdyn.solvers.branches import branch_pieces, pieces_on_grid
+    from thrustdyn.solvers.continuation import frequency_response
+    from thrustdyn.solvers.linear import receptance
+    from thrustdyn.studies.collar_runout import runout_lines
+    from thrustdyn.studies.rattling import rattling_backbone
+    from thrustdyn.studies.rig.stages.flow import ARRANGEMENTS, FLOW_POSITIONS, FLOWS_L_MIN, \
+        QUICK_FLOWS_L_MIN
+
+    t0 = time.process_time()
+    s = sim.settings.nonsmooth
+    flows = QUICK_FLOWS_L_MIN if sim.quick else FLOWS_L_MIN
+    loads = tuple(float(v) for v in s.loads_kN)
+    heights = tuple(float(v) for v in s.backbone_heights_um)
+    mass = float(sim.case.rotor.mass_kg)
+    cases, labels, specs, first = [], [], [], []
+    for study in STUDIES:
+        sc = sim.sweep_case(study)
+        if len(sc.bearings) == 1:  # no second bearing to react a loader: the thrust on the shaft
+            sc = sc.with_fields({"rotor.static_load_mode": "shaft"}, sc.name)
+        cases.append(sc)
+        first.append(len(labels))
+        for spec in sc.bearings:
+            labels.append(f"{TABLE4_TITLES[study]}: {spec.name}")
+            specs.append((len(cases) - 1, spec))
+    exc = cases[0].excitation
+    A0 = float(exc.amplitude_N)
+    band = (exc.frequency_min_Hz, exc.frequency_max_Hz)
+    grid_Hz = np.linspace(band[0], band[1], s.n_frequencies)
+    nc, nb, na, nf, nl = len(cases), len(labels), len(ARRANGEMENTS), len(flows), len(loads)
+    regime = np.zeros((nc, na, nf, nl), int)
+    env, env_u = (np.full((nc, na, nf, nl, grid_Hz.size), np.nan) for _ in range(2))
+    peak, peak_f, min_film, pd_f, ns_f = (np.full((nc, na, nf, nl), np.nan) for _ in range(5))
+    edge_W = np.full((nb, na, nf), np.nan)
+    bb_f, bb_a = (np.full((nb, na, nf, nl, len(heights)), np.nan) for _ in range(2))
+    ro_F, ro_M, ro_x = (np.full((nb, na, nf, nl, 2), np.nan) for _ in range(3))
+    ro_f = np.full((nb, 2), np.nan)
+    failures = []
+    for c, case0 in enumerate(cases):
+        omega_shaft = float(rpm_to_rad_s(case0.operating.speed_rpm))
+        for j, arrangement in enumerate(ARRANGEMENTS):
+            for k, flow in enumerate(flows):
+                case = case_with_flow(case0, flow, None, arrangement)
+                where = f"{TABLE4_TITLES[STUDIES[c]]}, {arrangement}, {flow:g} l/min"
+                try:
+                    laws = cases_bearing_laws([case], n_positions=FLOW_POSITIONS,
+                                              workers=sim.workers, cache_dir=sim.cache_dir,
+                                              progress=sim.progress)[0]
+                except ThrustdynError as error:
+                    failures.append(f"{where}: {error}")
+                    continue  # regime 0: no curves
+                bearings = case_bearings(case)
+                for b in (b for b, (cc, _) in enumerate(specs) if cc == c):
+                    name = specs[b][1].name
+                    curves = laws[name]
+                    dead = curves.dead_band_m
+                    if dead is not None:
+                        edge_W[b, j, k] = n_to_kn(float(curves.force(dead[0])[0]))
+                    lo = curves.x_min_m
+                    try:
+                        hi = (dead[0] * (1 - 1e-12) if dead is not None
+                              else zero_load_equilibrium(curves).x_m)
+                    except ThrustdynError as error:
+                        failures.append(f"{where}, {name}: {error}")
+                        continue
+                    try:
+                        law3 = collar_law(bearings[name], curves)
+                    except ThrustdynError:  # its tables end at a dead band's edge
+                        law3 = None
+                    r_p = float(bearings[name].direct.pivot_radius_m)
+                    for m, W in enumerate(loads):
+                        for h, height in enumerate(heights):  # up to the table's end
+                            try:
+                                bb = rattling_backbone(
+                                    lambda x: curves.force(x)[0], mass, kn_to_n(W),
+                                    [um_to_m(height)], (lo, hi), dead_band_m=dead)
+                            except (ThrustdynError, ValueError):
+                                break  # beyond the table, or no static position in it
+                            bb_f[b, j, k, m, h] = bb.frequency_Hz[0]
+                            bb_a[b, j, k, m, h] = m_to_um(bb.amplitude_m[0])
+                        if law3 is None:
+                            continue
+                        try:
+                            eq = equilibrium_position(curves, kn_to_n(W))
+                            lines = runout_lines(law3, eq.x_m, um_to_m(s.runout_um), r_p,
+                                                 omega_shaft)
+                        except ThrustdynError:
+                            continue  # no static position on the film (inside the jump)
+                        n = lines.n_pads
+                        for ell, order in enumerate((1, n)):
+                            H = receptance([[mass]], [[eq.stiffness_N_m]], [[eq.damping_N_s_m]],
+                                           order * omega_shaft)[0, 0, 0]
+                            ro_F[b, j, k, m, ell] = lines.axial_force_at(order)
+                            ro_M[b, j, k, m, ell] = lines.moment_at(order)
+                            ro_x[b, j, k, m, ell] = m_to_um(abs(H) * lines.axial_force_at(order))
+                            ro_f[b, ell] = order * lines.shaft_frequency_Hz
+                for m, W in enumerate(loads):
+                    try:
+                        cs = case_axial_system(case, static_load_kN=W, laws=laws)
+                    except ThrustdynError:  # inside a band edge's jump: the face is a stop
+                        regime[c, j, k, m] = 4 if A0 < kn_to_n(W) else 5
+                        continue
+                    try:
+                        r = frequency_response(cs.system, tuple(hz_to_rad_s(np.asarray(band))),
+                                               harmonics=exc.harmonics, ds_max=0.1)
+                        bifs = response_bifurcations(cs.system, r)
+                    except ThrustdynError as error:  # not converged, or beyond the tables
+                        regime[c, j, k, m] = 6
+                        failures.append(f"{where}, {W:g} kN response: "
+                                        f"{_short(error)}")
+                        continue
+                    a = m_to_um(r.amplitude_m[:, 0])
+                    fr = rad_s_to_hz(r.omega_rad_s)
+                    regime[c, j, k, m], pd_f[c, j, k, m], ns_f[c, j, k, m] = _regime_of(bifs)
+                    pieces = branch_pieces(r.omega_rad_s, r.amplitude_m[:, 0], r.stable,
+                                           r.is_fold)
+                    hi_s, _, hi_u = pieces_on_grid(pieces, hz_to_rad_s(grid_Hz))
+                    env[c, j, k, m], env_u[c, j, k, m] = m_to_um(hi_s), m_to_um(hi_u)
+                    i = int(np.argmax(a))
+                    peak[c, j, k, m], peak_f[c, j, k, m] = a[i], fr[i]
+                    min_film[c, j, k, m] = m_to_um(float(r.min_film_m.min()))
+    sim.add_warnings(failures)
+    return NonsmoothData(
+        cases=tuple(TABLE4_TITLES[st] for st in STUDIES), bearings=tuple(labels),
+        flows_l_min=tuple(flows), arrangements=tuple(ARRANGEMENTS), loads_kN=loads,
+        heights_um=heights, frequency_Hz=grid_Hz, excitation_N=A0, runout_um=float(s.runout_um),
+        regime=regime, stable_um=env, unstable_um=env_u, peak_um=peak, peak_frequency_Hz=peak_f,
+        min_film_um=min_film, doubling_Hz=pd_f, neimark_sacker_Hz=ns_f, band_edge_load_kN=edge_W,
+        backbone_frequency_Hz=bb_f, backbone_amplitude_um=bb_a, runout_force_N=ro_F,
+        runout_moment_Nm=ro_M, runout_response_um=ro_x, runout_frequency_Hz=ro_f,
+        failures=tuple(failures), cpu_seconds=float(time.process_time() - t0))
+

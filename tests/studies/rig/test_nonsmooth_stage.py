@@ -1,0 +1,104 @@
+"""The nonsmooth stage's parts (issue 21, item 7) on a hand-made result: the dataset's
+coordinates and units, the four figures the sections reference, the windows and findings read
+from the regime codes, the regime of located bifurcations."""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from thrustdyn.errors import InputError  # noqa: E402
+from thrustdyn.plots.rig_stages import STAGE_FIGURES  # noqa: E402
+from thrustdyn.studies.rig.sections import STAGE_SECTIONS  # noqa: E402
+from thrustdyn.studies.rig.stages.nonsmooth import (  # noqa: E402
+    REGIMES, NonsmoothData, _regime_of,
+)
+
+FLOWS, LOADS, HEIGHTS = (166.6, 1500.0), (0.5, 10.0), (1.0, 10.0)
+ARR = ("directed", "flooded-housing")
+
+
+def _data():
+    grid = np.linspace(60.0, 270.0, 5)
+    shape = (1, 2, 2, 2)
+    regime = np.ones(shape, int)
+    regime[0, 0, 0, 0] = REGIMES.index("lifts off the stop")
+    regime[0, 0, 1, 1] = REGIMES.index("period-doubling")
+    pd = np.full(shape, np.nan)
+    pd[0, 0, 1, 1] = 180.0
+    env = np.full(shape + (5,), np.nan)
+    env[0, :, :, 1] = [0.1, 0.2, 0.5, 0.2, 0.1]
+    bshape = (1, 2, 2, 2)
+    bb_f = np.full(bshape + (2,), np.nan)
+    bb_f[0, 0, 0, 0] = [400.0, 160.0]
+    bb_a = np.full(bshape + (2,), np.nan)
+    bb_a[0, 0, 0, 0] = [0.6, 5.5]
+    ro = np.full(bshape + (2,), np.nan)
+    ro[0, 1, :, :, 0] = 500.0
+    ro[0, 1, :, :, 1] = 1e-4
+    return NonsmoothData(
+        cases=("axial load",), bearings=("axial load: bearing-2",), flows_l_min=FLOWS,
+        arrangements=ARR, loads_kN=LOADS, heights_um=HEIGHTS, frequency_Hz=grid,
+        excitation_N=700.0, runout_um=5.0, regime=regime, stable_um=env, unstable_um=env * np.nan,
+        peak_um=np.full(shape, 0.5), peak_frequency_Hz=np.full(shape, 165.0),
+        min_film_um=np.full(shape, 30.0), doubling_Hz=pd, neimark_sacker_Hz=np.full(shape, np.nan),
+        band_edge_load_kN=np.full((1, 2, 2), 7.0), backbone_frequency_Hz=bb_f,
+        backbone_amplitude_um=bb_a, runout_force_N=ro, runout_moment_Nm=ro,
+        runout_response_um=ro * 1e-4, runout_frequency_Hz=np.array([[233.3, 1400.0]]),
+        failures=(), cpu_seconds=1.0)
+
+
+def test_dataset_windows_and_findings():
+    d = _data()
+    ds = d.to_dataset()
+    assert ds["amplitude_max_stable"].attrs["units"] == "um" and list(ds["flow"].values) == list(FLOWS)
+    assert ds["regime"].attrs["flag_meanings"].split()[5] == "lifts_off_the_stop"
+    w = d.windows()["axial load"]["directed"]
+    assert w == {"period-doubling": [[10.0, 1500.0]], "lifts off the stop": [[0.5, 166.6]]}
+    found = d.findings()
+    kinds = {f["mechanism"] for f in found}
+    assert {"dead-band rattling", "sub-harmonic response", "collar runout"} <= kinds
+    sub = next(f for f in found if f["mechanism"] == "sub-harmonic response")
+    assert sub["line_Hz"] == pytest.approx(90.0)  # half the forcing at the doubling
+    assert set(found[0]) == {"case", "line_Hz", "mechanism", "amplitude_um", "where", "text"}
+
+
+def test_figures_are_the_ones_the_sections_reference():
+    d = _data()
+    from support.figure_text import figure_text_problems
+
+    figs = dict(STAGE_FIGURES["nonsmooth"](d))
+    for name, fig in figs.items():
+        fig.canvas.draw()
+        assert figure_text_problems(fig) == [], name
+        plt.close(fig)
+    sections = STAGE_SECTIONS["nonsmooth"](d, {name: name for name in figs})
+    shown = {f for s in sections for f in s["figures"]}
+    assert shown == set(figs)
+
+
+def test_regime_of_located_bifurcations():
+    two_pi = 2 * np.pi
+    b = [SimpleNamespace(kind="fold", excitation_frequency_rad_s=two_pi * 100.0),
+         SimpleNamespace(kind="period-doubling", excitation_frequency_rad_s=two_pi * 200.0),
+         SimpleNamespace(kind="period-doubling", excitation_frequency_rad_s=two_pi * 150.0)]
+    code, f_pd, f_ns = _regime_of(b)
+    assert REGIMES[code] == "period-doubling" and f_pd == pytest.approx(150.0)
+    assert np.isnan(f_ns)
+    assert REGIMES[_regime_of(b[:1])[0]] == "period-1"
+
+
+def test_settings_refuse_a_non_positive_load():
+    from thrustdyn.case import load_case
+    from thrustdyn.studies.rig.settings import rig_settings
+
+    case = load_case("decamillo-rig").with_fields({"studies": {"nonsmooth": {"loads_kN": [0.0]}}})
+    with pytest.raises(InputError) as err:
+        rig_settings(case)
+    assert "nonsmooth" in err.value.field
