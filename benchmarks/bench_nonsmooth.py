@@ -11,6 +11,16 @@
    spring: CPU of each and their agreement (largest difference over the last period, relative
    to the amplitude).
 
+3. Why the piecewise law costs more per point (profiled on CPU, 2026-12-23): the Hill
+   stability's eigenvalue-only selection of the exponents is accepted only where every selected
+   λ has its copies λ ± iω in the truncated spectrum to 1e-6 (a converged class); on the kink
+   law at H = 16 most points miss that by 2-20× the tolerance (the Jacobian's Fourier series
+   decays like 1/k, so the truncated Hill matrix's copies are less exact), and those points
+   go to the eigenvector selection (a full ``eig`` per point, ~2.5× an ``eigvals``): about
+   45 % of the piecewise law's CPU; without it the per-point ratio would be ~1.35×. The row
+   "points sent to the eigenvector selection" reports the share for both laws. Not changed
+   here: loosening that convergence check is a change of the stability selection rule.
+
 CPU seconds of this process (time.process_time), the host and the load average are printed; the
 machine is shared, CPU is the figure to compare.
 """
@@ -36,6 +46,23 @@ def _cpu(fn):
     return out, time.process_time() - c0
 
 
+def eigenvector_selection_share(system, response) -> float:
+    """Share of a response's points whose Hill exponents the eigenvalue-only selection does
+    not accept (they go to the eigenvector selection, solvers.stability)."""
+    from thrustdyn.solvers.fourier import FourierBasis
+    from thrustdyn.solvers.harmonic_balance import HarmonicBalance
+    from thrustdyn.solvers.stability import _imag_selection_rejected, hill_matrices
+
+    hb = HarmonicBalance(system, FourierBasis(H, 16 * H))
+    points = np.column_stack([response.coefficients_m.reshape(response.n_points, -1),
+                              response.omega_rad_s])
+    lam = np.linalg.eigvals(hill_matrices(hb, points))
+    n = system.n_dof
+    sel = np.take_along_axis(lam, np.argsort(np.abs(lam.imag), axis=1, kind="stable")[:, :2 * n],
+                             axis=1)
+    return float(np.mean(_imag_selection_rejected(lam, sel, points[:, -1])))
+
+
 def hb_per_point():
     from support.hb_systems import Duffing
     from support.piecewise_linear import UnilateralSpring1DOF
@@ -47,7 +74,8 @@ def hb_per_point():
                                ("smooth (Duffing)", Duffing(), (0.6, 1.6))):
         r, cpu = _cpu(lambda: frequency_response(system, band, harmonics=H, n_samples=16 * H,
                                                  ds_max=0.05))
-        rows[name] = (cpu / r.n_points, r.n_points, cpu, r.success)
+        rows[name] = (cpu / r.n_points, r.n_points, cpu, r.success,
+                      eigenvector_selection_share(system, r))
     return rows
 
 
@@ -76,7 +104,7 @@ def run():
     """Rows for benchmarks/run.py."""
     rows = []
     pp = hb_per_point()
-    (pw, n_pw, cpu_pw, ok_pw), (sm, n_sm, cpu_sm, ok_sm) = pp.values()
+    (pw, n_pw, cpu_pw, ok_pw, share_pw), (sm, n_sm, cpu_sm, ok_sm, share_sm) = pp.values()
     rows.append({"name": f"HB + stability per point, piecewise law, H = {H}", "value": pw,
                  "unit": "s/point", "target": "", "cpu_s": cpu_pw,
                  "note": f"{n_pw} points, success {ok_pw}"})
@@ -85,6 +113,9 @@ def run():
                  "note": f"{n_sm} points, success {ok_sm}"})
     rows.append({"name": "per-point CPU ratio piecewise / smooth", "value": pw / sm,
                  "unit": "-", "target": "<= 2", "cpu_s": cpu_pw + cpu_sm, "note": ""})
+    rows.append({"name": "points sent to the eigenvector selection, piecewise", "value": share_pw,
+                 "unit": "share", "target": "", "cpu_s": 0.0,
+                 "note": f"smooth law: {share_sm:.2f} (docstring, item 3)"})
     cpu_hb, cpu_ti, diff, H_hb, periods = time_integration_vs_hb()
     rows.append({"name": "event time integration / adaptive HB, same orbit", "value": cpu_ti / cpu_hb,
                  "unit": "CPU ratio", "target": "", "cpu_s": cpu_ti + cpu_hb,

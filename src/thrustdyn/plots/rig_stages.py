@@ -467,7 +467,7 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
     yield "nonsmooth_backbones.png", fig
 
     nc = len(data.cases)
-    colours = ["0.85", "C2", "C3", "C4", "C0", "C1", "0.4"]
+    colours = ["0.85", "C2", "C3", "C4", "C0", "C1", "0.4", "C5"]
     fig, axes = plt.subplots(nc, n_arr, figsize=(11, 2.4 * nc + 1.2), squeeze=False,
                              constrained_layout=True)
     handles, shown = [], set()
@@ -501,20 +501,29 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
     for i, case in enumerate(data.cases):
         for j, arrangement in enumerate(data.arrangements):
             ax = axes[i, j]
+            # the supply of a located period doubling or Neimark-Sacker point, else the rig's
+            found = np.flatnonzero(np.any((data.regime[i, j] == 2) | (data.regime[i, j] == 3),
+                                          axis=-1))
+            kp = int(found[0]) if found.size else k_rig
             for m, load in enumerate(data.loads_kN):
-                env = data.stable_um[i, j, k_rig, m]
-                unstable = data.unstable_um[i, j, k_rig, m]
+                env = data.stable_um[i, j, kp, m]
+                unstable = data.unstable_um[i, j, kp, m]
                 if np.isfinite(env).any():
                     ax.plot(data.frequency_Hz, env, "-", color=f"C{m}",
                             label=f"{load:g} kN, period-1, stable")
                 if np.isfinite(unstable).any():
                     ax.plot(data.frequency_Hz, unstable, "--", color=f"C{m}",
                             label=f"{load:g} kN, period-1, unstable")
-                f2 = data.doubling_Hz[i, j, k_rig, m]
+                f2 = data.doubling_Hz[i, j, kp, m]
                 if np.isfinite(f2):
                     ax.axvline(f2, color=f"C{m}", ls=":", lw=1,
-                               label=f"{load:g} kN, period doubling (line at {f2 / 2:.0f} Hz)")
-            ax.set(yscale="log", title=f"{case}, {arrangement}, {flows[k_rig]:g} l/min")
+                               label=f"{load:g} kN, period doubling: period-2 branch born "
+                                     f"(line at {f2 / 2:.0f} Hz)")
+                fq = data.neimark_sacker_Hz[i, j, kp, m]
+                if np.isfinite(fq):
+                    ax.axvline(fq, color=f"C{m}", ls="-.", lw=1,
+                               label=f"{load:g} kN, Neimark-Sacker: quasi-periodic")
+            ax.set(yscale="log", title=f"{case}, {arrangement}, {flows[kp]:g} l/min")
             ax.title.set_fontsize(9)
             ax.grid(True, which="both", alpha=0.3)
             if ax.get_legend_handles_labels()[0]:
@@ -526,7 +535,8 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
     for j in range(n_arr):
         axes[-1, j].set_xlabel("excitation frequency [Hz]")
     fig.suptitle(f"Forced responses to the axial excitation ({data.excitation_N:g} N): the "
-                 "largest amplitude of the period-1 branch at each frequency", fontsize=10)
+                 "largest amplitude of the period-1 branch at each frequency\n(supply: that "
+                 "of a located bifurcation, else the rig's)", fontsize=10)
     yield "nonsmooth_responses.png", fig
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), constrained_layout=True)

@@ -64,6 +64,14 @@ def _hill_matrix(hb: HarmonicBalance, q: np.ndarray, omega: float) -> np.ndarray
 
 
 _SELECTION_RTOL = 1e-6
+_CONVERGED_RTOL = 1e-4
+"""Tolerance of a converged class's copies λ ± iω in the truncated Hill spectrum, relative to
+|λ| + ω. A copy that is missing (a truncation artefact, a class counted twice) is off by a
+fraction of ω; a converged class's copies agree to the truncation error of the Hill matrix,
+which on a law with a kink (Fourier coefficients of its Jacobian decaying like 1/k) is
+1e-6..1e-4 at H = 16 (benchmarks/bench_nonsmooth.py): a tighter tolerance sends those
+points to the eigenvector selection, which gives the same classes (multipliers within the
+truncation error) at 2.5× the cost."""
 
 
 def _same_class(lam: complex, chosen: list, omega: float) -> bool:
@@ -122,7 +130,8 @@ def hill_exponents(hb: HarmonicBalance, q: np.ndarray, omega: float,
       band |Im λ| < ω/2 (so no class is taken twice: a truncated spectrum that lacks a fast
       class's member in the band, a housing mode above H·ω, would otherwise fill the 2n with
       copies λ ± ikω of a slow class, the same multiplier repeated) and has its shifted copies
-      λ ± iω in the spectrum (a converged class, not a truncation artefact); otherwise
+      λ ± iω in the spectrum to ``_CONVERGED_RTOL`` (a converged class, not a truncation
+      artefact); otherwise
       "symmetric". An exponent within round-off of the band's edge (a multiplier near the
       negative real axis: two members tie) also goes to "symmetric".
 
@@ -164,7 +173,8 @@ def _imag_selection_rejected(lam: np.ndarray, sel: np.ndarray, w: np.ndarray) ->
     lam (p, 2m) Hill spectra, sel (p, 2n) the selected exponents, w (p,) ω [rad/s]. Rejected:
     a selected λ outside |Im λ| < ω/2 (by a margin 1e-6·(|λ| + ω): its class's member in the
     band is missing from the truncated spectrum, or already selected, so a class would be
-    counted twice), or one without its copies λ ± iω in the spectrum (not converged).
+    counted twice), or one without its copies λ ± iω in the spectrum to
+    ``_CONVERGED_RTOL``·(|λ| + ω) (not converged).
     """
     scale = np.abs(sel) + w[:, None]
     tol = _SELECTION_RTOL * scale
@@ -172,7 +182,7 @@ def _imag_selection_rejected(lam: np.ndarray, sel: np.ndarray, w: np.ndarray) ->
     for sign in (1.0, -1.0):
         shifted = sel + sign * 1j * w[:, None]
         d = np.min(np.abs(lam[:, None, :] - shifted[:, :, None]), axis=2)
-        bad |= np.any(d > tol, axis=1)
+        bad |= np.any(d > _CONVERGED_RTOL * scale, axis=1)
     return bad
 
 

@@ -92,6 +92,8 @@ def test_regime_of_located_bifurcations():
     assert REGIMES[code] == "period-doubling" and f_pd == pytest.approx(150.0)
     assert np.isnan(f_ns)
     assert REGIMES[_regime_of(b[:1])[0]] == "period-1"
+    assert REGIMES[_regime_of(b[:1], all_stable=False)[0]] == "unstable period-1"
+    assert REGIMES[_regime_of(b, all_stable=False)[0]] == "period-doubling"
 
 
 def test_settings_refuse_a_non_positive_load():

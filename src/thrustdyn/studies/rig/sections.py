@@ -671,13 +671,14 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
     failed = (f" Points without a result: {'; '.join(data.failures)}." if data.failures
               else "")
     sections = [table_section(
-        "Rattling collar: response regimes", "Regime of the collar's forced response to the "
+        "Response regimes", "Regime of the collar's forced response to the "
         f"paper's axial excitation ({data.excitation_N:g} N over {data.frequency_Hz[0]:g}-"
         f"{data.frequency_Hz[-1]:g} Hz) at each static load and oil supply (computed; issue 21, "
         "beyond the paper), on each Table 4 case's one-mass model with the flow stage's "
         "curves: harmonic balance with continuation and Floquet stability where the load has "
         "a static position on a film (period-doubling: a sub-harmonic line at half the forcing; "
-        "neimark-sacker: a quasi-periodic window); where the load lies inside the jump at a "
+        "neimark-sacker: a quasi-periodic window; unstable period-1: unstable points without "
+        "a located crossing, e.g. unstable from the band's start); where the load lies inside the jump at a "
         "starved film's end the film's end acts as a stop, and the contact criterion of a mass "
         "on a stop decides: held (excitation below the load) or lifting off every cycle "
         "(an impacting oscillator; its steady state, possibly sub-harmonic or chaotic, is not "
@@ -685,7 +686,7 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
         f"CPU of the stage in this run: {data.cpu_seconds:.0f} s (curves from the cache)."
         + failed, rows)]
     sections.append(table_section(
-        "Rattling collar: what would confirm or refute", "Each prediction and the measurement "
+        "What would confirm or refute", "Each prediction and the measurement "
         "that decides it (no experimental target is given).", [
             ["prediction", "measurement", "confirms", "refutes"],
             ["backbone: frequency against amplitude and load",
@@ -711,24 +712,27 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
              "as a 1X tilt of the collar",
              "an axial 1X line growing with the runout"]]))
     captions = {
-        "nonsmooth_backbones.png": ("Rattling collar: backbones", "Frequency of the free "
+        "nonsmooth_backbones.png": ("Backbones", "Frequency of the free "
                                     "conservative oscillation of the rotor on each bearing's "
                                     "law against its amplitude (studies.rattling: the exact "
                                     "piecewise period; assumed: that bearing alone holds the "
                                     "shaft, no squeeze damping), per static load and supply. "
                                     "In a dead band the collar leaves the film and flies "
                                     "against the load: the frequency falls with amplitude."),
-        "nonsmooth_regimes.png": ("Rattling collar: regime map", "The regime of the table "
+        "nonsmooth_regimes.png": ("Regime map", "The regime of the table "
                                   "above over (supply, load), per case and arrangement."),
-        "nonsmooth_responses.png": ("Rattling collar: forced responses", "Largest collar "
+        "nonsmooth_responses.png": ("Forced responses", "Largest collar "
                                     "amplitude of the period-1 branch's stable (solid) and "
                                     "unstable (dashed) pieces at each frequency (harmonic "
                                     "balance with continuation and Floquet stability), per "
-                                    "load, at the supply nearest the rig's 166.6 l/min; "
-                                    "dotted: a period doubling located on that branch (its "
-                                    "line at half the forcing). The responses at every supply "
+                                    "load, at the supply of a located period doubling or "
+                                    "Neimark-Sacker point if the panel's case has one, else "
+                                    "the one nearest the rig's 166.6 l/min; dotted: a period "
+                                    "doubling located on that branch (a period-2 branch is "
+                                    "born there, its line at half the forcing); dash-dotted: "
+                                    "a Neimark-Sacker point. The responses at every supply "
                                     "are in nonsmooth.nc."),
-        "nonsmooth_runout.png": ("Rattling collar: 1X collar runout", "A face runout of "
+        "nonsmooth_runout.png": ("1X collar runout", "A face runout of "
                                  f"{data.runout_um:g} µm (zero-to-peak at the pivot radius, "
                                  "assumed) turning with the shaft (studies.collar_runout: the "
                                  "collar film law over one revolution, pads quasi-static, "

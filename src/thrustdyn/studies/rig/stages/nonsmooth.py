@@ -47,7 +47,7 @@ from thrustdyn.units import hz_to_rad_s, kn_to_n, m_to_um, n_to_kn, rad_s_to_hz,
 STUDIES = ("load", "clearance", "speed")
 """Table 4 studies whose nominal points are computed (temperature = clearance's point)."""
 REGIMES = ("no curves", "period-1", "period-doubling", "neimark-sacker", "held on the stop",
-           "lifts off the stop", "no response")
+           "lifts off the stop", "no response", "unstable period-1")
 """Response regime codes (the ``regime`` variable indexes this tuple)."""
 LINES = ("1X", "pad passing")
 
@@ -180,7 +180,7 @@ class NonsmoothData:
         out = {}
         for i, case in enumerate(self.cases):
             for j, arr in enumerate(self.arrangements):
-                for code in (2, 3, 4, 5, 6):
+                for code in (2, 3, 7, 4, 5, 6):
                     pts = [[float(self.loads_kN[m]), float(self.flows_l_min[k])]
                            for k in range(len(self.flows_l_min))
                            for m in range(len(self.loads_kN)) if self.regime[i, j, k, m] == code]
@@ -259,11 +259,13 @@ class NonsmoothData:
         return out
 
 
-def _regime_of(bifurcations) -> tuple[int, float, float]:
-    """Regime code and the first period-doubling / Neimark-Sacker frequency [Hz]."""
+def _regime_of(bifurcations, all_stable: bool = True) -> tuple[int, float, float]:
+    """Regime code and the first period-doubling / Neimark-Sacker frequency [Hz]: "unstable
+    period-1" for a branch with unstable points but no such crossing located (unstable from
+    the band's start, or through folds only)."""
     pd = [b.excitation_frequency_rad_s for b in bifurcations if b.kind == "period-doubling"]
     ns = [b.excitation_frequency_rad_s for b in bifurcations if b.kind == "neimark-sacker"]
-    code = 3 if ns else 2 if pd else 1
+    code = 3 if ns else 2 if pd else 1 if all_stable else 7
     return (code, float(rad_s_to_hz(min(pd))) if pd else np.nan,
             float(rad_s_to_hz(min(ns))) if ns else np.nan)
 
@@ -403,7 +405,8 @@ def compute(sim) -> NonsmoothData:
                         continue
                     a = m_to_um(r.amplitude_m[:, 0])
                     fr = rad_s_to_hz(r.omega_rad_s)
-                    regime[c, j, k, m], pd_f[c, j, k, m], ns_f[c, j, k, m] = _regime_of(bifs)
+                    regime[c, j, k, m], pd_f[c, j, k, m], ns_f[c, j, k, m] = _regime_of(
+                        bifs, bool(np.all(r.stable)))
                     pieces = branch_pieces(r.omega_rad_s, r.amplitude_m[:, 0], r.stable,
                                            r.is_fold)
                     hi_s, _, hi_u = pieces_on_grid(pieces, hz_to_rad_s(grid_Hz))
