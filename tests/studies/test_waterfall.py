@@ -262,7 +262,8 @@ def test_legends_list_only_what_is_drawn(duffing_map):
 
     low = np.asarray(duffing_map.at_frequency_low_stable_m)
     names = ("parameter", "parameter_units", "values", "frequency_Hz", "amplitude_max_stable_m",
-             "peak_frequency_Hz", "peak_interior", "bistable_intervals_Hz", "at_frequency_Hz")
+             "peak_frequency_Hz", "peak_interior", "bistable_intervals_Hz", "at_frequency_Hz",
+             "period_doublings")
     single = SimpleNamespace(
         **{n: getattr(duffing_map, n) for n in names},
         at_frequency_low_stable_m=low, at_frequency_high_stable_m=low,

@@ -102,7 +102,8 @@ def plot_top_view(smap, at_frequency_Hz: float | None = None, title: str | None 
                   reference_Hz=None, reference_label: str = "reference frequency"):
     """Top view of the waterfall (Fig. 13b form): largest stable amplitude as colour over
     (frequency, parameter), the crest, the linearised natural frequency, the bi-stable
-    intervals and, if given, the line of a fixed excitation frequency (default: the map's) and
+    intervals, the period doublings of the period-1 branches (where the period-2 branches are
+    born) and, if given, the line of a fixed excitation frequency (default: the map's) and
     a reference frequency per parameter value (reference_Hz, e.g. a measured SSV signature).
 
     Parameters
@@ -156,6 +157,11 @@ def plot_top_view(smap, at_frequency_Hz: float | None = None, title: str | None 
             ax.plot([lo, hi], [vi, vi], color="orange", lw=3, alpha=0.9,
                     label="bi-stable interval" if first else None)
             first = False
+    doublings = [(fd, vi) for vi, found in zip(v, smap.period_doublings) for fd, _ in found]
+    if doublings:  # the period-1 branch's period doublings: a period-2 branch born at each
+        fd, vd = np.array(doublings).T
+        ax.plot(fd, vd, "rx", ms=7, mew=1.8, ls="none",
+                label="period doubling: period-2 branch born (a line at half the excitation)")
     notes = [] if np.all(crest) else [_edge_crest_note(smap, crest)]
     if at_frequency_Hz is not None:
         if f[0] < at_frequency_Hz < f[-1]:

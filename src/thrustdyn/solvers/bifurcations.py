@@ -130,6 +130,37 @@ def crossing_kind(multiplier: complex, angle_tol: float = 1e-3) -> str:
     return "neimark-sacker"
 
 
+def bracketed_crossings(multipliers: np.ndarray, angle_tol: float = 1e-3) -> list[tuple[int, str]]:
+    """The steps of a branch across which a multiplier leaves or enters the unit circle, with
+    the kind of each crossing (not located: the step that brackets it).
+
+    Parameters
+    ----------
+    multipliers : numpy.ndarray
+        (p, m) Floquet multipliers of the branch's points, in branch order [-].
+    angle_tol : float
+        Passed to :func:`crossing_kind` [rad].
+
+    Returns
+    -------
+    list of (int, str)
+        (i, kind): the crossing lies between points i and i + 1; kind from
+        :func:`crossing_kind` of the multiplier nearest the unit circle on the unstable side
+        of the step (the one that crossed).
+    """
+    mu = np.asarray(multipliers)
+    out = []
+    for i in range(len(mu) - 1):
+        na, nb = unstable_count(mu[i]), unstable_count(mu[i + 1])
+        if na == nb:
+            continue
+        side = mu[i] if na > nb else mu[i + 1]
+        outside = side[np.abs(side) > 1.0]
+        crossed = outside[np.argmin(np.abs(outside)) if outside.size else 0]
+        out.append((i, crossing_kind(complex(crossed), angle_tol)))
+    return out
+
+
 def _scaled_distance(problem: PeriodicContinuation, ya, yb) -> float:
     return float(np.linalg.norm((yb - ya) / problem.scale))
 

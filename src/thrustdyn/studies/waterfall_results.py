@@ -117,6 +117,27 @@ class SensitivityMap:
     def n_values(self) -> int:
         return self.values.size
 
+    @property
+    def period_doublings(self) -> tuple[tuple[tuple[float, float], ...], ...]:
+        """Per value, the period doublings on its period-1 branch: (frequency [Hz], amplitude
+        [m]) at the middle of the step that brackets each (a multiplier through −1, from the
+        stored multipliers, solvers.bifurcations.bracketed_crossings; not located). A
+        period-2 branch is born at each: a line at half the excitation frequency. Empty per
+        value when the responses are not kept (a map read back by from_dataset)."""
+        from thrustdyn.solvers.bifurcations import bracketed_crossings
+
+        if not self.responses:
+            return tuple(() for _ in range(self.n_values))
+        out = []
+        for ds in self.responses:
+            mu = ds["multiplier_real"].values + 1j * ds["multiplier_imag"].values
+            f = rad_s_to_hz(ds["omega"].values)
+            a = ds["amplitude"].values[:, self.response_dof]
+            out.append(tuple((float((f[i] + f[i + 1]) / 2), float((a[i] + a[i + 1]) / 2))
+                             for i, kind in bracketed_crossings(mu)
+                             if kind == "period-doubling"))
+        return tuple(out)
+
     def _at(self, pick) -> np.ndarray:
         out = np.full(self.n_values, np.nan)
         for i, sols in enumerate(self.at_frequency_solutions):
