@@ -48,6 +48,7 @@ def _data():
         excitation_N=700.0, runout_um=5.0, regime=regime, stable_um=env, unstable_um=env * np.nan,
         peak_um=np.full(shape, 0.5), peak_frequency_Hz=np.full(shape, 165.0),
         min_film_um=np.full(shape, 30.0), doubling_Hz=pd, neimark_sacker_Hz=np.full(shape, np.nan),
+        second_frequency_Hz=np.full(shape, np.nan),
         band_edge_load_kN=np.full((1, 2, 2), 7.0), backbone_frequency_Hz=bb_f,
         backbone_amplitude_um=bb_a, runout_force_N=ro, runout_moment_Nm=ro,
         runout_response_um=ro * 1e-4, runout_frequency_Hz=np.array([[233.3, 1400.0]]),
@@ -88,9 +89,13 @@ def test_regime_of_located_bifurcations():
     b = [SimpleNamespace(kind="fold", excitation_frequency_rad_s=two_pi * 100.0),
          SimpleNamespace(kind="period-doubling", excitation_frequency_rad_s=two_pi * 200.0),
          SimpleNamespace(kind="period-doubling", excitation_frequency_rad_s=two_pi * 150.0)]
-    code, f_pd, f_ns = _regime_of(b)
+    code, f_pd, f_ns, f_2 = _regime_of(b)
     assert REGIMES[code] == "period-doubling" and f_pd == pytest.approx(150.0)
-    assert np.isnan(f_ns)
+    assert np.isnan(f_ns) and np.isnan(f_2)
+    ns = SimpleNamespace(kind="neimark-sacker", excitation_frequency_rad_s=two_pi * 210.0,
+                         second_frequency_Hz=37.0)
+    code, _, f_ns, f_2 = _regime_of(b + [ns])
+    assert REGIMES[code] == "neimark-sacker" and (f_ns, f_2) == (pytest.approx(210.0), 37.0)
     assert REGIMES[_regime_of(b[:1])[0]] == "period-1"
     assert REGIMES[_regime_of(b[:1], all_stable=False)[0]] == "unstable period-1"
     assert REGIMES[_regime_of(b, all_stable=False)[0]] == "period-doubling"

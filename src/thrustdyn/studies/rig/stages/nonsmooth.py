@@ -84,6 +84,9 @@ class NonsmoothData:
     doubling_Hz, neimark_sacker_Hz : numpy.ndarray
         (case, arrangement, flow, load) excitation frequency of the first period doubling /
         Neimark-Sacker point located (NaN: none) [Hz].
+    second_frequency_Hz : numpy.ndarray
+        (case, arrangement, flow, load) that Neimark-Sacker point's second frequency, from
+        the multipliers' angle (the line not locked to the forcing) [Hz].
     band_edge_load_kN : numpy.ndarray
         (bearing, arrangement, flow) the load at which the loaded film ends (the band's low
         edge; NaN without a band) [kN].
@@ -118,6 +121,7 @@ class NonsmoothData:
     min_film_um: np.ndarray
     doubling_Hz: np.ndarray
     neimark_sacker_Hz: np.ndarray
+    second_frequency_Hz: np.ndarray
     band_edge_load_kN: np.ndarray
     backbone_frequency_Hz: np.ndarray
     backbone_amplitude_um: np.ndarray
@@ -147,6 +151,8 @@ class NonsmoothData:
                 "min_film": (grid, self.min_film_um, {"units": "um"}),
                 "period_doubling_frequency": (grid, self.doubling_Hz, {"units": "Hz"}),
                 "neimark_sacker_frequency": (grid, self.neimark_sacker_Hz, {"units": "Hz"}),
+                "second_frequency": (grid, self.second_frequency_Hz, {
+                    "units": "Hz", "long_name": "torus frequency at the Neimark-Sacker point"}),
                 "band_edge_load": (bgrid[:3], self.band_edge_load_kN, {"units": "kN"}),
                 "backbone_frequency": (bgrid + ("height",), self.backbone_frequency_Hz,
                                        {"units": "Hz"}),
@@ -245,29 +251,38 @@ class NonsmoothData:
                 where = "; ".join(f"{self.arrangements[j]} {self.flows_l_min[k]:g} l/min "
                                   f"{loads[m]:g} kN" for j, k, m in hit)
                 f0 = None if line is None else float(np.nanmin(line[i][self.regime[i] == code]))
-                text = {2: f"period doubling located in the 60-270 Hz responses: a line at "
-                           f"half the forcing ({f0 / 2:.1f} Hz for forcing at {f0:.1f} Hz)"
-                        if f0 is not None else "",
-                        3: f"a Neimark-Sacker point (forcing at {f0:.1f} Hz): a line not "
-                           "locked to the forcing" if f0 is not None else "",
-                        5: f"the load is below the excitation's {self.excitation_N:g} N: the "
-                           "collar leaves the film's end every cycle and impacts it"}[code]
+                f2 = (float(np.nanmin(self.second_frequency_Hz[i][self.regime[i] == code]))
+                      if code == 3 else None)
+                if code == 2:
+                    text = (f"period doubling located in the {self.frequency_Hz[0]:g}-"
+                            f"{self.frequency_Hz[-1]:g} Hz responses: a line at half the "
+                            f"forcing ({f0 / 2:.1f} Hz for forcing at {f0:.1f} Hz)")
+                elif code == 3:
+                    text = (f"a Neimark-Sacker point (forcing at {f0:.1f} Hz): a line at "
+                            f"{f2:.1f} Hz not locked to the forcing (quasi-periodic)")
+                else:
+                    text = (f"the load is below the excitation's {self.excitation_N:g} N: the "
+                            "collar leaves the film's end every cycle and impacts it")
                 out.append({"case": case, "line_Hz": None if f0 is None else
-                            (f0 / 2 if code == 2 else f0), "mechanism": mech,
+                            (f0 / 2 if code == 2 else f2), "mechanism": mech,
                             "amplitude_um": None, "where": where,
                             "text": f"{case}: {text}."})
         return out
 
 
-def _regime_of(bifurcations, all_stable: bool = True) -> tuple[int, float, float]:
-    """Regime code and the first period-doubling / Neimark-Sacker frequency [Hz]: "unstable
+def _regime_of(bifurcations, all_stable: bool = True) -> tuple[int, float, float, float]:
+    """Regime code, the first period-doubling / Neimark-Sacker excitation frequency [Hz] and
+    that Neimark-Sacker point's second (torus) frequency [Hz]: "unstable
     period-1" for a branch with unstable points but no such crossing located (unstable from
     the band's start, or through folds only)."""
     pd = [b.excitation_frequency_rad_s for b in bifurcations if b.kind == "period-doubling"]
     ns = [b.excitation_frequency_rad_s for b in bifurcations if b.kind == "neimark-sacker"]
     code = 3 if ns else 2 if pd else 1 if all_stable else 7
+    first_ns = min((b for b in bifurcations if b.kind == "neimark-sacker"),
+                   key=lambda b: b.excitation_frequency_rad_s, default=None)
+    second = np.nan if first_ns is None else float(first_ns.second_frequency_Hz)
     return (code, float(rad_s_to_hz(min(pd))) if pd else np.nan,
-            float(rad_s_to_hz(min(ns))) if ns else np.nan)
+            float(rad_s_to_hz(min(ns))) if ns else np.nan, second)
 
 
 def _short(error, limit: int = 160) -> str:
@@ -324,7 +339,8 @@ def compute(sim) -> NonsmoothData:
     nc, nb, na, nf, nl = len(cases), len(labels), len(ARRANGEMENTS), len(flows), len(loads)
     regime = np.zeros((nc, na, nf, nl), int)
     env, env_u = (np.full((nc, na, nf, nl, grid_Hz.size), np.nan) for _ in range(2))
-    peak, peak_f, min_film, pd_f, ns_f = (np.full((nc, na, nf, nl), np.nan) for _ in range(5))
+    peak, peak_f, min_film, pd_f, ns_f, ns2 = (np.full((nc, na, nf, nl), np.nan)
+                                               for _ in range(6))
     edge_W = np.full((nb, na, nf), np.nan)
     bb_f, bb_a = (np.full((nb, na, nf, nl, len(heights)), np.nan) for _ in range(2))
     ro_F, ro_M, ro_x = (np.full((nb, na, nf, nl, 2), np.nan) for _ in range(3))
@@ -405,8 +421,8 @@ def compute(sim) -> NonsmoothData:
                         continue
                     a = m_to_um(r.amplitude_m[:, 0])
                     fr = rad_s_to_hz(r.omega_rad_s)
-                    regime[c, j, k, m], pd_f[c, j, k, m], ns_f[c, j, k, m] = _regime_of(
-                        bifs, bool(np.all(r.stable)))
+                    (regime[c, j, k, m], pd_f[c, j, k, m], ns_f[c, j, k, m],
+                     ns2[c, j, k, m]) = _regime_of(bifs, bool(np.all(r.stable)))
                     pieces = branch_pieces(r.omega_rad_s, r.amplitude_m[:, 0], r.stable,
                                            r.is_fold)
                     hi_s, _, hi_u = pieces_on_grid(pieces, hz_to_rad_s(grid_Hz))
@@ -420,7 +436,8 @@ def compute(sim) -> NonsmoothData:
         flows_l_min=tuple(flows), arrangements=tuple(ARRANGEMENTS), loads_kN=loads,
         heights_um=heights, frequency_Hz=grid_Hz, excitation_N=A0, runout_um=float(s.runout_um),
         regime=regime, stable_um=env, unstable_um=env_u, peak_um=peak, peak_frequency_Hz=peak_f,
-        min_film_um=min_film, doubling_Hz=pd_f, neimark_sacker_Hz=ns_f, band_edge_load_kN=edge_W,
+        min_film_um=min_film, doubling_Hz=pd_f, neimark_sacker_Hz=ns_f,
+        second_frequency_Hz=ns2, band_edge_load_kN=edge_W,
         backbone_frequency_Hz=bb_f, backbone_amplitude_um=bb_a, runout_force_N=ro_F,
         runout_moment_Nm=ro_M, runout_response_um=ro_x, runout_frequency_Hz=ro_f,
         failures=tuple(failures), cpu_seconds=float(time.process_time() - t0))
