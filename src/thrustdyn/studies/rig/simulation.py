@@ -477,6 +477,13 @@ class RigSimulation:
         (issue 20; beyond the paper)."""
         return self._stage("flow")
 
+    def nonsmooth(self) -> StageResult:
+        """The collar through a dead band at the flow stage's supplies: backbones against
+        load, forced responses over the band with their bifurcations, a 1X collar runout, the
+        (load, flow) windows of sub-harmonic or quasi-periodic response (issue 21; beyond the
+        paper)."""
+        return self._stage("nonsmooth")
+
     def limit_cycles(self) -> StageResult:
         """Hopf points and limit cycles of the collar with its pads over a (load × flow) map
         per Table 4 case (issue 22; beyond the paper)."""

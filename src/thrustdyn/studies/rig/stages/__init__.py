@@ -13,6 +13,7 @@ from thrustdyn.studies.rig.stages import (
     frequency_response,
     lateral,
     limit_cycles,
+    nonsmooth,
     pad_maps,
     stability,
     ssv,
@@ -21,5 +22,6 @@ from thrustdyn.studies.rig.stages import (
     waterfalls,
 )
 
-__all__ = ["bearing_curves", "chain", "coupled", "flow", "frequency_response", "lateral", "limit_cycles", "pad_maps", "stability", "ssv", "summary",
+__all__ = ["bearing_curves", "chain", "coupled", "flow", "frequency_response", "lateral", "limit_cycles",
+           "nonsmooth", "pad_maps", "stability", "ssv", "summary",
            "transient", "waterfalls"]
