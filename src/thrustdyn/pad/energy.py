@@ -155,14 +155,15 @@ def collar_shear_power(grid, p, film_m, viscosity_Pa_s, speed_rad_s, fill, shear
 
 
 def _minmod(x, y):
-    return np.where(x * y > 0.0, np.sign(x) * np.minimum(np.abs(x), np.abs(y)), 0.0)
+    """minmod(x, y): the smaller in magnitude when x and y share a sign, else 0 (written as
+    max(min(x, y), 0) + min(max(x, y), 0), the same numbers without a sign or a product)."""
+    return np.maximum(np.minimum(x, y), 0.0) + np.minimum(np.maximum(x, y), 0.0)
 
 
-def _face_corrections(flux, d):
-    """½·minmod upwind correction of the face values along one grid direction.
+def _face_corrections(forward, d):
+    """½·minmod upwind correction of the face values along one grid direction (axis 0).
 
-    d[k] = T[k+1] − T[k] across face k; flux > 0 flows from k to k+1."""
-    forward = flux > 0.0
+    d[k] = T[k+1] − T[k] across face k; ``forward`` (flux > 0) flows from k to k+1."""
     # the upstream neighbour's difference: behind (k − 1) for a forward flux, else ahead (k + 1)
     upstream = np.zeros_like(d)
     upstream[1:] = np.where(forward[1:], d[:-1], 0.0)
@@ -171,15 +172,80 @@ def _face_corrections(flux, d):
     return np.where(forward, half, -half)
 
 
-def _tvd_correction(f_r, f_t, temperature):
-    """Net outflow of the correction enthalpy F·(T_face − T_upwind) of each node [K·m³/s]."""
-    c_r = f_r * _face_corrections(f_r, np.diff(temperature, axis=0))
-    c_t = f_t * _face_corrections(f_t.T, np.diff(temperature, axis=1).T).T
-    out = np.zeros_like(temperature)
-    out[:-1, :] += c_r
-    out[1:, :] -= c_r
-    out[:, :-1] += c_t
-    out[:, 1:] -= c_t
+class _TVDCorrection:
+    """Net outflow of the correction enthalpy F·(T_face − T_upwind) of each node [K·m³/s],
+    for the oil fluxes of one energy solve (their directions found once)."""
+
+    def __init__(self, f_r, f_t):
+        self.f_r, self.f_t = f_r, f_t
+        self.forward_r, self.forward_t = f_r > 0.0, (f_t > 0.0).T
+
+    def __call__(self, temperature):
+        c_r = self.f_r * _face_corrections(self.forward_r, np.diff(temperature, axis=0))
+        c_t = self.f_t * _face_corrections(self.forward_t, np.diff(temperature, axis=1).T).T
+        out = np.zeros_like(temperature)
+        out[:-1, :] += c_r
+        out[1:, :] -= c_r
+        out[:, :-1] += c_t
+        out[:, 1:] -= c_t
+        return out
+
+
+class UpwindFactorCache:
+    """The factorisation of the last upwind energy operator of a THD coupling, reused by the
+    next energy solves while their operators stay close to it.
+
+    Between late THD sweeps the oil fluxes change by small fractions, so a fresh band LU per
+    sweep is not needed: with the operator A₀ factored and the current one A, the deferred
+    correction solves A₀ Tₖ₊₁ = b − c(Tₖ) − (A − A₀) Tₖ, whose fixed point is A T = b − c(T),
+    the same equation (defect correction; it converges at the rate ‖A₀⁻¹(A − A₀)‖, so the
+    factor is renewed when an entry of A − A₀ exceeds REUSE_RELATIVE_CHANGE of its row's
+    diagonal). The solutions agree to the deferred correction's tolerance.
+    """
+
+    REUSE_RELATIVE_CHANGE = 0.02
+
+    def __init__(self):
+        self.operator = None  # (diag, neg_r, pos_r, neg_t, pos_t) factored
+        self.lu = None
+
+    def factor(self, operator):
+        """(lu, defect): the factor to use for ``operator`` and the operator difference
+        A − A₀ to carry in the iteration (None when the factor is the operator's own)."""
+        if self.operator is not None and self.operator[0].shape == operator[0].shape:
+            old = self.operator
+            delta = tuple(a - b for a, b in zip(operator, old))
+            scale = np.abs(old[0])
+            ok = (np.all(np.abs(delta[0]) <= self.REUSE_RELATIVE_CHANGE * scale)
+                  and np.all(np.abs(delta[1]) <= self.REUSE_RELATIVE_CHANGE * scale[:-1, :])
+                  and np.all(np.abs(delta[2]) <= self.REUSE_RELATIVE_CHANGE * scale[1:, :])
+                  and np.all(np.abs(delta[3]) <= self.REUSE_RELATIVE_CHANGE * scale[:, :-1])
+                  and np.all(np.abs(delta[4]) <= self.REUSE_RELATIVE_CHANGE * scale[:, 1:]))
+            if ok:
+                return self.lu, delta
+        self.operator, self.lu = operator, _upwind_factor(*operator)
+        return self.lu, None
+
+
+def _upwind_factor(diag, neg_r, pos_r, neg_t, pos_t):
+    """Direct factor of the upwind operator: diag on the diagonal, −F into each node from its
+    upstream neighbours. With no reverse circumferential flow on a wide grid it is block lower
+    bidiagonal over the columns, swept in O(n) (cheaper than the band LU's O(n·u²) from
+    COLUMN_SWEEP_MIN_BAND on)."""
+    if min(diag.shape) >= COLUMN_SWEEP_MIN_BAND and not neg_t.any():
+        return DownstreamColumnsLU(diag, -neg_r, -pos_r, -pos_t)
+    return BandedLU(diag, -neg_r, -pos_r, -neg_t, -pos_t)
+
+
+def _apply_upwind(operator, x):
+    """A x for the upwind operator (diag, neg_r, pos_r, neg_t, pos_t) of :func:`_upwind_factor`:
+    (A x)_ij = d_ij x_ij − neg_r,ij x_i+1,j − pos_r,i−1,j x_i−1,j − neg_t,ij x_i,j+1 − pos_t,i,j−1 x_i,j−1."""
+    diag, neg_r, pos_r, neg_t, pos_t = operator
+    out = diag * x
+    out[:-1, :] -= neg_r * x[1:, :]
+    out[1:, :] -= pos_r * x[:-1, :]
+    out[:, :-1] -= neg_t * x[:, 1:]
+    out[:, 1:] -= pos_t * x[:, :-1]
     return out
 
 
@@ -262,6 +328,7 @@ def solve_energy(
     wall_temperature_K: float | None = None,
     oil_fluxes: tuple[np.ndarray, np.ndarray] | None = None,
     fill_fraction: np.ndarray | None = None,
+    factor_cache: UpwindFactorCache | None = None,
 ) -> EnergySolution:
     """Temperature field of the film and its heat balance (see the module docstring).
 
@@ -311,6 +378,10 @@ def solve_energy(
         cavitated nodes built here.
     fill_fraction : numpy.ndarray, optional
         Film fraction θ [-] of that mass-conserving film (with ``oil_fluxes``).
+    factor_cache : UpwindFactorCache, optional
+        The factor of an earlier, close operator (successive sweeps of a THD coupling), reused
+        by defect correction (with ``second_order`` and ``initial_temperature_K``); the
+        solution meets the same tolerance.
 
     Returns
     -------
@@ -365,12 +436,13 @@ def solve_energy(
     diag = diag + wall
     tiny = 1e-12 * max(float(diag.max()), 1e-300)
     diag = diag + tiny
-    # the upwind operator: diag, −F into each node from its upstream neighbours (band form)
-    # no reverse circumferential flow on a wide grid: block lower bidiagonal over the columns,
-    # swept in O(n) (cheaper than the band LU's O(n·u²) from COLUMN_SWEEP_MIN_BAND on)
-    lu = (DownstreamColumnsLU(diag, -neg_r, -pos_r, -pos_t)
-          if min(grid.shape) >= COLUMN_SWEEP_MIN_BAND and not neg_t.any()
-          else BandedLU(diag, -neg_r, -pos_r, -neg_t, -pos_t))
+    # the upwind operator: diag, −F into each node from its upstream neighbours
+    operator = (diag, neg_r, pos_r, neg_t, pos_t)
+    defect = None
+    if factor_cache is not None and second_order and initial_temperature_K is not None:
+        lu, defect = factor_cache.factor(operator)
+    else:
+        lu = _upwind_factor(*operator)
     base = source + bath_in * inlet_temperature_K + tiny * inlet_temperature_K + wall * t_wall
 
     trailing = np.zeros(grid.shape, dtype=bool)
@@ -386,10 +458,13 @@ def solve_energy(
         t_le = inlet_temperature_K + carry_over * (trailing_mix(temperature) - inlet_temperature_K)
     change = np.inf
     mixer = Anderson(depth=6)
+    tvd_correction = _TVDCorrection(f_r, f_t)
     for _ in range(max_iterations):
         rhs = base + inlet_in * t_le
         if second_order and temperature is not None:
-            rhs = rhs - _tvd_correction(f_r, f_t, temperature)
+            rhs = rhs - tvd_correction(temperature)
+            if defect is not None:
+                rhs = rhs - _apply_upwind(defect, temperature)
         new = lu.solve(rhs.ravel()).reshape(grid.shape)
         t_le_next = inlet_temperature_K + carry_over * (trailing_mix(new) - inlet_temperature_K)
         if temperature is None or not (second_order or carry_over > 0.0):

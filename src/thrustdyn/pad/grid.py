@@ -4,7 +4,7 @@ pattern of the 5-point flux-form operators built on it."""
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 import numpy as np
 import scipy.sparse as sp
@@ -58,6 +58,16 @@ class PadGrid:
     def shape(self) -> tuple[int, int]:
         """(n_r, n_θ)."""
         return self.r2d.shape
+
+    @cached_property
+    def force_weights(self) -> np.ndarray:
+        """Weights of the generalised forces (W, M_pitch, M_roll) = w @ p: the areas times
+        the film shapes 1, ∂h/∂pitch, ∂h/∂roll, shape (3, n_r·n_θ) [m², m³, m³] (geometry
+        only, built once per grid)."""
+        shapes = (np.ones(self.shape), self.pitch_arm_m, self.roll_arm_m)
+        weights = np.stack([(self.area_m2 * shape).ravel() for shape in shapes])
+        weights.flags.writeable = False
+        return weights
 
     def integrate(self, field) -> float:
         """∫ field dA over the pad (trapezoidal, second order).

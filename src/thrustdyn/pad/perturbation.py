@@ -86,8 +86,9 @@ def generalised_forces(grid: PadGrid, pressure_Pa, shapes: Sequence[np.ndarray] 
         in the units of the field times m² times those of the shape.
     """
     if shapes is None:
-        shapes = film_shapes(grid)
-    weights = np.stack([(grid.area_m2 * shape).ravel() for shape in shapes])
+        weights = grid.force_weights  # the film_shapes' weights, cached on the grid
+    else:
+        weights = np.stack([(grid.area_m2 * shape).ravel() for shape in shapes])
     p = np.asarray(pressure_Pa, dtype=float)
     if p.shape == grid.shape:
         return weights @ p.ravel()

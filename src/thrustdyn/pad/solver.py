@@ -13,6 +13,7 @@ temperature change vanish.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from dataclasses import dataclass
 from functools import lru_cache
@@ -28,7 +29,9 @@ from thrustdyn.pad.cavitation import (
     MassConservingSolution, flooded_demand_m3_s, saturated_film_m, solve_mass_conserving,
     wetted_arc_rad,
 )
-from thrustdyn.pad.energy import EnergySolution, collar_shear_power, solve_energy
+from thrustdyn.pad.energy import (
+    EnergySolution, UpwindFactorCache, collar_shear_power, solve_energy,
+)
 from thrustdyn.pad.geometry import PadGeometry
 from thrustdyn.pad.grid import PadGrid, pad_grid
 from thrustdyn.pad.housing import solve_in_flooded_housing
@@ -75,6 +78,11 @@ class _Problem:
     @property
     def mass_conserving(self) -> bool:
         return self.supply is not None or self.options.cavitation == "mass_conserving"
+
+    @functools.cached_property
+    def squeeze_rhs_m3_s(self) -> np.ndarray:
+        """The squeeze right-hand side (fixed for a solve, built once)."""
+        return squeeze_rhs(self.grid, self.squeeze_m_s)
 
 
 @dataclass(frozen=True, eq=False)
@@ -181,13 +189,18 @@ def _film(pb: _Problem, hp: float, pitch: float, roll: float) -> np.ndarray:
     return hp + pitch * g.pitch_arm_m + roll * g.roll_arm_m + pb.offset_m
 
 
-def _evaluate(pb: _Problem, hp, pitch, roll, temperature_K, contact=None) -> _State:
+def _viscosity(pb: _Problem, temperature_K) -> np.ndarray:
+    """μ(T) on the grid [Pa·s] (one evaluation per temperature field: a Newton at frozen
+    viscosity reuses it for every film it tries)."""
+    return np.broadcast_to(pb.lubricant.dynamic_viscosity_Pa_s(temperature_K), pb.grid.shape)
+
+
+def _evaluate(pb: _Problem, hp, pitch, roll, temperature_K, contact=None, viscosity_Pa_s=None) -> _State:
     h = _film(pb, hp, pitch, roll)
     h_min = float(h.min())
     if h_min <= 0.0:
         raise FilmClosureError("h_min_m", h_min, 0.0, "the pad touches the collar")
-    mu = pb.lubricant.dynamic_viscosity_Pa_s(temperature_K)
-    mu = np.broadcast_to(mu, h.shape)
+    mu = _viscosity(pb, temperature_K) if viscosity_Pa_s is None else viscosity_Pa_s
     g = pb.grid
     re = local_reynolds(pb.density_kg_m3, pb.speed_rad_s, g.r2d, h, mu)
     if pb.options.turbulent:
@@ -198,7 +211,7 @@ def _evaluate(pb: _Problem, hp, pitch, roll, temperature_K, contact=None) -> _St
         shear = 1.0
     g_r, g_t = flow_factors(g, h, mu, k_r, k_t)
     cond = conductances(g, g_r, g_t)
-    b = couette_rhs(g, h, pb.speed_rad_s) + squeeze_rhs(g, pb.squeeze_m_s)
+    b = couette_rhs(g, h, pb.speed_rad_s) + pb.squeeze_rhs_m3_s
     if pb.mass_conserving:
         rey = _solve_mass_conserving(pb, cond, b, h, contact)
     else:
@@ -497,6 +510,17 @@ def _z_of(pb: _Problem, mode: str, st: _State) -> np.ndarray:
     return np.array([math.log(st.film_pivot_m)] + tilt if mode == "load" else tilt)
 
 
+INNER_SLACK_PER_K = 1e-4
+"""Inner Newton residual allowed per kelvin of the last THD sweep's temperature change
+(|r| <= 1e-4·max|ΔT|/K, never below the tolerances): a viscosity error of β·ΔT (β ~ 0.03 /K)
+moves the film residuals far more, so a tighter inner solve would be discarded by the next
+sweep. Only the path: the state returned meets the tolerances."""
+
+INNER_SLACK_FIRST = 1e-3
+"""Inner Newton residual allowed on the first sweep (at the inlet temperature, before any
+energy solve)."""
+
+
 def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | None, guess=None):
     """Energy fixed point T -> E(equilibrium at μ(T)), Anderson-accelerated, around a Newton
     equilibrium (tilt / load) converged at frozen viscosity. Returns (state, energy, iterations)."""
@@ -519,17 +543,25 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
     if o.wall_heat_transfer_W_m2K > 0.0 and o.wall_temperature_C is not None:
         t_floor = min(t_floor, celsius_to_kelvin(o.wall_temperature_C))
     d_temp = np.inf
+    jacobian = None
+    factors = UpwindFactorCache()
     for _ in range(o.max_coupling_iterations):
-        state, z, n = _newton(pb, unk, z, temperature, contact)
+        # inexact inner solves: the equilibrium and the deferred correction only need to beat
+        # the outer change (a film residual of INNER_SLACK_PER_K per kelvin of the last sweep's
+        # change); exact once the change is small, so that the state returned meets the
+        # tolerances
+        slack = 1.0 if not pb.thermal else max(1.0, min(
+            INNER_SLACK_PER_K * d_temp, INNER_SLACK_FIRST) / float(np.max(unk.tolerances())))
+        state, z, n, jacobian, converged = _newton(pb, unk, z, temperature, contact, slack, jacobian)
         total += n
         contact = state.reynolds_solution.contact
-        # inexact inner solves: the deferred correction only needs to beat the outer change
-        energy = _energy(pb, state, max(1e-2 * o.temperature_tolerance_K, min(1e-2 * d_temp, 0.1)))
+        energy = _energy(pb, state, max(1e-2 * o.temperature_tolerance_K, min(1e-2 * d_temp, 0.1)),
+                         factors)
         if not pb.thermal:
             return state, energy, total
         change = energy.temperature_K - temperature
         d_temp = float(np.max(np.abs(change)))
-        if d_temp <= o.temperature_tolerance_K:
+        if d_temp <= o.temperature_tolerance_K and converged:
             return state, energy, total
         proposal = np.maximum(mixer.step(temperature, change), t_floor)
         step = float(np.max(np.abs(proposal - temperature)))
@@ -543,12 +575,20 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
     )
 
 
-def _newton(pb: _Problem, unk: _Unknowns, z, temperature, contact):
-    """Newton on the scaled unknowns at frozen viscosity. Returns (state, z, iterations)."""
+def _newton(pb: _Problem, unk: _Unknowns, z, temperature, contact, slack=1.0, jacobian=None):
+    """Newton on the scaled unknowns at frozen viscosity. Returns (state, z, iterations,
+    jacobian, converged).
+
+    ``slack`` >= 1 multiplies the tolerances (an inexact inner solve of the THD coupling while
+    the temperature is still far from its fixed point); ``converged`` says whether the
+    residuals met the tolerances themselves. ``jacobian``: one from a previous temperature
+    field, tried for the first step (kept only when it cuts the residual tenfold); every other
+    step is Newton's, with the exact Jacobian of its state."""
     o = pb.options
-    state = _evaluate(pb, *unk.physical(z), temperature, contact)
+    mu = _viscosity(pb, temperature)
+    state = _evaluate(pb, *unk.physical(z), temperature, contact, mu)
     if unk.mode == "frozen":
-        return state, z, 1
+        return state, z, 1, None, True
     res_norm = np.inf
     for it in range(1, o.max_iterations + 1):
         residual = unk.residual(state)
@@ -556,21 +596,54 @@ def _newton(pb: _Problem, unk: _Unknowns, z, temperature, contact):
             raise ConvergenceError(f"pad {unk.mode} equilibrium", float("inf"), 1.0, it,
                                    f"non-positive load W = {state.load_N:.3e} N")
         res_norm = float(np.max(np.abs(residual) / unk.tolerances()))
-        if res_norm <= 1.0:
-            return state, z, it
+        if res_norm <= slack:
+            return state, z, it, jacobian, res_norm <= 1.0
         if unk.mode == "load" and state.film_m.min() < o.min_film_m and residual[0] < 0.0:
             _raise_closure(pb, state, unk.load)
+        if jacobian is not None and it == 1:  # a previous field's Jacobian: a chord step
+            trial = _chord_step(pb, unk, z, residual, jacobian, temperature, contact, mu)
+            if trial is not None:
+                z, state = trial
+                continue
+        jacobian = unk.jacobian(state)
         z, state = _newton_step(pb, unk, z, state, residual, temperature,
-                                state.reynolds_solution.contact)
+                                state.reynolds_solution.contact, mu, jacobian)
     raise ConvergenceError(
         f"pad {unk.mode} equilibrium", res_norm, 1.0, o.max_iterations,
         "max residual scaled by its tolerance",
     )
 
 
-def _newton_step(pb, unk: _Unknowns, z, state, residual, temperature, contact):
+CHORD_REDUCTION = 0.1
+"""A chord step (the Jacobian of an earlier temperature field) is kept when it cuts the
+residual norm at least this much; otherwise the exact Jacobian is built (a speed choice only:
+the converged state meets the same tolerances)."""
+
+
+def _chord_step(pb, unk: _Unknowns, z, residual, jacobian, temperature, contact, mu):
+    """(z, state) after a full step with a stale Jacobian, or None when it does not cut the
+    residual by CHORD_REDUCTION (or fails)."""
+    try:
+        dz = np.linalg.solve(jacobian, -residual)
+    except np.linalg.LinAlgError:
+        return None
+    if not np.all(np.isfinite(dz)) or float(np.max(np.abs(dz))) > 1.0:
+        return None
+    trial = z + dz
+    try:
+        st = _evaluate(pb, *unk.physical(trial), temperature, contact, mu)
+    except FilmClosureError:
+        return None
+    r = unk.residual(st)
+    if not np.all(np.isfinite(r)) or np.linalg.norm(r) > CHORD_REDUCTION * np.linalg.norm(residual):
+        return None
+    return trial, st
+
+
+def _newton_step(pb, unk: _Unknowns, z, state, residual, temperature, contact, mu=None, jac=None):
     """Newton step with a step cap and backtracking on the scaled residual norm."""
-    jac = unk.jacobian(state)
+    if jac is None:
+        jac = unk.jacobian(state)
     try:
         dz = np.linalg.solve(jac, -residual)
     except np.linalg.LinAlgError:
@@ -585,7 +658,7 @@ def _newton_step(pb, unk: _Unknowns, z, state, residual, temperature, contact):
     for _ in range(30):
         trial = z + step * dz
         try:
-            st = _evaluate(pb, *unk.physical(trial), temperature, contact)
+            st = _evaluate(pb, *unk.physical(trial), temperature, contact, mu)
             r = unk.residual(st)
         except FilmClosureError:
             st, r = None, None
@@ -601,7 +674,8 @@ def _newton_step(pb, unk: _Unknowns, z, state, residual, temperature, contact):
     raise ConvergenceError("pad Newton line search", merit, 0.0, 30, "no admissible step")
 
 
-def _energy(pb: _Problem, st: _State, tolerance_K: float | None = None) -> EnergySolution:
+def _energy(pb: _Problem, st: _State, tolerance_K: float | None = None,
+            factor_cache: UpwindFactorCache | None = None) -> EnergySolution:
     o = pb.options
     return solve_energy(
         pb.grid, st.conductance, st.pressure_Pa, st.film_m, st.viscosity_Pa_s, st.g_r, st.g_theta,
@@ -611,7 +685,7 @@ def _energy(pb: _Problem, st: _State, tolerance_K: float | None = None) -> Energ
         initial_temperature_K=st.temperature_K if pb.thermal else None,
         wall_heat_transfer_W_m2K=o.wall_heat_transfer_W_m2K,
         wall_temperature_K=None if o.wall_temperature_C is None else celsius_to_kelvin(o.wall_temperature_C),
-        **_oil_fluxes(st.reynolds_solution),
+        factor_cache=factor_cache, **_oil_fluxes(st.reynolds_solution),
     )
 
 

@@ -1,0 +1,75 @@
+"""The THD coupling's shortcuts (an earlier sweep's upwind factor reused by defect correction,
+inexact inner Newton solves far from the fixed point, a chord first step) against the plain
+method: fresh factors, exact Newton at every sweep. Same equations, so the same fields to the
+solver's tolerances."""
+
+import numpy as np
+import pytest
+
+import thrustdyn.pad.energy as energy
+import thrustdyn.pad.solver as solver
+from thrustdyn.case import build_lubricant, build_pad_geometry
+from thrustdyn.pad import pad_grid, PadSolverOptions, solve_pad_film, solve_pad_load
+from thrustdyn.pad.reynolds import conductances, flow_factors
+from thrustdyn.units import celsius_to_kelvin, rpm_to_rad_s
+
+GEO = build_pad_geometry("decamillo-1")
+OIL = build_lubricant("ISO VG32")
+RUN = dict(speed_rad_s=rpm_to_rad_s(14000.0), inlet_temperature_K=celsius_to_kelvin(55.0))
+
+
+def _energy_inputs(sol, film_scale=1.0):
+    grid = pad_grid(GEO, PadSolverOptions())
+    h = sol.film_m * film_scale
+    g_r, g_t = flow_factors(grid, h, sol.viscosity_Pa_s)
+    return grid, dict(conductance=conductances(grid, g_r, g_t), pressure_Pa=sol.pressure_Pa,
+                      film_m=h, viscosity_Pa_s=sol.viscosity_Pa_s, g_r=g_r, g_theta=g_t,
+                      speed_rad_s=RUN["speed_rad_s"], cavitated=sol.cavitated,
+                      inlet_temperature_K=RUN["inlet_temperature_K"],
+                      rho_cp_J_m3K=1.8e6, tolerance_K=1e-10,
+                      initial_temperature_K=np.full(h.shape, RUN["inlet_temperature_K"]))
+
+
+def test_upwind_operator_product_inverts_its_factor():
+    rng = np.random.default_rng(3)
+    shape = (7, 9)
+    op = (2.0 + rng.random(shape), rng.random((6, 9)), rng.random((6, 9)),
+          rng.random((7, 8)), rng.random((7, 8)))
+    x = rng.standard_normal(shape)
+    b = energy._apply_upwind(op, x)
+    np.testing.assert_allclose(energy._upwind_factor(*op).solve(b.ravel()).reshape(shape), x,
+                               rtol=1e-12, atol=1e-12)
+
+
+def test_energy_with_a_reused_factor_equals_a_fresh_solve():
+    sol = solve_pad_film(GEO, OIL, film_m=60e-6, **RUN)
+    grid, fresh_inputs = _energy_inputs(sol)
+    fresh = energy.solve_energy(grid, **fresh_inputs)
+    cache = energy.UpwindFactorCache()
+    energy.solve_energy(grid, **_energy_inputs(sol, 1.005)[1], factor_cache=cache)
+    primed = cache.operator
+    reused = energy.solve_energy(grid, **fresh_inputs, factor_cache=cache)
+    assert cache.operator is primed  # the earlier factor served (defect correction)
+    np.testing.assert_allclose(reused.temperature_K, fresh.temperature_K, rtol=0, atol=1e-8)
+    assert reused.heat_carried_W == pytest.approx(fresh.heat_carried_W, rel=1e-9)
+
+
+@pytest.mark.parametrize("mode", ["film", "load"])
+def test_thd_pad_equals_the_plain_coupling(mode, monkeypatch):
+    def solve():
+        if mode == "film":
+            return solve_pad_film(GEO, OIL, film_m=60e-6, **RUN)
+        return solve_pad_load(GEO, OIL, load_N=10e3 / GEO.n_pads, **RUN)
+
+    fast = solve()
+    monkeypatch.setattr(energy.UpwindFactorCache, "REUSE_RELATIVE_CHANGE", -1.0)
+    monkeypatch.setattr(solver, "INNER_SLACK_PER_K", 0.0)
+    monkeypatch.setattr(solver, "INNER_SLACK_FIRST", 0.0)
+    monkeypatch.setattr(solver, "CHORD_REDUCTION", 0.0)
+    plain = solve()
+    assert fast.load_N == pytest.approx(plain.load_N, rel=1e-9)
+    assert fast.film_pivot_m == pytest.approx(plain.film_pivot_m, rel=1e-9)
+    assert fast.pitch_rad == pytest.approx(plain.pitch_rad, rel=1e-8)
+    np.testing.assert_allclose(fast.temperature_K, plain.temperature_K, rtol=0, atol=2e-6)
+    np.testing.assert_allclose(fast.pressure_Pa, plain.pressure_Pa, rtol=1e-8,
+                               atol=1e-8 * plain.p_max_Pa)
