@@ -327,3 +327,14 @@ def test_three_dof_rig_chain_stability_flags_hill_vs_magnus():
     for i in np.linspace(0, r.n_points - 1, 5).astype(int):
         ref = np.linalg.eigvals(monodromy_matrix(hb, Y[i, :-1], Y[i, -1]))
         assert _match(r.multipliers[i], ref) < 1e-6
+
+
+@pytest.mark.parametrize("d", [2, 3, 4])
+def test_expm_stack_of_small_blocks_matches_scipy_expm(d):
+    # the 2 x 2 and 3 x 3 stacks take the component-wise products (and Cramer's rule for
+    # 2 x 2), larger ones numpy's matmul and LU: each against scipy.linalg.expm, matrix by matrix
+    rng = np.random.default_rng(d)
+    X = rng.standard_normal((5, 7, d, d)) * 1.5
+    got = expm_stack(X)
+    want = np.array([[expm(x) for x in row] for row in X])
+    np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12 * np.abs(want).max())

@@ -420,8 +420,43 @@ _PADE7_THETA = 0.95  # ‖X‖₁ bound for a backward error ≤ 2⁻⁵³ (High
 _CHUNK_ENTRIES = 2e5
 
 
+_SMALL_DIM = 3
+"""Up to this matrix size a stack of products is summed over k by broadcasting (d passes over
+the whole stack) instead of numpy's matmul, whose per-matrix overhead dominates for 2 × 2
+and 3 × 3 blocks (the one- and 1.5-DOF monodromies: many thousands of step matrices)."""
+
+
+def _mm(a, b):
+    """a @ b for stacks of small square matrices (same numbers to round-off)."""
+    d = a.shape[-1]
+    if d > _SMALL_DIM:
+        return a @ b
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    for i in range(d):
+        for j in range(d):
+            acc = a[..., i, 0] * b[..., 0, j]
+            for k in range(1, d):
+                acc = acc + a[..., i, k] * b[..., k, j]
+            out[..., i, j] = acc
+    return out
+
+
+def _solve_small(a, b):
+    """a⁻¹ b for stacks of square matrices: Cramer's rule for 2 × 2 (the Padé denominators of
+    expm_stack, well conditioned for ‖X‖₁ <= θ₇), numpy's batched LU otherwise."""
+    if a.shape[-1] != 2:
+        return np.linalg.solve(a, b)
+    det = a[..., 0, 0] * a[..., 1, 1] - a[..., 0, 1] * a[..., 1, 0]
+    inv = np.empty_like(a)
+    inv[..., 0, 0] = a[..., 1, 1]
+    inv[..., 1, 1] = a[..., 0, 0]
+    inv[..., 0, 1] = -a[..., 0, 1]
+    inv[..., 1, 0] = -a[..., 1, 0]
+    return _mm(inv / det[..., None, None], b)
+
+
 def _commutator(a, b):
-    return a @ b - b @ a
+    return _mm(a, b) - _mm(b, a)
 
 
 def expm_stack(X: np.ndarray) -> np.ndarray:
@@ -447,14 +482,14 @@ def expm_stack(X: np.ndarray) -> np.ndarray:
     A = X * 2.0**-s
     b = _PADE7
     eye = np.eye(d)
-    A2 = A @ A
-    A4 = A2 @ A2
-    A6 = A4 @ A2
-    U = A @ (b[7] * A6 + b[5] * A4 + b[3] * A2 + b[1] * eye)
+    A2 = _mm(A, A)
+    A4 = _mm(A2, A2)
+    A6 = _mm(A4, A2)
+    U = _mm(A, b[7] * A6 + b[5] * A4 + b[3] * A2 + b[1] * eye)
     V = b[6] * A6 + b[4] * A4 + b[2] * A2 + b[0] * eye
-    R = np.linalg.solve(V - U, V + U)
+    R = _solve_small(V - U, V + U)
     for _ in range(s):
-        R = R @ R
+        R = _mm(R, R)
     return R
 
 
@@ -463,9 +498,9 @@ def _ordered_product(F: np.ndarray) -> np.ndarray:
     while F.shape[-3] > 1:
         if F.shape[-3] % 2:
             last = F[..., -1:, :, :]
-            F = np.concatenate([F[..., 1:-1:2, :, :] @ F[..., 0:-1:2, :, :], last], axis=-3)
+            F = np.concatenate([_mm(F[..., 1:-1:2, :, :], F[..., 0:-1:2, :, :]), last], axis=-3)
         else:
-            F = F[..., 1::2, :, :] @ F[..., 0::2, :, :]
+            F = _mm(F[..., 1::2, :, :], F[..., 0::2, :, :])
     return F[..., 0, :, :]
 
 
