@@ -338,3 +338,29 @@ def test_expm_stack_of_small_blocks_matches_scipy_expm(d):
     got = expm_stack(X)
     want = np.array([[expm(x) for x in row] for row in X])
     np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12 * np.abs(want).max())
+
+
+@pytest.mark.parametrize("static_N", [0.0, 0.3])
+def test_hill_spectra_by_blocks_equal_the_whole_matrices(static_N):
+    # the odd Duffing without static load has T/2-periodic coefficients: its Hill matrices
+    # split into the even- and odd-harmonic blocks; with a static load they do not. Either
+    # way the spectra are numpy's eigenvalues of the whole matrices (matched one to one)
+    from thrustdyn.solvers.stability import hill_matrices, hill_spectra
+
+    system = Duffing()
+    system.static_force = np.array([static_N])
+    r = frequency_response(system, (0.5, 1.6), harmonics=7, stability=False)
+    hb = HarmonicBalance(system, FourierBasis(7, r.n_samples))
+    pts = np.column_stack([r.coefficients_m.reshape(r.n_points, -1), r.omega_rad_s])[::10]
+    A = hill_matrices(hb, pts)
+    got, whole = hill_spectra(A), np.linalg.eigvals(A)
+    for g, w in zip(got, whole):
+        remaining = list(w)
+        for x in g:
+            j = int(np.argmin(np.abs(np.array(remaining) - x)))
+            assert abs(remaining.pop(j) - x) <= 1e-10 * (1.0 + abs(x))
+    from scipy.sparse.csgraph import connected_components
+
+    pattern = np.any(np.abs(A) > 1e-13 * np.abs(A).max(axis=(1, 2))[:, None, None], axis=0)
+    n_blocks = connected_components(pattern | pattern.T, directed=False)[0]
+    assert n_blocks == (2 if static_N == 0.0 else 1)

@@ -297,7 +297,7 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
         return floquet_multipliers_condensed(hb, points, condensed=cm)
     A = hill_matrices(hb, points)
     w = np.asarray(points, float)[:, -1]
-    lam = np.linalg.eigvals(A)  # (p, 2m)
+    lam = hill_spectra(A)  # (p, 2m)
     idx = np.argsort(np.abs(lam.imag), axis=1, kind="stable")[:, : 2 * n]
     sel = np.take_along_axis(lam, idx, axis=1)  # (p, 2n)
     if H > 0:
@@ -305,6 +305,48 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
         for i in np.flatnonzero(bad):
             sel[i] = _select_symmetric(A[i], H, n, w[i])
     return np.exp(sel * (2.0 * np.pi / w)[:, None])
+
+
+HILL_DECOUPLING_RTOL = 1e-13
+"""Entries of a stack of Hill matrices below this fraction of each matrix's largest entry, at
+every point, count as round-off zeros when looking for decoupled blocks (hill_spectra)."""
+
+
+def hill_spectra(A: np.ndarray) -> np.ndarray:
+    """Eigenvalues of a stack of Hill matrices, block by block where they decouple.
+
+    A system whose coefficients K(t), C(t) are T/2-periodic (an odd force law without static
+    load: the orbit carries odd harmonics only, x(t + T/2) = −x(t)) couples the even and odd
+    harmonics of a perturbation only through round-off, so its Hill matrix is two blocks
+    (Krack & Gross 2019, §4.3: the spectra of both together are the Floquet exponents and
+    their copies). The pattern of entries above HILL_DECOUPLING_RTOL of a matrix's largest, at
+    any point of the stack, gives the blocks (connected components); each block's eigenvalues
+    are then found separately: two blocks of half the size cost a quarter of the whole. One
+    block: the eigenvalues of the whole matrices. The spectra equal those of the whole
+    matrices to round-off (the entries left out are round-off).
+
+    Parameters
+    ----------
+    A : numpy.ndarray
+        (p, 2m, 2m) Hill matrices (hill_matrices).
+
+    Returns
+    -------
+    numpy.ndarray
+        (p, 2m) complex eigenvalues [1/s], the blocks' spectra one after the other.
+    """
+    from scipy.sparse.csgraph import connected_components
+
+    big = np.abs(A) > HILL_DECOUPLING_RTOL * np.max(np.abs(A), axis=(1, 2), initial=0.0)[:, None, None]
+    pattern = np.any(big, axis=0)
+    n_blocks, labels = connected_components(pattern | pattern.T, directed=False)
+    if n_blocks == 1:
+        return np.linalg.eigvals(A).astype(complex)
+    parts = []
+    for b in range(n_blocks):
+        idx = np.flatnonzero(labels == b)
+        parts.append(np.linalg.eigvals(A[:, idx[:, None], idx[None, :]]).astype(complex))
+    return np.concatenate(parts, axis=1)
 
 
 def floquet_multipliers_hill(hb: HarmonicBalance, q: np.ndarray, omega: float,
