@@ -66,10 +66,22 @@ def test_thd_pad_equals_the_plain_coupling(mode, monkeypatch):
     monkeypatch.setattr(solver, "INNER_SLACK_PER_K", 0.0)
     monkeypatch.setattr(solver, "INNER_SLACK_FIRST", 0.0)
     monkeypatch.setattr(solver, "CHORD_REDUCTION", 0.0)
+    monkeypatch.setattr(solver, "INNER_ENERGY_FRACTION", 1e-2)
     plain = solve()
-    assert fast.load_N == pytest.approx(plain.load_N, rel=1e-9)
-    assert fast.film_pivot_m == pytest.approx(plain.film_pivot_m, rel=1e-9)
-    assert fast.pitch_rad == pytest.approx(plain.pitch_rad, rel=1e-8)
+    # both stop within the THD tolerance (max|ΔT| <= 1e-6 K between sweeps), which moves a
+    # film-driven load by ~β·1e-6 K ~ 3e-8 of itself (β ~ 0.03 /K, the viscosity's slope)
+    assert fast.load_N == pytest.approx(plain.load_N, rel=3e-8)
+    assert fast.film_pivot_m == pytest.approx(plain.film_pivot_m, rel=3e-8)
+    assert fast.pitch_rad == pytest.approx(plain.pitch_rad, rel=3e-8)
     np.testing.assert_allclose(fast.temperature_K, plain.temperature_K, rtol=0, atol=2e-6)
-    np.testing.assert_allclose(fast.pressure_Pa, plain.pressure_Pa, rtol=1e-8,
-                               atol=1e-8 * plain.p_max_Pa)
+    np.testing.assert_allclose(fast.pressure_Pa, plain.pressure_Pa, rtol=3e-8,
+                               atol=3e-8 * plain.p_max_Pa)
+
+
+def test_tvd_correction_by_upstream_index_equals_the_face_by_face_form():
+    rng = np.random.default_rng(5)
+    f_r, f_t = rng.standard_normal((6, 9)), rng.standard_normal((7, 8))
+    f_t[2] = np.abs(f_t[2])  # a row flowing downstream only
+    temperature = 330.0 + rng.random((7, 9))
+    np.testing.assert_array_equal(energy._TVDCorrection(f_r, f_t)(temperature),
+                                  energy._tvd_correction(f_r, f_t, temperature))

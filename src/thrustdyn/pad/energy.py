@@ -174,21 +174,64 @@ def _face_corrections(forward, d):
 
 class _TVDCorrection:
     """Net outflow of the correction enthalpy F·(T_face − T_upwind) of each node [K·m³/s],
-    for the oil fluxes of one energy solve (their directions found once)."""
+    for the oil fluxes of one energy solve.
+
+    The same numbers as F·(±½)·minmod(d, d_upstream) face by face (:func:`_face_corrections`
+    along each direction), with what depends on the fluxes only found once per solve: each
+    face's upstream difference as an index into the flat array of both directions'
+    differences (the last entry a zero: no upstream face beyond an edge), and F·(±½)."""
 
     def __init__(self, f_r, f_t):
-        self.f_r, self.f_t = f_r, f_t
-        self.forward_r, self.forward_t = f_r > 0.0, (f_t > 0.0).T
+        n_r, n_t = f_t.shape[0], f_r.shape[1]
+        self.shape = (n_r, n_t)
+        n_rf, n_tf = f_r.size, f_t.size
+        zero = n_rf + n_tf  # index of the appended 0
+        k_r = np.arange(n_rf).reshape(f_r.shape)
+        forward_r = f_r > 0.0
+        behind_r = np.full(f_r.shape, zero)
+        behind_r[1:] = k_r[:-1]
+        ahead_r = np.full(f_r.shape, zero)
+        ahead_r[:-1] = k_r[1:]
+        k_t = n_rf + np.arange(n_tf).reshape(f_t.shape)
+        forward_t = f_t > 0.0
+        behind_t = np.full(f_t.shape, zero)
+        behind_t[:, 1:] = k_t[:, :-1]
+        ahead_t = np.full(f_t.shape, zero)
+        ahead_t[:, :-1] = k_t[:, 1:]
+        self.upstream = np.concatenate([np.where(forward_r, behind_r, ahead_r).ravel(),
+                                        np.where(forward_t, behind_t, ahead_t).ravel()])
+        self.weight = np.concatenate([np.where(forward_r, 0.5, -0.5).ravel() * f_r.ravel(),
+                                      np.where(forward_t, 0.5, -0.5).ravel() * f_t.ravel()])
+        self._d = np.zeros(zero + 1)
+        self._split = n_rf
 
     def __call__(self, temperature):
-        c_r = self.f_r * _face_corrections(self.forward_r, np.diff(temperature, axis=0))
-        c_t = self.f_t * _face_corrections(self.forward_t, np.diff(temperature, axis=1).T).T
-        out = np.zeros_like(temperature)
+        d = self._d
+        n_rf = self._split
+        d[:n_rf] = (temperature[1:, :] - temperature[:-1, :]).ravel()
+        d[n_rf:-1] = (temperature[:, 1:] - temperature[:, :-1]).ravel()
+        c = self.weight * _minmod(d[:-1], d[self.upstream])
+        n_r, n_t = self.shape
+        c_r = c[:n_rf].reshape(n_r - 1, n_t)
+        c_t = c[n_rf:].reshape(n_r, n_t - 1)
+        out = np.zeros(self.shape)
         out[:-1, :] += c_r
         out[1:, :] -= c_r
         out[:, :-1] += c_t
         out[:, 1:] -= c_t
         return out
+
+
+def _tvd_correction(f_r, f_t, temperature):
+    """The correction of :class:`_TVDCorrection`, face by face (its reference form)."""
+    c_r = f_r * _face_corrections(f_r > 0.0, np.diff(temperature, axis=0))
+    c_t = f_t * _face_corrections((f_t > 0.0).T, np.diff(temperature, axis=1).T).T
+    out = np.zeros_like(temperature)
+    out[:-1, :] += c_r
+    out[1:, :] -= c_r
+    out[:, :-1] += c_t
+    out[:, 1:] -= c_t
+    return out
 
 
 class UpwindFactorCache:

@@ -516,6 +516,15 @@ INNER_SLACK_PER_K = 1e-4
 moves the film residuals far more, so a tighter inner solve would be discarded by the next
 sweep. Only the path: the state returned meets the tolerances."""
 
+INNER_SLACK_MIN = 1e3
+"""Below this factor on the tolerances the inner Newton is solved exactly (slack 1): the step
+it would save is cheaper than the extra sweep a loose last Newton would need."""
+
+INNER_ENERGY_FRACTION = 1e-3
+"""Tolerance of the deferred-correction energy solve inside a THD sweep, as a fraction of the
+last sweep's max|ΔT| (an inexact inner solve; a looser one, 1e-2, leaves an error of the size
+of the next sweep's change and costs two more sweeps on the default grid)."""
+
 INNER_SLACK_FIRST = 1e-3
 """Inner Newton residual allowed on the first sweep (at the inlet temperature, before any
 energy solve)."""
@@ -548,15 +557,18 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
     for _ in range(o.max_coupling_iterations):
         # inexact inner solves: the equilibrium and the deferred correction only need to beat
         # the outer change (a film residual of INNER_SLACK_PER_K per kelvin of the last sweep's
-        # change); exact once the change is small, so that the state returned meets the
-        # tolerances
-        slack = 1.0 if not pb.thermal else max(1.0, min(
-            INNER_SLACK_PER_K * d_temp, INNER_SLACK_FIRST) / float(np.max(unk.tolerances())))
+        # change, an energy error of INNER_ENERGY_FRACTION of it); exact once the change is
+        # small, so that the state returned meets the tolerances
+        allowed = INNER_SLACK_FIRST if math.isinf(d_temp) else min(INNER_SLACK_PER_K * d_temp,
+                                                                   INNER_SLACK_FIRST)
+        slack = allowed / float(np.max(unk.tolerances())) if pb.thermal else 1.0
+        if not slack >= INNER_SLACK_MIN:  # nearly there: an exact Newton now saves a last sweep
+            slack = 1.0
         state, z, n, jacobian, converged = _newton(pb, unk, z, temperature, contact, slack, jacobian)
         total += n
         contact = state.reynolds_solution.contact
-        energy = _energy(pb, state, max(1e-2 * o.temperature_tolerance_K, min(1e-2 * d_temp, 0.1)),
-                         factors)
+        energy = _energy(pb, state, max(1e-2 * o.temperature_tolerance_K,
+                                        min(INNER_ENERGY_FRACTION * d_temp, 0.1)), factors)
         if not pb.thermal:
             return state, energy, total
         change = energy.temperature_K - temperature
