@@ -161,6 +161,24 @@ def _rig_transient_rows(repeat: int = 3) -> list[dict]:
     return rows
 
 
+def _peer_rows() -> list[dict]:
+    """The issue-25 comparison with pyHarm (HB with stability per point, same system, points
+    and accuracy), when the peer is installed (``pip install thrustdyn[bench]``); otherwise a
+    row saying it was skipped and why (no figure is made up)."""
+    import importlib.util
+
+    if importlib.util.find_spec("pyHarm") is None:
+        why = ("skipped: pyHarm is not installed (the bench extra, pyharm-os; on this "
+               "environment it would downgrade pandas and pull jax, numba and jupyterlab in)")
+        return [dict(name=f"HB with stability per point, pyHarm / thrustdyn, {what}",
+                     value=float("nan"), unit="x", target=">= 10", target_id=key, note=why)
+                for what, key in (("Duffing H = 7", "25.1-duffing"),
+                                  ("rig one-mass model", "25.1-one-mass"))]
+    return [dict(name="HB with stability per point, pyHarm / thrustdyn", value=float("nan"),
+                 unit="x", target=">= 10", target_id="25.1-duffing",
+                 note="pyHarm is installed but its run is not wired into this benchmark yet")]
+
+
 def _spread(n_points):
     med, worst = _SPREAD["last"]
     return f"; best of runs, median {med / n_points * 1e3:.4f}, max {worst / n_points * 1e3:.4f}"
@@ -201,7 +219,13 @@ def run() -> list[dict]:
     rows.append(dict(name="Duffing H=7, stability's share of a point's CPU (Hill)",
                      value=share, unit="1", target="<= 0.3", target_id="25.1-share",
                      note=f"1 - per-point CPU without / with stability ({r0.n_points} and "
-                          f"{r.n_points} points)"))
+                          f"{r.n_points} points; best of runs each, interleaved with nothing: "
+                          "see the load column)"))
+    share_m = 1.0 - (t_nostab / r0.n_points) / (t_mag / rm.n_points)
+    rows.append(dict(name="Duffing H=7, stability's share of a point's CPU (Magnus)",
+                     value=share_m, unit="1", target="(reported)",
+                     note=f"1 - per-point CPU without / with Magnus stability ({rm.n_points} points)"))
+    rows += _peer_rows()
     rf, t_fine = _best(lambda: frequency_response(Duffing(), band, harmonics=7, ds_max=0.1), 3)
     rows.append(dict(name="Duffing H=7, finer steps (ds_max 0.1), per point, with stability",
                      value=t_fine / rf.n_points * 1e3, unit="ms CPU", target="",
