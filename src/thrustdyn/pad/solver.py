@@ -525,7 +525,7 @@ INNER_ENERGY_FRACTION = 1e-3
 last sweep's max|ΔT| (an inexact inner solve; a looser one, 1e-2, leaves an error of the size
 of the next sweep's change and costs two more sweeps on the default grid)."""
 
-INNER_SLACK_FIRST = 1e-3
+INNER_SLACK_FIRST = 1e-2
 """Inner Newton residual allowed on the first sweep (at the inlet temperature, before any
 energy solve)."""
 

@@ -157,7 +157,9 @@ def collar_mode_with_fill_lag(result, bearing, time_constant_scale: float = 1.0)
     # the collar mode's root followed in τ from 0 (the lag adds one root per pad: a single
     # Newton from the quasi-static root could land on one of those)
     lagged = quasi_static
-    n_steps = max(1, math.ceil(time_constant_scale / CONTINUATION_STEP))
+    # τ = 0 is the quasi-static fill itself (no Newton on the same root again, whose last
+    # step would move it by round-off)
+    n_steps = math.ceil(time_constant_scale / CONTINUATION_STEP)
     for step in range(1, n_steps + 1):
         scale = time_constant_scale * step / n_steps
         scaled = [None if lag is None else dataclasses.replace(
