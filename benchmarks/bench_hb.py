@@ -198,20 +198,31 @@ def run() -> list[dict]:
     rows = []
     band = (0.5, 1.6)
     frequency_response(Duffing(), band, harmonics=7)  # warm-up
-    r, t_stab = _best(lambda: frequency_response(Duffing(), band, harmonics=7), 9)
+    # the three variants interleaved round by round (a shared machine's speed drifts between
+    # minutes: a share from runs made minutes apart would measure the drift), best of each
+    variants = {"hill": {}, "magnus": {"stability_method": "magnus"}, "none": {"stability": False}}
+    runs = {k: [] for k in variants}
+    out = {}
+    for _ in range(9):
+        for k, kw in variants.items():
+            t0 = time.process_time()
+            out[k] = frequency_response(Duffing(), band, harmonics=7, **kw)
+            runs[k].append(time.process_time() - t0)
+    r, t_stab = out["hill"], min(runs["hill"])
+    _SPREAD["last"] = (float(np.median(runs["hill"])), max(runs["hill"]))
     rows.append(dict(name="Duffing H=7 continuation, per point, with Hill stability",
                      value=t_stab / r.n_points * 1e3, unit="ms CPU", target="<= 0.3",
                      note=f"{r.n_points} points incl. 2 folds + peak located; the stacked eigenvalue "
                           f"solve of the 30x30 Hill matrices alone is ≈ 0.1 ms/point (LAPACK)"
                           + _spread(r.n_points)))
-    rm, t_mag = _best(lambda: frequency_response(Duffing(), band, harmonics=7,
-                                                 stability_method="magnus"), 9)
+    rm, t_mag = out["magnus"], min(runs["magnus"])
+    _SPREAD["last"] = (float(np.median(runs["magnus"])), max(runs["magnus"]))
     rows.append(dict(name="Duffing H=7 continuation, per point, with Magnus-monodromy stability",
                      value=t_mag / rm.n_points * 1e3, unit="ms CPU", target="(option)",
                      note="stability_method='magnus' (the default for n >= 2 DOF; one DOF keeps "
                           "Hill's method, ~1e-9 vs ~1e-7 from an rtol-1e-11 DOP853 monodromy)"
                           + _spread(rm.n_points)))
-    r0, t_nostab = _best(lambda: frequency_response(Duffing(), band, harmonics=7, stability=False))
+    r0, t_nostab = out["none"], min(runs["none"])
     rows.append(dict(name="Duffing H=7 continuation, per point, without stability",
                      value=t_nostab / r0.n_points * 1e3, unit="ms CPU", target="(1.7 ms: fastest package)",
                      note="AFT with explicit DFT matrices, exact Jacobian, arclength"))
@@ -219,8 +230,8 @@ def run() -> list[dict]:
     rows.append(dict(name="Duffing H=7, stability's share of a point's CPU (Hill)",
                      value=share, unit="1", target="<= 0.3", target_id="25.1-share",
                      note=f"1 - per-point CPU without / with stability ({r0.n_points} and "
-                          f"{r.n_points} points; best of runs each, interleaved with nothing: "
-                          "see the load column)"))
+                          f"{r.n_points} points; best of 9 rounds each, the variants "
+                          "interleaved within each round)"))
     share_m = 1.0 - (t_nostab / r0.n_points) / (t_mag / rm.n_points)
     rows.append(dict(name="Duffing H=7, stability's share of a point's CPU (Magnus)",
                      value=share_m, unit="1", target="(reported)",
