@@ -131,7 +131,7 @@ def _public_chain_rows() -> list[dict]:
         if n == 40:
             at40 = {"diff": diff, "chosen": chosen}
         notes.append(f"{n} DOF: auto {chosen}; " + ", ".join(
-            f"{m} {1e3 * c:.2f} ms" for m, c in cost.items()) + "; |Δρ| " + ", ".join(
+            f"{m} {1e3 * c:.2f} ms" for m, c in cost.items()) + "; max Δρ " + ", ".join(
             f"{k} {v:.1e}" for k, v in diff.items()))
     exponent = math.log(auto_cost[-1] / auto_cost[0]) / math.log(dofs[-1] / dofs[0])
     steepest = max(math.log(auto_cost[k + 1] / auto_cost[k]) / math.log(dofs[k + 1] / dofs[k])
@@ -139,7 +139,7 @@ def _public_chain_rows() -> list[dict]:
     rows = [{"name": "stability per point vs DOFs, public AxialChain (the automatic method): "
                      "growth exponent 1-40 DOF",
              "value": float(exponent), "unit": "1", "target": "<= 1", "target_id": "25.2-chain",
-             "note": f"steepest between neighbouring sizes {steepest:.2f}; " + " | ".join(notes)},
+             "note": f"steepest between neighbouring sizes {steepest:.2f}; " + " / ".join(notes)},
             {"name": "Magnus vs Hill multipliers at 40 DOF, public AxialChain",
              "value": float(at40["diff"]["magnus-hill"]), "unit": "1", "target": "(reported)",
              "note": f"automatic choice at 40 DOF: {at40['chosen']}; condensed vs Hill "
