@@ -158,7 +158,8 @@ def test_static_equilibrium_of_the_rig_is_the_former_newtons(cache_dir, monkeypa
     former = [(1.2867836682891944e-04, -6.341836092710895e-04, -7.665280935819592e-09),
               (1.2881687655595848e-04, -6.463854809119921e-04, -2.58194855472671e-09)]
     for j, pose in enumerate(former):
-        np.testing.assert_allclose(system.collar_pose(j, z), pose, rtol=1e-7)
+        # atol: the ~1e-8 rad tilt moves by ~1e-15 rad at the THD pad solver's tolerances
+        np.testing.assert_allclose(system.collar_pose(j, z), pose, rtol=1e-7, atol=1e-13)
     if rig_chain:
         assert held == {}
     else:
