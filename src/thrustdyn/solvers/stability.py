@@ -307,7 +307,7 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
         return floquet_multipliers_condensed(hb, points, condensed=cm)
     A = hill_matrices(hb, points)
     w = np.asarray(points, float)[:, -1]
-    lam = np.linalg.eigvals(A)  # (p, 2m)
+    lam = hill_spectra(A)  # (p, 2m)
     idx = np.argsort(np.abs(lam.imag), axis=1, kind="stable")[:, : 2 * n]
     sel = np.take_along_axis(lam, idx, axis=1)  # (p, 2n)
     if H > 0:
@@ -315,6 +315,48 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
         for i in np.flatnonzero(bad):
             sel[i] = _select_symmetric(A[i], H, n, w[i])
     return np.exp(sel * (2.0 * np.pi / w)[:, None])
+
+
+HILL_DECOUPLING_RTOL = 1e-13
+"""Entries of a stack of Hill matrices below this fraction of each matrix's largest entry, at
+every point, count as round-off zeros when looking for decoupled blocks (hill_spectra)."""
+
+
+def hill_spectra(A: np.ndarray) -> np.ndarray:
+    """Eigenvalues of a stack of Hill matrices, block by block where they decouple.
+
+    A system whose coefficients K(t), C(t) are T/2-periodic (an odd force law without static
+    load: the orbit carries odd harmonics only, x(t + T/2) = −x(t)) couples the even and odd
+    harmonics of a perturbation only through round-off, so its Hill matrix is two blocks
+    (Krack & Gross 2019, §4.3: the spectra of both together are the Floquet exponents and
+    their copies). The pattern of entries above HILL_DECOUPLING_RTOL of a matrix's largest, at
+    any point of the stack, gives the blocks (connected components); each block's eigenvalues
+    are then found separately: two blocks of half the size cost a quarter of the whole. One
+    block: the eigenvalues of the whole matrices. The spectra equal those of the whole
+    matrices to round-off (the entries left out are round-off).
+
+    Parameters
+    ----------
+    A : numpy.ndarray
+        (p, 2m, 2m) Hill matrices (hill_matrices).
+
+    Returns
+    -------
+    numpy.ndarray
+        (p, 2m) complex eigenvalues [1/s], the blocks' spectra one after the other.
+    """
+    from scipy.sparse.csgraph import connected_components
+
+    big = np.abs(A) > HILL_DECOUPLING_RTOL * np.max(np.abs(A), axis=(1, 2), initial=0.0)[:, None, None]
+    pattern = np.any(big, axis=0)
+    n_blocks, labels = connected_components(pattern | pattern.T, directed=False)
+    if n_blocks == 1:
+        return np.linalg.eigvals(A).astype(complex)
+    parts = []
+    for b in range(n_blocks):
+        idx = np.flatnonzero(labels == b)
+        parts.append(np.linalg.eigvals(A[:, idx[:, None], idx[None, :]]).astype(complex))
+    return np.concatenate(parts, axis=1)
 
 
 def floquet_multipliers_hill(hb: HarmonicBalance, q: np.ndarray, omega: float,
@@ -430,8 +472,43 @@ _PADE7_THETA = 0.95  # ‖X‖₁ bound for a backward error ≤ 2⁻⁵³ (High
 _CHUNK_ENTRIES = 2e5
 
 
+_SMALL_DIM = 3
+"""Up to this matrix size a stack of products is summed over k by broadcasting (d passes over
+the whole stack) instead of numpy's matmul, whose per-matrix overhead dominates for 2 × 2
+and 3 × 3 blocks (the one- and 1.5-DOF monodromies: many thousands of step matrices)."""
+
+
+def _mm(a, b):
+    """a @ b for stacks of small square matrices (same numbers to round-off)."""
+    d = a.shape[-1]
+    if d > _SMALL_DIM:
+        return a @ b
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    for i in range(d):
+        for j in range(d):
+            acc = a[..., i, 0] * b[..., 0, j]
+            for k in range(1, d):
+                acc = acc + a[..., i, k] * b[..., k, j]
+            out[..., i, j] = acc
+    return out
+
+
+def _solve_small(a, b):
+    """a⁻¹ b for stacks of square matrices: Cramer's rule for 2 × 2 (the Padé denominators of
+    expm_stack, well conditioned for ‖X‖₁ <= θ₇), numpy's batched LU otherwise."""
+    if a.shape[-1] != 2:
+        return np.linalg.solve(a, b)
+    det = a[..., 0, 0] * a[..., 1, 1] - a[..., 0, 1] * a[..., 1, 0]
+    inv = np.empty_like(a)
+    inv[..., 0, 0] = a[..., 1, 1]
+    inv[..., 1, 1] = a[..., 0, 0]
+    inv[..., 0, 1] = -a[..., 0, 1]
+    inv[..., 1, 0] = -a[..., 1, 0]
+    return _mm(inv / det[..., None, None], b)
+
+
 def _commutator(a, b):
-    return a @ b - b @ a
+    return _mm(a, b) - _mm(b, a)
 
 
 def expm_stack(X: np.ndarray) -> np.ndarray:
@@ -457,14 +534,14 @@ def expm_stack(X: np.ndarray) -> np.ndarray:
     A = X * 2.0**-s
     b = _PADE7
     eye = np.eye(d)
-    A2 = A @ A
-    A4 = A2 @ A2
-    A6 = A4 @ A2
-    U = A @ (b[7] * A6 + b[5] * A4 + b[3] * A2 + b[1] * eye)
+    A2 = _mm(A, A)
+    A4 = _mm(A2, A2)
+    A6 = _mm(A4, A2)
+    U = _mm(A, b[7] * A6 + b[5] * A4 + b[3] * A2 + b[1] * eye)
     V = b[6] * A6 + b[4] * A4 + b[2] * A2 + b[0] * eye
-    R = np.linalg.solve(V - U, V + U)
+    R = _solve_small(V - U, V + U)
     for _ in range(s):
-        R = R @ R
+        R = _mm(R, R)
     return R
 
 
@@ -473,9 +550,9 @@ def _ordered_product(F: np.ndarray) -> np.ndarray:
     while F.shape[-3] > 1:
         if F.shape[-3] % 2:
             last = F[..., -1:, :, :]
-            F = np.concatenate([F[..., 1:-1:2, :, :] @ F[..., 0:-1:2, :, :], last], axis=-3)
+            F = np.concatenate([_mm(F[..., 1:-1:2, :, :], F[..., 0:-1:2, :, :]), last], axis=-3)
         else:
-            F = F[..., 1::2, :, :] @ F[..., 0::2, :, :]
+            F = _mm(F[..., 1::2, :, :], F[..., 0::2, :, :])
     return F[..., 0, :, :]
 
 
