@@ -129,7 +129,9 @@ def test_a_forked_worker_does_not_report_to_the_stage(monkeypatch, plain):
 def test_on_a_terminal_a_message_gets_a_line_of_its_own(monkeypatch, capsys):
     monkeypatch.setattr(progress, "on_terminal", lambda: True)
     b = progress.bar(10, "solves")
-    assert isinstance(b, progress.tqdm)
+    from tqdm import tqdm
+
+    assert isinstance(b, tqdm)
     b.update(3)
     b.refresh()
     progress.message("error: --speed-rpm = -5: must be > 0")

@@ -193,13 +193,18 @@ def save_dataset(ds: xr.Dataset, path: str | Path, *, input_key: str | None = No
     return path
 
 
-def load_dataset(path: str | Path) -> xr.Dataset:
+def load_dataset(path: str | Path, *, indexes: bool = True) -> xr.Dataset:
     """Read a NetCDF file written by save_dataset, restoring encoded attributes and booleans.
 
     Parameters
     ----------
     path : str or Path
         The file.
+    indexes : bool
+        Build the dimension coordinates' pandas indexes (needed by ``sel``); False reads the
+        same variables and values without them, which spares a small file's read most of its
+        cost (the first index built imports pandas' index machinery and Dask's collection
+        check).
 
     Returns
     -------
@@ -210,7 +215,7 @@ def load_dataset(path: str | Path) -> xr.Dataset:
     """
     import xarray as xr
 
-    with xr.open_dataset(Path(path), engine="scipy") as ds:
+    with xr.open_dataset(Path(path), engine="scipy", create_default_indexes=indexes) as ds:
         ds = ds.load()
     for name in list(ds.variables):
         if ds[name].attrs.get("thrustdyn_dtype") == "bool":
@@ -220,7 +225,8 @@ def load_dataset(path: str | Path) -> xr.Dataset:
     return _map_attrs(ds, _decode_attr)
 
 
-def load_verified(path: str | Path, input_key: str | None = None) -> xr.Dataset:
+def load_verified(path: str | Path, input_key: str | None = None, *,
+                  indexes: bool = True) -> xr.Dataset:
     """Read a file written by save_dataset and verify its checksum (and its input key).
 
     Parameters
@@ -229,6 +235,8 @@ def load_verified(path: str | Path, input_key: str | None = None) -> xr.Dataset:
         The file.
     input_key : str, optional
         The key the file must answer (its ``input_key`` attribute); None: not checked.
+    indexes : bool
+        Build the dimension coordinates' indexes (:func:`load_dataset`).
 
     Returns
     -------
@@ -244,7 +252,7 @@ def load_verified(path: str | Path, input_key: str | None = None) -> xr.Dataset:
     if not path.is_file():
         raise FileNotFoundError(path)
     try:
-        ds = load_dataset(path)
+        ds = load_dataset(path, indexes=indexes)
     except Exception as error:  # noqa: BLE001 - any failure to parse is a corrupt file
         raise StoredResultError(path, f"not a readable NetCDF file ({type(error).__name__})") \
             from None

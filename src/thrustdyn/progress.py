@@ -30,7 +30,6 @@ import sys
 import time
 from collections.abc import Callable, Iterator
 
-from tqdm import tqdm
 
 _STAGES: list["_Stage"] = []
 """The running stages, innermost last."""
@@ -65,8 +64,9 @@ def message(text: str) -> None:
     text : str
         The line (without its newline).
     """
-    if on_terminal() and getattr(tqdm, "_instances", None):
-        tqdm.write(text, file=sys.stderr)
+    bars = sys.modules.get("tqdm")  # imported with the first bar drawn (start-up stays light)
+    if on_terminal() and bars is not None and getattr(bars.tqdm, "_instances", None):
+        bars.tqdm.write(text, file=sys.stderr)
     else:
         print(text, file=sys.stderr, flush=True)
 
@@ -124,6 +124,8 @@ def _new_bar(total: int, description: str, enabled: bool, initial: int = 0,
              announce: bool = True):
     """A tqdm bar on a terminal, else the plain-text form."""
     if on_terminal():
+        from tqdm import tqdm
+
         return tqdm(total=int(total), initial=int(initial), desc=description,
                     disable=not enabled, leave=False, file=sys.stderr)
     return _PlainBar(total, description, enabled, initial, announce)

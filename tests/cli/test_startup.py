@@ -14,8 +14,9 @@ from pathlib import Path
 import pytest
 
 SRC = Path(__file__).resolve().parents[2] / "src"
-HEAVY = ("numpy", "scipy", "xarray", "pandas", "matplotlib", "dask")
-"""Top-level packages that must not be imported when the command line starts."""
+HEAVY = ("numpy", "scipy", "xarray", "pandas", "matplotlib", "dask", "tqdm")
+"""Top-level packages that must not be imported when the command line starts (tqdm: its
+version lookup imports importlib.metadata, a fifth of ``--help``; it loads with the first bar)."""
 
 _PROBE = """
 import json, sys
@@ -60,3 +61,16 @@ def test_help_loads_no_heavy_module():
 ])
 def test_command_help_loads_no_heavy_module(command):
     assert heavy_modules_loaded([command, "--help"]) == []
+
+
+def test_the_case_schema_loads_no_solver():
+    # a cached command reads a case: the schema names the assembly's ground node, which must
+    # not pull in the assembled system and the solvers behind it (about 0.4 s at start-up)
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
+        [str(SRC), *filter(None, [os.environ.get("PYTHONPATH")])]))
+    probe = ("import sys, thrustdyn.case.schema; "
+             "print(sorted(m for m in sys.modules if m.startswith(('thrustdyn.solvers', "
+             "'thrustdyn.models.assembly.system', 'thrustdyn.models.axial'))))")
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, env=env,
+                          check=True)
+    assert done.stdout.strip() == "[]"

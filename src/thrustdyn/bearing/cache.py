@@ -184,7 +184,8 @@ class ResultCache:
         Returns
         -------
         xarray.Dataset or None
-            None when absent, unusable (set aside, StoreWarning) or the cache is off.
+            Without dimension indexes (values are read, never selected by label); None
+            when absent, unusable (set aside, StoreWarning) or the cache is off.
         """
         if not self.usable:
             return None
@@ -198,7 +199,7 @@ class ResultCache:
                          stat.st_ctime_ns)
             ds = _READ_MEMO.get(signature)
             if ds is None:
-                ds = load_verified(path, key)
+                ds = load_verified(path, key, indexes=False)  # callers read values only
             missing = [v for v in variables if v not in ds.variables]
             if missing:
                 raise StoredResultError(path, f"lacks the variables {missing}")

@@ -54,7 +54,7 @@ from thrustdyn.case.bearing_kinds import (
 from thrustdyn.case.builders import pad_solver_options, tilting_pad_laws
 from thrustdyn.errors import InputError, input_error_from_validation
 from thrustdyn.limits import checked_magnitudes
-from thrustdyn.models.axial import GROUND
+from thrustdyn.models.assembly.elements import GROUND
 
 BUILTIN_CASES = ("decamillo-rig", "decamillo-rig-chain")
 """Names of the built-in case files (``thrustdyn/case/builtin/<name>.toml``)."""

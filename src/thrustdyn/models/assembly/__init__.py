@@ -34,12 +34,31 @@ Modules: elements.py (the elements), assembled.py (:class:`Assembly`, :class:`He
 :func:`collar_film_forces`), system.py (:class:`AssembledSystem`).
 """
 
-from thrustdyn.models.assembly.assembled import (  # noqa: F401
-    Assembly, HeldState, collar_film_forces,
-)
-from thrustdyn.models.assembly.elements import (  # noqa: F401
-    GROUND, AxialFilm, CollarFilm, CubicSpring, HertzPivot, LinearElement, Loader, axial_bar,
-    bar_element_matrices, journal_support, law_domain, point_mass, rigid_disk, spring,
-    tilt_spring, timoshenko_beam,
-)
-from thrustdyn.models.assembly.system import AssembledSystem  # noqa: F401
+from thrustdyn.lazy import lazy_exports
+
+# name -> submodule defining it, imported on first use (PEP 562): the element definitions
+# (GROUND for the case schema) load without the assembly's solvers (tests/cli/test_startup.py).
+_EXPORTS = {
+    "Assembly": "assembled",
+    "HeldState": "assembled",
+    "collar_film_forces": "assembled",
+    "GROUND": "elements",
+    "AxialFilm": "elements",
+    "CollarFilm": "elements",
+    "CubicSpring": "elements",
+    "HertzPivot": "elements",
+    "LinearElement": "elements",
+    "Loader": "elements",
+    "axial_bar": "elements",
+    "bar_element_matrices": "elements",
+    "journal_support": "elements",
+    "law_domain": "elements",
+    "point_mass": "elements",
+    "rigid_disk": "elements",
+    "spring": "elements",
+    "tilt_spring": "elements",
+    "timoshenko_beam": "elements",
+    "AssembledSystem": "system",
+}
+__all__ = sorted(_EXPORTS)
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS, globals())
