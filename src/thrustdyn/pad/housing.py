@@ -14,7 +14,8 @@ the housing); the housing loses H [W] to its surroundings (``OilSupply.housing_h
 The pad's dissipation falls as the bath warms (lower viscosity), so
 g(T_b) = ρ c_p Q_s (T_b − T_s) − N·P(T_b) + H increases with T_b: one root, bracketed by
 [T_s, T_s + (N·P(T_s) − H)/(ρ c_p Q_s)], found by Brent's method to
-``BATH_TEMPERATURE_TOLERANCE_K``, each pad solve warm-started from the previous one. As
+``BATH_TEMPERATURE_TOLERANCE_K``, each pad solve warm-started from the previous one (the
+bracket's two ends, solved to set the bracket, are not solved again). As
 Q_s → ∞, T_b → T_s: the flooded pad at the supply temperature. The hot-oil carry-over κ
 (``PadSolverOptions.carry_over``) still mixes part of the previous pad's trailing-edge oil
 into each leading edge: T_LE = T_b + κ (T_trailing − T_b).
@@ -110,9 +111,11 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
     solved = {}
 
     def excess(t_b):
-        sol = solve(t_b, state["guess"])
+        sol = solved.get(t_b)  # Brent's method asks again for the bracket's ends
+        if sol is None:
+            sol = solve(t_b, state["guess"])
+            solved[t_b] = sol
         state["guess"] = sol
-        solved[t_b] = sol
         return bath_energy_excess_W(t_b, t_s, rho_cp, q_side, n_pads * sol.power_loss_W,
                                     supply.housing_heat_loss_W)
 
