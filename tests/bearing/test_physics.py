@@ -495,3 +495,25 @@ def test_warm_started_runs_equal_cold_solves():
         warm[idx] = solve_side_run(task)[:, :7]
     assert np.isfinite(cold[:, 0]).sum() >= 7  # the thinnest film may be beyond the pads
     np.testing.assert_allclose(warm, cold, rtol=1e-4)  # NaN rows (unsolved) alike
+
+
+def test_tilting_stiffness_from_half_the_pads_equals_every_pad_solved():
+    """With an even number of pads only half are solved (the opposite pad under ±γ is the
+    same pad under ∓γ): the sum over every pad, each solved here, gives the same stiffness."""
+    from thrustdyn.bearing.tilting import (
+        _pad_tilt_task, default_tilt_step, side_tilting_stiffness,
+    )
+
+    bearing = _bearing()
+    g, film = bearing.direct, 0.4 * bearing.clearance_m
+    gamma = default_tilt_step(g, film)
+    moments = np.array([[_pad_tilt_task((g, bearing.lubricant, film, bearing.speed_rad_s,
+                                         bearing.inlet_temperature_K, bearing.pad_options,
+                                         2.0 * math.pi * k / g.n_pads, 0.3, s * gamma,
+                                         bearing.oil_supply))[0] for s in (1.0, -1.0)]
+                         for k in range(g.n_pads)])
+    every_pad = -np.sum(moments[:, 0] - moments[:, 1]) / (2.0 * gamma)
+    k_side, dw = side_tilting_stiffness(bearing, g, film, axis_angle_rad=0.3, use_cache=False)
+    assert g.n_pads % 2 == 0
+    assert k_side == pytest.approx(every_pad, rel=1e-12)
+    assert dw == 0.0

@@ -10,7 +10,8 @@ K_rev = −d/dγ Σ ∫ y·p(Δh = γy) dA too, at the reverse film: both sides 
 
 Pad k sits at φ_k = 2πk/N_pads + θ (θ from its leading edge, in the direction of rotation). Each
 pad re-equilibrates its own tilt (free) at every perturbation; dM/dγ is the centred difference
-at ±γ. The first-order net axial force Σ_k dW_k/dγ is reported too: it vanishes for N ≥ 2
+at ±γ; with an even number of pads the opposite pad k + N/2 under ±γ is pad k under ∓γ
+(its arm reversed), so only half the pads are solved. The first-order net axial force Σ_k dW_k/dγ is reported too: it vanishes for N ≥ 2
 because Σ_k sin(φ_k + c) = 0.
 """
 
@@ -157,18 +158,24 @@ def _side_tilt_solves(bearing, geometry, film_m, axis_angle_rad, gamma, workers,
     from thrustdyn.bearing.parallel import parallel_map
 
     n = geometry.n_pads
+    # pad k + N/2 (N even) sits opposite pad k: its arm is −y, so under ±γ it is pad k under
+    # ∓γ with its moment reversed: it adds the same M(+γ) − M(−γ) as pad k and the opposite
+    # W(+γ) − W(−γ). The first half of the pads, counted twice, gives the moment's sum (to
+    # round-off); the loads' first-order sum is then exactly zero.
+    even = n % 2 == 0
+    solved, weight = (n // 2, 2.0) if even else (n, 1.0)
     tasks = [
         (geometry, bearing.lubricant, film_m, bearing.speed_rad_s, bearing.inlet_temperature_K,
          bearing.pad_options, 2.0 * math.pi * k / n, axis_angle_rad, sign * gamma,
          bearing.oil_supply)
-        for k in range(n) for sign in (1.0, -1.0)
+        for k in range(solved) for sign in (1.0, -1.0)
     ]
     out = np.array(parallel_map(_pad_tilt_task, tasks, workers=workers, progress=progress,
                                 description="collar tilt"))
-    moments = out[:, 0].reshape(n, 2)
-    loads = out[:, 1].reshape(n, 2)
-    dM = np.sum(moments[:, 0] - moments[:, 1]) / (2.0 * gamma)
-    dW = np.sum(loads[:, 0] - loads[:, 1]) / (2.0 * gamma)
+    moments = out[:, 0].reshape(solved, 2)
+    loads = out[:, 1].reshape(solved, 2)
+    dM = weight * np.sum(moments[:, 0] - moments[:, 1]) / (2.0 * gamma)
+    dW = 0.0 if even else np.sum(loads[:, 0] - loads[:, 1]) / (2.0 * gamma)
     return float(-dM), float(dW)
 
 
