@@ -13,7 +13,11 @@ Issue 25 (the main job at most half the CPU of an older version, same host, same
 run): set THRUSTDYN_BENCH_RIG_COMPARE to that version's src folder (e.g. ``git archive f31c00c
 src | tar -x -C /tmp/old``, then ``/tmp/old/src``); each variant's whole command (``thrustdyn
 run``, Python start-up and imports included) then runs for both versions, each from an empty
-cache, alternately, and a row gives this version's CPU over the other's.
+cache, alternately, and a row gives this version's CPU over the other's. With
+THRUSTDYN_BENCH_RIG_STAGES (a comma list, e.g. ``flow,waterfalls``) only those stages run
+(``thrustdyn run --stages``), for both versions, alternately, THRUSTDYN_BENCH_RIG_ROUNDS times
+(default 1; the least CPU of each kept), and no other run: a stage's share of the 25.3 target
+measured without running the whole job (an informative row, not the target's verdict).
 """
 
 from __future__ import annotations
@@ -52,9 +56,9 @@ def _timed_run(out: Path, cache: Path, quick: bool, workers: int | None):
     return time.perf_counter() - t0, (c1[0] - c0[0]) + (c1[1] - c0[1]), sim, stages
 
 
-def _command_cpu(src: Path, out: Path, cache: Path, quick: bool) -> float:
+def _command_cpu(src: Path, out: Path, cache: Path, quick: bool, stages: str | None = None) -> float:
     """CPU seconds [s] of one whole `thrustdyn run` of the code in src (a fresh interpreter
-    and its pool workers), on an empty cache."""
+    and its pool workers), on an empty cache; ``stages``: only those (``--stages``)."""
     import subprocess
     import sys
 
@@ -62,7 +66,8 @@ def _command_cpu(src: Path, out: Path, cache: Path, quick: bool) -> float:
                MPLBACKEND="Agg")
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     argv = [sys.executable, "-m", "thrustdyn.cli.main", "run", "--case", "decamillo-rig",
-            "--out", str(out)] + (["--quick"] if quick else [])
+            "--out", str(out)] + (["--quick"] if quick else []) + \
+        (["--stages", stages] if stages else [])
     subprocess.run(argv, env=env, check=True, stdout=subprocess.DEVNULL,
                    stderr=subprocess.DEVNULL)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -90,7 +95,30 @@ def _compare_rows(other: Path, variants) -> list[dict]:
     return rows
 
 
+def _stage_rows(other: Path, stages: str, rounds: int) -> list[dict]:
+    """This version's CPU over another's for `thrustdyn run --stages stages` (full settings),
+    each from an empty cache, the two versions alternating, the least of ``rounds`` kept."""
+    here = Path(__file__).resolve().parents[1] / "src"
+    best = {"this": float("inf"), "other": float("inf")}
+    load = os.getloadavg()[0]
+    for _ in range(rounds):
+        for name, src in (("this", here), ("other", other)):
+            with tempfile.TemporaryDirectory(prefix=f"thrustdyn-bench-rig-{name}-") as tmp:
+                best[name] = min(best[name], _command_cpu(src, Path(tmp) / "out",
+                                                          Path(tmp) / "cache", False, stages))
+    return [dict(name=f"thrustdyn run --stages {stages}, whole command, CPU over {other}'s",
+                 value=best["this"] / best["other"], unit="x", target="", cpu_s=best["this"],
+                 note=f"this {best['this']:.1f} s vs {best['other']:.1f} s CPU, empty caches, "
+                      f"least of {rounds}; load {load:.2f} before, {os.getloadavg()[0]:.2f} "
+                      "after")]
+
+
 def run() -> list[dict]:
+    other, stages = os.environ.get("THRUSTDYN_BENCH_RIG_COMPARE"), \
+        os.environ.get("THRUSTDYN_BENCH_RIG_STAGES")
+    if other and stages:
+        return _stage_rows(Path(other), stages,
+                           int(os.environ.get("THRUSTDYN_BENCH_RIG_ROUNDS", "1")))
     rows = []
     workers = os.cpu_count()
     variants = [("quick", True)]

@@ -7,7 +7,7 @@ Targets: `thrustdyn --help` at most 0.25 s of CPU, the cached command at most 0.
 The cache is a temporary folder (THRUSTDYN_CACHE_DIR), filled by a first call that is not timed.
 Usage: python benchmarks/bench_startup.py [--repeat N] [--compare SRC] (--compare: another
 version's src folder, measured interleaved with this one, e.g. a `git worktree` of an older
-commit; its ratio to this one is printed).
+commit; its ratio to this one is printed; from benchmarks/run.py: THRUSTDYN_BENCH_STARTUP_COMPARE).
 """
 
 from __future__ import annotations
@@ -61,6 +61,8 @@ def measure(srcs: list[Path], repeat: int) -> dict:
 
 def run(repeat: int = 5, compare: Path | None = None) -> list[dict]:
     """Rows for benchmarks/run.py: the two start-up figures against their targets."""
+    if compare is None and os.environ.get("THRUSTDYN_BENCH_STARTUP_COMPARE"):
+        compare = Path(os.environ["THRUSTDYN_BENCH_STARTUP_COMPARE"])  # from benchmarks/run.py
     srcs = [SRC] + ([compare] if compare is not None else [])
     load_before = os.getloadavg()[0]
     best = measure(srcs, repeat)

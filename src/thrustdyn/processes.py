@@ -528,19 +528,35 @@ def write_lock_name() -> str:
     return f"{kind.__module__}.{kind.__qualname__}"
 
 
-_LOCAL_LOCK: list[str] = []
+_LOCAL_LOCK: dict[int, str] = {}
+"""Process id -> its write lock, probed once per process outside a Dask worker."""
+
+
+def _in_dask_worker() -> bool:
+    """Whether this code runs in a task of a Dask worker (not merely with distributed imported:
+    the first probe imports it, and forked local workers inherit it)."""
+    distributed = sys.modules.get("distributed")
+    if distributed is None:
+        return False
+    try:
+        distributed.get_worker()
+    except ValueError:
+        return False
+    return True
 
 
 def _task_write_lock() -> str:
-    """:func:`write_lock_name`, probed for every task only where Dask's distributed scheduler
-    is imported (without it xarray's lock is always the same local one, probed once)."""
+    """:func:`write_lock_name`, probed for every task only in a Dask worker (elsewhere
+    xarray's lock is always the same local one, probed once per process: a probe with
+    distributed imported costs tens of milliseconds)."""
     if "xarray" not in sys.modules:
         return "unknown"
-    if "distributed" in sys.modules:
+    if _in_dask_worker():
         return write_lock_name()
-    if not _LOCAL_LOCK:
-        _LOCAL_LOCK.append(write_lock_name())
-    return _LOCAL_LOCK[0]
+    pid = os.getpid()
+    if pid not in _LOCAL_LOCK:
+        _LOCAL_LOCK[pid] = write_lock_name()
+    return _LOCAL_LOCK[pid]
 
 
 def _timed(fn: Callable, task) -> tuple[Any, dict]:
