@@ -197,7 +197,7 @@ def related_scale(var: str, b: xr.Dataset) -> float | None:
     * ``mean_position`` (offset of a periodic response from its equilibrium): the file's
       largest ``amplitude``;
     * a rate (``growth_rate``, units s⁻¹): the circular frequency 2π × the file's largest
-      ``frequency`` [Hz];
+      frequency (any variable in Hz: ``frequency``, ``natural_frequency``, ...);
     * dimensionless (units ``1`` or none: damping ratios, logarithmic decrements, the
       highest-harmonic ratio, the backbone's unfolding measure, energy shares): 1;
     * any other variable with a ``units`` attribute: the largest |value| of the file's other
@@ -209,9 +209,9 @@ def related_scale(var: str, b: xr.Dataset) -> float | None:
         return float(np.max(np.abs(b["load_N"].values))) * radius
     if var == "mean_position" and "amplitude" in b.variables:
         return _largest(b, ["amplitude"])
-    if units in ("s-1", "1/s") and "frequency" in b.variables \
-            and b["frequency"].attrs.get("units") == "Hz":
-        largest = _largest(b, ["frequency"])
+    in_hz = [n for n in b.variables if str(b[n].attrs.get("units", "")) == "Hz"]
+    if units in ("s-1", "1/s") and in_hz:  # ``frequency``, ``natural_frequency``, ...
+        largest = _largest(b, in_hz)
         return None if largest is None else 2 * math.pi * largest
     if units in DIMENSIONLESS:
         return 1.0

@@ -194,7 +194,7 @@ def test_cache_reads_a_file_once_while_unchanged_and_again_when_replaced_or_corr
     reads = []
     real = cache_module.load_verified
     monkeypatch.setattr(cache_module, "load_verified",
-                        lambda path, key: reads.append(key) or real(path, key))
+                        lambda path, key, **kw: reads.append(key) or real(path, key, **kw))
     cache = ResultCache(tmp_path / "cache")
     key = cache_key("memo", {"n": 1})
     cache.put(key, xr.Dataset({"a": ("i", np.arange(3.0))}))
