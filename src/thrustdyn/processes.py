@@ -528,8 +528,8 @@ def write_lock_name() -> str:
     return f"{kind.__module__}.{kind.__qualname__}"
 
 
-_LOCAL_LOCK: dict[int, str] = {}
-"""Process id -> its write lock, probed once per process outside a Dask worker."""
+_LOCAL_LOCK: list[str] = []
+"""The local write lock, probed once (forked workers inherit it) outside a Dask worker."""
 
 
 def _in_dask_worker() -> bool:
@@ -547,16 +547,16 @@ def _in_dask_worker() -> bool:
 
 def _task_write_lock() -> str:
     """:func:`write_lock_name`, probed for every task only in a Dask worker (elsewhere
-    xarray's lock is always the same local one, probed once per process: a probe with
-    distributed imported costs tens of milliseconds)."""
+    xarray's lock is always the same local one, probed once and inherited by forked workers:
+    a probe imports Dask's distributed scheduler, and with it imported each probe costs tens
+    of milliseconds)."""
     if "xarray" not in sys.modules:
         return "unknown"
     if _in_dask_worker():
         return write_lock_name()
-    pid = os.getpid()
-    if pid not in _LOCAL_LOCK:
-        _LOCAL_LOCK[pid] = write_lock_name()
-    return _LOCAL_LOCK[pid]
+    if not _LOCAL_LOCK:
+        _LOCAL_LOCK.append(write_lock_name())
+    return _LOCAL_LOCK[0]
 
 
 def _timed(fn: Callable, task) -> tuple[Any, dict]:

@@ -509,13 +509,13 @@ def check_supply_fills_a_film(bearing) -> None:
     InputError
         Naming the side and its flow [l/min] and h_sat [µm].
     """
+    from thrustdyn.pad import pad_grid
+    from thrustdyn.pad.cavitation import saturated_film_m
+
     for index, name in enumerate(("direct", "reverse")):
         side = bearing.side_bearing(name)
         if not _directed(side):
             continue
-        from thrustdyn.pad import pad_grid  # only with a directed supply (a cached read stays light)
-        from thrustdyn.pad.cavitation import saturated_film_m
-
         geometry = bearing.direct if index == 0 else bearing.reverse_geometry
         options = bearing.pad_options
         q = side.oil_supply.available_per_pad_m3_s(geometry.n_pads, options.carry_over)
