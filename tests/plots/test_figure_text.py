@@ -57,6 +57,19 @@ def test_a_legend_line_on_the_axes_edge_is_caught():
     assert found == ["legend entry 'excitation 116.4 Hz' names nothing drawn inside the axes"]
 
 
+def test_a_line_between_two_points_on_the_frame_is_drawn():
+    """A two-point line from the left limit to the right one (a Campbell diagram on two
+    speeds) draws its segment across the view; a line along the frame draws nothing."""
+    fig, ax = _good()
+    ax.plot([60.0, 270.0], [1.5, 2.5], label="two speeds")
+    ax.plot([60.0, 270.0], [3.0, 3.0], label="on the top edge")
+    ax.set_xlim(60.0, 270.0)
+    ax.set_ylim(1.0, 3.0)
+    ax.legend()
+    found = _drawn(fig)
+    assert found == ["legend entry 'on the top edge' names nothing drawn inside the axes"]
+
+
 def test_an_empty_proxy_without_its_style_drawn_is_caught():
     fig, ax = _good()
     ax.plot([], [], "ko", label="fold")  # no marker 'o' drawn anywhere

@@ -77,7 +77,16 @@ def _line_inside(ax, line: Line2D) -> bool:
             return _inside(ax, x[:1], [np.mean(ax.get_ylim())])
         if np.allclose(y, y[0]):
             return _inside(ax, [np.mean(ax.get_xlim())], y[:1])
-    return _inside(ax, x, y)
+    if _inside(ax, x, y):
+        return True
+    if line.get_linestyle() in ("None", "", " "):
+        return False
+    # a line whose points all lie on the frame (two points at the limits) still draws its
+    # segments across the view: their midpoints are inside
+    x, y = np.asarray(x, float).ravel(), np.asarray(y, float).ravel()
+    if x.size < 2 or x.size != y.size:
+        return False
+    return _inside(ax, 0.5 * (x[1:] + x[:-1]), 0.5 * (y[1:] + y[:-1]))
 
 
 def _drawn(ax, artist) -> bool:
