@@ -201,7 +201,8 @@ def magnitude_excess(value) -> str | None:
 
 def checked_magnitudes(value):
     """value unchanged when every number in it (a number, or the items of a list, tuple or
-    dict) passes :func:`magnitude_excess`; for a pydantic validator.
+    dict, nested ones too: a study's grid of value lists) passes :func:`magnitude_excess`; for
+    a pydantic validator.
 
     Parameters
     ----------
@@ -217,9 +218,13 @@ def checked_magnitudes(value):
     ValueError
         :data:`MAGNITUDE_REASON`, for the first number refused.
     """
-    items = value.values() if isinstance(value, dict) else (
-        value if isinstance(value, (list, tuple)) else (value,))
-    for item in items:
-        if isinstance(item, (int, float)) and magnitude_excess(item) is not None:
+    pending = [value]
+    while pending:
+        item = pending.pop()
+        if isinstance(item, dict):
+            pending.extend(item.values())
+        elif isinstance(item, (list, tuple)):
+            pending.extend(item)
+        elif isinstance(item, (int, float)) and magnitude_excess(item) is not None:
             raise ValueError(MAGNITUDE_REASON)
     return value

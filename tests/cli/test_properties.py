@@ -45,6 +45,10 @@ COMMANDS = typer.main.get_command(app).commands
 CPU_BUDGET_S = 0.4
 """CPU time an accepted value may use before the fuzz stops it (it passed validation)."""
 
+BUDGET_REPEAT_S = 0.05
+"""CPU time between further stops once the budget is used: a stop raised where Python ignores
+it (a weakref callback, a ``__del__``) is raised again, so a command never runs unbounded."""
+
 NUMBER_EDGES = [
     "0", "-0", "-0.0", "5e-324", "-5e-324", "2.2250738585072014e-308", "1e-300", "1e308",
     "-1e308", "1.7976931348623157e308", "inf", "-inf", "nan", "-nan", "9223372036854775807",
@@ -75,6 +79,8 @@ _FIRED = []
 
 def _stop(signum, frame):
     _FIRED.append(True)  # also when raised where Python ignores it (a weakref callback)
+    if frame is not None and frame.f_code is _invoke_and_judge.__code__:
+        return  # the command has returned (or was stopped): the timer is being cancelled
     raise _OverBudget()
 
 
@@ -179,7 +185,7 @@ def _invoke_and_judge(name: str, args: list[str]) -> str:
         else [name, *args, "--json"]
     _FIRED.clear()
     previous = signal.signal(signal.SIGPROF, _stop)
-    signal.setitimer(signal.ITIMER_PROF, CPU_BUDGET_S)
+    signal.setitimer(signal.ITIMER_PROF, CPU_BUDGET_S, BUDGET_REPEAT_S)
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("always")  # every numpy warning printed, not once per place

@@ -178,3 +178,15 @@ def test_grid_values_equal_as_numbers_are_duplicates(values, distinct):
     else:
         with pytest.raises(InputError, match="distinct"):
             parse_study(data)
+
+
+@pytest.mark.parametrize("value", ["1" + "0" * 400, "1e300", "1e-300"])
+def test_a_grid_value_beyond_the_magnitudes_is_refused_in_one_line(value):
+    """The slow fuzz gave a grid value of 10**400: OverflowError in the duplicate check (the
+    magnitude check did not reach the numbers inside a field's list of values)."""
+    data = tomllib.loads(f'case = "decamillo-rig"\noutputs = ["static_min_film_um"]\n[grid]\n'
+                         f'"operating.static_load_kN" = [{value}, 2.0]\n')
+    with pytest.raises(InputError, match="magnitudes") as error:
+        parse_study(data, "study")
+    assert error.value.field == "study.grid", error.value.field
+    assert "\n" not in str(error.value)
