@@ -117,6 +117,20 @@ def test_hill_on_a_public_chain_with_a_fast_housing_mode_equals_an_integrated_mo
     assert _match(batch, reference) < 1e-8
 
 
+def test_the_imag_selection_asked_explicitly_is_refused_where_it_takes_a_class_twice():
+    """On the 2-DOF public chain at 120 Hz (above) the smallest-|Im| picks are copies of the
+    slow class: 'imag' asked by name gave the slow multiplier four times (0.77 off the
+    integrated monodromy); it now refuses the point in one line, as 'auto' falls back there."""
+    from thrustdyn.errors import InputError
+
+    chain = _public_axial_chain(2)
+    w = 2 * np.pi * 120.0
+    sol = solve_hb(chain, w, harmonics=5)
+    hb = HarmonicBalance(chain, FourierBasis(5, sol.n_samples))
+    with pytest.raises(InputError, match="selection = 'imag'"):
+        floquet_multipliers_hill(hb, sol.q, w, selection="imag")
+
+
 def _mathieu_tongue(n):
     """n uncoupled QuadraticOscillators on the prescribed orbit x_i = cos τ at ω = 1 (H = 10):
     each DOF a damped Mathieu equation in the first tongue, two distinct real negative

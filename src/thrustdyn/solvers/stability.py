@@ -117,7 +117,7 @@ def hill_exponents(hb: HarmonicBalance, q: np.ndarray, omega: float,
     - "imag": the 2n eigenvalues with the smallest |Im λ| (eigenvalues only). Each class
       {λ + ikω} has exactly one member with |Im| < ω/2, and multipliers do not depend on the
       member, so this is right whenever the selected ones are those members of 2n converged
-      classes;
+      classes; checked as "auto" checks it, and refused (InputError) where it is not;
     - "auto" (default): "imag", accepted only if every selected λ lies strictly inside the
       band |Im λ| < ω/2 (so no class is taken twice: a truncated spectrum that lacks a fast
       class's member in the band, a housing mode above H·ω, would otherwise fill the 2n with
@@ -141,6 +141,12 @@ def hill_exponents(hb: HarmonicBalance, q: np.ndarray, omega: float,
     -------
     numpy.ndarray
         (2n,) complex Floquet exponents λ [1/s].
+
+    Raises
+    ------
+    InputError
+        ``selection = 'imag'`` at a point where the smallest-|Im| exponents are not one member
+        of each of 2n converged classes (a class taken twice: "auto" takes "symmetric" there).
     """
     n, H = hb.n_dof, hb.basis.harmonics
     A = _hill_matrix(hb, q, omega)
@@ -151,9 +157,14 @@ def hill_exponents(hb: HarmonicBalance, q: np.ndarray, omega: float,
     lam = np.linalg.eigvals(A)
     idx = np.argsort(np.abs(lam.imag), kind="stable")[: 2 * n]
     sel = lam[idx]
-    if selection == "imag" or H == 0:
+    if H == 0:
         return sel
     if _imag_selection_rejected(lam[None], sel[None], np.array([float(omega)]))[0]:
+        if selection == "imag":
+            raise InputError("selection", selection,
+                             "the smallest-|Im| Hill exponents are not one per converged class "
+                             "at this point (a class would be counted twice): use 'auto' or "
+                             "'symmetric'")
         return _select_symmetric(A, H, n, float(omega))
     return sel
 
@@ -326,6 +337,11 @@ def floquet_multipliers_hill(hb: HarmonicBalance, q: np.ndarray, omega: float,
     -------
     numpy.ndarray
         (2n,) complex multipliers [-].
+
+    Raises
+    ------
+    InputError
+        ``selection = 'imag'`` where its selection takes a class twice (hill_exponents).
     """
     lam = hill_exponents(hb, q, omega, selection)
     return np.exp(lam * 2.0 * np.pi / omega)
