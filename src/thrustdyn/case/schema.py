@@ -72,6 +72,10 @@ SPLIT_WITHOUT_SUPPLY = ("splits an oil supply: give flow_l_min too (without it t
 
 
 class _Strict(BaseModel):
+    """A table of the case or study file (thrustdyn.studies.study_file builds on it too): no
+    unknown key, frozen, strict types (a boolean or a quoted number is not a number), and every
+    number within the magnitudes the models compute with."""
+
     model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
 
     @field_validator("*", mode="after")

@@ -53,29 +53,16 @@ from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
-from pydantic_core import PydanticCustomError
+from pydantic import Field, ValidationError, model_validator
 
 from thrustdyn.case import BUILTIN_CASES, Case, load_case
 from thrustdyn.case.fields import field_locations
+from thrustdyn.case.schema import _Strict  # the case tables' strict base: one for both schemas
 from thrustdyn.errors import InputError, input_error_from_validation
-from thrustdyn.limits import STUDY_POINTS, checked_magnitudes
+from thrustdyn.limits import STUDY_POINTS
 
 BUILTIN_STUDIES = ("rig-tolerances",)
 """Names of the built-in study files (``thrustdyn/studies/builtin/<name>.toml``)."""
-
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
-
-    @field_validator("*", mode="after")
-    @classmethod
-    def _representable(cls, value):
-        """Every number (and every number of a list) within the magnitudes the models compute
-        with (thrustdyn.limits.magnitude_excess)."""
-        try:
-            return checked_magnitudes(value)
-        except ValueError as error:
-            raise PydanticCustomError("magnitude", str(error)) from None
 
 
 class NormalSpec(_Strict):
