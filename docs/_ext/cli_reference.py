@@ -19,36 +19,32 @@ prog : str
 
 from __future__ import annotations
 
-from docutils import nodes
-from docutils.parsers.rst import Directive, directives
-from docutils.statemachine import StringList
+from docutils.parsers.rst import directives
 
 from cli_text import command_lines, load_command, walk
+from generated_rest import GeneratedRest, register
 
 
-class CliReference(Directive):
+class CliReference(GeneratedRest):
     """Write the whole command tree of a typer app as sections."""
 
     required_arguments = 1
     option_spec = {"prog": directives.unchanged_required}
+    match_titles = True
 
-    def run(self):
-        """Build the sections.
+    def rest_lines(self) -> list[str]:
+        """One section per command.
 
         Returns
         -------
-        list of docutils.nodes.Node
+        list of str
         """
         command = load_command(self.arguments[0])
         prog = self.options.get("prog", command.name or "cli")
         lines: list[str] = []
         for path, cmd, ctx in walk(command, prog):
             lines += command_lines(path, cmd, ctx)
-        container = nodes.section()
-        container.document = self.state.document
-        self.state.nested_parse(StringList(lines, source="cli-reference"), self.content_offset,
-                                container, match_titles=True)
-        return container.children
+        return lines
 
 
 def setup(app):
@@ -63,5 +59,4 @@ def setup(app):
     dict
         Extension metadata.
     """
-    app.add_directive("cli-reference", CliReference)
-    return {"parallel_read_safe": True, "parallel_write_safe": True}
+    return register(app, "cli-reference", CliReference)

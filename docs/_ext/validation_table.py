@@ -16,25 +16,24 @@ folders : str
 
 from __future__ import annotations
 
-from docutils import nodes
-from docutils.parsers.rst import Directive, directives
-from docutils.statemachine import StringList
+from docutils.parsers.rst import directives
 
+from generated_rest import GeneratedRest, register
 from validation_rows import TESTS, escape_rest, module_summary, tests_under
 
 
-class ValidationTable(Directive):
+class ValidationTable(GeneratedRest):
     """One list-table per folder: test module, what it checks, number of tests."""
 
     has_content = False
     option_spec = {"folders": directives.unchanged_required}
 
-    def run(self):
-        """Build the tables.
+    def rest_lines(self) -> list[str]:
+        """The tables.
 
         Returns
         -------
-        list of docutils.nodes.Node
+        list of str
         """
         lines: list[str] = []
         for folder in self.options["folders"].split():
@@ -50,10 +49,7 @@ class ValidationTable(Directive):
                 lines += [f"   * - ``{rel}``", f"     - {escape_rest(summary) or '(no docstring)'}",
                           f"     - {n_tests}"]
             lines.append("")
-        container = nodes.container()
-        self.state.nested_parse(StringList(lines, source="validation-table"), self.content_offset,
-                                container)
-        return container.children
+        return lines
 
 
 def setup(app):
@@ -68,5 +64,4 @@ def setup(app):
     dict
         Extension metadata.
     """
-    app.add_directive("validation-table", ValidationTable)
-    return {"parallel_read_safe": True, "parallel_write_safe": True}
+    return register(app, "validation-table", ValidationTable)
