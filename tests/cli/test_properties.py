@@ -79,7 +79,7 @@ _FIRED = []
 
 def _stop(signum, frame):
     _FIRED.append(True)  # also when raised where Python ignores it (a weakref callback)
-    if frame is not None and frame.f_code is _invoke_and_judge.__code__:
+    if frame is not None and frame.f_code is _invoke_within_budget.__code__:
         return  # the command has returned (or was stopped): the timer is being cancelled
     raise _OverBudget()
 
@@ -179,10 +179,9 @@ def _positional(base, command) -> list[str]:
 PYTHON_WARNING = re.compile(r"\.py:\d+: \w*Warning")
 
 
-def _invoke_and_judge(name: str, args: list[str]) -> str:
-    """Run one command line and check its outcome; returns the kind of outcome."""
-    argv = [name, *args] if "--json" in args or "--json" not in _option_names(name) \
-        else [name, *args, "--json"]
+def _invoke_within_budget(argv: list[str]):
+    """The CliRunner result of a command line, or None when it used CPU_BUDGET_S (it was
+    stopped there, or a stop was raised where Python ignored it)."""
     _FIRED.clear()
     previous = signal.signal(signal.SIGPROF, _stop)
     signal.setitimer(signal.ITIMER_PROF, CPU_BUDGET_S, BUDGET_REPEAT_S)
@@ -191,15 +190,23 @@ def _invoke_and_judge(name: str, args: list[str]) -> str:
             warnings.simplefilter("always")  # every numpy warning printed, not once per place
             res = runner.invoke(app, argv)
     except _OverBudget:
-        return "accepted (stopped at the CPU budget)"
+        return None
     finally:
         signal.setitimer(signal.ITIMER_PROF, 0)
         signal.signal(signal.SIGPROF, previous)
         if "matplotlib.pyplot" in sys.modules:  # a command stopped at the budget mid-figure
             sys.modules["matplotlib.pyplot"].close("all")
-    shown = f"{argv}\nexit {res.exit_code}\nstdout: {res.stdout[-2000:]}\nstderr: {res.stderr[-3000:]}"
-    if _FIRED or isinstance(res.exception, _OverBudget):
+    return None if _FIRED or isinstance(res.exception, _OverBudget) else res
+
+
+def _invoke_and_judge(name: str, args: list[str]) -> str:
+    """Run one command line and check its outcome; returns the kind of outcome."""
+    argv = [name, *args] if "--json" in args or "--json" not in _option_names(name) \
+        else [name, *args, "--json"]
+    res = _invoke_within_budget(argv)
+    if res is None:
         return "accepted (stopped at the CPU budget)"
+    shown = f"{argv}\nexit {res.exit_code}\nstdout: {res.stdout[-2000:]}\nstderr: {res.stderr[-3000:]}"
     assert res.exception is None or isinstance(res.exception, SystemExit), \
         f"{shown}\nexception {res.exception!r}"
     assert "Traceback" not in res.output, shown
@@ -449,11 +456,14 @@ def _folder_options():
 
 @pytest.mark.parametrize("name, option", list(_folder_options()))
 def test_an_empty_folder_is_refused_before_any_work(files, name, option, tmp_path, monkeypatch):
-    """Issue 24 item 10: ``--out ''`` wrote into the working directory (Path('') is '.')."""
+    """Issue 24 item 10: ``--out ''`` wrote into the working directory (Path('') is '.'); it is
+    refused before any work, within the fuzz's CPU budget (campbell, coupled, limit-cycle and
+    pad-stability ran their whole analysis first)."""
     monkeypatch.chdir(tmp_path)
     args = _with_value(_bases(files)[name], COMMANDS[name], COMMANDS[name].params[
         [p.opts[0] if p.opts else None for p in COMMANDS[name].params].index(option)].name, "")
-    res = runner.invoke(app, [name, *args])
+    res = _invoke_within_budget([name, *args])
+    assert res is not None, f"{name} {option} '': worked past the CPU budget before refusing"
     assert res.exit_code == 2, res.output
     assert f"error: {option} = '': give a folder" in res.stderr, res.stderr
     assert list(Path(tmp_path).iterdir()) == []

@@ -18,7 +18,7 @@ import typer
 from thrustdyn.cli.common import (
     FLOW_OPTION, FLOW_SPLIT_OPTION, JSON_OPTION, LUBRICATION_OPTION, OUT_OPTION, STRICT_OPTION,
     check_flow_split, check_lubrication, conclude, emit_json, errors_as_typed, parse_float_list,
-    prepare_out, run_guarded, warnings_attrs,
+    check_out, prepare_out, run_guarded, warnings_attrs,
 )
 from thrustdyn.errors import InputError
 from thrustdyn.units import m_to_um
@@ -76,6 +76,7 @@ def run_all_table4_studies(isothermal, workers, json_output, out):
     from thrustdyn.studies.table4_tilting import table4_tilting_effects, tilting_design_checks
     from thrustdyn.pad.options import PadSolverOptions
 
+    check_out(out)  # before the analysis: a bad folder is refused before any work
     options = PadSolverOptions(thermal=not isothermal)
     study = table4_tilting_effects(pad_options=options, workers=workers)
     found = [line for entry, pair in zip(study.studies, study.stiffness)
@@ -166,6 +167,7 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
     from thrustdyn.parameter_sets import RIG_ROTOR, get_table4_study
     from thrustdyn.studies.table4_tilting import table4_study_tilting_stiffness, tilting_effect
 
+    check_out(out)  # before the analysis: a bad folder is refused before any work
     study = get_table4_study(study_name)
     if tilting_raw is not None and from_bearings:
         raise InputError("--from-bearings", True, "give either it or --tilting-stiffness-Nm-rad")

@@ -15,7 +15,7 @@ from typing import Optional
 import typer
 
 from thrustdyn.cli.common import (JSON_OPTION, OUT_OPTION, STRICT_OPTION, conclude, emit_json,
-                                  prepare_out, run_guarded)
+                                  check_out, prepare_out, run_guarded)
 from thrustdyn.errors import InputError
 from thrustdyn.units import (deg_to_rad, kn_to_n, m_to_mm, m_to_um, mm_to_m, mrad_to_rad,
                              rad_to_deg, rad_to_mrad)
@@ -69,6 +69,7 @@ def run_coupled(case_name: str, load_kN: float | None, misalignment_mrad: float,
     from thrustdyn.studies.chain_stiffness import case_chain_spec
     from thrustdyn.studies.coupled import CoupledOptions, case_coupled_rotor, coupled_analysis
 
+    check_out(out)  # before the analysis: a bad folder is refused before any work
     for name, value in (("--misalignment-mrad", misalignment_mrad),
                         ("--probe-radius-mm", probe_radius_mm),
                         ("--probe-angle-deg", probe_angle_deg)):

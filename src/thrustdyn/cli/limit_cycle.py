@@ -9,8 +9,8 @@ from typing import Optional
 import typer
 
 from thrustdyn.cli.common import (
-    FLOW_OPTION, JSON_OPTION, OUT_OPTION, STRICT_OPTION, conclude, emit_json, prepare_out,
-    run_guarded, warnings_attrs,
+    FLOW_OPTION, JSON_OPTION, OUT_OPTION, STRICT_OPTION, check_out, conclude, emit_json,
+    prepare_out, run_guarded, warnings_attrs,
 )
 from thrustdyn.cli.pad import LUBRICATION_OPTION
 
@@ -31,6 +31,7 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
         PARAMETERS, BaseInputs, build, parse_vary, self_excited_analysis,
     )
 
+    check_out(out)  # before the analysis: a bad folder is refused before any work
     parameter, lo, hi = parse_vary(vary)
     inputs = BaseInputs(bearing=bearing, clearance_um=clearance_um, flow_l_min=flow_l_min,
                         load_kN=load_kN, inlet_C=inlet_C, speed_rpm=speed_rpm,

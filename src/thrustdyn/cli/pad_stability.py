@@ -16,7 +16,7 @@ import typer
 from thrustdyn.cli.common import (
     FLOW_OPTION, FLOW_SPLIT_OPTION, JSON_OPTION, LUBRICATION_OPTION, OUT_OPTION, STRICT_OPTION,
     check_flow_split, check_lubrication, conclude, emit_json, errors_as_typed, parse_float_list,
-    prepare_out, run_guarded, warnings_attrs,
+    check_out, prepare_out, run_guarded, warnings_attrs,
 )
 
 PIVOTS = ("rigid", "linear", "hertz")
@@ -184,6 +184,7 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
 
     import math
 
+    check_out(out)  # before the analysis: a bad folder is refused before any work
     if not math.isfinite(load_kN):
         raise InputError("--load-kN", load_kN, "must be finite")
     check_flow_split(flow_l_min, flow_split_direct)
