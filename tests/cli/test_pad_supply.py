@@ -68,9 +68,10 @@ def test_a_tiny_supply_is_refused_as_too_small_with_its_flat_gap():
 def test_bearing_2_at_the_rig_flow_below_the_starved_fold_is_refused_naming_it(load_kN):
     """Bearing #2, 270 l/min (135 per side), THD: its directed starved branch folds at about
     6.5-8.5 kN per side (README "Oil supply"), so 1, 2 and 5 kN have no starved film; the
-    refusal names the bearing, the side, the flows in l/min and the fold in kN."""
+    refusal names the bearing, the side, the flows in l/min and the fold in kN (a 7 x 9 pad
+    grid: the fold, near 8 kN, stays far above the loads; 11 x 15 cost twice the CPU)."""
     res = runner.invoke(app, ["pad", "--bearing", "decamillo-2", "--load-kN", load_kN,
-                              "--flow-l-min", "270", "--n-r", "11", "--n-theta", "15",
+                              "--flow-l-min", "270", "--n-r", "7", "--n-theta", "9",
                               "--lubrication", "directed"])
     assert res.exit_code == 2
     text = res.output
