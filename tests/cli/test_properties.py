@@ -77,10 +77,23 @@ class _OverBudget(BaseException):
 _FIRED = []
 
 
+def _importing(frame) -> bool:
+    """Whether the interrupted code runs inside an import (importlib's frames on the stack)."""
+    while frame is not None:
+        if frame.f_code.co_filename.startswith("<frozen importlib"):
+            return True
+        frame = frame.f_back
+    return False
+
+
 def _stop(signum, frame):
     _FIRED.append(True)  # also when raised where Python ignores it (a weakref callback)
     if frame is not None and frame.f_code is _invoke_within_budget.__code__:
         return  # the command has returned (or was stopped): the timer is being cancelled
+    if _importing(frame):
+        # a stop inside an import (dask's, imported lazily by a command) would leave a half
+        # module in sys.modules for every later command: stopped at the next firing instead
+        return
     raise _OverBudget()
 
 
