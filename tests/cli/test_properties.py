@@ -45,6 +45,10 @@ COMMANDS = typer.main.get_command(app).commands
 CPU_BUDGET_S = 0.4
 """CPU time an accepted value may use before the fuzz stops it (it passed validation)."""
 
+BUDGET_REPEAT_S = 0.05
+"""CPU time between further stops once the budget is used: a stop raised where Python ignores
+it (a weakref callback, a ``__del__``) is raised again, so a command never runs unbounded."""
+
 NUMBER_EDGES = [
     "0", "-0", "-0.0", "5e-324", "-5e-324", "2.2250738585072014e-308", "1e-300", "1e308",
     "-1e308", "1.7976931348623157e308", "inf", "-inf", "nan", "-nan", "9223372036854775807",
@@ -73,8 +77,23 @@ class _OverBudget(BaseException):
 _FIRED = []
 
 
+def _importing(frame) -> bool:
+    """Whether the interrupted code runs inside an import (importlib's frames on the stack)."""
+    while frame is not None:
+        if frame.f_code.co_filename.startswith("<frozen importlib"):
+            return True
+        frame = frame.f_back
+    return False
+
+
 def _stop(signum, frame):
     _FIRED.append(True)  # also when raised where Python ignores it (a weakref callback)
+    if frame is not None and frame.f_code is _invoke_within_budget.__code__:
+        return  # the command has returned (or was stopped): the timer is being cancelled
+    if _importing(frame):
+        # a stop inside an import (dask's, imported lazily by a command) would leave a half
+        # module in sys.modules for every later command: stopped at the next firing instead
+        return
     raise _OverBudget()
 
 
@@ -173,27 +192,34 @@ def _positional(base, command) -> list[str]:
 PYTHON_WARNING = re.compile(r"\.py:\d+: \w*Warning")
 
 
-def _invoke_and_judge(name: str, args: list[str]) -> str:
-    """Run one command line and check its outcome; returns the kind of outcome."""
-    argv = [name, *args] if "--json" in args or "--json" not in _option_names(name) \
-        else [name, *args, "--json"]
+def _invoke_within_budget(argv: list[str]):
+    """The CliRunner result of a command line, or None when it used CPU_BUDGET_S (it was
+    stopped there, or a stop was raised where Python ignored it)."""
     _FIRED.clear()
     previous = signal.signal(signal.SIGPROF, _stop)
-    signal.setitimer(signal.ITIMER_PROF, CPU_BUDGET_S)
+    signal.setitimer(signal.ITIMER_PROF, CPU_BUDGET_S, BUDGET_REPEAT_S)
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("always")  # every numpy warning printed, not once per place
             res = runner.invoke(app, argv)
     except _OverBudget:
-        return "accepted (stopped at the CPU budget)"
+        return None
     finally:
         signal.setitimer(signal.ITIMER_PROF, 0)
         signal.signal(signal.SIGPROF, previous)
         if "matplotlib.pyplot" in sys.modules:  # a command stopped at the budget mid-figure
             sys.modules["matplotlib.pyplot"].close("all")
-    shown = f"{argv}\nexit {res.exit_code}\nstdout: {res.stdout[-2000:]}\nstderr: {res.stderr[-3000:]}"
-    if _FIRED or isinstance(res.exception, _OverBudget):
+    return None if _FIRED or isinstance(res.exception, _OverBudget) else res
+
+
+def _invoke_and_judge(name: str, args: list[str]) -> str:
+    """Run one command line and check its outcome; returns the kind of outcome."""
+    argv = [name, *args] if "--json" in args or "--json" not in _option_names(name) \
+        else [name, *args, "--json"]
+    res = _invoke_within_budget(argv)
+    if res is None:
         return "accepted (stopped at the CPU budget)"
+    shown = f"{argv}\nexit {res.exit_code}\nstdout: {res.stdout[-2000:]}\nstderr: {res.stderr[-3000:]}"
     assert res.exception is None or isinstance(res.exception, SystemExit), \
         f"{shown}\nexception {res.exception!r}"
     assert "Traceback" not in res.output, shown
@@ -443,11 +469,14 @@ def _folder_options():
 
 @pytest.mark.parametrize("name, option", list(_folder_options()))
 def test_an_empty_folder_is_refused_before_any_work(files, name, option, tmp_path, monkeypatch):
-    """Issue 24 item 10: ``--out ''`` wrote into the working directory (Path('') is '.')."""
+    """Issue 24 item 10: ``--out ''`` wrote into the working directory (Path('') is '.'); it is
+    refused before any work, within the fuzz's CPU budget (campbell, coupled, limit-cycle and
+    pad-stability ran their whole analysis first)."""
     monkeypatch.chdir(tmp_path)
     args = _with_value(_bases(files)[name], COMMANDS[name], COMMANDS[name].params[
         [p.opts[0] if p.opts else None for p in COMMANDS[name].params].index(option)].name, "")
-    res = runner.invoke(app, [name, *args])
+    res = _invoke_within_budget([name, *args])
+    assert res is not None, f"{name} {option} '': worked past the CPU budget before refusing"
     assert res.exit_code == 2, res.output
     assert f"error: {option} = '': give a folder" in res.stderr, res.stderr
     assert list(Path(tmp_path).iterdir()) == []
