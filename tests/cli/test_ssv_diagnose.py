@@ -78,6 +78,23 @@ def test_diagnose_names_the_planted_axial_resonance(planted_case):
                                                     "dead-band rattling", "pad instability"}
 
 
+def test_diagnose_out_writes_the_ranked_mechanisms_and_their_figure(planted_case, tmp_path):
+    from thrustdyn.netcdf import load_dataset
+
+    f = planted_frequency_Hz()
+    out = tmp_path / "diag"
+    result = runner.invoke(app, ["diagnose", "--case", planted_case, "--line-Hz", f"{f + 3:.6f}",
+                                 "--load-kN", "0", "--out", str(out), "--json"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert sorted(data["files"]) == sorted([str(out / "diagnosis.nc"),
+                                            str(out / "diagnosis.png")])
+    ds = load_dataset(out / "diagnosis.nc")
+    assert list(ds["mechanism"].values) == ["axial resonance"]
+    assert float(ds["frequency_Hz"][0]) == pytest.approx(f, rel=1e-6)
+    assert ds["frequency_Hz"].attrs["units"] == "Hz" and ds.attrs["line_Hz"] == pytest.approx(f + 3)
+
+
 def test_diagnose_text_is_readable(planted_case):
     result = runner.invoke(app, ["diagnose", "--case", planted_case, "--line-Hz", "500",
                                  "--load-kN", "0"])

@@ -5,12 +5,14 @@ thrustdyn.studies.ssv.diagnosis.rank_mechanisms)."""
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import Optional
 
 import typer
 
 from thrustdyn.cli.common import (
-    CASE_LUBRICATION_OPTION, FLOW_OPTION, JSON_OPTION, STRICT_OPTION, conclude, emit_json,
+    CASE_LUBRICATION_OPTION, FLOW_OPTION, JSON_OPTION, OUT_OPTION, STRICT_OPTION, check_out,
+    conclude, emit_json, prepare_out,
     run_guarded,
 )
 
@@ -42,7 +44,8 @@ def point_case(case_name: str, load_kN: float | None, flow_l_min: float | None,
 
 def run_diagnose(case_name: str, line_Hz: float, load_kN: float, flow_l_min: float | None,
                  amplitude_um: float | None, speed_rpm: float | None, lubrication: str | None,
-                 workers: int | None, json_output: bool, positions: int = 41) -> dict:
+                 workers: int | None, json_output: bool, positions: int = 41,
+                 out: Path | None = None) -> dict:
     """Rank the mechanisms that could put a line at F on the axial probe at one point.
 
     Ranking (thrustdyn.studies.ssv.diagnosis): the distance from F to each present
@@ -70,6 +73,9 @@ def run_diagnose(case_name: str, line_Hz: float, load_kN: float, flow_l_min: flo
         Print JSON.
     positions : int
         Collar positions of the bearing curves.
+    out : Path or None
+        Folder for ``diagnosis.nc`` (the ranked mechanisms, dimension ``mechanism`` best
+        first) and ``diagnosis.png`` (their lines against the measured one).
 
     Returns
     -------
@@ -78,7 +84,7 @@ def run_diagnose(case_name: str, line_Hz: float, load_kN: float, flow_l_min: flo
         distance_Hz, amplitude_um, evidence, discriminating_test, distance_percent,
         normalised_distance, uncertainty_Hz, band_Hz, amplitude_ratio, gains, hysteresis,
         hysteresis_parameter, details, reason), ``absent`` (name, reason), ``point``,
-        ``line_Hz``, ``amplitude_um``, ``units``, ``warnings``.
+        ``line_Hz``, ``amplitude_um``, ``units``, ``warnings`` (and ``files`` with --out).
     """
     from thrustdyn.case import case_bearing_laws
     from thrustdyn.cli.common import progress_enabled
@@ -90,6 +96,7 @@ def run_diagnose(case_name: str, line_Hz: float, load_kN: float, flow_l_min: flo
         raise InputError("--line-Hz", line_Hz, "must be a finite frequency > 0")
     if amplitude_um is not None and not (math.isfinite(amplitude_um) and amplitude_um > 0):
         raise InputError("--amplitude-um", amplitude_um, "must be a finite amplitude > 0")
+    check_out(out)  # before the analysis: a bad folder is refused before any work
     case = point_case(case_name, load_kN, flow_l_min, speed_rpm, lubrication)
     options = SsvOptions(n_positions=positions)
     laws = case_bearing_laws(case, n_positions=options.n_positions, workers=workers,
@@ -111,6 +118,9 @@ def run_diagnose(case_name: str, line_Hz: float, load_kN: float, flow_l_min: flo
                   "probe_per_unbalance_um_kg_m": "µm/(kg m)"},
         "warnings": point_design_checks(case, laws),
     }
+    out = prepare_out(out)
+    if out is not None:
+        result["files"] = _write_diagnosis(out, result, case.name)
     if json_output:
         emit_json(result)
         return result
@@ -136,6 +146,43 @@ def run_diagnose(case_name: str, line_Hz: float, load_kN: float, flow_l_min: flo
     for m in missing:
         typer.echo(f"absent: {m.name}: {m.reason}")
     return result
+
+
+def _write_diagnosis(out: Path, result: dict, case_name: str) -> list[str]:
+    """diagnosis.nc and diagnosis.png of a diagnosis in out (the ranked mechanisms)."""
+    import numpy as np
+    import xarray as xr
+
+    from thrustdyn.cli.common import warnings_attrs
+    from thrustdyn.netcdf import save_dataset
+    from thrustdyn.plots.save import save_figure
+    from thrustdyn.plots.ssv import plot_diagnosis
+
+    ranked = result["mechanisms"]
+
+    def column(key, pick=lambda v: v):
+        return np.array([np.nan if r.get(key) is None else float(pick(r[key]))
+                         for r in ranked], float)
+
+    hz = {"units": "Hz"}
+    ds = xr.Dataset(
+        {"frequency_Hz": ("mechanism", column("frequency_Hz"), hz),
+         "uncertainty_Hz": ("mechanism", column("uncertainty_Hz"), hz),
+         "band_low_Hz": ("mechanism", column("band_Hz", lambda b: b[0]), hz),
+         "band_high_Hz": ("mechanism", column("band_Hz", lambda b: b[1]), hz),
+         "distance_Hz": ("mechanism", column("distance_Hz"), hz),
+         "amplitude_um": ("mechanism", column("amplitude_um"),
+                          {"units": "µm", "long_name": "zero-to-peak amplitude at the probe"})},
+        coords={"mechanism": ("mechanism", [r["name"] for r in ranked],
+                              {"long_name": "mechanism, best first"})},
+        attrs={"line_Hz": float(result["line_Hz"]), "case": case_name,
+               **warnings_attrs(result["warnings"])})
+    files = [str(save_dataset(ds, out / "diagnosis.nc"))]
+    point = result["point"]
+    save_figure(plot_diagnosis(ds, f"Mechanisms for a {result['line_Hz']:g} Hz axial line\n"
+                                   f"{case_name} at {point['load_kN']:g} kN"),
+                out / "diagnosis.png", dpi=120)
+    return files + [str(out / "diagnosis.png")]
 
 
 def register(app: typer.Typer) -> None:
@@ -164,6 +211,7 @@ def register(app: typer.Typer) -> None:
                                               help="Processes for the bearing curves."),
         positions: int = typer.Option(41, "--positions",
                                       help="Collar positions of the bearing curves."),
+        out: Optional[Path] = OUT_OPTION,
         json_output: bool = JSON_OPTION,
         strict: bool = STRICT_OPTION,
     ):
@@ -174,5 +222,5 @@ def register(app: typer.Typer) -> None:
         frequency uncertainty, then the amplitude against --amplitude-um.
         Example: thrustdyn diagnose --line-Hz 140 --load-kN 2 --json."""
         result = run_guarded(run_diagnose, case, line_Hz, load_kN, flow_l_min, amplitude_um,
-                             speed_rpm, lubrication, workers, json_output, positions)
+                             speed_rpm, lubrication, workers, json_output, positions, out)
         conclude(result["warnings"], strict)

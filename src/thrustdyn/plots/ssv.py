@@ -114,3 +114,53 @@ def plot_predicted_line(ds, variable: str, title: str) -> Figure:
                 transform=ax.transAxes, ha="center", va="top", fontsize=8)
     ax.set_title(title)
     return fig
+
+
+def plot_diagnosis(ds, title: str) -> Figure:
+    """The mechanisms a diagnosis ranks, best at the top: each one's predicted line (a dot
+    with its frequency uncertainty as a bracketed line, or its rattling band as a bar) against the measured line
+    (a vertical line).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        ``thrustdyn diagnose --out``'s ``diagnosis.nc``: dimension ``mechanism`` (best first),
+        variables ``frequency_Hz``, ``uncertainty_Hz``, ``band_low_Hz``, ``band_high_Hz``
+        [Hz]; attribute ``line_Hz`` [Hz].
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    names = [str(n) for n in ds["mechanism"].values]
+    n = len(names)
+    fig = Figure(figsize=(7.5, 2.2 + 0.55 * max(n, 1)))
+    ax = fig.subplots()
+    line_Hz = float(ds.attrs["line_Hz"])
+    ax.axvline(line_Hz, color="k", lw=1.2, label=f"measured line {line_Hz:g} Hz")
+    drawn = set()
+    for i, name in enumerate(names):
+        y = n - 1 - i
+        colour = MECHANISM_COLOURS.get(name, "0.4")
+        lo, hi = float(ds["band_low_Hz"][i]), float(ds["band_high_Hz"][i])
+        label = None if name in drawn else name
+        if np.isfinite(lo) and np.isfinite(hi):
+            ax.plot([lo, hi], [y, y], "-", lw=6, color=colour, solid_capstyle="butt",
+                    label=label)
+        else:
+            f, u = float(ds["frequency_Hz"][i]), float(ds["uncertainty_Hz"][i])
+            ax.plot([f - u, f + u], [y, y], "|-", color=colour, ms=10)
+            ax.plot([f], [y], "o", color=colour, label=label)
+        drawn.add(name)
+    ax.set_yticks(np.arange(n), [f"{i + 1}. {name}" for i, name in enumerate(names)][::-1])
+    ax.set_ylim(-0.7, max(n, 1) - 0.3)
+    ax.set_xlabel("frequency of the line at the axial probe [Hz]")
+    ax.set_ylabel("mechanism (rank)")
+    ax.set_title(title if n else title + "\n(no mechanism of the models puts a line here)",
+                 fontsize=10)
+    ax.grid(True, axis="x", alpha=0.3)
+    ax.legend(fontsize=8, loc="best")
+    fig.tight_layout()
+    return fig
