@@ -22,6 +22,16 @@ from scipy.interpolate import CubicSpline, PchipInterpolator
 from thrustdyn.errors import InputError
 
 
+def _first_disorder(s: np.ndarray) -> str:
+    """Where a table's positions first fail to be > 0 and strictly ascending, in words (an
+    error message names that place, not the whole table)."""
+    bad = np.flatnonzero(~(s[1:] > s[:-1]))
+    if not s[0] > 0 or not bad.size:
+        return f"{s.size} positions from {s[0]:.6g}"
+    i = int(bad[0]) + 1
+    return f"{s.size} positions, position {i} = {s[i]:.6g} after {s[i - 1]:.6g}"
+
+
 class LogLogCurve:
     """Interpolant of y(s) > 0 tabulated at ascending s > 0, as log y vs log s.
 
@@ -53,7 +63,8 @@ class LogLogCurve:
         if s.ndim != 1 or s.shape != y.shape or s.size < 2:
             raise InputError(name, s.shape, "need matching 1-D tables of at least 2 points")
         if np.any(s <= 0) or np.any(np.diff(s) <= 0):
-            raise InputError(name, s, "table positions must be > 0 and strictly ascending")
+            raise InputError(name, _first_disorder(s), "table positions must be > 0 and strictly "
+                             "ascending")
         if np.any(y <= 0) or not np.all(np.isfinite(y)):
             raise InputError("table values", y, "must be finite and > 0 for a log-log table")
         self.name = name
@@ -138,7 +149,8 @@ class SignedLogCurve:
         if s.ndim != 1 or s.shape != y.shape or s.size < 2:
             raise InputError(name, s.shape, "need matching 1-D tables of at least 2 points")
         if np.any(s <= 0) or np.any(np.diff(s) <= 0):
-            raise InputError(name, s, "table positions must be > 0 and strictly ascending")
+            raise InputError(name, _first_disorder(s), "table positions must be > 0 and strictly "
+                             "ascending")
         if not np.all(np.isfinite(y)) or not np.any(y != 0):
             raise InputError("table values", y, "must be finite and not all zero")
         self.name = name

@@ -325,7 +325,8 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
         bad = _imag_selection_rejected(lam, sel, w)
         for i in np.flatnonzero(bad):
             sel[i] = _select_symmetric(A[i], H, n, w[i])
-    return np.exp(sel * (2.0 * np.pi / w)[:, None])
+    with np.errstate(over="ignore"):  # Re(λ)T > 709: |μ| = inf, an unstable point all the same
+        return np.exp(sel * (2.0 * np.pi / w)[:, None])
 
 
 HILL_DECOUPLING_RTOL = 1e-13
