@@ -30,9 +30,28 @@ n_positions = 201
 def _start(tmp_path, *args):
     env = {**os.environ, "PYTHONPATH": SRC + os.pathsep + os.environ.get("PYTHONPATH", ""),
            "THRUSTDYN_CACHE_DIR": str(tmp_path / "cache")}
-    return subprocess.Popen([sys.executable, "-m", "thrustdyn.cli.main", *args], env=env,
+    return subprocess.Popen([sys.executable, "-c", _AS_FROM_A_SHELL, sys.executable, "-m",
+                             "thrustdyn.cli.main", *args], env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                             start_new_session=True)
+
+
+_AS_FROM_A_SHELL = ("import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); "
+                    "signal.signal(signal.SIGTERM, signal.SIG_DFL); "
+                    "os.execv(sys.argv[1], sys.argv[1:])")
+"""The command starts (same pid, through exec) with the default Ctrl-C and SIGTERM
+dispositions, as from a shell: an ignored disposition the test process may carry (exec keeps
+SIG_IGN, and Python then installs no KeyboardInterrupt handler) is not what these tests are
+about."""
+
+
+def _ignored_signals() -> str:
+    """This process's ignored-signal mask (Linux /proc), for the failure messages."""
+    try:
+        return next(line for line in Path("/proc/self/status").read_text().splitlines()
+                    if line.startswith("SigIgn"))
+    except (OSError, StopIteration):
+        return "SigIgn: unknown"
 
 
 def _wait_for_workers(process, n, limit_s=120.0):
@@ -113,7 +132,7 @@ def test_ctrl_c_of_a_study_is_one_line(tmp_path, run):
         time.sleep(1.0)  # the workers are computing
         os.killpg(process.pid, signal.SIGINT)
         _, stderr = process.communicate(timeout=60)
-        assert process.returncode == 130, stderr
+        assert process.returncode == 130, f"{stderr}\n(test process {_ignored_signals()})"
         lines = [line for line in stderr.splitlines() if line.strip() and "%|" not in line
                  and not re.match(r"^[^:]+: (started, \d+ steps|\d+ of \d+ steps)", line)]
         # (a bar on a terminal, the plain progress lines elsewhere: lines of their own)
