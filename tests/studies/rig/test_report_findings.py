@@ -191,3 +191,12 @@ def test_a_stage_computed_inside_another_keeps_its_own_warnings(tmp_path, monkey
     assert [w.split(":")[0] for w in done["summary"].warnings] == ["before its input",
                                                                     "after its input"]
     assert len(done["chain"].warnings) == 4 and all("Re_max" in w for w in done["chain"].warnings)
+
+
+def test_a_stage_label_of_a_table4_case_groups_under_that_case():
+    from thrustdyn.studies.rig.report import _case_label
+
+    assert _case_label("load") == "Axial load"
+    assert _case_label("axial load: bearing-1") == "Axial load"
+    assert _case_label("Axial clearance / oil temperature") == "Axial clearance"
+    assert _case_label("decamillo-rig") == "decamillo-rig"

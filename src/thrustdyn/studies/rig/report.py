@@ -40,22 +40,35 @@ FINDINGS_TITLE = "Findings"
 """The report's first section."""
 
 
-def _case_label(case: str) -> str:
-    """A finding's case in words: a Table 4 key's title, else the name as given."""
+def _table4_key(case: str) -> str | None:
+    """The Table 4 key a finding's case names: the key itself, or its title in any letter
+    case, alone or before ": <bearing>" or " / <other title>" (the stages' labels); None for
+    another case."""
     from thrustdyn.studies.rig.settings import TABLE4_TITLES
 
-    if case not in TABLE4_TITLES:
+    if case in TABLE4_TITLES:
         return case
-    title = TABLE4_TITLES[case]
+    head = case.split(": ")[0].split(" / ")[0].strip().lower()
+    return next((key for key, title in TABLE4_TITLES.items() if head == title.lower()), None)
+
+
+def _case_label(case: str) -> str:
+    """A finding's case in words: its Table 4 case's title (capitalised), else the name as
+    given."""
+    from thrustdyn.studies.rig.settings import TABLE4_TITLES
+
+    key = _table4_key(case)
+    if key is None:
+        return case
+    title = TABLE4_TITLES[key]
     return title[:1].upper() + title[1:]
 
 
 def _case_order(case: str) -> tuple:
-    from thrustdyn.studies.rig.settings import TABLE4_STUDIES, TABLE4_TITLES
+    from thrustdyn.studies.rig.settings import TABLE4_STUDIES
 
-    keys = {title: key for key, title in TABLE4_TITLES.items()}
-    key = keys.get(case, case)
-    return (TABLE4_STUDIES.index(key),) if key in TABLE4_STUDIES else (len(TABLE4_STUDIES),)
+    key = _table4_key(case)
+    return (TABLE4_STUDIES.index(key),) if key is not None else (len(TABLE4_STUDIES),)
 
 
 def findings_section(records: dict):
