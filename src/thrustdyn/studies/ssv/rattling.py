@@ -1,6 +1,6 @@
 """Dead-band rattling: a collar free to fly across a band where neither face carries a film,
-bouncing on the loaded face under the static load (:func:`thrustdyn.studies.rattling.
-rattling_backbone`, the exact piecewise period).
+bouncing on the loaded face under the static load
+(:func:`thrustdyn.studies.rattling.rattling_backbone`, the exact piecewise period).
 
 The amplitudes the band allows run from the smallest amplitude a probe resolves
 (``min_amplitude_m``, 1 µm by default: on a film that ends in a jump the collar rests on the
