@@ -327,6 +327,9 @@ def _inside(curve, s) -> tuple[np.ndarray, np.ndarray]:
     s = np.asarray(s, dtype=float)
     slack = 1e-12 * curve.s_max
     if s.size and not (s.min() >= curve.s_min - slack and s.max() <= curve.s_max + slack):
-        raise InputError(curve.name, s, f"outside the table [{curve.s_min!r}, {curve.s_max!r}]")
+        worst = float(s.min() if s.min() < curve.s_min - slack else s.max())
+        where = "" if s.size == 1 else f" (the farthest of {s.size} positions)"
+        raise InputError(curve.name, worst, f"outside the table [{curve.s_min!r}, "
+                         f"{curve.s_max!r}]{where}")
     s = np.minimum(np.maximum(s, curve.s_min), curve.s_max)  # ufuncs: cheaper than np.clip
     return s, np.log(s)
