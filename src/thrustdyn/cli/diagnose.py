@@ -12,8 +12,7 @@ import typer
 
 from thrustdyn.cli.common import (
     CASE_LUBRICATION_OPTION, FLOW_OPTION, JSON_OPTION, OUT_OPTION, STRICT_OPTION, check_out,
-    conclude, emit_json, prepare_out,
-    run_guarded,
+    conclude, emit_json, prepare_out, run_guarded, warnings_attrs,
 )
 
 
@@ -153,7 +152,6 @@ def _write_diagnosis(out: Path, result: dict, case_name: str) -> list[str]:
     import numpy as np
     import xarray as xr
 
-    from thrustdyn.cli.common import warnings_attrs
     from thrustdyn.netcdf import save_dataset
     from thrustdyn.plots.save import save_figure
     from thrustdyn.plots.ssv import plot_diagnosis

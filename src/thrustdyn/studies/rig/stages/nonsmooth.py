@@ -261,8 +261,8 @@ class NonsmoothData:
                     text = (f"a Neimark-Sacker point (forcing at {f0:.1f} Hz): a line at "
                             f"{f2:.1f} Hz not locked to the forcing (quasi-periodic)")
                     if abs(f2 - f0 / 2) < 0.01 * f0:  # a complex pair next to −1
-                        text += (f"; it lies within 1 % of half the forcing, next to a period "
-                                 f"doubling: a probe could not tell the two apart")
+                        text += ("; it lies within 1 % of half the forcing, next to a period "
+                                 "doubling: a probe could not tell the two apart")
                 else:
                     text = (f"the load is below the excitation's {self.excitation_N:g} N: the "
                             "collar leaves the film's end every cycle and impacts it")
