@@ -145,6 +145,11 @@ class StoreWarning(UserWarning):
     goes on without it. The command line prints it as one ``warning:`` line."""
 
 
+class RenamedFieldWarning(UserWarning):
+    """An input field was given under its former name: it is read under its new one. The
+    command line prints it as one ``warning:`` line."""
+
+
 def warn_store(message: str) -> None:
     """Issue a :class:`StoreWarning` (one line: the path and the reason).
 

@@ -16,7 +16,7 @@ from typing import Any
 import typer
 from typer.core import TyperCommand
 
-from thrustdyn.errors import InputError, StoreWarning, ThrustdynError
+from thrustdyn.errors import InputError, RenamedFieldWarning, StoreWarning, ThrustdynError
 from thrustdyn.progress import message as progress_message
 from thrustdyn.netcdf import warnings_attrs  # noqa: F401  (the commands' NetCDF attributes)
 
@@ -420,7 +420,7 @@ def _os_reason(error: OSError) -> str:
 
 
 def _one_line_warning(message, category, filename, lineno, file=None, line=None):
-    if issubclass(category, StoreWarning):
+    if issubclass(category, (StoreWarning, RenamedFieldWarning)):
         progress_message(f"warning: {message}")
     else:
         _DEFAULT_SHOWWARNING(message, category, filename, lineno, file, line)
@@ -452,7 +452,8 @@ def run_guarded(fn, *args, **kwargs):
     ThrustdynError and OSError (naming the path and the system's reason): ``error: ...``,
     exit 2. KeyboardInterrupt: ``interrupted: <what was kept>``, exit 130; SIGTERM the same
     (``interrupted: terminated (SIGTERM); ...``), exit 143. StoreWarnings (a
-    stored result set aside, an unusable cache) print as one ``warning:`` line each.
+    stored result set aside, an unusable cache) and RenamedFieldWarnings (an input field
+    under its former name) print as one ``warning:`` line each.
 
     Parameters
     ----------
@@ -469,6 +470,7 @@ def run_guarded(fn, *args, **kwargs):
     try:
         with _sigterm_as_interrupt(), _warnings.catch_warnings():  # restored on exit
             _warnings.simplefilter("always", StoreWarning)
+            _warnings.simplefilter("always", RenamedFieldWarning)
             _warnings.showwarning = _one_line_warning
             return fn(*args, **kwargs)
     except ThrustdynError as error:

@@ -105,7 +105,7 @@ def test_settings_refuse_a_non_positive_load():
     from thrustdyn.case import load_case
     from thrustdyn.studies.rig.settings import rig_settings
 
-    case = load_case("decamillo-rig").with_fields({"studies": {"nonsmooth": {"loads_kN": [0.0]}}})
+    case = load_case("decamillo-rig").with_fields({"studies": {"nonsmooth": {"load_kN": [0.0]}}})
     with pytest.raises(InputError) as err:
         rig_settings(case)
     assert "nonsmooth" in err.value.field

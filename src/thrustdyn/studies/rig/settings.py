@@ -4,6 +4,7 @@ optional), the --quick overlay, and the stages and Table 4 studies they are keye
 from __future__ import annotations
 
 import math
+import warnings
 from typing import Annotated, Any, ClassVar
 
 import numpy as np
@@ -11,7 +12,7 @@ from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationErr
     model_validator
 
 from thrustdyn.case import Case
-from thrustdyn.errors import InputError, input_error_from_validation
+from thrustdyn.errors import InputError, RenamedFieldWarning, input_error_from_validation
 from thrustdyn.limits import FREQUENCIES, SPEEDS, SizeLimit
 from thrustdyn.parameter_sets.table4 import TABLE4
 
@@ -344,8 +345,8 @@ class NonsmoothSettings(_Strict):
 
     Attributes
     ----------
-    loads_kN : list of float
-        Static loads on the direct face [kN], > 0.
+    load_kN : list of float
+        Static loads on the direct face [kN], > 0 (formerly ``loads_kN``).
     backbone_heights_um : list of float
         Release heights above the static position [µm], increasing, > 0.
     runout_um : float
@@ -355,8 +356,8 @@ class NonsmoothSettings(_Strict):
         Bins of the forced-response envelopes over the case's band.
     """
 
-    loads_kN: list[float] = Field([0.2, 0.5, 1.0, 2.0, 5.0, 10.0], min_length=1,
-                                  description="Static loads of the (load, flow) grid")
+    load_kN: list[float] = Field([0.2, 0.5, 1.0, 2.0, 5.0, 10.0], min_length=1,
+                                 description="Static loads of the (load, flow) grid")
     backbone_heights_um: list[float] = Field(
         [0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0], min_length=2,
         description="Backbone release heights above the static position")
@@ -366,8 +367,8 @@ class NonsmoothSettings(_Strict):
 
     @model_validator(mode="after")
     def _positive_increasing(self):
-        if any(not v > 0 for v in self.loads_kN):
-            raise ValueError("loads_kN must be > 0")
+        if any(not v > 0 for v in self.load_kN):
+            raise ValueError("load_kN must be > 0")
         h = self.backbone_heights_um
         if any(not v > 0 for v in h) or any(b <= a for a, b in zip(h, h[1:])):
             raise ValueError("backbone_heights_um must be increasing and > 0")
@@ -382,8 +383,8 @@ class LimitCycleSettings(_Strict):
     ----------
     load_kN : list of float
         Static loads of the map [kN] (a Hopf point is sought between neighbours).
-    flows_l_min : list of float
-        Directed oil supplies per bearing [l/min].
+    flow_l_min : list of float
+        Directed oil supplies per bearing [l/min] (formerly ``flows_l_min``).
     n_steps : int
         Scan intervals of each Hopf search between two loads.
     harmonics : int
@@ -395,7 +396,7 @@ class LimitCycleSettings(_Strict):
     """
 
     load_kN: list[float] = Field([0.0, 1.0, 2.0, 3.0, 5.0], min_length=2)
-    flows_l_min: list[float] = Field([1500.0, 1600.0, 1700.0], min_length=1)
+    flow_l_min: list[float] = Field([1500.0, 1600.0, 1700.0], min_length=1)
     n_steps: int = Field(2, ge=1)
     harmonics: int = Field(3, ge=1)
     max_points: int = Field(20, ge=2)
@@ -472,9 +473,9 @@ QUICK_SETTINGS: dict[str, Any] = {
                   "tail_s": 0.001, "points_per_cycle": 16},
     "stability": {"load_kN": [0.0, 10.0], "clearance_um": [260.0, 600.0],
                   "inlet_temperature_C": [40.0, 75.0], "speed_rpm": [6000.0, 15000.0]},
-    "nonsmooth": {"loads_kN": [0.5, 10.0], "backbone_heights_um": [1.0, 10.0],
+    "nonsmooth": {"load_kN": [0.5, 10.0], "backbone_heights_um": [1.0, 10.0],
                   "n_frequencies": 11},
-    "limit_cycles": {"load_kN": [0.0, 5.0], "flows_l_min": [1500.0], "max_points": 4,
+    "limit_cycles": {"load_kN": [0.0, 5.0], "flow_l_min": [1500.0], "max_points": 4,
                      "n_film": 7, "n_tilt": 5},
     "ssv": {"load_kN": [0.0, 10.0], "flow_l_min": [166.6, 1500.0], "pad_stability": False},
 }
@@ -489,6 +490,47 @@ def _merge(base: dict, over: dict) -> dict:
             out[key] = _merge(out[key], value)
         else:
             out[key] = value
+    return out
+
+
+RENAMED_FIELDS: dict[tuple[str, str], str] = {
+    ("nonsmooth", "loads_kN"): "load_kN",
+    ("limit_cycles", "flows_l_min"): "flow_l_min",
+}
+"""Former names of [studies] fields, (table, old name) -> new name: one name per concept (a
+grid of loads is ``load_kN``, of flows ``flow_l_min``, in every table)."""
+
+
+def with_current_names(studies: dict) -> dict:
+    """The [studies] table with every former field name (RENAMED_FIELDS) read as its new one,
+    a :class:`~thrustdyn.errors.RenamedFieldWarning` for each.
+
+    Parameters
+    ----------
+    studies : dict
+        The case's [studies] table.
+
+    Returns
+    -------
+    dict
+        A copy with the new names (the input is not changed).
+
+    Raises
+    ------
+    InputError
+        If a table gives both the old and the new name.
+    """
+    out = dict(studies)
+    for (table, old), new in RENAMED_FIELDS.items():
+        sub = out.get(table)
+        if not isinstance(sub, dict) or old not in sub:
+            continue
+        if new in sub:
+            raise InputError(f"studies.{table}.{old}", sub[old],
+                             f"is the former name of studies.{table}.{new}, also given")
+        warnings.warn(f"studies.{table}.{old} is read as studies.{table}.{new} "
+                      "(its new name)", RenamedFieldWarning, stacklevel=2)
+        out[table] = {(new if key == old else key): value for key, value in sub.items()}
     return out
 
 
@@ -517,9 +559,10 @@ def rig_settings(case: Case, quick: bool = False) -> RigSettings:
         except ValidationError as error:
             raise input_error_from_validation(error, "studies") from None
 
-    settings = validated(dict(case.studies))  # the user's table is checked even with quick
+    studies = with_current_names(dict(case.studies))
+    settings = validated(studies)  # the user's table is checked even with quick
     if quick:
-        settings = validated(_merge(dict(case.studies), QUICK_SETTINGS))
+        settings = validated(_merge(studies, QUICK_SETTINGS))
     from thrustdyn.solvers.time_integration import INTEGRATORS
 
     if settings.transient.method not in INTEGRATORS:

@@ -5,7 +5,7 @@ thrustdyn.studies.rig.sections.limit_cycles_sections.
 
 For every installed bearing of each Table 4 nominal point (its clearance, speed, inlet
 temperature; the case's rotor mass, oil and pad grid), at each supply of
-``[studies.limit_cycles] flows_l_min`` (directed, split equally between the sides) and each
+``[studies.limit_cycles] flow_l_min`` (directed, split equally between the sides) and each
 load of ``load_kN``:
 
 1. the linear pad-stability model's least damped mode (frequency, ζ) on the (load, flow)
@@ -228,7 +228,7 @@ def compute(sim) -> LimitCyclesData:
 
     t0 = time.process_time()
     s = sim.settings.limit_cycles
-    flows, loads = tuple(s.flows_l_min), tuple(sorted(s.load_kN))
+    flows, loads = tuple(s.flow_l_min), tuple(sorted(s.load_kN))
     labels, bases = [], []
     for study in TABLE4_STUDIES:
         sc = sim.sweep_case(study)

@@ -7,7 +7,7 @@ Cases: the Table 4 nominal points of the axial load study (bearings #1 and #2, 2
 the 600 µm studies (``STUDIES``; the oil temperature study's nominal point is the clearance
 study's, computed once), at the flow stage's supplies and arrangements, from the flow stage's
 curves (``flow.FLOW_POSITIONS`` positions, read from the bearing layer's cache once that stage
-has run). On the grid ``[studies.nonsmooth] loads_kN`` of static loads:
+has run). On the grid ``[studies.nonsmooth] load_kN`` of static loads:
 
 - backbones (studies.rattling): the free conservative oscillation of the rotor mass on each
   bearing's law under the load, frequency against amplitude (released at rest
@@ -322,7 +322,7 @@ def compute(sim) -> NonsmoothData:
     t0 = time.process_time()
     s = sim.settings.nonsmooth
     flows = QUICK_FLOWS_L_MIN if sim.quick else FLOWS_L_MIN
-    loads = tuple(float(v) for v in s.loads_kN)
+    loads = tuple(float(v) for v in s.load_kN)
     heights = tuple(float(v) for v in s.backbone_heights_um)
     mass = float(sim.case.rotor.mass_kg)
     cases, labels, specs, first = [], [], [], []
