@@ -38,20 +38,24 @@ def _start(tmp_path, *args):
 
 _AS_FROM_A_SHELL = ("import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); "
                     "signal.signal(signal.SIGTERM, signal.SIG_DFL); "
+                    "signal.pthread_sigmask(signal.SIG_UNBLOCK, "
+                    "{signal.SIGINT, signal.SIGTERM}); "
                     "os.execv(sys.argv[1], sys.argv[1:])")
 """The command starts (same pid, through exec) with the default Ctrl-C and SIGTERM
-dispositions, as from a shell: an ignored disposition the test process may carry (exec keeps
-SIG_IGN, and Python then installs no KeyboardInterrupt handler) is not what these tests are
-about."""
+dispositions and neither signal blocked, as from a shell: an ignored disposition or a blocked
+mask the test process may carry (exec keeps both: Python then installs no KeyboardInterrupt
+handler, or the signal stays pending) is not what these tests are about."""
 
 
-def _ignored_signals() -> str:
-    """This process's ignored-signal mask (Linux /proc), for the failure messages."""
+def _signal_state(pid="self") -> str:
+    """A process's blocked, ignored and caught signal masks (Linux /proc), for the failure
+    messages (SIGINT is bit 2, 0x2; SIGTERM bit 15, 0x4000)."""
     try:
-        return next(line for line in Path("/proc/self/status").read_text().splitlines()
-                    if line.startswith("SigIgn"))
-    except (OSError, StopIteration):
-        return "SigIgn: unknown"
+        lines = Path(f"/proc/{pid}/status").read_text().splitlines()
+    except OSError:
+        return "signal masks: unknown"
+    return ", ".join(line.replace("\t", " ") for line in lines
+                     if line.startswith(("SigBlk", "SigIgn", "SigCgt")))
 
 
 def _wait_for_workers(process, n, limit_s=120.0):
@@ -130,9 +134,11 @@ def test_ctrl_c_of_a_study_is_one_line(tmp_path, run):
     try:
         kids = _wait_for_workers(process, 2)
         time.sleep(1.0)  # the workers are computing
+        masks = _signal_state(process.pid)
         os.killpg(process.pid, signal.SIGINT)
         _, stderr = process.communicate(timeout=60)
-        assert process.returncode == 130, f"{stderr}\n(test process {_ignored_signals()})"
+        assert process.returncode == 130, (f"{stderr}\n(the command before Ctrl-C: {masks}; "
+                                           f"the test process: {_signal_state()})")
         lines = [line for line in stderr.splitlines() if line.strip() and "%|" not in line
                  and not re.match(r"^[^:]+: (started, \d+ steps|\d+ of \d+ steps)", line)]
         # (a bar on a terminal, the plain progress lines elsewhere: lines of their own)
