@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 import xarray as xr
 
 from thrustdyn.errors import ConvergenceError, InputError
@@ -19,6 +21,16 @@ def test_input_error_names_field_and_value():
     err = InputError("clearance_um", -5.0, "must be > 0")
     assert "clearance_um" in str(err) and "-5.0" in str(err)
     assert isinstance(err, ValueError)
+
+
+@given(field=st.text(max_size=12), reason=st.text(max_size=24))
+def test_an_input_error_is_one_line_whatever_it_quotes(field, reason):
+    """A reason quoting the user's text (pydantic's "Input tag '\\n' ...") stays on one line,
+    and printable text is kept as it is."""
+    message = str(InputError(field, "\n", reason))
+    assert len(message.splitlines()) == 1
+    if reason.isprintable():
+        assert message.endswith(reason)
 
 
 def test_convergence_error_carries_residual():

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import unicodedata
 import warnings
 from typing import Any
 
@@ -29,14 +30,29 @@ class InputError(ThrustdynError, ValueError):
     Attributes
     ----------
     field, value, reason
-        The arguments; the message is ``f"{field} = {value!r}: {reason}"``.
+        The arguments; the message is ``f"{field} = {value!r}: {reason}"``, on one line (a
+        control character in the field or the reason, e.g. a user's text quoted in it, is
+        written escaped).
     """
 
     def __init__(self, field: str, value: Any, reason: str):
         self.field = field
         self.value = value
         self.reason = reason
-        super().__init__(f"{field} = {value!r}: {reason}")
+        super().__init__(f"{one_line(str(field))} = {value!r}: {one_line(str(reason))}")
+
+
+def one_line(text: str) -> str:
+    """text with every control character and line or paragraph separator (Unicode categories
+    C, Zl, Zp: newlines, tabs, U+2028, ...) written as its escape, so that a message quoting
+    user input stays on one line.
+
+    >>> print(one_line("tag 'a\\nb'"))
+    tag 'a\\nb'
+    """
+    return "".join(c.encode("unicode_escape").decode("ascii")
+                   if unicodedata.category(c)[0] == "C" or unicodedata.category(c) in ("Zl", "Zp")
+                   else c for c in text)
 
 
 class ConvergenceError(ThrustdynError, RuntimeError):
