@@ -241,7 +241,7 @@ class CaseSystem:
 
 def case_axial_system(case, *, static_load_kN: float | None = None,
                       excitation_N: float | None = None, laws: dict | None = None,
-                      **curve_options) -> CaseSystem:
+                      floating: bool = False, **curve_options) -> CaseSystem:
     """The axial system of a case (one-mass, or the chain if [chain] is given).
 
     Parameters
@@ -255,6 +255,12 @@ def case_axial_system(case, *, static_load_kN: float | None = None,
     laws : dict, optional
         Precomputed bearing laws (else computed by case_bearing_laws with curve_options,
         with the pad pivots of the [chain] table).
+    floating : bool, optional
+        At zero load with every bearing in a dead band (a directed supply), build the one-mass
+        model at its stated floating state (each collar at its band's centre,
+        ``OneMassAxialModel.floats``) instead of refusing; its forced response is
+        :func:`thrustdyn.models.axial.floating.axial_frequency_response`. Loads inside a band
+        edge's jump are refused either way (no static position).
     **curve_options
         Passed to :func:`thrustdyn.case.case_bearing_laws`.
 
@@ -276,8 +282,11 @@ def case_axial_system(case, *, static_load_kN: float | None = None,
                              load_mode=mode, excitation_N=exc,
                              bearing_names=[b.name for b in case.bearings])
         return CaseSystem(system, laws, load_N, exc, mode, "chain")
+    floats = floating and load_N == 0.0 and all(
+        getattr(laws[b.name], "dead_band_m", None) is not None for b in case.bearings)
     for b in case.bearings:
-        _check_static_position(laws[b.name], load_N, b.name)
+        if not floats:
+            _check_static_position(laws[b.name], load_N, b.name)
     bearings = tuple(InstalledBearing(laws[b.name], b.name) for b in case.bearings)
     system = OneMassAxialModel(case.rotor.mass_kg, bearings, static_load_N=load_N, load_mode=mode,
                                excitation_N=exc)

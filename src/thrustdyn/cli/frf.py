@@ -88,6 +88,67 @@ def equilibrium_summary(cs) -> dict:
     return out
 
 
+def floating_summary(case, cs) -> dict:
+    """The dead band of a one-mass model floating at zero load, with the modes and the linear
+    response peak with the collar resting on each face.
+
+    Parameters
+    ----------
+    case : Case
+        The case (rotor mass, load mode, bearings' order, excitation).
+    cs : CaseSystem
+        Its axial system, floating (``OneMassAxialModel.floats``).
+
+    Returns
+    -------
+    dict
+        ``dead_band_um`` (bearing -> [low, high] µm), ``floating_position_um`` (each collar's
+        stated position: its band's centre), ``free_above_Hz`` (above it the orbit stays
+        inside every band), ``faces`` (as ``thrustdyn modes`` gives them, each with
+        ``response_peak``: frequency [Hz] and amplitude [µm] of the linear receptance on that
+        face's law at its band edge, the other films dry), ``text`` (one sentence).
+    """
+    import numpy as np
+
+    from thrustdyn.cli.modes import face_record
+    from thrustdyn.models.axial.dead_band import dead_band_state
+    from thrustdyn.models.axial.floating import free_band_frequency_rad_s
+    from thrustdyn.solvers.linear import receptance
+    from thrustdyn.studies.chain_stiffness import case_chain
+
+    chain = case_chain(case, cs.laws, None, static_load_N=0.0)
+    band = dead_band_state(chain)
+    lo_w = hz_to_rad_s(case.excitation.frequency_min_Hz)
+    hi_w = hz_to_rad_s(case.excitation.frequency_max_Hz)
+    omega = np.linspace(lo_w, hi_w, 2001)
+    faces = []
+    for face in (band.faces if band is not None else ()):
+        record = face_record(chain, face)
+        n = face.state_m.size
+        _, kx, cv = chain.internal_force(face.state_m[:, None], np.zeros((n, 1)))
+        H = receptance(chain.mass_matrix, np.asarray(kx)[:, :, 0], np.asarray(cv)[:, :, 0], omega)
+        X = np.abs(H[:, 0, :] @ np.asarray(chain.excitation, dtype=float))
+        j = int(np.argmax(X))
+        record["response_peak"] = {"frequency_Hz": rad_s_to_hz(float(omega[j])),
+                                   "amplitude_um": float(m_to_um(X[j])),
+                                   "at_range_end": j in (0, omega.size - 1)}
+        faces.append(record)
+    bands = {b: law.dead_band_um for b, law in cs.laws.items()}
+    x = np.ravel(cs.system.collar_positions(np.array(cs.system.equilibrium_position_m)))
+    f_free = rad_s_to_hz(free_band_frequency_rad_s(cs.system))
+    text = ("the zero-load static state is a set: the collar floats in the dead bands "
+            + ", ".join(f"{k} {a:.4g} µm < x < {b:.4g} µm" for k, (a, b) in bands.items())
+            + "; the response is that of a free mass, A0/(m·ω²), about the stated mean position "
+            "(each collar at its band's centre), neutrally stable; "
+            + (f"below {f_free:.4g} Hz it strikes a face every cycle (not given here)"
+               if f_free > case.excitation.frequency_min_Hz else "it reaches no face in the range")
+            + "; 'dead_band.faces' gives the modes and the linear response with the collar "
+            "resting on each face")
+    return {"dead_band_um": bands,
+            "floating_position_um": {k: float(m_to_um(v)) for k, v in zip(cs.laws, x)},
+            "free_above_Hz": f_free, "faces": faces, "text": text}
+
+
 def response_summary(r, dof: int = 0) -> dict:
     """Peak, folds and bi-stable intervals of a FrequencyResponse in Hz and µm.
 
@@ -379,8 +440,8 @@ def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, posi
     """
     from thrustdyn.errors import InputError
     from thrustdyn.case import case_with_flow, load_case
-    from thrustdyn.solvers.continuation import frequency_response
     from thrustdyn.case import case_axial_system
+    from thrustdyn.models.axial.floating import axial_frequency_response
 
     case = case_with_options(case_with_flow(load_case(case_name), flow_l_min, flow_split_direct, lubrication), {
         "--load-kN": ("operating.static_load_kN", load_kN),
@@ -396,11 +457,22 @@ def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, posi
     check_out(out)
     cs = case_axial_system(case, static_load_kN=load_kN, excitation_N=amplitude_N,
                            n_positions=positions, isothermal=isothermal, workers=workers,
-                           progress=progress_enabled(json_output))
+                           progress=progress_enabled(json_output), floating=True)
     summary = {"case": case.name, "equilibrium": equilibrium_summary(cs)}
-    r = frequency_response(cs.system, (hz_to_rad_s(f_lo), hz_to_rad_s(f_hi)), harmonics=H, ds_max=0.1)
+    floats = bool(getattr(cs.system, "floats", False))
+    r = axial_frequency_response(cs.system, (hz_to_rad_s(f_lo), hz_to_rad_s(f_hi)), H,
+                                 ds_max=0.1)
     summary["response"] = response_summary(r)
-    bifs, sub_branches, lines, branch_notes = response_branches(cs.system, r)
+    summary["dead_band"] = floating_summary(case, cs) if floats else None
+    if floats:  # the exact free-mass orbit: one line, no bifurcation (module floating)
+        bifs, sub_branches, branch_notes = (), [], []
+        lines = [{"branch": "period-1 branch (floating in the dead band)", "subharmonic": 1,
+                  "frequency_Hz": rad_s_to_hz(float(r.omega_rad_s[0])), "stable": False,
+                  "collar": line_records(r.coefficients_m[0], float(r.omega_rad_s[0]), 1, 0)}]
+        lines[0]["probe"] = lines[0]["collar"]
+        summary["equilibrium"]["warnings"].append(summary["dead_band"]["text"])
+    else:
+        bifs, sub_branches, lines, branch_notes = response_branches(cs.system, r)
     summary["bifurcations"] = bifurcation_records(bifs)
     summary["lines"] = lines
     if branch_notes:
@@ -424,6 +496,8 @@ def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, posi
                         **warnings_attrs(summary["warnings"]))
         summary["netcdf"] = str(save_dataset(ds, out / "frf.nc"))
         title = f"{case.name}: {n_to_kn(cs.static_load_N):g} kN, A0 = {cs.excitation_N:g} N, H = {H}"
+        if floats:
+            title += "\nfloating in the dead band: a free mass, neutrally stable (dashed)"
         extra = {"bifurcations": bifs, "subharmonic_branches": sub_branches}
         for name, fig in {"frf_amplitude.png": plot_frequency_response(r, title=title, **extra),
                           "frf_peak_to_peak.png": plot_frequency_response(

@@ -82,6 +82,29 @@ def position_for_force(law: AxialForceLaw, force_N: float, name: str = "bearing"
                   xtol=1e-14 * law.clearance_m, rtol=1e-15, maxiter=300)
 
 
+def floating_position(law: AxialForceLaw) -> float | None:
+    """The collar datum of a law whose zero-force positions are a dead band: its centre.
+
+    Inside a dead band (``law.dead_band_m``, F = C = 0 over low < x < high) a zero load has
+    no single static position: the collar floats anywhere in the band. The one-mass model
+    states one: the band's centre, equally far from both faces (the start of a transient, the
+    mean position of a forced response that stays inside the band). It is an assumption, not
+    a result of the statics.
+
+    Parameters
+    ----------
+    law : AxialForceLaw
+
+    Returns
+    -------
+    float or None
+        (low + high)/2 [m], or None when the law has no dead band (its zero-force position is
+        a point: :func:`position_for_force`).
+    """
+    band = getattr(law, "dead_band_m", None)
+    return None if band is None else 0.5 * (float(band[0]) + float(band[1]))
+
+
 class LawInverse:
     """x(F) of a decreasing law F(x): a cubic Hermite table in F, checked against the law.
 
@@ -261,6 +284,8 @@ class OneMassAxialModel:
                 raise InputError(f"bearings[{i}].orientation", o, "must be +1 or -1")
             s.append(o)
             x0 = b.reference_position_m
+            if x0 is None:
+                x0 = floating_position(b.law)
             xr_.append(position_for_force(b.law, 0.0, b.name) if x0 is None else float(x0))
         object.__setattr__(self, "_s", np.array(s, dtype=float))
         object.__setattr__(self, "_xref", np.array(xr_))
@@ -427,6 +452,8 @@ class OneMassAxialModel:
             X = self.collar_positions(np.array([u]), h)
             return sum(-self._s[i] * float(np.ravel(self.bearings[i].law.force(X[i])[0])[0]) for i in idx) - target
 
+        if load_N == 0.0 and self.floats:
+            return 0.0, h  # the stated floating state: every collar at its datum (band centre)
         lo, hi = self._u_interval(idx, h)
         eps = 1e-12 * (hi - lo)
         g_lo, g_hi = g(lo + eps), g(hi - eps)
@@ -439,6 +466,19 @@ class OneMassAxialModel:
             x1 = position_for_force(b0.law, self._s[0] * load_N, b0.name)
             h[0] = u - self._s[0] * (x1 - self._xref[0])
         return u, h
+
+    @property
+    def floats(self) -> bool:
+        """True at zero static load when every bearing's collar datum lies strictly inside its
+        law's dead band (no film force there): the zero-load static state is then a set, and
+        the model's is the stated floating state u = 0, h = 0 (:func:`floating_position`)."""
+        if self.static_load_N != 0.0:
+            return False
+        for b, x in zip(self.bearings, self._xref):
+            band = getattr(b.law, "dead_band_m", None)
+            if band is None or not band[0] < x < band[1]:
+                return False
+        return True
 
     @property
     def equilibrium_position_m(self) -> float:
