@@ -175,10 +175,21 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
     level = (case.operating.static_load_kN if load_kN is None else load_kN) - base
     cs = case_axial_system(case, static_load_kN=base, excitation_N=amplitude_N,
                            n_positions=positions, isothermal=isothermal, workers=workers,
-                           progress=progress)
+                           progress=progress, floating=True)
+    floats = bool(getattr(cs.system, "floats", False))
+    if floats and level != 0:
+        bands = ", ".join(f"{k} {a:.4g}-{b:.4g} µm" for k, (a, b) in
+                          ((k, law.dead_band_um) for k, law in cs.laws.items()))
+        raise InputError("--load-kN", base + level, (
+            f"at the base load {base:g} kN the collars float in the dead bands ({bands}); the "
+            "one-mass model's rigid loader cannot ramp the load from there (loads inside a band "
+            "edge's jump have no housing position): ramp from a --base-load-kN that a face "
+            "carries, or integrate at zero load (--load-kN 0)"))
     law = TrapezoidLoad(level_N=kn_to_n(level), t_start_s=lead_s, ramp_up_s=ramp_up_s,
                         hold_s=hold_s, ramp_down_s=ramp_down_s, base_N=kn_to_n(base))
     x0 = static_equilibrium(cs.system)
+    if frequency_Hz is None and floats:  # no film stiffness: the band's lowest frequency
+        frequency_Hz = float(case.excitation.frequency_min_Hz)
     if frequency_Hz is None:  # default: the first undamped natural frequency at the base load
         frequency_Hz = float(linear_modes_at(cs.system, x0).undamped_frequency_Hz[0])
     if not frequency_Hz > 0:
@@ -202,8 +213,8 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
 
     with simulated_time((0.0, T_end), "time integration", progress) as report:
         res = integrate(cs.system, (0.0, T_end), SineExcitation(hz_to_rad_s(frequency_Hz)),
-                        load_law=law, x0=x0, t_eval=t_eval, method=method, rtol=rtol,
-                        max_step=period / 8, progress=report)
+                        load_law=None if floats else law, x0=x0, t_eval=t_eval, method=method,
+                        rtol=rtol, max_step=period / 8, progress=report)
     mids, p2p = res.envelope(period)
     summary = {
         "case": case.name, "model": cs.kind, "load_mode": cs.load_mode,
@@ -216,7 +227,21 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
         "max_peak_to_peak_um": float(m_to_um(p2p.max())) if p2p.size else None,
         "final_peak_to_peak_um": float(m_to_um(p2p[-1])) if p2p.size else None,
         "min_film_um": float(m_to_um((res.min_gap_m if res.min_film_m is None else res.min_film_m).min())),
+        "start": None,
     }
+    if floats:
+        x_c = np.ravel(cs.system.collar_positions(np.array(x0[0])))
+        summary["start"] = {
+            "floating": True,
+            "collar_position_um": {k: float(m_to_um(v)) for k, v in zip(cs.laws, x_c)},
+            "dead_band_um": {k: law.dead_band_um for k, law in cs.laws.items()},
+            "text": ("zero load inside the dead bands: the start is stated, not solved (the "
+                     "static state is a set): the shaft at rest with each collar at its band's "
+                     "centre; the collar then moves through the clearance as a free mass and "
+                     "strikes the faces' films where its orbit reaches them"),
+        }
+        mean_u = float(np.mean(res.x_m[0]))
+        summary["start"]["mean_shaft_position_um"] = float(m_to_um(mean_u))
     summary["warnings"] = system_design_checks(cs.system, cs.laws, res.x_m, load_N=res.load_N) + response_film_findings(
         um_to_m(summary["min_film_um"]), "transient response")
     if out is not None:
