@@ -43,11 +43,92 @@ def test_modes_report_the_band_and_the_modes_on_each_face(flow):
     assert any("dead band" in w for w in data["warnings"])
 
 
-def test_frf_at_zero_load_in_a_band_is_one_line_naming_the_band():
-    res = runner.invoke(app, ["frf", "--flow-l-min", "166.6", "--harmonics", "1", *COARSE])
+@pytest.mark.parametrize("flow", ["166.6", "270"])
+def test_frf_at_zero_load_in_a_band_gives_the_floating_orbit_and_the_faces(flow):
+    data = _json(["frf", "--flow-l-min", flow, "--harmonics", "1", "--json", *COARSE])
+    modes = _json(["modes", "--flow-l-min", flow, "--json", *COARSE])
+    band = data["dead_band"]
+    assert band["dead_band_um"] == modes["dead_band_um"]
+    assert [(f["face"], f["bearing"], f["film_stiffness_N_m"]) for f in band["faces"]] == [
+        (f["face"], f["bearing"], f["film_stiffness_N_m"]) for f in modes["faces"]]
+    # each collar at its band's centre
+    for name, (low, high) in band["dead_band_um"].items():
+        assert band["floating_position_um"][name] == pytest.approx(0.5 * (low + high))
+    # the free-mass orbit A0/(m ω²) at the range's lowest frequency (60 Hz: inside the bands)
+    peak = data["response"]["peak"]
+    assert peak["frequency_Hz"] == pytest.approx(60.0)
+    assert peak["amplitude_um"] == pytest.approx(1e6 * 700.0 / (213.0 * (2 * np.pi * 60.0) ** 2))
+    assert data["response"]["success"] and not data["response"]["all_stable"]
+    # on a face: the linear receptance of m, k_face, c_face at the peak frequency
+    for face in band["faces"]:
+        k, c = face["film_stiffness_N_m"], face["film_damping_N_s_m"]
+        w = 2 * np.pi * face["response_peak"]["frequency_Hz"]
+        assert face["response_peak"]["amplitude_um"] == pytest.approx(
+            1e6 * 700.0 / abs(k - 213.0 * w**2 + 1j * w * c), rel=1e-9)
+    assert any("floats in the dead bands" in w for w in data["warnings"])
+
+
+def test_frf_inside_a_band_edge_jump_is_one_line_naming_the_band():
+    res = runner.invoke(app, ["frf", "--flow-l-min", "166.6", "--harmonics", "1",
+                              "--load-kN", "0.1", *COARSE])
     assert res.exit_code == 2
     assert "dead band" in res.output and "modes" in res.output
     assert res.output.strip().count("\n") == 0
+
+
+def test_transient_at_zero_load_in_a_band_integrates_through_the_clearance():
+    data = _json(["transient", "--flow-l-min", "270", "--duration-s", "0.05", "--json",
+                  *COARSE])
+    start = data["start"]
+    assert start["floating"]
+    for name, (low, high) in start["dead_band_um"].items():
+        assert start["collar_position_um"][name] == pytest.approx(0.5 * (low + high))
+    assert data["excitation_frequency_Hz"] == pytest.approx(60.0)  # the band's lowest
+    # from rest the free mass drifts at A0/(mω) and crosses its band onto a face's film
+    assert data["max_peak_to_peak_um"] > 2e6 * 700.0 / (213.0 * (2 * np.pi * 60.0) ** 2)
+    # the thickest film at a band edge (direct: low; reverse: cl − high): some film got thinner
+    edge = max(max(low, 260.0 - high) for low, high in start["dead_band_um"].values())
+    assert data["min_film_um"] < edge
+
+
+def test_transient_ramp_from_a_floating_base_is_one_line():
+    res = runner.invoke(app, ["transient", "--flow-l-min", "270", "--load-kN", "5",
+                              "--duration-s", "0.01", *COARSE])
+    assert res.exit_code == 2
+    assert "dead bands" in res.output and res.output.strip().count("\n") == 0
+
+
+@pytest.mark.slow
+def test_flow_waterfall_from_100_l_min_answers_in_the_bands(tmp_path):
+    data = _json(["waterfall", "--study", "flow", "--values", "166.6,270,1500", "--harmonics",
+                  "1", "--json", "--out", str(tmp_path / "wf"), *COARSE])
+    values = {v["flow_l_min"]: v for v in data["values"]}
+    assert set(values) == {166.6, 270.0, 1500.0}
+    for flow in (166.6, 270.0):
+        assert values[flow]["natural_frequency_Hz"] == 0.0
+        assert values[flow]["peak_amplitude_um"] == pytest.approx(
+            1e6 * 700.0 / (213.0 * (2 * np.pi * 60.0) ** 2))
+    assert any("floats in the dead bands" in w for w in data["warnings"])
+
+
+def test_study_points_in_a_band_answer(tmp_path):
+    study = tmp_path / "flow.toml"
+    study.write_text(
+        'case = "decamillo-rig"\n'
+        'outputs = ["natural_frequency_Hz", "damping_ratio", "crest_amplitude_um"]\n'
+        '[fixed]\n"bearings.lubrication" = "directed"\n"pad_solver.thermal" = false\n'
+        '[grid]\n"bearings.flow_l_min" = [270.0]\n[settings]\nn_positions = 9\n')
+    data = _json(["study", str(study), "--out", str(tmp_path / "out"), "--workers", "1",
+                  "--no-figures", "--json"])
+    assert data["failures"] == [] and data["succeeded_points"] == 1
+    import xarray as xr
+
+    ds = xr.open_dataset(tmp_path / "out" / "study.nc")
+    assert float(ds["natural_frequency_Hz"].values.ravel()[0]) == 0.0
+    assert np.isnan(ds["damping_ratio"].values.ravel()[0])
+    assert float(ds["crest_amplitude_um"].values.ravel()[0]) == pytest.approx(
+        1e6 * 700.0 / (213.0 * (2 * np.pi * 60.0) ** 2))
+    ds.close()
 
 
 @pytest.mark.slow

@@ -256,11 +256,13 @@ def case_axial_system(case, *, static_load_kN: float | None = None,
         Precomputed bearing laws (else computed by case_bearing_laws with curve_options,
         with the pad pivots of the [chain] table).
     floating : bool, optional
-        At zero load with every bearing in a dead band (a directed supply), build the one-mass
-        model at its stated floating state (each collar at its band's centre,
-        ``OneMassAxialModel.floats``) instead of refusing; its forced response is
-        :func:`thrustdyn.models.axial.floating.axial_frequency_response`. Loads inside a band
-        edge's jump are refused either way (no static position).
+        At zero load with a bearing in a dead band (a directed supply), build the one-mass
+        model at its stated zero-load state (housings at rest, each such collar at its band's
+        centre, the others at their zero-force positions) instead of refusing. With every
+        bearing in a band the model floats (``OneMassAxialModel.floats``, no film stiffness)
+        and its forced response is :func:`thrustdyn.models.axial.floating.
+        axial_frequency_response`. Loads inside a band edge's jump are refused either way (no
+        static position).
     **curve_options
         Passed to :func:`thrustdyn.case.case_bearing_laws`.
 
@@ -282,10 +284,8 @@ def case_axial_system(case, *, static_load_kN: float | None = None,
                              load_mode=mode, excitation_N=exc,
                              bearing_names=[b.name for b in case.bearings])
         return CaseSystem(system, laws, load_N, exc, mode, "chain")
-    floats = floating and load_N == 0.0 and all(
-        getattr(laws[b.name], "dead_band_m", None) is not None for b in case.bearings)
     for b in case.bearings:
-        if not floats:
+        if not (floating and load_N == 0.0):
             _check_static_position(laws[b.name], load_N, b.name)
     bearings = tuple(InstalledBearing(laws[b.name], b.name) for b in case.bearings)
     system = OneMassAxialModel(case.rotor.mass_kg, bearings, static_load_N=load_N, load_mode=mode,

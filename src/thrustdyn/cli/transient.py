@@ -242,7 +242,8 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
         }
         mean_u = float(np.mean(res.x_m[0]))
         summary["start"]["mean_shaft_position_um"] = float(m_to_um(mean_u))
-    summary["warnings"] = system_design_checks(cs.system, cs.laws, res.x_m, load_N=res.load_N) + response_film_findings(
+    summary["warnings"] = system_design_checks(
+        cs.system, cs.laws, res.x_m, load_N=None if floats else res.load_N) + response_film_findings(
         um_to_m(summary["min_film_um"]), "transient response")
     if out is not None:
         from thrustdyn.plots.save import save_figure

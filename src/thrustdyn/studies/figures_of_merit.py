@@ -124,7 +124,7 @@ class PointModels:
         """The case's CaseSystem (one-mass model or chain) with these laws."""
         from thrustdyn.case import case_axial_system
 
-        return case_axial_system(self.case, laws=self.laws)
+        return case_axial_system(self.case, laws=self.laws, floating=True)
 
     def design_checks(self) -> list[str]:
         """Design checks of the point's bearings at its static equilibrium
@@ -160,12 +160,14 @@ class PointModels:
 
     @functools.cached_property
     def response(self):
-        """The HB frequency response over the case's excitation band."""
-        from thrustdyn.solvers.continuation import frequency_response
+        """The HB frequency response over the case's excitation band (a one-mass model
+        floating at zero load in its dead bands: the exact free-mass orbit,
+        :func:`thrustdyn.models.axial.floating.floating_response`)."""
+        from thrustdyn.models.axial.floating import axial_frequency_response
 
         exc = self.case.excitation
         band = (hz_to_rad_s(exc.frequency_min_Hz), hz_to_rad_s(exc.frequency_max_Hz))
-        return frequency_response(self.axial.system, band, harmonics=exc.harmonics)
+        return axial_frequency_response(self.axial.system, band, exc.harmonics)
 
     @functools.cached_property
     def tilting_stiffness_Nm_rad(self) -> np.ndarray:
@@ -272,7 +274,8 @@ OUTPUTS: dict[str, Output] = {o.name: o for o in (
     Output("natural_frequency_Hz", "Hz", "natural frequency of the least damped axial mode",
            lambda m: m.mode[0]),
     Output("damping_ratio", "1", "damping ratio of the least damped axial mode",
-           lambda m: m.mode[1]),
+           lambda m: m.mode[1] if np.isfinite(m.mode[1]) else np.nan,
+           note="NaN: no film stiffness (the collar floats at zero load in a dead band)"),
     Output("overdamped", "1", "least damped axial mode overdamped (1) or not (0)",
            lambda m: float(m.mode[2])),
     Output("crest_frequency_Hz", "Hz", "frequency of the largest response amplitude",

@@ -57,17 +57,18 @@ def natural_frequencies_Hz(system: MechanicalSystem) -> np.ndarray:
     Returns
     -------
     ndarray, shape (n_dof,)
-        √eig(K_s, M)/(2π) [Hz], sorted (solvers.linear.linear_modes_at).
+        √eig(K_s, M)/(2π) [Hz], sorted (solvers.linear.linear_modes_at); 0 for a one-mass
+        model floating at zero load in its dead bands (no film stiffness: a free mass).
 
     Raises
     ------
     InputError
-        If the linearised stiffness is not positive definite.
+        If the linearised stiffness is not positive definite (a floating model aside).
     """
     from thrustdyn.solvers.linear import linear_modes_at
 
     frequencies = linear_modes_at(system).undamped_frequency_Hz
-    if not frequencies[0] > 0:
+    if not frequencies[0] > 0 and not getattr(system, "floats", False):
         raise InputError("make_system(value)", float(frequencies[0]),
                          "the linearised stiffness is not positive definite at the equilibrium "
                          "(a zero undamped natural frequency)")
@@ -103,13 +104,14 @@ def map_point(value: float, *, make_system: Callable[[float], MechanicalSystem],
         With attributes parameter, parameter_value, response_dof; a ThrustdynError gets a
         note naming the value.
     """
-    from thrustdyn.solvers.continuation import frequency_response
+    from thrustdyn.models.axial.floating import axial_frequency_response
 
     try:
         system = make_system(value)
         fn = natural_frequencies_Hz(system)
-        response = frequency_response(system, omega_range, harmonics=harmonics,
-                                      response_dof=response_dof, **continuation)
+        # a one-mass model floating in its dead bands at zero load: the exact free-mass orbit
+        response = axial_frequency_response(system, omega_range, harmonics,
+                                            response_dof=response_dof, **continuation)
     except ThrustdynError as error:
         error.add_note(f"in the sensitivity map at {parameter_name} = {value!r}")
         raise

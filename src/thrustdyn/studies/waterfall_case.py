@@ -156,6 +156,15 @@ def check_parameter(parameter: str) -> str:
     return parameter
 
 
+FLOATING_NOTE = (
+    "at zero load the collar floats in the dead bands (no film on either face): the response is "
+    "the free-mass orbit A0/(m·ω²) about the stated mean (each collar at its band's centre), "
+    "neutrally stable (Floquet multipliers 1, 1: drawn as not stable, blank in the map of "
+    "stable amplitudes); a drift carries it to a face (`thrustdyn transient` integrates that), "
+    "and `thrustdyn modes` gives the modes with the collar on each face")
+"""The warning of a value whose one-mass model floats in its dead bands."""
+
+
 def case_value_system(value: float, *, case: Case, parameter: str, n_positions: int,
                       cache_dir: str | None):
     """make_system of a case map (module level, so it pickles into worker processes): the
@@ -181,7 +190,7 @@ def case_value_system(value: float, *, case: Case, parameter: str, n_positions: 
     from thrustdyn.case import case_axial_system
 
     return case_axial_system(case_at(case, parameter, value), n_positions=n_positions,
-                             cache_dir=cache_dir, workers=1).system
+                             cache_dir=cache_dir, workers=1, floating=True).system
 
 
 def _warm_curves(values, *, case, parameter, n_positions, cache_dir, workers, progress=False):
@@ -369,12 +378,14 @@ def map_design_checks(case: Case, smap: SensitivityMap, n_positions: int = 41,
         where = f"{smap.parameter} = {float(value):g} {smap.parameter_units}"
         try:
             cs = case_axial_system(case_at(case, smap.parameter, float(value)),
-                                   n_positions=n_positions, workers=1,
+                                   n_positions=n_positions, workers=1, floating=True,
                                    cache_dir=None if cache_dir is None else str(cache_dir))
             x_eq = static_equilibrium(cs.system)
         except ThrustdynError:  # the map's own solve of this value reported it
             continue
         found += [f"{where}: {line}" for line in system_design_checks(cs.system, cs.laws, x_eq)]
+        if getattr(cs.system, "floats", False):
+            found.append(f"{where}: {FLOATING_NOTE}")
         if i < len(smap.responses) and "min_film" in smap.responses[i]:
             film = np.asarray(smap.responses[i]["min_film"].values, dtype=float)
             film = film[np.isfinite(film)]

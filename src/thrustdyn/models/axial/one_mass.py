@@ -452,8 +452,8 @@ class OneMassAxialModel:
             X = self.collar_positions(np.array([u]), h)
             return sum(-self._s[i] * float(np.ravel(self.bearings[i].law.force(X[i])[0])[0]) for i in idx) - target
 
-        if load_N == 0.0 and self.floats:
-            return 0.0, h  # the stated floating state: every collar at its datum (band centre)
+        if load_N == 0.0 and self._in_a_band_at_rest():
+            return 0.0, h  # the stated zero-load state: housings at rest, collars at their datums
         lo, hi = self._u_interval(idx, h)
         eps = 1e-12 * (hi - lo)
         g_lo, g_hi = g(lo + eps), g(hi - eps)
@@ -466,6 +466,17 @@ class OneMassAxialModel:
             x1 = position_for_force(b0.law, self._s[0] * load_N, b0.name)
             h[0] = u - self._s[0] * (x1 - self._xref[0])
         return u, h
+
+    def _in_a_band_at_rest(self) -> bool:
+        """Whether some bearing's collar datum lies inside its dead band: at zero load the
+        static state is then stated, not solved (u = 0, every housing at rest, every collar at
+        its datum: a dead band's centre, else the law's zero-force position), since a band
+        leaves the shaft (and the loader's housing) free to move through it."""
+        for b, x in zip(self.bearings, self._xref):
+            band = getattr(b.law, "dead_band_m", None)
+            if band is not None and band[0] < x < band[1]:
+                return True
+        return False
 
     @property
     def floats(self) -> bool:
