@@ -23,7 +23,8 @@ from thrustdyn.bearing.parallel import parallel_map
 from thrustdyn.processes import resolve_workers
 from thrustdyn.bearing.positions import position_grid
 from thrustdyn.bearing.side_curve import (
-    FLOODED_COLUMNS, run_tasks, side_table_from_points, solve_side_run, starved_side_branch,
+    FLOODED_COLUMNS, run_tasks, STARVED_END_RTOL, side_table_from_points, solve_side_run,
+    starved_side_branch,
     supplied_rows,
 )
 from thrustdyn.errors import FilmClosureError, InputError
@@ -425,6 +426,7 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
                 "inlet_temperature_K": side.inlet_temperature_K, "options": side.pad_options,
                 "film_lo_m": float(films[last]), "film_hi_m": float(films[last + 1]),
                 "with_free": with_free, "oil_supply": side.oil_supply,
+                "end_rtol": STARVED_END_RTOL,  # the branch's end located to this load
             })
             owner = (r, i, np.arange(first, last + 1))
             if key in pending:

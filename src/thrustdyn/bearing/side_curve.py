@@ -20,6 +20,7 @@ import numpy as np
 from thrustdyn.bearing.condensation import free_tilt_limit
 from thrustdyn.bearing.curves import SideTable
 from thrustdyn.errors import ConvergenceError, FilmClosureError
+from thrustdyn.pad.solver import STARVED_END_RTOL
 
 
 def solve_side_point(task) -> np.ndarray:
@@ -298,6 +299,14 @@ STARVED_LOAD_RATIO = 0.85
 STARVED_FIRST_STEPS = (0.25, 0.5)
 """The first load steps of the starved branch, as fractions of the full step 1 − r: the branch
 bends most right after the onset of starvation, where its interpolant starts."""
+# The end of a starved branch is located to pad.solver.STARVED_END_RTOL in load: between the
+# last load with a starved equilibrium and the first without one, a geometric bisection in
+# load; the last solved load is the branch's end node. Without it the end would be wherever
+# the load sequence happened to stop (up to one step, 1 − STARVED_LOAD_RATIO = 15 % of the
+# load, short of it), and the band edge, the jump and the face stiffness there would depend
+# on the step (tests/bearing/test_starved_end.py).
+STARVED_END_MERGE = 0.05
+"""A located end within this fraction of a load step of the last step's node replaces it."""
 STARVED_MIN_LOAD_FRACTION = 1e-3
 """The starved branch ends at this fraction of the load at the onset of starvation (a safeguard:
 it ends sooner at its fold)."""
@@ -316,9 +325,11 @@ def starved_branch(bearing, geometry, film_m: float,
     branch) traces W(h) there: loads W_k = W_{k−1}·r_k, r_k = ``STARVED_LOAD_RATIO`` (the first
     steps shorter, ``STARVED_FIRST_STEPS``), from the load W_0 at ``film_m`` down to
     ``STARVED_MIN_LOAD_FRACTION``·W_0, until a load has no starved equilibrium
-    (FilmClosureError, ConvergenceError) or the film stops growing. The squeeze damping of the
-    free massless pad may change sign along the branch: that is a result (reported with a
-    warning), not the branch's end.
+    (FilmClosureError, ConvergenceError) or the film stops growing; the end is then located in
+    load to ``STARVED_END_RTOL`` by bisection between the last load solved and the first not
+    (its last solved load is the end node, so the end does not depend on the load step). The
+    squeeze damping of the free massless pad may change sign along the branch: that is a
+    result (reported with a warning), not the branch's end.
 
     Where the branch ends (physics, README "Oil supply"): with the pivot at mid-radius the
     starved pad cannot flatten completely. The centre of pressure of a near-flat starved film
@@ -370,26 +381,53 @@ def starved_branch(bearing, geometry, film_m: float,
         return np.empty(0), np.empty((0, 7)), False
     w0, w, h = sol.load_N, sol.load_N, sol.film_pivot_m
     at_fold = True
+    w_solved, bisect_to, end = w, None, None  # bisect_to: the first load without an equilibrium
     while True:
-        short = len(films) < len(STARVED_FIRST_STEPS)
-        w *= (1.0 - STARVED_FIRST_STEPS[len(films)] * (1.0 - STARVED_LOAD_RATIO) if short
-              else STARVED_LOAD_RATIO)
-        if w < STARVED_MIN_LOAD_FRACTION * w0:
-            break
+        if bisect_to is None:
+            short = len(films) < len(STARVED_FIRST_STEPS)
+            w = w_solved * (1.0 - STARVED_FIRST_STEPS[len(films)] * (1.0 - STARVED_LOAD_RATIO)
+                            if short else STARVED_LOAD_RATIO)
+            if w < STARVED_MIN_LOAD_FRACTION * w0:
+                break
+        else:
+            if w_solved / bisect_to <= 1.0 + STARVED_END_RTOL:
+                break
+            w = float(np.sqrt(w_solved * bisect_to))
         try:
-            sol = solve_pad_load(geometry, bearing.lubricant, load_N=w, initial_guess=sol, **run)
+            trial = solve_pad_load(geometry, bearing.lubricant, load_N=w, initial_guess=sol,
+                                   **run)
+            ok = trial.film_pivot_m > h * (1.0 + 1e-9)
         except (FilmClosureError, ConvergenceError):
-            break
-        if sol.film_pivot_m <= h * (1.0 + 1e-9):
-            break
-        row = point_row(geometry, bearing.lubricant, sol, o, with_free)
+            ok = False
+        if not ok:
+            if not films:
+                break
+            bisect_to = w  # locate the end between the last solved load and this one
+            continue
+        row = point_row(geometry, bearing.lubricant, trial, o, with_free)
         if not row[1] > 0.0:  # a squeeze film has positive frozen-tilt damping: a bad solve
-            at_fold = False
-            break
+            if bisect_to is None:
+                at_fold = False
+                break
+            bisect_to = w
+            continue
         # the free massless pad's damping may turn negative here: a result, the branch goes on
-        h = sol.film_pivot_m
-        films.append(h)
-        rows.append(row)
+        sol, w_solved = trial, w
+        if bisect_to is None:
+            h = sol.film_pivot_m
+            films.append(h)
+            rows.append(row)
+        else:
+            end = (sol.film_pivot_m, row)  # only the located end becomes a node
+    if end is not None:
+        # an end closer to the last step's node than a fraction of a step replaces that node
+        # (two nearly coincident nodes would make the end slope a difference of solver noise)
+        w_last = float(rows[-1][0])
+        if w_last / float(end[1][0]) - 1.0 < STARVED_END_MERGE * (1.0 / STARVED_LOAD_RATIO - 1.0):
+            films.pop()
+            rows.pop()
+        films.append(end[0])
+        rows.append(end[1])
     return np.asarray(films), np.asarray(rows).reshape(-1, 7), at_fold
 
 

@@ -992,6 +992,14 @@ def solve_pad_load(
     return _result(pb, st, en, it, free_tilt=True)
 
 
+STARVED_END_RTOL = 1e-2
+"""The end of a starved branch followed down in the load is located to this relative load:
+between the last load with a starved equilibrium and the first without one, a geometric
+bisection in load until their ratio is below 1 + STARVED_END_RTOL (the pad command's "ends at"
+load and the bearing tables' end node, ``bearing.side_curve``). Without it the end would be
+wherever the load sequence stopped, up to one load step short of it."""
+
+
 def _starved_load_from_above(geometry, lubricant, load_N, error, **run) -> PadSolution:
     """A light load on a starved pad whose continuation in the flow (at that load) meets a
     fold: the starved branch reached from a heavier load (a thinner, more starved film, 4ᵏ·W)
@@ -1004,15 +1012,21 @@ def _starved_load_from_above(geometry, lubricant, load_N, error, **run) -> PadSo
         except (FilmClosureError, ConvergenceError):
             continue
         start_N = sol.load_N
-        try:
-            while sol.load_N > load_N * (1.0 + 1e-9):
-                lighter = solve_pad_load(geometry, lubricant, load_N=max(0.75 * sol.load_N, load_N),
-                                         initial_guess=sol, **run)
+        failed = None  # the lightest load tried without a starved equilibrium
+        while sol.load_N > load_N * (1.0 + 1e-9):
+            w = (max(0.75 * sol.load_N, load_N) if failed is None
+                 else float(np.sqrt(sol.load_N * failed)))
+            if failed is not None and sol.load_N / failed <= 1.0 + STARVED_END_RTOL:
+                break  # the branch's end, located in load (as the bearing tables locate it)
+            try:
+                lighter = solve_pad_load(geometry, lubricant, load_N=w, initial_guess=sol, **run)
                 if lighter.film_pivot_m < sol.film_pivot_m:  # not the branch W(h) falling in h
                     raise ConvergenceError("starved pad load continuation", lighter.film_pivot_m,
                                            sol.film_pivot_m, 1, "film fell as the load fell")
                 sol = lighter
-        except (FilmClosureError, ConvergenceError):
+            except (FilmClosureError, ConvergenceError):
+                failed = w
+        if failed is not None:
             supply = as_supply(run["supply"])
             raise SupplyTooSmallError(
                 "supply_flow_m3_s", supply.flow_m3_s,
@@ -1021,6 +1035,6 @@ def _starved_load_from_above(geometry, lubricant, load_N, error, **run) -> PadSo
                 f"{sol.load_N:.4g} N (pivot film {sol.film_pivot_m:.4g} m, inlet fill fraction "
                 f"{sol.inlet_fill_fraction:.3g}): no lighter starved equilibrium was found on it "
                 "(a fold, README 'Oil supply')", lightest_load_N=sol.load_N,
-                film_pivot_m=sol.film_pivot_m) from None
+                film_pivot_m=sol.film_pivot_m)
         return sol
     raise error
