@@ -547,6 +547,14 @@ def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, posi
                             for L in entry["collar"][:4])
             typer.echo(f"lines of the {entry['branch']} at {entry['frequency_Hz']:.2f} Hz "
                        f"(collar = probe): {top}")
+        for face in (summary["dead_band"] or {}).get("faces", []):
+            peak = face["response_peak"]
+            typer.echo(f"collar resting on the {face['face']} face of {face['bearing']} "
+                       f"(x = {face['position_um']:.2f} µm, film stiffness "
+                       f"{face['film_stiffness_N_m']:.4g} N/m): undamped "
+                       + ", ".join(f"{f:.2f}" for f in face["undamped_frequency_Hz"])
+                       + f" Hz; linear response peak {peak['amplitude_um']:.3g} µm at "
+                       f"{peak['frequency_Hz']:.2f} Hz")
         if not rs["success"]:
             typer.echo(f"warning: branch incomplete: {rs['message']}", err=True)
         bb = summary.get("bistable_boundary")
