@@ -338,10 +338,15 @@ def starved_branch(bearing, geometry, film_m: float,
     leading-edge gap then varies along the radius and the oil layer, of one fill fraction
     over the edge, fills it (σ → 0) at a finite load: the branch ends there at a fold (its
     load-driven solve finds no equilibrium at lighter loads; continued in the tilt, the family
-    turns back to heavier loads with a filled inlet). The turn is a corner, not a smooth fold:
-    located to 1 % in load, the slope dW/dh stays finite up to the end (bearing #1, 135 l/min
-    per side, THD: about −6.5e8 N/m per pad over the last 15 % of the load and over the last
-    1 %), so the face stiffness there is the one-sided slope at the located end. Bearing #2, 135 l/min per side,
+    turns back to heavier loads with a filled inlet). The end is not a smooth fold in W (the
+    film still grows with falling load up to it), but the slope steepens close to it: bearing
+    #1, 135 l/min per side, THD, per pad: dW/dh ≈ −6.5e8 N/m over the last 15 % of the load,
+    −7.1e8 over the last 1.3 %, −1.14e9 over the last 0.25 % (bisected to 1e-4; whether this
+    boundary layer is physical or the coupled solve's as σ → 0 is not settled). The tables
+    locate the end to ``STARVED_END_RTOL`` in load, so the band edge and the jump do not depend
+    on the load step; the face stiffness (the table's slope at the end node, a chord over the
+    last step) still does, within about 4 % over steps of 10-20 %, and lies below the local
+    slope of the last per mille. Bearing #2, 135 l/min per side,
     14000 rpm, 55 °C: the fold at about 6.5-7 kN per side (THD; 28 kN isothermal), at
     0.98 h_sat. With the pivot where the near-flat film's centre of pressure sits (58 % of the
     radial width there) pitch and roll vanish together and the branch runs to zero load at
