@@ -241,7 +241,7 @@ class CaseSystem:
 
 def case_axial_system(case, *, static_load_kN: float | None = None,
                       excitation_N: float | None = None, laws: dict | None = None,
-                      **curve_options) -> CaseSystem:
+                      floating: bool = False, **curve_options) -> CaseSystem:
     """The axial system of a case (one-mass, or the chain if [chain] is given).
 
     Parameters
@@ -255,6 +255,14 @@ def case_axial_system(case, *, static_load_kN: float | None = None,
     laws : dict, optional
         Precomputed bearing laws (else computed by case_bearing_laws with curve_options,
         with the pad pivots of the [chain] table).
+    floating : bool, optional
+        At zero load with a bearing in a dead band (a directed supply), build the one-mass
+        model at its stated zero-load state (housings at rest, each such collar at its band's
+        centre, the others at their zero-force positions) instead of refusing. With every
+        bearing in a band the model floats (``OneMassAxialModel.floats``, no film stiffness)
+        and its forced response is :func:`thrustdyn.models.axial.floating.
+        axial_frequency_response`. Loads inside a band edge's jump are refused either way (no
+        static position).
     **curve_options
         Passed to :func:`thrustdyn.case.case_bearing_laws`.
 
@@ -277,7 +285,8 @@ def case_axial_system(case, *, static_load_kN: float | None = None,
                              bearing_names=[b.name for b in case.bearings])
         return CaseSystem(system, laws, load_N, exc, mode, "chain")
     for b in case.bearings:
-        _check_static_position(laws[b.name], load_N, b.name)
+        if not (floating and load_N == 0.0):
+            _check_static_position(laws[b.name], load_N, b.name)
     bearings = tuple(InstalledBearing(laws[b.name], b.name) for b in case.bearings)
     system = OneMassAxialModel(case.rotor.mass_kg, bearings, static_load_N=load_N, load_mode=mode,
                                excitation_N=exc)
