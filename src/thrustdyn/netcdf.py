@@ -110,15 +110,34 @@ def data_checksum(ds: xr.Dataset) -> str:
     Returns
     -------
     str
+        :func:`variables_checksum` of its variables.
+    """
+    return variables_checksum((name, var.dims, var.values) for name, var in ds.variables.items())
+
+
+def variables_checksum(variables) -> str:
+    """SHA-256 of named arrays with their dimensions, independent of file encoding.
+
+    Parameters
+    ----------
+    variables : iterable of (str, sequence of str, array_like)
+        Each variable's name, dimension names and values.
+
+    Returns
+    -------
+    str
         Hex digest over each variable in sorted name order: its name, dimensions, shape and
         values (numbers as little-endian float64, so int32 on disk and int64 in memory agree;
         text as UTF-8).
     """
+    import numpy as np
+
     digest = hashlib.sha256()
-    for name in sorted(str(n) for n in ds.variables):
-        var = ds.variables[name]
-        digest.update(json.dumps([name, list(map(str, var.dims)), list(var.shape)]).encode())
-        digest.update(_canonical_values(var.values))
+    for name, dims, values in sorted(((str(n), d, v) for n, d, v in variables),
+                                     key=lambda item: item[0]):
+        values = np.asarray(values)
+        digest.update(json.dumps([name, list(map(str, dims)), list(values.shape)]).encode())
+        digest.update(_canonical_values(values))
     return digest.hexdigest()
 
 

@@ -181,8 +181,8 @@ def test_cache_key_changes_with_every_input_and_entries_round_trip(tmp_path):
     cache = ResultCache(tmp_path / "cache")
     assert cache.get(k0) is None
     cache.put(k0, xr.Dataset({"a": ("i", np.arange(3.0))}))
-    assert list(cache.get(k0)["a"].values) == [0.0, 1.0, 2.0]
-    assert [p.name for p in (tmp_path / "cache").iterdir()] == [f"{k0}.nc"]  # no temp left
+    assert list(cache.get(k0)["a"]) == [0.0, 1.0, 2.0]
+    assert [p.name for p in (tmp_path / "cache").iterdir()] == [f"{k0}.npz"]  # no temp left
 
 
 def test_cache_reads_a_file_once_while_unchanged_and_again_when_replaced_or_corrupted(
@@ -192,18 +192,18 @@ def test_cache_reads_a_file_once_while_unchanged_and_again_when_replaced_or_corr
     import thrustdyn.bearing.cache as cache_module
 
     reads = []
-    real = cache_module.load_verified
-    monkeypatch.setattr(cache_module, "load_verified",
-                        lambda path, key, **kw: reads.append(key) or real(path, key, **kw))
+    real = cache_module.read_entry
+    monkeypatch.setattr(cache_module, "read_entry",
+                        lambda path, key: reads.append(key) or real(path, key))
     cache = ResultCache(tmp_path / "cache")
     key = cache_key("memo", {"n": 1})
     cache.put(key, xr.Dataset({"a": ("i", np.arange(3.0))}))
     first = cache.get(key)
-    first["a"].values[:] = -1.0  # a caller changing its copy changes no later read
-    assert list(cache.get(key)["a"].values) == [0.0, 1.0, 2.0]
+    first["a"][:] = -1.0  # a caller changing its copy changes no later read
+    assert list(cache.get(key)["a"]) == [0.0, 1.0, 2.0]
     assert reads == [key]  # the second read came from memory
     cache.put(key, xr.Dataset({"a": ("i", np.arange(4.0))}))  # replaced: read and verified again
-    assert list(cache.get(key)["a"].values) == [0.0, 1.0, 2.0, 3.0]
+    assert list(cache.get(key)["a"]) == [0.0, 1.0, 2.0, 3.0]
     assert reads == [key, key]
     path = cache.path(key)
     path.write_bytes(path.read_bytes()[:-200])  # corrupted in place: set aside, not served

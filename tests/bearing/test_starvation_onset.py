@@ -111,7 +111,9 @@ def test_without_kinks_the_interpolant_is_the_one_spline():
     spline = CubicSpline(np.log(s), np.log(y))
     probe = np.geomspace(1.1e-5, 1.9e-4, 7)
     curve = LogLogCurve(s, y)
-    np.testing.assert_array_equal(curve._coef, spline.c)  # the same cubic, bit for bit
+    # the same cubic as scipy's not-a-knot spline (built independently: to round-off)
+    scale = np.abs(spline.c).max(axis=1, keepdims=True)
+    assert np.all(np.abs(curve._coef - spline.c) <= 1e-12 * scale)
     np.testing.assert_array_equal(curve._breaks, spline.x)
     np.testing.assert_allclose(curve(probe)[0], np.exp(spline(np.log(probe))), rtol=1e-13)
     with pytest.raises(InputError):

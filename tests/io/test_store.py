@@ -79,8 +79,8 @@ def test_cache_sets_aside_a_corrupt_entry_and_one_of_another_layout(tmp_path):
     assert cache.get("k") is not None
     _flip_last_value(cache.path("k"))
     hit, found = _caught(lambda: cache.get("k"))
-    assert hit is None and len(found) == 1 and "set aside" in found[0] and "k.nc" in found[0]
-    assert (tmp_path / "k.nc.bad").is_file() and not cache.path("k").exists()
+    assert hit is None and len(found) == 1 and "set aside" in found[0] and "k.npz" in found[0]
+    assert (tmp_path / "k.npz.bad").is_file() and not cache.path("k").exists()
     # a valid entry of another key copied under this key's name
     cache.put("other", xr.Dataset({"z": ((), 1.0)}))
     cache.path("other").replace(cache.path("k"))
@@ -130,4 +130,4 @@ def test_racing_writers_leave_one_whole_file(tmp_path):
     with ThreadPoolExecutor(4) as pool:
         list(pool.map(lambda i: cache.put("k", _ds(1.0)), range(8)))
     assert float(cache.get("k")["y"][0]) == 1.0
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["k.nc"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["k.npz"]

@@ -64,14 +64,15 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import numpy as np
-import xarray as xr
-from scipy.optimize import brentq
 
 from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.pad.condensation import condensed_pad_impedance  # the one pad condensation
+
+if TYPE_CHECKING:  # imported where used: a cached command starts without xarray
+    import xarray as xr
 
 
 @runtime_checkable
@@ -411,6 +412,8 @@ class CollarFilmLaw:
     def zero_force_position(self) -> float:
         """x [m] where F = 0 at zero dynamic tilt (the aligned or misaligned static pose)."""
         lo, hi = self.position_range()
+        from scipy.optimize import brentq
+
         f = lambda x: float(self.generalised_forces(np.array([x, 0.0, 0.0]))[0][0])  # noqa: E731
         return brentq(f, lo, hi, xtol=1e-14 * self.clearance_m, rtol=1e-15, maxiter=300)
 
@@ -544,6 +547,8 @@ class CollarCoefficients:
     tilt_rad: tuple[float, float]
 
     def to_dataset(self) -> xr.Dataset:
+        import xarray as xr
+
         dof = ["x", "tilt_x", "tilt_y"]
         dims = ("row", "column", "frequency")
         return xr.Dataset(

@@ -15,9 +15,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import xarray as xr
 
-from thrustdyn.bearing.cache import ResultCache, bearing_code_fingerprint, cache_key
+from thrustdyn.bearing.cache import CacheEntry, ResultCache, bearing_code_fingerprint, cache_key
 from thrustdyn.bearing.curves import TILT_MODES, BearingCurves
 from thrustdyn.bearing.parallel import parallel_map
 from thrustdyn.processes import resolve_workers
@@ -43,9 +42,11 @@ def _side_key(bearing, geometry, films, with_free: bool) -> str:
     })
 
 
-def _points_dataset(films, points, columns=POINT_COLUMNS) -> xr.Dataset:
-    return xr.Dataset({name: ("film", points[:, i]) for i, name in enumerate(columns)},
-                      coords={"film": ("film", films, {"units": "m"})})
+def _points_entry(films, points, columns=POINT_COLUMNS) -> CacheEntry:
+    """The cache entry of a side's point table: one variable per column along ``film`` [m]."""
+    variables = {name: (("film",), np.array(points[:, i])) for i, name in enumerate(columns)}
+    variables["film"] = (("film",), np.asarray(films, dtype=float))
+    return CacheEntry(variables, {}, {"film": {"units": "m"}})
 
 
 def compute_side_points(bearing, sides, *, workers=None, progress=False, cache_dir=None,
@@ -125,7 +126,7 @@ def _side_points(requests, *, workers, progress, cache_dir, use_cache, with_free
                 if hit is None and not with_free:  # a free-tilt entry holds the frozen column
                     hit = cache.get(_side_key(bearing, geometry, films, True), POINT_COLUMNS)
             if hit is not None:
-                results[r][i] = np.column_stack([hit[name].values for name in POINT_COLUMNS])
+                results[r][i] = np.column_stack([hit[name] for name in POINT_COLUMNS])
                 continue
             films = np.asarray(films, dtype=float)
             if _directed(bearing):
@@ -137,7 +138,7 @@ def _side_points(requests, *, workers, progress, cache_dir, use_cache, with_free
                 f_hit = cache.get(f_key, POINT_COLUMNS) if cache is not None else None
                 if f_hit is not None and all(c in f_hit for c in FLOODED_COLUMNS):
                     flooded_rows[f_key] = np.column_stack(
-                        [f_hit[name].values for name in POINT_COLUMNS + FLOODED_COLUMNS])
+                        [f_hit[name] for name in POINT_COLUMNS + FLOODED_COLUMNS])
                 else:
                     pending[f_key] = (flooded, geometry, films, [])
                 continue
@@ -218,7 +219,7 @@ def _solve_pending(pending, workers, progress, cache, with_free):
     if cache is not None:
         for key, (bearing, _, films, _) in pending.items():
             columns = POINT_COLUMNS + (FLOODED_COLUMNS if bearing.oil_supply is None else ())
-            cache.put(key, _points_dataset(films, points[key][:, :len(columns)], columns))
+            cache.put(key, _points_entry(films, points[key][:, :len(columns)], columns))
     return points
 
 
@@ -432,9 +433,9 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
                 continue
             hit = cache.get(key, POINT_COLUMNS + ("onset",)) if cache is not None else None
             if hit is not None:
-                branch = (hit["film"].values, np.column_stack(
-                    [hit[name].values for name in POINT_COLUMNS]).reshape(-1, len(POINT_COLUMNS)),
-                    bool(hit["onset"].values.any()) if hit["film"].size else False,
+                branch = (hit["film"], np.column_stack(
+                    [hit[name] for name in POINT_COLUMNS]).reshape(-1, len(POINT_COLUMNS)),
+                    bool(hit["onset"].any()) if hit["film"].size else False,
                     bool(hit.attrs.get("ends_at_fold", 0)))
                 _join_branch(out, owner, branch)
                 continue
@@ -448,8 +449,9 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
         for (key, (_, owners)), branch in zip(pending.items(), branches):
             if cache is not None:
                 b_films, b_rows, has_onset, at_fold = branch
-                ds = _points_dataset(b_films, b_rows)
-                ds["onset"] = ("film", ((np.arange(b_films.size) == 0) & has_onset).astype(np.int8))
+                ds = _points_entry(b_films, b_rows)
+                ds.variables["onset"] = (("film",), ((np.arange(b_films.size) == 0)
+                                                     & has_onset).astype(np.int8))
                 ds.attrs["ends_at_fold"] = int(at_fold)
                 cache.put(key, ds)
             for owner in owners:
@@ -509,13 +511,13 @@ def check_supply_fills_a_film(bearing) -> None:
     InputError
         Naming the side and its flow [l/min] and h_sat [µm].
     """
-    from thrustdyn.pad import pad_grid
-    from thrustdyn.pad.cavitation import saturated_film_m
-
     for index, name in enumerate(("direct", "reverse")):
         side = bearing.side_bearing(name)
         if not _directed(side):
             continue
+        from thrustdyn.pad import pad_grid  # the pad grid's sparse algebra: only when supplied
+        from thrustdyn.pad.cavitation import saturated_film_m
+
         geometry = bearing.direct if index == 0 else bearing.reverse_geometry
         options = bearing.pad_options
         q = side.oil_supply.available_per_pad_m3_s(geometry.n_pads, options.carry_over)

@@ -32,13 +32,16 @@ from __future__ import annotations
 import dataclasses
 import functools
 import json
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 
 from thrustdyn.bearing.interpolation import LogLogCurve, table_curve
 from thrustdyn.errors import InputError
 from thrustdyn.units import m_to_um
+
+if TYPE_CHECKING:  # imported where used: a cached command starts without xarray
+    import xarray as xr
 
 TILT_MODES = ("free", "frozen")
 
@@ -194,6 +197,8 @@ class SideTable:
         xarray.Dataset
             Dimension ``{prefix}_point``; attribute ``{prefix}_n_pads``.
         """
+        import xarray as xr
+
         dim = f"{prefix}_point"
         data = {
             f"{prefix}_{name}": xr.Variable(dim, getattr(self, name),
@@ -478,6 +483,8 @@ class BearingCurves:
         -------
         xarray.Dataset
         """
+        import xarray as xr
+
         x = np.clip(self.position_m, self.x_min_m, self.x_max_m)
         f, df = self.force(x)
         c, dc = self.damping(x)

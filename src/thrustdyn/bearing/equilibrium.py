@@ -8,6 +8,10 @@ With a directed supply a side's film ends at its starved branch's fold and F jum
 that side's load (``bearing/curves.py``): a load inside the jump has no static position, and
 a zero load inside a dead band has a set of them (the band), not a point: both are InputError
 naming the band or the jump (the static state there is not one position).
+
+The root is found by Newton's method on F(x) − L with the interpolant's own slope dF/dx,
+safeguarded by the bracket (a step leaving it, or a slope of the wrong sign, bisects instead),
+so it converges wherever F is monotone, jumps included (it closes on the jump).
 """
 
 from __future__ import annotations
@@ -15,9 +19,8 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
-from scipy.optimize import brentq
 
-from thrustdyn.errors import FilmClosureError, InputError
+from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
 from thrustdyn.units import m_to_um
 
 
@@ -60,7 +63,8 @@ class EquilibriumPoint:
 
 
 def equilibrium_position(curves, load_N: float, *, xtol_m: float | None = None) -> EquilibriumPoint:
-    """Position where the net film force equals the static load, F(x) = load_N (Brent's method).
+    """Position where the net film force equals the static load, F(x) = load_N (safeguarded
+    Newton, module docstring).
 
     Parameters
     ----------
@@ -108,8 +112,7 @@ def equilibrium_position(curves, load_N: float, *, xtol_m: float | None = None) 
     elif load == f_hi:
         x = hi
     else:
-        x = brentq(lambda s: float(curves.force(s)[0]) - load, lo, hi, xtol=tol, rtol=1e-14,
-                   maxiter=200)
+        x = _decreasing_root(curves.force, load, lo, hi, xtol=tol, rtol=1e-14, max_iter=200)
     f, dF = curves.force(x)
     if abs(float(f) - load) > 1e-6 * max(abs(load), abs(f_lo), abs(f_hi)):  # inside a jump
         raise InputError("load_N", load, (
@@ -124,6 +127,35 @@ def equilibrium_position(curves, load_N: float, *, xtol_m: float | None = None) 
                                                                          curves.clearance_m - x),
         clearance_m=float(curves.clearance_m),
     )
+
+
+def _decreasing_root(force, load: float, lo: float, hi: float, *, xtol: float, rtol: float,
+                     max_iter: int) -> float:
+    """x in (lo, hi) where force(x)[0] = load, force decreasing with force(lo) > load >
+    force(hi): Newton steps with the slope force(x)[1], a bisection wherever a step would
+    leave the bracket or the slope is not negative; stops when a step or the bracket is below
+    xtol + rtol·|x| (or the residual is zero)."""
+    a, b = lo, hi  # force(a) > load > force(b) throughout
+    x = 0.5 * (a + b)
+    for _ in range(max_iter):
+        f, df = force(x)
+        g, dg = float(f) - load, float(df)
+        if g == 0.0:
+            return x
+        if g > 0.0:
+            a = x
+        else:
+            b = x
+        tol = xtol + rtol * abs(x)
+        step = -g / dg if dg < 0.0 else np.inf
+        x_new = x + step
+        if not a < x_new < b:
+            x_new = 0.5 * (a + b)
+        if abs(x_new - x) <= tol or b - a <= tol:
+            return x_new
+        x = x_new
+    raise ConvergenceError("equilibrium position (safeguarded Newton)", b - a, tol, max_iter,
+                           detail=f"bracket [{a!r}, {b!r}] m, force residual {abs(g):.3e} N")
 
 
 def zero_load_equilibrium(curves) -> EquilibriumPoint:

@@ -17,8 +17,8 @@ the slopes on either side independent, so no spline runs across the kink.
 from __future__ import annotations
 
 import numpy as np
-from scipy.interpolate import CubicSpline, PchipInterpolator
 
+from thrustdyn.bearing.splines import not_a_knot_spline, pchip_spline
 from thrustdyn.errors import InputError
 
 
@@ -80,7 +80,7 @@ class LogLogCurve:
                 cuts.append(int(hit[0]))
         cuts.append(s.size - 1)
         pieces = [_piece(log_s[a:b + 1], log_y[a:b + 1]) for a, b in zip(cuts[:-1], cuts[1:])]
-        self.kind = "+".join(type(p).__name__ for p in pieces)
+        self.kind = "+".join(p.kind for p in pieces)
         self.kinks = tuple(float(s[c]) for c in cuts[1:-1])
         self._spline = pieces[0] if len(pieces) == 1 else None
         # the piecewise cubic in log-log form, evaluated directly (value and slope in one pass)
@@ -169,7 +169,7 @@ class SignedLogCurve:
         self._pieces = [_piece(log_s[a:b + 1], u[a:b + 1]) for a, b in zip(cuts[:-1], cuts[1:])]
         self._starts = np.array([log_s[a] for a in cuts[1:-1]])
         self.kinks = tuple(float(s[c]) for c in cuts[1:-1])
-        self.kind = "signed:" + "+".join(type(p).__name__ for p in self._pieces)
+        self.kind = "signed:" + "+".join(p.kind for p in self._pieces)
 
     def __call__(self, s) -> tuple[np.ndarray, np.ndarray]:
         """Value and slope at positions inside the table.
@@ -222,11 +222,11 @@ def table_curve(s, y, name: str = "position_m", kinks=()):
 
 
 def _piece(log_s: np.ndarray, log_y: np.ndarray):
-    """The spline of one smooth piece: C² not-a-knot cubic (>= 4 nodes) unless not monotone,
-    else PCHIP (linear for 2 nodes)."""
-    spline = CubicSpline(log_s, log_y) if log_s.size >= 4 else PchipInterpolator(log_s, log_y)
+    """The spline of one smooth piece (``bearing/splines.py``): C² not-a-knot cubic (>= 4
+    nodes) unless not monotone, else PCHIP (linear for 2 nodes)."""
+    spline = not_a_knot_spline(log_s, log_y) if log_s.size >= 4 else pchip_spline(log_s, log_y)
     if not _monotone_like(spline, log_s, log_y):
-        spline = PchipInterpolator(log_s, log_y)
+        spline = pchip_spline(log_s, log_y)
     return spline
 
 

@@ -128,9 +128,7 @@ def side_tilting_stiffness(bearing, geometry, film_m: float, *, axis_angle_rad: 
     InputError
         For a step <= 0 or one closing more than half the film.
     """
-    import xarray as xr
-
-    from thrustdyn.bearing.cache import ResultCache, cache_key
+    from thrustdyn.bearing.cache import CacheEntry, ResultCache, cache_key
 
     gamma = default_tilt_step(geometry, film_m) if tilt_step_rad is None else tilt_step_rad
     if not (np.isfinite(gamma) and gamma > 0):
@@ -149,8 +147,10 @@ def side_tilting_stiffness(bearing, geometry, film_m: float, *, axis_angle_rad: 
         return float(hit["stiffness_Nm_rad"]), float(hit["force_per_tilt_N_rad"])
     k, f = _side_tilt_solves(bearing, geometry, film_m, axis_angle_rad, gamma, workers, progress)
     if cache is not None:
-        cache.put(key, xr.Dataset({"stiffness_Nm_rad": ((), k, {"units": "N m rad-1"}),
-                                   "force_per_tilt_N_rad": ((), f, {"units": "N rad-1"})}))
+        cache.put(key, CacheEntry(
+            {"stiffness_Nm_rad": ((), np.asarray(k, dtype=float)),
+             "force_per_tilt_N_rad": ((), np.asarray(f, dtype=float))}, {},
+            {"stiffness_Nm_rad": {"units": "N m rad-1"}, "force_per_tilt_N_rad": {"units": "N rad-1"}}))
     return k, f
 
 

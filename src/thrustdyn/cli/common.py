@@ -140,9 +140,9 @@ def check_flow_split(flow_l_min: float | None, flow_split_direct: float | None) 
     InputError
         Naming ``--flow-split-direct`` when it is given without ``--flow-l-min``.
     """
-    from thrustdyn.case.schema import SPLIT_WITHOUT_SUPPLY
-
     if flow_split_direct is not None and flow_l_min is None:
+        from thrustdyn.case.schema import SPLIT_WITHOUT_SUPPLY  # its models: only when refused
+
         raise InputError("--flow-split-direct", flow_split_direct,
                          SPLIT_WITHOUT_SUPPLY.replace("flow_l_min", "--flow-l-min"))
 

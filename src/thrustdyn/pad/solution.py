@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
+
+if TYPE_CHECKING:  # imported where used: a cached command starts without xarray
+    import xarray as xr
 
 
 @dataclass(frozen=True)
@@ -144,6 +147,8 @@ class PadSolution:
         -------
         xarray.Dataset
         """
+        import xarray as xr
+
         dims = ("r", "theta")
         fields = {
             "pressure": (self.pressure_Pa, "Pa", "film pressure"),
