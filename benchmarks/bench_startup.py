@@ -5,6 +5,9 @@ the load average.
 
 Targets: `thrustdyn --help` at most 0.25 s of CPU, the cached command at most 0.4 s.
 The cache is a temporary folder (THRUSTDYN_CACHE_DIR), filled by a first call that is not timed.
+Byte code is cached as an installed package has it (PYTHONPYCACHEPREFIX, a temporary folder,
+filled by that first call; PYTHONDONTWRITEBYTECODE is dropped): otherwise every call would
+compile the sources again and the figure would be the compiler's.
 Usage: python benchmarks/bench_startup.py [--repeat N] [--compare SRC] (--compare: another
 version's src folder, measured interleaved with this one, e.g. a `git worktree` of an older
 commit; its ratio to this one is printed; from benchmarks/run.py: THRUSTDYN_BENCH_STARTUP_COMPARE).
@@ -33,9 +36,11 @@ CURVES = ["curves", "--bearing", "decamillo-2", "--clearance-um", "260", "--spee
 
 
 def child_cpu_seconds(argv: list[str], src: Path, cache_dir: Path) -> float:
-    """User + system CPU seconds [s] of one `thrustdyn argv` in a fresh interpreter."""
+    """User + system CPU seconds [s] of one `thrustdyn argv` in a fresh interpreter (byte code
+    kept under ``cache_dir / "pycache"``)."""
     env = dict(os.environ, PYTHONPATH=str(src), THRUSTDYN_CACHE_DIR=str(cache_dir),
-               MPLBACKEND="Agg")
+               MPLBACKEND="Agg", PYTHONPYCACHEPREFIX=str(cache_dir / "pycache"))
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     subprocess.run([sys.executable, "-m", "thrustdyn.cli.main", *argv], env=env, check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -49,8 +54,9 @@ def measure(srcs: list[Path], repeat: int) -> dict:
     best = {(src, name): float("inf") for src in srcs for name in ("help", "cached")}
     with tempfile.TemporaryDirectory(prefix="thrustdyn-bench-startup-") as tmp:
         caches = {src: Path(tmp) / f"cache{i}" for i, src in enumerate(srcs)}
-        for src in srcs:  # fills the cache (the code fingerprint is each version's own)
+        for src in srcs:  # fills the caches (the code fingerprint is each version's own)
             child_cpu_seconds(CURVES, src, caches[src])
+            child_cpu_seconds(HELP, src, caches[src])
         for _ in range(repeat):
             for src in srcs:
                 best[src, "help"] = min(best[src, "help"], child_cpu_seconds(HELP, src, caches[src]))

@@ -40,15 +40,17 @@ Also here: :func:`cpu_seconds` of a process and its children.
 
 from __future__ import annotations
 
-import concurrent.futures as cf
 import contextlib
 import os
 import sys
 import time
 from dataclasses import dataclass
-from typing import Any, Callable, Iterator, Sequence
+from typing import TYPE_CHECKING, Any, Callable, Iterator, Sequence
 
 from thrustdyn.errors import InputError, ThrustdynError
+
+if TYPE_CHECKING:  # imported where a pool starts: a cached command starts without it
+    import concurrent.futures as cf
 
 MAX_POOL_RESTARTS = 3
 """Local processes: a pool broken by a dead worker is replaced this many times (the unfinished
@@ -293,6 +295,8 @@ def process_pool(max_workers: int) -> cf.ProcessPoolExecutor:
     import threading
 
     main = threading.current_thread() is threading.main_thread()
+    import concurrent.futures as cf
+
     return cf.ProcessPoolExecutor(max_workers=max_workers, mp_context=fork_context(),
                                   initializer=die_with_parent, initargs=(os.getpid(), main))
 
@@ -680,6 +684,7 @@ class WorkerPool:
     def _submit(self, guarded, tasks, indices, on_result) -> list[int]:
         """Submit the tasks, hand each result over as it returns; the indices a broken local
         pool lost (to resubmit), none otherwise."""
+        import concurrent.futures as cf
         from concurrent.futures.process import BrokenProcessPool
 
         futures = {self.executor.submit(guarded, tasks[i]): i for i in indices}

@@ -74,3 +74,23 @@ def test_the_case_schema_loads_no_solver():
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, env=env,
                           check=True)
     assert done.stdout.strip() == "[]"
+
+
+CACHED_ALLOWED = ("numpy",)
+"""What a cached command may load of HEAVY: the numbers themselves (the curves are read from a
+verified .npz entry and interpolated with NumPy; no scipy, xarray or pandas)."""
+
+
+def test_a_cached_curves_command_loads_only_numpy(tmp_path):
+    # the first call solves the pads and fills the cache; the second reads it back
+    argv = ["curves", "--positions", "7", "--isothermal", "--workers", "1", "--json"]
+    env = dict(os.environ, THRUSTDYN_CACHE_DIR=str(tmp_path / "cache"), PYTHONPATH=os.pathsep.join(
+        [str(SRC), *filter(None, [os.environ.get("PYTHONPATH")])]))
+    first = subprocess.run([sys.executable, "-m", "thrustdyn.cli.main", *argv],
+                           capture_output=True, text=True, env=env, check=True)
+    assert list((tmp_path / "cache").glob("*.npz"))
+    done = subprocess.run([sys.executable, "-c", _PROBE, json.dumps(argv), json.dumps(HEAVY)],
+                          capture_output=True, text=True, env=env, check=True)
+    assert done.stdout == first.stdout  # the same answer, from the cache
+    assert sorted(set(json.loads(done.stderr.strip().splitlines()[-1])) - set(CACHED_ALLOWED)) \
+        == []
