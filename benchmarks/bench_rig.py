@@ -10,10 +10,11 @@ Set THRUSTDYN_BENCH_RIG_QUICK_ONLY=1 to skip the full run (minutes). Run on an i
 for wall-clock figures; the CPU figures hold on a loaded one.
 
 Issue 25 (the main job at most half the CPU of an older version, same host, same benchmark
-run): set THRUSTDYN_BENCH_RIG_COMPARE to that version's src folder (e.g. ``git archive f31c00c
+run): set THRUSTDYN_BENCH_RIG_COMPARE to that version's src folder (e.g. ``git archive cdeff14
 src | tar -x -C /tmp/old``, then ``/tmp/old/src``); each variant's whole command (``thrustdyn
 run``, Python start-up and imports included) then runs for both versions, each from an empty
-cache, alternately, and a row gives this version's CPU over the other's. With
+cache, alternately, with the stages the other version has (``--stages``), and a row gives this
+version's CPU over the other's. With
 THRUSTDYN_BENCH_RIG_STAGES (a comma list, e.g. ``flow,waterfalls``) only those stages run
 (``thrustdyn run --stages``), for both versions, alternately, THRUSTDYN_BENCH_RIG_ROUNDS times
 (default 1; the least CPU of each kept), and no other run: a stage's share of the 25.3 target
@@ -74,19 +75,35 @@ def _command_cpu(src: Path, out: Path, cache: Path, quick: bool, stages: str | N
     return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
+def stages_of(src: Path) -> list[str]:
+    """The main job's stages (``STAGES``) of the code in src, asked of a fresh interpreter."""
+    import subprocess
+    import sys
+
+    done = subprocess.run(
+        [sys.executable, "-c", "from thrustdyn.studies.rig.settings import STAGES; "
+                               "print(','.join(STAGES))"],
+        env=dict(os.environ, PYTHONPATH=str(src)), capture_output=True, text=True, check=True)
+    return done.stdout.strip().split(",")
+
+
 def _compare_rows(other: Path, variants) -> list[dict]:
     """This version's whole-command CPU over another version's, each variant run for both
-    (this one first, then the other), the load average beside it."""
+    (this one first, then the other), the load average beside it; both run the stages the
+    other version has (``--stages``: the target compares the same work)."""
     here = Path(__file__).resolve().parents[1] / "src"
+    theirs = stages_of(other)
+    common = ",".join(s for s in stages_of(here) if s in theirs)
     rows = []
     for label, quick in variants:
         with tempfile.TemporaryDirectory(prefix=f"thrustdyn-bench-rig-cmp-{label}-") as tmp:
             load = os.getloadavg()[0]
             cpu = {name: _command_cpu(src, Path(tmp) / f"out-{name}", Path(tmp) / f"cache-{name}",
-                                      quick)
+                                      quick, common)
                    for name, src in (("this", here), ("other", other))}
             rows.append(dict(
-                name=f"thrustdyn run ({label}), whole command, CPU over {other}'s",
+                name=f"thrustdyn run ({label}, the stages {other} has), whole command, CPU "
+                     f"over {other}'s",
                 value=cpu["this"] / cpu["other"], unit="x",
                 target="" if quick else "<= 0.5", cpu_s=cpu["this"],
                 **({} if quick else {"target_id": "25.3"}),

@@ -9,6 +9,11 @@ Every row whose target is a bound ("<= 0.3", ">= 1.8", or a number: an upper bou
 pass or FAIL; the file then lists one row per issue-25 target with its measured value, the
 ratio value / bound and the verdict ("not measured" when no module of this run measured it).
 
+The rows are also kept as JSON beside the Markdown (``results.json``). A run of some modules
+only (a name filter) keeps the other modules' rows of the previous run from that file, each
+with its own host, date and load, so benchmarks run one by one (on a shared machine, by
+separate sessions) build one table; a module run again replaces its rows.
+
 Honest figures: for every module the table records its wall time, the CPU seconds it used (this
 process and its finished child processes, i.e. pool workers), and the machine's 1-minute load
 average before and after it, so a figure measured on a busy machine says so. Run on an idle
@@ -24,6 +29,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import argparse
 import importlib.util
+import json
 import platform
 import re
 import resource
@@ -60,7 +66,7 @@ ISSUE_TARGETS = {
     "25.2-chain": "stability cost per point vs DOFs 1-40, growth exponent <= 1, public AxialChain",
     "25.2-coupled": "stability cost per point vs DOFs up to 40, growth exponent <= 1, coupled rotor",
     "25.2-magnus": "Magnus multipliers within 1e-6 of Hill at 40 DOF, or Magnus not chosen there",
-    "25.3": "thrustdyn run (its stages of today) <= 0.5 x f31c00c's CPU, same host, same run",
+    "25.3": "thrustdyn run (the 10 stages cdeff14 had) <= 0.5 x cdeff14's CPU, same host, same run",
     "25.4-help": "`thrustdyn --help` <= 0.25 s CPU",
     "25.4-cached": "a cached command (`thrustdyn curves --json` again) <= 0.4 s CPU",
     "25.5-growth": "pad THD cost growth exponent in nodes <= 1.2 up to 4x the 21 x 31 grid",
@@ -119,6 +125,16 @@ def issue_table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def kept_rows(store: Path, replaced: set[str]) -> list[dict]:
+    """The rows of an earlier run (``results.json``) of the modules not run now (``replaced``:
+    the modules of this run); none when there is no readable earlier file."""
+    try:
+        earlier = json.loads(store.read_text())
+    except (OSError, ValueError):
+        return []
+    return [r for r in earlier if isinstance(r, dict) and r.get("module") not in replaced]
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("filter", nargs="*", default=[],
@@ -126,6 +142,9 @@ def main(argv=None) -> int:
     parser.add_argument("--markdown", type=Path, default=HERE / "output" / "results.md")
     args = parser.parse_args(argv)
     rows = []
+    stamp = (f"{platform.node()}, {platform.machine()}, {os.cpu_count()} cores, "
+             f"{platform.python_implementation()} {platform.python_version()}, "
+             f"{time.strftime('%Y-%m-%d %H:%M')}")
     for path in sorted(HERE.glob("bench_*.py")):
         if args.filter and not any(f in path.stem for f in args.filter):
             continue
@@ -140,8 +159,11 @@ def main(argv=None) -> int:
         load = f"{load_before:.2f} / {load_average():.2f}"
         for r in results:
             rows.append({"module": path.stem, "module_wall_s": wall, "module_cpu_s": cpu,
-                         "load": load, **r})
+                         "load": load, "host": stamp, **r})
         print(f"  ({wall:.1f} s wall, {cpu:.1f} s CPU, load {load})", file=sys.stderr)
+    store = args.markdown.with_suffix(".json")
+    rows = sorted(kept_rows(store, {r["module"] for r in rows}) + rows,
+                  key=lambda r: r["module"])  # stable: a module's rows keep their order
     header = ("| benchmark | value | unit | target | verdict | CPU s of the figure | module wall / "
               "CPU s | load before / after | note |\n|---|---|---|---|---|---|---|---|---|")
     lines = [header]
@@ -152,14 +174,16 @@ def main(argv=None) -> int:
         cpu_text = f"{cpu:.3g}" if isinstance(cpu, (int, float)) else ""
         lines.append(f"| {r['module']}: {r['name']} | {text} | {r.get('unit', '')} | "
                      f"{r.get('target', '')} | {verdict(value, r.get('target'))} | {cpu_text} | {r['module_wall_s']:.1f} / "
-                     f"{r['module_cpu_s']:.1f} | {r['load']} | {r.get('note', '')} |")
+                     f"{r['module_cpu_s']:.1f} | {r['load']} | {r.get('note', '')} "
+                     f"({r.get('host', 'host not recorded')}) |")
     table = "\n".join(lines)
     print(table)
     args.markdown.parent.mkdir(parents=True, exist_ok=True)
+    store.write_text(json.dumps(rows, indent=1, default=str) + "\n")
     args.markdown.write_text(
-        f"Host {platform.node()}, {platform.machine()}, {os.cpu_count()} cores, "
-        f"{platform.python_implementation()} {platform.python_version()}, "
-        f"{time.strftime('%Y-%m-%d %H:%M')}; load is the 1-minute load average\n\n{table}\n\n"
+        f"Last written on {stamp}; each row names its own host and date (rows of modules not "
+        f"run then are kept from earlier runs); load is the 1-minute load average\n\n"
+        f"{table}\n\n"
         f"Issue 25 targets (CPU seconds; each row's load average beside it):\n\n"
         f"{issue_table(rows)}\n"
     )

@@ -150,7 +150,8 @@ def side_tilting_stiffness(bearing, geometry, film_m: float, *, axis_angle_rad: 
         cache.put(key, CacheEntry(
             {"stiffness_Nm_rad": ((), np.asarray(k, dtype=float)),
              "force_per_tilt_N_rad": ((), np.asarray(f, dtype=float))}, {},
-            {"stiffness_Nm_rad": {"units": "N m rad-1"}, "force_per_tilt_N_rad": {"units": "N rad-1"}}))
+            {"stiffness_Nm_rad": {"units": "N m rad-1"},
+             "force_per_tilt_N_rad": {"units": "N rad-1"}}))
     return k, f
 
 
