@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from thrustdyn.case import build_bearing
+from thrustdyn.errors import InputError
 from thrustdyn.models.pad_stability import pad_stability, stability_map
 from thrustdyn.models.pad_stability.maps import extrapolated_operating_point
 from thrustdyn.pad import PadSolverOptions
@@ -60,6 +61,41 @@ def test_map_row_with_the_predictor_equals_cold_single_points(three_points):
         assert m.damping_ratio[0, j] == pytest.approx(ld.damping_ratio, rel=1e-6)
         assert m.frequency_Hz[0, j] == pytest.approx(ld.frequency_Hz, rel=1e-6)
         assert m.growth_rate_1_s[0, j] == pytest.approx(ld.growth_rate_1_s, rel=1e-6)
+
+
+def test_map_row_from_the_bearing_curves_equals_cold_points_with_fewer_pad_solves(
+        three_points, tmp_path, monkeypatch):
+    # the row starts from the bearing's curves (stability_map row_curves)
+    import thrustdyn.models.pad_stability.operating_point as operating_point
+
+    bearing, cold = three_points
+    loads = [0.0, 1500.0, 3000.0, 4500.0]
+    solves = []
+    real = operating_point._solve_side
+    monkeypatch.setattr(operating_point, "_solve_side",
+                        lambda *a: solves.append(1) or real(*a))
+    from thrustdyn.bearing import compute_curves
+
+    curves = compute_curves(bearing, n_positions=9, workers=1, cache_dir=tmp_path / "cache")
+    maps = {}
+    for start in (None, 9):
+        solves.clear()
+        maps[start] = stability_map(
+            bearing, ("clearance_m", [bearing.clearance_m]), ("load_N", loads),
+            rotor_mass_kg=213.0, workers=1, row_curves=None if start is None else [curves])
+        maps[start, "solves"] = len(solves)
+    m = maps[9]
+    assert m.solved.all()
+    for j, result in zip((1, 2, 3), cold):  # the same state, within the Newton tolerances
+        ld = result.least_damped
+        assert m.damping_ratio[0, j] == pytest.approx(ld.damping_ratio, rel=1e-6)
+        assert m.frequency_Hz[0, j] == pytest.approx(ld.frequency_Hz, rel=1e-6)
+    # the row's own solves (13 against 19 when written; 41-position curves: a third)
+    assert maps[9, "solves"] < maps[None, "solves"]
+    with pytest.raises(InputError, match="row_curves"):  # a row of speeds is no one bearing
+        stability_map(bearing, ("clearance_m", [bearing.clearance_m]),
+                      ("speed_rad_s", [1400.0, 1500.0]), rotor_mass_kg=213.0, workers=1,
+                      row_curves=[curves])
 
 
 _PROBE = """

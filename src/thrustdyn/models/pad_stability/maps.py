@@ -8,7 +8,12 @@ A parameter is either a field of the bearing (``clearance_m``, ``speed_rad_s``,
 ``tilt_damping_N_m_s_rad``, ``pivot_damping_N_s_m``). Each row of the map (one value of the
 first parameter) is one task: its points run in order with the pad solutions of the previous
 point as the warm start (the result does not depend on it), rows run in worker processes
-(``bearing.parallel.parallel_map``). A point the pads cannot carry (FilmClosureError) is
+(``bearing.parallel.parallel_map``). A row may instead start every point from its bearing's
+curves (``row_curves``: when the second parameter is not a bearing field a row is one bearing,
+e.g. a clearance with loads along it): their equilibrium at the point's load gives both
+sides' films and THD load slopes, so the Newton iteration needs one pad solve per side where
+it needs three from the neighbouring point. The converged state is the same within the Newton
+tolerances (gap 1e-10·cl, thrust 1e-7 of the side load). A point the pads cannot carry (FilmClosureError) is
 recorded as not solved (``solved`` = 0; its values are then not defined and are stored as
 NaN in the dataset only there).
 
@@ -294,13 +299,14 @@ def least_damped_values(result) -> tuple[float, float, float, int]:
 
 
 def _row(task):
-    bearing, first, a, second, values, kwargs = task
+    bearing, first, a, second, values, kwargs, row_curves = task
     out = np.zeros((len(values), 4))
     solved = np.zeros(len(values), dtype=bool)
     history = []  # (index, operating point(s)) of the last solved points
     shaft = isinstance(bearing, Mapping)
     for j, b in enumerate(values):
-        guesses = _predictor(history, values, j, shaft)
+        guesses = row_curves if row_curves is not None else _predictor(history, values, j,
+                                                                        shaft)
         settings = dict(kwargs)
         changes = {}
         for name, value in ((first, a), (second, b)):
@@ -322,6 +328,7 @@ def _row(task):
 
 def stability_map(bearing, first: tuple[str, Sequence[float]], second: tuple[str, Sequence[float]],
                   *, workers: int | None = None, progress: bool = False,
+                  row_curves: Sequence | None = None,
                   **pad_stability_kwargs) -> StabilityMap:
     """The least damped mode of :func:`pad_stability` over a grid of two parameters.
 
@@ -333,6 +340,14 @@ def stability_map(bearing, first: tuple[str, Sequence[float]], second: tuple[str
         A parameter name (module docstring; SI, unit in the name) and its values.
     workers : int, optional
         Processes (None: every core; 1: serial).
+    progress : bool
+        A progress bar on stderr.
+    row_curves : sequence, optional
+        Per value of the first parameter, the curves every point of that row starts from: the
+        row's BearingCurves (a mapping name -> BearingCurves for several bearings), or None
+        for a row whose points start from their neighbours (module docstring). Only when the
+        second parameter is not a bearing field (a row is then one bearing). None: every row
+        from the neighbours.
     **pad_stability_kwargs
         Everything else :func:`pad_stability` takes (rotor_mass_kg is required there).
 
@@ -358,7 +373,13 @@ def stability_map(bearing, first: tuple[str, Sequence[float]], second: tuple[str
     (n1, v1), (n2, v2) = parsed
     if n1 == n2:
         raise InputError("second", n2, "must differ from the first parameter")
-    tasks = [(bearing, n1, a, n2, v2, pad_stability_kwargs) for a in v1]
+    if row_curves is None:
+        row_curves = [None] * v1.size
+    elif len(row_curves) != v1.size or (n2 in BEARING_PARAMETERS
+                                        and any(c is not None for c in row_curves)):
+        raise InputError("row_curves", len(row_curves), (
+            f"one per value of {n1} ({v1.size}), and only when {n2} is not a bearing field"))
+    tasks = [(bearing, n1, a, n2, v2, pad_stability_kwargs, c) for a, c in zip(v1, row_curves)]
     rows = parallel_map(_row, tasks, workers=workers, progress=progress,
                         description="stability map")
     values = np.array([r[0] for r in rows])

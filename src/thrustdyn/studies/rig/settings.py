@@ -32,7 +32,7 @@ STAGE_SETTINGS = {
     "coupled": ("bearing_curves", "coupled"),
     "transient": ("bearing_curves", "frequency_response", "lateral", "transient"),
     "summary": ("bearing_curves", "frequency_response", "waterfalls", "lateral"),
-    "stability": ("stability",),
+    "stability": ("bearing_curves", "waterfalls", "stability"),  # rows start from those curves
     "flow": (),
     "nonsmooth": ("nonsmooth",),
     "limit_cycles": ("limit_cycles",),

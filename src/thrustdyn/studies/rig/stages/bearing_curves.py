@@ -136,6 +136,25 @@ def _curve_families(sim) -> list[tuple[str, str | None, str, list[tuple[str, Cas
     return fams
 
 
+def curve_variants(sim) -> list[Case]:
+    """The cases whose curves the stage computes: the run's case and every value of the four
+    Table 4 studies ([studies.waterfalls]).
+
+    Parameters
+    ----------
+    sim : RigSimulation
+
+    Returns
+    -------
+    list of Case
+    """
+    variants = [sim.case]
+    for study in TABLE4_STUDIES:
+        values = getattr(sim.settings.waterfalls, study).values
+        variants += [sim.sweep_variant(study, v) for v in values]
+    return variants
+
+
 def compute(sim) -> BearingCurvesData:
     """The curves of every distinct operating point of the maps (computed here once, parallel
     pad points, into the bearing layer's disk cache) and the families drawn.
@@ -151,10 +170,7 @@ def compute(sim) -> BearingCurvesData:
     """
     from thrustdyn.bearing import zero_load_equilibrium
 
-    variants = [sim.case]
-    for study in TABLE4_STUDIES:
-        values = getattr(sim.settings.waterfalls, study).values
-        variants += [sim.sweep_variant(study, v) for v in values]
+    variants = curve_variants(sim)
     sim.warm_laws(variants)  # every curve's pad solutions in one worker pool
     mass = sim.case.rotor.mass_kg
     points: dict[str, CurvePoint] = {}

@@ -9,7 +9,10 @@ case's [rotor] mass_kg) on every pad of both sides of each installed bearing, ea
 body with the parameter set's pitch and roll inertia on a rigid pivot; the static load is
 carried by every installed bearing (the rig's loader); the cases' pad solver options.
 Cases with the same installed bearings and fixed values share their maps (the clearance and
-temperature studies: bearing #2 at 600 µm, 14000 rpm, 55 °C, 0 kN).
+temperature studies: bearing #2 at 600 µm, 14000 rpm, 55 °C, 0 kN). The (load, clearance) map
+starts the points of a clearance from the run's bearing curves there when the bearing_curves
+stage draws them (``stability_map(row_curves=...)``; the same state within the Newton
+tolerances, a third of the pad solves); other rows start from their neighbours.
 """
 
 from __future__ import annotations
@@ -172,6 +175,44 @@ class StabilityData:
         return {"rotor_mass_kg": self.rotor_mass_kg, "cases": cases, "maps": maps}
 
 
+def _run_curves(sim, bearings: dict, first) -> list:
+    """Per clearance of a (load, clearance) map, the run's curves of the installed bearings
+    there ({name: BearingCurves}) when the bearing_curves stage draws every one of them (the
+    same bearing: pads, clearance, speed, inlet temperature, options), else None; chosen by
+    the run's settings, never by what the cache holds."""
+    import json
+
+    from thrustdyn.bearing import BearingCurves
+    from thrustdyn.bearing.cache import canonical
+    from thrustdyn.case import case_bearing_laws, case_bearings
+    from thrustdyn.studies.rig.stages.bearing_curves import curve_variants
+
+    drawn, laws = {}, {}
+    for k, variant in enumerate(curve_variants(sim)):
+        for name, b in case_bearings(variant).items():
+            drawn.setdefault(json.dumps(canonical(b), sort_keys=True), (k, variant, name))
+    rows = []
+    for clearance_m in first[1]:
+        found = {}
+        for name, b in bearings.items():
+            hit = drawn.get(json.dumps(canonical(b.with_changes(clearance_m=clearance_m)),
+                                       sort_keys=True))
+            if hit is None:
+                break
+            k, variant, law_name = hit
+            if k not in laws:  # the bearing_curves stage's curves (from the cache): its
+                # design checks are that stage's, not carried here
+                laws[k] = case_bearing_laws(variant, n_positions=sim.n_positions,
+                                            workers=sim.workers, cache_dir=sim.cache_dir,
+                                            progress=sim.progress)
+            law = laws[k][law_name]
+            if not isinstance(law, BearingCurves):  # e.g. a compliant pivot's own law
+                break
+            found[name] = law
+        rows.append(found if len(found) == len(bearings) else None)
+    return rows
+
+
 def compute(sim) -> StabilityData:
     """The nominal-point modes and the two maps of every Table 4 case.
 
@@ -218,8 +259,10 @@ def compute(sim) -> StabilityData:
             if tag not in keys:
                 key = f"{kind}_{study}"
                 keys[tag] = key
+                rows = _run_curves(sim, bearings, first) if kind == "load_clearance" else None
                 maps[key] = stability_map(bearings, first, second, workers=sim.workers,
-                                          progress=sim.progress, **options, **extra)
+                                          progress=sim.progress, row_curves=rows, **options,
+                                          **extra)
             names[kind] = keys[tag]
         cases.append(StabilityCase(study, TABLE4[study].title, installed, clearance,
                                    op.speed_rpm, op.inlet_temperature_C, op.static_load_kN,
