@@ -129,7 +129,8 @@ class SideTable:
             return law(s)
         s = np.asarray(s, dtype=float)
         flat = np.atleast_1d(s)
-        wet = flat <= self.position_m[-1] * (1.0 + 1e-12)
+        end = float(self.position_m[-1])
+        wet = flat <= end + 1e-12 * end  # the interpolant's own slack (interpolation._inside)
         if np.all(wet):
             return law(s)
         y, dy = np.zeros_like(flat), np.zeros_like(flat)

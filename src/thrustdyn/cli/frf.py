@@ -212,54 +212,12 @@ def response_branches(system, r, dof: int = 0):
     notes : list of str
         Branches that could not be followed.
     """
-    from dataclasses import replace
-
     import numpy as np
 
-    from thrustdyn.errors import ConvergenceError
-    from thrustdyn.solvers.bifurcations import period_doubled_branch, response_bifurcations
+    from thrustdyn.solvers.bifurcations import period_doubled_branches, response_bifurcations
 
     bifs = response_bifurcations(system, r)
-    branches, notes = [], []
-    dyn = float(np.max(np.linalg.norm(r.coefficients_m[:, 1:, :].reshape(r.n_points, -1), axis=1)))
-    lo, hi = float(r.omega_rad_s.min()), float(r.omega_rad_s.max())
-    doublings = [b for b in bifs if b.kind == "period-doubling" and b.smooth]
-
-    def near(W, a, b):  # a branch point at the doubling b (0.2 % in Ω, 2 % in amplitude)
-        return (abs(W - b.excitation_frequency_rad_s) <= 2e-3 * b.excitation_frequency_rad_s
-                and abs(a - b.amplitude_m[dof]) <= 2e-2 * b.amplitude_m[dof])
-
-    covered = set()
-    for ib, b in enumerate(doublings):
-        if ib in covered:
-            continue
-        label = f"period-2 branch from {rad_s_to_hz(b.excitation_frequency_rad_s):.2f} Hz"
-        try:
-            br2 = period_doubled_branch(system, b, r.harmonics, (lo, hi), amplitude_scale_m=dyn,
-                                        max_points=300)
-        except ConvergenceError as e:
-            notes.append(f"{label}: not followed ({e})")
-            continue
-        # a loop of period-2 orbits ends on the period-1 branch at a doubling (this one or
-        # another): cut it there instead of going round again
-        W2, a2 = br2.excitation_frequency_rad_s, br2.amplitude_m[:, dof]
-        end = len(W2)
-        for j in range(5, len(W2)):
-            hit = [jb for jb, d in enumerate(doublings) if near(W2[j], a2[j], d)]
-            if hit:
-                covered.update(hit)
-                end = j + 1
-                label += (" to " + ", ".join(
-                    f"{rad_s_to_hz(doublings[h].excitation_frequency_rad_s):.2f} Hz"
-                    for h in hit if h != ib) if any(h != ib for h in hit) else " (a loop)")
-                break
-        else:
-            if br2.message:
-                notes.append(f"{label}: {br2.message}")
-        br2 = replace(br2, excitation_frequency_rad_s=W2[:end], coefficients=br2.coefficients[:end],
-                      amplitude_m=br2.amplitude_m[:end], multipliers=br2.multipliers[:end],
-                      stable=br2.stable[:end])
-        branches.append((label, br2))
+    branches, notes = period_doubled_branches(system, r, bifs, dof)
 
     def entry(label, k, W, C, stable, amp):
         pick = np.flatnonzero(stable)

@@ -514,6 +514,13 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
                 if np.isfinite(unstable).any():
                     ax.plot(data.frequency_Hz, unstable, "--", color=f"C{m}",
                             label=f"{load:g} kN, period-1, unstable")
+                for arr2, style, what in ((data.period2_stable_um, "-", "stable"),
+                                          (data.period2_unstable_um, "--", "unstable")):
+                    p2 = None if arr2 is None else arr2[i, j, kp, m]
+                    if p2 is not None and np.isfinite(p2).any():
+                        ax.plot(data.frequency_Hz, p2, style, color=f"C{m}", lw=2.2,
+                                alpha=0.45, label=f"{load:g} kN, period-2 branch, {what} "
+                                                  "(lines at f/2 and its odd multiples)")
                 f2 = data.doubling_Hz[i, j, kp, m]
                 if np.isfinite(f2):
                     ax.axvline(f2, color=f"C{m}", ls=":", lw=1,
@@ -535,8 +542,9 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
     for j in range(n_arr):
         axes[-1, j].set_xlabel("excitation frequency [Hz]")
     fig.suptitle(f"Forced responses to the axial excitation ({data.excitation_N:g} N): the "
-                 "largest amplitude of the period-1 branch at each frequency\n(supply: that "
-                 "of a located bifurcation, else the rig's)", fontsize=10)
+                 "largest amplitude at each frequency\nof the period-1 branch (thin) and of "
+                 "the period-2 branches born at its period doublings (thick, pale); supply: "
+                 "that of a located bifurcation, else the rig's", fontsize=10)
     yield "nonsmooth_responses.png", fig
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), constrained_layout=True)

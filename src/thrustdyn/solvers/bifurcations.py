@@ -450,3 +450,75 @@ def response_bifurcations(system, response, tol: float = 1e-6, angle_tol: float 
                                  b.multiplier, b.second_frequency_Hz, b.coefficients, b.bracket,
                                  i, b.smooth))
     return tuple(found)
+
+
+def period_doubled_branches(system, response, bifurcations, dof: int = 0,
+                            max_points: int = 300) -> tuple[list, list]:
+    """The period-2 branches born at the smooth period doublings of a period-1 frequency
+    response, each followed with its stability (period_doubled_branch) and cut where it
+    rejoins the period-1 branch at a doubling (this one or another: a loop of period-2 orbits
+    between two doublings is followed once).
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+    response : FrequencyResponse
+        The period-1 response (solvers.continuation).
+    bifurcations : sequence of Bifurcation
+        Its bifurcations (response_bifurcations).
+    dof : int
+        DOF of the amplitudes compared at a rejoining doubling.
+    max_points : int
+        Largest number of points per branch.
+
+    Returns
+    -------
+    branches : list of (str, PeriodicBranch)
+        A label saying where each branch starts and ends, and the branch.
+    notes : list of str
+        Branches that could not be followed, or that end for another reason.
+    """
+    from dataclasses import replace
+
+    r, bifs = response, bifurcations
+    branches, notes = [], []
+    dyn = float(np.max(np.linalg.norm(r.coefficients_m[:, 1:, :].reshape(r.n_points, -1), axis=1)))
+    lo, hi = float(r.omega_rad_s.min()), float(r.omega_rad_s.max())
+    doublings = [b for b in bifs if b.kind == "period-doubling" and b.smooth]
+
+    def near(W, a, b):  # a branch point at the doubling b (0.2 % in Ω, 2 % in amplitude)
+        return (abs(W - b.excitation_frequency_rad_s) <= 2e-3 * b.excitation_frequency_rad_s
+                and abs(a - b.amplitude_m[dof]) <= 2e-2 * b.amplitude_m[dof])
+
+    covered = set()
+    for ib, b in enumerate(doublings):
+        if ib in covered:
+            continue
+        label = f"period-2 branch from {rad_s_to_hz(b.excitation_frequency_rad_s):.2f} Hz"
+        try:
+            br2 = period_doubled_branch(system, b, r.harmonics, (lo, hi), amplitude_scale_m=dyn,
+                                        max_points=300)
+        except ConvergenceError as e:
+            notes.append(f"{label}: not followed ({e})")
+            continue
+        # a loop of period-2 orbits ends on the period-1 branch at a doubling (this one or
+        # another): cut it there instead of going round again
+        W2, a2 = br2.excitation_frequency_rad_s, br2.amplitude_m[:, dof]
+        end = len(W2)
+        for j in range(5, len(W2)):
+            hit = [jb for jb, d in enumerate(doublings) if near(W2[j], a2[j], d)]
+            if hit:
+                covered.update(hit)
+                end = j + 1
+                label += (" to " + ", ".join(
+                    f"{rad_s_to_hz(doublings[h].excitation_frequency_rad_s):.2f} Hz"
+                    for h in hit if h != ib) if any(h != ib for h in hit) else " (a loop)")
+                break
+        else:
+            if br2.message:
+                notes.append(f"{label}: {br2.message}")
+        br2 = replace(br2, excitation_frequency_rad_s=W2[:end], coefficients=br2.coefficients[:end],
+                      amplitude_m=br2.amplitude_m[:end], multipliers=br2.multipliers[:end],
+                      stable=br2.stable[:end])
+        branches.append((label, br2))
+    return branches, notes

@@ -681,10 +681,37 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
         "a located crossing, e.g. unstable from the band's start); where the load lies inside the jump at a "
         "starved film's end the film's end acts as a stop, and the contact criterion of a mass "
         "on a stop decides: held (excitation below the load) or lifting off every cycle "
-        "(an impacting oscillator; its steady state, possibly sub-harmonic or chaotic, is not "
-        "classified here). Rows list only regimes other than period-1. "
+        "(an impacting oscillator: its steady state is classified by time integration in the "
+        "next table). no response: harmonic balance did not converge at the band's start; "
+        "where a directed supply's unloaded side ends its film inside the orbit, the force "
+        "law jumps there by that side's load (a fold of the starved film), and harmonic "
+        "balance, whose residual is then discontinuous in the coefficients, cannot converge "
+        "across the jump (studies.collar_motion integrates such orbits). Rows list only "
+        "regimes other than period-1. "
         f"CPU of the stage in this run: {data.cpu_seconds:.0f} s (curves from the cache)."
         + failed, rows)]
+    if data.lift_off:
+        lrows = [["case", "point", "forcing [Hz]", "steady state", "amplitude 0-pk [µm]",
+                  "off the film [%]", "strongest lines [Hz]"]]
+        for r in data.lift_off:
+            st = r.result.state
+            kind = f"periodic, period {st.period}" if st.kind == "periodic" else st.kind
+            if np.isfinite(st.lyapunov_exponent):
+                kind += f" (λ₁ = {st.lyapunov_exponent:.3g} 1/s)"
+            lrows.append([data.cases[r.case], f"{data.arrangements[r.arrangement]}, "
+                          f"{r.flow_l_min:g} l/min, {r.load_kN:g} kN", f"{r.result.frequency_Hz:g}",
+                          kind, f"{m_to_um(r.result.amplitude_m):.3g}",
+                          f"{100 * r.result.off_film_fraction:.0f}",
+                          ", ".join(f"{ln.frequency_Hz:.1f} ({ln.kind})"
+                                    for ln in st.lines[:3])])
+        sections.append(table_section(
+            "Lift-off motion", "The collar lifting off the film's end, integrated in time "
+            "(studies.collar_motion: the rotor mass on the bearing's law alone, started at rest "
+            "on the film's end; the law's jumps at the sides' dry ends located as events, the "
+            "rest on a jump held where both sides push at it; classified from the stroboscopic "
+            "Poincaré set after the transient, the largest Lyapunov exponent estimated where "
+            "the set is not periodic within 4 forcing periods), one point per case: the "
+            "lift-off point nearest the rig's supply at the lowest load.", lrows))
     sections.append(table_section(
         "What would confirm or refute", "Each prediction and the measurement "
         "that decides it (no experimental target is given).", [
@@ -706,6 +733,18 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
              "probe displacement against the band edge, pad-load or film-thickness sensors",
              "film loss once per cycle when the excitation exceeds the load",
              "a film held through the cycle"],
+            ["lift-off motion (table above): its kind, amplitude and lines",
+             "axial probe spectrum and a once-per-forcing-period sample of the probe at the "
+             "listed supply, load and forcing",
+             "the listed lines (a line not locked to the forcing, near the collar's rattling "
+             "frequency across the band; a spread once-per-period set where chaotic), a "
+             "peak-to-peak motion of the order of the band",
+             "a probe motion confined to the loaded film (peak-to-peak far below the band) or "
+             "only harmonics of the forcing"],
+            ["period-2 branch (thick lines of the forced responses)",
+             "the probe's line at half the forcing during a slow up- and down-sweep",
+             "its amplitude following the drawn period-2 branch between its doublings",
+             "a line at f/2 outside that interval, or of a different amplitude"],
             ["runout: no axial 1X, a 1X moment, a pad-passing axial line",
              "collar face runout (dial indicator), probe spectrum at speed",
              "an axial 1X line only as large as pad-to-pad differences explain; moments seen "
@@ -728,10 +767,12 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
                                     "load, at the supply of a located period doubling or "
                                     "Neimark-Sacker point if the panel's case has one, else "
                                     "the one nearest the rig's 166.6 l/min; dotted: a period "
-                                    "doubling located on that branch (a period-2 branch is "
-                                    "born there, its line at half the forcing); dash-dotted: "
-                                    "a Neimark-Sacker point. The responses at every supply "
-                                    "are in nonsmooth.nc."),
+                                    "doubling located on that branch; thick pale lines: the "
+                                    "period-2 branch born there, switched onto and continued "
+                                    "with its own stability (solid stable, dashed unstable; "
+                                    "its collar motion has lines at half the forcing and its "
+                                    "odd multiples); dash-dotted: a Neimark-Sacker point. The "
+                                    "responses at every supply are in nonsmooth.nc."),
         "nonsmooth_runout.png": ("1X collar runout", "A face runout of "
                                  f"{data.runout_um:g} µm (zero-to-peak at the pivot radius, "
                                  "assumed) turning with the shaft (studies.collar_runout: the "

@@ -353,6 +353,9 @@ class NonsmoothSettings(_Strict):
         input: no runout is measured in the paper).
     n_frequencies : int
         Bins of the forced-response envelopes over the case's band.
+    lift_off_frequencies_Hz : list of float
+        Excitation frequencies [Hz] > 0 at which the lift-off motion is integrated (per case,
+        the lift-off point nearest the rig's supply at the lowest load; empty: none).
     """
 
     loads_kN: list[float] = Field([0.2, 0.5, 1.0, 2.0, 5.0, 10.0], min_length=1,
@@ -363,11 +366,16 @@ class NonsmoothSettings(_Strict):
     runout_um: float = Field(5.0, ge=0, description="Collar face runout at the pivot radius, "
                                                      "0-pk (assumed)")
     n_frequencies: FrequencyCount = Field(43, ge=2, description="Bins of the envelopes")
+    lift_off_frequencies_Hz: list[float] = Field(
+        [165.0], description="Excitation frequencies of the lift-off time integration (one "
+        "point per case; ~15 s of CPU each)")
 
     @model_validator(mode="after")
     def _positive_increasing(self):
         if any(not v > 0 for v in self.loads_kN):
             raise ValueError("loads_kN must be > 0")
+        if any(not v > 0 for v in self.lift_off_frequencies_Hz):
+            raise ValueError("lift_off_frequencies_Hz must be > 0")
         h = self.backbone_heights_um
         if any(not v > 0 for v in h) or any(b <= a for a, b in zip(h, h[1:])):
             raise ValueError("backbone_heights_um must be increasing and > 0")
@@ -473,7 +481,7 @@ QUICK_SETTINGS: dict[str, Any] = {
     "stability": {"load_kN": [0.0, 10.0], "clearance_um": [260.0, 600.0],
                   "inlet_temperature_C": [40.0, 75.0], "speed_rpm": [6000.0, 15000.0]},
     "nonsmooth": {"loads_kN": [0.5, 10.0], "backbone_heights_um": [1.0, 10.0],
-                  "n_frequencies": 11},
+                  "n_frequencies": 11, "lift_off_frequencies_Hz": []},
     "limit_cycles": {"load_kN": [0.0, 5.0], "flows_l_min": [1500.0], "max_points": 4,
                      "n_film": 7, "n_tilt": 5},
     "ssv": {"load_kN": [0.0, 10.0], "flow_l_min": [166.6, 1500.0], "pad_stability": False},

@@ -50,6 +50,47 @@ REGIMES = ("no curves", "period-1", "period-doubling", "neimark-sacker", "held o
            "lifts off the stop", "no response", "unstable period-1")
 """Response regime codes (the ``regime`` variable indexes this tuple)."""
 LINES = ("1X", "pad passing")
+RIG_FLOW_L_MIN = 166.6
+"""The rig's supply per bearing [l/min] (the flow stage's rig point)."""
+LIFT_OFF_PERIODS = (40, 16, 10)
+"""Forcing periods of the lift-off integration: transient, Poincaré section (4 × the largest
+period told apart, 4), Lyapunov estimate (only where the section is not periodic)."""
+
+
+@dataclass(frozen=True)
+class LiftOffMotion:
+    """The steady state of a collar lifting off the film's end, by time integration.
+
+    Attributes
+    ----------
+    case : int
+        Index into NonsmoothData.cases.
+    arrangement : int
+        Index into NonsmoothData.arrangements.
+    flow_l_min, load_kN : float
+        The point [l/min], [kN].
+    result : thrustdyn.studies.collar_motion.CollarSteadyState
+    """
+
+    case: int
+    arrangement: int
+    flow_l_min: float
+    load_kN: float
+    result: object
+
+    def describe(self) -> str:
+        """One line: kind, period, λ₁, amplitude, strongest lines."""
+        r = self.result
+        st = r.state
+        kind = f"periodic of period {st.period}" if st.kind == "periodic" else st.kind
+        lam = ("" if not np.isfinite(st.lyapunov_exponent) else
+               f", largest Lyapunov exponent {st.lyapunov_exponent:.3g} 1/s")
+        lines = ", ".join(f"{ln.frequency_Hz:.1f} Hz ({ln.kind}, {m_to_um(ln.amplitude):.3g} µm)"
+                          for ln in st.lines[:3])
+        return (f"forcing at {r.frequency_Hz:g} Hz: {kind}{lam}; collar amplitude "
+                f"{m_to_um(r.amplitude_m):.3g} µm (0-pk, half peak-to-peak) about "
+                f"{m_to_um(r.mean_m):.4g} µm, {100 * r.off_film_fraction:.0f} % of the time "
+                f"off the loaded film; lines {lines}")
 
 
 @dataclass(frozen=True)
@@ -100,6 +141,13 @@ class NonsmoothData:
     failures : tuple of str
     cpu_seconds : float
         Process CPU time of the stage [s].
+    period2_stable_um, period2_unstable_um : numpy.ndarray or None
+        (case, arrangement, flow, load, frequency) largest zero-to-peak collar amplitude of the
+        period-2 branches (born at the period doublings, solvers.bifurcations.
+        period_doubled_branches) on the grid, stable / unstable [µm] (NaN: none; None: not
+        computed).
+    lift_off : tuple of LiftOffMotion
+        The lift-off motion integrated through the law's jumps (one point per case).
     regimes : tuple of str
         The names of the regime codes (``REGIMES``).
     """
@@ -131,6 +179,9 @@ class NonsmoothData:
     runout_frequency_Hz: np.ndarray
     failures: tuple
     cpu_seconds: float
+    period2_stable_um: np.ndarray | None = None
+    period2_unstable_um: np.ndarray | None = None
+    lift_off: tuple = ()
     regimes: tuple = REGIMES
 
     def to_dataset(self) -> xr.Dataset:
@@ -164,6 +215,15 @@ class NonsmoothData:
                                     {"units": "um"}),
                 "runout_frequency": (("bearing", "line"), self.runout_frequency_Hz,
                                      {"units": "Hz"}),
+                **({} if self.period2_stable_um is None else {
+                    "period2_amplitude_max_stable": (grid + ("frequency",),
+                                                     self.period2_stable_um, {
+                        "units": "um", "long_name": "largest stable 0-pk collar amplitude of "
+                        "the period-2 branches"}),
+                    "period2_amplitude_unstable": (grid + ("frequency",),
+                                                   self.period2_unstable_um, {
+                        "units": "um", "long_name": "largest unstable 0-pk collar amplitude "
+                        "of the period-2 branches"})}),
             },
             coords={"case": list(self.cases), "bearing": list(self.bearings),
                     "arrangement": list(self.arrangements),
@@ -176,9 +236,42 @@ class NonsmoothData:
                    "cpu_seconds": self.cpu_seconds},
         )
 
+    def lift_off_dataset(self) -> xr.Dataset:
+        """The lift-off motions (one row per integrated point and frequency)."""
+        rows = self.lift_off
+        dim = "lift_off_point"
+
+        def col(values, attrs=None):
+            return (dim, np.asarray(values), attrs or {})
+
+        first = [r.result.state.lines[0] if r.result.state.lines else None for r in rows]
+        return xr.Dataset(
+            {"case": col([self.cases[r.case] for r in rows]),
+             "arrangement": col([self.arrangements[r.arrangement] for r in rows]),
+             "flow": col([r.flow_l_min for r in rows], {"units": "l/min"}),
+             "load": col([r.load_kN for r in rows], {"units": "kN"}),
+             "excitation_frequency": col([r.result.frequency_Hz for r in rows], {"units": "Hz"}),
+             "kind": col([r.result.state.kind for r in rows]),
+             "period": col([r.result.state.period for r in rows],
+                           {"long_name": "period in forcing periods (0: not periodic)"}),
+             "lyapunov_exponent": col([r.result.state.lyapunov_exponent for r in rows],
+                                      {"units": "1/s", "long_name": "largest, nan: periodic"}),
+             "amplitude": col([m_to_um(r.result.amplitude_m) for r in rows],
+                              {"units": "um", "long_name": "half peak-to-peak"}),
+             "mean_position": col([m_to_um(r.result.mean_m) for r in rows], {"units": "um"}),
+             "off_film_fraction": col([r.result.off_film_fraction for r in rows]),
+             "strongest_line": col([np.nan if ln is None else ln.frequency_Hz for ln in first],
+                                   {"units": "Hz"}),
+             "strongest_line_kind": col(["" if ln is None else ln.kind for ln in first])},
+            attrs={"periods": " ".join(map(str, LIFT_OFF_PERIODS)),
+                   "periods_meaning": "transient, section, Lyapunov"})
+
     def datasets(self) -> list[DataFile]:
-        """nonsmooth.nc."""
-        return [DataFile("nonsmooth.nc", self.to_dataset(), {})]
+        """nonsmooth.nc and, with lift-off points, nonsmooth_lift_off.nc."""
+        files = [DataFile("nonsmooth.nc", self.to_dataset(), {})]
+        if self.lift_off:
+            files.append(DataFile("nonsmooth_lift_off.nc", self.lift_off_dataset(), {}))
+        return files
 
     def windows(self) -> dict:
         """Per case and arrangement, the (load [kN], flow [l/min]) points of each regime
@@ -197,7 +290,15 @@ class NonsmoothData:
     def summary(self) -> dict:
         """The windows, the failures and the CPU time [s]."""
         return {"windows": self.windows(), "excitation_N": self.excitation_N,
-                "runout_um": self.runout_um, "failures": list(self.failures),
+                "runout_um": self.runout_um,
+                "lift_off": [{"case": self.cases[r.case],
+                              "arrangement": self.arrangements[r.arrangement],
+                              "flow_l_min": r.flow_l_min, "load_kN": r.load_kN,
+                              "excitation_frequency_Hz": r.result.frequency_Hz,
+                              "kind": r.result.state.kind, "period": r.result.state.period,
+                              "amplitude_um": float(m_to_um(r.result.amplitude_m))}
+                             for r in self.lift_off],
+                "failures": list(self.failures),
                 "cpu_seconds": self.cpu_seconds}
 
     def findings(self) -> list[dict]:
@@ -241,6 +342,21 @@ class NonsmoothData:
                                     f"moment on the collar of up to {moment[idx]:.3g} N·m (a "
                                     "tilt excitation of the bending modes), no axial force at "
                                     f"1X, and {pp}."})
+        for r in self.lift_off:
+            st = r.result.state
+            line = st.lines[0] if st.lines else None
+            mech = {"periodic": "sub-harmonic response" if st.period > 1 else
+                    "dead-band rattling"}.get(st.kind, "quasi-periodic response"
+                                              if st.kind == "quasi-periodic" else
+                                              "chaotic rattling")
+            out.append({"case": self.cases[r.case],
+                        "line_Hz": None if line is None else float(line.frequency_Hz),
+                        "mechanism": mech, "amplitude_um": float(m_to_um(r.result.amplitude_m)),
+                        "where": f"{self.arrangements[r.arrangement]} {r.flow_l_min:g} l/min "
+                                 f"{r.load_kN:g} kN",
+                        "text": f"{self.cases[r.case]}: lifting off the film's end "
+                                f"(time integration through the law's jumps), "
+                                f"{r.describe()}."})
         for i, case in enumerate(self.cases):
             for code, mech, line in ((2, "sub-harmonic response", self.doubling_Hz),
                                      (3, "quasi-periodic response", self.neimark_sacker_Hz),
@@ -288,6 +404,37 @@ def _regime_of(bifurcations, all_stable: bool = True) -> tuple[int, float, float
             float(rad_s_to_hz(min(ns))) if ns else np.nan, second)
 
 
+def _lift_off_motion(regime, flows, loads, lift_laws, mass_kg, A0, frequencies_Hz, failures):
+    """Per case, the lift-off point nearest the rig's supply (directed, lowest load) integrated
+    through the law's jumps at each of ``frequencies_Hz`` (studies.collar_motion), started at
+    rest on the film's end: a tuple of LiftOffMotion."""
+    from thrustdyn.errors import ThrustdynError
+    from thrustdyn.studies.collar_motion import collar_steady_state
+
+    out = []
+    for c in range(regime.shape[0]):
+        hits = np.argwhere(regime[c] == 5)
+        if hits.size == 0:
+            continue
+        j, k, m = min(hits, key=lambda h: (abs(flows[h[1]] - RIG_FLOW_L_MIN), loads[h[2]]))
+        curves = lift_laws.get((c, int(j), int(k)))
+        if curves is None or curves.dead_band_m is None:
+            continue
+        for f in frequencies_Hz:
+            try:
+                r = collar_steady_state(curves, mass_kg, kn_to_n(loads[m]), A0,
+                                        float(hz_to_rad_s(f)), float(curves.dead_band_m[0]),
+                                        transient_periods=LIFT_OFF_PERIODS[0],
+                                        section_periods=LIFT_OFF_PERIODS[1],
+                                        lyapunov_periods=LIFT_OFF_PERIODS[2], rtol=1e-7)
+            except ThrustdynError as error:
+                failures.append(f"{TABLE4_TITLES[STUDIES[c]]}, lift-off at {loads[m]:g} kN, "
+                                f"{flows[k]:g} l/min, {f:g} Hz: {_short(error)}")
+                continue
+            out.append(LiftOffMotion(c, int(j), float(flows[k]), float(loads[m]), r))
+    return tuple(out)
+
+
 def _short(error, limit: int = 160) -> str:
     """The error's first line, cut at ``limit`` characters (an array in it can be long)."""
     text = str(error).splitlines()[0]
@@ -310,7 +457,7 @@ def compute(sim) -> NonsmoothData:
     from thrustdyn.case import case_axial_system, case_bearings, case_with_flow, \
         cases_bearing_laws
     from thrustdyn.errors import ThrustdynError
-    from thrustdyn.solvers.bifurcations import response_bifurcations
+    from thrustdyn.solvers.bifurcations import period_doubled_branches, response_bifurcations
     from thrustdyn.solvers.branches import branch_pieces, pieces_on_grid
     from thrustdyn.solvers.continuation import frequency_response
     from thrustdyn.solvers.linear import receptance
@@ -341,7 +488,8 @@ def compute(sim) -> NonsmoothData:
     grid_Hz = np.linspace(band[0], band[1], s.n_frequencies)
     nc, nb, na, nf, nl = len(cases), len(labels), len(ARRANGEMENTS), len(flows), len(loads)
     regime = np.zeros((nc, na, nf, nl), int)
-    env, env_u = (np.full((nc, na, nf, nl, grid_Hz.size), np.nan) for _ in range(2))
+    env, env_u, env2, env2_u = (np.full((nc, na, nf, nl, grid_Hz.size), np.nan)
+                                for _ in range(4))
     peak, peak_f, min_film, pd_f, ns_f, ns2 = (np.full((nc, na, nf, nl), np.nan)
                                                for _ in range(6))
     edge_W = np.full((nb, na, nf), np.nan)
@@ -349,6 +497,7 @@ def compute(sim) -> NonsmoothData:
     ro_F, ro_M, ro_x = (np.full((nb, na, nf, nl, 2), np.nan) for _ in range(3))
     ro_f = np.full((nb, 2), np.nan)
     failures = []
+    lift_laws = {}
     for c, case0 in enumerate(cases):
         omega_shaft = float(rpm_to_rad_s(case0.operating.speed_rpm))
         for j, arrangement in enumerate(ARRANGEMENTS):
@@ -407,6 +556,7 @@ def compute(sim) -> NonsmoothData:
                             ro_M[b, j, k, m, ell] = lines.moment_at(order)
                             ro_x[b, j, k, m, ell] = m_to_um(abs(H) * lines.axial_force_at(order))
                             ro_f[b, ell] = order * lines.shaft_frequency_Hz
+                lift_laws[(c, j, k)] = laws[specs[first[c]][1].name]
                 for m, W in enumerate(loads):
                     try:
                         cs = case_axial_system(case, static_load_kN=W, laws=laws)
@@ -426,6 +576,19 @@ def compute(sim) -> NonsmoothData:
                     fr = rad_s_to_hz(r.omega_rad_s)
                     (regime[c, j, k, m], pd_f[c, j, k, m], ns_f[c, j, k, m],
                      ns2[c, j, k, m]) = _regime_of(bifs, bool(np.all(r.stable)))
+                    if any(b.kind == "period-doubling" for b in bifs):
+                        try:
+                            branches, notes = period_doubled_branches(cs.system, r, bifs)
+                        except ThrustdynError as error:
+                            branches, notes = [], [_short(error)]
+                        failures.extend(f"{where}, {W:g} kN {note}" for note in notes)
+                        for _, br2 in branches:
+                            p2 = branch_pieces(br2.excitation_frequency_rad_s,
+                                               br2.amplitude_m[:, 0], br2.stable,
+                                               np.zeros(len(br2.stable), bool))
+                            s2, _, u2 = pieces_on_grid(p2, hz_to_rad_s(grid_Hz))
+                            env2[c, j, k, m] = np.fmax(env2[c, j, k, m], m_to_um(s2))
+                            env2_u[c, j, k, m] = np.fmax(env2_u[c, j, k, m], m_to_um(u2))
                     pieces = branch_pieces(r.omega_rad_s, r.amplitude_m[:, 0], r.stable,
                                            r.is_fold)
                     hi_s, _, hi_u = pieces_on_grid(pieces, hz_to_rad_s(grid_Hz))
@@ -433,6 +596,8 @@ def compute(sim) -> NonsmoothData:
                     i = int(np.argmax(a))
                     peak[c, j, k, m], peak_f[c, j, k, m] = a[i], fr[i]
                     min_film[c, j, k, m] = m_to_um(float(r.min_film_m.min()))
+    lift = _lift_off_motion(regime, flows, loads, lift_laws, mass, A0,
+                            tuple(float(f) for f in s.lift_off_frequencies_Hz), failures)
     sim.add_warnings(failures)
     return NonsmoothData(
         cases=tuple(TABLE4_TITLES[st] for st in STUDIES), bearings=tuple(labels),
@@ -443,5 +608,7 @@ def compute(sim) -> NonsmoothData:
         second_frequency_Hz=ns2, band_edge_load_kN=edge_W,
         backbone_frequency_Hz=bb_f, backbone_amplitude_um=bb_a, runout_force_N=ro_F,
         runout_moment_Nm=ro_M, runout_response_um=ro_x, runout_frequency_Hz=ro_f,
-        failures=tuple(failures), cpu_seconds=float(time.process_time() - t0))
+        period2_stable_um=env2, period2_unstable_um=env2_u, lift_off=lift,
+        failures=tuple(failures),
+        cpu_seconds=float(time.process_time() - t0))
 
