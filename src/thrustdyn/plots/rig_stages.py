@@ -569,8 +569,9 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
         if ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize=7)
     fig.suptitle(f"Collar face runout {data.runout_um:g} µm (0-pk at the pivot radius) at "
-                 f"{flows[k_rig]:g} l/min (missing: in a dead band, where the collar law's "
-                 "tables end, or no line above round-off)", fontsize=10)
+                 f"{flows[k_rig]:g} l/min\n(loads inside a band edge's jump: the collar at "
+                 "rest on the film's end, held, no axial response; missing: where the\ncollar "
+                 "law's tables end, or no line above round-off)", fontsize=10)
     yield "nonsmooth_runout.png", fig
 
 

@@ -16,8 +16,10 @@ import pytest  # noqa: E402
 from thrustdyn.errors import InputError  # noqa: E402
 from thrustdyn.plots.rig_stages import STAGE_FIGURES  # noqa: E402
 from thrustdyn.studies.rig.sections import STAGE_SECTIONS  # noqa: E402
+from thrustdyn.solvers.steady_state import SpectralLine, SteadyState  # noqa: E402
+from thrustdyn.studies.collar_motion import CollarSteadyState  # noqa: E402
 from thrustdyn.studies.rig.stages.nonsmooth import (  # noqa: E402
-    REGIMES, NonsmoothData, _regime_of,
+    REGIMES, LiftOffMotion, NonsmoothData, _regime_of,
 )
 
 FLOWS, LOADS, HEIGHTS = (166.6, 1500.0), (0.5, 10.0), (1.0, 10.0)
@@ -39,6 +41,8 @@ def _data():
     bb_f[0, 0, 0, 0] = [400.0, 160.0]
     bb_a = np.full(bshape + (2,), np.nan)
     bb_a[0, 0, 0, 0] = [0.6, 5.5]
+    p2 = np.full(shape + (5,), np.nan)
+    p2[0, 0, 1, 1, 2:4] = [0.7, 0.4]  # a period-2 branch between two doublings
     ro = np.full(bshape + (2,), np.nan)
     ro[0, 1, :, :, 0] = 500.0
     ro[0, 1, :, :, 1] = 1e-4
@@ -52,7 +56,12 @@ def _data():
         band_edge_load_kN=np.full((1, 2, 2), 7.0), backbone_frequency_Hz=bb_f,
         backbone_amplitude_um=bb_a, runout_force_N=ro, runout_moment_Nm=ro,
         runout_response_um=ro * 1e-4, runout_frequency_Hz=np.array([[233.3, 1400.0]]),
-        failures=(), cpu_seconds=1.0)
+        failures=(), cpu_seconds=1.0, period2_stable_um=p2, period2_unstable_um=p2 * np.nan,
+        lift_off=(LiftOffMotion(0, 0, 166.6, 0.5, CollarSteadyState(
+            165.0, SteadyState("chaotic", 0, 55.0, 1.0, 2.0,
+                               (SpectralLine(200.1, 2.3e-4, "other"),)),
+            2.3e-4, 3e-4, 0.75, 4.8)),),
+        runout_on_stop=np.zeros(bshape, bool))
 
 
 def test_dataset_windows_and_findings():
@@ -65,6 +74,11 @@ def test_dataset_windows_and_findings():
     found = d.findings()
     kinds = {f["mechanism"] for f in found}
     assert {"dead-band rattling", "sub-harmonic response", "collar runout"} <= kinds
+    chaos = next(f for f in found if f["mechanism"] == "chaotic rattling")
+    assert chaos["line_Hz"] == pytest.approx(200.1) and "time integration" in chaos["text"]
+    lift = d.lift_off_dataset()
+    assert lift["kind"].values.tolist() == ["chaotic"] and lift["amplitude"].values[0] == 230.0
+    assert "period2_amplitude_max_stable" in ds and "runout_on_stop" in ds
     sub = next(f for f in found if f["mechanism"] == "sub-harmonic response")
     assert sub["line_Hz"] == pytest.approx(90.0)  # half the forcing at the doubling
     assert set(found[0]) == {"case", "line_Hz", "mechanism", "amplitude_um", "where", "text"}

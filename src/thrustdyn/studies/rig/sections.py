@@ -780,7 +780,13 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
                                  "identical and equally spaced): the moment at 1X, and the "
                                  "axial response (the rotor on the loaded face, linearised) to "
                                  "the axial force at the pad-passing frequency N·Ω, the only "
-                                 "axial line identical pads give (none at 1X)."),
+                                 "axial line identical pads give (none at 1X). Inside a "
+                                 "directed band, at loads within the jump at the loaded "
+                                 "film's end, the collar rests on that end: the lines are the "
+                                 "film's at its end (an upper bound: the film there carries "
+                                 "the jump's upper load, the collar only W), and the collar "
+                                 "stays held (no axial response) while the line's force is "
+                                 "below the jump's margins W and W_end − W."),
     }
     for name, (title, caption) in captions.items():
         sections.append(fig_section(title, caption, figures[name]))

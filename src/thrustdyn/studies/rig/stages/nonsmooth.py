@@ -148,6 +148,11 @@ class NonsmoothData:
         computed).
     lift_off : tuple of LiftOffMotion
         The lift-off motion integrated through the law's jumps (one point per case).
+    runout_on_stop : numpy.ndarray or None
+        (bearing, arrangement, flow, load) bool: the runout lines there are those of the
+        collar at rest on the film's end (the load inside the jump of a directed band's
+        edge: the film at its end, the collar held, its axial response 0 while the line's
+        force stays inside the jump's margins W and W_end − W, NaN beyond).
     regimes : tuple of str
         The names of the regime codes (``REGIMES``).
     """
@@ -182,6 +187,7 @@ class NonsmoothData:
     period2_stable_um: np.ndarray | None = None
     period2_unstable_um: np.ndarray | None = None
     lift_off: tuple = ()
+    runout_on_stop: np.ndarray | None = None
     regimes: tuple = REGIMES
 
     def to_dataset(self) -> xr.Dataset:
@@ -215,6 +221,10 @@ class NonsmoothData:
                                     {"units": "um"}),
                 "runout_frequency": (("bearing", "line"), self.runout_frequency_Hz,
                                      {"units": "Hz"}),
+                **({} if self.runout_on_stop is None else {
+                    "runout_on_stop": (bgrid, self.runout_on_stop.astype(np.int8), {
+                        "long_name": "1: the collar rests on the film's end (inside the "
+                        "band edge's jump)"})}),
                 **({} if self.period2_stable_um is None else {
                     "period2_amplitude_max_stable": (grid + ("frequency",),
                                                      self.period2_stable_um, {
@@ -496,6 +506,7 @@ def compute(sim) -> NonsmoothData:
     bb_f, bb_a = (np.full((nb, na, nf, nl, len(heights)), np.nan) for _ in range(2))
     ro_F, ro_M, ro_x = (np.full((nb, na, nf, nl, 2), np.nan) for _ in range(3))
     ro_f = np.full((nb, 2), np.nan)
+    on_stop = np.zeros((nb, na, nf, nl), bool)
     failures = []
     lift_laws = {}
     for c, case0 in enumerate(cases):
@@ -544,16 +555,32 @@ def compute(sim) -> NonsmoothData:
                             continue
                         try:
                             eq = equilibrium_position(curves, kn_to_n(W))
-                            lines = runout_lines(law3, eq.x_m, um_to_m(s.runout_um), r_p,
+                            x_run = eq.x_m
+                        except ThrustdynError:  # no static position on the film
+                            eq = None
+                            if dead is None or not kn_to_n(W) < kn_to_n(edge_W[b, j, k]):
+                                continue
+                            x_run = dead[0] * (1 - 1e-12)  # at rest on the film's end
+                        try:
+                            lines = runout_lines(law3, x_run, um_to_m(s.runout_um), r_p,
                                                  omega_shaft)
                         except ThrustdynError:
-                            continue  # no static position on the film (inside the jump)
+                            continue
                         n = lines.n_pads
                         for ell, order in enumerate((1, n)):
-                            H = receptance([[mass]], [[eq.stiffness_N_m]], [[eq.damping_N_s_m]],
-                                           order * omega_shaft)[0, 0, 0]
                             ro_F[b, j, k, m, ell] = lines.axial_force_at(order)
                             ro_M[b, j, k, m, ell] = lines.moment_at(order)
+                            if eq is None:
+                                # on the stop: held (no axial motion) while the line stays
+                                # inside the jump's margins W and W_end − W, else it lifts
+                                # off (not linear: NaN)
+                                margin = min(kn_to_n(W), kn_to_n(edge_W[b, j, k] - W))
+                                on_stop[b, j, k, m] = True
+                                ro_x[b, j, k, m, ell] = (0.0 if lines.axial_force_at(order)
+                                                         < margin else np.nan)
+                                continue
+                            H = receptance([[mass]], [[eq.stiffness_N_m]], [[eq.damping_N_s_m]],
+                                           order * omega_shaft)[0, 0, 0]
                             ro_x[b, j, k, m, ell] = m_to_um(abs(H) * lines.axial_force_at(order))
                             ro_f[b, ell] = order * lines.shaft_frequency_Hz
                 lift_laws[(c, j, k)] = laws[specs[first[c]][1].name]
@@ -609,6 +636,7 @@ def compute(sim) -> NonsmoothData:
         backbone_frequency_Hz=bb_f, backbone_amplitude_um=bb_a, runout_force_N=ro_F,
         runout_moment_Nm=ro_M, runout_response_um=ro_x, runout_frequency_Hz=ro_f,
         period2_stable_um=env2, period2_unstable_um=env2_u, lift_off=lift,
+        runout_on_stop=on_stop,
         failures=tuple(failures),
         cpu_seconds=float(time.process_time() - t0))
 

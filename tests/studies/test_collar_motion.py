@@ -1,0 +1,90 @@
+"""studies.collar_motion against closed forms: the linear steady state (receptance), the rest on
+a preloaded stop and the lift-off instant A₀ sin Ωt* = W, the law's jumps, and bad input."""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from thrustdyn.errors import InputError
+from thrustdyn.studies.collar_motion import (
+    CollarOnLaw, collar_steady_state, integrate_collar, law_jumps_m,
+)
+
+CL = 1e-3  # float [m]
+M, K, C = 10.0, 4e6, 400.0  # kg, N/m, N s/m: f_n = 100.7 Hz, ζ = 0.032
+
+
+class StopLaw:
+    """A film on the direct side up to its dry end ``end`` (F = W_end + K·(end − x), C there),
+    nothing beyond it (F = 0, C = 0): a preloaded stop; ``dry=False``: the film law goes on
+    (F = W_end + K·(end − x) everywhere, no jump)."""
+
+    def __init__(self, end=4e-4, W_end=2000.0, dry=True):
+        self.end, self.W_end, self.dry = end, W_end, dry
+        self.clearance_m = CL
+        self.direct = SimpleNamespace(dry_beyond=dry, position_m=np.array([1e-5, end]))
+        self.reverse = SimpleNamespace(dry_beyond=False, position_m=np.array([1e-5, CL]))
+        self.x_min_m, self.x_max_m = 1e-5, CL - 1e-5
+
+    def _wet(self, x):
+        return np.ones_like(x, bool) if not self.dry else x <= self.end
+
+    def force(self, x):
+        x = np.asarray(x, float)
+        wet = self._wet(x)
+        return (np.where(wet, self.W_end + K * (self.end - x), 0.0),
+                np.where(wet, -K, 0.0))
+
+    def damping(self, x):
+        x = np.asarray(x, float)
+        return np.where(self._wet(x), C, 0.0), np.zeros_like(x)
+
+
+def test_linear_film_steady_state_is_the_receptance():
+    law = StopLaw(dry=False)
+    W, A0, f = 1500.0, 300.0, 80.0
+    w = 2 * np.pi * f
+    x_eq = law.end + (law.W_end - W) / K
+    r = collar_steady_state(law, M, W, A0, w, x_eq, transient_periods=120, section_periods=16)
+    exact = A0 / abs(K - M * w ** 2 + 1j * C * w)
+    assert r.state.kind == "periodic" and r.state.period == 1
+    assert r.amplitude_m == pytest.approx(exact, rel=2e-3)
+    assert r.mean_m == pytest.approx(x_eq, rel=1e-6)
+    assert r.state.lines[0].kind == "harmonic"
+    assert r.state.lines[0].frequency_Hz == pytest.approx(f, rel=1e-3)
+    assert r.crossings_per_period == 0.0
+
+
+def test_rest_on_the_stop_and_lift_off_instant():
+    law = StopLaw()
+    assert law_jumps_m(law) == (law.end,)
+    W, w = 1000.0, 2 * np.pi * 50.0
+    T = 2 * np.pi / w
+    t = np.linspace(0.0, 3 * T, 301)
+    # held: A0 < W, the stop's reaction W − A0 sin ωt never vanishes: the collar stays on it
+    held = CollarOnLaw(law, M, W, 0.8 * W)
+    x, v, events = integrate_collar(held, (0.0, 3 * T), law.end, 0.0, w, t,
+                                    atol=np.array([1e-12, 1e-9]))
+    assert np.max(np.abs(x - law.end)) < 1e-9 and np.max(np.abs(v)) < 1e-9
+    # lifting off: A0 > W, it leaves the stop first where A0 sin ωt* = W
+    A0 = 2.0 * W
+    lift = CollarOnLaw(law, M, W, A0)
+    x, v, events = integrate_collar(lift, (0.0, 3 * T), law.end, 0.0, w, t,
+                                    atol=np.array([1e-12, 1e-9]))
+    assert events[0] == 0.0  # it starts on the stop and rests there (both sides push at it)
+    assert events[1] == pytest.approx(np.arcsin(W / A0) / w, rel=1e-9)
+    assert np.max(x) > law.end + 1e-6
+
+
+def test_window_too_short_for_the_period_is_refused():
+    with pytest.raises(InputError) as err:
+        collar_steady_state(StopLaw(), M, 1000.0, 500.0, 300.0, 4e-4, section_periods=15,
+                            max_period=4)
+    assert err.value.field == "section_periods"
+    with pytest.raises(InputError):
+        collar_steady_state(StopLaw(), M, 1000.0, 500.0, 300.0, 4e-4, max_period=0)
+    with pytest.raises(InputError):
+        collar_steady_state(StopLaw(), M, -1.0, 500.0, 300.0, 4e-4)
