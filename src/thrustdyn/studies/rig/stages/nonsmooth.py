@@ -471,6 +471,7 @@ def compute(sim) -> NonsmoothData:
     from thrustdyn.solvers.branches import branch_pieces, pieces_on_grid
     from thrustdyn.solvers.continuation import frequency_response
     from thrustdyn.solvers.linear import receptance
+    from thrustdyn.studies.collar_motion import law_jumps_m
     from thrustdyn.studies.collar_runout import runout_lines
     from thrustdyn.studies.rattling import rattling_backbone
     from thrustdyn.studies.rig.stages.flow import ARRANGEMENTS, FLOW_POSITIONS, FLOWS_L_MIN, \
@@ -596,8 +597,13 @@ def compute(sim) -> NonsmoothData:
                         bifs = response_bifurcations(cs.system, r)
                     except ThrustdynError as error:  # not converged, or beyond the tables
                         regime[c, j, k, m] = 6
+                        jumps = law_jumps_m(lift_laws[(c, j, k)])
+                        why = ("" if not jumps else " (the force law jumps at " + ", ".join(
+                            f"{m_to_um(x):.1f}" for x in jumps) + " µm, a directed side's dry "
+                            "end; an orbit that crosses it leaves harmonic balance without a "
+                            "converging Newton: its residual jumps with the coefficients)")
                         failures.append(f"{where}, {W:g} kN response: "
-                                        f"{_short(error)}")
+                                        f"{_short(error)}{why}")
                         continue
                     a = m_to_um(r.amplitude_m[:, 0])
                     fr = rad_s_to_hz(r.omega_rad_s)
