@@ -541,10 +541,14 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
             ax.set_ylabel("collar amplitude 0-pk [µm]")
     for j in range(n_arr):
         axes[-1, j].set_xlabel("excitation frequency [Hz]")
+    drawn2 = any(a is not None and np.isfinite(a).any()
+                 for a in (data.period2_stable_um, data.period2_unstable_um))
     fig.suptitle(f"Forced responses to the axial excitation ({data.excitation_N:g} N): the "
-                 "largest amplitude at each frequency\nof the period-1 branch (thin) and of "
-                 "the period-2 branches born at its period doublings (thick, pale); supply: "
-                 "that of a located bifurcation, else the rig's", fontsize=10)
+                 "largest amplitude at each frequency\n" + (
+                     "of the period-1 branch (thin) and of the period-2 branches born at its "
+                     "period doublings (thick, pale)" if drawn2 else "of the period-1 branch "
+                     "(no period-2 branch could be switched onto at its doublings)")
+                 + "; supply: that of a located bifurcation, else the rig's", fontsize=10)
     yield "nonsmooth_responses.png", fig
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), constrained_layout=True)

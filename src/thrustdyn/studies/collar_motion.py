@@ -234,11 +234,12 @@ def _next_root(c: float, a: float, omega: float, t: float, sign: int) -> float:
         return np.inf if np.sign(c) != sign and c != 0 else t
     base = np.arcsin(-c / a)  # c + a sin φ = 0 at φ = base and π − base
     phase = omega * t
+    turn = 2 * np.pi  # one forcing cycle of phase [rad]
     best = np.inf
     for root in (base, np.pi - base):
-        k = np.ceil((phase - root) / (2 * np.pi))
+        k = np.ceil((phase - root) / turn)
         for m in (k, k + 1):
-            tr = (root + 2 * np.pi * m) / omega
+            tr = (root + turn * m) / omega
             d = a * np.cos(omega * tr)  # the slope's sign at the root: +1 rising
             if tr > t and np.sign(d) == sign and tr < best:
                 best = tr

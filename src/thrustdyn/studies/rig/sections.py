@@ -769,7 +769,10 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
                                     "the one nearest the rig's 166.6 l/min; dotted: a period "
                                     "doubling located on that branch; thick pale lines: the "
                                     "period-2 branch born there, switched onto and continued "
-                                    "with its own stability (solid stable, dashed unstable; "
+                                    "with its own stability where the switch succeeds (a "
+                                    "doubling at a grazing of the film's end, whose multiplier "
+                                    "jumps across -1, has no smooth switch: the warnings list "
+                                    "them) (solid stable, dashed unstable; "
                                     "its collar motion has lines at half the forcing and its "
                                     "odd multiples); dash-dotted: a Neimark-Sacker point. The "
                                     "responses at every supply are in nonsmooth.nc."),
