@@ -552,6 +552,7 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
     yield "nonsmooth_responses.png", fig
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), constrained_layout=True)
+    stop_drawn = False
     for b, label in enumerate(data.bearings):
         for j, arrangement in enumerate(data.arrangements):
             M = data.runout_moment_Nm[b, j, k_rig, :, 0]
@@ -561,6 +562,13 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
                          label=f"{label}, {arrangement}")
             if np.isfinite(M).any():
                 axes[0].plot(data.loads_kN, M, **style)
+                stop = (np.zeros(M.shape, bool) if data.runout_on_stop is None
+                        else data.runout_on_stop[b, j, k_rig] & np.isfinite(M))
+                if stop.any():
+                    axes[0].plot(np.asarray(data.loads_kN)[stop], M[stop], "o", ms=9,
+                                 mfc="none", color="k", label="at rest on the film's end "
+                                 "(upper bound)" if not stop_drawn else "_nolegend_")
+                    stop_drawn = True
             if np.isfinite(x).any():
                 axes[1].plot(data.loads_kN, x, **style)
     axes[0].set(ylabel="1X moment on the collar, 0-pk [N·m]",
@@ -573,8 +581,9 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
         if ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize=7)
     fig.suptitle(f"Collar face runout {data.runout_um:g} µm (0-pk at the pivot radius) at "
-                 f"{flows[k_rig]:g} l/min\n(loads inside a band edge's jump: the collar at "
-                 "rest on the film's end, held, no axial response; missing: where the\ncollar "
+                 f"{flows[k_rig]:g} l/min\n(circled: a load inside a band edge's jump, the "
+                 "collar at rest on the film's end; its axial response is 0 while held, not "
+                 "drawn where\nthe line exceeds the jump's margins; missing: where the collar "
                  "law's tables end, or no line above round-off)", fontsize=10)
     yield "nonsmooth_runout.png", fig
 
