@@ -514,6 +514,13 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
                 if np.isfinite(unstable).any():
                     ax.plot(data.frequency_Hz, unstable, "--", color=f"C{m}",
                             label=f"{load:g} kN, period-1, unstable")
+                for arr2, style, what in ((data.period2_stable_um, "-", "stable"),
+                                          (data.period2_unstable_um, "--", "unstable")):
+                    p2 = None if arr2 is None else arr2[i, j, kp, m]
+                    if p2 is not None and np.isfinite(p2).any():
+                        ax.plot(data.frequency_Hz, p2, style, color=f"C{m}", lw=2.2,
+                                alpha=0.45, label=f"{load:g} kN, period-2 branch, {what} "
+                                                  "(lines at f/2 and its odd multiples)")
                 f2 = data.doubling_Hz[i, j, kp, m]
                 if np.isfinite(f2):
                     ax.axvline(f2, color=f"C{m}", ls=":", lw=1,
@@ -534,12 +541,18 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
             ax.set_ylabel("collar amplitude 0-pk [µm]")
     for j in range(n_arr):
         axes[-1, j].set_xlabel("excitation frequency [Hz]")
+    drawn2 = any(a is not None and np.isfinite(a).any()
+                 for a in (data.period2_stable_um, data.period2_unstable_um))
     fig.suptitle(f"Forced responses to the axial excitation ({data.excitation_N:g} N): the "
-                 "largest amplitude of the period-1 branch at each frequency\n(supply: that "
-                 "of a located bifurcation, else the rig's)", fontsize=10)
+                 "largest amplitude at each frequency\n" + (
+                     "of the period-1 branch (thin) and of the period-2 branches born at its "
+                     "period doublings (thick, pale)" if drawn2 else "of the period-1 branch "
+                     "(no period-2 branch could be switched onto at its doublings)")
+                 + "; supply: that of a located bifurcation, else the rig's", fontsize=10)
     yield "nonsmooth_responses.png", fig
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), constrained_layout=True)
+    stop_drawn = False
     for b, label in enumerate(data.bearings):
         for j, arrangement in enumerate(data.arrangements):
             M = data.runout_moment_Nm[b, j, k_rig, :, 0]
@@ -549,6 +562,13 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
                          label=f"{label}, {arrangement}")
             if np.isfinite(M).any():
                 axes[0].plot(data.loads_kN, M, **style)
+                stop = (np.zeros(M.shape, bool) if data.runout_on_stop is None
+                        else data.runout_on_stop[b, j, k_rig] & np.isfinite(M))
+                if stop.any():
+                    axes[0].plot(np.asarray(data.loads_kN)[stop], M[stop], "o", ms=9,
+                                 mfc="none", color="k", label="at rest on the film's end "
+                                 "(upper bound)" if not stop_drawn else "_nolegend_")
+                    stop_drawn = True
             if np.isfinite(x).any():
                 axes[1].plot(data.loads_kN, x, **style)
     axes[0].set(ylabel="1X moment on the collar, 0-pk [N·m]",
@@ -561,8 +581,10 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
         if ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize=7)
     fig.suptitle(f"Collar face runout {data.runout_um:g} µm (0-pk at the pivot radius) at "
-                 f"{flows[k_rig]:g} l/min (missing: in a dead band, where the collar law's "
-                 "tables end, or no line above round-off)", fontsize=10)
+                 f"{flows[k_rig]:g} l/min\n(circled: a load inside a band edge's jump, the "
+                 "collar at rest on the film's end; its axial response is 0 while held, not "
+                 "drawn where\nthe line exceeds the jump's margins; missing: where the collar "
+                 "law's tables end, or no line above round-off)", fontsize=10)
     yield "nonsmooth_runout.png", fig
 
 
