@@ -15,12 +15,37 @@ no configuration is charged the imports the others inherit. Each configuration r
 interleaved with the others (a shared virtual machine's speed drifts); its fastest run is kept.
 
 Targets (issue 15): the Dask path within 10 % of local processes, both >= 1.8x serial.
+
+The whole command (issue 25 item 6): `thrustdyn study` run as a command (a fresh interpreter:
+start-up, imports, the study, the pool, the tasks, the records, study.nc and the figures) on
+the same grid, serial, 2 local processes and a 2-worker LocalCluster, from an empty cache, the
+configurations interleaved. On a shared machine the wall clock says how busy the machine was,
+not what two idle cores give, so the speed-up is computed from CPU seconds: the command's CPU
+(its process and every reaped descendant) and its `--json` `schedule`, which splits the
+client's CPU at the first submission, the last result and the end of the figures
+(``client_cpu_at_start_s``, ``client_cpu_at_end_s``, ``client_cpu_at_done_s``). On N idle
+cores a run takes
+
+    W_N = before + max(makespan_N, (tasks + beside) / N) + after,
+
+with ``before`` the client's CPU up to the first task (start-up, imports, study, pool),
+``after`` its CPU after the last result (Dataset, study.nc, figures): the serial parts, on the
+critical path; ``makespan_N`` the tasks' CPU replayed on the N workers in the pool's order
+(``task_cpu_s / ideal_speedup``); ``beside`` what runs alongside the tasks (the client's
+records, the workers' and Dask's own threads: the command's CPU minus the client's and the
+tasks'). The serial run takes W_1 = its CPU (one core does everything). The achievable
+speed-up is W_1 / W_N, with the serial fraction (before + after) / W_1. The wall-clock speed-up
+is printed beside it with the load. The built-in Monte Carlo's task CPU per point is measured
+on its first samples, serial, in this process (target: <= 0.5 s).
 """
 
 from __future__ import annotations
 
+import json
 import os
 import resource
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -71,15 +96,147 @@ def _cluster_start() -> float:
     return started
 
 
-def _schedule_note(schedule: dict) -> str:
+def _schedule_note(schedule: dict, serial: bool = False) -> str:
     workers = schedule.get("workers", {})
     idle = ", ".join(f"{w['idle_s']:.2f}" for w in workers.values())
-    warm = ", ".join(f"{w['warmup_cpu_s']:.2f}" for w in workers.values())
+    # serial: the client is the worker, its CPU outside the tasks is no worker's warm-up
+    warm = "n/a (serial: the tasks run in the client)" if serial else \
+        "[" + ", ".join(f"{w['warmup_cpu_s']:.2f}" for w in workers.values()) + "] s"
     return (f"task CPU {schedule['task_cpu_s']:.2f} s (longest {schedule['longest_task_cpu_s']:.2f}), "
             f"ideal speed-up {schedule['ideal_speedup']:.2f}x, critical path "
             f"{schedule['critical_path_s']:.2f} s of {schedule['wall_s']:.2f} s, idle per worker "
-            f"[{idle}] s, warm-up CPU per worker [{warm}] s, client CPU "
+            f"[{idle}] s, warm-up CPU per worker {warm}, client CPU "
             f"{schedule['parent_cpu_s']:.2f} s")
+
+
+MC_SAMPLES = 4
+"""Samples of the built-in Monte Carlo measured (its seed, fewer samples)."""
+
+CORES = 2
+"""Idle cores the achievable speed-up is computed for."""
+
+
+def _command(study_file: Path, tmp: Path, tag: str, args: list[str]) -> dict:
+    """One `thrustdyn study` command in a fresh interpreter from an empty cache and folder:
+    wall, CPU (the process and its reaped descendants), load before and after, its JSON."""
+    out, cache = tmp / f"out-{tag}", tmp / f"cache-{tag}"
+    env = dict(os.environ, THRUSTDYN_CACHE_DIR=str(cache), MPLBACKEND="Agg",
+               PYTHONPATH=str(Path(__file__).resolve().parent.parent / "src"))
+    load = os.getloadavg()[0]
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    done = subprocess.run([sys.executable, "-m", "thrustdyn.cli.main", "study", str(study_file),
+                           "--out", str(out), "--json", *args], env=env, check=True,
+                          capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return {"wall": wall, "cpu": cpu, "load_before": load, "load_after": os.getloadavg()[0],
+            "result": json.loads(done.stdout)}
+
+
+def idle_wall(one: dict, n_cores: int = CORES) -> dict:
+    """The command's wall time on ``n_cores`` idle cores from its CPU seconds (module
+    docstring): W = before + max(makespan, (tasks + beside) / n) + after; a serial run: its CPU.
+
+    Parameters
+    ----------
+    one : dict
+        A :func:`_command` result.
+    n_cores : int
+        Idle cores.
+
+    Returns
+    -------
+    dict
+        ``wall_s`` (W [s]), ``before_s``, ``after_s`` (the serial parts [s]), ``tasks_s``,
+        ``makespan_s``, ``beside_s`` [s].
+    """
+    s = one["result"]["schedule"]
+    before = s["client_cpu_at_start_s"]
+    after = s["client_cpu_at_done_s"] - s["client_cpu_at_end_s"]
+    tasks = s["task_cpu_s"]
+    serial = one["result"]["runner"] == "serial"
+    if serial:
+        return {"wall_s": one["cpu"], "before_s": before, "after_s": after, "tasks_s": tasks,
+                "makespan_s": tasks, "beside_s": one["cpu"] - before - after - tasks}
+    beside = max(one["cpu"] - s["client_cpu_at_done_s"] - tasks, 0.0) + \
+        (s["client_cpu_at_end_s"] - s["client_cpu_at_start_s"])
+    makespan = tasks / s["ideal_speedup"]
+    wall = before + max(makespan, (tasks + beside) / n_cores) + after
+    return {"wall_s": wall, "before_s": before, "after_s": after, "tasks_s": tasks,
+            "makespan_s": makespan, "beside_s": beside}
+
+
+def command_rows(study_text: str = STUDY, rounds: int = int(os.environ.get("THRUSTDYN_BENCH_STUDY_ROUNDS", "2"))) -> list[dict]:
+    """The whole-command rows: per configuration (best of ``rounds`` interleaved runs, by
+    CPU), the command's CPU, its serial parts and the speed-up computed for 2 idle cores;
+    the wall-clock speed-up beside it."""
+    runs = {"serial (1 process)": ["--workers", "1"],
+            "2 local processes": ["--workers", "2"],
+            "Dask LocalCluster, 2 workers": ["--dask", "local:2"]}
+    got: dict = {}
+    with tempfile.TemporaryDirectory(prefix="thrustdyn-bench-study-") as tmp:
+        tmp = Path(tmp)
+        study_file = tmp / "bench-study.toml"
+        study_file.write_text(study_text)
+        for r in range(rounds):
+            for label, args in runs.items():
+                one = _command(study_file, tmp, f"{r}-{len(got)}-{args[-1]}", args)
+                if label not in got or one["cpu"] < got[label]["cpu"]:
+                    got[label] = one
+    rows = []
+    serial = got["serial (1 process)"]
+    w1 = idle_wall(serial)
+    for label, one in got.items():
+        w = idle_wall(one)
+        rows.append({"name": f"`thrustdyn study` command, 16-point grid, {label}: CPU",
+                     "value": one["cpu"], "unit": "s CPU", "cpu_s": one["cpu"], "target": "-",
+                     "note": f"wall {one['wall']:.2f} s at load {one['load_before']:.2f} / "
+                             f"{one['load_after']:.2f}; serial parts: start-up to the first "
+                             f"task {w['before_s']:.2f} s, after the last result (Dataset, "
+                             f"study.nc, figures) {w['after_s']:.2f} s; tasks {w['tasks_s']:.2f} "
+                             f"s (makespan on the workers {w['makespan_s']:.2f} s); beside the "
+                             f"tasks {w['beside_s']:.2f} s; on {CORES} idle cores "
+                             f"{w['wall_s']:.2f} s"})
+    for label, key in (("2 local processes", "25.6-local"),
+                       ("Dask LocalCluster, 2 workers", "25.6-dask")):
+        one = got[label]
+        w = idle_wall(one)
+        rows.append({"name": f"`thrustdyn study` command speed-up on {CORES} idle cores, "
+                             f"{label}, from CPU seconds",
+                     "value": w1["wall_s"] / w["wall_s"], "unit": "x", "target": ">= 1.8",
+                     "target_id": key,
+                     "note": f"W1 {w1['wall_s']:.2f} s / W2 {w['wall_s']:.2f} s; serial fraction "
+                             f"{(w['before_s'] + w['after_s']) / w1['wall_s']:.3f} (start-up "
+                             f"{w['before_s']:.2f} s + after the run {w['after_s']:.2f} s); "
+                             f"wall-clock {serial['wall'] / one['wall']:.2f}x at load "
+                             f"{serial['load_before']:.2f} / {one['load_before']:.2f} (a shared "
+                             f"machine's wall is not an idle one's)"})
+    return rows
+
+
+def monte_carlo_row(samples: int = MC_SAMPLES) -> dict:
+    """Task CPU per point of the built-in Monte Carlo (``rig-tolerances``) with ``samples``
+    samples, serial, from an empty cache."""
+    import tomllib
+    from importlib import resources
+
+    from thrustdyn.studies.study_file import parse_study
+
+    data = tomllib.loads(resources.files("thrustdyn.studies").joinpath(
+        "builtin", "rig-tolerances.toml").read_text())
+    data["monte_carlo"]["samples"] = samples
+    study = parse_study(data, "rig-tolerances")
+    one = _one(study, workers=1)
+    task_cpu = one["result"]["schedule"]["task_cpu_s"]
+    return {"name": f"built-in Monte Carlo (rig-tolerances, {samples} samples, serial), "
+                    "task CPU per point", "value": task_cpu / samples, "unit": "s CPU",
+            "cpu_s": task_cpu, "target": "<= 0.5", "target_id": "25.6-mc",
+            "note": f"load {one['load_before']:.2f} / {one['load_after']:.2f}; per point: both "
+                    "bearings' THD curves (21 positions each) and the collar tilting stiffness "
+                    "(THD pads under ±tilt), every sample at its own clearances and inlet "
+                    "temperature"}
 
 
 def run() -> list[dict]:
@@ -109,7 +266,8 @@ def run() -> list[dict]:
         rows.append({"name": f"study, 16-point grid (32 THD curves + HB), {label}",
                      "value": one["wall"], "unit": "s wall", "cpu_s": one["cpu"], "target": "-",
                      "note": f"{result['tasks']} tasks; load {one['load_before']:.2f} before, "
-                             f"{one['load_after']:.2f} after; {_schedule_note(result['schedule'])}"
+                             f"{one['load_after']:.2f} after; "
+                             f"{_schedule_note(result['schedule'], result['runner'] == 'serial')}"
                              f"; locks {result['write_locks']}"})
     serial = got["serial (1 process)"]
     local, dask = got["2 local processes"], got["Dask LocalCluster, 2 workers"]
@@ -127,11 +285,16 @@ def run() -> list[dict]:
                  "note": f"CPU (self + children) Dask {dask['cpu']:.2f} s vs local "
                          f"{local['cpu']:.2f} s; LocalCluster start-up {_cluster_start():.2f} s "
                          "(included in the Dask wall)"})
+    rows += command_rows()
+    rows.append(monte_carlo_row())
     return rows
 
 
 if __name__ == "__main__":
-    for row in run():
+    parts = sys.argv[1:]  # e.g. `command` or `mc`: only those rows
+    rows = run() if not parts else (command_rows() if "command" in parts else []) + \
+        ([monte_carlo_row()] if "mc" in parts else [])
+    for row in rows:
         cpu = f", CPU {row['cpu_s']:.2f} s" if "cpu_s" in row else ""
         print(f"{row['name']}: {row['value']:.3g} {row['unit']}{cpu} (target {row['target']}) "
               f"{row['note']}")

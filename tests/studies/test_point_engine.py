@@ -212,3 +212,34 @@ def test_a_point_read_back_has_the_attributes_of_a_computed_one(tmp_path):
     assert resumed.reused == 2
     for a, b in zip(fresh.values, resumed.values):
         assert set(a.attrs) == set(b.attrs), (a.attrs, b.attrs)
+
+
+def test_the_tail_runs_once_when_a_worker_idles_and_never_serially(tmp_path):
+    """The tail (work the client needs after the run) starts once, in this process, when
+    fewer tasks remain than workers, and is done when the run returns; a serial run never
+    calls it. The schedule splits this process's CPU at the first submission and the last
+    result."""
+    import threading
+    import time
+
+    calls = []
+
+    def tail():
+        calls.append((os.getpid(), threading.current_thread().name))
+
+    run = evaluate_points(_record, POINTS, KEYS, PointStore(tmp_path / "two"), workers=2,
+                          tail=tail)
+    assert run.computed == 5 and calls == [(os.getpid(), "thrustdyn-tail")]
+    s = run.schedule
+    assert 0.0 < s["client_cpu_at_start_s"] <= s["client_cpu_at_end_s"] <= time.process_time()
+    calls.clear()
+    serial = evaluate_points(_record, POINTS, KEYS, PointStore(tmp_path / "one"), tail=tail)
+    assert serial.computed == 5 and calls == []
+
+
+def test_a_failing_tail_does_not_fail_the_run(tmp_path):
+    def tail():
+        raise RuntimeError("not needed after all")
+
+    run = evaluate_points(_record, POINTS, KEYS, PointStore(tmp_path), workers=2, tail=tail)
+    assert run.computed == 5 and [_y(v) for v in run.values] == [a * a for a in POINTS]

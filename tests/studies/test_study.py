@@ -244,6 +244,18 @@ def test_spearman_against_scipy():
     y[:5] = y[5]  # ties
     assert spearman(x, y) == pytest.approx(spearmanr(x, y).statistic, abs=1e-12)
     assert spearman(x, np.ones(40)) == 0.0
+    choice = np.arange(40) % 2  # a two-valued input (a choice): 20-way ties
+    assert spearman(choice, y) == pytest.approx(spearmanr(choice, y).statistic, abs=1e-12)
+
+
+def test_average_ranks_against_scipy_rankdata():
+    from scipy.stats import rankdata
+
+    from thrustdyn.studies.results import average_ranks
+
+    values = np.array([3.0, 1.0, 3.0, 2.0, 3.0, -1.0, 2.0])
+    assert np.array_equal(average_ranks(values), rankdata(values, method="average"))
+    assert np.array_equal(average_ranks(values), [6.0, 2.0, 6.0, 3.5, 6.0, 1.0, 3.5])
 
 
 def test_case_rotor_assumptions_default_to_todays_rotor():

@@ -46,6 +46,8 @@ def run_study_command(file, out, dask, workers, figures, json_output):
         computed, reused, runner, seconds, probabilities, statistics, ranges, netcdf,
         warnings), with ``figures`` when written.
     """
+    import time
+
     from thrustdyn.processes import parse_dask
     from thrustdyn.studies.results import run_study
     from thrustdyn.studies.study_file import load_study
@@ -53,8 +55,11 @@ def run_study_command(file, out, dask, workers, figures, json_output):
     check_out(out)
     parse_dask(dask)  # a bad --dask value fails before the study is read
     study = load_study(file)
+    # the figures' modules (matplotlib) are imported on the core a worker leaves idle at the
+    # end of the run, not after it
     result = run_study(study, out, dask=dask, workers=workers,
-                       progress=progress_enabled(json_output))
+                       progress=progress_enabled(json_output),
+                       tail=_import_figure_modules if figures else None)
     if result["reused"]:  # on stderr, also with --json
         typer.echo(f"{study.name}: reused {result['reused']} of {result['points']} stored "
                    f"points from {Path(out) / 'points'}", err=True)
@@ -67,6 +72,8 @@ def run_study_command(file, out, dask, workers, figures, json_output):
         for name, fig in study_figures(ds).items():
             written.append(str(save_figure(fig, Path(out) / name, dpi=110)))
         result["figures"] = written
+    if result["schedule"]:  # this process's CPU since it started, its work done
+        result["schedule"]["client_cpu_at_done_s"] = time.process_time()
     if json_output:
         emit_json(result)
     else:
@@ -99,6 +106,12 @@ def run_study_command(file, out, dask, workers, figures, json_output):
         if result["netcdf"]:
             typer.echo(f"wrote {result['netcdf']}")
     return result
+
+
+def _import_figure_modules() -> None:
+    """Import the modules the study's figures need (matplotlib through thrustdyn.plots)."""
+    import thrustdyn.plots.save  # noqa: F401
+    import thrustdyn.plots.study  # noqa: F401
 
 
 def conclude_failures(result: dict, strict: bool, allow_failures: bool) -> None:

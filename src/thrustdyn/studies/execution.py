@@ -211,7 +211,7 @@ class RunSummary:
 def run_points(study, store: str | Path, *, dask: str | None = None,
                workers: int | None = None, cache_dir: str | None = None,
                progress: bool = False, only: list[int] | None = None,
-               pool=None) -> RunSummary:
+               pool=None, tail=None) -> RunSummary:
     """Compute every point of a study the store lacks and return all records.
 
     A worker lost mid-study costs only the points of its task in flight: the records of the
@@ -238,6 +238,9 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
         Compute only these points (the others must be in the store to be returned).
     pool : thrustdyn.processes.WorkerPool, optional
         An open pool to run on (dask and workers ignored; not closed).
+    tail : callable, optional
+        Work this process needs after the run, started on the core a worker leaves idle
+        near the end (:func:`thrustdyn.studies.point_engine.evaluate_points`).
 
     Returns
     -------
@@ -269,7 +272,7 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
         payloads, keys,
         PointStore(store, JSON_RECORDS, "study record"), workers=workers, dask=dask,
         pool=pool, warm=warm_imports, batches=batches, accept=complete, only=only,
-        progress=progress, description=study.name)
+        progress=progress, description=study.name, tail=tail)
     records = [{**r, "index": i, "inputs": study.inputs[i]}
                for i, r in enumerate(run.values) if r is not None]
     missing = [i for i, r in enumerate(run.values) if r is None]

@@ -373,8 +373,10 @@ class PointRun:
         Wall time of the run [s].
     schedule : dict
         :func:`schedule_summary` of the tasks (empty: nothing computed), with
-        ``parent_cpu_s`` (CPU of this process during the run) and ``restarts`` (local pools
-        replaced after a lost worker).
+        ``parent_cpu_s`` (CPU of this process during the run), ``restarts`` (local pools
+        replaced after a lost worker), ``client_cpu_at_start_s`` and ``client_cpu_at_end_s``
+        (this process's CPU since it started, at the first submission and at the last result
+        [s]: its start-up before the tasks, its share beside them).
     store : Path
         The store folder.
     """
@@ -389,6 +391,33 @@ class PointRun:
     seconds: float
     schedule: dict = field(default_factory=dict)
     store: Path | None = None
+
+
+class _TailRun:
+    """A run's ``tail`` callable, started at most once in a daemon thread."""
+
+    def __init__(self, tail: Callable[[], None] | None):
+        self.tail, self.thread = tail, None
+
+    def _call(self) -> None:
+        try:
+            self.tail()
+        except Exception:  # noqa: BLE001 - redone (and raised) where its work is needed
+            pass
+
+    def start(self) -> None:
+        """Start the tail in a thread (once; nothing without a tail)."""
+        if self.tail is not None and self.thread is None:
+            import threading
+
+            self.thread = threading.Thread(target=self._call, name="thrustdyn-tail",
+                                           daemon=True)
+            self.thread.start()
+
+    def join(self) -> None:
+        """Wait for the tail when it was started."""
+        if self.thread is not None:
+            self.thread.join()
 
 
 def one_point_per_task(indices: Sequence[int], n_workers: int) -> list[list[int]]:
@@ -424,6 +453,7 @@ def evaluate_points(
     progress: bool = False,
     description: str = "points",
     log: Callable[[str], None] | None = None,
+    tail: Callable[[], None] | None = None,
 ) -> PointRun:
     """Every point's record: read back from the store when it verifies, else computed by
     ``evaluate(payloads[i], shared)`` on a pool and stored under ``keys[i]``.
@@ -463,6 +493,13 @@ def evaluate_points(
     log : callable, optional
         Receives the line saying how many stored points were reused (and set aside); None:
         stderr when ``progress``, else nothing.
+    tail : callable, optional
+        ``tail()``: work this process needs after the run (e.g. importing the modules of its
+        figures), started once in a thread of this process as soon as fewer tasks remain than
+        workers, so that it runs on a core a worker leaves idle rather than after the last
+        task; the run waits for it before returning. Not called on a serial pool (no idle
+        core) or when nothing is computed; an exception in it is dropped (the work is
+        redone, and fails, where it is needed).
 
     Returns
     -------
@@ -522,6 +559,9 @@ def evaluate_points(
             n_tasks = len(tasks)
             bar = stack.enter_context(contextlib.closing(
                 progress_bar(n, description, progress, initial=reused)))
+            tail_run = _TailRun(tail if pool.n_workers > 1 else None)
+            if n_tasks < pool.n_workers:
+                tail_run.start()
 
             def keep(t, results, report):
                 for i, value in zip(tasks[t], results):
@@ -530,8 +570,10 @@ def evaluate_points(
                     bar.update(1)
                 locks.add(report["write_lock"])
                 timings.append({**report, "points": len(tasks[t])})
+                if n_tasks - len(timings) < pool.n_workers:  # a worker idles from now on
+                    tail_run.start()
 
-            epoch0 = time.time()
+            epoch0, client_cpu0 = time.time(), time.process_time()
             try:
                 pool.run(_Task(evaluate), [[(i, keys[i], payloads[i]) for i in b] for b in tasks],
                          keep)
@@ -541,8 +583,14 @@ def evaluate_points(
             except WorkerLostError as error:
                 raise WorkerLostError(error.reason, len(values), n, str(store.folder),
                                       description) from None
-            schedule = schedule_summary(timings, pool.n_workers, epoch0, time.time())
+            end = time.time()
+            tail_run.join()
+            schedule = schedule_summary(timings, pool.n_workers, epoch0, end)
             schedule["restarts"] = pool.restarts - restarts0
+            # this process's CPU since it started, at the first submission and at the last
+            # result: what it spent before the tasks (start-up, imports, pool) and beside them
+            schedule["client_cpu_at_start_s"] = client_cpu0
+            schedule["client_cpu_at_end_s"] = time.process_time()
     schedule["parent_cpu_s"] = time.process_time() - cpu_start
     return PointRun([values.get(i) for i in range(n)], len(values) - reused, reused, n_bad,
                     n_tasks, runner, tuple(sorted(locks)), time.perf_counter() - start,

@@ -123,9 +123,36 @@ def study_dataset(study, records: list[dict]) -> xr.Dataset:
     return ds
 
 
+def average_ranks(values) -> np.ndarray:
+    """Ranks 1..n of a sample, tied values sharing the mean of their ranks.
+
+    Parameters
+    ----------
+    values : array_like
+        A 1-D sample (numbers).
+
+    Returns
+    -------
+    numpy.ndarray
+        The rank of each value [-], in the sample's order.
+    """
+    values = np.asarray(values, dtype=float)
+    order = np.argsort(values, kind="mergesort")
+    sorted_values = values[order]
+    # runs of equal values: [start, end) in the sorted order; each gets the mean of its
+    # ranks start+1 .. end
+    starts = np.flatnonzero(np.r_[True, sorted_values[1:] != sorted_values[:-1]])
+    ends = np.r_[starts[1:], values.size]
+    mean_rank = 0.5 * (starts + 1 + ends)
+    ranks = np.empty(values.size)
+    ranks[order] = np.repeat(mean_rank, ends - starts)
+    return ranks
+
+
 def spearman(x, y) -> float:
-    """Spearman rank correlation of two samples (0 if either is constant):
-    :func:`scipy.stats.spearmanr`.
+    """Spearman rank correlation of two samples (0 if either is constant): the Pearson
+    correlation of their :func:`average_ranks` (as :func:`scipy.stats.spearmanr`, without
+    importing scipy.stats, about 0.5 s of CPU at the end of a study).
 
     Parameters
     ----------
@@ -137,12 +164,13 @@ def spearman(x, y) -> float:
     float
         Pearson correlation of the ranks (ties share their mean rank), in [−1, 1].
     """
-    from scipy.stats import spearmanr
-
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
     if np.ptp(x) == 0 or np.ptp(y) == 0:  # no ranking: no correlation (scipy gives NaN)
         return 0.0
-    return float(np.clip(spearmanr(x, y).statistic, -1.0, 1.0))
+    rx, ry = average_ranks(x), average_ranks(y)
+    rx, ry = rx - rx.mean(), ry - ry.mean()
+    rho = np.dot(rx, ry) / np.sqrt(np.dot(rx, rx) * np.dot(ry, ry))
+    return float(np.clip(rho, -1.0, 1.0))
 
 
 def _numeric_input(study, field: str) -> np.ndarray:
@@ -339,7 +367,7 @@ def group_point_warnings(records: list[dict], n_points: int) -> list[str]:
 
 def run_study(study, out: str | Path, *, dask: str | None = None, workers: int | None = None,
               cache_dir: str | None = None, progress: bool = False,
-              only: list[int] | None = None) -> dict[str, Any]:
+              only: list[int] | None = None, tail=None) -> dict[str, Any]:
     """Run a study into a folder: records in ``OUT/points``, the Dataset in ``OUT/study.nc``.
 
     Parameters
@@ -357,6 +385,9 @@ def run_study(study, out: str | Path, *, dask: str | None = None, workers: int |
         Progress bar on stderr.
     only : list of int, optional
         Compute only these points (no Dataset is written unless every point is done).
+    tail : callable, optional
+        Work the caller needs after the run (e.g. importing its figures' modules), started on
+        the core a worker leaves idle near the end of the run (:func:`run_points`).
 
     Returns
     -------
@@ -375,8 +406,9 @@ def run_study(study, out: str | Path, *, dask: str | None = None, workers: int |
     from thrustdyn.studies.execution import run_points
 
     out = Path(out)
+    # a refused pool leaves no folder
     run = run_points(study, out / "points", dask=dask, workers=workers, cache_dir=cache_dir,
-                     progress=progress, only=only)  # a refused pool leaves no folder
+                     progress=progress, only=only, tail=tail)
     result = {"study": study.name, "kind": study.kind, "points": study.n_points,
               "computed": run.computed, "reused": run.reused, "tasks": run.tasks,
               "runner": run.runner, "seconds": run.seconds, "write_locks": list(run.write_locks),
