@@ -63,7 +63,8 @@ n_positions = 11
 '''
 
 
-ROUNDS = 3  # the same repetition policy for every configuration: best wall of 3 interleaved runs
+ROUNDS = int(os.environ.get("THRUSTDYN_BENCH_STUDY_ROUNDS", "3"))
+"""Interleaved rounds of the in-process runs (the best wall of each configuration is kept)."""
 
 
 def _cpu() -> float:
@@ -149,68 +150,111 @@ def idle_wall(one: dict, n_cores: int = CORES) -> dict:
     Returns
     -------
     dict
-        ``wall_s`` (W [s]), ``before_s``, ``after_s`` (the serial parts [s]), ``tasks_s``,
-        ``makespan_s``, ``beside_s`` [s].
+        ``wall_s`` (W [s]), ``before_s``, ``after_s`` (the serial parts [s]: after the last
+        result, with the exit), ``tasks_s``, ``makespan_s``, ``beside_s`` [s].
     """
     s = one["result"]["schedule"]
     before = s["client_cpu_at_start_s"]
-    after = s["client_cpu_at_done_s"] - s["client_cpu_at_end_s"]
     tasks = s["task_cpu_s"]
+    workers_extra = sum(w["warmup_cpu_s"] for w in s["workers"].values())
     serial = one["result"]["runner"] == "serial"
     if serial:
+        workers_extra = 0.0  # the client is the worker: its CPU outside tasks is below
+    # after the last result: the Dataset, study.nc, figures, then the JSON and the exit
+    # (the command's CPU not accounted for by the client or the workers' tasks: counted as
+    # serial, the conservative side; Dask's nannies are in it)
+    after = (s["client_cpu_at_done_s"] - s["client_cpu_at_end_s"]) + \
+        max(one["cpu"] - s["client_cpu_at_done_s"] - tasks - workers_extra, 0.0)
+    if serial:
+        beside = s["client_cpu_at_end_s"] - s["client_cpu_at_start_s"] - tasks
         return {"wall_s": one["cpu"], "before_s": before, "after_s": after, "tasks_s": tasks,
-                "makespan_s": tasks, "beside_s": one["cpu"] - before - after - tasks}
-    beside = max(one["cpu"] - s["client_cpu_at_done_s"] - tasks, 0.0) + \
-        (s["client_cpu_at_end_s"] - s["client_cpu_at_start_s"])
+                "makespan_s": tasks, "beside_s": beside}
+    beside = (s["client_cpu_at_end_s"] - s["client_cpu_at_start_s"]) + workers_extra
     makespan = tasks / s["ideal_speedup"]
     wall = before + max(makespan, (tasks + beside) / n_cores) + after
     return {"wall_s": wall, "before_s": before, "after_s": after, "tasks_s": tasks,
             "makespan_s": makespan, "beside_s": beside}
 
 
-def command_rows(study_text: str = STUDY, rounds: int = int(os.environ.get("THRUSTDYN_BENCH_STUDY_ROUNDS", "2"))) -> list[dict]:
-    """The whole-command rows: per configuration (best of ``rounds`` interleaved runs, by
-    CPU), the command's CPU, its serial parts and the speed-up computed for 2 idle cores;
-    the wall-clock speed-up beside it."""
+ROUNDS_ENV = "THRUSTDYN_BENCH_STUDY_ROUNDS"
+"""Environment variable: interleaved rounds of the whole-command runs (default 2)."""
+MC_SAMPLES_ENV = "THRUSTDYN_BENCH_STUDY_MC_SAMPLES"
+"""Environment variable: samples of the built-in Monte Carlo run as a whole command (default
+48, the built-in study's own)."""
+
+
+def _builtin_monte_carlo_text(samples: int) -> str:
+    import tomllib
+    from importlib import resources
+
+    text = resources.files("thrustdyn.studies").joinpath("builtin",
+                                                         "rig-tolerances.toml").read_text()
+    assert "samples = 48\n" in text and tomllib.loads(text)["monte_carlo"]["samples"] == 48
+    return text.replace("samples = 48\n", f"samples = {samples}\n")
+
+
+def command_rows(studies: dict | None = None, rounds: int | None = None) -> list[dict]:
+    """The whole-command rows: per study and configuration (the least CPU of ``rounds``
+    interleaved runs), the command's CPU and its serial parts, and per study the speed-up
+    computed for 2 idle cores, the wall-clock one beside it.
+
+    The serial run's W1 is scaled by the ratio of the tasks' CPU of the compared run to its
+    own (the same tasks: the machine's speed drifts between runs on a shared host)."""
+    rounds = rounds or int(os.environ.get(ROUNDS_ENV, "2"))
+    if studies is None:
+        samples = int(os.environ.get(MC_SAMPLES_ENV, "48"))
+        studies = {"16-point grid": STUDY,
+                   f"built-in Monte Carlo ({samples} samples)": _builtin_monte_carlo_text(samples)}
     runs = {"serial (1 process)": ["--workers", "1"],
             "2 local processes": ["--workers", "2"],
             "Dask LocalCluster, 2 workers": ["--dask", "local:2"]}
-    got: dict = {}
+    rows = []
     with tempfile.TemporaryDirectory(prefix="thrustdyn-bench-study-") as tmp:
         tmp = Path(tmp)
-        study_file = tmp / "bench-study.toml"
-        study_file.write_text(study_text)
-        for r in range(rounds):
-            for label, args in runs.items():
-                one = _command(study_file, tmp, f"{r}-{len(got)}-{args[-1]}", args)
-                if label not in got or one["cpu"] < got[label]["cpu"]:
-                    got[label] = one
+        for k, (what, text) in enumerate(studies.items()):
+            study_file = tmp / f"study-{k}.toml"
+            study_file.write_text(text)
+            got: dict = {}
+            for r in range(rounds):
+                for label, args in runs.items():
+                    one = _command(study_file, tmp, f"{k}-{r}-{args[-1]}", args)
+                    if label not in got or one["cpu"] < got[label]["cpu"]:
+                        got[label] = one
+            rows += _command_rows(what, got)
+    return rows
+
+
+def _command_rows(what: str, got: dict) -> list[dict]:
     rows = []
     serial = got["serial (1 process)"]
     w1 = idle_wall(serial)
     for label, one in got.items():
         w = idle_wall(one)
-        rows.append({"name": f"`thrustdyn study` command, 16-point grid, {label}: CPU",
+        rows.append({"name": f"`thrustdyn study` command, {what}, {label}: CPU",
                      "value": one["cpu"], "unit": "s CPU", "cpu_s": one["cpu"], "target": "-",
                      "note": f"wall {one['wall']:.2f} s at load {one['load_before']:.2f} / "
                              f"{one['load_after']:.2f}; serial parts: start-up to the first "
                              f"task {w['before_s']:.2f} s, after the last result (Dataset, "
-                             f"study.nc, figures) {w['after_s']:.2f} s; tasks {w['tasks_s']:.2f} "
-                             f"s (makespan on the workers {w['makespan_s']:.2f} s); beside the "
-                             f"tasks {w['beside_s']:.2f} s; on {CORES} idle cores "
-                             f"{w['wall_s']:.2f} s"})
+                             f"study.nc, figures, exit) {w['after_s']:.2f} s; tasks "
+                             f"{w['tasks_s']:.2f} s (makespan on the workers "
+                             f"{w['makespan_s']:.2f} s); beside the tasks {w['beside_s']:.2f} s; "
+                             f"on {CORES} idle cores {w['wall_s']:.2f} s"})
     for label, key in (("2 local processes", "25.6-local"),
                        ("Dask LocalCluster, 2 workers", "25.6-dask")):
         one = got[label]
         w = idle_wall(one)
-        rows.append({"name": f"`thrustdyn study` command speed-up on {CORES} idle cores, "
-                             f"{label}, from CPU seconds",
-                     "value": w1["wall_s"] / w["wall_s"], "unit": "x", "target": ">= 1.8",
-                     "target_id": key,
-                     "note": f"W1 {w1['wall_s']:.2f} s / W2 {w['wall_s']:.2f} s; serial fraction "
-                             f"{(w['before_s'] + w['after_s']) / w1['wall_s']:.3f} (start-up "
+        drift = w["tasks_s"] / w1["tasks_s"]
+        serial_parts = (w["before_s"] + w["after_s"]) / (w1["wall_s"] * drift)
+        rows.append({"name": f"`thrustdyn study` command, {what}, speed-up on {CORES} idle "
+                             f"cores, {label}, from CPU seconds",
+                     "value": w1["wall_s"] * drift / w["wall_s"], "unit": "x",
+                     "target": ">= 1.8", "target_id": key,
+                     "note": f"W1 {w1['wall_s']:.2f} s (serial run) x {drift:.3f} (its tasks' "
+                             f"CPU here over there: the host's drift) / W2 {w['wall_s']:.2f} s; "
+                             f"serial fraction {serial_parts:.3f} (start-up "
                              f"{w['before_s']:.2f} s + after the run {w['after_s']:.2f} s); "
-                             f"wall-clock {serial['wall'] / one['wall']:.2f}x at load "
+                             f"unscaled {w1['wall_s'] / w['wall_s']:.2f}x; wall-clock "
+                             f"{serial['wall'] / one['wall']:.2f}x at load "
                              f"{serial['load_before']:.2f} / {one['load_before']:.2f} (a shared "
                              f"machine's wall is not an idle one's)"})
     return rows
@@ -220,14 +264,10 @@ def monte_carlo_row(samples: int = MC_SAMPLES) -> dict:
     """Task CPU per point of the built-in Monte Carlo (``rig-tolerances``) with ``samples``
     samples, serial, from an empty cache."""
     import tomllib
-    from importlib import resources
 
     from thrustdyn.studies.study_file import parse_study
 
-    data = tomllib.loads(resources.files("thrustdyn.studies").joinpath(
-        "builtin", "rig-tolerances.toml").read_text())
-    data["monte_carlo"]["samples"] = samples
-    study = parse_study(data, "rig-tolerances")
+    study = parse_study(tomllib.loads(_builtin_monte_carlo_text(samples)), "rig-tolerances")
     one = _one(study, workers=1)
     task_cpu = one["result"]["schedule"]["task_cpu_s"]
     return {"name": f"built-in Monte Carlo (rig-tolerances, {samples} samples, serial), "

@@ -48,13 +48,17 @@ def run_study_command(file, out, dask, workers, figures, json_output):
     """
     import time
 
-    from thrustdyn.processes import parse_dask
-    from thrustdyn.studies.results import run_study
-    from thrustdyn.studies.study_file import load_study
+    from thrustdyn.studies.execution import collection_paused
 
-    check_out(out)
-    parse_dask(dask)  # a bad --dask value fails before the study is read
-    study = load_study(file)
+    freeze_at_exit()
+    with collection_paused():  # the study's imports: no collection finds garbage in them
+        from thrustdyn.processes import parse_dask
+        from thrustdyn.studies.results import run_study
+        from thrustdyn.studies.study_file import load_study
+
+        check_out(out)
+        parse_dask(dask)  # a bad --dask value fails before the study is read
+        study = load_study(file)
     # the figures' modules (matplotlib) are imported on the core a worker leaves idle at the
     # end of the run, not after it
     result = run_study(study, out, dask=dask, workers=workers,
@@ -106,6 +110,25 @@ def run_study_command(file, out, dask, workers, figures, json_output):
         if result["netcdf"]:
             typer.echo(f"wrote {result['netcdf']}")
     return result
+
+
+def freeze_at_exit() -> None:
+    """At the interpreter's exit, freeze the garbage collector's objects (:func:`gc.freeze`)
+    so that its final collections do not walk the whole scientific stack: about 0.6 s of CPU,
+    serial, at the end of a study command, saved (the command's files are written and closed
+    and its pool is closed by then; memory is returned to the system with the process).
+    Registered once per process (:mod:`atexit`).
+    """
+    import atexit
+    import gc
+
+    if not _EXIT_FREEZE:
+        atexit.register(gc.freeze)
+        _EXIT_FREEZE.append(True)
+
+
+_EXIT_FREEZE: list = []
+"""Non-empty once :func:`freeze_at_exit` registered its hook in this process."""
 
 
 def _import_figure_modules() -> None:

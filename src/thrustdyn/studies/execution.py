@@ -31,6 +31,7 @@ keys and batches, and what a worker computes for one point.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import time
 from dataclasses import dataclass, field
@@ -94,6 +95,30 @@ def make_batches(indices, groups, n_workers: int, batch_points: int | None = Non
 
 
 
+@contextlib.contextmanager
+def collection_paused():
+    """The garbage collector paused inside (restored on exit, as it was).
+
+    Importing the scientific stack allocates hundreds of thousands of objects that live as
+    long as the process; the collections they trigger meanwhile find no garbage and cost
+    12-15 % of the imports' CPU (measured on numpy, scipy, xarray, matplotlib, dask and
+    pydantic), on the critical path of a command's start-up.
+
+    Yields
+    ------
+    None
+    """
+    import gc
+
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
+
+
 def warm_imports() -> None:
     """Import, in this process, every module a point's computation needs.
 
@@ -105,17 +130,19 @@ def warm_imports() -> None:
 
     from thrustdyn.processes import write_lock_name
 
-    for name in ("thrustdyn.case", "thrustdyn.studies.figures_of_merit",
-                 "thrustdyn.studies.study_file", "thrustdyn.bearing", "thrustdyn.bearing.cache",
-                 "thrustdyn.solvers.continuation", "thrustdyn.solvers.linear",
-                 "thrustdyn.solvers.harmonic_balance", "thrustdyn.models.lateral",
-                 "thrustdyn.netcdf", "xarray", "scipy.io", "scipy.interpolate"):
-        importlib.import_module(name)
-    try:  # xarray asks dask for its scheduler on every NetCDF write (imports it if it can)
-        importlib.import_module("dask.base")
-    except ImportError:
-        pass
-    write_lock_name()
+    with collection_paused():
+        for name in ("thrustdyn.case", "thrustdyn.studies.figures_of_merit",
+                     "thrustdyn.studies.study_file", "thrustdyn.bearing",
+                     "thrustdyn.bearing.cache", "thrustdyn.solvers.continuation",
+                     "thrustdyn.solvers.linear", "thrustdyn.solvers.harmonic_balance",
+                     "thrustdyn.models.lateral", "thrustdyn.netcdf", "xarray", "scipy.io",
+                     "scipy.interpolate"):
+            importlib.import_module(name)
+        try:  # xarray asks dask for its scheduler on every NetCDF write (imports it if it can)
+            importlib.import_module("dask.base")
+        except ImportError:
+            pass
+        write_lock_name()
 
 
 class StudyPoint:
