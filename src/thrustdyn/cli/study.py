@@ -69,13 +69,7 @@ def run_study_command(file, out, dask, workers, figures, json_output):
                    f"points from {Path(out) / 'points'}", err=True)
     ds = result.pop("dataset")
     if figures and ds is not None:
-        from thrustdyn.plots.save import save_figure
-        from thrustdyn.plots.study import study_figures
-
-        written = []
-        for name, fig in study_figures(ds).items():
-            written.append(str(save_figure(fig, Path(out) / name, dpi=110)))
-        result["figures"] = written
+        result["figures"] = write_figures(ds, out, workers if dask is None else 1)
     if result["schedule"]:  # this process's CPU since it started, its work done
         result["schedule"]["client_cpu_at_done_s"] = time.process_time()
     if json_output:
@@ -129,6 +123,58 @@ def freeze_at_exit() -> None:
 
 _EXIT_FREEZE: list = []
 """Non-empty once :func:`freeze_at_exit` registered its hook in this process."""
+
+
+FIGURE_DPI = 110
+"""Resolution of the study's PNG figures [dots per inch]."""
+
+
+def write_figures(ds, out, workers: int | None) -> list[str]:
+    """The study's PNG figures in ``out``, drawn by two forked processes when the study ran
+    on local processes (each draws every other figure: the figures are the serial end of the
+    command), else here.
+
+    Drawn here whatever ``workers`` when a figure hook is installed
+    (``thrustdyn.plots.save.SAVE_HOOKS``: the tests read the figures in this process) or when
+    there is one figure. A Dask run draws here: the client's threads must not be forked.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The study's dataset.
+    out : Path
+        The output folder (it exists).
+    workers : int or None
+        The study's local processes (None: the CPUs; 1: serial); 1 for a Dask run.
+
+    Returns
+    -------
+    list of str
+        The files written, in the order of ``study_figure_makers``.
+    """
+    from thrustdyn.plots.save import SAVE_HOOKS
+    from thrustdyn.plots.study import save_study_figures, study_figure_makers
+    from thrustdyn.processes import resolve_workers
+
+    names = list(study_figure_makers(ds))
+    n = min(2, resolve_workers(workers, len(names)))
+    if n == 1 or SAVE_HOOKS:
+        return save_study_figures(ds, out, names, dpi=FIGURE_DPI)
+    from thrustdyn.bearing.parallel import parallel_map
+
+    parts = [names[k::n] for k in range(n)]
+    done = parallel_map(_save_figures_task, [(ds, str(out), part) for part in parts], workers=n)
+    written = dict(zip((name for part in parts for name in part),
+                       (path for paths in done for path in paths)))
+    return [written[name] for name in names]
+
+
+def _save_figures_task(task) -> list[str]:
+    """A worker's share of the figures: (dataset, folder, names) -> files written."""
+    from thrustdyn.plots.study import save_study_figures
+
+    ds, out, names = task
+    return save_study_figures(ds, out, names, dpi=FIGURE_DPI)
 
 
 def _import_figure_modules() -> None:

@@ -182,6 +182,38 @@ def plot_sensitivity(ds):
     return fig
 
 
+def study_figure_makers(ds) -> dict:
+    """How to draw every figure of a study dataset, one at a time.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A study dataset.
+
+    Returns
+    -------
+    dict
+        File name -> a callable of no argument returning that Figure (see
+        :func:`study_figures` for the names).
+    """
+    import functools
+
+    makers = {}
+    if ds.attrs.get("kind") == "monte_carlo":
+        for name in _scalars(ds):
+            makers[f"hist_{name}.png"] = functools.partial(plot_histogram, ds, name)
+        if ds.sizes.get("output", 0) and ds.sizes.get("input", 0):
+            makers["sensitivity.png"] = functools.partial(plot_sensitivity, ds)
+        return makers
+    one = len(_point_dims(ds)) == 1
+    for name in _scalars(ds):
+        if one:
+            makers[f"line_{name}.png"] = functools.partial(plot_grid_line, ds, name)
+        else:
+            makers[f"map_{name}.png"] = functools.partial(plot_grid_map, ds, name)
+    return makers
+
+
 def study_figures(ds) -> dict:
     """Every figure of a study dataset.
 
@@ -196,17 +228,32 @@ def study_figures(ds) -> dict:
         File name -> Figure: ``line_<output>.png`` (1-D grid), ``map_<output>.png`` (2-D grid
         or more), ``hist_<output>.png`` and ``sensitivity.png`` (Monte Carlo).
     """
-    figures = {}
-    if ds.attrs.get("kind") == "monte_carlo":
-        for name in _scalars(ds):
-            figures[f"hist_{name}.png"] = plot_histogram(ds, name)
-        if ds.sizes.get("output", 0) and ds.sizes.get("input", 0):
-            figures["sensitivity.png"] = plot_sensitivity(ds)
-        return figures
-    one = len(_point_dims(ds)) == 1
-    for name in _scalars(ds):
-        if one:
-            figures[f"line_{name}.png"] = plot_grid_line(ds, name)
-        else:
-            figures[f"map_{name}.png"] = plot_grid_map(ds, name)
-    return figures
+    return {name: make() for name, make in study_figure_makers(ds).items()}
+
+
+def save_study_figures(ds, folder, names=None, dpi: float = 110) -> list:
+    """Draw and save figures of a study dataset as PNG files in a folder.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A study dataset.
+    folder : str or Path
+        Where the files go (it exists).
+    names : sequence of str, optional
+        Which figures (file names of :func:`study_figure_makers`); None: all.
+    dpi : float
+        Resolution [dots per inch].
+
+    Returns
+    -------
+    list of str
+        The files written, in the order of ``names``.
+    """
+    from pathlib import Path
+
+    from thrustdyn.plots.save import save_figure
+
+    makers = study_figure_makers(ds)
+    return [str(save_figure(makers[name](), Path(folder) / name, dpi=dpi))
+            for name in (list(makers) if names is None else names)]

@@ -1,0 +1,61 @@
+"""`thrustdyn study`'s figures drawn by two forked processes (a study on local processes) are
+the files, byte for byte, that one process draws; with a figure hook installed (the tests'
+readability check) they are drawn in this process, where the hook sees them."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from thrustdyn.cli.study import write_figures
+from thrustdyn.plots import save
+from thrustdyn.studies.figures_of_merit import OUTPUTS
+
+
+def _monte_carlo() -> xr.Dataset:
+    from thrustdyn.studies.results import _field_attrs
+
+    rng = np.random.default_rng(0)
+    n = 30
+    cl = rng.uniform(540, 660, n)
+    f = 200 - 0.2 * cl + rng.normal(0, 1, n)
+    return xr.Dataset(
+        {"natural_frequency_Hz": ("sample", f, {
+            "units": "Hz", "long_name": OUTPUTS["natural_frequency_Hz"].long_name}),
+         "bistable": ("sample", (f > np.median(f)).astype(float),
+                      {"units": "1", "long_name": OUTPUTS["bistable"].long_name}),
+         "bearings.clearance_um": ("sample", cl, _field_attrs("bearings.clearance_um", "")),
+         "error": ("sample", np.array([""] * n)),
+         "spearman": (("output", "input"), np.array([[-0.9], [0.4]]))},
+        coords={"output": ["natural_frequency_Hz", "bistable"],
+                "input": ["bearings.clearance_um"]},
+        attrs={"study": "t", "kind": "monte_carlo",
+               "outputs": ["natural_frequency_Hz", "bistable"]})
+
+
+@pytest.mark.any_figure
+def test_two_processes_draw_the_same_files(tmp_path):
+    ds = _monte_carlo()
+    assert not save.SAVE_HOOKS  # no hook: the forked path
+    one, two = tmp_path / "one", tmp_path / "two"
+    one.mkdir()
+    two.mkdir()
+    serial = write_figures(ds, one, workers=1)
+    forked = write_figures(ds, two, workers=2)
+    names = ["hist_natural_frequency_Hz.png", "hist_bistable.png", "sensitivity.png"]
+    assert [p.rsplit("/", 1)[1] for p in serial] == names
+    assert [p.rsplit("/", 1)[1] for p in forked] == names
+    for name in names:
+        assert (one / name).read_bytes() == (two / name).read_bytes()
+
+
+@pytest.mark.any_figure  # this test's own hook, not the readability check
+def test_a_figure_hook_sees_every_figure(tmp_path):
+    seen = []
+    save.SAVE_HOOKS.append(lambda fig, path: seen.append(path.name))
+    try:
+        written = write_figures(_monte_carlo(), tmp_path, workers=2)
+    finally:
+        save.SAVE_HOOKS.pop()
+    assert seen == [p.rsplit("/", 1)[1] for p in written] and len(seen) == 3
