@@ -29,8 +29,9 @@ cores a run takes
     W_N = before + max(makespan_N, (tasks + beside) / N) + after,
 
 with ``before`` the client's CPU up to the first task (start-up, imports, study, pool),
-``after`` its CPU after the last result (Dataset, study.nc, figures): the serial parts, on the
-critical path; ``makespan_N`` the tasks' CPU replayed on the N workers in the pool's order
+``after`` its CPU after the last result (Dataset, study.nc, figures; the longest of the
+forked figure processes, ``figures_cpu_s``, where they draw them; the exit): the serial parts,
+on the critical path; ``makespan_N`` the tasks' CPU replayed on the N workers in the pool's order
 (``task_cpu_s / ideal_speedup``); ``beside`` what runs alongside the tasks (the client's
 records, the workers' and Dask's own threads: the command's CPU minus the client's and the
 tasks'). The serial run takes W_1 = its CPU (one core does everything). The achievable
@@ -163,8 +164,9 @@ def idle_wall(one: dict, n_cores: int = CORES) -> dict:
     # after the last result: the Dataset, study.nc, figures, then the JSON and the exit
     # (the command's CPU not accounted for by the client or the workers' tasks: counted as
     # serial, the conservative side; Dask's nannies are in it)
-    after = (s["client_cpu_at_done_s"] - s["client_cpu_at_end_s"]) + \
-        max(one["cpu"] - s["client_cpu_at_done_s"] - tasks - workers_extra, 0.0)
+    figures = s.get("figures_cpu_s", [])  # the forked figure processes, side by side
+    after = (s["client_cpu_at_done_s"] - s["client_cpu_at_end_s"]) + max(figures, default=0.0) \
+        + max(one["cpu"] - s["client_cpu_at_done_s"] - tasks - workers_extra - sum(figures), 0.0)
     if serial:
         beside = s["client_cpu_at_end_s"] - s["client_cpu_at_start_s"] - tasks
         return {"wall_s": one["cpu"], "before_s": before, "after_s": after, "tasks_s": tasks,

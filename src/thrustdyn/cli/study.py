@@ -69,7 +69,12 @@ def run_study_command(file, out, dask, workers, figures, json_output):
                    f"points from {Path(out) / 'points'}", err=True)
     ds = result.pop("dataset")
     if figures and ds is not None:
-        result["figures"] = write_figures(ds, out, workers if dask is None else 1)
+        from thrustdyn.bearing.parallel import parallel_scope
+
+        with parallel_scope() as drawn:  # records the CPU of each forked figure process
+            result["figures"] = write_figures(ds, out, workers if dask is None else 1)
+        if drawn.task_cpu_s and result["schedule"]:
+            result["schedule"]["figures_cpu_s"] = list(drawn.task_cpu_s)
     if result["schedule"]:  # this process's CPU since it started, its work done
         result["schedule"]["client_cpu_at_done_s"] = time.process_time()
     if json_output:
