@@ -318,7 +318,7 @@ def run() -> list[dict]:
         sched = one["result"]["schedule"]
         rows.append({"name": f"speed-up vs serial, {label}: wall / from the tasks' CPU",
                      "value": serial["wall"] / one["wall"], "unit": "x", "target": ">= 1.8",
-                     "target_id": "25.6-local" if label.startswith("2 local") else "25.6-dask",
+                     # run_study in this process: issue 15's wall figure, not the whole command
                      "note": f"from the tasks' CPU: {sched['ideal_speedup']:.2f}x (serial task "
                              f"CPU {serial_task_cpu:.2f} s, these tasks {sched['task_cpu_s']:.2f} "
                              f"s; wall only meaningful with 2 idle cores)"})
