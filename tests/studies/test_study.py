@@ -244,6 +244,18 @@ def test_spearman_against_scipy():
     y[:5] = y[5]  # ties
     assert spearman(x, y) == pytest.approx(spearmanr(x, y).statistic, abs=1e-12)
     assert spearman(x, np.ones(40)) == 0.0
+    choice = np.arange(40) % 2  # a two-valued input (a choice): 20-way ties
+    assert spearman(choice, y) == pytest.approx(spearmanr(choice, y).statistic, abs=1e-12)
+
+
+def test_average_ranks_against_scipy_rankdata():
+    from scipy.stats import rankdata
+
+    from thrustdyn.studies.results import average_ranks
+
+    values = np.array([3.0, 1.0, 3.0, 2.0, 3.0, -1.0, 2.0])
+    assert np.array_equal(average_ranks(values), rankdata(values, method="average"))
+    assert np.array_equal(average_ranks(values), [6.0, 2.0, 6.0, 3.5, 6.0, 1.0, 3.5])
 
 
 def test_case_rotor_assumptions_default_to_todays_rotor():
@@ -347,3 +359,23 @@ def test_point_warnings_are_grouped_by_kind_with_their_ranges():
     assert "point 5: supply below demand" in got
     assert "point 5: " + line.format(b=2, re=4045) in got
     assert len(got) == 3
+
+
+def test_collection_paused_restores_the_collector_as_it_was():
+    import gc
+
+    from thrustdyn.studies.execution import collection_paused
+
+    assert gc.isenabled()
+    with pytest.raises(RuntimeError):
+        with collection_paused():
+            assert not gc.isenabled()
+            raise RuntimeError("an import failed")
+    assert gc.isenabled()
+    gc.disable()
+    try:
+        with collection_paused():
+            assert not gc.isenabled()
+        assert not gc.isenabled()  # it was off: it stays off
+    finally:
+        gc.enable()

@@ -31,6 +31,7 @@ keys and batches, and what a worker computes for one point.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import time
 from dataclasses import dataclass, field
@@ -94,6 +95,30 @@ def make_batches(indices, groups, n_workers: int, batch_points: int | None = Non
 
 
 
+@contextlib.contextmanager
+def collection_paused():
+    """The garbage collector paused inside (restored on exit, as it was).
+
+    Importing the scientific stack allocates hundreds of thousands of objects that live as
+    long as the process; the collections they trigger meanwhile find no garbage and cost
+    12-15 % of the imports' CPU (measured on numpy, scipy, xarray, matplotlib, dask and
+    pydantic), on the critical path of a command's start-up.
+
+    Yields
+    ------
+    None
+    """
+    import gc
+
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
+
+
 def warm_imports() -> None:
     """Import, in this process, every module a point's computation needs.
 
@@ -105,17 +130,19 @@ def warm_imports() -> None:
 
     from thrustdyn.processes import write_lock_name
 
-    for name in ("thrustdyn.case", "thrustdyn.studies.figures_of_merit",
-                 "thrustdyn.studies.study_file", "thrustdyn.bearing", "thrustdyn.bearing.cache",
-                 "thrustdyn.solvers.continuation", "thrustdyn.solvers.linear",
-                 "thrustdyn.solvers.harmonic_balance", "thrustdyn.models.lateral",
-                 "thrustdyn.netcdf", "xarray", "scipy.io", "scipy.interpolate"):
-        importlib.import_module(name)
-    try:  # xarray asks dask for its scheduler on every NetCDF write (imports it if it can)
-        importlib.import_module("dask.base")
-    except ImportError:
-        pass
-    write_lock_name()
+    with collection_paused():
+        for name in ("thrustdyn.case", "thrustdyn.studies.figures_of_merit",
+                     "thrustdyn.studies.study_file", "thrustdyn.bearing",
+                     "thrustdyn.bearing.cache", "thrustdyn.solvers.continuation",
+                     "thrustdyn.solvers.linear", "thrustdyn.solvers.harmonic_balance",
+                     "thrustdyn.models.lateral", "thrustdyn.netcdf", "xarray", "scipy.io",
+                     "scipy.interpolate"):
+            importlib.import_module(name)
+        try:  # xarray asks dask for its scheduler on every NetCDF write (imports it if it can)
+            importlib.import_module("dask.base")
+        except ImportError:
+            pass
+        write_lock_name()
 
 
 class StudyPoint:
@@ -211,7 +238,7 @@ class RunSummary:
 def run_points(study, store: str | Path, *, dask: str | None = None,
                workers: int | None = None, cache_dir: str | None = None,
                progress: bool = False, only: list[int] | None = None,
-               pool=None) -> RunSummary:
+               pool=None, tail=None) -> RunSummary:
     """Compute every point of a study the store lacks and return all records.
 
     A worker lost mid-study costs only the points of its task in flight: the records of the
@@ -238,6 +265,9 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
         Compute only these points (the others must be in the store to be returned).
     pool : thrustdyn.processes.WorkerPool, optional
         An open pool to run on (dask and workers ignored; not closed).
+    tail : callable, optional
+        Work this process needs after the run, started on the core a worker leaves idle
+        near the end (:func:`thrustdyn.studies.point_engine.evaluate_points`).
 
     Returns
     -------
@@ -269,7 +299,7 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
         payloads, keys,
         PointStore(store, JSON_RECORDS, "study record"), workers=workers, dask=dask,
         pool=pool, warm=warm_imports, batches=batches, accept=complete, only=only,
-        progress=progress, description=study.name)
+        progress=progress, description=study.name, tail=tail)
     records = [{**r, "index": i, "inputs": study.inputs[i]}
                for i, r in enumerate(run.values) if r is not None]
     missing = [i for i, r in enumerate(run.values) if r is None]
