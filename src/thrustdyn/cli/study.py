@@ -183,7 +183,10 @@ def _save_figures_task(task) -> list[str]:
 
 
 def _import_figure_modules() -> None:
-    """Import the modules the study's figures need (matplotlib through thrustdyn.plots)."""
+    """Import the modules the end of the study needs while the last tasks run: the figures'
+    (matplotlib through thrustdyn.plots) and the sensitivity indices' (scipy.stats)."""
+    import scipy.stats  # noqa: F401
+
     import thrustdyn.plots.save  # noqa: F401
     import thrustdyn.plots.study  # noqa: F401
 

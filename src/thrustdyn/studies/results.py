@@ -123,36 +123,9 @@ def study_dataset(study, records: list[dict]) -> xr.Dataset:
     return ds
 
 
-def average_ranks(values) -> np.ndarray:
-    """Ranks 1..n of a sample, tied values sharing the mean of their ranks.
-
-    Parameters
-    ----------
-    values : array_like
-        A 1-D sample (numbers).
-
-    Returns
-    -------
-    numpy.ndarray
-        The rank of each value [-], in the sample's order.
-    """
-    values = np.asarray(values, dtype=float)
-    order = np.argsort(values, kind="mergesort")
-    sorted_values = values[order]
-    # runs of equal values: [start, end) in the sorted order; each gets the mean of its
-    # ranks start+1 .. end
-    starts = np.flatnonzero(np.r_[True, sorted_values[1:] != sorted_values[:-1]])
-    ends = np.r_[starts[1:], values.size]
-    mean_rank = 0.5 * (starts + 1 + ends)
-    ranks = np.empty(values.size)
-    ranks[order] = np.repeat(mean_rank, ends - starts)
-    return ranks
-
-
 def spearman(x, y) -> float:
-    """Spearman rank correlation of two samples (0 if either is constant): the Pearson
-    correlation of their :func:`average_ranks` (as :func:`scipy.stats.spearmanr`, without
-    importing scipy.stats, about 0.5 s of CPU at the end of a study).
+    """Spearman rank correlation of two samples (0 if either is constant):
+    :func:`scipy.stats.spearmanr`.
 
     Parameters
     ----------
@@ -164,13 +137,12 @@ def spearman(x, y) -> float:
     float
         Pearson correlation of the ranks (ties share their mean rank), in [−1, 1].
     """
+    from scipy.stats import spearmanr
+
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
     if np.ptp(x) == 0 or np.ptp(y) == 0:  # no ranking: no correlation (scipy gives NaN)
         return 0.0
-    rx, ry = average_ranks(x), average_ranks(y)
-    rx, ry = rx - rx.mean(), ry - ry.mean()
-    rho = np.dot(rx, ry) / np.sqrt(np.dot(rx, rx) * np.dot(ry, ry))
-    return float(np.clip(rho, -1.0, 1.0))
+    return float(np.clip(spearmanr(x, y).statistic, -1.0, 1.0))
 
 
 def _numeric_input(study, field: str) -> np.ndarray:
