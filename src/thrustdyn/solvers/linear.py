@@ -53,6 +53,7 @@ import scipy.linalg
 from thrustdyn.errors import InputError
 from thrustdyn.solvers.system import MechanicalSystem
 from thrustdyn.solvers.system import dof_names as declared_dof_names
+from thrustdyn.solvers.system import first_order_dofs
 from thrustdyn.units import rad_s_to_hz
 
 
@@ -344,6 +345,56 @@ def state_matrix(mass, stiffness, damping) -> np.ndarray:
     return a
 
 
+def first_order_state_matrix(mass, stiffness, damping, first_order) -> np.ndarray:
+    """A of z' = A·z, z = (q, q'_I), for M·q'' + C·q' + K·q = 0 with first-order DOFs R.
+
+    The DOFs R have no inertia (M zero on their rows and columns) and first-order equations
+    C_RR·q'_R + K_R·q + C_RI·q'_I = 0, C_RR diagonal positive and C_IR = 0 (solvers.system
+    ``first_order_dofs``); I are the others. With G = M + C_RR on R's diagonal, the rates of
+    every DOF's row are r = −G⁻¹(K·q + C_{:,I}·q'_I): q'_R for R, q''_I for I
+    (solvers.system.FirstOrderForm).
+
+    Parameters
+    ----------
+    mass, stiffness, damping : array_like, shape (n, n)
+        M, K, C.
+    first_order : array_like of int
+        R, the first-order DOFs.
+
+    Returns
+    -------
+    ndarray, shape (2n − r, 2n − r)
+        On z = (q (n), q'_I (n − r)).
+
+    Raises
+    ------
+    InputError
+        If M does not vanish on R, if C_RR is not diagonal positive or C_IR is not zero.
+    """
+    m, k, c = (np.atleast_2d(np.asarray(a, dtype=float)) for a in (mass, stiffness, damping))
+    n = m.shape[0]
+    first = np.unique(np.asarray(first_order, int).ravel())
+    inertial = np.setdiff1d(np.arange(n), first)
+    t = np.diag(c)[first]
+    if np.any(m[first]) or np.any(m[:, first]):
+        raise InputError("mass", "first-order rows", "M must vanish on the first-order DOFs")
+    c_rr = c[np.ix_(first, first)]
+    if not (np.all(t > 0) and np.array_equal(c_rr, np.diag(t))) or np.any(c[np.ix_(inertial, first)]):
+        raise InputError("damping", "first-order block", "C_RR must be diagonal positive and "
+                         "C_IR zero (no inertial row depends on a first-order rate)")
+    g = m.copy()
+    g[first, first] = t
+    lower = -np.linalg.solve(g, np.hstack([k, c[:, inertial]]))
+    ni = inertial.size
+    a = np.zeros((n + ni, n + ni))
+    a[inertial, n + np.arange(ni)] = 1.0
+    rows = np.empty(n, int)
+    rows[first] = first
+    rows[inertial] = n + np.arange(ni)
+    a[rows] = lower
+    return a
+
+
 def undamped_modes(stiffness, mass) -> tuple[np.ndarray, np.ndarray]:
     """Undamped modes K·φ = ω²·M·φ of a symmetric K (scipy.linalg.eigh), ω² ascending.
 
@@ -444,7 +495,7 @@ def modes_of_state_matrix(a, n_dof: int, basis=None, label=None, b=None) -> Moda
 
 
 def modal_decomposition(mass, stiffness, damping, basis=None, label=None,
-                        generalised: bool = False) -> ModalDecomposition:
+                        generalised: bool = False, first_order=None) -> ModalDecomposition:
     """Modes of M·q'' + C·q' + K·q = 0 (on RᵀMR, RᵀCR, RᵀKR with a reduction basis R).
 
     By default from the state matrix (:func:`state_matrix`; the solver balances it, which keeps
@@ -463,11 +514,21 @@ def modal_decomposition(mass, stiffness, damping, basis=None, label=None,
         Labelling callback (:func:`modes_of_state_matrix`).
     generalised : bool, optional
         Solve the pencil A·z = λ·B·z (:func:`state_pencil`) instead of the state matrix.
+    first_order : array_like of int, optional
+        DOFs without inertia whose equations are first order
+        (:func:`first_order_state_matrix`; not with ``basis`` or ``generalised``): 2n − r
+        eigenvalues.
 
     Returns
     -------
     ModalDecomposition
     """
+    if first_order is not None and len(first_order):
+        if basis is not None or generalised:
+            raise InputError("first_order", list(first_order), "not with a reduction basis or "
+                             "the generalised pencil")
+        a = first_order_state_matrix(mass, stiffness, damping, first_order)
+        return modes_of_state_matrix(a, np.atleast_2d(np.asarray(mass)).shape[0], None, label)
     if basis is not None:
         r = np.asarray(basis, dtype=float)
         mass, stiffness, damping = (r.T @ np.asarray(x, dtype=float) @ r
@@ -585,7 +646,7 @@ def _mac(a: np.ndarray, b: np.ndarray) -> float:
     return float(abs(np.vdot(a, b)) ** 2 / (np.vdot(a, a).real * np.vdot(b, b).real))
 
 
-def linear_modes(mass, stiffness, damping, dof_names=None) -> LinearModes:
+def linear_modes(mass, stiffness, damping, dof_names=None, first_order=None) -> LinearModes:
     """Modes of M·q'' + C·q' + K·q = 0 (conventions: module docstring).
 
     Parameters
@@ -598,6 +659,10 @@ def linear_modes(mass, stiffness, damping, dof_names=None) -> LinearModes:
         C [N·s/m].
     dof_names : sequence of str, optional
         Names of the n DOFs (default ``q0 … q(n−1)``).
+    first_order : array_like of int, optional
+        DOFs without inertia whose equations are first order (:func:`modal_decomposition`);
+        the undamped modes are then those of the inertial DOFs with the first-order ones held
+        at zero (zero frequency and a unit shape for each first-order DOF, sorted first).
 
     Returns
     -------
@@ -621,7 +686,7 @@ def linear_modes(mass, stiffness, damping, dof_names=None) -> LinearModes:
     names = tuple(dof_names) if dof_names is not None else tuple(f"q{i}" for i in range(n))
     if len(names) != n:
         raise InputError("dof_names", list(names), f"needs {n} names")
-    dec = modal_decomposition(m, k, c)
+    dec = modal_decomposition(m, k, c, first_order=first_order)
     lam = dec.all_eigenvalues
     shapes_all = dec.all_shapes
     omega = list(np.abs(dec.eigenvalues))
@@ -652,7 +717,17 @@ def linear_modes(mass, stiffness, damping, dof_names=None) -> LinearModes:
         shapes.append(_normalise(shapes_all[:, slow]))
 
     order = np.argsort(omega, kind="stable")
-    w2, phi = undamped_modes(0.5 * (k + k.T), m)
+    if first_order is not None and len(first_order):
+        first = np.unique(np.asarray(first_order, int).ravel())
+        inertial = np.setdiff1d(np.arange(n), first)
+        ks = 0.5 * (k + k.T)
+        w2_i, phi_i = undamped_modes(ks[np.ix_(inertial, inertial)], m[np.ix_(inertial, inertial)])
+        w2 = np.concatenate([np.zeros(first.size), w2_i])
+        phi = np.zeros((n, n))
+        phi[first, np.arange(first.size)] = 1.0
+        phi[np.ix_(inertial, first.size + np.arange(inertial.size))] = phi_i
+    else:
+        w2, phi = undamped_modes(0.5 * (k + k.T), m)
     phi = np.array([_normalise(p).real for p in phi.T]).T
     return LinearModes(
         dof_names=names,
@@ -695,7 +770,7 @@ def linear_modes_at(system: MechanicalSystem, x=None) -> LinearModes:
     _, kx, cv = system.internal_force(x, np.zeros((n, 1)))
     M = np.asarray(system.mass_matrix, dtype=float).reshape(n, n)
     return linear_modes(M, np.asarray(kx)[:, :, 0], np.asarray(cv)[:, :, 0],
-                        declared_dof_names(system))
+                        declared_dof_names(system), first_order=first_order_dofs(system))
 
 
 def receptance(mass, stiffness, damping, omega_rad_s) -> np.ndarray:

@@ -114,6 +114,14 @@ OPTIONAL_MEMBERS: dict[str, str] = {
     "dof_names": "(n,) str: names of the DOFs for outputs (default none)",
     "static_load_N": "float [N]: the static load that static_force carries, the scale of a "
                      "load law on a system that is not load-controlled (default 0)",
+    "first_order_dofs": "(r,) int: DOFs without inertia (zero rows and columns of M) whose "
+                        "equations are first order, f_i = T_i·v_i + g_i(x, v_inertial) with "
+                        "constant T_i > 0 (``first_order_rate_coefficients``); no other row "
+                        "of f depends on their rates. The state is then (x, v_inertial), of "
+                        "size 2n − r (FirstOrderForm, below; default: none, every DOF has "
+                        "inertia)",
+    "first_order_rate_coefficients": "(r,) [N·s per unit of the DOF]: the constant T_i of "
+                                     "the first-order DOFs (with ``first_order_dofs``)",
     "static_force_at_load": "LoadControlledSystem (below)",
     "internal_force_at_load": "LoadControlledSystem (below)",
     "at_load": "LoadControlledSystem (below)",
@@ -472,3 +480,148 @@ class LoadControlledSystem(MechanicalSystem, Protocol):
             the system's); with a float load a MechanicalSystem at that load.
         """
         ...
+
+
+def first_order_dofs(system) -> np.ndarray | None:
+    """The DOFs of a system whose equations are first order (``first_order_dofs``), if any.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Any system of the contract.
+
+    Returns
+    -------
+    numpy.ndarray or None
+        Sorted unique indices, or None when the system declares none (or an empty set):
+        every DOF then has inertia and the solvers' second-order paths apply unchanged.
+
+    Raises
+    ------
+    InputError
+        If an index is outside [0, n).
+    """
+    value = declared(system, "first_order_dofs")
+    if value is None:
+        return None
+    c = np.unique(np.asarray(value, dtype=int).ravel())
+    if c.size == 0:
+        return None
+    n = int(system.n_dof)
+    if c.min() < 0 or c.max() >= n:
+        raise InputError("first_order_dofs", c.tolist(), f"must be DOF indices in [0, {n})")
+    return c
+
+
+class FirstOrderForm:
+    """A system with first-order DOFs (``first_order_dofs``) as the first-order ODE
+    y' = F(y) of its state y = (x, v_I), the positions of all n DOFs and the velocities of
+    the n_I = n − r inertial ones.
+
+    With I the inertial DOFs and R the first-order ones (M_RR = 0, M_IR = 0), the equations
+
+        M_II·v_I' + f_I(x, v_I) = f_ext,I,     T·x_R' + g_R(x, v_I) = f_ext,R,
+
+    (f_R = T·v_R + g_R, and f_I independent of v_R) give
+
+        x_I' = v_I,   x_R' = v_R = T⁻¹(f_ext,R − g_R),   v_I' = M_II⁻¹(f_ext,I − f_I),
+
+    that is G·r' = f_ext − f(x, (v_I, 0)) for the rates r = (v_I', x_R') of every DOF's row,
+    G = M + diag(T) on R. The Jacobian of F is [[0, S_I], −G⁻¹[K, C_{:,I}]] with the rows of
+    the lower block placed as r, K = ∂f/∂x and C = ∂f/∂v.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        A system that declares ``first_order_dofs`` and ``first_order_rate_coefficients``.
+
+    Raises
+    ------
+    InputError
+        If it declares no first-order DOFs, if the rate coefficients are not r finite
+        positive numbers, or if M does not vanish on the first-order rows and columns.
+    """
+
+    def __init__(self, system):
+        first = first_order_dofs(system)
+        if first is None:
+            raise InputError("system", type(system).__name__, "declares no first_order_dofs")
+        n = int(system.n_dof)
+        T = np.asarray(declared(system, "first_order_rate_coefficients"), float).ravel() \
+            if declared(system, "first_order_rate_coefficients") is not None else None
+        if T is None or T.size != first.size or not np.all(np.isfinite(T) & (T > 0)):
+            raise InputError("first_order_rate_coefficients", None if T is None else T.tolist(),
+                             f"must be {first.size} finite numbers > 0 (one per first-order DOF)")
+        M = np.asarray(system.mass_matrix, float).reshape(n, n)
+        if np.any(M[first]) or np.any(M[:, first]):
+            raise InputError("mass_matrix", "first-order rows", "M must vanish on the rows and "
+                             "columns of the first-order DOFs")
+        self.system = system
+        self.n_dof = n
+        self.first = first
+        self.inertial = np.setdiff1d(np.arange(n), first)
+        self.rate_coefficients = T
+        G = M.copy()
+        G[first, first] = T
+        self.rate_matrix = G
+        self.rate_matrix_inverse = np.linalg.inv(G)
+        self.n_state = n + self.inertial.size
+        # where each DOF's rate row sits in y' = (x', v_I'): x_R' rows for R, v_I' rows for I
+        rows = np.empty(n, int)
+        rows[first] = first
+        rows[self.inertial] = n + np.arange(self.inertial.size)
+        self.rate_rows = rows
+
+    def velocities(self, y: np.ndarray) -> np.ndarray:
+        """v of every DOF with v_R = 0 (the rates g_R is evaluated at), shape (n, S)."""
+        y = np.asarray(y, float).reshape(self.n_state, -1)
+        v = np.zeros((self.n_dof, y.shape[1]))
+        v[self.inertial] = y[self.n_dof:]
+        return v
+
+    def rates(self, y: np.ndarray, f_ext: np.ndarray):
+        """(r, f, ∂f/∂x, ∂f/∂v) at the states y (N_state, S): r = G⁻¹(f_ext − f(x, (v_I, 0)))
+        of every DOF's row (module docstring), f_ext (n,) or (n, S)."""
+        y = np.asarray(y, float).reshape(self.n_state, -1)
+        x = y[:self.n_dof]
+        f, kx, cv = self.system.internal_force(x, self.velocities(y))
+        fe = np.asarray(f_ext, float)
+        fe = fe.reshape(self.n_dof, -1) if fe.ndim > 1 else fe.reshape(self.n_dof, 1)
+        return self.rate_matrix_inverse @ (fe - f), f, kx, cv
+
+    def full_velocities(self, y: np.ndarray, f_ext: np.ndarray) -> np.ndarray:
+        """v of every DOF (n, S): v_I from y, v_R = x_R' from the first-order equations."""
+        r = self.rates(y, f_ext)[0]
+        v = self.velocities(y)
+        v[self.first] = r[self.first]
+        return v
+
+    def vector_field(self, y: np.ndarray, f_ext: np.ndarray):
+        """F(y) (N_state, S) and its Jacobian (N_state, N_state, S) (module docstring)."""
+        y = np.asarray(y, float).reshape(self.n_state, -1)
+        r, _, kx, cv = self.rates(y, f_ext)
+        S = y.shape[1]
+        n, nI = self.n_dof, self.inertial.size
+        F = np.zeros((self.n_state, S))
+        F[self.inertial] = y[n:]
+        F[self.rate_rows] = r
+        return F, self.jacobian(kx, cv)
+
+    def jacobian(self, kx: np.ndarray, cv: np.ndarray) -> np.ndarray:
+        """∂F/∂y (N_state, N_state, S) from K = ∂f/∂x and C = ∂f/∂v, each (n, n, S)."""
+        kx = np.asarray(kx, float)
+        cv = np.asarray(cv, float)
+        n, nI = self.n_dof, self.inertial.size
+        S = kx.shape[2]
+        J = np.zeros((self.n_state, self.n_state, S))
+        J[self.inertial, n + np.arange(nI)] = 1.0
+        lower = -np.einsum("ab,bcs->acs", self.rate_matrix_inverse,
+                           np.concatenate([kx, cv[:, self.inertial]], axis=1))
+        J[self.rate_rows] = lower
+        return J
+
+    def state(self, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """y = (x, v_I) of positions x and velocities v of every DOF, each (n,) or (n, S)."""
+        x = np.asarray(x, float)
+        v = np.asarray(v, float)
+        return np.concatenate([x, v[self.inertial]], axis=0)

@@ -36,13 +36,27 @@ deflection δ = −w (a Hertz pivot linearised: stated) and c_p·ẇ damps it.
 Defaults (assumptions, no measured value for the rig's pivots): c_t = 0, μ_a = 0 (the film's
 own damping alone, the linear model's default), ω_ε = 10⁻³ rad/s.
 
-Meniscus lag (pad.dynamics.FillLag, τσ̇ + σ = σ_qs): not a state of this model. The fill is a
-first-order state and this model is a MechanicalSystem M·x'' + f(x, x') = f_static with M
-invertible, which every solver it feeds (static, modal, HB, Floquet, time integration)
-assumes; the tables hold the quasi-static fill at each side's supply (the limit τ → 0). The
-``meniscus_lag`` argument of :func:`collar_pads_system` refuses any value. Where the lag
-moves a Hopf point is a linear question, answered on the linear model with the lag
-(studies.self_excited.fill_lag_hopf_points).
+Meniscus lag (``meniscus_lag_scale``; pad.dynamics.FillLag): optionally each pad of a
+starved side has its inlet fill as a first-order state. Its inlet void σ follows the
+quasi-static void σ_qs = σ₀ + a_K·(q − q₀) + a_C·q̇ through τ·σ̇ + σ = σ_qs, τ = 2(2π/N − φ_w)/Ω
+times the scale, and the film's generalised forces are the table's (quasi-static fill) plus
+the forces of the void's departure from its quasi-static value,
+
+    Q = Q_table(q, q̇) + m·(σ − σ_qs),
+
+m = Q_u/σ_u the forces per unit void (pad.dynamics.FillLag, the linear model's lag exactly:
+its linearisation is Z(ω) = K + iωC + L(ω)·m ⊗ (a_K + iω a_C), L = iωτ/(1 + iωτ)). The state
+is carried in metres, ζ = σ/a_h (a_h = ∂σ_qs/∂h, so ζ is the pivot-film change that gives
+that void quasi-statically), and its equation is scaled to a force by k_ζ = |m_W·a_h|:
+
+    k_ζ·(τ·ζ̇ + ζ − g·(q − q₀) − g_c·q̇) = 0,     g = a_K/a_h,  g_c = a_C/a_h,
+
+a first-order DOF of the solvers' contract (solvers.system ``first_order_dofs``, no inertia,
+``first_order_rate_coefficients`` k_ζ·τ). Stated approximations: m, a_K, a_C and τ are the
+static state's (the lag's correction is linear in the state; the films' nonlinearity stays
+the table's), and the pivot friction's normal force is the table's W (the quasi-static fill).
+With the lag off (None, the default) the system has no fill DOFs and is the quasi-static
+model unchanged; sides that are not starved have no fill to lag.
 """
 
 from __future__ import annotations
@@ -121,6 +135,9 @@ class PadSide:
     pad_mass_kg : float or None
         m_p with a compliant pivot (the pivot unloaded at w = 0: the static deflection is
         part of w, the film c_s + s·x − w).
+    fill_lag : FillLag or None
+        The lagged inlet fill of each pad (pad.dynamics.FillLag, its τ already scaled): one
+        first-order DOF per pad (module docstring); None: the quasi-static fill.
     """
 
     side: str
@@ -132,6 +149,7 @@ class PadSide:
     pivot_radius_m: float
     pivot_stiffness_N_m: float = math.inf
     pad_mass_kg: float | None = None
+    fill_lag: object = None
 
     @property
     def sign(self) -> float:
@@ -140,6 +158,34 @@ class PadSide:
     @property
     def compliant(self) -> bool:
         return math.isfinite(self.pivot_stiffness_N_m)
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class FillCoupling:
+    """The lagged fill of one side's pads in the model's units (module docstring).
+
+    Attributes
+    ----------
+    forces_N_m : numpy.ndarray
+        p = m·a_h (3,): the forces per metre of ζ − ζ_qs [N/m, N·m/m, N·m/m].
+    stiffness : numpy.ndarray
+        g = a_K/a_h (3,) [-, m/rad, m/rad] (g[0] = 1).
+    damping_s : numpy.ndarray
+        g_c = a_C/a_h (3,) [s, m·s/rad, m·s/rad].
+    time_constant_s : float
+        τ [s].
+    scale_N_m : float
+        k_ζ = |p[0]| [N/m], the scale of the fill's equation.
+    reference : numpy.ndarray
+        q₀ (3,) [m, rad]: where ζ_qs = 0 (the tables' static state).
+    """
+
+    forces_N_m: np.ndarray
+    stiffness: np.ndarray
+    damping_s: np.ndarray
+    time_constant_s: float
+    scale_N_m: float
+    reference: np.ndarray
 
 
 class CollarPadsSystem:
@@ -208,6 +254,34 @@ class CollarPadsSystem:
                 r = ps.pivot_radius_m
                 E[:] = [pad_plane_map(r * np.array([np.cos(a), np.sin(a)]), r) for a in psi]
             self._layout.append((ps, {k: np.array(v, int) for k, v in idx.items()}, ps.sign * E))
+        # the fill DOFs after every mechanical one (the lag-off DOFs keep their indices)
+        self._fills = []
+        rate_coefficients = []
+        for (ps, idx, _) in self._layout:
+            lag = ps.fill_lag
+            if lag is None:
+                continue
+            a_h = float(lag.void_stiffness[0])
+            k_zeta = abs(float(lag.force_per_void[0]) * a_h)
+            if not (a_h != 0.0 and k_zeta > 0.0 and lag.time_constant_s > 0.0):
+                raise InputError(f"{ps.side} fill lag", (a_h, k_zeta, lag.time_constant_s),
+                                 "needs ∂σ/∂h ≠ 0, a load per unit void ≠ 0 and τ > 0")
+            fill = []
+            for k in range(ps.n_pads):
+                fill.append(len(names))
+                names.append(f"{ps.side}[{k}].fill")
+                masses.append(0.0)
+                rate_coefficients.append(k_zeta * lag.time_constant_s)
+            idx["fill"] = np.array(fill, int)
+            self._fills.append((ps, idx, FillCoupling(
+                forces_N_m=np.asarray(lag.force_per_void, float) * a_h,
+                stiffness=np.asarray(lag.void_stiffness, float) / a_h,
+                damping_s=np.asarray(lag.void_damping, float) / a_h,
+                time_constant_s=float(lag.time_constant_s), scale_N_m=k_zeta,
+                reference=np.asarray(ps.table.reference, float))))
+        if rate_coefficients:
+            self.first_order_dofs = np.array([i for _, idx, _ in self._fills for i in idx["fill"]])
+            self.first_order_rate_coefficients = np.array(rate_coefficients)
         self.dof_names = tuple(names)
         self.n_dof = len(names)
         self.mass_matrix = np.diag(np.array(masses, float))
@@ -364,7 +438,41 @@ class CollarPadsSystem:
                 f[w] += ps.pivot_stiffness_N_m * x[w] + d.pivot_damping_N_s_m * v[w]
                 kx[w, w] += ps.pivot_stiffness_N_m
                 cv[w, w] += d.pivot_damping_N_s_m
+        if self._fills:
+            self._add_fill_forces(x, v, f, kx, cv)
         return f, kx, cv
+
+    def _add_fill_forces(self, x, v, f, kx, cv):
+        """The lagged fill's forces m·(σ − σ_qs) on the pads and the fills' own first-order
+        equations (module docstring), added in place."""
+        nc = self.n_collar
+        coords = {id(ps): (q, qd) for ps, _, _, q, qd in self.film_coordinates(x, v)}
+        for ps, idx, fc in self._fills:
+            q, qd = coords[id(ps)]
+            E = dict((id(p), e) for p, _, e in self._layout)[id(ps)]
+            p, g, gc = fc.forces_N_m, fc.stiffness, fc.damping_s
+            for k in range(ps.n_pads):
+                dofs = np.concatenate([np.arange(nc), [idx["pitch"][k], idx["roll"][k]]]
+                                      + ([[idx["axial"][k]]] if ps.compliant else []))
+                T = np.zeros((3, dofs.size))
+                T[:, :nc] = E[k]
+                T[1, nc] = T[2, nc + 1] = 1.0
+                if ps.compliant:
+                    T[0, nc + 2] = -1.0
+                z = idx["fill"][k]
+                # e = ζ − ζ_qs, ζ_qs = g·(q − q₀) + g_c·q̇
+                e = x[z] - g @ (q[:, k] - fc.reference[:, None]) - gc @ qd[:, k]
+                gT, gcT = g @ T, gc @ T
+                Tp = T.T @ p
+                f[dofs] -= Tp[:, None] * e
+                kx[np.ix_(dofs, dofs)] += (np.outer(Tp, gT))[:, :, None]
+                cv[np.ix_(dofs, dofs)] += (np.outer(Tp, gcT))[:, :, None]
+                kx[dofs, z] -= Tp[:, None]
+                f[z] += fc.scale_N_m * (fc.time_constant_s * v[z] + e)
+                kx[z, dofs] -= fc.scale_N_m * gT[:, None]
+                cv[z, dofs] -= fc.scale_N_m * gcT[:, None]
+                kx[z, z] += fc.scale_N_m
+                cv[z, z] += fc.scale_N_m * fc.time_constant_s
 
 
 def collar_pads_system(bearing, operating_point, *, rotor_mass_kg: float, pad_sets,
@@ -372,7 +480,7 @@ def collar_pads_system(bearing, operating_point, *, rotor_mass_kg: float, pad_se
                        dissipation: PivotDissipation | None = None, collar_tilt=None,
                        tables=None, film_range_m=None, tilt_span_rad=None,
                        n_film: int = 9, n_tilt: int = 7,
-                       meniscus_lag=None,
+                       meniscus_lag_scale: float | None = None,
                        added_tilt_damping_N_m_s_rad: float = 0.0) -> CollarPadsSystem:
     """The nonlinear collar + pads system about a bearing's static state.
 
@@ -404,19 +512,33 @@ def collar_pads_system(bearing, operating_point, *, rotor_mass_kg: float, pad_se
         Table nodes.
     added_tilt_damping_N_m_s_rad : float
         See :class:`CollarPadsSystem` (the pivot damping as a continuation parameter).
-    meniscus_lag : None
-        The inlet meniscus's lag: only None (module docstring).
+    meniscus_lag_scale : float, optional
+        With a value, each starved pad's inlet fill is a first-order state lagged by
+        τ = scale·2(2π/N − φ_w)/Ω (module docstring; > 0); None: the quasi-static fill (no
+        fill DOFs, the model as without the lag).
 
     Returns
     -------
     CollarPadsSystem
+
+    Raises
+    ------
+    InputError
+        For a scale that is not finite and > 0.
     """
-    if meniscus_lag is not None:
-        raise InputError("meniscus_lag", meniscus_lag,
-                         "the meniscus lag is not a state of the nonlinear collar + pads model "
-                         "(a first-order state; this model is second order): its effect on the "
-                         "Hopf points is on the linear model, "
-                         "studies.self_excited.fill_lag_hopf_points")
+    lags = {}
+    if meniscus_lag_scale is not None:
+        scale = meniscus_lag_scale
+        if not (isinstance(scale, (int, float)) and math.isfinite(scale) and scale > 0):
+            raise InputError("meniscus_lag_scale", scale, "must be finite and > 0 (None: the "
+                             "quasi-static fill)")
+        from thrustdyn.pad.dynamics import pad_fill_lag
+
+        for st in operating_point.sides:
+            lag = pad_fill_lag(st.geometry, bearing.lubricant, st.solution, bearing.pad_options)
+            if lag is not None:
+                lags[st.side] = dataclasses.replace(
+                    lag, time_constant_s=float(scale) * lag.time_constant_s)
     sets = {ps.side: ps for ps in pad_sets}
     if tables is None:
         built = []
@@ -438,11 +560,12 @@ def collar_pads_system(bearing, operating_point, *, rotor_mass_kg: float, pad_se
                              roll_inertia_kg_m2=ps.roll_inertia_kg_m2, pivot_angles_rad=psi,
                              pivot_radius_m=float(ps.pivot_radius_m or 0.0),
                              pivot_stiffness_N_m=ps.pivot_stiffness_N_m,
-                             pad_mass_kg=ps.pad_mass_kg))
+                             pad_mass_kg=ps.pad_mass_kg, fill_lag=lags.get(st.side)))
         for k in range(st.n_pads):
             x0 += [st.solution.pitch_rad, st.solution.roll_rad]
             if ps.axial_dof:
                 x0 += [-st.pad_load_N / ps.pivot_stiffness_N_m]  # w = −δ = −W/k_p
+    x0 += [0.0] * sum(st.n_pads for st in operating_point.sides if st.side in lags)
     return CollarPadsSystem(sides, rotor_mass_kg, operating_point.clearance_m
                             if clearance_m is None else clearance_m,
                             operating_point.load_N if load_N is None else load_N,
