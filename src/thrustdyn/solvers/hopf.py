@@ -47,7 +47,7 @@ import xarray as xr
 from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
 from thrustdyn.solvers.linear import linear_modes_at
 from thrustdyn.solvers.static import solve_static
-from thrustdyn.solvers.system import MechanicalSystem
+from thrustdyn.solvers.system import FirstOrderForm, MechanicalSystem, first_order_dofs
 from thrustdyn.units import hz_to_rad_s, rad_s_to_hz
 
 CRITICALITIES = ("supercritical", "subcritical", "degenerate")
@@ -413,7 +413,8 @@ def first_lyapunov_coefficient(system: MechanicalSystem, x_m: np.ndarray, eigenv
     """
     n = system.n_dof
     M = np.asarray(system.mass_matrix, float).reshape(n, n)
-    Minv = np.linalg.inv(M)
+    form = FirstOrderForm(system) if first_order_dofs(system) is not None else None
+    Minv = np.linalg.inv(M) if form is None else form.rate_matrix_inverse
     kx, cv = _matrices(system, x_m.reshape(n, 1), np.zeros((n, 1)))
     K, C = kx[:, :, 0], cv[:, :, 0]
     w0 = float(eigenvalue.imag)
@@ -422,12 +423,22 @@ def first_lyapunov_coefficient(system: MechanicalSystem, x_m: np.ndarray, eigenv
     phi = _null_vector(Z, shape)
     k = int(np.argmax(np.abs(phi)))
     phi = phi * (abs(phi[k]) / phi[k])
-    u = _null_vector(Z.T, np.conj(phi))
-    A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ C]])
-    q = np.concatenate([phi, lam * phi])
-    psi = np.concatenate([(lam * M.T + C.T) @ u, M.T @ u])  # ψᵀA = iω₀ψᵀ, p = conj(ψ)
+    if form is None:
+        u = _null_vector(Z.T, np.conj(phi))
+        A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ C]])
+        q = np.concatenate([phi, lam * phi])
+        psi = np.concatenate([(lam * M.T + C.T) @ u, M.T @ u])  # ψᵀA = iω₀ψᵀ, p = conj(ψ)
+        y0 = np.concatenate([np.asarray(x_m, float), np.zeros(n)])
+        rate_rows, velocity_columns = n + np.arange(n), np.arange(n)
+    else:
+        # the state (x, v_I) of the first-order form (solvers.system.FirstOrderForm)
+        A = form.jacobian(kx, cv)[:, :, 0]
+        q = np.concatenate([phi, lam * phi[form.inertial]])
+        psi = _null_vector(A.T - lam * np.eye(A.shape[0]), np.conj(q))
+        y0 = np.concatenate([np.asarray(x_m, float), np.zeros(form.inertial.size)])
+        rate_rows, velocity_columns = form.rate_rows, form.inertial
     psi = psi / (psi @ q)  # ⟨p, q⟩ = ψᵀq = 1
-    y0 = np.concatenate([np.asarray(x_m, float), np.zeros(n)])
+    N = y0.size
     vel = max(w0, 1e-300) * length_scale_m
 
     def unit(w):  # c with w/c of unit size in (L, ω₀L)
@@ -435,7 +446,8 @@ def first_lyapunov_coefficient(system: MechanicalSystem, x_m: np.ndarray, eigenv
         return c if c > 0 else 1.0
 
     def jacobians(directions, h):
-        """Lower blocks −M⁻¹[K C] at y0 ± h·L·ŵ for each real direction (one batched call)."""
+        """Rate rows −M⁻¹[K C] (−G⁻¹[K C_I] with first-order DOFs) at y0 ± h·L·ŵ for each
+        real direction (one batched call)."""
         states = [y0]
         cs = []
         for w in directions:
@@ -443,8 +455,11 @@ def first_lyapunov_coefficient(system: MechanicalSystem, x_m: np.ndarray, eigenv
             cs.append(c)
             states += [y0 + h * w / c, y0 - h * w / c]
         Y = np.array(states).T
-        kx, cv = _matrices(system, Y[:n], Y[n:])
-        J = -np.einsum("ab,bcs->acs", Minv, np.concatenate([kx, cv], axis=1))  # (n, 2n, S)
+        V = np.zeros((n, Y.shape[1]))
+        V[velocity_columns] = Y[n:]
+        kx, cv = _matrices(system, Y[:n], V)
+        J = -np.einsum("ab,bcs->acs", Minv,
+                       np.concatenate([kx, cv[:, velocity_columns]], axis=1))  # (n, N, S)
         return J, cs
 
     def l1_with(h):
@@ -455,8 +470,10 @@ def first_lyapunov_coefficient(system: MechanicalSystem, x_m: np.ndarray, eigenv
                   for i, c in enumerate(cs)]
             return d1, d2
 
-        def lift(block):  # the n×2n lower block of dA/dy as an action on the 2n state
-            return np.vstack([np.zeros((n, 2 * n)), block])
+        def lift(block):  # the n×N rate rows of dA/dy as an action on the N state
+            out = np.zeros((N, N))
+            out[rate_rows] = block
+            return out
 
         a, b = q.real, q.imag
         (dA_a, dA_b), (d2_aa, d2_bb) = first([a, b])
@@ -465,7 +482,7 @@ def first_lyapunov_coefficient(system: MechanicalSystem, x_m: np.ndarray, eigenv
         B_qq = dA_a @ q + 1j * (dA_b @ q)
         C_qqq = lift(d2_aa + d2_bb) @ q
         s = np.linalg.solve(A, B_qqbar)
-        r = np.linalg.solve(2j * w0 * np.eye(2 * n) - A, B_qq)
+        r = np.linalg.solve(2j * w0 * np.eye(N) - A, B_qq)
         (dA_s, dA_rr, dA_ri), _ = first([s, r.real, r.imag])
         B_qs = lift(dA_s) @ q
         B_qbar_r = lift(dA_rr) @ np.conj(q) + 1j * (lift(dA_ri) @ np.conj(q))

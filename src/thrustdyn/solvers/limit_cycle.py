@@ -41,7 +41,7 @@ from thrustdyn.solvers.harmonic_balance import HarmonicBalance, feasible_step
 from thrustdyn.solvers.hopf import (
     HopfPoint, check_parameter_range, hopf_points_dataset, hopf_points_from_dataset,
 )
-from thrustdyn.solvers.stability import floquet_multipliers_batch, stability_method_for
+from thrustdyn.solvers.stability import floquet_multipliers_batch, stability_method_for, state_size
 from thrustdyn.solvers.system import MechanicalSystem
 from thrustdyn.units import rad_s_to_hz
 
@@ -560,7 +560,7 @@ def limit_cycle_branch(system_at: Callable[[float], MechanicalSystem], parameter
         err = np.abs(rho[np.arange(len(Y)), trivial] - 1.0)
         keep = np.ones_like(rho, bool)
         keep[np.arange(len(Y)), trivial] = False
-        mult = rho[keep].reshape(len(Y), 2 * n - 1)
+        mult = rho[keep].reshape(len(Y), rho.shape[1] - 1)
         stable = (np.max(np.abs(mult), axis=1, initial=0.0) < 1.0 - STABILITY_TOL) & ~is_fold
         doubtful = np.flatnonzero(err > TRIVIAL_MULTIPLIER_TOL)
         if doubtful.size:
@@ -569,7 +569,7 @@ def limit_cycle_branch(system_at: Callable[[float], MechanicalSystem], parameter
                          f"at {name} = {Y[doubtful[0], i_p]:.6g}): their stability rests on a "
                          "truncated spectrum (raise H or use another stability_method)")
     else:
-        mult = np.full((len(Y), 2 * n - 1), np.nan + 0j)
+        mult = np.full((len(Y), state_size(ahb.hb(p0)) - 1), np.nan + 0j)
         err = np.full(len(Y), np.nan)
         stable = np.zeros(len(Y), bool)
     omega = Y[:, i_w]

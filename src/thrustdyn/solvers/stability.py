@@ -247,7 +247,9 @@ STABILITY_METHODS = ("auto", "hill", "magnus", "condensed")
 def stability_method_for(hb: HarmonicBalance, method: str = "auto") -> str:
     """The Floquet method used for the points of hb: "hill", "magnus" or "condensed".
 
-    "auto": Hill's method for one DOF (the reference of the one-mass model: its eigenproblem
+    A system with first-order DOFs (solvers.system ``first_order_dofs``) takes the Magnus
+    monodromy on its first-order state (x, v_I). Otherwise "auto": Hill's method for one DOF
+    (the reference of the one-mass model: its eigenproblem
     of size 2(2H+1) is small and converged to ~1e-9); for n ≥ 2 the condensed monodromy
     (CondensedMonodromy) when the system declares ``nonlinear_dofs`` (fewer than n), else the
     Magnus monodromy. Hill's
@@ -274,6 +276,15 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto") -> str:
     """
     if method not in STABILITY_METHODS:
         raise InputError("stability_method", method, f"must be one of {STABILITY_METHODS}")
+    from thrustdyn.solvers.system import first_order_dofs
+
+    if first_order_dofs(hb.system) is not None:
+        # first-order DOFs: the state (x, v_I) (solvers.system.FirstOrderForm); only the
+        # Magnus monodromy is written on it
+        if method not in ("auto", "magnus"):
+            raise InputError("stability_method", method, "a system with first-order DOFs "
+                             "takes 'magnus' (or 'auto')")
+        return "magnus"
     if method == "auto":
         if hb.n_dof == 1:
             return "hill"
@@ -302,11 +313,11 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
     Returns
     -------
     numpy.ndarray
-        (p, 2n) complex multipliers ρ [-].
+        (p, 2n) complex multipliers ρ [-] (2n − r with r first-order DOFs).
     """
     n, H = hb.n_dof, hb.basis.harmonics
     if len(points) == 0:
-        return np.zeros((0, 2 * n), complex)
+        return np.zeros((0, state_size(hb)), complex)
     chosen = stability_method_for(hb, method)
     if chosen == "magnus":
         return floquet_multipliers_magnus(hb, points)
@@ -591,6 +602,55 @@ def default_magnus_steps(harmonics: int) -> int:
     return max(16, 4 * (2 * harmonics + 1))
 
 
+def state_size(hb: HarmonicBalance) -> int:
+    """Size of the first-order state of hb's system: 2n, or 2n − r with r first-order DOFs
+    (solvers.system.FirstOrderForm).
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system.
+
+    Returns
+    -------
+    int
+    """
+    from thrustdyn.solvers.system import first_order_dofs
+
+    first = first_order_dofs(hb.system)
+    return 2 * hb.n_dof - (0 if first is None else first.size)
+
+
+def _magnus_exponent(a1, a2, a3):
+    """Ω of the sixth-order Magnus step from α₁, α₂, α₃ (monodromy_matrices_magnus)."""
+    C1 = _commutator(a1, a2)
+    C2 = _commutator(a1, 2.0 * a3 + C1) * (-1.0 / 60.0)
+    return a1 + a3 * (1.0 / 12.0) + _commutator(C1 - 20.0 * a1 - a3, a2 + C2) * (1.0 / 240.0)
+
+
+def _monodromy_first_order(hb, form, X, V, w, p, ns, h) -> np.ndarray:
+    """Magnus Φ(T) on the first-order state y = (x, v_I) of a system with first-order DOFs
+    (solvers.system.FirstOrderForm): dy/dτ = A(τ)·y/ω, balanced by the similarity
+    w = D·y, D = diag(κ on x, 1/ω on v_I), κ = √max|G⁻¹K|/ω."""
+    _, kx, cv = hb._forces(X, V)
+    J = form.jacobian(kx, cv)                                  # (N, N, p·S)
+    N = form.n_state
+    J = J.transpose(2, 0, 1).reshape(p, ns, 3, N, N)
+    n = form.n_dof
+    kmax = np.max(np.abs(J[..., :, :n][..., form.rate_rows[form.inertial], :]), axis=(1, 2, 3, 4)) \
+        if form.inertial.size else np.zeros(p)
+    kappa = np.where(kmax > 0, np.sqrt(kmax) / w, 1.0)
+    d = np.ones((p, N))
+    d[:, :n] = kappa[:, None]
+    d[:, n:] = 1.0 / w[:, None]
+    At = J * (d[:, None, None, :, None] / d[:, None, None, None, :]) / w[:, None, None, None, None]
+    c2, c3 = np.sqrt(15.0) * h / 3.0, 10.0 * h / 3.0
+    a1 = h * At[:, :, 1]
+    a2 = c2 * (At[:, :, 2] - At[:, :, 0])
+    a3 = c3 * (At[:, :, 2] - 2.0 * At[:, :, 1] + At[:, :, 0])
+    return _ordered_product(expm_stack(_magnus_exponent(a1, a2, a3)))
+
+
 def monodromy_matrices_magnus(hb: HarmonicBalance, points: np.ndarray,
                               n_steps: int | None = None) -> np.ndarray:
     """Monodromy matrices Φ(T) of many HB points by the sixth-order Magnus method.
@@ -620,7 +680,9 @@ def monodromy_matrices_magnus(hb: HarmonicBalance, points: np.ndarray,
     Returns
     -------
     numpy.ndarray
-        (p, 2n, 2n) Φ(T) [-].
+        (p, 2n, 2n) Φ(T) [-]; with r first-order DOFs (solvers.system ``first_order_dofs``)
+        (p, 2n − r, 2n − r) on the state (x, v_I) of solvers.system.FirstOrderForm (the same
+        steps on A(τ) = ∂F/∂y, balanced by diag(κ, 1/ω)).
     """
     b, n = hb.basis, hb.n_dof
     K = b.size
@@ -636,6 +698,10 @@ def monodromy_matrices_magnus(hb: HarmonicBalance, points: np.ndarray,
     w = Y[:, -1]
     X = (Eg @ Q).transpose(2, 0, 1).reshape(n, p * S)
     V = (w[:, None, None] * (EDg @ Q)).transpose(2, 0, 1).reshape(n, p * S)
+    from thrustdyn.solvers.system import FirstOrderForm, first_order_dofs
+
+    if first_order_dofs(hb.system) is not None:
+        return _monodromy_first_order(hb, FirstOrderForm(hb.system), X, V, w, p, ns, h)
     _, kx, cv = hb._forces(X, V)
     Minv = np.linalg.inv(hb._M)
     MK = (Minv @ kx.transpose(2, 0, 1)).reshape(p, ns, 3, n, n)
@@ -655,10 +721,7 @@ def monodromy_matrices_magnus(hb: HarmonicBalance, points: np.ndarray,
     a2[:, :, n:, :] = c2 * (G[:, :, 2] - G[:, :, 0])
     a3 = np.zeros_like(a1)
     a3[:, :, n:, :] = c3 * (G[:, :, 2] - 2.0 * G[:, :, 1] + G[:, :, 0])
-    C1 = _commutator(a1, a2)
-    C2 = _commutator(a1, 2.0 * a3 + C1) * (-1.0 / 60.0)
-    Om = a1 + a3 * (1.0 / 12.0) + _commutator(C1 - 20.0 * a1 - a3, a2 + C2) * (1.0 / 240.0)
-    return _ordered_product(expm_stack(Om))
+    return _ordered_product(expm_stack(_magnus_exponent(a1, a2, a3)))
 
 
 def floquet_multipliers_magnus(hb: HarmonicBalance, points: np.ndarray,
@@ -682,12 +745,12 @@ def floquet_multipliers_magnus(hb: HarmonicBalance, points: np.ndarray,
     numpy.ndarray
         (p, 2n) complex multipliers [-].
     """
-    n = hb.n_dof
+    N = state_size(hb)
     Y = np.asarray(points, float)
     if len(Y) == 0:
-        return np.zeros((0, 2 * n), complex)
+        return np.zeros((0, N), complex)
     ns = int(n_steps or default_magnus_steps(hb.basis.harmonics))
-    chunk = max(1, int(_CHUNK_ENTRIES // (ns * (2 * n) ** 2)))
+    chunk = max(1, int(_CHUNK_ENTRIES // (ns * N ** 2)))
     return np.concatenate([
         np.linalg.eigvals(monodromy_matrices_magnus(hb, Y[i:i + chunk], ns)).astype(complex)
         for i in range(0, len(Y), chunk)

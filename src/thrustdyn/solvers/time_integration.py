@@ -34,7 +34,7 @@ from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
 from thrustdyn.solvers.linear import linear_modes_at
 from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.system import (
-    MechanicalSystem, excitation_cos, excitation_sin, film_thicknesses, has_films,
+    MechanicalSystem, excitation_cos, excitation_sin, film_thicknesses, first_order_dofs, has_films,
     is_load_controlled, static_load_N,
 )
 from thrustdyn.solvers.trapezoidal import trapezoidal_windows
@@ -434,6 +434,15 @@ def integrate(system: MechanicalSystem, t_span: tuple[float, float], excitation:
     t0, t1 = (float(v) for v in t_span)
     if not t1 > t0:
         raise InputError("t_span", t_span, "end must exceed start")
+    if first_order_dofs(system) is not None:
+        if load_law is not None:
+            raise InputError("load_law", load_law, "not with first-order DOFs (a system with "
+                             "first_order_dofs integrates at its static load)")
+        if method not in SOLVE_IVP_METHODS:
+            raise InputError("method", method, f"a system with first-order DOFs takes one of "
+                             f"{SOLVE_IVP_METHODS}")
+        return integrate_first_order(system, (t0, t1), excitation, x0, v0, t_eval, method,
+                                     rtol, atol, max_step, progress)
     n = system.n_dof
     M = np.asarray(system.mass_matrix, float).reshape(n, n)
     Minv = np.linalg.inv(M)
@@ -562,6 +571,128 @@ class Integrator:
     function: Callable[[IntegrationProblem], "TimeResponse"]
     uses_jacobian: bool
     summary: str
+
+
+SOLVE_IVP_METHODS = ("LSODA", "Radau", "BDF", "DOP853", "RK45")
+"""The solve_ivp methods a system with first-order DOFs integrates with."""
+
+
+def integrate_first_order(system, t_span, excitation=None, x0=None, v0=None, t_eval=None,
+                          method: str = "LSODA", rtol: float = 1e-8, atol: float | None = None,
+                          max_step: float = np.inf, progress=None) -> TimeResponse:
+    """Integrate a system with first-order DOFs on its state y = (x, v_I)
+    (solvers.system.FirstOrderForm) with scipy's solve_ivp (the analytic Jacobian for the
+    implicit methods), a terminal event where a gap closes.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        A system that declares ``first_order_dofs``.
+    t_span : tuple of float
+        (t0, t1) [s].
+    excitation : callable, optional
+        e(t) multiplying f_exc (and ``cosine(t)`` on f_cos if the system has one).
+    x0, v0 : numpy.ndarray, optional
+        Start positions and velocities of every DOF (the first-order DOFs' velocities are
+        not states: ignored); default the static equilibrium at rest.
+    t_eval : numpy.ndarray, optional
+        Output times [s].
+    method : str
+        One of :data:`SOLVE_IVP_METHODS`.
+    rtol : float
+        Relative tolerance.
+    atol : float, optional
+        Absolute tolerance (default 10⁻⁹ of the smallest gap at x0).
+    max_step : float
+        Largest step [s].
+    progress : callable, optional
+        Called with the simulated time of each right-hand-side evaluation.
+
+    Returns
+    -------
+    TimeResponse
+        v_m_s holds every DOF's velocity, the first-order ones' from their equations.
+
+    Raises
+    ------
+    FilmClosureError
+        If a gap closes.
+    ConvergenceError
+        If the integrator fails.
+    """
+    from thrustdyn.solvers.system import FirstOrderForm
+
+    form = FirstOrderForm(system)
+    n = system.n_dof
+    t0, t1 = (float(v) for v in t_span)
+    fe, fc = excitation_sin(system), excitation_cos(system)
+    fs = np.asarray(system.static_force, float).reshape(n)
+    exc = excitation if excitation is not None else (lambda t: 0.0)
+    exc_cos = time_law_member(excitation, "cosine") if (np.any(fc) and excitation is not None) \
+        else None
+    if np.any(fc) and excitation is not None and exc_cos is None:
+        raise InputError("excitation", excitation, "the system has a cosine excitation "
+                         "(excitation_cos): the excitation needs a cosine(t) method")
+
+    def forcing(t):
+        f = fs + fe * float(exc(t))
+        return f + fc * float(exc_cos(t)) if exc_cos is not None else f
+
+    if x0 is None:
+        x0 = static_equilibrium(system)
+    v0 = np.zeros(n) if v0 is None else np.asarray(v0, float).reshape(n)
+    y0 = form.state(np.asarray(x0, float).reshape(n), v0)
+    gap0 = _min_gap_at(system, None, False, t0, y0[:n, None])
+    if gap0 <= 0:
+        raise FilmClosureError("initial min film [m]", gap0, 0.0)
+    if atol is None:
+        length = gap0 if np.isfinite(gap0) else max(1.0, float(np.abs(y0[:n]).max()))
+        atol = 1e-9 * length
+    counter = [0]
+
+    n_inertial = form.inertial.size
+
+    def rhs(t, y):
+        counter[0] += 1
+        if progress is not None:
+            progress(t)
+        r = form.rates(y[:, None], forcing(t))[0][:, 0]
+        out = np.empty(y.size)
+        out[form.inertial] = y[n:n + n_inertial]
+        out[form.rate_rows] = r
+        return out
+
+    def jac(t, y):
+        return form.vector_field(y[:, None], forcing(t))[1][:, :, 0]
+
+    def gap_event(t, y):
+        g = _min_gap_at(system, None, False, t, y[:n, None])
+        return g if np.isfinite(g) else 1.0
+
+    gap_event.terminal = True
+    gap_event.direction = -1
+    implicit = method in ("LSODA", "Radau", "BDF")
+    try:
+        sol = solve_ivp(rhs, (t0, t1), y0, method=method,
+                        t_eval=None if t_eval is None else np.asarray(t_eval, float),
+                        rtol=rtol, atol=atol, events=gap_event, max_step=max_step,
+                        **({"jac": jac} if implicit else {}))
+    except (ValueError, ArithmeticError) as error:
+        raise FilmClosureError("time integration", str(error), None,
+                               "a film left the law's range during the integration") from None
+    if sol.status == 1:
+        raise FilmClosureError("min film [m]", 0.0, 0.0,
+                               f"a film closes at t = {sol.t_events[0][0]:.6g} s")
+    if sol.status != 0:
+        raise ConvergenceError(f"solve_ivp {method}", np.nan, rtol, counter[0], sol.message)
+    X = sol.y[:n]
+    V = form.full_velocities(sol.y, np.column_stack([forcing(t) for t in sol.t])) \
+        if sol.t.size else np.zeros((n, 0))
+    g, films = _gaps_and_films(system, X)
+    return TimeResponse(t_s=sol.t, x_m=X, v_m_s=V, load_N=np.full(sol.t.size, static_load_N(system)),
+                        excitation=np.array([float(exc(t)) for t in sol.t]),
+                        min_gap_m=g.min(axis=0) if g.size else np.full(sol.t.size, np.inf),
+                        n_rhs=counter[0], method=method, min_film_m=films)
 
 
 def integrator(method: str) -> Integrator:
