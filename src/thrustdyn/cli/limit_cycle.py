@@ -18,7 +18,7 @@ from thrustdyn.cli.pad import LUBRICATION_OPTION
 def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, speed_rpm,
                     inlet_C, pivot_damping, friction_arm_m, friction_rate, rotor_mass_kg, vary,
                     n_steps, harmonics, max_points, n_r, n_theta, json_output, out,
-                    meniscus_lag_scale=None):
+                    meniscus_lag_scale=None, meniscus_lag=False):
     """Run the analysis of the CLI's options, write --out and print JSON or text.
 
     Returns
@@ -26,7 +26,8 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
     dict
         The JSON summary (``hopf``, ``branch``, ``folds``, ``hysteresis``, ``linear``,
         ``model_linear``, ``scanned_range``, ``scan_ends``, ``hopf_meniscus_lag`` with
-        ``--meniscus-lag-scale``, ``warnings``, ``inputs``, ``files``).
+        ``--meniscus-lag-scale``, ``meniscus_lag`` (the nonlinear model's fill states with
+        ``--meniscus-lag``, else null), ``warnings``, ``inputs``, ``files``).
     """
     from thrustdyn.studies.self_excited import (
         PARAMETERS, BaseInputs, build, parse_vary, self_excited_analysis,
@@ -38,7 +39,9 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
                         load_kN=load_kN, inlet_C=inlet_C, speed_rpm=speed_rpm,
                         lubrication=lubrication, pivot_damping_N_m_s_rad=pivot_damping,
                         pivot_friction_arm_m=friction_arm_m, friction_rate_rad_s=friction_rate,
-                        rotor_mass_kg=rotor_mass_kg, n_r=n_r, n_theta=n_theta)
+                        rotor_mass_kg=rotor_mass_kg, n_r=n_r, n_theta=n_theta,
+                        meniscus_lag_scale=(1.0 if meniscus_lag_scale is None
+                                            else meniscus_lag_scale) if meniscus_lag else None)
     from thrustdyn.studies.self_excited import _dissipation
 
     _dissipation(inputs)  # negative damping or friction: InputError before any solve
@@ -57,6 +60,21 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
                            + list(result.warnings))
     if meniscus_lag_scale is not None:
         summary["hopf_meniscus_lag"] = [h.as_record() for h in lagged]
+    summary["meniscus_lag"] = None
+    if meniscus_lag:
+        from thrustdyn.pad.dynamics import pad_fill_lag
+
+        taus, states = {}, 0
+        for st in linear.operating_point.sides:  # the start value's (the model's, per value)
+            fill = pad_fill_lag(st.geometry, b.lubricant, st.solution, b.pad_options)
+            if fill is not None:
+                taus[st.side] = inputs.meniscus_lag_scale * fill.time_constant_s
+                states += st.n_pads
+        summary["meniscus_lag"] = {"time_constant_scale": inputs.meniscus_lag_scale,
+                                   "time_constants_s": taus, "fill_states": states}
+        if not taus:
+            summary["warnings"].append("--meniscus-lag: no side is starved at the start value, "
+                                       "so no fill is lagged (the quasi-static model)")
     summary["inputs"] = {"bearing": bearing, "clearance_um": clearance_um,
                          "flow_l_min": flow_l_min, "lubrication": lubrication,
                          "load_kN": load_kN, "speed_rpm": speed_rpm, "inlet_C": inlet_C,
@@ -64,7 +82,8 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
                          "pivot_friction_arm_m": friction_arm_m,
                          "friction_rate_rad_s": friction_rate, "rotor_mass_kg": rotor_mass_kg,
                          "vary": vary, "harmonics": harmonics,
-                         "meniscus_lag_scale": meniscus_lag_scale}
+                         "meniscus_lag_scale": meniscus_lag_scale,
+                         "meniscus_lag": bool(meniscus_lag)}
     if out is not None:
         import matplotlib.pyplot as plt
         import numpy as np
@@ -99,6 +118,12 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
     if json_output:
         emit_json(summary)
         return summary
+    lag = summary["meniscus_lag"]
+    if lag is not None:
+        taus = ", ".join(f"{k} {v * 1e3:.3g} ms" for k, v in lag["time_constants_s"].items())
+        typer.echo(f"nonlinear model with the meniscus lag (tau x {lag['time_constant_scale']:g}"
+                   f"{': ' + taus if taus else ': no starved side'}; "
+                   f"{lag['fill_states']} fill states)")
     typer.echo(f"{bearing}, cl {clearance_um:g} µm, {flow_text}, {load_kN:g} kN: "
                f"linear least damped {summary['linear']['frequency_Hz']:.2f} Hz, zeta = "
                f"{summary['linear']['damping_ratio']:.4g} (nonlinear model's Jacobian "
@@ -171,7 +196,14 @@ def register(app: typer.Typer) -> None:
             None, "--meniscus-lag-scale",
             help="Also locate the Hopf points of the linear model with the starved pads' "
                  "lagged inlet fill, its time constant times this factor (1: the meniscus's "
-                 "transport time); JSON key hopf_meniscus_lag."),
+                 "transport time); JSON key hopf_meniscus_lag. With --meniscus-lag, also the "
+                 "scale of the nonlinear model's lag."),
+        meniscus_lag: bool = typer.Option(
+            False, "--meniscus-lag",
+            help="The nonlinear model carries each starved pad's inlet fill as a first-order "
+                 "state (time constant: the meniscus's transport time, times "
+                 "--meniscus-lag-scale if given): Hopf points, criticality and cycles with "
+                 "the lag; JSON key meniscus_lag."),
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
         strict: bool = STRICT_OPTION,
@@ -184,5 +216,6 @@ def register(app: typer.Typer) -> None:
                              load_kN, speed_rpm, inlet_C, pivot_damping, friction_arm_m,
                              friction_rate, rotor_mass_kg, vary, n_steps, harmonics, max_points,
                              n_r, n_theta, json_output, out,
-                             meniscus_lag_scale=meniscus_lag_scale)
+                             meniscus_lag_scale=meniscus_lag_scale,
+                             meniscus_lag=meniscus_lag)
         conclude(result["warnings"], strict)

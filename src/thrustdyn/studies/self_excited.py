@@ -92,6 +92,10 @@ class BaseInputs:
         Pad grid.
     lubricant : str
         Named oil.
+    meniscus_lag_scale : float or None
+        With a value, the nonlinear model carries each starved pad's inlet fill as a
+        first-order state lagged by τ = scale·2(2π/N − φ_w)/Ω
+        (collar_pads.collar_pads_system); None: the quasi-static fill.
     """
 
     bearing: str = "decamillo-2"
@@ -108,6 +112,7 @@ class BaseInputs:
     n_r: int = 21
     n_theta: int = 31
     lubricant: str = "ISO VG32"
+    meniscus_lag_scale: float | None = None
 
     _FIELDS = {"load-kN": "load_kN", "clearance-um": "clearance_um",
                "pivot-damping-N-m-s-rad": "pivot_damping_N_m_s_rad", "flow-l-min": "flow_l_min",
@@ -230,7 +235,8 @@ def system_factory(inputs: BaseInputs, parameter: str, *, n_film: int = 9,
         base = collar_pads_system(bearing, op, rotor_mass_kg=inputs.rotor_mass_kg,
                                   pad_sets=result.system.pad_sets,
                                   dissipation=_dissipation(inputs), n_film=n_film, n_tilt=n_tilt,
-                                  film_range_m=films, tilt_span_rad=spans)
+                                  film_range_m=films, tilt_span_rad=spans,
+                                  meniscus_lag_scale=inputs.meniscus_lag_scale)
         tables = tuple(s.table for s in base.sides)
 
         def system_at(p: float):
@@ -244,7 +250,8 @@ def system_factory(inputs: BaseInputs, parameter: str, *, n_film: int = 9,
                     bearing, op, rotor_mass_kg=inputs.rotor_mass_kg,
                     pad_sets=result.system.pad_sets, load_N=kn_to_n(local.load_kN),
                     clearance_m=um_to_m(local.clearance_um), dissipation=_dissipation(local),
-                    tables=tables, added_tilt_damping_N_m_s_rad=p if damping else 0.0)
+                    tables=tables, added_tilt_damping_N_m_s_rad=p if damping else 0.0,
+                    meniscus_lag_scale=inputs.meniscus_lag_scale)
             return cache[p]
     else:
         def system_at(p: float):
@@ -257,7 +264,7 @@ def system_factory(inputs: BaseInputs, parameter: str, *, n_film: int = 9,
                 cache[p] = collar_pads_system(
                     bearing, result.operating_point, rotor_mass_kg=inputs.rotor_mass_kg,
                     pad_sets=result.system.pad_sets, dissipation=_dissipation(local),
-                    n_film=n_film, n_tilt=n_tilt)
+                    n_film=n_film, n_tilt=n_tilt, meniscus_lag_scale=inputs.meniscus_lag_scale)
             return cache[p]
     return system_at
 
@@ -571,9 +578,9 @@ class FillLagHopf:
 
     A Hopf point is where the linearisation has a pair on the imaginary axis, so its location
     and frequency follow from the linear model alone; the lag enters the linearisation
-    exactly (the characteristic equation of fill_lag.py). Its criticality and cycles need the
-    fill as a state of the nonlinear model (not built: the nonlinear model is quasi-static in
-    the fill, its tables at the side's supply).
+    exactly (the characteristic equation of fill_lag.py). Its criticality and cycles are the
+    nonlinear model's with the fill as a state (``BaseInputs.meniscus_lag_scale``); this
+    linear location is the second method that checks it.
 
     Attributes
     ----------

@@ -154,12 +154,96 @@ def test_negative_dissipation_is_an_input_error(field):
         PivotDissipation(**{field: -1.0})
 
 
-def test_the_meniscus_lag_hook_refuses_until_it_exists(starved_case):
+def _lagged(bearing, linear, system, scale, dissipation=None):
+    return collar_pads_system(bearing, linear.operating_point, rotor_mass_kg=213.0,
+                              pad_sets=linear.system.pad_sets,
+                              tables=tuple(s.table for s in system.sides),
+                              meniscus_lag_scale=scale, dissipation=dissipation)
+
+
+def _collar_mode(system):
+    """λ of the collar axial mode (the least damped one at this point, with and without the
+    lag) and the static state."""
+    x = solve_static(system).x
+    m = linear_modes_at(system, x)
+    under = np.flatnonzero(~m.overdamped & (m.damped_frequency_Hz > 0))
+    i = under[np.argmin(m.damping_ratio[under])]
+    w = 2 * np.pi * m.natural_frequency_Hz[i]
+    return complex(-m.damping_ratio[i] * w, 2 * np.pi * m.damped_frequency_Hz[i]), x
+
+
+def test_the_meniscus_lag_off_is_the_quasi_static_model_and_its_small_tau_limit(starved_case):
+    """Lag off: no fill DOFs, no first-order DOFs declared. With the lag, one fill state per
+    starved pad (both sides here), no inertia, rate coefficient k_ζ·τ; the static state is the
+    lag-free one (the fill sits at its quasi-static value) and, as τ → 0, the collar mode
+    tends to the lag-free one with a shift linear in τ (halving τ halves it)."""
     bearing, linear, system = starved_case
-    with pytest.raises(InputError, match="meniscus_lag"):
-        collar_pads_system(bearing, linear.operating_point, rotor_mass_kg=213.0,
-                           pad_sets=linear.system.pad_sets,
-                           tables=tuple(s.table for s in system.sides), meniscus_lag=1e-3)
+    assert not hasattr(system, "first_order_dofs")
+    lam0, x0 = _collar_mode(system)
+    shifts = []
+    for scale in (1e-3, 2e-3):
+        lagged = _lagged(bearing, linear, system, scale)
+        n_fill = sum(s.n_pads for s in system.sides)
+        assert lagged.n_dof == system.n_dof + n_fill
+        assert lagged.first_order_dofs.tolist() == list(range(system.n_dof, lagged.n_dof))
+        assert np.all(np.diag(lagged.mass_matrix)[system.n_dof:] == 0.0)
+        lam, x = _collar_mode(lagged)
+        np.testing.assert_allclose(x[:system.n_dof], x0, rtol=0, atol=1e-12 * np.abs(x0).max())
+        np.testing.assert_allclose(x[system.n_dof:], 0.0, atol=1e-12)
+        shifts.append(lam - lam0)
+    assert abs(shifts[0]) < 1e-3 * abs(lam0)
+    assert shifts[1] / shifts[0] == pytest.approx(2.0, rel=2e-2)
+    with pytest.raises(InputError, match="meniscus_lag_scale"):
+        _lagged(bearing, linear, system, 0.0)
+
+
+def test_the_lagged_collar_mode_against_the_linear_models_characteristic_root(starved_case):
+    """τ = the meniscus's transport time: the nonlinear model's collar mode (its Jacobian's
+    first-order state matrix, tables) against the root of the linear model's characteristic
+    equation with the lagged impedance (fill_lag.py, Newton in λ on the condensed pads): the
+    same physics by two methods, within the tables' accuracy (0.12 % in frequency without the
+    lag): 0.5 % in frequency, 1 % in the damping ratio."""
+    from thrustdyn.models.pad_stability import collar_mode_with_fill_lag
+
+    bearing, linear, system = starved_case
+    lam, _ = _collar_mode(_lagged(bearing, linear, system, 1.0))
+    root = collar_mode_with_fill_lag(linear, bearing, 1.0)
+    assert lam.imag == pytest.approx(root.eigenvalue_lagged.imag, rel=5e-3)
+    assert -lam.real / abs(lam) == pytest.approx(root.damping_ratio_lagged, rel=1e-2)
+    # the lag moves it: destabilising here (ζ −0.12 → −0.30, 185 → 212 Hz)
+    assert lam.real > 2.0 * _collar_mode(system)[0].real
+
+
+def test_jacobians_with_the_fill_states_are_the_derivatives_of_the_forces(starved_case):
+    """As without the lag, at a state off the static one with velocities, fills off their
+    quasi-static values and the pivot friction on."""
+    bearing, linear, base = starved_case
+    system = _lagged(bearing, linear, base, 1.0, PivotDissipation(
+        tilt_damping_N_m_s_rad=0.7, friction_arm_m=1e-4, friction_rate_rad_s=0.05))
+    n = system.n_dof
+    rng = np.random.default_rng(5)
+    scale = np.where(np.arange(n) == 0, 2e-6, 2e-5)
+    scale[system.first_order_dofs] = 2e-6
+    x = system.reference_position + rng.normal(size=n) * scale
+    v = rng.normal(size=n) * scale * 600.0
+    _, kx, cv = system.internal_force(x[:, None], v[:, None])
+    for j in range(n):
+        e = np.zeros(n)
+        e[j] = 1e-4 * scale[j]
+        fp = system.internal_force((x + e)[:, None], v[:, None])[0][:, 0]
+        fm = system.internal_force((x - e)[:, None], v[:, None])[0][:, 0]
+        gp = system.internal_force(x[:, None], (v + 600 * e)[:, None])[0][:, 0]
+        gm = system.internal_force(x[:, None], (v - 600 * e)[:, None])[0][:, 0]
+        np.testing.assert_allclose((fp - fm) / (2 * e[j]), kx[:, j, 0],
+                                   atol=1e-5 * np.max(np.abs(kx[:, j, 0])))
+        np.testing.assert_allclose((gp - gm) / (1200 * e[j]), cv[:, j, 0],
+                                   atol=1e-5 * np.max(np.abs(cv[:, j, 0])) + 1e-12)
+    # the contract of first-order DOFs: C constant diagonal on them, no inertial row on their rates
+    first = system.first_order_dofs
+    inertial = np.setdiff1d(np.arange(n), first)
+    np.testing.assert_array_equal(cv[first][:, first, 0],
+                                  np.diag(system.first_order_rate_coefficients))
+    assert not np.any(cv[inertial][:, first, 0])
 
 
 def _compliant(bearing, system, stiffness_N_m):
