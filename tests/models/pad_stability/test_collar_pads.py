@@ -214,6 +214,54 @@ def test_the_lagged_collar_mode_against_the_linear_models_characteristic_root(st
     assert lam.real > 2.0 * _collar_mode(system)[0].real
 
 
+def test_the_lag_destabilises_the_reverse_pads_tilt_modes_as_their_own_root_says(starved_case):
+    """With the lag the model has a pad-tilt pair near 193 Hz with ζ < 0 (the collar still):
+    against the root of one reverse pad's tilt equation with the collar held,
+    det(J·λ² + Z_tt(λ)) = 0, Z the pad's lagged impedance (pad.dynamics.FillLag on the
+    linear model's K, C): within 1 % in frequency, both negative in damping; without the lag
+    the same equation gives the model's stable 167.6 Hz direct-pad pair."""
+    from thrustdyn.pad.dynamics import pad_fill_lag
+
+    bearing, linear, system = starved_case
+    states = {s.side: s for s in linear.operating_point.sides}
+
+    def pad_root(side, lagged, guess_Hz):
+        ps = next(p for p in linear.system.pad_sets if p.side == side)
+        st = states[side]
+        lag = pad_fill_lag(st.geometry, bearing.lubricant, st.solution, bearing.pad_options)
+        J = np.diag([ps.pitch_inertia_kg_m2, ps.roll_inertia_kg_m2])
+
+        def g(lam):
+            w = np.array([-1j * lam])
+            Z = ps.K + 1j * w[0] * ps.C + (lag.impedance(w)[0] if lagged else 0.0)
+            return np.linalg.det(J * lam**2 + Z[1:, 1:])
+
+        lam = complex(0.0, 2 * np.pi * guess_Hz)
+        for _ in range(60):
+            h = 1e-7 * abs(lam)
+            step = g(lam) / ((g(lam + h) - g(lam - h)) / (2 * h))
+            lam -= step
+            if abs(step) < 1e-12 * abs(lam):
+                return lam
+        raise AssertionError("no root")
+
+    def pairs(model):
+        m = linear_modes_at(model, solve_static(model).x)
+        u = np.flatnonzero(~m.overdamped)
+        return m.damped_frequency_Hz[u], m.damping_ratio[u]
+
+    f, z = pairs(_lagged(bearing, linear, system, 1.0))
+    lam = pad_root("reverse", True, 193.0)
+    i = np.argmin(np.abs(f - lam.imag / (2 * np.pi)))
+    assert f[i] == pytest.approx(lam.imag / (2 * np.pi), rel=1e-2)
+    assert z[i] < 0 and -lam.real / abs(lam) < 0
+    f0, z0 = pairs(system)
+    lam0 = pad_root("direct", False, 167.0)
+    i = np.argmin(np.abs(f0 - lam0.imag / (2 * np.pi)))
+    assert f0[i] == pytest.approx(lam0.imag / (2 * np.pi), rel=1e-3)
+    assert z0[i] == pytest.approx(-lam0.real / abs(lam0), rel=1e-2)
+
+
 def test_jacobians_with_the_fill_states_are_the_derivatives_of_the_forces(starved_case):
     """As without the lag, at a state off the static one with velocities, fills off their
     quasi-static values and the pivot friction on."""
