@@ -120,7 +120,9 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
         return summary
     lag = summary["meniscus_lag"]
     if lag is not None:
-        taus = ", ".join(f"{k} {v * 1e3:.3g} ms" for k, v in lag["time_constants_s"].items())
+        from thrustdyn.units import s_to_ms
+
+        taus = ", ".join(f"{k} {s_to_ms(v):.3g} ms" for k, v in lag["time_constants_s"].items())
         typer.echo(f"nonlinear model with the meniscus lag (tau x {lag['time_constant_scale']:g}"
                    f"{': ' + taus if taus else ': no starved side'}; "
                    f"{lag['fill_states']} fill states)")
