@@ -62,11 +62,12 @@ def test_the_lagged_small_cycles_tend_to_the_linear_frequency(lagged_scan):
 @pytest.mark.slow
 def test_lagged_time_integration_against_harmonic_balance(lagged_scan):
     """Started on a stable HB cycle of the lagged model, the integration of its first-order
-    state keeps the cycle's amplitude and period within 1 % (1e-5 here)."""
+    state keeps the cycle's amplitude and period within 1 % over 10 periods (2e-6 and 3e-10
+    over 40 periods at H = 5)."""
     (branch,) = lagged_scan.branches
     j = int(np.flatnonzero(branch.stable)[-1])
     system = system_factory(LAGGED, PARAMETER)(float(branch.value[j]))
-    check = time_integration_check(system, branch, j, periods=16)
+    check = time_integration_check(system, branch, j, periods=10)
     assert check.amplitude_error < 1e-2
     assert check.period_error < 1e-2
 

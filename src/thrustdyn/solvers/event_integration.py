@@ -20,7 +20,9 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from thrustdyn.errors import ConvergenceError, InputError
-from thrustdyn.solvers.system import MechanicalSystem, excitation_cos, excitation_sin
+from thrustdyn.solvers.system import (
+    MechanicalSystem, excitation_cos, excitation_sin, first_order_dofs,
+)
 
 
 @dataclass(frozen=True)
@@ -131,6 +133,10 @@ def integrate_with_events(system: MechanicalSystem, t_span_s: tuple[float, float
     v0 = np.asarray(v0_m_s, float).reshape(-1)
     if x0.size != n or v0.size != n:
         raise InputError("x0_m", x0_m, f"initial positions and velocities must have {n} entries")
+    if first_order_dofs(system) is not None:
+        raise InputError("system", type(system).__name__, "event integration takes second-order "
+                         "systems only (this one declares first_order_dofs: use "
+                         "solvers.time_integration.integrate)")
     Minv = np.linalg.inv(np.asarray(system.mass_matrix, float).reshape(n, n))
     fs = np.asarray(system.static_force, float).reshape(n)
     fe = excitation_sin(system)

@@ -434,6 +434,9 @@ def monodromy_matrix(hb: HarmonicBalance, q: np.ndarray, omega: float,
         (2n, 2n) Φ(T) [-].
     """
     n = hb.n_dof
+    if state_size(hb) != 2 * n:
+        raise InputError("hb", "first_order_dofs", "the DOP853 monodromy is written for "
+                         "second-order systems: use monodromy_matrices_magnus")
     Minv = np.linalg.inv(hb._M)
     Q = q.reshape(hb.basis.size, n)
     basis = hb.basis

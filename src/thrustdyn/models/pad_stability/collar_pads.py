@@ -284,6 +284,8 @@ class CollarPadsSystem:
             self.first_order_rate_coefficients = np.array(rate_coefficients)
         self.dof_names = tuple(names)
         self.n_dof = len(names)
+        if self._fills:
+            self._fill_matrices()
         self.mass_matrix = np.diag(np.array(masses, float))
         self.static_force = np.zeros(self.n_dof)
         self.static_force[0] = -self.load_N
@@ -442,15 +444,20 @@ class CollarPadsSystem:
             self._add_fill_forces(x, v, f, kx, cv)
         return f, kx, cv
 
-    def _add_fill_forces(self, x, v, f, kx, cv):
-        """The lagged fill's forces m·(σ − σ_qs) on the pads and the fills' own first-order
-        equations (module docstring), added in place."""
-        nc = self.n_collar
-        coords = {id(ps): (q, qd) for ps, _, _, q, qd in self.film_coordinates(x, v)}
+    def _fill_matrices(self):
+        """The constant maps of the lagged fills (module docstring), with q_k = T_k·u + c_k:
+        P (n, r), column k = T_kᵀ·p (∂f/∂e_k = −P_k); G, G_c (r, n), row k = g·T_k, g_c·T_k
+        (ζ_qs,k = G_k·u + G_c,k·u̇ + const); and P·G, P·G_c (n, n)."""
+        nc, n = self.n_collar, self.n_dof
+        fill = self.first_order_dofs
+        P = np.zeros((n, fill.size))
+        G = np.zeros((fill.size, n))
+        Gc = np.zeros((fill.size, n))
+        scale = np.zeros(fill.size)
+        where = {int(z): j for j, z in enumerate(fill)}
+        E_of = {id(ps): E for ps, _, E in self._layout}
         for ps, idx, fc in self._fills:
-            q, qd = coords[id(ps)]
-            E = dict((id(p), e) for p, _, e in self._layout)[id(ps)]
-            p, g, gc = fc.forces_N_m, fc.stiffness, fc.damping_s
+            E = E_of[id(ps)]
             for k in range(ps.n_pads):
                 dofs = np.concatenate([np.arange(nc), [idx["pitch"][k], idx["roll"][k]]]
                                       + ([[idx["axial"][k]]] if ps.compliant else []))
@@ -459,20 +466,37 @@ class CollarPadsSystem:
                 T[1, nc] = T[2, nc + 1] = 1.0
                 if ps.compliant:
                     T[0, nc + 2] = -1.0
-                z = idx["fill"][k]
-                # e = ζ − ζ_qs, ζ_qs = g·(q − q₀) + g_c·q̇
-                e = x[z] - g @ (q[:, k] - fc.reference[:, None]) - gc @ qd[:, k]
-                gT, gcT = g @ T, gc @ T
-                Tp = T.T @ p
-                f[dofs] -= Tp[:, None] * e
-                kx[np.ix_(dofs, dofs)] += (np.outer(Tp, gT))[:, :, None]
-                cv[np.ix_(dofs, dofs)] += (np.outer(Tp, gcT))[:, :, None]
-                kx[dofs, z] -= Tp[:, None]
-                f[z] += fc.scale_N_m * (fc.time_constant_s * v[z] + e)
-                kx[z, dofs] -= fc.scale_N_m * gT[:, None]
-                cv[z, dofs] -= fc.scale_N_m * gcT[:, None]
-                kx[z, z] += fc.scale_N_m
-                cv[z, z] += fc.scale_N_m * fc.time_constant_s
+                j = where[int(idx["fill"][k])]
+                P[dofs, j] = T.T @ fc.forces_N_m
+                G[j, dofs] = fc.stiffness @ T
+                Gc[j, dofs] = fc.damping_s @ T
+                scale[j] = fc.scale_N_m
+        self._fill_P, self._fill_G, self._fill_Gc = P, G, Gc
+        self._fill_PG, self._fill_PGc = P @ G, P @ Gc
+        self._fill_scale = scale
+        self._fill_rate = np.asarray(self.first_order_rate_coefficients, float)
+
+    def _add_fill_forces(self, x, v, f, kx, cv):
+        """The lagged fill's forces m·(σ − σ_qs) on the pads and the fills' own first-order
+        equations (module docstring), added in place."""
+        coords = {id(ps): (q, qd) for ps, _, _, q, qd in self.film_coordinates(x, v)}
+        fill = self.first_order_dofs
+        # e = ζ − ζ_qs, ζ_qs = g·(q − q₀) + g_c·q̇, per fill (r, S)
+        e = np.concatenate([
+            x[idx["fill"]] - np.einsum("i,iks->ks", fc.stiffness,
+                                       coords[id(ps)][0] - fc.reference[:, None, None])
+            - np.einsum("i,iks->ks", fc.damping_s, coords[id(ps)][1])
+            for ps, idx, fc in self._fills])
+        k = self._fill_scale
+        f -= self._fill_P @ e
+        f[fill] += k[:, None] * e + self._fill_rate[:, None] * v[fill]
+        kx += self._fill_PG[:, :, None]
+        cv += self._fill_PGc[:, :, None]
+        kx[:, fill] -= self._fill_P[:, :, None]
+        kx[fill] -= (k[:, None] * self._fill_G)[:, :, None]
+        cv[fill] -= (k[:, None] * self._fill_Gc)[:, :, None]
+        kx[fill, fill] += k[:, None]
+        cv[fill, fill] += self._fill_rate[:, None]
 
 
 def collar_pads_system(bearing, operating_point, *, rotor_mass_kg: float, pad_sets,
