@@ -3,7 +3,10 @@ an oscillation, located along a static parameter p, with their first Lyapunov co
 
 The system at p is M(p)·x'' + f(x, x'; p) = f_static(p); in the state y = (x, v) it reads
 y' = F(y) = (v, M⁻¹(f_static − f(x, v))), with the Jacobian A = [[0, I], [−M⁻¹K, −M⁻¹C]],
-K = ∂f/∂x, C = ∂f/∂v (the system's exact Jacobians).
+K = ∂f/∂x, C = ∂f/∂v (the system's exact Jacobians). A system with first-order DOFs
+(solvers.system ``first_order_dofs``) has the state y = (x, v_I) of
+solvers.system.FirstOrderForm instead (its Jacobian, q = (φ, iω₀φ_I), p from Aᵀ by inverse
+iteration); the rest is the same.
 
 1. The static state x*(p) is followed along a grid of p (solvers.static, each solve started
    from its neighbour's) and the linear modes of its linearisation computed (solvers.linear).

@@ -563,7 +563,7 @@ class LinearModes:
     undamped_shapes : ndarray, shape (n_dof, n_dof)
         Undamped mode shapes (columns), real.
     eigenvalues : ndarray, shape (2·n_dof,), complex
-        All state-space eigenvalues λ [1/s], unsorted.
+        All state-space eigenvalues λ [1/s], unsorted (2·n_dof − r with r first-order DOFs).
     non_oscillating_decay_rate_1_s : ndarray, shape (n_real,)
         −λ of every real root [1/s], ascending (the roots the overdamped modes pair, and any
         left unpaired).
