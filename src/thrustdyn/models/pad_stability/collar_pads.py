@@ -54,7 +54,9 @@ that void quasi-statically), and its equation is scaled to a force by k_ζ = |m_
 a first-order DOF of the solvers' contract (solvers.system ``first_order_dofs``, no inertia,
 ``first_order_rate_coefficients`` k_ζ·τ). Stated approximations: m, a_K, a_C and τ are the
 static state's (the lag's correction is linear in the state; the films' nonlinearity stays
-the table's), and the pivot friction's normal force is the table's W (the quasi-static fill).
+the table's; so the correction does not vanish in the dead band, and a cycle that reaches it
+is outside the lagged model's validity), and the pivot friction's normal force is the
+table's W (the quasi-static fill).
 With the lag off (None, the default) the system has no fill DOFs and is the quasi-static
 model unchanged; sides that are not starved have no fill to lag.
 """
