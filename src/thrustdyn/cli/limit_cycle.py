@@ -110,7 +110,7 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
                                 f"Limit cycles of the collar and pads: {bearing}, "
                                 f"{clearance_um:g} µm, {flow_text}, "
                                 f"{'start ' if parameter == 'load-kN' else ''}{load_kN:g} kN"
-                                + (f", meniscus lag (τ × {inputs.meniscus_lag_scale:g})"
+                                + (f"\nwith the meniscus lag (τ × {inputs.meniscus_lag_scale:g})"
                                    if meniscus_lag else ""),
                                 parameter_range=(lo, hi), note=note)
         fig.savefig(folder / "limit_cycles.png", dpi=120)

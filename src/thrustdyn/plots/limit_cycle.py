@@ -62,7 +62,10 @@ def plot_limit_cycles(branches, hopf_points, parameter_label: str, title: str, d
     if parameter_range is not None:
         ax.set_xlim(*parameter_range)
     if note:
-        ax.text(0.5, 0.5, note, transform=ax.transAxes, ha="center", va="center")
+        import textwrap
+
+        ax.text(0.5, 0.5, textwrap.fill(note, 48), transform=ax.transAxes, ha="center",
+                va="center")
     ax.set_xlabel(parameter_label)
     ax.set_ylabel("collar axial amplitude, zero to peak [µm]")
     ax.set_title(title)
