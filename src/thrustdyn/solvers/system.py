@@ -526,7 +526,7 @@ class FirstOrderForm:
 
         x_I' = v_I,   x_R' = v_R = T⁻¹(f_ext,R − g_R),   v_I' = M_II⁻¹(f_ext,I − f_I),
 
-    that is G·r' = f_ext − f(x, (v_I, 0)) for the rates r = (v_I', x_R') of every DOF's row,
+    that is G·r = f_ext − f(x, (v_I, 0)) for the rates r (v_I' on I's rows, x_R' on R's),
     G = M + diag(T) on R. The Jacobian of F is [[0, S_I], −G⁻¹[K, C_{:,I}]] with the rows of
     the lower block placed as r, K = ∂f/∂x and C = ∂f/∂v.
 
@@ -597,13 +597,12 @@ class FirstOrderForm:
         return v
 
     def vector_field(self, y: np.ndarray, f_ext: np.ndarray):
-        """F(y) (N_state, S) and its Jacobian (N_state, N_state, S) (module docstring)."""
+        """F(y) (N_state, S) and its Jacobian (N_state, N_state, S) (class docstring), the
+        external force f_ext (n,) or (n, S)."""
         y = np.asarray(y, float).reshape(self.n_state, -1)
         r, _, kx, cv = self.rates(y, f_ext)
-        S = y.shape[1]
-        n, nI = self.n_dof, self.inertial.size
-        F = np.zeros((self.n_state, S))
-        F[self.inertial] = y[n:]
+        F = np.zeros((self.n_state, y.shape[1]))
+        F[self.inertial] = y[self.n_dof:]
         F[self.rate_rows] = r
         return F, self.jacobian(kx, cv)
 
