@@ -4,6 +4,7 @@ deferred-correction energy solve)."""
 from __future__ import annotations
 
 import numpy as np
+from scipy.linalg.lapack import dposv
 
 
 class Anderson:
@@ -13,18 +14,32 @@ class Anderson:
     differences ΔX, ΔF of iterates and residuals (Walker & Ni, SIAM J. Numer. Anal. 49 (2011)
     1715-1735, "type II" form).
 
+    The differences are kept as columns of two arrays (one new column per step, the oldest
+    dropped) and γ solves the normal equations (ΔFᵀΔF)·γ = ΔFᵀf with the columns scaled to
+    unit norm: k ≤ depth unknowns, O(N·k) work. Where that k × k system is ill-conditioned
+    (its Cholesky pivots' squared ratio, a reciprocal condition estimate, below
+    NORMAL_EQUATIONS_MIN_RCOND, or no Cholesky factor) γ is the least-squares solution
+    of numpy.linalg.lstsq (SVD) instead, the same minimiser.
+
     Parameters
     ----------
     depth : int
         Number of past differences kept (m).
     """
 
+    NORMAL_EQUATIONS_MIN_RCOND = 1e-8
+    """Smallest reciprocal condition number (of the scaled normal matrix, ≈ the square of the
+    scaled ΔF's) at which γ comes from the normal equations."""
+
     def __init__(self, depth: int):
-        self.depth, self.x, self.f = depth, [], []
+        self.depth = depth
+        self.reset()
 
     def reset(self):
         """Forget the history (after a safeguarded step, for instance)."""
-        self.x, self.f = [], []
+        self._x = self._f = None
+        self._dx = self._df = None
+        self._k = 0
 
     def step(self, x: np.ndarray, f: np.ndarray) -> np.ndarray:
         """The accelerated next iterate.
@@ -41,14 +56,34 @@ class Anderson:
         numpy.ndarray
             The next iterate, of the shape of ``x`` (the plain x + f on the first call).
         """
-        self.x.append(x.ravel().copy())
-        self.f.append(f.ravel().copy())
-        if len(self.x) > self.depth + 1:
-            self.x.pop(0)
-            self.f.pop(0)
-        if len(self.x) == 1:
-            return x + f
-        df = np.diff(np.array(self.f), axis=0).T
-        dx = np.diff(np.array(self.x), axis=0).T
-        gamma = np.linalg.lstsq(df, f.ravel(), rcond=None)[0]
-        return (x.ravel() + f.ravel() - (dx + df) @ gamma).reshape(x.shape)
+        xr = np.array(x, dtype=float).ravel()
+        fr = np.array(f, dtype=float).ravel()
+        if self._x is None:
+            self._x, self._f = xr, fr
+            return (xr + fr).reshape(np.shape(x))
+        if self._dx is None:
+            self._dx = np.empty((self.depth, xr.size))
+            self._df = np.empty((self.depth, xr.size))
+        if self._k == self.depth:  # drop the oldest difference
+            self._dx[:-1] = self._dx[1:]
+            self._df[:-1] = self._df[1:]
+            self._k -= 1
+        k = self._k
+        np.subtract(xr, self._x, out=self._dx[k])
+        np.subtract(fr, self._f, out=self._df[k])
+        self._k = k = k + 1
+        self._x, self._f = xr, fr
+        dx, df = self._dx[:k], self._df[:k]  # (k, N): differences as rows
+        gamma = self._coefficients(df, fr)
+        return (xr + fr - gamma @ (dx + df)).reshape(np.shape(x))
+
+    def _coefficients(self, df: np.ndarray, f: np.ndarray) -> np.ndarray:
+        """γ = argmin ‖f − ΔF·γ‖ for the differences ΔF given as the rows ``df`` (k, N)."""
+        norms = np.sqrt(np.einsum("ij,ij->i", df, df))
+        if np.all(norms > 0.0):
+            gram = (df @ df.T) / np.outer(norms, norms)
+            chol, gamma, info = dposv(gram, (df @ f) / norms)
+            pivots = np.abs(np.diagonal(chol))
+            if info == 0 and pivots.min() ** 2 >= self.NORMAL_EQUATIONS_MIN_RCOND * pivots.max() ** 2:
+                return gamma / norms
+        return np.linalg.lstsq(df.T, f, rcond=None)[0]

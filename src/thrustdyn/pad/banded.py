@@ -52,8 +52,36 @@ def _numbering(shape):
     return (n_r < n_t), min(n_r, n_t)
 
 
+def _to_band_order(rhs, shape, transpose):
+    """Right-hand sides in the grid's C order (n,) or (n, k) renumbered to the band order
+    (a copy when the numbering is radial-fastest, the array itself otherwise)."""
+    if not transpose:
+        return rhs
+    n_r, n_t = shape
+    if rhs.ndim == 1:
+        return rhs.reshape(n_r, n_t).T.ravel()
+    return rhs.reshape(n_r, n_t, -1).transpose(1, 0, 2).reshape(rhs.shape)
+
+
+def _from_band_order(x, shape, transpose):
+    """Inverse of :func:`_to_band_order`: band-order solutions back to the grid's C order."""
+    if not transpose:
+        return x
+    n_r, n_t = shape
+    if x.ndim == 1:
+        return x.reshape(n_t, n_r).T.ravel()
+    return x.reshape(n_t, n_r, -1).transpose(1, 0, 2).reshape(x.shape)
+
+
 def _to_band(a, transpose):
     return (a.T if transpose else a).ravel()
+
+
+def _band_view(row, shape, transpose):
+    """A band row (length n) seen as a grid (n_r, n_θ) in the band numbering: element (i, j)
+    of the returned view is the band entry of node (i, j)."""
+    n_r, n_t = shape
+    return row.reshape(n_t, n_r).T if transpose else row.reshape(n_r, n_t)
 
 
 def _couplings(shape, radial, theta, transpose):
@@ -62,14 +90,19 @@ def _couplings(shape, radial, theta, transpose):
     radial (n_r − 1, n_θ): entry between (i, j) and (i + 1, j); theta (n_r, n_θ − 1): between
     (i, j) and (i, j + 1). Returns (near, far), each of length n, at the column of the later
     node (LAPACK band layout)."""
-    n_r, n_t = shape
-    r_full = np.zeros(shape)
-    r_full[1:, :] = radial  # at the later node (i + 1, j)
-    t_full = np.zeros(shape)
-    t_full[:, 1:] = theta  # at the later node (i, j + 1)
-    if transpose:  # radial fastest: radial neighbours are +1 apart, circumferential +n_r
-        return r_full.T.ravel(), t_full.T.ravel()
-    return t_full.ravel(), r_full.ravel()
+    n = shape[0] * shape[1]
+    near, far = np.zeros(n), np.zeros(n)
+    _add_couplings(near, far, shape, radial, theta, transpose)
+    return near, far
+
+
+def _add_couplings(near_row, far_row, shape, radial, theta, transpose):
+    """Add the couplings of :func:`_couplings` into two band rows in place (no temporaries)."""
+    near = _band_view(near_row, shape, transpose)
+    far = _band_view(far_row, shape, transpose)
+    r_dst, t_dst = (near, far) if transpose else (far, near)
+    r_dst[1:, :] += radial  # at the later node (i + 1, j)
+    t_dst[:, 1:] += theta  # at the later node (i, j + 1)
 
 
 class BandedCholesky:
@@ -94,30 +127,20 @@ class BandedCholesky:
         self._t, u = _numbering(self.shape)
         n = diag.size
         ab = np.zeros((u + 1, n))
-        ab[u] = _to_band(diag, self._t)
-        near, far = _couplings(self.shape, radial, theta, self._t)
-        ab[u - 1] = near
-        ab[0] += far
+        _band_view(ab[u], self.shape, self._t)[...] = diag
+        _add_couplings(ab[u - 1], ab[0], self.shape, radial, theta, self._t)
         self._c, info = dpbtrf(ab, lower=0, overwrite_ab=1)
         if info != 0:
             raise ConvergenceError("banded Cholesky", float("nan"), 0.0, 1,
                                    f"operator not positive definite (dpbtrf info {info})")
-        self._perm = None
-        if self._t:
-            self._perm = np.arange(n).reshape(self.shape).T.ravel()  # band index -> C index
 
     def solve(self, rhs):
         """x with A x = rhs (rhs of length n or (n, k), grid C order)."""
         rhs = np.asarray(rhs, dtype=float)
-        b = rhs if self._perm is None else rhs[self._perm]
-        x, info = dpbtrs(self._c, b, lower=0)
+        x, info = dpbtrs(self._c, _to_band_order(rhs, self.shape, self._t), lower=0)
         if info != 0:
             raise ConvergenceError("banded Cholesky solve", float("nan"), 0.0, 1, f"info {info}")
-        if self._perm is None:
-            return x
-        out = np.empty_like(x)
-        out[self._perm] = x
-        return out
+        return _from_band_order(x, self.shape, self._t)
 
 
 class BandedLU:
@@ -153,20 +176,15 @@ class BandedLU:
             raise ConvergenceError("banded LU", float("nan"), 0.0, 1,
                                    f"singular operator (dgbtrf info {info})")
         self._lub, self._piv, self._kl, self._ku = lub, piv, kl, ku
-        self._perm = np.arange(n).reshape(self.shape).T.ravel() if self._t else None
 
     def solve(self, rhs):
         """x with A x = rhs (rhs of length n or (n, k), grid C order)."""
         rhs = np.asarray(rhs, dtype=float)
-        b = rhs if self._perm is None else rhs[self._perm]
-        x, info = dgbtrs(self._lub, self._kl, self._ku, b, self._piv)
+        x, info = dgbtrs(self._lub, self._kl, self._ku, _to_band_order(rhs, self.shape, self._t),
+                         self._piv)
         if info != 0:
             raise ConvergenceError("banded LU solve", float("nan"), 0.0, 1, f"info {info}")
-        if self._perm is None:
-            return x
-        out = np.empty_like(x)
-        out[self._perm] = x
-        return out
+        return _from_band_order(x, self.shape, self._t)
 
 
 COLUMN_SWEEP_MIN_BAND = 29

@@ -20,6 +20,7 @@ wall heat transfer α(T − T_wall), ∫Φ dA minus the heat given to the walls)
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -184,26 +185,13 @@ class _TVDCorrection:
     def __init__(self, f_r, f_t):
         n_r, n_t = f_t.shape[0], f_r.shape[1]
         self.shape = (n_r, n_t)
-        n_rf, n_tf = f_r.size, f_t.size
-        zero = n_rf + n_tf  # index of the appended 0
-        k_r = np.arange(n_rf).reshape(f_r.shape)
-        forward_r = f_r > 0.0
-        behind_r = np.full(f_r.shape, zero)
-        behind_r[1:] = k_r[:-1]
-        ahead_r = np.full(f_r.shape, zero)
-        ahead_r[:-1] = k_r[1:]
-        k_t = n_rf + np.arange(n_tf).reshape(f_t.shape)
-        forward_t = f_t > 0.0
-        behind_t = np.full(f_t.shape, zero)
-        behind_t[:, 1:] = k_t[:, :-1]
-        ahead_t = np.full(f_t.shape, zero)
-        ahead_t[:, :-1] = k_t[:, 1:]
-        self.upstream = np.concatenate([np.where(forward_r, behind_r, ahead_r).ravel(),
-                                        np.where(forward_t, behind_t, ahead_t).ravel()])
-        self.weight = np.concatenate([np.where(forward_r, 0.5, -0.5).ravel() * f_r.ravel(),
-                                      np.where(forward_t, 0.5, -0.5).ravel() * f_t.ravel()])
-        self._d = np.zeros(zero + 1)
-        self._split = n_rf
+        behind, ahead = _upstream_faces(n_r, n_t)
+        flux = np.concatenate([f_r.ravel(), f_t.ravel()])
+        forward = flux > 0.0
+        self.upstream = np.where(forward, behind, ahead)
+        self.weight = np.where(forward, 0.5, -0.5) * flux
+        self._d = np.zeros(flux.size + 1)
+        self._split = f_r.size
 
     def __call__(self, temperature):
         d = self._d
@@ -220,6 +208,30 @@ class _TVDCorrection:
         out[:, :-1] += c_t
         out[:, 1:] -= c_t
         return out
+
+
+@functools.lru_cache(maxsize=32)
+def _upstream_faces(n_r: int, n_t: int):
+    """(behind, ahead): for every face of an (n_r, n_θ) grid, radial faces first then
+    circumferential ones (C order each), the flat index of the face behind it (k − 1) and of
+    the face ahead (k + 1) along its direction, or of the appended zero (index n_faces) where
+    there is none (an edge). Read-only, one pair per grid shape."""
+    n_rf, n_tf = (n_r - 1) * n_t, n_r * (n_t - 1)
+    zero = n_rf + n_tf
+    k_r = np.arange(n_rf).reshape(n_r - 1, n_t)
+    behind_r = np.full(k_r.shape, zero)
+    behind_r[1:] = k_r[:-1]
+    ahead_r = np.full(k_r.shape, zero)
+    ahead_r[:-1] = k_r[1:]
+    k_t = n_rf + np.arange(n_tf).reshape(n_r, n_t - 1)
+    behind_t = np.full(k_t.shape, zero)
+    behind_t[:, 1:] = k_t[:, :-1]
+    ahead_t = np.full(k_t.shape, zero)
+    ahead_t[:, :-1] = k_t[:, 1:]
+    behind = np.concatenate([behind_r.ravel(), behind_t.ravel()])
+    ahead = np.concatenate([ahead_r.ravel(), ahead_t.ravel()])
+    behind.flags.writeable = ahead.flags.writeable = False
+    return behind, ahead
 
 
 def _tvd_correction(f_r, f_t, temperature):
@@ -488,12 +500,11 @@ def solve_energy(
         lu = _upwind_factor(*operator)
     base = source + bath_in * inlet_temperature_K + tiny * inlet_temperature_K + wall * t_wall
 
-    trailing = np.zeros(grid.shape, dtype=bool)
-    trailing[:, -1] = True
-    te_flow = float(np.sum(edge_out[trailing]))
+    te_out = edge_out[:, -1]  # the trailing edge's outflows
+    te_flow = float(np.sum(te_out))
 
     def trailing_mix(t):
-        return float(np.sum((edge_out * t)[trailing]) / te_flow) if te_flow > 0 else float(t.max())
+        return float(te_out @ t[:, -1]) / te_flow if te_flow > 0 else float(t.max())
 
     t_le = inlet_temperature_K  # leading-edge temperature used by the current solve
     temperature = None if initial_temperature_K is None else np.asarray(initial_temperature_K, dtype=float)
@@ -501,6 +512,7 @@ def solve_energy(
         t_le = inlet_temperature_K + carry_over * (trailing_mix(temperature) - inlet_temperature_K)
     change = np.inf
     mixer = Anderson(depth=6)
+    x, f = np.empty(grid.shape[0] * grid.shape[1] + 1), np.empty(grid.shape[0] * grid.shape[1] + 1)
     tvd_correction = _TVDCorrection(f_r, f_t)
     for _ in range(max_iterations):
         rhs = base + inlet_in * t_le
@@ -523,9 +535,11 @@ def solve_energy(
             temperature = new  # consistent with t_le (the balance below uses it)
             break
         # accelerate the fixed point on (T, T_LE)
-        x = np.append(temperature.ravel(), t_le)
-        g = np.append(new.ravel(), t_le_next)
-        nxt = mixer.step(x, g - x)
+        x[:-1] = temperature.ravel()
+        x[-1] = t_le
+        f[:-1] = (new - temperature).ravel()
+        f[-1] = t_le_next - t_le
+        nxt = mixer.step(x, f)
         temperature, t_le = nxt[:-1].reshape(grid.shape), float(nxt[-1])
     else:
         raise ConvergenceError("energy equation deferred correction", change, tolerance_K, max_iterations)

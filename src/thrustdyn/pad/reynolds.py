@@ -344,7 +344,10 @@ def solve_reynolds(
         lu = factorise(grid, c, free)  # L is symmetric positive definite
         p = lu.solve(np.where(free, b, 0.0).ravel()).reshape(grid.shape)
         p = np.where(free, p, 0.0)
-        lam = np.where(contact, apply_operator(c, p) - b, 0.0)
+        if contact.any():
+            lam = np.where(contact, apply_operator(c, p) - b, 0.0)
+        else:  # no cavitated node: no multiplier to evaluate
+            lam = np.zeros(grid.shape)
         # round-off guard: a node with p or λ at rounding level of zero does not switch
         # (otherwise degenerate nodes, p = λ = 0, can make the sets cycle)
         p_eps = ROUNDOFF * max(float(np.max(np.abs(p))), 1e-300)
