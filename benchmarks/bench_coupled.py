@@ -88,27 +88,17 @@ def _public_chain(n: int):
     return AxialChain(masses, links, thrust_N={"s0": 2e3}, excitation_N={"s0": 700.0})
 
 
-def _matched_distance(a, b) -> float:
-    """Largest |ρ_a − ρ_b| over the multipliers of a, each matched to its nearest unused one
-    of b (a sort would pair conjugates and near ties arbitrarily)."""
-    b = list(b)
-    worst = 0.0
-    for x in a:
-        j = int(np.argmin(np.abs(np.array(b) - x)))
-        worst = max(worst, abs(b[j] - x))
-        b.pop(j)
-    return worst
-
-
 def _public_chain_rows() -> list[dict]:
     """Stability cost per point against DOFs on the public AxialChain (1-40 DOF, H = 5, at
     120 Hz): each method's CPU per point (best of 3 batches of 4 points) and its multipliers
     against Hill's and against each other at every size; the growth exponent of the method
     the automatic choice takes (what a user gets)."""
     from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance, solve_hb
-    from thrustdyn.solvers.stability import floquet_multipliers_batch, stability_method_for
+    from thrustdyn.solvers.stability import (
+        STABILITY_ACCURACY, floquet_multipliers_batch, matched_distance, stability_method_for)
 
     dofs, auto_cost, notes, at40 = [], [], [], {}
+    cheapest_hits = []
     for n in (1, 2, 5, 10, 20, 40):
         system = _public_chain(n)
         w = 2 * math.pi * 120.0
@@ -122,12 +112,18 @@ def _public_chain_rows() -> list[dict]:
             repeats = 1 if method == "hill" and n >= 20 else 3
             cost[method] = min(_timed(lambda: floquet_multipliers_batch(hb, pts, method))
                                for _ in range(repeats)) / len(pts)
-        chosen = stability_method_for(hb)
+        chosen = stability_method_for(hb, "auto", pts)
         dofs.append(n)
         auto_cost.append(cost[chosen])
-        diff = {f"{a}-{b}": _matched_distance(rho[a], rho[b])
+        diff = {f"{a}-{b}": matched_distance(rho[a], rho[b])
                 for a, b in (("magnus", "hill"), ("condensed", "hill"), ("condensed", "magnus"))
                 if a in rho and b in rho}
+        accurate = [m for m in methods
+                    if m == "hill" or diff.get(f"{m}-hill", np.inf) <= STABILITY_ACCURACY]
+        cheapest = min(accurate, key=cost.get)
+        # a hit: the method taken is the measured cheapest accurate one, or within 25 % of it
+        # (the cost model's spread; CPU on a shared machine)
+        cheapest_hits.append((n, chosen, cheapest, cost[chosen] <= 1.25 * cost[cheapest]))
         if n == 40:
             at40 = {"diff": diff, "chosen": chosen}
         notes.append(f"{n} DOF: auto {chosen}; " + ", ".join(
@@ -150,7 +146,15 @@ def _public_chain_rows() -> list[dict]:
              "value": float(at40["chosen"] != "magnus" or at40["diff"]["magnus-hill"] <= 1e-6),
              "unit": "1", "target": ">= 1", "target_id": "25.2-magnus",
              "note": f"automatic choice {at40['chosen']}; Magnus vs Hill "
-                     f"{at40['diff']['magnus-hill']:.1e}"}]
+                     f"{at40['diff']['magnus-hill']:.1e}"},
+            {"name": "public AxialChain: sizes at which the automatic choice took the measured "
+                     "cheapest method within the stated accuracy (or one within 25 % of its "
+                     "CPU), fraction",
+             "value": float(np.mean([hit for *_, hit in cheapest_hits])), "unit": "1",
+             "target": ">= 1", "target_id": "25.2-choice",
+             "note": f"accuracy {STABILITY_ACCURACY:g} on the multipliers (vs Hill); "
+                     + ", ".join(f"{n} DOF: took {c}, cheapest {b}" for n, c, b, _ in
+                                 cheapest_hits)}]
     return rows
 
 
@@ -189,13 +193,14 @@ def run() -> list[dict]:
     # modes (3 to 40 DOF: the collar's w, θx, θy are the nonlinear DOFs) at a 5 kN static
     # load, and on a mass chain with one cubic spring (1 to 40 DOF)
     from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance, solve_hb
-    from thrustdyn.solvers.stability import floquet_multipliers_batch
+    from thrustdyn.solvers.stability import floquet_multipliers_batch, stability_method_for
 
+    taken: dict[str, list[str]] = {}
     loaded = clr.with_changes(thrust_N={node: -5000.0})
     systems = {"coupled": [reduce(loaded, n_modes=k, excitation_N=e) for k in (0, 4, 8, 18, 37)],
                "chain": [_CubicEndChain(n) for n in (1, 2, 5, 10, 20, 40)]}
     for family, subs in systems.items():
-        for method in ("condensed", "magnus", "hill"):
+        for method in ("auto", "condensed", "magnus", "hill"):
             dofs, per = [], []
             for sub in subs:
                 if method == "condensed" and sub.n_dof == 1:
@@ -206,21 +211,30 @@ def run() -> list[dict]:
                 sol = solve_hb(sub, w, harmonics=5)
                 hb = HarmonicBalance(sub, FourierBasis(5, sol.n_samples))
                 pts = np.repeat(np.r_[sol.q, w][None], 8, axis=0)
-                floquet_multipliers_batch(hb, pts[:1], method)  # one-off set-up (A0, caches)
+                floquet_multipliers_batch(hb, pts[:1], method)  # one-off set-up (A0, caches, choice)
+                if method == "auto":
+                    taken.setdefault(family, []).append(
+                        f"{sub.n_dof}: {stability_method_for(hb, 'auto', pts)}")
                 best = min(_timed(lambda: floquet_multipliers_batch(hb, pts, method))
                            for _ in range(3))
                 dofs.append(sub.n_dof)
                 per.append(best / len(pts))
-            i0 = next(i for i, n in enumerate(dofs) if n >= 10) if max(dofs) >= 10 else 0
+            i0 = 0 if method == "auto" else (
+                next(i for i, n in enumerate(dofs) if n >= 10) if max(dofs) >= 10 else 0)
             exponent = math.log(per[-1] / per[i0]) / math.log(dofs[-1] / dofs[i0])
-            target = "<= 1 up to 40 DOF" if method == "condensed" else "(reported)"
+            steepest = max(math.log(per[k + 1] / per[k]) / math.log(dofs[k + 1] / dofs[k])
+                           for k in range(i0, len(dofs) - 1))
+            target = "<= 1" if method in ("auto", "condensed") else "(reported)"
             load = "5 kN static load, bearing #2 at 600 µm" if family == "coupled" else ""
             rows.append({"name": f"stability per point vs DOFs, {family} ({method}): growth "
                                  f"exponent {dofs[i0]}-{dofs[-1]} DOF",
                          "value": float(exponent), "unit": "1", "target": target,
                          **({"target_id": "25.2-coupled"}
-                            if family == "coupled" and method == "condensed" else {}),
+                            if family == "coupled" and method == "auto" else {}),
                          "note": (load + "; " if load else "")
+                         + (f"methods taken: {', '.join(taken[family])}; "
+                            if method == "auto" else "")
+                         + f"steepest between neighbouring sizes {steepest:.2f}; "
                          + ", ".join(f"{n}: {1e3 * p:.2f} ms" for n, p in zip(dofs, per))})
     rows += _public_chain_rows()
     return rows

@@ -179,6 +179,44 @@ def _peer_rows() -> list[dict]:
                  note="pyHarm is installed but its run is not wired into this benchmark yet")]
 
 
+def _stability_share_rows(make_system, band, label, target_id, rounds=9):
+    """Stability's share of a point's CPU on one continuation: the automatic method, Hill's
+    and Magnus's against none, the four variants interleaved round by round (a shared
+    machine's speed drifts between minutes), best CPU of ``rounds`` each. Returns (rows, runs)
+    with runs[variant] the last result and runs[variant + "_cpu"] its best CPU seconds."""
+    import os
+
+    from thrustdyn.solvers.continuation import frequency_response
+
+    variants = {"auto": {}, "hill": {"stability_method": "hill"},
+                "magnus": {"stability_method": "magnus"}, "none": {"stability": False}}
+    frequency_response(make_system(), band, harmonics=7)  # warm-up
+    load = os.getloadavg()[0]
+    cpu = {k: [] for k in variants}
+    out = {}
+    for _ in range(rounds):
+        for k, kw in variants.items():
+            t0 = time.process_time()
+            out[k] = frequency_response(make_system(), band, harmonics=7, **kw)
+            cpu[k].append(time.process_time() - t0)
+    for k in variants:
+        out[k + "_cpu"] = min(cpu[k])
+    per = {k: out[k + "_cpu"] / out[k].n_points for k in variants}
+    rows = []
+    for k, what in (("auto", f"the automatic method ({out['auto'].stability_method})"),
+                    ("hill", "Hill"), ("magnus", "Magnus")):
+        share = 1.0 - per["none"] / per[k]
+        rows.append(dict(name=f"{label}, stability's share of a point's CPU ({what})",
+                         value=share, unit="1", target="<= 0.3" if k == "auto" else "(reported)",
+                         **({"target_id": target_id} if k == "auto" else {}),
+                         note=f"1 - per-point CPU without / with stability ({out['none'].n_points}"
+                              f" and {out[k].n_points} points; {per[k] * 1e3:.4f} vs "
+                              f"{per['none'] * 1e3:.4f} ms per point; best of {rounds} rounds, "
+                              f"the variants interleaved within each round; load {load:.2f} "
+                              "before)"))
+    return rows, out
+
+
 def _spread(n_points):
     med, worst = _SPREAD["last"]
     return f"; best of runs, median {med / n_points * 1e3:.4f}, max {worst / n_points * 1e3:.4f}"
@@ -197,45 +235,26 @@ def run() -> list[dict]:
 
     rows = []
     band = (0.5, 1.6)
-    frequency_response(Duffing(), band, harmonics=7)  # warm-up
-    # the three variants interleaved round by round (a shared machine's speed drifts between
-    # minutes: a share from runs made minutes apart would measure the drift), best of each
-    variants = {"hill": {}, "magnus": {"stability_method": "magnus"}, "none": {"stability": False}}
-    runs = {k: [] for k in variants}
-    out = {}
-    for _ in range(9):
-        for k, kw in variants.items():
-            t0 = time.process_time()
-            out[k] = frequency_response(Duffing(), band, harmonics=7, **kw)
-            runs[k].append(time.process_time() - t0)
-    r, t_stab = out["hill"], min(runs["hill"])
-    _SPREAD["last"] = (float(np.median(runs["hill"])), max(runs["hill"]))
+    share_rows, out = _stability_share_rows(Duffing, band, "Duffing H=7", "25.1-share")
+    r, rm = out["auto"], out["magnus"]
     rows.append(dict(name="Duffing H=7 continuation, per point, with Hill stability",
-                     value=t_stab / r.n_points * 1e3, unit="ms CPU", target="<= 0.3",
-                     note=f"{r.n_points} points incl. 2 folds + peak located; the stacked eigenvalue "
-                          f"solve of the 30x30 Hill matrices alone is ≈ 0.1 ms/point (LAPACK)"
-                          + _spread(r.n_points)))
-    rm, t_mag = out["magnus"], min(runs["magnus"])
-    _SPREAD["last"] = (float(np.median(runs["magnus"])), max(runs["magnus"]))
+                     value=out["hill_cpu"] / out["hill"].n_points * 1e3, unit="ms CPU",
+                     target="<= 0.3",
+                     note=f"{out['hill'].n_points} points incl. 2 folds + peak located; the "
+                          "stacked eigenvalue solves of the two 15x15 blocks of the Hill "
+                          "matrices ≈ 0.09 ms/point (LAPACK)"))
     rows.append(dict(name="Duffing H=7 continuation, per point, with Magnus-monodromy stability",
-                     value=t_mag / rm.n_points * 1e3, unit="ms CPU", target="(option)",
-                     note="stability_method='magnus' (the default for n >= 2 DOF; one DOF keeps "
-                          "Hill's method, ~1e-9 vs ~1e-7 from an rtol-1e-11 DOP853 monodromy)"
-                          + _spread(rm.n_points)))
-    r0, t_nostab = out["none"], min(runs["none"])
+                     value=out["magnus_cpu"] / rm.n_points * 1e3, unit="ms CPU", target="(option)",
+                     note="stability_method='magnus' (~1e-7 from Hill's multipliers here)"))
+    rows.append(dict(name="Duffing H=7 continuation, per point, with the automatic stability "
+                          "method", value=out["auto_cpu"] / r.n_points * 1e3, unit="ms CPU",
+                     target="", note=f"the automatic choice took {r.stability_method}"))
+    r0 = out["none"]
     rows.append(dict(name="Duffing H=7 continuation, per point, without stability",
-                     value=t_nostab / r0.n_points * 1e3, unit="ms CPU", target="(1.7 ms: fastest package)",
+                     value=out["none_cpu"] / r0.n_points * 1e3, unit="ms CPU",
+                     target="(1.7 ms: fastest package)",
                      note="AFT with explicit DFT matrices, exact Jacobian, arclength"))
-    share = 1.0 - (t_nostab / r0.n_points) / (t_stab / r.n_points)
-    rows.append(dict(name="Duffing H=7, stability's share of a point's CPU (Hill)",
-                     value=share, unit="1", target="<= 0.3", target_id="25.1-share",
-                     note=f"1 - per-point CPU without / with stability ({r0.n_points} and "
-                          f"{r.n_points} points; best of 9 rounds each, the variants "
-                          "interleaved within each round)"))
-    share_m = 1.0 - (t_nostab / r0.n_points) / (t_mag / rm.n_points)
-    rows.append(dict(name="Duffing H=7, stability's share of a point's CPU (Magnus)",
-                     value=share_m, unit="1", target="(reported)",
-                     note=f"1 - per-point CPU without / with Magnus stability ({rm.n_points} points)"))
+    rows += share_rows
     rows += _peer_rows()
     rf, t_fine = _best(lambda: frequency_response(Duffing(), band, harmonics=7, ds_max=0.1), 3)
     rows.append(dict(name="Duffing H=7, finer steps (ds_max 0.1), per point, with stability",
@@ -273,10 +292,15 @@ def run() -> list[dict]:
     law = InverseSquareBearing.from_centred_stiffness(260e-6, 5e7, 3e3)
     model = OneMassAxialModel(213.0, (law, law), static_load_N=2000.0, excitation_N=700.0)
     w0 = 2 * np.pi * model.linearised().natural_frequency_Hz
-    rb, t_b = _best(lambda: frequency_response(model, (0.6 * w0, 1.6 * w0), harmonics=7), 3)
+    one_rows, one = _stability_share_rows(lambda: model, (0.6 * w0, 1.6 * w0),
+                                          "rig one-mass model (analytic 1/h² bearings) H=7",
+                                          "25.1-one-mass-share", rounds=5)
+    rb = one["auto"]
     rows.append(dict(name="one-mass, analytic 1/h² bearings, H=7, per point with stability",
-                     value=t_b / rb.n_points * 1e3, unit="ms CPU", target="",
-                     note=f"{rb.n_points} points, {len(rb.folds)} folds; Python force law"))
+                     value=one["auto_cpu"] / rb.n_points * 1e3, unit="ms CPU", target="",
+                     note=f"{rb.n_points} points, {len(rb.folds)} folds; Python force law; "
+                          f"automatic stability method: {rb.stability_method}"))
+    rows += one_rows
     f = rb.folds[1]
     t0 = time.process_time()
     fc = fold_curve(model.with_static_load, 2000.0, f.omega_rad_s, f.coefficients_m, (0.0, 2e4),

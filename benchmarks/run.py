@@ -56,9 +56,13 @@ def load_average() -> float:
 ISSUE_TARGETS = {
     "25.1-duffing": "HB with stability >= 10x faster per point than pyHarm, Duffing H = 7",
     "25.1-one-mass": "HB with stability >= 10x faster per point than pyHarm, rig one-mass model",
-    "25.1-share": "stability <= 30 % of a point's cost (Duffing H = 7, Hill)",
+    "25.1-share": "stability <= 30 % of a point's cost (Duffing H = 7, the automatic method)",
+    "25.1-one-mass-share": "stability <= 30 % of a point's cost (rig one-mass model H = 7, "
+                           "the automatic method)",
     "25.2-chain": "stability cost per point vs DOFs 1-40, growth exponent <= 1, public AxialChain",
     "25.2-coupled": "stability cost per point vs DOFs up to 40, growth exponent <= 1, coupled rotor",
+    "25.2-choice": "the automatic stability method is the measured cheapest that meets the stated "
+                   "accuracy, public AxialChain 1-40 DOF",
     "25.2-magnus": "Magnus multipliers within 1e-6 of Hill at 40 DOF, or Magnus not chosen there",
     "25.3": "thrustdyn run (its stages of today) <= 0.5 x f31c00c's CPU, same host, same run",
     "25.4-help": "`thrustdyn --help` <= 0.25 s CPU",

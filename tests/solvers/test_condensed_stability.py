@@ -11,7 +11,7 @@ import pytest
 
 from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance, solve_hb
 from thrustdyn.solvers.stability import (
-    CondensedMonodromy, floquet_multipliers_batch, floquet_multipliers_condensed,
+    STABILITY_ACCURACY, CondensedMonodromy, floquet_multipliers_batch, floquet_multipliers_condensed,
     floquet_multipliers_magnus, stability_method_for,
 )
 
@@ -63,13 +63,40 @@ def test_chain_against_magnus_and_hill(n):
     sol = solve_hb(sys_, w, harmonics=9)  # H = 9: Hill's truncated spectrum converged to 1e-8
     hb = HarmonicBalance(sys_, FourierBasis(9, sol.n_samples))
     y = np.r_[sol.q, w][None]
-    assert stability_method_for(hb, "auto") == "condensed"
     ref = floquet_multipliers_magnus(hb, y, n_steps=600)[0]
     rho = floquet_multipliers_condensed(hb, y)[0]
     assert _match(rho, ref) < 1e-8
     hill = floquet_multipliers_batch(hb, y, "hill")[0]
     assert _match(rho, hill) < 1e-8
-    assert np.allclose(floquet_multipliers_batch(hb, y, "auto")[0], rho, atol=0)
+    # the automatic choice (the cheaper monodromy by the cost model) meets its stated accuracy
+    assert stability_method_for(hb, "auto", y) in ("condensed", "magnus")
+    assert _match(floquet_multipliers_batch(hb, y, "auto")[0], hill) <= STABILITY_ACCURACY
+
+
+def test_automatic_choice_follows_the_measured_cost_on_the_public_chain():
+    """The cost model (fitted to measured CPU) takes the Magnus monodromy on a 2-DOF public
+    AxialChain (about 4x cheaper there) and the condensed one at 40 DOF (about 3x cheaper),
+    both within the stated accuracy of Hill's method."""
+    from support.analytic_bearing import InverseSquareBearing
+    from thrustdyn.models.axial.chain import AxialChain
+    from thrustdyn.models.axial.chain_elements import GROUND, FilmLink, Mass, SpringLink
+
+    cl = 260e-6
+    law = InverseSquareBearing.from_centred_stiffness(cl, 1.2e9, 6e4)
+    for n, expected in ((2, "magnus"), (40, "condensed")):
+        masses = [Mass(f"s{i}", 213.0 / (n - 1)) for i in range(n - 1)] + [Mass("housing", 50.0)]
+        links = [SpringLink(f"k{i}", f"s{i}", f"s{i + 1}", 5e9, 1e3) for i in range(n - 2)]
+        links += [SpringLink("support", "housing", GROUND, 1e9, 1e4),
+                  FilmLink("film", "housing", "s0", law, cl / 2)]
+        chain = AxialChain(masses, links, thrust_N={"s0": 2e3}, excitation_N={"s0": 700.0})
+        w = 2 * math.pi * 120.0
+        sol = solve_hb(chain, w, harmonics=5)
+        hb = HarmonicBalance(chain, FourierBasis(5, sol.n_samples))
+        y = np.r_[sol.q, w][None]
+        assert stability_method_for(hb, "auto", y) == expected
+        if n == 2:  # Hill's 44 x 44 problem: the reference (at 40 DOF a second per point)
+            hill = floquet_multipliers_batch(hb, y, "hill")[0]
+            assert _match(floquet_multipliers_batch(hb, y, "auto")[0], hill) <= STABILITY_ACCURACY
 
 
 def test_linear_system_is_exact():
@@ -137,17 +164,17 @@ def test_axial_chain_declares_its_film_dofs_and_condensed_equals_hill():
     sol = solve_hb(chain, w, harmonics=9, q0=q0)
     hb = HarmonicBalance(chain, FourierBasis(9, sol.n_samples))
     y = np.r_[sol.q, w][None]
-    assert stability_method_for(hb, "auto") == "condensed"
     rho = floquet_multipliers_batch(hb, y, "condensed")[0]
     hill = floquet_multipliers_batch(hb, y, "hill")[0]
+    assert _match(floquet_multipliers_batch(hb, y, "auto")[0], hill) <= STABILITY_ACCURACY
     assert np.max(np.abs(rho)) < 1.0  # a damped, stable orbit: not a trivially equal pair
     assert _match(rho, hill) < 1e-8
 
 
 def test_a_longer_public_chain_condensed_and_magnus_equal_an_integrated_monodromy():
     """A 5-DOF public AxialChain (a shaft of 4 masses on 5e9 N/m springs, its first mass on an
-    inverse-square film to a housing on a support): the condensed method (the automatic
-    choice) and the Magnus monodromy give the multipliers of the variational equation
+    inverse-square film to a housing on a support): the condensed method and the Magnus
+    monodromy (the automatic choice at this size) give the multipliers of the variational equation
     integrated by DOP853 (floquet_multipliers_monodromy, an independent method) to 1e-8."""
     from support.analytic_bearing import InverseSquareBearing
     from thrustdyn.models.axial.chain import AxialChain
@@ -166,7 +193,6 @@ def test_a_longer_public_chain_condensed_and_magnus_equal_an_integrated_monodrom
     sol = solve_hb(chain, w, harmonics=5)
     hb = HarmonicBalance(chain, FourierBasis(5, sol.n_samples))
     y = np.r_[sol.q, w][None]
-    assert stability_method_for(hb, "auto") == "condensed"
     reference = floquet_multipliers_monodromy(hb, sol.q, w)
     assert 0.5 < np.max(np.abs(reference)) < 1.0  # stable, not trivially damped
     for method in ("condensed", "magnus"):

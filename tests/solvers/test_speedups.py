@@ -17,7 +17,8 @@ from thrustdyn.solvers.continuation import frequency_response
 from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance
 from thrustdyn.solvers.stability import (
     expm_stack, floquet_multipliers_batch, floquet_multipliers_hill, floquet_multipliers_magnus,
-    monodromy_matrix, stability_method_for,
+    STABILITY_ACCURACY, matched_distance, monodromy_matrix, stability_method_for,
+    step_doubling_error,
 )
 
 
@@ -169,7 +170,7 @@ def test_magnus_handles_stiff_fast_modes_of_a_rig_chain():
         assert _match(rho, ref) < 1e-6
 
 
-def test_auto_method_by_size_and_identical_stability_flags(two_mass):
+def test_auto_method_hill_for_one_dof_the_cheaper_monodromy_for_more(two_mass):
     sys2, r_hill = two_mass
     assert stability_method_for(HarmonicBalance(Duffing(), FourierBasis(7, 60))) == "hill"
     assert stability_method_for(HarmonicBalance(sys2, FourierBasis(7, 60))) == "magnus"
@@ -183,6 +184,28 @@ def test_auto_method_by_size_and_identical_stability_flags(two_mass):
     assert (~r.stable & ~r.is_fold).sum() >= 1  # the middle branch is found unstable
     assert max(_match(a, b) for a, b in zip(r.multipliers, r_hill.multipliers)) < 1e-7
     assert r.bistable_intervals == r_hill.bistable_intervals
+
+
+def test_step_doubling_estimates_the_magnus_error_against_hill():
+    """On the Duffing curve the estimate |ρ(s) − ρ(2s)| at the most nonlinear point is the
+    Magnus multipliers' distance from Hill's there (sixth order: within 64/63 when resolved);
+    on a unilateral contact spring (a kink) it is far above the stated accuracy, as the true
+    error is."""
+    from support.piecewise_linear import UnilateralSpring1DOF
+
+    for system, band in ((Duffing(), (0.5, 1.6)), (UnilateralSpring1DOF(), (0.9, 1.4))):
+        r = frequency_response(system, band, harmonics=7, stability=False)
+        hb = HarmonicBalance(system, FourierBasis(7, r.n_samples))
+        Y = _points(r, np.arange(r.n_points))
+        y = Y[int(np.argmax(np.linalg.norm(Y[:, :-1], axis=1)))]
+        estimate = step_doubling_error(hb, "magnus", y)
+        error = matched_distance(floquet_multipliers_batch(hb, y[None], "magnus")[0],
+                                 floquet_multipliers_batch(hb, y[None], "hill")[0])
+        if isinstance(system, Duffing):
+            assert 1e-9 < estimate < STABILITY_ACCURACY
+            assert estimate == pytest.approx(error, rel=0.2)
+        else:
+            assert estimate > 100 * STABILITY_ACCURACY and error > 100 * STABILITY_ACCURACY
 
 
 def test_batch_hill_and_magnus_agree_on_the_duffing_branches():

@@ -17,8 +17,9 @@ from thrustdyn.solvers.linear import (  # noqa: F401
 )
 from thrustdyn.solvers.static import StaticEquilibrium, solve_static, static_equilibrium  # noqa: F401
 from thrustdyn.solvers.stability import (  # noqa: F401
-    floquet_multipliers_hill, floquet_multipliers_magnus, floquet_multipliers_monodromy, is_stable,
-    stability_method_for,
+    STABILITY_ACCURACY, floquet_multipliers_hill, floquet_multipliers_magnus,
+    floquet_multipliers_monodromy, is_stable, matched_distance, stability_cost_s,
+    stability_method_for, step_doubling_error,
 )
 from thrustdyn.solvers.system import MechanicalSystem  # noqa: F401
 from thrustdyn.solvers.time_integration import (  # noqa: F401

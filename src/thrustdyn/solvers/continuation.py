@@ -348,7 +348,8 @@ def frequency_response(
         Scale of the coefficients [m] (default: the larger of the start amplitude and 5 % of
         the smallest film); ω is scaled by ω_max − ω_min.
     stability_method : str
-        'auto' (Hill for one DOF, the Magnus monodromy for more), 'hill' or 'magnus'.
+        'auto' (the cheapest method that meets the stated accuracy:
+        solvers.stability.stability_method_for), 'hill', 'magnus' or 'condensed'.
     corner_ds : float or None
         Steps (scaled) below which a rejected step tries to cross a corner of the branch
         (ArclengthOptions.corner_ds; None: never). A piecewise law (a contact, a dead band)
@@ -513,6 +514,7 @@ def frequency_response(
     else:
         films = mins
     if stability:
+        method = stability_method_for(hb, stability_method, np.array(ys))
         mult = floquet_multipliers_batch(hb, np.array(ys), method)
         stable = np.max(np.abs(mult), axis=1) < 1.0 - 1e-9
     else:

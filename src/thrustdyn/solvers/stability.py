@@ -17,11 +17,12 @@ Floquet multipliers ρ = exp(λ·2π/ω); the solution is stable when every |ρ|
 The monodromy matrix Φ(T) of the variational equation, integrated over one period along the HB
 solution with scipy's DOP853, gives the multipliers independently (its eigenvalues).
 
-For several DOFs the frequency response uses a vectorised monodromy instead: a sixth-order
-Magnus integrator over equal steps of the period, all points and steps at once
-(monodromy_matrices_magnus). Its cost grows as steps·(2n)³ instead of Hill's (2n(2H+1))³,
-it needs no selection of the physical exponents, and it is exact for modes far above H·ω
-(a stiff housing mode), which Hill's truncated spectrum cannot resolve.
+A vectorised monodromy is the alternative: a sixth-order Magnus integrator over equal steps of
+the period, all points and steps at once (monodromy_matrices_magnus). Its cost grows as
+steps·(2n)³ instead of Hill's (2n(2H+1))³, it needs no selection of the physical exponents, and
+it is exact for modes far above H·ω (a stiff housing mode), which Hill's truncated spectrum
+cannot resolve. The automatic choice (stability_method_for) takes the cheapest method, by a
+model of measured cost, that meets STABILITY_ACCURACY.
 """
 
 from __future__ import annotations
@@ -243,29 +244,164 @@ def hill_matrices(hb: HarmonicBalance, points: np.ndarray) -> np.ndarray:
 
 STABILITY_METHODS = ("auto", "hill", "magnus", "condensed")
 
+STABILITY_ACCURACY = 1e-6
+"""The accuracy the automatic choice of a monodromy method states [-]: its multipliers are
+within this of the converged ones (max |Δρ| over matched multipliers), estimated by step
+doubling |ρ(m) − ρ(2m)| at the first, the last and the most nonlinear point of the batch."""
 
-def stability_method_for(hb: HarmonicBalance, method: str = "auto") -> str:
+STABILITY_COST_MODEL = {
+    "hill": (8.3e-4, (2.88e-9, 1.95e-7)),
+    "magnus": (7.5e-4, (3.66e-9, 1.42e-6)),
+    "condensed": (4.7e-4, (7.57e-10, 5.83e-9, 2.81e-6)),
+}
+"""CPU seconds of the multipliers of p points, T = F + p·P, per method: (F, coefficients of
+P). P is linear in the work terms of :func:`stability_cost_s` (Hill: (2m)³, (2m)² with
+m = n(2H+1); Magnus: s·(2n)³, s with s steps; condensed: s²(5c)²·2n, (2n)³, s), the
+coefficients fitted to CPU measured with one BLAS thread on the public AxialChain (1-40 DOF,
+H = 5 and 7) and on the Duffing oscillator (benchmarks/bench_stability_cost.py measures them
+again and says whether the choice took the cheapest method)."""
+
+
+def _cost_terms(method: str, n_dof: int, harmonics: int, n_nonlinear: int) -> np.ndarray:
+    s = default_magnus_steps(harmonics)
+    if method == "hill":
+        m2 = 2.0 * n_dof * (2 * harmonics + 1)
+        return np.array([m2**3, m2**2])
+    if method == "magnus":
+        return np.array([s * (2.0 * n_dof) ** 3, float(s)])
+    r = CONDENSED_NODES * n_nonlinear
+    return np.array([s * s * r * r * 2.0 * n_dof, (2.0 * n_dof) ** 3, float(s)])
+
+
+def stability_cost_s(method: str, n_dof: int, harmonics: int, n_nonlinear: int = 0,
+                     n_points: int = 1) -> float:
+    """Predicted CPU seconds of the Floquet multipliers of ``n_points`` points by ``method``.
+
+    T = F + n_points·P(n, H, c), with the measured coefficients of STABILITY_COST_MODEL.
+
+    Parameters
+    ----------
+    method : str
+        'hill', 'magnus' or 'condensed'.
+    n_dof : int
+        Degrees of freedom n.
+    harmonics : int
+        Harmonic order H.
+    n_nonlinear : int
+        Declared nonlinear DOFs c (condensed method).
+    n_points : int
+        Points p of the batch.
+
+    Returns
+    -------
+    float
+        CPU seconds [s] (one BLAS thread).
+    """
+    fixed, coefficients = STABILITY_COST_MODEL[method]
+    per_point = float(np.dot(coefficients, _cost_terms(method, n_dof, harmonics, n_nonlinear)))
+    return fixed + max(int(n_points), 1) * per_point
+
+
+def _candidates(hb: HarmonicBalance, n_points: int) -> list[str]:
+    """The monodromy methods for a system of n ≥ 2 DOFs, cheapest first by
+    :func:`stability_cost_s` (Magnus always; the condensed monodromy when the system declares
+    ``nonlinear_dofs``, fewer than n; ties: Magnus first)."""
+    from thrustdyn.solvers.system import nonlinear_dofs
+
+    c = nonlinear_dofs(hb.system)
+    n_c = 0 if c is None else int(c.size)
+    methods = ["magnus"] + (["condensed"] if 0 < n_c < hb.n_dof else [])
+    H = hb.basis.harmonics
+    return sorted(methods, key=lambda m: stability_cost_s(m, hb.n_dof, H, n_c, n_points))
+
+
+def step_doubling_error(hb: HarmonicBalance, method: str, point: np.ndarray) -> float:
+    """Error estimate of a monodromy method's multipliers at one point, by step doubling.
+
+    max |ρ(s) − ρ(2s)| over matched multipliers, with s = default_magnus_steps(H) (the
+    method's default) and 2s steps: for a sixth-order method the error of ρ(s) is this within
+    a factor 64/63 when the steps resolve the coefficients; a kink of a piecewise law between
+    the steps shows as a large estimate.
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system.
+    method : str
+        'magnus' or 'condensed'.
+    point : numpy.ndarray
+        (m+1,) point y = (q, ω).
+
+    Returns
+    -------
+    float
+        max |Δρ| [-].
+    """
+    s = default_magnus_steps(hb.basis.harmonics)
+    if method == "magnus":
+        coarse, fine = (floquet_multipliers_magnus(hb, point[None], k * s)[0] for k in (1, 2))
+    else:
+        cm = _condensed_for(hb)
+        coarse, fine = (floquet_multipliers_condensed(hb, point[None], k * s, cm)[0]
+                        for k in (1, 2))
+    return matched_distance(coarse, fine)
+
+
+def matched_distance(a: np.ndarray, b: np.ndarray) -> float:
+    """Largest |a_i − b_j| over the multipliers of a, each matched to its nearest unused one
+    of b (a sort would pair conjugates and near ties arbitrarily).
+
+    Parameters
+    ----------
+    a, b : numpy.ndarray
+        Two sets of the same number of complex multipliers.
+
+    Returns
+    -------
+    float
+        max |Δρ| [-] (inf when a multiplier is not finite).
+    """
+    rest = list(np.asarray(b, complex))
+    worst = 0.0
+    for x in np.asarray(a, complex):
+        d = np.abs(np.array(rest) - x)
+        j = int(np.argmin(d))
+        worst = max(worst, float(d[j]))
+        rest.pop(j)
+    return worst if np.isfinite(worst) else float("inf")
+
+
+def stability_method_for(hb: HarmonicBalance, method: str = "auto",
+                         points: np.ndarray | None = None) -> str:
     """The Floquet method used for the points of hb: "hill", "magnus" or "condensed".
 
     "auto": Hill's method for one DOF (the reference of the one-mass model: its eigenproblem
-    of size 2(2H+1) is small and converged to ~1e-9); for n ≥ 2 the condensed monodromy
-    (CondensedMonodromy) when the system declares ``nonlinear_dofs`` (fewer than n), else the
-    Magnus monodromy. Hill's
+    of size 2(2H+1) is small, converged to ~1e-9 and checked point by point). For n ≥ 2 the
+    cheaper monodromy by a model of measured cost (:func:`stability_cost_s` for the batch's
+    points): the Magnus monodromy, or the condensed one (CondensedMonodromy) when the system
+    declares ``nonlinear_dofs`` (fewer than n). With ``points``, the cheaper is taken when
+    its step-doubling error at the batch's first, last and most nonlinear (largest harmonic
+    amplitude) points is within STABILITY_ACCURACY, else the other when it is; when neither
+    is, Magnus (exact for frozen coefficients, the choice of the earlier rule). The choice is
+    made once per hb (kept on it) and depends on no timing: the same inputs take the same
+    method. Without ``points``: the cheaper by the model for one point, unchecked. Hill's
     dense eigenproblem grows as (2n(2H+1))³ and, with a housing mode far above H·ω, its
-    truncated spectrum has no converged copy of the fast exponents (the eigenvector fallback
-    then dominates the cost); the monodromy grows as steps·(2n)³ and is exact for those modes.
+    truncated spectrum has no converged copy of the fast exponents; the monodromies grow as
+    steps·(2n)³ (Magnus) or about linearly in n (condensed) and are exact for those modes.
 
     Parameters
     ----------
     hb : HarmonicBalance
         The discretised system (its basis, samples and system).
     method : str
-        'auto', 'hill' or 'magnus'.
+        'auto', 'hill', 'magnus' or 'condensed'.
+    points : numpy.ndarray, optional
+        (p, m+1) points y = (q, ω) of the batch the method is for.
 
     Returns
     -------
     str
-        'hill' or 'magnus'.
+        'hill', 'magnus' or 'condensed'.
 
     Raises
     ------
@@ -274,14 +410,31 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto") -> str:
     """
     if method not in STABILITY_METHODS:
         raise InputError("stability_method", method, f"must be one of {STABILITY_METHODS}")
-    if method == "auto":
-        if hb.n_dof == 1:
-            return "hill"
-        from thrustdyn.solvers.system import nonlinear_dofs
+    if method != "auto":
+        return method
+    if hb.n_dof == 1:
+        return "hill"
+    if points is None or len(points) == 0:
+        return _candidates(hb, 1)[0]
+    chosen = hb.__dict__.get("_auto_stability_method")
+    if chosen is not None:
+        return chosen
+    Y = np.asarray(points, float)
+    probes = Y[sorted({0, len(Y) - 1, int(np.argmax(np.linalg.norm(Y[:, :-1], axis=1)))})]
+    candidates = _candidates(hb, len(Y))
+    chosen = next((c for c in candidates if len(candidates) == 1 or all(
+        step_doubling_error(hb, c, y) <= STABILITY_ACCURACY for y in probes)), "magnus")
+    hb.__dict__["_auto_stability_method"] = chosen
+    return chosen
 
-        c = nonlinear_dofs(hb.system)
-        return "condensed" if c is not None and 0 < c.size < hb.n_dof else "magnus"
-    return method
+
+def _condensed_for(hb: HarmonicBalance) -> "CondensedMonodromy":
+    """The CondensedMonodromy of hb, built once per HB object (A₀ diagonalised once)."""
+    cm = hb.__dict__.get("_condensed_monodromy")
+    if cm is None:
+        cm = CondensedMonodromy(hb)
+        hb.__dict__["_condensed_monodromy"] = cm
+    return cm
 
 
 def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
@@ -307,15 +460,11 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
     n, H = hb.n_dof, hb.basis.harmonics
     if len(points) == 0:
         return np.zeros((0, 2 * n), complex)
-    chosen = stability_method_for(hb, method)
+    chosen = stability_method_for(hb, method, points)
     if chosen == "magnus":
         return floquet_multipliers_magnus(hb, points)
     if chosen == "condensed":
-        cm = hb.__dict__.get("_condensed_monodromy")
-        if cm is None:
-            cm = CondensedMonodromy(hb)
-            hb.__dict__["_condensed_monodromy"] = cm  # per HB object: A₀ diagonalised once
-        return floquet_multipliers_condensed(hb, points, condensed=cm)
+        return floquet_multipliers_condensed(hb, points, condensed=_condensed_for(hb))
     A = hill_matrices(hb, points)
     w = np.asarray(points, float)[:, -1]
     lam = hill_spectra(A)  # (p, 2m)
@@ -359,7 +508,8 @@ def hill_spectra(A: np.ndarray) -> np.ndarray:
     """
     from scipy.sparse.csgraph import connected_components
 
-    big = np.abs(A) > HILL_DECOUPLING_RTOL * np.max(np.abs(A), axis=(1, 2), initial=0.0)[:, None, None]
+    magnitude = np.abs(A)
+    big = magnitude > HILL_DECOUPLING_RTOL * np.max(magnitude, axis=(1, 2), initial=0.0)[:, None, None]
     pattern = np.any(big, axis=0)
     n_blocks, labels = connected_components(pattern | pattern.T, directed=False)
     if n_blocks == 1:
@@ -695,6 +845,10 @@ def floquet_multipliers_magnus(hb: HarmonicBalance, points: np.ndarray,
 
 
 # -- condensed monodromy: the time-varying part only on the declared nonlinear DOFs ----------
+CONDENSED_NODES = 5
+"""Gauss nodes per step of the condensed monodromy's exponential collocation."""
+
+
 def _phi_functions(w: np.ndarray, kmax: int = 3) -> np.ndarray:
     """φ_k(w) = ∫₀¹ e^{(1−θ)w} θ^{k−1}/(k−1)! dθ for k = 0..kmax (φ₀ = eʷ), shape (kmax+1, …).
 
@@ -760,7 +914,7 @@ class CondensedMonodromy:
         When the system declares no (or invalid) nonlinear DOFs.
     """
 
-    def __init__(self, hb: HarmonicBalance, n_nodes: int = 5):
+    def __init__(self, hb: HarmonicBalance, n_nodes: int = CONDENSED_NODES):
         from thrustdyn.solvers.system import nonlinear_dofs, reference_position
 
         system = hb.system
