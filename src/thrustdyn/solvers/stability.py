@@ -251,12 +251,13 @@ doubling |ρ(m) − ρ(2m)| at the first, the last and the most nonlinear point 
 
 STABILITY_COST_MODEL = {
     "hill": (8.3e-4, (2.88e-9, 1.95e-7)),
-    "magnus": (7.5e-4, (3.66e-9, 1.42e-6)),
-    "condensed": (4.7e-4, (7.57e-10, 5.83e-9, 2.81e-6)),
+    "magnus": (6.2e-4, (1.54e-9, 1.05e-7, 1.01e-6)),
+    "condensed": (4.7e-4, (7.57e-10, 0.0, 5.83e-9, 2.81e-6)),
 }
 """CPU seconds of the multipliers of p points, T = F + p·P, per method: (F, coefficients of
 P). P is linear in the work terms of :func:`stability_cost_s` (Hill: (2m)³, (2m)² with
-m = n(2H+1); Magnus: s·(2n)³, s with s steps; condensed: s²(5c)²·2n, (2n)³, s), the
+m = n(2H+1); Magnus: s·(2n)³, s·(2n)², s with s steps; condensed: s²r²·2n, s·r·(2n)², (2n)³,
+s with r = 5c, the rank of its step term), the
 coefficients fitted to CPU measured with one BLAS thread on the public AxialChain (1-40 DOF,
 H = 5 and 7) and on the Duffing oscillator (benchmarks/bench_stability_cost.py measures them
 again and says whether the choice took the cheapest method)."""
@@ -267,10 +268,11 @@ def _cost_terms(method: str, n_dof: int, harmonics: int, n_nonlinear: int) -> np
     if method == "hill":
         m2 = 2.0 * n_dof * (2 * harmonics + 1)
         return np.array([m2**3, m2**2])
+    N = 2.0 * n_dof
     if method == "magnus":
-        return np.array([s * (2.0 * n_dof) ** 3, float(s)])
+        return np.array([s * N**3, s * N**2, float(s)])
     r = CONDENSED_NODES * n_nonlinear
-    return np.array([s * s * r * r * 2.0 * n_dof, (2.0 * n_dof) ** 3, float(s)])
+    return np.array([s * s * r * r * N, s * r * N**2, N**3, float(s)])
 
 
 def stability_cost_s(method: str, n_dof: int, harmonics: int, n_nonlinear: int = 0,
