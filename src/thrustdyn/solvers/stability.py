@@ -384,7 +384,8 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
     declares ``nonlinear_dofs`` (fewer than n). With ``points``, the cheaper is taken when
     its step-doubling error at the batch's first, last and most nonlinear (largest harmonic
     amplitude) points is within STABILITY_ACCURACY, else the other when it is; when neither
-    is, Magnus (exact for frozen coefficients, the choice of the earlier rule). The choice is
+    is, the one with the smaller estimated error (on the 40-DOF reduced coupled rotor the
+    condensed method's estimate is 1e-3, Magnus's 6e-5: Magnus). The choice is
     made once per hb (kept on it) and depends on no timing: the same inputs take the same
     method. Without ``points``: the cheaper by the model for one point, unchecked. Hill's
     dense eigenproblem grows as (2n(2H+1))³ and, with a housing mode far above H·ω, its
@@ -424,8 +425,15 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
     Y = np.asarray(points, float)
     probes = Y[sorted({0, len(Y) - 1, int(np.argmax(np.linalg.norm(Y[:, :-1], axis=1)))})]
     candidates = _candidates(hb, len(Y))
-    chosen = next((c for c in candidates if len(candidates) == 1 or all(
-        step_doubling_error(hb, c, y) <= STABILITY_ACCURACY for y in probes)), "magnus")
+    errors = {}
+    for chosen in candidates:
+        if len(candidates) == 1:
+            break
+        errors[chosen] = max(step_doubling_error(hb, chosen, y) for y in probes)
+        if errors[chosen] <= STABILITY_ACCURACY:
+            break
+    else:  # neither meets the accuracy: the one with the smaller estimated error
+        chosen = min(errors, key=errors.get)
     hb.__dict__["_auto_stability_method"] = chosen
     return chosen
 
