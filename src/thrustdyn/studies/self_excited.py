@@ -687,3 +687,109 @@ def fill_lag_hopf_points(inputs: BaseInputs, parameter: str, lo: float, hi: floa
             frequency_lagged_Hz=float(mode(p).damped_frequency_lagged_Hz),
             time_constants_s=dict(mode(p).time_constants_s), tolerance=float(tol)))
     return tuple(points)
+
+
+@dataclasses.dataclass(frozen=True)
+class LinearCrossing:
+    """Where the least damped mode of the linear pad-stability model (its own static THD state
+    at every value) changes stability along p: ζ(p_c) = 0.
+
+    Along the flow, the inlet temperature and the speed this is where the nonlinear model's
+    Hopf point lies to the accuracy of its film tables (its linearisation is the linear
+    model's: 185.54 against 185.49 Hz, ζ = −0.1217 on both at bearing #2, 600 µm, 1500 l/min,
+    2 kN), found without rebuilding the tables at each step; its criticality and cycles need
+    the nonlinear model (``thrustdyn limit-cycle --vary``).
+
+    Attributes
+    ----------
+    parameter : str
+        The parameter varied (a key of :data:`PARAMETERS`).
+    value : float
+        p_c [parameter units].
+    tolerance : float
+        Width of the final bracket of p_c [parameter units].
+    frequency_Hz : float
+        Damped frequency of the mode at p_c [Hz].
+    residual : float
+        |ζ(p_c)| [1].
+    stabilising : bool
+        True where ζ grows through 0 with p (the static state turns stable as p increases).
+    """
+
+    parameter: str
+    value: float
+    tolerance: float
+    frequency_Hz: float
+    residual: float
+    stabilising: bool
+
+    def as_record(self) -> dict:
+        """The JSON record (the fields)."""
+        return dataclasses.asdict(self)
+
+
+def linear_stability_crossing(inputs: BaseInputs, parameter: str, lo: float, hi: float, *,
+                              tol: float) -> LinearCrossing:
+    """The value of p in [lo, hi] where the linear model's least damped mode has ζ = 0
+    (:class:`LinearCrossing`), by Brent's method on ζ(p) (each value its own static state).
+
+    ζ of the least damped mode is the smallest ζ over the modes, continuous in p while the
+    static state is; a root Brent's method brackets to ``tol`` with |ζ| above ten times the
+    secant's change of ζ over ``tol`` is a jump (the static state or the least damped pair
+    changing discontinuously), not a crossing.
+
+    Parameters
+    ----------
+    inputs : BaseInputs
+        The operating point (its value of ``parameter`` is not used).
+    parameter : str
+        A key of :data:`PARAMETERS`.
+    lo, hi : float
+        A bracket [parameter units] with ζ of opposite signs at its ends.
+    tol : float
+        Tolerance on p_c [parameter units], > 0.
+
+    Returns
+    -------
+    LinearCrossing
+
+    Raises
+    ------
+    InputError
+        For a bad parameter, bracket or tolerance, or ζ of the same sign at both ends.
+    ConvergenceError
+        Where the bracket closes on a jump of ζ (with |ζ| there as the residual).
+    """
+    from scipy.optimize import brentq
+
+    from thrustdyn.errors import ConvergenceError
+
+    if parameter not in PARAMETERS:
+        raise InputError("parameter", parameter, f"must be one of {list(PARAMETERS)}")
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+        raise InputError(f"{parameter} range", (lo, hi), "needs finite lo < hi")
+    if not (math.isfinite(tol) and tol > 0):
+        raise InputError("tol", tol, "must be finite and > 0")
+    cache: dict[float, tuple[float, float]] = {}
+
+    def mode(p: float) -> tuple[float, float]:
+        p = float(p)
+        if p not in cache:
+            ld = build(inputs.with_value(parameter, p))[1].least_damped
+            cache[p] = (float(ld.damping_ratio), float(ld.damped_frequency_Hz))
+        return cache[p]
+
+    z_lo, z_hi = mode(lo)[0], mode(hi)[0]
+    if (z_lo < 0) == (z_hi < 0):
+        raise InputError(f"{parameter} range", (lo, hi), f"ζ has one sign at both ends "
+                         f"({z_lo:+.4g}, {z_hi:+.4g}): no change of stability bracketed")
+    p, info = brentq(lambda v: mode(v)[0], lo, hi, xtol=tol, full_output=True)
+    z, f = mode(p)
+    limit = 10.0 * tol * abs(z_hi - z_lo) / (hi - lo)
+    if abs(z) > limit:
+        raise ConvergenceError(
+            f"stability crossing in {parameter}", abs(z), limit, info.iterations,
+            f"ζ = {z:+.3e} at {parameter} = {p:.9g} where the bracket closed: the least "
+            "damped mode's ζ jumps there, no crossing could be located")
+    return LinearCrossing(parameter=parameter, value=float(p), tolerance=float(tol),
+                          frequency_Hz=f, residual=abs(z), stabilising=bool(z_hi > z_lo))

@@ -14,12 +14,14 @@ import numpy as np  # noqa: E402
 from thrustdyn.plots.rig_stages import STAGE_FIGURES  # noqa: E402
 from thrustdyn.studies.rig.sections import STAGE_SECTIONS  # noqa: E402
 from thrustdyn.studies.rig.settings import QUICK_SETTINGS, RigSettings  # noqa: E402
-from thrustdyn.studies.rig.stages.limit_cycles import HopfRecord, LimitCyclesData  # noqa: E402
+from thrustdyn.studies.rig.stages.limit_cycles import (  # noqa: E402
+    HopfRecord, LimitCyclesData, LocatedCrossing,
+)
 
 KEYS = {"case", "line_Hz", "mechanism", "amplitude_um", "where", "text"}
 
 
-def _data(with_hopf=True):
+def _data(with_hopf=True, located=True):
     cases = ("axial load: bearing-1", "axial clearance: bearing-2", "shaft speed: bearing-1")
     flows, loads = (1500.0, 1700.0), (0.0, 2.0, 5.0)
     zeta = np.full((3, 2, 3), 0.2)
@@ -36,7 +38,11 @@ def _data(with_hopf=True):
                            damping_ratio=zeta, hopf=hopf,
                            flow_crossings=((cases[1], 0.0, 1500.0, 1700.0),),
                            failures=("axial clearance: bearing-2, 1500 l/min, 5 kN: no film",),
-                           cpu_seconds=1.0)
+                           cpu_seconds=1.0,
+                           located_crossings=(LocatedCrossing(
+                               case=cases[1], load_kN=0.0, flow_l_min=1637.04,
+                               tolerance_l_min=0.5, frequency_Hz=201.8, stabilising=True),)
+                           if located else ())
 
 
 def test_limit_cycles_parts_reference_each_other():
@@ -55,7 +61,12 @@ def test_limit_cycles_parts_reference_each_other():
     sections = STAGE_SECTIONS["limit_cycles"](data, figures)
     referenced = [f for s in sections for f in s["figures"]]
     assert sorted(referenced) == sorted(figures.values())
-    assert "subcritical" in str(sections[0]) and "1500 and 1700 l/min" in str(sections[0])
+    assert "subcritical" in str(sections[0]) and "1637 ± 0.5 l/min" in str(sections[0])
+    assert ds["crossing_flow"].attrs["units"] == "l/min"
+    assert float(ds["crossing_flow"][0]) == 1637.04
+    assert data.summary()["located_crossings"][0]["flow_l_min"] == 1637.04
+    unlocated = STAGE_SECTIONS["limit_cycles"](_data(located=False), figures)
+    assert "between 1500 and 1700 l/min (not located)" in str(unlocated[0])
     # without a Hopf point: no branch figure, and the sections do not reference one
     names = [n for n, fig in STAGE_FIGURES["limit_cycles"](_data(False)) if not plt.close(fig)]
     assert names == ["limit_cycles_map.png"]
@@ -70,7 +81,10 @@ def test_findings_follow_the_stage_contract():
     assert by_case["shaft speed: bearing-1"]["amplitude_um"] == 0.9
     assert by_case["axial clearance: bearing-2"]["mechanism"] == "pad instability"
     assert by_case["axial clearance: bearing-2"]["line_Hz"] == 180.0
-    assert "between 1500 and 1700 l/min" in by_case["axial clearance: bearing-2"]["text"]
+    assert "stability returns at 1637 ± 0.5 l/min at 0 kN" in by_case[
+        "axial clearance: bearing-2"]["text"]
+    text = {f["case"]: f for f in _data(located=False).findings()}["axial clearance: bearing-2"]
+    assert "between 1500 and 1700 l/min at 0 kN (not located)" in text["text"]
     assert by_case["axial load: bearing-1"]["line_Hz"] is None
 
 

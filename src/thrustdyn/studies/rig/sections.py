@@ -769,8 +769,17 @@ def limit_cycles_sections(data, figures: dict[str, str]) -> list[dict]:
                      else f"{r.max_stable_amplitude_um:.3g}",
                      "none" if r.hysteresis_kN is None
                      else f"{r.hysteresis_kN[0]:.4g}-{r.hysteresis_kN[1]:.4g}"])
-    crossings = "; ".join(f"{c} at {w:g} kN between {a:g} and {b:g} l/min"
-                          for c, w, a, b in data.flow_crossings)
+    located = getattr(data, "located_crossings", ())
+
+    def crossing(c, w, a, b):
+        for r in located:
+            if r.case == c and r.load_kN == w and a <= r.flow_l_min <= b:
+                return (f"{c} at {w:g} kN: {r.flow_l_min:.5g} ± {r.tolerance_l_min:g} l/min "
+                        f"({r.frequency_Hz:.1f} Hz; stable "
+                        f"{'above' if r.stabilising else 'below'})")
+        return f"{c} at {w:g} kN between {a:g} and {b:g} l/min (not located)"
+
+    crossings = "; ".join(crossing(*c) for c in data.flow_crossings)
     unstable = int((data.damping_ratio < 0).sum())
     failed = (f" Points without a result: {'; '.join(data.failures)}." if data.failures
               else "")
@@ -783,8 +792,10 @@ def limit_cycles_sections(data, figures: dict[str, str]) -> list[dict]:
             f"(the axial probe). {unstable} of {data.damping_ratio.size} map points are "
             f"linearly unstable. "
             + ("No Hopf point along the load on the map. " if not data.hopf else "")
-            + (f"Stability changes along the supply (linear model, not located): {crossings}. "
-               if crossings else "")
+            + (f"Stability changes along the supply, located on the linear model (each supply "
+               f"its own static THD state; the nonlinear model's Hopf point there to the "
+               f"accuracy of its film tables, its criticality not computed along the supply): "
+               f"{crossings}. " if crossings else "")
             + f"CPU of the stage in this run: {data.cpu_seconds:.0f} s.{failed}")
     sections = [table_section("Hopf points", text, rows) if data.hopf else
                 {"title": "Hopf points", "text": text, "figures": []}]
@@ -793,7 +804,9 @@ def limit_cycles_sections(data, figures: dict[str, str]) -> list[dict]:
                                  "the least damped mode of the linear model against the load, "
                                  "one line per supply (below zero: the static state is "
                                  "unstable); stars: the Hopf points located on the nonlinear "
-                                 "model."),
+                                 "model; diamonds: the supplies, located between two of the "
+                                 "map's, where the static state changes stability at that "
+                                 "load."),
         "limit_cycles_branches.png": ("limit cycles", "Zero-to-peak "
                                       "axial amplitude of the collar on each branch of cycles "
                                       "against the load (Floquet stability: solid stable, "

@@ -392,6 +392,8 @@ class LimitCycleSettings(_Strict):
         Points per limit-cycle branch.
     n_film, n_tilt : int
         Film table nodes of the nonlinear model.
+    flow_tol_l_min : float
+        Tolerance of a change of stability located between two supplies [l/min].
     """
 
     load_kN: list[float] = Field([0.0, 1.0, 2.0, 3.0, 5.0], min_length=2)
@@ -401,6 +403,7 @@ class LimitCycleSettings(_Strict):
     max_points: int = Field(20, ge=2)
     n_film: int = Field(9, ge=5)
     n_tilt: int = Field(7, ge=5)
+    flow_tol_l_min: float = Field(0.5, gt=0)
 
 
 class SsvSettings(_Strict):

@@ -15,9 +15,14 @@ load of ``load_kN``:
    its first Lyapunov coefficient, criticality) and the limit cycles continued from it
    (autonomous harmonic balance, Floquet stability, folds: the hysteresis interval), the
    amplitude at the axial probe (the collar's axial displacement, zero to peak);
-3. a sign change between two neighbouring flows at one load is reported as a crossing of the
-   linear model between them (locating it along the flow rebuilds the film tables at every
-   step: ``thrustdyn limit-cycle --vary flow-l-min:..`` does it for one point).
+3. where ζ changes sign between two neighbouring flows at one load, the supply where it
+   crosses zero, located on the linear model to ``flow_tol_l_min`` by Brent's method
+   (studies.self_excited.linear_stability_crossing: each supply its own static THD state).
+   That is the nonlinear model's Hopf point along the flow to the accuracy of its film tables
+   (the two linearisations agree); its criticality and cycles would rebuild the tables at
+   every step along the flow (~7 s of CPU each): ``thrustdyn limit-cycle --vary
+   flow-l-min:..`` computes them for one point. A bracket closing on a jump of ζ is a
+   failure line (ConvergenceError with |ζ|), never a crossing reported absent.
 
 A grid point without a static state (a supply too small for a film) is a failure line, not
 a stable point. Where no ζ < 0 is found on the map, the finding says so.
@@ -77,6 +82,34 @@ class HopfRecord:
 
 
 @dataclass(frozen=True)
+class LocatedCrossing:
+    """A change of stability along the supply at one load, located on the linear model.
+
+    Attributes
+    ----------
+    case : str
+        The case label ("<study>: <bearing>").
+    load_kN : float
+        The load [kN].
+    flow_l_min : float
+        The supply where ζ = 0 [l/min].
+    tolerance_l_min : float
+        Its tolerance [l/min].
+    frequency_Hz : float
+        The least damped mode's damped frequency there [Hz].
+    stabilising : bool
+        True where the static state turns stable as the supply grows.
+    """
+
+    case: str
+    load_kN: float
+    flow_l_min: float
+    tolerance_l_min: float
+    frequency_Hz: float
+    stabilising: bool
+
+
+@dataclass(frozen=True)
 class LimitCyclesData:
     """The limit_cycles stage's result.
 
@@ -92,6 +125,8 @@ class LimitCyclesData:
         The Hopf points located on the nonlinear model.
     flow_crossings : tuple of (str, float, float, float)
         (case, load [kN], flow a, flow b [l/min]): a sign change of ζ between two flows.
+    located_crossings : tuple of LocatedCrossing
+        Those located (a crossing that could not be located is a failure line instead).
     failures : tuple of str
         Points without a result (one line each).
     cpu_seconds : float
@@ -107,10 +142,11 @@ class LimitCyclesData:
     flow_crossings: tuple
     failures: tuple
     cpu_seconds: float
+    located_crossings: tuple = ()
 
     def to_dataset(self) -> xr.Dataset:
         """The linear map (case, flow, load) and the Hopf points (dim ``hopf``)."""
-        h = self.hopf
+        h, c = self.hopf, self.located_crossings
         return xr.Dataset(
             {
                 "frequency": (("case", "flow", "load"), self.frequency_Hz, {
@@ -124,6 +160,15 @@ class LimitCyclesData:
                 "hopf_max_stable_amplitude": ("hopf", [
                     np.nan if r.max_stable_amplitude_um is None else r.max_stable_amplitude_um
                     for r in h], {"units": "um", "long_name": "collar, zero to peak"}),
+                "crossing_case": ("crossing", [r.case for r in c]),
+                "crossing_load": ("crossing", [r.load_kN for r in c], {"units": "kN"}),
+                "crossing_flow": ("crossing", [r.flow_l_min for r in c], {
+                    "units": "l/min", "long_name": "supply where the least damped mode's "
+                    "damping ratio crosses zero, linear model"}),
+                "crossing_tolerance": ("crossing", [r.tolerance_l_min for r in c],
+                                       {"units": "l/min"}),
+                "crossing_frequency": ("crossing", [r.frequency_Hz for r in c], {"units": "Hz"}),
+                "crossing_stabilising": ("crossing", [r.stabilising for r in c]),
             },
             coords={"case": list(self.cases),
                     "flow": ("flow", list(self.flows_l_min), {"units": "l/min"}),
@@ -138,13 +183,20 @@ class LimitCyclesData:
         return [DataFile("limit_cycles.nc", self.to_dataset(), {})]
 
     def summary(self) -> dict:
-        """The Hopf points, the flow crossings, the failures and the CPU time [s]."""
+        """The Hopf points, the flow crossings (located ones with their supply), the failures
+        and the CPU time [s]."""
         return {"hopf": [{"case": r.case, "flow_l_min": r.flow_l_min, "load_kN": r.load_kN,
                           "frequency_Hz": r.frequency_Hz, "criticality": r.criticality,
                           "max_stable_amplitude_um": r.max_stable_amplitude_um,
                           "hysteresis_kN": None if r.hysteresis_kN is None
                           else list(r.hysteresis_kN)} for r in self.hopf],
                 "flow_crossings": [list(c) for c in self.flow_crossings],
+                "located_crossings": [{"case": r.case, "load_kN": r.load_kN,
+                                       "flow_l_min": r.flow_l_min,
+                                       "tolerance_l_min": r.tolerance_l_min,
+                                       "frequency_Hz": r.frequency_Hz,
+                                       "stabilising": r.stabilising}
+                                      for r in self.located_crossings],
                 "unstable_points": int(np.sum(self.damping_ratio < 0)),
                 "failures": list(self.failures), "cpu_seconds": self.cpu_seconds}
 
@@ -177,8 +229,8 @@ class LimitCyclesData:
                              f"{self.flows_l_min[k]:g} l/min",
                     "text": "the static state is linearly unstable there with no Hopf point "
                             "along the load on the map"
-                            + "".join(f"; stability returns between {a:g} and {b:g} l/min at "
-                                      f"{w:g} kN" for c, w, a, b in self.flow_crossings
+                            + "".join(self._crossing_text(case, w, a, b)
+                                      for c, w, a, b in self.flow_crossings
                                       if c == case and w == self.loads_kN[m])
                             + ": the cycle's amplitude is not known from this map."})
             else:
@@ -190,6 +242,15 @@ class LimitCyclesData:
                             "text": "no self-excited instability on this map: the static state "
                                     "is linearly stable at every point with a film."})
         return out
+
+
+    def _crossing_text(self, case, load, a, b) -> str:
+        for r in self.located_crossings:
+            if r.case == case and r.load_kN == load and a <= r.flow_l_min <= b:
+                turns = "returns" if r.stabilising else "is lost"
+                return (f"; stability {turns} at {r.flow_l_min:.5g} ± {r.tolerance_l_min:g} "
+                        f"l/min at {load:g} kN ({r.frequency_Hz:.1f} Hz, linear model)")
+        return f"; stability changes between {a:g} and {b:g} l/min at {load:g} kN (not located)"
 
 
 def _record(case, flow, result) -> list[HopfRecord]:
@@ -224,7 +285,9 @@ def compute(sim) -> LimitCyclesData:
     LimitCyclesData
     """
     from thrustdyn.errors import ThrustdynError
-    from thrustdyn.studies.self_excited import BaseInputs, build, self_excited_analysis
+    from thrustdyn.studies.self_excited import (
+        BaseInputs, build, linear_stability_crossing, self_excited_analysis,
+    )
 
     t0 = time.process_time()
     s = sim.settings.limit_cycles
@@ -243,7 +306,7 @@ def compute(sim) -> LimitCyclesData:
                 n_theta=int(sc.pad_solver.get("n_theta", 31)), lubricant=sc.lubricant))
     shape = (len(labels), len(flows), len(loads))
     freq, zeta = np.full(shape, np.nan), np.full(shape, np.nan)
-    failures, hopf, crossings = [], [], []
+    failures, hopf, crossings, located = [], [], [], []
     done: dict = {}  # identical inputs of two cases computed once
     for i, (label, base) in enumerate(zip(labels, bases)):
         for k, flow in enumerate(flows):
@@ -281,10 +344,31 @@ def compute(sim) -> LimitCyclesData:
         for m, load in enumerate(loads):
             for k in range(len(flows) - 1):
                 za, zb = zeta[i, k, m], zeta[i, k + 1, m]
-                if np.isfinite(za) and np.isfinite(zb) and (za < 0) != (zb < 0):
-                    crossings.append((label, float(load), float(flows[k]), float(flows[k + 1])))
+                if not (np.isfinite(za) and np.isfinite(zb)) or (za < 0) == (zb < 0):
+                    continue
+                a, b = float(flows[k]), float(flows[k + 1])
+                crossings.append((label, float(load), a, b))
+                key = ("flow", base, float(load), a, b)
+                if key not in done:
+                    sim.log(f"[limit_cycles] {label}, {load:g} kN: stability crossing between "
+                            f"{a:g} and {b:g} l/min")
+                    try:
+                        done[key] = linear_stability_crossing(
+                            replace(base, load_kN=float(load)), "flow-l-min", a, b,
+                            tol=s.flow_tol_l_min)
+                    except ThrustdynError as error:
+                        done[key] = None
+                        failures.append(f"{label}, {load:g} kN, stability crossing between "
+                                        f"{a:g} and {b:g} l/min: {error}")
+                if done[key] is not None:
+                    x = done[key]
+                    located.append(LocatedCrossing(
+                        case=label, load_kN=float(load), flow_l_min=x.value,
+                        tolerance_l_min=x.tolerance, frequency_Hz=x.frequency_Hz,
+                        stabilising=x.stabilising))
     sim.add_warnings(failures)
     return LimitCyclesData(cases=tuple(labels), flows_l_min=flows, loads_kN=loads,
                            frequency_Hz=freq, damping_ratio=zeta, hopf=tuple(hopf),
                            flow_crossings=tuple(crossings), failures=tuple(failures),
-                           cpu_seconds=float(time.process_time() - t0))
+                           cpu_seconds=float(time.process_time() - t0),
+                           located_crossings=tuple(located))
