@@ -12,8 +12,8 @@ from typer.testing import CliRunner
 from thrustdyn.cli.main import app
 from thrustdyn.errors import InputError
 from thrustdyn.studies.self_excited import (
-    BaseInputs, build, parse_vary, self_excited_analysis, system_factory,
-    time_integration_check,
+    HOPF_CHECK_FREQUENCY, HOPF_CHECK_ZETA, BaseInputs, build, check_against_linear, parse_vary,
+    self_excited_analysis, system_factory, time_integration_check,
 )
 
 BASE = BaseInputs(flow_l_min=1500.0)
@@ -38,6 +38,11 @@ def test_hopf_point_is_where_the_linear_model_turns_stable(damping_scan):
     ld = linear.least_damped
     assert abs(ld.damping_ratio) < 2e-3
     assert hopf.frequency_Hz == pytest.approx(ld.damped_frequency_Hz, rel=3e-3)
+    # the analysis's own check of the point against the linear model agrees with this one
+    (f_lin, z_lin), = damping_scan.linear_at_hopf
+    assert z_lin == pytest.approx(ld.damping_ratio) and f_lin == pytest.approx(
+        ld.damped_frequency_Hz)
+    assert not any("not confirmed" in w for w in damping_scan.warnings)
     # the undamped pivot: the linear model's 185.5 Hz, ζ = −0.12 on the nonlinear model
     assert damping_scan.model_frequency_Hz == pytest.approx(185.49, rel=3e-3)
     assert damping_scan.model_damping_ratio == pytest.approx(-0.1217, rel=1e-2)
@@ -67,6 +72,15 @@ def test_time_integration_against_harmonic_balance(damping_scan):
     check = time_integration_check(system, branch, j, periods=16)
     assert check.amplitude_error < 1e-2
     assert check.period_error < 1e-2
+
+
+def test_the_check_against_the_linear_model_flags_a_disagreement():
+    """The 501.5 µm point of the clearance scan on tables shared from 600 µm: the linear model
+    there has 343 Hz, ζ = +0.244 (not a Hopf point); inside the thresholds, no message."""
+    assert check_against_linear(239.6, 0.0, (343.0, 0.244)) is not None
+    assert check_against_linear(200.0, 0.0, (200.0 * (1 + HOPF_CHECK_FREQUENCY / 2),
+                                              HOPF_CHECK_ZETA / 2)) is None
+    assert "ζ = +0.05" in check_against_linear(200.0, 0.0, (200.0, 0.05))
 
 
 def test_a_range_that_does_not_bracket_the_start_is_an_input_error():

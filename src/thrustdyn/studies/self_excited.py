@@ -285,7 +285,12 @@ class SelfExcitedResult:
         Per branch, per point: the largest pad tilt offset over the cycle in units of the
         film tables' half span (> 1: the cycle leaves the tables, outside their validity).
     warnings : tuple of str
-        Validity warnings (cycles outside the tables, branch messages).
+        Validity warnings (cycles outside the tables, branch messages, Hopf points or a
+        start value where the tables and the linear model disagree).
+    linear_at_hopf : tuple of (float, float)
+        Per Hopf point, (damped frequency [Hz], ζ) of the linear pad-stability model's least
+        damped mode at p_c with its own static THD state: the check of the point against a
+        model without film tables (:data:`HOPF_CHECK_ZETA`, :data:`HOPF_CHECK_FREQUENCY`).
     """
 
     parameter: str
@@ -297,6 +302,7 @@ class SelfExcitedResult:
     model_damping_ratio: float
     table_use: tuple = ()
     warnings: tuple = ()
+    linear_at_hopf: tuple = ()
 
     def to_dict(self) -> dict:
         """{"hopf": [{"value", "frequency_Hz", "criticality", ...}], "branch": [{"value",
@@ -319,7 +325,11 @@ class SelfExcitedResult:
                                "reason": e.reason} for e in self.scan.ends],
                 "hopf": [{**h.as_record(), "tolerance": float(h.tolerance),
                           "lyapunov_error": float(h.lyapunov_error),
-                          "residual_1_s": float(h.residual_1_s)} for h in self.scan.points],
+                          "residual_1_s": float(h.residual_1_s),
+                          **({"linear_frequency_Hz": self.linear_at_hopf[i][0],
+                              "linear_damping_ratio": self.linear_at_hopf[i][1]}
+                             if i < len(self.linear_at_hopf) else {})}
+                         for i, h in enumerate(self.scan.points)],
                 "branch": branch,
                 "folds": [{"value": f.value, "frequency_Hz": f.frequency_Hz,
                            "amplitude_um": float(m_to_um(f.amplitude_m[0]))}
@@ -331,6 +341,40 @@ class SelfExcitedResult:
                                  "damping_ratio": self.model_damping_ratio},
                 "branch_messages": [b.message for b in self.branches],
                 "model_warnings": list(self.warnings)}
+
+
+HOPF_CHECK_ZETA = 0.01
+"""Largest |ζ| of the linear model's least damped mode at a Hopf point of the nonlinear model
+for the two to agree (tables about the point's own state reproduce the linear model to 10⁻⁴
+in ζ and 0.03 % in frequency: README, model checks)."""
+
+HOPF_CHECK_FREQUENCY = 0.02
+"""Largest relative difference of that mode's frequency from the Hopf frequency."""
+
+
+def check_against_linear(frequency_Hz: float, damping_ratio: float, linear) -> str | None:
+    """Why the nonlinear model's mode (frequency, ζ) and the linear model's least damped mode
+    disagree beyond :data:`HOPF_CHECK_ZETA` and :data:`HOPF_CHECK_FREQUENCY`, or None.
+
+    Parameters
+    ----------
+    frequency_Hz, damping_ratio : float
+        The nonlinear model's mode [Hz], [1].
+    linear : tuple of (float, float)
+        The linear model's least damped mode (frequency [Hz], ζ).
+
+    Returns
+    -------
+    str or None
+        The disagreement in words, None when they agree.
+    """
+    f, z = linear
+    if (abs(z - damping_ratio) <= HOPF_CHECK_ZETA
+            and abs(f - frequency_Hz) <= HOPF_CHECK_FREQUENCY * frequency_Hz):
+        return None
+    return (f"the linear pad-stability model (its own static THD state) has its least damped "
+            f"mode at {f:.4g} Hz, ζ = {z:+.3g}, the film tables {frequency_Hz:.4g} Hz, "
+            f"ζ = {damping_ratio:+.3g}")
 
 
 def least_damped_of(system, x=None) -> tuple[float, float]:
@@ -404,6 +448,7 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
         the start value. Where the static state cannot be followed further the scan ends
         (``scan.ends``, one warning each) and the cycles are continued only inside it.
     """
+    from thrustdyn.errors import ThrustdynError
     from thrustdyn.solvers.hopf import check_parameter_range, hopf_points
     from thrustdyn.solvers.limit_cycle import limit_cycle_branch
     from thrustdyn.solvers.static import solve_static
@@ -434,6 +479,26 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
                      for h in scan.points)
     use = tuple(branch_table_use(system_at, b) for b in branches)
     notes = [f"{parameter}: {end.text}" for end in scan.ends]
+    why = check_against_linear(f_model, z_model, (float(ld.damped_frequency_Hz),
+                                                  float(ld.damping_ratio)))
+    if why is not None:
+        notes.append(f"at the start value {parameter} = {start:g}: {why}; the tables (widened "
+                     "over the range) are outside their accuracy")
+    checks = []
+    for h in scan.points:
+        where = f"the Hopf point at {parameter} = {h.value:.6g} ({h.frequency_Hz:.4g} Hz)"
+        try:
+            lin = build(inputs.with_value(parameter, h.value))[1].least_damped
+        except ThrustdynError as error:
+            checks.append((math.nan, math.nan))
+            notes.append(f"{where} is not checked against the linear model: {error}")
+            continue
+        checks.append((float(lin.damped_frequency_Hz), float(lin.damping_ratio)))
+        why = check_against_linear(h.frequency_Hz, 0.0, checks[-1])
+        if why is not None:
+            tables = ("the tables built at the start value are outside their accuracy there"
+                      if parameter in SHARED_TABLES else "the tables disagree with it there")
+            notes.append(f"{where} is not confirmed: at that value {why}; {tables}")
     for b, u in zip(branches, use):
         if u.size and np.max(u) > 1.0:
             first = int(np.argmax(u > 1.0))
@@ -445,7 +510,8 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
                              linear_frequency_Hz=float(ld.damped_frequency_Hz),
                              linear_damping_ratio=float(ld.damping_ratio),
                              model_frequency_Hz=f_model, model_damping_ratio=z_model,
-                             table_use=use, warnings=tuple(notes))
+                             table_use=use, warnings=tuple(notes),
+                             linear_at_hopf=tuple(checks))
 
 
 START_AMPLITUDE_M = 2e-8
