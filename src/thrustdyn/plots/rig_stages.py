@@ -610,10 +610,10 @@ def limit_cycles_figures(data) -> Iterator[FigureItem]:
         located = [r for r in getattr(data, "located_crossings", ()) if r.case in names]
         if located:
             ax.plot([r.load_kN for r in located], np.zeros(len(located)), "kd", ms=7, mfc="w",
-                    label="stability change along the supply")
+                    label="supply where stability changes [l/min]")
             for r in located:
-                ax.annotate(f"{r.flow_l_min:.0f} l/min", (r.load_kN, 0.0), fontsize=7,
-                            xytext=(3, 5), textcoords="offset points", rotation=45)
+                ax.annotate(f"{r.flow_l_min:.0f}", (r.load_kN, 0.0), fontsize=7, ha="center",
+                            xytext=(0, 6), textcoords="offset points")
         ax.axhline(0.0, color="0.5", lw=0.8)
         ax.set_title("\n".join(data.cases[j] for j in group), fontsize=9)
         ax.set_xlabel("static load [kN]")
