@@ -87,6 +87,27 @@ def test_a_sign_change_that_is_not_a_crossing_is_a_convergence_error():
     assert "Hopf point in p" in str(err.value)
 
 
+class _JumpAtCrossing:
+    """Liénard's Re λ = q/2 with q = p − 0.5 ∓ 0.004: max Re λ jumps from −0.002 to +0.002 at
+    p = 0.5 (a model continuous only to a resolution, as film tables rebuilt per value)."""
+
+    def __new__(cls, p):
+        return Lienard(p - 0.5 + (0.004 if p > 0.5 else -0.004), sigma=-1.0)
+
+
+def test_a_jump_through_zero_is_located_within_a_stated_growth_tolerance():
+    """With the default growth tolerance the jump is a ConvergenceError; with a tolerance
+    above the jump's size it is located at p = 0.5 to the requested tolerance in p, its
+    residual |Re λ| stated (≤ the jump's half size)."""
+    with pytest.raises(ConvergenceError) as err:
+        hopf_points(_JumpAtCrossing, (0.0, 1.0), n_steps=3, tol=1e-6)
+    assert err.value.residual == pytest.approx(0.002, rel=1e-6)
+    (h,) = hopf_points(_JumpAtCrossing, (0.0, 1.0), n_steps=3, tol=1e-6,
+                       growth_tol_1_s=0.003).points
+    assert abs(h.value - 0.5) <= 1e-6 and h.tolerance <= 1e-6
+    assert h.residual_1_s == pytest.approx(0.002, abs=1e-6)
+
+
 def test_van_der_pol_hopf_point_is_degenerate():
     """At μ = 0 van der Pol is linear: ℓ₁ = 0, never labelled by the sign of round-off."""
     from support.self_excited import van_der_pol

@@ -23,7 +23,7 @@ from typing import Callable
 import numpy as np
 
 from thrustdyn.errors import InputError
-from thrustdyn.units import kn_to_n, rpm_to_rad_s, um_to_m
+from thrustdyn.units import hz_to_rad_s, kn_to_n, rpm_to_rad_s, um_to_m
 
 PARAMETERS = {
     "load-kN": "net static thrust [kN]",
@@ -445,7 +445,10 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
         For a range that does not bracket the start value (naming the parameter).
     ConvergenceError
         A Hopf point that cannot be located (with its residual |Re λ|), or no static state at
-        the start value. Where the static state cannot be followed further the scan ends
+        the start value. Along flow, inlet temperature and speed (tables rebuilt per value)
+        a point is located when |Re λ| ≤ HOPF_CHECK_ZETA·ω₀ at the start value's frequency
+        (the model is continuous in p only to its tables' accuracy; the default 10⁻⁶·ω₀ on
+        shared tables). Where the static state cannot be followed further the scan ends
         (``scan.ends``, one warning each) and the cycles are continued only inside it.
     """
     from thrustdyn.errors import ThrustdynError
@@ -467,8 +470,15 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
     films = system0.films(solve_static(system0).x.reshape(-1, 1))
     # ℓ₁'s length scale (its finite-difference steps and the degeneracy test): the smallest
     # pivot film, not the system's gaps (which include the tables' margins)
+    # tables rebuilt at every value: the model is continuous in p only to the tables'
+    # accuracy (their dry nodes and node states move with p: bearing #2, 600 µm, 1500 l/min,
+    # 2 kN along the speed, max Re λ jumps by 4 1/s within 1.5 rpm at 12886 rpm, against a
+    # slope of 0.07 1/s per rpm); a change of stability closed on such a jump is a Hopf point
+    # to the accuracy the point is checked to against the linear model (HOPF_CHECK_ZETA)
+    growth_tol = (None if parameter in SHARED_TABLES
+                  else HOPF_CHECK_ZETA * float(hz_to_rad_s(f_model)))
     scan = hopf_points(system_at, (lo, hi), parameter=parameter, start=start, n_steps=n_steps,
-                       tol=tol, length_scale_m=float(np.min(films)))
+                       tol=tol, length_scale_m=float(np.min(films)), growth_tol_1_s=growth_tol)
     # the cycles are continued where the static state was followed (past a scan end the
     # system may not exist: films closed, no supply for a film)
     branches = tuple(limit_cycle_branch(system_at, scan.scanned_range, h, harmonics=harmonics,
