@@ -467,16 +467,17 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
     ld = linear.least_damped
     f_model, z_model = least_damped_of(system_at(start))
     system0 = system_at(start)
+    # tables rebuilt at every value: the model is continuous in p only to the tables'
+    # accuracy (their dry nodes and node states move with p: bearing #2, 600 µm, 1500 l/min,
+    # 2 kN along the speed, max Re λ jumps from −0.90 to +2.9 1/s within 0.002 rpm at
+    # 12885.74 rpm, against a slope of 0.07 1/s per rpm); a change of stability closed on
+    # such a jump is a Hopf point to the accuracy the point is checked to against the linear
+    # model (HOPF_CHECK_ZETA)
+    growth_tol = (None if parameter in SHARED_TABLES
+                  else HOPF_CHECK_ZETA * float(hz_to_rad_s(f_model)))
     films = system0.films(solve_static(system0).x.reshape(-1, 1))
     # ℓ₁'s length scale (its finite-difference steps and the degeneracy test): the smallest
     # pivot film, not the system's gaps (which include the tables' margins)
-    # tables rebuilt at every value: the model is continuous in p only to the tables'
-    # accuracy (their dry nodes and node states move with p: bearing #2, 600 µm, 1500 l/min,
-    # 2 kN along the speed, max Re λ jumps by 4 1/s within 1.5 rpm at 12886 rpm, against a
-    # slope of 0.07 1/s per rpm); a change of stability closed on such a jump is a Hopf point
-    # to the accuracy the point is checked to against the linear model (HOPF_CHECK_ZETA)
-    growth_tol = (None if parameter in SHARED_TABLES
-                  else HOPF_CHECK_ZETA * float(hz_to_rad_s(f_model)))
     scan = hopf_points(system_at, (lo, hi), parameter=parameter, start=start, n_steps=n_steps,
                        tol=tol, length_scale_m=float(np.min(films)), growth_tol_1_s=growth_tol)
     # the cycles are continued where the static state was followed (past a scan end the
@@ -492,8 +493,9 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
     why = check_against_linear(f_model, z_model, (float(ld.damped_frequency_Hz),
                                                   float(ld.damping_ratio)))
     if why is not None:
-        notes.append(f"at the start value {parameter} = {start:g}: {why}; the tables (widened "
-                     "over the range) are outside their accuracy")
+        tables = ("the tables (widened over the range) are outside their accuracy"
+                  if parameter in SHARED_TABLES else "the tables disagree with it")
+        notes.append(f"at the start value {parameter} = {start:g}: {why}; {tables}")
     checks = []
     for h in scan.points:
         where = f"the Hopf point at {parameter} = {h.value:.6g} ({h.frequency_Hz:.4g} Hz)"
