@@ -119,7 +119,7 @@ def test_van_der_pol_hopf_point_is_degenerate():
 
 
 def test_a_scan_ends_where_the_static_state_cannot_be_followed():
-    """A system that cannot be built beyond p = 0.7 (its films close there): the scan ends at
+    """A system that cannot be built beyond p = 0.75 (its films close there): the scan ends at
     the last value it followed, says so, and still locates the Hopf point inside; the values
     beyond are not in the scan (never reported as stable or as without a Hopf point)."""
     from thrustdyn.errors import FilmClosureError
@@ -132,10 +132,11 @@ def test_a_scan_ends_where_the_static_state_cannot_be_followed():
     scan = hopf_points(system_at, (0.0, 1.0), parameter="mu", start=0.5, n_steps=10)
     (h,) = scan.points
     assert h.value == pytest.approx(0.3, abs=1e-8)
-    assert scan.scanned_range == (0.0, pytest.approx(0.7))
     (end,) = scan.ends
-    # the last step halved four times: the end is located to 0.1/16
+    # the last step halved four times: the end is located to 0.1/16, and the scan (its
+    # monitored values) reaches it: no unscanned gap between the last grid value and the end
     assert 0.75 - 0.1 / 16 <= end.last_value <= 0.75
+    assert scan.scanned_range == (0.0, end.last_value)
     assert end.failed_value == pytest.approx(0.8)
     assert "closes" in end.text
     back = type(scan).from_dataset(scan.to_dataset())

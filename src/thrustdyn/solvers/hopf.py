@@ -483,9 +483,9 @@ the scan ends there."""
 
 
 class _NotFollowed(Exception):
-    def __init__(self, last_value: float, error: Exception):
+    def __init__(self, last_value: float, error: Exception, last=None):
         super().__init__(str(error))
-        self.last_value, self.error = last_value, error
+        self.last_value, self.error, self.last = last_value, error, last
 
 
 def _follow(system_at, p_from: float, lin_from: _Linearisation, p_to: float,
@@ -497,7 +497,7 @@ def _follow(system_at, p_from: float, lin_from: _Linearisation, p_to: float,
         return _linearise(system_at(p_to), lin_from.x)
     except (ConvergenceError, FilmClosureError) as error:
         if depth >= MAX_STEP_HALVINGS:
-            raise _NotFollowed(p_from, error) from error
+            raise _NotFollowed(p_from, error, lin_from) from error
     mid = 0.5 * (p_from + p_to)
     lin_mid = _follow(system_at, p_from, lin_from, mid, depth + 1)
     return _follow(system_at, mid, lin_mid, p_to, depth + 1)
@@ -563,7 +563,7 @@ def hopf_points(system_at: Callable[[float], MechanicalSystem], parameter_range,
     i0 = int(np.searchsorted(grid, p0))
     lin: list[_Linearisation | None] = [None] * grid.size
     lin[i0] = _linearise(system_at(p0), None)
-    ends = []
+    ends, reached = [], []
     for order in (range(i0 + 1, grid.size), range(i0 - 1, -1, -1)):
         prev = lin[i0]
         last = p0
@@ -572,11 +572,16 @@ def hopf_points(system_at: Callable[[float], MechanicalSystem], parameter_range,
                 lin[i] = prev = _follow(system_at, float(last), prev, float(grid[i]))
             except _NotFollowed as stop:
                 ends.append(ScanEnd(stop.last_value, float(grid[i]), str(stop.error)))
+                if stop.last is not None and stop.last_value != last:
+                    # the last state reached by halved steps is scanned too: the scan's
+                    # range ends where its end says
+                    reached.append((stop.last_value, stop.last))
                 break
             last = grid[i]
     kept = [i for i, s in enumerate(lin) if s is not None]
-    grid = grid[kept]
-    lin = [lin[i] for i in kept]
+    pairs = sorted([(float(grid[i]), lin[i]) for i in kept] + reached, key=lambda t: t[0])
+    grid = np.array([v for v, _ in pairs])
+    lin = [s for _, s in pairs]
 
     growth = np.array([s.growth for s in lin])
     points = []
