@@ -87,6 +87,27 @@ def test_a_sign_change_that_is_not_a_crossing_is_a_convergence_error():
     assert "Hopf point in p" in str(err.value)
 
 
+class _JumpAtCrossing:
+    """Liénard's Re λ = q/2 with q = p − 0.5 ∓ 0.004: max Re λ jumps from −0.002 to +0.002 at
+    p = 0.5 (a model continuous only to a resolution, as film tables rebuilt per value)."""
+
+    def __new__(cls, p):
+        return Lienard(p - 0.5 + (0.004 if p > 0.5 else -0.004), sigma=-1.0)
+
+
+def test_a_jump_through_zero_is_located_within_a_stated_growth_tolerance():
+    """With the default growth tolerance the jump is a ConvergenceError; with a tolerance
+    above the jump's size it is located at p = 0.5 to the requested tolerance in p, its
+    residual |Re λ| stated (≤ the jump's half size)."""
+    with pytest.raises(ConvergenceError) as err:
+        hopf_points(_JumpAtCrossing, (0.0, 1.0), n_steps=3, tol=1e-6)
+    assert err.value.residual == pytest.approx(0.002, rel=1e-6)
+    (h,) = hopf_points(_JumpAtCrossing, (0.0, 1.0), n_steps=3, tol=1e-6,
+                       growth_tol_1_s=0.003).points
+    assert abs(h.value - 0.5) <= 1e-6 and h.tolerance <= 1e-6
+    assert h.residual_1_s == pytest.approx(0.002, abs=1e-6)
+
+
 def test_van_der_pol_hopf_point_is_degenerate():
     """At μ = 0 van der Pol is linear: ℓ₁ = 0, never labelled by the sign of round-off."""
     from support.self_excited import van_der_pol
@@ -98,7 +119,7 @@ def test_van_der_pol_hopf_point_is_degenerate():
 
 
 def test_a_scan_ends_where_the_static_state_cannot_be_followed():
-    """A system that cannot be built beyond p = 0.7 (its films close there): the scan ends at
+    """A system that cannot be built beyond p = 0.75 (its films close there): the scan ends at
     the last value it followed, says so, and still locates the Hopf point inside; the values
     beyond are not in the scan (never reported as stable or as without a Hopf point)."""
     from thrustdyn.errors import FilmClosureError
@@ -111,10 +132,11 @@ def test_a_scan_ends_where_the_static_state_cannot_be_followed():
     scan = hopf_points(system_at, (0.0, 1.0), parameter="mu", start=0.5, n_steps=10)
     (h,) = scan.points
     assert h.value == pytest.approx(0.3, abs=1e-8)
-    assert scan.scanned_range == (0.0, pytest.approx(0.7))
     (end,) = scan.ends
-    # the last step halved four times: the end is located to 0.1/16
+    # the last step halved four times: the end is located to 0.1/16, and the scan (its
+    # monitored values) reaches it: no unscanned gap between the last grid value and the end
     assert 0.75 - 0.1 / 16 <= end.last_value <= 0.75
+    assert scan.scanned_range == (0.0, end.last_value)
     assert end.failed_value == pytest.approx(0.8)
     assert "closes" in end.text
     back = type(scan).from_dataset(scan.to_dataset())

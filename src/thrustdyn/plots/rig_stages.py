@@ -629,6 +629,13 @@ def limit_cycles_figures(data) -> Iterator[FigureItem]:
         if points:
             ax.plot([r.load_kN for r in points], np.zeros(len(points)), "k*", ms=11,
                     label="Hopf point (nonlinear model)")
+        located = [r for r in getattr(data, "located_crossings", ()) if r.case in names]
+        if located:
+            ax.plot([r.load_kN for r in located], np.zeros(len(located)), "kd", ms=7, mfc="w",
+                    label="supply where stability changes [l/min]")
+            for r in located:
+                ax.annotate(f"{r.flow_l_min:.0f}", (r.load_kN, 0.0), fontsize=7, ha="center",
+                            xytext=(0, 6), textcoords="offset points")
         ax.axhline(0.0, color="0.5", lw=0.8)
         ax.set_title("\n".join(data.cases[j] for j in group), fontsize=9)
         ax.set_xlabel("static load [kN]")

@@ -23,7 +23,7 @@ from typing import Callable
 import numpy as np
 
 from thrustdyn.errors import InputError
-from thrustdyn.units import kn_to_n, rpm_to_rad_s, um_to_m
+from thrustdyn.units import hz_to_rad_s, kn_to_n, rpm_to_rad_s, um_to_m
 
 PARAMETERS = {
     "load-kN": "net static thrust [kN]",
@@ -292,7 +292,12 @@ class SelfExcitedResult:
         Per branch, per point: the largest pad tilt offset over the cycle in units of the
         film tables' half span (> 1: the cycle leaves the tables, outside their validity).
     warnings : tuple of str
-        Validity warnings (cycles outside the tables, branch messages).
+        Validity warnings (cycles outside the tables, branch messages, Hopf points or a
+        start value where the tables and the linear model disagree).
+    linear_at_hopf : tuple of (float, float)
+        Per Hopf point, (damped frequency [Hz], ζ) of the linear pad-stability model's least
+        damped mode at p_c with its own static THD state: the check of the point against a
+        model without film tables (:data:`HOPF_CHECK_ZETA`, :data:`HOPF_CHECK_FREQUENCY`).
     """
 
     parameter: str
@@ -304,6 +309,7 @@ class SelfExcitedResult:
     model_damping_ratio: float
     table_use: tuple = ()
     warnings: tuple = ()
+    linear_at_hopf: tuple = ()
 
     def to_dict(self) -> dict:
         """{"hopf": [{"value", "frequency_Hz", "criticality", ...}], "branch": [{"value",
@@ -326,7 +332,11 @@ class SelfExcitedResult:
                                "reason": e.reason} for e in self.scan.ends],
                 "hopf": [{**h.as_record(), "tolerance": float(h.tolerance),
                           "lyapunov_error": float(h.lyapunov_error),
-                          "residual_1_s": float(h.residual_1_s)} for h in self.scan.points],
+                          "residual_1_s": float(h.residual_1_s),
+                          **({"linear_frequency_Hz": self.linear_at_hopf[i][0],
+                              "linear_damping_ratio": self.linear_at_hopf[i][1]}
+                             if i < len(self.linear_at_hopf) else {})}
+                         for i, h in enumerate(self.scan.points)],
                 "branch": branch,
                 "folds": [{"value": f.value, "frequency_Hz": f.frequency_Hz,
                            "amplitude_um": float(m_to_um(f.amplitude_m[0]))}
@@ -338,6 +348,40 @@ class SelfExcitedResult:
                                  "damping_ratio": self.model_damping_ratio},
                 "branch_messages": [b.message for b in self.branches],
                 "model_warnings": list(self.warnings)}
+
+
+HOPF_CHECK_ZETA = 0.01
+"""Largest |ζ| of the linear model's least damped mode at a Hopf point of the nonlinear model
+for the two to agree (tables about the point's own state reproduce the linear model to 10⁻⁴
+in ζ and 0.03 % in frequency: README, model checks)."""
+
+HOPF_CHECK_FREQUENCY = 0.02
+"""Largest relative difference of that mode's frequency from the Hopf frequency."""
+
+
+def check_against_linear(frequency_Hz: float, damping_ratio: float, linear) -> str | None:
+    """Why the nonlinear model's mode (frequency, ζ) and the linear model's least damped mode
+    disagree beyond :data:`HOPF_CHECK_ZETA` and :data:`HOPF_CHECK_FREQUENCY`, or None.
+
+    Parameters
+    ----------
+    frequency_Hz, damping_ratio : float
+        The nonlinear model's mode [Hz], [1].
+    linear : tuple of (float, float)
+        The linear model's least damped mode (frequency [Hz], ζ).
+
+    Returns
+    -------
+    str or None
+        The disagreement in words, None when they agree.
+    """
+    f, z = linear
+    if (abs(z - damping_ratio) <= HOPF_CHECK_ZETA
+            and abs(f - frequency_Hz) <= HOPF_CHECK_FREQUENCY * frequency_Hz):
+        return None
+    return (f"the linear pad-stability model (its own static THD state) has its least damped "
+            f"mode at {f:.4g} Hz, ζ = {z:+.3g}, the film tables {frequency_Hz:.4g} Hz, "
+            f"ζ = {damping_ratio:+.3g}")
 
 
 def least_damped_of(system, x=None) -> tuple[float, float]:
@@ -408,9 +452,13 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
         For a range that does not bracket the start value (naming the parameter).
     ConvergenceError
         A Hopf point that cannot be located (with its residual |Re λ|), or no static state at
-        the start value. Where the static state cannot be followed further the scan ends
+        the start value. Along flow, inlet temperature and speed (tables rebuilt per value)
+        a point is located when |Re λ| ≤ HOPF_CHECK_ZETA·ω₀ at the start value's frequency
+        (the model is continuous in p only to its tables' accuracy; the default 10⁻⁶·ω₀ on
+        shared tables). Where the static state cannot be followed further the scan ends
         (``scan.ends``, one warning each) and the cycles are continued only inside it.
     """
+    from thrustdyn.errors import ThrustdynError
     from thrustdyn.solvers.hopf import check_parameter_range, hopf_points
     from thrustdyn.solvers.limit_cycle import limit_cycle_branch
     from thrustdyn.solvers.static import solve_static
@@ -426,11 +474,19 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
     ld = linear.least_damped
     f_model, z_model = least_damped_of(system_at(start))
     system0 = system_at(start)
+    # tables rebuilt at every value: the model is continuous in p only to the tables'
+    # accuracy (their dry nodes and node states move with p: bearing #2, 600 µm, 1500 l/min,
+    # 2 kN along the speed, max Re λ jumps from −0.90 to +2.9 1/s within 0.002 rpm at
+    # 12885.74 rpm, against a slope of 0.07 1/s per rpm); a change of stability closed on
+    # such a jump is a Hopf point to the accuracy the point is checked to against the linear
+    # model (HOPF_CHECK_ZETA)
+    growth_tol = (None if parameter in SHARED_TABLES
+                  else HOPF_CHECK_ZETA * float(hz_to_rad_s(f_model)))
     films = system0.films(solve_static(system0).x.reshape(-1, 1))
     # ℓ₁'s length scale (its finite-difference steps and the degeneracy test): the smallest
     # pivot film, not the system's gaps (which include the tables' margins)
     scan = hopf_points(system_at, (lo, hi), parameter=parameter, start=start, n_steps=n_steps,
-                       tol=tol, length_scale_m=float(np.min(films)))
+                       tol=tol, length_scale_m=float(np.min(films)), growth_tol_1_s=growth_tol)
     # the cycles are continued where the static state was followed (past a scan end the
     # system may not exist: films closed, no supply for a film)
     branches = tuple(limit_cycle_branch(system_at, scan.scanned_range, h, harmonics=harmonics,
@@ -441,6 +497,27 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
                      for h in scan.points)
     use = tuple(branch_table_use(system_at, b) for b in branches)
     notes = [f"{parameter}: {end.text}" for end in scan.ends]
+    why = check_against_linear(f_model, z_model, (float(ld.damped_frequency_Hz),
+                                                  float(ld.damping_ratio)))
+    if why is not None:
+        tables = ("the tables (widened over the range) are outside their accuracy"
+                  if parameter in SHARED_TABLES else "the tables disagree with it")
+        notes.append(f"at the start value {parameter} = {start:g}: {why}; {tables}")
+    checks = []
+    for h in scan.points:
+        where = f"the Hopf point at {parameter} = {h.value:.6g} ({h.frequency_Hz:.4g} Hz)"
+        try:
+            lin = build(inputs.with_value(parameter, h.value))[1].least_damped
+        except ThrustdynError as error:
+            checks.append((math.nan, math.nan))
+            notes.append(f"{where} is not checked against the linear model: {error}")
+            continue
+        checks.append((float(lin.damped_frequency_Hz), float(lin.damping_ratio)))
+        why = check_against_linear(h.frequency_Hz, 0.0, checks[-1])
+        if why is not None:
+            tables = ("the tables built at the start value are outside their accuracy there"
+                      if parameter in SHARED_TABLES else "the tables disagree with it there")
+            notes.append(f"{where} is not confirmed: at that value {why}; {tables}")
     for b, u in zip(branches, use):
         if u.size and np.max(u) > 1.0:
             first = int(np.argmax(u > 1.0))
@@ -452,7 +529,8 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
                              linear_frequency_Hz=float(ld.damped_frequency_Hz),
                              linear_damping_ratio=float(ld.damping_ratio),
                              model_frequency_Hz=f_model, model_damping_ratio=z_model,
-                             table_use=use, warnings=tuple(notes))
+                             table_use=use, warnings=tuple(notes),
+                             linear_at_hopf=tuple(checks))
 
 
 START_AMPLITUDE_M = 2e-8
@@ -694,3 +772,109 @@ def fill_lag_hopf_points(inputs: BaseInputs, parameter: str, lo: float, hi: floa
             frequency_lagged_Hz=float(mode(p).damped_frequency_lagged_Hz),
             time_constants_s=dict(mode(p).time_constants_s), tolerance=float(tol)))
     return tuple(points)
+
+
+@dataclasses.dataclass(frozen=True)
+class LinearCrossing:
+    """Where the least damped mode of the linear pad-stability model (its own static THD state
+    at every value) changes stability along p: ζ(p_c) = 0.
+
+    Along the flow, the inlet temperature and the speed this is where the nonlinear model's
+    Hopf point lies to the accuracy of its film tables (its linearisation is the linear
+    model's: 185.54 against 185.49 Hz, ζ = −0.1217 on both at bearing #2, 600 µm, 1500 l/min,
+    2 kN), found without rebuilding the tables at each step; its criticality and cycles need
+    the nonlinear model (``thrustdyn limit-cycle --vary``).
+
+    Attributes
+    ----------
+    parameter : str
+        The parameter varied (a key of :data:`PARAMETERS`).
+    value : float
+        p_c [parameter units].
+    tolerance : float
+        Width of the final bracket of p_c [parameter units].
+    frequency_Hz : float
+        Damped frequency of the mode at p_c [Hz].
+    residual : float
+        |ζ(p_c)| [1].
+    stabilising : bool
+        True where ζ grows through 0 with p (the static state turns stable as p increases).
+    """
+
+    parameter: str
+    value: float
+    tolerance: float
+    frequency_Hz: float
+    residual: float
+    stabilising: bool
+
+    def as_record(self) -> dict:
+        """The JSON record (the fields)."""
+        return dataclasses.asdict(self)
+
+
+def linear_stability_crossing(inputs: BaseInputs, parameter: str, lo: float, hi: float, *,
+                              tol: float) -> LinearCrossing:
+    """The value of p in [lo, hi] where the linear model's least damped mode has ζ = 0
+    (:class:`LinearCrossing`), by Brent's method on ζ(p) (each value its own static state).
+
+    ζ of the least damped mode is the smallest ζ over the modes, continuous in p while the
+    static state is; a root Brent's method brackets to ``tol`` with |ζ| above ten times the
+    secant's change of ζ over ``tol`` is a jump (the static state or the least damped pair
+    changing discontinuously), not a crossing.
+
+    Parameters
+    ----------
+    inputs : BaseInputs
+        The operating point (its value of ``parameter`` is not used).
+    parameter : str
+        A key of :data:`PARAMETERS`.
+    lo, hi : float
+        A bracket [parameter units] with ζ of opposite signs at its ends.
+    tol : float
+        Tolerance on p_c [parameter units], > 0.
+
+    Returns
+    -------
+    LinearCrossing
+
+    Raises
+    ------
+    InputError
+        For a bad parameter, bracket or tolerance, or ζ of the same sign at both ends.
+    ConvergenceError
+        Where the bracket closes on a jump of ζ (with |ζ| there as the residual).
+    """
+    from scipy.optimize import brentq
+
+    from thrustdyn.errors import ConvergenceError
+
+    if parameter not in PARAMETERS:
+        raise InputError("parameter", parameter, f"must be one of {list(PARAMETERS)}")
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+        raise InputError(f"{parameter} range", (lo, hi), "needs finite lo < hi")
+    if not (math.isfinite(tol) and tol > 0):
+        raise InputError("tol", tol, "must be finite and > 0")
+    cache: dict[float, tuple[float, float]] = {}
+
+    def mode(p: float) -> tuple[float, float]:
+        p = float(p)
+        if p not in cache:
+            ld = build(inputs.with_value(parameter, p))[1].least_damped
+            cache[p] = (float(ld.damping_ratio), float(ld.damped_frequency_Hz))
+        return cache[p]
+
+    z_lo, z_hi = mode(lo)[0], mode(hi)[0]
+    if (z_lo < 0) == (z_hi < 0):
+        raise InputError(f"{parameter} range", (lo, hi), f"ζ has one sign at both ends "
+                         f"({z_lo:+.4g}, {z_hi:+.4g}): no change of stability bracketed")
+    p, info = brentq(lambda v: mode(v)[0], lo, hi, xtol=tol, full_output=True)
+    z, f = mode(p)
+    limit = 10.0 * tol * abs(z_hi - z_lo) / (hi - lo)
+    if abs(z) > limit:
+        raise ConvergenceError(
+            f"stability crossing in {parameter}", abs(z), limit, info.iterations,
+            f"ζ = {z:+.3e} at {parameter} = {p:.9g} where the bracket closed: the least "
+            "damped mode's ζ jumps there, no crossing could be located")
+    return LinearCrossing(parameter=parameter, value=float(p), tolerance=float(tol),
+                          frequency_Hz=f, residual=abs(z), stabilising=bool(z_hi > z_lo))
