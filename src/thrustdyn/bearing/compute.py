@@ -7,11 +7,16 @@ pad solve warm-started from the previous film's solution (side_curve.solve_side_
 (cut by the films alone, side_runs, so the curves have the same bits from any number of
 workers) are independent and run in worker processes, those of several bearings in one pool
 (compute_curves_many). Each side's raw point table is cached under a hash of every input
-(cache.py), so asking again for the same operating point costs a file read.
+(cache.py), so asking again for the same operating point costs a file read. The splines of a
+side table's interpolants (scipy's, bearing/interpolation.py) are built where the table is
+first made from its points and cached with the table's columns under a hash of those columns
+(:func:`side_table_with_splines`): read back, they are evaluated with NumPy, and a cached
+command imports no scipy.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -48,6 +53,87 @@ def _points_entry(films, points, columns=POINT_COLUMNS) -> CacheEntry:
     variables = {name: (("film",), np.array(points[:, i])) for i, name in enumerate(columns)}
     variables["film"] = (("film",), np.asarray(films, dtype=float))
     return CacheEntry(variables, {}, {"film": {"units": "m"}})
+
+
+SPLINE_COLUMNS = {"load_curve": "load_N", "film_curve": "film_m",
+                  "damping_curve": "damping_N_s_m"}
+"""Interpolant of a SideTable -> the column it interpolates against ``position_m``."""
+
+
+def _splines_key(table) -> str:
+    return cache_key("side-table-splines", {
+        "position_m": table.position_m, "kinks": list(table.kinks),
+        **{column: getattr(table, column) for column in SPLINE_COLUMNS.values()}})
+
+
+def _splines_entry(table, splines: dict) -> CacheEntry:
+    """The cache entry of a table's splines: its columns along ``node``, and per interpolant
+    ``<name>_breaks`` (every piece's breakpoints in turn), ``<name>_coef`` (4, intervals:
+    scipy's coefficients, highest power first), ``<name>_piece_nodes`` (breakpoints per piece)
+    and the attribute ``<name>_kinds`` (how each piece was built)."""
+    variables = {"position_m": (("node",), np.asarray(table.position_m, dtype=float))}
+    variables.update({column: (("node",), np.asarray(getattr(table, column), dtype=float))
+                      for column in SPLINE_COLUMNS.values()})
+    attrs = {}
+    for name, pieces in splines.items():
+        variables[f"{name}_breaks"] = ((f"{name}_break",), np.concatenate([p.x for p in pieces]))
+        variables[f"{name}_coef"] = (("power", f"{name}_interval"),
+                                     np.concatenate([p.c for p in pieces], axis=1))
+        variables[f"{name}_piece_nodes"] = ((f"{name}_piece",),
+                                            np.array([p.x.size for p in pieces], dtype=np.int64))
+        attrs[f"{name}_kinds"] = [p.kind for p in pieces]
+    return CacheEntry(variables, attrs, {"position_m": {"units": "m"}})
+
+
+def _splines_from_entry(entry) -> dict:
+    """Inverse of :func:`_splines_entry` (the pieces' splines per interpolant)."""
+    from thrustdyn.bearing.splines import PiecewiseCubic
+
+    splines = {}
+    for name in SPLINE_COLUMNS:
+        breaks, coef = entry[f"{name}_breaks"], entry[f"{name}_coef"]
+        pieces, at_break, at_interval = [], 0, 0
+        for n, kind in zip(entry[f"{name}_piece_nodes"], entry.attrs[f"{name}_kinds"]):
+            n = int(n)
+            pieces.append(PiecewiseCubic(breaks[at_break:at_break + n],
+                                         coef[:, at_interval:at_interval + n - 1], str(kind)))
+            at_break, at_interval = at_break + n, at_interval + n - 1
+        splines[name] = tuple(pieces)
+    return splines
+
+
+def side_table_with_splines(table, cache=None):
+    """The table carrying the splines of its interpolants (``SideTable.splines``): read from
+    the cache (verified: checksum, key of the table's columns, and each spline interpolating
+    those nodes), else built by scipy here and cached.
+
+    Parameters
+    ----------
+    table : SideTable
+    cache : ResultCache, optional
+        None: the splines are not stored (built by scipy when first evaluated).
+
+    Returns
+    -------
+    SideTable
+        ``table`` itself when ``cache`` is None.
+    """
+    if cache is None:
+        return table
+    key = _splines_key(table)
+    variables = [f"{n}_{part}" for n in SPLINE_COLUMNS for part in ("breaks", "coef",
+                                                                     "piece_nodes")]
+    hit = cache.get(key, variables)
+    if hit is not None:
+        try:
+            stored = dataclasses.replace(table, splines=_splines_from_entry(hit))
+            stored.spline_pieces()  # each interpolant checks its splines against its nodes
+            return stored
+        except (InputError, KeyError, ValueError, TypeError):
+            pass  # a layout this code did not write: rebuilt and stored again below
+    splines = table.spline_pieces()
+    cache.put(key, _splines_entry(table, splines))
+    return dataclasses.replace(table, splines=splines)
 
 
 def compute_side_points(bearing, sides, *, workers=None, progress=False, cache_dir=None,
@@ -328,14 +414,18 @@ def compute_curves_many(
                               with_free=(tilt_mode == "free"))
     all_points = _with_starved_branches(requests, all_points, tilt_mode == "free", workers,
                                         progress, cache_dir, use_cache)
-    return [_curves_from_points(bearing, sides, points, n_positions, edge_fraction, tilt_mode)
+    cache = ResultCache(cache_dir) if use_cache else None
+    return [_curves_from_points(bearing, sides, points, n_positions, edge_fraction, tilt_mode,
+                                cache)
             for (bearing, sides), points in zip(requests, all_points)]
 
 
-def _curves_from_points(bearing, sides, points, n_positions, edge_fraction, tilt_mode):
+def _curves_from_points(bearing, sides, points, n_positions, edge_fraction, tilt_mode,
+                        cache=None):
     """BearingCurves of one bearing from its sides' (films, point table, onset film or None)
     (with a supply, each side's flooded films extended by its starved branch,
-    :func:`_with_starved_branches`)."""
+    :func:`_with_starved_branches`), its tables carrying their splines (stored in the cache,
+    :func:`side_table_with_splines`)."""
     cl = bearing.clearance_m
     x = sides[0][1]
     side_films, points, onsets, folds = zip(*points)
@@ -348,6 +438,8 @@ def _curves_from_points(bearing, sides, points, n_positions, edge_fraction, tilt
         reverse = direct if bearing.identical_sides else side_table_from_points(
             bearing.reverse_geometry, side_films[1], points[1], bearing.pivot, tilt_mode,
             onset_film_m=onsets[1], dry_beyond=dry[1])
+        direct = side_table_with_splines(direct, cache)
+        reverse = direct if bearing.identical_sides else side_table_with_splines(reverse, cache)
     except FilmClosureError as error:  # cold oil: the pads fail for its viscosity, not a film
         cold = bearing.lubricant.too_viscous(
             bearing.inlet_temperature_K,

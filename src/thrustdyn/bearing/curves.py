@@ -97,6 +97,11 @@ class SideTable:
         True when the side carries no film beyond its last position (a directed supply's
         starved branch ends there): zero load and damping there. False: positions beyond the
         table are refused (never extrapolated).
+    splines : dict or None
+        Interpolant name ("load_curve", "film_curve", "damping_curve") -> the splines of its
+        pieces as scipy built them for these columns (:meth:`spline_pieces`, stored in the
+        bearing cache): the interpolants are then evaluated without scipy. None (or a name
+        missing): built by scipy from the columns.
     """
 
     position_m: np.ndarray
@@ -112,6 +117,7 @@ class SideTable:
     Re_max: np.ndarray | None = None
     onset_position_m: float | None = None
     dry_beyond: bool = False
+    splines: dict | None = None
 
     def values(self, curve: str, s) -> tuple[np.ndarray, np.ndarray]:
         """Value and slope of one interpolant, zero beyond a dry end.
@@ -150,19 +156,40 @@ class SideTable:
         """Interpolant s -> (W_side [N], dW/ds [N/m]): log-log, or signed where the table ends
         at a node of zero load (a starved side whose load vanishes at its saturation film,
         ``interpolation.table_curve``)."""
-        return table_curve(self.position_m, self.load_N, kinks=self.kinks)
+        return table_curve(self.position_m, self.load_N, kinks=self.kinks,
+                           pieces=self._stored("load_curve"))
 
     @functools.cached_property
     def film_curve(self) -> LogLogCurve:
         """Log-log interpolant s -> (h [m], dh/ds [-]): film at the pivot vs the side's position."""
-        return LogLogCurve(self.position_m, self.film_m, kinks=self.kinks)
+        return LogLogCurve(self.position_m, self.film_m, kinks=self.kinks,
+                           pieces=self._stored("film_curve"))
 
     @functools.cached_property
     def damping_curve(self):
         """Interpolant s -> (C_side [N·s/m], dC/ds [N·s/m²]): log-log where the damping is
         positive over the table, else signed (``interpolation.table_curve``: the free massless
         pad's damping may turn negative on a starved branch)."""
-        return table_curve(self.position_m, self.damping_N_s_m, kinks=self.kinks)
+        return table_curve(self.position_m, self.damping_N_s_m, kinks=self.kinks,
+                           pieces=self._stored("damping_curve"))
+
+    INTERPOLANTS = ("load_curve", "film_curve", "damping_curve")
+    """The interpolants of a table (each a property), whose splines :meth:`spline_pieces`
+    gives and ``splines`` carries."""
+
+    def _stored(self, name: str):
+        return None if self.splines is None else self.splines.get(name)
+
+    def spline_pieces(self) -> dict:
+        """The splines of every interpolant (built by scipy unless given in ``splines``).
+
+        Returns
+        -------
+        dict
+            Name in :data:`INTERPOLANTS` -> tuple of :class:`~thrustdyn.bearing.splines.PiecewiseCubic`,
+            one per piece in ascending position (the ``splines`` of an equal table).
+        """
+        return {name: getattr(self, name).pieces for name in self.INTERPOLANTS}
 
     @property
     def negative_damping_positions_m(self) -> np.ndarray:
@@ -182,7 +209,10 @@ class SideTable:
         SideTable
         """
         column = self.damping_free_N_s_m if tilt_mode == "free" else self.damping_frozen_N_s_m
-        return dataclasses.replace(self, damping_N_s_m=column)
+        splines = self.splines
+        if splines is not None and column is not self.damping_N_s_m:  # another column's
+            splines = {k: v for k, v in splines.items() if k != "damping_curve"}
+        return dataclasses.replace(self, damping_N_s_m=column, splines=splines)
 
     def to_dataset(self, prefix: str) -> xr.Dataset:
         """The table as a Dataset with units, variables named ``{prefix}_{column}``.

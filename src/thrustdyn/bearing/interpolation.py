@@ -6,7 +6,10 @@ nearly straight: a power law is reproduced exactly, and dy/ds = (y/s)·d(log y)/
 chain rule. The spline is a C² cubic (not-a-knot), whose derivative is accurate to O(Δ³)
 (PCHIP's is only O(Δ)-accurate: the stiffness k = −dF/dx matters as much as F); it is checked
 monotone on a dense sample and replaced by the monotone PCHIP if it is not (never an
-overshoot). Positions outside the table are refused.
+overshoot). Positions outside the table are refused. The splines are scipy.interpolate's
+(``CubicSpline``, ``PchipInterpolator``), kept as breakpoints and coefficients
+(``bearing/splines.py``): the bearing cache stores them with the tables, and an interpolant
+given them (``pieces``) evaluates them with NumPy, without importing scipy.
 
 A curve with a kink (a slope discontinuity at a table node, e.g. a supplied side's W(h) at the
 onset of starvation, where the flooded demand equals the supply) is interpolated in pieces
@@ -18,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from thrustdyn.bearing.splines import not_a_knot_spline, pchip_spline
+from thrustdyn.bearing.splines import PiecewiseCubic, from_scipy
 from thrustdyn.errors import InputError
 
 
@@ -50,14 +53,25 @@ class LogLogCurve:
         Nodes of ``s`` where the curve's slope jumps: the table is interpolated in pieces
         joined there (value continuous, one-sided slopes; at the kink itself the slope is
         that of the piece on its right, as at any break). Empty: one piece.
+    pieces : sequence of PiecewiseCubic, optional
+        The pieces' splines as scipy built them for this table (:attr:`pieces` of an earlier
+        interpolant, read back from the bearing cache): evaluated as they are, so no scipy is
+        needed. None: built here by scipy (:func:`_piece`).
+
+    Attributes
+    ----------
+    pieces : tuple of PiecewiseCubic
+        The splines of the pieces in log-log form, in ascending position.
 
     Raises
     ------
     InputError
-        For mismatched, non-ascending or non-positive tables.
+        For mismatched, non-ascending or non-positive tables, or given pieces that do not
+        interpolate the table's nodes.
     """
 
-    def __init__(self, s: np.ndarray, y: np.ndarray, name: str = "position_m", kinks=()):
+    def __init__(self, s: np.ndarray, y: np.ndarray, name: str = "position_m", kinks=(),
+                 pieces=None):
         s = np.asarray(s, dtype=float)
         y = np.asarray(y, dtype=float)
         if s.ndim != 1 or s.shape != y.shape or s.size < 2:
@@ -79,10 +93,10 @@ class LogLogCurve:
             if 0 < hit[0] < s.size - 1:  # an end node joins nothing
                 cuts.append(int(hit[0]))
         cuts.append(s.size - 1)
-        pieces = [_piece(log_s[a:b + 1], log_y[a:b + 1]) for a, b in zip(cuts[:-1], cuts[1:])]
+        pieces = _pieces(log_s, log_y, cuts, pieces)
+        self.pieces = pieces
         self.kind = "+".join(p.kind for p in pieces)
         self.kinks = tuple(float(s[c]) for c in cuts[1:-1])
-        self._spline = pieces[0] if len(pieces) == 1 else None
         # the piecewise cubic in log-log form, evaluated directly (value and slope in one pass)
         self._breaks = np.concatenate([np.asarray(p.x, dtype=float)[:-1] for p in pieces]
                                       + [[log_s[-1]]]) if len(pieces) > 1 else np.asarray(
@@ -139,11 +153,20 @@ class SignedLogCurve:
         Name of the position in error messages.
     kinks : sequence of float
         Nodes where the slope jumps (as :class:`LogLogCurve`).
+    pieces : sequence of PiecewiseCubic, optional
+        The pieces' splines of u(log s) as scipy built them for this table (as
+        :class:`LogLogCurve`). None: built here by scipy.
+
+    Attributes
+    ----------
+    pieces : tuple of PiecewiseCubic
+        The splines of the pieces, u vs log s, in ascending position.
     """
 
     SIGNED_REFERENCE_FRACTION = 1e-3
 
-    def __init__(self, s: np.ndarray, y: np.ndarray, name: str = "position_m", kinks=()):
+    def __init__(self, s: np.ndarray, y: np.ndarray, name: str = "position_m", kinks=(),
+                 pieces=None):
         s = np.asarray(s, dtype=float)
         y = np.asarray(y, dtype=float)
         if s.ndim != 1 or s.shape != y.shape or s.size < 2:
@@ -166,10 +189,10 @@ class SignedLogCurve:
             if 0 < hit[0] < s.size - 1:
                 cuts.append(int(hit[0]))
         cuts.append(s.size - 1)
-        self._pieces = [_piece(log_s[a:b + 1], u[a:b + 1]) for a, b in zip(cuts[:-1], cuts[1:])]
+        self.pieces = _pieces(log_s, u, cuts, pieces)
         self._starts = np.array([log_s[a] for a in cuts[1:-1]])
         self.kinks = tuple(float(s[c]) for c in cuts[1:-1])
-        self.kind = "signed:" + "+".join(p.kind for p in self._pieces)
+        self.kind = "signed:" + "+".join(p.kind for p in self.pieces)
 
     def __call__(self, s) -> tuple[np.ndarray, np.ndarray]:
         """Value and slope at positions inside the table.
@@ -191,7 +214,7 @@ class SignedLogCurve:
         s, log_s = _inside(self, s)
         which = np.searchsorted(self._starts, log_s, side="right")  # right of a kink: that piece
         u, du = np.empty_like(log_s), np.empty_like(log_s)
-        for k, piece in enumerate(self._pieces):
+        for k, piece in enumerate(self.pieces):
             at = which == k
             if np.any(at):
                 u[at], du[at] = piece(log_s[at]), piece(log_s[at], 1)
@@ -199,7 +222,7 @@ class SignedLogCurve:
         return y, self.y_ref * np.cosh(u) * du / s
 
 
-def table_curve(s, y, name: str = "position_m", kinks=()):
+def table_curve(s, y, name: str = "position_m", kinks=(), pieces=None):
     """The interpolant of a table: :class:`LogLogCurve` if every value is > 0 (the usual
     film curve), else :class:`SignedLogCurve`.
 
@@ -211,23 +234,46 @@ def table_curve(s, y, name: str = "position_m", kinks=()):
         Name of the position in error messages.
     kinks : sequence of float
         Nodes where the slope jumps.
+    pieces : sequence of PiecewiseCubic, optional
+        Stored splines of this table (the ``pieces`` of the interpolant of the same class).
 
     Returns
     -------
     LogLogCurve or SignedLogCurve
     """
     if np.all(np.asarray(y, dtype=float) > 0):
-        return LogLogCurve(s, y, name=name, kinks=kinks)
-    return SignedLogCurve(s, y, name=name, kinks=kinks)
+        return LogLogCurve(s, y, name=name, kinks=kinks, pieces=pieces)
+    return SignedLogCurve(s, y, name=name, kinks=kinks, pieces=pieces)
 
 
-def _piece(log_s: np.ndarray, log_y: np.ndarray):
-    """The spline of one smooth piece (``bearing/splines.py``): C² not-a-knot cubic (>= 4
-    nodes) unless not monotone, else PCHIP (linear for 2 nodes)."""
-    spline = not_a_knot_spline(log_s, log_y) if log_s.size >= 4 else pchip_spline(log_s, log_y)
+def _pieces(log_s: np.ndarray, v: np.ndarray, cuts: list, given) -> tuple:
+    """The splines of the pieces between consecutive cuts (node indices): built by
+    :func:`_piece`, or the given ones, checked to be splines of exactly these nodes (their
+    breakpoints the pieces' log positions and their constant terms the values there, as
+    scipy's are)."""
+    spans = [(a, b + 1) for a, b in zip(cuts[:-1], cuts[1:])]
+    if given is None:
+        return tuple(_piece(log_s[a:b], v[a:b]) for a, b in spans)
+    given = tuple(given)
+    if len(given) != len(spans) or not all(
+            isinstance(p, PiecewiseCubic) and p.x.shape == (b - a,) and p.c.shape == (4, b - a - 1)
+            and np.array_equal(p.x, log_s[a:b]) and np.array_equal(p.c[3], v[a:b - 1])
+            for p, (a, b) in zip(given, spans)):
+        raise InputError("pieces", f"{len(given)} pieces for {len(spans)}",
+                         "the given splines do not interpolate this table's nodes")
+    return given
+
+
+def _piece(log_s: np.ndarray, log_y: np.ndarray) -> PiecewiseCubic:
+    """The spline of one smooth piece, built by scipy.interpolate: C² not-a-knot
+    ``CubicSpline`` (>= 4 nodes) unless not monotone, else ``PchipInterpolator`` (linear for
+    2 nodes); kept as its breakpoints and coefficients (``bearing/splines.py``)."""
+    from scipy.interpolate import CubicSpline, PchipInterpolator  # only where tables are built
+
+    spline = CubicSpline(log_s, log_y) if log_s.size >= 4 else PchipInterpolator(log_s, log_y)
     if not _monotone_like(spline, log_s, log_y):
-        spline = pchip_spline(log_s, log_y)
-    return spline
+        spline = PchipInterpolator(log_s, log_y)
+    return from_scipy(spline)
 
 
 def _monotone_like(spline, log_s: np.ndarray, log_y: np.ndarray) -> bool:
