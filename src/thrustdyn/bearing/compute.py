@@ -27,7 +27,7 @@ from thrustdyn.bearing.parallel import parallel_map
 from thrustdyn.processes import resolve_workers
 from thrustdyn.bearing.positions import position_grid
 from thrustdyn.bearing.side_curve import (
-    FLOODED_COLUMNS, run_tasks, STARVED_END_RTOL, side_table_from_points, solve_side_run,
+    FLOODED_COLUMNS, run_tasks, side_table_from_points, solve_side_run,
     starved_side_branch,
     supplied_rows,
 )
@@ -514,6 +514,8 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
                 last += 1
             if last == films.size - 1:  # flooded over the whole float
                 continue
+            from thrustdyn.pad.solver import STARVED_END_RTOL  # a supplied side's: scipy
+
             key = cache_key("side-starved-onset-branch", {
                 "geometry": geometry, "lubricant": side.lubricant, "speed_rad_s": side.speed_rad_s,
                 "inlet_temperature_K": side.inlet_temperature_K, "options": side.pad_options,

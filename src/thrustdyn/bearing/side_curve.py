@@ -20,7 +20,6 @@ import numpy as np
 from thrustdyn.bearing.condensation import free_tilt_limit
 from thrustdyn.bearing.curves import SideTable
 from thrustdyn.errors import ConvergenceError, FilmClosureError
-from thrustdyn.pad.solver import STARVED_END_RTOL
 
 
 def solve_side_point(task) -> np.ndarray:
@@ -376,6 +375,7 @@ def starved_branch(bearing, geometry, film_m: float,
         (not a film: the table is not extended past it).
     """
     from thrustdyn.pad import solve_pad_film, solve_pad_load
+    from thrustdyn.pad.solver import STARVED_END_RTOL  # here: the solver imports scipy
 
     o = bearing.pad_options
     # a converged point does not depend on the cap; a load past the branch's end fails sooner
