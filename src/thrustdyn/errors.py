@@ -47,6 +47,14 @@ def one_line(text: str) -> str:
     C, Zl, Zp: newlines, tabs, U+2028, ...) written as its escape, so that a message quoting
     user input stays on one line.
 
+    Parameters
+    ----------
+    text : str
+
+    Returns
+    -------
+    str
+
     >>> print(one_line("tag 'a\\nb'"))
     tag 'a\\nb'
     """
