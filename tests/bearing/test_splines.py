@@ -134,3 +134,27 @@ def test_the_cache_stores_scipys_splines_and_reads_them_back(tmp_path):
     assert np.array_equal(frozen.damping_curve.pieces[0].c,
                           CubicSpline(np.log(table.position_m[:4]),
                                       np.log(table.damping_free_N_s_m[:4])).c)
+
+
+def test_an_entry_of_another_layout_or_foreign_splines_is_rebuilt_by_scipy(tmp_path):
+    from thrustdyn.bearing.cache import CacheEntry
+    from thrustdyn.bearing.compute import _splines_entry, _splines_key
+    from thrustdyn.errors import StoreWarning
+
+    cache = ResultCache(tmp_path)
+    table = _table()
+    key = _splines_key(table)
+    # an entry of another layout under the key (no coefficients): set aside, rebuilt
+    cache.put(key, CacheEntry({"position_m": (("node",), table.position_m)}))
+    with pytest.warns(StoreWarning, match="lacks the variables"):
+        rebuilt = side_table_with_splines(table, cache)
+    assert list(tmp_path.glob("*.npz.bad"))
+    expected = CubicSpline(np.log(table.position_m[:4]), np.log(table.load_N[:4])).c
+    assert np.array_equal(rebuilt.splines["load_curve"][0].c, expected)
+    # a checksummed entry whose splines do not interpolate the table: not used, rebuilt
+    foreign = {name: tuple(PiecewiseCubic(p.x, 1.5 * p.c, p.kind) for p in pieces)
+               for name, pieces in rebuilt.splines.items()}
+    cache.put(key, _splines_entry(table, foreign))
+    again = side_table_with_splines(table, cache)
+    assert np.array_equal(again.splines["load_curve"][0].c, expected)
+    assert np.array_equal(cache.get(key)["load_curve_coef"][:, :3], expected)  # stored again
