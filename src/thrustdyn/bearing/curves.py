@@ -210,7 +210,7 @@ class SideTable:
         """
         column = self.damping_free_N_s_m if tilt_mode == "free" else self.damping_frozen_N_s_m
         splines = self.splines
-        if splines is not None and column is not self.damping_N_s_m:  # another column's
+        if splines is not None and not np.array_equal(column, self.damping_N_s_m):  # stale
             splines = {k: v for k, v in splines.items() if k != "damping_curve"}
         return dataclasses.replace(self, damping_N_s_m=column, splines=splines)
 
