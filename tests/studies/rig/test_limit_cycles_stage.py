@@ -91,4 +91,4 @@ def test_findings_follow_the_stage_contract():
 def test_quick_settings_are_small():
     quick = RigSettings.model_validate(QUICK_SETTINGS).limit_cycles
     full = RigSettings().limit_cycles
-    assert len(quick.load_kN) * len(quick.flows_l_min) < len(full.load_kN) * len(full.flows_l_min)
+    assert len(quick.load_kN) * len(quick.flow_l_min) < len(full.load_kN) * len(full.flow_l_min)
