@@ -54,7 +54,7 @@ def _data():
 
 
 def test_the_stage_is_declared_with_its_settings():
-    assert "ssv" in STAGES and STAGE_SETTINGS["ssv"] == ("ssv",)
+    assert "ssv" in STAGES and STAGE_SETTINGS["ssv"] == ("nonsmooth", "limit_cycles", "ssv")
     assert QUICK_SETTINGS["ssv"]["load_kN"] == [0.0, 10.0]
     from thrustdyn.case import load_case
 

@@ -819,9 +819,11 @@ def ssv_sections(data, figures: dict[str, str]) -> list[dict]:
     -------
     list of dict
     """
-    from thrustdyn.studies.ssv.point import SsvOptions
-
-    options = SsvOptions()  # the stage's probe and lateral force are the defaults
+    options = data.options  # the probe and lateral force the stage used
+    merged = ("Points whose result was merged from the other stages, per case: " + "; ".join(
+        f"{label}: {n.get('nonsmooth', 0)} sub-harmonic verdicts (nonsmooth), "
+        f"{n.get('limit_cycles', 0)} limit cycles (limit_cycles)"
+        for label, n in data.merged.items()) + ". ") if data.merged else ""
     rows = [["case", "mechanism", "line [Hz]", "amplitude [µm]", "where"]]
     for f in data.findings():
         rows.append([f["case"], f["mechanism"],
@@ -840,9 +842,15 @@ def ssv_sections(data, figures: dict[str, str]) -> list[dict]:
         f"mode via collar tilt (coupled rotor, probe on the last collar at r = "
         f"{options.probe_radius_m:g} m, under an assumed {options.lateral_force_N:g} N of lateral "
         "force), dead-band rattling (the band over the amplitudes the "
-        "dead band allows), pad instability (linear collar + pads model). Limit cycles and "
-        "sub-harmonic windows are not evaluated per point (their cost: see `thrustdyn "
-        "limit-cycle` and the nonsmooth stage). A case with one installed bearing carries the "
+        "dead band allows), pad instability (linear collar + pads model), limit cycle (where "
+        "the limit_cycles stage's grid covers the point, its cycle at that load; elsewhere "
+        "sought where the collar + pads model is unstable"
+        + ("" if options.limit_cycle else "; switched off") + "), sub-harmonic response "
+        "(period doubling or Neimark-Sacker point under the case's excitation, from the "
+        "nonsmooth stage's scan where its grid covers the point, else by harmonic balance, "
+        f"and under the axial lines of a {options.runout_um:g} µm 1X collar runout, assumed"
+        + ("" if options.subharmonic else "; switched off") + "). " + merged
+        + "A case with one installed bearing carries the "
         "load on that bearing's direct face, the thrust on the shaft. Computed with the flow stage's 9-position "
         f"curves (from the cache); CPU of the stage's main process: {data.cpu_seconds:.0f} s "
         f"(issue 23, beyond the paper).{failed}", rows)]

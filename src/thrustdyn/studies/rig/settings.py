@@ -36,7 +36,7 @@ STAGE_SETTINGS = {
     "flow": (),
     "nonsmooth": ("nonsmooth",),
     "limit_cycles": ("limit_cycles",),
-    "ssv": ("ssv",),
+    "ssv": ("nonsmooth", "limit_cycles", "ssv"),
 }
 """The [studies] sub-tables each stage's result depends on (its own and its inputs')."""
 
@@ -416,6 +416,12 @@ class SsvSettings(_Strict):
         Oil supply per bearing [l/min], in the case's own arrangement.
     pad_stability : bool
         Evaluate the pad instability per point (0.5 s per bearing).
+    subharmonic : bool
+        Sub-harmonic / quasi-periodic windows per point (from the nonsmooth stage where its
+        grid covers the point, else by harmonic balance; with the 1X runout's lines).
+    limit_cycle : bool
+        Limit cycles per point (from the limit_cycles stage where its grid covers the point,
+        else sought where the linear collar + pads model is unstable).
     """
 
     load_kN: list[float] = Field([0.0, 5.0, 10.0], min_length=1,
@@ -423,6 +429,8 @@ class SsvSettings(_Strict):
     flow_l_min: list[float] = Field([100.0, 166.6, 270.0, 600.0, 1500.0], min_length=1,
                                     description="Oil supply per bearing of the map")
     pad_stability: bool = True
+    subharmonic: bool = True
+    limit_cycle: bool = True
 
 
 class RigSettings(_Strict):

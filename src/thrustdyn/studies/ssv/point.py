@@ -1,19 +1,30 @@
 """Every mechanism at one operating point of a case: each evaluated on the model that computes
-it (the axial chain, the coupled rotor, the bearing's dead band, the collar + pads model),
-reported present or absent with the reason (never dropped).
+it (the axial chain, the coupled rotor, the bearing's dead band, the collar + pads model, the
+axial system's harmonic balance), reported present or absent with the reason (never dropped).
 
 Cost (built-in case, bearing curves cached): about 0.1 s for the axial resonance, bending
-mode and rattling, 0.5 s per bearing for the linear collar + pads model. Two mechanisms are
-not evaluated per point, for their cost, and say so in their ``reason``:
+mode and rattling, 0.5 s per bearing for the linear collar + pads model, 0.3-2 s for the
+sub-harmonic / quasi-periodic windows (a period-1 continuation over the excitation band with
+Floquet stability, the period-2 branch where a doubling is found, two single-frequency solves
+for the runout lines: :mod:`.subharmonic`). Both switches have the default on
+(``SsvOptions.subharmonic``, ``SsvOptions.limit_cycle``):
 
-- the limit cycle (the nonlinear collar + pads tables cost ~7 s per operating point: run
-  ``thrustdyn limit-cycle`` where the pad instability is present);
-- sub-harmonic and quasi-periodic windows under the case's excitation and a 1X runout (a
-  harmonic-balance continuation with stability per point: the ``nonsmooth`` stage's scan).
+- the limit cycle is sought only where the linear collar + pads model is unstable at the point
+  (a cycle grows from the static state): a Hopf scan along the bearing's load over
+  ``cycle_loads_kN`` on the nonlinear collar + pads model and the cycles born there
+  (:func:`thrustdyn.studies.self_excited.self_excited_analysis`; its film tables, ~7 s, depend
+  on the flow, not the load, and one analysis per bearing, flow and load window is kept in
+  the process (:func:`cycle_analysis`), so the map's points at other loads of that flow reuse
+  it). At a linearly stable point it is reported absent with the reason: a cycle coexisting
+  with a stable state (the hysteresis of a subcritical Hopf point) is then found only from an
+  unstable point's scan (the ``limit_cycles`` stage maps it);
+- sub-harmonic and quasi-periodic windows under the case's excitation and under the axial
+  lines of a 1X collar runout of ``runout_um`` (assumed; the nonsmooth stage's default).
 
 Assumptions (stated in each mechanism's ``evidence``): the rattling band of each bearing
 with the collar's mass alone on that bearing's law (the other bearing's film ignored), the
-bending mode's amplitude under a lateral force of ``SsvOptions.lateral_force_N``.
+bending mode's amplitude under a lateral force of ``SsvOptions.lateral_force_N``, each
+forcing acting alone in the windows.
 """
 
 from __future__ import annotations
@@ -51,6 +62,19 @@ class SsvOptions:
         Evaluate the linear collar + pads model (0.5 s per bearing).
     n_positions : int
         Collar positions of the bearing curves.
+    subharmonic : bool
+        Evaluate the sub-harmonic / quasi-periodic windows (0.3-2 s per point).
+    period_two : bool
+        Continue the period-2 branch at a period doubling for the Ω/2 line's amplitude.
+    runout_um : float
+        Axial runout of the collar face at the pivot radius, zero-to-peak [µm] (assumed).
+    limit_cycle : bool
+        Seek the limit cycle where the pad instability is present (module docstring).
+    cycle_loads_kN : tuple of float
+        (low, high) bearing load window of the Hopf scan [kN] (widened to hold the point).
+    cycle_harmonics, cycle_max_points, cycle_n_steps, cycle_n_film, cycle_n_tilt : int
+        Harmonics of the cycles, points per branch, Hopf scan intervals, film table nodes
+        (the ``limit_cycles`` stage's coarse defaults).
     """
 
     probe_radius_m: float = CoupledOptions.probe_radius_m
@@ -60,6 +84,16 @@ class SsvOptions:
     min_participation: float = 0.01
     pad_stability: bool = True
     n_positions: int = 41
+    subharmonic: bool = True
+    period_two: bool = True
+    runout_um: float = 5.0
+    limit_cycle: bool = True
+    cycle_loads_kN: tuple = (0.0, 10.0)
+    cycle_harmonics: int = 3
+    cycle_max_points: int = 20
+    cycle_n_steps: int = 2
+    cycle_n_film: int = 9
+    cycle_n_tilt: int = 7
 
 
 NOT_PADS = ("not computed: a bearing law of the case is not a tilting-pad bearing's curves "
@@ -73,8 +107,8 @@ def _guard(name, compute):
         return absent(name, f"not computed here: {error}")
 
 
-def case_point_mechanisms(case, laws: dict, options: SsvOptions = SsvOptions()
-                          ) -> tuple[Mechanism, ...]:
+def case_point_mechanisms(case, laws: dict, options: SsvOptions = SsvOptions(),
+                          given: dict | None = None) -> tuple[Mechanism, ...]:
     """Every mechanism of :data:`~.mechanism.MECHANISMS` at the case's operating point.
 
     Parameters
@@ -84,6 +118,10 @@ def case_point_mechanisms(case, laws: dict, options: SsvOptions = SsvOptions()
     laws : dict of str to BearingCurves
         Its bearings' curves (``thrustdyn.case.case_bearing_laws``).
     options : SsvOptions
+    given : dict of str to Mechanism, optional
+        Results computed elsewhere for this point, used instead of recomputing them: the
+        ``"limit cycle"``, and the ``"sub-harmonic response"`` under the case's excitation
+        (the runout lines are still evaluated here when it is absent).
 
     Returns
     -------
@@ -98,6 +136,7 @@ def case_point_mechanisms(case, laws: dict, options: SsvOptions = SsvOptions()
     from .bending import NAME as BENDING
     from .rattling import NAME as RATTLING, dead_band_rattling
     from .self_excited import CYCLE, PAD, pad_instability
+    from .subharmonic import NAME as SUB
 
     from thrustdyn.bearing.curves import BearingCurves
 
@@ -112,7 +151,7 @@ def case_point_mechanisms(case, laws: dict, options: SsvOptions = SsvOptions()
         for b in case.bearings)
     found: dict[str, Mechanism] = {}
     F_stat = kn_to_n(load_kN)
-    loads = None
+    loads, band = None, None
     try:
         chain = case_chain(case, laws, case_chain_spec(case), None)
         state = np.asarray(chain.equilibrium_state, dtype=float)
@@ -168,22 +207,213 @@ def case_point_mechanisms(case, laws: dict, options: SsvOptions = SsvOptions()
             found[PAD] = absent(PAD, "not evaluated (pad_stability off)", base)
     found[BENDING] = (_guard(BENDING, lambda: _bending(case, laws, options, base)) if pads
                       else absent(BENDING, NOT_PADS, base))
-    if found[PAD].present:
-        found[CYCLE] = absent(CYCLE, "not evaluated per map point (the nonlinear collar + pads "
-                              "tables cost ~7 s per point): the pad instability at "
+    given = dict(given or {})
+    if CYCLE in given:
+        found[CYCLE] = given[CYCLE]
+    elif found[PAD].present and options.limit_cycle:
+        found[CYCLE] = _guard(CYCLE, lambda: point_limit_cycle(
+            case, found[PAD].details["bearing"], loads[found[PAD].details["bearing"]][0],
+            options, base + (load_note,)))
+    elif found[PAD].present:
+        found[CYCLE] = absent(CYCLE, "not evaluated (limit_cycle off): the pad instability at "
                               f"{found[PAD].frequency_Hz:.1f} Hz grows into one; "
                               "`thrustdyn limit-cycle` traces it with its hysteresis", base)
     elif (found[PAD].reason or "").startswith("stable"):
         found[CYCLE] = absent(CYCLE, "the linear collar + pads model is stable here, so no "
-                              f"cycle grows from the static state ({found[PAD].reason})", base)
+                              f"cycle grows from the static state ({found[PAD].reason}); a "
+                              "cycle coexisting with it (a subcritical Hopf point's "
+                              "hysteresis) is sought only from an unstable point", base)
     else:
         found[CYCLE] = absent(CYCLE, "not evaluated, as the pad instability it grows from "
                               f"was not ({found[PAD].reason})", base)
-    found["sub-harmonic response"] = absent(
-        "sub-harmonic response", "not evaluated per point (a harmonic-balance continuation "
-        "with Floquet stability under the case's excitation and a 1X runout per point: the "
-        "nonsmooth stage's load x flow scan)", base)
+    if not options.subharmonic:
+        found[SUB] = absent(SUB, "not evaluated (subharmonic off)", base)
+    elif band is not None:
+        found[SUB] = absent(SUB, "the collar floats in a dead band at this load: no period-1 "
+                            "response about a static state to lose stability (see rattling)",
+                            base)
+    else:
+        found[SUB] = _guard(SUB, lambda: point_windows(case, laws, loads, options, base,
+                                                       forced=given.get(SUB)))
     return tuple(found[name] for name in MECHANISMS)
+
+
+def point_windows(case, laws: dict, loads: dict | None, options: SsvOptions, evidence=(), *,
+                  forced: Mechanism | None = None) -> Mechanism:
+    """Sub-harmonic or quasi-periodic windows at the point (:mod:`.subharmonic`): under the
+    case's excitation over its band, then under the axial lines of a 1X collar runout of
+    ``options.runout_um`` on each loaded face.
+
+    Parameters
+    ----------
+    case : Case
+        The point's case.
+    laws : dict of str to BearingCurves
+        Its bearings' curves.
+    loads : dict of str to (float, float or None) or None
+        Per bearing its load [N] and static collar position [m] (None: not known).
+    options : SsvOptions
+    evidence : sequence of str, optional
+    forced : Mechanism, optional
+        The window under the case's excitation computed elsewhere (the nonsmooth stage's
+        scan of the same system): not recomputed.
+
+    Returns
+    -------
+    Mechanism
+        The excitation's window when there is one, else the runout's; absent with both
+        verdicts otherwise.
+    """
+    from dataclasses import replace
+
+    from thrustdyn.bearing.collar_law import collar_law
+    from thrustdyn.case import case_axial_system, case_bearings
+    from thrustdyn.studies.collar_runout import runout_lines
+    from thrustdyn.units import hz_to_rad_s, rpm_to_rad_s, um_to_m
+
+    from .subharmonic import NAME, excitation_windows, runout_windows
+
+    exc = case.excitation
+    if forced is None:
+        cs = case_axial_system(case, laws=laws)
+        dofs = list(getattr(cs.system, "dof_names", ()) or ())
+        probe = dofs.index("shaft") if "shaft" in dofs else 0
+        forced = excitation_windows(cs.system, tuple(hz_to_rad_s(np.array(
+            [exc.frequency_min_Hz, exc.frequency_max_Hz]))), exc.harmonics, probe,
+            period_two=options.period_two, evidence=tuple(evidence) + (
+                f"axial system of the case under {cs.excitation_N:g} N of excitation",))
+    if forced.present:
+        return forced
+    verdicts = [f"under the excitation: {forced.reason}"]
+    runout = None
+    bearings = case_bearings(case)
+    omega = float(rpm_to_rad_s(case.operating.speed_rpm))
+    for name, (W, x) in (loads or {}).items():
+        if x is None:
+            continue
+        try:
+            law = collar_law(bearings[name], laws[name])
+        except ThrustdynError as error:
+            verdicts.append(f"{name}'s runout: no collar law ({error})")
+            continue
+        lines = runout_lines(law, float(x), um_to_m(options.runout_um),
+                             float(bearings[name].direct.pivot_radius_m), omega)
+        runout = runout_windows(
+            lambda F: case_axial_system(case, excitation_N=F, laws=laws).system, lines,
+            exc.harmonics, evidence=tuple(evidence) + (
+                f"{name}'s face: a {options.runout_um:g} µm runout (assumed) at its static "
+                "position",))
+        if runout.present:
+            return runout
+        verdicts.append(f"{name}'s {runout.reason}")
+    if runout is None:
+        verdicts.append("no loaded face with a static position for the runout")
+    return replace(absent(NAME, "; ".join(verdicts), forced.evidence),
+                   details={"excitation": forced.details,
+                            "runout": None if runout is None else runout.details})
+
+
+_CYCLES: dict = {}
+"""The limit-cycle analyses of this process, by their inputs (:func:`cycle_analysis`)."""
+
+
+def cycle_analysis(inputs, window_kN: tuple, options: SsvOptions):
+    """The Hopf points and cycles along the load over ``window_kN`` at the inputs' flow,
+    computed once per process for the same bearing, flow and window: its film tables do
+    not depend on the load (:mod:`thrustdyn.studies.self_excited`), so the map's points at
+    other loads read the same analysis.
+
+    The scan starts at the window's low end (its tables built at that static state, widened
+    to hold the high end's: the same analysis whatever point asks first); where the low end
+    has no static state it starts at the inputs' own load instead.
+
+    Parameters
+    ----------
+    inputs : BaseInputs
+        The bearing and operating point (its ``load_kN`` the point's).
+    window_kN : (float, float)
+        Load window [kN], holding the inputs' load.
+    options : SsvOptions
+
+    Returns
+    -------
+    SelfExcitedResult
+    """
+    import dataclasses
+
+    from thrustdyn.studies.self_excited import self_excited_analysis
+
+    lo, hi = (float(v) for v in window_kN)
+    knobs = dict(n_steps=options.cycle_n_steps, harmonics=options.cycle_harmonics,
+                 max_points=options.cycle_max_points, n_film=options.cycle_n_film,
+                 n_tilt=options.cycle_n_tilt)
+    for start in (lo, float(inputs.load_kN)):
+        key = (dataclasses.replace(inputs, load_kN=start), lo, hi, tuple(sorted(knobs.items())))
+        if key not in _CYCLES:
+            if len(_CYCLES) > 16:
+                _CYCLES.clear()
+            try:
+                _CYCLES[key] = self_excited_analysis(key[0], "load-kN", lo, hi, **knobs)
+            except ThrustdynError as error:
+                if start == float(inputs.load_kN):
+                    raise
+                _CYCLES[key] = error
+        if not isinstance(_CYCLES[key], ThrustdynError):
+            return _CYCLES[key]
+    raise _CYCLES[key]
+
+
+def point_limit_cycle(case, bearing: str, load_N: float, options: SsvOptions, evidence=()
+                      ) -> Mechanism:
+    """The limit cycle of one bearing's collar and pads at the point's load.
+
+    Parameters
+    ----------
+    case : Case
+        The point's case.
+    bearing : str
+        The bearing whose collar + pads mode is unstable.
+    load_N : float
+        Its load at the point [N].
+    options : SsvOptions
+    evidence : sequence of str, optional
+
+    Returns
+    -------
+    Mechanism
+        :func:`.self_excited.cycle_at` on :func:`cycle_analysis` (the collar's axial DOF is
+        the probe), ``hysteresis`` in the bearing's load [kN].
+    """
+    from thrustdyn.studies.self_excited import BaseInputs
+    from thrustdyn.units import n_to_kn
+
+    from .self_excited import CYCLE, cycle_at
+
+    spec = next(b for b in case.bearings if b.name == bearing)
+    op = case.operating
+    W = float(n_to_kn(max(load_N, 0.0)))
+    inputs = BaseInputs(
+        bearing=spec.parameter_set, clearance_um=float(spec.clearance_um),
+        flow_l_min=None if spec.flow_l_min is None else float(spec.flow_l_min), load_kN=W,
+        inlet_C=float(op.inlet_temperature_C), speed_rpm=float(op.speed_rpm),
+        lubrication=spec.lubrication, rotor_mass_kg=float(case.rotor.mass_kg),
+        n_r=int(case.pad_solver.get("n_r", 21)), n_theta=int(case.pad_solver.get("n_theta", 31)),
+        lubricant=case.lubricant)
+    lo, hi = min(options.cycle_loads_kN[0], W), max(options.cycle_loads_kN[1], W)
+    result = cycle_analysis(inputs, (lo, hi), options)
+    why = tuple(evidence) + (
+        f"{bearing}: nonlinear collar + pads model (film tables n_film = "
+        f"{options.cycle_n_film}, n_tilt = {options.cycle_n_tilt}), Hopf scan along its load "
+        f"over [{lo:g}, {hi:g}] kN, autonomous harmonic balance H = {options.cycle_harmonics}",
+    ) + tuple(result.warnings)
+    mech = cycle_at(result.scan.points, result.branches, "load_kN", W, 0, why)
+    if not mech.present and not result.scan.points:
+        ends = "; ".join(e.text for e in result.scan.ends)
+        return absent(CYCLE, f"the static state is unstable here but no Hopf point was "
+                      f"located along {bearing}'s load in [{lo:g}, {hi:g}] kN"
+                      + (f" ({ends})" if ends else "") + ": the cycle's amplitude is not "
+                      "known from this scan", why)
+    return mech
 
 
 def _pad_results(case, laws, loads) -> dict:

@@ -66,8 +66,21 @@ def pad_instability(results: dict, evidence=()) -> Mechanism:
                             "model")
 
 
-def _crossings(values, p):
-    """(i, t) of every branch segment [i, i + 1] holding p, t its interpolation weight."""
+def branch_crossings(values, p):
+    """Every segment of a branch that holds a parameter value.
+
+    Parameters
+    ----------
+    values : sequence of float
+        The branch's parameter values, in order along it.
+    p : float
+        The value sought.
+
+    Returns
+    -------
+    list of (int, float)
+        (i, t): the segment [i, i + 1] holds p at the interpolation weight t.
+    """
     out = []
     for i in range(len(values) - 1):
         a, b = values[i], values[i + 1]
@@ -117,28 +130,60 @@ def limit_cycle(system_at, parameter: str, value: float, window, probe_dof: int,
     scan = hopf_points(system_at, (lo, hi), parameter=parameter, n_steps=n_steps)
     if not scan.points:
         return absent(CYCLE, f"no Hopf point along {parameter} in [{lo:g}, {hi:g}]", why)
-    hopfs = [{"value": h.value, "frequency_Hz": h.frequency_Hz, "criticality": h.criticality}
-             for h in scan.points]
+    return cycle_at(scan.points, [limit_cycle_branch(system_at, (lo, hi), h, parameter=parameter,
+                                                     harmonics=harmonics, max_points=max_points)
+                                  for h in scan.points], parameter, value, probe_dof, why)
+
+
+def cycle_at(hopf_points, branches, parameter: str, value: float, probe_dof: int,
+             evidence=()) -> Mechanism:
+    """The limit cycle at p = value on the branches born at the Hopf points.
+
+    Parameters
+    ----------
+    hopf_points : sequence of HopfPoint
+        The located Hopf points (``value``, ``frequency_Hz``, ``criticality``).
+    branches : sequence of LimitCycleBranch
+        One per Hopf point (``value``, ``amplitude_m``, ``omega_rad_s``, ``stable``,
+        ``folds``).
+    parameter : str
+        Name of p with its unit suffix.
+    value : float
+        The point's p.
+    probe_dof : int
+        DOF read by the probe.
+    evidence : sequence of str, optional
+
+    Returns
+    -------
+    Mechanism
+        At p the cycle's frequency and probe amplitude (a stable cycle preferred, then the
+        largest), the hysteresis interval between the Hopf point and the branch's folds
+        (None without a fold); absent where no branch reaches p.
+    """
+    why = tuple(evidence)
+    hopfs = [{"value": float(h.value), "frequency_Hz": float(h.frequency_Hz),
+              "criticality": h.criticality} for h in hopf_points]
+    if not hopfs:
+        return absent(CYCLE, f"no Hopf point along {parameter}", why)
     found = []
-    for h in scan.points:
-        branch = limit_cycle_branch(system_at, (lo, hi), h, parameter=parameter,
-                                    harmonics=harmonics, max_points=max_points)
+    for h, branch in zip(hopf_points, branches):
         v = np.asarray(branch.value, float)
         ends = [h.value] + [f.value for f in branch.folds]
-        hysteresis = (min(ends), max(ends)) if branch.folds else None
+        hysteresis = (float(min(ends)), float(max(ends))) if branch.folds else None
         amp = np.asarray(branch.amplitude_m, float)[:, probe_dof]
         freq = rad_s_to_hz(np.asarray(branch.omega_rad_s, float))
-        for i, t in _crossings(v, value):
+        for i, t in branch_crossings(v, value):
             a = (1 - t) * amp[i] + t * amp[i + 1]
             f = (1 - t) * freq[i] + t * freq[i + 1]
             stable = bool(branch.stable[i] and branch.stable[i + 1])
-            found.append((not stable, float(a), float(f), stable, hysteresis))
+            found.append((not stable, -float(a), float(a), float(f), stable, hysteresis))
     if not found:
         return absent(CYCLE, f"no limit cycle at {parameter} = {value:g} (Hopf point"
                       f"{'s' if len(hopfs) > 1 else ''} at "
                       + ", ".join(f"{h['value']:.4g}" for h in hopfs) + ")", why)
-    found.sort(key=lambda t: (t[0], -t[1]))
-    _, a, f, stable, hysteresis = found[0]
+    found.sort(key=lambda t: t[:2])
+    _, _, a, f, stable, hysteresis = found[0]
     return Mechanism(CYCLE, True, frequency_Hz=f, amplitude_um=m_to_um(a), uncertainty_Hz=0.0,
                      hysteresis=hysteresis, hysteresis_parameter=parameter,
                      details={"hopf_points": hopfs, "stable": stable},

@@ -138,12 +138,17 @@ class LimitCyclesData:
         return [DataFile("limit_cycles.nc", self.to_dataset(), {})]
 
     def summary(self) -> dict:
-        """The Hopf points, the flow crossings, the failures and the CPU time [s]."""
+        """The Hopf points (with their branches: load [kN], collar amplitude [µm], frequency
+        [Hz], stability), the flow crossings, the failures and the CPU time [s]."""
         return {"hopf": [{"case": r.case, "flow_l_min": r.flow_l_min, "load_kN": r.load_kN,
                           "frequency_Hz": r.frequency_Hz, "criticality": r.criticality,
                           "max_stable_amplitude_um": r.max_stable_amplitude_um,
                           "hysteresis_kN": None if r.hysteresis_kN is None
-                          else list(r.hysteresis_kN)} for r in self.hopf],
+                          else list(r.hysteresis_kN),
+                          "branch_load_kN": list(r.branch_load_kN),
+                          "branch_amplitude_um": list(r.branch_amplitude_um),
+                          "branch_frequency_Hz": list(r.branch_frequency_Hz),
+                          "branch_stable": list(r.branch_stable)} for r in self.hopf],
                 "flow_crossings": [list(c) for c in self.flow_crossings],
                 "unstable_points": int(np.sum(self.damping_ratio < 0)),
                 "failures": list(self.failures), "cpu_seconds": self.cpu_seconds}

@@ -9,6 +9,22 @@ and the curves use the flow stage's ``FLOW_POSITIONS`` collar positions, so they
 the bearing cache that stage filled), every mechanism of
 :func:`thrustdyn.studies.ssv.point.case_point_mechanisms` (present or absent with the
 reason), the dominant one and the predicted line (:mod:`thrustdyn.studies.ssv.map`).
+
+The limit cycles and the sub-harmonic / quasi-periodic windows are merged from the stages
+that map them, where their grids cover the point, not recomputed:
+
+- the window under the case's excitation from the ``nonsmooth`` stage (the same one-mass
+  system on the same curves, at its (case, arrangement, flow, load) grid: its regime, the
+  period doubling's half-forcing line, the Neimark-Sacker point's second frequency); the
+  1X runout's lines (``[studies.nonsmooth] runout_um``) are evaluated per point;
+- the limit cycle from the ``limit_cycles`` stage (directed supplies at its flows, loads
+  inside its load range, every bearing of the case): the cycle on its branches at the point's
+  load, or why there is none;
+- elsewhere both are evaluated per point (:func:`thrustdyn.studies.ssv.point.
+  case_point_mechanisms`, ``[studies.ssv] subharmonic`` and ``limit_cycle``, default on): the
+  windows by harmonic balance over the band, the limit cycle where the linear collar + pads
+  model is unstable, its film tables shared over the loads of a flow.
+
 Assumed: the coarse curves (9 positions) resolve the films' stiffness and damping at the
 static state to the accuracy the flow stage states; a case with one installed bearing (the
 clearance, temperature and speed studies) carries the map's load on that bearing's direct face
@@ -18,7 +34,7 @@ with the thrust on the shaft (``static_load_mode = "shaft"``: a loader needs the
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -48,7 +64,14 @@ class SsvStageData:
     failures : tuple of str
         Points without curves (one line each).
     cpu_seconds : float
-        Process CPU time of the stage's computation [s] (curve workers not counted).
+        Process CPU time of the stage's computation [s] (curve workers not counted; the
+        nonsmooth and limit_cycles stages it reads are not counted).
+    options : SsvOptions
+        The per-point evaluation's choices (the probe radius and the lateral force quoted
+        in the report among them).
+    merged : dict
+        Per case label the count of points whose limit cycle / excitation window was taken
+        from the limit_cycles / nonsmooth stage (``{"limit_cycles": n, "nonsmooth": n}``).
     """
 
     cases: tuple
@@ -58,6 +81,8 @@ class SsvStageData:
     maps: tuple
     failures: tuple
     cpu_seconds: float
+    options: object = field(default_factory=lambda: _default_options())
+    merged: dict = field(default_factory=dict)
 
     def datasets(self) -> list[DataFile]:
         """ssv_<case key>.nc, one per case."""
@@ -79,6 +104,9 @@ class SsvStageData:
             out[label] = counts
         return {"loads_kN": list(self.loads_kN), "flows_l_min": list(self.flows_l_min),
                 "dominant_points": out, "findings": self.findings(),
+                "probe_radius_m": float(self.options.probe_radius_m),
+                "lateral_force_N": float(self.options.lateral_force_N),
+                "merged_points": dict(self.merged),
                 "failures": list(self.failures), "cpu_seconds": self.cpu_seconds}
 
     def findings(self) -> list[dict]:
@@ -126,6 +154,159 @@ class SsvStageData:
         return found
 
 
+def _default_options():
+    from thrustdyn.studies.ssv.point import SsvOptions
+
+    return SsvOptions()
+
+
+def _index(values, v) -> int | None:
+    """Index of v in a grid (to round-off), or None."""
+    hit = np.flatnonzero(np.isclose(np.asarray(values, float), float(v), rtol=1e-9, atol=1e-12))
+    return int(hit[0]) if hit.size else None
+
+
+def nonsmooth_window(ds, case_title: str, arrangement: str, flow: float, load: float):
+    """The window under the case's excitation at one point, from the nonsmooth stage.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The nonsmooth stage's ``nonsmooth.nc``.
+    case_title : str
+        The Table 4 case's title (its ``case`` coordinate).
+    arrangement : str
+        'directed' or 'flooded-housing'.
+    flow, load : float
+        The point's supply per bearing [l/min] and static load [kN].
+
+    Returns
+    -------
+    Mechanism or None
+        The sub-harmonic response under the excitation, present at the half-forcing line of
+        a period doubling or the second frequency of a Neimark-Sacker point, absent with the
+        stage's regime otherwise; None where the grid does not hold the point (or has no
+        curves there).
+    """
+    from thrustdyn.studies.rig.stages.nonsmooth import REGIMES
+    from thrustdyn.studies.ssv.mechanism import DISCRIMINATING_TESTS, Mechanism, absent
+    from thrustdyn.studies.ssv.subharmonic import NAME
+
+    cases = [str(c) for c in ds["case"].values]
+    arrs = [str(a) for a in ds["arrangement"].values]
+    if case_title not in cases or arrangement not in arrs:
+        return None
+    k, m = _index(ds["flow"].values, flow), _index(ds["load"].values, load)
+    if k is None or m is None:
+        return None
+    at = (cases.index(case_title), arrs.index(arrangement), k, m)
+    regime = REGIMES[int(ds["regime"].values[at])]
+    if regime == "no curves":
+        return None
+    why = (f"nonsmooth stage: the case's one-mass model on the same curves, forced over "
+           f"{float(ds['frequency'].values[0]):g}-{float(ds['frequency'].values[-1]):g} Hz "
+           f"by {float(ds.attrs['excitation_N']):g} N (harmonic balance, continuation, Floquet "
+           "stability, bifurcations located)",)
+    if regime == "period-doubling":
+        f = float(ds["period_doubling_frequency"].values[at])
+        return Mechanism(NAME, True, frequency_Hz=f / 2, amplitude_um=None,
+                         details={"kind": "period-doubling", "forcing": "excitation",
+                                  "forcing_Hz": f, "source": "nonsmooth stage"},
+                         evidence=why, discriminating_test=DISCRIMINATING_TESTS[NAME],
+                         reason="the period-2 branch's amplitude is not continued in the "
+                                "nonsmooth stage's scan")
+    if regime == "neimark-sacker":
+        return Mechanism(NAME, True, frequency_Hz=float(ds["second_frequency"].values[at]),
+                         amplitude_um=None,
+                         details={"kind": "neimark-sacker", "forcing": "excitation",
+                                  "forcing_Hz": float(ds["neimark_sacker_frequency"].values[at]),
+                                  "source": "nonsmooth stage"},
+                         evidence=why, discriminating_test=DISCRIMINATING_TESTS[NAME],
+                         reason="a quasi-periodic response: its amplitude on the torus is not "
+                                "computed by harmonic balance")
+    reasons = {
+        "period-1": "period-1 over the whole band under the excitation",
+        "unstable period-1": "period-1 with unstable pieces between folds only (jumps), no "
+                             "period doubling or Neimark-Sacker point",
+        "held on the stop": "inside the band edge's jump: the face acts as a stop and the "
+                            "collar stays on it (excitation below the load)",
+        "lifts off the stop": "inside the band edge's jump the collar lifts off the stop every "
+                              "cycle (an impacting motion, not classified by harmonic balance)",
+        "no response": "the nonsmooth stage's response did not converge here",
+    }
+    return absent(NAME, f"{reasons[regime]} (nonsmooth stage)", why)
+
+
+def stage_limit_cycle(summary: dict, ds, labels, flow: float, load: float):
+    """The limit cycle at one point from the limit_cycles stage, over the case's bearings.
+
+    Parameters
+    ----------
+    summary : dict
+        The stage's summary (``hopf`` records with their branches).
+    ds : xarray.Dataset
+        Its ``limit_cycles.nc`` (``damping_ratio`` on (case, flow, load)).
+    labels : sequence of str
+        "<study title>: <bearing>" of each bearing of the case.
+    flow, load : float
+        The point's directed supply per bearing [l/min] and load [kN].
+
+    Returns
+    -------
+    Mechanism or None
+        The cycle on a branch at the point's load (a stable one first, then the largest),
+        or absent with the map's verdict; None unless the grid covers the point for every
+        bearing (its flows, its load range).
+    """
+    from thrustdyn.studies.ssv.mechanism import DISCRIMINATING_TESTS, Mechanism, absent
+    from thrustdyn.studies.ssv.self_excited import CYCLE, branch_crossings
+
+    cases = [str(c) for c in ds["case"].values]
+    loads = np.asarray(ds["load"].values, float)
+    k = _index(ds["flow"].values, flow)
+    if k is None or not all(lb in cases for lb in labels) or not (
+            loads.min() <= load <= loads.max()):
+        return None
+    why = ("limit_cycles stage: nonlinear collar + pads model, Hopf points along the load "
+           f"between {loads.min():g} and {loads.max():g} kN at {flow:g} l/min directed, cycles "
+           "by autonomous harmonic balance with Floquet stability",)
+    found, verdicts = [], []
+    for label in labels:
+        hopfs = [h for h in summary.get("hopf", []) if h["case"] == label
+                 and np.isclose(h["flow_l_min"], flow)]
+        for h in hopfs:
+            v = np.asarray(h["branch_load_kN"], float)
+            a, f = np.asarray(h["branch_amplitude_um"]), np.asarray(h["branch_frequency_Hz"])
+            st = np.asarray(h["branch_stable"], bool)
+            for i, t in branch_crossings(v, load):
+                stable = bool(st[i] and st[i + 1])
+                amp = float((1 - t) * a[i] + t * a[i + 1])
+                found.append((not stable, -amp, amp, float((1 - t) * f[i] + t * f[i + 1]),
+                              stable, h, label))
+        zeta = np.asarray(ds["damping_ratio"].values[cases.index(label), k], float)
+        if hopfs:
+            verdicts.append(f"{label}: Hopf point(s) at " + ", ".join(
+                f"{h['load_kN']:.4g} kN" for h in hopfs) + f", no cycle at {load:g} kN")
+        elif np.all(zeta[np.isfinite(zeta)] > 0):
+            verdicts.append(f"{label}: stable at every load of the map at this flow")
+        else:
+            verdicts.append(f"{label}: unstable at {int(np.sum(zeta < 0))} of its loads with "
+                            "no Hopf point along the load: the cycle's amplitude is not known")
+    if not found:
+        return absent(CYCLE, "; ".join(verdicts) + " (limit_cycles stage)", why)
+    found.sort(key=lambda t: t[:2])
+    _, _, amp, f, stable, h, label = found[0]
+    return Mechanism(CYCLE, True, frequency_Hz=f, amplitude_um=amp,
+                     hysteresis=None if h["hysteresis_kN"] is None else tuple(h["hysteresis_kN"]),
+                     hysteresis_parameter="load_kN",
+                     details={"hopf_points": [{"value": h["load_kN"],
+                                               "frequency_Hz": h["frequency_Hz"],
+                                               "criticality": h["criticality"]}],
+                              "stable": stable, "bearing": label,
+                              "source": "limit_cycles stage"},
+                     evidence=why, discriminating_test=DISCRIMINATING_TESTS[CYCLE])
+
+
 def _span(values) -> str:
     return f"{values[0]:g}" if len(values) == 1 else f"{values[0]:g}-{values[-1]:g}"
 
@@ -148,14 +329,27 @@ def compute(sim) -> SsvStageData:
     from thrustdyn.studies.rig.stages.flow import FLOW_POSITIONS
     from thrustdyn.studies.ssv.map import SsvMap
     from thrustdyn.studies.ssv.mechanism import MECHANISMS
+    from thrustdyn.netcdf import load_dataset
     from thrustdyn.studies.ssv.point import SsvOptions, case_point_mechanisms, point_design_checks
+    from thrustdyn.studies.ssv.self_excited import CYCLE
+    from thrustdyn.studies.ssv.subharmonic import NAME as SUB
 
     import json
 
+    # the stages whose maps are merged (run or read back; their CPU is theirs)
+    ns_stage, lc_stage = sim.nonsmooth(), sim.limit_cycles()
+    ns = load_dataset(sim.out_dir / next(f for f in ns_stage.files if f.endswith(".nc")))
+    lc = load_dataset(sim.out_dir / next(f for f in lc_stage.files if f.endswith(".nc")))
     t0 = time.process_time()
     settings = sim.settings.ssv
+    cyc = sim.settings.limit_cycles
     loads, flows = tuple(settings.load_kN), tuple(settings.flow_l_min)
-    options = SsvOptions(pad_stability=settings.pad_stability, n_positions=FLOW_POSITIONS)
+    options = SsvOptions(
+        pad_stability=settings.pad_stability, n_positions=FLOW_POSITIONS,
+        subharmonic=settings.subharmonic, runout_um=float(sim.settings.nonsmooth.runout_um),
+        limit_cycle=settings.limit_cycle, cycle_loads_kN=(min(loads), max(loads)),
+        cycle_harmonics=cyc.harmonics, cycle_max_points=cyc.max_points,
+        cycle_n_steps=cyc.n_steps, cycle_n_film=cyc.n_film, cycle_n_tilt=cyc.n_tilt)
     distinct: dict[str, list] = {}
     for study in TABLE4_STUDIES:
         sc = sim.sweep_case(study)
@@ -181,9 +375,11 @@ def compute(sim) -> SsvStageData:
             except ThrustdynError as error:
                 laws.append(None)
                 failures.append(f"{c.name}: {error}")
-    maps, labels, keys = [], [], []
+    maps, labels, keys, merged = [], [], [], {}
     for b, ((sc, studies), row) in enumerate(zip(bases, flow_cases)):
         records = []
+        count = {"limit_cycles": 0, "nonsmooth": 0}
+        title = TABLE4_TITLES[studies[0]]
         for load in loads:
             for q, (case_q, law) in enumerate(zip(row, laws[b * len(flows):(b + 1) * len(flows)])):
                 inputs = {FIELDS[0]: float(load), FIELDS[1]: float(flows[q])}
@@ -196,7 +392,21 @@ def compute(sim) -> SsvStageData:
                                         for n in MECHANISMS]})
                     continue
                 case = case_q.with_fields({FIELDS[0]: float(load)})
-                mech = case_point_mechanisms(case, law, options)
+                arrangement = case.bearings[0].lubrication
+                given = {}
+                if options.subharmonic:
+                    window = nonsmooth_window(ns, title, arrangement, flows[q], load)
+                    if window is not None:
+                        given[SUB] = window
+                        count["nonsmooth"] += 1
+                if options.limit_cycle and arrangement == "directed":
+                    cycle = stage_limit_cycle(lc_stage.summary, lc,
+                                              [f"{title}: {x.name}" for x in case.bearings],
+                                              flows[q], load)
+                    if cycle is not None:
+                        given[CYCLE] = cycle
+                        count["limit_cycles"] += 1
+                mech = case_point_mechanisms(case, law, options, given)
                 records.append({"inputs": inputs, "error": None,
                                 "warnings": point_design_checks(case, law),
                                 "mechanisms": [m.to_dict() for m in mech]})
@@ -204,7 +414,9 @@ def compute(sim) -> SsvStageData:
         maps.append(SsvMap(sc.name, FIELDS, (np.array(loads), np.array(flows)), records))
         labels.append(label)
         keys.append(studies[0])
+        merged[label] = count
     sim.add_warnings(failures)
     return SsvStageData(cases=tuple(labels), case_keys=tuple(keys), loads_kN=loads,
                         flows_l_min=flows, maps=tuple(maps), failures=tuple(failures),
-                        cpu_seconds=float(time.process_time() - t0))
+                        cpu_seconds=float(time.process_time() - t0), options=options,
+                        merged=merged)
