@@ -16,7 +16,8 @@ from thrustdyn.cli.common import (
 
 def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool,
             workers: int | None, dask: str | None, pad_stability: bool,
-            positions: int = 41) -> dict:
+            positions: int = 41, subharmonic: bool = True, limit_cycle: bool = True,
+            runout_um: float = 5.0) -> dict:
     """Compute (or read back) the map, write its NetCDF and figures, print JSON or text.
 
     Parameters
@@ -39,6 +40,12 @@ def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool
         Evaluate the linear collar + pads model at each point.
     positions : int
         Collar positions of the bearing curves.
+    subharmonic : bool
+        Evaluate the sub-harmonic / quasi-periodic windows at each point.
+    limit_cycle : bool
+        Seek the limit cycle where the linear collar + pads model is unstable.
+    runout_um : float
+        The collar face's 1X runout at the pivot radius, zero-to-peak [µm] (assumed).
 
     Returns
     -------
@@ -56,19 +63,27 @@ def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool
     from thrustdyn.netcdf import save_dataset
     from thrustdyn.plots.save import save_figure
     from thrustdyn.plots.ssv import plot_dominant_mechanism, plot_predicted_line
+    from thrustdyn.errors import InputError
     from thrustdyn.processes import parse_dask
     from thrustdyn.studies.results import group_point_warnings
     from thrustdyn.studies.ssv.map import DEFAULT_VARY, check_vary, dominant, ssv_map
     from thrustdyn.studies.ssv.point import SsvOptions
 
     parse_dask(dask)
+    if not (runout_um >= 0 and runout_um < float("inf")):
+        raise InputError("--runout-um", runout_um, "must be finite and >= 0")
     check_out(out)
     case = load_case(case_name)
     specs = list(vary) if vary else list(DEFAULT_VARY)
-    check_vary(case, specs)  # a bad --vary fails before the folder is made
+    checked = check_vary(case, specs)  # a bad --vary fails before the folder is made
     folder = prepare_out(out)
-    result_map = ssv_map(case, specs, folder / "points",
-                         options=SsvOptions(pad_stability=pad_stability, n_positions=positions), workers=workers,
+    loads = [v for name, v in checked if name == "operating.static_load_kN"]
+    window = ((float(loads[0].min()), float(loads[0].max())) if loads
+              else SsvOptions.cycle_loads_kN)
+    options = SsvOptions(pad_stability=pad_stability, n_positions=positions,
+                         subharmonic=subharmonic, limit_cycle=limit_cycle,
+                         runout_um=float(runout_um), cycle_loads_kN=window)
+    result_map = ssv_map(case, specs, folder / "points", options=options, workers=workers,
                          dask=dask, progress=progress_enabled(json_output))
     ds = result_map.to_dataset()
     files = [save_dataset(ds, folder / "ssv_map.nc")]
@@ -147,14 +162,26 @@ def register(app: typer.Typer) -> None:
             help="Evaluate the linear collar + pads model at each point (0.5 s per bearing)."),
         positions: int = typer.Option(41, "--positions",
                                       help="Collar positions of the bearing curves."),
+        subharmonic: bool = typer.Option(
+            True, "--subharmonic/--no-subharmonic",
+            help="Evaluate the sub-harmonic / quasi-periodic windows at each point: harmonic "
+                 "balance over the excitation band with Floquet stability, and the 1X "
+                 "runout's lines (0.3-2 s per point)."),
+        limit_cycle: bool = typer.Option(
+            True, "--limit-cycle/--no-limit-cycle",
+            help="Where the collar + pads model is unstable, the limit cycle (frequency, "
+                 "amplitude, hysteresis) from a Hopf scan along the load over the map's load "
+                 "range (nonlinear collar + pads tables, ~7 s, shared by a flow's points)."),
+        runout_um: float = typer.Option(
+            5.0, "--runout-um", help="Collar face runout at the pivot radius, 0-pk [um] "
+                                     "(assumed)."),
         strict: bool = STRICT_OPTION,
     ):
         """The SSV map: at every point of a grid over two case fields, every mechanism that
         would put a line on the axial probe (axial resonance, bending mode via collar tilt,
-        dead-band rattling, pad instability; limit cycles and sub-harmonic windows reported
-        as not evaluated per point), the dominant one, and the predicted line's frequency
-        and amplitude. Resumable (re-running reads back verified records).
+        dead-band rattling, pad instability, limit cycle, sub-harmonic or quasi-periodic
+        response), the dominant one, and the predicted line's frequency and amplitude. Resumable (re-running reads back verified records).
         Example: thrustdyn ssv --out ssv-map --json."""
         result = run_guarded(run_ssv, case, vary, out, json_output, workers, dask,
-                             pad_stability, positions)
+                             pad_stability, positions, subharmonic, limit_cycle, runout_um)
         conclude(result["warnings"], strict)

@@ -98,3 +98,100 @@ def test_the_sections_reference_every_figure():
     assert sorted(referenced) == sorted(figures.values())
     assert [d.name for d in data.datasets()] == ["ssv_load.nc", "ssv_clearance.nc"]
     assert data.summary()["dominant_points"]["axial load"] == {"axial resonance": 4}
+
+
+def _nonsmooth_ds():
+    """A nonsmooth.nc on 1 case × 2 arrangements × 2 flows × 3 loads with each regime."""
+    import xarray as xr
+
+    from thrustdyn.studies.rig.stages.nonsmooth import REGIMES
+
+    shape = (1, 2, 2, 3)
+    regime = np.full(shape, REGIMES.index("period-1"))
+    pd, ns, f2 = (np.full(shape, np.nan) for _ in range(3))
+    regime[0, 0, 0, 1] = REGIMES.index("period-doubling")
+    pd[0, 0, 0, 1] = 210.0
+    regime[0, 0, 1, 2] = REGIMES.index("neimark-sacker")
+    ns[0, 0, 1, 2], f2[0, 0, 1, 2] = 250.0, 97.0
+    regime[0, 1, 1, 0] = REGIMES.index("no curves")
+    grid = ("case", "arrangement", "flow", "load")
+    return xr.Dataset(
+        {"regime": (grid, regime), "period_doubling_frequency": (grid, pd),
+         "neimark_sacker_frequency": (grid, ns), "second_frequency": (grid, f2)},
+        coords={"case": ["axial clearance"], "arrangement": ["directed", "flooded-housing"],
+                "flow": [600.0, 1500.0], "load": [0.5, 5.0, 10.0],
+                "frequency": np.linspace(60.0, 270.0, 5)},
+        attrs={"excitation_N": 700.0})
+
+
+def test_the_nonsmooth_window_is_merged_where_its_grid_holds_the_point():
+    from thrustdyn.studies.rig.stages.ssv import nonsmooth_window
+
+    ds = _nonsmooth_ds()
+    pd = nonsmooth_window(ds, "axial clearance", "directed", 600.0, 5.0)
+    assert pd.present and pd.frequency_Hz == pytest.approx(105.0)
+    assert pd.details["kind"] == "period-doubling" and pd.details["forcing_Hz"] == 210.0
+    ns = nonsmooth_window(ds, "axial clearance", "directed", 1500.0, 10.0)
+    assert ns.present and ns.frequency_Hz == pytest.approx(97.0)
+    assert ns.details["kind"] == "neimark-sacker"
+    one = nonsmooth_window(ds, "axial clearance", "flooded-housing", 600.0, 0.5)
+    assert not one.present and "period-1" in one.reason and "nonsmooth stage" in one.reason
+    # not held by the grid (a load, a flow, a case) or without curves there: not merged
+    assert nonsmooth_window(ds, "axial clearance", "directed", 600.0, 0.0) is None
+    assert nonsmooth_window(ds, "axial clearance", "directed", 270.0, 5.0) is None
+    assert nonsmooth_window(ds, "axial load", "directed", 600.0, 5.0) is None
+    assert nonsmooth_window(ds, "axial clearance", "flooded-housing", 1500.0, 0.5) is None
+
+
+def _limit_cycles():
+    import xarray as xr
+
+    cases = ["axial clearance: bearing-2", "axial clearance: bearing-3"]
+    zeta = np.full((2, 2, 3), 0.05)
+    zeta[0, 0, :2] = -0.01  # unstable below the Hopf point at 1.5 kN, at 1500 l/min
+    zeta[1, 1, :] = -0.02  # unstable without a Hopf point along the load, at 1600 l/min
+    ds = xr.Dataset({"damping_ratio": (("case", "flow", "load"), zeta)},
+                    coords={"case": cases, "flow": [1500.0, 1600.0], "load": [0.0, 1.0, 2.0]})
+    summary = {"hopf": [{
+        "case": cases[0], "flow_l_min": 1500.0, "load_kN": 1.5, "frequency_Hz": 230.0,
+        "criticality": "subcritical", "max_stable_amplitude_um": 3.0,
+        "hysteresis_kN": [1.5, 1.8],
+        "branch_load_kN": [1.5, 1.8, 1.0, 0.0], "branch_amplitude_um": [0.0, 1.0, 2.0, 3.0],
+        "branch_frequency_Hz": [230.0, 228.0, 226.0, 220.0],
+        "branch_stable": [False, True, True, True]}]}
+    return summary, ds
+
+
+def test_the_stage_limit_cycle_is_read_off_its_branch_at_the_point():
+    from thrustdyn.studies.rig.stages.ssv import stage_limit_cycle
+
+    summary, ds = _limit_cycles()
+    labels = ["axial clearance: bearing-2"]
+    at = stage_limit_cycle(summary, ds, labels, 1500.0, 0.5)
+    assert at.present and at.details["stable"]
+    assert at.amplitude_um == pytest.approx(2.5) and at.frequency_Hz == pytest.approx(223.0)
+    assert at.hysteresis == (1.5, 1.8) and at.hysteresis_parameter == "load_kN"
+    # inside the hysteresis interval the stable cycle is preferred to the unstable one
+    hyst = stage_limit_cycle(summary, ds, labels, 1500.0, 1.6)
+    assert hyst.present and hyst.details["stable"] and hyst.amplitude_um > 1.0
+    assert not stage_limit_cycle(summary, ds, labels, 1500.0, 1.9).present
+    stable = stage_limit_cycle(summary, ds, labels, 1600.0, 1.0)
+    assert not stable.present and "stable at every load" in stable.reason
+    lost = stage_limit_cycle(summary, ds, ["axial clearance: bearing-3"], 1600.0, 1.0)
+    assert not lost.present and "no Hopf point" in lost.reason
+    assert stage_limit_cycle(summary, ds, labels, 1700.0, 1.0) is None  # flow off the grid
+    assert stage_limit_cycle(summary, ds, labels, 1500.0, 5.0) is None  # beyond its loads
+    assert stage_limit_cycle(summary, ds, ["axial load: bearing-1"], 1500.0, 1.0) is None
+
+
+def test_the_section_quotes_the_stage_options():
+    from dataclasses import replace
+
+    from thrustdyn.studies.ssv.point import SsvOptions
+
+    data = replace(_data(), options=SsvOptions(probe_radius_m=0.123, lateral_force_N=321.0),
+                   merged={"axial load": {"nonsmooth": 3, "limit_cycles": 1}})
+    text = STAGE_SECTIONS["ssv"](data, {})[0]["text"]
+    assert "r = 0.123 m" in text and "321 N of lateral" in text
+    assert "axial load: 3 sub-harmonic verdicts (nonsmooth), 1 limit cycles" in text
+    assert data.summary()["probe_radius_m"] == 0.123

@@ -285,12 +285,15 @@ def point_windows(case, laws: dict, loads: dict | None, options: SsvOptions, evi
     if forced.present:
         return forced
     verdicts = [f"under the excitation: {forced.reason}"]
+    from thrustdyn.bearing.curves import BearingCurves
+
     runout = None
-    bearings = case_bearings(case)
+    pads = [name for name, (_, x) in (loads or {}).items()
+            if x is not None and isinstance(laws[name], BearingCurves)]
+    bearings = case_bearings(case) if pads else {}
     omega = float(rpm_to_rad_s(case.operating.speed_rpm))
-    for name, (W, x) in (loads or {}).items():
-        if x is None:
-            continue
+    for name in pads:
+        x = loads[name][1]
         try:
             law = collar_law(bearings[name], laws[name])
         except ThrustdynError as error:
@@ -307,7 +310,8 @@ def point_windows(case, laws: dict, loads: dict | None, options: SsvOptions, evi
             return runout
         verdicts.append(f"{name}'s {runout.reason}")
     if runout is None:
-        verdicts.append("no loaded face with a static position for the runout")
+        verdicts.append("no face of a tilting-pad bearing with a static position for the "
+                        "runout")
     return replace(absent(NAME, "; ".join(verdicts), forced.evidence),
                    details={"excitation": forced.details,
                             "runout": None if runout is None else runout.details})
