@@ -166,7 +166,8 @@ def periodic_response_kind(system, omega_rad_s: float, harmonics: int) -> tuple[
     if kind == "period-doubling":
         return kind, f / 2
     if kind == "neimark-sacker":
-        return kind, abs(float(np.angle(worst))) / (2 * np.pi) * f
+        period_s = 1.0 / f
+        return kind, float(rad_s_to_hz(abs(float(np.angle(worst))) / period_s))  # θ per period
     return kind, float("nan")
 
 
