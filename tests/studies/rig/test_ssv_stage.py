@@ -65,9 +65,13 @@ def test_findings_follow_the_shared_contract_and_name_the_planted_lines():
     found = _data().findings()
     assert all(set(f) == {"case", "line_Hz", "mechanism", "amplitude_um", "where", "text"}
                for f in found)
-    by = {(f["case"], f["mechanism"]): f for f in found}
+    by = {(f["case"], f["mechanism"]): f for f in found if f["line_Hz"] is not None}
     assert set(by) == {("load", "axial resonance"), ("clearance", "dead-band rattling"),
                        ("clearance", "bending mode via collar tilt")}
+    none = {(f["case"], f["mechanism"]): f for f in found if f["line_Hz"] is None}
+    assert set(none) == {(c, m) for c in ("load", "clearance")
+                         for m in ("limit cycle", "sub-harmonic response")}
+    assert "absent at 4 of 4 points" in none[("load", "limit cycle")]["text"]
     res = by[("load", "axial resonance")]
     assert res["line_Hz"] == pytest.approx(210.0) and res["amplitude_um"] == pytest.approx(12.0)
     assert "4 of 4 points" in res["where"]

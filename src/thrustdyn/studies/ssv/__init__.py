@@ -8,5 +8,7 @@ One file per mechanism, each built on the model that already computes it:
 - :mod:`.bending`: the coupled rotor's bending modes seen through the collar tilt;
 - :mod:`.rattling`: the dead-band backbone (:mod:`thrustdyn.studies.rattling`);
 - :mod:`.self_excited`: the collar + pads model, linear (pad instability) and its Hopf
-  points and limit cycles (:mod:`thrustdyn.solvers.hopf`, :mod:`thrustdyn.solvers.limit_cycle`).
+  points and limit cycles (:mod:`thrustdyn.solvers.hopf`, :mod:`thrustdyn.solvers.limit_cycle`);
+- :mod:`.subharmonic`: period doublings and Neimark-Sacker points of the forced response
+  under the case's excitation and a collar runout's lines (:mod:`thrustdyn.solvers.bifurcations`).
 """

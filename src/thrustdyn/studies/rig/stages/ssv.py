@@ -110,7 +110,9 @@ class SsvStageData:
                 "failures": list(self.failures), "cpu_seconds": self.cpu_seconds}
 
     def findings(self) -> list[dict]:
-        """One finding per case and mechanism present at some point of its map.
+        """One finding per case and mechanism present at some point of its map, and one per
+        case for a limit cycle or sub-harmonic response present nowhere on it (``line_Hz``
+        None: how many points were evaluated and how many could not be).
 
         Returns
         -------
@@ -148,9 +150,35 @@ class SsvStageData:
                         else f"{f[0]:.1f} Hz")
                 amp_text = (f", up to {a:.3g} µm at the axial probe" if a is not None
                             else ", amplitude not predicted")
+                hyst = [h[1]["hysteresis"] for h in hits if h[1].get("hysteresis")]
+                if hyst:
+                    amp_text += (f", hysteresis over {min(v[0] for v in hyst):.3g}-"
+                                 f"{max(v[1] for v in hyst):.3g} kN of bearing load")
+                kinds = sorted({str(h[1].get("details", {}).get("kind")) for h in hits
+                                if h[1].get("details", {}).get("kind")})
+                forcing = [h[1]["details"]["forcing_Hz"] for h in hits
+                           if h[1].get("details", {}).get("forcing_Hz") is not None]
+                if kinds and forcing:
+                    amp_text += (f" ({' and '.join(kinds)} under forcing at "
+                                 f"{min(forcing):.1f}-{max(forcing):.1f} Hz)")
                 found.append({"case": key, "line_Hz": line, "mechanism": name,
                               "amplitude_um": None if a is None else float(a), "where": where,
                               "text": f"{label}: {name} at {freq}{amp_text}, over {where}."})
+            for name in ("limit cycle", "sub-harmonic response"):
+                if name in by_name:
+                    continue
+                reasons = [mech["reason"] or "" for rec in m.records
+                           for mech in rec["mechanisms"] if mech["name"] == name]
+                open_ = sum(r.startswith(("not computed", "not evaluated", "point failed"))
+                            for r in reasons)
+                where = (f"load {_span(list(self.loads_kN))} kN × flow "
+                         f"{_span(list(self.flows_l_min))} l/min per bearing")
+                found.append({"case": key, "line_Hz": None, "mechanism": name,
+                              "amplitude_um": None, "where": where,
+                              "text": f"{label}: no {name} on this map: absent at "
+                                      f"{len(reasons) - open_} of {n} points by its "
+                                      f"evaluation, not computed at {open_} (their records "
+                                      "give why)."})
         return found
 
 
