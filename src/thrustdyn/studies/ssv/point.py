@@ -267,6 +267,7 @@ def point_windows(case, laws: dict, loads: dict | None, options: SsvOptions, evi
     from dataclasses import replace
 
     from thrustdyn.bearing.collar_law import collar_law
+    from thrustdyn.bearing.curves import BearingCurves
     from thrustdyn.case import case_axial_system, case_bearings
     from thrustdyn.studies.collar_runout import runout_lines
     from thrustdyn.units import hz_to_rad_s, rpm_to_rad_s, um_to_m
@@ -285,8 +286,6 @@ def point_windows(case, laws: dict, loads: dict | None, options: SsvOptions, evi
     if forced.present:
         return forced
     verdicts = [f"under the excitation: {forced.reason}"]
-    from thrustdyn.bearing.curves import BearingCurves
-
     runout = None
     pads = [name for name, (_, x) in (loads or {}).items()
             if x is not None and isinstance(laws[name], BearingCurves)]
@@ -296,20 +295,20 @@ def point_windows(case, laws: dict, loads: dict | None, options: SsvOptions, evi
         x = loads[name][1]
         try:
             law = collar_law(bearings[name], laws[name])
+            lines = runout_lines(law, float(x), um_to_m(options.runout_um),
+                                 float(bearings[name].direct.pivot_radius_m), omega)
+            runout = runout_windows(
+                lambda F: case_axial_system(case, excitation_N=F, laws=laws).system, lines,
+                exc.harmonics, evidence=tuple(evidence) + (
+                    f"{name}'s face: a {options.runout_um:g} µm runout (assumed) at its static "
+                    "position",))
         except ThrustdynError as error:
-            verdicts.append(f"{name}'s runout: no collar law ({error})")
+            verdicts.append(f"{name}'s runout: not computed ({str(error).splitlines()[0]})")
             continue
-        lines = runout_lines(law, float(x), um_to_m(options.runout_um),
-                             float(bearings[name].direct.pivot_radius_m), omega)
-        runout = runout_windows(
-            lambda F: case_axial_system(case, excitation_N=F, laws=laws).system, lines,
-            exc.harmonics, evidence=tuple(evidence) + (
-                f"{name}'s face: a {options.runout_um:g} µm runout (assumed) at its static "
-                "position",))
         if runout.present:
             return runout
-        verdicts.append(f"{name}'s {runout.reason}")
-    if runout is None:
+        verdicts.append(f"{name}: {runout.reason}")
+    if not pads:
         verdicts.append("no face of a tilting-pad bearing with a static position for the "
                         "runout")
     return replace(absent(NAME, "; ".join(verdicts), forced.evidence),
@@ -409,7 +408,9 @@ def point_limit_cycle(case, bearing: str, load_N: float, options: SsvOptions, ev
         f"{bearing}: nonlinear collar + pads model (film tables n_film = "
         f"{options.cycle_n_film}, n_tilt = {options.cycle_n_tilt}), Hopf scan along its load "
         f"over [{lo:g}, {hi:g}] kN, autonomous harmonic balance H = {options.cycle_harmonics}",
-    ) + tuple(result.warnings)
+    ) + (() if spec.flow_split_direct == 0.5 else (
+        f"the nonlinear model splits {bearing}'s supply equally between its sides (the case: "
+        f"{spec.flow_split_direct:g} to the direct side)",)) + tuple(result.warnings)
     mech = cycle_at(result.scan.points, result.branches, "load_kN", W, 0, why)
     if not mech.present and not result.scan.points:
         ends = "; ".join(e.text for e in result.scan.ends)
