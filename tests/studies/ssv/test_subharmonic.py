@@ -69,3 +69,15 @@ def test_single_frequency_verdict_inside_and_outside_the_tongue():
     kind, f2 = periodic_response_kind(forced(P), 2.0, 5)
     assert kind == "period-doubling" and f2 == pytest.approx(1.0 / (2 * math.pi))
     assert periodic_response_kind(forced(P), edge - 0.05, 5)[0] == "stable"
+
+
+def test_the_diagnosis_names_the_planted_sub_harmonic_line():
+    from thrustdyn.studies.ssv.diagnosis import rank_mechanisms
+    from thrustdyn.studies.ssv.mechanism import MECHANISMS, absent
+
+    mech = excitation_windows(forced(0.12), (1.6, 2.4), harmonics=5)
+    planted = [mech if n == mech.name else absent(n, "not planted") for n in MECHANISMS]
+    line = tongue_edge(0.12) / (4 * math.pi)  # half the forcing at the tongue's edge
+    ranked, missing = rank_mechanisms(planted, line)
+    assert [r.mechanism.name for r in ranked] == ["sub-harmonic response"]
+    assert ranked[0].distance_Hz == pytest.approx(0.0, abs=5e-3 * line)
