@@ -72,7 +72,7 @@ def plot_dominant_mechanism(ds, title: str) -> Figure:
         handles.append(Patch(facecolor=colour, label=label))
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8,
               title="dominant mechanism", title_fontsize=8)
-    ax.set_title(title)
+    fig.suptitle(title)  # over the axes and the legend beside them (an axes title is clipped)
     return fig
 
 
