@@ -21,7 +21,6 @@ import pickle
 import resource
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent

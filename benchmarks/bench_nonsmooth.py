@@ -83,7 +83,6 @@ def time_integration_vs_hb():
     from support.piecewise_linear import UnilateralSpring1DOF
     from thrustdyn.solvers.adaptive_harmonics import solve_hb_adaptive
     from thrustdyn.solvers.event_integration import integrate_with_events
-    from thrustdyn.solvers.fourier import FourierBasis
 
     s = UnilateralSpring1DOF()  # Ω = 1 rad/s: an orbit in contact (tests/solvers)
     W = 1.0

@@ -8,7 +8,7 @@ import pytest
 from thrustdyn.bearing import compute_curves, zero_load_equilibrium
 from thrustdyn.bearing.side_curve import starved_branch
 from thrustdyn.case import build_bearing
-from thrustdyn.errors import FilmClosureError, InputError
+from thrustdyn.errors import InputError
 from thrustdyn.pad import PadSolverOptions, pad_grid
 from thrustdyn.units import l_min_to_m3_s
 
@@ -114,7 +114,6 @@ def test_less_oil_on_a_side_starves_that_side_earlier(tmp_path):
 
 @pytest.mark.parametrize("split", [0.0, 1.0, -0.2, 1.5, float("nan")])
 def test_bad_split_is_an_input_error_naming_the_field(split):
-    from thrustdyn.errors import FilmClosureError, InputError
     with pytest.raises(InputError) as info:
         build_bearing("decamillo-1", flow_l_min=700.0, flow_split_direct=split, **POINT)
     assert info.value.field == "flow_split_direct"

@@ -13,12 +13,12 @@ from typer.testing import CliRunner
 
 from thrustdyn.case import case_axial_system, case_rig_rotor, load_case, parse_case
 from thrustdyn.cli.main import app
-from thrustdyn.errors import InputError, StoreWarning
+from thrustdyn.errors import StoreWarning
 from thrustdyn.studies.execution import make_batches, run_points
 from thrustdyn.studies.study_file import bearing_group
 from thrustdyn.studies.figures_of_merit import least_damped_mode
 from thrustdyn.studies.results import run_study, spearman
-from thrustdyn.studies.study_file import load_study, parse_study
+from thrustdyn.studies.study_file import load_study
 
 ISSUE_EXAMPLE = '''
 case = "decamillo-rig"

@@ -8,11 +8,10 @@ amplitude_N. Bearing laws from :func:`thrustdyn.case.case_bearing_laws`.
 
 from __future__ import annotations
 
-import math
-
-import numpy as np
 from dataclasses import dataclass
 from typing import Any, Mapping
+
+import numpy as np
 
 from thrustdyn.bearing import AxialForceLaw
 from thrustdyn.case.builders import case_bearing_laws

@@ -146,8 +146,8 @@ def plot_coupled_mode_shapes(modes, system, indices, title: str | None = None) -
         for n_collar, c in enumerate(system.collars):
             k = c.node
             ty = (phi[system.node_dof(k, "theta_y")] * ref).real / scale
-            r_o = c.face_radii_m[1] if c.face_radii_m else 0.1
-            # the collar face: a line through (z_k, u_k) of slope θy, half-length r_o (scaled)
+            # the collar face: a line through (z_k, u_k) of slope θy (a twentieth of the
+            # shaft's length each side, to be seen)
             half = 0.05 * (z[-1] - z[0])
             du = ty * half
             ax.plot([z[k] - half, z[k] + half], [(u[k] * ref).real / scale - du,

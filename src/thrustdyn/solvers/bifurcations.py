@@ -218,7 +218,7 @@ def locate_bifurcations(branch: PeriodicBranch, problem: PeriodicContinuation, t
         ya, yb = Y[i], Y[i + 1]
         mu_a, mu_b = branch.multipliers[i], branch.multipliers[i + 1]
         lo, hi = 0.0, 1.0
-        y_lo, y_hi = ya, yb
+        y_lo = ya
         length = _scaled_distance(problem, ya, yb)
         for _ in range(max_bisections):
             if (hi - lo) * length <= tol:
@@ -233,7 +233,7 @@ def locate_bifurcations(branch: PeriodicBranch, problem: PeriodicContinuation, t
             if unstable_count(mu) == counts[i]:
                 lo, y_lo, mu_a = mid, y, mu
             else:
-                hi, y_hi, mu_b = mid, y, mu
+                hi, mu_b = mid, mu
         y_star = problem.point_between(ya, yb, 0.5 * (lo + hi))
         if y_star is None:
             y_star = y_lo

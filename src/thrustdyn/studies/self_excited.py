@@ -23,7 +23,7 @@ from typing import Callable
 import numpy as np
 
 from thrustdyn.errors import InputError
-from thrustdyn.units import hz_to_rad_s, kn_to_n, rpm_to_rad_s, um_to_m
+from thrustdyn.units import hz_to_rad_s, kn_to_n, um_to_m
 
 PARAMETERS = {
     "load-kN": "net static thrust [kN]",

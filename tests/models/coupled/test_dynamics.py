@@ -15,7 +15,7 @@ from thrustdyn.models.coupled import (
     receptance,
 )
 from thrustdyn.solvers.linear import state_matrix as _state_matrix
-from thrustdyn.models.coupled.reduced import nonlinear_response, probe_spectrum, reduce
+from thrustdyn.models.coupled.reduced import nonlinear_response, reduce
 
 
 @pytest.fixture(scope="module")

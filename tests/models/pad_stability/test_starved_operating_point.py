@@ -2,7 +2,6 @@
 collar's static stiffness of the linear model against finite differences of the pad solves at
 the same fixed supply, and against the bearing curves' equilibrium."""
 
-import numpy as np
 import pytest
 
 from thrustdyn.bearing import compute_curves, equilibrium_position

@@ -686,11 +686,6 @@ class OneMassAxialModel:
         h, rate = self.housings_at_load(load_N, load_rate_N_s)
         return OneMassAtLoad(self, load_N, h, rate)
 
-    def static_force_at_load(self, load_N) -> np.ndarray:
-        """f_static at load_N [N]: (1,) for a float, (1, N) for an array of loads."""
-        load = np.asarray(load_N, dtype=float)
-        return (load if self.load_mode == "shaft" else np.zeros_like(load))[None]
-
     def internal_force_at_load(self, x, v, load_N, load_rate_N_s=0.0):
         """Internal force with the static load load_N applied (loader: housing offset h_1(F));
         load_N and load_rate_N_s are floats or (N,) arrays, one per sample."""

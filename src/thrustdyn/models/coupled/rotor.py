@@ -46,7 +46,7 @@ from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.models.assembly import (
     AssembledSystem, Assembly, CollarFilm, Loader, point_mass, spring,
 )
-from thrustdyn.models.axial.chain import GROUND, LoaderLink, Mass, SpringLink
+from thrustdyn.models.axial.chain import GROUND, LoaderLink, SpringLink
 from thrustdyn.models.lateral.rotor import AXIAL_DOF_NAMES, Rotor, node_dof_name
 from thrustdyn.solvers.static import solve_static
 from thrustdyn.units import rpm_to_rad_s
