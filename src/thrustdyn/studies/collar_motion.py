@@ -143,6 +143,8 @@ class CollarOnLaw:
         W [N] (towards the direct side).
     excitation_N : float
         A₀ [N].
+    n_dof : int
+        1 (the collar's axial position).
     law : ResampledLaw
         Built from curves.
     """
