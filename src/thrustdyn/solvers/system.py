@@ -385,13 +385,19 @@ def nonlinear_dofs(system) -> np.ndarray | None:
     InputError
         If a declared index is outside [0, n).
     """
-    value = declared(system, "nonlinear_dofs")
+    return _declared_dof_indices(system, "nonlinear_dofs")
+
+
+def _declared_dof_indices(system, name: str) -> np.ndarray | None:
+    """The sorted unique DOF indices a system declares under ``name`` (None if it does not),
+    each checked to lie in [0, n)."""
+    value = declared(system, name)
     if value is None:
         return None
     c = np.unique(np.asarray(value, dtype=int).ravel())
     n = int(system.n_dof)
     if c.size and (c.min() < 0 or c.max() >= n):
-        raise InputError("nonlinear_dofs", c.tolist(), f"must be DOF indices in [0, {n})")
+        raise InputError(name, c.tolist(), f"must be DOF indices in [0, {n})")
     return c
 
 
@@ -501,16 +507,8 @@ def first_order_dofs(system) -> np.ndarray | None:
     InputError
         If an index is outside [0, n).
     """
-    value = declared(system, "first_order_dofs")
-    if value is None:
-        return None
-    c = np.unique(np.asarray(value, dtype=int).ravel())
-    if c.size == 0:
-        return None
-    n = int(system.n_dof)
-    if c.min() < 0 or c.max() >= n:
-        raise InputError("first_order_dofs", c.tolist(), f"must be DOF indices in [0, {n})")
-    return c
+    c = _declared_dof_indices(system, "first_order_dofs")
+    return None if c is None or c.size == 0 else c
 
 
 class FirstOrderForm:
