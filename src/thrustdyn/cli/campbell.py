@@ -179,6 +179,7 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
     check_lubrication(lubrication)
     split = 0.5 if flow_split_direct is None else flow_split_direct
     stiffness_detail = None
+    band_faces = (None, None)
     found: list[str] = []
     if tilting_raw is not None:
         tilting = parse_pair("tilting_stiffness_Nm_rad", tilting_raw)
@@ -202,6 +203,9 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
         found += [f"{study.title}, bearing #{k + 1}: the collar floats in a dead band at zero "
                   "load (no film on either side): its tilting stiffness is zero"
                   for k, s in enumerate(pair) if s is not None and is_dead_band(s)]
+        from thrustdyn.studies.table4_tilting import table4_study_face_tilting
+
+        band_faces = table4_study_face_tilting(study, options, flow_l_min, split, lubrication)
         source = "bearing layer" + (" (isothermal)" if isothermal else " (THD)") + (
             "" if flow_l_min is None else f", {flow_l_min:g} l/min per bearing")
     else:
@@ -214,6 +218,8 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
                           "n_speeds": ("--n-speeds", n_speeds, ""),
                           "n_modes": ("--modes", n_modes, "")}):
         campbell = campbell_diagram(rotor, speed_min_rpm, speed_max_rpm, n_speeds, n_modes)
+        faces = _face_campbell_lines(band_faces, tilting, speed_min_rpm, speed_max_rpm,
+                                     n_speeds, n_modes)
     effect = tilting_effect(tilting, study.speed_rpm, n_modes=max(4, min(n_modes, 8)))
     modes = effect.with_tilting
     nodes = rig_nodes_for(rotor.node_positions_m)
@@ -243,10 +249,16 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
             "natural_frequency_without_tilting_Hz": effect.without.natural_frequency_Hz,
             "natural_frequency_with_tilting_Hz": effect.with_tilting.natural_frequency_Hz,
             "increase_percent": effect.increase_percent},
+        "faces": None if not faces else [record for record, _ in faces],
         "warnings": found,
     }
+    if faces:
+        found.append(f"{study.title}: the zero-load state is a set (dead band); 'faces' gives "
+                     "the tilting stiffness and the Campbell lines with the collar resting on "
+                     "each face")
     if out is not None:
-        _write_outputs(prepare_out(out), rotor, campbell, effect, nodes, study, tilting, result)
+        _write_outputs(prepare_out(out), rotor, campbell, effect, nodes, study, tilting, result,
+                       faces)
     if json_output:
         emit_json(result)
     else:
@@ -257,12 +269,46 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
         for i in range(effect.frequency_without_Hz.size):
             typer.echo(f"  {i + 1}: {effect.frequency_without_Hz[i]:8.2f} -> "
                        f"{effect.frequency_with_Hz[i]:8.2f} Hz  ({modes.whirl[i]})")
+        for record, _ in faces:
+            k = ", ".join(f"{v:.4g}" for v in record["tilting_stiffness_pair_Nm_rad"])
+            typer.echo(f"  collar resting on the {record['face']} face of {record['bearing']} "
+                       f"(x = {record['position_um']:.2f} µm): tilting stiffness "
+                       f"{record['tilting_stiffness_Nm_rad']:.4g} N·m/rad (K1, K2 = {k})")
         if out is not None:
             typer.echo(f"wrote {out}")
     return result
 
 
-def _write_outputs(out: Path, rotor, campbell, effect, nodes, study, tilting, result):
+def _face_campbell_lines(band_faces, tilting, speed_min_rpm, speed_max_rpm, n_speeds, n_modes):
+    """Per face of each bearing floating in a dead band: its JSON record and the Campbell
+    diagram with that bearing's tilting stiffness the face's (the other bearing's unchanged:
+    its own zero-load value, zero when its collar floats in its band too)."""
+    from thrustdyn.case import build_rig_rotor
+    from thrustdyn.models.lateral import campbell_diagram
+
+    out = []
+    for k, faces in enumerate(band_faces):
+        for face in faces or ():
+            pair = list(tilting)
+            pair[k] = face.tilting_stiffness_Nm_rad
+            diagram = campbell_diagram(build_rig_rotor(tilting_stiffness_Nm_rad=tuple(pair)),
+                                       speed_min_rpm, speed_max_rpm, n_speeds, n_modes)
+            out.append(({
+                "face": face.face, "bearing": face.bearing, "bearing_number": k + 1,
+                "position_um": m_to_um(face.position_m), "film_um": m_to_um(face.film_m),
+                "film_stiffness_N_m": face.side_stiffness_N_m,
+                "tilting_stiffness_Nm_rad": face.tilting_stiffness_Nm_rad,
+                "tilting_stiffness_pair_Nm_rad": pair,
+                "campbell": {"speed_rpm": diagram.speed_rpm,
+                             "natural_frequency_Hz": diagram.natural_frequency_Hz,
+                             "damped_frequency_Hz": diagram.damped_frequency_Hz,
+                             "whirl_ratio": diagram.whirl_ratio,
+                             "damping_ratio": diagram.damping_ratio}}, diagram))
+    return out
+
+
+def _write_outputs(out: Path, rotor, campbell, effect, nodes, study, tilting, result,
+                   faces=()):
     from thrustdyn.plots.save import save_figure
 
     from thrustdyn.netcdf import save_dataset
@@ -283,6 +329,24 @@ def _write_outputs(out: Path, rotor, campbell, effect, nodes, study, tilting, re
                                             nodes.journals, f"first bending modes, {label}"),
         "rotor_model.png": plot_rotor_model(rotor, "rig rotor FE model"),
     }
+    if faces:
+        from thrustdyn.plots.lateral import plot_campbell_faces
+
+        import math
+
+        lines = []  # faces of one bearing with the same stiffness (identical sides) drawn once
+        for r, d in faces:
+            same = [line for line in lines if line[0] == r["bearing_number"] and math.isclose(
+                line[1], r["tilting_stiffness_Nm_rad"], rel_tol=1e-9)]
+            if same:
+                same[0][2].append(r["face"])
+            else:
+                lines.append((r["bearing_number"], r["tilting_stiffness_Nm_rad"], [r["face"]], d))
+        figures["campbell_faces.png"] = plot_campbell_faces(
+            campbell, [(f"collar on the {' or the '.join(sides)} face of bearing #{number}, "
+                        f"K_tilt = {k:.3g} N·m/rad", d) for number, k, sides, d in lines],
+            f"Campbell diagram in the dead band ({study.title}, zero load)",
+            highlight_speed_rpm=study.speed_rpm)
     for name, fig in figures.items():
         save_figure(fig, out / name, dpi=120)
     result["files"] = sorted(str(out / n) for n in

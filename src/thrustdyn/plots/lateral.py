@@ -52,6 +52,56 @@ def plot_campbell(campbell, title: str | None = None, highlight_speed_rpm: float
     return fig
 
 
+def plot_campbell_faces(band, faces, title: str | None = None,
+                        highlight_speed_rpm: float | None = None):
+    """Campbell lines of a collar in a dead band: inside the band (no tilting stiffness) and
+    with the collar resting on each face, one colour per face, forward solid / backward dashed.
+
+    Parameters
+    ----------
+    band : thrustdyn.models.lateral.CampbellDiagram
+        The diagram inside the band (speed_rpm [rpm], frequency_Hz [Hz], whirl_ratio,
+        one_x_Hz [Hz]).
+    faces : sequence of (str, CampbellDiagram)
+        Per face: its legend text and its diagram (same speeds).
+    title : str, optional
+        Axes title.
+    highlight_speed_rpm : float, optional
+        A speed marked by a vertical line [rpm].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig, ax = plt.subplots(figsize=(9.0, 6.5), constrained_layout=True)
+    speed = band.speed_rpm
+    top = max(band.frequency_Hz.max(), band.one_x_Hz.max())
+    drawn = [("in the band (no film: no tilting stiffness)", band, "0.55", 2.4)]
+    # each face's lines a little thinner than the one before: lines that coincide stay visible
+    drawn += [(label, d, f"C{i % 10}", max(2.0 - 0.6 * i, 0.8))
+              for i, (label, d) in enumerate(faces)]
+    for label, d, colour, width in drawn:
+        for m in range(d.frequency_Hz.shape[1]):
+            style = "-" if np.mean(d.whirl_ratio[:, m] > 0) >= 0.5 else "--"
+            ax.plot(speed, d.frequency_Hz[:, m], style, color=colour, lw=width)
+        ax.plot([], [], "-", color=colour, lw=width, label=label)
+        top = max(top, d.frequency_Hz.max())
+    ax.plot(speed, band.one_x_Hz, "k-", lw=1.0, label="1X")
+    if highlight_speed_rpm is not None:
+        ax.axvline(highlight_speed_rpm, color="0.5", ls=":", lw=1.0,
+                   label=f"study speed {highlight_speed_rpm:g} rpm")
+    ax.plot([], [], "k-", lw=1.0, label="solid: forward whirl")
+    ax.plot([], [], "k--", lw=1.0, label="dashed: backward whirl")
+    ax.set(xlabel="Rotor speed [rpm]", ylabel="Damped frequency Im λ/2π [Hz]",
+           xlim=(speed[0], speed[-1]), ylim=(0, 1.05 * top))
+    ax.grid(alpha=0.3)
+    # below the axes: the legend never hides a curve and leaves the axes their width
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2)
+    if title:
+        ax.set_title(title)
+    return fig
+
+
 def plot_mode_shapes(modal, modes=(0, 1), collar_nodes=(), bearing_nodes=(), title=None,
                      dof: str = "v"):
     """Vertical displacement shape of the chosen modes along the rotor, the collars drawn as

@@ -311,3 +311,132 @@ def table4_tilting_effects(studies: Sequence[Table4Study] = tuple(TABLE4.values(
         effects.append(tilting_effect(k, study.speed_rpm, n_modes))
     return Table4TiltingEffects(studies=tuple(studies), stiffness=tuple(stiffness),
                         effects=tuple(effects))
+
+
+@dataclass(frozen=True)
+class FaceTilting:
+    """The collar tilting stiffness of one bearing with the collar resting on one face of its
+    dead band.
+
+    Parameters
+    ----------
+    bearing : str
+        The bearing's parameter-set name.
+    face : {"direct", "reverse"}
+        The side that carries (the direct side at the band's low edge, the reverse at its high).
+    position_m : float
+        Collar position at that face (the band edge) [m].
+    film_m : float
+        That side's film there (its table's end node) [m].
+    side_stiffness_N_m : float
+        That side's one-sided axial film stiffness there, −dW_side/ds [N/m] (the face law the
+        linear commands' faces use).
+    tilting_stiffness_Nm_rad : float
+        K_face = (k_side/N)·Σ_k y_k² [N·m/rad] (:func:`face_tilting_stiffness`).
+    """
+
+    bearing: str
+    face: str
+    position_m: float
+    film_m: float
+    side_stiffness_N_m: float
+    tilting_stiffness_Nm_rad: float
+
+
+def face_tilting_stiffness(bearing, curves, face: str, name: str = "") -> FaceTilting:
+    """Collar tilting stiffness with the collar resting on a face of a dead band.
+
+    At the band edge only that face's pads carry (the other side is dry: no film, no
+    stiffness). A collar tilt γ about a diameter (ψ = 0) moves the collar face by γ·y, a plane;
+    each free-tilt pad absorbs the plane's slope by its own tilt, so its film changes at the
+    pivot by γ·y_k, y_k = r_p·sin(2πk/N + θ_p), and its load, acting at the pivot, by
+    −k_pad·γ·y_k: M = Σ_k W_k·y_k and
+
+        K_face = −dM/dγ = k_pad·Σ_k y_k²,  k_pad = k_side/N,
+
+    with k_side = −dW_side/ds the side's one-sided stiffness at its table's end node (the
+    band edge, counted wet as by ``SideTable.values``): the face state of ``modes``. This is
+    the first-order limit of ``bearing.collar_tilting_stiffness`` (pad solves under ±γ), which
+    cannot be used at the face itself: a film-driven starved pad solve finds no equilibrium at
+    the end of the starved branch (the free pad flattens as it starves).
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        A bearing with rigid pivots.
+    curves : BearingCurves
+        Its curves, with a dead band (``curves.dead_band_m``).
+    face : {"direct", "reverse"}
+        The face the collar rests on.
+    name : str
+        The bearing's name, kept in the result.
+
+    Returns
+    -------
+    FaceTilting
+
+    Raises
+    ------
+    InputError
+        Unknown face, curves without a dead band, or compliant pivots.
+    """
+    if face not in ("direct", "reverse"):
+        raise InputError("face", face, "must be 'direct' or 'reverse'")
+    if curves.dead_band_m is None:
+        raise InputError("curves", "no dead band", "a face needs a dead band")
+    if bearing.pivot is not None:
+        raise InputError("pivot", bearing.pivot, "the face tilting stiffness assumes rigid pivots")
+    low, high = curves.dead_band_m
+    cl = bearing.clearance_m
+    position = float(low if face == "direct" else high)
+    s = position if face == "direct" else cl - position
+    table = curves.direct if face == "direct" else curves.reverse
+    geometry = bearing.direct if face == "direct" else bearing.reverse_geometry
+    k_side = -float(table.values("load_curve", s)[1])
+    n = geometry.n_pads
+    arms = geometry.pivot_radius_m * np.sin(2.0 * np.pi * np.arange(n) / n
+                                            + geometry.pivot_theta_rad)
+    return FaceTilting(bearing=name, face=face, position_m=position,
+                       film_m=float(table.film_curve(s)[0]), side_stiffness_N_m=k_side,
+                       tilting_stiffness_Nm_rad=k_side / n * float(np.sum(arms ** 2)))
+
+
+def table4_study_face_tilting(study: Table4Study, pad_options=None, flow_l_min: float | None = None,
+                              flow_split_direct: float = 0.5,
+                              lubrication: str = "directed") -> tuple:
+    """Per installed bearing of a Table 4 study whose collar floats in a dead band at zero load,
+    its tilting stiffness with the collar resting on each face (:func:`face_tilting_stiffness`).
+
+    Parameters
+    ----------
+    study : Table4Study
+        The study.
+    pad_options : PadSolverOptions, optional
+        Pad solver options.
+    flow_l_min : float, optional
+        Oil supply of each installed bearing [l/min] (None: flooded, no band).
+    flow_split_direct : float
+        Share of that supply fed to the direct side.
+    lubrication : {"directed", "flooded-housing"}
+        How the supply reaches the pads.
+
+    Returns
+    -------
+    tuple
+        (faces of bearing #1, faces of bearing #2): each a tuple (direct, reverse) of
+        FaceTilting, or None where the bearing is absent or its zero-load state is a point.
+    """
+    from thrustdyn.bearing import compute_curves
+
+    out = []
+    for installed, name in zip(study.installed, RIG_BEARINGS):
+        if (not installed or flow_l_min is None or lubrication != "directed"
+                or study.static_load_kN != 0.0):
+            out.append(None)
+            continue
+        bearing = _table4_study_bearing(study, name, pad_options, flow_l_min, flow_split_direct,
+                                        lubrication)
+        curves = compute_curves(bearing)
+        out.append(None if curves.dead_band_m is None else tuple(
+            face_tilting_stiffness(bearing, curves, f, name) for f in ("direct", "reverse")))
+    return tuple(out)
