@@ -209,3 +209,54 @@ def test_rig_chain_faces_in_a_band_of_several_free_dofs():
                        np.sqrt(k1 * (1 / m_s + 1 / RIG_CHAIN["housing_1_mass_kg"]))])
     got = sorted(2 * np.pi * f for f in face["undamped_frequency_Hz"])
     assert got == pytest.approx(expected, rel=1e-6, abs=1e-2)
+
+
+@pytest.mark.slow
+def test_campbell_from_bearings_in_a_band_gives_the_faces(tmp_path):
+    """Per face: the tilting stiffness from the bearing curves at that face's position (the
+    side's one-sided stiffness at the band edge times Σ y_k²/N, computed here from the curves
+    directly) and the Campbell lines equal to `campbell --tilting-stiffness-Nm-rad` given that
+    stiffness; the band's own answer is the rotor with no tilting stiffness."""
+    import math
+
+    from thrustdyn.bearing import compute_curves
+    from thrustdyn.parameter_sets import get_table4_study
+    from thrustdyn.pad.options import PadSolverOptions
+    from thrustdyn.studies.table4_tilting import _table4_study_bearing
+
+    common = ["campbell", "--isothermal", "--n-speeds", "3", "--modes", "6", "--json"]
+    data = _json([*common, "--from-bearings", "--flow-l-min", "166.6", "--out", str(tmp_path)])
+    bare = _json([*common, "--tilting-stiffness-Nm-rad", "0,0"])
+    np.testing.assert_allclose(data["campbell"]["natural_frequency_Hz"],
+                               bare["campbell"]["natural_frequency_Hz"], rtol=1e-12)
+    assert data["faces"] is not None and len(data["faces"]) == 4  # two bearings, two faces each
+    assert any("'faces'" in w for w in data["warnings"])
+    assert str(tmp_path / "campbell_faces.png") in data["files"]
+    study = get_table4_study("axial load")
+    for face in data["faces"]:
+        bearing = _table4_study_bearing(study, face["bearing"], PadSolverOptions(thermal=False),
+                                        166.6, 0.5, "directed")
+        curves = compute_curves(bearing)
+        low, high = curves.dead_band_m
+        direct = face["face"] == "direct"
+        position = low if direct else high
+        assert face["position_um"] == pytest.approx(position * 1e6, rel=1e-12)
+        table = curves.direct if direct else curves.reverse
+        geometry = bearing.direct if direct else bearing.reverse_geometry
+        s = position if direct else bearing.clearance_m - position
+        k_side = -float(table.load_curve(s)[1])  # the side's film at the band edge (wet node)
+        n = geometry.n_pads
+        arms_sq = sum((geometry.pivot_radius_m * math.sin(2 * math.pi * k / n
+                                                          + geometry.pivot_theta_rad)) ** 2
+                      for k in range(n))
+        assert face["tilting_stiffness_Nm_rad"] == pytest.approx(k_side * arms_sq / n, rel=1e-9)
+        assert face["tilting_stiffness_Nm_rad"] > 0
+        pair = face["tilting_stiffness_pair_Nm_rad"]
+        assert pair[face["bearing_number"] - 1] == face["tilting_stiffness_Nm_rad"]
+        assert pair[2 - face["bearing_number"]] == 0.0  # the other collar still in its band
+        given = _json([*common, "--tilting-stiffness-Nm-rad", f"{pair[0]!r},{pair[1]!r}"])
+        np.testing.assert_allclose(face["campbell"]["natural_frequency_Hz"],
+                                   given["campbell"]["natural_frequency_Hz"], rtol=1e-12)
+        # a collar resting on a face holds its tilt: the first bending line rises
+        assert face["campbell"]["natural_frequency_Hz"][0][0] > \
+            data["campbell"]["natural_frequency_Hz"][0][0]

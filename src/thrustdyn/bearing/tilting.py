@@ -155,6 +155,39 @@ def side_tilting_stiffness(bearing, geometry, film_m: float, *, axis_angle_rad: 
     return k, f
 
 
+def pad_set_tilting_stiffness(geometry, side_stiffness_N_m: float,
+                              axis_angle_rad: float = 0.0) -> float:
+    """First-order tilting stiffness of a side's free-tilt pad set from its axial stiffness.
+
+    A collar tilt γ about the diameter at ψ moves the collar face by γ·y, a plane; each free
+    pad (rigid pivot) absorbs the plane's slope by its own tilt, so its film changes at the
+    pivot by γ·y_k, y_k = r_p·sin(2πk/N + θ_p − ψ), and its load, acting at the pivot, by
+    −k_pad·γ·y_k. With M = Σ_k W_k·y_k:
+
+        K_side = −dM/dγ = k_pad·Σ_k y_k²,  k_pad = k_side/N
+
+    (= k_side·r_p²/2 for N ≥ 3), the limit γ → 0 of :func:`side_tilting_stiffness`.
+
+    Parameters
+    ----------
+    geometry : PadGeometry
+        The side's pads.
+    side_stiffness_N_m : float
+        The side's axial film stiffness −dW_side/ds at its film [N/m] (free tilt).
+    axis_angle_rad : float
+        Angle ψ of the tilt axis [rad].
+
+    Returns
+    -------
+    float
+        K_side [N·m/rad].
+    """
+    n = geometry.n_pads
+    arms = geometry.pivot_radius_m * np.sin(2.0 * math.pi * np.arange(n) / n
+                                            + geometry.pivot_theta_rad - axis_angle_rad)
+    return float(side_stiffness_N_m) / n * float(np.sum(arms ** 2))
+
+
 def _side_tilt_solves(bearing, geometry, film_m, axis_angle_rad, gamma, workers, progress):
     from thrustdyn.bearing.parallel import parallel_map
 

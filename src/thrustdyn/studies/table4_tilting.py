@@ -332,7 +332,7 @@ class FaceTilting:
         That side's one-sided axial film stiffness there, −dW_side/ds [N/m] (the face law the
         linear commands' faces use).
     tilting_stiffness_Nm_rad : float
-        K_face = (k_side/N)·Σ_k y_k² [N·m/rad] (:func:`face_tilting_stiffness`).
+        That face's pad set's tilting stiffness there [N·m/rad] (:func:`face_tilting_stiffness`).
     """
 
     bearing: str
@@ -347,18 +347,13 @@ def face_tilting_stiffness(bearing, curves, face: str, name: str = "") -> FaceTi
     """Collar tilting stiffness with the collar resting on a face of a dead band.
 
     At the band edge only that face's pads carry (the other side is dry: no film, no
-    stiffness). A collar tilt γ about a diameter (ψ = 0) moves the collar face by γ·y, a plane;
-    each free-tilt pad absorbs the plane's slope by its own tilt, so its film changes at the
-    pivot by γ·y_k, y_k = r_p·sin(2πk/N + θ_p), and its load, acting at the pivot, by
-    −k_pad·γ·y_k: M = Σ_k W_k·y_k and
-
-        K_face = −dM/dγ = k_pad·Σ_k y_k²,  k_pad = k_side/N,
-
-    with k_side = −dW_side/ds the side's one-sided stiffness at its table's end node (the
-    band edge, counted wet as by ``SideTable.values``): the face state of ``modes``. This is
-    the first-order limit of ``bearing.collar_tilting_stiffness`` (pad solves under ±γ), which
-    cannot be used at the face itself: a film-driven starved pad solve finds no equilibrium at
-    the end of the starved branch (the free pad flattens as it starves).
+    stiffness). The tilting stiffness is the face's pad set's first-order one,
+    K_face = (k_side/N)·Σ_k y_k² (``bearing.pad_set_tilting_stiffness``), with k_side =
+    −dW_side/ds the side's one-sided stiffness at its table's end node (the band edge, counted
+    wet as by ``SideTable.values``): the face state of ``modes``. It is the limit of
+    ``bearing.collar_tilting_stiffness`` (pad solves under ±γ), which cannot be used at the
+    face itself: a film-driven starved pad solve finds no equilibrium at the end of the
+    starved branch (the free pad flattens as it starves).
 
     Parameters
     ----------
@@ -380,6 +375,8 @@ def face_tilting_stiffness(bearing, curves, face: str, name: str = "") -> FaceTi
     InputError
         Unknown face, curves without a dead band, or compliant pivots.
     """
+    from thrustdyn.bearing.tilting import pad_set_tilting_stiffness
+
     if face not in ("direct", "reverse"):
         raise InputError("face", face, "must be 'direct' or 'reverse'")
     if curves.dead_band_m is None:
@@ -393,12 +390,9 @@ def face_tilting_stiffness(bearing, curves, face: str, name: str = "") -> FaceTi
     table = curves.direct if face == "direct" else curves.reverse
     geometry = bearing.direct if face == "direct" else bearing.reverse_geometry
     k_side = -float(table.values("load_curve", s)[1])
-    n = geometry.n_pads
-    arms = geometry.pivot_radius_m * np.sin(2.0 * np.pi * np.arange(n) / n
-                                            + geometry.pivot_theta_rad)
     return FaceTilting(bearing=name, face=face, position_m=position,
                        film_m=float(table.film_curve(s)[0]), side_stiffness_N_m=k_side,
-                       tilting_stiffness_Nm_rad=k_side / n * float(np.sum(arms ** 2)))
+                       tilting_stiffness_Nm_rad=pad_set_tilting_stiffness(geometry, k_side))
 
 
 def table4_study_face_tilting(study: Table4Study, pad_options=None, flow_l_min: float | None = None,
