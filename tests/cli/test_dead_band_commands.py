@@ -223,6 +223,7 @@ def test_campbell_from_bearings_in_a_band_gives_the_faces(tmp_path):
     from thrustdyn.parameter_sets import get_table4_study
     from thrustdyn.pad.options import PadSolverOptions
     from thrustdyn.studies.table4_tilting import _table4_study_bearing
+    from thrustdyn.units import m_to_um
 
     common = ["campbell", "--isothermal", "--n-speeds", "3", "--modes", "6", "--json"]
     data = _json([*common, "--from-bearings", "--flow-l-min", "166.6", "--out", str(tmp_path)])
@@ -232,6 +233,11 @@ def test_campbell_from_bearings_in_a_band_gives_the_faces(tmp_path):
     assert data["faces"] is not None and len(data["faces"]) == 4  # two bearings, two faces each
     assert any("'faces'" in w for w in data["warnings"])
     assert str(tmp_path / "campbell_faces.png") in data["files"]
+    from thrustdyn.netcdf import load_dataset
+
+    stored = load_dataset(tmp_path / "campbell_faces.nc")
+    np.testing.assert_allclose(stored["tilting_stiffness"].values,
+                               [f["tilting_stiffness_Nm_rad"] for f in data["faces"]])
     study = get_table4_study("axial load")
     for face in data["faces"]:
         bearing = _table4_study_bearing(study, face["bearing"], PadSolverOptions(thermal=False),
@@ -240,7 +246,7 @@ def test_campbell_from_bearings_in_a_band_gives_the_faces(tmp_path):
         low, high = curves.dead_band_m
         direct = face["face"] == "direct"
         position = low if direct else high
-        assert face["position_um"] == pytest.approx(position * 1e6, rel=1e-12)
+        assert face["position_um"] == pytest.approx(m_to_um(position), rel=1e-12)
         table = curves.direct if direct else curves.reverse
         geometry = bearing.direct if direct else bearing.reverse_geometry
         s = position if direct else bearing.clearance_m - position

@@ -329,8 +329,22 @@ def _write_outputs(out: Path, rotor, campbell, effect, nodes, study, tilting, re
                                             nodes.journals, f"first bending modes, {label}"),
         "rotor_model.png": plot_rotor_model(rotor, "rig rotor FE model"),
     }
+    names = ["campbell.nc", "modes.nc", "bending_table.nc"]
     if faces:
+        import xarray as xr
+
         from thrustdyn.plots.lateral import plot_campbell_faces
+
+        ds = xr.concat([d.to_dataset() for _, d in faces], dim="face").assign_coords(
+            face=[f"bearing {r['bearing_number']} {r['face']}" for r, _ in faces])
+        ds["tilting_stiffness"] = ("face", [r["tilting_stiffness_Nm_rad"] for r, _ in faces],
+                                   {"units": "N*m/rad", "description": "that bearing's, with "
+                                    "the collar resting on the face (the other's unchanged)"})
+        ds["position"] = ("face", [r["position_um"] for r, _ in faces],
+                          {"units": "um", "description": "collar position at the face"})
+        ds.attrs.update(attrs)
+        save_dataset(ds, out / "campbell_faces.nc")
+        names.append("campbell_faces.nc")
 
         import math
 
@@ -349,8 +363,7 @@ def _write_outputs(out: Path, rotor, campbell, effect, nodes, study, tilting, re
             highlight_speed_rpm=study.speed_rpm)
     for name, fig in figures.items():
         save_figure(fig, out / name, dpi=120)
-    result["files"] = sorted(str(out / n) for n in
-                             ("campbell.nc", "modes.nc", "bending_table.nc", *figures))
+    result["files"] = sorted(str(out / n) for n in (*names, *figures))
 
 
 def _no_supply_for_all_table4_studies(flow_l_min, flow_split_direct):
