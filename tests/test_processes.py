@@ -105,3 +105,22 @@ def test_a_serial_pool_counts_only_the_runs_cpu_as_its_workers_process_cpu():
     assert before > 0.0
     assert reports[-1]["process_cpu_s"] <= spent
     assert reports[-1]["process_cpu_s"] >= sum(r["cpu_s"] for r in reports) - 1e-9
+
+
+def test_a_stopped_pool_leaves_no_live_manager_in_the_exit_hook():
+    """stop_pool: the interpreter's exit hook of concurrent.futures writes to the wake-up pipe
+    of every manager thread it lists, which a manager closes as it ends (a traceback at exit
+    in Python < 3.12 when they race): after a stop, a manager still alive is not listed."""
+    import concurrent.futures.process as cfp
+    import time
+
+    from thrustdyn.processes import _forget_exit_wakeup, process_pool, stop_pool
+
+    pool = process_pool(2)
+    futures = [pool.submit(time.sleep, 5.0) for _ in range(2)]
+    manager = pool._executor_manager_thread
+    assert manager in cfp._threads_wakeups
+    stop_pool(pool, futures)
+    assert not manager.is_alive() or manager not in cfp._threads_wakeups
+    _forget_exit_wakeup(manager)  # and forgetting one twice (or one already gone) is harmless
+    assert manager not in cfp._threads_wakeups

@@ -104,6 +104,7 @@ def stop_pool(pool: cf.Executor, futures=()) -> None:
     for future in futures:
         future.cancel()
     processes = list((getattr(pool, "_processes", None) or {}).values())
+    manager = getattr(pool, "_executor_manager_thread", None)  # shutdown() forgets it
     try:
         pool.shutdown(wait=False, cancel_futures=True)
     except TypeError:  # an executor without cancel_futures (e.g. some cluster executors)
@@ -120,9 +121,22 @@ def stop_pool(pool: cf.Executor, futures=()) -> None:
             pass
     # the pool's manager thread closes its wake-up pipe as it ends; ended here, it cannot race
     # the interpreter's exit writing to that pipe (a traceback at exit, Python < 3.12)
-    manager = getattr(pool, "_executor_manager_thread", None)
     if manager is not None:
-        manager.join(timeout=2.0)
+        manager.join(timeout=5.0)
+        if manager.is_alive():  # a loaded machine: the exit hook must not write to its pipe
+            _forget_exit_wakeup(manager)
+
+
+def _forget_exit_wakeup(manager) -> None:
+    """Take a pool's manager thread out of the interpreter's exit hook of
+    concurrent.futures (``_python_exit`` writes to each manager's wake-up pipe, which the
+    manager closes as it ends: a race, "OSError: Bad file descriptor" printed at exit, in
+    Python < 3.12). The thread still ends by itself, and the interpreter joins it."""
+    import concurrent.futures.process as cfp
+
+    wakeups = getattr(cfp, "_threads_wakeups", None)  # a WeakKeyDictionary in 3.9-3.13
+    if wakeups is not None:
+        wakeups.pop(manager, None)
 
 
 PARENT_POLL_S = 0.5
