@@ -388,7 +388,6 @@ class CollarPadsSystem:
         f = np.zeros((n, S))
         kx = np.zeros((n, n, S))
         cv = np.zeros((n, n, S))
-        nc = self.n_collar
         d = self.dissipation
         if self.collar_tilt is not None:
             for i in (1, 2):
@@ -402,17 +401,9 @@ class CollarPadsSystem:
             Q = Q.reshape(3, N, S)
             dQ = dQ.reshape(3, 3, N, S)
             dQv = dQv.reshape(3, 3, N, S)
-            # T_k: columns of the collar DOFs E_k; pad columns (−1 on w, 1 on α, β)
             cols = [idx["pitch"], idx["roll"]]
             for k in range(N):
-                dofs = np.concatenate([np.arange(nc), [idx["pitch"][k], idx["roll"][k]]]
-                                      + ([[idx["axial"][k]]] if ps.compliant else []))
-                T = np.zeros((3, dofs.size))
-                T[:, :nc] = E[k]
-                T[1, nc] = 1.0
-                T[2, nc + 1] = 1.0
-                if ps.compliant:
-                    T[0, nc + 2] = -1.0
+                dofs, T = self._pad_map(ps, idx, E, k)
                 f[dofs] -= T.T @ Q[:, k]
                 kx[np.ix_(dofs, dofs)] -= np.einsum("ia,ijs,jb->abs", T, dQ[:, :, k], T)
                 cv[np.ix_(dofs, dofs)] -= np.einsum("ia,ijs,jb->abs", T, dQv[:, :, k], T)
@@ -427,13 +418,7 @@ class CollarPadsSystem:
                     f[rows] += d.friction_arm_m * W * th
                     cv[rows, rows] += d.friction_arm_m * W * (1 - th**2) / d.friction_rate_rad_s
                     for k in range(N):
-                        dofs = np.concatenate([np.arange(nc), [idx["pitch"][k], idx["roll"][k]]]
-                                              + ([[idx["axial"][k]]] if ps.compliant else []))
-                        T = np.zeros((3, dofs.size))
-                        T[:, :nc] = E[k]
-                        T[1, nc] = T[2, nc + 1] = 1.0
-                        if ps.compliant:
-                            T[0, nc + 2] = -1.0
+                        dofs, T = self._pad_map(ps, idx, E, k)
                         scale = d.friction_arm_m * th[k]
                         kx[rows[k], dofs] += scale * (dW[:, k].T @ T).T
                         cv[rows[k], dofs] += scale * (dWv[:, k].T @ T).T
@@ -446,11 +431,25 @@ class CollarPadsSystem:
             self._add_fill_forces(x, v, f, kx, cv)
         return f, kx, cv
 
+    def _pad_map(self, ps, idx, E, k):
+        """Pad k's film coordinates as a map of the DOFs it involves: q_k = T·u[dofs], the
+        collar DOFs' columns E_k, then the pad's pitch and roll (+1) and, on a compliant
+        pivot, its axial DOF (−1)."""
+        nc = self.n_collar
+        dofs = np.concatenate([np.arange(nc), [idx["pitch"][k], idx["roll"][k]]]
+                              + ([[idx["axial"][k]]] if ps.compliant else []))
+        T = np.zeros((3, dofs.size))
+        T[:, :nc] = E[k]
+        T[1, nc] = T[2, nc + 1] = 1.0
+        if ps.compliant:
+            T[0, nc + 2] = -1.0
+        return dofs, T
+
     def _fill_matrices(self):
         """The constant maps of the lagged fills (module docstring), with q_k = T_k·u + c_k:
         P (n, r), column k = T_kᵀ·p (∂f/∂e_k = −P_k); G, G_c (r, n), row k = g·T_k, g_c·T_k
         (ζ_qs,k = G_k·u + G_c,k·u̇ + const); and P·G, P·G_c (n, n)."""
-        nc, n = self.n_collar, self.n_dof
+        n = self.n_dof
         fill = self.first_order_dofs
         P = np.zeros((n, fill.size))
         G = np.zeros((fill.size, n))
@@ -461,13 +460,7 @@ class CollarPadsSystem:
         for ps, idx, fc in self._fills:
             E = E_of[id(ps)]
             for k in range(ps.n_pads):
-                dofs = np.concatenate([np.arange(nc), [idx["pitch"][k], idx["roll"][k]]]
-                                      + ([[idx["axial"][k]]] if ps.compliant else []))
-                T = np.zeros((3, dofs.size))
-                T[:, :nc] = E[k]
-                T[1, nc] = T[2, nc + 1] = 1.0
-                if ps.compliant:
-                    T[0, nc + 2] = -1.0
+                dofs, T = self._pad_map(ps, idx, E, k)
                 j = where[int(idx["fill"][k])]
                 P[dofs, j] = T.T @ fc.forces_N_m
                 G[j, dofs] = fc.stiffness @ T
