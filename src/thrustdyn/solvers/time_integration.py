@@ -672,19 +672,10 @@ def integrate_first_order(system, t_span, excitation=None, x0=None, v0=None, t_e
     gap_event.terminal = True
     gap_event.direction = -1
     implicit = method in ("LSODA", "Radau", "BDF")
-    try:
-        sol = solve_ivp(rhs, (t0, t1), y0, method=method,
-                        t_eval=None if t_eval is None else np.asarray(t_eval, float),
-                        rtol=rtol, atol=atol, events=gap_event, max_step=max_step,
-                        **({"jac": jac} if implicit else {}))
-    except (ValueError, ArithmeticError) as error:
-        raise FilmClosureError("time integration", str(error), None,
-                               "a film left the law's range during the integration") from None
-    if sol.status == 1:
-        raise FilmClosureError("min film [m]", 0.0, 0.0,
-                               f"a film closes at t = {sol.t_events[0][0]:.6g} s")
-    if sol.status != 0:
-        raise ConvergenceError(f"solve_ivp {method}", np.nan, rtol, counter[0], sol.message)
+    sol = _solve_ivp_to_a_film_closure(
+        rhs, (t0, t1), y0, method, counter, gap_event, rtol=rtol, atol=atol,
+        t_eval=None if t_eval is None else np.asarray(t_eval, float), max_step=max_step,
+        **({"jac": jac} if implicit else {}))
     X = sol.y[:n]
     V = form.full_velocities(sol.y, np.column_stack([forcing(t) for t in sol.t])) \
         if sol.t.size else np.zeros((n, 0))
@@ -693,6 +684,27 @@ def integrate_first_order(system, t_span, excitation=None, x0=None, v0=None, t_e
                         excitation=np.array([float(exc(t)) for t in sol.t]),
                         min_gap_m=g.min(axis=0) if g.size else np.full(sol.t.size, np.inf),
                         n_rhs=counter[0], method=method, min_film_m=films)
+
+
+def _solve_ivp_to_a_film_closure(rhs, t_span, y0, method: str, counter, gap_event, **options):
+    """scipy.integrate.solve_ivp stopped by the terminal ``gap_event`` (a film closing), its
+    failures as thrustdyn's errors: a film that closes or leaves its law's range is a
+    FilmClosureError (one the law raises passes through), a failed integration a
+    ConvergenceError (``counter[0]``: the right-hand side's calls)."""
+    try:
+        sol = solve_ivp(rhs, t_span, y0, method=method, events=gap_event, **options)
+    except FilmClosureError:
+        raise
+    except (ValueError, ArithmeticError) as error:  # a law refused a position
+        raise FilmClosureError("time integration", str(error), None,
+                               "a film left the law's range during the integration") from None
+    if sol.status == 1:
+        raise FilmClosureError("min film [m]", 0.0, 0.0,
+                               f"a film closes at t = {sol.t_events[0][0]:.6g} s")
+    if sol.status != 0:
+        raise ConvergenceError(f"solve_ivp {method}", np.nan, options.get("rtol", np.nan),
+                               counter[0], sol.message)
+    return sol
 
 
 def integrator(method: str) -> Integrator:
@@ -790,21 +802,10 @@ def _solve_ivp_integrator(name: str) -> Callable[[IntegrationProblem], "TimeResp
 
         gap_event.terminal = True
         gap_event.direction = -1
-        rtol = p.rtol
-        try:
-            sol = solve_ivp(rhs, p.t_span, p.y0, method=name, t_eval=p.t_eval,
-                            rtol=rtol, atol=p.atol, events=gap_event, max_step=p.max_step,
-                            first_step=p.first_step, **({"jac": jac} if implicit else {}))
-        except FilmClosureError:
-            raise
-        except (ValueError, ArithmeticError) as error:  # a law refused a position
-            raise FilmClosureError("time integration", str(error), None,
-                                   "a film left the law's range during the integration") from None
-        if sol.status == 1:
-            raise FilmClosureError("min film [m]", 0.0, 0.0,
-                                   f"a film closes at t = {sol.t_events[0][0]:.6g} s")
-        if sol.status != 0:
-            raise ConvergenceError(f"solve_ivp {name}", np.nan, rtol, counter[0], sol.message)
+        sol = _solve_ivp_to_a_film_closure(
+            rhs, p.t_span, p.y0, name, counter, gap_event, rtol=p.rtol, atol=p.atol,
+            t_eval=p.t_eval, max_step=p.max_step, first_step=p.first_step,
+            **({"jac": jac} if implicit else {}))
         X, V = sol.y[:n], sol.y[n:]
         loads = (np.array([float(load_law(t)) for t in sol.t]) if load_law is not None
                  else np.full(sol.t.size, static_load_N(system)))
