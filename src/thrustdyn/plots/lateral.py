@@ -13,6 +13,20 @@ from matplotlib.lines import Line2D  # noqa: E402
 from thrustdyn.units import m_to_mm  # noqa: E402
 
 
+def _whirl_style(whirl_ratio) -> str:
+    """A Campbell line's style: solid where the mode whirls forward over at least half the
+    speeds (whirl ratio > 0), else dashed."""
+    return "-" if np.mean(np.asarray(whirl_ratio) > 0) >= 0.5 else "--"
+
+
+def _campbell_axes(ax, speed, top_Hz: float) -> None:
+    """A Campbell diagram's axes: labels, the speed range, frequencies from 0 to 5 % above
+    the highest drawn [Hz], a light grid."""
+    ax.set(xlabel="Rotor speed [rpm]", ylabel="Damped frequency Im λ/2π [Hz]",
+           xlim=(speed[0], speed[-1]), ylim=(0, 1.05 * top_Hz))
+    ax.grid(alpha=0.3)
+
+
 def plot_campbell(campbell, title: str | None = None, highlight_speed_rpm: float | None = None):
     """Natural frequencies vs speed, forward solid / backward dashed, with the 1X line (Fig. 21).
 
@@ -34,17 +48,14 @@ def plot_campbell(campbell, title: str | None = None, highlight_speed_rpm: float
     speed = campbell.speed_rpm
     f = campbell.frequency_Hz
     for m in range(f.shape[1]):
-        forward = campbell.whirl_ratio[:, m] > 0
-        style = "-" if np.mean(forward) >= 0.5 else "--"
+        style = _whirl_style(campbell.whirl_ratio[:, m])
         ax.plot(speed, f[:, m], style, color=f"C{(m // 2) % 10}", lw=1.4,
                 label=f"eigenvalue {m + 1} ({'FW' if style == '-' else 'BW'})")
     ax.plot(speed, campbell.one_x_Hz, "k-", lw=1.0, label="1X")
     if highlight_speed_rpm is not None:
         ax.axvline(highlight_speed_rpm, color="0.5", ls=":", lw=1.0,
                    label=f"study speed {highlight_speed_rpm:g} rpm")
-    ax.set(xlabel="Rotor speed [rpm]", ylabel="Damped frequency Im λ/2π [Hz]",
-           xlim=(speed[0], speed[-1]), ylim=(0, 1.05 * max(f.max(), campbell.one_x_Hz.max())))
-    ax.grid(alpha=0.3)
+    _campbell_axes(ax, speed, max(f.max(), campbell.one_x_Hz.max()))
     # outside the axes, right: the legend never hides a curve
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     if title:
@@ -82,8 +93,8 @@ def plot_campbell_faces(band, faces, title: str | None = None,
               for i, (label, d) in enumerate(faces)]
     for label, d, colour, width in drawn:
         for m in range(d.frequency_Hz.shape[1]):
-            style = "-" if np.mean(d.whirl_ratio[:, m] > 0) >= 0.5 else "--"
-            ax.plot(speed, d.frequency_Hz[:, m], style, color=colour, lw=width)
+            ax.plot(speed, d.frequency_Hz[:, m], _whirl_style(d.whirl_ratio[:, m]),
+                    color=colour, lw=width)
         ax.plot([], [], "-", color=colour, lw=width, label=label)
         top = max(top, d.frequency_Hz.max())
     ax.plot(speed, band.one_x_Hz, "k-", lw=1.0, label="1X")
@@ -92,9 +103,7 @@ def plot_campbell_faces(band, faces, title: str | None = None,
                    label=f"study speed {highlight_speed_rpm:g} rpm")
     ax.plot([], [], "k-", lw=1.0, label="solid: forward whirl")
     ax.plot([], [], "k--", lw=1.0, label="dashed: backward whirl")
-    ax.set(xlabel="Rotor speed [rpm]", ylabel="Damped frequency Im λ/2π [Hz]",
-           xlim=(speed[0], speed[-1]), ylim=(0, 1.05 * top))
-    ax.grid(alpha=0.3)
+    _campbell_axes(ax, speed, top)
     # below the axes: the legend never hides a curve and leaves the axes their width
     ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2)
     if title:
