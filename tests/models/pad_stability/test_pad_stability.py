@@ -457,3 +457,17 @@ def test_mode_pattern_in_words(waves, in_phase, pattern):
     mode = Mode(complex(-60.0, 622.0), 100.0, 99.0, 0.1, -60.0, "pad pitch", "direct", waves,
                 {"in-phase pads": in_phase}, np.zeros(2))
     assert mode.pattern == pattern
+
+
+def test_operating_point_newton_budget_is_checked_and_enforced():
+    """No iteration allowed is bad input; one Newton iteration from a cold start cannot meet
+    the net-thrust tolerance at 2 kN, and says so with its residual."""
+    from thrustdyn.errors import ConvergenceError
+    from thrustdyn.models.pad_stability.operating_point import solve_operating_point
+    bearing = make_bearing()
+    with pytest.raises(InputError) as info:
+        solve_operating_point(bearing, load_N=2000.0, max_iterations=0)
+    assert info.value.field == "max_iterations"
+    with pytest.raises(ConvergenceError) as failed:
+        solve_operating_point(bearing, load_N=2000.0, max_iterations=1)
+    assert failed.value.residual > 1e-7

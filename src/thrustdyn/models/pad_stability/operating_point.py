@@ -328,6 +328,8 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
         BearingCurves (``bearing.compute_curves``, same clearance, best with the same pivot):
         ``equilibrium_position(curves, load_N)`` gives both sides' films and the tables'
         THD slopes the first Newton derivative, so one or two steps remain.
+    max_iterations : int
+        Newton iterations (pad solves of both sides) before a ConvergenceError; >= 1.
 
     Returns
     -------
@@ -341,6 +343,8 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
     load = float(load_N)
     if not math.isfinite(load):
         raise InputError("load_N", load_N, "must be finite")
+    if max_iterations < 1:
+        raise InputError("max_iterations", max_iterations, "must be >= 1")
     model = effective_pivot(bearing, pivot)
     geometries = (bearing.direct, bearing.reverse_geometry)
     for side, geometry in zip(SIDES, geometries):
@@ -367,13 +371,11 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
         if not (symmetric and isinstance(model, RigidPivot)):
             films = curve_films
     coefficients = None
+    k0 = start_slopes
     cold = (False, False)  # sides solved without warm start (after a tilt-unstable state)
     iteration = 0
     while True:
         iteration += 1
-        if iteration > max_iterations:
-            raise ConvergenceError("pad stability operating point", float(abs(r[1]) / scale),
-                                   1e-7, max_iterations, "net thrust residual / side load")
         if identical and load == 0.0 and films[0] == films[1]:
             sol = _solve_side(bearing.side_bearing("direct"), geometries[0], films[0],
                               None if cold[0] else sols[0])
@@ -409,6 +411,9 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
                 cold, previous = unstable, None
                 continue
             break
+        if iteration >= max_iterations:
+            raise ConvergenceError("pad stability operating point", float(abs(r[1]) / scale),
+                                   1e-7, max_iterations, "net thrust residual / side load")
         films = films + _newton_step(films, r, k0, kp, n)
     states = []
     for side, geometry, h, sol, (K, C), d, k, slope in zip(SIDES, geometries, films, sols,

@@ -10,7 +10,6 @@ import json
 from pathlib import Path
 
 from thrustdyn.errors import InputError
-from thrustdyn.fingerprint import code_fingerprint  # noqa: F401  (the stages' input hashes)
 from thrustdyn.netcdf import file_sha256, load_dataset
 from thrustdyn.studies.rig.settings import STAGES
 
