@@ -22,6 +22,7 @@ from thrustdyn.solvers.fourier import (
 )
 from thrustdyn.solvers.harmonic_balance import HarmonicBalance, feasible_step, linear_guess, newton_hb
 from thrustdyn.solvers.static import static_equilibrium
+from thrustdyn.solvers.saltation import crossing_points
 from thrustdyn.solvers.stability import floquet_multipliers_batch, stability_method_for
 from thrustdyn.solvers.system import MechanicalSystem, film_thicknesses, has_films
 from thrustdyn.units import hz_to_rad_s, rad_s_to_hz
@@ -118,7 +119,9 @@ class FrequencyResponse:
     message : str
         Why the continuation stopped.
     stability_method : str
-        'hill' or 'magnus' (solvers.stability.stability_method_for).
+        'hill', 'magnus' or 'condensed' (solvers.stability.stability_method_for), with
+        '+saltation' ('magnus') or '+magnus-saltation' where some orbits cross a jump of the
+        force law (those points: the Magnus monodromy with saltation matrices).
     """
 
     omega_rad_s: np.ndarray
@@ -515,7 +518,14 @@ def frequency_response(
         films = mins
     if stability:
         method = stability_method_for(hb, stability_method, np.array(ys))
-        mult = floquet_multipliers_batch(hb, np.array(ys), method)
+        mult = floquet_multipliers_batch(hb, np.array(ys), stability_method)
+        n_cross = int(np.sum(crossing_points(hb, np.array(ys))))
+        if n_cross:
+            method = f"{method}+saltation" if method == "magnus" else \
+                f"{method}+magnus-saltation"
+            notes.append(f"{n_cross} of {len(ys)} orbits cross a jump of the force law: "
+                         "their multipliers by the Magnus monodromy with the saltation "
+                         "matrices of the crossings")
         stable = np.max(np.abs(mult), axis=1) < 1.0 - 1e-9
     else:
         mult = np.full((len(ys), 2 * n), np.nan + 0j)

@@ -424,6 +424,8 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
             raise InputError("stability_method", method, "a system with first-order DOFs "
                              "takes 'magnus' (or 'auto')")
         return "magnus"
+    if method in ("hill", "condensed") and points is not None and len(points):
+        _refuse_at_jump_crossings(hb, method, points)
     if method != "auto":
         return method
     if hb.n_dof == 1:
@@ -449,6 +451,21 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
     return chosen
 
 
+def _refuse_at_jump_crossings(hb: HarmonicBalance, method: str, points: np.ndarray) -> None:
+    """InputError when a point's orbit crosses a declared force jump: Hill's method and the
+    condensed monodromy have no saltation term (solvers/saltation.py); 'auto' takes the
+    Magnus monodromy with saltation matrices at those points."""
+    from thrustdyn.solvers.saltation import crossing_points
+
+    hit = crossing_points(hb, points)
+    if np.any(hit):
+        i = int(np.flatnonzero(hit)[0])
+        raise InputError("stability_method", method,
+                         f"the orbit at {float(np.asarray(points)[i, -1]):.6g} rad/s (and "
+                         f"{int(hit.sum()) - 1} more) crosses a jump of the force law, and "
+                         f"this method has no saltation term there: use 'auto' or 'magnus'")
+
+
 def _condensed_for(hb: HarmonicBalance) -> "CondensedMonodromy":
     """The CondensedMonodromy of hb, built once per HB object (A₀ diagonalised once)."""
     cm = hb.__dict__.get("_condensed_monodromy")
@@ -471,19 +488,46 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
     method : str
         'hill' (the 'auto' selection of the exponents, Hill matrices and eigenvalues in stacked
         calls), 'magnus' (eigenvalues of monodromy_matrices_magnus), 'condensed' (those of
-        CondensedMonodromy, built once per hb) or 'auto' (stability_method_for).
+        CondensedMonodromy, built once per hb) or 'auto' (stability_method_for). Where an
+        orbit crosses a jump the system declares (``force_jumps``), 'magnus' multiplies the
+        saltation matrices in (monodromy_magnus_saltation), 'hill' and 'condensed' refuse
+        (InputError: no saltation term), and 'auto' takes Magnus with saltation at those
+        points (``monodromy_steps`` of a piecewise law) and its choice at the others.
 
     Returns
     -------
     numpy.ndarray
         (p, 2n) complex multipliers ρ [-] (2n − r with r first-order DOFs).
     """
-    n, H = hb.n_dof, hb.basis.harmonics
     if len(points) == 0:
         return np.zeros((0, state_size(hb)), complex)
     chosen = stability_method_for(hb, method, points)
     if chosen == "magnus":
         return floquet_multipliers_magnus(hb, points)
+    from thrustdyn.solvers.saltation import crossing_points
+
+    Y = np.asarray(points, float)
+    hit = crossing_points(hb, Y)
+    if not np.any(hit):
+        return _multipliers_without_saltation(hb, Y, chosen)
+    # 'auto' chose a method without a saltation term: its points whose orbits cross a jump
+    # take the Magnus monodromy with saltation, at the steps of a piecewise law
+    # (solvers.periodic_branch.monodromy_steps); the others keep the chosen method
+    from thrustdyn.solvers.periodic_branch import monodromy_steps
+
+    out = np.empty((len(Y), state_size(hb)), complex)
+    if np.any(~hit):
+        out[~hit] = _multipliers_without_saltation(hb, Y[~hit], chosen)
+    ns = monodromy_steps(hb.basis.harmonics)
+    for i in np.flatnonzero(hit):
+        out[i] = np.linalg.eigvals(monodromy_magnus_saltation(hb, Y[i], ns))
+    return out
+
+
+def _multipliers_without_saltation(hb: HarmonicBalance, points: np.ndarray,
+                                   chosen: str) -> np.ndarray:
+    """The multipliers of points by 'hill' or 'condensed' (floquet_multipliers_batch)."""
+    n, H = hb.n_dof, hb.basis.harmonics
     if chosen == "condensed":
         return floquet_multipliers_condensed(hb, points, condensed=_condensed_for(hb))
     A = hill_matrices(hb, points)
@@ -575,7 +619,9 @@ def monodromy_matrix(hb: HarmonicBalance, q: np.ndarray, omega: float,
                      rtol: float = 1e-11, atol: float = 1e-12) -> np.ndarray:
     """Monodromy matrix Φ(T) of the variational equation y' = A(t)·y along the HB orbit,
     A = [[0, I], [−M⁻¹K(t), −M⁻¹C(t)]], K = ∂f/∂x, C = ∂f/∂v, by scipy's DOP853 (the
-    reference of the Magnus method).
+    reference of the Magnus method). Where the orbit crosses a force jump the system declares
+    (``force_jumps``), the integration stops there and the crossing's saltation matrix
+    (solvers/saltation.py) is multiplied in.
 
     Parameters
     ----------
@@ -612,9 +658,22 @@ def monodromy_matrix(hb: HarmonicBalance, q: np.ndarray, omega: float,
         A[n:, n:] = -Minv @ cv[:, :, 0]
         return (A @ y.reshape(2 * n, 2 * n)).ravel()
 
+    from thrustdyn.solvers.saltation import jump_crossings, saltation_matrix
+    from thrustdyn.solvers.system import force_jumps
+
     T = 2.0 * np.pi / omega
-    sol = solve_ivp(rhs, (0.0, T), np.eye(2 * n).ravel(), method="DOP853", rtol=rtol, atol=atol)
-    return sol.y[:, -1].reshape(2 * n, 2 * n)
+    crossings = jump_crossings(basis, Q, omega, force_jumps(hb.system))
+    Phi, t = np.eye(2 * n), 0.0
+    for c in crossings + (None,):  # integrate to each crossing, then jump by its saltation
+        t_end = T if c is None else c.tau_rad / omega
+        if t_end > t:
+            sol = solve_ivp(rhs, (t, t_end), Phi.ravel(), method="DOP853", rtol=rtol,
+                            atol=atol)
+            Phi = sol.y[:, -1].reshape(2 * n, 2 * n)
+        if c is not None:
+            Phi = saltation_matrix(hb._M, c) @ Phi
+        t = t_end
+    return Phi
 
 
 def floquet_multipliers_monodromy(hb: HarmonicBalance, q: np.ndarray, omega: float) -> np.ndarray:
@@ -863,7 +922,13 @@ def monodromy_matrices_magnus(hb: HarmonicBalance, points: np.ndarray,
     V = (w[:, None, None] * (EDg @ Q)).transpose(2, 0, 1).reshape(n, p * S)
     from thrustdyn.solvers.system import FirstOrderForm, first_order_dofs
 
+    from thrustdyn.solvers.system import force_jumps
+
+    jumps = force_jumps(hb.system)
     if first_order_dofs(hb.system) is not None:
+        if jumps:
+            raise InputError("force_jumps", len(jumps), "the saltation matrices are written "
+                             "for second-order systems, not for first-order DOFs")
         return _monodromy_first_order(hb, FirstOrderForm(hb.system), X, V, w, p, ns, h)
     _, kx, cv = hb._forces(X, V)
     Minv = np.linalg.inv(hb._M)
@@ -884,7 +949,86 @@ def monodromy_matrices_magnus(hb: HarmonicBalance, points: np.ndarray,
     a2[:, :, n:, :] = c2 * (G[:, :, 2] - G[:, :, 0])
     a3 = np.zeros_like(a1)
     a3[:, :, n:, :] = c3 * (G[:, :, 2] - 2.0 * G[:, :, 1] + G[:, :, 0])
-    return _ordered_product(expm_stack(_magnus_exponent(a1, a2, a3)))
+    Phi = _ordered_product(expm_stack(_magnus_exponent(a1, a2, a3)))
+    if jumps:
+        from thrustdyn.solvers.saltation import crossing_points
+
+        for i in np.flatnonzero(crossing_points(hb, Y)):
+            Phi[i] = monodromy_magnus_saltation(hb, Y[i], ns)
+    return Phi
+
+
+def monodromy_magnus_saltation(hb: HarmonicBalance, point: np.ndarray,
+                               n_steps: int | None = None) -> np.ndarray:
+    """Monodromy Φ(T) of one HB point whose orbit crosses declared force jumps: the Magnus
+    steps of :func:`monodromy_matrices_magnus` on a grid whose boundaries include the
+    crossings, the saltation matrix of each crossing multiplied in there
+    (solvers/saltation.py).
+
+    Between the crossings the Jacobians are smooth, so no step straddles a jump and the
+    sixth order of the steps holds; at a crossing, S = [[I, 0], [G, I]],
+    G = −M⁻¹·J·e_dᵀ/|v_d|, in the balanced state (κ·y, dy/dτ): [[I, 0], [G/(ωκ), I]].
+    Without a crossing this is the Magnus monodromy on the uniform grid.
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (a second-order system declaring ``force_jumps``).
+    point : numpy.ndarray
+        (m+1,) point y = (q, ω): coefficients [m] then ω [rad/s].
+    n_steps : int, optional
+        Uniform steps per period before the crossings are added (default_magnus_steps).
+
+    Returns
+    -------
+    numpy.ndarray
+        (2n, 2n) Φ(T) in the balanced state [-] (the multipliers of the physical one).
+    """
+    from thrustdyn.solvers.saltation import jump_crossings, saltation_matrix
+    from thrustdyn.solvers.system import force_jumps
+
+    b, n = hb.basis, hb.n_dof
+    y = np.asarray(point, float)
+    w = float(y[-1])
+    Q = y[:-1].reshape(b.size, n)
+    ns = int(n_steps or default_magnus_steps(b.harmonics))
+    crossings = jump_crossings(b, Q, w, force_jumps(hb.system))
+    edges = np.union1d(np.linspace(0.0, 2.0 * np.pi, ns + 1), [c.tau_rad for c in crossings])
+    h = np.diff(edges)
+    m = h.size
+    tau = (edges[:-1, None] + h[:, None] * _GAUSS3[None, :]).ravel()
+    Eg = b.matrix(tau)
+    X = (Eg @ Q).T
+    V = w * (Eg @ (b.D @ Q)).T
+    _, kx, cv = hb._forces(X, V)
+    Minv = np.linalg.inv(hb._M)
+    MK = (Minv @ kx.transpose(2, 0, 1)).reshape(m, 3, n, n)
+    MC = (Minv @ cv.transpose(2, 0, 1)).reshape(m, 3, n, n)
+    kmax = float(np.max(np.abs(MK)))
+    kappa = np.sqrt(kmax) / w if kmax > 0 else 1.0
+    G = np.concatenate([MK * (-1.0 / (w**2 * kappa)), MC * (-1.0 / w)], axis=-1)
+    hh = h[:, None, None]
+    a1 = np.zeros((m, 2 * n, 2 * n))
+    a1[:, :n, n:] = hh * kappa * np.eye(n)
+    a1[:, n:, :] = hh * G[:, 1]
+    a2 = np.zeros_like(a1)
+    a2[:, n:, :] = (np.sqrt(15.0) / 3.0) * hh * (G[:, 2] - G[:, 0])
+    a3 = np.zeros_like(a1)
+    a3[:, n:, :] = (10.0 / 3.0) * hh * (G[:, 2] - 2.0 * G[:, 1] + G[:, 0])
+    F = expm_stack(_magnus_exponent(a1, a2, a3))
+    Phi = np.eye(2 * n)
+    start = 0
+    for c in crossings:
+        k = int(np.searchsorted(edges, c.tau_rad))  # edges[k] == τ_c: after steps 0..k−1
+        if k > start:
+            Phi = _ordered_product(F[start:k]) @ Phi
+        start = k
+        S = np.eye(2 * n)
+        S[n:, :n] = saltation_matrix(hb._M, c)[n:, :n] / (w * kappa)
+        Phi = S @ Phi
+    if m > start:
+        Phi = _ordered_product(F[start:]) @ Phi
+    return Phi
 
 
 def floquet_multipliers_magnus(hb: HarmonicBalance, points: np.ndarray,

@@ -14,6 +14,7 @@ the axial chain with housings and loader, or a Duffing oscillator in a test.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
 import numpy as np
@@ -122,6 +123,10 @@ OPTIONAL_MEMBERS: dict[str, str] = {
                         "inertia)",
     "first_order_rate_coefficients": "(r,) [N·s per unit of the DOF]: the constant T_i of "
                                      "the first-order DOFs (with ``first_order_dofs``)",
+    "force_jumps": "tuple of ForceJump (below): the positions of a DOF where f jumps (a "
+                   "starved side's dry end) and the jump there; the Floquet stability "
+                   "multiplies the saltation matrix of each crossing into the monodromy "
+                   "(solvers/saltation.py; default: none, f continuous in x)",
     "static_force_at_load": "LoadControlledSystem (below)",
     "internal_force_at_load": "LoadControlledSystem (below)",
     "at_load": "LoadControlledSystem (below)",
@@ -386,6 +391,72 @@ def nonlinear_dofs(system) -> np.ndarray | None:
         If a declared index is outside [0, n).
     """
     return _declared_dof_indices(system, "nonlinear_dofs")
+
+
+@dataclass(frozen=True)
+class ForceJump:
+    """A jump of the internal force where one DOF crosses a position (a force law that ends,
+    e.g. a starved side's film at its dry end, where the side's load drops to zero).
+
+    Crossing x_dof = position_m upwards (the state otherwise the same),
+
+        f(x⁺, v) − f(x⁻, v) = force_N + damping_N_s_m · v,
+
+    so the jump of a damping that also ends there is the velocity term.
+
+    Attributes
+    ----------
+    dof : int
+        The DOF d whose position crosses [-].
+    position_m : float
+        Where it crosses [m].
+    force_N : numpy.ndarray
+        (n,) jump of f at zero velocity [N].
+    damping_N_s_m : numpy.ndarray
+        (n, n) jump of ∂f/∂v across the position [N·s/m].
+    """
+
+    dof: int
+    position_m: float
+    force_N: np.ndarray
+    damping_N_s_m: np.ndarray
+
+    def jump_N(self, v: np.ndarray) -> np.ndarray:
+        """f(x⁺, v) − f(x⁻, v) at velocities v (n,) [m/s] -> (n,) [N]."""
+        return np.asarray(self.force_N, float) + np.asarray(self.damping_N_s_m, float) @ v
+
+
+def force_jumps(system) -> tuple[ForceJump, ...]:
+    """The declared jumps of a system's internal force (``force_jumps``), () when none.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Any system of the contract.
+
+    Returns
+    -------
+    tuple of ForceJump
+
+    Raises
+    ------
+    InputError
+        If a jump names a DOF outside [0, n) or its sizes do not have the system's shape.
+    """
+    value = declared(system, "force_jumps")
+    if not value:
+        return ()
+    n = int(system.n_dof)
+    out = []
+    for jump in value:
+        if not 0 <= int(jump.dof) < n:
+            raise InputError("force_jumps.dof", jump.dof, f"must be a DOF index in [0, {n})")
+        if np.shape(jump.force_N) != (n,) or np.shape(jump.damping_N_s_m) != (n, n):
+            raise InputError("force_jumps", (np.shape(jump.force_N),
+                                             np.shape(jump.damping_N_s_m)),
+                             f"force_N must be ({n},) and damping_N_s_m ({n}, {n})")
+        out.append(jump)
+    return tuple(out)
 
 
 def _declared_dof_indices(system, name: str) -> np.ndarray | None:

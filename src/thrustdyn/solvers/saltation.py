@@ -1,0 +1,169 @@
+"""Saltation matrices: the Floquet stability of an orbit that crosses a jump of the force law.
+
+Where the internal force f of M·x'' + f(x, x') = f_ext(t) jumps as a DOF d crosses a position
+x_j (solvers.system.ForceJump: a starved side's film ends and its load drops to zero), the
+variational equation along the orbit is not M·y'' + C(t)·y' + K(t)·y = 0 with the piecewise
+Jacobians alone: a perturbed orbit crosses x_j earlier or later, and in between it feels the
+other piece's force. Over one crossing at the state (x_c, v_c) the perturbation maps by the
+saltation matrix (Aizerman & Gantmakher, 1958; Leine & Nijmeijer, *Dynamics and Bifurcations of
+Non-Smooth Mechanical Systems*, 2004, §7.4)
+
+    S = I + (F⁺ − F⁻)·nᵀ / (nᵀ·F⁻),
+
+with F± the state's vector fields after / before the crossing and n = e_d the normal of the
+switching surface x_d = x_j in the state (x, v). Here F± differ in their velocity rows only,
+F⁺ − F⁻ = (0, −M⁻¹·Δf), Δf = f_after − f_before, and nᵀF⁻ = v_d; crossing upwards Δf = J (the
+declared jump, ForceJump.jump_N(v_c)), downwards Δf = −J with v_d < 0, so either way
+
+    S = [[I, 0], [G, I]],   G = −M⁻¹·J·e_dᵀ / |v_d|:
+
+the impulse of the stiffness J·δ(x_d − x_j) over the crossing time (dt = dx/|v_d|). Grazing
+(v_d → 0) makes G unbounded: the multipliers of a grazing orbit are, correctly, unbounded.
+
+The monodromy with saltation is Φ(T) = Φ(T, t_m)·S_m·…·S_1·Φ(t_1, 0) over the crossings
+t_1 < … < t_m of one period (solvers.stability.monodromy_matrices_magnus puts its steps'
+boundaries on the t_i, so that no step straddles a jump of the Jacobians either).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from thrustdyn.solvers.system import ForceJump
+
+CROSSING_SAMPLES_PER_COEFFICIENT = 32
+"""Samples per period of the orbit, per Fourier coefficient (at least 512), at which the sign
+of x_d − x_j is read to bracket its crossings (each then refined by Brent to 1e-14 rad): two
+crossings closer than a sample apart (an orbit grazing the position) are missed, and the
+orbit's multipliers are then those of the piece it stays on."""
+
+
+@dataclass(frozen=True)
+class JumpCrossing:
+    """One crossing of a declared force jump by an orbit.
+
+    Attributes
+    ----------
+    tau_rad : float
+        Phase τ = ωt of the crossing in [0, 2π) [rad].
+    jump : ForceJump
+        The jump crossed.
+    position_m, velocity_m_s : numpy.ndarray
+        (n,) the state there [m], [m/s].
+    """
+
+    tau_rad: float
+    jump: ForceJump
+    position_m: np.ndarray
+    velocity_m_s: np.ndarray
+
+
+def jump_crossings(basis, coefficients: np.ndarray, omega_rad_s: float,
+                   jumps) -> tuple[JumpCrossing, ...]:
+    """The crossings of the declared force jumps by one HB orbit, in order of phase.
+
+    The jump's own position belongs to the piece below it (x_d ≤ x_j).
+
+    Parameters
+    ----------
+    basis : FourierBasis
+        The orbit's basis.
+    coefficients : numpy.ndarray
+        (2H+1, n) Fourier coefficients [m].
+    omega_rad_s : float
+        The orbit's base frequency ω [rad/s] (period 2π/ω).
+    jumps : sequence of ForceJump
+        The system's jumps (solvers.system.force_jumps).
+
+    Returns
+    -------
+    tuple of JumpCrossing
+        By increasing phase.
+    """
+    if not jumps:
+        return ()
+    Q = np.asarray(coefficients, float)
+    n_tau = max(512, CROSSING_SAMPLES_PER_COEFFICIENT * basis.size)
+    tau = 2.0 * np.pi * np.arange(n_tau + 1) / n_tau
+    X = basis.matrix(tau) @ Q  # (n_tau + 1, n): the last sample is the first again
+    out = []
+    for jump in jumps:
+        d, xj = int(jump.dof), float(jump.position_m)
+        above = X[:, d] > xj
+        for i in np.flatnonzero(above[:-1] != above[1:]):
+            a, b = tau[i], tau[i + 1]
+
+            def g(t, d=d, xj=xj):
+                return float(basis.matrix(np.array([t]))[0] @ Q[:, d]) - xj
+
+            ga, gb = g(a), g(b)
+            if ga == 0.0 or gb == 0.0 or ga * gb > 0:
+                t = a if ga == 0.0 else b if gb == 0.0 else 0.5 * (a + b)
+            else:
+                t = brentq(g, a, b, xtol=1e-14, rtol=4 * np.finfo(float).eps)
+            E = basis.matrix(np.array([t]))
+            v = omega_rad_s * (E @ (basis.D @ Q))[0]
+            if v[d] == 0.0:
+                continue  # tangent: no crossing
+            out.append(JumpCrossing(float(t % (2.0 * np.pi)), jump, (E @ Q)[0], v))
+    return tuple(sorted(out, key=lambda c: c.tau_rad))
+
+
+def saltation_matrix(mass_matrix: np.ndarray, crossing: JumpCrossing) -> np.ndarray:
+    """S = [[I, 0], [G, I]], G = −M⁻¹·J·e_dᵀ/|v_d|, of one crossing (module docstring).
+
+    Parameters
+    ----------
+    mass_matrix : numpy.ndarray
+        M (n, n) [kg].
+    crossing : JumpCrossing
+
+    Returns
+    -------
+    numpy.ndarray
+        (2n, 2n) on the state (x, v) [-, 1/s in the lower left block].
+    """
+    M = np.atleast_2d(np.asarray(mass_matrix, float))
+    n = M.shape[0]
+    jump = crossing.jump
+    d = int(jump.dof)
+    J = jump.jump_N(crossing.velocity_m_s)
+    S = np.eye(2 * n)
+    S[n:, d] -= np.linalg.solve(M, J) / abs(float(crossing.velocity_m_s[d]))
+    return S
+
+
+def crossing_points(hb, points: np.ndarray) -> np.ndarray:
+    """Which HB points' orbits cross a jump the system declares.
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system.
+    points : numpy.ndarray
+        (p, m+1) points y = (q, ω).
+
+    Returns
+    -------
+    numpy.ndarray
+        (p,) bool.
+    """
+    from thrustdyn.solvers.system import force_jumps
+
+    Y = np.atleast_2d(np.asarray(points, float))
+    jumps = force_jumps(hb.system)
+    if not jumps:
+        return np.zeros(len(Y), bool)
+    K, n = hb.basis.size, hb.n_dof
+    Q = Y[:, :-1].reshape(len(Y), K, n)
+    n_tau = max(512, CROSSING_SAMPLES_PER_COEFFICIENT * K)
+    E = hb.basis.matrix(2.0 * np.pi * np.arange(n_tau) / n_tau)
+    X = np.einsum("jk,pka->pja", E, Q)  # (p, n_tau, n)
+    hit = np.zeros(len(Y), bool)
+    for jump in jumps:
+        above = X[:, :, int(jump.dof)] > float(jump.position_m)
+        hit |= np.any(above, axis=1) & ~np.all(above, axis=1)
+    return hit
