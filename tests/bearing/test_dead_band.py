@@ -139,3 +139,21 @@ def test_negative_squeeze_damping_is_kept_and_reported():
     assert np.all(curves.damping(negative)[0] < 0)
     with pytest.raises(AttributeError):
         curves.film_curves  # a log-log bank cannot hold a signed column
+
+
+def test_the_declared_jumps_are_the_force_and_damping_steps_at_the_films_ends():
+    """force_jumps(): at each dry end, F(x⁺) − F(x⁻) and C(x⁺) − C(x⁻) as read off the law
+    a hair either side (the direct side's load and damping vanish upwards, the reverse side's
+    set in); a flooded law declares none."""
+    curves = _curves(70e-6, 100e-6)
+    jumps = curves.force_jumps()
+    assert [j.position_m for j in jumps] == pytest.approx([70e-6, CL - 100e-6])
+    eps = 1e-15
+    for j in jumps:
+        x = np.array([j.position_m - eps, j.position_m + eps])
+        f, c = curves.force(x)[0], curves.damping(x)[0]
+        assert j.force_N == pytest.approx(f[1] - f[0], rel=1e-6)
+        assert j.damping_N_s_m == pytest.approx(c[1] - c[0], rel=1e-6)
+    assert jumps[0].force_N < 0 and jumps[0].damping_N_s_m < 0  # the direct film ends
+    assert jumps[1].force_N < 0 and jumps[1].damping_N_s_m > 0  # the reverse film begins
+    assert _curves(200e-6, 200e-6, dry=(False, False)).force_jumps() == ()

@@ -506,6 +506,32 @@ class BearingCurves:
         c_r, dc_r = self.reverse.values("damping_curve", self.clearance_m - x)
         return c_d + c_r, dc_d - dc_r
 
+    def force_jumps(self) -> tuple:
+        """The jumps of F and C at each dry side's last node (module docstring), increasing.
+
+        Crossing the direct side's end x_d = s_end upwards its load W_dir and damping C_dir
+        drop to zero: F jumps by −W_dir(s_end), C by −C_dir(s_end); crossing the reverse side's
+        end x_r = cl − s_end upwards its load and damping set in: F jumps by −W_rev(s_end), C
+        by +C_rev(s_end).
+
+        Returns
+        -------
+        tuple of thrustdyn.bearing.force_law.LawJump
+            One per side that is dry beyond its table (none for a flooded law).
+        """
+        from thrustdyn.bearing.force_law import LawJump
+
+        out = []
+        for table, sign in ((self.direct, 1.0), (self.reverse, -1.0)):
+            if not table.dry_beyond:
+                continue
+            s_end = table.position_m[-1:]
+            w, c = (float(table.values(curve, s_end)[0][0])
+                    for curve in ("load_curve", "damping_curve"))
+            x = float(s_end[0]) if sign > 0 else float(self.clearance_m - s_end[0])
+            out.append(LawJump(x, -w, -sign * c))
+        return tuple(sorted(out, key=lambda j: j.position_m))
+
     # -- data ------------------------------------------------------------------------------------
     def to_dataset(self) -> xr.Dataset:
         """Curves at the computed positions plus both side tables, with units and the inputs.

@@ -5,10 +5,15 @@ direct side; the direct pivot film is x, the reverse one cl - x. The net film fo
 positive towards +x (away from the direct pads), is F(x) = F_dir(x) - F_rev(cl - x): strictly
 decreasing in x, so the stiffness k(x) = -dF/dx > 0. The squeeze-film force on the collar is
 -C(x)·x' with C(x) = C_dir(x) + C_rev(cl - x) > 0.
+
+A law whose F and C jump at some positions (a directed supply's side that is dry beyond its
+table) declares them with ``force_jumps()`` (LawJump), which the stability of periodic orbits
+needs (solvers/saltation.py).
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
 import numpy as np
@@ -59,3 +64,39 @@ class AxialForceLaw(Protocol):
             C [N·s/m] and dC/dx [N·s/m²].
         """
         ...
+
+
+@dataclass(frozen=True)
+class LawJump:
+    """A jump of a force law at a collar position (a starved side's film ends at its fold
+    there: README "Oil supply"), declared by a law's optional ``force_jumps()``.
+
+    Attributes
+    ----------
+    position_m : float
+        x_j [m].
+    force_N : float
+        F(x_j⁺) − F(x_j⁻) [N] (the ending side's load there, with the sign of its push).
+    damping_N_s_m : float
+        C(x_j⁺) − C(x_j⁻) [N·s/m] (the ending side's squeeze damping there, with its sign).
+    """
+
+    position_m: float
+    force_N: float
+    damping_N_s_m: float
+
+
+def law_jumps(law) -> tuple[LawJump, ...]:
+    """The jumps a force law declares (its ``force_jumps()``), () for a continuous law.
+
+    Parameters
+    ----------
+    law : AxialForceLaw
+
+    Returns
+    -------
+    tuple of LawJump
+        By increasing position.
+    """
+    declare = getattr(law, "force_jumps", None)
+    return () if declare is None else tuple(sorted(declare(), key=lambda j: j.position_m))

@@ -378,7 +378,10 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
     """The Floquet method used for the points of hb: "hill", "magnus" or "condensed".
 
     A system with first-order DOFs (solvers.system ``first_order_dofs``) takes the Magnus
-    monodromy on its first-order state (x, v_I). Otherwise "auto": Hill's method for one DOF
+    monodromy on its first-order state (x, v_I). A system that declares force jumps
+    (``force_jumps``) takes "magnus" under "auto" (with the saltation matrices where an orbit
+    crosses a jump, solvers/saltation.py); "hill" and "condensed" have no saltation term and
+    are refused (InputError) when a point's orbit crosses a jump. Otherwise "auto": Hill's method for one DOF
     (the reference of the one-mass model: its eigenproblem of size 2(2H+1) is small,
     converged to ~1e-9 and checked point by point). For n ≥ 2 the
     cheaper monodromy by a model of measured cost (:func:`stability_cost_s` for the batch's
@@ -428,6 +431,13 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
         _refuse_at_jump_crossings(hb, method, points)
     if method != "auto":
         return method
+    from thrustdyn.solvers.system import force_jumps
+
+    if force_jumps(hb.system):
+        # a law that jumps: the monodromy with saltation at the crossings, on the steps of a
+        # piecewise law, at every point (the method of the bifurcations' bisection and of
+        # the period-2 branches, solvers.periodic_branch)
+        return "magnus"
     if hb.n_dof == 1:
         return "hill"
     if points is None or len(points) == 0:
@@ -449,6 +459,29 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
         chosen = min(errors, key=errors.get)
     hb.__dict__["_auto_stability_method"] = chosen
     return chosen
+
+
+def piecewise_law_steps(hb: HarmonicBalance) -> int | None:
+    """Magnus steps per period for hb's system: those of a piecewise law
+    (solvers.periodic_branch.monodromy_steps, 32 times the smooth default) when the system
+    declares force jumps, else None (default_magnus_steps).
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system.
+
+    Returns
+    -------
+    int or None
+    """
+    from thrustdyn.solvers.system import force_jumps
+
+    if not force_jumps(hb.system):
+        return None
+    from thrustdyn.solvers.periodic_branch import monodromy_steps
+
+    return monodromy_steps(hb.basis.harmonics)
 
 
 def _refuse_at_jump_crossings(hb: HarmonicBalance, method: str, points: np.ndarray) -> None:
@@ -488,11 +521,11 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
     method : str
         'hill' (the 'auto' selection of the exponents, Hill matrices and eigenvalues in stacked
         calls), 'magnus' (eigenvalues of monodromy_matrices_magnus), 'condensed' (those of
-        CondensedMonodromy, built once per hb) or 'auto' (stability_method_for). Where an
-        orbit crosses a jump the system declares (``force_jumps``), 'magnus' multiplies the
-        saltation matrices in (monodromy_magnus_saltation), 'hill' and 'condensed' refuse
-        (InputError: no saltation term), and 'auto' takes Magnus with saltation at those
-        points (``monodromy_steps`` of a piecewise law) and its choice at the others.
+        CondensedMonodromy, built once per hb) or 'auto' (stability_method_for). For a
+        system that declares force jumps (``force_jumps``) 'magnus' takes the steps of a
+        piecewise law (:func:`piecewise_law_steps`) and multiplies the saltation matrices in
+        where an orbit crosses a jump (monodromy_magnus_saltation); 'hill' and 'condensed'
+        refuse such points (InputError: no saltation term); 'auto' takes 'magnus'.
 
     Returns
     -------
@@ -503,30 +536,7 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
         return np.zeros((0, state_size(hb)), complex)
     chosen = stability_method_for(hb, method, points)
     if chosen == "magnus":
-        return floquet_multipliers_magnus(hb, points)
-    from thrustdyn.solvers.saltation import crossing_points
-
-    Y = np.asarray(points, float)
-    hit = crossing_points(hb, Y)
-    if not np.any(hit):
-        return _multipliers_without_saltation(hb, Y, chosen)
-    # 'auto' chose a method without a saltation term: its points whose orbits cross a jump
-    # take the Magnus monodromy with saltation, at the steps of a piecewise law
-    # (solvers.periodic_branch.monodromy_steps); the others keep the chosen method
-    from thrustdyn.solvers.periodic_branch import monodromy_steps
-
-    out = np.empty((len(Y), state_size(hb)), complex)
-    if np.any(~hit):
-        out[~hit] = _multipliers_without_saltation(hb, Y[~hit], chosen)
-    ns = monodromy_steps(hb.basis.harmonics)
-    for i in np.flatnonzero(hit):
-        out[i] = np.linalg.eigvals(monodromy_magnus_saltation(hb, Y[i], ns))
-    return out
-
-
-def _multipliers_without_saltation(hb: HarmonicBalance, points: np.ndarray,
-                                   chosen: str) -> np.ndarray:
-    """The multipliers of points by 'hill' or 'condensed' (floquet_multipliers_batch)."""
+        return floquet_multipliers_magnus(hb, points, piecewise_law_steps(hb))
     n, H = hb.n_dof, hb.basis.harmonics
     if chosen == "condensed":
         return floquet_multipliers_condensed(hb, points, condensed=_condensed_for(hb))

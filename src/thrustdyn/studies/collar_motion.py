@@ -54,12 +54,9 @@ def law_jumps_m(curves) -> tuple[float, ...]:
     tuple of float
         Increasing positions [m] (empty when neither side is dry beyond its table).
     """
-    out = []
-    if curves.direct.dry_beyond:
-        out.append(float(curves.direct.position_m[-1]))
-    if curves.reverse.dry_beyond:
-        out.append(float(curves.clearance_m - curves.reverse.position_m[-1]))
-    return tuple(sorted(out))
+    from thrustdyn.bearing.force_law import law_jumps
+
+    return tuple(j.position_m for j in law_jumps(curves))
 
 
 class ResampledLaw:

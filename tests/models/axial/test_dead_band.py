@@ -62,3 +62,22 @@ def test_a_static_load_puts_the_state_back_on_a_point():
     for name, x in zip(eq.film_names, eq.film_position_m):
         low, high = laws[name].dead_band_m
         assert not low < x < high
+
+
+def test_the_one_mass_model_declares_its_laws_jumps_at_the_shaft_positions():
+    """OneMassAxialModel.force_jumps: where each collar reaches its law's dry end, the jump of
+    f(u, v) there equals the model's own internal force a hair above minus a hair below (at two
+    velocities: the damping's jump is the velocity term)."""
+    from thrustdyn.models.axial import OneMassAxialModel
+    from thrustdyn.solvers.system import force_jumps
+
+    law = _law(60e-6, 90e-6)
+    model = OneMassAxialModel(MASS, (law,), static_load_N=2e4, load_mode="shaft")
+    jumps = force_jumps(model)
+    assert len(jumps) == 2
+    eps = 1e-15
+    for j in jumps:
+        for v in (0.0, 0.01):
+            u = np.array([[j.position_m - eps, j.position_m + eps]])
+            f = model.internal_force(u, np.full((1, 2), v))[0][0]
+            assert j.jump_N(np.array([v]))[0] == pytest.approx(f[1] - f[0], rel=1e-6)

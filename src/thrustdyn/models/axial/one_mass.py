@@ -369,6 +369,36 @@ class OneMassAxialModel:
         """f = −Σ s_i·[F_i(x_i) − C_i(x_i)·x_i'] and its Jacobians (protocol shapes)."""
         return self._forces_held(np.asarray(x, float), np.asarray(v, float), self._held_rest)
 
+    @cached_property
+    def force_jumps(self) -> tuple | None:
+        """The jumps of f at the shaft positions where a bearing's law jumps
+        (bearing.force_law.law_jumps: a starved side's dry end), as solvers.system.ForceJump,
+        None when no law jumps inside its domain.
+
+        Bearing i's collar x_i = x_i,ref + s_i·(u − h_i) reaches its law's jump x_j at
+        u_j = h_i + (x_j − x_i,ref)/s_i; f_i = −s_i·F_i(x_i) + C_i(x_i)·u', so crossing u_j
+        upwards f jumps by −ΔF (either orientation) and ∂f/∂u' by s_i·ΔC, with ΔF, ΔC the law's
+        jumps F(x_j⁺) − F(x_j⁻), C(x_j⁺) − C(x_j⁻). At the model's own static load (housing
+        offsets h).
+
+        Returns
+        -------
+        tuple of ForceJump or None
+        """
+        from thrustdyn.bearing.force_law import law_jumps
+        from thrustdyn.solvers.system import ForceJump
+
+        out = []
+        for i, b in enumerate(self.bearings):
+            lo, hi = self._dom[i]
+            for jump in law_jumps(b.law):
+                if not lo < jump.position_m < hi:
+                    continue
+                u = self._h[i] + (jump.position_m - self._xref[i]) / self._s[i]
+                out.append(ForceJump(0, float(u), np.array([-jump.force_N]),
+                                     np.array([[self._s[i] * jump.damping_N_s_m]])))
+        return tuple(sorted(out, key=lambda j: j.position_m)) or None
+
     def gaps(self, x) -> np.ndarray:
         """Margins to the edge of each law's positions [m]: 2 per bearing (films if analytic).
 
