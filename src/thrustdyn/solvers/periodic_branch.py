@@ -23,7 +23,8 @@ from thrustdyn.solvers.adaptive_harmonics import (
 )
 from thrustdyn.solvers.arclength import Arclength, ArclengthOptions
 from thrustdyn.solvers.fourier import series_extrema
-from thrustdyn.solvers.stability import monodromy_matrices_magnus, monodromy_matrix
+from thrustdyn.solvers.stability import monodromy_matrices_magnus, monodromy_matrix, \
+    monodromy_steps
 from thrustdyn.solvers.system import MechanicalSystem
 
 
@@ -79,29 +80,6 @@ def sorted_multipliers(multipliers: np.ndarray) -> np.ndarray:
     mu = np.asarray(multipliers)
     key = np.lexsort((-np.round(mu.imag, 12), -np.round(mu.real, 12), -np.round(np.abs(mu), 12)))
     return mu[key]
-
-
-def monodromy_steps(harmonics: int) -> int:
-    """Magnus steps per period for a piecewise law: max(256, 128(2H+1)).
-
-    A kink inside a step lowers the sixth-order Magnus method to second order there (local error
-    ∝ jump·h²), so the steps are 32 times the smooth default
-    (solvers.stability.default_magnus_steps). On the unilateral spring of tests/solvers
-    (stiffness ratio 21, H = 16) the period doubling moves by 1e-3 rad/s from 32(2H+1) steps to
-    this and by 5e-5 rad/s more with 512(2H+1); it is then 2e-4 rad/s from the exact one, the
-    truncation in H (4e-5 rad/s at H = 32 with 512(2H+1) steps).
-
-    Parameters
-    ----------
-    harmonics : int
-        H of the base.
-
-    Returns
-    -------
-    int
-        Steps per period.
-    """
-    return max(256, 128 * (2 * int(harmonics) + 1))
 
 
 def monodromy(hb: SubharmonicBalance, points: np.ndarray) -> np.ndarray:

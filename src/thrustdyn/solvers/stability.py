@@ -461,9 +461,32 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
     return chosen
 
 
+def monodromy_steps(harmonics: int) -> int:
+    """Magnus steps per period for a piecewise law: max(256, 128(2H+1)).
+
+    A kink inside a step lowers the sixth-order Magnus method to second order there (local error
+    ∝ jump·h²), so the steps are 32 times the smooth default
+    (default_magnus_steps). On the unilateral spring of tests/solvers
+    (stiffness ratio 21, H = 16) the period doubling moves by 1e-3 rad/s from 32(2H+1) steps to
+    this and by 5e-5 rad/s more with 512(2H+1); it is then 2e-4 rad/s from the exact one, the
+    truncation in H (4e-5 rad/s at H = 32 with 512(2H+1) steps).
+
+    Parameters
+    ----------
+    harmonics : int
+        H of the base.
+
+    Returns
+    -------
+    int
+        Steps per period.
+    """
+    return max(256, 128 * (2 * int(harmonics) + 1))
+
+
 def piecewise_law_steps(hb: HarmonicBalance) -> int | None:
     """Magnus steps per period for hb's system: those of a piecewise law
-    (solvers.periodic_branch.monodromy_steps, 32 times the smooth default) when the system
+    (:func:`monodromy_steps`, 32 times the smooth default) when the system
     declares force jumps, else None (default_magnus_steps).
 
     Parameters
@@ -479,8 +502,6 @@ def piecewise_law_steps(hb: HarmonicBalance) -> int | None:
 
     if not force_jumps(hb.system):
         return None
-    from thrustdyn.solvers.periodic_branch import monodromy_steps
-
     return monodromy_steps(hb.basis.harmonics)
 
 
