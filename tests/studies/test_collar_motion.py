@@ -8,6 +8,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from thrustdyn.bearing.force_law import LawJump
 from thrustdyn.errors import InputError
 from thrustdyn.studies.collar_motion import (
     CollarOnLaw, collar_steady_state, integrate_collar, law_jumps_m,
@@ -41,6 +42,10 @@ class StopLaw:
     def damping(self, x):
         x = np.asarray(x, float)
         return np.where(self._wet(x), C, 0.0), np.zeros_like(x)
+
+    def force_jumps(self):
+        """The film's end as a jump of F and C (bearing.force_law.LawJump), as BearingCurves."""
+        return (LawJump(self.end, -self.W_end, -C),) if self.dry else ()
 
 
 def test_linear_film_steady_state_is_the_receptance():
