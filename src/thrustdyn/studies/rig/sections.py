@@ -688,7 +688,10 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
         "where a directed supply's unloaded side ends its film inside the orbit, the force "
         "law jumps there by that side's load (a fold of the starved film), and harmonic "
         "balance, whose residual is then discontinuous in the coefficients, cannot converge "
-        "across the jump (studies.collar_motion integrates such orbits). Rows list only "
+        "across the jump (studies.collar_motion integrates such orbits). On a directed "
+        "supply's law (which declares its jumps) the Floquet multipliers are the Magnus "
+        "monodromy's, with the saltation matrix of each crossing where an orbit reaches a "
+        "dry end (solvers/saltation.py). Rows list only "
         "regimes other than period-1. "
         f"CPU of the stage in this run: {data.cpu_seconds:.0f} s (curves from the cache)."
         + failed, rows)]
