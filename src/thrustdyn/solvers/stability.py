@@ -378,7 +378,10 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
     """The Floquet method used for the points of hb: "hill", "magnus" or "condensed".
 
     A system with first-order DOFs (solvers.system ``first_order_dofs``) takes the Magnus
-    monodromy on its first-order state (x, v_I). Otherwise "auto": Hill's method for one DOF
+    monodromy on its first-order state (x, v_I). A system that declares force jumps
+    (``force_jumps``) takes "magnus" under "auto" (with the saltation matrices where an orbit
+    crosses a jump, solvers/saltation.py); "hill" and "condensed" have no saltation term and
+    are refused (InputError) when a point's orbit crosses a jump. Otherwise "auto": Hill's method for one DOF
     (the reference of the one-mass model: its eigenproblem of size 2(2H+1) is small,
     converged to ~1e-9 and checked point by point). For n ≥ 2 the
     cheaper monodromy by a model of measured cost (:func:`stability_cost_s` for the batch's
@@ -424,8 +427,17 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
             raise InputError("stability_method", method, "a system with first-order DOFs "
                              "takes 'magnus' (or 'auto')")
         return "magnus"
+    if method in ("hill", "condensed") and points is not None and len(points):
+        _refuse_at_jump_crossings(hb, method, points)
     if method != "auto":
         return method
+    from thrustdyn.solvers.system import force_jumps
+
+    if force_jumps(hb.system):
+        # a law that jumps: the monodromy with saltation at the crossings, on the steps of a
+        # piecewise law, at every point (the method of the bifurcations' bisection and of
+        # the period-2 branches, solvers.periodic_branch)
+        return "magnus"
     if hb.n_dof == 1:
         return "hill"
     if points is None or len(points) == 0:
@@ -447,6 +459,65 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
         chosen = min(errors, key=errors.get)
     hb.__dict__["_auto_stability_method"] = chosen
     return chosen
+
+
+def monodromy_steps(harmonics: int) -> int:
+    """Magnus steps per period for a piecewise law: max(256, 128(2H+1)).
+
+    A kink inside a step lowers the sixth-order Magnus method to second order there (local error
+    ∝ jump·h²), so the steps are 32 times the smooth default
+    (default_magnus_steps). On the unilateral spring of tests/solvers
+    (stiffness ratio 21, H = 16) the period doubling moves by 1e-3 rad/s from 32(2H+1) steps to
+    this and by 5e-5 rad/s more with 512(2H+1); it is then 2e-4 rad/s from the exact one, the
+    truncation in H (4e-5 rad/s at H = 32 with 512(2H+1) steps).
+
+    Parameters
+    ----------
+    harmonics : int
+        H of the base.
+
+    Returns
+    -------
+    int
+        Steps per period.
+    """
+    return max(256, 128 * (2 * int(harmonics) + 1))
+
+
+def piecewise_law_steps(hb: HarmonicBalance) -> int | None:
+    """Magnus steps per period for hb's system: those of a piecewise law
+    (:func:`monodromy_steps`, 32 times the smooth default) when the system
+    declares force jumps, else None (default_magnus_steps).
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system.
+
+    Returns
+    -------
+    int or None
+    """
+    from thrustdyn.solvers.system import force_jumps
+
+    if not force_jumps(hb.system):
+        return None
+    return monodromy_steps(hb.basis.harmonics)
+
+
+def _refuse_at_jump_crossings(hb: HarmonicBalance, method: str, points: np.ndarray) -> None:
+    """InputError when a point's orbit crosses a declared force jump: Hill's method and the
+    condensed monodromy have no saltation term (solvers/saltation.py); 'auto' takes the
+    Magnus monodromy with saltation matrices at those points."""
+    from thrustdyn.solvers.saltation import crossing_points
+
+    hit = crossing_points(hb, points)
+    if np.any(hit):
+        i = int(np.flatnonzero(hit)[0])
+        raise InputError("stability_method", method,
+                         f"the orbit at {float(np.asarray(points)[i, -1]):.6g} rad/s (and "
+                         f"{int(hit.sum()) - 1} more) crosses a jump of the force law, and "
+                         f"this method has no saltation term there: use 'auto' or 'magnus'")
 
 
 def _condensed_for(hb: HarmonicBalance) -> "CondensedMonodromy":
@@ -471,19 +542,23 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
     method : str
         'hill' (the 'auto' selection of the exponents, Hill matrices and eigenvalues in stacked
         calls), 'magnus' (eigenvalues of monodromy_matrices_magnus), 'condensed' (those of
-        CondensedMonodromy, built once per hb) or 'auto' (stability_method_for).
+        CondensedMonodromy, built once per hb) or 'auto' (stability_method_for). For a
+        system that declares force jumps (``force_jumps``) 'magnus' takes the steps of a
+        piecewise law (:func:`piecewise_law_steps`) and multiplies the saltation matrices in
+        where an orbit crosses a jump (monodromy_magnus_saltation); 'hill' and 'condensed'
+        refuse such points (InputError: no saltation term); 'auto' takes 'magnus'.
 
     Returns
     -------
     numpy.ndarray
         (p, 2n) complex multipliers ρ [-] (2n − r with r first-order DOFs).
     """
-    n, H = hb.n_dof, hb.basis.harmonics
     if len(points) == 0:
         return np.zeros((0, state_size(hb)), complex)
     chosen = stability_method_for(hb, method, points)
     if chosen == "magnus":
-        return floquet_multipliers_magnus(hb, points)
+        return floquet_multipliers_magnus(hb, points, piecewise_law_steps(hb))
+    n, H = hb.n_dof, hb.basis.harmonics
     if chosen == "condensed":
         return floquet_multipliers_condensed(hb, points, condensed=_condensed_for(hb))
     A = hill_matrices(hb, points)
@@ -575,7 +650,9 @@ def monodromy_matrix(hb: HarmonicBalance, q: np.ndarray, omega: float,
                      rtol: float = 1e-11, atol: float = 1e-12) -> np.ndarray:
     """Monodromy matrix Φ(T) of the variational equation y' = A(t)·y along the HB orbit,
     A = [[0, I], [−M⁻¹K(t), −M⁻¹C(t)]], K = ∂f/∂x, C = ∂f/∂v, by scipy's DOP853 (the
-    reference of the Magnus method).
+    reference of the Magnus method). Where the orbit crosses a force jump the system declares
+    (``force_jumps``), the integration stops there and the crossing's saltation matrix
+    (solvers/saltation.py) is multiplied in.
 
     Parameters
     ----------
@@ -612,9 +689,22 @@ def monodromy_matrix(hb: HarmonicBalance, q: np.ndarray, omega: float,
         A[n:, n:] = -Minv @ cv[:, :, 0]
         return (A @ y.reshape(2 * n, 2 * n)).ravel()
 
+    from thrustdyn.solvers.saltation import jump_crossings, saltation_matrix
+    from thrustdyn.solvers.system import force_jumps
+
     T = 2.0 * np.pi / omega
-    sol = solve_ivp(rhs, (0.0, T), np.eye(2 * n).ravel(), method="DOP853", rtol=rtol, atol=atol)
-    return sol.y[:, -1].reshape(2 * n, 2 * n)
+    crossings = jump_crossings(basis, Q, omega, force_jumps(hb.system))
+    Phi, t = np.eye(2 * n), 0.0
+    for c in crossings + (None,):  # integrate to each crossing, then jump by its saltation
+        t_end = T if c is None else c.tau_rad / omega
+        if t_end > t:
+            sol = solve_ivp(rhs, (t, t_end), Phi.ravel(), method="DOP853", rtol=rtol,
+                            atol=atol)
+            Phi = sol.y[:, -1].reshape(2 * n, 2 * n)
+        if c is not None:
+            Phi = saltation_matrix(hb._M, c) @ Phi
+        t = t_end
+    return Phi
 
 
 def floquet_multipliers_monodromy(hb: HarmonicBalance, q: np.ndarray, omega: float) -> np.ndarray:
@@ -863,7 +953,13 @@ def monodromy_matrices_magnus(hb: HarmonicBalance, points: np.ndarray,
     V = (w[:, None, None] * (EDg @ Q)).transpose(2, 0, 1).reshape(n, p * S)
     from thrustdyn.solvers.system import FirstOrderForm, first_order_dofs
 
+    from thrustdyn.solvers.system import force_jumps
+
+    jumps = force_jumps(hb.system)
     if first_order_dofs(hb.system) is not None:
+        if jumps:
+            raise InputError("force_jumps", len(jumps), "the saltation matrices are written "
+                             "for second-order systems, not for first-order DOFs")
         return _monodromy_first_order(hb, FirstOrderForm(hb.system), X, V, w, p, ns, h)
     _, kx, cv = hb._forces(X, V)
     Minv = np.linalg.inv(hb._M)
@@ -884,7 +980,86 @@ def monodromy_matrices_magnus(hb: HarmonicBalance, points: np.ndarray,
     a2[:, :, n:, :] = c2 * (G[:, :, 2] - G[:, :, 0])
     a3 = np.zeros_like(a1)
     a3[:, :, n:, :] = c3 * (G[:, :, 2] - 2.0 * G[:, :, 1] + G[:, :, 0])
-    return _ordered_product(expm_stack(_magnus_exponent(a1, a2, a3)))
+    Phi = _ordered_product(expm_stack(_magnus_exponent(a1, a2, a3)))
+    if jumps:
+        from thrustdyn.solvers.saltation import crossing_points
+
+        for i in np.flatnonzero(crossing_points(hb, Y)):
+            Phi[i] = monodromy_magnus_saltation(hb, Y[i], ns)
+    return Phi
+
+
+def monodromy_magnus_saltation(hb: HarmonicBalance, point: np.ndarray,
+                               n_steps: int | None = None) -> np.ndarray:
+    """Monodromy Φ(T) of one HB point whose orbit crosses declared force jumps: the Magnus
+    steps of :func:`monodromy_matrices_magnus` on a grid whose boundaries include the
+    crossings, the saltation matrix of each crossing multiplied in there
+    (solvers/saltation.py).
+
+    Between the crossings the Jacobians are smooth, so no step straddles a jump and the
+    sixth order of the steps holds; at a crossing, S = [[I, 0], [G, I]],
+    G = −M⁻¹·J·e_dᵀ/|v_d|, in the balanced state (κ·y, dy/dτ): [[I, 0], [G/(ωκ), I]].
+    Without a crossing this is the Magnus monodromy on the uniform grid.
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (a second-order system declaring ``force_jumps``).
+    point : numpy.ndarray
+        (m+1,) point y = (q, ω): coefficients [m] then ω [rad/s].
+    n_steps : int, optional
+        Uniform steps per period before the crossings are added (default_magnus_steps).
+
+    Returns
+    -------
+    numpy.ndarray
+        (2n, 2n) Φ(T) in the balanced state [-] (the multipliers of the physical one).
+    """
+    from thrustdyn.solvers.saltation import jump_crossings, saltation_matrix
+    from thrustdyn.solvers.system import force_jumps
+
+    b, n = hb.basis, hb.n_dof
+    y = np.asarray(point, float)
+    w = float(y[-1])
+    Q = y[:-1].reshape(b.size, n)
+    ns = int(n_steps or default_magnus_steps(b.harmonics))
+    crossings = jump_crossings(b, Q, w, force_jumps(hb.system))
+    edges = np.union1d(np.linspace(0.0, 2.0 * np.pi, ns + 1), [c.tau_rad for c in crossings])
+    h = np.diff(edges)
+    m = h.size
+    tau = (edges[:-1, None] + h[:, None] * _GAUSS3[None, :]).ravel()
+    Eg = b.matrix(tau)
+    X = (Eg @ Q).T
+    V = w * (Eg @ (b.D @ Q)).T
+    _, kx, cv = hb._forces(X, V)
+    Minv = np.linalg.inv(hb._M)
+    MK = (Minv @ kx.transpose(2, 0, 1)).reshape(m, 3, n, n)
+    MC = (Minv @ cv.transpose(2, 0, 1)).reshape(m, 3, n, n)
+    kmax = float(np.max(np.abs(MK)))
+    kappa = np.sqrt(kmax) / w if kmax > 0 else 1.0
+    G = np.concatenate([MK * (-1.0 / (w**2 * kappa)), MC * (-1.0 / w)], axis=-1)
+    hh = h[:, None, None]
+    a1 = np.zeros((m, 2 * n, 2 * n))
+    a1[:, :n, n:] = hh * kappa * np.eye(n)
+    a1[:, n:, :] = hh * G[:, 1]
+    a2 = np.zeros_like(a1)
+    a2[:, n:, :] = (np.sqrt(15.0) / 3.0) * hh * (G[:, 2] - G[:, 0])
+    a3 = np.zeros_like(a1)
+    a3[:, n:, :] = (10.0 / 3.0) * hh * (G[:, 2] - 2.0 * G[:, 1] + G[:, 0])
+    F = expm_stack(_magnus_exponent(a1, a2, a3))
+    Phi = np.eye(2 * n)
+    start = 0
+    for c in crossings:
+        k = int(np.searchsorted(edges, c.tau_rad))  # edges[k] == τ_c: after steps 0..k−1
+        if k > start:
+            Phi = _ordered_product(F[start:k]) @ Phi
+        start = k
+        S = np.eye(2 * n)
+        S[n:, :n] = saltation_matrix(hb._M, c)[n:, :n] / (w * kappa)
+        Phi = S @ Phi
+    if m > start:
+        Phi = _ordered_product(F[start:]) @ Phi
+    return Phi
 
 
 def floquet_multipliers_magnus(hb: HarmonicBalance, points: np.ndarray,
