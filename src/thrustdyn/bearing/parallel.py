@@ -34,11 +34,15 @@ class ParallelScope:
     task_cpu_s, task_wall_s : list of float
         Per task (all calls in turn, each call's tasks in the order they returned): its CPU
         seconds (``time.process_time`` of the worker) and wall seconds [s].
+    reports : list of dict
+        Per task, in the same order, the pool's whole report
+        (:meth:`thrustdyn.processes.WorkerPool.run`: worker, start and end, CPU).
     """
 
     pool: Any = None
     task_cpu_s: list = field(default_factory=list)
     task_wall_s: list = field(default_factory=list)
+    reports: list = field(default_factory=list)
 
 
 _SCOPE: contextvars.ContextVar = contextvars.ContextVar("thrustdyn_parallel_scope", default=None)
@@ -110,6 +114,7 @@ def parallel_map(
         if scope is not None:
             scope.task_cpu_s.append(report["cpu_s"])
             scope.task_wall_s.append(report["seconds"])
+            scope.reports.append(report)
         bar.update()
 
     bar = progress_bar(len(tasks), description, progress)

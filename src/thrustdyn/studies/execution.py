@@ -39,6 +39,52 @@ from pathlib import Path
 
 from thrustdyn.errors import InputError
 
+def shared_tables(study, pool, cache_dir=None, progress: bool = False) -> list[dict]:
+    """Solve the node tables of a study's shared side tables (``[settings]
+    table_temperatures``) on an open pool, into the bearing cache its points read them from.
+
+    One bearing per pad set names what to solve (the node grids cover every point's films
+    and inlet temperature, ``Study.node_grids``); the pad sets' warm-started runs share the
+    pool (:func:`thrustdyn.bearing.node_tables.solve_node_tables`).
+
+    Parameters
+    ----------
+    study : Study
+        The study (``node_grids`` set).
+    pool : thrustdyn.processes.WorkerPool
+        The open pool of the points.
+    cache_dir : str, optional
+        Bearing cache folder (None: the default one).
+    progress : bool
+        A progress bar.
+
+    Returns
+    -------
+    list of dict
+        The pool's reports of the runs (worker, start, end, CPU), for the run's schedule.
+    """
+    from thrustdyn.bearing.node_tables import pad_set_key, solve_node_tables
+    from thrustdyn.bearing.parallel import parallel_scope
+    from thrustdyn.studies.figures_of_merit import point_bearings
+
+    named, wanted = [], set(study.node_grids)
+    for i in range(study.n_points):
+        if not wanted:
+            break
+        for bearing in point_bearings(study.cases[i]).values():
+            sides = [(bearing.direct, bearing)] if bearing.identical_sides else [
+                (bearing.direct, bearing.side_bearing("direct")),
+                (bearing.reverse_geometry, bearing.side_bearing("reverse"))]
+            keys = {pad_set_key(side, geometry) for geometry, side in sides} & wanted
+            if keys:
+                named.append(bearing)
+                wanted -= keys
+    with parallel_scope(pool) as scope:
+        solve_node_tables(named, study.node_grids, workers=pool.n_workers, cache_dir=cache_dir,
+                          progress=progress)
+    return list(scope.reports)
+
+
 # -- batches ----------------------------------------------------------------------------------
 def make_batches(indices, groups, n_workers: int, batch_points: int | None = None
                  ) -> list[list[int]]:
@@ -159,12 +205,15 @@ class StudyPoint:
     cases : thrustdyn.studies.study_file.StudyCases
         The study's cases: the base case a point's inputs are applied to (each worker builds
         its points' cases, so no list of every case is held or sent).
+    node_grids : dict, optional
+        The study's shared side tables (``Study.node_grids``), or None.
     """
 
     def __init__(self, settings: dict, outputs: list[str], cache_dir: str | None = None, *,
-                 cases):
+                 cases, node_grids: dict | None = None):
         self.settings, self.outputs, self.cache_dir = settings, list(outputs), cache_dir
         self.base, self.source = cases.base, cases.source
+        self.node_grids = node_grids
 
     def __call__(self, point: dict, shared: dict) -> dict:
         """The record of one point.
@@ -193,7 +242,7 @@ class StudyPoint:
         memo = shared.setdefault("memo", {})
         t0, c0 = time.perf_counter(), time.process_time()
         case = point_case(self.base, point["inputs"], point["index"], self.source)
-        models = PointModels(case, spec, memo, self.cache_dir)
+        models = PointModels(case, spec, memo, self.cache_dir, self.node_grids)
         values, errors = compute_outputs(models, self.outputs)
         return {"key": point["key"], "worker": worker_name(), "inputs": point["inputs"],
                 "outputs": values, "errors": errors, "warnings": models.design_checks(),
@@ -294,12 +343,18 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
         done = set(record.get("outputs", ())) | set(record.get("errors", ()))
         return all(name in done for name in outputs)
 
+    prepare = None
+    if study.node_grids:
+        def prepare(pool):  # the shared side tables, solved once on the pool, before the points
+            return shared_tables(study, pool, cache_dir, progress)
+
     run = evaluate_points(
-        StudyPoint(study.spec.settings.model_dump(), outputs, cache_dir, cases=study.cases),
+        StudyPoint(study.spec.settings.model_dump(), outputs, cache_dir, cases=study.cases,
+                   node_grids=study.node_grids),
         payloads, keys,
         PointStore(store, JSON_RECORDS, "study record"), workers=workers, dask=dask,
         pool=pool, warm=warm_imports, batches=batches, accept=complete, only=only,
-        progress=progress, description=study.name, tail=tail)
+        progress=progress, description=study.name, tail=tail, prepare=prepare)
     records = [{**r, "index": i, "inputs": study.inputs[i]}
                for i, r in enumerate(run.values) if r is not None]
     missing = [i for i, r in enumerate(run.values) if r is None]

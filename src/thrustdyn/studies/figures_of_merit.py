@@ -71,6 +71,26 @@ def least_damped_mode(system) -> tuple[float, float, bool]:
             bool(modes.overdamped[j]))
 
 
+def point_bearings(case) -> dict:
+    """A study point's bearings: name -> DoubleSidedBearing (with the [chain] pad pivots).
+
+    Parameters
+    ----------
+    case : Case
+        The point's case.
+
+    Returns
+    -------
+    dict
+    """
+    from thrustdyn.case import case_bearings, film_pivots, parse_chain_spec
+
+    pivots = None
+    if case.chain is not None:
+        pivots = film_pivots(parse_chain_spec(case.chain), [b.name for b in case.bearings])
+    return case_bearings(case, pivots=pivots)
+
+
 class PointModels:
     """The models of one study point, built on first use and kept.
 
@@ -84,9 +104,14 @@ class PointModels:
         Bearing-curve memo shared by the points of one task (key: the bearing's inputs).
     cache_dir : str, optional
         Bearing cache folder (None: the default one).
+    node_grids : dict, optional
+        The study's shared side tables (``Study.node_grids``): the curves are interpolated on
+        them (:func:`thrustdyn.bearing.node_tables.curves_from_node_tables`); None: solved.
     """
 
-    def __init__(self, case, settings, curves_memo: dict | None = None, cache_dir=None):
+    def __init__(self, case, settings, curves_memo: dict | None = None, cache_dir=None,
+                 node_grids: dict | None = None):
+        self.node_grids = node_grids
         self.case = case
         self.settings = settings
         self.memo = {} if curves_memo is None else curves_memo
@@ -95,13 +120,7 @@ class PointModels:
     @functools.cached_property
     def bearings(self) -> dict:
         """Bearing name -> DoubleSidedBearing (with the [chain] pad pivots)."""
-        from thrustdyn.case import case_bearings, film_pivots, parse_chain_spec
-
-        pivots = None
-        if self.case.chain is not None:
-            pivots = film_pivots(parse_chain_spec(self.case.chain),
-                                 [b.name for b in self.case.bearings])
-        return case_bearings(self.case, pivots=pivots)
+        return point_bearings(self.case)
 
     @functools.cached_property
     def laws(self) -> dict:
@@ -113,7 +132,12 @@ class PointModels:
         out = {}
         for name, bearing in self.bearings.items():
             key = json.dumps([canonical(bearing), self.settings.n_positions], sort_keys=True)
-            if key not in self.memo:
+            if key not in self.memo and self.node_grids is not None:
+                from thrustdyn.bearing.node_tables import curves_from_node_tables
+
+                self.memo[key] = curves_from_node_tables(
+                    bearing, self.node_grids, self.settings.n_positions, cache_dir=self.cache_dir)
+            elif key not in self.memo:
                 self.memo[key] = compute_curves(bearing, n_positions=self.settings.n_positions,
                                                 workers=1, cache_dir=self.cache_dir)
             out[name] = self.memo[key]
@@ -181,6 +205,9 @@ class PointModels:
             x = [zero_load_equilibrium(law).x_m for law in self.laws.values()]
         out = []
         for (name, bearing), x_m in zip(self.bearings.items(), x):
+            if self.settings.tilting_stiffness == "first order":
+                out.append(_first_order_tilting_stiffness(bearing, self.laws[name], float(x_m)))
+                continue
             tilt = collar_tilting_stiffness(bearing, float(x_m), workers=1,
                                             curves=self.laws[name], cache_dir=self.cache_dir)
             out.append(tilt.total_Nm_rad)
@@ -254,6 +281,19 @@ def _widest(m: PointModels) -> tuple[float, float] | None:
         return None
     lo, hi = max(intervals, key=lambda b: b[1] - b[0])
     return rad_s_to_hz(lo), rad_s_to_hz(hi)
+
+
+def _first_order_tilting_stiffness(bearing, curves, x_m: float) -> float:
+    """Collar tilting stiffness [N·m/rad] at x_m, the first-order limit of both sides' pad sets
+    from the curves' side stiffness k_s = −dW_side/ds (series with the pivots where they are
+    compliant, as ``collar_tilting_stiffness`` scales them), K = Σ_sides (k_s/N)·Σ_k y_k²
+    (:func:`thrustdyn.bearing.tilting.pad_set_tilting_stiffness`)."""
+    from thrustdyn.bearing.tilting import pad_set_tilting_stiffness
+
+    k_dir = -float(curves.direct.values("load_curve", x_m)[1])
+    k_rev = -float(curves.reverse.values("load_curve", bearing.clearance_m - x_m)[1])
+    return (pad_set_tilting_stiffness(bearing.direct, k_dir)
+            + pad_set_tilting_stiffness(bearing.reverse_geometry, k_rev))
 
 
 def _static_min_film_um(m: PointModels) -> float:

@@ -454,6 +454,7 @@ def evaluate_points(
     description: str = "points",
     log: Callable[[str], None] | None = None,
     tail: Callable[[], None] | None = None,
+    prepare: Callable[[WorkerPool], list] | None = None,
 ) -> PointRun:
     """Every point's record: read back from the store when it verifies, else computed by
     ``evaluate(payloads[i], shared)`` on a pool and stored under ``keys[i]``.
@@ -500,6 +501,10 @@ def evaluate_points(
         task; the run waits for it before returning. Not called on a serial pool (no idle
         core) or when nothing is computed; an exception in it is dropped (the work is
         redone, and fails, where it is needed).
+    prepare : callable, optional
+        ``prepare(pool) -> reports``: work the points share, run on the open pool before
+        their tasks when something is computed (e.g. a study's shared side tables); the pool's
+        reports of its tasks it returns join the schedule (``points`` 0).
 
     Returns
     -------
@@ -574,6 +579,8 @@ def evaluate_points(
                     tail_run.start()
 
             epoch0, client_cpu0 = time.time(), time.process_time()
+            prepared = [] if prepare is None else [{**report, "points": 0}
+                                                    for report in prepare(pool) or ()]
             try:
                 pool.run(_Task(evaluate), [[(i, keys[i], payloads[i]) for i in b] for b in tasks],
                          keep)
@@ -585,7 +592,7 @@ def evaluate_points(
                                       description) from None
             end = time.time()
             tail_run.join()
-            schedule = schedule_summary(timings, pool.n_workers, epoch0, end)
+            schedule = schedule_summary(prepared + timings, pool.n_workers, epoch0, end)
             schedule["restarts"] = pool.restarts - restarts0
             # this process's CPU since it started, at the first submission and at the last
             # result: what it spent before the tasks (start-up, imports, pool) and beside them

@@ -186,6 +186,20 @@ class StudySettings(_Strict):
         axial_near_bending when |f_axial/f_bending − 1| <= this [-], in (0, 1).
     batch_points : int or None
         Largest number of points per task (None: points / (16 · workers), rounded up).
+    table_temperatures : int
+        0: every point's bearing curves from its own pad solves. n >= 2: from side tables
+        shared by the points (:mod:`thrustdyn.bearing.node_tables`), each pad set solved once
+        at n equally spaced inlet temperatures over the points' range and ``table_films``
+        log-spaced films over their floats, interpolated to each point's films and
+        temperature (stated accuracy ``node_tables.STATED_RTOL``).
+    table_films : int
+        Films of a shared side table, 8 to 201.
+    tilting_stiffness : {"tilted pads", "first order"}
+        How ``tilting_stiffness_Nm_rad`` is computed: each side's pads solved under a ±tilt of
+        the collar (centred difference, ``bearing.collar_tilting_stiffness``), or its
+        first-order limit from the curves' side stiffness, K = (k_side/N)·Σ_k y_k²
+        (``bearing.tilting.pad_set_tilting_stiffness``; within 1e-4 of the former on the
+        rig's THD pads, checked by the tests).
     """
 
     n_positions: int = Field(41, ge=5, le=401, description="Collar positions per bearing curve")
@@ -195,6 +209,19 @@ class StudySettings(_Strict):
     batch_points: int | None = Field(
         None, ge=1, description="Largest number of points per task (default: points / "
         "(16 · workers), rounded up)")
+    table_temperatures: int = Field(
+        0, ge=0, le=21, description="0: each point's own pad solves; n >= 2: side tables shared "
+        "by the points at n inlet temperatures, interpolated")
+    table_films: int = Field(33, ge=8, le=201, description="Films of a shared side table")
+    tilting_stiffness: Literal["tilted pads", "first order"] = Field(
+        "tilted pads", description="tilting_stiffness_Nm_rad from pads solved under a tilt, or "
+        "its first-order limit from the side stiffness")
+
+    @model_validator(mode="after")
+    def _table_nodes(self):
+        if self.table_temperatures == 1:
+            raise ValueError("table_temperatures: 0 (off) or at least 2 nodes")
+        return self
 
 
 class StudyFile(_Strict):
@@ -264,7 +291,7 @@ def point_settings(settings) -> dict:
     return settings.model_dump(exclude={"batch_points"})
 
 
-def record_key(case, settings) -> str:
+def record_key(case, settings, node_grids: dict | None = None) -> str:
     """Key of a point: hash of its case, the result-changing settings and the code.
 
     Parameters
@@ -273,6 +300,9 @@ def record_key(case, settings) -> str:
         The point's validated case.
     settings : StudySettings
         The study's [settings].
+    node_grids : dict, optional
+        The study's shared side tables' node grids (``Study.node_grids``): a point's curves
+        are interpolated on them, so they are part of its key.
 
     Returns
     -------
@@ -284,6 +314,9 @@ def record_key(case, settings) -> str:
 
     payload = {"case": canonical(case), "settings": canonical(point_settings(settings)),
                "code": code_fingerprint(), "version": RECORD_VERSION}
+    if node_grids is not None:
+        payload["node_grids"] = canonical({k: [g.films_m, g.temperatures_K]
+                                           for k, g in sorted(node_grids.items())})
     text = json.dumps(payload, sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(text.encode()).hexdigest()[:24]
 
@@ -402,6 +435,9 @@ class Study:
     groups : tuple of str
         Per point, the hash of the fields that reach its bearing curves
         (:func:`bearing_group`).
+    node_grids : dict or None
+        With ``[settings] table_temperatures``: the node grid of every flooded pad set of the
+        points (:func:`thrustdyn.bearing.node_tables.node_grids`), part of every key; else None.
     """
 
     name: str
@@ -415,6 +451,7 @@ class Study:
     cases: StudyCases
     keys: tuple[str, ...]
     groups: tuple[str, ...]
+    node_grids: dict | None = None
 
     @property
     def n_points(self) -> int:
@@ -718,15 +755,29 @@ def parse_study(data: dict, source: str = "study", folder: Path | None = None) -
         kind = "monte_carlo"
     inputs = tuple(inputs)
     cases = StudyCases(base_case, inputs, source)
-    keys, groups = [], []
+    shared = spec.settings.table_temperatures > 0
+    if shared:
+        from thrustdyn.studies.figures_of_merit import point_bearings
+    keys, groups, bearings = [], [], []
     for i in range(len(cases)):  # every point checked now; only its key and curve group kept
         case = cases[i]
-        keys.append(record_key(case, spec.settings))
         groups.append(bearing_group(case))
+        if shared:  # the keys need the node grids of every point's bearings: a second pass
+            bearings += point_bearings(case).values()
+        else:
+            keys.append(record_key(case, spec.settings))
+    grids = None
+    if shared:
+        from thrustdyn.bearing.node_tables import node_grids
+
+        grids = node_grids(bearings, n_films=spec.settings.table_films,
+                           n_temperatures=spec.settings.table_temperatures)
+        keys = [record_key(cases[i], spec.settings, grids) for i in range(len(cases))]
     from thrustdyn.studies.figures_of_merit import check_case_outputs
 
     check_case_outputs(spec.outputs, base_case, f"{source}: outputs")
     name = spec.name or (Path(source).stem if source not in BUILTIN_STUDIES else source)
     return Study(name=name, source=source, spec=spec, case=base_case, kind=kind, dims=dims,
-                 coords=coords, inputs=inputs, cases=cases, keys=tuple(keys), groups=tuple(groups))
+                 coords=coords, inputs=inputs, cases=cases, keys=tuple(keys), groups=tuple(groups),
+                 node_grids=grids)
 
