@@ -182,7 +182,12 @@ def warm_imports() -> None:
                      "thrustdyn.bearing.cache", "thrustdyn.solvers.continuation",
                      "thrustdyn.solvers.linear", "thrustdyn.solvers.harmonic_balance",
                      "thrustdyn.models.lateral", "thrustdyn.netcdf", "xarray", "scipy.io",
-                     "scipy.interpolate"):
+                     "scipy.interpolate",
+                     # the pad solver (thrustdyn.pad imports it lazily): a forked Dask worker
+                     # that imports it in its first task hangs (measured: a study's shared
+                     # side tables on a LocalCluster)
+                     "thrustdyn.pad.solver", "thrustdyn.pad.energy", "thrustdyn.pad.dynamics",
+                     "thrustdyn.pad.perturbation", "thrustdyn.pad.housing"):
             importlib.import_module(name)
         try:  # xarray asks dask for its scheduler on every NetCDF write (imports it if it can)
             importlib.import_module("dask.base")
