@@ -37,7 +37,8 @@ records, the workers' and Dask's own threads: the command's CPU minus the client
 tasks'). The serial run takes W_1 = its CPU (one core does everything). The achievable
 speed-up is W_1 / W_N, with the serial fraction (before + after) / W_1. The wall-clock speed-up
 is printed beside it with the load. The built-in Monte Carlo's task CPU per point is measured
-on its first samples, serial, in this process (target: <= 0.5 s).
+on its 48 samples, serial, in this process, the runs of its shared side tables included
+(target: <= 0.5 s), and its outputs are compared with its first samples' own pad solves.
 """
 
 from __future__ import annotations
@@ -111,8 +112,13 @@ def _schedule_note(schedule: dict, serial: bool = False) -> str:
             f"{schedule['parent_cpu_s']:.2f} s")
 
 
-MC_SAMPLES = 4
-"""Samples of the built-in Monte Carlo measured (its seed, fewer samples)."""
+MC_SAMPLES = 48
+"""Samples of the built-in Monte Carlo measured (its own: the shared side tables are solved
+once for all of them, so fewer samples would charge each more)."""
+
+MC_CHECKED = 4
+"""Samples of the built-in Monte Carlo also computed on their own pad solves (no shared side
+tables, the tilting stiffness from the tilted pads): the accuracy of the shared tables."""
 
 CORES = 2
 """Idle cores the achievable speed-up is computed for."""
@@ -262,23 +268,65 @@ def _command_rows(what: str, got: dict) -> list[dict]:
     return rows
 
 
-def monte_carlo_row(samples: int = MC_SAMPLES) -> dict:
+def _own_solves_text(text: str) -> str:
+    """The built-in Monte Carlo without its shared side tables: every sample's own pad solves
+    and the tilting stiffness from the tilted pads (the code before issue 25 item 6)."""
+    for line in ("table_temperatures = 5\n", 'tilting_stiffness = "first order"\n'):
+        assert line in text
+    return text.replace("table_temperatures = 5\n", "table_temperatures = 0\n").replace(
+        'tilting_stiffness = "first order"\n', 'tilting_stiffness = "tilted pads"\n')
+
+
+def monte_carlo_rows(samples: int = MC_SAMPLES, checked: int = MC_CHECKED) -> list[dict]:
     """Task CPU per point of the built-in Monte Carlo (``rig-tolerances``) with ``samples``
-    samples, serial, from an empty cache."""
+    samples, serial, from an empty cache (the shared side tables' runs included), and the
+    largest relative difference of its outputs from the same samples' own pad solves over
+    the first ``checked`` samples (their task CPU per point beside it)."""
     import tomllib
 
+    import numpy as np
+
+    from thrustdyn.studies.execution import run_points
     from thrustdyn.studies.study_file import parse_study
 
-    study = parse_study(tomllib.loads(_builtin_monte_carlo_text(samples)), "rig-tolerances")
+    text = _builtin_monte_carlo_text(samples)
+    study = parse_study(tomllib.loads(text), "rig-tolerances")
     one = _one(study, workers=1)
     task_cpu = one["result"]["schedule"]["task_cpu_s"]
-    return {"name": f"built-in Monte Carlo (rig-tolerances, {samples} samples, serial), "
-                    "task CPU per point", "value": task_cpu / samples, "unit": "s CPU",
-            "cpu_s": task_cpu, "target": "<= 0.5", "target_id": "25.6-mc",
-            "note": f"load {one['load_before']:.2f} / {one['load_after']:.2f}; per point: both "
-                    "bearings' THD curves (21 positions each) and the collar tilting stiffness "
-                    "(THD pads under ±tilt), every sample at its own clearances and inlet "
-                    "temperature"}
+    own = parse_study(tomllib.loads(_own_solves_text(text)), "rig-tolerances")
+    with tempfile.TemporaryDirectory() as tmp:
+        load = os.getloadavg()[0]
+        run = run_points(own, Path(tmp) / "points", workers=1, cache_dir=str(Path(tmp) / "c"),
+                         only=list(range(checked)))
+    worst, where = 0.0, ""
+    ds = one["result"]["dataset"]
+    for record in run.records:
+        i = record["index"]
+        for name, value in record["outputs"].items():
+            a = np.asarray(ds[name].isel(sample=i).values, dtype=float)
+            b = np.asarray(value, dtype=float)
+            scale = np.maximum(np.abs(b), 1e-300)
+            d = float(np.nanmax(np.abs(a - b) / scale)) if np.isfinite(b).any() else 0.0
+            if d > worst:
+                worst, where = d, f"{name} at sample {i}"
+    own_cpu = run.schedule["task_cpu_s"] / checked
+    return [
+        {"name": f"built-in Monte Carlo (rig-tolerances, {samples} samples, serial), task CPU "
+                 "per point", "value": task_cpu / samples, "unit": "s CPU", "cpu_s": task_cpu,
+         "target": "<= 0.5", "target_id": "25.6-mc",
+         "note": f"load {one['load_before']:.2f} / {one['load_after']:.2f}; per point: both "
+                 "bearings' THD curves (21 positions each) interpolated on side tables shared "
+                 "by the samples (each pad set solved once at 5 inlet temperatures x 33 films, "
+                 "their runs counted in the tasks), the collar tilting stiffness to first order "
+                 f"from the curves; the same samples on their own pad solves: {own_cpu:.2f} s "
+                 f"per point (load {load:.2f})"},
+        {"name": f"built-in Monte Carlo: largest relative difference of an output from the "
+                 f"samples' own pad solves (first {checked} samples)", "value": worst,
+         "unit": "1", "target": "<= 1e-3",
+         "note": f"at {where}; the shared tables' stated accuracy on the pad points 2e-4 "
+                 "(bearing/node_tables.py STATED_RTOL); the first-order tilting stiffness "
+                 "within 1e-4 of the tilted pads' (tests)"},
+    ]
 
 
 def run() -> list[dict]:
@@ -328,14 +376,14 @@ def run() -> list[dict]:
                          f"{local['cpu']:.2f} s; LocalCluster start-up {_cluster_start():.2f} s "
                          "(included in the Dask wall)"})
     rows += command_rows()
-    rows.append(monte_carlo_row())
+    rows += monte_carlo_rows()
     return rows
 
 
 if __name__ == "__main__":
     parts = sys.argv[1:]  # e.g. `command` or `mc`: only those rows
     rows = run() if not parts else (command_rows() if "command" in parts else []) + \
-        ([monte_carlo_row()] if "mc" in parts else [])
+        (monte_carlo_rows() if "mc" in parts else [])
     for row in rows:
         cpu = f", CPU {row['cpu_s']:.2f} s" if "cpu_s" in row else ""
         print(f"{row['name']}: {row['value']:.3g} {row['unit']}{cpu} (target {row['target']}) "
