@@ -25,7 +25,7 @@ from thrustdyn.bearing.cache import CacheEntry, ResultCache, bearing_code_finger
 from thrustdyn.bearing.curves import TILT_MODES, BearingCurves
 from thrustdyn.bearing.parallel import parallel_map
 from thrustdyn.processes import resolve_workers
-from thrustdyn.bearing.positions import position_grid
+from thrustdyn.bearing.positions import film_lattice, position_grid
 from thrustdyn.bearing.side_curve import (
     FLOODED_COLUMNS, run_tasks, side_table_from_points, solve_side_run,
     starved_side_branch,
@@ -180,7 +180,7 @@ def _flooded(bearing):
     return bearing.with_changes(oil_supply=None, reverse_oil_supply=None)
 
 
-def _side_points(requests, *, workers, progress, cache_dir, use_cache, with_free):
+def _side_points(requests, *, workers, progress, cache_dir, use_cache, with_free, ratio=None):
     """compute_side_points of several bearings at once: one pool over every run of every
     side not in the cache (the same side asked twice is solved once). Each side is
     (geometry, films, side bearing): the side bearing carries that side's oil supply
@@ -190,7 +190,9 @@ def _side_points(requests, *, workers, progress, cache_dir, use_cache, with_free
     with each film's flooded demand, ``side_curve.FLOODED_COLUMNS``): a supplied run solves
     every film flooded first, so its rows follow from the flooded ones
     (``side_curve.supplied_rows``) unless a fed film has a cavity inside; only then is the
-    side's own supplied run solved."""
+    side's own supplied run solved. ``ratio``: every side's films are nodes of that film
+    lattice (``positions.film_lattice``), solved along :func:`lattice_chains` (None: any
+    films)."""
     cache = ResultCache(cache_dir) if use_cache else None
     results = [[None] * len(sides) for _, sides in requests]
     pending: dict[str, tuple] = {}  # side key -> (bearing, geometry, films, [(r, i), ...])
@@ -230,7 +232,7 @@ def _side_points(requests, *, workers, progress, cache_dir, use_cache, with_free
                     pending[f_key] = (flooded, geometry, films, [])
                 continue
             pending[key] = (bearing, geometry, films, [(r, i)])
-    points = _solve_pending(pending, workers, progress, cache, with_free)
+    points = _solve_pending(pending, workers, progress, cache, with_free, ratio)
     for key, (_, _, _, owners) in pending.items():
         flooded_rows[key] = points[key]
         for r, i in owners:
@@ -246,7 +248,7 @@ def _side_points(requests, *, workers, progress, cache_dir, use_cache, with_free
             continue
         for r, i in owners:
             results[r][i] = rows
-    for key, rows in _solve_pending(own, workers, progress, cache, with_free).items():
+    for key, rows in _solve_pending(own, workers, progress, cache, with_free, ratio).items():
         for r, i in own[key][3]:
             results[r][i] = rows[:, :len(POINT_COLUMNS)]
     return results
@@ -279,30 +281,101 @@ def side_runs(n_films: int) -> int:
     return 2 * max(1, math.ceil(n_films / (2 * RUN_FILMS)))
 
 
-def _solve_pending(pending, workers, progress, cache, with_free):
+CHAIN_FILMS = 8
+"""Lattice nodes per warm-started chain of a side's films (:func:`lattice_chains`)."""
+
+
+def lattice_chains(pending, ratio: float, with_free: bool):
+    """The warm-started runs that solve every pending side's lattice films, each film once.
+
+    The lattice (``positions.film_lattice``) is cut into fixed blocks of :data:`CHAIN_FILMS`
+    nodes, k in [B·j, B·j + B − 1]. The films of one side at any clearance (same pads,
+    lubricant, operating point, options and supply: a side's W(h) does not depend on the float)
+    are solved along one chain per block, cold at the block's thickest node and warm-started
+    down to the thinnest node any pending table of that side needs. A film's solution thus
+    depends on its block alone, never on which clearances are asked together: the same bits
+    for a table computed alone or with others, from 1 or N workers.
+
+    Parameters
+    ----------
+    pending : dict
+        Side key -> (bearing, geometry, films, owners), the films lattice nodes of ``ratio``.
+    ratio : float
+        Lattice ratio q.
+    with_free : bool
+        Also the free-tilt damping.
+
+    Returns
+    -------
+    tasks : list of tuple
+        :func:`side_curve.solve_side_run` tasks.
+    placement : list of (side group, numpy.ndarray)
+        Per task its side group and the lattice indices of its films, in the task's order.
+    members : dict
+        Side key -> (side group, lattice indices of its films).
+    """
+    from thrustdyn.bearing.positions import FILM_LATTICE_REFERENCE_M, lattice_films
+
+    log_q = math.log(ratio)
+    groups: dict[str, dict] = {}  # side group -> {block: lowest node}, and its bearing, pads
+    members = {}
+    for key, (bearing, geometry, films, _) in pending.items():
+        group = _side_key(bearing, geometry, np.zeros(0), with_free)
+        index = np.rint(np.log(films / FILM_LATTICE_REFERENCE_M) / log_q).astype(int)
+        members[key] = (group, index)
+        blocks = groups.setdefault(group, {"side": (bearing, geometry), "low": {}})["low"]
+        for k in index:
+            j = int(k) // CHAIN_FILMS
+            blocks[j] = min(blocks.get(j, int(k)), int(k))
+    tasks, placement = [], []
+    for group, entry in groups.items():
+        bearing, geometry = entry["side"]
+        for j, low in sorted(entry["low"].items()):
+            index = np.arange(CHAIN_FILMS * j + CHAIN_FILMS - 1, low - 1, -1)
+            tasks.append((geometry, bearing.lubricant,
+                          tuple(float(h) for h in lattice_films(index, ratio)),
+                          bearing.speed_rad_s, bearing.inlet_temperature_K, bearing.pad_options,
+                          with_free, bearing.oil_supply))
+            placement.append((group, index))
+    return tasks, placement, members
+
+
+def _solve_pending(pending, workers, progress, cache, with_free, ratio=None):
     """The rows of every pending side ({key: (bearing, geometry, films, owners)}), solved in
-    one pool and cached: {key: (n_films, 9) rows of side_curve.solve_side_run}."""
+    one pool and cached: {key: (n_films, 9) rows of side_curve.solve_side_run}. ``ratio``: the
+    films are nodes of that film lattice, solved along :func:`lattice_chains`; None: any
+    films, cut into runs by :func:`side_runs`."""
     if not pending:
         return {}
-    # runs of neighbouring films, each warm-started along the run (solve_side_run), cut by
-    # side_runs: the same runs whatever the number of workers, so the same bits
-    n_films = sum(p[2].size for p in pending.values())
-    n_workers = resolve_workers(workers, n_films)
-    tasks, placement = [], []
-    for key, (bearing, geometry, films, _) in pending.items():
-        side_tasks_k, order = run_tasks(bearing, geometry, films, with_free,
-                                        side_runs(films.size))
-        tasks += side_tasks_k
-        placement += [(key, idx) for idx in order]
+    n_rows = len(POINT_COLUMNS) + len(FLOODED_COLUMNS)
+    if ratio is not None:
+        tasks, placement, members = lattice_chains(pending, ratio, with_free)
+    else:
+        # runs of neighbouring films, each warm-started along the run (solve_side_run), cut
+        # by side_runs: the same runs whatever the number of workers, so the same bits
+        tasks, placement = [], []
+        for key, (bearing, geometry, films, _) in pending.items():
+            side_tasks_k, order = run_tasks(bearing, geometry, films, with_free,
+                                            side_runs(films.size))
+            tasks += side_tasks_k
+            placement += [(key, idx) for idx in order]
+    n_workers = resolve_workers(workers, sum(len(t[2]) for t in tasks))
     # the costliest runs first (thinnest films: most energy sweeps), for the pool's balance
     first = sorted(range(len(tasks)), key=lambda k: min(tasks[k][2]))
     runs = parallel_map(solve_side_run, [tasks[k] for k in first], workers=n_workers,
                         progress=progress, description="bearing curve")
-    points = {key: np.full((p[2].size, len(POINT_COLUMNS) + len(FLOODED_COLUMNS)), np.nan)
-              for key, p in pending.items()}
-    for k, rows in zip(first, runs):
-        key, idx = placement[k]
-        points[key][idx] = rows
+    if ratio is not None:
+        solved = {}  # (side group, lattice index) -> row
+        for k, rows in zip(first, runs):
+            group, index = placement[k]
+            solved.update({(group, int(i)): row for i, row in zip(index, rows)})
+        points = {key: np.array([solved[(group, int(i))] for i in index]).reshape(-1, n_rows)
+                  for key, (group, index) in members.items()}
+    else:
+        points = {key: np.full((p[2].size, n_rows), np.nan) for key, p in pending.items()}
+        for k, rows in zip(first, runs):
+            key, idx = placement[k]
+            points[key][idx] = rows
     if cache is not None:
         for key, (bearing, _, films, _) in pending.items():
             columns = POINT_COLUMNS + (FLOODED_COLUMNS if bearing.oil_supply is None else ())
@@ -397,12 +470,13 @@ def compute_curves_many(
     if not 0 < edge_fraction < 0.5:
         raise InputError("edge_fraction", edge_fraction, "must lie in (0, 0.5)")
     requests = []
+    ratio = None
     for bearing in bearings:
         check_supply_fills_a_film(bearing)
-        cl = bearing.clearance_m
-        films = position_grid(cl, n_positions, edge_fraction * cl)
-        # direct films x_i; reverse films cl − x_i are the same set (symmetric grid); each side
-        # with its own supply (a stated split of the bearing's flow)
+        # each side's films: nodes of a lattice common to every clearance, covering the
+        # direct films x and the reverse films cl − x of the float; each side with its own
+        # supply (a stated split of the bearing's flow)
+        films, _, ratio = film_lattice(bearing.clearance_m, n_positions, edge_fraction)
         if bearing.identical_sides:
             requests.append((bearing, [(bearing.direct, films, bearing)]))
         else:
@@ -411,7 +485,7 @@ def compute_curves_many(
                                         bearing.side_bearing("reverse"))]))
     all_points = _side_points(requests, workers=workers, progress=progress,
                               cache_dir=cache_dir, use_cache=use_cache,
-                              with_free=(tilt_mode == "free"))
+                              with_free=(tilt_mode == "free"), ratio=ratio)
     all_points = _with_starved_branches(requests, all_points, tilt_mode == "free", workers,
                                         progress, cache_dir, use_cache)
     cache = ResultCache(cache_dir) if use_cache else None
@@ -427,7 +501,7 @@ def _curves_from_points(bearing, sides, points, n_positions, edge_fraction, tilt
     :func:`_with_starved_branches`), its tables carrying their splines (stored in the cache,
     :func:`side_table_with_splines`)."""
     cl = bearing.clearance_m
-    x = sides[0][1]
+    x = position_grid(cl, n_positions, edge_fraction * cl)
     side_films, points, onsets, folds = zip(*points)
     # a directed side whose film ends inside the grid at its starved branch's fold is dry beyond
     dry = [bool(fold) and _directed(side) and films_i[-1] < grid[-1]

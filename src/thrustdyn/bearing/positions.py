@@ -8,6 +8,8 @@ films {x_i} and the reverse films {cl − x_i} are the same set (one per-side cu
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from thrustdyn.errors import InputError
@@ -53,3 +55,97 @@ def position_grid(clearance_m: float, n_positions: int, edge_m: float) -> np.nda
     lower = x[: n // 2]
     middle = [half] if n % 2 else []
     return np.concatenate([lower, middle, clearance_m - lower[::-1]])
+
+
+FILM_LATTICE_REFERENCE_M = 1e-6
+"""h_ref of the film lattice h_k = h_ref·q^k [m] (:func:`film_lattice`): a fixed anchor, so
+that tables of the same side at different clearances share their nodes."""
+
+
+def film_lattice_ratio(n_positions: int, edge_fraction: float) -> float:
+    """Ratio q of consecutive films of a side's table, q = ((1 − e)/e)^(1/⌈n/2⌉).
+
+    A side's load W(h) is close to a power law (W ∝ h⁻² for an isoviscous free-tilt pad), so
+    its log-log interpolant needs nodes evenly spaced in ln h: ⌈n/2⌉ + 1 films spaced by q over
+    [e·cl, (1 − e)·cl] interpolate W and dW/dh as closely as the n positions of
+    :func:`position_grid` (which crowd the thick end, where a log-log curve needs no nodes).
+    Measured on decamillo-2 at 14000 rpm, 55 °C (THD, free tilt), against a table eight times
+    as fine: W within 8e-6 and dW/dh within 1.2e-4 over 260 and 600 µm floats at n = 41
+    (q = 1.18), the sine grid's 41 films 8e-6 and 1.1e-4 (``benchmarks/bench_bearing.py``).
+
+    Parameters
+    ----------
+    n_positions : int
+        Collar positions of the curve (>= 5).
+    edge_fraction : float
+        e in (0, 0.5): the smallest film is about e·cl.
+
+    Returns
+    -------
+    float
+        q > 1 [-]. It does not depend on the clearance.
+    """
+    if int(n_positions) != n_positions or n_positions < 5:
+        raise InputError("n_positions", n_positions, "need an integer >= 5")
+    if not 0 < edge_fraction < 0.5:
+        raise InputError("edge_fraction", edge_fraction, "must lie in (0, 0.5)")
+    return float(((1.0 - edge_fraction) / edge_fraction) ** (1.0 / math.ceil(n_positions / 2)))
+
+
+def film_lattice(clearance_m: float, n_positions: int,
+                 edge_fraction: float) -> tuple[np.ndarray, np.ndarray, float]:
+    """The films of one side's table: nodes h_k = h_ref·q^k of a lattice common to every
+    clearance, covering the float's films [e·cl, (1 − e)·cl].
+
+    A side's W(h) does not depend on the float, so the tables of one side at several
+    clearances share the nodes where their ranges overlap, and those films are solved once
+    (``bearing.compute``: warm-started chains over fixed blocks of the lattice, the same bits
+    for every clearance).
+
+    Parameters
+    ----------
+    clearance_m : float
+        Total float cl [m].
+    n_positions : int
+        Collar positions of the curve (:func:`film_lattice_ratio`).
+    edge_fraction : float
+        e in (0, 0.5).
+
+    Returns
+    -------
+    films : numpy.ndarray
+        Ascending films [m], from the last node at or below e·cl to the first at or above
+        (1 − e)·cl.
+    index : numpy.ndarray
+        Their lattice indices k (int).
+    ratio : float
+        q [-].
+    """
+    if not np.isfinite(clearance_m) or clearance_m <= 0:
+        raise InputError("clearance_m", clearance_m, "the axial clearance must be > 0")
+    q = film_lattice_ratio(n_positions, edge_fraction)
+    log_q = math.log(q)
+    # a film within 1e-9 of a node counts as that node (no duplicate node from round-off)
+    lo = math.floor(math.log(edge_fraction * clearance_m / FILM_LATTICE_REFERENCE_M) / log_q
+                    + 1e-9)
+    hi = math.ceil(math.log((1.0 - edge_fraction) * clearance_m / FILM_LATTICE_REFERENCE_M)
+                   / log_q - 1e-9)
+    index = np.arange(lo, hi + 1)
+    return lattice_films(index, q), index, q
+
+
+def lattice_films(index, ratio: float) -> np.ndarray:
+    """Films h_k = h_ref·q^k [m] of lattice indices k (:func:`film_lattice`).
+
+    Parameters
+    ----------
+    index : array_like of int
+        Lattice indices k.
+    ratio : float
+        q [-].
+
+    Returns
+    -------
+    numpy.ndarray
+    """
+    return FILM_LATTICE_REFERENCE_M * np.power(float(ratio), np.asarray(index, dtype=float))
