@@ -361,3 +361,34 @@ def test_loglog_bank_equals_each_curve():
         np.testing.assert_allclose(y[k], y_k, rtol=1e-14)
         np.testing.assert_allclose(dy[k], dy_k, rtol=1e-13)
     assert bank.inside(s) and not bank.inside(s * 1.5)
+
+
+def test_film_lattice_covers_the_float_and_is_common_to_every_clearance():
+    from thrustdyn.bearing.positions import film_lattice, film_lattice_ratio
+
+    e = 0.03
+    q = film_lattice_ratio(41, e)
+    assert q == pytest.approx(((1 - e) / e) ** (1 / 21), rel=1e-15)
+    tables = {}
+    for cl in (260e-6, 345e-6, 600e-6):
+        films, index, ratio = film_lattice(cl, 41, e)
+        assert ratio == q
+        np.testing.assert_allclose(films[1:] / films[:-1], q, rtol=1e-12)
+        assert films[0] <= e * cl < films[1]
+        assert films[-2] < (1 - e) * cl <= films[-1]
+        assert np.all(np.diff(index) == 1)
+        tables[cl] = dict(zip(index.tolist(), films.tolist()))
+    shared = set(tables[260e-6]) & set(tables[600e-6])
+    assert len(shared) >= 10
+    assert all(tables[260e-6][k] == tables[600e-6][k] for k in shared)  # the same floats
+
+
+def test_film_lattice_bad_input():
+    from thrustdyn.bearing.positions import film_lattice, film_lattice_ratio
+
+    with pytest.raises(InputError):
+        film_lattice_ratio(4, 0.03)
+    with pytest.raises(InputError):
+        film_lattice_ratio(41, 0.5)
+    with pytest.raises(InputError):
+        film_lattice(-1.0, 41, 0.03)

@@ -1,12 +1,16 @@
 """compute_curves: a bearing's F(x), C(x) over its float, in parallel, cached on disk.
 
-The direct films are the positions x_i (position_grid: symmetric, refined towards both ends), the
-reverse films cl − x_i are the same set reversed; when both sides use the same pad set one
-per-side computation serves both (half the cost). The films are solved in runs of neighbours, each
-pad solve warm-started from the previous film's solution (side_curve.solve_side_run); the runs
-(cut by the films alone, side_runs, so the curves have the same bits from any number of
-workers) are independent and run in worker processes, those of several bearings in one pool
-(compute_curves_many). Each side's raw point table is cached under a hash of every input
+Each side's films are nodes of a geometric lattice common to every clearance
+(positions.film_lattice: h_k = h_ref·q^k covering [e·cl, (1 − e)·cl], spaced in ln h as the
+log-log tables need), the same films serving the direct side at x and the reverse side at
+cl − x; when both sides use the same pad set one per-side computation serves both (half the
+cost), and the tables of one side at several clearances share their nodes (a side's W(h) does
+not depend on the float). The films are solved in chains of neighbours, each pad solve
+warm-started from the previous film's solution (side_curve.solve_side_run), one chain per fixed
+block of the lattice (lattice_chains: the same bits from any number of workers and whichever
+clearances are asked together), independent and run in worker processes, those of several
+bearings in one pool (compute_curves_many). The curves are given at the positions x_i of
+position_grid (symmetric, refined towards both ends). Each side's raw point table is cached under a hash of every input
 (cache.py), so asking again for the same operating point costs a file read. The splines of a
 side table's interpolants (scipy's, bearing/interpolation.py) are built where the table is
 first made from its points and cached with the table's columns under a hash of those columns

@@ -4,6 +4,10 @@ x(u) = cl/2 + (cl/2 − x_edge)·sin(π·u/2), u uniform on [−1, 1]: the spaci
 (1 − |u|) towards both ends, where the film forces grow like 1/h². The grid is built on the
 lower half and mirrored, x_{n−1−i} = cl − x_i exactly, so that with identical sides the direct
 films {x_i} and the reverse films {cl − x_i} are the same set (one per-side curve serves both).
+
+The films of a side's table are another set (:func:`film_lattice`): nodes of a geometric lattice
+h_k = h_ref·q^k common to every clearance, spaced evenly in ln h, where the log-log tables need
+them.
 """
 
 from __future__ import annotations

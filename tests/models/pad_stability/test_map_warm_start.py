@@ -76,22 +76,23 @@ def test_map_row_from_the_bearing_curves_equals_cold_points_with_fewer_pad_solve
                         lambda *a: solves.append(1) or real(*a))
     from thrustdyn.bearing import compute_curves
 
-    curves = compute_curves(bearing, n_positions=9, workers=1, cache_dir=tmp_path / "cache")
+    curves = compute_curves(bearing, n_positions=21, workers=1, cache_dir=tmp_path / "cache")
     maps = {}
-    for start in (None, 9):
+    for start in (None, 21):
         solves.clear()
         maps[start] = stability_map(
             bearing, ("clearance_m", [bearing.clearance_m]), ("load_N", loads),
             rotor_mass_kg=213.0, workers=1, row_curves=None if start is None else [curves])
         maps[start, "solves"] = len(solves)
-    m = maps[9]
+    m = maps[21]
     assert m.solved.all()
     for j, result in zip((1, 2, 3), cold):  # the same state, within the Newton tolerances
         ld = result.least_damped
         assert m.damping_ratio[0, j] == pytest.approx(ld.damping_ratio, rel=1e-6)
         assert m.frequency_Hz[0, j] == pytest.approx(ld.frequency_Hz, rel=1e-6)
-    # the row's own solves (13 against 19 when written; 41-position curves: a third)
-    assert maps[9, "solves"] < maps[None, "solves"]
+    # the row's own solves (13 against 19 when written, on a 9-position sine grid; a third
+    # with 41-position curves; a coarse film lattice, q = 2 at 9 positions, starts farther)
+    assert maps[21, "solves"] < maps[None, "solves"]
     with pytest.raises(InputError, match="row_curves"):  # a row of speeds is no one bearing
         stability_map(bearing, ("clearance_m", [bearing.clearance_m]),
                       ("speed_rad_s", [1400.0, 1500.0]), rotor_mass_kg=213.0, workers=1,
@@ -113,3 +114,29 @@ def test_banded_solves_run_on_one_blas_thread():
     if out == "[]":
         pytest.skip("no BLAS library that threadpoolctl controls")
     assert out == "[1]"
+
+
+def test_a_map_of_two_bearings_taking_one_bearings_states_equals_solving_both():
+    # each bearing carries the whole thrust (A6): bearing #2's static states from its own map
+    # are its states in the map of both; taken as they are, the map is the one solving both
+    from thrustdyn.models.pad_stability import shaft_pad_stability
+
+    two = {"b1": build_bearing("decamillo-1", clearance_um=500.0, speed_rpm=14000.0,
+                               inlet_temperature_C=55.0, pad_options=COARSE),
+           "b2": _bearing()}
+    grid = (("clearance_m", [500e-6]), ("load_N", [0.0, 3000.0]))
+    alone = stability_map({"b2": two["b2"]}, *grid, rotor_mass_kg=213.0, workers=1,
+                          keep_operating_points=True)
+    assert alone.operating_points[0][1]["b2"].load_N == 3000.0
+    solved = stability_map(two, *grid, rotor_mass_kg=213.0, workers=1)
+    taken = stability_map(two, *grid, rotor_mass_kg=213.0, workers=1,
+                          static_states=alone.operating_points)
+    np.testing.assert_array_equal(taken.damping_ratio, solved.damping_ratio)
+    np.testing.assert_array_equal(taken.frequency_Hz, solved.frequency_Hz)
+    assert solved.operating_points is None
+    with pytest.raises(InputError):  # a state of another load is refused
+        shaft_pad_stability(two, rotor_mass_kg=213.0, load_N=1000.0,
+                            static_states=alone.operating_points[0][1])
+    with pytest.raises(InputError):  # one bearing: no states to take
+        stability_map(two["b2"], *grid, rotor_mass_kg=213.0, workers=1,
+                      static_states=alone.operating_points)

@@ -234,8 +234,9 @@ def pad_sets(operating_point: OperatingPoint, *, pad_inertia_kg_m2=None, pad_mas
 
 def _prepare(bearing, *, rotor_mass_kg, load_N, pad_inertia_kg_m2, pad_mass_kg,
              pad_thickness_m, pivot, pivot_damping_N_s_m, tilt_damping_N_m_s_rad,
-             thermal_perturbation, initial, face=None):
-    """Checked inputs, the static state and the pad sets of one bearing."""
+             thermal_perturbation, initial, face=None, static_state=None):
+    """Checked inputs, the static state and the pad sets of one bearing (``static_state``:
+    that state, already solved for this bearing and load, taken as it is)."""
     if not (isinstance(rotor_mass_kg, (int, float)) and math.isfinite(rotor_mass_kg)
             and rotor_mass_kg > 0):
         raise InputError("rotor_mass_kg", rotor_mass_kg, "must be finite and > 0")
@@ -246,7 +247,19 @@ def _prepare(bearing, *, rotor_mass_kg, load_N, pad_inertia_kg_m2, pad_mass_kg,
         pad_mass_from_thickness(bearing.direct, pad_thickness_m)
     for geometry, side in ((bearing.direct, "direct"), (bearing.reverse_geometry, "reverse")):
         _inertias(geometry, pad_inertia_kg_m2, side)
-    if face is None:
+    if static_state is not None:
+        if not isinstance(static_state, OperatingPoint):
+            raise InputError("static_states", type(static_state).__name__,
+                             "must map a bearing's name to its OperatingPoint")
+        if (static_state.load_N != float(load_N)
+                or static_state.clearance_m != bearing.clearance_m
+                or static_state.thermal_perturbation != bool(thermal_perturbation)
+                or face is not None):
+            raise InputError("static_states", static_state.load_N, (
+                f"a static state of another load, clearance or film model (load {load_N!r} N, "
+                f"clearance {bearing.clearance_m!r} m asked)"))
+        op = static_state
+    elif face is None:
         op = solve_operating_point(bearing, load_N=load_N, pivot=pivot,
                                    thermal_perturbation=thermal_perturbation, initial=initial)
     else:
@@ -435,7 +448,7 @@ _OPTION_DEFAULTS = {"pad_inertia_kg_m2": None, "pad_mass_kg": None, "pad_thickne
 
 
 def shaft_pad_stability(bearings, *, rotor_mass_kg: float, load_N: float = 0.0,
-                        initial=None, **options) -> ShaftPadStabilityResult:
+                        initial=None, static_states=None, **options) -> ShaftPadStabilityResult:
     """Eigenvalues of a rigid rotor's axial motion on every pad of several bearings.
 
     The rotor (mass m_r, one axial DOF) carries the collars of all the bearings; each bearing
@@ -454,6 +467,11 @@ def shaft_pad_stability(bearings, *, rotor_mass_kg: float, load_N: float = 0.0,
         Static thrust carried by each bearing [N].
     initial : mapping of str to (OperatingPoint or BearingCurves), optional
         Warm start per bearing (see :func:`pad_stability`).
+    static_states : mapping of str to OperatingPoint, optional
+        Per bearing, its static state at ``load_N`` already solved (``result.operating_points``
+        of an earlier call with that bearing, the same load and film model, e.g. on its own):
+        taken as it is, not solved again. Each bearing carries the whole thrust whatever else
+        is installed (A6), so its static state does not depend on the other bearings.
     **options
         pad_inertia_kg_m2, pad_mass_kg, pad_thickness_m, pivot, pivot_damping_N_s_m,
         tilt_damping_N_m_s_rad, thermal_perturbation, as in :func:`pad_stability`.
@@ -469,6 +487,7 @@ def shaft_pad_stability(bearings, *, rotor_mass_kg: float, load_N: float = 0.0,
     if not bearings:
         raise InputError("bearings", bearings, "give at least one bearing")
     initial = initial or {}
+    static_states = static_states or {}
     sets, ops, inputs = [], {}, {}
     for name, bearing in bearings.items():
         settings = {**_OPTION_DEFAULTS, **options}
@@ -477,7 +496,8 @@ def shaft_pad_stability(bearings, *, rotor_mass_kg: float, load_N: float = 0.0,
             raise InputError(sorted(unknown)[0], options[sorted(unknown)[0]],
                              f"not an option of pad_stability ({sorted(_OPTION_DEFAULTS)})")
         op, pair, inputs[name] = _prepare(bearing, rotor_mass_kg=rotor_mass_kg, load_N=load_N,
-                                          initial=initial.get(name), **settings)
+                                          initial=initial.get(name),
+                                          static_state=static_states.get(name), **settings)
         ops[name] = op
         label = "" if len(bearings) == 1 else f"{name} "
         sets += [dataclasses.replace(ps, side=f"{label}{ps.side}") for ps in pair]

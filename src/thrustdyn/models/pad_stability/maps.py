@@ -96,6 +96,11 @@ class StabilityMap:
         True where the point was solved.
     inputs : dict
         The inputs of the map (JSON-able).
+    operating_points : tuple or None
+        With ``stability_map(keep_operating_points=True)``, per row a tuple per point of the
+        static states solved there (a mapping name -> OperatingPoint for several bearings, an
+        OperatingPoint for one; None where not solved), for another map to reuse
+        (``stability_map(static_states=...)``); None otherwise. Not written to the dataset.
     """
 
     first: str
@@ -108,6 +113,7 @@ class StabilityMap:
     kind: np.ndarray
     solved: np.ndarray
     inputs: dict
+    operating_points: tuple | None = dataclasses.field(default=None, repr=False, compare=False)
 
     @property
     def stable(self) -> np.ndarray:
@@ -299,15 +305,18 @@ def least_damped_values(result) -> tuple[float, float, float, int]:
 
 
 def _row(task):
-    bearing, first, a, second, values, kwargs, row_curves = task
+    bearing, first, a, second, values, kwargs, row_curves, row_states, keep = task
     out = np.zeros((len(values), 4))
     solved = np.zeros(len(values), dtype=bool)
+    states = [None] * len(values)
     history = []  # (index, operating point(s)) of the last solved points
     shaft = isinstance(bearing, Mapping)
     for j, b in enumerate(values):
         guesses = row_curves if row_curves is not None else _predictor(history, values, j,
                                                                         shaft)
         settings = dict(kwargs)
+        if row_states is not None and row_states[j] is not None:
+            settings["static_states"] = row_states[j]  # solved by another map: taken as is
         changes = {}
         for name, value in ((first, a), (second, b)):
             (changes if name in BEARING_PARAMETERS else settings)[name] = float(value)
@@ -321,14 +330,18 @@ def _row(task):
             continue
         out[j] = least_damped_values(result)
         solved[j] = True
-        history = (history + [(j, result.operating_points if shaft
-                               else result.operating_point)])[-2:]
-    return out, solved
+        state = result.operating_points if shaft else result.operating_point
+        history = (history + [(j, state)])[-2:]
+        if keep:
+            states[j] = state
+    return out, solved, (tuple(states) if keep else None)
 
 
 def stability_map(bearing, first: tuple[str, Sequence[float]], second: tuple[str, Sequence[float]],
                   *, workers: int | None = None, progress: bool = False,
                   row_curves: Sequence | None = None,
+                  static_states: Sequence | None = None,
+                  keep_operating_points: bool = False,
                   **pad_stability_kwargs) -> StabilityMap:
     """The least damped mode of :func:`pad_stability` over a grid of two parameters.
 
@@ -348,6 +361,14 @@ def stability_map(bearing, first: tuple[str, Sequence[float]], second: tuple[str
         for a row whose points start from their neighbours (module docstring). Only when the
         second parameter is not a bearing field (a row is then one bearing). None: every row
         from the neighbours.
+    static_states : sequence, optional
+        Several bearings only: per row, per point, a mapping name -> OperatingPoint of the
+        static states already solved there (a map of the same bearing on its own with
+        ``keep_operating_points``, its ``operating_points``; a bearing carries the whole thrust
+        whatever else is installed), taken as they are (:func:`shaft_pad_stability`
+        ``static_states``); None for a row or point (or a bearing left out) solves it.
+    keep_operating_points : bool
+        Keep every point's static states in ``StabilityMap.operating_points``.
     **pad_stability_kwargs
         Everything else :func:`pad_stability` takes (rotor_mass_kg is required there).
 
@@ -379,7 +400,15 @@ def stability_map(bearing, first: tuple[str, Sequence[float]], second: tuple[str
                                         and any(c is not None for c in row_curves)):
         raise InputError("row_curves", len(row_curves), (
             f"one per value of {n1} ({v1.size}), and only when {n2} is not a bearing field"))
-    tasks = [(bearing, n1, a, n2, v2, pad_stability_kwargs, c) for a, c in zip(v1, row_curves)]
+    if static_states is None:
+        static_states = [None] * v1.size
+    elif not isinstance(bearing, Mapping) or len(static_states) != v1.size or any(
+            r is not None and len(r) != v2.size for r in static_states):
+        raise InputError("static_states", len(static_states), (
+            f"several bearings only, one per value of {n1} ({v1.size}), each None or one per "
+            f"value of {n2} ({v2.size})"))
+    tasks = [(bearing, n1, a, n2, v2, pad_stability_kwargs, c, st, bool(keep_operating_points))
+             for a, c, st in zip(v1, row_curves, static_states)]
     rows = parallel_map(_row, tasks, workers=workers, progress=progress,
                         description="stability map")
     values = np.array([r[0] for r in rows])
@@ -388,6 +417,8 @@ def stability_map(bearing, first: tuple[str, Sequence[float]], second: tuple[str
                         frequency_Hz=values[..., 0], damping_ratio=values[..., 1],
                         growth_rate_1_s=values[..., 2],
                         kind=np.where(solved, values[..., 3], -1).astype(int), solved=solved,
+                        operating_points=(tuple(r[2] for r in rows) if keep_operating_points
+                                          else None),
                         inputs={"bearing": ({n: b.describe() for n, b in bearing.items()}
                                             if isinstance(bearing, Mapping)
                                             else bearing.describe()), **{

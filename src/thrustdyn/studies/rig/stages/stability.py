@@ -226,13 +226,13 @@ def compute(sim) -> StabilityData:
     StabilityData
     """
     from thrustdyn.case import case_bearings
-    from thrustdyn.models.pad_stability import shaft_pad_stability, stability_map
+    from thrustdyn.models.pad_stability import shaft_pad_stability
 
     s = sim.settings.stability
     mass = float(sim.case.rotor.mass_kg)
     options = {"rotor_mass_kg": mass, "tilt_damping_N_m_s_rad": s.tilt_damping_N_m_s_rad}
-    maps: dict = {}
     keys: dict = {}
+    specs: dict = {}  # map key -> (bearings, first, second, extra, fixed tag)
     cases = []
     for study in TABLE4_STUDIES:
         sc = sim.sweep_case(study)
@@ -242,7 +242,7 @@ def compute(sim) -> StabilityData:
         sim.log(f"[stability] {TABLE4[study].title}: {', '.join(installed)}")
         nominal = shaft_pad_stability(bearings, load_N=kn_to_n(op.static_load_kN), **options)
         clearance = sc.bearings[0].clearance_um
-        specs = {
+        grids = {
             "load_clearance": (
                 (installed, op.speed_rpm, op.inlet_temperature_C),
                 ("clearance_m", [um_to_m(v) for v in s.clearance_um]),
@@ -254,18 +254,68 @@ def compute(sim) -> StabilityData:
                 {"load_N": kn_to_n(op.static_load_kN)}),
         }
         names = {}
-        for kind, (fixed, first, second, extra) in specs.items():
+        for kind, (fixed, first, second, extra) in grids.items():
             tag = (kind, fixed)
             if tag not in keys:
-                key = f"{kind}_{study}"
-                keys[tag] = key
-                rows = _run_curves(sim, bearings, first) if kind == "load_clearance" else None
-                maps[key] = stability_map(bearings, first, second, workers=sim.workers,
-                                          progress=sim.progress, row_curves=rows, **options,
-                                          **extra)
+                keys[tag] = f"{kind}_{study}"
+                specs[keys[tag]] = (bearings, first, second, extra, tag)
             names[kind] = keys[tag]
         cases.append(StabilityCase(study, TABLE4[study].title, installed, clearance,
                                    op.speed_rpm, op.inlet_temperature_C, op.static_load_kN,
                                    nominal, names["load_clearance"],
                                    names["temperature_speed"], supply_text(sc)))
-    return StabilityData(tuple(cases), maps, mass, s)
+    maps = _maps(sim, specs, options)
+    return StabilityData(tuple(cases), {key: maps[key] for key in specs}, mass, s)
+
+
+def _same(a, b) -> bool:
+    """The same bearing (every input: pads, clearance, oil, operating point, options)."""
+    import json
+
+    from thrustdyn.bearing.cache import canonical
+
+    return json.dumps(canonical(a), sort_keys=True) == json.dumps(canonical(b), sort_keys=True)
+
+
+def _shared_states(specs, key) -> list[str]:
+    """The maps of one bearing each whose static states a map of several bearings takes as
+    they are: the same grid, fixed values and bearing (a bearing carries the whole thrust
+    whatever else is installed, so its static states on its own are its states there)."""
+    bearings, first, second, extra, (kind, fixed) = specs[key]
+    if len(bearings) < 2:
+        return []
+    out = []
+    for other, (b, f, sec, ext, (k, fx)) in specs.items():
+        if (other != key and len(b) == 1 and k == kind and fx[1:] == fixed[1:]
+                and f == first and sec == second and ext == extra):
+            name = next(iter(b))
+            if name in bearings and _same(b[name], bearings[name]):
+                out.append(other)
+    return out
+
+
+def _maps(sim, specs, options) -> dict:
+    """Every map of ``specs`` (key -> (bearings, first, second, extra, tag)): the maps of one
+    bearing first, those whose bearing is installed in a map of several keeping their static
+    states; a map of several bearings then takes those states as they are
+    (``stability_map(static_states=...)``) and solves only the bearings no map of their own
+    has: the same states as solving them there (a third of the rig's pad solves of the
+    (load, clearance) maps)."""
+    from thrustdyn.models.pad_stability import stability_map
+
+    shared = {key: _shared_states(specs, key) for key in specs}
+    donors = {other for others in shared.values() for other in others}
+    order = sorted(specs, key=lambda key: bool(shared[key]))  # the maps of several last
+    maps = {}
+    for key in order:
+        bearings, first, second, extra, (kind, _) = specs[key]
+        rows = _run_curves(sim, bearings, first) if kind == "load_clearance" else None
+        states = None
+        if shared[key]:
+            states = [[{name: op for other in shared[key]
+                        for name, op in (maps[other].operating_points[i][j] or {}).items()}
+                       or None for j in range(len(second[1]))] for i in range(len(first[1]))]
+        maps[key] = stability_map(bearings, first, second, workers=sim.workers,
+                                  progress=sim.progress, row_curves=rows, static_states=states,
+                                  keep_operating_points=key in donors, **options, **extra)
+    return maps
