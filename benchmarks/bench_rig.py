@@ -20,7 +20,9 @@ THRUSTDYN_BENCH_RIG_STAGES (a comma list, e.g. ``flow,waterfalls``) only those s
 (default 1; the least CPU of each kept), and no other run: a stage's share of the 25.3 target
 measured without running the whole job (an informative row, not the target's verdict);
 THRUSTDYN_BENCH_RIG_STAGES=common runs every stage the other version has, alternately, and
-its row is the 25.3 target's verdict (no run of this version's other stages).
+its row is the 25.3 target's verdict (no run of this version's other stages);
+THRUSTDYN_BENCH_RIG_KEEP=DIR keeps each run's output folder there (DIR/this-0, DIR/other-0),
+to compare their results (tools/compare_run.py).
 """
 
 from __future__ import annotations
@@ -125,11 +127,13 @@ def _stage_rows(other: Path, stages: str, rounds: int) -> list[dict]:
         stages = ",".join(s for s in stages_of(here) if s in theirs)
     best = {"this": float("inf"), "other": float("inf")}
     load = os.getloadavg()[0]
-    for _ in range(rounds):
+    keep = os.environ.get("THRUSTDYN_BENCH_RIG_KEEP")  # a folder: keep each run's output there
+    for k in range(rounds):
         for name, src in (("this", here), ("other", other)):
             with tempfile.TemporaryDirectory(prefix=f"thrustdyn-bench-rig-{name}-") as tmp:
-                best[name] = min(best[name], _command_cpu(src, Path(tmp) / "out",
-                                                          Path(tmp) / "cache", False, stages))
+                out = Path(keep) / f"{name}-{k}" if keep else Path(tmp) / "out"
+                best[name] = min(best[name], _command_cpu(src, out, Path(tmp) / "cache", False,
+                                                          stages))
     label = (f"thrustdyn run (full, the {len(stages.split(','))} stages {other} has: {stages})"
              if target else f"thrustdyn run --stages {stages}")
     return [dict(name=f"{label}, whole command, CPU over {other}'s",

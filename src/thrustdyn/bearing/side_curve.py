@@ -473,7 +473,8 @@ def starved_side_branch(task) -> tuple[np.ndarray, np.ndarray, bool, bool]:
 
 
 def solved_run(films: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The longest run of consecutive solved films around the middle film.
+    """The longest run of consecutive solved films around the middle film (the first at or
+    above the middle of the films' range, mid-float for a table of the float's films).
 
     Parameters
     ----------
@@ -493,7 +494,8 @@ def solved_run(films: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.nd
         If the middle film is unsolved, or fewer than 4 films are solved in a row.
     """
     ok = np.all(np.isfinite(points), axis=1)
-    mid = films.size // 2
+    # the film at mid-float (a geometric film lattice crowds the thin end: not films.size // 2)
+    mid = min(int(np.searchsorted(films, 0.5 * (films[0] + films[-1]))), films.size - 1)
     if not ok[mid]:
         raise FilmClosureError("film_m", float(films[mid]), detail=(
             "the pad solver failed at the middle of the float (film closure or no convergence)"))

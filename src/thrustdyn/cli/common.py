@@ -90,7 +90,10 @@ class CheckedCommand(TyperCommand):
     """
 
     def invoke(self, ctx):
+        from thrustdyn.cli.startup import resume_collector
         from thrustdyn.limits import MAGNITUDE_REASON, magnitude_excess
+
+        resume_collector()  # the start-up is over (cli.startup)
 
         for param in self.params:
             value = ctx.params.get(param.name)

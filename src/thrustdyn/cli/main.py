@@ -6,6 +6,11 @@ physics is imported inside the commands so that ``thrustdyn --help`` starts fast
 
 from __future__ import annotations
 
+if __name__ == "__main__":  # the program (python -m thrustdyn.cli.main): a light start-up
+    from thrustdyn.cli.startup import pause_collector
+
+    pause_collector()
+
 import importlib
 
 import typer
