@@ -94,3 +94,50 @@ def test_a_cached_curves_command_loads_only_numpy(tmp_path):
     assert done.stdout == first.stdout  # the same answer, from the cache
     assert sorted(set(json.loads(done.stderr.strip().splitlines()[-1])) - set(CACHED_ALLOWED)) \
         == []
+
+
+_PROGRAM_PROBE = """
+import gc, runpy, sys
+sys.argv = ["thrustdyn"] + sys.argv[1:]
+try:
+    runpy.run_module("thrustdyn.cli.main", run_name="__main__")
+except SystemExit:
+    pass
+commands = sorted(m for m in sys.modules if m.startswith("thrustdyn.cli.")
+                  and m.rsplit(".", 1)[1] not in ("main", "common", "startup"))
+print(gc.isenabled(), commands, file=sys.stderr)
+"""
+
+
+def _program(argv: list[str]) -> tuple[str, str]:
+    """(what the program `python -m thrustdyn.cli.main argv` printed, and its probe line: the
+    collector's state after it, the CLI command modules it imported)."""
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
+        [str(SRC), *filter(None, [os.environ.get("PYTHONPATH")])]), COLUMNS="100")
+    done = subprocess.run([sys.executable, "-c", _PROGRAM_PROBE, *argv], capture_output=True,
+                          text=True, env=env, check=True)
+    return done.stdout, done.stderr.strip().splitlines()[-1]
+
+
+def test_the_program_builds_only_the_command_it_runs():
+    # `python -m thrustdyn.cli.main curves --help`: the curves module alone, the same help as
+    # the application with every command
+    out, probe = _program(["curves", "--help"])
+    assert probe.endswith("['thrustdyn.cli.curves']")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
+        [str(SRC), *filter(None, [os.environ.get("PYTHONPATH")])]), COLUMNS="100")
+    full = subprocess.run(
+        [sys.executable, "-c", "import sys; sys.argv[0] = 'thrustdyn'; "
+                               "from thrustdyn.cli.main import app; app()", "curves", "--help"],
+        capture_output=True, text=True, env=env, check=True)
+    assert out.split("Usage:")[1] == full.stdout.split("Usage:")[1]
+    _, probe = _program(["--help"])  # no command named: every command (the listing)
+    assert "'thrustdyn.cli.run'" in probe and "'thrustdyn.cli.ssv'" in probe
+
+
+def test_the_program_resumes_the_collector_when_a_command_runs():
+    # paused for the start-up (cli/startup.py), on again once a command starts
+    _, probe = _program(["curves", "--speed-rpm", "1e308"])  # refused once it runs
+    assert probe.startswith("True")
+    _, probe = _program(["--help"])  # no command ran: the process ends with it paused
+    assert probe.startswith("False")

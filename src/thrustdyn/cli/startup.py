@@ -38,7 +38,9 @@ def resume_collector() -> None:
 
 def main() -> None:
     """The ``thrustdyn`` program: the collector paused, the application run."""
-    pause_collector()
-    from thrustdyn.cli.main import app
+    import sys
 
-    app()
+    pause_collector()
+    from thrustdyn.cli.main import program_app
+
+    program_app(sys.argv[1:])()
