@@ -298,12 +298,15 @@ def lattice_chains(pending, ratio: float, with_free: bool):
     are solved along one chain per block, cold at the block's thickest node and warm-started
     down to the thinnest node any pending table of that side needs. A film's solution thus
     depends on its block alone, never on which clearances are asked together: the same bits
-    for a table computed alone or with others, from 1 or N workers.
+    for a table computed alone or with others, from 1 or N workers. A film off the lattice (a
+    float's edge film, e·cl or (1 − e)·cl) is solved in a run of two: its inner lattice
+    neighbour (cold), then the film.
 
     Parameters
     ----------
     pending : dict
-        Side key -> (bearing, geometry, films, owners), the films lattice nodes of ``ratio``.
+        Side key -> (bearing, geometry, films, owners), the films lattice nodes of ``ratio``
+        and the float's two edge films.
     ratio : float
         Lattice ratio q.
     with_free : bool
@@ -313,34 +316,54 @@ def lattice_chains(pending, ratio: float, with_free: bool):
     -------
     tasks : list of tuple
         :func:`side_curve.solve_side_run` tasks.
-    placement : list of (side group, numpy.ndarray)
-        Per task its side group and the lattice indices of its films, in the task's order.
+    placement : list of (side group, list)
+        Per task its side group and the node of each of its films, in the task's order (a
+        lattice index, ``("edge", film)``, or None for a film not kept).
     members : dict
-        Side key -> (side group, lattice indices of its films).
+        Side key -> (side group, the node of each of its films).
     """
     from thrustdyn.bearing.positions import FILM_LATTICE_REFERENCE_M, lattice_films
 
     log_q = math.log(ratio)
-    groups: dict[str, dict] = {}  # side group -> {block: lowest node}, and its bearing, pads
+    groups: dict[str, dict] = {}  # side group -> its bearing and pads, {block: lowest node},
+    #                               {edge film: its inner lattice neighbour}
     members = {}
     for key, (bearing, geometry, films, _) in pending.items():
         group = _side_key(bearing, geometry, np.zeros(0), with_free)
-        index = np.rint(np.log(films / FILM_LATTICE_REFERENCE_M) / log_q).astype(int)
-        members[key] = (group, index)
-        blocks = groups.setdefault(group, {"side": (bearing, geometry), "low": {}})["low"]
+        entry = groups.setdefault(group, {"side": (bearing, geometry), "low": {}, "edge": {}})
+        exact = np.log(films / FILM_LATTICE_REFERENCE_M) / log_q
+        index = np.rint(exact).astype(int)
+        on = np.abs(exact - index) < 1e-6
+        ids = []
+        for pos, (k, node) in enumerate(zip(index, on)):
+            if node:
+                ids.append(int(k))
+                continue
+            # an edge film of the float (e·cl or (1 − e)·cl): off the lattice, warm-started
+            # from its inner neighbour, the next node towards mid-float
+            k = int(np.ceil(exact[pos])) if pos == 0 else int(np.floor(exact[pos]))
+            entry["edge"][float(films[pos])] = k
+            ids.append(("edge", float(films[pos])))
+            index[pos] = k
+        members[key] = (group, ids)
+        blocks = entry["low"]
         for k in index:
             j = int(k) // CHAIN_FILMS
             blocks[j] = min(blocks.get(j, int(k)), int(k))
     tasks, placement = [], []
     for group, entry in groups.items():
         bearing, geometry = entry["side"]
+        side = (bearing.speed_rad_s, bearing.inlet_temperature_K, bearing.pad_options,
+                with_free, bearing.oil_supply)
         for j, low in sorted(entry["low"].items()):
             index = np.arange(CHAIN_FILMS * j + CHAIN_FILMS - 1, low - 1, -1)
             tasks.append((geometry, bearing.lubricant,
-                          tuple(float(h) for h in lattice_films(index, ratio)),
-                          bearing.speed_rad_s, bearing.inlet_temperature_K, bearing.pad_options,
-                          with_free, bearing.oil_supply))
-            placement.append((group, index))
+                          tuple(float(h) for h in lattice_films(index, ratio)), *side))
+            placement.append((group, [int(k) for k in index]))
+        for film, k in sorted(entry["edge"].items()):  # (neighbour cold, then the edge)
+            tasks.append((geometry, bearing.lubricant,
+                          (float(lattice_films([k], ratio)[0]), film), *side))
+            placement.append((group, [None, ("edge", film)]))
     return tasks, placement, members
 
 
@@ -369,12 +392,12 @@ def _solve_pending(pending, workers, progress, cache, with_free, ratio=None):
     runs = parallel_map(solve_side_run, [tasks[k] for k in first], workers=n_workers,
                         progress=progress, description="bearing curve")
     if ratio is not None:
-        solved = {}  # (side group, lattice index) -> row
+        solved = {}  # (side group, lattice index or edge film) -> row
         for k, rows in zip(first, runs):
-            group, index = placement[k]
-            solved.update({(group, int(i)): row for i, row in zip(index, rows)})
-        points = {key: np.array([solved[(group, int(i))] for i in index]).reshape(-1, n_rows)
-                  for key, (group, index) in members.items()}
+            group, ids = placement[k]
+            solved.update({(group, i): row for i, row in zip(ids, rows) if i is not None})
+        points = {key: np.array([solved[(group, i)] for i in ids]).reshape(-1, n_rows)
+                  for key, (group, ids) in members.items()}
     else:
         points = {key: np.full((p[2].size, n_rows), np.nan) for key, p in pending.items()}
         for k, rows in zip(first, runs):
@@ -480,7 +503,13 @@ def compute_curves_many(
         # each side's films: nodes of a lattice common to every clearance, covering the
         # direct films x and the reverse films cl − x of the float; each side with its own
         # supply (a stated split of the bearing's flow)
-        films, _, ratio = film_lattice(bearing.clearance_m, n_positions, edge_fraction)
+        lattice, _, ratio = film_lattice(bearing.clearance_m, n_positions, edge_fraction)
+        edge = position_grid(bearing.clearance_m, n_positions, edge_fraction * bearing.clearance_m)
+        # the float's first and last positions are films of the tables, so the force law's
+        # domain is the positions' (off the lattice, each warm-started from its inner node)
+        films = np.concatenate([[edge[0]], lattice[(lattice > edge[0] * (1 + 1e-9))
+                                                   & (lattice < edge[-1] * (1 - 1e-9))],
+                                [edge[-1]]])
         if bearing.identical_sides:
             requests.append((bearing, [(bearing.direct, films, bearing)]))
         else:
