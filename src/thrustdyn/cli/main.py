@@ -3,7 +3,7 @@
 Each subcommand lives in its own module of this package, which exposes ``register(app)``;
 physics is imported inside the commands so that ``thrustdyn --help`` starts fast. ``app`` has
 every subcommand. The program (``python -m thrustdyn.cli.main``, the ``thrustdyn`` script,
-``cli/startup.py``) builds, for a command line naming a subcommand, an application of that
+``cli/program.py``) builds, for a command line naming a subcommand, an application of that
 subcommand alone (:func:`build_app`): its options, help and errors are the same, and the other
 modules are neither imported nor turned into commands at start-up.
 """

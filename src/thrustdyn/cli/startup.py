@@ -4,7 +4,7 @@ Starting a command imports thousands of classes and functions (numpy, typer, pyd
 command's modules), which all live until the process ends; the collector's passes over them
 while they are being created find nothing to free and cost about a tenth of a cached
 command's CPU. The program (``python -m thrustdyn.cli.main``, the ``thrustdyn`` script) pauses
-the collector before its imports (:func:`pause_collector`) and resumes it when a command
+the collector before its imports (:func:`pause_collector`, ``cli/program.py``) and resumes it when a command
 starts running (:func:`resume_collector`, from ``cli.common.CheckedCommand.invoke``), first
 moving every object created so far into the permanent generation (``gc.freeze``), so later
 passes do not walk the start-up's objects again. Importing the CLI as a library (tests,
@@ -35,12 +35,3 @@ def resume_collector() -> None:
         gc.freeze()
         gc.enable()
 
-
-def main() -> None:
-    """The ``thrustdyn`` program: the collector paused, the application run."""
-    import sys
-
-    pause_collector()
-    from thrustdyn.cli.main import program_app
-
-    program_app(sys.argv[1:])()
