@@ -483,6 +483,16 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
                 if first:
                     shown.add(int(code))
                     handles.append(h)
+            for r in data.lift_off:  # the steady state integrated in time at that point
+                if (r.case, r.arrangement) != (i, j):
+                    continue
+                st = r.result.state
+                kind = (f"P{st.period}" if st.kind == "periodic" else
+                        "QP" if st.kind == "quasi-periodic" else "chaos")
+                ax.text(int(np.argmin(np.abs(flows - r.flow_l_min))),
+                        int(np.argmin(np.abs(np.asarray(data.loads_kN) - r.load_kN))),
+                        f"{kind}\n{r.result.frequency_Hz:g} Hz", ha="center", va="center",
+                        fontsize=5.5, color="k")
             ax.set_xticks(range(len(flows)), [f"{f:g}" for f in flows])
             ax.set_yticks(range(len(data.loads_kN)), [f"{w:g}" for w in data.loads_kN])
             ax.set(title=f"{case}, {arrangement}", xlabel="oil supply per bearing [l/min]",
@@ -492,8 +502,10 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
     handles.sort(key=lambda h: REGIMES.index(h.get_label()))
     fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=8)
     fig.suptitle(f"Response regime to the axial excitation ({data.excitation_N:g} N, "
-                 f"{data.frequency_Hz[0]:g}-{data.frequency_Hz[-1]:g} Hz) over (supply, load)",
-                 fontsize=10)
+                 f"{data.frequency_Hz[0]:g}-{data.frequency_Hz[-1]:g} Hz) over (supply, load)"
+                 + ("\ntext in a square: the steady state by time integration at the forcing "
+                    "written (Pk: periodic of period k, QP: quasi-periodic, chaos: chaotic)"
+                    if data.lift_off else ""), fontsize=10)
     yield "nonsmooth_regimes.png", fig
 
     fig, axes = plt.subplots(nc, n_arr, figsize=(11, 2.6 * nc + 0.8), sharex=True,

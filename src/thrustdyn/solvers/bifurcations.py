@@ -342,7 +342,8 @@ def period_doubled_branch(system, bifurcation: Bifurcation, harmonics: int,
     """
     if not offset > 0:
         raise InputError("offset", offset, "must be > 0")
-    hb2, y_star, p, _ = doubling_direction(bifurcation, system, harmonics, samples_per_harmonic)
+    hb2, y_star, p, ratio = doubling_direction(bifurcation, system, harmonics,
+                                               samples_per_harmonic)
     k2 = 2 * bifurcation.subharmonic
     lo, hi = sorted(float(v) / k2 for v in frequency_range_rad_s)
     problem = PeriodicContinuation(hb2, amplitude_scale_m, hi - lo,
@@ -357,7 +358,10 @@ def period_doubled_branch(system, bifurcation: Bifurcation, harmonics: int,
     if not ok:
         raise ConvergenceError("period-doubling branch switch", offset, tol, 0,
                                f"no period-{k2} point at offset {offset:g} from Omega = "
-                               f"{bifurcation.excitation_frequency_rad_s:g} rad/s")
+                               f"{bifurcation.excitation_frequency_rad_s:g} rad/s; the "
+                               f"period-{k2} balance's odd block there has smallest/largest "
+                               f"singular value {ratio:.2g} (0 up to the truncation where "
+                               f"the balance itself has the multiplier -1)")
     y1 = z1 * problem.scale
 
     def merged(y, t):

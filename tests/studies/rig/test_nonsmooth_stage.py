@@ -19,7 +19,7 @@ from thrustdyn.studies.rig.sections import STAGE_SECTIONS  # noqa: E402
 from thrustdyn.solvers.steady_state import SpectralLine, SteadyState  # noqa: E402
 from thrustdyn.studies.collar_motion import CollarSteadyState  # noqa: E402
 from thrustdyn.studies.rig.stages.nonsmooth import (  # noqa: E402
-    REGIMES, LiftOffMotion, NonsmoothData, _regime_of,
+    ORIGINS, REGIMES, LiftOffMotion, NonsmoothData, _no_response_motion, _regime_of,
 )
 
 FLOWS, LOADS, HEIGHTS = (166.6, 1500.0), (0.5, 10.0), (1.0, 10.0)
@@ -32,6 +32,7 @@ def _data():
     regime = np.ones(shape, int)
     regime[0, 0, 0, 0] = REGIMES.index("lifts off the stop")
     regime[0, 0, 1, 1] = REGIMES.index("period-doubling")
+    regime[0, 0, 1, 0] = REGIMES.index("no response")
     pd = np.full(shape, np.nan)
     pd[0, 0, 1, 1] = 180.0
     env = np.full(shape + (5,), np.nan)
@@ -60,7 +61,11 @@ def _data():
         lift_off=(LiftOffMotion(0, 0, 166.6, 0.5, CollarSteadyState(
             165.0, SteadyState("chaotic", 0, 55.0, 1.0, 2.0,
                                (SpectralLine(200.1, 2.3e-4, "other"),)),
-            2.3e-4, 3e-4, 0.75, 4.8)),),
+            2.3e-4, 3e-4, 0.75, 4.8)),
+                  LiftOffMotion(0, 0, 1500.0, 0.5, CollarSteadyState(
+                      120.0, SteadyState("periodic", 1, np.nan, 120.0, 120.0,
+                                         (SpectralLine(120.0, 1e-6, "harmonic"),)),
+                      1e-6, 1.2e-4, 0.0, 0.0), ORIGINS[1])),
         runout_on_stop=np.zeros(bshape, bool))
 
 
@@ -70,18 +75,32 @@ def test_dataset_windows_and_findings():
     assert ds["amplitude_max_stable"].attrs["units"] == "um" and list(ds["flow"].values) == list(FLOWS)
     assert ds["regime"].attrs["flag_meanings"].split()[5] == "lifts_off_the_stop"
     w = d.windows()["axial load"]["directed"]
-    assert w == {"period-doubling": [[10.0, 1500.0]], "lifts off the stop": [[0.5, 166.6]]}
+    assert w == {"period-doubling": [[10.0, 1500.0]], "lifts off the stop": [[0.5, 166.6]],
+                 "no response": [[0.5, 1500.0]]}
     found = d.findings()
     kinds = {f["mechanism"] for f in found}
     assert {"dead-band rattling", "sub-harmonic response", "collar runout"} <= kinds
     chaos = next(f for f in found if f["mechanism"] == "chaotic rattling")
     assert chaos["line_Hz"] == pytest.approx(200.1) and "time integration" in chaos["text"]
     lift = d.lift_off_dataset()
-    assert lift["kind"].values.tolist() == ["chaotic"] and lift["amplitude"].values[0] == 230.0
+    assert lift["kind"].values.tolist() == ["chaotic", "periodic"]
+    assert lift["amplitude"].values[0] == 230.0
+    assert lift["origin"].values.tolist() == ["lift-off", "no HB response"]
+    nohb = [f for f in found if "harmonic balance gives no response" in f["text"]]
+    assert len(nohb) == 1 and "1500 l/min 0.5 kN" in nohb[0]["where"]
+    assert d.windows()["axial load"]["directed"]["no response"] == [[0.5, 1500.0]]
+    assert [r["origin"] for r in d.summary()["lift_off"]] == ["lift-off", "no HB response"]
     assert "period2_amplitude_max_stable" in ds and "runout_on_stop" in ds
     sub = next(f for f in found if f["mechanism"] == "sub-harmonic response")
     assert sub["line_Hz"] == pytest.approx(90.0)  # half the forcing at the doubling
     assert set(found[0]) == {"case", "line_Hz", "mechanism", "amplitude_um", "where", "text"}
+
+
+def test_no_response_points_of_a_two_bearing_case_are_not_integrated():
+    failures = []
+    out = _no_response_motion([(0, 0, 1, 0)], {}, [False], LOADS, FLOWS, 213.0, 700.0,
+                              (165.0,), failures)
+    assert out == () and len(failures) == 1 and "not one mass on one law" in failures[0]
 
 
 def test_figures_are_the_ones_the_sections_reference():

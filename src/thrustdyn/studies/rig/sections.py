@@ -688,32 +688,38 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
         "where a directed supply's unloaded side ends its film inside the orbit, the force "
         "law jumps there by that side's load (a fold of the starved film), and harmonic "
         "balance, whose residual is then discontinuous in the coefficients, cannot converge "
-        "across the jump (studies.collar_motion integrates such orbits). Rows list only "
+        "across the jump; at such a point of a one-bearing case the steady state is integrated "
+        "in time (studies.collar_motion) and given in the next table. Rows list only "
         "regimes other than period-1. "
         f"CPU of the stage in this run: {data.cpu_seconds:.0f} s (curves from the cache)."
         + failed, rows)]
     if data.lift_off:
-        lrows = [["case", "point", "forcing [Hz]", "steady state", "amplitude 0-pk [µm]",
-                  "off the film [%]", "strongest lines [Hz]"]]
+        lrows = [["case", "point", "integrated because", "forcing [Hz]", "steady state",
+                  "amplitude 0-pk [µm]", "off the film [%]", "strongest lines [Hz]"]]
         for r in data.lift_off:
             st = r.result.state
             kind = f"periodic, period {st.period}" if st.kind == "periodic" else st.kind
             if np.isfinite(st.lyapunov_exponent):
                 kind += f" (λ₁ = {st.lyapunov_exponent:.3g} 1/s)"
             lrows.append([data.cases[r.case], f"{data.arrangements[r.arrangement]}, "
-                          f"{r.flow_l_min:g} l/min, {r.load_kN:g} kN", f"{r.result.frequency_Hz:g}",
+                          f"{r.flow_l_min:g} l/min, {r.load_kN:g} kN",
+                          "lifts off the film's end" if r.origin == "lift-off" else
+                          "harmonic balance: no response", f"{r.result.frequency_Hz:g}",
                           kind, f"{m_to_um(r.result.amplitude_m):.3g}",
                           f"{100 * r.result.off_film_fraction:.0f}",
                           ", ".join(f"{ln.frequency_Hz:.1f} ({ln.kind})"
                                     for ln in st.lines[:3])])
         sections.append(table_section(
-            "Lift-off motion", "The collar lifting off the film's end, integrated in time "
+            "Lift-off motion", "The collar lifting off the film's end, and the points where "
+            "harmonic balance gives no response, integrated in time "
             "(studies.collar_motion: the rotor mass on the bearing's law alone, started at rest "
-            "on the film's end; the law's jumps at the sides' dry ends located as events, the "
+            "on the film's end, or at the static position at a no-response point; the law's jumps at the sides' dry ends located as events, the "
             "rest on a jump held where both sides push at it; classified from the stroboscopic "
             "Poincaré set after the transient, the largest Lyapunov exponent estimated where "
-            "the set is not periodic within 4 forcing periods), one point per case: the "
-            "lift-off point nearest the rig's supply at the lowest load.", lrows))
+            "the set is not periodic within 4 forcing periods): per case the lift-off point "
+            "nearest the rig's supply at the lowest load, and every no-response point of a "
+            "one-bearing case (the one-mass model there is the rotor on that law; with two "
+            "bearings and the loader it is not, and such a point is not integrated).", lrows))
     sections.append(table_section(
         "What would confirm or refute", "Each prediction and the measurement "
         "that decides it (no experimental target is given).", [

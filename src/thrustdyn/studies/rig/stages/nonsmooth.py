@@ -52,6 +52,8 @@ REGIMES = ("no curves", "period-1", "period-doubling", "neimark-sacker", "held o
 LINES = ("1X", "pad passing")
 RIG_FLOW_L_MIN = 166.6
 """The rig's supply per bearing [l/min] (the flow stage's rig point)."""
+ORIGINS = ("lift-off", "no HB response")
+"""Why a point's steady state was integrated in time (LiftOffMotion.origin)."""
 LIFT_OFF_PERIODS = (40, 16, 10)
 """Forcing periods of the lift-off integration: transient, Poincaré section (4 × the largest
 period told apart, 4), Lyapunov estimate (only where the section is not periodic)."""
@@ -70,6 +72,10 @@ class LiftOffMotion:
     flow_l_min, load_kN : float
         The point [l/min], [kN].
     result : thrustdyn.studies.collar_motion.CollarSteadyState
+    origin : str
+        ``ORIGINS[0]`` ("lift-off": started at rest on the film's end, a load inside the
+        band edge's jump) or ``ORIGINS[1]`` ("no HB response": a point where harmonic balance
+        did not converge, started at rest at the static position on the film).
     """
 
     case: int
@@ -77,6 +83,7 @@ class LiftOffMotion:
     flow_l_min: float
     load_kN: float
     result: object
+    origin: str = "lift-off"
 
     def describe(self) -> str:
         """One line: kind, period, λ₁, amplitude, strongest lines."""
@@ -147,7 +154,8 @@ class NonsmoothData:
         period_doubled_branches) on the grid, stable / unstable [µm] (NaN: none; None: not
         computed).
     lift_off : tuple of LiftOffMotion
-        The lift-off motion integrated through the law's jumps (one point per case).
+        The steady states integrated in time through the law's jumps: the lift-off point
+        per case, and every "no response" point of a one-bearing case (origin).
     runout_on_stop : numpy.ndarray or None
         (bearing, arrangement, flow, load) bool: the runout lines there are those of the
         collar at rest on the film's end (the load inside the jump of a directed band's
@@ -260,6 +268,10 @@ class NonsmoothData:
              "arrangement": col([self.arrangements[r.arrangement] for r in rows]),
              "flow": col([r.flow_l_min for r in rows], {"units": "l/min"}),
              "load": col([r.load_kN for r in rows], {"units": "kN"}),
+             "origin": col([r.origin for r in rows], {
+                 "long_name": "lift-off: at rest on the film's end at the start; no HB "
+                 "response: harmonic balance did not converge there, started at rest at the "
+                 "static position"}),
              "excitation_frequency": col([r.result.frequency_Hz for r in rows], {"units": "Hz"}),
              "kind": col([r.result.state.kind for r in rows]),
              "period": col([r.result.state.period for r in rows],
@@ -306,7 +318,8 @@ class NonsmoothData:
                               "flow_l_min": r.flow_l_min, "load_kN": r.load_kN,
                               "excitation_frequency_Hz": r.result.frequency_Hz,
                               "kind": r.result.state.kind, "period": r.result.state.period,
-                              "amplitude_um": float(m_to_um(r.result.amplitude_m))}
+                              "amplitude_um": float(m_to_um(r.result.amplitude_m)),
+                              "origin": r.origin}
                              for r in self.lift_off],
                 "failures": list(self.failures),
                 "cpu_seconds": self.cpu_seconds}
@@ -364,8 +377,10 @@ class NonsmoothData:
                         "mechanism": mech, "amplitude_um": float(m_to_um(r.result.amplitude_m)),
                         "where": f"{self.arrangements[r.arrangement]} {r.flow_l_min:g} l/min "
                                  f"{r.load_kN:g} kN",
-                        "text": f"{self.cases[r.case]}: lifting off the film's end "
-                                f"(time integration through the law's jumps), "
+                        "text": f"{self.cases[r.case]}: " + (
+                            "lifting off the film's end" if r.origin == ORIGINS[0] else
+                            "where harmonic balance gives no response (started at the static "
+                            "position)") + f" (time integration through the law's jumps), "
                                 f"{r.describe()}."})
         for i, case in enumerate(self.cases):
             for code, mech, line in ((2, "sub-harmonic response", self.doubling_Hz),
@@ -445,6 +460,55 @@ def _lift_off_motion(regime, flows, loads, lift_laws, mass_kg, A0, frequencies_H
     return tuple(out)
 
 
+def _no_response_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A0,
+                        frequencies_Hz, failures):
+    """The steady state by time integration at each point where harmonic balance gave no
+    response (regime "no response"), at each of ``frequencies_Hz``: the rotor mass on the
+    case's bearing law (studies.collar_motion, the one-mass model of a one-bearing case with
+    the thrust on the shaft), started at rest at the static position on the film (at the
+    film's end where the load has none). A case with two bearings and the loader is not one
+    mass on one law: not integrated (a failure line says so).
+
+    Returns
+    -------
+    tuple of LiftOffMotion
+        With origin ``ORIGINS[1]``.
+    """
+    from thrustdyn.bearing import equilibrium_position
+    from thrustdyn.errors import ThrustdynError
+    from thrustdyn.studies.collar_motion import collar_steady_state
+
+    out = []
+    for c, j, k, m in points:
+        where = (f"{TABLE4_TITLES[STUDIES[c]]}, no-response point {loads[m]:g} kN, "
+                 f"{flows[k]:g} l/min")
+        if not one_bearing[c]:
+            failures.append(f"{where}: not integrated in time (two bearings and the loader: "
+                            "not one mass on one law)")
+            continue
+        curves = lift_laws[(c, j, k)]
+        W = kn_to_n(loads[m])
+        try:
+            start = equilibrium_position(curves, W).x_m
+        except ThrustdynError:
+            if curves.dead_band_m is None:
+                failures.append(f"{where}: no static position to start from")
+                continue
+            start = float(curves.dead_band_m[0]) * (1 - 1e-12)
+        for f in frequencies_Hz:
+            try:
+                r = collar_steady_state(curves, mass_kg, W, A0, float(hz_to_rad_s(f)), start,
+                                        transient_periods=LIFT_OFF_PERIODS[0],
+                                        section_periods=LIFT_OFF_PERIODS[1],
+                                        lyapunov_periods=LIFT_OFF_PERIODS[2], rtol=1e-7)
+            except ThrustdynError as error:
+                failures.append(f"{where}, {f:g} Hz: {_short(error)}")
+                continue
+            out.append(LiftOffMotion(c, int(j), float(flows[k]), float(loads[m]), r,
+                                     ORIGINS[1]))
+    return tuple(out)
+
+
 def _short(error, limit: int = 160) -> str:
     """The error's first line, cut at ``limit`` characters (an array in it can be long)."""
     text = str(error).splitlines()[0]
@@ -510,6 +574,7 @@ def compute(sim) -> NonsmoothData:
     on_stop = np.zeros((nb, na, nf, nl), bool)
     failures = []
     lift_laws = {}
+    no_response = []
     for c, case0 in enumerate(cases):
         omega_shaft = float(rpm_to_rad_s(case0.operating.speed_rpm))
         for j, arrangement in enumerate(ARRANGEMENTS):
@@ -597,6 +662,7 @@ def compute(sim) -> NonsmoothData:
                         bifs = response_bifurcations(cs.system, r)
                     except ThrustdynError as error:  # not converged, or beyond the tables
                         regime[c, j, k, m] = 6
+                        no_response.append((c, j, k, m))
                         jumps = law_jumps_m(lift_laws[(c, j, k)])
                         why = ("" if not jumps else " (the force law jumps at " + ", ".join(
                             f"{m_to_um(x):.1f}" for x in jumps) + " µm, a directed side's dry "
@@ -631,6 +697,9 @@ def compute(sim) -> NonsmoothData:
                     min_film[c, j, k, m] = m_to_um(float(r.min_film_m.min()))
     lift = _lift_off_motion(regime, flows, loads, lift_laws, mass, A0,
                             tuple(float(f) for f in s.lift_off_frequencies_Hz), failures)
+    lift += _no_response_motion(no_response, lift_laws, [len(sc.bearings) == 1 for sc in cases],
+                                loads, flows, mass, A0,
+                                tuple(float(f) for f in s.lift_off_frequencies_Hz), failures)
     sim.add_warnings(failures)
     return NonsmoothData(
         cases=tuple(TABLE4_TITLES[st] for st in STUDIES), bearings=tuple(labels),
