@@ -489,10 +489,11 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
                 st = r.result.state
                 kind = (f"P{st.period}" if st.kind == "periodic" else
                         "QP" if st.kind == "quasi-periodic" else "chaos")
-                ax.text(int(np.argmin(np.abs(flows - r.flow_l_min))),
-                        int(np.argmin(np.abs(np.asarray(data.loads_kN) - r.load_kN))),
-                        f"{kind}\n{r.result.frequency_Hz:g} Hz", ha="center", va="center",
-                        fontsize=5.5, color="k")
+                kk = int(np.argmin(np.abs(flows - r.flow_l_min)))
+                mm = int(np.argmin(np.abs(np.asarray(data.loads_kN) - r.load_kN)))
+                dark = REGIMES[int(data.regime[i, j, kk, mm])] in ("no response", "period-1")
+                ax.text(kk, mm, f"{kind}\n{r.result.frequency_Hz:g} Hz", ha="center",
+                        va="center", fontsize=6, color="w" if dark else "k")
             ax.set_xticks(range(len(flows)), [f"{f:g}" for f in flows])
             ax.set_yticks(range(len(data.loads_kN)), [f"{w:g}" for w in data.loads_kN])
             ax.set(title=f"{case}, {arrangement}", xlabel="oil supply per bearing [l/min]",
@@ -504,7 +505,8 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
     fig.suptitle(f"Response regime to the axial excitation ({data.excitation_N:g} N, "
                  f"{data.frequency_Hz[0]:g}-{data.frequency_Hz[-1]:g} Hz) over (supply, load)"
                  + ("\ntext in a square: the steady state by time integration at the forcing "
-                    "written (Pk: periodic of period k, QP: quasi-periodic, chaos: chaotic)"
+                    "written (Pk: periodic of period k, QP: quasi-periodic, chaos: chaotic); "
+                    "no response: harmonic balance did not converge"
                     if data.lift_off else ""), fontsize=10)
     yield "nonsmooth_regimes.png", fig
 

@@ -76,12 +76,14 @@ def plot_waterfall_3d(smap, title: str | None = None):
     for i, v in enumerate(smap.values):
         y = np.full_like(f, v)
         ax.plot(f, y, m_to_um(smap.amplitude_max_stable_m[i]), color=colors[i], lw=1.4,
-                label="stable" if i == 0 else None)
+                label=("period-1 branch, stable" if any(smap.period2_branches) else "stable")
+                if i == 0 else None)
         ax.plot(f, y, m_to_um(_low_branch(smap, i)), color=colors[i], lw=1.4)
         if np.any(np.isfinite(smap.amplitude_unstable_m[i])):  # only what is drawn
             ax.plot(f, y, m_to_um(smap.amplitude_unstable_m[i]), color="crimson", lw=1.0,
                     ls="--", label=None if unstable_drawn else "unstable")
             unstable_drawn = True
+    _draw_period2(ax, smap, three_d=True)
     crest = _interior_crests(smap)
     if np.any(crest):  # a crest at an end of the band is no peak: not drawn
         ax.plot(smap.peak_frequency_Hz[crest], smap.values[crest],
@@ -96,6 +98,29 @@ def plot_waterfall_3d(smap, title: str | None = None):
                  color="0.3", ha="right", va="top").set_in_layout(False)
     ax.set_title(title or f"Waterfall over {_words(smap)}")
     return fig
+
+
+def _draw_period2(ax, smap, three_d: bool) -> None:
+    """The period-2 branches of each value (SensitivityMap.period2_branches): in the
+    waterfall, amplitude against frequency at the value (stable solid, unstable dotted); in
+    the top view, the frequency span of each at the value. One legend entry per kind drawn."""
+    labelled = set()
+    for vi, branches in zip(smap.values, smap.period2_branches):
+        for _, f2, a2, st in branches:
+            for stable, style in ((True, "-"), (False, ":")):
+                keep = st if stable else ~st
+                if not np.any(keep):
+                    continue
+                what = (f"period-2 branch, {'stable' if stable else 'unstable'} "
+                        "(lines at f/2 and its odd multiples)")
+                label = None if what in labelled else what
+                labelled.add(what)
+                if three_d:
+                    ax.plot(f2, np.full_like(f2, vi), np.where(keep, m_to_um(a2), np.nan),
+                            color="darkorange", ls=style, lw=2.0, label=label)
+                else:
+                    ax.plot(np.where(keep, f2, np.nan), np.full_like(f2, vi), color="magenta",
+                            ls=style, lw=4.0 if stable else 1.5, alpha=0.8, label=label)
 
 
 def plot_top_view(smap, at_frequency_Hz: float | None = None, title: str | None = None,
@@ -157,6 +182,7 @@ def plot_top_view(smap, at_frequency_Hz: float | None = None, title: str | None 
             ax.plot([lo, hi], [vi, vi], color="orange", lw=3, alpha=0.9,
                     label="bi-stable interval" if first else None)
             first = False
+    _draw_period2(ax, smap, three_d=False)
     doublings = [(fd, vi) for vi, found in zip(v, smap.period_doublings) for fd, _ in found]
     if doublings:  # the period-1 branch's period doublings: a period-2 branch born at each
         fd, vd = np.array(doublings).T

@@ -118,8 +118,48 @@ def map_point(value: float, *, make_system: Callable[[float], MechanicalSystem],
     ds = response.to_dataset()
     ds["natural_frequency"] = ("mode", fn, {"units": "Hz",
                                             "long_name": "undamped linearised natural frequency"})
+    ds = _with_period2_branches(ds, system, response, int(response_dof))
     return ds.assign_attrs(parameter=parameter_name, parameter_value=float(value),
                            response_dof=int(response_dof))
+
+
+def _with_period2_branches(ds: xr.Dataset, system, response, response_dof: int) -> xr.Dataset:
+    """Add the period-2 branches born at the response's period doublings (located by
+    solvers.bifurcations.response_bifurcations, followed with their stability by
+    period_doubled_branches) to a map point's Dataset: on the dimension ``period2_point``,
+    ``period2_branch`` (index into the attribute ``period2_labels``), ``period2_frequency``
+    (excitation [Hz]), ``period2_amplitude`` (0-pk at ``response_dof`` [m]) and
+    ``period2_stable``; ``period2_notes`` says why a branch was not followed. Nothing is
+    added where the stored multipliers bracket no period doubling."""
+    import json
+
+    from thrustdyn.solvers.bifurcations import (
+        bracketed_crossings, period_doubled_branches, response_bifurcations,
+    )
+
+    mult = np.asarray(response.multipliers)
+    if mult.size == 0 or np.all(np.isnan(mult)) or not any(
+            kind == "period-doubling" for _, kind in bracketed_crossings(mult)):
+        return ds
+    try:
+        bifs = response_bifurcations(system, response)
+        branches, notes = period_doubled_branches(system, response, bifs, response_dof)
+    except ThrustdynError as error:
+        branches, notes = [], [str(error).splitlines()[0]]
+    index = np.concatenate([np.full(len(b.stable), i, int) for i, (_, b) in enumerate(branches)]
+                           or [np.zeros(0, int)])
+    cat = (lambda get: np.concatenate([get(b) for _, b in branches])) if branches else (
+        lambda get: np.zeros(0))
+    dim = "period2_point"
+    return ds.assign({
+        "period2_branch": (dim, index),
+        "period2_frequency": (dim, rad_s_to_hz(cat(lambda b: b.excitation_frequency_rad_s)),
+                              {"units": "Hz", "long_name": "excitation frequency"}),
+        "period2_amplitude": (dim, cat(lambda b: b.amplitude_m[:, response_dof]),
+                              {"units": "m", "long_name": "0-pk amplitude of the period-2 orbit"}),
+        "period2_stable": (dim, cat(lambda b: np.asarray(b.stable, float)).astype(np.int8)),
+    }).assign_attrs(period2_labels=json.dumps([label for label, _ in branches]),
+                    period2_notes=json.dumps(notes))
 
 
 def describe_inputs(obj: Any) -> Any:
@@ -290,6 +330,7 @@ def sensitivity_map(
     fixed = {"study": "sensitivity_map", "parameter": parameter_name,
              "omega_range": [repr(lo), repr(hi)], "harmonics": int(harmonics),
              "response_dof": int(response_dof), "continuation": continuation,
+             "period2_branches": 1,
              "system": describe_inputs(make_system) if key_inputs is None else key_inputs}
     points = [{"value": float(v)} for v in vals]
     if before_compute is not None:

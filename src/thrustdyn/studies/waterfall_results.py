@@ -138,6 +138,29 @@ class SensitivityMap:
                              if kind == "period-doubling"))
         return tuple(out)
 
+    @property
+    def period2_branches(self) -> tuple[tuple[tuple[str, np.ndarray, np.ndarray, np.ndarray],
+                                              ...], ...]:
+        """Per value, the period-2 branches born at its period doublings (map_point):
+        (label saying where the branch starts and ends, excitation frequency [Hz], 0-pk
+        amplitude [m], stable) each. Empty per value without a period doubling or when the
+        responses are not kept."""
+        import json
+
+        out = []
+        for ds in self.responses or ():
+            if "period2_branch" not in ds:
+                out.append(())
+                continue
+            labels = json.loads(ds.attrs.get("period2_labels", "[]"))
+            idx = ds["period2_branch"].values
+            out.append(tuple(
+                (label, ds["period2_frequency"].values[idx == i],
+                 ds["period2_amplitude"].values[idx == i],
+                 ds["period2_stable"].values[idx == i].astype(bool))
+                for i, label in enumerate(labels)))
+        return tuple(out) if self.responses else tuple(() for _ in range(self.n_values))
+
     def _at(self, pick) -> np.ndarray:
         out = np.full(self.n_values, np.nan)
         for i, sols in enumerate(self.at_frequency_solutions):
