@@ -505,7 +505,7 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
     fig.suptitle(f"Response regime to the axial excitation ({data.excitation_N:g} N, "
                  f"{data.frequency_Hz[0]:g}-{data.frequency_Hz[-1]:g} Hz) over (supply, load)"
                  + ("\ntext in a square: the steady state by time integration at the forcing "
-                    "written (Pk: periodic of period k, QP: quasi-periodic, chaos: chaotic); "
+                    "written (Pk: periodic of period k, QP: quasi-periodic, chaos: chaotic);\n"
                     "no response: harmonic balance did not converge"
                     if data.lift_off else ""), fontsize=10)
     yield "nonsmooth_regimes.png", fig

@@ -73,15 +73,15 @@ def plot_waterfall_3d(smap, title: str | None = None):
     f = smap.frequency_Hz
     colors = plt.cm.viridis(np.linspace(0.0, 0.9, max(smap.n_values, 1)))
     unstable_drawn = False
+    p1 = "period-1 branch, " if any(getattr(smap, "period2_branches", ())) else ""
     for i, v in enumerate(smap.values):
         y = np.full_like(f, v)
         ax.plot(f, y, m_to_um(smap.amplitude_max_stable_m[i]), color=colors[i], lw=1.4,
-                label=("period-1 branch, stable" if any(smap.period2_branches) else "stable")
-                if i == 0 else None)
+                label=f"{p1}stable" if i == 0 else None)
         ax.plot(f, y, m_to_um(_low_branch(smap, i)), color=colors[i], lw=1.4)
         if np.any(np.isfinite(smap.amplitude_unstable_m[i])):  # only what is drawn
             ax.plot(f, y, m_to_um(smap.amplitude_unstable_m[i]), color="crimson", lw=1.0,
-                    ls="--", label=None if unstable_drawn else "unstable")
+                    ls="--", label=None if unstable_drawn else f"{p1}unstable")
             unstable_drawn = True
     _draw_period2(ax, smap, three_d=True)
     crest = _interior_crests(smap)
@@ -105,7 +105,7 @@ def _draw_period2(ax, smap, three_d: bool) -> None:
     waterfall, amplitude against frequency at the value (stable solid, unstable dotted); in
     the top view, the frequency span of each at the value. One legend entry per kind drawn."""
     labelled = set()
-    for vi, branches in zip(smap.values, smap.period2_branches):
+    for vi, branches in zip(smap.values, getattr(smap, "period2_branches", ())):
         for _, f2, a2, st in branches:
             for stable, style in ((True, "-"), (False, ":")):
                 keep = st if stable else ~st

@@ -749,6 +749,13 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
              "peak-to-peak motion of the order of the band",
              "a probe motion confined to the loaded film (peak-to-peak far below the band) or "
              "only harmonics of the forcing"],
+            ["steady state at a no-response point (lift-off table, 'harmonic balance: no "
+             "response')",
+             "axial probe spectrum and a once-per-forcing-period sample of the probe at that "
+             "supply, load and forcing",
+             "the listed kind (a closed once-per-period set of k points where periodic, a "
+             "spread set where chaotic) and lines",
+             "another kind, or lines other than those listed"],
             ["period-2 branch (thick lines of the forced responses)",
              "the probe's line at half the forcing during a slow up- and down-sweep",
              "its amplitude following the drawn period-2 branch between its doublings",
