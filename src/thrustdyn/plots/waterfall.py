@@ -103,11 +103,13 @@ def plot_waterfall_3d(smap, title: str | None = None):
 def _draw_period2(ax, smap, three_d: bool) -> None:
     """The period-2 branches of each value (SensitivityMap.period2_branches): in the
     waterfall, amplitude against frequency at the value (stable solid, unstable dotted); in
-    the top view, the frequency span of each at the value. One legend entry per kind drawn."""
+    the top view, the frequency span of its stable part at the value (the unstable part would
+    lie under it). One legend entry per kind drawn."""
     labelled = set()
+    kinds = ((True, "-"), (False, ":")) if three_d else ((True, "-"),)
     for vi, branches in zip(smap.values, getattr(smap, "period2_branches", ())):
         for _, f2, a2, st in branches:
-            for stable, style in ((True, "-"), (False, ":")):
+            for stable, style in kinds:
                 keep = st if stable else ~st
                 if not np.any(keep):
                     continue
