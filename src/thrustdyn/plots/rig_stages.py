@@ -492,8 +492,8 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
                 kk = int(np.argmin(np.abs(flows - r.flow_l_min)))
                 mm = int(np.argmin(np.abs(np.asarray(data.loads_kN) - r.load_kN)))
                 dark = REGIMES[int(data.regime[i, j, kk, mm])] in ("no response", "period-1")
-                ax.text(kk, mm, f"{kind}\n{r.result.frequency_Hz:g} Hz", ha="center",
-                        va="center", fontsize=6, color="w" if dark else "k")
+                ax.text(kk, mm, kind, ha="center", va="center", fontsize=6,
+                        color="w" if dark else "k")
             ax.set_xticks(range(len(flows)), [f"{f:g}" for f in flows])
             ax.set_yticks(range(len(data.loads_kN)), [f"{w:g}" for w in data.loads_kN])
             ax.set(title=f"{case}, {arrangement}", xlabel="oil supply per bearing [l/min]",
@@ -504,8 +504,10 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
     fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=8)
     fig.suptitle(f"Response regime to the axial excitation ({data.excitation_N:g} N, "
                  f"{data.frequency_Hz[0]:g}-{data.frequency_Hz[-1]:g} Hz) over (supply, load)"
-                 + ("\ntext in a square: the steady state by time integration at the forcing "
-                    "written (Pk: periodic of period k, QP: quasi-periodic, chaos: chaotic);\n"
+                 + ("\ntext in a square: the steady state by time integration, forcing at "
+                    + ", ".join(f"{f:g}" for f in sorted({r.result.frequency_Hz
+                                                          for r in data.lift_off}))
+                    + " Hz (Pk: periodic of period k, QP: quasi-periodic, chaos: chaotic);\n"
                     "no response: harmonic balance did not converge"
                     if data.lift_off else ""), fontsize=10)
     yield "nonsmooth_regimes.png", fig
