@@ -142,3 +142,23 @@ def test_settings_refuse_a_non_positive_load():
     with pytest.raises(InputError) as err:
         rig_settings(case)
     assert "nonsmooth" in err.value.field
+
+
+def test_liouville_gap_is_round_off_for_right_multipliers_and_counts_the_wrong_ones():
+    """A damped oscillator (constant damping c, forced below its contact's gap: linear):
+    Liouville's formula gives the product of its two multipliers exactly, exp(−c·T/m); the
+    harmonic balance's multipliers meet it, and multipliers scaled by 10 each miss it by two
+    orders of magnitude."""
+    from dataclasses import replace
+
+    from support.piecewise_linear import UnilateralSpring1DOF
+    from thrustdyn.solvers.continuation import frequency_response
+    from thrustdyn.studies.rig.stages.nonsmooth import liouville_gap
+
+    s = UnilateralSpring1DOF(P=0.02)  # at most 0.2 < gap 0.5: no contact
+    r = frequency_response(s, (0.6, 2.4), harmonics=10, ds_max=0.1)
+    mu = np.asarray(r.multipliers)
+    T = 2 * np.pi / np.asarray(r.omega_rad_s)
+    assert np.prod(mu, axis=1).real == pytest.approx(np.exp(-s.c * T / s.m), rel=1e-4)
+    assert liouville_gap(s, r) < 1e-4
+    assert liouville_gap(s, replace(r, multipliers=10 * mu)) == pytest.approx(2.0, abs=1e-4)

@@ -689,7 +689,11 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
         "law jumps there by that side's load (a fold of the starved film), and harmonic "
         "balance, whose residual is then discontinuous in the coefficients, cannot converge "
         "across the jump; at such a point of a one-bearing case the steady state is integrated "
-        "in time (studies.collar_motion) and given in the next table. Rows list only "
+        "in time (studies.collar_motion) and given in the next table. Each response's Floquet "
+        "multipliers are checked against Liouville's formula (their product is exp(−∮ C/m dt) "
+        "along the orbit, `liouville_gap` in nonsmooth.nc); a response that misses it by more "
+        "than an order of magnitude is named in the warnings: its stability and the "
+        "bifurcations located from it are not trustworthy. Rows list only "
         "regimes other than period-1. "
         f"CPU of the stage in this run: {data.cpu_seconds:.0f} s (curves from the cache)."
         + failed, rows)]

@@ -54,6 +54,8 @@ RIG_FLOW_L_MIN = 166.6
 """The rig's supply per bearing [l/min] (the flow stage's rig point)."""
 ORIGINS = ("lift-off", "no HB response")
 """Why a point's steady state was integrated in time (LiftOffMotion.origin)."""
+LIOUVILLE_ORDERS = 1.0
+"""Largest Liouville gap [orders of magnitude] of a response whose stability is trusted."""
 LIFT_OFF_PERIODS = (40, 16, 10)
 """Forcing periods of the lift-off integration: transient, Poincaré section (4 × the largest
 period told apart, 4), Lyapunov estimate (only where the section is not periodic)."""
@@ -163,6 +165,11 @@ class NonsmoothData:
         force stays inside the jump's margins W and W_end − W, NaN beyond).
     regimes : tuple of str
         The names of the regime codes (``REGIMES``).
+    liouville_gap : numpy.ndarray or None
+        (case, arrangement, flow, load) how far the response's Floquet multipliers are from
+        Liouville's formula, the largest over its points [orders of magnitude]
+        (liouville_gap; NaN: no response). Above ``LIOUVILLE_ORDERS`` the stability there,
+        and the bifurcations located from it, are not trustworthy (a warning says so).
     """
 
     cases: tuple
@@ -197,6 +204,7 @@ class NonsmoothData:
     lift_off: tuple = ()
     runout_on_stop: np.ndarray | None = None
     regimes: tuple = REGIMES
+    liouville_gap: np.ndarray | None = None
 
     def to_dataset(self) -> xr.Dataset:
         """The arrays with their coordinates and units."""
@@ -229,6 +237,11 @@ class NonsmoothData:
                                     {"units": "um"}),
                 "runout_frequency": (("bearing", "line"), self.runout_frequency_Hz,
                                      {"units": "Hz"}),
+                **({} if self.liouville_gap is None else {
+                    "liouville_gap": (grid, self.liouville_gap, {
+                        "units": "1", "long_name": "largest |log10 prod(multipliers) - "
+                        "log10 exp(-integral of tr(M^-1 df/dv) over the period)| along the "
+                        "response: 0 up to round-off for right multipliers"})}),
                 **({} if self.runout_on_stop is None else {
                     "runout_on_stop": (bgrid, self.runout_on_stop.astype(np.int8), {
                         "long_name": "1: the collar rests on the film's end (inside the "
@@ -509,6 +522,50 @@ def _no_response_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A
     return tuple(out)
 
 
+def liouville_gap(system, response, n_samples: int = 256) -> float:
+    """How far a response's stored Floquet multipliers are from Liouville's formula, the
+    largest over its points, in orders of magnitude (a check of the stability that does not
+    use it): for M·x'' + f(x, x') = f(t) the monodromy's determinant is
+    ∏μ = exp(−∮ tr(M⁻¹·∂f/∂x') dt) over the period (Liouville; e.g. Nayfeh & Balachandran,
+    *Applied Nonlinear Dynamics*, §3.3), so |log₁₀|∏μ| − log₁₀ exp(−∮…)| is round-off
+    for multipliers that are right, and large where they are not.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+    response : FrequencyResponse
+        Period-1, with stability.
+    n_samples : int
+        Samples of the period in the integral.
+
+    Returns
+    -------
+    float
+        The largest gap [orders of magnitude] (inf for an overflowed multiplier; nan without
+        multipliers).
+    """
+    Minv = np.linalg.inv(np.asarray(system.mass_matrix, float))
+    tau = 2 * np.pi * np.arange(n_samples) / n_samples
+    worst = np.nan
+    for w, C, mu in zip(response.omega_rad_s, response.coefficients_m, response.multipliers):
+        mu = np.asarray(mu)
+        if np.any(np.isnan(mu)):
+            continue
+        H = (C.shape[0] - 1) // 2
+        k = np.arange(1, H + 1)[:, None]
+        cos, sin = np.cos(k * tau), np.sin(k * tau)  # (H, N)
+        X = C[0][:, None] + C[1::2].T @ cos + C[2::2].T @ sin
+        V = w * (C[2::2].T @ (k * cos) - C[1::2].T @ (k * sin))
+        _, _, Cv = system.internal_force(X, V)
+        trace = np.einsum("ij,jin->n", Minv, np.asarray(Cv))
+        expected = -np.mean(trace) * 2 * np.pi / w  # ln ∏μ
+        with np.errstate(divide="ignore", over="ignore"):
+            got = float(np.sum(np.log(np.abs(mu))))
+        gap = abs(got - expected) / np.log(10.0)
+        worst = gap if not np.isfinite(worst) else max(worst, gap)
+    return float(worst)
+
+
 def _short(error, limit: int = 160) -> str:
     """The error's first line, cut at ``limit`` characters (an array in it can be long)."""
     text = str(error).splitlines()[0]
@@ -565,8 +622,8 @@ def compute(sim) -> NonsmoothData:
     regime = np.zeros((nc, na, nf, nl), int)
     env, env_u, env2, env2_u = (np.full((nc, na, nf, nl, grid_Hz.size), np.nan)
                                 for _ in range(4))
-    peak, peak_f, min_film, pd_f, ns_f, ns2 = (np.full((nc, na, nf, nl), np.nan)
-                                               for _ in range(6))
+    peak, peak_f, min_film, pd_f, ns_f, ns2, liou = (np.full((nc, na, nf, nl), np.nan)
+                                                     for _ in range(7))
     edge_W = np.full((nb, na, nf), np.nan)
     bb_f, bb_a = (np.full((nb, na, nf, nl, len(heights)), np.nan) for _ in range(2))
     ro_F, ro_M, ro_x = (np.full((nb, na, nf, nl, 2), np.nan) for _ in range(3))
@@ -675,6 +732,15 @@ def compute(sim) -> NonsmoothData:
                     fr = rad_s_to_hz(r.omega_rad_s)
                     (regime[c, j, k, m], pd_f[c, j, k, m], ns_f[c, j, k, m],
                      ns2[c, j, k, m]) = _regime_of(bifs, bool(np.all(r.stable)))
+                    liou[c, j, k, m] = liouville_gap(cs.system, r)
+                    if liou[c, j, k, m] > LIOUVILLE_ORDERS and regime[c, j, k, m] != 1:
+                        failures.append(
+                            f"{where}, {W:g} kN response: its Floquet multipliers ("
+                            f"{r.stability_method}) are {liou[c, j, k, m]:.3g} orders of "
+                            "magnitude from Liouville's formula (their product against "
+                            "exp(-∮ C/m dt) along the orbit): its stability and the "
+                            f"{REGIMES[regime[c, j, k, m]]} located from it are not "
+                            "trustworthy")
                     if any(b.kind == "period-doubling" for b in bifs):
                         try:
                             branches, notes = period_doubled_branches(cs.system, r, bifs)
@@ -711,7 +777,7 @@ def compute(sim) -> NonsmoothData:
         backbone_frequency_Hz=bb_f, backbone_amplitude_um=bb_a, runout_force_N=ro_F,
         runout_moment_Nm=ro_M, runout_response_um=ro_x, runout_frequency_Hz=ro_f,
         period2_stable_um=env2, period2_unstable_um=env2_u, lift_off=lift,
-        runout_on_stop=on_stop,
+        runout_on_stop=on_stop, liouville_gap=liou,
         failures=tuple(failures),
         cpu_seconds=float(time.process_time() - t0))
 
