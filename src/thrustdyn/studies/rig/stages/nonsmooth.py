@@ -169,7 +169,8 @@ class NonsmoothData:
         (case, arrangement, flow, load) how far the response's Floquet multipliers are from
         Liouville's formula, the largest over its points [orders of magnitude]
         (liouville_gap; NaN: no response). Above ``LIOUVILLE_ORDERS`` the stability there,
-        and the bifurcations located from it, are not trustworthy (a warning says so).
+        and the regime and bifurcations found from it, are not trustworthy (a warning says
+        so).
     """
 
     cases: tuple
@@ -733,14 +734,13 @@ def compute(sim) -> NonsmoothData:
                     (regime[c, j, k, m], pd_f[c, j, k, m], ns_f[c, j, k, m],
                      ns2[c, j, k, m]) = _regime_of(bifs, bool(np.all(r.stable)))
                     liou[c, j, k, m] = liouville_gap(cs.system, r)
-                    if liou[c, j, k, m] > LIOUVILLE_ORDERS and regime[c, j, k, m] != 1:
+                    if liou[c, j, k, m] > LIOUVILLE_ORDERS:
                         failures.append(
                             f"{where}, {W:g} kN response: its Floquet multipliers ("
                             f"{r.stability_method}) are {liou[c, j, k, m]:.3g} orders of "
                             "magnitude from Liouville's formula (their product against "
-                            "exp(-∮ C/m dt) along the orbit): its stability and the "
-                            f"{REGIMES[regime[c, j, k, m]]} located from it are not "
-                            "trustworthy")
+                            "exp(-∮ C/m dt) along the orbit): its stability, and its regime "
+                            f"({REGIMES[regime[c, j, k, m]]}), are not trustworthy")
                     if any(b.kind == "period-doubling" for b in bifs):
                         try:
                             branches, notes = period_doubled_branches(cs.system, r, bifs)
