@@ -483,6 +483,18 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
                 if first:
                     shown.add(int(code))
                     handles.append(h)
+            gap = getattr(data, "liouville_gap", None)
+            if gap is not None:  # multipliers off Liouville's formula: stability not trusted
+                kk, mm = np.nonzero(gap[i, j] > data.liouville_orders)
+                if kk.size:
+                    label = ("stability not trustworthy (multipliers off Liouville's "
+                             "formula)")
+                    h = ax.scatter(kk, mm, s=300, marker="s", facecolors="none",
+                                   edgecolors="k", linewidths=1.6, hatch="///",
+                                   label=label if label not in shown else "_nolegend_")
+                    if label not in shown:
+                        shown.add(label)
+                        handles.append(h)
             for r in data.lift_off:  # the steady state integrated in time at that point
                 if (r.case, r.arrangement) != (i, j):
                     continue
@@ -500,7 +512,8 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
                    ylabel="static load [kN]", xlim=(-0.6, len(flows) - 0.4),
                    ylim=(-0.6, len(data.loads_kN) - 0.4))
             ax.title.set_fontsize(9)
-    handles.sort(key=lambda h: REGIMES.index(h.get_label()))
+    handles.sort(key=lambda h: REGIMES.index(h.get_label()) if h.get_label() in REGIMES
+                 else len(REGIMES))
     fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=8)
     fig.suptitle(f"Response regime to the axial excitation ({data.excitation_N:g} N, "
                  f"{data.frequency_Hz[0]:g}-{data.frequency_Hz[-1]:g} Hz) over (supply, load)"

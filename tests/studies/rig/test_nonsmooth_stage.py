@@ -66,7 +66,8 @@ def _data():
                       120.0, SteadyState("periodic", 1, np.nan, 120.0, 120.0,
                                          (SpectralLine(120.0, 1e-6, "harmonic"),)),
                       1e-6, 1.2e-4, 0.0, 0.0), ORIGINS[1])),
-        runout_on_stop=np.zeros(bshape, bool))
+        runout_on_stop=np.zeros(bshape, bool),
+        liouville_gap=np.where(regime == REGIMES.index("period-doubling"), 40.0, 1e-13))
 
 
 def test_dataset_windows_and_findings():
@@ -91,6 +92,7 @@ def test_dataset_windows_and_findings():
     assert d.windows()["axial load"]["directed"]["no response"] == [[0.5, 1500.0]]
     assert [r["origin"] for r in d.summary()["lift_off"]] == ["lift-off", "no HB response"]
     assert "period2_amplitude_max_stable" in ds and "runout_on_stop" in ds
+    assert float(ds["liouville_gap"].max()) == 40.0
     sub = next(f for f in found if f["mechanism"] == "sub-harmonic response")
     assert sub["line_Hz"] == pytest.approx(90.0)  # half the forcing at the doubling
     assert set(found[0]) == {"case", "line_Hz", "mechanism", "amplitude_um", "where", "text"}

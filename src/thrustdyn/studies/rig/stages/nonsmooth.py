@@ -171,6 +171,8 @@ class NonsmoothData:
         (liouville_gap; NaN: no response). Above ``LIOUVILLE_ORDERS`` the stability there,
         and the regime and bifurcations found from it, are not trustworthy (a warning says
         so).
+    liouville_orders : float
+        That threshold (``LIOUVILLE_ORDERS``) [orders of magnitude].
     """
 
     cases: tuple
@@ -206,6 +208,7 @@ class NonsmoothData:
     runout_on_stop: np.ndarray | None = None
     regimes: tuple = REGIMES
     liouville_gap: np.ndarray | None = None
+    liouville_orders: float = 1.0
 
     def to_dataset(self) -> xr.Dataset:
         """The arrays with their coordinates and units."""
@@ -777,7 +780,7 @@ def compute(sim) -> NonsmoothData:
         backbone_frequency_Hz=bb_f, backbone_amplitude_um=bb_a, runout_force_N=ro_F,
         runout_moment_Nm=ro_M, runout_response_um=ro_x, runout_frequency_Hz=ro_f,
         period2_stable_um=env2, period2_unstable_um=env2_u, lift_off=lift,
-        runout_on_stop=on_stop, liouville_gap=liou,
+        runout_on_stop=on_stop, liouville_gap=liou, liouville_orders=LIOUVILLE_ORDERS,
         failures=tuple(failures),
         cpu_seconds=float(time.process_time() - t0))
 
