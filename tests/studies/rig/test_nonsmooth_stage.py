@@ -95,6 +95,7 @@ def test_dataset_windows_and_findings():
     assert float(ds["liouville_gap"].max()) == 40.0
     sub = next(f for f in found if f["mechanism"] == "sub-harmonic response")
     assert sub["line_Hz"] == pytest.approx(90.0)  # half the forcing at the doubling
+    assert "1 of these 1 points rest on Floquet multipliers off Liouville" in sub["text"]
     assert set(found[0]) == {"case", "line_Hz", "mechanism", "amplitude_um", "where", "text"}
 
 

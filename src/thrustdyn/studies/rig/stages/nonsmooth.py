@@ -424,6 +424,13 @@ class NonsmoothData:
                 else:
                     text = (f"the load is below the excitation's {self.excitation_N:g} N: the "
                             "collar leaves the film's end every cycle and impacts it")
+                if code in (2, 3) and self.liouville_gap is not None:
+                    off = self.liouville_gap[i][self.regime[i] == code] > self.liouville_orders
+                    if off.any():
+                        text += (f" ({int(off.sum())} of these {off.size} points rest on "
+                                 "Floquet multipliers off Liouville's formula by more than "
+                                 f"{self.liouville_orders:g} order of magnitude: not "
+                                 "trustworthy there)")
                 out.append({"case": case, "line_Hz": None if f0 is None else
                             (f0 / 2 if code == 2 else f2), "mechanism": mech,
                             "amplitude_um": None, "where": where,
