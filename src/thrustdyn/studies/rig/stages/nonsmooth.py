@@ -538,8 +538,9 @@ def liouville_gap(system, response, n_samples: int = 256) -> float:
     largest over its points, in orders of magnitude (a check of the stability that does not
     use it): for M·x'' + f(x, x') = f(t) the monodromy's determinant is
     ∏μ = exp(−∮ tr(M⁻¹·∂f/∂x') dt) over the period (Liouville; e.g. Nayfeh & Balachandran,
-    *Applied Nonlinear Dynamics*, §3.3), so |log₁₀|∏μ| − log₁₀ exp(−∮…)| is round-off
-    for multipliers that are right, and large where they are not.
+    *Applied Nonlinear Dynamics*, §3.3), so the distance between log₁₀ of the product's
+    modulus and log₁₀ exp(−∮…) is round-off for multipliers that are right, and large where
+    they are not.
 
     Parameters
     ----------
