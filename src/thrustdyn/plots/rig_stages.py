@@ -483,17 +483,46 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
                 if first:
                     shown.add(int(code))
                     handles.append(h)
+            gap = getattr(data, "liouville_gap", None)
+            if gap is not None:  # multipliers off Liouville's formula: stability not trusted
+                kk, mm = np.nonzero(gap[i, j] > data.liouville_orders)
+                if kk.size:
+                    label = ("stability not trustworthy (multipliers off Liouville's "
+                             "formula)")
+                    h = ax.scatter(kk, mm, s=300, marker="s", facecolors="none",
+                                   edgecolors="k", linewidths=1.6, hatch="///",
+                                   label=label if label not in shown else "_nolegend_")
+                    if label not in shown:
+                        shown.add(label)
+                        handles.append(h)
+            for r in data.lift_off:  # the steady state integrated in time at that point
+                if (r.case, r.arrangement) != (i, j):
+                    continue
+                st = r.result.state
+                kind = (f"P{st.period}" if st.kind == "periodic" else
+                        "QP" if st.kind == "quasi-periodic" else "chaos")
+                kk = int(np.argmin(np.abs(flows - r.flow_l_min)))
+                mm = int(np.argmin(np.abs(np.asarray(data.loads_kN) - r.load_kN)))
+                dark = REGIMES[int(data.regime[i, j, kk, mm])] in ("no response", "period-1")
+                ax.text(kk, mm, kind, ha="center", va="center", fontsize=6,
+                        color="w" if dark else "k")
             ax.set_xticks(range(len(flows)), [f"{f:g}" for f in flows])
             ax.set_yticks(range(len(data.loads_kN)), [f"{w:g}" for w in data.loads_kN])
             ax.set(title=f"{case}, {arrangement}", xlabel="oil supply per bearing [l/min]",
                    ylabel="static load [kN]", xlim=(-0.6, len(flows) - 0.4),
                    ylim=(-0.6, len(data.loads_kN) - 0.4))
             ax.title.set_fontsize(9)
-    handles.sort(key=lambda h: REGIMES.index(h.get_label()))
+    handles.sort(key=lambda h: REGIMES.index(h.get_label()) if h.get_label() in REGIMES
+                 else len(REGIMES))
     fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=8)
     fig.suptitle(f"Response regime to the axial excitation ({data.excitation_N:g} N, "
-                 f"{data.frequency_Hz[0]:g}-{data.frequency_Hz[-1]:g} Hz) over (supply, load)",
-                 fontsize=10)
+                 f"{data.frequency_Hz[0]:g}-{data.frequency_Hz[-1]:g} Hz) over (supply, load)"
+                 + ("\ntext in a square: the steady state by time integration, forcing at "
+                    + ", ".join(f"{f:g}" for f in sorted({r.result.frequency_Hz
+                                                          for r in data.lift_off}))
+                    + " Hz (Pk: periodic of period k, QP: quasi-periodic, chaos: chaotic);\n"
+                    "no response: harmonic balance did not converge"
+                    if data.lift_off else ""), fontsize=10)
     yield "nonsmooth_regimes.png", fig
 
     fig, axes = plt.subplots(nc, n_arr, figsize=(11, 2.6 * nc + 0.8), sharex=True,

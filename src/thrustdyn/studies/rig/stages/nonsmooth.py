@@ -52,6 +52,10 @@ REGIMES = ("no curves", "period-1", "period-doubling", "neimark-sacker", "held o
 LINES = ("1X", "pad passing")
 RIG_FLOW_L_MIN = 166.6
 """The rig's supply per bearing [l/min] (the flow stage's rig point)."""
+ORIGINS = ("lift-off", "no HB response")
+"""Why a point's steady state was integrated in time (LiftOffMotion.origin)."""
+LIOUVILLE_ORDERS = 1.0
+"""Largest Liouville gap [orders of magnitude] of a response whose stability is trusted."""
 LIFT_OFF_PERIODS = (40, 16, 10)
 """Forcing periods of the lift-off integration: transient, Poincaré section (4 × the largest
 period told apart, 4), Lyapunov estimate (only where the section is not periodic)."""
@@ -70,6 +74,10 @@ class LiftOffMotion:
     flow_l_min, load_kN : float
         The point [l/min], [kN].
     result : thrustdyn.studies.collar_motion.CollarSteadyState
+    origin : str
+        ``ORIGINS[0]`` ("lift-off": started at rest on the film's end, a load inside the
+        band edge's jump) or ``ORIGINS[1]`` ("no HB response": a point where harmonic balance
+        did not converge, started at rest at the static position on the film).
     """
 
     case: int
@@ -77,6 +85,7 @@ class LiftOffMotion:
     flow_l_min: float
     load_kN: float
     result: object
+    origin: str = "lift-off"
 
     def describe(self) -> str:
         """One line: kind, period, λ₁, amplitude, strongest lines."""
@@ -147,7 +156,8 @@ class NonsmoothData:
         period_doubled_branches) on the grid, stable / unstable [µm] (NaN: none; None: not
         computed).
     lift_off : tuple of LiftOffMotion
-        The lift-off motion integrated through the law's jumps (one point per case).
+        The steady states integrated in time through the law's jumps: the lift-off point
+        per case, and every "no response" point of a one-bearing case (origin).
     runout_on_stop : numpy.ndarray or None
         (bearing, arrangement, flow, load) bool: the runout lines there are those of the
         collar at rest on the film's end (the load inside the jump of a directed band's
@@ -155,6 +165,14 @@ class NonsmoothData:
         force stays inside the jump's margins W and W_end − W, NaN beyond).
     regimes : tuple of str
         The names of the regime codes (``REGIMES``).
+    liouville_gap : numpy.ndarray or None
+        (case, arrangement, flow, load) how far the response's Floquet multipliers are from
+        Liouville's formula, the largest over its points [orders of magnitude]
+        (liouville_gap; NaN: no response). Above ``LIOUVILLE_ORDERS`` the stability there,
+        and the regime and bifurcations found from it, are not trustworthy (a warning says
+        so).
+    liouville_orders : float
+        That threshold (``LIOUVILLE_ORDERS``) [orders of magnitude].
     """
 
     cases: tuple
@@ -189,6 +207,8 @@ class NonsmoothData:
     lift_off: tuple = ()
     runout_on_stop: np.ndarray | None = None
     regimes: tuple = REGIMES
+    liouville_gap: np.ndarray | None = None
+    liouville_orders: float = 1.0
 
     def to_dataset(self) -> xr.Dataset:
         """The arrays with their coordinates and units."""
@@ -221,6 +241,11 @@ class NonsmoothData:
                                     {"units": "um"}),
                 "runout_frequency": (("bearing", "line"), self.runout_frequency_Hz,
                                      {"units": "Hz"}),
+                **({} if self.liouville_gap is None else {
+                    "liouville_gap": (grid, self.liouville_gap, {
+                        "units": "1", "long_name": "largest |log10 prod(multipliers) - "
+                        "log10 exp(-integral of tr(M^-1 df/dv) over the period)| along the "
+                        "response: 0 up to round-off for right multipliers"})}),
                 **({} if self.runout_on_stop is None else {
                     "runout_on_stop": (bgrid, self.runout_on_stop.astype(np.int8), {
                         "long_name": "1: the collar rests on the film's end (inside the "
@@ -260,6 +285,10 @@ class NonsmoothData:
              "arrangement": col([self.arrangements[r.arrangement] for r in rows]),
              "flow": col([r.flow_l_min for r in rows], {"units": "l/min"}),
              "load": col([r.load_kN for r in rows], {"units": "kN"}),
+             "origin": col([r.origin for r in rows], {
+                 "long_name": "lift-off: at rest on the film's end at the start; no HB "
+                 "response: harmonic balance did not converge there, started at rest at the "
+                 "static position"}),
              "excitation_frequency": col([r.result.frequency_Hz for r in rows], {"units": "Hz"}),
              "kind": col([r.result.state.kind for r in rows]),
              "period": col([r.result.state.period for r in rows],
@@ -306,7 +335,8 @@ class NonsmoothData:
                               "flow_l_min": r.flow_l_min, "load_kN": r.load_kN,
                               "excitation_frequency_Hz": r.result.frequency_Hz,
                               "kind": r.result.state.kind, "period": r.result.state.period,
-                              "amplitude_um": float(m_to_um(r.result.amplitude_m))}
+                              "amplitude_um": float(m_to_um(r.result.amplitude_m)),
+                              "origin": r.origin}
                              for r in self.lift_off],
                 "failures": list(self.failures),
                 "cpu_seconds": self.cpu_seconds}
@@ -364,8 +394,10 @@ class NonsmoothData:
                         "mechanism": mech, "amplitude_um": float(m_to_um(r.result.amplitude_m)),
                         "where": f"{self.arrangements[r.arrangement]} {r.flow_l_min:g} l/min "
                                  f"{r.load_kN:g} kN",
-                        "text": f"{self.cases[r.case]}: lifting off the film's end "
-                                f"(time integration through the law's jumps), "
+                        "text": f"{self.cases[r.case]}: " + (
+                            "lifting off the film's end" if r.origin == ORIGINS[0] else
+                            "where harmonic balance gives no response (started at the static "
+                            "position)") + f" (time integration through the law's jumps), "
                                 f"{r.describe()}."})
         for i, case in enumerate(self.cases):
             for code, mech, line in ((2, "sub-harmonic response", self.doubling_Hz),
@@ -392,6 +424,13 @@ class NonsmoothData:
                 else:
                     text = (f"the load is below the excitation's {self.excitation_N:g} N: the "
                             "collar leaves the film's end every cycle and impacts it")
+                if code in (2, 3) and self.liouville_gap is not None:
+                    off = self.liouville_gap[i][self.regime[i] == code] > self.liouville_orders
+                    if off.any():
+                        text += (f" ({int(off.sum())} of these {off.size} points rest on "
+                                 "Floquet multipliers off Liouville's formula by more than "
+                                 f"{self.liouville_orders:g} order of magnitude: not "
+                                 "trustworthy there)")
                 out.append({"case": case, "line_Hz": None if f0 is None else
                             (f0 / 2 if code == 2 else f2), "mechanism": mech,
                             "amplitude_um": None, "where": where,
@@ -443,6 +482,100 @@ def _lift_off_motion(regime, flows, loads, lift_laws, mass_kg, A0, frequencies_H
                 continue
             out.append(LiftOffMotion(c, int(j), float(flows[k]), float(loads[m]), r))
     return tuple(out)
+
+
+def _no_response_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A0,
+                        frequencies_Hz, failures):
+    """The steady state by time integration at each point where harmonic balance gave no
+    response (regime "no response"), at each of ``frequencies_Hz``: the rotor mass on the
+    case's bearing law (studies.collar_motion, the one-mass model of a one-bearing case with
+    the thrust on the shaft), started at rest at the static position on the film (at the
+    film's end where the load has none). A case with two bearings and the loader is not one
+    mass on one law: not integrated (a failure line says so).
+
+    Returns
+    -------
+    tuple of LiftOffMotion
+        With origin ``ORIGINS[1]``.
+    """
+    from thrustdyn.bearing import equilibrium_position
+    from thrustdyn.errors import ThrustdynError
+    from thrustdyn.studies.collar_motion import collar_steady_state
+
+    out = []
+    for c, j, k, m in points:
+        where = (f"{TABLE4_TITLES[STUDIES[c]]}, no-response point {loads[m]:g} kN, "
+                 f"{flows[k]:g} l/min")
+        if not one_bearing[c]:
+            failures.append(f"{where}: not integrated in time (two bearings and the loader: "
+                            "not one mass on one law)")
+            continue
+        curves = lift_laws[(c, j, k)]
+        W = kn_to_n(loads[m])
+        try:
+            start = equilibrium_position(curves, W).x_m
+        except ThrustdynError:
+            if curves.dead_band_m is None:
+                failures.append(f"{where}: no static position to start from")
+                continue
+            start = float(curves.dead_band_m[0]) * (1 - 1e-12)
+        for f in frequencies_Hz:
+            try:
+                r = collar_steady_state(curves, mass_kg, W, A0, float(hz_to_rad_s(f)), start,
+                                        transient_periods=LIFT_OFF_PERIODS[0],
+                                        section_periods=LIFT_OFF_PERIODS[1],
+                                        lyapunov_periods=LIFT_OFF_PERIODS[2], rtol=1e-7)
+            except ThrustdynError as error:
+                failures.append(f"{where}, {f:g} Hz: {_short(error)}")
+                continue
+            out.append(LiftOffMotion(c, int(j), float(flows[k]), float(loads[m]), r,
+                                     ORIGINS[1]))
+    return tuple(out)
+
+
+def liouville_gap(system, response, n_samples: int = 256) -> float:
+    """How far a response's stored Floquet multipliers are from Liouville's formula, the
+    largest over its points, in orders of magnitude (a check of the stability that does not
+    use it): for M·x'' + f(x, x') = f(t) the monodromy's determinant is
+    ∏μ = exp(−∮ tr(M⁻¹·∂f/∂x') dt) over the period (Liouville; e.g. Nayfeh & Balachandran,
+    *Applied Nonlinear Dynamics*, §3.3), so the distance between log₁₀ of the product's
+    modulus and log₁₀ exp(−∮…) is round-off for multipliers that are right, and large where
+    they are not.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+    response : FrequencyResponse
+        Period-1, with stability.
+    n_samples : int
+        Samples of the period in the integral.
+
+    Returns
+    -------
+    float
+        The largest gap [orders of magnitude] (inf for an overflowed multiplier; nan without
+        multipliers).
+    """
+    Minv = np.linalg.inv(np.asarray(system.mass_matrix, float))
+    tau = 2 * np.pi * np.arange(n_samples) / n_samples
+    worst = np.nan
+    for w, C, mu in zip(response.omega_rad_s, response.coefficients_m, response.multipliers):
+        mu = np.asarray(mu)
+        if np.any(np.isnan(mu)):
+            continue
+        H = (C.shape[0] - 1) // 2
+        k = np.arange(1, H + 1)[:, None]
+        cos, sin = np.cos(k * tau), np.sin(k * tau)  # (H, N)
+        X = C[0][:, None] + C[1::2].T @ cos + C[2::2].T @ sin
+        V = w * (C[2::2].T @ (k * cos) - C[1::2].T @ (k * sin))
+        _, _, Cv = system.internal_force(X, V)
+        trace = np.einsum("ij,jin->n", Minv, np.asarray(Cv))
+        expected = -np.mean(trace) * 2 * np.pi / w  # ln ∏μ
+        with np.errstate(divide="ignore", over="ignore"):
+            got = float(np.sum(np.log(np.abs(mu))))
+        gap = abs(got - expected) / np.log(10.0)
+        worst = gap if not np.isfinite(worst) else max(worst, gap)
+    return float(worst)
 
 
 def _short(error, limit: int = 160) -> str:
@@ -501,8 +634,8 @@ def compute(sim) -> NonsmoothData:
     regime = np.zeros((nc, na, nf, nl), int)
     env, env_u, env2, env2_u = (np.full((nc, na, nf, nl, grid_Hz.size), np.nan)
                                 for _ in range(4))
-    peak, peak_f, min_film, pd_f, ns_f, ns2 = (np.full((nc, na, nf, nl), np.nan)
-                                               for _ in range(6))
+    peak, peak_f, min_film, pd_f, ns_f, ns2, liou = (np.full((nc, na, nf, nl), np.nan)
+                                                     for _ in range(7))
     edge_W = np.full((nb, na, nf), np.nan)
     bb_f, bb_a = (np.full((nb, na, nf, nl, len(heights)), np.nan) for _ in range(2))
     ro_F, ro_M, ro_x = (np.full((nb, na, nf, nl, 2), np.nan) for _ in range(3))
@@ -510,6 +643,7 @@ def compute(sim) -> NonsmoothData:
     on_stop = np.zeros((nb, na, nf, nl), bool)
     failures = []
     lift_laws = {}
+    no_response = []
     for c, case0 in enumerate(cases):
         omega_shaft = float(rpm_to_rad_s(case0.operating.speed_rpm))
         for j, arrangement in enumerate(ARRANGEMENTS):
@@ -597,6 +731,7 @@ def compute(sim) -> NonsmoothData:
                         bifs = response_bifurcations(cs.system, r)
                     except ThrustdynError as error:  # not converged, or beyond the tables
                         regime[c, j, k, m] = 6
+                        no_response.append((c, j, k, m))
                         jumps = law_jumps_m(lift_laws[(c, j, k)])
                         why = ("" if not jumps else " (the force law jumps at " + ", ".join(
                             f"{m_to_um(x):.1f}" for x in jumps) + " µm, a directed side's dry "
@@ -609,6 +744,14 @@ def compute(sim) -> NonsmoothData:
                     fr = rad_s_to_hz(r.omega_rad_s)
                     (regime[c, j, k, m], pd_f[c, j, k, m], ns_f[c, j, k, m],
                      ns2[c, j, k, m]) = _regime_of(bifs, bool(np.all(r.stable)))
+                    liou[c, j, k, m] = liouville_gap(cs.system, r)
+                    if liou[c, j, k, m] > LIOUVILLE_ORDERS:
+                        failures.append(
+                            f"{where}, {W:g} kN response: its Floquet multipliers ("
+                            f"{r.stability_method}) are {liou[c, j, k, m]:.3g} orders of "
+                            "magnitude from Liouville's formula (their product against "
+                            "exp(-∮ C/m dt) along the orbit): its stability, and its regime "
+                            f"({REGIMES[regime[c, j, k, m]]}), are not trustworthy")
                     if any(b.kind == "period-doubling" for b in bifs):
                         try:
                             branches, notes = period_doubled_branches(cs.system, r, bifs)
@@ -631,6 +774,9 @@ def compute(sim) -> NonsmoothData:
                     min_film[c, j, k, m] = m_to_um(float(r.min_film_m.min()))
     lift = _lift_off_motion(regime, flows, loads, lift_laws, mass, A0,
                             tuple(float(f) for f in s.lift_off_frequencies_Hz), failures)
+    lift += _no_response_motion(no_response, lift_laws, [len(sc.bearings) == 1 for sc in cases],
+                                loads, flows, mass, A0,
+                                tuple(float(f) for f in s.lift_off_frequencies_Hz), failures)
     sim.add_warnings(failures)
     return NonsmoothData(
         cases=tuple(TABLE4_TITLES[st] for st in STUDIES), bearings=tuple(labels),
@@ -642,7 +788,7 @@ def compute(sim) -> NonsmoothData:
         backbone_frequency_Hz=bb_f, backbone_amplitude_um=bb_a, runout_force_N=ro_F,
         runout_moment_Nm=ro_M, runout_response_um=ro_x, runout_frequency_Hz=ro_f,
         period2_stable_um=env2, period2_unstable_um=env2_u, lift_off=lift,
-        runout_on_stop=on_stop,
+        runout_on_stop=on_stop, liouville_gap=liou, liouville_orders=LIOUVILLE_ORDERS,
         failures=tuple(failures),
         cpu_seconds=float(time.process_time() - t0))
 
