@@ -298,6 +298,14 @@ class SelfExcitedResult:
         Per Hopf point, (damped frequency [Hz], ζ) of the linear pad-stability model's least
         damped mode at p_c with its own static THD state: the check of the point against a
         model without film tables (:data:`HOPF_CHECK_ZETA`, :data:`HOPF_CHECK_FREQUENCY`).
+    interpolation : tuple of dict
+        Along flow, inlet temperature and speed (tables rebuilt per value), per branch: the
+        family the cycles were continued on, interpolated in p between tables built at nodes
+        (solvers.interpolated_family): {"node_step", "nodes" (those built), "check_value",
+        "blend_frequency_Hz", "blend_damping_ratio", "built_frequency_Hz",
+        "built_damping_ratio"} (the least damped mode of the blend and of tables built at
+        the middle of the interval next to the Hopf point on the branch's side). Empty on
+        shared tables.
     """
 
     parameter: str
@@ -310,6 +318,7 @@ class SelfExcitedResult:
     table_use: tuple = ()
     warnings: tuple = ()
     linear_at_hopf: tuple = ()
+    interpolation: tuple = ()
 
     def to_dict(self) -> dict:
         """{"hopf": [{"value", "frequency_Hz", "criticality", ...}], "branch": [{"value",
@@ -347,7 +356,8 @@ class SelfExcitedResult:
                 "model_linear": {"frequency_Hz": self.model_frequency_Hz,
                                  "damping_ratio": self.model_damping_ratio},
                 "branch_messages": [b.message for b in self.branches],
-                "model_warnings": list(self.warnings)}
+                "model_warnings": list(self.warnings),
+                "interpolation": [dict(i) for i in self.interpolation]}
 
 
 HOPF_CHECK_ZETA = 0.01
@@ -414,7 +424,8 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
                           n_steps: int = 10, harmonics: int = 5, max_points: int = 60,
                           tol: float | None = None, n_film: int = 9, n_tilt: int = 7,
                           stability: bool = True, ds: float = 0.5,
-                          ds_max: float = 4.0) -> SelfExcitedResult:
+                          ds_max: float = 4.0, node_step: float | None = None
+                          ) -> SelfExcitedResult:
     """Hopf points along p in [lo, hi] and the limit cycles from each (module docstring).
 
     Parameters
@@ -441,6 +452,10 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
     ds, ds_max : float
         First and largest arclength step (solvers.limit_cycle.limit_cycle_branch; the
         coefficients scaled by AMPLITUDE_SCALE_M, ω by ω₀, p by hi − lo).
+    node_step : float, optional
+        Along flow, inlet temperature and speed: the spacing of the tables' nodes the cycles
+        are continued on, interpolated between (:func:`interpolation_nodes`; default
+        (hi − lo)/(2·n_steps)) [parameter units].
 
     Returns
     -------
@@ -460,10 +475,13 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
     """
     from thrustdyn.errors import ThrustdynError
     from thrustdyn.solvers.hopf import check_parameter_range, hopf_points
+    from thrustdyn.solvers.interpolated_family import InterpolatedFamily
     from thrustdyn.solvers.limit_cycle import limit_cycle_branch
     from thrustdyn.solvers.static import solve_static
 
     start = inputs.value(parameter)
+    if node_step is not None and not (math.isfinite(node_step) and node_step > 0):
+        raise InputError("node_step", node_step, "must be finite and > 0")
     check_parameter_range(parameter, (lo, hi), start)
     if parameter in NONNEGATIVE and lo < 0:
         raise InputError(f"{parameter} range", (lo, hi), "must not go below 0")
@@ -488,15 +506,39 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
     scan = hopf_points(system_at, (lo, hi), parameter=parameter, start=start, n_steps=n_steps,
                        tol=tol, length_scale_m=float(np.min(films)), growth_tol_1_s=growth_tol)
     # the cycles are continued where the static state was followed (past a scan end the
-    # system may not exist: films closed, no supply for a film)
-    branches = tuple(limit_cycle_branch(system_at, scan.scanned_range, h, harmonics=harmonics,
-                                        max_points=max_points, stability=stability,
-                                        phase_dof=0, start_amplitude_m=START_AMPLITUDE_M,
-                                        amplitude_scale_m=AMPLITUDE_SCALE_M, ds=ds,
-                                        ds_max=ds_max)
-                     for h in scan.points)
-    use = tuple(branch_table_use(system_at, b) for b in branches)
+    # system may not exist: films closed, no supply for a film); with tables rebuilt per
+    # value, on the family interpolated between tables built at nodes (module docstring)
     notes = [f"{parameter}: {end.text}" for end in scan.ends]
+    if node_step is None:
+        node_step = (hi - lo) / (2.0 * n_steps)
+    branches, families, interpolation = [], [], []
+    for h in scan.points:
+        family = system_at
+        if parameter not in SHARED_TABLES:
+            family = InterpolatedFamily(system_at, interpolation_nodes(
+                h.value, *scan.scanned_range, node_step))
+        branches.append(limit_cycle_branch(
+            family, scan.scanned_range, h, harmonics=harmonics, max_points=max_points,
+            stability=stability, phase_dof=0, start_amplitude_m=START_AMPLITUDE_M,
+            amplitude_scale_m=AMPLITUDE_SCALE_M, ds=ds, ds_max=ds_max))
+        families.append(family)
+        if parameter not in SHARED_TABLES:
+            record = interpolation_check(family, system_at, h.value, branches[-1])
+            interpolation.append({"node_step": float(node_step), **record})
+            if check_against_linear(record["built_frequency_Hz"], record["built_damping_ratio"],
+                                    (record["blend_frequency_Hz"],
+                                     record["blend_damping_ratio"])) is not None:
+                notes.append(
+                    f"the cycles from the Hopf point at {parameter} = {h.value:.6g} lie on "
+                    f"tables interpolated between nodes {node_step:g} apart; at {parameter} = "
+                    f"{record['check_value']:.6g} the blend's least damped mode is at "
+                    f"{record['blend_frequency_Hz']:.4g} Hz, ζ = "
+                    f"{record['blend_damping_ratio']:+.3g}, tables built there "
+                    f"{record['built_frequency_Hz']:.4g} Hz, ζ = "
+                    f"{record['built_damping_ratio']:+.3g}: outside the interpolation's "
+                    "accuracy")
+    branches = tuple(branches)
+    use = tuple(branch_table_use(f, b) for f, b in zip(families, branches))
     why = check_against_linear(f_model, z_model, (float(ld.damped_frequency_Hz),
                                                   float(ld.damping_ratio)))
     if why is not None:
@@ -530,7 +572,66 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
                              linear_damping_ratio=float(ld.damping_ratio),
                              model_frequency_Hz=f_model, model_damping_ratio=z_model,
                              table_use=use, warnings=tuple(notes),
-                             linear_at_hopf=tuple(checks))
+                             linear_at_hopf=tuple(checks), interpolation=tuple(interpolation))
+
+
+def interpolation_nodes(center: float, lo: float, hi: float, step: float) -> np.ndarray:
+    """Nodes center + k·step inside [lo, hi] (k integer), and lo and hi themselves.
+
+    A node closer than step/4 to lo or hi is dropped (the end stands for it), except the
+    centre, which is always a node (the Hopf point's own tables).
+
+    Parameters
+    ----------
+    center : float
+        The node every other one is spaced from (a Hopf point) [parameter units].
+    lo, hi : float
+        The range [parameter units], lo <= center <= hi.
+    step : float
+        Node spacing [parameter units], > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        Increasing node values.
+    """
+    k = np.arange(math.ceil((lo - center) / step), math.floor((hi - center) / step) + 1)
+    inner = center + step * k
+    inner = inner[((inner - lo > 0.25 * step) & (hi - inner > 0.25 * step)) | (k == 0)]
+    return np.unique(np.concatenate([[lo], inner, [hi]]))
+
+
+def interpolation_check(family, system_at, center: float, branch) -> dict:
+    """The least damped mode of an interpolated family and of a system built at the middle of
+    the node interval next to ``center`` on the branch's side: the accuracy of the blend.
+
+    Parameters
+    ----------
+    family : InterpolatedFamily
+        The family the branch was continued on.
+    system_at : callable
+        p -> the system built at p (the family's own builder).
+    center : float
+        The Hopf point [parameter units] (a node).
+    branch : LimitCycleBranch
+        Its branch (its mean value of p gives the side).
+
+    Returns
+    -------
+    dict
+        {"nodes": the nodes built, "check_value", "blend_frequency_Hz",
+        "blend_damping_ratio", "built_frequency_Hz", "built_damping_ratio"}.
+    """
+    nodes = family.nodes
+    k = int(np.flatnonzero(nodes == center)[0])
+    side = np.mean(branch.value) - center if branch.n_points else 1.0
+    j = k if (side >= 0 and k + 1 < nodes.size) or k == 0 else k - 1
+    mid = 0.5 * (nodes[j] + nodes[j + 1])
+    f_blend, z_blend = least_damped_of(family(mid))
+    f_built, z_built = least_damped_of(system_at(mid))
+    return {"nodes": [float(v) for v in family.built_nodes], "check_value": float(mid),
+            "blend_frequency_Hz": f_blend, "blend_damping_ratio": z_blend,
+            "built_frequency_Hz": f_built, "built_damping_ratio": z_built}
 
 
 START_AMPLITUDE_M = 2e-8
