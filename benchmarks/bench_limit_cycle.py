@@ -106,5 +106,23 @@ def real_model() -> list[tuple]:
     return rows
 
 
+def run() -> list[dict]:
+    """Rows for benchmarks/run.py: issue 22's item 7 judged on the real model (the tables, the
+    Hopf scan and the 100-point branch with Floquet stability, CPU of this process: one core
+    of the two), with the branch alone beside it."""
+    rows = real_model()
+    (_, c_tables, _, n), (_, c_scan, _, h), (name, c_branch, _, note) = rows
+    total = c_tables + c_scan + c_branch
+    return [
+        {"name": "collar + pads (bearing #2, 600 um, 1500 l/min, 2 kN): 100-point limit-cycle "
+                 "branch with Floquet stability, tables and Hopf scan included",
+         "value": total, "unit": "s CPU", "target": "<= 30", "cpu_s": total,
+         "note": f"issue 22 item 7; tables {c_tables:.1f} s ({n}), Hopf scan {c_scan:.1f} s "
+                 f"({h}), {name} {c_branch:.1f} s: {note}"},
+        {"name": "collar + pads: the 100-point branch with stability alone", "value": c_branch,
+         "unit": "s CPU", "target": "", "cpu_s": c_branch, "note": name},
+    ]
+
+
 if __name__ == "__main__":
     main()

@@ -1,5 +1,5 @@
 """A family of systems interpolated between nodes in p: exact at the nodes and for a family
-linear in p, continuous through a family that jumps, and the limit cycles continued on it
+linear in p (also extrapolated beyond the end nodes), continuous through a family that jumps, and the limit cycles continued on it
 against the closed form of the blended system (van der Pol's rescaled amplitude)."""
 
 import numpy as np
@@ -27,8 +27,6 @@ def test_blend_is_exact_at_the_nodes_and_for_a_family_linear_in_p():
             np.testing.assert_allclose(got, want, rtol=1e-13, atol=1e-14)
     assert family(-0.1) is family.node_system(1)
     assert family.built_nodes.tolist() == [-0.5, -0.1, 0.3, 0.5]
-    with pytest.raises(InputError, match="outside the interpolation nodes"):
-        family(0.61)
     assert family(0.55).internal_force(x, v)[0] == pytest.approx(
         Lienard(0.55, -1.0, 0.3).internal_force(x, v)[0], rel=1e-13)
 
@@ -40,8 +38,8 @@ def test_blend_of_two_systems_is_their_weighted_force_and_refuses_bad_weights():
     assert f[0, 0] == pytest.approx(0.75 * a.internal_force(x, v)[0][0, 0]
                                     + 0.25 * b.internal_force(x, v)[0][0, 0], rel=1e-14)
     assert InterpolatedSystem(a, b, 0.25).gaps(x).shape == (0, 1)
-    with pytest.raises(InputError, match="extrapolation"):
-        InterpolatedSystem(a, b, 1.6)
+    with pytest.raises(InputError, match="finite"):
+        InterpolatedSystem(a, b, float("nan"))
     with pytest.raises(InputError, match="increasing"):
         InterpolatedFamily(lambda p: a, [0.0, 0.0])
 

@@ -148,3 +148,14 @@ def test_cli_meniscus_lag_key():
     assert ok.exit_code == 0, ok.output
     (lagged,) = json.loads(ok.stdout)["hopf_meniscus_lag"]
     assert lagged["value_lagged"] > lagged["value_quasi_static"] > 0
+
+
+def test_fill_lag_hopf_points_refuses_in_one_line_a_range_where_the_linear_model_has_no_film():
+    """At 10 l/min the directed supply forms no film: the range is refused as an InputError
+    naming the value (one line), not a FilmClosureError from inside the scan."""
+    from thrustdyn.studies.self_excited import BaseInputs, fill_lag_hopf_points
+
+    with pytest.raises(InputError, match="no film at flow-l-min = 10 ") as info:
+        fill_lag_hopf_points(BaseInputs(flow_l_min=1500.0, lubrication="directed"),
+                             "flow-l-min", 10.0, 1600.0, n_steps=2)
+    assert "\n" not in str(info.value)

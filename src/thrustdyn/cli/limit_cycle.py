@@ -50,7 +50,8 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
     if meniscus_lag_scale is not None:
         from thrustdyn.studies.self_excited import fill_lag_hopf_points
 
-        lagged = fill_lag_hopf_points(inputs, parameter, lo, hi,
+        # over the part the nonlinear scan covered (beyond it the films may not exist)
+        lagged = fill_lag_hopf_points(inputs, parameter, *result.scan.scanned_range,
                                       time_constant_scale=meniscus_lag_scale, n_steps=n_steps)
     b, linear = build(inputs)
     summary = result.to_dict()

@@ -19,6 +19,7 @@ The nodes are built on demand: only the intervals a continuation enters are paid
 
 from __future__ import annotations
 
+import math
 from typing import Callable
 
 import numpy as np
@@ -34,8 +35,8 @@ class InterpolatedSystem:
     a, b : MechanicalSystem
         The systems at the interval's two nodes.
     w : float
-        Weight of ``b``: in [0, 1] between the nodes, a little outside for the linear
-        extrapolation beyond an end node (:class:`InterpolatedFamily`).
+        Weight of ``b``: in [0, 1] between the nodes, outside for the linear extrapolation
+        beyond an end node (:class:`InterpolatedFamily`).
 
     Notes
     -----
@@ -51,9 +52,8 @@ class InterpolatedSystem:
             raise InputError("interpolated systems", (a.n_dof, b.n_dof),
                              "need the same number of DOFs")
         w = float(w)
-        if not -0.5 <= w <= 1.5:
-            raise InputError("w", w, "must lie in [-0.5, 1.5] (at most half an interval "
-                             "of extrapolation)")
+        if not math.isfinite(w):
+            raise InputError("w", w, "must be finite")
         self.a, self.b, self.w = a, b, w
         self.n_dof = a.n_dof
         self.mass_matrix = self._blend(a.mass_matrix, b.mass_matrix)
@@ -117,9 +117,9 @@ class InterpolatedFamily:
 
     Notes
     -----
-    Up to half the end interval beyond the end nodes the family is extrapolated linearly
-    from that interval (a continuation's corrector and its finite differences in p step a
-    little past its bounds); further out it is refused (an InputError).
+    Beyond the end nodes the family is extrapolated linearly from the end interval: a
+    continuation's predictor and its finite differences in p may step past its bounds (its
+    points are then placed on them), so nothing there is a result.
     """
 
     def __init__(self, system_at: Callable[[float], object], nodes):
@@ -144,10 +144,8 @@ class InterpolatedFamily:
     def __call__(self, p: float):
         p = float(p)
         nodes = self.nodes
-        if not (nodes[0] - 0.5 * (nodes[1] - nodes[0]) <= p
-                <= nodes[-1] + 0.5 * (nodes[-1] - nodes[-2])):
-            raise InputError("parameter", p, f"outside the interpolation nodes "
-                             f"[{nodes[0]:g}, {nodes[-1]:g}] by more than half an interval")
+        if not math.isfinite(p):
+            raise InputError("parameter", p, "must be finite")
         k = int(np.searchsorted(nodes, p, side="right")) - 1
         k = min(max(k, 0), nodes.size - 2)
         if p == nodes[k]:

@@ -824,13 +824,17 @@ def fill_lag_hopf_points(inputs: BaseInputs, parameter: str, lo: float, hi: floa
     Raises
     ------
     InputError
-        For a range that does not bracket the start value, or a bad scale.
-    ConvergenceError, FilmClosureError
-        Where the linear model has no state or its collar root is not found (never a
+        For a range that does not bracket the start value, or a bad scale, or a range with a
+        value where the linear model has no film (one line naming the value: the scan needs
+        the films over the whole range; ``thrustdyn limit-cycle`` asks for the part the
+        nonlinear model's scan covered).
+    ConvergenceError
+        Where the linear model's static state or its collar root is not found (never a
         crossing reported absent).
     """
     from scipy.optimize import brentq
 
+    from thrustdyn.errors import FilmClosureError
     from thrustdyn.models.pad_stability.fill_lag import collar_mode_with_fill_lag
     from thrustdyn.solvers.hopf import check_parameter_range
 
@@ -845,8 +849,13 @@ def fill_lag_hopf_points(inputs: BaseInputs, parameter: str, lo: float, hi: floa
     def mode(p):
         p = float(p)
         if p not in cache:
-            bearing, result = build(inputs.with_value(parameter, p))
-            cache[p] = collar_mode_with_fill_lag(result, bearing, time_constant_scale)
+            try:
+                bearing, result = build(inputs.with_value(parameter, p))
+                cache[p] = collar_mode_with_fill_lag(result, bearing, time_constant_scale)
+            except FilmClosureError as error:
+                raise InputError(f"{parameter} range", (lo, hi), f"the linear model has no film "
+                                 f"at {parameter} = {p:.6g} ({error}): give a range where "
+                                 "every film exists") from None
         return cache[p]
 
     grid = np.linspace(lo, hi, int(n_steps) + 1)
@@ -979,3 +988,173 @@ def linear_stability_crossing(inputs: BaseInputs, parameter: str, lo: float, hi:
             "damped mode's ζ jumps there, no crossing could be located")
     return LinearCrossing(parameter=parameter, value=float(p), tolerance=float(tol),
                           frequency_Hz=f, residual=abs(z), stabilising=bool(z_hi > z_lo))
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class CrossingCycles:
+    """The nonlinear model's Hopf point and limit cycles at a change of stability located on
+    the linear model (:class:`LinearCrossing`), along a parameter whose tables are rebuilt per
+    value (flow, inlet temperature, speed).
+
+    The nonlinear model is continued on tables built at three nodes, p_c − Δ, p_c and
+    p_c + Δ, interpolated linearly in p between them (solvers.interpolated_family): the Hopf
+    point is located on that family (solvers.hopf.hopf_points, ℓ₁ and the criticality), the
+    cycles continued from it (solvers.limit_cycle.limit_cycle_branch: amplitude, frequency,
+    Floquet stability, folds and the hysteresis interval), the blend checked against tables
+    built in the middle of the interval the branch lies in (:func:`interpolation_check`) and
+    one stable cycle, where there is one, against time integration
+    (:func:`time_integration_check`).
+
+    Attributes
+    ----------
+    crossing : LinearCrossing
+        The linear model's crossing.
+    hopf : HopfPoint or None
+        The nonlinear model's Hopf point nearest p_c in [p_c − Δ, p_c + Δ] (None: none).
+    branch : LimitCycleBranch or None
+        Its cycles (None without a Hopf point).
+    interpolation : dict
+        :func:`interpolation_check`'s record with ``node_step`` (Δ); empty without a branch.
+    time_check : TimeIntegrationCheck or None
+        The stable cycle of largest amplitude against time integration (None: no stable
+        cycle, or not asked).
+    table_use : numpy.ndarray
+        Per branch point, the pads' tilt offsets over the tables' half span (> 1: outside).
+    warnings : tuple of str
+        Validity lines (as :class:`SelfExcitedResult`'s).
+    """
+
+    crossing: LinearCrossing
+    hopf: object
+    branch: object
+    interpolation: dict
+    time_check: object
+    table_use: np.ndarray
+    warnings: tuple
+
+    def as_record(self) -> dict:
+        """The JSON record: the crossing, the Hopf point, the branch (value, frequency_Hz,
+        amplitude_um, stable), folds, hysteresis, interpolation and time check."""
+        from thrustdyn.units import m_to_um
+
+        h, b, t = self.hopf, self.branch, self.time_check
+        return {
+            "crossing": self.crossing.as_record(),
+            "hopf": None if h is None else {**h.as_record(), "tolerance": float(h.tolerance),
+                                             "lyapunov_error": float(h.lyapunov_error),
+                                             "residual_1_s": float(h.residual_1_s)},
+            "branch": [] if b is None else [
+                {"value": r["value"], "frequency_Hz": r["frequency_Hz"],
+                 "amplitude_um": float(m_to_um(r["amplitude_m"])), "stable": r["stable"]}
+                for r in b.as_records(0)],
+            "folds": [] if b is None else [
+                {"value": f.value, "frequency_Hz": f.frequency_Hz,
+                 "amplitude_um": float(m_to_um(f.amplitude_m[0]))} for f in b.folds],
+            "hysteresis": [] if b is None else [list(iv) for iv in b.hysteresis_intervals],
+            "interpolation": dict(self.interpolation),
+            "time_check": None if t is None else {
+                "value": t.value, "amplitude_error": t.amplitude_error,
+                "period_error": t.period_error, "periods": t.periods},
+            "warnings": list(self.warnings)}
+
+
+def cycles_at_crossing(inputs: BaseInputs, crossing: LinearCrossing, *, node_step: float,
+                       harmonics: int = 3, max_points: int = 20, n_film: int = 9,
+                       n_tilt: int = 7, check_time: bool = True, periods: int = 40,
+                       start_amplitude_m: float = START_AMPLITUDE_M,
+                       amplitude_scale_m: float = AMPLITUDE_SCALE_M) -> CrossingCycles:
+    """Criticality and limit cycles of the nonlinear model at a linear crossing
+    (:class:`CrossingCycles`).
+
+    Parameters
+    ----------
+    inputs : BaseInputs
+        The operating point (its value of the crossing's parameter is not used).
+    crossing : LinearCrossing
+        From :func:`linear_stability_crossing`.
+    node_step : float
+        Δ, the nodes' spacing about p_c [parameter units] (> 0; the branch lies in
+        [p_c − Δ, p_c + Δ]).
+    harmonics, max_points : int
+        HB order and points of the branch.
+    n_film, n_tilt : int
+        Film table nodes.
+    check_time : bool
+        Integrate from the largest stable cycle (``periods`` periods).
+    periods : int
+        Periods of that integration.
+    start_amplitude_m, amplitude_scale_m : float
+        The first cycle's amplitude and the coefficients' scale in the continuation [m]
+        (solvers.limit_cycle.limit_cycle_branch).
+
+    Returns
+    -------
+    CrossingCycles
+
+    Raises
+    ------
+    InputError
+        For a bad node step, or a crossing along a parameter whose tables are shared (use
+        :func:`self_excited_analysis` there).
+    ConvergenceError, FilmClosureError
+        Where the nonlinear model has no static state at p_c, or a Hopf point it brackets
+        cannot be located (never reported absent).
+    """
+    from thrustdyn.solvers.hopf import hopf_points
+    from thrustdyn.solvers.interpolated_family import InterpolatedFamily
+    from thrustdyn.solvers.limit_cycle import limit_cycle_branch
+    from thrustdyn.solvers.static import solve_static
+
+    parameter, pc = crossing.parameter, float(crossing.value)
+    if parameter in SHARED_TABLES:
+        raise InputError("crossing parameter", parameter, "has shared tables: use "
+                         "self_excited_analysis along it")
+    if not (math.isfinite(node_step) and node_step > 0):
+        raise InputError("node_step", node_step, "must be finite and > 0")
+    lo, hi = pc - node_step, pc + node_step
+    if parameter in NONNEGATIVE:
+        lo = max(lo, 0.5 * pc)
+    local = inputs.with_value(parameter, pc)
+    system_at = system_factory(local, parameter, n_film=n_film, n_tilt=n_tilt)
+    family = InterpolatedFamily(system_at, [lo, pc, hi])
+    system0 = family(pc)
+    films = system0.films(solve_static(system0).x.reshape(-1, 1))
+    scan = hopf_points(family, (lo, hi), parameter=parameter, start=pc, n_steps=4,
+                       tol=1e-6 * (hi - lo), length_scale_m=float(np.min(films)))
+    notes = [f"{parameter}: {end.text}" for end in scan.ends]
+    if not scan.points:
+        notes.append(f"the nonlinear model has no Hopf point in {parameter} {lo:.6g}..{hi:.6g} "
+                     f"about the linear model's crossing at {pc:.6g}")
+        return CrossingCycles(crossing=crossing, hopf=None, branch=None, interpolation={},
+                              time_check=None, table_use=np.zeros(0), warnings=tuple(notes))
+    h = min(scan.points, key=lambda point: abs(point.value - pc))
+    branch = limit_cycle_branch(family, scan.scanned_range, h, harmonics=harmonics,
+                                max_points=max_points, phase_dof=0,
+                                start_amplitude_m=start_amplitude_m,
+                                amplitude_scale_m=amplitude_scale_m, ds=0.5, ds_max=4.0)
+    if branch.message:
+        notes.append(f"{parameter} branch: {branch.message}")
+    nodes = family.nodes
+    k = int(np.argmin(np.abs(nodes - h.value)))
+    record = interpolation_check(family, system_at, float(nodes[k]), branch)
+    interpolation = {"node_step": float(node_step), **record}
+    if check_against_linear(record["built_frequency_Hz"], record["built_damping_ratio"],
+                            (record["blend_frequency_Hz"], record["blend_damping_ratio"])):
+        notes.append(f"at {parameter} = {record['check_value']:.6g} the interpolated tables' "
+                     f"least damped mode ({record['blend_frequency_Hz']:.4g} Hz, ζ = "
+                     f"{record['blend_damping_ratio']:+.3g}) and tables built there "
+                     f"({record['built_frequency_Hz']:.4g} Hz, ζ = "
+                     f"{record['built_damping_ratio']:+.3g}) disagree: the cycles are outside "
+                     "the interpolation's accuracy")
+    use = branch_table_use(family, branch)
+    if use.size and np.max(use) > 1.0:
+        notes.append(f"limit cycles along {parameter} tilt the pads outside the film tables "
+                     f"(up to {np.max(use):.2f} × their span): outside the model's validity")
+    check = None
+    stable = np.flatnonzero(branch.stable & (use <= 1.0))
+    if check_time and stable.size:
+        j = int(stable[np.argmax(branch.amplitude_m[stable, 0])])
+        check = time_integration_check(family(float(branch.value[j])), branch, j,
+                                       periods=periods)
+    return CrossingCycles(crossing=crossing, hopf=h, branch=branch, interpolation=interpolation,
+                          time_check=check, table_use=use, warnings=tuple(notes))

@@ -828,7 +828,19 @@ def limit_cycles_sections(data, figures: dict[str, str]) -> list[dict]:
             if r.case == c and r.load_kN == w and a <= r.flow_l_min <= b:
                 return (f"{c} at {w:g} kN: {r.flow_l_min:.5g} ± {r.tolerance_l_min:g} l/min "
                         f"({r.frequency_Hz:.1f} Hz; stable "
-                        f"{'above' if r.stabilising else 'below'})")
+                        f"{'above' if r.stabilising else 'below'}"
+                        + ("" if getattr(r, "criticality", None) is None else
+                           f"; nonlinear model: {r.criticality} Hopf point at "
+                           f"{r.hopf_flow_l_min:.5g} l/min, {r.hopf_frequency_Hz:.1f} Hz, "
+                           + ("no stable cycle" if r.max_stable_amplitude_um is None else
+                              f"stable cycles up to {r.max_stable_amplitude_um:.3g} µm")
+                           + ("" if r.hysteresis_l_min is None else
+                              f", hysteresis over {r.hysteresis_l_min[0]:.5g}-"
+                              f"{r.hysteresis_l_min[1]:.5g} l/min")
+                           + ("" if r.time_amplitude_error is None else
+                              f", time integration within {r.time_amplitude_error:.1e} in "
+                              f"amplitude"))
+                        + ")")
         return f"{c} at {w:g} kN between {a:g} and {b:g} l/min (not located)"
 
     crossings = "; ".join(crossing(*c) for c in data.flow_crossings)
@@ -845,9 +857,10 @@ def limit_cycles_sections(data, figures: dict[str, str]) -> list[dict]:
             f"linearly unstable. "
             + ("No Hopf point along the load on the map. " if not data.hopf else "")
             + (f"Stability changes along the supply, located on the linear model (each supply "
-               f"its own static THD state; the nonlinear model's Hopf point there to the "
-               f"accuracy of its film tables, its criticality not computed along the supply): "
-               f"{crossings}. " if crossings else "")
+               f"its own static THD state); at the loads of crossing_cycles_load_kN the "
+               f"nonlinear model's Hopf point there, its criticality and its cycles, on film "
+               f"tables built at the crossing and one node step either side and interpolated "
+               f"linearly in the supply between them: {crossings}. " if crossings else "")
             + f"CPU of the stage in this run: {data.cpu_seconds:.0f} s.{failed}")
     sections = [table_section("Hopf points", text, rows) if data.hopf else
                 {"title": "Hopf points", "text": text, "figures": []}]

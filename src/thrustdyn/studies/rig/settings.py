@@ -403,6 +403,17 @@ class LimitCycleSettings(_Strict):
         Film table nodes of the nonlinear model.
     flow_tol_l_min : float
         Tolerance of a change of stability located between two supplies [l/min].
+    crossing_cycles_load_kN : list of float
+        Loads of the map at whose located crossings along the supply the nonlinear model's
+        Hopf point (ℓ₁, criticality) and cycles are computed [kN] (each about four table
+        builds, ~30 s of CPU; empty: none).
+    crossing_node_step_l_min : float
+        The nodes' spacing about such a crossing, the tables interpolated between [l/min].
+    crossing_time_check : bool
+        Check the largest stable cycle at such a crossing against time integration.
+    crossing_max_points : int
+        Points of the branch of cycles from such a crossing (the tables are built before
+        it: a point costs the harmonic balance alone, ~0.1 s).
     """
 
     load_kN: list[float] = Field([0.0, 1.0, 2.0, 3.0, 5.0], min_length=2)
@@ -413,6 +424,10 @@ class LimitCycleSettings(_Strict):
     n_film: int = Field(9, ge=5)
     n_tilt: int = Field(7, ge=5)
     flow_tol_l_min: float = Field(0.5, gt=0)
+    crossing_cycles_load_kN: list[float] = Field([2.0])
+    crossing_node_step_l_min: float = Field(25.0, gt=0)
+    crossing_time_check: bool = True
+    crossing_max_points: int = Field(120, ge=2)
 
 
 class SsvSettings(_Strict):
@@ -495,7 +510,7 @@ QUICK_SETTINGS: dict[str, Any] = {
     "nonsmooth": {"load_kN": [0.5, 10.0], "backbone_heights_um": [1.0, 10.0],
                   "n_frequencies": 11, "lift_off_frequencies_Hz": []},
     "limit_cycles": {"load_kN": [0.0, 5.0], "flow_l_min": [1500.0], "max_points": 4,
-                     "n_film": 7, "n_tilt": 5},
+                     "n_film": 7, "n_tilt": 5, "crossing_cycles_load_kN": []},
     "ssv": {"load_kN": [0.0, 10.0], "flow_l_min": [166.6, 1500.0], "pad_stability": False},
 }
 QUICK_PAD_SOLVER = {"n_r": 9, "n_theta": 11}

@@ -18,11 +18,15 @@ load of ``load_kN``:
 3. where ζ changes sign between two neighbouring flows at one load, the supply where it
    crosses zero, located on the linear model to ``flow_tol_l_min`` by Brent's method
    (studies.self_excited.linear_stability_crossing: each supply its own static THD state).
-   That is the nonlinear model's Hopf point along the flow to the accuracy of its film tables
-   (the two linearisations agree); its criticality and cycles would rebuild the tables at
-   every step along the flow (~7 s of CPU each): ``thrustdyn limit-cycle --vary
-   flow-l-min:..`` computes them for one point. A bracket closing on a jump of ζ is a
-   failure line (ConvergenceError with |ζ|), never a crossing reported absent.
+   A bracket closing on a jump of ζ is a failure line (ConvergenceError with |ζ|), never a
+   crossing reported absent. At the loads of ``crossing_cycles_load_kN`` the nonlinear
+   model's Hopf point there, its first Lyapunov coefficient and criticality and the limit
+   cycles from it (amplitude, frequency, Floquet stability, folds: the hysteresis interval
+   in the supply), on film tables built at the crossing and ``crossing_node_step_l_min``
+   either side and interpolated linearly in the supply between them
+   (studies.self_excited.cycles_at_crossing: the blend checked against tables built between
+   the nodes, the largest stable cycle against time integration; about four table builds,
+   ~30 s of CPU, per crossing).
 
 A grid point without a static state (a supply too small for a film) is a failure line, not
 a stable point. Where no ζ < 0 is found on the map, the finding says so.
@@ -99,6 +103,25 @@ class LocatedCrossing:
         The least damped mode's damped frequency there [Hz].
     stabilising : bool
         True where the static state turns stable as the supply grows.
+    hopf_flow_l_min, hopf_frequency_Hz : float or None
+        The nonlinear model's Hopf point there (tables interpolated between p_c and
+        p_c ± ``crossing_node_step_l_min``: studies.self_excited.cycles_at_crossing) [l/min],
+        [Hz] (None: not computed, or no Hopf point).
+    criticality : str or None
+        Its label ('supercritical', 'subcritical', 'degenerate').
+    first_lyapunov_coefficient : float or None
+        ℓ₁ [1/(s·m²)].
+    max_stable_amplitude_um : float or None
+        Largest zero-to-peak collar amplitude of a stable cycle on its branch [µm].
+    hysteresis_l_min : tuple or None
+        (low, high) supply between the Hopf point and a fold of cycles of a subcritical
+        branch [l/min].
+    branch_flow_l_min, branch_amplitude_um, branch_frequency_Hz, branch_stable : tuple
+        The branch's points.
+    time_amplitude_error, time_period_error : float or None
+        The largest stable cycle against time integration (relative errors).
+    cycle_warnings : tuple of str
+        Validity lines of the cycles.
     """
 
     case: str
@@ -107,6 +130,43 @@ class LocatedCrossing:
     tolerance_l_min: float
     frequency_Hz: float
     stabilising: bool
+    hopf_flow_l_min: float | None = None
+    hopf_frequency_Hz: float | None = None
+    criticality: str | None = None
+    first_lyapunov_coefficient: float | None = None
+    max_stable_amplitude_um: float | None = None
+    hysteresis_l_min: tuple | None = None
+    branch_flow_l_min: tuple = ()
+    branch_amplitude_um: tuple = ()
+    branch_frequency_Hz: tuple = ()
+    branch_stable: tuple = ()
+    time_amplitude_error: float | None = None
+    time_period_error: float | None = None
+    cycle_warnings: tuple = ()
+
+    def with_cycles(self, cycles) -> "LocatedCrossing":
+        """This crossing with the nonlinear model's Hopf point and cycles
+        (studies.self_excited.CrossingCycles) filled in."""
+        h, b, t = cycles.hopf, cycles.branch, cycles.time_check
+        if h is None:
+            return replace(self, cycle_warnings=tuple(cycles.warnings))
+        amp = np.asarray([m_to_um(a) for a in b.amplitude_m[:, 0]])
+        stable = np.asarray(b.stable, bool)
+        hyst = None
+        for lo, hi in b.hysteresis_intervals:
+            hyst = (float(lo), float(hi))
+        return replace(
+            self, hopf_flow_l_min=float(h.value), hopf_frequency_Hz=float(h.frequency_Hz),
+            criticality=h.criticality, first_lyapunov_coefficient=float(
+                h.first_lyapunov_coefficient),
+            max_stable_amplitude_um=float(amp[stable].max()) if stable.any() else None,
+            hysteresis_l_min=hyst, branch_flow_l_min=tuple(float(v) for v in b.value),
+            branch_amplitude_um=tuple(float(a) for a in amp),
+            branch_frequency_Hz=tuple(float(f) for f in b.frequency_Hz),
+            branch_stable=tuple(bool(v) for v in stable),
+            time_amplitude_error=None if t is None else float(t.amplitude_error),
+            time_period_error=None if t is None else float(t.period_error),
+            cycle_warnings=tuple(cycles.warnings))
 
 
 @dataclass(frozen=True)
@@ -169,6 +229,41 @@ class LimitCyclesData:
                                        {"units": "l/min"}),
                 "crossing_frequency": ("crossing", [r.frequency_Hz for r in c], {"units": "Hz"}),
                 "crossing_stabilising": ("crossing", [r.stabilising for r in c]),
+                "crossing_hopf_flow": ("crossing", [_nan(r.hopf_flow_l_min) for r in c], {
+                    "units": "l/min", "long_name": "Hopf point of the nonlinear model "
+                    "(interpolated tables) at the crossing, NaN where not computed"}),
+                "crossing_hopf_frequency": ("crossing", [_nan(r.hopf_frequency_Hz) for r in c],
+                                            {"units": "Hz"}),
+                "crossing_criticality": ("crossing", [r.criticality or "" for r in c]),
+                "crossing_first_lyapunov_coefficient": (
+                    "crossing", [_nan(r.first_lyapunov_coefficient) for r in c],
+                    {"units": "1/(s m2)"}),
+                "crossing_max_stable_amplitude": (
+                    "crossing", [_nan(r.max_stable_amplitude_um) for r in c],
+                    {"units": "um", "long_name": "collar, zero to peak"}),
+                "crossing_hysteresis_low": ("crossing", [
+                    np.nan if r.hysteresis_l_min is None else r.hysteresis_l_min[0] for r in c],
+                    {"units": "l/min"}),
+                "crossing_hysteresis_high": ("crossing", [
+                    np.nan if r.hysteresis_l_min is None else r.hysteresis_l_min[1] for r in c],
+                    {"units": "l/min"}),
+                "crossing_time_amplitude_error": (
+                    "crossing", [_nan(r.time_amplitude_error) for r in c], {
+                        "units": "1", "long_name": "largest stable cycle: time integration "
+                        "against harmonic balance, relative amplitude difference"}),
+                "crossing_branch_flow": (("crossing", "crossing_point"),
+                                         _padded([r.branch_flow_l_min for r in c]),
+                                         {"units": "l/min"}),
+                "crossing_branch_amplitude": (("crossing", "crossing_point"),
+                                              _padded([r.branch_amplitude_um for r in c]),
+                                              {"units": "um",
+                                               "long_name": "collar, zero to peak"}),
+                "crossing_branch_frequency": (("crossing", "crossing_point"),
+                                              _padded([r.branch_frequency_Hz for r in c]),
+                                              {"units": "Hz"}),
+                "crossing_branch_stable": (("crossing", "crossing_point"),
+                                           _padded([r.branch_stable for r in c]),
+                                           {"long_name": "1 stable, 0 unstable, NaN no point"}),
             },
             coords={"case": list(self.cases),
                     "flow": ("flow", list(self.flows_l_min), {"units": "l/min"}),
@@ -200,7 +295,21 @@ class LimitCyclesData:
                                        "flow_l_min": r.flow_l_min,
                                        "tolerance_l_min": r.tolerance_l_min,
                                        "frequency_Hz": r.frequency_Hz,
-                                       "stabilising": r.stabilising}
+                                       "stabilising": r.stabilising,
+                                       "hopf_flow_l_min": r.hopf_flow_l_min,
+                                       "hopf_frequency_Hz": r.hopf_frequency_Hz,
+                                       "criticality": r.criticality,
+                                       "first_lyapunov_coefficient":
+                                           r.first_lyapunov_coefficient,
+                                       "max_stable_amplitude_um": r.max_stable_amplitude_um,
+                                       "hysteresis_l_min": None if r.hysteresis_l_min is None
+                                       else list(r.hysteresis_l_min),
+                                       "branch_flow_l_min": list(r.branch_flow_l_min),
+                                       "branch_amplitude_um": list(r.branch_amplitude_um),
+                                       "branch_frequency_Hz": list(r.branch_frequency_Hz),
+                                       "branch_stable": list(r.branch_stable),
+                                       "time_amplitude_error": r.time_amplitude_error,
+                                       "time_period_error": r.time_period_error}
                                       for r in self.located_crossings],
                 "unstable_points": int(np.sum(self.damping_ratio < 0)),
                 "failures": list(self.failures), "cpu_seconds": self.cpu_seconds}
@@ -218,6 +327,21 @@ class LimitCyclesData:
                         "where": f"load {r.load_kN:.3g} kN at {r.flow_l_min:g} l/min",
                         "text": f"{r.criticality} Hopf point of the collar and pads at "
                                 f"{r.frequency_Hz:.1f} Hz"
+                                + (f", stable cycles up to {amp:.3g} µm" if amp is not None
+                                   else ", no stable small cycle") + hyst + "."})
+        for r in self.located_crossings:
+            if r.criticality is None:
+                continue
+            amp = r.max_stable_amplitude_um
+            hyst = ("" if r.hysteresis_l_min is None else
+                    f", hysteresis over {r.hysteresis_l_min[0]:.5g}-"
+                    f"{r.hysteresis_l_min[1]:.5g} l/min")
+            turns = "below" if r.stabilising else "above"
+            out.append({"case": r.case, "line_Hz": r.hopf_frequency_Hz,
+                        "mechanism": "limit cycle", "amplitude_um": amp,
+                        "where": f"supply {r.hopf_flow_l_min:.5g} l/min at {r.load_kN:g} kN",
+                        "text": f"{r.criticality} Hopf point of the collar and pads along the "
+                                f"supply at {r.hopf_frequency_Hz:.1f} Hz (unstable {turns})"
                                 + (f", stable cycles up to {amp:.3g} µm" if amp is not None
                                    else ", no stable small cycle") + hyst + "."})
         for i, case in enumerate(self.cases):
@@ -254,8 +378,24 @@ class LimitCyclesData:
             if r.case == case and r.load_kN == load and a <= r.flow_l_min <= b:
                 turns = "returns" if r.stabilising else "is lost"
                 return (f"; stability {turns} at {r.flow_l_min:.5g} ± {r.tolerance_l_min:g} "
-                        f"l/min at {load:g} kN ({r.frequency_Hz:.1f} Hz, linear model)")
+                        f"l/min at {load:g} kN ({r.frequency_Hz:.1f} Hz, linear model"
+                        + ("" if r.criticality is None else
+                           f"; a {r.criticality} Hopf point on the nonlinear model")
+                        + ")")
         return f"; stability changes between {a:g} and {b:g} l/min at {load:g} kN (not located)"
+
+
+def _nan(value) -> float:
+    return np.nan if value is None else float(value)
+
+
+def _padded(rows) -> np.ndarray:
+    """Rows of unequal length as a (n_rows, longest) float array padded with NaN."""
+    width = max((len(r) for r in rows), default=0)
+    out = np.full((len(rows), width), np.nan)
+    for i, r in enumerate(rows):
+        out[i, :len(r)] = np.asarray(r, float)
+    return out
 
 
 def _record(case, flow, result) -> list[HopfRecord]:
@@ -291,7 +431,8 @@ def compute(sim) -> LimitCyclesData:
     """
     from thrustdyn.errors import ThrustdynError
     from thrustdyn.studies.self_excited import (
-        BaseInputs, build, linear_stability_crossing, self_excited_analysis,
+        BaseInputs, build, cycles_at_crossing, linear_stability_crossing,
+        self_excited_analysis,
     )
 
     t0 = time.process_time()
@@ -367,10 +508,31 @@ def compute(sim) -> LimitCyclesData:
                                         f"{a:g} and {b:g} l/min: {error}")
                 if done[key] is not None:
                     x = done[key]
-                    located.append(LocatedCrossing(
+                    row = LocatedCrossing(
                         case=label, load_kN=float(load), flow_l_min=x.value,
                         tolerance_l_min=x.tolerance, frequency_Hz=x.frequency_Hz,
-                        stabilising=x.stabilising))
+                        stabilising=x.stabilising)
+                    if any(math.isclose(load, w) for w in s.crossing_cycles_load_kN):
+                        ckey = ("cycles",) + key
+                        if ckey not in done:
+                            sim.log(f"[limit_cycles] {label}, {load:g} kN: Hopf point and "
+                                    f"cycles at {x.value:.6g} l/min (nonlinear model)")
+                            try:
+                                done[ckey] = cycles_at_crossing(
+                                    replace(base, load_kN=float(load)), x,
+                                    node_step=s.crossing_node_step_l_min,
+                                    harmonics=s.harmonics, max_points=s.crossing_max_points,
+                                    n_film=s.n_film, n_tilt=s.n_tilt,
+                                    check_time=s.crossing_time_check)
+                                failures += [f"{label}, {load:g} kN, at {x.value:.6g} l/min: "
+                                             f"{w}" for w in done[ckey].warnings]
+                            except ThrustdynError as error:
+                                done[ckey] = None
+                                failures.append(f"{label}, {load:g} kN, Hopf point at the "
+                                                f"crossing {x.value:.6g} l/min: {error}")
+                        if done[ckey] is not None:
+                            row = row.with_cycles(done[ckey])
+                    located.append(row)
     sim.add_warnings(failures)
     return LimitCyclesData(cases=tuple(labels), flows_l_min=flows, loads_kN=loads,
                            frequency_Hz=freq, damping_ratio=zeta, hopf=tuple(hopf),
