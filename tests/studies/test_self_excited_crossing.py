@@ -87,3 +87,19 @@ def test_crossing_along_shared_tables_is_refused():
     with pytest.raises(InputError, match="shared tables"):
         cycles_at_crossing(BaseInputs(), LinearCrossing("load-kN", 2.0, 0.1, 200.0, 0.0, True),
                            node_step=1.0)
+
+
+def test_the_stage_row_takes_the_cycles(monkeypatch):
+    """LocatedCrossing.with_cycles carries the Hopf point, the branch and the hysteresis."""
+    from thrustdyn.studies.rig.stages.limit_cycles import LocatedCrossing
+
+    _plant(monkeypatch, 0.2, 0.1)
+    r = cycles_at_crossing(BaseInputs(flow_l_min=1500.0), _crossing(), node_step=25.0,
+                           harmonics=5, max_points=60, **SCALES)
+    row = LocatedCrossing(case="c", load_kN=2.0, flow_l_min=P_C + 0.2, tolerance_l_min=0.5,
+                          frequency_Hz=0.16, stabilising=True).with_cycles(r)
+    assert row.criticality == "subcritical" and row.hopf_flow_l_min == r.hopf.value
+    assert row.hysteresis_l_min == r.branch.hysteresis_intervals[0]
+    assert len(row.branch_amplitude_um) == r.branch.n_points
+    assert row.max_stable_amplitude_um == pytest.approx(
+        1e6 * r.branch.amplitude_m[r.branch.stable, 0].max())

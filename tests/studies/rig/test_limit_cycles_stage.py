@@ -92,3 +92,39 @@ def test_quick_settings_are_small():
     quick = RigSettings.model_validate(QUICK_SETTINGS).limit_cycles
     full = RigSettings().limit_cycles
     assert len(quick.load_kN) * len(quick.flow_l_min) < len(full.load_kN) * len(full.flow_l_min)
+
+
+def test_a_crossing_with_its_cycles_in_the_dataset_summary_findings_and_sections():
+    """The nonlinear model's Hopf point at a located crossing: added variables on ``crossing``
+    (the former ones unchanged), the branch padded with NaN on ``crossing_point``, a
+    'limit cycle' finding and the section's words."""
+    from dataclasses import replace
+
+    base = _data()
+    row = replace(base.located_crossings[0], hopf_flow_l_min=1637.1, hopf_frequency_Hz=201.8,
+                  criticality="subcritical", first_lyapunov_coefficient=1.3e4,
+                  max_stable_amplitude_um=2.5, hysteresis_l_min=(1637.1, 1645.0),
+                  branch_flow_l_min=(1637.1, 1645.0, 1640.0),
+                  branch_amplitude_um=(0.02, 1.0, 2.5), branch_frequency_Hz=(201.8, 201.0, 200.0),
+                  branch_stable=(False, False, True), time_amplitude_error=1e-4,
+                  time_period_error=1e-6)
+    plain = LocatedCrossing(case="x", load_kN=1.0, flow_l_min=1640.0, tolerance_l_min=0.5,
+                            frequency_Hz=200.0, stabilising=True)
+    data = replace(base, located_crossings=(row, plain))
+    ds = data.to_dataset()
+    assert ds["crossing_flow"].values.tolist() == [1637.04, 1640.0]
+    assert ds["crossing_criticality"].values.tolist() == ["subcritical", ""]
+    assert ds["crossing_hysteresis_high"].values[0] == 1645.0
+    assert np.isnan(ds["crossing_hysteresis_low"].values[1])
+    assert ds["crossing_branch_amplitude"].dims == ("crossing", "crossing_point")
+    assert ds["crossing_branch_amplitude"].values[0].tolist() == [0.02, 1.0, 2.5]
+    assert np.all(np.isnan(ds["crossing_branch_amplitude"].values[1]))
+    assert ds["crossing_branch_stable"].values[0].tolist() == [0.0, 0.0, 1.0]
+    summary = data.summary()["located_crossings"]
+    assert summary[0]["criticality"] == "subcritical" and summary[1]["criticality"] is None
+    found = [f for f in data.findings() if f["where"].startswith("supply")]
+    assert len(found) == 1 and found[0]["line_Hz"] == 201.8 and found[0]["amplitude_um"] == 2.5
+    assert "hysteresis over 1637.1-1645 l/min" in found[0]["text"]
+    text = str(STAGE_SECTIONS["limit_cycles"](data, {})[0])
+    assert "subcritical Hopf point at 1637.1 l/min" in text
+    assert "time integration within 1.0e-04" in text
