@@ -513,10 +513,12 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
         node_step = (hi - lo) / (2.0 * n_steps)
     branches, families, interpolation = [], [], []
     for h in scan.points:
-        family = system_at
+        family, step = system_at, node_step
         if parameter not in SHARED_TABLES:
+            step = node_step_within_tables(system_at(h.value), h.state_m,
+                                           _state_slope(scan, h.value), node_step)
             family = InterpolatedFamily(system_at, interpolation_nodes(
-                h.value, *scan.scanned_range, node_step))
+                h.value, *scan.scanned_range, step))
         branches.append(limit_cycle_branch(
             family, scan.scanned_range, h, harmonics=harmonics, max_points=max_points,
             stability=stability, phase_dof=0, start_amplitude_m=START_AMPLITUDE_M,
@@ -524,13 +526,13 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
         families.append(family)
         if parameter not in SHARED_TABLES:
             record = interpolation_check(family, system_at, h.value, branches[-1])
-            interpolation.append({"node_step": float(node_step), **record})
+            interpolation.append({"node_step": float(step), **record})
             if check_against_linear(record["built_frequency_Hz"], record["built_damping_ratio"],
                                     (record["blend_frequency_Hz"],
                                      record["blend_damping_ratio"])) is not None:
                 notes.append(
                     f"the cycles from the Hopf point at {parameter} = {h.value:.6g} lie on "
-                    f"tables interpolated between nodes {node_step:g} apart; at {parameter} = "
+                    f"tables interpolated between nodes {step:.4g} apart; at {parameter} = "
                     f"{record['check_value']:.6g} the blend's least damped mode is at "
                     f"{record['blend_frequency_Hz']:.4g} Hz, ζ = "
                     f"{record['blend_damping_ratio']:+.3g}, tables built there "
@@ -599,6 +601,59 @@ def interpolation_nodes(center: float, lo: float, hi: float, step: float) -> np.
     inner = center + step * k
     inner = inner[((inner - lo > 0.25 * step) & (hi - inner > 0.25 * step)) | (k == 0)]
     return np.unique(np.concatenate([[lo], inner, [hi]]))
+
+
+NODE_TABLE_USE = 0.5
+"""Largest share of a node's film tables' span (film range and tilt span) the static state may
+move by to its neighbouring node: each node's tables then hold the other's static state, and
+the blend between them evaluates neither table outside its nodes."""
+
+
+def _state_slope(scan, value: float) -> np.ndarray:
+    """dx*/dp of the static state at ``value`` from the scan's grid interval about it."""
+    v, X = np.asarray(scan.values, float), np.asarray(scan.states_m, float)
+    i = int(np.clip(np.searchsorted(v, value) - 1, 0, v.size - 2))
+    return (X[i + 1] - X[i]) / (v[i + 1] - v[i])
+
+
+def node_step_within_tables(system, x: np.ndarray, slope: np.ndarray, step: float,
+                            halvings: int = 8) -> float:
+    """The largest step/2^k (k ≤ ``halvings``) over which the static state, moving by
+    slope·step, stays within :data:`NODE_TABLE_USE` of the system's film tables (their tilt
+    span, ``table_use``, and their film range, ``gaps``).
+
+    Parameters
+    ----------
+    system : CollarPadsSystem
+        The system at the node (a system without ``table_use`` keeps ``step``).
+    x : numpy.ndarray
+        Its static state (n,).
+    slope : numpy.ndarray
+        dx*/dp (n,) [state units per parameter unit].
+    step : float
+        The largest node step [parameter units].
+    halvings : int
+        Halvings tried.
+
+    Returns
+    -------
+    float
+        The node step [parameter units].
+    """
+    if not hasattr(system, "table_use"):
+        return float(step)
+    x = np.asarray(x, float)
+    slope = np.asarray(slope, float)
+    g0 = np.asarray(system.gaps(x.reshape(-1, 1)), float).ravel()
+    s = float(step)
+    for _ in range(halvings + 1):
+        X = np.stack([x + slope * s, x - slope * s], axis=1)
+        g = np.asarray(system.gaps(X), float)
+        inside = np.all(g >= (1.0 - NODE_TABLE_USE) * g0[:, None])
+        if inside and float(np.max(system.table_use(X))) <= NODE_TABLE_USE:
+            return s
+        s *= 0.5
+    return s
 
 
 def interpolation_check(family, system_at, center: float, branch) -> dict:

@@ -427,7 +427,7 @@ class LimitCycleSettings(_Strict):
     crossing_cycles_load_kN: list[float] = Field([2.0])
     crossing_node_step_l_min: float = Field(25.0, gt=0)
     crossing_time_check: bool = True
-    crossing_max_points: int = Field(120, ge=2)
+    crossing_max_points: int = Field(100, ge=2)
 
 
 class SsvSettings(_Strict):
