@@ -103,3 +103,25 @@ def test_the_stage_row_takes_the_cycles(monkeypatch):
     assert len(row.branch_amplitude_um) == r.branch.n_points
     assert row.max_stable_amplitude_um == pytest.approx(
         1e6 * r.branch.amplitude_m[r.branch.stable, 0].max())
+
+
+def test_interpolation_nodes_and_the_node_step_within_the_tables():
+    """Nodes every step from the centre inside the range, the ends kept, none within step/4
+    of an end; the step halved until the static state moves by at most half the tables' span
+    (a planted table use |x|/span)."""
+    from thrustdyn.studies.self_excited import interpolation_nodes, node_step_within_tables
+
+    nodes = interpolation_nodes(1.0, 0.0, 3.1, 1.0)
+    np.testing.assert_allclose(nodes, [0.0, 1.0, 2.0, 3.1])
+    np.testing.assert_allclose(interpolation_nodes(0.05, 0.0, 1.0, 0.5), [0.0, 0.05, 0.55, 1.0])
+
+    class Tables:
+        def table_use(self, x):
+            return np.abs(x[0]) / 2e-3
+
+        def gaps(self, x):
+            return np.ones((1, np.shape(x)[1]))
+
+    step = node_step_within_tables(Tables(), np.zeros(1), np.array([1e-5]), 500.0)
+    assert step == 62.5  # 1e-5·62.5 = 0.625e-3 <= 0.5·2e-3 < 1e-5·125
+    assert node_step_within_tables(Lienard(0.0), np.zeros(1), np.ones(1), 7.0) == 7.0
