@@ -6,7 +6,11 @@ tilt damping the film tables do not change (they depend on the pad's state, not 
 loaded): one table set, built at the start value's static state, serves every p (its frozen
 temperature field is the start value's: stated assumption). Flow, inlet temperature and speed
 change the films themselves: the bearing, its static state and the tables are rebuilt at each
-p (cached per value; costly, so the branches along them are short).
+p (cached per value; about 6 s of CPU each). Rebuilt tables are continuous in p only to their
+accuracy (their dry nodes and node states move with p), so the cycles along these parameters
+are continued on the tables built at nodes in p and interpolated linearly between them
+(solvers.interpolated_family; nodes about each Hopf point, :func:`node_step_within_tables`),
+the blend checked against tables built between two nodes (:func:`interpolation_check`).
 
 Hopf points: solvers.hopf.hopf_points on ``system_at(p)`` (located to ``tol`` in p, ℓ₁ and the
 criticality). Limit cycles: solvers.limit_cycle.limit_cycle_branch from each Hopf point
@@ -453,9 +457,11 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
         First and largest arclength step (solvers.limit_cycle.limit_cycle_branch; the
         coefficients scaled by AMPLITUDE_SCALE_M, ω by ω₀, p by hi − lo).
     node_step : float, optional
-        Along flow, inlet temperature and speed: the spacing of the tables' nodes the cycles
-        are continued on, interpolated between (:func:`interpolation_nodes`; default
-        (hi − lo)/(2·n_steps)) [parameter units].
+        Along flow, inlet temperature and speed: the largest spacing of the tables' nodes the
+        cycles are continued on, interpolated between (:func:`interpolation_nodes`; default
+        (hi − lo)/(2·n_steps)), halved until the static state moves by at most half the
+        tables' span from one node to the next (:func:`node_step_within_tables`)
+        [parameter units].
 
     Returns
     -------
