@@ -591,8 +591,10 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
 def limit_cycles_figures(data) -> Iterator[FigureItem]:
     """``limit_cycles_map.png``: per case (cases with identical maps drawn once), the linear
     model's least damped ζ against the load, one line per supply, the Hopf points located on
-    the nonlinear model marked; and ``limit_cycles_branches.png`` (amplitude at the axial
-    probe against the load, stable cycles solid, unstable dashed) when there are any.
+    the nonlinear model marked; ``limit_cycles_supply_branches.png`` (amplitude at the axial
+    probe against the supply from the crossings where the cycles were computed) and
+    ``limit_cycles_branches.png`` (against the load, stable cycles solid, unstable dashed)
+    when there are any.
 
     Parameters
     ----------
@@ -644,6 +646,35 @@ def limit_cycles_figures(data) -> Iterator[FigureItem]:
     fig.suptitle("Self-excited vibration: stability of the collar and pads over load and supply")
     fig.tight_layout()
     yield "limit_cycles_map.png", fig
+    along_supply = {}  # cases with the same crossing's branch drawn once
+    for r in getattr(data, "located_crossings", ()):
+        if r.branch_flow_l_min:
+            key = (r.load_kN, r.branch_flow_l_min)
+            along_supply.setdefault(key, []).append(r)
+    if along_supply:
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        for rows in along_supply.values():
+            r = rows[0]
+            flow = np.asarray(r.branch_flow_l_min)
+            amp = np.asarray(r.branch_amplitude_um)
+            stable = np.asarray(r.branch_stable, bool)
+            names = " / ".join(x.case for x in rows)
+            line, = ax.plot(flow, np.where(stable, amp, np.nan), "-",
+                            label=f"{names}, {r.load_kN:g} kN ({r.hopf_frequency_Hz:.0f} Hz, "
+                                  f"{r.criticality})")
+            ax.plot(flow, np.where(~stable, amp, np.nan), "--", color=line.get_color())
+            ax.plot([r.hopf_flow_l_min], [0.0], "*", color=line.get_color(), ms=10)
+            ax.plot([r.flow_l_min], [0.0], "d", color=line.get_color(), mfc="w", ms=7)
+        ax.plot([], [], "k*", label="Hopf point (nonlinear model)")
+        ax.plot([], [], "kd", mfc="w", label="linear model's crossing")
+        ax.set_xlabel("oil supply per bearing [l/min]")
+        ax.set_ylabel("collar axial amplitude, zero to peak [µm]")
+        ax.set_title("Limit cycles along the supply from its changes of stability\n"
+                     "(solid stable, dashed unstable)")
+        ax.ticklabel_format(axis="x", useOffset=False)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        yield "limit_cycles_supply_branches.png", fig
     if not data.hopf:
         return
     fig, ax = plt.subplots(figsize=(6.4, 4.2))

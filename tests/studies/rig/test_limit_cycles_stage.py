@@ -125,6 +125,15 @@ def test_a_crossing_with_its_cycles_in_the_dataset_summary_findings_and_sections
     found = [f for f in data.findings() if f["where"].startswith("supply")]
     assert len(found) == 1 and found[0]["line_Hz"] == 201.8 and found[0]["amplitude_um"] == 2.5
     assert "hysteresis over 1637.1-1645 l/min" in found[0]["text"]
-    text = str(STAGE_SECTIONS["limit_cycles"](data, {})[0])
+    names = []
+    for name, fig in STAGE_FIGURES["limit_cycles"](data):
+        names.append(name)
+        plt.close(fig)
+    assert names == ["limit_cycles_map.png", "limit_cycles_supply_branches.png",
+                     "limit_cycles_branches.png"]
+    figures = {n: f"limit_cycles/{n}" for n in names}
+    sections = STAGE_SECTIONS["limit_cycles"](data, figures)
+    assert sorted(f for s in sections for f in s["figures"]) == sorted(figures.values())
+    text = str(sections[0])
     assert "subcritical Hopf point at 1637.1 l/min" in text
     assert "time integration within 1.0e-04" in text

@@ -872,6 +872,13 @@ def limit_cycles_sections(data, figures: dict[str, str]) -> list[dict]:
                                  "model; diamonds: the supplies, located between two of the "
                                  "map's, where the static state changes stability at that "
                                  "load."),
+        "limit_cycles_supply_branches.png": ("limit cycles along the supply", "Zero-to-peak "
+                                             "axial amplitude of the collar on the cycles "
+                                             "from each change of stability along the supply "
+                                             "where they were computed (Floquet stability: "
+                                             "solid stable, dashed unstable); star: the "
+                                             "nonlinear model's Hopf point, diamond: the "
+                                             "linear model's crossing."),
         "limit_cycles_branches.png": ("limit cycles", "Zero-to-peak "
                                       "axial amplitude of the collar on each branch of cycles "
                                       "against the load (Floquet stability: solid stable, "
