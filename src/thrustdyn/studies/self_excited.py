@@ -1058,7 +1058,8 @@ class CrossingCycles:
     value (flow, inlet temperature, speed).
 
     The nonlinear model is continued on tables built at three nodes, p_c − Δ, p_c and
-    p_c + Δ, interpolated linearly in p between them (solvers.interpolated_family): the Hopf
+    p_c + Δ (Δ within the tables' span: :func:`node_step_within_tables`), interpolated
+    linearly in p between them (solvers.interpolated_family): the Hopf
     point is located on that family (solvers.hopf.hopf_points, ℓ₁ and the criticality), the
     cycles continued from it (solvers.limit_cycle.limit_cycle_branch: amplitude, frequency,
     Floquet stability, folds and the hysteresis interval), the blend checked against tables
@@ -1134,8 +1135,10 @@ def cycles_at_crossing(inputs: BaseInputs, crossing: LinearCrossing, *, node_ste
     crossing : LinearCrossing
         From :func:`linear_stability_crossing`.
     node_step : float
-        Δ, the nodes' spacing about p_c [parameter units] (> 0; the branch lies in
-        [p_c − Δ, p_c + Δ]).
+        The largest spacing Δ of the nodes about p_c [parameter units] (> 0; halved until the
+        static state moves by at most half the tables' span from one node to the next,
+        :func:`node_step_within_tables`, its slope from the tables at p_c and p_c + Δ; the
+        branch lies in [p_c − Δ, p_c + Δ]).
     harmonics, max_points : int
         HB order and points of the branch.
     n_film, n_tilt : int
@@ -1172,11 +1175,16 @@ def cycles_at_crossing(inputs: BaseInputs, crossing: LinearCrossing, *, node_ste
                          "self_excited_analysis along it")
     if not (math.isfinite(node_step) and node_step > 0):
         raise InputError("node_step", node_step, "must be finite and > 0")
-    lo, hi = pc - node_step, pc + node_step
-    if parameter in NONNEGATIVE:
-        lo = max(lo, 0.5 * pc)
     local = inputs.with_value(parameter, pc)
     system_at = system_factory(local, parameter, n_film=n_film, n_tilt=n_tilt)
+    # the node step: the static state may move by at most half the tables' span from one
+    # node to the next (its slope from the tables at p_c and at p_c + node_step)
+    x_c = solve_static(system_at(pc)).x
+    x_b = solve_static(system_at(pc + node_step)).x
+    step = node_step_within_tables(system_at(pc), x_c, (x_b - x_c) / node_step, node_step)
+    lo, hi = pc - step, pc + step
+    if parameter in NONNEGATIVE:
+        lo = max(lo, 0.5 * pc)
     family = InterpolatedFamily(system_at, [lo, pc, hi])
     system0 = family(pc)
     films = system0.films(solve_static(system0).x.reshape(-1, 1))
@@ -1198,7 +1206,7 @@ def cycles_at_crossing(inputs: BaseInputs, crossing: LinearCrossing, *, node_ste
     nodes = family.nodes
     k = int(np.argmin(np.abs(nodes - h.value)))
     record = interpolation_check(family, system_at, float(nodes[k]), branch)
-    interpolation = {"node_step": float(node_step), **record}
+    interpolation = {"node_step": float(step), **record}
     if check_against_linear(record["built_frequency_Hz"], record["built_damping_ratio"],
                             (record["blend_frequency_Hz"], record["blend_damping_ratio"])):
         notes.append(f"at {parameter} = {record['check_value']:.6g} the interpolated tables' "
