@@ -53,6 +53,7 @@ def test_supercritical_crossing_cycles_against_the_closed_form_and_time_integrat
     assert r.hopf.criticality == "supercritical"
     assert r.hopf.value == pytest.approx(P_C, abs=1e-6)
     assert r.hopf.first_lyapunov_coefficient == pytest.approx(-0.5, rel=1e-4)
+    assert r.node_lyapunov[0] == pytest.approx(-0.5, rel=1e-4) and not r.warnings
     b = r.branch
     mu = SLOPE * (P_C - b.value)
     on = mu > 1e-3
@@ -100,6 +101,7 @@ def test_the_stage_row_takes_the_cycles(monkeypatch):
                           frequency_Hz=0.16, stabilising=True).with_cycles(r)
     assert row.criticality == "subcritical" and row.hopf_flow_l_min == r.hopf.value
     assert row.hysteresis_l_min == r.branch.hysteresis_intervals[0]
+    assert row.node_first_lyapunov_coefficient == pytest.approx(0.1, rel=1e-3)  # σ/(2mω₀)
     assert len(row.branch_amplitude_um) == r.branch.n_points
     assert row.max_stable_amplitude_um == pytest.approx(
         1e6 * r.branch.amplitude_m[r.branch.stable, 0].max())

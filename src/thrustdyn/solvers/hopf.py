@@ -502,6 +502,44 @@ MAX_STEP_HALVINGS = 4
 the scan ends there."""
 
 
+def least_damped_pair_lyapunov(system: MechanicalSystem, x0=None,
+                               length_scale_m: float | None = None,
+                               step: float = 1e-3) -> tuple[float, float, complex]:
+    """ℓ₁ of the least damped complex pair of a system at its static state, by the formula of
+    a Hopf point (module docstring, 3) though Re λ need not be 0: the criticality a Hopf point
+    nearby would have, as a check of one located on another model of the same system.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        The system.
+    x0 : numpy.ndarray, optional
+        Start of its static solve.
+    length_scale_m : float, optional
+        L of the finite differences (default the smallest gap at the state).
+    step : float
+        Relative step (first_lyapunov_coefficient).
+
+    Returns
+    -------
+    tuple of (float, float, complex)
+        ℓ₁ [1/(s·m²)], its error estimate, and the pair's eigenvalue λ [1/s].
+
+    Raises
+    ------
+    ConvergenceError
+        Without a static state.
+    InputError
+        Without a complex pair.
+    """
+    lin = _linearise(system, x0)
+    if not np.isfinite(lin.growth):
+        raise InputError("system", "no complex pair", "has no oscillating mode")
+    L = _length_scale(system, lin.x) if length_scale_m is None else float(length_scale_m)
+    l1, err, _ = first_lyapunov_coefficient(system, lin.x, lin.lam, lin.shape, L, step)
+    return float(l1), float(err), lin.lam
+
+
 class _NotFollowed(Exception):
     def __init__(self, last_value: float, error: Exception, last=None):
         super().__init__(str(error))

@@ -1084,6 +1084,11 @@ class CrossingCycles:
         Per branch point, the pads' tilt offsets over the tables' half span (> 1: outside).
     warnings : tuple of str
         Validity lines (as :class:`SelfExcitedResult`'s).
+    node_lyapunov : tuple of (float, float)
+        ℓ₁ and its error [1/(s·m²)] of the least damped pair on the tables built at p_c alone
+        (its static state on their nodes: solvers.hopf.least_damped_pair_lyapunov), the check
+        of the criticality on the interpolated tables (a warning where the two differ in
+        sign: the criticality is then not robust to the tables).
     """
 
     crossing: LinearCrossing
@@ -1093,6 +1098,7 @@ class CrossingCycles:
     time_check: object
     table_use: np.ndarray
     warnings: tuple
+    node_lyapunov: tuple = (math.nan, math.nan)
 
     def as_record(self) -> dict:
         """The JSON record: the crossing, the Hopf point, the branch (value, frequency_Hz,
@@ -1114,6 +1120,8 @@ class CrossingCycles:
                  "amplitude_um": float(m_to_um(f.amplitude_m[0]))} for f in b.folds],
             "hysteresis": [] if b is None else [list(iv) for iv in b.hysteresis_intervals],
             "interpolation": dict(self.interpolation),
+            "node_first_lyapunov_coefficient": float(self.node_lyapunov[0]),
+            "node_lyapunov_error": float(self.node_lyapunov[1]),
             "time_check": None if t is None else {
                 "value": t.value, "amplitude_error": t.amplitude_error,
                 "period_error": t.period_error, "periods": t.periods},
@@ -1164,7 +1172,7 @@ def cycles_at_crossing(inputs: BaseInputs, crossing: LinearCrossing, *, node_ste
         Where the nonlinear model has no static state at p_c, or a Hopf point it brackets
         cannot be located (never reported absent).
     """
-    from thrustdyn.solvers.hopf import hopf_points
+    from thrustdyn.solvers.hopf import hopf_points, least_damped_pair_lyapunov
     from thrustdyn.solvers.interpolated_family import InterpolatedFamily
     from thrustdyn.solvers.limit_cycle import limit_cycle_branch
     from thrustdyn.solvers.static import solve_static
@@ -1197,6 +1205,14 @@ def cycles_at_crossing(inputs: BaseInputs, crossing: LinearCrossing, *, node_ste
         return CrossingCycles(crossing=crossing, hopf=None, branch=None, interpolation={},
                               time_check=None, table_use=np.zeros(0), warnings=tuple(notes))
     h = min(scan.points, key=lambda point: abs(point.value - pc))
+    l1_node, l1_error, _ = least_damped_pair_lyapunov(system_at(pc), x_c,
+                                                      length_scale_m=float(np.min(films)))
+    if h.criticality != "degenerate" and (l1_node < 0) != (h.first_lyapunov_coefficient < 0):
+        notes.append(f"the criticality at {parameter} = {h.value:.6g} is not robust to the "
+                     f"film tables: ℓ₁ = {h.first_lyapunov_coefficient:.3g} 1/(s·m²) on the "
+                     f"tables interpolated between nodes {step:.4g} apart, {l1_node:.3g} ± "
+                     f"{l1_error:.2g} on the tables built at {pc:.6g} alone (|ℓ₁| small: "
+                     "nearly degenerate)")
     branch = limit_cycle_branch(family, scan.scanned_range, h, harmonics=harmonics,
                                 max_points=max_points, phase_dof=0,
                                 start_amplitude_m=start_amplitude_m,
@@ -1226,4 +1242,5 @@ def cycles_at_crossing(inputs: BaseInputs, crossing: LinearCrossing, *, node_ste
         check = time_integration_check(family(float(branch.value[j])), branch, j,
                                        periods=periods)
     return CrossingCycles(crossing=crossing, hopf=h, branch=branch, interpolation=interpolation,
-                          time_check=check, table_use=use, warnings=tuple(notes))
+                          time_check=check, table_use=use, warnings=tuple(notes),
+                          node_lyapunov=(l1_node, l1_error))

@@ -111,6 +111,9 @@ class LocatedCrossing:
         Its label ('supercritical', 'subcritical', 'degenerate').
     first_lyapunov_coefficient : float or None
         ℓ₁ [1/(s·m²)].
+    node_first_lyapunov_coefficient : float or None
+        ℓ₁ of the least damped pair on the tables built at the crossing alone [1/(s·m²)]
+        (the check of the criticality: a sign that differs is a warning line).
     max_stable_amplitude_um : float or None
         Largest zero-to-peak collar amplitude of a stable cycle on its branch [µm].
     hysteresis_l_min : tuple or None
@@ -134,6 +137,7 @@ class LocatedCrossing:
     hopf_frequency_Hz: float | None = None
     criticality: str | None = None
     first_lyapunov_coefficient: float | None = None
+    node_first_lyapunov_coefficient: float | None = None
     max_stable_amplitude_um: float | None = None
     hysteresis_l_min: tuple | None = None
     branch_flow_l_min: tuple = ()
@@ -150,6 +154,7 @@ class LocatedCrossing:
         h, b, t = cycles.hopf, cycles.branch, cycles.time_check
         if h is None:
             return replace(self, cycle_warnings=tuple(cycles.warnings))
+        node_l1 = float(cycles.node_lyapunov[0])
         amp = np.asarray([m_to_um(a) for a in b.amplitude_m[:, 0]])
         stable = np.asarray(b.stable, bool)
         hyst = None
@@ -159,6 +164,7 @@ class LocatedCrossing:
             self, hopf_flow_l_min=float(h.value), hopf_frequency_Hz=float(h.frequency_Hz),
             criticality=h.criticality, first_lyapunov_coefficient=float(
                 h.first_lyapunov_coefficient),
+            node_first_lyapunov_coefficient=node_l1 if math.isfinite(node_l1) else None,
             max_stable_amplitude_um=float(amp[stable].max()) if stable.any() else None,
             hysteresis_l_min=hyst, branch_flow_l_min=tuple(float(v) for v in b.value),
             branch_amplitude_um=tuple(float(a) for a in amp),
@@ -238,6 +244,10 @@ class LimitCyclesData:
                 "crossing_first_lyapunov_coefficient": (
                     "crossing", [_nan(r.first_lyapunov_coefficient) for r in c],
                     {"units": "1/(s m2)"}),
+                "crossing_node_first_lyapunov_coefficient": (
+                    "crossing", [_nan(r.node_first_lyapunov_coefficient) for r in c],
+                    {"units": "1/(s m2)", "long_name": "least damped pair on the tables built "
+                     "at the crossing alone: the check of the criticality"}),
                 "crossing_max_stable_amplitude": (
                     "crossing", [_nan(r.max_stable_amplitude_um) for r in c],
                     {"units": "um", "long_name": "collar, zero to peak"}),
@@ -301,6 +311,8 @@ class LimitCyclesData:
                                        "criticality": r.criticality,
                                        "first_lyapunov_coefficient":
                                            r.first_lyapunov_coefficient,
+                                       "node_first_lyapunov_coefficient":
+                                           r.node_first_lyapunov_coefficient,
                                        "max_stable_amplitude_um": r.max_stable_amplitude_um,
                                        "hysteresis_l_min": None if r.hysteresis_l_min is None
                                        else list(r.hysteresis_l_min),
