@@ -659,10 +659,13 @@ def limit_cycles_figures(data) -> Iterator[FigureItem]:
             amp = np.asarray(r.branch_amplitude_um)
             stable = np.asarray(r.branch_stable, bool)
             names = " / ".join(x.case for x in rows)
+            label = (f"{names}, {r.load_kN:g} kN ({r.hopf_frequency_Hz:.0f} Hz, "
+                     f"{r.criticality})")
+            # the label on a style that is drawn (a branch may have no stable cycle)
             line, = ax.plot(flow, np.where(stable, amp, np.nan), "-",
-                            label=f"{names}, {r.load_kN:g} kN ({r.hopf_frequency_Hz:.0f} Hz, "
-                                  f"{r.criticality})")
-            ax.plot(flow, np.where(~stable, amp, np.nan), "--", color=line.get_color())
+                            label=label if stable.any() else None)
+            ax.plot(flow, np.where(~stable, amp, np.nan), "--", color=line.get_color(),
+                    label=None if stable.any() else label)
             ax.plot([r.hopf_flow_l_min], [0.0], "*", color=line.get_color(), ms=10)
             ax.plot([r.flow_l_min], [0.0], "d", color=line.get_color(), mfc="w", ms=7)
         ax.plot([], [], "k*", label="Hopf point (nonlinear model)")

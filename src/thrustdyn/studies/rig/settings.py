@@ -405,15 +405,15 @@ class LimitCycleSettings(_Strict):
         Tolerance of a change of stability located between two supplies [l/min].
     crossing_cycles_load_kN : list of float
         Loads of the map at whose located crossings along the supply the nonlinear model's
-        Hopf point (ℓ₁, criticality) and cycles are computed [kN] (each about four table
-        builds, ~30 s of CPU; empty: none).
+        Hopf point (ℓ₁, criticality) and cycles are computed [kN] (each about five table
+        builds and the branch: 58 s of CPU with 100 points at 2 kN; empty: none).
     crossing_node_step_l_min : float
         The nodes' spacing about such a crossing, the tables interpolated between [l/min].
     crossing_time_check : bool
         Check the largest stable cycle at such a crossing against time integration.
     crossing_max_points : int
         Points of the branch of cycles from such a crossing (the tables are built before
-        it: a point costs the harmonic balance alone, ~0.1 s).
+        it: a point costs its harmonic balance and Floquet multipliers, ~0.3 s).
     """
 
     load_kN: list[float] = Field([0.0, 1.0, 2.0, 3.0, 5.0], min_length=2)
@@ -427,7 +427,7 @@ class LimitCycleSettings(_Strict):
     crossing_cycles_load_kN: list[float] = Field([2.0])
     crossing_node_step_l_min: float = Field(25.0, gt=0)
     crossing_time_check: bool = True
-    crossing_max_points: int = Field(100, ge=2)
+    crossing_max_points: int = Field(50, ge=2)
 
 
 class SsvSettings(_Strict):
