@@ -10,6 +10,7 @@ from support.self_excited import Lienard
 from thrustdyn.errors import InputError
 from thrustdyn.studies import self_excited
 from thrustdyn.studies.self_excited import BaseInputs, LinearCrossing, cycles_at_crossing
+from thrustdyn.units import m_to_um
 
 P_C = 1636.0  # [l/min]
 SLOPE = 0.01  # μ per l/min, falling with the supply: the static state is stable above P_C
@@ -104,7 +105,7 @@ def test_the_stage_row_takes_the_cycles(monkeypatch):
     assert row.node_first_lyapunov_coefficient == pytest.approx(0.1, rel=1e-3)  # σ/(2mω₀)
     assert len(row.branch_amplitude_um) == r.branch.n_points
     assert row.max_stable_amplitude_um == pytest.approx(
-        1e6 * r.branch.amplitude_m[r.branch.stable, 0].max())
+        m_to_um(r.branch.amplitude_m[r.branch.stable, 0].max()))
 
 
 def test_interpolation_nodes_and_the_node_step_within_the_tables():
