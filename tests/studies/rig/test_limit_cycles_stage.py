@@ -125,6 +125,11 @@ def test_a_crossing_with_its_cycles_in_the_dataset_summary_findings_and_sections
     found = [f for f in data.findings() if f["where"].startswith("supply")]
     assert len(found) == 1 and found[0]["line_Hz"] == 201.8 and found[0]["amplitude_um"] == 2.5
     assert "hysteresis over 1637.1-1645 l/min" in found[0]["text"]
+    assert "not resolved" not in found[0]["text"]
+    doubtful = replace(data, located_crossings=(
+        replace(row, node_first_lyapunov_coefficient=-999.0),))
+    (text,) = [f["text"] for f in doubtful.findings() if f["where"].startswith("supply")]
+    assert text.startswith("subcritical (not resolved by the film tables: ℓ₁ = 1.3e+04")
     names = []
     for name, fig in STAGE_FIGURES["limit_cycles"](data):
         names.append(name)

@@ -349,10 +349,17 @@ class LimitCyclesData:
                     f", hysteresis over {r.hysteresis_l_min[0]:.5g}-"
                     f"{r.hysteresis_l_min[1]:.5g} l/min")
             turns = "below" if r.stabilising else "above"
+            node = r.node_first_lyapunov_coefficient
+            kind = r.criticality
+            if (node is not None and kind != "degenerate"
+                    and (node < 0) != (r.first_lyapunov_coefficient < 0)):
+                kind = (f"{kind} (not resolved by the film tables: ℓ₁ = "
+                        f"{r.first_lyapunov_coefficient:.3g} on the interpolated tables, "
+                        f"{node:.3g} 1/(s·m²) on the crossing's own)")
             out.append({"case": r.case, "line_Hz": r.hopf_frequency_Hz,
                         "mechanism": "limit cycle", "amplitude_um": amp,
                         "where": f"supply {r.hopf_flow_l_min:.5g} l/min at {r.load_kN:g} kN",
-                        "text": f"{r.criticality} Hopf point of the collar and pads along the "
+                        "text": f"{kind} Hopf point of the collar and pads along the "
                                 f"supply at {r.hopf_frequency_Hz:.1f} Hz (unstable {turns})"
                                 + (f", stable cycles up to {amp:.3g} µm" if amp is not None
                                    else ", no stable small cycle") + hyst + "."})
