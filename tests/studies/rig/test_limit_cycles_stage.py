@@ -142,3 +142,16 @@ def test_a_crossing_with_its_cycles_in_the_dataset_summary_findings_and_sections
     text = str(sections[0])
     assert "subcritical Hopf point at 1637.1 l/min" in text
     assert "time integration within 1.0e-04" in text
+
+
+def test_the_dataset_without_crossings_is_read_back(tmp_path):
+    """No located crossing: the branch variables keep one NaN column (netCDF-3 cannot read a
+    variable with a zero-width dimension back)."""
+    from dataclasses import replace
+
+    from thrustdyn.netcdf import load_dataset, save_dataset
+
+    for data in (replace(_data(), located_crossings=()), _data()):
+        save_dataset(data.to_dataset(), tmp_path / "limit_cycles.nc")
+        ds = load_dataset(tmp_path / "limit_cycles.nc")
+        assert ds["crossing_branch_amplitude"].shape == (len(data.located_crossings), 1)

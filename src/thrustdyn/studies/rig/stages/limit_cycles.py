@@ -410,7 +410,7 @@ def _nan(value) -> float:
 
 def _padded(rows) -> np.ndarray:
     """Rows of unequal length as a (n_rows, longest) float array padded with NaN."""
-    width = max((len(r) for r in rows), default=0)
+    width = max(max((len(r) for r in rows), default=0), 1)  # netCDF-3 reads no 0-width dim
     out = np.full((len(rows), width), np.nan)
     for i, r in enumerate(rows):
         out[i, :len(r)] = np.asarray(r, float)
