@@ -6,7 +6,11 @@ tilt damping the film tables do not change (they depend on the pad's state, not 
 loaded): one table set, built at the start value's static state, serves every p (its frozen
 temperature field is the start value's: stated assumption). Flow, inlet temperature and speed
 change the films themselves: the bearing, its static state and the tables are rebuilt at each
-p (cached per value; costly, so the branches along them are short).
+p (cached per value; about 6 s of CPU each). Rebuilt tables are continuous in p only to their
+accuracy (their dry nodes and node states move with p), so the cycles along these parameters
+are continued on the tables built at nodes in p and interpolated linearly between them
+(solvers.interpolated_family; nodes about each Hopf point, :func:`node_step_within_tables`),
+the blend checked against tables built between two nodes (:func:`interpolation_check`).
 
 Hopf points: solvers.hopf.hopf_points on ``system_at(p)`` (located to ``tol`` in p, ℓ₁ and the
 criticality). Limit cycles: solvers.limit_cycle.limit_cycle_branch from each Hopf point
@@ -298,6 +302,14 @@ class SelfExcitedResult:
         Per Hopf point, (damped frequency [Hz], ζ) of the linear pad-stability model's least
         damped mode at p_c with its own static THD state: the check of the point against a
         model without film tables (:data:`HOPF_CHECK_ZETA`, :data:`HOPF_CHECK_FREQUENCY`).
+    interpolation : tuple of dict
+        Along flow, inlet temperature and speed (tables rebuilt per value), per branch: the
+        family the cycles were continued on, interpolated in p between tables built at nodes
+        (solvers.interpolated_family): {"node_step", "nodes" (those built), "check_value",
+        "blend_frequency_Hz", "blend_damping_ratio", "built_frequency_Hz",
+        "built_damping_ratio"} (the least damped mode of the blend and of tables built at
+        the middle of the interval next to the Hopf point on the branch's side). Empty on
+        shared tables.
     """
 
     parameter: str
@@ -310,6 +322,7 @@ class SelfExcitedResult:
     table_use: tuple = ()
     warnings: tuple = ()
     linear_at_hopf: tuple = ()
+    interpolation: tuple = ()
 
     def to_dict(self) -> dict:
         """{"hopf": [{"value", "frequency_Hz", "criticality", ...}], "branch": [{"value",
@@ -347,7 +360,8 @@ class SelfExcitedResult:
                 "model_linear": {"frequency_Hz": self.model_frequency_Hz,
                                  "damping_ratio": self.model_damping_ratio},
                 "branch_messages": [b.message for b in self.branches],
-                "model_warnings": list(self.warnings)}
+                "model_warnings": list(self.warnings),
+                "interpolation": [dict(i) for i in self.interpolation]}
 
 
 HOPF_CHECK_ZETA = 0.01
@@ -414,7 +428,8 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
                           n_steps: int = 10, harmonics: int = 5, max_points: int = 60,
                           tol: float | None = None, n_film: int = 9, n_tilt: int = 7,
                           stability: bool = True, ds: float = 0.5,
-                          ds_max: float = 4.0) -> SelfExcitedResult:
+                          ds_max: float = 4.0, node_step: float | None = None
+                          ) -> SelfExcitedResult:
     """Hopf points along p in [lo, hi] and the limit cycles from each (module docstring).
 
     Parameters
@@ -441,6 +456,12 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
     ds, ds_max : float
         First and largest arclength step (solvers.limit_cycle.limit_cycle_branch; the
         coefficients scaled by AMPLITUDE_SCALE_M, ω by ω₀, p by hi − lo).
+    node_step : float, optional
+        Along flow, inlet temperature and speed: the largest spacing of the tables' nodes the
+        cycles are continued on, interpolated between (:func:`interpolation_nodes`; default
+        (hi − lo)/(2·n_steps)), halved until the static state moves by at most half the
+        tables' span from one node to the next (:func:`node_step_within_tables`)
+        [parameter units].
 
     Returns
     -------
@@ -460,10 +481,13 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
     """
     from thrustdyn.errors import ThrustdynError
     from thrustdyn.solvers.hopf import check_parameter_range, hopf_points
+    from thrustdyn.solvers.interpolated_family import InterpolatedFamily
     from thrustdyn.solvers.limit_cycle import limit_cycle_branch
     from thrustdyn.solvers.static import solve_static
 
     start = inputs.value(parameter)
+    if node_step is not None and not (math.isfinite(node_step) and node_step > 0):
+        raise InputError("node_step", node_step, "must be finite and > 0")
     check_parameter_range(parameter, (lo, hi), start)
     if parameter in NONNEGATIVE and lo < 0:
         raise InputError(f"{parameter} range", (lo, hi), "must not go below 0")
@@ -488,15 +512,41 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
     scan = hopf_points(system_at, (lo, hi), parameter=parameter, start=start, n_steps=n_steps,
                        tol=tol, length_scale_m=float(np.min(films)), growth_tol_1_s=growth_tol)
     # the cycles are continued where the static state was followed (past a scan end the
-    # system may not exist: films closed, no supply for a film)
-    branches = tuple(limit_cycle_branch(system_at, scan.scanned_range, h, harmonics=harmonics,
-                                        max_points=max_points, stability=stability,
-                                        phase_dof=0, start_amplitude_m=START_AMPLITUDE_M,
-                                        amplitude_scale_m=AMPLITUDE_SCALE_M, ds=ds,
-                                        ds_max=ds_max)
-                     for h in scan.points)
-    use = tuple(branch_table_use(system_at, b) for b in branches)
+    # system may not exist: films closed, no supply for a film); with tables rebuilt per
+    # value, on the family interpolated between tables built at nodes (module docstring)
     notes = [f"{parameter}: {end.text}" for end in scan.ends]
+    if node_step is None:
+        node_step = (hi - lo) / (2.0 * n_steps)
+    branches, families, interpolation = [], [], []
+    for h in scan.points:
+        family, step = system_at, node_step
+        if parameter not in SHARED_TABLES:
+            step = node_step_within_tables(system_at(h.value), h.state_m,
+                                           _state_slope(scan, h.value), node_step)
+            family = InterpolatedFamily(system_at, interpolation_nodes(
+                h.value, *scan.scanned_range, step))
+        branches.append(limit_cycle_branch(
+            family, scan.scanned_range, h, harmonics=harmonics, max_points=max_points,
+            stability=stability, phase_dof=0, start_amplitude_m=START_AMPLITUDE_M,
+            amplitude_scale_m=AMPLITUDE_SCALE_M, ds=ds, ds_max=ds_max))
+        families.append(family)
+        if parameter not in SHARED_TABLES:
+            record = interpolation_check(family, system_at, h.value, branches[-1])
+            interpolation.append({"node_step": float(step), **record})
+            if check_against_linear(record["built_frequency_Hz"], record["built_damping_ratio"],
+                                    (record["blend_frequency_Hz"],
+                                     record["blend_damping_ratio"])) is not None:
+                notes.append(
+                    f"the cycles from the Hopf point at {parameter} = {h.value:.6g} lie on "
+                    f"tables interpolated between nodes {step:.4g} apart; at {parameter} = "
+                    f"{record['check_value']:.6g} the blend's least damped mode is at "
+                    f"{record['blend_frequency_Hz']:.4g} Hz, ζ = "
+                    f"{record['blend_damping_ratio']:+.3g}, tables built there "
+                    f"{record['built_frequency_Hz']:.4g} Hz, ζ = "
+                    f"{record['built_damping_ratio']:+.3g}: outside the interpolation's "
+                    "accuracy")
+    branches = tuple(branches)
+    use = tuple(branch_table_use(f, b) for f, b in zip(families, branches))
     why = check_against_linear(f_model, z_model, (float(ld.damped_frequency_Hz),
                                                   float(ld.damping_ratio)))
     if why is not None:
@@ -530,7 +580,119 @@ def self_excited_analysis(inputs: BaseInputs, parameter: str, lo: float, hi: flo
                              linear_damping_ratio=float(ld.damping_ratio),
                              model_frequency_Hz=f_model, model_damping_ratio=z_model,
                              table_use=use, warnings=tuple(notes),
-                             linear_at_hopf=tuple(checks))
+                             linear_at_hopf=tuple(checks), interpolation=tuple(interpolation))
+
+
+def interpolation_nodes(center: float, lo: float, hi: float, step: float) -> np.ndarray:
+    """Nodes center + k·step inside [lo, hi] (k integer), and lo and hi themselves.
+
+    A node closer than step/4 to lo or hi is dropped (the end stands for it), except the
+    centre, which is always a node (the Hopf point's own tables).
+
+    Parameters
+    ----------
+    center : float
+        The node every other one is spaced from (a Hopf point) [parameter units].
+    lo, hi : float
+        The range [parameter units], lo <= center <= hi.
+    step : float
+        Node spacing [parameter units], > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        Increasing node values.
+    """
+    k = np.arange(math.ceil((lo - center) / step), math.floor((hi - center) / step) + 1)
+    inner = center + step * k
+    inner = inner[((inner - lo > 0.25 * step) & (hi - inner > 0.25 * step)) | (k == 0)]
+    return np.unique(np.concatenate([[lo], inner, [hi]]))
+
+
+NODE_TABLE_USE = 0.5
+"""Largest share of a node's film tables' span (film range and tilt span) the static state may
+move by to its neighbouring node: each node's tables then hold the other's static state, and
+the blend between them evaluates neither table outside its nodes."""
+
+
+def _state_slope(scan, value: float) -> np.ndarray:
+    """dx*/dp of the static state at ``value`` from the scan's grid interval about it."""
+    v, X = np.asarray(scan.values, float), np.asarray(scan.states_m, float)
+    i = int(np.clip(np.searchsorted(v, value) - 1, 0, v.size - 2))
+    return (X[i + 1] - X[i]) / (v[i + 1] - v[i])
+
+
+def node_step_within_tables(system, x: np.ndarray, slope: np.ndarray, step: float,
+                            halvings: int = 8) -> float:
+    """The largest step/2^k (k ≤ ``halvings``) over which the static state, moving by
+    slope·step, stays within :data:`NODE_TABLE_USE` of the system's film tables (their tilt
+    span, ``table_use``, and their film range, ``gaps``).
+
+    Parameters
+    ----------
+    system : CollarPadsSystem
+        The system at the node (a system without ``table_use`` keeps ``step``).
+    x : numpy.ndarray
+        Its static state (n,).
+    slope : numpy.ndarray
+        dx*/dp (n,) [state units per parameter unit].
+    step : float
+        The largest node step [parameter units].
+    halvings : int
+        Halvings tried.
+
+    Returns
+    -------
+    float
+        The node step [parameter units].
+    """
+    if not hasattr(system, "table_use"):
+        return float(step)
+    x = np.asarray(x, float)
+    slope = np.asarray(slope, float)
+    g0 = np.asarray(system.gaps(x.reshape(-1, 1)), float).ravel()
+    s = float(step)
+    for _ in range(halvings + 1):
+        X = np.stack([x + slope * s, x - slope * s], axis=1)
+        g = np.asarray(system.gaps(X), float)
+        inside = np.all(g >= (1.0 - NODE_TABLE_USE) * g0[:, None])
+        if inside and float(np.max(system.table_use(X))) <= NODE_TABLE_USE:
+            return s
+        s *= 0.5
+    return s
+
+
+def interpolation_check(family, system_at, center: float, branch) -> dict:
+    """The least damped mode of an interpolated family and of a system built at the middle of
+    the node interval next to ``center`` on the branch's side: the accuracy of the blend.
+
+    Parameters
+    ----------
+    family : InterpolatedFamily
+        The family the branch was continued on.
+    system_at : callable
+        p -> the system built at p (the family's own builder).
+    center : float
+        The Hopf point [parameter units] (a node).
+    branch : LimitCycleBranch
+        Its branch (its mean value of p gives the side).
+
+    Returns
+    -------
+    dict
+        {"nodes": the nodes built, "check_value", "blend_frequency_Hz",
+        "blend_damping_ratio", "built_frequency_Hz", "built_damping_ratio"}.
+    """
+    nodes = family.nodes
+    k = int(np.flatnonzero(nodes == center)[0])
+    side = np.mean(branch.value) - center if branch.n_points else 1.0
+    j = k if (side >= 0 and k + 1 < nodes.size) or k == 0 else k - 1
+    mid = 0.5 * (nodes[j] + nodes[j + 1])
+    f_blend, z_blend = least_damped_of(family(mid))
+    f_built, z_built = least_damped_of(system_at(mid))
+    return {"nodes": [float(v) for v in family.built_nodes], "check_value": float(mid),
+            "blend_frequency_Hz": f_blend, "blend_damping_ratio": z_blend,
+            "built_frequency_Hz": f_built, "built_damping_ratio": z_built}
 
 
 START_AMPLITUDE_M = 2e-8
@@ -723,13 +885,17 @@ def fill_lag_hopf_points(inputs: BaseInputs, parameter: str, lo: float, hi: floa
     Raises
     ------
     InputError
-        For a range that does not bracket the start value, or a bad scale.
-    ConvergenceError, FilmClosureError
-        Where the linear model has no state or its collar root is not found (never a
+        For a range that does not bracket the start value, or a bad scale, or a range with a
+        value where the linear model has no film (one line naming the value: the scan needs
+        the films over the whole range; ``thrustdyn limit-cycle`` asks for the part the
+        nonlinear model's scan covered).
+    ConvergenceError
+        Where the linear model's static state or its collar root is not found (never a
         crossing reported absent).
     """
     from scipy.optimize import brentq
 
+    from thrustdyn.errors import FilmClosureError
     from thrustdyn.models.pad_stability.fill_lag import collar_mode_with_fill_lag
     from thrustdyn.solvers.hopf import check_parameter_range
 
@@ -744,8 +910,13 @@ def fill_lag_hopf_points(inputs: BaseInputs, parameter: str, lo: float, hi: floa
     def mode(p):
         p = float(p)
         if p not in cache:
-            bearing, result = build(inputs.with_value(parameter, p))
-            cache[p] = collar_mode_with_fill_lag(result, bearing, time_constant_scale)
+            try:
+                bearing, result = build(inputs.with_value(parameter, p))
+                cache[p] = collar_mode_with_fill_lag(result, bearing, time_constant_scale)
+            except FilmClosureError as error:
+                raise InputError(f"{parameter} range", (lo, hi), f"the linear model has no film "
+                                 f"at {parameter} = {p:.6g} ({error}): give a range where "
+                                 "every film exists") from None
         return cache[p]
 
     grid = np.linspace(lo, hi, int(n_steps) + 1)
@@ -878,3 +1049,198 @@ def linear_stability_crossing(inputs: BaseInputs, parameter: str, lo: float, hi:
             "damped mode's ζ jumps there, no crossing could be located")
     return LinearCrossing(parameter=parameter, value=float(p), tolerance=float(tol),
                           frequency_Hz=f, residual=abs(z), stabilising=bool(z_hi > z_lo))
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class CrossingCycles:
+    """The nonlinear model's Hopf point and limit cycles at a change of stability located on
+    the linear model (:class:`LinearCrossing`), along a parameter whose tables are rebuilt per
+    value (flow, inlet temperature, speed).
+
+    The nonlinear model is continued on tables built at three nodes, p_c − Δ, p_c and
+    p_c + Δ (Δ within the tables' span: :func:`node_step_within_tables`), interpolated
+    linearly in p between them (solvers.interpolated_family): the Hopf
+    point is located on that family (solvers.hopf.hopf_points, ℓ₁ and the criticality), the
+    cycles continued from it (solvers.limit_cycle.limit_cycle_branch: amplitude, frequency,
+    Floquet stability, folds and the hysteresis interval), the blend checked against tables
+    built in the middle of the interval the branch lies in (:func:`interpolation_check`) and
+    one stable cycle, where there is one, against time integration
+    (:func:`time_integration_check`).
+
+    Attributes
+    ----------
+    crossing : LinearCrossing
+        The linear model's crossing.
+    hopf : HopfPoint or None
+        The nonlinear model's Hopf point nearest p_c in [p_c − Δ, p_c + Δ] (None: none).
+    branch : LimitCycleBranch or None
+        Its cycles (None without a Hopf point).
+    interpolation : dict
+        :func:`interpolation_check`'s record with ``node_step`` (Δ); empty without a branch.
+    time_check : TimeIntegrationCheck or None
+        The stable cycle of largest amplitude against time integration (None: no stable
+        cycle, or not asked).
+    table_use : numpy.ndarray
+        Per branch point, the pads' tilt offsets over the tables' half span (> 1: outside).
+    warnings : tuple of str
+        Validity lines (as :class:`SelfExcitedResult`'s).
+    node_lyapunov : tuple of (float, float)
+        ℓ₁ and its error [1/(s·m²)] of the least damped pair on the tables built at p_c alone
+        (its static state on their nodes: solvers.hopf.least_damped_pair_lyapunov), the check
+        of the criticality on the interpolated tables (a warning where the two differ in
+        sign: the criticality is then not robust to the tables).
+    """
+
+    crossing: LinearCrossing
+    hopf: object
+    branch: object
+    interpolation: dict
+    time_check: object
+    table_use: np.ndarray
+    warnings: tuple
+    node_lyapunov: tuple = (math.nan, math.nan)
+
+    def as_record(self) -> dict:
+        """The JSON record: the crossing, the Hopf point, the branch (value, frequency_Hz,
+        amplitude_um, stable), folds, hysteresis, interpolation and time check."""
+        from thrustdyn.units import m_to_um
+
+        h, b, t = self.hopf, self.branch, self.time_check
+        return {
+            "crossing": self.crossing.as_record(),
+            "hopf": None if h is None else {**h.as_record(), "tolerance": float(h.tolerance),
+                                             "lyapunov_error": float(h.lyapunov_error),
+                                             "residual_1_s": float(h.residual_1_s)},
+            "branch": [] if b is None else [
+                {"value": r["value"], "frequency_Hz": r["frequency_Hz"],
+                 "amplitude_um": float(m_to_um(r["amplitude_m"])), "stable": r["stable"]}
+                for r in b.as_records(0)],
+            "folds": [] if b is None else [
+                {"value": f.value, "frequency_Hz": f.frequency_Hz,
+                 "amplitude_um": float(m_to_um(f.amplitude_m[0]))} for f in b.folds],
+            "hysteresis": [] if b is None else [list(iv) for iv in b.hysteresis_intervals],
+            "interpolation": dict(self.interpolation),
+            "node_first_lyapunov_coefficient": float(self.node_lyapunov[0]),
+            "node_lyapunov_error": float(self.node_lyapunov[1]),
+            "time_check": None if t is None else {
+                "value": t.value, "amplitude_error": t.amplitude_error,
+                "period_error": t.period_error, "periods": t.periods},
+            "warnings": list(self.warnings)}
+
+
+def cycles_at_crossing(inputs: BaseInputs, crossing: LinearCrossing, *, node_step: float,
+                       harmonics: int = 3, max_points: int = 20, n_film: int = 9,
+                       n_tilt: int = 7, check_time: bool = True, periods: int = 40,
+                       start_amplitude_m: float = START_AMPLITUDE_M,
+                       amplitude_scale_m: float = AMPLITUDE_SCALE_M) -> CrossingCycles:
+    """Criticality and limit cycles of the nonlinear model at a linear crossing
+    (:class:`CrossingCycles`).
+
+    Parameters
+    ----------
+    inputs : BaseInputs
+        The operating point (its value of the crossing's parameter is not used).
+    crossing : LinearCrossing
+        From :func:`linear_stability_crossing`.
+    node_step : float
+        The largest spacing Δ of the nodes about p_c [parameter units] (> 0; halved until the
+        static state moves by at most half the tables' span from one node to the next,
+        :func:`node_step_within_tables`, its slope from the tables at p_c and p_c + Δ; the
+        branch lies in [p_c − Δ, p_c + Δ]).
+    harmonics, max_points : int
+        HB order and points of the branch.
+    n_film, n_tilt : int
+        Film table nodes.
+    check_time : bool
+        Integrate from the largest stable cycle (``periods`` periods).
+    periods : int
+        Periods of that integration.
+    start_amplitude_m, amplitude_scale_m : float
+        The first cycle's amplitude and the coefficients' scale in the continuation [m]
+        (solvers.limit_cycle.limit_cycle_branch).
+
+    Returns
+    -------
+    CrossingCycles
+
+    Raises
+    ------
+    InputError
+        For a bad node step, or a crossing along a parameter whose tables are shared (use
+        :func:`self_excited_analysis` there).
+    ConvergenceError, FilmClosureError
+        Where the nonlinear model has no static state at p_c, or a Hopf point it brackets
+        cannot be located (never reported absent).
+    """
+    from thrustdyn.solvers.hopf import hopf_points, least_damped_pair_lyapunov
+    from thrustdyn.solvers.interpolated_family import InterpolatedFamily
+    from thrustdyn.solvers.limit_cycle import limit_cycle_branch
+    from thrustdyn.solvers.static import solve_static
+
+    parameter, pc = crossing.parameter, float(crossing.value)
+    if parameter in SHARED_TABLES:
+        raise InputError("crossing parameter", parameter, "has shared tables: use "
+                         "self_excited_analysis along it")
+    if not (math.isfinite(node_step) and node_step > 0):
+        raise InputError("node_step", node_step, "must be finite and > 0")
+    local = inputs.with_value(parameter, pc)
+    system_at = system_factory(local, parameter, n_film=n_film, n_tilt=n_tilt)
+    # the node step: the static state may move by at most half the tables' span from one
+    # node to the next (its slope from the tables at p_c and at p_c + node_step)
+    x_c = solve_static(system_at(pc)).x
+    x_b = solve_static(system_at(pc + node_step)).x
+    step = node_step_within_tables(system_at(pc), x_c, (x_b - x_c) / node_step, node_step)
+    lo, hi = pc - step, pc + step
+    if parameter in NONNEGATIVE:
+        lo = max(lo, 0.5 * pc)
+    family = InterpolatedFamily(system_at, [lo, pc, hi])
+    system0 = family(pc)
+    films = system0.films(solve_static(system0).x.reshape(-1, 1))
+    scan = hopf_points(family, (lo, hi), parameter=parameter, start=pc, n_steps=4,
+                       tol=1e-6 * (hi - lo), length_scale_m=float(np.min(films)))
+    notes = [f"{parameter}: {end.text}" for end in scan.ends]
+    if not scan.points:
+        notes.append(f"the nonlinear model has no Hopf point in {parameter} {lo:.6g}..{hi:.6g} "
+                     f"about the linear model's crossing at {pc:.6g}")
+        return CrossingCycles(crossing=crossing, hopf=None, branch=None, interpolation={},
+                              time_check=None, table_use=np.zeros(0), warnings=tuple(notes))
+    h = min(scan.points, key=lambda point: abs(point.value - pc))
+    l1_node, l1_error, _ = least_damped_pair_lyapunov(system_at(pc), x_c,
+                                                      length_scale_m=float(np.min(films)))
+    if h.criticality != "degenerate" and (l1_node < 0) != (h.first_lyapunov_coefficient < 0):
+        notes.append(f"the criticality at {parameter} = {h.value:.6g} is not robust to the "
+                     f"film tables: ℓ₁ = {h.first_lyapunov_coefficient:.3g} 1/(s·m²) on the "
+                     f"tables interpolated between nodes {step:.4g} apart, {l1_node:.3g} ± "
+                     f"{l1_error:.2g} on the tables built at {pc:.6g} alone (|ℓ₁| small: "
+                     "nearly degenerate)")
+    branch = limit_cycle_branch(family, scan.scanned_range, h, harmonics=harmonics,
+                                max_points=max_points, phase_dof=0,
+                                start_amplitude_m=start_amplitude_m,
+                                amplitude_scale_m=amplitude_scale_m, ds=0.5, ds_max=4.0)
+    if branch.message:
+        notes.append(f"{parameter} branch: {branch.message}")
+    nodes = family.nodes
+    k = int(np.argmin(np.abs(nodes - h.value)))
+    record = interpolation_check(family, system_at, float(nodes[k]), branch)
+    interpolation = {"node_step": float(step), **record}
+    if check_against_linear(record["built_frequency_Hz"], record["built_damping_ratio"],
+                            (record["blend_frequency_Hz"], record["blend_damping_ratio"])):
+        notes.append(f"at {parameter} = {record['check_value']:.6g} the interpolated tables' "
+                     f"least damped mode ({record['blend_frequency_Hz']:.4g} Hz, ζ = "
+                     f"{record['blend_damping_ratio']:+.3g}) and tables built there "
+                     f"({record['built_frequency_Hz']:.4g} Hz, ζ = "
+                     f"{record['built_damping_ratio']:+.3g}) disagree: the cycles are outside "
+                     "the interpolation's accuracy")
+    use = branch_table_use(family, branch)
+    if use.size and np.max(use) > 1.0:
+        notes.append(f"limit cycles along {parameter} tilt the pads outside the film tables "
+                     f"(up to {np.max(use):.2f} × their span): outside the model's validity")
+    check = None
+    stable = np.flatnonzero(branch.stable & (use <= 1.0))
+    if check_time and stable.size:
+        j = int(stable[np.argmax(branch.amplitude_m[stable, 0])])
+        check = time_integration_check(family(float(branch.value[j])), branch, j,
+                                       periods=periods)
+    return CrossingCycles(crossing=crossing, hopf=h, branch=branch, interpolation=interpolation,
+                          time_check=check, table_use=use, warnings=tuple(notes),
+                          node_lyapunov=(l1_node, l1_error))
