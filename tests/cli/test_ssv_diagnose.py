@@ -160,3 +160,39 @@ def test_ssv_bad_vary_names_the_option(planted_case, tmp_path, vary, word):
     assert result.exit_code == 2, result.output
     assert word in result.output and "Traceback" not in result.output
     assert not (tmp_path / "m").exists()  # refused before any work
+
+
+def test_ssv_map_with_a_third_field_draws_its_panels(planted_case, tmp_path):
+    out = tmp_path / "panels"
+    args = ["ssv", "--case", planted_case, "--vary", "operating.static_load_kN:0",
+            "--vary", "operating.speed_rpm:10000,14000",
+            "--vary", "operating.inlet_temperature_C:50,60", "--out", str(out), "--json"]
+    result = runner.invoke(app, args)
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["panel_field"] == "operating.inlet_temperature_C"
+    assert data["panel_values"] == [50.0, 60.0] and len(data["points"]) == 4
+    assert [p["inputs"]["operating.inlet_temperature_C"] for p in data["points"]] == [
+        50.0, 50.0, 60.0, 60.0]
+    for point in data["points"]:  # the films do not depend on the oil temperature
+        assert point["line_Hz"] == pytest.approx(planted_frequency_Hz(), rel=1e-6)
+    import xarray as xr
+
+    with xr.open_dataset(out / "ssv_map.nc") as ds:
+        assert ds["line_frequency"].dims == ("operating.inlet_temperature_C",
+                                             "operating.static_load_kN", "operating.speed_rpm")
+        assert ds.attrs["panels"] == "operating.inlet_temperature_C"
+
+
+@pytest.mark.parametrize("vary, word", [
+    (["bearings.lubrication:directed,flooded-housing", "operating.speed_rpm:1:2:2"], "numbers"),
+    (["operating.static_load_kN:0", "operating.speed_rpm:1,1"], "distinct"),
+    (["operating.static_load_kN:0", "operating.speed_rpm:1", "operating.inlet_temperature_C:5",
+      "rotor.mass_kg:1"], "at most"),
+])
+def test_ssv_bad_listed_vary_names_the_option(planted_case, tmp_path, vary, word):
+    args = ["ssv", "--case", planted_case, "--out", str(tmp_path / "m")]
+    for v in vary:
+        args += ["--vary", v]
+    result = runner.invoke(app, args)
+    assert result.exit_code == 2 and word in result.output and "--vary" in result.output

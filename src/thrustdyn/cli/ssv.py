@@ -25,8 +25,10 @@ def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool
     case_name : str
         Case file or built-in case.
     vary : list of str or None
-        Two ``FIELD:LOW:HIGH:N`` (None or empty: static load 0-10 kN x 6 by oil flow
-        200-1500 l/min x 4).
+        Two ``FIELD:LOW:HIGH:N`` or ``FIELD:V1,V2,...`` (the map's axes; None or empty:
+        static load 0-10 kN x 6 by oil flow 200-1500 l/min x 4), and optionally a third,
+        the panels drawn side by side (``bearings.lubrication:directed,flooded-housing``:
+        both oil-supply arrangements).
     out : Path
         Folder: ``points/`` (the records), ``ssv_map.nc``, ``ssv_dominant.png``,
         ``ssv_line_frequency.png``, ``ssv_line_amplitude.png``.
@@ -50,7 +52,8 @@ def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool
     Returns
     -------
     dict
-        ``case``, ``fields``, ``values`` (field -> grid), ``units`` (field -> unit),
+        ``case``, ``fields`` (the axes), ``values`` (field -> grid), ``units`` (field ->
+        unit), ``panel_field`` (the third field or None), ``panel_values``,
         ``points`` (per point: ``inputs``, ``dominant`` (mechanism name or None),
         ``line_Hz``, ``amplitude_um``, ``mechanisms`` (every mechanism's record: name,
         present, frequency_Hz, amplitude_um, uncertainty_Hz, band_Hz, hysteresis,
@@ -77,7 +80,7 @@ def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool
     specs = list(vary) if vary else list(DEFAULT_VARY)
     checked = check_vary(case, specs)  # a bad --vary fails before the folder is made
     folder = prepare_out(out)
-    loads = [v for name, v in checked if name == "operating.static_load_kN"]
+    loads = [v for name, v in checked[:2] if name == "operating.static_load_kN"]
     window = ((float(loads[0].min()), float(loads[0].max())) if loads
               else SsvOptions.cycle_loads_kN)
     options = SsvOptions(pad_stability=pad_stability, n_positions=positions,
@@ -109,6 +112,8 @@ def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool
               "values": {f: [float(v) for v in vals]
                          for f, vals in zip(result_map.fields, result_map.values)},
               "units": {f: ds[f].attrs.get("units", "") for f in result_map.fields},
+              "panel_field": result_map.panel_field,
+              "panel_values": list(result_map.panel_values),
               "points": points,
               "run": {k: v for k, v in result_map.run.items() if k != "schedule"},
               "warnings": warnings, "files": [str(f) for f in files]}
@@ -121,7 +126,8 @@ def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool
                + (f", {run['set_aside']} set aside and recomputed" if run["set_aside"] else "")
                + f", {run['seconds']:.1f} s)")
     for p in points:
-        at = ", ".join(f"{k} {v:g}" for k, v in p["inputs"].items())
+        at = ", ".join(f"{k} {v}" if isinstance(v, str) else f"{k} {v:g}"
+                       for k, v in p["inputs"].items())
         if p["error"]:
             typer.echo(f"  {at}: failed: {p['error']}")
         elif p["dominant"] is None:
@@ -147,8 +153,10 @@ def register(app: typer.Typer) -> None:
         case: str = typer.Option("decamillo-rig", "--case", help="Case file or built-in case."),
         vary: Optional[List[str]] = typer.Option(
             None, "--vary",
-            help="FIELD:LOW:HIGH:N, a dotted case field and N values (give two; default "
-                 "operating.static_load_kN:0:10:6 and bearings.flow_l_min:200:1500:4)."),
+            help="FIELD:LOW:HIGH:N (N values) or FIELD:V1,V2,... (listed), a dotted case field: "
+                 "give two, the map's axes (default operating.static_load_kN:0:10:6 and "
+                 "bearings.flow_l_min:200:1500:4), and optionally a third, maps side by side "
+                 "(bearings.lubrication:directed,flooded-housing: both arrangements)."),
         out: Path = folder_option(..., "--out", "Folder for the point records (resumable), "
                                   "the map's NetCDF and its figures."),
         json_output: bool = JSON_OPTION,

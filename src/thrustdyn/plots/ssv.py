@@ -19,6 +19,8 @@ MECHANISM_COLOURS = {
     "sub-harmonic response": "#8c564b",
 }
 NONE_COLOUR = "#d9d9d9"
+PANEL_WORDS = {"directed": "directed supply", "flooded-housing": "flooded housing"}
+"""A panel's title for a word value (the oil-supply arrangements)."""
 
 
 def _axes_labels(ds, ax):
@@ -42,8 +44,22 @@ def _grid(ds, ax):
     return np.arange(xv.size + 1) - 0.5, np.arange(yv.size + 1) - 0.5
 
 
+def _panels(ds) -> list:
+    """(panel title or None, the panel's Dataset) of a map, one per value of its panel field
+    (``attrs["panels"]``), or the map alone."""
+    name = ds.attrs.get("panels")
+    if not name:
+        return [(None, ds)]
+    words = ds[name].attrs.get("long_name", name)
+    unit = ds[name].attrs.get("units", "")
+    return [(PANEL_WORDS.get(v, v) if isinstance(v, str)
+             else f"{words} {v:g}" + (f" {unit}" if unit else ""),
+             ds.isel({name: i})) for i, v in enumerate(ds[name].values.tolist())]
+
+
 def plot_dominant_mechanism(ds, title: str) -> Figure:
-    """Map of the dominant mechanism (one colour per mechanism drawn, grey for none).
+    """Map of the dominant mechanism (one colour per mechanism drawn, grey for none); a map
+    with panels (e.g. the two oil-supply arrangements) draws them side by side.
 
     Parameters
     ----------
@@ -57,27 +73,33 @@ def plot_dominant_mechanism(ds, title: str) -> Figure:
     matplotlib.figure.Figure
     """
     names = [str(n) for n in ds["mechanism"].values]
-    dom = np.asarray(ds["dominant"].values, int)
-    drawn = sorted(set(dom.ravel().tolist()))
-    colours = [NONE_COLOUR if k < 0 else MECHANISM_COLOURS.get(names[k], "black") for k in drawn]
-    fig = Figure(figsize=(7.5, 5.0), constrained_layout=True)
-    ax = fig.add_subplot()
-    x_edges, y_edges = _grid(ds, ax)
-    handles = []
-    for k, colour in zip(drawn, colours):  # one labelled mesh per mechanism drawn
-        label = "no line predicted" if k < 0 else names[k]
-        ax.pcolormesh(x_edges, y_edges, np.ma.masked_where(dom != k, np.ones(dom.shape)).T,
-                      cmap=ListedColormap([colour]), vmin=0.0, vmax=2.0, edgecolors="white",
-                      linewidth=0.5, label=label)
-        handles.append(Patch(facecolor=colour, label=label))
-    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8,
-              title="dominant mechanism", title_fontsize=8)
+    panels = _panels(ds)
+    drawn = sorted(set(np.asarray(ds["dominant"].values, int).ravel().tolist()))
+    colours = {k: NONE_COLOUR if k < 0 else MECHANISM_COLOURS.get(names[k], "black")
+               for k in drawn}
+    fig = Figure(figsize=(3.0 + 4.5 * len(panels), 5.0), constrained_layout=True)
+    axes = fig.subplots(1, len(panels), squeeze=False)[0]
+    for ax, (panel, sub) in zip(axes, panels):
+        dom = np.asarray(sub["dominant"].values, int)
+        x_edges, y_edges = _grid(sub, ax)
+        for k in sorted(set(dom.ravel().tolist())):  # one mesh per mechanism drawn
+            ax.pcolormesh(x_edges, y_edges, np.ma.masked_where(dom != k, np.ones(dom.shape)).T,
+                          cmap=ListedColormap([colours[k]]), vmin=0.0, vmax=2.0,
+                          edgecolors="white", linewidth=0.5,
+                          label="no line predicted" if k < 0 else names[k])
+        if panel is not None:
+            ax.set_title(panel)
+    handles = [Patch(facecolor=colours[k], label="no line predicted" if k < 0 else names[k])
+               for k in drawn]
+    fig.legend(handles=handles, loc="outside right upper", fontsize=8,
+               title="dominant mechanism", title_fontsize=8)
     fig.suptitle(title)  # over the axes and the legend beside them (an axes title is clipped)
     return fig
 
 
 def plot_predicted_line(ds, variable: str, title: str) -> Figure:
-    """Map of the predicted line's frequency [Hz] or amplitude [µm] (blank: none predicted).
+    """Map of the predicted line's frequency [Hz] or amplitude [µm] (blank: none predicted);
+    a map with panels draws them side by side on one colour scale.
 
     Parameters
     ----------
@@ -92,27 +114,37 @@ def plot_predicted_line(ds, variable: str, title: str) -> Figure:
     -------
     matplotlib.figure.Figure
     """
-    data = np.asarray(ds[variable].values, float)
-    fig = Figure(figsize=(7.0, 5.0), constrained_layout=True)
-    ax = fig.add_subplot()
-    x_edges, y_edges = _grid(ds, ax)
+    from matplotlib.colors import Normalize
+
+    panels = _panels(ds)
+    every = np.asarray(ds[variable].values, float)
+    fig = Figure(figsize=(2.5 + 4.5 * len(panels), 5.0), constrained_layout=True)
+    axes = fig.subplots(1, len(panels), squeeze=False)[0]
     label = {"line_frequency": "Predicted line frequency [Hz]",
              "line_amplitude": "Predicted line amplitude at the axial probe [µm]"}[variable]
-    if np.any(np.isfinite(data)):
-        mesh = ax.pcolormesh(x_edges, y_edges, np.ma.masked_invalid(data).T, cmap="viridis",
-                             edgecolors="white", linewidth=0.5)
-        fig.colorbar(mesh, ax=ax, label=label)
-        for (i, j), v in np.ndenumerate(data):
-            if np.isfinite(v):
-                ax.text(i, j, f"{v:.1f}" if variable == "line_frequency" else f"{v:.3g}", ha="center", va="center", fontsize=8, color="black",
-                        path_effects=[withStroke(linewidth=2.5, foreground="white")])
-    blank = ~np.isfinite(data)
-    if blank.any():
-        ax.text(0.5, -0.14, "blank cells: no line predicted" if variable == "line_frequency"
-                else "blank cells: no amplitude predicted\n(no line, or rattling or an "
-                     "instability: their amplitude is not predicted)",
-                transform=ax.transAxes, ha="center", va="top", fontsize=8)
-    ax.set_title(title)
+    finite = every[np.isfinite(every)]
+    norm = Normalize(float(finite.min()), float(finite.max())) if finite.size else None
+    mesh = None
+    for ax, (panel, sub) in zip(axes, panels):
+        data = np.asarray(sub[variable].values, float)
+        x_edges, y_edges = _grid(sub, ax)
+        if np.any(np.isfinite(data)):
+            mesh = ax.pcolormesh(x_edges, y_edges, np.ma.masked_invalid(data).T,
+                                 cmap="viridis", norm=norm, edgecolors="white", linewidth=0.5)
+            for (i, j), v in np.ndenumerate(data):
+                if np.isfinite(v):
+                    ax.text(i, j, f"{v:.1f}" if variable == "line_frequency" else f"{v:.3g}",
+                            ha="center", va="center", fontsize=8, color="black",
+                            path_effects=[withStroke(linewidth=2.5, foreground="white")])
+        if panel is not None:
+            ax.set_title(panel)
+    if mesh is not None:
+        fig.colorbar(mesh, ax=list(axes), label=label)
+    if not np.all(np.isfinite(every)):
+        fig.supxlabel("blank cells: no line predicted" if variable == "line_frequency"
+                      else "blank cells: no amplitude predicted (no line, or rattling or an "
+                           "instability: their amplitude is not predicted)", fontsize=8)
+    fig.suptitle(title)
     return fig
 
 

@@ -101,7 +101,39 @@ def test_the_sections_reference_every_figure():
     referenced = [f for s in sections for f in s["figures"]]
     assert sorted(referenced) == sorted(figures.values())
     assert [d.name for d in data.datasets()] == ["ssv_load.nc", "ssv_clearance.nc"]
-    assert data.summary()["dominant_points"]["axial load"] == {"axial resonance": 4}
+    assert data.summary()["dominant_points"]["axial load"] == {
+        "case's own": {"axial resonance": 4}}
+
+
+def test_each_arrangement_panel_has_its_own_findings_and_figure_panel():
+    """A map over both arrangements: a pad instability planted in the directed panel only is
+    found there, and the flooded panel says it has no limit cycle; the figures draw one
+    axes per arrangement."""
+    from thrustdyn.studies.rig.stages.ssv import PANEL
+
+    records = []
+    for arrangement in ("directed", "flooded-housing"):
+        for rec in _records(lambda load, flow: (
+                [Mechanism("pad instability", True, 185.0, None)]
+                if arrangement == "directed" and flow == 1500.0 else [])):
+            rec["inputs"] = {PANEL: arrangement, **rec["inputs"]}
+            records.append(rec)
+    m = SsvMap("rig", FIELDS, (np.array(LOADS), np.array(FLOWS)), records, panel_field=PANEL,
+               panel_values=("directed", "flooded-housing"))
+    data = SsvStageData(cases=("axial clearance",), case_keys=("clearance",), loads_kN=LOADS,
+                        flows_l_min=FLOWS, maps=(m,), failures=(), cpu_seconds=1.0)
+    texts = [f["text"] for f in data.findings()]
+    assert any(t.startswith("axial clearance, directed supply: pad instability at 185.0 Hz")
+               and "2 of 4 points" in t for t in texts)
+    assert not any(t.startswith("axial clearance, flooded housing: pad instability")
+                   for t in texts)
+    assert any(t.startswith("axial clearance, flooded housing: no limit cycle") for t in texts)
+    ds = m.to_dataset()
+    assert ds["dominant"].dims == (PANEL,) + FIELDS and ds.attrs["panels"] == PANEL
+    assert data.summary()["dominant_points"]["axial clearance"]["flooded-housing"] == {"none": 4}
+    for name, fig in STAGE_FIGURES["ssv"](data):
+        assert len([ax for ax in fig.axes if ax.get_label() != "<colorbar>"]) == 2, name
+        plt.close(fig)
 
 
 def _nonsmooth_ds():

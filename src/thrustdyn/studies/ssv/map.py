@@ -3,8 +3,11 @@ engine (:func:`thrustdyn.studies.point_engine.evaluate_points`: resumable record
 read, local processes or a Dask cluster), and the dominant line per point.
 
 - **Points.** The grid of ``--vary FIELD:LOW:HIGH:N`` (two case fields, N values each,
-  linearly spaced; default static load 0–10 kN × oil flow per bearing 200–1500 l/min). A
-  point's case is the base case with its two fields set (``Case.with_fields``).
+  linearly spaced, or ``FIELD:V1,V2,...`` listed; default static load 0–10 kN × oil flow per
+  bearing 200–1500 l/min). A third ``--vary`` gives the panels, one map per value drawn side
+  by side: ``bearings.lubrication:directed,flooded-housing`` covers both oil-supply
+  arrangements (the case's own arrangement alone without it). A point's case is the base
+  case with its fields set (``Case.with_fields``).
 - **Records.** ``DIR/points/<key>.json``, one per point (the engine's JSON records: key,
   inputs, outputs, errors, warnings under a checksum); the key hashes the point's whole case,
   the evaluation options, the record version and the code fingerprint. A re-run reads the
@@ -42,26 +45,43 @@ DOMINANCE = ("limit cycle", "pad instability", "dead-band rattling")
 amplitude."""
 
 
-def parse_vary(spec: str) -> tuple[str, np.ndarray]:
-    """(field, values) of ``FIELD:LOW:HIGH:N`` (N linearly spaced values, N ≥ 1).
+def parse_vary(spec: str) -> tuple[str, object]:
+    """(field, values) of ``FIELD:LOW:HIGH:N`` (N linearly spaced values, N ≥ 1) or of
+    ``FIELD:V1,V2,...`` (the values listed: numbers, or words such as an arrangement).
 
     Parameters
     ----------
     spec : str
-        E.g. ``operating.static_load_kN:0:10:6``.
+        E.g. ``operating.static_load_kN:0:10:6`` or
+        ``bearings.lubrication:directed,flooded-housing``.
 
     Returns
     -------
-    (str, numpy.ndarray)
+    (str, numpy.ndarray or tuple of str)
+        Numbers as a float array; words as a tuple of str.
 
     Raises
     ------
     InputError
-        Naming ``--vary`` for a malformed spec, non-finite bounds, LOW > HIGH or N < 1.
+        Naming ``--vary`` for a malformed spec, non-finite bounds, LOW > HIGH, N < 1, an
+        empty or repeated listed value.
     """
-    parts = str(spec).rsplit(":", 3)
+    text = str(spec)
+    name, _, rest = text.partition(":")
+    if name and rest and ":" not in rest:
+        values = [v.strip() for v in rest.split(",")]
+        if any(not v for v in values) or len(set(values)) != len(values):
+            raise InputError("--vary", spec, "listed values must be distinct and non-empty")
+        try:
+            numbers = np.array([float(v) for v in values])
+        except ValueError:
+            return name, tuple(values)
+        if not np.all(np.isfinite(numbers)):
+            raise InputError("--vary", spec, "listed numbers must be finite")
+        return name, numbers
+    parts = text.rsplit(":", 3)
     if len(parts) != 4 or not parts[0]:
-        raise InputError("--vary", spec, "expected FIELD:LOW:HIGH:N")
+        raise InputError("--vary", spec, "expected FIELD:LOW:HIGH:N or FIELD:V1,V2,...")
     name, lo, hi, n = parts
     try:
         lo, hi, n = float(lo), float(hi), int(n)
@@ -76,34 +96,45 @@ def parse_vary(spec: str) -> tuple[str, np.ndarray]:
     return name, np.linspace(lo, hi, n)
 
 
-def check_vary(base, vary) -> list[tuple[str, np.ndarray]]:
-    """The two (field, values) of the map, checked before any work: two distinct fields the
-    case takes (its first values applied once).
+def check_vary(base, vary) -> list[tuple[str, object]]:
+    """The (field, values) of the map, checked before any work: two distinct numeric fields
+    the case takes (the map's axes), and optionally a third, the panels drawn side by side
+    (e.g. ``bearings.lubrication:directed,flooded-housing``); each combination of first
+    values is applied once.
 
     Parameters
     ----------
     base : Case
         The base case.
     vary : sequence of str
-        ``FIELD:LOW:HIGH:N`` specs.
+        ``FIELD:LOW:HIGH:N`` or ``FIELD:V1,V2,...`` specs (:func:`parse_vary`).
 
     Returns
     -------
-    list of (str, numpy.ndarray)
+    list of (str, numpy.ndarray or tuple of str)
 
     Raises
     ------
     InputError
-        Naming ``--vary`` (a bad spec, not two fields, the same field twice) or the case field
-        the case refuses.
+        Naming ``--vary`` (a bad spec, not two or three fields, a field twice, an axis that
+        is not numeric) or the case field the case refuses.
     """
     specs = [parse_vary(v) for v in vary]
-    if len(specs) != 2:
-        raise InputError("--vary", list(vary), "give exactly two fields (or none: load x flow)")
-    if specs[0][0] == specs[1][0]:
-        raise InputError("--vary", list(vary), "the two fields must differ")
-    base.with_fields({name: float(vals[0]) for name, vals in specs},
-                     f"{base.name} (--vary)")
+    if len(specs) not in (2, 3):
+        raise InputError("--vary", list(vary), "give two fields (the map's axes) and at most "
+                         "a third (its panels), or none: load x flow")
+    if len({name for name, _ in specs}) != len(specs):
+        raise InputError("--vary", list(vary), "the fields must differ")
+    for name, vals in specs[:2]:
+        if not isinstance(vals, np.ndarray):
+            raise InputError("--vary", name, "an axis of the map needs numbers (words such as "
+                             "an arrangement go in the third field: the panels)")
+    panels = specs[2][1] if len(specs) == 3 else (None,)
+    for v in panels:
+        fields = {name: float(vals[0]) for name, vals in specs[:2]}
+        if v is not None:
+            fields[specs[2][0]] = v if isinstance(v, str) else float(v)
+        base.with_fields(fields, f"{base.name} (--vary)")
     return specs
 
 
@@ -139,15 +170,20 @@ class SsvMap:
     case : str
         The base case's name.
     fields : tuple of str
-        The two dotted case fields (first, second).
+        The two dotted case fields of the map's axes (first, second).
     values : tuple of numpy.ndarray
         Their grid values.
     records : list of dict
-        Per point (first index slowest): ``inputs`` (field -> value), ``mechanisms``
-        (``Mechanism.to_dict()`` records), ``error`` (None, or why the point failed),
-        ``warnings``.
+        Per point (the panel slowest, then the first field): ``inputs`` (field -> value,
+        the panel field's among them), ``mechanisms`` (``Mechanism.to_dict()`` records),
+        ``error`` (None, or why the point failed), ``warnings``.
     run : dict
         computed, reused, set_aside, tasks, runner, seconds, schedule.
+    panel_field : str or None
+        A third case field, one map per value side by side (e.g. ``bearings.lubrication``);
+        None: one map.
+    panel_values : tuple
+        Its values (str or float).
     """
 
     case: str
@@ -155,6 +191,13 @@ class SsvMap:
     values: tuple
     records: list
     run: dict = field(default_factory=dict)
+    panel_field: str | None = None
+    panel_values: tuple = ()
+
+    @property
+    def panels(self) -> tuple:
+        """The panel values, ``(None,)`` for one map."""
+        return tuple(self.panel_values) if self.panel_field else (None,)
 
     def to_dataset(self):
         """The map as an xarray.Dataset with units.
@@ -162,7 +205,8 @@ class SsvMap:
         Returns
         -------
         xarray.Dataset
-            Coordinates the two fields (``units`` and ``long_name`` from the case schema) and
+            Coordinates the two fields (``units`` and ``long_name`` from the case schema),
+            the panel field first where there is one (attribute ``panels`` its name), and
             ``mechanism``; ``dominant`` (index into ``mechanism``, −1 none), ``line_frequency``
             [Hz], ``line_amplitude`` [µm]; per mechanism ``present``, ``frequency`` [Hz],
             ``amplitude`` [µm], ``band_low``/``band_high`` [Hz].
@@ -171,7 +215,8 @@ class SsvMap:
 
         from thrustdyn.studies.study_file import field_label
 
-        shape = tuple(len(v) for v in self.values)
+        shape = ((len(self.panels),) if self.panel_field else ()) + tuple(
+            len(v) for v in self.values)
         n_mech = len(MECHANISMS)
         dom = np.full(shape, -1, dtype=int)
         f_line, a_line = np.full(shape, np.nan), np.full(shape, np.nan)
@@ -193,11 +238,17 @@ class SsvMap:
                 dom[ij] = MECHANISMS.index(d["name"])
                 f_line[ij], a_line[ij] = _nan(d["frequency_Hz"]), _nan(d["amplitude_um"])
         coords = {}
+        if self.panel_field:
+            words, unit = field_label(self.panel_field)
+            words_only = all(isinstance(v, str) for v in self.panels)
+            coords[self.panel_field] = (
+                self.panel_field, np.array(self.panels, dtype=str if words_only else float),
+                {"units": unit, "long_name": words})
         for name, vals in zip(self.fields, self.values):
             words, unit = field_label(name)
             coords[name] = (name, np.asarray(vals, float), {"units": unit, "long_name": words})
         coords["mechanism"] = ("mechanism", np.array(MECHANISMS, dtype=str))
-        dims = tuple(self.fields)
+        dims = ((self.panel_field,) if self.panel_field else ()) + tuple(self.fields)
         mdims = dims + ("mechanism",)
         ds = xr.Dataset(
             {"dominant": (dims, dom, {"long_name": "dominant mechanism (index into mechanism; "
@@ -216,6 +267,8 @@ class SsvMap:
                                   "dominance": "self-excited (limit cycle, pad instability), "
                                   "then dead-band rattling, then the forced line of largest "
                                   "amplitude"})
+        if self.panel_field:
+            ds.attrs["panels"] = self.panel_field
         return ds
 
 
@@ -315,7 +368,8 @@ def ssv_map(base, vary=DEFAULT_VARY, store=None, *, options: SsvOptions = SsvOpt
     base : Case
         The base case.
     vary : sequence of str
-        Two ``FIELD:LOW:HIGH:N`` specs (:func:`parse_vary`).
+        Two ``FIELD:LOW:HIGH:N`` (or ``FIELD:V1,V2,...``) specs, the map's axes, and
+        optionally a third, its panels (:func:`check_vary`).
     store : str or Path
         Folder of the point records (resumable).
     options : SsvOptions
@@ -349,12 +403,17 @@ def ssv_map(base, vary=DEFAULT_VARY, store=None, *, options: SsvOptions = SsvOpt
     specs = check_vary(base, vary)
     if store is None:
         raise InputError("store", store, "a folder for the point records is needed")
-    fields = tuple(name for name, _ in specs)
-    grids = tuple(vals for _, vals in specs)
+    fields = tuple(name for name, _ in specs[:2])
+    grids = tuple(vals for _, vals in specs[:2])
+    panel_field, panel_values = (specs[2][0], tuple(specs[2][1])) if len(specs) == 3 else (
+        None, ())
     inputs, keys, groups = [], [], []
-    for i, combo in enumerate(itertools.product(*grids)):
-        point = {name: float(v) for name, v in zip(fields, combo)}
-        described = ", ".join(f"{k} = {v:g}" for k, v in point.items())
+    for i, combo in enumerate(itertools.product(panel_values or (None,), *grids)):
+        point = {name: float(v) for name, v in zip(fields, combo[1:])}
+        if panel_field:
+            point[panel_field] = combo[0] if isinstance(combo[0], str) else float(combo[0])
+        described = ", ".join(f"{k} = {v}" if isinstance(v, str) else f"{k} = {v:g}"
+                              for k, v in point.items())
         case = base.with_fields(point, f"{base.name} (map point {i}: {described})")
         inputs.append(point)
         keys.append(point_key(case, options))
@@ -384,4 +443,5 @@ def ssv_map(base, vary=DEFAULT_VARY, store=None, *, options: SsvOptions = SsvOpt
     info = {"computed": run.computed, "reused": run.reused, "set_aside": run.set_aside,
             "tasks": run.tasks, "runner": run.runner, "seconds": run.seconds,
             "schedule": run.schedule}
-    return SsvMap(base.name, fields, grids, records, info)
+    return SsvMap(base.name, fields, grids, records, info, panel_field,
+                  tuple(v if isinstance(v, str) else float(v) for v in panel_values))

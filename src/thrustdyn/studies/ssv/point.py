@@ -29,7 +29,7 @@ forcing acting alone in the windows.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -75,6 +75,15 @@ class SsvOptions:
     cycle_harmonics, cycle_max_points, cycle_n_steps, cycle_n_film, cycle_n_tilt : int
         Harmonics of the cycles, points per branch, Hopf scan intervals, film table nodes
         (the ``limit_cycles`` stage's coarse defaults).
+    cycle_flow_span : float
+        Where the scan along the load finds no Hopf point at an unstable point: the
+        neighbourhood of the point's flow searched for the change of stability, ± this
+        fraction of it [-] (:func:`flow_neighbourhood_cycle`).
+    cycle_flow_tol_l_min : float
+        Tolerance of that change of stability [l/min] (the limit_cycles stage's).
+    cycle_along_flow : bool
+        Also the nonlinear model's Hopf point and cycles along the flow from that change to
+        the point (its tables rebuilt per supply: minutes per point).
     """
 
     probe_radius_m: float = CoupledOptions.probe_radius_m
@@ -94,6 +103,9 @@ class SsvOptions:
     cycle_n_steps: int = 2
     cycle_n_film: int = 9
     cycle_n_tilt: int = 7
+    cycle_flow_span: float = 0.25
+    cycle_flow_tol_l_min: float = 0.5
+    cycle_along_flow: bool = False
 
 
 NOT_PADS = ("not computed: a bearing law of the case is not a tilting-pad bearing's curves "
@@ -264,7 +276,6 @@ def point_windows(case, laws: dict, loads: dict | None, options: SsvOptions, evi
         The excitation's window when there is one, else the runout's; absent with both
         verdicts otherwise.
     """
-    from dataclasses import replace
 
     from thrustdyn.bearing.collar_law import collar_law
     from thrustdyn.bearing.curves import BearingCurves
@@ -390,7 +401,7 @@ def point_limit_cycle(case, bearing: str, load_N: float, options: SsvOptions, ev
     from thrustdyn.studies.self_excited import BaseInputs
     from thrustdyn.units import n_to_kn
 
-    from .self_excited import CYCLE, cycle_at
+    from .self_excited import cycle_at
 
     spec = next(b for b in case.bearings if b.name == bearing)
     op = case.operating
@@ -414,11 +425,107 @@ def point_limit_cycle(case, bearing: str, load_N: float, options: SsvOptions, ev
     mech = cycle_at(result.scan.points, result.branches, "load_kN", W, 0, why)
     if not mech.present and not result.scan.points:
         ends = "; ".join(e.text for e in result.scan.ends)
-        return absent(CYCLE, f"the static state is unstable here but no Hopf point was "
-                      f"located along {bearing}'s load in [{lo:g}, {hi:g}] kN"
-                      + (f" ({ends})" if ends else "") + ": the cycle's amplitude is not "
-                      "known from this scan", why)
+        along_load = (f"no Hopf point along {bearing}'s load in [{lo:g}, {hi:g}] kN"
+                      + (f" ({ends})" if ends else ""))
+        return flow_neighbourhood_cycle(inputs, bearing, options, why, along_load)
     return mech
+
+
+def flow_neighbourhood_cycle(inputs, bearing: str, options: SsvOptions, evidence=(),
+                             along_load: str = "") -> Mechanism:
+    """The limit cycle at an unstable point whose Hopf point lies along the flow, not the
+    load: the change of stability of the linear collar + pads model along the bearing's
+    supply within ±``options.cycle_flow_span`` of the point's flow
+    (:func:`thrustdyn.studies.self_excited.linear_stability_crossing`, each supply its own
+    static state, to ``cycle_flow_tol_l_min``), then, with ``options.cycle_along_flow``,
+    the Hopf point and the cycles of the nonlinear model along the flow between the
+    crossing and the point (:func:`thrustdyn.studies.self_excited.self_excited_analysis`,
+    its film tables rebuilt per supply: minutes per point).
+
+    Parameters
+    ----------
+    inputs : BaseInputs
+        The bearing at the point (its ``flow_l_min`` the point's).
+    bearing : str
+        Its name in the case.
+    options : SsvOptions
+    evidence : sequence of str, optional
+    along_load : str, optional
+        What the scan along the load found (quoted in the reason).
+
+    Returns
+    -------
+    Mechanism
+        The cycle at the point's flow (``hysteresis`` in ``flow_l_min``) where the nonlinear
+        analysis along the flow runs and a branch reaches it; otherwise not present, with a
+        reason starting "not located" that names what was searched and the crossing found
+        (``details["flow_crossing"]``): the instability grows into a cycle (or diverges) that
+        this evaluation did not compute, which is not the same as no cycle.
+    """
+    from thrustdyn.studies.self_excited import (
+        build, linear_stability_crossing, self_excited_analysis,
+    )
+
+    from .self_excited import CYCLE, cycle_at
+
+    head = f"not located: the static state is unstable here but {along_load}"
+    why = tuple(evidence)
+    q = inputs.flow_l_min
+    if q is None or not q > 0:
+        return absent(CYCLE, head + f"; {bearing} has no oil supply to vary (flooded pads)",
+                      why)
+    span = float(options.cycle_flow_span)
+    window = (max(q * (1.0 - span), 0.0), q * (1.0 + span))
+    zeta_q = float(build(inputs)[1].least_damped.damping_ratio)
+    crossing, sides = None, []
+    for end in (window[1], window[0]):  # the supply's increase first: more oil, more film
+        if end == q:
+            continue
+        try:
+            zeta = float(build(inputs.with_value("flow-l-min", end))[1].least_damped
+                         .damping_ratio)
+        except ThrustdynError as error:
+            sides.append(f"no static state at {end:g} l/min ({str(error).splitlines()[0]})")
+            continue
+        sides.append(f"ζ = {zeta:+.3g} at {end:g} l/min")
+        if (zeta < 0) != (zeta_q < 0):
+            crossing = linear_stability_crossing(inputs, "flow-l-min", min(q, end),
+                                                 max(q, end),
+                                                 tol=float(options.cycle_flow_tol_l_min))
+            break
+    searched = (f"along its flow the linear collar + pads model over [{window[0]:g}, "
+                f"{window[1]:g}] l/min (ζ = {zeta_q:+.3g} at {q:g} l/min; "
+                + "; ".join(sides) + ")")
+    if crossing is None:
+        return absent(CYCLE, head + f", and no change of stability {searched}: the cycle "
+                      "this instability grows into is not located in that neighbourhood", why)
+    record = crossing.as_record()
+    found = (f"the static state turns {'stable' if crossing.stabilising else 'unstable'} "
+             f"as the flow rises through {crossing.value:.5g} ± {crossing.tolerance:g} l/min "
+             f"at {crossing.frequency_Hz:.4g} Hz (linear model, {searched})")
+    if not options.cycle_along_flow:
+        return replace(absent(CYCLE, head + f"; {found}: the cycles from that Hopf point "
+                              "along the flow are not computed per point (cycle_along_flow "
+                              "off: the nonlinear model's tables are rebuilt per supply; "
+                              "`thrustdyn limit-cycle --vary flow-l-min` traces them)", why),
+                       details={"flow_crossing": record})
+    lo, hi = sorted((q, crossing.value))
+    lo, hi = lo - 2 * crossing.tolerance, hi + 2 * crossing.tolerance
+    result = self_excited_analysis(
+        inputs, "flow-l-min", max(lo, 0.0), hi, n_steps=options.cycle_n_steps,
+        harmonics=options.cycle_harmonics, max_points=options.cycle_max_points,
+        n_film=options.cycle_n_film, n_tilt=options.cycle_n_tilt)
+    why = why + (f"{found}; nonlinear model along the flow over [{max(lo, 0.0):g}, {hi:g}] "
+                 "l/min (tables rebuilt per supply)",) + tuple(result.warnings)
+    mech = cycle_at(result.scan.points, result.branches, "flow_l_min", q, 0, why)
+    if mech.present:
+        return replace(mech, details={**mech.details, "flow_crossing": record})
+    return replace(absent(CYCLE, head + f"; {found}; along the flow the nonlinear model "
+                          + ("has its Hopf point at " + ", ".join(
+                              f"{h.value:.5g}" for h in result.scan.points)
+                             + " l/min but no branch reaches the point's flow"
+                             if result.scan.points else "locates no Hopf point"), why),
+                   details={"flow_crossing": record})
 
 
 def _pad_results(case, laws, loads) -> dict:

@@ -4,9 +4,10 @@ figures: thrustdyn.plots.rig_stages.ssv_figures; report: thrustdyn.studies.rig.s
 ssv_sections.
 
 For each distinct Table 4 nominal point (``sim.sweep_case``), at the loads and oil flows of
-[studies.ssv] (the flows default to the flow stage's, in the case's own supply arrangement,
-and the curves use the flow stage's ``FLOW_POSITIONS`` collar positions, so they come from
-the bearing cache that stage filled), every mechanism of
+[studies.ssv] and in both oil-supply arrangements of the flow stage (``ARRANGEMENTS``:
+directed and flooded housing, one panel each: the map's ``bearings.lubrication`` field; the
+flows default to the flow stage's and the curves use its ``FLOW_POSITIONS`` collar
+positions, so they come from the bearing cache that stage filled), every mechanism of
 :func:`thrustdyn.studies.ssv.point.case_point_mechanisms` (present or absent with the
 reason), the dominant one and the predicted line (:mod:`thrustdyn.studies.ssv.map`).
 
@@ -34,7 +35,7 @@ with the thrust on the shaft (``static_load_mode = "shaft"``: a loader needs the
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -43,6 +44,12 @@ from thrustdyn.studies.rig.settings import TABLE4_STUDIES, TABLE4_TITLES
 
 FIELDS = ("operating.static_load_kN", "bearings.flow_l_min")
 """The map's two case fields."""
+
+PANEL = "bearings.lubrication"
+"""The map's panel field: the oil-supply arrangement (the flow stage's ``ARRANGEMENTS``)."""
+
+CASES_OWN = "case's own"
+"""The arrangement label of a point without the panel field (the case's own supply)."""
 
 
 @dataclass(frozen=True)
@@ -60,7 +67,8 @@ class SsvStageData:
     flows_l_min : tuple of float
         Oil supply per bearing [l/min].
     maps : tuple
-        One :class:`thrustdyn.studies.ssv.map.SsvMap` per case.
+        One :class:`thrustdyn.studies.ssv.map.SsvMap` per case, a panel per arrangement
+        (:data:`PANEL`).
     failures : tuple of str
         Points without curves (one line each).
     cpu_seconds : float
@@ -90,17 +98,18 @@ class SsvStageData:
                 for key, label, m in zip(self.case_keys, self.cases, self.maps)]
 
     def summary(self) -> dict:
-        """Per case the dominant mechanism's count of points, the predicted lines (findings),
-        failures and CPU time [s]."""
+        """Per case and arrangement the dominant mechanism's count of points, the predicted
+        lines (findings), failures and CPU time [s]."""
         from thrustdyn.studies.ssv.map import dominant
 
         out = {}
         for label, m in zip(self.cases, self.maps):
-            counts: dict[str, int] = {}
+            counts: dict[str, dict[str, int]] = {}
             for rec in m.records:
                 d = dominant(rec["mechanisms"])
                 name = "none" if d is None else d["name"]
-                counts[name] = counts.get(name, 0) + 1
+                arr = counts.setdefault(_arrangement(rec), {})
+                arr[name] = arr.get(name, 0) + 1
             out[label] = counts
         return {"loads_kN": list(self.loads_kN), "flows_l_min": list(self.flows_l_min),
                 "dominant_points": out, "findings": self.findings(),
@@ -110,9 +119,10 @@ class SsvStageData:
                 "failures": list(self.failures), "cpu_seconds": self.cpu_seconds}
 
     def findings(self) -> list[dict]:
-        """One finding per case and mechanism present at some point of its map, and one per
-        case for a limit cycle or sub-harmonic response present nowhere on it (``line_Hz``
-        None: how many points were evaluated and how many could not be).
+        """One finding per case, arrangement and mechanism present at some point of its map,
+        and one per case and arrangement for a limit cycle or sub-harmonic response present
+        nowhere on it (``line_Hz`` None: how many points were evaluated and how many could
+        not be, and how many are unstable with no cycle located).
 
         Returns
         -------
@@ -124,62 +134,93 @@ class SsvStageData:
         """
         found = []
         for key, label, m in zip(self.case_keys, self.cases, self.maps):
-            by_name: dict[str, list] = {}
+            panels: dict[str, list] = {}
             for rec in m.records:
-                for mech in rec["mechanisms"]:
-                    if mech["present"]:
-                        by_name.setdefault(mech["name"], []).append((rec["inputs"], mech))
-            n = len(m.records)
-            for name, hits in by_name.items():
-                f = np.array([h[1]["frequency_Hz"] for h in hits], float)
-                amps = [(h[1]["amplitude_um"], i) for i, h in enumerate(hits)
-                        if h[1]["amplitude_um"] is not None]
-                loads = sorted({h[0][FIELDS[0]] for h in hits})
-                flows = sorted({h[0][FIELDS[1]] for h in hits})
-                where = (f"load {_span(loads)} kN × flow {_span(flows)} l/min per bearing "
-                         f"({len(hits)} of {n} points)")
-                if amps:
-                    a, i = max(amps)
-                    line = float(f[i])
-                else:
-                    a, line = None, float(np.median(f))
-                bands = [h[1]["band_Hz"] for h in hits if h[1].get("band_Hz")]
-                freq = (f"{min(b[0] for b in bands):.0f}-{max(b[1] for b in bands):.0f} Hz "
-                        f"(band over the amplitudes the dead band allows)" if bands
-                        else f"{f.min():.1f}-{f.max():.1f} Hz" if f.min() != f.max()
-                        else f"{f[0]:.1f} Hz")
-                amp_text = (f", up to {a:.3g} µm at the axial probe" if a is not None
-                            else ", amplitude not predicted")
-                hyst = [h[1]["hysteresis"] for h in hits if h[1].get("hysteresis")]
-                if hyst:
-                    amp_text += (f", hysteresis over {min(v[0] for v in hyst):.3g}-"
-                                 f"{max(v[1] for v in hyst):.3g} kN of bearing load")
-                kinds = sorted({str(h[1].get("details", {}).get("kind")) for h in hits
-                                if h[1].get("details", {}).get("kind")})
-                forcing = [h[1]["details"]["forcing_Hz"] for h in hits
-                           if h[1].get("details", {}).get("forcing_Hz") is not None]
-                if kinds and forcing:
-                    amp_text += (f" ({' and '.join(kinds)} under forcing at "
-                                 f"{min(forcing):.1f}-{max(forcing):.1f} Hz)")
-                found.append({"case": key, "line_Hz": line, "mechanism": name,
-                              "amplitude_um": None if a is None else float(a), "where": where,
-                              "text": f"{label}: {name} at {freq}{amp_text}, over {where}."})
-            for name in ("limit cycle", "sub-harmonic response"):
-                if name in by_name:
-                    continue
-                reasons = [mech["reason"] or "" for rec in m.records
-                           for mech in rec["mechanisms"] if mech["name"] == name]
-                open_ = sum(r.startswith(("not computed", "not evaluated", "point failed"))
-                            for r in reasons)
-                where = (f"load {_span(list(self.loads_kN))} kN × flow "
-                         f"{_span(list(self.flows_l_min))} l/min per bearing")
-                found.append({"case": key, "line_Hz": None, "mechanism": name,
-                              "amplitude_um": None, "where": where,
-                              "text": f"{label}: no {name} on this map: absent at "
-                                      f"{len(reasons) - open_} of {n} points by its "
-                                      f"evaluation, not computed at {open_} (their records "
-                                      "give why)."})
+                panels.setdefault(_arrangement(rec), []).append(rec)
+            for arrangement, recs in panels.items():
+                found += _panel_findings(key, f"{label}, {_supply_words(arrangement)}", recs,
+                                         self.loads_kN, self.flows_l_min)
         return found
+
+
+def _arrangement(rec) -> str:
+    """A record's oil-supply arrangement (its :data:`PANEL` input, else :data:`CASES_OWN`)."""
+    return str(rec["inputs"].get(PANEL, CASES_OWN))
+
+
+def _supply_words(arrangement: str) -> str:
+    return {"directed": "directed supply", "flooded-housing": "flooded housing"}.get(
+        arrangement, f"{arrangement} supply")
+
+
+OPEN_REASONS = ("not computed", "not evaluated", "point failed", "not located")
+"""How the reason of an absent mechanism starts where its evaluation did not conclude."""
+
+
+def _panel_findings(key, label, records, loads_kN, flows_l_min) -> list[dict]:
+    """The findings of one case's map in one arrangement (:meth:`SsvStageData.findings`)."""
+    found = []
+    by_name: dict[str, list] = {}
+    for rec in records:
+        for mech in rec["mechanisms"]:
+            if mech["present"]:
+                by_name.setdefault(mech["name"], []).append((rec["inputs"], mech))
+    n = len(records)
+    for name, hits in by_name.items():
+        f = np.array([h[1]["frequency_Hz"] for h in hits], float)
+        amps = [(h[1]["amplitude_um"], i) for i, h in enumerate(hits)
+                if h[1]["amplitude_um"] is not None]
+        loads = sorted({h[0][FIELDS[0]] for h in hits})
+        flows = sorted({h[0][FIELDS[1]] for h in hits})
+        where = (f"load {_span(loads)} kN × flow {_span(flows)} l/min per bearing "
+                 f"({len(hits)} of {n} points)")
+        if amps:
+            a, i = max(amps)
+            line = float(f[i])
+        else:
+            a, line = None, float(np.median(f))
+        bands = [h[1]["band_Hz"] for h in hits if h[1].get("band_Hz")]
+        freq = (f"{min(b[0] for b in bands):.0f}-{max(b[1] for b in bands):.0f} Hz "
+                f"(band over the amplitudes the dead band allows)" if bands
+                else f"{f.min():.1f}-{f.max():.1f} Hz" if f.min() != f.max()
+                else f"{f[0]:.1f} Hz")
+        amp_text = (f", up to {a:.3g} µm at the axial probe" if a is not None
+                    else ", amplitude not predicted")
+        hyst = [(h[1]["hysteresis"], h[1].get("hysteresis_parameter") or "load_kN")
+                for h in hits if h[1].get("hysteresis")]
+        for unit in sorted({u for _, u in hyst}):
+            v = [h for h, u in hyst if u == unit]
+            words = {"load_kN": "kN of bearing load", "flow_l_min": "l/min of oil supply"}.get(
+                unit, unit)
+            amp_text += (f", hysteresis over {min(x[0] for x in v):.4g}-"
+                         f"{max(x[1] for x in v):.4g} {words}")
+        kinds = sorted({str(h[1].get("details", {}).get("kind")) for h in hits
+                        if h[1].get("details", {}).get("kind")})
+        forcing = [h[1]["details"]["forcing_Hz"] for h in hits
+                   if h[1].get("details", {}).get("forcing_Hz") is not None]
+        if kinds and forcing:
+            amp_text += (f" ({' and '.join(kinds)} under forcing at "
+                         f"{min(forcing):.1f}-{max(forcing):.1f} Hz)")
+        found.append({"case": key, "line_Hz": line, "mechanism": name,
+                      "amplitude_um": None if a is None else float(a), "where": where,
+                      "text": f"{label}: {name} at {freq}{amp_text}, over {where}."})
+    for name in ("limit cycle", "sub-harmonic response"):
+        if name in by_name:
+            continue
+        reasons = [mech["reason"] or "" for rec in records
+                   for mech in rec["mechanisms"] if mech["name"] == name]
+        open_ = sum(r.startswith(OPEN_REASONS) for r in reasons)
+        unlocated = sum(r.startswith("not located") for r in reasons)
+        where = (f"load {_span(list(loads_kN))} kN × flow {_span(list(flows_l_min))} l/min "
+                 "per bearing")
+        found.append({"case": key, "line_Hz": None, "mechanism": name,
+                      "amplitude_um": None, "where": where,
+                      "text": f"{label}: no {name} on this map: absent at "
+                              f"{len(reasons) - open_} of {n} points by its evaluation, not "
+                              f"computed at {open_ - unlocated}"
+                              + (f", not located at {unlocated} unstable points" if unlocated
+                                 else "") + " (their records give why)."})
+    return found
 
 
 def _default_options():
@@ -298,7 +339,7 @@ def stage_limit_cycle(summary: dict, ds, labels, flow: float, load: float):
     why = ("limit_cycles stage: nonlinear collar + pads model, Hopf points along the load "
            f"between {loads.min():g} and {loads.max():g} kN at {flow:g} l/min directed, cycles "
            "by autonomous harmonic balance with Floquet stability",)
-    found, verdicts = [], []
+    found, verdicts, unlocated = [], [], []
     for label in labels:
         hopfs = [h for h in summary.get("hopf", []) if h["case"] == label
                  and np.isclose(h["flow_l_min"], flow)]
@@ -318,8 +359,26 @@ def stage_limit_cycle(summary: dict, ds, labels, flow: float, load: float):
         elif np.all(zeta[np.isfinite(zeta)] > 0):
             verdicts.append(f"{label}: stable at every load of the map at this flow")
         else:
-            verdicts.append(f"{label}: unstable at {int(np.sum(zeta < 0))} of its loads with "
-                            "no Hopf point along the load: the cycle's amplitude is not known")
+            unstable_here = _unstable_at(zeta, loads, load)
+            crossings = [c for c in summary.get("located_crossings", [])
+                         if c["case"] == label and np.isclose(c["load_kN"], load)]
+            text = (f"{label}: unstable at {int(np.sum(zeta < 0))} of its loads with no Hopf "
+                    "point along the load")
+            if crossings:
+                text += "; along the flow it turns " + ", ".join(
+                    f"{'stable' if c['stabilising'] else 'unstable'} at "
+                    f"{c['flow_l_min']:.5g} ± {c['tolerance_l_min']:g} l/min "
+                    f"({c['frequency_Hz']:.4g} Hz, linear model)" for c in crossings)
+            if unstable_here:
+                unlocated.append((text, crossings))
+            verdicts.append(text)
+    if not found and unlocated:
+        # the point grows from an unstable static state: its cycle was not computed, which
+        # is not the same as no cycle
+        return replace(absent(CYCLE, "not located: " + "; ".join(verdicts) + ": the cycle "
+                              "this instability grows into is not computed by the "
+                              "limit_cycles stage (limit_cycles stage)", why),
+                       details={"flow_crossings": [c for _, cs in unlocated for c in cs]})
     if not found:
         return absent(CYCLE, "; ".join(verdicts) + " (limit_cycles stage)", why)
     found.sort(key=lambda t: t[:2])
@@ -333,6 +392,20 @@ def stage_limit_cycle(summary: dict, ds, labels, flow: float, load: float):
                               "stable": stable, "bearing": label,
                               "source": "limit_cycles stage"},
                      evidence=why, discriminating_test=DISCRIMINATING_TESTS[CYCLE])
+
+
+def _unstable_at(zeta, loads, load) -> bool:
+    """Whether ζ on the load grid (ascending) is negative at the load: at a grid load its
+    own, between two grid loads either neighbour's (the instability is not excluded)."""
+    zeta, loads = np.asarray(zeta, float), np.asarray(loads, float)
+    hit = np.flatnonzero(np.isclose(loads, load))
+    if hit.size:
+        near = hit
+    else:
+        i = int(np.searchsorted(loads, load))
+        near = np.array([j for j in (i - 1, i) if 0 <= j < loads.size], int)
+    z = zeta[near]
+    return bool(np.any(z[np.isfinite(z)] < 0))
 
 
 def _span(values) -> str:
@@ -354,7 +427,7 @@ def compute(sim) -> SsvStageData:
     from thrustdyn.bearing.cache import canonical
     from thrustdyn.case import case_with_flow, cases_bearing_laws
     from thrustdyn.errors import ThrustdynError
-    from thrustdyn.studies.rig.stages.flow import FLOW_POSITIONS
+    from thrustdyn.studies.rig.stages.flow import ARRANGEMENTS, FLOW_POSITIONS
     from thrustdyn.studies.ssv.map import SsvMap
     from thrustdyn.studies.ssv.mechanism import MECHANISMS
     from thrustdyn.netcdf import load_dataset
@@ -387,7 +460,8 @@ def compute(sim) -> SsvStageData:
             sc = sc.with_fields({"rotor.static_load_mode": "shaft"})
         distinct.setdefault(json.dumps(canonical(sc), sort_keys=True), [sc, []])[1].append(study)
     bases = list(distinct.values())
-    flow_cases = [[case_with_flow(sc, q, None, None) for q in flows] for sc, _ in bases]
+    grid = [(arr, q) for arr in ARRANGEMENTS for q in flows]
+    flow_cases = [[case_with_flow(sc, q, None, arr) for arr, q in grid] for sc, _ in bases]
     flat = [c for row in flow_cases for c in row]
     failures = []
     try:  # every curve in one pool (the flow stage's, from the cache)
@@ -408,38 +482,43 @@ def compute(sim) -> SsvStageData:
         records = []
         count = {"limit_cycles": 0, "nonsmooth": 0}
         title = TABLE4_TITLES[studies[0]]
-        for load in loads:
-            for q, (case_q, law) in enumerate(zip(row, laws[b * len(flows):(b + 1) * len(flows)])):
-                inputs = {FIELDS[0]: float(load), FIELDS[1]: float(flows[q])}
-                if law is None:
-                    records.append({"inputs": inputs, "error": "no bearing curves",
-                                    "warnings": [], "mechanisms": [
-                                        {"name": n, "present": False, "frequency_Hz": None,
-                                         "amplitude_um": None, "band_Hz": None,
-                                         "reason": "no bearing curves at this flow"}
-                                        for n in MECHANISMS]})
-                    continue
-                case = case_q.with_fields({FIELDS[0]: float(load)})
-                arrangement = case.bearings[0].lubrication
-                given = {}
-                if options.subharmonic:
-                    window = nonsmooth_window(ns, title, arrangement, flows[q], load)
-                    if window is not None:
-                        given[SUB] = window
-                        count["nonsmooth"] += 1
-                if options.limit_cycle and arrangement == "directed":
-                    cycle = stage_limit_cycle(lc_stage.summary, lc,
-                                              [f"{title}: {x.name}" for x in case.bearings],
-                                              flows[q], load)
-                    if cycle is not None:
-                        given[CYCLE] = cycle
-                        count["limit_cycles"] += 1
-                mech = case_point_mechanisms(case, law, options, given)
-                records.append({"inputs": inputs, "error": None,
-                                "warnings": point_design_checks(case, law),
-                                "mechanisms": [m.to_dict() for m in mech]})
+        row_laws = laws[b * len(grid):(b + 1) * len(grid)]
+        for a_index, arrangement in enumerate(ARRANGEMENTS):
+            for load in loads:
+                for q in range(len(flows)):
+                    at = a_index * len(flows) + q
+                    case_q, law = row[at], row_laws[at]
+                    inputs = {PANEL: arrangement, FIELDS[0]: float(load),
+                              FIELDS[1]: float(flows[q])}
+                    if law is None:
+                        records.append({"inputs": inputs, "error": "no bearing curves",
+                                        "warnings": [], "mechanisms": [
+                                            {"name": n, "present": False, "frequency_Hz": None,
+                                             "amplitude_um": None, "band_Hz": None,
+                                             "reason": "no bearing curves at this flow"}
+                                            for n in MECHANISMS]})
+                        continue
+                    case = case_q.with_fields({FIELDS[0]: float(load)})
+                    given = {}
+                    if options.subharmonic:
+                        window = nonsmooth_window(ns, title, arrangement, flows[q], load)
+                        if window is not None:
+                            given[SUB] = window
+                            count["nonsmooth"] += 1
+                    if options.limit_cycle and arrangement == "directed":
+                        cycle = stage_limit_cycle(lc_stage.summary, lc,
+                                                  [f"{title}: {x.name}" for x in case.bearings],
+                                                  flows[q], load)
+                        if cycle is not None:
+                            given[CYCLE] = cycle
+                            count["limit_cycles"] += 1
+                    mech = case_point_mechanisms(case, law, options, given)
+                    records.append({"inputs": inputs, "error": None,
+                                    "warnings": point_design_checks(case, law),
+                                    "mechanisms": [m.to_dict() for m in mech]})
         label = " / ".join(TABLE4_TITLES[s] for s in studies)
-        maps.append(SsvMap(sc.name, FIELDS, (np.array(loads), np.array(flows)), records))
+        maps.append(SsvMap(sc.name, FIELDS, (np.array(loads), np.array(flows)), records,
+                           panel_field=PANEL, panel_values=tuple(ARRANGEMENTS)))
         labels.append(label)
         keys.append(studies[0])
         merged[label] = count
