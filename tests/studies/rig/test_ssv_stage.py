@@ -194,7 +194,10 @@ def _limit_cycles():
         "hysteresis_kN": [1.5, 1.8],
         "branch_load_kN": [1.5, 1.8, 1.0, 0.0], "branch_amplitude_um": [0.0, 1.0, 2.0, 3.0],
         "branch_frequency_Hz": [230.0, 228.0, 226.0, 220.0],
-        "branch_stable": [False, True, True, True]}]}
+        "branch_stable": [False, True, True, True]}],
+        "located_crossings": [{"case": cases[1], "load_kN": 1.0, "flow_l_min": 1650.0,
+                               "tolerance_l_min": 0.5, "frequency_Hz": 200.0,
+                               "stabilising": True}]}
     return summary, ds
 
 
@@ -213,8 +216,14 @@ def test_the_stage_limit_cycle_is_read_off_its_branch_at_the_point():
     assert not stage_limit_cycle(summary, ds, labels, 1500.0, 1.9).present
     stable = stage_limit_cycle(summary, ds, labels, 1600.0, 1.0)
     assert not stable.present and "stable at every load" in stable.reason
+    # unstable with no Hopf point along the load: not located (never absent), with the
+    # change of stability the stage located along the flow at that load
     lost = stage_limit_cycle(summary, ds, ["axial clearance: bearing-3"], 1600.0, 1.0)
-    assert not lost.present and "no Hopf point" in lost.reason
+    assert not lost.present and lost.reason.startswith("not located")
+    assert "no Hopf point" in lost.reason and "stable at 1650 ± 0.5 l/min" in lost.reason
+    assert lost.details["flow_crossings"][0]["flow_l_min"] == 1650.0
+    between = stage_limit_cycle(summary, ds, ["axial clearance: bearing-3"], 1600.0, 0.5)
+    assert between.reason.startswith("not located") and "1650" not in between.reason
     assert stage_limit_cycle(summary, ds, labels, 1700.0, 1.0) is None  # flow off the grid
     assert stage_limit_cycle(summary, ds, labels, 1500.0, 5.0) is None  # beyond its loads
     assert stage_limit_cycle(summary, ds, ["axial load: bearing-1"], 1500.0, 1.0) is None
