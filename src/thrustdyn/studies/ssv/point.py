@@ -81,9 +81,6 @@ class SsvOptions:
         fraction of it [-] (:func:`flow_neighbourhood_cycle`).
     cycle_flow_tol_l_min : float
         Tolerance of that change of stability [l/min] (the limit_cycles stage's).
-    cycle_along_flow : bool
-        Also the nonlinear model's Hopf point and cycles along the flow from that change to
-        the point (its tables rebuilt per supply: minutes per point).
     """
 
     probe_radius_m: float = CoupledOptions.probe_radius_m
@@ -105,7 +102,6 @@ class SsvOptions:
     cycle_n_tilt: int = 7
     cycle_flow_span: float = 0.25
     cycle_flow_tol_l_min: float = 0.5
-    cycle_along_flow: bool = False
 
 
 NOT_PADS = ("not computed: a bearing law of the case is not a tilting-pad bearing's curves "
@@ -437,10 +433,11 @@ def flow_neighbourhood_cycle(inputs, bearing: str, options: SsvOptions, evidence
     load: the change of stability of the linear collar + pads model along the bearing's
     supply within ±``options.cycle_flow_span`` of the point's flow
     (:func:`thrustdyn.studies.self_excited.linear_stability_crossing`, each supply its own
-    static state, to ``cycle_flow_tol_l_min``), then, with ``options.cycle_along_flow``,
-    the Hopf point and the cycles of the nonlinear model along the flow between the
-    crossing and the point (:func:`thrustdyn.studies.self_excited.self_excited_analysis`,
-    its film tables rebuilt per supply: minutes per point).
+    static state, to ``cycle_flow_tol_l_min``): there the nonlinear model has its Hopf point
+    to its tables' accuracy. Its criticality and the cycles along the flow are not computed
+    per point: the nonlinear model's film tables are rebuilt at every supply (bearing #2,
+    600 µm, 2 kN, 1500-1700 l/min: over 2.5 min of CPU for one scan, unfinished; ``thrustdyn limit-cycle --vary
+    flow-l-min:..`` and the limit_cycles stage trace them).
 
     Parameters
     ----------
@@ -456,17 +453,14 @@ def flow_neighbourhood_cycle(inputs, bearing: str, options: SsvOptions, evidence
     Returns
     -------
     Mechanism
-        The cycle at the point's flow (``hysteresis`` in ``flow_l_min``) where the nonlinear
-        analysis along the flow runs and a branch reaches it; otherwise not present, with a
-        reason starting "not located" that names what was searched and the crossing found
-        (``details["flow_crossing"]``): the instability grows into a cycle (or diverges) that
-        this evaluation did not compute, which is not the same as no cycle.
+        Not present, with a reason starting "not located" that names what was searched and
+        the crossing found (``details["flow_crossing"]``, a LinearCrossing record): the
+        instability grows into a cycle (or diverges) that this evaluation did not compute,
+        which is not the same as no cycle.
     """
-    from thrustdyn.studies.self_excited import (
-        build, linear_stability_crossing, self_excited_analysis,
-    )
+    from thrustdyn.studies.self_excited import build, linear_stability_crossing
 
-    from .self_excited import CYCLE, cycle_at
+    from .self_excited import CYCLE
 
     head = f"not located: the static state is unstable here but {along_load}"
     why = tuple(evidence)
@@ -503,28 +497,10 @@ def flow_neighbourhood_cycle(inputs, bearing: str, options: SsvOptions, evidence
     found = (f"the static state turns {'stable' if crossing.stabilising else 'unstable'} "
              f"as the flow rises through {crossing.value:.5g} ± {crossing.tolerance:g} l/min "
              f"at {crossing.frequency_Hz:.4g} Hz (linear model, {searched})")
-    if not options.cycle_along_flow:
-        return replace(absent(CYCLE, head + f"; {found}: the cycles from that Hopf point "
-                              "along the flow are not computed per point (cycle_along_flow "
-                              "off: the nonlinear model's tables are rebuilt per supply; "
-                              "`thrustdyn limit-cycle --vary flow-l-min` traces them)", why),
-                       details={"flow_crossing": record})
-    lo, hi = sorted((q, crossing.value))
-    lo, hi = lo - 2 * crossing.tolerance, hi + 2 * crossing.tolerance
-    result = self_excited_analysis(
-        inputs, "flow-l-min", max(lo, 0.0), hi, n_steps=options.cycle_n_steps,
-        harmonics=options.cycle_harmonics, max_points=options.cycle_max_points,
-        n_film=options.cycle_n_film, n_tilt=options.cycle_n_tilt)
-    why = why + (f"{found}; nonlinear model along the flow over [{max(lo, 0.0):g}, {hi:g}] "
-                 "l/min (tables rebuilt per supply)",) + tuple(result.warnings)
-    mech = cycle_at(result.scan.points, result.branches, "flow_l_min", q, 0, why)
-    if mech.present:
-        return replace(mech, details={**mech.details, "flow_crossing": record})
-    return replace(absent(CYCLE, head + f"; {found}; along the flow the nonlinear model "
-                          + ("has its Hopf point at " + ", ".join(
-                              f"{h.value:.5g}" for h in result.scan.points)
-                             + " l/min but no branch reaches the point's flow"
-                             if result.scan.points else "locates no Hopf point"), why),
+    return replace(absent(CYCLE, head + f"; {found}: the cycles from that Hopf point along "
+                          "the flow are not computed per point (the nonlinear model's film "
+                          "tables are rebuilt per supply; `thrustdyn limit-cycle --vary "
+                          "flow-l-min:..` traces them)", why),
                    details={"flow_crossing": record})
 
 
