@@ -436,8 +436,8 @@ def flow_neighbourhood_cycle(inputs, bearing: str, options: SsvOptions, evidence
     static state, to ``cycle_flow_tol_l_min``): there the nonlinear model has its Hopf point
     to its tables' accuracy. Its criticality and the cycles along the flow are not computed
     per point: the nonlinear model's film tables are rebuilt at every supply (bearing #2,
-    600 µm, 2 kN, 1500-1700 l/min: over 2.5 min of CPU for one scan, unfinished; ``thrustdyn limit-cycle --vary
-    flow-l-min:..`` and the limit_cycles stage trace them).
+    600 µm, 2 kN, 1500-1700 l/min: one scan unfinished after 2.5 min of CPU);
+    ``thrustdyn limit-cycle --vary flow-l-min:..`` and the limit_cycles stage trace them.
 
     Parameters
     ----------
