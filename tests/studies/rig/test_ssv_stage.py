@@ -123,10 +123,10 @@ def test_each_arrangement_panel_has_its_own_findings_and_figure_panel():
     data = SsvStageData(cases=("axial clearance",), case_keys=("clearance",), loads_kN=LOADS,
                         flows_l_min=FLOWS, maps=(m,), failures=(), cpu_seconds=1.0)
     texts = [f["text"] for f in data.findings()]
-    assert any(t.startswith("axial clearance, directed supply: pad instability at 185.0 Hz")
+    assert any(t.startswith("axial clearance: pad instability at 185.0 Hz")
+               and "over directed supply, load 0-10 kN × flow 1500 l/min" in t
                and "2 of 4 points" in t for t in texts)
-    assert not any(t.startswith("axial clearance, flooded housing: pad instability")
-                   for t in texts)
+    assert not any("pad instability" in t and "flooded housing" in t for t in texts)
     assert any(t.startswith("axial clearance, flooded housing: no limit cycle") for t in texts)
     ds = m.to_dataset()
     assert ds["dominant"].dims == (PANEL,) + FIELDS and ds.attrs["panels"] == PANEL

@@ -138,7 +138,7 @@ class SsvStageData:
             for rec in m.records:
                 panels.setdefault(_arrangement(rec), []).append(rec)
             for arrangement, recs in panels.items():
-                found += _panel_findings(key, f"{label}, {_supply_words(arrangement)}", recs,
+                found += _panel_findings(key, label, _supply_words(arrangement), recs,
                                          self.loads_kN, self.flows_l_min)
         return found
 
@@ -157,8 +157,9 @@ OPEN_REASONS = ("not computed", "not evaluated", "point failed", "not located")
 """How the reason of an absent mechanism starts where its evaluation did not conclude."""
 
 
-def _panel_findings(key, label, records, loads_kN, flows_l_min) -> list[dict]:
+def _panel_findings(key, case_label, supply, records, loads_kN, flows_l_min) -> list[dict]:
     """The findings of one case's map in one arrangement (:meth:`SsvStageData.findings`)."""
+    label = f"{case_label}, {supply}"
     found = []
     by_name: dict[str, list] = {}
     for rec in records:
@@ -172,8 +173,8 @@ def _panel_findings(key, label, records, loads_kN, flows_l_min) -> list[dict]:
                 if h[1]["amplitude_um"] is not None]
         loads = sorted({h[0][FIELDS[0]] for h in hits})
         flows = sorted({h[0][FIELDS[1]] for h in hits})
-        where = (f"load {_span(loads)} kN × flow {_span(flows)} l/min per bearing "
-                 f"({len(hits)} of {n} points)")
+        where = (f"{supply}, load {_span(loads)} kN × flow {_span(flows)} l/min per "
+                 f"bearing ({len(hits)} of {n} points)")
         if amps:
             a, i = max(amps)
             line = float(f[i])
@@ -203,7 +204,7 @@ def _panel_findings(key, label, records, loads_kN, flows_l_min) -> list[dict]:
                          f"{min(forcing):.1f}-{max(forcing):.1f} Hz)")
         found.append({"case": key, "line_Hz": line, "mechanism": name,
                       "amplitude_um": None if a is None else float(a), "where": where,
-                      "text": f"{label}: {name} at {freq}{amp_text}, over {where}."})
+                      "text": f"{case_label}: {name} at {freq}{amp_text}, over {where}."})
     for name in ("limit cycle", "sub-harmonic response"):
         if name in by_name:
             continue
@@ -211,8 +212,8 @@ def _panel_findings(key, label, records, loads_kN, flows_l_min) -> list[dict]:
                    for mech in rec["mechanisms"] if mech["name"] == name]
         open_ = sum(r.startswith(OPEN_REASONS) for r in reasons)
         unlocated = sum(r.startswith("not located") for r in reasons)
-        where = (f"load {_span(list(loads_kN))} kN × flow {_span(list(flows_l_min))} l/min "
-                 "per bearing")
+        where = (f"{supply}, load {_span(list(loads_kN))} kN × flow "
+                 f"{_span(list(flows_l_min))} l/min per bearing")
         found.append({"case": key, "line_Hz": None, "mechanism": name,
                       "amplitude_um": None, "where": where,
                       "text": f"{label}: no {name} on this map: absent at "
