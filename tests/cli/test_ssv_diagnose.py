@@ -196,3 +196,22 @@ def test_ssv_bad_listed_vary_names_the_option(planted_case, tmp_path, vary, word
         args += ["--vary", v]
     result = runner.invoke(app, args)
     assert result.exit_code == 2 and word in result.output and "--vary" in result.output
+
+
+def test_ssv_map_on_a_dask_local_cluster_matches_the_serial_map(planted_case, tmp_path):
+    """The map on the study engine's Dask runner (a real LocalCluster, forked workers that
+    inherit the planted kind): the same records as the serial map."""
+    pytest.importorskip("distributed")
+    from thrustdyn.case import load_case
+    from thrustdyn.studies.ssv.map import ssv_map
+    from thrustdyn.studies.ssv.point import SsvOptions
+
+    case = load_case(planted_case)
+    vary = ["operating.static_load_kN:0", "operating.speed_rpm:10000,14000"]
+    options = SsvOptions(subharmonic=False)
+    serial = ssv_map(case, vary, tmp_path / "serial", options=options, workers=1)
+    dask = ssv_map(case, vary, tmp_path / "dask", options=options, dask="local:1")
+    assert dask.run["runner"].startswith("Dask LocalCluster") and dask.run["computed"] == 2
+    assert [r["mechanisms"] for r in dask.records] == [r["mechanisms"] for r in serial.records]
+    assert dask.records[0]["mechanisms"][0]["frequency_Hz"] == pytest.approx(
+        planted_frequency_Hz(), rel=1e-6)
