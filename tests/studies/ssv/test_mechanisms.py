@@ -151,3 +151,53 @@ def test_ranking_prefers_the_near_line_then_the_amplitude():
     assert ranked[0].mechanism.name == "bending mode via collar tilt"
     ranked, _ = rank_mechanisms([a, b, c], 300.0)
     assert ranked[0].mechanism.name == "dead-band rattling" and ranked[0].distance_Hz == 0.0
+
+
+def _planted_bending():
+    """The tilting disk of test_bending_mode_of_a_tilting_disk_seen_by_the_probe (120 Hz)."""
+    from thrustdyn.models.coupled import AxialProbe, CollarSpec, coupled_rotor
+    from thrustdyn.models.lateral import BearingSupport, Disk, Material, Rotor, ShaftElement
+    from thrustdyn.studies.ssv.bending import bending_mode
+
+    m, I_d = 20.0, 0.22
+    law = LinearCollarLaw(m * (2 * math.pi * 400.0) ** 2, I_d * (2 * math.pi * 120.0) ** 2,
+                          c_axial=50.0, c_tilt=1.0)
+    stub = ShaftElement.build(length_m=0.01, outer_diameter_m=0.05)
+    material = Material.build(young_Pa=2e13, shear_Pa=8e12, density_kg_m3=1.0)
+    disk = Disk.build(node=0, mass_kg=m, polar_inertia_kg_m2=0.4, diametral_inertia_kg_m2=I_d)
+    rotor = Rotor.build(elements=(stub,), material=material, disks=(disk,),
+                        bearings=(BearingSupport.isotropic(0, m * (2 * math.pi * 60.0) ** 2),))
+    system = coupled_rotor(rotor, {"b": CollarSpec(0, (0.06, 0.15))}, {"b": law}, speed_rpm=0.0)
+    return bending_mode(system, AxialProbe(0, 0.12), input_node=0, lateral_force_N=700.0), 120.0
+
+
+def _planted_rattling():
+    k, m, W, end, far = 4.0e8, 213.0, 2.0e3, 40e-6, 240e-6
+    mech = dead_band_rattling(clearance_wall_law(k, end, far), m, W, (end, far), 0.0,
+                              min_amplitude_m=1e-6)
+    return mech, math.sqrt(mech.band_Hz[0] * mech.band_Hz[1])
+
+
+def _planted_cycle():
+    return (limit_cycle(lambda p: Lienard(p, sigma=-1.0), "p", 0.04, (-0.5, 0.5), 0,
+                        harmonics=5, n_steps=5), 1 / (2 * math.pi))
+
+
+@pytest.mark.parametrize("plant, name", [
+    (_planted_bending, "bending mode via collar tilt"),
+    (_planted_rattling, "dead-band rattling"),
+    (_planted_cycle, "limit cycle"),
+])
+def test_the_map_and_the_diagnosis_name_each_planted_mechanism(plant, name):
+    """Exactly one mechanism planted (the others absent): the map's dominant mechanism and the
+    diagnosis of a line 2 % off its closed-form frequency both name it, at that frequency."""
+    from thrustdyn.studies.ssv.map import dominant
+
+    mech, f_exact = plant()
+    assert mech.present and mech.name == name
+    records = [m.to_dict() for m in _planted_set(mech)]
+    assert dominant(records)["name"] == name
+    ranked, missing = rank_mechanisms(_planted_set(mech), 1.02 * f_exact)
+    assert [r.mechanism.name for r in ranked] == [name]
+    assert len(missing) == len(MECHANISMS) - 1
+    assert ranked[0].mechanism.frequency_Hz == pytest.approx(f_exact, rel=1e-2)
