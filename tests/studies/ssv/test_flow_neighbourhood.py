@@ -1,6 +1,7 @@
 """The limit cycle at an unstable point whose Hopf point lies along the flow (issue 23): the
 search along the load finds none, so the change of stability is located along the flow about
-the point, and the cycle is reported "not located" with it, never absent.
+the point, and (without the time integration) the cycle is reported "not located" with it,
+never absent.
 
 Checked against the limit_cycles stage's located crossing at the same point (bearing #2,
 600 µm, 2 kN, directed: 1636.45 l/min in tools/reference-run, bracketed there between its
@@ -12,14 +13,14 @@ from __future__ import annotations
 import pytest
 
 from thrustdyn.studies.self_excited import BaseInputs
-from thrustdyn.studies.ssv.point import SsvOptions, flow_neighbourhood_cycle
+from thrustdyn.studies.ssv.point import SsvOptions, unstable_point_cycle
 
 
 def test_the_change_of_stability_along_the_flow_is_located_about_the_point():
     inputs = BaseInputs(bearing="decamillo-2", clearance_um=600.0, flow_l_min=1500.0,
                         load_kN=2.0, lubrication="directed")
-    m = flow_neighbourhood_cycle(inputs, "bearing-2", SsvOptions(), ("given",),
-                                 "no Hopf point along the load")
+    m = unstable_point_cycle(inputs, "bearing-2", SsvOptions(cycle_time_integration=False),
+                             ("given",), "no Hopf point along the load")
     assert not m.present and m.reason.startswith("not located")
     crossing = m.details["flow_crossing"]
     assert crossing["stabilising"] and crossing["value"] == pytest.approx(1636.45, abs=1.0)
@@ -29,5 +30,6 @@ def test_the_change_of_stability_along_the_flow_is_located_about_the_point():
 
 def test_without_a_supply_to_vary_it_says_so():
     inputs = BaseInputs(bearing="decamillo-2", clearance_um=600.0, flow_l_min=None)
-    m = flow_neighbourhood_cycle(inputs, "bearing-2", SsvOptions(), (), "no Hopf point")
+    m = unstable_point_cycle(inputs, "bearing-2", SsvOptions(cycle_time_integration=False),
+                             (), "no Hopf point")
     assert m.reason.startswith("not located") and "no oil supply to vary" in m.reason

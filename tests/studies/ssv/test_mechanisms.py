@@ -201,3 +201,24 @@ def test_the_map_and_the_diagnosis_name_each_planted_mechanism(plant, name):
     assert [r.mechanism.name for r in ranked] == [name]
     assert len(missing) == len(MECHANISMS) - 1
     assert ranked[0].mechanism.frequency_Hz == pytest.approx(f_exact, rel=1e-2)
+
+
+def test_an_undamped_bending_mode_predicts_no_amplitude():
+    """The tilting disk with no tilt damping (nor any other on the tilt mode): the linear
+    gain at resonance is 1/ζ round-off, so the line is there but no amplitude is predicted."""
+    from thrustdyn.models.coupled import AxialProbe, CollarSpec, coupled_rotor
+    from thrustdyn.models.lateral import BearingSupport, Disk, Material, Rotor, ShaftElement
+    from thrustdyn.studies.ssv.bending import bending_mode
+
+    m, I_d = 20.0, 0.22
+    law = LinearCollarLaw(m * (2 * math.pi * 400.0) ** 2, I_d * (2 * math.pi * 120.0) ** 2,
+                          c_axial=50.0, c_tilt=0.0)
+    stub = ShaftElement.build(length_m=0.01, outer_diameter_m=0.05)
+    material = Material.build(young_Pa=2e13, shear_Pa=8e12, density_kg_m3=1.0)
+    disk = Disk.build(node=0, mass_kg=m, polar_inertia_kg_m2=0.4, diametral_inertia_kg_m2=I_d)
+    rotor = Rotor.build(elements=(stub,), material=material, disks=(disk,),
+                        bearings=(BearingSupport.isotropic(0, m * (2 * math.pi * 60.0) ** 2),))
+    system = coupled_rotor(rotor, {"b": CollarSpec(0, (0.06, 0.15))}, {"b": law}, speed_rpm=0.0)
+    mech = bending_mode(system, AxialProbe(0, 0.12), input_node=0, lateral_force_N=700.0)
+    assert mech.present and mech.frequency_Hz == pytest.approx(120.0, rel=1e-2)
+    assert mech.amplitude_um is None and "undamped" in mech.reason

@@ -50,7 +50,8 @@ def bending_mode(system, probe, *, input_node: int, lateral_force_N: float,
     Mechanism
         ``gains``: ``probe_per_lateral_force_um_N`` [µm/N] and ``probe_per_unbalance_um_kg_m``
         [µm/(kg·m)]; ``details``: damping ratio, probe participation, kind, and every
-        candidate's frequency [Hz].
+        candidate's frequency [Hz]. An undamped mode (ζ ≤ :data:`UNDAMPED_ZETA`) predicts no
+        amplitude (``reason`` says why).
     """
     from thrustdyn.models.coupled import coupled_modes, receptance
 
@@ -75,7 +76,9 @@ def bending_mode(system, probe, *, input_node: int, lateral_force_N: float,
     g_unb = m_to_um(float(np.abs(unbalance.probe[0])))
     zeta = float(modes.damping_ratio[i])
     f_n = float(modes.natural_frequency_Hz[i])
-    return Mechanism(NAME, True, frequency_Hz=float(f[j]), amplitude_um=g_lat * lateral_force_N,
+    undamped = not zeta > UNDAMPED_ZETA
+    return Mechanism(NAME, True, frequency_Hz=float(f[j]),
+                     amplitude_um=None if undamped else g_lat * lateral_force_N,
                      uncertainty_Hz=max(zeta, 0.0) * f_n,
                      gains={"probe_per_lateral_force_um_N": g_lat,
                             "probe_per_unbalance_um_kg_m": g_unb},
@@ -83,4 +86,13 @@ def bending_mode(system, probe, *, input_node: int, lateral_force_N: float,
                               "probe_participation": float(modes.axial_probe_participation[i]),
                               "kind": modes.kind[i],
                               "candidate_frequencies_Hz": [float(v) for v in f]},
-                     evidence=why, discriminating_test=DISCRIMINATING_TESTS[NAME])
+                     evidence=why, discriminating_test=DISCRIMINATING_TESTS[NAME],
+                     reason=(f"the mode is undamped in the model (ζ = {zeta:.3g}): its linear "
+                             "response at resonance is unbounded, so no amplitude is predicted "
+                             "(set by damping the model lacks, e.g. a floating collar's: no "
+                             "film at the static state)") if undamped else None)
+
+
+UNDAMPED_ZETA = 1e-6
+"""Damping ratio at or below which a bending mode counts as undamped: its gains at resonance
+are round-off (~1/ζ), not a prediction."""

@@ -35,7 +35,7 @@ import numpy as np
 
 from thrustdyn.errors import ThrustdynError
 from thrustdyn.studies.coupled import CoupledOptions
-from thrustdyn.units import kn_to_n
+from thrustdyn.units import kn_to_n, m_to_um
 
 from .mechanism import MECHANISMS, Mechanism, absent
 
@@ -78,9 +78,16 @@ class SsvOptions:
     cycle_flow_span : float
         Where the scan along the load finds no Hopf point at an unstable point: the
         neighbourhood of the point's flow searched for the change of stability, ± this
-        fraction of it [-] (:func:`flow_neighbourhood_cycle`).
+        fraction of it [-] (:func:`unstable_point_cycle`).
     cycle_flow_tol_l_min : float
         Tolerance of that change of stability [l/min] (the limit_cycles stage's).
+    cycle_time_integration : bool
+        There also integrate the motion from the perturbed static state (~7 s of film
+        tables and ~15 s of integration at bearing #2, 600 µm, 1500 l/min).
+    cycle_perturbation_m : float
+        The collar's initial displacement from its static state [m].
+    cycle_max_periods : int
+        Longest integration, in periods of the unstable mode.
     """
 
     probe_radius_m: float = CoupledOptions.probe_radius_m
@@ -102,6 +109,9 @@ class SsvOptions:
     cycle_n_tilt: int = 7
     cycle_flow_span: float = 0.25
     cycle_flow_tol_l_min: float = 0.5
+    cycle_time_integration: bool = True
+    cycle_perturbation_m: float = 1e-7
+    cycle_max_periods: int = 200
 
 
 NOT_PADS = ("not computed: a bearing law of the case is not a tilting-pad bearing's curves "
@@ -423,21 +433,28 @@ def point_limit_cycle(case, bearing: str, load_N: float, options: SsvOptions, ev
         ends = "; ".join(e.text for e in result.scan.ends)
         along_load = (f"no Hopf point along {bearing}'s load in [{lo:g}, {hi:g}] kN"
                       + (f" ({ends})" if ends else ""))
-        return flow_neighbourhood_cycle(inputs, bearing, options, why, along_load)
+        return unstable_point_cycle(inputs, bearing, options, why, along_load)
     return mech
 
 
-def flow_neighbourhood_cycle(inputs, bearing: str, options: SsvOptions, evidence=(),
-                             along_load: str = "") -> Mechanism:
-    """The limit cycle at an unstable point whose Hopf point lies along the flow, not the
-    load: the change of stability of the linear collar + pads model along the bearing's
-    supply within ±``options.cycle_flow_span`` of the point's flow
-    (:func:`thrustdyn.studies.self_excited.linear_stability_crossing`, each supply its own
-    static state, to ``cycle_flow_tol_l_min``): there the nonlinear model has its Hopf point
-    to its tables' accuracy. Its criticality and the cycles along the flow are not computed
-    per point: the nonlinear model's film tables are rebuilt at every supply (bearing #2,
-    600 µm, 2 kN, 1500-1700 l/min: one scan unfinished after 2.5 min of CPU);
-    ``thrustdyn limit-cycle --vary flow-l-min:..`` and the limit_cycles stage trace them.
+def unstable_point_cycle(inputs, bearing: str, options: SsvOptions, evidence=(),
+                         along_load: str = "") -> Mechanism:
+    """The limit cycle at an unstable point whose Hopf point does not lie along the load
+    (bearing #2, 600 µm, 1500 l/min directed: it lies along the flow):
+
+    1. the change of stability of the linear collar + pads model along the bearing's supply
+       within ±``options.cycle_flow_span`` of the point's flow
+       (:func:`thrustdyn.studies.self_excited.linear_stability_crossing`, each supply its own
+       static state, to ``cycle_flow_tol_l_min``): where the nonlinear model has its Hopf
+       point, to its tables' accuracy (its cycles along the flow rebuild the film tables at
+       every supply: one scan at bearing #2, 600 µm, 2 kN over 1500-1700 l/min was
+       unfinished after 2.5 min of CPU; ``thrustdyn limit-cycle --vary flow-l-min:..`` and
+       the limit_cycles stage trace them);
+    2. with ``options.cycle_time_integration``, the motion from the point's static state on
+       the nonlinear collar + pads model (its film tables built at the point), the collar
+       displaced by ``cycle_perturbation_m`` (:func:`.self_excited.settled_orbit`): a
+       periodic attractor is the cycle at the point (frequency, amplitude); a film leaving
+       the model's range first bounds the motion's amplitude from below.
 
     Parameters
     ----------
@@ -453,55 +470,100 @@ def flow_neighbourhood_cycle(inputs, bearing: str, options: SsvOptions, evidence
     Returns
     -------
     Mechanism
-        Not present, with a reason starting "not located" that names what was searched and
-        the crossing found (``details["flow_crossing"]``, a LinearCrossing record): the
-        instability grows into a cycle (or diverges) that this evaluation did not compute,
-        which is not the same as no cycle.
+        Present where the time integration settles on a cycle (``details["source"]`` says
+        so; no hysteresis interval); otherwise not present, with a reason starting "not
+        located" that names what was searched: the instability grows into a motion this
+        evaluation did not bound, which is not the same as no cycle. ``details``:
+        ``flow_crossing`` (a LinearCrossing record or None), ``orbit`` (the SettledOrbit's
+        fields or None).
     """
-    from thrustdyn.studies.self_excited import build, linear_stability_crossing
+    import dataclasses
 
-    from .self_excited import CYCLE
+    from thrustdyn.solvers.static import solve_static
+    from thrustdyn.studies.self_excited import (
+        build, linear_stability_crossing, system_factory,
+    )
+
+    from .mechanism import DISCRIMINATING_TESTS
+    from .self_excited import CYCLE, settled_orbit
 
     head = f"not located: the static state is unstable here but {along_load}"
     why = tuple(evidence)
+    least = build(inputs)[1].least_damped
+    zeta_q, f_q = float(least.damping_ratio), float(least.damped_frequency_Hz)
     q = inputs.flow_l_min
+    crossing, notes = None, []
     if q is None or not q > 0:
-        return absent(CYCLE, head + f"; {bearing} has no oil supply to vary (flooded pads)",
-                      why)
-    span = float(options.cycle_flow_span)
-    window = (max(q * (1.0 - span), 0.0), q * (1.0 + span))
-    zeta_q = float(build(inputs)[1].least_damped.damping_ratio)
-    crossing, sides = None, []
-    for end in (window[1], window[0]):  # the supply's increase first: more oil, more film
-        if end == q:
-            continue
-        try:
-            zeta = float(build(inputs.with_value("flow-l-min", end))[1].least_damped
-                         .damping_ratio)
-        except ThrustdynError as error:
-            sides.append(f"no static state at {end:g} l/min ({str(error).splitlines()[0]})")
-            continue
-        sides.append(f"ζ = {zeta:+.3g} at {end:g} l/min")
-        if (zeta < 0) != (zeta_q < 0):
-            crossing = linear_stability_crossing(inputs, "flow-l-min", min(q, end),
-                                                 max(q, end),
-                                                 tol=float(options.cycle_flow_tol_l_min))
-            break
-    searched = (f"along its flow the linear collar + pads model over [{window[0]:g}, "
-                f"{window[1]:g}] l/min (ζ = {zeta_q:+.3g} at {q:g} l/min; "
-                + "; ".join(sides) + ")")
-    if crossing is None:
-        return absent(CYCLE, head + f", and no change of stability {searched}: the cycle "
-                      "this instability grows into is not located in that neighbourhood", why)
-    record = crossing.as_record()
-    found = (f"the static state turns {'stable' if crossing.stabilising else 'unstable'} "
-             f"as the flow rises through {crossing.value:.5g} ± {crossing.tolerance:g} l/min "
-             f"at {crossing.frequency_Hz:.4g} Hz (linear model, {searched})")
-    return replace(absent(CYCLE, head + f"; {found}: the cycles from that Hopf point along "
-                          "the flow are not computed per point (the nonlinear model's film "
-                          "tables are rebuilt per supply; `thrustdyn limit-cycle --vary "
-                          "flow-l-min:..` traces them)", why),
-                   details={"flow_crossing": record})
+        notes.append(f"{bearing} has no oil supply to vary (flooded pads)")
+    else:
+        span = float(options.cycle_flow_span)
+        window = (max(q * (1.0 - span), 0.0), q * (1.0 + span))
+        sides = []
+        for end in (window[1], window[0]):  # the supply's increase first
+            if end == q:
+                continue
+            try:
+                zeta = float(build(inputs.with_value("flow-l-min", end))[1].least_damped
+                             .damping_ratio)
+            except ThrustdynError as error:
+                sides.append(f"no static state at {end:g} l/min "
+                             f"({str(error).splitlines()[0]})")
+                continue
+            sides.append(f"ζ = {zeta:+.3g} at {end:g} l/min")
+            if (zeta < 0) != (zeta_q < 0):
+                crossing = linear_stability_crossing(inputs, "flow-l-min", min(q, end),
+                                                     max(q, end),
+                                                     tol=float(options.cycle_flow_tol_l_min))
+                break
+        searched = (f"the linear collar + pads model along its flow over [{window[0]:g}, "
+                    f"{window[1]:g}] l/min (ζ = {zeta_q:+.3g} at {q:g} l/min; "
+                    + "; ".join(sides) + ")")
+        if crossing is None:
+            notes.append(f"no change of stability of {searched}")
+        else:
+            notes.append(
+                f"the static state turns {'stable' if crossing.stabilising else 'unstable'} "
+                f"as the flow rises through {crossing.value:.5g} ± {crossing.tolerance:g} "
+                f"l/min at {crossing.frequency_Hz:.4g} Hz (by {searched}): the nonlinear "
+                "model's Hopf point there, its cycles along the flow not computed per point")
+    details = {"flow_crossing": None if crossing is None else crossing.as_record(),
+               "orbit": None}
+    if not options.cycle_time_integration:
+        return dataclasses.replace(absent(CYCLE, head + "; " + "; ".join(notes) + "; the "
+                                          "motion at the point not integrated "
+                                          "(cycle_time_integration off)", why),
+                                   details=details)
+    system = system_factory(inputs, "load-kN", n_film=options.cycle_n_film,
+                            n_tilt=options.cycle_n_tilt)(float(inputs.load_kN))
+    orbit = settled_orbit(system, solve_static(system).x, 0, f_q,
+                          perturbation_m=float(options.cycle_perturbation_m),
+                          max_periods=int(options.cycle_max_periods))
+    details["orbit"] = dataclasses.asdict(orbit)
+    how = (f"time integration of the nonlinear collar + pads model (film tables n_film = "
+           f"{options.cycle_n_film}, n_tilt = {options.cycle_n_tilt}, built at the point) "
+           f"from its static state with the collar displaced by "
+           f"{m_to_um(options.cycle_perturbation_m):g} µm")
+    if orbit.kind == "cycle":
+        return Mechanism(CYCLE, True, frequency_Hz=orbit.frequency_Hz,
+                         amplitude_um=m_to_um(orbit.amplitude_m), uncertainty_Hz=0.0,
+                         details={**details, "source": "time integration", "stable": True},
+                         evidence=why + (how + f": settled after {orbit.periods:.0f} periods "
+                                         "(a stable cycle; its hysteresis interval is not "
+                                         "computed)",) + tuple(notes),
+                         discriminating_test=DISCRIMINATING_TESTS[CYCLE],
+                         reason="found by time integration at the point; "
+                                + "; ".join(notes))
+    if orbit.kind == "leaves the model":
+        notes.append(f"by {how} the collar's motion grows past "
+                     f"{m_to_um(orbit.amplitude_m):.3g} µm (zero-to-peak) and leaves the "
+                     f"model after {orbit.time_s * 1e3:.3g} ms ({orbit.periods:.0f} periods: "
+                     f"{orbit.stop}): a motion larger than the film tables' range, whose "
+                     "amplitude this model cannot give")
+    else:
+        notes.append(f"by {how} the motion has not settled after {orbit.periods:.0f} periods "
+                     f"(collar {m_to_um(orbit.amplitude_m):.3g} µm zero-to-peak)")
+    return dataclasses.replace(absent(CYCLE, head + "; " + "; ".join(notes), why),
+                               details=details)
 
 
 def _pad_results(case, laws, loads) -> dict:

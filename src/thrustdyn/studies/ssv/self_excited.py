@@ -5,6 +5,9 @@ the limit cycle it grows into.
   pads model (:func:`thrustdyn.models.pad_stability.pad_stability`, one per bearing); a
   negative damping ratio is a line at its damped frequency that grows without forcing. Its
   amplitude is the limit cycle's, which the linear model cannot give (``reason``).
+- **Settled orbit** (:func:`settled_orbit`): where the motion from a perturbed unstable static
+  state goes by time integration (a cycle, a film leaving the model, or unsettled): the limit
+  cycle at a point whose Hopf point lies along a parameter not scanned.
 - **Limit cycle** (:func:`limit_cycle`): along a parameter p of a system family, the Hopf
   points (:func:`thrustdyn.solvers.hopf.hopf_points`) and the branches of cycles born there
   (:func:`thrustdyn.solvers.limit_cycle.limit_cycle_branch`); at the point's p the cycle's
@@ -15,7 +18,11 @@ the limit cycle it grows into.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
+
+from thrustdyn.errors import InputError
 
 from thrustdyn.units import m_to_um, rad_s_to_hz
 
@@ -188,3 +195,101 @@ def cycle_at(hopf_points, branches, parameter: str, value: float, probe_dof: int
                      hysteresis=hysteresis, hysteresis_parameter=parameter,
                      details={"hopf_points": hopfs, "stable": stable},
                      evidence=why, discriminating_test=DISCRIMINATING_TESTS[CYCLE])
+
+
+@dataclass(frozen=True)
+class SettledOrbit:
+    """Where the motion from a perturbed unstable static state goes, by time integration.
+
+    Attributes
+    ----------
+    kind : {"cycle", "leaves the model", "unsettled"}
+        A periodic orbit (the probe's amplitude over the last chunk within ``rtol`` of the
+        one before, away from the perturbation), a film closing or leaving its law's range (the integration's stop), or
+        neither after ``max_periods``.
+    amplitude_m : float
+        The probe DOF's zero-to-peak amplitude over the last completed chunk [m] (for
+        "leaves the model": a lower bound of the motion's).
+    frequency_Hz : float or None
+        Its frequency from the up-crossings of the mean over the last chunk [Hz].
+    time_s : float
+        Simulated time to the verdict [s].
+    periods : float
+        That time in periods of the start frequency.
+    stop : str or None
+        The integration's stop (the FilmClosureError text) for "leaves the model".
+    """
+
+    kind: str
+    amplitude_m: float
+    frequency_Hz: float | None
+    time_s: float
+    periods: float
+    stop: str | None = None
+
+
+def settled_orbit(system, x_static, probe_dof: int, frequency_Hz: float, *,
+                  perturbation_m: float = 1e-7, chunk_periods: int = 2,
+                  max_periods: int = 200, rtol: float = 1e-3,
+                  method: str = "LSODA") -> SettledOrbit:
+    """Integrate from the static state with the probe DOF displaced by ``perturbation_m``, in
+    chunks of ``chunk_periods`` periods of ``frequency_Hz``, until the probe's amplitude over a
+    chunk is within ``rtol`` of the previous chunk's and at least twice or at most half the
+    perturbation (a periodic attractor away from the linear start, where a slowly growing
+    mode also changes little per chunk: the limit cycle a linear instability grows into), a
+    film closes or leaves its law's range, or ``max_periods`` pass.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        An autonomous system (no excitation is applied).
+    x_static : numpy.ndarray
+        Its static state [m, rad].
+    probe_dof : int
+        The DOF displaced and measured.
+    frequency_Hz : float
+        Frequency of the growing mode [Hz] (sets the chunks and the output sampling).
+    perturbation_m : float
+        Initial displacement of the probe DOF [m].
+    chunk_periods, max_periods : int
+        Chunk length and the largest simulated time, in periods.
+    rtol : float
+        Relative change of the chunk amplitude that counts as settled.
+    method : str
+        Integrator (solvers.time_integration).
+
+    Returns
+    -------
+    SettledOrbit
+    """
+    from thrustdyn.errors import FilmClosureError
+    from thrustdyn.solvers.time_integration import integrate
+
+    if not (frequency_Hz > 0 and np.isfinite(frequency_Hz)):
+        raise InputError("frequency_Hz", frequency_Hz, "must be finite and > 0")
+    T = 1.0 / float(frequency_Hz)
+    x = np.array(x_static, float)
+    x[probe_dof] += perturbation_m
+    v = np.zeros_like(x)
+    t0, previous, amp, freq = 0.0, None, float(perturbation_m), None
+    while t0 < max_periods * T * (1 - 1e-12):
+        t1 = t0 + chunk_periods * T
+        t_eval = np.linspace(t0, t1, 32 * chunk_periods + 1)
+        try:
+            r = integrate(system, (t0, t1), x0=x, v0=v, t_eval=t_eval, method=method,
+                          rtol=1e-8)
+        except FilmClosureError as error:
+            return SettledOrbit("leaves the model", amp, freq, t0, t0 / T,
+                                str(error).splitlines()[0])
+        y = r.x_m[probe_dof]
+        amp = float(0.5 * (y.max() - y.min()))
+        mean = 0.5 * (y.max() + y.min())
+        up = np.flatnonzero((y[:-1] < mean) & (y[1:] >= mean))
+        tc = t_eval[up] + (mean - y[up]) / (y[up + 1] - y[up]) * (t_eval[up + 1] - t_eval[up])
+        freq = float((tc.size - 1) / (tc[-1] - tc[0])) if tc.size >= 2 else None
+        x, v, t0 = r.x_m[:, -1], r.v_m_s[:, -1], t1
+        away = not 0.5 * perturbation_m < amp < 2.0 * perturbation_m
+        if previous is not None and away and abs(amp - previous) <= rtol * amp:
+            return SettledOrbit("cycle", amp, freq, t0, t0 / T)
+        previous = amp
+    return SettledOrbit("unsettled", amp, freq, t0, t0 / T)
