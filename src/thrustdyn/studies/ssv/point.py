@@ -383,6 +383,36 @@ def cycle_analysis(inputs, window_kN: tuple, options: SsvOptions):
     raise _CYCLES[key]
 
 
+def cycle_inputs(case, bearing: str, load_N: float):
+    """The collar + pads model's inputs of one bearing of the case at its load.
+
+    Parameters
+    ----------
+    case : Case
+        The point's case.
+    bearing : str
+        The bearing's name.
+    load_N : float
+        Its load [N] (clipped at 0).
+
+    Returns
+    -------
+    thrustdyn.studies.self_excited.BaseInputs
+    """
+    from thrustdyn.studies.self_excited import BaseInputs
+    from thrustdyn.units import n_to_kn
+
+    spec = next(b for b in case.bearings if b.name == bearing)
+    op = case.operating
+    return BaseInputs(
+        bearing=spec.parameter_set, clearance_um=float(spec.clearance_um),
+        flow_l_min=None if spec.flow_l_min is None else float(spec.flow_l_min),
+        load_kN=float(n_to_kn(max(load_N, 0.0))), inlet_C=float(op.inlet_temperature_C),
+        speed_rpm=float(op.speed_rpm), lubrication=spec.lubrication,
+        rotor_mass_kg=float(case.rotor.mass_kg), n_r=int(case.pad_solver.get("n_r", 21)),
+        n_theta=int(case.pad_solver.get("n_theta", 31)), lubricant=case.lubricant)
+
+
 def point_limit_cycle(case, bearing: str, load_N: float, options: SsvOptions, evidence=()
                       ) -> Mechanism:
     """The limit cycle of one bearing's collar and pads at the point's load.
@@ -404,21 +434,11 @@ def point_limit_cycle(case, bearing: str, load_N: float, options: SsvOptions, ev
         :func:`.self_excited.cycle_at` on :func:`cycle_analysis` (the collar's axial DOF is
         the probe), ``hysteresis`` in the bearing's load [kN].
     """
-    from thrustdyn.studies.self_excited import BaseInputs
-    from thrustdyn.units import n_to_kn
-
     from .self_excited import cycle_at
 
     spec = next(b for b in case.bearings if b.name == bearing)
-    op = case.operating
-    W = float(n_to_kn(max(load_N, 0.0)))
-    inputs = BaseInputs(
-        bearing=spec.parameter_set, clearance_um=float(spec.clearance_um),
-        flow_l_min=None if spec.flow_l_min is None else float(spec.flow_l_min), load_kN=W,
-        inlet_C=float(op.inlet_temperature_C), speed_rpm=float(op.speed_rpm),
-        lubrication=spec.lubrication, rotor_mass_kg=float(case.rotor.mass_kg),
-        n_r=int(case.pad_solver.get("n_r", 21)), n_theta=int(case.pad_solver.get("n_theta", 31)),
-        lubricant=case.lubricant)
+    inputs = cycle_inputs(case, bearing, load_N)
+    W = inputs.load_kN
     lo, hi = min(options.cycle_loads_kN[0], W), max(options.cycle_loads_kN[1], W)
     result = cycle_analysis(inputs, (lo, hi), options)
     why = tuple(evidence) + (

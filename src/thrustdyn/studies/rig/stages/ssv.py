@@ -371,7 +371,7 @@ def stage_limit_cycle(summary: dict, ds, labels, flow: float, load: float):
                     f"{c['flow_l_min']:.5g} ± {c['tolerance_l_min']:g} l/min "
                     f"({c['frequency_Hz']:.4g} Hz, linear model)" for c in crossings)
             if unstable_here:
-                unlocated.append((text, crossings))
+                unlocated.append((label, crossings))
             verdicts.append(text)
     if not found and unlocated:
         # the point grows from an unstable static state: its cycle was not computed, which
@@ -379,7 +379,8 @@ def stage_limit_cycle(summary: dict, ds, labels, flow: float, load: float):
         return replace(absent(CYCLE, "not located: " + "; ".join(verdicts) + ": the cycle "
                               "this instability grows into is not computed by the "
                               "limit_cycles stage (limit_cycles stage)", why),
-                       details={"flow_crossings": [c for _, cs in unlocated for c in cs]})
+                       details={"flow_crossings": [c for _, cs in unlocated for c in cs],
+                                "unstable": [label for label, _ in unlocated]})
     if not found:
         return absent(CYCLE, "; ".join(verdicts) + " (limit_cycles stage)", why)
     found.sort(key=lambda t: t[:2])
@@ -393,6 +394,60 @@ def stage_limit_cycle(summary: dict, ds, labels, flow: float, load: float):
                               "stable": stable, "bearing": label,
                               "source": "limit_cycles stage"},
                      evidence=why, discriminating_test=DISCRIMINATING_TESTS[CYCLE])
+
+
+def unlocated_cycle(case, laws, merged, title: str, options):
+    """The limit cycle at a point the limit_cycles stage finds unstable with no Hopf point
+    along the load (:func:`stage_limit_cycle`'s "not located"): the per-point search of
+    :func:`thrustdyn.studies.ssv.point.unstable_point_cycle` (the change of stability along
+    the flow about the point, the motion from the perturbed static state by time
+    integration) for each such bearing at its load at the chain's static state.
+
+    Parameters
+    ----------
+    case : Case
+        The point's case.
+    laws : dict of str to BearingCurves
+        Its bearings' curves.
+    merged : Mechanism
+        The stage's verdict (``details["unstable"]``: "<title>: <bearing>" labels).
+    title : str
+        The Table 4 case's title.
+    options : SsvOptions
+
+    Returns
+    -------
+    Mechanism
+        The first bearing's cycle found, else the last verdict (the stage's evidence kept);
+        the stage's own verdict where the per-point search cannot run (its reason added).
+    """
+    from thrustdyn.errors import ThrustdynError
+    from thrustdyn.studies.chain_stiffness import case_chain, case_chain_spec
+    from thrustdyn.studies.ssv.point import cycle_inputs, unstable_point_cycle
+
+    if not options.cycle_time_integration:
+        return merged
+    along = merged.reason.removeprefix("not located: ").removesuffix(
+        ": the cycle this instability grows into is not computed by the limit_cycles stage "
+        "(limit_cycles stage)")
+    result = merged
+    try:
+        chain = case_chain(case, laws, case_chain_spec(case), None)
+        loads = {next(n for n, law in laws.items() if law is link.law):
+                 float(link.law.force(np.array(x))[0])
+                 for link, x in zip(chain.film_links, chain.equilibrium.film_position_m)}
+        for label in merged.details["unstable"]:
+            name = label.removeprefix(f"{title}: ")
+            result = unstable_point_cycle(
+                cycle_inputs(case, name, loads[name]), name, options, merged.evidence,
+                f"the limit_cycles stage finds no Hopf point along the load ({along})")
+            if result.present:
+                break
+    except ThrustdynError as error:
+        return replace(merged, reason=merged.reason + f"; the per-point search did not run "
+                       f"({str(error).splitlines()[0]})")
+    return replace(result, details={**result.details, "source": "limit_cycles stage and "
+                                    "per-point search"})
 
 
 def _unstable_at(zeta, loads, load) -> bool:
@@ -510,6 +565,8 @@ def compute(sim) -> SsvStageData:
                         cycle = stage_limit_cycle(lc_stage.summary, lc,
                                                   [f"{title}: {x.name}" for x in case.bearings],
                                                   flows[q], load)
+                        if cycle is not None and "unstable" in cycle.details:
+                            cycle = unlocated_cycle(case, law, cycle, title, options)
                         if cycle is not None:
                             given[CYCLE] = cycle
                             count["limit_cycles"] += 1
