@@ -35,7 +35,7 @@ import numpy as np
 
 from thrustdyn.errors import ThrustdynError
 from thrustdyn.studies.coupled import CoupledOptions
-from thrustdyn.units import kn_to_n, m_to_um
+from thrustdyn.units import kn_to_n, m_to_um, s_to_ms
 
 from .mechanism import MECHANISMS, Mechanism, absent
 
@@ -576,7 +576,7 @@ def unstable_point_cycle(inputs, bearing: str, options: SsvOptions, evidence=(),
     if orbit.kind == "leaves the model":
         notes.append(f"by {how} the collar's motion grows past "
                      f"{m_to_um(orbit.amplitude_m):.3g} µm (zero-to-peak) and leaves the "
-                     f"model after {orbit.time_s * 1e3:.3g} ms ({orbit.periods:.0f} periods: "
+                     f"model after {s_to_ms(orbit.time_s):.3g} ms ({orbit.periods:.0f} periods: "
                      f"{orbit.stop}): a motion larger than the film tables' range, whose "
                      "amplitude this model cannot give")
     else:
