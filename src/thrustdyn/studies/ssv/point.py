@@ -83,11 +83,14 @@ class SsvOptions:
         Tolerance of that change of stability [l/min] (the limit_cycles stage's).
     cycle_time_integration : bool
         There also integrate the motion from the perturbed static state (~7 s of film
-        tables and ~15 s of integration at bearing #2, 600 µm, 1500 l/min).
+        tables and ~15 s of integration at bearing #2, 600 µm, 1500 l/min, 2 kN, where the
+        motion leaves the model after 4 periods; about 1-2.5 s of CPU per period of the
+        collar + pads model).
     cycle_perturbation_m : float
         The collar's initial displacement from its static state [m].
     cycle_max_periods : int
-        Longest integration, in periods of the unstable mode.
+        Longest integration, in periods of the unstable mode (a motion not settled by then
+        is "not located").
     """
 
     probe_radius_m: float = CoupledOptions.probe_radius_m
@@ -111,7 +114,7 @@ class SsvOptions:
     cycle_flow_tol_l_min: float = 0.5
     cycle_time_integration: bool = True
     cycle_perturbation_m: float = 1e-7
-    cycle_max_periods: int = 200
+    cycle_max_periods: int = 30
 
 
 NOT_PADS = ("not computed: a bearing law of the case is not a tilting-pad bearing's curves "
