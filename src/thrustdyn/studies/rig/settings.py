@@ -425,7 +425,7 @@ class SsvSettings(_Strict):
     load_kN : list of float
         Static loads of the map [kN].
     flow_l_min : list of float
-        Oil supply per bearing [l/min], in the case's own arrangement.
+        Oil supply per bearing [l/min], in each arrangement (directed and flooded housing).
     pad_stability : bool
         Evaluate the pad instability per point (0.5 s per bearing).
     subharmonic : bool
@@ -434,6 +434,11 @@ class SsvSettings(_Strict):
     limit_cycle : bool
         Limit cycles per point (from the limit_cycles stage where its grid covers the point,
         else sought where the linear collar + pads model is unstable).
+    time_integration : bool
+        At an unstable point with no Hopf point along the load, also integrate the motion
+        from the perturbed static state (default off: 40-150 s of CPU per such point at
+        bearing #2, 600 µm, 1500 l/min directed; the change of stability along the flow is
+        located either way).
     """
 
     load_kN: list[float] = Field([0.0, 5.0, 10.0], min_length=1,
@@ -443,6 +448,7 @@ class SsvSettings(_Strict):
     pad_stability: bool = True
     subharmonic: bool = True
     limit_cycle: bool = True
+    time_integration: bool = False
 
 
 class RigSettings(_Strict):

@@ -505,6 +505,7 @@ def compute(sim) -> SsvStageData:
         pad_stability=settings.pad_stability, n_positions=FLOW_POSITIONS,
         subharmonic=settings.subharmonic, runout_um=float(sim.settings.nonsmooth.runout_um),
         limit_cycle=settings.limit_cycle, cycle_loads_kN=(min(loads), max(loads)),
+        cycle_time_integration=settings.time_integration,
         cycle_harmonics=cyc.harmonics, cycle_max_points=cyc.max_points,
         cycle_n_steps=cyc.n_steps, cycle_n_film=cyc.n_film, cycle_n_tilt=cyc.n_tilt)
     distinct: dict[str, list] = {}
