@@ -17,7 +17,7 @@ from thrustdyn.cli.common import (
 def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool,
             workers: int | None, dask: str | None, pad_stability: bool,
             positions: int = 41, subharmonic: bool = True, limit_cycle: bool = True,
-            runout_um: float = 5.0) -> dict:
+            runout_um: float = 5.0, time_integration: bool = False) -> dict:
     """Compute (or read back) the map, write its NetCDF and figures, print JSON or text.
 
     Parameters
@@ -48,6 +48,9 @@ def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool
         Seek the limit cycle where the linear collar + pads model is unstable.
     runout_um : float
         The collar face's 1X runout at the pivot radius, zero-to-peak [µm] (assumed).
+    time_integration : bool
+        At an unstable point with no Hopf point along the load, also integrate the motion
+        from the perturbed static state (0.5-3 min of CPU per such point).
 
     Returns
     -------
@@ -85,7 +88,8 @@ def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool
               else SsvOptions.cycle_loads_kN)
     options = SsvOptions(pad_stability=pad_stability, n_positions=positions,
                          subharmonic=subharmonic, limit_cycle=limit_cycle,
-                         runout_um=float(runout_um), cycle_loads_kN=window)
+                         runout_um=float(runout_um), cycle_loads_kN=window,
+                         cycle_time_integration=time_integration)
     result_map = ssv_map(case, specs, folder / "points", options=options, workers=workers,
                          dask=dask, progress=progress_enabled(json_output))
     ds = result_map.to_dataset()
@@ -183,6 +187,11 @@ def register(app: typer.Typer) -> None:
         runout_um: float = typer.Option(
             5.0, "--runout-um", help="Collar face runout at the pivot radius, 0-pk [um] "
                                      "(assumed)."),
+        time_integration: bool = typer.Option(
+            False, "--time-integration/--no-time-integration",
+            help="At an unstable point with no Hopf point along the load, also integrate the "
+                 "motion from the perturbed static state (0.5-3 min of CPU per such point; "
+                 "the change of stability along the flow is located either way)."),
         strict: bool = STRICT_OPTION,
     ):
         """The SSV map: at every point of a grid over two case fields, every mechanism that
@@ -191,5 +200,6 @@ def register(app: typer.Typer) -> None:
         response), the dominant one, and the predicted line's frequency and amplitude. Resumable (re-running reads back verified records).
         Example: thrustdyn ssv --out ssv-map --json."""
         result = run_guarded(run_ssv, case, vary, out, json_output, workers, dask,
-                             pad_stability, positions, subharmonic, limit_cycle, runout_um)
+                             pad_stability, positions, subharmonic, limit_cycle, runout_um,
+                             time_integration)
         conclude(result["warnings"], strict)

@@ -112,7 +112,7 @@ class SsvOptions:
     cycle_n_tilt: int = 7
     cycle_flow_span: float = 0.25
     cycle_flow_tol_l_min: float = 0.5
-    cycle_time_integration: bool = True
+    cycle_time_integration: bool = False
     cycle_perturbation_m: float = 1e-7
     cycle_max_periods: int = 30
 
