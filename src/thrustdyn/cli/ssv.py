@@ -50,7 +50,7 @@ def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool
         The collar face's 1X runout at the pivot radius, zero-to-peak [µm] (assumed).
     time_integration : bool
         At an unstable point with no Hopf point along the load, also integrate the motion
-        from the perturbed static state (0.5-3 min of CPU per such point).
+        from the perturbed static state (0.5 to more than 4 min of CPU per such point).
 
     Returns
     -------
@@ -190,8 +190,9 @@ def register(app: typer.Typer) -> None:
         time_integration: bool = typer.Option(
             False, "--time-integration/--no-time-integration",
             help="At an unstable point with no Hopf point along the load, also integrate the "
-                 "motion from the perturbed static state (0.5-3 min of CPU per such point; "
-                 "the change of stability along the flow is located either way)."),
+                 "motion from the perturbed static state (0.5 to more than 4 min of CPU per "
+                 "such point; the change of stability along the flow is located either "
+                 "way)."),
         strict: bool = STRICT_OPTION,
     ):
         """The SSV map: at every point of a grid over two case fields, every mechanism that

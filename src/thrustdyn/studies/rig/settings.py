@@ -436,9 +436,9 @@ class SsvSettings(_Strict):
         else sought where the linear collar + pads model is unstable).
     time_integration : bool
         At an unstable point with no Hopf point along the load, also integrate the motion
-        from the perturbed static state (default off: 36 s (2 kN) to over 3 min (0 kN) of CPU
-        per such point at bearing #2, 600 µm, 1500 l/min directed; the change of stability
-        along the flow is located either way).
+        from the perturbed static state (default off: 36 s of CPU at 2 kN, more than 4 min
+        at 0 kN (unfinished), at bearing #2, 600 µm, 1500 l/min directed; the change of
+        stability along the flow is located either way).
     """
 
     load_kN: list[float] = Field([0.0, 5.0, 10.0], min_length=1,
