@@ -17,7 +17,7 @@ from thrustdyn.cli.common import (
 def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool,
             workers: int | None, dask: str | None, pad_stability: bool,
             positions: int = 41, subharmonic: bool = True, limit_cycle: bool = True,
-            runout_um: float = 5.0) -> dict:
+            runout_um: float = 5.0, time_integration: bool = False) -> dict:
     """Compute (or read back) the map, write its NetCDF and figures, print JSON or text.
 
     Parameters
@@ -25,8 +25,10 @@ def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool
     case_name : str
         Case file or built-in case.
     vary : list of str or None
-        Two ``FIELD:LOW:HIGH:N`` (None or empty: static load 0-10 kN x 6 by oil flow
-        200-1500 l/min x 4).
+        Two ``FIELD:LOW:HIGH:N`` or ``FIELD:V1,V2,...`` (the map's axes; None or empty:
+        static load 0-10 kN x 6 by oil flow 200-1500 l/min x 4), and optionally a third,
+        the panels drawn side by side (``bearings.lubrication:directed,flooded-housing``:
+        both oil-supply arrangements).
     out : Path
         Folder: ``points/`` (the records), ``ssv_map.nc``, ``ssv_dominant.png``,
         ``ssv_line_frequency.png``, ``ssv_line_amplitude.png``.
@@ -46,11 +48,15 @@ def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool
         Seek the limit cycle where the linear collar + pads model is unstable.
     runout_um : float
         The collar face's 1X runout at the pivot radius, zero-to-peak [µm] (assumed).
+    time_integration : bool
+        At an unstable point with no Hopf point along the load, also integrate the motion
+        from the perturbed static state (0.5 to more than 4 min of CPU per such point).
 
     Returns
     -------
     dict
-        ``case``, ``fields``, ``values`` (field -> grid), ``units`` (field -> unit),
+        ``case``, ``fields`` (the axes), ``values`` (field -> grid), ``units`` (field ->
+        unit), ``panel_field`` (the third field or None), ``panel_values``,
         ``points`` (per point: ``inputs``, ``dominant`` (mechanism name or None),
         ``line_Hz``, ``amplitude_um``, ``mechanisms`` (every mechanism's record: name,
         present, frequency_Hz, amplitude_um, uncertainty_Hz, band_Hz, hysteresis,
@@ -77,12 +83,13 @@ def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool
     specs = list(vary) if vary else list(DEFAULT_VARY)
     checked = check_vary(case, specs)  # a bad --vary fails before the folder is made
     folder = prepare_out(out)
-    loads = [v for name, v in checked if name == "operating.static_load_kN"]
+    loads = [v for name, v in checked[:2] if name == "operating.static_load_kN"]
     window = ((float(loads[0].min()), float(loads[0].max())) if loads
               else SsvOptions.cycle_loads_kN)
     options = SsvOptions(pad_stability=pad_stability, n_positions=positions,
                          subharmonic=subharmonic, limit_cycle=limit_cycle,
-                         runout_um=float(runout_um), cycle_loads_kN=window)
+                         runout_um=float(runout_um), cycle_loads_kN=window,
+                         cycle_time_integration=time_integration)
     result_map = ssv_map(case, specs, folder / "points", options=options, workers=workers,
                          dask=dask, progress=progress_enabled(json_output))
     ds = result_map.to_dataset()
@@ -109,6 +116,8 @@ def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool
               "values": {f: [float(v) for v in vals]
                          for f, vals in zip(result_map.fields, result_map.values)},
               "units": {f: ds[f].attrs.get("units", "") for f in result_map.fields},
+              "panel_field": result_map.panel_field,
+              "panel_values": list(result_map.panel_values),
               "points": points,
               "run": {k: v for k, v in result_map.run.items() if k != "schedule"},
               "warnings": warnings, "files": [str(f) for f in files]}
@@ -121,7 +130,8 @@ def run_ssv(case_name: str, vary: list[str] | None, out: Path, json_output: bool
                + (f", {run['set_aside']} set aside and recomputed" if run["set_aside"] else "")
                + f", {run['seconds']:.1f} s)")
     for p in points:
-        at = ", ".join(f"{k} {v:g}" for k, v in p["inputs"].items())
+        at = ", ".join(f"{k} {v}" if isinstance(v, str) else f"{k} {v:g}"
+                       for k, v in p["inputs"].items())
         if p["error"]:
             typer.echo(f"  {at}: failed: {p['error']}")
         elif p["dominant"] is None:
@@ -147,8 +157,10 @@ def register(app: typer.Typer) -> None:
         case: str = typer.Option("decamillo-rig", "--case", help="Case file or built-in case."),
         vary: Optional[List[str]] = typer.Option(
             None, "--vary",
-            help="FIELD:LOW:HIGH:N, a dotted case field and N values (give two; default "
-                 "operating.static_load_kN:0:10:6 and bearings.flow_l_min:200:1500:4)."),
+            help="FIELD:LOW:HIGH:N (N values) or FIELD:V1,V2,... (listed), a dotted case field: "
+                 "give two, the map's axes (default operating.static_load_kN:0:10:6 and "
+                 "bearings.flow_l_min:200:1500:4), and optionally a third, maps side by side "
+                 "(bearings.lubrication:directed,flooded-housing: both arrangements)."),
         out: Path = folder_option(..., "--out", "Folder for the point records (resumable), "
                                   "the map's NetCDF and its figures."),
         json_output: bool = JSON_OPTION,
@@ -175,6 +187,12 @@ def register(app: typer.Typer) -> None:
         runout_um: float = typer.Option(
             5.0, "--runout-um", help="Collar face runout at the pivot radius, 0-pk [um] "
                                      "(assumed)."),
+        time_integration: bool = typer.Option(
+            False, "--time-integration/--no-time-integration",
+            help="At an unstable point with no Hopf point along the load, also integrate the "
+                 "motion from the perturbed static state (0.5 to more than 4 min of CPU per "
+                 "such point; the change of stability along the flow is located either "
+                 "way)."),
         strict: bool = STRICT_OPTION,
     ):
         """The SSV map: at every point of a grid over two case fields, every mechanism that
@@ -183,5 +201,6 @@ def register(app: typer.Typer) -> None:
         response), the dominant one, and the predicted line's frequency and amplitude. Resumable (re-running reads back verified records).
         Example: thrustdyn ssv --out ssv-map --json."""
         result = run_guarded(run_ssv, case, vary, out, json_output, workers, dask,
-                             pad_stability, positions, subharmonic, limit_cycle, runout_um)
+                             pad_stability, positions, subharmonic, limit_cycle, runout_um,
+                             time_integration)
         conclude(result["warnings"], strict)

@@ -101,7 +101,39 @@ def test_the_sections_reference_every_figure():
     referenced = [f for s in sections for f in s["figures"]]
     assert sorted(referenced) == sorted(figures.values())
     assert [d.name for d in data.datasets()] == ["ssv_load.nc", "ssv_clearance.nc"]
-    assert data.summary()["dominant_points"]["axial load"] == {"axial resonance": 4}
+    assert data.summary()["dominant_points"]["axial load"] == {
+        "case's own": {"axial resonance": 4}}
+
+
+def test_each_arrangement_panel_has_its_own_findings_and_figure_panel():
+    """A map over both arrangements: a pad instability planted in the directed panel only is
+    found there, and the flooded panel says it has no limit cycle; the figures draw one
+    axes per arrangement."""
+    from thrustdyn.studies.rig.stages.ssv import PANEL
+
+    records = []
+    for arrangement in ("directed", "flooded-housing"):
+        for rec in _records(lambda load, flow: (
+                [Mechanism("pad instability", True, 185.0, None)]
+                if arrangement == "directed" and flow == 1500.0 else [])):
+            rec["inputs"] = {PANEL: arrangement, **rec["inputs"]}
+            records.append(rec)
+    m = SsvMap("rig", FIELDS, (np.array(LOADS), np.array(FLOWS)), records, panel_field=PANEL,
+               panel_values=("directed", "flooded-housing"))
+    data = SsvStageData(cases=("axial clearance",), case_keys=("clearance",), loads_kN=LOADS,
+                        flows_l_min=FLOWS, maps=(m,), failures=(), cpu_seconds=1.0)
+    texts = [f["text"] for f in data.findings()]
+    assert any(t.startswith("axial clearance: pad instability at 185.0 Hz")
+               and "over directed supply, load 0-10 kN × flow 1500 l/min" in t
+               and "2 of 4 points" in t for t in texts)
+    assert not any("pad instability" in t and "flooded housing" in t for t in texts)
+    assert any(t.startswith("axial clearance, flooded housing: no limit cycle") for t in texts)
+    ds = m.to_dataset()
+    assert ds["dominant"].dims == (PANEL,) + FIELDS and ds.attrs["panels"] == PANEL
+    assert data.summary()["dominant_points"]["axial clearance"]["flooded-housing"] == {"none": 4}
+    for name, fig in STAGE_FIGURES["ssv"](data):
+        assert len([ax for ax in fig.axes if ax.get_label() != "<colorbar>"]) == 2, name
+        plt.close(fig)
 
 
 def _nonsmooth_ds():
@@ -162,7 +194,10 @@ def _limit_cycles():
         "hysteresis_kN": [1.5, 1.8],
         "branch_load_kN": [1.5, 1.8, 1.0, 0.0], "branch_amplitude_um": [0.0, 1.0, 2.0, 3.0],
         "branch_frequency_Hz": [230.0, 228.0, 226.0, 220.0],
-        "branch_stable": [False, True, True, True]}]}
+        "branch_stable": [False, True, True, True]}],
+        "located_crossings": [{"case": cases[1], "load_kN": 1.0, "flow_l_min": 1650.0,
+                               "tolerance_l_min": 0.5, "frequency_Hz": 200.0,
+                               "stabilising": True}]}
     return summary, ds
 
 
@@ -181,8 +216,14 @@ def test_the_stage_limit_cycle_is_read_off_its_branch_at_the_point():
     assert not stage_limit_cycle(summary, ds, labels, 1500.0, 1.9).present
     stable = stage_limit_cycle(summary, ds, labels, 1600.0, 1.0)
     assert not stable.present and "stable at every load" in stable.reason
+    # unstable with no Hopf point along the load: not located (never absent), with the
+    # change of stability the stage located along the flow at that load
     lost = stage_limit_cycle(summary, ds, ["axial clearance: bearing-3"], 1600.0, 1.0)
-    assert not lost.present and "no Hopf point" in lost.reason
+    assert not lost.present and lost.reason.startswith("not located")
+    assert "no Hopf point" in lost.reason and "stable at 1650 ± 0.5 l/min" in lost.reason
+    assert lost.details["flow_crossings"][0]["flow_l_min"] == 1650.0
+    between = stage_limit_cycle(summary, ds, ["axial clearance: bearing-3"], 1600.0, 0.5)
+    assert between.reason.startswith("not located") and "1650" not in between.reason
     assert stage_limit_cycle(summary, ds, labels, 1700.0, 1.0) is None  # flow off the grid
     assert stage_limit_cycle(summary, ds, labels, 1500.0, 5.0) is None  # beyond its loads
     assert stage_limit_cycle(summary, ds, ["axial load: bearing-1"], 1500.0, 1.0) is None
