@@ -173,6 +173,17 @@ def test_magnus_handles_stiff_fast_modes_of_a_rig_chain():
 def test_auto_method_hill_for_one_dof_the_cheaper_monodromy_for_more(two_mass):
     sys2, r_hill = two_mass
     assert stability_method_for(HarmonicBalance(Duffing(), FourierBasis(7, 60))) == "hill"
+    # with the batch's points: one DOF takes the cheaper Magnus monodromy where it meets the
+    # stated accuracy (the smooth Duffing curve), Hill's method across a kink (a contact)
+    from support.piecewise_linear import UnilateralSpring1DOF
+
+    for system, band, expected in ((Duffing(), (0.5, 1.6), "magnus"),
+                                   (UnilateralSpring1DOF(), (0.9, 1.4), "hill")):
+        r = frequency_response(system, band, harmonics=7, stability=False)
+        hb = HarmonicBalance(system, FourierBasis(7, r.n_samples))
+        Y = _points(r, np.arange(r.n_points))
+        assert stability_method_for(hb, "auto", Y) == expected
+        assert frequency_response(system, band, harmonics=7).stability_method == expected
     assert stability_method_for(HarmonicBalance(sys2, FourierBasis(7, 60))) == "magnus"
     with pytest.raises(InputError):
         stability_method_for(HarmonicBalance(sys2, FourierBasis(7, 60)), "arnoldi")

@@ -305,14 +305,16 @@ def stability_cost_s(method: str, n_dof: int, harmonics: int, n_nonlinear: int =
 
 
 def _candidates(hb: HarmonicBalance, n_points: int) -> list[str]:
-    """The monodromy methods for a system of n ≥ 2 DOFs, cheapest first by
-    :func:`stability_cost_s` (Magnus always; the condensed monodromy when the system declares
-    ``nonlinear_dofs``, fewer than n; ties: Magnus first)."""
+    """The methods the automatic choice weighs, cheapest first by :func:`stability_cost_s`
+    (Magnus always; the condensed monodromy when the system declares ``nonlinear_dofs``,
+    fewer than n; Hill's method for one DOF; ties: Magnus first)."""
     from thrustdyn.solvers.system import nonlinear_dofs
 
     c = nonlinear_dofs(hb.system)
     n_c = 0 if c is None else int(c.size)
     methods = ["magnus"] + (["condensed"] if 0 < n_c < hb.n_dof else [])
+    if hb.n_dof == 1:
+        methods.append("hill")
     H = hb.basis.harmonics
     return sorted(methods, key=lambda m: stability_cost_s(m, hb.n_dof, H, n_c, n_points))
 
@@ -378,18 +380,22 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
     """The Floquet method used for the points of hb: "hill", "magnus" or "condensed".
 
     A system with first-order DOFs (solvers.system ``first_order_dofs``) takes the Magnus
-    monodromy on its first-order state (x, v_I). Otherwise "auto": Hill's method for one DOF
+    monodromy on its first-order state (x, v_I). Otherwise "auto": the cheapest method by a
+    model of measured cost (:func:`stability_cost_s` for the batch's points) that meets
+    STABILITY_ACCURACY: the Magnus monodromy, the condensed one (CondensedMonodromy) when
+    the system declares ``nonlinear_dofs`` (fewer than n), and for one DOF Hill's method
     (the reference of the one-mass model: its eigenproblem of size 2(2H+1) is small,
-    converged to ~1e-9 and checked point by point). For n ≥ 2 the
-    cheaper monodromy by a model of measured cost (:func:`stability_cost_s` for the batch's
-    points): the Magnus monodromy, or the condensed one (CondensedMonodromy) when the system
-    declares ``nonlinear_dofs`` (fewer than n). With ``points``, the cheaper is taken when
-    its step-doubling error at the batch's first, last and most nonlinear (largest harmonic
-    amplitude) points is within STABILITY_ACCURACY, else the other when it is; when neither
-    is, the one with the smaller estimated error (on the 40-DOF reduced coupled rotor the
-    condensed method's estimate is 1e-3, Magnus's 6e-5: Magnus). The choice is
+    converged to ~1e-9 and checked point by point; taken as accurate). With ``points``, a
+    monodromy is taken when its step-doubling error at the batch's first, last and most
+    nonlinear (largest harmonic amplitude) points is within STABILITY_ACCURACY, else the next
+    one by cost; when none is, the one with the smaller estimated error (on the 40-DOF
+    reduced coupled rotor the condensed method's estimate is 1e-3, Magnus's 6e-5: Magnus).
+    On the Duffing oscillator and the smooth one-mass model the Magnus monodromy meets it
+    and costs about a third of Hill's method; a kink between the steps (a contact, a dry
+    film end) fails the check, and Hill's method is taken. The choice is
     made once per hb (kept on it) and depends on no timing: the same inputs take the same
-    method. Without ``points``: the cheaper by the model for one point, unchecked. Hill's
+    method. Without ``points``: Hill's method for one DOF, else the cheaper by the model
+    for one point, unchecked. Hill's
     dense eigenproblem grows as (2n(2H+1))³ and, with a housing mode far above H·ω, its
     truncated spectrum has no converged copy of the fast exponents; the monodromies grow as
     steps·(2n)³ (Magnus) or about linearly in n (condensed) and are exact for those modes.
@@ -426,10 +432,8 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
         return "magnus"
     if method != "auto":
         return method
-    if hb.n_dof == 1:
-        return "hill"
     if points is None or len(points) == 0:
-        return _candidates(hb, 1)[0]
+        return "hill" if hb.n_dof == 1 else _candidates(hb, 1)[0]
     chosen = hb.__dict__.get("_auto_stability_method")
     if chosen is not None:
         return chosen
@@ -438,7 +442,7 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
     candidates = _candidates(hb, len(Y))
     errors = {}
     for chosen in candidates:
-        if len(candidates) == 1:
+        if len(candidates) == 1 or chosen == "hill":  # Hill: the one-DOF reference
             break
         errors[chosen] = max(step_doubling_error(hb, chosen, y) for y in probes)
         if errors[chosen] <= STABILITY_ACCURACY:
@@ -1009,7 +1013,8 @@ class CondensedMonodromy:
         A0[n:, :n] = -Minv @ self.K0
         A0[n:, n:] = -Minv @ self.C0
         d, V = np.linalg.eig(A0)
-        self.d = d
+        self.d, self.V = d, V
+        self.Vinv = np.linalg.inv(V)
         L = np.zeros((2 * n, c.size))
         L[n:] = Minv[:, c]
         self.Lt = np.linalg.solve(V, L)  # (2n, c)
@@ -1060,6 +1065,12 @@ class CondensedMonodromy:
             out[i] = self._one(Delta[i], 2.0 * np.pi / w[i] / m, m)
         return out
 
+    def real_monodromy(self, points: np.ndarray, n_steps: int | None = None) -> np.ndarray:
+        """Φ(T) on the state (x, x'), V·Φ_eig·V⁻¹ (real: its imaginary part is round-off,
+        dropped), shape (p, 2n, 2n): the real eigenvalue solve costs a third of the complex
+        one in the eigenbasis."""
+        return (self.V @ self.monodromy(points, n_steps) @ self.Vinv).real
+
     def _one(self, Delta: np.ndarray, h: float, m: int) -> np.ndarray:
         nc, N, s = self.c.size, 2 * self.n, self.nodes.size
         r, q = s * nc, 2 * s * nc  # rank of the step term, size of the stage system
@@ -1077,6 +1088,8 @@ class CondensedMonodromy:
         El = E[None, :] ** np.arange(m + 1)[:, None]  # (m+1, N)
         SE = S[None] * El[:, None, :]  # 𝐒E^l, (m+1, 2sc, N)
         Kl = SE[:m] @ B  # 𝐒E^l B, (m, 2sc, sc)
+        if 2 * N <= m * r:  # the steps themselves are cheaper (_propagated)
+            return self._propagated(E, B, Z, S)
         # [K_{m−1}, …, K_0] in Fortran order: its trailing column blocks stay BLAS-contiguous
         Kcat = np.asfortranarray(Kl[::-1].transpose(1, 0, 2).reshape(q, m * r))
         Xs = np.empty((m * r, N), dtype=complex)
@@ -1086,6 +1099,17 @@ class CondensedMonodromy:
         EB = (El[m - 1::-1][:, :, None] * B[None]).transpose(1, 0, 2).reshape(N, m * r)
         Phi = EB @ Xs
         Phi[np.diag_indices(N)] += El[m]
+        return Phi
+
+    @staticmethod
+    def _propagated(E, B, Z, S):
+        """Φ = P_{m−1}···P₀ by the steps themselves, Φ_{k+1} = E·Φ_k + B·Z_k·(𝐒·Φ_k): the
+        same step maps as the convolution of _one: m·(q + r)·N² against its m²·q·r·N/2 +
+        m·r·N² (the convolution, then EB·Xs), so cheaper for N ≤ m·r/2."""
+        Phi = B @ (Z[0] @ S)
+        Phi[np.diag_indices(E.size)] += E
+        for k in range(1, Z.shape[0]):
+            Phi = E[:, None] * Phi + B @ (Z[k] @ (S @ Phi))
         return Phi
 
 
@@ -1115,4 +1139,4 @@ def floquet_multipliers_condensed(hb: HarmonicBalance, points: np.ndarray,
     if len(Y) == 0:
         return np.zeros((0, 2 * n), complex)
     cm = condensed or CondensedMonodromy(hb)
-    return np.linalg.eigvals(cm.monodromy(Y, n_steps))
+    return np.linalg.eigvals(cm.real_monodromy(Y, n_steps)).astype(complex)
