@@ -193,7 +193,8 @@ def run() -> list[dict]:
     # modes (3 to 40 DOF: the collar's w, θx, θy are the nonlinear DOFs) at a 5 kN static
     # load, and on a mass chain with one cubic spring (1 to 40 DOF)
     from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance, solve_hb
-    from thrustdyn.solvers.stability import floquet_multipliers_batch, stability_method_for
+    from thrustdyn.solvers.stability import (
+        _auto_choice, default_magnus_steps, floquet_multipliers_batch)
 
     taken: dict[str, list[str]] = {}
     loaded = clr.with_changes(thrust_N={node: -5000.0})
@@ -213,8 +214,10 @@ def run() -> list[dict]:
                 pts = np.repeat(np.r_[sol.q, w][None], 8, axis=0)
                 floquet_multipliers_batch(hb, pts[:1], method)  # one-off set-up (A0, caches, choice)
                 if method == "auto":
-                    taken.setdefault(family, []).append(
-                        f"{sub.n_dof}: {stability_method_for(hb, 'auto', pts)}")
+                    how, steps = _auto_choice(hb, pts)
+                    if steps and steps != default_magnus_steps(5):
+                        how += f" ({steps // default_magnus_steps(5)}x steps)"
+                    taken.setdefault(family, []).append(f"{sub.n_dof}: {how}")
                 best = min(_timed(lambda: floquet_multipliers_batch(hb, pts, method))
                            for _ in range(3))
                 dofs.append(sub.n_dof)

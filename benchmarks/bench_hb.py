@@ -161,22 +161,86 @@ def _rig_transient_rows(repeat: int = 3) -> list[dict]:
     return rows
 
 
-def _peer_rows() -> list[dict]:
-    """The issue-25 comparison with pyHarm (HB with stability per point, same system, points
-    and accuracy), when the peer is installed (``pip install thrustdyn[bench]``); otherwise a
-    row saying it was skipped and why (no figure is made up)."""
-    import importlib.util
+PEER_DS_MAX = {"pyharm": 0.05, "thrustdyn": 0.2}
+"""Largest arc-length steps of the two continuations on the Duffing curve (each in its own
+scaled units), chosen so that both give about the same number of points (190 and 195)."""
 
-    if importlib.util.find_spec("pyHarm") is None:
-        why = ("skipped: pyHarm is not installed (the bench extra, pyharm-os; on this "
-               "environment it would downgrade pandas and pull jax, numba and jupyterlab in)")
-        return [dict(name=f"HB with stability per point, pyHarm / thrustdyn, {what}",
-                     value=float("nan"), unit="x", target=">= 10", target_id=key, note=why)
-                for what, key in (("Duffing H = 7", "25.1-duffing"),
-                                  ("rig one-mass model", "25.1-one-mass"))]
-    return [dict(name="HB with stability per point, pyHarm / thrustdyn", value=float("nan"),
-                 unit="x", target=">= 10", target_id="25.1-duffing",
-                 note="pyHarm is installed but its run is not wired into this benchmark yet")]
+
+def _peer_python() -> str | None:
+    """The interpreter that has pyHarm: THRUSTDYN_PEER_PYTHON (a venv of its own) or this
+    one; None when neither imports it."""
+    import os
+    import subprocess
+
+    for python in (os.environ.get("THRUSTDYN_PEER_PYTHON"), sys.executable):
+        if python and subprocess.run([python, "-c", "import pyHarm"], capture_output=True,
+                                     timeout=300).returncode == 0:
+            return python
+    return None
+
+
+def _peer_rows(rounds: int = 3) -> list[dict]:
+    """The issue-25 comparison with pyHarm (pyharm-os, the ``bench`` extra): HB per point on
+    the same Duffing oscillator (H = 7, Ω 0.5-1.6 rad/s), thrustdyn with its automatic
+    stability method, pyHarm's continuation alone (it has no Floquet stability). The two
+    alternate within each of ``rounds`` rounds; CPU seconds, best of the rounds each
+    (pyHarm's run after a warm-up that compiles its numba kernels, measured inside its own
+    process by benchmarks/peer_pyharm.py). Same system and accuracy: pyHarm's points are put
+    into thrustdyn's HB residual (the same equations; a point off them would show). The rig
+    one-mass model has no pyHarm element for its film law, so that row is skipped and says
+    so. Without pyHarm both rows say it was skipped and why (no figure is made up)."""
+    import json
+    import os
+    import subprocess
+
+    from support.hb_systems import Duffing
+    from thrustdyn.solvers.continuation import frequency_response
+    from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance
+
+    one_mass = dict(name="HB with stability per point, pyHarm / thrustdyn, rig one-mass model",
+                    value=float("nan"), unit="x", target=">= 10", target_id="25.1-one-mass")
+    python = _peer_python()
+    if python is None:
+        why = ("skipped: pyHarm is not installed (the bench extra, pyharm-os, e.g. in a venv "
+               "of its own named by THRUSTDYN_PEER_PYTHON; in the project's venv it would "
+               "downgrade pandas and pull jax, numba and jupyterlab in)")
+        return [dict(name="HB with stability per point, pyHarm / thrustdyn, Duffing H = 7",
+                     value=float("nan"), unit="x", target=">= 10", target_id="25.1-duffing",
+                     note=why), {**one_mass, "note": why}]
+    script = str(Path(__file__).resolve().with_name("peer_pyharm.py"))
+    band = (0.5, 1.6)
+    frequency_response(Duffing(), band, harmonics=7, ds_max=PEER_DS_MAX["thrustdyn"])
+    load_before = os.getloadavg()[0]
+    ours, peer = [], []
+    for _ in range(rounds):
+        t0 = time.process_time()
+        r = frequency_response(Duffing(), band, harmonics=7, ds_max=PEER_DS_MAX["thrustdyn"])
+        ours.append(time.process_time() - t0)
+        out = subprocess.run([python, script, "duffing", str(PEER_DS_MAX["pyharm"])],
+                             capture_output=True, text=True, timeout=600, check=True)
+        peer.append(json.loads(out.stdout.strip().splitlines()[-1]))
+    load_after = os.getloadavg()[0]
+    best = min(peer, key=lambda d: d["cpu_s"])
+    per_ours = min(ours) / r.n_points
+    per_peer = best["cpu_s"] / best["n_points"]
+    hb = HarmonicBalance(Duffing(), FourierBasis(7, r.n_samples))
+    residual = max(float(np.linalg.norm(hb.residual(np.array(p[:-1]), p[-1])[0])) / 0.18
+                   for p in best["points"])
+    ours_residual = max(float(np.linalg.norm(hb.residual(c.ravel(), w)[0])) / 0.18
+                        for c, w in zip(r.coefficients_m, r.omega_rad_s))
+    note = (f"thrustdyn {per_ours * 1e3:.3f} ms per point with stability "
+            f"({r.stability_method}), {r.n_points} points, ds_max "
+            f"{PEER_DS_MAX['thrustdyn']}; pyHarm {best['version']} {per_peer * 1e3:.3f} ms per "
+            f"point without stability (it has none), {best['n_points']} points, ds_max "
+            f"{PEER_DS_MAX['pyharm']}, 64 time samples, scipy root; best of {rounds} rounds, "
+            f"the two alternating; largest relative HB residual of pyHarm's points in "
+            f"thrustdyn's equations {residual:.1e} (thrustdyn's own {ours_residual:.1e}); "
+            f"load {load_before:.2f} before, {load_after:.2f} after")
+    return [dict(name="HB with stability per point, pyHarm / thrustdyn, Duffing H = 7",
+                 value=per_peer / per_ours, unit="x", target=">= 10",
+                 target_id="25.1-duffing", cpu_s=min(ours) + best["cpu_s"], note=note),
+            {**one_mass, "note": "skipped: pyHarm has no element for the film law (an "
+                                 "inverse-square bearing pair); not wired"}]
 
 
 def _stability_share_rows(make_system, band, label, target_id, rounds=9):

@@ -515,7 +515,7 @@ def frequency_response(
         films = mins
     if stability:
         method = stability_method_for(hb, stability_method, np.array(ys))
-        mult = floquet_multipliers_batch(hb, np.array(ys), method)
+        mult = floquet_multipliers_batch(hb, np.array(ys), stability_method)
         stable = np.max(np.abs(mult), axis=1) < 1.0 - 1e-9
     else:
         mult = np.full((len(ys), 2 * n), np.nan + 0j)

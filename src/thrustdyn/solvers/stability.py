@@ -250,21 +250,24 @@ within this of the converged ones (max |Δρ| over matched multipliers), estimat
 doubling |ρ(m) − ρ(2m)| at the first, the last and the most nonlinear point of the batch."""
 
 STABILITY_COST_MODEL = {
-    "hill": (8.3e-4, (2.88e-9, 1.95e-7)),
-    "magnus": (6.2e-4, (1.54e-9, 1.05e-7, 1.01e-6)),
-    "condensed": (4.7e-4, (7.57e-10, 0.0, 5.83e-9, 2.81e-6)),
+    "hill": (7.7e-4, (3.46e-9, 1.20e-7)),
+    "magnus": (7.4e-4, (1.46e-9, 1.05e-7, 5.64e-7)),
+    "condensed": (9.1e-4, (7.57e-10, 6.88e-10, 5.94e-9, 2.99e-5)),
 }
 """CPU seconds of the multipliers of p points, T = F + p·P, per method: (F, coefficients of
 P). P is linear in the work terms of :func:`stability_cost_s` (Hill: (2m)³, (2m)² with
 m = n(2H+1); Magnus: s·(2n)³, s·(2n)², s with s steps; condensed: s²r²·2n, s·r·(2n)², (2n)³,
-s with r = 5c, the rank of its step term), the
-coefficients fitted to CPU measured with one BLAS thread on the public AxialChain (1-40 DOF,
-H = 5 and 7) and on the Duffing oscillator (benchmarks/bench_stability_cost.py measures them
-again and says whether the choice took the cheapest method)."""
+s with r = 5c, the rank of its step term, or 0, 3s·r·(2n)², (2n)³, s where it multiplies its
+steps, 2·2n ≤ s·r), the coefficients fitted to CPU measured with one BLAS thread on the public
+AxialChain (1-40 DOF, H = 5 and 7) and on the Duffing oscillator (benchmarks/
+bench_stability_cost.py measures them again and says how far the model is; the data in
+benchmarks/data/stability_cost_measurements.json, 2026-12-24 at load 20; the convolution's
+s²r²·2n coefficient from the measurements before, where the chain still took it)."""
 
 
-def _cost_terms(method: str, n_dof: int, harmonics: int, n_nonlinear: int) -> np.ndarray:
-    s = default_magnus_steps(harmonics)
+def _cost_terms(method: str, n_dof: int, harmonics: int, n_nonlinear: int,
+                n_steps: int | None = None) -> np.ndarray:
+    s = float(n_steps or default_magnus_steps(harmonics))
     if method == "hill":
         m2 = 2.0 * n_dof * (2 * harmonics + 1)
         return np.array([m2**3, m2**2])
@@ -272,11 +275,13 @@ def _cost_terms(method: str, n_dof: int, harmonics: int, n_nonlinear: int) -> np
     if method == "magnus":
         return np.array([s * N**3, s * N**2, float(s)])
     r = CONDENSED_NODES * n_nonlinear
+    if 2 * N <= s * r:  # CondensedMonodromy._propagated: (q + r)·N² = 3r·N² per step
+        return np.array([0.0, 3.0 * s * r * N**2, N**3, float(s)])
     return np.array([s * s * r * r * N, s * r * N**2, N**3, float(s)])
 
 
 def stability_cost_s(method: str, n_dof: int, harmonics: int, n_nonlinear: int = 0,
-                     n_points: int = 1) -> float:
+                     n_points: int = 1, n_steps: int | None = None) -> float:
     """Predicted CPU seconds of the Floquet multipliers of ``n_points`` points by ``method``.
 
     T = F + n_points·P(n, H, c), with the measured coefficients of STABILITY_COST_MODEL.
@@ -293,6 +298,8 @@ def stability_cost_s(method: str, n_dof: int, harmonics: int, n_nonlinear: int =
         Declared nonlinear DOFs c (condensed method).
     n_points : int
         Points p of the batch.
+    n_steps : int, optional
+        Steps per period of a monodromy (default_magnus_steps(H) when None).
 
     Returns
     -------
@@ -300,32 +307,46 @@ def stability_cost_s(method: str, n_dof: int, harmonics: int, n_nonlinear: int =
         CPU seconds [s] (one BLAS thread).
     """
     fixed, coefficients = STABILITY_COST_MODEL[method]
-    per_point = float(np.dot(coefficients, _cost_terms(method, n_dof, harmonics, n_nonlinear)))
+    per_point = float(np.dot(coefficients, _cost_terms(method, n_dof, harmonics, n_nonlinear,
+                                                       n_steps)))
     return fixed + max(int(n_points), 1) * per_point
 
 
-def _candidates(hb: HarmonicBalance, n_points: int) -> list[str]:
-    """The methods the automatic choice weighs, cheapest first by :func:`stability_cost_s`
-    (Magnus always; the condensed monodromy when the system declares ``nonlinear_dofs``,
-    fewer than n; Hill's method for one DOF; ties: Magnus first)."""
+STEP_LEVELS = (1, 2, 4)
+"""Multiples of default_magnus_steps(H) the automatic choice may take for a monodromy: more
+steps where the default ones do not meet STABILITY_ACCURACY (fast modes coupled through the
+nonlinear DOFs: on the 40-DOF reduced coupled rotor a 9.6 kHz mode needs 4× for the
+condensed method, 2× for Magnus's)."""
+
+
+def _candidates(hb: HarmonicBalance, n_points: int) -> list[tuple[str, int | None]]:
+    """The (method, steps per period) the automatic choice weighs, cheapest first by
+    :func:`stability_cost_s`: Magnus always; the condensed monodromy when the system declares
+    ``nonlinear_dofs``, fewer than n; each at STEP_LEVELS times the default steps; Hill's
+    method for one DOF (steps None). Ties: the order Magnus, condensed, Hill, fewer steps."""
     from thrustdyn.solvers.system import nonlinear_dofs
 
     c = nonlinear_dofs(hb.system)
     n_c = 0 if c is None else int(c.size)
-    methods = ["magnus"] + (["condensed"] if 0 < n_c < hb.n_dof else [])
-    if hb.n_dof == 1:
-        methods.append("hill")
     H = hb.basis.harmonics
-    return sorted(methods, key=lambda m: stability_cost_s(m, hb.n_dof, H, n_c, n_points))
+    s = default_magnus_steps(H)
+    methods = ["magnus"] + (["condensed"] if 0 < n_c < hb.n_dof else [])
+    out = [(m, k * s) for m in methods for k in STEP_LEVELS]
+    if hb.n_dof == 1:
+        out.append(("hill", None))
+    return sorted(out, key=lambda ms: stability_cost_s(ms[0], hb.n_dof, H, n_c, n_points,
+                                                       ms[1]))
 
 
-def step_doubling_error(hb: HarmonicBalance, method: str, point: np.ndarray) -> float:
-    """Error estimate of a monodromy method's multipliers at one point, by step doubling.
+def step_doubling_error(hb: HarmonicBalance, method: str, point: np.ndarray,
+                        n_steps: int | None = None) -> float:
+    """Error estimate of a monodromy method's multipliers, by step doubling.
 
-    max |ρ(s) − ρ(2s)| over matched multipliers, with s = default_magnus_steps(H) (the
-    method's default) and 2s steps: for a sixth-order method the error of ρ(s) is this within
-    a factor 64/63 when the steps resolve the coefficients; a kink of a piecewise law between
-    the steps shows as a large estimate.
+    max |ρ(s) − ρ(2s)| over matched multipliers (and over the points), with s steps
+    (default_magnus_steps(H), the method's default, when None) and 2s steps: for a
+    sixth-order method the error of ρ(s) is this within a factor 64/63 when the steps
+    resolve the coefficients; a kink of a piecewise law between the steps shows as a large
+    estimate.
 
     Parameters
     ----------
@@ -334,21 +355,23 @@ def step_doubling_error(hb: HarmonicBalance, method: str, point: np.ndarray) -> 
     method : str
         'magnus' or 'condensed'.
     point : numpy.ndarray
-        (m+1,) point y = (q, ω).
+        (m+1,) point y = (q, ω), or (p, m+1) points (one batch per step count).
+    n_steps : int, optional
+        Steps s per period.
 
     Returns
     -------
     float
         max |Δρ| [-].
     """
-    s = default_magnus_steps(hb.basis.harmonics)
+    s = int(n_steps or default_magnus_steps(hb.basis.harmonics))
+    Y = np.atleast_2d(np.asarray(point, float))
     if method == "magnus":
-        coarse, fine = (floquet_multipliers_magnus(hb, point[None], k * s)[0] for k in (1, 2))
+        coarse, fine = (floquet_multipliers_magnus(hb, Y, k * s) for k in (1, 2))
     else:
         cm = _condensed_for(hb)
-        coarse, fine = (floquet_multipliers_condensed(hb, point[None], k * s, cm)[0]
-                        for k in (1, 2))
-    return matched_distance(coarse, fine)
+        coarse, fine = (floquet_multipliers_condensed(hb, Y, k * s, cm) for k in (1, 2))
+    return max(matched_distance(a, b) for a, b in zip(coarse, fine))
 
 
 def matched_distance(a: np.ndarray, b: np.ndarray) -> float:
@@ -433,8 +456,16 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
     if method != "auto":
         return method
     if points is None or len(points) == 0:
-        return "hill" if hb.n_dof == 1 else _candidates(hb, 1)[0]
-    chosen = hb.__dict__.get("_auto_stability_method")
+        return "hill" if hb.n_dof == 1 else _candidates(hb, 1)[0][0]
+    return _auto_choice(hb, points)[0]
+
+
+def _auto_choice(hb: HarmonicBalance, points: np.ndarray) -> tuple[str, int | None]:
+    """(method, steps per period) of the automatic choice for a batch (stability_method_for):
+    the cheapest of :func:`_candidates` whose step-doubling error at the batch's first, last
+    and most nonlinear points is within STABILITY_ACCURACY (Hill's method, the one-DOF
+    reference, taken as it is), else the one of smallest estimated error; kept on hb."""
+    chosen = hb.__dict__.get("_auto_stability_choice")
     if chosen is not None:
         return chosen
     Y = np.asarray(points, float)
@@ -442,14 +473,14 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
     candidates = _candidates(hb, len(Y))
     errors = {}
     for chosen in candidates:
-        if len(candidates) == 1 or chosen == "hill":  # Hill: the one-DOF reference
+        if len(candidates) == 1 or chosen[0] == "hill":
             break
-        errors[chosen] = max(step_doubling_error(hb, chosen, y) for y in probes)
+        errors[chosen] = step_doubling_error(hb, chosen[0], probes, chosen[1])
         if errors[chosen] <= STABILITY_ACCURACY:
             break
-    else:  # neither meets the accuracy: the one with the smaller estimated error
+    else:  # none meets the accuracy: the one with the smallest estimated error
         chosen = min(errors, key=errors.get)
-    hb.__dict__["_auto_stability_method"] = chosen
+    hb.__dict__["_auto_stability_choice"] = chosen
     return chosen
 
 
@@ -475,7 +506,8 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
     method : str
         'hill' (the 'auto' selection of the exponents, Hill matrices and eigenvalues in stacked
         calls), 'magnus' (eigenvalues of monodromy_matrices_magnus), 'condensed' (those of
-        CondensedMonodromy, built once per hb) or 'auto' (stability_method_for).
+        CondensedMonodromy, built once per hb) or 'auto' (stability_method_for: the method,
+        and for a monodromy its steps per period, STEP_LEVELS).
 
     Returns
     -------
@@ -486,10 +518,14 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
     if len(points) == 0:
         return np.zeros((0, state_size(hb)), complex)
     chosen = stability_method_for(hb, method, points)
+    from thrustdyn.solvers.system import first_order_dofs
+
+    automatic = method == "auto" and chosen != "hill" and first_order_dofs(hb.system) is None
+    steps = _auto_choice(hb, points)[1] if automatic else None
     if chosen == "magnus":
-        return floquet_multipliers_magnus(hb, points)
+        return floquet_multipliers_magnus(hb, points, steps)
     if chosen == "condensed":
-        return floquet_multipliers_condensed(hb, points, condensed=_condensed_for(hb))
+        return floquet_multipliers_condensed(hb, points, steps, condensed=_condensed_for(hb))
     A = hill_matrices(hb, points)
     w = np.asarray(points, float)[:, -1]
     lam = hill_spectra(A)  # (p, 2m)
@@ -724,6 +760,8 @@ def expm_stack(X: np.ndarray) -> np.ndarray:
         (..., d, d) exp(X).
     """
     d = X.shape[-1]
+    if d == 2:
+        return _expm_2x2(X)
     norm = float(np.max(np.sum(np.abs(X), axis=-2))) if X.size else 0.0
     s = max(0, int(np.ceil(np.log2(norm / _PADE7_THETA)))) if norm > _PADE7_THETA else 0
     A = X * 2.0**-s
@@ -738,6 +776,42 @@ def expm_stack(X: np.ndarray) -> np.ndarray:
     for _ in range(s):
         R = _mm(R, R)
     return R
+
+
+def _expm_2x2(X: np.ndarray) -> np.ndarray:
+    """exp(X) of a stack of real 2 × 2 matrices in closed form (Cayley–Hamilton): with
+    μ = tr X/2, η = (X₀₀ − X₁₁)/2 and δ² = η² + X₀₁X₁₀ (the eigenvalues μ ± δ),
+    exp(X) = e^μ·(cosh δ·I + (sinh δ/δ)·(X − μI)); for real δ the diagonal as
+    ((δ ± η)e^{μ+δ} + (δ ∓ η)e^{μ−δ})/(2δ) with δ ± η free of cancellation
+    (δ + η = X₀₁X₁₀/(δ − η) for η < 0), cos and sin for δ² < 0, and the series of
+    cosh δ and sinh δ/δ where |δ²| < 1e-4 (error below 2⁻⁵³)."""
+    a, b, c, d = X[..., 0, 0], X[..., 0, 1], X[..., 1, 0], X[..., 1, 1]
+    mu = 0.5 * (a + d)
+    eta = 0.5 * (a - d)
+    bc = b * c
+    delta2 = eta * eta + bc
+    small = np.abs(delta2) < 1e-4
+    real = (delta2 > 0.0) & ~small
+    r = np.sqrt(np.abs(delta2))
+    r_safe = np.where(small, 1.0, r)
+    # δ ± η for real δ (no cancellation); elsewhere unused
+    big = r + np.abs(eta)
+    tiny = np.where(real, bc, 0.0) / np.where(real, big, 1.0)
+    plus = np.where(eta >= 0.0, big, tiny)   # δ + η
+    minus = np.where(eta >= 0.0, tiny, big)  # δ − η
+    with np.errstate(over="ignore"):
+        ep = np.exp(np.where(real, mu + r, mu))
+        em = np.exp(np.where(real, mu - r, mu))
+    e = np.exp(mu)
+    ch = np.where(small, 1.0 + delta2 / 2.0 + delta2 * delta2 / 24.0, np.cos(r))
+    sh = np.where(small, 1.0 + delta2 / 6.0 + delta2 * delta2 / 120.0, np.sin(r) / r_safe)
+    out = np.empty(X.shape)
+    out[..., 0, 0] = np.where(real, (plus * ep + minus * em) / (2.0 * r_safe), e * (ch + sh * eta))
+    out[..., 1, 1] = np.where(real, (minus * ep + plus * em) / (2.0 * r_safe), e * (ch - sh * eta))
+    off = np.where(real, (ep - em) / (2.0 * r_safe), e * sh)  # e^μ·sinh δ/δ
+    out[..., 0, 1] = off * b
+    out[..., 1, 0] = off * c
+    return out
 
 
 def _ordered_product(F: np.ndarray) -> np.ndarray:
