@@ -197,3 +197,26 @@ def test_a_longer_public_chain_condensed_and_magnus_equal_an_integrated_monodrom
     assert 0.5 < np.max(np.abs(reference)) < 1.0  # stable, not trivially damped
     for method in ("condensed", "magnus"):
         assert _match(floquet_multipliers_batch(hb, y, method)[0], reference) < 1e-8
+
+
+def test_step_product_equals_the_convolution():
+    """CondensedMonodromy multiplies its step maps one by one where that is cheaper (small n)
+    and by the discrete convolution otherwise: the same step maps, so the same Φ to round-off
+    (here n = 40, c = 1, H = 1: the convolution; forced both ways on the same stage data)."""
+    sys_ = CubicEndChain(40)
+    w = 0.5
+    sol = solve_hb(sys_, w, harmonics=1)
+    hb = HarmonicBalance(sys_, FourierBasis(1, sol.n_samples))
+    y = np.r_[sol.q, w][None]
+    cm = CondensedMonodromy(hb)
+    conv = cm.monodromy(y)[0]
+    assert 2 * 2 * sys_.n_dof > 16 * 5  # 2N > m·r: _one takes the convolution
+    original = CondensedMonodromy._one
+    try:
+        CondensedMonodromy._one = lambda self, D, h, m: original(self, D, h, m, by_steps=True)
+        steps = cm.monodromy(y)[0]
+    finally:
+        CondensedMonodromy._one = original
+    assert np.max(np.abs(steps - conv)) < 1e-12 * np.max(np.abs(conv))
+    # and the real monodromy has the multipliers of the one in the eigenbasis
+    assert _match(np.linalg.eigvals(cm.real_monodromy(y)[0]), np.linalg.eigvals(conv)) < 1e-10

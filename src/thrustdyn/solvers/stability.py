@@ -1053,7 +1053,10 @@ class CondensedMonodromy:
     The product Φ = P_{m−1}···P₀ follows from the small Ψ_k = 𝐒·P_{k−1}···P₀ by the discrete
     convolution Ψ_k = 𝐒E^k + Σ_{j<k} (𝐒E^{k−1−j}B)·Z_jΨ_j and Φ = E^m + Σ_k E^{m−1−k}B·Z_kΨ_k:
     a point costs O(m²s²c²n) + O(m s c n²) plus the eigenvalues of Φ, (2n)³, and no (2n)³ work
-    per step (the Magnus monodromy: m·(2n)³).
+    per step (the Magnus monodromy: m·(2n)³). Where 2·2n ≤ m·s·c the steps are multiplied
+    one by one instead, Φ_{k+1} = E·Φ_k + B·Z_k·(𝐒·Φ_k), O(m s c n²), in real arithmetic
+    (the real basis of the conjugate eigenvalue pairs); the multipliers are the eigenvalues
+    of the real V·Φ·V⁻¹.
 
     Parameters
     ----------
@@ -1089,6 +1092,16 @@ class CondensedMonodromy:
         d, V = np.linalg.eig(A0)
         self.d, self.V = d, V
         self.Vinv = np.linalg.inv(V)
+        # LAPACK gives a real matrix's complex eigenvalues as conjugate pairs, the one with
+        # Im > 0 first, their vectors conjugate: the real pair basis of _propagated
+        first = np.flatnonzero(d.imag > 0)
+        second = first + 1
+        self._pairs = None
+        if (second.size == 0 or second[-1] < d.size) and np.array_equal(
+                d[np.minimum(second, d.size - 1)], np.conj(d[first])) and np.count_nonzero(
+                d.imag) == 2 * first.size and np.array_equal(
+                V[:, np.minimum(second, d.size - 1)], np.conj(V[:, first])):
+            self._pairs = (first, second)
         L = np.zeros((2 * n, c.size))
         L[n:] = Minv[:, c]
         self.Lt = np.linalg.solve(V, L)  # (2n, c)
@@ -1145,7 +1158,8 @@ class CondensedMonodromy:
         one in the eigenbasis."""
         return (self.V @ self.monodromy(points, n_steps) @ self.Vinv).real
 
-    def _one(self, Delta: np.ndarray, h: float, m: int) -> np.ndarray:
+    def _one(self, Delta: np.ndarray, h: float, m: int,
+             by_steps: bool | None = None) -> np.ndarray:
         nc, N, s = self.c.size, 2 * self.n, self.nodes.size
         r, q = s * nc, 2 * s * nc  # rank of the step term, size of the stage system
         bw, aw, ec, E = self._weights(h)
@@ -1159,11 +1173,15 @@ class CondensedMonodromy:
             D[:, j * nc:(j + 1) * nc, j * 2 * nc:(j + 1) * 2 * nc] = Delta[:, j]
         # Z_k = 𝔻_k(I − hW𝔻_k)⁻¹ = (I − h𝔻_kW)⁻¹𝔻_k (push-through: an s·c system)
         Z = np.linalg.solve(np.eye(r)[None] - h * (D @ Wm[None]), D)
+        if by_steps is None:
+            by_steps = 2 * N <= m * r  # the steps themselves are cheaper (_propagated)
+        if by_steps:
+            if self._pairs is not None:
+                return self._propagated_real(E, B, Z, S)
+            return self._propagated(E, B, Z, S)
         El = E[None, :] ** np.arange(m + 1)[:, None]  # (m+1, N)
         SE = S[None] * El[:, None, :]  # 𝐒E^l, (m+1, 2sc, N)
         Kl = SE[:m] @ B  # 𝐒E^l B, (m, 2sc, sc)
-        if 2 * N <= m * r:  # the steps themselves are cheaper (_propagated)
-            return self._propagated(E, B, Z, S)
         # [K_{m−1}, …, K_0] in Fortran order: its trailing column blocks stay BLAS-contiguous
         Kcat = np.asfortranarray(Kl[::-1].transpose(1, 0, 2).reshape(q, m * r))
         Xs = np.empty((m * r, N), dtype=complex)
@@ -1174,6 +1192,39 @@ class CondensedMonodromy:
         Phi = EB @ Xs
         Phi[np.diag_indices(N)] += El[m]
         return Phi
+
+    def _propagated_real(self, E, B, Z, S):
+        """_propagated in the real pair basis u = P·z of the eigen-coordinates (u = 2 Re z,
+        −2 Im z on a conjugate pair, u = z on a real eigenvalue): E becomes 2 × 2 rotation
+        blocks [[Re e, Im e], [−Im e, Re e]], P·B and 𝐒·P⁻¹ real, Z real (a real system's
+        stage matrices: its imaginary part is round-off), so every product is real (a quarter
+        of the complex flops); Φ = P⁻¹·Ψ·P at the end."""
+        jp, jq = self._pairs
+        N = E.size
+        perm = np.arange(N)
+        perm[jp], perm[jq] = jq, jp
+        a = E.real.copy()
+        b = np.zeros(N)
+        b[jp], b[jq] = E[jp].imag, -E[jp].imag
+        Br = B.real.copy()
+        Br[jp], Br[jq] = 2.0 * B[jp].real, -2.0 * B[jp].imag
+        Sr = S.real.copy()
+        Sr[:, jq] = S[:, jp].imag
+        Zr = np.ascontiguousarray(Z.real)
+        Psi = Br @ (Zr[0] @ Sr)
+        Psi[np.arange(N), np.arange(N)] += a
+        Psi[np.arange(N), perm] += b
+        for k in range(1, Z.shape[0]):
+            Psi = a[:, None] * Psi + b[:, None] * Psi[perm] + Br @ (Zr[k] @ (Sr @ Psi))
+        # back to the eigen-coordinates: z = P⁻¹u, P⁻¹ = ½[[1, −i], [1, i]] on a pair
+        Phi = Psi.astype(complex)
+        rows = Phi.copy()
+        rows[jp] = 0.5 * (Phi[jp] - 1j * Phi[jq])
+        rows[jq] = 0.5 * (Phi[jp] + 1j * Phi[jq])
+        out = rows.copy()  # ·P on the columns: P = [[1, 1], [i, −i]] on a pair
+        out[:, jp] = rows[:, jp] + 1j * rows[:, jq]
+        out[:, jq] = rows[:, jp] - 1j * rows[:, jq]
+        return out
 
     @staticmethod
     def _propagated(E, B, Z, S):
