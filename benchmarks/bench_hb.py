@@ -171,11 +171,13 @@ def _peer_python() -> str | None:
     one; None when neither imports it."""
     import os
     import subprocess
+    import tempfile
 
-    for python in (os.environ.get("THRUSTDYN_PEER_PYTHON"), sys.executable):
-        if python and subprocess.run([python, "-c", "import pyHarm"], capture_output=True,
-                                     timeout=300).returncode == 0:
-            return python
+    with tempfile.TemporaryDirectory() as scratch:  # importing pyHarm writes a .pyHarm folder
+        for python in (os.environ.get("THRUSTDYN_PEER_PYTHON"), sys.executable):
+            if python and subprocess.run([python, "-c", "import pyHarm"], capture_output=True,
+                                         timeout=300, cwd=scratch).returncode == 0:
+                return python
     return None
 
 
@@ -192,6 +194,7 @@ def _peer_rows(rounds: int = 3) -> list[dict]:
     import json
     import os
     import subprocess
+    import tempfile
 
     from support.hb_systems import Duffing
     from thrustdyn.solvers.continuation import frequency_response
@@ -212,13 +215,16 @@ def _peer_rows(rounds: int = 3) -> list[dict]:
     frequency_response(Duffing(), band, harmonics=7, ds_max=PEER_DS_MAX["thrustdyn"])
     load_before = os.getloadavg()[0]
     ours, peer = [], []
-    for _ in range(rounds):
-        t0 = time.process_time()
-        r = frequency_response(Duffing(), band, harmonics=7, ds_max=PEER_DS_MAX["thrustdyn"])
-        ours.append(time.process_time() - t0)
-        out = subprocess.run([python, script, "duffing", str(PEER_DS_MAX["pyharm"])],
-                             capture_output=True, text=True, timeout=600, check=True)
-        peer.append(json.loads(out.stdout.strip().splitlines()[-1]))
+    with tempfile.TemporaryDirectory() as scratch:  # pyHarm writes a .pyHarm folder there
+        for _ in range(rounds):
+            t0 = time.process_time()
+            r = frequency_response(Duffing(), band, harmonics=7,
+                                   ds_max=PEER_DS_MAX["thrustdyn"])
+            ours.append(time.process_time() - t0)
+            out = subprocess.run([python, script, "duffing", str(PEER_DS_MAX["pyharm"])],
+                                 capture_output=True, text=True, timeout=600, check=True,
+                                 cwd=scratch)
+            peer.append(json.loads(out.stdout.strip().splitlines()[-1]))
     load_after = os.getloadavg()[0]
     best = min(peer, key=lambda d: d["cpu_s"])
     per_ours = min(ours) / r.n_points
