@@ -250,21 +250,24 @@ within this of the converged ones (max |Δρ| over matched multipliers), estimat
 doubling |ρ(m) − ρ(2m)| at the first, the last and the most nonlinear point of the batch."""
 
 STABILITY_COST_MODEL = {
-    "hill": (8.3e-4, (2.88e-9, 1.95e-7)),
-    "magnus": (6.2e-4, (1.54e-9, 1.05e-7, 1.01e-6)),
-    "condensed": (4.7e-4, (7.57e-10, 0.0, 5.83e-9, 2.81e-6)),
+    "hill": (7.7e-4, (3.46e-9, 1.20e-7)),
+    "magnus": (7.4e-4, (1.46e-9, 1.05e-7, 5.64e-7)),
+    "condensed": (9.1e-4, (7.57e-10, 6.88e-10, 5.94e-9, 2.99e-5)),
 }
 """CPU seconds of the multipliers of p points, T = F + p·P, per method: (F, coefficients of
 P). P is linear in the work terms of :func:`stability_cost_s` (Hill: (2m)³, (2m)² with
 m = n(2H+1); Magnus: s·(2n)³, s·(2n)², s with s steps; condensed: s²r²·2n, s·r·(2n)², (2n)³,
-s with r = 5c, the rank of its step term), the
-coefficients fitted to CPU measured with one BLAS thread on the public AxialChain (1-40 DOF,
-H = 5 and 7) and on the Duffing oscillator (benchmarks/bench_stability_cost.py measures them
-again and says whether the choice took the cheapest method)."""
+s with r = 5c, the rank of its step term, or 0, 3s·r·(2n)², (2n)³, s where it multiplies its
+steps, 2·2n ≤ s·r), the coefficients fitted to CPU measured with one BLAS thread on the public
+AxialChain (1-40 DOF, H = 5 and 7) and on the Duffing oscillator (benchmarks/
+bench_stability_cost.py measures them again and says how far the model is; the data in
+benchmarks/data/stability_cost_measurements.json, 2026-12-24 at load 20; the convolution's
+s²r²·2n coefficient from the measurements before, where the chain still took it)."""
 
 
-def _cost_terms(method: str, n_dof: int, harmonics: int, n_nonlinear: int) -> np.ndarray:
-    s = default_magnus_steps(harmonics)
+def _cost_terms(method: str, n_dof: int, harmonics: int, n_nonlinear: int,
+                n_steps: int | None = None) -> np.ndarray:
+    s = float(n_steps or default_magnus_steps(harmonics))
     if method == "hill":
         m2 = 2.0 * n_dof * (2 * harmonics + 1)
         return np.array([m2**3, m2**2])
@@ -272,11 +275,13 @@ def _cost_terms(method: str, n_dof: int, harmonics: int, n_nonlinear: int) -> np
     if method == "magnus":
         return np.array([s * N**3, s * N**2, float(s)])
     r = CONDENSED_NODES * n_nonlinear
+    if 2 * N <= s * r:  # CondensedMonodromy._propagated: (q + r)·N² = 3r·N² per step
+        return np.array([0.0, 3.0 * s * r * N**2, N**3, float(s)])
     return np.array([s * s * r * r * N, s * r * N**2, N**3, float(s)])
 
 
 def stability_cost_s(method: str, n_dof: int, harmonics: int, n_nonlinear: int = 0,
-                     n_points: int = 1) -> float:
+                     n_points: int = 1, n_steps: int | None = None) -> float:
     """Predicted CPU seconds of the Floquet multipliers of ``n_points`` points by ``method``.
 
     T = F + n_points·P(n, H, c), with the measured coefficients of STABILITY_COST_MODEL.
@@ -293,6 +298,8 @@ def stability_cost_s(method: str, n_dof: int, harmonics: int, n_nonlinear: int =
         Declared nonlinear DOFs c (condensed method).
     n_points : int
         Points p of the batch.
+    n_steps : int, optional
+        Steps per period of a monodromy (default_magnus_steps(H) when None).
 
     Returns
     -------
@@ -300,30 +307,46 @@ def stability_cost_s(method: str, n_dof: int, harmonics: int, n_nonlinear: int =
         CPU seconds [s] (one BLAS thread).
     """
     fixed, coefficients = STABILITY_COST_MODEL[method]
-    per_point = float(np.dot(coefficients, _cost_terms(method, n_dof, harmonics, n_nonlinear)))
+    per_point = float(np.dot(coefficients, _cost_terms(method, n_dof, harmonics, n_nonlinear,
+                                                       n_steps)))
     return fixed + max(int(n_points), 1) * per_point
 
 
-def _candidates(hb: HarmonicBalance, n_points: int) -> list[str]:
-    """The monodromy methods for a system of n ≥ 2 DOFs, cheapest first by
-    :func:`stability_cost_s` (Magnus always; the condensed monodromy when the system declares
-    ``nonlinear_dofs``, fewer than n; ties: Magnus first)."""
+STEP_LEVELS = (1, 2, 4)
+"""Multiples of default_magnus_steps(H) the automatic choice may take for a monodromy: more
+steps where the default ones do not meet STABILITY_ACCURACY (fast modes coupled through the
+nonlinear DOFs: on the 40-DOF reduced coupled rotor a 9.6 kHz mode needs 4× for the
+condensed method, 2× for Magnus's)."""
+
+
+def _candidates(hb: HarmonicBalance, n_points: int) -> list[tuple[str, int | None]]:
+    """The (method, steps per period) the automatic choice weighs, cheapest first by
+    :func:`stability_cost_s`: Magnus always; the condensed monodromy when the system declares
+    ``nonlinear_dofs``, fewer than n; each at STEP_LEVELS times the default steps; Hill's
+    method for one DOF (steps None). Ties: the order Magnus, condensed, Hill, fewer steps."""
     from thrustdyn.solvers.system import nonlinear_dofs
 
     c = nonlinear_dofs(hb.system)
     n_c = 0 if c is None else int(c.size)
-    methods = ["magnus"] + (["condensed"] if 0 < n_c < hb.n_dof else [])
     H = hb.basis.harmonics
-    return sorted(methods, key=lambda m: stability_cost_s(m, hb.n_dof, H, n_c, n_points))
+    s = default_magnus_steps(H)
+    methods = ["magnus"] + (["condensed"] if 0 < n_c < hb.n_dof else [])
+    out = [(m, k * s) for m in methods for k in STEP_LEVELS]
+    if hb.n_dof == 1:
+        out.append(("hill", None))
+    return sorted(out, key=lambda ms: stability_cost_s(ms[0], hb.n_dof, H, n_c, n_points,
+                                                       ms[1]))
 
 
-def step_doubling_error(hb: HarmonicBalance, method: str, point: np.ndarray) -> float:
-    """Error estimate of a monodromy method's multipliers at one point, by step doubling.
+def step_doubling_error(hb: HarmonicBalance, method: str, point: np.ndarray,
+                        n_steps: int | None = None) -> float:
+    """Error estimate of a monodromy method's multipliers, by step doubling.
 
-    max |ρ(s) − ρ(2s)| over matched multipliers, with s = default_magnus_steps(H) (the
-    method's default) and 2s steps: for a sixth-order method the error of ρ(s) is this within
-    a factor 64/63 when the steps resolve the coefficients; a kink of a piecewise law between
-    the steps shows as a large estimate.
+    max |ρ(s) − ρ(2s)| over matched multipliers (and over the points), with s steps
+    (default_magnus_steps(H), the method's default, when None) and 2s steps: for a
+    sixth-order method the error of ρ(s) is this within a factor 64/63 when the steps
+    resolve the coefficients; a kink of a piecewise law between the steps shows as a large
+    estimate.
 
     Parameters
     ----------
@@ -332,21 +355,23 @@ def step_doubling_error(hb: HarmonicBalance, method: str, point: np.ndarray) -> 
     method : str
         'magnus' or 'condensed'.
     point : numpy.ndarray
-        (m+1,) point y = (q, ω).
+        (m+1,) point y = (q, ω), or (p, m+1) points (one batch per step count).
+    n_steps : int, optional
+        Steps s per period.
 
     Returns
     -------
     float
         max |Δρ| [-].
     """
-    s = default_magnus_steps(hb.basis.harmonics)
+    s = int(n_steps or default_magnus_steps(hb.basis.harmonics))
+    Y = np.atleast_2d(np.asarray(point, float))
     if method == "magnus":
-        coarse, fine = (floquet_multipliers_magnus(hb, point[None], k * s)[0] for k in (1, 2))
+        coarse, fine = (floquet_multipliers_magnus(hb, Y, k * s) for k in (1, 2))
     else:
         cm = _condensed_for(hb)
-        coarse, fine = (floquet_multipliers_condensed(hb, point[None], k * s, cm)[0]
-                        for k in (1, 2))
-    return matched_distance(coarse, fine)
+        coarse, fine = (floquet_multipliers_condensed(hb, Y, k * s, cm) for k in (1, 2))
+    return max(matched_distance(a, b) for a, b in zip(coarse, fine))
 
 
 def matched_distance(a: np.ndarray, b: np.ndarray) -> float:
@@ -379,20 +404,25 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
 
     A system with first-order DOFs (solvers.system ``first_order_dofs``) takes the Magnus
     monodromy on its first-order state (x, v_I). A system that declares force jumps
-    (``force_jumps``) takes "magnus" under "auto" (with the saltation matrices where an orbit
-    crosses a jump, solvers/saltation.py); "hill" and "condensed" have no saltation term and
-    are refused (InputError) when a point's orbit crosses a jump. Otherwise "auto": Hill's method for one DOF
+    (``force_jumps``) takes "magnus" under "auto" (on the steps of a piecewise law, with the
+    saltation matrices where an orbit crosses a jump, solvers/saltation.py); "hill" and
+    "condensed" have no saltation term and are refused (InputError) when a point's orbit
+    crosses a jump. Otherwise "auto": the cheapest method by a
+    model of measured cost (:func:`stability_cost_s` for the batch's points) that meets
+    STABILITY_ACCURACY: the Magnus monodromy, the condensed one (CondensedMonodromy) when
+    the system declares ``nonlinear_dofs`` (fewer than n), and for one DOF Hill's method
     (the reference of the one-mass model: its eigenproblem of size 2(2H+1) is small,
-    converged to ~1e-9 and checked point by point). For n ≥ 2 the
-    cheaper monodromy by a model of measured cost (:func:`stability_cost_s` for the batch's
-    points): the Magnus monodromy, or the condensed one (CondensedMonodromy) when the system
-    declares ``nonlinear_dofs`` (fewer than n). With ``points``, the cheaper is taken when
-    its step-doubling error at the batch's first, last and most nonlinear (largest harmonic
-    amplitude) points is within STABILITY_ACCURACY, else the other when it is; when neither
-    is, the one with the smaller estimated error (on the 40-DOF reduced coupled rotor the
-    condensed method's estimate is 1e-3, Magnus's 6e-5: Magnus). The choice is
+    converged to ~1e-9 and checked point by point; taken as accurate). With ``points``, a
+    monodromy is taken when its step-doubling error at the batch's first, last and most
+    nonlinear (largest harmonic amplitude) points is within STABILITY_ACCURACY, else the next
+    one by cost; when none is, the one with the smaller estimated error (on the 40-DOF
+    reduced coupled rotor the condensed method's estimate is 1e-3, Magnus's 6e-5: Magnus).
+    On the Duffing oscillator and the smooth one-mass model the Magnus monodromy meets it
+    and costs about a third of Hill's method; a kink between the steps (a contact, a dry
+    film end) fails the check, and Hill's method is taken. The choice is
     made once per hb (kept on it) and depends on no timing: the same inputs take the same
-    method. Without ``points``: the cheaper by the model for one point, unchecked. Hill's
+    method. Without ``points``: Hill's method for one DOF, else the cheaper by the model
+    for one point, unchecked. Hill's
     dense eigenproblem grows as (2n(2H+1))³ and, with a housing mode far above H·ω, its
     truncated spectrum has no converged copy of the fast exponents; the monodromies grow as
     steps·(2n)³ (Magnus) or about linearly in n (condensed) and are exact for those modes.
@@ -438,11 +468,17 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
         # piecewise law, at every point (the method of the bifurcations' bisection and of
         # the period-2 branches, solvers.periodic_branch)
         return "magnus"
-    if hb.n_dof == 1:
-        return "hill"
     if points is None or len(points) == 0:
-        return _candidates(hb, 1)[0]
-    chosen = hb.__dict__.get("_auto_stability_method")
+        return "hill" if hb.n_dof == 1 else _candidates(hb, 1)[0][0]
+    return _auto_choice(hb, points)[0]
+
+
+def _auto_choice(hb: HarmonicBalance, points: np.ndarray) -> tuple[str, int | None]:
+    """(method, steps per period) of the automatic choice for a batch (stability_method_for):
+    the cheapest of :func:`_candidates` whose step-doubling error at the batch's first, last
+    and most nonlinear points is within STABILITY_ACCURACY (Hill's method, the one-DOF
+    reference, taken as it is), else the one of smallest estimated error; kept on hb."""
+    chosen = hb.__dict__.get("_auto_stability_choice")
     if chosen is not None:
         return chosen
     Y = np.asarray(points, float)
@@ -450,14 +486,14 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
     candidates = _candidates(hb, len(Y))
     errors = {}
     for chosen in candidates:
-        if len(candidates) == 1:
+        if len(candidates) == 1 or chosen[0] == "hill":
             break
-        errors[chosen] = max(step_doubling_error(hb, chosen, y) for y in probes)
+        errors[chosen] = step_doubling_error(hb, chosen[0], probes, chosen[1])
         if errors[chosen] <= STABILITY_ACCURACY:
             break
-    else:  # neither meets the accuracy: the one with the smaller estimated error
+    else:  # none meets the accuracy: the one with the smallest estimated error
         chosen = min(errors, key=errors.get)
-    hb.__dict__["_auto_stability_method"] = chosen
+    hb.__dict__["_auto_stability_choice"] = chosen
     return chosen
 
 
@@ -542,7 +578,8 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
     method : str
         'hill' (the 'auto' selection of the exponents, Hill matrices and eigenvalues in stacked
         calls), 'magnus' (eigenvalues of monodromy_matrices_magnus), 'condensed' (those of
-        CondensedMonodromy, built once per hb) or 'auto' (stability_method_for). For a
+        CondensedMonodromy, built once per hb) or 'auto' (stability_method_for: the method,
+        and for a monodromy its steps per period, STEP_LEVELS). For a
         system that declares force jumps (``force_jumps``) 'magnus' takes the steps of a
         piecewise law (:func:`piecewise_law_steps`) and multiplies the saltation matrices in
         where an orbit crosses a jump (monodromy_magnus_saltation); 'hill' and 'condensed'
@@ -556,11 +593,19 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
     if len(points) == 0:
         return np.zeros((0, state_size(hb)), complex)
     chosen = stability_method_for(hb, method, points)
+    from thrustdyn.solvers.system import first_order_dofs, force_jumps
+
+    jumps = bool(force_jumps(hb.system))
+    automatic = (method == "auto" and chosen != "hill" and first_order_dofs(hb.system) is None
+                 and not jumps)
+    steps = _auto_choice(hb, points)[1] if automatic else None
     if chosen == "magnus":
-        return floquet_multipliers_magnus(hb, points, piecewise_law_steps(hb))
+        if jumps:
+            return floquet_multipliers_magnus(hb, points, piecewise_law_steps(hb))
+        return floquet_multipliers_magnus(hb, points, steps)
     n, H = hb.n_dof, hb.basis.harmonics
     if chosen == "condensed":
-        return floquet_multipliers_condensed(hb, points, condensed=_condensed_for(hb))
+        return floquet_multipliers_condensed(hb, points, steps, condensed=_condensed_for(hb))
     A = hill_matrices(hb, points)
     w = np.asarray(points, float)[:, -1]
     lam = hill_spectra(A)  # (p, 2m)
@@ -810,6 +855,8 @@ def expm_stack(X: np.ndarray) -> np.ndarray:
         (..., d, d) exp(X).
     """
     d = X.shape[-1]
+    if d == 2:
+        return _expm_2x2(X)
     norm = float(np.max(np.sum(np.abs(X), axis=-2))) if X.size else 0.0
     s = max(0, int(np.ceil(np.log2(norm / _PADE7_THETA)))) if norm > _PADE7_THETA else 0
     A = X * 2.0**-s
@@ -824,6 +871,42 @@ def expm_stack(X: np.ndarray) -> np.ndarray:
     for _ in range(s):
         R = _mm(R, R)
     return R
+
+
+def _expm_2x2(X: np.ndarray) -> np.ndarray:
+    """exp(X) of a stack of real 2 × 2 matrices in closed form (Cayley–Hamilton): with
+    μ = tr X/2, η = (X₀₀ − X₁₁)/2 and δ² = η² + X₀₁X₁₀ (the eigenvalues μ ± δ),
+    exp(X) = e^μ·(cosh δ·I + (sinh δ/δ)·(X − μI)); for real δ the diagonal as
+    ((δ ± η)e^{μ+δ} + (δ ∓ η)e^{μ−δ})/(2δ) with δ ± η free of cancellation
+    (δ + η = X₀₁X₁₀/(δ − η) for η < 0), cos and sin for δ² < 0, and the series of
+    cosh δ and sinh δ/δ where |δ²| < 1e-4 (error below 2⁻⁵³)."""
+    a, b, c, d = X[..., 0, 0], X[..., 0, 1], X[..., 1, 0], X[..., 1, 1]
+    mu = 0.5 * (a + d)
+    eta = 0.5 * (a - d)
+    bc = b * c
+    delta2 = eta * eta + bc
+    small = np.abs(delta2) < 1e-4
+    real = (delta2 > 0.0) & ~small
+    r = np.sqrt(np.abs(delta2))
+    r_safe = np.where(small, 1.0, r)
+    # δ ± η for real δ (no cancellation); elsewhere unused
+    big = r + np.abs(eta)
+    tiny = np.where(real, bc, 0.0) / np.where(real, big, 1.0)
+    plus = np.where(eta >= 0.0, big, tiny)   # δ + η
+    minus = np.where(eta >= 0.0, tiny, big)  # δ − η
+    with np.errstate(over="ignore"):
+        ep = np.exp(np.where(real, mu + r, mu))
+        em = np.exp(np.where(real, mu - r, mu))
+    e = np.exp(mu)
+    ch = np.where(small, 1.0 + delta2 / 2.0 + delta2 * delta2 / 24.0, np.cos(r))
+    sh = np.where(small, 1.0 + delta2 / 6.0 + delta2 * delta2 / 120.0, np.sin(r) / r_safe)
+    out = np.empty(X.shape)
+    out[..., 0, 0] = np.where(real, (plus * ep + minus * em) / (2.0 * r_safe), e * (ch + sh * eta))
+    out[..., 1, 1] = np.where(real, (minus * ep + plus * em) / (2.0 * r_safe), e * (ch - sh * eta))
+    off = np.where(real, (ep - em) / (2.0 * r_safe), e * sh)  # e^μ·sinh δ/δ
+    out[..., 0, 1] = off * b
+    out[..., 1, 0] = off * c
+    return out
 
 
 def _ordered_product(F: np.ndarray) -> np.ndarray:
@@ -1150,7 +1233,10 @@ class CondensedMonodromy:
     The product Φ = P_{m−1}···P₀ follows from the small Ψ_k = 𝐒·P_{k−1}···P₀ by the discrete
     convolution Ψ_k = 𝐒E^k + Σ_{j<k} (𝐒E^{k−1−j}B)·Z_jΨ_j and Φ = E^m + Σ_k E^{m−1−k}B·Z_kΨ_k:
     a point costs O(m²s²c²n) + O(m s c n²) plus the eigenvalues of Φ, (2n)³, and no (2n)³ work
-    per step (the Magnus monodromy: m·(2n)³).
+    per step (the Magnus monodromy: m·(2n)³). Where 2·2n ≤ m·s·c the steps are multiplied
+    one by one instead, Φ_{k+1} = E·Φ_k + B·Z_k·(𝐒·Φ_k), O(m s c n²), in real arithmetic
+    (the real basis of the conjugate eigenvalue pairs); the multipliers are the eigenvalues
+    of the real V·Φ·V⁻¹.
 
     Parameters
     ----------
@@ -1184,7 +1270,18 @@ class CondensedMonodromy:
         A0[n:, :n] = -Minv @ self.K0
         A0[n:, n:] = -Minv @ self.C0
         d, V = np.linalg.eig(A0)
-        self.d = d
+        self.d, self.V = d, V
+        self.Vinv = np.linalg.inv(V)
+        # LAPACK gives a real matrix's complex eigenvalues as conjugate pairs, the one with
+        # Im > 0 first, their vectors conjugate: the real pair basis of _propagated
+        first = np.flatnonzero(d.imag > 0)
+        second = first + 1
+        self._pairs = None
+        if (second.size == 0 or second[-1] < d.size) and np.array_equal(
+                d[np.minimum(second, d.size - 1)], np.conj(d[first])) and np.count_nonzero(
+                d.imag) == 2 * first.size and np.array_equal(
+                V[:, np.minimum(second, d.size - 1)], np.conj(V[:, first])):
+            self._pairs = (first, second)
         L = np.zeros((2 * n, c.size))
         L[n:] = Minv[:, c]
         self.Lt = np.linalg.solve(V, L)  # (2n, c)
@@ -1235,7 +1332,14 @@ class CondensedMonodromy:
             out[i] = self._one(Delta[i], 2.0 * np.pi / w[i] / m, m)
         return out
 
-    def _one(self, Delta: np.ndarray, h: float, m: int) -> np.ndarray:
+    def real_monodromy(self, points: np.ndarray, n_steps: int | None = None) -> np.ndarray:
+        """Φ(T) on the state (x, x'), V·Φ_eig·V⁻¹ (real: its imaginary part is round-off,
+        dropped), shape (p, 2n, 2n): the real eigenvalue solve costs a third of the complex
+        one in the eigenbasis."""
+        return (self.V @ self.monodromy(points, n_steps) @ self.Vinv).real
+
+    def _one(self, Delta: np.ndarray, h: float, m: int,
+             by_steps: bool | None = None) -> np.ndarray:
         nc, N, s = self.c.size, 2 * self.n, self.nodes.size
         r, q = s * nc, 2 * s * nc  # rank of the step term, size of the stage system
         bw, aw, ec, E = self._weights(h)
@@ -1249,6 +1353,12 @@ class CondensedMonodromy:
             D[:, j * nc:(j + 1) * nc, j * 2 * nc:(j + 1) * 2 * nc] = Delta[:, j]
         # Z_k = 𝔻_k(I − hW𝔻_k)⁻¹ = (I − h𝔻_kW)⁻¹𝔻_k (push-through: an s·c system)
         Z = np.linalg.solve(np.eye(r)[None] - h * (D @ Wm[None]), D)
+        if by_steps is None:
+            by_steps = 2 * N <= m * r  # the steps themselves are cheaper (_propagated)
+        if by_steps:
+            if self._pairs is not None:
+                return self._propagated_real(E, B, Z, S)
+            return self._propagated(E, B, Z, S)
         El = E[None, :] ** np.arange(m + 1)[:, None]  # (m+1, N)
         SE = S[None] * El[:, None, :]  # 𝐒E^l, (m+1, 2sc, N)
         Kl = SE[:m] @ B  # 𝐒E^l B, (m, 2sc, sc)
@@ -1261,6 +1371,50 @@ class CondensedMonodromy:
         EB = (El[m - 1::-1][:, :, None] * B[None]).transpose(1, 0, 2).reshape(N, m * r)
         Phi = EB @ Xs
         Phi[np.diag_indices(N)] += El[m]
+        return Phi
+
+    def _propagated_real(self, E, B, Z, S):
+        """_propagated in the real pair basis u = P·z of the eigen-coordinates (u = 2 Re z,
+        −2 Im z on a conjugate pair, u = z on a real eigenvalue): E becomes 2 × 2 rotation
+        blocks [[Re e, Im e], [−Im e, Re e]], P·B and 𝐒·P⁻¹ real, Z real (a real system's
+        stage matrices: its imaginary part is round-off), so every product is real (a quarter
+        of the complex flops); Φ = P⁻¹·Ψ·P at the end."""
+        jp, jq = self._pairs
+        N = E.size
+        perm = np.arange(N)
+        perm[jp], perm[jq] = jq, jp
+        a = E.real.copy()
+        b = np.zeros(N)
+        b[jp], b[jq] = E[jp].imag, -E[jp].imag
+        Br = B.real.copy()
+        Br[jp], Br[jq] = 2.0 * B[jp].real, -2.0 * B[jp].imag
+        Sr = S.real.copy()
+        Sr[:, jq] = S[:, jp].imag
+        Zr = np.ascontiguousarray(Z.real)
+        Psi = Br @ (Zr[0] @ Sr)
+        Psi[np.arange(N), np.arange(N)] += a
+        Psi[np.arange(N), perm] += b
+        for k in range(1, Z.shape[0]):
+            Psi = a[:, None] * Psi + b[:, None] * Psi[perm] + Br @ (Zr[k] @ (Sr @ Psi))
+        # back to the eigen-coordinates: z = P⁻¹u, P⁻¹ = ½[[1, −i], [1, i]] on a pair
+        Phi = Psi.astype(complex)
+        rows = Phi.copy()
+        rows[jp] = 0.5 * (Phi[jp] - 1j * Phi[jq])
+        rows[jq] = 0.5 * (Phi[jp] + 1j * Phi[jq])
+        out = rows.copy()  # ·P on the columns: P = [[1, 1], [i, −i]] on a pair
+        out[:, jp] = rows[:, jp] + 1j * rows[:, jq]
+        out[:, jq] = rows[:, jp] - 1j * rows[:, jq]
+        return out
+
+    @staticmethod
+    def _propagated(E, B, Z, S):
+        """Φ = P_{m−1}···P₀ by the steps themselves, Φ_{k+1} = E·Φ_k + B·Z_k·(𝐒·Φ_k): the
+        same step maps as the convolution of _one: m·(q + r)·N² against its m²·q·r·N/2 +
+        m·r·N² (the convolution, then EB·Xs), so cheaper for N ≤ m·r/2."""
+        Phi = B @ (Z[0] @ S)
+        Phi[np.diag_indices(E.size)] += E
+        for k in range(1, Z.shape[0]):
+            Phi = E[:, None] * Phi + B @ (Z[k] @ (S @ Phi))
         return Phi
 
 
@@ -1290,4 +1444,4 @@ def floquet_multipliers_condensed(hb: HarmonicBalance, points: np.ndarray,
     if len(Y) == 0:
         return np.zeros((0, 2 * n), complex)
     cm = condensed or CondensedMonodromy(hb)
-    return np.linalg.eigvals(cm.monodromy(Y, n_steps))
+    return np.linalg.eigvals(cm.real_monodromy(Y, n_steps)).astype(complex)
