@@ -20,8 +20,26 @@ Starved inlet: the oil reaching the leading edge is Q_avail (``pad/supply.py``).
 edge void σ >= 0 is complementary to Q_avail − Q_LE >= 0, Q_LE the leading-edge inflow
 Σ_i c_i [(Ω r_i Δr/2)(1 − σ) h̄_{i,½} − K_{θ,i,½} p_{i,1}]: either the pad draws less than
 arrives (σ = 0, the flooded solution; the groove keeps the rest) or it takes all of it
-(σ > 0, Q_LE = Q_avail, and the film starts at a meniscus where s falls to 0). The
-complementarity system (p, s, σ) is solved by a primal–dual active set (semismooth Newton on
+(σ > 0, Q_LE = Q_avail, and the film starts at a meniscus where s falls to 0).
+
+The radial distribution of that oil (``OilSupply.inlet_layer``, ``pad/supply.py``) is one of:
+
+- "film-fraction": one void σ for every row, i.e. the layer is the film fraction θ_in of the
+  local leading-edge gap at every radius (the scalar border above);
+- "uniform-thickness": the collar brings a layer of uniform content h_in across the pad's
+  radial width, the flat gap the oil fills, h_in = h_sat = Q_avail/Σ_i c_i (Ω r_i Δr/2)
+  (``saturated_film_m``). Each row has its own void σ_i >= 0, complementary to
+  (Ω r_i Δr/2) h_in − Q_LE,i >= 0 (Q_LE,i = (Ω r_i Δr/2)(1 − σ_i) h̄_{i,½} − K_{θ,i,½} p_{i,1}):
+  a row whose gap is wider than the layer draws all of it and starts at a meniscus, a row
+  whose gap the layer overfills draws its flooded demand and rejects the rest (to the groove
+  and the sides). A starved row's leading-edge flux is then fixed (a Neumann edge), so σ_i is
+  eliminated in its first node's balance and the node matrix keeps its 5-point pattern; the
+  side-edge strips carry min(h_in, h). This is the inlet layer of the starvation literature
+  (Chevalier, Lubrecht, Cann, Colin & Dalmaz 1998, J. Tribol. 120, 126–133: a layer of given
+  thickness h_oil ahead of the contact; Damiens, Venner, Cann & Lubrecht 2004, J. Tribol. 126,
+  105–111, for non-uniform layers).
+
+The complementarity system (p, s, σ) is solved by a primal–dual active set (semismooth Newton on
 min(p, s) = 0), each step one banded LU of the 5-point node matrix (``pad/banded.py``)
 with the one-row, one-column border eliminated by blocks.
 
@@ -133,6 +151,13 @@ class MassConservingSolution:
         r·Δr·Δθ of each node (the storage of the squeeze term) [m²].
     row_widths : ndarray
         c_i of each row: 1, ½ on the side edges [-].
+    inlet_layer_m : float or None
+        h_in of a uniform-thickness inlet layer [m]; None: the film-fraction inlet.
+    inlet_voids : ndarray (n_r,)
+        σ_i of each row's inlet (all σ for the film-fraction inlet) [-].
+    starved_rows : ndarray of bool (n_r,)
+        Interior rows whose inlet void is an unknown of the uniform-thickness inlet (their
+        leading-edge flux is the layer's); all False otherwise.
     """
 
     pressure_Pa: np.ndarray
@@ -152,10 +177,14 @@ class MassConservingSolution:
     couette_weight: np.ndarray  # Ω r_i Δr/2 (n_r, 1)
     cell_area_m2: np.ndarray  # r Δr Δθ (storage of the squeeze term)
     row_widths: np.ndarray  # c_i: 1, ½ on the side edges
+    inlet_layer_m: float | None = None
+    inlet_voids: np.ndarray | None = None
+    starved_rows: np.ndarray | None = None
 
     @property
     def inlet_fill_fraction(self) -> float:
-        """θ_in = 1 − σ (1 when the inlet is flooded)."""
+        """θ_in = 1 − σ (1 when the inlet is flooded; for the uniform-thickness inlet the
+        share of the leading edge's full-film Couette flow the rows' layers fill)."""
         return 1.0 - self.inlet_void
 
     def _solve_nodes(self, node_rhs: list[np.ndarray], border: list[float]) -> list[np.ndarray]:
@@ -226,6 +255,14 @@ class MassConservingSolution:
             extra = ws.copy()
             extra[:, 1:] -= ws[:, :-1]
             dh_le = 0.5 * (dh[:, 0] + dh[:, 1])
+            if self.inlet_layer_m is not None:
+                # a starved row's leading-edge flux is the layer's, whatever the film: the
+                # base's Couette and Poiseuille changes through that face cancel
+                rows = self.starved_rows
+                extra[rows, 1] -= w[rows, 0] * dh_le[rows] - dc.theta[rows, 0] * p[rows, 1]
+                nodes.append(base + extra)
+                border.append(0.0)
+                continue
             extra[:, 1] -= sigma * w[:, 0] * dh_le
             nodes.append(base + extra)
             if self.inlet_starved:
@@ -295,6 +332,39 @@ def saturated_film_m(grid: PadGrid, flow_m3_s: float, speed_rad_s: float) -> flo
     return float(flow_m3_s / np.sum(grid.c_r * w))
 
 
+def layer_demand_m3_s(grid: PadGrid, c: Conductances, pressure_Pa: np.ndarray,
+                      film_m: np.ndarray, speed_rad_s: float) -> float:
+    """The smallest supply whose uniform-thickness layer floods every row of a flooded film.
+
+    Each interior row of a flooded inlet draws Q_i = (Ω r_i Δr/2) h̄_{i,½} − K_{θ,i,½} p_{i,1};
+    a layer of content h_in brings (Ω r_i Δr/2) h_in to it, so every row is fed when
+    h_in >= max_i Q_i/(Ω r_i Δr/2), i.e. a supply of that layer, max_i(...)·Σ_i c_i (Ω r_i Δr/2).
+
+    Parameters
+    ----------
+    grid : PadGrid
+        The pad grid.
+    c : Conductances
+        Face conductances of the film.
+    pressure_Pa : numpy.ndarray
+        The flooded film's pressure [Pa].
+    film_m : numpy.ndarray
+        Film thickness h [m].
+    speed_rad_s : float
+        Collar speed Ω [rad/s].
+
+    Returns
+    -------
+    float
+        The supply [m³/s] at which the uniform-thickness inlet starts to starve (>= the
+        flooded demand, equal when every row draws the same layer).
+    """
+    w = _couette_weight(grid, speed_rad_s)[:, 0]
+    h_le = 0.5 * (film_m[:, 0] + film_m[:, 1])
+    drawn = w[1:-1] * h_le[1:-1] - c.theta[1:-1, 0] * pressure_Pa[1:-1, 1]
+    return float(np.max(drawn / w[1:-1]) * np.sum(grid.c_r * w))
+
+
 def solve_mass_conserving(
     grid: PadGrid,
     c: Conductances,
@@ -306,6 +376,7 @@ def solve_mass_conserving(
     contact: np.ndarray | None = None,
     max_iterations: int = 200,
     inlet_starved: bool = False,
+    inlet_layer: str = "film-fraction",
 ) -> MassConservingSolution:
     """p >= 0, s >= 0, p·s = 0 and the inlet condition, by a primal–dual active set.
 
@@ -331,7 +402,12 @@ def solve_mass_conserving(
         (the layer nearly fills the gap), where the complementarity's switch between the
         starved and the fed inlet is a kink of the pad's moments; a Newton on the tilts holding
         the inlet starved is smooth there, and its converged state is the complementarity's
-        solution when σ >= 0 (the caller checks it). Needs ``available_flow_m3_s``.
+        solution when σ >= 0 (the caller checks it). Needs ``available_flow_m3_s``. Only with
+        the film-fraction inlet.
+    inlet_layer : {"film-fraction", "uniform-thickness"}
+        Radial distribution of the oil reaching the leading edge (module docstring): one film
+        fraction of the local gap, or a layer of uniform content h_in = h_sat (each row its
+        own complementarity).
 
     Returns
     -------
@@ -354,6 +430,16 @@ def solve_mass_conserving(
     q_couette = leading_edge_couette_m3_s(grid, film_m, speed_rad_s)
     starved_possible = available_flow_m3_s is not None
     contact = np.zeros(shape, dtype=bool) if contact is None else (contact & interior)
+    if inlet_layer not in ("film-fraction", "uniform-thickness"):
+        raise ValueError(f"unknown inlet_layer {inlet_layer!r}")
+    layer = starved_possible and inlet_layer == "uniform-thickness"
+    if layer:  # per-row inlets fed by a uniform layer h_in (module docstring)
+        h_in = saturated_film_m(grid, available_flow_m3_s, speed_rad_s)
+        starved_possible = inlet_starved = False
+        rows = h_le[1:-1] > h_in
+        q_row = w[1:-1, 0] * h_in  # what the layer brings to each interior row
+    else:
+        h_in, rows = None, np.zeros(shape[0] - 2, dtype=bool)
     sigma_active = starved_possible and (inlet_starved or available_flow_m3_s < q_couette)
     diag_l = np.zeros(shape)
     diag_l[:-1, :] += c.radial
@@ -391,9 +477,19 @@ def solve_mass_conserving(
         if sigma_active:
             c_vec[first] = np.where(full[first], -k_le, 0.0)
         rhs[n] = available_flow_m3_s - q_couette if sigma_active else 0.0
-        lu = _BorderedBand(BandedLU(diag, radial_up, radial_down, theta_up, theta_down), g_vec,
-                           c_vec, -q_couette if sigma_active else 1.0)
-        x = lu.solve(rhs)
+        step_rhs = rhs
+        if layer:
+            # a starved row: σ_i = (G_i − q_i − K_i p_i1)/G_i eliminated in its first node
+            # (G_i = g_col, its full-film Couette inflow): the leading-edge face's Poiseuille
+            # conductance leaves the diagonal and G_i − q_i the right-hand side
+            f_rows = first[rows]
+            diag.ravel()[f_rows] -= np.where(full[f_rows], k_le[rows], 0.0)
+            step_rhs = rhs.copy()
+            step_rhs[f_rows] -= g_col[rows] - q_row[rows]
+        lu = _BorderedBand(BandedLU(diag, radial_up, radial_down, theta_up, theta_down),
+                           np.zeros(n) if layer else g_vec, c_vec,
+                           -q_couette if sigma_active else 1.0)
+        x = lu.solve(step_rhs)
         sigma = float(x[n]) if sigma_active else 0.0
         field = x[:n].reshape(shape)
         p = np.where(interior & ~contact, field, 0.0)
@@ -401,35 +497,60 @@ def solve_mass_conserving(
         p_eps = ROUNDOFF * max(float(np.max(np.abs(p))), 1e-300)
         new_contact = interior & ((~contact & (p < -p_eps)) | (contact & (s > -ROUNDOFF)))
         new_sigma = sigma_active
+        new_rows = rows
+        if layer:
+            drawn = g_col - k_le * p[1:-1, 1]  # each row's inflow with a full inlet
+            sigma_rows = np.where(rows, (drawn - q_row) / g_col, 0.0)
+            new_rows = np.where(rows, sigma_rows > -ROUNDOFF, drawn > q_row * (1.0 + ROUNDOFF))
         if starved_possible and not inlet_starved:
             if sigma_active:
                 new_sigma = sigma > -ROUNDOFF
             else:
                 q_le = q_couette - float(np.sum(k_le * p[1:-1, 1]))
                 new_sigma = q_le > available_flow_m3_s * (1.0 + ROUNDOFF)
-        if np.array_equal(new_contact, contact) and new_sigma == sigma_active:
+        if (np.array_equal(new_contact, contact) and new_sigma == sigma_active
+                and np.array_equal(new_rows, rows)):
+            if layer:
+                return _solution(grid, c, film_m, speed_rad_s, np.maximum(p, 0.0), s,
+                                 np.maximum(sigma_rows, 0.0), contact, _BorderedLU(lu, n),
+                                 iteration, False, h_in, rows)
             return _solution(grid, c, film_m, speed_rad_s, np.maximum(p, 0.0), s,
                              sigma if inlet_starved else max(sigma, 0.0), contact,
                              _BorderedLU(lu, n), iteration, sigma_active)
-        contact, sigma_active = new_contact, new_sigma
+        contact, sigma_active, rows = new_contact, new_sigma, new_rows
     raise ConvergenceError("mass-conserving cavitation active set", float(max(-p.min(initial=0.0), 0.0)),
                            0.0, max_iterations, "cavitated set or inlet condition still changing")
 
 
-def _solution(grid, c, film_m, speed_rad_s, p, s, sigma, contact, lu, iterations, starved):
+def _solution(grid, c, film_m, speed_rad_s, p, s, sigma, contact, lu, iterations, starved,
+              h_in=None, rows=None):
     w = _couette_weight(grid, speed_rad_s)
     h_face = face_mean_theta(film_m)
     # void content carried through each θ-face by the upstream node
     void = s * film_m
     carried = np.empty_like(h_face)
-    carried[:, 0] = sigma * h_face[:, 0]
     carried[:, 1:] = void[:, 1:-1]
-    carried[[0, -1], :] = sigma * h_face[[0, -1], :]  # side-edge strips keep the inlet layer
+    theta = 1.0 - s
+    if h_in is None:
+        sigmas = np.full(film_m.shape[0], float(sigma))
+        carried[:, 0] = sigma * h_face[:, 0]
+        carried[[0, -1], :] = sigma * h_face[[0, -1], :]  # side-edge strips keep the inlet layer
+        theta[:, 0] = 1.0 - sigma
+        theta[[0, -1], :] = 1.0 - sigma
+        starved_rows = np.zeros(film_m.shape[0], dtype=bool)
+    else:  # per-row voids; the side-edge strips carry min(h_in, h) of the layer
+        h_le = h_face[:, 0]
+        sigmas = np.concatenate([[max(0.0, 1.0 - h_in / h_le[0])], sigma,
+                                 [max(0.0, 1.0 - h_in / h_le[-1])]])
+        carried[:, 0] = sigmas * h_le
+        carried[[0, -1], :] = np.maximum(h_face[[0, -1], :] - h_in, 0.0)
+        theta[:, 0] = 1.0 - sigmas
+        theta[[0, -1], :] = np.minimum(1.0, h_in / film_m[[0, -1], :])
+        starved_rows = np.concatenate([[False], rows, [False]])
+        weights = grid.c_r * w[:, 0] * h_le
+        sigma = float(np.sum(weights * sigmas) / np.sum(weights))  # the flow-weighted mean void
     q_t = (w * (h_face - carried) - c.theta * (p[:, 1:] - p[:, :-1])) * grid.c_r[:, None]
     q_r = -c.radial * (p[1:, :] - p[:-1, :]) * grid.c_theta[None, :]
-    theta = 1.0 - s
-    theta[:, 0] = 1.0 - sigma
-    theta[[0, -1], :] = 1.0 - sigma
     theta[1:-1, -1] = theta[1:-1, -2]
     free = grid.interior & ~contact
     return MassConservingSolution(
@@ -438,6 +559,8 @@ def _solution(grid, c, film_m, speed_rad_s, p, s, sigma, contact, lu, iterations
         leading_edge_inflow_m3_s=float(np.sum(q_t[:, 0])), free=free, lu=lu,
         iterations=iterations, film_m=film_m, inlet_starved=bool(starved), couette_weight=w,
         cell_area_m2=grid.r2d * grid.dr_m * grid.dtheta_rad, row_widths=grid.c_r,
+        inlet_layer_m=None if h_in is None else float(h_in), inlet_voids=sigmas,
+        starved_rows=starved_rows,
     )
 
 

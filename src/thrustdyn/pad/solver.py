@@ -26,8 +26,8 @@ from thrustdyn.lubricant.oil import Lubricant
 from thrustdyn.lubricant.walther import WALTHER_MIN_CST
 from thrustdyn.pad.anderson import Anderson
 from thrustdyn.pad.cavitation import (
-    MassConservingSolution, flooded_demand_m3_s, saturated_film_m, solve_mass_conserving,
-    wetted_arc_rad,
+    MassConservingSolution, flooded_demand_m3_s, layer_demand_m3_s, saturated_film_m,
+    solve_mass_conserving, wetted_arc_rad,
 )
 from thrustdyn.pad.energy import (
     EnergySolution, UpwindFactorCache, collar_shear_power, solve_energy,
@@ -230,7 +230,13 @@ def _solve_mass_conserving(pb: _Problem, cond, b, h, contact) -> MassConservingS
     """The mass-conserving film (pad/cavitation.py), starved when pb.available_flow_m3_s is set."""
     return solve_mass_conserving(pb.grid, cond, b, h, pb.speed_rad_s, pb.squeeze_m_s,
                                  pb.available_flow_m3_s, contact, pb.options.max_active_set_iterations,
-                                 inlet_starved=pb.inlet_starved and pb.available_flow_m3_s is not None)
+                                 inlet_starved=pb.inlet_starved and pb.available_flow_m3_s is not None,
+                                 inlet_layer=_inlet_layer(pb))
+
+
+def _inlet_layer(pb: _Problem) -> str:
+    """The supply's radial distribution of the oil at a starved leading edge (pad/supply.py)."""
+    return "film-fraction" if pb.supply is None else pb.supply.inlet_layer
 
 
 def _linearisation(pb: _Problem, st: _State) -> FilmLinearisation:
@@ -393,6 +399,9 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
                                    st.film_pivot_m, _z_of(pb, mode, st), load_N, guess)
         total += n
     demand = en.leading_edge_inflow_m3_s  # the flooded film's leading-edge inflow
+    if _inlet_layer(pb) == "uniform-thickness":  # the supply whose layer floods every row
+        demand = layer_demand_m3_s(pb.grid, st.conductance, st.pressure_Pa, st.film_m,
+                                   pb.speed_rad_s)
     target = pb.available_flow_m3_s
     if target >= demand:
         return st, en, total

@@ -71,6 +71,10 @@ from thrustdyn.errors import InputError
 from thrustdyn.lubricant.oil import _Validated
 
 
+INLET_LAYERS = ("film-fraction", "uniform-thickness")
+"""The radial distributions of a directed supply's oil at a starved leading edge
+(``OilSupply.inlet_layer``)."""
+
 LUBRICATIONS = ("directed", "flooded-housing")
 """The arrangements by which the oil reaches the pads (``OilSupply.lubrication``)."""
 
@@ -91,6 +95,11 @@ class OilSupply(_Validated):
         How the oil reaches the pads (module docstring); default "directed".
     housing_heat_loss_W : float
         Heat a flooded housing loses to its surroundings [W], >= 0 (default 0).
+    inlet_layer : {"film-fraction", "uniform-thickness"}
+        Radial distribution of the oil reaching a starved leading edge (directed supply
+        only; module docstring "Inlet layer"): "film-fraction", one film fraction of the
+        local leading-edge gap at every radius (default), or "uniform-thickness", a layer of
+        uniform content across the pad's radial width (the flat gap the oil fills, h_sat).
     """
 
     flow_m3_s: float = Field(..., ge=0.0, allow_inf_nan=False,
@@ -103,6 +112,12 @@ class OilSupply(_Validated):
     housing_heat_loss_W: float = Field(
         0.0, ge=0.0, allow_inf_nan=False, description="Heat the flooded housing loses to its "
         "surroundings [W] (0: insulated); only with lubrication='flooded-housing'")
+
+    inlet_layer: Literal["film-fraction", "uniform-thickness"] = Field(
+        "film-fraction", description="Radial distribution of the oil reaching a starved "
+        "leading edge: 'film-fraction' (one fill fraction of the local gap at every radius) or "
+        "'uniform-thickness' (a layer of uniform content, the flat gap h_sat the oil fills); "
+        "only with lubrication='directed'")
 
     @property
     def directed(self) -> bool:
