@@ -240,7 +240,10 @@ def _side_points(requests, *, workers, progress, cache_dir, use_cache, with_free
     for key, (f_key, bearing, geometry, films, owners) in derived.items():
         available = bearing.oil_supply.available_per_pad_m3_s(geometry.n_pads,
                                                               bearing.pad_options.carry_over)
-        rows = supplied_rows(flooded_rows[f_key], available)
+        # the flooded run's demand column is the film-fraction inlet's: a uniform-thickness
+        # layer (each row its own inlet) needs the supplied run
+        rows = (None if bearing.oil_supply.inlet_layer == "uniform-thickness"
+                else supplied_rows(flooded_rows[f_key], available))
         if rows is None:
             own[key] = (bearing, geometry, films, owners)
             continue

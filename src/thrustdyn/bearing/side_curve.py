@@ -129,10 +129,11 @@ def solve_side_run(task) -> np.ndarray:
             sol = solve_pad_film(geometry, lubricant, film_m=film, initial_guess=guess,
                                  supply=bath, **run)
             guess = sol
-            rows[k, 7:] = sol.flow_demand_m3_s, float(sol.cavitated.any())
+            demand = (sol.flow_demand_m3_s if supply is None
+                      else supply_demand_m3_s(geometry, sol, options, supply))
+            rows[k, 7:] = demand, float(sol.cavitated.any())
             if supply is not None:
-                if sol.flow_m3_s > supply.available_per_pad_m3_s(geometry.n_pads,
-                                                                 options.carry_over):
+                if demand > supply.available_per_pad_m3_s(geometry.n_pads, options.carry_over):
                     continue  # starved: the load-driven branch (starved_branch)
                 if sol.cavitated.any():  # a cavity inside the film: the mass-conserving film
                     sol = solve_pad_film(geometry, lubricant, film_m=film, supply=supply,
@@ -142,6 +143,37 @@ def solve_side_run(task) -> np.ndarray:
             continue
         rows[k, :7] = point_row(geometry, lubricant, sol, options, with_free)
     return rows
+
+
+def supply_demand_m3_s(geometry, sol, options, supply) -> float:
+    """The oil a directed supply must bring to a pad for its flooded film ``sol`` to be fed.
+
+    For the film-fraction inlet, the flooded film's leading-edge inflow (its demand); for the
+    uniform-thickness inlet the supply whose layer floods every row
+    (``FilmLinearisation.layer_demand_m3_s``): one row may starve while the pad as a whole
+    draws less than arrives.
+
+    Parameters
+    ----------
+    geometry : PadGeometry
+        The pad.
+    sol : PadSolution
+        A flooded solution.
+    options : PadSolverOptions
+        Those of the solve.
+    supply : OilSupply
+        The directed supply.
+
+    Returns
+    -------
+    float
+        [m³/s] per pad.
+    """
+    if supply.inlet_layer != "uniform-thickness":
+        return float(sol.flow_demand_m3_s)
+    from thrustdyn.pad.perturbation import FilmLinearisation
+
+    return FilmLinearisation.at_solution(geometry, sol, options).layer_demand_m3_s()
 
 
 FLOODED_COLUMNS = ("flow_demand_pad_m3_s", "cavitated")
@@ -271,7 +303,7 @@ def starvation_onset(bearing, geometry, film_lo_m: float, film_hi_m: float,
         sol = solve_pad_film(geometry, bearing.lubricant, film_m=film,
                              initial_guess=state["guess"], **run)
         state["guess"], state[film] = sol, sol
-        return sol.flow_demand_m3_s / q_avail - 1.0
+        return supply_demand_m3_s(geometry, sol, o, bearing.oil_supply) / q_avail - 1.0
 
     lo, hi = excess(film_lo_m), excess(film_hi_m)
     if not lo <= 0.0 < hi:
@@ -309,6 +341,11 @@ STARVED_END_MERGE = 0.05
 STARVED_MIN_LOAD_FRACTION = 1e-3
 """The starved branch ends at this fraction of the load at the onset of starvation (a safeguard:
 it ends sooner at its fold)."""
+SATURATION_NODE_DEFICIT = 1e-6
+"""A uniform-thickness inlet's branch runs to zero load at the flat gap the supply fills,
+h_sat: its end node is the film-driven equilibrium at h_sat·(1 − this), where the load is
+below 1e-6 of the onset's (W falls linearly to 0 at h_sat; at h_sat itself the pad is flat,
+its film just filled, and carries nothing)."""
 
 
 def starved_branch(bearing, geometry, film_m: float,
@@ -427,6 +464,12 @@ def starved_branch(bearing, geometry, film_m: float,
             rows.append(row)
         else:
             end = (sol.film_pivot_m, row)  # only the located end becomes a node
+    if end is None and at_fold and films and bearing.oil_supply.inlet_layer == "uniform-thickness":
+        end = _saturation_node(bearing, geometry, sol, o, with_free, run)
+        if end is not None and end[0] > films[-1]:
+            films.append(end[0])
+            rows.append(end[1])
+        end = None
     if end is not None:
         # an end closer to the last step's node than a fraction of a step replaces that node
         # (two nearly coincident nodes would make the end slope a difference of solver noise)
@@ -437,6 +480,26 @@ def starved_branch(bearing, geometry, film_m: float,
         films.append(end[0])
         rows.append(end[1])
     return np.asarray(films), np.asarray(rows).reshape(-1, 7), at_fold
+
+
+def _saturation_node(bearing, geometry, sol, options, with_free, run):
+    """(film, row) of the uniform-thickness inlet's end node, just below h_sat
+    (``SATURATION_NODE_DEFICIT``), or None if that film-driven solve fails."""
+    from thrustdyn.pad import solve_pad_film
+    from thrustdyn.pad.cavitation import saturated_film_m
+    from thrustdyn.pad.grid import pad_grid
+
+    q = bearing.oil_supply.available_per_pad_m3_s(geometry.n_pads, options.carry_over)
+    h_sat = saturated_film_m(pad_grid(geometry, options), q, bearing.speed_rad_s)
+    try:
+        end = solve_pad_film(geometry, bearing.lubricant,
+                             film_m=h_sat * (1.0 - SATURATION_NODE_DEFICIT), initial_guess=sol,
+                             **run)
+    except (FilmClosureError, ConvergenceError):
+        return None
+    if not end.load_N > 0.0:
+        return None
+    return end.film_pivot_m, point_row(geometry, bearing.lubricant, end, options, with_free)
 
 
 def starved_side_branch(task) -> tuple[np.ndarray, np.ndarray, bool, bool]:

@@ -17,7 +17,7 @@ from thrustdyn.case.bearing_kinds import (
 )
 from thrustdyn.errors import InputError
 from thrustdyn.lubricant import Lubricant
-from thrustdyn.pad import LUBRICATIONS, OilSupply, PadGeometry, PadSolverOptions
+from thrustdyn.pad import INLET_LAYERS, LUBRICATIONS, OilSupply, PadGeometry, PadSolverOptions
 from thrustdyn.parameter_sets import bearing_parameters, lubricant_parameters
 from thrustdyn.units import celsius_to_kelvin, l_min_to_m3_s, rpm_to_rad_s, um_to_m
 
@@ -81,6 +81,7 @@ def build_bearing(
     flow_l_min: float | None = None,
     flow_split_direct: float = 0.5,
     lubrication: str = "directed",
+    inlet_layer: str = "film-fraction",
 ) -> DoubleSidedBearing:
     """A double-sided bearing from named parameter sets and user units.
 
@@ -113,6 +114,9 @@ def build_bearing(
     lubrication : {"directed", "flooded-housing"}
         How the supply reaches the pads (:class:`thrustdyn.pad.OilSupply`); used only with
         ``flow_l_min``.
+    inlet_layer : {"film-fraction", "uniform-thickness"}
+        Radial distribution of a directed supply's oil at a starved leading edge
+        (:class:`thrustdyn.pad.OilSupply`); used only with ``flow_l_min``.
 
     Returns
     -------
@@ -132,6 +136,8 @@ def build_bearing(
     supply = reverse_supply = None
     if lubrication not in LUBRICATIONS:
         raise InputError("lubrication", lubrication, f"unknown arrangement; one of {LUBRICATIONS}")
+    if inlet_layer not in INLET_LAYERS:
+        raise InputError("inlet_layer", inlet_layer, f"unknown inlet layer; one of {INLET_LAYERS}")
     if not (isinstance(flow_split_direct, (int, float)) and 0.0 < flow_split_direct < 1.0):
         raise InputError("flow_split_direct", flow_split_direct,
                          "the share of the flow fed to the direct side must lie in (0, 1)")
@@ -140,10 +146,11 @@ def build_bearing(
             raise InputError("flow_l_min", flow_l_min, "the oil supply must be finite and >= 0 l/min")
         split = float(flow_split_direct)
         supply = OilSupply(flow_m3_s=l_min_to_m3_s(split * float(flow_l_min)), per="side",
-                           lubrication=lubrication)
+                           lubrication=lubrication, inlet_layer=inlet_layer)
         if split != 0.5:  # a stated split: the reverse side's own supply
             reverse_supply = OilSupply(flow_m3_s=l_min_to_m3_s((1.0 - split) * float(flow_l_min)),
-                                       per="side", lubrication=lubrication)
+                                       per="side", lubrication=lubrication,
+                                       inlet_layer=inlet_layer)
     return DoubleSidedBearing(
         direct=build_pad_geometry(bearing),
         reverse=None if reverse is None else build_pad_geometry(reverse),
@@ -224,7 +231,8 @@ def tilting_pad_bearing(case, entry, options: PadSolverOptions,
         inlet_temperature_C=op.inlet_temperature_C, lubricant=case.lubricant,
         reverse=entry.reverse_parameter_set, pad_options=options,
         pivot=None if isinstance(model, RigidPivot) else model, flow_l_min=entry.flow_l_min,
-        flow_split_direct=entry.flow_split_direct, lubrication=entry.lubrication)
+        flow_split_direct=entry.flow_split_direct, lubrication=entry.lubrication,
+        inlet_layer=entry.inlet_layer)
 
 
 def case_bearings(case, *, isothermal: bool | None = None,

@@ -452,6 +452,11 @@ class BearingSpec(BearingEntry):
         How the supply reaches the pads (``thrustdyn.pad.supply``): "directed" (each pad its
         share, starved below the demand; default) or "flooded-housing" (every leading edge
         full, the supply setting the bath temperature). Used only with ``flow_l_min``.
+    inlet_layer : {"film-fraction", "uniform-thickness"}
+        Radial distribution of a directed supply's oil at a starved leading edge
+        (``thrustdyn.pad.supply``, ``OilSupply.inlet_layer``): "film-fraction" (one fill
+        fraction of the local gap at every radius; default) or "uniform-thickness" (a layer of
+        uniform content across the pad's width). Used only with a directed ``flow_l_min``.
     """
 
     kind: Literal["tilting-pad"] = TILTING_PAD
@@ -473,6 +478,11 @@ class BearingSpec(BearingEntry):
         description="'directed' (each pad its share of flow_l_min, starved below the demand) "
         "or 'flooded-housing' (every leading edge full, flow_l_min setting the bath "
         "temperature); used only with flow_l_min")
+    inlet_layer: Literal["film-fraction", "uniform-thickness"] = Field(
+        "film-fraction", title="Radial distribution of the oil at a starved leading edge",
+        description="'film-fraction' (one fill fraction of the local leading-edge gap at every "
+        "radius) or 'uniform-thickness' (a layer of uniform content across the pad's radial "
+        "width, the flat gap the oil fills); used only with a directed flow_l_min")
 
     @field_validator("flow_split_direct")
     @classmethod

@@ -68,6 +68,12 @@ LUBRICATION_OPTION = typer.Option(
     help="How the oil of --flow-l-min reaches the pads: 'directed' (each pad its share, "
     "starved below the demand) or 'flooded-housing' (every leading edge full; the supply sets "
     "the bath temperature by the housing's energy balance).")
+INLET_LAYER_OPTION = typer.Option(
+    "film-fraction", "--inlet-layer",
+    help="Radial distribution of a directed supply's oil at a starved leading edge: "
+    "'film-fraction' (one fill fraction of the local gap at every radius) or "
+    "'uniform-thickness' (a layer of uniform content across the pad's width, the flat gap "
+    "the oil fills; README 'Oil supply').")
 CASE_LUBRICATION_OPTION = typer.Option(
     None, "--lubrication",
     help="How the oil of each bearing's supply reaches its pads: 'directed' (each pad its "

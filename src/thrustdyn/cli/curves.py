@@ -17,6 +17,7 @@ from thrustdyn.cli.common import (
     FLOW_OPTION,
     FLOW_SPLIT_OPTION,
     JSON_OPTION,
+    INLET_LAYER_OPTION,
     LUBRICATION_OPTION,
     OUT_OPTION,
     STRICT_OPTION,
@@ -82,7 +83,8 @@ def _inlet_attrs(point: dict) -> dict:
 
 def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperatures_C, lubricant, isothermal,
                positions, workers, tilt_mode, edge_fraction, tilting, use_cache, json_output, out,
-               flow_l_min=None, flow_split_direct=None, lubrication="directed"):
+               flow_l_min=None, flow_split_direct=None, lubrication="directed",
+               inlet_layer="film-fraction"):
     """Bearing curves and zero-load equilibrium for every combination of the given values.
 
     Parameters
@@ -124,6 +126,8 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
         Share of the supply fed to the direct side, in (0, 1) (None: 0.5).
     lubrication : {"directed", "flooded-housing"}
         How the supply reaches the pads (``thrustdyn.pad.supply``).
+    inlet_layer : {"film-fraction", "uniform-thickness"}
+        Radial distribution of a directed supply's oil at a starved leading edge.
 
     Returns
     -------
@@ -161,7 +165,7 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
             bearing_name, clearance_um=clearance_um, speed_rpm=speed_rpm,
             inlet_temperature_C=inlet_temperature_C, lubricant=lubricant, reverse=reverse_name,
             pad_options=options, flow_l_min=flow_l_min, lubrication=lubrication,
-            **({} if flow_split_direct is None else {"flow_split_direct": flow_split_direct}))
+            inlet_layer=inlet_layer, **({} if flow_split_direct is None else {"flow_split_direct": flow_split_direct}))
         curves = compute_curves(bearing, n_positions=positions, workers=workers,
                                 progress=progress, tilt_mode=tilt_mode,
                                 edge_fraction=edge_fraction, use_cache=use_cache)
@@ -174,6 +178,8 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
                 "table_um": [m_to_um(curves.x_min_m), m_to_um(curves.x_max_m)],
                 "flow_l_min": flow_l_min, "flow_split_direct": flow_split_direct,
                 "lubrication": lubrication if flow_l_min is not None else None,
+                "inlet_layer": (inlet_layer if flow_l_min is not None and lubrication == "directed"
+                                else None),
                 "carry_over": options.carry_over,
                 "side_film_limit_um": [m_to_um(h) for h in curves.inputs.get("side_film_limit_m", [])],
                 "dead_band_um": curves.dead_band_um,
@@ -280,6 +286,7 @@ def register(app: typer.Typer) -> None:
         flow_l_min: Optional[float] = FLOW_OPTION,
         flow_split_direct: Optional[float] = FLOW_SPLIT_OPTION,
         lubrication: str = LUBRICATION_OPTION,
+        inlet_layer: str = INLET_LAYER_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
         strict: bool = STRICT_OPTION,
@@ -296,7 +303,8 @@ def register(app: typer.Typer) -> None:
                     parse_float_list("speed_rpm", speed_rpm),
                     parse_float_list("inlet_temperature_C", inlet_temperature_C),
                     lubricant, isothermal, positions, workers, tilt_mode, edge_fraction, tilting,
-                    cache, json_output, out, flow_l_min, flow_split_direct, lubrication)
+                    cache, json_output, out, flow_l_min, flow_split_direct, lubrication,
+                    inlet_layer)
 
         result = run_guarded(_run)
         conclude(result["warnings"], strict)

@@ -13,6 +13,7 @@ from thrustdyn.cli.common import (
     FLOW_SPLIT_OPTION,
     JSON_OPTION,
     OUT_OPTION,
+    INLET_LAYER_OPTION,
     LUBRICATION_OPTION,
     STRICT_OPTION,
     check_flow_split,
@@ -32,7 +33,7 @@ HOUSING_LOSS_OPTION = typer.Option(
 
 def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C, isothermal, turbulent,
            n_r, n_theta, carry_over, min_film_um, wall_htc, flow_l_min=None, flow_split_direct=None,
-           lubrication="directed", housing_heat_loss_W=0.0):
+           lubrication="directed", housing_heat_loss_W=0.0, inlet_layer="film-fraction"):
     from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError, SupplyTooSmallError
     from thrustdyn.pad import PadSolverOptions, solve_pad_film, solve_pad_load
     from thrustdyn.case import build_bearing, build_lubricant, build_pad_geometry
@@ -61,7 +62,7 @@ def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C,
         supply = build_bearing(bearing, clearance_um=1.0, speed_rpm=speed_rpm,
                                inlet_temperature_C=inlet_temperature_C, lubricant=oil,
                                flow_l_min=flow_l_min, lubrication=lubrication,
-                               **split).side_supply("direct")
+                               inlet_layer=inlet_layer, **split).side_supply("direct")
         if housing_heat_loss_W:
             supply = OilSupply(**{**supply.model_dump(), "housing_heat_loss_W": housing_heat_loss_W})
     run = dict(speed_rad_s=rpm_to_rad_s(speed_rpm), inlet_temperature_K=celsius_to_kelvin(inlet_temperature_C),
@@ -171,6 +172,7 @@ def _summary(geometry, oil, sol, inputs, limits, options) -> dict:
         "flow_demand_side_l_min": m3_s_to_l_min(s.flow_demand_m3_s * geometry.n_pads),
         "supply_flow_pad_l_min": None if s.supply_flow_m3_s is None else m3_s_to_l_min(s.supply_flow_m3_s),
         "inlet_fill_fraction": s.inlet_fill_fraction,
+        "inlet_layer_um": None if s.inlet_layer_m is None else m_to_um(s.inlet_layer_m),
         "side_leakage_pad_l_min": m3_s_to_l_min(s.side_flow_m3_s),
         "trailing_flow_pad_l_min": m3_s_to_l_min(s.trailing_flow_m3_s),
         "wetted_arc_deg": rad_to_deg(s.wetted_arc_rad),
@@ -213,6 +215,7 @@ def register(app: typer.Typer) -> None:
         flow_l_min: float = FLOW_OPTION,
         flow_split_direct: float = FLOW_SPLIT_OPTION,
         lubrication: str = LUBRICATION_OPTION,
+        inlet_layer: str = INLET_LAYER_OPTION,
         housing_heat_loss_W: float = HOUSING_LOSS_OPTION,
         json_output: bool = JSON_OPTION,
         out: Path = OUT_OPTION,
@@ -227,12 +230,13 @@ def register(app: typer.Typer) -> None:
                       min_film_um=min_film_um, wall_htc_W_m2K=wall_htc,
                       max_temperature_C=max_temperature_C, min_film_check_um=min_film_check_um,
                       flow_l_min=flow_l_min, flow_split_direct=flow_split_direct,
-                      lubrication=lubrication, housing_heat_loss_W=housing_heat_loss_W)
+                      lubrication=lubrication, housing_heat_loss_W=housing_heat_loss_W,
+                      inlet_layer=inlet_layer)
         run_guarded(check_out, out)
         geometry, oil, options, sol = run_guarded(
             _solve, bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C, isothermal,
             turbulent, n_r, n_theta, carry_over, min_film_um, wall_htc, flow_l_min,
-            flow_split_direct, lubrication, housing_heat_loss_W)
+            flow_split_direct, lubrication, housing_heat_loss_W, inlet_layer)
         limits = run_guarded(_limits, max_temperature_C, min_film_check_um)
         summary = _summary(geometry, oil, sol, inputs, limits, options)
         run_guarded(_write, summary, geometry, oil, options, sol, out)

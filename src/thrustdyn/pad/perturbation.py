@@ -33,7 +33,9 @@ from typing import Sequence
 import numpy as np
 
 from thrustdyn.errors import InputError
-from thrustdyn.pad.cavitation import MassConservingSolution, solve_mass_conserving
+from thrustdyn.pad.cavitation import (
+    MassConservingSolution, layer_demand_m3_s, leading_edge_couette_m3_s, solve_mass_conserving,
+)
 from thrustdyn.pad.geometry import PadGeometry
 from thrustdyn.pad.grid import PadGrid, pad_grid
 from thrustdyn.pad.options import PadSolverOptions
@@ -171,7 +173,14 @@ class FilmLinearisation:
             k_r = k_t = LAMINAR_FLOW_COEFFICIENT
         g_r, g_t = flow_factors(g, h, solution.viscosity_Pa_s, k_r, k_t)
         cond, b = conductances(g, g_r, g_t), couette_rhs(g, h, solution.speed_rad_s)
-        if solution.supply_flow_m3_s is not None or options.cavitation == "mass_conserving":
+        if solution.inlet_layer_m is not None:  # the uniform-thickness inlet of that layer
+            rey = solve_mass_conserving(
+                g, cond, b, h, solution.speed_rad_s, 0.0,
+                solution.inlet_layer_m * leading_edge_couette_m3_s(g, np.ones_like(h),
+                                                                   solution.speed_rad_s),
+                solution.cavitated, options.max_active_set_iterations,
+                inlet_layer="uniform-thickness")
+        elif solution.supply_flow_m3_s is not None or options.cavitation == "mass_conserving":
             starved = solution.supply_flow_m3_s is not None and solution.inlet_fill_fraction < 1.0
             rey = solve_mass_conserving(g, cond, b, h, solution.speed_rad_s, 0.0,
                                         solution.flow_m3_s if starved else None,
@@ -216,6 +225,19 @@ class FilmLinearisation:
             return np.stack(dps)
         rhs += [squeeze_rhs(g, rate) for rate in squeeze_rates]
         return rey.solve_free(np.stack(rhs))
+
+    def layer_demand_m3_s(self) -> float:
+        """The supply whose uniform-thickness inlet layer floods every row of this film
+        (:func:`thrustdyn.pad.cavitation.layer_demand_m3_s`; for a flooded film).
+
+        Returns
+        -------
+        float
+            [m³/s] per pad.
+        """
+        cond = conductances(self.grid, self.g_r, self.g_theta)
+        return layer_demand_m3_s(self.grid, cond, self.reynolds_solution.pressure_Pa,
+                                 self.film_m, self.speed_rad_s)
 
     @property
     def inlet_starved(self) -> bool:

@@ -50,6 +50,10 @@ class PadSolution:
         θ_in [-]: 1 flooded, < 1 starved (:mod:`thrustdyn.pad.cavitation`).
     supply_flow_m3_s : float or None
         Fresh oil per pad [m³/s] (:mod:`thrustdyn.pad.supply`); None: flooded, no supply given.
+    inlet_layer_m : float or None
+        Content h_in of the uniform-thickness inlet layer a directed supply brings to the
+        leading edge (= h_sat, ``OilSupply.inlet_layer`` "uniform-thickness") [m]; None for the
+        film-fraction inlet and without a directed supply.
     wetted_arc_rad : float
         Mean arc from the meniscus to the trailing edge [rad] (the pad angle when the inlet is
         filled).
@@ -127,6 +131,7 @@ class PadSolution:
     film_fraction: np.ndarray = field(repr=False)
     leading_edge_temperature_K: float | None = None
     supply_temperature_K: float | None = None
+    inlet_layer_m: float | None = None
 
     def scalars(self) -> dict:
         """The scalar results as a plain dict (for JSON and tables).
@@ -223,5 +228,5 @@ _SCALAR_UNITS = {
     "wetted_arc_rad": "rad",
     "squeeze_coefficient_N_s_m": "N s/m", "center_of_pressure_r_m": "m",
     "center_of_pressure_theta_rad": "rad", "speed_rad_s": "rad/s", "inlet_temperature_K": "K",
-    "leading_edge_temperature_K": "K", "supply_temperature_K": "K",
+    "leading_edge_temperature_K": "K", "supply_temperature_K": "K", "inlet_layer_m": "m",
 }

@@ -750,7 +750,9 @@ def _supply_results(pb: _Problem, st: _State, en: EnergySolution) -> dict:
     else:
         fill, sigma, demand = en.fill_fraction, 0.0, en.leading_edge_inflow_m3_s
     supply = None if pb.supply is None else pb.supply.flow_per_pad_m3_s(pb.geometry.n_pads)
-    return dict(
+    layer = getattr(rey, "inlet_layer_m", None)
+    extra = {} if layer is None else {"inlet_layer_m": float(layer)}
+    return dict(**extra,
         flow_demand_m3_s=float(demand), inlet_fill_fraction=1.0 - float(sigma),
         supply_flow_m3_s=supply, wetted_arc_rad=wetted_arc_rad(g, fill, rey.contact),
         film_fraction=np.array(fill, dtype=float),
