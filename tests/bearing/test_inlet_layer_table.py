@@ -1,0 +1,71 @@
+"""A directed side's table with the uniform-thickness inlet layer (issue 20, item 2): bearing
+#2 (mid-radius pivot), 270 l/min split equally, 14000 rpm, 55 °C, THD. Its starved branch
+runs from the onset of starvation to zero load at the flat gap the supply fills, which is the
+table's end node; with the film-fraction inlet the same side's branch ends at a fold that
+still carries load."""
+
+import numpy as np
+import pytest
+
+from thrustdyn.bearing.compute import compute_curves
+from thrustdyn.bearing.side_curve import SATURATION_NODE_DEFICIT, supply_demand_m3_s
+from thrustdyn.case import build_bearing
+from thrustdyn.pad import PadSolverOptions, solve_pad_film
+
+OPTIONS = PadSolverOptions(n_r=15, n_theta=21)
+
+
+def _bearing(layer):
+    return build_bearing("decamillo-2", clearance_um=600.0, speed_rpm=14000.0,
+                         inlet_temperature_C=55.0, pad_options=OPTIONS, flow_l_min=270.0,
+                         lubrication="directed", inlet_layer=layer)
+
+
+@pytest.fixture(scope="module")
+def tables(tmp_path_factory):
+    cache = tmp_path_factory.mktemp("cache")
+    return {layer: compute_curves(_bearing(layer), n_positions=21, workers=1, cache_dir=cache)
+            for layer in ("uniform-thickness", "film-fraction")}
+
+
+def test_the_uniform_layer_branch_runs_to_zero_load_at_the_saturation_film(tables):
+    curves = tables["uniform-thickness"]
+    side = curves.direct
+    bearing = _bearing("uniform-thickness")
+    geometry = bearing.direct
+    supply = bearing.side_supply("direct")
+    q = supply.available_per_pad_m3_s(geometry.n_pads, OPTIONS.carry_over)
+    h_sat = 2.0 * q / (bearing.speed_rad_s * geometry.mean_radius_m * geometry.radial_width_m)
+    films, loads = np.asarray(side.film_m), np.asarray(side.load_N)
+    assert np.all(np.diff(loads) < 0.0)  # W(h) monotone along the whole table
+    onset = curves.inputs["onset_films_m"][0]
+    assert onset is not None
+    # the end node: the saturation film, where the side's load vanishes
+    assert films[-1] == pytest.approx(h_sat, rel=10 * SATURATION_NODE_DEFICIT)
+    w_onset = float(np.interp(onset, films, loads))
+    assert loads[-1] < 1e-5 * w_onset
+    assert side.dry_beyond
+
+
+def test_the_onset_is_where_the_layer_just_floods_every_row(tables):
+    bearing = _bearing("uniform-thickness")
+    geometry = bearing.direct
+    onset = tables["uniform-thickness"].inputs["onset_films_m"][0]
+    flooded = solve_pad_film(geometry, bearing.lubricant, film_m=onset,
+                             speed_rad_s=bearing.speed_rad_s,
+                             inlet_temperature_K=bearing.inlet_temperature_K, options=OPTIONS)
+    supply = bearing.side_supply("direct")
+    q = supply.available_per_pad_m3_s(geometry.n_pads, OPTIONS.carry_over)
+    assert supply_demand_m3_s(geometry, flooded, OPTIONS, supply) == pytest.approx(q, rel=1e-6)
+    # the whole pad draws less there: the film-fraction inlet starves at a thicker film
+    assert flooded.flow_demand_m3_s < q
+    assert tables["film-fraction"].inputs["onset_films_m"][0] > onset
+
+
+def test_the_film_fraction_branch_ends_with_load_on_it(tables):
+    side = tables["film-fraction"].direct
+    uniform = tables["uniform-thickness"].direct
+    assert side.dry_beyond
+    # its end carries thousands of times the uniform layer's end load: the jump at the band
+    assert float(side.load_N[-1]) > 1e3 * float(uniform.load_N[-1])
+    assert float(side.film_m[-1]) < float(uniform.film_m[-1])
