@@ -81,9 +81,15 @@ CACHED_ALLOWED = ("numpy",)
 verified .npz entry and interpolated with NumPy; no scipy, xarray or pandas)."""
 
 
-def test_a_cached_curves_command_loads_only_numpy(tmp_path):
+@pytest.mark.parametrize("supply", [
+    [],
+    # a directed supply starving the sides: the starved branches' cache keys and the supply
+    # check before any solve (issue 20; they loaded scipy through the pad solver and grid)
+    ["--bearing", "decamillo-2", "--flow-l-min", "270", "--lubrication", "directed"],
+], ids=["flooded", "directed"])
+def test_a_cached_curves_command_loads_only_numpy(tmp_path, supply):
     # the first call solves the pads and fills the cache; the second reads it back
-    argv = ["curves", "--positions", "7", "--isothermal", "--workers", "1", "--json"]
+    argv = ["curves", "--positions", "7", "--isothermal", "--workers", "1", "--json", *supply]
     env = dict(os.environ, THRUSTDYN_CACHE_DIR=str(tmp_path / "cache"), PYTHONPATH=os.pathsep.join(
         [str(SRC), *filter(None, [os.environ.get("PYTHONPATH")])]))
     first = subprocess.run([sys.executable, "-m", "thrustdyn.cli.main", *argv],

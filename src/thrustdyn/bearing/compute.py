@@ -517,7 +517,7 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
                 last += 1
             if last == films.size - 1:  # flooded over the whole float
                 continue
-            from thrustdyn.pad.solver import STARVED_END_RTOL  # a supplied side's: scipy
+            from thrustdyn.pad.supply import STARVED_END_RTOL  # no scipy (a cached command)
 
             key = cache_key("side-starved-onset-branch", {
                 "geometry": geometry, "lubricant": side.lubricant, "speed_rad_s": side.speed_rad_s,
@@ -614,13 +614,12 @@ def check_supply_fills_a_film(bearing) -> None:
         side = bearing.side_bearing(name)
         if not _directed(side):
             continue
-        from thrustdyn.pad import pad_grid  # the pad grid's sparse algebra: only when supplied
-        from thrustdyn.pad.cavitation import saturated_film_m
-
         geometry = bearing.direct if index == 0 else bearing.reverse_geometry
         options = bearing.pad_options
         q = side.oil_supply.available_per_pad_m3_s(geometry.n_pads, options.carry_over)
-        h_sat = saturated_film_m(pad_grid(geometry, options), q, bearing.speed_rad_s)
+        # the closed form, which saturated_film_m's trapezoid sum equals to round-off (no pad
+        # grid: its sparse algebra would load scipy in a cached command)
+        h_sat = 2.0 * q / (bearing.speed_rad_s * geometry.mean_radius_m * geometry.radial_width_m)
         if h_sat < options.min_film_m:
             raise InputError("flow_l_min", _bearing_flow_l_min(bearing), (
                 f"the supply is too small for a film on the {name} side of {geometry.name}: "

@@ -412,7 +412,7 @@ def starved_branch(bearing, geometry, film_m: float,
         (not a film: the table is not extended past it).
     """
     from thrustdyn.pad import solve_pad_film, solve_pad_load
-    from thrustdyn.pad.solver import STARVED_END_RTOL  # here: the solver imports scipy
+    from thrustdyn.pad.supply import STARVED_END_RTOL
 
     o = bearing.pad_options
     # a converged point does not depend on the cap; a load past the branch's end fails sooner

@@ -46,7 +46,7 @@ from thrustdyn.pad.reynolds import (
     squeeze_rhs,
 )
 from thrustdyn.pad.solution import PadSolution
-from thrustdyn.pad.supply import OilSupply, as_supply
+from thrustdyn.pad.supply import STARVED_END_RTOL, OilSupply, as_supply
 from thrustdyn.pad.turbulence import (
     LAMINAR_FLOW_COEFFICIENT, flow_factor_film_exponents, local_reynolds, turbulent_coefficients,
 )
@@ -1001,14 +1001,6 @@ def solve_pad_load(
     if st.film_m.min() < pb.options.min_film_m:
         _raise_closure(pb, st, w)
     return _result(pb, st, en, it, free_tilt=True)
-
-
-STARVED_END_RTOL = 1e-2
-"""The end of a starved branch followed down in the load is located to this relative load:
-between the last load with a starved equilibrium and the first without one, a geometric
-bisection in load until their ratio is below 1 + STARVED_END_RTOL (the pad command's "ends at"
-load and the bearing tables' end node, ``bearing.side_curve``). Without it the end would be
-wherever the load sequence stopped, up to one load step short of it."""
 
 
 def _starved_load_from_above(geometry, lubricant, load_N, error, **run) -> PadSolution:

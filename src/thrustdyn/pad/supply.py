@@ -71,6 +71,15 @@ from thrustdyn.errors import InputError
 from thrustdyn.lubricant.oil import _Validated
 
 
+STARVED_END_RTOL = 1e-2
+"""The end of a starved branch followed down in the load is located to this relative load:
+between the last load with a starved equilibrium and the first without one, a geometric
+bisection in load until their ratio is below 1 + STARVED_END_RTOL (the pad command's "ends at"
+load and the bearing tables' end node, ``bearing.side_curve``). Without it the end would be
+wherever the load sequence stopped, up to one load step short of it. (Defined here, beside the
+supply, not in the solver: a cached command on a directed supply reads it for its tables'
+cache key without importing the solver and scipy.)"""
+
 INLET_LAYERS = ("film-fraction", "uniform-thickness")
 """The radial distributions of a directed supply's oil at a starved leading edge
 (``OilSupply.inlet_layer``)."""
