@@ -5,7 +5,7 @@ temperature, the paper's model)."""
 import pytest
 
 from thrustdyn.case import case_bearings, case_with_flow, load_case
-from thrustdyn.parameter_sets import RIG_LUBRICATION
+from thrustdyn.parameter_sets import RIG_INLET_LAYER, RIG_LUBRICATION
 from thrustdyn.parameter_sets.rig_supply import __doc__ as RIG_SUPPLY_DOC
 
 
@@ -13,11 +13,12 @@ from thrustdyn.parameter_sets.rig_supply import __doc__ as RIG_SUPPLY_DOC
 def test_builtin_cases_state_the_rig_arrangement_per_bearing(name):
     case = load_case(name)
     assert {b.name: b.lubrication for b in case.bearings} == dict(RIG_LUBRICATION)
+    assert {b.name: b.inlet_layer for b in case.bearings} == dict(RIG_INLET_LAYER)
 
 
 def test_the_arrangement_quotes_the_paper_and_states_its_assumptions():
     assert "conventional flooded designs" in RIG_SUPPLY_DOC
-    for label in ("R1", "R2", "R3", "R4", "R5"):
+    for label in ("R1", "R2", "R3", "R4", "R5", "R6"):
         assert f"{label}:" in RIG_SUPPLY_DOC
 
 
@@ -35,3 +36,14 @@ def test_with_a_supply_the_rig_pads_are_in_a_flooded_housing():
         for side in ("direct", "reverse"):
             supply = bearing.side_supply(side)
             assert supply.lubrication == "flooded-housing" and supply.housing_heat_loss_W == 0.0
+
+
+def test_the_directed_alternative_takes_the_stated_inlet_layer_and_a_housing_none():
+    case = load_case("decamillo-rig")
+    directed = case_bearings(case_with_flow(case, 270.0, None, "directed"))
+    flooded = case_bearings(case_with_flow(case, 270.0))
+    for name, bearing in directed.items():
+        assert bearing.side_supply("direct").inlet_layer == RIG_INLET_LAYER[name]
+    # in the stated flooded housings the layer is stated but never used: the housing's pads
+    # are full (pad.supply; their curves do not depend on it, tests/bearing)
+    assert all(b.side_supply("direct").lubrication == "flooded-housing" for b in flooded.values())

@@ -200,7 +200,9 @@ def pad_fill_lag(geometry: PadGeometry, lubricant: Lubricant, solution: PadSolut
                  options: PadSolverOptions | None = None,
                  time_constant_s: float | None = None) -> FillLag | None:
     """The lagged inlet fill of a starved pad (:class:`FillLag`), or None when its inlet is
-    not starved (a flooded or fed pad has no meniscus to lag).
+    not starved (a flooded or fed pad has no meniscus to lag) or is fed a uniform-thickness
+    layer (``OilSupply.inlet_layer``: the layer of a steady supply arrives unchanged whatever
+    the pad does; only the film-fraction inlet's void lags).
 
     Parameters
     ----------

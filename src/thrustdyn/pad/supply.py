@@ -29,6 +29,35 @@ Q_avail = Q_supply/(1 − κ) (supply plus carry-over κ·Q_avail), and its ener
 T_LE = T_supply + κ (T_trailing − T_supply) in both regimes (no jump at the onset of
 starvation). The supply temperature is the solve's ``inlet_temperature_K``.
 
+Inlet layer (``OilSupply.inlet_layer``): the radial distribution of the oil a directed supply
+brings to a starved leading edge. The supply sets the flow Q_avail reaching a pad; how that oil
+is spread over the pad's radial width is a separate physical statement:
+
+- "uniform-thickness": the collar carries a layer of uniform content across the pad's width,
+  the flat gap the oil fills, h_in = h_sat = 2Q_avail/(Ω r_m B). Each radius of the leading
+  edge takes at most that layer (``pad/cavitation.py``): where the pad's gap is wider the row
+  starves and its film starts at a meniscus, where it is narrower the row is full and rejects
+  the rest. The layer is laid by the groove or spray bar upstream of the pad, so it does not
+  depend on the pad's own gap; this is the inlet layer of the starvation literature (a layer
+  of given thickness ahead of the film: Chevalier, Lubrecht, Cann, Colin & Dalmaz, "Film
+  thickness in starved EHL point contacts", J. Tribol. 120 (1998) 126-133; Damiens, Venner,
+  Cann & Lubrecht, "Starved lubrication of elliptical EHD contacts", J. Tribol. 126 (2004)
+  105-111, for layers that vary across the track). A directed supply's radial location
+  changes a pad's load capacity markedly (J. Lubr. Technol. 103 (1981) 355, a flat sector pad
+  with free wetted boundaries): the layer's distribution is part of the model, not a detail.
+- "film-fraction" (the default, the model before the layer was built): one fill fraction θ_in
+  of the local leading-edge gap at every radius, i.e. a layer proportional to the pad's own gap
+  there. No supply knows the pad's gap, so this is a modelling convenience; it coincides with
+  the uniform layer where the leading-edge gap is uniform in r and the meniscus lies inside the
+  pad (tests/pad/test_inlet_layer.py). With a mid-radius pivot it ends the starved branch at a
+  fold at a finite load (README "Oil supply"); the uniform layer's branch runs to zero load at
+  h_sat.
+
+A flooded housing has no inlet layer (every leading edge full): the choice does not apply there
+and its results do not depend on it. The fill lag (``pad.dynamics.pad_fill_lag``) is the lag of
+the film-fraction inlet's void; a uniform layer arriving from a steady supply does not change
+with the pad's motion, so that inlet has no lagged void (the function returns None).
+
 Carry-over per arrangement (a documented input, ``PadSolverOptions.carry_over``, not a default
 taken from a correlation):
 

@@ -13,10 +13,10 @@ from thrustdyn.parameter_sets.bearings import BEARINGS, bearing_parameters
 from thrustdyn.parameter_sets.lubricants import LUBRICANTS, lubricant_key, lubricant_parameters
 from thrustdyn.parameter_sets.rig_chain import CHAIN_PRESETS, HERTZ_PIVOT_EXAMPLE, RIG_CHAIN
 from thrustdyn.parameter_sets.rig_rotor import RIG_ROTOR
-from thrustdyn.parameter_sets.rig_supply import RIG_LUBRICATION, RIG_SUPPLY_SOURCE
+from thrustdyn.parameter_sets.rig_supply import RIG_INLET_LAYER, RIG_LUBRICATION, RIG_SUPPLY_SOURCE
 from thrustdyn.parameter_sets.table4 import RIG_BEARINGS, TABLE4, Table4Study, get_table4_study
 
 __all__ = ["BEARINGS", "CHAIN_PRESETS", "HERTZ_PIVOT_EXAMPLE", "LUBRICANTS", "RIG_BEARINGS",
-           "RIG_CHAIN", "RIG_LUBRICATION", "RIG_ROTOR", "RIG_SUPPLY_SOURCE", "TABLE4",
+           "RIG_CHAIN", "RIG_INLET_LAYER", "RIG_LUBRICATION", "RIG_ROTOR", "RIG_SUPPLY_SOURCE", "TABLE4",
            "Table4Study", "bearing_parameters", "get_table4_study", "lubricant_key",
            "lubricant_parameters"]

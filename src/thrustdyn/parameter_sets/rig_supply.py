@@ -37,6 +37,17 @@ Assumed where the paper is silent:
   default): without it the pads are flooded at the case's inlet temperature, the paper's model,
   whatever the arrangement.
 
+- R6: the directed alternative's inlet layer (``[[bearings]] inlet_layer``,
+  ``OilSupply.inlet_layer``): the paper does not describe a starved inlet (its model fills the
+  wedge). Its LEG grooves run across each pad's radial width at the leading edge, so the oil a
+  starved pad receives is laid across that width by the groove upstream of the film, not in
+  proportion to the pad's own gap: ``"uniform-thickness"`` (a layer of uniform content, the
+  flat gap the supply fills; ``thrustdyn.pad.supply`` "Inlet layer", with its sources). The
+  groove's own distribution (its feed holes, centrifugal spreading) is not given, so no
+  radially varying layer is assumed. The library's default stays ``"film-fraction"`` (the
+  former model), which the rig case no longer uses. In the stated flooded housings (R1) there
+  is no inlet layer and R6 has no effect.
+
 Consequence: with no ``flow_l_min`` the arrangement has no effect (the main job's Table 4
 results); with one (``--flow-l-min``, the flow sweep) the pads stay full and the supply sets the
 bath temperature. The directed arrangement stays available (``lubrication = "directed"``) to
@@ -51,10 +62,16 @@ from thrustdyn.parameter_sets._frozen import frozen
 
 RIG_SUPPLY_SOURCE = ("Dassi, Chatterton & Pennacchi, section 2.2 ('conventional flooded designs', "
                      "LEG lubrication) and sections 3.1, 5.3; drains, seals, heat loss and "
-                     "carry-over assumed (R2-R4)")
+                     "carry-over assumed (R2-R4); the directed alternative's inlet layer assumed (R6)")
 
 RIG_LUBRICATION: Mapping[str, str] = frozen({
     "bearing-1": "flooded-housing",
     "bearing-2": "flooded-housing",
 })
 """The rig's bearings (case names) -> their stated arrangement (R1)."""
+
+RIG_INLET_LAYER: Mapping[str, str] = frozen({
+    "bearing-1": "uniform-thickness",
+    "bearing-2": "uniform-thickness",
+})
+"""The rig's bearings (case names) -> the inlet layer of their directed alternative (R6)."""
