@@ -344,7 +344,7 @@ it ends sooner at its fold)."""
 SATURATION_NODE_DEFICIT = 1e-6
 """A uniform-thickness inlet's branch runs to zero load at the flat gap the supply fills,
 h_sat: its end node is the film-driven equilibrium at h_sat·(1 − this), where the load is
-below 1e-6 of the onset's (W falls linearly to 0 at h_sat; at h_sat itself the pad is flat,
+about 1e-6 of the onset's (W falls linearly to 0 at h_sat; at h_sat itself the pad is flat,
 its film just filled, and carries nothing)."""
 
 
@@ -388,6 +388,14 @@ def starved_branch(bearing, geometry, film_m: float,
     radial width there) pitch and roll vanish together and the branch runs to zero load at
     h_sat (tests/pad/test_starved_branch.py). The side's film ends at the fold: beyond it the
     pad carries no film (``SideTable.dry_beyond``) and the side's load jumps to zero.
+
+    All of the above is the film-fraction inlet's (``OilSupply.inlet_layer``). With the
+    uniform-thickness layer a row whose gap is wider than the layer starves on its own, the
+    centre of pressure stays on the mid-radius pivot with a small roll, and the branch runs
+    to zero load at h_sat (W falling linearly there): the loop reaches
+    ``STARVED_MIN_LOAD_FRACTION`` of the onset's load and the end node is the film-driven
+    equilibrium just below h_sat (``SATURATION_NODE_DEFICIT``), whose load is about 1e-6 of the
+    onset's: no jump in F at the film's end (tests/bearing/test_inlet_layer_table.py).
 
     Parameters
     ----------
