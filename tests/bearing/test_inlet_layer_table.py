@@ -69,3 +69,24 @@ def test_the_film_fraction_branch_ends_with_load_on_it(tables):
     # its end carries thousands of times the uniform layer's end load: the jump at the band
     assert float(side.load_N[-1]) > 1e3 * float(uniform.load_N[-1])
     assert float(side.film_m[-1]) < float(uniform.film_m[-1])
+
+
+def test_the_face_stiffness_at_the_uniform_layer_end_does_not_depend_on_the_load_step(monkeypatch):
+    """The end node is at h_sat, where W falls linearly to 0: the end slope (the face
+    stiffness of a band edge) is the same for load steps of 15 % and 30 % (the film-fraction
+    inlet's fold end varies by about 4 % over steps of 10-30 %)."""
+    import thrustdyn.bearing.side_curve as side_curve
+
+    coarse = PadSolverOptions(thermal=False, n_r=9, n_theta=13)
+    bearing = build_bearing("decamillo-2", clearance_um=260.0, speed_rpm=14000.0,
+                            inlet_temperature_C=55.0, pad_options=coarse, flow_l_min=270.0,
+                            lubrication="directed", inlet_layer="uniform-thickness")
+    slopes, ends = [], []
+    for ratio in (0.7, 0.85):
+        monkeypatch.setattr(side_curve, "STARVED_LOAD_RATIO", ratio)
+        films, rows, at_fold = side_curve.starved_branch(bearing, bearing.direct, 50e-6, False)
+        assert at_fold and np.all(np.diff(rows[:, 0]) < 0.0)
+        slopes.append(-(rows[-1, 0] - rows[-2, 0]) / (films[-1] - films[-2]))
+        ends.append(films[-1])
+    assert slopes[0] == pytest.approx(slopes[1], rel=1e-2)
+    assert ends[0] == pytest.approx(ends[1], rel=1e-9)
