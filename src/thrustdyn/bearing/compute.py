@@ -27,7 +27,7 @@ from thrustdyn.bearing.parallel import parallel_map
 from thrustdyn.processes import resolve_workers
 from thrustdyn.bearing.positions import position_grid
 from thrustdyn.bearing.side_curve import (
-    FLOODED_COLUMNS, run_tasks, side_table_from_points, solve_side_run,
+    FLOODED_COLUMNS, fed_film_between, run_tasks, side_table_from_points, solve_side_run,
     starved_side_branch,
     supplied_rows,
 )
@@ -506,27 +506,37 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
             if not _directed(side):
                 continue
             ok = np.all(np.isfinite(pts), axis=1)
-            if not ok.any():
+            fed_lo = None
+            if not ok.any() and side.oil_supply.inlet_layer == "uniform-thickness" and films.size > 1:
+                # the uniform layer starves the hungriest row at thinner films than the
+                # film-fraction inlet: the onset may lie between the thinnest film (a film too
+                # thin for the pad) and the next, where the grid has no fed film
+                fed_lo = fed_film_between(side, geometry, float(films[0]), float(films[1]))
+            if not ok.any() and fed_lo is None:
                 raise InputError("flow_l_min", _bearing_flow_l_min(bearing), (
                     f"the supply is too small for a film on the {_side_name(bearing, i)}: "
                     f"{_side_flow_l_min(side, geometry):.4g} l/min to that side starves its pads "
                     f"at every film of the float, even the thinnest ({m_to_um(films[0]):.4g} µm)"))
-            first = int(np.argmax(ok))
-            last = first
-            while last + 1 < films.size and ok[last + 1]:
-                last += 1
-            if last == films.size - 1:  # flooded over the whole float
-                continue
+            if fed_lo is None:
+                first = int(np.argmax(ok))
+                last = first
+                while last + 1 < films.size and ok[last + 1]:
+                    last += 1
+                if last == films.size - 1:  # flooded over the whole float
+                    continue
+                film_lo, film_hi, kept = float(films[last]), float(films[last + 1]), np.arange(first, last + 1)
+            else:
+                film_lo, film_hi, kept = fed_lo, float(films[1]), np.arange(0)
             from thrustdyn.pad.supply import STARVED_END_RTOL  # no scipy (a cached command)
 
             key = cache_key("side-starved-onset-branch", {
                 "geometry": geometry, "lubricant": side.lubricant, "speed_rad_s": side.speed_rad_s,
                 "inlet_temperature_K": side.inlet_temperature_K, "options": side.pad_options,
-                "film_lo_m": float(films[last]), "film_hi_m": float(films[last + 1]),
+                "film_lo_m": film_lo, "film_hi_m": film_hi,
                 "with_free": with_free, "oil_supply": side.oil_supply,
                 "end_rtol": STARVED_END_RTOL,  # the branch's end located to this load
             })
-            owner = (r, i, np.arange(first, last + 1))
+            owner = (r, i, kept)
             if key in pending:
                 pending[key][1].append(owner)
                 continue
@@ -538,8 +548,7 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
                     bool(hit.attrs.get("ends_at_fold", 0)))
                 _join_branch(out, owner, branch)
                 continue
-            pending[key] = ((side, geometry, float(films[last]), float(films[last + 1]),
-                             with_free), [owner])
+            pending[key] = ((side, geometry, film_lo, film_hi, with_free), [owner])
     if pending:
         tasks = [task for task, _ in pending.values()]
         branches = parallel_map(starved_side_branch, tasks,
@@ -569,6 +578,9 @@ def _join_branch(out, owner, branch):
     r, i, flooded = owner
     films, points, _, _ = out[r][i]
     b_films, b_rows, has_onset, at_fold = branch
+    if flooded.size == 0:  # no fed film of the grid (fed_film_between found the bracket)
+        out[r][i] = (b_films, b_rows, float(b_films[0]) if has_onset else None, at_fold)
+        return
     last = flooded[-1]
     if has_onset and flooded.size > 1 and (
             b_films[0] - films[last] < ONSET_MERGE_FRACTION * (films[last] - films[last - 1])):

@@ -15,6 +15,8 @@ dh/ds = k_p/(k_p + k_film) (low-frequency limit of the series impedance).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from thrustdyn.bearing.condensation import free_tilt_limit
@@ -251,6 +253,53 @@ def run_tasks(bearing, geometry, films_m, with_free: bool, n_runs: int) -> list:
 ONSET_FLOW_RTOL = 1e-9
 """Relative tolerance on the onset film of :func:`starvation_onset` (the flooded demand is
 nearly proportional to the film, so the demand matches the supply to about the same)."""
+
+
+FED_FILM_BISECTIONS = 12
+"""Geometric bisections of :func:`fed_film_between` (a bracket of 2¹² in ln h)."""
+
+
+def fed_film_between(bearing, geometry, film_lo_m: float, film_hi_m: float) -> float | None:
+    """A film in (film_lo_m, film_hi_m) whose flooded pad the supply feeds, or None.
+
+    For a side whose table has no fed film (the thinnest film too thin for the pad, the next
+    already starved): a geometric bisection, a film whose flooded solve fails being too thin
+    and one the supply does not feed too thick (``FED_FILM_BISECTIONS`` flooded solves at
+    most). The film found and ``film_hi_m`` then bracket the onset of starvation
+    (:func:`starvation_onset`).
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        With the side's ``oil_supply`` (a side bearing).
+    geometry : PadGeometry
+        The side's pads.
+    film_lo_m, film_hi_m : float
+        Two neighbouring films of the table [m].
+
+    Returns
+    -------
+    float or None
+        The fed film [m].
+    """
+    from thrustdyn.pad import solve_pad_film
+
+    o = bearing.pad_options
+    q = bearing.oil_supply.available_per_pad_m3_s(geometry.n_pads, o.carry_over)
+    lo, hi = film_lo_m, film_hi_m
+    for _ in range(FED_FILM_BISECTIONS):
+        mid = math.sqrt(lo * hi)
+        try:
+            sol = solve_pad_film(geometry, bearing.lubricant, film_m=mid,
+                                 speed_rad_s=bearing.speed_rad_s,
+                                 inlet_temperature_K=bearing.inlet_temperature_K, options=o)
+        except (FilmClosureError, ConvergenceError):
+            lo = mid
+            continue
+        if supply_demand_m3_s(geometry, sol, o, bearing.oil_supply) <= q:
+            return mid
+        hi = mid
+    return None
 
 
 def starvation_onset(bearing, geometry, film_lo_m: float, film_hi_m: float,
