@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from thrustdyn.bearing.compute import compute_curves
-from thrustdyn.bearing.side_curve import SATURATION_NODE_DEFICIT, supply_demand_m3_s
+from thrustdyn.bearing.side_curve import STARVED_LOAD_RATIO, STARVED_MIN_LOAD_FRACTION, supply_demand_m3_s
 from thrustdyn.case import build_bearing
 from thrustdyn.pad import PadSolverOptions, solve_pad_film
 
@@ -40,11 +40,21 @@ def test_the_uniform_layer_branch_runs_to_zero_load_at_the_saturation_film(table
     assert np.all(np.diff(loads) < 0.0)  # W(h) monotone along the whole table
     onset = curves.inputs["onset_films_m"][0]
     assert onset is not None
-    # the end node: the saturation film, where the side's load vanishes
-    assert films[-1] == pytest.approx(h_sat, rel=10 * SATURATION_NODE_DEFICIT)
+    # the end node: the side's load nearly gone (the branch followed to the safeguard
+    # fraction of the onset's load, not stopped by a fold), next to the saturation film
     w_onset = float(np.interp(onset, films, loads))
-    assert loads[-1] < 1e-5 * w_onset
+    assert loads[-1] < STARVED_MIN_LOAD_FRACTION / STARVED_LOAD_RATIO * w_onset
+    assert films[-1] < h_sat and films[-1] == pytest.approx(h_sat, rel=1e-3)
+    # W falls linearly to zero at the closed-form flat gap: the last two nodes extrapolate to it
+    h0 = films[-1] + loads[-1] * (films[-1] - films[-2]) / (loads[-2] - loads[-1])
+    assert h0 == pytest.approx(h_sat, rel=1e-5)
     assert side.dry_beyond
+    # the law's one-sided stiffness at the band edge is the branch's slope there (the chord of
+    # its last step), not a fraction of it
+    x_edge = curves.dead_band_m[0]
+    chord = (loads[-2] - loads[-1]) / (films[-1] - films[-2])
+    k_edge = float(curves.stiffness(x_edge - 1e-12 * curves.clearance_m))
+    assert k_edge == pytest.approx(chord, rel=0.05)
 
 
 def test_the_onset_is_where_the_layer_just_floods_every_row(tables):
@@ -66,8 +76,9 @@ def test_the_film_fraction_branch_ends_with_load_on_it(tables):
     side = tables["film-fraction"].direct
     uniform = tables["uniform-thickness"].direct
     assert side.dry_beyond
-    # its end carries thousands of times the uniform layer's end load: the jump at the band
-    assert float(side.load_N[-1]) > 1e3 * float(uniform.load_N[-1])
+    # its end (a fold) carries about ten times the uniform layer's end (1e-3 of its onset
+    # load, STARVED_MIN_LOAD_FRACTION): the jump at the band edge
+    assert float(side.load_N[-1]) > 5.0 * float(uniform.load_N[-1])
     assert float(side.film_m[-1]) < float(uniform.film_m[-1])
 
 
@@ -89,4 +100,4 @@ def test_the_face_stiffness_at_the_uniform_layer_end_does_not_depend_on_the_load
         slopes.append(-(rows[-1, 0] - rows[-2, 0]) / (films[-1] - films[-2]))
         ends.append(films[-1])
     assert slopes[0] == pytest.approx(slopes[1], rel=1e-2)
-    assert ends[0] == pytest.approx(ends[1], rel=1e-9)
+    assert ends[0] == pytest.approx(ends[1], rel=1e-4)  # both within 0.1 % of the load of h_sat

@@ -68,12 +68,22 @@ def test_frf_at_zero_load_in_a_band_gives_the_floating_orbit_and_the_faces(flow)
     assert any("floats in the dead bands" in w for w in data["warnings"])
 
 
-def test_frf_inside_a_band_edge_jump_is_one_line_naming_the_band():
-    res = runner.invoke(app, ["frf", "--flow-l-min", "166.6", "--harmonics", "1",
-                              "--load-kN", "0.1", *COARSE])
+def test_frf_inside_a_band_edge_jump_is_one_line_naming_the_band(tmp_path):
+    # the film-fraction inlet: its starved film ends at a fold carrying load, a jump in F
+    case = _directed_case(tmp_path, 166.6, inlet_layer="film-fraction")
+    res = runner.invoke(app, ["frf", "--case", case, "--harmonics", "1", "--load-kN", "0.1",
+                              "--positions", "9", "--workers", "1"])
     assert res.exit_code == 2
     assert "dead band" in res.output and "modes" in res.output
     assert res.output.strip().count("\n") == 0
+
+
+def test_frf_at_a_light_load_on_the_uniform_layer_face_answers():
+    """The rig case's uniform-thickness layer (rig_supply R6): the starved film runs to zero
+    load at the band edge, so F has no jump there and a light load rests on the face."""
+    data = _json(["frf", "--flow-l-min", "166.6", "--harmonics", "1", "--load-kN", "0.1",
+                  "--json", *COARSE])
+    assert data["response"]["success"]
 
 
 def test_transient_at_zero_load_in_a_band_integrates_through_the_clearance():
@@ -159,13 +169,16 @@ def test_pad_stability_in_a_band_gives_the_modes_on_each_face():
     assert any("dead band" in w for w in data["warnings"])
 
 
-def _directed_case(tmp_path, flow):
-    """The built-in rig case with a directed supply of ``flow`` l/min per bearing."""
+def _directed_case(tmp_path, flow, inlet_layer=None):
+    """The built-in rig case with a directed supply of ``flow`` l/min per bearing (and
+    another inlet layer than the case's, if given)."""
     from importlib.resources import files
 
     text = files("thrustdyn.case").joinpath("builtin/decamillo-rig.toml").read_text()
     text = text.replace('lubrication = "flooded-housing"',
                         f'lubrication = "directed"\nflow_l_min = {flow}')
+    if inlet_layer is not None:
+        text = text.replace('inlet_layer = "uniform-thickness"', f'inlet_layer = "{inlet_layer}"')
     path = tmp_path / "directed.toml"
     path.write_text(text)
     return str(path)

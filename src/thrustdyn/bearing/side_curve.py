@@ -390,11 +390,6 @@ STARVED_END_MERGE = 0.05
 STARVED_MIN_LOAD_FRACTION = 1e-3
 """The starved branch ends at this fraction of the load at the onset of starvation (a safeguard:
 it ends sooner at its fold)."""
-SATURATION_NODE_DEFICIT = 1e-6
-"""A uniform-thickness inlet's branch runs to zero load at the flat gap the supply fills,
-h_sat: its end node is the film-driven equilibrium at h_sat·(1 − this), where the load is
-about 1e-6 of the onset's (W falls linearly to 0 at h_sat; at h_sat itself the pad is flat,
-its film just filled, and carries nothing)."""
 
 
 def starved_branch(bearing, geometry, film_m: float,
@@ -442,9 +437,11 @@ def starved_branch(bearing, geometry, film_m: float,
     uniform-thickness layer a row whose gap is wider than the layer starves on its own, the
     centre of pressure stays on the mid-radius pivot with a small roll, and the branch runs
     to zero load at h_sat (W falling linearly there): the loop reaches
-    ``STARVED_MIN_LOAD_FRACTION`` of the onset's load and the end node is the film-driven
-    equilibrium just below h_sat (``SATURATION_NODE_DEFICIT``), whose load is about 1e-6 of the
-    onset's: no jump in F at the film's end (tests/bearing/test_inlet_layer_table.py).
+    ``STARVED_MIN_LOAD_FRACTION`` of the onset's load, its last node, within about that
+    fraction of h_sat − h_onset of h_sat; the jump in F at the film's end is that fraction of
+    the onset's load (tests/bearing/test_inlet_layer_table.py). No node closer to h_sat: the
+    tables interpolate ln W against ln s, which cannot follow W → 0 linearly, and a node at
+    W ≈ 0 would make the end slope (a face's stiffness) a fraction of the true one.
 
     Parameters
     ----------
@@ -521,12 +518,6 @@ def starved_branch(bearing, geometry, film_m: float,
             rows.append(row)
         else:
             end = (sol.film_pivot_m, row)  # only the located end becomes a node
-    if end is None and at_fold and films and bearing.oil_supply.inlet_layer == "uniform-thickness":
-        end = _saturation_node(bearing, geometry, sol, o, with_free, run)
-        if end is not None and end[0] > films[-1]:
-            films.append(end[0])
-            rows.append(end[1])
-        end = None
     if end is not None:
         # an end closer to the last step's node than a fraction of a step replaces that node
         # (two nearly coincident nodes would make the end slope a difference of solver noise)
@@ -537,26 +528,6 @@ def starved_branch(bearing, geometry, film_m: float,
         films.append(end[0])
         rows.append(end[1])
     return np.asarray(films), np.asarray(rows).reshape(-1, 7), at_fold
-
-
-def _saturation_node(bearing, geometry, sol, options, with_free, run):
-    """(film, row) of the uniform-thickness inlet's end node, just below h_sat
-    (``SATURATION_NODE_DEFICIT``), or None if that film-driven solve fails."""
-    from thrustdyn.pad import solve_pad_film
-    from thrustdyn.pad.cavitation import saturated_film_m
-    from thrustdyn.pad.grid import pad_grid
-
-    q = bearing.oil_supply.available_per_pad_m3_s(geometry.n_pads, options.carry_over)
-    h_sat = saturated_film_m(pad_grid(geometry, options), q, bearing.speed_rad_s)
-    try:
-        end = solve_pad_film(geometry, bearing.lubricant,
-                             film_m=h_sat * (1.0 - SATURATION_NODE_DEFICIT), initial_guess=sol,
-                             **run)
-    except (FilmClosureError, ConvergenceError):
-        return None
-    if not end.load_N > 0.0:
-        return None
-    return end.film_pivot_m, point_row(geometry, bearing.lubricant, end, options, with_free)
 
 
 def starved_side_branch(task) -> tuple[np.ndarray, np.ndarray, bool, bool]:
