@@ -498,6 +498,7 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
     cached), the branches not in the cache solved together in one pool (parallel_map)."""
     cache = ResultCache(cache_dir) if use_cache else None
     out, pending = [], {}  # pending: branch key -> (task, [(r, i, flooded indices), ...])
+    no_film = {}  # (r, i) of uniform-layer sides without a fed film on their grid
     for r, ((bearing, sides), points) in enumerate(zip(requests, all_points)):
         out.append([])
         for i, ((geometry, films, side), pts) in enumerate(zip(sides, points)):
@@ -512,6 +513,8 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
                 # film-fraction inlet: the onset may lie between the thinnest film (a film too
                 # thin for the pad) and the next, where the grid has no fed film
                 fed_lo = fed_film_between(side, geometry, float(films[0]), float(films[1]))
+                if fed_lo is None:  # starved from the thinnest film on: the branch from there
+                    fed_lo = float(films[0])
             if not ok.any() and fed_lo is None:
                 raise InputError("flow_l_min", _bearing_flow_l_min(bearing), (
                     f"the supply is too small for a film on the {_side_name(bearing, i)}: "
@@ -526,7 +529,8 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
                     continue
                 film_lo, film_hi, kept = float(films[last]), float(films[last + 1]), np.arange(first, last + 1)
             else:
-                film_lo, film_hi, kept = fed_lo, float(films[1]), np.arange(0)
+                film_lo, film_hi, kept = fed_lo, max(fed_lo, float(films[1])), np.arange(0)
+                no_film[(r, i)] = (bearing, i, side, geometry, films)
             from thrustdyn.pad.supply import STARVED_END_RTOL  # no scipy (a cached command)
 
             key = cache_key("side-starved-onset-branch", {
@@ -564,6 +568,12 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
                 cache.put(key, ds)
             for owner in owners:
                 _join_branch(out, owner, branch)
+    for (r, i), (bearing, index, side, geometry, films) in no_film.items():
+        if out[r][i][0].size == 0:  # neither a fed film nor a starved branch on the float
+            raise InputError("flow_l_min", _bearing_flow_l_min(bearing), (
+                f"the supply is too small for a film on the {_side_name(bearing, index)}: "
+                f"{_side_flow_l_min(side, geometry):.4g} l/min to that side starves its pads "
+                f"at every film of the float, even the thinnest ({m_to_um(films[0]):.4g} µm)"))
     return out
 
 
