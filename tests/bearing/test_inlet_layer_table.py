@@ -101,3 +101,21 @@ def test_the_face_stiffness_at_the_uniform_layer_end_does_not_depend_on_the_load
         ends.append(films[-1])
     assert slopes[0] == pytest.approx(slopes[1], rel=1e-2)
     assert ends[0] == pytest.approx(ends[1], rel=1e-4)  # both within 0.1 % of the load of h_sat
+
+
+def test_a_side_starved_from_its_thinnest_film_on_has_its_branch_and_band(tmp_path):
+    """600 µm float, 166.6 l/min, THD: the uniform layer starves the hungriest row already at
+    the table's thinnest film (18 µm; isothermal it is still fed there), so the side has no fed film on its grid; its table is the
+    starved branch from there, and the band edges are next to the flat gap the supply fills."""
+    bearing = build_bearing("decamillo-2", clearance_um=600.0, speed_rpm=14000.0,
+                            inlet_temperature_C=55.0, pad_options=OPTIONS, flow_l_min=166.6,
+                            lubrication="directed", inlet_layer="uniform-thickness")
+    curves = compute_curves(bearing, n_positions=9, workers=1, cache_dir=tmp_path)
+    geometry = bearing.direct
+    q = bearing.side_supply("direct").available_per_pad_m3_s(geometry.n_pads, 0.0)
+    h_sat = 2.0 * q / (bearing.speed_rad_s * geometry.mean_radius_m * geometry.radial_width_m)
+    low, high = curves.dead_band_m
+    assert low == pytest.approx(h_sat, rel=2e-3) and low < h_sat
+    assert high == pytest.approx(bearing.clearance_m - h_sat, rel=2e-3)
+    assert curves.inputs["onset_films_m"][0] is None  # the onset lies below the float's films
+    assert np.all(np.diff(np.asarray(curves.direct.load_N)) < 0.0)
