@@ -422,7 +422,12 @@ def starved_branch(bearing, geometry, film_m: float,
     film still grows with falling load up to it), but the slope steepens close to it: bearing
     #1, 135 l/min per side, THD, per pad: dW/dh ≈ −6.5e8 N/m over the last 15 % of the load,
     −7.1e8 over the last 1.3 %, −1.14e9 over the last 0.25 % (bisected to 1e-4; whether this
-    boundary layer is physical or the coupled solve's as σ → 0 is not settled). The tables
+    boundary layer is physical or the coupled solve's as σ → 0 is not settled; film-driven
+    solves, a second method, show it too: bearing #2, 135 l/min per side, isothermal 9 × 13,
+    local slopes 4.0e9 and 4.3e9 N/m per side at 2 % and 0.5 % of the end film below it,
+    against end chords of 3.41-3.53e9 for load steps of 10-30 %; within 0.1 % of the end film
+    a filled-inlet equilibrium carries nearly the end's load, so the branch ends where it
+    meets a filled-inlet family). The tables
     locate the end to ``STARVED_END_RTOL`` in load, so the band edge and the jump do not depend
     on the load step; the face stiffness (the table's slope at the end node, a chord over the
     last step) still does, within about 4 % over steps of 10-20 %, and lies below the local
