@@ -82,8 +82,9 @@ def test_frf_inside_a_band_edge_jump_is_one_line_naming_the_band(tmp_path):
 
 def test_frf_at_a_light_load_on_the_uniform_layer_face_answers():
     """The rig case's uniform-thickness layer (rig_supply R6): the starved film runs to zero
-    load at the band edge, so F has no jump there and a light load rests on the face."""
-    data = _json(["frf", "--flow-l-min", "166.6", "--harmonics", "1", "--load-kN", "0.1",
+    load at the band edge (its table to 1e-3 of the onset load, 0.69 and 1.31 kN here), so a load far
+    inside the film-fraction inlet's jump rests on the face."""
+    data = _json(["frf", "--flow-l-min", "166.6", "--harmonics", "1", "--load-kN", "2.0",
                   "--json", *COARSE])
     assert data["response"]["success"]
 
