@@ -31,7 +31,7 @@ from thrustdyn.bearing.parallel import parallel_map
 from thrustdyn.processes import resolve_workers
 from thrustdyn.bearing.positions import film_lattice, position_grid
 from thrustdyn.bearing.side_curve import (
-    FLOODED_COLUMNS, run_tasks, side_table_from_points, solve_side_run,
+    FLOODED_COLUMNS, fed_film_between, run_tasks, side_table_from_points, solve_side_run,
     starved_side_branch,
     supplied_rows,
 )
@@ -246,7 +246,10 @@ def _side_points(requests, *, workers, progress, cache_dir, use_cache, with_free
     for key, (f_key, bearing, geometry, films, owners) in derived.items():
         available = bearing.oil_supply.available_per_pad_m3_s(geometry.n_pads,
                                                               bearing.pad_options.carry_over)
-        rows = supplied_rows(flooded_rows[f_key], available)
+        # the flooded run's demand column is the film-fraction inlet's: a uniform-thickness
+        # layer (each row its own inlet) needs the supplied run
+        rows = (None if bearing.oil_supply.inlet_layer == "uniform-thickness"
+                else supplied_rows(flooded_rows[f_key], available))
         if rows is None:
             own[key] = (bearing, geometry, films, owners)
             continue
@@ -602,6 +605,7 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
     cached), the branches not in the cache solved together in one pool (parallel_map)."""
     cache = ResultCache(cache_dir) if use_cache else None
     out, pending = [], {}  # pending: branch key -> (task, [(r, i, flooded indices), ...])
+    no_film = {}  # (r, i) of uniform-layer sides without a fed film on their grid
     for r, ((bearing, sides), points) in enumerate(zip(requests, all_points)):
         out.append([])
         for i, ((geometry, films, side), pts) in enumerate(zip(sides, points)):
@@ -610,27 +614,40 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
             if not _directed(side):
                 continue
             ok = np.all(np.isfinite(pts), axis=1)
-            if not ok.any():
+            fed_lo = None
+            if not ok.any() and side.oil_supply.inlet_layer == "uniform-thickness" and films.size > 1:
+                # the uniform layer starves the hungriest row at thinner films than the
+                # film-fraction inlet: the onset may lie between the thinnest film (a film too
+                # thin for the pad) and the next, where the grid has no fed film
+                fed_lo = fed_film_between(side, geometry, float(films[0]), float(films[1]))
+                if fed_lo is None:  # starved from the thinnest film on: the branch from there
+                    fed_lo = float(films[0])
+            if not ok.any() and fed_lo is None:
                 raise InputError("flow_l_min", _bearing_flow_l_min(bearing), (
                     f"the supply is too small for a film on the {_side_name(bearing, i)}: "
                     f"{_side_flow_l_min(side, geometry):.4g} l/min to that side starves its pads "
                     f"at every film of the float, even the thinnest ({m_to_um(films[0]):.4g} µm)"))
-            first = int(np.argmax(ok))
-            last = first
-            while last + 1 < films.size and ok[last + 1]:
-                last += 1
-            if last == films.size - 1:  # flooded over the whole float
-                continue
-            from thrustdyn.pad.solver import STARVED_END_RTOL  # a supplied side's: scipy
+            if fed_lo is None:
+                first = int(np.argmax(ok))
+                last = first
+                while last + 1 < films.size and ok[last + 1]:
+                    last += 1
+                if last == films.size - 1:  # flooded over the whole float
+                    continue
+                film_lo, film_hi, kept = float(films[last]), float(films[last + 1]), np.arange(first, last + 1)
+            else:
+                film_lo, film_hi, kept = fed_lo, max(fed_lo, float(films[1])), np.arange(0)
+                no_film[(r, i)] = (bearing, i, side, geometry, films)
+            from thrustdyn.pad.supply import STARVED_END_RTOL  # no scipy (a cached command)
 
             key = cache_key("side-starved-onset-branch", {
                 "geometry": geometry, "lubricant": side.lubricant, "speed_rad_s": side.speed_rad_s,
                 "inlet_temperature_K": side.inlet_temperature_K, "options": side.pad_options,
-                "film_lo_m": float(films[last]), "film_hi_m": float(films[last + 1]),
+                "film_lo_m": film_lo, "film_hi_m": film_hi,
                 "with_free": with_free, "oil_supply": side.oil_supply,
                 "end_rtol": STARVED_END_RTOL,  # the branch's end located to this load
             })
-            owner = (r, i, np.arange(first, last + 1))
+            owner = (r, i, kept)
             if key in pending:
                 pending[key][1].append(owner)
                 continue
@@ -642,8 +659,7 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
                     bool(hit.attrs.get("ends_at_fold", 0)))
                 _join_branch(out, owner, branch)
                 continue
-            pending[key] = ((side, geometry, float(films[last]), float(films[last + 1]),
-                             with_free), [owner])
+            pending[key] = ((side, geometry, film_lo, film_hi, with_free), [owner])
     if pending:
         tasks = [task for task, _ in pending.values()]
         branches = parallel_map(starved_side_branch, tasks,
@@ -659,6 +675,12 @@ def _with_starved_branches(requests, all_points, with_free, workers, progress, c
                 cache.put(key, ds)
             for owner in owners:
                 _join_branch(out, owner, branch)
+    for (r, i), (bearing, index, side, geometry, films) in no_film.items():
+        if out[r][i][0].size == 0:  # neither a fed film nor a starved branch on the float
+            raise InputError("flow_l_min", _bearing_flow_l_min(bearing), (
+                f"the supply is too small for a film on the {_side_name(bearing, index)}: "
+                f"{_side_flow_l_min(side, geometry):.4g} l/min to that side starves its pads "
+                f"at every film of the float, even the thinnest ({m_to_um(films[0]):.4g} µm)"))
     return out
 
 
@@ -673,6 +695,9 @@ def _join_branch(out, owner, branch):
     r, i, flooded = owner
     films, points, _, _ = out[r][i]
     b_films, b_rows, has_onset, at_fold = branch
+    if flooded.size == 0:  # no fed film of the grid (fed_film_between found the bracket)
+        out[r][i] = (b_films, b_rows, float(b_films[0]) if has_onset else None, at_fold)
+        return
     last = flooded[-1]
     if has_onset and flooded.size > 1 and (
             b_films[0] - films[last] < ONSET_MERGE_FRACTION * (films[last] - films[last - 1])):
@@ -718,13 +743,12 @@ def check_supply_fills_a_film(bearing) -> None:
         side = bearing.side_bearing(name)
         if not _directed(side):
             continue
-        from thrustdyn.pad import pad_grid  # the pad grid's sparse algebra: only when supplied
-        from thrustdyn.pad.cavitation import saturated_film_m
-
         geometry = bearing.direct if index == 0 else bearing.reverse_geometry
         options = bearing.pad_options
         q = side.oil_supply.available_per_pad_m3_s(geometry.n_pads, options.carry_over)
-        h_sat = saturated_film_m(pad_grid(geometry, options), q, bearing.speed_rad_s)
+        # the closed form, which saturated_film_m's trapezoid sum equals to round-off (no pad
+        # grid: its sparse algebra would load scipy in a cached command)
+        h_sat = 2.0 * q / (bearing.speed_rad_s * geometry.mean_radius_m * geometry.radial_width_m)
         if h_sat < options.min_film_m:
             raise InputError("flow_l_min", _bearing_flow_l_min(bearing), (
                 f"the supply is too small for a film on the {name} side of {geometry.name}: "

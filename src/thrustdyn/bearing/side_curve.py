@@ -15,6 +15,8 @@ dh/ds = k_p/(k_p + k_film) (low-frequency limit of the series impedance).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from thrustdyn.bearing.condensation import free_tilt_limit
@@ -129,10 +131,11 @@ def solve_side_run(task) -> np.ndarray:
             sol = solve_pad_film(geometry, lubricant, film_m=film, initial_guess=guess,
                                  supply=bath, **run)
             guess = sol
-            rows[k, 7:] = sol.flow_demand_m3_s, float(sol.cavitated.any())
+            demand = (sol.flow_demand_m3_s if supply is None
+                      else supply_demand_m3_s(geometry, sol, options, supply))
+            rows[k, 7:] = demand, float(sol.cavitated.any())
             if supply is not None:
-                if sol.flow_m3_s > supply.available_per_pad_m3_s(geometry.n_pads,
-                                                                 options.carry_over):
+                if demand > supply.available_per_pad_m3_s(geometry.n_pads, options.carry_over):
                     continue  # starved: the load-driven branch (starved_branch)
                 if sol.cavitated.any():  # a cavity inside the film: the mass-conserving film
                     sol = solve_pad_film(geometry, lubricant, film_m=film, supply=supply,
@@ -142,6 +145,37 @@ def solve_side_run(task) -> np.ndarray:
             continue
         rows[k, :7] = point_row(geometry, lubricant, sol, options, with_free)
     return rows
+
+
+def supply_demand_m3_s(geometry, sol, options, supply) -> float:
+    """The oil a directed supply must bring to a pad for its flooded film ``sol`` to be fed.
+
+    For the film-fraction inlet, the flooded film's leading-edge inflow (its demand); for the
+    uniform-thickness inlet the supply whose layer floods every row
+    (``FilmLinearisation.layer_demand_m3_s``): one row may starve while the pad as a whole
+    draws less than arrives.
+
+    Parameters
+    ----------
+    geometry : PadGeometry
+        The pad.
+    sol : PadSolution
+        A flooded solution.
+    options : PadSolverOptions
+        Those of the solve.
+    supply : OilSupply
+        The directed supply.
+
+    Returns
+    -------
+    float
+        [m³/s] per pad.
+    """
+    if supply.inlet_layer != "uniform-thickness":
+        return float(sol.flow_demand_m3_s)
+    from thrustdyn.pad.perturbation import FilmLinearisation
+
+    return FilmLinearisation.at_solution(geometry, sol, options).layer_demand_m3_s()
 
 
 FLOODED_COLUMNS = ("flow_demand_pad_m3_s", "cavitated")
@@ -221,6 +255,53 @@ ONSET_FLOW_RTOL = 1e-9
 nearly proportional to the film, so the demand matches the supply to about the same)."""
 
 
+FED_FILM_BISECTIONS = 12
+"""Geometric bisections of :func:`fed_film_between` (a bracket of 2¹² in ln h)."""
+
+
+def fed_film_between(bearing, geometry, film_lo_m: float, film_hi_m: float) -> float | None:
+    """A film in (film_lo_m, film_hi_m) whose flooded pad the supply feeds, or None.
+
+    For a side whose table has no fed film (the thinnest film too thin for the pad, the next
+    already starved): a geometric bisection, a film whose flooded solve fails being too thin
+    and one the supply does not feed too thick (``FED_FILM_BISECTIONS`` flooded solves at
+    most). The film found and ``film_hi_m`` then bracket the onset of starvation
+    (:func:`starvation_onset`).
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        With the side's ``oil_supply`` (a side bearing).
+    geometry : PadGeometry
+        The side's pads.
+    film_lo_m, film_hi_m : float
+        Two neighbouring films of the table [m].
+
+    Returns
+    -------
+    float or None
+        The fed film [m].
+    """
+    from thrustdyn.pad import solve_pad_film
+
+    o = bearing.pad_options
+    q = bearing.oil_supply.available_per_pad_m3_s(geometry.n_pads, o.carry_over)
+    lo, hi = film_lo_m, film_hi_m
+    for _ in range(FED_FILM_BISECTIONS):
+        mid = math.sqrt(lo * hi)
+        try:
+            sol = solve_pad_film(geometry, bearing.lubricant, film_m=mid,
+                                 speed_rad_s=bearing.speed_rad_s,
+                                 inlet_temperature_K=bearing.inlet_temperature_K, options=o)
+        except (FilmClosureError, ConvergenceError):
+            lo = mid
+            continue
+        if supply_demand_m3_s(geometry, sol, o, bearing.oil_supply) <= q:
+            return mid
+        hi = mid
+    return None
+
+
 def starvation_onset(bearing, geometry, film_lo_m: float, film_hi_m: float,
                      with_free: bool) -> tuple[float, np.ndarray]:
     """The onset of starvation of a supplied side: the film h* where the flooded demand equals
@@ -271,7 +352,7 @@ def starvation_onset(bearing, geometry, film_lo_m: float, film_hi_m: float,
         sol = solve_pad_film(geometry, bearing.lubricant, film_m=film,
                              initial_guess=state["guess"], **run)
         state["guess"], state[film] = sol, sol
-        return sol.flow_demand_m3_s / q_avail - 1.0
+        return supply_demand_m3_s(geometry, sol, o, bearing.oil_supply) / q_avail - 1.0
 
     lo, hi = excess(film_lo_m), excess(film_hi_m)
     if not lo <= 0.0 < hi:
@@ -341,7 +422,12 @@ def starved_branch(bearing, geometry, film_m: float,
     film still grows with falling load up to it), but the slope steepens close to it: bearing
     #1, 135 l/min per side, THD, per pad: dW/dh ≈ −6.5e8 N/m over the last 15 % of the load,
     −7.1e8 over the last 1.3 %, −1.14e9 over the last 0.25 % (bisected to 1e-4; whether this
-    boundary layer is physical or the coupled solve's as σ → 0 is not settled). The tables
+    boundary layer is physical or the coupled solve's as σ → 0 is not settled; film-driven
+    solves, a second method, show it too: bearing #2, 135 l/min per side, isothermal 9 × 13,
+    local slopes 4.0e9 and 4.3e9 N/m per side at 2 % and 0.5 % of the end film below it,
+    against end chords of 3.41-3.53e9 for load steps of 10-30 %; within 0.1 % of the end film
+    a filled-inlet equilibrium carries nearly the end's load, so the branch ends where it
+    meets a filled-inlet family). The tables
     locate the end to ``STARVED_END_RTOL`` in load, so the band edge and the jump do not depend
     on the load step; the face stiffness (the table's slope at the end node, a chord over the
     last step) still does, within about 4 % over steps of 10-20 %, and lies below the local
@@ -351,6 +437,16 @@ def starved_branch(bearing, geometry, film_m: float,
     radial width there) pitch and roll vanish together and the branch runs to zero load at
     h_sat (tests/pad/test_starved_branch.py). The side's film ends at the fold: beyond it the
     pad carries no film (``SideTable.dry_beyond``) and the side's load jumps to zero.
+
+    All of the above is the film-fraction inlet's (``OilSupply.inlet_layer``). With the
+    uniform-thickness layer a row whose gap is wider than the layer starves on its own, the
+    centre of pressure stays on the mid-radius pivot with a small roll, and the branch runs
+    to zero load at h_sat (W falling linearly there): the loop reaches
+    ``STARVED_MIN_LOAD_FRACTION`` of the onset's load, its last node, within about that
+    fraction of h_sat − h_onset of h_sat; the jump in F at the film's end is that fraction of
+    the onset's load (tests/bearing/test_inlet_layer_table.py). No node closer to h_sat: the
+    tables interpolate ln W against ln s, which cannot follow W → 0 linearly, and a node at
+    W ≈ 0 would make the end slope (a face's stiffness) a fraction of the true one.
 
     Parameters
     ----------
@@ -375,7 +471,7 @@ def starved_branch(bearing, geometry, film_m: float,
         (not a film: the table is not extended past it).
     """
     from thrustdyn.pad import solve_pad_film, solve_pad_load
-    from thrustdyn.pad.solver import STARVED_END_RTOL  # here: the solver imports scipy
+    from thrustdyn.pad.supply import STARVED_END_RTOL
 
     o = bearing.pad_options
     # a converged point does not depend on the cap; a load past the branch's end fails sooner

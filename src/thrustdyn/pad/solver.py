@@ -26,8 +26,8 @@ from thrustdyn.lubricant.oil import Lubricant
 from thrustdyn.lubricant.walther import WALTHER_MIN_CST
 from thrustdyn.pad.anderson import Anderson
 from thrustdyn.pad.cavitation import (
-    MassConservingSolution, flooded_demand_m3_s, saturated_film_m, solve_mass_conserving,
-    wetted_arc_rad,
+    MassConservingSolution, flooded_demand_m3_s, layer_demand_m3_s, saturated_film_m,
+    solve_mass_conserving, wetted_arc_rad,
 )
 from thrustdyn.pad.energy import (
     EnergySolution, UpwindFactorCache, collar_shear_power, solve_energy,
@@ -46,7 +46,7 @@ from thrustdyn.pad.reynolds import (
     squeeze_rhs,
 )
 from thrustdyn.pad.solution import PadSolution
-from thrustdyn.pad.supply import OilSupply, as_supply
+from thrustdyn.pad.supply import STARVED_END_RTOL, OilSupply, as_supply
 from thrustdyn.pad.turbulence import (
     LAMINAR_FLOW_COEFFICIENT, flow_factor_film_exponents, local_reynolds, turbulent_coefficients,
 )
@@ -230,7 +230,13 @@ def _solve_mass_conserving(pb: _Problem, cond, b, h, contact) -> MassConservingS
     """The mass-conserving film (pad/cavitation.py), starved when pb.available_flow_m3_s is set."""
     return solve_mass_conserving(pb.grid, cond, b, h, pb.speed_rad_s, pb.squeeze_m_s,
                                  pb.available_flow_m3_s, contact, pb.options.max_active_set_iterations,
-                                 inlet_starved=pb.inlet_starved and pb.available_flow_m3_s is not None)
+                                 inlet_starved=pb.inlet_starved and pb.available_flow_m3_s is not None,
+                                 inlet_layer=_inlet_layer(pb))
+
+
+def _inlet_layer(pb: _Problem) -> str:
+    """The supply's radial distribution of the oil at a starved leading edge (pad/supply.py)."""
+    return "film-fraction" if pb.supply is None else pb.supply.inlet_layer
 
 
 def _linearisation(pb: _Problem, st: _State) -> FilmLinearisation:
@@ -393,6 +399,9 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
                                    st.film_pivot_m, _z_of(pb, mode, st), load_N, guess)
         total += n
     demand = en.leading_edge_inflow_m3_s  # the flooded film's leading-edge inflow
+    if _inlet_layer(pb) == "uniform-thickness":  # the supply whose layer floods every row
+        demand = layer_demand_m3_s(pb.grid, st.conductance, st.pressure_Pa, st.film_m,
+                                   pb.speed_rad_s)
     target = pb.available_flow_m3_s
     if target >= demand:
         return st, en, total
@@ -741,7 +750,9 @@ def _supply_results(pb: _Problem, st: _State, en: EnergySolution) -> dict:
     else:
         fill, sigma, demand = en.fill_fraction, 0.0, en.leading_edge_inflow_m3_s
     supply = None if pb.supply is None else pb.supply.flow_per_pad_m3_s(pb.geometry.n_pads)
-    return dict(
+    layer = getattr(rey, "inlet_layer_m", None)
+    extra = {} if layer is None else {"inlet_layer_m": float(layer)}
+    return dict(**extra,
         flow_demand_m3_s=float(demand), inlet_fill_fraction=1.0 - float(sigma),
         supply_flow_m3_s=supply, wetted_arc_rad=wetted_arc_rad(g, fill, rey.contact),
         film_fraction=np.array(fill, dtype=float),
@@ -990,14 +1001,6 @@ def solve_pad_load(
     if st.film_m.min() < pb.options.min_film_m:
         _raise_closure(pb, st, w)
     return _result(pb, st, en, it, free_tilt=True)
-
-
-STARVED_END_RTOL = 1e-2
-"""The end of a starved branch followed down in the load is located to this relative load:
-between the last load with a starved equilibrium and the first without one, a geometric
-bisection in load until their ratio is below 1 + STARVED_END_RTOL (the pad command's "ends at"
-load and the bearing tables' end node, ``bearing.side_curve``). Without it the end would be
-wherever the load sequence stopped, up to one load step short of it."""
 
 
 def _starved_load_from_above(geometry, lubricant, load_N, error, **run) -> PadSolution:

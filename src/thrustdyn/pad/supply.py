@@ -29,6 +29,35 @@ Q_avail = Q_supply/(1 − κ) (supply plus carry-over κ·Q_avail), and its ener
 T_LE = T_supply + κ (T_trailing − T_supply) in both regimes (no jump at the onset of
 starvation). The supply temperature is the solve's ``inlet_temperature_K``.
 
+Inlet layer (``OilSupply.inlet_layer``): the radial distribution of the oil a directed supply
+brings to a starved leading edge. The supply sets the flow Q_avail reaching a pad; how that oil
+is spread over the pad's radial width is a separate physical statement:
+
+- "uniform-thickness": the collar carries a layer of uniform content across the pad's width,
+  the flat gap the oil fills, h_in = h_sat = 2Q_avail/(Ω r_m B). Each radius of the leading
+  edge takes at most that layer (``pad/cavitation.py``): where the pad's gap is wider the row
+  starves and its film starts at a meniscus, where it is narrower the row is full and rejects
+  the rest. The layer is laid by the groove or spray bar upstream of the pad, so it does not
+  depend on the pad's own gap; this is the inlet layer of the starvation literature (a layer
+  of given thickness ahead of the film: Chevalier, Lubrecht, Cann, Colin & Dalmaz, "Film
+  thickness in starved EHL point contacts", J. Tribol. 120 (1998) 126-133; Damiens, Venner,
+  Cann & Lubrecht, "Starved lubrication of elliptical EHD contacts", J. Tribol. 126 (2004)
+  105-111, for layers that vary across the track). A directed supply's radial location
+  changes a pad's load capacity markedly (J. Lubr. Technol. 103 (1981) 355, a flat sector pad
+  with free wetted boundaries): the layer's distribution is part of the model, not a detail.
+- "film-fraction" (the default, the model before the layer was built): one fill fraction θ_in
+  of the local leading-edge gap at every radius, i.e. a layer proportional to the pad's own gap
+  there. No supply knows the pad's gap, so this is a modelling convenience; it coincides with
+  the uniform layer where the leading-edge gap is uniform in r and the meniscus lies inside the
+  pad (tests/pad/test_inlet_layer.py). With a mid-radius pivot it ends the starved branch at a
+  fold at a finite load (README "Oil supply"); the uniform layer's branch runs to zero load at
+  h_sat.
+
+A flooded housing has no inlet layer (every leading edge full): the choice does not apply there
+and its results do not depend on it. The fill lag (``pad.dynamics.pad_fill_lag``) is the lag of
+the film-fraction inlet's void; a uniform layer arriving from a steady supply does not change
+with the pad's motion, so that inlet has no lagged void (the function returns None).
+
 Carry-over per arrangement (a documented input, ``PadSolverOptions.carry_over``, not a default
 taken from a correlation):
 
@@ -71,6 +100,19 @@ from thrustdyn.errors import InputError
 from thrustdyn.lubricant.oil import _Validated
 
 
+STARVED_END_RTOL = 1e-2
+"""The end of a starved branch followed down in the load is located to this relative load:
+between the last load with a starved equilibrium and the first without one, a geometric
+bisection in load until their ratio is below 1 + STARVED_END_RTOL (the pad command's "ends at"
+load and the bearing tables' end node, ``bearing.side_curve``). Without it the end would be
+wherever the load sequence stopped, up to one load step short of it. (Defined here, beside the
+supply, not in the solver: a cached command on a directed supply reads it for its tables'
+cache key without importing the solver and scipy.)"""
+
+INLET_LAYERS = ("film-fraction", "uniform-thickness")
+"""The radial distributions of a directed supply's oil at a starved leading edge
+(``OilSupply.inlet_layer``)."""
+
 LUBRICATIONS = ("directed", "flooded-housing")
 """The arrangements by which the oil reaches the pads (``OilSupply.lubrication``)."""
 
@@ -91,6 +133,11 @@ class OilSupply(_Validated):
         How the oil reaches the pads (module docstring); default "directed".
     housing_heat_loss_W : float
         Heat a flooded housing loses to its surroundings [W], >= 0 (default 0).
+    inlet_layer : {"film-fraction", "uniform-thickness"}
+        Radial distribution of the oil reaching a starved leading edge (directed supply
+        only; module docstring "Inlet layer"): "film-fraction", one film fraction of the
+        local leading-edge gap at every radius (default), or "uniform-thickness", a layer of
+        uniform content across the pad's radial width (the flat gap the oil fills, h_sat).
     """
 
     flow_m3_s: float = Field(..., ge=0.0, allow_inf_nan=False,
@@ -103,6 +150,12 @@ class OilSupply(_Validated):
     housing_heat_loss_W: float = Field(
         0.0, ge=0.0, allow_inf_nan=False, description="Heat the flooded housing loses to its "
         "surroundings [W] (0: insulated); only with lubrication='flooded-housing'")
+
+    inlet_layer: Literal["film-fraction", "uniform-thickness"] = Field(
+        "film-fraction", description="Radial distribution of the oil reaching a starved "
+        "leading edge: 'film-fraction' (one fill fraction of the local gap at every radius) or "
+        "'uniform-thickness' (a layer of uniform content, the flat gap h_sat the oil fills); "
+        "only with lubrication='directed'")
 
     @property
     def directed(self) -> bool:
