@@ -173,3 +173,16 @@ def test_hill_tied_multipliers_do_not_flip_under_a_1e12_perturbation(eps):
     perturbed = floquet_multipliers_hill(hb, q * (1.0 + eps), w)
     assert _match(perturbed, base) < 1e-9
     assert _match(base, floquet_multipliers_monodromy(hb, q, w)) < 1e-9
+
+
+def test_a_monodromy_beyond_the_float_range_is_unstable_not_an_error():
+    """A product of steps that overflowed gives inf multipliers (unstable); the other matrices
+    of the stack keep their eigenvalues (a rotation: e^{±iθ})."""
+    from thrustdyn.solvers.stability import monodromy_eigenvalues
+
+    theta = 0.3
+    rot = np.array([[np.cos(theta), -np.sin(theta)], [np.sin(theta), np.cos(theta)]])
+    stack = np.stack([rot, np.array([[np.inf, 0.0], [0.0, 1.0]]), np.full((2, 2), np.nan)])
+    mu = monodromy_eigenvalues(stack)
+    assert np.allclose(np.sort_complex(mu[0]), np.sort_complex(np.exp([-1j * theta, 1j * theta])))
+    assert np.all(np.isinf(mu[1])) and np.all(np.isinf(mu[2]))

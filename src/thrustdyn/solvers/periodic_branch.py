@@ -23,8 +23,9 @@ from thrustdyn.solvers.adaptive_harmonics import (
 )
 from thrustdyn.solvers.arclength import Arclength, ArclengthOptions
 from thrustdyn.solvers.fourier import series_extrema
-from thrustdyn.solvers.stability import monodromy_matrices_magnus, monodromy_matrix, \
-    monodromy_steps
+from thrustdyn.solvers.stability import (
+    monodromy_eigenvalues, monodromy_matrices_magnus, monodromy_matrix, monodromy_steps,
+)
 from thrustdyn.solvers.system import MechanicalSystem
 
 
@@ -116,7 +117,7 @@ def floquet_multipliers(hb: SubharmonicBalance, q: np.ndarray, omega_b: float) -
     numpy.ndarray
         (2n,) complex multipliers [-].
     """
-    return sorted_multipliers(np.linalg.eigvals(monodromy(hb, np.append(q, omega_b))[0]))
+    return sorted_multipliers(monodromy_eigenvalues(monodromy(hb, np.append(q, omega_b))[0]))
 
 
 def floquet_vector_at_start(hb, q: np.ndarray, omega_b: float, multiplier: complex) -> np.ndarray:
@@ -210,7 +211,7 @@ def branch_from_points(hb: SubharmonicBalance, ys: list, message: str = "") -> P
     Y = np.array(ys)
     C = Y[:, :-1].reshape(-1, K, n)
     xmax, xmin = series_extrema(hb.basis, C)
-    mult = np.array([sorted_multipliers(m) for m in np.linalg.eigvals(monodromy(hb, Y))])
+    mult = np.array([sorted_multipliers(m) for m in monodromy_eigenvalues(monodromy(hb, Y))])
     k = hb.subharmonic
     return PeriodicBranch(excitation_frequency_rad_s=Y[:, -1] * k, subharmonic=k,
                           coefficients=C, amplitude_m=(xmax - xmin) / 2, multipliers=mult,

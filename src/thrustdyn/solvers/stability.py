@@ -1172,10 +1172,34 @@ def floquet_multipliers_magnus(hb: HarmonicBalance, points: np.ndarray,
         return np.zeros((0, N), complex)
     ns = int(n_steps or default_magnus_steps(hb.basis.harmonics))
     chunk = max(1, int(_CHUNK_ENTRIES // (ns * N ** 2)))
-    return np.concatenate([
-        np.linalg.eigvals(monodromy_matrices_magnus(hb, Y[i:i + chunk], ns)).astype(complex)
-        for i in range(0, len(Y), chunk)
-    ])
+    with np.errstate(over="ignore", invalid="ignore"):
+        return np.concatenate([monodromy_eigenvalues(monodromy_matrices_magnus(hb, Y[i:i + chunk], ns))
+                               for i in range(0, len(Y), chunk)])
+
+
+def monodromy_eigenvalues(M: np.ndarray) -> np.ndarray:
+    """Floquet multipliers of a stack of monodromy matrices.
+
+    A matrix whose product of steps left the float range (an orbit that grows by more than
+    ~1e308 per period) has every multiplier inf: unstable, as the overflow of Hill's
+    exp(λT) gives.
+
+    Parameters
+    ----------
+    M : numpy.ndarray
+        (..., N, N) monodromy matrices Φ(T) [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        (..., N) complex multipliers [-].
+    """
+    M = np.asarray(M)
+    finite = np.isfinite(M).all(axis=(-2, -1))
+    out = np.full(M.shape[:-1], np.inf + 0j)
+    if finite.any():
+        out[finite] = np.linalg.eigvals(M[finite]).astype(complex)
+    return out
 
 
 # -- condensed monodromy: the time-varying part only on the declared nonlinear DOFs ----------
@@ -1444,4 +1468,5 @@ def floquet_multipliers_condensed(hb: HarmonicBalance, points: np.ndarray,
     if len(Y) == 0:
         return np.zeros((0, 2 * n), complex)
     cm = condensed or CondensedMonodromy(hb)
-    return np.linalg.eigvals(cm.real_monodromy(Y, n_steps)).astype(complex)
+    with np.errstate(over="ignore", invalid="ignore"):
+        return monodromy_eigenvalues(cm.real_monodromy(Y, n_steps))
