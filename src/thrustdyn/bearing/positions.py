@@ -66,8 +66,14 @@ FILM_LATTICE_REFERENCE_M = 1e-6
 that tables of the same side at different clearances share their nodes."""
 
 
+MIN_LATTICE_INTERVALS = 6
+"""Fewest lattice intervals over a float's films (the 11-position quick grid's ⌈11/2⌉): a
+coarser curve (5-10 positions) keeps 7 films per side, so a thin film the pad cannot carry
+still leaves the 4 solved films a table needs."""
+
+
 def film_lattice_ratio(n_positions: int, edge_fraction: float) -> float:
-    """Ratio q of consecutive films of a side's table, q = ((1 − e)/e)^(1/⌈n/2⌉).
+    """Ratio q of consecutive films of a side's table, q = ((1 − e)/e)^(1/max(⌈n/2⌉, 6)).
 
     A side's load W(h) is close to a power law (W ∝ h⁻² for an isoviscous free-tilt pad), so
     its log-log interpolant needs nodes evenly spaced in ln h: ⌈n/2⌉ + 1 films spaced by q over
@@ -93,7 +99,8 @@ def film_lattice_ratio(n_positions: int, edge_fraction: float) -> float:
         raise InputError("n_positions", n_positions, "need an integer >= 5")
     if not 0 < edge_fraction < 0.5:
         raise InputError("edge_fraction", edge_fraction, "must lie in (0, 0.5)")
-    return float(((1.0 - edge_fraction) / edge_fraction) ** (1.0 / math.ceil(n_positions / 2)))
+    intervals = max(math.ceil(n_positions / 2), MIN_LATTICE_INTERVALS)
+    return float(((1.0 - edge_fraction) / edge_fraction) ** (1.0 / intervals))
 
 
 def film_lattice(clearance_m: float, n_positions: int,

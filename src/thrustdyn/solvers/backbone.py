@@ -324,15 +324,23 @@ def exact_period(restoring_force: Callable, mass: float, x_max: float, x_eq: flo
     # bracket x_min below x_eq: work(x_eq) > 0, work grows negative as x_lo decreases
     step = x_max - x_eq
     lo = x_eq - step
+    bracketed = False
     for _ in range(200):
         try:
             if work(lo) < 0:
+                bracketed = True
                 break
         except Exception:  # the law refuses positions beyond its domain
             step *= 0.5
             lo = x_eq - step
             continue
         lo = x_eq - (x_eq - lo) * 1.5
+    if not bracketed:
+        # the law's domain below x_eq ends before the potential reaches V(x_max): no turning
+        # point on the law (the orbit would leave the tabulated float)
+        raise ConvergenceError("exact_period turning point below the equilibrium", float("inf"),
+                               0.0, 200, f"no position below {x_eq!r} m on the law where the "
+                               f"potential reaches its value at x_max = {x_max!r} m")
     x_min = brentq(work, lo, x_eq, xtol=1e-15 * abs(x_max - x_eq), rtol=1e-15, maxiter=300)
     c, r = (x_max + x_min) / 2, (x_max - x_min) / 2
     th, wt = _gauss(n_nodes)

@@ -79,7 +79,9 @@ def sorted_multipliers(multipliers: np.ndarray) -> np.ndarray:
         The same, sorted.
     """
     mu = np.asarray(multipliers)
-    key = np.lexsort((-np.round(mu.imag, 12), -np.round(mu.real, 12), -np.round(np.abs(mu), 12)))
+    with np.errstate(over="ignore", invalid="ignore"):  # inf multipliers: unstable beyond range
+        key = np.lexsort((-np.round(mu.imag, 12), -np.round(mu.real, 12),
+                          -np.round(np.abs(mu), 12)))
     return mu[key]
 
 
@@ -98,7 +100,9 @@ def monodromy(hb: SubharmonicBalance, points: np.ndarray) -> np.ndarray:
         (p, 2n, 2n) Φ(T) in the Magnus integrator's balanced state (same eigenvalues as the
         physical one, not the same eigenvectors).
     """
-    return monodromy_matrices_magnus(hb, np.atleast_2d(points), monodromy_steps(hb.basis.harmonics))
+    with np.errstate(over="ignore", invalid="ignore"):  # beyond range: inf multipliers
+        return monodromy_matrices_magnus(hb, np.atleast_2d(points),
+                                         monodromy_steps(hb.basis.harmonics))
 
 
 def floquet_multipliers(hb: SubharmonicBalance, q: np.ndarray, omega_b: float) -> np.ndarray:

@@ -157,12 +157,17 @@ def test_static_equilibrium_of_the_rig_is_the_former_newtons(cache_dir, monkeypa
     z, held = system.equilibrium
     former = [(1.2867836682891944e-04, -6.341836092710895e-04, -7.665280935819592e-09),
               (1.2881687655595848e-04, -6.463854809119921e-04, -2.58194855472671e-09)]
+    # The former values were computed on laws tabulated at the sine grid's 11 films per side;
+    # the laws now tabulate each side on the film lattice shared by every clearance (7 films
+    # at 11 positions, bearing.positions.film_lattice), which moves the collar positions by
+    # up to 1.4e-4 relative, the loader housing by 3.6e-4 and the ~8e-9 rad tilt by ~1.5e-10
+    # rad: the tolerances are that change of the laws, not the static solver's (the force
+    # balance below is its check)
     for j, pose in enumerate(former):
-        # atol: the ~1e-8 rad tilt moves by ~1e-15 rad at the THD pad solver's tolerances
-        np.testing.assert_allclose(system.collar_pose(j, z), pose, rtol=1e-7, atol=1e-13)
+        np.testing.assert_allclose(system.collar_pose(j, z), pose, rtol=3e-4, atol=3e-10)
     if rig_chain:
         assert held == {}
     else:
-        assert held["housing-bearing-1"] == pytest.approx(3.418335214679495e-06, rel=1e-7)
+        assert held["housing-bearing-1"] == pytest.approx(3.418335214679495e-06, rel=5e-4)
     f = system.internal_force(z, np.zeros_like(z))[0]
     assert np.max(np.abs(f - system.static_force)) <= 1e-6 * 2000.0
