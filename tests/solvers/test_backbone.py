@@ -125,3 +125,24 @@ def test_tabulated_bearing_curves_backbone_matches_period_integral(tmp_path):
         assert b.omega_rad_s[i] == pytest.approx(w, rel=1e-6)
         assert b.x_min_m[i] == pytest.approx(x_min, abs=1e-10)
     assert b.omega_rad_s[-1] > 1.2 * b.omega_rad_s[0]  # clearly nonlinear at 150 µm
+
+
+def test_a_turning_point_beyond_the_laws_domain_is_a_convergence_error():
+    """A linear spring g = k·x whose law refuses x < -0.5 m: from x_max = 1 m the other turning
+    point (-1 m) lies beyond the domain, which exact_period says (ConvergenceError), not a
+    scipy bracketing error; inside the domain it gives the linear period 2π√(m/k)."""
+    from thrustdyn.errors import ConvergenceError
+
+    k, m = 4.0, 1.0
+
+    def g(x):
+        x = np.asarray(x, float)
+        if np.any(x < -0.5):
+            raise ValueError("outside the law's domain")
+        return k * x
+
+    T, x_min = exact_period(g, m, 0.4, 0.0)
+    assert T == pytest.approx(2.0 * np.pi * np.sqrt(m / k), rel=1e-9)
+    assert x_min == pytest.approx(-0.4, rel=1e-9)
+    with pytest.raises(ConvergenceError):
+        exact_period(g, m, 1.0, 0.0)
