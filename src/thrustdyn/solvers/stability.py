@@ -461,15 +461,6 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
         _refuse_at_jump_crossings(hb, method, points)
     if method != "auto":
         return method
-    from thrustdyn.solvers.system import force_jumps
-
-    if force_jumps(hb.system):
-        # a law that jumps: the monodromy with saltation at the crossings, on the steps of a
-        # piecewise law, at every point (the method of the bifurcations' bisection and of
-        # the period-2 branches, solvers.periodic_branch)
-        return "magnus"
-    if points is None or len(points) == 0:
-        return "hill" if hb.n_dof == 1 else _candidates(hb, 1)[0][0]
     return _auto_choice(hb, points)[0]
 
 
@@ -477,7 +468,19 @@ def _auto_choice(hb: HarmonicBalance, points: np.ndarray) -> tuple[str, int | No
     """(method, steps per period) of the automatic choice for a batch (stability_method_for):
     the cheapest of :func:`_candidates` whose step-doubling error at the batch's first, last
     and most nonlinear points is within STABILITY_ACCURACY (Hill's method, the one-DOF
-    reference, taken as it is), else the one of smallest estimated error; kept on hb."""
+    reference, taken as it is), else the one of smallest estimated error; kept on hb. A
+    system that declares force jumps takes the Magnus monodromy on the steps of a piecewise
+    law (:func:`piecewise_law_steps`), with saltation at the crossings. Without points: Hill's
+    method for one DOF, else the cheaper candidate by the model for one point, unchecked."""
+    from thrustdyn.solvers.system import force_jumps
+
+    if force_jumps(hb.system):
+        # a law that jumps: the monodromy with saltation at the crossings, on the steps of a
+        # piecewise law, at every point (the method of the bifurcations' bisection and of
+        # the period-2 branches, solvers.periodic_branch)
+        return "magnus", piecewise_law_steps(hb)
+    if points is None or len(points) == 0:
+        return ("hill", None) if hb.n_dof == 1 else _candidates(hb, 1)[0]
     chosen = hb.__dict__.get("_auto_stability_choice")
     if chosen is not None:
         return chosen
@@ -593,16 +596,13 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
     if len(points) == 0:
         return np.zeros((0, state_size(hb)), complex)
     chosen = stability_method_for(hb, method, points)
-    from thrustdyn.solvers.system import first_order_dofs, force_jumps
+    from thrustdyn.solvers.system import first_order_dofs
 
-    jumps = bool(force_jumps(hb.system))
-    automatic = (method == "auto" and chosen != "hill" and first_order_dofs(hb.system) is None
-                 and not jumps)
+    automatic = method == "auto" and first_order_dofs(hb.system) is None
     steps = _auto_choice(hb, points)[1] if automatic else None
     if chosen == "magnus":
-        if jumps:
-            return floquet_multipliers_magnus(hb, points, piecewise_law_steps(hb))
-        return floquet_multipliers_magnus(hb, points, steps)
+        return floquet_multipliers_magnus(hb, points,
+                                          steps if automatic else piecewise_law_steps(hb))
     n, H = hb.n_dof, hb.basis.harmonics
     if chosen == "condensed":
         return floquet_multipliers_condensed(hb, points, steps, condensed=_condensed_for(hb))
