@@ -27,6 +27,7 @@ from hypothesis import strategies as st
 from pydantic import BaseModel
 from typer.testing import CliRunner
 
+import thrustdyn
 from thrustdyn.case import load_case, parse_case
 from thrustdyn.case import BEARING_KINDS
 from thrustdyn.case.schema import Case
@@ -86,14 +87,31 @@ def _importing(frame) -> bool:
     return False
 
 
+PACKAGE_DIR = str(Path(thrustdyn.__file__).parent)
+"""Where the project's own code lives: the fuzz's stop is raised only in its frames."""
+
+FIRINGS_BEFORE_ANYWHERE = 40
+"""Firings (of BUDGET_REPEAT_S each) after which the stop is raised in any frame but an
+import's: a command spending that long inside a library's own Python code is stopped there."""
+
+
+def _in_project_code(frame) -> bool:
+    """Whether the interrupted frame is the project's own code (not a library's, not a
+    garbage-collector or weakref callback run on its behalf, where a raise is ignored or can
+    leave the library's state half-changed: an xdist worker crashed once that way)."""
+    return frame is not None and frame.f_code.co_filename.startswith(PACKAGE_DIR)
+
+
 def _stop(signum, frame):
-    _FIRED.append(True)  # also when raised where Python ignores it (a weakref callback)
+    _FIRED.append(True)
     if frame is not None and frame.f_code is _invoke_within_budget.__code__:
         return  # the command has returned (or was stopped): the timer is being cancelled
     if _importing(frame):
         # a stop inside an import (dask's, imported lazily by a command) would leave a half
         # module in sys.modules for every later command: stopped at the next firing instead
         return
+    if not _in_project_code(frame) and len(_FIRED) < FIRINGS_BEFORE_ANYWHERE:
+        return  # raised at a later firing, once the command is back in its own code
     raise _OverBudget()
 
 
