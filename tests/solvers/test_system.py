@@ -73,3 +73,31 @@ def test_a_partly_load_controlled_system_is_refused():
     s.static_force_at_load = lambda load_N: s.static_force
     s.at_load = lambda load_N, load_rate_N_s=0.0: s
     assert contract.is_load_controlled(s)
+
+
+def test_nonlinear_jacobians_default_is_the_sliced_block():
+    """Without the member the accessor slices (c, c) out of internal_force's Jacobians; a
+    declared member of the wrong shape is refused."""
+    from thrustdyn.solvers.system import nonlinear_jacobians
+
+    class Cubic:
+        n_dof = 3
+        nonlinear_dofs = (2,)
+
+        def internal_force(self, x, v):
+            k = np.repeat(np.diag([1.0, 2.0, 3.0])[:, :, None], x.shape[1], axis=2)
+            k[2, 2] += 3.0 * x[2] ** 2
+            f = np.einsum("ijs,js->is", k, x)
+            return f, k, np.zeros_like(k)
+
+    x = np.array([[0.1, 0.2], [0.3, 0.4], [2.0, 1.0]])
+    kc, cc = nonlinear_jacobians(Cubic(), x, np.zeros_like(x))
+    assert kc.shape == (1, 1, 2) and np.allclose(kc[0, 0], [3.0 + 12.0, 3.0 + 3.0])
+    assert not cc.any()
+
+    class Wrong(Cubic):
+        def nonlinear_jacobians(self, x, v):
+            return np.zeros((3, 3, x.shape[1])), np.zeros((3, 3, x.shape[1]))
+
+    with pytest.raises(InputError):
+        nonlinear_jacobians(Wrong(), x, np.zeros_like(x))

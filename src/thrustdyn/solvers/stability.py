@@ -257,7 +257,7 @@ STABILITY_COST_MODEL = {
 """CPU seconds of the multipliers of p points, T = F + p·P, per method: (F, coefficients of
 P). P is linear in the work terms of :func:`stability_cost_s` (Hill: (2m)³, (2m)² with
 m = n(2H+1); Magnus: s·(2n)³, s·(2n)², s with s steps; condensed: s²r²·2n, s·r·(2n)², (2n)³,
-s with r = 5c, the rank of its step term, or 0, 3s·r·(2n)², (2n)³, s where it multiplies its
+s with r = 5c, the rank of its step term, or 0, 2s·r·(2n)², (2n)³, s where it multiplies its
 steps, 2·2n ≤ s·r), the coefficients fitted to CPU measured with one BLAS thread on the public
 AxialChain (1-40 DOF, H = 5 and 7) and on the Duffing oscillator (benchmarks/
 bench_stability_cost.py measures them again and says how far the model is; the data in
@@ -275,8 +275,8 @@ def _cost_terms(method: str, n_dof: int, harmonics: int, n_nonlinear: int,
     if method == "magnus":
         return np.array([s * N**3, s * N**2, float(s)])
     r = CONDENSED_NODES * n_nonlinear
-    if 2 * N <= s * r:  # CondensedMonodromy._propagated: (q + r)·N² = 3r·N² per step
-        return np.array([0.0, 3.0 * s * r * N**2, N**3, float(s)])
+    if 2 * N <= s * r:  # CondensedMonodromy._propagated: 2r·N² per step
+        return np.array([0.0, 2.0 * s * r * N**2, N**3, float(s)])
     return np.array([s * s * r * r * N, s * r * N**2, N**3, float(s)])
 
 
@@ -1332,6 +1332,8 @@ class CondensedMonodromy:
     def monodromy(self, points: np.ndarray, n_steps: int | None = None) -> np.ndarray:
         """Φ(T) in the eigenbasis of A₀ (similar to the monodromy: the same multipliers),
         shape (p, 2n, 2n), for HB points y = (q, ω)."""
+        from thrustdyn.solvers.system import nonlinear_jacobians
+
         hb, n, c = self.hb, self.n, self.c
         b_, K = hb.basis, hb.basis.size
         Y = np.asarray(points, float)
@@ -1346,9 +1348,13 @@ class CondensedMonodromy:
         w = Y[:, -1]
         X = (Eg @ Q).transpose(2, 0, 1).reshape(n, p * tau.size)
         Vv = (w[:, None, None] * (EDg @ Q)).transpose(2, 0, 1).reshape(n, p * tau.size)
-        _, kx, cv = hb._forces(X, Vv)
-        dK = kx[np.ix_(c, c)] - self.K0[np.ix_(c, c)][:, :, None]
-        dC = cv[np.ix_(c, c)] - self.C0[np.ix_(c, c)][:, :, None]
+        # only the (c, c) block is used: the system's own when it declares it
+        kx, cv = nonlinear_jacobians(hb.system, X, Vv if hb.velocity_dependent
+                                     else np.zeros_like(Vv))
+        if not hb.velocity_dependent:
+            cv = np.zeros_like(cv)
+        dK = kx - self.K0[np.ix_(c, c)][:, :, None]
+        dC = cv - self.C0[np.ix_(c, c)][:, :, None]
         Delta = -np.concatenate([dK, dC], axis=1)  # (c, 2c, p·s·m)
         Delta = Delta.transpose(2, 0, 1).reshape(p, m, s, nc, 2 * nc)
         out = np.empty((p, 2 * n, 2 * n), dtype=complex)
@@ -1414,12 +1420,12 @@ class CondensedMonodromy:
         Br[jp], Br[jq] = 2.0 * B[jp].real, -2.0 * B[jp].imag
         Sr = S.real.copy()
         Sr[:, jq] = S[:, jp].imag
-        Zr = np.ascontiguousarray(Z.real)
-        Psi = Br @ (Zr[0] @ Sr)
+        ZS = np.ascontiguousarray(Z.real) @ Sr  # Z_k·𝐒 of every step (m, sc, N): r·N² a step
+        Psi = Br @ ZS[0]
         Psi[np.arange(N), np.arange(N)] += a
         Psi[np.arange(N), perm] += b
         for k in range(1, Z.shape[0]):
-            Psi = a[:, None] * Psi + b[:, None] * Psi[perm] + Br @ (Zr[k] @ (Sr @ Psi))
+            Psi = a[:, None] * Psi + b[:, None] * Psi[perm] + Br @ (ZS[k] @ Psi)
         # back to the eigen-coordinates: z = P⁻¹u, P⁻¹ = ½[[1, −i], [1, i]] on a pair
         Phi = Psi.astype(complex)
         rows = Phi.copy()
@@ -1432,13 +1438,15 @@ class CondensedMonodromy:
 
     @staticmethod
     def _propagated(E, B, Z, S):
-        """Φ = P_{m−1}···P₀ by the steps themselves, Φ_{k+1} = E·Φ_k + B·Z_k·(𝐒·Φ_k): the
-        same step maps as the convolution of _one: m·(q + r)·N² against its m²·q·r·N/2 +
-        m·r·N² (the convolution, then EB·Xs), so cheaper for N ≤ m·r/2."""
-        Phi = B @ (Z[0] @ S)
+        """Φ = P_{m−1}···P₀ by the steps themselves, Φ_{k+1} = E·Φ_k + B·(Z_k𝐒)·Φ_k, the
+        (r, N) factors Z_k𝐒 formed first (m·q·r·N): the same step maps as the convolution of
+        _one at m·2r·N² against its m²·q·r·N/2 + m·r·N² (the convolution, then EB·Xs), so
+        cheaper for N ≤ m·r/2."""
+        ZS = Z @ S  # Z_k·𝐒 of every step, (m, sc, N)
+        Phi = B @ ZS[0]
         Phi[np.diag_indices(E.size)] += E
         for k in range(1, Z.shape[0]):
-            Phi = E[:, None] * Phi + B @ (Z[k] @ (S @ Phi))
+            Phi = E[:, None] * Phi + B @ (ZS[k] @ Phi)
         return Phi
 
 

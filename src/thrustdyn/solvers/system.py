@@ -110,6 +110,12 @@ OPTIONAL_MEMBERS: dict[str, str] = {
                       "on; outside them f = K x + C v with constant K, C (default: none "
                       "declared, every DOF may be nonlinear); lets the stability solver use "
                       "the condensed method",
+    "nonlinear_jacobians": "nonlinear_jacobians(x, v) -> (∂f_c/∂x_c, ∂f_c/∂v_c), each (c, c, N): "
+                           "the block of internal_force's Jacobians on the declared nonlinear "
+                           "DOFs (rows and columns, in the order of ``nonlinear_dofs``) at N "
+                           "samples, without the dense (n, n, N) ones (with "
+                           "``nonlinear_dofs``; default: that block sliced out of "
+                           "internal_force's)",
     "films": "films(x) -> (k, N) [m]: physical film thicknesses, reported as 'min film' "
              "(default: none, the gaps stand in)",
     "dof_names": "(n,) str: names of the DOFs for outputs (default none)",
@@ -391,6 +397,45 @@ def nonlinear_dofs(system) -> np.ndarray | None:
         If a declared index is outside [0, n).
     """
     return _declared_dof_indices(system, "nonlinear_dofs")
+
+
+def nonlinear_jacobians(system, x: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The Jacobians of the internal force on the declared nonlinear DOFs c only.
+
+    ``nonlinear_jacobians`` when the system declares it (a structured system assembles
+    the (c, c) block without the dense (n, n) Jacobians), else the block sliced out of
+    ``internal_force``'s: (∂f/∂x)[c, c] and (∂f/∂v)[c, c] at every sample.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        A system that declares ``nonlinear_dofs``.
+    x, v : numpy.ndarray
+        (n, N) positions [m] and velocities [m/s] at N samples.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (∂f_c/∂x_c [N/m], ∂f_c/∂v_c [N·s/m]), each (c, c, N).
+
+    Raises
+    ------
+    InputError
+        If the system declares no nonlinear DOFs, or a block of the wrong shape.
+    """
+    c = nonlinear_dofs(system)
+    if c is None:
+        raise InputError("nonlinear_dofs", None, "the system declares no nonlinear DOFs")
+    member = declared(system, "nonlinear_jacobians")
+    if member is None:
+        _, kx, cv = system.internal_force(x, v)
+        return kx[np.ix_(c, c)], cv[np.ix_(c, c)]
+    kx, cv = member(x, v)
+    shape = (c.size, c.size, np.shape(x)[1])
+    if np.shape(kx) != shape or np.shape(cv) != shape:
+        raise InputError("nonlinear_jacobians", (np.shape(kx), np.shape(cv)),
+                         f"each block must be {shape}")
+    return np.asarray(kx, dtype=float), np.asarray(cv, dtype=float)
 
 
 @dataclass(frozen=True)

@@ -90,3 +90,27 @@ def test_probe_spectrum_read_back_from_netcdf(tmp_path):
                           amplitude_m=np.array([0.0, 1e-6, 3e-6, 2e-7, 0.0, 1e-8]),
                           excitation_frequency_Hz=f_exc)
         assert_same_result(s, round_trip(s, tmp_path, f"{f_exc}.nc"))
+
+
+def test_nonlinear_jacobians_are_the_block_of_the_dense_ones(system):
+    """The reduced system's (c, c) Jacobian block, assembled without the dense (n, n, N)
+    Jacobians, equals the block of internal_force's, and the rows and columns outside c of
+    the dense ones are the constant K_r, C_r + ΩG_r (what declaring c states)."""
+    from thrustdyn.solvers.system import nonlinear_dofs, nonlinear_jacobians
+
+    red = reduce(system, n_modes=12)
+    c = nonlinear_dofs(red)
+    rng = np.random.default_rng(3)
+    y0 = red.reference_position
+    x = y0[:, None] + 1e-6 * rng.standard_normal((red.n_dof, 7))
+    v = 1e-3 * rng.standard_normal((red.n_dof, 7))
+    _, kx, cv = red.internal_force(x, v)
+    kc, cc = nonlinear_jacobians(red, x, v)
+    scale = np.abs(kx[np.ix_(c, c)]).max()
+    assert np.abs(kc - kx[np.ix_(c, c)]).max() <= 1e-12 * scale
+    assert np.abs(cc - cv[np.ix_(c, c)]).max() <= 1e-12 * np.abs(cv[np.ix_(c, c)]).max()
+    rest = np.setdiff1d(np.arange(red.n_dof), c)
+    _, K, C, G = red._matrices
+    assert np.array_equal(kx[np.ix_(rest, rest)], np.repeat(K[np.ix_(rest, rest)][:, :, None], 7, 2))
+    # a film's stiffness really is in the block (it is not the structure's alone)
+    assert np.abs(kc - K[np.ix_(c, c)][:, :, None]).max() > 1e-3 * scale

@@ -31,7 +31,7 @@ Nonlinear: :class:`CubicSpring`, :class:`HertzPivot` (a pivot's point contact),
 Loads: :class:`Loader` (a force on a DOF reacting on another, with its stiffness as a spring).
 
 Modules: elements.py (the elements), assembled.py (:class:`Assembly`, :class:`HeldState`,
-:func:`collar_film_forces`), system.py (:class:`AssembledSystem`).
+:func:`collar_film_forces`, :func:`collar_film_jacobians`), system.py (:class:`AssembledSystem`).
 """
 
 from thrustdyn.lazy import lazy_exports
@@ -42,6 +42,7 @@ _EXPORTS = {
     "Assembly": "assembled",
     "HeldState": "assembled",
     "collar_film_forces": "assembled",
+    "collar_film_jacobians": "assembled",
     "GROUND": "elements",
     "AxialFilm": "elements",
     "CollarFilm": "elements",

@@ -9,6 +9,8 @@ from typing import NamedTuple, Sequence
 
 import numpy as np
 
+from thrustdyn.errors import InputError
+
 from thrustdyn.models.assembly.elements import (
     GROUND, AxialFilm, CollarFilm, CubicSpring, HertzPivot, LinearElement, Loader, law_domain,
 )
@@ -51,6 +53,49 @@ def collar_film_forces(maps, laws, z, zd, out=None, rates=None):
         dfdz[np.ix_(idx, idx)] -= np.einsum("ai,abs,bj->ijs", Bs, J, Bs)
         dfdv[np.ix_(idx, idx)] -= np.einsum("ai,abs,bj->ijs", Bs, D, Bs)
     return f, dfdz, dfdv
+
+
+def collar_film_jacobians(maps, laws, z, zd, dofs):
+    """The block on ``dofs`` of collar_film_forces' Jacobians, without the dense ones.
+
+    −Σ_j B_j,dᵀ·(∂Q_j/∂q, ∂Q_j/∂q')·B_j,d with B_j,d the columns of B_j on ``dofs``: the
+    (c, c, N) block that the dense (n, n, N) Jacobians would hold there, at the cost of the
+    laws alone. Every collar's columns must lie in ``dofs`` (its nonlinear DOFs).
+
+    Parameters
+    ----------
+    maps : sequence of (numpy.ndarray, numpy.ndarray)
+        Per collar (B_j (3, n), offset_j (3,)).
+    laws : sequence of CollarFilmLaw
+        The collars' laws.
+    z, zd : numpy.ndarray
+        (n, N) coordinates [m, rad] and their rates.
+    dofs : numpy.ndarray
+        (c,) sorted coordinate indices holding every nonzero column of the maps.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (∂f/∂z, ∂f/∂z') on ``dofs``, each (c, c, N).
+
+    Raises
+    ------
+    InputError
+        If a map has a nonzero column outside ``dofs``.
+    """
+    dofs = np.asarray(dofs, dtype=int)
+    S = z.shape[1]
+    dfdz = np.zeros((dofs.size, dofs.size, S))
+    dfdv = np.zeros_like(dfdz)
+    zc, zdc = z[dofs], zd[dofs]
+    for (B, off), law in zip(maps, laws):
+        Bs = B[:, dofs]
+        if np.any(np.delete(B, dofs, axis=1)):
+            raise InputError("dofs", dofs.tolist(), "a collar map has columns outside them")
+        _, J, D = law.generalised_forces(_columns(off) + Bs @ zc, Bs @ zdc)
+        dfdz -= np.einsum("ai,abs,bj->ijs", Bs, J, Bs)
+        dfdv -= np.einsum("ai,abs,bj->ijs", Bs, D, Bs)
+    return dfdz, dfdv
 
 
 class HeldState(NamedTuple):

@@ -34,7 +34,7 @@ import numpy as np
 import xarray as xr
 
 from thrustdyn.errors import InputError
-from thrustdyn.models.assembly import collar_film_forces
+from thrustdyn.models.assembly import collar_film_forces, collar_film_jacobians
 from thrustdyn.models.coupled.probe import AxialProbe, probe_row
 from thrustdyn.solvers.linear import undamped_modes
 from thrustdyn.units import hz_to_rad_s, rad_s_to_hz
@@ -204,6 +204,20 @@ class ReducedCoupledSystem:
         if single:
             return f[:, 0], dfdy[:, :, 0], dfdv[:, :, 0]
         return f, dfdy, dfdv
+
+    def nonlinear_jacobians(self, x, v):
+        """∂f/∂y and ∂f/∂y' on the nonlinear DOFs c only, each (c, c, N): the films' block
+        (collar_film_jacobians) plus the constant K_r[c, c], (C_r + Ω G_r)[c, c]; what the
+        stability solver's condensed method reads (solvers.system.nonlinear_jacobians),
+        without the dense (n, n, N) Jacobians of internal_force."""
+        c = self.nonlinear_dofs
+        y = np.asarray(x, dtype=float).reshape(self.n_dof, -1)
+        yd = np.asarray(v, dtype=float).reshape(self.n_dof, -1)
+        _, K, C, G = self._matrices
+        dfdy, dfdv = collar_film_jacobians(self._maps, self.full.laws, y, yd, c)
+        dfdy += K[np.ix_(c, c)][:, :, None]
+        dfdv += (C + self.full.speed_rad_s * G)[np.ix_(c, c)][:, :, None]
+        return dfdy, dfdv
 
     def gaps(self, x):
         x = np.asarray(x, dtype=float)
