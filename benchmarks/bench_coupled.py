@@ -239,8 +239,56 @@ def run() -> list[dict]:
                             if method == "auto" else "")
                          + f"steepest between neighbouring sizes {steepest:.2f}; "
                          + ", ".join(f"{n}: {1e3 * p:.2f} ms" for n, p in zip(dofs, per))})
+    rows += _coupled_choice_rows(systems["coupled"])
     rows += _public_chain_rows()
     return rows
+
+
+def _coupled_choice_rows(subs) -> list[dict]:
+    """The automatic choice on the reduced coupled rotor (3-40 DOF, H = 5, 95 Hz, 5 kN): at
+    every size each candidate (method, steps per period) of the choice is timed (CPU per
+    point, best of 2 batches of 8 points) and its multipliers compared with converged ones
+    (the condensed monodromy at 8× the default steps; Magnus's at 4× beside it as a second
+    method); a hit when the method taken is the measured cheapest within STABILITY_ACCURACY
+    of the converged multipliers, or within 25 % of its CPU (the cost model's spread; CPU on a
+    shared machine)."""
+    from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance, solve_hb
+    from thrustdyn.solvers.stability import (
+        STABILITY_ACCURACY, _auto_choice, _candidates, _condensed_for, default_magnus_steps,
+        floquet_multipliers_condensed, floquet_multipliers_magnus, matched_distance)
+
+    hits, notes = [], []
+    for sub in subs:
+        w = 2 * math.pi * 95.0
+        sol = solve_hb(sub, w, harmonics=5)
+        hb = HarmonicBalance(sub, FourierBasis(5, sol.n_samples))
+        pts = np.repeat(np.r_[sol.q, w][None], 8, axis=0)
+        s0 = default_magnus_steps(5)
+        reference = floquet_multipliers_condensed(hb, pts[:1], 8 * s0, _condensed_for(hb))[0]
+        second = matched_distance(floquet_multipliers_magnus(hb, pts[:1], 4 * s0)[0], reference)
+        cost, error = {}, {}
+        for method, steps in _candidates(hb, len(pts)):
+            def multipliers(y, method=method, steps=steps):
+                if method == "condensed":
+                    return floquet_multipliers_condensed(hb, y, steps, _condensed_for(hb))
+                return floquet_multipliers_magnus(hb, y, steps)
+            error[method, steps] = matched_distance(multipliers(pts[:1])[0], reference)
+            cost[method, steps] = min(_timed(lambda: multipliers(pts)) for _ in range(2)) / len(pts)
+        chosen = _auto_choice(hb, pts)
+        accurate = [k for k in cost if error[k] <= STABILITY_ACCURACY]
+        cheapest = min(accurate, key=cost.get) if accurate else min(error, key=error.get)
+        hits.append(chosen in cost and cost[chosen] <= 1.25 * cost[cheapest])
+        label = lambda k: f"{k[0]} {k[1] // s0}x"  # noqa: E731
+        notes.append(f"{sub.n_dof} DOF: took {label(chosen)} ({1e3 * cost[chosen]:.2f} ms, "
+                     f"{error[chosen]:.1e}), cheapest accurate {label(cheapest)} "
+                     f"({1e3 * cost[cheapest]:.2f} ms); Magnus 4x vs the reference {second:.1e}")
+    return [{"name": "coupled rotor: sizes at which the automatic choice took the measured "
+                     "cheapest method within the stated accuracy (or one within 25 % of its "
+                     "CPU), fraction",
+             "value": float(np.mean(hits)), "unit": "1", "target": ">= 1",
+             "target_id": "25.2-coupled-choice",
+             "note": f"accuracy {STABILITY_ACCURACY:g} on the multipliers against the "
+                     "condensed monodromy at 8x steps; " + " / ".join(notes)}]
 
 
 if __name__ == "__main__":

@@ -161,9 +161,11 @@ def _rig_transient_rows(repeat: int = 3) -> list[dict]:
     return rows
 
 
-PEER_DS_MAX = {"pyharm": 0.05, "thrustdyn": 0.2}
-"""Largest arc-length steps of the two continuations on the Duffing curve (each in its own
-scaled units), chosen so that both give about the same number of points (190 and 195)."""
+PEER_DS_MAX = {"duffing": {"pyharm": 0.05, "thrustdyn": 0.2},
+               "one-mass": {"pyharm": 2.0, "thrustdyn": None}}
+"""Largest arc-length steps of the two continuations (each in its own scaled units; None:
+thrustdyn's default), chosen so that both give about the same number of points on each
+system (Duffing 190 and 195; one-mass about 90 and 85)."""
 
 
 def _peer_python() -> str | None:
@@ -181,72 +183,122 @@ def _peer_python() -> str | None:
     return None
 
 
-def _peer_rows(rounds: int = 3) -> list[dict]:
-    """The issue-25 comparison with pyHarm (pyharm-os, the ``bench`` extra): HB per point on
-    the same Duffing oscillator (H = 7, Ω 0.5-1.6 rad/s), thrustdyn with its automatic
-    stability method, pyHarm's continuation alone (it has no Floquet stability). The two
-    alternate within each of ``rounds`` rounds; CPU seconds, best of the rounds each
-    (pyHarm's run after a warm-up that compiles its numba kernels, measured inside its own
-    process by benchmarks/peer_pyharm.py). Same system and accuracy: pyHarm's points are put
-    into thrustdyn's HB residual (the same equations; a point off them would show). The rig
-    one-mass model has no pyHarm element for its film law, so that row is skipped and says
-    so. Without pyHarm both rows say it was skipped and why (no figure is made up)."""
+def one_mass_peer_system():
+    """The rig's one-mass model of bench_hb (213 kg between two double-sided analytic 1/h²
+    bearings of the rig's clearance and centred stiffness 5e7 N/m, 2 kN static load through
+    the loader, 700 N·sin ωt), its band 0.6-1.6 ω₀, and the parameters peer_pyharm.py's
+    pyHarm element takes (the same numbers: law, orientations, reference collars, housing
+    offsets, the static equilibrium)."""
+    from support.analytic_bearing import InverseSquareBearing
+    from thrustdyn.models.axial.one_mass import OneMassAxialModel
+    from thrustdyn.solvers.static import static_equilibrium
+
+    law = InverseSquareBearing.from_centred_stiffness(260e-6, 5e7, 3e3)
+    model = OneMassAxialModel(213.0, (law, law), static_load_N=2000.0, excitation_N=700.0)
+    w0 = 2 * np.pi * model.linearised().natural_frequency_Hz
+    band = (0.6 * w0, 1.6 * w0)
+    parameters = dict(
+        mass_kg=float(model.mass_matrix[0, 0]), clearance_m=law.clearance_m,
+        reference_film_m=law.reference_film_m, reference_load_N=law.reference_load_N,
+        reference_damping_N_s_m=law.reference_damping_N_s_m,
+        orientations=[float(v) for v in model._s],
+        reference_collars_m=[float(v) for v in model._xref],
+        housing_offsets_m=[float(v) for v in model._h],
+        equilibrium_m=float(static_equilibrium(model)[0]),
+        excitation_N=float(model.excitation[0]), band_rad_s=list(band),
+        natural_frequency_rad_s=float(w0))
+    return model, band, parameters
+
+
+def _peer_comparison(label, target_id, make_system, band, which, peer_args, force_N,
+                     python, rounds):
+    """One system's row: thrustdyn's HB with stability against pyHarm's continuation, the two
+    alternating round by round (CPU seconds, each pyHarm run in its own process after a
+    warm-up); the value is the smallest of the rounds' paired ratios (each round's two runs
+    side by side in time: what a repeated measurement guarantees), the median and the ratio
+    of the best CPUs beside it; pyHarm's points put into thrustdyn's HB residual at its own
+    samples and at twice as many (the same equations and accuracy)."""
     import json
     import os
     import subprocess
     import tempfile
 
-    from support.hb_systems import Duffing
     from thrustdyn.solvers.continuation import frequency_response
     from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance
 
-    one_mass = dict(name="HB with stability per point, pyHarm / thrustdyn, rig one-mass model",
-                    value=float("nan"), unit="x", target=">= 10", target_id="25.1-one-mass")
+    script = str(Path(__file__).resolve().with_name("peer_pyharm.py"))
+    ds = PEER_DS_MAX[which]
+    kw = {} if ds["thrustdyn"] is None else {"ds_max": ds["thrustdyn"]}
+    frequency_response(make_system(), band, harmonics=7, **kw)  # warm-up
+    load_before = os.getloadavg()[0]
+    ours, peer, r = [], [], None
+    with tempfile.TemporaryDirectory() as scratch:  # pyHarm writes a .pyHarm folder there
+        for _ in range(rounds):
+            t0 = time.process_time()
+            r = frequency_response(make_system(), band, harmonics=7, **kw)
+            ours.append((time.process_time() - t0) / r.n_points)
+            out = subprocess.run([python, script, which, str(ds["pyharm"]), *peer_args],
+                                 capture_output=True, text=True, timeout=900, check=True,
+                                 cwd=scratch)
+            peer.append(json.loads(out.stdout.strip().splitlines()[-1]))
+    load_after = os.getloadavg()[0]
+    per_peer = [d["cpu_s"] / d["n_points"] for d in peer]
+    paired = [p / o for p, o in zip(per_peer, ours)]
+    best = peer[int(np.argmin(per_peer))]
+    system = make_system()
+    residual = {}
+    for factor in (1, 2):
+        hb = HarmonicBalance(system, FourierBasis(7, factor * r.n_samples))
+        residual[factor] = max(float(np.linalg.norm(hb.residual(np.array(p[:-1]), p[-1])[0]))
+                               / force_N for p in best["points"])
+    hb = HarmonicBalance(system, FourierBasis(7, r.n_samples))
+    ours_residual = max(float(np.linalg.norm(hb.residual(c.ravel(), w)[0])) / force_N
+                        for c, w in zip(r.coefficients_m, r.omega_rad_s))
+    omega = np.array([p[-1] for p in best["points"]])
+    note = (f"smallest of {rounds} interleaved rounds' ratios (median {np.median(paired):.2f}, "
+            f"largest {max(paired):.2f}, best CPU over best CPU {min(per_peer) / min(ours):.2f});"
+            f" thrustdyn {min(ours) * 1e3:.3f} ms per point with stability "
+            f"({r.stability_method}), {r.n_points} points, ds_max {ds['thrustdyn'] or 'default'}"
+            f"; pyHarm {best['version']} {min(per_peer) * 1e3:.3f} ms per point without "
+            f"stability (it has none), {best['n_points']} points ({omega.min():.4g}-"
+            f"{omega.max():.4g} rad/s), ds_max {ds['pyharm']}, 64 time samples, scipy root; "
+            f"largest relative HB residual of pyHarm's points in thrustdyn's equations "
+            f"{residual[1]:.1e} at thrustdyn's {r.n_samples} samples, {residual[2]:.1e} at "
+            f"twice as many (thrustdyn's own {ours_residual:.1e}); load {load_before:.2f} "
+            f"before, {load_after:.2f} after")
+    return dict(name=f"HB with stability per point, pyHarm / thrustdyn, {label}",
+                value=min(paired), unit="x", target=">= 10", target_id=target_id,
+                cpu_s=sum(ours) * r.n_points + sum(d["cpu_s"] for d in peer), note=note)
+
+
+def _peer_rows(rounds: int = 5) -> list[dict]:
+    """The issue-25 comparison with pyHarm (pyharm-os, the ``bench`` extra): HB per point on
+    the same Duffing oscillator (H = 7, Ω 0.5-1.6 rad/s) and on the rig's one-mass model
+    (H = 7, 0.6-1.6 ω₀; in pyHarm its two bearings are a user-defined element evaluating the
+    same analytic law, benchmarks/peer_pyharm.py), thrustdyn with its automatic stability
+    method, pyHarm's continuation alone (it has no Floquet stability), the two alternating
+    within each of ``rounds`` rounds (:func:`_peer_comparison`). Without pyHarm both rows
+    say it was skipped and why (no figure is made up)."""
+    import json
+
+    from support.hb_systems import Duffing
+
+    rows = [dict(name="HB with stability per point, pyHarm / thrustdyn, Duffing H = 7",
+                 value=float("nan"), unit="x", target=">= 10", target_id="25.1-duffing"),
+            dict(name="HB with stability per point, pyHarm / thrustdyn, rig one-mass model",
+                 value=float("nan"), unit="x", target=">= 10", target_id="25.1-one-mass")]
     python = _peer_python()
     if python is None:
         why = ("skipped: pyHarm is not installed (the bench extra, pyharm-os, e.g. in a venv "
                "of its own named by THRUSTDYN_PEER_PYTHON; in the project's venv it would "
                "downgrade pandas and pull jax, numba and jupyterlab in)")
-        return [dict(name="HB with stability per point, pyHarm / thrustdyn, Duffing H = 7",
-                     value=float("nan"), unit="x", target=">= 10", target_id="25.1-duffing",
-                     note=why), {**one_mass, "note": why}]
-    script = str(Path(__file__).resolve().with_name("peer_pyharm.py"))
-    band = (0.5, 1.6)
-    frequency_response(Duffing(), band, harmonics=7, ds_max=PEER_DS_MAX["thrustdyn"])
-    load_before = os.getloadavg()[0]
-    ours, peer = [], []
-    with tempfile.TemporaryDirectory() as scratch:  # pyHarm writes a .pyHarm folder there
-        for _ in range(rounds):
-            t0 = time.process_time()
-            r = frequency_response(Duffing(), band, harmonics=7,
-                                   ds_max=PEER_DS_MAX["thrustdyn"])
-            ours.append(time.process_time() - t0)
-            out = subprocess.run([python, script, "duffing", str(PEER_DS_MAX["pyharm"])],
-                                 capture_output=True, text=True, timeout=600, check=True,
-                                 cwd=scratch)
-            peer.append(json.loads(out.stdout.strip().splitlines()[-1]))
-    load_after = os.getloadavg()[0]
-    best = min(peer, key=lambda d: d["cpu_s"])
-    per_ours = min(ours) / r.n_points
-    per_peer = best["cpu_s"] / best["n_points"]
-    hb = HarmonicBalance(Duffing(), FourierBasis(7, r.n_samples))
-    residual = max(float(np.linalg.norm(hb.residual(np.array(p[:-1]), p[-1])[0])) / 0.18
-                   for p in best["points"])
-    ours_residual = max(float(np.linalg.norm(hb.residual(c.ravel(), w)[0])) / 0.18
-                        for c, w in zip(r.coefficients_m, r.omega_rad_s))
-    note = (f"thrustdyn {per_ours * 1e3:.3f} ms per point with stability "
-            f"({r.stability_method}), {r.n_points} points, ds_max "
-            f"{PEER_DS_MAX['thrustdyn']}; pyHarm {best['version']} {per_peer * 1e3:.3f} ms per "
-            f"point without stability (it has none), {best['n_points']} points, ds_max "
-            f"{PEER_DS_MAX['pyharm']}, 64 time samples, scipy root; best of {rounds} rounds, "
-            f"the two alternating; largest relative HB residual of pyHarm's points in "
-            f"thrustdyn's equations {residual:.1e} (thrustdyn's own {ours_residual:.1e}); "
-            f"load {load_before:.2f} before, {load_after:.2f} after")
-    return [dict(name="HB with stability per point, pyHarm / thrustdyn, Duffing H = 7",
-                 value=per_peer / per_ours, unit="x", target=">= 10",
-                 target_id="25.1-duffing", cpu_s=min(ours) + best["cpu_s"], note=note),
-            {**one_mass, "note": "skipped: pyHarm has no element for the film law (an "
-                                 "inverse-square bearing pair); not wired"}]
+        return [{**row, "note": why} for row in rows]
+    model, band, parameters = one_mass_peer_system()
+    return [_peer_comparison("Duffing H = 7", "25.1-duffing", Duffing, (0.5, 1.6), "duffing",
+                             (), 0.18, python, rounds),
+            _peer_comparison("rig one-mass model", "25.1-one-mass", lambda: model, band,
+                             "one-mass", (json.dumps(parameters),), parameters["excitation_N"],
+                             python, rounds)]
 
 
 def _stability_share_rows(make_system, band, label, target_id, rounds=9):
@@ -296,8 +348,6 @@ def run() -> list[dict]:
     from scipy.special import ellipk
 
     from support.hb_systems import Duffing
-    from support.analytic_bearing import InverseSquareBearing
-    from thrustdyn.models.axial.one_mass import OneMassAxialModel
     from thrustdyn.solvers.backbone import backbone
     from thrustdyn.solvers.continuation import frequency_response
     from thrustdyn.solvers.fold_continuation import fold_curve
@@ -359,10 +409,8 @@ def run() -> list[dict]:
                           f"best of 3 each; TI amplitudes within {worst:.1e} of an HB one"))
     rows += _rig_transient_rows()
 
-    law = InverseSquareBearing.from_centred_stiffness(260e-6, 5e7, 3e3)
-    model = OneMassAxialModel(213.0, (law, law), static_load_N=2000.0, excitation_N=700.0)
-    w0 = 2 * np.pi * model.linearised().natural_frequency_Hz
-    one_rows, one = _stability_share_rows(lambda: model, (0.6 * w0, 1.6 * w0),
+    model, one_band, _ = one_mass_peer_system()
+    one_rows, one = _stability_share_rows(lambda: model, one_band,
                                           "rig one-mass model (analytic 1/h² bearings) H=7",
                                           "25.1-one-mass-share", rounds=5)
     rb = one["auto"]

@@ -69,6 +69,8 @@ ISSUE_TARGETS = {
     "25.2-coupled": "stability cost per point vs DOFs up to 40, growth exponent <= 1, coupled rotor",
     "25.2-choice": "the automatic stability method is the measured cheapest that meets the stated "
                    "accuracy, public AxialChain 1-40 DOF",
+    "25.2-coupled-choice": "the automatic stability method is the measured cheapest that meets "
+                           "the stated accuracy, coupled rotor 3-40 DOF",
     "25.2-magnus": "Magnus multipliers within 1e-6 of Hill at 40 DOF, or Magnus not chosen there",
     "25.3": "thrustdyn run (the 10 stages cdeff14 had) <= 0.5 x cdeff14's CPU, same host, same run",
     "25.4-help": "`thrustdyn --help` <= 0.25 s CPU",

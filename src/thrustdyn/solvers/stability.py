@@ -312,11 +312,12 @@ def stability_cost_s(method: str, n_dof: int, harmonics: int, n_nonlinear: int =
     return fixed + max(int(n_points), 1) * per_point
 
 
-STEP_LEVELS = (1, 2, 4)
+STEP_LEVELS = (1, 2, 3, 4)
 """Multiples of default_magnus_steps(H) the automatic choice may take for a monodromy: more
 steps where the default ones do not meet STABILITY_ACCURACY (fast modes coupled through the
-nonlinear DOFs: on the 40-DOF reduced coupled rotor a 9.6 kHz mode needs 4× for the
-condensed method, 2× for Magnus's)."""
+nonlinear DOFs: on the 40-DOF reduced coupled rotor at 95 Hz its lightly damped 9.2-9.6 kHz
+modes, multipliers 0.91-0.94, need 3× for the condensed method (3.3e-7 from the converged
+multipliers; 1.2e-5 at 2×), 2× for Magnus's)."""
 
 
 def _candidates(hb: HarmonicBalance, n_points: int) -> list[tuple[str, int | None]]:
