@@ -202,7 +202,7 @@ def run() -> list[dict]:
                "chain": [_CubicEndChain(n) for n in (1, 2, 5, 10, 20, 40)]}
     for family, subs in systems.items():
         for method in ("auto", "condensed", "magnus", "hill"):
-            dofs, per = [], []
+            dofs, runs = [], []
             for sub in subs:
                 if method == "condensed" and sub.n_dof == 1:
                     continue  # nothing to condense: Hill's method is the 1-DOF choice
@@ -218,10 +218,16 @@ def run() -> list[dict]:
                     if steps and steps != default_magnus_steps(5):
                         how += f" ({steps // default_magnus_steps(5)}x steps)"
                     taken.setdefault(family, []).append(f"{sub.n_dof}: {how}")
-                best = min(_timed(lambda: floquet_multipliers_batch(hb, pts, method))
-                           for _ in range(3))
                 dofs.append(sub.n_dof)
-                per.append(best / len(pts))
+                runs.append((hb, pts))
+            # the sizes interleaved within each of 3 rounds (a shared machine's speed drifts
+            # between minutes), best CPU per size
+            best = [np.inf] * len(runs)
+            for _ in range(3):
+                for k, (hb, pts) in enumerate(runs):
+                    best[k] = min(best[k], _timed(
+                        lambda: floquet_multipliers_batch(hb, pts, method)))
+            per = [b / len(pts) for b, (_, pts) in zip(best, runs)]
             i0 = 0 if method == "auto" else (
                 next(i for i, n in enumerate(dofs) if n >= 10) if max(dofs) >= 10 else 0)
             exponent = math.log(per[-1] / per[i0]) / math.log(dofs[-1] / dofs[i0])
