@@ -114,3 +114,36 @@ def test_nonlinear_jacobians_are_the_block_of_the_dense_ones(system):
     assert np.array_equal(kx[np.ix_(rest, rest)], np.repeat(K[np.ix_(rest, rest)][:, :, None], 7, 2))
     # a film's stiffness really is in the block (it is not the structure's alone)
     assert np.abs(kc - K[np.ix_(c, c)][:, :, None]).max() > 1e-3 * scale
+
+
+def test_condensed_multipliers_unchanged_by_the_sparse_block(system):
+    """The condensed monodromy's multipliers with the reduced system's own (c, c) block equal
+    those with the block sliced from the dense Jacobians (the contract's default: the same
+    system without the member), and Magnus's (a second method) to the stated accuracy."""
+    from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance
+    from thrustdyn.solvers.stability import (
+        STABILITY_ACCURACY, floquet_multipliers_condensed, floquet_multipliers_magnus,
+        matched_distance)
+
+    class WithoutBlock:
+        def __init__(self, inner):
+            self._inner = inner
+
+        def __getattr__(self, name):
+            if name == "nonlinear_jacobians":
+                raise AttributeError(name)
+            return getattr(self._inner, name)
+
+    node = system.collars[0].node
+    e = excitation_vector(system, "axial", node, 700.0)
+    red = reduce(system, n_modes=4, excitation_N=e)
+    w = 2 * math.pi * 95.0
+    sol = solve_hb(red, w, harmonics=5)
+    y = np.r_[sol.q, w][None]
+    own = floquet_multipliers_condensed(HarmonicBalance(red, FourierBasis(5, sol.n_samples)),
+                                        y, 88)[0]
+    hb_dense = HarmonicBalance(WithoutBlock(red), FourierBasis(5, sol.n_samples))
+    sliced = floquet_multipliers_condensed(hb_dense, y, 88)[0]
+    assert matched_distance(own, sliced) <= 1e-12
+    magnus = floquet_multipliers_magnus(hb_dense, y, 176)[0]
+    assert matched_distance(own, magnus) <= STABILITY_ACCURACY
