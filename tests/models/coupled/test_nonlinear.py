@@ -90,3 +90,60 @@ def test_probe_spectrum_read_back_from_netcdf(tmp_path):
                           amplitude_m=np.array([0.0, 1e-6, 3e-6, 2e-7, 0.0, 1e-8]),
                           excitation_frequency_Hz=f_exc)
         assert_same_result(s, round_trip(s, tmp_path, f"{f_exc}.nc"))
+
+
+def test_nonlinear_jacobians_are_the_block_of_the_dense_ones(system):
+    """The reduced system's (c, c) Jacobian block, assembled without the dense (n, n, N)
+    Jacobians, equals the block of internal_force's, and the rows and columns outside c of
+    the dense ones are the constant K_r, C_r + ΩG_r (what declaring c states)."""
+    from thrustdyn.solvers.system import nonlinear_dofs, nonlinear_jacobians
+
+    red = reduce(system, n_modes=12)
+    c = nonlinear_dofs(red)
+    rng = np.random.default_rng(3)
+    y0 = red.reference_position
+    x = y0[:, None] + 1e-6 * rng.standard_normal((red.n_dof, 7))
+    v = 1e-3 * rng.standard_normal((red.n_dof, 7))
+    _, kx, cv = red.internal_force(x, v)
+    kc, cc = nonlinear_jacobians(red, x, v)
+    scale = np.abs(kx[np.ix_(c, c)]).max()
+    assert np.abs(kc - kx[np.ix_(c, c)]).max() <= 1e-12 * scale
+    assert np.abs(cc - cv[np.ix_(c, c)]).max() <= 1e-12 * np.abs(cv[np.ix_(c, c)]).max()
+    rest = np.setdiff1d(np.arange(red.n_dof), c)
+    _, K, C, G = red._matrices
+    assert np.array_equal(kx[np.ix_(rest, rest)], np.repeat(K[np.ix_(rest, rest)][:, :, None], 7, 2))
+    # a film's stiffness really is in the block (it is not the structure's alone)
+    assert np.abs(kc - K[np.ix_(c, c)][:, :, None]).max() > 1e-3 * scale
+
+
+def test_condensed_multipliers_unchanged_by_the_sparse_block(system):
+    """The condensed monodromy's multipliers with the reduced system's own (c, c) block equal
+    those with the block sliced from the dense Jacobians (the contract's default: the same
+    system without the member), and Magnus's (a second method) to the stated accuracy."""
+    from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance
+    from thrustdyn.solvers.stability import (
+        STABILITY_ACCURACY, floquet_multipliers_condensed, floquet_multipliers_magnus,
+        matched_distance)
+
+    class WithoutBlock:
+        def __init__(self, inner):
+            self._inner = inner
+
+        def __getattr__(self, name):
+            if name == "nonlinear_jacobians":
+                raise AttributeError(name)
+            return getattr(self._inner, name)
+
+    node = system.collars[0].node
+    e = excitation_vector(system, "axial", node, 700.0)
+    red = reduce(system, n_modes=4, excitation_N=e)
+    w = 2 * math.pi * 95.0
+    sol = solve_hb(red, w, harmonics=5)
+    y = np.r_[sol.q, w][None]
+    own = floquet_multipliers_condensed(HarmonicBalance(red, FourierBasis(5, sol.n_samples)),
+                                        y, 88)[0]
+    hb_dense = HarmonicBalance(WithoutBlock(red), FourierBasis(5, sol.n_samples))
+    sliced = floquet_multipliers_condensed(hb_dense, y, 88)[0]
+    assert matched_distance(own, sliced) <= 1e-12
+    magnus = floquet_multipliers_magnus(hb_dense, y, 176)[0]
+    assert matched_distance(own, magnus) <= STABILITY_ACCURACY
