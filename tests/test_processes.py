@@ -124,3 +124,33 @@ def test_a_stopped_pool_leaves_no_live_manager_in_the_exit_hook():
     assert not manager.is_alive() or manager not in cfp._threads_wakeups
     _forget_exit_wakeup(manager)  # and forgetting one twice (or one already gone) is harmless
     assert manager not in cfp._threads_wakeups
+
+
+def test_fork_is_safe_only_with_idle_threads():
+    import threading
+    import time
+
+    from thrustdyn.processes import fork_is_safe
+
+    if not fork_is_safe():  # pragma: no cover - threads an earlier test left running
+        pytest.skip("another thread runs in this test process")
+    stop = threading.Event()
+    other = threading.Thread(target=stop.wait, daemon=True)
+    other.start()
+    try:
+        assert not fork_is_safe()  # a thread of unknown state
+    finally:
+        stop.set()
+        other.join()
+    utils = pytest.importorskip("distributed.utils")
+    release = threading.Event()
+    busy = utils._offload_executor.submit(release.wait)
+    try:
+        assert not fork_is_safe()  # Dask's offload thread in a task
+    finally:
+        release.set()
+        busy.result()
+    deadline = time.monotonic() + 5.0
+    while not fork_is_safe() and time.monotonic() < deadline:  # it marks itself idle after
+        time.sleep(0.01)
+    assert fork_is_safe()  # its thread idle on an empty queue

@@ -291,6 +291,30 @@ def fork_context():
     return None
 
 
+def fork_is_safe() -> bool:
+    """Whether this process can be forked now without a thread of it holding a lock the child
+    could need: the calling thread is its only one, or the others are the idle threads of Dask's
+    offload pool (a closed Dask client leaves them, blocked on an empty work queue).
+
+    Returns
+    -------
+    bool
+    """
+    import threading
+
+    me = threading.current_thread()
+    others = [t for t in threading.enumerate() if t is not me]
+    if not others:
+        return True
+    offload = getattr(sys.modules.get("distributed.utils"), "_offload_executor", None)
+    threads = set(getattr(offload, "_threads", ()))
+    if not threads or any(t not in threads for t in others):
+        return False
+    idle = getattr(getattr(offload, "_idle_semaphore", None), "_value", None)
+    queue = getattr(offload, "_work_queue", None)
+    return queue is not None and queue.empty() and idle == len(threads)
+
+
 def process_pool(max_workers: int) -> cf.ProcessPoolExecutor:
     """A ProcessPoolExecutor of ``max_workers`` forked workers where fork is available
     (:func:`fork_context`), the platform's default start method elsewhere; each worker dies

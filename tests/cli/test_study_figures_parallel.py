@@ -59,3 +59,36 @@ def test_a_figure_hook_sees_every_figure(tmp_path):
     finally:
         save.SAVE_HOOKS.pop()
     assert seen == [p.rsplit("/", 1)[1] for p in written] and len(seen) == 3
+
+
+def test_figure_processes_follow_the_runner():
+    from thrustdyn.cli.study import figure_processes
+
+    assert figure_processes(None, 2) == 2
+    assert figure_processes(None, 1) == 1
+    assert figure_processes("local:3", None) == 3  # the closed cluster's cores
+    assert figure_processes("tcp://127.0.0.1:8786", 1) is None  # its workers are elsewhere
+
+
+@pytest.mark.any_figure
+def test_a_process_with_threads_draws_here(tmp_path, monkeypatch):
+    import threading
+
+    import thrustdyn.bearing.parallel as parallel
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("forked a process that runs other threads")
+
+    monkeypatch.setattr(parallel, "parallel_map", refuse)
+    stop = threading.Event()
+    other = threading.Thread(target=stop.wait, daemon=True)
+    other.start()
+    try:
+        written = write_figures(_monte_carlo(), tmp_path, workers=2)
+    finally:
+        stop.set()
+        other.join()
+    assert [p.rsplit("/", 1)[1] for p in written] == [
+        "hist_natural_frequency_Hz.png", "hist_bistable.png", "sensitivity.png"]
+    with pytest.raises(AssertionError, match="forked"):  # the check can fail: no thread, forked
+        write_figures(_monte_carlo(), tmp_path, workers=2)

@@ -46,6 +46,7 @@ def run_study_command(file, out, dask, workers, figures, json_output):
         computed, reused, runner, seconds, probabilities, statistics, ranges, netcdf,
         warnings), with ``figures`` when written.
     """
+    import functools
     import time
 
     from thrustdyn.studies.execution import collection_paused
@@ -59,11 +60,13 @@ def run_study_command(file, out, dask, workers, figures, json_output):
         check_out(out)
         parse_dask(dask)  # a bad --dask value fails before the study is read
         study = load_study(file)
-    # the figures' modules (matplotlib) are imported on the core a worker leaves idle at the
-    # end of the run, not after it
+    # what the end of the command imports (the Dataset's, the figures', the sensitivity
+    # indices' modules) is imported on the core a worker leaves idle at the end of the run,
+    # not after it
     result = run_study(study, out, dask=dask, workers=workers,
                        progress=progress_enabled(json_output),
-                       tail=_import_figure_modules if figures else None)
+                       tail=functools.partial(import_end_modules, figures=figures,
+                                              monte_carlo=study.kind == "monte_carlo"))
     if result["reused"]:  # on stderr, also with --json
         typer.echo(f"{study.name}: reused {result['reused']} of {result['points']} stored "
                    f"points from {Path(out) / 'points'}", err=True)
@@ -72,7 +75,7 @@ def run_study_command(file, out, dask, workers, figures, json_output):
         from thrustdyn.bearing.parallel import parallel_scope
 
         with parallel_scope() as drawn:  # records the CPU of each forked figure process
-            result["figures"] = write_figures(ds, out, workers if dask is None else 1)
+            result["figures"] = write_figures(ds, out, figure_processes(dask, workers))
         if drawn.task_cpu_s and result["schedule"]:
             result["schedule"]["figures_cpu_s"] = list(drawn.task_cpu_s)
     if result["schedule"]:  # this process's CPU since it started, its work done
@@ -134,14 +137,40 @@ FIGURE_DPI = 110
 """Resolution of the study's PNG figures [dots per inch]."""
 
 
+def figure_processes(dask: str | None, workers: int | None) -> int | None:
+    """The processes the figures may be drawn by: the study's local processes, or a
+    LocalCluster's workers (its cores are free once the cluster is closed); None (the CPUs)
+    after a run on a scheduler's workers elsewhere.
+
+    Parameters
+    ----------
+    dask : str or None
+        The ``--dask`` value (checked).
+    workers : int or None
+        The ``--workers`` value.
+
+    Returns
+    -------
+    int or None
+        As ``workers`` of :func:`write_figures`.
+    """
+    from thrustdyn.processes import parse_dask
+
+    mode = parse_dask(dask)
+    if mode is None:
+        return workers
+    return mode[1] if mode[0] == "local" else None
+
+
 def write_figures(ds, out, workers: int | None) -> list[str]:
     """The study's PNG figures in ``out``, drawn by two forked processes when the study ran
-    on local processes (each draws every other figure: the figures are the serial end of the
+    on several workers (each draws every other figure: the figures are the serial end of the
     command), else here.
 
     Drawn here whatever ``workers`` when a figure hook is installed
-    (``thrustdyn.plots.save.SAVE_HOOKS``: the tests read the figures in this process) or when
-    there is one figure. A Dask run draws here: the client's threads must not be forked.
+    (``thrustdyn.plots.save.SAVE_HOOKS``: the tests read the figures in this process), when
+    there is one figure, or when this process runs threads that make a fork unsafe
+    (:func:`thrustdyn.processes.fork_is_safe`: a closed Dask client leaves only idle ones).
 
     Parameters
     ----------
@@ -150,7 +179,7 @@ def write_figures(ds, out, workers: int | None) -> list[str]:
     out : Path
         The output folder (it exists).
     workers : int or None
-        The study's local processes (None: the CPUs; 1: serial); 1 for a Dask run.
+        The study's workers (None: the CPUs; 1: serial).
 
     Returns
     -------
@@ -159,11 +188,11 @@ def write_figures(ds, out, workers: int | None) -> list[str]:
     """
     from thrustdyn.plots.save import SAVE_HOOKS
     from thrustdyn.plots.study import save_study_figures, study_figure_makers
-    from thrustdyn.processes import resolve_workers
+    from thrustdyn.processes import fork_is_safe, resolve_workers
 
     names = list(study_figure_makers(ds))
     n = min(2, resolve_workers(workers, len(names)))
-    if n == 1 or SAVE_HOOKS:
+    if n == 1 or SAVE_HOOKS or not fork_is_safe():
         return save_study_figures(ds, out, names, dpi=FIGURE_DPI)
     from thrustdyn.bearing.parallel import parallel_map
 
@@ -182,13 +211,29 @@ def _save_figures_task(task) -> list[str]:
     return save_study_figures(ds, out, names, dpi=FIGURE_DPI)
 
 
-def _import_figure_modules() -> None:
-    """Import the modules the end of the study needs while the last tasks run: the figures'
-    (matplotlib through thrustdyn.plots) and the sensitivity indices' (scipy.stats)."""
-    import scipy.stats  # noqa: F401
+def import_end_modules(figures: bool = True, monte_carlo: bool = False) -> None:
+    """Import the modules the end of a study command needs, while the last tasks run.
 
-    import thrustdyn.plots.save  # noqa: F401
-    import thrustdyn.plots.study  # noqa: F401
+    The Dataset's construction asks xarray whether its arrays are Dask arrays, which imports
+    ``dask.array`` where Dask is installed; the figures need matplotlib (through
+    thrustdyn.plots); a Monte Carlo's sensitivity indices need scipy.stats (Spearman).
+
+    Parameters
+    ----------
+    figures : bool
+        The figures will be drawn.
+    monte_carlo : bool
+        The study is a Monte Carlo (sensitivity indices).
+    """
+    try:
+        import dask.array  # noqa: F401
+    except ImportError:
+        pass
+    if monte_carlo:
+        import scipy.stats  # noqa: F401
+    if figures:
+        import thrustdyn.plots.save  # noqa: F401
+        import thrustdyn.plots.study  # noqa: F401
 
 
 def conclude_failures(result: dict, strict: bool, allow_failures: bool) -> None:
