@@ -126,25 +126,29 @@ def test_a_stopped_pool_leaves_no_live_manager_in_the_exit_hook():
     assert manager not in cfp._threads_wakeups
 
 
-def test_fork_is_safe_only_with_idle_threads():
-    import threading
+def test_fork_is_safe_only_with_idle_threads(monkeypatch):
     import time
 
     from thrustdyn.processes import fork_is_safe
 
-    if not fork_is_safe():  # pragma: no cover - threads an earlier test left running
-        pytest.skip("another thread runs in this test process")
+    me = threading.current_thread()
+    running = [me]  # the threads fork_is_safe sees (others the test process runs left out)
+    monkeypatch.setattr(threading, "enumerate", lambda: list(running))
+    assert fork_is_safe()  # the calling thread alone
     stop = threading.Event()
     other = threading.Thread(target=stop.wait, daemon=True)
     other.start()
+    running.append(other)
     try:
         assert not fork_is_safe()  # a thread of unknown state
     finally:
         stop.set()
         other.join()
+        running.remove(other)
     utils = pytest.importorskip("distributed.utils")
     release = threading.Event()
     busy = utils._offload_executor.submit(release.wait)
+    running.extend(utils._offload_executor._threads)
     try:
         assert not fork_is_safe()  # Dask's offload thread in a task
     finally:
