@@ -124,3 +124,37 @@ def test_a_stopped_pool_leaves_no_live_manager_in_the_exit_hook():
     assert not manager.is_alive() or manager not in cfp._threads_wakeups
     _forget_exit_wakeup(manager)  # and forgetting one twice (or one already gone) is harmless
     assert manager not in cfp._threads_wakeups
+
+
+def test_fork_is_safe_only_with_idle_threads(monkeypatch):
+    import time
+
+    from thrustdyn.processes import fork_is_safe
+
+    me = threading.current_thread()
+    running = [me]  # the threads fork_is_safe sees (others the test process runs left out)
+    monkeypatch.setattr(threading, "enumerate", lambda: list(running))
+    assert fork_is_safe()  # the calling thread alone
+    stop = threading.Event()
+    other = threading.Thread(target=stop.wait, daemon=True)
+    other.start()
+    running.append(other)
+    try:
+        assert not fork_is_safe()  # a thread of unknown state
+    finally:
+        stop.set()
+        other.join()
+        running.remove(other)
+    utils = pytest.importorskip("distributed.utils")
+    release = threading.Event()
+    busy = utils._offload_executor.submit(release.wait)
+    running.extend(utils._offload_executor._threads)
+    try:
+        assert not fork_is_safe()  # Dask's offload thread in a task
+    finally:
+        release.set()
+        busy.result()
+    deadline = time.monotonic() + 5.0
+    while not fork_is_safe() and time.monotonic() < deadline:  # it marks itself idle after
+        time.sleep(0.01)
+    assert fork_is_safe()  # its thread idle on an empty queue
