@@ -302,8 +302,10 @@ def lattice_chains(pending, ratio: float, with_free: bool):
     down to the thinnest node any pending table of that side needs. A film's solution thus
     depends on its block alone, never on which clearances are asked together: the same bits
     for a table computed alone or with others, from 1 or N workers. A film off the lattice (a
-    float's edge film, e·cl or (1 − e)·cl) is solved in a run of two: its inner lattice
-    neighbour (cold), then the film.
+    float's edge film, e·cl or (1 − e)·cl) is a branch of the chain through its inner lattice
+    neighbour (the next node towards mid-float): warm-started from that node's solution and
+    not carried on (``solve_side_run``'s ``branches``), so the chain's films keep their bits
+    and the edge film costs one warm solve.
 
     Parameters
     ----------
@@ -320,8 +322,8 @@ def lattice_chains(pending, ratio: float, with_free: bool):
     tasks : list of tuple
         :func:`side_curve.solve_side_run` tasks.
     placement : list of (side group, list)
-        Per task its side group and the node of each of its films, in the task's order (a
-        lattice index, ``("edge", film)``, or None for a film not kept).
+        Per task its side group and the node of each of its rows, in the task's order (a
+        lattice index, then ``("edge", film)`` for each branch).
     members : dict
         Side key -> (side group, the node of each of its films).
     """
@@ -358,15 +360,17 @@ def lattice_chains(pending, ratio: float, with_free: bool):
         bearing, geometry = entry["side"]
         side = (bearing.speed_rad_s, bearing.inlet_temperature_K, bearing.pad_options,
                 with_free, bearing.oil_supply)
+        edges: dict[int, list] = {}  # block -> [(its chain's position of the neighbour, film)]
+        for film, k in sorted(entry["edge"].items()):
+            j = k // CHAIN_FILMS
+            edges.setdefault(j, []).append((CHAIN_FILMS * j + CHAIN_FILMS - 1 - k, film))
         for j, low in sorted(entry["low"].items()):
             index = np.arange(CHAIN_FILMS * j + CHAIN_FILMS - 1, low - 1, -1)
+            branches = tuple(edges.get(j, ()))
             tasks.append((geometry, bearing.lubricant,
-                          tuple(float(h) for h in lattice_films(index, ratio)), *side))
-            placement.append((group, [int(k) for k in index]))
-        for film, k in sorted(entry["edge"].items()):  # (neighbour cold, then the edge)
-            tasks.append((geometry, bearing.lubricant,
-                          (float(lattice_films([k], ratio)[0]), film), *side))
-            placement.append((group, [None, ("edge", film)]))
+                          tuple(float(h) for h in lattice_films(index, ratio)), *side, branches))
+            placement.append((group, [int(k) for k in index]
+                              + [("edge", film) for _, film in branches]))
     return tasks, placement, members
 
 

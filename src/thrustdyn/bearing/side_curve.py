@@ -101,14 +101,19 @@ def solve_side_run(task) -> np.ndarray:
     ----------
     task : tuple
         (geometry, lubricant, films_m, speed_rad_s, inlet_temperature_K, options, with_free,
-        supply), films_m a tuple of neighbouring films [m] in the order to solve them
-        (:func:`run_tasks`), supply an OilSupply or None (flooded). A flooded-housing supply
-        solves every film flooded at its bath temperature (``pad/housing.py``).
+        supply[, branches]), films_m a tuple of neighbouring films [m] in the order to solve
+        them (:func:`run_tasks`), supply an OilSupply or None (flooded). A flooded-housing
+        supply solves every film flooded at its bath temperature (``pad/housing.py``).
+        ``branches``: optional pairs (k, film) of films off the run, each warm-started from
+        the solution the run carries on after its k-th film (that film's, or the last one
+        solved before it) and not carried on (a float's edge film beside its lattice
+        neighbour, ``bearing.compute.lattice_chains``).
 
     Returns
     -------
     numpy.ndarray
-        (len(films_m), 9), in the order of ``films_m``: the 7 columns of
+        (len(films_m) + len(branches), 9), in the order of ``films_m`` then of ``branches``:
+        the 7 columns of
         :func:`solve_side_point` (a row of NaN where the pad cannot carry the film or its
         solver does not converge, or the supply starves it; the next film then starts from the
         last solved one), then the flooded solution's leading-edge demand
@@ -119,31 +124,43 @@ def solve_side_run(task) -> np.ndarray:
     """
     from thrustdyn.pad import solve_pad_film
 
-    geometry, lubricant, films, speed, temperature, options, with_free, supply = task
+    geometry, lubricant, films, speed, temperature, options, with_free, supply = task[:8]
+    branches = task[8] if len(task) > 8 else ()
     run = dict(speed_rad_s=speed, inlet_temperature_K=temperature, options=options)
     # a flooded housing: every film full, at its bath temperature (no starved rows)
     bath = None if supply is None or supply.directed else supply
     supply = None if bath is not None else supply
-    rows = np.full((len(films), 9), np.nan)
-    guess = None
-    for k, film in enumerate(films):
+
+    def solve(film, guess, row):
+        """Fill ``row`` for one film from ``guess``; returns the flooded solution (the next
+        film's warm start), or ``guess`` where the pad solver fails."""
         try:
             sol = solve_pad_film(geometry, lubricant, film_m=film, initial_guess=guess,
                                  supply=bath, **run)
             guess = sol
             demand = (sol.flow_demand_m3_s if supply is None
                       else supply_demand_m3_s(geometry, sol, options, supply))
-            rows[k, 7:] = demand, float(sol.cavitated.any())
+            row[7:] = demand, float(sol.cavitated.any())
             if supply is not None:
                 if demand > supply.available_per_pad_m3_s(geometry.n_pads, options.carry_over):
-                    continue  # starved: the load-driven branch (starved_branch)
+                    return guess  # starved: the load-driven branch (starved_branch)
                 if sol.cavitated.any():  # a cavity inside the film: the mass-conserving film
                     sol = solve_pad_film(geometry, lubricant, film_m=film, supply=supply,
                                          initial_guess=sol, **run)
                 # else: supply >= demand without a cavity: the flooded solution is the supplied one
         except (FilmClosureError, ConvergenceError):
-            continue
-        rows[k, :7] = point_row(geometry, lubricant, sol, options, with_free)
+            return guess
+        row[:7] = point_row(geometry, lubricant, sol, options, with_free)
+        return guess
+
+    rows = np.full((len(films) + len(branches), 9), np.nan)
+    carried = []  # the warm start the run carries on after each film
+    guess = None
+    for k, film in enumerate(films):
+        guess = solve(film, guess, rows[k])
+        carried.append(guess)
+    for b, (k, film) in enumerate(branches):
+        solve(film, carried[k], rows[len(films) + b])
     return rows
 
 
