@@ -12,7 +12,10 @@ Cases with the same installed bearings and fixed values share their maps (the cl
 temperature studies: bearing #2 at 600 µm, 14000 rpm, 55 °C, 0 kN). The (load, clearance) map
 starts the points of a clearance from the run's bearing curves there when the bearing_curves
 stage draws them (``stability_map(row_curves=...)``; the same state within the Newton
-tolerances, a third of the pad solves); other rows start from their neighbours.
+tolerances, a third of the pad solves), else from the side tables the stage draws at another
+clearance of the same bearing, on this float (a side's W(s) does not depend on the float),
+when every load of the map has its equilibrium inside them; other rows start from their
+neighbours.
 """
 
 from __future__ import annotations
@@ -175,11 +178,17 @@ class StabilityData:
         return {"rotor_mass_kg": self.rotor_mass_kg, "cases": cases, "maps": maps}
 
 
-def _run_curves(sim, bearings: dict, first) -> list:
-    """Per clearance of a (load, clearance) map, the run's curves of the installed bearings
-    there ({name: BearingCurves}) when the bearing_curves stage draws every one of them (the
-    same bearing: pads, clearance, speed, inlet temperature, options), else None; chosen by
-    the run's settings, never by what the cache holds."""
+def _run_curves(sim, bearings: dict, first, loads_N) -> list:
+    """Per clearance of a (load, clearance) map, start curves of the installed bearings there
+    ({name: BearingCurves}), else None; chosen by the run's settings, never by what the cache
+    holds.
+
+    A bearing's start is the bearing_curves stage's curves of the same bearing (pads,
+    clearance, speed, inlet temperature, options) when that stage draws them; else its side
+    tables at another clearance the stage draws, on this float (:func:`_refloated`: a side's
+    W(s) does not depend on the float), when every load of the map has an equilibrium inside
+    them. A start only: the points converge to the same states within the Newton tolerances
+    of ``solve_operating_point``."""
     import json
 
     from thrustdyn.bearing import BearingCurves
@@ -187,30 +196,72 @@ def _run_curves(sim, bearings: dict, first) -> list:
     from thrustdyn.case import case_bearing_laws, case_bearings
     from thrustdyn.studies.rig.stages.bearing_curves import curve_variants
 
-    drawn, laws = {}, {}
+    def key(bearing, clearance_m):
+        return json.dumps(canonical(bearing.with_changes(clearance_m=clearance_m)),
+                          sort_keys=True)
+
+    drawn, other_floats, laws = {}, {}, {}
     for k, variant in enumerate(curve_variants(sim)):
         for name, b in case_bearings(variant).items():
             drawn.setdefault(json.dumps(canonical(b), sort_keys=True), (k, variant, name))
+            other_floats.setdefault(key(b, 1.0), []).append((k, variant, name))
+
+    def law_of(hit):
+        k, variant, law_name = hit
+        if k not in laws:  # the bearing_curves stage's curves (from the cache): its design
+            # checks are that stage's, not carried here
+            laws[k] = case_bearing_laws(variant, n_positions=sim.n_positions,
+                                        workers=sim.workers, cache_dir=sim.cache_dir,
+                                        progress=sim.progress)
+        law = laws[k][law_name]
+        return law if isinstance(law, BearingCurves) else None  # e.g. a compliant pivot's law
+
+    def start(b, clearance_m):
+        hit = drawn.get(key(b, clearance_m))
+        if hit is not None:
+            return law_of(hit)
+        for other in other_floats.get(key(b, 1.0), []):
+            law = law_of(other)
+            refloated = None if law is None else _refloated(law, clearance_m, loads_N)
+            if refloated is not None:
+                return refloated
+        return None
+
     rows = []
     for clearance_m in first[1]:
         found = {}
         for name, b in bearings.items():
-            hit = drawn.get(json.dumps(canonical(b.with_changes(clearance_m=clearance_m)),
-                                       sort_keys=True))
-            if hit is None:
-                break
-            k, variant, law_name = hit
-            if k not in laws:  # the bearing_curves stage's curves (from the cache): its
-                # design checks are that stage's, not carried here
-                laws[k] = case_bearing_laws(variant, n_positions=sim.n_positions,
-                                            workers=sim.workers, cache_dir=sim.cache_dir,
-                                            progress=sim.progress)
-            law = laws[k][law_name]
-            if not isinstance(law, BearingCurves):  # e.g. a compliant pivot's own law
+            law = start(b, clearance_m)
+            if law is None:
                 break
             found[name] = law
         rows.append(found if len(found) == len(bearings) else None)
     return rows
+
+
+def _refloated(curves, clearance_m: float, loads_N):
+    """The force law of the same side tables on another float, F(x) = W_dir(x) −
+    W_rev(cl − x) with cl = ``clearance_m``, or None unless every load of ``loads_N`` has an
+    equilibrium position inside the tables (a start of the map's Newton, never a result)."""
+    import dataclasses
+
+    from thrustdyn.bearing import BearingCurves, equilibrium_position
+    from thrustdyn.errors import ThrustdynError
+
+    law = BearingCurves(clearance_m=float(clearance_m), direct=curves.direct,
+                        reverse=curves.reverse, position_m=curves.position_m,
+                        tilt_mode=curves.tilt_mode,
+                        inputs={**curves.inputs, "clearance_m": float(clearance_m)})
+    if not law.x_max_m > law.x_min_m:
+        return None
+    inside = (curves.position_m >= law.x_min_m) & (curves.position_m <= law.x_max_m)
+    law = dataclasses.replace(law, position_m=curves.position_m[inside])
+    try:
+        for load in loads_N:
+            equilibrium_position(law, float(load))
+    except ThrustdynError:
+        return None
+    return law
 
 
 def compute(sim) -> StabilityData:
@@ -309,7 +360,8 @@ def _maps(sim, specs, options) -> dict:
     maps = {}
     for key in order:
         bearings, first, second, extra, (kind, _) = specs[key]
-        rows = _run_curves(sim, bearings, first) if kind == "load_clearance" else None
+        rows = _run_curves(sim, bearings, first, second[1]) if kind == "load_clearance" \
+            else None
         states = None
         if shared[key]:
             states = [[{name: op for other in shared[key]

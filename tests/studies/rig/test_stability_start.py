@@ -1,0 +1,40 @@
+"""The stability stage's start of a (load, clearance) row from side tables drawn at another
+clearance (studies.rig.stages.stability._refloated): a side's W(s) does not depend on the
+float, so the refloated law is the law computed on that float, within interpolation."""
+
+import numpy as np
+import pytest
+
+from thrustdyn.bearing import compute_curves_many, equilibrium_position
+from thrustdyn.case import build_bearing
+from thrustdyn.pad import PadSolverOptions
+from thrustdyn.studies.rig.stages.stability import _refloated
+
+
+@pytest.fixture(scope="module")
+def curves():
+    options = PadSolverOptions(n_r=7, n_theta=9, thermal=False)
+    bearings = [build_bearing("decamillo-1", clearance_um=cl, speed_rpm=14000.0,
+                              inlet_temperature_C=55.0, pad_options=options)
+                for cl in (430.0, 600.0)]
+    return compute_curves_many(bearings, n_positions=21, workers=1, use_cache=False)
+
+
+def test_refloated_tables_give_the_law_computed_on_that_float(curves):
+    at_430, at_600 = curves
+    loads = [0.0, 2e3, 5e3]
+    law = _refloated(at_600, 430e-6, loads)
+    assert law is not None and law.clearance_m == 430e-6
+    x = np.linspace(max(law.x_min_m, at_430.x_min_m), min(law.x_max_m, at_430.x_max_m), 15)
+    f_ref = at_430.force(x)[0]
+    np.testing.assert_allclose(law.force(x)[0], f_ref, rtol=1e-3,
+                               atol=1e-4 * np.max(np.abs(f_ref)))
+    for load in loads:
+        assert equilibrium_position(law, load).x_m == pytest.approx(
+            equilibrium_position(at_430, load).x_m, abs=1e-4 * 430e-6)
+
+
+def test_no_refloated_start_when_a_load_has_no_equilibrium_inside_the_tables(curves):
+    _, at_600 = curves
+    top = float(at_600.force(at_600.x_min_m)[0])  # the most the tables' thinnest film carries
+    assert _refloated(at_600, 430e-6, [0.0, 10.0 * top]) is None
