@@ -359,6 +359,33 @@ def test_newton_started_from_the_bearing_curves_gives_the_same_modes():
     assert info.value.field == "initial"
 
 
+def test_curves_with_a_neighbours_pads_give_the_same_modes_in_fewer_energy_sweeps(monkeypatch):
+    """initial=(curves, neighbouring point): the films and slopes of the curves, the first pad
+    solves warm-started from the neighbour's pads; a warm start only (the modes of the
+    curves' start within 1e-6 relative, no more Newton iterations), with fewer THD sweeps."""
+    import thrustdyn.pad.solver as solver
+    from thrustdyn.bearing import compute_curves
+
+    bearing = make_bearing()
+    curves = compute_curves(bearing, n_positions=21, workers=1, use_cache=False)
+    neighbour = pad_stability(bearing, rotor_mass_kg=213.0, load_N=3000.0, initial=curves)
+    sweeps = []
+    real = solver._energy
+    monkeypatch.setattr(solver, "_energy", lambda *a, **k: sweeps.append(1) or real(*a, **k))
+    runs = {}
+    for start in ("curves", "pair"):
+        sweeps.clear()
+        initial = curves if start == "curves" else (curves, neighbour.operating_point)
+        runs[start] = (pad_stability(bearing, rotor_mass_kg=213.0, load_N=4000.0,
+                                     initial=initial), len(sweeps))
+    (alone, alone_sweeps), (pair, pair_sweeps) = runs["curves"], runs["pair"]
+    assert pair.operating_point.newton_iterations <= alone.operating_point.newton_iterations
+    a = np.array(sorted((m.eigenvalue for m in alone.modes), key=lambda z: (abs(z), z.real)))
+    b = np.array(sorted((m.eigenvalue for m in pair.modes), key=lambda z: (abs(z), z.real)))
+    np.testing.assert_allclose(b, a, rtol=1e-6)
+    assert pair_sweeps < alone_sweeps
+
+
 def test_two_copies_of_a_bearing_on_twice_the_mass_have_its_collar_modes(loaded):
     """Only the in-phase pad patterns couple to the collar, through the condensed impedance
     Z(λ): 2m·λ² + 2Z(λ) = 0 has the roots of m·λ² + Z(λ) = 0. So two copies of a bearing under

@@ -306,7 +306,7 @@ def pad_stability(bearing, *, rotor_mass_kg: float, load_N: float = 0.0,
         Viscous damping of the pivot in translation [N·s/m] and rotation [N·m·s/rad] (≥ 0).
     thermal_perturbation : bool
         Quasi-static THD film stiffness instead of the frozen-temperature one (assumption A3).
-    initial : OperatingPoint or BearingCurves, optional
+    initial : OperatingPoint, BearingCurves or (BearingCurves, OperatingPoint), optional
         Warm start only (the result does not depend on it within the Newton tolerances): a
         neighbouring point's ``result.operating_point``, or the bearing's curves
         (``thrustdyn.bearing.compute_curves(bearing)``, same clearance and pivot), whose
@@ -465,7 +465,7 @@ def shaft_pad_stability(bearings, *, rotor_mass_kg: float, load_N: float = 0.0,
         Axial rotor mass [kg] (> 0).
     load_N : float
         Static thrust carried by each bearing [N].
-    initial : mapping of str to (OperatingPoint or BearingCurves), optional
+    initial : mapping of str to (OperatingPoint, BearingCurves or a pair of them), optional
         Warm start per bearing (see :func:`pad_stability`).
     static_states : mapping of str to OperatingPoint, optional
         Per bearing, its static state at ``load_N`` already solved (``result.operating_points``

@@ -312,8 +312,15 @@ def _row(task):
     history = []  # (index, operating point(s)) of the last solved points
     shaft = isinstance(bearing, Mapping)
     for j, b in enumerate(values):
-        guesses = row_curves if row_curves is not None else _predictor(history, values, j,
-                                                                        shaft)
+        if row_curves is None:
+            guesses = _predictor(history, values, j, shaft)
+        elif history and history[-1][0] == j - 1 and "face" not in kwargs:
+            # the row's curves, the first pad solves warm-started from the previous point
+            last = history[-1][1]
+            guesses = ({name: (c, last[name]) for name, c in row_curves.items()} if shaft
+                       else (row_curves, last))
+        else:
+            guesses = row_curves
         settings = dict(kwargs)
         if row_states is not None and row_states[j] is not None:
             settings["static_states"] = row_states[j]  # solved by another map: taken as is
@@ -357,7 +364,8 @@ def stability_map(bearing, first: tuple[str, Sequence[float]], second: tuple[str
         A progress bar on stderr.
     row_curves : sequence, optional
         Per value of the first parameter, the curves every point of that row starts from: the
-        row's BearingCurves (a mapping name -> BearingCurves for several bearings), or None
+        row's BearingCurves (a mapping name -> BearingCurves for several bearings; the first
+        pad solves of a point warm-started from the row's previous point), or None
         for a row whose points start from their neighbours (module docstring). Only when the
         second parameter is not a bearing field (a row is then one bearing). None: every row
         from the neighbours.

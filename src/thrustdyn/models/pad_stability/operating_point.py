@@ -320,14 +320,16 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
     thermal_perturbation : bool
         K from quasi-static THD differences (:func:`thermal_stiffness`) instead of frozen
         temperature.
-    initial : OperatingPoint or BearingCurves, optional
+    initial : OperatingPoint, BearingCurves or (BearingCurves, OperatingPoint), optional
         Warm start; the converged result does not depend on it (within the Newton
         tolerances: gap 1e-10·cl, net thrust 1e-7 of the larger side load).
         An OperatingPoint of a neighbouring point (same bearing layout and grid): its films,
         pad solutions and load slopes give the first Newton step (a first-order predictor). The bearing's
         BearingCurves (``bearing.compute_curves``, same clearance, best with the same pivot):
         ``equilibrium_position(curves, load_N)`` gives both sides' films and the tables'
-        THD slopes the first Newton derivative, so one or two steps remain.
+        THD slopes the first Newton derivative, so one or two steps remain. A pair (curves,
+        neighbouring point): the films and slopes of the curves, the first pad solves
+        warm-started from the neighbour's pad solutions (cold otherwise).
     max_iterations : int
         Newton iterations (pad solves of both sides) before a ConvergenceError; >= 1.
 
@@ -357,6 +359,9 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
     start_slopes = None  # THD slopes of the curves, used until a secant exists
     identical = bearing.identical_sides
     symmetric = identical and load == 0.0  # h_d = h_r = cl/2 exactly: one solve
+    neighbour = None
+    if isinstance(initial, tuple):  # (curves, neighbouring point)
+        initial, neighbour = initial
     if isinstance(initial, OperatingPoint):
         old = initial.sides
         sols = [s.solution for s in old]
@@ -370,6 +375,8 @@ def solve_operating_point(bearing, *, load_N: float = 0.0, pivot=None,
         curve_films, start_slopes = _start_from_curves(initial, bearing, load, n)
         if not (symmetric and isinstance(model, RigidPivot)):
             films = curve_films
+        if isinstance(neighbour, OperatingPoint):  # its pads: the first solves' warm starts
+            sols = [s.solution for s in neighbour.sides]
     coefficients = None
     k0 = start_slopes
     cold = (False, False)  # sides solved without warm start (after a tilt-unstable state)
