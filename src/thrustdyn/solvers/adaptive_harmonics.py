@@ -28,7 +28,7 @@ converges quadratically (Krack & Gross, *Harmonic Balance for Nonlinear Vibratio
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -374,3 +374,224 @@ def subharmonic_balance(system: MechanicalSystem, harmonics: int, subharmonic: i
         raise InputError("harmonics", harmonics, "an H limit must be an integer >= 1")
     basis = FourierBasis(int(harmonics), aft_samples(harmonics, samples_per_harmonic))
     return SubharmonicBalance(system, basis, subharmonic=check_subharmonic(subharmonic))
+
+
+AFT_CHECK_MULTIPLE = 2
+"""The accuracy check resamples the AFT at N' = AFT_CHECK_MULTIPLE·N + 1 samples (odd, so that
+no check sample but τ = 0 is one of the solve's own)."""
+AFT_CHECK_TOL = 1e-4
+"""Largest relative HB residual at the check's samples of an orbit counted as resolved [-]."""
+AFT_HARMONICS_MAX = 63
+"""Largest H the AFT refinement raises an orbit to."""
+AFT_SAMPLES_MAX = 4096
+"""Largest number of AFT samples per base period the refinement raises an orbit to."""
+
+
+def dense_residual(hb: HarmonicBalance, q: np.ndarray, omega: float,
+                   multiple: int = AFT_CHECK_MULTIPLE) -> float:
+    """The relative HB residual of an orbit at N' = multiple·N + 1 AFT samples (its own H).
+
+    The AFT makes the residual exact for the N samples it uses; whether the orbit balances
+    between them is the residual at other samples,
+
+        ρ = ‖ω²·(D²⊗M)·q + P'·f(E'q, ω·E'Dq) − f_ext‖ / force_scale,
+
+    with E', P' the synthesis and projection at N' samples. On a smooth law ρ falls
+    spectrally with N; where the orbit crosses a jump of the law (a film's dry end) the
+    projection of the step is a rectangle rule, so ρ falls only like 1/N and an orbit solved to
+    1e-10 at its own samples can miss by 1e-2 between them.
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The residual the orbit was solved with (its basis gives H and N).
+    q : numpy.ndarray
+        (n·(2H+1),) coefficients [m].
+    omega : float
+        Base frequency [rad/s].
+    multiple : int
+        N'/N (≥ 2).
+
+    Returns
+    -------
+    float
+        ρ [-] (inf where the law cannot be evaluated at the check's samples).
+    """
+    from thrustdyn.errors import ThrustdynError
+
+    if int(multiple) != multiple or multiple < 2:
+        raise InputError("multiple", multiple, "must be an integer >= 2")
+    basis = FourierBasis(hb.basis.harmonics, int(multiple) * hb.basis.n_samples + 1)
+    check = replace(hb, basis=basis)
+    try:
+        R = check.residual(np.asarray(q, float), float(omega), with_jacobian=False)[0]
+    except (ThrustdynError, ValueError):
+        return float("inf")
+    rho = float(np.linalg.norm(R) / check.force_scale(q, omega))
+    return rho if np.isfinite(rho) else float("inf")
+
+
+@dataclass(frozen=True)
+class AFTResolution:
+    """Whether an HB orbit balances between its AFT samples, and at which order it does.
+
+    Attributes
+    ----------
+    resolved : bool
+        The check residual (``dense_residual``) is at most the tolerance at the last order
+        tried.
+    dense_residual : float
+        ρ of the orbit at its own H and N [-].
+    refined_residual : float
+        ρ at the last order tried (= dense_residual when nothing was raised) [-].
+    harmonics, n_samples : int
+        The last order tried (H, N).
+    coefficients : numpy.ndarray
+        (2H+1, n) the orbit at that order [m].
+    tried : tuple of (int, int)
+        The (H, N) solved, the orbit's own first.
+    """
+
+    resolved: bool
+    dense_residual: float
+    refined_residual: float
+    harmonics: int
+    n_samples: int
+    coefficients: np.ndarray
+    tried: tuple = field(default=())
+
+
+def resolve_aft(system: MechanicalSystem, coefficients: np.ndarray, omega_rad_s: float,
+                n_samples: int, tol: float = AFT_CHECK_TOL,
+                harmonics_max: int = AFT_HARMONICS_MAX, samples_max: int = AFT_SAMPLES_MAX,
+                subharmonic: int = 1, newton_tol: float = 1e-10) -> AFTResolution:
+    """Check an HB orbit between its samples and raise H and the samples until it balances.
+
+    ρ (``dense_residual``) of the orbit at (H, N); while ρ > tol, H rises ×1.5 (at most
+    ``harmonics_max``) and N doubles (at most ``samples_max``, and at least the exactness
+    bound of the new H), the orbit is re-solved at the same frequency by damped Newton
+    (``newton_damped``) from its coefficients carried to the new order, and ρ is checked
+    again; it stops at the caps or where Newton fails. An orbit across a jump of the law needs
+    N of order ΔF/(tol·force scale) samples: one the caps do not reach is reported unresolved,
+    for a method that locates the jumps (event-located time integration) to answer.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+    coefficients : numpy.ndarray
+        (2H+1, n) the orbit [m] (harmonic-major).
+    omega_rad_s : float
+        Its base frequency [rad/s] (the excitation's over ``subharmonic``).
+    n_samples : int
+        The AFT samples it was solved with.
+    tol : float
+        Largest ρ of a resolved orbit (> 0).
+    harmonics_max, samples_max : int
+        Caps of the refinement.
+    subharmonic : int
+        k of the base frequency (SubharmonicBalance).
+    newton_tol : float
+        Relative residual of the re-solves at their own samples.
+
+    Returns
+    -------
+    AFTResolution
+
+    Raises
+    ------
+    InputError
+        For tol ≤ 0 or caps below the orbit's own order.
+    """
+    C = np.asarray(coefficients, float)
+    n = int(system.n_dof)
+    H = (C.shape[0] - 1) // 2
+    N = int(n_samples)
+    if not tol > 0:
+        raise InputError("tol", tol, "must be > 0")
+    if harmonics_max < H:
+        raise InputError("harmonics_max", harmonics_max, f"must be >= the orbit's H = {H}")
+    if samples_max < N:
+        raise InputError("samples_max", samples_max, f"must be >= the orbit's N = {N}")
+    k = check_subharmonic(subharmonic)
+    w = float(omega_rad_s)
+    q = C.ravel()
+    hb = SubharmonicBalance(system, FourierBasis(H, N), subharmonic=k)
+    rho0 = rho = dense_residual(hb, q, w)
+    tried = [(H, N)]
+    while rho > tol and (H < harmonics_max or N < samples_max):
+        H_new = min(int(harmonics_max), max(H + 1, int(np.ceil(1.5 * H))))
+        N_new = min(int(samples_max), max(2 * N, aft_samples(H_new, 5)))
+        if N_new < 2 * (2 * H_new + 1):
+            break
+        hb_new = SubharmonicBalance(system, FourierBasis(H_new, N_new), subharmonic=k)
+        try:
+            q_new, _, _ = newton_damped(hb_new, resample_coefficients(q, n, H_new), w,
+                                        tol=newton_tol)
+        except ConvergenceError:
+            break
+        H, N, q, hb = H_new, N_new, q_new, hb_new
+        tried.append((H, N))
+        rho = dense_residual(hb, q, w)
+    return AFTResolution(bool(rho <= tol), rho0, rho, H, N, q.reshape(-1, n), tuple(tried))
+
+
+@dataclass(frozen=True)
+class ResponseResolution:
+    """``resolve_aft`` at every point of a branch (a frequency response).
+
+    Attributes
+    ----------
+    dense_residual : numpy.ndarray
+        (p,) ρ of each point at its own H and N [-].
+    refined_residual : numpy.ndarray
+        (p,) ρ at the last order tried [-].
+    resolved : numpy.ndarray
+        (p,) bool.
+    harmonics, n_samples : numpy.ndarray
+        (p,) int, the last order tried.
+    tol : float
+        The tolerance on ρ [-].
+    """
+
+    dense_residual: np.ndarray
+    refined_residual: np.ndarray
+    resolved: np.ndarray
+    harmonics: np.ndarray
+    n_samples: np.ndarray
+    tol: float
+
+    @property
+    def unresolved(self) -> np.ndarray:
+        """Indices of the points not resolved."""
+        return np.flatnonzero(~self.resolved)
+
+
+def resolve_response(system: MechanicalSystem, omega_rad_s: np.ndarray,
+                     coefficients_m: np.ndarray, n_samples: int, tol: float = AFT_CHECK_TOL,
+                     harmonics_max: int = AFT_HARMONICS_MAX,
+                     samples_max: int = AFT_SAMPLES_MAX) -> ResponseResolution:
+    """``resolve_aft`` at each point of a period-1 branch.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+    omega_rad_s : numpy.ndarray
+        (p,) the points' frequencies [rad/s].
+    coefficients_m : numpy.ndarray
+        (p, 2H+1, n) their coefficients [m].
+    n_samples : int
+        The branch's AFT samples.
+    tol, harmonics_max, samples_max
+        As in resolve_aft.
+
+    Returns
+    -------
+    ResponseResolution
+    """
+    out = [resolve_aft(system, C, w, n_samples, tol, harmonics_max, samples_max)
+           for w, C in zip(np.asarray(omega_rad_s, float), np.asarray(coefficients_m, float))]
+    return ResponseResolution(np.array([r.dense_residual for r in out]),
+                              np.array([r.refined_residual for r in out]),
+                              np.array([r.resolved for r in out], bool),
+                              np.array([r.harmonics for r in out], int),
+                              np.array([r.n_samples for r in out], int), float(tol))

@@ -300,6 +300,22 @@ class ChainAtLoad:
         return g[:, 0] if x.ndim == 1 else g
 
     @property
+    def force_jumps(self) -> tuple | None:
+        """The jumps of f where a film's law jumps, the held nodes where the (float) load puts
+        them (models.axial.chain.film_force_jumps); None when none, or for an array of loads
+        (one crossing position per load: not a system's declaration).
+
+        Returns
+        -------
+        tuple of ForceJump or None
+        """
+        from thrustdyn.models.axial.chain import film_force_jumps
+
+        if np.ndim(self.load_N) or len(self._held) != 1:
+            return None
+        return film_force_jumps(self.chain._assembly, self._held[0])[0] or None
+
+    @property
     def films(self):
         """films(x): the films [m] at the held load(s), (2·n_films, N): direct x_j, then
         reverse cl_j − x_j (AttributeError for a chain without oil films, as AxialChain)."""

@@ -1,0 +1,133 @@
+"""Chains declare the jumps of their films' laws (models.axial.chain.film_force_jumps), so that
+the Floquet multipliers of an orbit that crosses one carry the saltation (solvers/saltation.py).
+
+The chain: a collar on a film to ground whose law F(x) = k·(x₀ − x) − J·[x > x_J] (a side that
+ends at x_J, its load J dropping to zero; its damping c + Δc·[x > x_J]) and a disc on a spring
+to the collar, forced on the collar. Checked against two things the declaration does not
+produce: the internal force's own jump across x_J, and the monodromy of the period map by
+event-located time integration (finite differences, solvers.event_integration).
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+import pytest
+
+from thrustdyn.bearing.force_law import LawJump
+from thrustdyn.models.axial.chain import AxialChain, FilmLink, Mass, SpringLink
+from thrustdyn.models.axial.chain_elements import GROUND
+from thrustdyn.solvers.adaptive_harmonics import newton_damped, resample_coefficients
+from thrustdyn.solvers.event_integration import integrate_with_events
+from thrustdyn.solvers.fourier import FourierBasis
+from thrustdyn.solvers.harmonic_balance import HarmonicBalance, linear_guess
+from thrustdyn.solvers.stability import floquet_multipliers_batch
+from thrustdyn.solvers.system import force_jumps
+
+K, C, J, DC, X0, XJ, CL = 1.0, 0.05, 0.3, 0.02, 0.5, 0.7, 1.0
+M1, M2, K2, A = 1.0, 0.5, 2.0, 0.3
+
+
+@dataclass(frozen=True)
+class EndingLaw:
+    """F = k·(x₀ − x) − J·[x > x_J], C = c + Δc·[x > x_J] on (0, cl); declares its jump."""
+
+    clearance_m: float = CL
+
+    def force(self, x):
+        x = np.asarray(x, float)
+        return K * (X0 - x) - J * (x > XJ), np.full_like(x, -K)
+
+    def damping(self, x):
+        x = np.asarray(x, float)
+        return C + DC * (x > XJ), np.zeros_like(x)
+
+    def force_jumps(self):
+        return (LawJump(XJ, -J, DC),)
+
+
+def chain(orientation=1, disc_on_film=False):
+    masses = (Mass("collar", M1), Mass("disc", M2))
+    pads = "disc" if disc_on_film else GROUND
+    links = (FilmLink("film", pads, "collar", EndingLaw(), X0, orientation),
+             SpringLink("shaft", "collar", "disc", K2),
+             SpringLink("disc support", "disc", GROUND, 0.5))
+    return AxialChain(masses, links, excitation_N={"collar": A})
+
+
+@pytest.mark.parametrize("orientation", [1, -1])
+def test_declared_jump_is_the_internal_force_s_own(orientation):
+    ch = chain(orientation)
+    (jump,) = force_jumps(ch)
+    assert jump.dof == 0
+    eps = 1e-9
+    v = np.array([0.2, -0.1])
+    below, above = (np.array([jump.position_m + s * eps, 0.0]) for s in (-1.0, 1.0))
+    f_lo, _, c_lo = ch.internal_force(below, v)
+    f_hi, _, c_hi = ch.internal_force(above, v)
+    assert f_hi - f_lo == pytest.approx(jump.jump_N(v), abs=1e-8)
+    assert c_hi - c_lo == pytest.approx(jump.damping_N_s_m, abs=1e-12)
+    assert ch.undeclared_jump_films == ()
+
+
+def test_a_film_between_two_moving_masses_is_named_not_declared():
+    ch = chain(disc_on_film=True)
+    assert ch.force_jumps is None
+    assert ch.undeclared_jump_films == ("film",)
+
+
+def _orbit(ch, w, H=30, N=2048):
+    """The HB orbit at H = 10, then carried to H (Newton on a jumping residual wants a near
+    start)."""
+    b0 = FourierBasis(10, 256)
+    q0, _, _ = newton_damped(HarmonicBalance(ch, b0), linear_guess(ch, b0, w, np.zeros(2)), w)
+    hb = HarmonicBalance(ch, FourierBasis(H, N))
+    q, _, _ = newton_damped(hb, resample_coefficients(q0, 2, H), w)
+    return hb, q
+
+
+def _period_monodromy(ch, w, y0, h=1e-6):
+    """Φ(T) by central differences of the event-located period map."""
+    jump = force_jumps(ch)[0]
+    T = 2 * np.pi / w
+
+    def edges(x):
+        return np.atleast_2d(x[jump.dof] - jump.position_m)
+
+    def flow(y):
+        r = integrate_with_events(ch, (0.0, T), y[:2], y[2:], edges, w,
+                                  t_eval_s=np.array([T]), rtol=1e-10, atol=1e-13)
+        return np.concatenate(r.final_state)
+
+    cols = [(flow(y0 + h * e) - flow(y0 - h * e)) / (2 * h) for e in np.eye(4)]
+    return np.array(cols).T, flow(y0)
+
+
+@pytest.mark.parametrize("orientation", [1, -1])
+def test_multipliers_across_the_jump_match_time_integration(orientation):
+    ch = chain(orientation)
+    w = 0.7
+    hb, q = _orbit(ch, w)
+    Q = q.reshape(-1, 2)
+    jump = force_jumps(ch)[0]
+    X = hb.basis.E @ Q
+    assert X[:, 0].min() < jump.position_m < X[:, 0].max()  # the orbit crosses the jump
+    y0 = np.concatenate([hb.basis.E[0] @ Q, w * (hb.basis.E[0] @ (hb.basis.D @ Q))])
+    phi, y_T = _period_monodromy(ch, w, y0)
+    assert y_T == pytest.approx(y0, abs=2e-3)  # near the integrator's periodic orbit (HB at a jump)
+    exact = np.sort_complex(np.linalg.eigvals(phi))
+    mu = np.sort_complex(floquet_multipliers_batch(hb, np.append(q, w)[None], "auto")[0])
+    assert mu == pytest.approx(exact, abs=2e-2)
+
+    class Undeclared:  # the same chain without its declaration: no saltation
+        def __init__(self, inner):
+            self._inner = inner
+
+        def __getattr__(self, name):
+            if name == "force_jumps":
+                raise AttributeError(name)
+            return getattr(self._inner, name)
+
+    hb_plain = HarmonicBalance(Undeclared(ch), hb.basis)
+    plain = np.sort_complex(floquet_multipliers_batch(hb_plain, np.append(q, w)[None],
+                                                      "magnus")[0])
+    assert np.max(np.abs(plain - exact)) > 10 * np.max(np.abs(mu - exact))
