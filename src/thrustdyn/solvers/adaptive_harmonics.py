@@ -569,8 +569,13 @@ class ResponseResolution:
 def resolve_response(system: MechanicalSystem, omega_rad_s: np.ndarray,
                      coefficients_m: np.ndarray, n_samples: int, tol: float = AFT_CHECK_TOL,
                      harmonics_max: int = AFT_HARMONICS_MAX,
-                     samples_max: int = AFT_SAMPLES_MAX) -> ResponseResolution:
+                     samples_max: int = AFT_SAMPLES_MAX,
+                     max_refined: int | None = None) -> ResponseResolution:
     """``resolve_aft`` at each point of a period-1 branch.
+
+    Every point is checked at its own order; at most ``max_refined`` of those that miss (the
+    largest ρ first) are refined, the others stay unresolved (their refined_residual is their
+    own ρ).
 
     Parameters
     ----------
@@ -583,13 +588,20 @@ def resolve_response(system: MechanicalSystem, omega_rad_s: np.ndarray,
         The branch's AFT samples.
     tol, harmonics_max, samples_max
         As in resolve_aft.
+    max_refined : int, optional
+        Largest number of points refined (None: all that miss).
 
     Returns
     -------
     ResponseResolution
     """
-    out = [resolve_aft(system, C, w, n_samples, tol, harmonics_max, samples_max)
-           for w, C in zip(np.asarray(omega_rad_s, float), np.asarray(coefficients_m, float))]
+    W = np.asarray(omega_rad_s, float)
+    Cs = np.asarray(coefficients_m, float)
+    out = [resolve_aft(system, C, w, n_samples, tol, (C.shape[0] - 1) // 2, n_samples)
+           for w, C in zip(W, Cs)]  # the check alone: caps at the point's own order
+    missing = [i for i in np.argsort([-r.dense_residual for r in out]) if not out[i].resolved]
+    for i in missing[:len(missing) if max_refined is None else int(max_refined)]:
+        out[i] = resolve_aft(system, Cs[i], W[i], n_samples, tol, harmonics_max, samples_max)
     return ResponseResolution(np.array([r.dense_residual for r in out]),
                               np.array([r.refined_residual for r in out]),
                               np.array([r.resolved for r in out], bool),
