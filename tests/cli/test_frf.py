@@ -156,3 +156,52 @@ def test_frf_json_reports_bifurcations_and_lines(case_file):
     assert first["frequency_Hz"] == pytest.approx(period1["frequency_Hz"], rel=1e-12)
     assert all(L["kind"] == "harmonic" for L in period1["collar"])
     assert period1["probe"] == period1["collar"]
+    # a smooth law: every orbit balances between its AFT samples, nothing to integrate
+    aft = data["aft"]
+    assert aft["unresolved_points"] == 0 and aft["time_integration"] is None
+    assert aft["max_residual"] < aft["tolerance"]
+    assert aft["check_samples"] == 2 * rs["n_samples"] + 1
+
+
+def test_aft_summary_marks_orbits_across_a_jump_unresolved(monkeypatch):
+    """An orbit across a force jump, solved at its own samples, misses between them: listed as
+    unresolved; two laws are not one mass on one law, so no time integration (the note)."""
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from thrustdyn.cli.frf import aft_summary
+    from thrustdyn.solvers.adaptive_harmonics import newton_damped
+    from thrustdyn.solvers.fourier import FourierBasis, default_n_samples
+    from thrustdyn.solvers.harmonic_balance import HarmonicBalance, linear_guess
+    from thrustdyn.units import rad_s_to_hz
+
+    class Jump:
+        n_dof, mass_matrix = 1, np.array([[1.0]])
+        static_force, excitation = np.zeros(1), np.array([0.5])
+
+        def internal_force(self, x, v):
+            x, v = np.asarray(x, float), np.asarray(v, float)
+            n = x.shape[-1]
+            return (0.05 * v + x + 0.5 * (x > 0.2), np.ones((1, 1, n)),
+                    np.full((1, 1, n), 0.05))
+
+        def gaps(self, x):
+            return np.zeros((0, np.shape(x)[-1]))
+
+    system, w = Jump(), 1.0
+    b = FourierBasis(7, default_n_samples(7))
+    q, _, _ = newton_damped(HarmonicBalance(system, b), linear_guess(system, b, w, np.zeros(1)), w)
+    r = SimpleNamespace(omega_rad_s=np.array([w]), coefficients_m=q.reshape(1, -1, 1),
+                        n_samples=b.n_samples, harmonics=7)
+    cs = SimpleNamespace(system=system, laws={"a": None, "b": None}, load_mode="loader",
+                         kind="one-mass")
+    out = aft_summary(None, cs, r)
+    assert out["max_residual"] > 1e-3 and out["check_samples"] == 2 * b.n_samples + 1
+    assert out["refined"][0]["harmonics"] > 7  # raised until it balances
+    assert out["refined"][0]["resolved"] and out["unresolved_points"] == 0
+    monkeypatch.setattr("thrustdyn.cli.frf.FRF_AFT_REFINED", 0)  # no refinement allowed
+    out = aft_summary(None, cs, r)
+    assert out["refined"] == [] and out["unresolved_points"] == 1
+    assert out["unresolved_frequency_Hz"] == [rad_s_to_hz(w)]
+    assert "not one mass on one bearing law" in out["note"]

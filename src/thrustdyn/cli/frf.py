@@ -348,6 +348,91 @@ def bistable_boundary(cs, r, load_max_kN, omega_range):
     return list(curves), info
 
 
+FRF_AFT_REFINED = 5
+"""Points of the frf's response whose AFT refinement is tried (largest check residual first)."""
+
+
+def aft_summary(case, cs, r) -> dict:
+    """Whether the response's orbits balance between their AFT samples, and the time
+    integration that answers the worst point that does not.
+
+    Each point's HB residual at 2N + 1 samples (solvers.adaptive_harmonics.resolve_response,
+    at most ``FRF_AFT_REFINED`` points refined by raising H and N); where the model is one
+    mass on one bearing law (a one-bearing case, the thrust on the shaft), the worst
+    unresolved point's steady state by event-located time integration through the law's
+    jumps (studies.collar_motion.collar_steady_state), started on its HB orbit at t = 0.
+
+    Parameters
+    ----------
+    case : Case
+    cs : CaseSystem
+    r : FrequencyResponse
+
+    Returns
+    -------
+    dict
+        ``tolerance``, ``check_samples``, ``max_residual``, ``unresolved_points``,
+        ``unresolved_frequency_Hz``, ``refined`` (per refined point: ``frequency_Hz``,
+        ``harmonics``, ``n_samples``, ``residual``, ``resolved``), ``time_integration`` (None
+        or: ``frequency_Hz``, ``kind``, ``period``, ``lyapunov_exponent_1_s``,
+        ``amplitude_um``, ``mean_um``, ``lines``) and ``note``.
+    """
+    import numpy as np
+
+    from thrustdyn.errors import ThrustdynError
+    from thrustdyn.solvers.adaptive_harmonics import AFT_CHECK_MULTIPLE, resolve_response
+    from thrustdyn.solvers.fourier import FourierBasis
+
+    res = resolve_response(cs.system, r.omega_rad_s, r.coefficients_m, r.n_samples,
+                           max_refined=FRF_AFT_REFINED)
+    refined = [i for i in range(len(r.omega_rad_s))
+               if res.harmonics[i] != r.harmonics or res.n_samples[i] != r.n_samples]
+    out = {"tolerance": res.tol, "check_samples": AFT_CHECK_MULTIPLE * r.n_samples + 1,
+           "max_residual": float(np.max(res.dense_residual)),
+           "unresolved_points": int(res.unresolved.size),
+           "unresolved_frequency_Hz": [rad_s_to_hz(float(r.omega_rad_s[i]))
+                                       for i in res.unresolved],
+           "refined": [{"frequency_Hz": rad_s_to_hz(float(r.omega_rad_s[i])),
+                        "harmonics": int(res.harmonics[i]), "n_samples": int(res.n_samples[i]),
+                        "residual": float(res.refined_residual[i]),
+                        "resolved": bool(res.resolved[i])} for i in refined],
+           "time_integration": None, "note": ""}
+    if not res.unresolved.size:
+        out["note"] = "every point balances between its AFT samples"
+        return out
+    if len(cs.laws) != 1 or cs.load_mode != "shaft" or cs.kind != "one-mass":
+        out["note"] = ("not integrated in time: the model is not one mass on one bearing law "
+                       "(two bearings and the loader)")
+        return out
+    from thrustdyn.studies.collar_motion import collar_steady_state
+
+    i = int(res.unresolved[np.argmax(res.dense_residual[res.unresolved])])
+    w, C = float(r.omega_rad_s[i]), r.coefficients_m[i]
+    b = FourierBasis(r.harmonics, r.n_samples)
+    u0, du0 = b.E[0] @ C, w * (b.E[0] @ (b.D @ C))
+    pos = cs.system.collar_positions
+    try:
+        st = collar_steady_state(next(iter(cs.laws.values())), float(case.rotor.mass_kg),
+                                 float(cs.static_load_N), float(cs.excitation_N), w,
+                                 float(pos(u0)[0, 0]), transient_periods=40,
+                                 section_periods=16, lyapunov_periods=10, rtol=1e-7,
+                                 start_velocity_m_s=float(pos(du0)[0, 0] - pos(0.0 * du0)[0, 0]))
+    except ThrustdynError as error:
+        out["note"] = f"time integration failed: {str(error).splitlines()[0]}"
+        return out
+    s = st.state
+    out["time_integration"] = {
+        "frequency_Hz": st.frequency_Hz, "kind": s.kind, "period": int(s.period),
+        "lyapunov_exponent_1_s": (float(s.lyapunov_exponent) if np.isfinite(s.lyapunov_exponent)
+                                  else None),
+        "amplitude_um": float(m_to_um(st.amplitude_m)), "mean_um": float(m_to_um(st.mean_m)),
+        "lines": [{"frequency_Hz": float(L.frequency_Hz), "amplitude_um": float(m_to_um(
+            L.amplitude)), "kind": L.kind} for L in s.lines]}
+    out["note"] = ("the worst unresolved point integrated in time through the law's jumps "
+                   "(events), started on its HB orbit")
+    return out
+
+
 def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, positions, isothermal,
             workers, json_output, out, bistable_load_max_kN=None, flow_l_min=None,
             flow_split_direct=None, lubrication=None):
@@ -433,11 +518,19 @@ def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, posi
         bifs, sub_branches, lines, branch_notes = response_branches(cs.system, r)
     summary["bifurcations"] = bifurcation_records(bifs)
     summary["lines"] = lines
+    summary["aft"] = None if floats else aft_summary(case, cs, r)
     if branch_notes:
         summary["response"]["message"] = "; ".join(
             [m for m in (summary["response"]["message"],) if m] + branch_notes)
     summary["warnings"] = summary["equilibrium"].pop("warnings") + response_film_findings(
         float(r.min_film_m.min()), "frequency response")
+    aft = summary["aft"]
+    if aft and aft["unresolved_points"]:
+        summary["warnings"].append(
+            f"{aft['unresolved_points']} of {r.n_points} HB points do not balance between "
+            f"their AFT samples (residual up to {aft['max_residual']:.2g} at "
+            f"{aft['check_samples']} samples, tolerance {aft['tolerance']:g}): their orbits "
+            f"cross a jump of the law; {aft['note']}")
     fold_curves = None
     if bistable_load_max_kN is not None:
         fold_curves, summary["bistable_boundary"] = bistable_boundary(

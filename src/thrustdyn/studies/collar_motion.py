@@ -433,7 +433,8 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
                         section_periods: int = 24, max_period: int = 4,
                         samples_per_period: int = 32, periodic_tol: float = 1e-4,
                         lyapunov_periods: int = 20, rtol: float = 1e-8,
-                        atol_m: float = 1e-12, stick: float = 1e-4) -> CollarSteadyState:
+                        atol_m: float = 1e-12, stick: float = 1e-4,
+                        start_velocity_m_s: float = 0.0) -> CollarSteadyState:
     """Integrate the forced collar from rest at ``start_m`` and classify its steady state.
 
     Parameters
@@ -464,6 +465,8 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
         Integrator tolerances (atol on positions [m]; velocities get atol_m·Ω).
     stick : float
         The rest speed on a jump, over the excitation's velocity scale A₀/(mΩ) [-].
+    start_velocity_m_s : float
+        Start velocity at t = 0 [m/s] (0: at rest).
 
     Returns
     -------
@@ -493,7 +496,8 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
     n_t, n_s = int(transient_periods), int(section_periods)
     t_eval = n_t * T + np.arange(n_s * samples_per_period + 1) * (T / samples_per_period)
     atol = np.array([atol_m, atol_m * W])
-    x, v, event_times = integrate_collar(system, (0.0, t_eval[-1]), start_m, 0.0, W, t_eval,
+    x, v, event_times = integrate_collar(system, (0.0, t_eval[-1]), start_m,
+                                         float(start_velocity_m_s), W, t_eval,
                                          rtol=rtol, atol=atol, max_step_s=T / samples_per_period,
                                          stick_velocity_m_s=stick * float(excitation_N) /
                                          (float(mass_kg) * W))

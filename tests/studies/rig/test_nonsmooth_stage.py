@@ -20,6 +20,7 @@ from thrustdyn.solvers.steady_state import SpectralLine, SteadyState  # noqa: E4
 from thrustdyn.studies.collar_motion import CollarSteadyState  # noqa: E402
 from thrustdyn.studies.rig.stages.nonsmooth import (  # noqa: E402
     ORIGINS, REGIMES, LiftOffMotion, NonsmoothData, _no_response_motion, _regime_of,
+    _unresolved_motion,
 )
 
 FLOWS, LOADS, HEIGHTS = (166.6, 1500.0), (0.5, 10.0), (1.0, 10.0)
@@ -104,6 +105,35 @@ def test_no_response_points_of_a_two_bearing_case_are_not_integrated():
     out = _no_response_motion([(0, 0, 1, 0)], {}, [False], LOADS, FLOWS, 213.0, 700.0,
                               (165.0,), failures)
     assert out == () and len(failures) == 1 and "not one mass on one law" in failures[0]
+
+
+def test_unresolved_hb_points_are_stored_and_answered_by_time_integration():
+    from dataclasses import replace
+
+    d = _data()
+    shape = d.regime.shape
+    rho = np.full(shape, 1e-12)
+    rho[0, 0, 1, 1] = 3e-2
+    un = np.zeros(shape, int)
+    un[0, 0, 1, 1] = 7
+    un[0, 0, 1, 0] = -1
+    extra = LiftOffMotion(0, 0, 1500.0, 10.0, CollarSteadyState(
+        153.3, SteadyState("periodic", 2, np.nan, 1.0, 1.0,
+                           (SpectralLine(76.65, 2e-6, "sub-harmonic"),)), 2e-6, 1e-4, 0.1, 2.0),
+        ORIGINS[2])
+    d = replace(d, aft_residual=rho, aft_unresolved=un, lift_off=d.lift_off + (extra,))
+    ds = d.to_dataset()
+    assert int(ds["aft_unresolved_points"].max()) == 7
+    assert float(ds["aft_residual"].max()) == pytest.approx(3e-2)
+    assert ds["aft_unresolved_points"].attrs["tolerance"] > 0
+    assert d.lift_off_dataset()["origin"].values.tolist()[-1] == "HB not resolved"
+    text = next(f["text"] for f in d.findings() if f["mechanism"] == "sub-harmonic response"
+                and "AFT" in f["text"])
+    assert "does not balance between its AFT samples" in text
+    failures = []
+    assert _unresolved_motion([(0, 0, 1, 1, None, 1.0, np.zeros((3, 1)), 16)], {}, [False],
+                              LOADS, FLOWS, 213.0, 700.0, failures) == ()
+    assert "not one mass on one law" in failures[0]
 
 
 def test_figures_are_the_ones_the_sections_reference():

@@ -715,8 +715,10 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
                 kind += f" (λ₁ = {st.lyapunov_exponent:.3g} 1/s)"
             lrows.append([data.cases[r.case], f"{data.arrangements[r.arrangement]}, "
                           f"{r.flow_l_min:g} l/min, {r.load_kN:g} kN",
-                          "lifts off the film's end" if r.origin == "lift-off" else
-                          "harmonic balance: no response", f"{r.result.frequency_Hz:g}",
+                          {"lift-off": "lifts off the film's end",
+                           "no HB response": "harmonic balance: no response",
+                           "HB not resolved": "harmonic balance: not resolved in the AFT"}.get(
+                              r.origin, r.origin), f"{r.result.frequency_Hz:g}",
                           kind, f"{m_to_um(r.result.amplitude_m):.3g}",
                           f"{100 * r.result.off_film_fraction:.0f}",
                           ", ".join(f"{ln.frequency_Hz:.1f} ({ln.kind})"

@@ -52,8 +52,11 @@ REGIMES = ("no curves", "period-1", "period-doubling", "neimark-sacker", "held o
 LINES = ("1X", "pad passing")
 RIG_FLOW_L_MIN = 166.6
 """The rig's supply per bearing [l/min] (the flow stage's rig point)."""
-ORIGINS = ("lift-off", "no HB response")
+ORIGINS = ("lift-off", "no HB response", "HB not resolved")
 """Why a point's steady state was integrated in time (LiftOffMotion.origin)."""
+AFT_REFINED_PER_RESPONSE = 3
+"""Points of a response whose AFT refinement is tried (the largest check residuals first;
+solvers.adaptive_harmonics.resolve_response): the others that miss stay unresolved."""
 LIOUVILLE_ORDERS = 1.0
 """Largest Liouville gap [orders of magnitude] of a response whose stability is trusted."""
 LIFT_OFF_PERIODS = (40, 16, 10)
@@ -76,8 +79,10 @@ class LiftOffMotion:
     result : thrustdyn.studies.collar_motion.CollarSteadyState
     origin : str
         ``ORIGINS[0]`` ("lift-off": started at rest on the film's end, a load inside the
-        band edge's jump) or ``ORIGINS[1]`` ("no HB response": a point where harmonic balance
-        did not converge, started at rest at the static position on the film).
+        band edge's jump), ``ORIGINS[1]`` ("no HB response": a point where harmonic balance
+        did not converge, started at rest at the static position on the film) or
+        ``ORIGINS[2]`` ("HB not resolved": the response's worst point that does not balance
+        between its AFT samples, started on that HB orbit at t = 0).
     """
 
     case: int
@@ -173,6 +178,14 @@ class NonsmoothData:
         so).
     liouville_orders : float
         That threshold (``LIOUVILLE_ORDERS``) [orders of magnitude].
+    aft_residual : numpy.ndarray or None
+        (case, arrangement, flow, load) the largest HB residual along the response at
+        2N + 1 AFT samples, its points' own H and N (solvers.adaptive_harmonics.
+        dense_residual) [-] (NaN: no response).
+    aft_unresolved : numpy.ndarray or None
+        (case, arrangement, flow, load) the response's points that do not balance between
+        their AFT samples (above AFT_CHECK_TOL after the refinement of H and N, or not
+        refined: ``AFT_REFINED_PER_RESPONSE``) (-1: no response).
     """
 
     cases: tuple
@@ -209,6 +222,8 @@ class NonsmoothData:
     regimes: tuple = REGIMES
     liouville_gap: np.ndarray | None = None
     liouville_orders: float = 1.0
+    aft_residual: np.ndarray | None = None
+    aft_unresolved: np.ndarray | None = None
 
     def to_dataset(self) -> xr.Dataset:
         """The arrays with their coordinates and units."""
@@ -246,6 +261,14 @@ class NonsmoothData:
                         "units": "1", "long_name": "largest |log10 prod(multipliers) - "
                         "log10 exp(-integral of tr(M^-1 df/dv) over the period)| along the "
                         "response: 0 up to round-off for right multipliers"})}),
+                **({} if self.aft_residual is None else {
+                    "aft_residual": (grid, self.aft_residual, {
+                        "units": "1", "long_name": "largest relative HB residual along the "
+                        "response at 2N+1 AFT samples (its own H, N)"}),
+                    "aft_unresolved_points": (grid, self.aft_unresolved, {
+                        "long_name": "points of the response not resolved in the AFT "
+                        "(residual between the samples above the tolerance after raising H "
+                        "and N), -1: no response", "tolerance": self._aft_tol()})}),
                 **({} if self.runout_on_stop is None else {
                     "runout_on_stop": (bgrid, self.runout_on_stop.astype(np.int8), {
                         "long_name": "1: the collar rests on the film's end (inside the "
@@ -271,6 +294,12 @@ class NonsmoothData:
                    "cpu_seconds": self.cpu_seconds},
         )
 
+    @staticmethod
+    def _aft_tol() -> float:
+        from thrustdyn.solvers.adaptive_harmonics import AFT_CHECK_TOL
+
+        return float(AFT_CHECK_TOL)
+
     def lift_off_dataset(self) -> xr.Dataset:
         """The lift-off motions (one row per integrated point and frequency)."""
         rows = self.lift_off
@@ -288,7 +317,8 @@ class NonsmoothData:
              "origin": col([r.origin for r in rows], {
                  "long_name": "lift-off: at rest on the film's end at the start; no HB "
                  "response: harmonic balance did not converge there, started at rest at the "
-                 "static position"}),
+                 "static position; HB not resolved: the response's worst point not balanced "
+                 "between its AFT samples, started on that orbit"}),
              "excitation_frequency": col([r.result.frequency_Hz for r in rows], {"units": "Hz"}),
              "kind": col([r.result.state.kind for r in rows]),
              "period": col([r.result.state.period for r in rows],
@@ -394,10 +424,13 @@ class NonsmoothData:
                         "mechanism": mech, "amplitude_um": float(m_to_um(r.result.amplitude_m)),
                         "where": f"{self.arrangements[r.arrangement]} {r.flow_l_min:g} l/min "
                                  f"{r.load_kN:g} kN",
-                        "text": f"{self.cases[r.case]}: " + (
-                            "lifting off the film's end" if r.origin == ORIGINS[0] else
-                            "where harmonic balance gives no response (started at the static "
-                            "position)") + f" (time integration through the law's jumps), "
+                        "text": f"{self.cases[r.case]}: " + {
+                            ORIGINS[0]: "lifting off the film's end",
+                            ORIGINS[1]: "where harmonic balance gives no response (started at "
+                                        "the static position)",
+                            ORIGINS[2]: "where the harmonic balance orbit does not balance "
+                                        "between its AFT samples (started on it)"}[r.origin]
+                                + " (time integration through the law's jumps), "
                                 f"{r.describe()}."})
         for i, case in enumerate(self.cases):
             for code, mech, line in ((2, "sub-harmonic response", self.doubling_Hz),
@@ -533,6 +566,50 @@ def _no_response_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A
     return tuple(out)
 
 
+def _unresolved_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A0, failures):
+    """The steady state by time integration at the worst point of each response that does not
+    balance between its AFT samples (resolve_response), at that point's forcing frequency,
+    started on its HB orbit at t = 0 (the collar's position and velocity in the law's
+    coordinate): the rotor mass on the case's bearing law (studies.collar_motion, a
+    one-bearing case with the thrust on the shaft). A case with two bearings and the loader
+    is not one mass on one law: not integrated (a failure line says so).
+
+    Returns
+    -------
+    tuple of LiftOffMotion
+        With origin ``ORIGINS[2]``.
+    """
+    from thrustdyn.errors import ThrustdynError
+    from thrustdyn.solvers.fourier import FourierBasis
+    from thrustdyn.studies.collar_motion import collar_steady_state
+    from thrustdyn.studies.rig.stages.flow import ARRANGEMENTS
+
+    out = []
+    for c, j, k, m, system, w, C, n_samples in points:
+        f = float(rad_s_to_hz(w))
+        where = (f"{TABLE4_TITLES[STUDIES[c]]}, {ARRANGEMENTS[j]}, {flows[k]:g} l/min, "
+                 f"{loads[m]:g} kN, HB not resolved at {f:.4g} Hz")
+        if not one_bearing[c]:
+            failures.append(f"{where}: not integrated in time (two bearings and the loader: "
+                            "not one mass on one law)")
+            continue
+        b = FourierBasis((C.shape[0] - 1) // 2, n_samples)
+        u0, du0 = b.E[0] @ C, w * (b.E[0] @ (b.D @ C))
+        x0 = float(system.collar_positions(u0)[0, 0])
+        v0 = float(system.collar_positions(du0)[0, 0] - system.collar_positions(0.0 * du0)[0, 0])
+        try:
+            r = collar_steady_state(lift_laws[(c, j, k)], mass_kg, kn_to_n(loads[m]), A0, w, x0,
+                                    transient_periods=LIFT_OFF_PERIODS[0],
+                                    section_periods=LIFT_OFF_PERIODS[1],
+                                    lyapunov_periods=LIFT_OFF_PERIODS[2], rtol=1e-7,
+                                    start_velocity_m_s=v0)
+        except ThrustdynError as error:
+            failures.append(f"{where}: {_short(error)}")
+            continue
+        out.append(LiftOffMotion(c, int(j), float(flows[k]), float(loads[m]), r, ORIGINS[2]))
+    return tuple(out)
+
+
 def liouville_gap(system, response, n_samples: int = 256) -> float:
     """How far a response's stored Floquet multipliers are from Liouville's formula, the
     largest over its points, in orders of magnitude (a check of the stability that does not
@@ -600,6 +677,7 @@ def compute(sim) -> NonsmoothData:
     from thrustdyn.case import case_axial_system, case_bearings, case_with_flow, \
         cases_bearing_laws
     from thrustdyn.errors import ThrustdynError
+    from thrustdyn.solvers.adaptive_harmonics import resolve_response
     from thrustdyn.solvers.bifurcations import period_doubled_branches, response_bifurcations
     from thrustdyn.solvers.branches import branch_pieces, pieces_on_grid
     from thrustdyn.solvers.continuation import frequency_response
@@ -634,8 +712,10 @@ def compute(sim) -> NonsmoothData:
     regime = np.zeros((nc, na, nf, nl), int)
     env, env_u, env2, env2_u = (np.full((nc, na, nf, nl, grid_Hz.size), np.nan)
                                 for _ in range(4))
-    peak, peak_f, min_film, pd_f, ns_f, ns2, liou = (np.full((nc, na, nf, nl), np.nan)
-                                                     for _ in range(7))
+    peak, peak_f, min_film, pd_f, ns_f, ns2, liou, aft_rho = (
+        np.full((nc, na, nf, nl), np.nan) for _ in range(8))
+    aft_un = np.full((nc, na, nf, nl), -1, int)
+    unresolved = []
     edge_W = np.full((nb, na, nf), np.nan)
     bb_f, bb_a = (np.full((nb, na, nf, nl, len(heights)), np.nan) for _ in range(2))
     ro_F, ro_M, ro_x = (np.full((nb, na, nf, nl, 2), np.nan) for _ in range(3))
@@ -740,6 +820,24 @@ def compute(sim) -> NonsmoothData:
                         failures.append(f"{where}, {W:g} kN response: "
                                         f"{_short(error)}{why}")
                         continue
+                    res = resolve_response(cs.system, r.omega_rad_s, r.coefficients_m,
+                                           r.n_samples, max_refined=AFT_REFINED_PER_RESPONSE)
+                    aft_rho[c, j, k, m] = float(np.max(res.dense_residual))
+                    aft_un[c, j, k, m] = int(res.unresolved.size)
+                    if res.unresolved.size:
+                        worst = int(res.unresolved[np.argmax(
+                            res.dense_residual[res.unresolved])])
+                        unresolved.append((c, j, k, m, cs.system, float(r.omega_rad_s[worst]),
+                                           r.coefficients_m[worst], r.n_samples))
+                        failures.append(
+                            f"{where}, {W:g} kN response: {res.unresolved.size} of "
+                            f"{len(r.omega_rad_s)} points do not balance between their AFT "
+                            f"samples (residual up to {aft_rho[c, j, k, m]:.2g} at 2N+1 "
+                            f"samples, tolerance {res.tol:g}, H raised to at most "
+                            f"{int(res.harmonics.max())} and N to {int(res.n_samples.max())}): "
+                            "the orbit crosses the law's jump; its amplitude and stability there "
+                            "are answered by time integration where the model is one mass on "
+                            "one law")
                     a = m_to_um(r.amplitude_m[:, 0])
                     fr = rad_s_to_hz(r.omega_rad_s)
                     (regime[c, j, k, m], pd_f[c, j, k, m], ns_f[c, j, k, m],
@@ -777,6 +875,8 @@ def compute(sim) -> NonsmoothData:
     lift += _no_response_motion(no_response, lift_laws, [len(sc.bearings) == 1 for sc in cases],
                                 loads, flows, mass, A0,
                                 tuple(float(f) for f in s.lift_off_frequencies_Hz), failures)
+    lift += _unresolved_motion(unresolved, lift_laws, [len(sc.bearings) == 1 for sc in cases],
+                               loads, flows, mass, A0, failures)
     sim.add_warnings(failures)
     return NonsmoothData(
         cases=tuple(TABLE4_TITLES[st] for st in STUDIES), bearings=tuple(labels),
@@ -789,6 +889,7 @@ def compute(sim) -> NonsmoothData:
         runout_moment_Nm=ro_M, runout_response_um=ro_x, runout_frequency_Hz=ro_f,
         period2_stable_um=env2, period2_unstable_um=env2_u, lift_off=lift,
         runout_on_stop=on_stop, liouville_gap=liou, liouville_orders=LIOUVILLE_ORDERS,
+        aft_residual=aft_rho, aft_unresolved=aft_un,
         failures=tuple(failures),
         cpu_seconds=float(time.process_time() - t0))
 
