@@ -1,4 +1,4 @@
-"""Chains declare the jumps of their films' laws (models.axial.chain.film_force_jumps), so that
+"""Chains declare the jumps of their films' laws (models.axial.chain_load.film_force_jumps), so that
 the Floquet multipliers of an orbit that crosses one carry the saltation (solvers/saltation.py).
 
 The chain: a collar on a film to ground whose law F(x) = k·(x₀ − x) − J·[x > x_J] (a side that

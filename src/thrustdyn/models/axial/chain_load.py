@@ -189,6 +189,68 @@ class LoadControlledChain:
         return f, dfdu, dfdv
 
 
+def film_force_jumps(assembly, held) -> tuple[tuple, tuple[str, ...]]:
+    """The jumps of a chain's internal force where a film's law jumps (bearing.force_law.
+    law_jumps: a starved side's dry end), as solvers.system.ForceJump, and the films whose
+    jumps the contract cannot declare.
+
+    Film j acts through its incidence row d_j (+1 collar, −1 pads, over the DOFs) with
+    x_j = s_j·d_j·u + a_j (a_j: the held nodes' offset) and adds d_jᵀ·(−s_j·F(x_j) +
+    C(x_j)·d_j·u') to f (models/assembly). When one DOF m alone moves the film (the other node
+    held or ground), d_j = ±e_m and the law's jump at x_J is crossed at
+    u_m = (x_J − a_j)/(s_j·d_jm); crossing it upwards x_j moves by σ = s_j·d_jm, so F jumps by
+    σ·ΔF and C by σ·ΔC:
+
+        Δf = −ΔF·e_m,    Δ(∂f/∂u') = σ·ΔC·e_m·e_mᵀ
+
+    (either orientation; the one-mass model's rule). A film between two moving masses jumps
+    on the surface d_j·u = const, not on one DOF's position: the contract (ForceJump, one DOF)
+    does not hold it, and its multipliers then lack that jump's saltation (its name is
+    returned for a warning).
+
+    Parameters
+    ----------
+    assembly : thrustdyn.models.assembly.Assembly
+        The chain's assembly on its DOFs.
+    held : HeldState
+        The held nodes' state (their film offsets a_j).
+
+    Returns
+    -------
+    jumps : tuple of ForceJump
+        By increasing position.
+    undeclared : tuple of str
+        Films with a jump inside their law's domain that move with two DOFs.
+    """
+    from thrustdyn.bearing.force_law import law_jumps
+    from thrustdyn.solvers.system import ForceJump
+
+    from thrustdyn.models.assembly import law_domain
+
+    n = assembly.n_dof
+    out, undeclared = [], []
+    offsets = np.asarray(held.film_offsets, float).reshape(-1)
+    for j, film in enumerate(assembly.films):
+        lo, hi = law_domain(film.law)
+        jumps = [J for J in law_jumps(film.law) if lo < J.position_m < hi]
+        if not jumps:
+            continue
+        moving = np.flatnonzero(assembly.d[j] != 0.0)
+        if moving.size != 1:
+            if moving.size > 1:
+                undeclared.append(film.name)
+            continue
+        m = int(moving[0])
+        slope = float(assembly.sd[j, m])  # σ = s_j·d_jm = ±1
+        for J in jumps:
+            force = np.zeros(n)
+            force[m] = -J.force_N
+            damping = np.zeros((n, n))
+            damping[m, m] = slope * J.damping_N_s_m
+            out.append(ForceJump(m, float((J.position_m - offsets[j]) / slope), force, damping))
+    return tuple(sorted(out, key=lambda J: (J.dof, J.position_m))), tuple(undeclared)
+
+
 class ChainAtLoad:
     """An AxialChain held at static load(s): its rigid-loader nodes where the load puts them.
 
@@ -302,15 +364,13 @@ class ChainAtLoad:
     @property
     def force_jumps(self) -> tuple | None:
         """The jumps of f where a film's law jumps, the held nodes where the (float) load puts
-        them (models.axial.chain.film_force_jumps); None when none, or for an array of loads
+        them (models.axial.chain_load.film_force_jumps); None when none, or for an array of loads
         (one crossing position per load: not a system's declaration).
 
         Returns
         -------
         tuple of ForceJump or None
         """
-        from thrustdyn.models.axial.chain import film_force_jumps
-
         if np.ndim(self.load_N) or len(self._held) != 1:
             return None
         return film_force_jumps(self.chain._assembly, self._held[0])[0] or None
