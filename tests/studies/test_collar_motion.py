@@ -63,6 +63,26 @@ def test_linear_film_steady_state_is_the_receptance():
     assert r.crossings_per_period == 0.0
 
 
+def test_a_start_on_the_steady_orbit_needs_no_transient():
+    """x(0), v(0) of the closed-form steady state x_eq + A₀·Im(e^{iΩt}/Z): the integration
+    started there is already on it (start_velocity_m_s), from rest it is not."""
+    law = StopLaw(dry=False)
+    W, A0, f = 1500.0, 300.0, 80.0
+    w = 2 * np.pi * f
+    x_eq = law.end + (law.W_end - W) / K
+    Z = K - M * w ** 2 + 1j * C * w
+    x0, v0 = x_eq + A0 * (1 / Z).imag, A0 * w * (1 / Z).real
+    exact = A0 / abs(Z)
+    on = collar_steady_state(law, M, W, A0, w, x0, transient_periods=1, section_periods=16,
+                             start_velocity_m_s=v0)
+    settled = collar_steady_state(law, M, W, A0, w, x_eq, transient_periods=120,
+                                  section_periods=16)  # from rest, the free part decayed
+    assert on.amplitude_m == pytest.approx(settled.amplitude_m, rel=1e-5)
+    assert on.amplitude_m == pytest.approx(exact, rel=5e-3)  # 32 samples a period
+    rest = collar_steady_state(law, M, W, A0, w, x0, transient_periods=1, section_periods=16)
+    assert abs(rest.amplitude_m - settled.amplitude_m) > 1e-2 * exact
+
+
 def test_rest_on_the_stop_and_lift_off_instant():
     law = StopLaw()
     assert law_jumps_m(law) == (law.end,)
