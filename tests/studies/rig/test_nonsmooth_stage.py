@@ -131,7 +131,7 @@ def test_unresolved_hb_points_are_stored_and_answered_by_time_integration():
                 and "AFT" in f["text"])
     assert "does not balance between its AFT samples" in text
     failures = []
-    assert _unresolved_motion([(0, 0, 1, 1, None, 1.0, np.zeros((3, 1)), 16)], {}, [False],
+    assert _unresolved_motion([(0, 0, 1, 1, None, 1.0, np.zeros((3, 1)), 16, 0.1)], {}, [False],
                               LOADS, FLOWS, 213.0, 700.0, failures) == ()
     assert "not one mass on one law" in failures[0]
 

@@ -57,6 +57,9 @@ ORIGINS = ("lift-off", "no HB response", "HB not resolved")
 AFT_REFINED_PER_RESPONSE = 3
 """Points of a response whose AFT refinement is tried (the largest check residuals first;
 solvers.adaptive_harmonics.resolve_response): the others that miss stay unresolved."""
+UNRESOLVED_INTEGRATIONS_PER_CASE = 2
+"""Responses per case whose worst unresolved point is integrated in time (those with the
+largest AFT check residual; each integration costs about as much as a lift-off point)."""
 LIOUVILLE_ORDERS = 1.0
 """Largest Liouville gap [orders of magnitude] of a response whose stability is trusted."""
 LIFT_OFF_PERIODS = (40, 16, 10)
@@ -567,8 +570,10 @@ def _no_response_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A
 
 
 def _unresolved_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A0, failures):
-    """The steady state by time integration at the worst point of each response that does not
-    balance between its AFT samples (resolve_response), at that point's forcing frequency,
+    """The steady state by time integration at the worst point of the responses that do not
+    balance between their AFT samples (resolve_response; per case the
+    ``UNRESOLVED_INTEGRATIONS_PER_CASE`` with the largest check residual), at that point's
+    forcing frequency,
     started on its HB orbit at t = 0 (the collar's position and velocity in the law's
     coordinate): the rotor mass on the case's bearing law (studies.collar_motion, a
     one-bearing case with the thrust on the shaft). A case with two bearings and the loader
@@ -585,7 +590,11 @@ def _unresolved_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A0
     from thrustdyn.studies.rig.stages.flow import ARRANGEMENTS
 
     out = []
-    for c, j, k, m, system, w, C, n_samples in points:
+    rank = {}
+    for p in sorted(points, key=lambda p: -p[-1]):  # the largest check residual first
+        rank.setdefault(p[0], []).append(p)
+    points = [p for c in sorted(rank) for p in rank[c][:UNRESOLVED_INTEGRATIONS_PER_CASE]]
+    for c, j, k, m, system, w, C, n_samples, _ in points:
         f = float(rad_s_to_hz(w))
         where = (f"{TABLE4_TITLES[STUDIES[c]]}, {ARRANGEMENTS[j]}, {flows[k]:g} l/min, "
                  f"{loads[m]:g} kN, HB not resolved at {f:.4g} Hz")
@@ -828,7 +837,8 @@ def compute(sim) -> NonsmoothData:
                         worst = int(res.unresolved[np.argmax(
                             res.dense_residual[res.unresolved])])
                         unresolved.append((c, j, k, m, cs.system, float(r.omega_rad_s[worst]),
-                                           r.coefficients_m[worst], r.n_samples))
+                                           r.coefficients_m[worst], r.n_samples,
+                                           float(res.dense_residual[worst])))
                         failures.append(
                             f"{where}, {W:g} kN response: {res.unresolved.size} of "
                             f"{len(r.omega_rad_s)} points do not balance between their AFT "
@@ -836,8 +846,8 @@ def compute(sim) -> NonsmoothData:
                             f"samples, tolerance {res.tol:g}, H raised to at most "
                             f"{int(res.harmonics.max())} and N to {int(res.n_samples.max())}): "
                             "the orbit crosses the law's jump; its amplitude and stability there "
-                            "are answered by time integration where the model is one mass on "
-                            "one law")
+                            "are not those of harmonic balance (the worst responses of a "
+                            "one-bearing case are answered by time integration)")
                     a = m_to_um(r.amplitude_m[:, 0])
                     fr = rad_s_to_hz(r.omega_rad_s)
                     (regime[c, j, k, m], pd_f[c, j, k, m], ns_f[c, j, k, m],
