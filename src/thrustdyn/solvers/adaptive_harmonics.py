@@ -467,9 +467,9 @@ def resolve_aft(system: MechanicalSystem, coefficients: np.ndarray, omega_rad_s:
                 subharmonic: int = 1, newton_tol: float = 1e-10) -> AFTResolution:
     """Check an HB orbit between its samples and raise H and the samples until it balances.
 
-    ρ (``dense_residual``) of the orbit at (H, N); while ρ > tol, H rises ×1.5 (at most
-    ``harmonics_max``) and N doubles (at most ``samples_max``, and at least the exactness
-    bound of the new H), the orbit is re-solved at the same frequency by damped Newton
+    ρ (``dense_residual``) of the orbit at (H, N); while ρ > tol, H doubles (at most
+    ``harmonics_max``) and N rises ×4 (at most ``samples_max``, and at least the exactness
+    bound of the new H: ρ falls like 1/N across a jump, so N leads), the orbit is re-solved at the same frequency by damped Newton
     (``newton_damped``) from its coefficients carried to the new order, and ρ is checked
     again; it stops at the caps or where Newton fails. An orbit across a jump of the law needs
     N of order ΔF/(tol·force scale) samples: one the caps do not reach is reported unresolved,
@@ -519,8 +519,8 @@ def resolve_aft(system: MechanicalSystem, coefficients: np.ndarray, omega_rad_s:
     rho0 = rho = dense_residual(hb, q, w)
     tried = [(H, N)]
     while rho > tol and (H < harmonics_max or N < samples_max):
-        H_new = min(int(harmonics_max), max(H + 1, int(np.ceil(1.5 * H))))
-        N_new = min(int(samples_max), max(2 * N, aft_samples(H_new, 5)))
+        H_new = min(int(harmonics_max), 2 * H)
+        N_new = min(int(samples_max), max(4 * N, aft_samples(H_new, 5)))
         if N_new < 2 * (2 * H_new + 1):
             break
         hb_new = SubharmonicBalance(system, FourierBasis(H_new, N_new), subharmonic=k)

@@ -54,10 +54,11 @@ RIG_FLOW_L_MIN = 166.6
 """The rig's supply per bearing [l/min] (the flow stage's rig point)."""
 ORIGINS = ("lift-off", "no HB response", "HB not resolved")
 """Why a point's steady state was integrated in time (LiftOffMotion.origin)."""
-AFT_REFINED_PER_RESPONSE = 3
-"""Points of a response whose AFT refinement is tried (the largest check residuals first;
-solvers.adaptive_harmonics.resolve_response): the others that miss stay unresolved."""
-UNRESOLVED_INTEGRATIONS_PER_CASE = 2
+AFT_REFINED_PER_RESPONSE = 1
+"""Points of a response whose AFT refinement is tried (the largest check residual first;
+solvers.adaptive_harmonics.resolve_response): the others that miss stay unresolved (a
+refinement to H 63, N 4096 costs about a second of CPU on the one-mass model)."""
+UNRESOLVED_INTEGRATIONS_PER_CASE = 1
 """Responses per case whose worst unresolved point is integrated in time (those with the
 largest AFT check residual; each integration costs about as much as a lift-off point)."""
 LIOUVILLE_ORDERS = 1.0
