@@ -32,7 +32,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from thrustdyn.errors import ConvergenceError, InputError
+from thrustdyn.errors import ConvergenceError, InputError, ThrustdynError
 from thrustdyn.solvers.fourier import FourierBasis
 from thrustdyn.solvers.harmonic_balance import (
     HarmonicBalance, HBSolution, feasible_step, linear_guess, make_solution,
@@ -417,8 +417,6 @@ def dense_residual(hb: HarmonicBalance, q: np.ndarray, omega: float,
     float
         ρ [-] (inf where the law cannot be evaluated at the check's samples).
     """
-    from thrustdyn.errors import ThrustdynError
-
     if int(multiple) != multiple or multiple < 2:
         raise InputError("multiple", multiple, "must be an integer >= 2")
     basis = FourierBasis(hb.basis.harmonics, int(multiple) * hb.basis.n_samples + 1)
@@ -527,8 +525,8 @@ def resolve_aft(system: MechanicalSystem, coefficients: np.ndarray, omega_rad_s:
         try:
             q_new, _, _ = newton_damped(hb_new, resample_coefficients(q, n, H_new), w,
                                         tol=newton_tol)
-        except ConvergenceError:
-            break
+        except (ThrustdynError, ValueError, np.linalg.LinAlgError):
+            break  # not converged, or an orbit beyond the law's positions: unresolved
         H, N, q, hb = H_new, N_new, q_new, hb_new
         tried.append((H, N))
         rho = dense_residual(hb, q, w)
