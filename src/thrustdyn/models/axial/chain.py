@@ -29,7 +29,7 @@ from thrustdyn.errors import ConvergenceError, InputError
 from thrustdyn.models.axial.chain_elements import (  # noqa: F401  (re-exported)
     GROUND, FilmLink, Link, LoaderLink, Mass, SpringLink, validate_chain,
 )
-from thrustdyn.models.axial.chain_load import LoadControlledChain
+from thrustdyn.models.axial.chain_load import LoadControlledChain, film_force_jumps
 from thrustdyn.models.assembly import (
     Assembly, AxialFilm, CubicSpring, Loader, law_domain, point_mass, spring,
 )
@@ -399,6 +399,27 @@ class AxialChain(LoadControlledChain):
         if single:
             return f[:, 0], dfdx[:, :, 0], dfdv[:, :, 0]
         return f, dfdx, dfdv
+
+    @cached_property
+    def _film_jumps(self):
+        return film_force_jumps(self._assembly, self._assembly.held)
+
+    @property
+    def force_jumps(self) -> tuple | None:
+        """The jumps of f where a film's law jumps (a starved side's dry end), the held nodes at
+        their equilibrium (film_force_jumps); None when no law jumps inside its domain.
+
+        Returns
+        -------
+        tuple of ForceJump or None
+        """
+        return self._film_jumps[0] or None
+
+    @property
+    def undeclared_jump_films(self) -> tuple[str, ...]:
+        """Films whose law jumps between two moving masses (film_force_jumps): not declared,
+        so the multipliers of an orbit that crosses them lack that jump's saltation."""
+        return self._film_jumps[1]
 
     @property
     def films(self):
