@@ -23,7 +23,7 @@ from thrustdyn.solvers.fourier import (
 from thrustdyn.solvers.harmonic_balance import HarmonicBalance, feasible_step, linear_guess, newton_hb
 from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.saltation import crossing_points
-from thrustdyn.solvers.stability import floquet_multipliers_batch, stability_method_for
+from thrustdyn.solvers.stability import floquet_spectra_batch, stability_method_for
 from thrustdyn.solvers.system import MechanicalSystem, film_thicknesses, has_films
 from thrustdyn.units import hz_to_rad_s, rad_s_to_hz
 
@@ -122,6 +122,13 @@ class FrequencyResponse:
         'hill', 'magnus' or 'condensed' (solvers.stability.stability_method_for), with
         '+saltation' ('magnus') or '+magnus-saltation' where some orbits cross a jump of the
         force law (those points: the Magnus monodromy with saltation matrices).
+    log_multiplier_moduli : numpy.ndarray or None
+        (n_points, 2n) ln|ρ| of the multipliers [-], finite where |ρ| overflows (None
+        without stability).
+    log_monodromy_determinant : numpy.ndarray or None
+        (n_points,) ln det Φ(T) exact for the monodromy's steps [-] (Liouville's formula on
+        them: Σ tr Ω_k of the Magnus steps, det 1 for a saltation matrix); NaN for a method
+        without steps (Hill, condensed); None without stability.
     """
 
     omega_rad_s: np.ndarray
@@ -152,6 +159,11 @@ class FrequencyResponse:
     message: str
     stability_method: str = "hill"
     """Floquet method of the multipliers: "hill", "magnus" or "none" (stability=False)."""
+    log_multiplier_moduli: np.ndarray | None = None
+    """(n_points, 2n) ln|ρ| [-], finite where |ρ| overflows (None: not computed)."""
+    log_monodromy_determinant: np.ndarray | None = None
+    """(n_points,) ln det Φ(T) exact for the monodromy's steps [-] (NaN: a method without
+    steps; None: not computed)."""
 
     @property
     def highest_harmonic_ratio(self) -> np.ndarray:
@@ -518,7 +530,8 @@ def frequency_response(
         films = mins
     if stability:
         method = stability_method_for(hb, stability_method, np.array(ys))
-        mult = floquet_multipliers_batch(hb, np.array(ys), stability_method)
+        spectra = floquet_spectra_batch(hb, np.array(ys), stability_method)
+        mult = spectra.multipliers
         n_cross = int(np.sum(crossing_points(hb, np.array(ys))))
         if n_cross:
             method = f"{method}+saltation" if method == "magnus" else \
@@ -530,6 +543,7 @@ def frequency_response(
     else:
         mult = np.full((len(ys), 2 * n), np.nan + 0j)
         stable = np.zeros(len(ys), dtype=bool)
+        spectra = None
     is_fold = np.array([bool(f) for f in flags])
     stable = stable & ~is_fold
     folds = tuple(
@@ -544,4 +558,6 @@ def frequency_response(
         folds=folds, peak=peak, bistable_intervals=intervals, harmonics=basis.harmonics,
         n_samples=basis.n_samples, iterations=np.array(its), success=branch.success,
         message="; ".join(notes), stability_method=method if stability else "none",
+        log_multiplier_moduli=None if spectra is None else spectra.log_modulus,
+        log_monodromy_determinant=None if spectra is None else spectra.log_abs_determinant,
     )

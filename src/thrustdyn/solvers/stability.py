@@ -21,7 +21,10 @@ A vectorised monodromy is the alternative: a sixth-order Magnus integrator over 
 the period, all points and steps at once (monodromy_matrices_magnus). Its cost grows as
 steps·(2n)³ instead of Hill's (2n(2H+1))³, it needs no selection of the physical exponents, and
 it is exact for modes far above H·ω (a stiff housing mode), which Hill's truncated spectrum
-cannot resolve. The automatic choice (stability_method_for) takes the cheapest method, by a
+cannot resolve. Its multipliers are the eigenvalues of the product of the steps computed from
+the steps themselves, never from the formed product (solvers.product_spectrum): the formed
+Φ(T) of an orbit whose multipliers spread over many orders of magnitude keeps only those within
+≈ 1/ε of the largest. The automatic choice (stability_method_for) takes the cheapest method, by a
 model of measured cost, that meets STABILITY_ACCURACY.
 """
 
@@ -32,6 +35,7 @@ from scipy.integrate import solve_ivp
 
 from thrustdyn.errors import InputError
 from thrustdyn.solvers.harmonic_balance import HarmonicBalance
+from thrustdyn.solvers.product_spectrum import ProductSpectrum, product_spectrum
 
 
 def _complex_centroid(vectors: np.ndarray, H: int, n: int) -> np.ndarray:
@@ -570,7 +574,29 @@ def _condensed_for(hb: HarmonicBalance) -> "CondensedMonodromy":
 
 def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
                               method: str = "auto") -> np.ndarray:
-    """Floquet multipliers of many HB points.
+    """Floquet multipliers of many HB points (:func:`floquet_spectra_batch`).
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (its basis, samples and system).
+    points : numpy.ndarray
+        (p, m+1) points y = (q, ω): coefficients [m] then ω [rad/s].
+    method : str
+        'hill', 'magnus', 'condensed' or 'auto' (:func:`floquet_spectra_batch`).
+
+    Returns
+    -------
+    numpy.ndarray
+        (p, 2n) complex multipliers ρ [-] (2n − r with r first-order DOFs; inf in modulus
+        beyond the float range).
+    """
+    return floquet_spectra_batch(hb, points, method).multipliers
+
+
+def floquet_spectra_batch(hb: HarmonicBalance, points: np.ndarray,
+                          method: str = "auto") -> ProductSpectrum:
+    """Floquet multipliers of many HB points, as logarithms of their moduli and their phases.
 
     Parameters
     ----------
@@ -580,32 +606,42 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
         (p, m+1) points y = (q, ω): coefficients [m] then ω [rad/s].
     method : str
         'hill' (the 'auto' selection of the exponents, Hill matrices and eigenvalues in stacked
-        calls), 'magnus' (eigenvalues of monodromy_matrices_magnus), 'condensed' (those of
-        CondensedMonodromy, built once per hb) or 'auto' (stability_method_for: the method,
-        and for a monodromy its steps per period, STEP_LEVELS). For a
-        system that declares force jumps (``force_jumps``) 'magnus' takes the steps of a
-        piecewise law (:func:`piecewise_law_steps`) and multiplies the saltation matrices in
-        where an orbit crosses a jump (monodromy_magnus_saltation); 'hill' and 'condensed'
-        refuse such points (InputError: no saltation term); 'auto' takes 'magnus'.
+        calls), 'magnus' (the eigenvalues of the product of the Magnus steps,
+        :func:`floquet_spectra_magnus`), 'condensed' (those of CondensedMonodromy, built once
+        per hb) or 'auto' (stability_method_for: the method, and for a monodromy its steps
+        per period, STEP_LEVELS). For a system that declares force jumps (``force_jumps``)
+        'magnus' takes the steps of a piecewise law (:func:`piecewise_law_steps`) and
+        multiplies the saltation matrices in where an orbit crosses a jump
+        (magnus_saltation_step_matrices); 'hill' and 'condensed' refuse such points
+        (InputError: no saltation term); 'auto' takes 'magnus'.
 
     Returns
     -------
-    numpy.ndarray
-        (p, 2n) complex multipliers ρ [-] (2n − r with r first-order DOFs).
+    ProductSpectrum
+        (p,) spectra of 2n multipliers (2n − r with r first-order DOFs): ln|ρ| (finite beyond
+        the float range), ρ/|ρ|, and for 'magnus' ln det Φ(T) exact for its steps (Liouville's
+        formula on them); NaN for 'hill' and 'condensed', which have no steps.
     """
+    N = state_size(hb)
     if len(points) == 0:
-        return np.zeros((0, state_size(hb)), complex)
+        return ProductSpectrum(np.zeros((0, N)), np.ones((0, N), complex), np.zeros(0),
+                               np.ones(0, bool), 0)
     chosen = stability_method_for(hb, method, points)
     from thrustdyn.solvers.system import first_order_dofs
 
     automatic = method == "auto" and first_order_dofs(hb.system) is None
     steps = _auto_choice(hb, points)[1] if automatic else None
     if chosen == "magnus":
-        return floquet_multipliers_magnus(hb, points,
-                                          steps if automatic else piecewise_law_steps(hb))
+        return floquet_spectra_magnus(hb, points,
+                                      steps if automatic else piecewise_law_steps(hb))
     n, H = hb.n_dof, hb.basis.harmonics
+    p = len(points)
     if chosen == "condensed":
-        return floquet_multipliers_condensed(hb, points, steps, condensed=_condensed_for(hb))
+        rho = floquet_multipliers_condensed(hb, points, steps, condensed=_condensed_for(hb))
+        with np.errstate(divide="ignore"):
+            logmod = np.log(np.abs(rho))
+        phase = np.where(rho != 0, rho / np.where(rho != 0, np.abs(rho), 1.0), 1.0 + 0j)
+        return ProductSpectrum(logmod, phase, np.full(p, np.nan), np.ones(p, bool), 0)
     A = hill_matrices(hb, points)
     w = np.asarray(points, float)[:, -1]
     lam = hill_spectra(A)  # (p, 2m)
@@ -615,8 +651,10 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
         bad = _imag_selection_rejected(lam, sel, w)
         for i in np.flatnonzero(bad):
             sel[i] = _select_symmetric(A[i], H, n, w[i])
-    with np.errstate(over="ignore"):  # Re(λ)T > 709: |μ| = inf, an unstable point all the same
-        return np.exp(sel * (2.0 * np.pi / w)[:, None])
+    T = (2.0 * np.pi / w)[:, None]
+    # ρ = exp(λT): ln|ρ| = Re(λ)T stays finite where ρ itself overflows (Re(λ)T > 709)
+    return ProductSpectrum(sel.real * T, np.exp(1j * sel.imag * T), np.full(p, np.nan),
+                           np.ones(p, bool), 0)
 
 
 HILL_DECOUPLING_RTOL = 1e-13
@@ -964,8 +1002,8 @@ def _magnus_exponent(a1, a2, a3):
     return a1 + a3 * (1.0 / 12.0) + _commutator(C1 - 20.0 * a1 - a3, a2 + C2) * (1.0 / 240.0)
 
 
-def _monodromy_first_order(hb, form, X, V, w, p, ns, h) -> np.ndarray:
-    """Magnus Φ(T) on the first-order state y = (x, v_I) of a system with first-order DOFs
+def _exponents_first_order(hb, form, X, V, w, p, ns, h) -> np.ndarray:
+    """Magnus step exponents Ω_k (p, ns, N, N) of Φ(T) on the first-order state y = (x, v_I) of a system with first-order DOFs
     (solvers.system.FirstOrderForm): dy/dτ = A(τ)·y/ω, balanced by the similarity
     w = D·y, D = diag(κ on x, 1/ω on v_I), κ = √max|G⁻¹K|/ω."""
     _, kx, cv = hb._forces(X, V)
@@ -984,12 +1022,92 @@ def _monodromy_first_order(hb, form, X, V, w, p, ns, h) -> np.ndarray:
     a1 = h * At[:, :, 1]
     a2 = c2 * (At[:, :, 2] - At[:, :, 0])
     a3 = c3 * (At[:, :, 2] - 2.0 * At[:, :, 1] + At[:, :, 0])
-    return _ordered_product(expm_stack(_magnus_exponent(a1, a2, a3)))
+    return _magnus_exponent(a1, a2, a3)
 
 
 def monodromy_matrices_magnus(hb: HarmonicBalance, points: np.ndarray,
                               n_steps: int | None = None) -> np.ndarray:
-    """Monodromy matrices Φ(T) of many HB points by the sixth-order Magnus method.
+    """Monodromy matrices Φ(T) of many HB points by the sixth-order Magnus method: the
+    ordered product of :func:`magnus_step_matrices`.
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (its basis, samples and system).
+    points : numpy.ndarray
+        (p, m+1) points y = (q, ω): coefficients [m] then ω [rad/s].
+    n_steps : int, optional
+        Steps per period (default_magnus_steps).
+
+    Returns
+    -------
+    numpy.ndarray
+        (p, 2n, 2n) Φ(T) [-] (see :func:`magnus_step_matrices` for the state).
+    """
+    Y = np.asarray(points, float)
+    Omega = _magnus_exponents(hb, Y, n_steps)
+    Phi = _ordered_product(expm_stack(Omega))
+    from thrustdyn.solvers.system import force_jumps
+
+    if force_jumps(hb.system):
+        from thrustdyn.solvers.saltation import crossing_points
+
+        ns = Omega.shape[1]
+        for i in np.flatnonzero(crossing_points(hb, Y)):
+            Phi[i] = monodromy_magnus_saltation(hb, Y[i], ns)
+    return Phi
+
+
+def _magnus_exponents(hb: HarmonicBalance, Y: np.ndarray, n_steps: int | None) -> np.ndarray:
+    """The Magnus steps' exponents Ω_k (p, ns, N, N) on the uniform grid
+    (:func:`magnus_step_matrices`)."""
+    b, n = hb.basis, hb.n_dof
+    K = b.size
+    p = Y.shape[0]
+    ns = int(n_steps or default_magnus_steps(b.harmonics))
+    h = 2.0 * np.pi / ns
+    tau = (h * (np.arange(ns)[:, None] + _GAUSS3[None, :])).ravel()  # (3ns,)
+    S = tau.size
+    Eg = b.matrix(tau)
+    EDg = Eg @ b.D
+    Q = Y[:, :-1].reshape(p, K, n)
+    w = Y[:, -1]
+    X = (Eg @ Q).transpose(2, 0, 1).reshape(n, p * S)
+    V = (w[:, None, None] * (EDg @ Q)).transpose(2, 0, 1).reshape(n, p * S)
+    from thrustdyn.solvers.system import FirstOrderForm, first_order_dofs, force_jumps
+
+    if first_order_dofs(hb.system) is not None:
+        if force_jumps(hb.system):
+            raise InputError("force_jumps", len(force_jumps(hb.system)), "the saltation "
+                             "matrices are written for second-order systems, not for "
+                             "first-order DOFs")
+        return _exponents_first_order(hb, FirstOrderForm(hb.system), X, V, w, p, ns, h)
+    _, kx, cv = hb._forces(X, V)
+    Minv = np.linalg.inv(hb._M)
+    MK = (Minv @ kx.transpose(2, 0, 1)).reshape(p, ns, 3, n, n)
+    MC = (Minv @ cv.transpose(2, 0, 1)).reshape(p, ns, 3, n, n)
+    kmax = np.max(np.abs(MK), axis=(1, 2, 3, 4))
+    kappa = np.where(kmax > 0, np.sqrt(kmax) / w, 1.0)
+    # the lower blocks −M⁻¹K/(ω²κ), −M⁻¹C/ω of A at the three nodes, combined before assembly
+    # (α₂ and α₃ have no upper blocks: the upper right κ·I is constant)
+    Kt = MK * (-1.0 / (w**2 * kappa))[:, None, None, None, None]
+    Ct = MC * (-1.0 / w)[:, None, None, None, None]
+    G = np.concatenate([Kt, Ct], axis=-1)  # (p, ns, 3, n, 2n): lower block row of A
+    c2, c3 = np.sqrt(15.0) * h / 3.0, 10.0 * h / 3.0
+    a1 = np.zeros((p, ns, 2 * n, 2 * n))
+    a1[:, :, :n, n:] = (h * kappa)[:, None, None, None] * np.eye(n)
+    a1[:, :, n:, :] = h * G[:, :, 1]
+    a2 = np.zeros_like(a1)
+    a2[:, :, n:, :] = c2 * (G[:, :, 2] - G[:, :, 0])
+    a3 = np.zeros_like(a1)
+    a3[:, :, n:, :] = c3 * (G[:, :, 2] - 2.0 * G[:, :, 1] + G[:, :, 0])
+    return _magnus_exponent(a1, a2, a3)
+
+
+def magnus_step_matrices(hb: HarmonicBalance, points: np.ndarray,
+                         n_steps: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The step matrices exp(Ω_k) of the sixth-order Magnus monodromy of many HB points, and
+    the exact log-determinant of their product.
 
     The variational equation M·y'' + C(t)·y' + K(t)·y = 0 along each HB orbit (K = ∂f/∂x,
     C = ∂f/∂v evaluated from the Fourier series at three Gauss nodes of each of n_steps equal
@@ -1015,61 +1133,20 @@ def monodromy_matrices_magnus(hb: HarmonicBalance, points: np.ndarray,
 
     Returns
     -------
-    numpy.ndarray
-        (p, 2n, 2n) Φ(T) [-]; with r first-order DOFs (solvers.system ``first_order_dofs``)
-        (p, 2n − r, 2n − r) on the state (x, v_I) of solvers.system.FirstOrderForm (the same
-        steps on A(τ) = ∂F/∂y, balanced by diag(κ, 1/ω)).
+    steps : numpy.ndarray
+        (p, ns, 2n, 2n) exp(Ω_k) [-], the first step first; with r first-order DOFs
+        (solvers.system ``first_order_dofs``) (p, ns, 2n − r, 2n − r) on the state (x, v_I)
+        of solvers.system.FirstOrderForm (the same steps on A(τ) = ∂F/∂y, balanced by
+        diag(κ, 1/ω)). Their ordered product is Φ(T) (without the saltation of jump
+        crossings: :func:`magnus_saltation_step_matrices`).
+    log_determinant : numpy.ndarray
+        (p,) ln det Φ(T) = Σ_k tr Ω_k [-], exact for these steps (det exp Ω = exp tr Ω): the
+        three-point Gauss rule of Liouville's ∮ tr A dτ on each step, since
+        tr Ω = h·(5 tr A₁ + 8 tr A₂ + 5 tr A₃)/18 (the commutators are traceless).
     """
-    b, n = hb.basis, hb.n_dof
-    K = b.size
     Y = np.asarray(points, float)
-    p = Y.shape[0]
-    ns = int(n_steps or default_magnus_steps(b.harmonics))
-    h = 2.0 * np.pi / ns
-    tau = (h * (np.arange(ns)[:, None] + _GAUSS3[None, :])).ravel()  # (3ns,)
-    S = tau.size
-    Eg = b.matrix(tau)
-    EDg = Eg @ b.D
-    Q = Y[:, :-1].reshape(p, K, n)
-    w = Y[:, -1]
-    X = (Eg @ Q).transpose(2, 0, 1).reshape(n, p * S)
-    V = (w[:, None, None] * (EDg @ Q)).transpose(2, 0, 1).reshape(n, p * S)
-    from thrustdyn.solvers.system import FirstOrderForm, first_order_dofs
-
-    from thrustdyn.solvers.system import force_jumps
-
-    jumps = force_jumps(hb.system)
-    if first_order_dofs(hb.system) is not None:
-        if jumps:
-            raise InputError("force_jumps", len(jumps), "the saltation matrices are written "
-                             "for second-order systems, not for first-order DOFs")
-        return _monodromy_first_order(hb, FirstOrderForm(hb.system), X, V, w, p, ns, h)
-    _, kx, cv = hb._forces(X, V)
-    Minv = np.linalg.inv(hb._M)
-    MK = (Minv @ kx.transpose(2, 0, 1)).reshape(p, ns, 3, n, n)
-    MC = (Minv @ cv.transpose(2, 0, 1)).reshape(p, ns, 3, n, n)
-    kmax = np.max(np.abs(MK), axis=(1, 2, 3, 4))
-    kappa = np.where(kmax > 0, np.sqrt(kmax) / w, 1.0)
-    # the lower blocks −M⁻¹K/(ω²κ), −M⁻¹C/ω of A at the three nodes, combined before assembly
-    # (α₂ and α₃ have no upper blocks: the upper right κ·I is constant)
-    Kt = MK * (-1.0 / (w**2 * kappa))[:, None, None, None, None]
-    Ct = MC * (-1.0 / w)[:, None, None, None, None]
-    G = np.concatenate([Kt, Ct], axis=-1)  # (p, ns, 3, n, 2n): lower block row of A
-    c2, c3 = np.sqrt(15.0) * h / 3.0, 10.0 * h / 3.0
-    a1 = np.zeros((p, ns, 2 * n, 2 * n))
-    a1[:, :, :n, n:] = (h * kappa)[:, None, None, None] * np.eye(n)
-    a1[:, :, n:, :] = h * G[:, :, 1]
-    a2 = np.zeros_like(a1)
-    a2[:, :, n:, :] = c2 * (G[:, :, 2] - G[:, :, 0])
-    a3 = np.zeros_like(a1)
-    a3[:, :, n:, :] = c3 * (G[:, :, 2] - 2.0 * G[:, :, 1] + G[:, :, 0])
-    Phi = _ordered_product(expm_stack(_magnus_exponent(a1, a2, a3)))
-    if jumps:
-        from thrustdyn.solvers.saltation import crossing_points
-
-        for i in np.flatnonzero(crossing_points(hb, Y)):
-            Phi[i] = monodromy_magnus_saltation(hb, Y[i], ns)
-    return Phi
+    Omega = _magnus_exponents(hb, Y, n_steps)
+    return expm_stack(Omega), np.trace(Omega, axis1=-2, axis2=-1).sum(axis=-1)
 
 
 def monodromy_magnus_saltation(hb: HarmonicBalance, point: np.ndarray,
@@ -1098,6 +1175,54 @@ def monodromy_magnus_saltation(hb: HarmonicBalance, point: np.ndarray,
     numpy.ndarray
         (2n, 2n) Φ(T) in the balanced state [-] (the multipliers of the physical one).
     """
+    F, stops, salts, _ = _saltation_steps(hb, point, n_steps)
+    n2 = F.shape[-1]
+    Phi = np.eye(n2)
+    start = 0
+    for k, S in zip(stops, salts):
+        if k > start:
+            Phi = _ordered_product(F[start:k]) @ Phi
+        start = k
+        Phi = S @ Phi
+    if F.shape[0] > start:
+        Phi = _ordered_product(F[start:]) @ Phi
+    return Phi
+
+
+def magnus_saltation_step_matrices(hb: HarmonicBalance, point: np.ndarray,
+                                   n_steps: int | None = None) -> tuple[np.ndarray, float]:
+    """The factors of :func:`monodromy_magnus_saltation`: its Magnus steps with the saltation
+    matrix of each crossing in its place, and the exact log-determinant of their product.
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (a second-order system declaring ``force_jumps``).
+    point : numpy.ndarray
+        (m+1,) point y = (q, ω): coefficients [m] then ω [rad/s].
+    n_steps : int, optional
+        Uniform steps per period before the crossings are added (default_magnus_steps).
+
+    Returns
+    -------
+    factors : numpy.ndarray
+        (steps + crossings, 2n, 2n) in the order applied, the first first [-].
+    log_determinant : float
+        ln det Φ(T) = Σ_k tr Ω_k [-] (det S = 1: S − I has a zero diagonal).
+    """
+    F, stops, salts, logdet = _saltation_steps(hb, point, n_steps)
+    parts, start = [], 0
+    for k, S in zip(stops, salts):
+        parts.append(F[start:k])
+        parts.append(S[None])
+        start = k
+    parts.append(F[start:])
+    return np.concatenate(parts, axis=0), logdet
+
+
+def _saltation_steps(hb, point, n_steps):
+    """The Magnus steps on the grid refined at the crossings, the step index after which each
+    saltation matrix applies, those matrices and Σ tr Ω_k (monodromy_magnus_saltation)."""
     from thrustdyn.solvers.saltation import jump_crossings, saltation_matrix
     from thrustdyn.solvers.system import force_jumps
 
@@ -1129,25 +1254,51 @@ def monodromy_magnus_saltation(hb: HarmonicBalance, point: np.ndarray,
     a2[:, n:, :] = (np.sqrt(15.0) / 3.0) * hh * (G[:, 2] - G[:, 0])
     a3 = np.zeros_like(a1)
     a3[:, n:, :] = (10.0 / 3.0) * hh * (G[:, 2] - 2.0 * G[:, 1] + G[:, 0])
-    F = expm_stack(_magnus_exponent(a1, a2, a3))
-    Phi = np.eye(2 * n)
-    start = 0
+    Omega = _magnus_exponent(a1, a2, a3)
+    F = expm_stack(Omega)
+    stops, salts = [], []
     for c in crossings:
-        k = int(np.searchsorted(edges, c.tau_rad))  # edges[k] == τ_c: after steps 0..k−1
-        if k > start:
-            Phi = _ordered_product(F[start:k]) @ Phi
-        start = k
+        stops.append(int(np.searchsorted(edges, c.tau_rad)))  # edges[k] == τ_c: after 0..k−1
         S = np.eye(2 * n)
         S[n:, :n] = saltation_matrix(hb._M, c)[n:, :n] / (w * kappa)
-        Phi = S @ Phi
-    if m > start:
-        Phi = _ordered_product(F[start:]) @ Phi
-    return Phi
+        salts.append(S)
+    return F, stops, salts, float(np.trace(Omega, axis1=-2, axis2=-1).sum())
+
+
 
 
 def floquet_multipliers_magnus(hb: HarmonicBalance, points: np.ndarray,
                                n_steps: int | None = None) -> np.ndarray:
-    """Floquet multipliers (eigenvalues of the Magnus Φ(T)) of many HB points.
+    """Floquet multipliers of many HB points from their Magnus steps
+    (:func:`floquet_spectra_magnus`).
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (its basis, samples and system).
+    points : numpy.ndarray
+        (p, m+1) points y = (q, ω).
+    n_steps : int, optional
+        Steps per period (default_magnus_steps).
+
+    Returns
+    -------
+    numpy.ndarray
+        (p, 2n) complex multipliers [-] (inf in modulus beyond the float range).
+    """
+    return floquet_spectra_magnus(hb, points, n_steps).multipliers
+
+
+def floquet_spectra_magnus(hb: HarmonicBalance, points: np.ndarray,
+                           n_steps: int | None = None) -> ProductSpectrum:
+    """Floquet multipliers of many HB points as the eigenvalues of the product of their Magnus
+    steps (and saltation matrices where an orbit crosses a declared force jump), computed
+    from the factors without forming Φ(T) (solvers.product_spectrum: orthogonal iteration on
+    the periodic product), with ln det Φ(T) = Σ tr Ω_k exact for the steps.
+
+    The eigenvalues of the formed Φ(T) carry an absolute error ≈ ε·|ρ_max|: a multiplier
+    below that is round-off there, and Φ(T) overflows beyond 1e308; from the factors each
+    ln|ρ| keeps a relative error of a few ε per step.
 
     Points are processed in chunks of ≈ _CHUNK_ENTRIES step-matrix entries (bounded memory,
     arrays that stay in cache).
@@ -1163,18 +1314,47 @@ def floquet_multipliers_magnus(hb: HarmonicBalance, points: np.ndarray,
 
     Returns
     -------
-    numpy.ndarray
-        (p, 2n) complex multipliers [-].
+    ProductSpectrum
+        (p,) spectra: ln|ρ|, ρ/|ρ|, ln det Φ(T) and convergence.
     """
+    from thrustdyn.solvers.system import force_jumps
+
     N = state_size(hb)
     Y = np.asarray(points, float)
     if len(Y) == 0:
-        return np.zeros((0, N), complex)
+        return ProductSpectrum(np.zeros((0, N)), np.ones((0, N), complex), np.zeros(0),
+                               np.ones(0, bool), 0)
     ns = int(n_steps or default_magnus_steps(hb.basis.harmonics))
+    cross = np.zeros(len(Y), bool)
+    if force_jumps(hb.system):
+        from thrustdyn.solvers.saltation import crossing_points
+
+        cross = crossing_points(hb, Y)
+    logmod = np.empty((len(Y), N))
+    phase = np.empty((len(Y), N), complex)
+    logdet = np.empty(len(Y))
+    conv = np.empty(len(Y), bool)
+    sweeps = 0
+
+    def put(idx, spec):
+        nonlocal sweeps
+        logmod[idx], phase[idx] = spec.log_modulus, spec.phase
+        logdet[idx], conv[idx] = spec.log_abs_determinant, spec.converged
+        sweeps = max(sweeps, spec.sweeps)
+
+    smooth = np.flatnonzero(~cross)
     chunk = max(1, int(_CHUNK_ENTRIES // (ns * N ** 2)))
-    with np.errstate(over="ignore", invalid="ignore"):
-        return np.concatenate([monodromy_eigenvalues(monodromy_matrices_magnus(hb, Y[i:i + chunk], ns))
-                               for i in range(0, len(Y), chunk)])
+    for i in range(0, smooth.size, chunk):
+        idx = smooth[i:i + chunk]
+        F, ld = magnus_step_matrices(hb, Y[idx], ns)
+        with np.errstate(over="ignore", invalid="ignore"):
+            put(idx, product_spectrum(F, ld))
+    for i in np.flatnonzero(cross):
+        F, ld = magnus_saltation_step_matrices(hb, Y[i], ns)
+        with np.errstate(over="ignore", invalid="ignore"):
+            spec = product_spectrum(F[None], np.array([ld]))
+        put(np.array([i]), spec)
+    return ProductSpectrum(logmod, phase, logdet, conv, sweeps)
 
 
 def monodromy_eigenvalues(M: np.ndarray) -> np.ndarray:

@@ -244,8 +244,9 @@ class NonsmoothData:
                 **({} if self.liouville_gap is None else {
                     "liouville_gap": (grid, self.liouville_gap, {
                         "units": "1", "long_name": "largest |log10 prod(multipliers) - "
-                        "log10 exp(-integral of tr(M^-1 df/dv) over the period)| along the "
-                        "response: 0 up to round-off for right multipliers"})}),
+                        "log10 det(monodromy)| along the response, the determinant exact for "
+                        "the monodromy's steps (Liouville's formula on them): 0 up to "
+                        "round-off for right multipliers"})}),
                 **({} if self.runout_on_stop is None else {
                     "runout_on_stop": (bgrid, self.runout_on_stop.astype(np.int8), {
                         "long_name": "1: the collar rests on the film's end (inside the "
@@ -534,13 +535,17 @@ def _no_response_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A
 
 
 def liouville_gap(system, response, n_samples: int = 256) -> float:
-    """How far a response's stored Floquet multipliers are from Liouville's formula, the
-    largest over its points, in orders of magnitude (a check of the stability that does not
-    use it): for M·x'' + f(x, x') = f(t) the monodromy's determinant is
-    ∏μ = exp(−∮ tr(M⁻¹·∂f/∂x') dt) over the period (Liouville; e.g. Nayfeh & Balachandran,
-    *Applied Nonlinear Dynamics*, §3.3), so the distance between log₁₀ of the product's
-    modulus and log₁₀ exp(−∮…) is round-off for multipliers that are right, and large where
-    they are not.
+    """How far a response's Floquet multipliers are from Liouville's formula, the largest over
+    its points, in orders of magnitude: for M·x'' + f(x, x') = f(t) the monodromy's
+    determinant is ∏ρ = exp(−∮ tr(M⁻¹·∂f/∂x') dt) over the period (Liouville; e.g. Nayfeh &
+    Balachandran, *Applied Nonlinear Dynamics*, §3.3; a saltation matrix has determinant 1).
+
+    Where the response carries the monodromy's exact log-determinant
+    (``log_monodromy_determinant``: Σ tr Ω_k of its Magnus steps, the three-point Gauss rule
+    of that integral on each step) the check is |Σ ln|ρ| − ln det Φ|, with ln|ρ| from
+    ``log_multiplier_moduli`` (finite where ρ overflows): round-off for multipliers that keep
+    the steps' determinant, large where the eigen-solution lost some. Without it (a method
+    without steps) ln det Φ is the integral on ``n_samples`` samples of the period.
 
     Parameters
     ----------
@@ -548,31 +553,38 @@ def liouville_gap(system, response, n_samples: int = 256) -> float:
     response : FrequencyResponse
         Period-1, with stability.
     n_samples : int
-        Samples of the period in the integral.
+        Samples of the period in the integral (where the response has no log-determinant).
 
     Returns
     -------
     float
-        The largest gap [orders of magnitude] (inf for an overflowed multiplier; nan without
-        multipliers).
+        The largest gap [orders of magnitude] (inf for an overflowed multiplier without its
+        logarithm; nan without multipliers).
     """
     Minv = np.linalg.inv(np.asarray(system.mass_matrix, float))
     tau = 2 * np.pi * np.arange(n_samples) / n_samples
+    logmod = getattr(response, "log_multiplier_moduli", None)
+    logdet = getattr(response, "log_monodromy_determinant", None)
     worst = np.nan
-    for w, C, mu in zip(response.omega_rad_s, response.coefficients_m, response.multipliers):
+    for i, (w, C, mu) in enumerate(zip(response.omega_rad_s, response.coefficients_m,
+                                       response.multipliers)):
         mu = np.asarray(mu)
         if np.any(np.isnan(mu)):
             continue
-        H = (C.shape[0] - 1) // 2
-        k = np.arange(1, H + 1)[:, None]
-        cos, sin = np.cos(k * tau), np.sin(k * tau)  # (H, N)
-        X = C[0][:, None] + C[1::2].T @ cos + C[2::2].T @ sin
-        V = w * (C[2::2].T @ (k * cos) - C[1::2].T @ (k * sin))
-        _, _, Cv = system.internal_force(X, V)
-        trace = np.einsum("ij,jin->n", Minv, np.asarray(Cv))
-        expected = -np.mean(trace) * 2 * np.pi / w  # ln ∏μ
+        if logdet is not None and np.isfinite(logdet[i]):
+            expected = float(logdet[i])
+        else:
+            H = (C.shape[0] - 1) // 2
+            k = np.arange(1, H + 1)[:, None]
+            cos, sin = np.cos(k * tau), np.sin(k * tau)  # (H, N)
+            X = C[0][:, None] + C[1::2].T @ cos + C[2::2].T @ sin
+            V = w * (C[2::2].T @ (k * cos) - C[1::2].T @ (k * sin))
+            _, _, Cv = system.internal_force(X, V)
+            trace = np.einsum("ij,jin->n", Minv, np.asarray(Cv))
+            expected = -np.mean(trace) * 2 * np.pi / w  # ln ∏μ
         with np.errstate(divide="ignore", over="ignore"):
-            got = float(np.sum(np.log(np.abs(mu))))
+            got = float(np.sum(logmod[i]) if logmod is not None
+                        else np.sum(np.log(np.abs(mu))))
         gap = abs(got - expected) / np.log(10.0)
         worst = gap if not np.isfinite(worst) else max(worst, gap)
     return float(worst)
@@ -749,8 +761,8 @@ def compute(sim) -> NonsmoothData:
                         failures.append(
                             f"{where}, {W:g} kN response: its Floquet multipliers ("
                             f"{r.stability_method}) are {liou[c, j, k, m]:.3g} orders of "
-                            "magnitude from Liouville's formula (their product against "
-                            "exp(-∮ C/m dt) along the orbit): its stability, and its regime "
+                            "magnitude from Liouville's formula (their product against the "
+                            "determinant of the monodromy's steps): its stability, and its regime "
                             f"({REGIMES[regime[c, j, k, m]]}), are not trustworthy")
                     if any(b.kind == "period-doubling" for b in bifs):
                         try:
