@@ -16,12 +16,14 @@ factorisation per factor,
 
 repeated with Q_0 ← Q_m (a sweep) until Q_0ᵀ·Q_m is block diagonal (the leading columns span
 the dominant invariant subspaces). Then Q_0ᵀ·Φ·Q_0 = (Q_0ᵀQ_m)·R is block upper triangular and
-its diagonal blocks give the multipliers: a 1 × 1 block ρ_i = z_ii·∏_k (R_k)_ii, a 2 × 2 block
-(a complex pair, or two real multipliers of equal modulus) the eigenvalues of
-Z_bb·∏_k (R_k)_bb, the product of the factors' 2 × 2 diagonal blocks. The diagonal of an upper
-triangular product is the product of the diagonals: no sum, no cancellation, so ln|ρ_i| is a
-sum of logarithms with a relative error of a few ε per factor, whatever the spread. The
-convergence rate per sweep is |ρ_{i+1}/ρ_i|: a widely spread spectrum converges in 2-3 sweeps.
+its diagonal blocks give the multipliers: a 1 × 1 block ρ_i = z_ii·∏_k (R_k)_ii, a larger one
+(a complex pair, or moduli the sweeps have not separated yet) the eigenvalues of
+Z_cc·∏_k (R_k)_cc, the product of the factors' diagonal blocks (formed with scaling: its
+moduli are close). The diagonal of an upper triangular product is the product of the
+diagonals: no sum, no cancellation, so ln|ρ_i| is a sum of logarithms with a relative error of
+a few ε per factor, whatever the spread. A split between moduli converges at |ρ_{i+1}/ρ_i| per
+sweep; the estimates stop moving once the splits between well separated moduli hold: 2-3
+sweeps.
 
 Before the sweeps, consecutive factors are multiplied in groups of 2^L while the bound
 ∏cond₂(F_k) over every group stays below ``COLLAPSE_CONDITION`` (cond₂(AB) ≤ cond₂(A)cond₂(B)):
@@ -39,16 +41,17 @@ COLLAPSE_CONDITION = 1e3
 """Bound on ∏cond₂(F_k) over a group of steps multiplied explicitly before the sweeps: the
 group's product keeps a relative accuracy ≈ ε·1e3 in every singular direction."""
 
-SPLIT_TOL = 1e-8
+SPLIT_TOL = 1e-12
 """A split between leading columns i and i+1 holds (the leading i columns span an invariant
-subspace) where max |(Q_0ᵀQ_m)[i:, :i]| is below this."""
+subspace) where max |(Q_0ᵀQ_m)[i:, :i]| is below this (round-off once converged; the moduli
+of a split not yet below it stay one cluster, whose eigenvalues are still exact)."""
 
 SWEEP_RTOL = 1e-12
 """The sweeps stop when no ln|ρ| and no ρ/|ρ| moves by more than this between two sweeps."""
 
 MAX_SWEEPS = 60
-"""Sweeps at most (a spread spectrum needs 2-3; two moduli within 1 % of each other that are
-not a pair sharing a 2 × 2 block need ~ 3000: the estimate is then marked not converged)."""
+"""Sweeps at most (a spread spectrum needs 2-3; moduli too close to split stay one cluster,
+whose estimates stop moving as soon as its boundaries hold)."""
 
 
 @dataclass(frozen=True)
@@ -64,7 +67,7 @@ class ProductSpectrum:
     log_abs_determinant : numpy.ndarray
         (...) Σ_k ln|det F_k| [-], from the factors' LU (or given exactly by the caller).
     converged : numpy.ndarray
-        (...) bool: the sweeps met SWEEP_RTOL with every block of size 1 or 2.
+        (...) bool: the estimates moved by at most SWEEP_RTOL over the last sweep.
     sweeps : int
         Sweeps made.
     """
@@ -174,35 +177,53 @@ def _sweep_2x2(F, Q):
     return Q, logdiag, blocks, scale[:, None]
 
 
-def _block_estimates(Z, logdiag, blocks, block_scale):
-    """ln|ρ|, ρ/|ρ| and whether every block is of size ≤ 2, from one sweep's Z = Q_0ᵀQ_m, the
-    log-diagonal of ∏R_k and the scaled adjacent 2 × 2 diagonal blocks of ∏R_k."""
+def _scaled_product(B: np.ndarray) -> tuple[np.ndarray, float]:
+    """B[r−1]···B[0] of a stack (r, s, s) as (P/σ, ln σ), by pairwise products each divided by
+    its largest entry (no overflow)."""
+    logs = np.zeros(B.shape[0])
+    while B.shape[0] > 1:
+        if B.shape[0] % 2:
+            B = np.concatenate([B, np.eye(B.shape[-1])[None]])
+            logs = np.append(logs, 0.0)
+        B = B[1::2] @ B[0::2]
+        logs = logs[1::2] + logs[0::2]
+        big = np.abs(B).max(axis=(-2, -1))
+        big = np.where(big > 0, big, 1.0)
+        B = B / big[:, None, None]
+        logs = logs + np.log(big)
+    return B[0], float(logs[0])
+
+
+def _block_estimates(Z, logdiag, cluster_product):
+    """ln|ρ|, ρ/|ρ| from one sweep's Z = Q_0ᵀQ_m, the log-diagonal of ∏R_k and
+    cluster_product(p, i, j) = the scaled (∏R_k)[i:j, i:j] (its matrix, ln of its scale).
+
+    The leading columns split where Z's lower left block below them is ≤ SPLIT_TOL; between
+    two splits (a cluster of moduli not separated) the eigenvalues are those of
+    Z[c, c]·(∏R_k)[c, c]; a cluster of one is z_ii·∏(R_k)_ii.
+    """
     P, N = logdiag.shape
     logmod = np.empty((P, N))
     phase = np.empty((P, N), complex)
-    ok = np.ones(P, bool)
     absZ = np.abs(Z)
     for p in range(P):
-        i = 0
-        while i < N:
-            split1 = i + 1 >= N or absZ[p, i + 1:, : i + 1].max() <= SPLIT_TOL
-            if split1:
+        splits = [0] + [i for i in range(1, N) if absZ[p, i:, :i].max() <= SPLIT_TOL] + [N]
+        for i, j in zip(splits[:-1], splits[1:]):
+            if j == i + 1:
                 z = Z[p, i, i]
                 with np.errstate(divide="ignore"):
                     logmod[p, i] = logdiag[p, i] + np.log(abs(z))
                 phase[p, i] = np.sign(z) if z != 0 else 1.0
-                i += 1
                 continue
-            split2 = i + 2 >= N or absZ[p, i + 2:, : i + 2].max() <= SPLIT_TOL
-            if not split2:
-                ok[p] = False
-            lam = np.linalg.eigvals(Z[p, i:i + 2, i:i + 2] @ blocks[p, i])
-            lam = lam[np.lexsort((-lam.real, -lam.imag))]  # a fixed order from sweep to sweep
+            B, log_scale = cluster_product(p, i, j)
+            lam = np.linalg.eigvals(Z[p, i:j, i:j] @ B)
+            with np.errstate(divide="ignore"):  # a fixed order: modulus (to 1e-9), then Im, Re
+                key = -np.round(np.log(np.abs(lam)), 9)
+            lam = lam[np.lexsort((-lam.real, -lam.imag, key))]
             with np.errstate(divide="ignore"):
-                logmod[p, i:i + 2] = block_scale[p, i] + np.log(np.abs(lam))
-            phase[p, i:i + 2] = np.where(lam != 0, lam / np.where(lam != 0, np.abs(lam), 1), 1)
-            i += 2
-    return logmod, phase, ok
+                logmod[p, i:j] = log_scale + np.log(np.abs(lam))
+            phase[p, i:j] = np.where(lam != 0, lam / np.where(lam != 0, np.abs(lam), 1), 1)
+    return logmod, phase
 
 
 def product_spectrum(F: np.ndarray, log_abs_determinant: np.ndarray | None = None,
@@ -222,8 +243,8 @@ def product_spectrum(F: np.ndarray, log_abs_determinant: np.ndarray | None = Non
     Returns
     -------
     ProductSpectrum
-        Multipliers in the order of the Schur form (non-increasing modulus but for round-off
-        and within 2 × 2 blocks).
+        Multipliers in the order of the Schur form (non-increasing modulus but for round-off;
+        within a cluster by modulus, then imaginary part).
     """
     F = np.asarray(F, float)
     lead = F.shape[:-3]
@@ -239,46 +260,36 @@ def product_spectrum(F: np.ndarray, log_abs_determinant: np.ndarray | None = Non
     prev = None
     converged = np.zeros(P, bool)
     sweeps = 0
-    nb = max(N - 1, 1)
     logmod = np.zeros((P, N))
     phase = np.ones((P, N), complex)
-    ok = np.ones(P, bool)
     for sweeps in range(1, MAX_SWEEPS + 1):
         Q0 = Q
-        logdiag = np.zeros((P, N))
-        blocks = np.broadcast_to(np.eye(2), (P, nb, 2, 2)).copy()
-        scale = np.zeros((P, nb))
         if N == 2:
             Q, logdiag, blocks, scale = _sweep_2x2(Fp, Q)
-        for k in range(r if N != 2 else 0):
-            Q, R = np.linalg.qr(Fp[:, k] @ Q)
-            d = np.diagonal(R, axis1=-2, axis2=-1)
-            s = np.where(d < 0, -1.0, 1.0)
-            Q = Q * s[:, None, :]
-            R = R * s[:, :, None]
-            with np.errstate(divide="ignore"):
-                logdiag += np.log(np.abs(np.diagonal(R, axis1=-2, axis2=-1)))
-            if N > 1:
-                idx = np.arange(nb)
-                Rb = np.stack([np.stack([R[:, idx, idx], R[:, idx, idx + 1]], -1),
-                               np.stack([R[:, idx + 1, idx], R[:, idx + 1, idx + 1]], -1)], -2)
-                blocks = Rb @ blocks
-                big = np.abs(blocks).max(axis=(-2, -1))
-                big = np.where(big > 0, big, 1.0)
-                blocks /= big[..., None, None]
-                scale += np.log(big)
-        Z = np.swapaxes(Q0, -2, -1) @ Q
-        if N == 1:
-            logmod, phase = logdiag + np.log(np.abs(Z[:, :, 0])), np.sign(Z[:, :, 0]) + 0j
-            ok = np.ones(P, bool)
+
+            def cluster_product(p, i, j, blocks=blocks, scale=scale):
+                return blocks[p, 0], float(scale[p, 0])
         else:
-            logmod, phase, ok = _block_estimates(Z, logdiag, blocks, scale)
+            logdiag = np.zeros((P, N))
+            Rs = np.empty((P, r, N, N))
+            for k in range(r):
+                Q, R = np.linalg.qr(Fp[:, k] @ Q)
+                s = np.where(np.diagonal(R, axis1=-2, axis2=-1) < 0, -1.0, 1.0)
+                Q = Q * s[:, None, :]
+                Rs[:, k] = R * s[:, :, None]
+                with np.errstate(divide="ignore"):
+                    logdiag += np.log(np.abs(np.diagonal(Rs[:, k], axis1=-2, axis2=-1)))
+
+            def cluster_product(p, i, j, Rs=Rs):
+                return _scaled_product(Rs[p, :, i:j, i:j])
+        Z = np.swapaxes(Q0, -2, -1) @ Q
+        logmod, phase = _block_estimates(Z, logdiag, cluster_product)
         if prev is not None:
             with np.errstate(invalid="ignore"):
                 dl = np.abs(logmod - prev[0])
                 dl = np.where(logmod == prev[0], 0.0, dl)  # equal infinities
             dp = np.abs(phase - prev[1])
-            converged = ok & np.all(dl <= SWEEP_RTOL * np.maximum(1.0, np.abs(logmod)), axis=1) \
+            converged = np.all(dl <= SWEEP_RTOL * np.maximum(1.0, np.abs(logmod)), axis=1) \
                 & np.all(dp <= SWEEP_RTOL, axis=1)
             if converged.all():
                 break
