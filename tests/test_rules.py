@@ -351,6 +351,9 @@ NOT_MODES = {
     "solvers/stability.py": "Floquet multipliers (eigenvalues of monodromy matrices) and "
                             "Hill's exponents of a periodic solution, and the one "
                             "diagonalisation of the condensed monodromy's linear part",
+    "solvers/product_spectrum.py": "Floquet multipliers: the eigenvalues of a product of "
+                                   "step matrices, cluster by cluster of its periodic Schur "
+                                   "form",
     "solvers/periodic_branch.py": "Floquet multipliers and vectors of period-k orbits "
                                   "(eigenvalues of monodromy matrices, issue 21)",
     "models/pad_stability/operating_point.py": "tilt_stable: the signs of the eigenvalues of "
