@@ -24,7 +24,7 @@ from thrustdyn.solvers.adaptive_harmonics import (
 from thrustdyn.solvers.arclength import Arclength, ArclengthOptions
 from thrustdyn.solvers.fourier import series_extrema
 from thrustdyn.solvers.stability import (
-    monodromy_eigenvalues, monodromy_matrices_magnus, monodromy_matrix, monodromy_steps,
+    floquet_spectra_magnus, monodromy_matrices_magnus, monodromy_matrix, monodromy_steps,
 )
 from thrustdyn.solvers.system import MechanicalSystem
 
@@ -105,8 +105,16 @@ def monodromy(hb: SubharmonicBalance, points: np.ndarray) -> np.ndarray:
                                          monodromy_steps(hb.basis.harmonics))
 
 
+def _multipliers(hb: SubharmonicBalance, points: np.ndarray) -> np.ndarray:
+    """(p, 2n) multipliers of the monodromy's steps (:func:`monodromy`'s), from the steps
+    without forming their product (solvers.stability.floquet_spectra_magnus)."""
+    return floquet_spectra_magnus(hb, np.atleast_2d(points),
+                                  monodromy_steps(hb.basis.harmonics)).multipliers
+
+
 def floquet_multipliers(hb: SubharmonicBalance, q: np.ndarray, omega_b: float) -> np.ndarray:
-    """The 2n multipliers of the orbit (q, ω_b) by the monodromy matrix, sorted.
+    """The 2n multipliers of the orbit (q, ω_b), of the monodromy's steps (from the steps,
+    solvers/product_spectrum.py), sorted.
 
     Parameters
     ----------
@@ -121,7 +129,7 @@ def floquet_multipliers(hb: SubharmonicBalance, q: np.ndarray, omega_b: float) -
     numpy.ndarray
         (2n,) complex multipliers [-].
     """
-    return sorted_multipliers(monodromy_eigenvalues(monodromy(hb, np.append(q, omega_b))[0]))
+    return sorted_multipliers(_multipliers(hb, np.append(q, omega_b)[None])[0])
 
 
 def floquet_vector_at_start(hb, q: np.ndarray, omega_b: float, multiplier: complex) -> np.ndarray:
@@ -215,7 +223,7 @@ def branch_from_points(hb: SubharmonicBalance, ys: list, message: str = "") -> P
     Y = np.array(ys)
     C = Y[:, :-1].reshape(-1, K, n)
     xmax, xmin = series_extrema(hb.basis, C)
-    mult = np.array([sorted_multipliers(m) for m in monodromy_eigenvalues(monodromy(hb, Y))])
+    mult = np.array([sorted_multipliers(m) for m in _multipliers(hb, Y)])
     k = hb.subharmonic
     return PeriodicBranch(excitation_frequency_rad_s=Y[:, -1] * k, subharmonic=k,
                           coefficients=C, amplitude_m=(xmax - xmin) / 2, multipliers=mult,
