@@ -88,9 +88,14 @@ class ProductSpectrum:
 
 
 def _condition_numbers(F: np.ndarray) -> np.ndarray:
-    """cond₂ of each matrix of a stack (σ_max/σ_min; inf for a singular one)."""
-    s = np.linalg.svd(F, compute_uv=False)
-    with np.errstate(divide="ignore"):
+    """cond₂ of each matrix of a stack (σ_max/σ_min; inf for a singular one); for 2 × 2 in
+    closed form, σ_max/σ_min = (f + √(f² − 4d²))/(2|d|), f = ‖A‖_F², d = det A."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        if F.shape[-1] == 2:
+            f = np.sum(F * F, axis=(-2, -1))
+            d = np.abs(F[..., 0, 0] * F[..., 1, 1] - F[..., 0, 1] * F[..., 1, 0])
+            return (f + np.sqrt(np.maximum(f * f - 4.0 * d * d, 0.0))) / (2.0 * d)
+        s = np.linalg.svd(F, compute_uv=False)
         return s[..., 0] / s[..., -1]
 
 
