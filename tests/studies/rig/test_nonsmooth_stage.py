@@ -164,4 +164,14 @@ def test_liouville_gap_is_round_off_for_right_multipliers_and_counts_the_wrong_o
     T = 2 * np.pi / np.asarray(r.omega_rad_s)
     assert np.prod(mu, axis=1).real == pytest.approx(np.exp(-s.c * T / s.m), rel=1e-4)
     assert liouville_gap(s, r) < 1e-4
-    assert liouville_gap(s, replace(r, multipliers=10 * mu)) == pytest.approx(2.0, abs=1e-4)
+    wrong = replace(r, multipliers=10 * mu, log_multiplier_moduli=r.log_multiplier_moduli
+                    + np.log(10.0))
+    assert liouville_gap(s, wrong) == pytest.approx(2.0, abs=1e-4)
+    # the Magnus monodromy carries ln det Φ exact for its steps: −c·T/m, and the check is then
+    # against it (round-off)
+    rm = frequency_response(s, (0.6, 2.4), harmonics=10, ds_max=0.1, stability_method="magnus")
+    Tm = 2 * np.pi / np.asarray(rm.omega_rad_s)
+    assert rm.log_monodromy_determinant == pytest.approx(-s.c * Tm / s.m, rel=1e-12)
+    assert liouville_gap(s, rm) < 1e-12
+    assert liouville_gap(s, replace(rm, log_multiplier_moduli=rm.log_multiplier_moduli
+                                    + np.log(10.0))) == pytest.approx(2.0, abs=1e-10)
