@@ -43,7 +43,7 @@ def test_a_product_with_multipliers_spread_over_1e200():
     V = np.array([[1.0, 0.999], [0.2, 0.3]])  # far from orthogonal
     F = _steps(np.diag([np.log(1e100), np.log(1e-100)]), V, 2000)
     spec = product_spectrum(F[None])
-    assert spec.converged[0]
+    assert spec.converged[0] and spec.sweeps == 2  # the split holds after the second sweep
     assert spec.log_modulus[0] / LN10 == pytest.approx([100.0, -100.0], abs=1e-9)
     assert np.all(spec.phase[0] == pytest.approx(1.0))
     assert spec.log_abs_determinant[0] == pytest.approx(0.0, abs=1e-9)

@@ -22,8 +22,8 @@ Z_cc·∏_k (R_k)_cc, the product of the factors' diagonal blocks (formed with s
 moduli are close). The diagonal of an upper triangular product is the product of the
 diagonals: no sum, no cancellation, so ln|ρ_i| is a sum of logarithms with a relative error of
 a few ε per factor, whatever the spread. A split between moduli converges at |ρ_{i+1}/ρ_i| per
-sweep; the estimates stop moving once the splits between well separated moduli hold: 2-3
-sweeps.
+sweep; the estimates are final once the splits between moduli more than CLUSTER_SPREAD apart
+hold (typically after the second sweep), or once they stop moving.
 
 Before the sweeps, consecutive factors are multiplied in groups of 2^L while the bound
 ∏cond₂(F_k) over every group stays below ``COLLAPSE_CONDITION`` (cond₂(AB) ≤ cond₂(A)cond₂(B)):
@@ -49,6 +49,11 @@ of a split not yet below it stay one cluster, whose eigenvalues are still exact)
 SWEEP_RTOL = 1e-12
 """The sweeps stop when no ln|ρ| and no ρ/|ρ| moves by more than this between two sweeps."""
 
+CLUSTER_SPREAD = 1e3
+"""The estimates are final once every cluster's moduli lie within this factor of each other
+(its block product, formed, then keeps ≈ ε·1e3 relative on the smallest): each split holds to
+SPLIT_TOL, which bounds the relative error of the 1 × 1 estimates."""
+
 MAX_SWEEPS = 60
 """Sweeps at most (a spread spectrum needs 2-3; moduli too close to split stay one cluster,
 whose estimates stop moving as soon as its boundaries hold)."""
@@ -67,7 +72,8 @@ class ProductSpectrum:
     log_abs_determinant : numpy.ndarray
         (...) Σ_k ln|det F_k| [-], from the factors' LU (or given exactly by the caller).
     converged : numpy.ndarray
-        (...) bool: the estimates moved by at most SWEEP_RTOL over the last sweep.
+        (...) bool: every cluster settled (CLUSTER_SPREAD), or the estimates moved by at most
+        SWEEP_RTOL over the last sweep.
     sweeps : int
         Sweeps made.
     """
@@ -205,11 +211,13 @@ def _block_estimates(Z, logdiag, cluster_product):
 
     The leading columns split where Z's lower left block below them is ≤ SPLIT_TOL; between
     two splits (a cluster of moduli not separated) the eigenvalues are those of
-    Z[c, c]·(∏R_k)[c, c]; a cluster of one is z_ii·∏(R_k)_ii.
+    Z[c, c]·(∏R_k)[c, c]; a cluster of one is z_ii·∏(R_k)_ii. Settled: every cluster's
+    moduli within CLUSTER_SPREAD of each other.
     """
     P, N = logdiag.shape
     logmod = np.empty((P, N))
     phase = np.empty((P, N), complex)
+    settled = np.ones(P, bool)
     absZ = np.abs(Z)
     for p in range(P):
         splits = [0] + [i for i in range(1, N) if absZ[p, i:, :i].max() <= SPLIT_TOL] + [N]
@@ -228,7 +236,9 @@ def _block_estimates(Z, logdiag, cluster_product):
             with np.errstate(divide="ignore"):
                 logmod[p, i:j] = log_scale + np.log(np.abs(lam))
             phase[p, i:j] = np.where(lam != 0, lam / np.where(lam != 0, np.abs(lam), 1), 1)
-    return logmod, phase
+            spread = np.ptp(logmod[p, i:j])
+            settled[p] &= bool(spread <= np.log(CLUSTER_SPREAD))
+    return logmod, phase, settled
 
 
 def product_spectrum(F: np.ndarray, log_abs_determinant: np.ndarray | None = None,
@@ -288,14 +298,17 @@ def product_spectrum(F: np.ndarray, log_abs_determinant: np.ndarray | None = Non
             def cluster_product(p, i, j, Rs=Rs):
                 return _scaled_product(Rs[p, :, i:j, i:j])
         Z = np.swapaxes(Q0, -2, -1) @ Q
-        logmod, phase = _block_estimates(Z, logdiag, cluster_product)
+        logmod, phase, settled = _block_estimates(Z, logdiag, cluster_product)
+        if settled.all():
+            converged = settled
+            break
         if prev is not None:
             with np.errstate(invalid="ignore"):
                 dl = np.abs(logmod - prev[0])
                 dl = np.where(logmod == prev[0], 0.0, dl)  # equal infinities
             dp = np.abs(phase - prev[1])
-            converged = np.all(dl <= SWEEP_RTOL * np.maximum(1.0, np.abs(logmod)), axis=1) \
-                & np.all(dp <= SWEEP_RTOL, axis=1)
+            converged = settled | (np.all(dl <= SWEEP_RTOL * np.maximum(1.0, np.abs(logmod)),
+                                          axis=1) & np.all(dp <= SWEEP_RTOL, axis=1))
             if converged.all():
                 break
         prev = (logmod, phase)
