@@ -218,6 +218,13 @@ class FrequencyResponse:
                    "success": self.success, "message": self.message,
                    "stability_method": self.stability_method},
         )
+        if self.log_multiplier_moduli is not None:
+            ds["log_multiplier_modulus"] = (("point", "multiplier"), self.log_multiplier_moduli,
+                                            {"units": "1", "long_name": "ln|multiplier|"})
+        if self.log_monodromy_determinant is not None:
+            ds["log_monodromy_determinant"] = ("point", self.log_monodromy_determinant, {
+                "units": "1", "long_name": "ln det of the monodromy, exact for its steps "
+                "(NaN: a method without steps)"})
         if self.peak is not None:
             ds.attrs.update(peak_frequency_Hz=rad_s_to_hz(self.peak.omega_rad_s),
                             peak_amplitude_m=self.peak.amplitude_m,
@@ -230,8 +237,9 @@ class FrequencyResponse:
 
         The folds are the points flagged ``is_fold`` (each FoldPoint is its point's
         frequency, amplitude and coefficients, as the continuation inserts it), the
-        bi-stable intervals come back from Hz. A Dataset written before ``newton_iterations``
-        and ``peak_omega_rad_s`` / ``peak_dof`` were stored gives zero iterations and the peak
+        bi-stable intervals come back from Hz. A Dataset written before ``newton_iterations``,
+        ``log_multiplier_modulus`` and ``log_monodromy_determinant`` (those two None) or
+        ``peak_omega_rad_s`` / ``peak_dof`` were stored gives zero iterations and the peak
         from ``peak_frequency_Hz`` on DOF 0. Extra variables (a sweep point's natural
         frequencies) are ignored.
 
@@ -275,7 +283,12 @@ class FrequencyResponse:
             peak=peak, bistable_intervals=intervals, harmonics=int(attrs["harmonics"]),
             n_samples=int(attrs["n_samples"]), iterations=iterations,
             success=bool(attrs["success"]), message=str(attrs["message"]),
-            stability_method=str(attrs.get("stability_method", "hill")))
+            stability_method=str(attrs.get("stability_method", "hill")),
+            log_multiplier_moduli=(np.asarray(ds["log_multiplier_modulus"].values, dtype=float)
+                                   if "log_multiplier_modulus" in ds else None),
+            log_monodromy_determinant=(
+                np.asarray(ds["log_monodromy_determinant"].values, dtype=float)
+                if "log_monodromy_determinant" in ds else None))
 
 
 def harmonic_ratio(coefficients: np.ndarray) -> np.ndarray:
