@@ -23,7 +23,7 @@ from thrustdyn.solvers.fourier import (
 from thrustdyn.solvers.harmonic_balance import HarmonicBalance, feasible_step, linear_guess, newton_hb
 from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.saltation import crossing_points
-from thrustdyn.solvers.stability import floquet_multipliers_batch, stability_method_for
+from thrustdyn.solvers.stability import floquet_spectra_batch, stability_method_for
 from thrustdyn.solvers.system import MechanicalSystem, film_thicknesses, has_films
 from thrustdyn.units import hz_to_rad_s, rad_s_to_hz
 
@@ -122,6 +122,13 @@ class FrequencyResponse:
         'hill', 'magnus' or 'condensed' (solvers.stability.stability_method_for), with
         '+saltation' ('magnus') or '+magnus-saltation' where some orbits cross a jump of the
         force law (those points: the Magnus monodromy with saltation matrices).
+    log_multiplier_moduli : numpy.ndarray or None
+        (n_points, 2n) ln|ρ| of the multipliers [-], finite where |ρ| overflows (None
+        without stability).
+    log_monodromy_determinant : numpy.ndarray or None
+        (n_points,) ln det Φ(T) exact for the monodromy's steps [-] (Liouville's formula on
+        them: Σ tr Ω_k of the Magnus steps, det 1 for a saltation matrix); NaN for a method
+        without steps (Hill, condensed); None without stability.
     """
 
     omega_rad_s: np.ndarray
@@ -152,6 +159,11 @@ class FrequencyResponse:
     message: str
     stability_method: str = "hill"
     """Floquet method of the multipliers: "hill", "magnus" or "none" (stability=False)."""
+    log_multiplier_moduli: np.ndarray | None = None
+    """(n_points, 2n) ln|ρ| [-], finite where |ρ| overflows (None: not computed)."""
+    log_monodromy_determinant: np.ndarray | None = None
+    """(n_points,) ln det Φ(T) exact for the monodromy's steps [-] (NaN: a method without
+    steps; None: not computed)."""
 
     @property
     def highest_harmonic_ratio(self) -> np.ndarray:
@@ -206,6 +218,13 @@ class FrequencyResponse:
                    "success": self.success, "message": self.message,
                    "stability_method": self.stability_method},
         )
+        if self.log_multiplier_moduli is not None:
+            ds["log_multiplier_modulus"] = (("point", "multiplier"), self.log_multiplier_moduli,
+                                            {"units": "1", "long_name": "ln|multiplier|"})
+        if self.log_monodromy_determinant is not None:
+            ds["log_monodromy_determinant"] = ("point", self.log_monodromy_determinant, {
+                "units": "1", "long_name": "ln det of the monodromy, exact for its steps "
+                "(NaN: a method without steps)"})
         if self.peak is not None:
             ds.attrs.update(peak_frequency_Hz=rad_s_to_hz(self.peak.omega_rad_s),
                             peak_amplitude_m=self.peak.amplitude_m,
@@ -218,8 +237,9 @@ class FrequencyResponse:
 
         The folds are the points flagged ``is_fold`` (each FoldPoint is its point's
         frequency, amplitude and coefficients, as the continuation inserts it), the
-        bi-stable intervals come back from Hz. A Dataset written before ``newton_iterations``
-        and ``peak_omega_rad_s`` / ``peak_dof`` were stored gives zero iterations and the peak
+        bi-stable intervals come back from Hz. A Dataset written before ``newton_iterations``,
+        ``log_multiplier_modulus`` and ``log_monodromy_determinant`` (those two None) or
+        ``peak_omega_rad_s`` / ``peak_dof`` were stored gives zero iterations and the peak
         from ``peak_frequency_Hz`` on DOF 0. Extra variables (a sweep point's natural
         frequencies) are ignored.
 
@@ -263,7 +283,12 @@ class FrequencyResponse:
             peak=peak, bistable_intervals=intervals, harmonics=int(attrs["harmonics"]),
             n_samples=int(attrs["n_samples"]), iterations=iterations,
             success=bool(attrs["success"]), message=str(attrs["message"]),
-            stability_method=str(attrs.get("stability_method", "hill")))
+            stability_method=str(attrs.get("stability_method", "hill")),
+            log_multiplier_moduli=(np.asarray(ds["log_multiplier_modulus"].values, dtype=float)
+                                   if "log_multiplier_modulus" in ds else None),
+            log_monodromy_determinant=(
+                np.asarray(ds["log_monodromy_determinant"].values, dtype=float)
+                if "log_monodromy_determinant" in ds else None))
 
 
 def harmonic_ratio(coefficients: np.ndarray) -> np.ndarray:
@@ -518,7 +543,8 @@ def frequency_response(
         films = mins
     if stability:
         method = stability_method_for(hb, stability_method, np.array(ys))
-        mult = floquet_multipliers_batch(hb, np.array(ys), stability_method)
+        spectra = floquet_spectra_batch(hb, np.array(ys), stability_method)
+        mult = spectra.multipliers
         n_cross = int(np.sum(crossing_points(hb, np.array(ys))))
         if n_cross:
             method = f"{method}+saltation" if method == "magnus" else \
@@ -530,6 +556,7 @@ def frequency_response(
     else:
         mult = np.full((len(ys), 2 * n), np.nan + 0j)
         stable = np.zeros(len(ys), dtype=bool)
+        spectra = None
     is_fold = np.array([bool(f) for f in flags])
     stable = stable & ~is_fold
     folds = tuple(
@@ -544,4 +571,6 @@ def frequency_response(
         folds=folds, peak=peak, bistable_intervals=intervals, harmonics=basis.harmonics,
         n_samples=basis.n_samples, iterations=np.array(its), success=branch.success,
         message="; ".join(notes), stability_method=method if stability else "none",
+        log_multiplier_moduli=None if spectra is None else spectra.log_modulus,
+        log_monodromy_determinant=None if spectra is None else spectra.log_abs_determinant,
     )

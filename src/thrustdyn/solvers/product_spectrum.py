@@ -1,0 +1,318 @@
+"""Eigenvalues of a product of step matrices without forming the product.
+
+A monodromy Φ = F_m ··· F_2·F_1 of a strongly unstable (or strongly damped) orbit has
+multipliers spread over hundreds of orders of magnitude. Formed explicitly, Φ has entries of
+the size of the largest multiplier ρ₁, and the eigenvalues of the formed matrix carry an
+absolute error ≈ ε·‖Φ‖ ≈ ε·|ρ₁|: every multiplier smaller than that is round-off (and beyond
+1e308 the product overflows). Each step F_k is well conditioned, though, and its determinant is
+known exactly (det exp(Ω) = exp(tr Ω) for a Magnus step, 1 for a saltation matrix).
+
+This module computes the spectrum from the factors, as the periodic Schur decomposition does
+(Bojanczyk, Golub & Van Dooren, Proc. SPIE 1770, 1992; for Floquet multipliers Lust,
+Int. J. Bifurc. Chaos 11, 2001): orthogonal (subspace) iteration on the product, one QR
+factorisation per factor,
+
+    F_k·Q_{k−1} = Q_k·R_k  (k = 1 … m),   so   Φ·Q_0 = Q_m·R_m···R_1,
+
+repeated with Q_0 ← Q_m (a sweep) until Q_0ᵀ·Q_m is block diagonal (the leading columns span
+the dominant invariant subspaces). Then Q_0ᵀ·Φ·Q_0 = (Q_0ᵀQ_m)·R is block upper triangular and
+its diagonal blocks give the multipliers: a 1 × 1 block ρ_i = z_ii·∏_k (R_k)_ii, a larger one
+(a complex pair, or moduli the sweeps have not separated yet) the eigenvalues of
+Z_cc·∏_k (R_k)_cc, the product of the factors' diagonal blocks (formed with scaling: its
+moduli are close). The diagonal of an upper triangular product is the product of the
+diagonals: no sum, no cancellation, so ln|ρ_i| is a sum of logarithms with a relative error of
+a few ε per factor, whatever the spread. A split between moduli converges at |ρ_{i+1}/ρ_i| per
+sweep; the estimates are final once the splits between moduli more than CLUSTER_SPREAD apart
+hold (typically after the second sweep), or once they stop moving.
+
+Before the sweeps, consecutive factors are multiplied in groups of 2^L while the bound
+∏cond₂(F_k) over every group stays below ``COLLAPSE_CONDITION`` (cond₂(AB) ≤ cond₂(A)cond₂(B)):
+a group's explicit product then perturbs its smallest singular direction by at most
+≈ ε·COLLAPSE_CONDITION relative, and the iteration runs over fewer factors.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+COLLAPSE_CONDITION = 1e3
+"""Bound on ∏cond₂(F_k) over a group of steps multiplied explicitly before the sweeps: the
+group's product keeps a relative accuracy ≈ ε·1e3 in every singular direction."""
+
+SPLIT_TOL = 1e-12
+"""A split between leading columns i and i+1 holds (the leading i columns span an invariant
+subspace) where max |(Q_0ᵀQ_m)[i:, :i]| is below this (round-off once converged; the moduli
+of a split not yet below it stay one cluster, whose eigenvalues are still exact)."""
+
+SWEEP_RTOL = 1e-12
+"""The sweeps stop when no ln|ρ| and no ρ/|ρ| moves by more than this between two sweeps."""
+
+CLUSTER_SPREAD = 1e3
+"""The estimates are final once every cluster's moduli lie within this factor of each other
+(its block product, formed, then keeps ≈ ε·1e3 relative on the smallest): each split holds to
+SPLIT_TOL, which bounds the relative error of the 1 × 1 estimates."""
+
+MAX_SWEEPS = 60
+"""Sweeps at most (a spread spectrum needs 2-3; moduli too close to split stay one cluster,
+whose estimates stop moving as soon as its boundaries hold)."""
+
+
+@dataclass(frozen=True)
+class ProductSpectrum:
+    """Eigenvalues of products of factors (:func:`product_spectrum`).
+
+    Attributes
+    ----------
+    log_modulus : numpy.ndarray
+        (..., N) ln|ρ| [-], finite beyond the float range of ρ itself; −inf for a zero.
+    phase : numpy.ndarray
+        (..., N) ρ/|ρ| [-] (complex of modulus 1).
+    log_abs_determinant : numpy.ndarray
+        (...) Σ_k ln|det F_k| [-], from the factors' LU (or given exactly by the caller).
+    converged : numpy.ndarray
+        (...) bool: every cluster settled (CLUSTER_SPREAD), or the estimates moved by at most
+        SWEEP_RTOL over the last sweep.
+    sweeps : int
+        Sweeps made.
+    """
+
+    log_modulus: np.ndarray
+    phase: np.ndarray
+    log_abs_determinant: np.ndarray
+    converged: np.ndarray
+    sweeps: int
+
+    @property
+    def multipliers(self) -> np.ndarray:
+        """(..., N) ρ [-]: inf in modulus where ln|ρ| > ln(float max)."""
+        with np.errstate(over="ignore", invalid="ignore"):
+            mod = np.exp(self.log_modulus)
+            out = np.where(np.isinf(mod), np.inf + 0j, mod * self.phase)
+        return out.astype(complex)
+
+
+def _condition_numbers(F: np.ndarray) -> np.ndarray:
+    """cond₂ of each matrix of a stack (σ_max/σ_min; inf for a singular one); for 2 × 2 in
+    closed form, σ_max/σ_min = (f + √(f² − 4d²))/(2|d|), f = ‖A‖_F², d = det A."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        if F.shape[-1] == 2:
+            f = np.sum(F * F, axis=(-2, -1))
+            d = np.abs(F[..., 0, 0] * F[..., 1, 1] - F[..., 0, 1] * F[..., 1, 0])
+            return (f + np.sqrt(np.maximum(f * f - 4.0 * d * d, 0.0))) / (2.0 * d)
+        s = np.linalg.svd(F, compute_uv=False)
+        return s[..., 0] / s[..., -1]
+
+
+def collapse_steps(F: np.ndarray, bound: float = COLLAPSE_CONDITION) -> np.ndarray:
+    """Consecutive factors multiplied in groups of 2^L, L the largest for which every group's
+    ∏cond₂(F_k) ≤ bound (module docstring).
+
+    Parameters
+    ----------
+    F : numpy.ndarray
+        (..., m, N, N) factors, F[..., 0, :, :] applied first.
+    bound : float
+        The bound on ∏cond₂ of a group.
+
+    Returns
+    -------
+    numpy.ndarray
+        (..., ⌈m/2^L⌉, N, N) the groups' products, in the same order (a last group padded
+        with identities).
+    """
+    m, N = F.shape[-3], F.shape[-1]
+    if m < 2:
+        return F
+    logc = np.log(_condition_numbers(F))  # (..., m)
+    logc = logc.reshape(-1, m)
+    limit = np.log(bound)
+    g = 1
+    while 2 * g <= m:
+        trial = 2 * g
+        pad = (-m) % trial
+        lc = np.concatenate([logc, np.zeros((logc.shape[0], pad))], axis=1)
+        worst = lc.reshape(lc.shape[0], -1, trial).sum(axis=2).max()
+        if not worst <= limit:
+            break
+        g = trial
+    if g == 1:
+        return F
+    pad = (-m) % g
+    if pad:
+        eye = np.broadcast_to(np.eye(N), F.shape[:-3] + (pad, N, N))
+        F = np.concatenate([F, eye], axis=-3)
+    G = F.reshape(F.shape[:-3] + (-1, g, N, N))
+    while G.shape[-3] > 1:  # pairwise: later @ earlier
+        G = G[..., 1::2, :, :] @ G[..., 0::2, :, :]
+    return G[..., 0, :, :]
+
+
+def _sweep_2x2(F, Q):
+    """One sweep over (P, r, 2, 2) factors by Givens rotations (the N = 2 case of the QR
+    loop of :func:`product_spectrum`, written out: same numbers to round-off)."""
+    P, r = F.shape[:2]
+    q11, q12, q21, q22 = Q[:, 0, 0].copy(), Q[:, 0, 1].copy(), Q[:, 1, 0].copy(), Q[:, 1, 1].copy()
+    logdiag = np.zeros((P, 2))
+    B = np.broadcast_to(np.eye(2), (P, 2, 2)).copy()
+    b11, b12, b22 = B[:, 0, 0], B[:, 0, 1], B[:, 1, 1]
+    scale = np.zeros(P)
+    f11, f12, f21, f22 = (np.ascontiguousarray(F[:, :, i, j]) for i, j in
+                          ((0, 0), (0, 1), (1, 0), (1, 1)))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for k in range(r):
+            a = f11[:, k] * q11 + f12[:, k] * q21
+            b = f11[:, k] * q12 + f12[:, k] * q22
+            c = f21[:, k] * q11 + f22[:, k] * q21
+            d = f21[:, k] * q12 + f22[:, k] * q22
+            r11 = np.hypot(a, c)
+            zero = r11 == 0
+            cs = np.where(zero, 1.0, a / np.where(zero, 1.0, r11))
+            sn = np.where(zero, 0.0, c / np.where(zero, 1.0, r11))
+            r12 = cs * b + sn * d
+            r22 = cs * d - sn * b
+            sg = np.where(r22 < 0, -1.0, 1.0)
+            r22 = r22 * sg
+            q11, q21, q12, q22 = cs, sn, -sn * sg, cs * sg
+            logdiag[:, 0] += np.log(r11)
+            logdiag[:, 1] += np.log(r22)
+            b11, b12, b22 = r11 * b11, r11 * b12 + r12 * b22, r22 * b22
+            big = np.maximum(np.maximum(np.abs(b11), np.abs(b12)), np.abs(b22))
+            big = np.where(big > 0, big, 1.0)
+            b11, b12, b22 = b11 / big, b12 / big, b22 / big
+            scale += np.log(big)
+    Q = np.stack([np.stack([q11, q12], -1), np.stack([q21, q22], -1)], -2)
+    blocks = np.zeros((P, 1, 2, 2))
+    blocks[:, 0, 0, 0], blocks[:, 0, 0, 1], blocks[:, 0, 1, 1] = b11, b12, b22
+    return Q, logdiag, blocks, scale[:, None]
+
+
+def _scaled_product(B: np.ndarray) -> tuple[np.ndarray, float]:
+    """B[r−1]···B[0] of a stack (r, s, s) as (P/σ, ln σ), by pairwise products each divided by
+    its largest entry (no overflow)."""
+    logs = np.zeros(B.shape[0])
+    while B.shape[0] > 1:
+        if B.shape[0] % 2:
+            B = np.concatenate([B, np.eye(B.shape[-1])[None]])
+            logs = np.append(logs, 0.0)
+        B = B[1::2] @ B[0::2]
+        logs = logs[1::2] + logs[0::2]
+        big = np.abs(B).max(axis=(-2, -1))
+        big = np.where(big > 0, big, 1.0)
+        B = B / big[:, None, None]
+        logs = logs + np.log(big)
+    return B[0], float(logs[0])
+
+
+def _block_estimates(Z, logdiag, cluster_product):
+    """ln|ρ|, ρ/|ρ| from one sweep's Z = Q_0ᵀQ_m, the log-diagonal of ∏R_k and
+    cluster_product(p, i, j) = the scaled (∏R_k)[i:j, i:j] (its matrix, ln of its scale).
+
+    The leading columns split where Z's lower left block below them is ≤ SPLIT_TOL; between
+    two splits (a cluster of moduli not separated) the eigenvalues are those of
+    Z[c, c]·(∏R_k)[c, c]; a cluster of one is z_ii·∏(R_k)_ii. Settled: every cluster's
+    moduli within CLUSTER_SPREAD of each other.
+    """
+    P, N = logdiag.shape
+    logmod = np.empty((P, N))
+    phase = np.empty((P, N), complex)
+    settled = np.ones(P, bool)
+    absZ = np.abs(Z)
+    for p in range(P):
+        splits = [0] + [i for i in range(1, N) if absZ[p, i:, :i].max() <= SPLIT_TOL] + [N]
+        for i, j in zip(splits[:-1], splits[1:]):
+            if j == i + 1:
+                z = Z[p, i, i]
+                with np.errstate(divide="ignore"):
+                    logmod[p, i] = logdiag[p, i] + np.log(abs(z))
+                phase[p, i] = np.sign(z) if z != 0 else 1.0
+                continue
+            B, log_scale = cluster_product(p, i, j)
+            lam = np.linalg.eigvals(Z[p, i:j, i:j] @ B)
+            with np.errstate(divide="ignore"):  # a fixed order: modulus (to 1e-9), then Im, Re
+                key = -np.round(np.log(np.abs(lam)), 9)
+            lam = lam[np.lexsort((-lam.real, -lam.imag, key))]
+            with np.errstate(divide="ignore"):
+                logmod[p, i:j] = log_scale + np.log(np.abs(lam))
+            phase[p, i:j] = np.where(lam != 0, lam / np.where(lam != 0, np.abs(lam), 1), 1)
+            spread = np.ptp(logmod[p, i:j])
+            settled[p] &= bool(spread <= np.log(CLUSTER_SPREAD))
+    return logmod, phase, settled
+
+
+def product_spectrum(F: np.ndarray, log_abs_determinant: np.ndarray | None = None,
+                     collapse: bool = True) -> ProductSpectrum:
+    """Eigenvalues of F_m ··· F_1 by orthogonal iteration on the factors (module docstring).
+
+    Parameters
+    ----------
+    F : numpy.ndarray
+        (..., m, N, N) factors, F[..., 0, :, :] applied first.
+    log_abs_determinant : numpy.ndarray, optional
+        (...) Σ ln|det F_k| known exactly (e.g. Σ tr Ω_k of Magnus steps); default from the
+        factors' LU (numpy.linalg.slogdet).
+    collapse : bool
+        Multiply well-conditioned runs of factors first (:func:`collapse_steps`).
+
+    Returns
+    -------
+    ProductSpectrum
+        Multipliers in the order of the Schur form (non-increasing modulus but for round-off;
+        within a cluster by modulus, then imaginary part).
+    """
+    F = np.asarray(F, float)
+    lead = F.shape[:-3]
+    m, N = F.shape[-3], F.shape[-1]
+    if log_abs_determinant is None:
+        log_abs_determinant = np.linalg.slogdet(F)[1].sum(axis=-1)
+    Fp = F.reshape((-1, m, N, N))
+    P = Fp.shape[0]
+    if collapse:
+        Fp = collapse_steps(Fp)
+    r = Fp.shape[1]
+    Q = np.broadcast_to(np.eye(N), (P, N, N)).copy()
+    prev = None
+    converged = np.zeros(P, bool)
+    sweeps = 0
+    logmod = np.zeros((P, N))
+    phase = np.ones((P, N), complex)
+    for sweeps in range(1, MAX_SWEEPS + 1):
+        Q0 = Q
+        if N == 2:
+            Q, logdiag, blocks, scale = _sweep_2x2(Fp, Q)
+
+            def cluster_product(p, i, j, blocks=blocks, scale=scale):
+                return blocks[p, 0], float(scale[p, 0])
+        else:
+            logdiag = np.zeros((P, N))
+            Rs = np.empty((P, r, N, N))
+            for k in range(r):
+                Q, R = np.linalg.qr(Fp[:, k] @ Q)
+                s = np.where(np.diagonal(R, axis1=-2, axis2=-1) < 0, -1.0, 1.0)
+                Q = Q * s[:, None, :]
+                Rs[:, k] = R * s[:, :, None]
+                with np.errstate(divide="ignore"):
+                    logdiag += np.log(np.abs(np.diagonal(Rs[:, k], axis1=-2, axis2=-1)))
+
+            def cluster_product(p, i, j, Rs=Rs):
+                return _scaled_product(Rs[p, :, i:j, i:j])
+        Z = np.swapaxes(Q0, -2, -1) @ Q
+        logmod, phase, settled = _block_estimates(Z, logdiag, cluster_product)
+        if settled.all():
+            converged = settled
+            break
+        if prev is not None:
+            with np.errstate(invalid="ignore"):
+                dl = np.abs(logmod - prev[0])
+                dl = np.where(logmod == prev[0], 0.0, dl)  # equal infinities
+            dp = np.abs(phase - prev[1])
+            converged = settled | (np.all(dl <= SWEEP_RTOL * np.maximum(1.0, np.abs(logmod)),
+                                          axis=1) & np.all(dp <= SWEEP_RTOL, axis=1))
+            if converged.all():
+                break
+        prev = (logmod, phase)
+    return ProductSpectrum(log_modulus=logmod.reshape(lead + (N,)),
+                           phase=phase.reshape(lead + (N,)),
+                           log_abs_determinant=np.asarray(log_abs_determinant, float),
+                           converged=converged.reshape(lead), sweeps=int(sweeps))
