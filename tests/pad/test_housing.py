@@ -81,3 +81,60 @@ def test_large_carry_over_brings_the_film_back_and_heats_the_inlet():
     assert carried.leading_edge_temperature_K > t_s + 5.0
     mu_le = np.mean(carried.viscosity_Pa_s[1:-1, 0])
     assert mu_le < 0.9 * float(OIL.dynamic_viscosity_Pa_s(t_s))  # hotter inlet, thinner oil
+
+
+def _fake_pads(p0_W=2e3, beta_per_K=0.03):
+    """A housing of one pad whose dissipation falls with the bath as P0·exp(−β(T_b − T_s)) (the
+    viscosity's exponential law): a closed-form g(T_b) for the root find."""
+    import dataclasses
+
+    @dataclasses.dataclass(frozen=True)
+    class Pad:
+        inlet_temperature_K: float
+        power_loss_W: float
+        supply_temperature_K: float | None = None
+
+    calls = []
+    t_s = RUN["inlet_temperature_K"]
+
+    def solve(t_b, guess):
+        calls.append(t_b)
+        return Pad(t_b, p0_W * np.exp(-beta_per_K * (t_b - t_s)))
+    return solve, calls, Pad
+
+
+@pytest.mark.parametrize("flow_l_min", [0.5, 5.0, 60.0])
+def test_bath_root_matches_an_independent_root_cold_and_warm_started(flow_l_min):
+    """The secant root of the housing balance against Brent's method on the closed-form g
+    (to 1e-12 K), from T_s and from a neighbouring film's bath (a warm start in the same
+    housing, 30 % of the bath's rise off): within the stated tolerance, in few solves."""
+    from scipy.optimize import brentq
+
+    from thrustdyn.pad.housing import BATH_TEMPERATURE_TOLERANCE_K, solve_in_flooded_housing
+
+    supply, t_s = _housing(flow_l_min), RUN["inlet_temperature_K"]
+    rho_cp = OIL.density_kg_m3(t_s) * OIL.specific_heat(t_s)
+    solve, calls, pad = _fake_pads()
+    q = supply.flow_per_pad_m3_s(1)
+    exact = brentq(lambda t: rho_cp * q * (t - t_s) - 2e3 * np.exp(-0.03 * (t - t_s)),
+                   t_s, t_s + 1e4, xtol=1e-12, rtol=1e-15)
+    cold = solve_in_flooded_housing(solve, supply, 1, OIL, t_s)
+    assert abs(cold.inlet_temperature_K - exact) <= BATH_TEMPERATURE_TOLERANCE_K
+    assert cold.supply_temperature_K == t_s and len(calls) <= 10
+    for off in (-0.3 * (exact - t_s), 0.3 * (exact - t_s)):
+        calls.clear()
+        near = pad(exact + off, 0.0, t_s)
+        warm = solve_in_flooded_housing(solve, supply, 1, OIL, t_s, initial_guess=near)
+        assert abs(warm.inlet_temperature_K - exact) <= BATH_TEMPERATURE_TOLERANCE_K
+        assert calls[0] == exact + off and len(calls) <= 7
+
+
+def test_warm_started_bath_of_a_real_pad_equals_the_cold_one():
+    """Two films' pads in the same housing: the thinner film warm-started from the thicker
+    one's bath (as along a bearing curve) gives the cold start's bath and load."""
+    supply = _housing(60.0)
+    thick = solve_pad_film(GEO, OIL, film_m=160e-6, supply=supply, **RUN)
+    cold = solve_pad_film(GEO, OIL, film_m=150e-6, supply=supply, **RUN)
+    warm = solve_pad_film(GEO, OIL, film_m=150e-6, supply=supply, initial_guess=thick, **RUN)
+    assert warm.inlet_temperature_K == pytest.approx(cold.inlet_temperature_K, abs=2e-6)
+    assert warm.load_N == pytest.approx(cold.load_N, rel=1e-6)

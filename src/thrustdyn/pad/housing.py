@@ -12,10 +12,14 @@ the housing); the housing loses H [W] to its surroundings (``OilSupply.housing_h
     ρ c_p Q_s (T_b − T_s) = N·P(T_b) − H,                ρ c_p at T_s.
 
 The pad's dissipation falls as the bath warms (lower viscosity), so
-g(T_b) = ρ c_p Q_s (T_b − T_s) − N·P(T_b) + H increases with T_b: one root, bracketed by
-[T_s, T_s + (N·P(T_s) − H)/(ρ c_p Q_s)], found by Brent's method to
-``BATH_TEMPERATURE_TOLERANCE_K``, each pad solve warm-started from the previous one (the
-bracket's two ends, solved to set the bracket, are not solved again). As
+g(T_b) = ρ c_p Q_s (T_b − T_s) − N·P(T_b) + H increases with T_b, with g' >= ρ c_p Q_s: one
+root. From a start T₀ (T_s; or, for a pad warm-started from a solution in the same housing, that
+solution's bath temperature: the neighbouring film's root along a curve), the step with the
+slope ρ c_p Q_s alone, T₁ = T₀ − g(T₀)/(ρ c_p Q_s), goes past the root (g' >= that slope), so
+T₀ and T₁ bracket it (from T_s, T₁ = T_s + (N·P(T_s) − H)/(ρ c_p Q_s)); secant steps inside
+the bracket (a bisection where one leaves it) then converge superlinearly, until a step is at
+most ``BATH_TEMPERATURE_TOLERANCE_K`` (the root within it), each pad solve warm-started from
+the previous one. As
 Q_s → ∞, T_b → T_s: the flooded pad at the supply temperature. The hot-oil carry-over κ
 (``PadSolverOptions.carry_over``) still mixes part of the previous pad's trailing-edge oil
 into each leading edge: T_LE = T_b + κ (T_trailing − T_b).
@@ -28,12 +32,16 @@ pivot film only.
 from __future__ import annotations
 
 import dataclasses
+import math
 from typing import Callable
 
-from thrustdyn.errors import FilmClosureError, InputError
+from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
 
 BATH_TEMPERATURE_TOLERANCE_K = 1e-6
 """Absolute tolerance on the bath temperature [K]."""
+
+MAX_BATH_ITERATIONS = 50
+"""Secant (or bisection) steps of the bath temperature before a ConvergenceError."""
 
 
 def bath_energy_excess_W(bath_temperature_K: float, supply_temperature_K: float,
@@ -98,8 +106,6 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
         Naming ``supply_flow_m3_s``: the bath would heat beyond the oil's property laws (a
         film far too thin for the supply).
     """
-    from scipy.optimize import brentq
-
     q_side = supply.flow_per_pad_m3_s(n_pads) * n_pads
     if not q_side > 0.0:
         raise InputError("supply_flow_m3_s", supply.flow_m3_s,
@@ -107,38 +113,70 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
                          "without bound")
     t_s = float(supply_temperature_K)
     rho_cp = float(lubricant.density_kg_m3(t_s) * lubricant.specific_heat(t_s))
+    slope = rho_cp * q_side  # g' >= slope: P falls as the bath warms
     state = {"guess": initial_guess}
     solved = {}
 
     def excess(t_b):
-        sol = solved.get(t_b)  # Brent's method asks again for the bracket's ends
+        sol = solved.get(t_b)
         if sol is None:
-            sol = solve(t_b, state["guess"])
+            try:
+                sol = solve(t_b, state["guess"])
+            except InputError as error:
+                if t_b <= t_s:
+                    raise
+                # the film's heat would boil the bath off the oil's laws
+                raise FilmClosureError(
+                    "supply_flow_m3_s", supply.flow_m3_s, None,
+                    f"the flooded housing's supply is too small for this pad: its balance "
+                    f"asks a bath at {t_b:.4g} K, beyond the oil's property laws ({error})"
+                ) from None
             solved[t_b] = sol
         state["guess"] = sol
         return bath_energy_excess_W(t_b, t_s, rho_cp, q_side, n_pads * sol.power_loss_W,
                                     supply.housing_heat_loss_W)
 
-    g_s = excess(t_s)
-    if g_s > 0.0:
-        raise InputError("housing_heat_loss_W", supply.housing_heat_loss_W,
-                         f"exceeds the pads' dissipation at the supply temperature "
-                         f"({n_pads * solved[t_s].power_loss_W:.4g} W): the bath would be colder "
-                         "than the oil fed to it")
-    if g_s == 0.0:
-        t_b = t_s
-    else:
-        t_hi = t_s - g_s / (rho_cp * q_side)  # g(t_hi) >= 0: P(t_hi) <= P(t_s)
-        try:
-            excess(t_hi)
-        except InputError as error:  # the film's heat would boil the bath off the oil's laws
-            raise FilmClosureError(
-                "supply_flow_m3_s", supply.flow_m3_s, None,
-                f"the flooded housing's supply is too small for this pad: its balance brackets "
-                f"the bath temperature only up to {t_hi:.4g} K, beyond the oil's property laws "
-                f"({error})") from None
-        t_b = brentq(excess, t_s, t_hi, xtol=BATH_TEMPERATURE_TOLERANCE_K, rtol=1e-15)
-    sol = solved.get(t_b)
-    if sol is None:
-        sol = solve(t_b, state["guess"])
+    def at_supply():
+        g_s = excess(t_s)
+        if g_s > 0.0:
+            raise InputError("housing_heat_loss_W", supply.housing_heat_loss_W,
+                             f"exceeds the pads' dissipation at the supply temperature "
+                             f"({n_pads * solved[t_s].power_loss_W:.4g} W): the bath would be "
+                             "colder than the oil fed to it")
+        return g_s
+
+    below, above = -math.inf, math.inf  # the bracket: nearest solved g < 0 and g > 0
+
+    def step(t_b):
+        nonlocal below, above
+        g = at_supply() if t_b == t_s else excess(t_b)
+        if g < 0.0:
+            below = max(below, t_b)
+        elif g > 0.0:
+            above = min(above, t_b)
+        return g
+
+    same_housing = (initial_guess is not None
+                    and getattr(initial_guess, "supply_temperature_K", None) == t_s
+                    and initial_guess.inlet_temperature_K > t_s)
+    t0 = float(initial_guess.inlet_temperature_K) if same_housing else t_s
+    g0 = step(t0)
+    t1 = t0
+    if g0 != 0.0:
+        t1 = max(t0 - g0 / slope, t_s)  # past the root: g' >= slope
+        g1 = step(t1)
+        for _ in range(MAX_BATH_ITERATIONS):
+            if g1 == 0.0:
+                break
+            t2 = t1 - g1 * (t1 - t0) / (g1 - g0) if g1 != g0 else math.nan
+            if not below < t2 < above:  # outside the bracket (or none yet)
+                t2 = (0.5 * (below + above) if math.isfinite(below + above)
+                      else max(t1 - g1 / slope, t_s))
+            if abs(t2 - t1) <= BATH_TEMPERATURE_TOLERANCE_K:
+                break
+            t0, g0, t1, g1 = t1, g1, t2, step(t2)
+        else:
+            raise ConvergenceError("flooded housing's bath temperature", abs(g1) / slope,
+                                   BATH_TEMPERATURE_TOLERANCE_K, MAX_BATH_ITERATIONS)
+    sol = solved[t1]
     return dataclasses.replace(sol, supply_temperature_K=t_s)
