@@ -17,7 +17,7 @@ from thrustdyn.case.bearing_kinds import (
 )
 from thrustdyn.errors import InputError
 from thrustdyn.lubricant import Lubricant
-from thrustdyn.pad import INLET_LAYERS, LUBRICATIONS, OilSupply, PadGeometry, PadSolverOptions
+from thrustdyn.pad import DEFAULT_INLET_LAYER, INLET_LAYERS, LUBRICATIONS, OilSupply, PadGeometry, PadSolverOptions
 from thrustdyn.parameter_sets import bearing_parameters, lubricant_parameters
 from thrustdyn.units import celsius_to_kelvin, l_min_to_m3_s, rpm_to_rad_s, um_to_m
 
@@ -81,7 +81,7 @@ def build_bearing(
     flow_l_min: float | None = None,
     flow_split_direct: float = 0.5,
     lubrication: str = "directed",
-    inlet_layer: str = "film-fraction",
+    inlet_layer: str = DEFAULT_INLET_LAYER,
 ) -> DoubleSidedBearing:
     """A double-sided bearing from named parameter sets and user units.
 
@@ -116,7 +116,8 @@ def build_bearing(
         ``flow_l_min``.
     inlet_layer : {"film-fraction", "uniform-thickness"}
         Radial distribution of a directed supply's oil at a starved leading edge
-        (:class:`thrustdyn.pad.OilSupply`); used only with ``flow_l_min``.
+        (:class:`thrustdyn.pad.OilSupply`; default ``thrustdyn.pad.DEFAULT_INLET_LAYER``,
+        "uniform-thickness"); used only with ``flow_l_min``.
 
     Returns
     -------

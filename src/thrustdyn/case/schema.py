@@ -454,9 +454,10 @@ class BearingSpec(BearingEntry):
         full, the supply setting the bath temperature). Used only with ``flow_l_min``.
     inlet_layer : {"film-fraction", "uniform-thickness"}
         Radial distribution of a directed supply's oil at a starved leading edge
-        (``thrustdyn.pad.supply``, ``OilSupply.inlet_layer``): "film-fraction" (one fill
-        fraction of the local gap at every radius; default) or "uniform-thickness" (a layer of
-        uniform content across the pad's width). Used only with a directed ``flow_l_min``.
+        (``thrustdyn.pad.supply``, ``OilSupply.inlet_layer``): "uniform-thickness" (a layer
+        of uniform content across the pad's width; default, the library's
+        ``DEFAULT_INLET_LAYER``) or "film-fraction" (one fill fraction of the local gap at
+        every radius). Used only with a directed ``flow_l_min``.
     """
 
     kind: Literal["tilting-pad"] = TILTING_PAD
@@ -479,7 +480,7 @@ class BearingSpec(BearingEntry):
         "or 'flooded-housing' (every leading edge full, flow_l_min setting the bath "
         "temperature); used only with flow_l_min")
     inlet_layer: Literal["film-fraction", "uniform-thickness"] = Field(
-        "film-fraction", title="Radial distribution of the oil at a starved leading edge",
+        "uniform-thickness", title="Radial distribution of the oil at a starved leading edge",
         description="'film-fraction' (one fill fraction of the local leading-edge gap at every "
         "radius) or 'uniform-thickness' (a layer of uniform content across the pad's radial "
         "width, the flat gap the oil fills); used only with a directed flow_l_min")
@@ -750,9 +751,10 @@ def load_case(path_or_name: str | Path) -> Case:
 
 def case_with_flow(case: Case, flow_l_min: float | None,
                    flow_split_direct: float | None = None,
-                   lubrication: str | None = None) -> Case:
-    """The case with every bearing's oil supply (its split, its arrangement) set (the CLI's
-    ``--flow-l-min``, ``--flow-split-direct``, ``--lubrication``).
+                   lubrication: str | None = None, inlet_layer: str | None = None) -> Case:
+    """The case with every bearing's oil supply (its split, its arrangement, its inlet layer)
+    set (the CLI's ``--flow-l-min``, ``--flow-split-direct``, ``--lubrication``,
+    ``--inlet-layer``).
 
     Parameters
     ----------
@@ -765,6 +767,9 @@ def case_with_flow(case: Case, flow_l_min: float | None,
         Share of each bearing's flow fed to its direct side, in (0, 1); None: the case's.
     lubrication : {"directed", "flooded-housing"} or None
         How every bearing's supply reaches its pads; None: the case's.
+    inlet_layer : {"uniform-thickness", "film-fraction"} or None
+        Every bearing's inlet layer of a directed supply (``thrustdyn.pad.supply``); None:
+        the case's.
 
     Returns
     -------
@@ -776,18 +781,21 @@ def case_with_flow(case: Case, flow_l_min: float | None,
         A negative or non-finite flow (field ``bearings.<i>.flow_l_min``), a split outside
         (0, 1) (``bearings.<i>.flow_split_direct``), a split without a supply (neither
         ``flow_l_min`` nor the bearing's: ``--flow-split-direct``), an unknown arrangement
-        (``--lubrication``).
+        (``--lubrication``) or inlet layer (``--inlet-layer``).
     """
-    from thrustdyn.pad.supply import LUBRICATIONS
+    from thrustdyn.pad.supply import INLET_LAYERS, LUBRICATIONS
 
     if lubrication is not None and lubrication not in LUBRICATIONS:
         raise InputError("--lubrication", lubrication, f"unknown arrangement; one of {LUBRICATIONS}")
+    if inlet_layer is not None and inlet_layer not in INLET_LAYERS:
+        raise InputError("--inlet-layer", inlet_layer, f"unknown inlet layer; one of {INLET_LAYERS}")
     changes = {"bearings.flow_l_min": flow_l_min, "bearings.flow_split_direct": flow_split_direct,
-               "bearings.lubrication": lubrication}
+               "bearings.lubrication": lubrication, "bearings.inlet_layer": inlet_layer}
     changes = {field: value for field, value in changes.items() if value is not None}
     label = [] if flow_l_min is None else [f"{flow_l_min:g} l/min per bearing"]
     label += [] if flow_split_direct is None else [f"{flow_split_direct:g} of it to the direct side"]
     label += [] if lubrication is None else [lubrication]
+    label += [] if inlet_layer is None else [f"{inlet_layer} inlet layer"]
     flooded = [b.name for b in case.bearings if getattr(b, "flow_l_min", None) is None]
     if flow_split_direct is not None and flow_l_min is None and flooded:
         raise InputError("--flow-split-direct", flow_split_direct,

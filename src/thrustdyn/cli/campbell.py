@@ -16,8 +16,8 @@ from typing import Optional
 import typer
 
 from thrustdyn.cli.common import (
-    FLOW_OPTION, FLOW_SPLIT_OPTION, JSON_OPTION, LUBRICATION_OPTION, OUT_OPTION, STRICT_OPTION,
-    check_flow_split, check_lubrication, conclude, emit_json, errors_as_typed, parse_float_list,
+    FLOW_OPTION, FLOW_SPLIT_OPTION, INLET_LAYER_OPTION, JSON_OPTION, LUBRICATION_OPTION, OUT_OPTION, STRICT_OPTION,
+    check_flow_split, check_inlet_layer, check_lubrication, conclude, emit_json, errors_as_typed, parse_float_list,
     check_out, prepare_out, run_guarded, warnings_attrs,
 )
 from thrustdyn.errors import InputError
@@ -110,7 +110,7 @@ def run_all_table4_studies(isothermal, workers, json_output, out):
 
 def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, tilting_raw,
                  from_bearings, isothermal, workers, json_output, out, flow_l_min=None,
-                 flow_split_direct=None, lubrication="directed"):
+                 flow_split_direct=None, lubrication="directed", inlet_layer="uniform-thickness"):
     """Campbell diagram and first bending modes of the rig rotor for one Table 4 study.
 
     Parameters
@@ -146,6 +146,8 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
         How that supply reaches the pads. A directed supply leaving the collar in a dead band
         (no film on either side at zero load) gives that bearing zero tilting stiffness, with
         a warning and ``dead_band`` true in its ``tilting_stiffness_detail``.
+    inlet_layer : {"uniform-thickness", "film-fraction"}
+        The inlet layer of a directed supply (``thrustdyn.pad.supply``).
 
     Returns
     -------
@@ -177,6 +179,7 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
                              "give --from-bearings")
     check_flow_split(flow_l_min, flow_split_direct)
     check_lubrication(lubrication)
+    check_inlet_layer(inlet_layer)
     split = 0.5 if flow_split_direct is None else flow_split_direct
     stiffness_detail = None
     band_faces = (None, None)
@@ -193,8 +196,9 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
         from thrustdyn.studies.table4_tilting import is_dead_band
 
         pair = table4_study_tilting_stiffness(study, options, workers, flow_l_min, split,
-                                              lubrication)
-        found = tilting_design_checks(study, pair, options, flow_l_min, split, lubrication)
+                                              lubrication, inlet_layer)
+        found = tilting_design_checks(study, pair, options, flow_l_min, split, lubrication,
+                                      inlet_layer)
         tilting = tuple(0.0 if s is None else s.total_Nm_rad for s in pair)
         stiffness_detail = [None if s is None else {
             "direct_Nm_rad": s.direct_Nm_rad, "reverse_Nm_rad": s.reverse_Nm_rad,
@@ -205,7 +209,8 @@ def run_campbell(study_name, speed_min_rpm, speed_max_rpm, n_speeds, n_modes, ti
                   for k, s in enumerate(pair) if s is not None and is_dead_band(s)]
         from thrustdyn.studies.table4_tilting import table4_study_face_tilting
 
-        band_faces = table4_study_face_tilting(study, options, flow_l_min, split, lubrication)
+        band_faces = table4_study_face_tilting(study, options, flow_l_min, split, lubrication,
+                                               inlet_layer)
         source = "bearing layer" + (" (isothermal)" if isothermal else " (THD)") + (
             "" if flow_l_min is None else f", {flow_l_min:g} l/min per bearing")
     else:
@@ -410,6 +415,7 @@ def register(app: typer.Typer) -> None:
         flow_l_min: Optional[float] = FLOW_OPTION,
         flow_split_direct: Optional[float] = FLOW_SPLIT_OPTION,
         lubrication: str = LUBRICATION_OPTION,
+        inlet_layer: str = INLET_LAYER_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
         strict: bool = STRICT_OPTION,
@@ -424,5 +430,6 @@ def register(app: typer.Typer) -> None:
             result = run_guarded(run_campbell, study, speed_min_rpm, speed_max_rpm, n_speeds,
                                  modes, tilting_stiffness, from_bearings, isothermal, workers,
                                  json_output, out, flow_l_min=flow_l_min,
-                                 flow_split_direct=flow_split_direct, lubrication=lubrication)
+                                 flow_split_direct=flow_split_direct, lubrication=lubrication,
+                                 inlet_layer=inlet_layer)
         conclude(result["warnings"], strict)

@@ -69,11 +69,20 @@ LUBRICATION_OPTION = typer.Option(
     "starved below the demand) or 'flooded-housing' (every leading edge full; the supply sets "
     "the bath temperature by the housing's energy balance).")
 INLET_LAYER_OPTION = typer.Option(
-    "film-fraction", "--inlet-layer",
+    "uniform-thickness", "--inlet-layer",
     help="Radial distribution of a directed supply's oil at a starved leading edge: "
-    "'film-fraction' (one fill fraction of the local gap at every radius) or "
-    "'uniform-thickness' (a layer of uniform content across the pad's width, the flat gap "
-    "the oil fills; README 'Oil supply').")
+    "'uniform-thickness' (a layer of uniform content across the pad's width, the flat gap the "
+    "oil fills; the default) or 'film-fraction' (one fill fraction of the local gap at every "
+    "radius); README 'Oil supply'.")
+"""``--inlet-layer`` of the commands that build a bearing by name (its default the library's,
+``thrustdyn.pad.DEFAULT_INLET_LAYER``)."""
+CASE_INLET_LAYER_OPTION = typer.Option(
+    None, "--inlet-layer",
+    help="Radial distribution of each bearing's directed supply at a starved leading edge: "
+    "'uniform-thickness' (a layer of uniform content across the pad's width) or "
+    "'film-fraction' (one fill fraction of the local gap at every radius); README 'Oil "
+    "supply' (default: the case's, else uniform-thickness).")
+"""``--inlet-layer`` of the case commands (None: each bearing's ``[[bearings]] inlet_layer``)."""
 CASE_LUBRICATION_OPTION = typer.Option(
     None, "--lubrication",
     help="How the oil of each bearing's supply reaches its pads: 'directed' (each pad its "
@@ -129,6 +138,26 @@ def check_lubrication(lubrication: str | None) -> None:
 
     if lubrication is not None and lubrication not in LUBRICATIONS:
         raise InputError("--lubrication", lubrication, f"unknown arrangement; one of {LUBRICATIONS}")
+
+
+def check_inlet_layer(inlet_layer: str | None) -> None:
+    """Refuse an unknown inlet layer (``--inlet-layer``) in one line, before any work.
+
+    Parameters
+    ----------
+    inlet_layer : str or None
+        The inlet layer (None: the case's).
+
+    Raises
+    ------
+    InputError
+        Naming ``--inlet-layer`` and the known layers.
+    """
+    from thrustdyn.errors import InputError
+    from thrustdyn.pad.supply import INLET_LAYERS
+
+    if inlet_layer is not None and inlet_layer not in INLET_LAYERS:
+        raise InputError("--inlet-layer", inlet_layer, f"unknown inlet layer; one of {INLET_LAYERS}")
 
 
 def check_flow_split(flow_l_min: float | None, flow_split_direct: float | None) -> None:

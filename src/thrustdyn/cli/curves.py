@@ -22,6 +22,8 @@ from thrustdyn.cli.common import (
     OUT_OPTION,
     STRICT_OPTION,
     check_flow_split,
+    check_inlet_layer,
+    check_lubrication,
     check_out,
     conclude,
     emit_json,
@@ -84,7 +86,7 @@ def _inlet_attrs(point: dict) -> dict:
 def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperatures_C, lubricant, isothermal,
                positions, workers, tilt_mode, edge_fraction, tilting, use_cache, json_output, out,
                flow_l_min=None, flow_split_direct=None, lubrication="directed",
-               inlet_layer="film-fraction"):
+               inlet_layer="uniform-thickness"):
     """Bearing curves and zero-load equilibrium for every combination of the given values.
 
     Parameters
@@ -126,8 +128,9 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
         Share of the supply fed to the direct side, in (0, 1) (None: 0.5).
     lubrication : {"directed", "flooded-housing"}
         How the supply reaches the pads (``thrustdyn.pad.supply``).
-    inlet_layer : {"film-fraction", "uniform-thickness"}
-        Radial distribution of a directed supply's oil at a starved leading edge.
+    inlet_layer : {"uniform-thickness", "film-fraction"}
+        Radial distribution of a directed supply's oil at a starved leading edge (default
+        the library's, ``thrustdyn.pad.DEFAULT_INLET_LAYER``).
 
     Returns
     -------
@@ -153,6 +156,8 @@ def run_curves(bearing_name, reverse_name, clearances, speeds, inlet_temperature
     from thrustdyn.pad.options import PadSolverOptions
 
     check_flow_split(flow_l_min, flow_split_direct)
+    check_lubrication(lubrication)
+    check_inlet_layer(inlet_layer)
     check_out(out)
     options = PadSolverOptions(thermal=not isothermal)
     progress = progress_enabled(json_output)

@@ -11,13 +11,14 @@ from typing import Optional
 import typer
 
 from thrustdyn.cli.common import (
-    CASE_LUBRICATION_OPTION, FLOW_OPTION, JSON_OPTION, OUT_OPTION, STRICT_OPTION, check_out,
+    CASE_INLET_LAYER_OPTION, CASE_LUBRICATION_OPTION, FLOW_OPTION, JSON_OPTION, OUT_OPTION, STRICT_OPTION, check_out,
     conclude, emit_json, prepare_out, run_guarded, warnings_attrs,
 )
 
 
 def point_case(case_name: str, load_kN: float | None, flow_l_min: float | None,
-               speed_rpm: float | None, lubrication: str | None):
+               speed_rpm: float | None, lubrication: str | None,
+               inlet_layer: str | None = None):
     """The case at the command's operating point (options named in errors).
 
     Parameters
@@ -28,6 +29,8 @@ def point_case(case_name: str, load_kN: float | None, flow_l_min: float | None,
         Static load [kN], oil supply per bearing [l/min], speed [rpm] (None: the case's).
     lubrication : str or None
         Supply arrangement (None: the case's).
+    inlet_layer : str or None
+        Inlet layer of a directed supply (None: the case's).
 
     Returns
     -------
@@ -36,7 +39,7 @@ def point_case(case_name: str, load_kN: float | None, flow_l_min: float | None,
     from thrustdyn.case import case_with_flow, load_case
     from thrustdyn.cli.common import case_with_options
 
-    case = case_with_flow(load_case(case_name), flow_l_min, None, lubrication)
+    case = case_with_flow(load_case(case_name), flow_l_min, None, lubrication, inlet_layer)
     return case_with_options(case, {"--load-kN": ("operating.static_load_kN", load_kN),
                                     "--speed-rpm": ("operating.speed_rpm", speed_rpm)})
 
@@ -44,7 +47,7 @@ def point_case(case_name: str, load_kN: float | None, flow_l_min: float | None,
 def run_diagnose(case_name: str, line_Hz: float, load_kN: float, flow_l_min: float | None,
                  amplitude_um: float | None, speed_rpm: float | None, lubrication: str | None,
                  workers: int | None, json_output: bool, positions: int = 41,
-                 out: Path | None = None) -> dict:
+                 out: Path | None = None, inlet_layer: str | None = None) -> dict:
     """Rank the mechanisms that could put a line at F on the axial probe at one point.
 
     Ranking (thrustdyn.studies.ssv.diagnosis): the distance from F to each present
@@ -66,6 +69,8 @@ def run_diagnose(case_name: str, line_Hz: float, load_kN: float, flow_l_min: flo
         Measured zero-to-peak amplitude [µm] (> 0).
     lubrication : str or None
         Supply arrangement (None: the case's).
+    inlet_layer : str or None
+        Inlet layer of a directed supply (None: the case's).
     workers : int or None
         Processes of the bearing curves.
     json_output : bool
@@ -96,7 +101,7 @@ def run_diagnose(case_name: str, line_Hz: float, load_kN: float, flow_l_min: flo
     if amplitude_um is not None and not (math.isfinite(amplitude_um) and amplitude_um > 0):
         raise InputError("--amplitude-um", amplitude_um, "must be a finite amplitude > 0")
     check_out(out)  # before the analysis: a bad folder is refused before any work
-    case = point_case(case_name, load_kN, flow_l_min, speed_rpm, lubrication)
+    case = point_case(case_name, load_kN, flow_l_min, speed_rpm, lubrication, inlet_layer)
     options = SsvOptions(n_positions=positions)
     laws = case_bearing_laws(case, n_positions=options.n_positions, workers=workers,
                              progress=progress_enabled(json_output))
@@ -109,7 +114,8 @@ def run_diagnose(case_name: str, line_Hz: float, load_kN: float, flow_l_min: flo
         "point": {"case": case.name, "load_kN": case.operating.static_load_kN,
                   "speed_rpm": case.operating.speed_rpm,
                   "flow_l_min": [getattr(b, "flow_l_min", None) for b in case.bearings],
-                  "lubrication": [getattr(b, "lubrication", None) for b in case.bearings]},
+                  "lubrication": [getattr(b, "lubrication", None) for b in case.bearings],
+                  "inlet_layer": [getattr(b, "inlet_layer", None) for b in case.bearings]},
         "units": {"frequency_Hz": "Hz", "distance_Hz": "Hz", "distance_percent": "%",
                   "amplitude_um": "µm (zero-to-peak at the axial probe)",
                   "uncertainty_Hz": "Hz", "band_Hz": "Hz",
@@ -205,6 +211,7 @@ def register(app: typer.Typer) -> None:
         speed_rpm: Optional[float] = typer.Option(None, "--speed-rpm",
                                                   help="Shaft speed [rpm] (default: the case's)."),
         lubrication: Optional[str] = CASE_LUBRICATION_OPTION,
+        inlet_layer: Optional[str] = CASE_INLET_LAYER_OPTION,
         workers: Optional[int] = typer.Option(None, "--workers",
                                               help="Processes for the bearing curves."),
         positions: int = typer.Option(41, "--positions",
@@ -220,5 +227,6 @@ def register(app: typer.Typer) -> None:
         frequency uncertainty, then the amplitude against --amplitude-um.
         Example: thrustdyn diagnose --line-Hz 140 --load-kN 2 --json."""
         result = run_guarded(run_diagnose, case, line_Hz, load_kN, flow_l_min, amplitude_um,
-                             speed_rpm, lubrication, workers, json_output, positions, out)
+                             speed_rpm, lubrication, workers, json_output, positions, out,
+                             inlet_layer)
         conclude(result["warnings"], strict)

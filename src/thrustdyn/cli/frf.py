@@ -15,6 +15,7 @@ import typer
 from thrustdyn.cli.common import (
     FLOW_OPTION,
     CASE_LUBRICATION_OPTION,
+    CASE_INLET_LAYER_OPTION,
     FLOW_SPLIT_OPTION,
     JSON_OPTION,
     OUT_OPTION,
@@ -350,7 +351,7 @@ def bistable_boundary(cs, r, load_max_kN, omega_range):
 
 def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, positions, isothermal,
             workers, json_output, out, bistable_load_max_kN=None, flow_l_min=None,
-            flow_split_direct=None, lubrication=None):
+            flow_split_direct=None, lubrication=None, inlet_layer=None):
     """Nonlinear frequency response of a case's axial model (HB + continuation + stability).
 
     Parameters
@@ -384,6 +385,9 @@ def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, posi
         Share of each bearing's supply fed to its direct side, in (0, 1) (None: the case's).
     lubrication : {"directed", "flooded-housing"}, optional
         How each bearing's supply reaches its pads (None: the case's).
+    inlet_layer : {"uniform-thickness", "film-fraction"}, optional
+        Each bearing's inlet layer of a directed supply (``thrustdyn.pad.supply``; None: the
+        case's).
 
     Returns
     -------
@@ -401,7 +405,8 @@ def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, posi
     from thrustdyn.case import case_axial_system
     from thrustdyn.models.axial.floating import axial_frequency_response
 
-    case = case_with_options(case_with_flow(load_case(case_name), flow_l_min, flow_split_direct, lubrication), {
+    case = case_with_options(case_with_flow(load_case(case_name), flow_l_min, flow_split_direct, lubrication,
+                                                     inlet_layer), {
         "--load-kN": ("operating.static_load_kN", load_kN),
         "--amplitude-N": ("excitation.amplitude_N", amplitude_N),
         "--f-min-Hz": ("excitation.frequency_min_Hz", f_min_Hz),
@@ -551,6 +556,7 @@ def register(app: typer.Typer) -> None:
         flow_l_min: Optional[float] = FLOW_OPTION,
         flow_split_direct: Optional[float] = FLOW_SPLIT_OPTION,
         lubrication: Optional[str] = CASE_LUBRICATION_OPTION,
+        inlet_layer: Optional[str] = CASE_INLET_LAYER_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
         strict: bool = STRICT_OPTION,
@@ -559,5 +565,6 @@ def register(app: typer.Typer) -> None:
         result = run_guarded(run_frf, case, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, positions,
                     isothermal or None, workers, json_output, out, bistable_load_max_kN,
                              flow_l_min=flow_l_min,
-                             flow_split_direct=flow_split_direct, lubrication=lubrication)
+                             flow_split_direct=flow_split_direct, lubrication=lubrication,
+                             inlet_layer=inlet_layer)
         conclude(result["warnings"], strict)

@@ -9,7 +9,8 @@ from typing import Optional
 import typer
 
 from thrustdyn.cli.common import (
-    FLOW_OPTION, JSON_OPTION, OUT_OPTION, STRICT_OPTION, check_out, conclude, emit_json,
+    FLOW_OPTION, INLET_LAYER_OPTION, JSON_OPTION, OUT_OPTION, STRICT_OPTION, check_inlet_layer,
+    check_out, conclude, emit_json,
     operating_point_checks, prepare_out, run_guarded, warnings_attrs,
 )
 from thrustdyn.cli.pad import LUBRICATION_OPTION
@@ -18,7 +19,7 @@ from thrustdyn.cli.pad import LUBRICATION_OPTION
 def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, speed_rpm,
                     inlet_C, pivot_damping, friction_arm_m, friction_rate, rotor_mass_kg, vary,
                     n_steps, harmonics, max_points, n_r, n_theta, json_output, out,
-                    meniscus_lag_scale=None, meniscus_lag=False):
+                    meniscus_lag_scale=None, meniscus_lag=False, inlet_layer="uniform-thickness"):
     """Run the analysis of the CLI's options, write --out and print JSON or text.
 
     Returns
@@ -34,10 +35,12 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
     )
 
     check_out(out)  # before the analysis: a bad folder is refused before any work
+    check_inlet_layer(inlet_layer)
     parameter, lo, hi = parse_vary(vary)
     inputs = BaseInputs(bearing=bearing, clearance_um=clearance_um, flow_l_min=flow_l_min,
                         load_kN=load_kN, inlet_C=inlet_C, speed_rpm=speed_rpm,
-                        lubrication=lubrication, pivot_damping_N_m_s_rad=pivot_damping,
+                        lubrication=lubrication, inlet_layer=inlet_layer,
+                        pivot_damping_N_m_s_rad=pivot_damping,
                         pivot_friction_arm_m=friction_arm_m, friction_rate_rad_s=friction_rate,
                         rotor_mass_kg=rotor_mass_kg, n_r=n_r, n_theta=n_theta,
                         meniscus_lag_scale=(1.0 if meniscus_lag_scale is None
@@ -78,6 +81,7 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
                                        "so no fill is lagged (the quasi-static model)")
     summary["inputs"] = {"bearing": bearing, "clearance_um": clearance_um,
                          "flow_l_min": flow_l_min, "lubrication": lubrication,
+                         "inlet_layer": inlet_layer,
                          "load_kN": load_kN, "speed_rpm": speed_rpm, "inlet_C": inlet_C,
                          "pivot_damping_N_m_s_rad": pivot_damping,
                          "pivot_friction_arm_m": friction_arm_m,
@@ -172,6 +176,7 @@ def register(app: typer.Typer) -> None:
         clearance_um: float = typer.Option(600.0, "--clearance-um", help="Total axial float [µm]."),
         flow_l_min: Optional[float] = FLOW_OPTION,
         lubrication: str = LUBRICATION_OPTION,
+        inlet_layer: str = INLET_LAYER_OPTION,
         load_kN: float = typer.Option(2.0, "--load-kN",
                                       help="Net static thrust [kN] (the start value of a load scan)."),
         speed_rpm: float = typer.Option(14000.0, "--speed-rpm", help="Shaft speed [rpm]."),
@@ -222,5 +227,5 @@ def register(app: typer.Typer) -> None:
                              friction_rate, rotor_mass_kg, vary, n_steps, harmonics, max_points,
                              n_r, n_theta, json_output, out,
                              meniscus_lag_scale=meniscus_lag_scale,
-                             meniscus_lag=meniscus_lag)
+                             meniscus_lag=meniscus_lag, inlet_layer=inlet_layer)
         conclude(result["warnings"], strict)

@@ -15,6 +15,7 @@ import typer
 from thrustdyn.cli.common import (
     FLOW_OPTION,
     CASE_LUBRICATION_OPTION,
+    CASE_INLET_LAYER_OPTION,
     FLOW_SPLIT_OPTION,
     JSON_OPTION,
     OUT_OPTION,
@@ -142,7 +143,8 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
               workers: int | None = None, resonate_at_Hz: list[float] | None = None,
               flow_l_min: float | None = None,
               flow_split_direct: float | None = None,
-              lubrication: str | None = None) -> dict:
+              lubrication: str | None = None,
+              inlet_layer: str | None = None) -> dict:
     """Linearised axial modes of the case's chain at its static equilibrium.
 
     Parameters
@@ -172,6 +174,9 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
         Share of each bearing's supply fed to its direct side, in (0, 1) (None: the case's).
     lubrication : {"directed", "flooded-housing"}, optional
         How each bearing's supply reaches its pads (None: the case's).
+    inlet_layer : {"uniform-thickness", "film-fraction"}, optional
+        Each bearing's inlet layer of a directed supply (``thrustdyn.pad.supply``; None: the
+        case's).
 
     Returns
     -------
@@ -190,7 +195,8 @@ def run_modes(case_name: str, rig_chain: bool, load_kN: float | None, json_outpu
     from thrustdyn.case import system_design_checks
     from thrustdyn.models.axial.dead_band import dead_band_state
 
-    case = case_with_options(case_with_flow(load_case(case_name), flow_l_min, flow_split_direct, lubrication),
+    case = case_with_options(case_with_flow(load_case(case_name), flow_l_min, flow_split_direct, lubrication,
+                                                     inlet_layer),
                              {"--load-kN": ("operating.static_load_kN", load_kN)})
     check_out(out)
     spec = case_chain_spec(case, rig_chain)
@@ -316,6 +322,7 @@ def register(app: typer.Typer) -> None:
         flow_l_min: Optional[float] = FLOW_OPTION,
         flow_split_direct: Optional[float] = FLOW_SPLIT_OPTION,
         lubrication: Optional[str] = CASE_LUBRICATION_OPTION,
+        inlet_layer: Optional[str] = CASE_INLET_LAYER_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
         strict: bool = STRICT_OPTION,
@@ -324,5 +331,6 @@ def register(app: typer.Typer) -> None:
         result = run_guarded(run_modes, case, rig_chain, load_kN, json_output, out,
                              stiffness_study, positions, workers, resonate_at_Hz,
                              flow_l_min=flow_l_min,
-                             flow_split_direct=flow_split_direct, lubrication=lubrication)
+                             flow_split_direct=flow_split_direct, lubrication=lubrication,
+                             inlet_layer=inlet_layer)
         conclude(result["warnings"], strict)

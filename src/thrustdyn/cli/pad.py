@@ -17,6 +17,7 @@ from thrustdyn.cli.common import (
     LUBRICATION_OPTION,
     STRICT_OPTION,
     check_flow_split,
+    check_inlet_layer,
     check_out,
     conclude,
     emit_json,
@@ -33,7 +34,7 @@ HOUSING_LOSS_OPTION = typer.Option(
 
 def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C, isothermal, turbulent,
            n_r, n_theta, carry_over, min_film_um, wall_htc, flow_l_min=None, flow_split_direct=None,
-           lubrication="directed", housing_heat_loss_W=0.0, inlet_layer="film-fraction"):
+           lubrication="directed", housing_heat_loss_W=0.0, inlet_layer="uniform-thickness"):
     from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError, SupplyTooSmallError
     from thrustdyn.pad import PadSolverOptions, solve_pad_film, solve_pad_load
     from thrustdyn.case import build_bearing, build_lubricant, build_pad_geometry
@@ -52,6 +53,7 @@ def _solve(bearing, lubricant, load_kN, film_um, speed_rpm, inlet_temperature_C,
     supply = None
     if lubrication not in LUBRICATIONS:
         raise InputError("--lubrication", lubrication, f"unknown arrangement; one of {LUBRICATIONS}")
+    check_inlet_layer(inlet_layer)
     check_flow_split(flow_l_min, flow_split_direct)
     if flow_l_min is not None:
         if not (math.isfinite(flow_l_min) and flow_l_min >= 0):

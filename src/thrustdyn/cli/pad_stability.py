@@ -14,8 +14,8 @@ from typing import Optional
 import typer
 
 from thrustdyn.cli.common import (
-    FLOW_OPTION, FLOW_SPLIT_OPTION, JSON_OPTION, LUBRICATION_OPTION, OUT_OPTION, STRICT_OPTION,
-    check_flow_split, check_lubrication, check_out, conclude, emit_json, errors_as_typed,
+    FLOW_OPTION, FLOW_SPLIT_OPTION, INLET_LAYER_OPTION, JSON_OPTION, LUBRICATION_OPTION, OUT_OPTION, STRICT_OPTION,
+    check_flow_split, check_inlet_layer, check_lubrication, check_out, conclude, emit_json, errors_as_typed,
     operating_point_checks, parse_float_list, prepare_out, run_guarded, warnings_attrs,
 )
 
@@ -127,7 +127,7 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
                       thermal_perturbation, json_output, out, flow_l_min=None,
                       flow_split_direct=None, collar_tilt_inertia_kg_m2=None,
                       collar_tilt_stiffness_N_m_rad=None, collar_tilt_damping_N_m_s_rad=0.0,
-                      lubrication="directed", fill_lag=False):
+                      lubrication="directed", fill_lag=False, inlet_layer="uniform-thickness"):
     """Build the bearing from the CLI's user units, solve its pad stability, write --out, and
     print the JSON or the text summary.
 
@@ -178,6 +178,8 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         Also the collar axial mode with each starved pad's inlet fill lagged
         (``thrustdyn.models.pad_stability.collar_mode_with_fill_lag``, τ = 2(2π/N − φ_w)/Ω;
         rigid pivots, no collar tilt): the JSON key ``fill_lag`` (null without it).
+    inlet_layer : {"uniform-thickness", "film-fraction"}
+        The inlet layer of a directed supply (``thrustdyn.pad.supply``).
 
     Returns
     -------
@@ -204,6 +206,7 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         raise InputError("--load-kN", load_kN, "must be finite")
     check_flow_split(flow_l_min, flow_split_direct)
     check_lubrication(lubrication)
+    check_inlet_layer(inlet_layer)
     model = make_pivot(pivot_spec(pivot, pivot_stiffness_N_m, pivot_radius_mm))
     if pivot != "rigid" and pad_mass_kg is None and pad_thickness_mm is None:
         raise InputError("--pad-thickness-mm", None, f"a {pivot} pivot gives the pads an axial "
@@ -228,7 +231,7 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
                             inlet_temperature_C=inlet_temperature_C, lubricant=lubricant,
                             reverse=reverse_name, pad_options=options, flow_l_min=flow_l_min,
                             flow_split_direct=0.5 if flow_split_direct is None else flow_split_direct,
-                            lubrication=lubrication)
+                            lubrication=lubrication, inlet_layer=inlet_layer)
     def solve(face=None, curves=None):
         return pad_stability(
             bearing, rotor_mass_kg=rotor_mass_kg, load_N=kn_to_n(load_kN),
@@ -419,6 +422,7 @@ def register(app: typer.Typer) -> None:
         flow_l_min: Optional[float] = FLOW_OPTION,
         flow_split_direct: Optional[float] = FLOW_SPLIT_OPTION,
         lubrication: str = LUBRICATION_OPTION,
+        inlet_layer: str = INLET_LAYER_OPTION,
         collar_tilt_inertia_kg_m2: Optional[float] = typer.Option(
             None, "--collar-tilt-inertia-kg-m2",
             help="Diametral moment of inertia of the collar [kg·m²]: with "
@@ -458,5 +462,5 @@ def register(app: typer.Typer) -> None:
                     collar_tilt_inertia_kg_m2=collar_tilt_inertia_kg_m2,
                     collar_tilt_stiffness_N_m_rad=collar_tilt_stiffness_N_m_rad,
                     collar_tilt_damping_N_m_s_rad=collar_tilt_damping_N_m_s_rad,
-                    lubrication=lubrication, fill_lag=fill_lag)
+                    lubrication=lubrication, fill_lag=fill_lag, inlet_layer=inlet_layer)
         conclude(result["warnings"], strict)

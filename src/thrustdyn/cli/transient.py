@@ -18,6 +18,7 @@ from thrustdyn.units import hz_to_rad_s, kn_to_n, m_to_um, um_to_m
 from thrustdyn.cli.common import (
     FLOW_OPTION,
     CASE_LUBRICATION_OPTION,
+    CASE_INLET_LAYER_OPTION,
     FLOW_SPLIT_OPTION,
     JSON_OPTION,
     OUT_OPTION,
@@ -83,7 +84,8 @@ class _TransientCommand(TyperCommand):
 def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down_s, frequency_Hz,
                   amplitude_N, duration_s, method, points_per_cycle, positions, isothermal,
                   workers, json_output, out, flow_l_min=None,
-                  flow_split_direct=None, lead_s=0.0, tail_s=0.0, lubrication=None):
+                  flow_split_direct=None, lead_s=0.0, tail_s=0.0, lubrication=None,
+                  inlet_layer=None):
     """Time integration of a case's axial model under a trapezoidal load law.
 
     Parameters
@@ -129,6 +131,9 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
         transient stage's trapezoid: ``--lead-s 0.02 --tail-s 0.02`` with its ramps, 0.39 s).
     lubrication : {"directed", "flooded-housing"}, optional
         How each bearing's supply reaches its pads (None: the case's).
+    inlet_layer : {"uniform-thickness", "film-fraction"}, optional
+        Each bearing's inlet layer of a directed supply (``thrustdyn.pad.supply``; None: the
+        case's).
 
     Returns
     -------
@@ -154,7 +159,8 @@ def run_transient(case_name, load_kN, base_load_kN, ramp_up_s, hold_s, ramp_down
     from thrustdyn.case import system_design_checks
 
     method, rtol = transient_method(method)
-    case = case_with_options(case_with_flow(load_case(case_name), flow_l_min, flow_split_direct, lubrication), {
+    case = case_with_options(case_with_flow(load_case(case_name), flow_l_min, flow_split_direct, lubrication,
+                                                     inlet_layer), {
         "--load-kN": ("operating.static_load_kN", load_kN),
         "--amplitude-N": ("excitation.amplitude_N", amplitude_N)})
     case_with_options(case, {"--base-load-kN": ("operating.static_load_kN", base_load_kN)})
@@ -299,6 +305,7 @@ def register(app: typer.Typer) -> None:
         flow_l_min: Optional[float] = FLOW_OPTION,
         flow_split_direct: Optional[float] = FLOW_SPLIT_OPTION,
         lubrication: Optional[str] = CASE_LUBRICATION_OPTION,
+        inlet_layer: Optional[str] = CASE_INLET_LAYER_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
         strict: bool = STRICT_OPTION,
@@ -308,5 +315,5 @@ def register(app: typer.Typer) -> None:
                     frequency_Hz, amplitude_N, duration_s, method, points_per_cycle, positions,
                     isothermal or None, workers, json_output, out, flow_l_min=flow_l_min,
                     flow_split_direct=flow_split_direct, lead_s=lead_s, tail_s=tail_s,
-                    lubrication=lubrication)
+                    lubrication=lubrication, inlet_layer=inlet_layer)
         conclude(result["warnings"], strict)

@@ -15,6 +15,7 @@ import typer
 from thrustdyn.cli.common import (
     FLOW_OPTION,
     CASE_LUBRICATION_OPTION,
+    CASE_INLET_LAYER_OPTION,
     FLOW_SPLIT_OPTION,
     JSON_OPTION,
     OUT_OPTION,
@@ -39,7 +40,8 @@ def _parse_values(raw: str | None) -> list[float] | None:
 
 def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_max_Hz, harmonics,
                   positions, isothermal, workers, store, json_output, out, flow_l_min=None,
-                  flow_split_direct=None, dask=None, lubrication=None):
+                  flow_split_direct=None, dask=None, lubrication=None,
+                  inlet_layer=None):
     """Sensitivity map of a case over one Table 4 study parameter, resumable from a store.
 
     Parameters
@@ -75,6 +77,9 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
         Share of each bearing's supply fed to its direct side, in (0, 1) (None: the case's).
     lubrication : {"directed", "flooded-housing"}, optional
         How each bearing's supply reaches its pads (None: the case's).
+    inlet_layer : {"uniform-thickness", "film-fraction"}, optional
+        Each bearing's inlet layer of a directed supply (``thrustdyn.pad.supply``; None: the
+        case's).
     dask : str, optional
         'local:N' or a scheduler address 'tcp://HOST:PORT': the curves and the values on that
         cluster (checked before the case is read; ``workers`` ignored); None: local processes.
@@ -113,7 +118,8 @@ def run_waterfall(case_name, study_name, values, at_frequency_Hz, f_min_Hz, f_ma
             resolve_workers(workers)  # a refused --workers fails before the folder is made
         except InputError as error:
             raise InputError("--workers", workers, error.reason) from None
-    case = case_with_flow(load_case(case_name), flow_l_min, flow_split_direct, lubrication)
+    case = case_with_flow(load_case(case_name), flow_l_min, flow_split_direct, lubrication,
+                          inlet_layer)
     with errors_as_typed({"study": ("--study", study_name, "")}):
         study = get_sweep(study_name)
     if isothermal:
@@ -228,6 +234,7 @@ def register(app: typer.Typer) -> None:
         flow_l_min: Optional[float] = FLOW_OPTION,
         flow_split_direct: Optional[float] = FLOW_SPLIT_OPTION,
         lubrication: Optional[str] = CASE_LUBRICATION_OPTION,
+        inlet_layer: Optional[str] = CASE_INLET_LAYER_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
         strict: bool = STRICT_OPTION,
@@ -237,5 +244,6 @@ def register(app: typer.Typer) -> None:
         result = run_guarded(run_waterfall, case, study, values, at_frequency_Hz, f_min_Hz,
                              f_max_Hz, harmonics, positions, isothermal, workers, store,
                              json_output, out, flow_l_min=flow_l_min,
-                             flow_split_direct=flow_split_direct, lubrication=lubrication, dask=dask)
+                             flow_split_direct=flow_split_direct, lubrication=lubrication, dask=dask,
+                             inlet_layer=inlet_layer)
         conclude(result["warnings"], strict)

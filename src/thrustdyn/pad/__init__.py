@@ -51,6 +51,7 @@ _EXPORTS = {
     "PadSolution": "solution",
     "solve_pad_film": "solver",
     "solve_pad_load": "solver",
+    "DEFAULT_INLET_LAYER": "supply",
     "INLET_LAYERS": "supply",
     "LUBRICATIONS": "supply",
     "OilSupply": "supply",
@@ -61,7 +62,7 @@ __getattr__, __dir__ = lazy_exports(__name__, _EXPORTS, globals())
 
 
 __all__ = [
-    "DesignLimits", "FillLag", "FilmLinearisation", "INLET_LAYERS", "LUBRICATIONS", "OilSupply", "PadGeometry", "PadGrid",
+    "DEFAULT_INLET_LAYER", "DesignLimits", "FillLag", "FilmLinearisation", "INLET_LAYERS", "LUBRICATIONS", "OilSupply", "PadGeometry", "PadGrid",
     "PadSolution", "PadSolverOptions", "condensed_pad_impedance", "design_checks", "film_shapes",
     "finite_difference_pad_coefficients",
     "operating_checks",

@@ -113,10 +113,15 @@ def design_checks(solution: PadSolution, limits: DesignLimits | None = None,
                      f"{turbulence_onset_reynolds:g}: the laminar film model is outside its "
                      "regime there (try the turbulent option)")
     if solution.supply_flow_m3_s is not None and solution.inlet_fill_fraction < 1.0:
-        found.append(f"oil supply {m3_s_to_l_min(solution.supply_flow_m3_s):.4g} l/min per pad is "
-                     f"below the flooded demand {m3_s_to_l_min(solution.flow_demand_m3_s):.4g} "
-                     f"l/min: the inlet is starved (fill fraction "
-                     f"{solution.inlet_fill_fraction:.3f}, film over "
+        supplied = f"oil supply {m3_s_to_l_min(solution.supply_flow_m3_s):.4g} l/min per pad"
+        # a uniform layer starves the rows whose leading-edge gap is wider than it, even when
+        # the supply exceeds the flooded film's inflow (pad.supply, "Inlet layer")
+        why = (f"below the flooded demand {m3_s_to_l_min(solution.flow_demand_m3_s):.4g} l/min"
+               if solution.inlet_layer_m is None else
+               f"lays a {m_to_um(solution.inlet_layer_m):.4g} µm layer, thinner than the "
+               "leading-edge gap on part of the pad's width")
+        found.append(f"{supplied} {'is ' if solution.inlet_layer_m is None else ''}{why}: the inlet "
+                     f"is starved (fill fraction {solution.inlet_fill_fraction:.3f}, film over "
                      f"{100.0 * solution.wetted_arc_rad / solution.theta_rad[-1]:.0f} % of the arc)")
     return found
 

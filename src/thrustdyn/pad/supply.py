@@ -33,7 +33,8 @@ Inlet layer (``OilSupply.inlet_layer``): the radial distribution of the oil a di
 brings to a starved leading edge. The supply sets the flow Q_avail reaching a pad; how that oil
 is spread over the pad's radial width is a separate physical statement:
 
-- "uniform-thickness": the collar carries a layer of uniform content across the pad's width,
+- "uniform-thickness" (the default, ``DEFAULT_INLET_LAYER``): the collar carries a layer of
+  uniform content across the pad's width,
   the flat gap the oil fills, h_in = h_sat = 2Q_avail/(Ω r_m B). Each radius of the leading
   edge takes at most that layer (``pad/cavitation.py``): where the pad's gap is wider the row
   starves and its film starts at a meniscus, where it is narrower the row is full and rejects
@@ -45,13 +46,27 @@ is spread over the pad's radial width is a separate physical statement:
   105-111, for layers that vary across the track). A directed supply's radial location
   changes a pad's load capacity markedly (J. Lubr. Technol. 103 (1981) 355, a flat sector pad
   with free wetted boundaries): the layer's distribution is part of the model, not a detail.
-- "film-fraction" (the default, the model before the layer was built): one fill fraction θ_in
+- "film-fraction" (the model before the layer was built): one fill fraction θ_in
   of the local leading-edge gap at every radius, i.e. a layer proportional to the pad's own gap
   there. No supply knows the pad's gap, so this is a modelling convenience; it coincides with
   the uniform layer where the leading-edge gap is uniform in r and the meniscus lies inside the
   pad (tests/pad/test_inlet_layer.py). With a mid-radius pivot it ends the starved branch at a
   fold at a finite load (README "Oil supply"); the uniform layer's branch runs to zero load at
   h_sat.
+
+Assumption of the default (stated): a directed supply lays a uniform-thickness layer. A
+directed supply (leading-edge groove, spray bar) delivers its oil upstream of the film,
+from a groove that runs across the pad's radial width; the collar carries that oil to the
+leading edge before the pad's gap can act on it, so the layer's content does not follow the
+pad's own leading-edge gap (which the film-fraction inlet assumes). With the groove's own
+radial distribution unknown (feed holes, centrifugal spreading), the uniform layer is the
+one that assumes nothing more: the starvation literature's layer of given thickness ahead of
+the film (Chevalier et al. 1998; Damiens et al. 2004, above). The rig case states the same
+choice for its directed alternative (``parameter_sets.rig_supply`` R6). Every path that builds
+a directed supply without naming a layer (``OilSupply``, ``case.build_bearing``, a case's
+``[[bearings]]``, the CLI's ``--inlet-layer``, the rig stages) takes this default, so the
+commands that take a bearing by name, the case commands and the main job's stages use one
+inlet. "film-fraction" stays available for comparison.
 
 A flooded housing has no inlet layer (every leading edge full): the choice does not apply there
 and its results do not depend on it. The fill lag (``pad.dynamics.pad_fill_lag``) is the lag of
@@ -113,6 +128,11 @@ INLET_LAYERS = ("film-fraction", "uniform-thickness")
 """The radial distributions of a directed supply's oil at a starved leading edge
 (``OilSupply.inlet_layer``)."""
 
+DEFAULT_INLET_LAYER = "uniform-thickness"
+"""The inlet layer a directed supply takes unless told otherwise (the library's, the CLI's and a
+case's ``[[bearings]] inlet_layer`` default; module docstring "Inlet layer": the assumption it
+states)."""
+
 LUBRICATIONS = ("directed", "flooded-housing")
 """The arrangements by which the oil reaches the pads (``OilSupply.lubrication``)."""
 
@@ -135,9 +155,10 @@ class OilSupply(_Validated):
         Heat a flooded housing loses to its surroundings [W], >= 0 (default 0).
     inlet_layer : {"film-fraction", "uniform-thickness"}
         Radial distribution of the oil reaching a starved leading edge (directed supply
-        only; module docstring "Inlet layer"): "film-fraction", one film fraction of the
-        local leading-edge gap at every radius (default), or "uniform-thickness", a layer of
-        uniform content across the pad's radial width (the flat gap the oil fills, h_sat).
+        only; module docstring "Inlet layer"): "uniform-thickness" (default,
+        ``DEFAULT_INLET_LAYER``), a layer of uniform content across the pad's radial width (the
+        flat gap the oil fills, h_sat), or "film-fraction", one film fraction of the local
+        leading-edge gap at every radius.
     """
 
     flow_m3_s: float = Field(..., ge=0.0, allow_inf_nan=False,
@@ -152,7 +173,7 @@ class OilSupply(_Validated):
         "surroundings [W] (0: insulated); only with lubrication='flooded-housing'")
 
     inlet_layer: Literal["film-fraction", "uniform-thickness"] = Field(
-        "film-fraction", description="Radial distribution of the oil reaching a starved "
+        DEFAULT_INLET_LAYER, description="Radial distribution of the oil reaching a starved "
         "leading edge: 'film-fraction' (one fill fraction of the local gap at every radius) or "
         "'uniform-thickness' (a layer of uniform content, the flat gap h_sat the oil fills); "
         "only with lubrication='directed'")

@@ -88,6 +88,9 @@ class BaseInputs:
         Float [µm], supply [l/min] (None: flooded), thrust [kN], inlet [°C], speed [rpm].
     lubrication : str or None
         'directed' or 'flooded-housing' (None: the parameter set's).
+    inlet_layer : str or None
+        'uniform-thickness' or 'film-fraction', the inlet layer of a directed supply (None:
+        the library's, ``thrustdyn.pad.DEFAULT_INLET_LAYER``).
     pivot_damping_N_m_s_rad, pivot_friction_arm_m, friction_rate_rad_s : float
         Pivot dissipation (collar_pads.PivotDissipation).
     rotor_mass_kg : float
@@ -109,6 +112,7 @@ class BaseInputs:
     inlet_C: float = 55.0
     speed_rpm: float = 14000.0
     lubrication: str | None = None
+    inlet_layer: str | None = None
     pivot_damping_N_m_s_rad: float = 0.0
     pivot_friction_arm_m: float = 0.0
     friction_rate_rad_s: float = 1.0e-3
@@ -153,6 +157,7 @@ def build(inputs: BaseInputs):
 
     options = PadSolverOptions(n_r=inputs.n_r, n_theta=inputs.n_theta)
     extra = {} if inputs.lubrication is None else {"lubrication": inputs.lubrication}
+    extra |= {} if inputs.inlet_layer is None else {"inlet_layer": inputs.inlet_layer}
     bearing = build_bearing(inputs.bearing, clearance_um=inputs.clearance_um,
                             speed_rpm=inputs.speed_rpm, inlet_temperature_C=inputs.inlet_C,
                             lubricant=inputs.lubricant, pad_options=options,

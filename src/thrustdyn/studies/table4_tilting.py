@@ -22,6 +22,7 @@ import xarray as xr
 from thrustdyn.case import build_bearing, build_rig_rotor
 from thrustdyn.errors import InputError
 from thrustdyn.models.lateral import ModalResult, modal_analysis
+from thrustdyn.pad.supply import DEFAULT_INLET_LAYER
 from thrustdyn.parameter_sets.table4 import RIG_BEARINGS, TABLE4, Table4Study
 
 
@@ -118,17 +119,18 @@ def tilting_effect(
 
 
 def _table4_study_bearing(study: Table4Study, name: str, pad_options=None, flow_l_min=None,
-                   flow_split_direct=0.5, lubrication="directed"):
+                   flow_split_direct=0.5, lubrication="directed", inlet_layer=DEFAULT_INLET_LAYER):
     return build_bearing(
         name, clearance_um=study.clearance_um, speed_rpm=study.speed_rpm,
         inlet_temperature_C=study.inlet_temperature_C, lubricant="ISO VG32",
         pad_options=pad_options, flow_l_min=flow_l_min, flow_split_direct=flow_split_direct,
-        lubrication=lubrication,
+        lubrication=lubrication, inlet_layer=inlet_layer,
     )
 
 
 def tilting_design_checks(study: Table4Study, pair, pad_options=None, flow_l_min=None,
-                          flow_split_direct=0.5, lubrication="directed") -> list[str]:
+                          flow_split_direct=0.5, lubrication="directed",
+                          inlet_layer=DEFAULT_INLET_LAYER) -> list[str]:
     """Design checks of the pad solutions behind a study's tilting stiffness: each installed
     bearing's pads at the films of its equilibrium (thrustdyn.bearing.bearing_films_checks).
 
@@ -146,6 +148,8 @@ def tilting_design_checks(study: Table4Study, pair, pad_options=None, flow_l_min
         computed with.
     lubrication : {"directed", "flooded-housing"}
         How the supply reaches the pads.
+    inlet_layer : {"uniform-thickness", "film-fraction"}
+        The inlet layer of a directed supply (``thrustdyn.pad.supply``).
 
     Returns
     -------
@@ -159,7 +163,8 @@ def tilting_design_checks(study: Table4Study, pair, pad_options=None, flow_l_min
         if stiffness is None or is_dead_band(stiffness):
             continue  # absent, or floating in a dead band (no film to check)
         found += bearing_films_checks(_table4_study_bearing(study, name, pad_options, flow_l_min,
-                                                     flow_split_direct, lubrication),
+                                                     flow_split_direct, lubrication,
+                                                     inlet_layer),
                                       stiffness.direct_film_m, stiffness.reverse_film_m,
                                       where=f"{study.title}, {name}")
     return found
@@ -183,7 +188,8 @@ def is_dead_band(stiffness) -> bool:
 
 def table4_study_tilting_stiffness(study: Table4Study, pad_options=None, workers: int | None = 1,
                             flow_l_min: float | None = None, flow_split_direct: float = 0.5,
-                            lubrication: str = "directed"):
+                            lubrication: str = "directed",
+                            inlet_layer: str = DEFAULT_INLET_LAYER):
     """TiltingStiffness of each installed bearing of a Table 4 study at its zero-load equilibrium.
 
     With identical pad sets on both sides and zero load the equilibrium is x = cl/2 by symmetry
@@ -205,6 +211,8 @@ def table4_study_tilting_stiffness(study: Table4Study, pad_options=None, workers
         Share of that supply fed to the direct side, in (0, 1).
     lubrication : {"directed", "flooded-housing"}
         How the supply reaches the pads.
+    inlet_layer : {"uniform-thickness", "film-fraction"}
+        The inlet layer of a directed supply (``thrustdyn.pad.supply``).
 
     Returns
     -------
@@ -223,7 +231,7 @@ def table4_study_tilting_stiffness(study: Table4Study, pad_options=None, workers
             out.append(None)
             continue
         bearing = _table4_study_bearing(study, name, pad_options, flow_l_min, flow_split_direct,
-                                        lubrication)
+                                        lubrication, inlet_layer)
         if flow_l_min is not None and lubrication == "directed" and study.static_load_kN == 0.0:
             band = compute_curves(bearing).dead_band_m
             if band is not None:
@@ -397,7 +405,8 @@ def face_tilting_stiffness(bearing, curves, face: str, name: str = "") -> FaceTi
 
 def table4_study_face_tilting(study: Table4Study, pad_options=None, flow_l_min: float | None = None,
                               flow_split_direct: float = 0.5,
-                              lubrication: str = "directed") -> tuple:
+                              lubrication: str = "directed",
+                              inlet_layer: str = DEFAULT_INLET_LAYER) -> tuple:
     """Per installed bearing of a Table 4 study whose collar floats in a dead band at zero load,
     its tilting stiffness with the collar resting on each face (:func:`face_tilting_stiffness`).
 
@@ -413,6 +422,8 @@ def table4_study_face_tilting(study: Table4Study, pad_options=None, flow_l_min: 
         Share of that supply fed to the direct side.
     lubrication : {"directed", "flooded-housing"}
         How the supply reaches the pads.
+    inlet_layer : {"uniform-thickness", "film-fraction"}
+        The inlet layer of a directed supply (``thrustdyn.pad.supply``).
 
     Returns
     -------
@@ -429,7 +440,7 @@ def table4_study_face_tilting(study: Table4Study, pad_options=None, flow_l_min: 
             out.append(None)
             continue
         bearing = _table4_study_bearing(study, name, pad_options, flow_l_min, flow_split_direct,
-                                        lubrication)
+                                        lubrication, inlet_layer)
         curves = compute_curves(bearing)
         out.append(None if curves.dead_band_m is None else tuple(
             face_tilting_stiffness(bearing, curves, f, name) for f in ("direct", "reverse")))

@@ -412,6 +412,7 @@ def cycle_inputs(case, bearing: str, load_N: float):
         flow_l_min=None if spec.flow_l_min is None else float(spec.flow_l_min),
         load_kN=float(n_to_kn(max(load_N, 0.0))), inlet_C=float(op.inlet_temperature_C),
         speed_rpm=float(op.speed_rpm), lubrication=spec.lubrication,
+        inlet_layer=spec.inlet_layer,
         rotor_mass_kg=float(case.rotor.mass_kg), n_r=int(case.pad_solver.get("n_r", 21)),
         n_theta=int(case.pad_solver.get("n_theta", 31)), lubricant=case.lubricant)
 

@@ -466,7 +466,8 @@ def compute(sim) -> LimitCyclesData:
             bases.append(BaseInputs(
                 bearing=spec.parameter_set, clearance_um=float(spec.clearance_um),
                 speed_rpm=float(op.speed_rpm), inlet_C=float(op.inlet_temperature_C),
-                lubrication="directed", rotor_mass_kg=float(sim.case.rotor.mass_kg),
+                lubrication="directed", inlet_layer=spec.inlet_layer,
+                rotor_mass_kg=float(sim.case.rotor.mass_kg),
                 n_r=int(sc.pad_solver.get("n_r", 21)),
                 n_theta=int(sc.pad_solver.get("n_theta", 31)), lubricant=sc.lubricant))
     shape = (len(labels), len(flows), len(loads))
