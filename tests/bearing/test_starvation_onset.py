@@ -25,7 +25,8 @@ bends most just after the onset (measured 1.9 % and 0.01 %)."""
 
 @pytest.fixture(scope="module")
 def fed(tmp_path_factory):
-    bearing = build_bearing("decamillo-2", flow_l_min=800.0, **POINT)
+    # the film-fraction inlet, whose onset is where the flooded film's inflow equals the supply
+    bearing = build_bearing("decamillo-2", flow_l_min=800.0, inlet_layer="film-fraction", **POINT)
     curves = compute_curves(bearing, n_positions=41, workers=1,
                             cache_dir=tmp_path_factory.mktemp("cache"))
     return bearing, curves

@@ -19,7 +19,7 @@ OPTIONS = PadSolverOptions(thermal=False, n_r=9, n_theta=13)
 def bearing():
     return build_bearing("decamillo-2", clearance_um=260.0, speed_rpm=14000.0,
                          inlet_temperature_C=55.0, pad_options=OPTIONS, flow_l_min=270.0,
-                         lubrication="directed")
+                         lubrication="directed", inlet_layer="film-fraction")  # the fold's layer
 
 
 def _end(bearing, ratio, monkeypatch):

@@ -19,7 +19,7 @@ from thrustdyn.units import l_min_to_m3_s
 GEO, OIL = build_pad_geometry("decamillo-2"), build_lubricant("ISO VG32")
 OPTIONS = PadSolverOptions(thermal=False, n_r=11, n_theta=15)
 RUN = dict(speed_rad_s=1466.1, inlet_temperature_K=328.15, options=OPTIONS)
-SUPPLY = OilSupply(flow_m3_s=l_min_to_m3_s(135.0), per="side")  # 270 l/min, split equally
+SUPPLY = OilSupply(inlet_layer="film-fraction", flow_m3_s=l_min_to_m3_s(135.0), per="side")  # 270 l/min, split equally
 
 
 @pytest.fixture(scope="module")
@@ -50,8 +50,8 @@ def test_void_sensitivity_and_force_per_void_against_frozen_tilt_solves(starved)
     assert lag.void_stiffness[0] == pytest.approx(dsigma_dh, rel=1e-3)
     # m: the forces per unit void when the oil reaching the leading edge changes (film fixed)
     grid = pad_grid(GEO, OPTIONS)
-    more = _frozen(sol, sol.film_pivot_m, OilSupply(flow_m3_s=SUPPLY.flow_m3_s * (1 + 1e-5), per="side"))
-    less = _frozen(sol, sol.film_pivot_m, OilSupply(flow_m3_s=SUPPLY.flow_m3_s * (1 - 1e-5), per="side"))
+    more = _frozen(sol, sol.film_pivot_m, OilSupply(inlet_layer="film-fraction", flow_m3_s=SUPPLY.flow_m3_s * (1 + 1e-5), per="side"))
+    less = _frozen(sol, sol.film_pivot_m, OilSupply(inlet_layer="film-fraction", flow_m3_s=SUPPLY.flow_m3_s * (1 - 1e-5), per="side"))
     dq = generalised_forces(grid, more.pressure_Pa) - generalised_forces(grid, less.pressure_Pa)
     dsigma = -(more.inlet_fill_fraction - less.inlet_fill_fraction)
     np.testing.assert_allclose(lag.force_per_void, dq / dsigma, rtol=1e-3,

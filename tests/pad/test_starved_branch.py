@@ -23,7 +23,7 @@ from thrustdyn.units import l_min_to_m3_s, rpm_to_rad_s
 OIL = build_lubricant("ISO VG32")
 ISOTHERMAL = PadSolverOptions(thermal=False)
 RUN = dict(speed_rad_s=rpm_to_rad_s(14000.0), inlet_temperature_K=328.15, options=ISOTHERMAL)
-SUPPLY = OilSupply(flow_m3_s=l_min_to_m3_s(135.0), per="side")  # 270 l/min, split equally
+SUPPLY = OilSupply(inlet_layer="film-fraction", flow_m3_s=l_min_to_m3_s(135.0), per="side")  # 270 l/min, split equally
 
 
 def _branch(geometry, loads_kN):

@@ -78,7 +78,7 @@ def _starved_wide_slider(xm_over_l, n_r=41, n_theta=161, k=2.0):
     theta_in = cf["h_star"] / h_in[n_r // 2]
     supply = theta_in * float(np.sum(c_r * 0.5 * omega * g.r_m * g.dr_m * h_in))
     sol = solve_pad_film(geo, ISO, film_m=hp, speed_rad_s=omega, inlet_temperature_K=300.0,
-                         tilt=(pitch, 0.0), options=opts, supply=OilSupply(flow_m3_s=supply))
+                         tilt=(pitch, 0.0), options=opts, supply=OilSupply(inlet_layer="film-fraction", flow_m3_s=supply))
     return sol, cf, dict(U=omega * r_mid, L=length, r=r_mid, omega=omega, theta_in=theta_in)
 
 
@@ -143,7 +143,7 @@ def starved():
     """Bearing #1 pad, frozen at the flooded free-tilt equilibrium of h_p = 60 µm, fed 60 % of
     its flooded demand."""
     flooded = solve_pad_film(GEO, OIL, film_m=60e-6, options=ISOTHERMAL, **RUN)
-    supply = OilSupply(flow_m3_s=0.6 * flooded.flow_m3_s)
+    supply = OilSupply(inlet_layer="film-fraction", flow_m3_s=0.6 * flooded.flow_m3_s)
     tilt = (flooded.pitch_rad, flooded.roll_rad)
     sol = solve_pad_film(GEO, OIL, film_m=60e-6, options=ISOTHERMAL, tilt=tilt, supply=supply, **RUN)
     return flooded, sol, supply, tilt
@@ -176,7 +176,7 @@ def test_design_check_names_a_starved_supply(starved):
     assert f"{m3_s_to_l_min(sol.flow_demand_m3_s):.4g} l/min" in found[0]
     assert design_checks(flooded, quiet) == []
     fed = solve_pad_film(GEO, OIL, film_m=60e-6, options=ISOTHERMAL,
-                         supply=OilSupply(flow_m3_s=2 * flooded.flow_m3_s), **RUN)
+                         supply=OilSupply(inlet_layer="film-fraction", flow_m3_s=2 * flooded.flow_m3_s), **RUN)
     assert design_checks(fed, quiet) == []
 
 
@@ -192,8 +192,8 @@ def test_flow_demand_is_what_the_same_film_draws_flooded(starved):
 def test_flooded_limit_equals_the_swift_stieber_solver(thermal):
     opts = PadSolverOptions(thermal=thermal)
     today = solve_pad_load(GEO, OIL, load_N=1666.0, options=opts, **RUN)
-    for kwargs in (dict(supply=OilSupply(flow_m3_s=today.flow_m3_s * (1 + 1e-6))),
-                   dict(supply=OilSupply(flow_m3_s=10 * today.flow_m3_s * GEO.n_pads, per="side")),
+    for kwargs in (dict(supply=OilSupply(inlet_layer="film-fraction", flow_m3_s=today.flow_m3_s * (1 + 1e-6))),
+                   dict(supply=OilSupply(inlet_layer="film-fraction", flow_m3_s=10 * today.flow_m3_s * GEO.n_pads, per="side")),
                    dict(options=opts.model_copy(update={"cavitation": "mass_conserving"}))):
         sol = solve_pad_load(GEO, OIL, load_N=1666.0, **({"options": opts} | kwargs), **RUN)
         assert sol.inlet_fill_fraction == 1.0
@@ -211,7 +211,7 @@ def test_observed_grid_convergence_order_of_the_starved_load():
     # fraction ahead of it carries the oil conservatively
     flooded = solve_pad_film(GEO, OIL, film_m=60e-6, options=ISOTHERMAL, **RUN)
     tilt = (flooded.pitch_rad, flooded.roll_rad)
-    supply = OilSupply(flow_m3_s=0.8 * flooded.flow_m3_s)
+    supply = OilSupply(inlet_layer="film-fraction", flow_m3_s=0.8 * flooded.flow_m3_s)
     loads = []
     for m in (1, 2, 4):
         opts = PadSolverOptions(n_r=10 * m + 1, n_theta=15 * m + 1, thermal=False)
@@ -226,18 +226,18 @@ def test_starved_load_rises_monotonically_with_the_supply_at_fixed_film(starved)
     flooded, _, _, tilt = starved
     fractions = [0.55, 0.65, 0.75, 0.85, 0.95]
     loads = [solve_pad_film(GEO, OIL, film_m=60e-6, options=ISOTHERMAL, tilt=tilt,
-                            supply=OilSupply(flow_m3_s=f * flooded.flow_m3_s), **RUN).load_N
+                            supply=OilSupply(inlet_layer="film-fraction", flow_m3_s=f * flooded.flow_m3_s), **RUN).load_N
              for f in fractions]
     assert np.all(np.diff(loads) > 0.0)
     assert loads[-1] < flooded.load_N
     full = solve_pad_film(GEO, OIL, film_m=60e-6, options=ISOTHERMAL, tilt=tilt,
-                          supply=OilSupply(flow_m3_s=1.05 * flooded.flow_m3_s), **RUN)
+                          supply=OilSupply(inlet_layer="film-fraction", flow_m3_s=1.05 * flooded.flow_m3_s), **RUN)
     assert full.load_N == pytest.approx(flooded.load_N, rel=1e-9)
 
 
 def test_load_driven_starved_pad_runs_thinner_and_takes_all_the_oil():
     flooded = solve_pad_load(GEO, OIL, load_N=1666.0, **RUN)
-    supply = OilSupply(flow_m3_s=0.8 * flooded.flow_m3_s)
+    supply = OilSupply(inlet_layer="film-fraction", flow_m3_s=0.8 * flooded.flow_m3_s)
     sol = solve_pad_load(GEO, OIL, load_N=1666.0, supply=supply, **RUN)
     assert sol.load_N == pytest.approx(1666.0, rel=1e-8)
     assert sol.moment_residual_Nm <= 1e-8 * sol.load_N * GEO.pad_size_m
@@ -259,7 +259,7 @@ def test_isoviscous_starved_pad_is_self_similar_in_the_load():
     for load in (1666.0, 5000.0):
         flooded = solve_pad_load(geo, OIL, load_N=load, options=ISOTHERMAL, **RUN)
         sols.append(solve_pad_load(geo, OIL, load_N=load, options=ISOTHERMAL,
-                                   supply=OilSupply(flow_m3_s=0.3 * flooded.flow_m3_s), **RUN))
+                                   supply=OilSupply(inlet_layer="film-fraction", flow_m3_s=0.3 * flooded.flow_m3_s), **RUN))
     a, b = sols
     assert a.inlet_fill_fraction < 1.0 and b.inlet_fill_fraction < 1.0
     assert b.film_pivot_m / a.film_pivot_m == pytest.approx(math.sqrt(1666.0 / 5000.0), rel=1e-7)
@@ -271,13 +271,13 @@ def test_isoviscous_starved_pad_is_self_similar_in_the_load():
 @pytest.mark.parametrize("flow", [-1e-4, float("nan"), float("inf"), "lots"])
 def test_bad_supply_flow_is_an_input_error(flow):
     with pytest.raises(InputError) as err:
-        OilSupply(flow_m3_s=flow)
+        OilSupply(inlet_layer="film-fraction", flow_m3_s=flow)
     assert "flow_m3_s" in str(err.value)
 
 
 def test_bad_supply_types_are_input_errors():
     with pytest.raises(InputError):
-        OilSupply(flow_m3_s=1e-4, per="bearing")
+        OilSupply(inlet_layer="film-fraction", flow_m3_s=1e-4, per="bearing")
     with pytest.raises(InputError) as err:
         solve_pad_film(GEO, OIL, film_m=60e-6, supply=3.0, **RUN)
     assert err.value.field == "supply"
@@ -285,7 +285,7 @@ def test_bad_supply_types_are_input_errors():
 
 def test_no_oil_is_a_film_closure_naming_the_flow():
     with pytest.raises(FilmClosureError) as err:
-        solve_pad_film(GEO, OIL, film_m=60e-6, options=ISOTHERMAL, supply=OilSupply(flow_m3_s=0.0), **RUN)
+        solve_pad_film(GEO, OIL, film_m=60e-6, options=ISOTHERMAL, supply=OilSupply(inlet_layer="film-fraction", flow_m3_s=0.0), **RUN)
     assert err.value.what == "supply_flow_m3_s"
 
 
@@ -293,7 +293,7 @@ def test_supply_too_small_for_the_load_is_a_film_closure_naming_the_flow():
     flooded = solve_pad_load(GEO, OIL, load_N=1666.0, options=ISOTHERMAL, **RUN)
     with pytest.raises(FilmClosureError) as err:
         solve_pad_load(GEO, OIL, load_N=1666.0, options=ISOTHERMAL,
-                       supply=OilSupply(flow_m3_s=0.1 * flooded.flow_m3_s), **RUN)
+                       supply=OilSupply(inlet_layer="film-fraction", flow_m3_s=0.1 * flooded.flow_m3_s), **RUN)
     assert err.value.what == "supply_flow_m3_s"
     assert err.value.value == pytest.approx(0.1 * flooded.flow_m3_s)
 
@@ -301,7 +301,7 @@ def test_supply_too_small_for_the_load_is_a_film_closure_naming_the_flow():
 # ----------------------------------------------------------------------------- outputs
 def test_side_supply_is_shared_over_the_pads_and_dataset_has_units(starved, tmp_path):
     flooded, sol, supply, tilt = starved
-    side = OilSupply(flow_m3_s=supply.flow_m3_s * GEO.n_pads, per="side")
+    side = OilSupply(inlet_layer="film-fraction", flow_m3_s=supply.flow_m3_s * GEO.n_pads, per="side")
     same = solve_pad_film(GEO, OIL, film_m=60e-6, options=ISOTHERMAL, tilt=tilt, supply=side, **RUN)
     assert same.load_N == pytest.approx(sol.load_N, rel=1e-12)
     assert same.supply_flow_m3_s == pytest.approx(supply.flow_m3_s, rel=1e-12)

@@ -1,0 +1,75 @@
+"""The library's default inlet layer (issue 20): one inlet for every path that builds a
+directed supply without naming a layer, and the equilibrium a cold-started load-driven pad
+fed a uniform layer returns (the branch from its flat end, ``pad.solver._uniform_layer_branch``).
+"""
+
+import numpy as np
+import pytest
+
+from thrustdyn.case import build_bearing, build_lubricant, build_pad_geometry
+from thrustdyn.case.schema import BearingSpec
+from thrustdyn.pad import DEFAULT_INLET_LAYER, OilSupply, solve_pad_load
+from thrustdyn.units import l_min_to_m3_s, rpm_to_rad_s
+
+OIL = build_lubricant("ISO VG32")
+GEO2 = build_pad_geometry("decamillo-2")
+RUN = dict(speed_rad_s=rpm_to_rad_s(14000.0), inlet_temperature_K=328.15)
+
+
+def test_every_builder_takes_the_one_default_layer():
+    assert DEFAULT_INLET_LAYER == "uniform-thickness"
+    assert OilSupply(flow_m3_s=1e-3).inlet_layer == DEFAULT_INLET_LAYER
+    spec = BearingSpec(name="bearing-2", parameter_set="decamillo-2", clearance_um=600.0,
+                       flow_l_min=270.0)
+    assert spec.inlet_layer == DEFAULT_INLET_LAYER
+    bearing = build_bearing("decamillo-2", clearance_um=600.0, speed_rpm=14000.0,
+                            inlet_temperature_C=55.0, flow_l_min=270.0)
+    assert bearing.side_supply("direct").inlet_layer == DEFAULT_INLET_LAYER
+    assert bearing.side_supply("reverse").inlet_layer == DEFAULT_INLET_LAYER
+
+
+def test_the_rig_case_states_the_default_layer():
+    from thrustdyn.case import load_case
+    from thrustdyn.parameter_sets import RIG_INLET_LAYER
+
+    case = load_case("decamillo-rig")
+    assert {b.name: b.inlet_layer for b in case.bearings} == dict(RIG_INLET_LAYER)
+    assert set(RIG_INLET_LAYER.values()) == {DEFAULT_INLET_LAYER}
+
+
+def test_cold_start_at_5_kN_is_on_the_branch_continued_from_heavier_loads():
+    """Bearing #2, 270 l/min (135 a side), THD, 21 × 31: a direct cold solve at 5 kN per side
+    used to land on a rolled equilibrium (pivot film 54.0 µm, roll 0.13 mrad). The cold start
+    now returns the equilibrium on the branch; second method: the branch followed down from
+    40 kN (cold) by warm-started load steps, as the side tables follow it."""
+    bearing = build_bearing("decamillo-2", clearance_um=600.0, speed_rpm=14000.0,
+                            inlet_temperature_C=55.0, flow_l_min=270.0)
+    supply = bearing.side_supply("direct")
+    sol = None
+    for load_kN in (40.0, 20.0, 10.0, 5.0):
+        sol = solve_pad_load(GEO2, OIL, load_N=1e3 * load_kN / GEO2.n_pads, initial_guess=sol,
+                             supply=supply, **RUN)
+    followed = sol
+    cold = solve_pad_load(GEO2, OIL, load_N=5e3 / GEO2.n_pads, supply=supply, **RUN)
+    assert cold.inlet_fill_fraction < 1.0
+    assert cold.film_pivot_m == pytest.approx(followed.film_pivot_m, rel=1e-6)
+    assert cold.roll_rad == pytest.approx(followed.roll_rad, rel=1e-3, abs=1e-9)
+    assert abs(cold.roll_rad) < 2e-5  # not the rolled equilibrium (1.3e-4 rad)
+
+
+@pytest.mark.parametrize("load_kN", [0.5, 6.0, 1000.0])
+def test_cold_start_agrees_with_the_warm_branch_on_both_sides_of_the_onset(load_kN):
+    """Below and far above the onset of starvation (1000 kN: flooded, fill 1) the cold start
+    gives the state a warm start from a neighbouring load gives (isothermal, coarse grid)."""
+    from thrustdyn.pad import PadSolverOptions
+
+    options = PadSolverOptions(thermal=False, n_r=11, n_theta=15)
+    supply = OilSupply(flow_m3_s=l_min_to_m3_s(135.0), per="side")
+    cold = solve_pad_load(GEO2, OIL, load_N=1e3 * load_kN / GEO2.n_pads, supply=supply,
+                          options=options, **RUN)
+    near = solve_pad_load(GEO2, OIL, load_N=1.2e3 * load_kN / GEO2.n_pads, supply=supply,
+                          options=options, **RUN)
+    warm = solve_pad_load(GEO2, OIL, load_N=1e3 * load_kN / GEO2.n_pads, supply=supply,
+                          options=options, initial_guess=near, **RUN)
+    assert cold.film_pivot_m == pytest.approx(warm.film_pivot_m, rel=1e-6)
+    assert np.sign(cold.inlet_fill_fraction - 1.0) == np.sign(warm.inlet_fill_fraction - 1.0)
