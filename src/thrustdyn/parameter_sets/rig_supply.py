@@ -44,9 +44,10 @@ Assumed where the paper is silent:
   proportion to the pad's own gap: ``"uniform-thickness"`` (a layer of uniform content, the
   flat gap the supply fills; ``thrustdyn.pad.supply`` "Inlet layer", with its sources). The
   groove's own distribution (its feed holes, centrifugal spreading) is not given, so no
-  radially varying layer is assumed. The library's default stays ``"film-fraction"`` (the
-  former model), which the rig case no longer uses. In the stated flooded housings (R1) there
-  is no inlet layer and R6 has no effect.
+  radially varying layer is assumed. The library's default is the same layer
+  (``thrustdyn.pad.DEFAULT_INLET_LAYER``, for the same reason), so the rig's directed
+  alternative, the commands that build a bearing by name and the main job's stages use one
+  inlet. In the stated flooded housings (R1) there is no inlet layer and R6 has no effect.
 
 Consequence: with no ``flow_l_min`` the arrangement has no effect (the main job's Table 4
 results); with one (``--flow-l-min``, the flow sweep) the pads stay full and the supply sets the
