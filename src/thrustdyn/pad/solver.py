@@ -378,8 +378,20 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
     filled film (an unconnected equilibrium of the starved pad, or a supply above the demand)
     is never returned in place of the flooded equilibrium and its continuation. Starved
     equilibria reached directly equal the continued ones to the Newton tolerances
-    (tests/pad/test_supply.py)."""
-    if guess is None or _starved_guess(guess):
+    (tests/pad/test_supply.py).
+
+    Rule for a cold load-driven start fed a uniform-thickness layer (stated): no direct
+    solve; the equilibrium returned is the flooded pad at that load continued in the supply
+    down to it, the state a pad reaches when its oil is lowered from plenty to the given
+    supply. The free pad fed a uniform layer has other, rolled starved equilibria at light
+    loads that a direct cold solve can land on (bearing #2, 135 l/min a side, THD, 5 kN per
+    side: pivot film 54.0 µm, roll 0.13 mrad, against 57.18 µm and 0.007 mrad on the branch
+    the side tables follow down from the onset; tests/pad/test_default_inlet_layer.py).
+    Warm starts (the tables, the continuations) keep the direct solve."""
+    # a cold load-driven start fed a uniform layer: no direct solve (it can land on a rolled
+    # equilibrium of the free pad); the flooded pad continued in the supply (below)
+    direct_allowed = not (guess is None and mode == "load" and _inlet_layer(pb) == "uniform-thickness")
+    if direct_allowed and (guess is None or _starved_guess(guess)):
         if guess is None and mode == "load":  # the cold start's film, kept inside the saturated gap
             h_start = min(hp, STARVED_START_FILM_FRACTION * saturated_film_m(
                 pb.grid, pb.available_flow_m3_s, pb.speed_rad_s))
@@ -982,12 +994,6 @@ def solve_pad_load(
                   film_offset_m, None, supply)
     _refuse_supply_below_min_film(pb)
     w = _positive("load_N", load_N)
-    if initial_guess is None and _inlet_layer(pb) == "uniform-thickness":
-        branch = _uniform_layer_branch(geometry, lubricant, w, pb, speed_rad_s=speed_rad_s,
-                                       inlet_temperature_K=inlet_temperature_K, options=options,
-                                       film_offset_m=film_offset_m, supply=supply)
-        if branch is not None:
-            return branch
     if _starved_guess(initial_guess):  # the starved film hardly moves with the load
         h0 = initial_guess.film_pivot_m
     elif initial_guess is not None:
@@ -1007,58 +1013,6 @@ def solve_pad_load(
     if st.film_m.min() < pb.options.min_film_m:
         _raise_closure(pb, st, w)
     return _result(pb, st, en, it, free_tilt=True)
-
-
-BRANCH_START_FILM_DEFICIT = 1e-3
-"""The cold start of a load-driven solve fed a uniform-thickness layer begins on its starved
-branch at the pivot film (1 − BRANCH_START_FILM_DEFICIT)·h_sat, next to the branch's zero-load
-end (``_uniform_layer_branch``)."""
-
-BRANCH_LOAD_STEP = 1.5
-"""Load ratio of one step of that cold start's continuation up the branch (halved in its
-logarithm when a step fails)."""
-
-
-def _uniform_layer_branch(geometry, lubricant, load_N, pb: _Problem, **run) -> PadSolution | None:
-    """The equilibrium at ``load_N`` of a pad fed a uniform-thickness layer, reached along its
-    starved branch from the branch's zero-load end; None when the branch cannot be followed
-    (the caller then solves from its usual cold start).
-
-    Rule (stated): of the free pad's equilibria at a load, the one returned is on the branch
-    that runs from the flat film the supply fills (h = h_sat, no tilt, zero load: the closed
-    form, ``pad.cavitation.saturated_film_m``) up to the onset of starvation and on to the
-    flooded pad. That is the family the bearing's side tables are built on (continued down
-    from the onset, ``bearing.side_curve``; W(h) is monotone along it, so the two directions
-    meet the same states), and the one a pad follows as the thrust on it grows from zero at a
-    steady supply. A direct cold solve can also land on other, rolled equilibria of the same
-    load (bearing #2, 135 l/min a side, THD, at 5 kN per side: a pivot film of 54.0 µm and a
-    roll of 0.13 mrad against 57.18 µm and 0.007 mrad on the branch; tests/pad/
-    test_inlet_layer.py); they are not connected to the flooded pad along the load.
-
-    Method: the film-driven solve at (1 − ``BRANCH_START_FILM_DEFICIT``)·h_sat (a simple root
-    next to the flat end), then load-driven solves warm-started from the one before, the load
-    multiplied by ``BRANCH_LOAD_STEP`` (a step that fails is shortened) until ``load_N``;
-    past the onset the warm start is the flooded film and the solve the usual flooded one.
-    """
-    h_sat = saturated_film_m(pb.grid, pb.available_flow_m3_s, pb.speed_rad_s)
-    try:
-        sol = solve_pad_film(geometry, lubricant, film_m=(1.0 - BRANCH_START_FILM_DEFICIT) * h_sat,
-                             **run)
-    except (ConvergenceError, FilmClosureError):
-        return None
-    log_step = math.log(BRANCH_LOAD_STEP)
-    while True:
-        w = (load_N if sol.load_N >= load_N or math.log(load_N / sol.load_N) <= log_step
-             else sol.load_N * math.exp(log_step))
-        try:
-            sol = solve_pad_load(geometry, lubricant, load_N=w, initial_guess=sol, **run)
-        except (ConvergenceError, FilmClosureError):
-            log_step *= 0.5
-            if log_step < 0.01:
-                return None
-            continue
-        if w == load_N:
-            return sol
 
 
 def _starved_load_from_above(geometry, lubricant, load_N, error, **run) -> PadSolution:
