@@ -10,7 +10,7 @@ from thrustdyn.errors import ConvergenceError, InputError
 from thrustdyn.studies import self_excited
 from thrustdyn.studies.self_excited import BaseInputs, linear_stability_crossing
 
-BASE = BaseInputs(flow_l_min=1500.0)
+BASE = BaseInputs(inlet_layer="film-fraction", flow_l_min=1500.0)
 
 
 def _fake(zeta):

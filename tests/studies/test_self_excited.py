@@ -16,7 +16,7 @@ from thrustdyn.studies.self_excited import (
     self_excited_analysis, system_factory, time_integration_check,
 )
 
-BASE = BaseInputs(flow_l_min=1500.0)
+BASE = BaseInputs(inlet_layer="film-fraction", flow_l_min=1500.0)
 PARAMETER = "pivot-damping-N-m-s-rad"
 
 
@@ -34,7 +34,7 @@ def test_hopf_point_is_where_the_linear_model_turns_stable(damping_scan):
     assert 0.0 < hopf.value < 8.0
     assert hopf.tolerance <= 8e-6
     assert hopf.criticality in ("supercritical", "subcritical")
-    _, linear = build(BaseInputs(flow_l_min=1500.0, pivot_damping_N_m_s_rad=hopf.value))
+    _, linear = build(BaseInputs(inlet_layer="film-fraction", flow_l_min=1500.0, pivot_damping_N_m_s_rad=hopf.value))
     ld = linear.least_damped
     assert abs(ld.damping_ratio) < 2e-3
     assert hopf.frequency_Hz == pytest.approx(ld.damped_frequency_Hz, rel=3e-3)
@@ -127,7 +127,7 @@ def test_the_meniscus_lag_moves_the_hopf_point_linearly_in_its_time_constant():
     from thrustdyn.studies.self_excited import fill_lag_hopf_points
 
     shifts = []
-    near = BaseInputs(flow_l_min=1500.0, pivot_damping_N_m_s_rad=2.3)
+    near = BaseInputs(inlet_layer="film-fraction", flow_l_min=1500.0, pivot_damping_N_m_s_rad=2.3)
     for scale in (0.0, 0.005, 0.01):
         (h,) = fill_lag_hopf_points(near, PARAMETER, 2.0, 2.6, time_constant_scale=scale,
                                     n_steps=1, tol=1e-6)
@@ -156,6 +156,6 @@ def test_fill_lag_hopf_points_refuses_in_one_line_a_range_where_the_linear_model
     from thrustdyn.studies.self_excited import BaseInputs, fill_lag_hopf_points
 
     with pytest.raises(InputError, match="no film at flow-l-min = 10 ") as info:
-        fill_lag_hopf_points(BaseInputs(flow_l_min=1500.0, lubrication="directed"),
+        fill_lag_hopf_points(BaseInputs(inlet_layer="film-fraction", flow_l_min=1500.0, lubrication="directed"),
                              "flow-l-min", 10.0, 1600.0, n_steps=2)
     assert "\n" not in str(info.value)

@@ -49,7 +49,7 @@ def test_supercritical_crossing_cycles_against_the_closed_form_and_time_integrat
     """σ = −1: ℓ₁ = σ/(2mω₀) = −0.5 (Liénard averaging), stable cycles below P_C of van der
     Pol's rescaled amplitude √μ·(2 + μ²/96); three tables built, one more for the check."""
     built = _plant(monkeypatch, -1.0, 0.0)
-    r = cycles_at_crossing(BaseInputs(flow_l_min=1500.0), _crossing(), node_step=25.0,
+    r = cycles_at_crossing(BaseInputs(inlet_layer="film-fraction", flow_l_min=1500.0), _crossing(), node_step=25.0,
                            harmonics=9, max_points=40, **SCALES)
     assert r.hopf.criticality == "supercritical"
     assert r.hopf.value == pytest.approx(P_C, abs=1e-6)
@@ -76,7 +76,7 @@ def test_subcritical_crossing_gives_the_hysteresis_interval(monkeypatch):
     the fold of cycles at μ = −σ²/(8κ) = −0.05 (averaging, O(σ)): hysteresis over
     (P_C, P_C + 5) l/min, the large cycles beyond the fold stable."""
     _plant(monkeypatch, 0.2, 0.1)
-    r = cycles_at_crossing(BaseInputs(flow_l_min=1500.0), _crossing(), node_step=25.0,
+    r = cycles_at_crossing(BaseInputs(inlet_layer="film-fraction", flow_l_min=1500.0), _crossing(), node_step=25.0,
                            harmonics=9, max_points=60, **SCALES)
     assert r.hopf.criticality == "subcritical"
     (lo, hi), = r.branch.hysteresis_intervals
@@ -96,7 +96,7 @@ def test_the_stage_row_takes_the_cycles(monkeypatch):
     from thrustdyn.studies.rig.stages.limit_cycles import LocatedCrossing
 
     _plant(monkeypatch, 0.2, 0.1)
-    r = cycles_at_crossing(BaseInputs(flow_l_min=1500.0), _crossing(), node_step=25.0,
+    r = cycles_at_crossing(BaseInputs(inlet_layer="film-fraction", flow_l_min=1500.0), _crossing(), node_step=25.0,
                            harmonics=5, max_points=60, **SCALES)
     row = LocatedCrossing(case="c", load_kN=2.0, flow_l_min=P_C + 0.2, tolerance_l_min=0.5,
                           frequency_Hz=0.16, stabilising=True).with_cycles(r)

@@ -16,7 +16,7 @@ from thrustdyn.studies.self_excited import (
     time_integration_check,
 )
 
-LAGGED = BaseInputs(flow_l_min=1500.0, meniscus_lag_scale=1.0)
+LAGGED = BaseInputs(inlet_layer="film-fraction", flow_l_min=1500.0, meniscus_lag_scale=1.0)
 PARAMETER = "pivot-damping-N-m-s-rad"
 
 
@@ -32,7 +32,7 @@ def test_the_lagged_hopf_point_against_the_linear_model_with_the_lag(lagged_scan
     root) crosses at the same pivot damping within 1 % and the same frequency within 0.5 %
     (the tables' accuracy: 0.5 % on the lag-free point)."""
     (hopf,) = lagged_scan.scan.points
-    (linear,) = fill_lag_hopf_points(BaseInputs(flow_l_min=1500.0, pivot_damping_N_m_s_rad=4.9),
+    (linear,) = fill_lag_hopf_points(BaseInputs(inlet_layer="film-fraction", flow_l_min=1500.0, pivot_damping_N_m_s_rad=4.9),
                                      PARAMETER, 4.6, 5.2, time_constant_scale=1.0, n_steps=1,
                                      tol=1e-5)
     assert hopf.value == pytest.approx(linear.value_lagged, rel=1e-2)
@@ -50,7 +50,7 @@ def test_the_lagged_small_cycles_tend_to_the_linear_frequency(lagged_scan):
     df = np.abs(branch.frequency_Hz - f_h)
     assert df[0] <= 5e-4 * f_h
     assert df[0] < df[-1] and branch.amplitude_m[0, 0] < branch.amplitude_m[-1, 0]
-    (linear,) = fill_lag_hopf_points(BaseInputs(flow_l_min=1500.0, pivot_damping_N_m_s_rad=4.9),
+    (linear,) = fill_lag_hopf_points(BaseInputs(inlet_layer="film-fraction", flow_l_min=1500.0, pivot_damping_N_m_s_rad=4.9),
                                      PARAMETER, 4.6, 5.2, time_constant_scale=1.0, n_steps=1,
                                      tol=1e-5)
     assert branch.frequency_Hz[0] == pytest.approx(linear.frequency_lagged_Hz, rel=5e-3)

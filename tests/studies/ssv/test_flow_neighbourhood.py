@@ -18,7 +18,7 @@ from thrustdyn.studies.ssv.point import SsvOptions, unstable_point_cycle
 
 def test_the_change_of_stability_along_the_flow_is_located_about_the_point():
     inputs = BaseInputs(bearing="decamillo-2", clearance_um=600.0, flow_l_min=1500.0,
-                        load_kN=2.0, lubrication="directed")
+                        inlet_layer="film-fraction", load_kN=2.0, lubrication="directed")
     m = unstable_point_cycle(inputs, "bearing-2", SsvOptions(cycle_time_integration=False),
                              ("given",), "no Hopf point along the load")
     assert not m.present and m.reason.startswith("not located")
