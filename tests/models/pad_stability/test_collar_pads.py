@@ -22,7 +22,7 @@ def starved_case():
     bearing = build_bearing("decamillo-2", clearance_um=600, speed_rpm=14000,
                             inlet_temperature_C=55, lubricant="ISO VG32",
                             pad_options=PadSolverOptions(n_r=21, n_theta=31), flow_l_min=1500,
-                            flow_split_direct=0.5)
+                            flow_split_direct=0.5, inlet_layer="film-fraction")
     linear = pad_stability(bearing, rotor_mass_kg=213.0, load_N=kn_to_n(2.0))
     system = collar_pads_system(bearing, linear.operating_point, rotor_mass_kg=213.0,
                                 pad_sets=linear.system.pad_sets)

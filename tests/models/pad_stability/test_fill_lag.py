@@ -14,7 +14,8 @@ from thrustdyn.models.pad_stability.fill_lag import collar_mode_with_fill_lag
 @pytest.fixture(scope="module")
 def case():
     bearing = build_bearing("decamillo-2", clearance_um=600, speed_rpm=14000,
-                            inlet_temperature_C=55, flow_l_min=1500)
+                            inlet_temperature_C=55, flow_l_min=1500,
+                            inlet_layer="film-fraction")
     return bearing, pad_stability(bearing, rotor_mass_kg=213.0, load_N=2000.0)
 
 
