@@ -378,8 +378,20 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
     filled film (an unconnected equilibrium of the starved pad, or a supply above the demand)
     is never returned in place of the flooded equilibrium and its continuation. Starved
     equilibria reached directly equal the continued ones to the Newton tolerances
-    (tests/pad/test_supply.py)."""
-    if guess is None or _starved_guess(guess):
+    (tests/pad/test_supply.py).
+
+    Rule for a cold load-driven start fed a uniform-thickness layer (stated): no direct
+    solve; the equilibrium returned is the flooded pad at that load continued in the supply
+    down to it, the state a pad reaches when its oil is lowered from plenty to the given
+    supply. The free pad fed a uniform layer has other, rolled starved equilibria at light
+    loads that a direct cold solve can land on (bearing #2, 135 l/min a side, THD, 5 kN per
+    side: pivot film 54.0 µm, roll 0.13 mrad, against 57.18 µm and 0.007 mrad on the branch
+    the side tables follow down from the onset; tests/pad/test_default_inlet_layer.py).
+    Warm starts (the tables, the continuations) keep the direct solve."""
+    # a cold load-driven start fed a uniform layer: no direct solve (it can land on a rolled
+    # equilibrium of the free pad); the flooded pad continued in the supply (below)
+    direct_allowed = not (guess is None and mode == "load" and _inlet_layer(pb) == "uniform-thickness")
+    if direct_allowed and (guess is None or _starved_guess(guess)):
         if guess is None and mode == "load":  # the cold start's film, kept inside the saturated gap
             h_start = min(hp, STARVED_START_FILM_FRACTION * saturated_film_m(
                 pb.grid, pb.available_flow_m3_s, pb.speed_rad_s))
