@@ -46,8 +46,8 @@ def reduced_impedance(K, C, pad_inertia_kg_m2: float, frequency_rad_s, fill_lag=
         Pad inertia J about the pivot [kg·m²], >= 0.
     frequency_rad_s : float or array_like
         ω [rad/s], >= 0.
-    fill_lag : FillLag, optional
-        A starved pad's lagged inlet fill (:func:`thrustdyn.pad.dynamics.pad_fill_lag`);
+    fill_lag : FillLag or InletStripLag, optional
+        A starved pad's lagged fill, either inlet layer (:func:`thrustdyn.pad.dynamics.pad_fill_lag`);
         None: quasi-static fill.
 
     Returns
@@ -80,9 +80,10 @@ def reduced_coefficients_from_pad(K, C, pad_inertia_kg_m2: float, frequency_rad_
         Pad inertia J [kg·m²].
     frequency_rad_s : float or array_like
         ω [rad/s]; at ω = 0, c is the limit c0 of :func:`free_tilt_limit`.
-    fill_lag : FillLag, optional
-        A starved pad's lagged inlet fill; None: quasi-static fill. At ω → 0 its term is
-        iωτ·m ⊗ a_K + O(ω²): k(0) is the quasi-static one, c(0) that of C + τ·m ⊗ a_K.
+    fill_lag : FillLag or InletStripLag, optional
+        A starved pad's lagged fill (either inlet layer); None: quasi-static fill. At ω → 0
+        its term is iω·ΔC₀ + O(ω²) (ΔC₀ its ``low_frequency_damping()``: τ·m ⊗ a_K, F·T·a_K):
+        k(0) is the quasi-static one, c(0) that of C + ΔC₀.
 
     Returns
     -------
@@ -95,8 +96,7 @@ def reduced_coefficients_from_pad(K, C, pad_inertia_kg_m2: float, frequency_rad_
     with np.errstate(divide="ignore", invalid="ignore"):
         c = np.where(omega > 0, np.imag(z) / np.where(omega > 0, omega, 1.0), 0.0)
     if np.any(omega == 0):
-        C0 = C if fill_lag is None else np.asarray(C, dtype=float) + fill_lag.time_constant_s * np.outer(
-            fill_lag.force_per_void, fill_lag.void_stiffness)
+        C0 = C if fill_lag is None else np.asarray(C, dtype=float) + fill_lag.low_frequency_damping()
         c = np.where(omega == 0, free_tilt_limit(K, C0)[1], c)
     return k, c
 

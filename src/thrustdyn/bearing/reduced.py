@@ -4,7 +4,9 @@ At collar position x, each side's pads are solved (free-tilt equilibrium), their
 coefficients condensed onto the axial DOF with the pad inertia (condensation.py), and the sides
 added: k(x, ω) = N_dir·k_pad,dir(x, ω) + N_rev·k_pad,rev(cl − x, ω), likewise c. ω → 0 gives
 the free-tilt (massless pad) limit, ω → ∞ the frozen-tilt one. A starved side's inlet fill
-may be a lagged state (``fill_lag=True``, :class:`thrustdyn.pad.dynamics.FillLag`).
+may be lagged (``fill_lag=True``), for either inlet layer of the side's supply: the
+film-fraction inlet's void (:class:`thrustdyn.pad.dynamics.FillLag`) or the uniform-thickness
+inlet's starved strip (:class:`thrustdyn.pad.dynamics.InletStripLag`).
 """
 
 from __future__ import annotations
@@ -34,7 +36,8 @@ def side_pad_coefficients(bearing, geometry, film_m: float, fill_lag: bool = Fal
     -------
     K, C : numpy.ndarray
         3×3 (:func:`thrustdyn.pad.pad_dynamic_coefficients`); with ``fill_lag``, K, C and
-        the :class:`thrustdyn.pad.dynamics.FillLag` or None.
+        the lag of the side's inlet layer (:func:`thrustdyn.pad.dynamics.pad_fill_lag`:
+        FillLag, InletStripLag or None).
     """
     from thrustdyn.pad import pad_dynamic_coefficients, solve_pad_film
 
@@ -74,8 +77,11 @@ def reduced_coefficients(bearing, x_m: float, frequency_rad_s, fill_lag: bool = 
     frequency_rad_s : float or array_like
         ω [rad/s] (ω > 0 needs the pads' inertia).
     fill_lag : bool
-        A starved side's inlet fill as a lagged state (:class:`thrustdyn.pad.dynamics.FillLag`,
-        τ = 2(2π/N − φ_w)/Ω); False (default): quasi-static fill, today's coefficients.
+        A starved side's fill as lagged states, for the inlet layer of the bearing's supply
+        (``bearing.oil_supply.inlet_layer``): the film-fraction inlet's void
+        (:class:`thrustdyn.pad.dynamics.FillLag`, τ = 2(2π/N − φ_w)/Ω) or the
+        uniform-thickness inlet's starved strip (:class:`thrustdyn.pad.dynamics.InletStripLag`);
+        False (default): quasi-static fill, today's coefficients.
 
     Returns
     -------

@@ -237,6 +237,75 @@ class MassConservingSolution:
         border += [0.0] * len(squeeze_rhs_units)
         return np.asarray(self._solve_with_void(nodes, border)[1], dtype=float)
 
+    def void_sensitivities(self, base_rhs: list[np.ndarray], dh_fields: list[np.ndarray],
+                           d_conductances: list[Conductances],
+                           squeeze_rhs_units: list[np.ndarray] = (),
+                           squeeze_fields: list = ()) -> np.ndarray:
+        """Quasi-static δs of the cavitated and starved nodes for film perturbations (as
+        :meth:`pressure_sensitivities`) and squeeze rates (as :meth:`squeeze_response`), at
+        fixed active sets and fixed oil reaching the leading edge.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``(n_perturbations, n_r, n_θ)``: δs per unit of each perturbation, film
+            changes first; 0 off the cavitated set.
+        """
+        nodes, border = self._film_rhs(base_rhs, dh_fields, d_conductances)
+        nodes += [u + self.cell_area_m2 * self.void * f for u, f in zip(squeeze_rhs_units, squeeze_fields)]
+        border += [0.0] * len(squeeze_rhs_units)
+        return np.stack(self._solve_all(nodes, border)[1])
+
+    def unit_source_responses(self, nodes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(δp, δs) of a unit oil source [m³/s] in the balance of each given node, at fixed
+        active sets, film and oil reaching the leading edge.
+
+        Parameters
+        ----------
+        nodes : numpy.ndarray of bool
+            Mask of ``film_m.shape``: the nodes whose balance gets the source (k of them,
+            in C order).
+
+        Returns
+        -------
+        dp, ds : numpy.ndarray
+            Shape ``(k, n_r, n_θ)`` each: pressure [Pa] on the full film and void [-] on the
+            cavitated set, per m³/s of source in node k's balance (left-hand side form: the
+            source enters as a right-hand side of +1).
+        """
+        index = np.flatnonzero(np.asarray(nodes, bool).ravel())
+        rhs = []
+        for k in index:
+            unit = np.zeros(self.film_m.size)
+            unit[k] = 1.0
+            rhs.append(unit.reshape(self.film_m.shape))
+        p, s = self._solve_all(rhs, [0.0] * len(rhs))
+        return np.stack(p), np.stack(s)
+
+    def _solve_all(self, node_rhs: list[np.ndarray], border: list[float]):
+        """Pressure fields on the full film and void fields on the cavitated set."""
+        shape = self.film_m.shape
+        interior = self.contact | self.free
+        stacked = np.stack([np.append(np.where(interior, r, 0.0).ravel(), e)
+                            for r, e in zip(node_rhs, border)], axis=1)
+        x = self.lu.raw.solve(stacked)[:-1]
+        return ([np.where(self.free, x[:, k].reshape(shape), 0.0) for k in range(len(node_rhs))],
+                [np.where(self.contact, x[:, k].reshape(shape), 0.0) for k in range(len(node_rhs))])
+
+    def inlet_strip(self) -> np.ndarray:
+        """The starved inlet strip: in each row fed by a uniform-thickness layer that starves
+        (``starved_rows``), the cavitated nodes upstream of the row's first full-film node
+        (the whole row when it has none). Mask of ``film_m.shape``; all False for the
+        film-fraction inlet."""
+        strip = np.zeros(self.film_m.shape, dtype=bool)
+        if self.starved_rows is None:
+            return strip
+        for i in np.flatnonzero(self.starved_rows):
+            full = np.flatnonzero(self.free[i, 1:-1])
+            end = 1 + (full[0] if full.size else self.film_m.shape[1] - 2)
+            strip[i, 1:end] = self.contact[i, 1:end]
+        return strip
+
     def unit_void_response(self) -> tuple[np.ndarray, float]:
         """(δp, δσ) of a unit change of the oil reaching the leading edge [per m³/s], at fixed
         active sets and film: with it a response at fixed σ, or with σ lagging its quasi-static

@@ -58,9 +58,11 @@ def condensed_pad_impedance(K, C, omega_rad_s, pad_inertia_kg_m2,
         Pivot translation damping c_p [N·s/m] on a compliant pivot.
     tilt_damping_N_m_s_rad : float, optional
         Tilt damping c_t [N·m·s/rad] on pitch and roll.
-    fill_lag : FillLag, optional
-        The lagged inlet fill of a starved pad (:func:`thrustdyn.pad.dynamics.pad_fill_lag`):
-        its term L(ω)·m ⊗ (a_K + iω a_C) is added to Z; None (default): the quasi-static fill.
+    fill_lag : FillLag or InletStripLag, optional
+        The lagged fill of a starved pad, either inlet layer
+        (:func:`thrustdyn.pad.dynamics.pad_fill_lag`): its ``impedance(ω)`` (L(ω)·m ⊗ (a_K +
+        iω a_C), or the strip's matrix form) is added to Z; None (default): the quasi-static
+        fill.
 
     Returns
     -------

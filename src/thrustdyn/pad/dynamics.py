@@ -10,6 +10,7 @@ right-hand side alone. finite_difference_pad_coefficients is the independent sec
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -195,29 +196,134 @@ class FillLag:
         a = self.void_stiffness[None, :] + 1j * w[..., None, None] * self.void_damping[None, :]
         return lag[..., None, None] * self.force_per_void[:, None] * a
 
+    def low_frequency_damping(self) -> np.ndarray:
+        """The lag's damping as ω → 0, ∂(impedance)/∂(iω) at ω = 0: τ·m ⊗ a_K, 3×3 [N·s/m ...]."""
+        return self.time_constant_s * np.outer(self.force_per_void, self.void_stiffness)
+
+    def scaled(self, factor: float) -> "FillLag":
+        """The same lag with τ multiplied by ``factor`` (0: the quasi-static fill)."""
+        return dataclasses.replace(self, time_constant_s=float(factor) * self.time_constant_s)
+
+
+@dataclass(frozen=True)
+class InletStripLag:
+    """The fill of a starved pad fed a uniform-thickness inlet layer, as lagged states: the
+    voids of its starved inlet strip (the cavitated nodes between the leading edge and each
+    starved row's first full-film node) and their contribution to the pad's film impedance.
+
+    What lags. A uniform layer arrives from a steady supply with a fixed content h_in at every
+    starved row, so its leading-edge inflow does not move with the pad (unlike the
+    film-fraction inlet's void σ, :class:`FillLag`). The oil then crosses the strip carried
+    by the collar at U/2 (the Couette flux (Ωr/2)·θh of the JFO cavity) and the full film
+    starts where it meets the film's pressure (the meniscus; at fixed active sets, the void of
+    the strip's last node, which the full film's Poiseuille backflow fills). Oil balance of a
+    strip node k (Elrod–Adams),
+
+        ∂(θh)/∂t·A_k + (net Couette and Poiseuille outflow)_k = 0,    ∂(θh)/∂t = θ ∂h/∂t − h ∂s/∂t,
+
+    whose quasi-static linearisation (``pad.cavitation``) keeps θ ∂h/∂t and drops −h_k A_k ṡ_k.
+    Kept, at fixed active sets, it makes the strip voids y the states of
+
+        T ẏ + y = y_qs = a_K·q + a_C·q̇,      T = −P·H,   H = diag(h_k A_k),
+
+    P the voids' response to a unit oil source in each strip node's balance (so T is the
+    matrix of transport times: a node carried by Couette alone has T_kk = A_k/(Ωr_k Δr/2) =
+    2Δθ/Ω, the time the oil takes to cross it at U/2), and the film forces
+    Q = Q_qs + F·(y − y_qs), F = M·P⁻¹ (M the forces of the unit sources). Harmonic motion:
+
+        Z(ω) = K + iωC + F·iωT(I + iωT)⁻¹·(a_K + iω a_C),
+
+    the matrix form of :class:`FillLag`'s L(ω)·m ⊗ a. It vanishes at ω = 0 or T = 0 (today's
+    K, C exactly); ω → ∞ freezes the strip. Assumptions (stated): fixed active sets (the
+    meniscus moves inside its node; a motion that moves it across nodes is the nonlinear
+    model's), frozen temperature, and the layer's content steady (a steady supply).
+
+    Attributes
+    ----------
+    force_per_void : numpy.ndarray
+        F, shape (3, n) [N, N·m, N·m per unit void of each strip node].
+    void_stiffness : numpy.ndarray
+        a_K = ∂y_qs/∂q, shape (n, 3) [1/m, 1/rad, 1/rad].
+    void_damping : numpy.ndarray
+        a_C = ∂y_qs/∂q̇, shape (n, 3) [s/m, s/rad, s/rad].
+    time_constants_s : numpy.ndarray
+        T, shape (n, n) [s].
+    strip : numpy.ndarray of bool
+        The strip nodes on the pad grid (n of them, in C order).
+    """
+
+    force_per_void: np.ndarray
+    void_stiffness: np.ndarray
+    void_damping: np.ndarray
+    time_constants_s: np.ndarray
+    strip: np.ndarray
+
+    @property
+    def time_constant_s(self) -> float:
+        """The strip's slowest lag [s]: the largest real part of T's eigenvalues."""
+        return float(np.max(np.linalg.eigvals(self.time_constants_s).real))
+
+    def impedance(self, omega_rad_s) -> np.ndarray:
+        """F·iωT(I + iωT)⁻¹·(a_K + iω a_C), complex, shape ``np.shape(omega_rad_s) + (3, 3)``
+        (ω may be complex, ω = −iλ)."""
+        w = np.asarray(omega_rad_s).astype(complex)
+        flat = w.reshape(-1)
+        n = self.time_constants_s.shape[0]
+        iwT = 1j * flat[:, None, None] * self.time_constants_s[None]
+        a = self.void_stiffness[None] + 1j * flat[:, None, None] * self.void_damping[None]
+        lagged = np.linalg.solve(np.eye(n)[None] + iwT, a)
+        out = self.force_per_void[None] @ (iwT @ lagged)
+        return out.reshape(w.shape + (3, 3))
+
+    def low_frequency_damping(self) -> np.ndarray:
+        """The lag's damping as ω → 0: F·T·a_K, 3×3."""
+        return self.force_per_void @ self.time_constants_s @ self.void_stiffness
+
+    def scaled(self, factor: float) -> "InletStripLag":
+        """The same strip with every transport time multiplied by ``factor`` (0: quasi-static)."""
+        return dataclasses.replace(self, time_constants_s=float(factor) * self.time_constants_s)
+
 
 def pad_fill_lag(geometry: PadGeometry, lubricant: Lubricant, solution: PadSolution,
                  options: PadSolverOptions | None = None,
-                 time_constant_s: float | None = None) -> FillLag | None:
-    """The lagged inlet fill of a starved pad (:class:`FillLag`), or None when its inlet is
-    not starved (a flooded or fed pad has no meniscus to lag) or is fed a uniform-thickness
-    layer (``OilSupply.inlet_layer``: the layer of a steady supply arrives unchanged whatever
-    the pad does; only the film-fraction inlet's void lags).
+                 time_constant_s: float | None = None) -> FillLag | InletStripLag | None:
+    """The lagged fill of a starved pad, for either inlet layer (``OilSupply.inlet_layer``),
+    or None when its inlet is not starved (a flooded or fed pad has no fill to lag).
+
+    - film-fraction inlet: its inlet void σ as one lagged state (:class:`FillLag`, τ =
+      :func:`fill_lag_time_constant_s`, the groove-to-meniscus transport at U/2);
+    - uniform-thickness inlet: the voids of its starved inlet strip as lagged states
+      (:class:`InletStripLag`, the storage −h ∂s/∂t of the Elrod–Adams balance kept on the
+      strip; its transport times follow from the film). None when no row starves or no
+      starved row has a strip node (the meniscus at the leading edge).
 
     Parameters
     ----------
     geometry, lubricant, solution, options
         As for :func:`pad_dynamic_coefficients` (same linearisation, frozen temperature).
     time_constant_s : float, optional
-        τ [s], >= 0; default :func:`fill_lag_time_constant_s`.
+        τ [s], >= 0, of the film-fraction inlet; default :func:`fill_lag_time_constant_s`.
+        Not for the uniform-thickness inlet (its times come from the film; scale them with
+        :meth:`InletStripLag.scaled`).
 
     Returns
     -------
-    FillLag or None
+    FillLag, InletStripLag or None
+
+    Raises
+    ------
+    InputError
+        For a bad ``time_constant_s``, or one given for a uniform-thickness inlet.
     """
     from thrustdyn.errors import InputError
 
     lin = FilmLinearisation.at_solution(geometry, solution, options)
+    rey = lin.reynolds_solution
+    if getattr(rey, "inlet_layer_m", None) is not None:
+        if time_constant_s is not None:
+            raise InputError("time_constant_s", time_constant_s, "the uniform-thickness inlet's "
+                             "transport times come from the film (InletStripLag.scaled)")
+        return _inlet_strip_lag(lin)
     if not lin.inlet_starved:
         return None
     tau = fill_lag_time_constant_s(geometry, solution) if time_constant_s is None else float(time_constant_s)
@@ -229,3 +335,20 @@ def pad_fill_lag(geometry: PadGeometry, lubricant: Lubricant, solution: PadSolut
     m = generalised_forces(lin.grid, p_u) / sigma_u
     return FillLag(force_per_void=m, void_stiffness=np.asarray(a[:3]),
                    void_damping=np.asarray(a[3:]), time_constant_s=tau)
+
+
+def _inlet_strip_lag(lin: FilmLinearisation) -> InletStripLag | None:
+    """:class:`InletStripLag` of a uniform-thickness inlet's linearisation (its docstring)."""
+    rey = lin.reynolds_solution
+    strip = rey.inlet_strip()
+    if not strip.any():
+        return None
+    shapes = film_shapes(lin.grid)
+    a = lin.void_sensitivities(shapes, shapes)[:, strip].T  # (n, 6)
+    dp, ds = rey.unit_source_responses(strip)
+    P = ds[:, strip].T  # P[k, l]: void of node k per unit source in node l
+    M = generalised_forces(lin.grid, dp)  # (3, n)
+    H = (lin.film_m * rey.cell_area_m2)[strip]
+    F = np.linalg.solve(P.T, M.T).T  # M·P⁻¹
+    return InletStripLag(force_per_void=F, void_stiffness=a[:, :3], void_damping=a[:, 3:],
+                         time_constants_s=-P * H[None, :], strip=strip)

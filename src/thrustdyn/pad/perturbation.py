@@ -210,14 +210,7 @@ class FilmLinearisation:
             the perturbation], film changes first; zero on the edges and the cavitated set.
         """
         g = self.grid
-        p = self.reynolds_solution.pressure_Pa
-        e_r, e_t = self.film_exponents
-        rhs, d_conds = [], []
-        for dh in film_changes:
-            rel = dh / self.film_m
-            d_cond = conductances(g, self.g_r * e_r * rel, self.g_theta * e_t * rel)
-            rhs.append(couette_rhs(g, dh, self.speed_rad_s) - apply_operator(d_cond, p))
-            d_conds.append(d_cond)
+        rhs, d_conds = self._film_change_rhs(film_changes)
         rey = self.reynolds_solution
         if isinstance(rey, MassConservingSolution):  # its void, inlet and storage terms
             dps = rey.pressure_sensitivities(rhs, list(film_changes), d_conds) if rhs else []
@@ -258,6 +251,38 @@ class FilmLinearisation:
         if not self.inlet_starved:
             raise InputError("solution", "inlet not starved", "has no inlet void to perturb")
         g = self.grid
+        rhs, d_conds = self._film_change_rhs(film_changes)
+        return self.reynolds_solution.inlet_void_sensitivities(
+            rhs, list(film_changes), d_conds, [squeeze_rhs(g, rate) for rate in squeeze_rates],
+            list(squeeze_rates))
+
+    def void_sensitivities(self, film_changes: Sequence[np.ndarray] = (),
+                           squeeze_rates: Sequence = ()) -> np.ndarray:
+        """Quasi-static change δs of the void s = 1 − θ of every cavitated or starved node per
+        unit of each perturbation (film changes first), at the fixed oil reaching the leading
+        edge (a mass-conserving film only).
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``(n_perturbations, *grid.shape)``, 0 off the cavitated set.
+
+        Raises
+        ------
+        InputError
+            If the film is not mass-conserving (no void unknowns).
+        """
+        rey = self.reynolds_solution
+        if not isinstance(rey, MassConservingSolution):
+            raise InputError("solution", "Swift-Stieber film", "has no void to perturb")
+        rhs, d_conds = self._film_change_rhs(film_changes)
+        return rey.void_sensitivities(rhs, list(film_changes), d_conds,
+                                      [squeeze_rhs(self.grid, rate) for rate in squeeze_rates],
+                                      list(squeeze_rates))
+
+    def _film_change_rhs(self, film_changes):
+        """Right-hand sides δb − δA·p and conductance changes of film changes δh."""
+        g = self.grid
         p = self.reynolds_solution.pressure_Pa
         e_r, e_t = self.film_exponents
         rhs, d_conds = [], []
@@ -266,9 +291,7 @@ class FilmLinearisation:
             d_cond = conductances(g, self.g_r * e_r * rel, self.g_theta * e_t * rel)
             rhs.append(couette_rhs(g, dh, self.speed_rad_s) - apply_operator(d_cond, p))
             d_conds.append(d_cond)
-        return self.reynolds_solution.inlet_void_sensitivities(
-            rhs, list(film_changes), d_conds, [squeeze_rhs(g, rate) for rate in squeeze_rates],
-            list(squeeze_rates))
+        return rhs, d_conds
 
     def force_sensitivities(self, film_changes: Sequence[np.ndarray] = (),
                             squeeze_rates: Sequence = (),

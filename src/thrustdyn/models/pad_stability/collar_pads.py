@@ -556,8 +556,7 @@ def collar_pads_system(bearing, operating_point, *, rotor_mass_kg: float, pad_se
         for st in operating_point.sides:
             lag = pad_fill_lag(st.geometry, bearing.lubricant, st.solution, bearing.pad_options)
             if lag is not None:
-                lags[st.side] = dataclasses.replace(
-                    lag, time_constant_s=float(scale) * lag.time_constant_s)
+                lags[st.side] = lag.scaled(scale)
     sets = {ps.side: ps for ps in pad_sets}
     if tables is None:
         built = []

@@ -20,7 +20,6 @@ Scope: rigid pivots and no collar tilt DOFs (the rig's default); others are refu
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -174,8 +173,7 @@ def collar_mode_with_fill_lag(result, bearing, time_constant_scale: float = 1.0)
     n_steps = math.ceil(time_constant_scale / CONTINUATION_STEP)
     for step in range(1, n_steps + 1):
         scale = time_constant_scale * step / n_steps
-        scaled = [None if lag is None else dataclasses.replace(
-            lag, time_constant_s=scale * lag.time_constant_s) for lag in lags]
+        scaled = [None if lag is None else lag.scaled(scale) for lag in lags]
         lagged = _root(_characteristic(system, result.rotor_mass_kg, scaled), lagged)
     return FillLagMode(eigenvalue_quasi_static=quasi_static, eigenvalue_lagged=lagged,
                        time_constants_s=taus)
