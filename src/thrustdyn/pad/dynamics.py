@@ -196,6 +196,11 @@ class FillLag:
         a = self.void_stiffness[None, :] + 1j * w[..., None, None] * self.void_damping[None, :]
         return lag[..., None, None] * self.force_per_void[:, None] * a
 
+    @property
+    def n_states(self) -> int:
+        """Lagged states of the pad: 1 (its inlet void)."""
+        return 1
+
     def low_frequency_damping(self) -> np.ndarray:
         """The lag's damping as ω → 0, ∂(impedance)/∂(iω) at ω = 0: τ·m ⊗ a_K, 3×3 [N·s/m ...]."""
         return self.time_constant_s * np.outer(self.force_per_void, self.void_stiffness)
@@ -257,6 +262,11 @@ class InletStripLag:
     void_damping: np.ndarray
     time_constants_s: np.ndarray
     strip: np.ndarray
+
+    @property
+    def n_states(self) -> int:
+        """Lagged states of the pad: its strip nodes."""
+        return int(self.time_constants_s.shape[0])
 
     @property
     def time_constant_s(self) -> float:

@@ -22,7 +22,20 @@ def starved_case():
     bearing = build_bearing("decamillo-2", clearance_um=600, speed_rpm=14000,
                             inlet_temperature_C=55, lubricant="ISO VG32",
                             pad_options=PadSolverOptions(n_r=21, n_theta=31), flow_l_min=1500,
-                            flow_split_direct=0.5)
+                            flow_split_direct=0.5, inlet_layer="film-fraction")
+    linear = pad_stability(bearing, rotor_mass_kg=213.0, load_N=kn_to_n(2.0))
+    system = collar_pads_system(bearing, linear.operating_point, rotor_mass_kg=213.0,
+                                pad_sets=linear.system.pad_sets)
+    return bearing, linear, system
+
+
+@pytest.fixture(scope="module")
+def strip_case():
+    """The same point with the uniform-thickness inlet layer (its starved strips lag)."""
+    bearing = build_bearing("decamillo-2", clearance_um=600, speed_rpm=14000,
+                            inlet_temperature_C=55, lubricant="ISO VG32",
+                            pad_options=PadSolverOptions(n_r=21, n_theta=31), flow_l_min=1500,
+                            flow_split_direct=0.5, inlet_layer="uniform-thickness")
     linear = pad_stability(bearing, rotor_mass_kg=213.0, load_N=kn_to_n(2.0))
     system = collar_pads_system(bearing, linear.operating_point, rotor_mass_kg=213.0,
                                 pad_sets=linear.system.pad_sets)
@@ -359,3 +372,61 @@ def test_stiff_pivots_tend_to_the_rigid_model(starved_case):
         gaps.append((abs(f - f0) / f0, abs(z - z0)))
     assert gaps[1][0] <= 3e-4 and gaps[1][1] <= 3e-4
     assert gaps[0][0] / gaps[1][0] == pytest.approx(10.0, rel=0.1)
+
+
+def test_the_strips_lagged_collar_mode_against_the_linear_models_characteristic_root(strip_case):
+    """Uniform-thickness inlet: one fill state per strip node and pad (pad.dynamics.
+    InletStripLag), the static state the lag-free one; the nonlinear model's lagged collar
+    mode against the linear model's characteristic root with the strip's lagged impedance,
+    within the tables' accuracy as for the film-fraction inlet (0.5 % in frequency, 1 % in ζ)."""
+    from thrustdyn.models.pad_stability import collar_mode_with_fill_lag
+    from thrustdyn.pad.dynamics import InletStripLag
+
+    bearing, linear, system = strip_case
+    lagged = _lagged(bearing, linear, system, 1.0)
+    lags = [s.fill_lag for s in lagged.sides]
+    assert all(isinstance(lag, InletStripLag) for lag in lags)
+    n_fill = sum(s.n_pads * s.fill_lag.n_states for s in lagged.sides)
+    assert lagged.n_dof == system.n_dof + n_fill
+    lam, x = _collar_mode(lagged)
+    x0 = solve_static(system).x
+    np.testing.assert_allclose(x[:system.n_dof], x0, rtol=0, atol=1e-12 * np.abs(x0).max())
+    np.testing.assert_allclose(x[system.n_dof:], 0.0, atol=1e-12)
+    root = collar_mode_with_fill_lag(linear, bearing, 1.0)
+    assert lam.imag == pytest.approx(root.eigenvalue_lagged.imag, rel=5e-3)
+    assert -lam.real / abs(lam) == pytest.approx(root.damping_ratio_lagged, rel=1e-2)
+    assert lam.real > _collar_mode(system)[0].real  # destabilising here too
+
+
+def test_jacobians_with_the_strips_fill_states_are_the_derivatives_of_the_forces(strip_case):
+    """The strip's coupled fill equations k_ζ·(D ζ̇ + R(ζ − ζ_qs)): the Jacobians against
+    centred differences at a state off the static one, on one pad's DOFs and fills and the
+    collar; the first-order contract (C constant diagonal on the fills)."""
+    bearing, linear, base = strip_case
+    system = _lagged(bearing, linear, base, 1.0)
+    n = system.n_dof
+    rng = np.random.default_rng(11)
+    scale = np.where(np.arange(n) == 0, 2e-6, 2e-5)
+    scale[system.first_order_dofs] = 2e-6
+    x = system.reference_position + rng.normal(size=n) * scale
+    v = rng.normal(size=n) * scale * 600.0
+    _, kx, cv = system.internal_force(x[:, None], v[:, None])
+    names = system.dof_names
+    probe = [0] + [j for j, name in enumerate(names) if name.startswith("reverse[0].")]
+    assert sum(".fill[" in names[j] for j in probe) >= 2
+    for j in probe:
+        e = np.zeros(n)
+        e[j] = 1e-4 * scale[j]
+        fp = system.internal_force((x + e)[:, None], v[:, None])[0][:, 0]
+        fm = system.internal_force((x - e)[:, None], v[:, None])[0][:, 0]
+        gp = system.internal_force(x[:, None], (v + 600 * e)[:, None])[0][:, 0]
+        gm = system.internal_force(x[:, None], (v - 600 * e)[:, None])[0][:, 0]
+        np.testing.assert_allclose((fp - fm) / (2 * e[j]), kx[:, j, 0],
+                                   atol=1e-5 * np.max(np.abs(kx[:, j, 0])))
+        np.testing.assert_allclose((gp - gm) / (1200 * e[j]), cv[:, j, 0],
+                                   atol=1e-5 * np.max(np.abs(cv[:, j, 0])) + 1e-12)
+    first = system.first_order_dofs
+    inertial = np.setdiff1d(np.arange(n), first)
+    np.testing.assert_array_equal(cv[first][:, first, 0],
+                                  np.diag(system.first_order_rate_coefficients))
+    assert not np.any(cv[inertial][:, first, 0])

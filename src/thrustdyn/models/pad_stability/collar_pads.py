@@ -137,9 +137,11 @@ class PadSide:
     pad_mass_kg : float or None
         m_p with a compliant pivot (the pivot unloaded at w = 0: the static deflection is
         part of w, the film c_s + s·x − w).
-    fill_lag : FillLag or None
-        The lagged inlet fill of each pad (pad.dynamics.FillLag, its τ already scaled): one
-        first-order DOF per pad (module docstring); None: the quasi-static fill.
+    fill_lag : FillLag, InletStripLag or None
+        The lagged fill of each pad, its times already scaled (pad.dynamics.FillLag, the
+        film-fraction inlet: one first-order DOF per pad; pad.dynamics.InletStripLag, the
+        uniform-thickness inlet: one per strip node and pad; module docstring); None: the
+        quasi-static fill.
     """
 
     side: str
@@ -164,20 +166,24 @@ class PadSide:
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class FillCoupling:
-    """The lagged fill of one side's pads in the model's units (module docstring).
+    """The lagged fill of one side's pads in the model's units (module docstring), n states
+    per pad (1 for the film-fraction inlet's void, the strip's nodes for a uniform layer).
 
     Attributes
     ----------
     forces_N_m : numpy.ndarray
-        p = m·a_h (3,): the forces per metre of ζ − ζ_qs [N/m, N·m/m, N·m/m].
+        p = F·diag(a_h) (3, n): the forces per metre of ζ − ζ_qs [N/m, N·m/m, N·m/m].
     stiffness : numpy.ndarray
-        g = a_K/a_h (3,) [-, m/rad, m/rad] (g[0] = 1).
+        g = a_K/a_h (n, 3) [-, m/rad, m/rad] (g[:, 0] = 1).
     damping_s : numpy.ndarray
-        g_c = a_C/a_h (3,) [s, m·s/rad, m·s/rad].
-    time_constant_s : float
-        τ [s].
-    scale_N_m : float
-        k_ζ = |p[0]| [N/m], the scale of the fill's equation.
+        g_c = a_C/a_h (n, 3) [s, m·s/rad, m·s/rad].
+    time_constants_s : numpy.ndarray
+        D = diag(T̃) (n,) [s], T̃ = diag(a_h)⁻¹·T·diag(a_h) the lag's times on ζ.
+    relaxation : numpy.ndarray
+        R = D·T̃⁻¹ (n, n) [-]: the fill's equations k_ζ·(D ζ̇ + R (ζ − ζ_qs)) = 0 (the identity
+        for one state).
+    scale_N_m : numpy.ndarray
+        k_ζ = max |p[0]| (n,) [N/m], the scale of the fill's equations (one value per pad).
     reference : numpy.ndarray
         q₀ (3,) [m, rad]: where ζ_qs = 0 (the tables' static state).
     """
@@ -185,9 +191,51 @@ class FillCoupling:
     forces_N_m: np.ndarray
     stiffness: np.ndarray
     damping_s: np.ndarray
-    time_constant_s: float
-    scale_N_m: float
+    time_constants_s: np.ndarray
+    relaxation: np.ndarray
+    scale_N_m: np.ndarray
     reference: np.ndarray
+
+    @property
+    def n_states(self) -> int:
+        """States per pad."""
+        return self.stiffness.shape[0]
+
+
+def fill_coupling(lag, reference) -> FillCoupling:
+    """The :class:`FillCoupling` of a pad's lag (FillLag or InletStripLag; module docstring).
+
+    Raises
+    ------
+    InputError
+        A state with ∂σ/∂h = 0, no load per unit void, or no lag time.
+    """
+    from thrustdyn.pad.dynamics import FillLag
+
+    if isinstance(lag, FillLag):
+        F, aK, aC = lag.force_per_void[:, None], lag.void_stiffness[None], lag.void_damping[None]
+        T = np.array([[float(lag.time_constant_s)]])
+    else:
+        F, aK, aC = lag.force_per_void, lag.void_stiffness, lag.void_damping
+        T = np.asarray(lag.time_constants_s, float)
+    a_h = np.asarray(aK[:, 0], float)
+    # one scale for a pad's states: the largest load per metre of ζ (a strip node the oil
+    # only crosses moves no load itself, its departure reaches the film downstream)
+    k_zeta = np.full(a_h.shape, float(np.max(np.abs(F[0] * a_h))))
+    if not (np.all(a_h != 0.0) and k_zeta[0] > 0.0 and np.all(np.diag(T) > 0.0)):
+        raise InputError("fill lag", (a_h.tolist(), float(k_zeta[0]), np.diag(T).tolist()),
+                         "needs ∂σ/∂h ≠ 0 for every state, a load per unit void ≠ 0 and τ > 0")
+    if T.shape == (1, 1):  # one state: T̃ = τ, R = 1
+        D, R = np.diag(T).copy(), np.eye(1)
+    else:
+        T_zeta = T * a_h[None, :] / a_h[:, None]
+        D = np.diag(T_zeta).copy()
+        R = np.linalg.solve(T_zeta.T, np.diag(D)).T
+    return FillCoupling(forces_N_m=np.asarray(F, float) * a_h[None, :],
+                        stiffness=np.asarray(aK, float) / a_h[:, None],
+                        damping_s=np.asarray(aC, float) / a_h[:, None],
+                        time_constants_s=D, relaxation=R, scale_N_m=k_zeta,
+                        reference=np.asarray(reference, float))
 
 
 class CollarPadsSystem:
@@ -263,26 +311,22 @@ class CollarPadsSystem:
             lag = ps.fill_lag
             if lag is None:
                 continue
-            a_h = float(lag.void_stiffness[0])
-            k_zeta = abs(float(lag.force_per_void[0]) * a_h)
-            if not (a_h != 0.0 and k_zeta > 0.0 and lag.time_constant_s > 0.0):
-                raise InputError(f"{ps.side} fill lag", (a_h, k_zeta, lag.time_constant_s),
-                                 "needs ∂σ/∂h ≠ 0, a load per unit void ≠ 0 and τ > 0")
+            try:
+                fc = fill_coupling(lag, ps.table.reference)
+            except InputError as error:
+                raise InputError(f"{ps.side} fill lag", error.value, error.reason) from None
+            n_states = fc.n_states
             fill = []
             for k in range(ps.n_pads):
-                fill.append(len(names))
-                names.append(f"{ps.side}[{k}].fill")
-                masses.append(0.0)
-                rate_coefficients.append(k_zeta * lag.time_constant_s)
-            idx["fill"] = np.array(fill, int)
-            self._fills.append((ps, idx, FillCoupling(
-                forces_N_m=np.asarray(lag.force_per_void, float) * a_h,
-                stiffness=np.asarray(lag.void_stiffness, float) / a_h,
-                damping_s=np.asarray(lag.void_damping, float) / a_h,
-                time_constant_s=float(lag.time_constant_s), scale_N_m=k_zeta,
-                reference=np.asarray(ps.table.reference, float))))
+                for j in range(n_states):
+                    fill.append(len(names))
+                    names.append(f"{ps.side}[{k}].fill" + ("" if n_states == 1 else f"[{j}]"))
+                    masses.append(0.0)
+                    rate_coefficients.append(fc.scale_N_m[j] * fc.time_constants_s[j])
+            idx["fill"] = np.array(fill, int).reshape(ps.n_pads, n_states)
+            self._fills.append((ps, idx, fc))
         if rate_coefficients:
-            self.first_order_dofs = np.array([i for _, idx, _ in self._fills for i in idx["fill"]])
+            self.first_order_dofs = np.concatenate([idx["fill"].ravel() for _, idx, _ in self._fills])
             self.first_order_rate_coefficients = np.array(rate_coefficients)
         self.dof_names = tuple(names)
         self.n_dof = len(names)
@@ -454,6 +498,7 @@ class CollarPadsSystem:
         P = np.zeros((n, fill.size))
         G = np.zeros((fill.size, n))
         Gc = np.zeros((fill.size, n))
+        R = np.zeros((fill.size, fill.size))
         scale = np.zeros(fill.size)
         where = {int(z): j for j, z in enumerate(fill)}
         E_of = {id(ps): E for ps, _, E in self._layout}
@@ -461,13 +506,17 @@ class CollarPadsSystem:
             E = E_of[id(ps)]
             for k in range(ps.n_pads):
                 dofs, T = self._pad_map(ps, idx, E, k)
-                j = where[int(idx["fill"][k])]
-                P[dofs, j] = T.T @ fc.forces_N_m
-                G[j, dofs] = fc.stiffness @ T
-                Gc[j, dofs] = fc.damping_s @ T
-                scale[j] = fc.scale_N_m
+                js = [where[int(z)] for z in idx["fill"][k]]
+                for state, j in enumerate(js):
+                    P[dofs, j] = T.T @ fc.forces_N_m[:, state]
+                    G[j, dofs] = fc.stiffness[state] @ T
+                    Gc[j, dofs] = fc.damping_s[state] @ T
+                    scale[j] = fc.scale_N_m[state]
+                R[np.ix_(js, js)] = fc.relaxation
         self._fill_P, self._fill_G, self._fill_Gc = P, G, Gc
         self._fill_PG, self._fill_PGc = P @ G, P @ Gc
+        self._fill_R = R
+        self._fill_RG, self._fill_RGc = R @ G, R @ Gc
         self._fill_scale = scale
         self._fill_rate = np.asarray(self.first_order_rate_coefficients, float)
 
@@ -477,21 +526,29 @@ class CollarPadsSystem:
         coords = {id(ps): (q, qd) for ps, _, _, q, qd in self.film_coordinates(x, v)}
         fill = self.first_order_dofs
         # e = ζ − ζ_qs, ζ_qs = g·(q − q₀) + g_c·q̇, per fill (r, S)
-        e = np.concatenate([
-            x[idx["fill"]] - np.einsum("i,iks->ks", fc.stiffness,
-                                       coords[id(ps)][0] - fc.reference[:, None, None])
-            - np.einsum("i,iks->ks", fc.damping_s, coords[id(ps)][1])
-            for ps, idx, fc in self._fills])
+        e = np.concatenate([self._fill_departure(x, idx, fc, *coords[id(ps)])
+                            for ps, idx, fc in self._fills])
         k = self._fill_scale
         f -= self._fill_P @ e
-        f[fill] += k[:, None] * e + self._fill_rate[:, None] * v[fill]
+        f[fill] += k[:, None] * (self._fill_R @ e) + self._fill_rate[:, None] * v[fill]
         kx += self._fill_PG[:, :, None]
         cv += self._fill_PGc[:, :, None]
         kx[:, fill] -= self._fill_P[:, :, None]
-        kx[fill] -= (k[:, None] * self._fill_G)[:, :, None]
-        cv[fill] -= (k[:, None] * self._fill_Gc)[:, :, None]
-        kx[fill, fill] += k[:, None]
+        kx[fill] -= (k[:, None] * self._fill_RG)[:, :, None]
+        cv[fill] -= (k[:, None] * self._fill_RGc)[:, :, None]
+        kx[np.ix_(fill, fill)] += (k[:, None] * self._fill_R)[:, :, None]
         cv[fill, fill] += self._fill_rate[:, None]
+
+    @staticmethod
+    def _fill_departure(x, idx, fc, q, qd):
+        """ζ − ζ_qs of one side's fills, (N·n, S) in the order of ``idx["fill"]``."""
+        if fc.n_states == 1:
+            return (x[idx["fill"][:, 0]]
+                    - np.einsum("i,iks->ks", fc.stiffness[0], q - fc.reference[:, None, None])
+                    - np.einsum("i,iks->ks", fc.damping_s[0], qd))
+        e = (x[idx["fill"]] - np.einsum("ji,iks->kjs", fc.stiffness, q - fc.reference[:, None, None])
+             - np.einsum("ji,iks->kjs", fc.damping_s, qd))
+        return e.reshape(-1, e.shape[-1])
 
 
 def collar_pads_system(bearing, operating_point, *, rotor_mass_kg: float, pad_sets,
@@ -583,7 +640,8 @@ def collar_pads_system(bearing, operating_point, *, rotor_mass_kg: float, pad_se
             x0 += [st.solution.pitch_rad, st.solution.roll_rad]
             if ps.axial_dof:
                 x0 += [-st.pad_load_N / ps.pivot_stiffness_N_m]  # w = −δ = −W/k_p
-    x0 += [0.0] * sum(st.n_pads for st in operating_point.sides if st.side in lags)
+    x0 += [0.0] * sum(st.n_pads * lags[st.side].n_states for st in operating_point.sides
+                      if st.side in lags)
     return CollarPadsSystem(sides, rotor_mass_kg, operating_point.clearance_m
                             if clearance_m is None else clearance_m,
                             operating_point.load_N if load_N is None else load_N,
