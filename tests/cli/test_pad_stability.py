@@ -142,13 +142,18 @@ def test_collar_tilts_join_the_model_and_need_both_inputs(tmp_path):
     assert "--collar-tilt-stiffness-N-m-rad" in res.output and "Traceback" not in res.output
 
 
-def test_fill_lag_option_gives_the_lagged_collar_mode_beside_the_assembled_one():
+@pytest.mark.parametrize("layer", ["film-fraction", "uniform-thickness"])
+def test_fill_lag_option_gives_the_lagged_collar_mode_beside_the_assembled_one(layer):
     res = runner.invoke(app, [*BASE, "--load-kN", "2", "--flow-l-min", "1500", "--isothermal",
-                              "--fill-lag", "--json"])
+                              "--inlet-layer", layer, "--fill-lag", "--json"])
     assert res.exit_code == 0, res.output
     data = json.loads(res.stdout)
     lag = data["fill_lag"]
     assert data["inputs"]["fill_lag"] is True
+    assert data["inputs"]["inlet_layer"] == layer
+    # one lagged void per pad (film-fraction), one per starved strip node (uniform layer)
+    assert set(lag["fill_states"]) == set(lag["time_constants_s"]) and lag["fill_states"]
+    assert all((n == 1) == (layer == "film-fraction") for n in lag["fill_states"].values())
     # the quasi-static root (Newton on m λ² + Z(λ/i) = 0) is the assembled system's collar mode
     collar = min((m for m in data["modes"] if m["kind"] == "collar axial"),
                  key=lambda m: m["damping_ratio"])

@@ -1,4 +1,5 @@
-"""The inlet fill of a starved pad as a lagged state (pad/dynamics.py FillLag): its quasi-static
+"""The inlet fill of a starved pad fed the film-fraction inlet as a lagged state (pad/dynamics.py
+FillLag; the uniform-thickness inlet's strip: test_inlet_strip_lag.py): its quasi-static
 void sensitivities and force per unit void against finite differences of frozen-tilt solves,
 its time constant's closed form, and the quasi-static limits (τ = 0 or ω = 0) giving today's
 coefficients exactly."""
@@ -19,7 +20,8 @@ from thrustdyn.units import l_min_to_m3_s
 GEO, OIL = build_pad_geometry("decamillo-2"), build_lubricant("ISO VG32")
 OPTIONS = PadSolverOptions(thermal=False, n_r=11, n_theta=15)
 RUN = dict(speed_rad_s=1466.1, inlet_temperature_K=328.15, options=OPTIONS)
-SUPPLY = OilSupply(flow_m3_s=l_min_to_m3_s(135.0), per="side")  # 270 l/min, split equally
+SUPPLY = OilSupply(flow_m3_s=l_min_to_m3_s(135.0), per="side",
+                   inlet_layer="film-fraction")  # 270 l/min, split equally
 
 
 @pytest.fixture(scope="module")
@@ -50,8 +52,8 @@ def test_void_sensitivity_and_force_per_void_against_frozen_tilt_solves(starved)
     assert lag.void_stiffness[0] == pytest.approx(dsigma_dh, rel=1e-3)
     # m: the forces per unit void when the oil reaching the leading edge changes (film fixed)
     grid = pad_grid(GEO, OPTIONS)
-    more = _frozen(sol, sol.film_pivot_m, OilSupply(flow_m3_s=SUPPLY.flow_m3_s * (1 + 1e-5), per="side"))
-    less = _frozen(sol, sol.film_pivot_m, OilSupply(flow_m3_s=SUPPLY.flow_m3_s * (1 - 1e-5), per="side"))
+    more = _frozen(sol, sol.film_pivot_m, SUPPLY.model_copy(update={"flow_m3_s": SUPPLY.flow_m3_s * (1 + 1e-5)}))
+    less = _frozen(sol, sol.film_pivot_m, SUPPLY.model_copy(update={"flow_m3_s": SUPPLY.flow_m3_s * (1 - 1e-5)}))
     dq = generalised_forces(grid, more.pressure_Pa) - generalised_forces(grid, less.pressure_Pa)
     dsigma = -(more.inlet_fill_fraction - less.inlet_fill_fraction)
     np.testing.assert_allclose(lag.force_per_void, dq / dsigma, rtol=1e-3,
@@ -62,7 +64,7 @@ def test_quasi_static_limits_give_todays_coefficients_exactly(starved):
     sol, lag = starved
     K, C = pad_dynamic_coefficients(GEO, OIL, sol, OPTIONS)
     omega = 2.0 * math.pi * np.array([0.0, 50.0, 185.0, 1000.0])
-    no_lag = type(lag)(lag.force_per_void, lag.void_stiffness, lag.void_damping, 0.0)
+    no_lag = lag.scaled(0.0)
     today = condensed_pad_impedance(K, C, omega, GEO.pad_inertia_kg_m2)
     np.testing.assert_array_equal(condensed_pad_impedance(K, C, omega, GEO.pad_inertia_kg_m2,
                                                           fill_lag=no_lag), today)

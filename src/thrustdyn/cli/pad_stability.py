@@ -14,7 +14,8 @@ from typing import Optional
 import typer
 
 from thrustdyn.cli.common import (
-    FLOW_OPTION, FLOW_SPLIT_OPTION, JSON_OPTION, LUBRICATION_OPTION, OUT_OPTION, STRICT_OPTION,
+    FLOW_OPTION, FLOW_SPLIT_OPTION, INLET_LAYER_OPTION, JSON_OPTION, LUBRICATION_OPTION, OUT_OPTION,
+    STRICT_OPTION,
     check_flow_split, check_lubrication, check_out, conclude, emit_json, errors_as_typed,
     operating_point_checks, parse_float_list, prepare_out, run_guarded, warnings_attrs,
 )
@@ -127,7 +128,7 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
                       thermal_perturbation, json_output, out, flow_l_min=None,
                       flow_split_direct=None, collar_tilt_inertia_kg_m2=None,
                       collar_tilt_stiffness_N_m_rad=None, collar_tilt_damping_N_m_s_rad=0.0,
-                      lubrication="directed", fill_lag=False):
+                      lubrication="directed", fill_lag=False, inlet_layer=None):
     """Build the bearing from the CLI's user units, solve its pad stability, write --out, and
     print the JSON or the text summary.
 
@@ -175,9 +176,13 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
     lubrication : {"directed", "flooded-housing"}
         How the supply reaches the pads (``thrustdyn.pad.supply``).
     fill_lag : bool
-        Also the collar axial mode with each starved pad's inlet fill lagged
-        (``thrustdyn.models.pad_stability.collar_mode_with_fill_lag``, τ = 2(2π/N − φ_w)/Ω;
+        Also the collar axial mode with each starved pad's fill lagged
+        (``thrustdyn.models.pad_stability.collar_mode_with_fill_lag``: the film-fraction
+        inlet's void, τ = 2(2π/N − φ_w)/Ω, or the uniform-thickness inlet's starved strip;
         rigid pivots, no collar tilt): the JSON key ``fill_lag`` (null without it).
+    inlet_layer : {"film-fraction", "uniform-thickness"} or None
+        Radial distribution of a directed supply's oil at a starved leading edge
+        (``OilSupply.inlet_layer``); None: the library's default (``build_bearing``'s).
 
     Returns
     -------
@@ -228,7 +233,8 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
                             inlet_temperature_C=inlet_temperature_C, lubricant=lubricant,
                             reverse=reverse_name, pad_options=options, flow_l_min=flow_l_min,
                             flow_split_direct=0.5 if flow_split_direct is None else flow_split_direct,
-                            lubrication=lubrication)
+                            lubrication=lubrication,
+                            **({} if inlet_layer is None else {"inlet_layer": inlet_layer}))
     def solve(face=None, curves=None):
         return pad_stability(
             bearing, rotor_mass_kg=rotor_mass_kg, load_N=kn_to_n(load_kN),
@@ -293,7 +299,9 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         "collar_tilt_inertia_kg_m2": collar_tilt_inertia_kg_m2,
         "collar_tilt_stiffness_N_m_rad": collar_tilt_stiffness_N_m_rad,
         "collar_tilt_damping_N_m_s_rad": None if tilt is None else collar_tilt_damping_N_m_s_rad,
-        "fill_lag": bool(fill_lag)}
+        "fill_lag": bool(fill_lag),
+        "inlet_layer": (bearing.oil_supply.inlet_layer if flow_l_min is not None
+                        and lubrication == "directed" else None)}
     if out is not None:
         from thrustdyn.plots.save import save_figure
 
@@ -431,8 +439,10 @@ def register(app: typer.Typer) -> None:
             help="Viscous damping of the collar tilts [N·m·s/rad]."),
         fill_lag: bool = typer.Option(
             False, "--fill-lag",
-            help="Also the collar axial mode with each starved pad's inlet fill lagged "
-                 "(τ = 2(2π/N − φ_w)/Ω; rigid pivots, no collar tilts): JSON key fill_lag."),
+            help="Also the collar axial mode with each starved pad's fill lagged (the "
+                 "film-fraction inlet's void, τ = 2(2π/N − φ_w)/Ω, or the uniform-thickness "
+                 "inlet's starved strip; rigid pivots, no collar tilts): JSON key fill_lag."),
+        inlet_layer: str = INLET_LAYER_OPTION,
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
         strict: bool = STRICT_OPTION,
@@ -458,5 +468,5 @@ def register(app: typer.Typer) -> None:
                     collar_tilt_inertia_kg_m2=collar_tilt_inertia_kg_m2,
                     collar_tilt_stiffness_N_m_rad=collar_tilt_stiffness_N_m_rad,
                     collar_tilt_damping_N_m_s_rad=collar_tilt_damping_N_m_s_rad,
-                    lubrication=lubrication, fill_lag=fill_lag)
+                    lubrication=lubrication, fill_lag=fill_lag, inlet_layer=inlet_layer)
         conclude(result["warnings"], strict)

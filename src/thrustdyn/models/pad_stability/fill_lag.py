@@ -1,10 +1,17 @@
-"""The collar's axial mode with the starved pads' inlet fill as a lagged state.
+"""The collar's axial mode with the starved pads' fill as lagged states, for either inlet
+layer of a directed supply (``OilSupply.inlet_layer``; :func:`thrustdyn.pad.dynamics.pad_fill_lag`):
 
-A starved pad's inlet fill follows its quasi-static value through a first-order lag of time
-constant τ = 2(2π/N − φ_w)/Ω, the oil carried from the groove to the meniscus at U/2
-(:class:`thrustdyn.pad.dynamics.FillLag`). Its state enters each pad's film impedance as the
-frequency-dependent term L(ω)·m ⊗ (a_K + iω a_C), L = iωτ/(1 + iωτ), analytic in λ = iω. The
-collar's eigenvalues are the roots of the characteristic equation of the condensed pads
+- film-fraction inlet: the inlet void follows its quasi-static value through a first-order lag
+  of time constant τ = 2(2π/N − φ_w)/Ω, the oil carried from the groove to the meniscus at U/2
+  (:class:`thrustdyn.pad.dynamics.FillLag`), the term L(ω)·m ⊗ (a_K + iω a_C),
+  L = iωτ/(1 + iωτ), in each pad's film impedance;
+- uniform-thickness inlet: the layer arrives unchanged, and the voids of the starved inlet
+  strip (the oil crossing it at U/2, the meniscus where it meets the film) lag through the
+  Elrod–Adams storage (:class:`thrustdyn.pad.dynamics.InletStripLag`), the matrix term
+  F·iωT(I + iωT)⁻¹·(a_K + iω a_C).
+
+Both are analytic in λ = iω. The collar's eigenvalues are the roots of the characteristic
+equation of the condensed pads
 (:func:`thrustdyn.models.pad_stability.linear.collar_impedance`),
 
     m_r·λ² + Z(λ/i) = 0,      Z = Σ_pads s²·Z_eff[0, 0],
@@ -12,14 +19,16 @@ collar's eigenvalues are the roots of the characteristic equation of the condens
 which with the quasi-static fill (τ = 0) holds exactly at the eigenvalues of the assembled
 system: the root is found by Newton's method in complex λ from the assembled system's collar
 axial mode, once without the lag (a check: it must return that eigenvalue) and once with it.
-Each pad adds one state (its fill), so with the lag the system has one more root per pad:
-only the continuation of the collar mode is followed here.
+Each pad adds its fill states (one, or one per strip node), so with the lag the system has
+more roots: only the continuation of the collar mode is followed here, in the scale of the lag
+times from 0.
 
 Scope: rigid pivots and no collar tilt DOFs (the rig's default); others are refused.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -49,12 +58,18 @@ class FillLagMode:
     damped_frequency_quasi_static_Hz, damped_frequency_lagged_Hz : float
         Im λ/2π [Hz].
     time_constants_s : dict
-        τ [s] per starved side ('direct', 'reverse'); a side that is not starved is absent.
+        τ [s] per starved side ('direct', 'reverse'), scaled; a side that is not starved is
+        absent. For a uniform-thickness inlet the strip's slowest lag
+        (:attr:`thrustdyn.pad.dynamics.InletStripLag.time_constant_s`).
+    fill_states : dict
+        Lagged states per pad of each starved side: 1 (the film-fraction inlet's void) or the
+        strip's nodes (uniform-thickness inlet).
     """
 
     eigenvalue_quasi_static: complex
     eigenvalue_lagged: complex
     time_constants_s: dict
+    fill_states: dict = dataclasses.field(default_factory=dict)
 
     @property
     def damping_ratio_quasi_static(self) -> float:
@@ -84,14 +99,15 @@ class FillLagMode:
     def to_dict(self) -> dict:
         """JSON-able record: damping ratios [-] and damped frequencies [Hz] of both roots,
         the growth rate Re λ of the lagged one [1/s], whether the sign of the damping changes,
-        and the time constants τ [s] per starved side."""
+        the time constants τ [s] and the lagged states per pad of each starved side."""
         return {"damping_ratio_quasi_static": self.damping_ratio_quasi_static,
                 "damping_ratio_lagged": self.damping_ratio_lagged,
                 "damped_frequency_quasi_static_Hz": self.damped_frequency_quasi_static_Hz,
                 "damped_frequency_lagged_Hz": self.damped_frequency_lagged_Hz,
                 "growth_rate_lagged_1_s": float(self.eigenvalue_lagged.real),
                 "damping_changes_sign": bool(self.damping_changes_sign),
-                "time_constants_s": dict(self.time_constants_s)}
+                "time_constants_s": dict(self.time_constants_s),
+                "fill_states": dict(self.fill_states)}
 
 
 def _characteristic(system, m_r: float, lags):
@@ -131,7 +147,8 @@ def collar_mode_with_fill_lag(result, bearing, time_constant_scale: float = 1.0)
     bearing : DoubleSidedBearing
         The bearing of ``result`` (its lubricant and pad options linearise the pads).
     time_constant_scale : float
-        Multiplies every τ (1: τ = 2(2π/N − φ_w)/Ω; 0: the quasi-static fill), >= 0.
+        Multiplies every lag time (1: the physical ones, τ = 2(2π/N − φ_w)/Ω or the strip's T;
+        0: the quasi-static fill), >= 0.
 
     Returns
     -------
@@ -157,12 +174,13 @@ def collar_mode_with_fill_lag(result, bearing, time_constant_scale: float = 1.0)
     lam0 = min(collar, key=lambda m: m.damping_ratio).eigenvalue
     op = result.operating_point
     states = {s.side: s for s in op.sides}
-    lags, taus = [], {}
+    lags, taus, states_per_pad = [], {}, {}
     for ps in system.pad_sets:
         state = states[ps.side]
         lag = pad_fill_lag(state.geometry, bearing.lubricant, state.solution, bearing.pad_options)
         if lag is not None:
             taus[ps.side] = time_constant_scale * lag.time_constant_s
+            states_per_pad[ps.side] = lag.n_states
         lags.append(lag)
     quasi_static = _root(_characteristic(system, result.rotor_mass_kg, [None] * len(lags)), lam0)
     # the collar mode's root followed in τ from 0 (the lag adds one root per pad: a single
@@ -176,4 +194,4 @@ def collar_mode_with_fill_lag(result, bearing, time_constant_scale: float = 1.0)
         scaled = [None if lag is None else lag.scaled(scale) for lag in lags]
         lagged = _root(_characteristic(system, result.rotor_mass_kg, scaled), lagged)
     return FillLagMode(eigenvalue_quasi_static=quasi_static, eigenvalue_lagged=lagged,
-                       time_constants_s=taus)
+                       time_constants_s=taus, fill_states=states_per_pad)
