@@ -40,6 +40,7 @@ _EXPORTS = {
     "finite_difference_pad_coefficients": "dynamics",
     "pad_dynamic_coefficients": "dynamics",
     "FillLag": "dynamics",
+    "InletStripLag": "dynamics",
     "pad_fill_lag": "dynamics",
     "PadGeometry": "geometry",
     "PadGrid": "grid",
@@ -61,7 +62,7 @@ __getattr__, __dir__ = lazy_exports(__name__, _EXPORTS, globals())
 
 
 __all__ = [
-    "DesignLimits", "FillLag", "FilmLinearisation", "INLET_LAYERS", "LUBRICATIONS", "OilSupply", "PadGeometry", "PadGrid",
+    "DesignLimits", "FillLag", "FilmLinearisation", "INLET_LAYERS", "InletStripLag", "LUBRICATIONS", "OilSupply", "PadGeometry", "PadGrid",
     "PadSolution", "PadSolverOptions", "condensed_pad_impedance", "design_checks", "film_shapes",
     "finite_difference_pad_coefficients",
     "operating_checks",

@@ -54,9 +54,10 @@ is spread over the pad's radial width is a separate physical statement:
   h_sat.
 
 A flooded housing has no inlet layer (every leading edge full): the choice does not apply there
-and its results do not depend on it. The fill lag (``pad.dynamics.pad_fill_lag``) is the lag of
-the film-fraction inlet's void; a uniform layer arriving from a steady supply does not change
-with the pad's motion, so that inlet has no lagged void (the function returns None).
+and its results do not depend on it. The fill lag (``pad.dynamics.pad_fill_lag``) is built for
+both layers: the film-fraction inlet's void lags (``FillLag``); a uniform layer arriving from a
+steady supply does not change with the pad's motion, and what lags there is the oil crossing
+the starved inlet strip to the meniscus (``InletStripLag``).
 
 Carry-over per arrangement (a documented input, ``PadSolverOptions.carry_over``, not a default
 taken from a correlation):

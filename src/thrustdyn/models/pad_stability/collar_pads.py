@@ -52,7 +52,13 @@ that void quasi-statically), and its equation is scaled to a force by k_ζ = |m_
     k_ζ·(τ·ζ̇ + ζ − g·(q − q₀) − g_c·q̇) = 0,     g = a_K/a_h,  g_c = a_C/a_h,
 
 a first-order DOF of the solvers' contract (solvers.system ``first_order_dofs``, no inertia,
-``first_order_rate_coefficients`` k_ζ·τ). Stated approximations: m, a_K, a_C and τ are the
+``first_order_rate_coefficients`` k_ζ·τ). That is the film-fraction inlet. A uniform-thickness
+inlet's fill (pad.dynamics.InletStripLag) has n states per pad, the voids y of its starved
+strip, T ẏ + y = y_qs with a full matrix T, and Q = Q_table + F·(y − y_qs); carried the same
+way in metres (ζ = y/a_h per node, T̃ = diag(a_h)⁻¹·T·diag(a_h)), its equations are written
+k_ζ·(D ζ̇ + R·(ζ − ζ_qs)) = 0 with D = diag(T̃), R = D·T̃⁻¹, so that the rate coefficients stay
+diagonal (k_ζ·D, the contract) and the coupling sits in R (``fill_coupling``; k_ζ the pad's
+largest |p_W|, one scale for its states; for one state R = 1 and this is the equation above). Stated approximations: m, a_K, a_C and τ are the
 static state's (the lag's correction is linear in the state; the films' nonlinearity stays
 the table's; so the correction does not vanish in the dead band, and a cycle that reaches it
 is outside the lagged model's validity), and the pivot friction's normal force is the
