@@ -355,6 +355,8 @@ NOT_MODES = {
                                   "(eigenvalues of monodromy matrices, issue 21)",
     "models/pad_stability/operating_point.py": "tilt_stable: the signs of the eigenvalues of "
                                                "a pad's 2×2 tilt stiffness (static stability)",
+    "pad/dynamics.py": "InletStripLag.time_constant_s: the slowest lag of a starved strip's "
+                       "fill, an eigenvalue of its transport-time matrix T (reported, not a mode)",
 }
 """Eigenvalue problems that are not the linear modes of a system."""
 

@@ -211,6 +211,17 @@ class FillCoupling:
 def fill_coupling(lag, reference) -> FillCoupling:
     """The :class:`FillCoupling` of a pad's lag (FillLag or InletStripLag; module docstring).
 
+    Parameters
+    ----------
+    lag : FillLag or InletStripLag
+        The pad's lagged fill (``pad.dynamics.pad_fill_lag``), its times already scaled.
+    reference : array_like
+        q₀ (3,) [m, rad], where ζ_qs = 0 (the tables' static state).
+
+    Returns
+    -------
+    FillCoupling
+
     Raises
     ------
     InputError
