@@ -70,7 +70,7 @@ def run_limit_cycle(bearing, clearance_um, flow_l_min, lubrication, load_kN, spe
             fill = pad_fill_lag(st.geometry, b.lubricant, st.solution, b.pad_options)
             if fill is not None:
                 taus[st.side] = inputs.meniscus_lag_scale * fill.time_constant_s
-                states += st.n_pads
+                states += st.n_pads * fill.n_states
         summary["meniscus_lag"] = {"time_constant_scale": inputs.meniscus_lag_scale,
                                    "time_constants_s": taus, "fill_states": states}
         if not taus:

@@ -58,8 +58,8 @@ strip, T ẏ + y = y_qs with a full matrix T, and Q = Q_table + F·(y − y_qs);
 way in metres (ζ = y/a_h per node, T̃ = diag(a_h)⁻¹·T·diag(a_h)), its equations are written
 k_ζ·(D ζ̇ + R·(ζ − ζ_qs)) = 0 with D = diag(T̃), R = D·T̃⁻¹, so that the rate coefficients stay
 diagonal (k_ζ·D, the contract) and the coupling sits in R (``fill_coupling``; k_ζ the pad's
-largest |p_W|, one scale for its states; for one state R = 1 and this is the equation above). Stated approximations: m, a_K, a_C and τ are the
-static state's (the lag's correction is linear in the state; the films' nonlinearity stays
+largest abs(p_W), one scale for its states; for one state R = 1 and this is the equation
+above). Stated approximations: m, a_K, a_C and τ (or F, T) are the static state's (the lag's correction is linear in the state; the films' nonlinearity stays
 the table's; so the correction does not vanish in the dead band, and a cycle that reaches it
 is outside the lagged model's validity), and the pivot friction's normal force is the
 table's W (the quasi-static fill).
@@ -189,7 +189,7 @@ class FillCoupling:
         R = D·T̃⁻¹ (n, n) [-]: the fill's equations k_ζ·(D ζ̇ + R (ζ − ζ_qs)) = 0 (the identity
         for one state).
     scale_N_m : numpy.ndarray
-        k_ζ = max |p[0]| (n,) [N/m], the scale of the fill's equations (one value per pad).
+        k_ζ = max abs(p[0]) (n,) [N/m], the scale of the fill's equations (one value per pad).
     reference : numpy.ndarray
         q₀ (3,) [m, rad]: where ζ_qs = 0 (the tables' static state).
     """
