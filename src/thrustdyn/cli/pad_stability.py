@@ -337,7 +337,10 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         if lag is not None:
             from thrustdyn.units import s_to_ms
 
+            states = lag.get("fill_states", {})
             taus = ", ".join(f"{side} {s_to_ms(tau):.3g} ms"
+                             + (f" (slowest of {states[side]} strip nodes)"
+                                if states.get(side, 1) > 1 else "")
                              for side, tau in lag["time_constants_s"].items()) or "no starved side"
             typer.echo(f"collar axial mode with the fill lagged (τ: {taus}): zeta "
                        f"{lag['damping_ratio_quasi_static']:.4g} -> {lag['damping_ratio_lagged']:.4g}, "

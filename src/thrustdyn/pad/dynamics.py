@@ -241,7 +241,9 @@ class InletStripLag:
     the matrix form of :class:`FillLag`'s L(ω)·m ⊗ a. It vanishes at ω = 0 or T = 0 (today's
     K, C exactly); ω → ∞ freezes the strip. Assumptions (stated): fixed active sets (the
     meniscus moves inside its node; a motion that moves it across nodes is the nonlinear
-    model's), frozen temperature, and the layer's content steady (a steady supply).
+    model's), frozen temperature, and the layer's content steady (a steady supply). A cavity
+    downstream of the full film keeps the quasi-static storage: its oil leaves at the
+    trailing edge, and its voids reach the forces only where the film reforms on the pad.
 
     Attributes
     ----------
