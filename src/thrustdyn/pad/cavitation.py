@@ -187,12 +187,16 @@ class MassConservingSolution:
         share of the leading edge's full-film Couette flow the rows' layers fill)."""
         return 1.0 - self.inlet_void
 
-    def _solve_nodes(self, node_rhs: list[np.ndarray], border: list[float]) -> list[np.ndarray]:
-        shape = self.film_m.shape
+    def _raw_solve(self, node_rhs: list[np.ndarray], border: list[float]) -> np.ndarray:
+        """x (n + 1, k) of the bordered system for k right-hand sides (node fields, border)."""
         interior = self.contact | self.free
         stacked = np.stack([np.append(np.where(interior, r, 0.0).ravel(), e)
                             for r, e in zip(node_rhs, border)], axis=1)
-        x = self.lu.raw.solve(stacked)[:-1]
+        return self.lu.raw.solve(stacked)
+
+    def _solve_nodes(self, node_rhs: list[np.ndarray], border: list[float]) -> list[np.ndarray]:
+        shape = self.film_m.shape
+        x = self._raw_solve(node_rhs, border)[:-1]
         return [np.where(self.free, x[:, k].reshape(shape), 0.0) for k in range(len(node_rhs))]
 
     def solve_free(self, rhs: np.ndarray) -> np.ndarray:
@@ -210,10 +214,7 @@ class MassConservingSolution:
     def _solve_with_void(self, node_rhs: list[np.ndarray], border: list[float]):
         """Like :meth:`_solve_nodes`, also returning the inlet void change δσ of each."""
         shape = self.film_m.shape
-        interior = self.contact | self.free
-        stacked = np.stack([np.append(np.where(interior, r, 0.0).ravel(), e)
-                            for r, e in zip(node_rhs, border)], axis=1)
-        x = self.lu.raw.solve(stacked)
+        x = self._raw_solve(node_rhs, border)
         fields = [np.where(self.free, x[:-1, k].reshape(shape), 0.0) for k in range(len(node_rhs))]
         return fields, x[-1]
 
@@ -285,10 +286,7 @@ class MassConservingSolution:
     def _solve_all(self, node_rhs: list[np.ndarray], border: list[float]):
         """Pressure fields on the full film and void fields on the cavitated set."""
         shape = self.film_m.shape
-        interior = self.contact | self.free
-        stacked = np.stack([np.append(np.where(interior, r, 0.0).ravel(), e)
-                            for r, e in zip(node_rhs, border)], axis=1)
-        x = self.lu.raw.solve(stacked)[:-1]
+        x = self._raw_solve(node_rhs, border)[:-1]
         return ([np.where(self.free, x[:, k].reshape(shape), 0.0) for k in range(len(node_rhs))],
                 [np.where(self.contact, x[:, k].reshape(shape), 0.0) for k in range(len(node_rhs))])
 

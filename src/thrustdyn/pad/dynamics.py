@@ -210,7 +210,7 @@ class FillLag:
         return dataclasses.replace(self, time_constant_s=float(factor) * self.time_constant_s)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class InletStripLag:
     """The fill of a starved pad fed a uniform-thickness inlet layer, as lagged states: the
     voids of its starved inlet strip (the cavitated nodes between the leading edge and each
