@@ -175,8 +175,9 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
     lubrication : {"directed", "flooded-housing"}
         How the supply reaches the pads (``thrustdyn.pad.supply``).
     fill_lag : bool
-        Also the collar axial mode with each starved pad's inlet fill lagged
-        (``thrustdyn.models.pad_stability.collar_mode_with_fill_lag``, τ = 2(2π/N − φ_w)/Ω;
+        Also the collar axial mode with each starved pad's fill lagged
+        (``thrustdyn.models.pad_stability.collar_mode_with_fill_lag``: the film-fraction
+        inlet's void, τ = 2(2π/N − φ_w)/Ω, or the uniform-thickness inlet's starved strip;
         rigid pivots, no collar tilt): the JSON key ``fill_lag`` (null without it).
     inlet_layer : {"uniform-thickness", "film-fraction"}
         The inlet layer of a directed supply (``thrustdyn.pad.supply``).
@@ -296,7 +297,9 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         "collar_tilt_inertia_kg_m2": collar_tilt_inertia_kg_m2,
         "collar_tilt_stiffness_N_m_rad": collar_tilt_stiffness_N_m_rad,
         "collar_tilt_damping_N_m_s_rad": None if tilt is None else collar_tilt_damping_N_m_s_rad,
-        "fill_lag": bool(fill_lag)}
+        "fill_lag": bool(fill_lag),
+        "inlet_layer": (bearing.oil_supply.inlet_layer if flow_l_min is not None
+                        and lubrication == "directed" else None)}
     if out is not None:
         from thrustdyn.plots.save import save_figure
 
@@ -332,7 +335,10 @@ def run_pad_stability(bearing_name, reverse_name, clearance_um, speed_rpm, inlet
         if lag is not None:
             from thrustdyn.units import s_to_ms
 
+            states = lag.get("fill_states", {})
             taus = ", ".join(f"{side} {s_to_ms(tau):.3g} ms"
+                             + (f" (slowest of {states[side]} strip nodes)"
+                                if states.get(side, 1) > 1 else "")
                              for side, tau in lag["time_constants_s"].items()) or "no starved side"
             typer.echo(f"collar axial mode with the fill lagged (τ: {taus}): zeta "
                        f"{lag['damping_ratio_quasi_static']:.4g} -> {lag['damping_ratio_lagged']:.4g}, "
@@ -435,8 +441,9 @@ def register(app: typer.Typer) -> None:
             help="Viscous damping of the collar tilts [N·m·s/rad]."),
         fill_lag: bool = typer.Option(
             False, "--fill-lag",
-            help="Also the collar axial mode with each starved pad's inlet fill lagged "
-                 "(τ = 2(2π/N − φ_w)/Ω; rigid pivots, no collar tilts): JSON key fill_lag."),
+            help="Also the collar axial mode with each starved pad's fill lagged (the "
+                 "film-fraction inlet's void, τ = 2(2π/N − φ_w)/Ω, or the uniform-thickness "
+                 "inlet's starved strip; rigid pivots, no collar tilts): JSON key fill_lag."),
         json_output: bool = JSON_OPTION,
         out: Optional[Path] = OUT_OPTION,
         strict: bool = STRICT_OPTION,
