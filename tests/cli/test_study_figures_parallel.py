@@ -90,5 +90,8 @@ def test_a_process_with_threads_draws_here(tmp_path, monkeypatch):
         other.join()
     assert [p.rsplit("/", 1)[1] for p in written] == [
         "hist_natural_frequency_Hz.png", "hist_bistable.png", "sensitivity.png"]
-    with pytest.raises(AssertionError, match="forked"):  # the check can fail: no thread, forked
+    # the check can fail: with no other thread (as seen by fork_is_safe; the test process may
+    # run others of its own) the figures are forked
+    monkeypatch.setattr(threading, "enumerate", lambda: [threading.current_thread()])
+    with pytest.raises(AssertionError, match="forked"):
         write_figures(_monte_carlo(), tmp_path, workers=2)

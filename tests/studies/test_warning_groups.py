@@ -44,7 +44,7 @@ def test_each_design_check_sentence_is_framed_by_what_it_is():
         temperature_K=[celsius_to_kelvin(50.0)], inlet_temperature_K=celsius_to_kelvin(50.0),
         T_max_K=celsius_to_kelvin(60.0), h_min_m=um_to_m(50.0), turbulent=False, Re_max=5000.0,
         supply_flow_m3_s=1e-5, inlet_fill_fraction=0.5, flow_demand_m3_s=2e-5,
-        wetted_arc_rad=0.3, theta_rad=[0.0, 0.6])
+        wetted_arc_rad=0.3, theta_rad=[0.0, 0.6], inlet_layer_m=None)
     found = design_checks(solution)
     assert [finding_kind(line) for line in found] == ["validity", "limit"]  # Re, starved
 

@@ -294,7 +294,8 @@ def test_coupled_stage_table_and_checks(quick):
     nl = coupled["nonlinear"]
     assert set(nl) == {"axial force", "lateral force", "unbalance"}
     lat = nl["lateral force"]["probe_harmonics_at_peak_m"]
-    # the automatic stability method: at this size (3 nonlinear DOFs of about a dozen) the
-    # Magnus monodromy is the cheaper by the measured-cost model (solvers/stability.py)
-    assert lat[2] > 0 and nl["lateral force"]["stability_method"] == "magnus"
+    # the automatic stability method: at this size (3 nonlinear DOFs of about a dozen) Magnus
+    # and the condensed monodromy cost about the same by the measured-cost model
+    # (solvers/stability.py), and either meets its accuracy; Hill is never the cheaper here
+    assert lat[2] > 0 and nl["lateral force"]["stability_method"] in ("magnus", "condensed")
     assert coupled["probe_spectrum"]["amplitude_at_m"]["1x"] == pytest.approx(lat[1], rel=0.05)

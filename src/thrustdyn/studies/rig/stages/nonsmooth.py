@@ -333,7 +333,9 @@ class NonsmoothData:
              "amplitude": col([m_to_um(r.result.amplitude_m) for r in rows],
                               {"units": "um", "long_name": "half peak-to-peak"}),
              "mean_position": col([m_to_um(r.result.mean_m) for r in rows], {"units": "um"}),
-             "off_film_fraction": col([r.result.off_film_fraction for r in rows]),
+             "off_film_fraction": col([r.result.off_film_fraction for r in rows],
+                                     {"units": "1", "long_name": "fraction of the time off "
+                                      "the film (no side carrying)"}),
              "strongest_line": col([np.nan if ln is None else ln.frequency_Hz for ln in first],
                                    {"units": "Hz"}),
              "strongest_line_kind": col(["" if ln is None else ln.kind for ln in first])},
