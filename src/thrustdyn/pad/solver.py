@@ -402,18 +402,7 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
             pb, mode, h_start, z_start, load_N, guess)
         if direct is not None:
             return direct
-    # flooded: today's film (options.cavitation) first; with a cavitated zone inside the pad
-    # the Swift–Stieber and mass-conserving films differ, and the latter is the one supplied
-    st, en, total = _solve_coupled(
-        dataclasses.replace(pb, supply=None, available_flow_m3_s=None), mode, hp, z0, load_N, guess)
-    if not isinstance(st.reynolds_solution, MassConservingSolution) and st.reynolds_solution.contact.any():
-        st, en, n = _solve_coupled(dataclasses.replace(pb, available_flow_m3_s=None), mode,
-                                   st.film_pivot_m, _z_of(pb, mode, st), load_N, guess)
-        total += n
-    demand = en.leading_edge_inflow_m3_s  # the flooded film's leading-edge inflow
-    if _inlet_layer(pb) == "uniform-thickness":  # the supply whose layer floods every row
-        demand = layer_demand_m3_s(pb.grid, st.conductance, st.pressure_Pa, st.film_m,
-                                   pb.speed_rad_s)
+    st, en, total, demand = _solve_flooded_supplied(pb, mode, hp, z0, load_N, guess)
     target = pb.available_flow_m3_s
     if target >= demand:
         return st, en, total
@@ -447,6 +436,27 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
             return s_, e_, total
         log_step *= 1.5
     _raise_dry(pb, mode, load_N, hp, q)
+
+
+def _solve_flooded_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
+    """The flooded equilibrium of a supplied pad (σ = 0) and the flow it demands at its leading
+    edge: (state, energy solution, iterations, demand [m³/s]).
+
+    Today's film (options.cavitation) first; with a cavitated zone inside the pad the
+    Swift–Stieber and mass-conserving films differ, and the latter is the one supplied. The
+    demand is the leading-edge inflow, or for a uniform-thickness layer the supply whose layer
+    floods every row (``pad.cavitation.layer_demand_m3_s``)."""
+    st, en, total = _solve_coupled(
+        dataclasses.replace(pb, supply=None, available_flow_m3_s=None), mode, hp, z0, load_N, guess)
+    if not isinstance(st.reynolds_solution, MassConservingSolution) and st.reynolds_solution.contact.any():
+        st, en, n = _solve_coupled(dataclasses.replace(pb, available_flow_m3_s=None), mode,
+                                   st.film_pivot_m, _z_of(pb, mode, st), load_N, guess)
+        total += n
+    demand = en.leading_edge_inflow_m3_s
+    if _inlet_layer(pb) == "uniform-thickness":
+        demand = layer_demand_m3_s(pb.grid, st.conductance, st.pressure_Pa, st.film_m,
+                                   pb.speed_rad_s)
+    return st, en, total, demand
 
 
 def _solve_starved_directly(pb: _Problem, mode: str, hp: float, z0, load_N, guess):
@@ -994,6 +1004,14 @@ def solve_pad_load(
                   film_offset_m, None, supply)
     _refuse_supply_below_min_film(pb)
     w = _positive("load_N", load_N)
+    if initial_guess is None and pb.supply is not None and _inlet_layer(pb) == "uniform-thickness":
+        def warm(load, guess):
+            return solve_pad_load(geometry, lubricant, load_N=load, speed_rad_s=speed_rad_s,
+                                  inlet_temperature_K=inlet_temperature_K, options=options,
+                                  film_offset_m=film_offset_m, initial_guess=guess, supply=supply)
+        from_onset = _starved_load_from_onset(pb, w, warm)
+        if from_onset is not None:
+            return from_onset
     if _starved_guess(initial_guess):  # the starved film hardly moves with the load
         h0 = initial_guess.film_pivot_m
     elif initial_guess is not None:
@@ -1013,6 +1031,64 @@ def solve_pad_load(
     if st.film_m.min() < pb.options.min_film_m:
         _raise_closure(pb, st, w)
     return _result(pb, st, en, it, free_tilt=True)
+
+
+ONSET_LOAD_MARGIN = 1.2
+"""Factor on the estimated onset load W (Q_demand/Q)² of a cold start's search for a flooded
+pad (a flooded film's demand ∝ h ∝ W^(-1/2)): the heavier load tried next lies past the onset."""
+
+ONSET_WALK_LOAD_RATIO = 0.5
+"""First load ratio of one warm step down the starved branch from the onset (halved in log
+when a step fails, grown back ×1.5 after a success)."""
+
+
+def _starved_load_from_onset(pb: _Problem, load_N: float, warm) -> PadSolution | None:
+    """A cold load-driven start fed a uniform-thickness layer: the branch the side tables
+    follow, reached from the onset of starvation. None when it cannot be followed (the caller
+    then uses the continuation in the supply, and from heavier loads).
+
+    The flooded pad at ``load_N`` first: its demand at or below the supply, it is the answer
+    (a flooded inlet, as the supply continuation gives). Otherwise the onset load, where the
+    flooded demand falls to the supply, estimated from W·(Q_demand/Q)² (a flooded film's demand
+    ∝ h ∝ W^(-1/2)) and passed by ONSET_LOAD_MARGIN, is solved flooded (a state on the branch:
+    at the onset the starved and flooded equilibria meet), and the starved branch is followed
+    down in the load by warm-started steps (``warm(load_N, guess) -> PadSolution``; a step whose
+    film falls as the load falls is a jump to another equilibrium and is refused). The free pad
+    fed a uniform layer has rolled starved equilibria at light loads that a direct cold solve
+    can land on; a cold start on this branch costs a few flooded solves and a few warm steps,
+    against many failing steps of the supply continuation at a light load."""
+    target = pb.available_flow_m3_s
+    w = load_N
+    for _ in range(6):
+        h0 = _initial_film_for_load(pb, w)
+        try:
+            st, en, it, demand = _solve_flooded_supplied(
+                pb, "load", h0, np.array([math.log(h0), *_initial_tilt(pb)]), w)
+        except (ConvergenceError, FilmClosureError, InputError):
+            return None
+        if demand <= target:
+            break
+        w *= ONSET_LOAD_MARGIN * (demand / target) ** 2
+    else:
+        return None
+    if st.film_m.min() < pb.options.min_film_m:
+        return None
+    sol = _result(pb, st, en, it, free_tilt=True)
+    log_step = math.log(ONSET_WALK_LOAD_RATIO)
+    while sol.load_N > load_N * (1.0 + 1e-9):
+        lighter_N = max(sol.load_N * math.exp(log_step), load_N)
+        try:
+            lighter = warm(lighter_N, sol)
+            if lighter.film_pivot_m < sol.film_pivot_m:  # not the branch W(h) falling in h
+                raise ConvergenceError("starved pad load continuation", lighter.film_pivot_m,
+                                       sol.film_pivot_m, 1, "film fell as the load fell")
+        except (FilmClosureError, ConvergenceError):
+            log_step *= 0.5
+            if abs(log_step) < 0.02:
+                return None
+            continue
+        sol, log_step = lighter, max(1.5 * log_step, math.log(ONSET_WALK_LOAD_RATIO))
+    return sol
 
 
 def _starved_load_from_above(geometry, lubricant, load_N, error, **run) -> PadSolution:
