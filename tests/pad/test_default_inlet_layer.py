@@ -1,7 +1,10 @@
 """The library's default inlet layer (issue 20): one inlet for every path that builds a
 directed supply without naming a layer, and the equilibrium a cold-started load-driven pad
-fed a uniform layer returns (the flooded pad continued in the supply, ``pad.solver``).
+fed a uniform layer returns (the starved branch followed down in the load from the onset
+of starvation, ``pad.solver``).
 """
+
+import math
 
 import numpy as np
 import pytest
@@ -61,8 +64,8 @@ def test_cold_start_at_5_kN_is_on_the_branch_continued_from_heavier_loads():
 def test_cold_start_agrees_with_the_warm_branch_on_both_sides_of_the_onset(load_kN):
     """Below and far above the onset of starvation (1000 kN: flooded, fill 1) the cold start
     gives the state a warm start from a neighbouring load gives (isothermal, coarse grid).
-    Not at 0.5 kN: there the supply-continued cold start ends 3.5e-4 below the branch
-    followed down in the load (README "Oil supply", left open)."""
+    (The supply-continued cold start of an earlier rule ended 3.5e-4 below the branch at
+    0.5 kN: ``test_cold_start_is_the_branch_walked_down_from_a_flooded_load``.)"""
     from thrustdyn.pad import PadSolverOptions
 
     options = PadSolverOptions(thermal=False, n_r=11, n_theta=15)
@@ -75,3 +78,34 @@ def test_cold_start_agrees_with_the_warm_branch_on_both_sides_of_the_onset(load_
                           options=options, initial_guess=near, **RUN)
     assert cold.film_pivot_m == pytest.approx(warm.film_pivot_m, rel=1e-6)
     assert np.sign(cold.inlet_fill_fraction - 1.0) == np.sign(warm.inlet_fill_fraction - 1.0)
+
+
+@pytest.mark.parametrize("geometry_name, flow_l_min, per, load_kN", [
+    ("decamillo-2", 135.0, "side", 6.0),
+    ("decamillo-2", 135.0, "side", 0.5),
+    ("decamillo-1", 47.5, "pad", 3.0),
+])
+def test_cold_start_is_the_branch_walked_down_from_a_flooded_load(geometry_name, flow_l_min,
+                                                                   per, load_kN):
+    """Second method: the branch followed down in the load from a flooded pad at 2000 kN or
+    more, by warm-started steps ×0.8 (as the side tables follow it), against the cold
+    start (the flooded pad at its estimated onset and warm steps ×0.5). A supply continuation
+    at the fixed load ended elsewhere at these points (isothermal, 11 × 15: bearing #2 56.87
+    against 57.26 µm at 6 kN, 57.506 against 57.526 µm at 0.5 kN; bearing #1 154.5 µm, roll
+    0.30 mrad, against 158.8 µm at 3 kN)."""
+    from thrustdyn.pad import PadSolverOptions
+
+    geometry = build_pad_geometry(geometry_name)
+    options = PadSolverOptions(thermal=False, n_r=11, n_theta=15)
+    supply = OilSupply(flow_m3_s=l_min_to_m3_s(flow_l_min), per=per)
+    walked, steps = None, math.ceil(math.log(2000.0 / load_kN) / math.log(1.25))
+    for k in range(steps, -1, -1):
+        walked = solve_pad_load(geometry, OIL, load_N=1e3 * load_kN * 1.25**k / geometry.n_pads,
+                                supply=supply, options=options, initial_guess=walked, **RUN)
+        if k == steps:
+            assert walked.inlet_fill_fraction == 1.0  # the walk starts on the flooded pad
+    cold = solve_pad_load(geometry, OIL, load_N=1e3 * load_kN / geometry.n_pads, supply=supply,
+                          options=options, **RUN)
+    assert walked.inlet_fill_fraction < 1.0
+    assert cold.film_pivot_m == pytest.approx(walked.film_pivot_m, rel=1e-6)
+    assert cold.roll_rad == pytest.approx(walked.roll_rad, rel=1e-3, abs=1e-9)

@@ -381,13 +381,14 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
     (tests/pad/test_supply.py).
 
     Rule for a cold load-driven start fed a uniform-thickness layer (stated): no direct
-    solve; the equilibrium returned is the flooded pad at that load continued in the supply
-    down to it, the state a pad reaches when its oil is lowered from plenty to the given
-    supply. The free pad fed a uniform layer has other, rolled starved equilibria at light
-    loads that a direct cold solve can land on (bearing #2, 135 l/min a side, THD, 5 kN per
-    side: pivot film 54.0 µm, roll 0.13 mrad, against 57.18 µm and 0.007 mrad on the branch
-    the side tables follow down from the onset; tests/pad/test_default_inlet_layer.py).
-    Warm starts (the tables, the continuations) keep the direct solve."""
+    solve. ``solve_pad_load`` first follows the starved branch down in the load from the
+    onset of starvation (``_starved_load_from_onset``, the branch the side tables follow);
+    only when that fails does it come here, where the flooded pad at that load is continued
+    in the supply down to it. The free pad fed a uniform layer has other, rolled starved
+    equilibria at light loads that a direct cold solve can land on (bearing #2, 135 l/min a
+    side, THD, 5 kN per side: pivot film 54.0 µm, roll 0.13 mrad, against 57.18 µm and
+    0.007 mrad on the branch; tests/pad/test_default_inlet_layer.py). Warm starts (the
+    tables, the continuations) keep the direct solve."""
     # a cold load-driven start fed a uniform layer: no direct solve (it can land on a rolled
     # equilibrium of the free pad); the flooded pad continued in the supply (below)
     direct_allowed = not (guess is None and mode == "load" and _inlet_layer(pb) == "uniform-thickness")
