@@ -12,6 +12,7 @@ from scipy.linalg import expm
 from scipy.optimize import brentq, fsolve
 
 from thrustdyn.solvers.regularisation import regularised_ramp
+from thrustdyn.solvers.system import ForceKink
 
 
 class UnilateralSpring1DOF:
@@ -24,6 +25,11 @@ class UnilateralSpring1DOF:
         self.mass_matrix = np.array([[m]])
         self.static_force = np.zeros(1)
         self.excitation = np.array([P])
+
+    @property
+    def force_kinks(self):
+        """The contact's start x = g: f continuous, its stiffness k → k + k_c (solvers.system)."""
+        return (ForceKink(0, self.g),)
 
     def internal_force(self, x, v):
         pen = x - self.g

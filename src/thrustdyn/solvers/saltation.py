@@ -167,3 +167,78 @@ def crossing_points(hb, points: np.ndarray) -> np.ndarray:
         above = X[:, :, int(jump.dof)] > float(jump.position_m)
         hit |= np.any(above, axis=1) & ~np.all(above, axis=1)
     return hit
+
+
+CROSSING_NEWTON_ITERATIONS = 60
+"""Most safeguarded Newton iterations of :func:`crossing_phases_batch` (each one a step in τ,
+kept inside its bracket by bisection; they stop where every step is below 1e-14 rad)."""
+
+
+def crossing_phases_batch(basis, coefficients: np.ndarray, positions) -> list[np.ndarray]:
+    """The phases where many HB orbits cross declared positions of their DOFs, all orbits at
+    once (the batch form of :func:`jump_crossings`' location, for the kinks of a law,
+    solvers.system.ForceKink).
+
+    Each orbit is sampled as :func:`jump_crossings` samples it (CROSSING_SAMPLES_PER_COEFFICIENT
+    per coefficient, at least 512 per period) to bracket the sign changes of x_d(τ) − x_j;
+    each bracket is then refined by Newton's method on the trigonometric polynomial
+    (x_d' = E(τ)·D·q_d exact), safeguarded by bisection, to 1e-14 rad. Tangent samples (the
+    orbit grazing the position between two samples) are missed, as there.
+
+    Parameters
+    ----------
+    basis : FourierBasis
+        The orbits' basis.
+    coefficients : numpy.ndarray
+        (p, 2H+1, n) Fourier coefficients [m].
+    positions : sequence
+        Objects with ``dof`` and ``position_m`` (ForceKink or ForceJump).
+
+    Returns
+    -------
+    list of numpy.ndarray
+        p arrays of crossing phases in [0, 2π) [rad], sorted.
+    """
+    Q = np.asarray(coefficients, float)
+    p = Q.shape[0]
+    n_tau = max(512, CROSSING_SAMPLES_PER_COEFFICIENT * basis.size)
+    tau = 2.0 * np.pi * np.arange(n_tau + 1) / n_tau
+    E = basis.matrix(tau)
+    rows, lo, hi, dofs, levels = [], [], [], [], []
+    for item in positions:
+        d, xj = int(item.dof), float(item.position_m)
+        g = E @ Q[:, :, d].T - xj  # (n_tau + 1, p)
+        above = g > 0
+        i, j = np.nonzero(above[:-1] != above[1:])
+        rows.append(j)
+        lo.append(tau[i])
+        hi.append(tau[i + 1])
+        dofs.append(np.full(j.size, d))
+        levels.append(np.full(j.size, xj))
+    j = np.concatenate(rows)
+    a, b = np.concatenate(lo), np.concatenate(hi)
+    d = np.concatenate(dofs)
+    xj = np.concatenate(levels)
+    q = Q[j, :, d]  # (c, 2H+1): each crossing's DOF series
+    qd = q @ basis.D.T
+    ga = np.einsum("ck,ck->c", basis.matrix(a), q) - xj
+    gb = np.einsum("ck,ck->c", basis.matrix(b), q) - xj
+    t = np.where(gb != ga, a - ga * (b - a) / np.where(gb != ga, gb - ga, 1.0), 0.5 * (a + b))
+    for _ in range(CROSSING_NEWTON_ITERATIONS):
+        if t.size == 0:
+            break
+        Et = basis.matrix(t)
+        g = np.einsum("ck,ck->c", Et, q) - xj
+        dg = np.einsum("ck,ck->c", Et, qd)
+        left = np.sign(g) == np.sign(ga)  # the root lies in (t, b)
+        a, ga = np.where(left, t, a), np.where(left, g, ga)
+        b = np.where(left, b, t)
+        step = np.where(dg != 0, g / np.where(dg != 0, dg, 1.0), np.inf)
+        tn = t - step
+        tn = np.where((tn > a) & (tn < b), tn, 0.5 * (a + b))
+        done = np.abs(tn - t) < 1e-14
+        t = tn
+        if np.all(done):
+            break
+    t = np.mod(t, 2.0 * np.pi)
+    return [np.sort(t[j == k]) for k in range(p)]

@@ -1067,16 +1067,22 @@ def _magnus_exponents(hb: HarmonicBalance, Y: np.ndarray, n_steps: int | None) -
     p = Y.shape[0]
     ns = int(n_steps or default_magnus_steps(b.harmonics))
     h = 2.0 * np.pi / ns
-    tau = (h * (np.arange(ns)[:, None] + _GAUSS3[None, :])).ravel()  # (3ns,)
-    S = tau.size
-    Eg = b.matrix(tau)
-    EDg = Eg @ b.D
     Q = Y[:, :-1].reshape(p, K, n)
     w = Y[:, -1]
-    X = (Eg @ Q).transpose(2, 0, 1).reshape(n, p * S)
-    V = (w[:, None, None] * (EDg @ Q)).transpose(2, 0, 1).reshape(n, p * S)
     from thrustdyn.solvers.system import FirstOrderForm, first_order_dofs, force_jumps
 
+    edges = kink_split_edges(hb, Y, ns)
+    if edges is None:
+        tau = (h * (np.arange(ns)[:, None] + _GAUSS3[None, :])).ravel()  # (3ns,)
+        S = tau.size
+        Eg = b.matrix(tau)
+        EDg = Eg @ b.D
+        X = (Eg @ Q).transpose(2, 0, 1).reshape(n, p * S)
+        V = (w[:, None, None] * (EDg @ Q)).transpose(2, 0, 1).reshape(n, p * S)
+    else:  # each point on its own grid, split at its orbit's kink crossings
+        X, V, h = _kink_split_states(b, Q, w, edges, ns)
+        ns = h.shape[1]
+        h = h[:, :, None, None]
     if first_order_dofs(hb.system) is not None:
         if force_jumps(hb.system):
             raise InputError("force_jumps", len(force_jumps(hb.system)), "the saltation "
@@ -1096,13 +1102,86 @@ def _magnus_exponents(hb: HarmonicBalance, Y: np.ndarray, n_steps: int | None) -
     G = np.concatenate([Kt, Ct], axis=-1)  # (p, ns, 3, n, 2n): lower block row of A
     c2, c3 = np.sqrt(15.0) * h / 3.0, 10.0 * h / 3.0
     a1 = np.zeros((p, ns, 2 * n, 2 * n))
-    a1[:, :, :n, n:] = (h * kappa)[:, None, None, None] * np.eye(n)
+    a1[:, :, :n, n:] = (h * kappa[:, None, None, None]) * np.eye(n)
     a1[:, :, n:, :] = h * G[:, :, 1]
     a2 = np.zeros_like(a1)
     a2[:, :, n:, :] = c2 * (G[:, :, 2] - G[:, :, 0])
     a3 = np.zeros_like(a1)
     a3[:, :, n:, :] = c3 * (G[:, :, 2] - 2.0 * G[:, :, 1] + G[:, :, 0])
     return _magnus_exponent(a1, a2, a3)
+
+
+def _kink_split_states(b, Q, w, edges, ns_uniform):
+    """Positions and velocities (n, p·3L) at the Gauss nodes of the split grids ``edges``
+    (p, L+1) (:func:`kink_split_edges`), and the step lengths (p, L): the steps that are
+    steps of the uniform grid take the uniform grid's nodes (one basis matrix for all the
+    points), the others (the sub-steps at the crossings, the padding) their own."""
+    p, n = Q.shape[0], Q.shape[2]
+    h = np.diff(edges, axis=1)
+    L = h.shape[1]
+    uniform = np.linspace(0.0, 2.0 * np.pi, ns_uniform + 1)
+    k = np.clip(np.searchsorted(uniform, edges[:, :-1]), 0, ns_uniform - 1)
+    on_grid = (uniform[k] == edges[:, :-1]) & (uniform[k + 1] == edges[:, 1:])
+    tau_u = (uniform[:-1, None] + np.diff(uniform)[:, None] * _GAUSS3).ravel()
+    Eu = b.matrix(tau_u)
+    Xu = np.einsum("sk,pkn->pns", Eu, Q).reshape(p, n, ns_uniform, 3)
+    Vu = np.einsum("sk,pkn->pns", Eu @ b.D, Q).reshape(p, n, ns_uniform, 3)
+    rows = np.arange(p)[:, None]
+    X = Xu[rows, :, k, :]  # (p, L, n, 3)
+    V = Vu[rows, :, k, :]
+    pi, li = np.nonzero(~on_grid)
+    if pi.size:
+        t = edges[pi, li, None] + h[pi, li, None] * _GAUSS3  # (c, 3)
+        Em = b.matrix(t.ravel()).reshape(pi.size, 3, -1)
+        X[pi, li] = np.einsum("cjk,ckn->cnj", Em, Q[pi])
+        V[pi, li] = np.einsum("cjk,ckn->cnj", Em @ b.D, Q[pi])
+    V = V * w[:, None, None, None]
+    return (X.transpose(2, 0, 1, 3).reshape(n, p * 3 * L),
+            V.transpose(2, 0, 1, 3).reshape(n, p * 3 * L), h)
+
+
+def kink_split_edges(hb: HarmonicBalance, points: np.ndarray, n_steps: int) -> np.ndarray | None:
+    """Step boundaries of the Magnus monodromy split at each orbit's kink crossings.
+
+    For a system that declares ``force_kinks`` (solvers.system.ForceKink: f continuous, its
+    Jacobians jumping), the uniform grid of n_steps steps in τ = ωt on [0, 2π] gets the phases
+    where each point's orbit crosses a kink position (located as the saltation code locates
+    jump crossings, in a batch: solvers.saltation.crossing_phases_batch) as extra boundaries,
+    so every step sees
+    one smooth piece of the law and the sixth order of the Magnus step holds (Blanes, Casas &
+    Ros 2000; a step straddling a kink is of second order, :func:`monodromy_steps`). The grids
+    of points with fewer crossings end with zero-length steps (exp(0) = I) so the batch keeps
+    one shape.
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system.
+    points : numpy.ndarray
+        (p, m+1) points y = (q, ω).
+    n_steps : int
+        Uniform steps per period.
+
+    Returns
+    -------
+    numpy.ndarray or None
+        (p, n_steps + c + 1) boundaries [rad], c the most crossings of a point; None when the
+        system declares no kink or a system with first-order DOFs (its monodromy keeps the
+        uniform grid).
+    """
+    from thrustdyn.solvers.saltation import crossing_phases_batch
+    from thrustdyn.solvers.system import first_order_dofs, force_kinks
+
+    kinks = force_kinks(hb.system)
+    if not kinks or first_order_dofs(hb.system) is not None:
+        return None
+    b, n = hb.basis, hb.n_dof
+    Y = np.atleast_2d(np.asarray(points, float))
+    uniform = np.linspace(0.0, 2.0 * np.pi, int(n_steps) + 1)
+    phases = crossing_phases_batch(b, Y[:, :-1].reshape(len(Y), b.size, n), kinks)
+    grids = [np.union1d(uniform, tau_c) for tau_c in phases]
+    size = max(g.size for g in grids)
+    return np.array([np.concatenate([g, np.full(size - g.size, 2.0 * np.pi)]) for g in grids])
 
 
 def magnus_step_matrices(hb: HarmonicBalance, points: np.ndarray,
@@ -1234,6 +1313,9 @@ def _saltation_steps(hb, point, n_steps):
     ns = int(n_steps or default_magnus_steps(b.harmonics))
     crossings = jump_crossings(b, Q, w, force_jumps(hb.system))
     edges = np.union1d(np.linspace(0.0, 2.0 * np.pi, ns + 1), [c.tau_rad for c in crossings])
+    split = kink_split_edges(hb, y[None], ns)  # declared kinks: boundaries on their crossings
+    if split is not None:
+        edges = np.union1d(edges, split[0])
     h = np.diff(edges)
     m = h.size
     tau = (edges[:-1, None] + h[:, None] * _GAUSS3[None, :]).ravel()

@@ -133,6 +133,10 @@ OPTIONAL_MEMBERS: dict[str, str] = {
                    "starved side's dry end) and the jump there; the Floquet stability "
                    "multiplies the saltation matrix of each crossing into the monodromy "
                    "(solvers/saltation.py; default: none, f continuous in x)",
+    "force_kinks": "tuple of ForceKink (below): the positions of a DOF where f is continuous "
+                   "but its Jacobian jumps (a contact that starts, a piecewise-linear "
+                   "spring); the Magnus monodromy puts its steps' boundaries on the orbit's "
+                   "crossings of them, so no step straddles a kink (default: none declared)",
     "static_force_at_load": "LoadControlledSystem (below)",
     "internal_force_at_load": "LoadControlledSystem (below)",
     "at_load": "LoadControlledSystem (below)",
@@ -501,6 +505,59 @@ def force_jumps(system) -> tuple[ForceJump, ...]:
                                              np.shape(jump.damping_N_s_m)),
                              f"force_N must be ({n},) and damping_N_s_m ({n}, {n})")
         out.append(jump)
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class ForceKink:
+    """A kink of the internal force where one DOF crosses a position: f is continuous there
+    but its Jacobians ∂f/∂x, ∂f/∂v jump (a contact spring that starts pushing, the end of a
+    piece of a piecewise-linear law).
+
+    A sixth-order Magnus step that straddles such a position has a local error ∝ ΔK·h² (the
+    rule's Gauss nodes integrate a discontinuous coefficient); steps whose boundaries lie on the
+    crossings keep their order (solvers.stability, the Magnus monodromy).
+
+    Attributes
+    ----------
+    dof : int
+        The DOF d whose position crosses [-].
+    position_m : float
+        Where it crosses [m].
+    """
+
+    dof: int
+    position_m: float
+
+
+def force_kinks(system) -> tuple[ForceKink, ...]:
+    """The declared kinks of a system's internal force (``force_kinks``), () when none.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Any system of the contract.
+
+    Returns
+    -------
+    tuple of ForceKink
+
+    Raises
+    ------
+    InputError
+        If a kink names a DOF outside [0, n) or a position that is not finite.
+    """
+    value = declared(system, "force_kinks")
+    if not value:
+        return ()
+    n = int(system.n_dof)
+    out = []
+    for kink in value:
+        if not 0 <= int(kink.dof) < n:
+            raise InputError("force_kinks.dof", kink.dof, f"must be a DOF index in [0, {n})")
+        if not np.isfinite(float(kink.position_m)):
+            raise InputError("force_kinks.position_m", kink.position_m, "must be finite")
+        out.append(kink)
     return tuple(out)
 
 
