@@ -174,11 +174,16 @@ def test_auto_method_hill_for_one_dof_the_cheaper_monodromy_for_more(two_mass):
     sys2, r_hill = two_mass
     assert stability_method_for(HarmonicBalance(Duffing(), FourierBasis(7, 60))) == "hill"
     # with the batch's points: one DOF takes the cheaper Magnus monodromy where it meets the
-    # stated accuracy (the smooth Duffing curve), Hill's method across a kink (a contact)
+    # stated accuracy (the smooth Duffing curve), Hill's method across a kink (a contact) the
+    # law does not declare; a declared kink (``force_kinks``) splits the Magnus steps there
     from support.piecewise_linear import UnilateralSpring1DOF
 
+    class UndeclaredKink(UnilateralSpring1DOF):
+        force_kinks = None
+
     for system, band, expected in ((Duffing(), (0.5, 1.6), "magnus"),
-                                   (UnilateralSpring1DOF(), (0.9, 1.4), "hill")):
+                                   (UndeclaredKink(), (0.9, 1.4), "hill"),
+                                   (UnilateralSpring1DOF(), (0.9, 1.4), "magnus")):
         r = frequency_response(system, band, harmonics=7, stability=False)
         hb = HarmonicBalance(system, FourierBasis(7, r.n_samples))
         Y = _points(r, np.arange(r.n_points))
@@ -200,11 +205,14 @@ def test_auto_method_hill_for_one_dof_the_cheaper_monodromy_for_more(two_mass):
 def test_step_doubling_estimates_the_magnus_error_against_hill():
     """On the Duffing curve the estimate |ρ(s) − ρ(2s)| at the most nonlinear point is the
     Magnus multipliers' distance from Hill's there (sixth order: within 64/63 when resolved);
-    on a unilateral contact spring (a kink) it is far above the stated accuracy, as the true
-    error is."""
+    on a unilateral contact spring whose kink is not declared (steps straddling it) it is far
+    above the stated accuracy, as the true error is."""
     from support.piecewise_linear import UnilateralSpring1DOF
 
-    for system, band in ((Duffing(), (0.5, 1.6)), (UnilateralSpring1DOF(), (0.9, 1.4))):
+    class UndeclaredKink(UnilateralSpring1DOF):
+        force_kinks = None
+
+    for system, band in ((Duffing(), (0.5, 1.6)), (UndeclaredKink(), (0.9, 1.4))):
         r = frequency_response(system, band, harmonics=7, stability=False)
         hb = HarmonicBalance(system, FourierBasis(7, r.n_samples))
         Y = _points(r, np.arange(r.n_points))
