@@ -11,15 +11,15 @@
    spring: CPU of each and their agreement (largest difference over the last period, relative
    to the amplitude).
 
-3. Why the piecewise law costs more per point (profiled on CPU, 2026-12-23): the Hill
-   stability's eigenvalue-only selection of the exponents is accepted only where every selected
-   λ has its copies λ ± iω in the truncated spectrum to 1e-6 (a converged class); on the kink
-   law at H = 16 most points miss that by 2-20× the tolerance (the Jacobian's Fourier series
-   decays like 1/k, so the truncated Hill matrix's copies are less exact), and those points
-   go to the eigenvector selection (a full ``eig`` per point, ~2.5× an ``eigvals``): about
-   45 % of the piecewise law's CPU; without it the per-point ratio would be ~1.35×. The row
-   "points sent to the eigenvector selection" reports the share for both laws. Not changed
-   here: loosening that convergence check is a change of the stability selection rule.
+3. Why the piecewise law cost more per point (profiled on CPU, 2026-12-24): the automatic
+   stability choice ended at Hill's method (eigenvalues of 66 × 66 Hill matrices, ~40 % of a
+   point) because a kink inside a Magnus step lowers it to second order and its step-doubling
+   error missed STABILITY_ACCURACY. The unilateral spring now declares its kink
+   (``force_kinks``); the Magnus steps are split at each orbit's crossings of it
+   (solvers.stability.kink_split_edges), keep their sixth order (the exact piecewise monodromy
+   to ~1e-14, tests/solvers/test_kink_split_magnus.py) and the choice takes them. The row
+   "points sent to the eigenvector selection" is Hill's selection share, kept for comparison
+   (Hill's method is no longer the one taken on this law).
 
 CPU seconds of this process (time.process_time), the host and the load average are printed; the
 machine is shared, CPU is the figure to compare.

@@ -423,8 +423,10 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
     one by cost; when none is, the one with the smaller estimated error (on the 40-DOF
     reduced coupled rotor the condensed method's estimate is 1e-3, Magnus's 6e-5: Magnus).
     On the Duffing oscillator and the smooth one-mass model the Magnus monodromy meets it
-    and costs about a third of Hill's method; a kink between the steps (a contact, a dry
-    film end) fails the check, and Hill's method is taken. The choice is
+    and costs about a third of Hill's method; a kink inside a step (a contact, a dry
+    film end) fails the check, and Hill's method is taken, unless the law declares its kinks
+    (``force_kinks``): the Magnus steps are then split at each orbit's crossings of them
+    (:func:`kink_split_edges`) and keep their sixth order. The choice is
     made once per hb (kept on it) and depends on no timing: the same inputs take the same
     method. Without ``points``: Hill's method for one DOF, else the cheaper by the model
     for one point, unchecked. Hill's
@@ -509,7 +511,8 @@ def monodromy_steps(harmonics: int) -> int:
     """Magnus steps per period for a piecewise law: max(256, 128(2H+1)).
 
     A kink inside a step lowers the sixth-order Magnus method to second order there (local error
-    ∝ jump·h²), so the steps are 32 times the smooth default
+    ∝ jump·h²), so the steps are 32 times the smooth default (a law that declares its kinks,
+    ``force_kinks``, has its steps split at their crossings instead, :func:`kink_split_edges`)
     (default_magnus_steps). On the unilateral spring of tests/solvers
     (stiffness ratio 21, H = 16) the period doubling moves by 1e-3 rad/s from 32(2H+1) steps to
     this and by 5e-5 rad/s more with 512(2H+1); it is then 2e-4 rad/s from the exact one, the
