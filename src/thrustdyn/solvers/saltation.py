@@ -171,7 +171,7 @@ def crossing_points(hb, points: np.ndarray) -> np.ndarray:
 
 CROSSING_NEWTON_ITERATIONS = 60
 """Most safeguarded Newton iterations of :func:`crossing_phases_batch` (each one a step in τ,
-kept inside its bracket by bisection; they stop where every step is below 1e-14 rad)."""
+kept inside its bracket by bisection; they stop where every crossing has converged)."""
 
 
 def crossing_phases_batch(basis, coefficients: np.ndarray, positions) -> list[np.ndarray]:
@@ -182,7 +182,8 @@ def crossing_phases_batch(basis, coefficients: np.ndarray, positions) -> list[np
     Each orbit is sampled as :func:`jump_crossings` samples it (CROSSING_SAMPLES_PER_COEFFICIENT
     per coefficient, at least 512 per period) to bracket the sign changes of x_d(τ) − x_j;
     each bracket is then refined by Newton's method on the trigonometric polynomial
-    (x_d' = E(τ)·D·q_d exact), safeguarded by bisection, to 1e-14 rad. Tangent samples (the
+    (x_d' = E(τ)·D·q_d exact), safeguarded by bisection, to a step below 1e-14 rad or
+    |x_d − x_j| at the round-off of its sum (4ε·(Σ|q_d| + |x_j|)). Tangent samples (the
     orbit grazing the position between two samples) are missed, as there.
 
     Parameters
@@ -224,6 +225,7 @@ def crossing_phases_batch(basis, coefficients: np.ndarray, positions) -> list[np
     ga = np.einsum("ck,ck->c", basis.matrix(a), q) - xj
     gb = np.einsum("ck,ck->c", basis.matrix(b), q) - xj
     t = np.where(gb != ga, a - ga * (b - a) / np.where(gb != ga, gb - ga, 1.0), 0.5 * (a + b))
+    roundoff = 4.0 * np.finfo(float).eps * (np.abs(q).sum(axis=1) + np.abs(xj))  # of g's sum
     for _ in range(CROSSING_NEWTON_ITERATIONS):
         if t.size == 0:
             break
@@ -235,8 +237,9 @@ def crossing_phases_batch(basis, coefficients: np.ndarray, positions) -> list[np
         b = np.where(left, b, t)
         step = np.where(dg != 0, g / np.where(dg != 0, dg, 1.0), np.inf)
         tn = t - step
-        tn = np.where((tn > a) & (tn < b), tn, 0.5 * (a + b))
-        done = np.abs(tn - t) < 1e-14
+        tn = np.where((tn >= a) & (tn <= b), tn, 0.5 * (a + b))
+        tn = np.where(g == 0.0, t, tn)  # on the root
+        done = (np.abs(tn - t) < 1e-14) | (np.abs(g) <= roundoff)
         t = tn
         if np.all(done):
             break

@@ -1154,7 +1154,7 @@ def kink_split_edges(hb: HarmonicBalance, points: np.ndarray, n_steps: int) -> n
     one smooth piece of the law and the sixth order of the Magnus step holds (Blanes, Casas &
     Ros 2000; a step straddling a kink is of second order, :func:`monodromy_steps`). The grids
     of points with fewer crossings end with zero-length steps (exp(0) = I) so the batch keeps
-    one shape.
+    one shape; a crossing on a uniform boundary adds one there too.
 
     Parameters
     ----------
@@ -1168,8 +1168,8 @@ def kink_split_edges(hb: HarmonicBalance, points: np.ndarray, n_steps: int) -> n
     Returns
     -------
     numpy.ndarray or None
-        (p, n_steps + c + 1) boundaries [rad], c the most crossings of a point; None when the
-        system declares no kink or a system with first-order DOFs (its monodromy keeps the
+        (p, n_steps + c + 1) sorted boundaries [rad], c the most crossings of a point; None
+        when the system declares no kink or has first-order DOFs (its monodromy keeps the
         uniform grid).
     """
     from thrustdyn.solvers.saltation import crossing_phases_batch
@@ -1182,9 +1182,12 @@ def kink_split_edges(hb: HarmonicBalance, points: np.ndarray, n_steps: int) -> n
     Y = np.atleast_2d(np.asarray(points, float))
     uniform = np.linspace(0.0, 2.0 * np.pi, int(n_steps) + 1)
     phases = crossing_phases_batch(b, Y[:, :-1].reshape(len(Y), b.size, n), kinks)
-    grids = [np.union1d(uniform, tau_c) for tau_c in phases]
-    size = max(g.size for g in grids)
-    return np.array([np.concatenate([g, np.full(size - g.size, 2.0 * np.pi)]) for g in grids])
+    extra = np.full((len(Y), max(c.size for c in phases)), 2.0 * np.pi)
+    for i, c in enumerate(phases):
+        extra[i, :c.size] = c
+    # a crossing on a uniform boundary, and the padding at 2π, make zero-length steps
+    return np.sort(np.concatenate([np.broadcast_to(uniform, (len(Y), uniform.size)), extra],
+                                  axis=1), axis=1)
 
 
 def magnus_step_matrices(hb: HarmonicBalance, points: np.ndarray,
