@@ -1127,20 +1127,20 @@ def _kink_split_states(b, Q, w, edges, ns_uniform):
     on_grid = (uniform[k] == edges[:, :-1]) & (uniform[k + 1] == edges[:, 1:])
     tau_u = (uniform[:-1, None] + np.diff(uniform)[:, None] * _GAUSS3).ravel()
     Eu = b.matrix(tau_u)
-    Xu = np.einsum("sk,pkn->pns", Eu, Q).reshape(p, n, ns_uniform, 3)
-    Vu = np.einsum("sk,pkn->pns", Eu @ b.D, Q).reshape(p, n, ns_uniform, 3)
+    Xu = (Eu @ Q).reshape(p, ns_uniform, 3, n)
+    Vu = ((Eu @ b.D) @ Q).reshape(p, ns_uniform, 3, n)
     rows = np.arange(p)[:, None]
-    X = Xu[rows, :, k, :]  # (p, L, n, 3)
-    V = Vu[rows, :, k, :]
+    X = Xu[rows, k]  # (p, L, 3, n)
+    V = Vu[rows, k]
     pi, li = np.nonzero(~on_grid)
     if pi.size:
         t = edges[pi, li, None] + h[pi, li, None] * _GAUSS3  # (c, 3)
         Em = b.matrix(t.ravel()).reshape(pi.size, 3, -1)
-        X[pi, li] = np.einsum("cjk,ckn->cnj", Em, Q[pi])
-        V[pi, li] = np.einsum("cjk,ckn->cnj", Em @ b.D, Q[pi])
+        X[pi, li] = Em @ Q[pi]
+        V[pi, li] = (Em @ b.D) @ Q[pi]
     V = V * w[:, None, None, None]
-    return (X.transpose(2, 0, 1, 3).reshape(n, p * 3 * L),
-            V.transpose(2, 0, 1, 3).reshape(n, p * 3 * L), h)
+    return (X.transpose(3, 0, 1, 2).reshape(n, p * 3 * L),
+            V.transpose(3, 0, 1, 2).reshape(n, p * 3 * L), h)
 
 
 def kink_split_edges(hb: HarmonicBalance, points: np.ndarray, n_steps: int) -> np.ndarray | None:
