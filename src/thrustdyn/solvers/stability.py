@@ -423,8 +423,10 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
     one by cost; when none is, the one with the smaller estimated error (on the 40-DOF
     reduced coupled rotor the condensed method's estimate is 1e-3, Magnus's 6e-5: Magnus).
     On the Duffing oscillator and the smooth one-mass model the Magnus monodromy meets it
-    and costs about a third of Hill's method; a kink between the steps (a contact, a dry
-    film end) fails the check, and Hill's method is taken. The choice is
+    and costs about a third of Hill's method; a kink inside a step (a contact, a dry
+    film end) fails the check, and Hill's method is taken, unless the law declares its kinks
+    (``force_kinks``): the Magnus steps are then split at each orbit's crossings of them
+    (:func:`kink_split_edges`) and keep their sixth order. The choice is
     made once per hb (kept on it) and depends on no timing: the same inputs take the same
     method. Without ``points``: Hill's method for one DOF, else the cheaper by the model
     for one point, unchecked. Hill's
@@ -509,7 +511,8 @@ def monodromy_steps(harmonics: int) -> int:
     """Magnus steps per period for a piecewise law: max(256, 128(2H+1)).
 
     A kink inside a step lowers the sixth-order Magnus method to second order there (local error
-    ∝ jump·h²), so the steps are 32 times the smooth default
+    ∝ jump·h²), so the steps are 32 times the smooth default (a law that declares its kinks,
+    ``force_kinks``, has its steps split at their crossings instead, :func:`kink_split_edges`)
     (default_magnus_steps). On the unilateral spring of tests/solvers
     (stiffness ratio 21, H = 16) the period doubling moves by 1e-3 rad/s from 32(2H+1) steps to
     this and by 5e-5 rad/s more with 512(2H+1); it is then 2e-4 rad/s from the exact one, the
@@ -1067,16 +1070,22 @@ def _magnus_exponents(hb: HarmonicBalance, Y: np.ndarray, n_steps: int | None) -
     p = Y.shape[0]
     ns = int(n_steps or default_magnus_steps(b.harmonics))
     h = 2.0 * np.pi / ns
-    tau = (h * (np.arange(ns)[:, None] + _GAUSS3[None, :])).ravel()  # (3ns,)
-    S = tau.size
-    Eg = b.matrix(tau)
-    EDg = Eg @ b.D
     Q = Y[:, :-1].reshape(p, K, n)
     w = Y[:, -1]
-    X = (Eg @ Q).transpose(2, 0, 1).reshape(n, p * S)
-    V = (w[:, None, None] * (EDg @ Q)).transpose(2, 0, 1).reshape(n, p * S)
     from thrustdyn.solvers.system import FirstOrderForm, first_order_dofs, force_jumps
 
+    edges = kink_split_edges(hb, Y, ns)
+    if edges is None:
+        tau = (h * (np.arange(ns)[:, None] + _GAUSS3[None, :])).ravel()  # (3ns,)
+        S = tau.size
+        Eg = b.matrix(tau)
+        EDg = Eg @ b.D
+        X = (Eg @ Q).transpose(2, 0, 1).reshape(n, p * S)
+        V = (w[:, None, None] * (EDg @ Q)).transpose(2, 0, 1).reshape(n, p * S)
+    else:  # each point on its own grid, split at its orbit's kink crossings
+        X, V, h = _kink_split_states(b, Q, w, edges, ns)
+        ns = h.shape[1]
+        h = h[:, :, None, None]
     if first_order_dofs(hb.system) is not None:
         if force_jumps(hb.system):
             raise InputError("force_jumps", len(force_jumps(hb.system)), "the saltation "
@@ -1096,13 +1105,89 @@ def _magnus_exponents(hb: HarmonicBalance, Y: np.ndarray, n_steps: int | None) -
     G = np.concatenate([Kt, Ct], axis=-1)  # (p, ns, 3, n, 2n): lower block row of A
     c2, c3 = np.sqrt(15.0) * h / 3.0, 10.0 * h / 3.0
     a1 = np.zeros((p, ns, 2 * n, 2 * n))
-    a1[:, :, :n, n:] = (h * kappa)[:, None, None, None] * np.eye(n)
+    a1[:, :, :n, n:] = (h * kappa[:, None, None, None]) * np.eye(n)
     a1[:, :, n:, :] = h * G[:, :, 1]
     a2 = np.zeros_like(a1)
     a2[:, :, n:, :] = c2 * (G[:, :, 2] - G[:, :, 0])
     a3 = np.zeros_like(a1)
     a3[:, :, n:, :] = c3 * (G[:, :, 2] - 2.0 * G[:, :, 1] + G[:, :, 0])
     return _magnus_exponent(a1, a2, a3)
+
+
+def _kink_split_states(b, Q, w, edges, ns_uniform):
+    """Positions and velocities (n, p·3L) at the Gauss nodes of the split grids ``edges``
+    (p, L+1) (:func:`kink_split_edges`), and the step lengths (p, L): the steps that are
+    steps of the uniform grid take the uniform grid's nodes (one basis matrix for all the
+    points), the others (the sub-steps at the crossings, the padding) their own."""
+    p, n = Q.shape[0], Q.shape[2]
+    h = np.diff(edges, axis=1)
+    L = h.shape[1]
+    uniform = np.linspace(0.0, 2.0 * np.pi, ns_uniform + 1)
+    k = np.clip(np.searchsorted(uniform, edges[:, :-1]), 0, ns_uniform - 1)
+    on_grid = (uniform[k] == edges[:, :-1]) & (uniform[k + 1] == edges[:, 1:])
+    tau_u = (uniform[:-1, None] + np.diff(uniform)[:, None] * _GAUSS3).ravel()
+    Eu = b.matrix(tau_u)
+    Xu = (Eu @ Q).reshape(p, ns_uniform, 3, n)
+    Vu = ((Eu @ b.D) @ Q).reshape(p, ns_uniform, 3, n)
+    rows = np.arange(p)[:, None]
+    X = Xu[rows, k]  # (p, L, 3, n)
+    V = Vu[rows, k]
+    pi, li = np.nonzero(~on_grid)
+    if pi.size:
+        t = edges[pi, li, None] + h[pi, li, None] * _GAUSS3  # (c, 3)
+        Em = b.matrix(t.ravel()).reshape(pi.size, 3, -1)
+        X[pi, li] = Em @ Q[pi]
+        V[pi, li] = (Em @ b.D) @ Q[pi]
+    V = V * w[:, None, None, None]
+    return (X.transpose(3, 0, 1, 2).reshape(n, p * 3 * L),
+            V.transpose(3, 0, 1, 2).reshape(n, p * 3 * L), h)
+
+
+def kink_split_edges(hb: HarmonicBalance, points: np.ndarray, n_steps: int) -> np.ndarray | None:
+    """Step boundaries of the Magnus monodromy split at each orbit's kink crossings.
+
+    For a system that declares ``force_kinks`` (solvers.system.ForceKink: f continuous, its
+    Jacobians jumping), the uniform grid of n_steps steps in τ = ωt on [0, 2π] gets the phases
+    where each point's orbit crosses a kink position (located as the saltation code locates
+    jump crossings, in a batch: solvers.saltation.crossing_phases_batch) as extra boundaries,
+    so every step sees
+    one smooth piece of the law and the sixth order of the Magnus step holds (Blanes, Casas &
+    Ros 2000; a step straddling a kink is of second order, :func:`monodromy_steps`). The grids
+    of points with fewer crossings end with zero-length steps (exp(0) = I) so the batch keeps
+    one shape; a crossing on a uniform boundary adds one there too.
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system.
+    points : numpy.ndarray
+        (p, m+1) points y = (q, ω).
+    n_steps : int
+        Uniform steps per period.
+
+    Returns
+    -------
+    numpy.ndarray or None
+        (p, n_steps + c + 1) sorted boundaries [rad], c the most crossings of a point; None
+        when the system declares no kink or has first-order DOFs (its monodromy keeps the
+        uniform grid).
+    """
+    from thrustdyn.solvers.saltation import crossing_phases_batch
+    from thrustdyn.solvers.system import first_order_dofs, force_kinks
+
+    kinks = force_kinks(hb.system)
+    if not kinks or first_order_dofs(hb.system) is not None:
+        return None
+    b, n = hb.basis, hb.n_dof
+    Y = np.atleast_2d(np.asarray(points, float))
+    uniform = np.linspace(0.0, 2.0 * np.pi, int(n_steps) + 1)
+    phases = crossing_phases_batch(b, Y[:, :-1].reshape(len(Y), b.size, n), kinks)
+    extra = np.full((len(Y), max(c.size for c in phases)), 2.0 * np.pi)
+    for i, c in enumerate(phases):
+        extra[i, :c.size] = c
+    # a crossing on a uniform boundary, and the padding at 2π, make zero-length steps
+    return np.sort(np.concatenate([np.broadcast_to(uniform, (len(Y), uniform.size)), extra],
+                                  axis=1), axis=1)
 
 
 def magnus_step_matrices(hb: HarmonicBalance, points: np.ndarray,
@@ -1234,6 +1319,9 @@ def _saltation_steps(hb, point, n_steps):
     ns = int(n_steps or default_magnus_steps(b.harmonics))
     crossings = jump_crossings(b, Q, w, force_jumps(hb.system))
     edges = np.union1d(np.linspace(0.0, 2.0 * np.pi, ns + 1), [c.tau_rad for c in crossings])
+    split = kink_split_edges(hb, y[None], ns)  # declared kinks: boundaries on their crossings
+    if split is not None:
+        edges = np.union1d(edges, split[0])
     h = np.diff(edges)
     m = h.size
     tau = (edges[:-1, None] + h[:, None] * _GAUSS3[None, :]).ravel()
