@@ -392,3 +392,5 @@ def test_film_lattice_bad_input():
         film_lattice_ratio(41, 0.5)
     with pytest.raises(InputError):
         film_lattice(-1.0, 41, 0.03)
+    with pytest.raises(InputError, match="n_positions"):  # q would round to 1 (fuzz: 2**63)
+        film_lattice(600e-6, 2**63, 0.03)

@@ -94,9 +94,15 @@ def film_lattice_ratio(n_positions: int, edge_fraction: float) -> float:
     -------
     float
         q > 1 [-]. It does not depend on the clearance.
+
+    Raises
+    ------
+    InputError
+        On a bad argument, or more positions than :data:`thrustdyn.limits.POSITIONS` allows.
     """
     if int(n_positions) != n_positions or n_positions < 5:
         raise InputError("n_positions", n_positions, "need an integer >= 5")
+    POSITIONS.check("n_positions", n_positions)  # a huge count would make q round to 1
     if not 0 < edge_fraction < 0.5:
         raise InputError("edge_fraction", edge_fraction, "must lie in (0, 0.5)")
     intervals = max(math.ceil(n_positions / 2), MIN_LATTICE_INTERVALS)
