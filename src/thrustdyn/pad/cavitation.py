@@ -233,9 +233,8 @@ class MassConservingSolution:
         """
         if not self.inlet_starved:
             raise ValueError("the inlet is not starved: its void is held at 0")
-        nodes, border = self._film_rhs(base_rhs, dh_fields, d_conductances)
-        nodes += [u + self.cell_area_m2 * self.void * f for u, f in zip(squeeze_rhs_units, squeeze_fields)]
-        border += [0.0] * len(squeeze_rhs_units)
+        nodes, border = self._film_rhs(base_rhs, dh_fields, d_conductances, squeeze_rhs_units,
+                                       squeeze_fields)
         return np.asarray(self._solve_with_void(nodes, border)[1], dtype=float)
 
     def void_sensitivities(self, base_rhs: list[np.ndarray], dh_fields: list[np.ndarray],
@@ -252,9 +251,8 @@ class MassConservingSolution:
             Shape ``(n_perturbations, n_r, n_θ)``: δs per unit of each perturbation, film
             changes first; 0 off the cavitated set.
         """
-        nodes, border = self._film_rhs(base_rhs, dh_fields, d_conductances)
-        nodes += [u + self.cell_area_m2 * self.void * f for u, f in zip(squeeze_rhs_units, squeeze_fields)]
-        border += [0.0] * len(squeeze_rhs_units)
+        nodes, border = self._film_rhs(base_rhs, dh_fields, d_conductances, squeeze_rhs_units,
+                                       squeeze_fields)
         return np.stack(self._solve_all(nodes, border)[1])
 
     def unit_source_responses(self, nodes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -313,7 +311,10 @@ class MassConservingSolution:
         fields, sigma = self._solve_with_void([np.zeros(self.film_m.shape)], [1.0])
         return fields[0], float(sigma[0])
 
-    def _film_rhs(self, base_rhs, dh_fields, d_conductances):
+    def _film_rhs(self, base_rhs, dh_fields, d_conductances, squeeze_rhs_units=(),
+                  squeeze_fields=()):
+        """Right-hand sides (node fields, border rows) of film perturbations and, after them,
+        of squeeze rates (their unit rhs plus the void's storage A·s·∂h/∂t, border 0)."""
         w, s, sigma = self.couette_weight, self.void, self.inlet_void
         p = self.pressure_Pa
         nodes, border = [], []
@@ -337,6 +338,9 @@ class MassConservingSolution:
                 border.append(-(1.0 - sigma) * dq_c + float(np.sum(dc.theta[1:-1, 0] * p[1:-1, 1])))
             else:
                 border.append(0.0)
+        nodes += [u + self.cell_area_m2 * self.void * f
+                  for u, f in zip(squeeze_rhs_units, squeeze_fields)]
+        border += [0.0] * len(squeeze_rhs_units)
         return nodes, border
 
     def pressure_sensitivities(self, base_rhs: list[np.ndarray], dh_fields: list[np.ndarray],
