@@ -1043,6 +1043,16 @@ ONSET_WALK_LOAD_RATIO = 0.5
 when a step fails, grown back ×1.5 after a success)."""
 
 
+def _lighter_on_branch(sol: PadSolution, lighter: PadSolution) -> PadSolution:
+    """``lighter`` (a solve at a lighter load warm-started from ``sol``) if it lies on the
+    starved branch, whose film W(h) grows as the load falls; a film that fell is a jump to
+    another equilibrium: a ConvergenceError (the load walks then shorten their step)."""
+    if lighter.film_pivot_m < sol.film_pivot_m:
+        raise ConvergenceError("starved pad load continuation", lighter.film_pivot_m,
+                               sol.film_pivot_m, 1, "film fell as the load fell")
+    return lighter
+
+
 def _starved_load_from_onset(pb: _Problem, load_N: float, warm) -> PadSolution | None:
     """A cold load-driven start fed a uniform-thickness layer: the branch the side tables
     follow, reached from the onset of starvation. None when it cannot be followed (the caller
@@ -1079,10 +1089,7 @@ def _starved_load_from_onset(pb: _Problem, load_N: float, warm) -> PadSolution |
     while sol.load_N > load_N * (1.0 + 1e-9):
         lighter_N = max(sol.load_N * math.exp(log_step), load_N)
         try:
-            lighter = warm(lighter_N, sol)
-            if lighter.film_pivot_m < sol.film_pivot_m:  # not the branch W(h) falling in h
-                raise ConvergenceError("starved pad load continuation", lighter.film_pivot_m,
-                                       sol.film_pivot_m, 1, "film fell as the load fell")
+            lighter = _lighter_on_branch(sol, warm(lighter_N, sol))
         except (FilmClosureError, ConvergenceError):
             log_step *= 0.5
             if abs(log_step) < 0.02:
@@ -1111,11 +1118,8 @@ def _starved_load_from_above(geometry, lubricant, load_N, error, **run) -> PadSo
             if failed is not None and sol.load_N / failed <= 1.0 + STARVED_END_RTOL:
                 break  # the branch's end, located in load (as the bearing tables locate it)
             try:
-                lighter = solve_pad_load(geometry, lubricant, load_N=w, initial_guess=sol, **run)
-                if lighter.film_pivot_m < sol.film_pivot_m:  # not the branch W(h) falling in h
-                    raise ConvergenceError("starved pad load continuation", lighter.film_pivot_m,
-                                           sol.film_pivot_m, 1, "film fell as the load fell")
-                sol = lighter
+                sol = _lighter_on_branch(sol, solve_pad_load(
+                    geometry, lubricant, load_N=w, initial_guess=sol, **run))
             except (FilmClosureError, ConvergenceError):
                 failed = w
         if failed is not None:
