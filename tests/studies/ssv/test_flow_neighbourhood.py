@@ -3,10 +3,11 @@ search along the load finds none, so the change of stability is located along th
 the point, and (without the time integration) the cycle is reported "not located" with it,
 never absent.
 
-Checked against the limit_cycles stage's located crossing at the same point (bearing #2,
-600 µm, 2 kN, directed: 1636.45 l/min in tools/reference-run, bracketed there between its
-grid supplies 1600 and 1700 l/min, here from the neighbourhood [1125, 1875] l/min: a different
-bracket, the same root to the two tolerances)."""
+Checked against the limit_cycles stage's located crossing at the same point with the same
+film-fraction inlet (bearing #2, 600 µm, 2 kN, directed: 1636.45 l/min in tools/reference-run
+as written at 2b4400d, bracketed there between its grid supplies 1600 and 1700 l/min, here
+from the neighbourhood [1125, 1875] l/min: a different bracket, the same root to the two
+tolerances; the stage now takes the case's uniform layer, 1635.83 l/min)."""
 
 from __future__ import annotations
 
