@@ -448,6 +448,7 @@ def solve_mass_conserving(
     max_iterations: int = 200,
     inlet_starved: bool = False,
     inlet_layer: str = "film-fraction",
+    starved_rows: np.ndarray | None = None,
 ) -> MassConservingSolution:
     """p >= 0, s >= 0, p·s = 0 and the inlet condition, by a primal–dual active set.
 
@@ -479,6 +480,10 @@ def solve_mass_conserving(
         Radial distribution of the oil reaching the leading edge (module docstring): one film
         fraction of the local gap, or a layer of uniform content h_in = h_sat (each row its
         own complementarity).
+    starved_rows : ndarray of bool, optional
+        Warm start of the uniform layer's starved interior rows, shape (n_r − 2,) (a nearby
+        solution's ``starved_rows[1:-1]``); default: the rows whose leading-edge gap is wider
+        than the layer. Only the active set's start: the solution does not depend on it.
 
     Returns
     -------
@@ -507,7 +512,7 @@ def solve_mass_conserving(
     if layer:  # per-row inlets fed by a uniform layer h_in (module docstring)
         h_in = saturated_film_m(grid, available_flow_m3_s, speed_rad_s)
         starved_possible = inlet_starved = False
-        rows = h_le[1:-1] > h_in
+        rows = (h_le[1:-1] > h_in) if starved_rows is None else np.array(starved_rows, dtype=bool)
         q_row = w[1:-1, 0] * h_in  # what the layer brings to each interior row
     else:
         h_in, rows = None, np.zeros(shape[0] - 2, dtype=bool)

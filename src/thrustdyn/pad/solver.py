@@ -195,7 +195,8 @@ def _viscosity(pb: _Problem, temperature_K) -> np.ndarray:
     return np.broadcast_to(pb.lubricant.dynamic_viscosity_Pa_s(temperature_K), pb.grid.shape)
 
 
-def _evaluate(pb: _Problem, hp, pitch, roll, temperature_K, contact=None, viscosity_Pa_s=None) -> _State:
+def _evaluate(pb: _Problem, hp, pitch, roll, temperature_K, contact=None, viscosity_Pa_s=None,
+              starved_rows=None) -> _State:
     h = _film(pb, hp, pitch, roll)
     h_min = float(h.min())
     if h_min <= 0.0:
@@ -213,7 +214,7 @@ def _evaluate(pb: _Problem, hp, pitch, roll, temperature_K, contact=None, viscos
     cond = conductances(g, g_r, g_t)
     b = couette_rhs(g, h, pb.speed_rad_s) + pb.squeeze_rhs_m3_s
     if pb.mass_conserving:
-        rey = _solve_mass_conserving(pb, cond, b, h, contact)
+        rey = _solve_mass_conserving(pb, cond, b, h, contact, starved_rows)
     else:
         rey = solve_reynolds(g, cond, b, contact, pb.options.max_active_set_iterations)
     p = rey.pressure_Pa
@@ -226,12 +227,20 @@ def _evaluate(pb: _Problem, hp, pitch, roll, temperature_K, contact=None, viscos
     )
 
 
-def _solve_mass_conserving(pb: _Problem, cond, b, h, contact) -> MassConservingSolution:
-    """The mass-conserving film (pad/cavitation.py), starved when pb.available_flow_m3_s is set."""
+def _solve_mass_conserving(pb: _Problem, cond, b, h, contact, starved_rows=None) -> MassConservingSolution:
+    """The mass-conserving film (pad/cavitation.py), starved when pb.available_flow_m3_s is set
+    (``contact``, ``starved_rows``: warm starts of its active sets)."""
     return solve_mass_conserving(pb.grid, cond, b, h, pb.speed_rad_s, pb.squeeze_m_s,
                                  pb.available_flow_m3_s, contact, pb.options.max_active_set_iterations,
                                  inlet_starved=pb.inlet_starved and pb.available_flow_m3_s is not None,
-                                 inlet_layer=_inlet_layer(pb))
+                                 inlet_layer=_inlet_layer(pb), starved_rows=starved_rows)
+
+
+def _starved_rows(st: _State):
+    """The state's starved interior rows of a uniform inlet layer (the next film's warm start),
+    or None."""
+    rows = getattr(st.reynolds_solution, "starved_rows", None)
+    return None if rows is None or st.reynolds_solution.inlet_layer_m is None else rows[1:-1]
 
 
 def _inlet_layer(pb: _Problem) -> str:
@@ -416,11 +425,9 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
         step_pb = dataclasses.replace(pb, available_flow_m3_s=q_next, options=pb.options.model_copy(
             update={"max_iterations": min(pb.options.max_iterations, DIRECT_STARVED_ITERATIONS)}))
         try:
-            guess_sol = SimpleNamespace(  # the warm-start fields _solve_coupled reads
-                cavitated=current[0].reynolds_solution.contact, thermal=pb.thermal,
-                temperature_K=np.array(current[0].temperature_K))
             z = _z_of(step_pb, mode, current[0])
-            s_, e_, n = _solve_coupled(step_pb, mode, current[0].film_pivot_m, z, load_N, guess_sol)
+            s_, e_, n = _solve_coupled(step_pb, mode, current[0].film_pivot_m, z, load_N,
+                                       _warm_start_fields(pb, current[0]))
             if abs(math.log(s_.film_m.min() / current[0].film_m.min())) > MAX_STEP_FILM_CHANGE:
                 # a jump to another equilibrium (e.g. a hot thin THD film), not the branch
                 raise ConvergenceError("starved pad continuation", float(s_.film_m.min()),
@@ -437,6 +444,13 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
             return s_, e_, total
         log_step *= 1.5
     _raise_dry(pb, mode, load_N, hp, q)
+
+
+def _warm_start_fields(pb: _Problem, st: _State) -> SimpleNamespace:
+    """A state as the warm start ``_solve_coupled`` reads from a neighbouring solution: its
+    cavitated set and temperature field."""
+    return SimpleNamespace(cavitated=st.reynolds_solution.contact, thermal=pb.thermal,
+                           temperature_K=np.array(st.temperature_K))
 
 
 def _solve_flooded_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
@@ -572,7 +586,7 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
         temperature = pb.frozen_temperature_K
     else:
         temperature = np.full(pb.grid.shape, pb.inlet_temperature_K)
-    contact = None
+    contact = rows = None
     if guess is not None:  # warm start from a neighbouring solution (same grid)
         contact = guess.cavitated
         if pb.thermal and guess.thermal:
@@ -596,9 +610,10 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
         slack = allowed / float(np.max(unk.tolerances())) if pb.thermal else 1.0
         if not slack >= INNER_SLACK_MIN:  # nearly there: an exact Newton now saves a last sweep
             slack = 1.0
-        state, z, n, jacobian, converged = _newton(pb, unk, z, temperature, contact, slack, jacobian)
+        state, z, n, jacobian, converged = _newton(pb, unk, z, temperature, contact, slack, jacobian,
+                                                   rows)
         total += n
-        contact = state.reynolds_solution.contact
+        contact, rows = state.reynolds_solution.contact, _starved_rows(state)
         energy = _energy(pb, state, max(1e-2 * o.temperature_tolerance_K,
                                         min(INNER_ENERGY_FRACTION * d_temp, 0.1)), factors)
         if not pb.thermal:
@@ -619,7 +634,8 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
     )
 
 
-def _newton(pb: _Problem, unk: _Unknowns, z, temperature, contact, slack=1.0, jacobian=None):
+def _newton(pb: _Problem, unk: _Unknowns, z, temperature, contact, slack=1.0, jacobian=None,
+            rows=None):
     """Newton on the scaled unknowns at frozen viscosity. Returns (state, z, iterations,
     jacobian, converged).
 
@@ -627,10 +643,11 @@ def _newton(pb: _Problem, unk: _Unknowns, z, temperature, contact, slack=1.0, ja
     the temperature is still far from its fixed point); ``converged`` says whether the
     residuals met the tolerances themselves. ``jacobian``: one from a previous temperature
     field, tried for the first step (kept only when it cuts the residual tenfold); every other
-    step is Newton's, with the exact Jacobian of its state."""
+    step is Newton's, with the exact Jacobian of its state. ``contact``, ``rows``: warm starts
+    of the film's active sets (each later film starts from the last one's)."""
     o = pb.options
     mu = _viscosity(pb, temperature)
-    state = _evaluate(pb, *unk.physical(z), temperature, contact, mu)
+    state = _evaluate(pb, *unk.physical(z), temperature, contact, mu, rows)
     if unk.mode == "frozen":
         return state, z, 1, None, True
     res_norm = np.inf
@@ -645,13 +662,14 @@ def _newton(pb: _Problem, unk: _Unknowns, z, temperature, contact, slack=1.0, ja
         if unk.mode == "load" and state.film_m.min() < o.min_film_m and residual[0] < 0.0:
             _raise_closure(pb, state, unk.load)
         if jacobian is not None and it == 1:  # a previous field's Jacobian: a chord step
-            trial = _chord_step(pb, unk, z, residual, jacobian, temperature, contact, mu)
+            trial = _chord_step(pb, unk, z, residual, jacobian, temperature, contact, mu,
+                                _starved_rows(state))
             if trial is not None:
                 z, state = trial
                 continue
         jacobian = unk.jacobian(state)
         z, state = _newton_step(pb, unk, z, state, residual, temperature,
-                                state.reynolds_solution.contact, mu, jacobian)
+                                state.reynolds_solution.contact, mu, jacobian, _starved_rows(state))
     raise ConvergenceError(
         f"pad {unk.mode} equilibrium", res_norm, 1.0, o.max_iterations,
         "max residual scaled by its tolerance",
@@ -664,7 +682,7 @@ residual norm at least this much; otherwise the exact Jacobian is built (a speed
 the converged state meets the same tolerances)."""
 
 
-def _chord_step(pb, unk: _Unknowns, z, residual, jacobian, temperature, contact, mu):
+def _chord_step(pb, unk: _Unknowns, z, residual, jacobian, temperature, contact, mu, rows=None):
     """(z, state) after a full step with a stale Jacobian, or None when it does not cut the
     residual by CHORD_REDUCTION (or fails)."""
     try:
@@ -675,7 +693,7 @@ def _chord_step(pb, unk: _Unknowns, z, residual, jacobian, temperature, contact,
         return None
     trial = z + dz
     try:
-        st = _evaluate(pb, *unk.physical(trial), temperature, contact, mu)
+        st = _evaluate(pb, *unk.physical(trial), temperature, contact, mu, rows)
     except FilmClosureError:
         return None
     r = unk.residual(st)
@@ -684,7 +702,8 @@ def _chord_step(pb, unk: _Unknowns, z, residual, jacobian, temperature, contact,
     return trial, st
 
 
-def _newton_step(pb, unk: _Unknowns, z, state, residual, temperature, contact, mu=None, jac=None):
+def _newton_step(pb, unk: _Unknowns, z, state, residual, temperature, contact, mu=None, jac=None,
+                 rows=None):
     """Newton step with a step cap and backtracking on the scaled residual norm."""
     if jac is None:
         jac = unk.jacobian(state)
@@ -702,7 +721,7 @@ def _newton_step(pb, unk: _Unknowns, z, state, residual, temperature, contact, m
     for _ in range(30):
         trial = z + step * dz
         try:
-            st = _evaluate(pb, *unk.physical(trial), temperature, contact, mu)
+            st = _evaluate(pb, *unk.physical(trial), temperature, contact, mu, rows)
             r = unk.residual(st)
         except FilmClosureError:
             st, r = None, None
@@ -1070,16 +1089,21 @@ def _starved_load_from_onset(pb: _Problem, load_N: float, warm) -> PadSolution |
     against many failing steps of the supply continuation at a light load."""
     target = pb.available_flow_m3_s
     w = load_N
+    z0, near = np.array([math.log(_initial_film_for_load(pb, w)), *_initial_tilt(pb)]), None
     for _ in range(6):
-        h0 = _initial_film_for_load(pb, w)
         try:
-            st, en, it, demand = _solve_flooded_supplied(
-                pb, "load", h0, np.array([math.log(h0), *_initial_tilt(pb)]), w)
+            st, en, it, demand = _solve_flooded_supplied(pb, "load", math.exp(z0[0]), z0, w, near)
         except (ConvergenceError, FilmClosureError, InputError):
             return None
         if demand <= target:
             break
-        w *= ONSET_LOAD_MARGIN * (demand / target) ** 2
+        heavier = w * (ONSET_LOAD_MARGIN * (demand / target) ** 2)
+        # the heavier load's solve starts from this one: film scaled as W^(-1/2), the same
+        # scaled tilt, temperature and cavitated set (only the start; the state is converged)
+        z0 = _z_of(pb, "load", st)
+        z0[0] += 0.5 * math.log(w / heavier)
+        near = _warm_start_fields(pb, st)
+        w = heavier
     else:
         return None
     if st.film_m.min() < pb.options.min_film_m:
