@@ -91,9 +91,12 @@ class _BorderedBand:
     """
 
     def __init__(self, lu: BandedLU, g: np.ndarray, c: np.ndarray, d: float):
-        self._lu, self._c = lu, c
-        self._y = lu.solve(g)
-        self._den = d - float(c @ self._y)
+        self._lu, self._c, self._g = lu, c, g
+        # with no border row coupling (c = 0: a fed inlet, or the uniform layer's rows)
+        # d − cᵀy = d, and A y = g is solved only for a right-hand side with r_n != 0
+        self._coupled = bool(np.any(c))
+        self._y = lu.solve(g) if self._coupled else None
+        self._den = d - float(c @ self._y) if self._coupled else float(d)
         if self._den == 0.0 or not np.isfinite(self._den):
             raise ConvergenceError("bordered banded LU", float("nan"), 0.0, 1,
                                    "singular inlet-void border")
@@ -103,8 +106,11 @@ class _BorderedBand:
         rhs = np.asarray(rhs, dtype=float)
         x0 = self._lu.solve(rhs[:-1])
         sigma = (rhs[-1] - self._c @ x0) / self._den
-        x = x0 - (np.multiply.outer(self._y, sigma) if x0.ndim == 2 else self._y * sigma)
-        return np.concatenate([x, np.atleast_1d(sigma)[None, ...] if x0.ndim == 2 else [sigma]])
+        if self._y is None and np.any(sigma):
+            self._y = self._lu.solve(self._g)
+        if self._y is not None:
+            x0 = x0 - (np.multiply.outer(self._y, sigma) if x0.ndim == 2 else self._y * sigma)
+        return np.concatenate([x0, np.atleast_1d(sigma)[None, ...] if x0.ndim == 2 else [sigma]])
 
 
 @dataclass(frozen=True, eq=False)
