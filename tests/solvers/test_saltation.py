@@ -274,3 +274,33 @@ def test_a_damping_jump_changes_the_monodromy_but_not_its_multipliers():
     Phi0 = monodromy_matrix(HarmonicBalance(replace(system, declare=False), basis), y[:-1], 1.0)
     assert np.sort_complex(np.linalg.eigvals(Phi0)) == pytest.approx(mu, abs=1e-8)
     assert np.max(np.abs(Phi - Phi0)) > 1e-2
+
+
+def test_a_frequency_response_across_a_jump_locates_its_crossings_once(monkeypatch):
+    """The continuation's stability finds which orbits cross the jump once and hands that to
+    the saltation Magnus spectra (and its note), which otherwise find it again; the
+    multipliers from the handed crossings are those found afresh."""
+    import thrustdyn.solvers.continuation as continuation
+    import thrustdyn.solvers.saltation as saltation
+    from thrustdyn.solvers.stability import floquet_spectra_magnus
+
+    calls = []
+
+    def counted(hb, points):
+        calls.append(len(points))
+        return crossing_points(hb, points)
+
+    monkeypatch.setattr(continuation, "crossing_points", counted)
+    monkeypatch.setattr(saltation, "crossing_points", counted)
+    system = JumpOscillator(J=0.05)  # away from resonance: amplitude 0.4-0.5 across x_j
+    response = continuation.frequency_response(system, (1.3, 1.5), harmonics=5, ds_max=0.1)
+    assert response.success
+    assert len(calls) == 1 and calls[0] == len(response.omega_rad_s)
+    assert "cross a jump of the force law" in response.message
+    hb = HarmonicBalance(system, FourierBasis(5, response.n_samples))
+    Y = np.column_stack([response.coefficients_m.reshape(len(response.omega_rad_s), -1),
+                         response.omega_rad_s])
+    handed = floquet_spectra_magnus(hb, Y, 128 * 11, crossings=crossing_points(hb, Y))
+    afresh = floquet_spectra_magnus(hb, Y, 128 * 11)
+    assert np.array_equal(handed.log_modulus, afresh.log_modulus)
+    assert np.array_equal(handed.phase, afresh.phase)

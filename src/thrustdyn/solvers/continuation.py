@@ -542,10 +542,12 @@ def frequency_response(
     else:
         films = mins
     if stability:
-        method = stability_method_for(hb, stability_method, np.array(ys))
-        spectra = floquet_spectra_batch(hb, np.array(ys), stability_method)
+        Y = np.array(ys)
+        method = stability_method_for(hb, stability_method, Y)
+        crossed = crossing_points(hb, Y)  # once: the saltation steps and the note use them
+        spectra = floquet_spectra_batch(hb, Y, stability_method, crossings=crossed)
         mult = spectra.multipliers
-        n_cross = int(np.sum(crossing_points(hb, np.array(ys))))
+        n_cross = int(np.sum(crossed))
         if n_cross:
             method = f"{method}+saltation" if method == "magnus" else \
                 f"{method}+magnus-saltation"

@@ -599,7 +599,8 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
 
 
 def floquet_spectra_batch(hb: HarmonicBalance, points: np.ndarray,
-                          method: str = "auto") -> ProductSpectrum:
+                          method: str = "auto",
+                          crossings: np.ndarray | None = None) -> ProductSpectrum:
     """Floquet multipliers of many HB points, as logarithms of their moduli and their phases.
 
     Parameters
@@ -618,6 +619,10 @@ def floquet_spectra_batch(hb: HarmonicBalance, points: np.ndarray,
         multiplies the saltation matrices in where an orbit crosses a jump
         (magnus_saltation_step_matrices); 'hill' and 'condensed' refuse such points
         (InputError: no saltation term); 'auto' takes 'magnus'.
+    crossings : numpy.ndarray, optional
+        (p,) bool: which points' orbits cross a declared force jump
+        (solvers.saltation.crossing_points of the same points), when the caller has them
+        already (passed to :func:`floquet_spectra_magnus`); None: computed where needed.
 
     Returns
     -------
@@ -637,7 +642,8 @@ def floquet_spectra_batch(hb: HarmonicBalance, points: np.ndarray,
     steps = _auto_choice(hb, points)[1] if automatic else None
     if chosen == "magnus":
         return floquet_spectra_magnus(hb, points,
-                                      steps if automatic else piecewise_law_steps(hb))
+                                      steps if automatic else piecewise_law_steps(hb),
+                                      crossings=crossings)
     n, H = hb.n_dof, hb.basis.harmonics
     p = len(points)
     if chosen == "condensed":
@@ -1379,7 +1385,8 @@ def floquet_multipliers_magnus(hb: HarmonicBalance, points: np.ndarray,
 
 
 def floquet_spectra_magnus(hb: HarmonicBalance, points: np.ndarray,
-                           n_steps: int | None = None) -> ProductSpectrum:
+                           n_steps: int | None = None,
+                           crossings: np.ndarray | None = None) -> ProductSpectrum:
     """Floquet multipliers of many HB points as the eigenvalues of the product of their Magnus
     steps (and saltation matrices where an orbit crosses a declared force jump), computed
     from the factors without forming Φ(T) (solvers.product_spectrum: orthogonal iteration on
@@ -1400,6 +1407,10 @@ def floquet_spectra_magnus(hb: HarmonicBalance, points: np.ndarray,
         (p, m+1) points y = (q, ω).
     n_steps : int, optional
         Steps per period (default_magnus_steps).
+    crossings : numpy.ndarray, optional
+        (p,) bool: which points' orbits cross a declared force jump
+        (solvers.saltation.crossing_points of the same points), when the caller has them
+        already; None: computed here.
 
     Returns
     -------
@@ -1418,7 +1429,8 @@ def floquet_spectra_magnus(hb: HarmonicBalance, points: np.ndarray,
     if force_jumps(hb.system):
         from thrustdyn.solvers.saltation import crossing_points
 
-        cross = crossing_points(hb, Y)
+        cross = (crossing_points(hb, Y) if crossings is None
+                 else np.asarray(crossings, bool).reshape(len(Y)))
     logmod = np.empty((len(Y), N))
     phase = np.empty((len(Y), N), complex)
     logdet = np.empty(len(Y))
