@@ -304,3 +304,24 @@ def test_a_frequency_response_across_a_jump_locates_its_crossings_once(monkeypat
     afresh = floquet_spectra_magnus(hb, Y, 128 * 11)
     assert np.array_equal(handed.log_modulus, afresh.log_modulus)
     assert np.array_equal(handed.phase, afresh.phase)
+
+
+def test_hill_on_a_law_with_a_jump_no_orbit_reaches_checks_the_crossings_once(monkeypatch):
+    """Hill's method is refused only where an orbit crosses the jump; that check, the spectra
+    and the note share one search for the crossings."""
+    import thrustdyn.solvers.continuation as continuation
+    import thrustdyn.solvers.saltation as saltation
+
+    calls = []
+
+    def counted(hb, points):
+        calls.append(len(points))
+        return crossing_points(hb, points)
+
+    monkeypatch.setattr(continuation, "crossing_points", counted)
+    monkeypatch.setattr(saltation, "crossing_points", counted)
+    response = continuation.frequency_response(JumpOscillator(J=0.05, xj=5.0), (1.3, 1.5),
+                                               harmonics=5, ds_max=0.1, stability_method="hill")
+    assert response.success and response.stability_method == "hill"
+    assert len(calls) == 1
+    assert "cross a jump" not in response.message

@@ -543,8 +543,8 @@ def frequency_response(
         films = mins
     if stability:
         Y = np.array(ys)
-        method = stability_method_for(hb, stability_method, Y)
-        crossed = crossing_points(hb, Y)  # once: the saltation steps and the note use them
+        crossed = crossing_points(hb, Y)  # once: the method's check, the saltation steps, the note
+        method = stability_method_for(hb, stability_method, Y, crossed)
         spectra = floquet_spectra_batch(hb, Y, stability_method, crossings=crossed)
         mult = spectra.multipliers
         n_cross = int(np.sum(crossed))

@@ -404,7 +404,8 @@ def matched_distance(a: np.ndarray, b: np.ndarray) -> float:
 
 
 def stability_method_for(hb: HarmonicBalance, method: str = "auto",
-                         points: np.ndarray | None = None) -> str:
+                         points: np.ndarray | None = None,
+                         crossings: np.ndarray | None = None) -> str:
     """The Floquet method used for the points of hb: "hill", "magnus" or "condensed".
 
     A system with first-order DOFs (solvers.system ``first_order_dofs``) takes the Magnus
@@ -442,6 +443,10 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
         'auto', 'hill', 'magnus' or 'condensed'.
     points : numpy.ndarray, optional
         (p, m+1) points y = (q, ω) of the batch the method is for.
+    crossings : numpy.ndarray, optional
+        (p,) bool: which of those points' orbits cross a declared force jump
+        (solvers.saltation.crossing_points), when the caller has them already; None:
+        computed here where needed.
 
     Returns
     -------
@@ -465,7 +470,7 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
                              "takes 'magnus' (or 'auto')")
         return "magnus"
     if method in ("hill", "condensed") and points is not None and len(points):
-        _refuse_at_jump_crossings(hb, method, points)
+        _refuse_at_jump_crossings(hb, method, points, crossings)
     if method != "auto":
         return method
     return _auto_choice(hb, points)[0]
@@ -552,13 +557,14 @@ def piecewise_law_steps(hb: HarmonicBalance) -> int | None:
     return monodromy_steps(hb.basis.harmonics)
 
 
-def _refuse_at_jump_crossings(hb: HarmonicBalance, method: str, points: np.ndarray) -> None:
+def _refuse_at_jump_crossings(hb: HarmonicBalance, method: str, points: np.ndarray,
+                              crossings: np.ndarray | None = None) -> None:
     """InputError when a point's orbit crosses a declared force jump: Hill's method and the
     condensed monodromy have no saltation term (solvers/saltation.py); 'auto' takes the
     Magnus monodromy with saltation matrices at those points."""
     from thrustdyn.solvers.saltation import crossing_points
 
-    hit = crossing_points(hb, points)
+    hit = crossing_points(hb, points) if crossings is None else np.asarray(crossings, bool)
     if np.any(hit):
         i = int(np.flatnonzero(hit)[0])
         raise InputError("stability_method", method,
@@ -635,7 +641,7 @@ def floquet_spectra_batch(hb: HarmonicBalance, points: np.ndarray,
     if len(points) == 0:
         return ProductSpectrum(np.zeros((0, N)), np.ones((0, N), complex), np.zeros(0),
                                np.ones(0, bool), 0)
-    chosen = stability_method_for(hb, method, points)
+    chosen = stability_method_for(hb, method, points, crossings)
     from thrustdyn.solvers.system import first_order_dofs
 
     automatic = method == "auto" and first_order_dofs(hb.system) is None
