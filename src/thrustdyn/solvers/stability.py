@@ -404,7 +404,8 @@ def matched_distance(a: np.ndarray, b: np.ndarray) -> float:
 
 
 def stability_method_for(hb: HarmonicBalance, method: str = "auto",
-                         points: np.ndarray | None = None) -> str:
+                         points: np.ndarray | None = None,
+                         crossings: np.ndarray | None = None) -> str:
     """The Floquet method used for the points of hb: "hill", "magnus" or "condensed".
 
     A system with first-order DOFs (solvers.system ``first_order_dofs``) takes the Magnus
@@ -442,6 +443,10 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
         'auto', 'hill', 'magnus' or 'condensed'.
     points : numpy.ndarray, optional
         (p, m+1) points y = (q, ω) of the batch the method is for.
+    crossings : numpy.ndarray, optional
+        (p,) bool: which of those points' orbits cross a declared force jump
+        (solvers.saltation.crossing_points), when the caller has them already; None:
+        computed here where needed.
 
     Returns
     -------
@@ -465,7 +470,7 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
                              "takes 'magnus' (or 'auto')")
         return "magnus"
     if method in ("hill", "condensed") and points is not None and len(points):
-        _refuse_at_jump_crossings(hb, method, points)
+        _refuse_at_jump_crossings(hb, method, points, crossings)
     if method != "auto":
         return method
     return _auto_choice(hb, points)[0]
@@ -552,13 +557,14 @@ def piecewise_law_steps(hb: HarmonicBalance) -> int | None:
     return monodromy_steps(hb.basis.harmonics)
 
 
-def _refuse_at_jump_crossings(hb: HarmonicBalance, method: str, points: np.ndarray) -> None:
+def _refuse_at_jump_crossings(hb: HarmonicBalance, method: str, points: np.ndarray,
+                              crossings: np.ndarray | None = None) -> None:
     """InputError when a point's orbit crosses a declared force jump: Hill's method and the
     condensed monodromy have no saltation term (solvers/saltation.py); 'auto' takes the
     Magnus monodromy with saltation matrices at those points."""
     from thrustdyn.solvers.saltation import crossing_points
 
-    hit = crossing_points(hb, points)
+    hit = crossing_points(hb, points) if crossings is None else np.asarray(crossings, bool)
     if np.any(hit):
         i = int(np.flatnonzero(hit)[0])
         raise InputError("stability_method", method,
@@ -599,7 +605,8 @@ def floquet_multipliers_batch(hb: HarmonicBalance, points: np.ndarray,
 
 
 def floquet_spectra_batch(hb: HarmonicBalance, points: np.ndarray,
-                          method: str = "auto") -> ProductSpectrum:
+                          method: str = "auto",
+                          crossings: np.ndarray | None = None) -> ProductSpectrum:
     """Floquet multipliers of many HB points, as logarithms of their moduli and their phases.
 
     Parameters
@@ -618,6 +625,10 @@ def floquet_spectra_batch(hb: HarmonicBalance, points: np.ndarray,
         multiplies the saltation matrices in where an orbit crosses a jump
         (magnus_saltation_step_matrices); 'hill' and 'condensed' refuse such points
         (InputError: no saltation term); 'auto' takes 'magnus'.
+    crossings : numpy.ndarray, optional
+        (p,) bool: which points' orbits cross a declared force jump
+        (solvers.saltation.crossing_points of the same points), when the caller has them
+        already (passed to :func:`floquet_spectra_magnus`); None: computed where needed.
 
     Returns
     -------
@@ -630,14 +641,15 @@ def floquet_spectra_batch(hb: HarmonicBalance, points: np.ndarray,
     if len(points) == 0:
         return ProductSpectrum(np.zeros((0, N)), np.ones((0, N), complex), np.zeros(0),
                                np.ones(0, bool), 0)
-    chosen = stability_method_for(hb, method, points)
+    chosen = stability_method_for(hb, method, points, crossings)
     from thrustdyn.solvers.system import first_order_dofs
 
     automatic = method == "auto" and first_order_dofs(hb.system) is None
     steps = _auto_choice(hb, points)[1] if automatic else None
     if chosen == "magnus":
         return floquet_spectra_magnus(hb, points,
-                                      steps if automatic else piecewise_law_steps(hb))
+                                      steps if automatic else piecewise_law_steps(hb),
+                                      crossings=crossings)
     n, H = hb.n_dof, hb.basis.harmonics
     p = len(points)
     if chosen == "condensed":
@@ -1379,7 +1391,8 @@ def floquet_multipliers_magnus(hb: HarmonicBalance, points: np.ndarray,
 
 
 def floquet_spectra_magnus(hb: HarmonicBalance, points: np.ndarray,
-                           n_steps: int | None = None) -> ProductSpectrum:
+                           n_steps: int | None = None,
+                           crossings: np.ndarray | None = None) -> ProductSpectrum:
     """Floquet multipliers of many HB points as the eigenvalues of the product of their Magnus
     steps (and saltation matrices where an orbit crosses a declared force jump), computed
     from the factors without forming Φ(T) (solvers.product_spectrum: orthogonal iteration on
@@ -1400,6 +1413,10 @@ def floquet_spectra_magnus(hb: HarmonicBalance, points: np.ndarray,
         (p, m+1) points y = (q, ω).
     n_steps : int, optional
         Steps per period (default_magnus_steps).
+    crossings : numpy.ndarray, optional
+        (p,) bool: which points' orbits cross a declared force jump
+        (solvers.saltation.crossing_points of the same points), when the caller has them
+        already; None: computed here.
 
     Returns
     -------
@@ -1418,7 +1435,8 @@ def floquet_spectra_magnus(hb: HarmonicBalance, points: np.ndarray,
     if force_jumps(hb.system):
         from thrustdyn.solvers.saltation import crossing_points
 
-        cross = crossing_points(hb, Y)
+        cross = (crossing_points(hb, Y) if crossings is None
+                 else np.asarray(crossings, bool).reshape(len(Y)))
     logmod = np.empty((len(Y), N))
     phase = np.empty((len(Y), N), complex)
     logdet = np.empty(len(Y))
