@@ -9,10 +9,12 @@ Every row whose target is a bound ("<= 0.3", ">= 1.8", or a number: an upper bou
 pass or FAIL; the file then lists one row per issue-25 target with its measured value, the
 ratio value / bound and the verdict ("not measured" when no module of this run measured it).
 
-The rows are also kept as JSON beside the Markdown (``results.json``). A run of some modules
-only (a name filter) keeps the other modules' rows of the previous run from that file, each
-with its own host, date and load, so benchmarks run one by one (on a shared machine, by
-separate sessions) build one table; a module run again replaces its rows.
+A run merges into the existing Markdown file: the rows of the modules not run now are kept as
+that file lists them (parsed from its tables, each with its own host, date and load, and the
+issue-25 target it judges), so benchmarks run one by one (on a shared machine, by separate
+sessions) build one table; a module run again replaces its rows. The file is the record (it is
+committed; rows edited into it by hand are kept alike). This run's rows are also written as
+JSON beside it (``results.json``, full precision, this run only).
 
 Honest figures: for every module the table records its wall time, the CPU seconds it used (this
 process and its finished child processes, i.e. pool workers), and the machine's 1-minute load
@@ -131,14 +133,108 @@ def issue_table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
-def kept_rows(store: Path, replaced: set[str]) -> list[dict]:
-    """The rows of an earlier run (``results.json``) of the modules not run now (``replaced``:
-    the modules of this run); none when there is no readable earlier file."""
+_CELL_COUNT = 9
+"""Cells of a row of the benchmark table (the header of :func:`table`)."""
+
+
+_HOST = re.compile(r"^(.*?)\s*\(([^()]*\d+ cores[^()]*)\)$")
+"""A note cell's end naming the host a row was measured on (as :func:`main` stamps it)."""
+
+
+def _number(text: str):
+    """A cell's number as written (int or float), or the text itself when it is none."""
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return text
+
+
+def table(rows: list[dict]) -> str:
+    """The benchmark table (Markdown): one row per benchmark row, in the given order."""
+    lines = ["| benchmark | value | unit | target | verdict | CPU s of the figure | module wall / "
+             "CPU s | load before / after | note |", "|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        value = r["value"]
+        text = f"{value:.4g}" if isinstance(value, float) else str(value)
+        cpu = r.get("cpu_s")
+        cpu_text = f"{cpu:.3g}" if isinstance(cpu, (int, float)) else ""
+        wall, spent = r.get("module_wall_s"), r.get("module_cpu_s")
+        cost = (f"{wall:.1f} / {spent:.1f}" if isinstance(wall, (int, float))
+                and isinstance(spent, (int, float)) else "- / -")
+        note, host = r.get("note", ""), r.get("host")
+        where = f"{note} ({host})" if note and host else note or (f"({host})" if host else "")
+        lines.append(f"| {r['module']}: {r['name']} | {text} | {r.get('unit', '')} | "
+                     f"{r.get('target', '')} | {verdict(value, r.get('target'))} | {cpu_text} | "
+                     f"{cost} | {r['load']} | {where} |")
+    return "\n".join(lines)
+
+
+def table_rows(text: str) -> list[dict]:
+    """The rows of a results file written by :func:`main` (or edited by hand in its format),
+    as :func:`table` and :func:`issue_table` take them: the benchmark table's rows, each with
+    the issue-25 target it judges (``target_id``) from the file's target table.
+
+    Parameters
+    ----------
+    text : str
+        The Markdown file's text.
+
+    Returns
+    -------
+    list of dict
+        ``module``, ``name``, ``value`` (a number where the cell is one), ``unit``,
+        ``target`` (a number where the cell is one), ``cpu_s`` (absent when blank),
+        ``module_wall_s`` and ``module_cpu_s`` (absent when not numbers), ``load``, ``note``,
+        ``host`` (None when the note names none) and, where a target row names it,
+        ``target_id``. Lines that are no benchmark row are left out.
+    """
+    judged: dict[tuple[str, str], str] = {}  # (module: name, load) -> target key
+    rows = []
+    for line in text.splitlines():
+        if not line.startswith("| ") or line.startswith(("| benchmark |", "| issue 25 target |")):
+            continue
+        cells = [c.strip() for c in line.strip().strip("|").split(" | ")]
+        if len(cells) == 5 and ": " in cells[0]:  # a target row: key: text | ... | where
+            key = cells[0].split(": ", 1)[0]
+            where = re.match(r"^(.*) \(load ([^()]*)\)$", cells[4])
+            if key in ISSUE_TARGETS and where:
+                judged[(where.group(1), where.group(2))] = key
+            continue
+        if len(cells) < _CELL_COUNT or ": " not in cells[0]:
+            continue
+        # a note holding " | " is rejoined: the other cells never hold it
+        cells = cells[:_CELL_COUNT - 1] + [" | ".join(cells[_CELL_COUNT - 1:])]
+        label, value, unit, target, _, cpu, module_cost, load, note = cells
+        module, name = label.split(": ", 1)
+        if not module.startswith("bench_"):
+            continue
+        host = _HOST.match(note)  # rows edited by hand may name none
+        cost = [_number(c) for c in module_cost.split(" / ")]
+        row = {"module": module, "name": name, "value": _number(value), "unit": unit,
+               "target": _number(target), "load": load,
+               "note": host.group(1) if host else note, "host": host.group(2) if host else None}
+        if len(cost) == 2 and all(isinstance(c, (int, float)) for c in cost):
+            row["module_wall_s"], row["module_cpu_s"] = float(cost[0]), float(cost[1])
+        if cpu:
+            row["cpu_s"] = _number(cpu)
+        rows.append(row)
+    for row in rows:
+        key = judged.get((f"{row['module']}: {row['name']}", row["load"]))
+        if key is not None:
+            row["target_id"] = key
+    return rows
+
+
+def kept_rows(markdown: Path, replaced: set[str]) -> list[dict]:
+    """The rows of the existing results file (:func:`table_rows`) of the modules not run now
+    (``replaced``: the modules of this run); none when there is no readable file."""
     try:
-        earlier = json.loads(store.read_text())
-    except (OSError, ValueError):
+        text = markdown.read_text()
+    except OSError:
         return []
-    return [r for r in earlier if isinstance(r, dict) and r.get("module") not in replaced]
+    return [r for r in table_rows(text) if r["module"] not in replaced]
 
 
 def main(argv=None) -> int:
@@ -167,29 +263,18 @@ def main(argv=None) -> int:
             rows.append({"module": path.stem, "module_wall_s": wall, "module_cpu_s": cpu,
                          "load": load, "host": stamp, **r})
         print(f"  ({wall:.1f} s wall, {cpu:.1f} s CPU, load {load})", file=sys.stderr)
-    store = args.markdown.with_suffix(".json")
-    rows = sorted(kept_rows(store, {r["module"] for r in rows}) + rows,
+    ran = {r["module"] for r in rows}
+    rows = sorted(kept_rows(args.markdown, ran) + rows,
                   key=lambda r: r["module"])  # stable: a module's rows keep their order
-    header = ("| benchmark | value | unit | target | verdict | CPU s of the figure | module wall / "
-              "CPU s | load before / after | note |\n|---|---|---|---|---|---|---|---|---|")
-    lines = [header]
-    for r in rows:
-        value = r["value"]
-        text = f"{value:.4g}" if isinstance(value, float) else str(value)
-        cpu = r.get("cpu_s")
-        cpu_text = f"{cpu:.3g}" if isinstance(cpu, (int, float)) else ""
-        lines.append(f"| {r['module']}: {r['name']} | {text} | {r.get('unit', '')} | "
-                     f"{r.get('target', '')} | {verdict(value, r.get('target'))} | {cpu_text} | {r['module_wall_s']:.1f} / "
-                     f"{r['module_cpu_s']:.1f} | {r['load']} | {r.get('note', '')} "
-                     f"({r.get('host', 'host not recorded')}) |")
-    table = "\n".join(lines)
-    print(table)
+    text = table(rows)
+    print(text)
     args.markdown.parent.mkdir(parents=True, exist_ok=True)
-    store.write_text(json.dumps(rows, indent=1, default=str) + "\n")
+    args.markdown.with_suffix(".json").write_text(
+        json.dumps([r for r in rows if r["module"] in ran], indent=1, default=str) + "\n")
     args.markdown.write_text(
         f"Last written on {stamp}; each row names its own host and date (rows of modules not "
         f"run then are kept from earlier runs); load is the 1-minute load average\n\n"
-        f"{table}\n\n"
+        f"{text}\n\n"
         f"Issue 25 targets (CPU seconds; each row's load average beside it):\n\n"
         f"{issue_table(rows)}\n"
     )

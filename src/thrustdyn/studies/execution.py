@@ -39,6 +39,7 @@ from pathlib import Path
 
 from thrustdyn.errors import InputError
 
+
 def shared_tables(study, pool, cache_dir=None, progress: bool = False) -> list[dict]:
     """Solve the node tables of a study's shared side tables (``[settings]
     table_temperatures``) on an open pool, into the bearing cache its points read them from.
@@ -138,7 +139,6 @@ def make_batches(indices, groups, n_workers: int, batch_points: int | None = Non
         sizes.append(count)
     order = sorted(range(len(batches)), key=lambda k: (-sizes[k], -len(batches[k]), k))
     return [batches[k] for k in order]
-
 
 
 @contextlib.contextmanager
@@ -348,10 +348,8 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
         done = set(record.get("outputs", ())) | set(record.get("errors", ()))
         return all(name in done for name in outputs)
 
-    prepare = None
-    if study.node_grids:
-        def prepare(pool):  # the shared side tables, solved once on the pool, before the points
-            return shared_tables(study, pool, cache_dir, progress)
+    def solve_shared_tables(pool):  # solved once on the pool, before the points
+        return shared_tables(study, pool, cache_dir, progress)
 
     run = evaluate_points(
         StudyPoint(study.spec.settings.model_dump(), outputs, cache_dir, cases=study.cases,
@@ -359,7 +357,8 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
         payloads, keys,
         PointStore(store, JSON_RECORDS, "study record"), workers=workers, dask=dask,
         pool=pool, warm=warm_imports, batches=batches, accept=complete, only=only,
-        progress=progress, description=study.name, tail=tail, prepare=prepare)
+        progress=progress, description=study.name, tail=tail,
+        prepare=solve_shared_tables if study.node_grids else None)
     records = [{**r, "index": i, "inputs": study.inputs[i]}
                for i, r in enumerate(run.values) if r is not None]
     missing = [i for i, r in enumerate(run.values) if r is None]
