@@ -8,8 +8,15 @@ The figures are drawn from each stage's computed data. Those are computed once (
 the code that computed them (all but plots and cli); later runs only draw. A copy of an older
 version's src on PYTHONPATH draws with that version (before plots.save: savefig, then close).
 Usage: python benchmarks/bench_figures.py [--data DIR] [--out DIR] [--repeat N] [--profile N]
-[--only SUBSTR] (per figure the least CPU of N repetitions; --profile prints the N costliest
-functions of cProfile over every figure; --out keeps the PNGs).
+[--only SUBSTR] [--size quick|full] (per figure the least CPU of N repetitions; --profile
+prints the N costliest functions of cProfile over every figure; --out keeps the PNGs).
+
+Size (``--size``, or THRUSTDYN_BENCH_FIGURES_SIZE for ``benchmarks/run.py``; default quick):
+``full`` computes the stages' data on the case's own settings, which is the whole main job
+(14 stages: past 25 minutes of wall time from an empty data folder on a loaded 2-core host);
+``quick`` computes them as ``thrustdyn run --quick`` does (small grids, a coarse pad grid:
+the same figures, drawn from fewer points), in minutes. Either way every figure is drawn and
+saved at the run's FIGURE_DPI; each size keeps its own data folder (DIR, DIR-quick).
 No target of its own: the figures are part of the run's <= 60 s of CPU (issue 14).
 """
 
@@ -25,6 +32,17 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 DATA = Path(os.environ.get("THRUSTDYN_BENCH_FIGURES_DATA", HERE / "output" / "figures-data"))
+SIZES = ("quick", "full")
+"""Sizes of the stages' data the figures are drawn from (module docstring)."""
+SIZE = os.environ.get("THRUSTDYN_BENCH_FIGURES_SIZE", "quick")
+"""The size :func:`run` takes by default (THRUSTDYN_BENCH_FIGURES_SIZE)."""
+
+
+def data_folder(data_dir: Path, size: str) -> Path:
+    """The data folder of a size: ``data_dir`` for the full stages, ``data_dir``-quick else."""
+    if size not in SIZES:
+        raise ValueError(f"size {size!r}: one of {', '.join(SIZES)}")
+    return data_dir if size == "full" else data_dir.with_name(data_dir.name + "-quick")
 
 
 def _cpu() -> float:
@@ -44,9 +62,10 @@ def data_fingerprint() -> str:
     return code_fingerprint(tuple(parts))
 
 
-def stage_data(data_dir: Path) -> dict:
+def stage_data(data_dir: Path, quick: bool = False) -> dict:
     """Every stage's data by stage name, computed once (and pickled into data_dir, with the
-    fingerprint of the code that computed them: other code computes them again)."""
+    fingerprint of the code that computed them: other code computes them again); ``quick``:
+    on the settings of ``thrustdyn run --quick``."""
     from thrustdyn.studies.rig.settings import STAGES
 
     stamp = data_dir / "fingerprint.txt"
@@ -59,7 +78,7 @@ def stage_data(data_dir: Path) -> dict:
     data_dir.mkdir(parents=True, exist_ok=True)
     stamp.unlink(missing_ok=True)
     with tempfile.TemporaryDirectory(prefix="thrustdyn-bench-figures-") as tmp:
-        sim = RigSimulation(load_case("decamillo-rig"), Path(tmp))
+        sim = RigSimulation(load_case("decamillo-rig"), Path(tmp), quick=quick)
         found = {}
         for name in STAGES:
             print(f"computing stage {name} ...", file=sys.stderr, flush=True)
@@ -104,14 +123,16 @@ def draw_all(data: dict, out: Path, only: str = "") -> list[tuple[str, str, floa
 
 
 def run(data_dir: Path = DATA, out: Path | None = None, only: str = "",
-        repeat: int = 3) -> list[dict]:
+        repeat: int = 3, size: str = SIZE) -> list[dict]:
     """Every figure drawn and saved `repeat` times after a warm-up (imports, font cache);
     per figure the least CPU over the repetitions (make + save), in total their sum and
-    the CPU of the first repetition."""
+    the CPU of the first repetition; the stages' data of ``size`` (module docstring)."""
     import matplotlib
 
     matplotlib.use("Agg")
-    data = stage_data(data_dir)
+    data = stage_data(data_folder(data_dir, size), quick=size == "quick")
+    what = "quick stage data (thrustdyn run --quick settings)" if size == "quick" else \
+        "the case's own stage data"
     with tempfile.TemporaryDirectory(prefix="thrustdyn-bench-figures-out-") as tmp:
         target = Path(out) if out is not None else Path(tmp)
         target.mkdir(parents=True, exist_ok=True)
@@ -125,7 +146,8 @@ def run(data_dir: Path = DATA, out: Path | None = None, only: str = "",
         load_after = os.getloadavg()[0]
     best = [min(same, key=lambda r: r[2] + r[3]) for same in zip(*passes)]
     least = sum(make + save for _, _, make, save in best)
-    rows = [dict(name="every figure of thrustdyn run, make + lay out + save, CPU", value=least,
+    rows = [dict(name=f"every figure of thrustdyn run, {what}, make + lay out + save, CPU",
+                 value=least,
                  unit="s CPU", target="", cpu_s=least,
                  note=f"{len(best)} figures, sum of each one's least CPU over {len(passes)} "
                       f"repetitions (make {sum(r[2] for r in best):.2f} s, lay out + save "
@@ -145,20 +167,21 @@ def main(argv=None) -> int:
     parser.add_argument("--only", default="")
     parser.add_argument("--profile", type=int, default=0)
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--size", choices=SIZES, default=SIZE)
     args = parser.parse_args(argv)
     if args.profile:
         import cProfile
         import pstats
 
-        stage_data(args.data)
+        stage_data(data_folder(args.data, args.size), quick=args.size == "quick")
         profile = cProfile.Profile()
         profile.enable()
-        rows = run(args.data, args.out, args.only, args.repeat)
+        rows = run(args.data, args.out, args.only, args.repeat, args.size)
         profile.disable()
         pstats.Stats(profile).sort_stats("cumulative").print_stats(args.profile)
         pstats.Stats(profile).sort_stats("tottime").print_stats(args.profile)
     else:
-        rows = run(args.data, args.out, args.only, args.repeat)
+        rows = run(args.data, args.out, args.only, args.repeat, args.size)
     for row in rows:
         print(f"{row['value']:7.3f} {row['unit']}  {row['name']}  {row['note']}")
     return 0

@@ -181,7 +181,10 @@ def warm_imports() -> None:
                      "thrustdyn.studies.study_file", "thrustdyn.bearing",
                      "thrustdyn.bearing.cache", "thrustdyn.solvers.continuation",
                      "thrustdyn.solvers.linear", "thrustdyn.solvers.harmonic_balance",
-                     "thrustdyn.models.lateral", "thrustdyn.netcdf", "xarray", "scipy.io",
+                     "thrustdyn.models.lateral", "thrustdyn.models.axial",
+                     "thrustdyn.models.axial.floating", "thrustdyn.case.axial",
+                     "thrustdyn.bearing.checks", "thrustdyn.bearing.pivot",
+                     "thrustdyn.progress", "thrustdyn.netcdf", "xarray", "scipy.io",
                      "scipy.interpolate",
                      # the pad solver (thrustdyn.pad imports it lazily): a forked Dask worker
                      # that imports it in its first task hangs (measured: a study's shared

@@ -1,0 +1,49 @@
+"""studies/execution.py: the modules a forked worker inherits (``warm_imports``)."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+SRC = Path(__file__).resolve().parents[2] / "src"
+
+PROBE = r'''
+import json, sys, tomllib
+from thrustdyn.studies.execution import StudyPoint, warm_imports
+from thrustdyn.studies.study_file import parse_study
+
+study = parse_study(tomllib.loads(sys.argv[1]), "warm-probe")
+warm_imports()
+before = set(sys.modules)
+point = StudyPoint(study.spec.settings.model_dump(), list(study.spec.outputs), sys.argv[2],
+                   cases=study.cases, node_grids=study.node_grids)
+record = point({"index": 0, "key": study.keys[0], "inputs": study.inputs[0]}, {})
+print(json.dumps({"new": sorted(m for m in set(sys.modules) - before
+                                if m.startswith("thrustdyn")),
+                  "outputs": sorted(record["outputs"])}))
+'''
+
+STUDY = '''
+case = "decamillo-rig"
+outputs = ["natural_frequency_Hz", "crest_amplitude_um"]
+[grid]
+"bearings.clearance_um" = [500.0]
+[settings]
+n_positions = 5
+'''
+
+
+def test_a_point_imports_no_module_the_warm_imports_left_out(tmp_path):
+    """After ``warm_imports`` a study point (bearing curves, the axial model, its harmonic
+    balance, the design checks) imports no thrustdyn module: a forked worker inherits every
+    one instead of importing it in its first task, each worker again."""
+    env = dict(os.environ, PYTHONPATH=str(SRC), MPLBACKEND="Agg",
+               THRUSTDYN_CACHE_DIR=str(tmp_path / "cache"))
+    done = subprocess.run([sys.executable, "-c", PROBE, STUDY, str(tmp_path / "cache")],
+                          env=env, check=True, capture_output=True, text=True)
+    found = json.loads(done.stdout.strip().splitlines()[-1])
+    assert found["outputs"] == ["crest_amplitude_um", "natural_frequency_Hz"]
+    assert found["new"] == []
