@@ -39,6 +39,7 @@ from pathlib import Path
 
 from thrustdyn.errors import InputError
 
+
 def shared_tables(study, pool, cache_dir=None, progress: bool = False) -> list[dict]:
     """Solve the node tables of a study's shared side tables (``[settings]
     table_temperatures``) on an open pool, into the bearing cache its points read them from.
@@ -140,7 +141,6 @@ def make_batches(indices, groups, n_workers: int, batch_points: int | None = Non
     return [batches[k] for k in order]
 
 
-
 @contextlib.contextmanager
 def collection_paused():
     """The garbage collector paused inside (restored on exit, as it was).
@@ -181,7 +181,10 @@ def warm_imports() -> None:
                      "thrustdyn.studies.study_file", "thrustdyn.bearing",
                      "thrustdyn.bearing.cache", "thrustdyn.solvers.continuation",
                      "thrustdyn.solvers.linear", "thrustdyn.solvers.harmonic_balance",
-                     "thrustdyn.models.lateral", "thrustdyn.netcdf", "xarray", "scipy.io",
+                     "thrustdyn.models.lateral", "thrustdyn.models.axial",
+                     "thrustdyn.models.axial.floating", "thrustdyn.case.axial",
+                     "thrustdyn.bearing.checks", "thrustdyn.bearing.pivot",
+                     "thrustdyn.progress", "thrustdyn.netcdf", "xarray", "scipy.io",
                      "scipy.interpolate",
                      # the pad solver (thrustdyn.pad imports it lazily): a forked Dask worker
                      # that imports it in its first task hangs (measured: a study's shared
@@ -348,10 +351,8 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
         done = set(record.get("outputs", ())) | set(record.get("errors", ()))
         return all(name in done for name in outputs)
 
-    prepare = None
-    if study.node_grids:
-        def prepare(pool):  # the shared side tables, solved once on the pool, before the points
-            return shared_tables(study, pool, cache_dir, progress)
+    def solve_shared_tables(pool):  # solved once on the pool, before the points
+        return shared_tables(study, pool, cache_dir, progress)
 
     run = evaluate_points(
         StudyPoint(study.spec.settings.model_dump(), outputs, cache_dir, cases=study.cases,
@@ -359,7 +360,8 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
         payloads, keys,
         PointStore(store, JSON_RECORDS, "study record"), workers=workers, dask=dask,
         pool=pool, warm=warm_imports, batches=batches, accept=complete, only=only,
-        progress=progress, description=study.name, tail=tail, prepare=prepare)
+        progress=progress, description=study.name, tail=tail,
+        prepare=solve_shared_tables if study.node_grids else None)
     records = [{**r, "index": i, "inputs": study.inputs[i]}
                for i, r in enumerate(run.values) if r is not None]
     missing = [i for i, r in enumerate(run.values) if r is None]
