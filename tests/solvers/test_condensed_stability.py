@@ -220,3 +220,28 @@ def test_step_product_equals_the_convolution():
     assert np.max(np.abs(steps - conv)) < 1e-12 * np.max(np.abs(conv))
     # and the real monodromy has the multipliers of the one in the eigenbasis
     assert _match(np.linalg.eigvals(cm.real_monodromy(y)[0]), np.linalg.eigvals(conv)) < 1e-10
+
+
+def test_batched_pair_basis_product_has_the_multipliers_of_each_point():
+    """The condensed multipliers of a batch of points at different ω (their steps of
+    different lengths multiplied together, in the real pair basis, without the change of
+    basis back) against each point's own V·Φ·V⁻¹ and against the variational equation
+    integrated in time (floquet_multipliers_monodromy: a second method)."""
+    from thrustdyn.solvers.stability import floquet_multipliers_monodromy, monodromy_eigenvalues
+
+    sys_ = CubicEndChain(4)
+    hb = None
+    points = []
+    for w in (0.45, 0.6, 0.8):
+        sol = solve_hb(sys_, w, harmonics=3)
+        hb = hb or HarmonicBalance(sys_, FourierBasis(3, sol.n_samples))
+        points.append(np.r_[sol.q, w])
+    Y = np.array(points)
+    cm = CondensedMonodromy(hb)
+    m = 4 * 7  # 2·2n ≤ m·s·c: the steps multiplied one by one
+    assert cm._pairs is not None and 2 * 2 * sys_.n_dof <= m * cm.nodes.size
+    batched = floquet_multipliers_condensed(hb, Y, m, cm)
+    for y, rho in zip(Y, batched):
+        own = monodromy_eigenvalues(cm.real_monodromy(y[None], m))[0]
+        assert _match(rho, own) < 1e-12
+        assert _match(rho, floquet_multipliers_monodromy(hb, y[:-1], y[-1])) < 1e-7

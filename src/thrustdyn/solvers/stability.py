@@ -1598,17 +1598,14 @@ class CondensedMonodromy:
         lm = np.einsum("jp,pfn->fjn", self.lagrange, mom)  # (f, j, 2n)
         return lm[0], lm[1:], phi[0, 1:], phi[0, 0]
 
-    def monodromy(self, points: np.ndarray, n_steps: int | None = None) -> np.ndarray:
-        """Φ(T) in the eigenbasis of A₀ (similar to the monodromy: the same multipliers),
-        shape (p, 2n, 2n), for HB points y = (q, ω)."""
+    def _deltas(self, Y: np.ndarray, m: int) -> np.ndarray:
+        """Δ at every step's Gauss nodes of every point, (p, m, s, c, 2c)."""
         from thrustdyn.solvers.system import nonlinear_jacobians
 
         hb, n, c = self.hb, self.n, self.c
         b_, K = hb.basis, hb.basis.size
-        Y = np.asarray(points, float)
         p = Y.shape[0]
         s = self.nodes.size
-        m = int(n_steps or default_magnus_steps(b_.harmonics))
         nc = c.size
         tau = ((np.arange(m)[:, None] + self.nodes[None, :]) * (2.0 * np.pi / m)).ravel()
         Eg = b_.matrix(tau)
@@ -1625,9 +1622,17 @@ class CondensedMonodromy:
         dK = kx - self.K0[np.ix_(c, c)][:, :, None]
         dC = cv - self.C0[np.ix_(c, c)][:, :, None]
         Delta = -np.concatenate([dK, dC], axis=1)  # (c, 2c, p·s·m)
-        Delta = Delta.transpose(2, 0, 1).reshape(p, m, s, nc, 2 * nc)
-        out = np.empty((p, 2 * n, 2 * n), dtype=complex)
-        for i in range(p):
+        return Delta.transpose(2, 0, 1).reshape(p, m, s, nc, 2 * nc)
+
+    def monodromy(self, points: np.ndarray, n_steps: int | None = None) -> np.ndarray:
+        """Φ(T) in the eigenbasis of A₀ (similar to the monodromy: the same multipliers),
+        shape (p, 2n, 2n), for HB points y = (q, ω)."""
+        Y = np.asarray(points, float)
+        m = int(n_steps or default_magnus_steps(self.hb.basis.harmonics))
+        Delta = self._deltas(Y, m)
+        w = Y[:, -1]
+        out = np.empty((Y.shape[0], 2 * self.n, 2 * self.n), dtype=complex)
+        for i in range(Y.shape[0]):
             out[i] = self._one(Delta[i], 2.0 * np.pi / w[i] / m, m)
         return out
 
@@ -1637,8 +1642,34 @@ class CondensedMonodromy:
         one in the eigenbasis."""
         return (self.V @ self.monodromy(points, n_steps) @ self.Vinv).real
 
-    def _one(self, Delta: np.ndarray, h: float, m: int,
-             by_steps: bool | None = None) -> np.ndarray:
+    def similar_real_monodromy(self, points: np.ndarray,
+                               n_steps: int | None = None) -> np.ndarray:
+        """A real matrix similar to Φ(T) (the same multipliers), shape (p, 2n, 2n).
+
+        Where the steps are multiplied one by one in the real pair basis (2·2n ≤ m·s·c and
+        A₀'s eigenvalues in conjugate pairs, :meth:`_propagated_real`), the product Ψ = P·Φ·P⁻¹
+        itself, every point's steps multiplied together (one array operation per step for
+        the batch) and no change of basis (V·P⁻¹ is a similarity); otherwise
+        :meth:`real_monodromy`.
+        """
+        Y = np.asarray(points, float)
+        m = int(n_steps or default_magnus_steps(self.hb.basis.harmonics))
+        N, r = 2 * self.n, self.nodes.size * self.c.size
+        if self._pairs is None or not 2 * N <= m * r or len(Y) == 0:
+            return self.real_monodromy(Y, n_steps)
+        Delta = self._deltas(Y, m)
+        w = Y[:, -1]
+        parts = [self._pair_basis_factors(*self._stage(Delta[i], 2.0 * np.pi / w[i] / m, m,
+                                                       real=True))
+                 for i in range(Y.shape[0])]
+        a, b, Br, ZS = (np.stack(x) for x in zip(*parts))
+        return self._pair_basis_product(a, b, Br, ZS)
+
+    def _stage(self, Delta: np.ndarray, h: float, m: int, real: bool = False):
+        """E (N,), B (N, s·c), Z (m, s·c, 2s·c), 𝐒 (2s·c, N) of the steps of one point
+        (class docstring). real: Z from the real part of W (a real system's W is real: its
+        conjugate eigenvalue pairs contribute conjugate terms; the imaginary part is
+        round-off) by a real solve."""
         nc, N, s = self.c.size, 2 * self.n, self.nodes.size
         r, q = s * nc, 2 * s * nc  # rank of the step term, size of the stage system
         bw, aw, ec, E = self._weights(h)
@@ -1647,11 +1678,20 @@ class CondensedMonodromy:
         S = (ec[:, None, :] * St[None]).reshape(q, N)  # (2sc, N)
         W = ((St[None, None] * aw[:, :, None, :]) @ Lt)  # (s, s, 2c, c): [i, j]
         Wm = W.transpose(0, 2, 1, 3).reshape(q, r)
-        D = np.zeros((m, r, q), dtype=complex)
+        if real:
+            Wm = Wm.real
+        D = np.zeros((m, r, q), dtype=float if real else complex)
         for j in range(s):
             D[:, j * nc:(j + 1) * nc, j * 2 * nc:(j + 1) * 2 * nc] = Delta[:, j]
         # Z_k = 𝔻_k(I − hW𝔻_k)⁻¹ = (I − h𝔻_kW)⁻¹𝔻_k (push-through: an s·c system)
         Z = np.linalg.solve(np.eye(r)[None] - h * (D @ Wm[None]), D)
+        return E, B, Z, S
+
+    def _one(self, Delta: np.ndarray, h: float, m: int,
+             by_steps: bool | None = None) -> np.ndarray:
+        nc, N, s = self.c.size, 2 * self.n, self.nodes.size
+        r, q = s * nc, 2 * s * nc  # rank of the step term, size of the stage system
+        E, B, Z, S = self._stage(Delta, h, m)
         if by_steps is None:
             by_steps = 2 * N <= m * r  # the steps themselves are cheaper (_propagated)
         if by_steps:
@@ -1672,16 +1712,12 @@ class CondensedMonodromy:
         Phi[np.diag_indices(N)] += El[m]
         return Phi
 
-    def _propagated_real(self, E, B, Z, S):
-        """_propagated in the real pair basis u = P·z of the eigen-coordinates (u = 2 Re z,
-        −2 Im z on a conjugate pair, u = z on a real eigenvalue): E becomes 2 × 2 rotation
-        blocks [[Re e, Im e], [−Im e, Re e]], P·B and 𝐒·P⁻¹ real, Z real (a real system's
-        stage matrices: its imaginary part is round-off), so every product is real (a quarter
-        of the complex flops); Φ = P⁻¹·Ψ·P at the end."""
+    def _pair_basis_factors(self, E, B, Z, S):
+        """The step map P_k = E + B·Z_k·𝐒 in the real pair basis u = P·z (u = 2 Re z, −2 Im z
+        on a conjugate pair, u = z on a real eigenvalue): the rotation blocks of E as
+        u ↦ a·u + b·u[perm], P·B real (N, s·c) and the real Z_k·𝐒·P⁻¹ (m, s·c, N)."""
         jp, jq = self._pairs
         N = E.size
-        perm = np.arange(N)
-        perm[jp], perm[jq] = jq, jp
         a = E.real.copy()
         b = np.zeros(N)
         b[jp], b[jq] = E[jp].imag, -E[jp].imag
@@ -1689,12 +1725,37 @@ class CondensedMonodromy:
         Br[jp], Br[jq] = 2.0 * B[jp].real, -2.0 * B[jp].imag
         Sr = S.real.copy()
         Sr[:, jq] = S[:, jp].imag
-        ZS = np.ascontiguousarray(Z.real) @ Sr  # Z_k·𝐒 of every step (m, sc, N): r·N² a step
-        Psi = Br @ ZS[0]
-        Psi[np.arange(N), np.arange(N)] += a
-        Psi[np.arange(N), perm] += b
-        for k in range(1, Z.shape[0]):
-            Psi = a[:, None] * Psi + b[:, None] * Psi[perm] + Br @ (ZS[k] @ Psi)
+        return a, b, Br, np.ascontiguousarray(Z.real) @ Sr
+
+    def _pair_basis_product(self, a, b, Br, ZS):
+        """Ψ = P_{m−1}···P₀ in the real pair basis for a stack of points: a, b (p, N),
+        Br (p, N, s·c), ZS (p, m, s·c, N); r·N² a step and point, in place."""
+        jp, jq = self._pairs
+        N = a.shape[-1]
+        perm = np.arange(N)
+        perm[jp], perm[jq] = jq, jp
+        Psi = Br @ ZS[:, 0]
+        Psi[:, np.arange(N), np.arange(N)] += a
+        Psi[:, np.arange(N), perm] += b
+        a, b = a[:, :, None], b[:, :, None]
+        rot = np.empty_like(Psi)
+        for k in range(1, ZS.shape[1]):
+            low = ZS[:, k] @ Psi
+            np.multiply(b, Psi[:, perm], out=rot)
+            Psi *= a
+            Psi += rot
+            Psi += Br @ low
+        return Psi
+
+    def _propagated_real(self, E, B, Z, S):
+        """_propagated in the real pair basis u = P·z of the eigen-coordinates
+        (:meth:`_pair_basis_factors`): E becomes 2 × 2 rotation blocks [[Re e, Im e],
+        [−Im e, Re e]], P·B and 𝐒·P⁻¹ real, Z real (a real system's stage matrices: its
+        imaginary part is round-off), so every product is real (a quarter of the complex
+        flops); Φ = P⁻¹·Ψ·P at the end."""
+        jp, jq = self._pairs
+        a, b, Br, ZS = self._pair_basis_factors(E, B, Z, S)
+        Psi = self._pair_basis_product(a[None], b[None], Br[None], ZS[None])[0]
         # back to the eigen-coordinates: z = P⁻¹u, P⁻¹ = ½[[1, −i], [1, i]] on a pair
         Phi = Psi.astype(complex)
         rows = Phi.copy()
@@ -1746,4 +1807,4 @@ def floquet_multipliers_condensed(hb: HarmonicBalance, points: np.ndarray,
         return np.zeros((0, 2 * n), complex)
     cm = condensed or CondensedMonodromy(hb)
     with np.errstate(over="ignore", invalid="ignore"):
-        return monodromy_eigenvalues(cm.real_monodromy(Y, n_steps))
+        return monodromy_eigenvalues(cm.similar_real_monodromy(Y, n_steps))
