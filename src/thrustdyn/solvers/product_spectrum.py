@@ -207,37 +207,45 @@ def _scaled_product(B: np.ndarray) -> tuple[np.ndarray, float]:
 
 def _block_estimates(Z, logdiag, cluster_product):
     """ln|ρ|, ρ/|ρ| from one sweep's Z = Q_0ᵀQ_m, the log-diagonal of ∏R_k and
-    cluster_product(p, i, j) = the scaled (∏R_k)[i:j, i:j] (its matrix, ln of its scale).
+    cluster_product(points, i, j) = the scaled (∏R_k)[i:j, i:j] of those points (their
+    matrices (k, j−i, j−i), ln of their scales (k,)).
 
     The leading columns split where Z's lower left block below them is ≤ SPLIT_TOL; between
     two splits (a cluster of moduli not separated) the eigenvalues are those of
     Z[c, c]·(∏R_k)[c, c]; a cluster of one is z_ii·∏(R_k)_ii. Settled: every cluster's
-    moduli within CLUSTER_SPREAD of each other.
+    moduli within CLUSTER_SPREAD of each other. The points of one split pattern are done
+    together (one eigenvalue call per cluster).
     """
     P, N = logdiag.shape
     logmod = np.empty((P, N))
     phase = np.empty((P, N), complex)
     settled = np.ones(P, bool)
     absZ = np.abs(Z)
-    for p in range(P):
-        splits = [0] + [i for i in range(1, N) if absZ[p, i:, :i].max() <= SPLIT_TOL] + [N]
+    # split after column i (1 ≤ i < N) where the block below and left of it is small
+    split = np.stack([absZ[:, i:, :i].max(axis=(1, 2)) <= SPLIT_TOL for i in range(1, N)],
+                     axis=1) if N > 1 else np.zeros((P, 0), bool)
+    patterns, which = np.unique(split, axis=0, return_inverse=True)
+    for k, pattern in enumerate(patterns):
+        pts = np.flatnonzero(which.ravel() == k)
+        splits = [0] + [i + 1 for i in np.flatnonzero(pattern)] + [N]
         for i, j in zip(splits[:-1], splits[1:]):
             if j == i + 1:
-                z = Z[p, i, i]
+                z = Z[pts, i, i]
                 with np.errstate(divide="ignore"):
-                    logmod[p, i] = logdiag[p, i] + np.log(abs(z))
-                phase[p, i] = np.sign(z) if z != 0 else 1.0
+                    logmod[pts, i] = logdiag[pts, i] + np.log(np.abs(z))
+                phase[pts, i] = np.where(z != 0, np.sign(z), 1.0)
                 continue
-            B, log_scale = cluster_product(p, i, j)
-            lam = np.linalg.eigvals(Z[p, i:j, i:j] @ B)
+            B, log_scale = cluster_product(pts, i, j)
+            lam = np.linalg.eigvals(Z[pts, i:j, i:j] @ B)
             with np.errstate(divide="ignore"):  # a fixed order: modulus (to 1e-9), then Im, Re
                 key = -np.round(np.log(np.abs(lam)), 9)
-            lam = lam[np.lexsort((-lam.real, -lam.imag, key))]
+            lam = np.take_along_axis(lam, np.lexsort((-lam.real, -lam.imag, key), axis=-1),
+                                     axis=-1)
             with np.errstate(divide="ignore"):
-                logmod[p, i:j] = log_scale + np.log(np.abs(lam))
-            phase[p, i:j] = np.where(lam != 0, lam / np.where(lam != 0, np.abs(lam), 1), 1)
-            spread = np.ptp(logmod[p, i:j])
-            settled[p] &= bool(spread <= np.log(CLUSTER_SPREAD))
+                logmod[pts, i:j] = log_scale[:, None] + np.log(np.abs(lam))
+            phase[pts, i:j] = np.where(lam != 0, lam / np.where(lam != 0, np.abs(lam), 1), 1)
+            spread = np.ptp(logmod[pts, i:j], axis=1)
+            settled[pts] &= spread <= np.log(CLUSTER_SPREAD)
     return logmod, phase, settled
 
 
@@ -282,8 +290,8 @@ def product_spectrum(F: np.ndarray, log_abs_determinant: np.ndarray | None = Non
         if N == 2:
             Q, logdiag, blocks, scale = _sweep_2x2(Fp, Q)
 
-            def cluster_product(p, i, j, blocks=blocks, scale=scale):
-                return blocks[p, 0], float(scale[p, 0])
+            def cluster_product(pts, i, j, blocks=blocks, scale=scale):
+                return blocks[pts, 0], scale[pts, 0]
         else:
             logdiag = np.zeros((P, N))
             Rs = np.empty((P, r, N, N))
@@ -295,8 +303,9 @@ def product_spectrum(F: np.ndarray, log_abs_determinant: np.ndarray | None = Non
                 with np.errstate(divide="ignore"):
                     logdiag += np.log(np.abs(np.diagonal(Rs[:, k], axis1=-2, axis2=-1)))
 
-            def cluster_product(p, i, j, Rs=Rs):
-                return _scaled_product(Rs[p, :, i:j, i:j])
+            def cluster_product(pts, i, j, Rs=Rs):
+                parts = [_scaled_product(Rs[p, :, i:j, i:j]) for p in pts]
+                return np.stack([b for b, _ in parts]), np.array([g for _, g in parts])
         Z = np.swapaxes(Q0, -2, -1) @ Q
         logmod, phase, settled = _block_estimates(Z, logdiag, cluster_product)
         if settled.all():
