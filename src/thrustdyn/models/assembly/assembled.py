@@ -431,10 +431,23 @@ class Assembly:
                 return (y[0::4] - y[1::4], dy[0::4] + dy[1::4], y[2::4] + y[3::4],
                         dy[2::4] - dy[3::4])
         out = np.empty((4,) + xf.shape)
-        for j, (law, _) in enumerate(self._laws):
-            out[0, j], out[1, j] = law.force(xf[j])
-            out[2, j], out[3, j] = law.damping(xf[j])
+        for law, rows in self._films_by_law:
+            x = xf[rows].ravel()  # films of one law object: one call on all their positions
+            (F, dF), (C, dC) = law.force(x), law.damping(x)
+            shape = (rows.size, xf.shape[1])
+            for k, v in enumerate((F, dF, C, dC)):
+                out[k, rows] = np.broadcast_to(v, x.shape).reshape(shape)
         return out[0], out[1], out[2], out[3]
+
+    @cached_property
+    def _films_by_law(self) -> tuple:
+        """(law, film rows) per distinct law object of the 1-DOF films, in first-use order:
+        a law is a function of the position alone, so the films that share one are evaluated
+        in one call."""
+        groups: dict[int, tuple] = {}
+        for j, (law, _) in enumerate(self._laws):
+            groups.setdefault(id(law), (law, []))[1].append(j)
+        return tuple((law, np.array(rows)) for law, rows in groups.values())
 
     @cached_property
     def nonlinear_dofs(self) -> np.ndarray:
