@@ -220,10 +220,10 @@ def run() -> list[dict]:
                     taken.setdefault(family, []).append(f"{sub.n_dof}: {how}")
                 dofs.append(sub.n_dof)
                 runs.append((hb, pts))
-            # the sizes interleaved within each of 3 rounds (a shared machine's speed drifts
+            # the sizes interleaved within each of 5 rounds (a shared machine's speed drifts
             # between minutes), best CPU per size
             best = [np.inf] * len(runs)
-            for _ in range(3):
+            for _ in range(5 if method in ("auto", "condensed") else 3):
                 for k, (hb, pts) in enumerate(runs):
                     best[k] = min(best[k], _timed(
                         lambda: floquet_multipliers_batch(hb, pts, method)))
