@@ -254,9 +254,9 @@ within this of the converged ones (max |Δρ| over matched multipliers), estimat
 doubling |ρ(m) − ρ(2m)| at the first, the last and the most nonlinear point of the batch."""
 
 STABILITY_COST_MODEL = {
-    "hill": (7.7e-4, (3.46e-9, 1.20e-7)),
-    "magnus": (7.4e-4, (1.46e-9, 1.05e-7, 5.64e-7)),
-    "condensed": (9.1e-4, (7.57e-10, 6.88e-10, 5.94e-9, 2.99e-5)),
+    "hill": (7.7e-4, (2.79e-9, 1.16e-7)),
+    "magnus": (1.44e-3, (0.0, 2.70e-7, 0.0)),
+    "condensed": (1.14e-3, (7.57e-10, 5.83e-10, 5.25e-9, 1.32e-5)),
 }
 """CPU seconds of the multipliers of p points, T = F + p·P, per method: (F, coefficients of
 P). P is linear in the work terms of :func:`stability_cost_s` (Hill: (2m)³, (2m)² with
@@ -265,8 +265,10 @@ s with r = 5c, the rank of its step term, or 0, 2s·r·(2n)², (2n)³, s where i
 steps, 2·2n ≤ s·r), the coefficients fitted to CPU measured with one BLAS thread on the public
 AxialChain (1-40 DOF, H = 5 and 7) and on the Duffing oscillator (benchmarks/
 bench_stability_cost.py measures them again and says how far the model is; the data in
-benchmarks/data/stability_cost_measurements.json, 2026-12-24 at load 20; the convolution's
-s²r²·2n coefficient from the measurements before, where the chain still took it)."""
+benchmarks/data/stability_cost_measurements.json, 2026-12-24 08:11 at load 13, after the
+Magnus multipliers came from the product spectrum of the steps and the condensed steps of a
+batch were multiplied together; the convolution's s²r²·2n coefficient from the measurements
+before, where the chain still took it)."""
 
 
 def _cost_terms(method: str, n_dof: int, harmonics: int, n_nonlinear: int,
