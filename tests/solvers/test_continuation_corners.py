@@ -41,6 +41,22 @@ def test_a_corner_that_turns_back_is_crossed_only_with_corner_crossing(corner_ds
         assert not br.success and "ds_min" in br.message and abs(x_end) < 1e-3
 
 
+def test_locate_gives_up_quickly_on_a_jump_of_the_monitor_and_finds_a_zero_through_a_corner():
+    """At the tent's corner the tangent's w-component jumps from +3/√10 to −3/√10: no zero to
+    refine, recognised in a few evaluations (the Illinois iteration alone ran to its 40)."""
+    engine = Arclength(tent, np.ones(2), ArclengthOptions(ds=0.05, ds_max=0.05, corner_ds=1e-3))
+    br = engine.run(np.array([-1 / 3, 0.0]), np.array([1.0, 3.0]), bounds={1: (-0.01, 1.5)})
+    k = br.corners[0]
+    calls = []
+
+    def w_slope(y, t):
+        calls.append(y)
+        return t[-1]
+
+    assert engine.locate(br.y[k - 1], br.t[k - 1], br.y[k], br.t[k], w_slope) is None
+    assert len(calls) < 20
+
+
 @pytest.fixture(scope="module")
 def hard_contact():
     s = TwoMassUnilateral(P=0.05)  # the hard kink: no regularisation

@@ -46,6 +46,16 @@ def solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
     return x
 
 
+JUMP_SLOPE_RATIO = 1e3
+"""Arclength.locate: a bracket whose secant slope (on the monitor's values at its ends) is this
+many times the whole step's holds a jump of the monitor, not a zero (with JUMP_END_FRACTION)."""
+
+JUMP_END_FRACTION = 0.1
+"""Arclength.locate: a jump is recognised only while the monitor at both ends of the bracket
+keeps more than this fraction of the smaller of its values at the step's two points (a zero
+brings one end towards 0)."""
+
+
 @dataclass
 class ArclengthOptions:
     """Step control of the pseudo-arclength continuation (Allgower & Georg, *Introduction to
@@ -341,15 +351,32 @@ class Arclength:
         """Zero of monitor(y, t) between two consecutive points with opposite signs.
 
         Illinois regula falsi on s ∈ (0, s_b), s_b = t_a·(z_b − z_a). Returns (y, t), or None
-        when no sign change brackets a zero or the iteration does not converge (callers report
-        that; an unconverged estimate is never returned as a located point).
+        when no sign change brackets a zero, the monitor jumps across the bracket instead of
+        passing through zero, or the iteration does not converge (callers report that; an
+        unconverged estimate is never returned as a located point).
+
+        A monitor that changes sign by a jump (a tangent component at a corner of a
+        piecewise-smooth curve: an AFT sample crossing a kink of the law) has no zero to
+        converge to; the bracket then shrinks onto the jump while the monitor's values at its
+        ends do not. It is recognised once the secant slope of the bracket, on the monitor's
+        true values, exceeds JUMP_SLOPE_RATIO times that of the whole step while both ends
+        keep more than JUMP_END_FRACTION of the smaller end value of the step: a monitor with
+        a bounded derivative would need that derivative near its zero to be so many times its
+        mean over the step, and values near the zero (at its noise floor) never count.
         """
         z_a, z_b = np.asarray(y_a) / self.scale, np.asarray(y_b) / self.scale
         s_lo, s_hi = 0.0, float(t_a @ (z_b - z_a))
         h_lo, h_hi = monitor(y_a, t_a), monitor(y_b, t_b)
         if h_lo * h_hi > 0:
             return None
+        true_lo, true_hi = h_lo, h_hi  # the ends' own values (Illinois down-weights h_lo)
+        slope_step = abs(h_hi - h_lo) / abs(s_hi) if s_hi != 0 else np.inf
+        floor = JUMP_END_FRACTION * min(abs(h_lo), abs(h_hi))
         for _ in range(max_iter):
+            width = abs(s_hi - s_lo)
+            if (width > 0 and min(abs(true_lo), abs(true_hi)) > floor
+                    and abs(true_hi - true_lo) > JUMP_SLOPE_RATIO * slope_step * width):
+                return None  # a jump of the monitor, not a zero
             s = s_hi - h_hi * (s_hi - s_lo) / (h_hi - h_lo) if h_hi != h_lo else 0.5 * (s_lo + s_hi)
             if not (min(s_lo, s_hi) < s < max(s_lo, s_hi)):
                 s = 0.5 * (s_lo + s_hi)
@@ -360,8 +387,8 @@ class Arclength:
             if abs(h) <= tol or abs(s_hi - s_lo) <= 1e-15 * max(1.0, abs(s_hi)):
                 return y, t
             if h * h_hi < 0:
-                s_lo, h_lo = s_hi, h_hi
+                s_lo, h_lo, true_lo = s_hi, h_hi, true_hi
             else:
                 h_lo *= 0.5  # Illinois: the retained end is down-weighted
-            s_hi, h_hi = s, h
+            s_hi, h_hi, true_hi = s, h, h
         return None
