@@ -21,6 +21,29 @@
    "points sent to the eigenvector selection" is Hill's selection share, kept for comparison
    (Hill's method is no longer the one taken on this law).
 
+4. The same target on the rig's own dead-band law: the frf path on the rig case's one-mass
+   model (case_axial_system) at RIG_LOAD_KN, its bearings' curves at the rig's RIG_FLOW_L_MIN
+   per bearing in the flow stage's directed arrangement (the flow stage's FLOW_POSITIONS; a
+   dead band, each side's onset of starvation a declared kink and its dry end a declared
+   jump), against the same model with the same flow in the flooded housing (a smooth law), at
+   the case's H and the nonsmooth stage's continuation options. The curves come from the
+   bearing cache ($THRUSTDYN_CACHE_DIR; computed once if absent, outside the timing).
+
+Both per-point ratios are judged on the worst of ROUNDS interleaved rounds (piecewise, then
+smooth, in each round); the median is given beside it.
+
+5. Why the piecewise laws cost more per point, and what was done (2026-12-24, third session):
+   - the fold location along a piecewise branch (solvers.arclength.Arclength.locate) ran its
+     40 regula-falsi iterations wherever the fold lay at a corner of the branch (the tangent's
+     ω-component jumps there, no zero to converge to): 360 of the 845 corrector calls of the
+     unilateral spring's response. The jump is now recognised in about 10 (845 -> 593 calls,
+     the same points and folds);
+   - the rig's laws did not declare their kinks (the onsets of starvation), and a law with
+     jumps took 32 times the default Magnus steps whatever its orbits. They declare them now
+     (BearingCurves.force_kinks, OneMassAxialModel.force_kinks); a law with jumps takes the
+     fewest steps that pass the step-doubling check (relative beyond the unit circle: the
+     rig's starved free-pad laws have |ρ| up to 1e268), 4(2H+1) on the rig.
+
 CPU seconds of this process (time.process_time), the host and the load average are printed; the
 machine is shared, CPU is the figure to compare.
 """
@@ -38,6 +61,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
 H = 16
+ROUNDS = 5
+RIG_FLOW_L_MIN = 270.0
+RIG_LOAD_KN = 5.0
 
 
 def _cpu(fn):
@@ -63,20 +89,85 @@ def eigenvector_selection_share(system, response) -> float:
     return float(np.mean(_imag_selection_rejected(lam, sel, points[:, -1])))
 
 
+def _interleaved(runs, rounds=ROUNDS):
+    """CPU per point of each run over interleaved rounds: {name: [(s/point, response), ...]}."""
+    out = {name: [] for name in runs}
+    for _ in range(rounds):
+        for name, run in runs.items():
+            r, cpu = _cpu(run)
+            out[name].append((cpu / r.n_points, r))
+    return out
+
+
+def _ratio_rows(label, target_note, per_point, n_rounds):
+    """Rows of a piecewise/smooth pair measured by :func:`_interleaved`."""
+    (pw_name, pw), (sm_name, sm) = per_point.items()
+    ratios = [a[0] / b[0] for a, b in zip(pw, sm)]
+    rows = []
+    for name, runs in ((pw_name, pw), (sm_name, sm)):
+        r = runs[-1][1]
+        rows.append({"name": f"HB + stability per point, {name}", "value": float(np.median(
+            [c for c, _ in runs])), "unit": "s/point", "target": "",
+            "cpu_s": sum(c * x.n_points for c, x in runs),
+            "note": f"median of {n_rounds} rounds, {r.n_points} points, {r.stability_method}, "
+                    f"success {r.success}"})
+    rows.append({"name": f"per-point CPU ratio {label}, worst of {n_rounds} rounds",
+                 "value": max(ratios), "unit": "-", "target": "<= 2", "cpu_s": 0.0,
+                 "note": f"median {np.median(ratios):.3g}, best {min(ratios):.3g}{target_note}"})
+    return rows
+
+
 def hb_per_point():
     from support.hb_systems import Duffing
     from support.piecewise_linear import UnilateralSpring1DOF
     from thrustdyn.solvers.continuation import frequency_response
 
-    rows = {}
-    for name, system, band in (("piecewise (unilateral spring, kink)", UnilateralSpring1DOF(),
-                                (0.6, 1.6)),
-                               ("smooth (Duffing)", Duffing(), (0.6, 1.6))):
-        r, cpu = _cpu(lambda: frequency_response(system, band, harmonics=H, n_samples=16 * H,
-                                                 ds_max=0.05))
-        rows[name] = (cpu / r.n_points, r.n_points, cpu, r.success,
-                      eigenvector_selection_share(system, r))
-    return rows
+    runs = {f"piecewise law (unilateral spring, kink), H = {H}":
+            lambda: frequency_response(UnilateralSpring1DOF(), (0.6, 1.6), harmonics=H,
+                                       n_samples=16 * H, ds_max=0.05),
+            f"smooth law (Duffing), H = {H}":
+            lambda: frequency_response(Duffing(), (0.6, 1.6), harmonics=H, n_samples=16 * H,
+                                       ds_max=0.05)}
+    return _interleaved(runs)
+
+
+def rig_laws():
+    """The rig case, its one-mass model's laws at RIG_FLOW_L_MIN in the directed and the
+    flooded-housing arrangements (the bearing cache), and the excitation band [rad/s]."""
+    from thrustdyn.case import case_with_flow, cases_bearing_laws, load_case
+    from thrustdyn.studies.rig.stages.flow import FLOW_POSITIONS
+    from thrustdyn.units import hz_to_rad_s
+
+    case = load_case("decamillo-rig")
+    exc = case.excitation
+    band = tuple(float(w) for w in hz_to_rad_s(np.array([exc.frequency_min_Hz,
+                                                          exc.frequency_max_Hz])))
+    out = {}
+    for arrangement in ("directed", "flooded-housing"):
+        c = case_with_flow(case, RIG_FLOW_L_MIN, None, arrangement)
+        out[arrangement] = (c, cases_bearing_laws([c], n_positions=FLOW_POSITIONS)[0])
+    return out, band, int(exc.harmonics)
+
+
+def rig_hb_per_point():
+    from thrustdyn.case import case_axial_system
+    from thrustdyn.solvers.continuation import frequency_response
+
+    laws, band, harmonics = rig_laws()
+    (c_d, laws_d), (c_f, laws_f) = laws["directed"], laws["flooded-housing"]
+    bands = {name: law.dead_band_um for name, law in laws_d.items()}
+    assert all(b is not None for b in bands.values()), bands
+    assert all(law.dead_band_m is None for law in laws_f.values())
+
+    def run(case, bearing_laws):
+        # a new system each time: nothing the solvers keep on it carries over
+        system = case_axial_system(case, static_load_kN=RIG_LOAD_KN, laws=bearing_laws).system
+        return frequency_response(system, band, harmonics=harmonics, ds_max=0.1)
+
+    where = f"{RIG_FLOW_L_MIN:g} l/min, {RIG_LOAD_KN:g} kN, H = {harmonics}"
+    runs = {f"rig dead-band law (directed {where})": lambda: run(c_d, laws_d),
+            f"rig smooth law (flooded housing {where})": lambda: run(c_f, laws_f)}
+    return _interleaved(runs), bands
 
 
 def time_integration_vs_hb():
@@ -101,20 +192,21 @@ def time_integration_vs_hb():
 
 def run():
     """Rows for benchmarks/run.py."""
+    from support.hb_systems import Duffing
+    from support.piecewise_linear import UnilateralSpring1DOF
+
     rows = []
     pp = hb_per_point()
-    (pw, n_pw, cpu_pw, ok_pw, share_pw), (sm, n_sm, cpu_sm, ok_sm, share_sm) = pp.values()
-    rows.append({"name": f"HB + stability per point, piecewise law, H = {H}", "value": pw,
-                 "unit": "s/point", "target": "", "cpu_s": cpu_pw,
-                 "note": f"{n_pw} points, success {ok_pw}"})
-    rows.append({"name": f"HB + stability per point, smooth law, H = {H}", "value": sm,
-                 "unit": "s/point", "target": "", "cpu_s": cpu_sm,
-                 "note": f"{n_sm} points, success {ok_sm}"})
-    rows.append({"name": "per-point CPU ratio piecewise / smooth", "value": pw / sm,
-                 "unit": "-", "target": "<= 2", "cpu_s": cpu_pw + cpu_sm, "note": ""})
+    rows += _ratio_rows("piecewise / smooth", "", pp, ROUNDS)
+    (_, pw), (_, sm) = pp.items()
+    share_pw = eigenvector_selection_share(UnilateralSpring1DOF(), pw[-1][1])
+    share_sm = eigenvector_selection_share(Duffing(), sm[-1][1])
     rows.append({"name": "points sent to the eigenvector selection, piecewise", "value": share_pw,
                  "unit": "share", "target": "", "cpu_s": 0.0,
                  "note": f"smooth law: {share_sm:.2f} (docstring, item 3)"})
+    rig, bands = rig_hb_per_point()
+    rows += _ratio_rows("rig dead-band / smooth law", "; dead bands " + ", ".join(
+        f"{name} [{b[0]:.1f}, {b[1]:.1f}] µm" for name, b in bands.items()), rig, ROUNDS)
     cpu_hb, cpu_ti, diff, H_hb, periods = time_integration_vs_hb()
     rows.append({"name": "event time integration / adaptive HB, same orbit", "value": cpu_ti / cpu_hb,
                  "unit": "CPU ratio", "target": "", "cpu_s": cpu_ti + cpu_hb,

@@ -532,6 +532,31 @@ class BearingCurves:
             out.append(LawJump(x, -w, -sign * c))
         return tuple(sorted(out, key=lambda j: j.position_m))
 
+    def force_kinks(self) -> tuple[float, ...]:
+        """The collar positions where F and C are continuous but their slopes jump: each side's
+        onset of starvation (``SideTable.onset_position_m``, where its interpolants are joined:
+        the flooded piece below, the starved branch above), at x = s_on for the direct side and
+        x = cl − s_on for the reverse one, inside the law's positions.
+
+        The interpolants are C² cubics (or C¹ PCHIP) in log-log form on each piece, so the
+        table's other nodes are no kinks: dF/dx is continuous there. A dry side's last node is
+        a jump (:meth:`force_jumps`), not a kink.
+
+        Returns
+        -------
+        tuple of float
+            Positions x [m], increasing (none for a flooded law).
+        """
+        lo, hi = self._table_range
+        out = []
+        for table, mirrored in ((self.direct, False), (self.reverse, True)):
+            if table.onset_position_m is None:
+                continue
+            x = self.clearance_m - table.onset_position_m if mirrored else table.onset_position_m
+            if lo < x < hi:
+                out.append(float(x))
+        return tuple(sorted(out))
+
     # -- data ------------------------------------------------------------------------------------
     def to_dataset(self) -> xr.Dataset:
         """Curves at the computed positions plus both side tables, with units and the inputs.

@@ -8,7 +8,10 @@ decreasing in x, so the stiffness k(x) = -dF/dx > 0. The squeeze-film force on t
 
 A law whose F and C jump at some positions (a directed supply's side that is dry beyond its
 table) declares them with ``force_jumps()`` (LawJump), which the stability of periodic orbits
-needs (solvers/saltation.py).
+needs (solvers/saltation.py). A law that is continuous but whose slopes dF/dx, dC/dx jump at
+some positions (a supplied side's onset of starvation, where its table's interpolants are
+joined) declares them with ``force_kinks()``, which the Magnus monodromy needs to keep its
+order (its steps are split at an orbit's crossings of them: solvers.stability.kink_split_edges).
 """
 
 from __future__ import annotations
@@ -100,3 +103,20 @@ def law_jumps(law) -> tuple[LawJump, ...]:
     """
     declare = getattr(law, "force_jumps", None)
     return () if declare is None else tuple(sorted(declare(), key=lambda j: j.position_m))
+
+
+def law_kinks(law) -> tuple[float, ...]:
+    """The kinks a force law declares (its ``force_kinks()``): collar positions where F and C
+    are continuous but dF/dx, dC/dx jump; () for a law that declares none.
+
+    Parameters
+    ----------
+    law : AxialForceLaw
+
+    Returns
+    -------
+    tuple of float
+        Positions x [m], increasing.
+    """
+    declare = getattr(law, "force_kinks", None)
+    return () if declare is None else tuple(sorted(float(x) for x in declare()))

@@ -379,6 +379,46 @@ def step_doubling_error(hb: HarmonicBalance, method: str, point: np.ndarray,
     return max(matched_distance(a, b) for a, b in zip(coarse, fine))
 
 
+def scaled_step_doubling_error(hb: HarmonicBalance, points: np.ndarray, n_steps: int) -> float:
+    """Step-doubling error of the Magnus multipliers, relative beyond the unit circle.
+
+    max |ρ(s) − ρ(2s)| / max(1, |ρ(s)|) over matched multipliers and points, from the
+    spectra's ln|ρ| and phases (finite beyond the float range): the absolute error where
+    |ρ| ≤ 1, where stability is decided, and the relative one beyond, where a strongly
+    unstable orbit (|ρ| up to 1e300 on a starved free-pad law with negative squeeze damping)
+    is as unstable whatever its last digits (:func:`step_doubling_error`'s absolute measure
+    would refuse every step count there).
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system.
+    points : numpy.ndarray
+        (p, m+1) points y = (q, ω).
+    n_steps : int
+        Steps s per period.
+
+    Returns
+    -------
+    float
+        The largest scaled |Δρ| [-].
+    """
+    Y = np.atleast_2d(np.asarray(points, float))
+    coarse, fine = (floquet_spectra_magnus(hb, Y, k * int(n_steps)) for k in (1, 2))
+    worst = 0.0
+    for la, pa, lb, pb in zip(coarse.log_modulus, coarse.phase, fine.log_modulus, fine.phase):
+        rest = list(range(lb.size))
+        for i in range(la.size):
+            # |ρa − ρb| / max(1, |ρa|) = |pa − pb·e^(lb − la)|·e^min(la, 0)
+            with np.errstate(over="ignore", invalid="ignore"):
+                d = np.abs(pa[i] - pb[rest] * np.exp(lb[rest] - la[i])) * np.exp(min(la[i], 0.0))
+            d = np.where(np.isfinite(d), d, np.inf)
+            j = int(np.argmin(d))
+            worst = max(worst, float(d[j]))
+            rest.pop(j)
+    return worst
+
+
 def matched_distance(a: np.ndarray, b: np.ndarray) -> float:
     """Largest |a_i − b_j| over the multipliers of a, each matched to its nearest unused one
     of b (a sort would pair conjugates and near ties arbitrarily).
@@ -409,8 +449,9 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
 
     A system with first-order DOFs (solvers.system ``first_order_dofs``) takes the Magnus
     monodromy on its first-order state (x, v_I). A system that declares force jumps
-    (``force_jumps``) takes "magnus" under "auto" (on the steps of a piecewise law, with the
-    saltation matrices where an orbit crosses a jump, solvers/saltation.py); "hill" and
+    (``force_jumps``) takes "magnus" under "auto" (with the saltation matrices where an orbit
+    crosses a jump, solvers/saltation.py, on the fewest steps that pass the step-doubling
+    check below, else on those of a piecewise law: :func:`_auto_choice`); "hill" and
     "condensed" have no saltation term and are refused (InputError) when a point's orbit
     crosses a jump. Otherwise "auto": the cheapest method by a
     model of measured cost (:func:`stability_cost_s` for the batch's points) that meets
@@ -476,24 +517,43 @@ def _auto_choice(hb: HarmonicBalance, points: np.ndarray) -> tuple[str, int | No
     the cheapest of :func:`_candidates` whose step-doubling error at the batch's first, last
     and most nonlinear points is within STABILITY_ACCURACY (Hill's method, the one-DOF
     reference, taken as it is), else the one of smallest estimated error; kept on hb. A
-    system that declares force jumps takes the Magnus monodromy on the steps of a piecewise
-    law (:func:`piecewise_law_steps`), with saltation at the crossings. Without points: Hill's
-    method for one DOF, else the cheaper candidate by the model for one point, unchecked."""
+    system that declares force jumps takes the Magnus monodromy with saltation at the
+    crossings, on the fewest of STEP_LEVELS times the default steps whose step-doubling error
+    at those points, relative beyond the unit circle (:func:`scaled_step_doubling_error`), is
+    within STABILITY_ACCURACY (the jumps' and the declared kinks' crossings
+    are step boundaries: sixth order), else on the steps of a piecewise law
+    (:func:`piecewise_law_steps`); kept on hb; without points on the latter. Without points
+    otherwise: Hill's method for one DOF, else the cheaper candidate by the model for one
+    point, unchecked."""
     from thrustdyn.solvers.system import force_jumps
 
     if force_jumps(hb.system):
-        # a law that jumps: the monodromy with saltation at the crossings, on the steps of a
-        # piecewise law, at every point (the method of the bifurcations' bisection and of
-        # the period-2 branches, solvers.periodic_branch)
-        return "magnus", piecewise_law_steps(hb)
+        # a law that jumps: the monodromy with saltation at the crossings (the method of the
+        # bifurcations' bisection and of the period-2 branches, solvers.periodic_branch), on
+        # the fewest steps that pass the step-doubling check at the batch's probes, else on
+        # the steps of a piecewise law (the crossings of the jumps and of the declared kinks
+        # are step boundaries, so an undeclared kink is what fails the check)
+        chosen = hb.__dict__.get("_auto_stability_choice")
+        if chosen is not None:
+            return chosen
+        if points is None or len(points) == 0:
+            return "magnus", piecewise_law_steps(hb)
+        probes = _probe_points(points)
+        s = default_magnus_steps(hb.basis.harmonics)
+        chosen = ("magnus", piecewise_law_steps(hb))
+        for k in STEP_LEVELS:
+            if scaled_step_doubling_error(hb, probes, k * s) <= STABILITY_ACCURACY:
+                chosen = ("magnus", k * s)
+                break
+        hb.__dict__["_auto_stability_choice"] = chosen
+        return chosen
     if points is None or len(points) == 0:
         return ("hill", None) if hb.n_dof == 1 else _candidates(hb, 1)[0]
     chosen = hb.__dict__.get("_auto_stability_choice")
     if chosen is not None:
         return chosen
-    Y = np.asarray(points, float)
-    probes = Y[sorted({0, len(Y) - 1, int(np.argmax(np.linalg.norm(Y[:, :-1], axis=1)))})]
-    candidates = _candidates(hb, len(Y))
+    probes = _probe_points(points)
+    candidates = _candidates(hb, len(points))
     errors = {}
     for chosen in candidates:
         if len(candidates) == 1 or chosen[0] == "hill":
@@ -505,6 +565,13 @@ def _auto_choice(hb: HarmonicBalance, points: np.ndarray) -> tuple[str, int | No
         chosen = min(errors, key=errors.get)
     hb.__dict__["_auto_stability_choice"] = chosen
     return chosen
+
+
+def _probe_points(points: np.ndarray) -> np.ndarray:
+    """The points of a batch the automatic choice checks: its first, its last and its most
+    nonlinear (largest harmonic amplitude)."""
+    Y = np.asarray(points, float)
+    return Y[sorted({0, len(Y) - 1, int(np.argmax(np.linalg.norm(Y[:, :-1], axis=1)))})]
 
 
 def monodromy_steps(harmonics: int) -> int:

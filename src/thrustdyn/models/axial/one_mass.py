@@ -399,6 +399,31 @@ class OneMassAxialModel:
                                      np.array([[self._s[i] * jump.damping_N_s_m]])))
         return tuple(sorted(out, key=lambda j: j.position_m)) or None
 
+    @cached_property
+    def force_kinks(self) -> tuple | None:
+        """The shaft positions where a bearing's law has a kink (bearing.force_law.law_kinks:
+        a starved side's onset of starvation, F and C continuous, their slopes jumping), as
+        solvers.system.ForceKink, None when no law declares one inside its domain.
+
+        Bearing i's collar x_i = x_i,ref + s_i·(u − h_i) reaches the kink x_k at
+        u_k = h_i + (x_k − x_i,ref)/s_i (as :attr:`force_jumps`), at the model's own static
+        load (housing offsets h).
+
+        Returns
+        -------
+        tuple of ForceKink or None
+        """
+        from thrustdyn.bearing.force_law import law_kinks
+        from thrustdyn.solvers.system import ForceKink
+
+        out = []
+        for i, b in enumerate(self.bearings):
+            lo, hi = self._dom[i]
+            for x in law_kinks(b.law):
+                if lo < x < hi:
+                    out.append(ForceKink(0, float(self._h[i] + (x - self._xref[i]) / self._s[i])))
+        return tuple(sorted(out, key=lambda k: k.position_m)) or None
+
     def gaps(self, x) -> np.ndarray:
         """Margins to the edge of each law's positions [m]: 2 per bearing (films if analytic).
 
