@@ -580,7 +580,9 @@ def monodromy_steps(harmonics: int) -> int:
     A kink inside a step lowers the sixth-order Magnus method to second order there (local error
     ∝ jump·h²), so the steps are 32 times the smooth default (a law that declares its kinks,
     ``force_kinks``, has its steps split at their crossings instead, :func:`kink_split_edges`)
-    (default_magnus_steps). On the unilateral spring of tests/solvers
+    (default_magnus_steps). The automatic choice takes these for a system with force jumps
+    only when no fewer steps pass its step-doubling check (an undeclared kink), or without
+    points to check (:func:`_auto_choice`). On the unilateral spring of tests/solvers
     (stiffness ratio 21, H = 16) the period doubling moves by 1e-3 rad/s from 32(2H+1) steps to
     this and by 5e-5 rad/s more with 512(2H+1); it is then 2e-4 rad/s from the exact one, the
     truncation in H (4e-5 rad/s at H = 32 with 512(2H+1) steps).

@@ -99,3 +99,18 @@ def test_split_steps_give_the_adaptive_monodromy_and_unsplit_ones_do_not(dead_ba
     else:  # it fails for every Magnus level: Hill's method, slow to converge at a kink
         assert _auto_choice(plain, y[None])[0] == "hill"
     assert matched_distance(rho, reference) > 1e-5
+
+
+def test_a_chain_declares_its_films_kinks_where_a_film_reaches_the_onset():
+    """AxialChain.force_kinks (film_force_kinks): at each declared shaft position one of the
+    chain's films is at the onset of starvation (direct film x_j, or reverse film cl − x_j)."""
+    from thrustdyn.case.axial import one_mass_chain
+
+    laws = {"bearing-1": _law(False), "bearing-2": _law(False)}
+    chain = one_mass_chain(laws, shaft_mass_kg=MASS, static_load_N=1e5)
+    kinks = force_kinks(chain)
+    assert len(kinks) == 4 and all(k.dof == 0 for k in kinks)
+    for k in kinks:
+        x = np.array([[k.position_m]])
+        films = np.asarray(chain.films(x))[:, 0]
+        assert np.min(np.abs(films - ONSET)) < 1e-12 * CL

@@ -29,7 +29,9 @@ from thrustdyn.errors import ConvergenceError, InputError
 from thrustdyn.models.axial.chain_elements import (  # noqa: F401  (re-exported)
     GROUND, FilmLink, Link, LoaderLink, Mass, SpringLink, validate_chain,
 )
-from thrustdyn.models.axial.chain_load import LoadControlledChain, film_force_jumps
+from thrustdyn.models.axial.chain_load import (
+    LoadControlledChain, film_force_jumps, film_force_kinks,
+)
 from thrustdyn.models.assembly import (
     Assembly, AxialFilm, CubicSpring, Loader, law_domain, point_mass, spring,
 )
@@ -414,6 +416,17 @@ class AxialChain(LoadControlledChain):
         tuple of ForceJump or None
         """
         return self._film_jumps[0] or None
+
+    @cached_property
+    def force_kinks(self) -> tuple | None:
+        """The kinks of f where a film's law has one (a starved side's onset of starvation),
+        the held nodes at their equilibrium (film_force_kinks); None when none.
+
+        Returns
+        -------
+        tuple of ForceKink or None
+        """
+        return film_force_kinks(self._assembly, self._assembly.held) or None
 
     @property
     def undeclared_jump_films(self) -> tuple[str, ...]:

@@ -251,6 +251,47 @@ def film_force_jumps(assembly, held) -> tuple[tuple, tuple[str, ...]]:
     return tuple(sorted(out, key=lambda J: (J.dof, J.position_m))), tuple(undeclared)
 
 
+def film_force_kinks(assembly, held) -> tuple:
+    """The kinks of a chain's internal force where a film's law has one (bearing.force_law.
+    law_kinks: a starved side's onset of starvation, F and C continuous, their slopes
+    jumping), as solvers.system.ForceKink, for the films one DOF alone moves.
+
+    Film j's collar x_j = s_j·d_j·u + a_j reaches the law's kink x_K at
+    u_m = (x_K − a_j)/(s_j·d_jm) when one DOF m alone moves it (as :func:`film_force_jumps`);
+    a film between two moving masses has its kink on a relative position, which the
+    one-DOF contract does not hold (left undeclared: the Magnus steps may straddle it, and the
+    step-doubling check of the automatic choice then takes more steps).
+
+    Parameters
+    ----------
+    assembly : thrustdyn.models.assembly.Assembly
+        The chain's assembly on its DOFs.
+    held : HeldState
+        The held nodes' state (their film offsets a_j).
+
+    Returns
+    -------
+    tuple of ForceKink
+        By DOF, then increasing position.
+    """
+    from thrustdyn.bearing.force_law import law_kinks
+    from thrustdyn.models.assembly import law_domain
+    from thrustdyn.solvers.system import ForceKink
+
+    out = []
+    offsets = np.asarray(held.film_offsets, float).reshape(-1)
+    for j, film in enumerate(assembly.films):
+        lo, hi = law_domain(film.law)
+        kinks = [x for x in law_kinks(film.law) if lo < x < hi]
+        moving = np.flatnonzero(assembly.d[j] != 0.0)
+        if not kinks or moving.size != 1:
+            continue
+        m = int(moving[0])
+        slope = float(assembly.sd[j, m])  # σ = s_j·d_jm = ±1
+        out += [ForceKink(m, float((x - offsets[j]) / slope)) for x in kinks]
+    return tuple(sorted(out, key=lambda k: (k.dof, k.position_m)))
+
+
 class ChainAtLoad:
     """An AxialChain held at static load(s): its rigid-loader nodes where the load puts them.
 
@@ -374,6 +415,19 @@ class ChainAtLoad:
         if np.ndim(self.load_N) or len(self._held) != 1:
             return None
         return film_force_jumps(self.chain._assembly, self._held[0])[0] or None
+
+    @property
+    def force_kinks(self) -> tuple | None:
+        """The kinks of f where a film's law has one, the held nodes where the (float) load
+        puts them (film_force_kinks); None when none, or for an array of loads.
+
+        Returns
+        -------
+        tuple of ForceKink or None
+        """
+        if np.ndim(self.load_N) or len(self._held) != 1:
+            return None
+        return film_force_kinks(self.chain._assembly, self._held[0]) or None
 
     @property
     def films(self):
