@@ -114,3 +114,25 @@ def test_a_chain_declares_its_films_kinks_where_a_film_reaches_the_onset():
         x = np.array([[k.position_m]])
         films = np.asarray(chain.films(x))[:, 0]
         assert np.min(np.abs(films - ONSET)) < 1e-12 * CL
+
+
+def test_the_scaled_step_doubling_error_is_the_relative_one_beyond_the_unit_circle():
+    """scaled_step_doubling_error against |ρ(s) − ρ(2s)|/max(1, |ρ(s)|) from the multipliers
+    themselves (matched to their nearest), on the dead-band model's orbit with its kinks
+    undeclared (a visible error)."""
+    from thrustdyn.solvers.stability import (
+        floquet_multipliers_magnus, scaled_step_doubling_error,
+    )
+
+    law = _law(True)
+    model = _model(Undeclared, law, 1.5e5)
+    x_eq = float(model.collar_positions(model.reference_position)[0, 0])
+    w = 0.5 * np.sqrt(float(law.stiffness(x_eq)) / MASS)
+    sol = solve_hb(model, w, harmonics=H, n_samples=16 * H)
+    y = np.append(sol.coefficients_m.ravel(), w)[None]
+    hb = HarmonicBalance(model, FourierBasis(H, 16 * H))
+    s = default_magnus_steps(H)
+    a, b = (floquet_multipliers_magnus(hb, y, k * s)[0] for k in (1, 2))
+    expected = max(min(abs(x - z) for z in b) / max(1.0, abs(x)) for x in a)
+    assert expected > 1e-6  # the kinks inside the steps
+    assert scaled_step_doubling_error(hb, y, s) == pytest.approx(expected, rel=1e-9)
