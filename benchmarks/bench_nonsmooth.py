@@ -27,7 +27,10 @@
    dead band, each side's onset of starvation a declared kink and its dry end a declared
    jump), against the same model with the same flow in the flooded housing (a smooth law), at
    the case's H and the nonsmooth stage's continuation options. The curves come from the
-   bearing cache ($THRUSTDYN_CACHE_DIR; computed once if absent, outside the timing).
+   bearing cache ($THRUSTDYN_CACHE_DIR; computed once if absent, outside the timing). At this
+   load the 700 N excitation moves the collar by 0.04 µm at most, so no orbit reaches a kink
+   or a jump: the row measures what the dead-band law itself costs (its evaluation, its
+   declarations, the steps its stability takes), not a rattling orbit (rows 1-3 are that).
 
 Both per-point ratios are judged on the worst of ROUNDS interleaved rounds (piecewise, then
 smooth, in each round); the median is given beside it.
