@@ -38,3 +38,30 @@ def test_no_refloated_start_when_a_load_has_no_equilibrium_inside_the_tables(cur
     _, at_600 = curves
     top = float(at_600.force(at_600.x_min_m)[0])  # the most the tables' thinnest film carries
     assert _refloated(at_600, 430e-6, [0.0, 10.0 * top]) is None
+
+
+def test_a_map_of_two_bearings_takes_a_bearing_swept_at_another_case_clearance():
+    """The rig's (load, clearance) map of both bearings (load case, 260 µm) takes bearing #2's
+    static states from the clearance case's map of bearing #2 alone (its case at 600 µm): the
+    clearance is swept, so the case's own value is no part of the points; bearing #1's map of
+    the speed case (9000 rpm) is not taken (another speed at every point)."""
+    from thrustdyn.case import build_bearing
+    from thrustdyn.studies.rig.stages.stability import _shared_states
+
+    def bearing(name, clearance_um, speed_rpm):
+        return build_bearing(name, clearance_um=clearance_um, speed_rpm=speed_rpm,
+                             inlet_temperature_C=55.0)
+
+    first = ("clearance_m", [260e-6, 600e-6])
+    second = ("load_N", [0.0, 5e3])
+    nominal = {"bearing-1": bearing("decamillo-1", 260.0, 14000.0),
+               "bearing-2": bearing("decamillo-2", 260.0, 14000.0)}
+    specs = {
+        "both": (nominal, first, second, {}, ("load_clearance", (tuple(nominal), 14000.0, 55.0))),
+        "alone_2": ({"bearing-2": bearing("decamillo-2", 600.0, 14000.0)}, first, second, {},
+                    ("load_clearance", (("bearing-2",), 14000.0, 55.0))),
+        "alone_1": ({"bearing-1": bearing("decamillo-1", 600.0, 9000.0)}, first, second, {},
+                    ("load_clearance", (("bearing-1",), 9000.0, 55.0))),
+    }
+    assert _shared_states(specs, "both") == ["alone_2"]
+    assert _shared_states(specs, "alone_2") == []

@@ -328,10 +328,22 @@ def _same(a, b) -> bool:
     return json.dumps(canonical(a), sort_keys=True) == json.dumps(canonical(b), sort_keys=True)
 
 
+def _on_grid(bearing, first, second):
+    """The bearing with the map's swept bearing fields (clearance, speed, inlet temperature
+    among the two axes) set to their first grid values: what a point of the map solves
+    whatever the case's own value of a swept field."""
+    from thrustdyn.models.pad_stability.maps import BEARING_PARAMETERS
+
+    changes = {name: float(values[0]) for name, values in (first, second)
+               if name in BEARING_PARAMETERS}
+    return bearing.with_changes(**changes) if changes else bearing
+
+
 def _shared_states(specs, key) -> list[str]:
     """The maps of one bearing each whose static states a map of several bearings takes as
-    they are: the same grid, fixed values and bearing (a bearing carries the whole thrust
-    whatever else is installed, so its static states on its own are its states there)."""
+    they are: the same grid, fixed values and bearing at every point of the grid (a swept
+    field's value in the case does not matter: a bearing carries the whole thrust whatever
+    else is installed, so its static states on its own are its states there)."""
     bearings, first, second, extra, (kind, fixed) = specs[key]
     if len(bearings) < 2:
         return []
@@ -340,7 +352,8 @@ def _shared_states(specs, key) -> list[str]:
         if (other != key and len(b) == 1 and k == kind and fx[1:] == fixed[1:]
                 and f == first and sec == second and ext == extra):
             name = next(iter(b))
-            if name in bearings and _same(b[name], bearings[name]):
+            if name in bearings and _same(_on_grid(b[name], first, second),
+                                          _on_grid(bearings[name], first, second)):
                 out.append(other)
     return out
 
