@@ -110,7 +110,11 @@ def test_figures_have_the_papers_form():
     labels = ["T_in = 40 °C", "T_in = 55 °C", "T_in = 70 °C"]
     fig = plot_forces(family, labels, "family")
     ax_a, ax_b = fig.axes[:2]
-    assert len(ax_a.get_lines()) == 2 * len(family)  # direct and reverse per member
+    drawn = [line for line in ax_a.get_lines() if len(line.get_xdata())]
+    assert len(drawn) == 2 * len(family)  # direct and reverse per member
+    # (a)'s legend names the two line styles once, (b)'s the members' colours
+    assert [t.get_text() for t in ax_a.get_legend().get_texts()] == ["direct side",
+                                                                      "reverse side"]
     net = [line for line in ax_b.get_lines() if line.get_label() in labels]
     assert len(net) == len(family)
     x_um, f_kN = net[0].get_data()

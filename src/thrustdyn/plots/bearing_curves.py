@@ -45,24 +45,29 @@ def plot_forces(curves, labels=None, title: str | None = None):
     matplotlib.figure.Figure
     """
     family, labels = _family(curves, labels)
+    named = any(labels)
     fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
     for i, (c, label) in enumerate(zip(family, labels)):
         color = f"C{i}"
         x = _positions(c)
         w_d, w_r = c.side_load(x)
         f, _ = c.force(x)
-        tag = f" ({label})" if label else ""
         x_um = m_to_um(x)
-        ax_a.plot(x_um, n_to_kn(w_d), color=color, label=f"direct{tag}")
-        ax_a.plot(x_um, n_to_kn(w_r), color=color, ls="--", label=f"reverse{tag}")
+        # a named family: (b)'s legend names the colours, (a)'s only the two line styles
+        ax_a.plot(x_um, n_to_kn(w_d), color=color, label="_" if named else "direct")
+        ax_a.plot(x_um, n_to_kn(w_r), color=color, ls="--",
+                  label="_" if named else "reverse")
         ax_b.plot(x_um, n_to_kn(f), color=color, label=label)
     ax_a.set(xlabel="collar position x [µm]", ylabel="side load [kN]", yscale="log",
              title="(a) stiffness force of each side")
     ax_b.set(xlabel="collar position x [µm]", ylabel="net force F(x) [kN]",
              title="(b) net force (+ towards the reverse side)")
     ax_b.axhline(0.0, color="k", lw=0.5)
-    ax_a.legend(fontsize=8)
-    if any(labels):
+    if named:
+        ax_a.plot([], [], color="0.3", label="direct side")
+        ax_a.plot([], [], color="0.3", ls="--", label="reverse side")
+    ax_a.legend(fontsize=8, loc="upper center")
+    if named:
         ax_b.legend(fontsize=8)
     for ax in (ax_a, ax_b):
         ax.grid(True, alpha=0.3)
