@@ -365,22 +365,31 @@ def _maps(sim, specs, options) -> dict:
     (``stability_map(static_states=...)``) and solves only the bearings no map of their own
     has: the same states as solving them there (a third of the rig's pad solves of the
     (load, clearance) maps)."""
+    from thrustdyn.bearing.parallel import parallel_scope
     from thrustdyn.models.pad_stability import stability_map
+    from thrustdyn.processes import open_pool
 
     shared = {key: _shared_states(specs, key) for key in specs}
     donors = {other for others in shared.values() for other in others}
     order = sorted(specs, key=lambda key: bool(shared[key]))  # the maps of several last
     maps = {}
-    for key in order:
-        bearings, first, second, extra, (kind, _) = specs[key]
-        rows = _run_curves(sim, bearings, first, second[1]) if kind == "load_clearance" \
-            else None
-        states = None
-        if shared[key]:
-            states = [[{name: op for other in shared[key]
-                        for name, op in (maps[other].operating_points[i][j] or {}).items()}
-                       or None for j in range(len(second[1]))] for i in range(len(first[1]))]
-        maps[key] = stability_map(bearings, first, second, workers=sim.workers,
-                                  progress=sim.progress, row_curves=rows, static_states=states,
-                                  keep_operating_points=key in donors, **options, **extra)
+    # one pool for every map's rows: its workers start once, not once per map
+    with open_pool(sim.workers) as pool, parallel_scope(pool):
+        for key in order:
+            maps[key] = _map(sim, specs, key, shared, donors, maps, options, stability_map)
     return maps
+
+
+def _map(sim, specs, key, shared, donors, maps, options, stability_map):
+    """The map ``key`` of :func:`_maps`, taking its static states from the maps of ``maps``
+    that ``shared[key]`` names, keeping its own when ``donors`` holds it."""
+    bearings, first, second, extra, (kind, _) = specs[key]
+    rows = _run_curves(sim, bearings, first, second[1]) if kind == "load_clearance" else None
+    states = None
+    if shared[key]:
+        states = [[{name: op for other in shared[key]
+                    for name, op in (maps[other].operating_points[i][j] or {}).items()}
+                   or None for j in range(len(second[1]))] for i in range(len(first[1]))]
+    return stability_map(bearings, first, second, workers=sim.workers,
+                         progress=sim.progress, row_curves=rows, static_states=states,
+                         keep_operating_points=key in donors, **options, **extra)
