@@ -328,10 +328,22 @@ def _same(a, b) -> bool:
     return json.dumps(canonical(a), sort_keys=True) == json.dumps(canonical(b), sort_keys=True)
 
 
+def _on_grid(bearing, first, second):
+    """The bearing with the map's swept bearing fields (clearance, speed, inlet temperature
+    among the two axes) set to their first grid values: what a point of the map solves
+    whatever the case's own value of a swept field."""
+    from thrustdyn.models.pad_stability.maps import BEARING_PARAMETERS
+
+    changes = {name: float(values[0]) for name, values in (first, second)
+               if name in BEARING_PARAMETERS}
+    return bearing.with_changes(**changes) if changes else bearing
+
+
 def _shared_states(specs, key) -> list[str]:
     """The maps of one bearing each whose static states a map of several bearings takes as
-    they are: the same grid, fixed values and bearing (a bearing carries the whole thrust
-    whatever else is installed, so its static states on its own are its states there)."""
+    they are: the same grid, fixed values and bearing at every point of the grid (a swept
+    field's value in the case does not matter: a bearing carries the whole thrust whatever
+    else is installed, so its static states on its own are its states there)."""
     bearings, first, second, extra, (kind, fixed) = specs[key]
     if len(bearings) < 2:
         return []
@@ -340,7 +352,8 @@ def _shared_states(specs, key) -> list[str]:
         if (other != key and len(b) == 1 and k == kind and fx[1:] == fixed[1:]
                 and f == first and sec == second and ext == extra):
             name = next(iter(b))
-            if name in bearings and _same(b[name], bearings[name]):
+            if name in bearings and _same(_on_grid(b[name], first, second),
+                                          _on_grid(bearings[name], first, second)):
                 out.append(other)
     return out
 
@@ -352,22 +365,31 @@ def _maps(sim, specs, options) -> dict:
     (``stability_map(static_states=...)``) and solves only the bearings no map of their own
     has: the same states as solving them there (a third of the rig's pad solves of the
     (load, clearance) maps)."""
+    from thrustdyn.bearing.parallel import parallel_scope
     from thrustdyn.models.pad_stability import stability_map
+    from thrustdyn.processes import open_pool
 
     shared = {key: _shared_states(specs, key) for key in specs}
     donors = {other for others in shared.values() for other in others}
     order = sorted(specs, key=lambda key: bool(shared[key]))  # the maps of several last
     maps = {}
-    for key in order:
-        bearings, first, second, extra, (kind, _) = specs[key]
-        rows = _run_curves(sim, bearings, first, second[1]) if kind == "load_clearance" \
-            else None
-        states = None
-        if shared[key]:
-            states = [[{name: op for other in shared[key]
-                        for name, op in (maps[other].operating_points[i][j] or {}).items()}
-                       or None for j in range(len(second[1]))] for i in range(len(first[1]))]
-        maps[key] = stability_map(bearings, first, second, workers=sim.workers,
-                                  progress=sim.progress, row_curves=rows, static_states=states,
-                                  keep_operating_points=key in donors, **options, **extra)
+    # one pool for every map's rows: its workers start once, not once per map
+    with open_pool(sim.workers) as pool, parallel_scope(pool):
+        for key in order:
+            maps[key] = _map(sim, specs, key, shared, donors, maps, options, stability_map)
     return maps
+
+
+def _map(sim, specs, key, shared, donors, maps, options, stability_map):
+    """The map ``key`` of :func:`_maps`, taking its static states from the maps of ``maps``
+    that ``shared[key]`` names, keeping its own when ``donors`` holds it."""
+    bearings, first, second, extra, (kind, _) = specs[key]
+    rows = _run_curves(sim, bearings, first, second[1]) if kind == "load_clearance" else None
+    states = None
+    if shared[key]:
+        states = [[{name: op for other in shared[key]
+                    for name, op in (maps[other].operating_points[i][j] or {}).items()}
+                   or None for j in range(len(second[1]))] for i in range(len(first[1]))]
+    return stability_map(bearings, first, second, workers=sim.workers,
+                         progress=sim.progress, row_curves=rows, static_states=states,
+                         keep_operating_points=key in donors, **options, **extra)
