@@ -381,7 +381,8 @@ def step_doubling_error(hb: HarmonicBalance, method: str, point: np.ndarray,
     return max(matched_distance(a, b) for a, b in zip(coarse, fine))
 
 
-def scaled_step_doubling_error(hb: HarmonicBalance, points: np.ndarray, n_steps: int) -> float:
+def scaled_step_doubling_error(hb: HarmonicBalance, points: np.ndarray, n_steps: int,
+                               crossings: np.ndarray | None = None) -> float:
     """Step-doubling error of the Magnus multipliers, relative beyond the unit circle.
 
     max |ρ(s) − ρ(2s)| / max(1, |ρ(s)|) over matched multipliers and points, from the
@@ -399,6 +400,9 @@ def scaled_step_doubling_error(hb: HarmonicBalance, points: np.ndarray, n_steps:
         (p, m+1) points y = (q, ω).
     n_steps : int
         Steps s per period.
+    crossings : numpy.ndarray, optional
+        (p,) bool: which points' orbits cross a declared force jump, when the caller has them
+        (passed to :func:`floquet_spectra_magnus`); None: computed there.
 
     Returns
     -------
@@ -406,7 +410,8 @@ def scaled_step_doubling_error(hb: HarmonicBalance, points: np.ndarray, n_steps:
         The largest scaled |Δρ| [-].
     """
     Y = np.atleast_2d(np.asarray(points, float))
-    coarse, fine = (floquet_spectra_magnus(hb, Y, k * int(n_steps)) for k in (1, 2))
+    coarse, fine = (floquet_spectra_magnus(hb, Y, k * int(n_steps), crossings=crossings)
+                    for k in (1, 2))
     worst = 0.0
     for la, pa, lb, pb in zip(coarse.log_modulus, coarse.phase, fine.log_modulus, fine.phase):
         rest = list(range(lb.size))
@@ -516,10 +521,11 @@ def stability_method_for(hb: HarmonicBalance, method: str = "auto",
         _refuse_at_jump_crossings(hb, method, points, crossings)
     if method != "auto":
         return method
-    return _auto_choice(hb, points)[0]
+    return _auto_choice(hb, points, crossings)[0]
 
 
-def _auto_choice(hb: HarmonicBalance, points: np.ndarray) -> tuple[str, int | None]:
+def _auto_choice(hb: HarmonicBalance, points: np.ndarray,
+                 crossings: np.ndarray | None = None) -> tuple[str, int | None]:
     """(method, steps per period) of the automatic choice for a batch (stability_method_for):
     the cheapest of :func:`_candidates` whose step-doubling error at the batch's first, last
     and most nonlinear points is within STABILITY_ACCURACY (Hill's method, the one-DOF
@@ -531,7 +537,8 @@ def _auto_choice(hb: HarmonicBalance, points: np.ndarray) -> tuple[str, int | No
     are step boundaries: sixth order), else on the steps of a piecewise law
     (:func:`piecewise_law_steps`); kept on hb; without points on the latter. Without points
     otherwise: Hill's method for one DOF, else the cheaper candidate by the model for one
-    point, unchecked."""
+    point, unchecked. ``crossings``: the points' jump crossings when the caller has them
+    (stability_method_for), so the probes' are not found again."""
     from thrustdyn.solvers.system import force_jumps
 
     if force_jumps(hb.system):
@@ -545,11 +552,14 @@ def _auto_choice(hb: HarmonicBalance, points: np.ndarray) -> tuple[str, int | No
             return chosen
         if points is None or len(points) == 0:
             return "magnus", piecewise_law_steps(hb)
-        probes = _probe_points(points)
+        at = _probe_indices(points)
+        probes = np.asarray(points, float)[at]
+        probe_crossings = None if crossings is None else np.asarray(crossings, bool)[at]
         s = default_magnus_steps(hb.basis.harmonics)
         chosen = ("magnus", piecewise_law_steps(hb))
         for k in STEP_LEVELS:
-            if scaled_step_doubling_error(hb, probes, k * s) <= STABILITY_ACCURACY:
+            if (scaled_step_doubling_error(hb, probes, k * s, probe_crossings)
+                    <= STABILITY_ACCURACY):
                 chosen = ("magnus", k * s)
                 break
         hb.__dict__["_auto_stability_choice"] = chosen
@@ -574,11 +584,16 @@ def _auto_choice(hb: HarmonicBalance, points: np.ndarray) -> tuple[str, int | No
     return chosen
 
 
-def _probe_points(points: np.ndarray) -> np.ndarray:
-    """The points of a batch the automatic choice checks: its first, its last and its most
-    nonlinear (largest harmonic amplitude)."""
+def _probe_indices(points: np.ndarray) -> list[int]:
+    """Indices of the points of a batch the automatic choice checks: its first, its last and
+    its most nonlinear (largest harmonic amplitude), in order."""
     Y = np.asarray(points, float)
-    return Y[sorted({0, len(Y) - 1, int(np.argmax(np.linalg.norm(Y[:, :-1], axis=1)))})]
+    return sorted({0, len(Y) - 1, int(np.argmax(np.linalg.norm(Y[:, :-1], axis=1)))})
+
+
+def _probe_points(points: np.ndarray) -> np.ndarray:
+    """The points of a batch the automatic choice checks (:func:`_probe_indices`)."""
+    return np.asarray(points, float)[_probe_indices(points)]
 
 
 def monodromy_steps(harmonics: int) -> int:
@@ -716,7 +731,7 @@ def floquet_spectra_batch(hb: HarmonicBalance, points: np.ndarray,
     from thrustdyn.solvers.system import first_order_dofs
 
     automatic = method == "auto" and first_order_dofs(hb.system) is None
-    steps = _auto_choice(hb, points)[1] if automatic else None
+    steps = _auto_choice(hb, points, crossings)[1] if automatic else None
     if chosen == "magnus":
         return floquet_spectra_magnus(hb, points,
                                       steps if automatic else piecewise_law_steps(hb),
