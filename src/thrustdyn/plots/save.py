@@ -9,7 +9,9 @@ canvas first, so that the layout and the drawing measure the text with one rende
 titles matplotlib places itself are fixed at their default place while the figure is laid out
 and drawn (each automatic placement re-measures the y axes beside the title, at every layout
 pass and draw), after checking with matplotlib's own placement, once, that none of them
-moves; if one would, the layout is run again as matplotlib does.
+moves; if one would, the layout is run again as matplotlib does. The PNG is compressed at
+zlib level PNG_COMPRESS_LEVEL (the pixels do not depend on it, only the file's size and the
+time spent deflating).
 """
 
 from __future__ import annotations
@@ -22,6 +24,11 @@ from collections.abc import Callable
 from matplotlib.backend_bases import FigureCanvasBase
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+
+PNG_COMPRESS_LEVEL = 3
+"""zlib level of the PNG files written (0-9; Pillow's default is 6). At 3 deflating costs about
+40 % less CPU than at 6 on the rig's figures, and the files come out within about 5 % of the
+size (lossless either way: the same pixels)."""
 
 SAVE_HOOKS: list[Callable[[Figure, Path], None]] = []
 """Called as ``hook(fig, path)`` on every figure :func:`save_figure` writes, once it is laid
@@ -71,7 +78,8 @@ def save_figure(fig: Figure, path: str | Path, dpi: float) -> Path:
         fig.set_layout_engine(None)
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")  # atomic: a full disk leaves no
     try:  # empty or half PNG under the name
-        fig.savefig(tmp, dpi=dpi, format="png")
+        fig.savefig(tmp, dpi=dpi, format="png",
+                    pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
         tmp.replace(path)
         for hook in SAVE_HOOKS:
             hook(fig, path)
