@@ -138,3 +138,55 @@ def test_warm_started_bath_of_a_real_pad_equals_the_cold_one():
     warm = solve_pad_film(GEO, OIL, film_m=150e-6, supply=supply, initial_guess=thick, **RUN)
     assert warm.inlet_temperature_K == pytest.approx(cold.inlet_temperature_K, abs=2e-6)
     assert warm.load_N == pytest.approx(cold.load_N, rel=1e-6)
+
+
+def test_bath_history_along_films_matches_independent_roots_in_fewer_solves():
+    """Films of one housing in a row (a curve's run) on the closed-form pads, the dissipation
+    growing as the film thins (P ∝ h⁻¹): every root within the stated tolerance of Brent's,
+    and the run's roots (the next film's start and first slope) cut the solves against the
+    neighbour's bath alone."""
+    from scipy.optimize import brentq
+
+    from thrustdyn.pad.housing import (BATH_TEMPERATURE_TOLERANCE_K, BathHistory,
+                                       solve_in_flooded_housing)
+
+    supply, t_s, beta = _housing(5.0), RUN["inlet_temperature_K"], 0.03
+    rho_cp = OIL.density_kg_m3(t_s) * OIL.specific_heat(t_s)
+    q = supply.flow_per_pad_m3_s(1)
+    films = np.geomspace(40e-6, 20e-6, 12)
+    counts = {}
+    for with_history in (False, True):
+        history = BathHistory() if with_history else None
+        calls, guess = [], None
+        for h in films:
+            p0 = 2e3 * 30e-6 / h
+            _, _, pad = _fake_pads(p0)
+
+            def solve(t_b, start, p0=p0, pad=pad):
+                calls.append(t_b)
+                return pad(t_b, p0 * np.exp(-beta * (t_b - t_s)))
+            guess = solve_in_flooded_housing(solve, supply, 1, OIL, t_s, initial_guess=guess,
+                                             history=history, film_m=h)
+            exact = brentq(lambda t: rho_cp * q * (t - t_s) - p0 * np.exp(-beta * (t - t_s)),
+                           t_s, t_s + 1e4, xtol=1e-12, rtol=1e-15)
+            assert abs(guess.inlet_temperature_K - exact) <= BATH_TEMPERATURE_TOLERANCE_K
+        counts[with_history] = len(calls)
+    assert counts[True] <= counts[False] - len(films) // 2
+
+
+def test_bearing_side_run_in_a_housing_matches_direct_solves_per_film():
+    """The side run of a flooded housing (bearing.side_curve.solve_side_run: each film's bath
+    started from the run's roots, each pad solve from the fields of the film's earlier bath
+    solves) against each film solved on its own from a cold start (solve_pad_film with the
+    housing supply): bath within twice the bath tolerance, the load within 1e-6."""
+    from thrustdyn.bearing.side_curve import solve_side_run
+    from thrustdyn.pad.housing import BATH_TEMPERATURE_TOLERANCE_K
+
+    supply = _housing(60.0)
+    films = (150e-6, 140e-6, 130e-6, 120e-6)
+    rows = solve_side_run((GEO, OIL, films, RUN["speed_rad_s"], RUN["inlet_temperature_K"],
+                           COARSE, False, supply))
+    for h, row in zip(films, rows):
+        cold = solve_pad_film(GEO, OIL, film_m=h, supply=supply, **RUN)
+        assert row[0] == pytest.approx(cold.load_N, rel=1e-6)
+        assert row[5] == pytest.approx(cold.T_max_K, abs=2 * BATH_TEMPERATURE_TOLERANCE_K + 1e-5)

@@ -103,7 +103,9 @@ def solve_side_run(task) -> np.ndarray:
         (geometry, lubricant, films_m, speed_rad_s, inlet_temperature_K, options, with_free,
         supply[, branches]), films_m a tuple of neighbouring films [m] in the order to solve
         them (:func:`run_tasks`), supply an OilSupply or None (flooded). A flooded-housing
-        supply solves every film flooded at its bath temperature (``pad/housing.py``).
+        supply solves every film flooded at its bath temperature (``pad/housing.py``), each
+        film's bath solve started from the roots of the films before it
+        (:class:`thrustdyn.pad.housing.BathHistory`).
         ``branches``: optional pairs (k, film) of films off the run, each warm-started from
         the solution the run carries on after its k-th film (that film's, or the last one
         solved before it) and not carried on (a float's edge film beside its lattice
@@ -123,6 +125,7 @@ def solve_side_run(task) -> np.ndarray:
         starved or fed without a cavity (:func:`supplied_rows`).
     """
     from thrustdyn.pad import solve_pad_film
+    from thrustdyn.pad.housing import BathHistory, solve_in_flooded_housing
 
     geometry, lubricant, films, speed, temperature, options, with_free, supply = task[:8]
     branches = task[8] if len(task) > 8 else ()
@@ -131,12 +134,23 @@ def solve_side_run(task) -> np.ndarray:
     bath = None if supply is None or supply.directed else supply
     supply = None if bath is not None else supply
 
+    history = None if bath is None else BathHistory()  # the run's bath roots
+
+    def flooded(film, guess):
+        if bath is None:
+            return solve_pad_film(geometry, lubricant, film_m=film, initial_guess=guess, **run)
+
+        def in_bath(bath_K, start):  # solve_pad_film's flooded housing, with the run's roots
+            return solve_pad_film(geometry, lubricant, film_m=film, initial_guess=start,
+                                  **{**run, "inlet_temperature_K": bath_K})
+        return solve_in_flooded_housing(in_bath, bath, geometry.n_pads, lubricant, temperature,
+                                        guess, history=history, film_m=film)
+
     def solve(film, guess, row):
         """Fill ``row`` for one film from ``guess``; returns the flooded solution (the next
         film's warm start), or ``guess`` where the pad solver fails."""
         try:
-            sol = solve_pad_film(geometry, lubricant, film_m=film, initial_guess=guess,
-                                 supply=bath, **run)
+            sol = flooded(film, guess)
             guess = sol
             demand = (sol.flow_demand_m3_s if supply is None
                       else supply_demand_m3_s(geometry, sol, options, supply))

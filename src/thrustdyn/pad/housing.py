@@ -71,8 +71,121 @@ def bath_energy_excess_W(bath_temperature_K: float, supply_temperature_K: float,
             - side_power_W + heat_loss_W)
 
 
+def _field_warm_start(solved: dict, bath_temperature_K: float, guess):
+    """The warm start of the pad solve at a bath temperature T_b from the solves already made
+    for this film (``solved``: T_b -> PadSolution) or, before the first, from ``guess``.
+
+    The film's temperature field and tilts move smoothly with the bath: from two solves of
+    the film, their linear interpolation (or extrapolation) in T_b, the two nearest; from one,
+    its field shifted by the change of T_b (the rise above the bath kept); a guess from
+    another film likewise shifted to T_b. A warm start only: the solve converges to its own
+    tolerances from it.
+    """
+    t_b = float(bath_temperature_K)
+    near = sorted(solved.items(), key=lambda item: abs(item[0] - t_b))[:2]
+    if len(near) == 2:
+        (t_a, a), (t_c, c) = near
+        w = (t_b - t_a) / (t_c - t_a)
+        if not (getattr(a, "thermal", False) and getattr(c, "thermal", False)):
+            return a
+        return dataclasses.replace(
+            a, temperature_K=a.temperature_K + w * (c.temperature_K - a.temperature_K),
+            pitch_rad=a.pitch_rad + w * (c.pitch_rad - a.pitch_rad),
+            roll_rad=a.roll_rad + w * (c.roll_rad - a.roll_rad))
+    base = near[0][1] if near else guess
+    if base is None or not getattr(base, "thermal", False):
+        return base
+    return dataclasses.replace(
+        base, temperature_K=base.temperature_K + (t_b - float(base.inlet_temperature_K)))
+
+
+class BathHistory:
+    """The bath roots of the films already solved in one housing, along a curve's run.
+
+    A film's bath temperature T_b(h) and the balance's slope g'(T_b) vary smoothly with the
+    film: the next film's first bath temperature is interpolated (extrapolated) linearly in
+    log h between the two solved films nearest it, and its first step is Newton's with the
+    slope of the nearest film (a secant of its last two solves). Both only start the secant:
+    the bracket and the tolerance decide the root (:func:`solve_in_flooded_housing`).
+    """
+
+    MAX_EXTRAPOLATION = 2.0
+    """Furthest a film may lie outside the two films it is predicted from, in units of their
+    log spacing (beyond it: the nearest film's root)."""
+
+    def __init__(self):
+        self._films: list[float] = []
+        self._roots: list[float] = []
+        self._slopes: list[float | None] = []
+
+    def _nearest(self, film_m: float) -> list[int]:
+        x = math.log(film_m)
+        return sorted(range(len(self._films)),
+                      key=lambda i: abs(math.log(self._films[i]) - x))[:2]
+
+    def predicted_root_K(self, film_m: float | None, default_K: float) -> float:
+        """First bath temperature of a film [K] (``default_K`` before any root).
+
+        Parameters
+        ----------
+        film_m : float or None
+            The film [m] (None: ``default_K``).
+        default_K : float
+            Returned without a solved film [K].
+
+        Returns
+        -------
+        float
+        """
+        if film_m is None or not self._films:
+            return default_K
+        near = self._nearest(film_m)
+        if len(near) == 1:
+            return self._roots[near[0]]
+        i, j = near
+        xi, xj, x = math.log(self._films[i]), math.log(self._films[j]), math.log(film_m)
+        if xi == xj or abs(x - xi) > self.MAX_EXTRAPOLATION * abs(xj - xi):
+            return self._roots[i]
+        return self._roots[i] + (x - xi) / (xj - xi) * (self._roots[j] - self._roots[i])
+
+    def balance_slope_W_K(self, film_m: float | None) -> float | None:
+        """g'(T_b) of the nearest solved film [W/K] (None: none known).
+
+        Parameters
+        ----------
+        film_m : float or None
+            The film [m].
+
+        Returns
+        -------
+        float or None
+        """
+        if film_m is None or not self._films:
+            return None
+        return self._slopes[self._nearest(film_m)[0]]
+
+    def add(self, film_m: float | None, root_K: float, slope_W_K: float | None) -> None:
+        """Record a film's root [K] and its balance's slope [W/K] (None: unknown).
+
+        Parameters
+        ----------
+        film_m : float or None
+            The film [m] (None: not recorded).
+        root_K : float
+            Its bath temperature [K].
+        slope_W_K : float or None
+            g' there [W/K].
+        """
+        if film_m is None:
+            return
+        self._films.append(float(film_m))
+        self._roots.append(float(root_K))
+        self._slopes.append(None if slope_W_K is None or not slope_W_K > 0.0 else float(slope_W_K))
+
+
 def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
-                             supply_temperature_K: float, initial_guess=None):
+                             supply_temperature_K: float, initial_guess=None,
+                             history: BathHistory | None = None, film_m: float | None = None):
     """The flooded pad at the bath temperature of its housing (module docstring).
 
     Parameters
@@ -90,6 +203,12 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
         T_s [K].
     initial_guess : PadSolution, optional
         Warm start of the first solve.
+    history : BathHistory, optional
+        The roots of the films solved before this one in the same housing (a curve's run,
+        :class:`BathHistory`): the first bath temperature and the first step come from it, and
+        this film's root is added to it. The root is the same to the tolerance.
+    film_m : float, optional
+        The pivot film of this solve [m] (with ``history``: where its roots are interpolated).
 
     Returns
     -------
@@ -121,7 +240,7 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
         sol = solved.get(t_b)
         if sol is None:
             try:
-                sol = solve(t_b, state["guess"])
+                sol = solve(t_b, _field_warm_start(solved, t_b, state["guess"]))
             except InputError as error:
                 if t_b <= t_s:
                     raise
@@ -160,10 +279,15 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
                     and getattr(initial_guess, "supply_temperature_K", None) == t_s
                     and initial_guess.inlet_temperature_K > t_s)
     t0 = float(initial_guess.inlet_temperature_K) if same_housing else t_s
+    first_slope = slope
+    if history is not None:
+        t0 = max(history.predicted_root_K(film_m, t0), t_s)
+        first_slope = max(history.balance_slope_W_K(film_m) or slope, slope)
     g0 = step(t0)
-    t1 = t0
+    t1, g1 = t0, g0
     if g0 != 0.0:
-        t1 = max(t0 - g0 / slope, t_s)  # past the root: g' >= slope
+        # slope alone: past the root (g' >= slope); a neighbour's g': a Newton step
+        t1 = max(t0 - g0 / first_slope, t_s)
         g1 = step(t1)
         for _ in range(MAX_BATH_ITERATIONS):
             if g1 == 0.0:
@@ -179,4 +303,6 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
             raise ConvergenceError("flooded housing's bath temperature", abs(g1) / slope,
                                    BATH_TEMPERATURE_TOLERANCE_K, MAX_BATH_ITERATIONS)
     sol = solved[t1]
+    if history is not None:
+        history.add(film_m, t1, (g1 - g0) / (t1 - t0) if t1 != t0 else None)
     return dataclasses.replace(sol, supply_temperature_K=t_s)
