@@ -19,7 +19,12 @@ slope ρ c_p Q_s alone, T₁ = T₀ − g(T₀)/(ρ c_p Q_s), goes past the root
 T₀ and T₁ bracket it (from T_s, T₁ = T_s + (N·P(T_s) − H)/(ρ c_p Q_s)); secant steps inside
 the bracket (a bisection where one leaves it) then converge superlinearly, until a step is at
 most ``BATH_TEMPERATURE_TOLERANCE_K`` (the root within it), each pad solve warm-started from
-the previous one. As
+the film's earlier solves (their temperature fields and tilts interpolated linearly in T_b).
+Along a curve's run of films (:class:`BathHistory`) the start is the root interpolated in the
+film from the two nearest films already solved and the first step is Newton's with the nearest
+film's slope g' (no longer past the root for sure: the bracket then forms on the secant steps,
+with the slope step as the fallback); a run of films thus takes about 3 pad solves per film
+instead of about 4.75, to the same tolerance. As
 Q_s → ∞, T_b → T_s: the flooded pad at the supply temperature. The hot-oil carry-over κ
 (``PadSolverOptions.carry_over``) still mixes part of the previous pad's trailing-edge oil
 into each leading edge: T_LE = T_b + κ (T_trailing − T_b).
