@@ -53,6 +53,7 @@ _EXPORTS = {
     "reduced_coefficients": "reduced",
     "TiltingStiffness": "tilting",
     "collar_tilting_stiffness": "tilting",
+    "first_order_collar_tilting_stiffness": "tilting",
 }
 
 
@@ -71,6 +72,7 @@ __all__ = [
     "TiltingStiffness",
     "cache_key",
     "collar_tilting_stiffness",
+    "first_order_collar_tilting_stiffness",
     "compute_curves",
     "bearing_films_checks",
     "compute_curves_many",

@@ -63,6 +63,7 @@ mapped to the collar with the same plane map E_k); their ω → 0 limit is the p
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
@@ -261,13 +262,53 @@ class CollarFilmLaw:
         """ê_k = (1, Y_k, −X_k), shape (N, 3)."""
         return np.column_stack([np.ones(len(pivots)), pivots[:, 1], -pivots[:, 0]])
 
-    @property
+    @functools.cached_property
     def direct_arms(self) -> np.ndarray:
+        """ê_k of the direct pads, (N_dir, 3) (built once: every force evaluation uses them)."""
         return self._arms(self.direct_pivots_m)
 
-    @property
+    @functools.cached_property
     def reverse_arms(self) -> np.ndarray:
+        """ê_k of the reverse pads, (N_rev, 3)."""
         return self._arms(self.reverse_pivots_m)
+
+    @functools.cached_property
+    def _side_banks(self):
+        """Per side, its load and damping interpolants in one LogLogBank (one search and one
+        polynomial pass for both, exactly what ``SideTable.values`` gives), or None where a
+        side's curves are not both log-log (a dry end, a damping that changes sign) or the
+        curves have no such tables."""
+        from thrustdyn.bearing.interpolation import LogLogBank, LogLogCurve
+
+        banks = []
+        for table in (self.curves.direct, self.curves.reverse):
+            curves = [getattr(table, "load_curve", None), getattr(table, "damping_curve", None)]
+            if getattr(table, "dry_beyond", True) or not all(
+                    isinstance(c, LogLogCurve) for c in curves):
+                return None
+            banks.append(LogLogBank(curves))
+        return tuple(banks)
+
+    def _side_values(self, s_dir: np.ndarray, s_rev: np.ndarray) -> tuple:
+        """((w, dw/ds, c, dc/ds) direct, (...) reverse) of whole sides at the pads' positions
+        (each (N, S)), through the sides' banks where the positions are inside their tables,
+        else ``SideTable.values`` (which refuses a position outside)."""
+        banks = self._side_banks
+        out = []
+        for k, (table, s) in enumerate(((self.curves.direct, s_dir),
+                                        (self.curves.reverse, s_rev))):
+            if banks is not None:
+                flat = s.reshape(1, -1)
+                both = np.concatenate([flat, flat], axis=0)
+                if banks[k].inside(both):
+                    y, dy = banks[k](both)
+                    out.append((y[0].reshape(s.shape), dy[0].reshape(s.shape),
+                                y[1].reshape(s.shape), dy[1].reshape(s.shape)))
+                    continue
+            w, dw = table.values("load_curve", s)  # zero load and damping beyond a dry end
+            c, dc = table.values("damping_curve", s)
+            out.append((w, dw, c, dc))
+        return tuple(out)
 
     def _relative(self, q: np.ndarray) -> np.ndarray:
         r = np.array(q, dtype=float, copy=True)
@@ -303,11 +344,11 @@ class CollarFilmLaw:
                                _pad_films(self.curves.reverse, s_rev)], axis=0)
 
     # -- forces ---------------------------------------------------------------------------
-    def _side(self, table, arms, s, sign, qd):
-        """Σ sign·ê_k·[w − c·ṡ] and its Jacobians for one side (sign +1 direct, −1 reverse)."""
+    def _side(self, table, arms, values, sign, qd):
+        """Σ sign·ê_k·[w − c·ṡ] and its Jacobians for one side (sign +1 direct, −1 reverse),
+        from the whole side's (W, dW/ds, C, dC/ds) at its pads' positions (_side_values)."""
         n = table.n_pads
-        w, dw = table.values("load_curve", s)  # zero load and damping beyond a dry end
-        c, dc = table.values("damping_curve", s)
+        w, dw, c, dc = values
         w, dw, c, dc = w / n, dw / n, c / n, dc / n
         rate = sign * (arms @ qd)  # ṡ_k (N, S)
         load = w - c * rate  # pad load (N, S)
@@ -349,10 +390,11 @@ class CollarFilmLaw:
     def _coupled(self, q2, qd):
         s_dir, s_rev = self.pad_positions(q2)
         self._check_positions(s_dir, s_rev)
+        v_dir, v_rev = self._side_values(s_dir, s_rev)
 
         def evaluate(rates):
-            Qd, Jd, Dd = self._side(self.curves.direct, self.direct_arms, s_dir, 1.0, rates)
-            Qr, Jr, Dr = self._side(self.curves.reverse, self.reverse_arms, s_rev, -1.0, rates)
+            Qd, Jd, Dd = self._side(self.curves.direct, self.direct_arms, v_dir, 1.0, rates)
+            Qr, Jr, Dr = self._side(self.curves.reverse, self.reverse_arms, v_rev, -1.0, rates)
             return Qd + Qr, Jd + Jr, Dd + Dr
 
         if self.tilt_damping:

@@ -40,7 +40,8 @@ class TiltingStiffness:
     axis_angle_rad : float
         Angle ψ of the tilt axis [rad].
     tilt_step_rad : float
-        Step γ of the centred difference [rad].
+        Step γ of the centred difference [rad] (0: the first-order limit,
+        :func:`first_order_collar_tilting_stiffness`).
     direct_force_per_tilt_N_rad, reverse_force_per_tilt_N_rad : float
         First-order net axial force Σ_k dW_k/dγ of each side [N/rad] (0 for N >= 2).
     """
@@ -182,10 +183,76 @@ def pad_set_tilting_stiffness(geometry, side_stiffness_N_m: float,
     float
         K_side [N·m/rad].
     """
+    arms = _pivot_arms(geometry, axis_angle_rad)
+    return float(side_stiffness_N_m) / geometry.n_pads * float(np.sum(arms ** 2))
+
+
+def _pivot_arms(geometry, axis_angle_rad: float) -> np.ndarray:
+    """Distances y_k = r_p·sin(2πk/N + θ_p − ψ) of the pivots from the tilt axis [m]."""
     n = geometry.n_pads
-    arms = geometry.pivot_radius_m * np.sin(2.0 * math.pi * np.arange(n) / n
+    return geometry.pivot_radius_m * np.sin(2.0 * math.pi * np.arange(n) / n
                                             + geometry.pivot_theta_rad - axis_angle_rad)
-    return float(side_stiffness_N_m) / n * float(np.sum(arms ** 2))
+
+
+def first_order_collar_tilting_stiffness(bearing, curves, x_m: float, *,
+                                         axis_angle_rad: float = 0.0) -> TiltingStiffness:
+    """Collar tilting stiffness of both sides at x_m from the bearing curves, no pad solve.
+
+    A free-tilt pad (massless, moment equilibrium about its pivot) absorbs the collar plane's
+    slope into its own pitch and roll, so under a tilt γ pad k carries the aligned pad's load at
+    the pivot film shifted by γ·y_k, at its pivot, exactly (``bearing.collar_law``'s module
+    docstring). The moment about the diameter is then M(γ) = Σ_k y_k·W_pad(s + γ·y_k), and its
+    derivative at γ = 0 is, per side (:func:`pad_set_tilting_stiffness`),
+
+        K_side = (k_side/N)·Σ_k y_k²,  k_side = −dW_side/ds,
+
+    k_side the slope of the side's tabulated load curve at its position (in series with the
+    pivot springs where they are compliant: a table's position is the collar's). This is the
+    γ → 0 limit of :func:`collar_tilting_stiffness`, whose centred difference at its default
+    step (1 % of the film at the outer radius) carries a truncation error of order
+    (γ·y)²·W‴/(6·W′), about 1e-4 of K on the rig's pads. The first-order net axial force per
+    tilt is Σ_k dW_k/dγ = −(k_side/N)·Σ_k y_k (zero for N >= 2 evenly spaced pads).
+
+    Parameters
+    ----------
+    bearing : DoubleSidedBearing
+        The bearing (its pad geometries and clearance).
+    curves : BearingCurves
+        Its curves (free-tilt side tables).
+    x_m : float
+        Collar position in (0, cl) [m].
+    axis_angle_rad : float
+        Angle ψ of the tilt axis [rad].
+
+    Returns
+    -------
+    TiltingStiffness
+        With ``tilt_step_rad`` = 0 (the limit, no step) and the tables' pivot films.
+
+    Raises
+    ------
+    InputError
+        For x outside the float.
+    """
+    x = float(x_m)
+    cl = bearing.clearance_m
+    if not (np.isfinite(x) and 0 < x < cl):
+        raise InputError("x_m", x_m, f"outside the float (0, cl = {cl!r} m)")
+    sides = []
+    for table, geometry, s in ((curves.direct, bearing.direct, x),
+                               (curves.reverse, bearing.reverse_geometry, cl - x)):
+        k_side = -float(table.values("load_curve", s)[1])
+        n = geometry.n_pads
+        # Σ_k y_k = 0 exactly for N >= 2 evenly spaced pads (its float sum is round-off)
+        dw = 0.0 if n >= 2 else -k_side * float(_pivot_arms(geometry, axis_angle_rad)[0])
+        sides.append((pad_set_tilting_stiffness(geometry, k_side, axis_angle_rad), dw,
+                      float(table.film_curve(s)[0])))
+    (k_dir, f_dir, h_dir), (k_rev, f_rev, h_rev) = sides
+    return TiltingStiffness(
+        direct_Nm_rad=k_dir, reverse_Nm_rad=k_rev, total_Nm_rad=k_dir + k_rev, x_m=x,
+        direct_film_m=h_dir, reverse_film_m=h_rev, axis_angle_rad=float(axis_angle_rad),
+        tilt_step_rad=0.0, direct_force_per_tilt_N_rad=f_dir,
+        reverse_force_per_tilt_N_rad=f_rev)
 
 
 def _side_tilt_solves(bearing, geometry, film_m, axis_angle_rad, gamma, workers, progress):

@@ -285,15 +285,10 @@ def _widest(m: PointModels) -> tuple[float, float] | None:
 
 def _first_order_tilting_stiffness(bearing, curves, x_m: float) -> float:
     """Collar tilting stiffness [N·m/rad] at x_m, the first-order limit of both sides' pad sets
-    from the curves' side stiffness k_s = −dW_side/ds (series with the pivots where they are
-    compliant, as ``collar_tilting_stiffness`` scales them), K = Σ_sides (k_s/N)·Σ_k y_k²
-    (:func:`thrustdyn.bearing.tilting.pad_set_tilting_stiffness`)."""
-    from thrustdyn.bearing.tilting import pad_set_tilting_stiffness
+    from the curves' side stiffness (:func:`thrustdyn.bearing.first_order_collar_tilting_stiffness`)."""
+    from thrustdyn.bearing import first_order_collar_tilting_stiffness
 
-    k_dir = -float(curves.direct.values("load_curve", x_m)[1])
-    k_rev = -float(curves.reverse.values("load_curve", bearing.clearance_m - x_m)[1])
-    return (pad_set_tilting_stiffness(bearing.direct, k_dir)
-            + pad_set_tilting_stiffness(bearing.reverse_geometry, k_rev))
+    return first_order_collar_tilting_stiffness(bearing, curves, x_m).total_Nm_rad
 
 
 def _static_min_film_um(m: PointModels) -> float:

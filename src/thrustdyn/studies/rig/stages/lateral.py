@@ -161,6 +161,11 @@ def compute(sim) -> LateralData:
     """Tilting stiffness of each installed collar per Table 4 study, the bending modes with and
     without it, and the Campbell diagram of the first study.
 
+    The tilting stiffness is each side's first-order one from its bearing curve at the
+    zero-load equilibrium (``bearing.first_order_collar_tilting_stiffness``: K_side =
+    (k_side/N)·Σ_k y_k², the limit of the tilted-pad centred difference), so the stage makes
+    no pad solve beyond the bearing curves.
+
     Parameters
     ----------
     sim : RigSimulation
@@ -175,7 +180,7 @@ def compute(sim) -> LateralData:
     InputError
         If the case does not have exactly two bearings.
     """
-    from thrustdyn.bearing import collar_tilting_stiffness, zero_load_equilibrium
+    from thrustdyn.bearing import first_order_collar_tilting_stiffness, zero_load_equilibrium
     from thrustdyn.case import build_rig_rotor as rig_rotor
     from thrustdyn.case import rig_nodes_for
     from thrustdyn.models.lateral import campbell_diagram
@@ -200,8 +205,10 @@ def compute(sim) -> LateralData:
             half = 0.5 * bearing.clearance_m
             if bearing.identical_sides and abs(x - half) <= 1e-6 * bearing.clearance_m:
                 x = half  # symmetric at zero load: both sides are one computation
-            tilt = collar_tilting_stiffness(bearing, x, workers=sim.workers, curves=curves,
-                                            cache_dir=sim.cache_dir)
+            # the γ → 0 limit from the curves' side stiffness (free-tilt pads carry the
+            # aligned pad's load at the shifted pivot film): no pad solve, and closer to the
+            # exact derivative than a centred difference of tilted pad solves
+            tilt = first_order_collar_tilting_stiffness(bearing, curves, x)
             pair[k] = tilt.total_Nm_rad
             tilts.append(CollarTiltStiffness(spec.name, spec.clearance_um, x, tilt.direct_Nm_rad,
                                              tilt.reverse_Nm_rad, tilt.total_Nm_rad))
