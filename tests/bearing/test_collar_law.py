@@ -202,3 +202,28 @@ def test_collar_coefficients_read_back_from_netcdf(tmp_path):
                            damping_N_s_m=rng.normal(size=(3, 3, 3)) * 1e5,
                            x_m=1.3e-4, tilt_rad=(1e-4, -2e-4))
     assert_same_result(c, round_trip(c, tmp_path))
+
+
+def test_forces_and_side_banks_give_the_per_table_values(iso):
+    """Q alone (``forces``) equals generalised_forces' Q bit for bit, and the sides' banks
+    (one search for load and damping) give bit for bit what SideTable.values gives, at poses
+    and rates spread over the law's range."""
+    bearing, curves = iso
+    law = collar_law(bearing, curves, misalignment_rad=2e-5)
+    lo, hi = law.position_range()
+    rng = np.random.default_rng(7)
+    x = lo + (hi - lo) * rng.uniform(0.05, 0.95, 40)
+    q = np.vstack([x, 1e-5 * rng.standard_normal((2, 40))])
+    qd = np.vstack([1e-3 * rng.standard_normal(40), 1e-2 * rng.standard_normal((2, 40))])
+    Q, J, D = law.generalised_forces(q, qd)
+    assert law._side_banks is not None  # both sides log-log: the banks are used
+    assert np.array_equal(law.forces(q, qd), Q)
+    assert np.array_equal(law.forces(q[:, 3], qd[:, 3]), Q[:, 3])
+    per_table = collar_law(bearing, curves, misalignment_rad=2e-5)
+    per_table.__dict__["_side_banks"] = None  # force SideTable.values
+    for mine, theirs in zip((Q, J, D), per_table.generalised_forces(q, qd)):
+        assert np.array_equal(mine, theirs)
+    # a law without tilt damping or coupling: forces() is generalised_forces' Q too
+    for changed in (law.with_options(tilt_damping=False),
+                    law.with_options(coupling=False, decoupled_position_m=float(x[0]))):
+        assert np.array_equal(changed.forces(q, qd), changed.generalised_forces(q, qd)[0])

@@ -99,6 +99,8 @@ class CollarLaw(Protocol):
     -------
     generalised_forces(q, qdot=None)
         Q = (F [N], M_x [N·m], M_y [N·m]) and the Jacobians dQ/dq, dQ/dq̇.
+    forces(q, qdot=None)
+        Q alone (the same values, no Jacobians).
     linear_coefficients(x_m, tilt_rad=(0, 0))
         (K, C) = (−dQ/dq, −dQ/dq̇) at a static pose.
     margins(q)
@@ -133,6 +135,12 @@ class CollarLaw(Protocol):
         dQ_dqdot : numpy.ndarray
             (3, 3) or (3, 3, S) [N·s/m, N·s/rad; N·m·s/m, N·m·s/rad].
         """
+        ...
+
+    def forces(self, q, qdot=None) -> np.ndarray:
+        """Q = (F [N], M_x [N·m], M_y [N·m]) alone, shape (3,) or (3, S): the first output of
+        :meth:`generalised_forces`, the same values, without its Jacobians (what a time
+        integration's right-hand side needs)."""
         ...
 
     def linear_coefficients(self, x_m: float, tilt_rad=(0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:
@@ -344,16 +352,19 @@ class CollarFilmLaw:
                                _pad_films(self.curves.reverse, s_rev)], axis=0)
 
     # -- forces ---------------------------------------------------------------------------
-    def _side(self, table, arms, values, sign, qd):
-        """Σ sign·ê_k·[w − c·ṡ] and its Jacobians for one side (sign +1 direct, −1 reverse),
-        from the whole side's (W, dW/ds, C, dC/ds) at its pads' positions (_side_values)."""
+    def _side(self, table, arms, values, sign, qd, jacobians: bool = True):
+        """Σ sign·ê_k·[w − c·ṡ] and its Jacobians (None, None without ``jacobians``) for one
+        side (sign +1 direct, −1 reverse), from the whole side's (W, dW/ds, C, dC/ds) at its
+        pads' positions (_side_values)."""
         n = table.n_pads
         w, dw, c, dc = values
         w, dw, c, dc = w / n, dw / n, c / n, dc / n
         rate = sign * (arms @ qd)  # ṡ_k (N, S)
         load = w - c * rate  # pad load (N, S)
-        dload_ds = dw - dc * rate
         Q = sign * np.einsum("ki,ks->is", arms, load)
+        if not jacobians:
+            return Q, None, None
+        dload_ds = dw - dc * rate
         ee = arms[:, :, None] * arms[:, None, :]  # (N, 3, 3)
         # ∂s/∂q = sign·ê, ∂ṡ/∂q̇ = sign·ê: both Jacobians carry sign² = 1
         dQdq = np.einsum("kij,ks->ijs", ee, dload_ds)
@@ -387,14 +398,42 @@ class CollarFilmLaw:
             return Q[:, 0], J[:, :, 0], D[:, :, 0]
         return Q, J, D
 
-    def _coupled(self, q2, qd):
+    def forces(self, q, qdot=None) -> np.ndarray:
+        """Film forces on the collar Q = (F [N], M_x, M_y [N·m]) alone: the first output of
+        :meth:`generalised_forces` (the same values) without computing its Jacobians.
+
+        Parameters
+        ----------
+        q : array (3, S) or (3,)
+            Poses (x [m], a_x [rad], a_y [rad]) in the bearing frame, S samples.
+        qdot : array like q, optional
+            Rates [m/s, rad/s] (default zero).
+
+        Returns
+        -------
+        numpy.ndarray
+            Q, (3, S) or (3,).
+        """
+        if not (self.coupling and self.tilt_damping):
+            return self.generalised_forces(q, qdot)[0]
+        q = np.asarray(q, dtype=float)
+        q2 = q.reshape(3, -1)
+        qd = np.zeros_like(q2) if qdot is None else np.asarray(qdot, dtype=float).reshape(3, -1)
+        Q = self._coupled(q2, qd, jacobians=False)[0]
+        return Q[:, 0] if q.ndim == 1 else Q
+
+    def _coupled(self, q2, qd, jacobians: bool = True):
         s_dir, s_rev = self.pad_positions(q2)
         self._check_positions(s_dir, s_rev)
         v_dir, v_rev = self._side_values(s_dir, s_rev)
 
         def evaluate(rates):
-            Qd, Jd, Dd = self._side(self.curves.direct, self.direct_arms, v_dir, 1.0, rates)
-            Qr, Jr, Dr = self._side(self.curves.reverse, self.reverse_arms, v_rev, -1.0, rates)
+            Qd, Jd, Dd = self._side(self.curves.direct, self.direct_arms, v_dir, 1.0, rates,
+                                    jacobians)
+            Qr, Jr, Dr = self._side(self.curves.reverse, self.reverse_arms, v_rev, -1.0, rates,
+                                    jacobians)
+            if not jacobians:
+                return Qd + Qr, None, None
             return Qd + Qr, Jd + Jr, Dd + Dr
 
         if self.tilt_damping:

@@ -116,6 +116,10 @@ OPTIONAL_MEMBERS: dict[str, str] = {
                            "samples, without the dense (n, n, N) ones (with "
                            "``nonlinear_dofs``; default: that block sliced out of "
                            "internal_force's)",
+    "internal_force_values": "internal_force_values(x, v) -> (n, N) [N]: the forces of "
+                             "internal_force alone, the same values, without its Jacobians "
+                             "(what a time integration's right-hand side reads; default: "
+                             "internal_force's first output)",
     "films": "films(x) -> (k, N) [m]: physical film thicknesses, reported as 'min film' "
              "(default: none, the gaps stand in)",
     "dof_names": "(n,) str: names of the DOFs for outputs (default none)",
@@ -440,6 +444,31 @@ def nonlinear_jacobians(system, x: np.ndarray, v: np.ndarray) -> tuple[np.ndarra
         raise InputError("nonlinear_jacobians", (np.shape(kx), np.shape(cv)),
                          f"each block must be {shape}")
     return np.asarray(kx, dtype=float), np.asarray(cv, dtype=float)
+
+
+def internal_force_values(system, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """The internal forces alone at N samples.
+
+    ``internal_force_values`` when the system declares it (the same values as
+    ``internal_force``'s first output, without computing the Jacobians), else the first output
+    of ``internal_force``.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Any system of the contract.
+    x, v : numpy.ndarray
+        (n, N) positions [m] and velocities [m/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        f [N], (n, N).
+    """
+    member = declared(system, "internal_force_values")
+    if member is None:
+        return system.internal_force(x, v)[0]
+    return member(x, v)
 
 
 @dataclass(frozen=True)

@@ -35,7 +35,7 @@ from thrustdyn.solvers.linear import linear_modes_at
 from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.system import (
     MechanicalSystem, excitation_cos, excitation_sin, film_thicknesses, first_order_dofs, has_films,
-    is_load_controlled, static_load_N,
+    internal_force_values, is_load_controlled, static_load_N,
 )
 from thrustdyn.solvers.trapezoidal import trapezoidal_windows
 
@@ -772,7 +772,7 @@ def _solve_ivp_integrator(name: str) -> Callable[[IntegrationProblem], "TimeResp
                 f, _, _ = system.internal_force_at_load(x, v, L, rate)
                 fs = system.static_force_at_load(L)
             else:
-                f, _, _ = system.internal_force(x, v)
+                f = internal_force_values(system, x, v)  # the right-hand side needs no Jacobian
                 fs = fs0 * (float(load_law(t)) / ref if load_law is not None else 1.0)
             fx = fe * float(exc(t))
             if exc_cos is not None:

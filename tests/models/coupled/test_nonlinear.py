@@ -147,3 +147,26 @@ def test_condensed_multipliers_unchanged_by_the_sparse_block(system):
     assert matched_distance(own, sliced) <= 1e-12
     magnus = floquet_multipliers_magnus(hb_dense, y, 176)[0]
     assert matched_distance(own, magnus) <= STABILITY_ACCURACY
+
+
+def test_internal_force_values_are_internal_forces_first_output(system):
+    """The forces alone (what a time integration's right-hand side reads) equal, bit for bit,
+    the first output of internal_force, on the reduced and through the contract's accessor;
+    a system without the member falls back to internal_force."""
+    from thrustdyn.solvers.system import internal_force_values
+
+    red = reduce(system, n_modes=12)
+    rng = np.random.default_rng(5)
+    x = red.reference_position[:, None] + 1e-6 * rng.standard_normal((red.n_dof, 9))
+    v = 1e-3 * rng.standard_normal((red.n_dof, 9))
+    f, _, _ = red.internal_force(x, v)
+    assert np.array_equal(red.internal_force_values(x, v), f)
+    assert np.array_equal(internal_force_values(red, x, v), f)
+    assert np.array_equal(red.internal_force_values(x[:, 0], v[:, 0]),
+                          red.internal_force(x[:, 0], v[:, 0])[0])
+
+    class Plain:  # the contract's required members only
+        def __init__(self, inner):
+            self.internal_force = inner.internal_force
+
+    assert np.array_equal(internal_force_values(Plain(red), x, v), f)

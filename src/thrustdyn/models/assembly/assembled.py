@@ -16,7 +16,7 @@ from thrustdyn.models.assembly.elements import (
 )
 
 
-def collar_film_forces(maps, laws, z, zd, out=None, rates=None):
+def collar_film_forces(maps, laws, z, zd, out=None, rates=None, jacobians: bool = True):
     """Σ_j of −B_jᵀQ_j(q_j, q_j') and its Jacobians, q_j = offset_j + B_j z (CollarFilm).
 
     Parameters
@@ -31,6 +31,9 @@ def collar_film_forces(maps, laws, z, zd, out=None, rates=None):
         (f (n, N), ∂f/∂z, ∂f/∂z' (n, n, N)) to add to (default zeros).
     rates : sequence of numpy.ndarray, optional
         q_j' at z' = 0 (held DOFs moving).
+    jacobians : bool
+        False: the forces alone (the laws' ``forces``, the same values), the Jacobians
+        returned as None (``out`` then holds f only, if given).
 
     Returns
     -------
@@ -39,16 +42,20 @@ def collar_film_forces(maps, laws, z, zd, out=None, rates=None):
     """
     n, S = z.shape
     if out is None:
-        out = (np.zeros((n, S)), np.zeros((n, n, S)), np.zeros((n, n, S)))
+        out = ((np.zeros((n, S)), np.zeros((n, n, S)), np.zeros((n, n, S))) if jacobians
+               else (np.zeros((n, S)), None, None))
     f, dfdz, dfdv = out
     for j, ((B, off), law) in enumerate(zip(maps, laws)):
         q = _columns(off) + B @ z
         qd = B @ zd
         if rates is not None:
             qd = qd + _columns(rates[j])
-        Q, J, D = law.generalised_forces(q, qd)
         idx = np.flatnonzero(np.any(B != 0, axis=0))
         Bs = B[:, idx]
+        if not jacobians:
+            f[idx] -= Bs.T @ law.forces(q, qd)
+            continue
+        Q, J, D = law.generalised_forces(q, qd)
         f[idx] -= Bs.T @ Q
         dfdz[np.ix_(idx, idx)] -= np.einsum("ai,abs,bj->ijs", Bs, J, Bs)
         dfdv[np.ix_(idx, idx)] -= np.einsum("ai,abs,bj->ijs", Bs, D, Bs)

@@ -205,6 +205,20 @@ class ReducedCoupledSystem:
             return f[:, 0], dfdy[:, :, 0], dfdv[:, :, 0]
         return f, dfdy, dfdv
 
+    def internal_force_values(self, x, v):
+        """f = K_r y + (C_r + Ω G_r) y' − Σ (B_j R)ᵀ Q_j alone (the first output of
+        internal_force, the same values), without its Jacobians: what a time integration's
+        right-hand side reads (solvers.system.internal_force_values)."""
+        x = np.asarray(x, dtype=float)
+        v = np.asarray(v, dtype=float)
+        single = x.ndim == 1
+        y, yd = x.reshape(self.n_dof, -1), v.reshape(self.n_dof, -1)
+        _, K, C, G = self._matrices
+        Cs = C + self.full.speed_rad_s * G
+        f, _, _ = collar_film_forces(self._maps, self.full.laws, y, yd, jacobians=False)
+        f += K @ y + Cs @ yd
+        return f[:, 0] if single else f
+
     def nonlinear_jacobians(self, x, v):
         """∂f/∂y and ∂f/∂y' on the nonlinear DOFs c only, each (c, c, N): the films' block
         (collar_film_jacobians) plus the constant K_r[c, c], (C_r + Ω G_r)[c, c]; what the
