@@ -94,6 +94,12 @@ class RigSimulation:
         self._law_warnings: dict[str, list[str]] = {}
         self._stage_warnings: list[str] = []
         pad_solver_options(self.case)  # a bad [pad_solver] table fails now, naming its field
+        # one BLAS thread, the policy of every pad solve (pad.banded.one_blas_thread), also for
+        # a stage run alone with no pad solve in this process: its dense modal and HB algebra
+        # then runs as in the whole job (a threaded BLAS spins on these small matrices)
+        from thrustdyn.pad.banded import one_blas_thread
+
+        one_blas_thread()
 
     # -- infrastructure -------------------------------------------------------------------------
     def log(self, message: str) -> None:
