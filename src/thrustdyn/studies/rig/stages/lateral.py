@@ -192,6 +192,7 @@ def compute(sim) -> LateralData:
                          "bearings (#1 at collar 1, #2 at collar 2)")
     s = sim.settings.lateral
     cases = []
+    effects = {}  # (stiffness pair, speed) -> TiltingEffect: studies at one point share it
     for study in TABLE4_STUDIES:
         rc = TABLE4[study]
         sc = sim.sweep_case(study)  # the Table 4 nominal point of the study
@@ -212,7 +213,10 @@ def compute(sim) -> LateralData:
             pair[k] = tilt.total_Nm_rad
             tilts.append(CollarTiltStiffness(spec.name, spec.clearance_um, x, tilt.direct_Nm_rad,
                                              tilt.reverse_Nm_rad, tilt.total_Nm_rad))
-        effect = tilting_effect(pair, sc.operating.speed_rpm, n_modes=s.n_modes)
+        key = (tuple(pair), float(sc.operating.speed_rpm))
+        if key not in effects:
+            effects[key] = tilting_effect(pair, sc.operating.speed_rpm, n_modes=s.n_modes)
+        effect = effects[key]
         cases.append(Table4StudyTilting(study, rc.title, sc.operating.speed_rpm, tuple(tilts), pair,
                               effect))
     # Campbell and mode shapes of the first study (Fig. 21: its tilting stiffness)
