@@ -274,3 +274,59 @@ def test_a_damping_jump_changes_the_monodromy_but_not_its_multipliers():
     Phi0 = monodromy_matrix(HarmonicBalance(replace(system, declare=False), basis), y[:-1], 1.0)
     assert np.sort_complex(np.linalg.eigvals(Phi0)) == pytest.approx(mu, abs=1e-8)
     assert np.max(np.abs(Phi - Phi0)) > 1e-2
+
+
+@pytest.mark.parametrize("sign", [1.0, -1.0])
+def test_saltation_on_a_relative_surface_is_the_vector_field_formula(sign):
+    """A jump on c·x = x_j (c = (1, −1): a film between two moving masses) against
+    S = I + (F⁺ − F⁻)·nᵀ/(nᵀ·F⁻) built from the state's vector fields F(x, v) = (v, M⁻¹·(−f))
+    on either side, n = (c, 0) (Leine & Nijmeijer 2004, §7.4), crossing either way."""
+    M2 = np.array([[2.0, 0.3], [0.3, 1.0]])
+    c = np.array([1.0, -1.0])
+    force, damping = np.array([0.4, -0.4]), np.array([[0.1, -0.1], [-0.1, 0.1]])
+    jump = ForceJump.on_surface(c, 0.2, force, damping)
+    x = np.array([0.5, 0.3])
+    v = sign * np.array([0.7, -0.2])  # c·v = ±0.9
+
+    def field(x, v, above):
+        f = np.array([[1.0, -0.5], [-0.5, 2.0]]) @ x + (force + damping @ v) * above
+        return np.concatenate([v, -np.linalg.solve(M2, f)])
+
+    before, after = (field(x, v, b) for b in ((0.0, 1.0) if sign > 0 else (1.0, 0.0)))
+    n = np.concatenate([c, np.zeros(2)])
+    expected = np.eye(4) + np.outer(after - before, n) / (n @ before)
+    S = saltation_matrix(M2, JumpCrossing(0.0, jump, x, v))
+    assert S == pytest.approx(expected, abs=1e-14)
+
+
+def test_a_surface_on_one_dof_is_the_one_dof_jump():
+    """ForceJump.on_surface(e_d, ...) is the one-DOF jump: same crossings, same saltation."""
+    basis = FourierBasis(3, 24)
+    Q = np.array([[0.1, 0.0], [0.5, 0.2], [0.0, 0.1], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0],
+                  [0.0, 0.0]])
+    force, damping = np.array([0.0, J]), np.array([[0.0, 0.0], [0.0, 0.2]])
+    one = ForceJump(1, 0.15, force, damping)
+    surface = ForceJump.on_surface([0.0, 1.0], 0.15, force, damping)
+    a, b = (jump_crossings(basis, Q, 2.0, (j,)) for j in (one, surface))
+    assert len(a) == 2
+    assert [c.tau_rad for c in a] == [c.tau_rad for c in b]
+    M2 = np.diag([1.0, 2.0])
+    for ca, cb in zip(a, b):
+        assert np.array_equal(saltation_matrix(M2, ca), saltation_matrix(M2, cb))
+
+
+@dataclass(frozen=True)
+class _Declaring:
+    force_jumps: tuple
+    n_dof: int = 2
+
+
+@pytest.mark.parametrize("jump", [
+    ForceJump(0, 0.1, np.zeros(2), np.zeros((2, 2)), np.array([1.0, -1.0])),  # both given
+    ForceJump.on_surface([0.0, 0.0], 0.1, np.zeros(2), np.zeros((2, 2))),  # a zero normal
+    ForceJump.on_surface([1.0, -1.0, 0.0], 0.1, np.zeros(2), np.zeros((2, 2))),  # wrong size
+    ForceJump(None, 0.1, np.zeros(2), np.zeros((2, 2))),  # neither
+])
+def test_a_badly_declared_surface_is_refused(jump):
+    with pytest.raises(InputError, match="force_jumps"):
+        force_jumps(_Declaring((jump,)))

@@ -1,7 +1,8 @@
 """Saltation matrices: the Floquet stability of an orbit that crosses a jump of the force law.
 
-Where the internal force f of M·x'' + f(x, x') = f_ext(t) jumps as a DOF d crosses a position
-x_j (solvers.system.ForceJump: a starved side's film ends and its load drops to zero), the
+Where the internal force f of M·x'' + f(x, x') = f_ext(t) jumps as the state crosses a surface
+c·x = x_j (solvers.system.ForceJump: a starved side's film ends and its load drops to zero;
+c = e_d for one DOF's position, c·x = x_i − x_k for a film between two moving masses), the
 variational equation along the orbit is not M·y'' + C(t)·y' + K(t)·y = 0 with the piecewise
 Jacobians alone: a perturbed orbit crosses x_j earlier or later, and in between it feels the
 other piece's force. Over one crossing at the state (x_c, v_c) the perturbation maps by the
@@ -10,15 +11,16 @@ Non-Smooth Mechanical Systems*, 2004, §7.4)
 
     S = I + (F⁺ − F⁻)·nᵀ / (nᵀ·F⁻),
 
-with F± the state's vector fields after / before the crossing and n = e_d the normal of the
-switching surface x_d = x_j in the state (x, v). Here F± differ in their velocity rows only,
-F⁺ − F⁻ = (0, −M⁻¹·Δf), Δf = f_after − f_before, and nᵀF⁻ = v_d; crossing upwards Δf = J (the
-declared jump, ForceJump.jump_N(v_c)), downwards Δf = −J with v_d < 0, so either way
+with F± the state's vector fields after / before the crossing and n = (c, 0) the normal of the
+switching surface c·x = x_j in the state (x, v). Here F± differ in their velocity rows only,
+F⁺ − F⁻ = (0, −M⁻¹·Δf), Δf = f_after − f_before, and nᵀF⁻ = c·v; crossing upwards Δf = J (the
+declared jump, ForceJump.jump_N(v_c)), downwards Δf = −J with c·v < 0, so either way
 
-    S = [[I, 0], [G, I]],   G = −M⁻¹·J·e_dᵀ / |v_d|:
+    S = [[I, 0], [G, I]],   G = −M⁻¹·J·cᵀ / |c·v|
 
-the impulse of the stiffness J·δ(x_d − x_j) over the crossing time (dt = dx/|v_d|). Grazing
-(v_d → 0) makes G unbounded: the multipliers of a grazing orbit are, correctly, unbounded.
+(G = −M⁻¹·J·e_dᵀ/|v_d| on one DOF's position): the impulse of the stiffness J·δ(c·x − x_j)·cᵀ
+over the crossing time (dt = d(c·x)/|c·v|). Grazing (c·v → 0) makes G unbounded: the
+multipliers of a grazing orbit are, correctly, unbounded.
 
 The monodromy with saltation is Φ(T) = Φ(T, t_m)·S_m·…·S_1·Φ(t_1, 0) over the crossings
 t_1 < … < t_m of one period (solvers.stability.monodromy_matrices_magnus puts its steps'
@@ -36,7 +38,7 @@ from thrustdyn.solvers.system import ForceJump
 
 CROSSING_SAMPLES_PER_COEFFICIENT = 32
 """Samples per period of the orbit, per Fourier coefficient (at least 512), at which the sign
-of x_d − x_j is read to bracket its crossings (each then refined by Brent to 1e-14 rad): two
+of c·x − x_j is read to bracket its crossings (each then refined by Brent to 1e-14 rad): two
 crossings closer than a sample apart (an orbit grazing the position) are missed, and the
 orbit's multipliers are then those of the piece it stays on."""
 
@@ -65,7 +67,7 @@ def jump_crossings(basis, coefficients: np.ndarray, omega_rad_s: float,
                    jumps) -> tuple[JumpCrossing, ...]:
     """The crossings of the declared force jumps by one HB orbit, in order of phase.
 
-    The jump's own position belongs to the piece below it (x_d ≤ x_j).
+    The jump's own surface belongs to the piece below it (c·x ≤ x_j).
 
     Parameters
     ----------
@@ -91,13 +93,13 @@ def jump_crossings(basis, coefficients: np.ndarray, omega_rad_s: float,
     X = basis.matrix(tau) @ Q  # (n_tau + 1, n): the last sample is the first again
     out = []
     for jump in jumps:
-        d, xj = int(jump.dof), float(jump.position_m)
-        above = X[:, d] > xj
+        qs, xj = jump.surface_series(Q), float(jump.position_m)  # the series of c·x
+        above = jump.surface_series(X) > xj
         for i in np.flatnonzero(above[:-1] != above[1:]):
             a, b = tau[i], tau[i + 1]
 
-            def g(t, d=d, xj=xj):
-                return float(basis.matrix(np.array([t]))[0] @ Q[:, d]) - xj
+            def g(t, qs=qs, xj=xj):
+                return float(basis.matrix(np.array([t]))[0] @ qs) - xj
 
             ga, gb = g(a), g(b)
             if ga == 0.0 or gb == 0.0 or ga * gb > 0:
@@ -106,14 +108,14 @@ def jump_crossings(basis, coefficients: np.ndarray, omega_rad_s: float,
                 t = brentq(g, a, b, xtol=1e-14, rtol=4 * np.finfo(float).eps)
             E = basis.matrix(np.array([t]))
             v = omega_rad_s * (E @ (basis.D @ Q))[0]
-            if v[d] == 0.0:
+            if jump.surface_series(v) == 0.0:
                 continue  # tangent: no crossing
             out.append(JumpCrossing(float(t % (2.0 * np.pi)), jump, (E @ Q)[0], v))
     return tuple(sorted(out, key=lambda c: c.tau_rad))
 
 
 def saltation_matrix(mass_matrix: np.ndarray, crossing: JumpCrossing) -> np.ndarray:
-    """S = [[I, 0], [G, I]], G = −M⁻¹·J·e_dᵀ/|v_d|, of one crossing (module docstring).
+    """S = [[I, 0], [G, I]], G = −M⁻¹·J·cᵀ/|c·v|, of one crossing (module docstring).
 
     Parameters
     ----------
@@ -129,10 +131,13 @@ def saltation_matrix(mass_matrix: np.ndarray, crossing: JumpCrossing) -> np.ndar
     M = np.atleast_2d(np.asarray(mass_matrix, float))
     n = M.shape[0]
     jump = crossing.jump
-    d = int(jump.dof)
     J = jump.jump_N(crossing.velocity_m_s)
+    rate = abs(float(jump.surface_series(crossing.velocity_m_s)))  # |c·v|
     S = np.eye(2 * n)
-    S[n:, d] -= np.linalg.solve(M, J) / abs(float(crossing.velocity_m_s[d]))
+    if jump.normal is None:
+        S[n:, int(jump.dof)] -= np.linalg.solve(M, J) / rate
+    else:
+        S[n:, :n] -= np.outer(np.linalg.solve(M, J) / rate, jump.surface_normal(n))
     return S
 
 
@@ -164,7 +169,7 @@ def crossing_points(hb, points: np.ndarray) -> np.ndarray:
     X = np.einsum("jk,pka->pja", E, Q)  # (p, n_tau, n)
     hit = np.zeros(len(Y), bool)
     for jump in jumps:
-        above = X[:, :, int(jump.dof)] > float(jump.position_m)
+        above = jump.surface_series(X) > float(jump.position_m)
         hit |= np.any(above, axis=1) & ~np.all(above, axis=1)
     return hit
 

@@ -129,7 +129,8 @@ OPTIONAL_MEMBERS: dict[str, str] = {
                         "inertia)",
     "first_order_rate_coefficients": "(r,) [N·s per unit of the DOF]: the constant T_i of "
                                      "the first-order DOFs (with ``first_order_dofs``)",
-    "force_jumps": "tuple of ForceJump (below): the positions of a DOF where f jumps (a "
+    "force_jumps": "tuple of ForceJump (below): the surfaces of positions (one DOF's "
+                   "position, or a linear combination such as x_i − x_j) where f jumps (a "
                    "starved side's dry end) and the jump there; the Floquet stability "
                    "multiplies the saltation matrix of each crossing into the monodromy "
                    "(solvers/saltation.py; default: none, f continuous in x)",
@@ -444,10 +445,14 @@ def nonlinear_jacobians(system, x: np.ndarray, v: np.ndarray) -> tuple[np.ndarra
 
 @dataclass(frozen=True)
 class ForceJump:
-    """A jump of the internal force where one DOF crosses a position (a force law that ends,
-    e.g. a starved side's film at its dry end, where the side's load drops to zero).
+    """A jump of the internal force where the state crosses a surface of positions (a force
+    law that ends, e.g. a starved side's film at its dry end, where the side's load drops to
+    zero).
 
-    Crossing x_dof = position_m upwards (the state otherwise the same),
+    The surface is c·x = position_m, a linear combination of the DOFs: one DOF's position
+    (``dof`` d, c = e_d: a film between a mass and ground or a held node) or, with ``normal``
+    c, a relative position (a film between two moving masses, c·x = x_i − x_j). Crossing it
+    upwards (c·x increasing, the state otherwise the same),
 
         f(x⁺, v) − f(x⁻, v) = force_N + damping_N_s_m · v,
 
@@ -455,20 +460,60 @@ class ForceJump:
 
     Attributes
     ----------
-    dof : int
-        The DOF d whose position crosses [-].
+    dof : int or None
+        The DOF d whose position crosses [-]; None for a surface given by ``normal``.
     position_m : float
-        Where it crosses [m].
+        Where it crosses: the value of c·x on the surface [m].
     force_N : numpy.ndarray
         (n,) jump of f at zero velocity [N].
     damping_N_s_m : numpy.ndarray
-        (n, n) jump of ∂f/∂v across the position [N·s/m].
+        (n, n) jump of ∂f/∂v across the surface [N·s/m].
+    normal : numpy.ndarray or None
+        (n,) the surface's coefficients c [-] when ``dof`` is None (default None: c = e_dof).
     """
 
-    dof: int
+    dof: int | None
     position_m: float
     force_N: np.ndarray
     damping_N_s_m: np.ndarray
+    normal: np.ndarray | None = None
+
+    @classmethod
+    def on_surface(cls, normal, position_m: float, force_N, damping_N_s_m) -> "ForceJump":
+        """A jump on the surface normal·x = position_m (a relative position of DOFs).
+
+        Parameters
+        ----------
+        normal : array_like
+            (n,) coefficients c of the DOFs [-].
+        position_m : float
+            The value of c·x on the surface [m].
+        force_N, damping_N_s_m : array_like
+            (n,) and (n, n): the jumps crossing it upwards (class docstring) [N], [N·s/m].
+
+        Returns
+        -------
+        ForceJump
+        """
+        return cls(None, float(position_m), np.asarray(force_N, float),
+                   np.asarray(damping_N_s_m, float), np.asarray(normal, float))
+
+    def surface_normal(self, n_dof: int) -> np.ndarray:
+        """The surface's coefficients c (n,) [-]: e_dof for a one-DOF jump, else ``normal``."""
+        if self.normal is not None:
+            return np.asarray(self.normal, float)
+        c = np.zeros(int(n_dof))
+        c[int(self.dof)] = 1.0
+        return c
+
+    def surface_series(self, values: np.ndarray) -> np.ndarray:
+        """c·x of positions (or of any linear image of them, e.g. Fourier coefficients) whose
+        last axis runs over the DOFs: (..., n) -> (...) [m]. A one-DOF jump's is that DOF's
+        own column, exactly."""
+        values = np.asarray(values, float)
+        if self.normal is None:
+            return values[..., int(self.dof)]
+        return values @ np.asarray(self.normal, float)
 
     def jump_N(self, v: np.ndarray) -> np.ndarray:
         """f(x⁺, v) − f(x⁻, v) at velocities v (n,) [m/s] -> (n,) [N]."""
@@ -490,7 +535,8 @@ def force_jumps(system) -> tuple[ForceJump, ...]:
     Raises
     ------
     InputError
-        If a jump names a DOF outside [0, n) or its sizes do not have the system's shape.
+        If a jump names a DOF outside [0, n), gives neither a DOF nor a finite non-zero
+        normal (or both), or its sizes do not have the system's shape.
     """
     value = declared(system, "force_jumps")
     if not value:
@@ -498,8 +544,17 @@ def force_jumps(system) -> tuple[ForceJump, ...]:
     n = int(system.n_dof)
     out = []
     for jump in value:
-        if not 0 <= int(jump.dof) < n:
-            raise InputError("force_jumps.dof", jump.dof, f"must be a DOF index in [0, {n})")
+        if jump.normal is None:
+            if jump.dof is None or not 0 <= int(jump.dof) < n:
+                raise InputError("force_jumps.dof", jump.dof, f"must be a DOF index in [0, {n})")
+        else:
+            c = np.asarray(jump.normal, float)
+            if jump.dof is not None:
+                raise InputError("force_jumps.normal", jump.dof,
+                                 "a jump gives either a DOF or a surface normal, not both")
+            if c.shape != (n,) or not np.all(np.isfinite(c)) or not np.any(c != 0.0):
+                raise InputError("force_jumps.normal", c.shape,
+                                 f"must be ({n},), finite and not all zero")
         if np.shape(jump.force_N) != (n,) or np.shape(jump.damping_N_s_m) != (n, n):
             raise InputError("force_jumps", (np.shape(jump.force_N),
                                              np.shape(jump.damping_N_s_m)),

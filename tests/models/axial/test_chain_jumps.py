@@ -25,6 +25,7 @@ from thrustdyn.solvers.system import force_jumps
 
 K, C, J, DC, X0, XJ, CL = 1.0, 0.05, 0.3, 0.02, 0.5, 0.7, 1.0
 M1, M2, K2, A = 1.0, 0.5, 2.0, 0.3
+OMEGA_RELATIVE, A_RELATIVE = 2.0, 1.8  # below the masses' relative mode (ω = 3)
 
 
 @dataclass(frozen=True)
@@ -45,13 +46,13 @@ class EndingLaw:
         return (LawJump(XJ, -J, DC),)
 
 
-def chain(orientation=1, disc_on_film=False):
+def chain(orientation=1, disc_on_film=False, amplitude_N=A):
     masses = (Mass("collar", M1), Mass("disc", M2))
     pads = "disc" if disc_on_film else GROUND
     links = (FilmLink("film", pads, "collar", EndingLaw(), X0, orientation),
              SpringLink("shaft", "collar", "disc", K2),
              SpringLink("disc support", "disc", GROUND, 0.5))
-    return AxialChain(masses, links, excitation_N={"collar": A})
+    return AxialChain(masses, links, excitation_N={"collar": amplitude_N})
 
 
 @pytest.mark.parametrize("orientation", [1, -1])
@@ -69,10 +70,23 @@ def test_declared_jump_is_the_internal_force_s_own(orientation):
     assert ch.undeclared_jump_films == ()
 
 
-def test_a_film_between_two_moving_masses_is_named_not_declared():
-    ch = chain(disc_on_film=True)
-    assert ch.force_jumps is None
-    assert ch.undeclared_jump_films == ("film",)
+@pytest.mark.parametrize("orientation", [1, -1])
+def test_a_film_between_two_moving_masses_declares_its_relative_jump(orientation):
+    ch = chain(orientation, disc_on_film=True)
+    (jump,) = force_jumps(ch)
+    assert jump.dof is None
+    assert jump.normal == pytest.approx(orientation * np.array([1.0, -1.0]))  # s·(u_c − u_d)
+    assert ch.undeclared_jump_films == ()
+    eps = 1e-11
+    v = np.array([0.2, -0.1])
+    base = np.array([0.3, -0.05])  # a state off the axes: the surface is c·u = position
+    c = jump.surface_normal(2)
+    on = base + (jump.position_m - c @ base) / (c @ c) * c
+    assert c @ on == pytest.approx(jump.position_m)
+    f_lo, _, c_lo = ch.internal_force(on - eps * c, v)
+    f_hi, _, c_hi = ch.internal_force(on + eps * c, v)
+    assert f_hi - f_lo == pytest.approx(jump.jump_N(v), abs=1e-8)
+    assert c_hi - c_lo == pytest.approx(jump.damping_N_s_m, abs=1e-12)
 
 
 def _orbit(ch, w, H=30, N=2048):
@@ -91,7 +105,7 @@ def _period_monodromy(ch, w, y0, h=1e-6):
     T = 2 * np.pi / w
 
     def edges(x):
-        return np.atleast_2d(x[jump.dof] - jump.position_m)
+        return np.atleast_2d(jump.surface_series(np.asarray(x).T).T - jump.position_m)
 
     def flow(y):
         r = integrate_with_events(ch, (0.0, T), y[:2], y[2:], edges, w,
@@ -131,3 +145,38 @@ def test_multipliers_across_the_jump_match_time_integration(orientation):
     plain = np.sort_complex(floquet_multipliers_batch(hb_plain, np.append(q, w)[None],
                                                       "magnus")[0])
     assert np.max(np.abs(plain - exact)) > 10 * np.max(np.abs(mu - exact))
+
+
+class _Undeclared:
+    """A system without its ``force_jumps`` declaration: the multipliers lack the saltation."""
+
+    def __init__(self, inner):
+        self._inner = inner
+
+    def __getattr__(self, name):
+        if name == "force_jumps":
+            raise AttributeError(name)
+        return getattr(self._inner, name)
+
+
+@pytest.mark.parametrize("orientation", [1, -1])
+def test_multipliers_across_a_relative_jump_match_time_integration(orientation):
+    """The film between the two moving masses jumps on their relative position: with its
+    declaration the multipliers follow the event-located monodromy; without it, they do not."""
+    ch = chain(orientation, disc_on_film=True, amplitude_N=A_RELATIVE)
+    w = OMEGA_RELATIVE
+    hb, q = _orbit(ch, w)
+    Q = q.reshape(-1, 2)
+    jump = force_jumps(ch)[0]
+    s = jump.surface_series(hb.basis.E @ Q)
+    assert s.min() < jump.position_m < s.max()  # the orbit crosses the relative jump
+    y0 = np.concatenate([hb.basis.E[0] @ Q, w * (hb.basis.E[0] @ (hb.basis.D @ Q))])
+    phi, y_T = _period_monodromy(ch, w, y0)
+    assert y_T == pytest.approx(y0, abs=2e-3)
+    exact = np.sort_complex(np.linalg.eigvals(phi))
+    mu = np.sort_complex(floquet_multipliers_batch(hb, np.append(q, w)[None], "auto")[0])
+    plain = np.sort_complex(floquet_multipliers_batch(HarmonicBalance(_Undeclared(ch), hb.basis),
+                                                      np.append(q, w)[None], "magnus")[0])
+    err, err_plain = np.max(np.abs(mu - exact)), np.max(np.abs(plain - exact))
+    assert err < 2e-2
+    assert err_plain > 10 * err

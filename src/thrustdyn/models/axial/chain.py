@@ -417,8 +417,9 @@ class AxialChain(LoadControlledChain):
 
     @property
     def undeclared_jump_films(self) -> tuple[str, ...]:
-        """Films whose law jumps between two moving masses (film_force_jumps): not declared,
-        so the multipliers of an orbit that crosses them lack that jump's saltation."""
+        """Films whose law's jump the chain could not declare (film_force_jumps): () since a
+        film between two moving masses declares its jump on their relative position
+        (ForceJump.on_surface), so every crossing carries its saltation."""
         return self._film_jumps[1]
 
     @property

@@ -192,7 +192,7 @@ class LoadControlledChain:
 def film_force_jumps(assembly, held) -> tuple[tuple, tuple[str, ...]]:
     """The jumps of a chain's internal force where a film's law jumps (bearing.force_law.
     law_jumps: a starved side's dry end), as solvers.system.ForceJump, and the films whose
-    jumps the contract cannot declare.
+    jumps cannot be declared (none today: the tuple is kept for the callers' warning).
 
     Film j acts through its incidence row d_j (+1 collar, −1 pads, over the DOFs) with
     x_j = s_j·d_j·u + a_j (a_j: the held nodes' offset) and adds d_jᵀ·(−s_j·F(x_j) +
@@ -204,9 +204,10 @@ def film_force_jumps(assembly, held) -> tuple[tuple, tuple[str, ...]]:
         Δf = −ΔF·e_m,    Δ(∂f/∂u') = σ·ΔC·e_m·e_mᵀ
 
     (either orientation; the one-mass model's rule). A film between two moving masses jumps
-    on the surface d_j·u = const, not on one DOF's position: the contract (ForceJump, one DOF)
-    does not hold it, and its multipliers then lack that jump's saltation (its name is
-    returned for a warning).
+    on the surface c·u = x_J − a_j with c = s_j·d_j (a relative position, ForceJump.on_surface):
+    crossing it upwards x_j crosses x_J upwards, so
+
+        Δf = −s_j·ΔF·d_j,    Δ(∂f/∂u') = ΔC·d_j·d_jᵀ.
 
     Parameters
     ----------
@@ -218,9 +219,10 @@ def film_force_jumps(assembly, held) -> tuple[tuple, tuple[str, ...]]:
     Returns
     -------
     jumps : tuple of ForceJump
-        By increasing position.
+        The one-DOF jumps by DOF and increasing position, then the relative ones by film.
     undeclared : tuple of str
-        Films with a jump inside their law's domain that move with two DOFs.
+        Films with a jump inside their law's domain that could not be declared: () (every
+        film's jump is a surface of the DOFs, one DOF's position or a relative one).
     """
     from thrustdyn.bearing.force_law import law_jumps
     from thrustdyn.solvers.system import ForceJump
@@ -236,9 +238,15 @@ def film_force_jumps(assembly, held) -> tuple[tuple, tuple[str, ...]]:
         if not jumps:
             continue
         moving = np.flatnonzero(assembly.d[j] != 0.0)
-        if moving.size != 1:
-            if moving.size > 1:
-                undeclared.append(film.name)
+        if moving.size == 0:
+            continue
+        if moving.size > 1:  # between moving masses: a jump on their relative position
+            c, dj = np.asarray(assembly.sd[j], float), np.asarray(assembly.d[j], float)
+            s_j = float(film.orientation)  # s_j = ±1
+            for J in jumps:
+                out.append(ForceJump.on_surface(c, float(J.position_m - offsets[j]),
+                                                -s_j * J.force_N * dj,
+                                                J.damping_N_s_m * np.outer(dj, dj)))
             continue
         m = int(moving[0])
         slope = float(assembly.sd[j, m])  # σ = s_j·d_jm = ±1
@@ -248,7 +256,8 @@ def film_force_jumps(assembly, held) -> tuple[tuple, tuple[str, ...]]:
             damping = np.zeros((n, n))
             damping[m, m] = slope * J.damping_N_s_m
             out.append(ForceJump(m, float((J.position_m - offsets[j]) / slope), force, damping))
-    return tuple(sorted(out, key=lambda J: (J.dof, J.position_m))), tuple(undeclared)
+    one_dof = sorted((J for J in out if J.normal is None), key=lambda J: (J.dof, J.position_m))
+    return tuple(one_dof + [J for J in out if J.normal is not None]), tuple(undeclared)
 
 
 class ChainAtLoad:
