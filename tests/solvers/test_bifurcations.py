@@ -126,3 +126,68 @@ def test_bad_location_tolerance_is_an_input_error(doubling):
     s, br, problem, _ = doubling
     with pytest.raises(InputError):
         locate_bifurcations(br, problem, tol=0.0)
+
+
+class ShearedWithUnstableMode:
+    """The piecewise-linear oscillator (z₀) beside a linear mode with negative damping
+    (z₁'' − 24 z₁' + 200 z₁ = 0, multipliers ≈ 1e14 per period at the doubling), written in
+    the sheared coordinates x = T·z, T = [[1, 0], [0.7, 1]]: T⁻ᵀT⁻¹·x'' + T⁻ᵀ·f_z(T⁻¹x, T⁻¹x')
+    = T⁻ᵀ·(P, 0). The contact stays on x₀ = z₀ (its kink declared there). The Floquet vector of
+    −1 is then T·e₀ times the 1-DOF oscillator's, in both position and velocity."""
+
+    n_dof = 2
+    T = np.array([[1.0, 0.0], [0.7, 1.0]])
+
+    def __init__(self, inner):
+        self.inner = inner
+        self.Ti = np.linalg.inv(self.T)
+        self.mass_matrix = self.Ti.T @ self.Ti
+        self.static_force = np.zeros(2)
+        self.excitation = self.Ti.T @ np.array([inner.P, 0.0])
+
+    @property
+    def force_kinks(self):
+        return self.inner.force_kinks
+
+    def internal_force(self, x, v):
+        z, zv = self.Ti @ x, self.Ti @ v
+        f0, k0, c0 = self.inner.internal_force(z[:1], zv[:1])
+        N = x.shape[1]
+        f = np.vstack([f0, 200.0 * z[1] - 24.0 * zv[1]])
+        K, C = np.zeros((2, 2, N)), np.zeros((2, 2, N))
+        K[0, 0], K[1, 1], C[0, 0], C[1, 1] = k0[0, 0], 200.0, c0[0, 0], -24.0
+        K = np.einsum("ji,jkn,kl->iln", self.Ti, K, self.Ti)
+        C = np.einsum("ji,jkn,kl->iln", self.Ti, C, self.Ti)
+        return self.Ti.T @ f, K, C
+
+    def gaps(self, x):
+        return np.zeros((0, x.shape[1]))
+
+
+def test_critical_floquet_vector_below_a_much_larger_multiplier(doubling):
+    """At the doubling of the sheared system the −1 multiplier sits ~14 orders below the
+    largest: its vector from the steps (product_eigenvector) is the exact one; the formed
+    monodromy's eigenvector is 1e-2 off (and its −1 has become a complex pair)."""
+    from thrustdyn.solvers.adaptive_harmonics import subharmonic_balance
+    from thrustdyn.solvers.periodic_branch import floquet_multipliers
+    from thrustdyn.solvers.stability import monodromy_matrix
+
+    s, br, problem, bifs = doubling
+    pd = bifs[0]
+    w = pd.base_frequency_rad_s
+    v1 = floquet_vector_at_start(problem.hb, pd.coefficients.ravel(), w, -1.0)
+    system = ShearedWithUnstableMode(s)
+    hb = subharmonic_balance(system, H, 1, 16)
+    Qz = np.hstack([pd.coefficients.reshape(-1, 1), np.zeros((2 * H + 1, 1))])
+    q = (Qz @ system.T.T).ravel()
+    assert np.max(np.abs(hb.residual(q, w)[0])) < 1e-10  # the same orbit
+    mu = floquet_multipliers(hb, q, w)
+    assert np.max(np.abs(mu)) > 1e13 and np.min(np.abs(mu + 1.0)) < 1e-4
+    exact = np.concatenate([system.T[:, 0] * v1[0], system.T[:, 0] * v1[1]])
+    exact /= np.linalg.norm(np.concatenate([exact[:2], exact[2:] / w]))
+    v = floquet_vector_at_start(hb, q, w, -1.0)
+    assert v == pytest.approx(exact * np.sign(exact[np.argmax(np.abs(exact))]), abs=1e-8)
+    lam, V = np.linalg.eig(monodromy_matrix(hb, q, w))
+    formed = V[:, int(np.argmin(np.abs(lam + 1.0)))].real
+    formed /= np.linalg.norm(np.concatenate([formed[:2], formed[2:] / w]))
+    assert 1.0 - abs(formed @ exact) / np.linalg.norm(formed) / np.linalg.norm(exact) > 1e-5

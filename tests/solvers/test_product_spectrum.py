@@ -17,7 +17,8 @@ from scipy.linalg import expm
 
 from thrustdyn.solvers.fourier import FourierBasis
 from thrustdyn.solvers.harmonic_balance import HarmonicBalance
-from thrustdyn.solvers.product_spectrum import collapse_steps, product_spectrum
+from thrustdyn.solvers.product_spectrum import collapse_steps, product_eigenvector, \
+    product_spectrum
 from thrustdyn.solvers.stability import floquet_spectra_batch, floquet_spectra_magnus, \
     monodromy_magnus_saltation
 from thrustdyn.solvers.system import ForceJump
@@ -197,3 +198,45 @@ def test_the_steps_determinant_is_liouville_s_integral_with_a_damping_jump():
     assert spec.log_abs_determinant[0] == pytest.approx(-(c * T + dc * T_above) / M,
                                                         rel=1e-12)
     assert spec.log_modulus[0].sum() == pytest.approx(spec.log_abs_determinant[0], rel=1e-12)
+
+
+def _aligned(x, y):
+    """|cos| of the angle between two (complex) vectors."""
+    return abs(np.vdot(x, y)) / (np.linalg.norm(x) * np.linalg.norm(y))
+
+
+@pytest.mark.parametrize("collapse", [True, False])
+def test_eigenvector_of_a_multiplier_far_below_the_largest(collapse):
+    """Steps of A = V·diag(ln 1e150, ln 0.9, ln 1e-20)·V⁻¹ with one step also reflecting V's
+    second column: the product is V·diag(1e150, −0.9, 1e-20)·V⁻¹, whose eigenvectors are V's
+    columns. From the factors they come to round-off; the formed product's for −0.9 is lost
+    (its error ε·1e150 over a gap of 1)."""
+    V = np.array([[1.0, 0.9, 0.2], [0.2, 0.5, 0.1], [0.3, -0.4, 1.0]])
+    B = np.diag([np.log(1e150), np.log(0.9), np.log(1e-20)])
+    m = 400
+    F = _steps(B, V, m)
+    F[m // 2] = F[m // 2] @ (V @ np.diag([1.0, -1.0, 1.0]) @ np.linalg.inv(V))  # ρ₂ = −0.9
+    rho = product_spectrum(F[None]).multipliers[0]
+    assert rho[1] == pytest.approx(-0.9, rel=1e-9)
+    x = product_eigenvector(F, rho[1], collapse=collapse)
+    assert np.isrealobj(x) and np.linalg.norm(x) == pytest.approx(1.0)
+    assert _aligned(x, V[:, 1]) == pytest.approx(1.0, abs=1e-12)
+    lam, W = np.linalg.eig(_formed(F))
+    formed = W[:, int(np.argmin(np.abs(lam + 0.9)))]
+    assert 1.0 - _aligned(formed, V[:, 1]) > 1e-6  # lost (ε·1e150 against a gap of 1)
+    x3 = product_eigenvector(F, rho[2])
+    assert _aligned(x3, V[:, 2]) == pytest.approx(1.0, abs=1e-12)
+
+
+def test_eigenvector_of_a_complex_multiplier():
+    rng = np.random.default_rng(5)
+    V = rng.normal(size=(3, 3))
+    B = np.zeros((3, 3))
+    B[0, 0] = np.log(1e40)
+    B[1:, 1:] = [[-0.5, 2.0], [-2.0, -0.5]]  # ρ = e^{−0.5 ± 2i}
+    F = _steps(B, V, 300)
+    x = product_eigenvector(F, np.exp(-0.5 + 2.0j))
+    lam, U = np.linalg.eig(V @ B @ np.linalg.inv(V))
+    exact = U[:, int(np.argmin(np.abs(lam - (-0.5 + 2.0j))))]
+    assert _aligned(x, exact) == pytest.approx(1.0, abs=1e-12)
+    assert np.iscomplexobj(x)

@@ -23,8 +23,10 @@ from thrustdyn.solvers.adaptive_harmonics import (
 )
 from thrustdyn.solvers.arclength import Arclength, ArclengthOptions
 from thrustdyn.solvers.fourier import series_extrema
+from thrustdyn.solvers.product_spectrum import product_eigenvector, product_spectrum
 from thrustdyn.solvers.stability import (
-    floquet_spectra_magnus, monodromy_matrices_magnus, monodromy_matrix, monodromy_steps,
+    floquet_spectra_magnus, magnus_physical_step_matrices, monodromy_matrices_magnus,
+    monodromy_steps,
 )
 from thrustdyn.solvers.system import MechanicalSystem
 
@@ -133,11 +135,17 @@ def floquet_multipliers(hb: SubharmonicBalance, q: np.ndarray, omega_b: float) -
 
 
 def floquet_vector_at_start(hb, q: np.ndarray, omega_b: float, multiplier: complex) -> np.ndarray:
-    """The eigenvector of the monodromy matrix for the multiplier nearest ``multiplier``,
-    normalised, real part (for a real multiplier), sign fixed by its largest entry.
+    """The Floquet vector at t = 0 for the multiplier nearest ``multiplier`` (the eigenvector
+    of the monodromy), normalised, real part (for a real multiplier), sign fixed by its largest
+    entry.
 
-    The monodromy is solvers.stability.monodromy_matrix (DOP853 in the physical state [x; v]:
-    the Magnus one works in a rescaled state, which changes eigenvectors, not eigenvalues).
+    Taken from the monodromy's steps without forming their product: the Magnus steps (with the
+    saltation matrices of declared jump crossings) in the physical state (x, v)
+    (solvers.stability.magnus_physical_step_matrices), their spectrum
+    (solvers.product_spectrum.product_spectrum) for the multiplier nearest the target, and its
+    eigenvector from the cyclic system of the steps (product_eigenvector). The eigenvector of
+    the formed monodromy carries an error ≈ ε·|ρ_max| over the gap, so it is lost where the
+    target (e.g. −1 at a period doubling) lies far below the largest multiplier.
 
     Parameters
     ----------
@@ -155,10 +163,16 @@ def floquet_vector_at_start(hb, q: np.ndarray, omega_b: float, multiplier: compl
         (2n,) [x; v] of the Floquet solution at t = 0 (unit norm in the state scaled by
         [1, 1/ω_b]).
     """
-    lam, V = np.linalg.eig(monodromy_matrix(hb, q, omega_b))
-    v = V[:, int(np.argmin(np.abs(lam - multiplier)))]
+    point = np.append(np.asarray(q, float).ravel(), omega_b)
+    F = magnus_physical_step_matrices(hb, point, monodromy_steps(hb.basis.harmonics))
+    with np.errstate(over="ignore", invalid="ignore"):
+        rho = product_spectrum(F).multipliers
+    rho = complex(rho[int(np.argmin(np.abs(rho - multiplier)))])
+    if abs(rho.imag) <= 1e-12 * abs(rho):
+        rho = complex(rho.real)
+    v = product_eigenvector(F, rho)
     v = v * np.exp(-1j * np.angle(v[int(np.argmax(np.abs(v)))]))
-    v = v.real
+    v = np.real(v)
     n = hb.n_dof
     v = v / np.linalg.norm(np.concatenate([v[:n], v[n:] / omega_b]))
     return v * np.sign(v[int(np.argmax(np.abs(v)))])

@@ -316,3 +316,84 @@ def product_spectrum(F: np.ndarray, log_abs_determinant: np.ndarray | None = Non
                            phase=phase.reshape(lead + (N,)),
                            log_abs_determinant=np.asarray(log_abs_determinant, float),
                            converged=converged.reshape(lead), sweeps=int(sweeps))
+
+
+EIGENVECTOR_SHIFT = 1e-10
+"""Relative shift of the multiplier in :func:`product_eigenvector`'s inverse iteration: the
+cyclic system is solved at ρ·(1 + shift) (+ shift where ρ = 0), near singular but never
+exactly, so its factorisation has no zero pivot; the other directions shrink by ≈ shift over
+their multipliers' distance per iteration."""
+
+EIGENVECTOR_ITERATIONS = 3
+"""Inverse iterations of :func:`product_eigenvector` (one is enough at the shift above unless
+two multipliers lie within ≈ 1e-5 of each other relative)."""
+
+
+def product_eigenvector(F: np.ndarray, multiplier: complex, collapse: bool = True) -> np.ndarray:
+    """The eigenvector of F_m ··· F_1 for an eigenvalue ρ, from the factors, without forming
+    the product.
+
+    The eigenvector x₀ of Φ = F_m···F_1 (Φ·x₀ = ρ·x₀) and its images x_k = F_k·x_{k−1} are the
+    null vector of the cyclic (lifted) system
+
+        F_k·x_{k−1} − x_k = 0   (k = 1 … m−1),    F_m·x_{m−1} − ρ·x₀ = 0,
+
+    whose blocks are the well-conditioned factors themselves: its solution is accurate to a few
+    ε per factor whatever the spread of the spectrum (the formed Φ's eigenvector of a
+    multiplier far below |ρ_max| carries an error ≈ ε·|ρ_max| over the gap). This is the
+    periodic eigenvector problem of the periodic Schur form (Bojanczyk, Golub & Van Dooren
+    1992; Lust 2001, the lifted formulation): the null vector is found by inverse iteration
+    on the sparse cyclic matrix at ρ shifted by ``EIGENVECTOR_SHIFT``.
+
+    Parameters
+    ----------
+    F : numpy.ndarray
+        (m, N, N) factors, F[0] applied first.
+    multiplier : complex
+        ρ, an eigenvalue of the product (e.g. from :func:`product_spectrum`) [-].
+    collapse : bool
+        Multiply well-conditioned runs of factors first (:func:`collapse_steps`).
+
+    Returns
+    -------
+    numpy.ndarray
+        (N,) x₀ of unit 2-norm (complex when ρ or the factors are; for a real ρ, real), its
+        largest entry positive real.
+    """
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.linalg import splu
+
+    F = np.asarray(F)
+    if F.ndim != 3 or F.shape[-1] != F.shape[-2]:
+        raise ValueError(f"factors must be (m, N, N), got {F.shape}")
+    if collapse:
+        F = collapse_steps(F[None])[0]
+    m, N = F.shape[0], F.shape[-1]
+    rho = complex(multiplier)
+    real = rho.imag == 0.0 and np.isrealobj(F)
+    dtype = float if real else complex
+    shifted = rho * (1.0 + EIGENVECTOR_SHIFT) if rho != 0 else EIGENVECTOR_SHIFT
+    if real:
+        shifted = shifted.real
+    # block row k: F_k at block column k, −I (−ρ̂·I on the last row) at column k+1 (mod m)
+    ii, jj = np.meshgrid(np.arange(N), np.arange(N), indexing="ij")
+    rows = [(k * N + ii).ravel() for k in range(m)]
+    cols = [(k * N + jj).ravel() for k in range(m)]
+    vals = [F[k].ravel().astype(dtype) for k in range(m)]
+    diag = np.arange(N)
+    for k in range(m):
+        rows.append(k * N + diag)
+        cols.append(((k + 1) % m) * N + diag)
+        vals.append(np.full(N, -(shifted if k == m - 1 else 1.0), dtype=dtype))
+    A = coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                   shape=(m * N, m * N)).tocsc()
+    lu = splu(A)
+    z = np.linspace(1.0, 2.0, m * N).astype(dtype)  # a start with a part along any vector
+    for _ in range(EIGENVECTOR_ITERATIONS):
+        z = lu.solve(z)
+        z = z / np.linalg.norm(z)
+    x = z[:N]
+    x = x / np.linalg.norm(x)
+    i = int(np.argmax(np.abs(x)))
+    x = x * (np.conj(x[i]) / abs(x[i]))
+    return x.real if real else x

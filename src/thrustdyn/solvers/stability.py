@@ -1261,7 +1261,7 @@ def monodromy_magnus_saltation(hb: HarmonicBalance, point: np.ndarray,
     numpy.ndarray
         (2n, 2n) Φ(T) in the balanced state [-] (the multipliers of the physical one).
     """
-    F, stops, salts, _ = _saltation_steps(hb, point, n_steps)
+    F, stops, salts, _, _ = _saltation_steps(hb, point, n_steps)
     n2 = F.shape[-1]
     Phi = np.eye(n2)
     start = 0
@@ -1296,19 +1296,57 @@ def magnus_saltation_step_matrices(hb: HarmonicBalance, point: np.ndarray,
     log_determinant : float
         ln det Φ(T) = Σ_k tr Ω_k [-] (det S = 1: S − I has a zero diagonal).
     """
-    F, stops, salts, logdet = _saltation_steps(hb, point, n_steps)
+    F, stops, salts, logdet, _ = _saltation_steps(hb, point, n_steps)
+    return _factors_with_saltations(F, stops, salts), logdet
+
+
+def _factors_with_saltations(F, stops, salts):
+    """The steps F with each saltation matrix inserted after the steps it follows."""
     parts, start = [], 0
     for k, S in zip(stops, salts):
         parts.append(F[start:k])
         parts.append(S[None])
         start = k
     parts.append(F[start:])
-    return np.concatenate(parts, axis=0), logdet
+    return np.concatenate(parts, axis=0)
+
+
+def magnus_physical_step_matrices(hb: HarmonicBalance, point: np.ndarray,
+                                  n_steps: int | None = None) -> np.ndarray:
+    """The factors of :func:`magnus_saltation_step_matrices` (the Magnus steps, with the
+    saltation matrix of each jump crossing in its place) in the physical state (x, v).
+
+    The Magnus steps act on the balanced state w = D·(x, v), D = diag(κ·I, I/ω); the factors
+    here are D⁻¹·F_k·D, whose ordered product is the physical Φ(T): the same multipliers, and
+    the eigenvectors of the state (x, v) (e.g. a critical Floquet vector for branch switching,
+    solvers.product_spectrum.product_eigenvector).
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (a second-order system).
+    point : numpy.ndarray
+        (m+1,) point y = (q, ω): coefficients [m] then ω [rad/s].
+    n_steps : int, optional
+        Uniform steps per period before the crossings are added (default_magnus_steps).
+
+    Returns
+    -------
+    numpy.ndarray
+        (steps + crossings, 2n, 2n) in the order applied, the first first [-, s, 1/s in the
+        off-diagonal blocks].
+    """
+    F, stops, salts, _, kappa = _saltation_steps(hb, point, n_steps)
+    F = _factors_with_saltations(F, stops, salts)
+    n, w = hb.n_dof, float(np.asarray(point, float)[-1])
+    d = np.concatenate([np.full(n, kappa), np.full(n, 1.0 / w)])
+    return F * (d[None, None, :] / d[None, :, None])
 
 
 def _saltation_steps(hb, point, n_steps):
     """The Magnus steps on the grid refined at the crossings, the step index after which each
-    saltation matrix applies, those matrices and Σ tr Ω_k (monodromy_magnus_saltation)."""
+    saltation matrix applies, those matrices, Σ tr Ω_k (monodromy_magnus_saltation) and the
+    balance κ of the state (κ·y, dy/dτ)."""
     from thrustdyn.solvers.saltation import jump_crossings, saltation_matrix
     from thrustdyn.solvers.system import force_jumps
 
@@ -1351,7 +1389,7 @@ def _saltation_steps(hb, point, n_steps):
         S = np.eye(2 * n)
         S[n:, :n] = saltation_matrix(hb._M, c)[n:, :n] / (w * kappa)
         salts.append(S)
-    return F, stops, salts, float(np.trace(Omega, axis1=-2, axis2=-1).sum())
+    return F, stops, salts, float(np.trace(Omega, axis1=-2, axis2=-1).sum()), kappa
 
 
 
