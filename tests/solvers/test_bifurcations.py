@@ -191,3 +191,24 @@ def test_critical_floquet_vector_below_a_much_larger_multiplier(doubling):
     formed = V[:, int(np.argmin(np.abs(lam + 1.0)))].real
     formed /= np.linalg.norm(np.concatenate([formed[:2], formed[2:] / w]))
     assert 1.0 - abs(formed @ exact) / np.linalg.norm(formed) / np.linalg.norm(exact) > 1e-5
+
+
+def test_event_steady_state_classifies_the_period_two_orbit(doubling, period_two):
+    """The generic event-located steady state (solvers.event_steady_state) from near the
+    period-2 HB orbit at Ω = 2.7: periodic of period 2, its line at Ω/2 and its amplitude
+    those of the HB orbit; the piecewise oscillator's kink is its event."""
+    from thrustdyn.solvers.event_steady_state import event_steady_state
+
+    s = doubling[0]
+    i = int(np.argmin(np.abs(period_two.excitation_frequency_rad_s - 2.7)))
+    W, C = period_two.excitation_frequency_rad_s[i], period_two.coefficients[i]
+    x0, v0 = start_state(C, W, 2)
+    st = event_steady_state(s, W, [x0 + 1e-3], [v0], transient_periods=150,
+                            section_periods=16, periodic_tol=1e-5, rtol=1e-10, atol_m=1e-13)
+    assert (st.state.kind, st.state.period) == ("periodic", 2)
+    half = [L for L in st.state.lines if L.kind == "sub-harmonic" and L.order == (1, 2)]
+    assert half and half[0].amplitude == pytest.approx(np.linalg.norm(C[1:3, 0]), rel=1e-3)
+    b2 = FourierBasis(2 * H, 16 * 2 * H)
+    x = (b2.E @ C)[:, 0]
+    assert st.amplitude_m == pytest.approx(np.ptp(x) / 2, rel=1e-3)
+    assert st.crossings_per_period == pytest.approx(1.0)  # one contact per period, 2 crossings

@@ -361,7 +361,9 @@ def aft_summary(case, cs, r) -> dict:
     at most ``FRF_AFT_REFINED`` points refined by raising H and N); where the model is one
     mass on one bearing law (a one-bearing case, the thrust on the shaft), the worst
     unresolved point's steady state by event-located time integration through the law's
-    jumps (studies.collar_motion.collar_steady_state), started on its HB orbit at t = 0.
+    jumps (studies.collar_motion.collar_steady_state), otherwise of the case's axial system
+    with its declared jump surfaces as events (solvers.event_steady_state), started on its
+    HB orbit at t = 0; the response's regime is then that integration's.
 
     Parameters
     ----------
@@ -376,7 +378,11 @@ def aft_summary(case, cs, r) -> dict:
         ``unresolved_frequency_Hz``, ``refined`` (per refined point: ``frequency_Hz``,
         ``harmonics``, ``n_samples``, ``residual``, ``resolved``), ``time_integration`` (None
         or: ``frequency_Hz``, ``kind``, ``period``, ``lyapunov_exponent_1_s``,
-        ``amplitude_um``, ``mean_um``, ``lines``) and ``note``.
+        ``amplitude_um``, ``mean_um``, ``lines``, ``method``), ``regime`` (None, or the time
+        integration's label of the worst unresolved point: "period-k", "quasi-periodic",
+        "chaotic"), ``regime_method`` ("harmonic balance": the response's stability and
+        bifurcations stand; "time integration": its regime is the integration's) and
+        ``note``.
     """
     import numpy as np
 
@@ -397,40 +403,60 @@ def aft_summary(case, cs, r) -> dict:
                         "harmonics": int(res.harmonics[i]), "n_samples": int(res.n_samples[i]),
                         "residual": float(res.refined_residual[i]),
                         "resolved": bool(res.resolved[i])} for i in refined],
-           "time_integration": None, "note": ""}
+           "time_integration": None, "regime": None, "regime_method": "harmonic balance",
+           "note": ""}
     if not res.unresolved.size:
         out["note"] = "every point balances between its AFT samples"
         return out
-    if len(cs.laws) != 1 or cs.load_mode != "shaft" or cs.kind != "one-mass":
-        out["note"] = ("not integrated in time: the model is not one mass on one bearing law "
-                       "(two bearings and the loader)")
-        return out
-    from thrustdyn.studies.collar_motion import collar_steady_state
-
     i = int(res.unresolved[np.argmax(res.dense_residual[res.unresolved])])
     w, C = float(r.omega_rad_s[i]), r.coefficients_m[i]
     b = FourierBasis(r.harmonics, r.n_samples)
     u0, du0 = b.E[0] @ C, w * (b.E[0] @ (b.D @ C))
     pos = cs.system.collar_positions
+    one_mass = len(cs.laws) == 1 and cs.load_mode == "shaft" and cs.kind == "one-mass"
     try:
-        st = collar_steady_state(next(iter(cs.laws.values())), float(case.rotor.mass_kg),
-                                 float(cs.static_load_N), float(cs.excitation_N), w,
-                                 float(pos(u0)[0, 0]), transient_periods=40,
-                                 section_periods=16, lyapunov_periods=10, rtol=1e-7,
-                                 start_velocity_m_s=float(pos(du0)[0, 0] - pos(0.0 * du0)[0, 0]))
+        if one_mass:
+            from thrustdyn.studies.collar_motion import collar_steady_state
+
+            st = collar_steady_state(
+                next(iter(cs.laws.values())), float(case.rotor.mass_kg),
+                float(cs.static_load_N), float(cs.excitation_N), w, float(pos(u0)[0, 0]),
+                transient_periods=40, section_periods=16, lyapunov_periods=10, rtol=1e-7,
+                start_velocity_m_s=float(pos(du0)[0, 0] - pos(0.0 * du0)[0, 0]))
+            method = "one mass on its bearing law (studies.collar_motion)"
+            offset = 0.0
+        else:
+            from thrustdyn.solvers.event_steady_state import event_steady_state
+
+            n = int(cs.system.n_dof)
+            base = float(pos(np.zeros(n))[0, 0])
+            collar = np.array([float(pos(e)[0, 0]) - base for e in np.eye(n)])  # affine map
+            st = event_steady_state(cs.system, w, u0, du0, output=collar,
+                                    transient_periods=40, section_periods=16,
+                                    lyapunov_periods=10, rtol=1e-7)
+            method = ("the case's axial system, its declared jump surfaces as events "
+                      "(solvers.event_steady_state)")
+            offset = base
     except ThrustdynError as error:
         out["note"] = f"time integration failed: {str(error).splitlines()[0]}"
         return out
     s = st.state
     out["time_integration"] = {
-        "frequency_Hz": st.frequency_Hz, "kind": s.kind, "period": int(s.period),
+        "frequency_Hz": rad_s_to_hz(w), "kind": s.kind, "period": int(s.period),
         "lyapunov_exponent_1_s": (float(s.lyapunov_exponent) if np.isfinite(s.lyapunov_exponent)
                                   else None),
-        "amplitude_um": float(m_to_um(st.amplitude_m)), "mean_um": float(m_to_um(st.mean_m)),
+        "amplitude_um": float(m_to_um(st.amplitude_m)),
+        "mean_um": float(m_to_um(st.mean_m + offset)),
         "lines": [{"frequency_Hz": float(L.frequency_Hz), "amplitude_um": float(m_to_um(
-            L.amplitude)), "kind": L.kind} for L in s.lines]}
+            L.amplitude)), "kind": L.kind} for L in s.lines],
+        "method": method}
+    from thrustdyn.solvers.event_steady_state import steady_state_regime
+
+    out["regime"] = steady_state_regime(s)
+    out["regime_method"] = "time integration"
     out["note"] = ("the worst unresolved point integrated in time through the law's jumps "
-                   "(events), started on its HB orbit")
+                   "(events), started on its HB orbit; the response's regime there is the time "
+                   "integration's")
     return out
 
 

@@ -467,7 +467,7 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
     yield "nonsmooth_backbones.png", fig
 
     nc = len(data.cases)
-    colours = ["0.85", "C2", "C3", "C4", "C0", "C1", "0.4", "C5"]
+    colours = ["0.85", "C2", "C3", "C4", "C0", "C1", "0.4", "C5", "C6", "C8", "C9"]
     fig, axes = plt.subplots(nc, n_arr, figsize=(11, 2.4 * nc + 1.2), squeeze=False,
                              constrained_layout=True)
     handles, shown = [], set()

@@ -180,3 +180,24 @@ def test_multipliers_across_a_relative_jump_match_time_integration(orientation):
     err, err_plain = np.max(np.abs(mu - exact)), np.max(np.abs(plain - exact))
     assert err < 2e-2
     assert err_plain > 10 * err
+
+
+def test_event_steady_state_through_the_relative_jump():
+    """The two-mass chain with the film between its masses, integrated with the relative jump
+    as its event (solvers.event_steady_state): periodic of period 1, on the HB orbit (the
+    relative displacement's amplitude), and crossing the jump twice a period."""
+    from thrustdyn.solvers.event_steady_state import event_steady_state
+
+    ch = chain(1, disc_on_film=True, amplitude_N=A_RELATIVE)
+    w = OMEGA_RELATIVE
+    hb, q = _orbit(ch, w)
+    Q = q.reshape(-1, 2)
+    jump = force_jumps(ch)[0]
+    c = jump.surface_normal(2)
+    y0 = hb.basis.E[0] @ Q, w * (hb.basis.E[0] @ (hb.basis.D @ Q))
+    st = event_steady_state(ch, w, *y0, output=c, transient_periods=60, section_periods=8,
+                            max_period=2, rtol=1e-10, atol_m=1e-13)
+    assert (st.state.kind, st.state.period) == ("periodic", 1)
+    rel = hb.basis.E @ Q @ c
+    assert st.amplitude_m == pytest.approx(np.ptp(rel) / 2, rel=1e-2)
+    assert st.crossings_per_period == pytest.approx(2.0)

@@ -703,7 +703,12 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
         "is det Φ = exp(−∮ C/m dt) along the orbit, exact for the steps as Σ tr Ω_k; "
         "`liouville_gap` in nonsmooth.nc); a response that misses it by more "
         "than an order of magnitude is named in the warnings: its stability and the "
-        "bifurcations located from it are not trustworthy. Rows list only "
+        "bifurcations located from it are not trustworthy. A response whose orbits do not "
+        "balance between their AFT samples (they cross a jump of the law) takes its regime "
+        "from the steady state integrated in time through the jumps at its worst point, "
+        "started on that orbit (the next table, 'HB not resolved'): period-1, or period-k, "
+        "quasi-periodic or chaotic '(time integration)'; `regime_method` in nonsmooth.nc says "
+        "which regimes come from harmonic balance and which from time integration. Rows list only "
         "regimes other than period-1. "
         f"CPU of the stage in this run: {data.cpu_seconds:.0f} s (curves from the cache)."
         + failed, rows)]

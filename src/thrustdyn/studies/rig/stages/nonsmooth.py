@@ -47,8 +47,18 @@ from thrustdyn.units import hz_to_rad_s, kn_to_n, m_to_um, n_to_kn, rad_s_to_hz,
 STUDIES = ("load", "clearance", "speed")
 """Table 4 studies whose nominal points are computed (temperature = clearance's point)."""
 REGIMES = ("no curves", "period-1", "period-doubling", "neimark-sacker", "held on the stop",
-           "lifts off the stop", "no response", "unstable period-1")
-"""Response regime codes (the ``regime`` variable indexes this tuple)."""
+           "lifts off the stop", "no response", "unstable period-1",
+           "period-k (time integration)", "quasi-periodic (time integration)",
+           "chaotic (time integration)")
+"""Response regime codes (the ``regime`` variable indexes this tuple). A response with points
+that do not balance between their AFT samples takes its regime from the event-located time
+integration at its worst point (``REGIME_METHODS``): period-1, or one of the last three."""
+REGIME_METHODS = ("harmonic balance", "time integration", "harmonic balance, not integrated")
+"""How a response's regime was found (the ``regime_method`` variable indexes this tuple):
+harmonic balance with Floquet stability (every point balanced between its AFT samples, or
+no HB response); the steady state by event-located time integration at the response's worst
+unresolved point (its HB orbit crosses a jump of the law); or harmonic balance although some
+points are unresolved, because that integration failed."""
 LINES = ("1X", "pad passing")
 RIG_FLOW_L_MIN = 166.6
 """The rig's supply per bearing [l/min] (the flow stage's rig point)."""
@@ -58,9 +68,10 @@ AFT_REFINED_PER_RESPONSE = 1
 """Points of a response whose AFT refinement is tried (the largest check residual first;
 solvers.adaptive_harmonics.resolve_response): the others that miss stay unresolved (a
 refinement to H 63, N 4096 costs about a second of CPU on the one-mass model)."""
-UNRESOLVED_INTEGRATIONS_PER_CASE = 1
+UNRESOLVED_INTEGRATIONS_PER_CASE = None
 """Responses per case whose worst unresolved point is integrated in time (those with the
-largest AFT check residual; each integration costs about as much as a lift-off point)."""
+largest AFT check residual first; each integration costs about as much as a lift-off point);
+None: every response with unresolved points (their regimes are the integrations')."""
 LIOUVILLE_ORDERS = 1.0
 """Largest Liouville gap [orders of magnitude] of a response whose stability is trusted."""
 LIFT_OFF_PERIODS = (40, 16, 10)
@@ -105,10 +116,11 @@ class LiftOffMotion:
                f", largest Lyapunov exponent {st.lyapunov_exponent:.3g} 1/s")
         lines = ", ".join(f"{ln.frequency_Hz:.1f} Hz ({ln.kind}, {m_to_um(ln.amplitude):.3g} µm)"
                           for ln in st.lines[:3])
+        off = ("" if not np.isfinite(r.off_film_fraction) else
+               f", {100 * r.off_film_fraction:.0f} % of the time off the loaded film")
         return (f"forcing at {r.frequency_Hz:g} Hz: {kind}{lam}; collar amplitude "
                 f"{m_to_um(r.amplitude_m):.3g} µm (0-pk, half peak-to-peak) about "
-                f"{m_to_um(r.mean_m):.4g} µm, {100 * r.off_film_fraction:.0f} % of the time "
-                f"off the loaded film; lines {lines}")
+                f"{m_to_um(r.mean_m):.4g} µm{off}; lines {lines}")
 
 
 @dataclass(frozen=True)
@@ -190,6 +202,9 @@ class NonsmoothData:
         (case, arrangement, flow, load) the response's points that do not balance between
         their AFT samples (above AFT_CHECK_TOL after the refinement of H and N, or not
         refined: ``AFT_REFINED_PER_RESPONSE``) (-1: no response).
+    regime_method : numpy.ndarray or None
+        (case, arrangement, flow, load) int, index into ``REGIME_METHODS``: where each regime
+        comes from.
     """
 
     cases: tuple
@@ -228,6 +243,7 @@ class NonsmoothData:
     liouville_orders: float = 1.0
     aft_residual: np.ndarray | None = None
     aft_unresolved: np.ndarray | None = None
+    regime_method: np.ndarray | None = None
 
     def to_dataset(self) -> xr.Dataset:
         """The arrays with their coordinates and units."""
@@ -274,6 +290,15 @@ class NonsmoothData:
                         "long_name": "points of the response not resolved in the AFT "
                         "(residual between the samples above the tolerance after raising H "
                         "and N), -1: no response", "tolerance": self._aft_tol()})}),
+                **({} if self.regime_method is None else {
+                    "regime_method": (grid, self.regime_method.astype(np.int8), {
+                        "flag_values": list(range(len(REGIME_METHODS))),
+                        "flag_meanings": " ".join(m.replace(", ", "_").replace(" ", "_")
+                                                  for m in REGIME_METHODS),
+                        "long_name": "how the regime was found: harmonic balance with "
+                        "Floquet stability, or the steady state by event-located time "
+                        "integration at the response's worst point not balanced between its "
+                        "AFT samples (started on its HB orbit)"})}),
                 **({} if self.runout_on_stop is None else {
                     "runout_on_stop": (bgrid, self.runout_on_stop.astype(np.int8), {
                         "long_name": "1: the collar rests on the film's end (inside the "
@@ -355,7 +380,7 @@ class NonsmoothData:
         out = {}
         for i, case in enumerate(self.cases):
             for j, arr in enumerate(self.arrangements):
-                for code in (2, 3, 7, 4, 5, 6):
+                for code in (2, 3, 7, 8, 9, 10, 4, 5, 6):
                     pts = [[float(self.loads_kN[m]), float(self.flows_l_min[k])]
                            for k in range(len(self.flows_l_min))
                            for m in range(len(self.loads_kN)) if self.regime[i, j, k, m] == code]
@@ -576,12 +601,12 @@ def _no_response_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A
 def _unresolved_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A0, failures):
     """The steady state by time integration at the worst point of the responses that do not
     balance between their AFT samples (resolve_response; per case the
-    ``UNRESOLVED_INTEGRATIONS_PER_CASE`` with the largest check residual), at that point's
-    forcing frequency,
-    started on its HB orbit at t = 0 (the collar's position and velocity in the law's
-    coordinate): the rotor mass on the case's bearing law (studies.collar_motion, a
-    one-bearing case with the thrust on the shaft). A case with two bearings and the loader
-    is not one mass on one law: not integrated (a failure line says so).
+    ``UNRESOLVED_INTEGRATIONS_PER_CASE`` with the largest check residual, None: all), at that
+    point's forcing frequency, started on its HB orbit at t = 0. A one-bearing case (the
+    thrust on the shaft) integrates the rotor mass on the bearing's law in the law's
+    coordinate (studies.collar_motion); a case with two bearings and the loader integrates
+    its axial system with the declared jump surfaces as events
+    (solvers.event_steady_state), the collar's position as the output.
 
     Returns
     -------
@@ -589,8 +614,9 @@ def _unresolved_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A0
         With origin ``ORIGINS[2]``.
     """
     from thrustdyn.errors import ThrustdynError
+    from thrustdyn.solvers.event_steady_state import event_steady_state
     from thrustdyn.solvers.fourier import FourierBasis
-    from thrustdyn.studies.collar_motion import collar_steady_state
+    from thrustdyn.studies.collar_motion import CollarSteadyState, collar_steady_state
     from thrustdyn.studies.rig.stages.flow import ARRANGEMENTS
 
     out = []
@@ -602,25 +628,42 @@ def _unresolved_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A0
         f = float(rad_s_to_hz(w))
         where = (f"{TABLE4_TITLES[STUDIES[c]]}, {ARRANGEMENTS[j]}, {flows[k]:g} l/min, "
                  f"{loads[m]:g} kN, HB not resolved at {f:.4g} Hz")
-        if not one_bearing[c]:
-            failures.append(f"{where}: not integrated in time (two bearings and the loader: "
-                            "not one mass on one law)")
-            continue
         b = FourierBasis((C.shape[0] - 1) // 2, n_samples)
         u0, du0 = b.E[0] @ C, w * (b.E[0] @ (b.D @ C))
-        x0 = float(system.collar_positions(u0)[0, 0])
-        v0 = float(system.collar_positions(du0)[0, 0] - system.collar_positions(0.0 * du0)[0, 0])
         try:
-            r = collar_steady_state(lift_laws[(c, j, k)], mass_kg, kn_to_n(loads[m]), A0, w, x0,
-                                    transient_periods=LIFT_OFF_PERIODS[0],
-                                    section_periods=LIFT_OFF_PERIODS[1],
-                                    lyapunov_periods=LIFT_OFF_PERIODS[2], rtol=1e-7,
-                                    start_velocity_m_s=v0)
+            if one_bearing[c]:
+                x0 = float(system.collar_positions(u0)[0, 0])
+                v0 = float(system.collar_positions(du0)[0, 0]
+                           - system.collar_positions(0.0 * du0)[0, 0])
+                r = collar_steady_state(lift_laws[(c, j, k)], mass_kg, kn_to_n(loads[m]), A0,
+                                        w, x0, transient_periods=LIFT_OFF_PERIODS[0],
+                                        section_periods=LIFT_OFF_PERIODS[1],
+                                        lyapunov_periods=LIFT_OFF_PERIODS[2], rtol=1e-7,
+                                        start_velocity_m_s=v0)
+            else:
+                n = int(system.n_dof)
+                base = float(system.collar_positions(np.zeros(n))[0, 0])
+                collar = np.array([float(system.collar_positions(e)[0, 0]) - base
+                                   for e in np.eye(n)])  # the affine map's coefficients
+                st = event_steady_state(system, w, u0, du0, output=collar,
+                                        transient_periods=LIFT_OFF_PERIODS[0],
+                                        section_periods=LIFT_OFF_PERIODS[1],
+                                        lyapunov_periods=LIFT_OFF_PERIODS[2], rtol=1e-7)
+                r = CollarSteadyState(f, st.state, st.amplitude_m, st.mean_m + base,
+                                      float("nan"), st.crossings_per_period)
         except ThrustdynError as error:
             failures.append(f"{where}: {_short(error)}")
             continue
         out.append(LiftOffMotion(c, int(j), float(flows[k]), float(loads[m]), r, ORIGINS[2]))
     return tuple(out)
+
+
+def regime_of_steady_state(state) -> int:
+    """The ``REGIMES`` code of a steady state classified by time integration
+    (solvers.steady_state.SteadyState): period-1, period-k (k > 1), quasi-periodic or chaotic."""
+    if state.kind == "periodic":
+        return 1 if int(state.period) == 1 else REGIMES.index("period-k (time integration)")
+    return REGIMES.index(f"{state.kind} (time integration)")
 
 
 def liouville_gap(system, response, n_samples: int = 256) -> float:
@@ -900,8 +943,17 @@ def compute(sim) -> NonsmoothData:
     lift += _no_response_motion(no_response, lift_laws, [len(sc.bearings) == 1 for sc in cases],
                                 loads, flows, mass, A0,
                                 tuple(float(f) for f in s.lift_off_frequencies_Hz), failures)
-    lift += _unresolved_motion(unresolved, lift_laws, [len(sc.bearings) == 1 for sc in cases],
-                               loads, flows, mass, A0, failures)
+    integrated = _unresolved_motion(unresolved, lift_laws,
+                                    [len(sc.bearings) == 1 for sc in cases], loads, flows, mass,
+                                    A0, failures)
+    lift += integrated
+    method = np.zeros(regime.shape, int)  # REGIME_METHODS: harmonic balance
+    for p in unresolved:
+        method[p[:4]] = 2  # unresolved: harmonic balance unless integrated below
+    for r in integrated:  # the regime of a response with unresolved points: the integration's
+        at = (r.case, r.arrangement, flows.index(r.flow_l_min), list(loads).index(r.load_kN))
+        regime[at] = regime_of_steady_state(r.result.state)
+        method[at] = 1
     sim.add_warnings(failures)
     return NonsmoothData(
         cases=tuple(TABLE4_TITLES[st] for st in STUDIES), bearings=tuple(labels),
@@ -914,7 +966,7 @@ def compute(sim) -> NonsmoothData:
         runout_moment_Nm=ro_M, runout_response_um=ro_x, runout_frequency_Hz=ro_f,
         period2_stable_um=env2, period2_unstable_um=env2_u, lift_off=lift,
         runout_on_stop=on_stop, liouville_gap=liou, liouville_orders=LIOUVILLE_ORDERS,
-        aft_residual=aft_rho, aft_unresolved=aft_un,
+        aft_residual=aft_rho, aft_unresolved=aft_un, regime_method=method,
         failures=tuple(failures),
         cpu_seconds=float(time.process_time() - t0))
 

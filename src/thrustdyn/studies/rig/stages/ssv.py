@@ -285,6 +285,14 @@ def nonsmooth_window(ds, case_title: str, arrangement: str, flow: float, load: f
                          evidence=why, discriminating_test=DISCRIMINATING_TESTS[NAME],
                          reason="the period-2 branch's amplitude is not continued in the "
                                 "nonsmooth stage's scan")
+    if regime.endswith("(time integration)"):  # an unresolved HB response, integrated
+        return Mechanism(NAME, True, frequency_Hz=None, amplitude_um=None,
+                         details={"kind": regime, "forcing": "excitation",
+                                  "source": "nonsmooth stage"},
+                         evidence=why, discriminating_test=DISCRIMINATING_TESTS[NAME],
+                         reason="the steady state by time integration at the response's worst "
+                                "point not balanced by harmonic balance (its line in the "
+                                "nonsmooth stage's lift-off table)")
     if regime == "neimark-sacker":
         return Mechanism(NAME, True, frequency_Hz=float(ds["second_frequency"].values[at]),
                          amplitude_um=None,

@@ -1,0 +1,197 @@
+"""The steady state of any forced second-order system, by time integration that locates its
+declared switching surfaces as events, classified from its Poincaré section.
+
+For M·x'' + f(x, x') = f_s + f_e·sin Ωt + f_c·cos Ωt (solvers.system) whose f jumps on the
+surfaces c·x = x_j (``force_jumps``: one DOF's position, or a relative one such as a film
+between two moving masses) and kinks on x_d = x_k (``force_kinks``), the integration
+(solvers.event_integration.integrate_with_events) stops on every crossing of those surfaces, so
+no step straddles a discontinuity of f or of its Jacobian. After ``transient_periods`` forcing
+periods the state is sampled once a period (the stroboscopic Poincaré section, all positions
+and velocities over Ω, centred and scaled by the output's peak-to-peak) and classified by
+solvers.steady_state.classify_poincare_set: periodic of period k, quasi-periodic (a closed
+curve), or chaotic (a spread set with a positive largest Lyapunov exponent, estimated only
+where the section is not periodic: Benettin's two trajectories over one period each,
+solvers.steady_state.largest_lyapunov_exponent). The spectrum is that of an output c_o·x.
+
+It is the one-mass collar integration (studies.collar_motion, which integrates the rotor on its
+bearing law with its own scalar path and rest on a jump) for the system contract: any model,
+its declared surfaces as the events.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from thrustdyn.errors import InputError, ThrustdynError
+from thrustdyn.solvers.event_integration import integrate_with_events
+from thrustdyn.solvers.steady_state import (
+    SteadyState, classify_poincare_set, largest_lyapunov_exponent, spectral_lines,
+)
+from thrustdyn.solvers.system import force_jumps, force_kinks
+
+
+@dataclass(frozen=True)
+class EventSteadyState:
+    """The steady state a forced system reaches (:func:`event_steady_state`).
+
+    Attributes
+    ----------
+    omega_rad_s : float
+        Ω [rad/s].
+    state : SteadyState
+        Kind, period k in forcing periods, Lyapunov exponent [1/s] (nan where the section is
+        periodic), lines of the output [m].
+    amplitude_m : float
+        Half the output's peak-to-peak over the section window [m].
+    mean_m : float
+        Mean of the output over the window [m].
+    crossings_per_period : float
+        Crossings of the declared surfaces per forcing period over the window [-].
+    """
+
+    omega_rad_s: float
+    state: SteadyState
+    amplitude_m: float
+    mean_m: float
+    crossings_per_period: float
+
+
+def steady_state_regime(state) -> str:
+    """The regime label of a classified steady state (solvers.steady_state.SteadyState):
+    "period-k" for a periodic one (k in forcing periods), else its kind ("quasi-periodic",
+    "chaotic").
+
+    Parameters
+    ----------
+    state : SteadyState
+
+    Returns
+    -------
+    str
+    """
+    return f"period-{int(state.period)}" if state.kind == "periodic" else str(state.kind)
+
+
+def switching_surfaces(system):
+    """e(x) -> (m, N): the values c·x − x_j of a system's declared jump surfaces, then
+    x_d − x_k of its kinks, for (n, N) positions (the events of the integration).
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+
+    Returns
+    -------
+    callable
+    """
+    jumps, kinks = force_jumps(system), force_kinks(system)
+
+    def edges(x):
+        x = np.asarray(x, float)
+        rows = [jump.surface_series(x.T) - float(jump.position_m) for jump in jumps]
+        rows += [x[int(k.dof)] - float(k.position_m) for k in kinks]
+        return np.array(rows).reshape(len(rows), x.shape[1])
+
+    return edges
+
+
+def event_steady_state(system, omega_rad_s: float, x0_m, v0_m_s, output=None,
+                       transient_periods: int = 40, section_periods: int = 16,
+                       max_period: int = 4, samples_per_period: int = 32,
+                       periodic_tol: float = 1e-4, lyapunov_periods: int = 10,
+                       rtol: float = 1e-8, atol_m: float = 1e-12) -> EventSteadyState:
+    """Integrate a forced system through its declared surfaces and classify its steady state.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        A second-order system (no ``first_order_dofs``).
+    omega_rad_s : float
+        Ω [rad/s] > 0.
+    x0_m, v0_m_s : array_like
+        (n,) start state at t = 0 [m], [m/s].
+    output : array_like, optional
+        (n,) coefficients c_o of the output c_o·x whose amplitude and lines are reported
+        (default: the first DOF).
+    transient_periods : int
+        Forcing periods left out before the section (≥ 0).
+    section_periods : int
+        Periods of the section window; at least 4·``max_period``, else an InputError.
+    max_period : int
+        Largest period k told apart (≥ 1).
+    samples_per_period : int
+        Output samples per period (the spectrum's), ≥ 4.
+    periodic_tol : float
+        Relative tolerance of the periodicity test on the section.
+    lyapunov_periods : int
+        Renormalisation intervals of the Lyapunov estimate (one period each), used only when
+        the section is not periodic.
+    rtol, atol_m : float
+        Integrator tolerances (atol on positions [m]; velocities get atol_m·Ω).
+
+    Returns
+    -------
+    EventSteadyState
+
+    Raises
+    ------
+    InputError
+        For Ω ≤ 0, a window too short to resolve ``max_period``, an output of the wrong size or
+        a system with first-order DOFs (integrate_with_events).
+    ConvergenceError
+        If the integrator fails.
+    """
+    W = float(omega_rad_s)
+    if not W > 0:
+        raise InputError("omega_rad_s", omega_rad_s, "must be > 0")
+    if int(max_period) != max_period or max_period < 1:
+        raise InputError("max_period", max_period, "must be an integer >= 1")
+    if section_periods < 4 * max_period:
+        raise InputError("section_periods", section_periods,
+                         f"shorter than the 4·{max_period} periods needed to resolve period "
+                         f"{max_period}")
+    if int(samples_per_period) < 4:
+        raise InputError("samples_per_period", samples_per_period, "must be >= 4")
+    n = int(system.n_dof)
+    c_out = np.eye(n)[0] if output is None else np.asarray(output, float).reshape(-1)
+    if c_out.size != n:
+        raise InputError("output", c_out.size, f"must have {n} coefficients")
+    edges = switching_surfaces(system)
+    T = 2.0 * np.pi / W
+    n_t, n_s, sp = int(transient_periods), int(section_periods), int(samples_per_period)
+    t_eval = n_t * T + np.arange(n_s * sp + 1) * (T / sp)
+    atol = np.concatenate([np.full(n, atol_m), np.full(n, atol_m * W)])
+    r = integrate_with_events(system, (0.0, float(t_eval[-1])), x0_m, v0_m_s, edges, W,
+                              t_eval_s=t_eval, rtol=rtol, atol=atol, max_step_s=T / sp)
+    X, V = r.x_m, r.v_m_s
+    y = c_out @ X
+    scale = max(float(np.ptp(y)), 1e-12)
+    section = np.vstack([X[:, ::sp], V[:, ::sp] / W]).T
+    pts = (section - section.mean(axis=0)) / scale + 1.0  # offset: a fixed point is |P| ≈ 1
+    state = classify_poincare_set(pts, max_period, tol=periodic_tol)
+    lam = float("nan")
+    if state.kind != "periodic":
+        def step(t_s, yy, duration_s):
+            rr = integrate_with_events(system, (t_s, t_s + duration_s), yy[:n], yy[n:], edges,
+                                       W, t_eval_s=np.array([t_s + duration_s]), rtol=rtol,
+                                       atol=atol, max_step_s=T / sp)
+            return np.concatenate(rr.final_state)
+
+        try:
+            lam = largest_lyapunov_exponent(step, np.concatenate([X[:, -1], V[:, -1]]), T,
+                                            int(lyapunov_periods), separation=1e-6,
+                                            t0=float(t_eval[-1]),
+                                            scale=np.concatenate([np.full(n, scale),
+                                                                  np.full(n, scale * W)]))
+        except ThrustdynError:
+            lam = float("nan")
+        state = classify_poincare_set(pts, max_period, lyapunov_exponent=lam * T,
+                                      tol=periodic_tol)
+    lines = spectral_lines(t_eval[:-1], y[:-1], W, max_period=max_period)
+    state = SteadyState(state.kind, state.period, lam, state.spread, state.curve_length_ratio,
+                        lines)
+    hits = r.event_times_s[(r.event_times_s >= t_eval[0]) & (r.event_times_s <= t_eval[-1])]
+    return EventSteadyState(W, state, float(np.ptp(y) / 2), float(np.mean(y[:-1])),
+                            float(hits.size / n_s))
