@@ -63,6 +63,14 @@ class JumpCrossing:
     velocity_m_s: np.ndarray
 
 
+def _surface_series(item, values: np.ndarray) -> np.ndarray:
+    """c·x over the last axis of ``values`` for a ForceJump (its surface), values[..., dof] for
+    an object with only ``dof`` and ``position_m`` (a ForceKink)."""
+    if hasattr(item, "surface_series"):
+        return item.surface_series(values)
+    return np.asarray(values, float)[..., int(item.dof)]
+
+
 def jump_crossings(basis, coefficients: np.ndarray, omega_rad_s: float,
                    jumps) -> tuple[JumpCrossing, ...]:
     """The crossings of the declared force jumps by one HB orbit, in order of phase.
@@ -78,7 +86,7 @@ def jump_crossings(basis, coefficients: np.ndarray, omega_rad_s: float,
     omega_rad_s : float
         The orbit's base frequency ω [rad/s] (period 2π/ω).
     jumps : sequence of ForceJump
-        The system's jumps (solvers.system.force_jumps).
+        The system's jumps (solvers.system.force_jumps; ForceKinks are located the same way).
 
     Returns
     -------
@@ -93,8 +101,8 @@ def jump_crossings(basis, coefficients: np.ndarray, omega_rad_s: float,
     X = basis.matrix(tau) @ Q  # (n_tau + 1, n): the last sample is the first again
     out = []
     for jump in jumps:
-        qs, xj = jump.surface_series(Q), float(jump.position_m)  # the series of c·x
-        above = jump.surface_series(X) > xj
+        qs, xj = _surface_series(jump, Q), float(jump.position_m)  # the series of c·x
+        above = _surface_series(jump, X) > xj
         for i in np.flatnonzero(above[:-1] != above[1:]):
             a, b = tau[i], tau[i + 1]
 
@@ -108,7 +116,7 @@ def jump_crossings(basis, coefficients: np.ndarray, omega_rad_s: float,
                 t = brentq(g, a, b, xtol=1e-14, rtol=4 * np.finfo(float).eps)
             E = basis.matrix(np.array([t]))
             v = omega_rad_s * (E @ (basis.D @ Q))[0]
-            if jump.surface_series(v) == 0.0:
+            if _surface_series(jump, v) == 0.0:
                 continue  # tangent: no crossing
             out.append(JumpCrossing(float(t % (2.0 * np.pi)), jump, (E @ Q)[0], v))
     return tuple(sorted(out, key=lambda c: c.tau_rad))
@@ -169,7 +177,7 @@ def crossing_points(hb, points: np.ndarray) -> np.ndarray:
     X = np.einsum("jk,pka->pja", E, Q)  # (p, n_tau, n)
     hit = np.zeros(len(Y), bool)
     for jump in jumps:
-        above = jump.surface_series(X) > float(jump.position_m)
+        above = _surface_series(jump, X) > float(jump.position_m)
         hit |= np.any(above, axis=1) & ~np.all(above, axis=1)
     return hit
 
@@ -198,7 +206,7 @@ def crossing_phases_batch(basis, coefficients: np.ndarray, positions) -> list[np
     coefficients : numpy.ndarray
         (p, 2H+1, n) Fourier coefficients [m].
     positions : sequence
-        Objects with ``dof`` and ``position_m`` (ForceKink or ForceJump).
+        Objects with ``dof`` and ``position_m`` (ForceKink, or a one-DOF ForceJump).
 
     Returns
     -------

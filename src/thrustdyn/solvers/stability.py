@@ -1244,7 +1244,8 @@ def monodromy_magnus_saltation(hb: HarmonicBalance, point: np.ndarray,
 
     Between the crossings the Jacobians are smooth, so no step straddles a jump and the
     sixth order of the steps holds; at a crossing, S = [[I, 0], [G, I]],
-    G = −M⁻¹·J·e_dᵀ/|v_d|, in the balanced state (κ·y, dy/dτ): [[I, 0], [G/(ωκ), I]].
+    G = −M⁻¹·J·cᵀ/|c·v| (c the jump surface's normal, e_d for one DOF), in the balanced state
+    (κ·y, dy/dτ): [[I, 0], [G/(ωκ), I]].
     Without a crossing this is the Magnus monodromy on the uniform grid.
 
     Parameters

@@ -659,8 +659,19 @@ def _unresolved_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A0
 
 
 def regime_of_steady_state(state) -> int:
-    """The ``REGIMES`` code of a steady state classified by time integration
-    (solvers.steady_state.SteadyState): period-1, period-k (k > 1), quasi-periodic or chaotic."""
+    """The ``REGIMES`` code of a steady state classified by time integration.
+
+    Parameters
+    ----------
+    state : SteadyState
+        solvers.steady_state's classification.
+
+    Returns
+    -------
+    int
+        "period-1", "period-k (time integration)" (k > 1), "quasi-periodic (time
+        integration)" or "chaotic (time integration)".
+    """
     if state.kind == "periodic":
         return 1 if int(state.period) == 1 else REGIMES.index("period-k (time integration)")
     return REGIMES.index(f"{state.kind} (time integration)")
