@@ -20,7 +20,7 @@ from thrustdyn.solvers.steady_state import SpectralLine, SteadyState  # noqa: E4
 from thrustdyn.studies.collar_motion import CollarSteadyState  # noqa: E402
 from thrustdyn.studies.rig.stages.nonsmooth import (  # noqa: E402
     ORIGINS, REGIMES, LiftOffMotion, NonsmoothData, _no_response_motion, _regime_of,
-    _unresolved_motion,
+    _unresolved_motion, regime_of_steady_state,
 )
 
 FLOWS, LOADS, HEIGHTS = (166.6, 1500.0), (0.5, 10.0), (1.0, 10.0)
@@ -130,10 +130,47 @@ def test_unresolved_hb_points_are_stored_and_answered_by_time_integration():
     text = next(f["text"] for f in d.findings() if f["mechanism"] == "sub-harmonic response"
                 and "AFT" in f["text"])
     assert "does not balance between its AFT samples" in text
+    assert REGIMES[regime_of_steady_state(extra.result.state)] == "period-k (time integration)"
+    assert regime_of_steady_state(SteadyState("periodic", 1)) == REGIMES.index("period-1")
+    assert REGIMES[regime_of_steady_state(SteadyState("chaotic", 0))] == \
+        "chaotic (time integration)"
+
+
+class _LinearCollar:
+    """m·x'' + c·x' + k·x = A·sin Ωt with the collar at x (a stand-in for a two-bearing case's
+    axial system: not one mass on one law, so integrated through the system contract)."""
+
+    n_dof = 1
+    mass_matrix = np.array([[2.0]])
+    static_force = np.zeros(1)
+    excitation = np.array([3.0])
+
+    def internal_force(self, x, v):
+        N = np.shape(x)[1]
+        return 50.0 * x + 0.8 * v, np.full((1, 1, N), 50.0), np.full((1, 1, N), 0.8)
+
+    def collar_positions(self, u):
+        return np.asarray(u, float).reshape(1, -1)[:, :1] + 1e-4
+
+
+def test_a_two_bearing_case_s_unresolved_point_is_integrated_through_its_system():
+    """The worst unresolved point of a case that is not one mass on one law is integrated
+    through the system contract (solvers.event_steady_state), started on its orbit: for a
+    linear system, periodic of period 1 with the closed-form amplitude A/|k − mΩ² + icΩ|."""
+    m, c, k, A, w = 2.0, 0.8, 50.0, 3.0, 4.0
+    a, b = np.linalg.solve([[k - m * w**2, c * w], [-c * w, k - m * w**2]], [0.0, A])
+    C = np.array([[0.0], [a], [b]])  # x = a·cos Ωt + b·sin Ωt
     failures = []
-    assert _unresolved_motion([(0, 0, 1, 1, None, 1.0, np.zeros((3, 1)), 16, 0.1)], {}, [False],
-                              LOADS, FLOWS, 213.0, 700.0, failures) == ()
-    assert "not one mass on one law" in failures[0]
+    (motion,) = _unresolved_motion([(0, 0, 1, 1, _LinearCollar(), w, C, 16, 0.1)], {},
+                                   [False], LOADS, FLOWS, 213.0, 700.0, failures)
+    assert failures == [] and motion.origin == ORIGINS[2]
+    st = motion.result
+    assert (st.state.kind, st.state.period) == ("periodic", 1)
+    exact = A / abs(k - m * w**2 + 1j * c * w)
+    assert st.state.lines[0].kind == "harmonic"
+    assert st.state.lines[0].amplitude == pytest.approx(exact, rel=1e-4)
+    assert st.amplitude_m == pytest.approx(exact, rel=5e-3)  # the peak between 32 samples
+    assert st.mean_m == pytest.approx(1e-4, abs=1e-9)  # the collar map's offset
 
 
 def test_figures_are_the_ones_the_sections_reference():
