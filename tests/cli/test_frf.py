@@ -165,7 +165,9 @@ def test_frf_json_reports_bifurcations_and_lines(case_file):
 
 def test_aft_summary_marks_orbits_across_a_jump_unresolved(monkeypatch):
     """An orbit across a force jump, solved at its own samples, misses between them: listed as
-    unresolved; two laws are not one mass on one law, so no time integration (the note)."""
+    unresolved; two laws are not one mass on one law, so the worst point is integrated through
+    the system with its declared jump as the event, and the response's regime is that
+    integration's."""
     from types import SimpleNamespace
 
     import numpy as np
@@ -174,7 +176,8 @@ def test_aft_summary_marks_orbits_across_a_jump_unresolved(monkeypatch):
     from thrustdyn.solvers.adaptive_harmonics import newton_damped
     from thrustdyn.solvers.fourier import FourierBasis, default_n_samples
     from thrustdyn.solvers.harmonic_balance import HarmonicBalance, linear_guess
-    from thrustdyn.units import rad_s_to_hz
+    from thrustdyn.solvers.system import ForceJump
+    from thrustdyn.units import m_to_um, rad_s_to_hz
 
     class Jump:
         n_dof, mass_matrix = 1, np.array([[1.0]])
@@ -188,6 +191,13 @@ def test_aft_summary_marks_orbits_across_a_jump_unresolved(monkeypatch):
 
         def gaps(self, x):
             return np.zeros((0, np.shape(x)[-1]))
+
+        @property
+        def force_jumps(self):
+            return (ForceJump(0, 0.2, np.array([0.5]), np.zeros((1, 1))),)
+
+        def collar_positions(self, u):
+            return np.asarray(u, float).reshape(1, -1)[:, :1]
 
     system, w = Jump(), 1.0
     b = FourierBasis(7, default_n_samples(7))
@@ -204,4 +214,9 @@ def test_aft_summary_marks_orbits_across_a_jump_unresolved(monkeypatch):
     out = aft_summary(None, cs, r)
     assert out["refined"] == [] and out["unresolved_points"] == 1
     assert out["unresolved_frequency_Hz"] == [rad_s_to_hz(w)]
-    assert "not one mass on one bearing law" in out["note"]
+    ti = out["time_integration"]
+    assert "event_steady_state" in ti["method"]
+    assert (ti["kind"], ti["period"]) == ("periodic", 1)
+    assert (out["regime"], out["regime_method"]) == ("period-1", "time integration")
+    x = b.E @ q  # the H = 7 orbit it started on, which misses between its samples (3 %)
+    assert ti["amplitude_um"] == pytest.approx(float(m_to_um(np.ptp(x) / 2)), rel=5e-2)
