@@ -518,9 +518,9 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
     fig.suptitle(f"Response regime to the axial excitation ({data.excitation_N:g} N, "
                  f"{data.frequency_Hz[0]:g}-{data.frequency_Hz[-1]:g} Hz) over (supply, load)"
                  + ("\ntext in a square: the steady state by time integration, forcing at "
-                    + ", ".join(f"{f:g}" for f in sorted({r.result.frequency_Hz
-                                                          for r in data.lift_off}))
-                    + " Hz (Pk: periodic of period k, QP: quasi-periodic, chaos: chaotic);\n"
+                    + ", ".join(f"{f:.4g}" for f in sorted({r.result.frequency_Hz
+                                                            for r in data.lift_off}))
+                    + " Hz\n(Pk: periodic of period k, QP: quasi-periodic, chaos: chaotic); "
                     "no response: harmonic balance did not converge"
                     if data.lift_off else ""), fontsize=10)
     yield "nonsmooth_regimes.png", fig

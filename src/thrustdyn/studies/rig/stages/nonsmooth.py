@@ -915,8 +915,8 @@ def compute(sim) -> NonsmoothData:
                             f"samples, tolerance {res.tol:g}, H raised to at most "
                             f"{int(res.harmonics.max())} and N to {int(res.n_samples.max())}): "
                             "the orbit crosses the law's jump; its amplitude and stability there "
-                            "are not those of harmonic balance (the worst responses of a "
-                            "one-bearing case are answered by time integration)")
+                            "are not those of harmonic balance (its worst point is "
+                            "integrated in time, which gives the response's regime)")
                     a = m_to_um(r.amplitude_m[:, 0])
                     fr = rad_s_to_hz(r.omega_rad_s)
                     (regime[c, j, k, m], pd_f[c, j, k, m], ns_f[c, j, k, m],
