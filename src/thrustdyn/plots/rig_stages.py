@@ -467,7 +467,7 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
     yield "nonsmooth_backbones.png", fig
 
     nc = len(data.cases)
-    colours = ["0.85", "C2", "C3", "C4", "C0", "C1", "0.4", "C5"]
+    colours = ["0.85", "C2", "C3", "C4", "C0", "C1", "0.4", "C5", "C6", "C8", "C9"]
     fig, axes = plt.subplots(nc, n_arr, figsize=(11, 2.4 * nc + 1.2), squeeze=False,
                              constrained_layout=True)
     handles, shown = [], set()
@@ -518,9 +518,9 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
     fig.suptitle(f"Response regime to the axial excitation ({data.excitation_N:g} N, "
                  f"{data.frequency_Hz[0]:g}-{data.frequency_Hz[-1]:g} Hz) over (supply, load)"
                  + ("\ntext in a square: the steady state by time integration, forcing at "
-                    + ", ".join(f"{f:g}" for f in sorted({r.result.frequency_Hz
-                                                          for r in data.lift_off}))
-                    + " Hz (Pk: periodic of period k, QP: quasi-periodic, chaos: chaotic);\n"
+                    + ", ".join(f"{f:.4g}" for f in sorted({r.result.frequency_Hz
+                                                            for r in data.lift_off}))
+                    + " Hz\n(Pk: periodic of period k, QP: quasi-periodic, chaos: chaotic); "
                     "no response: harmonic balance did not converge"
                     if data.lift_off else ""), fontsize=10)
     yield "nonsmooth_regimes.png", fig
