@@ -145,3 +145,28 @@ def test_a_kink_on_a_missing_dof_is_refused():
 
     with pytest.raises(InputError):
         force_kinks(Bad())
+
+
+@pytest.mark.parametrize("kink", [
+    ForceKink.on_surface([0.0], 0.5),  # a zero normal
+    ForceKink.on_surface([1.0, -1.0], 0.5),  # wrong size
+    ForceKink(0, 0.5, np.array([1.0])),  # both a DOF and a normal
+    ForceKink.on_surface([1.0], np.inf),  # not finite
+])
+def test_a_kink_surface_that_is_not_one_is_refused(kink):
+    class Bad(UnilateralSpring1DOF):
+        force_kinks = (kink,)
+
+    with pytest.raises(InputError):
+        force_kinks(Bad())
+
+
+def test_a_kink_on_a_unit_normal_locates_the_one_dof_crossings_exactly():
+    """crossing_phases_batch on ForceKink.on_surface(e_0, g) is that on ForceKink(0, g)."""
+    s = UnilateralSpring1DOF()
+    b = FourierBasis(H, 16 * H)
+    Y = np.array([_point(s, w)[1] for w in OMEGAS])
+    Q = Y[:, :-1].reshape(len(Y), b.size, 1)
+    one = crossing_phases_batch(b, Q, (ForceKink(0, s.g),))
+    surface = crossing_phases_batch(b, Q, (ForceKink.on_surface([1.0], s.g),))
+    assert all(a.size == 2 and np.array_equal(a, c) for a, c in zip(one, surface))

@@ -3,15 +3,16 @@ declared switching surfaces as events, classified from its Poincaré section.
 
 For M·x'' + f(x, x') = f_s + f_e·sin Ωt + f_c·cos Ωt (solvers.system) whose f jumps on the
 surfaces c·x = x_j (``force_jumps``: one DOF's position, or a relative one such as a film
-between two moving masses) and kinks on x_d = x_k (``force_kinks``), the integration
-(solvers.event_integration.integrate_with_events) stops on every crossing of those surfaces, so
-no step straddles a discontinuity of f or of its Jacobian. After ``transient_periods`` forcing
-periods the state is sampled once a period (the stroboscopic Poincaré section, all positions
-and velocities over Ω, centred and scaled by the output's peak-to-peak) and classified by
-solvers.steady_state.classify_poincare_set: periodic of period k, quasi-periodic (a closed
-curve), or chaotic (a spread set with a positive largest Lyapunov exponent, estimated only
-where the section is not periodic: Benettin's two trajectories over one period each,
-solvers.steady_state.largest_lyapunov_exponent). The spectrum is that of an output c_o·x.
+between two moving masses) and kinks on c·x = x_k (``force_kinks``, surfaces of the same kind),
+the integration (solvers.event_integration.integrate_with_events) stops on every crossing of
+those surfaces, so no step straddles a discontinuity of f or of its Jacobian. After
+``transient_periods`` forcing periods the state is sampled once a period (the stroboscopic
+Poincaré section, all positions and velocities over Ω, centred and scaled by the output's
+peak-to-peak) and classified by solvers.steady_state.classify_poincare_set: periodic of period
+k, quasi-periodic (a closed curve), or chaotic (a spread set with a positive largest Lyapunov
+exponent, estimated only where the section is not periodic: Benettin's two trajectories over
+one period each, solvers.steady_state.largest_lyapunov_exponent). The spectrum is that of an
+output c_o·x.
 
 It is the one-mass collar integration (studies.collar_motion, which integrates the rotor on its
 bearing law with its own scalar path and rest on a jump) for the system contract: any model,
@@ -76,7 +77,7 @@ def steady_state_regime(state) -> str:
 
 def switching_surfaces(system):
     """e(x) -> (m, N): the values c·x − x_j of a system's declared jump surfaces, then
-    x_d − x_k of its kinks, for (n, N) positions (the events of the integration).
+    c·x − x_k of its kinks, for (n, N) positions (the events of the integration).
 
     Parameters
     ----------
@@ -91,7 +92,7 @@ def switching_surfaces(system):
     def edges(x):
         x = np.asarray(x, float)
         rows = [jump.surface_series(x.T) - float(jump.position_m) for jump in jumps]
-        rows += [x[int(k.dof)] - float(k.position_m) for k in kinks]
+        rows += [k.surface_series(x.T) - float(k.position_m) for k in kinks]
         return np.array(rows).reshape(len(rows), x.shape[1])
 
     return edges

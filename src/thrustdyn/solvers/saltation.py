@@ -63,14 +63,6 @@ class JumpCrossing:
     velocity_m_s: np.ndarray
 
 
-def _surface_series(item, values: np.ndarray) -> np.ndarray:
-    """c·x over the last axis of ``values`` for a ForceJump (its surface), values[..., dof] for
-    an object with only ``dof`` and ``position_m`` (a ForceKink)."""
-    if hasattr(item, "surface_series"):
-        return item.surface_series(values)
-    return np.asarray(values, float)[..., int(item.dof)]
-
-
 def jump_crossings(basis, coefficients: np.ndarray, omega_rad_s: float,
                    jumps) -> tuple[JumpCrossing, ...]:
     """The crossings of the declared force jumps by one HB orbit, in order of phase.
@@ -86,7 +78,8 @@ def jump_crossings(basis, coefficients: np.ndarray, omega_rad_s: float,
     omega_rad_s : float
         The orbit's base frequency ω [rad/s] (period 2π/ω).
     jumps : sequence of ForceJump
-        The system's jumps (solvers.system.force_jumps; ForceKinks are located the same way).
+        The system's jumps (solvers.system.force_jumps; ForceKinks, on the same kind of
+        surface, solvers.system.PositionSurface, are located the same way).
 
     Returns
     -------
@@ -101,8 +94,8 @@ def jump_crossings(basis, coefficients: np.ndarray, omega_rad_s: float,
     X = basis.matrix(tau) @ Q  # (n_tau + 1, n): the last sample is the first again
     out = []
     for jump in jumps:
-        qs, xj = _surface_series(jump, Q), float(jump.position_m)  # the series of c·x
-        above = _surface_series(jump, X) > xj
+        qs, xj = jump.surface_series(Q), float(jump.position_m)  # the series of c·x
+        above = jump.surface_series(X) > xj
         for i in np.flatnonzero(above[:-1] != above[1:]):
             a, b = tau[i], tau[i + 1]
 
@@ -116,7 +109,7 @@ def jump_crossings(basis, coefficients: np.ndarray, omega_rad_s: float,
                 t = brentq(g, a, b, xtol=1e-14, rtol=4 * np.finfo(float).eps)
             E = basis.matrix(np.array([t]))
             v = omega_rad_s * (E @ (basis.D @ Q))[0]
-            if _surface_series(jump, v) == 0.0:
+            if jump.surface_series(v) == 0.0:
                 continue  # tangent: no crossing
             out.append(JumpCrossing(float(t % (2.0 * np.pi)), jump, (E @ Q)[0], v))
     return tuple(sorted(out, key=lambda c: c.tau_rad))
@@ -177,7 +170,7 @@ def crossing_points(hb, points: np.ndarray) -> np.ndarray:
     X = np.einsum("jk,pka->pja", E, Q)  # (p, n_tau, n)
     hit = np.zeros(len(Y), bool)
     for jump in jumps:
-        above = _surface_series(jump, X) > float(jump.position_m)
+        above = jump.surface_series(X) > float(jump.position_m)
         hit |= np.any(above, axis=1) & ~np.all(above, axis=1)
     return hit
 
@@ -188,16 +181,17 @@ kept inside its bracket by bisection; they stop where every crossing has converg
 
 
 def crossing_phases_batch(basis, coefficients: np.ndarray, positions) -> list[np.ndarray]:
-    """The phases where many HB orbits cross declared positions of their DOFs, all orbits at
+    """The phases where many HB orbits cross declared surfaces of positions, all orbits at
     once (the batch form of :func:`jump_crossings`' location, for the kinks of a law,
     solvers.system.ForceKink).
 
     Each orbit is sampled as :func:`jump_crossings` samples it (CROSSING_SAMPLES_PER_COEFFICIENT
-    per coefficient, at least 512 per period) to bracket the sign changes of x_d(τ) − x_j;
+    per coefficient, at least 512 per period) to bracket the sign changes of g(τ) = c·x(τ) − x_j
+    (the surface's series c·q, ``surface_series``: a one-DOF surface's is its DOF's own q_d);
     each bracket is then refined by Newton's method on the trigonometric polynomial
-    (x_d' = E(τ)·D·q_d exact), safeguarded by bisection, to a step below 1e-14 rad or
-    |x_d − x_j| at the round-off of its sum (4ε·(Σ|q_d| + |x_j|)). Tangent samples (the
-    orbit grazing the position between two samples) are missed, as there.
+    (g' = E(τ)·D·(c·q) exact), safeguarded by bisection, to a step below 1e-14 rad or
+    |g| at the round-off of its sum (4ε·(Σ|c·q| + |x_j|)). Tangent samples (the
+    orbit grazing the surface between two samples) are missed, as there.
 
     Parameters
     ----------
@@ -205,8 +199,8 @@ def crossing_phases_batch(basis, coefficients: np.ndarray, positions) -> list[np
         The orbits' basis.
     coefficients : numpy.ndarray
         (p, 2H+1, n) Fourier coefficients [m].
-    positions : sequence
-        Objects with ``dof`` and ``position_m`` (ForceKink, or a one-DOF ForceJump).
+    positions : sequence of PositionSurface
+        The surfaces (ForceKink or ForceJump: ``surface_series`` and ``position_m``).
 
     Returns
     -------
@@ -218,22 +212,21 @@ def crossing_phases_batch(basis, coefficients: np.ndarray, positions) -> list[np
     n_tau = max(512, CROSSING_SAMPLES_PER_COEFFICIENT * basis.size)
     tau = 2.0 * np.pi * np.arange(n_tau + 1) / n_tau
     E = basis.matrix(tau)
-    rows, lo, hi, dofs, levels = [], [], [], [], []
+    rows, lo, hi, series, levels = [], [], [], [], []
     for item in positions:
-        d, xj = int(item.dof), float(item.position_m)
-        g = E @ Q[:, :, d].T - xj  # (n_tau + 1, p)
+        qs, xj = item.surface_series(Q), float(item.position_m)  # (p, 2H+1): c·q
+        g = E @ qs.T - xj  # (n_tau + 1, p)
         above = g > 0
         i, j = np.nonzero(above[:-1] != above[1:])
         rows.append(j)
         lo.append(tau[i])
         hi.append(tau[i + 1])
-        dofs.append(np.full(j.size, d))
+        series.append(qs[j])
         levels.append(np.full(j.size, xj))
     j = np.concatenate(rows)
     a, b = np.concatenate(lo), np.concatenate(hi)
-    d = np.concatenate(dofs)
     xj = np.concatenate(levels)
-    q = Q[j, :, d]  # (c, 2H+1): each crossing's DOF series
+    q = np.concatenate(series).reshape(j.size, Q.shape[1])  # (c, 2H+1): each crossing's series
     qd = q @ basis.D.T
     ga = np.einsum("ck,ck->c", basis.matrix(a), q) - xj
     gb = np.einsum("ck,ck->c", basis.matrix(b), q) - xj

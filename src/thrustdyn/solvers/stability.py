@@ -1246,10 +1246,10 @@ def kink_split_edges(hb: HarmonicBalance, points: np.ndarray, n_steps: int) -> n
 
     For a system that declares ``force_kinks`` (solvers.system.ForceKink: f continuous, its
     Jacobians jumping), the uniform grid of n_steps steps in τ = ωt on [0, 2π] gets the phases
-    where each point's orbit crosses a kink position (located as the saltation code locates
+    where each point's orbit crosses a kink's surface c·x = x_k (one DOF's position, or a
+    relative one: a film between two moving masses; located as the saltation code locates
     jump crossings, in a batch: solvers.saltation.crossing_phases_batch) as extra boundaries,
-    so every step sees
-    one smooth piece of the law and the sixth order of the Magnus step holds (Blanes, Casas &
+    so every step sees one smooth piece of the law and the sixth order of the Magnus step holds (Blanes, Casas &
     Ros 2000; a step straddling a kink is of second order, :func:`monodromy_steps`). The grids
     of points with fewer crossings end with zero-length steps (exp(0) = I) so the batch keeps
     one shape; a crossing on a uniform boundary adds one there too.

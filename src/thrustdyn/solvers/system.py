@@ -138,7 +138,8 @@ OPTIONAL_MEMBERS: dict[str, str] = {
                    "starved side's dry end) and the jump there; the Floquet stability "
                    "multiplies the saltation matrix of each crossing into the monodromy "
                    "(solvers/saltation.py; default: none, f continuous in x)",
-    "force_kinks": "tuple of ForceKink (below): the positions of a DOF where f is continuous "
+    "force_kinks": "tuple of ForceKink (below): the surfaces of positions (one DOF's "
+                   "position, or a linear combination such as x_i − x_j) where f is continuous "
                    "but its Jacobian jumps (a contact that starts, a piecewise-linear "
                    "spring); the Magnus monodromy puts its steps' boundaries on the orbit's "
                    "crossings of them, so no step straddles a kink (default: none declared)",
@@ -472,8 +473,68 @@ def internal_force_values(system, x: np.ndarray, v: np.ndarray) -> np.ndarray:
     return member(x, v)
 
 
+class PositionSurface:
+    """A surface of positions c·x = position_m, one DOF's (``dof`` d, c = e_d) or a linear
+    combination of the DOFs (``normal`` c, e.g. x_i − x_j): what a force jump
+    (:class:`ForceJump`) and a force kink (:class:`ForceKink`) lie on, and how both are located
+    along an orbit (solvers.saltation)."""
+
+    def surface_normal(self, n_dof: int) -> np.ndarray:
+        """The surface's coefficients c (n,) [-]: e_dof for a one-DOF surface, else ``normal``.
+
+        Parameters
+        ----------
+        n_dof : int
+            The system's DOFs n.
+
+        Returns
+        -------
+        numpy.ndarray
+        """
+        if self.normal is not None:
+            return np.asarray(self.normal, float)
+        c = np.zeros(int(n_dof))
+        c[int(self.dof)] = 1.0
+        return c
+
+    def surface_series(self, values: np.ndarray) -> np.ndarray:
+        """c·x of positions (or of any linear image of them, e.g. Fourier coefficients) whose
+        last axis runs over the DOFs: (..., n) -> (...) [m]. A one-DOF surface's is that DOF's
+        own column, exactly.
+
+        Parameters
+        ----------
+        values : numpy.ndarray
+            (..., n) positions [m] (or their coefficients).
+
+        Returns
+        -------
+        numpy.ndarray
+            (...) [m].
+        """
+        values = np.asarray(values, float)
+        if self.normal is None:
+            return values[..., int(self.dof)]
+        return values @ np.asarray(self.normal, float)
+
+
+def _check_surface(item, n: int, field: str) -> None:
+    """InputError unless ``item`` (a PositionSurface) names a DOF in [0, n) or a finite non-zero
+    (n,) normal, not both."""
+    if item.normal is None:
+        if item.dof is None or not 0 <= int(item.dof) < n:
+            raise InputError(f"{field}.dof", item.dof, f"must be a DOF index in [0, {n})")
+        return
+    c = np.asarray(item.normal, float)
+    if item.dof is not None:
+        raise InputError(f"{field}.normal", item.dof,
+                         "give either a DOF or a surface normal, not both")
+    if c.shape != (n,) or not np.all(np.isfinite(c)) or not np.any(c != 0.0):
+        raise InputError(f"{field}.normal", c.shape, f"must be ({n},), finite and not all zero")
+
+
 @dataclass(frozen=True)
-class ForceJump:
+class ForceJump(PositionSurface):
     """A jump of the internal force where the state crosses a surface of positions (a force
     law that ends, e.g. a starved side's film at its dry end, where the side's load drops to
     zero).
@@ -527,23 +588,6 @@ class ForceJump:
         return cls(None, float(position_m), np.asarray(force_N, float),
                    np.asarray(damping_N_s_m, float), np.asarray(normal, float))
 
-    def surface_normal(self, n_dof: int) -> np.ndarray:
-        """The surface's coefficients c (n,) [-]: e_dof for a one-DOF jump, else ``normal``."""
-        if self.normal is not None:
-            return np.asarray(self.normal, float)
-        c = np.zeros(int(n_dof))
-        c[int(self.dof)] = 1.0
-        return c
-
-    def surface_series(self, values: np.ndarray) -> np.ndarray:
-        """c·x of positions (or of any linear image of them, e.g. Fourier coefficients) whose
-        last axis runs over the DOFs: (..., n) -> (...) [m]. A one-DOF jump's is that DOF's
-        own column, exactly."""
-        values = np.asarray(values, float)
-        if self.normal is None:
-            return values[..., int(self.dof)]
-        return values @ np.asarray(self.normal, float)
-
     def jump_N(self, v: np.ndarray) -> np.ndarray:
         """f(x⁺, v) − f(x⁻, v) at velocities v (n,) [m/s] -> (n,) [N]."""
         return np.asarray(self.force_N, float) + np.asarray(self.damping_N_s_m, float) @ v
@@ -573,17 +617,7 @@ def force_jumps(system) -> tuple[ForceJump, ...]:
     n = int(system.n_dof)
     out = []
     for jump in value:
-        if jump.normal is None:
-            if jump.dof is None or not 0 <= int(jump.dof) < n:
-                raise InputError("force_jumps.dof", jump.dof, f"must be a DOF index in [0, {n})")
-        else:
-            c = np.asarray(jump.normal, float)
-            if jump.dof is not None:
-                raise InputError("force_jumps.normal", jump.dof,
-                                 "a jump gives either a DOF or a surface normal, not both")
-            if c.shape != (n,) or not np.all(np.isfinite(c)) or not np.any(c != 0.0):
-                raise InputError("force_jumps.normal", c.shape,
-                                 f"must be ({n},), finite and not all zero")
+        _check_surface(jump, n, "force_jumps")
         if np.shape(jump.force_N) != (n,) or np.shape(jump.damping_N_s_m) != (n, n):
             raise InputError("force_jumps", (np.shape(jump.force_N),
                                              np.shape(jump.damping_N_s_m)),
@@ -593,25 +627,50 @@ def force_jumps(system) -> tuple[ForceJump, ...]:
 
 
 @dataclass(frozen=True)
-class ForceKink:
-    """A kink of the internal force where one DOF crosses a position: f is continuous there
-    but its Jacobians ∂f/∂x, ∂f/∂v jump (a contact spring that starts pushing, the end of a
-    piece of a piecewise-linear law).
+class ForceKink(PositionSurface):
+    """A kink of the internal force where the state crosses a surface of positions: f is
+    continuous there but its Jacobians ∂f/∂x, ∂f/∂v jump (a contact spring that starts
+    pushing, the end of a piece of a piecewise-linear law, a starved side's onset of
+    starvation).
 
-    A sixth-order Magnus step that straddles such a position has a local error ∝ ΔK·h² (the
+    The surface is c·x = position_m as for :class:`ForceJump`: one DOF's position (``dof`` d,
+    c = e_d) or, with ``normal`` c (:meth:`on_surface`), a relative position (a film between
+    two moving masses, c·x = x_i − x_j).
+
+    A sixth-order Magnus step that straddles such a surface has a local error ∝ ΔK·h² (the
     rule's Gauss nodes integrate a discontinuous coefficient); steps whose boundaries lie on the
     crossings keep their order (solvers.stability, the Magnus monodromy).
 
     Attributes
     ----------
-    dof : int
-        The DOF d whose position crosses [-].
+    dof : int or None
+        The DOF d whose position crosses [-]; None for a surface given by ``normal``.
     position_m : float
-        Where it crosses [m].
+        Where it crosses: the value of c·x on the surface [m].
+    normal : numpy.ndarray or None
+        (n,) the surface's coefficients c [-] when ``dof`` is None (default None: c = e_dof).
     """
 
-    dof: int
+    dof: int | None
     position_m: float
+    normal: np.ndarray | None = None
+
+    @classmethod
+    def on_surface(cls, normal, position_m: float) -> "ForceKink":
+        """A kink on the surface normal·x = position_m (a relative position of DOFs).
+
+        Parameters
+        ----------
+        normal : array_like
+            (n,) coefficients c of the DOFs [-].
+        position_m : float
+            The value of c·x on the surface [m].
+
+        Returns
+        -------
+        ForceKink
+        """
+        return cls(None, float(position_m), np.asarray(normal, float))
 
 
 def force_kinks(system) -> tuple[ForceKink, ...]:
@@ -629,7 +688,8 @@ def force_kinks(system) -> tuple[ForceKink, ...]:
     Raises
     ------
     InputError
-        If a kink names a DOF outside [0, n) or a position that is not finite.
+        If a kink names a DOF outside [0, n), gives neither a DOF nor a finite non-zero normal
+        (or both), or a position that is not finite.
     """
     value = declared(system, "force_kinks")
     if not value:
@@ -637,8 +697,7 @@ def force_kinks(system) -> tuple[ForceKink, ...]:
     n = int(system.n_dof)
     out = []
     for kink in value:
-        if not 0 <= int(kink.dof) < n:
-            raise InputError("force_kinks.dof", kink.dof, f"must be a DOF index in [0, {n})")
+        _check_surface(kink, n, "force_kinks")
         if not np.isfinite(float(kink.position_m)):
             raise InputError("force_kinks.position_m", kink.position_m, "must be finite")
         out.append(kink)

@@ -430,9 +430,10 @@ class AxialChain(LoadControlledChain):
 
     @property
     def undeclared_jump_films(self) -> tuple[str, ...]:
-        """Films whose law's jump the chain could not declare (film_force_jumps): () since a
-        film between two moving masses declares its jump on their relative position
-        (ForceJump.on_surface), so every crossing carries its saltation."""
+        """Films whose law's jump or kink the chain could not declare (film_force_jumps,
+        film_force_kinks): () since a film between two moving masses declares its jump and its
+        kinks on their relative position (ForceJump.on_surface, ForceKink.on_surface), so
+        every crossing carries its saltation and puts a boundary of the Magnus steps."""
         return self._film_jumps[1]
 
     @property

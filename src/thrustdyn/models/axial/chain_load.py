@@ -263,13 +263,13 @@ def film_force_jumps(assembly, held) -> tuple[tuple, tuple[str, ...]]:
 def film_force_kinks(assembly, held) -> tuple:
     """The kinks of a chain's internal force where a film's law has one (bearing.force_law.
     law_kinks: a starved side's onset of starvation, F and C continuous, their slopes
-    jumping), as solvers.system.ForceKink, for the films one DOF alone moves.
+    jumping), as solvers.system.ForceKink, for every film that moves.
 
     Film j's collar x_j = s_j·d_j·u + a_j reaches the law's kink x_K at
     u_m = (x_K − a_j)/(s_j·d_jm) when one DOF m alone moves it (as :func:`film_force_jumps`);
-    a film between two moving masses has its kink on a relative position, which the
-    one-DOF contract does not hold (left undeclared: the Magnus steps may straddle it, and the
-    step-doubling check of the automatic choice then takes more steps).
+    a film between two moving masses has its kink on their relative position, the surface
+    c·u = x_K − a_j with c = s_j·d_j (ForceKink.on_surface), so no film's kink is left
+    undeclared.
 
     Parameters
     ----------
@@ -281,24 +281,29 @@ def film_force_kinks(assembly, held) -> tuple:
     Returns
     -------
     tuple of ForceKink
-        By DOF, then increasing position.
+        The one-DOF kinks by DOF, then increasing position; then the relative ones by film,
+        each film's by increasing position.
     """
     from thrustdyn.bearing.force_law import law_kinks
     from thrustdyn.models.assembly import law_domain
     from thrustdyn.solvers.system import ForceKink
 
-    out = []
+    out, relative = [], []
     offsets = np.asarray(held.film_offsets, float).reshape(-1)
     for j, film in enumerate(assembly.films):
         lo, hi = law_domain(film.law)
         kinks = [x for x in law_kinks(film.law) if lo < x < hi]
         moving = np.flatnonzero(assembly.d[j] != 0.0)
-        if not kinks or moving.size != 1:
+        if not kinks or moving.size == 0:
+            continue
+        if moving.size > 1:  # between moving masses: a kink on their relative position
+            c = np.asarray(assembly.sd[j], float)
+            relative += [ForceKink.on_surface(c, float(x - offsets[j])) for x in kinks]
             continue
         m = int(moving[0])
         slope = float(assembly.sd[j, m])  # σ = s_j·d_jm = ±1
         out += [ForceKink(m, float((x - offsets[j]) / slope)) for x in kinks]
-    return tuple(sorted(out, key=lambda k: (k.dof, k.position_m)))
+    return tuple(sorted(out, key=lambda k: (k.dof, k.position_m))) + tuple(relative)
 
 
 class ChainAtLoad:
