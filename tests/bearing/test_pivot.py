@@ -130,3 +130,58 @@ def test_bearing_layer_pivot_hook_agrees_with_the_pivoted_side():
         # on its table, exact for this power law up to rounding)
         np.testing.assert_allclose(ours.damping(table.position_m)[0], table.damping_N_s_m,
                                    rtol=1e-6)
+
+
+def _onset_law():
+    """A BearingCurves of hand-built tables (no pad solve): W = 1e5 N·(50 µm/s)² flooded
+    below the onset s_on = 40 µm, a steeper starved branch beyond it (continuous there)."""
+    from thrustdyn.bearing import BearingCurves, SideTable
+
+    onset, cl = 40e-6, 260e-6
+    s = np.concatenate([np.geomspace(8e-6, onset, 7), np.geomspace(onset, 250e-6, 11)[1:]])
+    starved = np.where(s > onset, 1.0 / (1.0 + 3.0 * (s - onset) / onset), 1.0)
+    w, c = 1e5 * (50e-6 / s) ** 2 * starved, 1e5 * (50e-6 / s) ** 3 * starved
+    table = SideTable(position_m=s, film_m=s, load_N=w, damping_N_s_m=c,
+                      damping_frozen_N_s_m=c, damping_free_N_s_m=c, h_min_m=0.8 * s,
+                      p_max_Pa=1e6 + 0 * s, T_max_K=330.0 + 0 * s, n_pads=6,
+                      onset_position_m=onset)
+    return BearingCurves(clearance_m=cl, direct=table, reverse=table,
+                         position_m=np.linspace(8e-6, cl - 8e-6, 9)), onset
+
+
+@pytest.mark.parametrize("kp", [math.inf, 1e10])
+def test_pivoted_law_declares_its_sides_kinks_and_the_damping_jumps_there(kp):
+    """The onsets of starvation seen through linear pivots: at s_k = s_on − W(s_on)/(N·k_p)
+    (the gap whose film is the onset, closed form) F is continuous and its slope jumps; the
+    squeeze damping C·(dh/ds)² jumps by the declared ΔC (read from the law on both sides)
+    unless the pivot is rigid."""
+    from thrustdyn.bearing.force_law import law_jumps, law_kinks
+    from thrustdyn.studies.chain_stiffness import with_linear_pivots
+
+    law, onset = _onset_law()
+    w_on = float(law.direct.load_curve(np.array([onset]))[0][0])
+    if math.isinf(kp):
+        sides = [PivotedSide(*curves, 6, RigidPivot()) for curves in law.side_laws()[:2]]
+        pivoted = PivotedForceLaw(*sides, clearance_m=law.clearance_m)
+        s_k = onset
+    else:
+        pivoted = with_linear_pivots(law, kp)
+        s_k = onset - w_on / (6 * kp)
+    expected = (s_k, law.clearance_m - s_k)
+    assert law_kinks(pivoted) == pytest.approx(expected, rel=1e-12)
+    jumps = law_jumps(pivoted)
+    assert len(jumps) == (0 if math.isinf(kp) else 2)
+    for k, x in enumerate(law_kinks(pivoted)):
+        eps = 1e-9 * x
+        (f_lo, k_lo), (f_hi, k_hi) = (
+            (float(a[0]) for a in pivoted.force(np.array([x + s * eps]))) for s in (-1, 1))
+        assert abs(f_hi - f_lo) < 3 * eps * max(abs(k_lo), abs(k_hi))  # continuous
+        assert abs(k_hi - k_lo) > 0.1 * abs(k_lo)  # its slope jumps
+        c_lo, c_hi = (float(pivoted.damping(np.array([x + s * eps]))[0][0]) for s in (-1, 1))
+        if math.isinf(kp):
+            assert abs(c_hi - c_lo) < 1e-6 * abs(c_lo)
+        else:
+            assert jumps[k].position_m == pytest.approx(x, rel=1e-15)
+            assert jumps[k].force_N == 0.0
+            assert abs(c_hi - c_lo) > 1e-3 * abs(c_lo)  # a visible jump
+            assert jumps[k].damping_N_s_m == pytest.approx(c_hi - c_lo, rel=1e-5)

@@ -419,6 +419,52 @@ class PivotedSide:
         w, dw = self.side_force(h)
         return w, dw * dh_ds
 
+    KINK_SIDE_OFFSET = 1e-9
+    """Relative offset of the film h_k(1 ± ε) at which :meth:`gap_kinks` reads the side's
+    one-sided slopes dW/dh at a kink (the slopes of its pieces there, to O(ε))."""
+
+    def film_kinks_m(self) -> tuple[float, ...]:
+        """The films where the side's curves are joined (their ``kinks``: a starved side's
+        onset of starvation), inside the side's film range [m], increasing."""
+        out = {float(h) for curve in (self.side_force, self.side_damping)
+               for h in getattr(curve, "kinks", ())}
+        if self.film_range_m is not None:
+            lo, hi = self.film_range_m
+            out = {h for h in out if lo < h < hi}
+        return tuple(sorted(out))
+
+    def gap_kinks(self) -> tuple[tuple[float, float], ...]:
+        """Where the side's kinks lie in its gap, and the jump of its damping there.
+
+        A kink of W(h) at h_k (W continuous, dW/dh jumping) is at the gap
+        s_k = h_k − δ(W(h_k)/N) (:func:`pivot_shifted_gap`); W(s) stays continuous there, its
+        slope dW/ds = k_f·k_p/(k_f + k_p) jumps with k_f = −dW/dh. The squeeze damping
+        C_eff = C(h)·(dh/ds)², dh/ds = k_p/(k_p + k_f), jumps too unless the pivot is rigid:
+
+            ΔC_eff = C(h_k)·[(dh/ds)²(h_k⁺) − (dh/ds)²(h_k⁻)]
+
+        (crossing s upwards; the one-sided k_f read at h_k(1 ± KINK_SIDE_OFFSET)).
+
+        Returns
+        -------
+        tuple of (float, float)
+            (s_k [m], ΔC_eff [N·s/m]) by increasing s_k; ΔC_eff = 0 for a rigid pivot.
+        """
+        out = []
+        for h in self.film_kinks_m():
+            w, _ = self.side_force(np.array([h]))
+            s_k = float(pivot_shifted_gap(np.array([h]), w, self.n_pads, self.pivot)[0])
+            if isinstance(self.pivot, RigidPivot):
+                out.append((s_k, 0.0))
+                continue
+            c, _ = self.side_damping(np.array([h]))
+            kp = float(np.asarray(self.pivot.stiffness_N_m(w / self.n_pads))[0]) * self.n_pads
+            sides = h * (1.0 + self.KINK_SIDE_OFFSET * np.array([-1.0, 1.0]))
+            kf = -self.side_force(sides)[1]
+            dh_ds = kp / (kp + kf)
+            out.append((s_k, float(c[0] * (dh_ds[1] ** 2 - dh_ds[0] ** 2))))
+        return tuple(sorted(out))
+
     def _damping_value(self, gap_m):
         h, dh_ds = self.film_m(gap_m)
         c, dc = self.side_damping(h)
@@ -507,3 +553,42 @@ class PivotedForceLaw:
         cd, dcd = self.direct.damping(x)
         cr, dcr = self.reverse.damping(self.clearance_m - x)
         return cd + cr, dcd - dcr
+
+    def _side_kinks(self):
+        """(x, ΔC) of both sides' kinks in the collar position, crossing x upwards: the
+        direct side's at x = s_k (its gap grows with x), the reverse side's at x = cl − s_k
+        (its gap shrinks, so its damping jumps by −ΔC_eff), inside (x_min_m, x_max_m) when
+        the law has a range."""
+        lo, hi = getattr(self, "x_min_m", -np.inf), getattr(self, "x_max_m", np.inf)
+        out = [(s_k, dc) for s_k, dc in self.direct.gap_kinks()]
+        out += [(self.clearance_m - s_k, -dc) for s_k, dc in self.reverse.gap_kinks()]
+        return sorted((x, dc) for x, dc in out if lo < x < hi)
+
+    def force_kinks(self) -> tuple[float, ...]:
+        """The collar positions where F is continuous but its slope jumps: each side's kinks
+        (its curves' joins, a starved side's onset of starvation) seen through its pivots
+        (PivotedSide.gap_kinks); () when the sides' curves have none.
+
+        Returns
+        -------
+        tuple of float
+            Positions x [m], increasing.
+        """
+        return tuple(x for x, _ in self._side_kinks())
+
+    def force_jumps(self) -> tuple:
+        """The jumps of C at the sides' kinks through compliant pivots: C_eff = C·(dh/ds)²
+        follows the jump of the film stiffness there (PivotedSide.gap_kinks), while F stays
+        continuous (a jump of zero force: only the damping term of the force jumps). None
+        for rigid pivots. A dry side's end is no jump of this law: its sides are the side
+        curves alone, defined inside their tables (``film_range_m``).
+
+        Returns
+        -------
+        tuple of thrustdyn.bearing.force_law.LawJump
+            By increasing position.
+        """
+        from thrustdyn.bearing.force_law import LawJump
+
+        return tuple(LawJump(float(x), 0.0, float(dc)) for x, dc in self._side_kinks()
+                     if dc != 0.0)
