@@ -136,3 +136,16 @@ def test_split_steps_give_the_adaptive_monodromy_and_unsplit_ones_do_not(orienta
     plain = floquet_multipliers_magnus(HarmonicBalance(_Undeclared(ch), hb.basis), y, ns)[0]
     assert matched_distance(plain, reference) > 1e3 * matched_distance(split, reference)
     assert matched_distance(plain, reference) > 1e-7
+
+
+def test_the_event_integration_stops_on_the_relative_kink():
+    """solvers.event_steady_state.switching_surfaces: the kink's row is c·u − x_K at any state
+    (the relative position, not one DOF's)."""
+    from thrustdyn.solvers.event_steady_state import switching_surfaces
+
+    ch = chain(-1)
+    (kink,) = force_kinks(ch)
+    x = np.array([[0.3, -0.2, 0.1], [-0.05, 0.4, 0.1]])  # (n, N) states
+    rows = switching_surfaces(ch)(x)
+    assert rows.shape == (1, 3)
+    np.testing.assert_allclose(rows[0], -(x[0] - x[1]) - kink.position_m, rtol=1e-15)
