@@ -310,6 +310,49 @@ def harmonic_ratio(coefficients: np.ndarray) -> np.ndarray:
     return np.divide(top, dyn, out=np.zeros_like(dyn), where=dyn > 0)
 
 
+def corner_fold_clusters(tangents, jumps, located=()):
+    """Group the sign changes of dω/ds that jump at kinks into the folds they make together.
+
+    An AFT sample crossing a kink of the law (a contact edge, a dead band's edge) makes the
+    sampled HB residual piecewise smooth: dω/ds jumps at every corner of the branch by about
+    the weight of one sample, so where the smooth part of dω/ds is smaller than those jumps it
+    changes sign at corner after corner (a zigzag of ω(s) of the jumps' size). The exact
+    Galerkin residual (integrals, not samples) of a continuous law is C¹ and has no such
+    corners: those sign changes are one fold of the branch (an odd number of them) or none
+    (an even number). Consecutive jump sign changes i < j are the same fold when no point
+    between them has |dω/ds| above the larger of their two jumps (the sawtooth alone can
+    reverse the sign there); a sign change located as a smooth zero (``located``) is a fold
+    of its own and separates clusters.
+
+    Parameters
+    ----------
+    tangents : sequence of numpy.ndarray
+        Unit tangents of the branch's points, ω-component last.
+    jumps : sequence of int
+        Indices i of the jump sign changes (between points i and i + 1), increasing.
+    located : sequence of int
+        Indices of the sign changes located as zeros of dω/ds.
+
+    Returns
+    -------
+    list of (int, int)
+        (first, last) jump indices of each cluster: the cluster spans points first … last + 1.
+    """
+    w_slope = np.array([t[-1] for t in tangents])
+    clusters = []
+    for i in jumps:
+        if clusters:
+            first, last = clusters[-1]
+            limit = max(abs(w_slope[last + 1] - w_slope[last]), abs(w_slope[i + 1] - w_slope[i]))
+            between = w_slope[last + 1:i + 1]
+            if (not any(last < k < i for k in located)
+                    and np.all(np.abs(between) <= limit)):
+                clusters[-1] = (first, i)
+                continue
+        clusters.append((i, i))
+    return clusters
+
+
 def _check_range(omega_range):
     try:
         lo, hi = (float(v) for v in omega_range)
@@ -382,8 +425,12 @@ def frequency_response(
         Steps (scaled) below which a rejected step tries to cross a corner of the branch
         (ArclengthOptions.corner_ds; None: never). A piecewise law (a contact, a dead band)
         makes the sampled HB residual piecewise smooth: the branch has a corner wherever an
-        AFT sample crosses a band edge, and a corner that turns the branch back in ω is a fold
-        located to within the step there (reported as a fold, its kind by the turn).
+        AFT sample crosses a band edge, and dω/ds jumps there. Sign changes of dω/ds by such
+        jumps (no zero to refine) that the jumps alone can make are merged
+        (:func:`corner_fold_clusters`): an odd number of them is one fold, at the cluster's
+        extreme ω, located to within the cluster's ω-span (said in ``message``); an even number
+        is none (a zigzag of the sampled branch). A fold located as a smooth zero of dω/ds is
+        never merged.
 
     Returns
     -------
@@ -472,24 +519,36 @@ def frequency_response(
     inserted = []
     notes = [branch.message] if branch.message else []
     corners = set(branch.corners)
+    jumps = []  # sign changes of dω/ds by a jump (at a kink): no zero to refine
     for i in range(len(ys) - 1):
         if ts[i][-1] * ts[i + 1][-1] < 0:
             kind = "jump-down" if ts[i][-1] > 0 else "jump-up"
             if i + 1 in corners:  # the branch turns back at a kink: the fold is that corner
-                flags[i] = kind
+                jumps.append(i)
                 continue
             found = engine.locate(ys[i], ts[i], ys[i + 1], ts[i + 1], fold_monitor, tol=1e-10)
             if found is not None:
                 inserted.append((i, found, kind))
             elif corner_ds is not None:
-                # no zero of dω/ds to refine: it jumps sign at a kink inside the step (an AFT
-                # sample crossing a band edge); the fold is the end nearer the turn
-                flags[i if abs(ts[i][-1]) <= abs(ts[i + 1][-1]) else i + 1] = kind
-                notes.append(f"a fold between {ys[i][-1]:.6g} and {ys[i + 1][-1]:.6g} rad/s "
-                             "lies at a kink: located to within that step")
+                jumps.append(i)
             else:
                 notes.append(f"a fold between {ys[i][-1]:.6g} and {ys[i + 1][-1]:.6g} rad/s "
                              "could not be refined")
+    located = [i for i, _, _ in inserted]
+    for c_lo, c_hi in corner_fold_clusters(ts, jumps, located):
+        w = [float(ys[k][-1]) for k in range(c_lo, c_hi + 2)]
+        n_changes = sum(c_lo <= i <= c_hi for i in jumps)
+        if ts[c_lo][-1] * ts[c_hi + 1][-1] > 0:  # an even number of turns: a zigzag
+            notes.append(f"{n_changes} sign changes of dω/ds at kinks of the sampled branch "
+                         f"within [{min(w):.6g}, {max(w):.6g}] rad/s cancel: no fold")
+            continue
+        kind = "jump-down" if ts[c_lo][-1] > 0 else "jump-up"
+        # the turning point of the sampled branch: its extreme ω over the cluster
+        k = c_lo + int(np.argmax(w) if kind == "jump-down" else np.argmin(w))
+        flags[k] = kind
+        merged = f" ({n_changes} sign changes of dω/ds merged)" if n_changes > 1 else ""
+        notes.append(f"a fold at a kink of the sampled branch{merged} at {w[k - c_lo]:.6g} "
+                     f"rad/s: located to within [{min(w):.6g}, {max(w):.6g}] rad/s")
     for off, (i, (y, t), kind) in enumerate(inserted):
         j = i + 1 + off
         ys.insert(j, y)
