@@ -111,3 +111,45 @@ def test_lower_branch_fold_is_where_time_integration_jumps(hard_contact):
 def test_corner_step_must_be_positive():
     with pytest.raises(InputError, match="corner_ds"):
         frequency_response(TwoMassUnilateral(), (0.6, 1.2), corner_ds=0.0)
+
+
+def shallow_tent(y):
+    """w = 0.14·|x|: a corner at the origin that turns the curve by 15.9° (above the 12° limit,
+    below twice it)."""
+    x, w = y
+    return np.array([w - 0.14 * abs(x)]), np.array([[-0.14 * np.sign(x), 1.0]])
+
+
+def circle(y):
+    x, w = y
+    return np.array([x * x + w * w - 1.0]), np.array([[2 * x, 2 * w]])
+
+
+def test_a_shallow_corner_is_accepted_once_its_turn_does_not_shrink_with_the_step():
+    """Every step across the corner turns by its 15.9° whatever its length: without the
+    corner rule the step was halved down to 4·ds_min (~17 rejections), with it the second
+    rejection of the same turn accepts the point (arclength.CORNER_TURN_RATIO)."""
+    runs = {}
+    for corner_ds in (None, 1e-4):
+        engine = Arclength(shallow_tent, np.ones(2),
+                           ArclengthOptions(ds=0.05, ds_max=0.05, corner_ds=corner_ds))
+        runs[corner_ds] = engine.run(np.array([-0.5, 0.07]), np.array([1.0, -0.14]),
+                                     bounds={0: (-0.6, 0.5)})
+    for br in runs.values():
+        assert br.success and br.y[-1][0] == pytest.approx(0.5)
+        for y in br.y:
+            assert shallow_tent(y)[0][0] == pytest.approx(0.0, abs=1e-9)
+    assert runs[None].rejected_turns > 10
+    assert runs[1e-4].rejected_turns <= 2
+
+
+def test_the_corner_rule_leaves_a_smooth_curve_unchanged():
+    """On a circle the turn halves with the step: the same points with and without it."""
+    ys = []
+    for corner_ds in (None, 1e-4):
+        engine = Arclength(circle, np.ones(2), ArclengthOptions(ds=0.5, ds_max=0.5,
+                                                                corner_ds=corner_ds))
+        br = engine.run(np.array([1.0, 0.0]), np.array([0.0, 1.0]), bounds={1: (-0.5, 0.9)})
+        assert br.success and br.rejected_turns > 0
+        ys.append(np.array(br.y))
+    np.testing.assert_array_equal(ys[0], ys[1])

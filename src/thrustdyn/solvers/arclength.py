@@ -46,6 +46,19 @@ def solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
     return x
 
 
+CORNER_TURN_RATIO = 0.8
+"""Arclength.run with corner crossing on: a step whose tangent turns past max_angle_deg again
+after the step from the same point was shortened, by more than this fraction of the turn the
+longer step made, turns at a corner of the curve (a kink of the residual inside both steps),
+not by its curvature: on a smooth curve the turn is proportional to the step (a halved step
+keeps ~0.5 of it), at a corner it is the corner's angle whatever the step. Such a step is
+accepted (its point is converged on the curve) up to CORNER_TURN_LIMIT·max_angle_deg; shortening
+it further only repeats the rejection until the step no longer reaches the corner."""
+
+CORNER_TURN_LIMIT = 2.0
+"""Largest corner turn accepted that way, in units of max_angle_deg (a larger one is left to
+the corner crossing, ArclengthOptions.corner_ds)."""
+
 JUMP_SLOPE_RATIO = 1e3
 """Arclength.locate: a bracket whose secant slope (on the monitor's values at its ends) is this
 many times the whole step's holds a jump of the monitor, not a zero (with JUMP_END_FRACTION)."""
@@ -72,7 +85,9 @@ class ArclengthOptions:
     max_iter : int
         Newton iterations per corrector.
     max_angle_deg : float
-        Largest angle between consecutive tangents [deg]; a larger turn halves the step.
+        Largest angle between consecutive tangents [deg]; a larger turn halves the step
+        (with corner_ds set, a turn that does not shrink with the step is a corner's and is
+        accepted up to CORNER_TURN_LIMIT times this: CORNER_TURN_RATIO).
     grow, shrink : float
         Step factors after an easy step / a rejected step.
     corner_ds : float or None
@@ -111,6 +126,8 @@ class Branch:
         Newton iterations of each point.
     corners : list of int
         Points reached by crossing a corner (ArclengthOptions.corner_ds).
+    rejected_turns : int
+        Steps rejected on the tangent-angle limit.
     success : bool
         False when the run stopped before a bound (step below ds_min, no admissible step).
     message : str
@@ -125,6 +142,8 @@ class Branch:
     corners: list = field(default_factory=list)
     """Indices i of the points reached by a corner crossing (the corner lies between points
     i − 1 and i, within the step there)."""
+    rejected_turns: int = 0
+    """Steps rejected because the tangent turned more than max_angle_deg."""
 
 
 class Arclength:
@@ -234,14 +253,23 @@ class Arclength:
         ds = o.ds
         ds_accepted = ds
         cos_max = np.cos(deg_to_rad(o.max_angle_deg))
+        cos_corner = np.cos(deg_to_rad(CORNER_TURN_LIMIT * o.max_angle_deg))
+        turn_rejected = None  # (ds, turn [rad]) of the last step rejected on its turn from z
         while len(br.y) < o.max_points:
             z_pred = z + ds * t
             ok, z_new, it, J = self.correct(z_pred, t)
             t_new = None
             if ok:
                 t_new = self.tangent(z_new, t, J)
-                if t_new @ t < cos_max and ds > o.ds_min * 4:
-                    ok = False
+                cos_turn = float(t_new @ t)
+                if cos_turn < cos_max and ds > o.ds_min * 4:
+                    turn = float(np.arccos(np.clip(cos_turn, -1.0, 1.0)))
+                    if not (o.corner_ds is not None and turn_rejected is not None
+                            and ds < turn_rejected[0] and cos_turn >= cos_corner
+                            and turn > CORNER_TURN_RATIO * turn_rejected[1]):
+                        ok = False
+                        turn_rejected = (ds, turn)
+                        br.rejected_turns += 1
             if not ok and o.corner_ds is not None and ds <= o.corner_ds:
                 crossed_corner = self.cross_corner(z, t, ds)
                 if crossed_corner is not None:
@@ -291,6 +319,7 @@ class Arclength:
                     return br
             z, t = z_new, t_new
             ds_accepted = ds
+            turn_rejected = None
             if it <= 3:
                 ds = min(ds * o.grow, o.ds_max)
             elif it >= 6:
