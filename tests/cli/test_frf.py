@@ -220,3 +220,21 @@ def test_aft_summary_marks_orbits_across_a_jump_unresolved(monkeypatch):
     assert (out["regime"], out["regime_method"]) == ("period-1", "time integration")
     x = b.E @ q  # the H = 7 orbit it started on, which misses between its samples (3 %)
     assert ti["amplitude_um"] == pytest.approx(float(m_to_um(np.ptp(x) / 2)), rel=5e-2)
+
+
+def test_a_response_with_no_stable_orbit_is_warned():
+    """Every point unstable (a static position with negative damping: ζ < 0) gives a warning
+    that the lines are an unstable orbit's; one stable point (a fold is not one) gives none."""
+    from types import SimpleNamespace
+
+    from thrustdyn.cli.frf import unstable_branch_warning
+
+    def resp(stable, fold):
+        return SimpleNamespace(n_points=len(stable), stable=np.array(stable),
+                               is_fold=np.array(fold))
+
+    text = unstable_branch_warning(resp([False, True, False], [False, True, False]),
+                                   {"linear_damping_ratio": -2.08})
+    assert "no orbit of the period-1 response is stable" in text and "-2.08" in text
+    assert "\n" not in text
+    assert unstable_branch_warning(resp([False, True, False], [False, False, False]), {}) is None

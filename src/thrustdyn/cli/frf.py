@@ -249,6 +249,36 @@ def line_records(coefficients, omega_rad_s: float, subharmonic: int, dof: int = 
             for L in orbit_lines(coefficients[:, dof], omega_rad_s, subharmonic)]
 
 
+def unstable_branch_warning(r, equilibrium: dict) -> str | None:
+    """A warning when no point of the period-1 branch is stable (folds aside): the collar does
+    not settle on any orbit of this response, so its amplitude and ``lines`` (those of its
+    largest, unstable orbit) are not a steady state that a probe would read.
+
+    Parameters
+    ----------
+    r : FrequencyResponse
+        With ``stable`` and ``is_fold`` per point.
+    equilibrium : dict
+        :func:`equilibrium_summary` (its ``linear_damping_ratio`` is quoted when present).
+
+    Returns
+    -------
+    str or None
+        None when some point is stable.
+    """
+    import numpy as np
+
+    if r.n_points == 0 or np.any(np.asarray(r.stable) & ~np.asarray(r.is_fold)):
+        return None
+    zeta = equilibrium.get("linear_damping_ratio")
+    why = ("" if zeta is None else
+           f" (damping ratio of the static position's linear mode {zeta:.3g})")
+    return ("no orbit of the period-1 response is stable over the band" + why + ": the "
+            "collar's steady state is not on this branch (a self-excited cycle, see `thrustdyn "
+            "limit-cycle`, or motion found by time integration); its amplitude and lines are "
+            "those of an unstable orbit")
+
+
 def response_branches(system, r, dof: int = 0):
     """The period-doubled branches born at the period doublings of r, and the spectral lines of
     every branch at its largest stable response (else its largest response).
@@ -555,6 +585,10 @@ def run_frf(case_name, load_kN, f_min_Hz, f_max_Hz, harmonics, amplitude_N, posi
             [m for m in (summary["response"]["message"],) if m] + branch_notes)
     summary["warnings"] = summary["equilibrium"].pop("warnings") + response_film_findings(
         float(r.min_film_m.min()), "frequency response")
+    if not floats:
+        unstable = unstable_branch_warning(r, summary["equilibrium"])
+        if unstable:
+            summary["warnings"].append(unstable)
     aft = summary["aft"]
     if aft and aft["unresolved_points"]:
         summary["warnings"].append(
