@@ -100,6 +100,13 @@ def test_dataset_windows_and_findings():
     assert set(found[0]) == {"case", "line_Hz", "mechanism", "amplitude_um", "where", "text"}
 
 
+def test_no_response_points_of_a_two_bearing_case_are_not_integrated():
+    failures = []
+    out = _no_response_motion([(0, 0, 1, 0)], {}, [False], LOADS, FLOWS, 213.0, 700.0,
+                              (165.0,), failures)
+    assert out == () and len(failures) == 1 and "not one mass on one law" in failures[0]
+
+
 def test_unresolved_hb_points_are_stored_and_answered_by_time_integration():
     from dataclasses import replace
 
@@ -137,7 +144,6 @@ class _LinearCollar:
     mass_matrix = np.array([[2.0]])
     static_force = np.zeros(1)
     excitation = np.array([3.0])
-    reference_position = np.zeros(1)
 
     def internal_force(self, x, v):
         N = np.shape(x)[1]
@@ -165,26 +171,6 @@ def test_a_two_bearing_case_s_unresolved_point_is_integrated_through_its_system(
     assert st.state.lines[0].amplitude == pytest.approx(exact, rel=1e-4)
     assert st.amplitude_m == pytest.approx(exact, rel=5e-3)  # the peak between 32 samples
     assert st.mean_m == pytest.approx(1e-4, abs=1e-9)  # the collar map's offset
-
-
-def test_a_two_bearing_case_s_no_response_point_is_integrated_through_its_system():
-    """A no-response point of a case that is not one mass on one law is integrated through the
-    system contract (solvers.event_steady_state), started at rest at the static position: for
-    a linear system, periodic of period 1 with the closed-form amplitude A/|k − mΩ² + icΩ| once
-    the start's free transient has decayed (e^(−c/2m·40T) ≈ 3e-6)."""
-    m, c, k, A = 2.0, 0.8, 50.0, 3.0
-    f_Hz = 4.0 / (2 * np.pi)
-    w = 2 * np.pi * f_Hz
-    failures = []
-    out = _no_response_motion([(0, 0, 1, 0, _LinearCollar())], {}, [False], LOADS, FLOWS,
-                              213.0, 700.0, (f_Hz,), failures)
-    assert failures == [] and len(out) == 1 and out[0].origin == ORIGINS[1]
-    st = out[0].result
-    assert (st.state.kind, st.state.period) == ("periodic", 1)
-    exact = A / abs(k - m * w**2 + 1j * c * w)
-    assert st.state.lines[0].amplitude == pytest.approx(exact, rel=1e-4)
-    assert st.frequency_Hz == pytest.approx(f_Hz)
-    assert st.mean_m == pytest.approx(1e-4, abs=1e-6)  # the offset; the transient's trace 3e-9
 
 
 def test_figures_are_the_ones_the_sections_reference():

@@ -738,10 +738,9 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
             "rest on a jump held where both sides push at it; classified from the stroboscopic "
             "Poincaré set after the transient, the largest Lyapunov exponent estimated where "
             "the set is not periodic within 4 forcing periods): per case the lift-off point "
-            "nearest the rig's supply at the lowest load, and every no-response point (a "
-            "one-bearing case: the rotor on that law; two bearings and the loader: the case's "
-            "axial system with its declared jump surfaces as events, "
-            "solvers.event_steady_state, from rest at its static position).", lrows))
+            "nearest the rig's supply at the lowest load, and every no-response point of a "
+            "one-bearing case (the one-mass model there is the rotor on that law; with two "
+            "bearings and the loader it is not, and such a point is not integrated).", lrows))
     sections.append(table_section(
         "What would confirm or refute", "Each prediction and the measurement "
         "that decides it (no experimental target is given).", [

@@ -556,9 +556,7 @@ def _no_response_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A
     case's bearing law (studies.collar_motion, the one-mass model of a one-bearing case with
     the thrust on the shaft), started at rest at the static position on the film (at the
     film's end where the load has none). A case with two bearings and the loader is not one
-    mass on one law: its axial system (``points``' fifth entry) is integrated with its declared
-    jump surfaces as events (solvers.event_steady_state, :func:`_system_steady_state`), started
-    at rest at its static position.
+    mass on one law: not integrated (a failure line says so).
 
     Returns
     -------
@@ -570,20 +568,12 @@ def _no_response_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A
     from thrustdyn.studies.collar_motion import collar_steady_state
 
     out = []
-    for c, j, k, m, system in points:
+    for c, j, k, m in points:
         where = (f"{TABLE4_TITLES[STUDIES[c]]}, no-response point {loads[m]:g} kN, "
                  f"{flows[k]:g} l/min")
         if not one_bearing[c]:
-            u0 = np.asarray(system.reference_position, float).reshape(-1)
-            for f in frequencies_Hz:
-                try:
-                    r = _system_steady_state(system, float(hz_to_rad_s(f)), u0,
-                                             np.zeros_like(u0))
-                except ThrustdynError as error:
-                    failures.append(f"{where}, {f:g} Hz: {_short(error)}")
-                    continue
-                out.append(LiftOffMotion(c, int(j), float(flows[k]), float(loads[m]), r,
-                                         ORIGINS[1]))
+            failures.append(f"{where}: not integrated in time (two bearings and the loader: "
+                            "not one mass on one law)")
             continue
         curves = lift_laws[(c, j, k)]
         W = kn_to_n(loads[m])
@@ -608,41 +598,6 @@ def _no_response_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A
     return tuple(out)
 
 
-def _system_steady_state(system, omega_rad_s: float, u0, du0):
-    """The steady state of a case's axial system under its excitation at Ω, integrated with its
-    declared jump surfaces as events (solvers.event_steady_state) from (u0, du0) at t = 0, the
-    first collar's position (the system's ``collar_positions``, affine in the DOFs) as the
-    output: the collar motion of a case that is not one mass on one law.
-
-    Parameters
-    ----------
-    system : MechanicalSystem
-        With ``collar_positions(u)`` [m].
-    omega_rad_s : float
-        Ω [rad/s].
-    u0, du0 : array_like
-        (n,) start positions [m] and velocities [m/s].
-
-    Returns
-    -------
-    CollarSteadyState
-        ``off_film_fraction`` NaN (not computed on the system contract).
-    """
-    from thrustdyn.solvers.event_steady_state import event_steady_state
-    from thrustdyn.studies.collar_motion import CollarSteadyState
-
-    n = int(system.n_dof)
-    base = float(system.collar_positions(np.zeros(n))[0, 0])
-    collar = np.array([float(system.collar_positions(e)[0, 0]) - base
-                       for e in np.eye(n)])  # the affine map's coefficients
-    st = event_steady_state(system, omega_rad_s, u0, du0, output=collar,
-                            transient_periods=LIFT_OFF_PERIODS[0],
-                            section_periods=LIFT_OFF_PERIODS[1],
-                            lyapunov_periods=LIFT_OFF_PERIODS[2], rtol=1e-7)
-    return CollarSteadyState(float(rad_s_to_hz(omega_rad_s)), st.state, st.amplitude_m,
-                             st.mean_m + base, float("nan"), st.crossings_per_period)
-
-
 def _unresolved_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A0, failures):
     """The steady state by time integration at the worst point of the responses that do not
     balance between their AFT samples (resolve_response; per case the
@@ -659,8 +614,9 @@ def _unresolved_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A0
         With origin ``ORIGINS[2]``.
     """
     from thrustdyn.errors import ThrustdynError
+    from thrustdyn.solvers.event_steady_state import event_steady_state
     from thrustdyn.solvers.fourier import FourierBasis
-    from thrustdyn.studies.collar_motion import collar_steady_state
+    from thrustdyn.studies.collar_motion import CollarSteadyState, collar_steady_state
     from thrustdyn.studies.rig.stages.flow import ARRANGEMENTS
 
     out = []
@@ -685,7 +641,16 @@ def _unresolved_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A0
                                         lyapunov_periods=LIFT_OFF_PERIODS[2], rtol=1e-7,
                                         start_velocity_m_s=v0)
             else:
-                r = _system_steady_state(system, w, u0, du0)
+                n = int(system.n_dof)
+                base = float(system.collar_positions(np.zeros(n))[0, 0])
+                collar = np.array([float(system.collar_positions(e)[0, 0]) - base
+                                   for e in np.eye(n)])  # the affine map's coefficients
+                st = event_steady_state(system, w, u0, du0, output=collar,
+                                        transient_periods=LIFT_OFF_PERIODS[0],
+                                        section_periods=LIFT_OFF_PERIODS[1],
+                                        lyapunov_periods=LIFT_OFF_PERIODS[2], rtol=1e-7)
+                r = CollarSteadyState(f, st.state, st.amplitude_m, st.mean_m + base,
+                                      float("nan"), st.crossings_per_period)
         except ThrustdynError as error:
             failures.append(f"{where}: {_short(error)}")
             continue
@@ -924,7 +889,7 @@ def compute(sim) -> NonsmoothData:
                         bifs = response_bifurcations(cs.system, r)
                     except ThrustdynError as error:  # not converged, or beyond the tables
                         regime[c, j, k, m] = 6
-                        no_response.append((c, j, k, m, cs.system))
+                        no_response.append((c, j, k, m))
                         jumps = law_jumps_m(lift_laws[(c, j, k)])
                         why = ("" if not jumps else " (the force law jumps at " + ", ".join(
                             f"{m_to_um(x):.1f}" for x in jumps) + " µm, a directed side's dry "
