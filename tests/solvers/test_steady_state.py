@@ -89,3 +89,25 @@ def test_windows_too_short_are_input_errors():
     with pytest.raises(InputError) as err:
         spectral_lines(t, np.sin(t), 1.0, max_period=3)  # 5 periods < 2·3
     assert err.value.field == "t_s"
+
+
+def test_a_converging_spread_set_is_not_settled_neither_torus_nor_chaos():
+    """A spiral strobed onto a circle (a transient longer than the window) with λ₁ < 0, or a
+    spread set with λ₁ ≈ 0, is neither a torus (a closed curve, λ₁ = 0) nor chaos (λ₁ > 0):
+    "not settled"; a closed curve still converging (λ₁ < 0) is not settled either. The same
+    spread set with λ₁ > 0 is chaotic, and a closed curve with λ₁ = 0 quasi-periodic."""
+    j = np.arange(300)
+    phase = np.sqrt(2) * 2 * np.pi * j
+    r = 1.0 + 0.5 * np.exp(-0.002 * j)  # decaying towards the circle r = 1
+    spiral = np.c_[r * np.sin(phase), 2 + r * np.cos(phase)]
+    circle = np.c_[np.sin(phase), 2 + np.cos(phase)]
+
+    def kind(section, lam):
+        return classify_poincare_set(section, 8, lam, lyapunov_tol=1e-3).kind
+
+    assert kind(spiral, -0.002) == "not settled"
+    assert kind(spiral, 0.0) == "not settled"
+    assert kind(circle, -0.002) == "not settled"
+    assert kind(spiral, 0.01) == "chaotic"
+    assert kind(circle, 0.0) == "quasi-periodic"
+    assert kind(spiral, float("nan")) == "chaotic"  # λ₁ unknown: the documented fallback

@@ -467,7 +467,7 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
     yield "nonsmooth_backbones.png", fig
 
     nc = len(data.cases)
-    colours = ["0.85", "C2", "C3", "C4", "C0", "C1", "0.4", "C5", "C6", "C8", "C9"]
+    colours = ["0.85", "C2", "C3", "C4", "C0", "C1", "0.4", "C5", "C6", "C8", "C9", "C7"]
     fig, axes = plt.subplots(nc, n_arr, figsize=(11, 2.4 * nc + 1.2), squeeze=False,
                              constrained_layout=True)
     handles, shown = [], set()
@@ -500,7 +500,7 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
                     continue
                 st = r.result.state
                 kind = (f"P{st.period}" if st.kind == "periodic" else
-                        "QP" if st.kind == "quasi-periodic" else "chaos")
+                        {"quasi-periodic": "QP", "not settled": "T?"}.get(st.kind, "chaos"))
                 kk = int(np.argmin(np.abs(flows - r.flow_l_min)))
                 mm = int(np.argmin(np.abs(np.asarray(data.loads_kN) - r.load_kN)))
                 dark = REGIMES[int(data.regime[i, j, kk, mm])] in ("no response", "period-1")
@@ -520,7 +520,8 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
                  + ("\ntext in a square: the steady state by time integration, forcing at "
                     + ", ".join(f"{f:.4g}" for f in sorted({r.result.frequency_Hz
                                                             for r in data.lift_off}))
-                    + " Hz\n(Pk: periodic of period k, QP: quasi-periodic, chaos: chaotic); "
+                    + " Hz\n(Pk: periodic of period k, QP: quasi-periodic, chaos: chaotic, T?: "
+                    "still converging at the end of the window); "
                     "no response: harmonic balance did not converge"
                     if data.lift_off else ""), fontsize=10)
     yield "nonsmooth_regimes.png", fig

@@ -1,4 +1,5 @@
-"""What a steady state is: periodic of period k, quasi-periodic or chaotic, and its spectral lines.
+"""What a steady state is: periodic of period k, quasi-periodic, chaotic or not settled, and its
+spectral lines.
 
 Poincaré set. For a forced system the section is stroboscopic, P_j = y(t_0 + j·T), T = 2π/Ω; for
 a map, its iterates. With the set's size s = max over coordinates of max|P| (absolute, so that a
@@ -7,10 +8,15 @@ fixed point is recognised):
 - periodic of period k: the smallest k ≤ k_max with max_j |P_{j+k} − P_j| ≤ tol·s;
 - chaotic: not periodic and the largest Lyapunov exponent λ₁ > lyapunov_tol (per second for a
   flow, per iterate for a map), the set spread;
-- quasi-periodic: not periodic, λ₁ ≤ lyapunov_tol and the set is a closed curve: the polygon
-  through the points ordered by angle about their centroid has the same length through every
-  other point (a curve's length converges as it is sampled more densely; a spread set's
-  polygon lengthens as √m), within ``curve_tol``.
+- quasi-periodic: not periodic, |λ₁| ≤ lyapunov_tol (a torus has λ₁ = 0) and the set is a
+  closed curve: the polygon through the points ordered by angle about their centroid has the
+  same length through every other point (a curve's length converges as it is sampled more
+  densely; a spread set's polygon lengthens as √m), within ``curve_tol``;
+- not settled: not periodic, λ₁ known and ≤ lyapunov_tol, and not a closed curve with
+  |λ₁| ≤ lyapunov_tol: neither a torus nor chaos; where λ₁ < −lyapunov_tol nearby motions
+  still converge, onto an attractor the window has not reached (a transient longer than the
+  window, or a period above k_max). Without λ₁ (nan) a spread set is called chaotic unless it
+  is a closed curve.
 
 A window of fewer than ``min_repeats``·k_max section points cannot resolve period k_max: an
 InputError.
@@ -37,7 +43,7 @@ import numpy as np
 from thrustdyn.errors import InputError
 from thrustdyn.units import rad_s_to_hz
 
-STEADY_STATE_KINDS = ("periodic", "quasi-periodic", "chaotic")
+STEADY_STATE_KINDS = ("periodic", "quasi-periodic", "chaotic", "not settled")
 LINE_KINDS = ("harmonic", "sub-harmonic", "other")
 
 
@@ -70,7 +76,7 @@ class SteadyState:
     Attributes
     ----------
     kind : str
-        "periodic", "quasi-periodic" or "chaotic".
+        "periodic", "quasi-periodic", "chaotic" or "not settled" (STEADY_STATE_KINDS).
     period : int
         k for a periodic state (in forcing periods or map iterates), 0 otherwise.
     lyapunov_exponent : float
@@ -159,7 +165,8 @@ def classify_poincare_set(points: np.ndarray, max_period: int = 8,
                           lyapunov_exponent: float = float("nan"), tol: float = 1e-6,
                           lyapunov_tol: float = 0.01, curve_tol: float = 0.05,
                           min_repeats: int = 4, lines: tuple = ()) -> SteadyState:
-    """Periodic of period k, quasi-periodic or chaotic, from a Poincaré set (module docstring).
+    """Periodic of period k, quasi-periodic, chaotic or not settled, from a Poincaré set (module
+    docstring).
 
     Parameters
     ----------
@@ -173,7 +180,8 @@ def classify_poincare_set(points: np.ndarray, max_period: int = 8,
     tol : float
         Relative periodicity tolerance.
     lyapunov_tol : float
-        λ₁ above this is chaos (the unit of lyapunov_exponent).
+        λ₁ above this is chaos, below its negative the motion has not settled (the unit of
+        lyapunov_exponent).
     curve_tol : float
         A closed curve has curve_length_ratio ≤ 1 + curve_tol.
     min_repeats : int
@@ -201,9 +209,12 @@ def classify_poincare_set(points: np.ndarray, max_period: int = 8,
     ratio = curve_length_ratio(P) if P.shape[1] >= 2 else float("nan")
     if np.isfinite(lyapunov_exponent) and lyapunov_exponent > lyapunov_tol:
         return SteadyState("chaotic", 0, lyapunov_exponent, spread, ratio, tuple(lines))
-    if np.isfinite(ratio) and ratio <= 1.0 + curve_tol:
+    known = bool(np.isfinite(lyapunov_exponent))
+    closed = bool(np.isfinite(ratio) and ratio <= 1.0 + curve_tol)
+    if closed and not (known and lyapunov_exponent < -lyapunov_tol):
         return SteadyState("quasi-periodic", 0, lyapunov_exponent, spread, ratio, tuple(lines))
-    return SteadyState("chaotic", 0, lyapunov_exponent, spread, ratio, tuple(lines))
+    kind = "not settled" if known else "chaotic"  # known: λ₁ ≤ lyapunov_tol here
+    return SteadyState(kind, 0, lyapunov_exponent, spread, ratio, tuple(lines))
 
 
 def largest_lyapunov_exponent(step: Callable, y0: np.ndarray, interval: float, n_intervals: int,

@@ -49,10 +49,12 @@ STUDIES = ("load", "clearance", "speed")
 REGIMES = ("no curves", "period-1", "period-doubling", "neimark-sacker", "held on the stop",
            "lifts off the stop", "no response", "unstable period-1",
            "period-k (time integration)", "quasi-periodic (time integration)",
-           "chaotic (time integration)")
+           "chaotic (time integration)", "not settled (time integration)")
 """Response regime codes (the ``regime`` variable indexes this tuple). A response with points
 that do not balance between their AFT samples takes its regime from the event-located time
-integration at its worst point (``REGIME_METHODS``): period-1, or one of the last three."""
+integration at its worst point (``REGIME_METHODS``): period-1, or one of the last four ("not
+settled": nearby motions still converge at the end of the window, λ₁ < 0, onto an attractor
+it has not reached; neither a torus nor chaos)."""
 REGIME_METHODS = ("harmonic balance", "time integration", "harmonic balance, not integrated")
 """How a response's regime was found (the ``regime_method`` variable indexes this tuple):
 harmonic balance with Floquet stability (every point balanced between its AFT samples, or
@@ -448,9 +450,8 @@ class NonsmoothData:
             st = r.result.state
             line = st.lines[0] if st.lines else None
             mech = {"periodic": "sub-harmonic response" if st.period > 1 else
-                    "dead-band rattling"}.get(st.kind, "quasi-periodic response"
-                                              if st.kind == "quasi-periodic" else
-                                              "chaotic rattling")
+                    "dead-band rattling", "quasi-periodic": "quasi-periodic response",
+                    "not settled": "unsettled rattling"}.get(st.kind, "chaotic rattling")
             out.append({"case": self.cases[r.case],
                         "line_Hz": None if line is None else float(line.frequency_Hz),
                         "mechanism": mech, "amplitude_um": float(m_to_um(r.result.amplitude_m)),
@@ -670,7 +671,7 @@ def regime_of_steady_state(state) -> int:
     -------
     int
         "period-1", "period-k (time integration)" (k > 1), "quasi-periodic (time
-        integration)" or "chaotic (time integration)".
+        integration)", "chaotic (time integration)" or "not settled (time integration)".
     """
     if state.kind == "periodic":
         return 1 if int(state.period) == 1 else REGIMES.index("period-k (time integration)")
