@@ -40,7 +40,11 @@ smooth, in each round); the median is given beside it.
      40 regula-falsi iterations wherever the fold lay at a corner of the branch (the tangent's
      ω-component jumps there, no zero to converge to): 360 of the 845 corrector calls of the
      unilateral spring's response. The jump is now recognised in about 10 (845 -> 593 calls,
-     the same points and folds);
+     the same points and folds then); since, the jump sign changes of a fold at a corner are
+     merged into one fold (solvers.continuation.corner_fold_clusters: six folds -> the exact
+     solution's two) and a corner's turn is accepted once a shorter step keeps it
+     (CORNER_TURN_RATIO: 82 -> 43 rejected turns, 403 -> 345 points), so the recorded rows
+     predate that and the point counts above are those of their run;
    - the rig's laws did not declare their kinks (the onsets of starvation), and a law with
      jumps took 32 times the default Magnus steps whatever its orbits. They declare them now
      (BearingCurves.force_kinks, OneMassAxialModel.force_kinks); a law with jumps takes the
