@@ -113,3 +113,28 @@ def test_window_too_short_for_the_period_is_refused():
         collar_steady_state(StopLaw(), M, 1000.0, 500.0, 300.0, 4e-4, max_period=0)
     with pytest.raises(InputError):
         collar_steady_state(StopLaw(), M, -1.0, 500.0, 300.0, 4e-4)
+
+
+def test_contact_intervals_bound_the_time_on_the_film_of_a_dense_sampling():
+    """The last period's intervals on the loaded film, bounded by the located band-edge events,
+    against the share of a 64 times denser sampling of the same integration inside the film's
+    dry end (an independent count, accurate to one dense sample); a film without a dry end is
+    in contact all period."""
+    law = StopLaw()
+    W, A0, f = 1000.0, 2000.0, 600.0  # lifts off the film's end every period
+    w, T, n = 2 * np.pi * f, 1.0 / f, 32
+    r = collar_steady_state(law, M, W, A0, w, law.end, transient_periods=60, section_periods=16)
+    assert r.off_film_fraction > 0.1
+    assert all(0.0 <= a < b <= 1.0 for a, b in r.contact_intervals)
+    assert all(b1 < a2 for (_, b1), (a2, _) in zip(r.contact_intervals, r.contact_intervals[1:]))
+    t_eval = 60 * T + np.arange(16 * n + 1) * (T / n)
+    dense = np.linspace(t_eval[-n - 1], t_eval[-1], 64 * n + 1)
+    x, _, _ = integrate_collar(CollarOnLaw(law, M, W, A0), (0.0, t_eval[-1]), law.end, 0.0, w,
+                               np.concatenate([t_eval[:-n - 1], dense]), rtol=1e-8,
+                               atol=np.array([1e-12, 1e-12 * w]), max_step_s=T / n,
+                               stick_velocity_m_s=1e-4 * A0 / (M * w))
+    on_film = float(np.mean(x[-(64 * n + 1):-1] <= law.end))
+    assert sum(b - a for a, b in r.contact_intervals) == pytest.approx(on_film, abs=2 / (64 * n))
+    smooth = collar_steady_state(StopLaw(dry=False), M, 1500.0, 300.0, 2 * np.pi * 80.0,
+                                 4e-4 + 500.0 / K, transient_periods=20, section_periods=16)
+    assert smooth.contact_intervals == ((0.0, 1.0),)

@@ -408,9 +408,12 @@ def aft_summary(case, cs, r) -> dict:
         ``unresolved_frequency_Hz``, ``refined`` (per refined point: ``frequency_Hz``,
         ``harmonics``, ``n_samples``, ``residual``, ``resolved``), ``time_integration`` (None
         or: ``frequency_Hz``, ``kind``, ``period``, ``lyapunov_exponent_1_s``,
-        ``amplitude_um``, ``mean_um``, ``lines``, ``method``), ``regime`` (None, or the time
-        integration's label of the worst unresolved point: "period-k", "quasi-periodic",
-        "chaotic"), ``regime_method`` ("harmonic balance": the response's stability and
+        ``amplitude_um``, ``mean_um``, ``lines``, ``contact_intervals`` (one-mass models:
+        the last forcing period's intervals on the loaded film, [start, end] as fractions of
+        the period, bounded by the located band-edge events; None for several films),
+        ``method``), ``regime`` (None, or the time integration's label of the worst
+        unresolved point: "period-k", "quasi-periodic", "chaotic", "not settled"),
+        ``regime_method`` ("harmonic balance": the response's stability and
         bifurcations stand; "time integration": its regime is the integration's) and
         ``note``.
     """
@@ -455,6 +458,7 @@ def aft_summary(case, cs, r) -> dict:
                 start_velocity_m_s=float(pos(du0)[0, 0] - pos(0.0 * du0)[0, 0]))
             method = "one mass on its bearing law (studies.collar_motion)"
             offset = 0.0
+            contact = [list(c) for c in st.contact_intervals]
         else:
             from thrustdyn.solvers.event_steady_state import event_steady_state
 
@@ -467,6 +471,7 @@ def aft_summary(case, cs, r) -> dict:
             method = ("the case's axial system, its declared jump surfaces as events "
                       "(solvers.event_steady_state)")
             offset = base
+            contact = None  # several films: no one loaded film to be on
     except ThrustdynError as error:
         out["note"] = f"time integration failed: {str(error).splitlines()[0]}"
         return out
@@ -479,6 +484,7 @@ def aft_summary(case, cs, r) -> dict:
         "mean_um": float(m_to_um(st.mean_m + offset)),
         "lines": [{"frequency_Hz": float(L.frequency_Hz), "amplitude_um": float(m_to_um(
             L.amplitude)), "kind": L.kind} for L in s.lines],
+        "contact_intervals": contact,
         "method": method}
     from thrustdyn.solvers.event_steady_state import steady_state_regime
 

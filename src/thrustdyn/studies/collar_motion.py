@@ -418,6 +418,11 @@ class CollarSteadyState:
     crossings_per_period : float
         Crossings of the law's jumps (and starts and ends of rests on them) per forcing period
         over the window.
+    contact_intervals : tuple of (float, float)
+        The intervals of the window's last forcing period in which the collar is on the
+        loaded film (at or inside its dry end), each (start, end) as fractions of the period
+        from its start [-], bounded by the located band-edge events; ((0, 1),) without a dry
+        end or where it is never crossed inside the film.
     """
 
     frequency_Hz: float
@@ -426,6 +431,7 @@ class CollarSteadyState:
     mean_m: float
     off_film_fraction: float
     crossings_per_period: float
+    contact_intervals: tuple = ((0.0, 1.0),)
 
 
 def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation_N: float,
@@ -539,6 +545,30 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
     off = 0.0 if end is None else float(np.mean(x[:-1] > end))
     window = (t_eval[0], t_eval[-1])
     hits = event_times[(event_times >= window[0]) & (event_times <= window[1])]
+    contact = ((0.0, 1.0),) if end is None else _contact_intervals(
+        t_eval, x, event_times, end, T)
     return CollarSteadyState(float(rad_s_to_hz(W)), state, float(np.ptp(x) / 2),
                              float(np.mean(x[:-1])), off,
-                             float(hits.size / n_s) if jumps else 0.0)
+                             float(hits.size / n_s) if jumps else 0.0, contact)
+
+
+def _contact_intervals(t_s: np.ndarray, x_m: np.ndarray, event_times_s: np.ndarray,
+                       end_m: float, period_s: float) -> tuple:
+    """The intervals of the last forcing period on the loaded film (x ≤ its dry end), as
+    fractions of the period: the located events split the period, and each piece is on or
+    off the film as the sampled position at its middle says (no piece straddles a crossing)."""
+    t1 = float(t_s[-1])
+    t0 = t1 - float(period_s)
+    cuts = np.concatenate([[t0], np.sort(event_times_s[(event_times_s > t0)
+                                                       & (event_times_s < t1)]), [t1]])
+    on = np.interp(0.5 * (cuts[:-1] + cuts[1:]), t_s, x_m) <= end_m
+    out = []
+    for a, b, o in zip(cuts[:-1], cuts[1:], on):
+        if not o:
+            continue
+        fa, fb = (a - t0) / period_s, (b - t0) / period_s
+        if out and abs(out[-1][1] - fa) <= 1e-12:  # an event inside the film (a rest): one
+            out[-1] = (out[-1][0], fb)
+        else:
+            out.append((fa, fb))
+    return tuple((float(a), float(b)) for a, b in out)
