@@ -43,8 +43,7 @@ smooth, in each round); the median is given beside it.
      the same points and folds then); since, the jump sign changes of a fold at a corner are
      merged into one fold (solvers.continuation.corner_fold_clusters: six folds -> the exact
      solution's two) and a corner's turn is accepted once a shorter step keeps it
-     (CORNER_TURN_RATIO: 82 -> 43 rejected turns, 403 -> 345 points), so the recorded rows
-     predate that and the point counts above are those of their run;
+     (CORNER_TURN_RATIO: 82 -> 43 rejected turns, 403 -> 345 points);
    - the rig's laws did not declare their kinks (the onsets of starvation), and a law with
      jumps took 32 times the default Magnus steps whatever its orbits. They declare them now
      (BearingCurves.force_kinks, OneMassAxialModel.force_kinks); a law with jumps takes the
