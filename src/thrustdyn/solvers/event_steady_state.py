@@ -25,10 +25,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from thrustdyn.errors import InputError, ThrustdynError
+from thrustdyn.errors import InputError
 from thrustdyn.solvers.event_integration import integrate_with_events
 from thrustdyn.solvers.steady_state import (
-    SteadyState, classify_poincare_set, largest_lyapunov_exponent, spectral_lines,
+    SteadyState, check_section_window, classify_section, largest_lyapunov_exponent,
+    spectral_lines,
 )
 from thrustdyn.solvers.system import force_jumps, force_kinks
 
@@ -147,12 +148,7 @@ def event_steady_state(system, omega_rad_s: float, x0_m, v0_m_s, output=None,
     W = float(omega_rad_s)
     if not W > 0:
         raise InputError("omega_rad_s", omega_rad_s, "must be > 0")
-    if int(max_period) != max_period or max_period < 1:
-        raise InputError("max_period", max_period, "must be an integer >= 1")
-    if section_periods < 4 * max_period:
-        raise InputError("section_periods", section_periods,
-                         f"shorter than the 4·{max_period} periods needed to resolve period "
-                         f"{max_period}")
+    check_section_window(max_period, section_periods)
     if int(samples_per_period) < 4:
         raise InputError("samples_per_period", samples_per_period, "must be >= 4")
     n = int(system.n_dof)
@@ -171,28 +167,22 @@ def event_steady_state(system, omega_rad_s: float, x0_m, v0_m_s, output=None,
     scale = max(float(np.ptp(y)), 1e-12)
     section = np.vstack([X[:, ::sp], V[:, ::sp] / W]).T
     pts = (section - section.mean(axis=0)) / scale + 1.0  # offset: a fixed point is |P| ≈ 1
-    state = classify_poincare_set(pts, max_period, tol=periodic_tol)
-    lam = float("nan")
-    if state.kind != "periodic":
-        def step(t_s, yy, duration_s):
-            rr = integrate_with_events(system, (t_s, t_s + duration_s), yy[:n], yy[n:], edges,
-                                       W, t_eval_s=np.array([t_s + duration_s]), rtol=rtol,
-                                       atol=atol, max_step_s=T / sp)
-            return np.concatenate(rr.final_state)
 
-        try:
-            lam = largest_lyapunov_exponent(step, np.concatenate([X[:, -1], V[:, -1]]), T,
-                                            int(lyapunov_periods), separation=1e-6,
-                                            t0=float(t_eval[-1]),
-                                            scale=np.concatenate([np.full(n, scale),
-                                                                  np.full(n, scale * W)]))
-        except ThrustdynError:
-            lam = float("nan")
-        state = classify_poincare_set(pts, max_period, lyapunov_exponent=lam * T,
-                                      tol=periodic_tol)
-    lines = spectral_lines(t_eval[:-1], y[:-1], W, max_period=max_period)
-    state = SteadyState(state.kind, state.period, lam, state.spread, state.curve_length_ratio,
-                        lines)
+    def step(t_s, yy, duration_s):
+        rr = integrate_with_events(system, (t_s, t_s + duration_s), yy[:n], yy[n:], edges,
+                                   W, t_eval_s=np.array([t_s + duration_s]), rtol=rtol,
+                                   atol=atol, max_step_s=T / sp)
+        return np.concatenate(rr.final_state)
+
+    def lyapunov():
+        return largest_lyapunov_exponent(step, np.concatenate([X[:, -1], V[:, -1]]), T,
+                                         int(lyapunov_periods), separation=1e-6,
+                                         t0=float(t_eval[-1]),
+                                         scale=np.concatenate([np.full(n, scale),
+                                                               np.full(n, scale * W)]))
+
+    state = classify_section(pts, max_period, periodic_tol, lyapunov, T,
+                             spectral_lines(t_eval[:-1], y[:-1], W, max_period=max_period))
     hits = r.event_times_s[(r.event_times_s >= t_eval[0]) & (r.event_times_s <= t_eval[-1])]
     return EventSteadyState(W, state, float(np.ptp(y) / 2), float(np.mean(y[:-1])),
                             float(hits.size / n_s))

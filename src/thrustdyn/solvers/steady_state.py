@@ -217,6 +217,72 @@ def classify_poincare_set(points: np.ndarray, max_period: int = 8,
     return SteadyState(kind, 0, lyapunov_exponent, spread, ratio, tuple(lines))
 
 
+def check_section_window(max_period: int, section_periods: int) -> None:
+    """Refuse a period limit k_max < 1 or a window of fewer than 4·k_max forcing periods (the
+    classifier's window, :func:`classify_poincare_set`) before any integration runs.
+
+    Parameters
+    ----------
+    max_period : int
+        k_max.
+    section_periods : int
+        Forcing periods of the section window.
+
+    Raises
+    ------
+    InputError
+        Naming ``max_period`` or ``section_periods``.
+    """
+    if int(max_period) != max_period or max_period < 1:
+        raise InputError("max_period", max_period, "must be an integer >= 1")
+    if section_periods < 4 * max_period:
+        raise InputError("section_periods", section_periods,
+                         f"shorter than the 4·{max_period} periods needed to resolve period "
+                         f"{max_period}")
+
+
+def classify_section(points: np.ndarray, max_period: int, periodic_tol: float,
+                     lyapunov: Callable[[], float], period_s: float,
+                     lines: tuple = ()) -> SteadyState:
+    """The steady state of a forced flow's stroboscopic section: periodic of period k if the
+    set repeats, else classified with its largest Lyapunov exponent (module docstring).
+
+    Parameters
+    ----------
+    points : numpy.ndarray
+        (m, d) section points after the transient (offset so that a fixed point is |P| ≈ 1).
+    max_period : int
+        k_max.
+    periodic_tol : float
+        Relative periodicity tolerance.
+    lyapunov : callable
+        () -> λ₁ [1/s], called only when the set does not repeat; a ThrustdynError from it
+        leaves λ₁ unknown (nan).
+    period_s : float
+        The forcing period T [s] (λ₁·T is compared with the classifier's tolerance).
+    lines : tuple of SpectralLine
+        Passed through to the result.
+
+    Returns
+    -------
+    SteadyState
+        With λ₁ [1/s] (nan where the set repeats: not needed).
+    """
+    from thrustdyn.errors import ThrustdynError
+
+    state = classify_poincare_set(points, max_period, tol=periodic_tol)
+    lam = float("nan")
+    if state.kind != "periodic":
+        try:
+            lam = float(lyapunov())
+        except ThrustdynError:
+            lam = float("nan")
+        state = classify_poincare_set(points, max_period, lyapunov_exponent=lam * period_s,
+                                      tol=periodic_tol)
+    return SteadyState(state.kind, state.period, lam, state.spread, state.curve_length_ratio,
+                       tuple(lines))
+
+
 def largest_lyapunov_exponent(step: Callable, y0: np.ndarray, interval: float, n_intervals: int,
                               separation: float = 1e-8, t0: float = 0.0,
                               scale: np.ndarray | None = None) -> float:

@@ -36,9 +36,9 @@ import numpy as np
 
 from scipy.integrate import solve_ivp
 
-from thrustdyn.errors import ConvergenceError, InputError, ThrustdynError
-from thrustdyn.solvers.steady_state import SteadyState, classify_poincare_set, \
-    largest_lyapunov_exponent, spectral_lines
+from thrustdyn.errors import ConvergenceError, InputError
+from thrustdyn.solvers.steady_state import SteadyState, check_section_window, \
+    classify_section, largest_lyapunov_exponent, spectral_lines
 from thrustdyn.units import rad_s_to_hz
 
 
@@ -490,12 +490,7 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
                         ("omega_rad_s", omega_rad_s)):
         if not value > 0:
             raise InputError(name, value, "must be > 0")
-    if int(max_period) != max_period or max_period < 1:
-        raise InputError("max_period", max_period, "must be an integer >= 1")
-    if section_periods < 4 * max_period:
-        raise InputError("section_periods", section_periods,
-                         f"shorter than the 4·{max_period} periods needed to resolve period "
-                         f"{max_period}")
+    check_section_window(max_period, section_periods)
     system = CollarOnLaw(curves, float(mass_kg), float(static_load_N), float(excitation_N))
     W = float(omega_rad_s)
     T = 2 * np.pi / W
@@ -514,32 +509,24 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
                          f"[{x.min():.6g}, {x.max():.6g}] m)")
     section = np.column_stack([x[::samples_per_period], v[::samples_per_period] / W])
     scale = max(float(np.ptp(x)), 1e-12)
-    lam = float("nan")
     pts = (section - section.mean(axis=0)) / scale + 1.0  # offset: a fixed point is |P| ≈ 1
-    state = classify_poincare_set(pts, max_period, tol=periodic_tol)
-    if state.kind != "periodic":
-        def step(t_s, y, duration_s):
-            xs, vs, _ = integrate_collar(system, (t_s, t_s + duration_s), y[0], y[1], W,
-                                         np.array([t_s + duration_s]), rtol=rtol, atol=atol,
-                                         max_step_s=T / samples_per_period,
-                                         stick_velocity_m_s=stick * float(excitation_N) /
-                                         (float(mass_kg) * W))
-            return np.array([xs[-1], vs[-1]])
 
-        try:
-            lam = largest_lyapunov_exponent(step, np.array([x[-1], v[-1]]), T,
-                                            int(lyapunov_periods), separation=1e-6,
-                                            t0=float(t_eval[-1]),
-                                            scale=np.array([scale, scale * W]))
-        except ThrustdynError:
-            lam = float("nan")
-        state = classify_poincare_set(pts, max_period, lyapunov_exponent=lam * T,
-                                      tol=periodic_tol)
-        state = SteadyState(state.kind, state.period, lam, state.spread,
-                            state.curve_length_ratio)
-    lines = spectral_lines(t_eval[:-1], x[:-1], W, max_period=max_period)
-    state = SteadyState(state.kind, state.period, state.lyapunov_exponent, state.spread,
-                        state.curve_length_ratio, lines)
+    def step(t_s, y, duration_s):
+        xs, vs, _ = integrate_collar(system, (t_s, t_s + duration_s), y[0], y[1], W,
+                                     np.array([t_s + duration_s]), rtol=rtol, atol=atol,
+                                     max_step_s=T / samples_per_period,
+                                     stick_velocity_m_s=stick * float(excitation_N) /
+                                     (float(mass_kg) * W))
+        return np.array([xs[-1], vs[-1]])
+
+    def lyapunov():
+        return largest_lyapunov_exponent(step, np.array([x[-1], v[-1]]), T,
+                                         int(lyapunov_periods), separation=1e-6,
+                                         t0=float(t_eval[-1]),
+                                         scale=np.array([scale, scale * W]))
+
+    state = classify_section(pts, max_period, periodic_tol, lyapunov, T,
+                             spectral_lines(t_eval[:-1], x[:-1], W, max_period=max_period))
     jumps = law_jumps_m(curves)
     end = float(curves.direct.position_m[-1]) if curves.direct.dry_beyond else None
     off = 0.0 if end is None else float(np.mean(x[:-1] > end))
