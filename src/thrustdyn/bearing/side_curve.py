@@ -125,7 +125,7 @@ def solve_side_run(task) -> np.ndarray:
         starved or fed without a cavity (:func:`supplied_rows`).
     """
     from thrustdyn.pad import solve_pad_film
-    from thrustdyn.pad.housing import BathHistory, solve_in_flooded_housing
+    from thrustdyn.pad.housing import BathHistory
 
     geometry, lubricant, films, speed, temperature, options, with_free, supply = task[:8]
     branches = task[8] if len(task) > 8 else ()
@@ -136,21 +136,12 @@ def solve_side_run(task) -> np.ndarray:
 
     history = None if bath is None else BathHistory()  # the run's bath roots
 
-    def flooded(film, guess):
-        if bath is None:
-            return solve_pad_film(geometry, lubricant, film_m=film, initial_guess=guess, **run)
-
-        def in_bath(bath_K, start):  # solve_pad_film's flooded housing, with the run's roots
-            return solve_pad_film(geometry, lubricant, film_m=film, initial_guess=start,
-                                  **{**run, "inlet_temperature_K": bath_K})
-        return solve_in_flooded_housing(in_bath, bath, geometry.n_pads, lubricant, temperature,
-                                        guess, history=history, film_m=film)
-
     def solve(film, guess, row):
         """Fill ``row`` for one film from ``guess``; returns the flooded solution (the next
         film's warm start), or ``guess`` where the pad solver fails."""
         try:
-            sol = flooded(film, guess)
+            sol = solve_pad_film(geometry, lubricant, film_m=film, initial_guess=guess,
+                                 supply=bath, bath_history=history, **run)
             guess = sol
             demand = (sol.flow_demand_m3_s if supply is None
                       else supply_demand_m3_s(geometry, sol, options, supply))

@@ -34,7 +34,7 @@ from thrustdyn.pad.energy import (
 )
 from thrustdyn.pad.geometry import PadGeometry
 from thrustdyn.pad.grid import PadGrid, pad_grid
-from thrustdyn.pad.housing import solve_in_flooded_housing
+from thrustdyn.pad.housing import BathHistory, solve_in_flooded_housing
 from thrustdyn.pad.options import PadSolverOptions
 from thrustdyn.pad.perturbation import FilmLinearisation, generalised_forces
 from thrustdyn.pad.reynolds import (
@@ -860,6 +860,7 @@ def solve_pad_film(
     temperature_field_K=None,
     initial_guess: PadSolution | None = None,
     supply: OilSupply | None = None,
+    bath_history: BathHistory | None = None,
 ) -> PadSolution:
     """Film-driven pad: the pivot film h_p is given; load, tilts and fields are returned.
 
@@ -901,6 +902,11 @@ def solve_pad_film(
         :mod:`thrustdyn.pad.cavitation`). Flooded housing: the flooded pad at the bath
         temperature of the housing's energy balance (:mod:`thrustdyn.pad.housing`). The supply
         temperature is ``inlet_temperature_K``.
+    bath_history : BathHistory, optional
+        In a flooded housing, the bath roots of the neighbouring films already solved (a
+        run of films): this film's bath solve starts from them and adds its own
+        (:func:`thrustdyn.pad.housing.solve_in_flooded_housing`); the root is the same to the
+        bath tolerance.
 
     Returns
     -------
@@ -925,7 +931,8 @@ def solve_pad_film(
                                   film_offset_m=film_offset_m,
                                   temperature_field_K=temperature_field_K, initial_guess=guess)
         return solve_in_flooded_housing(in_bath, supply, geometry.n_pads, lubricant,
-                                        inlet_temperature_K, initial_guess)
+                                        inlet_temperature_K, initial_guess,
+                                        history=bath_history, film_m=film_m)
     pb = _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K,
                   squeeze_velocity_m_s, film_offset_m, temperature_field_K, supply)
     if not np.any(np.asarray(squeeze_velocity_m_s, dtype=float)):  # a steady film's bound
