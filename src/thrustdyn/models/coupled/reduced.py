@@ -189,18 +189,25 @@ class ReducedCoupledSystem:
              if v is not None and np.size(v)]
         return max([self.full.force_scale_N] + [float(v) for v in e])
 
-    def internal_force(self, x, v):
-        """f = K_r y + (C_r + Ω G_r) y' − Σ (B_j R)ᵀ Q_j and its Jacobians."""
+    def _internal(self, x, v, jacobians: bool):
+        """(single, f, ∂f/∂y, ∂f/∂y') of :meth:`internal_force` on (n, N) samples, the
+        Jacobians None without ``jacobians``; single: x was one state (n,)."""
         x = np.asarray(x, dtype=float)
         v = np.asarray(v, dtype=float)
-        single = x.ndim == 1
         y, yd = x.reshape(self.n_dof, -1), v.reshape(self.n_dof, -1)
         _, K, C, G = self._matrices
         Cs = C + self.full.speed_rad_s * G
-        f, dfdy, dfdv = collar_film_forces(self._maps, self.full.laws, y, yd)
+        f, dfdy, dfdv = collar_film_forces(self._maps, self.full.laws, y, yd,
+                                           jacobians=jacobians)
         f += K @ y + Cs @ yd
-        dfdy += K[:, :, None]
-        dfdv += Cs[:, :, None]
+        if jacobians:
+            dfdy += K[:, :, None]
+            dfdv += Cs[:, :, None]
+        return x.ndim == 1, f, dfdy, dfdv
+
+    def internal_force(self, x, v):
+        """f = K_r y + (C_r + Ω G_r) y' − Σ (B_j R)ᵀ Q_j and its Jacobians."""
+        single, f, dfdy, dfdv = self._internal(x, v, jacobians=True)
         if single:
             return f[:, 0], dfdy[:, :, 0], dfdv[:, :, 0]
         return f, dfdy, dfdv
@@ -209,14 +216,7 @@ class ReducedCoupledSystem:
         """f = K_r y + (C_r + Ω G_r) y' − Σ (B_j R)ᵀ Q_j alone (the first output of
         internal_force, the same values), without its Jacobians: what a time integration's
         right-hand side reads (solvers.system.internal_force_values)."""
-        x = np.asarray(x, dtype=float)
-        v = np.asarray(v, dtype=float)
-        single = x.ndim == 1
-        y, yd = x.reshape(self.n_dof, -1), v.reshape(self.n_dof, -1)
-        _, K, C, G = self._matrices
-        Cs = C + self.full.speed_rad_s * G
-        f, _, _ = collar_film_forces(self._maps, self.full.laws, y, yd, jacobians=False)
-        f += K @ y + Cs @ yd
+        single, f, _, _ = self._internal(x, v, jacobians=False)
         return f[:, 0] if single else f
 
     def nonlinear_jacobians(self, x, v):
