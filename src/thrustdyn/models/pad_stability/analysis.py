@@ -283,7 +283,8 @@ def pad_stability(bearing, *, rotor_mass_kg: float, load_N: float = 0.0,
                   pad_thickness_m: float | None = None, pivot=None,
                   pivot_damping_N_s_m: float = 0.0, tilt_damping_N_m_s_rad: float = 0.0,
                   thermal_perturbation: bool = False, initial=None,
-                  collar_tilt=None, face: str | None = None) -> PadStabilityResult:
+                  collar_tilt=None, face: str | None = None,
+                  classify: str = "all") -> PadStabilityResult:
     """Eigenvalues of the collar with every pad of both sides of ``bearing`` at a static thrust.
 
     Parameters
@@ -321,6 +322,10 @@ def pad_stability(bearing, *, rotor_mass_kg: float, load_N: float = 0.0,
         beyond its starved branch: no film, so no pads in the model):
         :func:`~thrustdyn.models.pad_stability.operating_point.face_operating_point`, with
         ``initial`` the bearing's BearingCurves (required). None: both sides carry.
+    classify : {"all", "least damped"}
+        "least damped": ``modes`` holds the least damped mode only and ``non_oscillating``
+        the real roots that do not decay, labelled as among all (``linear.modes_and_roots``;
+        a stability map's point: ``least_damped`` and ``stable`` as with "all").
 
     Returns
     -------
@@ -345,7 +350,7 @@ def pad_stability(bearing, *, rotor_mass_kg: float, load_N: float = 0.0,
                                 thermal_perturbation=thermal_perturbation, initial=initial,
                                 face=face)
     system = assemble(sets, float(rotor_mass_kg), collar_tilt=collar_tilt)
-    found, roots = modes_and_roots(system)
+    found, roots = modes_and_roots(system, classify)
     return PadStabilityResult(modes=found, operating_point=op, system=system,
                               rotor_mass_kg=float(rotor_mass_kg), inputs=inputs,
                               non_oscillating=roots)
@@ -448,7 +453,8 @@ _OPTION_DEFAULTS = {"pad_inertia_kg_m2": None, "pad_mass_kg": None, "pad_thickne
 
 
 def shaft_pad_stability(bearings, *, rotor_mass_kg: float, load_N: float = 0.0,
-                        initial=None, static_states=None, **options) -> ShaftPadStabilityResult:
+                        initial=None, static_states=None, classify: str = "all",
+                        **options) -> ShaftPadStabilityResult:
     """Eigenvalues of a rigid rotor's axial motion on every pad of several bearings.
 
     The rotor (mass m_r, one axial DOF) carries the collars of all the bearings; each bearing
@@ -472,6 +478,8 @@ def shaft_pad_stability(bearings, *, rotor_mass_kg: float, load_N: float = 0.0,
         of an earlier call with that bearing, the same load and film model, e.g. on its own):
         taken as it is, not solved again. Each bearing carries the whole thrust whatever else
         is installed (A6), so its static state does not depend on the other bearings.
+    classify : {"all", "least damped"}
+        As in :func:`pad_stability`.
     **options
         pad_inertia_kg_m2, pad_mass_kg, pad_thickness_m, pivot, pivot_damping_N_s_m,
         tilt_damping_N_m_s_rad, thermal_perturbation, as in :func:`pad_stability`.
@@ -502,7 +510,7 @@ def shaft_pad_stability(bearings, *, rotor_mass_kg: float, load_N: float = 0.0,
         label = "" if len(bearings) == 1 else f"{name} "
         sets += [dataclasses.replace(ps, side=f"{label}{ps.side}") for ps in pair]
     system = assemble(sets, float(rotor_mass_kg))
-    found, roots = modes_and_roots(system)
+    found, roots = modes_and_roots(system, classify)
     return ShaftPadStabilityResult(modes=found, operating_points=ops, system=system,
                                    rotor_mass_kg=float(rotor_mass_kg), inputs=inputs,
                                    non_oscillating=roots)

@@ -68,7 +68,8 @@ import numpy as np
 from thrustdyn.errors import InputError
 from thrustdyn.pad.condensation import condensed_pad_impedance
 from thrustdyn.solvers.linear import (
-    cluster_averaged, least_damped_index, modal_decomposition, select_mode)
+    REAL_ROOT_RTOL, cluster_averaged, eigenvalue_clusters, least_damped_index,
+    modal_decomposition, select_mode)
 from thrustdyn.models.assembly import GROUND, Assembly, LinearElement, point_mass, spring
 from thrustdyn.units import rad_s_to_hz
 
@@ -632,8 +633,45 @@ def _side_label(sides: dict) -> str:
     return label if sides[label] >= 0.9 * total else "both"
 
 
-def modes_and_roots(system: LinearSystem) -> tuple[tuple[Mode, ...],
-                                                   tuple[NonOscillatingRoot, ...]]:
+CLASSIFY = ("all", "least damped")
+"""What :func:`modes_and_roots` classifies: every oscillating mode, or the least damped one."""
+
+
+def _least_damped_cluster(system: LinearSystem, lam: np.ndarray, u: np.ndarray) -> list[Mode]:
+    """[the least damped Mode] of the oscillating eigenpairs (λ_j, u[:, j]), classified alone.
+
+    The choice is :func:`least_damped`'s on the same ζ and f_n (the formulas of
+    :func:`_classify`, ``least_damped_index``); its kinetic energies are averaged over its
+    degenerate cluster (``solvers.linear.eigenvalue_clusters``, a connected set of its own
+    members), so it is labelled with the same values as when every mode is classified."""
+    if lam.size == 0:
+        return []
+    mag = np.abs(lam)
+    zeta = [float(-v.real / m) if m > 0 else 0.0 for v, m in zip(lam, mag)]
+    natural = [float(rad_s_to_hz(m)) for m in mag]
+    chosen = least_damped_index(zeta, natural)
+    cluster = eigenvalue_clusters(lam)
+    members = np.flatnonzero(cluster == cluster[chosen])
+    labelled = _classify(system, lam[members], u[:, members])
+    return [labelled[int(np.flatnonzero(members == chosen)[0])]]
+
+
+def _non_decaying_roots(system: LinearSystem, lam: np.ndarray, u: np.ndarray) -> list:
+    """The real roots that do not decay (−λ <= 0: what makes a point unstable), each labelled
+    as among all roots (over its cluster of real parts, ``cluster_averaged``), with their
+    indices into ``lam``: ([Mode-like labels], indices)."""
+    grow = np.flatnonzero(-lam.real <= 0.0)
+    if grow.size == 0:
+        return [], grow
+    cluster = eigenvalue_clusters(lam.real)
+    members = np.flatnonzero(np.isin(cluster, cluster[grow]))
+    labelled = _classify(system, lam[members], u[:, members])
+    keep = np.isin(members, grow)
+    return [m for m, k in zip(labelled, keep) if k], members[keep]
+
+
+def modes_and_roots(system: LinearSystem, classify: str = "all") -> tuple[
+        tuple[Mode, ...], tuple[NonOscillatingRoot, ...]]:
     """The oscillating modes (in the engine's order: by damped frequency, the members of a
     degenerate cluster adjacent) and the
     non-oscillating roots (by decay rate) of the system, labelled by their kinetic energy.
@@ -642,18 +680,38 @@ def modes_and_roots(system: LinearSystem) -> tuple[tuple[Mode, ...],
     ----------
     system : LinearSystem
         The assembled system.
+    classify : {"all", "least damped"}
+        "least damped": ``modes`` holds only the least damped mode (:func:`least_damped`'s
+        choice) and ``roots`` only the real roots that do not decay (decay rate <= 0), each
+        labelled as among all (what a stability map stores, and enough for ``stable``); the
+        others are not labelled.
 
     Returns
     -------
     modes : tuple of Mode
     roots : tuple of NonOscillatingRoot
     """
+    if classify not in CLASSIFY:
+        raise InputError("classify", classify, f"must be one of {list(CLASSIFY)}")
+    least = classify == "least damped"
+
+    def label(lam, u):
+        oscillating = lam.size and not np.all(
+            np.abs(lam.imag) <= REAL_ROOT_RTOL * np.maximum(np.abs(lam), 1.0))
+        if least and oscillating:
+            return {"modes": _least_damped_cluster(system, lam, u)}
+        if least:
+            found, index = _non_decaying_roots(system, lam, u)
+            return {"modes": found, "index": index}
+        return {"modes": _classify(system, lam, u)}
+
     dec = modal_decomposition(system.mass, system.stiffness, system.damping, generalised=True,
-                              label=lambda lam, u: {"modes": _classify(system, lam, u)})
+                              label=label)
     found = tuple(dec.labels["modes"])
+    decay = dec.decay_rate_1_s[dec.decay_labels["index"]] if least else dec.decay_rate_1_s
     roots = tuple(NonOscillatingRoot(decay_rate_1_s=float(d), kind=m.kind, side=m.side,
                                      energy_fractions=m.energy_fractions)
-                  for d, m in zip(dec.decay_rate_1_s, dec.decay_labels["modes"]))
+                  for d, m in zip(decay, dec.decay_labels["modes"]))
     return found, roots
 
 

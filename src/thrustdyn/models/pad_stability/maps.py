@@ -329,10 +329,13 @@ def _row(task):
             (changes if name in BEARING_PARAMETERS else settings)[name] = float(value)
         point_bearing = _changed(bearing, changes)
         try:
+            # a map stores the least damped mode only: the other modes are not labelled
             if shaft:
-                result = shaft_pad_stability(point_bearing, initial=guesses, **settings)
+                result = shaft_pad_stability(point_bearing, initial=guesses,
+                                             classify="least damped", **settings)
             else:
-                result = pad_stability(point_bearing, initial=guesses, **settings)
+                result = pad_stability(point_bearing, initial=guesses, classify="least damped",
+                                       **settings)
         except (FilmClosureError, ConvergenceError):
             continue
         out[j] = least_damped_values(result)
