@@ -137,15 +137,18 @@ def _columns(a: np.ndarray) -> np.ndarray:
     return a[:, None] if a.ndim == 1 else a
 
 
-def _scatter(index: dict, elements, attr: str, n: int) -> np.ndarray:
-    out = np.zeros((n, n))
+def _scatter(index: dict, elements, attrs, n: int) -> tuple[np.ndarray, ...]:
+    """Per attribute of ``attrs``, Σ_e P_eᵀ·A_e·P_e: each element's matrix added onto its
+    DOFs' rows and columns, element by element (each element's rows found once)."""
+    out = [np.zeros((n, n)) for _ in attrs]
     for e in elements:
-        mat = getattr(e, attr)
-        if mat is None:
-            continue
         idx = np.array([index[d] for d in e.dofs])
-        out[np.ix_(idx, idx)] += mat
-    return out
+        rows, cols = idx[:, None], idx[None, :]  # the block np.ix_(idx, idx)
+        for k, attr in enumerate(attrs):
+            mat = getattr(e, attr)
+            if mat is not None:
+                out[k][rows, cols] += mat
+    return tuple(out)
 
 
 class Assembly:
@@ -217,8 +220,8 @@ class Assembly:
     def physical_matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(M_p, K_p, C_p, G_p) on the physical DOFs (ground last)."""
         n = len(self.dof_names)
-        return tuple(_scatter(self.index, self._linear_elements, attr, n)
-                     for attr in ("mass", "stiffness", "damping", "gyroscopic"))
+        return _scatter(self.index, self._linear_elements,
+                        ("mass", "stiffness", "damping", "gyroscopic"), n)
 
     @cached_property
     def matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
