@@ -284,6 +284,7 @@ def compute(sim) -> StabilityData:
     options = {"rotor_mass_kg": mass, "tilt_damping_N_m_s_rad": s.tilt_damping_N_m_s_rad}
     keys: dict = {}
     specs: dict = {}  # map key -> (bearings, first, second, extra, fixed tag)
+    nominals: dict = {}  # (bearings, load) -> the nominal point's result
     cases = []
     for study in TABLE4_STUDIES:
         sc = sim.sweep_case(study)
@@ -291,7 +292,12 @@ def compute(sim) -> StabilityData:
         bearings = case_bearings(sc)
         installed = tuple(bearings)
         sim.log(f"[stability] {TABLE4[study].title}: {', '.join(installed)}")
-        nominal = shaft_pad_stability(bearings, load_N=kn_to_n(op.static_load_kN), **options)
+        # two studies at the same nominal point (same bearings, load): one analysis
+        point = (tuple((name, _key(b)) for name, b in bearings.items()), op.static_load_kN)
+        if point not in nominals:
+            nominals[point] = shaft_pad_stability(bearings, load_N=kn_to_n(op.static_load_kN),
+                                                  **options)
+        nominal = nominals[point]
         clearance = sc.bearings[0].clearance_um
         grids = {
             "load_clearance": (
@@ -319,13 +325,18 @@ def compute(sim) -> StabilityData:
     return StabilityData(tuple(cases), {key: maps[key] for key in specs}, mass, s)
 
 
-def _same(a, b) -> bool:
-    """The same bearing (every input: pads, clearance, oil, operating point, options)."""
+def _key(bearing) -> str:
+    """Every input of a bearing (pads, clearance, oil, operating point, options) as text."""
     import json
 
     from thrustdyn.bearing.cache import canonical
 
-    return json.dumps(canonical(a), sort_keys=True) == json.dumps(canonical(b), sort_keys=True)
+    return json.dumps(canonical(bearing), sort_keys=True)
+
+
+def _same(a, b) -> bool:
+    """The same bearing (every input: pads, clearance, oil, operating point, options)."""
+    return _key(a) == _key(b)
 
 
 def _on_grid(bearing, first, second):
