@@ -62,6 +62,7 @@ of Vibrations* (1997), §4 (state-space eigenproblem of non-symmetric systems).
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import numpy as np
 
@@ -575,6 +576,21 @@ def _classify(system: LinearSystem, lam: np.ndarray, u: np.ndarray) -> list[Mode
     return out
 
 
+@functools.lru_cache(maxsize=64)
+def _pattern_groups(dofs) -> tuple[tuple[np.ndarray, int, float], ...]:
+    """Per pad set (side label) and coordinate, in order: (the DOF indices of its pads,
+    their count, the first one's mass or inertia) (:func:`_pattern_power`)."""
+    groups = []
+    labels = list(dict.fromkeys(d.side for d in dofs if d.body == "pad"))
+    for side in labels:
+        for coordinate in ("axial", "pitch", "roll"):
+            idx = [i for i, d in enumerate(dofs)
+                   if d.body == "pad" and d.side == side and d.coordinate == coordinate]
+            if idx:
+                groups.append((np.array(idx), len(idx), dofs[idx[0]].mass))
+    return tuple(groups)
+
+
 def _pattern_power(dofs, u) -> tuple[list[int], np.ndarray]:
     """(wave numbers |n|, the pads' kinetic energy in each, shape (n_keys, n_columns)) of each
     column of u (quadratic in the column).
@@ -584,19 +600,11 @@ def _pattern_power(dofs, u) -> tuple[list[int], np.ndarray]:
     """
     by_n: dict[int, np.ndarray] = {}
     n_modes = u.shape[1]
-    labels = list(dict.fromkeys(d.side for d in dofs if d.body == "pad"))
-    for side in labels:
-        for coordinate in ("axial", "pitch", "roll"):
-            idx = [i for i, d in enumerate(dofs)
-                   if d.body == "pad" and d.side == side and d.coordinate == coordinate]
-            if not idx:
-                continue
-            amps = u[idx]
-            n = len(idx)
-            power = np.abs(np.fft.fft(amps, axis=0)) ** 2 / n * dofs[idx[0]].mass
-            for j, p in enumerate(power):
-                key = min(j, n - j)
-                by_n[key] = by_n.get(key, np.zeros(n_modes)) + p
+    for idx, n, mass in _pattern_groups(tuple(dofs)):
+        power = np.abs(np.fft.fft(u[idx], axis=0)) ** 2 / n * mass
+        for j, p in enumerate(power):
+            key = min(j, n - j)
+            by_n[key] = by_n.get(key, np.zeros(n_modes)) + p
     keys = sorted(by_n)
     return keys, np.array([by_n[k] for k in keys]).reshape(len(keys), n_modes)
 
