@@ -190,3 +190,93 @@ def test_bearing_side_run_in_a_housing_matches_direct_solves_per_film():
         cold = solve_pad_film(GEO, OIL, film_m=h, supply=supply, **RUN)
         assert row[0] == pytest.approx(cold.load_N, rel=1e-6)
         assert row[5] == pytest.approx(cold.T_max_K, abs=2 * BATH_TEMPERATURE_TOLERANCE_K + 1e-5)
+
+
+def test_bath_solved_with_the_film_closes_the_balance_and_matches_the_secant(monkeypatch):
+    """Films of one housing along a run (a BathHistory): the bath an unknown of each pad's THD
+    fixed point (one pad solve per film after the run's first, which adds one solve at T_s).
+    Each bath closes the housing balance to within ρ c_p Q_s · tolerance (so, as g' >=
+    ρ c_p Q_s, within the tolerance of the root), and equals the secant's root of a film
+    solved on its own (no history: the secant on converged pads) within twice the tolerance,
+    the load within 1e-6."""
+    import thrustdyn.pad.solver as solver
+    from thrustdyn.pad.housing import BATH_TEMPERATURE_TOLERANCE_K, BathHistory
+
+    calls = []
+    film_solve = solver._solve_film
+
+    def counted(*args, **kwargs):
+        calls.append(kwargs.get("bath") is not None)
+        return film_solve(*args, **kwargs)
+    monkeypatch.setattr(solver, "_solve_film", counted)
+    supply, t_s = _housing(60.0, 5e3), RUN["inlet_temperature_K"]
+    rho_cp_q = OIL.density_kg_m3(t_s) * OIL.specific_heat(t_s) * supply.flow_m3_s
+    history = BathHistory()
+    guess = None
+    for k, h in enumerate((150e-6, 140e-6, 130e-6, 120e-6)):
+        calls.clear()
+        guess = solve_pad_film(GEO, OIL, film_m=h, supply=supply, initial_guess=guess,
+                               bath_history=history, **RUN)
+        assert calls == ([False, True] if k == 0 else [True])
+        excess = rho_cp_q * (guess.inlet_temperature_K - t_s) - GEO.n_pads * guess.power_loss_W + 5e3
+        assert abs(excess) <= rho_cp_q * BATH_TEMPERATURE_TOLERANCE_K
+        alone = solve_pad_film(GEO, OIL, film_m=h, supply=supply, **RUN)
+        assert guess.inlet_temperature_K == pytest.approx(
+            alone.inlet_temperature_K, abs=2 * BATH_TEMPERATURE_TOLERANCE_K)
+        assert guess.load_N == pytest.approx(alone.load_N, rel=1e-6)
+        assert guess.supply_temperature_K == t_s
+
+
+def test_bath_history_predicts_roots_and_fields_from_neighbouring_films():
+    """The history's first bath of a film: the quadratic in log h through three films' roots
+    (exact for a root quadratic in log h), linear from two, the nearest root beyond
+    MAX_EXTRAPOLATION spacings; its field start extrapolates the rise and the tilt over the
+    film linearly in log h (exact for fields linear in log h)."""
+    import dataclasses
+    import math
+
+    from thrustdyn.pad.housing import BathHistory
+
+    def root(h):
+        x = math.log(h / 1e-5)
+        return 330.0 + 2.0 * x + 0.5 * x * x
+
+    base = solve_pad_film(GEO, OIL, film_m=150e-6, **RUN)
+    history = BathHistory()
+    assert history.predicted_root_K(1e-5, 321.0) == 321.0 and not history.has_roots
+
+    def pad(h):
+        x = math.log(h / 1e-5)
+        return dataclasses.replace(base, inlet_temperature_K=root(h), film_pivot_m=h,
+                                   temperature_K=root(h) + (10.0 + x) * np.ones_like(base.temperature_K),
+                                   pitch_rad=h * (1e2 + 3.0 * x), roll_rad=h * 2.0 * x)
+    history.add(4e-5, root(4e-5), 1e3, pad(4e-5))
+    history.add(3e-5, root(3e-5), 1e3, pad(3e-5))
+    linear = history.predicted_root_K(2.5e-5, 0.0)
+    x0, x1, x = (math.log(h / 1e-5) for h in (4e-5, 3e-5, 2.5e-5))
+    assert linear == pytest.approx(root(4e-5) + (x - x0) / (x1 - x0) * (root(3e-5) - root(4e-5)))
+    start = history.warm_start(2.5e-5, 331.0, None)
+    assert start.film_pivot_m == 2.5e-5
+    np.testing.assert_allclose(start.temperature_K, 331.0 + 10.0 + x)
+    assert start.pitch_rad == pytest.approx(2.5e-5 * (1e2 + 3.0 * x))
+    assert start.roll_rad == pytest.approx(2.5e-5 * 2.0 * x)
+    history.add(2e-5, root(2e-5), 1e3, pad(2e-5))
+    assert history.predicted_root_K(1.5e-5, 0.0) == pytest.approx(root(1.5e-5), rel=1e-12)
+    assert history.predicted_root_K(1e-7, 0.0) == root(2e-5)  # far beyond: the nearest root
+
+
+def test_housing_balance_of_the_fixed_point():
+    """HousingBalance: g(T_b) as bath_energy_excess_W, its Newton step with the slope
+    estimate (never below ρ c_p Q_s), and convergence by the bound |g| <= ρ c_p Q_s · tol."""
+    from thrustdyn.pad.housing import (BATH_TEMPERATURE_TOLERANCE_K, HousingBalance,
+                                       bath_energy_excess_W)
+
+    balance = HousingBalance(330.0, 1.7e6, 1e-3, 6, 500.0, 1.0)
+    assert balance.slope_W_K == balance.least_slope_W_K == pytest.approx(1.7e3)
+    g = bath_energy_excess_W(340.0, 330.0, 1.7e6, 1e-3, 6 * 2e3, 500.0)
+    assert balance.excess_W(340.0, 2e3) == pytest.approx(g)
+    assert balance.bath_step_K(340.0, 2e3) == pytest.approx(-g / 1.7e3)
+    root = 330.0 + (6 * 2e3 - 500.0) / 1.7e3
+    assert balance.converged(root, 2e3)
+    assert not balance.converged(root + 2 * BATH_TEMPERATURE_TOLERANCE_K, 2e3)
+    assert balance.floor_K == 330.0

@@ -40,6 +40,8 @@ import dataclasses
 import math
 from typing import Callable
 
+import numpy as np
+
 from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
 
 BATH_TEMPERATURE_TOLERANCE_K = 1e-6
@@ -76,6 +78,118 @@ def bath_energy_excess_W(bath_temperature_K: float, supply_temperature_K: float,
             - side_power_W + heat_loss_W)
 
 
+class HousingBalance:
+    """The housing's balance g(T_b) as one more equation of a pad's THD fixed point: the bath
+    temperature an unknown beside the film's temperature field (``pad/solver.py``, the
+    ``bath`` of its coupled iteration; module docstring).
+
+    Its residual in the fixed point is the Newton step −g(T_b)/s with an estimate s of g'
+    (the run's nearest film's, at least ρ c_p Q_s): the Anderson step that mixes it with the
+    field's sweep corrects the estimate as it goes. Converged when |g(T_b)| <= ρ c_p Q_s ·
+    BATH_TEMPERATURE_TOLERANCE_K: since g' >= ρ c_p Q_s everywhere, the root then lies within
+    the tolerance of T_b (mean value theorem), with the pad converged at that T_b.
+
+    Parameters
+    ----------
+    supply_temperature_K : float
+        T_s [K] (the bath is never colder: ``floor_K``).
+    rho_cp_J_m3K : float
+        ρ c_p at T_s [J/(m³·K)].
+    side_flow_m3_s : float
+        Q_s [m³/s].
+    n_pads : int
+        Pads of the side.
+    heat_loss_W : float
+        H [W].
+    slope_W_K : float
+        The estimate s of g' [W/K] (raised to ρ c_p Q_s).
+    """
+
+    coupling_start_K = 0.05
+    """Largest change of the field between sweeps at which the bath joins the fixed point [K]
+    (before it, the first sweeps after a film's move: a power far from the converged one)."""
+
+    def __init__(self, supply_temperature_K: float, rho_cp_J_m3K: float, side_flow_m3_s: float,
+                 n_pads: int, heat_loss_W: float, slope_W_K: float):
+        self.floor_K = float(supply_temperature_K)
+        self._rho_cp, self._q, self._n = float(rho_cp_J_m3K), float(side_flow_m3_s), int(n_pads)
+        self._loss = float(heat_loss_W)
+        self.least_slope_W_K = self._rho_cp * self._q
+        self.slope_W_K = max(float(slope_W_K), self.least_slope_W_K)
+
+    def excess_W(self, bath_temperature_K: float, power_per_pad_W: float) -> float:
+        """g(T_b) [W] for a pad dissipating ``power_per_pad_W`` [W] (:func:`bath_energy_excess_W`).
+
+        Parameters
+        ----------
+        bath_temperature_K : float
+            T_b [K].
+        power_per_pad_W : float
+            P(T_b) [W].
+
+        Returns
+        -------
+        float
+        """
+        return bath_energy_excess_W(bath_temperature_K, self.floor_K, self._rho_cp, self._q,
+                                    self._n * power_per_pad_W, self._loss)
+
+    def bath_step_K(self, bath_temperature_K: float, power_per_pad_W: float) -> float:
+        """−g(T_b)/s [K]: the bath's residual in the fixed point.
+
+        Parameters
+        ----------
+        bath_temperature_K : float
+            T_b [K].
+        power_per_pad_W : float
+            P(T_b) [W].
+
+        Returns
+        -------
+        float
+        """
+        return -self.excess_W(bath_temperature_K, power_per_pad_W) / self.slope_W_K
+
+    def converged(self, bath_temperature_K: float, power_per_pad_W: float) -> bool:
+        """Whether the root lies within BATH_TEMPERATURE_TOLERANCE_K of T_b.
+
+        Parameters
+        ----------
+        bath_temperature_K : float
+            T_b [K].
+        power_per_pad_W : float
+            P(T_b) [W].
+
+        Returns
+        -------
+        bool
+        """
+        g = self.excess_W(bath_temperature_K, power_per_pad_W)
+        return abs(g) <= self.least_slope_W_K * BATH_TEMPERATURE_TOLERANCE_K
+
+
+def viscosity_falloff_per_K(lubricant, temperature_K) -> float:
+    """β = −d ln μ/dT [1/K] of the oil at the mean of a film's temperatures: the estimate
+    dP/dT_b ≈ −β P of a film's dissipation P ∝ μ when its whole field follows the bath (an
+    upper bound in practice: the film's rise above the bath shrinks as the bath warms).
+
+    Parameters
+    ----------
+    lubricant : Lubricant
+        The oil.
+    temperature_K : array_like
+        The film's temperature field [K].
+
+    Returns
+    -------
+    float
+        β [1/K] (>= 0), by a central difference of ±0.5 K.
+    """
+    t = float(np.mean(temperature_K))
+    mu = np.asarray(lubricant.dynamic_viscosity_Pa_s(np.array([t - 0.5, t + 0.5])), dtype=float)
+    return max(float(np.log(mu[0] / mu[1])), 0.0)
+
+
 def _field_warm_start(solved: dict, bath_temperature_K: float, guess):
     """The warm start of the pad solve at a bath temperature T_b from the solves already made
     for this film (``solved``: T_b -> PadSolution) or, before the first, from ``guess``.
@@ -107,26 +221,54 @@ def _field_warm_start(solved: dict, bath_temperature_K: float, guess):
 class BathHistory:
     """The bath roots of the films already solved in one housing, along a curve's run.
 
-    A film's bath temperature T_b(h) and the balance's slope g'(T_b) vary smoothly with the
-    film: the next film's first bath temperature is interpolated (extrapolated) linearly in
-    log h between the two solved films nearest it, and its first step is Newton's with the
-    slope of the nearest film (a secant of its last two solves). Both only start the secant:
-    the bracket and the tolerance decide the root (:func:`solve_in_flooded_housing`).
+    A film's bath temperature T_b(h), the balance's slope g'(T_b) and the pad's fields vary
+    smoothly with the film. The next film's first bath temperature is the quadratic through
+    the roots of the three solved films nearest it in log h (linear from two), its first step
+    Newton's with the slope of the nearest film (a secant of its last two solves), and its
+    first pad solve starts from the fields of the two nearest films extrapolated linearly in
+    log h (:meth:`warm_start`). All three only start the secant: the bracket and the tolerance
+    decide the root (:func:`solve_in_flooded_housing`).
     """
 
     MAX_EXTRAPOLATION = 2.0
-    """Furthest a film may lie outside the two films it is predicted from, in units of their
-    log spacing (beyond it: the nearest film's root)."""
+    """Furthest a film may lie outside the films it is predicted from, in units of their
+    log spacing (beyond it: the nearest film's root and fields)."""
 
     def __init__(self):
         self._films: list[float] = []
         self._roots: list[float] = []
         self._slopes: list[float | None] = []
+        self._solutions: list = []
+        self._sensitivities: list = []
 
-    def _nearest(self, film_m: float) -> list[int]:
+    @property
+    def has_roots(self) -> bool:
+        """Whether a film's root is recorded."""
+        return bool(self._films)
+
+    def _nearest(self, film_m: float, n: int = 2) -> list[int]:
         x = math.log(film_m)
         return sorted(range(len(self._films)),
-                      key=lambda i: abs(math.log(self._films[i]) - x))[:2]
+                      key=lambda i: abs(math.log(self._films[i]) - x))[:n]
+
+    def _weights(self, film_m: float, near: list[int]) -> list[float] | None:
+        """Lagrange weights in log h of the films ``near`` at ``film_m`` (None: the film lies
+        too far outside them, or two coincide)."""
+        xs = [math.log(self._films[i]) for i in near]
+        x = math.log(film_m)
+        span = max(xs) - min(xs)
+        if not span > 0.0 or len(set(xs)) < len(xs):
+            return None
+        if min(x - min(xs), max(xs) - x) < -self.MAX_EXTRAPOLATION * span / (len(xs) - 1):
+            return None
+        weights = []
+        for a, xa in enumerate(xs):
+            w = 1.0
+            for b, xb in enumerate(xs):
+                if b != a:
+                    w *= (x - xb) / (xa - xb)
+            weights.append(w)
+        return weights
 
     def predicted_root_K(self, film_m: float | None, default_K: float) -> float:
         """First bath temperature of a film [K] (``default_K`` before any root).
@@ -144,14 +286,13 @@ class BathHistory:
         """
         if film_m is None or not self._films:
             return default_K
-        near = self._nearest(film_m)
-        if len(near) == 1:
-            return self._roots[near[0]]
-        i, j = near
-        xi, xj, x = math.log(self._films[i]), math.log(self._films[j]), math.log(film_m)
-        if xi == xj or abs(x - xi) > self.MAX_EXTRAPOLATION * abs(xj - xi):
-            return self._roots[i]
-        return self._roots[i] + (x - xi) / (xj - xi) * (self._roots[j] - self._roots[i])
+        for n in (3, 2):
+            near = self._nearest(film_m, n)
+            if len(near) == n:
+                weights = self._weights(film_m, near)
+                if weights is not None:
+                    return sum(w * self._roots[i] for w, i in zip(weights, near))
+        return self._roots[self._nearest(film_m, 1)[0]]
 
     def balance_slope_W_K(self, film_m: float | None) -> float | None:
         """g'(T_b) of the nearest solved film [W/K] (None: none known).
@@ -167,10 +308,80 @@ class BathHistory:
         """
         if film_m is None or not self._films:
             return None
-        return self._slopes[self._nearest(film_m)[0]]
+        return self._slopes[self._nearest(film_m, 1)[0]]
 
-    def add(self, film_m: float | None, root_K: float, slope_W_K: float | None) -> None:
-        """Record a film's root [K] and its balance's slope [W/K] (None: unknown).
+    def warm_start(self, film_m: float | None, bath_temperature_K: float, guess):
+        """The first pad solve's start at a film and bath temperature: the root solutions of
+        the two solved films nearest it, their temperature rise above the bath and their tilts
+        over the pivot film extrapolated linearly in log h (the cavitation set the nearest
+        one's); with fewer films (or a film too far outside them), ``guess`` shifted to the
+        bath. A warm start only: the solve converges to its own tolerances from it.
+
+        Parameters
+        ----------
+        film_m : float or None
+            The film [m].
+        bath_temperature_K : float
+            T_b of the solve [K].
+        guess : PadSolution or None
+            The fallback start.
+
+        Returns
+        -------
+        PadSolution or None
+        """
+        if film_m is None or len(self._films) < 2:
+            return _field_warm_start({}, bath_temperature_K, guess)
+        near = self._nearest(film_m, 2)
+        weights = self._weights(film_m, near)
+        a, c = (self._solutions[i] for i in near)
+        if (weights is None or not (getattr(a, "thermal", False) and getattr(c, "thermal", False))
+                or a.temperature_K.shape != c.temperature_K.shape):
+            return _field_warm_start({}, bath_temperature_K, guess)
+        (wa, wc), h = weights, float(film_m)
+        rise = (wa * (a.temperature_K - a.inlet_temperature_K)
+                + wc * (c.temperature_K - c.inlet_temperature_K))
+        return dataclasses.replace(
+            a, temperature_K=float(bath_temperature_K) + rise, film_pivot_m=h,
+            pitch_rad=h * (wa * a.pitch_rad / a.film_pivot_m + wc * c.pitch_rad / c.film_pivot_m),
+            roll_rad=h * (wa * a.roll_rad / a.film_pivot_m + wc * c.roll_rad / c.film_pivot_m))
+
+    def shifted(self, film_m: float | None, solution, bath_temperature_K: float):
+        """The start of a film's second pad solve, from its first (``solution``): its fields
+        moved to the new bath temperature along the nearest solved film's sensitivities
+        ∂T/∂T_b, ∂(pitch, roll)/∂T_b (None: none known; a warm start only).
+
+        Parameters
+        ----------
+        film_m : float or None
+            The film [m].
+        solution : PadSolution
+            The film's first solve.
+        bath_temperature_K : float
+            T_b of the second solve [K].
+
+        Returns
+        -------
+        PadSolution or None
+        """
+        if film_m is None or not self._films or not getattr(solution, "thermal", False):
+            return None
+        sens = self._sensitivities[self._nearest(film_m, 1)[0]]
+        if sens is None or sens[0].shape != solution.temperature_K.shape:
+            return None
+        d = float(bath_temperature_K) - float(solution.inlet_temperature_K)
+        return dataclasses.replace(solution, temperature_K=solution.temperature_K + d * sens[0],
+                                   pitch_rad=solution.pitch_rad + d * sens[1],
+                                   roll_rad=solution.roll_rad + d * sens[2])
+
+    SENSITIVITY_STEP_K = 1e-4
+    """Least bath difference of the two solves a film's sensitivities are taken from [K] (a
+    closer pair differs by little more than the solver's tolerances)."""
+
+    def add(self, film_m: float | None, root_K: float, slope_W_K: float | None,
+            solution=None, solved: dict | None = None) -> None:
+        """Record a film's root [K], its balance's slope [W/K] (None: unknown), its pad
+        solution there and, from its other solves, the fields' sensitivities to the bath.
 
         Parameters
         ----------
@@ -180,17 +391,34 @@ class BathHistory:
             Its bath temperature [K].
         slope_W_K : float or None
             g' there [W/K].
+        solution : PadSolution, optional
+            The pad at the root (the fields of :meth:`warm_start`).
+        solved : dict, optional
+            The film's solves, T_b -> PadSolution: the one nearest the root at least
+            :data:`SENSITIVITY_STEP_K` from it gives the sensitivities of :meth:`shifted`.
         """
         if film_m is None:
             return
+        sens = None
+        others = [t for t in (solved or {}) if abs(t - root_K) >= self.SENSITIVITY_STEP_K]
+        if solution is not None and getattr(solution, "thermal", False) and others:
+            t_o = min(others, key=lambda t: abs(t - root_K))
+            o, d = solved[t_o], float(root_K) - t_o
+            if getattr(o, "thermal", False) and o.temperature_K.shape == solution.temperature_K.shape:
+                sens = ((solution.temperature_K - o.temperature_K) / d,
+                        (solution.pitch_rad - o.pitch_rad) / d,
+                        (solution.roll_rad - o.roll_rad) / d)
+        self._sensitivities.append(sens)
         self._films.append(float(film_m))
         self._roots.append(float(root_K))
         self._slopes.append(None if slope_W_K is None or not slope_W_K > 0.0 else float(slope_W_K))
+        self._solutions.append(solution)
 
 
 def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
                              supply_temperature_K: float, initial_guess=None,
-                             history: BathHistory | None = None, film_m: float | None = None):
+                             history: BathHistory | None = None, film_m: float | None = None,
+                             solve_with_bath: Callable | None = None):
     """The flooded pad at the bath temperature of its housing (module docstring).
 
     Parameters
@@ -214,6 +442,13 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
         this film's root is added to it. The root is the same to the tolerance.
     film_m : float, optional
         The pivot film of this solve [m] (with ``history``: where its roots are interpolated).
+    solve_with_bath : callable, optional
+        ``solve_with_bath(inlet_temperature_K, initial_guess, balance) -> PadSolution``: the
+        pad with the bath one more unknown of its THD fixed point (:class:`HousingBalance`),
+        from that first bath temperature. With ``history`` holding a root, a film is first
+        solved so (one pad solve in place of the secant's two or three, its first bath and
+        slope from the history); the secant below takes over where that does not converge
+        (the first film of a run, a cold start, finds the slope the next films use).
 
     Returns
     -------
@@ -244,8 +479,14 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
     def excess(t_b):
         sol = solved.get(t_b)
         if sol is None:
+            start = None
+            if history is not None and len(solved) <= 1:
+                start = (history.warm_start(film_m, t_b, state["guess"]) if not solved
+                         else history.shifted(film_m, next(iter(solved.values())), t_b))
+            if start is None:
+                start = _field_warm_start(solved, t_b, state["guess"])
             try:
-                sol = solve(t_b, _field_warm_start(solved, t_b, state["guess"]))
+                sol = solve(t_b, start)
             except InputError as error:
                 if t_b <= t_s:
                     raise
@@ -270,15 +511,42 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
         return g_s
 
     below, above = -math.inf, math.inf  # the bracket: nearest solved g < 0 and g > 0
+    solved_excess = {}  # T_b -> g(T_b) of the solves
 
     def step(t_b):
         nonlocal below, above
         g = at_supply() if t_b == t_s else excess(t_b)
+        solved_excess[t_b] = g
         if g < 0.0:
             below = max(below, t_b)
         elif g > 0.0:
             above = min(above, t_b)
         return g
+
+    if solve_with_bath is not None and history is not None:
+        if history.has_roots:  # from the run's films: their root and slope
+            t_start = max(history.predicted_root_K(film_m, t_s), t_s)
+            s_est = history.balance_slope_W_K(film_m) or slope
+            start = history.warm_start(film_m, t_start, initial_guess)
+        else:  # a run's first film: the pad at T_s, then the slope of its viscosity
+            g_s = step(t_s)
+            pad_s = solved[t_s]
+            s_est = slope + n_pads * pad_s.power_loss_W * viscosity_falloff_per_K(
+                lubricant, pad_s.temperature_K)
+            t_start = max(t_s - g_s / s_est, t_s)
+            start = _field_warm_start(solved, t_start, None)
+        balance = HousingBalance(t_s, rho_cp, q_side, n_pads, supply.housing_heat_loss_W, s_est)
+        try:
+            sol = solve_with_bath(t_start, start, balance)
+        except (ConvergenceError, FilmClosureError, InputError):
+            sol = None  # the secant below decides (and raises what it finds)
+        if (sol is not None and sol.inlet_temperature_K > t_s
+                and balance.converged(sol.inlet_temperature_K, sol.power_loss_W)):
+            t_b = sol.inlet_temperature_K
+            if t_s in solved:  # the measured mean slope from T_s
+                s_est = max(-solved_excess[t_s] / (t_b - t_s), slope)
+            history.add(film_m, t_b, s_est, sol)
+            return dataclasses.replace(sol, supply_temperature_K=t_s)
 
     same_housing = (initial_guess is not None
                     and getattr(initial_guess, "supply_temperature_K", None) == t_s
@@ -309,5 +577,6 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
                                    BATH_TEMPERATURE_TOLERANCE_K, MAX_BATH_ITERATIONS)
     sol = solved[t1]
     if history is not None:
-        history.add(film_m, t1, (g1 - g0) / (t1 - t0) if t1 != t0 else None)
+        history.add(film_m, t1, (g1 - g0) / (t1 - t0) if t1 != t0 else None, sol,
+                    solved)
     return dataclasses.replace(sol, supply_temperature_K=t_s)

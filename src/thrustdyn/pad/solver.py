@@ -351,13 +351,15 @@ def _initial_film_for_load(pb: _Problem, load_N: float) -> float:
     return math.sqrt(0.16 * mu * pb.speed_rad_s * geo.mean_radius_m * arc**2 * geo.radial_width_m / load_N)
 
 
-def _solve(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | None, guess=None):
+def _solve(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | None, guess=None,
+           bath=None):
     """_solve_coupled, with a film temperature beyond the lubricant's laws (a THD runaway on a
-    film far too thin for the speed) reported against the input that caused it."""
+    film far too thin for the speed) reported against the input that caused it. ``bath``: the
+    inlet at a flooded housing's balance (``_solve_coupled``; flooded inlet only)."""
     try:
         if pb.supply is not None:
             return _solve_supplied(pb, mode, hp, z0, load_N, guess)
-        return _solve_coupled(pb, mode, hp, z0, load_N, guess)
+        return _solve_coupled(pb, mode, hp, z0, load_N, guess, bath)
     except InputError as error:
         if error.field != "temperature_K" or not pb.thermal:
             raise
@@ -576,9 +578,30 @@ INNER_SLACK_FIRST = 1e-2
 energy solve)."""
 
 
-def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | None, guess=None):
+def _temperature_floor_K(pb: _Problem) -> float:
+    """No film temperature can fall below the coldest oil or wall (maximum principle) [K]."""
+    o = pb.options
+    if o.wall_heat_transfer_W_m2K > 0.0 and o.wall_temperature_C is not None:
+        return min(pb.inlet_temperature_K, celsius_to_kelvin(o.wall_temperature_C))
+    return pb.inlet_temperature_K
+
+
+def _with_inlet(pb: _Problem, inlet_temperature_K: float) -> _Problem:
+    """The same problem with another inlet (oil) temperature [K] (its ρ c_p and checks)."""
+    return _problem(pb.geometry, pb.lubricant, pb.options, pb.speed_rad_s, inlet_temperature_K,
+                    pb.squeeze_m_s, pb.offset_m, pb.frozen_temperature_K, pb.supply)
+
+
+def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | None, guess=None,
+                   bath=None):
     """Energy fixed point T -> E(equilibrium at μ(T)), Anderson-accelerated, around a Newton
-    equilibrium (tilt / load) converged at frozen viscosity. Returns (state, energy, iterations)."""
+    equilibrium (tilt / load) converged at frozen viscosity. Returns (state, energy, iterations).
+
+    ``bath`` (a :class:`thrustdyn.pad.housing.HousingBalance`): the inlet temperature is one
+    more unknown of the fixed point, the bath of a flooded housing, T_b -> T_b + step(T_b, P)
+    (``bath.bath_step_K``) mixed with the field by the same Anderson step; converged when the
+    field is and ``bath.converged`` (the balance's root within its tolerance). Returns (state,
+    energy, iterations, problem at the final inlet temperature)."""
     o = pb.options
     unk = _Unknowns(pb, mode, hp, load_N)
     z = np.array(z0, dtype=float)
@@ -593,12 +616,10 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
             temperature = np.maximum(guess.temperature_K, pb.inlet_temperature_K)
     total = 0
     mixer = Anderson(depth=5)
-    # no film temperature can fall below the coldest oil or wall (maximum principle)
-    t_floor = pb.inlet_temperature_K
-    if o.wall_heat_transfer_W_m2K > 0.0 and o.wall_temperature_C is not None:
-        t_floor = min(t_floor, celsius_to_kelvin(o.wall_temperature_C))
+    t_floor = _temperature_floor_K(pb)
     d_temp = np.inf
     jacobian = None
+    coupled = False  # whether the bath is in the fixed point yet
     factors = UpwindFactorCache()
     for _ in range(o.max_coupling_iterations):
         # inexact inner solves: the equilibrium and the deferred correction only need to beat
@@ -620,9 +641,33 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
             return state, energy, total
         change = energy.temperature_K - temperature
         d_temp = float(np.max(np.abs(change)))
-        if d_temp <= o.temperature_tolerance_K and converged:
-            return state, energy, total
-        proposal = np.maximum(mixer.step(temperature, change), t_floor)
+        if bath is None or (not coupled and d_temp > bath.coupling_start_K):
+            # the film's field first (its power is not yet the bath's to balance)
+            if d_temp <= o.temperature_tolerance_K and converged and (
+                    bath is None or bath.converged(pb.inlet_temperature_K, energy.power_loss_W)):
+                return (state, energy, total) if bath is None else (state, energy, total, pb)
+            proposal = np.maximum(mixer.step(temperature, change), t_floor)
+        else:
+            t_b = pb.inlet_temperature_K
+            if (d_temp <= o.temperature_tolerance_K and converged
+                    and bath.converged(t_b, energy.power_loss_W)):
+                return state, energy, total, pb
+            if not coupled:  # the bath joins the fixed point: a fresh Anderson history
+                coupled = True
+                mixer.reset()
+            # unknowns (T − T_b, T_b): a bath step carries the field's rise along with it
+            mixed = mixer.step(np.append(temperature - t_b, t_b),
+                               np.append(change, bath.bath_step_K(t_b, energy.power_loss_W)))
+            t_next = max(float(mixed[-1]), bath.floor_K)
+            d_bath = abs(t_next - t_b)
+            if d_bath > o.max_temperature_step_K:
+                t_next = t_b + (t_next - t_b) * (o.max_temperature_step_K / d_bath)
+                mixer.reset()
+            if t_next != t_b:
+                pb = _with_inlet(pb, t_next)
+                unk = _Unknowns(pb, mode, hp, load_N)
+                t_floor = _temperature_floor_K(pb)
+            proposal = np.maximum(mixed[:-1].reshape(temperature.shape) + t_next, t_floor)
         step = float(np.max(np.abs(proposal - temperature)))
         if step > o.max_temperature_step_K:  # safeguard: the first sweeps at cold viscosity overshoot
             proposal = temperature + (proposal - temperature) * (o.max_temperature_step_K / step)
@@ -923,18 +968,36 @@ def solve_pad_film(
         If Newton, the active set or the THD coupling does not converge.
     """
     supply = as_supply(supply)
+    film = dict(film_m=film_m, speed_rad_s=speed_rad_s, options=options, tilt=tilt,
+                squeeze_velocity_m_s=squeeze_velocity_m_s, film_offset_m=film_offset_m,
+                temperature_field_K=temperature_field_K)
     if supply is not None and not supply.directed:  # a flooded housing: the pad in its bath
         def in_bath(bath_K, guess):
-            return solve_pad_film(geometry, lubricant, film_m=film_m, speed_rad_s=speed_rad_s,
-                                  inlet_temperature_K=bath_K, options=options, tilt=tilt,
-                                  squeeze_velocity_m_s=squeeze_velocity_m_s,
-                                  film_offset_m=film_offset_m,
-                                  temperature_field_K=temperature_field_K, initial_guess=guess)
+            return _solve_film(geometry, lubricant, inlet_temperature_K=bath_K,
+                               initial_guess=guess, **film)
+
+        def with_bath(bath_K, guess, balance):  # the bath one more unknown of the THD fixed point
+            return _solve_film(geometry, lubricant, inlet_temperature_K=bath_K,
+                               initial_guess=guess, bath=balance, **film)
         return solve_in_flooded_housing(in_bath, supply, geometry.n_pads, lubricant,
                                         inlet_temperature_K, initial_guess,
-                                        history=bath_history, film_m=film_m)
+                                        history=bath_history, film_m=film_m,
+                                        solve_with_bath=with_bath)
+    return _solve_film(geometry, lubricant, inlet_temperature_K=inlet_temperature_K,
+                       initial_guess=initial_guess, supply=supply, **film)
+
+
+def _solve_film(geometry, lubricant, *, film_m, speed_rad_s, inlet_temperature_K, options, tilt,
+                squeeze_velocity_m_s, film_offset_m, temperature_field_K, initial_guess,
+                supply=None, bath=None) -> PadSolution:
+    """solve_pad_film's film-driven solve at one inlet temperature; ``bath``: the inlet at a
+    flooded housing's balance instead, from ``inlet_temperature_K`` (``_solve_coupled``; a
+    THD pad with a flooded inlet, else ``ConvergenceError``)."""
     pb = _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K,
                   squeeze_velocity_m_s, film_offset_m, temperature_field_K, supply)
+    if bath is not None and not (pb.thermal and pb.supply is None):
+        raise ConvergenceError("flooded housing's bath with the film", math.inf,
+                               0.0, 0, "needs a THD pad with a flooded inlet")
     if not np.any(np.asarray(squeeze_velocity_m_s, dtype=float)):  # a steady film's bound
         _refuse_supply_below_min_film(pb)
     hp = _positive("film_m", film_m)
@@ -943,7 +1006,11 @@ def solve_pad_film(
         raise FilmClosureError(
             "film_m", hp, pb.options.min_film_m, "the film at the pivot is below options.min_film_m")
     if tilt is None:
-        st, en, it = _solve(pb, "tilt", hp, _guess_tilt(pb, initial_guess), None, initial_guess)
+        z0 = _guess_tilt(pb, initial_guess)
+        if bath is None:
+            st, en, it = _solve(pb, "tilt", hp, z0, None, initial_guess)
+        else:
+            st, en, it, pb = _solve(pb, "tilt", hp, z0, None, initial_guess, bath)
     else:
         try:
             pitch, roll = (float(t) for t in tilt)
@@ -952,8 +1019,11 @@ def solve_pad_film(
         if not (math.isfinite(pitch) and math.isfinite(roll)):
             raise InputError("tilt", tilt, "must be finite")
         L = pb.length_m
-        st, en, it = _solve(pb, "frozen", hp, np.array([pitch * L / hp, roll * L / hp]), None,
-                            initial_guess)
+        z0 = np.array([pitch * L / hp, roll * L / hp])
+        if bath is None:
+            st, en, it = _solve(pb, "frozen", hp, z0, None, initial_guess)
+        else:
+            st, en, it, pb = _solve(pb, "frozen", hp, z0, None, initial_guess, bath)
     if st.film_m.min() < pb.options.min_film_m:
         raise FilmClosureError(
             "h_min_m", float(st.film_m.min()), pb.options.min_film_m,
