@@ -194,7 +194,8 @@ def test_bearing_side_run_in_a_housing_matches_direct_solves_per_film():
 
 def test_bath_solved_with_the_film_closes_the_balance_and_matches_the_secant(monkeypatch):
     """Films of one housing along a run (a BathHistory): the bath an unknown of each pad's THD
-    fixed point (one pad solve per film after the run's first, which adds one solve at T_s).
+    fixed point (one pad solve per film; the run's first starts at T_s with the slope from its
+    viscosity).
     Each bath closes the housing balance to within ρ c_p Q_s · tolerance (so, as g' >=
     ρ c_p Q_s, within the tolerance of the root), and equals the secant's root of a film
     solved on its own (no history: the secant on converged pads) within twice the tolerance,
@@ -213,11 +214,11 @@ def test_bath_solved_with_the_film_closes_the_balance_and_matches_the_secant(mon
     rho_cp_q = OIL.density_kg_m3(t_s) * OIL.specific_heat(t_s) * supply.flow_m3_s
     history = BathHistory()
     guess = None
-    for k, h in enumerate((150e-6, 140e-6, 130e-6, 120e-6)):
+    for h in (150e-6, 140e-6, 130e-6, 120e-6):
         calls.clear()
         guess = solve_pad_film(GEO, OIL, film_m=h, supply=supply, initial_guess=guess,
                                bath_history=history, **RUN)
-        assert calls == ([False, True] if k == 0 else [True])
+        assert calls == [True]
         excess = rho_cp_q * (guess.inlet_temperature_K - t_s) - GEO.n_pads * guess.power_loss_W + 5e3
         assert abs(excess) <= rho_cp_q * BATH_TEMPERATURE_TOLERANCE_K
         alone = solve_pad_film(GEO, OIL, film_m=h, supply=supply, **RUN)

@@ -101,21 +101,45 @@ class HousingBalance:
         Pads of the side.
     heat_loss_W : float
         H [W].
-    slope_W_K : float
-        The estimate s of g' [W/K] (raised to ρ c_p Q_s).
+    slope_W_K : float or None
+        The estimate s of g' [W/K] (raised to ρ c_p Q_s); None: from the pad's field when the
+        bath joins the fixed point (:meth:`couple`), with ``lubricant``.
+    lubricant : Lubricant, optional
+        The oil (for ``slope_W_K`` None).
     """
 
-    coupling_start_K = 0.05
+    coupling_start_K = 1.0
     """Largest change of the field between sweeps at which the bath joins the fixed point [K]
     (before it, the first sweeps after a film's move: a power far from the converged one)."""
 
     def __init__(self, supply_temperature_K: float, rho_cp_J_m3K: float, side_flow_m3_s: float,
-                 n_pads: int, heat_loss_W: float, slope_W_K: float):
+                 n_pads: int, heat_loss_W: float, slope_W_K: float | None, lubricant=None):
         self.floor_K = float(supply_temperature_K)
         self._rho_cp, self._q, self._n = float(rho_cp_J_m3K), float(side_flow_m3_s), int(n_pads)
         self._loss = float(heat_loss_W)
+        self._lubricant = lubricant
         self.least_slope_W_K = self._rho_cp * self._q
-        self.slope_W_K = max(float(slope_W_K), self.least_slope_W_K)
+        self.slope_W_K = (self.least_slope_W_K if slope_W_K is None
+                          else max(float(slope_W_K), self.least_slope_W_K))
+        self._estimate = slope_W_K is None and lubricant is not None
+
+    def couple(self, power_per_pad_W: float, temperature_K) -> None:
+        """The bath joins the fixed point with the pad at ``power_per_pad_W`` [W] and this
+        temperature field [K]: without a slope given, s = ρ c_p Q_s + N·P·β
+        (:func:`viscosity_falloff_per_K`: a dissipation following the viscosity of a field
+        that moves with the bath).
+
+        Parameters
+        ----------
+        power_per_pad_W : float
+            P [W].
+        temperature_K : array_like
+            The pad's temperature field [K].
+        """
+        if self._estimate:
+            self.slope_W_K = self.least_slope_W_K + self._n * power_per_pad_W * (
+                viscosity_falloff_per_K(self._lubricant, temperature_K))
+            self._estimate = False
 
     def excess_W(self, bath_temperature_K: float, power_per_pad_W: float) -> float:
         """g(T_b) [W] for a pad dissipating ``power_per_pad_W`` [W] (:func:`bath_energy_excess_W`).
@@ -511,12 +535,10 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
         return g_s
 
     below, above = -math.inf, math.inf  # the bracket: nearest solved g < 0 and g > 0
-    solved_excess = {}  # T_b -> g(T_b) of the solves
 
     def step(t_b):
         nonlocal below, above
         g = at_supply() if t_b == t_s else excess(t_b)
-        solved_excess[t_b] = g
         if g < 0.0:
             below = max(below, t_b)
         elif g > 0.0:
@@ -528,24 +550,17 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
             t_start = max(history.predicted_root_K(film_m, t_s), t_s)
             s_est = history.balance_slope_W_K(film_m) or slope
             start = history.warm_start(film_m, t_start, initial_guess)
-        else:  # a run's first film: the pad at T_s, then the slope of its viscosity
-            g_s = step(t_s)
-            pad_s = solved[t_s]
-            s_est = slope + n_pads * pad_s.power_loss_W * viscosity_falloff_per_K(
-                lubricant, pad_s.temperature_K)
-            t_start = max(t_s - g_s / s_est, t_s)
-            start = _field_warm_start(solved, t_start, None)
-        balance = HousingBalance(t_s, rho_cp, q_side, n_pads, supply.housing_heat_loss_W, s_est)
+        else:  # a run's first film: from T_s, the slope from its field (HousingBalance.couple)
+            t_start, s_est, start = t_s, None, initial_guess
+        balance = HousingBalance(t_s, rho_cp, q_side, n_pads, supply.housing_heat_loss_W, s_est,
+                                 lubricant)
         try:
             sol = solve_with_bath(t_start, start, balance)
         except (ConvergenceError, FilmClosureError, InputError):
             sol = None  # the secant below decides (and raises what it finds)
         if (sol is not None and sol.inlet_temperature_K > t_s
                 and balance.converged(sol.inlet_temperature_K, sol.power_loss_W)):
-            t_b = sol.inlet_temperature_K
-            if t_s in solved:  # the measured mean slope from T_s
-                s_est = max(-solved_excess[t_s] / (t_b - t_s), slope)
-            history.add(film_m, t_b, s_est, sol)
+            history.add(film_m, sol.inlet_temperature_K, balance.slope_W_K, sol)
             return dataclasses.replace(sol, supply_temperature_K=t_s)
 
     same_housing = (initial_guess is not None

@@ -655,10 +655,15 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
             if not coupled:  # the bath joins the fixed point: a fresh Anderson history
                 coupled = True
                 mixer.reset()
+                bath.couple(energy.power_loss_W, energy.temperature_K)
             # unknowns (T − T_b, T_b): a bath step carries the field's rise along with it
             mixed = mixer.step(np.append(temperature - t_b, t_b),
                                np.append(change, bath.bath_step_K(t_b, energy.power_loss_W)))
             t_next = max(float(mixed[-1]), bath.floor_K)
+            if t_next == t_b == bath.floor_K:  # held at the floor: no root above it
+                raise ConvergenceError("flooded housing's bath with the film", d_temp,
+                                       o.temperature_tolerance_K, total,
+                                       "the balance asks a bath colder than its supply")
             d_bath = abs(t_next - t_b)
             if d_bath > o.max_temperature_step_K:
                 t_next = t_b + (t_next - t_b) * (o.max_temperature_step_K / d_bath)
