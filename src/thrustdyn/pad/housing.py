@@ -20,11 +20,19 @@ T₀ and T₁ bracket it (from T_s, T₁ = T_s + (N·P(T_s) − H)/(ρ c_p Q_s))
 the bracket (a bisection where one leaves it) then converge superlinearly, until a step is at
 most ``BATH_TEMPERATURE_TOLERANCE_K`` (the root within it), each pad solve warm-started from
 the film's earlier solves (their temperature fields and tilts interpolated linearly in T_b).
-Along a curve's run of films (:class:`BathHistory`) the start is the root interpolated in the
-film from the two nearest films already solved and the first step is Newton's with the nearest
-film's slope g' (no longer past the root for sure: the bracket then forms on the secant steps,
-with the slope step as the fallback); a run of films thus takes about 3 pad solves per film
-instead of about 4.75, to the same tolerance. As
+Along a curve's run of films (:class:`BathHistory`, with the pad solver's ``solve_with_bath``)
+the bath is instead one more unknown of each pad's THD fixed point (:class:`HousingBalance`):
+once the field's change between sweeps falls to ``HousingBalance.coupling_start_K`` (the film's
+move from its neighbour done), the field's rise above the bath and the bath are mixed by one
+Anderson step, the bath's residual the Newton step −g(T_b)/s with the nearest film's slope s
+(for the run's first film, from T_s, s = ρ c_p Q_s + N·P·β with the oil's viscosity falloff
+β = −d ln μ/dT at the field's mean: the dissipation of a field that follows the bath). It stops
+when the field has converged and |g(T_b)| <= ρ c_p Q_s · ``BATH_TEMPERATURE_TOLERANCE_K``:
+as g' >= ρ c_p Q_s, the root then lies within the tolerance of T_b (mean value theorem). One
+pad solve per film (the secant took about 3.4 on the rig's flow map, each a converged THD
+solve), starting from the quadratic in log h through the run's three nearest roots and from
+the two nearest films' fields (rise and tilt over the film) extrapolated linearly in log h.
+Where that does not converge, the secant above decides. As
 Q_s → ∞, T_b → T_s: the flooded pad at the supply temperature. The hot-oil carry-over κ
 (``PadSolverOptions.carry_over``) still mixes part of the previous pad's trailing-edge oil
 into each leading edge: T_LE = T_b + κ (T_trailing − T_b).
@@ -263,7 +271,6 @@ class BathHistory:
         self._roots: list[float] = []
         self._slopes: list[float | None] = []
         self._solutions: list = []
-        self._sensitivities: list = []
 
     @property
     def has_roots(self) -> bool:
@@ -370,42 +377,10 @@ class BathHistory:
             pitch_rad=h * (wa * a.pitch_rad / a.film_pivot_m + wc * c.pitch_rad / c.film_pivot_m),
             roll_rad=h * (wa * a.roll_rad / a.film_pivot_m + wc * c.roll_rad / c.film_pivot_m))
 
-    def shifted(self, film_m: float | None, solution, bath_temperature_K: float):
-        """The start of a film's second pad solve, from its first (``solution``): its fields
-        moved to the new bath temperature along the nearest solved film's sensitivities
-        ∂T/∂T_b, ∂(pitch, roll)/∂T_b (None: none known; a warm start only).
-
-        Parameters
-        ----------
-        film_m : float or None
-            The film [m].
-        solution : PadSolution
-            The film's first solve.
-        bath_temperature_K : float
-            T_b of the second solve [K].
-
-        Returns
-        -------
-        PadSolution or None
-        """
-        if film_m is None or not self._films or not getattr(solution, "thermal", False):
-            return None
-        sens = self._sensitivities[self._nearest(film_m, 1)[0]]
-        if sens is None or sens[0].shape != solution.temperature_K.shape:
-            return None
-        d = float(bath_temperature_K) - float(solution.inlet_temperature_K)
-        return dataclasses.replace(solution, temperature_K=solution.temperature_K + d * sens[0],
-                                   pitch_rad=solution.pitch_rad + d * sens[1],
-                                   roll_rad=solution.roll_rad + d * sens[2])
-
-    SENSITIVITY_STEP_K = 1e-4
-    """Least bath difference of the two solves a film's sensitivities are taken from [K] (a
-    closer pair differs by little more than the solver's tolerances)."""
-
     def add(self, film_m: float | None, root_K: float, slope_W_K: float | None,
-            solution=None, solved: dict | None = None) -> None:
-        """Record a film's root [K], its balance's slope [W/K] (None: unknown), its pad
-        solution there and, from its other solves, the fields' sensitivities to the bath.
+            solution=None) -> None:
+        """Record a film's root [K], its balance's slope [W/K] (None: unknown) and its pad
+        solution there.
 
         Parameters
         ----------
@@ -417,22 +392,9 @@ class BathHistory:
             g' there [W/K].
         solution : PadSolution, optional
             The pad at the root (the fields of :meth:`warm_start`).
-        solved : dict, optional
-            The film's solves, T_b -> PadSolution: the one nearest the root at least
-            :data:`SENSITIVITY_STEP_K` from it gives the sensitivities of :meth:`shifted`.
         """
         if film_m is None:
             return
-        sens = None
-        others = [t for t in (solved or {}) if abs(t - root_K) >= self.SENSITIVITY_STEP_K]
-        if solution is not None and getattr(solution, "thermal", False) and others:
-            t_o = min(others, key=lambda t: abs(t - root_K))
-            o, d = solved[t_o], float(root_K) - t_o
-            if getattr(o, "thermal", False) and o.temperature_K.shape == solution.temperature_K.shape:
-                sens = ((solution.temperature_K - o.temperature_K) / d,
-                        (solution.pitch_rad - o.pitch_rad) / d,
-                        (solution.roll_rad - o.roll_rad) / d)
-        self._sensitivities.append(sens)
         self._films.append(float(film_m))
         self._roots.append(float(root_K))
         self._slopes.append(None if slope_W_K is None or not slope_W_K > 0.0 else float(slope_W_K))
@@ -503,12 +465,9 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
     def excess(t_b):
         sol = solved.get(t_b)
         if sol is None:
-            start = None
-            if history is not None and len(solved) <= 1:
-                start = (history.warm_start(film_m, t_b, state["guess"]) if not solved
-                         else history.shifted(film_m, next(iter(solved.values())), t_b))
-            if start is None:
-                start = _field_warm_start(solved, t_b, state["guess"])
+            start = (history.warm_start(film_m, t_b, state["guess"])
+                     if history is not None and not solved
+                     else _field_warm_start(solved, t_b, state["guess"]))
             try:
                 sol = solve(t_b, start)
             except InputError as error:
@@ -592,6 +551,5 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
                                    BATH_TEMPERATURE_TOLERANCE_K, MAX_BATH_ITERATIONS)
     sol = solved[t1]
     if history is not None:
-        history.add(film_m, t1, (g1 - g0) / (t1 - t0) if t1 != t0 else None, sol,
-                    solved)
+        history.add(film_m, t1, (g1 - g0) / (t1 - t0) if t1 != t0 else None, sol)
     return dataclasses.replace(sol, supply_temperature_K=t_s)
