@@ -281,3 +281,34 @@ def test_housing_balance_of_the_fixed_point():
     assert balance.converged(root, 2e3)
     assert not balance.converged(root + 2 * BATH_TEMPERATURE_TOLERANCE_K, 2e3)
     assert balance.floor_K == 330.0
+
+
+@pytest.mark.parametrize("limit_above_root_K", [5.0, -5.0])
+def test_secant_steps_back_from_a_bath_beyond_the_oil_laws(limit_above_root_K):
+    """The closed-form pads refusing a bath above a limit (the oil's laws, an InputError as a
+    real pad's): the slope step from T_s goes past the root and past the limit; the secant
+    bisects back and finds the root (Brent's) when it lies below the limit, and reports a
+    FilmClosureError naming the supply when the root lies beyond it."""
+    from scipy.optimize import brentq
+
+    from thrustdyn.pad.housing import BATH_TEMPERATURE_TOLERANCE_K, solve_in_flooded_housing
+
+    supply, t_s = _housing(0.5), RUN["inlet_temperature_K"]
+    rho_cp = OIL.density_kg_m3(t_s) * OIL.specific_heat(t_s)
+    q = supply.flow_per_pad_m3_s(1)
+    fake, calls, _ = _fake_pads()
+    exact = brentq(lambda t: rho_cp * q * (t - t_s) - 2e3 * np.exp(-0.03 * (t - t_s)),
+                   t_s, t_s + 1e4, xtol=1e-12, rtol=1e-15)
+    limit = exact + limit_above_root_K
+    assert t_s + 2e3 / (rho_cp * q) > limit  # the slope step from T_s overshoots the limit
+
+    def solve(t_b, guess):
+        if t_b > limit:
+            raise InputError("inlet_temperature_K", t_b, "beyond the oil's laws")
+        return fake(t_b, guess)
+    if limit_above_root_K > 0.0:
+        sol = solve_in_flooded_housing(solve, supply, 1, OIL, t_s)
+        assert abs(sol.inlet_temperature_K - exact) <= BATH_TEMPERATURE_TOLERANCE_K
+    else:
+        with pytest.raises(FilmClosureError, match="supply_flow_m3_s"):
+            solve_in_flooded_housing(solve, supply, 1, OIL, t_s)

@@ -473,12 +473,8 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
             except InputError as error:
                 if t_b <= t_s:
                     raise
-                # the film's heat would boil the bath off the oil's laws
-                raise FilmClosureError(
-                    "supply_flow_m3_s", supply.flow_m3_s, None,
-                    f"the flooded housing's supply is too small for this pad: its balance "
-                    f"asks a bath at {t_b:.4g} K, beyond the oil's property laws ({error})"
-                ) from None
+                beyond.append((t_b, error))  # a bath beyond the oil's laws
+                return None
             solved[t_b] = sol
         state["guess"] = sol
         return bath_energy_excess_W(t_b, t_s, rho_cp, q_side, n_pads * sol.power_loss_W,
@@ -493,16 +489,27 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
                              "colder than the oil fed to it")
         return g_s
 
-    below, above = -math.inf, math.inf  # the bracket: nearest solved g < 0 and g > 0
+    below, above = -math.inf, math.inf  # the bracket: nearest solved g < 0 and g > 0 (or
+    beyond = []  # a bath beyond the oil's laws, where no pad is solved: (T_b, error))
 
     def step(t_b):
+        """g(T_b), or None beyond the oil's laws (then the bracket's upper end)."""
         nonlocal below, above
         g = at_supply() if t_b == t_s else excess(t_b)
-        if g < 0.0:
-            below = max(below, t_b)
-        elif g > 0.0:
+        if g is None or g > 0.0:
             above = min(above, t_b)
+        elif g < 0.0:
+            below = max(below, t_b)
         return g
+
+    def boiled_off():
+        """The root at or beyond the oil's laws: the film's heat would boil the bath off."""
+        t_b, error = min(beyond, key=lambda item: item[0])
+        return FilmClosureError(
+            "supply_flow_m3_s", supply.flow_m3_s, None,
+            f"the flooded housing's supply is too small for this pad: its balance asks a "
+            f"bath above {below:.4g} K, and at {t_b:.4g} K the oil is beyond its property laws "
+            f"({error})")
 
     if solve_with_bath is not None and history is not None:
         if history.has_roots:  # from the run's films: their root and slope
@@ -531,22 +538,38 @@ def solve_in_flooded_housing(solve: Callable, supply, n_pads: int, lubricant,
         t0 = max(history.predicted_root_K(film_m, t0), t_s)
         first_slope = max(history.balance_slope_W_K(film_m) or slope, slope)
     g0 = step(t0)
+    if g0 is None:  # a start beyond the oil's laws: from the supply temperature
+        t0, g0 = t_s, step(t_s)
     t1, g1 = t0, g0
     if g0 != 0.0:
         # slope alone: past the root (g' >= slope); a neighbour's g': a Newton step
         t1 = max(t0 - g0 / first_slope, t_s)
         g1 = step(t1)
         for _ in range(MAX_BATH_ITERATIONS):
+            if g1 is None:  # beyond the oil's laws: back into the bracket (below is solved)
+                if above - below <= BATH_TEMPERATURE_TOLERANCE_K:
+                    raise boiled_off()
+                t1, g1 = 0.5 * (below + above), None
+                g1 = step(t1)  # (t0, g0) stays the last solved bath
+                continue
             if g1 == 0.0:
                 break
             t2 = t1 - g1 * (t1 - t0) / (g1 - g0) if g1 != g0 else math.nan
             if not below < t2 < above:  # outside the bracket (or none yet)
+                if beyond and above - below <= BATH_TEMPERATURE_TOLERANCE_K and t2 >= above:
+                    raise boiled_off()  # the root beyond the bath the oil's laws refuse
                 t2 = (0.5 * (below + above) if math.isfinite(below + above)
                       else max(t1 - g1 / slope, t_s))
             if abs(t2 - t1) <= BATH_TEMPERATURE_TOLERANCE_K:
+                if beyond and g1 < 0.0 and t1 - g1 / slope >= above:
+                    # the root lies within −g/(ρ c_p Q_s) above T_b (g' >= ρ c_p Q_s): past
+                    # the bath the oil's laws refuse, it is not certified
+                    raise boiled_off()
                 break
             t0, g0, t1, g1 = t1, g1, t2, step(t2)
         else:
+            if g1 is None:
+                raise boiled_off()
             raise ConvergenceError("flooded housing's bath temperature", abs(g1) / slope,
                                    BATH_TEMPERATURE_TOLERANCE_K, MAX_BATH_ITERATIONS)
     sol = solved[t1]
