@@ -146,6 +146,22 @@ def _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K, squ
     speed = _positive("speed_rad_s", speed_rad_s)
     t_in = _positive("inlet_temperature_K", inlet_temperature_K)
     grid = pad_grid(geometry, options)
+    rho, rho_cp = _inlet_oil(lubricant, t_in)
+    return _Problem(
+        geometry=geometry, lubricant=lubricant, options=options, grid=grid,
+        speed_rad_s=speed, inlet_temperature_K=t_in,
+        offset_m=_grid_field("film_offset_m", offset, grid.shape),
+        squeeze_m_s=_grid_field("squeeze_velocity_m_s", squeeze, grid.shape),
+        frozen_temperature_K=None if frozen_T is None else _grid_field(
+            "temperature_field_K", frozen_T, grid.shape, positive=True),
+        length_m=geometry.pad_size_m, density_kg_m3=rho, rho_cp=rho_cp,
+        **_supply_fields(as_supply(supply), geometry, options),
+    )
+
+
+def _inlet_oil(lubricant: Lubricant, t_in: float) -> tuple[float, float]:
+    """(ρ [kg/m³], ρ c_p [J/(m³·K)]) of the oil at the inlet temperature [K], after checking
+    that its laws hold there."""
     rho = float(lubricant.density_kg_m3(t_in))
     if rho <= 0.0:
         raise InputError("inlet_temperature_K", t_in, "gives a non-positive oil density")
@@ -162,17 +178,7 @@ def _problem(geometry, lubricant, options, speed_rad_s, inlet_temperature_K, squ
                 f"{lubricant.name} there has {nu_in_cSt:.3g} cSt, below the {WALTHER_MIN_CST:g} cSt "
                 "lower limit of its Walther viscosity law",
             )
-    return _Problem(
-        geometry=geometry, lubricant=lubricant, options=options, grid=grid,
-        speed_rad_s=speed, inlet_temperature_K=t_in,
-        offset_m=_grid_field("film_offset_m", offset, grid.shape),
-        squeeze_m_s=_grid_field("squeeze_velocity_m_s", squeeze, grid.shape),
-        frozen_temperature_K=None if frozen_T is None else _grid_field(
-            "temperature_field_K", frozen_T, grid.shape, positive=True),
-        length_m=geometry.pad_size_m, density_kg_m3=rho,
-        rho_cp=rho * lubricant.specific_heat(t_in),
-        **_supply_fields(as_supply(supply), geometry, options),
-    )
+    return rho, rho * lubricant.specific_heat(t_in)
 
 
 def _supply_fields(supply: OilSupply | None, geometry: PadGeometry, options: PadSolverOptions) -> dict:
@@ -588,8 +594,9 @@ def _temperature_floor_K(pb: _Problem) -> float:
 
 def _with_inlet(pb: _Problem, inlet_temperature_K: float) -> _Problem:
     """The same problem with another inlet (oil) temperature [K] (its ρ c_p and checks)."""
-    return _problem(pb.geometry, pb.lubricant, pb.options, pb.speed_rad_s, inlet_temperature_K,
-                    pb.squeeze_m_s, pb.offset_m, pb.frozen_temperature_K, pb.supply)
+    t_in = _positive("inlet_temperature_K", inlet_temperature_K)
+    rho, rho_cp = _inlet_oil(pb.lubricant, t_in)
+    return dataclasses.replace(pb, inlet_temperature_K=t_in, density_kg_m3=rho, rho_cp=rho_cp)
 
 
 def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | None, guess=None,
