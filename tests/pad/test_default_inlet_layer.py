@@ -109,3 +109,38 @@ def test_cold_start_is_the_branch_walked_down_from_a_flooded_load(geometry_name,
     assert walked.inlet_fill_fraction < 1.0
     assert cold.film_pivot_m == pytest.approx(walked.film_pivot_m, rel=1e-6)
     assert cold.roll_rad == pytest.approx(walked.roll_rad, rel=1e-3, abs=1e-9)
+
+
+@pytest.mark.parametrize("geometry_name, load_N, fraction", [
+    ("decamillo-1", 1667.0, 0.8),
+    ("decamillo-2", 800.0, 0.65),
+])
+def test_cold_start_near_the_onset_is_the_branch_walked_down(monkeypatch, geometry_name, load_N,
+                                                             fraction):
+    """Near the onset (flooded demand at most NEAR_ONSET_DEMAND_RATIO × the supply) the cold
+    start continues the flooded pad in the supply at its load: two coupled solves (the
+    flooded pad, one step to the supply), and the equilibrium of the second method, the
+    branch walked down in the load from a flooded pad at 64× the load by warm steps ×0.8
+    (isothermal, 11 × 15)."""
+    from thrustdyn.pad import PadSolverOptions, solver
+
+    geometry = build_pad_geometry(geometry_name)
+    options = PadSolverOptions(thermal=False, n_r=11, n_theta=15)
+    flooded = solve_pad_load(geometry, OIL, load_N=load_N, options=options, **RUN)
+    supply = OilSupply(flow_m3_s=fraction * flooded.flow_m3_s)
+    calls = []
+    original = solver._solve_coupled
+    monkeypatch.setattr(solver, "_solve_coupled", lambda *a, **k: calls.append(1) or original(*a, **k))
+    cold = solve_pad_load(geometry, OIL, load_N=load_N, supply=supply, options=options, **RUN)
+    assert len(calls) == 2
+    monkeypatch.setattr(solver, "_solve_coupled", original)
+    walked, steps = None, math.ceil(math.log(64.0) / math.log(1.25))
+    for k in range(steps, -1, -1):
+        walked = solve_pad_load(geometry, OIL, load_N=load_N * 1.25**k, supply=supply,
+                                options=options, initial_guess=walked, **RUN)
+        if k == steps:
+            assert walked.inlet_fill_fraction == 1.0
+    assert 0.0 < cold.inlet_fill_fraction < 1.0
+    assert cold.film_pivot_m == pytest.approx(walked.film_pivot_m, rel=1e-6)
+    assert cold.roll_rad == pytest.approx(walked.roll_rad, rel=1e-4, abs=1e-9)
+    assert cold.inlet_fill_fraction == pytest.approx(walked.inlet_fill_fraction, rel=1e-6)

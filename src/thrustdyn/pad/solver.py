@@ -39,6 +39,7 @@ from thrustdyn.pad.options import PadSolverOptions
 from thrustdyn.pad.perturbation import FilmLinearisation, generalised_forces
 from thrustdyn.pad.reynolds import (
     ReynoldsSolution,
+    apply_operator,
     conductances,
     couette_rhs,
     flow_factors,
@@ -290,9 +291,13 @@ class _Unknowns:
         dh = [hp / L * g.pitch_arm_m, hp / L * g.roll_arm_m]
         if self.mode == "load":
             dh.insert(0, st.film_m - self.pb.offset_m)  # ∂h/∂s, s = ln h_p
-        dq = _linearisation(self.pb, st).force_sensitivities(dh)
+        return self.residual_change(st, _linearisation(self.pb, st).force_sensitivities(dh))
+
+    def residual_change(self, st: _State, dq: np.ndarray) -> np.ndarray:
+        """First-order change of the residuals at ``st`` for changes ``dq`` of (W, M_pitch,
+        M_roll) (shape (3,) or (3, k): one column per perturbation)."""
         w = st.load_N
-        wl = w * L
+        wl = w * self.pb.length_m
         rp, rr = st.pitch_moment_Nm / wl, st.roll_moment_Nm / wl
         rows = [dq[1] / wl - rp * dq[0] / w, dq[2] / wl - rr * dq[0] / w]
         if self.mode == "load":
@@ -391,8 +396,9 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
 
     Rule for a cold load-driven start fed a uniform-thickness layer (stated): no direct
     solve. ``solve_pad_load`` first follows the starved branch down in the load from the
-    onset of starvation (``_starved_load_from_onset``, the branch the side tables follow);
-    only when that fails does it come here, where the flooded pad at that load is continued
+    onset of starvation (``_starved_load_from_onset``, the branch the side tables follow;
+    near the onset, NEAR_ONSET_DEMAND_RATIO, the flooded pad at the load continued in the
+    supply, ``_continue_in_supply``); only when that fails does it come here, where the flooded pad at that load is continued
     in the supply down to it. The free pad fed a uniform layer has other, rolled starved
     equilibria at light loads that a direct cold solve can land on (bearing #2, 135 l/min a
     side, THD, 5 kN per side: pivot film 54.0 µm, roll 0.13 mrad, against 57.18 µm and
@@ -413,9 +419,19 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
         if direct is not None:
             return direct
     st, en, total, demand = _solve_flooded_supplied(pb, mode, hp, z0, load_N, guess)
-    target = pb.available_flow_m3_s
-    if target >= demand:
+    if pb.available_flow_m3_s >= demand:
         return st, en, total
+    return _continue_in_supply(pb, mode, hp, load_N, st, en, total, demand)
+
+
+def _continue_in_supply(pb: _Problem, mode: str, hp: float, load_N, st: _State,
+                        en: EnergySolution, total: int, demand: float):
+    """The starved equilibrium continued in the available flow from the flooded state
+    ``st`` (which demands ``demand`` > the oil available at the leading edge): geometric steps
+    from ``demand`` down to ``pb.available_flow_m3_s``, the first straight to it, halved when a
+    step fails, grown ×1.5 after a success. Returns (state, energy, iterations); raises a
+    SupplyTooSmallError where the continuation stops."""
+    target = pb.available_flow_m3_s
     if target <= 0.0:
         _raise_dry(pb, mode, load_N, hp)
     current, q, log_step = (st, en), demand, math.log(target / demand)
@@ -598,7 +614,7 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
     if o.wall_heat_transfer_W_m2K > 0.0 and o.wall_temperature_C is not None:
         t_floor = min(t_floor, celsius_to_kelvin(o.wall_temperature_C))
     d_temp = np.inf
-    jacobian = None
+    jacobian = previous = None
     factors = UpwindFactorCache()
     for _ in range(o.max_coupling_iterations):
         # inexact inner solves: the equilibrium and the deferred correction only need to beat
@@ -611,7 +627,8 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
         if not slack >= INNER_SLACK_MIN:  # nearly there: an exact Newton now saves a last sweep
             slack = 1.0
         state, z, n, jacobian, converged = _newton(pb, unk, z, temperature, contact, slack, jacobian,
-                                                   rows)
+                                                   rows, previous)
+        previous = state
         total += n
         contact, rows = state.reynolds_solution.contact, _starved_rows(state)
         energy = _energy(pb, state, max(1e-2 * o.temperature_tolerance_K,
@@ -635,7 +652,7 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
 
 
 def _newton(pb: _Problem, unk: _Unknowns, z, temperature, contact, slack=1.0, jacobian=None,
-            rows=None):
+            rows=None, previous=None):
     """Newton on the scaled unknowns at frozen viscosity. Returns (state, z, iterations,
     jacobian, converged).
 
@@ -644,12 +661,23 @@ def _newton(pb: _Problem, unk: _Unknowns, z, temperature, contact, slack=1.0, ja
     residuals met the tolerances themselves. ``jacobian``: one from a previous temperature
     field, tried for the first step (kept only when it cuts the residual tenfold); every other
     step is Newton's, with the exact Jacobian of its state. ``contact``, ``rows``: warm starts
-    of the film's active sets (each later film starts from the last one's)."""
+    of the film's active sets (each later film starts from the last one's). ``previous``: the
+    state the last sweep's Newton ended on (at z, the previous temperature field); with the
+    ``jacobian`` its first film is predicted for this field (``_viscosity_predictor``)."""
     o = pb.options
     mu = _viscosity(pb, temperature)
-    state = _evaluate(pb, *unk.physical(z), temperature, contact, mu, rows)
     if unk.mode == "frozen":
-        return state, z, 1, None, True
+        return _evaluate(pb, *unk.physical(z), temperature, contact, mu, rows), z, 1, None, True
+    predicted = _viscosity_predictor(pb, unk, z, previous, jacobian, mu)
+    state = None
+    if predicted is not None:
+        try:
+            state = _evaluate(pb, *unk.physical(predicted), temperature, contact, mu, rows)
+            z = predicted
+        except FilmClosureError:
+            state = None
+    if state is None:
+        state = _evaluate(pb, *unk.physical(z), temperature, contact, mu, rows)
     res_norm = np.inf
     for it in range(1, o.max_iterations + 1):
         residual = unk.residual(state)
@@ -674,6 +702,42 @@ def _newton(pb: _Problem, unk: _Unknowns, z, temperature, contact, slack=1.0, ja
         f"pad {unk.mode} equilibrium", res_norm, 1.0, o.max_iterations,
         "max residual scaled by its tolerance",
     )
+
+
+def _viscosity_predictor(pb: _Problem, unk: _Unknowns, z, previous: _State | None, jacobian,
+                         mu_new) -> np.ndarray | None:
+    """The unknowns predicted for a new viscosity field from the last sweep's state, or None.
+
+    The last sweep's equilibrium ``previous`` (at ``z``) is moved to the new viscosity μ' at
+    frozen film and cavitated set: the flow factors G = h³/(kμ) scale as (μ/μ')^(e − 2)
+    (e = d ln G/d ln h at frozen viscosity, 3 laminar, so G ∝ 1/μ), the pressure change is
+    δp = −A_FF⁻¹ δA·p with the state's factorisation (one back-substitution), and the
+    residual change follows from its generalised forces; the step is the chord step
+    z − J⁻¹(r + δr) with the Jacobian kept from an earlier state. Only a start: the film at the
+    predicted unknowns is evaluated and Newton goes on from it. Swift–Stieber films only (a
+    mass-conserving film's void and inlet unknowns move too): None otherwise."""
+    if previous is None or jacobian is None or not pb.thermal:
+        return None
+    rey = previous.reynolds_solution
+    if isinstance(rey, MassConservingSolution):
+        return None
+    o = pb.options
+    ratio = previous.viscosity_Pa_s / mu_new
+    e_r, e_t = flow_factor_film_exponents(
+        previous.reynolds, o.turbulent, o.turbulence_onset_reynolds, o.turbulence_full_reynolds)
+    dg_r = previous.g_r * (ratio ** (e_r - 2.0) - 1.0)
+    dg_t = previous.g_theta * (ratio ** (e_t - 2.0) - 1.0)
+    d_cond = conductances(pb.grid, dg_r, dg_t)
+    dp = rey.solve_free(-apply_operator(d_cond, rey.pressure_Pa))
+    dr = unk.residual_change(previous, generalised_forces(pb.grid, dp))
+    residual = unk.residual(previous) + dr
+    try:
+        dz = np.linalg.solve(jacobian, -residual)
+    except np.linalg.LinAlgError:
+        return None
+    if not np.all(np.isfinite(dz)) or float(np.max(np.abs(dz))) > 1.0:
+        return None
+    return z + dz
 
 
 CHORD_REDUCTION = 0.1
@@ -1085,7 +1149,9 @@ def _starved_load_from_onset(pb: _Problem, load_N: float, warm) -> PadSolution |
     then uses the continuation in the supply, and from heavier loads).
 
     The flooded pad at ``load_N`` first: its demand at or below the supply, it is the answer
-    (a flooded inlet, as the supply continuation gives). Otherwise the onset load, where the
+    (a flooded inlet, as the supply continuation gives). Demanding at most
+    NEAR_ONSET_DEMAND_RATIO × the supply (near the onset), it is continued in the supply at
+    ``load_N`` (``_near_onset_in_supply``). Otherwise, or when that stops, the onset load, where the
     flooded demand falls to the supply, estimated from W·(Q_demand/Q)² (a flooded film's demand
     ∝ h ∝ W^(-1/2)) and passed by ONSET_LOAD_MARGIN, is solved flooded (a state on the branch:
     at the onset the starved and flooded equilibria meet), and the starved branch is followed
@@ -1104,6 +1170,10 @@ def _starved_load_from_onset(pb: _Problem, load_N: float, warm) -> PadSolution |
             return None
         if demand <= target:
             break
+        if near is None and demand <= NEAR_ONSET_DEMAND_RATIO * target:
+            near_onset = _near_onset_in_supply(pb, w, st, en, it, demand)
+            if near_onset is not None:
+                return near_onset
         heavier = w * (ONSET_LOAD_MARGIN * (demand / target) ** 2)
         # the heavier load's solve starts from this one: film scaled as W^(-1/2), the same
         # scaled tilt, temperature and cavitated set (only the start; the state is converged)
@@ -1128,6 +1198,32 @@ def _starved_load_from_onset(pb: _Problem, load_N: float, warm) -> PadSolution |
             continue
         sol, log_step = lighter, max(1.5 * log_step, math.log(ONSET_WALK_LOAD_RATIO))
     return sol
+
+
+NEAR_ONSET_DEMAND_RATIO = 2.0
+"""Largest ratio of the flooded pad's demand to the oil available at which a cold
+load-driven start fed a uniform layer continues the flooded pad at its own load in the
+supply (``_near_onset_in_supply``) instead of walking down from the onset. Stated rule, from
+comparisons with the walk: below it the two agree to the Newton tolerances (decamillo-1 and
+-2, THD, 21 × 31, supplies 0.45-0.95 of the flooded inflow: pivot films, tilts and fill
+within 1e-8 relative; tests/pad/test_default_inlet_layer.py); the points where a supply
+continuation at the fixed load ends on another equilibrium demand 4.3-34× the supply."""
+
+
+def _near_onset_in_supply(pb: _Problem, load_N: float, st: _State, en: EnergySolution, it: int,
+                          demand: float) -> PadSolution | None:
+    """Near the onset of starvation (the flooded pad at ``load_N``, ``st``, demands at most
+    NEAR_ONSET_DEMAND_RATIO × the oil available): the starved equilibrium continued in the
+    supply from it at the same load (``_continue_in_supply``), one flooded solve fewer than
+    the walk from the onset and no onset solve. None when the continuation stops (the caller
+    then walks down from the onset)."""
+    try:
+        st, en, it = _continue_in_supply(pb, "load", st.film_pivot_m, load_N, st, en, it, demand)
+    except (ConvergenceError, FilmClosureError):
+        return None
+    if st.film_m.min() < pb.options.min_film_m:
+        return None
+    return _result(pb, st, en, it, free_tilt=True)
 
 
 def _starved_load_from_above(geometry, lubricant, load_N, error, **run) -> PadSolution:
