@@ -1159,13 +1159,27 @@ def _starved_load_from_onset(pb: _Problem, load_N: float, warm) -> PadSolution |
     film falls as the load falls is a jump to another equilibrium and is refused). The free pad
     fed a uniform layer has rolled starved equilibria at light loads that a direct cold solve
     can land on; a cold start on this branch costs a few flooded solves and a few warm steps,
-    against many failing steps of the supply continuation at a light load."""
+    against many failing steps of the supply continuation at a light load. The flooded solves
+    that only start a continuation are converged to START_TEMPERATURE_TOLERANCE_K and
+    START_RESIDUAL_TOLERANCE (the continuations then to the options' tolerances); a fed pad's
+    answer to the options' tolerances (FED_DECISION_RTOL)."""
     target = pb.available_flow_m3_s
     w = load_N
     z0, near = np.array([math.log(_initial_film_for_load(pb, w)), *_initial_tilt(pb)]), None
+    # the flooded solves here are starts of the continuations, converged only so far
+    start_pb = dataclasses.replace(pb, options=pb.options.model_copy(update={
+        "temperature_tolerance_K": max(pb.options.temperature_tolerance_K, START_TEMPERATURE_TOLERANCE_K),
+        "moment_tolerance": max(pb.options.moment_tolerance, START_RESIDUAL_TOLERANCE),
+        "load_tolerance": max(pb.options.load_tolerance, START_RESIDUAL_TOLERANCE)}))
     for _ in range(6):
         try:
-            st, en, it, demand = _solve_flooded_supplied(pb, "load", math.exp(z0[0]), z0, w, near)
+            st, en, it, demand = _solve_flooded_supplied(start_pb, "load", math.exp(z0[0]), z0, w,
+                                                         near)
+            if near is None and demand <= (1.0 + FED_DECISION_RTOL) * target:
+                # perhaps fed: the answer itself, to the full tolerances
+                st, en, n, demand = _solve_flooded_supplied(
+                    pb, "load", st.film_pivot_m, _z_of(pb, "load", st), w, _warm_start_fields(pb, st))
+                it += n
         except (ConvergenceError, FilmClosureError, InputError):
             return None
         if demand <= target:
@@ -1199,6 +1213,20 @@ def _starved_load_from_onset(pb: _Problem, load_N: float, warm) -> PadSolution |
         sol, log_step = lighter, max(1.5 * log_step, math.log(ONSET_WALK_LOAD_RATIO))
     return sol
 
+
+START_TEMPERATURE_TOLERANCE_K = 1e-2
+"""Temperature tolerance [K] of the flooded solves that only start the continuations of a
+cold starved load-driven pad (``_starved_load_from_onset``; the options' own when looser):
+the continuations converge to the full tolerances from any start near the branch (the
+starved film's temperature differs from the flooded one's by kelvins)."""
+
+START_RESIDUAL_TOLERANCE = 1e-6
+"""Load and moment tolerance of those starting flooded solves (the options' own when looser)."""
+
+FED_DECISION_RTOL = 1e-2
+"""A starting flooded solve whose demand is within this fraction above the supply is solved
+again to the full tolerances before deciding fed or starved (the loose start's demand is
+within ~1e-4 of the converged one's): a fed pad's answer is that converged flooded state."""
 
 NEAR_ONSET_DEMAND_RATIO = 2.0
 """Largest ratio of the flooded pad's demand to the oil available at which a cold
