@@ -1,5 +1,7 @@
 """The THD coupling's shortcuts (an earlier sweep's upwind factor reused by defect correction,
-inexact inner Newton solves far from the fixed point, a chord first step) against the plain
+inexact inner Newton solves far from the fixed point, a chord first step, each sweep's first
+film predicted for the new viscosity, a film-driven solve's first temperature step from the
+heat balance) against the plain
 method: fresh factors, exact Newton at every sweep. Same equations, so the same fields to the
 solver's tolerances."""
 
@@ -67,6 +69,8 @@ def test_thd_pad_equals_the_plain_coupling(mode, monkeypatch):
     monkeypatch.setattr(solver, "INNER_SLACK_FIRST", 0.0)
     monkeypatch.setattr(solver, "CHORD_REDUCTION", 0.0)
     monkeypatch.setattr(solver, "INNER_ENERGY_FRACTION", 1e-2)
+    monkeypatch.setattr(solver, "_viscosity_predictor", lambda *args: None)
+    monkeypatch.setattr(solver, "_balanced_first_temperature", lambda pb, t, e, plain: plain)
     plain = solve()
     # both stop within the THD tolerance (max|ΔT| <= 1e-6 K between sweeps), which moves a
     # film-driven load by ~β·1e-6 K ~ 3e-8 of itself (β ~ 0.03 /K, the viscosity's slope)
@@ -85,3 +89,41 @@ def test_tvd_correction_by_upstream_index_equals_the_face_by_face_form():
     temperature = 330.0 + rng.random((7, 9))
     np.testing.assert_array_equal(energy._TVDCorrection(f_r, f_t)(temperature),
                                   energy._tvd_correction(f_r, f_t, temperature))
+
+
+def test_viscosity_predictor_lands_near_the_equilibrium_at_the_new_viscosity():
+    """Second method: the load-driven equilibrium solved again at the new temperature field
+    (a uniform 2 K rise). The predicted unknowns (first order in the viscosity change, from
+    the old state's factorisation) remove most of the distance from the old equilibrium."""
+    pb = solver._problem(GEO, OIL, None, RUN["speed_rad_s"], RUN["inlet_temperature_K"], 0.0,
+                         None, None)
+    unk = solver._Unknowns(pb, "load", 1e-4, 10e3 / GEO.n_pads)
+    t_old = np.full(pb.grid.shape, RUN["inlet_temperature_K"] + 10.0)
+    t_new = t_old + 2.0
+    z0 = np.array([np.log(1e-4), *solver._initial_tilt(pb)])
+    old, z_old, *_ = solver._newton(pb, unk, z0, t_old, None)
+    new, z_new, *_ = solver._newton(pb, unk, z_old, t_new, old.reynolds_solution.contact)
+    predicted = solver._viscosity_predictor(pb, unk, z_old, old, unk.jacobian(old),
+                                            solver._viscosity(pb, t_new))
+    assert np.linalg.norm(z_new - z_old) > 1e-3  # the viscosity change moves the equilibrium
+    assert np.linalg.norm(predicted - z_new) < 0.05 * np.linalg.norm(z_new - z_old)
+
+
+def test_balanced_first_step_is_closer_to_the_fixed_point_than_the_plain_step(monkeypatch):
+    """Film-driven cold start (100 µm): the second temperature field from the film's heat
+    balance against the plain step E(T_in), both measured from the converged field (not
+    produced by either)."""
+    steps = []
+    original = solver._balanced_first_temperature
+
+    def spy(pb, temperature, energy_K, plain):
+        balanced = original(pb, temperature, energy_K, plain)
+        steps.append((np.array(balanced), np.array(plain)))
+        return balanced
+
+    monkeypatch.setattr(solver, "_balanced_first_temperature", spy)
+    sol = solve_pad_film(GEO, OIL, film_m=100e-6, **RUN)
+    (balanced, plain), = steps
+    error_balanced = np.max(np.abs(balanced - sol.temperature_K))
+    error_plain = np.max(np.abs(plain - sol.temperature_K))
+    assert error_balanced < 0.3 * error_plain

@@ -592,6 +592,46 @@ INNER_SLACK_FIRST = 1e-2
 energy solve)."""
 
 
+def _balanced_first_temperature(pb: _Problem, temperature_K, energy_K, plain) -> np.ndarray:
+    """The second temperature field of a film-driven THD solve, from the first sweep's energy
+    solution E(T₀) and the film's heat balance, instead of the plain step E(T₀).
+
+    At a given film the Poiseuille flow q ∝ h³∇p/μ does not depend on the viscosity (p ∝ μ),
+    so the shear power ∝ μ and the temperature rise above the inlet R = T − T_in scale
+    with the film's mean viscosity: R(T) ≈ R₀·μ(T̄)/μ(T̄₀), R₀ = E(T₀) − T_in. Its fixed
+    point is the rise s·R₀ with s = μ(T_in + s·R̄₀)/μ(T̄₀) (R̄₀, T̄₀ the mean rise and
+    temperature, a scalar root monotone in s, by bisection). The plain step overshoots by
+    about the derivative β·R̄ of that balance (β = −d ln μ/dT), tens of kelvins on a thin
+    film. Only the path: the fixed point and its tolerance are the solve's (Anderson takes
+    over from the next sweep). ``plain`` (the undamped step) is returned where the balance
+    has no root in range."""
+    t_in = pb.inlet_temperature_K
+    rise = energy_K - t_in
+    mean_rise = float(np.mean(rise))
+    if not mean_rise > 0.0:
+        return plain
+    mu = pb.lubricant.dynamic_viscosity_Pa_s
+    try:
+        mu_0 = float(np.mean(mu(float(np.mean(temperature_K)))))
+
+        def excess(scale):
+            return scale - float(np.mean(mu(t_in + scale * mean_rise))) / mu_0
+
+        lo, hi = 0.0, max(1.0, float(np.mean(mu(t_in))) / mu_0)
+        if not excess(hi) >= 0.0:
+            return plain
+        for _ in range(FIRST_SWEEP_BISECTIONS):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if excess(mid) < 0.0 else (lo, mid)
+    except InputError:  # a rise beyond the lubricant's laws: the plain step (then the safeguard)
+        return plain
+    return t_in + (0.5 * (lo + hi)) * rise
+
+
+FIRST_SWEEP_BISECTIONS = 16
+"""Bisections of the first sweep's rise scale s (a start only)."""
+
+
 def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | None, guess=None):
     """Energy fixed point T -> E(equilibrium at μ(T)), Anderson-accelerated, around a Newton
     equilibrium (tilt / load) converged at frozen viscosity. Returns (state, energy, iterations)."""
@@ -616,6 +656,7 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
     d_temp = np.inf
     jacobian = previous = None
     factors = UpwindFactorCache()
+    first_sweep = True
     for _ in range(o.max_coupling_iterations):
         # inexact inner solves: the equilibrium and the deferred correction only need to beat
         # the outer change (a film residual of INNER_SLACK_PER_K per kelvin of the last sweep's
@@ -639,7 +680,11 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
         d_temp = float(np.max(np.abs(change)))
         if d_temp <= o.temperature_tolerance_K and converged:
             return state, energy, total
-        proposal = np.maximum(mixer.step(temperature, change), t_floor)
+        proposal = mixer.step(temperature, change)
+        if first_sweep and mode != "load":  # at a given film: the heat balance's rise
+            proposal = _balanced_first_temperature(pb, temperature, energy.temperature_K, proposal)
+        first_sweep = False
+        proposal = np.maximum(proposal, t_floor)
         step = float(np.max(np.abs(proposal - temperature)))
         if step > o.max_temperature_step_K:  # safeguard: the first sweeps at cold viscosity overshoot
             proposal = temperature + (proposal - temperature) * (o.max_temperature_step_K / step)
