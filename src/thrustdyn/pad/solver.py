@@ -1278,7 +1278,7 @@ NEAR_ONSET_DEMAND_RATIO = 2.0
 load-driven start fed a uniform layer continues the flooded pad at its own load in the
 supply (``_near_onset_in_supply``) instead of walking down from the onset. Stated rule, from
 comparisons with the walk: below it the two agree to the Newton tolerances (decamillo-1 and
--2, THD, 21 × 31, supplies 0.45-0.95 of the flooded inflow: pivot films, tilts and fill
+-2, THD, 21 × 31, supplies 0.65-0.95 of the flooded inflow: pivot films, tilts and fill
 within 1e-8 relative; tests/pad/test_default_inlet_layer.py); the points where a supply
 continuation at the fixed load ends on another equilibrium demand 4.3-34× the supply."""
 
