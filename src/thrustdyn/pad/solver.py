@@ -39,6 +39,7 @@ from thrustdyn.pad.options import PadSolverOptions
 from thrustdyn.pad.perturbation import FilmLinearisation, generalised_forces
 from thrustdyn.pad.reynolds import (
     ReynoldsSolution,
+    apply_operator,
     conductances,
     couette_rhs,
     flow_factors,
@@ -296,9 +297,13 @@ class _Unknowns:
         dh = [hp / L * g.pitch_arm_m, hp / L * g.roll_arm_m]
         if self.mode == "load":
             dh.insert(0, st.film_m - self.pb.offset_m)  # ∂h/∂s, s = ln h_p
-        dq = _linearisation(self.pb, st).force_sensitivities(dh)
+        return self.residual_change(st, _linearisation(self.pb, st).force_sensitivities(dh))
+
+    def residual_change(self, st: _State, dq: np.ndarray) -> np.ndarray:
+        """First-order change of the residuals at ``st`` for changes ``dq`` of (W, M_pitch,
+        M_roll) (shape (3,) or (3, k): one column per perturbation)."""
         w = st.load_N
-        wl = w * L
+        wl = w * self.pb.length_m
         rp, rr = st.pitch_moment_Nm / wl, st.roll_moment_Nm / wl
         rows = [dq[1] / wl - rp * dq[0] / w, dq[2] / wl - rr * dq[0] / w]
         if self.mode == "load":
@@ -399,8 +404,9 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
 
     Rule for a cold load-driven start fed a uniform-thickness layer (stated): no direct
     solve. ``solve_pad_load`` first follows the starved branch down in the load from the
-    onset of starvation (``_starved_load_from_onset``, the branch the side tables follow);
-    only when that fails does it come here, where the flooded pad at that load is continued
+    onset of starvation (``_starved_load_from_onset``, the branch the side tables follow;
+    near the onset, NEAR_ONSET_DEMAND_RATIO, the flooded pad at the load continued in the
+    supply, ``_continue_in_supply``); only when that fails does it come here, where the flooded pad at that load is continued
     in the supply down to it. The free pad fed a uniform layer has other, rolled starved
     equilibria at light loads that a direct cold solve can land on (bearing #2, 135 l/min a
     side, THD, 5 kN per side: pivot film 54.0 µm, roll 0.13 mrad, against 57.18 µm and
@@ -421,9 +427,19 @@ def _solve_supplied(pb: _Problem, mode: str, hp: float, z0, load_N, guess=None):
         if direct is not None:
             return direct
     st, en, total, demand = _solve_flooded_supplied(pb, mode, hp, z0, load_N, guess)
-    target = pb.available_flow_m3_s
-    if target >= demand:
+    if pb.available_flow_m3_s >= demand:
         return st, en, total
+    return _continue_in_supply(pb, mode, hp, load_N, st, en, total, demand)
+
+
+def _continue_in_supply(pb: _Problem, mode: str, hp: float, load_N, st: _State,
+                        en: EnergySolution, total: int, demand: float):
+    """The starved equilibrium continued in the available flow from the flooded state
+    ``st`` (which demands ``demand`` > the oil available at the leading edge): geometric steps
+    from ``demand`` down to ``pb.available_flow_m3_s``, the first straight to it, halved when a
+    step fails, grown ×1.5 after a success. Returns (state, energy, iterations); raises a
+    SupplyTooSmallError where the continuation stops."""
+    target = pb.available_flow_m3_s
     if target <= 0.0:
         _raise_dry(pb, mode, load_N, hp)
     current, q, log_step = (st, en), demand, math.log(target / demand)
@@ -599,6 +615,46 @@ def _with_inlet(pb: _Problem, inlet_temperature_K: float) -> _Problem:
     return dataclasses.replace(pb, inlet_temperature_K=t_in, density_kg_m3=rho, rho_cp=rho_cp)
 
 
+def _balanced_first_temperature(pb: _Problem, temperature_K, energy_K, plain) -> np.ndarray:
+    """The second temperature field of a film-driven THD solve, from the first sweep's energy
+    solution E(T₀) and the film's heat balance, instead of the plain step E(T₀).
+
+    At a given film the Poiseuille flow q ∝ h³∇p/μ does not depend on the viscosity (p ∝ μ),
+    so the shear power ∝ μ and the temperature rise above the inlet R = T − T_in scale
+    with the film's mean viscosity: R(T) ≈ R₀·μ(T̄)/μ(T̄₀), R₀ = E(T₀) − T_in. Its fixed
+    point is the rise s·R₀ with s = μ(T_in + s·R̄₀)/μ(T̄₀) (R̄₀, T̄₀ the mean rise and
+    temperature, a scalar root monotone in s, by bisection). The plain step overshoots by
+    about the derivative β·R̄ of that balance (β = −d ln μ/dT), tens of kelvins on a thin
+    film. Only the path: the fixed point and its tolerance are the solve's (Anderson takes
+    over from the next sweep). ``plain`` (the undamped step) is returned where the balance
+    has no root in range."""
+    t_in = pb.inlet_temperature_K
+    rise = energy_K - t_in
+    mean_rise = float(np.mean(rise))
+    if not mean_rise > 0.0:
+        return plain
+    mu = pb.lubricant.dynamic_viscosity_Pa_s
+    try:
+        mu_0 = float(np.mean(mu(float(np.mean(temperature_K)))))
+
+        def excess(scale):
+            return scale - float(np.mean(mu(t_in + scale * mean_rise))) / mu_0
+
+        lo, hi = 0.0, max(1.0, float(np.mean(mu(t_in))) / mu_0)
+        if not excess(hi) >= 0.0:
+            return plain
+        for _ in range(FIRST_SWEEP_BISECTIONS):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if excess(mid) < 0.0 else (lo, mid)
+    except InputError:  # a rise beyond the lubricant's laws: the plain step (then the safeguard)
+        return plain
+    return t_in + (0.5 * (lo + hi)) * rise
+
+
+FIRST_SWEEP_BISECTIONS = 16
+"""Bisections of the first sweep's rise scale s (a start only)."""
+
+
 def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | None, guess=None,
                    bath=None):
     """Energy fixed point T -> E(equilibrium at μ(T)), Anderson-accelerated, around a Newton
@@ -625,9 +681,10 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
     mixer = Anderson(depth=5)
     t_floor = _temperature_floor_K(pb)
     d_temp = np.inf
-    jacobian = None
+    jacobian = previous = None
     coupled = False  # whether the bath is in the fixed point yet
     factors = UpwindFactorCache()
+    first_sweep = True
     for _ in range(o.max_coupling_iterations):
         # inexact inner solves: the equilibrium and the deferred correction only need to beat
         # the outer change (a film residual of INNER_SLACK_PER_K per kelvin of the last sweep's
@@ -639,7 +696,8 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
         if not slack >= INNER_SLACK_MIN:  # nearly there: an exact Newton now saves a last sweep
             slack = 1.0
         state, z, n, jacobian, converged = _newton(pb, unk, z, temperature, contact, slack, jacobian,
-                                                   rows)
+                                                   rows, previous)
+        previous = state
         total += n
         contact, rows = state.reynolds_solution.contact, _starved_rows(state)
         energy = _energy(pb, state, max(1e-2 * o.temperature_tolerance_K,
@@ -653,7 +711,11 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
             if d_temp <= o.temperature_tolerance_K and converged and (
                     bath is None or bath.converged(pb.inlet_temperature_K, energy.power_loss_W)):
                 return (state, energy, total) if bath is None else (state, energy, total, pb)
-            proposal = np.maximum(mixer.step(temperature, change), t_floor)
+            proposal = mixer.step(temperature, change)
+            if first_sweep and mode != "load":  # at a given film: the heat balance's rise
+                proposal = _balanced_first_temperature(pb, temperature, energy.temperature_K,
+                                                       proposal)
+            proposal = np.maximum(proposal, t_floor)
         else:
             t_b = pb.inlet_temperature_K
             if (d_temp <= o.temperature_tolerance_K and converged
@@ -680,6 +742,7 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
                 unk = _Unknowns(pb, mode, hp, load_N)
                 t_floor = _temperature_floor_K(pb)
             proposal = np.maximum(mixed[:-1].reshape(temperature.shape) + t_next, t_floor)
+        first_sweep = False
         step = float(np.max(np.abs(proposal - temperature)))
         if step > o.max_temperature_step_K:  # safeguard: the first sweeps at cold viscosity overshoot
             proposal = temperature + (proposal - temperature) * (o.max_temperature_step_K / step)
@@ -692,7 +755,7 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
 
 
 def _newton(pb: _Problem, unk: _Unknowns, z, temperature, contact, slack=1.0, jacobian=None,
-            rows=None):
+            rows=None, previous=None):
     """Newton on the scaled unknowns at frozen viscosity. Returns (state, z, iterations,
     jacobian, converged).
 
@@ -701,12 +764,23 @@ def _newton(pb: _Problem, unk: _Unknowns, z, temperature, contact, slack=1.0, ja
     residuals met the tolerances themselves. ``jacobian``: one from a previous temperature
     field, tried for the first step (kept only when it cuts the residual tenfold); every other
     step is Newton's, with the exact Jacobian of its state. ``contact``, ``rows``: warm starts
-    of the film's active sets (each later film starts from the last one's)."""
+    of the film's active sets (each later film starts from the last one's). ``previous``: the
+    state the last sweep's Newton ended on (at z, the previous temperature field); with the
+    ``jacobian`` its first film is predicted for this field (``_viscosity_predictor``)."""
     o = pb.options
     mu = _viscosity(pb, temperature)
-    state = _evaluate(pb, *unk.physical(z), temperature, contact, mu, rows)
     if unk.mode == "frozen":
-        return state, z, 1, None, True
+        return _evaluate(pb, *unk.physical(z), temperature, contact, mu, rows), z, 1, None, True
+    predicted = _viscosity_predictor(pb, unk, z, previous, jacobian, mu)
+    state = None
+    if predicted is not None:
+        try:
+            state = _evaluate(pb, *unk.physical(predicted), temperature, contact, mu, rows)
+            z = predicted
+        except FilmClosureError:
+            state = None
+    if state is None:
+        state = _evaluate(pb, *unk.physical(z), temperature, contact, mu, rows)
     res_norm = np.inf
     for it in range(1, o.max_iterations + 1):
         residual = unk.residual(state)
@@ -731,6 +805,42 @@ def _newton(pb: _Problem, unk: _Unknowns, z, temperature, contact, slack=1.0, ja
         f"pad {unk.mode} equilibrium", res_norm, 1.0, o.max_iterations,
         "max residual scaled by its tolerance",
     )
+
+
+def _viscosity_predictor(pb: _Problem, unk: _Unknowns, z, previous: _State | None, jacobian,
+                         mu_new) -> np.ndarray | None:
+    """The unknowns predicted for a new viscosity field from the last sweep's state, or None.
+
+    The last sweep's equilibrium ``previous`` (at ``z``) is moved to the new viscosity μ' at
+    frozen film and cavitated set: the flow factors G = h³/(kμ) scale as (μ/μ')^(e − 2)
+    (e = d ln G/d ln h at frozen viscosity, 3 laminar, so G ∝ 1/μ), the pressure change is
+    δp = −A_FF⁻¹ δA·p with the state's factorisation (one back-substitution), and the
+    residual change follows from its generalised forces; the step is the chord step
+    z − J⁻¹(r + δr) with the Jacobian kept from an earlier state. Only a start: the film at the
+    predicted unknowns is evaluated and Newton goes on from it. Swift–Stieber films only (a
+    mass-conserving film's void and inlet unknowns move too): None otherwise."""
+    if previous is None or jacobian is None or not pb.thermal:
+        return None
+    rey = previous.reynolds_solution
+    if isinstance(rey, MassConservingSolution):
+        return None
+    o = pb.options
+    ratio = previous.viscosity_Pa_s / mu_new
+    e_r, e_t = flow_factor_film_exponents(
+        previous.reynolds, o.turbulent, o.turbulence_onset_reynolds, o.turbulence_full_reynolds)
+    dg_r = previous.g_r * (ratio ** (e_r - 2.0) - 1.0)
+    dg_t = previous.g_theta * (ratio ** (e_t - 2.0) - 1.0)
+    d_cond = conductances(pb.grid, dg_r, dg_t)
+    dp = rey.solve_free(-apply_operator(d_cond, rey.pressure_Pa))
+    dr = unk.residual_change(previous, generalised_forces(pb.grid, dp))
+    residual = unk.residual(previous) + dr
+    try:
+        dz = np.linalg.solve(jacobian, -residual)
+    except np.linalg.LinAlgError:
+        return None
+    if not np.all(np.isfinite(dz)) or float(np.max(np.abs(dz))) > 1.0:
+        return None
+    return z + dz
 
 
 CHORD_REDUCTION = 0.1
@@ -1167,7 +1277,9 @@ def _starved_load_from_onset(pb: _Problem, load_N: float, warm) -> PadSolution |
     then uses the continuation in the supply, and from heavier loads).
 
     The flooded pad at ``load_N`` first: its demand at or below the supply, it is the answer
-    (a flooded inlet, as the supply continuation gives). Otherwise the onset load, where the
+    (a flooded inlet, as the supply continuation gives). Demanding at most
+    NEAR_ONSET_DEMAND_RATIO × the supply (near the onset), it is continued in the supply at
+    ``load_N`` (``_near_onset_in_supply``). Otherwise, or when that stops, the onset load, where the
     flooded demand falls to the supply, estimated from W·(Q_demand/Q)² (a flooded film's demand
     ∝ h ∝ W^(-1/2)) and passed by ONSET_LOAD_MARGIN, is solved flooded (a state on the branch:
     at the onset the starved and flooded equilibria meet), and the starved branch is followed
@@ -1175,17 +1287,35 @@ def _starved_load_from_onset(pb: _Problem, load_N: float, warm) -> PadSolution |
     film falls as the load falls is a jump to another equilibrium and is refused). The free pad
     fed a uniform layer has rolled starved equilibria at light loads that a direct cold solve
     can land on; a cold start on this branch costs a few flooded solves and a few warm steps,
-    against many failing steps of the supply continuation at a light load."""
+    against many failing steps of the supply continuation at a light load. The flooded solves
+    that only start a continuation are converged to START_TEMPERATURE_TOLERANCE_K and
+    START_RESIDUAL_TOLERANCE (the continuations then to the options' tolerances); a fed pad's
+    answer to the options' tolerances (FED_DECISION_RTOL)."""
     target = pb.available_flow_m3_s
     w = load_N
     z0, near = np.array([math.log(_initial_film_for_load(pb, w)), *_initial_tilt(pb)]), None
+    # the flooded solves here are starts of the continuations, converged only so far
+    start_pb = dataclasses.replace(pb, options=pb.options.model_copy(update={
+        "temperature_tolerance_K": max(pb.options.temperature_tolerance_K, START_TEMPERATURE_TOLERANCE_K),
+        "moment_tolerance": max(pb.options.moment_tolerance, START_RESIDUAL_TOLERANCE),
+        "load_tolerance": max(pb.options.load_tolerance, START_RESIDUAL_TOLERANCE)}))
     for _ in range(6):
         try:
-            st, en, it, demand = _solve_flooded_supplied(pb, "load", math.exp(z0[0]), z0, w, near)
+            st, en, it, demand = _solve_flooded_supplied(start_pb, "load", math.exp(z0[0]), z0, w,
+                                                         near)
+            if near is None and demand <= (1.0 + FED_DECISION_RTOL) * target:
+                # perhaps fed: the answer itself, to the full tolerances
+                st, en, n, demand = _solve_flooded_supplied(
+                    pb, "load", st.film_pivot_m, _z_of(pb, "load", st), w, _warm_start_fields(pb, st))
+                it += n
         except (ConvergenceError, FilmClosureError, InputError):
             return None
         if demand <= target:
             break
+        if near is None and demand <= NEAR_ONSET_DEMAND_RATIO * target:
+            near_onset = _near_onset_in_supply(pb, w, st, en, it, demand)
+            if near_onset is not None:
+                return near_onset
         heavier = w * (ONSET_LOAD_MARGIN * (demand / target) ** 2)
         # the heavier load's solve starts from this one: film scaled as W^(-1/2), the same
         # scaled tilt, temperature and cavitated set (only the start; the state is converged)
@@ -1210,6 +1340,46 @@ def _starved_load_from_onset(pb: _Problem, load_N: float, warm) -> PadSolution |
             continue
         sol, log_step = lighter, max(1.5 * log_step, math.log(ONSET_WALK_LOAD_RATIO))
     return sol
+
+
+START_TEMPERATURE_TOLERANCE_K = 1e-2
+"""Temperature tolerance [K] of the flooded solves that only start the continuations of a
+cold starved load-driven pad (``_starved_load_from_onset``; the options' own when looser):
+the continuations converge to the full tolerances from any start near the branch (the
+starved film's temperature differs from the flooded one's by kelvins)."""
+
+START_RESIDUAL_TOLERANCE = 1e-6
+"""Load and moment tolerance of those starting flooded solves (the options' own when looser)."""
+
+FED_DECISION_RTOL = 1e-2
+"""A starting flooded solve whose demand is within this fraction above the supply is solved
+again to the full tolerances before deciding fed or starved (the loose start's demand is
+within ~1e-4 of the converged one's): a fed pad's answer is that converged flooded state."""
+
+NEAR_ONSET_DEMAND_RATIO = 2.0
+"""Largest ratio of the flooded pad's demand to the oil available at which a cold
+load-driven start fed a uniform layer continues the flooded pad at its own load in the
+supply (``_near_onset_in_supply``) instead of walking down from the onset. Stated rule, from
+comparisons with the walk: below it the two agree to the Newton tolerances (decamillo-1 and
+-2, THD, 21 × 31, supplies 0.65-0.95 of the flooded inflow: pivot films, tilts and fill
+within 1e-8 relative; tests/pad/test_default_inlet_layer.py); the points where a supply
+continuation at the fixed load ends on another equilibrium demand 4.3-34× the supply."""
+
+
+def _near_onset_in_supply(pb: _Problem, load_N: float, st: _State, en: EnergySolution, it: int,
+                          demand: float) -> PadSolution | None:
+    """Near the onset of starvation (the flooded pad at ``load_N``, ``st``, demands at most
+    NEAR_ONSET_DEMAND_RATIO × the oil available): the starved equilibrium continued in the
+    supply from it at the same load (``_continue_in_supply``), one flooded solve fewer than
+    the walk from the onset and no onset solve. None when the continuation stops (the caller
+    then walks down from the onset)."""
+    try:
+        st, en, it = _continue_in_supply(pb, "load", st.film_pivot_m, load_N, st, en, it, demand)
+    except (ConvergenceError, FilmClosureError):
+        return None
+    if st.film_m.min() < pb.options.min_film_m:
+        return None
+    return _result(pb, st, en, it, free_tilt=True)
 
 
 def _starved_load_from_above(geometry, lubricant, load_N, error, **run) -> PadSolution:
