@@ -164,9 +164,52 @@ def _decode_attr(value):
 def _map_attrs(ds: xr.Dataset, fn) -> xr.Dataset:
     ds = ds.copy()
     ds.attrs = {k: fn(v) for k, v in ds.attrs.items()}
-    for name in list(ds.variables):
-        ds[name].attrs = {k: fn(v) for k, v in ds[name].attrs.items()}
+    for var in ds.variables.values():  # the copy's own Variable objects
+        var.attrs = {k: fn(v) for k, v in var.attrs.items()}
     return ds
+
+
+_WRITE_LOCK: list = []
+"""The process's lock of :func:`save_dataset`'s writes (made once)."""
+
+
+def write_lock():
+    """The lock of this process's NetCDF writes (:func:`save_dataset`), made once.
+
+    Each write goes to a file of its own (named by the process id) and is renamed into place,
+    so no lock across processes is needed: a thread lock local to the process. Handing it to
+    xarray's store spares xarray's search for a Dask scheduler before every write (which
+    imports Dask and its distributed scheduler where they are installed, about 0.3 s of CPU in
+    each process, and inside a Dask worker with a client takes a distributed lock, a
+    scheduler round trip per write).
+
+    Returns
+    -------
+    threading.Lock
+    """
+    if not _WRITE_LOCK:
+        import threading
+
+        _WRITE_LOCK.append(threading.Lock())
+    return _WRITE_LOCK[0]
+
+
+def _write_netcdf3(ds: xr.Dataset, path: Path) -> None:
+    """ds to a NetCDF3 (64-bit offset) file through xarray's scipy store: the encoding of
+    ``Dataset.to_netcdf(path, engine="scipy")``, the same bytes, without its per-call Dask
+    scheduler detection (:func:`write_lock`)."""
+    from xarray.backends import ScipyDataStore
+
+    for name in ds.variables:
+        if not isinstance(name, str) or not name:
+            raise ValueError(f"Invalid name {name!r} for a NetCDF variable: a non-empty "
+                             f"string is required")
+    store = ScipyDataStore(os.fspath(path), mode="w", format="NETCDF3_64BIT",
+                           lock=write_lock())
+    try:
+        ds.dump_to_store(store)
+    finally:
+        store.close()
 
 
 def save_dataset(ds: xr.Dataset, path: str | Path, *, input_key: str | None = None) -> Path:
@@ -191,21 +234,31 @@ def save_dataset(ds: xr.Dataset, path: str | Path, *, input_key: str | None = No
         The path written.
     """
     import numpy as np
+    import xarray as xr
 
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    ds = ds.copy()
-    ds.attrs[CHECKSUM_ATTR] = data_checksum(ds)
+    attrs = dict(ds.attrs)
+    attrs[CHECKSUM_ATTR] = data_checksum(ds)
     if input_key is not None:
-        ds.attrs[KEY_ATTR] = str(input_key)
-    encoded = _map_attrs(ds, _encode_attr)
-    for name in list(encoded.variables):
-        if encoded[name].dtype == bool:
-            encoded[name] = encoded[name].astype(np.int8)
-            encoded[name].attrs["thrustdyn_dtype"] = "bool"
+        attrs[KEY_ATTR] = str(input_key)
+    encoded = ds.copy()  # shallow: new Variable objects over the same arrays
+    encoded.attrs = {k: _encode_attr(v) for k, v in attrs.items()}
+    flags = {}
+    for name, var in encoded.variables.items():
+        var.attrs = {k: _encode_attr(v) for k, v in var.attrs.items()}
+        if var.dtype == bool:
+            if isinstance(var, xr.IndexVariable):
+                flags[name] = var
+            else:
+                var.data = var.data.astype(np.int8)
+                var.attrs["thrustdyn_dtype"] = "bool"
+    for name, var in flags.items():  # a boolean dimension coordinate: replaced as a whole
+        encoded[name] = encoded[name].astype(np.int8)
+        encoded[name].attrs = {**var.attrs, "thrustdyn_dtype": "bool"}
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")  # one per process: racing writers
     try:
-        encoded.to_netcdf(tmp, engine="scipy")
+        _write_netcdf3(encoded, tmp)
         tmp.replace(path)  # atomic: an interrupted write never leaves a half file under the name
     finally:
         tmp.unlink(missing_ok=True)

@@ -30,10 +30,12 @@ Every front end that runs tasks in parallel (the bearing curves through
   handles.
 - **Scheduler addresses.** ``tcp://HOST:PORT`` is checked, within the connection timeout, to
   answer with a Dask handshake before a client connects (:func:`probe_scheduler`).
-- **No Dask lock.** Inside a Dask worker, xarray takes a distributed lock (a scheduler round
-  trip) for each NetCDF write as soon as a client is reachable; every task therefore runs under
-  ``dask.config.set(scheduler="synchronous")`` where Dask is imported, so the bearing cache's
-  writes take a local lock; the report names the lock type it got (``write_lock``).
+- **No Dask lock.** Inside a Dask worker, xarray would take a distributed lock (a scheduler
+  round trip) for each NetCDF write as soon as a client is reachable: thrustdyn's writes
+  (:func:`thrustdyn.netcdf.save_dataset`) hand xarray's store a process-local lock instead,
+  and every task runs under ``dask.config.set(scheduler="synchronous")`` where Dask is
+  imported, for any other write; the report names the lock type of thrustdyn's writes
+  (``write_lock``).
 
 Also here: :func:`cpu_seconds` of a process and its children.
 """
@@ -555,50 +557,18 @@ def _local_write_locks():
 
 
 def write_lock_name() -> str:
-    """Type of the lock an xarray NetCDF write takes here and now (``module.Class``).
+    """Type of the lock a NetCDF write of thrustdyn takes here (``module.Class``): the
+    process-local lock that :func:`thrustdyn.netcdf.save_dataset` hands to xarray's store
+    (:func:`thrustdyn.netcdf.write_lock`), never a Dask lock, in a Dask worker too.
 
     Returns
     -------
     str
-        "unknown" without xarray.
     """
-    try:
-        from xarray.backends.locks import get_write_lock
-    except ImportError:  # pragma: no cover
-        return "unknown"
-    kind = type(get_write_lock("thrustdyn-task-probe"))
+    from thrustdyn.netcdf import write_lock
+
+    kind = type(write_lock())
     return f"{kind.__module__}.{kind.__qualname__}"
-
-
-_LOCAL_LOCK: list[str] = []
-"""The local write lock, probed once (forked workers inherit it) outside a Dask worker."""
-
-
-def _in_dask_worker() -> bool:
-    """Whether this code runs in a task of a Dask worker (not merely with distributed imported:
-    the first probe imports it, and forked local workers inherit it)."""
-    distributed = sys.modules.get("distributed")
-    if distributed is None:
-        return False
-    try:
-        distributed.get_worker()
-    except ValueError:
-        return False
-    return True
-
-
-def _task_write_lock() -> str:
-    """:func:`write_lock_name`, probed for every task only in a Dask worker (elsewhere
-    xarray's lock is always the same local one, probed once and inherited by forked workers:
-    a probe imports Dask's distributed scheduler, and with it imported each probe costs tens
-    of milliseconds)."""
-    if "xarray" not in sys.modules:
-        return "unknown"
-    if _in_dask_worker():
-        return write_lock_name()
-    if not _LOCAL_LOCK:
-        _LOCAL_LOCK.append(write_lock_name())
-    return _LOCAL_LOCK[0]
 
 
 def _timed(fn: Callable, task) -> tuple[Any, dict]:
@@ -607,7 +577,7 @@ def _timed(fn: Callable, task) -> tuple[Any, dict]:
     c0, th0 = time.process_time(), time.thread_time()
     with _local_write_locks():
         value = fn(task)
-        lock = _task_write_lock()
+        lock = write_lock_name()
     cpu = time.process_time()
     report = {"worker": worker_name(), "pid": os.getpid(), "write_lock": lock,
               "started": started, "finished": time.time(),
@@ -682,7 +652,8 @@ class WorkerPool:
             Its arguments.
         on_result : callable
             Receives the task's index, ``fn``'s result and the report: ``worker`` (HOST:PID),
-            ``pid``, ``write_lock`` (type of the lock xarray's NetCDF writes take in the task),
+            ``pid``, ``write_lock`` (type of the lock thrustdyn's NetCDF writes take in the task,
+            :func:`write_lock_name`),
             ``started`` and ``finished`` (epoch seconds), ``seconds`` and ``cpu_s`` (wall and
             process CPU of the task [s]), ``thread_cpu_s`` (CPU of the thread that ran it:
             ``cpu_s`` minus it is what the worker's other threads used meanwhile, a Dask
