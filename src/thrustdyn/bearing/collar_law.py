@@ -297,19 +297,35 @@ class CollarFilmLaw:
             banks.append(LogLogBank(curves))
         return tuple(banks)
 
-    def _side_values(self, s_dir: np.ndarray, s_rev: np.ndarray) -> tuple:
+    @functools.cached_property
+    def _bank_bounds(self):
+        """Per side with a bank, (lo, hi) [m]: positions s with lo <= min(s) and max(s) <= hi
+        are inside both of its curves' tables, to the curves' slack (exactly the test of
+        ``LogLogBank.inside`` on the side's positions, each row the same), or None."""
+        banks = self._side_banks
+        if banks is None:
+            return None
+        out = []
+        for bank in banks:
+            slack = 1e-12 * bank.s_max
+            out.append((float(np.max(bank.s_min - slack)), float(np.min(bank.s_max + slack))))
+        return tuple(out)
+
+    def _side_values(self, s_dir: np.ndarray, s_rev: np.ndarray, extremes=None) -> tuple:
         """((w, dw/ds, c, dc/ds) direct, (...) reverse) of whole sides at the pads' positions
         (each (N, S)), through the sides' banks where the positions are inside their tables,
-        else ``SideTable.values`` (which refuses a position outside)."""
+        else ``SideTable.values`` (which refuses a position outside). ``extremes``: the
+        positions' (min, max) per side, if known (_coupled has them)."""
         banks = self._side_banks
+        bounds = self._bank_bounds
         out = []
         for k, (table, s) in enumerate(((self.curves.direct, s_dir),
                                         (self.curves.reverse, s_rev))):
             if banks is not None:
-                flat = s.reshape(1, -1)
-                both = np.concatenate([flat, flat], axis=0)
-                if banks[k].inside(both):
-                    y, dy = banks[k](both)
+                lo, hi = bounds[k]
+                s_lo, s_hi = (s.min(), s.max()) if extremes is None else extremes[k]
+                if lo <= s_lo and s_hi <= hi:
+                    y, dy = banks[k](np.broadcast_to(s.reshape(1, -1), (2, s.size)))
                     out.append((y[0].reshape(s.shape), dy[0].reshape(s.shape),
                                 y[1].reshape(s.shape), dy[1].reshape(s.shape)))
                     continue
@@ -424,8 +440,8 @@ class CollarFilmLaw:
 
     def _coupled(self, q2, qd, jacobians: bool = True):
         s_dir, s_rev = self.pad_positions(q2)
-        self._check_positions(s_dir, s_rev)
-        v_dir, v_rev = self._side_values(s_dir, s_rev)
+        extremes = self._check_positions(s_dir, s_rev)
+        v_dir, v_rev = self._side_values(s_dir, s_rev, extremes)
 
         def evaluate(rates):
             Qd, Jd, Dd = self._side(self.curves.direct, self.direct_arms, v_dir, 1.0, rates,
@@ -468,16 +484,20 @@ class CollarFilmLaw:
         return Q, J, D
 
     def _check_positions(self, s_dir, s_rev):
+        """Refuse pad positions outside their side tables (InputError); each side's
+        positions' (min, max) [m]."""
         d, r = self.curves.direct, self.curves.reverse
         slack = 1e-12 * self.clearance_m
         d_end, r_end = _table_end(d), _table_end(r)
-        if (s_dir.min() < d.position_m[0] - slack or s_dir.max() > d_end + slack
-                or s_rev.min() < r.position_m[0] - slack or s_rev.max() > r_end + slack):
-            lo = min(s_dir.min() - d.position_m[0], s_rev.min() - r.position_m[0])
-            hi = min(d_end - s_dir.max(), r_end - s_rev.max())
+        d_lo, d_hi, r_lo, r_hi = s_dir.min(), s_dir.max(), s_rev.min(), s_rev.max()
+        if (d_lo < d.position_m[0] - slack or d_hi > d_end + slack
+                or r_lo < r.position_m[0] - slack or r_hi > r_end + slack):
+            lo = min(d_lo - d.position_m[0], r_lo - r.position_m[0])
+            hi = min(d_end - d_hi, r_end - r_hi)
             raise InputError("collar pose", f"pad position margin {min(lo, hi):.3e} m",
                              "a pad of the collar law is outside its side table (the film would "
                              "be thinner than the curves were computed for)")
+        return (d_lo, d_hi), (r_lo, r_hi)
 
     def linear_coefficients(self, x_m: float, tilt_rad=(0.0, 0.0)):
         """(K, C) 3×3 [N/m, N/rad, N·m/m, N·m/rad; and per s] at a static pose (quasi-static
