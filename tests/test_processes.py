@@ -158,3 +158,58 @@ def test_fork_is_safe_only_with_idle_threads(monkeypatch):
     while not fork_is_safe() and time.monotonic() < deadline:  # it marks itself idle after
         time.sleep(0.01)
     assert fork_is_safe()  # its thread idle on an empty queue
+
+
+_WARMED: list = []
+
+
+def _warm_flag() -> None:
+    _WARMED.append(True)
+
+
+def _pid_and_flag(_task):
+    import os
+
+    return os.getpid(), bool(_WARMED)
+
+
+def _fail_on_odd(task):
+    if task % 2:
+        raise InputError("task", task, "odd")
+    return task
+
+
+def test_a_shared_pool_serves_every_open_pool_of_its_size_with_the_same_workers():
+    """shared_pool: the open_pools of the same size inside get its pool (the same worker
+    processes, forked once, after its warm-up, which they inherit), not one closed per call;
+    serial stays serial; a task's error keeps its type and leaves the pool usable."""
+    import os
+
+    from thrustdyn.processes import shared_pool
+
+    _WARMED.clear()
+    pids = []
+    with shared_pool(2, warm=_warm_flag) as shared:
+        assert not _WARMED  # warmed at the first use, not before
+        for _ in range(2):
+            with open_pool(2) as pool:
+                assert pool is shared
+                out = []
+                pool.run(_pid_and_flag, range(4), lambda i, value, report: out.append(value))
+            pids.append({pid for pid, _ in out})
+            assert all(flag for _, flag in out)  # the workers forked after the warm-up
+        assert _WARMED == [True]  # once
+        with open_pool(1) as serial:
+            assert serial.kind == "serial"
+        with pytest.raises(InputError, match="odd"):
+            with open_pool(2) as pool:
+                pool.run(_fail_on_odd, [0, 1, 2], lambda *a: None)
+        with open_pool(2) as pool:
+            got = []
+            pool.run(_fail_on_odd, [0, 2, 4], lambda i, value, report: got.append(value))
+            assert sorted(got) == [0, 2, 4]
+        assert not shared.executor._shutdown_thread
+    assert pids[0] == pids[1] and os.getpid() not in pids[0]
+    assert shared.executor._shutdown_thread  # closed with the shared_pool
+    with shared_pool(1) as none:
+        assert none is None

@@ -11,6 +11,10 @@ Every front end that runs tasks in parallel (the bearing curves through
   ``distributed.LocalCluster`` of N single-threaded worker processes (each with a nanny, which
   restarts a dead worker), ``open_pool(dask="tcp://HOST:PORT")`` a running scheduler;
   :func:`pool_of` wraps an executor the caller owns (not shut down).
+- **One pool for a whole command.** Inside :func:`shared_pool`, every ``open_pool`` of the
+  same number of local processes hands out that one pool instead of forking a pool of its own
+  (about 0.1 s of CPU per pool for a parent of 0.3-0.7 GB: the forks, their copied pages, the
+  shut-down); its workers fork at its first task, after the pool's ``warm`` imports.
 - **Tasks.** :meth:`WorkerPool.run` calls ``fn(task)`` for every task and hands each result
   to the caller in this process as it returns, with its report (worker, start and end, wall
   and CPU seconds: :func:`thrustdyn.studies.point_engine.schedule_summary` turns them into
@@ -43,6 +47,7 @@ Also here: :func:`cpu_seconds` of a process and its children.
 from __future__ import annotations
 
 import contextlib
+import contextvars
 import os
 import sys
 import time
@@ -737,6 +742,75 @@ def pool_of(executor, n_workers: int | None = None, description: str = "") -> Wo
                       description or "the caller's executor")
 
 
+_SHARED: contextvars.ContextVar = contextvars.ContextVar("thrustdyn_shared_pool", default=None)
+"""The pool of the enclosing :func:`shared_pool` and its pending warm-up, or None."""
+
+
+@contextlib.contextmanager
+def shared_pool(workers: int | None = None, warm: Callable[[], None] | None = None
+                ) -> Iterator[WorkerPool | None]:
+    """One pool of local processes for every :func:`open_pool` inside that asks for the same
+    number of local processes (not a Dask pool, not serial): its workers fork once, at the
+    pool's first task, not once per ``open_pool``; closed on exit (stopped at once on an
+    exception or Ctrl-C).
+
+    A task's exception still reaches the ``open_pool`` caller with its own type; the pool is
+    not stopped then (its tasks not started are cancelled, those running finish unread), so
+    the command goes on with the same workers.
+
+    Parameters
+    ----------
+    workers : int, optional
+        Local processes (None: the number of CPUs; 1: no shared pool, every ``open_pool``
+        as outside).
+    warm : callable, optional
+        Called once, before the workers fork (at the first ``open_pool`` that uses the pool),
+        e.g. to import what every task of the command needs so that the workers inherit it.
+
+    Yields
+    ------
+    WorkerPool or None
+        The pool (None with one worker).
+
+    Raises
+    ------
+    InputError
+        Field ``--workers``: not an integer >= 1.
+    """
+    try:
+        n = resolve_workers(workers)
+    except InputError as error:
+        raise InputError("--workers", workers, error.reason) from None
+    if n == 1:
+        yield None
+        return
+    pool = WorkerPool("processes", n, process_pool(n), f"{n} local processes", owned=True)
+    token = _SHARED.set((pool, [warm] if warm is not None else []))
+    try:
+        yield pool
+    except BaseException:
+        stop_pool(pool.executor)
+        raise
+    else:
+        pool.executor.shutdown(wait=True)
+    finally:
+        _SHARED.reset(token)
+
+
+def _shared_for(n: int, warm: Callable[[], None] | None) -> WorkerPool | None:
+    """The enclosing shared pool if it has n workers (its warm-ups run first if its workers
+    have not forked yet), else None."""
+    shared = _SHARED.get()
+    if shared is None or shared[0].n_workers != n:
+        return None
+    pool, pending = shared
+    if not getattr(pool.executor, "_processes", None):  # not forked yet: warm it first
+        for fn in pending + ([warm] if warm is not None else []):
+            fn()
+        pending.clear()
+    return pool
+
+
 @contextlib.contextmanager
 def open_pool(workers: int | None = None, dask: str | None = None, *,
               n_tasks: int | None = None, warm: Callable[[], None] | None = None,
@@ -748,7 +822,8 @@ def open_pool(workers: int | None = None, dask: str | None = None, *,
     ----------
     workers : int, optional
         Local processes (None: the number of CPUs; 1: serial in this process). Ignored with
-        ``dask``.
+        ``dask``. Inside :func:`shared_pool` of that many processes, its pool (not closed on
+        exit).
     dask : str, optional
         'local:N' (a ``distributed.LocalCluster`` of N single-threaded worker processes) or a
         scheduler address (connected with a timeout); None: local processes.
@@ -783,6 +858,10 @@ def open_pool(workers: int | None = None, dask: str | None = None, *,
             raise InputError("--workers", workers, error.reason) from None
         if n == 1:
             yield WorkerPool("serial", 1, None, "serial")
+            return
+        shared = _shared_for(resolve_workers(workers), warm) if n > 1 else None
+        if shared is not None:  # the command's one pool (shared_pool): not closed here
+            yield shared
             return
         if warm is not None:
             warm()  # the forked workers inherit it

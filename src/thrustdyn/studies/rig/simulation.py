@@ -44,6 +44,27 @@ FIGURE_DPI = 110
 QUICK_FIGURE_DPI = 60
 
 
+TASK_MODULES = ("thrustdyn.pad.solver", "thrustdyn.pad.energy", "thrustdyn.pad.housing",
+                "thrustdyn.pad.dynamics", "thrustdyn.pad.perturbation",
+                "thrustdyn.bearing.side_curve", "thrustdyn.bearing.compute",
+                "thrustdyn.bearing.cache", "thrustdyn.studies.point_engine",
+                "thrustdyn.studies.waterfall", "thrustdyn.studies.waterfall_case",
+                "thrustdyn.solvers.harmonic_balance", "thrustdyn.solvers.continuation",
+                "thrustdyn.models.axial", "thrustdyn.models.pad_stability.maps",
+                "scipy.interpolate")
+"""Modules the run's parallel tasks use (bearing side runs, sweep points, stability-map rows):
+imported before the run's pool forks (:func:`warm_task_imports`)."""
+
+
+def warm_task_imports() -> None:
+    """Import :data:`TASK_MODULES` in this process (the run's pool workers, forked after it,
+    inherit them instead of each importing them in its first task)."""
+    import importlib
+
+    for name in TASK_MODULES:
+        importlib.import_module(name)
+
+
 class RigSimulation:
     """The main job on a case: one method per stage (each returns a StageResult), run_all().
 
@@ -515,12 +536,17 @@ class RigSimulation:
         dict of str to StageResult
             In STAGES order.
         """
+        from thrustdyn.processes import shared_pool
+
         chosen = check_stages(stages)
         for stale in ("report.md", "report.html"):  # never leave a report of another run
             (self.out_dir / stale).unlink(missing_ok=True)
         try:
-            for name in chosen:
-                getattr(self, name)()
+            # one pool of local processes for every stage's parallel work: its workers fork
+            # once, from this process with the tasks' modules imported
+            with shared_pool(self.workers, warm=warm_task_imports):
+                for name in chosen:
+                    getattr(self, name)()
         except KeyboardInterrupt as interrupt:
             kept = [n for n in STAGES if n in self.results]
             interrupt.add_note(f"kept {len(kept)} finished stage(s)"
