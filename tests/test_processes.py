@@ -209,7 +209,8 @@ def test_a_shared_pool_serves_every_open_pool_of_its_size_with_the_same_workers(
             pool.run(_fail_on_odd, [0, 2, 4], lambda i, value, report: got.append(value))
             assert sorted(got) == [0, 2, 4]
         assert not shared.executor._shutdown_thread
-    assert pids[0] == pids[1] and os.getpid() not in pids[0]
+        workers = set(shared.executor._processes)  # forked once: the same two processes
+    assert len(workers) == 2 and pids[0] | pids[1] <= workers and os.getpid() not in workers
     assert shared.executor._shutdown_thread  # closed with the shared_pool
     with shared_pool(1) as none:
         assert none is None
