@@ -186,3 +186,32 @@ def test_a_monodromy_beyond_the_float_range_is_unstable_not_an_error():
     mu = monodromy_eigenvalues(stack)
     assert np.allclose(np.sort_complex(mu[0]), np.sort_complex(np.exp([-1j * theta, 1j * theta])))
     assert np.all(np.isinf(mu[1])) and np.all(np.isinf(mu[2]))
+
+
+def test_one_dof_magnus_exponents_are_those_of_the_matrix_formula():
+    """The one-DOF Magnus exponents written on the 2 × 2 entries equal the general formula
+    on stacked matrices (α₁, α₂, α₃ assembled as blocks, commutators by matrix products), to
+    round-off, for random stiffness and damping samples, uniform and split steps."""
+    from thrustdyn.solvers.stability import _exponents_one_dof, _magnus_exponent
+
+    rng = np.random.default_rng(11)
+    p, ns = 4, 9
+    mk = 1.0 + 0.5 * rng.normal(size=(p, ns, 3))
+    mc = 0.1 * rng.normal(size=(p, ns, 3))
+    w = rng.uniform(0.5, 2.0, size=p)
+    for h in (2 * np.pi / ns, rng.uniform(0.1, 1.0, size=(p, ns))):
+        kappa = np.sqrt(np.max(np.abs(mk), axis=(1, 2))) / w
+        kt = -mk / (w**2 * kappa)[:, None, None]
+        ct = -mc / w[:, None, None]
+        hh = np.broadcast_to(h, (p, ns))
+        A = np.zeros((3, p, ns, 2, 2))
+        A[:, :, :, 0, 1] = kappa[:, None]
+        A[:, :, :, 1, 0] = np.moveaxis(kt, 2, 0)
+        A[:, :, :, 1, 1] = np.moveaxis(ct, 2, 0)
+        s = hh[..., None, None]
+        a1 = s * A[1]
+        a2 = np.sqrt(15.0) * s / 3.0 * (A[2] - A[0])
+        a3 = 10.0 * s / 3.0 * (A[2] - 2.0 * A[1] + A[0])
+        expected = _magnus_exponent(a1, a2, a3)
+        got = _exponents_one_dof(mk, mc, w, h)
+        np.testing.assert_allclose(got, expected, rtol=0, atol=1e-14 * np.abs(expected).max())

@@ -92,6 +92,14 @@ class InverseSquareBearing:
         (c1, dc1), (c2, dc2) = self.side_damping(h1), self.side_damping(h2)
         return c1 + c2, dc1 - dc2
 
+    def force_and_damping(self, x_m):
+        """F(x) [N], dF/dx [N/m], C(x) [N·s/m], dC/dx [N·s/m²] in one evaluation: the numbers
+        of :meth:`force` and :meth:`damping` (the same side formulas on both films at once)."""
+        h1, h2 = self._films(x_m)
+        h = np.stack([h1, h2])
+        (w, dw), (c, dc) = self.side_load(h), self.side_damping(h)
+        return w[0] - w[1], dw[0] + dw[1], c[0] + c[1], dc[0] - dc[1]
+
     def side_films(self, x_m) -> np.ndarray:
         """Direct and reverse films [m], shape (2, ...)."""
         x = np.asarray(x_m, dtype=float)

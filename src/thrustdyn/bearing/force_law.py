@@ -12,6 +12,9 @@ needs (solvers/saltation.py). A law that is continuous but whose slopes dF/dx, d
 some positions (a supplied side's onset of starvation, where its table's interpolants are
 joined) declares them with ``force_kinks()``, which the Magnus monodromy needs to keep its
 order (its steps are split at an orbit's crossings of them: solvers.stability.kink_split_edges).
+A law may also offer ``force_and_damping(x)`` returning (F, dF/dx, C, dC/dx): the numbers of
+``force`` and ``damping`` in one evaluation (shared film checks and powers), which the
+assembly's films call when it is there (models/assembly/assembled.py).
 """
 
 from __future__ import annotations

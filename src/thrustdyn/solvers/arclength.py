@@ -11,6 +11,7 @@ between two points are located by Illinois regula falsi on the arclength.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -192,7 +193,7 @@ class Arclength:
         rhs = np.zeros(A.shape[0])
         rhs[-1] = 1.0
         t = solve(A, rhs)
-        t /= np.sqrt(t @ t)
+        t /= math.sqrt(t @ t)
         return t if t @ t_prev >= 0 else -t
 
     def correct(self, z_pred, t, constraint=None):
@@ -209,9 +210,9 @@ class Arclength:
         rhs = None
         for it in range(self.opt.max_iter + 1):
             F, J = self._eval(z)
-            g = c @ (z - z0)
-            r = max(np.sqrt(F @ F), abs(g))
-            if not np.isfinite(r):
+            g = float(c @ (z - z0))
+            r = max(math.sqrt(F @ F), abs(g))
+            if not math.isfinite(r):
                 return False, z, it, None
             if r <= tol or (small_step and r <= 1e3 * tol):
                 if self.admissible is not None and not self.admissible(z * self.scale):
@@ -236,7 +237,7 @@ class Arclength:
                 if alpha <= 0.0:
                     return False, z, it, None
             z = z + alpha * dz
-            small_step = np.sqrt(dz @ dz) <= 1e-13 * max(1.0, np.sqrt(z @ z))
+            small_step = math.sqrt(dz @ dz) <= 1e-13 * max(1.0, math.sqrt(z @ z))
         return False, z, self.opt.max_iter, None
 
     def run(self, y0: np.ndarray, t0: np.ndarray, bounds: dict[int, tuple[float, float]],

@@ -474,21 +474,23 @@ def frequency_response(
     fscale = hb.force_scale(q_start, lo)
     scale = np.append(np.full(n * K, amplitude_scale), hi - lo)
 
-    Jbuf = np.empty((n * K, n * K + 1))
+    m = n * K
     inv_fs = 1.0 / fscale
     col = scale / fscale  # dimensionless residual, derivatives w.r.t. the scaled unknowns
+    col_q, col_w = col[:-1], float(col[-1])
 
     last = [None, None]  # (y, sampled positions) of the last residual: reused by the checks
 
     def fun(y):
         R, Jq, Jw, X = hb.residual(y[:-1], y[-1])
         last[0], last[1] = y, X
-        Jbuf[:, :-1] = Jq
-        Jbuf[:, -1] = Jw
-        return R * inv_fs, Jbuf * col
+        J = np.empty((m, m + 1))
+        np.multiply(Jq, col_q, out=J[:, :-1])
+        np.multiply(Jw, col_w, out=J[:, -1])
+        return R * inv_fs, J
 
     def positions_at(y):
-        if last[0] is not None and np.array_equal(last[0], y):
+        if last[0] is not None and (last[0] == y).all():
             return last[1]
         return hb.positions(y[:-1])
 

@@ -233,8 +233,11 @@ def orbit_min_gap(hb, q: np.ndarray, X: np.ndarray | None = None,
     g = float(G.min())
     if g <= 0 or not np.isfinite(g):
         return g
-    if screen and g > np.max(np.abs(np.roll(G, 1, axis=1) - 2.0 * G + np.roll(G, -1, axis=1))):
-        return g
+    if screen:
+        # periodic second difference G[j-1] − 2G[j] + G[j+1] (slices of the wrapped samples)
+        Gw = np.concatenate([G[:, -1:], G, G[:, :1]], axis=1)
+        if g > np.abs(Gw[:, :-2] - 2.0 * G + Gw[:, 2:]).max():
+            return g
     return min(g, hb.min_gap(extremal_states(hb.basis, q.reshape(hb.basis.size, hb.n_dof))))
 
 

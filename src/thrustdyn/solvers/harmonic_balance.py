@@ -144,15 +144,23 @@ class HarmonicBalance:
             N = b.n_samples
             XV = self._EED @ q  # x and dx/dτ at the samples in one product
             X, Vd = XV[None, :N], XV[None, N:]
-            f, kx, cv = self._forces(X, omega * Vd)
+            if self.velocity_dependent:
+                f, kx, cv = self.system.internal_force(X, omega * Vd)
+            else:
+                f, kx, cv = self._forces(X, omega * Vd)
             D2Mq = self._D2M @ q
-            R = omega**2 * D2Mq + b.P @ f[0] - self._fext
+            P = b.P
+            R = omega**2 * D2Mq + P @ f[0] - self._fext
             if not with_jacobian:
                 return R, None, None, X
             c = cv[0, 0]
-            Jq = b.P @ (kx[0, 0][:, None] * b.E + (omega * c)[:, None] * b.ED)
+            # P·diag(∂f/∂x)·E + P·diag(ω·∂f/∂v)·ED as one product with [P P]·diag(g)·[E; ED]
+            g = np.empty(2 * N)
+            g[:N] = kx[0, 0]
+            np.multiply(c, omega, out=g[N:])
+            Jq = (g @ self._L2).reshape(b.size, b.size)
             Jq += omega**2 * self._D2M
-            Jw = 2.0 * omega * D2Mq + b.P @ (c * Vd[0])
+            Jw = 2.0 * omega * D2Mq + P @ (c * Vd[0])
             return R, Jq, Jw, X
         Q = q.reshape(b.size, n)
         X = (b.E @ Q).T

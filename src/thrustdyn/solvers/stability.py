@@ -1191,6 +1191,10 @@ def _magnus_exponents(hb: HarmonicBalance, Y: np.ndarray, n_steps: int | None) -
                              "first-order DOFs")
         return _exponents_first_order(hb, FirstOrderForm(hb.system), X, V, w, p, ns, h)
     _, kx, cv = hb._forces(X, V)
+    if n == 1:
+        return _exponents_one_dof(kx[0, 0].reshape(p, ns, 3) / hb._M[0, 0],
+                                  cv[0, 0].reshape(p, ns, 3) / hb._M[0, 0], w,
+                                  h if np.ndim(h) == 0 else h[:, :, 0, 0])
     Minv = np.linalg.inv(hb._M)
     MK = (Minv @ kx.transpose(2, 0, 1)).reshape(p, ns, 3, n, n)
     MC = (Minv @ cv.transpose(2, 0, 1)).reshape(p, ns, 3, n, n)
@@ -1210,6 +1214,44 @@ def _magnus_exponents(hb: HarmonicBalance, Y: np.ndarray, n_steps: int | None) -
     a3 = np.zeros_like(a1)
     a3[:, :, n:, :] = c3 * (G[:, :, 2] - 2.0 * G[:, :, 1] + G[:, :, 0])
     return _magnus_exponent(a1, a2, a3)
+
+
+def _commutator_2x2(x, y):
+    """[x, y] of 2 × 2 matrices given by their entries (x00, x01, x10, x11), each an array or
+    a scalar (broadcast): traceless, [x, y]00 = x01·y10 − y01·x10."""
+    x00, x01, x10, x11 = x
+    y00, y01, y10, y11 = y
+    d = x01 * y10 - y01 * x10
+    return (d, x01 * (y11 - y00) - y01 * (x11 - x00), x10 * (y00 - y11) - y10 * (x00 - x11),
+            -d)
+
+
+def _exponents_one_dof(mk, mc, w, h) -> np.ndarray:
+    """The Magnus step exponents Ω_k (p, ns, 2, 2) of a one-DOF system (the formulas of
+    :func:`_magnus_exponents` and :func:`_magnus_exponent`) on the entries of the 2 × 2
+    matrices: α₁, α₂, α₃ have a zero upper row but for α₁'s κ·h, so the commutators are a few
+    products of (p, ns) arrays instead of stacked matrix products.
+
+    mk, mc: M⁻¹·∂f/∂x, M⁻¹·∂f/∂v at the three Gauss nodes of every step, (p, ns, 3); w: (p,)
+    ω [rad/s]; h: the step length [rad], a scalar or (p, ns)."""
+    kmax = np.max(np.abs(mk), axis=(1, 2))
+    kappa = np.where(kmax > 0, np.sqrt(kmax) / w, 1.0)
+    kt = mk * (-1.0 / (w**2 * kappa))[:, None, None]
+    ct = mc * (-1.0 / w)[:, None, None]
+    c2, c3 = np.sqrt(15.0) * h / 3.0, 10.0 * h / 3.0
+    a1 = (0.0, h * kappa[:, None], h * kt[:, :, 1], h * ct[:, :, 1])
+    a2 = (0.0, 0.0, c2 * (kt[:, :, 2] - kt[:, :, 0]), c2 * (ct[:, :, 2] - ct[:, :, 0]))
+    a3 = (0.0, 0.0, c3 * (kt[:, :, 2] - 2.0 * kt[:, :, 1] + kt[:, :, 0]),
+          c3 * (ct[:, :, 2] - 2.0 * ct[:, :, 1] + ct[:, :, 0]))
+    C1 = _commutator_2x2(a1, a2)
+    C2 = tuple(v * (-1.0 / 60.0) for v in _commutator_2x2(
+        a1, tuple(2.0 * u + c for u, c in zip(a3, C1))))
+    last = _commutator_2x2(tuple(c - 20.0 * u - v for c, u, v in zip(C1, a1, a3)),
+                           tuple(u + c for u, c in zip(a2, C2)))
+    out = np.empty(kt.shape[:2] + (2, 2))
+    for (i, j), u, v, c in zip(((0, 0), (0, 1), (1, 0), (1, 1)), a1, a3, last):
+        out[:, :, i, j] = u + v * (1.0 / 12.0) + c * (1.0 / 240.0)
+    return out
 
 
 def _kink_split_states(b, Q, w, edges, ns_uniform):

@@ -295,3 +295,43 @@ def test_hertz_pivot_tangent_is_the_pad_stability_pivot_stiffness():
     jx, _ = _fd_jacobians(system, np.array([0.1 * delta]), np.zeros(1), h=1e-4 * delta)
     assert system.internal_force(np.array([0.1 * delta]), np.zeros(1))[1][0, 0] == pytest.approx(
         jx[0, 0], rel=1e-7)
+
+
+def test_films_evaluate_a_law_by_its_fused_call_to_the_same_numbers():
+    """A law with ``force_and_damping`` (the analytic one) gives the assembly's films the
+    numbers of its separate ``force`` and ``damping`` calls, bit for bit: the same forces and
+    Jacobians as the law seen through those two calls only."""
+
+    class TwoCalls:
+        """The analytic law without its fused evaluation."""
+
+        def __init__(self, law):
+            self._law = law
+            self.clearance_m = law.clearance_m
+
+        def force(self, x):
+            return self._law.force(x)
+
+        def damping(self, x):
+            return self._law.damping(x)
+
+    law = InverseSquareBearing.from_centred_stiffness(260e-6, 5e7, 3e3)
+    rng = np.random.default_rng(5)
+    x = law.clearance_m * rng.uniform(0.2, 0.8, size=(3, 7))
+    fused = law.force_and_damping(x)
+    (F, dF), (C, dC) = law.force(x), law.damping(x)
+    for a, b in zip(fused, (F, dF, C, dC)):
+        np.testing.assert_array_equal(a, b)
+
+    def assembled(film_law):
+        elements = [point_mass("shaft", 213.0),
+                    AxialFilm("housing 0", "shaft", film_law, 0.4 * law.clearance_m, 1),
+                    AxialFilm("housing 1", "shaft", film_law, 0.55 * law.clearance_m, -1)]
+        return Assembly(["shaft", "housing 0", "housing 1"], elements,
+                        coordinates=[("shaft",)])
+
+    z = 20e-6 * rng.normal(size=(1, 11))
+    zd = 1e-3 * rng.normal(size=(1, 11))
+    for a, b in zip(assembled(law).internal_force(z, zd),
+                    assembled(TwoCalls(law)).internal_force(z, zd)):
+        np.testing.assert_array_equal(a, b)

@@ -137,6 +137,17 @@ def _columns(a: np.ndarray) -> np.ndarray:
     return a[:, None] if a.ndim == 1 else a
 
 
+def _law_values(law, x: np.ndarray) -> tuple:
+    """F, dF/dx, C, dC/dx of a 1-DOF film law at positions x: by its ``force_and_damping``
+    when it has one (the same numbers as ``force`` and ``damping`` in one evaluation:
+    bearing/force_law.py), else by the two calls."""
+    both = getattr(law, "force_and_damping", None)
+    if both is not None:
+        return both(x)
+    (F, dF), (C, dC) = law.force(x), law.damping(x)
+    return F, dF, C, dC
+
+
 def _scatter(index: dict, elements, attr: str, n: int) -> np.ndarray:
     out = np.zeros((n, n))
     for e in elements:
@@ -363,13 +374,14 @@ class Assembly:
         """
         held = self.held if held is None else held
         n, n_samples = z.shape
-        _, K, C, G = self.matrices
-        Cs = C + self.speed_rad_s * G if self.speed_rad_s else C
-        if linear and self._has_linear:
+        with_linear = linear and self._has_linear
+        if with_linear:
+            _, K, C, G = self.matrices
+            Cs = C + self.speed_rad_s * G if self.speed_rad_s else C
             f = K @ z + Cs @ zd + _columns(held.force)
         else:
-            K = Cs = np.zeros((n, n))
-            f = np.zeros((n, n_samples))
+            K = Cs = self._zero_matrix
+            f = None
         if self._laws:
             d = self.d
             xf = self.sd @ z + _columns(held.film_offsets)
@@ -378,18 +390,21 @@ class Assembly:
                 w = w + _columns(held.film_rates)
             F, dF, C_f, dC = self._film_laws(xf)
             s = self._s[:, None]
-            g = -s * F + C_f * w
+            g = C_f * w - s * F
             kc = np.empty((len(self._laws), 2 * n_samples))  # [∂g/∂u_collar | C] per film
-            kc[:, :n_samples] = -dF + s * dC * w
+            np.multiply(s * dC, w, out=kc[:, :n_samples])
+            kc[:, :n_samples] -= dF
             kc[:, n_samples:] = C_f
-            f += d.T @ g
+            f = d.T @ g if f is None else f + d.T @ g
             jac = self._ddt @ kc  # (n², 2N): Σ_j d_j·d_jᵀ·[∂g_j/∂u_collar | C_j]
-            if self._has_linear:
+            if with_linear:
                 jac[:, :n_samples] += K.reshape(-1, 1)
                 jac[:, n_samples:] += Cs.reshape(-1, 1)
             dfdz = jac[:, :n_samples].reshape(n, n, n_samples)
             dfdv = jac[:, n_samples:].reshape(n, n, n_samples)
         else:
+            if f is None:
+                f = np.zeros((n, n_samples))
             dfdz = np.empty((n, n, n_samples))
             dfdz[:] = K[:, :, None]
             dfdv = np.empty((n, n, n_samples))
@@ -406,6 +421,11 @@ class Assembly:
             f[idx] += ts[:, None] * gc[None, :]
             dfdz[np.ix_(idx, idx)] += (ts[:, None] * ts[None, :])[:, :, None] * k_e[None, None, :]
         return f, dfdz, dfdv
+
+    @cached_property
+    def _zero_matrix(self) -> np.ndarray:
+        """The (n, n) zero stiffness and damping of an assembly without a linear part."""
+        return np.zeros((self.n_dof, self.n_dof))
 
     @cached_property
     def _film_bank(self):
@@ -437,10 +457,15 @@ class Assembly:
                 y, dy = bank(S)
                 return (y[0::4] - y[1::4], dy[0::4] + dy[1::4], y[2::4] + y[3::4],
                         dy[2::4] - dy[3::4])
+        if len(self._films_by_law) == 1:  # one law object for every film: no scatter
+            x = xf.ravel()
+            return tuple(np.reshape(v, xf.shape) if np.shape(v) == x.shape else
+                         np.broadcast_to(v, x.shape).reshape(xf.shape)
+                         for v in _law_values(self._films_by_law[0][0], x))
         out = np.empty((4,) + xf.shape)
         for law, rows in self._films_by_law:
             x = xf[rows].ravel()  # films of one law object: one call on all their positions
-            (F, dF), (C, dC) = law.force(x), law.damping(x)
+            F, dF, C, dC = _law_values(law, x)
             shape = (rows.size, xf.shape[1])
             for k, v in enumerate((F, dF, C, dC)):
                 out[k, rows] = np.broadcast_to(v, x.shape).reshape(shape)

@@ -349,7 +349,12 @@ class OneMassAxialModel:
 
     @cached_property
     def _held_rest(self):
-        return self._held(self._h, np.zeros(len(self.bearings)))
+        """The held state with the housings at rest at h (no film rates: the same forces as
+        zero rates, one addition fewer per call)."""
+        n_p = len(self._assembly.dof_names)
+        positions = np.zeros(n_p)
+        positions[1:-1] = self._h
+        return self._assembly.held_state(positions)
 
     def _forces(self, x, v, h, h_rate):
         """f, ∂f/∂u, ∂f/∂u' at shaft states x, v (1, ...) with the housings at h, moving at
@@ -358,6 +363,8 @@ class OneMassAxialModel:
 
     def _forces_held(self, x, v, held):
         """f, ∂f/∂u, ∂f/∂u' (protocol shapes, of the shape of x[0]) at a held state."""
+        if isinstance(x, np.ndarray) and x.ndim == 2 and x.shape == np.shape(v):  # (1, N)
+            return self._assembly.internal_force(x, v, held)
         u, ud = x[0], v[0]
         shape = np.shape(u)
         f, dfdx, dfdv = self._assembly.internal_force(np.reshape(u, (1, -1)),
