@@ -12,6 +12,7 @@ Balance for Nonlinear Vibration Problems*, 2019, §2.4).
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -141,28 +142,29 @@ def series_extrema(basis: FourierBasis, coefficients: np.ndarray, n_grid: int | 
         out = C[:, 0, :]
         return (out[0], out[0]) if single else (out, out)
     n_grid = n_grid or max(64, 16 * H)
-    tau = 2 * np.pi * np.arange(n_grid) / n_grid
-    Eg = basis.matrix(tau)
-    Xg = np.einsum("jk,pkn->pjn", Eg, C)  # (p, grid, n)
-    k = np.arange(1, H + 1)
+    tau, Eg = _search_grid(basis, n_grid)
+    Xg = Eg @ C  # (p, grid, n)
+    k = np.arange(1.0, H + 1)[None, :, None]
+    k2 = k * k
+    p = C.shape[0]
     a, bsin = C[:, 1::2, :], C[:, 2::2, :]  # (p, H, n)
-
-    def refine(idx):
-        t = tau[idx]  # (p, n)
-        for _ in range(4):  # quadratic convergence from within half a grid step
-            ct, st = np.cos(k[None, :, None] * t[:, None, :]), np.sin(k[None, :, None] * t[:, None, :])
-            d1 = np.sum(k[None, :, None] * (-a * st + bsin * ct), axis=1)
-            d2 = np.sum(k[None, :, None] ** 2 * (-a * ct - bsin * st), axis=1)
-            with np.errstate(divide="ignore", invalid="ignore"):
-                step = np.where(np.abs(d2) > 0, d1 / d2, 0.0)
-            step = np.clip(step, -np.pi / n_grid, np.pi / n_grid)
-            t = t - step
-        ct, st = np.cos(k[None, :, None] * t[:, None, :]), np.sin(k[None, :, None] * t[:, None, :])
-        return C[:, 0, :] + np.sum(a * ct + bsin * st, axis=1), t
-
     imax, imin = np.argmax(Xg, axis=1), np.argmin(Xg, axis=1)
-    xmax, tmax = refine(imax)
-    xmin, tmin = refine(imin)
+    # the maxima and the minima refined together: rows 0..p-1 the maxima, p..2p-1 the minima
+    a2, b2 = np.concatenate([a, a]), np.concatenate([bsin, bsin])
+    t = tau[np.concatenate([imax, imin])]  # (2p, n)
+    half = np.pi / n_grid
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for _ in range(4):  # quadratic convergence from within half a grid step
+            kt = k * t[:, None, :]
+            ct, st = np.cos(kt), np.sin(kt)
+            d1 = np.sum(k * (-a2 * st + b2 * ct), axis=1)
+            d2 = np.sum(k2 * (-a2 * ct - b2 * st), axis=1)
+            step = np.where(np.abs(d2) > 0, d1 / d2, 0.0)
+            t = t - np.minimum(np.maximum(step, -half), half)
+    kt = k * t[:, None, :]
+    x = np.concatenate([C[:, 0, :], C[:, 0, :]]) + np.sum(a2 * np.cos(kt) + b2 * np.sin(kt),
+                                                          axis=1)
+    xmax, xmin, tmax, tmin = x[:p], x[p:], t[:p], t[p:]
     gmax, gmin = Xg.max(axis=1), Xg.min(axis=1)
     tmax = np.where(xmax >= gmax, tmax, tau[imax])
     tmin = np.where(xmin <= gmin, tmin, tau[imin])
@@ -172,6 +174,14 @@ def series_extrema(basis: FourierBasis, coefficients: np.ndarray, n_grid: int | 
             return xmax[0], xmin[0], tmax[0], tmin[0]
         return xmax, xmin, tmax, tmin
     return (xmax[0], xmin[0]) if single else (xmax, xmin)
+
+
+@functools.lru_cache(maxsize=32)
+def _search_grid(basis: FourierBasis, n_grid: int) -> tuple[np.ndarray, np.ndarray]:
+    """The phases τ_j = 2πj/n_grid of series_extrema's grid search and the basis there
+    (kept per basis and grid: bases are frozen)."""
+    tau = 2 * np.pi * np.arange(n_grid) / n_grid
+    return tau, basis.matrix(tau)
 
 
 def extremal_states(basis: FourierBasis, coefficients: np.ndarray, taus=None) -> np.ndarray:

@@ -145,8 +145,20 @@ def collapse_steps(F: np.ndarray, bound: float = COLLAPSE_CONDITION) -> np.ndarr
         F = np.concatenate([F, eye], axis=-3)
     G = F.reshape(F.shape[:-3] + (-1, g, N, N))
     while G.shape[-3] > 1:  # pairwise: later @ earlier
-        G = G[..., 1::2, :, :] @ G[..., 0::2, :, :]
+        G = _product(G[..., 1::2, :, :], G[..., 0::2, :, :])
     return G[..., 0, :, :]
+
+
+def _product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a @ b of stacks of square matrices; 2 × 2 ones entry by entry (numpy's matmul costs a
+    call per 2 × 2 matrix; the same sums of two products)."""
+    if a.shape[-1] != 2:
+        return a @ b
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    for i in range(2):
+        for j in range(2):
+            out[..., i, j] = a[..., i, 0] * b[..., 0, j] + a[..., i, 1] * b[..., 1, j]
+    return out
 
 
 def _sweep_2x2(F, Q):

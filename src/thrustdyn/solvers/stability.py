@@ -30,6 +30,8 @@ model of measured cost, that meets STABILITY_ACCURACY.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 from scipy.integrate import solve_ivp
 
@@ -1160,6 +1162,16 @@ def monodromy_matrices_magnus(hb: HarmonicBalance, points: np.ndarray,
     return Phi
 
 
+@functools.lru_cache(maxsize=32)
+def _gauss_node_bases(basis, ns: int) -> tuple[np.ndarray, np.ndarray]:
+    """E and E·D at the three Gauss nodes of each of ns equal steps in τ (3ns, 2H+1), kept
+    per (frozen) basis and step count."""
+    h = 2.0 * np.pi / ns
+    tau = (h * (np.arange(ns)[:, None] + _GAUSS3[None, :])).ravel()  # (3ns,)
+    Eg = basis.matrix(tau)
+    return Eg, Eg @ basis.D
+
+
 def _magnus_exponents(hb: HarmonicBalance, Y: np.ndarray, n_steps: int | None) -> np.ndarray:
     """The Magnus steps' exponents Ω_k (p, ns, N, N) on the uniform grid
     (:func:`magnus_step_matrices`)."""
@@ -1174,10 +1186,8 @@ def _magnus_exponents(hb: HarmonicBalance, Y: np.ndarray, n_steps: int | None) -
 
     edges = kink_split_edges(hb, Y, ns)
     if edges is None:
-        tau = (h * (np.arange(ns)[:, None] + _GAUSS3[None, :])).ravel()  # (3ns,)
-        S = tau.size
-        Eg = b.matrix(tau)
-        EDg = Eg @ b.D
+        Eg, EDg = _gauss_node_bases(b, ns)
+        S = Eg.shape[0]
         X = (Eg @ Q).transpose(2, 0, 1).reshape(n, p * S)
         V = (w[:, None, None] * (EDg @ Q)).transpose(2, 0, 1).reshape(n, p * S)
     else:  # each point on its own grid, split at its orbit's kink crossings
