@@ -12,23 +12,43 @@ pass and draw), after checking with matplotlib's own placement, once, that none 
 moves; if one would, the layout is run again as matplotlib does. The PNG is compressed at
 zlib level PNG_COMPRESS_LEVEL (the pixels do not depend on it, only the file's size and the
 time spent deflating).
+
+The rest is work matplotlib repeats without need, skipped with the same pixels:
+
+- Ticks are placed once per axis and layout state (:func:`_ticks_placed_once`): a layout pass
+  and the draw ask an axis for its ticks and tick-label boxes many times (each spine, the axis
+  label beside them, every axis aligned with it), while they depend only on the axis' view
+  limits and its axes' place and size in pixels.
+- Math text (the log axes' ``10^n`` labels) is parsed once per process
+  (:data:`MATH_TEXT_PARSER`): matplotlib's parse cache belongs to the renderer, and each
+  figure has its own, so every figure parsed the same labels again.
+- The cyclic garbage collector waits while a figure is laid out and drawn (its thousands of
+  short-lived artists and transforms otherwise trigger full collections of the whole job's
+  heap); it runs again when the figure is closed.
 """
 
 from __future__ import annotations
 
+import gc
 import os
-from pathlib import Path
-
 from collections.abc import Callable
+from contextlib import contextmanager
+from pathlib import Path
 
 from matplotlib.backend_bases import FigureCanvasBase
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.mathtext import MathTextParser
 
 PNG_COMPRESS_LEVEL = 3
 """zlib level of the PNG files written (0-9; Pillow's default is 6). At 3 deflating costs about
 40 % less CPU than at 6 on the rig's figures, and the files come out within about 5 % of the
 size (lossless either way: the same pixels)."""
+
+MATH_TEXT_PARSER = MathTextParser("path")
+"""The math-text parser every figure's Agg renderer uses (the one each RendererAgg makes for
+itself, of the same output type, shared; its cache is keyed by the text, font, dpi and
+antialiasing, so sharing it changes no glyph)."""
 
 SAVE_HOOKS: list[Callable[[Figure, Path], None]] = []
 """Called as ``hook(fig, path)`` on every figure :func:`save_figure` writes, once it is laid
@@ -62,6 +82,32 @@ def save_figure(fig: Figure, path: str | Path, dpi: float) -> Path:
         FigureCanvasAgg(fig)  # so the layout and the pixels share one renderer (text metrics)
     engine = fig.get_layout_engine()
     fig.set_dpi(dpi)
+    if isinstance(fig.canvas, FigureCanvasAgg):
+        _share_math_text_parser(fig.canvas.get_renderer())
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        with _ticks_placed_once(fig):
+            _lay_out(fig, engine)
+            tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")  # atomic: a full disk
+            try:  # leaves no empty or half PNG under the name
+                fig.savefig(tmp, dpi=dpi, format="png",
+                            pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
+                tmp.replace(path)
+                for hook in SAVE_HOOKS:
+                    hook(fig, path)
+            finally:
+                tmp.unlink(missing_ok=True)
+    finally:
+        plt.close(fig)  # a figure made by pyplot leaves its registry; a bare Figure: nothing
+        if collecting:
+            gc.enable()
+    return path
+
+
+def _lay_out(fig: Figure, engine) -> None:
+    """Run the figure's layout engine once at the figure's dpi (with its titles fixed, or
+    twice if a fixed title would have moved) and remove it."""
     fixed = _fix_titles(fig)
     start = [(ax, ax.get_position(original=True), ax.get_position()) for ax in fig.axes]
     if engine is not None:
@@ -76,17 +122,92 @@ def save_figure(fig: Figure, path: str | Path, dpi: float) -> Path:
             engine.execute(fig)
     if engine is not None:
         fig.set_layout_engine(None)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")  # atomic: a full disk leaves no
-    try:  # empty or half PNG under the name
-        fig.savefig(tmp, dpi=dpi, format="png",
-                    pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
-        tmp.replace(path)
-        for hook in SAVE_HOOKS:
-            hook(fig, path)
+
+
+def _share_math_text_parser(renderer) -> None:
+    """Give an Agg renderer the process' math-text parser (MATH_TEXT_PARSER) in place of its
+    own, when its own is of the same kind (another matplotlib: left as it is)."""
+    own = getattr(renderer, "mathtext_parser", None)
+    if (type(own) is MathTextParser
+            and getattr(own, "_output_type", None) == MATH_TEXT_PARSER._output_type):
+        renderer.mathtext_parser = MATH_TEXT_PARSER
+
+
+@contextmanager
+def _ticks_placed_once(fig: Figure):
+    """While the figure is laid out and drawn, each axis of its plain 2-D axes places its
+    ticks (and measures their labels) once per state of what they depend on: the axis' view
+    limits, its axes' box in pixels, the dpi, its locators, formatters, scale and tick lists.
+    matplotlib asks again at each spine, axis label and aligned axis of a layout pass and of
+    the draw; a repeated request in the same state gets the ticks of the last one (their
+    positions and labels are still set), and the formatters' state of that placement back
+    (shared axes share their formatters). 3-D and polar axes place their ticks as usual."""
+    axes = _all_axes(fig)
+    if any(ax.name != "rectilinear" or not hasattr(ax, "_axis_map") for ax in axes):
+        yield
+        return
+    axes_list = [axis for ax in axes for axis in ax._axis_map.values()]
+    if not all(hasattr(axis, name) for axis in axes_list
+               for name in ("_update_ticks", "_get_ticklabel_bboxes")):
+        yield  # another matplotlib
+        return
+    for axis in axes_list:
+        _TickMemo(axis).install()
+    try:
+        yield
     finally:
-        tmp.unlink(missing_ok=True)
-        plt.close(fig)  # a figure made by pyplot leaves its registry; a bare Figure: nothing
-    return path
+        for axis in axes_list:
+            del axis._update_ticks, axis._get_ticklabel_bboxes
+
+
+class _TickMemo:
+    """An axis' last tick placement and tick-label boxes, with the state they were made in
+    (see :func:`_ticks_placed_once`)."""
+
+    def __init__(self, axis):
+        self.axis = axis
+        self.place = type(axis)._update_ticks.__get__(axis)
+        self.measure = type(axis)._get_ticklabel_bboxes.__get__(axis)
+        self.state = None
+        self.ticks: list = []
+        self.formatters: list = []
+        self.boxes = None
+
+    def install(self) -> None:
+        self.axis._update_ticks = self.update_ticks
+        self.axis._get_ticklabel_bboxes = self.ticklabel_bboxes
+
+    def _state(self) -> tuple:
+        axis = self.axis
+        return (tuple(axis.get_view_interval()), tuple(axis.axes.bbox.bounds),
+                axis.get_figure(root=True).dpi, id(axis._scale),
+                id(axis.major.locator), id(axis.major.formatter),
+                id(axis.minor.locator), id(axis.minor.formatter),
+                id(axis.majorTicks), id(axis.minorTicks))
+
+    def update_ticks(self) -> list:
+        state = self._state()
+        if state == self.state:
+            for formatter, attributes in self.formatters:  # as this placement left them
+                vars(formatter).update(attributes)
+            return list(self.ticks)
+        self.state, self.boxes = None, None
+        self.ticks = self.place()
+        axis = self.axis
+        self.formatters = [(f, dict(vars(f))) for f in
+                           {id(f): f for f in (axis.major.formatter,
+                                               axis.minor.formatter)}.values()]
+        self.state = state
+        return list(self.ticks)
+
+    def ticklabel_bboxes(self, ticks, renderer):
+        key = (self.state, id(renderer), [id(t) for t in ticks])
+        if self.state is None or self.boxes is None or self.boxes[0] != key \
+                or self._state() != self.state:
+            boxes = self.measure(ticks, renderer)
+            self.boxes = (key, [b.frozen() for b in boxes[0]], [b.frozen() for b in boxes[1]])
+            return boxes
+        return [b.frozen() for b in self.boxes[1]], [b.frozen() for b in self.boxes[2]]
 
 
 def _all_axes(fig: Figure) -> list:
