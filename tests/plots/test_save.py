@@ -80,12 +80,33 @@ def _title_over_top_axis():
     return fig
 
 
+def _shared_log_rows():
+    """Three rows sharing a log x axis (minor-tick labels, math text 10^n), y axes whose
+    offset texts (1e-7, 1e4) come from the formatter, an aligned label column and a colorbar:
+    the ticks a layout pass and the draw ask for again and again."""
+    fig, axes = plt.subplots(3, 1, figsize=(5.0, 6.0), sharex=True, constrained_layout=True)
+    f = np.geomspace(3.0, 400.0, 120)
+    axes[0].semilogx(f, 1e-7 * (2.0 + np.sin(f / 30.0)), label="small")
+    axes[1].semilogx(f, 1e4 + 3.0 * np.cos(f / 50.0), "C1--", label="offset")
+    mesh = axes[2].pcolormesh(f[:20], np.arange(6.0), np.outer(np.arange(5.0), f[:19]))
+    fig.colorbar(mesh, ax=axes[2], label="level [-]")
+    for ax, name in zip(axes, ("gap [m]", "load [N]", "row [-]")):
+        ax.set_ylabel(name)
+        ax.grid(which="both", alpha=0.3)
+    axes[0].legend(loc="best")
+    axes[-1].set_xlabel("frequency [Hz]")
+    axes[0].set_title("shared log axis")
+    fig.align_ylabels(axes)
+    return fig
+
+
 def _pixels(path):
     return np.asarray(Image.open(path).convert("RGBA"))
 
 
 @pytest.mark.parametrize("make", [_constrained_pyplot, _constrained_bare, _tight, _tight_engine,
-                                  _title_over_offset_text, _title_over_top_axis])
+                                  _title_over_offset_text, _title_over_top_axis,
+                                  _shared_log_rows])
 def test_same_pixels_as_savefig_at_the_stated_size(tmp_path, make):
     dpi = 110
     reference = make()
@@ -98,6 +119,32 @@ def test_same_pixels_as_savefig_at_the_stated_size(tmp_path, make):
     once, ref = _pixels(written), _pixels(tmp_path / "reference.png")
     assert once.shape == (round(height_in * dpi), round(width_in * dpi), 4)
     np.testing.assert_array_equal(once, ref)
+
+
+def test_a_second_figure_from_the_process_caches(tmp_path):
+    """The math-text parser and the text sizes are shared by every figure saved: a figure
+    saved after another with the same labels (everything measured found in the caches) has
+    matplotlib's own pixels; the measurements kept are the renderer's own, and no axis keeps
+    its tick memo once saved."""
+    from matplotlib.backends.backend_agg import RendererAgg
+
+    from thrustdyn.plots.save import TEXT_METRICS
+
+    save_figure(_shared_log_rows(), tmp_path / "first.png", 90)
+    reference = _shared_log_rows()
+    reference.savefig(tmp_path / "reference.png", dpi=90)
+    plt.close(reference)
+    fig = _shared_log_rows()
+    save_figure(fig, tmp_path / "second.png", 90)
+    np.testing.assert_array_equal(_pixels(tmp_path / "second.png"),
+                                  _pixels(tmp_path / "reference.png"))
+    assert all("_update_ticks" not in vars(axis) and "_get_ticklabel_bboxes" not in vars(axis)
+               for ax in fig.axes for axis in ax._axis_map.values())
+    fresh = RendererAgg(10, 10, 90)
+    checked = [(key, size) for key, size in TEXT_METRICS.items() if key[3] == 90][:12]
+    assert checked
+    for (text, prop, ismath, _dpi, _hinting, _factor), size in checked:
+        assert size == fresh.get_text_width_height_descent(text, prop, ismath)
 
 
 def test_the_figure_leaves_pyplot(tmp_path):

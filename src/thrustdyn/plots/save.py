@@ -22,21 +22,21 @@ The rest is work matplotlib repeats without need, skipped with the same pixels:
 - Math text (the log axes' ``10^n`` labels) is parsed once per process
   (:data:`MATH_TEXT_PARSER`): matplotlib's parse cache belongs to the renderer, and each
   figure has its own, so every figure parsed the same labels again.
-- The cyclic garbage collector waits while a figure is laid out and drawn (its thousands of
-  short-lived artists and transforms otherwise trigger full collections of the whole job's
-  heap); it runs again when the figure is closed.
+- Plain text is measured once per process (:data:`TEXT_METRICS`): matplotlib's cache of text
+  sizes also belongs to the renderer, so every figure shaped its "0", "0.5" and axis labels
+  again.
 """
 
 from __future__ import annotations
 
-import gc
 import os
 from collections.abc import Callable
 from contextlib import contextmanager
 from pathlib import Path
 
+from matplotlib import rcParams
 from matplotlib.backend_bases import FigureCanvasBase
-from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag
 from matplotlib.figure import Figure
 from matplotlib.mathtext import MathTextParser
 
@@ -49,6 +49,12 @@ MATH_TEXT_PARSER = MathTextParser("path")
 """The math-text parser every figure's Agg renderer uses (the one each RendererAgg makes for
 itself, of the same output type, shared; its cache is keyed by the text, font, dpi and
 antialiasing, so sharing it changes no glyph)."""
+
+TEXT_METRICS: dict = {}
+"""Width, height and descent [pixels] of the plain and math texts measured by the figures'
+Agg renderers, by (text, font properties, math or not, dpi, hinting flag, hinting factor): the
+renderer's own measurement (``RendererAgg.get_text_width_height_descent``), made once per
+process."""
 
 SAVE_HOOKS: list[Callable[[Figure, Path], None]] = []
 """Called as ``hook(fig, path)`` on every figure :func:`save_figure` writes, once it is laid
@@ -83,9 +89,7 @@ def save_figure(fig: Figure, path: str | Path, dpi: float) -> Path:
     engine = fig.get_layout_engine()
     fig.set_dpi(dpi)
     if isinstance(fig.canvas, FigureCanvasAgg):
-        _share_math_text_parser(fig.canvas.get_renderer())
-    collecting = gc.isenabled()
-    gc.disable()
+        _share_text_caches(fig.canvas.get_renderer())
     try:
         with _ticks_placed_once(fig):
             _lay_out(fig, engine)
@@ -100,8 +104,6 @@ def save_figure(fig: Figure, path: str | Path, dpi: float) -> Path:
                 tmp.unlink(missing_ok=True)
     finally:
         plt.close(fig)  # a figure made by pyplot leaves its registry; a bare Figure: nothing
-        if collecting:
-            gc.enable()
     return path
 
 
@@ -124,13 +126,28 @@ def _lay_out(fig: Figure, engine) -> None:
         fig.set_layout_engine(None)
 
 
-def _share_math_text_parser(renderer) -> None:
+def _share_text_caches(renderer) -> None:
     """Give an Agg renderer the process' math-text parser (MATH_TEXT_PARSER) in place of its
-    own, when its own is of the same kind (another matplotlib: left as it is)."""
+    own, when its own is of the same kind, and its text measurements through TEXT_METRICS
+    (another matplotlib or renderer: left as it is)."""
     own = getattr(renderer, "mathtext_parser", None)
-    if (type(own) is MathTextParser
-            and getattr(own, "_output_type", None) == MATH_TEXT_PARSER._output_type):
-        renderer.mathtext_parser = MATH_TEXT_PARSER
+    if (type(renderer) is not RendererAgg or type(own) is not MathTextParser
+            or getattr(own, "_output_type", None) != MATH_TEXT_PARSER._output_type):
+        return
+    renderer.mathtext_parser = MATH_TEXT_PARSER
+    measure = renderer.get_text_width_height_descent
+
+    def text_width_height_descent(s, prop, ismath):
+        if ismath == "TeX":
+            return measure(s, prop, ismath)
+        key = (s, prop.copy(), ismath, renderer.dpi, get_hinting_flag(),
+               rcParams["text.hinting_factor"])
+        found = TEXT_METRICS.get(key)
+        if found is None:
+            found = TEXT_METRICS[key] = measure(s, prop, ismath)
+        return found
+
+    renderer.get_text_width_height_descent = text_width_height_descent
 
 
 @contextmanager
