@@ -243,3 +243,33 @@ def test_a_failing_tail_does_not_fail_the_run(tmp_path):
 
     run = evaluate_points(_record, POINTS, KEYS, PointStore(tmp_path), workers=2, tail=tail)
     assert run.computed == 5 and [_y(v) for v in run.values] == [a * a for a in POINTS]
+
+
+def test_a_serial_run_warms_up_before_its_first_task_not_inside_it(tmp_path):
+    """``warm`` runs on a serial pool too, once and before the first point is evaluated (as
+    before forked workers start), and the CPU it takes is the client's start-up in the
+    schedule (at or before ``client_cpu_at_start_s``), not a task's: every pool's tasks
+    then carry only their own work. Nothing computed: no warm-up."""
+    import time
+
+    events, warmed_at = [], []
+
+    def warm():
+        events.append("warm")
+        t0 = time.process_time()
+        while time.process_time() - t0 < 0.05:  # CPU a task must not be charged
+            pass
+        warmed_at.append(time.process_time())
+
+    def record(a, shared):
+        events.append(a)
+        return _record(a, shared)
+
+    evaluate_points(_record, POINTS, KEYS, PointStore(tmp_path / "first"))  # one-time costs
+    run = evaluate_points(record, POINTS, KEYS, PointStore(tmp_path / "s"), warm=warm)
+    assert events == ["warm", *POINTS]
+    assert run.schedule["task_cpu_s"] < 0.05
+    assert run.schedule["client_cpu_at_start_s"] >= warmed_at[0]
+    events.clear()
+    again = evaluate_points(record, POINTS, KEYS, PointStore(tmp_path / "s"), warm=warm)
+    assert again.reused == len(POINTS) and events == []

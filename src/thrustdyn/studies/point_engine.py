@@ -478,7 +478,10 @@ def evaluate_points(
     pool : WorkerPool, optional
         An open pool to use (workers and dask ignored; not closed).
     warm : callable, optional
-        Called before forked workers start (:func:`thrustdyn.processes.open_pool`).
+        Called before the tasks: before forked workers start
+        (:func:`thrustdyn.processes.open_pool`), and on a serial pool (this process) before
+        its first task, so that on every pool the tasks' CPU is their own work (the imports
+        ``warm`` makes are the run's start-up, not its first task's).
     batches : callable, optional
         ``batches(indices, n_workers)``: the points to compute packed into tasks (default one
         point per task).
@@ -559,6 +562,10 @@ def evaluate_points(
                     warm=warm, scratch_dir=store.folder))
             runner = pool.description
             restarts0 = pool.restarts
+            if pool.kind == "serial" and warm is not None:
+                # the tasks' own work only, as on forked workers (which inherit what ``warm``
+                # imported): the serial run's first task does not pay the imports
+                warm()
             if tasks is None or pool.n_workers != n_local:
                 tasks = batches(todo, pool.n_workers)
             n_tasks = len(tasks)
