@@ -95,3 +95,21 @@ def test_a_process_with_threads_draws_here(tmp_path, monkeypatch):
     monkeypatch.setattr(threading, "enumerate", lambda: [threading.current_thread()])
     with pytest.raises(AssertionError, match="forked"):
         write_figures(_monte_carlo(), tmp_path, workers=2)
+
+
+def test_the_figure_shares_balance_their_weights():
+    """Longest processing time first: the sensitivity figure (2.5 histograms at 8 outputs x 6
+    inputs) and three histograms in one share, five histograms in the other (every other
+    figure would put the sensitivity figure with four histograms: 6.5 against 4)."""
+    from thrustdyn.cli.study import figure_shares, figure_weight
+
+    names = [f"hist_{k}.png" for k in range(8)] + ["sensitivity.png"]
+    ds = xr.Dataset(coords={"output": np.arange(8), "input": np.arange(6)})
+    weights = [figure_weight(ds, name) for name in names]
+    assert weights == [1.0] * 8 + [2.5]
+    shares = figure_shares(names, weights, 2)
+    assert sorted(len(s) for s in shares) == [4, 5]
+    assert sorted(sum(weights[names.index(x)] for x in s) for s in shares) == [5.0, 5.5]
+    assert sorted(x for s in shares for x in s) == sorted(names)
+    assert figure_shares(names[:3], [1.0] * 3, 2) == [[names[0], names[2]], [names[1]]]
+    assert figure_shares(names, weights, 1) == [names]

@@ -162,10 +162,67 @@ def figure_processes(dask: str | None, workers: int | None) -> int | None:
     return mode[1] if mode[0] == "local" else None
 
 
+SENSITIVITY_BARS_PER_FIGURE = 32
+"""Bars of the sensitivity figure (one per output and input) that cost about as much as one
+histogram or map to draw (measured at 8 outputs x 6 inputs: 0.39-0.45 s against 0.11-0.29 s
+for a histogram of 48 samples): its weight in :func:`figure_weight`."""
+
+
+def figure_weight(ds, name: str) -> float:
+    """The relative cost of drawing one of a study's figures: 1 for a histogram, map or line,
+    1 + (outputs x inputs) / SENSITIVITY_BARS_PER_FIGURE for the sensitivity bars.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The study's dataset.
+    name : str
+        The figure's file name (``thrustdyn.plots.study.study_figure_makers``).
+
+    Returns
+    -------
+    float
+        Its weight (a histogram's cost = 1).
+    """
+    if name == "sensitivity.png":
+        bars = ds.sizes.get("output", 0) * ds.sizes.get("input", 0)
+        return 1.0 + bars / SENSITIVITY_BARS_PER_FIGURE
+    return 1.0
+
+
+def figure_shares(names: list[str], weights: list[float], n: int) -> list[list[str]]:
+    """The figures split between ``n`` processes, the heaviest first, each to the process with
+    the least weight so far (longest processing time first: the last process to finish, the
+    serial end of the command, finishes as early as the weights allow).
+
+    Parameters
+    ----------
+    names : list of str
+        The figures, in the order they are listed.
+    weights : list of float
+        Their costs (:func:`figure_weight`).
+    n : int
+        Processes (>= 1).
+
+    Returns
+    -------
+    list of list of str
+        One share per process (in the listed order within a share); ties go to the first
+        process.
+    """
+    load = [0.0] * n
+    shares: list[list[int]] = [[] for _ in range(n)]
+    for k in sorted(range(len(names)), key=lambda k: -weights[k]):  # stable: listed order
+        j = load.index(min(load))
+        shares[j].append(k)
+        load[j] += weights[k]
+    return [[names[k] for k in sorted(share)] for share in shares]
+
+
 def write_figures(ds, out, workers: int | None) -> list[str]:
     """The study's PNG figures in ``out``, drawn by two forked processes when the study ran
-    on several workers (each draws every other figure: the figures are the serial end of the
-    command), else here.
+    on several workers (shares of equal weight, :func:`figure_shares`: the figures are the
+    serial end of the command), else here.
 
     Drawn here whatever ``workers`` when a figure hook is installed
     (``thrustdyn.plots.save.SAVE_HOOKS``: the tests read the figures in this process), when
@@ -196,7 +253,7 @@ def write_figures(ds, out, workers: int | None) -> list[str]:
         return save_study_figures(ds, out, names, dpi=FIGURE_DPI)
     from thrustdyn.bearing.parallel import parallel_map
 
-    parts = [names[k::n] for k in range(n)]
+    parts = figure_shares(names, [figure_weight(ds, name) for name in names], n)
     done = parallel_map(_save_figures_task, [(ds, str(out), part) for part in parts], workers=n)
     written = dict(zip((name for part in parts for name in part),
                        (path for paths in done for path in paths)))
