@@ -113,3 +113,16 @@ def test_the_figure_shares_balance_their_weights():
     assert sorted(x for s in shares for x in s) == sorted(names)
     assert figure_shares(names[:3], [1.0] * 3, 2) == [[names[0], names[2]], [names[1]]]
     assert figure_shares(names, weights, 1) == [names]
+
+
+def test_dask_is_imported_with_the_study_s_modules_when_asked():
+    """``--dask``: Dask's client is imported with the study's modules (the collector paused),
+    not when the pool opens; without ``--dask`` it is not imported for it."""
+    import subprocess
+    import sys
+
+    probe = ("import sys; from thrustdyn.cli import study; study.import_dask_client(); "
+             "print('distributed' in sys.modules, 'distributed.deploy.local' in sys.modules)")
+    done = subprocess.run([sys.executable, "-c", probe], check=True, capture_output=True,
+                          text=True)
+    assert done.stdout.split() == ["True", "True"]

@@ -47,3 +47,28 @@ def test_a_point_imports_no_module_the_warm_imports_left_out(tmp_path):
     found = json.loads(done.stdout.strip().splitlines()[-1])
     assert found["outputs"] == ["crest_amplitude_um", "natural_frequency_Hz"]
     assert found["new"] == []
+
+
+FREEZE_PROBE = r'''
+import gc, json, sys
+gc.disable()  # as the command's imports: nothing collected (or frozen) before
+before = gc.get_freeze_count()
+import thrustdyn.studies.results  # noqa: F401
+from thrustdyn.studies.execution import warm_imports
+gc.enable()
+warm_imports()
+tracked = len(gc.get_objects())
+print(json.dumps({"before": before, "frozen": gc.get_freeze_count(), "tracked": tracked}))
+'''
+
+
+def test_the_warm_imports_are_frozen_out_of_later_collections():
+    """After ``warm_imports`` every object alive (the imported modules' hundreds of thousands)
+    is in the collector's permanent generation: a later full collection, here or in a forked
+    worker, walks only what the run allocates since (a few tracked objects here)."""
+    env = dict(os.environ, PYTHONPATH=str(SRC), MPLBACKEND="Agg")
+    done = subprocess.run([sys.executable, "-c", FREEZE_PROBE], env=env, check=True,
+                          capture_output=True, text=True)
+    found = json.loads(done.stdout.strip().splitlines()[-1])
+    assert found["before"] == 0 and found["frozen"] > 100_000
+    assert found["tracked"] < found["frozen"] / 100

@@ -58,7 +58,8 @@ def run_study_command(file, out, dask, workers, figures, json_output):
         from thrustdyn.studies.study_file import load_study
 
         check_out(out)
-        parse_dask(dask)  # a bad --dask value fails before the study is read
+        if parse_dask(dask) is not None:  # a bad --dask value fails before the study is read
+            import_dask_client()  # here, not with the collector running when the pool opens
         study = load_study(file)
     # what the end of the command imports (the Dataset's, the figures', the sensitivity
     # indices' modules) is imported on the core a worker leaves idle at the end of the run,
@@ -112,6 +113,21 @@ def run_study_command(file, out, dask, workers, figures, json_output):
         if result["netcdf"]:
             typer.echo(f"wrote {result['netcdf']}")
     return result
+
+
+def import_dask_client() -> None:
+    """Import Dask's distributed client and LocalCluster (what ``--dask`` opens its pool with),
+    when Dask is installed; without it the pool refuses ``--dask`` with its own message
+    (:func:`thrustdyn.processes.open_pool`).
+
+    Called while the study command's imports run with the collector paused: imported when the
+    pool opens, with the collector running, its full collections cost about 0.1 s of CPU
+    before the first task (measured by the collector's callbacks on the 16-point grid).
+    """
+    try:
+        import distributed  # noqa: F401
+    except ImportError:
+        pass
 
 
 def freeze_at_exit() -> None:

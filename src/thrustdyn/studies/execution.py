@@ -171,7 +171,16 @@ def warm_imports() -> None:
     Called before a pool of forked workers starts (local processes, the LocalCluster's
     workers), so that they inherit the modules instead of each importing them on its first
     task (about 1.5 s of CPU per worker); the serial run would import them anyway.
+
+    Every object alive by then (the modules' functions, classes and tables, which live as
+    long as the process) is moved into the collector's permanent generation
+    (:func:`gc.freeze`, as the command line does after its start-up, ``cli/startup.py``), so
+    no later full collection walks them again, here or in a forked worker: a LocalCluster's
+    scheduler and nannies in this process allocate enough for a few full collections during
+    a run, 0.3 s of CPU on the 16-point grid otherwise (measured by the collector's
+    callbacks), and a forked worker's collections would also copy the inherited pages.
     """
+    import gc
     import importlib
 
     from thrustdyn.processes import write_lock_name
@@ -197,6 +206,7 @@ def warm_imports() -> None:
         except ImportError:
             pass
         write_lock_name()
+    gc.freeze()
 
 
 class StudyPoint:
