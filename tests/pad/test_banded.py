@@ -57,9 +57,13 @@ def test_reynolds_factor_is_the_assembled_operator():
     np.testing.assert_allclose(x, ref, rtol=1e-9, atol=1e-12 * np.abs(ref).max())
 
 
+@pytest.mark.parametrize("factor", ["DownstreamColumnsLU", "ColumnBandLU"])
 @pytest.mark.parametrize("shape", [(21, 31), (31, 21), (6, 6), (41, 61)])
-def test_column_sweep_solves_the_sparse_system_without_reverse_circumferential_couplings(shape):
-    from thrustdyn.pad.banded import DownstreamColumnsLU
+def test_column_sweep_solves_the_sparse_system_without_reverse_circumferential_couplings(shape,
+                                                                                        factor):
+    import thrustdyn.pad.banded as banded
+
+    DownstreamColumnsLU = getattr(banded, factor)
 
     rng = np.random.default_rng(5)
     n_r, n_t = shape
@@ -96,7 +100,11 @@ def test_a_fine_grid_energy_solve_sweeps_columns_and_matches_the_band_lu(monkeyp
     monkeypatch.setattr(energy, "DownstreamColumnsLU", spy)
     swept = solve_pad_film(geometry, oil, film_m=60e-6, options=options, **run)
     assert used
-    monkeypatch.setattr(energy, "COLUMN_SWEEP_MIN_BAND", 10**6)
+
+    def band_lu(diag, r_up, r_dn, t_dn):  # the same operator, by the general band LU
+        return energy.BandedLU(diag, r_up, r_dn, np.zeros_like(t_dn), t_dn)
+
+    monkeypatch.setattr(energy, "DownstreamColumnsLU", band_lu)
     banded = solve_pad_film(geometry, oil, film_m=60e-6, options=options, **run)
     assert swept.load_N == pytest.approx(banded.load_N, rel=1e-11)
     np.testing.assert_allclose(swept.temperature_K, banded.temperature_K, rtol=1e-12)

@@ -41,15 +41,17 @@ def test_upwind_operator_product_inverts_its_factor():
                                rtol=1e-12, atol=1e-12)
 
 
-def test_energy_with_a_reused_factor_equals_a_fresh_solve():
+def test_energy_with_a_reused_factor_equals_a_fresh_solve(monkeypatch):
     sol = solve_pad_film(GEO, OIL, film_m=60e-6, **RUN)
     grid, fresh_inputs = _energy_inputs(sol)
     fresh = energy.solve_energy(grid, **fresh_inputs)
     cache = energy.UpwindFactorCache()
+    # the default grid's operator is factored afresh (ColumnBandLU); reuse as on a wider grid
+    monkeypatch.setattr(energy, "_column_band", lambda operator: False)
     energy.solve_energy(grid, **_energy_inputs(sol, 1.005)[1], factor_cache=cache)
     primed = cache.operator
     reused = energy.solve_energy(grid, **fresh_inputs, factor_cache=cache)
-    assert cache.operator is primed  # the earlier factor served (defect correction)
+    assert primed is not None and cache.operator is primed  # the earlier factor served
     np.testing.assert_allclose(reused.temperature_K, fresh.temperature_K, rtol=0, atol=1e-8)
     assert reused.heat_carried_W == pytest.approx(fresh.heat_carried_W, rel=1e-9)
 
@@ -85,3 +87,15 @@ def test_tvd_correction_by_upstream_index_equals_the_face_by_face_form():
     temperature = 330.0 + rng.random((7, 9))
     np.testing.assert_array_equal(energy._TVDCorrection(f_r, f_t)(temperature),
                                   energy._tvd_correction(f_r, f_t, temperature))
+
+
+def test_the_default_grid_factors_each_energy_operator_afresh():
+    # no reverse circumferential flow at 21 x 31: the column band's factor is cheaper than
+    # the reuse, so the cache keeps nothing and each solve uses its own operator
+    sol = solve_pad_film(GEO, OIL, film_m=60e-6, **RUN)
+    grid, inputs = _energy_inputs(sol)
+    cache = energy.UpwindFactorCache()
+    cached = energy.solve_energy(grid, **inputs, factor_cache=cache)
+    assert cache.operator is None
+    fresh = energy.solve_energy(grid, **inputs)
+    np.testing.assert_array_equal(cached.temperature_K, fresh.temperature_K)

@@ -1,5 +1,6 @@
 """Banded direct factorisations of the 5-point pad operators (LAPACK, no fill-in search), and
-the column sweep of an upwind operator without reverse circumferential flow (O(n)).
+for an upwind operator without reverse circumferential flow its column-numbered band
+(O(n·n_r)) and its column sweep (O(n)).
 
 A 5-point operator on an (n_r, n_θ) grid numbered with the shorter direction fastest is a band
 matrix of half-bandwidth u = min(n_r, n_θ): LAPACK's banded Cholesky (dpbtrf, symmetric
@@ -187,12 +188,67 @@ class BandedLU:
         return _from_band_order(x, self.shape, self._t)
 
 
+class ColumnBandLU:
+    """Direct solve of a 5-point operator whose circumferential couplings all point downstream.
+
+    When no node takes anything from the next column (A[(i,j),(i,j+1)] = 0, an upwind energy
+    operator without reverse circumferential flow) the operator numbered column by column
+    (k = j·n_r + i) is a band matrix with kl = n_r sub-diagonals and a single super-diagonal
+    (the radial coupling). LAPACK's banded LU with partial pivoting (dgbtrf) then updates one
+    column per elimination step while no row is swapped: O(n·n_r) operations, against
+    O(n·u²) for the band LU of the same matrix numbered the shorter way (:class:`BandedLU`),
+    whose solution it gives to round-off.
+
+    Parameters
+    ----------
+    diag : numpy.ndarray
+        Diagonal, grid shape (n_r, n_θ).
+    radial_up, radial_down : numpy.ndarray
+        Entries A[(i,j),(i+1,j)] and A[(i+1,j),(i,j)], (n_r − 1, n_θ).
+    theta_down : numpy.ndarray
+        Entries A[(i,j+1),(i,j)], (n_r, n_θ − 1) (the entries A[(i,j),(i,j+1)] are zero).
+
+    Notes
+    -----
+    On an upwind energy operator (the diagonal holds the node's whole inflow, its column the
+    outflows: equal where the film conserves mass) the pivots stay on the diagonal; a swap
+    elsewhere widens the factor's upper band as LAPACK provides for, at a higher cost only.
+    """
+
+    def __init__(self, diag, radial_up, radial_down, theta_down):
+        self.shape = n_r, n_t = diag.shape
+        kl, ku = n_r, 1
+        # column-by-column numbering; LAPACK: A[p, q] at ab[kl + ku + p − q, q]
+        ab = np.zeros((2 * kl + ku + 1, diag.size))
+        ab[kl + ku] = diag.T.ravel()
+        # A[(i,j),(i+1,j)]: column (i+1, j); A[(i+1,j),(i,j)] and A[(i,j+1),(i,j)]: column (i, j)
+        ab[kl + ku - 1].reshape(n_t, n_r)[:, 1:] = radial_up.T
+        ab[kl + ku + 1].reshape(n_t, n_r)[:, :-1] = radial_down.T
+        ab[kl + ku + n_r].reshape(n_t, n_r)[:-1, :] = theta_down.T
+        lub, piv, info = dgbtrf(ab, kl, ku, overwrite_ab=True)
+        if info != 0:
+            raise ConvergenceError("downstream band LU", float("nan"), 0.0, 1,
+                                   f"singular operator (dgbtrf info {info})")
+        self._lub, self._piv, self._kl, self._ku = lub, piv, kl, ku
+
+    def solve(self, rhs):
+        """x with A x = rhs (rhs of length n or (n, k), grid C order)."""
+        rhs = np.asarray(rhs, dtype=float)
+        x, info = dgbtrs(self._lub, self._kl, self._ku, _to_band_order(rhs, self.shape, True),
+                         self._piv)
+        if info != 0:
+            raise ConvergenceError("downstream band LU solve", float("nan"), 0.0, 1, f"info {info}")
+        return _from_band_order(x, self.shape, True)
+
+
 COLUMN_SWEEP_MIN_BAND = 29
-"""Half-bandwidth u = min(n_r, n_θ) from which :class:`DownstreamColumnsLU` is cheaper than
-:class:`BandedLU` for an upwind energy operator (factor and 4 solves, CPU on this project's
-machine, OpenBLAS on one thread: 0.39 vs 0.70 ms at 21 × 31, 6.4 vs 1.6 ms at 41 × 61,
-36 vs 3.5 ms at 81 × 121; the band LU's O(n·u²) against the column sweep's per-column call
-overhead). Both are direct solves of the same matrix (solutions equal to round-off)."""
+"""Radial node count n_r from which :class:`DownstreamColumnsLU` is cheaper than
+:class:`ColumnBandLU` for an upwind energy operator without reverse circumferential flow
+(factor and 4 solves, CPU on this project's machine under load, OpenBLAS on one thread: 0.19
+vs 0.67 ms at 21 × 31, 0.27 vs 0.77 ms at 25 × 37, 0.97 vs 0.90 ms at 29 × 43, 2.8 vs 1.4 ms
+at 41 × 61; the band of n_r sub-diagonals, whose LAPACK factor is blocked above 32 of them,
+against the column sweep's per-column call overhead). Both are direct solves of the same
+matrix (solutions equal to round-off)."""
 
 
 class DownstreamColumnsLU:
