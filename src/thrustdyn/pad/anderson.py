@@ -14,9 +14,10 @@ class Anderson:
     differences ΔX, ΔF of iterates and residuals (Walker & Ni, SIAM J. Numer. Anal. 49 (2011)
     1715-1735, "type II" form).
 
-    The differences are kept as columns of two arrays (one new column per step, the oldest
-    dropped) and γ solves the normal equations (ΔFᵀΔF)·γ = ΔFᵀf with the columns scaled to
-    unit norm: k ≤ depth unknowns, O(N·k) work. Where that k × k system is ill-conditioned
+    The differences are kept as rows of two arrays, ΔF and ΔX + ΔF (a ring: one new row per
+    step over the oldest), with their Gram matrix ΔFᵀΔF updated by one row per step, and γ
+    solves the normal equations (ΔFᵀΔF)·γ = ΔFᵀf with the columns scaled to unit norm:
+    k ≤ depth unknowns, O(N·k) work. Where that k × k system is ill-conditioned
     (its Cholesky pivots' squared ratio, a reciprocal condition estimate, below
     NORMAL_EQUATIONS_MIN_RCOND, or no Cholesky factor) γ is the least-squares solution
     of numpy.linalg.lstsq (SVD) instead, the same minimiser.
@@ -38,8 +39,9 @@ class Anderson:
     def reset(self):
         """Forget the history (after a safeguarded step, for instance)."""
         self._x = self._f = None
-        self._dx = self._df = None
-        self._k = 0
+        self._df = self._sum = self._gram = None
+        self._k = 0  # differences held
+        self._slot = 0  # where the next one goes (a ring over ``depth`` rows)
 
     def step(self, x: np.ndarray, f: np.ndarray) -> np.ndarray:
         """The accelerated next iterate.
@@ -61,28 +63,32 @@ class Anderson:
         if self._x is None:
             self._x, self._f = xr, fr
             return (xr + fr).reshape(np.shape(x))
-        if self._dx is None:
-            self._dx = np.empty((self.depth, xr.size))
+        if self._df is None:
+            # rows: ΔF and ΔX + ΔF of each kept step (the update needs only these), and
+            # ΔFᵀΔF, updated by one row per step
             self._df = np.empty((self.depth, xr.size))
-        if self._k == self.depth:  # drop the oldest difference
-            self._dx[:-1] = self._dx[1:]
-            self._df[:-1] = self._df[1:]
-            self._k -= 1
-        k = self._k
-        np.subtract(xr, self._x, out=self._dx[k])
-        np.subtract(fr, self._f, out=self._df[k])
-        self._k = k = k + 1
+            self._sum = np.empty((self.depth, xr.size))
+            self._gram = np.empty((self.depth, self.depth))
+        j = self._slot
+        df_j = np.subtract(fr, self._f, out=self._df[j])
+        np.subtract(xr, self._x, out=self._sum[j])
+        self._sum[j] += df_j
+        self._k = k = min(self._k + 1, self.depth)
+        self._slot = (j + 1) % self.depth
         self._x, self._f = xr, fr
-        dx, df = self._dx[:k], self._df[:k]  # (k, N): differences as rows
-        gamma = self._coefficients(df, fr)
-        return (xr + fr - gamma @ (dx + df)).reshape(np.shape(x))
+        df = self._df[:k]  # (k, N): differences as rows, in ring order
+        row = df @ df_j
+        self._gram[j, :k] = row
+        self._gram[:k, j] = row
+        gamma = self._coefficients(df, self._gram[:k, :k], fr)
+        return (xr + fr - gamma @ self._sum[:k]).reshape(np.shape(x))
 
-    def _coefficients(self, df: np.ndarray, f: np.ndarray) -> np.ndarray:
-        """γ = argmin ‖f − ΔF·γ‖ for the differences ΔF given as the rows ``df`` (k, N)."""
-        norms = np.sqrt(np.einsum("ij,ij->i", df, df))
+    def _coefficients(self, df: np.ndarray, gram: np.ndarray, f: np.ndarray) -> np.ndarray:
+        """γ = argmin ‖f − ΔF·γ‖ for the differences ΔF given as the rows ``df`` (k, N), with
+        ``gram`` = ΔFᵀΔF."""
+        norms = np.sqrt(np.diagonal(gram))
         if np.all(norms > 0.0):
-            gram = (df @ df.T) / np.outer(norms, norms)
-            chol, gamma, info = dposv(gram, (df @ f) / norms)
+            chol, gamma, info = dposv(gram / np.outer(norms, norms), (df @ f) / norms)
             pivots = np.abs(np.diagonal(chol))
             if info == 0 and pivots.min() ** 2 >= self.NORMAL_EQUATIONS_MIN_RCOND * pivots.max() ** 2:
                 return gamma / norms

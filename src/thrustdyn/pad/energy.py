@@ -73,7 +73,8 @@ class EnergySolution:
 def pressure_gradient(grid: PadGrid, p: np.ndarray):
     """Pressure gradient (∂p/∂r, (1/r)∂p/∂θ) at the nodes.
 
-    Second-order central differences, one-sided second order on the edges (numpy.gradient).
+    Second-order central differences, one-sided second order on the edges (the numbers of
+    numpy.gradient with edge_order=2 on the uniform grid, without its generic set-up).
 
     Parameters
     ----------
@@ -87,8 +88,20 @@ def pressure_gradient(grid: PadGrid, p: np.ndarray):
     dpdr, dpdt : numpy.ndarray
         ∂p/∂r and (1/r)∂p/∂θ [Pa/m].
     """
-    dpdr, dpdt = np.gradient(p, grid.dr_m, grid.dtheta_rad, edge_order=2)
-    return dpdr, dpdt / grid.r2d
+    p = np.asarray(p, dtype=float)
+    return _uniform_gradient(p, grid.dr_m), _uniform_gradient(p.T, grid.dtheta_rad).T / grid.r2d
+
+
+def _uniform_gradient(f, step):
+    """∂f/∂x along axis 0 of f for a uniform step: (f[k+1] − f[k−1])/(2 step) inside,
+    (−1.5 f[0] + 2 f[1] − 0.5 f[2])/step and its mirror on the edges (numpy.gradient's
+    expressions, evaluated in its order)."""
+    out = np.empty_like(f)
+    np.subtract(f[2:], f[:-2], out=out[1:-1])
+    out[1:-1] /= 2.0 * step
+    out[0] = (-1.5 / step) * f[0] + (2.0 / step) * f[1] + (-0.5 / step) * f[2]
+    out[-1] = (0.5 / step) * f[-3] + (-2.0 / step) * f[-2] + (1.5 / step) * f[-1]
+    return out
 
 
 def dissipation(grid, p, film_m, viscosity_Pa_s, speed_rad_s, g_r, g_theta, shear_factor=1.0):
@@ -466,9 +479,11 @@ def solve_energy(
     else:
         q_r, q_t = face_fluxes(grid, conductance, pressure_Pa, film_m, speed_rad_s)
         fill = fill_fractions(grid, q_r, q_t, cavitated)
-        # oil fluxes carry the fill fraction of their upstream node
-        f_r = np.where(q_r > 0.0, fill[:-1, :], fill[1:, :]) * q_r
-        f_t = np.where(q_t > 0.0, fill[:, :-1], fill[:, 1:]) * q_t
+        if cavitated.any():  # oil fluxes carry the fill fraction of their upstream node
+            f_r = np.where(q_r > 0.0, fill[:-1, :], fill[1:, :]) * q_r
+            f_t = np.where(q_t > 0.0, fill[:, :-1], fill[:, 1:]) * q_t
+        else:
+            f_r, f_t = q_r, q_t
     pos_r, neg_r = _upwind_split(f_r)
     pos_t, neg_t = _upwind_split(f_t)
     f_out = np.zeros(grid.shape)
@@ -483,21 +498,20 @@ def solve_energy(
     f_in[:, :-1] += neg_t
     edge = ~grid.interior
     imbalance = f_in - f_out  # edge nodes: leaves through the edge; interior: make-up deficit
-    edge_out = np.where(edge, np.maximum(imbalance, 0.0), 0.0)
-    edge_in = np.where(edge, np.maximum(-imbalance, 0.0), 0.0)
-    makeup_in = np.where(edge, 0.0, np.maximum(-imbalance, 0.0))
-    sink_out = np.where(edge, 0.0, np.maximum(imbalance, 0.0))
+    excess, deficit = np.maximum(imbalance, 0.0), np.maximum(-imbalance, 0.0)
+    edge_out = np.where(edge, excess, 0.0)
+    edge_in = np.where(edge, deficit, 0.0)
+    makeup_in = np.where(edge, 0.0, deficit)
+    sink_out = np.where(edge, 0.0, excess)
 
     phi_w_m2 = fill * dissipation(
         grid, pressure_Pa, film_m, viscosity_Pa_s, speed_rad_s, g_r, g_theta, shear_factor
     )
     source = phi_w_m2 * grid.area_m2 / rho_cp_J_m3K  # [K·m³/s]
 
-    leading = np.zeros(grid.shape, dtype=bool)
-    leading[:, 0] = True
-    inlet_in = np.where(leading, edge_in, 0.0)
-
-    bath_in = np.where(leading, 0.0, edge_in)
+    inlet_in = np.zeros(grid.shape)  # through the leading edge (column 0)
+    inlet_in[:, 0] = edge_in[:, 0]
+    bath_in = edge_in - inlet_in
     diag = np.where(edge, f_out + edge_out, f_in)  # interior: make-up/sink at T_P cancel out
     t_wall = inlet_temperature_K if wall_temperature_K is None else wall_temperature_K
     wall = wall_heat_transfer_W_m2K * grid.area_m2 / rho_cp_J_m3K  # [m³/s]
@@ -519,41 +533,53 @@ def solve_energy(
     def trailing_mix(t):
         return float(te_out @ t[:, -1]) / te_flow if te_flow > 0 else float(t.max())
 
+    carried = carry_over > 0.0  # the leading-edge temperature is an unknown too
     t_le = inlet_temperature_K  # leading-edge temperature used by the current solve
     temperature = None if initial_temperature_K is None else np.asarray(initial_temperature_K, dtype=float)
-    if temperature is not None and carry_over > 0.0:
+    if temperature is not None and carried:
         t_le = inlet_temperature_K + carry_over * (trailing_mix(temperature) - inlet_temperature_K)
+    rhs_le = base + inlet_in * t_le
     change = np.inf
     mixer = Anderson(depth=6)
-    x, f = np.empty(grid.shape[0] * grid.shape[1] + 1), np.empty(grid.shape[0] * grid.shape[1] + 1)
-    tvd_correction = _TVDCorrection(f_r, f_t)
+    if carried:
+        x, f = np.empty(grid.shape[0] * grid.shape[1] + 1), np.empty(grid.shape[0] * grid.shape[1] + 1)
+    tvd_correction = _TVDCorrection(f_r, f_t) if second_order else None
     for _ in range(max_iterations):
-        rhs = base + inlet_in * t_le
+        rhs = rhs_le
         if second_order and temperature is not None:
             rhs = rhs - tvd_correction(temperature)
             if defect is not None:
                 rhs = rhs - _apply_upwind(defect, temperature)
         new = lu.solve(rhs.ravel()).reshape(grid.shape)
-        t_le_next = inlet_temperature_K + carry_over * (trailing_mix(new) - inlet_temperature_K)
-        if temperature is None or not (second_order or carry_over > 0.0):
-            temperature, change = new, np.inf
-            if not (second_order or carry_over > 0.0):
-                break
-            t_le = t_le_next
+        if not (second_order or carried):
+            temperature = new
+            break
+        if carried:
+            t_le_next = inlet_temperature_K + carry_over * (trailing_mix(new) - inlet_temperature_K)
+        if temperature is None:
+            temperature = new
+            if carried:
+                t_le = t_le_next
+                rhs_le = base + inlet_in * t_le
             continue
-        change = float(np.max(np.abs(new - temperature)))
-        if carry_over > 0.0:
+        residual = new - temperature
+        change = float(np.abs(residual).max())
+        if carried:
             change = max(change, abs(t_le_next - t_le))
         if change <= tolerance_K:
             temperature = new  # consistent with t_le (the balance below uses it)
             break
-        # accelerate the fixed point on (T, T_LE)
-        x[:-1] = temperature.ravel()
-        x[-1] = t_le
-        f[:-1] = (new - temperature).ravel()
-        f[-1] = t_le_next - t_le
-        nxt = mixer.step(x, f)
-        temperature, t_le = nxt[:-1].reshape(grid.shape), float(nxt[-1])
+        # accelerate the fixed point on T (and T_LE with carry-over)
+        if carried:
+            x[:-1] = temperature.ravel()
+            x[-1] = t_le
+            f[:-1] = residual.ravel()
+            f[-1] = t_le_next - t_le
+            nxt = mixer.step(x, f)
+            temperature, t_le = nxt[:-1].reshape(grid.shape), float(nxt[-1])
+            rhs_le = base + inlet_in * t_le
+        else:
+            temperature = mixer.step(temperature, residual)
     else:
         raise ConvergenceError("energy equation deferred correction", change, tolerance_K, max_iterations)
 
