@@ -86,10 +86,12 @@ class Anderson:
     def _coefficients(self, df: np.ndarray, gram: np.ndarray, f: np.ndarray) -> np.ndarray:
         """γ = argmin ‖f − ΔF·γ‖ for the differences ΔF given as the rows ``df`` (k, N), with
         ``gram`` = ΔFᵀΔF."""
-        norms = np.sqrt(np.diagonal(gram))
-        if np.all(norms > 0.0):
+        squares = np.diagonal(gram)
+        if squares.min() > 0.0:
+            norms = np.sqrt(squares)
             chol, gamma, info = dposv(gram / np.outer(norms, norms), (df @ f) / norms)
-            pivots = np.abs(np.diagonal(chol))
-            if info == 0 and pivots.min() ** 2 >= self.NORMAL_EQUATIONS_MIN_RCOND * pivots.max() ** 2:
-                return gamma / norms
+            if info == 0:
+                pivots = np.diagonal(chol)  # positive: square roots of positive pivots
+                if pivots.min() ** 2 >= self.NORMAL_EQUATIONS_MIN_RCOND * pivots.max() ** 2:
+                    return gamma / norms
         return np.linalg.lstsq(df.T, f, rcond=None)[0]

@@ -15,6 +15,7 @@ and dpbtrs after checks and batch handling that cost more than the factorisation
 from __future__ import annotations
 
 import numpy as np
+from scipy.linalg.blas import dtbsv
 from scipy.linalg.lapack import dgbtrf, dgbtrs, dgttrf, dgttrs, dpbtrf, dpbtrs
 
 from thrustdyn.errors import ConvergenceError
@@ -230,12 +231,22 @@ class ColumnBandLU:
             raise ConvergenceError("downstream band LU", float("nan"), 0.0, 1,
                                    f"singular operator (dgbtrf info {info})")
         self._lub, self._piv, self._kl, self._ku = lub, piv, kl, ku
+        self._triangles = None
+        if np.array_equal(piv, np.arange(piv.size)):
+            # no row swapped: U keeps the single super-diagonal, and a solve is two band
+            # triangular sweeps (BLAS dtbsv) over kl and 1 diagonals instead of kl and kl + ku
+            self._triangles = (np.asfortranarray(lub[kl + ku:]),
+                               np.asfortranarray(lub[kl + ku - 1:kl + ku + 1]))
 
     def solve(self, rhs):
         """x with A x = rhs (rhs of length n or (n, k), grid C order)."""
         rhs = np.asarray(rhs, dtype=float)
-        x, info = dgbtrs(self._lub, self._kl, self._ku, _to_band_order(rhs, self.shape, True),
-                         self._piv)
+        b = _to_band_order(rhs, self.shape, True)
+        if self._triangles is not None and b.ndim == 1:
+            lower, upper = self._triangles
+            y = dtbsv(self._kl, lower, b, lower=1, diag=1, overwrite_x=b is not rhs)
+            return _from_band_order(dtbsv(1, upper, y, overwrite_x=1), self.shape, True)
+        x, info = dgbtrs(self._lub, self._kl, self._ku, b, self._piv)
         if info != 0:
             raise ConvergenceError("downstream band LU solve", float("nan"), 0.0, 1, f"info {info}")
         return _from_band_order(x, self.shape, True)

@@ -331,7 +331,9 @@ def _apply_upwind(operator, x):
 
 
 def _upwind_split(q):
-    return np.maximum(q, 0.0), np.maximum(-q, 0.0)
+    """(max(q, 0), max(−q, 0)): the forward and the reverse part of face fluxes."""
+    forward = np.maximum(q, 0.0)
+    return forward, forward - q  # max(−q, 0) exactly
 
 
 def fill_fractions(grid: PadGrid, q_r, q_t, cavitated: np.ndarray) -> np.ndarray:
@@ -498,11 +500,10 @@ def solve_energy(
     f_in[:, :-1] += neg_t
     edge = ~grid.interior
     imbalance = f_in - f_out  # edge nodes: leaves through the edge; interior: make-up deficit
-    excess, deficit = np.maximum(imbalance, 0.0), np.maximum(-imbalance, 0.0)
+    excess, deficit = _upwind_split(imbalance)
     edge_out = np.where(edge, excess, 0.0)
     edge_in = np.where(edge, deficit, 0.0)
     makeup_in = np.where(edge, 0.0, deficit)
-    sink_out = np.where(edge, 0.0, excess)
 
     phi_w_m2 = fill * dissipation(
         grid, pressure_Pa, film_m, viscosity_Pa_s, speed_rad_s, g_r, g_theta, shear_factor
@@ -515,7 +516,8 @@ def solve_energy(
     diag = np.where(edge, f_out + edge_out, f_in)  # interior: make-up/sink at T_P cancel out
     t_wall = inlet_temperature_K if wall_temperature_K is None else wall_temperature_K
     wall = wall_heat_transfer_W_m2K * grid.area_m2 / rho_cp_J_m3K  # [m³/s]
-    diag = diag + wall
+    if wall_heat_transfer_W_m2K != 0.0:
+        diag = diag + wall
     tiny = 1e-12 * max(float(diag.max()), 1e-300)
     diag = diag + tiny
     # the upwind operator: diag, −F into each node from its upstream neighbours
@@ -525,7 +527,9 @@ def solve_energy(
         lu, defect = factor_cache.factor(operator)
     else:
         lu = _upwind_factor(*operator)
-    base = source + bath_in * inlet_temperature_K + tiny * inlet_temperature_K + wall * t_wall
+    base = source + bath_in * inlet_temperature_K + tiny * inlet_temperature_K
+    if wall_heat_transfer_W_m2K != 0.0:
+        base = base + wall * t_wall
 
     te_out = edge_out[:, -1]  # the trailing edge's outflows
     te_flow = float(np.sum(te_out))
@@ -583,14 +587,15 @@ def solve_energy(
     else:
         raise ConvergenceError("energy equation deferred correction", change, tolerance_K, max_iterations)
 
-    heat_out = float(np.sum((edge_out + sink_out) * temperature))
+    heat_out = float(np.sum(excess * temperature))  # excess = edge_out + sink_out
     heat_in = float(np.sum(inlet_in * t_le + bath_in * inlet_temperature_K + makeup_in * temperature))
     return EnergySolution(
         temperature_K=temperature,
         fill_fraction=fill,
         dissipation_W_m2=phi_w_m2,
         power_loss_W=grid.integrate(phi_w_m2),
-        wall_heat_W=rho_cp_J_m3K * float(np.sum(wall * (temperature - t_wall))),
+        wall_heat_W=(rho_cp_J_m3K * float(np.sum(wall * (temperature - t_wall)))
+                     if wall_heat_transfer_W_m2K != 0.0 else 0.0),
         heat_carried_W=rho_cp_J_m3K * (heat_out - heat_in),
         leading_edge_inflow_m3_s=float(np.sum(inlet_in)),
         side_outflow_m3_s=float(np.sum(edge_out[:, 1:-1][[0, -1], :])),
