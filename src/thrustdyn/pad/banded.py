@@ -219,13 +219,15 @@ class ColumnBandLU:
     def __init__(self, diag, radial_up, radial_down, theta_down):
         self.shape = n_r, n_t = diag.shape
         kl, ku = n_r, 1
-        # column-by-column numbering; LAPACK: A[p, q] at ab[kl + ku + p − q, q]
-        ab = np.zeros((2 * kl + ku + 1, diag.size))
-        ab[kl + ku] = diag.T.ravel()
+        # column-by-column numbering; LAPACK: A[p, q] at ab[kl + ku + p − q, q] (Fortran order,
+        # factored in place); in Fortran order a band row seen as (n_r, n_θ) is that numbering
+        ab = np.zeros((2 * kl + ku + 1, n_r, n_t), order="F")
+        ab[kl + ku] = diag
         # A[(i,j),(i+1,j)]: column (i+1, j); A[(i+1,j),(i,j)] and A[(i,j+1),(i,j)]: column (i, j)
-        ab[kl + ku - 1].reshape(n_t, n_r)[:, 1:] = radial_up.T
-        ab[kl + ku + 1].reshape(n_t, n_r)[:, :-1] = radial_down.T
-        ab[kl + ku + n_r].reshape(n_t, n_r)[:-1, :] = theta_down.T
+        ab[kl + ku - 1, 1:, :] = radial_up
+        ab[kl + ku + 1, :-1, :] = radial_down
+        ab[kl + ku + n_r, :, :-1] = theta_down
+        ab = ab.reshape(2 * kl + ku + 1, diag.size, order="F")
         lub, piv, info = dgbtrf(ab, kl, ku, overwrite_ab=True)
         if info != 0:
             raise ConvergenceError("downstream band LU", float("nan"), 0.0, 1,
