@@ -108,3 +108,30 @@ def test_a_fine_grid_energy_solve_sweeps_columns_and_matches_the_band_lu(monkeyp
     banded = solve_pad_film(geometry, oil, film_m=60e-6, options=options, **run)
     assert swept.load_N == pytest.approx(banded.load_N, rel=1e-11)
     np.testing.assert_allclose(swept.temperature_K, banded.temperature_K, rtol=1e-12)
+
+
+@pytest.mark.parametrize("shape", [(21, 31), (6, 6), (28, 9)])
+def test_column_band_without_row_swaps_solves_by_two_triangular_sweeps(shape):
+    # diagonally dominant rows and columns as on an upwind energy operator of a film that
+    # conserves mass (the diagonal holds the inflow, equal to the outflow): no row swapped, the
+    # solve is the two band triangular sweeps; against SuperLU
+    from thrustdyn.pad.banded import ColumnBandLU
+
+    rng = np.random.default_rng(7)
+    n_r, n_t = shape
+    r_up, r_dn = -rng.random((n_r - 1, n_t)), -rng.random((n_r - 1, n_t))
+    t_dn = -rng.random((n_r, n_t - 1))
+    inflow, outflow = np.zeros(shape), np.zeros(shape)
+    inflow[:-1, :] -= r_up
+    inflow[1:, :] -= r_dn
+    inflow[:, 1:] -= t_dn
+    outflow[1:, :] -= r_up
+    outflow[:-1, :] -= r_dn
+    outflow[:, :-1] -= t_dn
+    diag = np.maximum(inflow, outflow) * (1.0 + 0.01 * rng.random(shape)) + 1e-3
+    A = _operator(shape, diag, r_up, r_dn, np.zeros((n_r, n_t - 1)), t_dn)
+    b = rng.standard_normal(n_r * n_t)
+    lu = ColumnBandLU(diag, r_up, r_dn, t_dn)
+    assert lu._triangles is not None
+    expected = spla.splu(A).solve(b)
+    assert np.max(np.abs(lu.solve(b) - expected)) <= 1e-10 * np.max(np.abs(expected))

@@ -268,7 +268,10 @@ class UpwindFactorCache:
     correction solves A₀ Tₖ₊₁ = b − c(Tₖ) − (A − A₀) Tₖ, whose fixed point is A T = b − c(T),
     the same equation (defect correction; it converges at the rate ‖A₀⁻¹(A − A₀)‖, so the
     factor is renewed when an entry of A − A₀ exceeds REUSE_RELATIVE_CHANGE of its row's
-    diagonal). The solutions agree to the deferred correction's tolerance.
+    diagonal). The solutions agree to the deferred correction's tolerance. An operator
+    factored by :class:`~thrustdyn.pad.banded.ColumnBandLU` (no reverse circumferential
+    flow, few radial nodes: the default grid) gets its own factor every time, which costs
+    less than the reuse's operator comparison and extra product per sweep.
     """
 
     REUSE_RELATIVE_CHANGE = 0.02
