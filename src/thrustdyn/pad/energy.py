@@ -590,7 +590,7 @@ def solve_energy(
     else:
         raise ConvergenceError("energy equation deferred correction", change, tolerance_K, max_iterations)
 
-    heat_out = float(np.sum(excess * temperature))  # excess = edge_out + sink_out
+    heat_out = float(np.sum(excess * temperature))  # out through the edges and interior sinks
     heat_in = float(np.sum(inlet_in * t_le + bath_in * inlet_temperature_K + makeup_in * temperature))
     return EnergySolution(
         temperature_K=temperature,
