@@ -29,7 +29,7 @@ import scipy.sparse.linalg as spla
 
 from thrustdyn.errors import ConvergenceError
 from thrustdyn.pad.anderson import Anderson
-from thrustdyn.pad.banded import COLUMN_SWEEP_MIN_BAND, BandedLU, DownstreamColumnsLU
+from thrustdyn.pad.banded import COLUMN_SWEEP_MIN_BAND, BandedLU, ColumnBandLU, DownstreamColumnsLU
 from thrustdyn.pad.grid import PadGrid
 from thrustdyn.pad.reynolds import Conductances, face_fluxes
 
@@ -73,7 +73,8 @@ class EnergySolution:
 def pressure_gradient(grid: PadGrid, p: np.ndarray):
     """Pressure gradient (∂p/∂r, (1/r)∂p/∂θ) at the nodes.
 
-    Second-order central differences, one-sided second order on the edges (numpy.gradient).
+    Second-order central differences, one-sided second order on the edges (the numbers of
+    numpy.gradient with edge_order=2 on the uniform grid, without its generic set-up).
 
     Parameters
     ----------
@@ -87,8 +88,20 @@ def pressure_gradient(grid: PadGrid, p: np.ndarray):
     dpdr, dpdt : numpy.ndarray
         ∂p/∂r and (1/r)∂p/∂θ [Pa/m].
     """
-    dpdr, dpdt = np.gradient(p, grid.dr_m, grid.dtheta_rad, edge_order=2)
-    return dpdr, dpdt / grid.r2d
+    p = np.asarray(p, dtype=float)
+    return _uniform_gradient(p, grid.dr_m), _uniform_gradient(p.T, grid.dtheta_rad).T / grid.r2d
+
+
+def _uniform_gradient(f, step):
+    """∂f/∂x along axis 0 of f for a uniform step: (f[k+1] − f[k−1])/(2 step) inside,
+    (−1.5 f[0] + 2 f[1] − 0.5 f[2])/step and its mirror on the edges (numpy.gradient's
+    expressions, evaluated in its order)."""
+    out = np.empty_like(f)
+    np.subtract(f[2:], f[:-2], out=out[1:-1])
+    out[1:-1] /= 2.0 * step
+    out[0] = (-1.5 / step) * f[0] + (2.0 / step) * f[1] + (-0.5 / step) * f[2]
+    out[-1] = (0.5 / step) * f[-3] + (-2.0 / step) * f[-2] + (1.5 / step) * f[-1]
+    return out
 
 
 def dissipation(grid, p, film_m, viscosity_Pa_s, speed_rad_s, g_r, g_theta, shear_factor=1.0):
@@ -255,7 +268,10 @@ class UpwindFactorCache:
     correction solves A₀ Tₖ₊₁ = b − c(Tₖ) − (A − A₀) Tₖ, whose fixed point is A T = b − c(T),
     the same equation (defect correction; it converges at the rate ‖A₀⁻¹(A − A₀)‖, so the
     factor is renewed when an entry of A − A₀ exceeds REUSE_RELATIVE_CHANGE of its row's
-    diagonal). The solutions agree to the deferred correction's tolerance.
+    diagonal). The solutions agree to the deferred correction's tolerance. An operator
+    factored by :class:`~thrustdyn.pad.banded.ColumnBandLU` (no reverse circumferential
+    flow, few radial nodes: the default grid) gets its own factor every time, which costs
+    less than the reuse's operator comparison and extra product per sweep.
     """
 
     REUSE_RELATIVE_CHANGE = 0.02
@@ -267,6 +283,8 @@ class UpwindFactorCache:
     def factor(self, operator):
         """(lu, defect): the factor to use for ``operator`` and the operator difference
         A − A₀ to carry in the iteration (None when the factor is the operator's own)."""
+        if _column_band(operator):  # its own factor costs less than the reuse
+            return _upwind_factor(*operator), None
         if self.operator is not None and self.operator[0].shape == operator[0].shape:
             old = self.operator
             delta = tuple(a - b for a, b in zip(operator, old))
@@ -282,12 +300,23 @@ class UpwindFactorCache:
         return self.lu, None
 
 
+def _column_band(operator) -> bool:
+    """Whether the upwind operator (diag, neg_r, pos_r, neg_t, pos_t) is factored by
+    :class:`~thrustdyn.pad.banded.ColumnBandLU`: no reverse circumferential flow and fewer
+    than COLUMN_SWEEP_MIN_BAND radial nodes (its band)."""
+    return operator[0].shape[0] < COLUMN_SWEEP_MIN_BAND and not operator[3].any()
+
+
 def _upwind_factor(diag, neg_r, pos_r, neg_t, pos_t):
     """Direct factor of the upwind operator: diag on the diagonal, −F into each node from its
-    upstream neighbours. With no reverse circumferential flow on a wide grid it is block lower
-    bidiagonal over the columns, swept in O(n) (cheaper than the band LU's O(n·u²) from
-    COLUMN_SWEEP_MIN_BAND on)."""
-    if min(diag.shape) >= COLUMN_SWEEP_MIN_BAND and not neg_t.any():
+    upstream neighbours. With no reverse circumferential flow it is numbered column by column,
+    a band of n_r sub-diagonals and one super-diagonal factored in O(n·n_r) below
+    COLUMN_SWEEP_MIN_BAND radial nodes, else swept column by column in O(n); with reverse flow
+    the band LU of the shorter numbering, O(n·u²) (CPU on this project's machine, OpenBLAS on
+    one thread, factor and 4 solves at 21 × 31: 0.19 ms against 0.39 ms for the band LU)."""
+    if not neg_t.any():
+        if diag.shape[0] < COLUMN_SWEEP_MIN_BAND:
+            return ColumnBandLU(diag, -neg_r, -pos_r, -pos_t)
         return DownstreamColumnsLU(diag, -neg_r, -pos_r, -pos_t)
     return BandedLU(diag, -neg_r, -pos_r, -neg_t, -pos_t)
 
@@ -305,7 +334,9 @@ def _apply_upwind(operator, x):
 
 
 def _upwind_split(q):
-    return np.maximum(q, 0.0), np.maximum(-q, 0.0)
+    """(max(q, 0), max(−q, 0)): the forward and the reverse part of face fluxes."""
+    forward = np.maximum(q, 0.0)
+    return forward, forward - q  # max(−q, 0) exactly
 
 
 def fill_fractions(grid: PadGrid, q_r, q_t, cavitated: np.ndarray) -> np.ndarray:
@@ -453,9 +484,11 @@ def solve_energy(
     else:
         q_r, q_t = face_fluxes(grid, conductance, pressure_Pa, film_m, speed_rad_s)
         fill = fill_fractions(grid, q_r, q_t, cavitated)
-        # oil fluxes carry the fill fraction of their upstream node
-        f_r = np.where(q_r > 0.0, fill[:-1, :], fill[1:, :]) * q_r
-        f_t = np.where(q_t > 0.0, fill[:, :-1], fill[:, 1:]) * q_t
+        if cavitated.any():  # oil fluxes carry the fill fraction of their upstream node
+            f_r = np.where(q_r > 0.0, fill[:-1, :], fill[1:, :]) * q_r
+            f_t = np.where(q_t > 0.0, fill[:, :-1], fill[:, 1:]) * q_t
+        else:
+            f_r, f_t = q_r, q_t
     pos_r, neg_r = _upwind_split(f_r)
     pos_t, neg_t = _upwind_split(f_t)
     f_out = np.zeros(grid.shape)
@@ -470,25 +503,24 @@ def solve_energy(
     f_in[:, :-1] += neg_t
     edge = ~grid.interior
     imbalance = f_in - f_out  # edge nodes: leaves through the edge; interior: make-up deficit
-    edge_out = np.where(edge, np.maximum(imbalance, 0.0), 0.0)
-    edge_in = np.where(edge, np.maximum(-imbalance, 0.0), 0.0)
-    makeup_in = np.where(edge, 0.0, np.maximum(-imbalance, 0.0))
-    sink_out = np.where(edge, 0.0, np.maximum(imbalance, 0.0))
+    excess, deficit = _upwind_split(imbalance)
+    edge_out = np.where(edge, excess, 0.0)
+    edge_in = np.where(edge, deficit, 0.0)
+    makeup_in = np.where(edge, 0.0, deficit)
 
     phi_w_m2 = fill * dissipation(
         grid, pressure_Pa, film_m, viscosity_Pa_s, speed_rad_s, g_r, g_theta, shear_factor
     )
     source = phi_w_m2 * grid.area_m2 / rho_cp_J_m3K  # [K·m³/s]
 
-    leading = np.zeros(grid.shape, dtype=bool)
-    leading[:, 0] = True
-    inlet_in = np.where(leading, edge_in, 0.0)
-
-    bath_in = np.where(leading, 0.0, edge_in)
+    inlet_in = np.zeros(grid.shape)  # through the leading edge (column 0)
+    inlet_in[:, 0] = edge_in[:, 0]
+    bath_in = edge_in - inlet_in
     diag = np.where(edge, f_out + edge_out, f_in)  # interior: make-up/sink at T_P cancel out
     t_wall = inlet_temperature_K if wall_temperature_K is None else wall_temperature_K
     wall = wall_heat_transfer_W_m2K * grid.area_m2 / rho_cp_J_m3K  # [m³/s]
-    diag = diag + wall
+    if wall_heat_transfer_W_m2K != 0.0:
+        diag = diag + wall
     tiny = 1e-12 * max(float(diag.max()), 1e-300)
     diag = diag + tiny
     # the upwind operator: diag, −F into each node from its upstream neighbours
@@ -498,7 +530,9 @@ def solve_energy(
         lu, defect = factor_cache.factor(operator)
     else:
         lu = _upwind_factor(*operator)
-    base = source + bath_in * inlet_temperature_K + tiny * inlet_temperature_K + wall * t_wall
+    base = source + bath_in * inlet_temperature_K + tiny * inlet_temperature_K
+    if wall_heat_transfer_W_m2K != 0.0:
+        base = base + wall * t_wall
 
     te_out = edge_out[:, -1]  # the trailing edge's outflows
     te_flow = float(np.sum(te_out))
@@ -506,52 +540,65 @@ def solve_energy(
     def trailing_mix(t):
         return float(te_out @ t[:, -1]) / te_flow if te_flow > 0 else float(t.max())
 
+    carried = carry_over > 0.0  # the leading-edge temperature is an unknown too
     t_le = inlet_temperature_K  # leading-edge temperature used by the current solve
     temperature = None if initial_temperature_K is None else np.asarray(initial_temperature_K, dtype=float)
-    if temperature is not None and carry_over > 0.0:
+    if temperature is not None and carried:
         t_le = inlet_temperature_K + carry_over * (trailing_mix(temperature) - inlet_temperature_K)
+    rhs_le = base + inlet_in * t_le
     change = np.inf
     mixer = Anderson(depth=6)
-    x, f = np.empty(grid.shape[0] * grid.shape[1] + 1), np.empty(grid.shape[0] * grid.shape[1] + 1)
-    tvd_correction = _TVDCorrection(f_r, f_t)
+    if carried:
+        x, f = np.empty(grid.shape[0] * grid.shape[1] + 1), np.empty(grid.shape[0] * grid.shape[1] + 1)
+    tvd_correction = _TVDCorrection(f_r, f_t) if second_order else None
     for _ in range(max_iterations):
-        rhs = base + inlet_in * t_le
+        rhs = rhs_le
         if second_order and temperature is not None:
             rhs = rhs - tvd_correction(temperature)
             if defect is not None:
                 rhs = rhs - _apply_upwind(defect, temperature)
         new = lu.solve(rhs.ravel()).reshape(grid.shape)
-        t_le_next = inlet_temperature_K + carry_over * (trailing_mix(new) - inlet_temperature_K)
-        if temperature is None or not (second_order or carry_over > 0.0):
-            temperature, change = new, np.inf
-            if not (second_order or carry_over > 0.0):
-                break
-            t_le = t_le_next
+        if not (second_order or carried):
+            temperature = new
+            break
+        if carried:
+            t_le_next = inlet_temperature_K + carry_over * (trailing_mix(new) - inlet_temperature_K)
+        if temperature is None:
+            temperature = new
+            if carried:
+                t_le = t_le_next
+                rhs_le = base + inlet_in * t_le
             continue
-        change = float(np.max(np.abs(new - temperature)))
-        if carry_over > 0.0:
+        residual = new - temperature
+        change = float(np.abs(residual).max())
+        if carried:
             change = max(change, abs(t_le_next - t_le))
         if change <= tolerance_K:
             temperature = new  # consistent with t_le (the balance below uses it)
             break
-        # accelerate the fixed point on (T, T_LE)
-        x[:-1] = temperature.ravel()
-        x[-1] = t_le
-        f[:-1] = (new - temperature).ravel()
-        f[-1] = t_le_next - t_le
-        nxt = mixer.step(x, f)
-        temperature, t_le = nxt[:-1].reshape(grid.shape), float(nxt[-1])
+        # accelerate the fixed point on T (and T_LE with carry-over)
+        if carried:
+            x[:-1] = temperature.ravel()
+            x[-1] = t_le
+            f[:-1] = residual.ravel()
+            f[-1] = t_le_next - t_le
+            nxt = mixer.step(x, f)
+            temperature, t_le = nxt[:-1].reshape(grid.shape), float(nxt[-1])
+            rhs_le = base + inlet_in * t_le
+        else:
+            temperature = mixer.step(temperature, residual)
     else:
         raise ConvergenceError("energy equation deferred correction", change, tolerance_K, max_iterations)
 
-    heat_out = float(np.sum((edge_out + sink_out) * temperature))
+    heat_out = float(np.sum(excess * temperature))  # out through the edges and interior sinks
     heat_in = float(np.sum(inlet_in * t_le + bath_in * inlet_temperature_K + makeup_in * temperature))
     return EnergySolution(
         temperature_K=temperature,
         fill_fraction=fill,
         dissipation_W_m2=phi_w_m2,
         power_loss_W=grid.integrate(phi_w_m2),
-        wall_heat_W=rho_cp_J_m3K * float(np.sum(wall * (temperature - t_wall))),
+        wall_heat_W=(rho_cp_J_m3K * float(np.sum(wall * (temperature - t_wall)))
+                     if wall_heat_transfer_W_m2K != 0.0 else 0.0),
         heat_carried_W=rho_cp_J_m3K * (heat_out - heat_in),
         leading_edge_inflow_m3_s=float(np.sum(inlet_in)),
         side_outflow_m3_s=float(np.sum(edge_out[:, 1:-1][[0, -1], :])),
