@@ -747,6 +747,19 @@ _SHARED: contextvars.ContextVar = contextvars.ContextVar("thrustdyn_shared_pool"
 
 
 @contextlib.contextmanager
+def _owned(pool: WorkerPool) -> Iterator[WorkerPool]:
+    """A pool of local processes closed when its block ends: its workers joined on a normal
+    exit, stopped at once on an exception or Ctrl-C (:func:`stop_pool`)."""
+    try:
+        yield pool
+    except BaseException:
+        stop_pool(pool.executor)
+        raise
+    else:
+        pool.executor.shutdown(wait=True)
+
+
+@contextlib.contextmanager
 def shared_pool(workers: int | None = None, warm: Callable[[], None] | None = None
                 ) -> Iterator[WorkerPool | None]:
     """One pool of local processes for every :func:`open_pool` inside that asks for the same
@@ -787,12 +800,8 @@ def shared_pool(workers: int | None = None, warm: Callable[[], None] | None = No
     pool = WorkerPool("processes", n, process_pool(n), f"{n} local processes", owned=True)
     token = _SHARED.set((pool, [warm] if warm is not None else []))
     try:
-        yield pool
-    except BaseException:
-        stop_pool(pool.executor)
-        raise
-    else:
-        pool.executor.shutdown(wait=True)
+        with _owned(pool):
+            yield pool
     finally:
         _SHARED.reset(token)
 
@@ -865,14 +874,9 @@ def open_pool(workers: int | None = None, dask: str | None = None, *,
             return
         if warm is not None:
             warm()  # the forked workers inherit it
-        pool = WorkerPool("processes", n, process_pool(n), f"{n} local processes", owned=True)
-        try:
+        with _owned(WorkerPool("processes", n, process_pool(n), f"{n} local processes",
+                               owned=True)) as pool:
             yield pool
-        except BaseException:
-            stop_pool(pool.executor)
-            raise
-        else:
-            pool.executor.shutdown(wait=True)
         return
     try:
         from distributed import Client, LocalCluster

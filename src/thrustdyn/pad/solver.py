@@ -834,13 +834,21 @@ def _viscosity_predictor(pb: _Problem, unk: _Unknowns, z, previous: _State | Non
     dp = rey.solve_free(-apply_operator(d_cond, rey.pressure_Pa))
     dr = unk.residual_change(previous, generalised_forces(pb.grid, dp))
     residual = unk.residual(previous) + dr
+    dz = _stale_newton_step(jacobian, residual)
+    return None if dz is None else z + dz
+
+
+def _stale_newton_step(jacobian, residual) -> np.ndarray | None:
+    """The step −J⁻¹·r of a Jacobian from another state (the chord step, the viscosity
+    predictor), or None where J is singular or the step is not finite or moves a scaled
+    unknown by more than 1 (the log of the film or a tilt over it: beyond a start's reach)."""
     try:
         dz = np.linalg.solve(jacobian, -residual)
     except np.linalg.LinAlgError:
         return None
     if not np.all(np.isfinite(dz)) or float(np.max(np.abs(dz))) > 1.0:
         return None
-    return z + dz
+    return dz
 
 
 CHORD_REDUCTION = 0.1
@@ -852,11 +860,8 @@ the converged state meets the same tolerances)."""
 def _chord_step(pb, unk: _Unknowns, z, residual, jacobian, temperature, contact, mu, rows=None):
     """(z, state) after a full step with a stale Jacobian, or None when it does not cut the
     residual by CHORD_REDUCTION (or fails)."""
-    try:
-        dz = np.linalg.solve(jacobian, -residual)
-    except np.linalg.LinAlgError:
-        return None
-    if not np.all(np.isfinite(dz)) or float(np.max(np.abs(dz))) > 1.0:
+    dz = _stale_newton_step(jacobian, residual)
+    if dz is None:
         return None
     trial = z + dz
     try:
