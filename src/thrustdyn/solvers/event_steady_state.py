@@ -11,7 +11,7 @@ Poincaré section, all positions and velocities over Ω, centred and scaled by t
 peak-to-peak) and classified by solvers.steady_state.classify_poincare_set: periodic of period
 k, quasi-periodic (a closed curve), or chaotic (a spread set with a positive largest Lyapunov
 exponent, estimated only where the section is not periodic: Benettin's two trajectories over
-one period each, solvers.steady_state.largest_lyapunov_exponent). The spectrum is that of an
+one period each, solvers.steady_state.lyapunov_estimate). The spectrum is that of an
 output c_o·x.
 
 It is the one-mass collar integration (studies.collar_motion, which integrates the rotor on its
@@ -28,7 +28,7 @@ import numpy as np
 from thrustdyn.errors import InputError
 from thrustdyn.solvers.event_integration import integrate_with_events
 from thrustdyn.solvers.steady_state import (
-    SteadyState, check_section_window, classify_section, largest_lyapunov_exponent,
+    SteadyState, check_section_window, classify_section, lyapunov_estimate,
     spectral_lines,
 )
 from thrustdyn.solvers.system import force_jumps, force_kinks
@@ -175,7 +175,7 @@ def event_steady_state(system, omega_rad_s: float, x0_m, v0_m_s, output=None,
         return np.concatenate(rr.final_state)
 
     def lyapunov():
-        return largest_lyapunov_exponent(step, np.concatenate([X[:, -1], V[:, -1]]), T,
+        return lyapunov_estimate(step, np.concatenate([X[:, -1], V[:, -1]]), T,
                                          int(lyapunov_periods), separation=1e-6,
                                          t0=float(t_eval[-1]),
                                          scale=np.concatenate([np.full(n, scale),

@@ -15,8 +15,9 @@ fixed point is recognised):
 - not settled: not periodic, λ₁ known and ≤ lyapunov_tol, and not a closed curve with
   |λ₁| ≤ lyapunov_tol: neither a torus nor chaos; where λ₁ < −lyapunov_tol nearby motions
   still converge, onto an attractor the window has not reached (a transient longer than the
-  window, or a period above k_max). Without λ₁ (nan) a spread set is called chaotic unless it
-  is a closed curve.
+  window, or a period above k_max); and any set that is not periodic where λ₁ is not
+  converged (below). Without λ₁ (nan) a spread set is called chaotic unless it is a closed
+  curve.
 
 A window of fewer than ``min_repeats``·k_max section points cannot resolve period k_max: an
 InputError.
@@ -24,6 +25,22 @@ InputError.
 Largest Lyapunov exponent (Benettin et al., Meccanica 15, 1980): two nearby trajectories, the
 separation renormalised to d_0 after each interval Δ; λ₁ = Σ ln(d_j/d_0)/(N·Δ). For a map with a
 known derivative, the tangent vector is iterated and renormalised instead.
+
+Convergence of λ₁. A finite-time estimate is a mean over its window; on an attractor the mean
+of the first half of the N intervals, λ_a (over the first ⌊N/2⌋ intervals), and that of the
+second half, λ_b, estimate the same λ₁, while on a transient (the separation growing near a
+saddle, then shrinking onto an attractor) they do not. The estimate is converged when
+
+    |λ_a − λ_b| ≤ max(LYAPUNOV_HALVES_REL·|λ₁|, LYAPUNOV_HALVES_EFOLDS/(N_h·Δ)),
+
+N_h = ⌊N/2⌋ the intervals of a half. The relative term with LYAPUNOV_HALVES_REL = 1/2 admits
+halves within half the exponent and of its sign (opposite signs give |λ_a − λ_b| ≥ 2|λ₁|); the
+absolute term admits halves whose total log-stretches differ by at most
+LYAPUNOV_HALVES_EFOLDS = 1 e-fold (the separation of a torus or a neutral direction fluctuates
+by a bounded factor, so its halves differ by O(1)/(N_h·Δ): λ₁ ≈ 0 is converged to the window's
+resolution). With N < 2 there are no halves: not converged. A non-periodic set with an
+unconverged λ₁ is "not settled" (``SteadyState.lyapunov_converged`` False), never chaotic or
+quasi-periodic.
 
 Spectral lines. The Hann-windowed DFT of a signal sampled over a whole number of forcing periods;
 a local maximum above ``floor``·(largest) is a line, its frequency and amplitude refined by
@@ -44,6 +61,12 @@ from thrustdyn.errors import InputError
 from thrustdyn.units import rad_s_to_hz
 
 STEADY_STATE_KINDS = ("periodic", "quasi-periodic", "chaotic", "not settled")
+LYAPUNOV_HALVES_REL = 0.5
+"""The halves' λ₁ estimates may differ by this fraction of |λ₁| [-] (module docstring): below 2,
+so that halves of opposite sign never pass on it."""
+LYAPUNOV_HALVES_EFOLDS = 1.0
+"""The halves' total log-stretches may differ by this many e-folds [-] (module docstring): the
+resolution of a finite-time λ₁ near 0."""
 LINE_KINDS = ("harmonic", "sub-harmonic", "other")
 
 
@@ -89,6 +112,12 @@ class SteadyState:
         (nan for a one-dimensional set).
     lines : tuple of SpectralLine
         The spectrum's lines, if a signal was given.
+    lyapunov_halves : tuple of float
+        (λ_a, λ_b): λ₁ over the first and the second half of its window, in the unit of
+        lyapunov_exponent ((nan, nan) if not estimated).
+    lyapunov_converged : bool
+        Whether λ₁ passed the halves test (module docstring); True where it was not needed or
+        not estimated. A non-periodic state with False is "not settled".
     """
 
     kind: str
@@ -97,6 +126,64 @@ class SteadyState:
     spread: float = 0.0
     curve_length_ratio: float = float("nan")
     lines: tuple = field(default=())
+    lyapunov_halves: tuple = (float("nan"), float("nan"))
+    lyapunov_converged: bool = True
+
+
+@dataclass(frozen=True)
+class LyapunovEstimate:
+    """A finite-time largest Lyapunov exponent and its convergence (module docstring).
+
+    Attributes
+    ----------
+    exponent : float
+        λ₁ over the whole window, per unit of the interval's time [1/s for a flow in seconds].
+    first_half : float
+        λ_a, over the first ⌊N/2⌋ intervals (same unit; nan for N < 2).
+    second_half : float
+        λ_b, over the remaining intervals (same unit; nan for N < 2).
+    spread : float
+        |λ_a − λ_b| (same unit; nan for N < 2).
+    converged : bool
+        spread ≤ max(LYAPUNOV_HALVES_REL·|λ₁|, LYAPUNOV_HALVES_EFOLDS/(⌊N/2⌋·Δ)).
+    n_intervals : int
+        N.
+    interval : float
+        Δ, in the time unit of step [s for a flow in seconds].
+    """
+
+    exponent: float
+    first_half: float
+    second_half: float
+    spread: float
+    converged: bool
+    n_intervals: int
+    interval: float
+
+
+def lyapunov_halves_converged(first_half: float, second_half: float, exponent: float,
+                              half_duration: float) -> bool:
+    """The halves test of a finite-time λ₁ (module docstring).
+
+    Parameters
+    ----------
+    first_half, second_half : float
+        λ_a, λ_b [1/s, or 1/iterate].
+    exponent : float
+        λ₁ over the whole window (same unit).
+    half_duration : float
+        N_h·Δ, the time of a half [s, or iterates], > 0.
+
+    Returns
+    -------
+    bool
+        False if any value is not finite.
+    """
+    vals = (first_half, second_half, exponent, half_duration)
+    if not all(np.isfinite(vals)) or not half_duration > 0:
+        return False
+    bound = max(LYAPUNOV_HALVES_REL * abs(exponent), LYAPUNOV_HALVES_EFOLDS / half_duration)
+    return bool(abs(first_half - second_half) <= bound)
 
 
 def _check_window(n_points: int, max_period: int, min_repeats: int):
@@ -164,7 +251,8 @@ def curve_length_ratio(points: np.ndarray) -> float:
 def classify_poincare_set(points: np.ndarray, max_period: int = 8,
                           lyapunov_exponent: float = float("nan"), tol: float = 1e-6,
                           lyapunov_tol: float = 0.01, curve_tol: float = 0.05,
-                          min_repeats: int = 4, lines: tuple = ()) -> SteadyState:
+                          min_repeats: int = 4, lines: tuple = (),
+                          lyapunov_converged: bool = True) -> SteadyState:
     """Periodic of period k, quasi-periodic, chaotic or not settled, from a Poincaré set (module
     docstring).
 
@@ -188,6 +276,9 @@ def classify_poincare_set(points: np.ndarray, max_period: int = 8,
         The window must hold min_repeats·k_max points.
     lines : tuple of SpectralLine
         Passed through to the result.
+    lyapunov_converged : bool
+        Whether lyapunov_exponent passed the halves test (module docstring); False makes a set
+        that is not periodic "not settled".
 
     Returns
     -------
@@ -207,6 +298,9 @@ def classify_poincare_set(points: np.ndarray, max_period: int = 8,
     if k:
         return SteadyState("periodic", k, lyapunov_exponent, spread, lines=tuple(lines))
     ratio = curve_length_ratio(P) if P.shape[1] >= 2 else float("nan")
+    if np.isfinite(lyapunov_exponent) and not lyapunov_converged:
+        return SteadyState("not settled", 0, lyapunov_exponent, spread, ratio, tuple(lines),
+                           lyapunov_converged=False)
     if np.isfinite(lyapunov_exponent) and lyapunov_exponent > lyapunov_tol:
         return SteadyState("chaotic", 0, lyapunov_exponent, spread, ratio, tuple(lines))
     known = bool(np.isfinite(lyapunov_exponent))
@@ -256,8 +350,9 @@ def classify_section(points: np.ndarray, max_period: int, periodic_tol: float,
     periodic_tol : float
         Relative periodicity tolerance.
     lyapunov : callable
-        () -> λ₁ [1/s], called only when the set does not repeat; a ThrustdynError from it
-        leaves λ₁ unknown (nan).
+        () -> LyapunovEstimate [1/s] (:func:`lyapunov_estimate`), called only when the set
+        does not repeat; a ThrustdynError from it leaves λ₁ unknown (nan). An unconverged
+        estimate makes the state "not settled".
     period_s : float
         The forcing period T [s] (λ₁·T is compared with the classifier's tolerance).
     lines : tuple of SpectralLine
@@ -266,27 +361,88 @@ def classify_section(points: np.ndarray, max_period: int, periodic_tol: float,
     Returns
     -------
     SteadyState
-        With λ₁ [1/s] (nan where the set repeats: not needed).
+        With λ₁ and its halves [1/s] (nan where the set repeats: not needed) and whether λ₁
+        converged.
     """
     from thrustdyn.errors import ThrustdynError
 
     state = classify_poincare_set(points, max_period, tol=periodic_tol)
-    lam = float("nan")
+    lam, halves, converged = float("nan"), (float("nan"), float("nan")), True
     if state.kind != "periodic":
         try:
-            lam = float(lyapunov())
+            est = lyapunov()
+            lam, halves, converged = (float(est.exponent),
+                                      (float(est.first_half), float(est.second_half)),
+                                      bool(est.converged))
         except ThrustdynError:
-            lam = float("nan")
+            lam, halves, converged = float("nan"), (float("nan"), float("nan")), True
         state = classify_poincare_set(points, max_period, lyapunov_exponent=lam * period_s,
-                                      tol=periodic_tol)
+                                      tol=periodic_tol, lyapunov_converged=converged)
     return SteadyState(state.kind, state.period, lam, state.spread, state.curve_length_ratio,
-                       tuple(lines))
+                       tuple(lines), halves, converged)
+
+
+def lyapunov_estimate(step: Callable, y0: np.ndarray, interval: float, n_intervals: int,
+                      separation: float = 1e-8, t0: float = 0.0,
+                      scale: np.ndarray | None = None) -> LyapunovEstimate:
+    """λ₁ by two nearby trajectories renormalised after each interval (Benettin et al. 1980),
+    with its halves and whether it converged (module docstring).
+
+    Parameters
+    ----------
+    step : callable
+        step(t, y, duration) -> y at t + duration (a flow), shape of y0.
+    y0 : numpy.ndarray
+        A point on (or near) the attractor.
+    interval : float
+        Renormalisation interval Δ (e.g. the forcing period [s]).
+    n_intervals : int
+        N ≥ 1 (N ≥ 2 for halves; N = 1 is never converged).
+    separation : float
+        d_0, relative to the scale of each coordinate.
+    t0 : float
+        Start time (the phase of the forcing).
+    scale : numpy.ndarray, optional
+        Scale of each coordinate (default max(|y0|, 1e-300)): distances are measured in y/scale.
+
+    Returns
+    -------
+    LyapunovEstimate
+        λ₁ per unit of interval's time [1/s for a flow in seconds].
+    """
+    y = np.asarray(y0, float).copy()
+    s = np.maximum(np.abs(y), 1e-300) if scale is None else np.asarray(scale, float)
+    d = np.zeros_like(y)
+    d[0] = 1.0
+    d *= separation
+    z = y + d * s
+    n = int(n_intervals)
+    stretch = np.empty(n)
+    t = float(t0)
+    for j in range(n):
+        y = step(t, y, interval)
+        z = step(t, z, interval)
+        t += interval
+        dz = (z - y) / s
+        dist = float(np.linalg.norm(dz))
+        stretch[j] = np.log(dist / separation)
+        z = y + dz * (separation / dist) * s
+    lam = float(np.sum(stretch) / (n * interval))
+    h = n // 2
+    if h < 1:
+        return LyapunovEstimate(lam, float("nan"), float("nan"), float("nan"), False, n,
+                                float(interval))
+    a = float(np.sum(stretch[:h]) / (h * interval))
+    b = float(np.sum(stretch[h:]) / ((n - h) * interval))
+    return LyapunovEstimate(lam, a, b, abs(a - b),
+                            lyapunov_halves_converged(a, b, lam, h * interval), n,
+                            float(interval))
 
 
 def largest_lyapunov_exponent(step: Callable, y0: np.ndarray, interval: float, n_intervals: int,
                               separation: float = 1e-8, t0: float = 0.0,
                               scale: np.ndarray | None = None) -> float:
-    """λ₁ by two nearby trajectories renormalised after each interval (Benettin et al. 1980).
+    """λ₁ alone: the exponent of :func:`lyapunov_estimate` (same parameters).
 
     Parameters
     ----------
@@ -303,30 +459,14 @@ def largest_lyapunov_exponent(step: Callable, y0: np.ndarray, interval: float, n
     t0 : float
         Start time (the phase of the forcing).
     scale : numpy.ndarray, optional
-        Scale of each coordinate (default max(|y0|, 1e-300)): distances are measured in y/scale.
+        Scale of each coordinate (default max(|y0|, 1e-300)).
 
     Returns
     -------
     float
         λ₁ per unit of interval's time [1/s for a flow in seconds].
     """
-    y = np.asarray(y0, float).copy()
-    s = np.maximum(np.abs(y), 1e-300) if scale is None else np.asarray(scale, float)
-    d = np.zeros_like(y)
-    d[0] = 1.0
-    d *= separation
-    z = y + d * s
-    total = 0.0
-    t = float(t0)
-    for _ in range(int(n_intervals)):
-        y = step(t, y, interval)
-        z = step(t, z, interval)
-        t += interval
-        dz = (z - y) / s
-        dist = float(np.linalg.norm(dz))
-        total += np.log(dist / separation)
-        z = y + dz * (separation / dist) * s
-    return total / (int(n_intervals) * interval)
+    return lyapunov_estimate(step, y0, interval, n_intervals, separation, t0, scale).exponent
 
 
 def largest_lyapunov_exponent_map(f: Callable, jacobian: Callable, x0, n_iterations: int,

@@ -38,7 +38,7 @@ from scipy.integrate import solve_ivp
 
 from thrustdyn.errors import ConvergenceError, InputError
 from thrustdyn.solvers.steady_state import SteadyState, check_section_window, \
-    classify_section, largest_lyapunov_exponent, spectral_lines
+    classify_section, lyapunov_estimate, spectral_lines
 from thrustdyn.units import rad_s_to_hz
 
 
@@ -520,7 +520,7 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
         return np.array([xs[-1], vs[-1]])
 
     def lyapunov():
-        return largest_lyapunov_exponent(step, np.array([x[-1], v[-1]]), T,
+        return lyapunov_estimate(step, np.array([x[-1], v[-1]]), T,
                                          int(lyapunov_periods), separation=1e-6,
                                          t0=float(t_eval[-1]),
                                          scale=np.array([scale, scale * W]))

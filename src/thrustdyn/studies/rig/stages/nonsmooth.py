@@ -115,7 +115,10 @@ class LiftOffMotion:
         st = r.state
         kind = f"periodic of period {st.period}" if st.kind == "periodic" else st.kind
         lam = ("" if not np.isfinite(st.lyapunov_exponent) else
-               f", largest Lyapunov exponent {st.lyapunov_exponent:.3g} 1/s")
+               f", largest Lyapunov exponent {st.lyapunov_exponent:.3g} 1/s" +
+               ("" if st.lyapunov_converged else
+                f" (not converged: {st.lyapunov_halves[0]:.3g} and "
+                f"{st.lyapunov_halves[1]:.3g} 1/s over the window's halves)"))
         lines = ", ".join(f"{ln.frequency_Hz:.1f} Hz ({ln.kind}, {m_to_um(ln.amplitude):.3g} µm)"
                           for ln in st.lines[:3])
         off = ("" if not np.isfinite(r.off_film_fraction) else
@@ -357,6 +360,16 @@ class NonsmoothData:
                            {"long_name": "period in forcing periods (0: not periodic)"}),
              "lyapunov_exponent": col([r.result.state.lyapunov_exponent for r in rows],
                                       {"units": "1/s", "long_name": "largest, nan: periodic"}),
+             "lyapunov_first_half": col([r.result.state.lyapunov_halves[0] for r in rows],
+                                        {"units": "1/s", "long_name": "largest, over the "
+                                         "first half of its window"}),
+             "lyapunov_second_half": col([r.result.state.lyapunov_halves[1] for r in rows],
+                                         {"units": "1/s", "long_name": "largest, over the "
+                                          "second half of its window"}),
+             "lyapunov_converged": col([int(r.result.state.lyapunov_converged) for r in rows],
+                                       {"units": "1", "long_name": "1: the halves agree "
+                                        "(solvers.steady_state), or not estimated; 0: not "
+                                        "converged, the state is not settled"}),
              "amplitude": col([m_to_um(r.result.amplitude_m) for r in rows],
                               {"units": "um", "long_name": "half peak-to-peak"}),
              "mean_position": col([m_to_um(r.result.mean_m) for r in rows], {"units": "um"}),

@@ -1,0 +1,94 @@
+"""The finite-time λ₁ says whether it converged (its two halves agree), and the classifier calls
+a non-periodic set with an unconverged λ₁ "not settled": a chaotic attractor (halves agree,
+chaotic), a trajectory leaving a saddle and settling onto a focus (halves of opposite sign, not
+settled, where the whole-window λ₁ > 0 alone would say chaos), and a torus (λ₁ = 0, halves
+agree, quasi-periodic)."""
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from thrustdyn.solvers.steady_state import (
+    LYAPUNOV_HALVES_EFOLDS, LYAPUNOV_HALVES_REL, classify_poincare_set, classify_section,
+    lyapunov_estimate, lyapunov_halves_converged,
+)
+
+
+def flow_step(rhs):
+    def step(t, y, d):
+        return solve_ivp(rhs, (t, t + d), y, method="DOP853", rtol=1e-10, atol=1e-12).y[:, -1]
+    return step
+
+
+def test_halves_test_constants_from_the_math():
+    # opposite signs never pass on the relative term: |a − b| ≥ 2|λ| > REL·|λ|
+    assert LYAPUNOV_HALVES_REL < 2.0
+    assert not lyapunov_halves_converged(3.0, -1.0, 1.0, half_duration=1e3)
+    assert lyapunov_halves_converged(0.9, 1.1, 1.0, half_duration=1.0)
+    # λ ≈ 0: halves within LYAPUNOV_HALVES_EFOLDS e-folds over a half pass
+    assert lyapunov_halves_converged(0.4 / 10.0, -0.4 / 10.0, 0.0, half_duration=10.0)
+    assert not lyapunov_halves_converged((LYAPUNOV_HALVES_EFOLDS + 0.1) / 10.0, 0.0,
+                                         (LYAPUNOV_HALVES_EFOLDS + 0.1) / 20.0, 10.0)
+    assert not lyapunov_halves_converged(float("nan"), 0.0, 0.0, 10.0)
+
+
+def test_ueda_chaotic_attractor_converged_halves_is_chaotic():
+    # x'' + 0.05 x' + x³ = 7.5 cos t (Ueda's chaotic attractor), strobed at t = 2πj
+    step = flow_step(lambda t, y: [y[1], -0.05 * y[1] - y[0] ** 3 + 7.5 * np.cos(t)])
+    T = 2 * np.pi
+    y = np.array([3.0, 4.0])
+    for _ in range(40):
+        y = step(0.0, y, T)
+    section = []
+    for _ in range(120):
+        y = step(0.0, y, T)
+        section.append(y)
+    est = lyapunov_estimate(step, y, T, 120, scale=np.ones(2))
+    assert est.converged and est.n_intervals == 120
+    assert est.first_half > 0 and est.second_half > 0
+    assert est.spread == pytest.approx(abs(est.first_half - est.second_half))
+    assert est.exponent == pytest.approx(0.5 * (est.first_half + est.second_half), rel=1e-12)
+    state = classify_section(np.array(section), 8, 1e-6, lambda: est, T)
+    assert state.kind == "chaotic" and state.lyapunov_converged
+    assert state.lyapunov_halves == (est.first_half, est.second_half)
+
+
+def test_trajectory_leaving_a_saddle_onto_a_focus_is_not_settled():
+    """x'' + 0.2 x' − x + x³ = 0 from (1e-6, 0): about 15 time units near the saddle at 0
+    (separation growing at λ_u = −0.1 + √1.01 ≈ 0.905), then a spiral into the well at x = 1
+    (decaying at −0.1). Over 30 unit intervals the whole-window λ₁ is positive (which alone
+    would be chaos), its halves of opposite sign: not converged, "not settled"."""
+    step = flow_step(lambda t, y: [y[1], -0.2 * y[1] + y[0] - y[0] ** 3])
+    y0 = np.array([1e-6, 0.0])
+    est = lyapunov_estimate(step, y0, 1.0, 30, scale=np.ones(2))
+    assert est.exponent > 0.05
+    assert est.first_half > 0.5 and est.second_half < 0.1
+    assert not est.converged
+    pts, y = [], y0
+    for _ in range(30):
+        y = step(0.0, y, 1.0)
+        pts.append(y)
+    pts = np.array(pts) + 2.0
+    # the whole-window exponent alone classifies the set as chaotic
+    assert classify_poincare_set(pts, 4, est.exponent, tol=1e-6).kind == "chaotic"
+    state = classify_section(pts, 4, 1e-6, lambda: est, 1.0)
+    assert state.kind == "not settled" and not state.lyapunov_converged
+    assert state.lyapunov_exponent == est.exponent
+    assert state.lyapunov_halves == (est.first_half, est.second_half)
+
+
+def test_torus_with_zero_exponent_still_quasi_periodic():
+    # a rigid rotation by 2π√2 per interval: separation conserved, λ₁ = 0 in both halves
+    c, s = np.cos(2 * np.pi * np.sqrt(2)), np.sin(2 * np.pi * np.sqrt(2))
+
+    def step(t, y, d):
+        return np.array([c * y[0] - s * y[1], s * y[0] + c * y[1]])
+
+    est = lyapunov_estimate(step, np.array([1.0, 0.0]), 1.0, 40, scale=np.ones(2))
+    assert est.converged
+    assert abs(est.first_half) < 1e-6 and abs(est.second_half) < 1e-6
+    j = np.arange(300)
+    phase = np.sqrt(2) * 2 * np.pi * j
+    circle = np.c_[np.sin(phase), 2 + np.cos(phase)]
+    state = classify_section(circle, 8, 1e-6, lambda: est, 1.0)
+    assert state.kind == "quasi-periodic" and state.lyapunov_converged
