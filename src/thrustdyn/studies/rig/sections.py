@@ -709,7 +709,8 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
         "started on that orbit (the next table, 'HB not resolved'): period-1, or period-k, "
         "quasi-periodic, chaotic or not settled '(time integration)' (not settled: not "
         "periodic and the largest Lyapunov exponent negative, so the motion still converges "
-        "at the end of the window: neither a torus nor chaos); `regime_method` in nonsmooth.nc "
+        "at the end of the window: neither a torus nor chaos; or that exponent not converged, "
+        "its estimates over the window's two halves disagreeing); `regime_method` in nonsmooth.nc "
         "says "
         "which regimes come from harmonic balance and which from time integration. Rows list only "
         "regimes other than period-1. "
@@ -722,7 +723,10 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
             st = r.result.state
             kind = f"periodic, period {st.period}" if st.kind == "periodic" else st.kind
             if np.isfinite(st.lyapunov_exponent):
-                kind += f" (λ₁ = {st.lyapunov_exponent:.3g} 1/s)"
+                kind += f" (λ₁ = {st.lyapunov_exponent:.3g} 1/s" + (
+                    ")" if st.lyapunov_converged else
+                    f", not converged: {st.lyapunov_halves[0]:.3g} and "
+                    f"{st.lyapunov_halves[1]:.3g} 1/s over the window's halves)")
             lrows.append([data.cases[r.case], f"{data.arrangements[r.arrangement]}, "
                           f"{r.flow_l_min:g} l/min, {r.load_kN:g} kN",
                           {"lift-off": "lifts off the film's end",
@@ -740,7 +744,8 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
             "on the film's end, or at the static position at a no-response point; the law's jumps at the sides' dry ends located as events, the "
             "rest on a jump held where both sides push at it; classified from the stroboscopic "
             "Poincaré set after the transient, the largest Lyapunov exponent estimated where "
-            "the set is not periodic within 4 forcing periods): per case the lift-off point "
+            "the set is not periodic within 4 forcing periods; not settled where its estimates over "
+            "the window's two halves disagree, solvers.steady_state): per case the lift-off point "
             "nearest the rig's supply at the lowest load, and every no-response point of a "
             "one-bearing case (the one-mass model there is the rotor on that law; with two "
             "bearings and the loader it is not, and such a point is not integrated).", lrows))
