@@ -21,8 +21,8 @@ def flow_step(rhs):
 
 
 def test_halves_test_constants_from_the_math():
-    # opposite signs never pass on the relative term: |a − b| ≥ 2|λ| > REL·|λ|
-    assert LYAPUNOV_HALVES_REL < 2.0
+    # opposite signs never pass on the relative term: |a − b| = |a| + |b| ≥ |λ| > REL·|λ|
+    assert LYAPUNOV_HALVES_REL < 1.0
     assert not lyapunov_halves_converged(3.0, -1.0, 1.0, half_duration=1e3)
     assert lyapunov_halves_converged(0.9, 1.1, 1.0, half_duration=1.0)
     # λ ≈ 0: halves within LYAPUNOV_HALVES_EFOLDS e-folds over a half pass

@@ -34,8 +34,8 @@ saddle, then shrinking onto an attractor) they do not. The estimate is converged
     |λ_a − λ_b| ≤ max(LYAPUNOV_HALVES_REL·|λ₁|, LYAPUNOV_HALVES_EFOLDS/(N_h·Δ)),
 
 N_h = ⌊N/2⌋ the intervals of a half. The relative term with LYAPUNOV_HALVES_REL = 1/2 admits
-halves within half the exponent and of its sign (opposite signs give |λ_a − λ_b| ≥ 2|λ₁|); the
-absolute term admits halves whose total log-stretches differ by at most
+halves within half the exponent and of its sign (opposite signs give |λ_a − λ_b| = |λ_a| + |λ_b|
+≥ |λ₁|, λ₁ being a weighted mean of the halves); the absolute term admits halves whose total log-stretches differ by at most
 LYAPUNOV_HALVES_EFOLDS = 1 e-fold (the separation of a torus or a neutral direction fluctuates
 by a bounded factor, so its halves differ by O(1)/(N_h·Δ): λ₁ ≈ 0 is converged to the window's
 resolution). With N < 2 there are no halves: not converged. A non-periodic set with an
@@ -62,7 +62,7 @@ from thrustdyn.units import rad_s_to_hz
 
 STEADY_STATE_KINDS = ("periodic", "quasi-periodic", "chaotic", "not settled")
 LYAPUNOV_HALVES_REL = 0.5
-"""The halves' λ₁ estimates may differ by this fraction of |λ₁| [-] (module docstring): below 2,
+"""The halves' λ₁ estimates may differ by this fraction of |λ₁| [-] (module docstring): below 1,
 so that halves of opposite sign never pass on it."""
 LYAPUNOV_HALVES_EFOLDS = 1.0
 """The halves' total log-stretches may differ by this many e-folds [-] (module docstring): the
