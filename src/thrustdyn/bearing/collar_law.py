@@ -402,10 +402,7 @@ class CollarFilmLaw:
         Q : (3, S); dQ/dq : (3, 3, S); dQ/dq̇ : (3, 3, S). The restoring stiffness and
         damping are K = −dQ/dq, C = −dQ/dq̇.
         """
-        q = np.asarray(q, dtype=float)
-        single = q.ndim == 1
-        q2 = q.reshape(3, -1)
-        qd = np.zeros_like(q2) if qdot is None else np.asarray(qdot, dtype=float).reshape(3, -1)
+        q2, qd, single = _pose_samples(q, qdot)
         if self.coupling:
             Q, J, D = self._coupled(q2, qd)
         else:
@@ -432,11 +429,9 @@ class CollarFilmLaw:
         """
         if not (self.coupling and self.tilt_damping):
             return self.generalised_forces(q, qdot)[0]
-        q = np.asarray(q, dtype=float)
-        q2 = q.reshape(3, -1)
-        qd = np.zeros_like(q2) if qdot is None else np.asarray(qdot, dtype=float).reshape(3, -1)
+        q2, qd, single = _pose_samples(q, qdot)
         Q = self._coupled(q2, qd, jacobians=False)[0]
-        return Q[:, 0] if q.ndim == 1 else Q
+        return Q[:, 0] if single else Q
 
     def _coupled(self, q2, qd, jacobians: bool = True):
         s_dir, s_rev = self.pad_positions(q2)
@@ -762,3 +757,12 @@ def collar_coefficients(bearing, law: CollarFilmLaw, x_m: float, frequency_rad_s
     return CollarCoefficients(frequency_rad_s=omega, stiffness_N_m=np.moveaxis(Z.real, 0, -1),
                               damping_N_s_m=np.moveaxis(damping, 0, -1), x_m=float(x_m),
                               tilt_rad=(float(tilt_rad[0]), float(tilt_rad[1])))
+
+
+def _pose_samples(q, qdot):
+    """Poses and rates as (3, S) samples, and whether one pose (3,) was given: (q2, qd,
+    single); rates default to zero."""
+    q = np.asarray(q, dtype=float)
+    q2 = q.reshape(3, -1)
+    qd = np.zeros_like(q2) if qdot is None else np.asarray(qdot, dtype=float).reshape(3, -1)
+    return q2, qd, q.ndim == 1

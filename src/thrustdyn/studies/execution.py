@@ -165,8 +165,8 @@ def collection_paused():
             gc.enable()
 
 
-def warm_imports() -> None:
-    """Import, in this process, every module a point's computation needs.
+def warm_imports(extra: tuple[str, ...] = ()) -> None:
+    """Import, in this process, every module a point's computation needs, and ``extra``.
 
     Called before a pool of forked workers starts (local processes, the LocalCluster's
     workers), so that they inherit the modules instead of each importing them on its first
@@ -179,6 +179,12 @@ def warm_imports() -> None:
     scheduler and nannies in this process allocate enough for a few full collections during
     a run, 0.3 s of CPU on the 16-point grid otherwise (measured by the collector's
     callbacks), and a forked worker's collections would also copy the inherited pages.
+
+    Parameters
+    ----------
+    extra : tuple of str, optional
+        More modules the caller's tasks use (e.g. the main job's,
+        ``studies.rig.simulation.TASK_MODULES``).
     """
     import gc
     import importlib
@@ -199,7 +205,7 @@ def warm_imports() -> None:
                      # that imports it in its first task hangs (measured: a study's shared
                      # side tables on a LocalCluster)
                      "thrustdyn.pad.solver", "thrustdyn.pad.energy", "thrustdyn.pad.dynamics",
-                     "thrustdyn.pad.perturbation", "thrustdyn.pad.housing"):
+                     "thrustdyn.pad.perturbation", "thrustdyn.pad.housing") + tuple(extra):
             importlib.import_module(name)
         try:  # xarray asks dask for its scheduler on every NetCDF write (imports it if it can)
             importlib.import_module("dask.base")

@@ -53,16 +53,8 @@ TASK_MODULES = ("thrustdyn.pad.solver", "thrustdyn.pad.energy", "thrustdyn.pad.h
                 "thrustdyn.models.axial", "thrustdyn.models.pad_stability.maps",
                 "scipy.interpolate")
 """Modules the run's parallel tasks use (bearing side runs, sweep points, stability-map rows):
-imported before the run's pool forks (:func:`warm_task_imports`)."""
-
-
-def warm_task_imports() -> None:
-    """Import :data:`TASK_MODULES` in this process (the run's pool workers, forked after it,
-    inherit them instead of each importing them in its first task)."""
-    import importlib
-
-    for name in TASK_MODULES:
-        importlib.import_module(name)
+imported before the run's pool forks, with a study point's
+(``studies.execution.warm_imports(TASK_MODULES)``)."""
 
 
 class RigSimulation:
@@ -536,7 +528,10 @@ class RigSimulation:
         dict of str to StageResult
             In STAGES order.
         """
+        from functools import partial
+
         from thrustdyn.processes import shared_pool
+        from thrustdyn.studies.execution import warm_imports
 
         chosen = check_stages(stages)
         for stale in ("report.md", "report.html"):  # never leave a report of another run
@@ -544,7 +539,7 @@ class RigSimulation:
         try:
             # one pool of local processes for every stage's parallel work: its workers fork
             # once, from this process with the tasks' modules imported
-            with shared_pool(self.workers, warm=warm_task_imports):
+            with shared_pool(self.workers, warm=partial(warm_imports, TASK_MODULES)):
                 for name in chosen:
                     getattr(self, name)()
         except KeyboardInterrupt as interrupt:
