@@ -72,7 +72,8 @@ class InverseSquareBearing:
     def side_damping(self, h_m):
         """One side's damping C(h) = C0·(h0/h)³ [N·s/m] and dC/dh [N·s/m²] at its film h [m]."""
         h = np.asarray(h_m, dtype=float)
-        c = self.reference_damping_N_s_m * (self.reference_film_m / h) ** 3
+        r = self.reference_film_m / h
+        c = self.reference_damping_N_s_m * (r * r * r)  # as force_and_damping: r·r·r, not pow
         return c, -3.0 * c / h
 
     def side_laws(self):
@@ -94,10 +95,22 @@ class InverseSquareBearing:
 
     def force_and_damping(self, x_m):
         """F(x) [N], dF/dx [N/m], C(x) [N·s/m], dC/dx [N·s/m²] in one evaluation: the numbers
-        of :meth:`force` and :meth:`damping` (the same side formulas on both films at once)."""
-        h1, h2 = self._films(x_m)
-        h = np.stack([h1, h2])
-        (w, dw), (c, dc) = self.side_load(h), self.side_damping(h)
+        of :meth:`force` and :meth:`damping` (the same side formulas on both films at once,
+        the films' check on the films themselves: cl − x > 0 exactly when x < cl)."""
+        x = np.asarray(x_m, dtype=float)
+        h = np.empty((2,) + x.shape)
+        h[0] = x
+        np.subtract(self.clearance_m, x, out=h[1])
+        bad = h.min()
+        if not bad > 0:
+            raise FilmClosureError("film thickness [m]", float(bad), 0.0,
+                                   f"collar position outside (0, {self.clearance_m:g}) m")
+        r = self.reference_film_m / h
+        r2 = r * r
+        w = self.reference_load_N * r2
+        c = self.reference_damping_N_s_m * (r2 * r)  # r·r·r: a tenth of pow's cost
+        dw = -2.0 * w / h
+        dc = -3.0 * c / h
         return w[0] - w[1], dw[0] + dw[1], c[0] + c[1], dc[0] - dc[1]
 
     def side_films(self, x_m) -> np.ndarray:

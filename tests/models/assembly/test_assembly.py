@@ -335,3 +335,43 @@ def test_films_evaluate_a_law_by_its_fused_call_to_the_same_numbers():
     for a, b in zip(assembled(law).internal_force(z, zd),
                     assembled(TwoCalls(law)).internal_force(z, zd)):
         np.testing.assert_array_equal(a, b)
+
+
+@pytest.mark.parametrize("collar_on_coordinate", [True, False])
+def test_one_coordinate_films_take_the_general_assembly_numbers(collar_on_coordinate):
+    """A one-coordinate assembly of films alone (the one-mass model) takes a shorter path
+    (``_one_coordinate_film_force``); it gives the general path's forces and Jacobians, bit
+    for bit, with the housings held moving (film rates) and with the coordinate on the pads'
+    side (d = −1), and its Jacobians are those of central differences."""
+    law = InverseSquareBearing.from_centred_stiffness(260e-6, 5e7, 3e3)
+    cl = law.clearance_m
+    a, b = ("housing 0", "shaft") if collar_on_coordinate else ("shaft", "housing 0")
+
+    def assembled(general):
+        elements = [point_mass("shaft", 213.0), AxialFilm(a, b, law, 0.4 * cl, 1),
+                    AxialFilm("housing 1", "shaft", law, 0.55 * cl, -1)]
+        asm = Assembly(["shaft", "housing 0", "housing 1"], elements, coordinates=[("shaft",)])
+        if general:
+            asm.__dict__["_films_on_one"] = None  # the general path of internal_force
+        return asm
+
+    fast, general = assembled(False), assembled(True)
+    assert fast._films_on_one is not None
+    rng = np.random.default_rng(7)
+    z = 15e-6 * rng.normal(size=(1, 13))
+    zd = 1e-3 * rng.normal(size=(1, 13))
+    positions = np.zeros(4)
+    positions[1:3] = [3e-6, -2e-6]
+    held = fast.held_state(positions, np.array([0.0, 2e-4, -1e-4, 0.0]))
+    for h in (None, held):
+        for x, y in zip(fast.internal_force(z, zd, h), general.internal_force(z, zd, h)):
+            assert x.shape == y.shape
+            np.testing.assert_array_equal(x, y)
+    e = 1e-10
+    f, dfdz, dfdv = fast.internal_force(z, zd, held)
+    np.testing.assert_allclose(dfdz[0, 0], (fast.internal_force(z + e, zd, held)[0][0]
+                                            - fast.internal_force(z - e, zd, held)[0][0]) / (2 * e),
+                               rtol=1e-6)
+    np.testing.assert_allclose(dfdv[0, 0], (fast.internal_force(z, zd + e, held)[0][0]
+                                            - fast.internal_force(z, zd - e, held)[0][0]) / (2 * e),
+                               rtol=1e-6)

@@ -376,6 +376,8 @@ class Assembly:
             (n, n, N) [N/m], [N·s/m].
         """
         held = self.held if held is None else held
+        if self._films_on_one is not None:
+            return self._one_coordinate_film_force(z, zd, held)
         n, n_samples = z.shape
         with_linear = linear and self._has_linear
         if with_linear:
@@ -426,6 +428,43 @@ class Assembly:
         return f, dfdz, dfdv
 
     @cached_property
+    def _films_on_one(self):
+        """(s, unit) for an assembly of one free coordinate acted on by 1-DOF films alone (no
+        linear part, collars or springs: the one-mass model), s the films' orientations as a
+        column (n_films, 1) and unit whether every film's collar is that coordinate (d_j = 1),
+        else None: :meth:`internal_force` then takes :meth:`_one_coordinate_film_force`."""
+        if (self.n_dof != 1 or not self._laws or self.collars or self._cubic
+                or self._has_linear or not np.all(np.abs(self.d) == 1.0)):
+            return None
+        return self._s[:, None].copy(), bool(np.all(self.d == 1.0))
+
+    def _one_coordinate_film_force(self, z, zd, held: HeldState):
+        """:meth:`internal_force` of a one-coordinate assembly of 1-DOF films, each moved by
+        the coordinate (d_j = ±1): the same numbers with fewer array operations.
+
+        x_j = s_j·d_j·z + a_j, w_j = d_j·z' (+ the held rates), g_j = C_j·w_j − s_j·F_j;
+        f = Σ_j d_j·g_j, ∂f/∂z = Σ_j (s_j·C'_j·w_j − F'_j), ∂f/∂z' = Σ_j C_j (d_j² = 1), every
+        film law evaluated once on all samples (:meth:`_film_laws`).
+        """
+        s, unit = self._films_on_one
+        if unit:
+            xf = s * z + _columns(held.film_offsets)
+            w = zd
+        else:
+            d = self.d
+            xf = self.sd @ z + _columns(held.film_offsets)
+            w = d @ zd
+        if held.film_rates is not None:
+            w = w + _columns(held.film_rates)
+        F, dF, C_f, dC = self._film_laws(xf)
+        g = C_f * w - s * F
+        n_samples = z.shape[1]
+        f = g.sum(axis=0, keepdims=True) if unit else self.d.T @ g
+        dfdz = ((s * dC) * w - dF).sum(axis=0).reshape(1, 1, n_samples)
+        dfdv = C_f.sum(axis=0).reshape(1, 1, n_samples)
+        return f, dfdz, dfdv
+
+    @cached_property
     def _zero_matrix(self) -> np.ndarray:
         """The (n, n) zero stiffness and damping of an assembly without a linear part."""
         return np.zeros((self.n_dof, self.n_dof))
@@ -462,9 +501,12 @@ class Assembly:
                         dy[2::4] - dy[3::4])
         if len(self._films_by_law) == 1:  # one law object for every film: no scatter
             x = xf.ravel()
-            return tuple(np.reshape(v, xf.shape) if np.shape(v) == x.shape else
-                         np.broadcast_to(v, x.shape).reshape(xf.shape)
-                         for v in _law_values(self._films_by_law[0][0], x))
+            shape = xf.shape
+            F, dF, C, dC = _law_values(self._films_by_law[0][0], x)
+            if (type(F) is type(dF) is type(C) is type(dC) is np.ndarray
+                    and F.shape == dF.shape == C.shape == dC.shape == x.shape):
+                return F.reshape(shape), dF.reshape(shape), C.reshape(shape), dC.reshape(shape)
+            return tuple(np.broadcast_to(v, x.shape).reshape(shape) for v in (F, dF, C, dC))
         out = np.empty((4,) + xf.shape)
         for law, rows in self._films_by_law:
             x = xf[rows].ravel()  # films of one law object: one call on all their positions

@@ -374,6 +374,9 @@ class OneMassAxialModel:
 
     def internal_force(self, x, v):
         """f = −Σ s_i·[F_i(x_i) − C_i(x_i)·x_i'] and its Jacobians (protocol shapes)."""
+        if (type(x) is np.ndarray and type(v) is np.ndarray and x.ndim == 2
+                and x.shape == v.shape and x.dtype == v.dtype == np.float64):
+            return self._assembly.internal_force(x, v, self._held_rest)  # (1, N): the AFT's
         return self._forces_held(np.asarray(x, float), np.asarray(v, float), self._held_rest)
 
     @cached_property
