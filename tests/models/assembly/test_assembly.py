@@ -338,11 +338,13 @@ def test_films_evaluate_a_law_by_its_fused_call_to_the_same_numbers():
 
 
 @pytest.mark.parametrize("collar_on_coordinate", [True, False])
-def test_one_coordinate_films_take_the_general_assembly_numbers(collar_on_coordinate):
+@pytest.mark.parametrize("n_films", [2, 3])
+def test_one_coordinate_films_take_the_general_assembly_numbers(collar_on_coordinate, n_films):
     """A one-coordinate assembly of films alone (the one-mass model) takes a shorter path
     (``_one_coordinate_film_force``); it gives the general path's forces and Jacobians, bit
-    for bit, with the housings held moving (film rates) and with the coordinate on the pads'
-    side (d = −1), and its Jacobians are those of central differences."""
+    for bit, with the housings held moving (film rates), with the coordinate on the pads'
+    side (d = −1) and with two or three films, and its Jacobians are those of central
+    differences."""
     law = InverseSquareBearing.from_centred_stiffness(260e-6, 5e7, 3e3)
     cl = law.clearance_m
     a, b = ("housing 0", "shaft") if collar_on_coordinate else ("shaft", "housing 0")
@@ -350,6 +352,8 @@ def test_one_coordinate_films_take_the_general_assembly_numbers(collar_on_coordi
     def assembled(general):
         elements = [point_mass("shaft", 213.0), AxialFilm(a, b, law, 0.4 * cl, 1),
                     AxialFilm("housing 1", "shaft", law, 0.55 * cl, -1)]
+        if n_films == 3:
+            elements.append(AxialFilm(GROUND, "shaft", law, 0.5 * cl, -1, "third"))
         asm = Assembly(["shaft", "housing 0", "housing 1"], elements, coordinates=[("shaft",)])
         if general:
             asm.__dict__["_films_on_one"] = None  # the general path of internal_force

@@ -459,6 +459,11 @@ class Assembly:
         F, dF, C_f, dC = self._film_laws(xf)
         g = C_f * w - s * F
         n_samples = z.shape[1]
+        if len(s) == 2:  # two films (the one-mass model's two bearings): one addition each
+            f = (g[0] + g[1])[None] if unit else self.d.T @ g
+            k = (s * dC) * w - dF
+            return (f, (k[0] + k[1]).reshape(1, 1, n_samples),
+                    (C_f[0] + C_f[1]).reshape(1, 1, n_samples))
         f = g.sum(axis=0, keepdims=True) if unit else self.d.T @ g
         dfdz = ((s * dC) * w - dF).sum(axis=0).reshape(1, 1, n_samples)
         dfdv = C_f.sum(axis=0).reshape(1, 1, n_samples)
