@@ -65,3 +65,40 @@ def test_a_map_of_two_bearings_takes_a_bearing_swept_at_another_case_clearance()
     }
     assert _shared_states(specs, "both") == ["alone_2"]
     assert _shared_states(specs, "alone_2") == []
+
+
+def _cheap_bearing(clearance_um, speed_rpm=14000.0):
+    return build_bearing("decamillo-2", clearance_um=clearance_um, speed_rpm=speed_rpm,
+                         inlet_temperature_C=55.0,
+                         pad_options=PadSolverOptions(n_r=7, n_theta=9, thermal=False))
+
+
+def test_a_map_row_takes_the_nominal_state_it_would_solve_again_to_the_same_bits():
+    """The first point of a (load, clearance) row at zero load is the symmetric state the
+    nominal analysis of the same bearing solved cold: the map takes it (no pad solve) and
+    gives the same bits as the map that solves it itself (a second path); a nominal at another
+    clearance, or at a load, gives nothing."""
+    from thrustdyn.models.pad_stability import shaft_pad_stability, stability_map
+    from thrustdyn.studies.rig.stages.stability import _nominal_states
+
+    first = ("clearance_m", [430e-6, 600e-6])
+    second = ("load_N", [0.0, 2e3])
+    mass = 200.0
+    at_600 = {"b": _cheap_bearing(600.0)}
+    nominal = shaft_pad_stability(at_600, rotor_mass_kg=mass, load_N=0.0)
+    map_bearing = {"b": _cheap_bearing(430.0)}
+    known = _nominal_states(map_bearing, first, second, {}, [(at_600, nominal)])
+    assert list(known) == [(1, 0)] and known[(1, 0)]["b"] is nominal.operating_points["b"]
+    loaded = shaft_pad_stability(at_600, rotor_mass_kg=mass, load_N=2e3)
+    assert _nominal_states(map_bearing, first, second, {}, [(at_600, loaded)]) == {}
+    other_speed = {"b": _cheap_bearing(600.0, speed_rpm=9000.0)}
+    assert _nominal_states(map_bearing, first, second, {},
+                           [(other_speed, shaft_pad_stability(other_speed, rotor_mass_kg=mass,
+                                                              load_N=0.0))]) == {}
+    states = [[known.get((i, j)) for j in range(2)] for i in range(2)]
+    taken = stability_map(map_bearing, first, second, workers=1, static_states=states,
+                          rotor_mass_kg=mass)
+    solved = stability_map(map_bearing, first, second, workers=1, rotor_mass_kg=mass)
+    assert taken.solved.all() and solved.solved.all()
+    for name in ("frequency_Hz", "damping_ratio", "growth_rate_1_s", "kind"):
+        np.testing.assert_array_equal(getattr(taken, name), getattr(solved, name))

@@ -15,7 +15,9 @@ stage draws them (``stability_map(row_curves=...)``; the same state within the N
 tolerances, a third of the pad solves), else from the side tables the stage draws at another
 clearance of the same bearing, on this float (a side's W(s) does not depend on the float),
 when every load of the map has its equilibrium inside them; other rows start from their
-neighbours.
+neighbours. The first point of a row whose static state a nominal analysis already solved to
+the same bits (the same bearing at zero load, one cold pad solve) takes that state
+(``_nominal_states``).
 """
 
 from __future__ import annotations
@@ -285,6 +287,7 @@ def compute(sim) -> StabilityData:
     keys: dict = {}
     specs: dict = {}  # map key -> (bearings, first, second, extra, fixed tag)
     nominals: dict = {}  # (bearings, load) -> the nominal point's result
+    solved = []  # (bearings, result) of each nominal analysis
     cases = []
     for study in TABLE4_STUDIES:
         sc = sim.sweep_case(study)
@@ -297,6 +300,7 @@ def compute(sim) -> StabilityData:
         if point not in nominals:
             nominals[point] = shaft_pad_stability(bearings, load_N=kn_to_n(op.static_load_kN),
                                                   **options)
+            solved.append((bearings, nominals[point]))
         nominal = nominals[point]
         clearance = sc.bearings[0].clearance_um
         grids = {
@@ -321,7 +325,7 @@ def compute(sim) -> StabilityData:
                                    op.speed_rpm, op.inlet_temperature_C, op.static_load_kN,
                                    nominal, names["load_clearance"],
                                    names["temperature_speed"], supply_text(sc)))
-    maps = _maps(sim, specs, options)
+    maps = _maps(sim, specs, options, solved)
     return StabilityData(tuple(cases), {key: maps[key] for key in specs}, mass, s)
 
 
@@ -369,13 +373,61 @@ def _shared_states(specs, key) -> list[str]:
     return out
 
 
-def _maps(sim, specs, options) -> dict:
+def _symmetric_cold(bearing, load_N: float) -> bool:
+    """Whether a static state of ``bearing`` at ``load_N`` solved without a start is one cold
+    pad solve at h = cl/2 (identical sides at zero thrust on rigid pivots,
+    ``solve_operating_point``): the state a map's first point of a row also solves cold,
+    whatever its row's curves (their films are not used there), to the same bits."""
+    from thrustdyn.models.pad_stability.operating_point import RigidPivot, effective_pivot
+
+    return (load_N == 0.0 and bearing.identical_sides
+            and isinstance(effective_pivot(bearing, None), RigidPivot))
+
+
+def _nominal_states(bearings, first, second, extra, nominals) -> dict:
+    """{(i, 0): {name: OperatingPoint}}: the static states of the nominal analyses that the
+    first point of a map's row would solve again to the same bits.
+
+    ``nominals``: (bearings by name, ShaftPadStabilityResult) of each nominal analysis. A
+    map's bearing at the first point of row i (j = 0: no neighbour's start) takes the static
+    state of a nominal bearing whose every input is its own (pads, clearance, oil, operating
+    point, options: :func:`_key`) at the same load, when that state is the symmetric one
+    both solve cold (:func:`_symmetric_cold`)."""
+    from thrustdyn.models.pad_stability.maps import BEARING_PARAMETERS
+
+    def fields(b):
+        return (b.clearance_m, b.speed_rad_s, b.inlet_temperature_K)
+
+    candidates = [(fields(solved[name]), op.load_N, solved[name], op)
+                  for solved, result in nominals
+                  for name, op in result.operating_points.items()
+                  if not op.thermal_perturbation and _symmetric_cold(solved[name], op.load_N)]
+    if not candidates:
+        return {}
+    (n1, v1), (n2, v2) = first, second
+    found = {}
+    for i, a in enumerate(v1):
+        values = {n1: float(a), n2: float(v2[0])}
+        load = values.get("load_N", float(extra.get("load_N", 0.0)))
+        changes = {k: v for k, v in values.items() if k in BEARING_PARAMETERS}
+        for name, bearing in bearings.items():
+            point = bearing.with_changes(**changes) if changes else bearing
+            for at, op_load, nominal, op in candidates:
+                # the floats first: the inputs' text only for a bearing at the same point
+                if at == fields(point) and op_load == load and _same(point, nominal):
+                    found.setdefault((i, 0), {})[name] = op
+                    break
+    return found
+
+
+def _maps(sim, specs, options, nominals=()) -> dict:
     """Every map of ``specs`` (key -> (bearings, first, second, extra, tag)): the maps of one
     bearing first, those whose bearing is installed in a map of several keeping their static
     states; a map of several bearings then takes those states as they are
     (``stability_map(static_states=...)``) and solves only the bearings no map of their own
     has: the same states as solving them there (a third of the rig's pad solves of the
-    (load, clearance) maps)."""
+    (load, clearance) maps). A point whose static state a nominal analysis (``nominals``)
+    already solved to the same bits takes it too (:func:`_nominal_states`)."""
     from thrustdyn.bearing.parallel import parallel_scope
     from thrustdyn.models.pad_stability import stability_map
     from thrustdyn.processes import open_pool
@@ -387,19 +439,23 @@ def _maps(sim, specs, options) -> dict:
     # one pool for every map's rows: its workers start once, not once per map
     with open_pool(sim.workers) as pool, parallel_scope(pool):
         for key in order:
-            maps[key] = _map(sim, specs, key, shared, donors, maps, options, stability_map)
+            maps[key] = _map(sim, specs, key, shared, donors, maps, options, stability_map,
+                             nominals)
     return maps
 
 
-def _map(sim, specs, key, shared, donors, maps, options, stability_map):
+def _map(sim, specs, key, shared, donors, maps, options, stability_map, nominals=()):
     """The map ``key`` of :func:`_maps`, taking its static states from the maps of ``maps``
-    that ``shared[key]`` names, keeping its own when ``donors`` holds it."""
+    that ``shared[key]`` names and from the nominal analyses (:func:`_nominal_states`),
+    keeping its own when ``donors`` holds it."""
     bearings, first, second, extra, (kind, _) = specs[key]
     rows = _run_curves(sim, bearings, first, second[1]) if kind == "load_clearance" else None
+    known = _nominal_states(bearings, first, second, extra, nominals)
     states = None
-    if shared[key]:
-        states = [[{name: op for other in shared[key]
-                    for name, op in (maps[other].operating_points[i][j] or {}).items()}
+    if shared[key] or known:
+        states = [[{**{name: op for other in shared[key]
+                       for name, op in (maps[other].operating_points[i][j] or {}).items()},
+                    **known.get((i, j), {})}
                    or None for j in range(len(second[1]))] for i in range(len(first[1]))]
     return stability_map(bearings, first, second, workers=sim.workers,
                          progress=sim.progress, row_curves=rows, static_states=states,
