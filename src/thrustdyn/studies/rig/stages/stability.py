@@ -373,35 +373,40 @@ def _shared_states(specs, key) -> list[str]:
     return out
 
 
-def _symmetric_cold(bearing, load_N: float) -> bool:
+def _symmetric_cold(bearing, load_N: float, pivot=None) -> bool:
     """Whether a static state of ``bearing`` at ``load_N`` solved without a start is one cold
-    pad solve at h = cl/2 (identical sides at zero thrust on rigid pivots,
-    ``solve_operating_point``): the state a map's first point of a row also solves cold,
-    whatever its row's curves (their films are not used there), to the same bits."""
+    pad solve at h = cl/2 (identical sides at zero thrust on rigid pivots, ``pivot`` the
+    analysis' override or None: ``solve_operating_point``): the state a map's first point of
+    a row also solves cold, whatever its row's curves (their films are not used there), to
+    the same bits."""
     from thrustdyn.models.pad_stability.operating_point import RigidPivot, effective_pivot
 
     return (load_N == 0.0 and bearing.identical_sides
-            and isinstance(effective_pivot(bearing, None), RigidPivot))
+            and isinstance(effective_pivot(bearing, pivot), RigidPivot))
 
 
-def _nominal_states(bearings, first, second, extra, nominals) -> dict:
+def _nominal_states(bearings, first, second, extra, nominals, options=None) -> dict:
     """{(i, 0): {name: OperatingPoint}}: the static states of the nominal analyses that the
     first point of a map's row would solve again to the same bits.
 
-    ``nominals``: (bearings by name, ShaftPadStabilityResult) of each nominal analysis. A
-    map's bearing at the first point of row i (j = 0: no neighbour's start) takes the static
-    state of a nominal bearing whose every input is its own (pads, clearance, oil, operating
-    point, options: :func:`_key`) at the same load, when that state is the symmetric one
-    both solve cold (:func:`_symmetric_cold`)."""
+    ``nominals``: (bearings by name, ShaftPadStabilityResult) of each nominal analysis, made
+    with the map's ``options`` (``shaft_pad_stability`` keywords). A map's bearing at the
+    first point of row i (j = 0: no neighbour's start) takes the static state of a nominal
+    bearing whose every input is its own (pads, clearance, oil, operating point, options:
+    :func:`_key`) at the same load, when that state is the symmetric one both solve cold
+    (:func:`_symmetric_cold`)."""
     from thrustdyn.models.pad_stability.maps import BEARING_PARAMETERS
 
     def fields(b):
         return (b.clearance_m, b.speed_rad_s, b.inlet_temperature_K)
 
+    options = options or {}
+    pivot, thermal = options.get("pivot"), bool(options.get("thermal_perturbation", False))
     candidates = [(fields(solved[name]), op.load_N, solved[name], op)
                   for solved, result in nominals
                   for name, op in result.operating_points.items()
-                  if not op.thermal_perturbation and _symmetric_cold(solved[name], op.load_N)]
+                  if op.thermal_perturbation == thermal
+                  and _symmetric_cold(solved[name], op.load_N, pivot)]
     if not candidates:
         return {}
     (n1, v1), (n2, v2) = first, second
@@ -450,7 +455,7 @@ def _map(sim, specs, key, shared, donors, maps, options, stability_map, nominals
     keeping its own when ``donors`` holds it."""
     bearings, first, second, extra, (kind, _) = specs[key]
     rows = _run_curves(sim, bearings, first, second[1]) if kind == "load_clearance" else None
-    known = _nominal_states(bearings, first, second, extra, nominals)
+    known = _nominal_states(bearings, first, second, extra, nominals, options)
     states = None
     if shared[key] or known:
         states = [[{**{name: op for other in shared[key]
