@@ -180,7 +180,36 @@ class StabilityData:
         return {"rotor_mass_kg": self.rotor_mass_kg, "cases": cases, "maps": maps}
 
 
-def _run_curves(sim, bearings: dict, first, loads_N) -> list:
+def _drawn_curves(sim) -> dict:
+    """The bearing_curves stage's curve variants indexed by bearing, for :func:`_run_curves`:
+    ``drawn`` (every input of a bearing as text -> (variant index, variant, bearing name)),
+    ``other_floats`` (the same with the clearance set to 1 m -> such entries) and ``laws``
+    (variant index -> its laws, filled as they are read). One index serves every map of the
+    stage: the variants, their keys and each variant's laws are made once."""
+    import json
+
+    from thrustdyn.bearing.cache import canonical
+    from thrustdyn.case import case_bearings
+    from thrustdyn.studies.rig.stages.bearing_curves import curve_variants
+
+    drawn, other_floats = {}, {}
+    for k, variant in enumerate(curve_variants(sim)):
+        for name, b in case_bearings(variant).items():
+            drawn.setdefault(json.dumps(canonical(b), sort_keys=True), (k, variant, name))
+            other_floats.setdefault(_float_key(b, 1.0), []).append((k, variant, name))
+    return {"drawn": drawn, "other_floats": other_floats, "laws": {}}
+
+
+def _float_key(bearing, clearance_m) -> str:
+    """Every input of ``bearing`` on the float ``clearance_m`` as text."""
+    import json
+
+    from thrustdyn.bearing.cache import canonical
+
+    return json.dumps(canonical(bearing.with_changes(clearance_m=clearance_m)), sort_keys=True)
+
+
+def _run_curves(sim, bearings: dict, first, loads_N, index: dict | None = None) -> list:
     """Per clearance of a (load, clearance) map, start curves of the installed bearings there
     ({name: BearingCurves}), else None; chosen by the run's settings, never by what the cache
     holds.
@@ -190,23 +219,14 @@ def _run_curves(sim, bearings: dict, first, loads_N) -> list:
     tables at another clearance the stage draws, on this float (:func:`_refloated`: a side's
     W(s) does not depend on the float), when every load of the map has an equilibrium inside
     them. A start only: the points converge to the same states within the Newton tolerances
-    of ``solve_operating_point``."""
-    import json
-
+    of ``solve_operating_point``. ``index``: :func:`_drawn_curves` of the run (made here if
+    None; one index shared by the stage's maps reads each variant's laws once)."""
     from thrustdyn.bearing import BearingCurves
-    from thrustdyn.bearing.cache import canonical
-    from thrustdyn.case import case_bearing_laws, case_bearings
-    from thrustdyn.studies.rig.stages.bearing_curves import curve_variants
+    from thrustdyn.case import case_bearing_laws
 
-    def key(bearing, clearance_m):
-        return json.dumps(canonical(bearing.with_changes(clearance_m=clearance_m)),
-                          sort_keys=True)
-
-    drawn, other_floats, laws = {}, {}, {}
-    for k, variant in enumerate(curve_variants(sim)):
-        for name, b in case_bearings(variant).items():
-            drawn.setdefault(json.dumps(canonical(b), sort_keys=True), (k, variant, name))
-            other_floats.setdefault(key(b, 1.0), []).append((k, variant, name))
+    index = index if index is not None else _drawn_curves(sim)
+    drawn, other_floats, laws = index["drawn"], index["other_floats"], index["laws"]
+    key = _float_key
 
     def law_of(hit):
         k, variant, law_name = hit
@@ -441,20 +461,25 @@ def _maps(sim, specs, options, nominals=()) -> dict:
     donors = {other for others in shared.values() for other in others}
     order = sorted(specs, key=lambda key: bool(shared[key]))  # the maps of several last
     maps = {}
+    # the bearing_curves stage's variants, indexed once for every (load, clearance) map
+    index = (_drawn_curves(sim) if any(spec[4][0] == "load_clearance" for spec in specs.values())
+             else None)
     # one pool for every map's rows: its workers start once, not once per map
     with open_pool(sim.workers) as pool, parallel_scope(pool):
         for key in order:
             maps[key] = _map(sim, specs, key, shared, donors, maps, options, stability_map,
-                             nominals)
+                             nominals, index)
     return maps
 
 
-def _map(sim, specs, key, shared, donors, maps, options, stability_map, nominals=()):
+def _map(sim, specs, key, shared, donors, maps, options, stability_map, nominals=(),
+         index=None):
     """The map ``key`` of :func:`_maps`, taking its static states from the maps of ``maps``
     that ``shared[key]`` names and from the nominal analyses (:func:`_nominal_states`),
-    keeping its own when ``donors`` holds it."""
+    keeping its own when ``donors`` holds it; ``index``: :func:`_drawn_curves` of the run."""
     bearings, first, second, extra, (kind, _) = specs[key]
-    rows = _run_curves(sim, bearings, first, second[1]) if kind == "load_clearance" else None
+    rows = (_run_curves(sim, bearings, first, second[1], index) if kind == "load_clearance"
+            else None)
     known = _nominal_states(bearings, first, second, extra, nominals, options)
     states = None
     if shared[key] or known:
