@@ -494,15 +494,84 @@ def modes_of_state_matrix(a, n_dof: int, basis=None, label=None, b=None) -> Moda
         all_eigenvalues=lam, all_shapes=shapes, labels=labels, decay_labels=decay_labels)
 
 
+GENERALISED_CHOICES = (False, True, "unless diagonal mass")
+"""The values of ``modal_decomposition(..., generalised=...)``."""
+
+
+STANDARD_FORM_SPREAD = 1e3
+"""The largest spread max(s_i)/min(s_i) of the DOFs' own rate scales for which
+``generalised="unless diagonal mass"`` takes the standard form (:func:`standard_form_applies`)."""
+
+
+def standard_form_applies(mass, stiffness, damping) -> bool:
+    """The conditioning test of the standard form
+    (``modal_decomposition(..., generalised="unless diagonal mass")``).
+
+    True when M is diagonal with finite positive entries m_i and the DOFs' own rate scales
+    s_i = max(√|K_ii/m_i|, |C_ii/m_i|) [1/s] are all > 0 and span at most STANDARD_FORM_SPREAD
+    (1e3). Then M⁻¹K and M⁻¹C are K's and C's rows divided by the masses (one correctly rounded
+    division per entry), the rows of the state matrix are of comparable scale, and the
+    standard solver, which balances the matrix by an exact diagonal similarity, is backward
+    stable relative to roots of every DOF's own scale; the pencil's QZ (scipy) does not
+    balance and loses digits of the roots that couple DOFs of unlike masses (on the rig's
+    pad-stability maps, spreads 1.4-10: up to 3e-7 of the least damped root, 3e-6 of any, where
+    the standard form agrees with an exact block reduction to 2e-14). When the scales span
+    decades (pads of vanishing inertia on a heavy collar, spread 1e6 and more) the standard
+    form's backward error, relative to the fastest rows, swamps the slow roots: the pencil is
+    taken.
+
+    Parameters
+    ----------
+    mass, stiffness, damping : array_like, shape (n, n)
+        M, K, C.
+
+    Returns
+    -------
+    bool
+    """
+    m = np.atleast_2d(np.asarray(mass, dtype=float))
+    d = np.diag(m)
+    if not (m.shape[0] == m.shape[1] and np.all(np.isfinite(d)) and np.all(d > 0)
+            and np.count_nonzero(m) == np.count_nonzero(d)):
+        return False
+    k = np.abs(np.diag(np.atleast_2d(np.asarray(stiffness, dtype=float))))
+    c = np.abs(np.diag(np.atleast_2d(np.asarray(damping, dtype=float))))
+    if k.shape != d.shape or c.shape != d.shape:
+        return False
+    rate = np.maximum(np.sqrt(k / d), c / d)
+    if not (np.all(np.isfinite(rate)) and np.all(rate > 0)):
+        return False
+    return bool(rate.max() <= STANDARD_FORM_SPREAD * rate.min())
+
+
+def _diagonal_mass_state_matrix(mass, stiffness, damping) -> np.ndarray:
+    """:func:`state_matrix` of a positive diagonal M by one division per entry (M⁻¹K, M⁻¹C as
+    K's and C's rows over the masses, correctly rounded)."""
+    m, k, c = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (mass, stiffness, damping))
+    n = m.shape[0]
+    if k.shape != (n, n) or c.shape != (n, n):
+        raise InputError("mass/stiffness/damping", (m.shape, k.shape, c.shape),
+                         f"must all be ({n}, {n})")
+    d = np.diag(m)[:, None]
+    a = np.zeros((2 * n, 2 * n))
+    a[:n, n:] = np.eye(n)
+    np.divide(-k, d, out=a[n:, :n])
+    np.divide(-c, d, out=a[n:, n:])
+    return a
+
+
 def modal_decomposition(mass, stiffness, damping, basis=None, label=None,
-                        generalised: bool = False, first_order=None) -> ModalDecomposition:
+                        generalised: bool | str = False, first_order=None) -> ModalDecomposition:
     """Modes of M·q'' + C·q' + K·q = 0 (on RᵀMR, RᵀCR, RᵀKR with a reduction basis R).
 
     By default from the state matrix (:func:`state_matrix`; the solver balances it, which keeps
     the shapes accurate when K and M differ by many decades); ``generalised=True`` solves the
-    pencil of :func:`state_pencil` instead, without M⁻¹, for masses spanning many decades
-    (light pads next to a heavy collar: M⁻¹K then mixes 1e14 with 1 and the slow roots lose
-    digits).
+    pencil of :func:`state_pencil` instead, without M⁻¹, for a mass matrix that cannot be
+    inverted accurately (a non-diagonal M spanning many decades: its LU mixes 1e14 with 1 and
+    the slow roots lose digits). ``generalised="unless diagonal mass"`` takes the state matrix
+    when M, K, C (after the reduction) pass :func:`standard_form_applies` (a positive diagonal M
+    and the DOFs' rate scales within 1e3 of each other: the balanced standard solve is then
+    about half the cost of the pencil's QZ and more accurate), else the pencil.
 
     Parameters
     ----------
@@ -512,8 +581,9 @@ def modal_decomposition(mass, stiffness, damping, basis=None, label=None,
         Reduction q = R·y; the shapes are returned on the n full coordinates.
     label : callable, optional
         Labelling callback (:func:`modes_of_state_matrix`).
-    generalised : bool, optional
-        Solve the pencil A·z = λ·B·z (:func:`state_pencil`) instead of the state matrix.
+    generalised : {False, True, "unless diagonal mass"}, optional
+        Solve the pencil A·z = λ·B·z (:func:`state_pencil`) instead of the state matrix
+        (True), or unless :func:`standard_form_applies` ("unless diagonal mass").
     first_order : array_like of int, optional
         DOFs without inertia whose equations are first order
         (:func:`first_order_state_matrix`; not with ``basis`` or ``generalised``): 2n − r
@@ -523,6 +593,8 @@ def modal_decomposition(mass, stiffness, damping, basis=None, label=None,
     -------
     ModalDecomposition
     """
+    if isinstance(generalised, str) and generalised != GENERALISED_CHOICES[2]:
+        raise InputError("generalised", generalised, f"must be one of {list(GENERALISED_CHOICES)}")
     if first_order is not None and len(first_order):
         if basis is not None or generalised:
             raise InputError("first_order", list(first_order), "not with a reduction basis or "
@@ -533,7 +605,9 @@ def modal_decomposition(mass, stiffness, damping, basis=None, label=None,
         r = np.asarray(basis, dtype=float)
         mass, stiffness, damping = (r.T @ np.asarray(x, dtype=float) @ r
                                     for x in (mass, stiffness, damping))
-    if generalised:
+    if isinstance(generalised, str) and standard_form_applies(mass, stiffness, damping):
+        a, b = _diagonal_mass_state_matrix(mass, stiffness, damping), None
+    elif generalised:
         a, b = state_pencil(mass, stiffness, damping)
     else:
         a, b = state_matrix(mass, stiffness, damping), None

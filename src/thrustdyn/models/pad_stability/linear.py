@@ -15,9 +15,14 @@ Tᵀ·C·T (restoring, M·ü + C·u̇ + K·u = 0). An optional rotational pivot 
 [N·m·s/rad] (a linearised pivot friction) acts on α_k, β_k.
 
 Eigenvalues λ of M·ü + C·u̇ + K·u = 0 come from the one modal engine, thrustdyn.solvers.linear,
-on the generalised pencil [[0, I], [−K, −C]]·z = λ·[[I, 0], [0, M]]·z, z = (u, λu) (no M⁻¹: the
-pads' inertias are decades below the collar's mass), with its convention: each oscillating
-mode (Im λ > 0) reports its natural frequency |λ|/2π, its damped frequency Im λ/2π [Hz], its
+on the state matrix [[0, I], [−M⁻¹K, −M⁻¹C]] where its conditioning test passes
+(solvers.linear.standard_form_applies: M is diagonal, M⁻¹ one division per entry, and every
+DOF's rate scale √(K_ii/m_i), C_ii/m_i within 1e3 of the others, as on the rig: the solver's
+balancing then equilibrates the pads' inertias and the collar's mass; the unbalanced pencil
+lost up to 3e-7 of the rig's least damped roots), else on the generalised pencil
+[[0, I], [−K, −C]]·z = λ·[[I, 0], [0, M]]·z, z = (u, λu) (pads of vanishing inertia on a heavy
+collar), with its
+convention: each oscillating mode (Im λ > 0) reports its natural frequency |λ|/2π, its damped frequency Im λ/2π [Hz], its
 damping ratio ζ = −Re λ/|λ| and growth rate σ = Re λ [1/s]; a real root (a pad's tilt relaxing
 on its film, a collar creeping on free pads) is not a mode: it is a :class:`NonOscillatingRoot`
 with its decay rate −λ [1/s], classified as the modes are. The system is stable when every
@@ -71,7 +76,7 @@ from thrustdyn.pad.condensation import condensed_pad_impedance
 from thrustdyn.solvers.linear import (
     REAL_ROOT_RTOL, cluster_averaged, eigenvalue_clusters, least_damped_index,
     modal_decomposition, select_mode)
-from thrustdyn.models.assembly import GROUND, Assembly, LinearElement, point_mass, spring
+from thrustdyn.models.assembly import GROUND, Assembly, LinearElement, spring
 from thrustdyn.units import rad_s_to_hz
 
 KINDS = ("collar axial", "pad axial", "pad pitch", "pad roll", "pad pitch-roll", "coupled",
@@ -352,39 +357,61 @@ def assemble(pad_sets, rotor_mass_kg: float | None,
                 idx.append(len(dofs))
                 dofs.append(Dof("pad", ps.side, k, coordinate, float(inertia)))
             blocks.append((ps, k, idx))
-    # The collar and its pads as elements of the one assembly (models/assembly.py): a point
-    # mass (inertia) per DOF, per pad its film coefficients on (collar, pad) coordinates,
-    # its pivot spring and damper and its tilt dampers to ground; the collar's tilt restraint.
+    # The collar and its pads as elements of the one assembly (models/assembly): the masses
+    # and inertias (one diagonal element); the films' terms on the collar alone, summed pad by
+    # pad in order (one element); per pad set one element holding its pads' films on (collar,
+    # pad) coordinates without that collar block, their pivot springs and dampers and tilt
+    # dampers to ground; the collar's tilt restraint.
     names = [_dof_name(d) for d in dofs]
-    collar_names = [COLLAR_DOFS[i] for i in range(3)]
-    physical = list(dict.fromkeys(collar_names + names))
-    elements = [point_mass(name, d.mass) for name, d in zip(names, dofs)]
-    collar = 0 if rotor_mass_kg is not None else None
+    physical = list(dict.fromkeys([COLLAR_DOFS[i] for i in range(3)] + names))
+    elements = [LinearElement(tuple(names), mass=np.diag([d.mass for d in dofs]),
+                              name="masses and inertias")]
+    nc = sum(1 for d in dofs if d.body == "collar")
+    collar_k, collar_c = np.zeros((nc, nc)), np.zeros((nc, nc))
     if collar_tilt is not None:
         from thrustdyn.bearing.collar_law import pad_plane_map
-        pivots = {id(ps): ps.pivot_points_m() for ps in pad_sets}
-    for ps, k, (w, a, b) in blocks:
+    start = 0
+    for ps in pad_sets:
+        n_pads = ps.n_pads
+        own = blocks[start:start + n_pads]
+        start += n_pads
+        width = 3 if ps.axial_dof else 2  # the pad's own DOFs (w, α, β or α, β)
+        pad_T = np.array([[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])[:, 3 - width:]
         if collar_tilt is None:
-            local = [collar, w, a, b]
-            keep = [i for i, j in enumerate(local) if j is not None]
-            T = np.array([[ps.sign, -1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0],
-                          [0.0, 0.0, 0.0, 1.0]])[:, keep]
+            collar_T = np.array([[ps.sign], [0.0], [0.0]])[:, :nc]
+            maps = [collar_T] * n_pads
         else:
-            local = [0, 1, 2, w, a, b]
-            keep = [i for i, j in enumerate(local) if j is not None]
-            E = ps.sign * pad_plane_map(pivots[id(ps)][k], ps.pivot_radius_m)
-            T = np.hstack([E, np.array([[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0],
-                                        [0.0, 0.0, 1.0]])])[:, keep]
-        rows = [names[local[i]] for i in keep]
-        elements.append(LinearElement(tuple(rows),
-                                      stiffness=T.T @ np.asarray(ps.K, float) @ T,
-                                      damping=T.T @ np.asarray(ps.C, float) @ T,
-                                      name=f"{ps.side} pad {k} film"))
-        if w is not None:
-            elements.append(spring(names[w], GROUND, ps.pivot_stiffness_N_m,
-                                   ps.pivot_damping_N_s_m, f"{ps.side} pad {k} pivot"))
-        for tilt in (a, b):
-            elements.append(spring(names[tilt], GROUND, 0.0, ps.tilt_damping_N_m_s_rad))
+            maps = [ps.sign * pad_plane_map(xy, ps.pivot_radius_m) for xy in ps.pivot_points_m()]
+        k_film, c_film = np.asarray(ps.K, float), np.asarray(ps.C, float)
+        size = nc + n_pads * width
+        k_set, c_set = np.zeros((size, size)), np.zeros((size, size))
+        for k, E in enumerate(maps):
+            T = np.hstack([E, pad_T])
+            kl, cl = T.T @ k_film @ T, T.T @ c_film @ T
+            collar_k += kl[:nc, :nc]
+            collar_c += cl[:nc, :nc]
+            sl = slice(nc + k * width, nc + (k + 1) * width)
+            for full, part in ((k_set, kl), (c_set, cl)):
+                full[:nc, sl] = part[:nc, nc:]
+                full[sl, :nc] = part[nc:, :nc]
+                full[sl, sl] = part[nc:, nc:]
+        diagonal = np.arange(nc, size)
+        if ps.axial_dof:
+            axial = diagonal[::width]
+            k_set[axial, axial] += ps.pivot_stiffness_N_m
+            c_set[axial, axial] += ps.pivot_damping_N_s_m
+            tilts = np.setdiff1d(diagonal, axial)
+        else:
+            tilts = diagonal
+        k_set[tilts, tilts] += 0.0
+        c_set[tilts, tilts] += ps.tilt_damping_N_m_s_rad
+        rows = [names[i] for i in range(nc)] + [names[i] for _, _, idx in own
+                                                 for i in idx if i is not None]
+        elements.append(LinearElement(tuple(rows), stiffness=k_set, damping=c_set,
+                                      name=f"{ps.side} pads"))
+    if nc:
+        elements.insert(1, LinearElement(tuple(names[:nc]), stiffness=collar_k, damping=collar_c,
+                                         name="pad films on the collar"))
     if collar_tilt is not None:
         for i in (1, 2):
             elements.append(spring(names[i], GROUND, collar_tilt.stiffness_N_m_rad,
@@ -489,8 +516,9 @@ class NonOscillatingRoot:
 def eigenvalues(system: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
     """(λ, u): every eigenvalue of the system and its displacement eigenvector (columns).
 
-    Of thrustdyn.solvers.linear.modal_decomposition (z = (u, u̇)), on the generalised pencil
-    (the pads' inertias are decades below the collar's mass).
+    Of thrustdyn.solvers.linear.modal_decomposition (z = (u, u̇)), on the state matrix of the
+    diagonal M where solvers.linear.standard_form_applies, else on the generalised pencil
+    (``generalised="unless diagonal mass"``).
 
     Parameters
     ----------
@@ -504,7 +532,7 @@ def eigenvalues(system: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
     u : numpy.ndarray
         Displacement parts of the eigenvectors, shape (n, 2n).
     """
-    dec = modal_decomposition(system.mass, system.stiffness, system.damping, generalised=True)
+    dec = modal_decomposition(system.mass, system.stiffness, system.damping, generalised="unless diagonal mass")
     return dec.all_eigenvalues, dec.all_shapes
 
 
@@ -713,7 +741,7 @@ def modes_and_roots(system: LinearSystem, classify: str = "all") -> tuple[
             return {"modes": found, "index": index}
         return {"modes": _classify(system, lam, u)}
 
-    dec = modal_decomposition(system.mass, system.stiffness, system.damping, generalised=True,
+    dec = modal_decomposition(system.mass, system.stiffness, system.damping, generalised="unless diagonal mass",
                               label=label)
     found = tuple(dec.labels["modes"])
     decay = dec.decay_rate_1_s[dec.decay_labels["index"]] if least else dec.decay_rate_1_s
