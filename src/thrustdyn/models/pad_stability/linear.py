@@ -549,7 +549,7 @@ def _classify(system: LinearSystem, lam: np.ndarray, u: np.ndarray) -> list[Mode
     the cluster's shares, whatever basis the eigensolver picked."""
     dofs = system.dofs
     mass = np.array([d.mass for d in dofs])
-    keys, _ = _pattern_power(dofs, u[:, :0])
+    keys = _pattern_keys(dofs)
     averaged = cluster_averaged(lam, u, lambda q: {
         "energy": mass[:, None] * np.abs(q) ** 2, "by_n": _pattern_power(dofs, q)[1]}, mass)
     energy = averaged["energy"]                                  # (n_dof, n_modes)
@@ -617,6 +617,11 @@ def _pattern_groups(dofs) -> tuple[tuple[np.ndarray, int, float], ...]:
             if idx:
                 groups.append((np.array(idx), len(idx), dofs[idx[0]].mass))
     return tuple(groups)
+
+
+def _pattern_keys(dofs) -> list[int]:
+    """The wave numbers |n| of :func:`_pattern_power`'s rows, ascending."""
+    return sorted({min(j, n - j) for _, n, _ in _pattern_groups(tuple(dofs)) for j in range(n)})
 
 
 def _pattern_power(dofs, u) -> tuple[list[int], np.ndarray]:
