@@ -25,19 +25,31 @@ The rest is work matplotlib repeats without need, skipped with the same pixels:
 - Plain text is measured once per process (:data:`TEXT_METRICS`): matplotlib's cache of text
   sizes also belongs to the renderer, so every figure shaped its "0", "0.5" and axis labels
   again.
+- A text's layout (its box and lines about its anchor) is made once per process for each text
+  and style (:data:`TEXT_LAYOUTS`, :func:`_texts_laid_out_once`): matplotlib makes it again at
+  every extent asked by a layout pass and at the draw, looking up the font and its metrics
+  each time, though it depends only on the string, the font, the dpi, the alignment and the
+  rotation.
+- The glyphs of a plain text are placed (shaped) once per process (:data:`GLYPH_LAYOUTS`):
+  Agg's ``draw_text`` shapes the string again at every draw.
 """
 
 from __future__ import annotations
 
 import os
+import weakref
 from collections.abc import Callable
 from contextlib import contextmanager
 from pathlib import Path
 
-from matplotlib import rcParams
+from matplotlib import cbook, rcParams, ticker
+from matplotlib.axis import XTick, YTick
 from matplotlib.backend_bases import FigureCanvasBase
+from matplotlib.text import Text
 from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.markers import MarkerStyle
 from matplotlib.mathtext import MathTextParser
 
 PNG_COMPRESS_LEVEL = 3
@@ -55,6 +67,19 @@ TEXT_METRICS: dict = {}
 Agg renderers, by (text, font properties, math or not, dpi, hinting flag, hinting factor): the
 renderer's own measurement (``RendererAgg.get_text_width_height_descent``), made once per
 process."""
+
+TEXT_LAYOUTS: dict = {}
+"""The layouts ``Text._get_layout`` made while figures were saved (the text's box, its lines'
+sizes and offsets, and its frame's corner and size, about its anchor [pixels]), by
+(string, font properties, figure dpi, renderer dpi, hinting flag, hinting factor, parse-math
+flag, line spacing, multi-line alignment, rotation, horizontal and vertical alignment,
+rotation mode). Only texts measured by a renderer whose sizes come from TEXT_METRICS, neither
+wrapped nor TeX, are kept."""
+
+GLYPH_LAYOUTS: dict = {}
+"""The glyphs (font, index and offset [pixels]) Agg's ``FT2Font._layout`` placed for a plain
+text, by (string, font properties, dpi, hinting flag, hinting and kerning factors, font
+features, language)."""
 
 SAVE_HOOKS: list[Callable[[Figure, Path], None]] = []
 """Called as ``hook(fig, path)`` on every figure :func:`save_figure` writes, once it is laid
@@ -91,7 +116,7 @@ def save_figure(fig: Figure, path: str | Path, dpi: float) -> Path:
     if isinstance(fig.canvas, FigureCanvasAgg):
         _share_text_caches(fig.canvas.get_renderer())
     try:
-        with _ticks_placed_once(fig):
+        with _ticks_placed_once(fig), _texts_laid_out_once():
             _lay_out(fig, engine)
             tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")  # atomic: a full disk
             try:  # leaves no empty or half PNG under the name
@@ -148,6 +173,87 @@ def _share_text_caches(renderer) -> None:
         return found
 
     renderer.get_text_width_height_descent = text_width_height_descent
+    _SHARED_RENDERERS.add(renderer)
+    if hasattr(renderer, "_draw_text_glyphs_and_boxes") and hasattr(renderer, "_prepare_font"):
+        renderer.draw_text = _glyphs_placed_once(renderer)
+
+
+_SHARED_RENDERERS: weakref.WeakSet = weakref.WeakSet()
+"""The Agg renderers whose text sizes come from TEXT_METRICS (their layouts may be shared)."""
+
+
+def _glyphs_placed_once(renderer) -> Callable:
+    """Agg's ``draw_text`` for this renderer, with the glyphs of each plain text placed once
+    per process (GLYPH_LAYOUTS); math text drawn as Agg does."""
+    draw_text = renderer.draw_text
+
+    def draw_glyphs(gc, x, y, s, prop, angle, ismath=False, mtext=None):
+        if ismath:
+            return draw_text(gc, x, y, s, prop, angle, ismath, mtext)
+        features = mtext.get_fontfeatures() if mtext is not None else None
+        language = mtext.get_language() if mtext is not None else None
+        flags = get_hinting_flag()
+        key = (s, _font_key(prop), renderer.dpi, flags, rcParams["text.hinting_factor"],
+               rcParams["text.kerning_factor"], _hashable(features), _hashable(language))
+        items = GLYPH_LAYOUTS.get(key)
+        if items is None:
+            font = renderer._prepare_font(prop)
+            items = GLYPH_LAYOUTS[key] = list(font._layout(s, flags=flags, features=features,
+                                                           language=language))
+        size = prop.get_size_in_points()
+        renderer._draw_text_glyphs_and_boxes(
+            gc, x, y, angle,
+            ((item.ft_object, size, item.glyph_index, 0, 1, item.x, item.y) for item in items),
+            [])
+
+    return draw_glyphs
+
+
+def _font_key(prop) -> tuple:
+    """Font properties as a key (what ``FontProperties.__hash__`` hashes)."""
+    return tuple(vars(prop).values())
+
+
+def _hashable(value):
+    """A font feature list or language as a key (lists as tuples)."""
+    if isinstance(value, list):
+        return tuple(_hashable(v) for v in value)
+    return value
+
+
+@contextmanager
+def _texts_laid_out_once():
+    """While a figure is laid out and drawn, ``Text._get_layout`` is looked up in TEXT_LAYOUTS
+    (and made there once) for texts measured by a renderer of shared text sizes; other texts
+    (wrapped, TeX, other renderers) are laid out as matplotlib does."""
+    if "_get_layout" in vars(Text) and Text._get_layout is not _TEXT_GET_LAYOUT:
+        yield  # another matplotlib, or already inside a save: as it is
+        return
+    Text._get_layout = _text_layout
+    try:
+        yield
+    finally:
+        Text._get_layout = _TEXT_GET_LAYOUT
+
+
+_TEXT_GET_LAYOUT = Text._get_layout
+
+
+def _text_layout(text, renderer):
+    """``Text._get_layout`` through TEXT_LAYOUTS (see :func:`_texts_laid_out_once`)."""
+    if (renderer not in _SHARED_RENDERERS or text._wrap or text._usetex
+            or type(text)._get_layout is not _text_layout):
+        return _TEXT_GET_LAYOUT(text, renderer)
+    key = (text._text, _font_key(text._fontproperties), text.get_figure(root=True).dpi,
+           renderer.dpi, get_hinting_flag(), rcParams["text.hinting_factor"],
+           text._parse_math, text._linespacing, text._get_multialignment(),
+           text.get_rotation(), text._horizontalalignment, text._verticalalignment,
+           text.get_rotation_mode())
+    found = TEXT_LAYOUTS.get(key)
+    if found is None:
+        found = TEXT_LAYOUTS[key] = _TEXT_GET_LAYOUT(text, renderer)
+    box, lines, frame = found
+    return box.frozen(), list(lines), frame
 
 
 @contextmanager
@@ -165,7 +271,8 @@ def _ticks_placed_once(fig: Figure):
         return
     axes_list = [axis for ax in axes for axis in ax._axis_map.values()]
     if not all(hasattr(axis, name) for axis in axes_list
-               for name in ("_update_ticks", "_get_ticklabel_bboxes")):
+               for name in ("_update_ticks", "_get_ticklabel_bboxes", "_copy_tick_props",
+                            "_get_tick")):
         yield  # another matplotlib
         return
     for axis in axes_list:
@@ -174,7 +281,18 @@ def _ticks_placed_once(fig: Figure):
         yield
     finally:
         for axis in axes_list:
-            del axis._update_ticks, axis._get_ticklabel_bboxes
+            del axis._update_ticks, axis._get_ticklabel_bboxes, axis._copy_tick_props, \
+                axis._get_tick
+
+
+_SIZED_LOCATORS = frozenset((ticker.AutoLocator, ticker.MaxNLocator, ticker.LogLocator,
+                             ticker.AutoMinorLocator, ticker.FixedLocator,
+                             ticker.MultipleLocator, ticker.NullLocator,
+                             ticker.LinearLocator, ticker.SymmetricalLogLocator,
+                             ticker.IndexLocator))
+"""matplotlib's tick locators whose ticks depend on the axes' size in pixels only through
+``Axis.get_tick_space`` (the number of labels that fit), if at all; an axis ticked by
+another locator is placed again whenever its axes' box moves."""
 
 
 class _TickMemo:
@@ -189,14 +307,54 @@ class _TickMemo:
         self.ticks: list = []
         self.formatters: list = []
         self.boxes = None
+        self.space = None
 
     def install(self) -> None:
         self.axis._update_ticks = self.update_ticks
         self.axis._get_ticklabel_bboxes = self.ticklabel_bboxes
+        self.axis._copy_tick_props = self.copy_tick_props
+        self.axis._get_tick = self.get_tick
+
+    def get_tick(self, major: bool):
+        """A new tick: a copy of the axis' first tick of its kind (which ``get_major_ticks``
+        and ``get_minor_ticks`` then copy properties from, as onto a new one); the first
+        tick, or a tick with a framed label, made by matplotlib."""
+        first = vars(self.axis).get("majorTicks" if major else "minorTicks")
+        if not first or type(first[0]) not in (XTick, YTick) or any(
+                label._bbox_patch is not None for label in (first[0].label1, first[0].label2)):
+            return type(self.axis)._get_tick(self.axis, major)
+        return _tick_copy(first[0])
+
+    def copy_tick_props(self, src, dest) -> None:
+        """``Axis._copy_tick_props`` with the tick lines' markers copied shallowly: Line2D's
+        ``update_from`` deep-copies the marker (its paths and transforms), which nothing
+        changes once made; the copy draws the same marks."""
+        if src is None or dest is None:
+            return
+        lines = [(getattr(src, name), getattr(dest, name))
+                 for name in ("tick1line", "tick2line", "gridline")]
+        markers = [source._marker for source, _ in lines]
+        try:
+            for source, _ in lines:
+                source._marker = _BLANK_MARKER
+            type(self.axis)._copy_tick_props(self.axis, src, dest)
+        finally:
+            for (source, _), marker in zip(lines, markers):
+                source._marker = marker
+        for (_, target), marker in zip(lines, markers):
+            target._marker = _marker_copy(marker)
 
     def _state(self) -> tuple:
         axis = self.axis
-        return (tuple(axis.get_view_interval()), tuple(axis.axes.bbox.bounds),
+        box = tuple(axis.axes.bbox.bounds)
+        if all(type(locator) in _SIZED_LOCATORS
+               for locator in (axis.major.locator, axis.minor.locator)):
+            if self.space is None or self.space[0] != (box, axis.get_figure(root=True).dpi):
+                self.space = ((box, axis.get_figure(root=True).dpi), axis.get_tick_space())
+            size = self.space[1]  # all the locators know of the axes' size in pixels
+        else:
+            size = box
+        return (tuple(axis.get_view_interval()), size,
                 axis.get_figure(root=True).dpi, id(axis._scale),
                 id(axis.major.locator), id(axis.major.formatter),
                 id(axis.minor.locator), id(axis.minor.formatter),
@@ -218,13 +376,68 @@ class _TickMemo:
         return list(self.ticks)
 
     def ticklabel_bboxes(self, ticks, renderer):
-        key = (self.state, id(renderer), [id(t) for t in ticks])
+        key = (self.state, tuple(self.axis.axes.bbox.bounds), id(renderer),
+               [id(t) for t in ticks])
         if self.state is None or self.boxes is None or self.boxes[0] != key \
                 or self._state() != self.state:
             boxes = self.measure(ticks, renderer)
             self.boxes = (key, [b.frozen() for b in boxes[0]], [b.frozen() for b in boxes[1]])
             return boxes
         return [b.frozen() for b in self.boxes[1]], [b.frozen() for b in self.boxes[2]]
+
+
+def _tick_copy(tick):
+    """A tick like ``tick``: its lines and labels copied with their own state (data, font,
+    callbacks, path effects), sharing what no one changes in place (transforms, markers,
+    clip boxes). A copy costs a fraction of a tick made anew."""
+    copied = _artist_copy(tick)
+    for name in ("tick1line", "tick2line", "gridline", "label1", "label2"):
+        setattr(copied, name, _artist_copy(getattr(tick, name)))
+    return copied
+
+
+def _artist_copy(artist):
+    """A shallow copy of a tick's artist with the state an artist changes in place of its
+    own (see :func:`_tick_copy`)."""
+    copied = object.__new__(type(artist))
+    copied.__dict__ = dict(vars(artist))
+    copied._callbacks = cbook.CallbackRegistry(signals=["pchanged"])
+    copied._path_effects = list(artist._path_effects)
+    if vars(artist).get("_sticky_edges") is not None:
+        copied._sticky_edges = type(artist._sticky_edges)(
+            *(list(edges) for edges in artist._sticky_edges))
+    if isinstance(artist, Text):
+        copied._fontproperties = artist._fontproperties.copy()
+    if isinstance(artist, Line2D):
+        copied._xorig, copied._yorig = list(artist._xorig), list(artist._yorig)
+        copied._marker = _marker_copy(artist._marker)
+        copied._invalidx = copied._invalidy = True  # its own path at the next draw
+        copied._transformed_path = None
+    return copied
+
+
+def _blank_marker() -> MarkerStyle:
+    """A marker that copies at no cost (no marker function, nothing to deep-copy), put in
+    place of a tick line's marker while matplotlib copies the line's other properties."""
+    blank = object.__new__(MarkerStyle)
+    blank._marker_function = None
+    return blank
+
+
+_BLANK_MARKER = _blank_marker()
+
+
+def _marker_copy(marker):
+    """A copy of a marker sharing its paths and transforms (which no one changes once the
+    marker is made), its marker function bound to the copy, as a deep copy has it."""
+    if type(marker) is not MarkerStyle:
+        return MarkerStyle(marker=marker)
+    copied = object.__new__(MarkerStyle)
+    copied.__dict__ = dict(vars(marker))
+    function = marker._marker_function
+    if getattr(function, "__self__", None) is marker:
+        copied._marker_function = getattr(copied, function.__name__)
+    return copied
 
 
 def _all_axes(fig: Figure) -> list:
