@@ -36,21 +36,27 @@ The rest is work matplotlib repeats without need, skipped with the same pixels:
 
 from __future__ import annotations
 
+import math
 import os
 import weakref
 from collections.abc import Callable
 from contextlib import contextmanager
 from pathlib import Path
 
+import numpy as np
+
 from matplotlib import cbook, rcParams, ticker
 from matplotlib.axis import XTick, YTick
 from matplotlib.backend_bases import FigureCanvasBase
-from matplotlib.text import Text
 from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag
 from matplotlib.figure import Figure
+from matplotlib.ft2font import RenderMode
 from matplotlib.lines import Line2D
 from matplotlib.markers import MarkerStyle
 from matplotlib.mathtext import MathTextParser
+from matplotlib.path import Path as MplPath
+from matplotlib.text import Text
+from matplotlib.transforms import Affine2D
 
 PNG_COMPRESS_LEVEL = 3
 """zlib level of the PNG files written (0-9; Pillow's default is 6). At 3 deflating costs about
@@ -80,6 +86,11 @@ GLYPH_LAYOUTS: dict = {}
 """The glyphs (font, index and offset [pixels]) Agg's ``FT2Font._layout`` placed for a plain
 text, by (string, font properties, dpi, hinting flag, hinting and kerning factors, font
 features, language)."""
+
+GLYPH_BITMAPS: dict = {}
+"""Glyph bitmaps rendered by FreeType for the figures' texts: (font, coverage bitmap, its left
+and top edges [pixels] relative to the glyph's whole-pixel origin), by (font, size, dpi,
+glyph index, transform matrix, sub-pixel offsets [1/64 pixel], hinting flag, antialiasing)."""
 
 SAVE_HOOKS: list[Callable[[Figure, Path], None]] = []
 """Called as ``hook(fig, path)`` on every figure :func:`save_figure` writes, once it is laid
@@ -176,6 +187,7 @@ def _share_text_caches(renderer) -> None:
     _SHARED_RENDERERS.add(renderer)
     if hasattr(renderer, "_draw_text_glyphs_and_boxes") and hasattr(renderer, "_prepare_font"):
         renderer.draw_text = _glyphs_placed_once(renderer)
+        renderer._draw_text_glyphs_and_boxes = _glyphs_rendered_once(renderer)
 
 
 _SHARED_RENDERERS: weakref.WeakSet = weakref.WeakSet()
@@ -207,6 +219,69 @@ def _glyphs_placed_once(renderer) -> Callable:
             [])
 
     return draw_glyphs
+
+
+def _glyphs_rendered_once(renderer) -> Callable:
+    """Agg's ``_draw_text_glyphs_and_boxes`` for this renderer, each glyph's bitmap rendered
+    once per process for its font, size, dpi, transform and sub-pixel offset (GLYPH_BITMAPS):
+    FreeType applies the glyph's transform after hinting, so a glyph moved by whole pixels has
+    the same bitmap, moved by those pixels."""
+    def draw_glyphs_and_boxes(gc, x, y, angle, glyphs, boxes):
+        cos = math.cos(math.radians(angle))  # y is downwards
+        sin = math.sin(math.radians(angle))
+        load_flags = get_hinting_flag()
+        antialiased = bool(gc.get_antialiased())
+        height = renderer.height
+        matrices: dict = {}
+        for font, size, glyph_index, slant, extend, dx, dy in glyphs:  # dy is upwards
+            matrix = matrices.get((slant, extend))
+            if matrix is None:
+                matrix = matrices[slant, extend] = (
+                    0x10000 * np.array([[cos, -sin], [sin, cos]])
+                    @ [[extend, extend * slant], [0, 1]]).round().astype(int)
+            left = round(0x40 * (x + dx * cos - dy * sin))
+            up = round(0x40 * (height - y + dx * sin + dy * cos))  # FreeType's y is upwards
+            key = (id(font), size, renderer.dpi, glyph_index, matrix.tobytes(), left & 63,
+                   up & 63, load_flags, antialiased)
+            found = GLYPH_BITMAPS.get(key)
+            if found is None or found[0] is not font:
+                font.set_size(size, renderer.dpi)
+                font._set_transform(matrix, [left, up])
+                bitmap = font._render_glyph(
+                    glyph_index, load_flags,
+                    RenderMode.NORMAL if antialiased else RenderMode.MONO)
+                buffer = bitmap.buffer
+                if not antialiased:
+                    buffer *= 0xff
+                found = GLYPH_BITMAPS[key] = (font, buffer, bitmap.left - (left >> 6),
+                                              bitmap.top - (up >> 6))
+            _, buffer, bitmap_left, bitmap_top = found
+            # draw_text_image's y is downwards & the bitmap bottom side
+            renderer._renderer.draw_text_image(
+                buffer, bitmap_left + (left >> 6),
+                int(height) - (bitmap_top + (up >> 6)) + buffer.shape[0], 0, gc)
+
+        rgba = gc.get_rgb()
+        if len(rgba) == 3 or gc.get_forced_alpha():
+            rgba = rgba[:3] + (gc.get_alpha(),)
+        gc1 = renderer.new_gc()
+        gc1.set_linewidth(0)
+        gc1.set_snap(gc.get_snap())
+        for dx, dy, w, h in boxes:  # dy is upwards
+            if gc1.get_snap() in [None, True]:  # thin bars grown symmetrically, as Agg does
+                if w < 1:
+                    dx -= (1 - w) / 2
+                    w = 1
+                if h < 1:
+                    dy -= (1 - h) / 2
+                    h = 1
+            path = MplPath._create_closed(
+                [(dx, dy), (dx + w, dy), (dx + w, dy + h), (dx, dy + h)])
+            renderer._renderer.draw_path(
+                gc1, path, Affine2D().rotate_deg(angle).translate(x, height - y), rgba)
+        gc1.restore()
+
+    return draw_glyphs_and_boxes
 
 
 def _font_key(prop) -> tuple:
