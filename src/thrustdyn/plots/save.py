@@ -36,6 +36,7 @@ The rest is work matplotlib repeats without need, skipped with the same pixels:
 
 from __future__ import annotations
 
+import functools
 import math
 import os
 import weakref
@@ -66,7 +67,16 @@ size (lossless either way: the same pixels)."""
 MATH_TEXT_PARSER = MathTextParser("path")
 """The math-text parser every figure's Agg renderer uses (the one each RendererAgg makes for
 itself, of the same output type, shared; its cache is keyed by the text, font, dpi and
-antialiasing, so sharing it changes no glyph)."""
+antialiasing, so sharing it changes no glyph). Its cache holds MATH_TEXT_CACHE_SIZE parses
+(matplotlib's own, shared by every parser, 50: the figures' log-axis labels and math labels
+outnumber it)."""
+
+MATH_TEXT_CACHE_SIZE = 4096
+"""Number of math-text parses MATH_TEXT_PARSER keeps."""
+
+if hasattr(MathTextParser._parse_cached, "__wrapped__"):
+    MATH_TEXT_PARSER._parse_cached = functools.lru_cache(MATH_TEXT_CACHE_SIZE)(
+        functools.partial(MathTextParser._parse_cached.__wrapped__, MATH_TEXT_PARSER))
 
 TEXT_METRICS: dict = {}
 """Width, height and descent [pixels] of the plain and math texts measured by the figures'
