@@ -100,13 +100,33 @@ def _shared_log_rows():
     return fig
 
 
+def _rotated_texts():
+    """Rotated tick labels (default and anchored rotation), a vertical annotation, a
+    multi-line title, math text with sub- and superscripts and an axis that needs more ticks
+    than its axes had when made: the texts, glyphs and ticks kept in the process caches."""
+    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(6.0, 3.2), constrained_layout=True)
+    x = np.linspace(0.0, 37.0, 50)
+    ax_a.plot(x, np.sin(x / 5.0), label=r"$\dot{x}_{1}$ [m/s]")
+    ax_a.tick_params(axis="x", labelrotation=30)
+    ax_a.set_yticks(np.linspace(-1.0, 1.0, 11))
+    ax_a.annotate("peak", (8.0, 1.0), xytext=(12.0, 0.2), rotation=90,
+                  arrowprops={"arrowstyle": "->"})
+    ax_a.legend(loc="lower left", title="velocity")
+    ax_b.plot(x * 1e3, x**2)
+    for label in ax_b.get_xticklabels():
+        label.set(rotation=45, rotation_mode="anchor", ha="right")
+    ax_b.set_title("two lines\nof title")
+    ax_b.set_ylabel(r"$\sigma^{2}$ [Pa$^2$]")
+    return fig
+
+
 def _pixels(path):
     return np.asarray(Image.open(path).convert("RGBA"))
 
 
 @pytest.mark.parametrize("make", [_constrained_pyplot, _constrained_bare, _tight, _tight_engine,
                                   _title_over_offset_text, _title_over_top_axis,
-                                  _shared_log_rows])
+                                  _shared_log_rows, _rotated_texts])
 def test_same_pixels_as_savefig_at_the_stated_size(tmp_path, make):
     dpi = 110
     reference = make()
@@ -122,24 +142,31 @@ def test_same_pixels_as_savefig_at_the_stated_size(tmp_path, make):
 
 
 def test_a_second_figure_from_the_process_caches(tmp_path):
-    """The math-text parser and the text sizes are shared by every figure saved: a figure
-    saved after another with the same labels (everything measured found in the caches) has
-    matplotlib's own pixels; the measurements kept are the renderer's own, and no axis keeps
-    its tick memo once saved."""
+    """The math-text parser, the text sizes, text layouts, glyph placements and glyph bitmaps
+    are shared by every figure saved: a figure saved after another with the same labels
+    (everything measured and rendered found in the caches) has matplotlib's own pixels; the
+    measurements kept are the renderer's own, no axis keeps its tick memo once saved, and
+    texts are laid out by matplotlib again."""
     from matplotlib.backends.backend_agg import RendererAgg
 
     from thrustdyn.plots.save import TEXT_METRICS
 
-    save_figure(_shared_log_rows(), tmp_path / "first.png", 90)
-    reference = _shared_log_rows()
-    reference.savefig(tmp_path / "reference.png", dpi=90)
-    plt.close(reference)
-    fig = _shared_log_rows()
-    save_figure(fig, tmp_path / "second.png", 90)
-    np.testing.assert_array_equal(_pixels(tmp_path / "second.png"),
-                                  _pixels(tmp_path / "reference.png"))
-    assert all("_update_ticks" not in vars(axis) and "_get_ticklabel_bboxes" not in vars(axis)
-               for ax in fig.axes for axis in ax._axis_map.values())
+    from matplotlib.text import Text
+
+    for make in (_shared_log_rows, _rotated_texts):
+        save_figure(make(), tmp_path / "first.png", 90)
+        reference = make()
+        reference.savefig(tmp_path / "reference.png", dpi=90)
+        plt.close(reference)
+        fig = make()
+        save_figure(fig, tmp_path / "second.png", 90)
+        np.testing.assert_array_equal(_pixels(tmp_path / "second.png"),
+                                      _pixels(tmp_path / "reference.png"))
+        assert all(name not in vars(axis) for ax in fig.axes
+                   for axis in ax._axis_map.values()
+                   for name in ("_update_ticks", "_get_ticklabel_bboxes", "_get_tick",
+                                "_copy_tick_props"))
+        assert "_get_layout" not in vars(Text) or Text._get_layout.__module__ == "matplotlib.text"
     fresh = RendererAgg(10, 10, 90)
     checked = [(key, size) for key, size in TEXT_METRICS.items() if key[3] == 90][:12]
     assert checked

@@ -45,7 +45,6 @@ from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
-
 from matplotlib import cbook, rcParams, ticker
 from matplotlib.axis import XTick, YTick
 from matplotlib.backend_bases import FigureCanvasBase
@@ -58,6 +57,8 @@ from matplotlib.mathtext import MathTextParser
 from matplotlib.path import Path as MplPath
 from matplotlib.text import Text
 from matplotlib.transforms import Affine2D
+
+from thrustdyn.units import deg_to_rad
 
 PNG_COMPRESS_LEVEL = 3
 """zlib level of the PNG files written (0-9; Pillow's default is 6). At 3 deflating costs about
@@ -237,8 +238,8 @@ def _glyphs_rendered_once(renderer) -> Callable:
     FreeType applies the glyph's transform after hinting, so a glyph moved by whole pixels has
     the same bitmap, moved by those pixels."""
     def draw_glyphs_and_boxes(gc, x, y, angle, glyphs, boxes):
-        cos = math.cos(math.radians(angle))  # y is downwards
-        sin = math.sin(math.radians(angle))
+        cos = math.cos(deg_to_rad(angle))  # y is downwards
+        sin = math.sin(deg_to_rad(angle))
         load_flags = get_hinting_flag()
         antialiased = bool(gc.get_antialiased())
         height = renderer.height
