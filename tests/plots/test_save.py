@@ -169,7 +169,7 @@ def test_a_second_figure_from_the_process_caches(tmp_path):
         assert "_get_layout" not in vars(Text) or Text._get_layout.__module__ == "matplotlib.text"
     fresh = RendererAgg(10, 10, 90)
     checked = [(key, size) for key, size in TEXT_METRICS.items() if key[3] == 90][:12]
-    assert checked
+    assert checked or fresh.mathtext_parser._output_type != "path"  # matplotlib < 3.11: none
     for (text, prop, ismath, _dpi, _hinting, _factor), size in checked:
         assert size == fresh.get_text_width_height_descent(text, prop, ismath)
 
@@ -237,3 +237,63 @@ def test_a_full_disk_leaves_no_file(tmp_path, monkeypatch):
     with pytest.raises(OSError):
         save_figure(fig, tmp_path / "line.png", dpi=50)
     assert list(tmp_path.iterdir()) == []
+
+
+
+def _without(owner, name):
+    """``owner.name`` as a different signature (as another matplotlib may have it), calling
+    the original: matplotlib still draws with it, the reuse built on it must step aside."""
+    original = getattr(owner, name)
+
+    def changed(self, *args, _another_matplotlib=None, **kwargs):
+        return original(self, *args, **kwargs)
+
+    return changed
+
+
+@pytest.mark.parametrize("owner, name", [
+    ("matplotlib.ft2font", "RenderMode"),  # matplotlib < 3.11: no glyph bitmaps reused
+    ("matplotlib.backends.backend_agg.RendererAgg", "_draw_text_glyphs_and_boxes"),
+    ("matplotlib.backends.backend_agg.RendererAgg", "draw_text"),
+    ("matplotlib.text.Text", "_get_layout"),
+    ("matplotlib.mathtext.MathTextParser", "_parse_cached"),
+    ("matplotlib.axis.Axis", "_get_tick"),
+    ("matplotlib.axis.Axis", "_copy_tick_props"),
+])
+def test_a_missing_private_name_falls_back_to_matplotlib(tmp_path, monkeypatch, owner, name):
+    """On a matplotlib without one of the private names a reuse relies on, or with another
+    signature (simulated: the name removed, or replaced by a function of another signature
+    calling matplotlib's), the module still imports and save_figure writes savefig's pixels
+    through matplotlib's own path for that piece."""
+    import importlib
+    import importlib.util
+
+    import thrustdyn.plots.save as installed
+
+    try:
+        where = importlib.import_module(owner)
+    except ImportError:
+        module, _, attribute = owner.rpartition(".")
+        where = getattr(importlib.import_module(module), attribute)
+    if not hasattr(where, name):
+        pytest.skip(f"this matplotlib has no {name}: the other tests take the fallback")
+    if isinstance(where, type):
+        monkeypatch.setattr(where, name, _without(where, name))
+    else:
+        monkeypatch.delattr(where, name)
+    spec = importlib.util.spec_from_file_location("save_without_name", installed.__file__)
+    save = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(save)  # imports without the name
+    reference = _rotated_texts()
+    reference.savefig(tmp_path / "reference.png", dpi=100)
+    plt.close(reference)
+    save.save_figure(_rotated_texts(), tmp_path / "fallback.png", 100)
+    np.testing.assert_array_equal(_pixels(tmp_path / "fallback.png"),
+                                  _pixels(tmp_path / "reference.png"))
+    skipped = {"RenderMode": save.GLYPH_BITMAPS,  # the piece built on the name stood aside
+               "_draw_text_glyphs_and_boxes": save.GLYPH_LAYOUTS,
+               "draw_text": save.GLYPH_LAYOUTS, "_get_layout": save.TEXT_LAYOUTS}
+    if name in skipped:
+        assert skipped[name] == {}
+    if name == "_parse_cached":
+        assert "_parse_cached" not in vars(save.MATH_TEXT_PARSER)

@@ -32,11 +32,39 @@ The rest is work matplotlib repeats without need, skipped with the same pixels:
   rotation.
 - The glyphs of a plain text are placed (shaped) once per process (:data:`GLYPH_LAYOUTS`):
   Agg's ``draw_text`` shapes the string again at every draw.
+
+Each reuse relies on names matplotlib does not publish (checked on 3.8-3.11); each is looked up
+when a figure is saved (never at import), and where one is missing or its signature differs that
+piece is left to matplotlib's own code (the same pixels, only slower):
+
+- math-text parser: ``MathTextParser._parse_cached.__wrapped__``, ``MathTextParser._output_type``
+  (else each renderer's own parser and matplotlib's cache);
+- text sizes: ``backend_agg.get_hinting_flag`` (else the renderer measures every text);
+- text layouts: ``Text._get_layout(self, renderer)`` and the text's ``_text``,
+  ``_fontproperties``, ``_wrap``, ``_usetex``, ``_parse_math``, ``_linespacing``,
+  ``_get_multialignment``, ``_horizontalalignment``, ``_verticalalignment`` (else laid out
+  by matplotlib at every call);
+- glyph placements: ``RendererAgg._prepare_font``, ``RendererAgg._draw_text_glyphs_and_boxes(
+  self, gc, x, y, angle, glyphs, boxes)``, ``RendererAgg.draw_text(..., mtext)``,
+  ``FT2Font._layout``, ``Text.get_fontfeatures`` and ``get_language`` (matplotlib 3.11; else
+  Agg's ``draw_text``);
+- glyph bitmaps: those and ``ft2font.RenderMode``, ``FT2Font._set_transform``,
+  ``FT2Font._render_glyph``, ``RendererAgg._renderer.draw_text_image``,
+  ``Path._create_closed`` (matplotlib 3.11; else Agg's ``_draw_text_glyphs_and_boxes``);
+- ticks placed once: ``Axes._axis_map``, ``Axis._update_ticks``,
+  ``Axis._get_ticklabel_bboxes``, ``Axis._scale`` (else placed by matplotlib at each request);
+  new ticks copied: ``Axis._get_tick(major)``, ``Axis._copy_tick_props(src, dest)``, the
+  tick artists' ``_callbacks``, ``_path_effects``, ``_fontproperties``, ``_bbox_patch``,
+  ``_xorig``/``_yorig``, ``_marker`` and ``MarkerStyle._marker_function`` (else made anew by
+  matplotlib);
+- titles fixed: ``Axes._autotitlepos``, ``_update_title_position``, ``_set_position``,
+  ``_left_title``, ``_right_title``, ``Figure._get_renderer`` (else placed by matplotlib).
 """
 
 from __future__ import annotations
 
 import functools
+import inspect
 import math
 import os
 import weakref
@@ -45,12 +73,12 @@ from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
-from matplotlib import cbook, rcParams, ticker
+from matplotlib import cbook, ft2font, rcParams, ticker
 from matplotlib.axis import XTick, YTick
 from matplotlib.backend_bases import FigureCanvasBase
-from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag
+from matplotlib.backends import backend_agg
+from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
 from matplotlib.figure import Figure
-from matplotlib.ft2font import RenderMode
 from matplotlib.lines import Line2D
 from matplotlib.markers import MarkerStyle
 from matplotlib.mathtext import MathTextParser
@@ -75,9 +103,10 @@ outnumber it)."""
 MATH_TEXT_CACHE_SIZE = 4096
 """Number of math-text parses MATH_TEXT_PARSER keeps."""
 
-if hasattr(MathTextParser._parse_cached, "__wrapped__"):
+_PARSE_UNCACHED = getattr(getattr(MathTextParser, "_parse_cached", None), "__wrapped__", None)
+if _PARSE_UNCACHED is not None:
     MATH_TEXT_PARSER._parse_cached = functools.lru_cache(MATH_TEXT_CACHE_SIZE)(
-        functools.partial(MathTextParser._parse_cached.__wrapped__, MATH_TEXT_PARSER))
+        functools.partial(_PARSE_UNCACHED, MATH_TEXT_PARSER))
 
 TEXT_METRICS: dict = {}
 """Width, height and descent [pixels] of the plain and math texts measured by the figures'
@@ -175,13 +204,17 @@ def _lay_out(fig: Figure, engine) -> None:
 
 def _share_text_caches(renderer) -> None:
     """Give an Agg renderer the process' math-text parser (MATH_TEXT_PARSER) in place of its
-    own, when its own is of the same kind, and its text measurements through TEXT_METRICS
-    (another matplotlib or renderer: left as it is)."""
+    own, and its text measurements through TEXT_METRICS, when its own parser is of the same
+    kind (another renderer or matplotlib: left as it is)."""
     own = getattr(renderer, "mathtext_parser", None)
+    output_type = getattr(MATH_TEXT_PARSER, "_output_type", None)
+    get_hinting_flag = getattr(backend_agg, "get_hinting_flag", None)
     if (type(renderer) is not RendererAgg or type(own) is not MathTextParser
-            or getattr(own, "_output_type", None) != MATH_TEXT_PARSER._output_type):
-        return
-    renderer.mathtext_parser = MATH_TEXT_PARSER
+            or output_type is None or getattr(own, "_output_type", None) != output_type
+            or get_hinting_flag is None):
+        return  # another renderer, or matplotlib < 3.11 (Agg's parser of another kind)
+    if _PARSE_UNCACHED is not None:
+        renderer.mathtext_parser = MATH_TEXT_PARSER
     measure = renderer.get_text_width_height_descent
 
     def text_width_height_descent(s, prop, ismath):
@@ -196,9 +229,41 @@ def _share_text_caches(renderer) -> None:
 
     renderer.get_text_width_height_descent = text_width_height_descent
     _SHARED_RENDERERS.add(renderer)
-    if hasattr(renderer, "_draw_text_glyphs_and_boxes") and hasattr(renderer, "_prepare_font"):
+    if _glyph_placement_known(renderer):
         renderer.draw_text = _glyphs_placed_once(renderer)
-        renderer._draw_text_glyphs_and_boxes = _glyphs_rendered_once(renderer)
+        if _glyph_rendering_known(renderer):
+            renderer._draw_text_glyphs_and_boxes = _glyphs_rendered_once(renderer)
+
+
+@functools.lru_cache(maxsize=64)
+def _parameters(function) -> list | None:
+    """The parameter names of a Python function or method (None if it has no signature)."""
+    try:
+        return list(inspect.signature(function).parameters)
+    except (TypeError, ValueError):
+        return None
+
+
+def _glyph_placement_known(renderer) -> bool:
+    """Whether this matplotlib's Agg draws text as :func:`_glyphs_placed_once` replays it: a
+    ``draw_text`` with the text artist, a ``_prepare_font``, ``FT2Font._layout`` and
+    ``_draw_text_glyphs_and_boxes(gc, x, y, angle, glyphs, boxes)`` (matplotlib 3.11)."""
+    return (hasattr(renderer, "_prepare_font") and hasattr(ft2font.FT2Font, "_layout")
+            and hasattr(Text, "get_fontfeatures") and hasattr(Text, "get_language")
+            and _parameters(getattr(type(renderer), "draw_text", None))
+            == ["self", "gc", "x", "y", "s", "prop", "angle", "ismath", "mtext"]
+            and _parameters(getattr(type(renderer), "_draw_text_glyphs_and_boxes", None))
+            == ["self", "gc", "x", "y", "angle", "glyphs", "boxes"])
+
+
+def _glyph_rendering_known(renderer) -> bool:
+    """Whether FreeType's glyph rendering that :func:`_glyphs_rendered_once` reuses is
+    reachable: ``ft2font.RenderMode``, ``FT2Font._set_transform`` and ``_render_glyph``, the
+    Agg renderer's ``draw_text_image`` and ``Path._create_closed``."""
+    return (hasattr(ft2font, "RenderMode") and hasattr(ft2font.FT2Font, "_set_transform")
+            and hasattr(ft2font.FT2Font, "_render_glyph")
+            and hasattr(getattr(renderer, "_renderer", None), "draw_text_image")
+            and hasattr(MplPath, "_create_closed"))
 
 
 _SHARED_RENDERERS: weakref.WeakSet = weakref.WeakSet()
@@ -215,7 +280,7 @@ def _glyphs_placed_once(renderer) -> Callable:
             return draw_text(gc, x, y, s, prop, angle, ismath, mtext)
         features = mtext.get_fontfeatures() if mtext is not None else None
         language = mtext.get_language() if mtext is not None else None
-        flags = get_hinting_flag()
+        flags = backend_agg.get_hinting_flag()
         key = (s, _font_key(prop), renderer.dpi, flags, rcParams["text.hinting_factor"],
                rcParams["text.kerning_factor"], _hashable(features), _hashable(language))
         items = GLYPH_LAYOUTS.get(key)
@@ -237,10 +302,12 @@ def _glyphs_rendered_once(renderer) -> Callable:
     once per process for its font, size, dpi, transform and sub-pixel offset (GLYPH_BITMAPS):
     FreeType applies the glyph's transform after hinting, so a glyph moved by whole pixels has
     the same bitmap, moved by those pixels."""
+    render_mode = ft2font.RenderMode
+
     def draw_glyphs_and_boxes(gc, x, y, angle, glyphs, boxes):
         cos = math.cos(deg_to_rad(angle))  # y is downwards
         sin = math.sin(deg_to_rad(angle))
-        load_flags = get_hinting_flag()
+        load_flags = backend_agg.get_hinting_flag()
         antialiased = bool(gc.get_antialiased())
         height = renderer.height
         matrices: dict = {}
@@ -260,7 +327,7 @@ def _glyphs_rendered_once(renderer) -> Callable:
                 font._set_transform(matrix, [left, up])
                 bitmap = font._render_glyph(
                     glyph_index, load_flags,
-                    RenderMode.NORMAL if antialiased else RenderMode.MONO)
+                    render_mode.NORMAL if antialiased else render_mode.MONO)
                 buffer = bitmap.buffer
                 if not antialiased:
                     buffer *= 0xff
@@ -312,7 +379,9 @@ def _texts_laid_out_once():
     """While a figure is laid out and drawn, ``Text._get_layout`` is looked up in TEXT_LAYOUTS
     (and made there once) for texts measured by a renderer of shared text sizes; other texts
     (wrapped, TeX, other renderers) are laid out as matplotlib does."""
-    if "_get_layout" in vars(Text) and Text._get_layout is not _TEXT_GET_LAYOUT:
+    if (_TEXT_GET_LAYOUT is None or _parameters(_TEXT_GET_LAYOUT) != ["self", "renderer"]
+            or not all(hasattr(Text, name) for name in _TEXT_PRIVATE_METHODS)
+            or Text._get_layout is not _TEXT_GET_LAYOUT):
         yield  # another matplotlib, or already inside a save: as it is
         return
     Text._get_layout = _text_layout
@@ -322,16 +391,25 @@ def _texts_laid_out_once():
         Text._get_layout = _TEXT_GET_LAYOUT
 
 
-_TEXT_GET_LAYOUT = Text._get_layout
+_TEXT_GET_LAYOUT = vars(Text).get("_get_layout")
+
+_TEXT_PRIVATE_METHODS = ("_get_multialignment", "get_rotation_mode")
+
+_TEXT_PRIVATE_STATE = ("_text", "_fontproperties", "_wrap", "_usetex", "_parse_math",
+                       "_linespacing", "_horizontalalignment", "_verticalalignment")
+"""What :func:`_text_layout` reads of a text: a text without one of them (another
+matplotlib) is laid out by matplotlib."""
 
 
 def _text_layout(text, renderer):
     """``Text._get_layout`` through TEXT_LAYOUTS (see :func:`_texts_laid_out_once`)."""
-    if (renderer not in _SHARED_RENDERERS or text._wrap or text._usetex
-            or type(text)._get_layout is not _text_layout):
+    state = vars(text)
+    if (renderer not in _SHARED_RENDERERS or type(text)._get_layout is not _text_layout
+            or not all(name in state for name in _TEXT_PRIVATE_STATE)
+            or text._wrap or text._usetex):
         return _TEXT_GET_LAYOUT(text, renderer)
-    key = (text._text, _font_key(text._fontproperties), text.get_figure(root=True).dpi,
-           renderer.dpi, get_hinting_flag(), rcParams["text.hinting_factor"],
+    key = (text._text, _font_key(text._fontproperties), text.figure.dpi,
+           renderer.dpi, backend_agg.get_hinting_flag(), rcParams["text.hinting_factor"],
            text._parse_math, text._linespacing, text._get_multialignment(),
            text.get_rotation(), text._horizontalalignment, text._verticalalignment,
            text.get_rotation_mode())
@@ -358,7 +436,10 @@ def _ticks_placed_once(fig: Figure):
     axes_list = [axis for ax in axes for axis in ax._axis_map.values()]
     if not all(hasattr(axis, name) for axis in axes_list
                for name in ("_update_ticks", "_get_ticklabel_bboxes", "_copy_tick_props",
-                            "_get_tick")):
+                            "_get_tick", "_scale")) or not all(
+            _parameters(getattr(type(axis), name)) == parameters for axis in axes_list
+            for name, parameters in (("_get_tick", ["self", "major"]),
+                                     ("_copy_tick_props", ["self", "src", "dest"]))):
         yield  # another matplotlib
         return
     for axis in axes_list:
@@ -406,7 +487,7 @@ class _TickMemo:
         and ``get_minor_ticks`` then copy properties from, as onto a new one); the first
         tick, or a tick with a framed label, made by matplotlib."""
         first = vars(self.axis).get("majorTicks" if major else "minorTicks")
-        if not first or type(first[0]) not in (XTick, YTick) or any(
+        if not first or type(first[0]) not in (XTick, YTick) or not _copyable(first[0]) or any(
                 label._bbox_patch is not None for label in (first[0].label1, first[0].label2)):
             return type(self.axis)._get_tick(self.axis, major)
         return _tick_copy(first[0])
@@ -419,6 +500,11 @@ class _TickMemo:
             return
         lines = [(getattr(src, name), getattr(dest, name))
                  for name in ("tick1line", "tick2line", "gridline")]
+        if not all("_marker" in vars(line) and type(line._marker) is MarkerStyle
+                   and "_marker_function" in vars(line._marker)
+                   for pair in lines for line in pair):
+            type(self.axis)._copy_tick_props(self.axis, src, dest)  # another matplotlib
+            return
         markers = [source._marker for source, _ in lines]
         try:
             for source, _ in lines:
@@ -435,13 +521,14 @@ class _TickMemo:
         box = tuple(axis.axes.bbox.bounds)
         if all(type(locator) in _SIZED_LOCATORS
                for locator in (axis.major.locator, axis.minor.locator)):
-            if self.space is None or self.space[0] != (box, axis.get_figure(root=True).dpi):
-                self.space = ((box, axis.get_figure(root=True).dpi), axis.get_tick_space())
+            dpi = axis.figure.dpi  # a sub-figure's dpi is its figure's
+            if self.space is None or self.space[0] != (box, dpi):
+                self.space = ((box, dpi), axis.get_tick_space())
             size = self.space[1]  # all the locators know of the axes' size in pixels
         else:
             size = box
         return (tuple(axis.get_view_interval()), size,
-                axis.get_figure(root=True).dpi, id(axis._scale),
+                axis.figure.dpi, id(axis._scale),
                 id(axis.major.locator), id(axis.major.formatter),
                 id(axis.minor.locator), id(axis.minor.formatter),
                 id(axis.majorTicks), id(axis.minorTicks))
@@ -470,6 +557,19 @@ class _TickMemo:
             self.boxes = (key, [b.frozen() for b in boxes[0]], [b.frozen() for b in boxes[1]])
             return boxes
         return [b.frozen() for b in self.boxes[1]], [b.frozen() for b in self.boxes[2]]
+
+
+_TICK_ARTIST_STATE = {"tick1line": ("_callbacks", "_path_effects", "_xorig", "_yorig", "_marker"),
+                      "label1": ("_callbacks", "_path_effects", "_fontproperties",
+                                 "_bbox_patch")}
+"""What :func:`_tick_copy` copies of a tick's lines and labels beyond their ``__dict__``."""
+
+
+def _copyable(tick) -> bool:
+    """Whether a tick's artists hold the state :func:`_tick_copy` copies (this matplotlib's)."""
+    return all(name in vars(getattr(tick, artist))
+               for artist, names in _TICK_ARTIST_STATE.items() for name in names) and (
+        "_marker_function" in vars(tick.tick1line._marker))
 
 
 def _tick_copy(tick):
