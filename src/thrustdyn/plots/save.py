@@ -25,20 +25,68 @@ The rest is work matplotlib repeats without need, skipped with the same pixels:
 - Plain text is measured once per process (:data:`TEXT_METRICS`): matplotlib's cache of text
   sizes also belongs to the renderer, so every figure shaped its "0", "0.5" and axis labels
   again.
+- A text's layout (its box and lines about its anchor) is made once per process for each text
+  and style (:data:`TEXT_LAYOUTS`, :func:`_texts_laid_out_once`): matplotlib makes it again at
+  every extent asked by a layout pass and at the draw, looking up the font and its metrics
+  each time, though it depends only on the string, the font, the dpi, the alignment and the
+  rotation.
+- The glyphs of a plain text are placed (shaped) once per process (:data:`GLYPH_LAYOUTS`):
+  Agg's ``draw_text`` shapes the string again at every draw.
+
+Each reuse relies on names matplotlib does not publish (checked on 3.8-3.11); each is looked up
+when a figure is saved (never at import), and where one is missing or its signature differs that
+piece is left to matplotlib's own code (the same pixels, only slower):
+
+- math-text parser: ``MathTextParser._parse_cached.__wrapped__``, ``MathTextParser._output_type``
+  (else each renderer's own parser and matplotlib's cache);
+- text sizes: ``backend_agg.get_hinting_flag`` (else the renderer measures every text);
+- text layouts: ``Text._get_layout(self, renderer)`` and the text's ``_text``,
+  ``_fontproperties``, ``_wrap``, ``_usetex``, ``_parse_math``, ``_linespacing``,
+  ``_get_multialignment``, ``_horizontalalignment``, ``_verticalalignment`` (else laid out
+  by matplotlib at every call);
+- glyph placements: ``RendererAgg._prepare_font``, ``RendererAgg._draw_text_glyphs_and_boxes(
+  self, gc, x, y, angle, glyphs, boxes)``, ``RendererAgg.draw_text(..., mtext)``,
+  ``FT2Font._layout``, ``Text.get_fontfeatures`` and ``get_language`` (matplotlib 3.11; else
+  Agg's ``draw_text``);
+- glyph bitmaps: those and ``ft2font.RenderMode``, ``FT2Font._set_transform``,
+  ``FT2Font._render_glyph``, ``RendererAgg._renderer.draw_text_image``,
+  ``Path._create_closed`` (matplotlib 3.11; else Agg's ``_draw_text_glyphs_and_boxes``);
+- ticks placed once: ``Axes._axis_map``, ``Axis._update_ticks``,
+  ``Axis._get_ticklabel_bboxes``, ``Axis._scale`` (else placed by matplotlib at each request);
+  new ticks copied: ``Axis._get_tick(major)``, ``Axis._copy_tick_props(src, dest)``, the
+  tick artists' ``_callbacks``, ``_path_effects``, ``_fontproperties``, ``_bbox_patch``,
+  ``_xorig``/``_yorig``, ``_marker`` and ``MarkerStyle._marker_function`` (else made anew by
+  matplotlib);
+- titles fixed: ``Axes._autotitlepos``, ``_update_title_position``, ``_set_position``,
+  ``_left_title``, ``_right_title``, ``Figure._get_renderer`` (else placed by matplotlib).
 """
 
 from __future__ import annotations
 
+import functools
+import inspect
+import math
 import os
+import weakref
 from collections.abc import Callable
 from contextlib import contextmanager
 from pathlib import Path
 
-from matplotlib import rcParams
+import numpy as np
+from matplotlib import cbook, ft2font, rcParams, ticker
+from matplotlib.axis import XTick, YTick
 from matplotlib.backend_bases import FigureCanvasBase
-from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag
+from matplotlib.backends import backend_agg
+from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.markers import MarkerStyle
 from matplotlib.mathtext import MathTextParser
+from matplotlib.path import Path as MplPath
+from matplotlib.text import Text
+from matplotlib.transforms import Affine2D
+
+from thrustdyn.units import deg_to_rad
 
 PNG_COMPRESS_LEVEL = 3
 """zlib level of the PNG files written (0-9; Pillow's default is 6). At 3 deflating costs about
@@ -48,13 +96,41 @@ size (lossless either way: the same pixels)."""
 MATH_TEXT_PARSER = MathTextParser("path")
 """The math-text parser every figure's Agg renderer uses (the one each RendererAgg makes for
 itself, of the same output type, shared; its cache is keyed by the text, font, dpi and
-antialiasing, so sharing it changes no glyph)."""
+antialiasing, so sharing it changes no glyph). Its cache holds MATH_TEXT_CACHE_SIZE parses
+(matplotlib's own, shared by every parser, 50: the figures' log-axis labels and math labels
+outnumber it)."""
+
+MATH_TEXT_CACHE_SIZE = 4096
+"""Number of math-text parses MATH_TEXT_PARSER keeps."""
+
+_PARSE_UNCACHED = getattr(getattr(MathTextParser, "_parse_cached", None), "__wrapped__", None)
+if _PARSE_UNCACHED is not None:
+    MATH_TEXT_PARSER._parse_cached = functools.lru_cache(MATH_TEXT_CACHE_SIZE)(
+        functools.partial(_PARSE_UNCACHED, MATH_TEXT_PARSER))
 
 TEXT_METRICS: dict = {}
 """Width, height and descent [pixels] of the plain and math texts measured by the figures'
 Agg renderers, by (text, font properties, math or not, dpi, hinting flag, hinting factor): the
 renderer's own measurement (``RendererAgg.get_text_width_height_descent``), made once per
 process."""
+
+TEXT_LAYOUTS: dict = {}
+"""The layouts ``Text._get_layout`` made while figures were saved (the text's box, its lines'
+sizes and offsets, and its frame's corner and size, about its anchor [pixels]), by
+(string, font properties, figure dpi, renderer dpi, hinting flag, hinting factor, parse-math
+flag, line spacing, multi-line alignment, rotation, horizontal and vertical alignment,
+rotation mode). Only texts measured by a renderer whose sizes come from TEXT_METRICS, neither
+wrapped nor TeX, are kept."""
+
+GLYPH_LAYOUTS: dict = {}
+"""The glyphs (font, index and offset [pixels]) Agg's ``FT2Font._layout`` placed for a plain
+text, by (string, font properties, dpi, hinting flag, hinting and kerning factors, font
+features, language)."""
+
+GLYPH_BITMAPS: dict = {}
+"""Glyph bitmaps rendered by FreeType for the figures' texts: (font, coverage bitmap, its left
+and top edges [pixels] relative to the glyph's whole-pixel origin), by (font, size, dpi,
+glyph index, transform matrix, sub-pixel offsets [1/64 pixel], hinting flag, antialiasing)."""
 
 SAVE_HOOKS: list[Callable[[Figure, Path], None]] = []
 """Called as ``hook(fig, path)`` on every figure :func:`save_figure` writes, once it is laid
@@ -91,7 +167,7 @@ def save_figure(fig: Figure, path: str | Path, dpi: float) -> Path:
     if isinstance(fig.canvas, FigureCanvasAgg):
         _share_text_caches(fig.canvas.get_renderer())
     try:
-        with _ticks_placed_once(fig):
+        with _ticks_placed_once(fig), _texts_laid_out_once():
             _lay_out(fig, engine)
             tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")  # atomic: a full disk
             try:  # leaves no empty or half PNG under the name
@@ -128,13 +204,17 @@ def _lay_out(fig: Figure, engine) -> None:
 
 def _share_text_caches(renderer) -> None:
     """Give an Agg renderer the process' math-text parser (MATH_TEXT_PARSER) in place of its
-    own, when its own is of the same kind, and its text measurements through TEXT_METRICS
-    (another matplotlib or renderer: left as it is)."""
+    own, and its text measurements through TEXT_METRICS, when its own parser is of the same
+    kind (another renderer or matplotlib: left as it is)."""
     own = getattr(renderer, "mathtext_parser", None)
+    output_type = getattr(MATH_TEXT_PARSER, "_output_type", None)
+    get_hinting_flag = getattr(backend_agg, "get_hinting_flag", None)
     if (type(renderer) is not RendererAgg or type(own) is not MathTextParser
-            or getattr(own, "_output_type", None) != MATH_TEXT_PARSER._output_type):
-        return
-    renderer.mathtext_parser = MATH_TEXT_PARSER
+            or output_type is None or getattr(own, "_output_type", None) != output_type
+            or get_hinting_flag is None):
+        return  # another renderer, or matplotlib < 3.11 (Agg's parser of another kind)
+    if _PARSE_UNCACHED is not None:
+        renderer.mathtext_parser = MATH_TEXT_PARSER
     measure = renderer.get_text_width_height_descent
 
     def text_width_height_descent(s, prop, ismath):
@@ -148,6 +228,196 @@ def _share_text_caches(renderer) -> None:
         return found
 
     renderer.get_text_width_height_descent = text_width_height_descent
+    _SHARED_RENDERERS.add(renderer)
+    if _glyph_placement_known(renderer):
+        renderer.draw_text = _glyphs_placed_once(renderer)
+        if _glyph_rendering_known(renderer):
+            renderer._draw_text_glyphs_and_boxes = _glyphs_rendered_once(renderer)
+
+
+@functools.lru_cache(maxsize=64)
+def _parameters(function) -> list | None:
+    """The parameter names of a Python function or method (None if it has no signature)."""
+    try:
+        return list(inspect.signature(function).parameters)
+    except (TypeError, ValueError):
+        return None
+
+
+def _glyph_placement_known(renderer) -> bool:
+    """Whether this matplotlib's Agg draws text as :func:`_glyphs_placed_once` replays it: a
+    ``draw_text`` with the text artist, a ``_prepare_font``, ``FT2Font._layout`` and
+    ``_draw_text_glyphs_and_boxes(gc, x, y, angle, glyphs, boxes)`` (matplotlib 3.11)."""
+    return (hasattr(renderer, "_prepare_font") and hasattr(ft2font.FT2Font, "_layout")
+            and hasattr(Text, "get_fontfeatures") and hasattr(Text, "get_language")
+            and _parameters(getattr(type(renderer), "draw_text", None))
+            == ["self", "gc", "x", "y", "s", "prop", "angle", "ismath", "mtext"]
+            and _parameters(getattr(type(renderer), "_draw_text_glyphs_and_boxes", None))
+            == ["self", "gc", "x", "y", "angle", "glyphs", "boxes"])
+
+
+def _glyph_rendering_known(renderer) -> bool:
+    """Whether FreeType's glyph rendering that :func:`_glyphs_rendered_once` reuses is
+    reachable: ``ft2font.RenderMode``, ``FT2Font._set_transform`` and ``_render_glyph``, the
+    Agg renderer's ``draw_text_image`` and ``Path._create_closed``."""
+    return (hasattr(ft2font, "RenderMode") and hasattr(ft2font.FT2Font, "_set_transform")
+            and hasattr(ft2font.FT2Font, "_render_glyph")
+            and hasattr(getattr(renderer, "_renderer", None), "draw_text_image")
+            and hasattr(MplPath, "_create_closed"))
+
+
+_SHARED_RENDERERS: weakref.WeakSet = weakref.WeakSet()
+"""The Agg renderers whose text sizes come from TEXT_METRICS (their layouts may be shared)."""
+
+
+def _glyphs_placed_once(renderer) -> Callable:
+    """Agg's ``draw_text`` for this renderer, with the glyphs of each plain text placed once
+    per process (GLYPH_LAYOUTS); math text drawn as Agg does."""
+    draw_text = renderer.draw_text
+
+    def draw_glyphs(gc, x, y, s, prop, angle, ismath=False, mtext=None):
+        if ismath:
+            return draw_text(gc, x, y, s, prop, angle, ismath, mtext)
+        features = mtext.get_fontfeatures() if mtext is not None else None
+        language = mtext.get_language() if mtext is not None else None
+        flags = backend_agg.get_hinting_flag()
+        key = (s, _font_key(prop), renderer.dpi, flags, rcParams["text.hinting_factor"],
+               rcParams["text.kerning_factor"], _hashable(features), _hashable(language))
+        items = GLYPH_LAYOUTS.get(key)
+        if items is None:
+            font = renderer._prepare_font(prop)
+            items = GLYPH_LAYOUTS[key] = list(font._layout(s, flags=flags, features=features,
+                                                           language=language))
+        size = prop.get_size_in_points()
+        renderer._draw_text_glyphs_and_boxes(
+            gc, x, y, angle,
+            ((item.ft_object, size, item.glyph_index, 0, 1, item.x, item.y) for item in items),
+            [])
+
+    return draw_glyphs
+
+
+def _glyphs_rendered_once(renderer) -> Callable:
+    """Agg's ``_draw_text_glyphs_and_boxes`` for this renderer, each glyph's bitmap rendered
+    once per process for its font, size, dpi, transform and sub-pixel offset (GLYPH_BITMAPS):
+    FreeType applies the glyph's transform after hinting, so a glyph moved by whole pixels has
+    the same bitmap, moved by those pixels."""
+    render_mode = ft2font.RenderMode
+
+    def draw_glyphs_and_boxes(gc, x, y, angle, glyphs, boxes):
+        cos = math.cos(deg_to_rad(angle))  # y is downwards
+        sin = math.sin(deg_to_rad(angle))
+        load_flags = backend_agg.get_hinting_flag()
+        antialiased = bool(gc.get_antialiased())
+        height = renderer.height
+        matrices: dict = {}
+        for font, size, glyph_index, slant, extend, dx, dy in glyphs:  # dy is upwards
+            matrix = matrices.get((slant, extend))
+            if matrix is None:
+                matrix = matrices[slant, extend] = (
+                    0x10000 * np.array([[cos, -sin], [sin, cos]])
+                    @ [[extend, extend * slant], [0, 1]]).round().astype(int)
+            left = round(0x40 * (x + dx * cos - dy * sin))
+            up = round(0x40 * (height - y + dx * sin + dy * cos))  # FreeType's y is upwards
+            key = (id(font), size, renderer.dpi, glyph_index, matrix.tobytes(), left & 63,
+                   up & 63, load_flags, antialiased)
+            found = GLYPH_BITMAPS.get(key)
+            if found is None or found[0] is not font:
+                font.set_size(size, renderer.dpi)
+                font._set_transform(matrix, [left, up])
+                bitmap = font._render_glyph(
+                    glyph_index, load_flags,
+                    render_mode.NORMAL if antialiased else render_mode.MONO)
+                buffer = bitmap.buffer
+                if not antialiased:
+                    buffer *= 0xff
+                found = GLYPH_BITMAPS[key] = (font, buffer, bitmap.left - (left >> 6),
+                                              bitmap.top - (up >> 6))
+            _, buffer, bitmap_left, bitmap_top = found
+            # draw_text_image's y is downwards & the bitmap bottom side
+            renderer._renderer.draw_text_image(
+                buffer, bitmap_left + (left >> 6),
+                int(height) - (bitmap_top + (up >> 6)) + buffer.shape[0], 0, gc)
+
+        rgba = gc.get_rgb()
+        if len(rgba) == 3 or gc.get_forced_alpha():
+            rgba = rgba[:3] + (gc.get_alpha(),)
+        gc1 = renderer.new_gc()
+        gc1.set_linewidth(0)
+        gc1.set_snap(gc.get_snap())
+        for dx, dy, w, h in boxes:  # dy is upwards
+            if gc1.get_snap() in [None, True]:  # thin bars grown symmetrically, as Agg does
+                if w < 1:
+                    dx -= (1 - w) / 2
+                    w = 1
+                if h < 1:
+                    dy -= (1 - h) / 2
+                    h = 1
+            path = MplPath._create_closed(
+                [(dx, dy), (dx + w, dy), (dx + w, dy + h), (dx, dy + h)])
+            renderer._renderer.draw_path(
+                gc1, path, Affine2D().rotate_deg(angle).translate(x, height - y), rgba)
+        gc1.restore()
+
+    return draw_glyphs_and_boxes
+
+
+def _font_key(prop) -> tuple:
+    """Font properties as a key (what ``FontProperties.__hash__`` hashes)."""
+    return tuple(vars(prop).values())
+
+
+def _hashable(value):
+    """A font feature list or language as a key (lists as tuples)."""
+    if isinstance(value, list):
+        return tuple(_hashable(v) for v in value)
+    return value
+
+
+@contextmanager
+def _texts_laid_out_once():
+    """While a figure is laid out and drawn, ``Text._get_layout`` is looked up in TEXT_LAYOUTS
+    (and made there once) for texts measured by a renderer of shared text sizes; other texts
+    (wrapped, TeX, other renderers) are laid out as matplotlib does."""
+    if (_TEXT_GET_LAYOUT is None or _parameters(_TEXT_GET_LAYOUT) != ["self", "renderer"]
+            or not all(hasattr(Text, name) for name in _TEXT_PRIVATE_METHODS)
+            or Text._get_layout is not _TEXT_GET_LAYOUT):
+        yield  # another matplotlib, or already inside a save: as it is
+        return
+    Text._get_layout = _text_layout
+    try:
+        yield
+    finally:
+        Text._get_layout = _TEXT_GET_LAYOUT
+
+
+_TEXT_GET_LAYOUT = vars(Text).get("_get_layout")
+
+_TEXT_PRIVATE_METHODS = ("_get_multialignment", "get_rotation_mode")
+
+_TEXT_PRIVATE_STATE = ("_text", "_fontproperties", "_wrap", "_usetex", "_parse_math",
+                       "_linespacing", "_horizontalalignment", "_verticalalignment")
+"""What :func:`_text_layout` reads of a text: a text without one of them (another
+matplotlib) is laid out by matplotlib."""
+
+
+def _text_layout(text, renderer):
+    """``Text._get_layout`` through TEXT_LAYOUTS (see :func:`_texts_laid_out_once`)."""
+    state = vars(text)
+    if (renderer not in _SHARED_RENDERERS or type(text)._get_layout is not _text_layout
+            or not all(name in state for name in _TEXT_PRIVATE_STATE)
+            or text._wrap or text._usetex):
+        return _TEXT_GET_LAYOUT(text, renderer)
+    key = (text._text, _font_key(text._fontproperties), text.figure.dpi,
+           renderer.dpi, backend_agg.get_hinting_flag(), rcParams["text.hinting_factor"],
+           text._parse_math, text._linespacing, text._get_multialignment(),
+           text.get_rotation(), text._horizontalalignment, text._verticalalignment,
+           text.get_rotation_mode())
+    found = TEXT_LAYOUTS.get(key)
+    if found is None:
+        found = TEXT_LAYOUTS[key] = _TEXT_GET_LAYOUT(text, renderer)
+    box, lines, frame = found
+    return box.frozen(), list(lines), frame
 
 
 @contextmanager
@@ -165,7 +435,11 @@ def _ticks_placed_once(fig: Figure):
         return
     axes_list = [axis for ax in axes for axis in ax._axis_map.values()]
     if not all(hasattr(axis, name) for axis in axes_list
-               for name in ("_update_ticks", "_get_ticklabel_bboxes")):
+               for name in ("_update_ticks", "_get_ticklabel_bboxes", "_copy_tick_props",
+                            "_get_tick", "_scale")) or not all(
+            _parameters(getattr(type(axis), name)) == parameters for axis in axes_list
+            for name, parameters in (("_get_tick", ["self", "major"]),
+                                     ("_copy_tick_props", ["self", "src", "dest"]))):
         yield  # another matplotlib
         return
     for axis in axes_list:
@@ -174,7 +448,18 @@ def _ticks_placed_once(fig: Figure):
         yield
     finally:
         for axis in axes_list:
-            del axis._update_ticks, axis._get_ticklabel_bboxes
+            del axis._update_ticks, axis._get_ticklabel_bboxes, axis._copy_tick_props, \
+                axis._get_tick
+
+
+_SIZED_LOCATORS = frozenset((ticker.AutoLocator, ticker.MaxNLocator, ticker.LogLocator,
+                             ticker.AutoMinorLocator, ticker.FixedLocator,
+                             ticker.MultipleLocator, ticker.NullLocator,
+                             ticker.LinearLocator, ticker.SymmetricalLogLocator,
+                             ticker.IndexLocator))
+"""matplotlib's tick locators whose ticks depend on the axes' size in pixels only through
+``Axis.get_tick_space`` (the number of labels that fit), if at all; an axis ticked by
+another locator is placed again whenever its axes' box moves."""
 
 
 class _TickMemo:
@@ -189,15 +474,61 @@ class _TickMemo:
         self.ticks: list = []
         self.formatters: list = []
         self.boxes = None
+        self.space = None
 
     def install(self) -> None:
         self.axis._update_ticks = self.update_ticks
         self.axis._get_ticklabel_bboxes = self.ticklabel_bboxes
+        self.axis._copy_tick_props = self.copy_tick_props
+        self.axis._get_tick = self.get_tick
+
+    def get_tick(self, major: bool):
+        """A new tick: a copy of the axis' first tick of its kind (which ``get_major_ticks``
+        and ``get_minor_ticks`` then copy properties from, as onto a new one); the first
+        tick, or a tick with a framed label, made by matplotlib."""
+        first = vars(self.axis).get("majorTicks" if major else "minorTicks")
+        if not first or type(first[0]) not in (XTick, YTick) or not _copyable(first[0]) or any(
+                label._bbox_patch is not None for label in (first[0].label1, first[0].label2)):
+            return type(self.axis)._get_tick(self.axis, major)
+        return _tick_copy(first[0])
+
+    def copy_tick_props(self, src, dest) -> None:
+        """``Axis._copy_tick_props`` with the tick lines' markers copied shallowly: Line2D's
+        ``update_from`` deep-copies the marker (its paths and transforms), which nothing
+        changes once made; the copy draws the same marks."""
+        if src is None or dest is None:
+            return
+        lines = [(getattr(src, name), getattr(dest, name))
+                 for name in ("tick1line", "tick2line", "gridline")]
+        if not all("_marker" in vars(line) and type(line._marker) is MarkerStyle
+                   and "_marker_function" in vars(line._marker)
+                   for pair in lines for line in pair):
+            type(self.axis)._copy_tick_props(self.axis, src, dest)  # another matplotlib
+            return
+        markers = [source._marker for source, _ in lines]
+        try:
+            for source, _ in lines:
+                source._marker = _BLANK_MARKER
+            type(self.axis)._copy_tick_props(self.axis, src, dest)
+        finally:
+            for (source, _), marker in zip(lines, markers):
+                source._marker = marker
+        for (_, target), marker in zip(lines, markers):
+            target._marker = _marker_copy(marker)
 
     def _state(self) -> tuple:
         axis = self.axis
-        return (tuple(axis.get_view_interval()), tuple(axis.axes.bbox.bounds),
-                axis.get_figure(root=True).dpi, id(axis._scale),
+        box = tuple(axis.axes.bbox.bounds)
+        if all(type(locator) in _SIZED_LOCATORS
+               for locator in (axis.major.locator, axis.minor.locator)):
+            dpi = axis.figure.dpi  # a sub-figure's dpi is its figure's
+            if self.space is None or self.space[0] != (box, dpi):
+                self.space = ((box, dpi), axis.get_tick_space())
+            size = self.space[1]  # all the locators know of the axes' size in pixels
+        else:
+            size = box
+        return (tuple(axis.get_view_interval()), size,
+                axis.figure.dpi, id(axis._scale),
                 id(axis.major.locator), id(axis.major.formatter),
                 id(axis.minor.locator), id(axis.minor.formatter),
                 id(axis.majorTicks), id(axis.minorTicks))
@@ -218,13 +549,81 @@ class _TickMemo:
         return list(self.ticks)
 
     def ticklabel_bboxes(self, ticks, renderer):
-        key = (self.state, id(renderer), [id(t) for t in ticks])
+        key = (self.state, tuple(self.axis.axes.bbox.bounds), id(renderer),
+               [id(t) for t in ticks])
         if self.state is None or self.boxes is None or self.boxes[0] != key \
                 or self._state() != self.state:
             boxes = self.measure(ticks, renderer)
             self.boxes = (key, [b.frozen() for b in boxes[0]], [b.frozen() for b in boxes[1]])
             return boxes
         return [b.frozen() for b in self.boxes[1]], [b.frozen() for b in self.boxes[2]]
+
+
+_TICK_ARTIST_STATE = {"tick1line": ("_callbacks", "_path_effects", "_xorig", "_yorig", "_marker"),
+                      "label1": ("_callbacks", "_path_effects", "_fontproperties",
+                                 "_bbox_patch")}
+"""What :func:`_tick_copy` copies of a tick's lines and labels beyond their ``__dict__``."""
+
+
+def _copyable(tick) -> bool:
+    """Whether a tick's artists hold the state :func:`_tick_copy` copies (this matplotlib's)."""
+    return all(name in vars(getattr(tick, artist))
+               for artist, names in _TICK_ARTIST_STATE.items() for name in names) and (
+        "_marker_function" in vars(tick.tick1line._marker))
+
+
+def _tick_copy(tick):
+    """A tick like ``tick``: its lines and labels copied with their own state (data, font,
+    callbacks, path effects), sharing what no one changes in place (transforms, markers,
+    clip boxes). A copy costs a fraction of a tick made anew."""
+    copied = _artist_copy(tick)
+    for name in ("tick1line", "tick2line", "gridline", "label1", "label2"):
+        setattr(copied, name, _artist_copy(getattr(tick, name)))
+    return copied
+
+
+def _artist_copy(artist):
+    """A shallow copy of a tick's artist with the state an artist changes in place of its
+    own (see :func:`_tick_copy`)."""
+    copied = object.__new__(type(artist))
+    copied.__dict__ = dict(vars(artist))
+    copied._callbacks = cbook.CallbackRegistry(signals=["pchanged"])
+    copied._path_effects = list(artist._path_effects)
+    if vars(artist).get("_sticky_edges") is not None:
+        copied._sticky_edges = type(artist._sticky_edges)(
+            *(list(edges) for edges in artist._sticky_edges))
+    if isinstance(artist, Text):
+        copied._fontproperties = artist._fontproperties.copy()
+    if isinstance(artist, Line2D):
+        copied._xorig, copied._yorig = list(artist._xorig), list(artist._yorig)
+        copied._marker = _marker_copy(artist._marker)
+        copied._invalidx = copied._invalidy = True  # its own path at the next draw
+        copied._transformed_path = None
+    return copied
+
+
+def _blank_marker() -> MarkerStyle:
+    """A marker that copies at no cost (no marker function, nothing to deep-copy), put in
+    place of a tick line's marker while matplotlib copies the line's other properties."""
+    blank = object.__new__(MarkerStyle)
+    blank._marker_function = None
+    return blank
+
+
+_BLANK_MARKER = _blank_marker()
+
+
+def _marker_copy(marker):
+    """A copy of a marker sharing its paths and transforms (which no one changes once the
+    marker is made), its marker function bound to the copy, as a deep copy has it."""
+    if type(marker) is not MarkerStyle:
+        return MarkerStyle(marker=marker)
+    copied = object.__new__(MarkerStyle)
+    copied.__dict__ = dict(vars(marker))
+    function = marker._marker_function
+    if getattr(function, "__self__", None) is marker:
+        copied._marker_function = getattr(copied, function.__name__)
+    return copied
 
 
 def _all_axes(fig: Figure) -> list:
