@@ -8,6 +8,8 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
+from thrustdyn.errors import InputError
+
 from thrustdyn.solvers.steady_state import (
     LYAPUNOV_HALVES_EFOLDS, LYAPUNOV_HALVES_REL, classify_poincare_set, classify_section,
     lyapunov_estimate, lyapunov_halves_converged,
@@ -92,3 +94,107 @@ def test_torus_with_zero_exponent_still_quasi_periodic():
     circle = np.c_[np.sin(phase), 2 + np.cos(phase)]
     state = classify_section(circle, 8, 1e-6, lambda: est, 1.0)
     assert state.kind == "quasi-periodic" and state.lyapunov_converged
+
+
+def test_slow_transient_mislabelled_by_a_short_window_settles_when_extended():
+    """The saddle-to-focus trajectory of x'' + 0.2 x' − x + x³ = 0 from (1e-6, 0): a fixed
+    10-interval window from the start lies wholly near the saddle, its halves agree (≈ 0.9, the
+    saddle's λ_u = −0.1 + √1.01) and the set is called chaotic. Extended with a lead-in equal to
+    its window, the estimate is taken on the focus x = 1 and converges to the decay rate of its
+    linearisation x'' + 0.2 x' + 2 x = 0: Re λ = −0.1 (closed form)."""
+    step = flow_step(lambda t, y: [y[1], -0.2 * y[1] + y[0] - y[0] ** 3])
+    y0 = np.array([1e-6, 0.0])
+    short = lyapunov_estimate(step, y0, 1.0, 10, scale=np.ones(2))
+    assert short.converged and short.exponent > 0.8 and short.lead_in_intervals == 0
+    pts, y = [], y0
+    for _ in range(30):
+        y = step(0.0, y, 1.0)
+        pts.append(y)
+    pts = np.array(pts) + 2.0
+    assert classify_section(pts, 4, 1e-6, lambda: short, 1.0).kind == "chaotic"
+    long = lyapunov_estimate(step, y0, 1.0, 10, scale=np.ones(2), max_intervals=160)
+    assert long.converged
+    assert long.lead_in_intervals == long.n_intervals >= 20
+    assert long.exponent == pytest.approx(-0.1, abs=0.03)
+    state = classify_section(pts, 4, 1e-6, lambda: long, 1.0)
+    assert state.kind == "not settled" and state.lyapunov_converged
+    assert (state.lyapunov_intervals, state.lyapunov_lead_in_intervals) == \
+        (long.n_intervals, long.lead_in_intervals)
+
+
+def test_extended_window_on_ueda_attractor_agrees_with_a_long_fixed_window():
+    step = flow_step(lambda t, y: [y[1], -0.05 * y[1] - y[0] ** 3 + 7.5 * np.cos(t)])
+    T = 2 * np.pi
+    y = np.array([3.0, 4.0])
+    for _ in range(40):
+        y = step(0.0, y, T)
+    est = lyapunov_estimate(step, y, T, 20, scale=np.ones(2), max_intervals=160)
+    assert est.converged and est.first_half > 0 and est.second_half > 0
+    assert est.n_intervals in (20, 40, 80, 160) and est.lead_in_intervals == est.n_intervals
+    reference = lyapunov_estimate(step, y, T, 400, scale=np.ones(2))  # a second, longer window
+    assert est.exponent == pytest.approx(reference.exponent, rel=0.5)
+    assert 0.05 < est.exponent < 0.2  # ≈ 0.1 per unit time in the literature
+
+
+def test_extended_window_on_a_period_three_orbit_gives_its_multiplier():
+    """The logistic map x ↦ 3.83 x (1 − x) on its stable period-3 orbit: λ₁ per iterate is
+    ln|f'(x₁) f'(x₂) f'(x₃)| / 3 on the orbit's points (closed form)."""
+    r = 3.83
+    x = 0.3
+    for _ in range(1000):
+        x = r * x * (1 - x)
+    orbit = [x, r * x * (1 - x)]
+    orbit.append(r * orbit[1] * (1 - orbit[1]))
+    exact = np.log(abs(np.prod([r - 2 * r * p for p in orbit]))) / 3
+    assert exact < 0
+
+    def step(t, y, d):
+        return r * y * (1 - y)
+
+    est = lyapunov_estimate(step, np.array([x]), 1.0, 12, separation=1e-9, scale=np.ones(1),
+                            max_intervals=96)
+    assert est.converged
+    assert est.exponent == pytest.approx(exact, rel=1e-3)
+
+
+def test_torus_converges_in_the_first_round_of_an_extended_window():
+    c, s = np.cos(2 * np.pi * np.sqrt(2)), np.sin(2 * np.pi * np.sqrt(2))
+    calls = []
+
+    def step(t, y, d):
+        calls.append(t)
+        return np.array([c * y[0] - s * y[1], s * y[0] + c * y[1]])
+
+    est = lyapunov_estimate(step, np.array([1.0, 0.0]), 1.0, 10, scale=np.ones(2),
+                            max_intervals=80)
+    assert est.converged and (est.n_intervals, est.lead_in_intervals) == (10, 10)
+    assert abs(est.exponent) < 1e-6
+    assert len(calls) == 2 * 20  # two trajectories over lead-in and window
+
+
+def test_extended_window_stops_at_its_cap_unconverged_without_restarting():
+    """A separation stretched by exp(c·(t+1)²) over each unit interval (the origin of
+    y ↦ exp(c·(t+1)²)·y): the halves of any window [N, 2N) differ by more than half their mean
+    (the mean of j² over [1.5N, 2N) is about twice that over [N, 1.5N)), so it never converges;
+    the rounds' windows 10, 20, 40 end at the cap of 50, each continuing the last."""
+    calls = []
+
+    def step(t, y, d):
+        calls.append(t)
+        return y * np.exp(0.01 * (t + 1.0) ** 2)
+
+    est = lyapunov_estimate(step, np.zeros(1), 1.0, 10, scale=np.ones(1), max_intervals=50)
+    assert not est.converged
+    assert (est.n_intervals, est.lead_in_intervals) == (40, 40)
+    assert len(calls) == 2 * 80
+    assert calls[::2] == [float(j) for j in range(80)]  # one run, never restarted
+    j = np.arange(40, 80) + 1.0
+    assert est.exponent == pytest.approx(0.01 * np.mean(j ** 2), rel=1e-9)
+
+
+def test_extended_window_arguments_are_checked():
+    step = flow_step(lambda t, y: [y[1], -y[0]])
+    with pytest.raises(InputError):
+        lyapunov_estimate(step, np.array([1.0, 0.0]), 1.0, 20, max_intervals=10)
+    with pytest.raises(InputError):
+        lyapunov_estimate(step, np.array([1.0, 0.0]), 1.0, 0)

@@ -103,7 +103,8 @@ def event_steady_state(system, omega_rad_s: float, x0_m, v0_m_s, output=None,
                        transient_periods: int = 40, section_periods: int = 16,
                        max_period: int = 4, samples_per_period: int = 32,
                        periodic_tol: float = 1e-4, lyapunov_periods: int = 10,
-                       rtol: float = 1e-8, atol_m: float = 1e-12) -> EventSteadyState:
+                       rtol: float = 1e-8, atol_m: float = 1e-12,
+                       lyapunov_max_periods: int | None = None) -> EventSteadyState:
     """Integrate a forced system through its declared surfaces and classify its steady state.
 
     Parameters
@@ -129,7 +130,12 @@ def event_steady_state(system, omega_rad_s: float, x0_m, v0_m_s, output=None,
         Relative tolerance of the periodicity test on the section.
     lyapunov_periods : int
         Renormalisation intervals of the Lyapunov estimate (one period each), used only when
-        the section is not periodic.
+        the section is not periodic. With ``lyapunov_max_periods`` it is the first
+        round's window of an estimate extended until its halves agree.
+    lyapunov_max_periods : int, optional
+        The extended estimate's largest window [forcing periods], each round after a lead-in
+        as long as its window (solvers.steady_state.lyapunov_estimate); None: the fixed
+        window of ``lyapunov_periods`` from the section's end.
     rtol, atol_m : float
         Integrator tolerances (atol on positions [m]; velocities get atol_m·Ω).
 
@@ -179,7 +185,8 @@ def event_steady_state(system, omega_rad_s: float, x0_m, v0_m_s, output=None,
                                          int(lyapunov_periods), separation=1e-6,
                                          t0=float(t_eval[-1]),
                                          scale=np.concatenate([np.full(n, scale),
-                                                               np.full(n, scale * W)]))
+                                                               np.full(n, scale * W)]),
+                                         max_intervals=lyapunov_max_periods)
 
     state = classify_section(pts, max_period, periodic_tol, lyapunov, T,
                              spectral_lines(t_eval[:-1], y[:-1], W, max_period=max_period))

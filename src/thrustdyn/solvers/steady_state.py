@@ -42,6 +42,18 @@ resolution). With N < 2 there are no halves: not converged. A non-periodic set w
 unconverged λ₁ is "not settled" (``SteadyState.lyapunov_converged`` False), never chaotic or
 quasi-periodic.
 
+A window extended until it converges. A fixed window cannot tell a slow transient (a long
+passage near a saddle or a chaotic saddle, stretching the separation, before the motion settles)
+from the attractor, and halves of a few intervals agree by chance. With a cap N_max, the
+estimate runs in rounds k = 0, 1, … with windows N_k = N_0·2^k ≤ N_max: the pair is integrated
+on to 2·N_k intervals in all, the first N_k of them a lead-in (the pair's own transient: the
+separation turns into the most-stretching direction and the motion moves on towards its
+attractor, so the lead-in grows with the window) and λ₁ and its halves are taken over the last
+N_k, the third and fourth quarters of the run. Each round continues the previous one (the
+pair is never restarted: a round costs N_k more intervals of two trajectories). The first round
+whose halves agree is kept; at the cap the last round is kept, not converged. The window and
+the lead-in used are reported (``LyapunovEstimate.n_intervals``, ``lead_in_intervals``).
+
 Spectral lines. The Hann-windowed DFT of a signal sampled over a whole number of forcing periods;
 a local maximum above ``floor``·(largest) is a line, its frequency and amplitude refined by
 the quadratic interpolation of the log magnitude (Grandke, IEEE Trans. IM 32, 1983) and the
@@ -118,6 +130,12 @@ class SteadyState:
     lyapunov_converged : bool
         Whether λ₁ passed the halves test (module docstring); True where it was not needed or
         not estimated. A non-periodic state with False is "not settled".
+    lyapunov_intervals : int
+        The renormalisation intervals of λ₁'s window (LyapunovEstimate.n_intervals; 0 where
+        not estimated).
+    lyapunov_lead_in_intervals : int
+        The intervals the pair ran before that window (LyapunovEstimate.lead_in_intervals; 0
+        for a fixed window or where not estimated).
     """
 
     kind: str
@@ -128,6 +146,8 @@ class SteadyState:
     lines: tuple = field(default=())
     lyapunov_halves: tuple = (float("nan"), float("nan"))
     lyapunov_converged: bool = True
+    lyapunov_intervals: int = 0
+    lyapunov_lead_in_intervals: int = 0
 
 
 @dataclass(frozen=True)
@@ -147,9 +167,12 @@ class LyapunovEstimate:
     converged : bool
         spread ≤ max(LYAPUNOV_HALVES_REL·|λ₁|, LYAPUNOV_HALVES_EFOLDS/(⌊N/2⌋·Δ)).
     n_intervals : int
-        N.
+        N, the intervals of the window λ₁ is taken over.
     interval : float
         Δ, in the time unit of step [s for a flow in seconds].
+    lead_in_intervals : int
+        Intervals the pair was integrated before its window (module docstring: 0 for a fixed
+        window, N for a window extended until it converges).
     """
 
     exponent: float
@@ -159,6 +182,7 @@ class LyapunovEstimate:
     converged: bool
     n_intervals: int
     interval: float
+    lead_in_intervals: int = 0
 
 
 def lyapunov_halves_converged(first_half: float, second_half: float, exponent: float,
@@ -361,32 +385,52 @@ def classify_section(points: np.ndarray, max_period: int, periodic_tol: float,
     Returns
     -------
     SteadyState
-        With λ₁ and its halves [1/s] (nan where the set repeats: not needed) and whether λ₁
-        converged.
+        With λ₁ and its halves [1/s] (nan where the set repeats: not needed), whether λ₁
+        converged, and its window and lead-in in intervals.
     """
     from thrustdyn.errors import ThrustdynError
 
     state = classify_poincare_set(points, max_period, tol=periodic_tol)
     lam, halves, converged = float("nan"), (float("nan"), float("nan")), True
+    window = (0, 0)
     if state.kind != "periodic":
         try:
             est = lyapunov()
             lam, halves, converged = (float(est.exponent),
                                       (float(est.first_half), float(est.second_half)),
                                       bool(est.converged))
+            window = (int(est.n_intervals), int(est.lead_in_intervals))
         except ThrustdynError:
             lam, halves, converged = float("nan"), (float("nan"), float("nan")), True
         state = classify_poincare_set(points, max_period, lyapunov_exponent=lam * period_s,
                                       tol=periodic_tol, lyapunov_converged=converged)
     return SteadyState(state.kind, state.period, lam, state.spread, state.curve_length_ratio,
-                       tuple(lines), halves, converged)
+                       tuple(lines), halves, converged, *window)
+
+
+def _window_estimate(stretch: np.ndarray, interval: float, lead_in: int) -> LyapunovEstimate:
+    """λ₁ and its halves over the stretches after the first ``lead_in`` (module docstring)."""
+    window = stretch[lead_in:]
+    n = window.size
+    lam = float(np.sum(window) / (n * interval))
+    h = n // 2
+    if h < 1:
+        return LyapunovEstimate(lam, float("nan"), float("nan"), float("nan"), False, n,
+                                float(interval), int(lead_in))
+    a = float(np.sum(window[:h]) / (h * interval))
+    b = float(np.sum(window[h:]) / ((n - h) * interval))
+    return LyapunovEstimate(lam, a, b, abs(a - b),
+                            lyapunov_halves_converged(a, b, lam, h * interval), n,
+                            float(interval), int(lead_in))
 
 
 def lyapunov_estimate(step: Callable, y0: np.ndarray, interval: float, n_intervals: int,
                       separation: float = 1e-8, t0: float = 0.0,
-                      scale: np.ndarray | None = None) -> LyapunovEstimate:
+                      scale: np.ndarray | None = None,
+                      max_intervals: int | None = None) -> LyapunovEstimate:
     """λ₁ by two nearby trajectories renormalised after each interval (Benettin et al. 1980),
-    with its halves and whether it converged (module docstring).
+    with its halves and whether it converged, over a fixed window or one extended until it
+    converges (module docstring).
 
     Parameters
     ----------
@@ -397,46 +441,65 @@ def lyapunov_estimate(step: Callable, y0: np.ndarray, interval: float, n_interva
     interval : float
         Renormalisation interval Δ (e.g. the forcing period [s]).
     n_intervals : int
-        N ≥ 1 (N ≥ 2 for halves; N = 1 is never converged).
+        N ≥ 1 (N ≥ 2 for halves; N = 1 is never converged): the window, or the first round's
+        window N_0 when extended.
     separation : float
         d_0, relative to the scale of each coordinate.
     t0 : float
         Start time (the phase of the forcing).
     scale : numpy.ndarray, optional
         Scale of each coordinate (default max(|y0|, 1e-300)): distances are measured in y/scale.
+    max_intervals : int, optional
+        N_max, the largest window of an extended estimate (each round after an equal lead-in:
+        up to 2·N_max intervals integrated); None: the fixed window of ``n_intervals`` from
+        y0, no lead-in.
 
     Returns
     -------
     LyapunovEstimate
-        λ₁ per unit of interval's time [1/s for a flow in seconds].
+        λ₁ per unit of interval's time [1/s for a flow in seconds], over the window used.
+
+    Raises
+    ------
+    InputError
+        For N < 1, or N_max < N.
     """
+    n = int(n_intervals)
+    if n < 1:
+        raise InputError("n_intervals", n_intervals, "must be >= 1")
+    if max_intervals is not None and int(max_intervals) < n:
+        raise InputError("max_intervals", max_intervals,
+                         f"must be at least the first window, n_intervals = {n}")
     y = np.asarray(y0, float).copy()
     s = np.maximum(np.abs(y), 1e-300) if scale is None else np.asarray(scale, float)
     d = np.zeros_like(y)
     d[0] = 1.0
     d *= separation
     z = y + d * s
-    n = int(n_intervals)
-    stretch = np.empty(n)
+    stretch = []
     t = float(t0)
-    for j in range(n):
-        y = step(t, y, interval)
-        z = step(t, z, interval)
-        t += interval
-        dz = (z - y) / s
-        dist = float(np.linalg.norm(dz))
-        stretch[j] = np.log(dist / separation)
-        z = y + dz * (separation / dist) * s
-    lam = float(np.sum(stretch) / (n * interval))
-    h = n // 2
-    if h < 1:
-        return LyapunovEstimate(lam, float("nan"), float("nan"), float("nan"), False, n,
-                                float(interval))
-    a = float(np.sum(stretch[:h]) / (h * interval))
-    b = float(np.sum(stretch[h:]) / ((n - h) * interval))
-    return LyapunovEstimate(lam, a, b, abs(a - b),
-                            lyapunov_halves_converged(a, b, lam, h * interval), n,
-                            float(interval))
+
+    def advance(count):
+        nonlocal y, z, t
+        for _ in range(count):
+            y = step(t, y, interval)
+            z = step(t, z, interval)
+            t += interval
+            dz = (z - y) / s
+            dist = float(np.linalg.norm(dz))
+            stretch.append(np.log(dist / separation))
+            z = y + dz * (separation / dist) * s
+
+    if max_intervals is None:
+        advance(n)
+        return _window_estimate(np.asarray(stretch), interval, 0)
+    window = n
+    while True:
+        advance(2 * window - len(stretch))
+        est = _window_estimate(np.asarray(stretch), interval, window)
+        if est.converged or 2 * window > int(max_intervals):
+            return est
+        window *= 2
 
 
 def largest_lyapunov_exponent(step: Callable, y0: np.ndarray, interval: float, n_intervals: int,

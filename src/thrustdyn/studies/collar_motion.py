@@ -440,7 +440,8 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
                         samples_per_period: int = 32, periodic_tol: float = 1e-4,
                         lyapunov_periods: int = 20, rtol: float = 1e-8,
                         atol_m: float = 1e-12, stick: float = 1e-4,
-                        start_velocity_m_s: float = 0.0) -> CollarSteadyState:
+                        start_velocity_m_s: float = 0.0,
+                        lyapunov_max_periods: int | None = None) -> CollarSteadyState:
     """Integrate the forced collar from rest at ``start_m`` and classify its steady state.
 
     Parameters
@@ -466,7 +467,12 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
         Relative tolerance of the periodicity test on the section.
     lyapunov_periods : int
         Renormalisation intervals of the Lyapunov estimate (one forcing period each), used
-        only when the section is not periodic.
+        only when the section is not periodic. With ``lyapunov_max_periods`` it is the first
+        round's window of an estimate extended until its halves agree.
+    lyapunov_max_periods : int, optional
+        The extended estimate's largest window [forcing periods], each round after a lead-in
+        as long as its window (solvers.steady_state.lyapunov_estimate); None: the fixed
+        window of ``lyapunov_periods`` from the section's end.
     rtol, atol_m : float
         Integrator tolerances (atol on positions [m]; velocities get atol_m·Ω).
     stick : float
@@ -523,7 +529,8 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
         return lyapunov_estimate(step, np.array([x[-1], v[-1]]), T,
                                          int(lyapunov_periods), separation=1e-6,
                                          t0=float(t_eval[-1]),
-                                         scale=np.array([scale, scale * W]))
+                                         scale=np.array([scale, scale * W]),
+                                         max_intervals=lyapunov_max_periods)
 
     state = classify_section(pts, max_period, periodic_tol, lyapunov, T,
                              spectral_lines(t_eval[:-1], x[:-1], W, max_period=max_period))

@@ -19,8 +19,8 @@ from thrustdyn.studies.rig.sections import STAGE_SECTIONS  # noqa: E402
 from thrustdyn.solvers.steady_state import SpectralLine, SteadyState  # noqa: E402
 from thrustdyn.studies.collar_motion import CollarSteadyState  # noqa: E402
 from thrustdyn.studies.rig.stages.nonsmooth import (  # noqa: E402
-    ORIGINS, REGIMES, LiftOffMotion, NonsmoothData, _no_response_motion, _regime_of,
-    _unresolved_motion, regime_of_steady_state,
+    LIFT_OFF_LYAPUNOV_MAX_PERIODS, ORIGINS, REGIMES, LiftOffMotion, NonsmoothData,
+    _no_response_motion, _regime_of, _unresolved_motion, regime_of_steady_state,
 )
 
 FLOWS, LOADS, HEIGHTS = (166.6, 1500.0), (0.5, 10.0), (1.0, 10.0)
@@ -61,7 +61,8 @@ def _data():
         failures=(), cpu_seconds=1.0, period2_stable_um=p2, period2_unstable_um=p2 * np.nan,
         lift_off=(LiftOffMotion(0, 0, 166.6, 0.5, CollarSteadyState(
             165.0, SteadyState("chaotic", 0, 55.0, 1.0, 2.0,
-                               (SpectralLine(200.1, 2.3e-4, "other"),)),
+                               (SpectralLine(200.1, 2.3e-4, "other"),), (50.0, 60.0), True,
+                               lyapunov_intervals=40, lyapunov_lead_in_intervals=40),
             2.3e-4, 3e-4, 0.75, 4.8)),
                   LiftOffMotion(0, 0, 1500.0, 0.5, CollarSteadyState(
                       120.0, SteadyState("periodic", 1, np.nan, 120.0, 120.0,
@@ -92,6 +93,12 @@ def test_dataset_windows_and_findings():
     assert len(nohb) == 1 and "1500 l/min 0.5 kN" in nohb[0]["where"]
     assert d.windows()["axial load"]["directed"]["no response"] == [[0.5, 1500.0]]
     assert [r["origin"] for r in d.summary()["lift_off"]] == ["lift-off", "no HB response"]
+    # the window λ₁ was taken over, per state (0: periodic, not estimated)
+    assert lift["lyapunov_periods"].values.tolist() == [40, 0]
+    assert lift["lyapunov_lead_in_periods"].values.tolist() == [40, 0]
+    assert lift.attrs["lyapunov_max_periods"] == LIFT_OFF_LYAPUNOV_MAX_PERIODS
+    assert [r["lyapunov_periods"] for r in d.summary()["lift_off"]] == [40, 0]
+    assert "over 40 periods after a lead-in of 40" in chaos["text"]
     assert "period2_amplitude_max_stable" in ds and "runout_on_stop" in ds
     assert float(ds["liouville_gap"].max()) == 40.0
     sub = next(f for f in found if f["mechanism"] == "sub-harmonic response")

@@ -78,7 +78,15 @@ LIOUVILLE_ORDERS = 1.0
 """Largest Liouville gap [orders of magnitude] of a response whose stability is trusted."""
 LIFT_OFF_PERIODS = (40, 16, 10)
 """Forcing periods of the lift-off integration: transient, Poincaré section (4 × the largest
-period told apart, 4), Lyapunov estimate (only where the section is not periodic)."""
+period told apart, 4), the Lyapunov estimate's first window (only where the section is not
+periodic; extended up to ``LIFT_OFF_LYAPUNOV_MAX_PERIODS``)."""
+LIFT_OFF_LYAPUNOV_MAX_PERIODS = 40
+"""The largest window of the lift-off states' λ₁ [forcing periods]: from the first window of
+``LIFT_OFF_PERIODS`` the window doubles, each after a lead-in as long as itself (the pair's
+transient; solvers.steady_state.lyapunov_estimate), until its two halves agree, so at most
+2 × 40 periods of two trajectories beyond the section. A state whose halves still disagree at
+40 periods (halves of 20) is "not settled". The cap is set by the stage's cost (about 0.06 s of
+CPU per period of the pair on the built-in case's lift-off states)."""
 
 
 @dataclass(frozen=True)
@@ -114,8 +122,10 @@ class LiftOffMotion:
         r = self.result
         st = r.state
         kind = f"periodic of period {st.period}" if st.kind == "periodic" else st.kind
+        window = (f" over {st.lyapunov_intervals} periods after a lead-in of "
+                  f"{st.lyapunov_lead_in_intervals}" if st.lyapunov_intervals else "")
         lam = ("" if not np.isfinite(st.lyapunov_exponent) else
-               f", largest Lyapunov exponent {st.lyapunov_exponent:.3g} 1/s" +
+               f", largest Lyapunov exponent {st.lyapunov_exponent:.3g} 1/s{window}" +
                ("" if st.lyapunov_converged else
                 f" (not converged: {st.lyapunov_halves[0]:.3g} and "
                 f"{st.lyapunov_halves[1]:.3g} 1/s over the window's halves)"))
@@ -370,6 +380,13 @@ class NonsmoothData:
                                        {"units": "1", "long_name": "1: the halves agree "
                                         "(solvers.steady_state), or not estimated; 0: not "
                                         "converged, the state is not settled"}),
+             "lyapunov_periods": col([r.result.state.lyapunov_intervals for r in rows],
+                                     {"units": "1", "long_name": "forcing periods of the "
+                                      "largest Lyapunov exponent's window (0: not estimated)"}),
+             "lyapunov_lead_in_periods": col(
+                 [r.result.state.lyapunov_lead_in_intervals for r in rows],
+                 {"units": "1", "long_name": "forcing periods the exponent's pair of "
+                  "trajectories ran, after the section, before its window"}),
              "amplitude": col([m_to_um(r.result.amplitude_m) for r in rows],
                               {"units": "um", "long_name": "half peak-to-peak"}),
              "mean_position": col([m_to_um(r.result.mean_m) for r in rows], {"units": "um"}),
@@ -380,7 +397,8 @@ class NonsmoothData:
                                    {"units": "Hz"}),
              "strongest_line_kind": col(["" if ln is None else ln.kind for ln in first])},
             attrs={"periods": " ".join(map(str, LIFT_OFF_PERIODS)),
-                   "periods_meaning": "transient, section, Lyapunov"})
+                   "periods_meaning": "transient, section, Lyapunov",
+                   "lyapunov_max_periods": LIFT_OFF_LYAPUNOV_MAX_PERIODS})
 
     def datasets(self) -> list[DataFile]:
         """nonsmooth.nc and, with lift-off points, nonsmooth_lift_off.nc."""
@@ -412,6 +430,8 @@ class NonsmoothData:
                               "flow_l_min": r.flow_l_min, "load_kN": r.load_kN,
                               "excitation_frequency_Hz": r.result.frequency_Hz,
                               "kind": r.result.state.kind, "period": r.result.state.period,
+                              "lyapunov_periods": int(r.result.state.lyapunov_intervals),
+                              "lyapunov_converged": bool(r.result.state.lyapunov_converged),
                               "amplitude_um": float(m_to_um(r.result.amplitude_m)),
                               "origin": r.origin}
                              for r in self.lift_off],
@@ -554,7 +574,9 @@ def _lift_off_motion(regime, flows, loads, lift_laws, mass_kg, A0, frequencies_H
                                         float(hz_to_rad_s(f)), float(curves.dead_band_m[0]),
                                         transient_periods=LIFT_OFF_PERIODS[0],
                                         section_periods=LIFT_OFF_PERIODS[1],
-                                        lyapunov_periods=LIFT_OFF_PERIODS[2], rtol=1e-7)
+                                        lyapunov_periods=LIFT_OFF_PERIODS[2],
+                                        lyapunov_max_periods=LIFT_OFF_LYAPUNOV_MAX_PERIODS,
+                                        rtol=1e-7)
             except ThrustdynError as error:
                 failures.append(f"{TABLE4_TITLES[STUDIES[c]]}, lift-off at {loads[m]:g} kN, "
                                 f"{flows[k]:g} l/min, {f:g} Hz: {_short(error)}")
@@ -603,7 +625,9 @@ def _no_response_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A
                 r = collar_steady_state(curves, mass_kg, W, A0, float(hz_to_rad_s(f)), start,
                                         transient_periods=LIFT_OFF_PERIODS[0],
                                         section_periods=LIFT_OFF_PERIODS[1],
-                                        lyapunov_periods=LIFT_OFF_PERIODS[2], rtol=1e-7)
+                                        lyapunov_periods=LIFT_OFF_PERIODS[2],
+                                        lyapunov_max_periods=LIFT_OFF_LYAPUNOV_MAX_PERIODS,
+                                        rtol=1e-7)
             except ThrustdynError as error:
                 failures.append(f"{where}, {f:g} Hz: {_short(error)}")
                 continue
@@ -652,7 +676,9 @@ def _unresolved_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A0
                 r = collar_steady_state(lift_laws[(c, j, k)], mass_kg, kn_to_n(loads[m]), A0,
                                         w, x0, transient_periods=LIFT_OFF_PERIODS[0],
                                         section_periods=LIFT_OFF_PERIODS[1],
-                                        lyapunov_periods=LIFT_OFF_PERIODS[2], rtol=1e-7,
+                                        lyapunov_periods=LIFT_OFF_PERIODS[2],
+                                        lyapunov_max_periods=LIFT_OFF_LYAPUNOV_MAX_PERIODS,
+                                        rtol=1e-7,
                                         start_velocity_m_s=v0)
             else:
                 n = int(system.n_dof)
@@ -662,7 +688,9 @@ def _unresolved_motion(points, lift_laws, one_bearing, loads, flows, mass_kg, A0
                 st = event_steady_state(system, w, u0, du0, output=collar,
                                         transient_periods=LIFT_OFF_PERIODS[0],
                                         section_periods=LIFT_OFF_PERIODS[1],
-                                        lyapunov_periods=LIFT_OFF_PERIODS[2], rtol=1e-7)
+                                        lyapunov_periods=LIFT_OFF_PERIODS[2],
+                                        lyapunov_max_periods=LIFT_OFF_LYAPUNOV_MAX_PERIODS,
+                                        rtol=1e-7)
                 r = CollarSteadyState(f, st.state, st.amplitude_m, st.mean_m + base,
                                       float("nan"), st.crossings_per_period)
         except ThrustdynError as error:
