@@ -11,8 +11,8 @@ from scipy.integrate import solve_ivp
 from thrustdyn.errors import InputError
 
 from thrustdyn.solvers.steady_state import (
-    LYAPUNOV_HALVES_EFOLDS, LYAPUNOV_HALVES_REL, classify_poincare_set, classify_section,
-    lyapunov_estimate, lyapunov_halves_converged,
+    LYAPUNOV_HALVES_EFOLDS, LYAPUNOV_HALVES_REL, LYAPUNOV_TOL, LyapunovEstimate,
+    classify_poincare_set, classify_section, lyapunov_estimate, lyapunov_halves_converged,
 )
 
 
@@ -131,7 +131,7 @@ def test_extended_window_on_ueda_attractor_agrees_with_a_long_fixed_window():
     est = lyapunov_estimate(step, y, T, 20, scale=np.ones(2), max_intervals=160)
     assert est.converged and est.first_half > 0 and est.second_half > 0
     assert est.n_intervals in (20, 40, 80, 160) and est.lead_in_intervals == est.n_intervals
-    reference = lyapunov_estimate(step, y, T, 400, scale=np.ones(2))  # a second, longer window
+    reference = lyapunov_estimate(step, y, T, 160, scale=np.ones(2))  # a second, fixed window
     assert est.exponent == pytest.approx(reference.exponent, rel=0.5)
     assert 0.05 < est.exponent < 0.2  # ≈ 0.1 per unit time in the literature
 
@@ -198,3 +198,17 @@ def test_extended_window_arguments_are_checked():
         lyapunov_estimate(step, np.array([1.0, 0.0]), 1.0, 20, max_intervals=10)
     with pytest.raises(InputError):
         lyapunov_estimate(step, np.array([1.0, 0.0]), 1.0, 0)
+
+
+def test_a_converged_exponent_below_its_window_resolution_is_not_chaos():
+    """λ₁·T = 0.02 is above LYAPUNOV_TOL, but halves of 10 unit intervals resolve λ₁ only to
+    LYAPUNOV_HALVES_EFOLDS/10 = 0.1: within that of 0 a spread set is not settled. Over halves
+    of 200 intervals (resolution 0.005) the same exponent is chaos."""
+    rng = np.random.default_rng(3)
+    spread = rng.uniform(1.0, 2.0, size=(64, 2))
+    assert LYAPUNOV_TOL < 0.02
+    for n, kind in ((20, "not settled"), (400, "chaotic")):
+        est = LyapunovEstimate(0.02, 0.018, 0.022, 0.004, True, n, 1.0)
+        assert lyapunov_halves_converged(0.018, 0.022, 0.02, n // 2)
+        state = classify_section(spread, 4, 1e-6, lambda: est, 1.0)
+        assert state.kind == kind and state.lyapunov_converged

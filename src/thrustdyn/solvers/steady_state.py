@@ -54,6 +54,12 @@ pair is never restarted: a round costs N_k more intervals of two trajectories). 
 whose halves agree is kept; at the cap the last round is kept, not converged. The window and
 the lead-in used are reported (``LyapunovEstimate.n_intervals``, ``lead_in_intervals``).
 
+A converged λ₁ is known to its window's resolution, LYAPUNOV_HALVES_EFOLDS/(N_h·Δ) (halves
+admitted by the absolute term may differ by that much): :func:`classify_section` compares λ₁·T
+with max(LYAPUNOV_TOL, that resolution·T), so that chaos needs a λ₁ above what its window
+resolves, and a λ₁ within it of 0 is treated as 0 (a torus if the set is a closed curve, else
+not settled).
+
 Spectral lines. The Hann-windowed DFT of a signal sampled over a whole number of forcing periods;
 a local maximum above ``floor``·(largest) is a line, its frequency and amplitude refined by
 the quadratic interpolation of the log magnitude (Grandke, IEEE Trans. IM 32, 1983) and the
@@ -73,6 +79,10 @@ from thrustdyn.errors import InputError
 from thrustdyn.units import rad_s_to_hz
 
 STEADY_STATE_KINDS = ("periodic", "quasi-periodic", "chaotic", "not settled")
+LYAPUNOV_TOL = 0.01
+"""|λ₁| per forcing period (or per iterate) below which λ₁ counts as 0 [-]
+(:func:`classify_poincare_set`'s default; :func:`classify_section` raises it to the window's
+resolution)."""
 LYAPUNOV_HALVES_REL = 0.5
 """The halves' λ₁ estimates may differ by this fraction of |λ₁| [-] (module docstring): below 1,
 so that halves of opposite sign never pass on it."""
@@ -274,7 +284,7 @@ def curve_length_ratio(points: np.ndarray) -> float:
 
 def classify_poincare_set(points: np.ndarray, max_period: int = 8,
                           lyapunov_exponent: float = float("nan"), tol: float = 1e-6,
-                          lyapunov_tol: float = 0.01, curve_tol: float = 0.05,
+                          lyapunov_tol: float = LYAPUNOV_TOL, curve_tol: float = 0.05,
                           min_repeats: int = 4, lines: tuple = (),
                           lyapunov_converged: bool = True) -> SteadyState:
     """Periodic of period k, quasi-periodic, chaotic or not settled, from a Poincaré set (module
@@ -376,7 +386,8 @@ def classify_section(points: np.ndarray, max_period: int, periodic_tol: float,
     lyapunov : callable
         () -> LyapunovEstimate [1/s] (:func:`lyapunov_estimate`), called only when the set
         does not repeat; a ThrustdynError from it leaves λ₁ unknown (nan). An unconverged
-        estimate makes the state "not settled".
+        estimate makes the state "not settled"; a converged one counts as 0 within its
+        window's resolution (module docstring).
     period_s : float
         The forcing period T [s] (λ₁·T is compared with the classifier's tolerance).
     lines : tuple of SpectralLine
@@ -394,16 +405,21 @@ def classify_section(points: np.ndarray, max_period: int, periodic_tol: float,
     lam, halves, converged = float("nan"), (float("nan"), float("nan")), True
     window = (0, 0)
     if state.kind != "periodic":
+        lam_tol = LYAPUNOV_TOL
         try:
             est = lyapunov()
             lam, halves, converged = (float(est.exponent),
                                       (float(est.first_half), float(est.second_half)),
                                       bool(est.converged))
             window = (int(est.n_intervals), int(est.lead_in_intervals))
+            half = (est.n_intervals // 2) * est.interval
+            if half > 0:  # the window's resolution (module docstring)
+                lam_tol = max(LYAPUNOV_TOL, LYAPUNOV_HALVES_EFOLDS * period_s / half)
         except ThrustdynError:
             lam, halves, converged = float("nan"), (float("nan"), float("nan")), True
         state = classify_poincare_set(points, max_period, lyapunov_exponent=lam * period_s,
-                                      tol=periodic_tol, lyapunov_converged=converged)
+                                      tol=periodic_tol, lyapunov_tol=lam_tol,
+                                      lyapunov_converged=converged)
     return SteadyState(state.kind, state.period, lam, state.spread, state.curve_length_ratio,
                        tuple(lines), halves, converged, *window)
 

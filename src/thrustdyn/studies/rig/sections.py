@@ -719,11 +719,17 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
     if data.lift_off:
         lrows = [["case", "point", "integrated because", "forcing [Hz]", "steady state",
                   "amplitude 0-pk [µm]", "off the film [%]", "strongest lines [Hz]"]]
+        from thrustdyn.studies.rig.stages.nonsmooth import (
+            LIFT_OFF_LYAPUNOV_MAX_PERIODS, LIFT_OFF_PERIODS,
+        )
+
         for r in data.lift_off:
             st = r.result.state
             kind = f"periodic, period {st.period}" if st.kind == "periodic" else st.kind
             if np.isfinite(st.lyapunov_exponent):
-                kind += f" (λ₁ = {st.lyapunov_exponent:.3g} 1/s" + (
+                window = (f" over {st.lyapunov_intervals} periods after "
+                          f"{st.lyapunov_lead_in_intervals}" if st.lyapunov_intervals else "")
+                kind += f" (λ₁ = {st.lyapunov_exponent:.3g} 1/s{window}" + (
                     ")" if st.lyapunov_converged else
                     f", not converged: {st.lyapunov_halves[0]:.3g} and "
                     f"{st.lyapunov_halves[1]:.3g} 1/s over the window's halves)")
@@ -744,8 +750,11 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
             "on the film's end, or at the static position at a no-response point; the law's jumps at the sides' dry ends located as events, the "
             "rest on a jump held where both sides push at it; classified from the stroboscopic "
             "Poincaré set after the transient, the largest Lyapunov exponent estimated where "
-            "the set is not periodic within 4 forcing periods; not settled where its estimates over "
-            "the window's two halves disagree, solvers.steady_state): per case the lift-off point "
+            "the set is not periodic within 4 forcing periods, over a window that doubles from "
+            f"{LIFT_OFF_PERIODS[2]} forcing periods, each after a lead-in as long as itself, "
+            "until its two halves agree or up to "
+            f"{LIFT_OFF_LYAPUNOV_MAX_PERIODS} periods; not settled where its estimates over "
+            "the window's two halves still disagree, solvers.steady_state): per case the lift-off point "
             "nearest the rig's supply at the lowest load, and every no-response point of a "
             "one-bearing case (the one-mass model there is the rotor on that law; with two "
             "bearings and the loader it is not, and such a point is not integrated).", lrows))

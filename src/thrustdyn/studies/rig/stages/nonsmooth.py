@@ -80,13 +80,17 @@ LIFT_OFF_PERIODS = (40, 16, 10)
 """Forcing periods of the lift-off integration: transient, Poincaré section (4 × the largest
 period told apart, 4), the Lyapunov estimate's first window (only where the section is not
 periodic; extended up to ``LIFT_OFF_LYAPUNOV_MAX_PERIODS``)."""
-LIFT_OFF_LYAPUNOV_MAX_PERIODS = 40
+LIFT_OFF_LYAPUNOV_MAX_PERIODS = 20
 """The largest window of the lift-off states' λ₁ [forcing periods]: from the first window of
-``LIFT_OFF_PERIODS`` the window doubles, each after a lead-in as long as itself (the pair's
-transient; solvers.steady_state.lyapunov_estimate), until its two halves agree, so at most
-2 × 40 periods of two trajectories beyond the section. A state whose halves still disagree at
-40 periods (halves of 20) is "not settled". The cap is set by the stage's cost (about 0.06 s of
-CPU per period of the pair on the built-in case's lift-off states)."""
+``LIFT_OFF_PERIODS`` (10) the window doubles, each after a lead-in as long as itself (the
+pair's transient; solvers.steady_state.lyapunov_estimate), until its two halves agree: at most
+2 × 20 periods of two trajectories beyond the section. A state whose halves still disagree at
+20 periods (halves of 10) is "not settled". The cap is set by the stage's cost: the pair costs
+0.03 to 0.16 s of CPU per period on the built-in case's lift-off states (about 0.6 s per
+period for all of them), so a cap of 20 adds about 20 s to the stage and one of 40 about
+45 s. Measured on the first 9 non-periodic states (2026-12-24): at a cap of 20 none converges
+chaotic; at 40, 3 of 6 do, one of them at 61 1/s where a 160-period window gives 34 1/s: their
+finite-time λ₁ is not settled within any window the stage can afford."""
 
 
 @dataclass(frozen=True)
