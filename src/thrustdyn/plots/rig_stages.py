@@ -521,7 +521,7 @@ def nonsmooth_figures(data) -> Iterator[FigureItem]:
                     + ", ".join(f"{f:.4g}" for f in sorted({r.result.frequency_Hz
                                                             for r in data.lift_off}))
                     + " Hz\n(Pk: periodic of period k, QP: quasi-periodic, chaos: chaotic, T?: "
-                    "still converging at the end of the window); "
+                    "not settled within its window); "
                     "no response: harmonic balance did not converge"
                     if data.lift_off else ""), fontsize=10)
     yield "nonsmooth_regimes.png", fig
