@@ -178,15 +178,19 @@ def _echo(result: dict, analysis) -> None:
     if roots:
         rates = ", ".join(f"{r['decay_rate_1_s']:.4g} ({r['kind']})" for r in roots)
         typer.echo(f"  non-oscillating roots (not modes), decay rate −λ [1/s]: {rates}")
+    from thrustdyn.solvers.noise_floor import reported_text
+
+    def um(v):
+        return reported_text(v, lambda x: f"{m_to_um(x):.3g} µm")
+
     for name, r in result.get("nonlinear", {}).items():
         h = r["probe_harmonics_at_peak_m"]
         typer.echo(f"  nonlinear, {name}: {r['points']} points ({r['stability_method']}), "
                    f"{r['unstable_points']} unstable; probe peak at "
-                   f"{r['probe_peak_frequency_Hz']:.1f} Hz: 1ω {m_to_um(h[1]):.3g} µm, "
-                   f"2ω {m_to_um(h[2]):.3g} µm")
+                   f"{r['probe_peak_frequency_Hz']:.1f} Hz: 1ω {um(h[1])}, 2ω {um(h[2])}")
     s = result.get("probe_spectrum")
     if s:
-        lines = ", ".join(f"{k} {m_to_um(v):.3g} µm" for k, v in s["amplitude_at_m"].items())
+        lines = ", ".join(f"{k} {um(v)}" for k, v in s["amplitude_at_m"].items())
         typer.echo(f"  probe spectrum (time integration at {s['excitation_frequency_Hz']:.1f} "
                    f"Hz): {lines}")
     for f in result.get("files", []):

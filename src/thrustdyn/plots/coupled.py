@@ -77,7 +77,10 @@ def plot_probe_receptances(receptances: dict, collar: int, title: str | None = N
         p = scale[name] * np.abs(r.probe)
         w = scale[name] * np.abs(r.collar_axial[:, collar])
         ax.semilogy(r.frequency_Hz, p, "C0-", label="probe")
-        if np.max(w) > 1e-6 * np.max(p):  # round-off of a decoupled axial motion not drawn
+        if not np.any(w > 0):  # zero by symmetry: at or below its noise floor everywhere
+            ax.text(0.02, 0.06, "collar axial w below the noise floor (zero by symmetry)",
+                    transform=ax.transAxes, fontsize=8)
+        elif np.max(w) > 1e-6 * np.max(p):
             ax.semilogy(r.frequency_Hz, w, "C1--", label="probe collar, axial w")
         else:
             ax.text(0.02, 0.06, "collar axial w < 1e-6 × probe (decoupled)",
@@ -105,7 +108,11 @@ def plot_probe_spectrum(spectrum, title: str | None = None) -> Figure:
     fig, ax = plt.subplots(figsize=(7.5, 4.0), constrained_layout=True)
     f0 = spectrum.excitation_frequency_Hz
     amp = m_to_um(np.maximum(spectrum.amplitude_m, 1e-300))
-    ax.semilogy(spectrum.frequency_Hz / f0, amp, "C0-", lw=1.0)
+    ax.semilogy(spectrum.frequency_Hz / f0, amp, "C0-", lw=1.0, label="probe spectrum")
+    if getattr(spectrum, "noise_floor_m", 0.0) > 0:
+        ax.axhline(m_to_um(spectrum.noise_floor_m), color="0.4", ls=":", lw=1.0,
+                   label="floor of lines the HB orbit does not hold")
+        ax.legend(fontsize=8, loc="upper right")
     ax.set(xlabel=f"frequency / excitation frequency ({f0:.1f} Hz) [-]",
            ylabel="probe amplitude [µm]", xlim=(0, 4),
            ylim=(max(amp[spectrum.frequency_Hz / f0 <= 4].max() * 1e-8, 1e-12),

@@ -298,24 +298,43 @@ class CoupledAnalysis:
         nl = {}
         for name, r in self.nonlinear.items():
             i = int(np.argmax(r.probe_harmonics_m[:, 1]))
+            c = self.probe.collar
             nl[name] = {"points": int(r.response.n_points), "success": bool(r.response.success),
                         "stability_method": r.response.stability_method,
                         "unstable_points": int(np.sum(~r.response.stable)),
                         "probe_peak_frequency_Hz": float(r.frequency_Hz[i]),
-                        "probe_harmonics_at_peak_m": r.probe_harmonics_m[i].tolist(),
+                        "probe_harmonics_at_peak_m": _floored(r.probe_harmonics_m[i]),
                         "collar_axial_harmonics_at_peak_m":
-                            r.collar_axial_harmonics_m[i, self.probe.collar].tolist(),
+                            _floored(r.collar_axial_harmonics_m[i, c]),
                         "collar_tilt_harmonics_at_peak_rad":
-                            r.collar_tilt_harmonics_rad[i, self.probe.collar].tolist()}
+                            _floored(r.collar_tilt_harmonics_rad[i, c])}
         if nl:
             out["nonlinear"] = nl
         if self.spectrum is not None:
-            s = self.spectrum
-            f0 = s.excitation_frequency_Hz
-            out["probe_spectrum"] = {
-                "excitation_frequency_Hz": f0,
-                "amplitude_at_m": {f"{k:g}x": s.amplitude_at(k * f0) for k in (0.5, 1, 2, 3)}}
+            out["probe_spectrum"] = self._spectrum_lines()
         return out
+
+    def _spectrum_lines(self) -> dict:
+        """The probe spectrum's lines at 0.5x, 1x, 2x, 3x: a line the starting HB orbit holds
+        (order k = 1..H) is below the floor where the orbit's harmonic k is (zero by symmetry);
+        any other line where it is at most the spectrum's floor (spectrum.noise_floor_m)."""
+        from thrustdyn.solvers.noise_floor import reported
+
+        s = self.spectrum
+        f0 = s.excitation_frequency_Hz
+        r = self.nonlinear.get("lateral force")
+        start = None if r is None else r.probe_harmonics_m[int(np.argmax(
+            r.probe_harmonics_m[:, 1]))]
+        lines = {}
+        for k in (0.5, 1, 2, 3):
+            a = s.amplitude_at(k * f0)
+            if start is not None and float(k).is_integer() and 1 <= k < start.size:
+                zero = start[int(k)] == 0.0
+            else:
+                zero = a <= s.noise_floor_m
+            lines[f"{k:g}x"] = reported(a, zero)
+        return {"excitation_frequency_Hz": f0, "amplitude_at_m": lines,
+                "noise_floor_m": float(s.noise_floor_m)}
 
     def datasets(self) -> dict:
         """{file stem: xarray.Dataset} of every result (modes, campbell, receptances, ...)."""
@@ -328,6 +347,14 @@ class CoupledAnalysis:
         if self.spectrum is not None:
             out["probe_spectrum"] = self.spectrum.to_dataset()
         return out
+
+
+def _floored(values) -> list:
+    """JSON list of harmonics, "below the floor" where a value was floored to exactly 0
+    (solvers.noise_floor)."""
+    from thrustdyn.solvers.noise_floor import reported
+
+    return [reported(v, v == 0.0) for v in np.asarray(values, dtype=float)]
 
 
 def coupled_analysis(system, options: CoupledOptions = CoupledOptions()) -> CoupledAnalysis:
@@ -407,9 +434,12 @@ def coupled_analysis(system, options: CoupledOptions = CoupledOptions()) -> Coup
 
 def _probe_spectrum(base, excitation, response, probe, periods: int):
     """Time integration (DOP853) from the HB orbit at the probe peak of a response; the
-    spectrum of the probe signal after the first two periods (an even number of periods)."""
+    spectrum of the probe signal after the first two periods (an even number of periods),
+    with the floor of the lines the orbit does not hold (solvers.noise_floor.spectrum_floor:
+    max(rtol, |c_H|/|c_1|) of the 1x line, c_k the orbit's probe harmonics)."""
     from thrustdyn.models.coupled.reduced import probe_spectrum
     from thrustdyn.solvers import integrate
+    from thrustdyn.solvers.noise_floor import spectrum_floor
     from thrustdyn.solvers.time_integration import SineExcitation
 
     r = response.response
@@ -423,7 +453,10 @@ def _probe_spectrum(base, excitation, response, probe, periods: int):
     red = base.with_excitation(*excitation)
     t_end = periods * period
     t_eval = np.linspace(0.0, t_end, 64 * periods + 1)
+    rtol = 1e-6
     tr = integrate(red, (0.0, t_end), excitation=SineExcitation(omega), x0=x0, v0=v0,
-                   t_eval=t_eval, rtol=1e-6)
-    return probe_spectrum(tr, red, probe, t_start_s=2 * period,
-                          excitation_frequency_Hz=rad_s_to_hz(omega), n_samples=2048)
+                   t_eval=t_eval, rtol=rtol)
+    h = response.probe_harmonics_m[i]
+    spectrum = probe_spectrum(tr, red, probe, t_start_s=2 * period,
+                              excitation_frequency_Hz=rad_s_to_hz(omega), n_samples=2048)
+    return spectrum.with_floor(spectrum_floor(rtol, abs(h[H]) / abs(h[1])))

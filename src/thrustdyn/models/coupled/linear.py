@@ -28,7 +28,8 @@ participation the ratio of their square roots. A planar pair (whirl ratio 0 at r
 |ratio| ≤ WHIRL_SENSE_TOL) is "backward", as a ratio of 0 always was. The whirl ratio is NaN
 (undefined) when the mode's lateral kinetic energy is at most LATERAL_ROUNDOFF_SHARE of its
 total (a purely axial mode: its lateral part is round-off); e_ax of a lateral mode is then a
-round-off of 0 (~1e-25), to be compared in an absolute sense.
+round-off of 0 (~1e-25) and is stored as exactly 0: every energy share at or below that
+floor is 0 (thrustdyn.solvers.noise_floor.ENERGY_SHARE).
 
 Axial probe (AxialProbe): a proximity probe facing a collar face at radius r and angle φ
 (from the x axis, towards y) reads the face's axial displacement there,
@@ -58,12 +59,14 @@ from thrustdyn.limits import SPEEDS
 from thrustdyn.models.coupled.probe import AxialProbe, check_probe, probe_row  # noqa: F401
 from thrustdyn.models.lateral.modal import whirl_energies
 from thrustdyn.solvers.linear import cluster_averaged, least_damped_index, modal_decomposition
+from thrustdyn.solvers.noise_floor import ENERGY_SHARE, LINEAR_RESPONSE, masked_phase
 from thrustdyn.units import hz_to_rad_s, rad_s_to_hz, rpm_to_hz, rpm_to_rad_s
 
 AXIAL_KIND_FRACTION = 0.8
-LATERAL_ROUNDOFF_SHARE = 1e-12
+LATERAL_ROUNDOFF_SHARE = ENERGY_SHARE.relative
 """A mode whose lateral kinetic energy is at most this share of its total has no whirl sense
-(whirl ratio NaN): its lateral part is round-off."""
+(whirl ratio NaN): its lateral part is round-off (thrustdyn.solvers.noise_floor.ENERGY_SHARE,
+the floor of every modal energy share)."""
 WHIRL_SENSE_TOL = 1e-9
 """|whirl ratio| ≤ this is planar (a degenerate pair's round-off of 0): "backward"."""
 
@@ -108,7 +111,8 @@ class CoupledModes:
     kind : tuple of str
         'axial', 'bending forward', 'bending backward', 'mixed forward', 'mixed backward'.
     axial_energy_fraction : numpy.ndarray
-        Mass-weighted share z_aᴴM_aa z_a / zᴴMz of the shape in the axial DOFs [-].
+        Mass-weighted share z_aᴴM_aa z_a / zᴴMz of the shape in the axial DOFs [-]; exactly 0
+        at or below the energy-share noise floor (solvers.noise_floor.ENERGY_SHARE, 1e-12).
     whirl_ratio : numpy.ndarray
         Lateral whirl measure (> WHIRL_SENSE_TOL forward, else backward) [-]; NaN where the
         mode's lateral energy is round-off (≤ LATERAL_ROUNDOFF_SHARE of its total).
@@ -180,7 +184,8 @@ class CoupledModes:
                                   "long_name": "Im lambda/2pi"}),
              "damping_ratio": ("mode", self.damping_ratio, {"units": "1"}),
              "kind": ("mode", np.array(self.kind, dtype=str)),
-             "axial_energy_fraction": ("mode", self.axial_energy_fraction, {"units": "1"}),
+             "axial_energy_fraction": ("mode", self.axial_energy_fraction,
+                                       {"units": "1", **ENERGY_SHARE.attrs(1.0)}),
              "whirl_ratio": ("mode", self.whirl_ratio, {
                  "units": "1", "note": "NaN: no lateral motion (lateral kinetic energy at most "
                  f"{LATERAL_ROUNDOFF_SHARE:g} of the mode's total, round-off)"}),
@@ -254,10 +259,10 @@ def mode_labeller(system, M, probe: AxialProbe | None = None):
     def label(eigenvalues, shapes):
         e = cluster_averaged(eigenvalues, shapes, quadratic, M)
         total = np.maximum(e["total"], 1e-300)
-        e_ax = e["axial"] / total
+        e_ax = ENERGY_SHARE.masked(e["axial"] / total, 1.0)
         whirl = (e["forward"] - e["backward"]) / np.maximum(e["forward"] + e["backward"],
                                                             np.finfo(float).tiny)
-        whirl = np.where(e["lateral"] <= LATERAL_ROUNDOFF_SHARE * total, np.nan, whirl)
+        whirl = np.where(ENERGY_SHARE.below(e["lateral"], total), np.nan, whirl)
         kinds = []
         for ea, wr in zip(e_ax, whirl):
             sense = "forward" if wr > WHIRL_SENSE_TOL else "backward"
@@ -397,7 +402,8 @@ class CoupledCampbell:
              "damped_frequency": (dims, pad("damped_frequency_Hz"), {"units": "Hz",
                                   "long_name": "Im lambda/2pi"}),
              "damping_ratio": (dims, pad("damping_ratio"), {"units": "1"}),
-             "axial_energy_fraction": (dims, pad("axial_energy_fraction"), {"units": "1"}),
+             "axial_energy_fraction": (dims, pad("axial_energy_fraction"),
+                                       {"units": "1", **ENERGY_SHARE.attrs(1.0)}),
              "axial_probe_participation": (dims, pad("axial_probe_participation"),
                                            {"units": "1"}),
              "kind": (dims, kinds.astype(str)),
@@ -501,14 +507,18 @@ class Receptance:
                                   ("collar_tilt_x", self.collar_tilt_x, tilt),
                                   ("collar_tilt_y", self.collar_tilt_y, tilt)):
             d = ("frequency",) if data.ndim == 1 else dims
-            ds[f"{name}_magnitude"] = (d, np.abs(data), {"units": units})
-            ds[f"{name}_phase"] = (d, np.angle(data), {"units": "rad"})
+            ds[f"{name}_magnitude"] = (d, np.abs(data), {"units": units,
+                                                        **LINEAR_RESPONSE.attrs()})
+            ds[f"{name}_phase"] = (d, masked_phase(data, data == 0), {
+                "units": "rad", "note": "NaN: the response is at or below its noise floor "
+                "(magnitude 0)"})
         return ds
 
     @classmethod
     def from_dataset(cls, ds: xr.Dataset) -> "Receptance":
         """The receptance a :meth:`to_dataset` Dataset holds (read back from NetCDF): each
-        complex value from its stored magnitude and phase (to round-off).
+        complex value from its stored magnitude and phase (to round-off; a NaN phase, a
+        response below its noise floor, is 0).
 
         Parameters
         ----------
@@ -521,7 +531,8 @@ class Receptance:
         """
         def complex_values(name):
             magnitude = np.asarray(ds[f"{name}_magnitude"].values, dtype=float)
-            return magnitude * np.exp(1j * np.asarray(ds[f"{name}_phase"].values, dtype=float))
+            phase = np.asarray(ds[f"{name}_phase"].values, dtype=float)
+            return np.where(np.isnan(phase), 0.0, magnitude * np.exp(1j * np.nan_to_num(phase)))
 
         return cls(frequency_Hz=np.asarray(ds["frequency"].values, dtype=float),
                    probe=complex_values("probe"), collar_axial=complex_values("collar_axial"),
@@ -536,6 +547,11 @@ def receptance(system, frequency_Hz, input: str, node: int, probe: AxialProbe) -
     'axial force': b on w; 'lateral force': b on u; both at the system's speed.
     'unbalance': b = Ω²·(1, −i) on (u, v) (force m·e·Ω²·(cos Ωt, sin Ωt) = Re(b e^{iΩt})),
     Ω = 2πf, the gyroscopic term at Ω too.
+
+    Outputs at or below the linear-response noise floor
+    (thrustdyn.solvers.noise_floor.LINEAR_RESPONSE: 1e-12 of the largest response quantity at
+    that frequency, a tilt taken times its collar's outer radius) are exactly 0: they are
+    zero by symmetry (the aligned collar's tilt under an axial force) and hold round-off.
 
     Parameters
     ----------
@@ -586,6 +602,17 @@ def receptance(system, frequency_Hz, input: str, node: int, probe: AxialProbe) -
         out[i] = np.linalg.solve(K - w**2 * M + 1j * w * (C0 + spin * G), b)
     rows = [[system.node_dof(c.node, d) for c in system.collars] for d in ("w", "theta_x",
                                                                           "theta_y")]
-    return Receptance(frequency_Hz=f, probe=out @ P, collar_axial=out[:, rows[0]],
-                      collar_tilt_x=out[:, rows[1]], collar_tilt_y=out[:, rows[2]],
-                      input=input, node=int(node))
+    # noise floor per frequency: the largest response quantity of the participation
+    # definition; a tilt counts as a face displacement (times the collar's outer radius)
+    scale = np.max(np.abs(out @ _response_rows(system).T), axis=1, initial=0.0)
+    radius = np.array([c.face_radii_m[1] if c.face_radii_m is not None else probe.radius_m
+                       for c in system.collars])
+    probe_h = LINEAR_RESPONSE.masked(out @ P, scale)
+
+    def tilt(j):
+        t = out[:, rows[j]]
+        return np.where(LINEAR_RESPONSE.below(t * radius, scale[:, None]), 0.0, t)
+
+    return Receptance(frequency_Hz=f, probe=probe_h,
+                      collar_axial=LINEAR_RESPONSE.masked(out[:, rows[0]], scale[:, None]),
+                      collar_tilt_x=tilt(1), collar_tilt_y=tilt(2), input=input, node=int(node))

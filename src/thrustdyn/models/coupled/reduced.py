@@ -37,6 +37,7 @@ from thrustdyn.errors import InputError
 from thrustdyn.models.assembly import collar_film_forces, collar_film_jacobians
 from thrustdyn.models.coupled.probe import AxialProbe, probe_row
 from thrustdyn.solvers.linear import undamped_modes
+from thrustdyn.solvers.noise_floor import NoiseFloor, harmonic_balance_floor
 from thrustdyn.units import hz_to_rad_s, rad_s_to_hz
 
 
@@ -321,6 +322,12 @@ class CoupledFrequencyResponse:
         Collar tilt harmonics, shape (n_points, n_collars, H+1) [rad].
     probe : AxialProbe
         The probe.
+    noise_floor : NoiseFloor or None
+        The floor of the harmonics (solvers.noise_floor.harmonic_balance_floor of the HB
+        Newton tolerance, against each point's largest harmonic amplitude, a tilt times its
+        collar's outer radius): harmonics at or below it are exactly 0 (zero by symmetry:
+        the aligned collar's tilt under an axial force, the odd axial harmonics under a
+        lateral force).
     """
 
     response: object
@@ -328,6 +335,7 @@ class CoupledFrequencyResponse:
     collar_axial_harmonics_m: np.ndarray
     collar_tilt_harmonics_rad: np.ndarray
     probe: AxialProbe
+    noise_floor: NoiseFloor | None = None
 
     @property
     def frequency_Hz(self) -> np.ndarray:
@@ -336,6 +344,7 @@ class CoupledFrequencyResponse:
     def to_dataset(self) -> xr.Dataset:
         r = self.response
         H = self.probe_harmonics_m.shape[1] - 1
+        floor = self.noise_floor.attrs() if self.noise_floor is not None else {}
         ds = xr.Dataset(
             {"frequency": ("point", r.frequency_Hz, {"units": "Hz"}),
              "stable": ("point", r.stable),
@@ -343,11 +352,12 @@ class CoupledFrequencyResponse:
              "min_film": ("point", r.min_film_m, {"units": "m"}),
              "probe_harmonic": (("point", "harmonic"), self.probe_harmonics_m,
                                 {"units": "m", "long_name": "probe signal: mean (k=0) and "
-                                 "amplitude of harmonic k of the excitation frequency"}),
+                                 "amplitude of harmonic k of the excitation frequency",
+                                 **floor}),
              "collar_axial_harmonic": (("point", "collar", "harmonic"),
-                                       self.collar_axial_harmonics_m, {"units": "m"}),
+                                       self.collar_axial_harmonics_m, {"units": "m", **floor}),
              "collar_tilt_harmonic": (("point", "collar", "harmonic"),
-                                      self.collar_tilt_harmonics_rad, {"units": "rad"})},
+                                      self.collar_tilt_harmonics_rad, {"units": "rad", **floor})},
             coords={"harmonic": np.arange(H + 1)},
             attrs={"probe_collar": int(self.probe.collar), "probe_radius_m": self.probe.radius_m,
                    "probe_angle_rad": self.probe.angle_rad, "harmonics": int(r.harmonics),
@@ -382,6 +392,8 @@ def nonlinear_response(system: ReducedCoupledSystem, frequency_range_Hz, probe: 
     -------
     CoupledFrequencyResponse
     """
+    import inspect
+
     from thrustdyn.solvers.continuation import frequency_response
 
     lo, hi = (hz_to_rad_s(float(f)) for f in frequency_range_Hz)
@@ -397,9 +409,22 @@ def nonlinear_response(system: ReducedCoupledSystem, frequency_range_Hz, probe: 
         axial.append(_harmonic_amplitudes(q[:, 0]))
         tx, ty = _harmonic_amplitudes(q[:, 1]), _harmonic_amplitudes(q[:, 2])
         tilt.append(np.hypot(tx, ty))
-    return CoupledFrequencyResponse(response=fr, probe_harmonics_m=_harmonic_amplitudes(probe_c),
-                                    collar_axial_harmonics_m=np.stack(axial, axis=1),
-                                    collar_tilt_harmonics_rad=np.stack(tilt, axis=1), probe=probe)
+    probe_h, axial, tilt = _harmonic_amplitudes(probe_c), np.stack(axial, 1), np.stack(tilt, 1)
+    # noise floor per point: Newton's tolerance times the point's largest harmonic amplitude,
+    # a tilt taken as a face displacement (times its collar's outer radius)
+    tol = options.get("tol", inspect.signature(frequency_response).parameters["tol"].default)
+    floor = harmonic_balance_floor(tol)
+    radius = np.array([c.face_radii_m[1] if c.face_radii_m is not None else probe.radius_m
+                       for c in system.full.collars])[None, :, None]
+    scale = np.max(np.abs(np.concatenate([probe_h, axial.reshape(len(probe_h), -1),
+                                          (tilt * radius).reshape(len(probe_h), -1)], axis=1)),
+                   axis=1, initial=0.0)
+    return CoupledFrequencyResponse(
+        response=fr, probe_harmonics_m=floor.masked(probe_h, scale[:, None]),
+        collar_axial_harmonics_m=floor.masked(axial, scale[:, None, None]),
+        collar_tilt_harmonics_rad=np.where(floor.below(tilt * radius, scale[:, None, None]),
+                                           0.0, tilt),
+        probe=probe, noise_floor=floor)
 
 
 @dataclass(frozen=True)
@@ -414,11 +439,18 @@ class ProbeSpectrum:
         Amplitudes [m].
     excitation_frequency_Hz : float or None
         Excitation frequency [Hz], when known.
+    noise_floor : NoiseFloor or None
+        The floor of a line that the starting orbit does not hold (solvers.noise_floor.
+        spectrum_floor), when known; the bins are stored as computed.
+    noise_floor_m : float
+        Its level, noise_floor.relative times the 1x line [m] (0: none given).
     """
 
     frequency_Hz: np.ndarray
     amplitude_m: np.ndarray
     excitation_frequency_Hz: float | None
+    noise_floor: NoiseFloor | None = None
+    noise_floor_m: float = 0.0
 
     def amplitude_at(self, f_Hz: float) -> float:
         """Largest spectral amplitude within one bin of f_Hz [m]."""
@@ -426,8 +458,28 @@ class ProbeSpectrum:
         near = np.abs(self.frequency_Hz - f_Hz) <= df
         return float(self.amplitude_m[near].max()) if np.any(near) else 0.0
 
+    def with_floor(self, floor: NoiseFloor) -> "ProbeSpectrum":
+        """This spectrum with its line floor: floor.relative times the 1x line.
+
+        Parameters
+        ----------
+        floor : NoiseFloor
+            E.g. solvers.noise_floor.spectrum_floor of the integration.
+
+        Returns
+        -------
+        ProbeSpectrum
+        """
+        from dataclasses import replace
+
+        level = floor.relative * self.amplitude_at(self.excitation_frequency_Hz)
+        return replace(self, noise_floor=floor, noise_floor_m=float(level))
+
     def to_dataset(self) -> xr.Dataset:
-        return xr.Dataset({"amplitude": ("frequency", self.amplitude_m, {"units": "m"})},
+        floor = {} if self.noise_floor is None else {
+            **self.noise_floor.attrs(), "noise_floor": self.noise_floor_m,
+            "noise_floor_units": "m", "noise_floor_scale": "the 1x line"}
+        return xr.Dataset({"amplitude": ("frequency", self.amplitude_m, {"units": "m", **floor})},
                           coords={"frequency": ("frequency", self.frequency_Hz, {"units": "Hz"})},
                           attrs={"excitation_frequency_Hz": self.excitation_frequency_Hz or 0.0})
 
@@ -446,9 +498,13 @@ class ProbeSpectrum:
         ProbeSpectrum
         """
         f_exc = float(ds.attrs["excitation_frequency_Hz"])
+        a = ds["amplitude"].attrs
+        floor = (NoiseFloor(str(a["noise_floor_kind"]), float(a["noise_floor_relative"]),
+                            str(a["noise_floor_rule"])) if "noise_floor_kind" in a else None)
         return cls(frequency_Hz=np.asarray(ds["frequency"].values, dtype=float),
                    amplitude_m=np.asarray(ds["amplitude"].values, dtype=float),
-                   excitation_frequency_Hz=f_exc if f_exc != 0.0 else None)
+                   excitation_frequency_Hz=f_exc if f_exc != 0.0 else None, noise_floor=floor,
+                   noise_floor_m=float(a.get("noise_floor", 0.0)))
 
 
 def probe_spectrum(time_response, system: ReducedCoupledSystem, probe: AxialProbe,

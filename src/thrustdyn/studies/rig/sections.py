@@ -349,16 +349,23 @@ def coupled_sections(data, figures: dict[str, str]) -> list[dict]:
             rows.append([c.title, c.speed_rpm, ", ".join(c.bearings), m["natural_frequency_Hz"],
                          m["damped_frequency_Hz"], m["damping_ratio"], m["kind"],
                          m["axial_probe_participation"]])
+    from thrustdyn.solvers.noise_floor import reported_text
+
+    def um(v):
+        return reported_text(v, lambda x: f"{m_to_um(x):.3g} µm")
+
     nl = data.nonlinear.summary()
     lines = []
     for name, r in nl.get("nonlinear", {}).items():
         h = r["probe_harmonics_at_peak_m"]
         lines.append(f"{name}: {r['points']} points, {r['unstable_points']} unstable, probe "
-                     f"peak {r['probe_peak_frequency_Hz']:.1f} Hz with 1ω {m_to_um(h[1]):.3g} µm "
-                     f"and 2ω {m_to_um(h[2]):.3g} µm")
+                     f"peak {r['probe_peak_frequency_Hz']:.1f} Hz with 1ω {um(h[1])} "
+                     f"and 2ω {um(h[2])}")
     spec = nl.get("probe_spectrum") or {}
-    spec_text = ", ".join(f"{k} {m_to_um(v):.3g} µm"
-                          for k, v in spec.get("amplitude_at_m", {}).items())
+    spec_text = ", ".join(f"{k} {um(v)}" for k, v in spec.get("amplitude_at_m", {}).items())
+    if spec.get("noise_floor_m"):
+        spec_text += (f" (floor {um(spec['noise_floor_m'])}: the start's HB truncation and the "
+                      "integrator's tolerance)")
     b = data.bending_check_Hz
 
     def fmt(values, spec=".2f"):
