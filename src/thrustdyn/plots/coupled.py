@@ -78,7 +78,7 @@ def plot_probe_receptances(receptances: dict, collar: int, title: str | None = N
         w = scale[name] * np.abs(r.collar_axial[:, collar])
         ax.semilogy(r.frequency_Hz, p, "C0-", label="probe")
         if not np.any(w > 0):  # zero by symmetry: at or below its noise floor everywhere
-            ax.text(0.02, 0.06, "collar axial w below the noise floor (zero by symmetry)",
+            ax.text(0.02, 0.88, "collar axial w below the noise floor (zero by symmetry)",
                     transform=ax.transAxes, fontsize=8)
         elif np.max(w) > 1e-6 * np.max(p):
             ax.semilogy(r.frequency_Hz, w, "C1--", label="probe collar, axial w")
@@ -200,7 +200,10 @@ def plot_nonlinear_probe(responses: dict, title: str | None = None) -> Figure:
         ax.semilogy(f, first, "C0-", label="probe, harmonic 1ω")
         if r.probe_harmonics_m.shape[1] > 2:
             second = m_to_um(r.probe_harmonics_m[:, 2])
-            if np.max(second) > 1e-8 * np.max(first):  # round-off is not drawn
+            if not np.any(second > 0):  # zero by symmetry: at or below its noise floor
+                ax.text(0.02, 0.88, "2ω below the noise floor (zero by symmetry)",
+                        transform=ax.transAxes, fontsize=8)
+            elif np.max(second) > 1e-8 * np.max(first):  # round-off is not drawn
                 ax.semilogy(f, second, "C1--", label="probe, harmonic 2ω")
             else:
                 ax.text(0.02, 0.06, "2ω below 1e-8 × 1ω (none)", transform=ax.transAxes,

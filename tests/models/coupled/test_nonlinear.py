@@ -92,6 +92,23 @@ def test_probe_spectrum_read_back_from_netcdf(tmp_path):
         assert_same_result(s, round_trip(s, tmp_path, f"{f_exc}.nc"))
 
 
+def test_probe_spectrum_floor_is_its_1x_line_times_the_relative_floor(tmp_path):
+    """The floor of the lines the HB orbit does not hold: relative × the 1x line, stored in
+    the amplitude's attributes and read back."""
+    from support.round_trip import round_trip
+    from thrustdyn.models.coupled.reduced import ProbeSpectrum
+    from thrustdyn.solvers.noise_floor import spectrum_floor
+
+    s = ProbeSpectrum(frequency_Hz=np.linspace(0.0, 500.0, 6),
+                      amplitude_m=np.array([0.0, 1e-6, 3e-6, 2e-7, 0.0, 1e-8]),
+                      excitation_frequency_Hz=200.0).with_floor(spectrum_floor(1e-6, 2.5e-4))
+    assert s.noise_floor_m == pytest.approx(2.5e-4 * 3e-6, rel=1e-14)
+    ds = s.to_dataset()
+    assert ds["amplitude"].attrs["noise_floor"] == s.noise_floor_m
+    back = round_trip(s, tmp_path)
+    assert back.noise_floor == s.noise_floor and back.noise_floor_m == s.noise_floor_m
+
+
 def test_nonlinear_jacobians_are_the_block_of_the_dense_ones(system):
     """The reduced system's (c, c) Jacobian block, assembled without the dense (n, n, N)
     Jacobians, equals the block of internal_force's, and the rows and columns outside c of

@@ -299,3 +299,7 @@ def test_coupled_stage_table_and_checks(quick):
     # (solvers/stability.py), and either meets its accuracy; Hill is never the cheaper here
     assert lat[2] > 0 and nl["lateral force"]["stability_method"] in ("magnus", "condensed")
     assert coupled["probe_spectrum"]["amplitude_at_m"]["1x"] == pytest.approx(lat[1], rel=0.05)
+    # zero by symmetry, a summary says so instead of a number: a circular forward whirl
+    # (unbalance) has a constant tilt magnitude, so no 2ω at the probe
+    assert nl["unbalance"]["probe_harmonics_at_peak_m"][2] == "below the floor"
+    assert coupled["probe_spectrum"]["noise_floor_m"] > 0
