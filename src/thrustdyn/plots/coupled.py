@@ -55,6 +55,15 @@ def plot_coupled_campbell(campbell, title: str | None = None,
     return fig
 
 
+def _panel_note(ax, text: str) -> None:
+    """A note on what a panel does not draw, above the panel at its left (clear of the curves);
+    inside the lower left on a panel that carries the figure's title."""
+    if ax.get_subplotspec().is_first_row():
+        ax.text(0.02, 0.06, text, transform=ax.transAxes, fontsize=8)
+    else:
+        ax.set_title(text, loc="left", fontsize=8)
+
+
 def plot_probe_receptances(receptances: dict, collar: int, title: str | None = None) -> Figure:
     """|probe| per unit input vs frequency for each input (axial, lateral force, unbalance).
 
@@ -78,8 +87,7 @@ def plot_probe_receptances(receptances: dict, collar: int, title: str | None = N
         w = scale[name] * np.abs(r.collar_axial[:, collar])
         ax.semilogy(r.frequency_Hz, p, "C0-", label="probe")
         if not np.any(w > 0):  # zero by symmetry: at or below its noise floor everywhere
-            ax.text(0.02, 0.88, "collar axial w below the noise floor (zero by symmetry)",
-                    transform=ax.transAxes, fontsize=8)
+            _panel_note(ax, "collar axial w: below the noise floor (zero by symmetry)")
         elif np.max(w) > 1e-6 * np.max(p):
             ax.semilogy(r.frequency_Hz, w, "C1--", label="probe collar, axial w")
         else:
@@ -201,8 +209,7 @@ def plot_nonlinear_probe(responses: dict, title: str | None = None) -> Figure:
         if r.probe_harmonics_m.shape[1] > 2:
             second = m_to_um(r.probe_harmonics_m[:, 2])
             if not np.any(second > 0):  # zero by symmetry: at or below its noise floor
-                ax.text(0.02, 0.88, "2ω below the noise floor (zero by symmetry)",
-                        transform=ax.transAxes, fontsize=8)
+                _panel_note(ax, "probe 2ω: below the noise floor (zero by symmetry)")
             elif np.max(second) > 1e-8 * np.max(first):  # round-off is not drawn
                 ax.semilogy(f, second, "C1--", label="probe, harmonic 2ω")
             else:

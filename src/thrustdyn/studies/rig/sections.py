@@ -364,8 +364,10 @@ def coupled_sections(data, figures: dict[str, str]) -> list[dict]:
     spec = nl.get("probe_spectrum") or {}
     spec_text = ", ".join(f"{k} {um(v)}" for k, v in spec.get("amplitude_at_m", {}).items())
     if spec.get("noise_floor_m"):
-        spec_text += (f" (floor {um(spec['noise_floor_m'])}: the start's HB truncation and the "
-                      "integrator's tolerance)")
+        spec_text += (f" (floor of the lines the HB orbit does not hold, such as 0.5x: "
+                      f"{um(spec['noise_floor_m'])}, the start's HB truncation or the "
+                      "integrator's tolerance; the orbit's own orders 1x-3x are below the floor "
+                      "only where its harmonic is)")
     b = data.bending_check_Hz
 
     def fmt(values, spec=".2f"):
