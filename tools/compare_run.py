@@ -49,7 +49,15 @@ are compared by what is determined (each rule below; everything else stays at ``
   bit of its right-hand side, so the result is defined to the integrator's tolerance: compared
   to ``--transient-rtol`` (default 1e-3 of each variable's scale, the envelope criterion of the
   project's transient tests); the count of right-hand-side calls is skipped;
-* the file list of a stage manifest: a set (its order is not a result).
+* the file list of a stage manifest: a set (its order is not a result);
+* floored outputs (``floored_entries``; a variable of this run whose attributes carry
+  ``noise_floor_kind``, thrustdyn.solvers.noise_floor): an entry this run stores as exactly 0
+  matches a reference entry at or below its floor, the absolute ``noise_floor`` when the
+  variable has one, else ``noise_floor_relative`` × the largest |value| of the reference
+  file's variables that carry a floor (the floor's related scale, up to units: a tilt in rad
+  beside displacements in m); a phase (``<stem>_phase``) is not compared where its
+  ``<stem>_magnitude`` is floored in either run (a response of magnitude 0 has no phase).
+  The other entries are compared by the rules above.
 
 Exit status 0 when everything agrees, 1 when something differs (each difference on one line),
 2 on bad arguments.
@@ -288,6 +296,29 @@ def _zero_quantity_difference(a, b, scale: float) -> float:
     return float(np.max(np.abs(a[finite] - b[finite]), initial=0.0)) / scale
 
 
+def floored_entries(var: str, a: xr.Dataset, b: xr.Dataset) -> np.ndarray | None:
+    """Where this run's (a) floored entries of ``var`` match the reference (b): a bool mask of
+    entries to take as equal (module docstring), or None when ``var`` carries no floor."""
+    stem = var[:-len("_phase")] if var.endswith("_phase") else None
+    if stem is not None and f"{stem}_magnitude" in a.variables \
+            and "noise_floor_kind" in a[f"{stem}_magnitude"].attrs \
+            and f"{stem}_magnitude" in b.variables:
+        ma, mb = (np.asarray(ds[f"{stem}_magnitude"].values, dtype=float) for ds in (a, b))
+        return (ma == 0) | (mb == 0) if ma.shape == mb.shape else None
+    attrs = a[var].attrs
+    if "noise_floor_kind" not in attrs or not _is_numeric(b[var].values):
+        return None
+    va, vb = np.asarray(a[var].values, dtype=float), np.asarray(b[var].values, dtype=float)
+    if va.shape != vb.shape:
+        return None
+    if "noise_floor" in attrs:
+        level = float(attrs["noise_floor"])
+    else:
+        floored = [n for n in a.variables if "noise_floor_kind" in a[n].attrs]
+        level = float(attrs["noise_floor_relative"]) * (_largest(b, floored) or 0.0)
+    return (va == 0) & (np.abs(vb) <= level)
+
+
 def compare_files(path_a: Path, path_b: Path, rtol: float, out: list[str], worst: dict,
                   roundoff: bool = False, transient_rtol: float = 1e-3) -> None:
     """Compare one NetCDF file of this run (a) against the reference (b)."""
@@ -335,11 +366,15 @@ def compare_files(path_a: Path, path_b: Path, rtol: float, out: list[str], worst
             if _is_numeric(vb.values) and _is_numeric(va.values):
                 scale = zero_quantity_scale(var, b) if roundoff else None
                 tol = transient_rtol if is_transient else rtol
+                values_a = va.values
+                same = floored_entries(var, a, b) if roundoff else None
+                if same is not None and np.any(same):
+                    values_a = np.where(same, vb.values, va.values)
                 if scale is not None:
-                    d = _zero_quantity_difference(va.values, vb.values, scale)
+                    d = _zero_quantity_difference(values_a, vb.values, scale)
                     where = f"{name}:{var} (zero quantity, scale {scale:.3g})"
                 else:
-                    d, where = relative_difference(va.values, vb.values), f"{name}:{var}"
+                    d, where = relative_difference(values_a, vb.values), f"{name}:{var}"
                 worst[where] = d
                 if d > tol:
                     out.append(f"{where}: relative difference {d:.3e} > {tol:.1e}")

@@ -147,3 +147,30 @@ def test_the_reference_run_agrees_with_itself(compare_run, capsys):
     reference = TOOL.parent / "reference-run"
     assert compare_run.main([str(reference), str(reference), "--roundoff"]) == 0
     assert "0 differences" in capsys.readouterr().out
+
+
+def _receptance(tilt, phase, floor: bool) -> xr.Dataset:
+    """A receptance file: the probe's magnitude and the collar tilt's, with its phase."""
+    attrs = ({"noise_floor_kind": "linear response", "noise_floor_relative": 1e-12,
+              "noise_floor_rule": "why"} if floor else {})
+    return xr.Dataset({
+        "probe_magnitude": ("f", np.array([4e-10, 3e-10]), {"units": "m/N", **attrs}),
+        "collar_tilt_magnitude": ("f", np.asarray(tilt, float), {"units": "rad/N", **attrs}),
+        "collar_tilt_phase": ("f", np.asarray(phase, float), {"units": "rad"})})
+
+
+def test_a_floored_entry_matches_noise_of_the_reference(compare_run, tmp_path):
+    """Zero by symmetry: the reference's round-off (1e-25) is at or below the floor, the run
+    stores 0 and a NaN phase under it."""
+    ref = {"coupled/receptance.nc": _receptance([1.3e-25, 2e-26], [1.2, -2.9], floor=False)}
+    run = {"coupled/receptance.nc": _receptance([0.0, 0.0], [np.nan, np.nan], floor=True)}
+    assert _compare(compare_run, tmp_path, ref, run, "--roundoff") == 0
+    assert compare_run.main([str(tmp_path / "ref"), str(tmp_path / "run")]) == 1
+
+
+def test_a_floored_entry_that_was_a_value_fails(compare_run, tmp_path, capsys):
+    """A physical tilt (1e-12 rad/N, far above 1e-12 of the probe's 4e-10) stored as 0 fails."""
+    ref = {"coupled/receptance.nc": _receptance([1e-12, 2e-26], [1.2, -2.9], floor=False)}
+    run = {"coupled/receptance.nc": _receptance([0.0, 0.0], [np.nan, np.nan], floor=True)}
+    assert _compare(compare_run, tmp_path, ref, run, "--roundoff") == 1
+    assert "collar_tilt_magnitude" in capsys.readouterr().out
