@@ -19,7 +19,8 @@ Targets (issue 15): the Dask path within 10 % of local processes, both >= 1.8x s
 The whole command (issue 25 item 6): `thrustdyn study` run as a command (a fresh interpreter:
 start-up, imports, the study, the pool, the tasks, the records, study.nc and the figures) on
 the same grid, serial, 2 local processes and a 2-worker LocalCluster, from an empty cache, the
-configurations interleaved. On a shared machine the wall clock says how busy the machine was,
+configurations interleaved, thrustdyn's byte code cached as an installed package has it
+(compiled once before the runs, as in ``bench_startup``). On a shared machine the wall clock says how busy the machine was,
 not what two idle cores give, so the speed-up is computed from CPU seconds: the command's CPU
 (its process and every reaped descendant) and its `--json` `schedule`, which splits the
 client's CPU at the first submission, the last result and the end of the figures
@@ -124,12 +125,35 @@ CORES = 2
 """Idle cores the achievable speed-up is computed for."""
 
 
-def _command(study_file: Path, tmp: Path, tag: str, args: list[str]) -> dict:
-    """One `thrustdyn study` command in a fresh interpreter from an empty cache and folder:
-    wall, CPU (the process and its reaped descendants), load before and after, its JSON."""
-    out, cache = tmp / f"out-{tag}", tmp / f"cache-{tag}"
+SRC = Path(__file__).resolve().parent.parent / "src"
+"""The sources the commands run."""
+
+
+def _command_env(cache: Path) -> dict:
+    """The environment of a whole command: byte code cached as an installed package has it
+    (``PYTHONDONTWRITEBYTECODE`` dropped; thrustdyn's compiled once by
+    :func:`_compile_sources`, into its ``__pycache__`` folders), as ``bench_startup`` does:
+    otherwise every command compiles thrustdyn's sources again (about 0.3 s of CPU before the
+    first task) and that serial part would be the compiler's."""
     env = dict(os.environ, THRUSTDYN_CACHE_DIR=str(cache), MPLBACKEND="Agg",
-               PYTHONPATH=str(Path(__file__).resolve().parent.parent / "src"))
+               PYTHONPATH=str(SRC))
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    return env
+
+
+def _compile_sources(tmp: Path) -> None:
+    """thrustdyn's byte code, once before the commands (:func:`_command_env`), untimed."""
+    subprocess.run([sys.executable, "-m", "compileall", "-q", str(SRC / "thrustdyn")],
+                   env=_command_env(tmp / "cache-compile"), check=True,
+                   stdout=subprocess.DEVNULL)
+
+
+def _command(study_file: Path, tmp: Path, tag: str, args: list[str]) -> dict:
+    """One `thrustdyn study` command in a fresh interpreter from an empty cache and folder
+    (byte code cached, :func:`_command_env`): wall, CPU (the process and its reaped
+    descendants), load before and after, its JSON."""
+    out, cache = tmp / f"out-{tag}", tmp / f"cache-{tag}"
+    env = _command_env(cache)
     load = os.getloadavg()[0]
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
@@ -219,6 +243,7 @@ def command_rows(studies: dict | None = None, rounds: int | None = None) -> list
     rows = []
     with tempfile.TemporaryDirectory(prefix="thrustdyn-bench-study-") as tmp:
         tmp = Path(tmp)
+        _compile_sources(tmp)
         for k, (what, text) in enumerate(studies.items()):
             study_file = tmp / f"study-{k}.toml"
             study_file.write_text(text)

@@ -298,15 +298,31 @@ def fork_context():
     return None
 
 
-def fork_is_safe() -> bool:
+def fork_is_safe(wait_s: float = 0.0) -> bool:
     """Whether this process can be forked now without a thread of it holding a lock the child
     could need: the calling thread is its only one, or the others are the idle threads of Dask's
     offload pool (a closed Dask client leaves them, blocked on an empty work queue).
+
+    Parameters
+    ----------
+    wait_s : float, optional
+        Wall seconds to wait for it (polled every 10 ms): a closed client's threads may still be
+        finishing their last work or exiting.
 
     Returns
     -------
     bool
     """
+    deadline = time.monotonic() + wait_s
+    while not _fork_is_safe_now():
+        if time.monotonic() >= deadline:
+            return False
+        time.sleep(0.01)
+    return True
+
+
+def _fork_is_safe_now() -> bool:
+    """:func:`fork_is_safe` at this instant."""
     import threading
 
     me = threading.current_thread()

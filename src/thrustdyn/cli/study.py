@@ -152,6 +152,10 @@ _EXIT_FREEZE: list = []
 FIGURE_DPI = 110
 """Resolution of the study's PNG figures [dots per inch]."""
 
+FORK_WAIT_S = 0.5
+"""Wall seconds the figures wait for a closed Dask client's threads to go idle before they
+are drawn in forked processes (:func:`thrustdyn.processes.fork_is_safe`), else here."""
+
 
 def figure_processes(dask: str | None, workers: int | None) -> int | None:
     """The processes the figures may be drawn by: the study's local processes, or a
@@ -265,7 +269,7 @@ def write_figures(ds, out, workers: int | None) -> list[str]:
 
     names = list(study_figure_makers(ds))
     n = min(2, resolve_workers(workers, len(names)))
-    if n == 1 or SAVE_HOOKS or not fork_is_safe():
+    if n == 1 or SAVE_HOOKS or not fork_is_safe(wait_s=FORK_WAIT_S):
         return save_study_figures(ds, out, names, dpi=FIGURE_DPI)
     from thrustdyn.bearing.parallel import parallel_map
 
@@ -285,11 +289,11 @@ def _save_figures_task(task) -> list[str]:
 
 
 def import_end_modules(figures: bool = True, monte_carlo: bool = False) -> None:
-    """Import the modules the end of a study command needs, while the last tasks run.
+    """Import the modules the end of a study command needs, while the last tasks run (after
+    the Dataset's, ``thrustdyn.studies.results.import_dataset_modules``).
 
-    The Dataset's construction asks xarray whether its arrays are Dask arrays, which imports
-    ``dask.array`` where Dask is installed; the figures need matplotlib (through
-    thrustdyn.plots); a Monte Carlo's sensitivity indices need scipy.stats (Spearman).
+    The figures need matplotlib (through thrustdyn.plots); a Monte Carlo's sensitivity
+    indices need scipy.stats (Spearman).
 
     Parameters
     ----------
@@ -298,10 +302,6 @@ def import_end_modules(figures: bool = True, monte_carlo: bool = False) -> None:
     monte_carlo : bool
         The study is a Monte Carlo (sensitivity indices).
     """
-    try:
-        import dask.array  # noqa: F401
-    except ImportError:
-        pass
     if monte_carlo:
         import scipy.stats  # noqa: F401
     if figures:

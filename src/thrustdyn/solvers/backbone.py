@@ -28,10 +28,9 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
-import xarray as xr
 from scipy.optimize import brentq
 
 from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
@@ -41,6 +40,9 @@ from thrustdyn.solvers.linear import linear_modes_at
 from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.system import MechanicalSystem
 from thrustdyn.units import hz_to_rad_s, rad_s_to_hz
+
+if TYPE_CHECKING:  # xarray is imported where a Dataset is made: light for tasks without
+    import xarray as xr
 
 
 _MAX_SUBDIVISION = 64
@@ -82,6 +84,8 @@ class Backbone:
     dof: int
 
     def to_dataset(self) -> xr.Dataset:
+        import xarray as xr
+
         return xr.Dataset(
             {"omega": ("point", self.omega_rad_s, {"units": "rad/s"}),
              "frequency": ("point", rad_s_to_hz(self.omega_rad_s), {"units": "Hz"}),

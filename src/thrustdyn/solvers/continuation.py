@@ -10,9 +10,9 @@ share of the highest harmonic per point (the convergence with H).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 
 from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.solvers.arclength import Arclength, ArclengthOptions
@@ -26,6 +26,9 @@ from thrustdyn.solvers.saltation import crossing_points
 from thrustdyn.solvers.stability import floquet_spectra_batch, stability_method_for
 from thrustdyn.solvers.system import MechanicalSystem, film_thicknesses, has_films
 from thrustdyn.units import hz_to_rad_s, rad_s_to_hz
+
+if TYPE_CHECKING:  # xarray is imported where a Dataset is made: light for tasks without
+    import xarray as xr
 
 
 @dataclass(frozen=True)
@@ -180,6 +183,8 @@ class FrequencyResponse:
         return self.omega_rad_s.size
 
     def to_dataset(self) -> xr.Dataset:
+        import xarray as xr
+
         K, n = self.coefficients_m.shape[1:]
         orders = FourierBasis(self.harmonics, self.n_samples).orders
         mag = np.abs(self.multipliers)

@@ -18,10 +18,9 @@ clearance, …).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
-import xarray as xr
 
 from thrustdyn.errors import InputError
 from thrustdyn.solvers.arclength import Arclength, ArclengthOptions
@@ -29,6 +28,9 @@ from thrustdyn.solvers.fourier import FourierBasis, default_n_samples, orbit_min
 from thrustdyn.solvers.harmonic_balance import HarmonicBalance, feasible_step
 from thrustdyn.solvers.system import MechanicalSystem
 from thrustdyn.units import rad_s_to_hz
+
+if TYPE_CHECKING:  # xarray is imported where a Dataset is made: light for tasks without
+    import xarray as xr
 
 
 @dataclass(frozen=True)
@@ -105,6 +107,8 @@ class FoldCurve:
         return np.arange(0, k + 1), np.arange(k, self.parameter.size)
 
     def to_dataset(self) -> xr.Dataset:
+        import xarray as xr
+
         n = self.amplitude_m.shape[1]
         ds = xr.Dataset(
             {"parameter": ("point", self.parameter, {"units": self.parameter_units,

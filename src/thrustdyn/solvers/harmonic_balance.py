@@ -21,9 +21,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 
 from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
 from thrustdyn.solvers.fourier import (  # noqa: F401  (re-exported: the HB's Fourier helpers)
@@ -33,6 +33,9 @@ from thrustdyn.solvers.static import static_equilibrium  # noqa: F401  (re-expor
 from thrustdyn.solvers.system import (
     MechanicalSystem, excitation_cos, excitation_sin, force_scale_N,
 )
+
+if TYPE_CHECKING:  # xarray is imported where a Dataset is made: light for tasks without
+    import xarray as xr
 
 
 @dataclass(frozen=True)
@@ -308,6 +311,8 @@ class HBSolution:
         return (b.matrix(self.omega_rad_s * np.atleast_1d(t)) @ self.coefficients_m).T
 
     def to_dataset(self) -> xr.Dataset:
+        import xarray as xr
+
         b = FourierBasis(self.harmonics, self.n_samples)
         ds = xr.Dataset(
             {

@@ -24,10 +24,9 @@ amplitude per frequency: an independent frequency response for the harmonic-bala
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
-import xarray as xr
 from scipy.integrate import solve_ivp
 
 from thrustdyn.errors import ConvergenceError, FilmClosureError, InputError
@@ -38,6 +37,9 @@ from thrustdyn.solvers.system import (
     internal_force_values, is_load_controlled, static_load_N,
 )
 from thrustdyn.solvers.trapezoidal import trapezoidal_windows
+
+if TYPE_CHECKING:  # xarray is imported where a Dataset is made: light for tasks without
+    import xarray as xr
 
 # METHODS, IMPLICIT_METHODS: defined after the registry INTEGRATORS (end of the module).
 
@@ -288,6 +290,8 @@ class TimeResponse:
         return cycle_envelope(self.t_s, self.x_m[dof], period_s, detrend=detrend)
 
     def to_dataset(self) -> xr.Dataset:
+        import xarray as xr
+
         n = self.x_m.shape[0]
         return xr.Dataset(
             {"x": (("dof", "time"), self.x_m, {"units": "m"}),
@@ -978,6 +982,8 @@ class SteppedSine:
     n_rhs: int
 
     def to_dataset(self) -> xr.Dataset:
+        import xarray as xr
+
         return xr.Dataset(
             {"amplitude_up": (("step_up", "dof"), self.amplitude_up_m, {"units": "m"}),
              "amplitude_down": (("step_down", "dof"), self.amplitude_down_m, {"units": "m"}),

@@ -32,6 +32,7 @@ keys and batches, and what a worker computes for one point.
 from __future__ import annotations
 
 import contextlib
+import functools
 import math
 import time
 from dataclasses import dataclass, field
@@ -165,7 +166,26 @@ def collection_paused():
             gc.enable()
 
 
-def warm_imports(extra: tuple[str, ...] = ()) -> None:
+POINT_MODULES = (
+    "thrustdyn.case", "thrustdyn.studies.figures_of_merit", "thrustdyn.studies.study_file",
+    "thrustdyn.bearing", "thrustdyn.bearing.cache", "thrustdyn.solvers.continuation",
+    "thrustdyn.solvers.linear", "thrustdyn.solvers.harmonic_balance", "thrustdyn.models.lateral",
+    "thrustdyn.models.axial", "thrustdyn.models.axial.floating", "thrustdyn.case.axial",
+    "thrustdyn.bearing.checks", "thrustdyn.bearing.pivot", "thrustdyn.progress",
+    "thrustdyn.netcdf", "scipy.interpolate",
+    # the pad solver (thrustdyn.pad imports it lazily): a forked Dask worker that imports it in
+    # its first task hangs (measured: a study's shared side tables on a LocalCluster)
+    "thrustdyn.pad.solver", "thrustdyn.pad.energy", "thrustdyn.pad.dynamics",
+    "thrustdyn.pad.perturbation", "thrustdyn.pad.housing")
+"""Modules a study point's computation imports (its bearing curves and side tables, the axial
+model, its harmonic balance, the design checks): none of them imports xarray."""
+
+DATASET_MODULES = ("xarray", "scipy.io")
+"""Modules of tasks that make or write Datasets (the main job's, a sweep's, a sensitivity
+map's points): a study point makes none (its client builds the study's Dataset)."""
+
+
+def warm_imports(extra: tuple[str, ...] = (), datasets: bool = True) -> None:
     """Import, in this process, every module a point's computation needs, and ``extra``.
 
     Called before a pool of forked workers starts (local processes, the LocalCluster's
@@ -185,6 +205,11 @@ def warm_imports(extra: tuple[str, ...] = ()) -> None:
     extra : tuple of str, optional
         More modules the caller's tasks use (e.g. the main job's,
         ``studies.rig.simulation.TASK_MODULES``).
+    datasets : bool, optional
+        Also the modules of tasks that make Datasets (:data:`DATASET_MODULES`, and Dask's
+        scheduler probe where Dask is installed). A study's points make none: without them
+        (``False``) the study's client imports xarray while its first tasks run, not before
+        them (0.3-0.5 s of CPU off the serial start-up).
     """
     import gc
     import importlib
@@ -192,25 +217,13 @@ def warm_imports(extra: tuple[str, ...] = ()) -> None:
     from thrustdyn.processes import write_lock_name
 
     with collection_paused():
-        for name in ("thrustdyn.case", "thrustdyn.studies.figures_of_merit",
-                     "thrustdyn.studies.study_file", "thrustdyn.bearing",
-                     "thrustdyn.bearing.cache", "thrustdyn.solvers.continuation",
-                     "thrustdyn.solvers.linear", "thrustdyn.solvers.harmonic_balance",
-                     "thrustdyn.models.lateral", "thrustdyn.models.axial",
-                     "thrustdyn.models.axial.floating", "thrustdyn.case.axial",
-                     "thrustdyn.bearing.checks", "thrustdyn.bearing.pivot",
-                     "thrustdyn.progress", "thrustdyn.netcdf", "xarray", "scipy.io",
-                     "scipy.interpolate",
-                     # the pad solver (thrustdyn.pad imports it lazily): a forked Dask worker
-                     # that imports it in its first task hangs (measured: a study's shared
-                     # side tables on a LocalCluster)
-                     "thrustdyn.pad.solver", "thrustdyn.pad.energy", "thrustdyn.pad.dynamics",
-                     "thrustdyn.pad.perturbation", "thrustdyn.pad.housing") + tuple(extra):
+        for name in POINT_MODULES + (DATASET_MODULES if datasets else ()) + tuple(extra):
             importlib.import_module(name)
-        try:  # xarray asks dask for its scheduler on every NetCDF write (imports it if it can)
-            importlib.import_module("dask.base")
-        except ImportError:
-            pass
+        if datasets:
+            try:  # xarray asks dask for its scheduler (imports it if it can)
+                importlib.import_module("dask.base")
+            except ImportError:
+                pass
         write_lock_name()
     gc.freeze()
 
@@ -375,7 +388,8 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
                    node_grids=study.node_grids),
         payloads, keys,
         PointStore(store, JSON_RECORDS, "study record"), workers=workers, dask=dask,
-        pool=pool, warm=warm_imports, batches=batches, accept=complete, only=only,
+        pool=pool, warm=functools.partial(warm_imports, datasets=False), batches=batches,
+        accept=complete, only=only,
         progress=progress, description=study.name, tail=tail,
         prepare=solve_shared_tables if study.node_grids else None)
     records = [{**r, "index": i, "inputs": study.inputs[i]}

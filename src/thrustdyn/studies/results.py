@@ -17,12 +17,14 @@ standard error sqrt(p(1 − p)/n).
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import xarray as xr
 
 from thrustdyn.studies.figures_of_merit import OUTPUTS, output_size
+
+if TYPE_CHECKING:  # imported where the Dataset is made: not before a study's first task
+    import xarray as xr
 
 INDICATOR_OUTPUTS = ("overdamped", "crest_interior", "bistable", "axial_near_bending")
 """Outputs that are 0/1 events (their mean over samples is a probability)."""
@@ -69,6 +71,8 @@ def study_dataset(study, records: list[dict]) -> xr.Dataset:
         coordinates, sampled inputs) carry ``long_name`` in words and ``units``
         (:func:`thrustdyn.studies.study_file.field_label`) and ``case_field``.
     """
+    import xarray as xr
+
     shape = tuple(len(study.coords[d]) for d in study.dims)
     n = study.n_points
     data: dict[str, Any] = {}
@@ -172,6 +176,8 @@ def sensitivity_indices(ds: xr.Dataset, study) -> xr.Dataset:
         ``spearman`` (output, input), ``mean``, ``std``, ``q05``, ``q50``, ``q95``,
         ``n_computed`` (output).
     """
+    import xarray as xr
+
     scalars = [o for o in study.spec.outputs if OUTPUTS[o].dim is None]
     inputs = list(study.input_names)
     rho = np.zeros((len(scalars), len(inputs)))
@@ -337,6 +343,29 @@ def group_point_warnings(records: list[dict], n_points: int) -> list[str]:
     return [f"{_points_text(list(g.sources), n_points)}: {g.text}" for g in found]
 
 
+def import_dataset_modules(tail=None) -> None:
+    """Import the modules the study's Dataset needs, then run ``tail``.
+
+    xarray, and ``dask.array`` where Dask is installed (the Dataset's construction asks
+    xarray whether its arrays are Dask arrays, which imports it). A study's points need
+    neither, so its client imports them while the tasks run (:func:`run_study` passes this
+    as the run's ``tail``), not before the first task.
+
+    Parameters
+    ----------
+    tail : callable, optional
+        More of the caller's work after the run (e.g. importing its figures' modules).
+    """
+    import xarray  # noqa: F401
+
+    try:
+        import dask.array  # noqa: F401
+    except ImportError:
+        pass
+    if tail is not None:
+        tail()
+
+
 def run_study(study, out: str | Path, *, dask: str | None = None, workers: int | None = None,
               cache_dir: str | None = None, progress: bool = False,
               only: list[int] | None = None, tail=None) -> dict[str, Any]:
@@ -359,7 +388,8 @@ def run_study(study, out: str | Path, *, dask: str | None = None, workers: int |
         Compute only these points (no Dataset is written unless every point is done).
     tail : callable, optional
         Work the caller needs after the run (e.g. importing its figures' modules), started on
-        the core a worker leaves idle near the end of the run (:func:`run_points`).
+        the core a worker leaves idle near the end of the run (:func:`run_points`), after
+        the Dataset's imports (:func:`import_dataset_modules`).
 
     Returns
     -------
@@ -374,13 +404,16 @@ def run_study(study, out: str | Path, *, dask: str | None = None, workers: int |
         :func:`study_summary` (its statistics over the points where each output was
         computed, with their count).
     """
+    import functools
+
     from thrustdyn.netcdf import save_dataset
     from thrustdyn.studies.execution import run_points
 
     out = Path(out)
     # a refused pool leaves no folder
     run = run_points(study, out / "points", dask=dask, workers=workers, cache_dir=cache_dir,
-                     progress=progress, only=only, tail=tail)
+                     progress=progress, only=only,
+                     tail=functools.partial(import_dataset_modules, tail))
     result = {"study": study.name, "kind": study.kind, "points": study.n_points,
               "computed": run.computed, "reused": run.reused, "tasks": run.tasks,
               "runner": run.runner, "seconds": run.seconds, "write_locks": list(run.write_locks),

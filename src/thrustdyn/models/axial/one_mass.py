@@ -35,14 +35,17 @@ import bisect
 import math
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 from scipy.optimize import brentq
 
 from thrustdyn.bearing.force_law import AxialForceLaw
 from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.models.assembly import Assembly, AxialFilm, law_domain, point_mass
+
+if TYPE_CHECKING:  # xarray is imported where a Dataset is made: light for tasks without
+    import xarray as xr
 
 LOAD_MODES = ("loader", "shaft")
 
@@ -764,6 +767,8 @@ class OneMassAxialModel:
         return self._forces(x, v, h, rate)
 
     def to_dataset(self) -> xr.Dataset:
+        import xarray as xr
+
         lin = self.linearised()
         return xr.Dataset(
             {"housing_offset": ("bearing", self._h, {"units": "m"}),

@@ -19,16 +19,19 @@ as the spin), −1 for a pure backward one.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import scipy.linalg
-import xarray as xr
 
 from thrustdyn.errors import InputError
 from thrustdyn.limits import SPEEDS
 from thrustdyn.models.lateral.rotor import Rotor
 from thrustdyn.solvers.linear import modes_of_state_matrix
 from thrustdyn.units import rad_s_to_hz, rpm_to_hz, rpm_to_rad_s
+
+if TYPE_CHECKING:  # xarray is imported where a Dataset is made: light for tasks without
+    import xarray as xr
 
 
 def _check_speed(speed_rpm: float) -> float:
@@ -203,6 +206,8 @@ class ModalResult:
         -------
         xarray.Dataset
         """
+        import xarray as xr
+
         mode = np.arange(self.damped_frequency_Hz.size)
         node_z = self.node_positions_m
         ds = xr.Dataset(
@@ -308,6 +313,8 @@ class CampbellResult:
         -------
         xarray.Dataset
         """
+        import xarray as xr
+
         mode = np.arange(self.damped_frequency_Hz.shape[1])
         dims = ("speed", "mode")
         return xr.Dataset(
