@@ -160,6 +160,32 @@ def test_fork_is_safe_only_with_idle_threads(monkeypatch):
     assert fork_is_safe()  # its thread idle on an empty queue
 
 
+
+def test_fork_is_safe_waits_for_dask_offload_thread_to_go_idle(monkeypatch):
+    """With ``wait_s`` the check waits for Dask's offload thread to finish its last task and
+    mark itself idle (the race after a client closes), and gives up on a thread that stays
+    busy after the wait."""
+    import time
+
+    from thrustdyn.processes import fork_is_safe
+
+    utils = pytest.importorskip("distributed.utils")
+    running = [threading.current_thread()]
+    monkeypatch.setattr(threading, "enumerate", lambda: list(running))
+    release = threading.Event()
+    busy = utils._offload_executor.submit(release.wait)
+    running.extend(utils._offload_executor._threads)
+    try:
+        t0 = time.monotonic()
+        assert not fork_is_safe(wait_s=0.05)  # still busy after the wait
+        assert time.monotonic() - t0 >= 0.05
+        threading.Timer(0.1, release.set).start()  # finishes while the check waits
+        assert fork_is_safe(wait_s=5.0)
+    finally:
+        release.set()
+        busy.result()
+
+
 _WARMED: list = []
 
 

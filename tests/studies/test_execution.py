@@ -16,14 +16,16 @@ from thrustdyn.studies.execution import StudyPoint, warm_imports
 from thrustdyn.studies.study_file import parse_study
 
 study = parse_study(tomllib.loads(sys.argv[1]), "warm-probe")
-warm_imports()
+warm_imports(datasets=False)
 before = set(sys.modules)
 point = StudyPoint(study.spec.settings.model_dump(), list(study.spec.outputs), sys.argv[2],
                    cases=study.cases, node_grids=study.node_grids)
 record = point({"index": 0, "key": study.keys[0], "inputs": study.inputs[0]}, {})
 print(json.dumps({"new": sorted(m for m in set(sys.modules) - before
                                 if m.startswith("thrustdyn")),
-                  "outputs": sorted(record["outputs"])}))
+                  "outputs": sorted(record["outputs"]),
+                  "heavy": sorted(m for m in ("xarray", "pandas", "matplotlib", "dask")
+                                  if m in sys.modules)}))
 '''
 
 STUDY = '''
@@ -37,9 +39,11 @@ n_positions = 5
 
 
 def test_a_point_imports_no_module_the_warm_imports_left_out(tmp_path):
-    """After ``warm_imports`` a study point (bearing curves, the axial model, its harmonic
-    balance, the design checks) imports no thrustdyn module: a forked worker inherits every
-    one instead of importing it in its first task, each worker again."""
+    """After ``warm_imports(datasets=False)`` (a study's) a study point (bearing curves from
+    pad solves, the axial model, its harmonic balance, the design checks) imports no
+    thrustdyn module: a forked worker inherits every one instead of importing it in its first
+    task, each worker again; and neither they nor the point import xarray, pandas, matplotlib
+    or Dask, so the study's client imports those while its first tasks run."""
     env = dict(os.environ, PYTHONPATH=str(SRC), MPLBACKEND="Agg",
                THRUSTDYN_CACHE_DIR=str(tmp_path / "cache"))
     done = subprocess.run([sys.executable, "-c", PROBE, STUDY, str(tmp_path / "cache")],
@@ -47,6 +51,7 @@ def test_a_point_imports_no_module_the_warm_imports_left_out(tmp_path):
     found = json.loads(done.stdout.strip().splitlines()[-1])
     assert found["outputs"] == ["crest_amplitude_um", "natural_frequency_Hz"]
     assert found["new"] == []
+    assert found["heavy"] == []
 
 
 FREEZE_PROBE = r'''

@@ -152,7 +152,7 @@ _EXIT_FREEZE: list = []
 FIGURE_DPI = 110
 """Resolution of the study's PNG figures [dots per inch]."""
 
-FORK_WAIT_S = 0.5
+FORK_WAIT_S = 2.0
 """Wall seconds the figures wait for a closed Dask client's threads to go idle before they
 are drawn in forked processes (:func:`thrustdyn.processes.fork_is_safe`), else here."""
 
