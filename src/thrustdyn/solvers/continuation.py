@@ -27,7 +27,7 @@ from thrustdyn.solvers.stability import floquet_spectra_batch, stability_method_
 from thrustdyn.solvers.system import MechanicalSystem, film_thicknesses, has_films
 from thrustdyn.units import hz_to_rad_s, rad_s_to_hz
 
-if TYPE_CHECKING:  # xarray is imported where a Dataset is made: light for tasks without
+if TYPE_CHECKING:  # imported in to_dataset: a task that makes no Dataset never loads xarray
     import xarray as xr
 
 

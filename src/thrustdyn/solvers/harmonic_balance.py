@@ -34,7 +34,7 @@ from thrustdyn.solvers.system import (
     MechanicalSystem, excitation_cos, excitation_sin, force_scale_N,
 )
 
-if TYPE_CHECKING:  # xarray is imported where a Dataset is made: light for tasks without
+if TYPE_CHECKING:  # imported in to_dataset: a task that makes no Dataset never loads xarray
     import xarray as xr
 
 

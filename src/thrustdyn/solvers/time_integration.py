@@ -38,7 +38,7 @@ from thrustdyn.solvers.system import (
 )
 from thrustdyn.solvers.trapezoidal import trapezoidal_windows
 
-if TYPE_CHECKING:  # xarray is imported where a Dataset is made: light for tasks without
+if TYPE_CHECKING:  # imported in to_dataset: a task that makes no Dataset never loads xarray
     import xarray as xr
 
 # METHODS, IMPLICIT_METHODS: defined after the registry INTEGRATORS (end of the module).

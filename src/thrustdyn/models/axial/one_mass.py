@@ -44,7 +44,7 @@ from thrustdyn.bearing.force_law import AxialForceLaw
 from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.models.assembly import Assembly, AxialFilm, law_domain, point_mass
 
-if TYPE_CHECKING:  # xarray is imported where a Dataset is made: light for tasks without
+if TYPE_CHECKING:  # imported in to_dataset: a task that makes no Dataset never loads xarray
     import xarray as xr
 
 LOAD_MODES = ("loader", "shaft")

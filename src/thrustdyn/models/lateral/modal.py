@@ -30,7 +30,7 @@ from thrustdyn.models.lateral.rotor import Rotor
 from thrustdyn.solvers.linear import modes_of_state_matrix
 from thrustdyn.units import rad_s_to_hz, rpm_to_hz, rpm_to_rad_s
 
-if TYPE_CHECKING:  # xarray is imported where a Dataset is made: light for tasks without
+if TYPE_CHECKING:  # imported in to_dataset: a task that makes no Dataset never loads xarray
     import xarray as xr
 
 
