@@ -21,9 +21,10 @@ start-up, imports, the study, the pool, the tasks, the records, study.nc and the
 the same grid, serial, 2 local processes and a 2-worker LocalCluster, from an empty cache, the
 configurations interleaved, thrustdyn's byte code cached as an installed package has it
 (compiled once before the runs, as in ``bench_startup``). On a shared machine the wall
-clock says how busy the machine was, not what two idle cores give, so the speed-up is computed from CPU seconds: the command's CPU
-(its process and every reaped descendant) and its `--json` `schedule`, which splits the
-client's CPU at the first submission, the last result and the end of the figures
+clock says how busy the machine was, not what two idle cores give, so the speed-up is
+computed from CPU seconds: the command's CPU (its process and every reaped descendant) and
+its `--json` `schedule`, which splits the client's CPU at the first submission, the last
+result and the end of the figures
 (``client_cpu_at_start_s``, ``client_cpu_at_end_s``, ``client_cpu_at_done_s``). On N idle
 cores a run takes
 
