@@ -35,14 +35,17 @@ import bisect
 import math
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 from scipy.optimize import brentq
 
 from thrustdyn.bearing.force_law import AxialForceLaw
 from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.models.assembly import Assembly, AxialFilm, law_domain, point_mass
+
+if TYPE_CHECKING:  # imported in to_dataset: a task that makes no Dataset never loads xarray
+    import xarray as xr
 
 LOAD_MODES = ("loader", "shaft")
 
@@ -767,6 +770,8 @@ class OneMassAxialModel:
         return self._forces(x, v, h, rate)
 
     def to_dataset(self) -> xr.Dataset:
+        import xarray as xr
+
         lin = self.linearised()
         return xr.Dataset(
             {"housing_offset": ("bearing", self._h, {"units": "m"}),
