@@ -35,6 +35,28 @@ def _best_time(fn, repeats=7):
     return min(times)
 
 
+THIN_FILM_M = 15e-6
+"""A thin film for the THD coupling's fixed point (its sweeps are counted in the row)."""
+
+
+def _energy_sweeps(fn) -> int:
+    """Energy sweeps (THD fixed-point iterations) of one call of ``fn``."""
+    import thrustdyn.pad.solver as solver
+
+    original, count = solver._energy, [0]
+
+    def counted(*args, **kwargs):
+        count[0] += 1
+        return original(*args, **kwargs)
+
+    solver._energy = counted
+    try:
+        fn()
+    finally:
+        solver._energy = original
+    return count[0]
+
+
 def _grid_error(thermal: bool, film_m: float):
     """Relative load error of the default grid vs Richardson extrapolation of 2x and 4x grids."""
     default = PadSolverOptions()
@@ -103,6 +125,8 @@ def run() -> list[dict]:
     t_thd = _best_time(lambda: solve_pad_load(GEO, OIL, load_N=LOAD_N, **RUN), repeats=5)
     t_iso_film = _best_time(lambda: solve_pad_film(GEO, OIL, film_m=60e-6, options=iso, **RUN))
     t_thd_film = _best_time(lambda: solve_pad_film(GEO, OIL, film_m=60e-6, **RUN), repeats=5)
+    t_thd_thin = _best_time(lambda: solve_pad_film(GEO, OIL, film_m=THIN_FILM_M, **RUN), repeats=5)
+    thin_sweeps = _energy_sweeps(lambda: solve_pad_film(GEO, OIL, film_m=THIN_FILM_M, **RUN))
     flooded = solve_pad_load(GEO, OIL, load_N=LOAD_N, **RUN)
     mass = PadSolverOptions(cavitation="mass_conserving")
     starved = OilSupply(flow_m3_s=0.8 * flooded.flow_m3_s)
@@ -127,6 +151,9 @@ def run() -> list[dict]:
              note=f"h_p = 60 µm, {grid}"),
         dict(name="pad THD film-driven free tilt", value=t_thd_film * 1e3, unit="ms", target=250.0,
              note=f"h_p = 60 µm, {grid}"),
+        dict(name="pad THD film-driven free tilt, thin film", value=t_thd_thin * 1e3, unit="ms",
+             target=250.0, note=f"h_p = {THIN_FILM_M * 1e6:.0f} µm (a rise of ~280 K), cold start, "
+             f"{thin_sweeps} energy sweeps, {grid}"),
         dict(name="pad THD mass-conserving flooded / Swift-Stieber", value=t_mc / t_flooded,
              unit="x", target=3.0, cpu_s=t_mc,
              note=f"load-driven, same point, CPU {t_mc * 1e3:.1f} ms vs {t_flooded * 1e3:.1f} ms "

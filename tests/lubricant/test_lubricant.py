@@ -62,3 +62,29 @@ def test_names_and_errors():
         Lubricant(name="bad", nu1_cSt=32.0, nu2_cSt=5.4, constant_viscosity_Pa_s=0.0)
     with pytest.raises(InputError, match="temperature_K"):
         build_lubricant("VG32").dynamic_viscosity_Pa_s(-1.0)
+
+
+@pytest.mark.parametrize("t_C", [20.0, 55.0, 120.0, 300.0])
+def test_viscosity_point_equals_the_array_laws(t_C):
+    # the scalar form against the array laws (another code path) and the slope against a
+    # central difference of ln μ
+    oil = build_lubricant("ISO VG32")
+    t = celsius_to_kelvin(t_C)
+    mu, slope = oil.viscosity_point(t)
+    assert isinstance(mu, float) and isinstance(slope, float)
+    assert mu == pytest.approx(float(oil.dynamic_viscosity_Pa_s(t)), rel=1e-13)
+    assert slope == pytest.approx(float(oil.viscosity_temperature_slope(t)), rel=1e-12)
+    d = 1e-3
+    fd = (np.log(oil.dynamic_viscosity_Pa_s(t + d)) - np.log(oil.dynamic_viscosity_Pa_s(t - d))) / (2 * d)
+    assert slope == pytest.approx(float(fd), rel=1e-6)
+
+
+def test_viscosity_point_constant_oil_and_errors():
+    iso = Lubricant(name="isoviscous", nu1_cSt=32.0, nu2_cSt=5.4, constant_viscosity_Pa_s=0.0155)
+    assert iso.viscosity_point(330.0) == (0.0155, 0.0)
+    oil = build_lubricant("ISO VG32")
+    for bad in (-1.0, 0.0, float("nan")):
+        with pytest.raises(InputError, match="temperature_K"):
+            oil.viscosity_point(bad)
+    with pytest.raises(InputError, match="density law"):
+        oil.viscosity_point(5000.0)

@@ -72,7 +72,7 @@ def test_thd_pad_equals_the_plain_coupling(mode, monkeypatch):
     monkeypatch.setattr(solver, "CHORD_REDUCTION", 0.0)
     monkeypatch.setattr(solver, "INNER_ENERGY_FRACTION", 1e-2)
     monkeypatch.setattr(solver, "_viscosity_predictor", lambda *args: None)
-    monkeypatch.setattr(solver, "_balanced_first_temperature", lambda pb, t, e, plain: plain)
+    monkeypatch.setattr(solver, "_balanced_temperature", lambda *args: None)
     plain = solve()
     # both stop within the THD tolerance (max|ΔT| <= 1e-6 K between sweeps), which moves a
     # film-driven load by ~β·1e-6 K ~ 3e-8 of itself (β ~ 0.03 /K, the viscosity's slope)
@@ -116,19 +116,51 @@ def test_balanced_first_step_is_closer_to_the_fixed_point_than_the_plain_step(mo
     balance against the plain step E(T_in), both measured from the converged field (not
     produced by either)."""
     steps = []
-    original = solver._balanced_first_temperature
+    original = solver._balanced_temperature
 
-    def spy(pb, temperature, energy_K, plain):
-        balanced = original(pb, temperature, energy_K, plain)
-        steps.append((np.array(balanced), np.array(plain)))
+    def spy(pb, temperature, energy_K, inlet_K=None):
+        balanced = original(pb, temperature, energy_K, inlet_K)
+        steps.append((np.array(balanced), np.array(energy_K)))
         return balanced
 
-    monkeypatch.setattr(solver, "_balanced_first_temperature", spy)
+    monkeypatch.setattr(solver, "_balanced_temperature", spy)
     sol = solve_pad_film(GEO, OIL, film_m=100e-6, **RUN)
-    (balanced, plain), = steps
+    balanced, plain = steps[0]
     error_balanced = np.max(np.abs(balanced - sol.temperature_K))
     error_plain = np.max(np.abs(plain - sol.temperature_K))
     assert error_balanced < 0.3 * error_plain
+
+
+def test_balanced_map_keeps_the_fixed_point():
+    """Where E(T) = T the balance's rise scale is 1 (s = μ(T_in + R̄)/μ(T̄) with R̄ = T̄ − T_in):
+    the balanced map returns the converged field itself."""
+    sol = solve_pad_film(GEO, OIL, film_m=20e-6, **RUN)
+    pb = solver._problem(GEO, OIL, None, RUN["speed_rad_s"], RUN["inlet_temperature_K"], 0.0,
+                         None, None)
+    t = sol.temperature_K
+    np.testing.assert_allclose(solver._balanced_temperature(pb, t, t), t, rtol=0, atol=1e-9)
+
+
+def test_balanced_map_removes_the_film_level_response(monkeypatch):
+    """Thin film (15 µm, rise ~280 K): the balanced sweeps reach the same state as the plain
+    Anderson coupling (within the THD tolerance) in fewer energy sweeps. Second method: the
+    plain coupling (balance off), not the balanced path's own output."""
+    sweeps = []
+    original_energy = solver._energy
+
+    def counted(*args, **kwargs):
+        sweeps[-1] += 1
+        return original_energy(*args, **kwargs)
+
+    monkeypatch.setattr(solver, "_energy", counted)
+    sweeps.append(0)
+    fast = solve_pad_film(GEO, OIL, film_m=15e-6, **RUN)
+    monkeypatch.setattr(solver, "_balanced_temperature", lambda *args: None)
+    sweeps.append(0)
+    plain = solve_pad_film(GEO, OIL, film_m=15e-6, **RUN)
+    assert sweeps[0] < sweeps[1]
+    assert fast.load_N == pytest.approx(plain.load_N, rel=3e-8)
+    np.testing.assert_allclose(fast.temperature_K, plain.temperature_K, rtol=0, atol=3e-6)
 
 
 def test_the_default_grid_factors_each_energy_operator_afresh():

@@ -3,6 +3,8 @@ specific heat and thermal conductivity versus temperature."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
@@ -13,6 +15,7 @@ from thrustdyn.lubricant.walther import (
     walther_coefficients,
     walther_dlog_nu_dT,
     walther_kinematic_viscosity_cSt,
+    walther_point,
 )
 from thrustdyn.units import celsius_to_kelvin, cst_to_m2_s, kelvin_to_celsius
 
@@ -250,6 +253,39 @@ class Lubricant(_Validated):
         if np.any(rho <= 0.0):
             raise InputError("temperature_K", float(np.max(t)), "beyond the range of the density law")
         return self.kinematic_viscosity_m2_s(t) * rho
+
+    def viscosity_point(self, temperature_K: float) -> tuple[float, float]:
+        """μ(T) and d ln μ/dT at one temperature, as Python floats: the values of
+        :meth:`dynamic_viscosity_Pa_s` and :meth:`viscosity_temperature_slope` from one
+        evaluation of the laws (for scalar root finding).
+
+        Parameters
+        ----------
+        temperature_K : float
+            Temperature T [K], finite and > 0.
+
+        Returns
+        -------
+        viscosity_Pa_s, slope_per_K : float
+            μ [Pa·s] and d ln μ/dT [1/K] (0 at constant viscosity).
+
+        Raises
+        ------
+        InputError
+            As :meth:`dynamic_viscosity_Pa_s`.
+        """
+        t = float(temperature_K)
+        if not (math.isfinite(t) and t > 0.0):
+            raise InputError("temperature_K", t, "must be finite and > 0 K")
+        if self.constant_viscosity_Pa_s is not None:
+            return float(self.constant_viscosity_Pa_s), 0.0
+        alpha = self.density_coefficient_per_K
+        rho = self.density_15C_kg_m3 * (1.0 - alpha * (t - REFERENCE_DENSITY_TEMPERATURE_K))
+        if rho <= 0.0:
+            raise InputError("temperature_K", t, "beyond the range of the density law")
+        a, b = self.walther_AB
+        nu_cst, dlog_nu = walther_point(t, a, b)
+        return float(cst_to_m2_s(nu_cst)) * rho, dlog_nu - self.density_15C_kg_m3 * alpha / rho
 
     def viscosity_temperature_slope(self, temperature_K):
         """Viscosity-temperature slope d ln μ/dT = d ln ν/dT + d ln ρ/dT (0 at constant viscosity).

@@ -6,6 +6,8 @@ Valid for nu >= 2 cSt (ASTM D341's simple form, which covers turbine oils in bea
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 WALTHER_SHIFT_CST = 0.7
@@ -83,3 +85,29 @@ def walther_dlog_nu_dT(temperature_K, a: float, b: float):
     nu = nu_shift - WALTHER_SHIFT_CST
     # d(nu+0.7)/dT = (nu+0.7)·ln10·dz/dT ; dz/dT = z·ln10·(-b/(T ln10)) = -b z / T
     return nu_shift * np.log(10.0) * (-b * z / t) / nu
+
+
+def walther_point(temperature_K: float, a: float, b: float) -> tuple[float, float]:
+    """ν and d ln ν/dT of the Walther law at one temperature, as Python floats (the forms of
+    :func:`walther_kinematic_viscosity_cSt` and :func:`walther_dlog_nu_dT` from one
+    evaluation; for scalar root finding, where the array forms' overhead dominates).
+
+    Parameters
+    ----------
+    temperature_K : float
+        Temperature T [K], finite and > 0.
+    a, b : float
+        Walther constants.
+
+    Returns
+    -------
+    nu_cSt, dlog_nu_dT : float
+        ν [cSt] (inf far below the law's range) and d ln ν/dT [1/K].
+    """
+    z = 10.0 ** (a - b * math.log10(temperature_K))  # log10(nu + 0.7)
+    try:
+        nu_shift = 10.0**z
+    except OverflowError:  # far below the law's range, as the array form's inf
+        return math.inf, -math.inf
+    nu = nu_shift - WALTHER_SHIFT_CST
+    return nu, nu_shift * math.log(10.0) * (-b * z / temperature_K) / nu

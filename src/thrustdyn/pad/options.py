@@ -39,7 +39,9 @@ class PadSolverOptions(_Validated):
     temperature_tolerance_K : float
         max|ΔT| between THD sweeps [K].
     max_temperature_step_K : float
-        Largest temperature change per THD sweep [K] (a safeguard only).
+        Largest temperature change per THD sweep [K] (a safeguard only); in a film-driven
+        sweep, whose mean change is the film's heat balance, the largest change beyond that
+        mean.
     max_iterations, max_coupling_iterations, max_active_set_iterations : int
         Newton iterations, THD sweeps, Reynolds active-set iterations.
     """
@@ -70,7 +72,7 @@ class PadSolverOptions(_Validated):
     temperature_tolerance_K: float = Field(1e-6, gt=0.0, lt=1.0, description="max |ΔT| between sweeps")
     max_temperature_step_K: float = Field(
         50.0, gt=0.0, description="Largest temperature change per THD sweep (safeguard only: "
-        "the converged field does not depend on it)",
+        "the converged field does not depend on it); film-driven: beyond the sweep's mean change",
     )
     max_iterations: int = Field(100, ge=1, le=10000, description="Newton iterations")
     max_coupling_iterations: int = Field(200, ge=1, le=10000, description="THD energy sweeps")

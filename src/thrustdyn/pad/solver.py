@@ -615,44 +615,58 @@ def _with_inlet(pb: _Problem, inlet_temperature_K: float) -> _Problem:
     return dataclasses.replace(pb, inlet_temperature_K=t_in, density_kg_m3=rho, rho_cp=rho_cp)
 
 
-def _balanced_first_temperature(pb: _Problem, temperature_K, energy_K, plain) -> np.ndarray:
-    """The second temperature field of a film-driven THD solve, from the first sweep's energy
-    solution E(T₀) and the film's heat balance, instead of the plain step E(T₀).
+def _balanced_temperature(pb: _Problem, temperature_K, energy_K, inlet_K=None) -> np.ndarray | None:
+    """The film's heat balance applied to one sweep of a film-driven THD solve: the next
+    temperature field from the energy solution E(T) at the field T, its rise scaled with the
+    film's mean viscosity, instead of the plain step E(T).
 
     At a given film the Poiseuille flow q ∝ h³∇p/μ does not depend on the viscosity (p ∝ μ),
-    so the shear power ∝ μ and the temperature rise above the inlet R = T − T_in scale
-    with the film's mean viscosity: R(T) ≈ R₀·μ(T̄)/μ(T̄₀), R₀ = E(T₀) − T_in. Its fixed
-    point is the rise s·R₀ with s = μ(T_in + s·R̄₀)/μ(T̄₀) (R̄₀, T̄₀ the mean rise and
-    temperature, a scalar root monotone in s, by bisection). The plain step overshoots by
-    about the derivative β·R̄ of that balance (β = −d ln μ/dT), tens of kelvins on a thin
-    film. Only the path: the fixed point and its tolerance are the solve's (Anderson takes
-    over from the next sweep). ``plain`` (the undamped step) is returned where the balance
-    has no root in range."""
+    so the shear power ∝ μ and the temperature rise above the inlet R = E − T_in scale with
+    the film's mean viscosity: R(T') ≈ R·μ(T̄')/μ(T̄). The balanced field is T_b + s·R with s
+    the root of s = μ(T_b + s·R̄)/μ(T̄) (R̄, T̄ the mean rise and temperature; T_b the next
+    inlet, ``inlet_K``, default the present one: a flooded housing's bath moves the whole
+    field; a scalar root monotone in s, by Newton in its bracket). It removes the coupling's dominant
+    mode, the mean level's response −β·R̄ (β = −d ln μ/dT), which is large on a thin film:
+    the plain step overshoots by about that, tens of kelvins, and the fixed point iterated
+    plainly converges only linearly. The fixed point is the same: s = 1 exactly where
+    E(T) = T at the same inlet. None where the balance has no root within the lubricant's
+    laws (the plain step then, under the plain safeguard)."""
     t_in = pb.inlet_temperature_K
+    t_next = t_in if inlet_K is None else float(inlet_K)
     rise = energy_K - t_in
     mean_rise = float(np.mean(rise))
     if not mean_rise > 0.0:
-        return plain
-    mu = pb.lubricant.dynamic_viscosity_Pa_s
+        return None
+    point = pb.lubricant.viscosity_point
     try:
-        mu_0 = float(np.mean(mu(float(np.mean(temperature_K)))))
+        mu_0 = point(float(np.mean(temperature_K)))[0]
+        lo, hi = 0.0, max(1.0, point(t_next)[0] / mu_0)
+        scale = min(1.0, hi)  # a converging fixed point has s -> 1
+        for _ in range(BALANCE_MAX_ITERATIONS):  # Newton on the bracket [lo, hi]
+            mu, slope = point(t_next + scale * mean_rise)
+            ratio = mu / mu_0
+            excess = scale - ratio  # increasing in s: μ falls with T
+            if excess == 0.0:
+                break
+            lo, hi = (scale, hi) if excess < 0.0 else (lo, scale)
+            derivative = 1.0 - slope * mean_rise * ratio
+            step = scale - excess / derivative if derivative > 0.0 else math.nan
+            step = step if lo < step < hi else 0.5 * (lo + hi)
+            done = abs(step - scale) <= BALANCE_SCALE_TOLERANCE * scale
+            scale = step
+            if done:
+                break
+    except InputError:  # a rise beyond the lubricant's laws
+        return None
+    return t_next + scale * rise
 
-        def excess(scale):
-            return scale - float(np.mean(mu(t_in + scale * mean_rise))) / mu_0
 
-        lo, hi = 0.0, max(1.0, float(np.mean(mu(t_in))) / mu_0)
-        if not excess(hi) >= 0.0:
-            return plain
-        for _ in range(FIRST_SWEEP_BISECTIONS):
-            mid = 0.5 * (lo + hi)
-            lo, hi = (mid, hi) if excess(mid) < 0.0 else (lo, mid)
-    except InputError:  # a rise beyond the lubricant's laws: the plain step (then the safeguard)
-        return plain
-    return t_in + (0.5 * (lo + hi)) * rise
+BALANCE_MAX_ITERATIONS = 60
+"""Newton (bisection where it leaves the bracket) iterations on a sweep's rise scale s."""
 
-
-FIRST_SWEEP_BISECTIONS = 16
-"""Bisections of the first sweep's rise scale s (a start only)."""
+BALANCE_SCALE_TOLERANCE = 1e-13
+"""Relative step of s at which its root is taken: far below the THD tolerance relative to a
+rise (1e-6 K of ~100 K), so that the balanced map is smooth to round-off near its fixed point."""
 
 
 def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: float | None, guess=None,
@@ -684,7 +698,6 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
     jacobian = previous = None
     coupled = False  # whether the bath is in the fixed point yet
     factors = UpwindFactorCache()
-    first_sweep = True
     for _ in range(o.max_coupling_iterations):
         # inexact inner solves: the equilibrium and the deferred correction only need to beat
         # the outer change (a film residual of INNER_SLACK_PER_K per kelvin of the last sweep's
@@ -711,10 +724,10 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
             if d_temp <= o.temperature_tolerance_K and converged and (
                     bath is None or bath.converged(pb.inlet_temperature_K, energy.power_loss_W)):
                 return (state, energy, total) if bath is None else (state, energy, total, pb)
-            proposal = mixer.step(temperature, change)
-            if first_sweep and mode != "load":  # at a given film: the heat balance's rise
-                proposal = _balanced_first_temperature(pb, temperature, energy.temperature_K,
-                                                       proposal)
+            # a film-driven sweep: the fixed point of the balanced map (the same fixed point)
+            target = _balanced_temperature(pb, temperature, energy.temperature_K) if (
+                mode != "load") else None
+            proposal = mixer.step(temperature, change if target is None else target - temperature)
             proposal = np.maximum(proposal, t_floor)
         else:
             t_b = pb.inlet_temperature_K
@@ -725,9 +738,15 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
                 coupled = True
                 mixer.reset()
                 bath.couple(energy.power_loss_W, energy.temperature_K)
-            # unknowns (T − T_b, T_b): a bath step carries the field's rise along with it
-            mixed = mixer.step(np.append(temperature - t_b, t_b),
-                               np.append(change, bath.bath_step_K(t_b, energy.power_loss_W)))
+            bath_step = bath.bath_step_K(t_b, energy.power_loss_W)
+            target = _balanced_temperature(pb, temperature, energy.temperature_K,
+                                           t_b + bath_step) if mode != "load" else None
+            if target is not None:  # the field follows the bath's step through the balance
+                mixed = mixer.step(np.append(temperature, t_b),
+                                   np.append(target - temperature, bath_step))
+                field = mixed[:-1].reshape(temperature.shape)
+            else:  # unknowns (T − T_b, T_b): a bath step carries the field's rise along with it
+                mixed = mixer.step(np.append(temperature - t_b, t_b), np.append(change, bath_step))
             t_next = max(float(mixed[-1]), bath.floor_K)
             if t_next == t_b == bath.floor_K:  # held at the floor: no root above it
                 raise ConvergenceError("flooded housing's bath with the film", d_temp,
@@ -737,21 +756,49 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
             if d_bath > o.max_temperature_step_K:
                 t_next = t_b + (t_next - t_b) * (o.max_temperature_step_K / d_bath)
                 mixer.reset()
+            if target is not None:  # the floor or the safeguard moved the bath: the field with it
+                field = field + (t_next - float(mixed[-1]))
+            else:
+                field = mixed[:-1].reshape(temperature.shape) + t_next
             if t_next != t_b:
                 pb = _with_inlet(pb, t_next)
                 unk = _Unknowns(pb, mode, hp, load_N)
                 t_floor = _temperature_floor_K(pb)
-            proposal = np.maximum(mixed[:-1].reshape(temperature.shape) + t_next, t_floor)
-        first_sweep = False
-        step = float(np.max(np.abs(proposal - temperature)))
-        if step > o.max_temperature_step_K:  # safeguard: the first sweeps at cold viscosity overshoot
-            proposal = temperature + (proposal - temperature) * (o.max_temperature_step_K / step)
-            mixer.reset()
+            proposal = np.maximum(field, t_floor)
+        if target is not None:
+            proposal = _safeguarded_balanced_step(temperature, proposal, target,
+                                                  o.max_temperature_step_K, mixer, t_floor)
+        else:
+            step = float(np.max(np.abs(proposal - temperature)))
+            if step > o.max_temperature_step_K:  # safeguard: the first sweeps at cold viscosity overshoot
+                proposal = temperature + (proposal - temperature) * (o.max_temperature_step_K / step)
+                mixer.reset()
         temperature = proposal
     raise ConvergenceError(
         f"pad {mode} THD coupling", d_temp, o.temperature_tolerance_K, o.max_coupling_iterations,
         "max temperature change [K] between energy sweeps",
     )
+
+
+def _safeguarded_balanced_step(temperature, proposal, target, cap_K: float, mixer: Anderson,
+                               floor_K: float):
+    """The proposal of a balanced sweep (:func:`_balanced_temperature`) under the THD
+    safeguard: its mean change is the heat balance's estimate of the film's level, kept up to
+    the balance's own mean change (or ``cap_K`` if larger; Anderson's extrapolation beyond
+    it is not trusted); the shape (the change less its mean) is capped at ``cap_K``, as the
+    plain step is: on a cold start the balance scales the rise at its cold viscosity, whose
+    hot spots overshoot. A capped step restarts ``mixer``; no temperature below ``floor_K``
+    (the maximum principle's floor) [K]."""
+    change = proposal - temperature
+    shift = float(np.mean(change))
+    level = max(cap_K, abs(float(np.mean(target - temperature))))
+    shape = change - shift
+    spread = float(np.max(np.abs(shape)))
+    if abs(shift) <= level and spread <= cap_K:
+        return proposal
+    mixer.reset()
+    shift = math.copysign(min(abs(shift), level), shift)
+    return np.maximum(temperature + shift + shape * min(1.0, cap_K / spread), floor_K)
 
 
 def _newton(pb: _Problem, unk: _Unknowns, z, temperature, contact, slack=1.0, jacobian=None,
