@@ -22,9 +22,10 @@ most ``BATH_TEMPERATURE_TOLERANCE_K`` (the root within it), each pad solve warm-
 the film's earlier solves (their temperature fields and tilts interpolated linearly in T_b).
 Along a curve's run of films (:class:`BathHistory`, with the pad solver's ``solve_with_bath``)
 the bath is instead one more unknown of each pad's THD fixed point (:class:`HousingBalance`):
-once the field's change between sweeps falls to ``HousingBalance.coupling_start_K`` (the film's
-move from its neighbour done), the field's rise above the bath and the bath are mixed by one
-Anderson step, the bath's residual the Newton step −g(T_b)/s with the nearest film's slope s
+from the first sweep of a film-driven solve (whose balanced sweeps move the field's level with
+the bath's step), or, load-driven, once the field's change between sweeps falls to
+``HousingBalance.coupling_start_K`` (the film's move from its neighbour done), the field and
+the bath are mixed by one Anderson step, the bath's residual the Newton step −g(T_b)/s with the nearest film's slope s
 (for the run's first film, from T_s, s = ρ c_p Q_s + N·P·β with the oil's viscosity falloff
 β = −d ln μ/dT at the field's mean: the dissipation of a field that follows the bath). It stops
 when the field has converged and |g(T_b)| <= ρ c_p Q_s · ``BATH_TEMPERATURE_TOLERANCE_K``:
@@ -118,7 +119,9 @@ class HousingBalance:
 
     coupling_start_K = 1.0
     """Largest change of the field between sweeps at which the bath joins the fixed point [K]
-    (before it, the first sweeps after a film's move: a power far from the converged one)."""
+    (before it, the first sweeps after a film's move: a power far from the converged one) in
+    a load-driven solve; a film-driven one couples the bath from its first sweep (its
+    balanced sweeps carry the field's level with the bath's step)."""
 
     def __init__(self, supply_temperature_K: float, rho_cp_J_m3K: float, side_flow_m3_s: float,
                  n_pads: int, heat_loss_W: float, slope_W_K: float | None, lubricant=None):

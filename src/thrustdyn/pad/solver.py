@@ -719,7 +719,7 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
             return state, energy, total
         change = energy.temperature_K - temperature
         d_temp = float(np.max(np.abs(change)))
-        if bath is None or (not coupled and d_temp > bath.coupling_start_K):
+        if bath is None or (not coupled and mode == "load" and d_temp > bath.coupling_start_K):
             # the film's field first (its power is not yet the bath's to balance)
             if d_temp <= o.temperature_tolerance_K and converged and (
                     bath is None or bath.converged(pb.inlet_temperature_K, energy.power_loss_W)):
