@@ -70,6 +70,47 @@ keeps more than this fraction of the smaller of its values at the step's two poi
 brings one end towards 0)."""
 
 
+def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.ndarray,
+                  z_pred: np.ndarray) -> np.ndarray:
+    """First Newton iterate of a step: the cubic Hermite extrapolation of the last two points,
+    projected onto the step's hyperplane t·(y − z_pred) = 0.
+
+    The cubic p(σ) through z_prev (σ = 0) and z (σ = 1) with the tangents h·t_prev and h·t
+    there (h = |z − z_prev|, the chord as the arclength of the segment) is evaluated at
+    σ = 1 + |z_pred − z|/h and moved along t onto the hyperplane. Its distance from the curve
+    is O(h³) against O(h²) for z_pred itself (Allgower & Georg 2003, §6.1: higher-order
+    predictors), so a smooth branch's corrector needs one Newton step where the tangent
+    predictor needs two; the hyperplane, hence the converged point, is the tangent
+    predictor's.
+
+    Parameters
+    ----------
+    z_prev, t_prev : numpy.ndarray
+        The point before the last and its unit tangent (scaled).
+    z, t : numpy.ndarray
+        The last point and its unit tangent (scaled).
+    z_pred : numpy.ndarray
+        The tangent predictor z + ds·t.
+
+    Returns
+    -------
+    numpy.ndarray
+        The start on the hyperplane (z_pred itself when the two points coincide).
+    """
+    d = z - z_prev
+    h = math.sqrt(d @ d)
+    step = z_pred - z
+    if not h > 0.0:
+        return z_pred.copy()
+    s = 1.0 + math.sqrt(step @ step) / h
+    s2 = s * s
+    s3 = s2 * s
+    p = ((2.0 * s3 - 3.0 * s2 + 1.0) * z_prev + ((s3 - 2.0 * s2 + s) * h) * t_prev
+         + (3.0 * s2 - 2.0 * s3) * z + ((s3 - s2) * h) * t)
+    p += (t @ (z_pred - p)) * t
+    return p
+
+
 @dataclass
 class ArclengthOptions:
     """Step control of the pseudo-arclength continuation (Allgower & Georg, *Introduction to
@@ -196,14 +237,16 @@ class Arclength:
         t /= math.sqrt(t @ t)
         return t if t @ t_prev >= 0 else -t
 
-    def correct(self, z_pred, t, constraint=None):
+    def correct(self, z_pred, t, constraint=None, start=None):
         """Newton from z_pred on [F; c·(z − z0)] with c = t (arclength) or a given hyperplane.
 
         constraint: (c, z0) replaces the arclength equation by c·(z − z0) = 0.
+        start: the first iterate instead of z_pred (the hyperplane is unchanged, so is the
+        point it converges to).
         Returns (ok, z, iterations, J at the solution).
         """
         c, z0 = (t, z_pred) if constraint is None else constraint
-        z = z_pred.copy()
+        z = z_pred.copy() if start is None else start
         small_step = False
         tol = self.opt.tol
         A = None
@@ -256,9 +299,15 @@ class Arclength:
         cos_max = np.cos(deg_to_rad(o.max_angle_deg))
         cos_corner = np.cos(deg_to_rad(CORNER_TURN_LIMIT * o.max_angle_deg))
         turn_rejected = None  # (ds, turn [rad]) of the last step rejected on its turn from z
+        prev = None  # (z, t) of the point before z, reached by a regular step (hermite_start)
         while len(br.y) < o.max_points:
             z_pred = z + ds * t
-            ok, z_new, it, J = self.correct(z_pred, t)
+            ok, z_new, it, J = False, None, 0, None
+            if prev is not None:
+                start = hermite_start(prev[0], prev[1], z, t, z_pred)
+                ok, z_new, it, J = self.correct(z_pred, t, start=start)
+            if not ok:
+                ok, z_new, it, J = self.correct(z_pred, t)
             t_new = None
             if ok:
                 t_new = self.tangent(z_new, t, J)
@@ -271,10 +320,12 @@ class Arclength:
                         ok = False
                         turn_rejected = (ds, turn)
                         br.rejected_turns += 1
+            crossed_corner = None
             if not ok and o.corner_ds is not None and ds <= o.corner_ds:
                 crossed_corner = self.cross_corner(z, t, ds)
                 if crossed_corner is not None:
                     ok, z_new, it, t_new = True, *crossed_corner
+                    crossed_corner = True
                     br.corners.append(len(br.y))
                     ds = ds_accepted  # the corner, not the curve, forced the small steps
             if not ok:
@@ -318,6 +369,7 @@ class Arclength:
                     br.success = False
                     br.message = msg
                     return br
+            prev = None if crossed_corner is True else (z, t)
             z, t = z_new, t_new
             ds_accepted = ds
             turn_rejected = None
