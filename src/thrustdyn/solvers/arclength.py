@@ -70,18 +70,41 @@ keeps more than this fraction of the smaller of its values at the step's two poi
 brings one end towards 0)."""
 
 
+def hermite_point(z_a: np.ndarray, t_a: np.ndarray, z_b: np.ndarray, t_b: np.ndarray,
+                  sigma: float) -> np.ndarray:
+    """The cubic Hermite curve through z_a (σ = 0) and z_b (σ = 1) with the tangents h·t_a and
+    h·t_b there (h = |z_b − z_a|, the chord as the segment's arclength), at σ.
+
+    Parameters
+    ----------
+    z_a, t_a, z_b, t_b : numpy.ndarray
+        Two points of a curve and their unit tangents (scaled unknowns).
+    sigma : float
+        The curve parameter: in [0, 1] interpolates, beyond 1 extrapolates.
+
+    Returns
+    -------
+    numpy.ndarray
+        p(σ); z_a + σ·(z_b − z_a) when the two points coincide.
+    """
+    d = z_b - z_a
+    h = math.sqrt(d @ d)
+    s2 = sigma * sigma
+    s3 = s2 * sigma
+    return ((2.0 * s3 - 3.0 * s2 + 1.0) * z_a + ((s3 - 2.0 * s2 + sigma) * h) * t_a
+            + (3.0 * s2 - 2.0 * s3) * z_b + ((s3 - s2) * h) * t_b)
+
+
 def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.ndarray,
                   z_pred: np.ndarray) -> np.ndarray:
-    """First Newton iterate of a step: the cubic Hermite extrapolation of the last two points,
-    projected onto the step's hyperplane t·(y − z_pred) = 0.
+    """First Newton iterate of a step: the cubic Hermite extrapolation of the last two points
+    (:func:`hermite_point`), projected onto the step's hyperplane t·(y − z_pred) = 0.
 
-    The cubic p(σ) through z_prev (σ = 0) and z (σ = 1) with the tangents h·t_prev and h·t
-    there (h = |z − z_prev|, the chord as the arclength of the segment) is evaluated at
-    σ = 1 + |z_pred − z|/h and moved along t onto the hyperplane. Its distance from the curve
-    is O(h³) against O(h²) for z_pred itself (Allgower & Georg 2003, §6.1: higher-order
-    predictors), so a smooth branch's corrector needs one Newton step where the tangent
-    predictor needs two; the hyperplane, hence the converged point, is the tangent
-    predictor's.
+    The cubic through z_prev and z is evaluated at σ = 1 + |z_pred − z|/|z − z_prev| and moved
+    along t onto the hyperplane. Its distance from the curve is O(h³) against O(h²) for
+    z_pred itself (Allgower & Georg 2003, §6.1: higher-order predictors), so a smooth
+    branch's corrector needs one Newton step where the tangent predictor needs two; the
+    hyperplane, hence the converged point, is the tangent predictor's.
 
     Parameters
     ----------
@@ -99,14 +122,10 @@ def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.n
     """
     d = z - z_prev
     h = math.sqrt(d @ d)
-    step = z_pred - z
     if not h > 0.0:
         return z_pred.copy()
-    s = 1.0 + math.sqrt(step @ step) / h
-    s2 = s * s
-    s3 = s2 * s
-    p = ((2.0 * s3 - 3.0 * s2 + 1.0) * z_prev + ((s3 - 2.0 * s2 + s) * h) * t_prev
-         + (3.0 * s2 - 2.0 * s3) * z + ((s3 - s2) * h) * t)
+    step = z_pred - z
+    p = hermite_point(z_prev, t_prev, z, t, 1.0 + math.sqrt(step @ step) / h)
     p += (t @ (z_pred - p)) * t
     return p
 
@@ -421,10 +440,26 @@ class Arclength:
                 return z_new, it, t_new
         return None
 
-    def point_at(self, y_a, t_a, s):
-        """The curve point at pseudo-arclength s from y_a along t_a, and its tangent."""
+    def point_at(self, y_a, t_a, s, toward=None):
+        """The curve point at pseudo-arclength s from y_a along t_a, and its tangent.
+
+        toward: (y_b, t_b), a later point of the curve and its tangent, with s between 0 and
+        t_a·(z_b − z_a): Newton starts from the cubic Hermite interpolation of the two
+        (:func:`hermite_point`) on the hyperplane, and from z_a + s·t_a if that fails (the
+        same point either way).
+        """
         z_a = np.asarray(y_a, float) / self.scale
-        ok, z, _, J = self.correct(z_a + s * t_a, t_a)
+        z_pred = z_a + s * t_a
+        ok = False
+        if toward is not None:
+            z_b = np.asarray(toward[0], float) / self.scale
+            span = float(t_a @ (z_b - z_a))
+            if span != 0.0:
+                p = hermite_point(z_a, t_a, z_b, toward[1], s / span)
+                p += (t_a @ (z_pred - p)) * t_a
+                ok, z, _, J = self.correct(z_pred, t_a, start=p)
+        if not ok:
+            ok, z, _, J = self.correct(z_pred, t_a)
         if not ok:
             return None, None
         return z * self.scale, self.tangent(z, t_a, J)
@@ -462,7 +497,7 @@ class Arclength:
             s = s_hi - h_hi * (s_hi - s_lo) / (h_hi - h_lo) if h_hi != h_lo else 0.5 * (s_lo + s_hi)
             if not (min(s_lo, s_hi) < s < max(s_lo, s_hi)):
                 s = 0.5 * (s_lo + s_hi)
-            y, t = self.point_at(y_a, t_a, s)
+            y, t = self.point_at(y_a, t_a, s, toward=(y_b, t_b))
             if y is None:
                 return None
             h = monitor(y, t)

@@ -20,7 +20,8 @@ from thrustdyn.solvers.branches import bistable_intervals  # noqa: F401  (re-exp
 from thrustdyn.solvers.fourier import (
     FourierBasis, default_n_samples, extremal_states, orbit_min_gap, series_extrema,
 )
-from thrustdyn.solvers.harmonic_balance import HarmonicBalance, feasible_step, linear_guess, newton_hb
+from thrustdyn.solvers.harmonic_balance import (
+    HarmonicBalance, ScaledResidual, feasible_step, linear_guess, newton_hb)
 from thrustdyn.solvers.static import static_equilibrium
 from thrustdyn.solvers.saltation import crossing_points
 from thrustdyn.solvers.stability import floquet_spectra_batch, stability_method_for
@@ -474,24 +475,11 @@ def frequency_response(
     fscale = hb.force_scale(q_start, lo)
     scale = np.append(np.full(n * K, amplitude_scale), hi - lo)
 
-    m = n * K
-    inv_fs = 1.0 / fscale
-    col = scale / fscale  # dimensionless residual, derivatives w.r.t. the scaled unknowns
-    col_q, col_w = col[:-1], float(col[-1])
+    fun = ScaledResidual(hb, amplitude_scale, hi - lo, fscale)
 
-    last = [None, None]  # (y, sampled positions) of the last residual: reused by the checks
-
-    def fun(y):
-        R, Jq, Jw, X = hb.residual(y[:-1], y[-1])
-        last[0], last[1] = y, X
-        J = np.empty((m, m + 1))
-        np.multiply(Jq, col_q, out=J[:, :-1])
-        np.multiply(Jw, col_w, out=J[:, -1])
-        return R * inv_fs, J
-
-    def positions_at(y):
-        if last[0] is not None and (last[0] == y).all():
-            return last[1]
+    def positions_at(y):  # the positions of the last residual, reused by the checks
+        if fun.last_y is not None and (fun.last_y == y).all():
+            return fun.last_positions
         return hb.positions(y[:-1])
 
     def step_limit(y, dy):

@@ -217,6 +217,104 @@ class HarmonicBalance:
         return s if s > 0 else 1.0
 
 
+class ScaledResidual:
+    """The HB residual in a continuation's scaled unknowns, with its Jacobian: ``(F, J)``.
+
+    With y = (q, ω), the unknowns z = (q/a, ω/w) and the force level s,
+
+        F = R(q, ω)/s,   J = [∂R/∂q·a/s, ∂R/∂ω·w/s]   (m, m + 1),
+
+    R of :meth:`HarmonicBalance.residual` (the same sums in another grouping: equal to
+    round-off). The scales are folded into the transform matrices once, and ∂R/∂q comes from
+    one product of [∂f/∂x; ω·∂f/∂v; ω²] (the sampled Jacobians and the inertia term) with the
+    stacked [[P P]·diag(·)·[E; ED]; D²⊗M] (:attr:`HarmonicBalance._L2`): a continuation
+    evaluates it at every corrector iterate, so each array operation saved counts.
+
+    Parameters
+    ----------
+    hb : HarmonicBalance
+        The discretised system (``velocity_dependent`` and ``forced`` as it has them).
+    amplitude_scale : float
+        a, the scale of every coefficient [m].
+    omega_scale : float
+        w, the scale of ω [rad/s].
+    force_scale : float
+        s, the force level of the dimensionless residual [N].
+
+    Attributes
+    ----------
+    last_y, last_positions : numpy.ndarray or None
+        The point of the last call and its sampled positions x(τ_j) (n, N) [m], for checks
+        at the same point (film gaps) without a second transform.
+    """
+
+    def __init__(self, hb: HarmonicBalance, amplitude_scale: float, omega_scale: float,
+                 force_scale: float):
+        self.hb = hb
+        b, n = hb.basis, hb.n_dof
+        self._n, self._N, self._K = n, b.n_samples, b.size
+        m = n * b.size
+        self._m = m
+        cq = float(amplitude_scale) / float(force_scale)
+        self._cw = float(omega_scale)
+        inv = 1.0 / float(force_scale)
+        self._EED = hb._EED
+        self._E, self._ED = b.E, b.ED
+        self._P = b.P * inv
+        self._D2M = hb._D2M * inv
+        self._fext = hb._fext * inv
+        if n == 1:
+            self._L = np.vstack([hb._L2 * cq, hb._D2M.reshape(1, -1) * cq])
+            self._g = np.empty(2 * self._N + 1)
+        else:
+            self._L = hb._L2 * cq
+            self._D2Mq_scaled = hb._D2M * cq
+        self.last_y = None
+        self.last_positions = None
+
+    def __call__(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(F, J) at y = (q, ω): shapes (m,) and (m, m + 1), dimensionless."""
+        hb, N = self.hb, self._N
+        q, omega = y[:-1], float(y[-1])
+        J = np.empty((self._m, self._m + 1))
+        if self._n == 1:
+            XV = self._EED @ q
+            X = XV[None, :N]
+            Vd = XV[N:]
+            if hb.velocity_dependent:
+                f, kx, cv = hb.system.internal_force(X, omega * Vd[None])
+            else:
+                f, kx, cv = hb._forces(X, omega * Vd[None])
+            D2Mq = self._D2M @ q
+            F = self._P @ f[0]
+            F -= self._fext
+            F += (omega * omega) * D2Mq
+            c = cv[0, 0]
+            g = self._g
+            g[:N] = kx[0, 0]
+            np.multiply(c, omega, out=g[N:2 * N])
+            g[2 * N] = omega * omega
+            J[:, :-1] = (g @ self._L).reshape(self._K, self._K)
+            J[:, -1] = self._P @ (c * Vd)
+            J[:, -1] += (2.0 * omega) * D2Mq
+            J[:, -1] *= self._cw
+        else:
+            n, K = self._n, self._K
+            Q = q.reshape(K, n)
+            X = (self._E @ Q).T
+            Vd = (self._ED @ Q).T
+            f, kx, cv = hb._forces(X, omega * Vd)
+            D2Mq = self._D2M @ q
+            F = (self._P @ f.T).ravel() - self._fext + (omega * omega) * D2Mq
+            G = np.concatenate([kx, omega * cv], axis=2).reshape(n * n, 2 * N)
+            J[:, :-1] = ((G @ self._L).reshape(n, n, K, K).transpose(2, 0, 3, 1)
+                         .reshape(K * n, K * n) + (omega * omega) * self._D2Mq_scaled)
+            J[:, -1] = self._cw * ((2.0 * omega) * D2Mq
+                                   + (self._P @ (cv * Vd[None]).sum(axis=1).T).ravel())
+        self.last_y, self.last_positions = y, X
+        return F, J
+
+
 def feasible_step(hb: HarmonicBalance, q: np.ndarray, dq: np.ndarray, omega: float,
                   omega_step: float = 0.0, fraction: float = 0.1, max_halvings: int = 40,
                   X0: np.ndarray | None = None):

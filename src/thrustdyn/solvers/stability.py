@@ -1253,14 +1253,23 @@ def _exponents_one_dof(mk, mc, w, h) -> np.ndarray:
     a2 = (0.0, 0.0, c2 * (kt[:, :, 2] - kt[:, :, 0]), c2 * (ct[:, :, 2] - ct[:, :, 0]))
     a3 = (0.0, 0.0, c3 * (kt[:, :, 2] - 2.0 * kt[:, :, 1] + kt[:, :, 0]),
           c3 * (ct[:, :, 2] - 2.0 * ct[:, :, 1] + ct[:, :, 0]))
-    C1 = _commutator_2x2(a1, a2)
-    C2 = tuple(v * (-1.0 / 60.0) for v in _commutator_2x2(
-        a1, tuple(2.0 * u + c for u, c in zip(a3, C1))))
-    last = _commutator_2x2(tuple(c - 20.0 * u - v for c, u, v in zip(C1, a1, a3)),
-                           tuple(u + c for u, c in zip(a2, C2)))
+    # the commutators with the zero entries of α₁, α₂, α₃ dropped (the same sums: exact)
+    _, A, B, C = a1
+    b2, c2, b3, c3 = a2[2], a2[3], a3[2], a3[3]
+    d1 = A * b2
+    C1 = (d1, A * c2, b2 * C - B * c2, -d1)  # [α₁, α₂]
+    u00, u01, u10, u11 = C1[0], C1[1], 2.0 * b3 + C1[2], 2.0 * c3 + C1[3]  # 2α₃ + C1
+    d2 = A * u10 - u01 * B
+    C2 = tuple(v * (-1.0 / 60.0) for v in (d2, A * (u11 - u00) - u01 * C,
+                                           B * (u00 - u11) + u10 * C, -d2))
+    last = _commutator_2x2((C1[0], C1[1] - 20.0 * A, C1[2] - 20.0 * B - b3,
+                            C1[3] - 20.0 * C - c3),
+                           (C2[0], C2[1], b2 + C2[2], c2 + C2[3]))
     out = np.empty(kt.shape[:2] + (2, 2))
-    for (i, j), u, v, c in zip(((0, 0), (0, 1), (1, 0), (1, 1)), a1, a3, last):
-        out[:, :, i, j] = u + v * (1.0 / 12.0) + c * (1.0 / 240.0)
+    out[:, :, 0, 0] = last[0] * (1.0 / 240.0)
+    out[:, :, 0, 1] = A + last[1] * (1.0 / 240.0)
+    out[:, :, 1, 0] = B + b3 * (1.0 / 12.0) + last[2] * (1.0 / 240.0)
+    out[:, :, 1, 1] = C + c3 * (1.0 / 12.0) + last[3] * (1.0 / 240.0)
     return out
 
 
