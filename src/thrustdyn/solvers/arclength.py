@@ -96,15 +96,21 @@ def hermite_point(z_a: np.ndarray, t_a: np.ndarray, z_b: np.ndarray, t_b: np.nda
 
 
 def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.ndarray,
-                  z_pred: np.ndarray) -> np.ndarray:
+                  ds: float) -> np.ndarray:
     """First Newton iterate of a step: the cubic Hermite extrapolation of the last two points
-    (:func:`hermite_point`), projected onto the step's hyperplane t·(y − z_pred) = 0.
+    (:func:`hermite_point`), projected onto the step's hyperplane t·(y − z_pred) = 0 through
+    the tangent predictor z_pred = z + ds·t.
 
-    The cubic through z_prev and z is evaluated at σ = 1 + |z_pred − z|/|z − z_prev| and moved
-    along t onto the hyperplane. Its distance from the curve is O(h³) against O(h²) for
-    z_pred itself (Allgower & Georg 2003, §6.1: higher-order predictors), so a smooth
-    branch's corrector needs one Newton step where the tangent predictor needs two; the
-    hyperplane, hence the converged point, is the tangent predictor's.
+    The cubic through z_prev and z is evaluated at σ = 1 + ds/h (h = |z − z_prev|) and moved
+    along t onto the hyperplane; with d = z − z_prev, a₀ = 2σ³ − 3σ² + 1 and
+    b₁ = (σ³ − 2σ² + σ)·h that is
+
+        p = z − a₀·d + b₁·t_prev + (ds + a₀·t·d − b₁·t·t_prev)·t
+
+    (|t| = 1). Its distance from the curve is O(h³) against O(h²) for z_pred itself
+    (Allgower & Georg 2003, §6.1: higher-order predictors), so a smooth branch's corrector
+    needs one Newton step where the tangent predictor needs two; the hyperplane, hence the
+    converged point, is the tangent predictor's.
 
     Parameters
     ----------
@@ -112,8 +118,8 @@ def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.n
         The point before the last and its unit tangent (scaled).
     z, t : numpy.ndarray
         The last point and its unit tangent (scaled).
-    z_pred : numpy.ndarray
-        The tangent predictor z + ds·t.
+    ds : float
+        The step (scaled).
 
     Returns
     -------
@@ -123,10 +129,14 @@ def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.n
     d = z - z_prev
     h = math.sqrt(d @ d)
     if not h > 0.0:
-        return z_pred.copy()
-    step = z_pred - z
-    p = hermite_point(z_prev, t_prev, z, t, 1.0 + math.sqrt(step @ step) / h)
-    p += (t @ (z_pred - p)) * t
+        return z + ds * t
+    s = 1.0 + ds / h
+    s2 = s * s
+    a0 = (2.0 * s - 3.0) * s2 + 1.0
+    b1 = ((s - 2.0) * s + 1.0) * s * h
+    p = z - a0 * d
+    p += b1 * t_prev
+    p += (ds + a0 * float(t @ d) - b1 * float(t @ t_prev)) * t
     return p
 
 
@@ -266,7 +276,7 @@ class Arclength:
         """
         c, z0 = (t, z_pred) if constraint is None else constraint
         z = z_pred.copy() if start is None else start
-        small_step = False
+        step = None  # the last Newton step (with its sign reversed), for the small-step test
         tol = self.opt.tol
         A = None
         rhs = None
@@ -276,7 +286,8 @@ class Arclength:
             r = max(math.sqrt(F @ F), abs(g))
             if not math.isfinite(r):
                 return False, z, it, None
-            if r <= tol or (small_step and r <= 1e3 * tol):
+            if r <= tol or (r <= 1e3 * tol and step is not None
+                            and math.sqrt(step @ step) <= 1e-13 * max(1.0, math.sqrt(z @ z))):
                 if self.admissible is not None and not self.admissible(z * self.scale):
                     return False, z, it, None
                 return True, z, it, J
@@ -290,16 +301,17 @@ class Arclength:
             rhs[:-1] = F
             rhs[-1] = g
             try:
-                dz = -solve(A, rhs)
+                step = solve(A, rhs)
             except np.linalg.LinAlgError:
                 return False, z, it, None
-            alpha = 1.0
             if self.step_limit is not None:
+                dz = -step
                 alpha = self.step_limit(z * self.scale, dz * self.scale)
                 if alpha <= 0.0:
                     return False, z, it, None
-            z = z + alpha * dz
-            small_step = math.sqrt(dz @ dz) <= 1e-13 * max(1.0, math.sqrt(z @ z))
+                z = z + alpha * dz
+            else:
+                z = z - step
         return False, z, self.opt.max_iter, None
 
     def run(self, y0: np.ndarray, t0: np.ndarray, bounds: dict[int, tuple[float, float]],
@@ -323,7 +335,7 @@ class Arclength:
             z_pred = z + ds * t
             ok, z_new, it, J = False, None, 0, None
             if prev is not None:
-                start = hermite_start(prev[0], prev[1], z, t, z_pred)
+                start = hermite_start(prev[0], prev[1], z, t, ds)
                 ok, z_new, it, J = self.correct(z_pred, t, start=start)
             if not ok:
                 ok, z_new, it, J = self.correct(z_pred, t)
