@@ -240,3 +240,22 @@ def test_eigenvector_of_a_complex_multiplier():
     exact = U[:, int(np.argmin(np.abs(lam - (-0.5 + 2.0j))))]
     assert _aligned(x, exact) == pytest.approx(1.0, abs=1e-12)
     assert np.iscomplexobj(x)
+
+
+def test_factor_beyond_the_float_range_gives_infinite_moduli_not_an_error():
+    # one point's Magnus step overflowed (an extreme frequency): its multipliers are inf in
+    # modulus (unstable), as monodromy_eigenvalues gives for an overflowing Φ(T); the other
+    # point of the batch keeps its exact spectrum (an upper-triangular product)
+    from thrustdyn.solvers.stability import matched_distance
+
+    F = np.tile(np.eye(2), (2, 3, 1, 1))
+    F[0, 1] = [[np.inf, 1.0], [1.0, 2.0]]
+    F[1] = [[0.5, 0.1], [0.0, 0.25]]
+    with np.errstate(all="raise"):
+        spec = product_spectrum(F, np.zeros(2))
+    assert np.all(np.isposinf(spec.log_modulus[0]))
+    np.testing.assert_allclose(np.sort(spec.log_modulus[1]), np.log([0.25**3, 0.5**3]),
+                               rtol=1e-12)
+    assert np.all(np.isfinite(spec.phase))
+    assert matched_distance(np.array([np.inf + 0j, 1.0]), np.array([np.inf + 0j, 1.0])) \
+        == np.inf

@@ -248,15 +248,26 @@ def _block_estimates(Z, logdiag, cluster_product):
                 phase[pts, i] = np.where(z != 0, np.sign(z), 1.0)
                 continue
             B, log_scale = cluster_product(pts, i, j)
-            lam = np.linalg.eigvals(Z[pts, i:j, i:j] @ B)
+            C = Z[pts, i:j, i:j] @ B
+            finite = np.isfinite(C).all(axis=(-2, -1)) & np.isfinite(log_scale)
+            if finite.all():
+                lam = np.linalg.eigvals(C)
+            else:  # a product beyond the float range: every multiplier inf (unstable), as
+                # solvers.stability.monodromy_eigenvalues gives for an overflowing Φ(T)
+                lam = np.full(C.shape[:-1], np.inf + 0j)
+                if finite.any():
+                    lam[finite] = np.linalg.eigvals(C[finite])
             with np.errstate(divide="ignore"):  # a fixed order: modulus (to 1e-9), then Im, Re
                 key = -np.round(np.log(np.abs(lam)), 9)
             lam = np.take_along_axis(lam, np.lexsort((-lam.real, -lam.imag, key), axis=-1),
                                      axis=-1)
             with np.errstate(divide="ignore"):
                 logmod[pts, i:j] = log_scale[:, None] + np.log(np.abs(lam))
-            phase[pts, i:j] = np.where(lam != 0, lam / np.where(lam != 0, np.abs(lam), 1), 1)
-            spread = np.ptp(logmod[pts, i:j], axis=1)
+            with np.errstate(invalid="ignore"):
+                unit = lam / np.where(lam != 0, np.abs(lam), 1)
+            phase[pts, i:j] = np.where((lam != 0) & np.isfinite(unit), unit, 1)
+            with np.errstate(invalid="ignore"):  # inf − inf: an overflowed cluster, unsettled
+                spread = np.ptp(logmod[pts, i:j], axis=1)
             settled[pts] &= spread <= np.log(CLUSTER_SPREAD)
     return logmod, phase, settled
 

@@ -445,7 +445,9 @@ def matched_distance(a: np.ndarray, b: np.ndarray) -> float:
     rest = list(np.asarray(b, complex))
     worst = 0.0
     for x in np.asarray(a, complex):
-        d = np.abs(np.array(rest) - x)
+        with np.errstate(invalid="ignore"):  # inf − inf: no distance (inf below)
+            d = np.abs(np.array(rest) - x)
+        d = np.where(np.isnan(d), np.inf, d)
         j = int(np.argmin(d))
         worst = max(worst, float(d[j]))
         rest.pop(j)
