@@ -70,6 +70,76 @@ keeps more than this fraction of the smaller of its values at the step's two poi
 brings one end towards 0)."""
 
 
+def hermite_point(z_a: np.ndarray, t_a: np.ndarray, z_b: np.ndarray, t_b: np.ndarray,
+                  sigma: float) -> np.ndarray:
+    """The cubic Hermite curve through z_a (σ = 0) and z_b (σ = 1) with the tangents h·t_a and
+    h·t_b there (h = |z_b − z_a|, the chord as the segment's arclength), at σ.
+
+    Parameters
+    ----------
+    z_a, t_a, z_b, t_b : numpy.ndarray
+        Two points of a curve and their unit tangents (scaled unknowns).
+    sigma : float
+        The curve parameter: in [0, 1] interpolates, beyond 1 extrapolates.
+
+    Returns
+    -------
+    numpy.ndarray
+        p(σ); z_a + σ·(z_b − z_a) when the two points coincide.
+    """
+    d = z_b - z_a
+    h = math.sqrt(d @ d)
+    s2 = sigma * sigma
+    s3 = s2 * sigma
+    return ((2.0 * s3 - 3.0 * s2 + 1.0) * z_a + ((s3 - 2.0 * s2 + sigma) * h) * t_a
+            + (3.0 * s2 - 2.0 * s3) * z_b + ((s3 - s2) * h) * t_b)
+
+
+def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.ndarray,
+                  ds: float) -> np.ndarray:
+    """First Newton iterate of a step: the cubic Hermite extrapolation of the last two points
+    (:func:`hermite_point`), projected onto the step's hyperplane t·(y − z_pred) = 0 through
+    the tangent predictor z_pred = z + ds·t.
+
+    The cubic through z_prev and z is evaluated at σ = 1 + ds/h (h = |z − z_prev|) and moved
+    along t onto the hyperplane; with d = z − z_prev, a₀ = 2σ³ − 3σ² + 1 and
+    b₁ = (σ³ − 2σ² + σ)·h that is
+
+        p = z − a₀·d + b₁·t_prev + (ds + a₀·t·d − b₁·t·t_prev)·t
+
+    (|t| = 1). Its distance from the curve is O(h³) against O(h²) for z_pred itself
+    (Allgower & Georg 2003, §6.1: higher-order predictors), so a smooth branch's corrector
+    needs one Newton step where the tangent predictor needs two; the hyperplane, hence the
+    converged point, is the tangent predictor's.
+
+    Parameters
+    ----------
+    z_prev, t_prev : numpy.ndarray
+        The point before the last and its unit tangent (scaled).
+    z, t : numpy.ndarray
+        The last point and its unit tangent (scaled).
+    ds : float
+        The step (scaled).
+
+    Returns
+    -------
+    numpy.ndarray
+        The start on the hyperplane (z_pred itself when the two points coincide).
+    """
+    d = z - z_prev
+    h = math.sqrt(d @ d)
+    if not h > 0.0:
+        return z + ds * t
+    s = 1.0 + ds / h
+    s2 = s * s
+    a0 = (2.0 * s - 3.0) * s2 + 1.0
+    b1 = ((s - 2.0) * s + 1.0) * s * h
+    p = z - a0 * d
+    p += b1 * t_prev
+    p += (ds + a0 * float(t @ d) - b1 * float(t @ t_prev)) * t
+    return p
+
+
 @dataclass
 class ArclengthOptions:
     """Step control of the pseudo-arclength continuation (Allgower & Georg, *Introduction to
@@ -196,15 +266,17 @@ class Arclength:
         t /= math.sqrt(t @ t)
         return t if t @ t_prev >= 0 else -t
 
-    def correct(self, z_pred, t, constraint=None):
+    def correct(self, z_pred, t, constraint=None, start=None):
         """Newton from z_pred on [F; c·(z − z0)] with c = t (arclength) or a given hyperplane.
 
         constraint: (c, z0) replaces the arclength equation by c·(z − z0) = 0.
+        start: the first iterate instead of z_pred (the hyperplane is unchanged, so is the
+        point it converges to).
         Returns (ok, z, iterations, J at the solution).
         """
         c, z0 = (t, z_pred) if constraint is None else constraint
-        z = z_pred.copy()
-        small_step = False
+        z = z_pred.copy() if start is None else start
+        step = None  # the last Newton step (with its sign reversed), for the small-step test
         tol = self.opt.tol
         A = None
         rhs = None
@@ -214,7 +286,8 @@ class Arclength:
             r = max(math.sqrt(F @ F), abs(g))
             if not math.isfinite(r):
                 return False, z, it, None
-            if r <= tol or (small_step and r <= 1e3 * tol):
+            if r <= tol or (r <= 1e3 * tol and step is not None
+                            and math.sqrt(step @ step) <= 1e-13 * max(1.0, math.sqrt(z @ z))):
                 if self.admissible is not None and not self.admissible(z * self.scale):
                     return False, z, it, None
                 return True, z, it, J
@@ -228,16 +301,17 @@ class Arclength:
             rhs[:-1] = F
             rhs[-1] = g
             try:
-                dz = -solve(A, rhs)
+                step = solve(A, rhs)
             except np.linalg.LinAlgError:
                 return False, z, it, None
-            alpha = 1.0
             if self.step_limit is not None:
+                dz = -step
                 alpha = self.step_limit(z * self.scale, dz * self.scale)
                 if alpha <= 0.0:
                     return False, z, it, None
-            z = z + alpha * dz
-            small_step = math.sqrt(dz @ dz) <= 1e-13 * max(1.0, math.sqrt(z @ z))
+                z = z + alpha * dz
+            else:
+                z = z - step
         return False, z, self.opt.max_iter, None
 
     def run(self, y0: np.ndarray, t0: np.ndarray, bounds: dict[int, tuple[float, float]],
@@ -256,9 +330,15 @@ class Arclength:
         cos_max = np.cos(deg_to_rad(o.max_angle_deg))
         cos_corner = np.cos(deg_to_rad(CORNER_TURN_LIMIT * o.max_angle_deg))
         turn_rejected = None  # (ds, turn [rad]) of the last step rejected on its turn from z
+        prev = None  # (z, t) of the point before z, reached by a regular step (hermite_start)
         while len(br.y) < o.max_points:
             z_pred = z + ds * t
-            ok, z_new, it, J = self.correct(z_pred, t)
+            ok, z_new, it, J = False, None, 0, None
+            if prev is not None:
+                start = hermite_start(prev[0], prev[1], z, t, ds)
+                ok, z_new, it, J = self.correct(z_pred, t, start=start)
+            if not ok:
+                ok, z_new, it, J = self.correct(z_pred, t)
             t_new = None
             if ok:
                 t_new = self.tangent(z_new, t, J)
@@ -271,10 +351,12 @@ class Arclength:
                         ok = False
                         turn_rejected = (ds, turn)
                         br.rejected_turns += 1
+            crossed_corner = None
             if not ok and o.corner_ds is not None and ds <= o.corner_ds:
                 crossed_corner = self.cross_corner(z, t, ds)
                 if crossed_corner is not None:
                     ok, z_new, it, t_new = True, *crossed_corner
+                    crossed_corner = True
                     br.corners.append(len(br.y))
                     ds = ds_accepted  # the corner, not the curve, forced the small steps
             if not ok:
@@ -318,6 +400,7 @@ class Arclength:
                     br.success = False
                     br.message = msg
                     return br
+            prev = None if crossed_corner is True else (z, t)
             z, t = z_new, t_new
             ds_accepted = ds
             turn_rejected = None
@@ -369,10 +452,26 @@ class Arclength:
                 return z_new, it, t_new
         return None
 
-    def point_at(self, y_a, t_a, s):
-        """The curve point at pseudo-arclength s from y_a along t_a, and its tangent."""
+    def point_at(self, y_a, t_a, s, toward=None):
+        """The curve point at pseudo-arclength s from y_a along t_a, and its tangent.
+
+        toward: (y_b, t_b), a later point of the curve and its tangent, with s between 0 and
+        t_a·(z_b − z_a): Newton starts from the cubic Hermite interpolation of the two
+        (:func:`hermite_point`) on the hyperplane, and from z_a + s·t_a if that fails (the
+        same point either way).
+        """
         z_a = np.asarray(y_a, float) / self.scale
-        ok, z, _, J = self.correct(z_a + s * t_a, t_a)
+        z_pred = z_a + s * t_a
+        ok = False
+        if toward is not None:
+            z_b = np.asarray(toward[0], float) / self.scale
+            span = float(t_a @ (z_b - z_a))
+            if span != 0.0:
+                p = hermite_point(z_a, t_a, z_b, toward[1], s / span)
+                p += (t_a @ (z_pred - p)) * t_a
+                ok, z, _, J = self.correct(z_pred, t_a, start=p)
+        if not ok:
+            ok, z, _, J = self.correct(z_pred, t_a)
         if not ok:
             return None, None
         return z * self.scale, self.tangent(z, t_a, J)
@@ -410,7 +509,7 @@ class Arclength:
             s = s_hi - h_hi * (s_hi - s_lo) / (h_hi - h_lo) if h_hi != h_lo else 0.5 * (s_lo + s_hi)
             if not (min(s_lo, s_hi) < s < max(s_lo, s_hi)):
                 s = 0.5 * (s_lo + s_hi)
-            y, t = self.point_at(y_a, t_a, s)
+            y, t = self.point_at(y_a, t_a, s, toward=(y_b, t_b))
             if y is None:
                 return None
             h = monitor(y, t)
