@@ -67,8 +67,9 @@ def _command_cpu(src: Path, out: Path, cache: Path, quick: bool, stages: str | N
     import subprocess
     import sys
 
-    env = dict(os.environ, PYTHONPATH=str(src), THRUSTDYN_CACHE_DIR=str(cache),
-               MPLBACKEND="Agg")
+    env = _command_env(src, cache)
+    subprocess.run([sys.executable, "-m", "compileall", "-q", str(src / "thrustdyn")],
+                   env=env, check=True, stdout=subprocess.DEVNULL)  # untimed, once per tree
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     argv = [sys.executable, "-m", "thrustdyn.cli.main", "run", "--case", "decamillo-rig",
             "--out", str(out)] + (["--quick"] if quick else []) + \
@@ -77,6 +78,17 @@ def _command_cpu(src: Path, out: Path, cache: Path, quick: bool, stages: str | N
                    stderr=subprocess.DEVNULL)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
+def _command_env(src: Path, cache: Path) -> dict:
+    """The environment of a whole command of the code in src: byte code cached as an installed
+    package has it (``PYTHONDONTWRITEBYTECODE`` dropped, the sources compiled before the timed
+    run, untimed), as ``bench_startup`` and ``bench_study`` do: otherwise each run would charge
+    both versions the compiler's time for their own sources."""
+    env = dict(os.environ, PYTHONPATH=str(src), THRUSTDYN_CACHE_DIR=str(cache),
+               MPLBACKEND="Agg")
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    return env
 
 
 def stages_of(src: Path) -> list[str]:
