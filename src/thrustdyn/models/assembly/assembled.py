@@ -389,10 +389,7 @@ class Assembly:
             f = None
         if self._laws:
             d = self.d
-            xf = self.sd @ z + _columns(held.film_offsets)
-            w = d @ zd
-            if held.film_rates is not None:
-                w = w + _columns(held.film_rates)
+            xf, w = self._film_motion(z, zd, held)
             F, dF, C_f, dC = self._film_laws(xf)
             s = self._s[:, None]
             g = C_f * w - s * F
@@ -438,6 +435,15 @@ class Assembly:
             return None
         return self._s[:, None].copy(), bool(np.all(self.d == 1.0))
 
+    def _film_motion(self, z, zd, held):
+        """(x, w): every film's gap coordinate x_j = s_j·d_j·z + a_j and rate w_j = d_j·z'
+        (+ the held rates), one row per film, one column per sample."""
+        xf = self.sd @ z + _columns(held.film_offsets)
+        w = self.d @ zd
+        if held.film_rates is not None:
+            w = w + _columns(held.film_rates)
+        return xf, w
+
     def _one_coordinate_film_force(self, z, zd, held: HeldState):
         """:meth:`internal_force` of a one-coordinate assembly of 1-DOF films, each moved by
         the coordinate (d_j = ±1): the same numbers with fewer array operations.
@@ -449,13 +455,9 @@ class Assembly:
         s, unit = self._films_on_one
         if unit:
             xf = s * z + _columns(held.film_offsets)
-            w = zd
+            w = zd if held.film_rates is None else zd + _columns(held.film_rates)
         else:
-            d = self.d
-            xf = self.sd @ z + _columns(held.film_offsets)
-            w = d @ zd
-        if held.film_rates is not None:
-            w = w + _columns(held.film_rates)
+            xf, w = self._film_motion(z, zd, held)
         F, dF, C_f, dC = self._film_laws(xf)
         g = C_f * w - s * F
         n_samples = z.shape[1]
