@@ -6,7 +6,7 @@ agree, quasi-periodic)."""
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
+from support.ueda import UEDA_PERIOD, flow_step, ueda_on_attractor, ueda_step
 
 from thrustdyn.errors import InputError
 
@@ -14,12 +14,6 @@ from thrustdyn.solvers.steady_state import (
     LYAPUNOV_HALVES_EFOLDS, LYAPUNOV_HALVES_REL, LYAPUNOV_TOL, LyapunovEstimate,
     classify_poincare_set, classify_section, lyapunov_estimate, lyapunov_halves_converged,
 )
-
-
-def flow_step(rhs):
-    def step(t, y, d):
-        return solve_ivp(rhs, (t, t + d), y, method="DOP853", rtol=1e-10, atol=1e-12).y[:, -1]
-    return step
 
 
 def test_halves_test_constants_from_the_math():
@@ -35,22 +29,14 @@ def test_halves_test_constants_from_the_math():
 
 
 def test_ueda_chaotic_attractor_converged_halves_is_chaotic():
-    # x'' + 0.05 x' + x³ = 7.5 cos t (Ueda's chaotic attractor), strobed at t = 2πj
-    step = flow_step(lambda t, y: [y[1], -0.05 * y[1] - y[0] ** 3 + 7.5 * np.cos(t)])
-    T = 2 * np.pi
-    y = np.array([3.0, 4.0])
-    for _ in range(40):
-        y = step(0.0, y, T)
-    section = []
-    for _ in range(120):
-        y = step(0.0, y, T)
-        section.append(y)
+    step, T = ueda_step, UEDA_PERIOD
+    y, section = ueda_on_attractor(40, 120)
     est = lyapunov_estimate(step, y, T, 120, scale=np.ones(2))
     assert est.converged and est.n_intervals == 120
     assert est.first_half > 0 and est.second_half > 0
     assert est.spread == pytest.approx(abs(est.first_half - est.second_half))
     assert est.exponent == pytest.approx(0.5 * (est.first_half + est.second_half), rel=1e-12)
-    state = classify_section(np.array(section), 8, 1e-6, lambda: est, T)
+    state = classify_section(section, 8, 1e-6, lambda: est, T)
     assert state.kind == "chaotic" and state.lyapunov_converged
     assert state.lyapunov_halves == (est.first_half, est.second_half)
 
@@ -123,11 +109,8 @@ def test_slow_transient_mislabelled_by_a_short_window_settles_when_extended():
 
 
 def test_extended_window_on_ueda_attractor_agrees_with_a_long_fixed_window():
-    step = flow_step(lambda t, y: [y[1], -0.05 * y[1] - y[0] ** 3 + 7.5 * np.cos(t)])
-    T = 2 * np.pi
-    y = np.array([3.0, 4.0])
-    for _ in range(40):
-        y = step(0.0, y, T)
+    step, T = ueda_step, UEDA_PERIOD
+    y, _ = ueda_on_attractor(40)
     est = lyapunov_estimate(step, y, T, 20, scale=np.ones(2), max_intervals=160)
     assert est.converged and est.first_half > 0 and est.second_half > 0
     assert est.n_intervals in (20, 40, 80, 160) and est.lead_in_intervals == est.n_intervals

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
+from support.ueda import UEDA_PERIOD, ueda_on_attractor, ueda_step
 
 from thrustdyn.errors import InputError
 from thrustdyn.solvers.steady_state import (
@@ -48,24 +48,10 @@ def test_two_frequency_torus_is_quasi_periodic_with_an_other_line():
 
 
 def test_ueda_attractor_is_chaotic_with_positive_exponent():
-    # x'' + 0.05 x' + x³ = 7.5 cos t (Ueda's chaotic attractor), strobed at t = 2πj
-    def rhs(t, y):
-        return [y[1], -0.05 * y[1] - y[0] ** 3 + 7.5 * np.cos(t)]
-
-    def step(t, y, d):
-        return solve_ivp(rhs, (t, t + d), y, method="DOP853", rtol=1e-10, atol=1e-12).y[:, -1]
-
-    T = 2 * np.pi
-    y = np.array([3.0, 4.0])
-    for _ in range(40):
-        y = step(0.0, y, T)
-    section = []
-    for _ in range(120):
-        y = step(0.0, y, T)
-        section.append(y)
-    lam = largest_lyapunov_exponent(step, y, T, 120, scale=np.ones(2))
+    y, section = ueda_on_attractor(40, 120)
+    lam = largest_lyapunov_exponent(ueda_step, y, UEDA_PERIOD, 120, scale=np.ones(2))
     assert 0.05 < lam < 0.2  # ≈ 0.1 per unit time in the literature
-    state = classify_poincare_set(np.array(section), 8, lam)
+    state = classify_poincare_set(section, 8, lam)
     assert state.kind == "chaotic" and state.curve_length_ratio > 1.2
 
 
