@@ -67,9 +67,11 @@ def _command_cpu(src: Path, out: Path, cache: Path, quick: bool, stages: str | N
     import subprocess
     import sys
 
-    env = _command_env(src, cache)
+    from bench_startup import command_env
+
+    env = command_env(src, cache)  # byte code cached, the sources compiled first, untimed
     subprocess.run([sys.executable, "-m", "compileall", "-q", str(src / "thrustdyn")],
-                   env=env, check=True, stdout=subprocess.DEVNULL)  # untimed, once per tree
+                   env=env, check=True, stdout=subprocess.DEVNULL)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     argv = [sys.executable, "-m", "thrustdyn.cli.main", "run", "--case", "decamillo-rig",
             "--out", str(out)] + (["--quick"] if quick else []) + \
@@ -78,17 +80,6 @@ def _command_cpu(src: Path, out: Path, cache: Path, quick: bool, stages: str | N
                    stderr=subprocess.DEVNULL)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-
-
-def _command_env(src: Path, cache: Path) -> dict:
-    """The environment of a whole command of the code in src: byte code cached as an installed
-    package has it (``PYTHONDONTWRITEBYTECODE`` dropped, the sources compiled before the timed
-    run, untimed), as ``bench_startup`` and ``bench_study`` do: otherwise each run would charge
-    both versions the compiler's time for their own sources."""
-    env = dict(os.environ, PYTHONPATH=str(src), THRUSTDYN_CACHE_DIR=str(cache),
-               MPLBACKEND="Agg")
-    env.pop("PYTHONDONTWRITEBYTECODE", None)
-    return env
 
 
 def stages_of(src: Path) -> list[str]:

@@ -35,12 +35,22 @@ CURVES = ["curves", "--bearing", "decamillo-2", "--clearance-um", "260", "--spee
           "--inlet-C", "55", "--json"]
 
 
+def command_env(src: Path, cache_dir: Path, **extra: str) -> dict:
+    """The environment of a whole `thrustdyn` command of the code in ``src`` (the benchmarks'
+    one): the bearing cache ``cache_dir``, Agg figures, and byte code cached as an installed
+    package has it (``PYTHONDONTWRITEBYTECODE`` dropped: otherwise every command would compile
+    thrustdyn's sources again and charge the compiler's time to the code); ``extra``: more
+    variables."""
+    env = dict(os.environ, PYTHONPATH=str(src), THRUSTDYN_CACHE_DIR=str(cache_dir),
+               MPLBACKEND="Agg", **extra)
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    return env
+
+
 def child_cpu_seconds(argv: list[str], src: Path, cache_dir: Path) -> float:
     """User + system CPU seconds [s] of one `thrustdyn argv` in a fresh interpreter (byte code
     kept under ``cache_dir / "pycache"``)."""
-    env = dict(os.environ, PYTHONPATH=str(src), THRUSTDYN_CACHE_DIR=str(cache_dir),
-               MPLBACKEND="Agg", PYTHONPYCACHEPREFIX=str(cache_dir / "pycache"))
-    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    env = command_env(src, cache_dir, PYTHONPYCACHEPREFIX=str(cache_dir / "pycache"))
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     subprocess.run([sys.executable, "-m", "thrustdyn.cli.main", *argv], env=env, check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)

@@ -136,10 +136,9 @@ def _command_env(cache: Path) -> dict:
     :func:`_compile_sources`, into its ``__pycache__`` folders), as ``bench_startup`` does:
     otherwise every command compiles thrustdyn's sources again (about 0.3 s of CPU before the
     first task) and that serial part would be the compiler's."""
-    env = dict(os.environ, THRUSTDYN_CACHE_DIR=str(cache), MPLBACKEND="Agg",
-               PYTHONPATH=str(SRC))
-    env.pop("PYTHONDONTWRITEBYTECODE", None)
-    return env
+    from bench_startup import command_env
+
+    return command_env(SRC, cache)
 
 
 def _compile_sources(tmp: Path) -> None:
