@@ -280,15 +280,20 @@ class Arclength:
         tol = self.opt.tol
         A = None
         rhs = None
+        scale = self.scale
         for it in range(self.opt.max_iter + 1):
-            F, J = self._eval(z)
+            y = z * scale  # the unscaled point: the residual's, and the checks' at it
+            self.n_fun += 1
+            F, J = self.fun(y)
+            if not self.prescaled:
+                J = J * scale[None, :]
             g = float(c @ (z - z0))
             r = max(math.sqrt(F @ F), abs(g))
             if not math.isfinite(r):
                 return False, z, it, None
             if r <= tol or (r <= 1e3 * tol and step is not None
                             and math.sqrt(step @ step) <= 1e-13 * max(1.0, math.sqrt(z @ z))):
-                if self.admissible is not None and not self.admissible(z * self.scale):
+                if self.admissible is not None and not self.admissible(y):
                     return False, z, it, None
                 return True, z, it, J
             if it == self.opt.max_iter:
@@ -306,10 +311,10 @@ class Arclength:
                 return False, z, it, None
             if self.step_limit is not None:
                 dz = -step
-                alpha = self.step_limit(z * self.scale, dz * self.scale)
+                alpha = self.step_limit(y, dz * scale)
                 if alpha <= 0.0:
                     return False, z, it, None
-                z = z + alpha * dz
+                z = z + dz if alpha == 1.0 else z + alpha * dz
             else:
                 z = z - step
         return False, z, self.opt.max_iter, None

@@ -483,7 +483,8 @@ def frequency_response(
     fun = ScaledResidual(hb, amplitude_scale, hi - lo, fscale)
 
     def positions_at(y):  # the positions of the last residual, reused by the checks
-        if fun.last_y is not None and (fun.last_y == y).all():
+        last = fun.last_y
+        if last is y or (last is not None and (last == y).all()):
             return fun.last_positions
         return hb.positions(y[:-1])
 

@@ -267,8 +267,16 @@ class ScaledResidual:
         self._D2M = hb._D2M * inv
         self._fext = hb._fext * inv
         if n == 1:
-            self._L = np.vstack([hb._L2 * cq, hb._D2M.reshape(1, -1) * cq])
+            # [L2; D2M]·cq laid out as the (K, K + 1) rows of J (a zero ω column, written
+            # after the product): g @ L is J itself, no copy into it
+            K = b.size
+            L = np.zeros((2 * self._N + 1, K, K + 1))
+            L[:, :, :K] = np.vstack([hb._L2 * cq, hb._D2M.reshape(1, -1) * cq]).reshape(-1, K, K)
+            self._L = L.reshape(2 * self._N + 1, K * (K + 1))
             self._g = np.empty(2 * self._N + 1)
+            self._d2 = np.diag(self._D2M).copy()  # D²⊗M is diagonal for one DOF
+            self._PT = np.ascontiguousarray(self._P.T)  # (N, K)
+            self._fv = np.empty((2, self._N))  # [f; ∂f/∂v·dx/dτ] at the samples
         else:
             self._L = hb._L2 * cq
             self._D2Mq_scaled = hb._D2M * cq
@@ -279,7 +287,6 @@ class ScaledResidual:
         """(F, J) at y = (q, ω): shapes (m,) and (m, m + 1), dimensionless."""
         hb, N = self.hb, self._N
         q, omega = y[:-1], float(y[-1])
-        J = np.empty((self._m, self._m + 1))
         if self._n == 1:
             XV = self._EED @ q
             X = XV[None, :N]
@@ -288,20 +295,25 @@ class ScaledResidual:
                 f, kx, cv = hb.system.internal_force(X, omega * Vd[None])
             else:
                 f, kx, cv = hb._forces(X, omega * Vd[None])
-            D2Mq = self._D2M @ q
-            F = self._P @ f[0]
-            F -= self._fext
-            F += (omega * omega) * D2Mq
+            D2Mq = self._d2 * q
             c = cv[0, 0]
+            fv = self._fv
+            fv[0] = f[0]
+            np.multiply(c, Vd, out=fv[1])
+            PF = fv @ self._PT  # P·f and P·(∂f/∂v·dx/dτ) in one product
+            F = PF[0] - self._fext
+            F += (omega * omega) * D2Mq
             g = self._g
             g[:N] = kx[0, 0]
             np.multiply(c, omega, out=g[N:2 * N])
             g[2 * N] = omega * omega
-            J[:, :-1] = (g @ self._L).reshape(self._K, self._K)
-            J[:, -1] = self._P @ (c * Vd)
-            J[:, -1] += (2.0 * omega) * D2Mq
-            J[:, -1] *= self._cw
+            J = (g @ self._L).reshape(self._K, self._K + 1)
+            Jw = PF[1]
+            Jw += (2.0 * omega) * D2Mq
+            Jw *= self._cw
+            J[:, -1] = Jw
         else:
+            J = np.empty((self._m, self._m + 1))
             n, K = self._n, self._K
             Q = q.reshape(K, n)
             X = (self._E @ Q).T
@@ -354,11 +366,14 @@ def feasible_step(hb: HarmonicBalance, q: np.ndarray, dq: np.ndarray, omega: flo
     g0 = hb.gaps(X0)
     if g0.size == 0:
         return 1.0
-    floor = np.where(g0 > 0, fraction * g0, 0.0)  # from an infeasible start: just reopen
+    floor = np.maximum(g0, 0.0)  # from an infeasible start: just reopen
+    floor *= fraction
     dX = hb.positions(dq)
-    alpha = 1.0
-    for _ in range(max_halvings):
-        if np.all(hb.gaps(X0 + alpha * dX) > floor):
+    if max_halvings > 0 and (hb.gaps(X0 + dX) > floor).all():  # the full step, most often
+        return 1.0
+    alpha = 0.5
+    for _ in range(max_halvings - 1):
+        if (hb.gaps(X0 + alpha * dX) > floor).all():
             return alpha
         alpha *= 0.5
     return 0.0

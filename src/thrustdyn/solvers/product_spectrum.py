@@ -97,9 +97,11 @@ def _condition_numbers(F: np.ndarray) -> np.ndarray:
     """cond₂ of each matrix of a stack (σ_max/σ_min; inf for a singular one); for 2 × 2 in
     closed form, σ_max/σ_min = (f + √(f² − 4d²))/(2|d|), f = ‖A‖_F², d = det A."""
     with np.errstate(divide="ignore", invalid="ignore"):
-        if F.shape[-1] == 2:
-            f = np.sum(F * F, axis=(-2, -1))
-            d = np.abs(F[..., 0, 0] * F[..., 1, 1] - F[..., 0, 1] * F[..., 1, 0])
+        if F.shape[-1] == 2:  # the entries' sums written out (a reduction over two
+            # axes of length 2 costs several times the products)
+            a, b, c, e = F[..., 0, 0], F[..., 0, 1], F[..., 1, 0], F[..., 1, 1]
+            f = a * a + b * b + c * c + e * e
+            d = np.abs(a * e - b * c)
             return (f + np.sqrt(np.maximum(f * f - 4.0 * d * d, 0.0))) / (2.0 * d)
         s = np.linalg.svd(F, compute_uv=False)
         return s[..., 0] / s[..., -1]
@@ -236,7 +238,10 @@ def _block_estimates(Z, logdiag, cluster_product):
     # split after column i (1 ≤ i < N) where the block below and left of it is small
     split = np.stack([absZ[:, i:, :i].max(axis=(1, 2)) <= SPLIT_TOL for i in range(1, N)],
                      axis=1) if N > 1 else np.zeros((P, 0), bool)
-    patterns, which = np.unique(split, axis=0, return_inverse=True)
+    if P and (split == split[:1]).all():  # one pattern (most often): no sort of the rows
+        patterns, which = split[:1], np.zeros(P, int)
+    else:
+        patterns, which = np.unique(split, axis=0, return_inverse=True)
     for k, pattern in enumerate(patterns):
         pts = np.flatnonzero(which.ravel() == k)
         splits = [0] + [i + 1 for i in np.flatnonzero(pattern)] + [N]

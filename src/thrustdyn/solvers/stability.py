@@ -376,11 +376,44 @@ def step_doubling_error(hb: HarmonicBalance, method: str, point: np.ndarray,
     s = int(n_steps or default_magnus_steps(hb.basis.harmonics))
     Y = np.atleast_2d(np.asarray(point, float))
     if method == "magnus":
-        coarse, fine = (floquet_multipliers_magnus(hb, Y, k * s) for k in (1, 2))
+        coarse, fine = _magnus_multipliers_doubled(hb, Y, s)
     else:
         cm = _condensed_for(hb)
         coarse, fine = (floquet_multipliers_condensed(hb, Y, k * s, cm) for k in (1, 2))
     return max(matched_distance(a, b) for a, b in zip(coarse, fine))
+
+
+def _magnus_multipliers_doubled(hb: HarmonicBalance, Y: np.ndarray,
+                                n_steps: int) -> tuple[np.ndarray, np.ndarray]:
+    """The Magnus multipliers of points Y on n_steps and on 2·n_steps steps per period, each
+    pair of :func:`floquet_multipliers_magnus`'s.
+
+    A batch of a few points (the automatic choice's probes) costs product_spectrum's fixed
+    sweeps more than its factors, so both step counts go through one call: the coarse
+    factors are padded with identities (exact: I·A = A, and a well-conditioned run of them is
+    collapsed with its neighbours) to the fine ones' count. A system with force jumps (the
+    saltation matrices), or a batch above _CHUNK_ENTRIES, takes the two calls.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (p, N) multipliers on n_steps and on 2·n_steps steps [-].
+    """
+    from thrustdyn.solvers.system import force_jumps
+
+    N = state_size(hb)
+    if force_jumps(hb.system) or 2 * len(Y) * 2 * n_steps * N * N > _CHUNK_ENTRIES:
+        return tuple(floquet_multipliers_magnus(hb, Y, k * n_steps) for k in (1, 2))
+    F1, ld1 = magnus_step_matrices(hb, Y, n_steps)
+    F2, ld2 = magnus_step_matrices(hb, Y, 2 * n_steps)
+    p, m1, m2 = len(Y), F1.shape[1], F2.shape[1]
+    if m1 < m2:
+        F1 = np.concatenate([F1, np.broadcast_to(np.eye(N), (p, m2 - m1, N, N))], axis=1)
+    elif m2 < m1:  # kink-split grids: the longer one sets the count
+        F2 = np.concatenate([F2, np.broadcast_to(np.eye(N), (p, m1 - m2, N, N))], axis=1)
+    with np.errstate(over="ignore", invalid="ignore"):
+        rho = product_spectrum(np.concatenate([F1, F2]), np.concatenate([ld1, ld2])).multipliers
+    return rho[:p], rho[p:]
 
 
 def scaled_step_doubling_error(hb: HarmonicBalance, points: np.ndarray, n_steps: int,
@@ -1393,7 +1426,20 @@ def magnus_step_matrices(hb: HarmonicBalance, points: np.ndarray,
     """
     Y = np.asarray(points, float)
     Omega = _magnus_exponents(hb, Y, n_steps)
-    return expm_stack(Omega), np.trace(Omega, axis1=-2, axis2=-1).sum(axis=-1)
+    return expm_stack(Omega), _traces(Omega).sum(axis=-1)
+
+
+def _traces(X: np.ndarray) -> np.ndarray:
+    """tr X of a stack (..., d, d): the diagonal summed in order, entry by entry for the
+    small blocks (numpy.trace over the last two axes of a large stack of 2 × 2 matrices costs
+    ten times the two slices)."""
+    d = X.shape[-1]
+    if d > _SMALL_DIM:
+        return np.einsum("...ii->...", X)
+    out = X[..., 0, 0].copy()
+    for i in range(1, d):
+        out += X[..., i, i]
+    return out
 
 
 def monodromy_magnus_saltation(hb: HarmonicBalance, point: np.ndarray,
