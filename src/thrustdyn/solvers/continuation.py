@@ -587,7 +587,7 @@ def frequency_response(
     # x(τ*) there): exact for a 1-DOF model, whose gaps are affine in x
     p = len(ys)
     N = basis.n_samples + 2 * n
-    X_all = np.concatenate([np.einsum("jk,pka->apj", basis.E, C),
+    X_all = np.concatenate([np.matmul(basis.E, C).transpose(2, 0, 1),
                             extremal_states(basis, C, (tmax, tmin)).reshape(n, p, 2 * n)],
                            axis=2).reshape(n, p * N)
     g_all = np.asarray(system.gaps(X_all))

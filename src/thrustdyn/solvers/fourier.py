@@ -208,7 +208,7 @@ def extremal_states(basis: FourierBasis, coefficients: np.ndarray, taus=None) ->
     else:
         tmax, tmin = (np.asarray(t, float).reshape(p, n) for t in taus)
     E = basis.matrix(np.concatenate([tmax, tmin], axis=1).ravel()).reshape(p, 2 * n, K)
-    return np.einsum("pjk,pka->apj", E, C).reshape(n, p * 2 * n)
+    return np.matmul(E, C).transpose(2, 0, 1).reshape(n, p * 2 * n)
 
 
 def orbit_min_gap(hb, q: np.ndarray, X: np.ndarray | None = None,

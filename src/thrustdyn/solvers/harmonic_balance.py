@@ -274,9 +274,14 @@ class ScaledResidual:
             L[:, :, :K] = np.vstack([hb._L2 * cq, hb._D2M.reshape(1, -1) * cq]).reshape(-1, K, K)
             self._L = L.reshape(2 * self._N + 1, K * (K + 1))
             self._g = np.empty(2 * self._N + 1)
-            self._d2 = np.diag(self._D2M).copy()  # D²⊗M is diagonal for one DOF
-            self._PT = np.ascontiguousarray(self._P.T)  # (N, K)
-            self._fv = np.empty((2, self._N))  # [f; ∂f/∂v·dx/dτ] at the samples
+            # F and ∂R/∂ω (before its scale w) as one product: the rows
+            # [f(τ_j), ω²·q, 1] and [∂f/∂v·dx/dτ(τ_j), 2ω·q, 0] times [Pᵀ; D²⊗M; −f_ext]
+            # (D²⊗M is diagonal for one DOF, so its rows act on q directly)
+            N = self._N
+            self._PT = np.vstack([self._P.T, self._D2M, -self._fext[None, :]])  # (N+K+1, K)
+            fv = np.zeros((2, N + K + 1))
+            fv[0, -1] = 1.0
+            self._fv = fv
         else:
             self._L = hb._L2 * cq
             self._D2Mq_scaled = hb._D2M * cq
@@ -295,23 +300,21 @@ class ScaledResidual:
                 f, kx, cv = hb.system.internal_force(X, omega * Vd[None])
             else:
                 f, kx, cv = hb._forces(X, omega * Vd[None])
-            D2Mq = self._d2 * q
             c = cv[0, 0]
             fv = self._fv
-            fv[0] = f[0]
-            np.multiply(c, Vd, out=fv[1])
-            PF = fv @ self._PT  # P·f and P·(∂f/∂v·dx/dτ) in one product
-            F = PF[0] - self._fext
-            F += (omega * omega) * D2Mq
+            K = self._K
+            fv[0, :N] = f[0]
+            np.multiply(q, omega * omega, out=fv[0, N:N + K])
+            np.multiply(c, Vd, out=fv[1, :N])
+            np.multiply(q, 2.0 * omega, out=fv[1, N:N + K])
+            PF = fv @ self._PT  # [R; ∂R/∂ω] (dimensionless, before the scale w)
+            F = PF[0]
             g = self._g
             g[:N] = kx[0, 0]
             np.multiply(c, omega, out=g[N:2 * N])
             g[2 * N] = omega * omega
-            J = (g @ self._L).reshape(self._K, self._K + 1)
-            Jw = PF[1]
-            Jw += (2.0 * omega) * D2Mq
-            Jw *= self._cw
-            J[:, -1] = Jw
+            J = (g @ self._L).reshape(K, K + 1)
+            np.multiply(PF[1], self._cw, out=J[:, -1])
         else:
             J = np.empty((self._m, self._m + 1))
             n, K = self._n, self._K

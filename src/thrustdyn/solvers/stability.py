@@ -1064,6 +1064,19 @@ def _expm_2x2(X: np.ndarray) -> np.ndarray:
     delta2 = eta * eta + bc
     small = np.abs(delta2) < 1e-4
     real = (delta2 > 0.0) & ~small
+    if not (real.any() or small.any()):  # every step oscillatory (the usual monodromy):
+        # the cos/sin branch alone, the same operations as below where it is taken
+        r = np.sqrt(np.abs(delta2))
+        e = np.exp(mu)
+        sh = np.sin(r) / r
+        ch = np.cos(r)
+        out = np.empty(X.shape)
+        out[..., 0, 0] = e * (ch + sh * eta)
+        out[..., 1, 1] = e * (ch - sh * eta)
+        off = e * sh
+        out[..., 0, 1] = off * b
+        out[..., 1, 0] = off * c
+        return out
     r = np.sqrt(np.abs(delta2))
     r_safe = np.where(small, 1.0, r)
     # δ ± η for real δ (no cancellation); elsewhere unused
