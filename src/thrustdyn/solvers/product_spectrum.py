@@ -128,17 +128,16 @@ def collapse_steps(F: np.ndarray, bound: float = COLLAPSE_CONDITION) -> np.ndarr
     if m < 2:
         return F
     logc = np.log(_condition_numbers(F))  # (..., m)
-    logc = logc.reshape(-1, m)
+    sums = logc.reshape(-1, m)  # Σ ln cond over the groups of g (the last one partial)
     limit = np.log(bound)
     g = 1
     while 2 * g <= m:
-        trial = 2 * g
-        pad = (-m) % trial
-        lc = np.concatenate([logc, np.zeros((logc.shape[0], pad))], axis=1)
-        worst = lc.reshape(lc.shape[0], -1, trial).sum(axis=2).max()
-        if not worst <= limit:
+        if sums.shape[1] % 2:  # the partial last group, padded with a zero sum
+            sums = np.concatenate([sums, np.zeros((sums.shape[0], 1))], axis=1)
+        sums = sums[:, 0::2] + sums[:, 1::2]  # groups of 2g from pairs of groups of g
+        if not sums.max() <= limit:
             break
-        g = trial
+        g *= 2
     if g == 1:
         return F
     pad = (-m) % g
