@@ -100,6 +100,28 @@ def test_collapsed_groups_give_the_same_spectrum():
     assert a.log_modulus.sum() == pytest.approx(np.linalg.slogdet(F)[1].sum(), abs=1e-10)
 
 
+@pytest.mark.parametrize("conds, group", [
+    ([5.0] * 6 + [50.0], 2),  # pairs within the bound (the last alone), fours beyond
+    ([3.0] * 5 + [30.0], 4),  # fours within it, the partial last group's 3 x 30 too
+    ([2000.0, 1.0, 1.0, 1.0], 1),  # one factor beyond the bound: no grouping
+])
+def test_collapsed_groups_are_the_largest_within_the_condition_bound(conds, group):
+    """diag(c_k, 1) has cond₂ = c_k: the groups are the largest power of two whose every
+    product of conditions (the last group's partial one included) is at most the bound 1e3,
+    each the ordered product of its factors (the last one padded with identities)."""
+    rng = np.random.default_rng(1)
+    F = np.stack([np.diag([c, 1.0]) for c in conds])
+    # an orthogonal similarity per factor keeps its condition and mixes the entries
+    Q = [np.linalg.qr(rng.normal(size=(2, 2)))[0] for _ in conds]
+    F = np.stack([q @ f @ q.T for q, f in zip(Q, F)])
+    G = collapse_steps(F[None], bound=1e3)[0]
+    m = len(conds)
+    assert G.shape == (-(-m // group), 2, 2)
+    for i in range(G.shape[0]):
+        assert G[i] == pytest.approx(_formed(F[i * group:(i + 1) * group]), rel=1e-12,
+                                     abs=1e-12 * np.abs(G[i]).max())
+
+
 M, K, XJ, J = 1.0, 1.0, 0.2, 0.5
 
 

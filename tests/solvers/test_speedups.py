@@ -227,6 +227,32 @@ def test_step_doubling_estimates_the_magnus_error_against_hill():
             assert estimate > 100 * STABILITY_ACCURACY and error > 100 * STABILITY_ACCURACY
 
 
+def test_step_doubling_in_one_product_spectrum_call_equals_the_two_batches():
+    """step_doubling_error takes the coarse and the doubled Magnus steps of its points
+    through one product_spectrum call (the coarse factors padded with identities): on the
+    Duffing curve's first, most nonlinear and last points, on 16 steps (estimates 1e-11 to
+    5e-4 apart), the estimate is the two separate batches' to round-off; on a declared-kink
+    law (steps split at the kink crossings, piecewise linear: Magnus exact on each piece)
+    both are round-off."""
+    from support.piecewise_linear import UnilateralSpring1DOF
+
+    for system, band in ((Duffing(), (0.5, 1.6)), (UnilateralSpring1DOF(), (0.9, 1.4))):
+        r = frequency_response(system, band, harmonics=7, stability=False)
+        hb = HarmonicBalance(system, FourierBasis(7, r.n_samples))
+        Y = _points(r, np.arange(r.n_points))
+        Y = Y[[0, int(np.argmax(np.linalg.norm(Y[:, :-1], axis=1))), r.n_points - 1]]
+        s = 16
+        coarse, fine = (floquet_multipliers_magnus(hb, Y, k * s) for k in (1, 2))
+        each = [matched_distance(a, b) for a, b in zip(coarse, fine)]
+        one_call = [step_doubling_error(hb, "magnus", y, s) for y in Y]
+        if isinstance(system, Duffing):
+            assert min(each) > 1e-12  # differences to reproduce, not round-off
+            assert one_call == pytest.approx(each, rel=1e-6)
+            assert step_doubling_error(hb, "magnus", Y, s) == pytest.approx(max(each), rel=1e-6)
+        else:
+            assert max(each) < 1e-13 and max(one_call) < 1e-13
+
+
 def test_batch_hill_and_magnus_agree_on_the_duffing_branches():
     r = frequency_response(Duffing(), (0.5, 1.6), harmonics=7, stability=False)
     hb = HarmonicBalance(Duffing(), FourierBasis(7, r.n_samples))

@@ -390,9 +390,10 @@ def _magnus_multipliers_doubled(hb: HarmonicBalance, Y: np.ndarray,
 
     A batch of a few points (the automatic choice's probes) costs product_spectrum's fixed
     sweeps more than its factors, so both step counts go through one call: the coarse
-    factors are padded with identities (exact: I·A = A, and a well-conditioned run of them is
-    collapsed with its neighbours) to the fine ones' count. A system with force jumps (the
-    saltation matrices), or a batch above _CHUNK_ENTRIES, takes the two calls.
+    factors are padded with identities to the fine ones' count (I·A = A exactly in the
+    collapsed groups; an identity in a sweep and the shared grouping change the multipliers
+    by round-off only: 1e-14 on the Duffing and one-mass probes). A system with force jumps
+    (the saltation matrices), or a batch above _CHUNK_ENTRIES, takes the two calls.
 
     Returns
     -------
