@@ -15,8 +15,11 @@ class Duffing:
         self.excitation = np.array([P])
 
     def internal_force(self, x, v):
-        f = self.k * x + self.gamma * x**3 + self.c * v
-        return f, (self.k + 3 * self.gamma * x**2)[None], np.full((1, 1, x.shape[1]), self.c)
+        # x·x written as a product: numpy's power on a whole sample array costs ~6x the
+        # multiplications (a Duffing per-point benchmark's stability samples)
+        xx = x * x
+        f = self.k * x + self.gamma * (xx * x) + self.c * v
+        return f, (self.k + 3 * self.gamma * xx)[None], np.full((1, 1, x.shape[1]), self.c)
 
     def gaps(self, x):
         return np.zeros((0, x.shape[1]))
