@@ -17,6 +17,7 @@ it). It is an AxialForceLaw (thrustdyn.bearing.force_law), so it stands in for B
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -98,20 +99,29 @@ class InverseSquareBearing:
         of :meth:`force` and :meth:`damping` (the same side formulas on both films at once,
         the films' check on the films themselves: cl − x > 0 exactly when x < cl)."""
         x = np.asarray(x_m, dtype=float)
+        cl, h0, W0, C0, m2, m3 = self._constants
         h = np.empty((2,) + x.shape)
         h[0] = x
-        np.subtract(self.clearance_m, x, out=h[1])
+        h[1] = cl - x
         bad = h.min()
         if not bad > 0:
             raise FilmClosureError("film thickness [m]", float(bad), 0.0,
                                    f"collar position outside (0, {self.clearance_m:g}) m")
-        r = self.reference_film_m / h
+        r = h0 / h
         r2 = r * r
-        w = self.reference_load_N * r2
-        c = self.reference_damping_N_s_m * (r2 * r)  # r·r·r: a tenth of pow's cost
-        dw = -2.0 * w / h
-        dc = -3.0 * c / h
+        w = W0 * r2
+        c = C0 * (r2 * r)  # r·r·r: a tenth of pow's cost
+        dw = m2 * w / h
+        dc = m3 * c / h
         return w[0] - w[1], dw[0] + dw[1], c[0] + c[1], dc[0] - dc[1]
+
+    @cached_property
+    def _constants(self) -> tuple:
+        """(cl, h0, W0, C0, −2, −3) as 0-d arrays: an array operand costs a ufunc less than a
+        Python float converted on every call (the same products, bit for bit)."""
+        return tuple(np.array(float(v)) for v in (
+            self.clearance_m, self.reference_film_m, self.reference_load_N,
+            self.reference_damping_N_s_m, -2.0, -3.0))
 
     def side_films(self, x_m) -> np.ndarray:
         """Direct and reverse films [m], shape (2, ...)."""

@@ -341,8 +341,9 @@ def test_films_evaluate_a_law_by_its_fused_call_to_the_same_numbers():
 @pytest.mark.parametrize("n_films", [2, 3])
 def test_one_coordinate_films_take_the_general_assembly_numbers(collar_on_coordinate, n_films):
     """A one-coordinate assembly of films alone (the one-mass model) takes a shorter path
-    (``_one_coordinate_film_force``); it gives the general path's forces and Jacobians, bit
-    for bit, with the housings held moving (film rates), with the coordinate on the pads'
+    (``_one_coordinate_film_force``); it gives the general path's forces and Jacobians to
+    round-off (its sums over the films are grouped otherwise: a few ulps of the largest
+    value), with the housings held moving (film rates), with the coordinate on the pads'
     side (d = −1) and with two or three films, and its Jacobians are those of central
     differences."""
     law = InverseSquareBearing.from_centred_stiffness(260e-6, 5e7, 3e3)
@@ -370,7 +371,7 @@ def test_one_coordinate_films_take_the_general_assembly_numbers(collar_on_coordi
     for h in (None, held):
         for x, y in zip(fast.internal_force(z, zd, h), general.internal_force(z, zd, h)):
             assert x.shape == y.shape
-            np.testing.assert_array_equal(x, y)
+            np.testing.assert_allclose(x, y, rtol=0, atol=1e-14 * np.max(np.abs(y)))
     e = 1e-10
     f, dfdz, dfdv = fast.internal_force(z, zd, held)
     np.testing.assert_allclose(dfdz[0, 0], (fast.internal_force(z + e, zd, held)[0][0]

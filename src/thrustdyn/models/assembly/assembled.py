@@ -426,14 +426,17 @@ class Assembly:
 
     @cached_property
     def _films_on_one(self):
-        """(s, unit) for an assembly of one free coordinate acted on by 1-DOF films alone (no
-        linear part, collars or springs: the one-mass model), s the films' orientations as a
-        column (n_films, 1) and unit whether every film's collar is that coordinate (d_j = 1),
-        else None: :meth:`internal_force` then takes :meth:`_one_coordinate_film_force`."""
+        """(s, unit, s_row, ones) for an assembly of one free coordinate acted on by 1-DOF
+        films alone (no linear part, collars or springs: the one-mass model), s the films'
+        orientations as a column (n_films, 1), unit whether every film's collar is that
+        coordinate (d_j = 1), s_row and ones the orientations and ones as rows (1, n_films)
+        (the sums over the films as one product each), else None: :meth:`internal_force` then
+        takes :meth:`_one_coordinate_film_force`."""
         if (self.n_dof != 1 or not self._laws or self.collars or self._cubic
                 or self._has_linear or not np.all(np.abs(self.d) == 1.0)):
             return None
-        return self._s[:, None].copy(), bool(np.all(self.d == 1.0))
+        s = self._s[:, None].copy()
+        return s, bool(np.all(self.d == 1.0)), s.T.copy(), np.ones((1, s.size))
 
     def _film_motion(self, z, zd, held):
         """(x, w): every film's gap coordinate x_j = s_j·d_j·z + a_j and rate w_j = d_j·z'
@@ -446,30 +449,31 @@ class Assembly:
 
     def _one_coordinate_film_force(self, z, zd, held: HeldState):
         """:meth:`internal_force` of a one-coordinate assembly of 1-DOF films, each moved by
-        the coordinate (d_j = ±1): the same numbers with fewer array operations.
+        the coordinate (d_j = ±1): the same equations with fewer array operations.
 
         x_j = s_j·d_j·z + a_j, w_j = d_j·z' (+ the held rates), g_j = C_j·w_j − s_j·F_j;
         f = Σ_j d_j·g_j, ∂f/∂z = Σ_j (s_j·C'_j·w_j − F'_j), ∂f/∂z' = Σ_j C_j (d_j² = 1), every
-        film law evaluated once on all samples (:meth:`_film_laws`).
+        film law evaluated once on all samples (:meth:`_film_laws`). With every collar on the
+        coordinate and the housings at rest (w_j = z'), f = z'·Σ_j C_j − Σ_j s_j·F_j and
+        ∂f/∂z = z'·Σ_j s_j·C'_j − Σ_j F'_j: each sum over the films one product with a row.
         """
-        s, unit = self._films_on_one
+        s, unit, s_row, ones = self._films_on_one
         if unit:
             xf = s * z + _columns(held.film_offsets)
-            w = zd if held.film_rates is None else zd + _columns(held.film_rates)
         else:
             xf, w = self._film_motion(z, zd, held)
         F, dF, C_f, dC = self._film_laws(xf)
-        g = C_f * w - s * F
-        n_samples = z.shape[1]
-        if len(s) == 2:  # two films (the one-mass model's two bearings): one addition each
-            f = (g[0] + g[1])[None] if unit else self.d.T @ g
-            k = (s * dC) * w - dF
-            return (f, (k[0] + k[1]).reshape(1, 1, n_samples),
-                    (C_f[0] + C_f[1]).reshape(1, 1, n_samples))
-        f = g.sum(axis=0, keepdims=True) if unit else self.d.T @ g
-        dfdz = ((s * dC) * w - dF).sum(axis=0).reshape(1, 1, n_samples)
-        dfdv = C_f.sum(axis=0).reshape(1, 1, n_samples)
-        return f, dfdz, dfdv
+        dfdv = np.dot(ones, C_f)  # (1, N): Σ_j C_j
+        if unit and held.film_rates is None:  # every film moving at z'
+            f = dfdv * zd - np.dot(s_row, F)
+            dfdz = np.dot(s_row, dC) * zd - np.dot(ones, dF)
+        else:
+            if unit:
+                w = zd + _columns(held.film_rates)
+            g = C_f * w - s * F
+            f = np.dot(ones, g) if unit else self.d.T @ g
+            dfdz = np.dot(ones, (s * dC) * w - dF)
+        return f, dfdz[None], dfdv[None]
 
     @cached_property
     def _zero_matrix(self) -> np.ndarray:
@@ -507,13 +511,13 @@ class Assembly:
                 return (y[0::4] - y[1::4], dy[0::4] + dy[1::4], y[2::4] + y[3::4],
                         dy[2::4] - dy[3::4])
         if len(self._films_by_law) == 1:  # one law object for every film: no scatter
-            x = xf.ravel()
+            # one call on the (n_films, N) positions (a law takes positions of any shape)
+            F, dF, C, dC = _law_values(self._films_by_law[0][0], xf)
             shape = xf.shape
-            F, dF, C, dC = _law_values(self._films_by_law[0][0], x)
             if (type(F) is type(dF) is type(C) is type(dC) is np.ndarray
-                    and F.shape == dF.shape == C.shape == dC.shape == x.shape):
-                return F.reshape(shape), dF.reshape(shape), C.reshape(shape), dC.reshape(shape)
-            return tuple(np.broadcast_to(v, x.shape).reshape(shape) for v in (F, dF, C, dC))
+                    and F.shape == dF.shape == C.shape == dC.shape == shape):
+                return F, dF, C, dC
+            return tuple(np.broadcast_to(v, shape) for v in (F, dF, C, dC))
         out = np.empty((4,) + xf.shape)
         for law, rows in self._films_by_law:
             x = xf[rows].ravel()  # films of one law object: one call on all their positions
