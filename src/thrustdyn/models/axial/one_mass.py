@@ -454,11 +454,11 @@ class OneMassAxialModel:
         numpy.ndarray
             (2·n_b, N) margins [m]: the lower ones of every bearing, then the upper ones.
         """
-        u = np.asarray(x, float)[0]
-        slope, offset = self._gap_map
-        if u.ndim == 1:
-            return slope * u[None] + offset
-        X = self.collar_positions(u)
+        x = np.asarray(x, float)
+        if x.ndim == 2:  # (1, N): the affine map, two operations
+            slope, offset = self._gap_map
+            return slope * x + offset
+        X = self.collar_positions(x[0])
         lo, hi = self._dom[:, 0:1], self._dom[:, 1:2]
         return np.concatenate([X - lo, hi - X], axis=0)
 
