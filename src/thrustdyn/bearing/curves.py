@@ -137,15 +137,23 @@ class SideTable:
         if not self.dry_beyond:
             return law(s)
         s = np.asarray(s, dtype=float)
-        flat = np.atleast_1d(s)
-        end = float(self.position_m[-1])
-        wet = flat <= end + 1e-12 * end  # the interpolant's own slack (interpolation._inside)
-        if np.all(wet):
+        wet_end = self._wet_end
+        if not s.size or s.max() <= wet_end:  # every position wet (one reduction)
             return law(s)
+        flat = np.atleast_1d(s)
+        if flat.min() > wet_end:  # every position dry
+            return np.zeros(s.shape), np.zeros(s.shape)
+        wet = flat <= wet_end
         y, dy = np.zeros_like(flat), np.zeros_like(flat)
         if np.any(wet):
             y[wet], dy[wet] = law(flat[wet])
         return y.reshape(s.shape), dy.reshape(s.shape)
+
+    @functools.cached_property
+    def _wet_end(self) -> float:
+        """The last wet position [m], with the interpolant's own slack (interpolation._inside)."""
+        end = float(self.position_m[-1])
+        return end + 1e-12 * end
 
     @property
     def kinks(self) -> tuple:
@@ -505,6 +513,34 @@ class BearingCurves:
         c_d, dc_d = self.direct.values("damping_curve", x)
         c_r, dc_r = self.reverse.values("damping_curve", self.clearance_m - x)
         return c_d + c_r, dc_d - dc_r
+
+    def force_and_damping(self, x_m) -> tuple[np.ndarray, ...]:
+        """F, dF/dx, C, dC/dx in one evaluation (bearing/force_law.py): the numbers of
+        :meth:`force` and :meth:`damping`, the positions checked and the reverse films formed
+        once.
+
+        Parameters
+        ----------
+        x_m : float or array_like
+            Collar positions [m].
+
+        Returns
+        -------
+        f, df_dx, c, dc_dx : numpy.ndarray
+            F [N], dF/dx [N/m], C [N·s/m], dC/dx [N·s/m²].
+
+        Raises
+        ------
+        InputError
+            For positions outside the table or the float.
+        """
+        x = self._checked(x_m)
+        h = self.clearance_m - x
+        w_d, dw_d = self.direct.values("load_curve", x)
+        w_r, dw_r = self.reverse.values("load_curve", h)
+        c_d, dc_d = self.direct.values("damping_curve", x)
+        c_r, dc_r = self.reverse.values("damping_curve", h)
+        return w_d - w_r, dw_d + dw_r, c_d + c_r, dc_d - dc_r
 
     def force_jumps(self) -> tuple:
         """The jumps of F and C at each dry side's last node (module docstring), increasing.

@@ -98,12 +98,7 @@ class LogLogCurve:
         self.kind = "+".join(p.kind for p in pieces)
         self.kinks = tuple(float(s[c]) for c in cuts[1:-1])
         # the piecewise cubic in log-log form, evaluated directly (value and slope in one pass)
-        self._breaks = np.concatenate([np.asarray(p.x, dtype=float)[:-1] for p in pieces]
-                                      + [[log_s[-1]]]) if len(pieces) > 1 else np.asarray(
-            pieces[0].x, dtype=float)
-        self._inner = self._breaks[1:-1].copy()  # searchsorted on these gives the interval
-        # (4, n_intervals), highest power first
-        self._coef = np.concatenate([np.asarray(p.c, dtype=float) for p in pieces], axis=1)
+        self._breaks, self._inner, self._coef = _joined(pieces, log_s[-1])
 
     def __call__(self, s) -> tuple[np.ndarray, np.ndarray]:
         """Value and slope at positions inside the table.
@@ -129,6 +124,23 @@ class LogLogCurve:
         y = np.exp(((c3 * t + c2) * t + c1) * t + c0)
         dy_ds = y / s * ((3.0 * c3 * t + 2.0 * c2) * t + c1)
         return y, dy_ds
+
+
+def _joined(pieces, last: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The pieces' splines as one piecewise cubic: (breaks, inner breaks, coefficients).
+
+    Every piece's breakpoints but its last, then the table's last log position ``last``; a
+    search of the inner ones (side "right") gives the interval, so a position at a join takes
+    the piece on its right, and each interval the coefficients (4, n_intervals), highest power
+    first, of its piece: the intervals, local variables and Horner sums of the pieces' own
+    evaluation (``PiecewiseCubic``), value and slope in one pass.
+    """
+    if len(pieces) > 1:
+        breaks = np.concatenate([np.asarray(p.x, dtype=float)[:-1] for p in pieces] + [[last]])
+    else:
+        breaks = np.asarray(pieces[0].x, dtype=float)
+    coef = np.concatenate([np.asarray(p.c, dtype=float) for p in pieces], axis=1)
+    return breaks, breaks[1:-1].copy(), coef
 
 
 class SignedLogCurve:
@@ -190,7 +202,7 @@ class SignedLogCurve:
                 cuts.append(int(hit[0]))
         cuts.append(s.size - 1)
         self.pieces = _pieces(log_s, u, cuts, pieces)
-        self._starts = np.array([log_s[a] for a in cuts[1:-1]])
+        self._breaks, self._inner, self._coef = _joined(self.pieces, log_s[-1])
         self.kinks = tuple(float(s[c]) for c in cuts[1:-1])
         self.kind = "signed:" + "+".join(p.kind for p in self.pieces)
 
@@ -212,12 +224,12 @@ class SignedLogCurve:
             For a position outside [s_min, s_max].
         """
         s, log_s = _inside(self, s)
-        which = np.searchsorted(self._starts, log_s, side="right")  # right of a kink: that piece
-        u, du = np.empty_like(log_s), np.empty_like(log_s)
-        for k, piece in enumerate(self.pieces):
-            at = which == k
-            if np.any(at):
-                u[at], du[at] = piece(log_s[at]), piece(log_s[at], 1)
+        # the pieces joined (_joined: right of a kink, that piece), value and slope in one pass
+        i = np.searchsorted(self._inner, log_s, side="right")
+        t = log_s - np.take(self._breaks, i)
+        c3, c2, c1, c0 = np.take(self._coef, i, axis=1)
+        u = ((c3 * t + c2) * t + c1) * t + c0
+        du = (3.0 * c3 * t + 2.0 * c2) * t + c1
         y = self.y_ref * np.sinh(u)
         return y, self.y_ref * np.cosh(u) * du / s
 

@@ -520,11 +520,10 @@ class Assembly:
             return tuple(np.broadcast_to(v, shape) for v in (F, dF, C, dC))
         out = np.empty((4,) + xf.shape)
         for law, rows in self._films_by_law:
-            x = xf[rows].ravel()  # films of one law object: one call on all their positions
-            F, dF, C, dC = _law_values(law, x)
-            shape = (rows.size, xf.shape[1])
-            for k, v in enumerate((F, dF, C, dC)):
-                out[k, rows] = np.broadcast_to(v, x.shape).reshape(shape)
+            # films of one law object: one call on all their positions, (n_rows, N)
+            values = _law_values(law, xf[rows])
+            for k in range(4):
+                out[k, rows] = values[k]  # a law's constant (a scalar) broadcast
         return out[0], out[1], out[2], out[3]
 
     @cached_property
