@@ -97,23 +97,35 @@ class InverseSquareBearing:
     def force_and_damping(self, x_m):
         """F(x) [N], dF/dx [N/m], C(x) [N·s/m], dC/dx [N·s/m²] in one evaluation: the numbers
         of :meth:`force` and :meth:`damping` (the same side formulas on both films at once,
-        the films' check on the films themselves: cl − x > 0 exactly when x < cl)."""
+        :meth:`face_values`, the films' check on the films themselves: cl − x > 0 exactly
+        when x < cl)."""
         x = np.asarray(x_m, dtype=float)
-        cl, h0, W0, C0, m2, m3 = self._constants
         h = np.empty((2,) + x.shape)
         h[0] = x
-        h[1] = cl - x
+        h[1] = self._constants[0] - x
+        w, dw, c, dc = self.face_values(h)
+        return w[0] - w[1], dw[0] + dw[1], c[0] + c[1], dc[0] - dc[1]
+
+    def face_values(self, h_m):
+        """Each side's W [N], dW/dh [N/m], C [N·s/m], dC/dh [N·s/m²] at its own film
+        (bearing/force_law.py): h_m (2, ...) [m], the direct films then the reverse ones.
+
+        Raises
+        ------
+        FilmClosureError
+            If a film is not > 0.
+        """
+        h = np.asarray(h_m, dtype=float)
         bad = h.min()
         if not bad > 0:
             raise FilmClosureError("film thickness [m]", float(bad), 0.0,
                                    f"collar position outside (0, {self.clearance_m:g}) m")
+        _, h0, W0, C0, m2, m3 = self._constants
         r = h0 / h
         r2 = r * r
         w = W0 * r2
         c = C0 * (r2 * r)  # r·r·r: a tenth of pow's cost
-        dw = m2 * w / h
-        dc = m3 * c / h
-        return w[0] - w[1], dw[0] + dw[1], c[0] + c[1], dc[0] - dc[1]
+        return w, m2 * w / h, c, m3 * c / h
 
     @cached_property
     def _constants(self) -> tuple:

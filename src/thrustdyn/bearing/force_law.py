@@ -14,7 +14,11 @@ joined) declares them with ``force_kinks()``, which the Magnus monodromy needs t
 order (its steps are split at an orbit's crossings of them: solvers.stability.kink_split_edges).
 A law may also offer ``force_and_damping(x)`` returning (F, dF/dx, C, dC/dx): the numbers of
 ``force`` and ``damping`` in one evaluation (shared film checks and powers), which the
-assembly's films call when it is there (models/assembly/assembled.py).
+assembly's films call when it is there (models/assembly/assembled.py). A law may offer
+``face_values(h)`` too: each side's load W, dW/dh, damping C and dC/dh at its own film, for
+films h of shape (2, ...) (h[0] direct, h[1] reverse: F(x) = W[0] − W[1], dF/dx = W'[0] + W'[1],
+C = C[0] + C[1], dC/dx = C'[0] − C'[1] at h = (x, cl − x)), raising as ``force`` does for a
+closed film; the assembly's one-coordinate films then sum the faces of every film at once.
 """
 
 from __future__ import annotations

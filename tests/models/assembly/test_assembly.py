@@ -298,9 +298,10 @@ def test_hertz_pivot_tangent_is_the_pad_stability_pivot_stiffness():
 
 
 def test_films_evaluate_a_law_by_its_fused_call_to_the_same_numbers():
-    """A law with ``force_and_damping`` (the analytic one) gives the assembly's films the
-    numbers of its separate ``force`` and ``damping`` calls, bit for bit: the same forces and
-    Jacobians as the law seen through those two calls only."""
+    """A law with ``force_and_damping`` (the analytic one) gives the numbers of its separate
+    ``force`` and ``damping`` calls, bit for bit; through its ``face_values`` (every face of
+    the films summed at once) the assembly's films give the forces and Jacobians of the law
+    seen through those two calls only, to round-off (a few ulps of the largest value)."""
 
     class TwoCalls:
         """The analytic law without its fused evaluation."""
@@ -332,9 +333,11 @@ def test_films_evaluate_a_law_by_its_fused_call_to_the_same_numbers():
 
     z = 20e-6 * rng.normal(size=(1, 11))
     zd = 1e-3 * rng.normal(size=(1, 11))
-    for a, b in zip(assembled(law).internal_force(z, zd),
-                    assembled(TwoCalls(law)).internal_force(z, zd)):
-        np.testing.assert_array_equal(a, b)
+    faces, two_calls = assembled(law), assembled(TwoCalls(law))
+    assert faces._faces_on_one is not None and two_calls._faces_on_one is None
+    for a, b in zip(faces.internal_force(z, zd), two_calls.internal_force(z, zd)):
+        assert a.shape == b.shape
+        np.testing.assert_allclose(a, b, rtol=0, atol=1e-14 * np.max(np.abs(b)))
 
 
 @pytest.mark.parametrize("collar_on_coordinate", [True, False])
@@ -368,15 +371,17 @@ def test_one_coordinate_films_take_the_general_assembly_numbers(collar_on_coordi
     positions = np.zeros(4)
     positions[1:3] = [3e-6, -2e-6]
     held = fast.held_state(positions, np.array([0.0, 2e-4, -1e-4, 0.0]))
-    for h in (None, held):
+    held_at_rest = fast.held_state(positions)  # the faces' path (collar on the coordinate)
+    assert (fast._faces_on_one is not None) == collar_on_coordinate
+    e = 1e-10
+    for h in (None, held_at_rest, held):
         for x, y in zip(fast.internal_force(z, zd, h), general.internal_force(z, zd, h)):
             assert x.shape == y.shape
             np.testing.assert_allclose(x, y, rtol=0, atol=1e-14 * np.max(np.abs(y)))
-    e = 1e-10
-    f, dfdz, dfdv = fast.internal_force(z, zd, held)
-    np.testing.assert_allclose(dfdz[0, 0], (fast.internal_force(z + e, zd, held)[0][0]
-                                            - fast.internal_force(z - e, zd, held)[0][0]) / (2 * e),
-                               rtol=1e-6)
-    np.testing.assert_allclose(dfdv[0, 0], (fast.internal_force(z, zd + e, held)[0][0]
-                                            - fast.internal_force(z, zd - e, held)[0][0]) / (2 * e),
-                               rtol=1e-6)
+        f, dfdz, dfdv = fast.internal_force(z, zd, h)
+        np.testing.assert_allclose(dfdz[0, 0], (fast.internal_force(z + e, zd, h)[0][0]
+                                                - fast.internal_force(z - e, zd, h)[0][0])
+                                   / (2 * e), rtol=1e-6)
+        np.testing.assert_allclose(dfdv[0, 0], (fast.internal_force(z, zd + e, h)[0][0]
+                                                - fast.internal_force(z, zd - e, h)[0][0])
+                                   / (2 * e), rtol=1e-6)

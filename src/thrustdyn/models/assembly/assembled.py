@@ -438,6 +438,36 @@ class Assembly:
         s = self._s[:, None].copy()
         return s, bool(np.all(self.d == 1.0)), s.T.copy(), np.ones((1, s.size))
 
+    @cached_property
+    def _faces_on_one(self):
+        """(face_values, tau, ones, A, cl) when the one-coordinate films (every collar on the
+        coordinate) share one law with ``face_values`` (bearing/force_law.py) and no table
+        bank, else None: the films' faces h = A·z + B, A (2, n_films, 1) = (s; −s), B the
+        direct datums a_j and cl − a_j, evaluated in one call; tau = (s; −s) and ones as rows
+        (1, 2·n_films), the face sums each one product."""
+        one = self._films_on_one
+        if one is None or not one[1] or len(self._films_by_law) != 1 or self._film_bank:
+            return None
+        law = self._films_by_law[0][0]
+        face_values = getattr(law, "face_values", None)
+        if face_values is None:
+            return None
+        s = one[0]
+        A = np.stack([s, -s])
+        return (face_values, A.reshape(1, -1), np.ones((1, A.size)), A,
+                float(law.clearance_m))
+
+    def _face_offsets(self, held: HeldState) -> np.ndarray:
+        """B (2, n_films, 1) of :attr:`_faces_on_one` at a held state (at rest, one state for
+        every sample): the last one kept, so a model's own held state forms it once."""
+        last = self.__dict__.get("_face_offsets_last")
+        if last is not None and last[0] is held:
+            return last[1]
+        a = np.asarray(held.film_offsets, dtype=float)
+        B = np.stack([a, self._faces_on_one[4] - a])[:, :, None]
+        self.__dict__["_face_offsets_last"] = (held, B)  # one tuple: read and set at once
+        return B
+
     def _film_motion(self, z, zd, held):
         """(x, w): every film's gap coordinate x_j = s_j·d_j·z + a_j and rate w_j = d_j·z'
         (+ the held rates), one row per film, one column per sample."""
@@ -457,6 +487,16 @@ class Assembly:
         coordinate and the housings at rest (w_j = z'), f = z'·Σ_j C_j − Σ_j s_j·F_j and
         ∂f/∂z = z'·Σ_j s_j·C'_j − Σ_j F'_j: each sum over the films one product with a row.
         """
+        faces = self._faces_on_one
+        if faces is not None and held.film_rates is None and held.film_offsets.ndim == 1:
+            # every face of every film in one call: f = z'·Σ C − Σ τ·W, ∂f/∂z = z'·Σ τ·C' − Σ W'
+            face_values, tau, ones, A, _ = faces
+            W, dW, C_f, dC = face_values(A * z + self._face_offsets(held))
+            rows = (tau.size, z.shape[1])
+            dfdv = np.dot(ones, C_f.reshape(rows))
+            f = dfdv * zd - np.dot(tau, W.reshape(rows))
+            dfdz = np.dot(tau, dC.reshape(rows)) * zd - np.dot(ones, dW.reshape(rows))
+            return f, dfdz[None], dfdv[None]
         s, unit, s_row, ones = self._films_on_one
         if unit:
             xf = s * z + _columns(held.film_offsets)
