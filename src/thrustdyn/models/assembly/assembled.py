@@ -522,8 +522,10 @@ class Assembly:
 
     @cached_property
     def _film_bank(self):
-        """Every 1-DOF film's side interpolants in one LogLogBank (rows W_dir, W_rev, C_dir,
-        C_rev per film), or None unless every law is a tabulated BearingCurves."""
+        """Every 1-DOF film's side interpolants in one LogLogBank, or None unless every law is
+        a tabulated BearingCurves: rows W_dir then C_dir of every film (at x), then W_rev and
+        C_rev (at cl − x), so that the positions are two blocks and each of F, dF/dx, C,
+        dC/dx one operation on two of them."""
         if not self.films or not all(hasattr(f.law, "film_curves") for f in self.films):
             return None
         from thrustdyn.bearing.interpolation import LogLogBank
@@ -531,8 +533,9 @@ class Assembly:
         cl = np.array([float(f.law.clearance_m) for f in self.films])[:, None]
         lo, hi = self._domains[:, 0:1], self._domains[:, 1:2]
         slack = 1e-12 * cl
-        return (LogLogBank([c for f in self.films for c in f.law.film_curves]), cl, lo, hi,
-                lo - slack, hi + slack)
+        curves = [f.law.film_curves for f in self.films]  # (W_dir, W_rev, C_dir, C_rev) each
+        rows = [c[k] for k in (0, 2, 1, 3) for c in curves]
+        return LogLogBank(rows), cl, lo, hi, lo - slack, hi + slack
 
     def _film_laws(self, xf):
         """F, dF/dx, C, dC/dx of every 1-DOF film at positions xf (n_films, N).
@@ -545,11 +548,14 @@ class Assembly:
             bank, cl, lo, hi, lo_slack, hi_slack = self._film_bank
             if (xf >= lo_slack).all() and (xf <= hi_slack).all():
                 X = np.minimum(np.maximum(xf, lo), hi)
-                S = np.empty((4 * len(self.films), X.shape[1]))
-                S[0::4], S[1::4], S[2::4], S[3::4] = X, cl - X, X, cl - X
-                y, dy = bank(S)
-                return (y[0::4] - y[1::4], dy[0::4] + dy[1::4], y[2::4] + y[3::4],
-                        dy[2::4] - dy[3::4])
+                nf, n_samples = X.shape
+                S = np.empty((2, 2, nf, n_samples))  # (x, cl − x) × (W, C) × films
+                S[0] = X
+                S[1] = cl - X
+                y, dy = bank(S.reshape(4 * nf, n_samples))
+                y = y.reshape(4, nf, n_samples)  # W_dir, C_dir, W_rev, C_rev
+                dy = dy.reshape(4, nf, n_samples)
+                return y[0] - y[2], dy[0] + dy[2], y[1] + y[3], dy[1] - dy[3]
         if len(self._films_by_law) == 1:  # one law object for every film: no scatter
             # one call on the (n_films, N) positions (a law takes positions of any shape)
             F, dF, C, dC = _law_values(self._films_by_law[0][0], xf)
