@@ -426,14 +426,47 @@ class Assembly:
 
     @cached_property
     def _films_on_one(self):
-        """(s, unit) for an assembly of one free coordinate acted on by 1-DOF films alone (no
-        linear part, collars or springs: the one-mass model), s the films' orientations as a
-        column (n_films, 1) and unit whether every film's collar is that coordinate (d_j = 1),
-        else None: :meth:`internal_force` then takes :meth:`_one_coordinate_film_force`."""
+        """(s, unit, s_row, ones) for an assembly of one free coordinate acted on by 1-DOF
+        films alone (no linear part, collars or springs: the one-mass model), s the films'
+        orientations as a column (n_films, 1), unit whether every film's collar is that
+        coordinate (d_j = 1), s_row and ones the orientations and ones as rows (1, n_films)
+        (the sums over the films as one product each), else None: :meth:`internal_force` then
+        takes :meth:`_one_coordinate_film_force`."""
         if (self.n_dof != 1 or not self._laws or self.collars or self._cubic
                 or self._has_linear or not np.all(np.abs(self.d) == 1.0)):
             return None
-        return self._s[:, None].copy(), bool(np.all(self.d == 1.0))
+        s = self._s[:, None].copy()
+        return s, bool(np.all(self.d == 1.0)), s.T.copy(), np.ones((1, s.size))
+
+    @cached_property
+    def _faces_on_one(self):
+        """(face_values, tau, ones, A, cl) when the one-coordinate films (every collar on the
+        coordinate) share one law with ``face_values`` (bearing/force_law.py) and no table
+        bank, else None: the films' faces h = A·z + B, A (2, n_films, 1) = (s; −s), B the
+        direct datums a_j and cl − a_j, evaluated in one call; tau = (s; −s) and ones as rows
+        (1, 2·n_films), the face sums each one product."""
+        one = self._films_on_one
+        if one is None or not one[1] or len(self._films_by_law) != 1 or self._film_bank:
+            return None
+        law = self._films_by_law[0][0]
+        face_values = getattr(law, "face_values", None)
+        if face_values is None:
+            return None
+        s = one[0]
+        A = np.stack([s, -s])
+        return (face_values, A.reshape(1, -1), np.ones((1, A.size)), A,
+                float(law.clearance_m))
+
+    def _face_offsets(self, held: HeldState) -> np.ndarray:
+        """B (2, n_films, 1) of :attr:`_faces_on_one` at a held state (at rest, one state for
+        every sample): the last one kept, so a model's own held state forms it once."""
+        last = self.__dict__.get("_face_offsets_last")
+        if last is not None and last[0] is held:
+            return last[1]
+        a = np.asarray(held.film_offsets, dtype=float)
+        B = np.stack([a, self._faces_on_one[4] - a])[:, :, None]
+        self.__dict__["_face_offsets_last"] = (held, B)  # one tuple: read and set at once
+        return B
 
     def _film_motion(self, z, zd, held):
         """(x, w): every film's gap coordinate x_j = s_j·d_j·z + a_j and rate w_j = d_j·z'
@@ -446,30 +479,41 @@ class Assembly:
 
     def _one_coordinate_film_force(self, z, zd, held: HeldState):
         """:meth:`internal_force` of a one-coordinate assembly of 1-DOF films, each moved by
-        the coordinate (d_j = ±1): the same numbers with fewer array operations.
+        the coordinate (d_j = ±1): the same equations with fewer array operations.
 
         x_j = s_j·d_j·z + a_j, w_j = d_j·z' (+ the held rates), g_j = C_j·w_j − s_j·F_j;
         f = Σ_j d_j·g_j, ∂f/∂z = Σ_j (s_j·C'_j·w_j − F'_j), ∂f/∂z' = Σ_j C_j (d_j² = 1), every
-        film law evaluated once on all samples (:meth:`_film_laws`).
+        film law evaluated once on all samples (:meth:`_film_laws`). With every collar on the
+        coordinate and the housings at rest (w_j = z'), f = z'·Σ_j C_j − Σ_j s_j·F_j and
+        ∂f/∂z = z'·Σ_j s_j·C'_j − Σ_j F'_j: each sum over the films one product with a row.
         """
-        s, unit = self._films_on_one
+        faces = self._faces_on_one
+        if faces is not None and held.film_rates is None and held.film_offsets.ndim == 1:
+            # every face of every film in one call: f = z'·Σ C − Σ τ·W, ∂f/∂z = z'·Σ τ·C' − Σ W'
+            face_values, tau, ones, A, _ = faces
+            W, dW, C_f, dC = face_values(A * z + self._face_offsets(held))
+            rows = (tau.size, z.shape[1])
+            dfdv = np.dot(ones, C_f.reshape(rows))
+            f = dfdv * zd - np.dot(tau, W.reshape(rows))
+            dfdz = np.dot(tau, dC.reshape(rows)) * zd - np.dot(ones, dW.reshape(rows))
+            return f, dfdz[None], dfdv[None]
+        s, unit, s_row, ones = self._films_on_one
         if unit:
             xf = s * z + _columns(held.film_offsets)
-            w = zd if held.film_rates is None else zd + _columns(held.film_rates)
         else:
             xf, w = self._film_motion(z, zd, held)
         F, dF, C_f, dC = self._film_laws(xf)
-        g = C_f * w - s * F
-        n_samples = z.shape[1]
-        if len(s) == 2:  # two films (the one-mass model's two bearings): one addition each
-            f = (g[0] + g[1])[None] if unit else self.d.T @ g
-            k = (s * dC) * w - dF
-            return (f, (k[0] + k[1]).reshape(1, 1, n_samples),
-                    (C_f[0] + C_f[1]).reshape(1, 1, n_samples))
-        f = g.sum(axis=0, keepdims=True) if unit else self.d.T @ g
-        dfdz = ((s * dC) * w - dF).sum(axis=0).reshape(1, 1, n_samples)
-        dfdv = C_f.sum(axis=0).reshape(1, 1, n_samples)
-        return f, dfdz, dfdv
+        dfdv = np.dot(ones, C_f)  # (1, N): Σ_j C_j
+        if unit and held.film_rates is None:  # every film moving at z'
+            f = dfdv * zd - np.dot(s_row, F)
+            dfdz = np.dot(s_row, dC) * zd - np.dot(ones, dF)
+        else:
+            if unit:
+                w = zd + _columns(held.film_rates)
+            g = C_f * w - s * F
+            f = np.dot(ones, g) if unit else self.d.T @ g
+            dfdz = np.dot(ones, (s * dC) * w - dF)
+        return f, dfdz[None], dfdv[None]
 
     @cached_property
     def _zero_matrix(self) -> np.ndarray:
@@ -478,8 +522,10 @@ class Assembly:
 
     @cached_property
     def _film_bank(self):
-        """Every 1-DOF film's side interpolants in one LogLogBank (rows W_dir, W_rev, C_dir,
-        C_rev per film), or None unless every law is a tabulated BearingCurves."""
+        """Every 1-DOF film's side interpolants in one LogLogBank, or None unless every law is
+        a tabulated BearingCurves: rows W_dir then C_dir of every film (at x), then W_rev and
+        C_rev (at cl − x), so that the positions are two blocks and each of F, dF/dx, C,
+        dC/dx one operation on two of them."""
         if not self.films or not all(hasattr(f.law, "film_curves") for f in self.films):
             return None
         from thrustdyn.bearing.interpolation import LogLogBank
@@ -487,8 +533,9 @@ class Assembly:
         cl = np.array([float(f.law.clearance_m) for f in self.films])[:, None]
         lo, hi = self._domains[:, 0:1], self._domains[:, 1:2]
         slack = 1e-12 * cl
-        return (LogLogBank([c for f in self.films for c in f.law.film_curves]), cl, lo, hi,
-                lo - slack, hi + slack)
+        curves = [f.law.film_curves for f in self.films]  # (W_dir, W_rev, C_dir, C_rev) each
+        rows = [c[k] for k in (0, 2, 1, 3) for c in curves]
+        return LogLogBank(rows), cl, lo, hi, lo - slack, hi + slack
 
     def _film_laws(self, xf):
         """F, dF/dx, C, dC/dx of every 1-DOF film at positions xf (n_films, N).
@@ -501,26 +548,28 @@ class Assembly:
             bank, cl, lo, hi, lo_slack, hi_slack = self._film_bank
             if (xf >= lo_slack).all() and (xf <= hi_slack).all():
                 X = np.minimum(np.maximum(xf, lo), hi)
-                S = np.empty((4 * len(self.films), X.shape[1]))
-                S[0::4], S[1::4], S[2::4], S[3::4] = X, cl - X, X, cl - X
-                y, dy = bank(S)
-                return (y[0::4] - y[1::4], dy[0::4] + dy[1::4], y[2::4] + y[3::4],
-                        dy[2::4] - dy[3::4])
+                nf, n_samples = X.shape
+                S = np.empty((2, 2, nf, n_samples))  # (x, cl − x) × (W, C) × films
+                S[0] = X
+                S[1] = cl - X
+                y, dy = bank(S.reshape(4 * nf, n_samples))
+                y = y.reshape(4, nf, n_samples)  # W_dir, C_dir, W_rev, C_rev
+                dy = dy.reshape(4, nf, n_samples)
+                return y[0] - y[2], dy[0] + dy[2], y[1] + y[3], dy[1] - dy[3]
         if len(self._films_by_law) == 1:  # one law object for every film: no scatter
-            x = xf.ravel()
+            # one call on the (n_films, N) positions (a law takes positions of any shape)
+            F, dF, C, dC = _law_values(self._films_by_law[0][0], xf)
             shape = xf.shape
-            F, dF, C, dC = _law_values(self._films_by_law[0][0], x)
             if (type(F) is type(dF) is type(C) is type(dC) is np.ndarray
-                    and F.shape == dF.shape == C.shape == dC.shape == x.shape):
-                return F.reshape(shape), dF.reshape(shape), C.reshape(shape), dC.reshape(shape)
-            return tuple(np.broadcast_to(v, x.shape).reshape(shape) for v in (F, dF, C, dC))
+                    and F.shape == dF.shape == C.shape == dC.shape == shape):
+                return F, dF, C, dC
+            return tuple(np.broadcast_to(v, shape) for v in (F, dF, C, dC))
         out = np.empty((4,) + xf.shape)
         for law, rows in self._films_by_law:
-            x = xf[rows].ravel()  # films of one law object: one call on all their positions
-            F, dF, C, dC = _law_values(law, x)
-            shape = (rows.size, xf.shape[1])
-            for k, v in enumerate((F, dF, C, dC)):
-                out[k, rows] = np.broadcast_to(v, x.shape).reshape(shape)
+            # films of one law object: one call on all their positions, (n_rows, N)
+            values = _law_values(law, xf[rows])
+            for k in range(4):
+                out[k, rows] = values[k]  # a law's constant (a scalar) broadcast
         return out[0], out[1], out[2], out[3]
 
     @cached_property
