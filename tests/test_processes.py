@@ -240,3 +240,50 @@ def test_a_shared_pool_serves_every_open_pool_of_its_size_with_the_same_workers(
     assert shared.executor._shutdown_thread  # closed with the shared_pool
     with shared_pool(1) as none:
         assert none is None
+
+
+def _where(task):
+    """(task, 'dask' in a Dask worker else 'local', pid); with task 'die', a process that is
+    not a Dask worker exits at once (a lost worker)."""
+    import os
+
+    try:
+        from distributed import get_worker
+
+        get_worker()
+        kind = "dask"
+    except (ImportError, ValueError):
+        kind = "local"
+    if task == "die" and kind == "local":
+        os._exit(70)
+    return task, kind, os.getpid()
+
+
+def test_an_early_start_runs_the_first_task_locally_while_the_cluster_starts():
+    """``early_start``: the first task on a local process, forked at the first submission
+    (the cluster not started before it), every later one on the cluster's workers; a pool
+    that runs no task starts no cluster."""
+    import os
+
+    from thrustdyn.processes import EarlyStartExecutor
+
+    with open_pool(dask="local:2", early_start=True) as pool:
+        assert isinstance(pool.executor, EarlyStartExecutor)
+        assert not pool.executor.started and pool.executor.local is None
+        got = {}
+        pool.run(_where, list(range(6)), lambda i, value, report: got.update({i: value}))
+        assert pool.executor.started
+    assert sorted(got) == list(range(6)) and all(got[i][0] == i for i in got)
+    assert got[0][1] == "local" and got[0][2] != os.getpid()
+    assert all(got[i][1] == "dask" for i in range(1, 6))
+    with open_pool(dask="local:2", early_start=True) as pool:
+        pass
+    assert not pool.executor.started
+
+
+def test_an_early_start_s_lost_local_process_hands_its_task_to_the_cluster():
+    """The local process dies in the first task: that task runs again on the cluster."""
+    with open_pool(dask="local:2", early_start=True) as pool:
+        got = {}
+        pool.run(_where, ["die", "b"], lambda i, value, report: got.update({i: value}))
+    assert got[0][:2] == ("die", "dask") and got[1][:2] == ("b", "dask")

@@ -389,6 +389,135 @@ def resolve_workers(workers: int | None, n_tasks: int | None = None) -> int:
     return n if n_tasks is None else max(1, min(n, int(n_tasks)))
 
 
+class EarlyStartExecutor:
+    """The executor of a ``--dask local:N`` LocalCluster that starts the cluster at its first
+    submission, after handing that first task to one local process forked then: the task
+    runs on another core while this process imports Dask's client, starts the scheduler and
+    the nannies and connects (0.4-0.5 s of CPU, serial before the first task otherwise);
+    every later task goes to the cluster.
+
+    The local process is forked before this process runs any thread (a study's pool opens
+    with none), inherits what the caller imported for the tasks (``open_pool``'s ``warm``)
+    and dies with this process (:func:`process_pool`); it takes no task after the first.
+    If it dies in its task (a lost worker), the task is resubmitted to the cluster (which
+    resubmits a lost task itself), so a lost worker costs its task in flight, as on the
+    cluster's own workers.
+
+    Parameters
+    ----------
+    start : callable
+        ``start() -> executor``: starts the cluster and returns its executor (a Dask
+        ``Client.get_executor()``); called once, at the first submission, in this thread.
+    """
+
+    def __init__(self, start: Callable[[], Any]):
+        import threading
+
+        self._start = start
+        self._cluster = None  # the cluster's executor once started
+        self._failed: BaseException | None = None
+        self._started = threading.Event()
+        self.local = None  # the local process' pool (ProcessPoolExecutor) once forked
+
+    @property
+    def started(self) -> bool:
+        """Whether the cluster was started (at the first submission)."""
+        return self._started.is_set()
+
+    def submit(self, fn: Callable, *args) -> cf.Future:
+        """Submit ``fn(*args)``: the first task to the local process (the cluster started
+        meanwhile), every later one to the cluster.
+
+        Parameters
+        ----------
+        fn : callable
+            A picklable function.
+        *args
+            Its arguments.
+
+        Returns
+        -------
+        concurrent.futures.Future
+        """
+        import concurrent.futures as cf
+
+        if self.local is not None or self.started:
+            return self._cluster_executor().submit(fn, *args)
+        self.local = process_pool(1)
+        inner = self.local.submit(fn, *args)  # forks now, before the cluster's threads
+        outer: cf.Future = cf.Future()
+        outer.add_done_callback(lambda f: f.cancelled() and inner.cancel())
+        inner.add_done_callback(lambda f: self._local_done(outer, fn, args, f))
+        try:
+            self._cluster_executor()
+        except BaseException:
+            inner.cancel()
+            raise
+        return outer
+
+    def _cluster_executor(self):
+        """The cluster's executor, the cluster started at the first call."""
+        if not self.started:
+            try:
+                self._cluster = self._start()
+            except BaseException as error:
+                self._failed = error
+                raise
+            finally:
+                self._started.set()
+        if self._cluster is None:
+            raise RuntimeError("the Dask LocalCluster did not start") from self._failed
+        return self._cluster
+
+    def _local_done(self, outer, fn, args, inner) -> None:
+        """The local process' task ended: its result, or, when the process died, the task
+        again on the cluster (waiting for it to start)."""
+        from concurrent.futures.process import BrokenProcessPool
+
+        if outer.cancelled() or inner.cancelled():
+            outer.cancel()
+            return
+        error = inner.exception()
+        if isinstance(error, BrokenProcessPool):
+            self._started.wait()
+            if self._cluster is not None:
+                try:
+                    again = self._cluster.submit(fn, *args)
+                except BaseException as failed:  # noqa: BLE001 - a closed cluster
+                    error = failed
+                else:
+                    outer.add_done_callback(lambda f: f.cancelled() and again.cancel())
+                    again.add_done_callback(lambda f: _copy_outcome(f, outer))
+                    return
+        _copy_outcome(inner, outer)
+
+    def close_local(self, stop: bool = False) -> None:
+        """End the local process: joined (``stop`` False: its task has returned) or stopped
+        at once (:func:`stop_pool`)."""
+        if self.local is not None:
+            if stop:
+                stop_pool(self.local)
+            else:
+                self.local.shutdown(wait=True)
+
+
+def _copy_outcome(source, target) -> None:
+    """Give ``target`` (a concurrent Future not yet done) the outcome of ``source`` (done)."""
+    if target.done():
+        return
+    if source.cancelled():
+        target.cancel()
+        return
+    error = source.exception()
+    try:
+        if error is not None:
+            target.set_exception(error)
+        else:
+            target.set_result(source.result())
+    except Exception:  # noqa: BLE001 - cancelled meanwhile (InvalidStateError)
+        pass
+
+
 # -- Dask -------------------------------------------------------------------------------------
 def parse_dask(value: str | None) -> tuple[str, Any] | None:
     """('local', N) for 'local:N', ('address', ADDRESS) for a scheduler address, None for None.
@@ -839,8 +968,8 @@ def _shared_for(n: int, warm: Callable[[], None] | None) -> WorkerPool | None:
 @contextlib.contextmanager
 def open_pool(workers: int | None = None, dask: str | None = None, *,
               n_tasks: int | None = None, warm: Callable[[], None] | None = None,
-              connect_timeout_s: float = 5.0, scratch_dir: str | os.PathLike | None = None
-              ) -> Iterator[WorkerPool]:
+              connect_timeout_s: float = 5.0, scratch_dir: str | os.PathLike | None = None,
+              early_start: bool = False) -> Iterator[WorkerPool]:
     """A pool of workers, closed on exit (stopped at once on an exception or Ctrl-C).
 
     Parameters
@@ -863,6 +992,11 @@ def open_pool(workers: int | None = None, dask: str | None = None, *,
         Folder of a LocalCluster's scratch space (its workers' folders, in
         ``dask-scratch-space``, removed when empty at the close); None: Dask's default (the
         system's temporary folder).
+    early_start : bool
+        ``dask='local:N'`` with forked workers: the cluster starts at the pool's first task,
+        which runs meanwhile on a local process forked at once (:class:`EarlyStartExecutor`);
+        otherwise (and by default) it starts here. For a pool that runs tasks at once (a
+        study's): its start-up is then off the critical path.
 
     Yields
     ------
@@ -894,38 +1028,14 @@ def open_pool(workers: int | None = None, dask: str | None = None, *,
                                owned=True)) as pool:
             yield pool
         return
-    try:
-        from distributed import Client, LocalCluster
-    except ImportError:
-        raise InputError("--dask", dask, "Dask is not installed (pip install 'thrustdyn[dask]')") \
-            from None
-    if mode[0] == "local":
-        import dask as _dask
+    import importlib.util
 
-        config = local_cluster_config(os.environ, fork_context() is not None)
-        scratch = None if scratch_dir is None else os.fspath(scratch_dir)
-        if scratch is not None:  # the scheduler's and the nannies' scratch too
-            config["temporary-directory"] = scratch
-        scratch_space = contextlib.nullcontext() if scratch is None else \
-            _removed_when_empty(os.path.join(scratch, "dask-scratch-space"))
-        if config.get(START_METHOD_KEY) == "fork" and warm is not None:
-            warm()
-        with scratch_space, contextlib.ExitStack() as quiet:
-            with _dask.config.set(config), LocalCluster(
-                    n_workers=mode[1], threads_per_worker=1, processes=True,
-                    dashboard_address=None, local_directory=scratch,
-                    # no dashboard; the scheduler's HTTP server (health, metrics) on any free
-                    # port, not 8787: no "Port 8787 is already in use" warning on the console
-                    scheduler_kwargs={"dashboard_address": ":0"}) as cluster, \
-                    Client(cluster) as client:
-                try:
-                    yield WorkerPool("dask", mode[1], client.get_executor(pure=False),
-                                     f"Dask LocalCluster, {mode[1]} workers")
-                except BaseException:
-                    quiet.enter_context(_dask_logs_silenced())
-                    stop_cluster_workers(cluster)
-                    raise
+    if importlib.util.find_spec("distributed") is None:
+        raise InputError("--dask", dask, "Dask is not installed (pip install 'thrustdyn[dask]')")
+    if mode[0] == "local":
+        yield from _local_cluster_pool(mode[1], warm, scratch_dir, early_start)
         return
+    from distributed import Client
     probe_scheduler(mode[1], connect_timeout_s)
     try:
         client = Client(mode[1], timeout=f"{connect_timeout_s}s")
@@ -941,6 +1051,61 @@ def open_pool(workers: int | None = None, dask: str | None = None, *,
         yield WorkerPool("dask", n, client.get_executor(pure=False), f"Dask scheduler {mode[1]}")
     finally:
         client.close()
+
+
+def _local_cluster_pool(n: int, warm: Callable[[], None] | None,
+                        scratch_dir: str | os.PathLike | None, early_start: bool
+                        ) -> Iterator[WorkerPool]:
+    """The pool of ``open_pool(dask="local:N")`` (a generator of its one pool, closed after
+    it as ``open_pool`` says): a LocalCluster of ``n`` single-threaded worker processes,
+    started here, or at the first task with ``early_start`` (:class:`EarlyStartExecutor`,
+    where the workers fork)."""
+    config = local_cluster_config(os.environ, fork_context() is not None)
+    scratch = None if scratch_dir is None else os.fspath(scratch_dir)
+    if scratch is not None:  # the scheduler's and the nannies' scratch too
+        config["temporary-directory"] = scratch
+    scratch_space = contextlib.nullcontext() if scratch is None else \
+        _removed_when_empty(os.path.join(scratch, "dask-scratch-space"))
+    forked = config.get(START_METHOD_KEY) == "fork"
+    if forked and warm is not None:
+        warm()
+    clusters: list = []
+    with scratch_space, contextlib.ExitStack() as quiet, contextlib.ExitStack() as opened:
+
+        def start():
+            import gc
+
+            enabled = gc.isenabled()
+            gc.disable()  # its modules live as long as the process: no collection in them
+            try:
+                import dask as _dask
+                from distributed import Client, LocalCluster
+            finally:
+                if enabled:
+                    gc.enable()
+            opened.enter_context(_dask.config.set(config))
+            cluster = opened.enter_context(LocalCluster(
+                n_workers=n, threads_per_worker=1, processes=True,
+                dashboard_address=None, local_directory=scratch,
+                # no dashboard; the scheduler's HTTP server (health, metrics) on any free
+                # port, not 8787: no "Port 8787 is already in use" warning on the console
+                scheduler_kwargs={"dashboard_address": ":0"}))
+            clusters.append(cluster)
+            return opened.enter_context(Client(cluster)).get_executor(pure=False)
+
+        early = EarlyStartExecutor(start) if early_start and forked else None
+        executor = early if early is not None else start()
+        try:
+            yield WorkerPool("dask", n, executor, f"Dask LocalCluster, {n} workers")
+        except BaseException:
+            quiet.enter_context(_dask_logs_silenced())
+            if early is not None:
+                early.close_local(stop=True)
+            for cluster in clusters:
+                stop_cluster_workers(cluster)
+            raise
+        if early is not None:
+            early.close_local()
 
 
 def cpu_seconds(children: bool = True) -> float:

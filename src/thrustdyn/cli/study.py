@@ -58,8 +58,11 @@ def run_study_command(file, out, dask, workers, figures, json_output):
         from thrustdyn.studies.study_file import load_study
 
         check_out(out)
-        if parse_dask(dask) is not None:  # a bad --dask value fails before the study is read
+        mode = parse_dask(dask)  # a bad --dask value fails before the study is read
+        if mode is not None and mode[0] == "address":
             import_dask_client()  # here, not with the collector running when the pool opens
+        # (a LocalCluster's client is imported as the cluster starts, while the first task
+        # runs: thrustdyn.processes.EarlyStartExecutor)
         study = load_study(file)
     # what the end of the command imports (the Dataset's, the figures', the sensitivity
     # indices' modules) is imported on the core a worker leaves idle at the end of the run,
@@ -120,9 +123,11 @@ def import_dask_client() -> None:
     when Dask is installed; without it the pool refuses ``--dask`` with its own message
     (:func:`thrustdyn.processes.open_pool`).
 
-    Called while the study command's imports run with the collector paused: imported when the
-    pool opens, with the collector running, its full collections cost about 0.1 s of CPU
-    before the first task (measured by the collector's callbacks on the 16-point grid).
+    Called, for a scheduler address, while the study command's imports run with the
+    collector paused: imported when the pool opens, with the collector running, its full
+    collections cost about 0.1 s of CPU before the first task (measured by the collector's
+    callbacks on the 16-point grid). A ``local:N`` cluster imports it as it starts, at the
+    first task (``thrustdyn.processes.EarlyStartExecutor``), the collector paused too.
     """
     try:
         import distributed  # noqa: F401

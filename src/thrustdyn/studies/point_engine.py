@@ -474,7 +474,9 @@ def evaluate_points(
     workers : int or None, optional
         Local processes (None: the CPUs; 1: serial; never more than the tasks to run).
     dask : str, optional
-        'local:N' or a scheduler address (:func:`thrustdyn.processes.open_pool`).
+        'local:N' or a scheduler address (:func:`thrustdyn.processes.open_pool`; a
+        LocalCluster starts at the first task, which runs meanwhile on a local process:
+        ``early_start``).
     pool : WorkerPool, optional
         An open pool to use (workers and dask ignored; not closed).
     warm : callable, optional
@@ -559,7 +561,7 @@ def evaluate_points(
             if pool is None:
                 pool = stack.enter_context(open_pool(
                     workers, dask, n_tasks=len(todo) if tasks is None else len(tasks),
-                    warm=warm, scratch_dir=store.folder))
+                    warm=warm, scratch_dir=store.folder, early_start=True))
             runner = pool.description
             restarts0 = pool.restarts
             if pool.kind == "serial" and warm is not None:
