@@ -10,7 +10,10 @@ Every front end that runs tasks in parallel (the bearing curves through
   the modules the parent imported (:func:`process_pool`); ``open_pool(dask="local:N")`` a
   ``distributed.LocalCluster`` of N single-threaded worker processes (each with a nanny, which
   restarts a dead worker), ``open_pool(dask="tcp://HOST:PORT")`` a running scheduler;
-  :func:`pool_of` wraps an executor the caller owns (not shut down).
+  :func:`pool_of` wraps an executor the caller owns (not shut down). With ``early_start``
+  (the point engine's pools) a LocalCluster starts at the first task, which runs meanwhile
+  on a local process forked then (:class:`EarlyStartExecutor`): Dask's start-up is not
+  serial before the first task.
 - **One pool for a whole command.** Inside :func:`shared_pool`, every ``open_pool`` of the
   same number of local processes hands out that one pool instead of forking a pool of its own
   (about 0.1 s of CPU per pool for a parent of 0.3-0.7 GB: the forks, their copied pages, the
