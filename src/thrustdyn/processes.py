@@ -414,18 +414,15 @@ class EarlyStartExecutor:
     """
 
     def __init__(self, start: Callable[[], Any]):
-        import threading
-
         self._start = start
         self._cluster = None  # the cluster's executor once started
-        self._failed: BaseException | None = None
-        self._started = threading.Event()
+        self._started = False
         self.local = None  # the local process' pool (ProcessPoolExecutor) once forked
 
     @property
     def started(self) -> bool:
-        """Whether the cluster was started (at the first submission)."""
-        return self._started.is_set()
+        """Whether the cluster's start was asked (at the first submission)."""
+        return self._started
 
     def submit(self, fn: Callable, *args) -> cf.Future:
         """Submit ``fn(*args)``: the first task to the local process (the cluster started
@@ -448,33 +445,30 @@ class EarlyStartExecutor:
             return self._cluster_executor().submit(fn, *args)
         self.local = process_pool(1)
         inner = self.local.submit(fn, *args)  # forks now, before the cluster's threads
-        outer: cf.Future = cf.Future()
-        outer.add_done_callback(lambda f: f.cancelled() and inner.cancel())
-        inner.add_done_callback(lambda f: self._local_done(outer, fn, args, f))
         try:
             self._cluster_executor()
         except BaseException:
             inner.cancel()
             raise
+        # the callbacks once the cluster runs: the task may have ended already (a callback
+        # then runs here, at once), and a lost task goes to the cluster
+        outer: cf.Future = cf.Future()
+        outer.add_done_callback(lambda f: f.cancelled() and inner.cancel())
+        inner.add_done_callback(lambda f: self._local_done(outer, fn, args, f))
         return outer
 
     def _cluster_executor(self):
         """The cluster's executor, the cluster started at the first call."""
-        if not self.started:
-            try:
-                self._cluster = self._start()
-            except BaseException as error:
-                self._failed = error
-                raise
-            finally:
-                self._started.set()
+        if not self._started:
+            self._started = True
+            self._cluster = self._start()
         if self._cluster is None:
-            raise RuntimeError("the Dask LocalCluster did not start") from self._failed
+            raise RuntimeError("the Dask LocalCluster did not start")
         return self._cluster
 
     def _local_done(self, outer, fn, args, inner) -> None:
-        """The local process' task ended: its result, or, when the process died, the task
-        again on the cluster (waiting for it to start)."""
+        """The local process' task ended (the cluster runs): its result, or, when the
+        process died, the task again on the cluster."""
         from concurrent.futures.process import BrokenProcessPool
 
         if outer.cancelled() or inner.cancelled():
@@ -482,7 +476,6 @@ class EarlyStartExecutor:
             return
         error = inner.exception()
         if isinstance(error, BrokenProcessPool):
-            self._started.wait()
             if self._cluster is not None:
                 try:
                     again = self._cluster.submit(fn, *args)
