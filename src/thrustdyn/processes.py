@@ -1076,6 +1076,8 @@ def _local_cluster_pool(n: int, warm: Callable[[], None] | None,
             try:
                 import dask as _dask
                 from distributed import Client, LocalCluster
+
+                gc.freeze()  # nor later (as warm_imports does with the tasks' modules)
             finally:
                 if enabled:
                     gc.enable()
