@@ -4,7 +4,8 @@
 - the batched Padé exponential = scipy.linalg.expm;
 - the Magnus monodromy from the HB orbit = the DOP853 monodromy (rtol 1e-11) and Hill's
   multipliers, with its sixth order of convergence;
-- the stability method chosen by size gives the same stable / unstable flags as Hill.
+- the stability method chosen by size gives the same stable / unstable flags as Hill;
+- the force law of a large batch, evaluated in blocks, = one call on the whole batch.
 """
 
 import numpy as np
@@ -14,6 +15,7 @@ from scipy.linalg import expm
 from support.hb_systems import Duffing, TwoMassDuffing
 from thrustdyn.errors import InputError
 from thrustdyn.solvers.continuation import frequency_response
+from thrustdyn.solvers import harmonic_balance
 from thrustdyn.solvers.harmonic_balance import FourierBasis, HarmonicBalance
 from thrustdyn.solvers.stability import (
     expm_stack, floquet_multipliers_batch, floquet_multipliers_hill, floquet_multipliers_magnus,
@@ -432,3 +434,21 @@ def test_hill_spectra_by_blocks_equal_the_whole_matrices(static_N):
     pattern = np.any(np.abs(A) > 1e-13 * np.abs(A).max(axis=(1, 2))[:, None, None], axis=0)
     n_blocks = connected_components(pattern | pattern.T, directed=False)[0]
     assert n_blocks == (2 if static_N == 0.0 else 1)
+
+
+@pytest.mark.parametrize("system", [Duffing(), TwoMassDuffing()], ids=["1 DOF", "2 DOF"])
+@pytest.mark.parametrize("velocity_dependent", [True, False])
+def test_blocked_forces_equal_one_call_on_the_whole_batch(system, velocity_dependent,
+                                                          monkeypatch):
+    # a batch of 1000 samples (not a multiple of the block) in blocks of 64: every value
+    # the law gives in one call, in place (the blocks' edges included)
+    hb = HarmonicBalance(system, FourierBasis(3, 16), velocity_dependent=velocity_dependent)
+    rng = np.random.default_rng(7)
+    n = system.n_dof
+    X, V = rng.standard_normal((n, 1000)), rng.standard_normal((n, 1000))
+    whole = hb._forces(X, V)
+    monkeypatch.setattr(harmonic_balance, "FORCE_BLOCK_SAMPLES", 64)
+    blocked = hb._forces(X, V)
+    assert [a.shape for a in blocked] == [(n, 1000), (n, n, 1000), (n, n, 1000)]
+    for a, b in zip(whole, blocked):
+        np.testing.assert_array_equal(a, b)

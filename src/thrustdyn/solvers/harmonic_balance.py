@@ -38,6 +38,16 @@ if TYPE_CHECKING:  # imported in to_dataset: a task that makes no Dataset never 
     import xarray as xr
 
 
+FORCE_BLOCK_SAMPLES = 2048
+"""Samples per call of the force law in a batch (HarmonicBalance._forces): the batched
+stability methods sample it at every Gauss node of every point (the one-mass branch of
+bench_hb: 85 points × 180 nodes), and a law's temporaries of that size fall out of the
+cache and, from 128 kB, are mapped and unmapped by the allocator at each operation (glibc's
+mmap threshold); the one-mass model's law at 15 300 samples costs 2.3 ms in one call, 0.45
+ms in blocks of 2048 (CPU, load 5). A performance setting only: the law is vectorised over
+samples, so the values do not depend on it."""
+
+
 @dataclass(frozen=True)
 class HarmonicBalance:
     """The HB residual of a system with a given basis; everything reused is precomputed.
@@ -133,12 +143,31 @@ class HarmonicBalance:
         return (self.basis.E @ Q).T, omega * (self.basis.ED @ Q).T
 
     def _forces(self, X, V):
+        """f(x, v), ∂f/∂x, ∂f/∂v of the system at the samples (n, M): (n, M), (n, n, M) twice;
+        v taken as 0 where ``velocity_dependent`` is False. Batches above
+        FORCE_BLOCK_SAMPLES are evaluated in blocks of that many samples (the law is
+        vectorised over samples, so the values are the same)."""
+        if X.shape[-1] > FORCE_BLOCK_SAMPLES:
+            return self._blocked_forces(X, V)
         if not self.velocity_dependent:
             V = np.zeros_like(V)
         f, kx, cv = self.system.internal_force(X, V)
         if not self.velocity_dependent:
             cv = np.zeros_like(cv)
         return f, kx, cv
+
+    def _blocked_forces(self, X, V):
+        """:meth:`_forces` of a large batch, FORCE_BLOCK_SAMPLES samples at a time."""
+        M = X.shape[-1]
+        out = None
+        for i in range(0, M, FORCE_BLOCK_SAMPLES):
+            part = self._forces(X[:, i:i + FORCE_BLOCK_SAMPLES], V[:, i:i + FORCE_BLOCK_SAMPLES])
+            if out is None:
+                out = tuple(np.empty(a.shape[:-1] + (M,), dtype=np.result_type(a))
+                            for a in part)
+            for o, a in zip(out, part):
+                o[..., i:i + FORCE_BLOCK_SAMPLES] = a
+        return out
 
     def residual(self, q: np.ndarray, omega: float, with_jacobian: bool = True):
         """R, dR/dq, dR/dω, and the samples x (n, N) (Jacobians None if not asked)."""
