@@ -365,6 +365,12 @@ def process_pool(max_workers: int) -> cf.ProcessPoolExecutor:
                                   initializer=die_with_parent, initargs=(os.getpid(), main))
 
 
+MAX_LOCAL_PROCESSES = 1024
+"""Most local processes a command may ask for: a pool forked from the command starts all its
+processes at once (the fork start method), so the machine's process table, not the study,
+bounds a larger count (and past 2**31 the pool's semaphore cannot hold it)."""
+
+
 def resolve_workers(workers: int | None, n_tasks: int | None = None) -> int:
     """Number of local processes to use.
 
@@ -382,12 +388,15 @@ def resolve_workers(workers: int | None, n_tasks: int | None = None) -> int:
     Raises
     ------
     InputError
-        For a non-integer or < 1 count.
+        For a non-integer count, or one < 1 or > :data:`MAX_LOCAL_PROCESSES`.
     """
     if workers is None:
         workers = os.cpu_count() or 1
     if isinstance(workers, bool) or int(workers) != workers or workers < 1:
         raise InputError("workers", workers, "must be an integer >= 1 (or None for all cores)")
+    if workers > MAX_LOCAL_PROCESSES:
+        raise InputError("workers", workers, f"must be at most {MAX_LOCAL_PROCESSES} local "
+                         "processes")
     n = int(workers)
     return n if n_tasks is None else max(1, min(n, int(n_tasks)))
 

@@ -99,3 +99,12 @@ def test_curves_carry_the_checks_of_their_operating_point(tmp_path):
     nc = next((tmp_path / "c").glob("curves_*.nc"))
     assert load_dataset(nc).attrs["warnings"] == data["points"][0]["warnings"]
     assert runner.invoke(app, [*args, "--strict"]).exit_code == 2
+
+
+@pytest.mark.parametrize("workers", ["1025", "9223372036854775807"])
+def test_more_local_processes_than_a_pool_can_fork_is_a_one_line_error(tmp_path, workers):
+    # a pool forks every process at its start: such a count is refused before any fork, as
+    # the count below one is (an overflowing one reached the pool's semaphore before)
+    res = runner.invoke(app, ["run", "--out", str(tmp_path / "out"), "--quick", "--stages",
+                              "pad_maps", "--workers", workers])
+    _one_line_error(res, "--workers", workers, "at most 1024")
