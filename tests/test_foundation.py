@@ -147,3 +147,25 @@ def test_project_metadata_and_ci_run_the_readme_test_command():
     lines = [line for line in ci.rstrip().splitlines() if line.strip()]
     assert lines[-1].endswith(docs_cmd.group(1).strip()) and '".[docs]"' in lines[-1]
     assert lines[-2].endswith(test_cmd.group(1).strip())
+
+
+def test_the_deferred_dask_probe_imports_dask_only_with_dask_arrays():
+    """With the probe deferred (netcdf.defer_dask_probe), building Datasets does not import
+    dask.array; once dask.array is imported, xarray sees its arrays as Dask arrays (lazy)."""
+    import subprocess
+    import sys
+
+    pytest.importorskip("dask.array")
+    code = (
+        "import sys, numpy as np, xarray as xr\n"
+        "from thrustdyn.netcdf import defer_dask_probe\n"
+        "assert defer_dask_probe()\n"
+        "xr.Dataset({'p': (('r',), np.arange(3.0))}, coords={'r': [0.0, 1.0, 2.0]})\n"
+        "assert 'dask.array' not in sys.modules, 'dask.array imported by a Dataset'\n"
+        "import dask.array as da\n"
+        "v = xr.DataArray(da.ones(4, chunks=2), dims='x')\n"
+        "assert isinstance(v.data, da.Array), type(v.data)\n"
+        "assert float(v.sum()) == 4.0\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr[-2000:]

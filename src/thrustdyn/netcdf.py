@@ -194,6 +194,69 @@ def write_lock():
     return _WRITE_LOCK[0]
 
 
+class _DeferredDaskArrays:
+    """xarray's record of the Dask duck-array module (``DuckArrayModule("dask")``), made only
+    once ``dask.array`` is imported: until then its ``type`` is () (no object can be a Dask
+    array before that module exists), afterwards Dask's own record's, and every other
+    attribute (``module``, ``version``, ``available``) is the real record's, made on first
+    use."""
+
+    def __init__(self, make):
+        self._make = make
+        self._record = None
+
+    def _real(self):
+        if self._record is None:
+            self._record = self._make("dask")
+        return self._record
+
+    @property
+    def type(self) -> tuple:
+        import sys
+
+        if self._record is None and "dask.array" not in sys.modules:
+            return ()
+        return self._real().type
+
+    def __getattr__(self, name):
+        if name.startswith("_"):
+            raise AttributeError(name)
+        return getattr(self._real(), name)
+
+
+def defer_dask_probe() -> bool:
+    """Let xarray's Dask-array check import Dask only once a Dask array can exist.
+
+    Building a Variable asks xarray whether its data is a Dask array
+    (``isinstance(data, array_type("dask"))``), and xarray's first answer imports ``dask`` and
+    ``dask.array`` where Dask is installed: about 0.3 s of CPU in a process that never makes a
+    Dask array (the main job). No object is a ``dask.array.Array`` before that module is
+    imported, so the check gives the same answers with Dask's types looked up only once it is:
+    this puts such a record (:class:`_DeferredDaskArrays`) in xarray's cache of duck-array
+    modules (``xarray.namedarray.pycompat._cached_duck_array_modules``, xarray >= 2023.12).
+    Where that cache or ``DuckArrayModule`` is missing (another xarray), or the cache already
+    holds Dask's record, nothing is changed (xarray's own check, the same answers).
+
+    Returns
+    -------
+    bool
+        Whether the deferred record is in place.
+    """
+    import sys
+
+    try:
+        from xarray.namedarray import pycompat
+    except ImportError:
+        return False
+    cache = getattr(pycompat, "_cached_duck_array_modules", None)
+    make = getattr(pycompat, "DuckArrayModule", None)
+    if not isinstance(cache, dict) or make is None:
+        return False
+    if "dask" not in cache and "dask.array" not in sys.modules:
+        cache["dask"] = _DeferredDaskArrays(make)
+    return isinstance(cache.get("dask"), _DeferredDaskArrays)
+
+
 def _write_netcdf3(ds: xr.Dataset, path: Path) -> None:
     """ds to a NetCDF3 (64-bit offset) file through xarray's scipy store: the encoding of
     ``Dataset.to_netcdf(path, engine="scipy")``, the same bytes, without its per-call Dask

@@ -15,6 +15,7 @@ import hashlib
 import json
 import time
 from collections.abc import Callable
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -25,7 +26,8 @@ from thrustdyn.errors import InputError, ThrustdynError
 from thrustdyn.case import Case, pad_solver_options
 from thrustdyn.io.jsonable import to_jsonable
 from thrustdyn.fingerprint import code_fingerprint
-from thrustdyn.netcdf import file_sha256, save_dataset, set_aside, warnings_attrs
+from thrustdyn.netcdf import (defer_dask_probe, file_sha256, save_dataset, set_aside,
+                              warnings_attrs)
 from thrustdyn.progress import message as progress_message
 from thrustdyn.studies.rig import stages
 from thrustdyn.studies.rig.manifest import (
@@ -55,6 +57,40 @@ TASK_MODULES = ("thrustdyn.pad.solver", "thrustdyn.pad.energy", "thrustdyn.pad.h
 """Modules the run's parallel tasks use (bearing side runs, sweep points, stability-map rows):
 imported before the run's pool forks, with a study point's
 (``studies.execution.warm_imports(TASK_MODULES)``)."""
+
+
+MAIN_JOB_GC_THRESHOLD = 10_000
+"""Allocations of container objects between two young-generation passes of the cyclic
+garbage collector during the main job (:meth:`RigSimulation.run_all`; Python's default is
+700, so 10 such passes trigger an older-generation pass and 100 a full one). The job keeps
+thousands of objects alive for a stage or longer (each figure's artists until it is saved,
+the text and glyph caches of plots/save.py, the memoised laws), which the default thresholds
+walk again and again: the whole job from an empty cache spends about 1.3 s of the parent's
+CPU in the collector at 700 and 0.9 s at 5000-20000 (measured with ``gc.callbacks`` on the
+rig's 10 common stages, 2 workers; the workers, forked with it, collect less often too), for
+a few MB more peak memory (297 vs 307-314 MB). Objects are freed by the same collector, only
+in fewer passes: results do not depend on it."""
+
+
+@contextmanager
+def young_generation_threshold(threshold: int):
+    """Raise the collector's young-generation threshold to at least ``threshold`` inside the
+    block (the older generations' thresholds kept), restoring it on exit.
+
+    Parameters
+    ----------
+    threshold : int
+        Allocations between two young-generation passes (``gc.set_threshold``'s first).
+    """
+    import gc
+
+    before = gc.get_threshold()
+    if before[0] > 0:  # 0: the collector's automatic passes are off; left so
+        gc.set_threshold(max(int(threshold), before[0]), *before[1:])
+    try:
+        yield
+    finally:
+        gc.set_threshold(*before)
 
 
 class RigSimulation:
@@ -113,6 +149,7 @@ class RigSimulation:
         from thrustdyn.pad.banded import one_blas_thread
 
         one_blas_thread()
+        defer_dask_probe()  # the job makes no Dask array: xarray's check need not import Dask
 
     # -- infrastructure -------------------------------------------------------------------------
     def log(self, message: str) -> None:
@@ -538,8 +575,10 @@ class RigSimulation:
             (self.out_dir / stale).unlink(missing_ok=True)
         try:
             # one pool of local processes for every stage's parallel work: its workers fork
-            # once, from this process with the tasks' modules imported
-            with shared_pool(self.workers, warm=partial(warm_imports, TASK_MODULES)):
+            # once, from this process with the tasks' modules imported (and the collector's
+            # threshold of the job)
+            with young_generation_threshold(MAIN_JOB_GC_THRESHOLD), \
+                    shared_pool(self.workers, warm=partial(warm_imports, TASK_MODULES)):
                 for name in chosen:
                     getattr(self, name)()
         except KeyboardInterrupt as interrupt:
