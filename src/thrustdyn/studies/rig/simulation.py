@@ -66,7 +66,7 @@ garbage collector during the main job (:meth:`RigSimulation.run_all`; Python's d
 thousands of objects alive for a stage or longer (each figure's artists until it is saved,
 the text and glyph caches of plots/save.py, the memoised laws), which the default thresholds
 walk again and again: the whole job from an empty cache spends about 1.3 s of the parent's
-CPU in the collector at 700 and 0.9 s at 5000-20000 (measured with ``gc.callbacks`` on the
+CPU in the collector at 700 and 0.9 s at both 5000 and 20000 (``gc.callbacks``, on the
 rig's 10 common stages, 2 workers; the workers, forked with it, collect less often too), for
 a few MB more peak memory (297 vs 307-314 MB). Objects are freed by the same collector, only
 in fewer passes: results do not depend on it."""
