@@ -83,15 +83,23 @@ def _command_cpu(src: Path, out: Path, cache: Path, quick: bool, stages: str | N
 
 
 def stages_of(src: Path) -> list[str]:
-    """The main job's stages (``STAGES``) of the code in src, asked of a fresh interpreter."""
+    """The main job's stages (``STAGES``) of the code in src, asked of a fresh interpreter.
+
+    Raises ValueError when that interpreter's thrustdyn is not the one in src (a folder
+    without ``thrustdyn/``, such as a checkout's root instead of its ``src``, would otherwise
+    measure the installed version under the other version's name)."""
     import subprocess
     import sys
 
     done = subprocess.run(
-        [sys.executable, "-c", "from thrustdyn.studies.rig.settings import STAGES; "
-                               "print(','.join(STAGES))"],
+        [sys.executable, "-c", "import thrustdyn; from thrustdyn.studies.rig.settings import "
+                               "STAGES; print(thrustdyn.__file__); print(','.join(STAGES))"],
         env=dict(os.environ, PYTHONPATH=str(src)), capture_output=True, text=True, check=True)
-    return done.stdout.strip().split(",")
+    where, stages = done.stdout.strip().splitlines()[-2:]
+    if not Path(where).resolve().is_relative_to(Path(src).resolve()):
+        raise ValueError(f"{src} holds no thrustdyn package (the interpreter imported {where}):"
+                         f" give the version's src folder")
+    return stages.split(",")
 
 
 def _compare_rows(other: Path, variants) -> list[dict]:
