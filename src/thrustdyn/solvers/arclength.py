@@ -3,12 +3,10 @@
 A small engine shared by the frequency response (y = (q, ω)), the fold curves (y = (q, ω, p))
 and anything else that traces a one-dimensional solution set. Unknowns are scaled (z = y/s);
 the tangent t solves [J; t_prev]·t = [0; 1] (the null vector of the augmented Jacobian, oriented
-along the previous one); the corrector is Newton on [F(z); t·(z − z_pred)] = 0 from the cubic
-Hermite extrapolation of the last two points (moved by the last step's error after equal steps:
-hermite_start, modified_start), with steps shortened by a caller-supplied feasibility rule
-(films stay open); the step adapts to the Newton iterations and to the angle between
-successive tangents. Sign changes of scalar monitors between two points are located by
-Illinois regula falsi on the arclength.
+along the previous one); the corrector is Newton on [F(z); t·(z − z_pred)] = 0 with steps
+shortened by a caller-supplied feasibility rule (films stay open); the step adapts to the Newton
+iterations and to the angle between successive tangents. Sign changes of scalar monitors
+between two points are located by Illinois regula falsi on the arclength.
 """
 
 from __future__ import annotations
