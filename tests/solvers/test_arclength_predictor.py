@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from support.hb_systems import Duffing, TwoMassDuffing
-from thrustdyn.solvers.arclength import hermite_point, hermite_start, modified_start
+from thrustdyn.solvers.arclength import hermite_point, hermite_start
 from thrustdyn.solvers.continuation import frequency_response
 from thrustdyn.solvers.fourier import FourierBasis, default_n_samples
 from thrustdyn.solvers.harmonic_balance import HarmonicBalance, ScaledResidual
@@ -32,31 +32,6 @@ def test_hermite_start_on_the_hyperplane_and_closer_than_the_tangent_predictor(d
     hermite_error = np.linalg.norm(p - exact)
     assert tangent_error == pytest.approx(ds * ds / 2, rel=0.1)
     assert hermite_error < 0.1 * ds * tangent_error  # one order higher in ds
-
-
-def _circle_step(angle, ds):
-    # the unit circle's point on the hyperplane t·(y − z) = ds of the step from angle
-    return angle + math.asin(ds)
-
-
-@pytest.mark.parametrize("ds", [0.2, 0.1, 0.05])
-def test_modified_start_carries_the_last_steps_error_one_order_closer(ds):
-    # three equal steps on the unit circle: the second's Hermite start is the first's
-    # rotated (the same error, rotated by the step's angle), so the first's error moves it
-    # to within O(ds) of its own error
-    a0 = 0.0
-    a1 = _circle_step(a0, ds)
-    a2 = _circle_step(a1, ds)
-    a3 = _circle_step(a2, ds)
-    (z0, t0), (z1, t1), (z2, t2), (z3, _) = (_circle(a) for a in (a0, a1, a2, a3))
-    p2 = hermite_start(z0, t0, z1, t1, ds)
-    error = z2 - p2
-    p3 = hermite_start(z1, t1, z2, t2, ds)
-    m3 = modified_start(p3, t2, error)
-    assert abs(t2 @ (m3 - (z2 + ds * t2))) < 1e-15  # still on the step's hyperplane
-    hermite_error = np.linalg.norm(p3 - z3)
-    assert hermite_error == pytest.approx(np.linalg.norm(error), rel=1e-6)  # rotated copy
-    assert np.linalg.norm(m3 - z3) < 2.0 * ds * hermite_error
 
 
 def test_hermite_point_interpolates_its_ends_and_a_line():

@@ -140,43 +140,6 @@ def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.n
     return p
 
 
-def modified_start(start: np.ndarray, t: np.ndarray, error: np.ndarray) -> np.ndarray:
-    """The Hermite start moved by the last step's predictor error (Hamming's modifier).
-
-    On a smooth branch stepped with equal steps, the error e = z_conv − p of the Hermite
-    start p (:func:`hermite_start`, known exactly once the step's corrector converged)
-    changes little from one step to the next, as a predictor's local error does: on a
-    circle it is the same vector rotated by the step's angle, so moving the next start by
-    e leaves an error O(ds) times the Hermite start's own (Hamming, *J. ACM* 6, 1959: the
-    modifier of a predictor-corrector method). e's component along t is removed, so the
-    start stays on the step's hyperplane: only Newton's first iterate moves, the
-    hyperplane, hence the converged point, is unchanged.
-
-    Parameters
-    ----------
-    start : numpy.ndarray
-        The step's Hermite start, on its hyperplane (scaled).
-    t : numpy.ndarray
-        The step's unit tangent (the hyperplane's normal).
-    error : numpy.ndarray
-        The last step's z_conv − p (scaled), from a step of the same length whose Hermite
-        start came from a step of that length too.
-
-    Returns
-    -------
-    numpy.ndarray
-        The moved start, on the same hyperplane.
-    """
-    m = error - float(t @ error) * t
-    m += start
-    return m
-
-
-EQUAL_STEP_RTOL = 1e-9
-"""Arclength.run: steps whose lengths agree to this relative tolerance are equal for
-:func:`modified_start` (the step control repeats ds exactly at ds_max)."""
-
-
 @dataclass
 class ArclengthOptions:
     """Step control of the pseudo-arclength continuation (Allgower & Georg, *Introduction to
@@ -373,19 +336,11 @@ class Arclength:
         cos_corner = np.cos(deg_to_rad(CORNER_TURN_LIMIT * o.max_angle_deg))
         turn_rejected = None  # (ds, turn [rad]) of the last step rejected on its turn from z
         prev = None  # (z, t) of the point before z, reached by a regular step (hermite_start)
-        # (z − its Hermite start, the step's ds, the ds of the step before it) of the step
-        # that reached z: the modifier of the next Hermite start if all three steps are equal
-        last_error = None
         while len(br.y) < o.max_points:
             z_pred = z + ds * t
             ok, z_new, it, J = False, None, 0, None
-            hermite = None
             if prev is not None:
-                hermite = start = hermite_start(prev[0], prev[1], z, t, ds)
-                if (last_error is not None
-                        and abs(last_error[1] - ds) <= EQUAL_STEP_RTOL * ds
-                        and abs(last_error[2] - ds) <= EQUAL_STEP_RTOL * ds):
-                    start = modified_start(hermite, t, last_error[0])
+                start = hermite_start(prev[0], prev[1], z, t, ds)
                 ok, z_new, it, J = self.correct(z_pred, t, start=start)
             if not ok:
                 ok, z_new, it, J = self.correct(z_pred, t)
@@ -451,8 +406,6 @@ class Arclength:
                     br.message = msg
                     return br
             prev = None if crossed_corner is True else (z, t)
-            last_error = (None if crossed_corner is True or hermite is None
-                          else (z_new - hermite, ds, ds_accepted))
             z, t = z_new, t_new
             ds_accepted = ds
             turn_rejected = None
