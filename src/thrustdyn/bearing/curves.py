@@ -477,9 +477,7 @@ class BearingCurves:
             For positions outside the table or the float.
         """
         x = self._checked(x_m)
-        w_d, dw_d = self.direct.values("load_curve", x)
-        w_r, dw_r = self.reverse.values("load_curve", self.clearance_m - x)
-        return w_d - w_r, dw_d + dw_r
+        return self._net("load_curve", x, self.clearance_m - x, -1.0)
 
     def stiffness(self, x_m) -> np.ndarray:
         """Axial stiffness k(x) = −dF/dx.
@@ -510,9 +508,7 @@ class BearingCurves:
             C [N·s/m] and dC/dx [N·s/m²].
         """
         x = self._checked(x_m)
-        c_d, dc_d = self.direct.values("damping_curve", x)
-        c_r, dc_r = self.reverse.values("damping_curve", self.clearance_m - x)
-        return c_d + c_r, dc_d - dc_r
+        return self._net("damping_curve", x, self.clearance_m - x, 1.0)
 
     def force_and_damping(self, x_m) -> tuple[np.ndarray, ...]:
         """F, dF/dx, C, dC/dx in one evaluation (bearing/force_law.py): the numbers of
@@ -536,11 +532,15 @@ class BearingCurves:
         """
         x = self._checked(x_m)
         h = self.clearance_m - x
-        w_d, dw_d = self.direct.values("load_curve", x)
-        w_r, dw_r = self.reverse.values("load_curve", h)
-        c_d, dc_d = self.direct.values("damping_curve", x)
-        c_r, dc_r = self.reverse.values("damping_curve", h)
-        return w_d - w_r, dw_d + dw_r, c_d + c_r, dc_d - dc_r
+        return (*self._net("load_curve", x, h, -1.0), *self._net("damping_curve", x, h, 1.0))
+
+    def _net(self, curve: str, x: np.ndarray, h: np.ndarray, sign: float) -> tuple:
+        """One curve of both sides, the direct at x and the reverse at h = cl − x: the value
+        V_dir(x) + sign·V_rev(h) and its x-derivative V_dir'(x) − sign·V_rev'(h) (sign −1 for
+        the net force, +1 for the damping; a product by ±1 is exact)."""
+        v_d, dv_d = self.direct.values(curve, x)
+        v_r, dv_r = self.reverse.values(curve, h)
+        return v_d + sign * v_r, dv_d - sign * dv_r
 
     def force_jumps(self) -> tuple:
         """The jumps of F and C at each dry side's last node (module docstring), increasing.
