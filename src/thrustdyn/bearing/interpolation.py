@@ -119,11 +119,9 @@ class LogLogCurve:
         """
         s, log_s = _inside(self, s)
         i = np.searchsorted(self._inner, log_s, side="right")
-        t = log_s - np.take(self._breaks, i)
-        c3, c2, c1, c0 = np.take(self._coef, i, axis=1)  # as [:, i], in half the time
-        y = np.exp(((c3 * t + c2) * t + c1) * t + c0)
-        dy_ds = y / s * ((3.0 * c3 * t + 2.0 * c2) * t + c1)
-        return y, dy_ds
+        u, du = _cubic(self._breaks, self._coef, i, log_s)
+        y = np.exp(u)
+        return y, y / s * du
 
 
 def _joined(pieces, last: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -141,6 +139,19 @@ def _joined(pieces, last: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         breaks = np.asarray(pieces[0].x, dtype=float)
     coef = np.concatenate([np.asarray(p.c, dtype=float) for p in pieces], axis=1)
     return breaks, breaks[1:-1].copy(), coef
+
+
+def _cubic(breaks: np.ndarray, coef: np.ndarray, i: np.ndarray,
+           log_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A joined piecewise cubic (:func:`_joined`) and its slope at log_s, interval i of each.
+
+    u = ((c3·t + c2)·t + c1)·t + c0 and du/dlog s = (3c3·t + 2c2)·t + c1 with t = log s minus
+    the interval's breakpoint (Horner sums, value and slope in one pass); the coefficients are
+    gathered with ``np.take`` (as ``coef[:, i]``, in half the time).
+    """
+    t = log_s - np.take(breaks, i)
+    c3, c2, c1, c0 = np.take(coef, i, axis=1)
+    return ((c3 * t + c2) * t + c1) * t + c0, (3.0 * c3 * t + 2.0 * c2) * t + c1
 
 
 class SignedLogCurve:
@@ -226,10 +237,7 @@ class SignedLogCurve:
         s, log_s = _inside(self, s)
         # the pieces joined (_joined: right of a kink, that piece), value and slope in one pass
         i = np.searchsorted(self._inner, log_s, side="right")
-        t = log_s - np.take(self._breaks, i)
-        c3, c2, c1, c0 = np.take(self._coef, i, axis=1)
-        u = ((c3 * t + c2) * t + c1) * t + c0
-        du = (3.0 * c3 * t + 2.0 * c2) * t + c1
+        u, du = _cubic(self._breaks, self._coef, i, log_s)
         y = self.y_ref * np.sinh(u)
         return y, self.y_ref * np.cosh(u) * du / s
 
@@ -355,10 +363,9 @@ class LogLogBank:
         s = np.minimum(np.maximum(s, self.s_min), self.s_max)
         log_s = np.log(s)
         i = np.searchsorted(self._keys, log_s + self._shift, side="right") + self._offset
-        t = log_s - np.take(self._breaks, i)
-        c3, c2, c1, c0 = np.take(self._coef, i, axis=1)  # the same gather, in half the time
-        y = np.exp(((c3 * t + c2) * t + c1) * t + c0)
-        return y, y / s * ((3.0 * c3 * t + 2.0 * c2) * t + c1)
+        u, du = _cubic(self._breaks, self._coef, i, log_s)
+        y = np.exp(u)
+        return y, y / s * du
 
 
 def _inside(curve, s) -> tuple[np.ndarray, np.ndarray]:
