@@ -1065,36 +1065,31 @@ def _expm_2x2(X: np.ndarray) -> np.ndarray:
     delta2 = eta * eta + bc
     small = np.abs(delta2) < 1e-4
     real = (delta2 > 0.0) & ~small
-    if not (real.any() or small.any()):  # every step oscillatory (the usual monodromy):
-        # the cos/sin branch alone, the same operations as below where it is taken
-        r = np.sqrt(np.abs(delta2))
-        e = np.exp(mu)
-        sh = np.sin(r) / r
-        ch = np.cos(r)
-        out = np.empty(X.shape)
-        out[..., 0, 0] = e * (ch + sh * eta)
-        out[..., 1, 1] = e * (ch - sh * eta)
-        off = e * sh
-        out[..., 0, 1] = off * b
-        out[..., 1, 0] = off * c
-        return out
     r = np.sqrt(np.abs(delta2))
-    r_safe = np.where(small, 1.0, r)
-    # δ ± η for real δ (no cancellation); elsewhere unused
-    big = r + np.abs(eta)
-    tiny = np.where(real, bc, 0.0) / np.where(real, big, 1.0)
-    plus = np.where(eta >= 0.0, big, tiny)   # δ + η
-    minus = np.where(eta >= 0.0, tiny, big)  # δ − η
-    with np.errstate(over="ignore"):
-        ep = np.exp(np.where(real, mu + r, mu))
-        em = np.exp(np.where(real, mu - r, mu))
     e = np.exp(mu)
-    ch = np.where(small, 1.0 + delta2 / 2.0 + delta2 * delta2 / 24.0, np.cos(r))
-    sh = np.where(small, 1.0 + delta2 / 6.0 + delta2 * delta2 / 120.0, np.sin(r) / r_safe)
+    if not (real.any() or small.any()):  # every step oscillatory (the usual monodromy):
+        # the cos/sin branch alone
+        ch = np.cos(r)
+        sh = np.sin(r) / r
+        d00, d11, off = e * (ch + sh * eta), e * (ch - sh * eta), e * sh
+    else:
+        r_safe = np.where(small, 1.0, r)
+        # δ ± η for real δ (no cancellation); elsewhere unused
+        big = r + np.abs(eta)
+        tiny = np.where(real, bc, 0.0) / np.where(real, big, 1.0)
+        plus = np.where(eta >= 0.0, big, tiny)   # δ + η
+        minus = np.where(eta >= 0.0, tiny, big)  # δ − η
+        with np.errstate(over="ignore"):
+            ep = np.exp(np.where(real, mu + r, mu))
+            em = np.exp(np.where(real, mu - r, mu))
+        ch = np.where(small, 1.0 + delta2 / 2.0 + delta2 * delta2 / 24.0, np.cos(r))
+        sh = np.where(small, 1.0 + delta2 / 6.0 + delta2 * delta2 / 120.0, np.sin(r) / r_safe)
+        d00 = np.where(real, (plus * ep + minus * em) / (2.0 * r_safe), e * (ch + sh * eta))
+        d11 = np.where(real, (minus * ep + plus * em) / (2.0 * r_safe), e * (ch - sh * eta))
+        off = np.where(real, (ep - em) / (2.0 * r_safe), e * sh)  # e^μ·sinh δ/δ
     out = np.empty(X.shape)
-    out[..., 0, 0] = np.where(real, (plus * ep + minus * em) / (2.0 * r_safe), e * (ch + sh * eta))
-    out[..., 1, 1] = np.where(real, (minus * ep + plus * em) / (2.0 * r_safe), e * (ch - sh * eta))
-    off = np.where(real, (ep - em) / (2.0 * r_safe), e * sh)  # e^μ·sinh δ/δ
+    out[..., 0, 0] = d00
+    out[..., 1, 1] = d11
     out[..., 0, 1] = off * b
     out[..., 1, 0] = off * c
     return out
