@@ -401,6 +401,30 @@ def resolve_workers(workers: int | None, n_tasks: int | None = None) -> int:
     return n if n_tasks is None else max(1, min(n, int(n_tasks)))
 
 
+@contextlib.contextmanager
+def collection_paused():
+    """The garbage collector paused inside (restored on exit, as it was).
+
+    Importing the scientific stack allocates hundreds of thousands of objects that live as
+    long as the process; the collections they trigger meanwhile find no garbage and cost
+    12-15 % of the imports' CPU (measured on numpy, scipy, xarray, matplotlib, dask and
+    pydantic), on the critical path of a command's start-up.
+
+    Yields
+    ------
+    None
+    """
+    import gc
+
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
+
+
 class EarlyStartExecutor:
     """The executor of a ``--dask local:N`` LocalCluster that starts the cluster at its first
     submission, after handing that first task to one local process forked then: the task
@@ -450,7 +474,7 @@ class EarlyStartExecutor:
         """
         import concurrent.futures as cf
 
-        if self.local is not None or self.started:
+        if self.local is not None:  # not the first submission: the cluster's
             return self._cluster_executor().submit(fn, *args)
         self.local = process_pool(1)
         inner = self.local.submit(fn, *args)  # forks now, before the cluster's threads
@@ -1080,16 +1104,13 @@ def _local_cluster_pool(n: int, warm: Callable[[], None] | None,
         def start():
             import gc
 
-            enabled = gc.isenabled()
-            gc.disable()  # its modules live as long as the process: no collection in them
-            try:
+            # its modules live as long as the process: no collection in them, nor later
+            # (frozen, as studies.execution.warm_imports does with the tasks' modules)
+            with collection_paused():
                 import dask as _dask
                 from distributed import Client, LocalCluster
 
-                gc.freeze()  # nor later (as warm_imports does with the tasks' modules)
-            finally:
-                if enabled:
-                    gc.enable()
+                gc.freeze()
             opened.enter_context(_dask.config.set(config))
             cluster = opened.enter_context(LocalCluster(
                 n_workers=n, threads_per_worker=1, processes=True,

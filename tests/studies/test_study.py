@@ -350,7 +350,7 @@ def test_point_warnings_are_grouped_by_kind_with_their_ranges():
 def test_collection_paused_restores_the_collector_as_it_was():
     import gc
 
-    from thrustdyn.studies.execution import collection_paused
+    from thrustdyn.processes import collection_paused
 
     assert gc.isenabled()
     with pytest.raises(RuntimeError):

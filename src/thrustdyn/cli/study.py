@@ -49,7 +49,7 @@ def run_study_command(file, out, dask, workers, figures, json_output):
     import functools
     import time
 
-    from thrustdyn.studies.execution import collection_paused
+    from thrustdyn.processes import collection_paused
 
     freeze_at_exit()
     with collection_paused():  # the study's imports: no collection finds garbage in them

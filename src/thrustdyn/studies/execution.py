@@ -39,6 +39,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from thrustdyn.errors import InputError
+from thrustdyn.processes import collection_paused
 
 
 def shared_tables(study, pool, cache_dir=None, progress: bool = False) -> list[dict]:
@@ -140,30 +141,6 @@ def make_batches(indices, groups, n_workers: int, batch_points: int | None = Non
         sizes.append(count)
     order = sorted(range(len(batches)), key=lambda k: (-sizes[k], -len(batches[k]), k))
     return [batches[k] for k in order]
-
-
-@contextlib.contextmanager
-def collection_paused():
-    """The garbage collector paused inside (restored on exit, as it was).
-
-    Importing the scientific stack allocates hundreds of thousands of objects that live as
-    long as the process; the collections they trigger meanwhile find no garbage and cost
-    12-15 % of the imports' CPU (measured on numpy, scipy, xarray, matplotlib, dask and
-    pydantic), on the critical path of a command's start-up.
-
-    Yields
-    ------
-    None
-    """
-    import gc
-
-    enabled = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if enabled:
-            gc.enable()
 
 
 POINT_MODULES = (
