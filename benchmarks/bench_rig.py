@@ -67,11 +67,10 @@ def _command_cpu(src: Path, out: Path, cache: Path, quick: bool, stages: str | N
     import subprocess
     import sys
 
-    from bench_startup import command_env
+    from bench_startup import command_env, compile_sources
 
     env = command_env(src, cache)  # byte code cached, the sources compiled first, untimed
-    subprocess.run([sys.executable, "-m", "compileall", "-q", str(src / "thrustdyn")],
-                   env=env, check=True, stdout=subprocess.DEVNULL)
+    compile_sources(src, cache)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     argv = [sys.executable, "-m", "thrustdyn.cli.main", "run", "--case", "decamillo-rig",
             "--out", str(out)] + (["--quick"] if quick else []) + \

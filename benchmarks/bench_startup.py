@@ -47,6 +47,14 @@ def command_env(src: Path, cache_dir: Path, **extra: str) -> dict:
     return env
 
 
+def compile_sources(src: Path, cache_dir: Path) -> None:
+    """thrustdyn's byte code in ``src``, compiled (untimed) into its ``__pycache__`` folders
+    under :func:`command_env`, so the whole commands timed after it read it as an installed
+    package does (compileall skips the files already compiled)."""
+    subprocess.run([sys.executable, "-m", "compileall", "-q", str(Path(src) / "thrustdyn")],
+                   env=command_env(src, cache_dir), check=True, stdout=subprocess.DEVNULL)
+
+
 def child_cpu_seconds(argv: list[str], src: Path, cache_dir: Path) -> float:
     """User + system CPU seconds [s] of one `thrustdyn argv` in a fresh interpreter (byte code
     kept under ``cache_dir / "pycache"``)."""

@@ -143,9 +143,9 @@ def _command_env(cache: Path) -> dict:
 
 def _compile_sources(tmp: Path) -> None:
     """thrustdyn's byte code, once before the commands (:func:`_command_env`), untimed."""
-    subprocess.run([sys.executable, "-m", "compileall", "-q", str(SRC / "thrustdyn")],
-                   env=_command_env(tmp / "cache-compile"), check=True,
-                   stdout=subprocess.DEVNULL)
+    from bench_startup import compile_sources
+
+    compile_sources(SRC, tmp / "cache-compile")
 
 
 def _command(study_file: Path, tmp: Path, tag: str, args: list[str]) -> dict:
