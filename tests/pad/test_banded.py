@@ -80,14 +80,15 @@ def test_column_sweep_solves_the_sparse_system_without_reverse_circumferential_c
 
 
 def test_a_fine_grid_energy_solve_sweeps_columns_and_matches_the_band_lu(monkeypatch):
-    # the THD pad on a grid wide enough for the column sweep gives the band LU's answer
+    # the THD pad on a grid wide enough for the column sweep gives the band LU's answer (the
+    # sweep's threshold lowered to a 29 x 43 grid: the same code path, a cheaper test)
     import thrustdyn.pad.energy as energy
     from thrustdyn.pad import solve_pad_film
-    from thrustdyn.pad.banded import COLUMN_SWEEP_MIN_BAND
     from thrustdyn.units import celsius_to_kelvin, rpm_to_rad_s
 
     geometry, oil = build_pad_geometry("decamillo-1"), build_lubricant("ISO VG32")
-    n = COLUMN_SWEEP_MIN_BAND
+    n = 29
+    monkeypatch.setattr(energy, "COLUMN_SWEEP_MIN_BAND", n)
     options = PadSolverOptions(n_r=n, n_theta=n + 14)
     run = dict(speed_rad_s=rpm_to_rad_s(14000.0), inlet_temperature_K=celsius_to_kelvin(55.0))
     used = []
@@ -108,6 +109,24 @@ def test_a_fine_grid_energy_solve_sweeps_columns_and_matches_the_band_lu(monkeyp
     banded = solve_pad_film(geometry, oil, film_m=60e-6, options=options, **run)
     assert swept.load_N == pytest.approx(banded.load_N, rel=1e-11)
     np.testing.assert_allclose(swept.temperature_K, banded.temperature_K, rtol=1e-12)
+
+    # the real threshold: that grid's operator factored as the column band (afresh per energy
+    # solve, no reuse by defect correction), the same pad to the THD tolerance
+    monkeypatch.undo()
+    assert n < energy.COLUMN_SWEEP_MIN_BAND
+    used_band = []
+    real_band = energy.ColumnBandLU
+
+    def band_spy(*args):
+        used_band.append(True)
+        return real_band(*args)
+
+    monkeypatch.setattr(energy, "ColumnBandLU", band_spy)
+    column_band = solve_pad_film(geometry, oil, film_m=60e-6, options=options, **run)
+    assert used_band
+    assert column_band.load_N == pytest.approx(banded.load_N, rel=1e-9)
+    np.testing.assert_allclose(column_band.temperature_K, banded.temperature_K, rtol=0.0,
+                               atol=options.temperature_tolerance_K)
 
 
 @pytest.mark.parametrize("shape", [(21, 31), (6, 6), (28, 9)])

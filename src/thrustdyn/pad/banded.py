@@ -254,14 +254,15 @@ class ColumnBandLU:
         return _from_band_order(x, self.shape, True)
 
 
-COLUMN_SWEEP_MIN_BAND = 29
+COLUMN_SWEEP_MIN_BAND = 71
 """Radial node count n_r from which :class:`DownstreamColumnsLU` is cheaper than
-:class:`ColumnBandLU` for an upwind energy operator without reverse circumferential flow
-(factor and 4 solves, CPU on this project's machine under load, OpenBLAS on one thread: 0.19
-vs 0.67 ms at 21 × 31, 0.27 vs 0.77 ms at 25 × 37, 0.97 vs 0.90 ms at 29 × 43, 2.8 vs 1.4 ms
-at 41 × 61; the band of n_r sub-diagonals, whose LAPACK factor is blocked above 32 of them,
-against the column sweep's per-column call overhead). Both are direct solves of the same
-matrix (solutions equal to round-off)."""
+:class:`ColumnBandLU` for an upwind energy operator without reverse circumferential flow.
+Measured as one energy solve uses them (a factor and 7 solves, the deferred correction's
+count), CPU on this project's machine, load ~3, OpenBLAS on one thread: ColumnBandLU 0.19,
+0.50, 1.2, 2.0, 2.6-2.9, 4.1-4.8 ms at 21 × 31, 29 × 43, 41 × 61, 51 × 76, 61 × 91, 71 × 106
+against 0.84, 1.28, 1.9, 2.7, 3.3, 4.0 ms for the column sweep (its per-column calls cost
+~5 µs each whatever n_r; the band's two triangular sweeps, dtbsv, are O(n·n_r) in one call).
+Both are direct solves of the same matrix (solutions equal to round-off)."""
 
 
 class DownstreamColumnsLU:
