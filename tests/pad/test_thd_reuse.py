@@ -1,7 +1,8 @@
 """The THD coupling's shortcuts (an earlier sweep's upwind factor reused by defect correction,
 inexact inner Newton solves far from the fixed point, a chord first step, each sweep's first
 film predicted for the new viscosity, a film-driven solve's first temperature step from the
-heat balance) against the plain
+heat balance, sweeps with the shear heating taken implicitly, a warm start's rise scaled to
+the new film or load) against the plain
 method: fresh factors, exact Newton at every sweep. Same equations, so the same fields to the
 solver's tolerances."""
 
@@ -73,6 +74,7 @@ def test_thd_pad_equals_the_plain_coupling(mode, monkeypatch):
     monkeypatch.setattr(solver, "INNER_ENERGY_FRACTION", 1e-2)
     monkeypatch.setattr(solver, "_viscosity_predictor", lambda *args: None)
     monkeypatch.setattr(solver, "_balanced_temperature", lambda *args: None)
+    monkeypatch.setattr(solver, "implicit_heating_step", lambda solution, change, slope: change)
     plain = solve()
     # both stop within the THD tolerance (max|ΔT| <= 1e-6 K between sweeps), which moves a
     # film-driven load by ~β·1e-6 K ~ 3e-8 of itself (β ~ 0.03 /K, the viscosity's slope)
@@ -173,3 +175,95 @@ def test_the_default_grid_factors_each_energy_operator_afresh():
     assert cache.operator is None
     fresh = energy.solve_energy(grid, **inputs)
     np.testing.assert_array_equal(cached.temperature_K, fresh.temperature_K)
+
+
+def _upwind_matrix(operator):
+    """The upwind operator (diag, neg_r, pos_r, neg_t, pos_t) as a scipy sparse matrix, from
+    the formula of :func:`thrustdyn.pad.energy._apply_upwind`'s docstring."""
+    import scipy.sparse as sp
+
+    diag, neg_r, pos_r, neg_t, pos_t = operator
+    n_r, n_t = diag.shape
+    k = np.arange(n_r * n_t).reshape(n_r, n_t)
+    rows = [k, k[:-1, :], k[1:, :], k[:, :-1], k[:, 1:]]
+    cols = [k, k[1:, :], k[:-1, :], k[:, 1:], k[:, :-1]]
+    vals = [diag, -neg_r, -pos_r, -neg_t, -pos_t]
+    return sp.csc_matrix((np.concatenate([v.ravel() for v in vals]),
+                          (np.concatenate([r.ravel() for r in rows]),
+                           np.concatenate([c.ravel() for c in cols]))), shape=(k.size, k.size))
+
+
+def test_implicit_heating_step_solves_the_linearised_energy_equation():
+    """(A − D) x = A δ, against a sparse LU of the operator assembled by scipy (not by the
+    band factor the step uses), on a real film's energy operator."""
+    import scipy.sparse as sp
+    import scipy.sparse.linalg as spla
+
+    sol = solve_pad_film(GEO, OIL, film_m=60e-6, **RUN)
+    grid, inputs = _energy_inputs(sol)
+    en = energy.solve_energy(grid, **inputs)
+    rng = np.random.default_rng(11)
+    change = rng.standard_normal(grid.shape)
+    pb = solver._problem(GEO, OIL, None, RUN["speed_rad_s"], RUN["inlet_temperature_K"], 0.0,
+                         None, None)
+    state = solver._evaluate(pb, sol.film_pivot_m, sol.pitch_rad, sol.roll_rad, sol.temperature_K)
+    slope = solver._heating_slope(pb, state, en)
+    assert np.all(slope <= 0.0) and np.any(slope < 0.0)  # hotter oil, less shear heating
+    step = energy.implicit_heating_step(en, change, slope)
+    a = _upwind_matrix(en.upwind_operator)
+    expected = spla.splu(a - sp.diags(slope.ravel(), format="csc")).solve(a @ change.ravel())
+    np.testing.assert_allclose(step.ravel(), expected, rtol=1e-10,
+                               atol=1e-12 * np.abs(expected).max())
+
+
+def test_implicit_heating_sweeps_keep_the_fixed_point_in_fewer_sweeps(monkeypatch):
+    """A warm-started run of films (ratio 1.18, as a side table's) and a load-driven pad: the
+    sweeps with the heating implicit reach the plain sweeps' state (the step E(T) − T, under
+    the same balance and Anderson) to the THD tolerance, in fewer energy sweeps."""
+    sweeps = []
+    original_energy = solver._energy
+
+    def counted(*args, **kwargs):
+        sweeps[-1] += 1
+        return original_energy(*args, **kwargs)
+
+    def run():
+        sweeps.append(0)
+        out, guess = [], None
+        for film in 40e-6 * 1.18 ** np.arange(3):
+            guess = solve_pad_film(GEO, OIL, film_m=film, initial_guess=guess, **RUN)
+            out.append(guess)
+        out.append(solve_pad_load(GEO, OIL, load_N=10e3 / GEO.n_pads, **RUN))
+        return out
+
+    monkeypatch.setattr(solver, "_energy", counted)
+    fast = run()
+    monkeypatch.setattr(solver, "implicit_heating_step", lambda solution, change, slope: change)
+    plain = run()
+    assert sweeps[0] < sweeps[1]
+    for a, b in zip(fast, plain):
+        assert a.load_N == pytest.approx(b.load_N, rel=3e-8)
+        assert a.pitch_rad == pytest.approx(b.pitch_rad, rel=3e-8)
+        np.testing.assert_allclose(a.temperature_K, b.temperature_K, rtol=0, atol=3e-6)
+
+
+@pytest.mark.parametrize("mode, start, neighbour", [
+    ("tilt", 30e-6, 30e-6 * 1.18), ("tilt", 20e-6, 20e-6 / 1.18),
+    ("load", 1000.0, 1500.0), ("load", 3000.0, 2000.0)])
+def test_warm_start_rise_scaled_to_the_film_or_load_is_near_the_answer(mode, start, neighbour):
+    """The first field of a solve warm-started from a neighbouring film (rise ∝ μ/h², the
+    viscosity balanced) or load (rise ∝ W) against that solve's converged field (not produced
+    by the start): several times closer than the neighbour's own field."""
+    pb = solver._problem(GEO, OIL, None, RUN["speed_rad_s"], RUN["inlet_temperature_K"], 0.0,
+                         None, None)
+    if mode == "tilt":
+        guess = solve_pad_film(GEO, OIL, film_m=start, **RUN)
+        answer = solve_pad_film(GEO, OIL, film_m=neighbour, **RUN)
+        first = solver._warm_start_temperature(pb, mode, neighbour, None, guess)
+    else:
+        guess = solve_pad_load(GEO, OIL, load_N=start, **RUN)
+        answer = solve_pad_load(GEO, OIL, load_N=neighbour, **RUN)
+        first = solver._warm_start_temperature(pb, mode, None, neighbour, guess)
+    error = np.max(np.abs(first - answer.temperature_K))
+    assert error < 0.2 * np.max(np.abs(guess.temperature_K - answer.temperature_K))
+    assert first.min() >= RUN["inlet_temperature_K"]

@@ -21,7 +21,7 @@ wall heat transfer α(T − T_wall), ∫Φ dA minus the heat given to the walls)
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.sparse as sp
@@ -56,6 +56,9 @@ class EnergySolution:
         Inflow temperature at the leading edge and mixed trailing-edge outflow temperature [K].
     wall_heat_W : float
         Heat given to pad and collar, Σ α A (T − T_wall) [W] (0 when adiabatic).
+    upwind_operator : tuple of numpy.ndarray, optional
+        The solve's first-order upwind operator (diag, neg_r, pos_r, neg_t, pos_t) [m³/s]
+        (:func:`implicit_heating_step`).
     """
     temperature_K: np.ndarray
     fill_fraction: np.ndarray
@@ -68,6 +71,7 @@ class EnergySolution:
     leading_edge_temperature_K: float
     trailing_temperature_K: float
     wall_heat_W: float = 0.0  # conducted to pad and collar (0 when adiabatic)
+    upwind_operator: tuple | None = field(default=None, repr=False)
 
 
 def pressure_gradient(grid: PadGrid, p: np.ndarray):
@@ -605,4 +609,38 @@ def solve_energy(
         trailing_outflow_m3_s=te_flow,
         leading_edge_temperature_K=float(t_le),
         trailing_temperature_K=trailing_mix(temperature),
+        upwind_operator=operator,
     )
+
+
+def implicit_heating_step(solution: EnergySolution, change: np.ndarray,
+                          source_slope: np.ndarray) -> np.ndarray:
+    """(A − D)⁻¹ A·δ: a THD sweep's temperature change δ = E(T) − T with the heating's
+    dependence on the film temperature taken implicitly.
+
+    A is the first-order upwind operator of the energy solve ``solution`` (the oil's transport)
+    and D = ∂s/∂T <= 0 the derivative of each node's heat source s = φΦA/(ρc_p) with its own
+    temperature (``source_slope`` [m³/s]; the shear heating's, C_f μU²/h through μ(T), at
+    frozen film and flow). A·δ is the energy equation's residual at T (up to the second-order
+    correction), and (A − D)⁻¹ solves its linearisation with the source's local feedback:
+    the Newton step of the fixed point T = E(T) with the Jacobian approximated by A⁻¹D. The
+    fixed point is unchanged (the step vanishes with δ); only the iteration towards it.
+
+    Parameters
+    ----------
+    solution : EnergySolution
+        The energy solve at T (its ``upwind_operator``).
+    change : numpy.ndarray
+        δ = E(T) − T [K], (n_r, n_θ).
+    source_slope : numpy.ndarray
+        D = ∂s/∂T [m³/s], (n_r, n_θ), <= 0 (a larger diagonal: a stable step).
+
+    Returns
+    -------
+    numpy.ndarray
+        The step [K], (n_r, n_θ).
+    """
+    diag, neg_r, pos_r, neg_t, pos_t = solution.upwind_operator
+    residual = _apply_upwind(solution.upwind_operator, change)
+    lu = _upwind_factor(diag - source_slope, neg_r, pos_r, neg_t, pos_t)
+    return lu.solve(residual.ravel()).reshape(change.shape)

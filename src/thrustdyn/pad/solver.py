@@ -30,7 +30,7 @@ from thrustdyn.pad.cavitation import (
     solve_mass_conserving, wetted_arc_rad,
 )
 from thrustdyn.pad.energy import (
-    EnergySolution, UpwindFactorCache, collar_shear_power, solve_energy,
+    EnergySolution, UpwindFactorCache, collar_shear_power, implicit_heating_step, solve_energy,
 )
 from thrustdyn.pad.geometry import PadGeometry
 from thrustdyn.pad.grid import PadGrid, pad_grid
@@ -674,6 +674,14 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
     """Energy fixed point T -> E(equilibrium at μ(T)), Anderson-accelerated, around a Newton
     equilibrium (tilt / load) converged at frozen viscosity. Returns (state, energy, iterations).
 
+    Each sweep's step: a film-driven sweep's balanced map (:func:`_balanced_temperature`)
+    until its change is below IMPLICIT_HEATING_BELOW_K, then (and a load-driven sweep's from
+    the first) the change with the shear heating's viscosity feedback taken implicitly
+    (:func:`thrustdyn.pad.energy.implicit_heating_step`, a Newton step on the fixed point
+    with the local part of its Jacobian); converged when max|E(T) − T| <= the temperature
+    tolerance, whatever the path. A warm start's first field is the neighbour's rise scaled
+    to this film or load (:func:`_warm_start_temperature`).
+
     ``bath`` (a :class:`thrustdyn.pad.housing.HousingBalance`): the inlet temperature is one
     more unknown of the fixed point, the bath of a flooded housing, T_b -> T_b + step(T_b, P)
     (``bath.bath_step_K``) mixed with the field by the same Anderson step; converged when the
@@ -687,10 +695,12 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
     else:
         temperature = np.full(pb.grid.shape, pb.inlet_temperature_K)
     contact = rows = None
+    warm = False  # a thermal warm start: its first sweep's Newton exact
     if guess is not None:  # warm start from a neighbouring solution (same grid)
         contact = guess.cavitated
         if pb.thermal and guess.thermal:
-            temperature = np.maximum(guess.temperature_K, pb.inlet_temperature_K)
+            temperature = _warm_start_temperature(pb, mode, hp, load_N, guess)
+            warm = True
     total = 0
     mixer = Anderson(depth=5)
     t_floor = _temperature_floor_K(pb)
@@ -698,13 +708,18 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
     jacobian = previous = None
     coupled = False  # whether the bath is in the fixed point yet
     factors = UpwindFactorCache()
+    implicit = False  # whether the sweeps take the heating implicitly (from the first, load-driven)
     for _ in range(o.max_coupling_iterations):
         # inexact inner solves: the equilibrium and the deferred correction only need to beat
         # the outer change (a film residual of INNER_SLACK_PER_K per kelvin of the last sweep's
         # change, an energy error of INNER_ENERGY_FRACTION of it); exact once the change is
-        # small, so that the state returned meets the tolerances
-        allowed = INNER_SLACK_FIRST if math.isinf(d_temp) else min(INNER_SLACK_PER_K * d_temp,
-                                                                   INNER_SLACK_FIRST)
+        # small, so that the state returned meets the tolerances; a warm start's first sweep
+        # exact (its field is near the fixed point: a loose equilibrium would be the first
+        # sweep's largest error)
+        if math.isinf(d_temp):
+            allowed = 0.0 if warm else INNER_SLACK_FIRST
+        else:
+            allowed = min(INNER_SLACK_PER_K * d_temp, INNER_SLACK_FIRST)
         slack = allowed / float(np.max(unk.tolerances())) if pb.thermal else 1.0
         if not slack >= INNER_SLACK_MIN:  # nearly there: an exact Newton now saves a last sweep
             slack = 1.0
@@ -724,10 +739,19 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
             if d_temp <= o.temperature_tolerance_K and converged and (
                     bath is None or bath.converged(pb.inlet_temperature_K, energy.power_loss_W)):
                 return (state, energy, total) if bath is None else (state, energy, total, pb)
-            # a film-driven sweep: the fixed point of the balanced map (the same fixed point)
-            target = _balanced_temperature(pb, temperature, energy.temperature_K) if (
-                mode != "load") else None
-            proposal = mixer.step(temperature, change if target is None else target - temperature)
+            if not implicit and bath is None and (
+                    mode == "load" or d_temp <= IMPLICIT_HEATING_BELOW_K):
+                implicit = True  # from here on the sweeps take the heating implicitly
+                if mode != "load":
+                    mixer.reset()  # another map: a fresh history
+            if implicit:
+                target = None
+                step = implicit_heating_step(energy, change, _heating_slope(pb, state, energy))
+            else:  # a film-driven sweep: the fixed point of the balanced map (the same one)
+                target = _balanced_temperature(pb, temperature, energy.temperature_K) if (
+                    mode != "load") else None
+                step = change if target is None else target - temperature
+            proposal = mixer.step(temperature, step)
             proposal = np.maximum(proposal, t_floor)
         else:
             t_b = pb.inlet_temperature_K
@@ -778,6 +802,53 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
         f"pad {mode} THD coupling", d_temp, o.temperature_tolerance_K, o.max_coupling_iterations,
         "max temperature change [K] between energy sweeps",
     )
+
+
+IMPLICIT_HEATING_BELOW_K = 10.0
+"""Largest max|ΔT| of a film-driven THD sweep [K] from which the next sweeps take the heating
+implicitly (:func:`thrustdyn.pad.energy.implicit_heating_step`) instead of the balanced map
+(:func:`_balanced_temperature`, whose scalar root of the film's heat balance carries a cold
+start, hundreds of kelvins off, to the fixed point's neighbourhood). Load-driven sweeps take it
+from the first (at a given load the mean rise hardly depends on the viscosity: no balance). A
+choice of path only: the fixed point and its tolerance are the same."""
+
+
+def _warm_start_temperature(pb: _Problem, mode: str, hp: float, load_N: float | None,
+                            guess) -> np.ndarray:
+    """The first temperature field of a THD solve warm-started from ``guess`` [K]: the
+    neighbouring solution's rise above its inlet scaled to this film or load, on this inlet.
+
+    An isoviscous pad is self-similar in its film (free tilt): p ∝ μUL/h², the dissipation
+    ∝ μU²/h and the flow ∝ Uh, so the rise R ∝ μ/h² at a given pivot film and R ∝ W at a given
+    load (W ∝ μUL³/h²). Load-driven: R·W/W_guess. Film-driven (free tilt): R·(h_guess/h)²
+    with the viscosity's response to the new level balanced (:func:`_balanced_temperature`:
+    rise scale s = (h_guess/h)²·μ(T_in + s R̄)/μ(T̄_guess)). Frozen tilts and other warm starts
+    (a state's fields, the same point): the guess's field itself. Never below the inlet. Only
+    the start: the fixed point is the same."""
+    t_in = pb.inlet_temperature_K
+    temperature = guess.temperature_K
+    if isinstance(guess, PadSolution) and mode != "frozen":
+        rise = guess.temperature_K - guess.inlet_temperature_K
+        if mode == "load":
+            if guess.load_N > 0.0:
+                temperature = t_in + rise * (load_N / guess.load_N)
+        else:
+            scaled = _balanced_temperature(
+                pb, guess.temperature_K, t_in + rise * (guess.film_pivot_m / hp) ** 2)
+            if scaled is not None:
+                temperature = scaled
+    return np.maximum(temperature, t_in)
+
+
+def _heating_slope(pb: _Problem, st: _State, en: EnergySolution) -> np.ndarray:
+    """D = ∂s/∂T <= 0 of each node's heat source s = φΦA/(ρc_p) through its shear heating
+    φ C_f μ(T) U²/h (U = Ωr), at frozen film, pressure and flow [m³/s]
+    (:func:`thrustdyn.pad.energy.implicit_heating_step`)."""
+    g = pb.grid
+    slope = pb.lubricant.viscosity_temperature_slope(st.temperature_K)  # d ln μ/dT [1/K]
+    u = pb.speed_rad_s * g.r2d
+    return (en.fill_fraction * st.shear_factor * st.viscosity_Pa_s * u**2 / st.film_m * slope
+            * (g.area_m2 / pb.rho_cp))
 
 
 def _safeguarded_balanced_step(temperature, proposal, target, cap_K: float, mixer: Anderson,
