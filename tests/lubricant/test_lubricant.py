@@ -79,6 +79,28 @@ def test_viscosity_point_equals_the_array_laws(t_C):
     assert slope == pytest.approx(float(fd), rel=1e-6)
 
 
+def test_viscosity_and_slope_equal_the_separate_laws():
+    # one evaluation for a field: the numbers of dynamic_viscosity_Pa_s and
+    # viscosity_temperature_slope (bit for bit), the slope against a central difference of ln μ
+    oil = build_lubricant("ISO VG32")
+    t = celsius_to_kelvin(np.array([[20.0, 55.0], [120.0, 300.0]]))
+    mu, slope = oil.viscosity_and_slope(t)
+    assert mu.shape == slope.shape == t.shape
+    np.testing.assert_array_equal(mu, oil.dynamic_viscosity_Pa_s(t))
+    np.testing.assert_array_equal(slope, oil.viscosity_temperature_slope(t))
+    d = 1e-3
+    fd = (np.log(oil.dynamic_viscosity_Pa_s(t + d)) - np.log(oil.dynamic_viscosity_Pa_s(t - d))) / (2 * d)
+    np.testing.assert_allclose(slope, fd, rtol=1e-6)
+    iso = Lubricant(name="isoviscous", nu1_cSt=32.0, nu2_cSt=5.4, constant_viscosity_Pa_s=0.0155)
+    mu, slope = iso.viscosity_and_slope(t)
+    np.testing.assert_array_equal(mu, np.full(t.shape, 0.0155))
+    np.testing.assert_array_equal(slope, np.zeros(t.shape))
+    with pytest.raises(InputError, match="temperature_K"):
+        oil.viscosity_and_slope(np.array([330.0, -1.0]))
+    with pytest.raises(InputError, match="density law"):
+        oil.viscosity_and_slope(np.array([330.0, 5000.0]))
+
+
 def test_viscosity_point_constant_oil_and_errors():
     iso = Lubricant(name="isoviscous", nu1_cSt=32.0, nu2_cSt=5.4, constant_viscosity_Pa_s=0.0155)
     assert iso.viscosity_point(330.0) == (0.0155, 0.0)

@@ -207,7 +207,7 @@ def test_implicit_heating_step_solves_the_linearised_energy_equation():
     pb = solver._problem(GEO, OIL, None, RUN["speed_rad_s"], RUN["inlet_temperature_K"], 0.0,
                          None, None)
     state = solver._evaluate(pb, sol.film_pivot_m, sol.pitch_rad, sol.roll_rad, sol.temperature_K)
-    slope = solver._heating_slope(pb, state, en)
+    slope = solver._heating_slope(pb, state, en, OIL.viscosity_temperature_slope(sol.temperature_K))
     assert np.all(slope <= 0.0) and np.any(slope < 0.0)  # hotter oil, less shear heating
     step = energy.implicit_heating_step(en, change, slope)
     a = _upwind_matrix(en.upwind_operator)

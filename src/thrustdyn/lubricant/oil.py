@@ -16,6 +16,7 @@ from thrustdyn.lubricant.walther import (
     walther_dlog_nu_dT,
     walther_kinematic_viscosity_cSt,
     walther_point,
+    walther_viscosity_and_slope,
 )
 from thrustdyn.units import celsius_to_kelvin, cst_to_m2_s, kelvin_to_celsius
 
@@ -306,6 +307,38 @@ class Lubricant(_Validated):
         a, b = self.walther_AB
         rho_slope = -self.density_15C_kg_m3 * self.density_coefficient_per_K / self.density_kg_m3(t)
         return walther_dlog_nu_dT(t, a, b) + rho_slope
+
+    def viscosity_and_slope(self, temperature_K):
+        """μ(T) and d ln μ/dT from one evaluation of the laws: the numbers of
+        :meth:`dynamic_viscosity_Pa_s` and :meth:`viscosity_temperature_slope` (a THD sweep
+        needs both at one temperature field).
+
+        Parameters
+        ----------
+        temperature_K : float or array_like
+            Temperature T [K], finite and > 0.
+
+        Returns
+        -------
+        viscosity_Pa_s, slope_per_K : numpy.ndarray
+            μ [Pa·s] and d ln μ/dT [1/K] (0 at constant viscosity), of the shape of
+            ``temperature_K``.
+
+        Raises
+        ------
+        InputError
+            As :meth:`dynamic_viscosity_Pa_s`.
+        """
+        t = _checked_temperature(temperature_K)
+        if self.constant_viscosity_Pa_s is not None:
+            return self.dynamic_viscosity_Pa_s(t), np.zeros_like(t)
+        rho = self.density_kg_m3(t)
+        if np.any(rho <= 0.0):
+            raise InputError("temperature_K", float(np.max(t)), "beyond the range of the density law")
+        a, b = self.walther_AB
+        nu_cst, dlog_nu = walther_viscosity_and_slope(t, a, b)
+        rho_slope = -self.density_15C_kg_m3 * self.density_coefficient_per_K / rho
+        return cst_to_m2_s(nu_cst) * rho, dlog_nu + rho_slope
 
     def specific_heat(self, temperature_K=None) -> float:
         """Specific heat c_p (constant).

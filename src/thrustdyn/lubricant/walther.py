@@ -111,3 +111,29 @@ def walther_point(temperature_K: float, a: float, b: float) -> tuple[float, floa
         return math.inf, -math.inf
     nu = nu_shift - WALTHER_SHIFT_CST
     return nu, nu_shift * math.log(10.0) * (-b * z / temperature_K) / nu
+
+
+def walther_viscosity_and_slope(temperature_K, a: float, b: float):
+    """ν and d ln ν/dT of the Walther law from one evaluation: the numbers of
+    :func:`walther_kinematic_viscosity_cSt` and :func:`walther_dlog_nu_dT` (the same
+    expressions, sharing z = log10(ν + 0.7) and ν + 0.7).
+
+    Parameters
+    ----------
+    temperature_K : float or array_like
+        Temperature T [K].
+    a, b : float
+        Walther constants.
+
+    Returns
+    -------
+    nu_cSt, dlog_nu_dT : numpy.ndarray
+        ν [cSt] (inf far below the law's range) and d ln ν/dT [1/K].
+    """
+    t = np.asarray(temperature_K, dtype=float)
+    z = 10.0 ** (a - b * np.log10(t))  # log10(nu + 0.7)
+    with np.errstate(over="ignore"):  # far below the law's range: ν = inf, refused by callers
+        nu_shift = 10.0**z
+    nu = nu_shift - WALTHER_SHIFT_CST
+    with np.errstate(invalid="ignore"):
+        return nu, nu_shift * np.log(10.0) * (-b * z / t) / nu

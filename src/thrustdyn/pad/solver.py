@@ -723,8 +723,11 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
         slack = allowed / float(np.max(unk.tolerances())) if pb.thermal else 1.0
         if not slack >= INNER_SLACK_MIN:  # nearly there: an exact Newton now saves a last sweep
             slack = 1.0
+        viscosity = slope = None
+        if pb.thermal:  # μ(T) and its slope (the implicit heating's) from one evaluation
+            viscosity, slope = pb.lubricant.viscosity_and_slope(temperature)
         state, z, n, jacobian, converged = _newton(pb, unk, z, temperature, contact, slack, jacobian,
-                                                   rows, previous)
+                                                   rows, previous, viscosity)
         previous = state
         total += n
         contact, rows = state.reynolds_solution.contact, _starved_rows(state)
@@ -746,7 +749,8 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
                     mixer.reset()  # another map: a fresh history
             if implicit:
                 target = None
-                step = implicit_heating_step(energy, change, _heating_slope(pb, state, energy))
+                step = implicit_heating_step(energy, change,
+                                             _heating_slope(pb, state, energy, slope))
             else:  # a film-driven sweep: the fixed point of the balanced map (the same one)
                 target = _balanced_temperature(pb, temperature, energy.temperature_K) if (
                     mode != "load") else None
@@ -840,12 +844,12 @@ def _warm_start_temperature(pb: _Problem, mode: str, hp: float, load_N: float | 
     return np.maximum(temperature, t_in)
 
 
-def _heating_slope(pb: _Problem, st: _State, en: EnergySolution) -> np.ndarray:
+def _heating_slope(pb: _Problem, st: _State, en: EnergySolution, slope) -> np.ndarray:
     """D = ∂s/∂T <= 0 of each node's heat source s = φΦA/(ρc_p) through its shear heating
     φ C_f μ(T) U²/h (U = Ωr), at frozen film, pressure and flow [m³/s]
-    (:func:`thrustdyn.pad.energy.implicit_heating_step`)."""
+    (:func:`thrustdyn.pad.energy.implicit_heating_step`); ``slope``: d ln μ/dT [1/K] at the
+    state's temperature field."""
     g = pb.grid
-    slope = pb.lubricant.viscosity_temperature_slope(st.temperature_K)  # d ln μ/dT [1/K]
     u = pb.speed_rad_s * g.r2d
     return (en.fill_fraction * st.shear_factor * st.viscosity_Pa_s * u**2 / st.film_m * slope
             * (g.area_m2 / pb.rho_cp))
@@ -873,7 +877,7 @@ def _safeguarded_balanced_step(temperature, proposal, target, cap_K: float, mixe
 
 
 def _newton(pb: _Problem, unk: _Unknowns, z, temperature, contact, slack=1.0, jacobian=None,
-            rows=None, previous=None):
+            rows=None, previous=None, viscosity_Pa_s=None):
     """Newton on the scaled unknowns at frozen viscosity. Returns (state, z, iterations,
     jacobian, converged).
 
@@ -884,9 +888,11 @@ def _newton(pb: _Problem, unk: _Unknowns, z, temperature, contact, slack=1.0, ja
     step is Newton's, with the exact Jacobian of its state. ``contact``, ``rows``: warm starts
     of the film's active sets (each later film starts from the last one's). ``previous``: the
     state the last sweep's Newton ended on (at z, the previous temperature field); with the
-    ``jacobian`` its first film is predicted for this field (``_viscosity_predictor``)."""
+    ``jacobian`` its first film is predicted for this field (``_viscosity_predictor``).
+    ``viscosity_Pa_s``: μ(temperature) [Pa·s] when already evaluated."""
     o = pb.options
-    mu = _viscosity(pb, temperature)
+    mu = _viscosity(pb, temperature) if viscosity_Pa_s is None else np.broadcast_to(
+        viscosity_Pa_s, pb.grid.shape)
     if unk.mode == "frozen":
         return _evaluate(pb, *unk.physical(z), temperature, contact, mu, rows), z, 1, None, True
     predicted = _viscosity_predictor(pb, unk, z, previous, jacobian, mu)
