@@ -147,3 +147,38 @@ def test_the_program_resumes_the_collector_when_a_command_runs():
     assert probe.startswith("True")
     _, probe = _program(["--help"])  # no command ran: the process ends with it paused
     assert probe.startswith("False")
+
+
+_END_PROBE = """
+import atexit, sys
+from thrustdyn.cli.startup import run_program, skip_teardown
+
+class Teardown:
+    def __del__(self):  # runs in the interpreter's teardown of this module's globals
+        sys.stderr.write("teardown\\n")
+
+kept = Teardown()
+
+def app():
+    atexit.register(lambda: sys.stderr.write("hook\\n"))
+    if sys.argv[1] == "skip":
+        skip_teardown()
+    sys.stdout.write("out")  # unflushed: the end flushes it
+    raise SystemExit(int(sys.argv[2]))
+
+run_program(app)
+"""
+
+
+@pytest.mark.parametrize("skip", [True, False])
+def test_the_program_ends_without_teardown_when_its_command_asks(skip):
+    # skip_teardown (the study command): the command's exit hooks run, its output is
+    # flushed, its status kept, and the interpreter's teardown is skipped; otherwise the
+    # usual end, the teardown included
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
+        [str(SRC), *filter(None, [os.environ.get("PYTHONPATH")])]))
+    done = subprocess.run([sys.executable, "-c", _END_PROBE, "skip" if skip else "keep", "3"],
+                          capture_output=True, text=True, env=env)
+    assert done.returncode == 3 and done.stdout == "out"
+    assert "hook" in done.stderr
+    assert ("teardown" in done.stderr) is not skip

@@ -89,6 +89,8 @@ def program_app(argv) -> typer.Typer:
 if __name__ == "__main__":  # pragma: no cover
     import sys
 
-    program_app(sys.argv[1:])()
+    from thrustdyn.cli.startup import run_program
+
+    run_program(program_app(sys.argv[1:]))
 else:
     app = build_app()

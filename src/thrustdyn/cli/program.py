@@ -8,9 +8,9 @@ def main() -> None:
     """Run the ``thrustdyn`` program on ``sys.argv``."""
     import sys
 
-    from thrustdyn.cli.startup import pause_collector
+    from thrustdyn.cli.startup import pause_collector, run_program
 
     pause_collector()
     from thrustdyn.cli.main import program_app
 
-    program_app(sys.argv[1:])()
+    run_program(program_app(sys.argv[1:]))

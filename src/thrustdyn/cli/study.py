@@ -15,6 +15,7 @@ import typer
 from thrustdyn.cli.common import (
     JSON_OPTION, STRICT_OPTION, check_out, conclude, folder_option, emit_json, progress_enabled, run_guarded,
 )
+from thrustdyn.cli.startup import skip_teardown
 
 FAILED_POINTS_EXIT = 3
 """Exit status of a study in which a point failed (without ``--allow-failures``)."""
@@ -379,5 +380,8 @@ def register(app: typer.Typer) -> None:
         failures, study.nc failed) and makes the exit status 3 (--strict: 2) unless
         --allow-failures."""
         result = run_guarded(run_study_command, file, out, dask, workers, figures, json_output)
+        # its records, study.nc and figures are written and closed, its pool and cluster
+        # closed: the program ends without the interpreter's teardown (cli.startup)
+        skip_teardown()
         conclude(result["warnings"], strict)
         conclude_failures(result, strict, allow_failures)
