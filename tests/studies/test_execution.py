@@ -8,6 +8,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 SRC = Path(__file__).resolve().parents[2] / "src"
 
 PROBE = r'''
@@ -77,3 +79,31 @@ def test_the_warm_imports_are_frozen_out_of_later_collections():
     found = json.loads(done.stdout.strip().splitlines()[-1])
     assert found["before"] == 0 and found["frozen"] > 100_000
     assert found["tracked"] < found["frozen"] / 100
+
+
+STUDY_PROBE = r'''
+import json, sys, tomllib
+from thrustdyn.studies.results import run_study
+from thrustdyn.studies.study_file import parse_study
+
+study = parse_study(tomllib.loads(sys.argv[1]), "dask-probe")
+result = run_study(study, sys.argv[2], workers=1, cache_dir=sys.argv[3])
+print(json.dumps({"dask.array": "dask.array" in sys.modules,
+                  "netcdf": result["netcdf"] is not None,
+                  "outputs": sorted(result["ranges"])}))
+'''
+
+
+def test_a_study_s_dataset_imports_no_dask_array(tmp_path):
+    """A study's Dataset holds no Dask array: building and writing it (study.nc) defers
+    xarray's Dask-array check (``netcdf.defer_dask_probe``, as the main job does), so a study
+    imports no ``dask.array`` where Dask is installed (0.3 s of CPU)."""
+    pytest.importorskip("dask.array")
+    env = dict(os.environ, PYTHONPATH=str(SRC), MPLBACKEND="Agg",
+               THRUSTDYN_CACHE_DIR=str(tmp_path / "cache"))
+    done = subprocess.run([sys.executable, "-c", STUDY_PROBE, STUDY, str(tmp_path / "out"),
+                           str(tmp_path / "cache")],
+                          env=env, check=True, capture_output=True, text=True)
+    found = json.loads(done.stdout.strip().splitlines()[-1])
+    assert found == {"dask.array": False, "netcdf": True,
+                     "outputs": ["crest_amplitude_um", "natural_frequency_Hz"]}

@@ -346,22 +346,20 @@ def group_point_warnings(records: list[dict], n_points: int) -> list[str]:
 def import_dataset_modules(tail=None) -> None:
     """Import the modules the study's Dataset needs, then run ``tail``.
 
-    xarray, and ``dask.array`` where Dask is installed (the Dataset's construction asks
-    xarray whether its arrays are Dask arrays, which imports it). A study's points need
-    neither, so its client imports them while the tasks run (:func:`run_study` passes this
-    as the run's ``tail``), not before the first task.
+    xarray, its Dask-array check deferred (:func:`thrustdyn.netcdf.defer_dask_probe`: a
+    study's Dataset holds no Dask array, so building it need not import ``dask.array``, 0.3 s
+    of CPU, as in the main job). A study's points need neither, so its client imports them
+    while the tasks run (:func:`run_study` passes this as the run's ``tail``), not before the
+    first task.
 
     Parameters
     ----------
     tail : callable, optional
         More of the caller's work after the run (e.g. importing its figures' modules).
     """
-    import xarray  # noqa: F401
+    from thrustdyn.netcdf import defer_dask_probe
 
-    try:
-        import dask.array  # noqa: F401
-    except ImportError:
-        pass
+    defer_dask_probe()  # imports xarray
     if tail is not None:
         tail()
 
@@ -424,8 +422,9 @@ def run_study(study, out: str | Path, *, dask: str | None = None, workers: int |
     result.update(failed_points=len(failures), succeeded_points=len(run.records) - len(failures),
                   failures=failures)
     if len(run.records) == study.n_points:
-        from thrustdyn.netcdf import warnings_attrs
+        from thrustdyn.netcdf import defer_dask_probe, warnings_attrs
 
+        defer_dask_probe()  # no Dask array in a study's Dataset (done already by the tail)
         ds = study_dataset(study, run.records).assign_attrs(**warnings_attrs(result["warnings"]))
         out.mkdir(parents=True, exist_ok=True)
         result["netcdf"] = str(save_dataset(ds, out / "study.nc"))
