@@ -48,7 +48,6 @@ def resume_collector() -> None:
         gc.enable()
 
 
-
 def skip_teardown() -> None:
     """Ask the program to end without the interpreter's teardown once this command has
     returned (its exit hooks still run, its standard streams are flushed): for a command
