@@ -3,6 +3,7 @@ savefig, which lays the figure out twice and places the axes titles itself (also
 has to clear an offset text or a top axis), at the stated size and resolution; the figure
 closed."""
 
+from pathlib import Path
 from types import SimpleNamespace
 
 import matplotlib.pyplot as plt
@@ -12,7 +13,7 @@ from matplotlib.figure import Figure
 from PIL import Image
 
 from thrustdyn.plots.lateral import plot_mode_shapes
-from thrustdyn.plots.save import save_figure
+from thrustdyn.plots.save import png_bytes, save_figure
 
 pytestmark = pytest.mark.any_figure  # bare test figures: saving is what is tested
 
@@ -141,6 +142,35 @@ def test_same_pixels_as_savefig_at_the_stated_size(tmp_path, make):
     np.testing.assert_array_equal(once, ref)
 
 
+def test_the_png_holds_what_savefig_writes(tmp_path):
+    """Beside the pixels, the PNG carries savefig's resolution and Software text, in RGBA."""
+    reference = _constrained_bare()
+    reference.savefig(tmp_path / "reference.png", dpi=90)
+    plt.close(reference)
+    save_figure(_constrained_bare(), tmp_path / "once.png", 90)
+    with Image.open(tmp_path / "once.png") as once, \
+            Image.open(tmp_path / "reference.png") as ref:
+        assert (once.mode, once.info) == (ref.mode, ref.info)
+        assert once.info["Software"].startswith("Matplotlib version")
+
+
+def test_png_bytes_decode_to_the_pixels(tmp_path):
+    """Any 8-bit RGBA image (random bytes: every difference of the rows' "up" filter wraps
+    modulo 256 somewhere; one row; one column) decodes to its pixels, with its dpi and text."""
+    rng = np.random.default_rng(25)
+    for shape in ((37, 53, 4), (1, 9, 4), (12, 1, 4)):
+        pixels = rng.integers(0, 256, shape, dtype=np.uint8)
+        path = tmp_path / "random.png"
+        path.write_bytes(png_bytes(pixels, 110, {"Software": "test", "Title": "µ"}))
+        with Image.open(path) as image:
+            assert image.mode == "RGBA"
+            np.testing.assert_array_equal(np.asarray(image), pixels)
+            assert image.info["Software"] == "test" and image.info["Title"] == "µ"
+            assert image.info["dpi"] == pytest.approx((110, 110), abs=0.01)
+    with pytest.raises(ValueError):
+        png_bytes(np.zeros((4, 4, 3), np.uint8), 110)
+
+
 def test_a_second_figure_from_the_process_caches(tmp_path):
     """The math-text parser, the text sizes, text layouts, glyph placements and glyph bitmaps
     are shared by every figure saved: a figure saved after another with the same labels
@@ -226,14 +256,14 @@ def test_a_full_disk_leaves_no_file(tmp_path, monkeypatch):
     is left."""
     import errno
 
-    def full_disk(self, fname, **kwargs):
-        with open(fname, "wb") as f:
-            f.write(b"\x89PNG")
+    def full_disk(self, data):
+        with open(self, "wb") as f:
+            f.write(data[:4])
         raise OSError(errno.ENOSPC, "No space left on device")
 
     fig, ax = plt.subplots()
     ax.plot([0, 1], [0, 1])
-    monkeypatch.setattr(Figure, "savefig", full_disk)
+    monkeypatch.setattr(Path, "write_bytes", full_disk)
     with pytest.raises(OSError):
         save_figure(fig, tmp_path / "line.png", dpi=50)
     assert list(tmp_path.iterdir()) == []
