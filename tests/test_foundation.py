@@ -150,8 +150,9 @@ def test_project_metadata_and_ci_run_the_readme_test_command():
 
 
 def test_the_deferred_dask_probe_imports_dask_only_with_dask_arrays():
-    """With the probe deferred (netcdf.defer_dask_probe), building Datasets does not import
-    dask.array; once dask.array is imported, xarray sees its arrays as Dask arrays (lazy)."""
+    """With the probe deferred (netcdf.defer_dask_probe), building Datasets (and asking whether
+    a numpy array is a Dask array) does not import Dask; once dask.array is imported, xarray
+    sees its arrays as Dask arrays (lazy)."""
     import subprocess
     import sys
 
@@ -161,8 +162,12 @@ def test_the_deferred_dask_probe_imports_dask_only_with_dask_arrays():
         "from thrustdyn.netcdf import defer_dask_probe\n"
         "assert defer_dask_probe()\n"
         "xr.Dataset({'p': (('r',), np.arange(3.0))}, coords={'r': [0.0, 1.0, 2.0]})\n"
-        "assert 'dask.array' not in sys.modules, 'dask.array imported by a Dataset'\n"
+        "assert 'dask' not in sys.modules, 'dask imported by a Dataset'\n"
+        "from xarray.namedarray.utils import is_duck_dask_array\n"
+        "assert not is_duck_dask_array(np.arange(3.0))\n"
+        "assert 'dask' not in sys.modules, 'dask imported for a numpy array'\n"
         "import dask.array as da\n"
+        "assert is_duck_dask_array(da.ones(4, chunks=2))\n"
         "v = xr.DataArray(da.ones(4, chunks=2), dims='x')\n"
         "assert isinstance(v.data, da.Array), type(v.data)\n"
         "assert float(v.sum()) == 4.0\n"

@@ -237,6 +237,12 @@ def defer_dask_probe() -> bool:
     Where that cache or ``DuckArrayModule`` is missing (another xarray), or the cache already
     holds Dask's record, nothing is changed (xarray's own check, the same answers).
 
+    The same check on a plain array (``is_duck_dask_array``, e.g. for every index coordinate)
+    also asks ``dask.base.is_dask_collection``, importing ``dask`` (about 0.11 s of CPU): xarray's
+    ``namedarray.utils.is_dask_collection`` is given Dask's own first test in front (an object
+    without a ``__dask_graph__`` is no Dask collection, :func:`_dask_collection_test`), so Dask
+    is imported only for an object that has one; the same answers.
+
     Returns
     -------
     bool
@@ -246,6 +252,7 @@ def defer_dask_probe() -> bool:
 
     try:
         from xarray.namedarray import pycompat
+        from xarray.namedarray import utils
     except ImportError:
         return False
     cache = getattr(pycompat, "_cached_duck_array_modules", None)
@@ -254,7 +261,38 @@ def defer_dask_probe() -> bool:
         return False
     if "dask" not in cache and "dask.array" not in sys.modules:
         cache["dask"] = _DeferredDaskArrays(make)
+    test = getattr(utils, "is_dask_collection", None)
+    if callable(test) and not hasattr(test, "dask_collection_test"):
+        utils.is_dask_collection = _dask_collection_test(test)
     return isinstance(cache.get("dask"), _DeferredDaskArrays)
+
+
+def dask_probe_deferred() -> bool:
+    """Whether this process' xarray asks Dask about an array only once Dask can have made it
+    (:func:`defer_dask_probe` in place): building, writing (:func:`save_dataset`) and reading
+    Datasets of numpy data then import no Dask."""
+    try:
+        from xarray.namedarray import pycompat
+        from xarray.namedarray import utils
+    except ImportError:
+        return False
+    cache = getattr(pycompat, "_cached_duck_array_modules", None)
+    return (isinstance(cache, dict) and isinstance(cache.get("dask"), _DeferredDaskArrays)
+            and hasattr(getattr(utils, "is_dask_collection", None), "dask_collection_test"))
+
+
+def _dask_collection_test(test):
+    """xarray's ``is_dask_collection`` with ``dask.base.is_dask_collection``'s first test in
+    front: an object without a ``__dask_graph__`` attribute is no Dask collection (Dask's answer
+    too), answered without importing Dask; any other object goes to xarray's test."""
+
+    def is_dask_collection(x) -> bool:
+        if not hasattr(x, "__dask_graph__"):
+            return False
+        return test(x)
+
+    is_dask_collection.dask_collection_test = test  # xarray's own (and the mark: wrapped once)
+    return is_dask_collection
 
 
 def _write_netcdf3(ds: xr.Dataset, path: Path) -> None:

@@ -184,20 +184,22 @@ def warm_imports(extra: tuple[str, ...] = (), datasets: bool = True) -> None:
         ``studies.rig.simulation.TASK_MODULES``).
     datasets : bool, optional
         Also the modules of tasks that make Datasets (:data:`DATASET_MODULES`, and Dask's
-        scheduler probe where Dask is installed). A study's points make none: without them
-        (``False``) the study's client imports xarray while its first tasks run, not before
-        them (0.3-0.5 s of CPU off the serial start-up).
+        ``dask.base`` where Dask is installed, unless xarray's Dask probe is deferred here:
+        ``netcdf.defer_dask_probe``, as in the main job). A study's points make none: without
+        them (``False``) the study's client imports xarray while its first tasks run, not
+        before them (0.3-0.5 s of CPU off the serial start-up).
     """
     import gc
     import importlib
 
+    from thrustdyn.netcdf import dask_probe_deferred
     from thrustdyn.processes import write_lock_name
 
     with collection_paused():
         for name in POINT_MODULES + (DATASET_MODULES if datasets else ()) + tuple(extra):
             importlib.import_module(name)
-        if datasets:
-            try:  # xarray asks dask for its scheduler (imports it if it can)
+        if datasets and not dask_probe_deferred():
+            try:  # xarray asks dask whether an array is a Dask one (imports it if it can)
                 importlib.import_module("dask.base")
             except ImportError:
                 pass
