@@ -287,3 +287,37 @@ def test_an_early_start_s_lost_local_process_hands_its_task_to_the_cluster():
         got = {}
         pool.run(_where, ["die", "b"], lambda i, value, report: got.update({i: value}))
     assert got[0][:2] == ("die", "dask") and got[1][:2] == ("b", "dask")
+
+
+def test_collection_paused_restores_the_collector_as_it_was():
+    import gc
+
+    from thrustdyn.processes import collection_paused
+
+    assert gc.isenabled()
+    with pytest.raises(RuntimeError):
+        with collection_paused():
+            assert not gc.isenabled()
+            raise RuntimeError("an import failed")
+    assert gc.isenabled()
+    gc.disable()
+    try:
+        with collection_paused():
+            assert not gc.isenabled()
+        assert not gc.isenabled()  # it was off: it stays off
+    finally:
+        gc.enable()
+
+
+def test_the_job_collector_threshold_is_raised_inside_and_restored():
+    import gc
+
+    from thrustdyn.processes import young_generation_threshold
+
+    before = gc.get_threshold()
+    with young_generation_threshold(before[0] + 5000):
+        assert gc.get_threshold() == (before[0] + 5000, *before[1:])
+    assert gc.get_threshold() == before
+    with pytest.raises(RuntimeError), young_generation_threshold(before[0] + 1):
+        raise RuntimeError("a stage fails")
+    assert gc.get_threshold() == before

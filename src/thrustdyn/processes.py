@@ -44,7 +44,8 @@ Every front end that runs tasks in parallel (the bearing curves through
   imported, for any other write; the report names the lock type of thrustdyn's writes
   (``write_lock``).
 
-Also here: :func:`cpu_seconds` of a process and its children.
+Also here: :func:`cpu_seconds` of a process and its children, and the garbage collector's
+controls (:func:`collection_paused`, :func:`young_generation_threshold`).
 """
 
 from __future__ import annotations
@@ -423,6 +424,27 @@ def collection_paused():
     finally:
         if enabled:
             gc.enable()
+
+
+@contextlib.contextmanager
+def young_generation_threshold(threshold: int):
+    """Raise the collector's young-generation threshold to at least ``threshold`` inside the
+    block (the older generations' thresholds kept), restoring it on exit.
+
+    Parameters
+    ----------
+    threshold : int
+        Allocations between two young-generation passes (``gc.set_threshold``'s first).
+    """
+    import gc
+
+    before = gc.get_threshold()
+    if before[0] > 0:  # 0: the collector's automatic passes are off; left so
+        gc.set_threshold(max(int(threshold), before[0]), *before[1:])
+    try:
+        yield
+    finally:
+        gc.set_threshold(*before)
 
 
 class EarlyStartExecutor:

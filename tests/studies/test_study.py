@@ -345,23 +345,3 @@ def test_point_warnings_are_grouped_by_kind_with_their_ranges():
     assert "point 5: supply below demand" in got
     assert "point 5: " + line.format(b=2, re=4045) in got
     assert len(got) == 3
-
-
-def test_collection_paused_restores_the_collector_as_it_was():
-    import gc
-
-    from thrustdyn.processes import collection_paused
-
-    assert gc.isenabled()
-    with pytest.raises(RuntimeError):
-        with collection_paused():
-            assert not gc.isenabled()
-            raise RuntimeError("an import failed")
-    assert gc.isenabled()
-    gc.disable()
-    try:
-        with collection_paused():
-            assert not gc.isenabled()
-        assert not gc.isenabled()  # it was off: it stays off
-    finally:
-        gc.enable()

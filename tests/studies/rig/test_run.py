@@ -303,17 +303,3 @@ def test_coupled_stage_table_and_checks(quick):
     # (unbalance) has a constant tilt magnitude, so no 2ω at the probe
     assert nl["unbalance"]["probe_harmonics_at_peak_m"][2] == "below the floor"
     assert coupled["probe_spectrum"]["noise_floor_m"] > 0
-
-
-def test_the_job_collector_threshold_is_raised_inside_and_restored():
-    import gc
-
-    from thrustdyn.studies.rig.simulation import young_generation_threshold
-
-    before = gc.get_threshold()
-    with young_generation_threshold(before[0] + 5000):
-        assert gc.get_threshold() == (before[0] + 5000, *before[1:])
-    assert gc.get_threshold() == before
-    with pytest.raises(RuntimeError), young_generation_threshold(before[0] + 1):
-        raise RuntimeError("a stage fails")
-    assert gc.get_threshold() == before

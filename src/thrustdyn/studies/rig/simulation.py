@@ -15,7 +15,6 @@ import hashlib
 import json
 import time
 from collections.abc import Callable
-from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -52,6 +51,7 @@ TASK_MODULES = ("thrustdyn.pad.solver", "thrustdyn.pad.energy", "thrustdyn.pad.h
                 "thrustdyn.bearing.cache", "thrustdyn.studies.point_engine",
                 "thrustdyn.studies.waterfall", "thrustdyn.studies.waterfall_case",
                 "thrustdyn.solvers.harmonic_balance", "thrustdyn.solvers.continuation",
+                "thrustdyn.solvers.bifurcations",
                 "thrustdyn.models.axial", "thrustdyn.models.pad_stability.maps",
                 "scipy.interpolate")
 """Modules the run's parallel tasks use (bearing side runs, sweep points, stability-map rows):
@@ -70,27 +70,6 @@ CPU in the collector at 700 and 0.9 s at both 5000 and 20000 (``gc.callbacks``, 
 rig's 10 common stages, 2 workers; the workers, forked with it, collect less often too), for
 a few MB more peak memory (297 vs 307-314 MB). Objects are freed by the same collector, only
 in fewer passes: results do not depend on it."""
-
-
-@contextmanager
-def young_generation_threshold(threshold: int):
-    """Raise the collector's young-generation threshold to at least ``threshold`` inside the
-    block (the older generations' thresholds kept), restoring it on exit.
-
-    Parameters
-    ----------
-    threshold : int
-        Allocations between two young-generation passes (``gc.set_threshold``'s first).
-    """
-    import gc
-
-    before = gc.get_threshold()
-    if before[0] > 0:  # 0: the collector's automatic passes are off; left so
-        gc.set_threshold(max(int(threshold), before[0]), *before[1:])
-    try:
-        yield
-    finally:
-        gc.set_threshold(*before)
 
 
 class RigSimulation:
@@ -567,7 +546,7 @@ class RigSimulation:
         """
         from functools import partial
 
-        from thrustdyn.processes import shared_pool
+        from thrustdyn.processes import shared_pool, young_generation_threshold
         from thrustdyn.studies.execution import warm_imports
 
         chosen = check_stages(stages)
