@@ -327,3 +327,25 @@ def test_a_missing_private_name_falls_back_to_matplotlib(tmp_path, monkeypatch, 
         assert skipped[name] == {}
     if name == "_parse_cached":
         assert "_parse_cached" not in vars(save.MATH_TEXT_PARSER)
+
+
+def test_box_edges_while_saving_are_numpy_s():
+    """While a figure is saved, a box's edges are compared without numpy: the same values as
+    ``np.min``/``np.max`` of its corners (inverted boxes, equal and signed-zero corners, NaN,
+    infinities), and matplotlib's own properties are back afterwards."""
+    from matplotlib.transforms import Bbox, BboxBase
+
+    from thrustdyn.plots.save import _bbox_edges_without_numpy
+
+    nan, inf = float("nan"), float("inf")
+    corners = [[[1.0, 2.0], [3.0, 4.0]], [[3.0, 4.0], [1.0, 2.0]], [[0.0, -0.0], [-0.0, 0.0]],
+               [[nan, 1.0], [2.0, nan]], [[-inf, inf], [inf, -inf]], [[5.0, 5.0], [5.0, 5.0]]]
+    expected = [[repr(f(np.asarray(c)[:, k])) for f in (np.min, np.max) for k in (0, 1)]
+                for c in corners]
+    before = {name: vars(BboxBase)[name] for name in ("xmin", "ymin", "xmax", "ymax")}
+    with _bbox_edges_without_numpy():
+        assert vars(BboxBase)["xmin"] is not before["xmin"]
+        got = [[repr(getattr(Bbox(c), name)) for name in ("xmin", "ymin", "xmax", "ymax")]
+               for c in corners]
+    assert got == expected
+    assert {name: vars(BboxBase)[name] for name in before} == before

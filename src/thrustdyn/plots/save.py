@@ -33,6 +33,11 @@ The rest is work matplotlib repeats without need, skipped with the same pixels:
   rotation.
 - The glyphs of a plain text are placed (shaped) once per process (:data:`GLYPH_LAYOUTS`):
   Agg's ``draw_text`` shapes the string again at every draw.
+- A box's edges (``Bbox.xmin``, ``ymin``, ``xmax``, ``ymax``: the lesser or greater of its two
+  corners' coordinates) are compared as the two numbers they are
+  (:func:`_bbox_edges_without_numpy`): matplotlib reduces a 2-element numpy array for each,
+  tens of thousands of times per figure laid out and drawn (every union of extents, spine,
+  tick label and axis label), at a few microseconds of numpy's call overhead each.
 
 Each reuse relies on names matplotlib does not publish (checked on 3.8-3.11); each is looked up
 when a figure is saved (never at import), and where one is missing or its signature differs that
@@ -86,7 +91,7 @@ from matplotlib.markers import MarkerStyle
 from matplotlib.mathtext import MathTextParser
 from matplotlib.path import Path as MplPath
 from matplotlib.text import Text
-from matplotlib.transforms import Affine2D
+from matplotlib.transforms import Affine2D, BboxBase
 
 from thrustdyn.units import deg_to_rad
 
@@ -169,7 +174,7 @@ def save_figure(fig: Figure, path: str | Path, dpi: float) -> Path:
     if isinstance(fig.canvas, FigureCanvasAgg):
         _share_text_caches(fig.canvas.get_renderer())
     try:
-        with _ticks_placed_once(fig), _texts_laid_out_once():
+        with _ticks_placed_once(fig), _texts_laid_out_once(), _bbox_edges_without_numpy():
             _lay_out(fig, engine)
             tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")  # atomic: a full disk
             try:  # leaves no empty or half PNG under the name
@@ -440,6 +445,54 @@ def _hashable(value):
     if isinstance(value, list):
         return tuple(_hashable(v) for v in value)
     return value
+
+
+def _lesser(a, b):
+    """numpy's ``minimum`` of two floats (a NaN propagates; of equal values, e.g. 0.0 and
+    -0.0, the second)."""
+    return a if (a < b or a != a) else b
+
+
+def _greater(a, b):
+    """numpy's ``maximum`` of two floats (a NaN propagates; of equal values, the second)."""
+    return a if (a > b or a != a) else b
+
+
+_BBOX_EDGES = {"xmin": (_lesser, 0), "ymin": (_lesser, 1), "xmax": (_greater, 0),
+               "ymax": (_greater, 1)}
+"""The box edges :func:`_bbox_edges_without_numpy` gives: the comparison and the column of
+``get_points()`` (the two corners' x or y)."""
+
+
+def _bbox_edge(pick, column: int) -> property:
+    """A box edge as ``np.min``/``np.max`` of one column of its two corners gives it (the same
+    numpy float), as the two elements compared."""
+
+    def edge(self):
+        points = self.get_points()
+        return pick(points[0, column], points[1, column])
+
+    return property(edge)
+
+
+@contextmanager
+def _bbox_edges_without_numpy():
+    """While a figure is laid out and drawn, ``BboxBase.xmin``, ``ymin``, ``xmax`` and ``ymax``
+    compare the two corners' coordinates directly instead of reducing them through numpy:
+    the same values. Where matplotlib's are not the plain properties of ``get_points()``
+    reductions checked here (another matplotlib), they are left as they are."""
+    own = {name: vars(BboxBase).get(name) for name in _BBOX_EDGES}
+    if not all(isinstance(prop, property) and getattr(prop.fget, "__module__", None)
+               == "matplotlib.transforms" for prop in own.values()):
+        yield  # another matplotlib, or already inside a save
+        return
+    for name, (pick, column) in _BBOX_EDGES.items():
+        setattr(BboxBase, name, _bbox_edge(pick, column))
+    try:
+        yield
+    finally:
+        for name, prop in own.items():
+            setattr(BboxBase, name, prop)
 
 
 @contextmanager
