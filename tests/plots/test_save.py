@@ -349,3 +349,17 @@ def test_box_edges_while_saving_are_numpy_s():
                for c in corners]
     assert got == expected
     assert {name: vars(BboxBase)[name] for name in before} == before
+
+
+def test_a_tight_savefig_bbox_is_saved_as_savefig_does(tmp_path):
+    """With ``savefig.bbox = "tight"`` (the figure drawn on a cropped renderer) the PNG is
+    savefig's: the cropped size and pixels."""
+    import matplotlib as mpl
+
+    with mpl.rc_context({"savefig.bbox": "tight"}):
+        reference = _tight()
+        reference.savefig(tmp_path / "reference.png", dpi=80)
+        plt.close(reference)
+        save_figure(_tight(), tmp_path / "once.png", 80)
+    np.testing.assert_array_equal(_pixels(tmp_path / "once.png"),
+                                  _pixels(tmp_path / "reference.png"))

@@ -193,17 +193,19 @@ def _write_png(fig: Figure, path: Path, dpi: float) -> None:
     """Draw the figure through ``savefig`` (its Agg pixels, as matplotlib's PNG writer has
     them) and write them as PNG with :func:`png_bytes`: the file matplotlib writes (the same
     pixels, its Software text and the dpi), each row filtered the one way. A figure on
-    another canvas is written by matplotlib."""
+    another canvas, or saved with ``savefig.bbox`` set (drawn on a renderer of another size),
+    is written by matplotlib."""
     import matplotlib
 
-    if not isinstance(fig.canvas, FigureCanvasAgg):
-        fig.savefig(path, dpi=dpi, format="png",
-                    pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
-        return
-    fig.savefig(io.BytesIO(), dpi=dpi, format="raw")  # drawn on the canvas' renderer
-    pixels = np.asarray(fig.canvas.get_renderer().buffer_rgba())
-    software = f"Matplotlib version{matplotlib.__version__}, https://matplotlib.org/"
-    path.write_bytes(png_bytes(pixels, dpi, {"Software": software}))
+    if isinstance(fig.canvas, FigureCanvasAgg) and rcParams["savefig.bbox"] is None:
+        raw = io.BytesIO()
+        fig.savefig(raw, dpi=dpi, format="raw")  # drawn on the canvas' renderer
+        pixels = np.asarray(fig.canvas.get_renderer().buffer_rgba())
+        if pixels.nbytes == raw.getbuffer().nbytes:  # the buffer just drawn
+            software = f"Matplotlib version{matplotlib.__version__}, https://matplotlib.org/"
+            path.write_bytes(png_bytes(pixels, dpi, {"Software": software}))
+            return
+    fig.savefig(path, dpi=dpi, format="png", pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
 
 
 def png_bytes(rgba: np.ndarray, dpi: float, text: dict[str, str] | None = None) -> bytes:
