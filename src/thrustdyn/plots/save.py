@@ -9,9 +9,10 @@ canvas first, so that the layout and the drawing measure the text with one rende
 titles matplotlib places itself are fixed at their default place while the figure is laid out
 and drawn (each automatic placement re-measures the y axes beside the title, at every layout
 pass and draw), after checking with matplotlib's own placement, once, that none of them
-moves; if one would, the layout is run again as matplotlib does. The PNG is compressed at
-zlib level PNG_COMPRESS_LEVEL (the pixels do not depend on it, only the file's size and the
-time spent deflating).
+moves; if one would, the layout is run again as matplotlib does. The PNG is written from
+the Agg pixels by :func:`png_bytes` (one row filter, zlib level PNG_COMPRESS_LEVEL): the
+pixels, resolution and Software text of savefig's file, for about a third of the CPU of
+Pillow's writer, which savefig uses.
 
 The rest is work matplotlib repeats without need, skipped with the same pixels:
 
@@ -32,6 +33,11 @@ The rest is work matplotlib repeats without need, skipped with the same pixels:
   rotation.
 - The glyphs of a plain text are placed (shaped) once per process (:data:`GLYPH_LAYOUTS`):
   Agg's ``draw_text`` shapes the string again at every draw.
+- A box's edges (``Bbox.xmin``, ``ymin``, ``xmax``, ``ymax``: the lesser or greater of its two
+  corners' coordinates) are compared as the two numbers they are
+  (:func:`_bbox_edges_without_numpy`): matplotlib reduces a 2-element numpy array for each,
+  tens of thousands of times per figure laid out and drawn (every union of extents, spine,
+  tick label and axis label), at a few microseconds of numpy's call overhead each.
 
 Each reuse relies on names matplotlib does not publish (checked on 3.8-3.11); each is looked up
 when a figure is saved (never at import), and where one is missing or its signature differs that
@@ -65,6 +71,7 @@ from __future__ import annotations
 
 import functools
 import inspect
+import io
 import math
 import os
 import weakref
@@ -84,14 +91,14 @@ from matplotlib.markers import MarkerStyle
 from matplotlib.mathtext import MathTextParser
 from matplotlib.path import Path as MplPath
 from matplotlib.text import Text
-from matplotlib.transforms import Affine2D
+from matplotlib.transforms import Affine2D, BboxBase
 
 from thrustdyn.units import deg_to_rad
 
 PNG_COMPRESS_LEVEL = 3
-"""zlib level of the PNG files written (0-9; Pillow's default is 6). At 3 deflating costs about
-40 % less CPU than at 6 on the rig's figures, and the files come out within about 5 % of the
-size (lossless either way: the same pixels)."""
+"""zlib level of the PNG files written (0-9; zlib's default is 6): on the rig's figures 3
+deflates for about half the CPU of 6 (files about 12 % larger), and 1 saves only about 4 %
+more for 3 % larger files (lossless at any level: the same pixels)."""
 
 MATH_TEXT_PARSER = MathTextParser("path")
 """The math-text parser every figure's Agg renderer uses (the one each RendererAgg makes for
@@ -167,12 +174,11 @@ def save_figure(fig: Figure, path: str | Path, dpi: float) -> Path:
     if isinstance(fig.canvas, FigureCanvasAgg):
         _share_text_caches(fig.canvas.get_renderer())
     try:
-        with _ticks_placed_once(fig), _texts_laid_out_once():
+        with _ticks_placed_once(fig), _texts_laid_out_once(), _bbox_edges_without_numpy():
             _lay_out(fig, engine)
             tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")  # atomic: a full disk
             try:  # leaves no empty or half PNG under the name
-                fig.savefig(tmp, dpi=dpi, format="png",
-                            pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
+                _write_png(fig, tmp, dpi)
                 tmp.replace(path)
                 for hook in SAVE_HOOKS:
                     hook(fig, path)
@@ -181,6 +187,75 @@ def save_figure(fig: Figure, path: str | Path, dpi: float) -> Path:
     finally:
         plt.close(fig)  # a figure made by pyplot leaves its registry; a bare Figure: nothing
     return path
+
+
+def _write_png(fig: Figure, path: Path, dpi: float) -> None:
+    """Draw the figure through ``savefig`` (its Agg pixels, as matplotlib's PNG writer has
+    them) and write them as PNG with :func:`png_bytes`: the file matplotlib writes (the same
+    pixels, its Software text and the dpi), each row filtered the one way. A figure on
+    another canvas, or saved with ``savefig.bbox`` set (drawn on a renderer of another size),
+    is written by matplotlib."""
+    import matplotlib
+
+    if isinstance(fig.canvas, FigureCanvasAgg) and rcParams["savefig.bbox"] is None:
+        raw = io.BytesIO()
+        fig.savefig(raw, dpi=dpi, format="raw")  # drawn on the canvas' renderer
+        pixels = np.asarray(fig.canvas.get_renderer().buffer_rgba())
+        if pixels.nbytes == raw.getbuffer().nbytes:  # the buffer just drawn
+            software = f"Matplotlib version{matplotlib.__version__}, https://matplotlib.org/"
+            path.write_bytes(png_bytes(pixels, dpi, {"Software": software}))
+            return
+    fig.savefig(path, dpi=dpi, format="png", pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
+
+
+def png_bytes(rgba: np.ndarray, dpi: float, text: dict[str, str] | None = None) -> bytes:
+    """An 8-bit RGBA image as a PNG file: every row with PNG's "up" filter (the difference
+    from the row above; a figure's rows repeat, so they deflate well), deflated at zlib level
+    PNG_COMPRESS_LEVEL, with its resolution (pHYs) and Latin-1 text chunks (tEXt). Lossless:
+    decoded, the same pixels. About a third of the CPU of Pillow's writer, which tries each of
+    PNG's five filters on every row and keeps the one of least sum (on the rig's figures, at
+    a size within about 5 % of it).
+
+    Parameters
+    ----------
+    rgba : numpy.ndarray
+        Pixels, uint8, shape (height, width, 4), the top row first.
+    dpi : float
+        Resolution [dots per inch], stored as whole pixels per metre (as Pillow does).
+    text : dict of str to str, optional
+        Keyword and text of each tEXt chunk.
+
+    Returns
+    -------
+    bytes
+        The PNG file.
+    """
+    import struct
+    import zlib
+
+    height, width, channels = rgba.shape
+    if rgba.dtype != np.uint8 or channels != 4 or not height or not width:
+        raise ValueError(f"not an 8-bit RGBA image: {rgba.dtype} {rgba.shape}")
+    rows = rgba.reshape(height, 4 * width)
+    filtered = np.empty((height, 4 * width + 1), np.uint8)
+    filtered[:, 0] = 2  # "up"; the first row's "above" is zeros: its own bytes
+    filtered[0, 1:] = rows[0]
+    np.subtract(rows[1:], rows[:-1], out=filtered[1:, 1:])  # modulo 256, as PNG has it
+
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(
+            ">I", zlib.crc32(data, zlib.crc32(kind)))
+
+    per_metre = int(dpi / 0.0254 + 0.5)
+    return b"".join([
+        b"\x89PNG\r\n\x1a\n",
+        chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)),
+        *(chunk(b"tEXt", key.encode("latin-1") + b"\0" + value.encode("latin-1"))
+          for key, value in (text or {}).items()),
+        chunk(b"pHYs", struct.pack(">IIB", per_metre, per_metre, 1)),
+        chunk(b"IDAT", zlib.compress(filtered.data, PNG_COMPRESS_LEVEL)),
+        chunk(b"IEND", b""),
+    ])
 
 
 def _lay_out(fig: Figure, engine) -> None:
@@ -372,6 +447,54 @@ def _hashable(value):
     if isinstance(value, list):
         return tuple(_hashable(v) for v in value)
     return value
+
+
+def _lesser(a, b):
+    """numpy's ``minimum`` of two floats (a NaN propagates; of equal values, e.g. 0.0 and
+    -0.0, the second)."""
+    return a if (a < b or a != a) else b
+
+
+def _greater(a, b):
+    """numpy's ``maximum`` of two floats (a NaN propagates; of equal values, the second)."""
+    return a if (a > b or a != a) else b
+
+
+_BBOX_EDGES = {"xmin": (_lesser, 0), "ymin": (_lesser, 1), "xmax": (_greater, 0),
+               "ymax": (_greater, 1)}
+"""The box edges :func:`_bbox_edges_without_numpy` gives: the comparison and the column of
+``get_points()`` (the two corners' x or y)."""
+
+
+def _bbox_edge(pick, column: int) -> property:
+    """A box edge as ``np.min``/``np.max`` of one column of its two corners gives it (the same
+    numpy float), as the two elements compared."""
+
+    def edge(self):
+        points = self.get_points()
+        return pick(points[0, column], points[1, column])
+
+    return property(edge)
+
+
+@contextmanager
+def _bbox_edges_without_numpy():
+    """While a figure is laid out and drawn, ``BboxBase.xmin``, ``ymin``, ``xmax`` and ``ymax``
+    compare the two corners' coordinates directly instead of reducing them through numpy:
+    the same values. Where matplotlib's are not the plain properties of ``get_points()``
+    reductions checked here (another matplotlib), they are left as they are."""
+    own = {name: vars(BboxBase).get(name) for name in _BBOX_EDGES}
+    if not all(isinstance(prop, property) and getattr(prop.fget, "__module__", None)
+               == "matplotlib.transforms" for prop in own.values()):
+        yield  # another matplotlib, or already inside a save
+        return
+    for name, (pick, column) in _BBOX_EDGES.items():
+        setattr(BboxBase, name, _bbox_edge(pick, column))
+    try:
+        yield
+    finally:
+        for name, prop in own.items():
+            setattr(BboxBase, name, prop)
 
 
 @contextmanager
