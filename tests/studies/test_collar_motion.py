@@ -138,3 +138,26 @@ def test_contact_intervals_bound_the_time_on_the_film_of_a_dense_sampling():
     smooth = collar_steady_state(StopLaw(dry=False), M, 1500.0, 300.0, 2 * np.pi * 80.0,
                                  4e-4 + 500.0 / K, transient_periods=20, section_periods=16)
     assert smooth.contact_intervals == ((0.0, 1.0),)
+
+
+def test_a_transient_longer_than_the_first_window_settles_on_the_receptance():
+    """The linear film from rest at 80 Hz: its free part decays at ζ·ω_n = C/(2M) = 20 1/s,
+    0.25 e-folds per forcing period, so after 20 periods it is still e^-5 of the response, far
+    above the periodicity tolerance (1e-4) over the 16-period window: the first window is not
+    settled (λ₁ < 0: still converging). One more transient and window (solvers.steady_state,
+    "A motion still settling") reach the closed-form steady state; without it the state is
+    reported as not settled."""
+    law = StopLaw(dry=False)
+    W, A0, f = 1500.0, 300.0, 80.0
+    w = 2 * np.pi * f
+    x_eq = law.end + (law.W_end - W) / K
+    kw = dict(transient_periods=20, section_periods=16, lyapunov_periods=10,
+              lyapunov_max_periods=20)
+    first = collar_steady_state(law, M, W, A0, w, x_eq, settle=False, **kw)
+    assert first.state.kind == "not settled" and "converge" in first.state.reason
+    assert first.state.lyapunov_exponent == pytest.approx(-C / (2 * M), rel=0.2)
+    exact = A0 / abs(K - M * w ** 2 + 1j * C * w)
+    for start in (x_eq, x_eq * (1 + 1e-12)):  # a start moved by round-off: the same answer
+        r = collar_steady_state(law, M, W, A0, w, start, **kw)
+        assert r.state.kind == "periodic" and r.state.period == 1 and r.state.reason == ""
+        assert r.amplitude_m == pytest.approx(exact, rel=2e-3)

@@ -11,7 +11,9 @@ Poincaré section, all positions and velocities over Ω, centred and scaled by t
 peak-to-peak) and classified by solvers.steady_state.classify_poincare_set: periodic of period
 k, quasi-periodic (a closed curve), or chaotic (a spread set with a positive largest Lyapunov
 exponent, estimated only where the section is not periodic: Benettin's two trajectories over
-one period each, solvers.steady_state.lyapunov_estimate). The spectrum is that of an
+one period each, solvers.steady_state.lyapunov_estimate, confirmed from a perturbed start).
+A state not settled after that window gets one more transient and window, and is periodic if
+that window is (solvers.steady_state, "A motion still settling"). The spectrum is that of an
 output c_o·x.
 
 It is the one-mass collar integration (studies.collar_motion, which integrates the rotor on its
@@ -21,15 +23,15 @@ its declared surfaces as the events.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from thrustdyn.errors import InputError
 from thrustdyn.solvers.event_integration import integrate_with_events
 from thrustdyn.solvers.steady_state import (
-    SteadyState, check_section_window, classify_section, lyapunov_estimate,
-    spectral_lines,
+    SETTLE_REASON, SteadyState, check_section_window, classify_section, periodic_order,
+    section_lyapunov, spectral_lines,
 )
 from thrustdyn.solvers.system import force_jumps, force_kinks
 
@@ -104,7 +106,8 @@ def event_steady_state(system, omega_rad_s: float, x0_m, v0_m_s, output=None,
                        max_period: int = 4, samples_per_period: int = 32,
                        periodic_tol: float = 1e-4, lyapunov_periods: int = 10,
                        rtol: float = 1e-8, atol_m: float = 1e-12,
-                       lyapunov_max_periods: int | None = None) -> EventSteadyState:
+                       lyapunov_max_periods: int | None = None,
+                       settle: bool = True) -> EventSteadyState:
     """Integrate a forced system through its declared surfaces and classify its steady state.
 
     Parameters
@@ -138,6 +141,9 @@ def event_steady_state(system, omega_rad_s: float, x0_m, v0_m_s, output=None,
         window of ``lyapunov_periods`` from the section's end.
     rtol, atol_m : float
         Integrator tolerances (atol on positions [m]; velocities get atol_m·Ω).
+    settle : bool
+        A state not settled after the first window gets one more transient and window, kept
+        if that window is periodic (solvers.steady_state, "A motion still settling").
 
     Returns
     -------
@@ -164,15 +170,18 @@ def event_steady_state(system, omega_rad_s: float, x0_m, v0_m_s, output=None,
     edges = switching_surfaces(system)
     T = 2.0 * np.pi / W
     n_t, n_s, sp = int(transient_periods), int(section_periods), int(samples_per_period)
-    t_eval = n_t * T + np.arange(n_s * sp + 1) * (T / sp)
     atol = np.concatenate([np.full(n, atol_m), np.full(n, atol_m * W)])
-    r = integrate_with_events(system, (0.0, float(t_eval[-1])), x0_m, v0_m_s, edges, W,
-                              t_eval_s=t_eval, rtol=rtol, atol=atol, max_step_s=T / sp)
-    X, V = r.x_m, r.v_m_s
-    y = c_out @ X
-    scale = max(float(np.ptp(y)), 1e-12)
-    section = np.vstack([X[:, ::sp], V[:, ::sp] / W]).T
-    pts = (section - section.mean(axis=0)) / scale + 1.0  # offset: a fixed point is |P| ≈ 1
+
+    def run_window(t0_s, x0, v0):
+        """The transient from (x0, v0) at t0_s (a whole number of periods) and the section
+        window after it: t_eval, the integration, the output, its scale, the section."""
+        t_ev = t0_s + n_t * T + np.arange(n_s * sp + 1) * (T / sp)
+        rr = integrate_with_events(system, (t0_s, float(t_ev[-1])), x0, v0, edges, W,
+                                   t_eval_s=t_ev, rtol=rtol, atol=atol, max_step_s=T / sp)
+        yy = c_out @ rr.x_m
+        sc = max(float(np.ptp(yy)), 1e-12)
+        section = np.vstack([rr.x_m[:, ::sp], rr.v_m_s[:, ::sp] / W]).T
+        return t_ev, rr, yy, sc, (section - section.mean(axis=0)) / sc + 1.0  # fixed: |P| ≈ 1
 
     def step(t_s, yy, duration_s):
         rr = integrate_with_events(system, (t_s, t_s + duration_s), yy[:n], yy[n:], edges,
@@ -180,16 +189,24 @@ def event_steady_state(system, omega_rad_s: float, x0_m, v0_m_s, output=None,
                                    atol=atol, max_step_s=T / sp)
         return np.concatenate(rr.final_state)
 
-    def lyapunov():
-        return lyapunov_estimate(step, np.concatenate([X[:, -1], V[:, -1]]), T,
-                                         int(lyapunov_periods), separation=1e-6,
-                                         t0=float(t_eval[-1]),
-                                         scale=np.concatenate([np.full(n, scale),
-                                                               np.full(n, scale * W)]),
-                                         max_intervals=lyapunov_max_periods)
+    def classify(t_ev, rr, yy, sc, pts):
+        lyapunov, check = section_lyapunov(step, np.concatenate([rr.x_m[:, -1], rr.v_m_s[:, -1]]),
+                                           T, int(lyapunov_periods), 1e-6, float(t_ev[-1]),
+                                           np.concatenate([np.full(n, sc), np.full(n, sc * W)]),
+                                           lyapunov_max_periods)
+        return classify_section(pts, max_period, periodic_tol, lyapunov, T,
+                                spectral_lines(t_ev[:-1], yy[:-1], W, max_period=max_period),
+                                check)
 
-    state = classify_section(pts, max_period, periodic_tol, lyapunov, T,
-                             spectral_lines(t_eval[:-1], y[:-1], W, max_period=max_period))
+    t_eval, r, y, scale, pts = run_window(0.0, x0_m, v0_m_s)
+    state = classify(t_eval, r, y, scale, pts)
+    if state.kind == "not settled" and settle:  # one more transient (solvers.steady_state)
+        later = run_window(float(t_eval[-1]), r.x_m[:, -1], r.v_m_s[:, -1])
+        if periodic_order(later[-1], max_period, periodic_tol):
+            t_eval, r, y, scale, pts = later
+            state = classify(t_eval, r, y, scale, pts)
+        else:
+            state = replace(state, reason=f"{state.reason}; {SETTLE_REASON.format(n=n_t)}")
     hits = r.event_times_s[(r.event_times_s >= t_eval[0]) & (r.event_times_s <= t_eval[-1])]
     return EventSteadyState(W, state, float(np.ptp(y) / 2), float(np.mean(y[:-1])),
                             float(hits.size / n_s))

@@ -60,6 +60,36 @@ with max(LYAPUNOV_TOL, that resolution·T), so that chaos needs a λ₁ above wh
 resolves, and a λ₁ within it of 0 is treated as 0 (a torus if the set is a closed curve, else
 not settled).
 
+A kind established beyond round-off. Halves of a short window can agree by chance, and for a
+motion the window does not resolve, whether they do follows the last bits of the trajectory
+(another host's round-off, a start 1e-12 away). :func:`classify_section` therefore reports
+chaos or a torus, the kinds read from λ₁, only when a second estimate confirms it: the same
+extended estimate from the window's start perturbed by LYAPUNOV_START_PERTURBATION of each
+coordinate's scale along the last coordinate (ten orders of magnitude above round-off, far
+below any physical size; on an attractor the two pairs decorrelate within their lead-ins), whose
+own classification must give the same kind, with
+
+    |λ₁ − λ₁'| ≤ max(LYAPUNOV_HALVES_REL·|λ̄|, LYAPUNOV_HALVES_EFOLDS/(min(N, N')·Δ)),
+
+the halves test with the two windows as the halves (λ̄ their mean). Otherwise the state is
+"not settled", and ``SteadyState.reason`` says why (every "not settled" carries its reason).
+Assumed: a round-off perturbation moves the first estimate as a start perturbation does (the
+two are independent draws of the finite-time λ₁ on the same motion), so a kind is reported
+only when two such draws agree; the second estimate costs one more extended pair, run only
+where the first gives chaos or a torus.
+
+A motion still settling. A transient can outlast the first window: near a fold of the periodic
+branch, or on an orbit through a jump of the force law, the slowest multiplier is close to 1
+and the approach to a periodic orbit takes many periods, at a rate the window's λ₁ (a mean over
+the approach) neither fixes nor bounds. Whether the section then passes the periodicity test
+hinges on the last digits of that approach. The integrators (studies.collar_motion,
+solvers.event_steady_state) therefore give a state that is "not settled" after the first
+window one more transient and section window, each as long as the first, from where the first
+ended; if that window is periodic the state is periodic (its amplitude and lines from that
+window), else the first classification stands, its reason saying so (SETTLE_REASON). Assumed:
+a motion that repeats after twice the transient has settled; one that does not is reported as
+not settled, not extended further (the cost: one more transient and window of one trajectory).
+
 Spectral lines. The Hann-windowed DFT of a signal sampled over a whole number of forcing periods;
 a local maximum above ``floor``·(largest) is a line, its frequency and amplitude refined by
 the quadratic interpolation of the log magnitude (Grandke, IEEE Trans. IM 32, 1983) and the
@@ -89,6 +119,11 @@ so that halves of opposite sign never pass on it."""
 LYAPUNOV_HALVES_EFOLDS = 1.0
 """The halves' total log-stretches may differ by this many e-folds [-] (module docstring): the
 resolution of a finite-time λ₁ near 0."""
+LYAPUNOV_START_PERTURBATION = 1e-6
+"""The confirming estimate's start, perturbed by this fraction of each coordinate's scale along
+the last coordinate [-] (module docstring: far above round-off, far below the physics)."""
+SETTLE_REASON = "the section is still not periodic after {n} more periods"
+"""The reason's tail of a state not settled after the second window (module docstring)."""
 LINE_KINDS = ("harmonic", "sub-harmonic", "other")
 
 
@@ -146,6 +181,12 @@ class SteadyState:
     lyapunov_lead_in_intervals : int
         The intervals the pair ran before that window (LyapunovEstimate.lead_in_intervals; 0
         for a fixed window or where not estimated).
+    lyapunov_check : float
+        λ₁ of the confirming estimate from the perturbed start (module docstring), in the unit
+        of lyapunov_exponent (nan where not run: periodic, or the first estimate did not give
+        chaos or a torus).
+    reason : str
+        Why a "not settled" state is not settled ("" for the other kinds).
     """
 
     kind: str
@@ -158,6 +199,8 @@ class SteadyState:
     lyapunov_converged: bool = True
     lyapunov_intervals: int = 0
     lyapunov_lead_in_intervals: int = 0
+    lyapunov_check: float = float("nan")
+    reason: str = ""
 
 
 @dataclass(frozen=True)
@@ -334,15 +377,22 @@ def classify_poincare_set(points: np.ndarray, max_period: int = 8,
     ratio = curve_length_ratio(P) if P.shape[1] >= 2 else float("nan")
     if np.isfinite(lyapunov_exponent) and not lyapunov_converged:
         return SteadyState("not settled", 0, lyapunov_exponent, spread, ratio, tuple(lines),
-                           lyapunov_converged=False)
+                           lyapunov_converged=False,
+                           reason="λ₁ not converged: its window's halves disagree")
     if np.isfinite(lyapunov_exponent) and lyapunov_exponent > lyapunov_tol:
         return SteadyState("chaotic", 0, lyapunov_exponent, spread, ratio, tuple(lines))
     known = bool(np.isfinite(lyapunov_exponent))
     closed = bool(np.isfinite(ratio) and ratio <= 1.0 + curve_tol)
     if closed and not (known and lyapunov_exponent < -lyapunov_tol):
         return SteadyState("quasi-periodic", 0, lyapunov_exponent, spread, ratio, tuple(lines))
-    kind = "not settled" if known else "chaotic"  # known: λ₁ ≤ lyapunov_tol here
-    return SteadyState(kind, 0, lyapunov_exponent, spread, ratio, tuple(lines))
+    if not known:
+        return SteadyState("chaotic", 0, lyapunov_exponent, spread, ratio, tuple(lines))
+    # known: λ₁ ≤ lyapunov_tol here
+    why = ("λ₁ < 0: nearby motions still converge, onto an attractor the window has not "
+           "reached" if lyapunov_exponent < -lyapunov_tol else
+           "λ₁ ≈ 0 within its resolution, but the section is not a closed curve")
+    return SteadyState("not settled", 0, lyapunov_exponent, spread, ratio, tuple(lines),
+                       reason=why)
 
 
 def check_section_window(max_period: int, section_periods: int) -> None:
@@ -371,7 +421,8 @@ def check_section_window(max_period: int, section_periods: int) -> None:
 
 def classify_section(points: np.ndarray, max_period: int, periodic_tol: float,
                      lyapunov: Callable[[], float], period_s: float,
-                     lines: tuple = ()) -> SteadyState:
+                     lines: tuple = (),
+                     lyapunov_check: Callable[[], float] | None = None) -> SteadyState:
     """The steady state of a forced flow's stroboscopic section: periodic of period k if the
     set repeats, else classified with its largest Lyapunov exponent (module docstring).
 
@@ -392,36 +443,92 @@ def classify_section(points: np.ndarray, max_period: int, periodic_tol: float,
         The forcing period T [s] (λ₁·T is compared with the classifier's tolerance).
     lines : tuple of SpectralLine
         Passed through to the result.
+    lyapunov_check : callable, optional
+        () -> LyapunovEstimate [1/s]: the confirming estimate from a perturbed start (module
+        docstring; :func:`section_lyapunov`), called only where the first gives chaos or a
+        torus; they must agree on the kind and on λ₁, else the state is "not settled". None:
+        no confirmation (the first estimate's kind is reported as it is).
 
     Returns
     -------
     SteadyState
         With λ₁ and its halves [1/s] (nan where the set repeats: not needed), whether λ₁
-        converged, and its window and lead-in in intervals.
+        converged, its window and lead-in in intervals, the confirming λ₁ [1/s] and, for a
+        state not settled, why.
     """
     from thrustdyn.errors import ThrustdynError
 
     state = classify_poincare_set(points, max_period, tol=periodic_tol)
-    lam, halves, converged = float("nan"), (float("nan"), float("nan")), True
-    window = (0, 0)
-    if state.kind != "periodic":
-        lam_tol = LYAPUNOV_TOL
+    if state.kind == "periodic":
+        return SteadyState(state.kind, state.period, float("nan"), state.spread,
+                           state.curve_length_ratio, tuple(lines))
+
+    def classified(estimate):
         try:
-            est = lyapunov()
-            lam, halves, converged = (float(est.exponent),
-                                      (float(est.first_half), float(est.second_half)),
-                                      bool(est.converged))
-            window = (int(est.n_intervals), int(est.lead_in_intervals))
-            half = (est.n_intervals // 2) * est.interval
-            if half > 0:  # the window's resolution (module docstring)
-                lam_tol = max(LYAPUNOV_TOL, LYAPUNOV_HALVES_EFOLDS * period_s / half)
+            est = estimate()
         except ThrustdynError:
-            lam, halves, converged = float("nan"), (float("nan"), float("nan")), True
-        state = classify_poincare_set(points, max_period, lyapunov_exponent=lam * period_s,
-                                      tol=periodic_tol, lyapunov_tol=lam_tol,
-                                      lyapunov_converged=converged)
-    return SteadyState(state.kind, state.period, lam, state.spread, state.curve_length_ratio,
-                       tuple(lines), halves, converged, *window)
+            return classify_poincare_set(points, max_period, tol=periodic_tol), None
+        lam_tol = LYAPUNOV_TOL
+        half = (est.n_intervals // 2) * est.interval
+        if half > 0:  # the window's resolution (module docstring)
+            lam_tol = max(LYAPUNOV_TOL, LYAPUNOV_HALVES_EFOLDS * period_s / half)
+        return classify_poincare_set(points, max_period,
+                                     lyapunov_exponent=float(est.exponent) * period_s,
+                                     tol=periodic_tol, lyapunov_tol=lam_tol,
+                                     lyapunov_converged=bool(est.converged)), est
+
+    state, est = classified(lyapunov)
+    if est is None:  # λ₁ unknown
+        return SteadyState(state.kind, 0, float("nan"), state.spread, state.curve_length_ratio,
+                           tuple(lines))
+    kind, reason, check = state.kind, state.reason, float("nan")
+    if lyapunov_check is not None and kind in ("chaotic", "quasi-periodic"):
+        other, est2 = classified(lyapunov_check)
+        if est2 is None:
+            kind, reason = "not settled", (f"{kind} from λ₁, but the confirming estimate from "
+                                           "a perturbed start failed")
+        else:
+            check = float(est2.exponent)
+            agree = lyapunov_halves_converged(
+                float(est.exponent), check, 0.5 * (float(est.exponent) + check),
+                min(est.n_intervals * est.interval, est2.n_intervals * est2.interval))
+            if other.kind != kind or not agree:
+                kind, reason = "not settled", (
+                    f"{kind} from λ₁ = {est.exponent:.3g} 1/s, but a start perturbed "
+                    f"by {LYAPUNOV_START_PERTURBATION:g} gives {other.kind}, λ₁ = "
+                    f"{check:.3g} 1/s: the kind is not established beyond round-off")
+    return SteadyState(kind, 0, float(est.exponent), state.spread, state.curve_length_ratio,
+                       tuple(lines), (float(est.first_half), float(est.second_half)),
+                       bool(est.converged), int(est.n_intervals), int(est.lead_in_intervals),
+                       check, reason)
+
+
+def section_lyapunov(step: Callable, y0: np.ndarray, interval: float, n_intervals: int,
+                     separation: float, t0: float, scale: np.ndarray,
+                     max_intervals: int | None = None) -> tuple[Callable, Callable]:
+    """The two estimates :func:`classify_section` takes: λ₁ from ``y0`` and the confirming one
+    from ``y0`` perturbed by LYAPUNOV_START_PERTURBATION·scale along its last coordinate
+    (module docstring); parameters as :func:`lyapunov_estimate`'s.
+
+    Returns
+    -------
+    tuple of callable
+        (lyapunov, lyapunov_check), each () -> LyapunovEstimate.
+    """
+    y0 = np.asarray(y0, float)
+    scale = np.asarray(scale, float)
+    kick = np.zeros_like(y0)
+    kick[-1] = LYAPUNOV_START_PERTURBATION * scale[-1]
+
+    def first():
+        return lyapunov_estimate(step, y0, interval, n_intervals, separation, t0, scale,
+                                 max_intervals)
+
+    def check():
+        return lyapunov_estimate(step, y0 + kick, interval, n_intervals, separation, t0,
+                                 scale, max_intervals)
+
+    return first, check
 
 
 def _window_estimate(stretch: np.ndarray, interval: float, lead_in: int) -> LyapunovEstimate:

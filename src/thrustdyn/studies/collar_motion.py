@@ -21,7 +21,9 @@ meets such a jump slower than ``stick_velocity`` (the bounces off a preloaded fi
 Zeno sequence with contact times ∝ the impact speed; below that speed they are summed into
 the rest). The steady state is read from the stroboscopic Poincaré set
 (solvers.steady_state.classify_poincare_set) after a transient, with the largest Lyapunov
-exponent estimated (Benettin et al. 1980) only where the set is not periodic.
+exponent estimated (Benettin et al. 1980) only where the set is not periodic, chaos or a torus
+confirmed from a perturbed start, and a state not settled after the first window given one
+more transient and window (solvers.steady_state).
 
 Assumed: one rigid collar of mass m (the rotor) held by that bearing alone, the quasi-static
 film law of the tables (the pads' tilt and the meniscus follow the film instantly), the
@@ -30,15 +32,15 @@ excitation A₀ sin Ωt on the collar.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from scipy.integrate import solve_ivp
 
 from thrustdyn.errors import ConvergenceError, InputError
-from thrustdyn.solvers.steady_state import SteadyState, check_section_window, \
-    classify_section, lyapunov_estimate, spectral_lines
+from thrustdyn.solvers.steady_state import SETTLE_REASON, SteadyState, \
+    check_section_window, classify_section, periodic_order, section_lyapunov, spectral_lines
 from thrustdyn.units import rad_s_to_hz
 
 
@@ -441,7 +443,8 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
                         lyapunov_periods: int = 20, rtol: float = 1e-8,
                         atol_m: float = 1e-12, stick: float = 1e-4,
                         start_velocity_m_s: float = 0.0,
-                        lyapunov_max_periods: int | None = None) -> CollarSteadyState:
+                        lyapunov_max_periods: int | None = None,
+                        settle: bool = True) -> CollarSteadyState:
     """Integrate the forced collar from rest at ``start_m`` and classify its steady state.
 
     Parameters
@@ -479,6 +482,9 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
         The rest speed on a jump, over the excitation's velocity scale A₀/(mΩ) [-].
     start_velocity_m_s : float
         Start velocity at t = 0 [m/s] (0: at rest).
+    settle : bool
+        A state not settled after the first window gets one more transient and window, kept
+        if that window is periodic (solvers.steady_state, "A motion still settling").
 
     Returns
     -------
@@ -501,39 +507,50 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
     W = float(omega_rad_s)
     T = 2 * np.pi / W
     n_t, n_s = int(transient_periods), int(section_periods)
-    t_eval = n_t * T + np.arange(n_s * samples_per_period + 1) * (T / samples_per_period)
     atol = np.array([atol_m, atol_m * W])
-    x, v, event_times = integrate_collar(system, (0.0, t_eval[-1]), start_m,
-                                         float(start_velocity_m_s), W, t_eval,
-                                         rtol=rtol, atol=atol, max_step_s=T / samples_per_period,
-                                         stick_velocity_m_s=stick * float(excitation_N) /
-                                         (float(mass_kg) * W))
-    lo, hi = curves.x_min_m, curves.x_max_m
-    if x.min() < lo or x.max() > hi:
-        raise InputError("start_m", start_m, f"the orbit leaves the law's tables "
-                         f"[{lo:.6g}, {hi:.6g}] m at {omega_rad_s:g} rad/s (reached "
-                         f"[{x.min():.6g}, {x.max():.6g}] m)")
-    section = np.column_stack([x[::samples_per_period], v[::samples_per_period] / W])
-    scale = max(float(np.ptp(x)), 1e-12)
-    pts = (section - section.mean(axis=0)) / scale + 1.0  # offset: a fixed point is |P| ≈ 1
+    stick_v = stick * float(excitation_N) / (float(mass_kg) * W)
+
+    def run_window(t0_s, x0, v0):
+        """The transient from (x0, v0) at t0_s (a whole number of periods) and the section
+        window after it: t_eval, x, v, event times, section points."""
+        t_ev = t0_s + n_t * T + np.arange(n_s * samples_per_period + 1) * (T / samples_per_period)
+        xs, vs, ev = integrate_collar(system, (t0_s, t_ev[-1]), x0, v0, W, t_ev, rtol=rtol,
+                                      atol=atol, max_step_s=T / samples_per_period,
+                                      stick_velocity_m_s=stick_v)
+        lo, hi = curves.x_min_m, curves.x_max_m
+        if xs.min() < lo or xs.max() > hi:
+            raise InputError("start_m", start_m, f"the orbit leaves the law's tables "
+                             f"[{lo:.6g}, {hi:.6g}] m at {omega_rad_s:g} rad/s (reached "
+                             f"[{xs.min():.6g}, {xs.max():.6g}] m)")
+        section = np.column_stack([xs[::samples_per_period], vs[::samples_per_period] / W])
+        sc = max(float(np.ptp(xs)), 1e-12)
+        return t_ev, xs, vs, ev, sc, (section - section.mean(axis=0)) / sc + 1.0
 
     def step(t_s, y, duration_s):
         xs, vs, _ = integrate_collar(system, (t_s, t_s + duration_s), y[0], y[1], W,
                                      np.array([t_s + duration_s]), rtol=rtol, atol=atol,
                                      max_step_s=T / samples_per_period,
-                                     stick_velocity_m_s=stick * float(excitation_N) /
-                                     (float(mass_kg) * W))
+                                     stick_velocity_m_s=stick_v)
         return np.array([xs[-1], vs[-1]])
 
-    def lyapunov():
-        return lyapunov_estimate(step, np.array([x[-1], v[-1]]), T,
-                                         int(lyapunov_periods), separation=1e-6,
-                                         t0=float(t_eval[-1]),
-                                         scale=np.array([scale, scale * W]),
-                                         max_intervals=lyapunov_max_periods)
+    def classify(t_ev, xs, vs, sc, pts):
+        lyapunov, check = section_lyapunov(step, np.array([xs[-1], vs[-1]]), T,
+                                           int(lyapunov_periods), 1e-6, float(t_ev[-1]),
+                                           np.array([sc, sc * W]), lyapunov_max_periods)
+        return classify_section(pts, max_period, periodic_tol, lyapunov, T,
+                                spectral_lines(t_ev[:-1], xs[:-1], W, max_period=max_period),
+                                check)
 
-    state = classify_section(pts, max_period, periodic_tol, lyapunov, T,
-                             spectral_lines(t_eval[:-1], x[:-1], W, max_period=max_period))
+    t_eval, x, v, event_times, scale, pts = run_window(0.0, float(start_m),
+                                                       float(start_velocity_m_s))
+    state = classify(t_eval, x, v, scale, pts)
+    if state.kind == "not settled" and settle:  # one more transient (solvers.steady_state)
+        later = run_window(float(t_eval[-1]), float(x[-1]), float(v[-1]))
+        if periodic_order(later[-1], max_period, periodic_tol):
+            t_eval, x, v, event_times, scale, pts = later
+            state = classify(t_eval, x, v, scale, pts)
+        else:
+            state = replace(state, reason=f"{state.reason}; {SETTLE_REASON.format(n=n_t)}")
     jumps = law_jumps_m(curves)
     end = float(curves.direct.position_m[-1]) if curves.direct.dry_beyond else None
     off = 0.0 if end is None else float(np.mean(x[:-1] > end))

@@ -62,7 +62,8 @@ def _data():
         lift_off=(LiftOffMotion(0, 0, 166.6, 0.5, CollarSteadyState(
             165.0, SteadyState("chaotic", 0, 55.0, 1.0, 2.0,
                                (SpectralLine(200.1, 2.3e-4, "other"),), (50.0, 60.0), True,
-                               lyapunov_intervals=40, lyapunov_lead_in_intervals=40),
+                               lyapunov_intervals=40, lyapunov_lead_in_intervals=40,
+                               lyapunov_check=52.0),
             2.3e-4, 3e-4, 0.75, 4.8)),
                   LiftOffMotion(0, 0, 1500.0, 0.5, CollarSteadyState(
                       120.0, SteadyState("periodic", 1, np.nan, 120.0, 120.0,
@@ -99,6 +100,12 @@ def test_dataset_windows_and_findings():
     assert lift.attrs["lyapunov_max_periods"] == LIFT_OFF_LYAPUNOV_MAX_PERIODS
     assert [r["lyapunov_periods"] for r in d.summary()["lift_off"]] == [40, 0]
     assert "over 40 periods after a lead-in of 40" in chaos["text"]
+    # the confirming estimate [1/s] and why a state is not settled ("" otherwise)
+    assert lift["lyapunov_check_exponent"].attrs["units"] == "1/s"
+    assert lift["lyapunov_check_exponent"].values[0] == 52.0
+    assert np.isnan(lift["lyapunov_check_exponent"].values[1])
+    assert lift["not_settled_reason"].values.tolist() == ["", ""]
+    assert [r["not_settled_reason"] for r in d.summary()["lift_off"]] == ["", ""]
     assert "period2_amplitude_max_stable" in ds and "runout_on_stop" in ds
     assert float(ds["liouville_gap"].max()) == 40.0
     sub = next(f for f in found if f["mechanism"] == "sub-harmonic response")
@@ -249,3 +256,49 @@ def test_liouville_gap_is_round_off_for_right_multipliers_and_counts_the_wrong_o
     assert liouville_gap(s, rm) < 1e-12
     assert liouville_gap(s, replace(rm, log_multiplier_moduli=rm.log_multiplier_moduli
                                     + np.log(10.0))) == pytest.approx(2.0, abs=1e-10)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("relative", [0.0, 1e-12, -1e-12])
+def test_the_unresolved_directed_clearance_cell_is_period_one_under_round_off(relative,
+                                                                                 tmp_path):
+    """The built-in case's axial clearance study, directed supply at 1500 l/min, 0.2 kN: its
+    response does not balance between its AFT samples near 183-204 Hz, and its regime is the
+    time integration's at its worst point (the largest check residual). There the orbit
+    crosses the law's jump and settles onto period-1 only after about 60-100 periods (a
+    slowly contracting approach, λ₁ of -34 to -59 1/s over the window depending on the last
+    bits of the start); with the first window alone the cell was "not settled" or period-1 as
+    round-off went. With the load moved by ±1e-12 (the whole path: continuation, AFT check,
+    the point, the integration), and at each of the three largest-residual points, the
+    steady state is period-1 (minutes: the flow stage's curves, cached after the first run)."""
+    from thrustdyn.case import case_axial_system, case_with_flow, cases_bearing_laws, load_case
+    from thrustdyn.solvers.adaptive_harmonics import resolve_response
+    from thrustdyn.solvers.continuation import frequency_response
+    from thrustdyn.studies.rig.simulation import RigSimulation
+    from thrustdyn.studies.rig.stages.flow import FLOW_POSITIONS
+    from thrustdyn.studies.rig.stages.nonsmooth import AFT_REFINED_PER_RESPONSE
+    from thrustdyn.units import hz_to_rad_s
+
+    sim = RigSimulation(load_case("decamillo-rig"), tmp_path)
+    sc = sim.sweep_case("clearance")
+    sc = sc.with_fields({"rotor.static_load_mode": "shaft"}, sc.name)
+    case = case_with_flow(sc, 1500.0, None, "directed")
+    laws = cases_bearing_laws([case], n_positions=FLOW_POSITIONS)[0]
+    W = 0.2 * (1.0 + relative)
+    cs = case_axial_system(case, static_load_kN=W, laws=laws)
+    exc = sc.excitation
+    band = hz_to_rad_s(np.array([exc.frequency_min_Hz, exc.frequency_max_Hz]))
+    r = frequency_response(cs.system, tuple(band), harmonics=exc.harmonics, ds_max=0.1)
+    res = resolve_response(cs.system, r.omega_rad_s, r.coefficients_m, r.n_samples,
+                           max_refined=AFT_REFINED_PER_RESPONSE)
+    assert res.unresolved.size > 10
+    top = res.unresolved[np.argsort(-res.dense_residual[res.unresolved])][:3]
+    points = [(0, 0, 0, 0, cs.system, float(r.omega_rad_s[i]), r.coefficients_m[i],
+               r.n_samples, float(res.dense_residual[i])) for i in top]
+    failures = []
+    motions = _unresolved_motion(points, {(0, 0, 0): laws[next(iter(laws))]}, [True], (W,),
+                                 (1500.0,), float(sim.case.rotor.mass_kg),
+                                 float(exc.amplitude_N), failures)
+    assert failures == [] and len(motions) == 3
+    assert [regime_of_steady_state(m.result.state) for m in motions] == \
+        [REGIMES.index("period-1")] * 3

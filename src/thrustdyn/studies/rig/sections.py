@@ -719,7 +719,9 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
         "quasi-periodic, chaotic or not settled '(time integration)' (not settled: not "
         "periodic and the largest Lyapunov exponent negative, so the motion still converges "
         "at the end of the window: neither a torus nor chaos; or that exponent not converged, "
-        "its estimates over the window's two halves disagreeing); `regime_method` in nonsmooth.nc "
+        "its estimates over the window's two halves disagreeing; or chaos or a torus that a "
+        "start perturbed far above round-off does not confirm; each after one more transient "
+        "and window, periodic if that window is); `regime_method` in nonsmooth.nc "
         "says "
         "which regimes come from harmonic balance and which from time integration. Rows list only "
         "regimes other than period-1. "
@@ -742,6 +744,8 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
                     ")" if st.lyapunov_converged else
                     f", not converged: {st.lyapunov_halves[0]:.3g} and "
                     f"{st.lyapunov_halves[1]:.3g} 1/s over the window's halves)")
+            if st.kind == "not settled" and st.reason:
+                kind += f"; {st.reason}"
             lrows.append([data.cases[r.case], f"{data.arrangements[r.arrangement]}, "
                           f"{r.flow_l_min:g} l/min, {r.load_kN:g} kN",
                           {"lift-off": "lifts off the film's end",
@@ -763,7 +767,12 @@ def nonsmooth_sections(data, figures: dict[str, str]) -> list[dict]:
             f"{LIFT_OFF_PERIODS[2]} forcing periods, each after a lead-in as long as itself, "
             "until its two halves agree or up to "
             f"{LIFT_OFF_LYAPUNOV_MAX_PERIODS} periods; not settled where its estimates over "
-            "the window's two halves still disagree, solvers.steady_state): per case the lift-off point "
+            "the window's two halves still disagree; chaos or a torus only where a second "
+            "estimate from a start perturbed by 1e-6 of the window's scale gives the same kind "
+            "and a λ₁ within the halves test of the first, else not settled; a state not "
+            "settled after the first window gets one more transient and window, and is "
+            "periodic if that window is, solvers.steady_state; the reason of each state "
+            "not settled is given): per case the lift-off point "
             "nearest the rig's supply at the lowest load, and every no-response point of a "
             "one-bearing case (the one-mass model there is the rotor on that law; with two "
             "bearings and the loader it is not, and such a point is not integrated).", lrows))

@@ -54,7 +54,9 @@ REGIMES = ("no curves", "period-1", "period-doubling", "neimark-sacker", "held o
 that do not balance between their AFT samples takes its regime from the event-located time
 integration at its worst point (``REGIME_METHODS``): period-1, or one of the last four ("not
 settled": nearby motions still converge at the end of the window, λ₁ < 0, onto an attractor
-it has not reached; neither a torus nor chaos)."""
+it has not reached; neither a torus nor chaos; or chaos or a torus that a start perturbed far
+above round-off does not confirm; each after one more transient and window, periodic where that
+window is: solvers.steady_state, the reason in ``not_settled_reason``)."""
 REGIME_METHODS = ("harmonic balance", "time integration", "harmonic balance, not integrated")
 """How a response's regime was found (the ``regime_method`` variable indexes this tuple):
 harmonic balance with Floquet stability (every point balanced between its AFT samples, or
@@ -90,7 +92,11 @@ pair's transient; solvers.steady_state.lyapunov_estimate), until its two halves 
 period for all of them), so a cap of 20 adds about 20 s to the stage and one of 40 about
 45 s. Measured on the first 9 non-periodic states (2026-12-24): at a cap of 20 none converges
 chaotic; at 40, 3 of 6 do, one of them at 61 1/s where a 160-period window gives 34 1/s: their
-finite-time λ₁ is not settled within any window the stage can afford."""
+finite-time λ₁ is not settled within any window the stage can afford. A state read as chaotic
+or quasi-periodic from λ₁ is confirmed by a second estimate from a start perturbed by
+solvers.steady_state.LYAPUNOV_START_PERTURBATION (1e-6 of its scale; ``lyapunov_check_exponent``),
+else not settled: which states' halves agree by chance follows round-off (on another host 3 of
+18 kinds differed before)."""
 
 
 @dataclass(frozen=True)
@@ -133,6 +139,8 @@ class LiftOffMotion:
                ("" if st.lyapunov_converged else
                 f" (not converged: {st.lyapunov_halves[0]:.3g} and "
                 f"{st.lyapunov_halves[1]:.3g} 1/s over the window's halves)"))
+        if st.kind == "not settled" and st.reason:
+            lam += f" (not settled: {st.reason})"
         lines = ", ".join(f"{ln.frequency_Hz:.1f} Hz ({ln.kind}, {m_to_um(ln.amplitude):.3g} µm)"
                           for ln in st.lines[:3])
         off = ("" if not np.isfinite(r.off_film_fraction) else
@@ -384,6 +392,14 @@ class NonsmoothData:
                                        {"units": "1", "long_name": "1: the halves agree "
                                         "(solvers.steady_state), or not estimated; 0: not "
                                         "converged, the state is not settled"}),
+             "lyapunov_check_exponent": col(
+                 [r.result.state.lyapunov_check for r in rows],
+                 {"units": "1/s", "long_name": "largest, the confirming estimate from the "
+                  "window's start perturbed by 1e-6 of its scale (solvers.steady_state); nan: "
+                  "not run (periodic, or the first estimate gave neither chaos nor a torus)"}),
+             "not_settled_reason": col([r.result.state.reason for r in rows],
+                                       {"long_name": "why a state is not settled (empty for "
+                                        "the other kinds)"}),
              "lyapunov_periods": col([r.result.state.lyapunov_intervals for r in rows],
                                      {"units": "1", "long_name": "forcing periods of the "
                                       "largest Lyapunov exponent's window (0: not estimated)"}),
@@ -436,6 +452,7 @@ class NonsmoothData:
                               "kind": r.result.state.kind, "period": r.result.state.period,
                               "lyapunov_periods": int(r.result.state.lyapunov_intervals),
                               "lyapunov_converged": bool(r.result.state.lyapunov_converged),
+                              "not_settled_reason": str(r.result.state.reason),
                               "amplitude_um": float(m_to_um(r.result.amplitude_m)),
                               "origin": r.origin}
                              for r in self.lift_off],
