@@ -1,8 +1,9 @@
-"""A kind read from λ₁ (chaos, a torus) is reported only when a second estimate from a start
-perturbed far above round-off confirms it (solvers.steady_state, "A kind established beyond
-round-off"): the confirmation's rules on given estimates, and on Ueda's chaotic attractor of the
-Duffing-type oscillator x'' + 0.05 x' + x³ = 7.5 cos t a start moved by 1e-12 (well below any
-physical meaning, above round-off) keeps the kind, chaotic, and λ₁ near its literature value."""
+"""A kind read from λ₁ (chaos, a torus) is reported only when it clears its threshold by two
+standard errors and a second estimate on the motion's continuation confirms it
+(solvers.steady_state, "A kind established beyond round-off"): the rules on given estimates,
+and on Ueda's chaotic attractor of the Duffing-type oscillator x'' + 0.05 x' + x³ = 7.5 cos t
+a start moved by 1e-12 (well below any physical meaning, above round-off) keeps the kind,
+chaotic, and λ₁ near its literature value."""
 
 import numpy as np
 import pytest
@@ -10,31 +11,51 @@ from support.ueda import UEDA_PERIOD, ueda_on_attractor, ueda_step
 
 from thrustdyn.errors import ConvergenceError
 from thrustdyn.solvers.steady_state import (
-    LYAPUNOV_START_PERTURBATION, LyapunovEstimate, classify_section, lyapunov_halves_converged,
-    section_lyapunov,
+    LYAPUNOV_CONFIDENCE_Z, LyapunovEstimate, classify_section,
+    lyapunov_estimate, lyapunov_halves_converged, section_lyapunov,
 )
 
 SPREAD = np.random.default_rng(7).uniform(1.0, 2.0, size=(64, 2))  # not periodic, not a curve
 
 
-def _est(lam, n=40, interval=1.0, converged=True):
+def _est(lam, n=40, interval=1.0, converged=True, se=float("nan")):
     return LyapunovEstimate(lam, 0.95 * lam, 1.05 * lam, 0.1 * abs(lam), converged, n, interval,
-                            n)
+                            n, se)
 
 
-def test_a_chaotic_estimate_confirmed_by_the_perturbed_start_is_chaotic():
+def test_a_chaotic_exponent_within_two_standard_errors_of_its_threshold_is_not_settled():
+    """Halves that agree (0.95, 1.05) over 40 intervals, whose resolution is 1/20 = 0.05 per
+    interval: with SE = 0.4 (log-stretches scattering by 0.4·√40 ≈ 2.5 e-folds an interval)
+    λ₁ − 2·SE = 0.2 clears it, chaotic; with SE = 0.48, λ₁ − 2·SE = 0.04 does not: not
+    settled, whatever the confirming estimate says."""
+    assert LYAPUNOV_CONFIDENCE_Z == 2.0
+    ok = classify_section(SPREAD, 4, 1e-6, lambda: _est(1.0, se=0.4), 1.0,
+                          lyapunov_check=lambda: _est(1.0, se=0.4))
+    assert ok.kind == "chaotic" and ok.lyapunov_standard_error == 0.4
+    wide = classify_section(SPREAD, 4, 1e-6, lambda: _est(1.0, se=0.48), 1.0,
+                            lyapunov_check=lambda: _est(1.0, se=0.1))
+    assert wide.kind == "not settled" and "standard errors" in wide.reason
+    # a torus needs |λ₁| + 2·SE within the resolution (0.05 per interval here)
+    circle = np.c_[np.sin(np.arange(300.0)), 2 + np.cos(np.arange(300.0))]
+    assert classify_section(circle, 8, 1e-6, lambda: _est(0.0, se=0.01), 1.0).kind == \
+        "quasi-periodic"
+    assert classify_section(circle, 8, 1e-6, lambda: _est(0.0, se=0.03), 1.0).kind == \
+        "not settled"
+
+
+def test_a_chaotic_estimate_confirmed_by_the_next_window_is_chaotic():
     state = classify_section(SPREAD, 4, 1e-6, lambda: _est(1.0), 1.0,
                              lyapunov_check=lambda: _est(0.8))
     assert state.kind == "chaotic" and state.reason == ""
     assert state.lyapunov_exponent == 1.0 and state.lyapunov_check == 0.8
 
 
-def test_a_chaotic_estimate_the_perturbed_start_contradicts_is_not_settled():
-    # the second draw converges (λ₁ < 0): the kind hinged on which start, not on the motion
+def test_a_chaotic_estimate_the_next_window_contradicts_is_not_settled():
+    # the second draw converges (λ₁ < 0): the kind hinged on which window, not on the motion
     state = classify_section(SPREAD, 4, 1e-6, lambda: _est(1.0), 1.0,
                              lyapunov_check=lambda: _est(-0.5))
     assert state.kind == "not settled"
-    assert "perturbed" in state.reason and "not established" in state.reason
+    assert "next window" in state.reason and "not established" in state.reason
     assert state.lyapunov_exponent == 1.0 and state.lyapunov_check == -0.5
     # both chaotic, but λ₁ apart by more than the halves test admits (|1 − 0.3| > 0.5·0.65)
     assert not lyapunov_halves_converged(1.0, 0.3, 0.65, 40.0)
@@ -71,29 +92,40 @@ def test_the_confirmation_runs_only_where_the_first_estimate_gives_a_kind():
     assert classify_section(SPREAD, 4, 1e-6, lambda: _est(1.0), 1.0).kind == "chaotic"
 
 
-def test_section_lyapunov_perturbs_the_last_coordinate_only():
+def test_the_second_estimate_continues_where_the_first_pair_ended():
+    """Unit steps y ↦ y + 1 from t0 = 0: the first pair (window 2 after a lead-in of 2) ends at
+    t = 4, y = y0 + 4; the check's pair starts there, at that time."""
     seen = []
 
     def step(t, y, d):
-        seen.append(np.array(y))
-        return y
+        seen.append((t, float(y[0])))
+        return y + 1.0
 
-    y0, scale = np.array([2.0, 3.0]), np.array([4.0, 5.0])
-    first, check = section_lyapunov(step, y0, 1.0, 2, 1e-8, 0.0, scale)
-    first()
-    assert np.array_equal(seen[0], y0)
-    seen.clear()
+    first, check = section_lyapunov(step, np.array([0.0]), 1.0, 2, 1e-8, 0.0, np.ones(1), 2)
+    est = first()
+    assert est.end_time == 4.0 and est.end_state.tolist() == [4.0]
+    assert first() is est  # run once
+    n = len(seen)
     check()
-    assert seen[0][0] == y0[0]
-    assert seen[0][1] - y0[1] == pytest.approx(LYAPUNOV_START_PERTURBATION * 5.0, rel=1e-9)
+    assert seen[n] == (4.0, 4.0)
+
+
+def test_the_two_windows_must_agree_within_their_standard_errors():
+    # halves test passes (|1.0 − 0.7| ≤ 0.5·0.85), but 0.3 > 2·√(0.1² + 0.1²) = 0.28
+    assert lyapunov_halves_converged(1.0, 0.7, 0.85, 40.0)
+    state = classify_section(SPREAD, 4, 1e-6, lambda: _est(1.0, se=0.1), 1.0,
+                             lyapunov_check=lambda: _est(0.7, se=0.1))
+    assert state.kind == "not settled" and "next window" in state.reason
+    assert classify_section(SPREAD, 4, 1e-6, lambda: _est(1.0, se=0.1), 1.0,
+                            lyapunov_check=lambda: _est(0.8, se=0.1)).kind == "chaotic"
 
 
 @pytest.mark.parametrize("relative", [0.0, 1e-12])
 def test_ueda_attractor_stays_chaotic_under_a_start_moved_by_round_off_levels(relative):
     """Ueda's attractor (a Duffing-type oscillator in its documented chaotic regime, λ₁ ≈ 0.1
     per unit time in the literature; λ₁ + λ₂ = −0.05 exactly, the trace): the stage's
-    extended window from 20 periods up to 40, confirmed from the perturbed start, is chaotic
-    for the start and for the start moved by 1e-12, λ₁ of both estimates near 0.1."""
+    extended window from 20 periods up to 40, confirmed on the motion's continuation, is
+    chaotic for the start and for the start moved by 1e-12, λ₁ of both estimates near 0.1."""
     y, section = ueda_on_attractor(40, 64)
     start = np.asarray(y) * (1.0 + relative)
     first, check = section_lyapunov(ueda_step, start, UEDA_PERIOD, 20, 1e-6, 0.0,
@@ -102,3 +134,15 @@ def test_ueda_attractor_stays_chaotic_under_a_start_moved_by_round_off_levels(re
     assert state.kind == "chaotic", state.reason
     assert 0.05 < state.lyapunov_exponent < 0.2
     assert 0.05 < state.lyapunov_check < 0.2
+
+
+def test_the_standard_error_is_that_of_the_window_s_log_stretches():
+    """y ↦ exp(0.01·(t+1)²)·y over unit intervals: the window's log-stretches are 0.01·j² for
+    j = 41…80 (after the lead-in of 40), λ₁ their mean and SE their sample deviation / √40."""
+    def step(t, y, d):
+        return y * np.exp(0.01 * (t + 1.0) ** 2)
+
+    e = lyapunov_estimate(step, np.zeros(1), 1.0, 10, scale=np.ones(1), max_intervals=50)
+    j = np.arange(40, 80) + 1.0
+    assert e.standard_error == pytest.approx(np.std(0.01 * j ** 2, ddof=1) / np.sqrt(40),
+                                             rel=1e-9)

@@ -63,20 +63,27 @@ not settled).
 A kind established beyond round-off. Halves of a short window can agree by chance, and for a
 motion the window does not resolve, whether they do follows the last bits of the trajectory
 (another host's round-off, a start 1e-12 away). :func:`classify_section` therefore reports
-chaos or a torus, the kinds read from λ₁, only when a second estimate confirms it: the same
-extended estimate from the window's start perturbed by LYAPUNOV_START_PERTURBATION of each
-coordinate's scale along the last coordinate (ten orders of magnitude above round-off, far
-below any physical size; on an attractor the two pairs decorrelate within their lead-ins), whose
-own classification must give the same kind, with
+chaos or a torus, the kinds read from λ₁, only when it is established twice over:
 
-    |λ₁ − λ₁'| ≤ max(LYAPUNOV_HALVES_REL·|λ̄|, LYAPUNOV_HALVES_EFOLDS/(min(N, N')·Δ)),
+- each estimate's λ₁ clears its threshold by LYAPUNOV_CONFIDENCE_Z = 2 standard errors
+  (``LyapunovEstimate.standard_error``: the sample deviation of the window's N log-stretches
+  over √N·Δ): chaos needs λ₁ − 2·SE above the resolution, a torus |λ₁| + 2·SE within it;
+- a second, independent estimate confirms it: the same extended estimate on the motion's
+  continuation, a new pair started where the first pair's reference trajectory ended (its
+  windows disjoint in time from the first's), whose own classification must give the same
+  kind, with λ₁ and λ₁' agreeing both by the halves test (the two windows as the halves,
+  max(LYAPUNOV_HALVES_REL·|λ̄|, LYAPUNOV_HALVES_EFOLDS/(min(N, N')·Δ)), λ̄ their mean) and
+  within 2·√(SE² + SE'²).
 
-the halves test with the two windows as the halves (λ̄ their mean). Otherwise the state is
-"not settled", and ``SteadyState.reason`` says why (every "not settled" carries its reason).
-Assumed: a round-off perturbation moves the first estimate as a start perturbation does (the
-two are independent draws of the finite-time λ₁ on the same motion), so a kind is reported
-only when two such draws agree; the second estimate costs one more extended pair, run only
-where the first gives chaos or a torus.
+Otherwise the state is "not settled", and ``SteadyState.reason`` says why (every "not settled"
+carries its reason). A first window whose log-stretches happen to scatter little, or whose
+halves happen to agree, is then caught by the second: a kind is reported only where two
+independent windows agree on it. Assumed: the intervals' log-stretches are samples of one
+stationary distribution, correlated over less than an interval (where they are correlated
+longer the standard error is too small, which the second window's agreement guards against;
+where they are anti-correlated, as on a torus whose separation only fluctuates, it is too large
+and a torus may be reported as not settled, never as another kind). The second estimate costs
+one more extended pair, run only where the first gives chaos or a torus.
 
 A motion still settling. A transient can outlast the first window: near a fold of the periodic
 branch, or on an orbit through a jump of the force law, the slowest multiplier is close to 1
@@ -100,7 +107,7 @@ k ≤ k_max (j not a multiple of k), other otherwise (a quasi-periodic or chaoti
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable
 
 import numpy as np
@@ -119,9 +126,9 @@ so that halves of opposite sign never pass on it."""
 LYAPUNOV_HALVES_EFOLDS = 1.0
 """The halves' total log-stretches may differ by this many e-folds [-] (module docstring): the
 resolution of a finite-time λ₁ near 0."""
-LYAPUNOV_START_PERTURBATION = 1e-6
-"""The confirming estimate's start, perturbed by this fraction of each coordinate's scale along
-the last coordinate [-] (module docstring: far above round-off, far below the physics)."""
+LYAPUNOV_CONFIDENCE_Z = 2.0
+"""Standard errors by which λ₁ must clear its threshold for chaos (λ₁ above the resolution)
+or a torus (|λ₁| within it) [-] (module docstring: one-sided 97.7 % for a normal mean)."""
 SETTLE_REASON = "the section is still not periodic after {n} more periods"
 """The reason's tail of a state not settled after the second window (module docstring)."""
 LINE_KINDS = ("harmonic", "sub-harmonic", "other")
@@ -182,11 +189,14 @@ class SteadyState:
         The intervals the pair ran before that window (LyapunovEstimate.lead_in_intervals; 0
         for a fixed window or where not estimated).
     lyapunov_check : float
-        λ₁ of the confirming estimate from the perturbed start (module docstring), in the unit
+        λ₁ of the confirming estimate over the motion's continuation (module docstring), in the unit
         of lyapunov_exponent (nan where not run: periodic, or the first estimate did not give
         chaos or a torus).
     reason : str
         Why a "not settled" state is not settled ("" for the other kinds).
+    lyapunov_standard_error : float
+        The standard error of lyapunov_exponent over its window (LyapunovEstimate.
+        standard_error; nan where not estimated).
     """
 
     kind: str
@@ -201,6 +211,7 @@ class SteadyState:
     lyapunov_lead_in_intervals: int = 0
     lyapunov_check: float = float("nan")
     reason: str = ""
+    lyapunov_standard_error: float = float("nan")
 
 
 @dataclass(frozen=True)
@@ -226,6 +237,14 @@ class LyapunovEstimate:
     lead_in_intervals : int
         Intervals the pair was integrated before its window (module docstring: 0 for a fixed
         window, N for a window extended until it converges).
+    standard_error : float
+        The standard error of λ₁ over the window, sd(ln(d_j/d_0))/(√N·Δ), the intervals' log
+        stretches taken as independent samples (same unit as exponent; nan for N < 2 or not
+        given: no confidence test, module docstring).
+    end_state : numpy.ndarray or None
+        The reference trajectory's state where the pair stopped (None if not given).
+    end_time : float
+        Its time [unit of step's time] (nan if not given).
     """
 
     exponent: float
@@ -236,6 +255,9 @@ class LyapunovEstimate:
     n_intervals: int
     interval: float
     lead_in_intervals: int = 0
+    standard_error: float = float("nan")
+    end_state: np.ndarray | None = field(default=None, compare=False, repr=False)
+    end_time: float = float("nan")
 
 
 def lyapunov_halves_converged(first_half: float, second_half: float, exponent: float,
@@ -444,10 +466,10 @@ def classify_section(points: np.ndarray, max_period: int, periodic_tol: float,
     lines : tuple of SpectralLine
         Passed through to the result.
     lyapunov_check : callable, optional
-        () -> LyapunovEstimate [1/s]: the confirming estimate from a perturbed start (module
-        docstring; :func:`section_lyapunov`), called only where the first gives chaos or a
-        torus; they must agree on the kind and on λ₁, else the state is "not settled". None:
-        no confirmation (the first estimate's kind is reported as it is).
+        () -> LyapunovEstimate [1/s]: the confirming estimate over the motion's continuation
+        (module docstring; :func:`section_lyapunov`), called only where the first gives chaos
+        or a torus; they must agree on the kind and on λ₁, else the state is "not settled".
+        None: no confirmation (the first estimate's kind is reported as it is).
 
     Returns
     -------
@@ -472,10 +494,20 @@ def classify_section(points: np.ndarray, max_period: int, periodic_tol: float,
         half = (est.n_intervals // 2) * est.interval
         if half > 0:  # the window's resolution (module docstring)
             lam_tol = max(LYAPUNOV_TOL, LYAPUNOV_HALVES_EFOLDS * period_s / half)
-        return classify_poincare_set(points, max_period,
-                                     lyapunov_exponent=float(est.exponent) * period_s,
-                                     tol=periodic_tol, lyapunov_tol=lam_tol,
-                                     lyapunov_converged=bool(est.converged)), est
+        st = classify_poincare_set(points, max_period,
+                                   lyapunov_exponent=float(est.exponent) * period_s,
+                                   tol=periodic_tol, lyapunov_tol=lam_tol,
+                                   lyapunov_converged=bool(est.converged))
+        margin = LYAPUNOV_CONFIDENCE_Z * float(est.standard_error) * period_s
+        lam = float(est.exponent) * period_s
+        if np.isfinite(margin) and (
+                (st.kind == "chaotic" and lam - margin <= lam_tol)
+                or (st.kind == "quasi-periodic" and abs(lam) + margin > lam_tol)):
+            st = replace(st, kind="not settled", reason=(
+                f"{st.kind} from λ₁ = {est.exponent:.3g} 1/s, but its interval ± "
+                f"{LYAPUNOV_CONFIDENCE_Z:g} standard errors ({est.standard_error:.3g} 1/s) "
+                f"does not clear the threshold {lam_tol / period_s:.3g} 1/s"))
+        return st, est
 
     state, est = classified(lyapunov)
     if est is None:  # λ₁ unknown
@@ -485,48 +517,52 @@ def classify_section(points: np.ndarray, max_period: int, periodic_tol: float,
     if lyapunov_check is not None and kind in ("chaotic", "quasi-periodic"):
         other, est2 = classified(lyapunov_check)
         if est2 is None:
-            kind, reason = "not settled", (f"{kind} from λ₁, but the confirming estimate from "
-                                           "a perturbed start failed")
+            kind, reason = "not settled", (f"{kind} from λ₁, but the confirming estimate over "
+                                           "the motion's continuation failed")
         else:
             check = float(est2.exponent)
             agree = lyapunov_halves_converged(
                 float(est.exponent), check, 0.5 * (float(est.exponent) + check),
                 min(est.n_intervals * est.interval, est2.n_intervals * est2.interval))
+            se = float(np.hypot(est.standard_error, est2.standard_error))
+            if np.isfinite(se):
+                agree = agree and abs(float(est.exponent) - check) <= LYAPUNOV_CONFIDENCE_Z * se
             if other.kind != kind or not agree:
                 kind, reason = "not settled", (
-                    f"{kind} from λ₁ = {est.exponent:.3g} 1/s, but a start perturbed "
-                    f"by {LYAPUNOV_START_PERTURBATION:g} gives {other.kind}, λ₁ = "
-                    f"{check:.3g} 1/s: the kind is not established beyond round-off")
+                    f"{kind} from λ₁ = {est.exponent:.3g} 1/s, but the next window of the "
+                    f"motion gives {other.kind}, λ₁ = {check:.3g} 1/s: the kind is not "
+                    "established beyond round-off")
     return SteadyState(kind, 0, float(est.exponent), state.spread, state.curve_length_ratio,
                        tuple(lines), (float(est.first_half), float(est.second_half)),
                        bool(est.converged), int(est.n_intervals), int(est.lead_in_intervals),
-                       check, reason)
+                       check, reason, float(est.standard_error))
 
 
 def section_lyapunov(step: Callable, y0: np.ndarray, interval: float, n_intervals: int,
                      separation: float, t0: float, scale: np.ndarray,
                      max_intervals: int | None = None) -> tuple[Callable, Callable]:
-    """The two estimates :func:`classify_section` takes: λ₁ from ``y0`` and the confirming one
-    from ``y0`` perturbed by LYAPUNOV_START_PERTURBATION·scale along its last coordinate
+    """The two estimates :func:`classify_section` takes: λ₁ from ``y0`` at ``t0``, and the
+    confirming one, a new pair started where the first pair's reference trajectory ended
     (module docstring); parameters as :func:`lyapunov_estimate`'s.
 
     Returns
     -------
     tuple of callable
-        (lyapunov, lyapunov_check), each () -> LyapunovEstimate.
+        (lyapunov, lyapunov_check), each () -> LyapunovEstimate (the check runs the first
+        estimate if it has not run).
     """
-    y0 = np.asarray(y0, float)
-    scale = np.asarray(scale, float)
-    kick = np.zeros_like(y0)
-    kick[-1] = LYAPUNOV_START_PERTURBATION * scale[-1]
+    done = []
 
     def first():
-        return lyapunov_estimate(step, y0, interval, n_intervals, separation, t0, scale,
-                                 max_intervals)
+        if not done:
+            done.append(lyapunov_estimate(step, y0, interval, n_intervals, separation, t0,
+                                          scale, max_intervals))
+        return done[0]
 
     def check():
-        return lyapunov_estimate(step, y0 + kick, interval, n_intervals, separation, t0,
-                                 scale, max_intervals)
+        est = first()
+        return lyapunov_estimate(step, est.end_state, interval, n_intervals, separation,
+                                 est.end_time, scale, max_intervals)
 
     return first, check
 
@@ -542,9 +578,10 @@ def _window_estimate(stretch: np.ndarray, interval: float, lead_in: int) -> Lyap
                                 float(interval), int(lead_in))
     a = float(np.sum(window[:h]) / (h * interval))
     b = float(np.sum(window[h:]) / ((n - h) * interval))
+    se = float(np.std(window, ddof=1) / (np.sqrt(n) * interval))
     return LyapunovEstimate(lam, a, b, abs(a - b),
                             lyapunov_halves_converged(a, b, lam, h * interval), n,
-                            float(interval), int(lead_in))
+                            float(interval), int(lead_in), se)
 
 
 def lyapunov_estimate(step: Callable, y0: np.ndarray, interval: float, n_intervals: int,
@@ -615,13 +652,14 @@ def lyapunov_estimate(step: Callable, y0: np.ndarray, interval: float, n_interva
 
     if max_intervals is None:
         advance(n)
-        return _window_estimate(np.asarray(stretch), interval, 0)
+        return replace(_window_estimate(np.asarray(stretch), interval, 0), end_state=y.copy(),
+                       end_time=t)
     window = n
     while True:
         advance(2 * window - len(stretch))
         est = _window_estimate(np.asarray(stretch), interval, window)
         if est.converged or 2 * window > int(max_intervals):
-            return est
+            return replace(est, end_state=y.copy(), end_time=t)
         window *= 2
 
 

@@ -63,7 +63,7 @@ def _data():
             165.0, SteadyState("chaotic", 0, 55.0, 1.0, 2.0,
                                (SpectralLine(200.1, 2.3e-4, "other"),), (50.0, 60.0), True,
                                lyapunov_intervals=40, lyapunov_lead_in_intervals=40,
-                               lyapunov_check=52.0),
+                               lyapunov_check=52.0, lyapunov_standard_error=4.0),
             2.3e-4, 3e-4, 0.75, 4.8)),
                   LiftOffMotion(0, 0, 1500.0, 0.5, CollarSteadyState(
                       120.0, SteadyState("periodic", 1, np.nan, 120.0, 120.0,
@@ -104,6 +104,8 @@ def test_dataset_windows_and_findings():
     assert lift["lyapunov_check_exponent"].attrs["units"] == "1/s"
     assert lift["lyapunov_check_exponent"].values[0] == 52.0
     assert np.isnan(lift["lyapunov_check_exponent"].values[1])
+    assert lift["lyapunov_standard_error"].attrs["units"] == "1/s"
+    assert lift["lyapunov_standard_error"].values[0] == 4.0
     assert lift["not_settled_reason"].values.tolist() == ["", ""]
     assert [r["not_settled_reason"] for r in d.summary()["lift_off"]] == ["", ""]
     assert "period2_amplitude_max_stable" in ds and "runout_on_stop" in ds

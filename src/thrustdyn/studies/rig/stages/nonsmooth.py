@@ -54,9 +54,10 @@ REGIMES = ("no curves", "period-1", "period-doubling", "neimark-sacker", "held o
 that do not balance between their AFT samples takes its regime from the event-located time
 integration at its worst point (``REGIME_METHODS``): period-1, or one of the last four ("not
 settled": nearby motions still converge at the end of the window, λ₁ < 0, onto an attractor
-it has not reached; neither a torus nor chaos; or chaos or a torus that a start perturbed far
-above round-off does not confirm; each after one more transient and window, periodic where that
-window is: solvers.steady_state, the reason in ``not_settled_reason``)."""
+it has not reached; neither a torus nor chaos; or chaos or a torus not established beyond
+round-off, by two standard errors and by a second window of the motion; each after one more
+transient and window, periodic where that window is: solvers.steady_state, the reason in
+``not_settled_reason``)."""
 REGIME_METHODS = ("harmonic balance", "time integration", "harmonic balance, not integrated")
 """How a response's regime was found (the ``regime_method`` variable indexes this tuple):
 harmonic balance with Floquet stability (every point balanced between its AFT samples, or
@@ -93,10 +94,11 @@ period for all of them), so a cap of 20 adds about 20 s to the stage and one of 
 45 s. Measured on the first 9 non-periodic states (2026-12-24): at a cap of 20 none converges
 chaotic; at 40, 3 of 6 do, one of them at 61 1/s where a 160-period window gives 34 1/s: their
 finite-time λ₁ is not settled within any window the stage can afford. A state read as chaotic
-or quasi-periodic from λ₁ is confirmed by a second estimate from a start perturbed by
-solvers.steady_state.LYAPUNOV_START_PERTURBATION (1e-6 of its scale; ``lyapunov_check_exponent``),
-else not settled: which states' halves agree by chance follows round-off (on another host 3 of
-18 kinds differed before)."""
+or quasi-periodic from λ₁ is reported only where its λ₁ clears the threshold by two standard
+errors (``lyapunov_standard_error``) and a second estimate on the motion's continuation
+(``lyapunov_check_exponent``) gives the same kind and an agreeing λ₁ (solvers.steady_state),
+else not settled: which states' halves agree by chance follows round-off (on another host 3
+of 18 kinds differed before)."""
 
 
 @dataclass(frozen=True)
@@ -394,9 +396,13 @@ class NonsmoothData:
                                         "converged, the state is not settled"}),
              "lyapunov_check_exponent": col(
                  [r.result.state.lyapunov_check for r in rows],
-                 {"units": "1/s", "long_name": "largest, the confirming estimate from the "
-                  "window's start perturbed by 1e-6 of its scale (solvers.steady_state); nan: "
+                 {"units": "1/s", "long_name": "largest, the confirming estimate over the "
+                  "motion's continuation after the first pair (solvers.steady_state); nan: "
                   "not run (periodic, or the first estimate gave neither chaos nor a torus)"}),
+             "lyapunov_standard_error": col(
+                 [r.result.state.lyapunov_standard_error for r in rows],
+                 {"units": "1/s", "long_name": "standard error of the largest over its window "
+                  "(the periods' log-stretches as independent samples; nan: not estimated)"}),
              "not_settled_reason": col([r.result.state.reason for r in rows],
                                        {"long_name": "why a state is not settled (empty for "
                                         "the other kinds)"}),
