@@ -11,8 +11,8 @@ Poincaré section, all positions and velocities over Ω, centred and scaled by t
 peak-to-peak) and classified by solvers.steady_state.classify_poincare_set: periodic of period
 k, quasi-periodic (a closed curve), or chaotic (a spread set with a positive largest Lyapunov
 exponent, estimated only where the section is not periodic: Benettin's two trajectories over
-one period each, solvers.steady_state.lyapunov_estimate, confirmed by two standard errors and a second window).
-A state not settled after that window gets one more transient and window, and is periodic if
+one period each, solvers.steady_state.lyapunov_estimate, established by two standard errors
+and a second window). A state not settled after that window gets one more transient and window, and is periodic if
 that window is (solvers.steady_state, "A motion still settling"). The spectrum is that of an
 output c_o·x.
 

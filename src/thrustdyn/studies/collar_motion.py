@@ -22,8 +22,8 @@ Zeno sequence with contact times ∝ the impact speed; below that speed they are
 the rest). The steady state is read from the stroboscopic Poincaré set
 (solvers.steady_state.classify_poincare_set) after a transient, with the largest Lyapunov
 exponent estimated (Benettin et al. 1980) only where the set is not periodic, chaos or a torus
-confirmed by two standard errors and a second window, and a state not settled after the first window given one
-more transient and window (solvers.steady_state).
+established by two standard errors and a second window, and a state not settled after the
+first window given one more transient and window (solvers.steady_state).
 
 Assumed: one rigid collar of mass m (the rotor) held by that bearing alone, the quasi-static
 film law of the tables (the pads' tilt and the meniscus follow the film instantly), the
