@@ -98,7 +98,12 @@ or quasi-periodic from λ₁ is reported only where its λ₁ clears the thresho
 errors (``lyapunov_standard_error``) and a second estimate on the motion's continuation
 (``lyapunov_check_exponent``) gives the same kind and an agreeing λ₁ (solvers.steady_state),
 else not settled: which states' halves agree by chance follows round-off (on another host 3
-of 18 kinds differed before)."""
+of 18 kinds differed before). Measured on the built-in case (2026-12-24), every integration's
+start moved by −1e-12 or −2e-12 or the load by +1e-12: before, 10 of the 54 perturbed states
+changed kind (6 of the 18 states in some run); with these tests 5 of 54 (rows whose first
+window passes by chance: 3 states, each chaotic in 1 of the 4 runs and not settled in the
+others). Those motions' finite-time λ₁ over 10-20 periods scatters over 30-120 1/s: a window
+the stage cannot afford would be needed to call them either way."""
 
 
 @dataclass(frozen=True)
