@@ -79,7 +79,8 @@ def test_a_start_on_the_steady_orbit_needs_no_transient():
                                   section_periods=16)  # from rest, the free part decayed
     assert on.amplitude_m == pytest.approx(settled.amplitude_m, rel=1e-5)
     assert on.amplitude_m == pytest.approx(exact, rel=5e-3)  # 32 samples a period
-    rest = collar_steady_state(law, M, W, A0, w, x0, transient_periods=1, section_periods=16)
+    rest = collar_steady_state(law, M, W, A0, w, x0, transient_periods=1, section_periods=16,
+                               settle=False)  # the first window alone
     assert abs(rest.amplitude_m - settled.amplitude_m) > 1e-2 * exact
 
 

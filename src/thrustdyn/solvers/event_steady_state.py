@@ -31,7 +31,7 @@ from thrustdyn.errors import InputError
 from thrustdyn.solvers.event_integration import integrate_with_events
 from thrustdyn.solvers.steady_state import (
     SETTLE_REASON, SteadyState, check_section_window, classify_section, periodic_order,
-    section_lyapunov, spectral_lines,
+    section_lyapunov, settle_start, spectral_lines,
 )
 from thrustdyn.solvers.system import force_jumps, force_kinks
 
@@ -172,10 +172,11 @@ def event_steady_state(system, omega_rad_s: float, x0_m, v0_m_s, output=None,
     n_t, n_s, sp = int(transient_periods), int(section_periods), int(samples_per_period)
     atol = np.concatenate([np.full(n, atol_m), np.full(n, atol_m * W)])
 
-    def run_window(t0_s, x0, v0):
-        """The transient from (x0, v0) at t0_s (a whole number of periods) and the section
-        window after it: t_eval, the integration, the output, its scale, the section."""
-        t_ev = t0_s + n_t * T + np.arange(n_s * sp + 1) * (T / sp)
+    def run_window(t0_s, x0, v0, n_transient=n_t):
+        """The transient of ``n_transient`` periods from (x0, v0) at t0_s (a whole number of
+        periods) and the section window after it: t_eval, the integration, the output, its
+        scale, the section."""
+        t_ev = t0_s + n_transient * T + np.arange(n_s * sp + 1) * (T / sp)
         rr = integrate_with_events(system, (t0_s, float(t_ev[-1])), x0, v0, edges, W,
                                    t_eval_s=t_ev, rtol=rtol, atol=atol, max_step_s=T / sp)
         yy = c_out @ rr.x_m
@@ -196,17 +197,20 @@ def event_steady_state(system, omega_rad_s: float, x0_m, v0_m_s, output=None,
                                            lyapunov_max_periods)
         return classify_section(pts, max_period, periodic_tol, lyapunov, T,
                                 spectral_lines(t_ev[:-1], yy[:-1], W, max_period=max_period),
-                                check)
+                                check), lyapunov
 
     t_eval, r, y, scale, pts = run_window(0.0, x0_m, v0_m_s)
-    state = classify(t_eval, r, y, scale, pts)
+    state, lyapunov = classify(t_eval, r, y, scale, pts)
     if state.kind == "not settled" and settle:  # one more transient (solvers.steady_state)
-        later = run_window(float(t_eval[-1]), r.x_m[:, -1], r.v_m_s[:, -1])
+        t1, y1, done = settle_start(lyapunov, float(t_eval[-1]),
+                                    np.concatenate([r.x_m[:, -1], r.v_m_s[:, -1]]), T)
+        later = run_window(t1, y1[:n], y1[n:], max(n_t - done, 1))
         if periodic_order(later[-1], max_period, periodic_tol):
             t_eval, r, y, scale, pts = later
-            state = classify(t_eval, r, y, scale, pts)
+            state = classify(t_eval, r, y, scale, pts)[0]
         else:
-            state = replace(state, reason=f"{state.reason}; {SETTLE_REASON.format(n=n_t)}")
+            more = int(round((float(later[0][-1]) - float(t_eval[-1])) / T))
+            state = replace(state, reason=f"{state.reason}; {SETTLE_REASON.format(n=more)}")
     hits = r.event_times_s[(r.event_times_s >= t_eval[0]) & (r.event_times_s <= t_eval[-1])]
     return EventSteadyState(W, state, float(np.ptp(y) / 2), float(np.mean(y[:-1])),
                             float(hits.size / n_s))

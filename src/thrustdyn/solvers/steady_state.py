@@ -91,10 +91,12 @@ and the approach to a periodic orbit takes many periods, at a rate the window's 
 the approach) neither fixes nor bounds. Whether the section then passes the periodicity test
 hinges on the last digits of that approach. The integrators (studies.collar_motion,
 solvers.event_steady_state) therefore give a state that is "not settled" after the first
-window one more transient and section window, each as long as the first, from where the first
-ended; if that window is periodic the state is periodic (its amplitude and lines from that
+window one more transient and section window, from where the first ended: the transient as
+long as the first, or as the λ₁ pair's run if that is longer (its first periods are those the
+pair's reference trajectory already ran past that end, :func:`settle_start`, and at least one
+period is integrated before the new window); if that window is periodic the state is periodic (its amplitude and lines from that
 window), else the first classification stands, its reason saying so (SETTLE_REASON). Assumed:
-a motion that repeats after twice the transient has settled; one that does not is reported as
+a motion that repeats after twice the transient (or more) has settled; one that does not is reported as
 not settled, not extended further (the cost: one more transient and window of one trajectory).
 
 Spectral lines. The Hann-windowed DFT of a signal sampled over a whole number of forcing periods;
@@ -565,6 +567,41 @@ def section_lyapunov(step: Callable, y0: np.ndarray, interval: float, n_interval
                                  est.end_time, scale, max_intervals)
 
     return first, check
+
+
+def settle_start(lyapunov: Callable, t_s: float, y: np.ndarray,
+                 period_s: float) -> tuple[float, np.ndarray, int]:
+    """Where the second window's transient starts (module docstring, "A motion still
+    settling"): at the end of the λ₁ pair's reference trajectory, which continued the motion
+    from the first window's end, if it ran; else at that end.
+
+    Parameters
+    ----------
+    lyapunov : callable
+        The first estimate's callable (:func:`section_lyapunov`'s first: it returns the
+        estimate it already made; a ThrustdynError from it: no continuation).
+    t_s : float
+        The first window's end [s].
+    y : numpy.ndarray
+        The state there.
+    period_s : float
+        The forcing period T [s].
+
+    Returns
+    -------
+    tuple
+        (start time [s], state, whole periods already integrated past t_s).
+    """
+    from thrustdyn.errors import ThrustdynError
+
+    try:
+        est = lyapunov()
+    except ThrustdynError:
+        return t_s, y, 0
+    if est.end_state is None or not np.all(np.isfinite(est.end_state)):
+        return t_s, y, 0
+    done = int(round((float(est.end_time) - t_s) / period_s))
+    return float(est.end_time), np.asarray(est.end_state, float), max(done, 0)
 
 
 def _window_estimate(stretch: np.ndarray, interval: float, lead_in: int) -> LyapunovEstimate:

@@ -40,7 +40,8 @@ from scipy.integrate import solve_ivp
 
 from thrustdyn.errors import ConvergenceError, InputError
 from thrustdyn.solvers.steady_state import SETTLE_REASON, SteadyState, \
-    check_section_window, classify_section, periodic_order, section_lyapunov, spectral_lines
+    check_section_window, classify_section, periodic_order, section_lyapunov, settle_start, \
+    spectral_lines
 from thrustdyn.units import rad_s_to_hz
 
 
@@ -510,10 +511,11 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
     atol = np.array([atol_m, atol_m * W])
     stick_v = stick * float(excitation_N) / (float(mass_kg) * W)
 
-    def run_window(t0_s, x0, v0):
-        """The transient from (x0, v0) at t0_s (a whole number of periods) and the section
-        window after it: t_eval, x, v, event times, section points."""
-        t_ev = t0_s + n_t * T + np.arange(n_s * samples_per_period + 1) * (T / samples_per_period)
+    def run_window(t0_s, x0, v0, n_transient=n_t):
+        """The transient of ``n_transient`` periods from (x0, v0) at t0_s (a whole number of
+        periods) and the section window after it: t_eval, x, v, event times, section points."""
+        t_ev = (t0_s + n_transient * T
+                + np.arange(n_s * samples_per_period + 1) * (T / samples_per_period))
         xs, vs, ev = integrate_collar(system, (t0_s, t_ev[-1]), x0, v0, W, t_ev, rtol=rtol,
                                       atol=atol, max_step_s=T / samples_per_period,
                                       stick_velocity_m_s=stick_v)
@@ -539,18 +541,20 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
                                            np.array([sc, sc * W]), lyapunov_max_periods)
         return classify_section(pts, max_period, periodic_tol, lyapunov, T,
                                 spectral_lines(t_ev[:-1], xs[:-1], W, max_period=max_period),
-                                check)
+                                check), lyapunov
 
     t_eval, x, v, event_times, scale, pts = run_window(0.0, float(start_m),
                                                        float(start_velocity_m_s))
-    state = classify(t_eval, x, v, scale, pts)
+    state, lyapunov = classify(t_eval, x, v, scale, pts)
     if state.kind == "not settled" and settle:  # one more transient (solvers.steady_state)
-        later = run_window(float(t_eval[-1]), float(x[-1]), float(v[-1]))
+        t1, y1, done = settle_start(lyapunov, float(t_eval[-1]), np.array([x[-1], v[-1]]), T)
+        later = run_window(t1, float(y1[0]), float(y1[1]), max(n_t - done, 1))
         if periodic_order(later[-1], max_period, periodic_tol):
             t_eval, x, v, event_times, scale, pts = later
-            state = classify(t_eval, x, v, scale, pts)
+            state = classify(t_eval, x, v, scale, pts)[0]
         else:
-            state = replace(state, reason=f"{state.reason}; {SETTLE_REASON.format(n=n_t)}")
+            more = int(round((float(later[0][-1]) - float(t_eval[-1])) / T))
+            state = replace(state, reason=f"{state.reason}; {SETTLE_REASON.format(n=more)}")
     jumps = law_jumps_m(curves)
     end = float(curves.direct.position_m[-1]) if curves.direct.dry_beyond else None
     off = 0.0 if end is None else float(np.mean(x[:-1] > end))
