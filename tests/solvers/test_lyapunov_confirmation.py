@@ -146,3 +146,22 @@ def test_the_standard_error_is_that_of_the_window_s_log_stretches():
     j = np.arange(40, 80) + 1.0
     assert e.standard_error == pytest.approx(np.std(0.01 * j ** 2, ddof=1) / np.sqrt(40),
                                              rel=1e-9)
+
+
+def test_the_second_window_starts_where_the_pair_stopped():
+    """settle_start: the state and time where the first estimate's reference trajectory ended
+    and the whole periods it ran past the first window; without an estimate, the window's end."""
+    from thrustdyn.solvers.steady_state import settle_start
+
+    def step(t, y, d):
+        return y + 1.0
+
+    first, _ = section_lyapunov(step, np.array([0.0]), 0.5, 2, 1e-8, 3.0, np.ones(1), 4)
+    t1, y1, done = settle_start(first, 3.0, np.array([0.0]), 0.5)
+    assert (t1, y1.tolist(), done) == (first().end_time, first().end_state.tolist(), 4)
+
+    def fails():
+        raise ConvergenceError("integrator", 1.0, 1e-8, 3)
+
+    t1, y1, done = settle_start(fails, 3.0, np.array([7.0]), 0.5)
+    assert (t1, y1.tolist(), done) == (3.0, [7.0], 0)
