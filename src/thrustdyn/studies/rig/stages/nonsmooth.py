@@ -103,7 +103,9 @@ start moved by −1e-12 or −2e-12 or the load by +1e-12: before, 10 of the 54 
 changed kind (6 of the 18 states in some run); with these tests 5 of 54 (rows whose first
 window passes by chance: 3 states, each chaotic in 1 of the 4 runs and not settled in the
 others). Those motions' finite-time λ₁ over 10-20 periods scatters over 30-120 1/s: a window
-the stage cannot afford would be needed to call them either way."""
+the stage cannot afford would be needed to call them either way. Cost of the tests and of the
+second window of the states not settled: 6 to 12 s of the stage's CPU (46.5-50.2 s against
+56.7-58.4 s, paired with 40a5e57 side by side, 2 repetitions, load average 2.7-4.6)."""
 
 
 @dataclass(frozen=True)
