@@ -60,6 +60,45 @@ with max(LYAPUNOV_TOL, that resolution·T), so that chaos needs a λ₁ above wh
 resolves, and a λ₁ within it of 0 is treated as 0 (a torus if the set is a closed curve, else
 not settled).
 
+A kind established beyond round-off. Halves of a short window can agree by chance, and for a
+motion the window does not resolve, whether they do follows the last bits of the trajectory
+(another host's round-off, a start 1e-12 away). :func:`classify_section` therefore reports
+chaos or a torus, the kinds read from λ₁, only when it is established twice over:
+
+- each estimate's λ₁ clears its threshold by LYAPUNOV_CONFIDENCE_Z = 2 standard errors
+  (``LyapunovEstimate.standard_error``: the sample deviation of the window's N log-stretches
+  over √N·Δ): chaos needs λ₁ − 2·SE above the resolution, a torus |λ₁| + 2·SE within it;
+- a second, independent estimate confirms it: the same extended estimate on the motion's
+  continuation, a new pair started where the first pair's reference trajectory ended (its
+  windows disjoint in time from the first's), whose own classification must give the same
+  kind, with λ₁ and λ₁' agreeing both by the halves test (the two windows as the halves,
+  max(LYAPUNOV_HALVES_REL·|λ̄|, LYAPUNOV_HALVES_EFOLDS/(min(N, N')·Δ)), λ̄ their mean) and
+  within 2·√(SE² + SE'²).
+
+Otherwise the state is "not settled", and ``SteadyState.reason`` says why (every "not settled"
+carries its reason). A first window whose log-stretches happen to scatter little, or whose
+halves happen to agree, is then caught by the second: a kind is reported only where two
+independent windows agree on it. Assumed: the intervals' log-stretches are samples of one
+stationary distribution, correlated over less than an interval (where they are correlated
+longer the standard error is too small, which the second window's agreement guards against;
+where they are anti-correlated, as on a torus whose separation only fluctuates, it is too large
+and a torus may be reported as not settled, never as another kind). The second estimate costs
+one more extended pair, run only where the first gives chaos or a torus.
+
+A motion still settling. A transient can outlast the first window: near a fold of the periodic
+branch, or on an orbit through a jump of the force law, the slowest multiplier is close to 1
+and the approach to a periodic orbit takes many periods, at a rate the window's λ₁ (a mean over
+the approach) neither fixes nor bounds. Whether the section then passes the periodicity test
+hinges on the last digits of that approach. The integrators (studies.collar_motion,
+solvers.event_steady_state) therefore give a state that is "not settled" after the first
+window one more transient and section window, from where the first ended: the transient as
+long as the first, or as the λ₁ pair's run if that is longer (its first periods are those the
+pair's reference trajectory already ran past that end, :func:`settle_start`, and at least one
+period is integrated before the new window); if that window is periodic the state is periodic (its amplitude and lines from that
+window), else the first classification stands, its reason saying so (SETTLE_REASON). Assumed:
+a motion that repeats after twice the transient (or more) has settled; one that does not is reported as
+not settled, not extended further (the cost: one more transient and window of one trajectory).
+
 Spectral lines. The Hann-windowed DFT of a signal sampled over a whole number of forcing periods;
 a local maximum above ``floor``·(largest) is a line, its frequency and amplitude refined by
 the quadratic interpolation of the log magnitude (Grandke, IEEE Trans. IM 32, 1983) and the
@@ -70,7 +109,7 @@ k ≤ k_max (j not a multiple of k), other otherwise (a quasi-periodic or chaoti
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable
 
 import numpy as np
@@ -89,6 +128,11 @@ so that halves of opposite sign never pass on it."""
 LYAPUNOV_HALVES_EFOLDS = 1.0
 """The halves' total log-stretches may differ by this many e-folds [-] (module docstring): the
 resolution of a finite-time λ₁ near 0."""
+LYAPUNOV_CONFIDENCE_Z = 2.0
+"""Standard errors by which λ₁ must clear its threshold for chaos (λ₁ above the resolution)
+or a torus (|λ₁| within it) [-] (module docstring: one-sided 97.7 % for a normal mean)."""
+SETTLE_REASON = "the section is still not periodic after {n} more periods"
+"""The reason's tail of a state not settled after the second window (module docstring)."""
 LINE_KINDS = ("harmonic", "sub-harmonic", "other")
 
 
@@ -146,6 +190,15 @@ class SteadyState:
     lyapunov_lead_in_intervals : int
         The intervals the pair ran before that window (LyapunovEstimate.lead_in_intervals; 0
         for a fixed window or where not estimated).
+    lyapunov_check : float
+        λ₁ of the confirming estimate over the motion's continuation (module docstring), in the unit
+        of lyapunov_exponent (nan where not run: periodic, or the first estimate did not give
+        chaos or a torus).
+    reason : str
+        Why a "not settled" state is not settled ("" for the other kinds).
+    lyapunov_standard_error : float
+        The standard error of lyapunov_exponent over its window (LyapunovEstimate.
+        standard_error; nan where not estimated).
     """
 
     kind: str
@@ -158,6 +211,9 @@ class SteadyState:
     lyapunov_converged: bool = True
     lyapunov_intervals: int = 0
     lyapunov_lead_in_intervals: int = 0
+    lyapunov_check: float = float("nan")
+    reason: str = ""
+    lyapunov_standard_error: float = float("nan")
 
 
 @dataclass(frozen=True)
@@ -183,6 +239,14 @@ class LyapunovEstimate:
     lead_in_intervals : int
         Intervals the pair was integrated before its window (module docstring: 0 for a fixed
         window, N for a window extended until it converges).
+    standard_error : float
+        The standard error of λ₁ over the window, sd(ln(d_j/d_0))/(√N·Δ), the intervals' log
+        stretches taken as independent samples (same unit as exponent; nan for N < 2 or not
+        given: no confidence test, module docstring).
+    end_state : numpy.ndarray or None
+        The reference trajectory's state where the pair stopped (None if not given).
+    end_time : float
+        Its time [unit of step's time] (nan if not given).
     """
 
     exponent: float
@@ -193,6 +257,9 @@ class LyapunovEstimate:
     n_intervals: int
     interval: float
     lead_in_intervals: int = 0
+    standard_error: float = float("nan")
+    end_state: np.ndarray | None = field(default=None, compare=False, repr=False)
+    end_time: float = float("nan")
 
 
 def lyapunov_halves_converged(first_half: float, second_half: float, exponent: float,
@@ -334,15 +401,22 @@ def classify_poincare_set(points: np.ndarray, max_period: int = 8,
     ratio = curve_length_ratio(P) if P.shape[1] >= 2 else float("nan")
     if np.isfinite(lyapunov_exponent) and not lyapunov_converged:
         return SteadyState("not settled", 0, lyapunov_exponent, spread, ratio, tuple(lines),
-                           lyapunov_converged=False)
+                           lyapunov_converged=False,
+                           reason="λ₁ not converged: its window's halves disagree")
     if np.isfinite(lyapunov_exponent) and lyapunov_exponent > lyapunov_tol:
         return SteadyState("chaotic", 0, lyapunov_exponent, spread, ratio, tuple(lines))
     known = bool(np.isfinite(lyapunov_exponent))
     closed = bool(np.isfinite(ratio) and ratio <= 1.0 + curve_tol)
     if closed and not (known and lyapunov_exponent < -lyapunov_tol):
         return SteadyState("quasi-periodic", 0, lyapunov_exponent, spread, ratio, tuple(lines))
-    kind = "not settled" if known else "chaotic"  # known: λ₁ ≤ lyapunov_tol here
-    return SteadyState(kind, 0, lyapunov_exponent, spread, ratio, tuple(lines))
+    if not known:
+        return SteadyState("chaotic", 0, lyapunov_exponent, spread, ratio, tuple(lines))
+    # known: λ₁ ≤ lyapunov_tol here
+    why = ("λ₁ < 0: nearby motions still converge, onto an attractor the window has not "
+           "reached" if lyapunov_exponent < -lyapunov_tol else
+           "λ₁ ≈ 0 within its resolution, but the section is not a closed curve")
+    return SteadyState("not settled", 0, lyapunov_exponent, spread, ratio, tuple(lines),
+                       reason=why)
 
 
 def check_section_window(max_period: int, section_periods: int) -> None:
@@ -371,7 +445,8 @@ def check_section_window(max_period: int, section_periods: int) -> None:
 
 def classify_section(points: np.ndarray, max_period: int, periodic_tol: float,
                      lyapunov: Callable[[], float], period_s: float,
-                     lines: tuple = ()) -> SteadyState:
+                     lines: tuple = (),
+                     lyapunov_check: Callable[[], float] | None = None) -> SteadyState:
     """The steady state of a forced flow's stroboscopic section: periodic of period k if the
     set repeats, else classified with its largest Lyapunov exponent (module docstring).
 
@@ -392,36 +467,141 @@ def classify_section(points: np.ndarray, max_period: int, periodic_tol: float,
         The forcing period T [s] (λ₁·T is compared with the classifier's tolerance).
     lines : tuple of SpectralLine
         Passed through to the result.
+    lyapunov_check : callable, optional
+        () -> LyapunovEstimate [1/s]: the confirming estimate over the motion's continuation
+        (module docstring; :func:`section_lyapunov`), called only where the first gives chaos
+        or a torus; they must agree on the kind and on λ₁, else the state is "not settled".
+        None: no confirmation (the first estimate's kind is reported as it is).
 
     Returns
     -------
     SteadyState
         With λ₁ and its halves [1/s] (nan where the set repeats: not needed), whether λ₁
-        converged, and its window and lead-in in intervals.
+        converged, its window and lead-in in intervals, the confirming λ₁ [1/s] and, for a
+        state not settled, why.
     """
     from thrustdyn.errors import ThrustdynError
 
     state = classify_poincare_set(points, max_period, tol=periodic_tol)
-    lam, halves, converged = float("nan"), (float("nan"), float("nan")), True
-    window = (0, 0)
-    if state.kind != "periodic":
-        lam_tol = LYAPUNOV_TOL
+    if state.kind == "periodic":
+        return SteadyState(state.kind, state.period, float("nan"), state.spread,
+                           state.curve_length_ratio, tuple(lines))
+
+    def classified(estimate):
         try:
-            est = lyapunov()
-            lam, halves, converged = (float(est.exponent),
-                                      (float(est.first_half), float(est.second_half)),
-                                      bool(est.converged))
-            window = (int(est.n_intervals), int(est.lead_in_intervals))
-            half = (est.n_intervals // 2) * est.interval
-            if half > 0:  # the window's resolution (module docstring)
-                lam_tol = max(LYAPUNOV_TOL, LYAPUNOV_HALVES_EFOLDS * period_s / half)
+            est = estimate()
         except ThrustdynError:
-            lam, halves, converged = float("nan"), (float("nan"), float("nan")), True
-        state = classify_poincare_set(points, max_period, lyapunov_exponent=lam * period_s,
-                                      tol=periodic_tol, lyapunov_tol=lam_tol,
-                                      lyapunov_converged=converged)
-    return SteadyState(state.kind, state.period, lam, state.spread, state.curve_length_ratio,
-                       tuple(lines), halves, converged, *window)
+            return classify_poincare_set(points, max_period, tol=periodic_tol), None
+        lam_tol = LYAPUNOV_TOL
+        half = (est.n_intervals // 2) * est.interval
+        if half > 0:  # the window's resolution (module docstring)
+            lam_tol = max(LYAPUNOV_TOL, LYAPUNOV_HALVES_EFOLDS * period_s / half)
+        st = classify_poincare_set(points, max_period,
+                                   lyapunov_exponent=float(est.exponent) * period_s,
+                                   tol=periodic_tol, lyapunov_tol=lam_tol,
+                                   lyapunov_converged=bool(est.converged))
+        margin = LYAPUNOV_CONFIDENCE_Z * float(est.standard_error) * period_s
+        lam = float(est.exponent) * period_s
+        if np.isfinite(margin) and (
+                (st.kind == "chaotic" and lam - margin <= lam_tol)
+                or (st.kind == "quasi-periodic" and abs(lam) + margin > lam_tol)):
+            st = replace(st, kind="not settled", reason=(
+                f"{st.kind} from λ₁ = {est.exponent:.3g} 1/s, but its interval ± "
+                f"{LYAPUNOV_CONFIDENCE_Z:g} standard errors ({est.standard_error:.3g} 1/s) "
+                f"does not clear the threshold {lam_tol / period_s:.3g} 1/s"))
+        return st, est
+
+    state, est = classified(lyapunov)
+    if est is None:  # λ₁ unknown
+        return SteadyState(state.kind, 0, float("nan"), state.spread, state.curve_length_ratio,
+                           tuple(lines))
+    kind, reason, check = state.kind, state.reason, float("nan")
+    if lyapunov_check is not None and kind in ("chaotic", "quasi-periodic"):
+        other, est2 = classified(lyapunov_check)
+        if est2 is None:
+            kind, reason = "not settled", (f"{kind} from λ₁, but the confirming estimate over "
+                                           "the motion's continuation failed")
+        else:
+            check = float(est2.exponent)
+            agree = lyapunov_halves_converged(
+                float(est.exponent), check, 0.5 * (float(est.exponent) + check),
+                min(est.n_intervals * est.interval, est2.n_intervals * est2.interval))
+            se = float(np.hypot(est.standard_error, est2.standard_error))
+            if np.isfinite(se):
+                agree = agree and abs(float(est.exponent) - check) <= LYAPUNOV_CONFIDENCE_Z * se
+            if other.kind != kind or not agree:
+                kind, reason = "not settled", (
+                    f"{kind} from λ₁ = {est.exponent:.3g} 1/s, but the next window of the "
+                    f"motion gives {other.kind}, λ₁ = {check:.3g} 1/s: the kind is not "
+                    "established beyond round-off")
+    return SteadyState(kind, 0, float(est.exponent), state.spread, state.curve_length_ratio,
+                       tuple(lines), (float(est.first_half), float(est.second_half)),
+                       bool(est.converged), int(est.n_intervals), int(est.lead_in_intervals),
+                       check, reason, float(est.standard_error))
+
+
+def section_lyapunov(step: Callable, y0: np.ndarray, interval: float, n_intervals: int,
+                     separation: float, t0: float, scale: np.ndarray,
+                     max_intervals: int | None = None) -> tuple[Callable, Callable]:
+    """The two estimates :func:`classify_section` takes: λ₁ from ``y0`` at ``t0``, and the
+    confirming one, a new pair started where the first pair's reference trajectory ended
+    (module docstring); parameters as :func:`lyapunov_estimate`'s.
+
+    Returns
+    -------
+    tuple of callable
+        (lyapunov, lyapunov_check), each () -> LyapunovEstimate (the check runs the first
+        estimate if it has not run).
+    """
+    done = []
+
+    def first():
+        if not done:
+            done.append(lyapunov_estimate(step, y0, interval, n_intervals, separation, t0,
+                                          scale, max_intervals))
+        return done[0]
+
+    def check():
+        est = first()
+        return lyapunov_estimate(step, est.end_state, interval, n_intervals, separation,
+                                 est.end_time, scale, max_intervals)
+
+    return first, check
+
+
+def settle_start(lyapunov: Callable, t_s: float, y: np.ndarray,
+                 period_s: float) -> tuple[float, np.ndarray, int]:
+    """Where the second window's transient starts (module docstring, "A motion still
+    settling"): at the end of the λ₁ pair's reference trajectory, which continued the motion
+    from the first window's end, if it ran; else at that end.
+
+    Parameters
+    ----------
+    lyapunov : callable
+        The first estimate's callable (:func:`section_lyapunov`'s first: it returns the
+        estimate it already made; a ThrustdynError from it: no continuation).
+    t_s : float
+        The first window's end [s].
+    y : numpy.ndarray
+        The state there.
+    period_s : float
+        The forcing period T [s].
+
+    Returns
+    -------
+    tuple
+        (start time [s], state, whole periods already integrated past t_s).
+    """
+    from thrustdyn.errors import ThrustdynError
+
+    try:
+        est = lyapunov()
+    except ThrustdynError:
+        return t_s, y, 0
+    if est.end_state is None or not np.all(np.isfinite(est.end_state)):
+        return t_s, y, 0
+    done = int(round((float(est.end_time) - t_s) / period_s))
+    return float(est.end_time), np.asarray(est.end_state, float), max(done, 0)
 
 
 def _window_estimate(stretch: np.ndarray, interval: float, lead_in: int) -> LyapunovEstimate:
@@ -435,9 +615,10 @@ def _window_estimate(stretch: np.ndarray, interval: float, lead_in: int) -> Lyap
                                 float(interval), int(lead_in))
     a = float(np.sum(window[:h]) / (h * interval))
     b = float(np.sum(window[h:]) / ((n - h) * interval))
+    se = float(np.std(window, ddof=1) / (np.sqrt(n) * interval))
     return LyapunovEstimate(lam, a, b, abs(a - b),
                             lyapunov_halves_converged(a, b, lam, h * interval), n,
-                            float(interval), int(lead_in))
+                            float(interval), int(lead_in), se)
 
 
 def lyapunov_estimate(step: Callable, y0: np.ndarray, interval: float, n_intervals: int,
@@ -508,13 +689,14 @@ def lyapunov_estimate(step: Callable, y0: np.ndarray, interval: float, n_interva
 
     if max_intervals is None:
         advance(n)
-        return _window_estimate(np.asarray(stretch), interval, 0)
+        return replace(_window_estimate(np.asarray(stretch), interval, 0), end_state=y.copy(),
+                       end_time=t)
     window = n
     while True:
         advance(2 * window - len(stretch))
         est = _window_estimate(np.asarray(stretch), interval, window)
         if est.converged or 2 * window > int(max_intervals):
-            return est
+            return replace(est, end_state=y.copy(), end_time=t)
         window *= 2
 
 
