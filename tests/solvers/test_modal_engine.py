@@ -194,6 +194,35 @@ def test_cluster_averages_do_not_depend_on_the_basis_and_are_the_projector_trace
     np.testing.assert_array_equal(single, masses[:, None] * np.abs(dec.shapes[:, :1]) ** 2)
 
 
+def test_cluster_averages_keep_each_mode_in_its_place_among_interleaved_clusters():
+    """Modes alone keep their own quadratic forms (exactly) at their own index, the members
+    of a cluster that is not contiguous in the order given report its mean; with every mode
+    alone the quadratic forms see the shapes in C order (as a concatenation of the columns
+    gives them), whatever the layout they come in (a form's sums follow the layout)."""
+    rng = np.random.default_rng(SEED)
+    lam = np.array([-1 + 10j, -2 + 20j, -1 + 10j, -3 + 30j])  # clusters 0, 1, 0, 2
+    assert eigenvalue_clusters(lam).tolist() == [0, 1, 0, 2]
+    u = np.asfortranarray(rng.standard_normal((5, 4)) + 1j * rng.standard_normal((5, 4)))
+    w = np.ones(5)
+    seen = []
+
+    def forms(q):
+        seen.append(q.flags["C_CONTIGUOUS"])
+        return {"e": np.abs(q) ** 2, "s": np.sum(np.abs(q) ** 2, axis=0)}
+
+    got = cluster_averaged(lam, u, forms, w)
+    for j in (1, 3):  # alone: its own values
+        np.testing.assert_array_equal(got["e"][:, j], np.abs(u[:, j]) ** 2)
+    np.testing.assert_array_equal(got["e"][:, 0], got["e"][:, 2])
+    np.testing.assert_allclose(got["s"][[0, 2]], 1.0, rtol=1e-12)  # W-orthonormal basis
+    # every mode alone (no cluster), in any order: values at their own modes, C order
+    order = [3, 1, 0]
+    seen.clear()
+    alone = cluster_averaged(lam[order], u[:, order], forms, w)
+    np.testing.assert_array_equal(alone["e"], np.abs(u[:, order]) ** 2)
+    assert seen == [True]
+
+
 def test_members_of_a_cluster_are_adjacent_and_the_first_is_selected():
     """A threefold root between two other modes: its members are adjacent in the engine's
     order and the least damped one is the first of them under any 1e-12 perturbation."""

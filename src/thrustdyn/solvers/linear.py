@@ -209,22 +209,46 @@ def cluster_averaged(eigenvalues, shapes, quadratic, weight, rtol: float = CLUST
         return {k: np.asarray(v) for k, v in quadratic(u).items()}
     real = np.abs(lam.imag) <= REAL_ROOT_RTOL * np.maximum(np.abs(lam), 1.0)
     clusters = eigenvalue_clusters(np.where(real, lam.real, lam), rtol)
+    # the members of each cluster in turn (clusters numbered 0, 1, ... in the order of their
+    # first members, each member list ascending)
+    order = np.argsort(clusters, kind="stable")
+    counts = np.bincount(clusters)
+    if np.all(counts == 1):  # every mode alone: its own quadratic forms, on its shape
+        # in C order, as the concatenation below gives them (the quadratic forms' sums
+        # follow the memory layout: the same layout, the same bits)
+        values = quadratic(np.ascontiguousarray(u[:, order]))
+        return {key: _scattered(np.asarray(v), order) for key, v in values.items()}
     columns, spans = [], []
+    single, single_at = [], []  # modes alone in their cluster, their columns
     start = 0
-    for c in range(int(clusters.max()) + 1):
-        members = np.flatnonzero(clusters == c)
-        basis = u[:, members] if members.size == 1 else _weighted_basis(u[:, members], weight)
+    for members in np.split(order, np.cumsum(counts)[:-1]):
+        if members.size == 1:
+            columns.append(u[:, members])
+            single.append(members[0])
+            single_at.append(start)
+            start += 1
+            continue
+        basis = _weighted_basis(u[:, members], weight)
         columns.append(basis)
         spans.append((members, start, start + basis.shape[1]))
         start += basis.shape[1]
     values = quadratic(np.concatenate(columns, axis=1))
+    single, single_at = np.array(single, dtype=int), np.array(single_at, dtype=int)
     out = {}
     for key, v in values.items():
         v = np.asarray(v)
         avg = np.empty(v.shape[:-1] + (lam.size,), dtype=v.dtype)
+        avg[..., single] = v[..., single_at]  # a mean of one value is that value
         for members, lo, hi in spans:
             avg[..., members] = v[..., lo:hi].mean(axis=-1, keepdims=True)
         out[key] = avg
+    return out
+
+
+def _scattered(v: np.ndarray, order: np.ndarray) -> np.ndarray:
+    """v (..., n) of the columns ``order`` put back at those modes: out[..., order] = v."""
+    out = np.empty(v.shape[:-1] + (order.size,), dtype=v.dtype)
+    out[..., order] = v
     return out
 
 

@@ -210,13 +210,17 @@ class CoupledModes:
         return ds
 
 
-def _lateral(system, shapes):
-    """The lateral DOFs (u, v, θx, θy per node) of the shapes, in models.lateral's order."""
-    lat = np.zeros((4 * system.rotor.n_nodes, shapes.shape[1]), dtype=complex)
-    for i in range(system.rotor.n_nodes):
-        for k, dof in enumerate(("u", "v", "theta_x", "theta_y")):
-            lat[4 * i + k] = shapes[system.node_dof(i, dof)]
-    return lat
+def _lateral_rows(system) -> np.ndarray:
+    """Rows of the lateral DOFs (u, v, θx, θy per node) in models.lateral's order, (4·n_nodes,)."""
+    return np.array([system.node_dof(i, dof) for i in range(system.rotor.n_nodes)
+                     for dof in ("u", "v", "theta_x", "theta_y")], dtype=int)
+
+
+def _lateral(system, shapes, rows=None):
+    """The lateral DOFs (u, v, θx, θy per node) of the shapes, in models.lateral's order
+    (``rows``: :func:`_lateral_rows` of the system, if known)."""
+    rows = _lateral_rows(system) if rows is None else rows
+    return np.ascontiguousarray(shapes[rows], dtype=complex)  # C order, as before
 
 
 def mode_labeller(system, M, probe: AxialProbe | None = None):
@@ -244,9 +248,10 @@ def mode_labeller(system, M, probe: AxialProbe | None = None):
     P = probe_row(system, probe) if probe is not None else None
     R = _response_rows(system) if probe is not None else None
     length = system.rotor.length_m
+    rows = _lateral_rows(system)
 
     def quadratic(q):
-        fwd, bwd = whirl_energies(_lateral(system, q), length)
+        fwd, bwd = whirl_energies(_lateral(system, q, rows), length)
         out = {"total": np.einsum("im,ij,jm->m", q.conj(), M, q).real,
                "axial": np.einsum("im,ij,jm->m", q[ax].conj(), Maa, q[ax]).real,
                "lateral": np.einsum("im,ij,jm->m", q[lateral].conj(), Mll, q[lateral]).real,
