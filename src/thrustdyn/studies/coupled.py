@@ -433,10 +433,11 @@ def coupled_analysis(system, options: CoupledOptions = CoupledOptions()) -> Coup
 
 
 def _probe_spectrum(base, excitation, response, probe, periods: int):
-    """Time integration (DOP853) from the HB orbit at the probe peak of a response; the
-    spectrum of the probe signal after the first two periods (an even number of periods),
-    with the floor of the lines the orbit does not hold (solvers.noise_floor.spectrum_floor:
-    max(rtol, |c_H|/|c_1|) of the 1x line, c_k the orbit's probe harmonics)."""
+    """Time integration (integrate's default method, LSODA) from the HB orbit at the probe peak
+    of a response; the spectrum of the probe signal after the first two periods (an even number
+    of periods), with the floor of the lines the orbit does not hold
+    (solvers.noise_floor.spectrum_floor: max(rtol, |c_H|/|c_1|) of the 1x line, c_k the orbit's
+    probe harmonics)."""
     from thrustdyn.models.coupled.reduced import probe_spectrum
     from thrustdyn.solvers import integrate
     from thrustdyn.solvers.noise_floor import spectrum_floor
