@@ -975,6 +975,16 @@ _PADE7_THETA = 0.95  # ‖X‖₁ bound for a backward error ≤ 2⁻⁵³ (High
 
 _CHUNK_ENTRIES = 2e5
 
+_NODE_ARRAY_BYTES = 120 * 1024
+"""floquet_spectra_magnus for one DOF (2 × 2 steps, assembled entry by entry): points per chunk
+such that an array over the chunk's Gauss nodes (p·ns·3 doubles: the samples, ∂f/∂x and ∂f/∂v
+there, each Magnus term) stays below glibc's 128 kB mmap threshold (a margin for the
+allocator's header), as FORCE_BLOCK_SAMPLES does for the force law: above it each of the ~60
+temporaries of a chunk is mapped and unmapped by the allocator. The Duffing branch of
+bench_hb (195 points, 60 steps): 25.2 µs per point in one chunk (281 kB arrays), 16.4 in
+three of 65 points (CPU, least of 15, load 3). A performance setting only: the multipliers
+are the same to round-off (the product spectra of separate chunks)."""
+
 
 _SMALL_DIM = 3
 """Up to this matrix size a stack of products is summed over k by broadcasting (d passes over
@@ -1646,7 +1656,8 @@ def floquet_spectra_magnus(hb: HarmonicBalance, points: np.ndarray,
     ln|ρ| keeps a relative error of a few ε per step.
 
     Points are processed in chunks of ≈ _CHUNK_ENTRIES step-matrix entries (bounded memory,
-    arrays that stay in cache).
+    arrays that stay in cache), for one DOF of at most _NODE_ARRAY_BYTES per node array, the
+    points shared evenly between the chunks.
 
     Parameters
     ----------
@@ -1694,6 +1705,10 @@ def floquet_spectra_magnus(hb: HarmonicBalance, points: np.ndarray,
 
     smooth = np.flatnonzero(~cross)
     chunk = max(1, int(_CHUNK_ENTRIES // (ns * N ** 2)))
+    if N == 2:  # one DOF: the (p, ns, 3) node arrays below the allocator's mmap threshold
+        chunk = min(chunk, max(1, _NODE_ARRAY_BYTES // (3 * ns * 8)))
+    if smooth.size > chunk:  # as many chunks, of equal sizes
+        chunk = -(-smooth.size // -(-smooth.size // chunk))
     for i in range(0, smooth.size, chunk):
         idx = smooth[i:i + chunk]
         F, ld = magnus_step_matrices(hb, Y[idx], ns)
