@@ -21,15 +21,17 @@ from scipy.linalg import lapack
 from thrustdyn.units import deg_to_rad
 
 
-def solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
+def solve(A: np.ndarray, b: np.ndarray, overwrite_a: bool = False) -> np.ndarray:
     """A⁻¹b by LAPACK dgesv (LU with partial pivoting) without numpy's per-call overhead.
 
     Parameters
     ----------
     A : numpy.ndarray
-        Square matrix (k, k).
+        Square matrix (k, k); a Fortran-ordered one is passed to LAPACK without a copy.
     b : numpy.ndarray
         Right-hand side (k,) or (k, r).
+    overwrite_a : bool
+        Let dgesv overwrite a Fortran-ordered A with its LU factors (no copy of A at all).
 
     Returns
     -------
@@ -41,7 +43,7 @@ def solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
     numpy.linalg.LinAlgError
         If A is singular.
     """
-    _, _, x, info = lapack.dgesv(A, b)
+    _, _, x, info = lapack.dgesv(A, b, overwrite_a=int(overwrite_a))
     if info != 0:
         raise np.linalg.LinAlgError(f"singular matrix (dgesv info {info})")
     return x
@@ -248,6 +250,20 @@ class Arclength:
         self.step_limit = step_limit  # (y, dy) -> alpha in [0, 1]
         self.admissible = admissible  # y -> bool (e.g. every film open); checked on convergence
         self.n_fun = 0
+        self._A = None  # the bordered matrix's buffer (_bordered)
+
+    def _bordered(self, J: np.ndarray, row: np.ndarray) -> np.ndarray:
+        """[J; row] in the engine's Fortran-ordered buffer: LAPACK's own layout, so that
+        :func:`solve` factorises it in place (overwrite_a) instead of copying a C-ordered
+        matrix first (the same numbers; 2 µs of a 16 × 16 system's 11 µs). The buffer is
+        overwritten by each solve and refilled by each call."""
+        A = self._A
+        shape = (J.shape[0] + 1, J.shape[1])
+        if A is None or A.shape != shape:
+            A = self._A = np.empty(shape, order="F")
+        A[:-1] = J
+        A[-1] = row
+        return A
 
     def _eval(self, z):
         self.n_fun += 1
@@ -257,12 +273,10 @@ class Arclength:
     def tangent(self, z, t_prev, J=None):
         if J is None:
             _, J = self._eval(z)
-        A = np.empty((J.shape[0] + 1, J.shape[1]))
-        A[:-1] = J
-        A[-1] = t_prev
+        A = self._bordered(J, t_prev)
         rhs = np.zeros(A.shape[0])
         rhs[-1] = 1.0
-        t = solve(A, rhs)
+        t = solve(A, rhs, overwrite_a=True)
         t /= math.sqrt(t @ t)
         return t if t @ t_prev >= 0 else -t
 
@@ -278,7 +292,6 @@ class Arclength:
         z = z_pred.copy() if start is None else start
         step = None  # the last Newton step (with its sign reversed), for the small-step test
         tol = self.opt.tol
-        A = None
         rhs = None
         scale = self.scale
         for it in range(self.opt.max_iter + 1):
@@ -298,15 +311,13 @@ class Arclength:
                 return True, z, it, J
             if it == self.opt.max_iter:
                 break
-            if A is None:
-                A = np.empty((J.shape[0] + 1, J.shape[1]))
-                A[-1] = c
+            if rhs is None:
                 rhs = np.empty(J.shape[0] + 1)
-            A[:-1] = J
+            A = self._bordered(J, c)
             rhs[:-1] = F
             rhs[-1] = g
             try:
-                step = solve(A, rhs)
+                step = solve(A, rhs, overwrite_a=True)
             except np.linalg.LinAlgError:
                 return False, z, it, None
             if self.step_limit is not None:
