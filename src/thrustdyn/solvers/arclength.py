@@ -492,8 +492,12 @@ class Arclength:
             return None, None
         return z * self.scale, self.tangent(z, t_a, J)
 
-    def locate(self, y_a, t_a, y_b, t_b, monitor: Callable, tol: float = 1e-12, max_iter: int = 40):
+    def locate(self, y_a, t_a, y_b, t_b, monitor: Callable, tol: float = 1e-12, max_iter: int = 40,
+               ends: tuple[float, float] | None = None):
         """Zero of monitor(y, t) between two consecutive points with opposite signs.
+
+        ends: monitor(y_a, t_a) and monitor(y_b, t_b) when the caller has them already (the
+        same numbers; not evaluated again).
 
         Illinois regula falsi on s ∈ (0, s_b), s_b = t_a·(z_b − z_a). Returns (y, t), or None
         when no sign change brackets a zero, the monitor jumps across the bracket instead of
@@ -511,7 +515,7 @@ class Arclength:
         """
         z_a, z_b = np.asarray(y_a) / self.scale, np.asarray(y_b) / self.scale
         s_lo, s_hi = 0.0, float(t_a @ (z_b - z_a))
-        h_lo, h_hi = monitor(y_a, t_a), monitor(y_b, t_b)
+        h_lo, h_hi = (monitor(y_a, t_a), monitor(y_b, t_b)) if ends is None else ends
         if h_lo * h_hi > 0:
             return None
         true_lo, true_hi = h_lo, h_hi  # the ends' own values (Illinois down-weights h_lo)

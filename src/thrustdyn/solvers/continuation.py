@@ -564,17 +564,23 @@ def frequency_response(
         cand = [ip - 1, ip] if ip > 0 else [ip]
         cand = [c for c in cand if c + 1 < len(ys)]
 
-        def damp(y, t):
-            Q = y[:-1].reshape(K, n)
-            tq = t[:-1].reshape(K, n) * amplitude_scale
+        def damp_from(t, t_max, t_min):
             # envelope theorem: d/ds x(τ*) = E(τ*)·dQ/ds at the extremal instants τ*
-            _, _, tmax, tmin = series_extrema(basis, Q, return_tau=True)
-            Eg = basis.matrix(np.array([tmax[response_dof], tmin[response_dof]]))
+            tq = t[:-1].reshape(K, n) * amplitude_scale
+            Eg = basis.matrix(np.array([t_max[response_dof], t_min[response_dof]]))
             return 0.5 * (Eg[0] - Eg[1]) @ tq[:, response_dof]
+
+        def damp(y, t):
+            _, _, t_max, t_min = series_extrema(basis, y[:-1].reshape(K, n), return_tau=True)
+            return damp_from(t, t_max, t_min)
+
+        def damp_at(i):  # at branch point i: the phases of the branch's series_extrema above
+            return damp_from(ts[i], tmax[i], tmin[i])  # (the same numbers as damp's own)
 
         best = (float(amplitude[ip, response_dof]), float(omega[ip]))
         for c in cand:
-            found = engine.locate(ys[c], ts[c], ys[c + 1], ts[c + 1], damp, tol=1e-10)
+            found = engine.locate(ys[c], ts[c], ys[c + 1], ts[c + 1], damp, tol=1e-10,
+                                  ends=(damp_at(c), damp_at(c + 1)))
             if found is not None:
                 yp = found[0]
                 mx, mn = series_extrema(basis, yp[:-1].reshape(K, n))
