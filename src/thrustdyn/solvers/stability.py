@@ -981,9 +981,17 @@ such that an array over the chunk's Gauss nodes (p·ns·3 doubles: the samples, 
 there, each Magnus term) stays below glibc's 128 kB mmap threshold (a margin for the
 allocator's header), as FORCE_BLOCK_SAMPLES does for the force law: above it each of the ~60
 temporaries of a chunk is mapped and unmapped by the allocator. The Duffing branch of
-bench_hb (195 points, 60 steps): 25.2 µs per point in one chunk (281 kB arrays), 16.4 in
-three of 65 points (CPU, least of 15, load 3). A performance setting only: the multipliers
-are the same to round-off (the product spectra of separate chunks)."""
+bench_hb (195 points): 27.5 µs per point in one chunk (281 kB arrays) at 60 steps, 21.4 in
+chunks of 91; at 240 steps 118.5 -> 76.2 µs (chunks of 21) (CPU, least of 12 interleaved, load
+5.5). Applied only where
+it leaves at least _NODE_CHUNK_MIN_POINTS points per chunk: with fewer (a piecewise law's 1920
+steps: 2 points), a chunk's fixed cost (~0.5 ms of calls) weighs as much as the mapped arrays
+(726 vs 779 µs per point at 1920 steps, load 6), and the chunks stay as _CHUNK_ENTRIES sets
+them. A performance setting only: the multipliers are the same to round-off (the product
+spectra of separate chunks)."""
+
+_NODE_CHUNK_MIN_POINTS = 16
+"""Fewest points per chunk for which _NODE_ARRAY_BYTES bounds floquet_spectra_magnus's chunks."""
 
 
 _SMALL_DIM = 3
@@ -1656,8 +1664,7 @@ def floquet_spectra_magnus(hb: HarmonicBalance, points: np.ndarray,
     ln|ρ| keeps a relative error of a few ε per step.
 
     Points are processed in chunks of ≈ _CHUNK_ENTRIES step-matrix entries (bounded memory,
-    arrays that stay in cache), for one DOF of at most _NODE_ARRAY_BYTES per node array, the
-    points shared evenly between the chunks.
+    arrays that stay in cache), for one DOF of at most _NODE_ARRAY_BYTES per node array.
 
     Parameters
     ----------
@@ -1705,10 +1712,9 @@ def floquet_spectra_magnus(hb: HarmonicBalance, points: np.ndarray,
 
     smooth = np.flatnonzero(~cross)
     chunk = max(1, int(_CHUNK_ENTRIES // (ns * N ** 2)))
-    if N == 2:  # one DOF: the (p, ns, 3) node arrays below the allocator's mmap threshold
-        chunk = min(chunk, max(1, _NODE_ARRAY_BYTES // (3 * ns * 8)))
-    if smooth.size > chunk:  # as many chunks, of equal sizes
-        chunk = -(-smooth.size // -(-smooth.size // chunk))
+    node_chunk = _NODE_ARRAY_BYTES // (3 * ns * 8)
+    if N == 2 and node_chunk >= _NODE_CHUNK_MIN_POINTS:  # one DOF: the (p, ns, 3) node
+        chunk = min(chunk, node_chunk)  # arrays below the allocator's mmap threshold
     for i in range(0, smooth.size, chunk):
         idx = smooth[i:i + chunk]
         F, ld = magnus_step_matrices(hb, Y[idx], ns)
