@@ -177,17 +177,6 @@ def series_extrema(basis: FourierBasis, coefficients: np.ndarray, n_grid: int | 
 
 
 @functools.lru_cache(maxsize=32)
-def _second_difference(n: int) -> np.ndarray:
-    """The periodic second difference of n samples as a matrix: (G @ S)[j] = G[j−1] − 2G[j]
-    + G[j+1] (indices mod n, n ≥ 3), kept per n."""
-    S = -2.0 * np.eye(n)
-    i = np.arange(n)
-    S[(i - 1) % n, i] = 1.0
-    S[(i + 1) % n, i] = 1.0
-    return S
-
-
-@functools.lru_cache(maxsize=32)
 def _search_grid(basis: FourierBasis, n_grid: int) -> tuple[np.ndarray, np.ndarray]:
     """The phases τ_j = 2πj/n_grid of series_extrema's grid search and the basis there
     (kept per basis and grid: bases are frozen)."""
@@ -254,10 +243,10 @@ def orbit_min_gap(hb, q: np.ndarray, X: np.ndarray | None = None,
     g = float(G.min())
     if g <= 0 or not np.isfinite(g):
         return g
-    if screen and G.shape[-1] >= 3:
-        # periodic second difference G[j-1] − 2G[j] + G[j+1]: one product with the circulant
-        # second-difference matrix (the same sums of three terms, to round-off)
-        if g > np.abs(G @ _second_difference(G.shape[-1])).max():
+    if screen:
+        # periodic second difference G[j-1] − 2G[j] + G[j+1] (slices of the wrapped samples)
+        Gw = np.concatenate([G[:, -1:], G, G[:, :1]], axis=1)
+        if g > np.abs(Gw[:, :-2] - 2.0 * G + Gw[:, 2:]).max():
             return g
     return min(g, hb.min_gap(extremal_states(hb.basis, q.reshape(hb.basis.size, hb.n_dof))))
 
