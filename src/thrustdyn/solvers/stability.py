@@ -975,6 +975,24 @@ _PADE7_THETA = 0.95  # ‖X‖₁ bound for a backward error ≤ 2⁻⁵³ (High
 
 _CHUNK_ENTRIES = 2e5
 
+_NODE_ARRAY_BYTES = 120 * 1024
+"""floquet_spectra_magnus for one DOF (2 × 2 steps, assembled entry by entry): points per chunk
+such that an array over the chunk's Gauss nodes (p·ns·3 doubles: the samples, ∂f/∂x and ∂f/∂v
+there, each Magnus term) stays below glibc's 128 kB mmap threshold (a margin for the
+allocator's header), as FORCE_BLOCK_SAMPLES does for the force law: above it each of the ~60
+temporaries of a chunk is mapped and unmapped by the allocator. The Duffing branch of
+bench_hb (195 points): 27.5 µs per point in one chunk (281 kB arrays) at 60 steps, 21.4 in
+chunks of 91; at 240 steps 118.5 -> 76.2 µs (chunks of 21) (CPU, least of 12 interleaved, load
+5.5). Applied only where
+it leaves at least _NODE_CHUNK_MIN_POINTS points per chunk: with fewer (a piecewise law's 1920
+steps: 2 points), a chunk's fixed cost (~0.5 ms of calls) weighs as much as the mapped arrays
+(726 vs 779 µs per point at 1920 steps, load 6), and the chunks stay as _CHUNK_ENTRIES sets
+them. A performance setting only: the multipliers are the same to round-off (the product
+spectra of separate chunks)."""
+
+_NODE_CHUNK_MIN_POINTS = 16
+"""Fewest points per chunk for which _NODE_ARRAY_BYTES bounds floquet_spectra_magnus's chunks."""
+
 
 _SMALL_DIM = 3
 """Up to this matrix size a stack of products is summed over k by broadcasting (d passes over
@@ -1646,7 +1664,7 @@ def floquet_spectra_magnus(hb: HarmonicBalance, points: np.ndarray,
     ln|ρ| keeps a relative error of a few ε per step.
 
     Points are processed in chunks of ≈ _CHUNK_ENTRIES step-matrix entries (bounded memory,
-    arrays that stay in cache).
+    arrays that stay in cache), for one DOF of at most _NODE_ARRAY_BYTES per node array.
 
     Parameters
     ----------
@@ -1694,6 +1712,9 @@ def floquet_spectra_magnus(hb: HarmonicBalance, points: np.ndarray,
 
     smooth = np.flatnonzero(~cross)
     chunk = max(1, int(_CHUNK_ENTRIES // (ns * N ** 2)))
+    node_chunk = _NODE_ARRAY_BYTES // (3 * ns * 8)
+    if N == 2 and node_chunk >= _NODE_CHUNK_MIN_POINTS:  # one DOF: the (p, ns, 3) node
+        chunk = min(chunk, node_chunk)  # arrays below the allocator's mmap threshold
     for i in range(0, smooth.size, chunk):
         idx = smooth[i:i + chunk]
         F, ld = magnus_step_matrices(hb, Y[idx], ns)
