@@ -13,7 +13,6 @@ from thrustdyn.lubricant.walther import (
     WALTHER_MIN_CST,
     WALTHER_SHIFT_CST,
     walther_coefficients,
-    walther_dlog_nu_dT,
     walther_kinematic_viscosity_cSt,
     walther_point,
     walther_viscosity_and_slope,
@@ -250,10 +249,14 @@ class Lubricant(_Validated):
             return np.full_like(t, self.constant_viscosity_Pa_s) if t.ndim else np.float64(
                 self.constant_viscosity_Pa_s
             )
+        return self.kinematic_viscosity_m2_s(t) * self._density_in_range(t)
+
+    def _density_in_range(self, t):
+        """ρ(T) of checked temperatures, refused (InputError) beyond the density law (ρ <= 0)."""
         rho = self.density_kg_m3(t)
         if np.any(rho <= 0.0):
             raise InputError("temperature_K", float(np.max(t)), "beyond the range of the density law")
-        return self.kinematic_viscosity_m2_s(t) * rho
+        return rho
 
     def viscosity_point(self, temperature_K: float) -> tuple[float, float]:
         """μ(T) and d ln μ/dT at one temperature, as Python floats: the values of
@@ -300,13 +303,13 @@ class Lubricant(_Validated):
         -------
         numpy.ndarray
             d ln μ/dT [1/K].
+
+        Raises
+        ------
+        InputError
+            As :meth:`dynamic_viscosity_Pa_s`.
         """
-        t = _checked_temperature(temperature_K)
-        if self.constant_viscosity_Pa_s is not None:
-            return np.zeros_like(t)
-        a, b = self.walther_AB
-        rho_slope = -self.density_15C_kg_m3 * self.density_coefficient_per_K / self.density_kg_m3(t)
-        return walther_dlog_nu_dT(t, a, b) + rho_slope
+        return self.viscosity_and_slope(temperature_K)[1]
 
     def viscosity_and_slope(self, temperature_K):
         """μ(T) and d ln μ/dT from one evaluation of the laws: the numbers of
@@ -332,9 +335,7 @@ class Lubricant(_Validated):
         t = _checked_temperature(temperature_K)
         if self.constant_viscosity_Pa_s is not None:
             return self.dynamic_viscosity_Pa_s(t), np.zeros_like(t)
-        rho = self.density_kg_m3(t)
-        if np.any(rho <= 0.0):
-            raise InputError("temperature_K", float(np.max(t)), "beyond the range of the density law")
+        rho = self._density_in_range(t)
         a, b = self.walther_AB
         nu_cst, dlog_nu = walther_viscosity_and_slope(t, a, b)
         rho_slope = -self.density_15C_kg_m3 * self.density_coefficient_per_K / rho

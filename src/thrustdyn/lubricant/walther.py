@@ -61,36 +61,10 @@ def walther_kinematic_viscosity_cSt(temperature_K, a: float, b: float):
         return 10.0 ** (10.0 ** (a - b * np.log10(t))) - WALTHER_SHIFT_CST
 
 
-def walther_dlog_nu_dT(temperature_K, a: float, b: float):
-    """Slope d ln ν/dT of the Walther law.
-
-    With z = log10(ν + 0.7) = 10^(A − B·log10 T): dz/dT = −B·z/T and
-    d ln ν/dT = (ν + 0.7)·ln 10·(dz/dT)/ν.
-
-    Parameters
-    ----------
-    temperature_K : float or array_like
-        Temperature T [K].
-    a, b : float
-        Walther constants.
-
-    Returns
-    -------
-    numpy.ndarray
-        d ln ν/dT [1/K] (negative).
-    """
-    t = np.asarray(temperature_K, dtype=float)
-    z = 10.0 ** (a - b * np.log10(t))  # log10(nu + 0.7)
-    nu_shift = 10.0**z
-    nu = nu_shift - WALTHER_SHIFT_CST
-    # d(nu+0.7)/dT = (nu+0.7)·ln10·dz/dT ; dz/dT = z·ln10·(-b/(T ln10)) = -b z / T
-    return nu_shift * np.log(10.0) * (-b * z / t) / nu
-
-
 def walther_point(temperature_K: float, a: float, b: float) -> tuple[float, float]:
-    """ν and d ln ν/dT of the Walther law at one temperature, as Python floats (the forms of
-    :func:`walther_kinematic_viscosity_cSt` and :func:`walther_dlog_nu_dT` from one
-    evaluation; for scalar root finding, where the array forms' overhead dominates).
+    """ν and d ln ν/dT of the Walther law at one temperature, as Python floats (the scalar form
+    of :func:`walther_viscosity_and_slope`, for scalar root finding, where the array form's
+    overhead dominates).
 
     Parameters
     ----------
@@ -114,9 +88,11 @@ def walther_point(temperature_K: float, a: float, b: float) -> tuple[float, floa
 
 
 def walther_viscosity_and_slope(temperature_K, a: float, b: float):
-    """ν and d ln ν/dT of the Walther law from one evaluation: the numbers of
-    :func:`walther_kinematic_viscosity_cSt` and :func:`walther_dlog_nu_dT` (the same
-    expressions, sharing z = log10(ν + 0.7) and ν + 0.7).
+    """ν and d ln ν/dT of the Walther law from one evaluation (ν the number of
+    :func:`walther_kinematic_viscosity_cSt`).
+
+    With z = log10(ν + 0.7) = 10^(A − B·log10 T): dz/dT = −B·z/T and
+    d ln ν/dT = (ν + 0.7)·ln 10·(dz/dT)/ν.
 
     Parameters
     ----------
@@ -135,5 +111,6 @@ def walther_viscosity_and_slope(temperature_K, a: float, b: float):
     with np.errstate(over="ignore"):  # far below the law's range: ν = inf, refused by callers
         nu_shift = 10.0**z
     nu = nu_shift - WALTHER_SHIFT_CST
+    # d(nu+0.7)/dT = (nu+0.7)·ln10·dz/dT ; dz/dT = z·ln10·(-b/(T ln10)) = -b z / T
     with np.errstate(invalid="ignore"):
         return nu, nu_shift * np.log(10.0) * (-b * z / t) / nu
