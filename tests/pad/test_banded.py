@@ -79,6 +79,19 @@ def test_column_sweep_solves_the_sparse_system_without_reverse_circumferential_c
     assert np.max(np.abs(sweep.solve(b[:, 0]) - expected[:, 0])) <= 1e-11 * scale
 
 
+def _spy_on(monkeypatch, module, name: str) -> list:
+    """Replace ``module.<name>`` by a wrapper that records each call (the list returned)."""
+    used = []
+    real = getattr(module, name)
+
+    def spy(*args):
+        used.append(True)
+        return real(*args)
+
+    monkeypatch.setattr(module, name, spy)
+    return used
+
+
 def test_a_fine_grid_energy_solve_sweeps_columns_and_matches_the_band_lu(monkeypatch):
     # the THD pad on a grid wide enough for the column sweep gives the band LU's answer (the
     # sweep's threshold lowered to a 29 x 43 grid: the same code path, a cheaper test)
@@ -91,14 +104,7 @@ def test_a_fine_grid_energy_solve_sweeps_columns_and_matches_the_band_lu(monkeyp
     monkeypatch.setattr(energy, "COLUMN_SWEEP_MIN_BAND", n)
     options = PadSolverOptions(n_r=n, n_theta=n + 14)
     run = dict(speed_rad_s=rpm_to_rad_s(14000.0), inlet_temperature_K=celsius_to_kelvin(55.0))
-    used = []
-    real = energy.DownstreamColumnsLU
-
-    def spy(*args):
-        used.append(True)
-        return real(*args)
-
-    monkeypatch.setattr(energy, "DownstreamColumnsLU", spy)
+    used = _spy_on(monkeypatch, energy, "DownstreamColumnsLU")
     swept = solve_pad_film(geometry, oil, film_m=60e-6, options=options, **run)
     assert used
 
@@ -114,14 +120,7 @@ def test_a_fine_grid_energy_solve_sweeps_columns_and_matches_the_band_lu(monkeyp
     # solve, no reuse by defect correction), the same pad to the THD tolerance
     monkeypatch.undo()
     assert n < energy.COLUMN_SWEEP_MIN_BAND
-    used_band = []
-    real_band = energy.ColumnBandLU
-
-    def band_spy(*args):
-        used_band.append(True)
-        return real_band(*args)
-
-    monkeypatch.setattr(energy, "ColumnBandLU", band_spy)
+    used_band = _spy_on(monkeypatch, energy, "ColumnBandLU")
     column_band = solve_pad_film(geometry, oil, film_m=60e-6, options=options, **run)
     assert used_band
     assert column_band.load_N == pytest.approx(banded.load_N, rel=1e-9)
