@@ -217,6 +217,7 @@ def test_aft_summary_marks_orbits_across_a_jump_unresolved(monkeypatch):
     ti = out["time_integration"]
     assert "event_steady_state" in ti["method"]
     assert (ti["kind"], ti["period"]) == ("periodic", 1)
+    assert ti["not_settled_reason"] == ""  # a periodic state needs no reason
     assert (out["regime"], out["regime_method"]) == ("period-1", "time integration")
     x = b.E @ q  # the H = 7 orbit it started on, which misses between its samples (3 %)
     assert ti["amplitude_um"] == pytest.approx(float(m_to_um(np.ptp(x) / 2)), rel=5e-2)

@@ -411,7 +411,8 @@ def aft_summary(case, cs, r) -> dict:
         ``amplitude_um``, ``mean_um``, ``lines``, ``contact_intervals`` (one-mass models:
         the last forcing period's intervals on the loaded film, [start, end] as fractions of
         the period, bounded by the located band-edge events; None for several films),
-        ``method``), ``regime`` (None, or the time integration's label of the worst
+        ``not_settled_reason`` (why a "not settled" state is not settled; "" for the other
+        kinds, as in the nonsmooth stage) and ``method``), ``regime`` (None, or the time integration's label of the worst
         unresolved point: "period-k", "quasi-periodic", "chaotic", "not settled"),
         ``regime_method`` ("harmonic balance": the response's stability and
         bifurcations stand; "time integration": its regime is the integration's) and
@@ -485,6 +486,7 @@ def aft_summary(case, cs, r) -> dict:
         "lines": [{"frequency_Hz": float(L.frequency_Hz), "amplitude_um": float(m_to_um(
             L.amplitude)), "kind": L.kind} for L in s.lines],
         "contact_intervals": contact,
+        "not_settled_reason": str(s.reason),
         "method": method}
     from thrustdyn.solvers.event_steady_state import steady_state_regime
 
