@@ -267,3 +267,44 @@ def test_warm_start_rise_scaled_to_the_film_or_load_is_near_the_answer(mode, sta
     error = np.max(np.abs(first - answer.temperature_K))
     assert error < 0.2 * np.max(np.abs(guess.temperature_K - answer.temperature_K))
     assert first.min() >= RUN["inlet_temperature_K"]
+
+
+def test_a_starved_pads_warm_started_loads_reach_the_same_state_by_either_path(monkeypatch):
+    """A supplied, starved pad (mass-conserving film) walked down in the load from warm
+    starts: its sweeps keep the film-driven step and the neighbour's field
+    (solver._takes_linearised_sweeps), and the states equal those of the implicit heating
+    and the scaled warm start forced on it, to the THD tolerance (a choice of path only)."""
+    from thrustdyn.pad import OilSupply
+
+    flooded = solve_pad_load(GEO, OIL, load_N=10e3 / GEO.n_pads, **RUN)
+    supply = OilSupply(flow_m3_s=0.8 * flooded.flow_m3_s, inlet_layer="uniform-thickness")
+    loads = 10e3 / GEO.n_pads * np.array([1.0, 0.8, 0.64])
+
+    def walk():
+        out, guess = [], None
+        for load in loads:
+            guess = solve_pad_load(GEO, OIL, load_N=load, supply=supply, initial_guess=guess,
+                                   **RUN)
+            out.append(guess)
+        return out
+
+    def problem(supply):
+        return solver._problem(GEO, OIL, None, RUN["speed_rad_s"], RUN["inlet_temperature_K"],
+                               0.0, None, None, supply)
+
+    assert solver._takes_linearised_sweeps(problem(None))  # a flooded pad keeps them
+    assert not solver._takes_linearised_sweeps(problem(supply))
+    scaled = []
+    original = solver._warm_start_temperature
+    monkeypatch.setattr(solver, "_warm_start_temperature",
+                        lambda *args: scaled.append(1) or original(*args))
+    default = walk()
+    assert all(s.inlet_fill_fraction < 1.0 for s in default)  # starved along the walk
+    assert not scaled
+    monkeypatch.setattr(solver, "_takes_linearised_sweeps", lambda pb: True)
+    forced = walk()
+    assert scaled  # the other path was taken
+    for a, b in zip(default, forced):
+        assert a.film_pivot_m == pytest.approx(b.film_pivot_m, rel=3e-8)
+        assert a.pitch_rad == pytest.approx(b.pitch_rad, rel=3e-8)
+        np.testing.assert_allclose(a.temperature_K, b.temperature_K, rtol=0, atol=3e-6)

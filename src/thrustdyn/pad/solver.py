@@ -680,7 +680,9 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
     (:func:`thrustdyn.pad.energy.implicit_heating_step`, a Newton step on the fixed point
     with the local part of its Jacobian); converged when max|E(T) − T| <= the temperature
     tolerance, whatever the path. A warm start's first field is the neighbour's rise scaled
-    to this film or load (:func:`_warm_start_temperature`).
+    to this film or load (:func:`_warm_start_temperature`). A mass-conserving film takes
+    neither (:func:`_takes_linearised_sweeps`): its sweeps keep the film-driven step (the
+    balanced map, or E(T) − T for a load) and its warm start the neighbour's field.
 
     ``bath`` (a :class:`thrustdyn.pad.housing.HousingBalance`): the inlet temperature is one
     more unknown of the fixed point, the bath of a flooded housing, T_b -> T_b + step(T_b, P)
@@ -699,8 +701,11 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
     if guess is not None:  # warm start from a neighbouring solution (same grid)
         contact = guess.cavitated
         if pb.thermal and guess.thermal:
-            temperature = _warm_start_temperature(pb, mode, hp, load_N, guess)
-            warm = True
+            if _takes_linearised_sweeps(pb):
+                temperature = _warm_start_temperature(pb, mode, hp, load_N, guess)
+                warm = True
+            else:  # the neighbour's own field
+                temperature = np.maximum(guess.temperature_K, pb.inlet_temperature_K)
     total = 0
     mixer = Anderson(depth=5)
     t_floor = _temperature_floor_K(pb)
@@ -742,7 +747,7 @@ def _solve_coupled(pb: _Problem, mode: str, hp: float, z0: np.ndarray, load_N: f
             if d_temp <= o.temperature_tolerance_K and converged and (
                     bath is None or bath.converged(pb.inlet_temperature_K, energy.power_loss_W)):
                 return (state, energy, total) if bath is None else (state, energy, total, pb)
-            if not implicit and bath is None and (
+            if not implicit and bath is None and _takes_linearised_sweeps(pb) and (
                     mode == "load" or d_temp <= IMPLICIT_HEATING_BELOW_K):
                 implicit = True  # from here on the sweeps take the heating implicitly
                 if mode != "load":
@@ -815,6 +820,20 @@ implicitly (:func:`thrustdyn.pad.energy.implicit_heating_step`) instead of the b
 start, hundreds of kelvins off, to the fixed point's neighbourhood). Load-driven sweeps take it
 from the first (at a given load the mean rise hardly depends on the viscosity: no balance). A
 choice of path only: the fixed point and its tolerance are the same."""
+
+
+def _takes_linearised_sweeps(pb: _Problem) -> bool:
+    """Whether a THD solve's sweeps take the heating implicitly and its warm start the
+    neighbour's rise scaled (:func:`_warm_start_temperature`): a film of fixed extent (the
+    flooded and Reynolds-cavitation pads), not a mass-conserving one.
+
+    Both rest on the flooded film at a frozen extent: the implicit step linearises the shear
+    heating at frozen film, pressure and flow, and the scaling takes the flow ∝ Uh and the
+    heated area as they are. A mass-conserving film (a supplied, starved pad or JFO
+    cavitation) moves its wetted extent and carries the supply's flow with the temperature,
+    which neither sees: there they cost more band factorisations and film solves than they
+    save in sweeps. A choice of path only: the fixed point and its tolerance are the same."""
+    return not pb.mass_conserving
 
 
 def _warm_start_temperature(pb: _Problem, mode: str, hp: float, load_N: float | None,
