@@ -7,6 +7,9 @@ along the previous one); the corrector is Newton on [F(z); t·(z − z_pred)] = 
 shortened by a caller-supplied feasibility rule (films stay open); the step adapts to the Newton
 iterations and to the angle between successive tangents. Sign changes of scalar monitors
 between two points are located by Illinois regula falsi on the arclength.
+
+The per-point path uses ``ndarray.dot`` for its vector products: the same BLAS call as ``@``
+without matmul's dispatch (0.3 µs instead of 0.7 µs for a 16-vector; a point has dozens).
 """
 
 from __future__ import annotations
@@ -90,7 +93,7 @@ def hermite_point(z_a: np.ndarray, t_a: np.ndarray, z_b: np.ndarray, t_b: np.nda
         p(σ); z_a + σ·(z_b − z_a) when the two points coincide.
     """
     d = z_b - z_a
-    h = math.sqrt(d @ d)
+    h = math.sqrt(d.dot(d))
     s2 = sigma * sigma
     s3 = s2 * sigma
     return ((2.0 * s3 - 3.0 * s2 + 1.0) * z_a + ((s3 - 2.0 * s2 + sigma) * h) * t_a
@@ -129,7 +132,7 @@ def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.n
         The start on the hyperplane (z_pred itself when the two points coincide).
     """
     d = z - z_prev
-    h = math.sqrt(d @ d)
+    h = math.sqrt(d.dot(d))
     if not h > 0.0:
         return z + ds * t
     s = 1.0 + ds / h
@@ -138,7 +141,7 @@ def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.n
     b1 = ((s - 2.0) * s + 1.0) * s * h
     p = z - a0 * d
     p += b1 * t_prev
-    p += (ds + a0 * float(t @ d) - b1 * float(t @ t_prev)) * t
+    p += (ds + a0 * float(t.dot(d)) - b1 * float(t.dot(t_prev))) * t
     return p
 
 
@@ -277,8 +280,8 @@ class Arclength:
         rhs = np.zeros(A.shape[0])
         rhs[-1] = 1.0
         t = solve(A, rhs, overwrite_a=True)
-        t /= math.sqrt(t @ t)
-        return t if t @ t_prev >= 0 else -t
+        t /= math.sqrt(t.dot(t))
+        return t if t.dot(t_prev) >= 0 else -t
 
     def correct(self, z_pred, t, constraint=None, start=None):
         """Newton from z_pred on [F; c·(z − z0)] with c = t (arclength) or a given hyperplane.
@@ -292,6 +295,7 @@ class Arclength:
         z = z_pred.copy() if start is None else start
         step = None  # the last Newton step (with its sign reversed), for the small-step test
         tol = self.opt.tol
+        c0 = float(c.dot(z0))  # the constraint c·(z − z0) as c·z − c·z0
         rhs = None
         scale = self.scale
         for it in range(self.opt.max_iter + 1):
@@ -300,12 +304,12 @@ class Arclength:
             F, J = self.fun(y)
             if not self.prescaled:
                 J = J * scale[None, :]
-            g = float(c @ (z - z0))
-            r = max(math.sqrt(F @ F), abs(g))
+            g = float(c.dot(z)) - c0
+            r = max(math.sqrt(F.dot(F)), abs(g))
             if not math.isfinite(r):
                 return False, z, it, None
             if r <= tol or (r <= 1e3 * tol and step is not None
-                            and math.sqrt(step @ step) <= 1e-13 * max(1.0, math.sqrt(z @ z))):
+                            and math.sqrt(step.dot(step)) <= 1e-13 * max(1.0, math.sqrt(z.dot(z)))):
                 if self.admissible is not None and not self.admissible(y):
                     return False, z, it, None
                 return True, z, it, J
@@ -358,7 +362,7 @@ class Arclength:
             t_new = None
             if ok:
                 t_new = self.tangent(z_new, t, J)
-                cos_turn = float(t_new @ t)
+                cos_turn = float(t_new.dot(t))
                 if cos_turn < cos_max and ds > o.ds_min * 4:
                     turn = float(np.arccos(np.clip(cos_turn, -1.0, 1.0)))
                     if not (o.corner_ds is not None and turn_rejected is not None

@@ -135,7 +135,7 @@ class HarmonicBalance:
 
     def positions(self, q: np.ndarray) -> np.ndarray:
         """x(τ_j) only: shape (n, N)."""
-        return (self.basis.E @ q.reshape(self.basis.size, self.n_dof)).T
+        return self.basis.E.dot(q.reshape(self.basis.size, self.n_dof)).T
 
     def samples(self, q: np.ndarray, omega: float) -> tuple[np.ndarray, np.ndarray]:
         """x(τ_j), v(τ_j): shape (n, N)."""
@@ -311,6 +311,10 @@ class ScaledResidual:
             fv = np.zeros((2, N + K + 1))
             fv[0, -1] = 1.0
             self._fv = fv
+            # the rows' parts, as views made once (a slice costs as much as the small
+            # operation that fills it)
+            self._fills = (fv[0, :N], fv[0, N:N + K], fv[1, :N], fv[1, N:N + K],
+                           self._g[:N], self._g[N:2 * N])
         else:
             self._L = hb._L2 * cq
             self._D2Mq_scaled = hb._D2M * cq
@@ -322,7 +326,7 @@ class ScaledResidual:
         hb, N = self.hb, self._N
         q, omega = y[:-1], float(y[-1])
         if self._n == 1:
-            XV = self._EED @ q
+            XV = self._EED.dot(q)  # .dot: the product of @ without its dispatch cost
             X = XV[None, :N]
             Vd = XV[N:]
             if hb.velocity_dependent:
@@ -330,20 +334,20 @@ class ScaledResidual:
             else:
                 f, kx, cv = hb._forces(X, omega * Vd[None])
             c = cv[0, 0]
-            fv = self._fv
             K = self._K
-            fv[0, :N] = f[0]
-            np.multiply(q, omega * omega, out=fv[0, N:N + K])
-            np.multiply(c, Vd, out=fv[1, :N])
-            np.multiply(q, 2.0 * omega, out=fv[1, N:N + K])
-            PF = fv @ self._PT  # [R; ∂R/∂ω] (dimensionless, before the scale w)
+            f_row, q2_row, cv_row, q1_row, kx_row, c_row = self._fills
+            f_row[:] = f[0]
+            np.multiply(q, omega * omega, q2_row)
+            np.multiply(c, Vd, cv_row)
+            np.multiply(q, 2.0 * omega, q1_row)
+            PF = self._fv.dot(self._PT)  # [R; ∂R/∂ω] (dimensionless, before the scale w)
             F = PF[0]
             g = self._g
-            g[:N] = kx[0, 0]
-            np.multiply(c, omega, out=g[N:2 * N])
+            kx_row[:] = kx[0, 0]
+            np.multiply(c, omega, c_row)
             g[2 * N] = omega * omega
-            J = (g @ self._L).reshape(K, K + 1)
-            np.multiply(PF[1], self._cw, out=J[:, -1])
+            J = g.dot(self._L).reshape(K, K + 1)
+            np.multiply(PF[1], self._cw, J[:, -1])
         else:
             J = np.empty((self._m, self._m + 1))
             n, K = self._n, self._K
