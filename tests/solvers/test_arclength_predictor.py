@@ -34,6 +34,33 @@ def test_hermite_start_on_the_hyperplane_and_closer_than_the_tangent_predictor(d
     assert hermite_error < 0.1 * ds * tangent_error  # one order higher in ds
 
 
+def _cubic_curve(s):
+    """A plane curve that is not a circle, (s, 0.8s² − 0.5s³), and its (unnormalised) tangent."""
+    return np.array([s, 0.8 * s * s - 0.5 * s ** 3]), np.array([1.0, 1.6 * s - 1.5 * s * s])
+
+
+def test_quartic_start_from_a_third_point_is_an_order_closer_than_the_cubic():
+    # points at s = -2h, -h, 0 of a curve of varying curvature, the step ds = h from s = 0:
+    # the exact point is the curve's on the step's hyperplane (a root in s, brentq)
+    from scipy.optimize import brentq
+
+    errors = []
+    for h in (0.1, 0.05):
+        z_before, _ = _cubic_curve(-2 * h)
+        z_prev, t_prev = _cubic_curve(-h)
+        z, t = _cubic_curve(0.0)
+        t_prev, t = t_prev / np.linalg.norm(t_prev), t / np.linalg.norm(t)
+        z_pred = z + h * t
+        s_star = brentq(lambda s: t @ (_cubic_curve(s)[0] - z_pred), 0.0, 3 * h)
+        exact = _cubic_curve(s_star)[0]
+        quartic = hermite_start(z_prev, t_prev, z, t, h, z_before)
+        assert abs(t @ (quartic - z_pred)) < 1e-15  # on the step's hyperplane
+        cubic_error = np.linalg.norm(hermite_start(z_prev, t_prev, z, t, h) - exact)
+        errors.append(np.linalg.norm(quartic - exact))
+        assert errors[-1] < 0.2 * cubic_error
+    assert errors[1] < errors[0] / 2 ** 4.5  # at least fifth order in h (the cubic's fourth)
+
+
 def test_hermite_point_interpolates_its_ends_and_a_line():
     za, ta = np.array([0.0, 1.0]), np.array([1.0, 0.0])
     zb, tb = np.array([0.0, -1.0]), np.array([-1.0, 0.0])

@@ -101,8 +101,8 @@ def hermite_point(z_a: np.ndarray, t_a: np.ndarray, z_b: np.ndarray, t_b: np.nda
 
 
 def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.ndarray,
-                  ds: float) -> np.ndarray:
-    """First Newton iterate of a step: the cubic Hermite extrapolation of the last two points
+                  ds: float, z_before: np.ndarray | None = None) -> np.ndarray:
+    """First Newton iterate of a step: the Hermite extrapolation of the last points
     (:func:`hermite_point`), projected onto the step's hyperplane t·(y − z_pred) = 0 through
     the tangent predictor z_pred = z + ds·t.
 
@@ -117,6 +117,20 @@ def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.n
     needs one Newton step where the tangent predictor needs two; the hyperplane, hence the
     converged point, is the tangent predictor's.
 
+    With the point before z_prev as well (``z_before``), the quartic that also passes
+    through it: on the chord parameter x (z_before at −(h + h₂), h₂ = |z_prev − z_before|,
+    z_prev at −h, z at 0, the tangents the derivatives at −h and 0), the Hermite basis
+    polynomials at x = ds give
+
+        p = z − (L_a + V_b)·d − L_a·d₂ + D_b·t_prev + β·t,   d₂ = z_prev − z_before,
+
+    L_a = (x + h)²x²/(h₂²(h + h₂)²) (z_before's), V_b = ψ/ψ_b·(1 − ψ'_b/ψ_b·(x + h)) and
+    D_b = ψ/ψ_b·(x + h) (z_prev's value and tangent), ψ = (x + h + h₂)x², ψ_b = h₂h²,
+    ψ'_b = h² − 2h₂h, and β the hyperplane's (the weights of z's own value and tangent drop
+    out: the values' weights sum to one, the component along t is the hyperplane's). On a
+    smooth branch a point or two in three that needed a second Newton step with the cubic
+    needs one.
+
     Parameters
     ----------
     z_prev, t_prev : numpy.ndarray
@@ -125,6 +139,8 @@ def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.n
         The last point and its unit tangent (scaled).
     ds : float
         The step (scaled).
+    z_before : numpy.ndarray, optional
+        The point before z_prev (scaled), on the same smooth piece of the curve.
 
     Returns
     -------
@@ -135,6 +151,22 @@ def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.n
     h = math.sqrt(d.dot(d))
     if not h > 0.0:
         return z + ds * t
+    if z_before is not None:
+        d2 = z_prev - z_before
+        h2 = math.sqrt(d2.dot(d2))
+        if h2 > 0.0:
+            x = ds
+            xh = x + h
+            la = (xh * x / (h2 * (h + h2))) ** 2
+            psi = (xh + h2) * x * x / (h2 * h * h)
+            db = psi * xh
+            alpha = la + psi - (h * h - 2.0 * h2 * h) / (h2 * h * h) * db
+            p = z - alpha * d
+            p -= la * d2
+            p += db * t_prev
+            p += (ds + alpha * float(t.dot(d)) + la * float(t.dot(d2))
+                  - db * float(t.dot(t_prev))) * t
+            return p
     s = 1.0 + ds / h
     s2 = s * s
     a0 = (2.0 * s - 3.0) * s2 + 1.0
@@ -351,11 +383,12 @@ class Arclength:
         cos_corner = np.cos(deg_to_rad(CORNER_TURN_LIMIT * o.max_angle_deg))
         turn_rejected = None  # (ds, turn [rad]) of the last step rejected on its turn from z
         prev = None  # (z, t) of the point before z, reached by a regular step (hermite_start)
+        before = None  # the point before prev, reached by a regular step as well
         while len(br.y) < o.max_points:
             z_pred = z + ds * t
             ok, z_new, it, J = False, None, 0, None
             if prev is not None:
-                start = hermite_start(prev[0], prev[1], z, t, ds)
+                start = hermite_start(prev[0], prev[1], z, t, ds, before)
                 ok, z_new, it, J = self.correct(z_pred, t, start=start)
             if not ok:
                 ok, z_new, it, J = self.correct(z_pred, t)
@@ -420,7 +453,11 @@ class Arclength:
                     br.success = False
                     br.message = msg
                     return br
-            prev = None if crossed_corner is True else (z, t)
+            if crossed_corner is True:
+                prev = before = None
+            else:
+                before = None if prev is None else prev[0]
+                prev = (z, t)
             z, t = z_new, t_new
             ds_accepted = ds
             turn_rejected = None
