@@ -145,6 +145,17 @@ def collapse_steps(F: np.ndarray, bound: float = COLLAPSE_CONDITION) -> np.ndarr
         eye = np.broadcast_to(np.eye(N), F.shape[:-3] + (pad, N, N))
         F = np.concatenate([F, eye], axis=-3)
     G = F.reshape(F.shape[:-3] + (-1, g, N, N))
+    if N == 2:  # on the four entries' own contiguous arrays: the sums of _product, bit for
+        # bit, without its strided (…, 2, 2) views and assignments at every level
+        e = [np.ascontiguousarray(G[..., i, j]) for i, j in ((0, 0), (0, 1), (1, 0), (1, 1))]
+        while e[0].shape[-1] > 1:  # pairwise: later @ earlier
+            a00, a01, a10, a11 = (x[..., 1::2] for x in e)
+            b00, b01, b10, b11 = (x[..., 0::2] for x in e)
+            e = [a00 * b00 + a01 * b10, a00 * b01 + a01 * b11,
+                 a10 * b00 + a11 * b10, a10 * b01 + a11 * b11]
+        out = np.empty(G.shape[:-3] + (2, 2))
+        out[..., 0, 0], out[..., 0, 1], out[..., 1, 0], out[..., 1, 1] = (x[..., 0] for x in e)
+        return out
     while G.shape[-3] > 1:  # pairwise: later @ earlier
         G = _product(G[..., 1::2, :, :], G[..., 0::2, :, :])
     return G[..., 0, :, :]

@@ -1250,8 +1250,12 @@ def _magnus_exponents(hb: HarmonicBalance, Y: np.ndarray, n_steps: int | None) -
     if edges is None:
         Eg, EDg = _gauss_node_bases(b, ns)
         S = Eg.shape[0]
-        X = (Eg @ Q).transpose(2, 0, 1).reshape(n, p * S)
-        V = (w[:, None, None] * (EDg @ Q)).transpose(2, 0, 1).reshape(n, p * S)
+        # every point's DOF rows (p·n, K) times the nodes' basis in one product each (a
+        # stacked matmul makes one small product per point: twice the time at 85 points)
+        Qr = Q.transpose(0, 2, 1).reshape(p * n, K)
+        X = Qr.dot(Eg.T).reshape(p, n, S).transpose(1, 0, 2).reshape(n, p * S)
+        V = (w[:, None, None] * Qr.dot(EDg.T).reshape(p, n, S)).transpose(1, 0, 2).reshape(
+            n, p * S)
     else:  # each point on its own grid, split at its orbit's kink crossings
         X, V, h = _kink_split_states(b, Q, w, edges, ns)
         ns = h.shape[1]
