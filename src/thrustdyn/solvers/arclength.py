@@ -330,6 +330,7 @@ class Arclength:
         c0 = float(c.dot(z0))  # the constraint c·(z − z0) as c·z − c·z0
         rhs = None
         scale = self.scale
+        neg_scale = None if self.step_limit is None else -scale
         for it in range(self.opt.max_iter + 1):
             y = z * scale  # the unscaled point: the residual's, and the checks' at it
             self.n_fun += 1
@@ -357,11 +358,10 @@ class Arclength:
             except np.linalg.LinAlgError:
                 return False, z, it, None
             if self.step_limit is not None:
-                dz = -step
-                alpha = self.step_limit(y, dz * scale)
+                alpha = self.step_limit(y, step * neg_scale)  # the step −step, unscaled
                 if alpha <= 0.0:
                     return False, z, it, None
-                z = z + dz if alpha == 1.0 else z + alpha * dz
+                z = z - step if alpha == 1.0 else z - alpha * step
             else:
                 z = z - step
         return False, z, self.opt.max_iter, None

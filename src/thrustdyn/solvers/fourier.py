@@ -13,6 +13,7 @@ Balance for Nonlinear Vibration Problems*, 2019, §2.4).
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -252,7 +253,7 @@ def orbit_min_gap(hb, q: np.ndarray, X: np.ndarray | None = None,
     if G.size == 0:
         return np.inf
     g = float(G.min())
-    if g <= 0 or not np.isfinite(g):
+    if g <= 0 or not math.isfinite(g):
         return g
     if screen:
         # periodic second difference G[j-1] − 2G[j] + G[j+1], one product with the circulant

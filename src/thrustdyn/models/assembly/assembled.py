@@ -493,9 +493,10 @@ class Assembly:
             face_values, tau, ones, A, _ = faces
             W, dW, C_f, dC = face_values(A * z + self._face_offsets(held))
             rows = (tau.size, z.shape[1])
-            dfdv = np.dot(ones, C_f.reshape(rows))
-            f = dfdv * zd - np.dot(tau, W.reshape(rows))
-            dfdz = np.dot(tau, dC.reshape(rows)) * zd - np.dot(ones, dW.reshape(rows))
+            # ndarray.dot: numpy.dot's product without its dispatch (0.7 against 1.0 µs here)
+            dfdv = ones.dot(C_f.reshape(rows))
+            f = dfdv * zd - tau.dot(W.reshape(rows))
+            dfdz = tau.dot(dC.reshape(rows)) * zd - ones.dot(dW.reshape(rows))
             return f, dfdz[None], dfdv[None]
         s, unit, s_row, ones = self._films_on_one
         if unit:
