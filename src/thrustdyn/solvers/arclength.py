@@ -127,9 +127,9 @@ def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.n
     L_a = (x + h)²x²/(h₂²(h + h₂)²) (z_before's), V_b = ψ/ψ_b·(1 − ψ'_b/ψ_b·(x + h)) and
     D_b = ψ/ψ_b·(x + h) (z_prev's value and tangent), ψ = (x + h + h₂)x², ψ_b = h₂h²,
     ψ'_b = h² − 2h₂h, and β the hyperplane's (the weights of z's own value and tangent drop
-    out: the values' weights sum to one, the component along t is the hyperplane's). On a
-    smooth branch a point or two in three that needed a second Newton step with the cubic
-    needs one.
+    out: the values' weights sum to one, the component along t is the hyperplane's). Of the
+    points that needed a second Newton step from the cubic, about a third (bench_hb's Duffing
+    branch) to a half (its one-mass branch) need one from the quartic.
 
     Parameters
     ----------
