@@ -7,6 +7,9 @@ along the previous one); the corrector is Newton on [F(z); t·(z − z_pred)] = 
 shortened by a caller-supplied feasibility rule (films stay open); the step adapts to the Newton
 iterations and to the angle between successive tangents. Sign changes of scalar monitors
 between two points are located by Illinois regula falsi on the arclength.
+
+The per-point path uses ``ndarray.dot`` for its vector products: the same BLAS call as ``@``
+without matmul's dispatch (0.3 µs instead of 0.7 µs for a 16-vector; a point has dozens).
 """
 
 from __future__ import annotations
@@ -90,7 +93,7 @@ def hermite_point(z_a: np.ndarray, t_a: np.ndarray, z_b: np.ndarray, t_b: np.nda
         p(σ); z_a + σ·(z_b − z_a) when the two points coincide.
     """
     d = z_b - z_a
-    h = math.sqrt(d @ d)
+    h = math.sqrt(d.dot(d))
     s2 = sigma * sigma
     s3 = s2 * sigma
     return ((2.0 * s3 - 3.0 * s2 + 1.0) * z_a + ((s3 - 2.0 * s2 + sigma) * h) * t_a
@@ -98,8 +101,8 @@ def hermite_point(z_a: np.ndarray, t_a: np.ndarray, z_b: np.ndarray, t_b: np.nda
 
 
 def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.ndarray,
-                  ds: float) -> np.ndarray:
-    """First Newton iterate of a step: the cubic Hermite extrapolation of the last two points
+                  ds: float, z_before: np.ndarray | None = None) -> np.ndarray:
+    """First Newton iterate of a step: the Hermite extrapolation of the last points
     (:func:`hermite_point`), projected onto the step's hyperplane t·(y − z_pred) = 0 through
     the tangent predictor z_pred = z + ds·t.
 
@@ -114,6 +117,20 @@ def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.n
     needs one Newton step where the tangent predictor needs two; the hyperplane, hence the
     converged point, is the tangent predictor's.
 
+    With the point before z_prev as well (``z_before``), the quartic that also passes
+    through it: on the chord parameter x (z_before at −(h + h₂), h₂ = |z_prev − z_before|,
+    z_prev at −h, z at 0, the tangents the derivatives at −h and 0), the Hermite basis
+    polynomials at x = ds give
+
+        p = z − (L_a + V_b)·d − L_a·d₂ + D_b·t_prev + β·t,   d₂ = z_prev − z_before,
+
+    L_a = (x + h)²x²/(h₂²(h + h₂)²) (z_before's), V_b = ψ/ψ_b·(1 − ψ'_b/ψ_b·(x + h)) and
+    D_b = ψ/ψ_b·(x + h) (z_prev's value and tangent), ψ = (x + h + h₂)x², ψ_b = h₂h²,
+    ψ'_b = h² − 2h₂h, and β the hyperplane's (the weights of z's own value and tangent drop
+    out: the values' weights sum to one, the component along t is the hyperplane's). Of the
+    points that needed a second Newton step from the cubic, about a third (bench_hb's Duffing
+    branch) to a half (its one-mass branch) need one from the quartic.
+
     Parameters
     ----------
     z_prev, t_prev : numpy.ndarray
@@ -122,6 +139,8 @@ def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.n
         The last point and its unit tangent (scaled).
     ds : float
         The step (scaled).
+    z_before : numpy.ndarray, optional
+        The point before z_prev (scaled), on the same smooth piece of the curve.
 
     Returns
     -------
@@ -129,16 +148,32 @@ def hermite_start(z_prev: np.ndarray, t_prev: np.ndarray, z: np.ndarray, t: np.n
         The start on the hyperplane (z_pred itself when the two points coincide).
     """
     d = z - z_prev
-    h = math.sqrt(d @ d)
+    h = math.sqrt(d.dot(d))
     if not h > 0.0:
         return z + ds * t
+    if z_before is not None:
+        d2 = z_prev - z_before
+        h2 = math.sqrt(d2.dot(d2))
+        if h2 > 0.0:
+            x = ds
+            xh = x + h
+            la = (xh * x / (h2 * (h + h2))) ** 2
+            psi = (xh + h2) * x * x / (h2 * h * h)
+            db = psi * xh
+            alpha = la + psi - (h * h - 2.0 * h2 * h) / (h2 * h * h) * db
+            p = z - alpha * d
+            p -= la * d2
+            p += db * t_prev
+            p += (ds + alpha * float(t.dot(d)) + la * float(t.dot(d2))
+                  - db * float(t.dot(t_prev))) * t
+            return p
     s = 1.0 + ds / h
     s2 = s * s
     a0 = (2.0 * s - 3.0) * s2 + 1.0
     b1 = ((s - 2.0) * s + 1.0) * s * h
     p = z - a0 * d
     p += b1 * t_prev
-    p += (ds + a0 * float(t @ d) - b1 * float(t @ t_prev)) * t
+    p += (ds + a0 * float(t.dot(d)) - b1 * float(t.dot(t_prev))) * t
     return p
 
 
@@ -277,8 +312,8 @@ class Arclength:
         rhs = np.zeros(A.shape[0])
         rhs[-1] = 1.0
         t = solve(A, rhs, overwrite_a=True)
-        t /= math.sqrt(t @ t)
-        return t if t @ t_prev >= 0 else -t
+        t /= math.sqrt(t.dot(t))
+        return t if t.dot(t_prev) >= 0 else -t
 
     def correct(self, z_pred, t, constraint=None, start=None):
         """Newton from z_pred on [F; c·(z − z0)] with c = t (arclength) or a given hyperplane.
@@ -292,20 +327,22 @@ class Arclength:
         z = z_pred.copy() if start is None else start
         step = None  # the last Newton step (with its sign reversed), for the small-step test
         tol = self.opt.tol
+        c0 = float(c.dot(z0))  # the constraint c·(z − z0) as c·z − c·z0
         rhs = None
         scale = self.scale
+        neg_scale = None if self.step_limit is None else -scale
         for it in range(self.opt.max_iter + 1):
             y = z * scale  # the unscaled point: the residual's, and the checks' at it
             self.n_fun += 1
             F, J = self.fun(y)
             if not self.prescaled:
                 J = J * scale[None, :]
-            g = float(c @ (z - z0))
-            r = max(math.sqrt(F @ F), abs(g))
+            g = float(c.dot(z)) - c0
+            r = max(math.sqrt(F.dot(F)), abs(g))
             if not math.isfinite(r):
                 return False, z, it, None
             if r <= tol or (r <= 1e3 * tol and step is not None
-                            and math.sqrt(step @ step) <= 1e-13 * max(1.0, math.sqrt(z @ z))):
+                            and math.sqrt(step.dot(step)) <= 1e-13 * max(1.0, math.sqrt(z.dot(z)))):
                 if self.admissible is not None and not self.admissible(y):
                     return False, z, it, None
                 return True, z, it, J
@@ -321,11 +358,10 @@ class Arclength:
             except np.linalg.LinAlgError:
                 return False, z, it, None
             if self.step_limit is not None:
-                dz = -step
-                alpha = self.step_limit(y, dz * scale)
+                alpha = self.step_limit(y, step * neg_scale)  # the step −step, unscaled
                 if alpha <= 0.0:
                     return False, z, it, None
-                z = z + dz if alpha == 1.0 else z + alpha * dz
+                z = z - step if alpha == 1.0 else z - alpha * step
             else:
                 z = z - step
         return False, z, self.opt.max_iter, None
@@ -347,18 +383,19 @@ class Arclength:
         cos_corner = np.cos(deg_to_rad(CORNER_TURN_LIMIT * o.max_angle_deg))
         turn_rejected = None  # (ds, turn [rad]) of the last step rejected on its turn from z
         prev = None  # (z, t) of the point before z, reached by a regular step (hermite_start)
+        before = None  # the point before prev, reached by a regular step as well
         while len(br.y) < o.max_points:
             z_pred = z + ds * t
             ok, z_new, it, J = False, None, 0, None
             if prev is not None:
-                start = hermite_start(prev[0], prev[1], z, t, ds)
+                start = hermite_start(prev[0], prev[1], z, t, ds, before)
                 ok, z_new, it, J = self.correct(z_pred, t, start=start)
             if not ok:
                 ok, z_new, it, J = self.correct(z_pred, t)
             t_new = None
             if ok:
                 t_new = self.tangent(z_new, t, J)
-                cos_turn = float(t_new @ t)
+                cos_turn = float(t_new.dot(t))
                 if cos_turn < cos_max and ds > o.ds_min * 4:
                     turn = float(np.arccos(np.clip(cos_turn, -1.0, 1.0)))
                     if not (o.corner_ds is not None and turn_rejected is not None
@@ -416,7 +453,11 @@ class Arclength:
                     br.success = False
                     br.message = msg
                     return br
-            prev = None if crossed_corner is True else (z, t)
+            if crossed_corner is True:
+                prev = before = None
+            else:
+                before = None if prev is None else prev[0]
+                prev = (z, t)
             z, t = z_new, t_new
             ds_accepted = ds
             turn_rejected = None
