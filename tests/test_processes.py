@@ -161,6 +161,32 @@ def test_fork_is_safe_only_with_idle_threads(monkeypatch):
 
 
 
+def test_fork_is_safe_once_dask_offload_thread_idles_after_more_submissions_than_threads(
+        monkeypatch):
+    """Dask's offload thread idle after work items submitted while it was busy: its idle
+    semaphore then counts more than its one thread (the state a LocalCluster's close left,
+    which the semaphore check read as busy for ever), and the check still sees it idle."""
+    import time
+
+    from thrustdyn.processes import fork_is_safe
+
+    utils = pytest.importorskip("distributed.utils")
+    offload = utils._offload_executor
+    running = [threading.current_thread()]
+    monkeypatch.setattr(threading, "enumerate", lambda: list(running))
+    release = threading.Event()
+    items = [offload.submit(release.wait)] + [offload.submit(time.sleep, 0) for _ in range(3)]
+    running.extend(offload._threads)
+    try:
+        assert not fork_is_safe()  # busy
+    finally:
+        release.set()
+        for item in items:
+            item.result()
+    assert len(offload._threads) == 1 and offload._idle_semaphore._value > 1
+    assert fork_is_safe(wait_s=5.0)
+
+
 def test_fork_is_safe_waits_for_dask_offload_thread_to_go_idle(monkeypatch):
     """With ``wait_s`` the check waits for Dask's offload thread to finish its last task and
     mark itself idle (the race after a client closes), and gives up on a thread that stays

@@ -337,9 +337,23 @@ def _fork_is_safe_now() -> bool:
     threads = set(getattr(offload, "_threads", ()))
     if not threads or any(t not in threads for t in others):
         return False
-    idle = getattr(getattr(offload, "_idle_semaphore", None), "_value", None)
     queue = getattr(offload, "_work_queue", None)
-    return queue is not None and queue.empty() and idle == len(threads)
+    return queue is not None and queue.empty() and all(map(_waits_for_work, others))
+
+
+def _waits_for_work(thread) -> bool:
+    """Whether a thread of a ``concurrent.futures.ThreadPoolExecutor`` waits for work: its
+    innermost Python frame is the pool's worker loop (blocked in its queue's ``get``), not a
+    work item's code.
+
+    The executor's idle semaphore does not tell: it counts the work items done minus the
+    submissions that found a thread idle, so after two submissions to a busy thread its
+    value exceeds the number of threads for good (seen after a LocalCluster's close: 2 for
+    one idle thread, the figures then drawn serially after a 2 s wait)."""
+    import concurrent.futures.thread as cft
+
+    frame = sys._current_frames().get(thread.ident)
+    return frame is not None and frame.f_code is cft._worker.__code__
 
 
 def process_pool(max_workers: int) -> cf.ProcessPoolExecutor:
