@@ -55,7 +55,7 @@ import contextvars
 import os
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Callable, Iterator, Sequence
 
 from thrustdyn.errors import InputError, ThrustdynError
@@ -844,6 +844,12 @@ class WorkerPool:
         Whether the pool's processes are its own (replaced when broken, terminated on a stop).
     restarts : int
         Local pools replaced so far after a lost worker.
+    running_hooks : list of callable
+        Called once each (then dropped), in the calling thread, as soon as a :meth:`run` on
+        an executor has submitted its tasks: the pool's workers are up by then (local
+        processes and a LocalCluster's workers fork at the first submission), so a hook may
+        start threads of this process that must not run while a worker forks (a point
+        engine's tail). Not called by a serial pool.
     """
 
     kind: str
@@ -852,6 +858,7 @@ class WorkerPool:
     description: str = ""
     owned: bool = False
     restarts: int = 0
+    running_hooks: list = field(default_factory=list, repr=False)
 
     def run(self, fn: Callable, tasks: Sequence, on_result: Callable[[int, Any, dict], None]
             ) -> None:
@@ -914,6 +921,8 @@ class WorkerPool:
         futures = {self.executor.submit(guarded, tasks[i]): i for i in indices}
         lost = []
         try:
+            while self.running_hooks:  # the workers run: forked at the first submission
+                self.running_hooks.pop(0)()
             for future in cf.as_completed(futures):
                 try:
                     outcome, report = future.result()

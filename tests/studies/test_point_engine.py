@@ -214,11 +214,10 @@ def test_a_point_read_back_has_the_attributes_of_a_computed_one(tmp_path):
         assert set(a.attrs) == set(b.attrs), (a.attrs, b.attrs)
 
 
-def test_the_tail_runs_once_when_a_worker_idles_and_never_serially(tmp_path):
-    """The tail (work the client needs after the run) starts once, in this process, when
-    fewer tasks remain than workers, and is done when the run returns; a serial run never
-    calls it. The schedule splits this process's CPU at the first submission and the last
-    result."""
+def test_the_tail_runs_once_beside_the_tasks_and_never_serially(tmp_path):
+    """The tail (work the client needs after the run) starts once, in this process, and is
+    done when the run returns; a serial run never calls it. The schedule splits this
+    process's CPU at the first submission and the last result."""
     import threading
     import time
 
@@ -235,6 +234,33 @@ def test_the_tail_runs_once_when_a_worker_idles_and_never_serially(tmp_path):
     calls.clear()
     serial = evaluate_points(_record, POINTS, KEYS, PointStore(tmp_path / "one"), tail=tail)
     assert serial.computed == 5 and calls == []
+
+
+class _AfterTheTail:
+    """A point that waits (at most 60 s) for the tail's mark file, then says whether it
+    appeared."""
+
+    def __init__(self, mark):
+        self.mark = mark
+
+    def __call__(self, a, shared):
+        import time
+
+        deadline = time.monotonic() + 60.0
+        while not self.mark.exists() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        return {"inputs": {"a": a}, "outputs": {"tail_first": float(self.mark.exists())},
+                "errors": {}}
+
+
+def test_the_tail_starts_as_soon_as_the_workers_run(tmp_path):
+    """The tail starts once the pool's workers have forked (its first submission), not when
+    few tasks remain: every point here waits for the tail's mark, so none would see it if
+    the tail waited for the tasks (they would wait their 60 s and go on)."""
+    mark = tmp_path / "tail-started"
+    run = evaluate_points(_AfterTheTail(mark), POINTS, KEYS, PointStore(tmp_path / "s"),
+                          workers=2, tail=mark.touch)
+    assert [v["outputs"]["tail_first"] for v in run.values] == [1.0] * len(POINTS)
 
 
 def test_a_failing_tail_does_not_fail_the_run(tmp_path):

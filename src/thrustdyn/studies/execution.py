@@ -331,8 +331,8 @@ def run_points(study, store: str | Path, *, dask: str | None = None,
     pool : thrustdyn.processes.WorkerPool, optional
         An open pool to run on (dask and workers ignored; not closed).
     tail : callable, optional
-        Work this process needs after the run, started on the core a worker leaves idle
-        near the end (:func:`thrustdyn.studies.point_engine.evaluate_points`).
+        Work this process needs after the run, started in a thread as soon as the pool's
+        workers run, beside the tasks (:func:`thrustdyn.studies.point_engine.evaluate_points`).
 
     Returns
     -------

@@ -420,6 +420,12 @@ class _TailRun:
             self.thread.join()
 
 
+def _drop_hook(pool: WorkerPool, hook: Callable) -> None:
+    """Take a hook off a pool's ``running_hooks`` if no run called it (a caller's pool)."""
+    if hook in pool.running_hooks:
+        pool.running_hooks.remove(hook)
+
+
 def one_point_per_task(indices: Sequence[int], n_workers: int) -> list[list[int]]:
     """The default packing: every point its own task.
 
@@ -501,11 +507,14 @@ def evaluate_points(
         stderr when ``progress``, else nothing.
     tail : callable, optional
         ``tail()``: work this process needs after the run (e.g. importing the modules of its
-        figures), started once in a thread of this process as soon as fewer tasks remain than
-        workers, so that it runs on a core a worker leaves idle rather than after the last
-        task; the run waits for it before returning. Not called on a serial pool (no idle
-        core) or when nothing is computed; an exception in it is dropped (the work is
-        redone, and fails, where it is needed).
+        figures), started once in a thread of this process as soon as the pool's workers run
+        (its first submission, ``prepare``'s or the points': ``WorkerPool.running_hooks``,
+        never while a worker forks), so that it shares the cores with the tasks rather than
+        running after the last one, one core idle (started when fewer tasks remained than
+        workers, it still ran 0.3-0.9 s past the last result: its imports of xarray,
+        matplotlib and scipy.stats take 0.5-0.8 s of CPU); the run waits for it before
+        returning. Not called on a serial pool (no idle core) or when nothing is computed; an
+        exception in it is dropped (the work is redone, and fails, where it is needed).
     prepare : callable, optional
         ``prepare(pool) -> reports``: work the points share, run on the open pool before
         their tasks when something is computed (e.g. a study's shared side tables); the pool's
@@ -574,8 +583,9 @@ def evaluate_points(
             bar = stack.enter_context(contextlib.closing(
                 progress_bar(n, description, progress, initial=reused)))
             tail_run = _TailRun(tail if pool.n_workers > 1 else None)
-            if n_tasks < pool.n_workers:
-                tail_run.start()
+            if tail_run.tail is not None:  # once the workers run (prepare's or the points')
+                pool.running_hooks.append(tail_run.start)
+                stack.callback(_drop_hook, pool, tail_run.start)
 
             def keep(t, results, report):
                 for i, value in zip(tasks[t], results):
@@ -584,8 +594,6 @@ def evaluate_points(
                     bar.update(1)
                 locks.add(report["write_lock"])
                 timings.append({**report, "points": len(tasks[t])})
-                if n_tasks - len(timings) < pool.n_workers:  # a worker idles from now on
-                    tail_run.start()
 
             epoch0, client_cpu0 = time.time(), time.process_time()
             prepared = [] if prepare is None else [{**report, "points": 0}

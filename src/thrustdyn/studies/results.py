@@ -385,9 +385,9 @@ def run_study(study, out: str | Path, *, dask: str | None = None, workers: int |
     only : list of int, optional
         Compute only these points (no Dataset is written unless every point is done).
     tail : callable, optional
-        Work the caller needs after the run (e.g. importing its figures' modules), started on
-        the core a worker leaves idle near the end of the run (:func:`run_points`), after
-        the Dataset's imports (:func:`import_dataset_modules`).
+        Work the caller needs after the run (e.g. importing its figures' modules), started
+        beside the tasks as soon as the pool's workers run (:func:`run_points`), after the
+        Dataset's imports (:func:`import_dataset_modules`).
 
     Returns
     -------
