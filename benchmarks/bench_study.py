@@ -25,13 +25,14 @@ clock says how busy the machine was, not what two idle cores give, so the speed-
 computed from CPU seconds: the command's CPU (its process and every reaped descendant) and
 its `--json` `schedule`, which splits the client's CPU at the first submission, the last
 result and the end of the figures
-(``client_cpu_at_start_s``, ``client_cpu_at_end_s``, ``client_cpu_at_done_s``). On N idle
-cores a run takes
+(``client_cpu_at_start_s``, ``client_cpu_at_last_result_s``, ``client_cpu_at_end_s``,
+``client_cpu_at_done_s``). On N idle cores a run takes
 
     W_N = before + max(makespan_N, (tasks + beside) / N) + after,
 
 with ``before`` the client's CPU up to the first task (start-up, imports, study, pool),
-``after`` its CPU after the last result (Dataset, study.nc, figures; the longest of the
+``after`` its CPU after the last result (the run's tail where it was not done by then: its
+thread runs while no task is left; Dataset, study.nc, figures; the longest of the
 forked figure processes, ``figures_cpu_s``, where they draw them; the exit): the serial parts,
 on the critical path; ``makespan_N`` the tasks' CPU replayed on the N workers in the pool's order
 (``task_cpu_s / ideal_speedup``); ``beside`` what runs alongside the tasks (the client's
@@ -195,13 +196,15 @@ def idle_wall(one: dict, n_cores: int = CORES) -> dict:
     # (the command's CPU not accounted for by the client or the workers' tasks: counted as
     # serial, the conservative side; Dask's nannies are in it)
     figures = s.get("figures_cpu_s", [])  # the forked figure processes, side by side
-    after = (s["client_cpu_at_done_s"] - s["client_cpu_at_end_s"]) + max(figures, default=0.0) \
+    # the tail's CPU after the last result: serial (no task left; absent before the key was)
+    last = s.get("client_cpu_at_last_result_s", s["client_cpu_at_end_s"])
+    after = (s["client_cpu_at_done_s"] - last) + max(figures, default=0.0) \
         + max(one["cpu"] - s["client_cpu_at_done_s"] - tasks - workers_extra - sum(figures), 0.0)
     if serial:
         beside = s["client_cpu_at_end_s"] - s["client_cpu_at_start_s"] - tasks
         return {"wall_s": one["cpu"], "before_s": before, "after_s": after, "tasks_s": tasks,
                 "makespan_s": tasks, "beside_s": beside}
-    beside = (s["client_cpu_at_end_s"] - s["client_cpu_at_start_s"]) + workers_extra
+    beside = (last - s["client_cpu_at_start_s"]) + workers_extra
     makespan = tasks / s["ideal_speedup"]
     wall = before + max(makespan, (tasks + beside) / n_cores) + after
     return {"wall_s": wall, "before_s": before, "after_s": after, "tasks_s": tasks,

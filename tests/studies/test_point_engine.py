@@ -230,7 +230,8 @@ def test_the_tail_runs_once_beside_the_tasks_and_never_serially(tmp_path):
                           tail=tail)
     assert run.computed == 5 and calls == [(os.getpid(), "thrustdyn-tail")]
     s = run.schedule
-    assert 0.0 < s["client_cpu_at_start_s"] <= s["client_cpu_at_end_s"] <= time.process_time()
+    assert 0.0 < s["client_cpu_at_start_s"] <= s["client_cpu_at_last_result_s"] \
+        <= s["client_cpu_at_end_s"] <= time.process_time()
     calls.clear()
     serial = evaluate_points(_record, POINTS, KEYS, PointStore(tmp_path / "one"), tail=tail)
     assert serial.computed == 5 and calls == []

@@ -374,9 +374,11 @@ class PointRun:
     schedule : dict
         :func:`schedule_summary` of the tasks (empty: nothing computed), with
         ``parent_cpu_s`` (CPU of this process during the run), ``restarts`` (local pools
-        replaced after a lost worker), ``client_cpu_at_start_s`` and ``client_cpu_at_end_s``
-        (this process's CPU since it started, at the first submission and at the last result
-        [s]: its start-up before the tasks, its share beside them).
+        replaced after a lost worker), ``client_cpu_at_start_s``,
+        ``client_cpu_at_last_result_s`` and ``client_cpu_at_end_s`` (this process's CPU since
+        it started, at the first submission, at the last result and once the tail is done
+        [s]: its start-up before the tasks, its share beside them, and what its tail took
+        after the last result, serial).
     store : Path
         The store folder.
     """
@@ -607,13 +609,15 @@ def evaluate_points(
             except WorkerLostError as error:
                 raise WorkerLostError(error.reason, len(values), n, str(store.folder),
                                       description) from None
-            end = time.time()
+            end, client_cpu_last = time.time(), time.process_time()
             tail_run.join()
             schedule = schedule_summary(prepared + timings, pool.n_workers, epoch0, end)
             schedule["restarts"] = pool.restarts - restarts0
-            # this process's CPU since it started, at the first submission and at the last
-            # result: what it spent before the tasks (start-up, imports, pool) and beside them
+            # this process's CPU since it started, at the first submission, at the last result
+            # and after the tail: what it spent before the tasks (start-up, imports, pool),
+            # beside them, and on the tail once no task was left (serial)
             schedule["client_cpu_at_start_s"] = client_cpu0
+            schedule["client_cpu_at_last_result_s"] = client_cpu_last
             schedule["client_cpu_at_end_s"] = time.process_time()
     schedule["parent_cpu_s"] = time.process_time() - cpu_start
     return PointRun([values.get(i) for i in range(n)], len(values) - reused, reused, n_bad,
