@@ -66,8 +66,8 @@ def run_study_command(file, out, dask, workers, figures, json_output):
         # runs: thrustdyn.processes.EarlyStartExecutor)
         study = load_study(file)
     # what the end of the command imports (the Dataset's, the figures', the sensitivity
-    # indices' modules) is imported on the core a worker leaves idle at the end of the run,
-    # not after it
+    # indices' modules) is imported beside the tasks, from the moment the workers run, not
+    # after the last one
     result = run_study(study, out, dask=dask, workers=workers,
                        progress=progress_enabled(json_output),
                        tail=functools.partial(import_end_modules, figures=figures,
@@ -295,8 +295,8 @@ def _save_figures_task(task) -> list[str]:
 
 
 def import_end_modules(figures: bool = True, monte_carlo: bool = False) -> None:
-    """Import the modules the end of a study command needs, while the last tasks run (after
-    the Dataset's, ``thrustdyn.studies.results.import_dataset_modules``).
+    """Import the modules the end of a study command needs, while the tasks run (after the
+    Dataset's, ``thrustdyn.studies.results.import_dataset_modules``).
 
     The figures need matplotlib (through thrustdyn.plots); a Monte Carlo's sensitivity
     indices need scipy.stats (Spearman).
