@@ -55,7 +55,7 @@ import contextvars
 import os
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Callable, Iterator, Sequence
 
 from thrustdyn.errors import InputError, ThrustdynError
@@ -337,9 +337,23 @@ def _fork_is_safe_now() -> bool:
     threads = set(getattr(offload, "_threads", ()))
     if not threads or any(t not in threads for t in others):
         return False
-    idle = getattr(getattr(offload, "_idle_semaphore", None), "_value", None)
     queue = getattr(offload, "_work_queue", None)
-    return queue is not None and queue.empty() and idle == len(threads)
+    return queue is not None and queue.empty() and all(map(_waits_for_work, others))
+
+
+def _waits_for_work(thread) -> bool:
+    """Whether a thread of a ``concurrent.futures.ThreadPoolExecutor`` waits for work: its
+    innermost Python frame is the pool's worker loop (blocked in its queue's ``get``), not a
+    work item's code.
+
+    The executor's idle semaphore does not tell: it counts the work items done minus the
+    submissions that found a thread idle, so after two submissions to a busy thread its
+    value exceeds the number of threads for good (seen after a LocalCluster's close: 2 for
+    one idle thread, the figures then drawn serially after a 2 s wait)."""
+    import concurrent.futures.thread as cft
+
+    frame = sys._current_frames().get(thread.ident)
+    return frame is not None and frame.f_code is cft._worker.__code__
 
 
 def process_pool(max_workers: int) -> cf.ProcessPoolExecutor:
@@ -830,6 +844,12 @@ class WorkerPool:
         Whether the pool's processes are its own (replaced when broken, terminated on a stop).
     restarts : int
         Local pools replaced so far after a lost worker.
+    running_hooks : list of callable
+        Called once each (then dropped), in the calling thread, as soon as a :meth:`run` on
+        an executor has submitted its tasks: the pool's workers are up by then (local
+        processes and a LocalCluster's workers fork at the first submission), so a hook may
+        start threads of this process that must not run while a worker forks (a point
+        engine's tail). Not called by a serial pool.
     """
 
     kind: str
@@ -838,6 +858,7 @@ class WorkerPool:
     description: str = ""
     owned: bool = False
     restarts: int = 0
+    running_hooks: list = field(default_factory=list, repr=False)
 
     def run(self, fn: Callable, tasks: Sequence, on_result: Callable[[int, Any, dict], None]
             ) -> None:
@@ -900,6 +921,8 @@ class WorkerPool:
         futures = {self.executor.submit(guarded, tasks[i]): i for i in indices}
         lost = []
         try:
+            while self.running_hooks:  # the workers run: forked at the first submission
+                self.running_hooks.pop(0)()
             for future in cf.as_completed(futures):
                 try:
                     outcome, report = future.result()

@@ -374,9 +374,11 @@ class PointRun:
     schedule : dict
         :func:`schedule_summary` of the tasks (empty: nothing computed), with
         ``parent_cpu_s`` (CPU of this process during the run), ``restarts`` (local pools
-        replaced after a lost worker), ``client_cpu_at_start_s`` and ``client_cpu_at_end_s``
-        (this process's CPU since it started, at the first submission and at the last result
-        [s]: its start-up before the tasks, its share beside them).
+        replaced after a lost worker), ``client_cpu_at_start_s``,
+        ``client_cpu_at_last_result_s`` and ``client_cpu_at_end_s`` (this process's CPU since
+        it started, at the first submission, at the last result and once the tail is done
+        [s]: its start-up before the tasks, its share beside them, and what its tail took
+        after the last result, serial).
     store : Path
         The store folder.
     """
@@ -418,6 +420,12 @@ class _TailRun:
         """Wait for the tail when it was started."""
         if self.thread is not None:
             self.thread.join()
+
+
+def _drop_hook(pool: WorkerPool, hook: Callable) -> None:
+    """Take a hook off a pool's ``running_hooks`` if no run called it (a caller's pool)."""
+    if hook in pool.running_hooks:
+        pool.running_hooks.remove(hook)
 
 
 def one_point_per_task(indices: Sequence[int], n_workers: int) -> list[list[int]]:
@@ -501,11 +509,14 @@ def evaluate_points(
         stderr when ``progress``, else nothing.
     tail : callable, optional
         ``tail()``: work this process needs after the run (e.g. importing the modules of its
-        figures), started once in a thread of this process as soon as fewer tasks remain than
-        workers, so that it runs on a core a worker leaves idle rather than after the last
-        task; the run waits for it before returning. Not called on a serial pool (no idle
-        core) or when nothing is computed; an exception in it is dropped (the work is
-        redone, and fails, where it is needed).
+        figures), started once in a thread of this process as soon as the pool's workers run
+        (its first submission, ``prepare``'s or the points': ``WorkerPool.running_hooks``,
+        never while a worker forks), so that it shares the cores with the tasks rather than
+        running after the last one, one core idle (started when fewer tasks remained than
+        workers, it still ran 0.3-0.9 s past the last result: its imports of xarray,
+        matplotlib and scipy.stats take 0.5-0.8 s of CPU); the run waits for it before
+        returning. Not called on a serial pool (no idle core) or when nothing is computed; an
+        exception in it is dropped (the work is redone, and fails, where it is needed).
     prepare : callable, optional
         ``prepare(pool) -> reports``: work the points share, run on the open pool before
         their tasks when something is computed (e.g. a study's shared side tables); the pool's
@@ -574,8 +585,9 @@ def evaluate_points(
             bar = stack.enter_context(contextlib.closing(
                 progress_bar(n, description, progress, initial=reused)))
             tail_run = _TailRun(tail if pool.n_workers > 1 else None)
-            if n_tasks < pool.n_workers:
-                tail_run.start()
+            if tail_run.tail is not None:  # once the workers run (prepare's or the points')
+                pool.running_hooks.append(tail_run.start)
+                stack.callback(_drop_hook, pool, tail_run.start)
 
             def keep(t, results, report):
                 for i, value in zip(tasks[t], results):
@@ -584,8 +596,6 @@ def evaluate_points(
                     bar.update(1)
                 locks.add(report["write_lock"])
                 timings.append({**report, "points": len(tasks[t])})
-                if n_tasks - len(timings) < pool.n_workers:  # a worker idles from now on
-                    tail_run.start()
 
             epoch0, client_cpu0 = time.time(), time.process_time()
             prepared = [] if prepare is None else [{**report, "points": 0}
@@ -599,13 +609,15 @@ def evaluate_points(
             except WorkerLostError as error:
                 raise WorkerLostError(error.reason, len(values), n, str(store.folder),
                                       description) from None
-            end = time.time()
+            end, client_cpu_last = time.time(), time.process_time()
             tail_run.join()
             schedule = schedule_summary(prepared + timings, pool.n_workers, epoch0, end)
             schedule["restarts"] = pool.restarts - restarts0
-            # this process's CPU since it started, at the first submission and at the last
-            # result: what it spent before the tasks (start-up, imports, pool) and beside them
+            # this process's CPU since it started, at the first submission, at the last result
+            # and after the tail: what it spent before the tasks (start-up, imports, pool),
+            # beside them, and on the tail once no task was left (serial)
             schedule["client_cpu_at_start_s"] = client_cpu0
+            schedule["client_cpu_at_last_result_s"] = client_cpu_last
             schedule["client_cpu_at_end_s"] = time.process_time()
     schedule["parent_cpu_s"] = time.process_time() - cpu_start
     return PointRun([values.get(i) for i in range(n)], len(values) - reused, reused, n_bad,
