@@ -3,6 +3,7 @@ savefig, which lays the figure out twice and places the axes titles itself (also
 has to clear an offset text or a top axis), at the stated size and resolution; the figure
 closed."""
 
+import os
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -363,3 +364,32 @@ def test_a_tight_savefig_bbox_is_saved_as_savefig_does(tmp_path):
         save_figure(_tight(), tmp_path / "once.png", 80)
     np.testing.assert_array_equal(_pixels(tmp_path / "once.png"),
                                   _pixels(tmp_path / "reference.png"))
+
+
+@pytest.mark.skipif(not hasattr(os, "fork"), reason="fork only")
+def test_forked_children_draw_through_fonts_of_their_own(tmp_path):
+    """Figures saved in the parent fill the glyph caches with its FreeType fonts, whose open
+    files a fork shares: each forked child starts without them (save._forget_fonts_in_child)
+    and two children saving at once write the parent's pixels."""
+    from thrustdyn.plots import save
+
+    save_figure(_shared_log_rows(), tmp_path / "parent.png", 90)
+    assert save.GLYPH_LAYOUTS or save.GLYPH_BITMAPS  # the parent's fonts are cached
+    children = []
+    for k in range(2):
+        pid = os.fork()
+        if pid == 0:  # the child: exit 0 only if it held no parent font and saved
+            code = 1
+            try:
+                if not save.GLYPH_LAYOUTS and not save.GLYPH_BITMAPS:
+                    for _ in range(3):
+                        save_figure(_shared_log_rows(), tmp_path / f"child-{k}.png", 90)
+                    code = 0
+            finally:
+                os._exit(code)
+        children.append(pid)
+    for pid in children:
+        assert os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1]) == 0
+    for k in range(2):
+        np.testing.assert_array_equal(_pixels(tmp_path / f"child-{k}.png"),
+                                      _pixels(tmp_path / "parent.png"))

@@ -139,6 +139,24 @@ GLYPH_BITMAPS: dict = {}
 and top edges [pixels] relative to the glyph's whole-pixel origin), by (font, size, dpi,
 glyph index, transform matrix, sub-pixel offsets [1/64 pixel], hinting flag, antialiasing)."""
 
+
+
+def _forget_fonts_in_child() -> None:
+    """After a fork, in the child: drop the caches that hold the parent's FreeType fonts
+    (GLYPH_LAYOUTS, GLYPH_BITMAPS and MATH_TEXT_PARSER's parses, whose glyphs name their
+    font), as matplotlib drops its own font cache there. A font reads its glyphs from an open
+    file whose offset a fork shares, so two children drawing through the parent's fonts at
+    once read each other's bytes (FreeType: invalid outline); the child opens its own. The
+    text sizes and layouts (TEXT_METRICS, TEXT_LAYOUTS) are numbers and stay."""
+    GLYPH_LAYOUTS.clear()
+    GLYPH_BITMAPS.clear()
+    if _PARSE_UNCACHED is not None:
+        MATH_TEXT_PARSER._parse_cached.cache_clear()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_forget_fonts_in_child)
+
 SAVE_HOOKS: list[Callable[[Figure, Path], None]] = []
 """Called as ``hook(fig, path)`` on every figure :func:`save_figure` writes, once it is laid
 out and drawn, just before it is closed (the tests read each figure's titles, labels and legend
