@@ -352,8 +352,10 @@ def _waits_for_work(thread) -> bool:
     one idle thread, the figures then drawn serially after a 2 s wait)."""
     import concurrent.futures.thread as cft
 
+    worker = getattr(cft, "_worker", None)  # a private name: another Python may lack it
     frame = sys._current_frames().get(thread.ident)
-    return frame is not None and frame.f_code is cft._worker.__code__
+    return (frame is not None and worker is not None
+            and frame.f_code is getattr(worker, "__code__", None))
 
 
 def process_pool(max_workers: int) -> cf.ProcessPoolExecutor:

@@ -178,17 +178,6 @@ def series_extrema(basis: FourierBasis, coefficients: np.ndarray, n_grid: int | 
 
 
 @functools.lru_cache(maxsize=32)
-def _periodic_second_difference(n_samples: int) -> np.ndarray:
-    """The (N, N) circulant C with (G·C)_j = G_{j−1} − 2G_j + G_{j+1} (indices mod N): the
-    periodic second difference of sampled rows as one product (the same three-term sums: the
-    other terms are exact zeros), kept per N."""
-    C = -2.0 * np.eye(n_samples)
-    C += np.roll(np.eye(n_samples), 1, axis=1)
-    C += np.roll(np.eye(n_samples), -1, axis=1)
-    return C
-
-
-@functools.lru_cache(maxsize=32)
 def _search_grid(basis: FourierBasis, n_grid: int) -> tuple[np.ndarray, np.ndarray]:
     """The phases τ_j = 2πj/n_grid of series_extrema's grid search and the basis there
     (kept per basis and grid: bases are frozen)."""
@@ -256,8 +245,10 @@ def orbit_min_gap(hb, q: np.ndarray, X: np.ndarray | None = None,
     if g <= 0 or not math.isfinite(g):
         return g
     if screen:
-        # periodic second difference G[j-1] − 2G[j] + G[j+1], one product with the circulant
-        if g > np.abs(G.dot(_periodic_second_difference(G.shape[1]))).max():
+        # periodic second difference G[j-1] − 2G[j] + G[j+1] (slices of the wrapped samples;
+        # not a product with the N x N circulant, which reaches 118 MB at N = 3840)
+        Gw = np.concatenate([G[:, -1:], G, G[:, :1]], axis=1)
+        if g > np.abs(Gw[:, :-2] - 2.0 * G + Gw[:, 2:]).max():
             return g
     return min(g, hb.min_gap(extremal_states(hb.basis, q.reshape(hb.basis.size, hb.n_dof))))
 
