@@ -4,6 +4,7 @@ has to clear an offset text or a top axis), at the stated size and resolution; t
 closed."""
 
 import os
+import time
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -388,8 +389,20 @@ def test_forked_children_draw_through_fonts_of_their_own(tmp_path):
             finally:
                 os._exit(code)
         children.append(pid)
+    codes = {}
+    deadline = time.monotonic() + 120.0  # a child stuck (a lock held at the fork) fails
+    while len(codes) < len(children) and time.monotonic() < deadline:
+        for pid in children:
+            if pid not in codes:
+                done, status = os.waitpid(pid, os.WNOHANG)
+                if done:
+                    codes[pid] = os.waitstatus_to_exitcode(status)
+        time.sleep(0.01)
     for pid in children:
-        assert os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1]) == 0
+        if pid not in codes:
+            os.kill(pid, 9)
+            os.waitpid(pid, 0)
+    assert [codes.get(pid) for pid in children] == [0, 0]
     for k in range(2):
         np.testing.assert_array_equal(_pixels(tmp_path / f"child-{k}.png"),
                                       _pixels(tmp_path / "parent.png"))
