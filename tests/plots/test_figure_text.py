@@ -57,6 +57,19 @@ def test_a_legend_line_on_the_axes_edge_is_caught():
     assert found == ["legend entry 'excitation 116.4 Hz' names nothing drawn inside the axes"]
 
 
+def test_a_line_decades_below_a_log_axis_top_is_drawn():
+    """On a log axis spanning 13 decades a line near its floor is drawn (inside the view in
+    the axes' own coordinates, though below 1e-9 of the span in data units); below the floor
+    it is caught."""
+    fig, ax = _good()
+    ax.set_yscale("log")
+    ax.plot([60.0, 120.0, 270.0], [5e-14, 2e-13, 3e-12], "--", label="tiny line")
+    ax.legend()
+    assert _drawn(fig) == []
+    ax.set_ylim(1e-11, 10.0)  # the tiny line now lies below the view
+    assert _drawn(fig) == ["legend entry 'tiny line' names nothing drawn inside the axes"]
+
+
 def test_a_line_between_two_points_on_the_frame_is_drawn():
     """A two-point line from the left limit to the right one (a Campbell diagram on two
     speeds) draws its segment across the view; a line along the frame draws nothing."""

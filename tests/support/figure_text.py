@@ -51,15 +51,19 @@ def _label_problem(where: str, text: str, categorical: bool = False) -> str | No
 
 
 def _inside(ax, x, y) -> bool:
-    """Whether some of the points (x, y) lie strictly inside the axes' view (not on its edge)."""
-    x0, x1 = sorted(ax.get_xlim())
-    y0, y1 = sorted(ax.get_ylim())
+    """Whether some of the points (x, y) lie strictly inside the axes' view (not on its edge),
+    judged in the axes' own coordinates (0 to 1 across the view, whatever the scale: a point
+    two decades above a log axis's floor is inside, though far below 1e-9 of its span)."""
     x, y = np.asarray(x, float).ravel(), np.asarray(y, float).ravel()
     if x.size == 0 or y.size == 0:
         return False
     x, y = np.broadcast_arrays(x, y) if x.size == y.size or 1 in (x.size, y.size) else (x, y[:0])
-    tol_x, tol_y = 1e-9 * (x1 - x0), 1e-9 * (y1 - y0)
-    ok = (x > x0 + tol_x) & (x < x1 - tol_x) & (y > y0 + tol_y) & (y < y1 - tol_y)
+    if x.size == 0:
+        return False
+    with np.errstate(invalid="ignore", divide="ignore"):
+        u = ax.transAxes.inverted().transform(ax.transData.transform(np.column_stack([x, y])))
+    tol = 1e-9
+    ok = (u[:, 0] > tol) & (u[:, 0] < 1 - tol) & (u[:, 1] > tol) & (u[:, 1] < 1 - tol)
     return bool(np.any(ok))
 
 
