@@ -167,8 +167,9 @@ def test_pad_stability_in_a_band_gives_the_modes_on_each_face():
     low, high = data["dead_band_um"]
     assert [f["face"] for f in data["faces"]] == ["direct", "reverse"]
     assert [f["position_um"] for f in data["faces"]] == [pytest.approx(low), pytest.approx(high)]
-    for face in data["faces"]:
-        assert face["modes"] and face["modes"][0]["kind"] == "collar axial"
+    for face in data["faces"]:  # the collar's axial mode among them (in frequency order:
+        # on the default uniform inlet layer the pads' pitch-roll modes lie below it)
+        assert [m["kind"] for m in face["modes"]].count("collar axial") == 1
     assert any("dead band" in w for w in data["warnings"])
 
 
