@@ -19,6 +19,7 @@ from thrustdyn.bearing import (
     reduced_impedance,
     zero_load_equilibrium,
 )
+from thrustdyn.bearing.positions import MIN_EDGE_FRACTION
 from thrustdyn.errors import FilmClosureError, InputError
 from thrustdyn.lubricant import Lubricant
 from thrustdyn.pad import (
@@ -456,6 +457,11 @@ def test_bad_input_named_errors(thd):
             _bearing(clearance_um=bad)
     with pytest.raises(InputError):
         compute_curves(bearing, edge_fraction=0.5)
+    for tiny in (1.175494351e-38, 0.5 * MIN_EDGE_FRACTION):  # an edge film of no physical
+        # size, whose position would round to the face (found by the CLI property test)
+        with pytest.raises(InputError) as info:
+            compute_curves(bearing, edge_fraction=tiny)
+        assert info.value.field == "edge_fraction"
 
 
 @pytest.mark.slow

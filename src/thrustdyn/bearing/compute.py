@@ -29,7 +29,7 @@ from thrustdyn.bearing.cache import CacheEntry, ResultCache, bearing_code_finger
 from thrustdyn.bearing.curves import TILT_MODES, BearingCurves
 from thrustdyn.bearing.parallel import parallel_map
 from thrustdyn.processes import resolve_workers
-from thrustdyn.bearing.positions import film_lattice, position_grid
+from thrustdyn.bearing.positions import check_edge_fraction, film_lattice, position_grid
 from thrustdyn.bearing.side_curve import (
     FLOODED_COLUMNS, fed_film_between, run_tasks, side_table_from_points, solve_side_run,
     starved_side_branch,
@@ -450,7 +450,8 @@ def compute_curves(
         Damping the curves carry (both are stored): massless pads following the squeeze, or tilts
         held.
     edge_fraction : float
-        e in (0, 0.5): the smallest film of the table is e·cl.
+        e in [MIN_EDGE_FRACTION, 0.5) (:func:`thrustdyn.bearing.positions.check_edge_fraction`):
+        the smallest film of the table is e·cl.
     use_cache : bool
         False computes without reading or writing the cache.
 
@@ -501,8 +502,7 @@ def compute_curves_many(
     """
     if tilt_mode not in TILT_MODES:
         raise InputError("tilt_mode", tilt_mode, f"must be one of {TILT_MODES}")
-    if not 0 < edge_fraction < 0.5:
-        raise InputError("edge_fraction", edge_fraction, "must lie in (0, 0.5)")
+    check_edge_fraction(edge_fraction)
     requests = []
     ratio = None
     for bearing in bearings:

@@ -72,6 +72,38 @@ coarser curve (5-10 positions) keeps 7 films per side, so a thin film the pad ca
 still leaves the 4 solved films a table needs."""
 
 
+MIN_EDGE_FRACTION = 1e-6
+"""Smallest edge fraction e of a curve's positions [-] (:func:`check_edge_fraction`): the edge
+film e·cl of a float of a millimetre or less is then a nanometre at most, no film a Reynolds
+equation describes; below it the positions lose their digits (e·cl under the float's round-off
+of cl makes the edge position the face itself, a film of zero)."""
+
+
+def check_edge_fraction(edge_fraction) -> float:
+    """The edge fraction e of a curve's positions (the films at the float's edges, e·cl and
+    (1 − e)·cl), checked: MIN_EDGE_FRACTION <= e < 0.5.
+
+    Parameters
+    ----------
+    edge_fraction : float
+        e [-].
+
+    Returns
+    -------
+    float
+        e.
+
+    Raises
+    ------
+    InputError
+        Naming ``edge_fraction`` and its value otherwise.
+    """
+    if not MIN_EDGE_FRACTION <= edge_fraction < 0.5:
+        raise InputError("edge_fraction", edge_fraction,
+                         f"must lie in [{MIN_EDGE_FRACTION:g}, 0.5) (the edge film e·cl)")
+    return float(edge_fraction)
+
+
 def film_lattice_ratio(n_positions: int, edge_fraction: float) -> float:
     """Ratio q of consecutive films of a side's table, q = ((1 − e)/e)^(1/max(⌈n/2⌉, 6)).
 
@@ -88,7 +120,8 @@ def film_lattice_ratio(n_positions: int, edge_fraction: float) -> float:
     n_positions : int
         Collar positions of the curve (>= 5).
     edge_fraction : float
-        e in (0, 0.5): the smallest film is about e·cl.
+        e in [MIN_EDGE_FRACTION, 0.5) (:func:`check_edge_fraction`): the smallest film is about
+        e·cl.
 
     Returns
     -------
@@ -103,8 +136,7 @@ def film_lattice_ratio(n_positions: int, edge_fraction: float) -> float:
     if int(n_positions) != n_positions or n_positions < 5:
         raise InputError("n_positions", n_positions, "need an integer >= 5")
     POSITIONS.check("n_positions", n_positions)  # a huge count would make q round to 1
-    if not 0 < edge_fraction < 0.5:
-        raise InputError("edge_fraction", edge_fraction, "must lie in (0, 0.5)")
+    check_edge_fraction(edge_fraction)
     intervals = max(math.ceil(n_positions / 2), MIN_LATTICE_INTERVALS)
     return float(((1.0 - edge_fraction) / edge_fraction) ** (1.0 / intervals))
 
@@ -126,7 +158,7 @@ def film_lattice(clearance_m: float, n_positions: int,
     n_positions : int
         Collar positions of the curve (:func:`film_lattice_ratio`).
     edge_fraction : float
-        e in (0, 0.5).
+        e in [MIN_EDGE_FRACTION, 0.5) (:func:`check_edge_fraction`).
 
     Returns
     -------
