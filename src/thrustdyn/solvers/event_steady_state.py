@@ -23,15 +23,15 @@ its declared surfaces as the events.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
 from thrustdyn.errors import InputError
 from thrustdyn.solvers.event_integration import integrate_with_events
 from thrustdyn.solvers.steady_state import (
-    SETTLE_REASON, SteadyState, check_section_window, classify_section, periodic_order,
-    section_lyapunov, settle_start, spectral_lines,
+    SteadyState, check_section_window, classify_section, section_lyapunov, settle_again,
+    spectral_lines,
 )
 from thrustdyn.solvers.system import force_jumps, force_kinks
 
@@ -199,18 +199,15 @@ def event_steady_state(system, omega_rad_s: float, x0_m, v0_m_s, output=None,
                                 spectral_lines(t_ev[:-1], yy[:-1], W, max_period=max_period),
                                 check), lyapunov
 
-    t_eval, r, y, scale, pts = run_window(0.0, x0_m, v0_m_s)
-    state, lyapunov = classify(t_eval, r, y, scale, pts)
+    window = run_window(0.0, x0_m, v0_m_s)
+    state, lyapunov = classify(*window)
     if state.kind == "not settled" and settle:  # one more transient (solvers.steady_state)
-        t1, y1, done = settle_start(lyapunov, float(t_eval[-1]),
-                                    np.concatenate([r.x_m[:, -1], r.v_m_s[:, -1]]), T)
-        later = run_window(t1, y1[:n], y1[n:], max(n_t - done, 1))
-        if periodic_order(later[-1], max_period, periodic_tol):
-            t_eval, r, y, scale, pts = later
-            state = classify(t_eval, r, y, scale, pts)[0]
-        else:
-            more = int(round((float(later[0][-1]) - float(t_eval[-1])) / T))
-            state = replace(state, reason=f"{state.reason}; {SETTLE_REASON.format(n=more)}")
+        r = window[1]
+        window, state = settle_again(
+            state, lyapunov, window, np.concatenate([r.x_m[:, -1], r.v_m_s[:, -1]]), T, n_t,
+            lambda t, yy, k: run_window(t, yy[:n], yy[n:], k), lambda w: classify(*w)[0],
+            max_period, periodic_tol)
+    t_eval, r, y, scale, pts = window
     hits = r.event_times_s[(r.event_times_s >= t_eval[0]) & (r.event_times_s <= t_eval[-1])]
     return EventSteadyState(W, state, float(np.ptp(y) / 2), float(np.mean(y[:-1])),
                             float(hits.size / n_s))

@@ -604,6 +604,53 @@ def settle_start(lyapunov: Callable, t_s: float, y: np.ndarray,
     return float(est.end_time), np.asarray(est.end_state, float), max(done, 0)
 
 
+def settle_again(state: SteadyState, lyapunov: Callable, window: tuple, end_state: np.ndarray,
+                 period_s: float, n_transient: int, restart: Callable, reclassify: Callable,
+                 max_period: int, periodic_tol: float) -> tuple[tuple, SteadyState]:
+    """A state not settled after its first window, given one more transient and window (module
+    docstring, "A motion still settling"): the integrators' common step
+    (studies.collar_motion, solvers.event_steady_state).
+
+    Parameters
+    ----------
+    state : SteadyState
+        The first window's classification ("not settled").
+    lyapunov : callable
+        Its first estimate's callable (:func:`settle_start`).
+    window : tuple
+        The first window, ``(t_eval, ..., section points)``: its sample times first, its
+        section's points last.
+    end_state : numpy.ndarray
+        The state at the window's end.
+    period_s : float
+        The forcing period T [s].
+    n_transient : int
+        The first transient's periods: the second's, less what the λ₁ pair already ran
+        (at least one).
+    restart : callable
+        ``restart(t0_s, y0, n_transient) -> window``: the transient and window from there.
+    reclassify : callable
+        ``reclassify(window) -> SteadyState``: a window's classification.
+    max_period : int
+        Largest period k of the periodicity test.
+    periodic_tol : float
+        Its tolerance.
+
+    Returns
+    -------
+    tuple
+        (window, state): the second window and its classification if that window is
+        periodic, else the first window and ``state`` with SETTLE_REASON added to its reason.
+    """
+    t_end = float(window[0][-1])
+    t1, y1, done = settle_start(lyapunov, t_end, end_state, period_s)
+    later = restart(t1, y1, max(n_transient - done, 1))
+    if periodic_order(later[-1], max_period, periodic_tol):
+        return later, reclassify(later)
+    more = int(round((float(later[0][-1]) - t_end) / period_s))
+    return window, replace(state, reason=f"{state.reason}; {SETTLE_REASON.format(n=more)}")
+
+
 def _window_estimate(stretch: np.ndarray, interval: float, lead_in: int) -> LyapunovEstimate:
     """λ₁ and its halves over the stretches after the first ``lead_in`` (module docstring)."""
     window = stretch[lead_in:]

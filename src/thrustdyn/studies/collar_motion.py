@@ -32,16 +32,15 @@ excitation A₀ sin Ωt on the collar.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
 from scipy.integrate import solve_ivp
 
 from thrustdyn.errors import ConvergenceError, InputError
-from thrustdyn.solvers.steady_state import SETTLE_REASON, SteadyState, \
-    check_section_window, classify_section, periodic_order, section_lyapunov, settle_start, \
-    spectral_lines
+from thrustdyn.solvers.steady_state import SteadyState, check_section_window, \
+    classify_section, section_lyapunov, settle_again, spectral_lines
 from thrustdyn.units import rad_s_to_hz
 
 
@@ -535,7 +534,7 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
                                      stick_velocity_m_s=stick_v)
         return np.array([xs[-1], vs[-1]])
 
-    def classify(t_ev, xs, vs, sc, pts):
+    def classify(t_ev, xs, vs, _events, sc, pts):
         lyapunov, check = section_lyapunov(step, np.array([xs[-1], vs[-1]]), T,
                                            int(lyapunov_periods), 1e-6, float(t_ev[-1]),
                                            np.array([sc, sc * W]), lyapunov_max_periods)
@@ -543,18 +542,15 @@ def collar_steady_state(curves, mass_kg: float, static_load_N: float, excitation
                                 spectral_lines(t_ev[:-1], xs[:-1], W, max_period=max_period),
                                 check), lyapunov
 
-    t_eval, x, v, event_times, scale, pts = run_window(0.0, float(start_m),
-                                                       float(start_velocity_m_s))
-    state, lyapunov = classify(t_eval, x, v, scale, pts)
+    window = run_window(0.0, float(start_m), float(start_velocity_m_s))
+    state, lyapunov = classify(*window)
     if state.kind == "not settled" and settle:  # one more transient (solvers.steady_state)
-        t1, y1, done = settle_start(lyapunov, float(t_eval[-1]), np.array([x[-1], v[-1]]), T)
-        later = run_window(t1, float(y1[0]), float(y1[1]), max(n_t - done, 1))
-        if periodic_order(later[-1], max_period, periodic_tol):
-            t_eval, x, v, event_times, scale, pts = later
-            state = classify(t_eval, x, v, scale, pts)[0]
-        else:
-            more = int(round((float(later[0][-1]) - float(t_eval[-1])) / T))
-            state = replace(state, reason=f"{state.reason}; {SETTLE_REASON.format(n=more)}")
+        x, v = window[1], window[2]
+        window, state = settle_again(
+            state, lyapunov, window, np.array([x[-1], v[-1]]), T, n_t,
+            lambda t, y, k: run_window(t, float(y[0]), float(y[1]), k),
+            lambda w: classify(*w)[0], max_period, periodic_tol)
+    t_eval, x, v, event_times, scale, pts = window
     jumps = law_jumps_m(curves)
     end = float(curves.direct.position_m[-1]) if curves.direct.dry_beyond else None
     off = 0.0 if end is None else float(np.mean(x[:-1] > end))
